@@ -1,0 +1,162 @@
+// A serial arm, as read from a robot file and as the formulations see it.
+//
+// Every formulation works on one representation, the paper's (standard DH, Paul 1981):
+// link i's transform is a motion of joint i about the local z axis followed by a constant
+// transform,  {i-1}A_i(q_i) = M_i(q_i) * C_i,  with M_i = Rot(z, q_i) or Trans(z, q_i).
+// The paper's Q_i then applies unchanged (dA/dq = Q A), and frame i sits at the distal end
+// of link i, so p*_i (origin i-1 to origin i, seen from frame i) is constant for revolute
+// joints. Modified DH (Craig 1986) maps onto it by a constant base transform and by moving
+// each link's inertial data from Craig's frame into the distal frame (build_model).
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+#include "dyngen/math.hpp"
+
+namespace dyngen {
+
+enum class JointType { revolute, prismatic };
+enum class Convention { standard, modified };
+
+/// One row of the robot file, exactly as written (angles in degrees, SI units).
+struct LinkDescription {
+  JointType joint = JointType::revolute;
+  double alpha_deg = 0, a = 0, d = 0, theta_deg = 0;
+  double mass = 0;
+  std::array<double, 3> com{};
+  std::array<double, 6> inertia{};  // Ixx Iyy Izz Ixy Ixz Iyz about the COM, link-frame axes
+  double viscous = 0;
+};
+
+/// A robot file, validated.
+struct RobotDescription {
+  std::string name;
+  Convention convention = Convention::standard;
+  std::array<double, 3> gravity{0, 0, -9.80665};
+  std::vector<LinkDescription> links;
+  std::string source;  // path it was read from, for messages and provenance
+  int dof() const { return static_cast<int>(links.size()); }
+};
+
+/// Link i as the formulations see it: {i-1}A_i = M_i(q_i) * C_i, C_i = (R_C, p_C).
+template <class S> struct Link {
+  JointType joint = JointType::revolute;
+  Mat3<S> R_C = Mat3<S>::Identity();  // rotation of C_i
+  Vec3<S> p_C = Vec3<S>::Zero();      // translation of C_i, in the frame after the motion
+  S mass = S(0);
+  Vec3<S> com = Vec3<S>::Zero();      // r-bar_i: centre of mass in frame i
+  Mat3<S> I_c = Mat3<S>::Zero();      // inertia about the centre of mass, frame-i axes
+  S viscous = S(0);                   // b_i
+
+  bool revolute() const { return joint == JointType::revolute; }
+
+  /// {i-1}R_i: the rotation of link i's transform.
+  Mat3<S> rotation(const SinCos<S>& q) const {
+    return revolute() ? Mat3<S>(rot_z(q.s, q.c) * R_C) : R_C;
+  }
+  /// {i-1}p_i: origin of frame i in frame i-1.
+  Vec3<S> translation(const S& q, const SinCos<S>& sc) const {
+    if (revolute()) return rot_z(sc.s, sc.c) * p_C;
+    return p_C + Vec3<S>(S(0), S(0), q);
+  }
+  /// p*_i: origin i-1 to origin i, in frame i (paper section V, with d_i = q_i if prismatic).
+  Vec3<S> p_star(const S& q) const {
+    if (revolute()) return R_C.transpose() * p_C;
+    return R_C.transpose() * (p_C + Vec3<S>(S(0), S(0), q));
+  }
+  /// {i-1}A_i as a homogeneous transform.
+  Mat4<S> transform(const S& q, const SinCos<S>& sc) const {
+    return homogeneous(rotation(sc), translation(q, sc));
+  }
+  /// J_i = integral of r r^T dm over link i, r homogeneous in frame i (paper II-2).
+  Mat4<S> pseudo_inertia() const {
+    const Mat3<S> I_o = I_c + mass * (com.dot(com) * Mat3<S>::Identity() - com * com.transpose());
+    const Mat3<S> second_moment = S(0.5) * I_o.trace() * Mat3<S>::Identity() - I_o;
+    Mat4<S> J;
+    J.template topLeftCorner<3, 3>() = second_moment;
+    J.template topRightCorner<3, 1>() = mass * com;
+    J.template bottomLeftCorner<1, 3>() = (mass * com).transpose();
+    J(3, 3) = mass;
+    return J;
+  }
+};
+
+/// The arm as the formulations see it, with scalars of type S.
+template <class S> struct Model {
+  std::string name;
+  int n = 0;
+  std::array<Link<S>, kMaxDof> links{};
+  Vec3<S> gravity = Vec3<S>::Zero();  // in frame 0, the frame joint 1 moves in
+  const Link<S>& link(int i) const { return links[static_cast<std::size_t>(i - 1)]; }  // 1-based, as the paper
+};
+
+namespace detail {
+template <class S> struct Frame {
+  Mat3<S> R = Mat3<S>::Identity();
+  Vec3<S> p = Vec3<S>::Zero();
+  Frame operator*(const Frame& o) const { return {R * o.R, R * o.p + p}; }
+};
+template <class S> Frame<S> rot_z_deg(double deg) {
+  return {rot_z(constant<S>(sin_deg(deg)), constant<S>(cos_deg(deg))), Vec3<S>::Zero()};
+}
+template <class S> Frame<S> rot_x_deg(double deg) {
+  return {rot_x(constant<S>(sin_deg(deg)), constant<S>(cos_deg(deg))), Vec3<S>::Zero()};
+}
+template <class S> Frame<S> trans(double x, double y, double z) {
+  return {Mat3<S>::Identity(), Vec3<S>(constant<S>(x), constant<S>(y), constant<S>(z))};
+}
+}  // namespace detail
+
+/// The formulations' model of a robot file. Every number goes through constant<S>() once, and
+/// the conversion is done in S, so that a symbolic S keeps it exact.
+template <class S> Model<S> build_model(const RobotDescription& robot) {
+  using detail::Frame;
+  using detail::rot_x_deg;
+  using detail::rot_z_deg;
+  using detail::trans;
+  Model<S> m;
+  m.name = robot.name;
+  m.n = robot.dof();
+  Vec3<S> g(constant<S>(robot.gravity[0]), constant<S>(robot.gravity[1]), constant<S>(robot.gravity[2]));
+  Mat3<S> R_base = Mat3<S>::Identity();
+  for (int i = 0; i < m.n; ++i) {
+    const LinkDescription& row = robot.links[static_cast<std::size_t>(i)];
+    Link<S>& L = m.links[static_cast<std::size_t>(i)];
+    L.joint = row.joint;
+    // The joint's constant offset commutes with its motion: Rot(z, q + theta) Trans(z, d).
+    const Frame<S> offset = rot_z_deg<S>(row.theta_deg) * trans<S>(0, 0, row.d);
+    Frame<S> C;           // C_i
+    Frame<S> file_frame;  // the frame the file's com and inertia are given in, seen from frame i
+    if (robot.convention == Convention::standard) {
+      C = offset * trans<S>(row.a, 0, 0) * rot_x_deg<S>(row.alpha_deg);  // Paul: Rz Tz Tx Rx
+    } else {
+      // Craig: {i-1}T_i = Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(theta_i) Tz(d_i). Row 1's twist and length
+      // become the base transform; row i+1's become part of C_i.
+      if (i == 0) R_base = rot_x_deg<S>(row.alpha_deg).R;
+      Frame<S> next;
+      if (i + 1 < m.n) {
+        const LinkDescription& nr = robot.links[static_cast<std::size_t>(i + 1)];
+        next = rot_x_deg<S>(nr.alpha_deg) * trans<S>(nr.a, 0, 0);
+      }
+      C = offset * next;
+      file_frame = {next.R.transpose(), -(next.R.transpose() * next.p)};  // next^-1
+    }
+    L.R_C = C.R;
+    L.p_C = C.p;
+    L.mass = constant<S>(row.mass);
+    const Vec3<S> com(constant<S>(row.com[0]), constant<S>(row.com[1]), constant<S>(row.com[2]));
+    const auto& t = row.inertia;
+    Mat3<S> I;
+    I << constant<S>(t[0]), constant<S>(t[3]), constant<S>(t[4]),  //
+        constant<S>(t[3]), constant<S>(t[1]), constant<S>(t[5]),   //
+        constant<S>(t[4]), constant<S>(t[5]), constant<S>(t[2]);
+    L.com = file_frame.R * com + file_frame.p;
+    L.I_c = file_frame.R * I * file_frame.R.transpose();
+    L.viscous = constant<S>(row.viscous);
+  }
+  m.gravity = R_base.transpose() * g;  // the base translation does not matter to a fixed base
+  return m;
+}
+
+}  // namespace dyngen
