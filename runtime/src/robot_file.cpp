@@ -1,0 +1,306 @@
+// Reading and validating robot files (schema in README.md).
+//
+// Every error reads "FILE:LINE: FIELD: what is wrong". FIELD is a path into the file; indices
+// count from 1 everywhere: links[1] is the first link, gravity[3] the z component, and
+// links[2].inertia[4] the Ixy of the second link. LINE is the line toml++ gives the offending
+// node; for a missing key it is the line of the table that should hold it (the [[links]] header,
+// or line 1 for the top level). Checks run in file order and the first problem is thrown.
+#include "dyngen/robot_file.hpp"
+
+#include <toml++/toml.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <iomanip>
+#include <sstream>
+#include <string_view>
+
+namespace dyngen {
+namespace {
+
+using Line = toml::source_index;
+
+constexpr std::array<std::string_view, 4> kTopKeys{"name", "convention", "gravity", "links"};
+constexpr std::array<std::string_view, 9> kLinkKeys{"joint", "alpha", "a",       "d",      "theta",
+                                                    "mass",  "com",   "inertia", "viscous"};
+
+std::string format_number(double v) {
+  std::ostringstream os;
+  os << std::setprecision(6) << v;
+  return os.str();
+}
+
+std::string format_list(std::initializer_list<double> values) {
+  std::string out;
+  for (double v : values) out += (out.empty() ? "" : ", ") + format_number(v);
+  return out;
+}
+
+std::string describe_type(const toml::node& node) {
+  switch (node.type()) {
+    case toml::node_type::table: return "a table";
+    case toml::node_type::array: return "an array";
+    case toml::node_type::string: return "a string";
+    case toml::node_type::integer: return "an integer";
+    case toml::node_type::floating_point: return "a float";
+    case toml::node_type::boolean: return "a boolean";
+    case toml::node_type::date: return "a date";
+    case toml::node_type::time: return "a time";
+    case toml::node_type::date_time: return "a date-time";
+    default: return "nothing";
+  }
+}
+
+Line line_of(const toml::node& node) { return std::max<Line>(node.source().begin.line, 1); }
+
+std::string join(const std::string& prefix, std::string_view key) {
+  return prefix.empty() ? std::string(key) : prefix + "." + std::string(key);
+}
+
+std::string element(const std::string& array_path, std::size_t zero_based) {
+  return array_path + "[" + std::to_string(zero_based + 1) + "]";
+}
+
+bool is_c_identifier(const std::string& s) {
+  auto alpha = [](char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_'; };
+  auto digit = [](char c) { return c >= '0' && c <= '9'; };
+  return !s.empty() && alpha(s[0]) && std::all_of(s.begin(), s.end(), [&](char c) { return alpha(c) || digit(c); });
+}
+
+/// A value found in the file and where it is.
+struct Field {
+  const toml::node& node;
+  std::string path;
+  Line line() const { return line_of(node); }
+};
+
+class Parser {
+ public:
+  Parser(std::string file, const LoadOptions& options) : file_(std::move(file)), options_(options) {}
+  LoadResult parse(const toml::table& root);
+
+ private:
+  std::string message(Line line, const std::string& field, const std::string& what) const {
+    return file_ + ":" + std::to_string(line) + ": " + field + ": " + what;
+  }
+  [[noreturn]] void fail(Line line, const std::string& field, const std::string& what) const {
+    throw RobotFileError(message(line, field, what));
+  }
+  void warn(Line line, const std::string& field, const std::string& what);
+
+  template <std::size_t K>
+  void reject_unknown_keys(const toml::table& table, const std::array<std::string_view, K>& known,
+                           const std::string& prefix) const;
+  Field get(const toml::table& table, std::string_view key, const std::string& prefix) const;
+  double number(const Field& f) const;
+  template <std::size_t N> std::array<double, N> numbers(const Field& f) const;
+  std::string string(const Field& f) const;
+  double non_negative(const Field& f) const;
+
+  std::string read_name(const toml::table& root) const;
+  Convention read_convention(const toml::table& root) const;
+  const toml::array& read_links_array(const toml::table& root) const;
+  LinkDescription read_link(const toml::node& node, std::size_t zero_based);
+  JointType read_joint(const Field& f) const;
+  void check_inertia(const Field& f, const std::array<double, 6>& t);
+
+  std::string file_;
+  LoadOptions options_;
+  std::vector<std::string> warnings_;
+};
+
+void Parser::warn(Line line, const std::string& field, const std::string& what) {
+  if (options_.strict) fail(line, field, what + " (an error in strict mode)");
+  warnings_.push_back(message(line, field, what));
+}
+
+template <std::size_t K>
+void Parser::reject_unknown_keys(const toml::table& table, const std::array<std::string_view, K>& known,
+                                 const std::string& prefix) const {
+  const toml::key* first = nullptr;  // report the first in the file, not the first alphabetically
+  for (const auto& [key, value] : table) {
+    if (std::find(known.begin(), known.end(), key.str()) != known.end()) continue;
+    if (!first || key.source().begin.line < first->source().begin.line) first = &key;
+  }
+  if (first) {
+    fail(std::max<Line>(first->source().begin.line, 1), join(prefix, first->str()),
+         "unknown key '" + std::string(first->str()) + "'");
+  }
+}
+
+Field Parser::get(const toml::table& table, std::string_view key, const std::string& prefix) const {
+  const toml::node* node = table.get(key);
+  if (!node) fail(line_of(table), join(prefix, key), "missing key '" + std::string(key) + "'");
+  return {*node, join(prefix, key)};
+}
+
+double Parser::number(const Field& f) const {
+  double v = 0;
+  if (const auto* i = f.node.as_integer()) {
+    v = static_cast<double>(i->get());
+  } else if (const auto* x = f.node.as_floating_point()) {
+    v = x->get();
+  } else {
+    fail(f.line(), f.path, "expected a number, got " + describe_type(f.node));
+  }
+  if (!std::isfinite(v)) fail(f.line(), f.path, "must be a finite number, got " + format_number(v));
+  return v;
+}
+
+template <std::size_t N> std::array<double, N> Parser::numbers(const Field& f) const {
+  const toml::array* a = f.node.as_array();
+  const std::string expected = "expected an array of " + std::to_string(N) + " numbers";
+  if (!a) fail(f.line(), f.path, expected + ", got " + describe_type(f.node));
+  if (a->size() != N) fail(f.line(), f.path, expected + ", got " + std::to_string(a->size()) + " elements");
+  std::array<double, N> out{};
+  for (std::size_t k = 0; k < N; ++k) out[k] = number({*a->get(k), element(f.path, k)});
+  return out;
+}
+
+std::string Parser::string(const Field& f) const {
+  const auto* s = f.node.as_string();
+  if (!s) fail(f.line(), f.path, "expected a string, got " + describe_type(f.node));
+  return s->get();
+}
+
+double Parser::non_negative(const Field& f) const {
+  const double v = number(f);
+  if (v < 0) fail(f.line(), f.path, "must not be negative, got " + format_number(v));
+  return v;
+}
+
+std::string Parser::read_name(const toml::table& root) const {
+  const Field f = get(root, "name", "");
+  std::string name = string(f);
+  if (!is_c_identifier(name)) {
+    fail(f.line(), f.path,
+         "'" + name + "' is not a C identifier (letters, digits and '_', not starting with a digit; "
+                      "it names the generated code)");
+  }
+  return name;
+}
+
+Convention Parser::read_convention(const toml::table& root) const {
+  const Field f = get(root, "convention", "");
+  const std::string s = string(f);
+  if (s == "standard") return Convention::standard;
+  if (s == "modified") return Convention::modified;
+  fail(f.line(), f.path, "unknown convention '" + s + "' (expected \"standard\" or \"modified\")");
+}
+
+JointType Parser::read_joint(const Field& f) const {
+  const std::string s = string(f);
+  if (s == "revolute") return JointType::revolute;
+  if (s == "prismatic") return JointType::prismatic;
+  fail(f.line(), f.path, "unknown joint type '" + s + "' (expected \"revolute\" or \"prismatic\")");
+}
+
+const toml::array& Parser::read_links_array(const toml::table& root) const {
+  const std::string need = "a robot needs 1 to " + std::to_string(kMaxDof) + " [[links]] tables";
+  if (!root.contains("links")) fail(line_of(root), "links", "missing key 'links': " + need);
+  const Field f = get(root, "links", "");
+  const toml::array* links = f.node.as_array();
+  if (!links) fail(f.line(), f.path, "expected an array of [[links]] tables, got " + describe_type(f.node));
+  if (links->empty()) fail(f.line(), f.path, "no links: " + need);
+  if (links->size() > static_cast<std::size_t>(kMaxDof)) {
+    fail(line_of(*links->get(kMaxDof)), f.path,
+         "too many links: " + std::to_string(links->size()) + ", at most " + std::to_string(kMaxDof) +
+             " (kMaxDof) are supported");
+  }
+  return *links;
+}
+
+LinkDescription Parser::read_link(const toml::node& node, std::size_t zero_based) {
+  const std::string prefix = element("links", zero_based);
+  const toml::table* t = node.as_table();
+  if (!t) fail(line_of(node), prefix, "expected a table, got " + describe_type(node));
+  reject_unknown_keys(*t, kLinkKeys, prefix);
+  LinkDescription link;
+  link.joint = read_joint(get(*t, "joint", prefix));
+  link.alpha_deg = number(get(*t, "alpha", prefix));
+  link.a = number(get(*t, "a", prefix));
+  link.d = number(get(*t, "d", prefix));
+  link.theta_deg = number(get(*t, "theta", prefix));
+  link.mass = non_negative(get(*t, "mass", prefix));
+  link.com = numbers<3>(get(*t, "com", prefix));
+  const Field inertia = get(*t, "inertia", prefix);
+  link.inertia = numbers<6>(inertia);
+  link.viscous = non_negative(get(*t, "viscous", prefix));
+  check_inertia(inertia, link.inertia);
+  return link;
+}
+
+/// The tensor must be positive semi-definite (an error) and its principal moments must satisfy
+/// the triangle inequality (a warning: such data is usable, but no rigid body has it).
+void Parser::check_inertia(const Field& f, const std::array<double, 6>& t) {
+  Eigen::Matrix3d I;
+  I << t[0], t[3], t[4],  //
+      t[3], t[1], t[5],   //
+      t[4], t[5], t[2];
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(I, Eigen::EigenvaluesOnly);
+  const Eigen::Vector3d l = solver.eigenvalues();  // ascending
+  const double scale = l.cwiseAbs().maxCoeff();
+  const double psd_tolerance = 1e-12 * std::max(1.0, scale);
+  const std::string moments = format_list({l[0], l[1], l[2]});
+  if (l[0] < -psd_tolerance) {
+    fail(f.line(), f.path, "inertia tensor is not positive semi-definite (eigenvalues " + moments + ")");
+  }
+  const double triangle_tolerance = 1e-9 * scale + psd_tolerance;
+  if (l[0] + l[1] < l[2] - triangle_tolerance) {
+    warn(f.line(), f.path,
+         "principal moments " + moments + " violate the triangle inequality (" + format_number(l[0]) + " + " +
+             format_number(l[1]) + " < " + format_number(l[2]) + "): no rigid body has them");
+  }
+}
+
+LoadResult Parser::parse(const toml::table& root) {
+  reject_unknown_keys(root, kTopKeys, "");
+  LoadResult result;
+  RobotDescription& robot = result.robot;
+  robot.source = file_;
+  robot.name = read_name(root);
+  robot.convention = read_convention(root);
+  robot.gravity = numbers<3>(get(root, "gravity", ""));
+  const toml::array& links = read_links_array(root);
+  for (std::size_t i = 0; i < links.size(); ++i) robot.links.push_back(read_link(*links.get(i), i));
+  result.warnings = std::move(warnings_);
+  return result;
+}
+
+}  // namespace
+
+LoadResult parse_robot(const std::string& text, const std::string& path, const LoadOptions& options) {
+  toml::table root;
+  try {
+    root = toml::parse(text, std::string_view(path));
+  } catch (const toml::parse_error& e) {
+    const toml::source_position where = e.source().begin;
+    throw RobotFileError(path + ":" + std::to_string(where.line) + ":" + std::to_string(where.column) +
+                         ": TOML syntax error: " + std::string(e.description()));
+  }
+  return Parser(path, options).parse(root);
+}
+
+LoadResult load_robot_file(const std::string& path, const LoadOptions& options) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw RobotFileError(path + ": cannot read robot file: is a directory");
+  errno = 0;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    const int error = errno;
+    throw RobotFileError(path + ": cannot open robot file" + (error ? std::string(": ") + std::strerror(error) : ""));
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw RobotFileError(path + ": cannot read robot file");
+  return parse_robot(text.str(), path, options);
+}
+
+}  // namespace dyngen
