@@ -1,4 +1,25 @@
-# The dyngen command line: check, eval (and, with the generator, generate and ops).
-add_executable(dyngen main.cpp cli_eval.cpp)
+# The dyngen command line: check, eval, generate. The symbolic part (GiNaC) lives only here.
+find_package(OpenSSL REQUIRED)
+
+set(template_files
+  ${PROJECT_SOURCE_DIR}/templates/header.h.in
+  ${PROJECT_SOURCE_DIR}/templates/source.cpp.in
+  ${PROJECT_SOURCE_DIR}/templates/function.in)
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/templates.hpp
+  COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/templates.hpp "-DIN=${template_files}"
+          -P ${PROJECT_SOURCE_DIR}/templates/embed.cmake
+  DEPENDS ${template_files} ${PROJECT_SOURCE_DIR}/templates/embed.cmake
+  COMMENT "Embedding templates/"
+  VERBATIM)
+
+add_library(dyngen_symbolic STATIC symbolic.cpp ops.cpp program.cpp emit.cpp generate.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/templates.hpp)
+target_include_directories(dyngen_symbolic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+target_compile_options(dyngen_symbolic PRIVATE -Wall -Wextra -Wpedantic)
+target_compile_definitions(dyngen_symbolic PRIVATE DYNGEN_VERSION="${PROJECT_VERSION}")
+target_link_libraries(dyngen_symbolic PUBLIC dyngen::runtime PkgConfig::GINAC fmt::fmt PRIVATE OpenSSL::Crypto)
+
+add_executable(dyngen main.cpp cli_eval.cpp cli_generate.cpp)
 target_compile_options(dyngen PRIVATE -Wall -Wextra -Wpedantic)
-target_link_libraries(dyngen PRIVATE dyngen::runtime CLI11::CLI11 fmt::fmt)
+target_link_libraries(dyngen PRIVATE dyngen_symbolic CLI11::CLI11 fmt::fmt)

@@ -1,0 +1,82 @@
+// dyngen generate: flat C++ torque functions from a robot file.
+#include <fmt/core.h>
+
+#include <chrono>
+#include <fstream>
+#include <sstream>
+
+#include "cli.hpp"
+#include "dyngen/robot_file.hpp"
+#include "generate.hpp"
+
+namespace dyngen::cli {
+
+namespace {
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+}  // namespace
+
+void add_generate_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("generate", "Generate flat C++ torque functions");
+  struct Args {
+    std::string path, out, scalar = "both";
+    std::vector<std::string> formulations;
+    bool quiet = false, strict = false, no_fold = false, no_trig = false, no_cse = false;
+  };
+  auto a = std::make_shared<Args>();
+  cmd->add_option("robot", a->path, "Robot file (.toml)")->required();
+  cmd->add_option("--out", a->out, "Output directory (default generated/<name>; its parent must exist)");
+  cmd->add_option("--formulation", a->formulations, "Formulation to generate (repeatable; default all)");
+  cmd->add_option("--scalar", a->scalar, "double, float or both")->check(CLI::IsMember({"double", "float", "both"}));
+  cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
+  cmd->add_flag("--strict", a->strict, "Treat warnings as errors");
+  cmd->add_flag("--no-fold", a->no_fold, "Keep robot constants symbolic until emission (shows what folding saves)");
+  cmd->add_flag("--no-trig", a->no_trig, "No trigonometric identities");
+  cmd->add_flag("--no-cse", a->no_cse, "No common-subexpression elimination");
+  cmd->callback([a] {
+    const auto t0 = std::chrono::steady_clock::now();
+    const LoadResult r = load_robot_file(a->path, {.strict = a->strict});
+    for (const std::string& w : r.warnings)
+      if (!a->quiet) fmt::print(stderr, "dyngen: warning: {}\n", w);
+    gen::GenerateOptions o;
+    std::string extra;
+    if (!a->formulations.empty() && !(a->formulations.size() == 1 && a->formulations[0] == "all")) {
+      o.formulations.clear();
+      for (const std::string& f : a->formulations) {
+        const auto parsed = formulation_from_name(f);
+        if (!parsed) throw UsageError(fmt::format("--formulation: unknown formulation '{}'", f));
+        o.formulations.push_back(*parsed);
+        extra += " --formulation " + f;
+      }
+    }
+    o.emit_double = a->scalar != "float";
+    o.emit_float = a->scalar != "double";
+    if (a->scalar != "both") extra += " --scalar " + a->scalar;
+    o.simplify.fold = !a->no_fold;
+    o.simplify.trig = !a->no_trig;
+    o.simplify.cse = !a->no_cse;
+    if (a->no_fold) extra += " --no-fold";
+    if (a->no_trig) extra += " --no-trig";
+    if (a->no_cse) extra += " --no-cse";
+    o.source_name = a->path;
+    o.source_sha256 = gen::sha256_hex(read_bytes(a->path));
+    o.regenerate = fmt::format("dyngen generate {}{}", a->path, extra);
+    const std::string out = a->out.empty() ? "generated/" + r.robot.name : a->out;
+    const gen::Progress progress = [a](const std::string& line) {
+      if (!a->quiet) fmt::print(stderr, "dyngen: {}\n", line);
+    };
+    const gen::GenerateResult result = gen::generate(r.robot, o, progress);
+    gen::write_files(out, result.files);
+    if (a->quiet) return;
+    fmt::print(stderr, "dyngen: wrote {} files to {} in {:.2f} s (expand {:.2f} s, simplify {:.2f} s, emit {:.2f} s)\n",
+               result.files.size(), out, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+               result.seconds_expand, result.seconds_simplify, result.seconds_emit);
+    for (const gen::GeneratedFunction& f : result.functions) fmt::print(stderr, "  {:<44} {}\n", f.name, f.ops.str());
+  });
+}
+
+}  // namespace dyngen::cli

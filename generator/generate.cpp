@@ -1,0 +1,214 @@
+#include "generate.hpp"
+
+#include <fmt/core.h>
+#include <openssl/evp.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+
+#include "templates.hpp"
+
+namespace dyngen::gen {
+
+namespace {
+
+std::vector<Sym> as_vector(const JointVector<Sym>& v) { return {v.data(), v.data() + v.size()}; }
+
+std::vector<Sym> row_major(const JointMatrix<Sym>& D) {
+  std::vector<Sym> out;
+  for (int i = 0; i < D.rows(); ++i)
+    for (int j = 0; j < D.cols(); ++j) out.push_back(D(i, j));
+  return out;
+}
+
+std::string title(Formulation f) {
+  switch (f) {
+    case Formulation::lagrange_euler:
+      return "Lagrange-Euler, Uicker/Kahn 4x4 form (paper section II): runtime/include/dyngen/lagrange_euler.hpp";
+    case Formulation::recursive_lagrange:
+      return "recursive Lagrange-Euler, Hollerbach 4x4 (paper III-1/2): runtime/include/dyngen/recursive_lagrange.hpp";
+    case Formulation::recursive_lagrange_3x3:
+      return "recursive Lagrange-Euler, Hollerbach 3x3 (paper III-3): "
+             "runtime/include/dyngen/recursive_lagrange_3x3.hpp";
+    case Formulation::newton_euler:
+      return "Newton-Euler in base coordinates (paper section IV): runtime/include/dyngen/newton_euler.hpp";
+    case Formulation::improved_newton_euler:
+      return "improved Newton-Euler, link frames (paper section V): "
+             "runtime/include/dyngen/improved_newton_euler.hpp";
+  }
+  return {};
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::string simplify_summary(const SimplifyOptions& o) {
+  std::string s;
+  auto add = [&](bool on, const char* name) { s += fmt::format("{}{}{}", s.empty() ? "" : ", ", on ? "" : "no ", name); };
+  add(o.fold, "fold");
+  add(o.trig, "trig");
+  add(o.cse, "cse");
+  return s;
+}
+
+}  // namespace
+
+Program record(const RobotDescription& robot, const SymbolTable& symbols, const SimplifyOptions& options,
+               const SymbolicBody& body) {
+  Tape tape(symbols, options);
+  std::vector<Sym> outputs;
+  {
+    const Recording recording(tape);
+    const Model<Sym> model = build_model<Sym>(robot);
+    const int n = robot.dof();
+    JointVector<Sym> q(n), qd(n), qdd(n);
+    for (int i = 0; i < n; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      q[i] = Sym(symbols.q[k]);
+      qd[i] = Sym(symbols.qd[k]);
+      qdd[i] = Sym(symbols.qdd[k]);
+    }
+    outputs = body(model, q, qd, qdd);
+  }
+  Program p{tape.temps(), {}};
+  for (const Sym& o : outputs) p.outputs.push_back(o.expr());
+  return p;
+}
+
+void simplify(Program& p, const SimplifyOptions& options) {
+  eliminate_dead_code(p);
+  inline_single_use(p);
+  if (options.cse) eliminate_common_subexpressions(p);
+  renumber(p);
+}
+
+std::vector<FunctionSpec> record_formulation(const RobotDescription& robot, const SymbolTable& symbols, Formulation f,
+                                             const SimplifyOptions& options) {
+  const int n = robot.dof();
+  const std::string prefix = robot.name;
+  const Argument q{"q", n}, qd{"qd", n}, qdd{"qdd", n};
+  std::vector<FunctionSpec> specs;
+  specs.push_back({fmt::format("{}_{}_tau", prefix, name(f)),
+                   fmt::format("tau = inverse dynamics by {} (viscous term included)", name(f)),
+                   {q, qd, qdd},
+                   {"tau", n},
+                   record(robot, symbols, options, [f](const auto& m, const auto& q_, const auto& qd_, const auto& qdd_) {
+                     return as_vector(inverse_dynamics(f, m, q_, qd_, qdd_));
+                   })});
+  if (f == Formulation::lagrange_euler) {
+    specs.push_back({prefix + "_inertia_matrix", "D(q), the inertia matrix of section II-4, row-major",
+                     {q}, {"D", n * n},
+                     record(robot, symbols, options, [](const auto& m, const auto& q_, const auto&, const auto&) {
+                       return row_major(inertia_matrix(m, q_));
+                     })});
+    specs.push_back({prefix + "_coriolis_centrifugal", "h(q, qd), the Coriolis and centrifugal vector of section II-4",
+                     {q, qd}, {"h", n},
+                     record(robot, symbols, options, [](const auto& m, const auto& q_, const auto& qd_, const auto&) {
+                       return as_vector(coriolis_centrifugal(m, q_, qd_));
+                     })});
+    specs.push_back({prefix + "_gravity", "G(q), the gravity loading vector of section II-4",
+                     {q}, {"g", n},
+                     record(robot, symbols, options, [](const auto& m, const auto& q_, const auto&, const auto&) {
+                       return as_vector(gravity_loading(m, q_));
+                     })});
+  }
+  return specs;
+}
+
+GenerateResult generate(const RobotDescription& robot, const GenerateOptions& options, const Progress& progress) {
+  GenerateResult result;
+  const SymbolTable symbols(robot.dof());
+  const std::string header = robot.name + "_dynamics.h";
+  auto fill = [&](const std::string& file) {
+    return std::make_tuple(fmt::arg("file", file), fmt::arg("version", DYNGEN_VERSION),
+                           fmt::arg("source", options.source_name), fmt::arg("sha256", options.source_sha256),
+                           fmt::arg("regenerate", options.regenerate));
+  };
+  std::vector<ScalarType> types;
+  if (options.emit_double) types.push_back(ScalarType::double_);
+  if (options.emit_float) types.push_back(ScalarType::float_);
+  std::string declarations;
+  for (Formulation f : options.formulations) {
+    auto t0 = std::chrono::steady_clock::now();
+    std::vector<FunctionSpec> specs = record_formulation(robot, symbols, f, options.simplify);
+    const double t_expand = seconds_since(t0);
+    t0 = std::chrono::steady_clock::now();
+    for (FunctionSpec& s : specs) simplify(s.program, options.simplify);
+    const double t_simplify = seconds_since(t0);
+    t0 = std::chrono::steady_clock::now();
+    std::string functions;
+    for (const FunctionSpec& s : specs) {
+      result.functions.push_back({s.name, function_ops(s, symbols)});
+      declarations += fmt::format("/* {} */\n", s.description);
+      for (ScalarType t : types) {
+        functions += emit_function(s, symbols, t) + "\n";
+        declarations += emit_declaration(s, t) + "\n";
+      }
+    }
+    const std::string file = fmt::format("{}_{}.cpp", robot.name, name(f));
+    const auto [a_file, a_version, a_source, a_sha, a_regen] = fill(file);
+    result.files.push_back({file, fmt::format(fmt::runtime(templates::source), a_file, a_version, a_source, a_sha,
+                                              a_regen, fmt::arg("formulation", title(f)),
+                                              fmt::arg("simplify", simplify_summary(options.simplify)),
+                                              fmt::arg("ginac", fmt::format("{}.{}.{}", GINACLIB_MAJOR_VERSION,
+                                                                            GINACLIB_MINOR_VERSION,
+                                                                            GINACLIB_MICRO_VERSION)),
+                                              fmt::arg("ops", function_ops(specs[0], symbols).str()),
+                                              fmt::arg("header", header), fmt::arg("functions", functions))});
+    const double t_emit = seconds_since(t0);
+    result.seconds_expand += t_expand;
+    result.seconds_simplify += t_simplify;
+    result.seconds_emit += t_emit;
+    if (progress)
+      progress(fmt::format("{:<24} expand {:6.3f} s   simplify {:6.3f} s   emit {:6.3f} s", name(f), t_expand,
+                           t_simplify, t_emit));
+  }
+  std::string macro = robot.name;
+  for (char& ch : macro) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+  const auto [a_file, a_version, a_source, a_sha, a_regen] = fill(header);
+  result.files.insert(result.files.begin(),
+                      {header, fmt::format(fmt::runtime(templates::header), a_file, a_version, a_source, a_sha, a_regen,
+                                           fmt::arg("dof", robot.dof()), fmt::arg("robot", robot.name),
+                                           fmt::arg("guard", macro + "_DYNAMICS_H"), fmt::arg("macro", macro),
+                                           fmt::arg("declarations", declarations))});
+  return result;
+}
+
+std::string sha256_hex(const std::string& bytes) {
+  unsigned char digest[EVP_MAX_MD_SIZE];
+  unsigned int length = 0;
+  EVP_Digest(bytes.data(), bytes.size(), digest, &length, EVP_sha256(), nullptr);
+  std::string hex;
+  for (unsigned int i = 0; i < length; ++i) hex += fmt::format("{:02x}", digest[i]);
+  return hex;
+}
+
+void write_files(const std::string& dir, const std::vector<GeneratedFile>& files) {
+  namespace fs = std::filesystem;
+  const fs::path out(dir);
+  const fs::path parent = out.has_parent_path() ? out.parent_path() : fs::path(".");
+  if (!fs::is_directory(parent))
+    throw std::runtime_error(fmt::format("{}: output directory's parent {} does not exist", dir, parent.string()));
+  std::error_code ec;
+  fs::create_directory(out, ec);
+  if (!fs::is_directory(out)) throw std::runtime_error(fmt::format("{}: cannot create output directory", dir));
+  std::vector<fs::path> temporaries;
+  try {
+    for (const GeneratedFile& f : files) {
+      const fs::path tmp = out / ("." + f.filename + ".tmp");
+      std::ofstream s(tmp, std::ios::binary);
+      if (s) temporaries.push_back(tmp);
+      s << f.text;
+      s.close();
+      if (!s) throw std::runtime_error(fmt::format("{}: cannot write (is the directory writable?)", tmp.string()));
+    }
+    for (std::size_t i = 0; i < files.size(); ++i) fs::rename(temporaries[i], out / files[i].filename);
+  } catch (...) {
+    for (const fs::path& t : temporaries) fs::remove(t, ec);
+    throw;
+  }
+}
+
+}  // namespace dyngen::gen

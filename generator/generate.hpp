@@ -1,0 +1,62 @@
+// dyngen generate: run each formulation on the symbolic scalar, simplify, emit C++.
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "dyngen/formulations.hpp"
+#include "dyngen/robot.hpp"
+#include "emit.hpp"
+
+namespace dyngen::gen {
+
+struct GenerateOptions {
+  std::vector<Formulation> formulations{kFormulations.begin(), kFormulations.end()};
+  bool emit_double = true, emit_float = true;
+  SimplifyOptions simplify;
+  std::string source_name;  // the robot file as the user named it, for provenance
+  std::string source_sha256;
+  std::string regenerate;   // the command that regenerates the output
+};
+
+struct GeneratedFile {
+  std::string filename;
+  std::string text;
+};
+
+struct GeneratedFunction {
+  std::string name;
+  OpCount ops;
+};
+
+struct GenerateResult {
+  std::vector<GeneratedFile> files;
+  std::vector<GeneratedFunction> functions;
+  double seconds_expand = 0, seconds_simplify = 0, seconds_emit = 0;
+};
+
+/// Called with a line of progress ("expand improved_newton_euler: 0.12 s").
+using Progress = std::function<void(const std::string&)>;
+
+/// The straight-line program of one function, recorded and simplified.
+/// body(model, q, qd, qdd) returns the outputs, in order.
+using SymbolicBody = std::function<std::vector<Sym>(const Model<Sym>&, const JointVector<Sym>&,
+                                                    const JointVector<Sym>&, const JointVector<Sym>&)>;
+Program record(const RobotDescription& robot, const SymbolTable& symbols, const SimplifyOptions& options,
+               const SymbolicBody& body);
+void simplify(Program& p, const SimplifyOptions& options);
+
+/// The functions of one formulation (tau; for Lagrange-Euler also D, h, G), unsimplified.
+std::vector<FunctionSpec> record_formulation(const RobotDescription& robot, const SymbolTable& symbols,
+                                             Formulation f, const SimplifyOptions& options);
+
+GenerateResult generate(const RobotDescription& robot, const GenerateOptions& options, const Progress& progress);
+
+/// SHA-256 of a byte string, as 64 hex digits.
+std::string sha256_hex(const std::string& bytes);
+
+/// Writes every file into dir (created if its parent exists) through temporaries renamed at
+/// the end, so a failure leaves no half-written output. Throws std::runtime_error.
+void write_files(const std::string& dir, const std::vector<GeneratedFile>& files);
+
+}  // namespace dyngen::gen

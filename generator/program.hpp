@@ -1,0 +1,30 @@
+// A straight-line program: named intermediates in dependency order, then the outputs.
+// The simplification passes after recording work on this form.
+#pragma once
+#include <ginac/ginac.h>
+
+#include <string>
+#include <vector>
+
+#include "ops.hpp"
+#include "symbolic.hpp"
+
+namespace dyngen::gen {
+
+struct Program {
+  std::vector<Temp> temps;         // each definition uses only inputs and earlier temps
+  std::vector<GiNaC::ex> outputs;  // out[k] = outputs[k]
+  OpCount ops() const;             // arithmetic of all temps and outputs (no trig)
+};
+
+/// Drops every temp that no output depends on.
+void eliminate_dead_code(Program& p);
+/// Writes each temp used only once into its user: names are kept for shared values only.
+void inline_single_use(Program& p);
+/// Names every compound subexpression that occurs more than once (post-order, so a shared
+/// part of a shared expression is named first).
+void eliminate_common_subexpressions(Program& p);
+/// Renumbers temps t1, t2, ... in program order (stable names in the emitted text).
+void renumber(Program& p);
+
+}  // namespace dyngen::gen

@@ -1,0 +1,129 @@
+// The generator's scalar: a GiNaC expression that names itself on a tape once it grows.
+//
+// The formulations run unchanged on Sym. Every operation is evaluated by GiNaC (so 0*x, 1*x and
+// numeric constants fold exactly) and then "settled": kept as a small expanded polynomial if that
+// is cheap, so that cancellations such as (Izz - Iyy) w_y w_z happen, or else given a name t_k on
+// the tape. Equal expressions get the same name (hash-consing), which is the first half of common
+// subexpression elimination; expressions never grow beyond a few operations, so nothing blows up.
+#pragma once
+#include <ginac/ginac.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "dyngen/math.hpp"
+
+namespace dyngen::gen {
+
+/// The joint variables of one arm, created once and in a fixed order (GiNaC tells symbols
+/// apart by creation serial, and orders terms by it).
+struct SymbolTable {
+  explicit SymbolTable(int dof);
+  int dof;
+  std::vector<GiNaC::realsymbol> q, qd, qdd, s, c;  // s[i] = sin q_i, c[i] = cos q_i
+  int joint_of_q(const GiNaC::ex& e) const;         // index i if e is q[i], else -1
+};
+
+/// Switches for the simplification steps (each can be turned off to show its effect).
+struct SimplifyOptions {
+  bool fold = true;  // exact constants: cos(90 deg) = 0, products with 0 and +-1 vanish (else rounded doubles)
+  bool trig = true;  // s^2 + c^2 = 1 while settling
+  bool cse = true;   // hash-consing on the tape and a final common-subexpression pass
+  int keep_ops = 6;  // largest expression (in operations) kept unnamed while settling
+};
+
+/// A named intermediate: t = definition.
+struct Temp {
+  GiNaC::symbol name;
+  GiNaC::ex definition;
+};
+
+/// The record of one symbolic run.
+class Tape {
+ public:
+  Tape(const SymbolTable& symbols, const SimplifyOptions& options);
+  GiNaC::ex settle(const GiNaC::ex& e);  // small expanded form, or a name for e
+  const std::vector<Temp>& temps() const { return temps_; }
+  const SymbolTable& symbols() const { return symbols_; }
+  const SimplifyOptions& options() const { return options_; }
+
+ private:
+  GiNaC::ex name(const GiNaC::ex& e);
+  GiNaC::ex reduce_trig(const GiNaC::ex& e) const;
+  const SymbolTable& symbols_;
+  SimplifyOptions options_;
+  std::vector<Temp> temps_;
+  std::map<GiNaC::ex, GiNaC::ex, GiNaC::ex_is_less> index_;  // definition -> name
+  GiNaC::exmap cos_squared_;                                 // c_i^2 -> 1 - s_i^2
+};
+
+/// While a Recording is alive, Sym operations settle on its tape.
+class Recording {
+ public:
+  explicit Recording(Tape& tape);
+  ~Recording();
+  Recording(const Recording&) = delete;
+  Recording& operator=(const Recording&) = delete;
+};
+Tape* current_tape();
+
+/// The exact rational a decimal number in a robot file stands for (0.4318 = 4318/10000).
+GiNaC::numeric exact_decimal(double v);
+
+class Sym {
+ public:
+  Sym() : e_(0) {}
+  Sym(int v) : e_(v) {}                 // NOLINT: Eigen writes Scalar(0), Scalar(1)
+  Sym(double v) : e_(exact_decimal(v)) {}  // NOLINT: constants in the formulations (0.5, 2)
+  explicit Sym(const GiNaC::ex& e) : e_(e) {}
+  const GiNaC::ex& expr() const { return e_; }
+
+  Sym& operator+=(const Sym& o) { return *this = *this + o; }
+  Sym& operator-=(const Sym& o) { return *this = *this - o; }
+  Sym& operator*=(const Sym& o) { return *this = *this * o; }
+  Sym& operator/=(const Sym& o) { return *this = *this / o; }
+  friend Sym operator+(const Sym& a, const Sym& b) { return settle(a.e_ + b.e_); }
+  friend Sym operator-(const Sym& a, const Sym& b) { return settle(a.e_ - b.e_); }
+  friend Sym operator*(const Sym& a, const Sym& b) { return settle(a.e_ * b.e_); }
+  friend Sym operator/(const Sym& a, const Sym& b) { return settle(a.e_ / b.e_); }
+  friend Sym operator-(const Sym& a) { return settle(-a.e_); }
+  friend Sym operator+(const Sym& a) { return a; }
+  friend bool operator==(const Sym& a, const Sym& b) { return a.e_.is_equal(b.e_); }
+  friend bool operator!=(const Sym& a, const Sym& b) { return !a.e_.is_equal(b.e_); }
+
+ private:
+  static Sym settle(const GiNaC::ex& e);
+  GiNaC::ex e_;
+};
+
+/// sin and cos of a joint variable are the joint's symbols s_i and c_i.
+Sym sin(const Sym& x);
+Sym cos(const Sym& x);
+
+}  // namespace dyngen::gen
+
+namespace dyngen {
+template <> struct ScalarTraits<gen::Sym> {
+  static gen::Sym constant(double v);
+};
+}  // namespace dyngen
+
+namespace Eigen {
+template <> struct NumTraits<dyngen::gen::Sym> : GenericNumTraits<dyngen::gen::Sym> {
+  using Real = dyngen::gen::Sym;
+  using NonInteger = dyngen::gen::Sym;
+  using Literal = dyngen::gen::Sym;
+  using Nested = dyngen::gen::Sym;
+  enum {
+    IsComplex = 0,
+    IsInteger = 0,
+    IsSigned = 1,
+    RequireInitialization = 1,
+    ReadCost = 1,
+    AddCost = 3,
+    MulCost = 3
+  };
+  static inline int digits10() { return 17; }
+};
+}  // namespace Eigen
