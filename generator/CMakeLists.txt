@@ -22,4 +22,4 @@ target_link_libraries(dyngen_symbolic PUBLIC dyngen::runtime PkgConfig::GINAC fm
 
 add_executable(dyngen main.cpp cli_eval.cpp cli_generate.cpp)
 target_compile_options(dyngen PRIVATE -Wall -Wextra -Wpedantic)
-target_link_libraries(dyngen PRIVATE dyngen_symbolic CLI11::CLI11 fmt::fmt)
+target_link_libraries(dyngen PRIVATE dyngen_symbolic CLI11::CLI11 fmt::fmt quadmath)

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "cli.hpp"
+#include "dyngen/quad.hpp"  // before formulations.hpp: Eigen must know the scalar first
 #include "dyngen/formulations.hpp"
 #include "dyngen/robot_file.hpp"
 
@@ -59,9 +60,10 @@ void print_summary(const RobotDescription& r, std::size_t warnings) {
   for (int i = 0; i < r.dof(); ++i) {
     const LinkDescription& L = r.links[static_cast<std::size_t>(i)];
     total += L.mass;
-    fmt::print("{:>5} {:>9} {:>8g} {:>9g} {:>9g} {:>8g} {:>8g}  ({:g}, {:g}, {:g}){:<4} {:g} {:g} {:g}\n", i + 1,
+    const std::string com = fmt::format("({:g}, {:g}, {:g})", L.com[0], L.com[1], L.com[2]);
+    fmt::print("{:>5} {:>9} {:>8g} {:>9g} {:>9g} {:>8g} {:>8g}  {:<26} {:g} {:g} {:g}\n", i + 1,
                L.joint == JointType::revolute ? "revolute" : "prismatic", L.alpha_deg, L.a, L.d, L.theta_deg, L.mass,
-               L.com[0], L.com[1], L.com[2], "", L.inertia[0], L.inertia[1], L.inertia[2]);
+               com, L.inertia[0], L.inertia[1], L.inertia[2]);
   }
   fmt::print("total mass {:g} kg; {} warning(s)\n", total, warnings);
 }
@@ -84,6 +86,7 @@ void add_eval_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("eval", "Joint torques from the interpreted formulations");
   struct Args {
     std::string path, formulation = "all", q, qd, qdd;
+    std::string precision = "quad";
     bool json = false, strict = false;
   };
   auto a = std::make_shared<Args>();
@@ -92,6 +95,11 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--q", a->q, "Joint positions q1,q2,... (rad or m)")->required();
   cmd->add_option("--qd", a->qd, "Joint velocities")->required();
   cmd->add_option("--qdd", a->qdd, "Joint accelerations")->required();
+  cmd->add_option("--precision", a->precision,
+                  "quad: evaluate in binary128 and round once, so all formulations agree to the bit; double: as "
+                  "a controller would")
+      ->check(CLI::IsMember({"quad", "double"}))
+      ->capture_default_str();
   cmd->add_flag("--json", a->json, "Machine-readable output");
   cmd->add_flag("--strict", a->strict, "Treat warnings as errors");
   cmd->callback([a] {
@@ -110,9 +118,17 @@ void add_eval_command(CLI::App& app) {
     const JointVector<double> q = joint_vector(a->q, "--q", n), qd = joint_vector(a->qd, "--qd", n),
                               qdd = joint_vector(a->qdd, "--qdd", n);
     const Model<double> model = build_model<double>(r.robot);
+    const Model<__float128> model_quad = build_model<__float128>(r.robot);
+    auto torques = [&](Formulation f) -> JointVector<double> {
+      if (a->precision == "double") return inverse_dynamics(f, model, q, qd, qdd);
+      return inverse_dynamics(f, model_quad, JointVector<__float128>(q.cast<__float128>()),
+                              JointVector<__float128>(qd.cast<__float128>()),
+                              JointVector<__float128>(qdd.cast<__float128>()))
+          .cast<double>();
+    };
     std::string json = fmt::format("{{\"robot\": \"{}\", \"tau\": {{", r.robot.name);
     for (std::size_t k = 0; k < chosen.size(); ++k) {
-      const JointVector<double> tau = inverse_dynamics(chosen[k], model, q, qd, qdd);
+      const JointVector<double> tau = torques(chosen[k]);
       if (a->json)
         json += fmt::format("{}\"{}\": [{}]", k ? ", " : "", name(chosen[k]), format_torques(tau, ", "));
       else if (a->formulation == "all")
