@@ -38,22 +38,21 @@ class Printer {
     }
   }
 
+  // The whole expression. A top-level sum prints its positive terms first ("a + b - c").
   std::string print(const ex& e) const {
-    if (is_a<GiNaC::add>(e)) return print_sum(e);
-    if (negative(e)) return "-" + print_product(e);
-    if (is_a<GiNaC::mul>(e) || is_a<GiNaC::power>(e)) return print_product(e);
-    return print_atom(e);
+    if (is_a<GiNaC::add>(e)) {
+      const Signed sum = print_sum(e, false);
+      return sum.negative ? "-(" + sum.text + ")" : sum.text;
+    }
+    const Signed t = print_term(e);
+    return (t.negative ? "-" : "") + t.text;
   }
 
  private:
-  static bool negative(const ex& e) {
-    if (is_a<GiNaC::numeric>(e)) return GiNaC::ex_to<GiNaC::numeric>(e).is_negative();
-    if (is_a<GiNaC::mul>(e)) {
-      const ex c = e.op(e.nops() - 1);  // GiNaC keeps a product's coefficient last
-      return is_a<GiNaC::numeric>(c) && GiNaC::ex_to<GiNaC::numeric>(c).is_negative();
-    }
-    return false;
-  }
+  struct Signed {
+    std::string text;  // of |e|, or of -e for an oriented sum
+    bool negative = false;
+  };
 
   std::string print_atom(const ex& e) const {
     if (is_a<GiNaC::numeric>(e)) return literal(GiNaC::ex_to<GiNaC::numeric>(e).to_double(), type_);
@@ -61,38 +60,42 @@ class Printer {
     return GiNaC::ex_to<GiNaC::symbol>(e).get_name();
   }
 
-  // Terms in a fixed order (by their text), positive ones first: "a + b - c".
-  std::string print_sum(const ex& e) const {
+  // Terms sorted by their text, positive ones first. A sum inside a product is oriented so that
+  // its first term is positive (GiNaC may hold it as A * c or as (-A) * (-c), depending on hash
+  // order, which varies between runs); `negative` then says the text is of -e.
+  Signed print_sum(const ex& e, bool orient) const {
+    std::vector<Signed> terms;
+    for (const ex& term : e) terms.push_back(print_term(term));
+    std::sort(terms.begin(), terms.end(), [](const Signed& a, const Signed& b) { return a.text < b.text; });
+    bool flip = orient && terms.front().negative;
     std::vector<std::string> plus, minus;
-    for (const ex& term : e) (negative(term) ? minus : plus).push_back(print_product(term));
-    std::sort(plus.begin(), plus.end());
-    std::sort(minus.begin(), minus.end());
-    std::string s;
-    if (plus.empty()) {
-      s = "-(" + minus[0];
-      for (std::size_t i = 1; i < minus.size(); ++i) s += " + " + minus[i];
-      return s + ")";
+    for (const Signed& t : terms) (t.negative != flip ? minus : plus).push_back(t.text);
+    if (plus.empty()) {  // every term negative: print -(a + b)
+      flip = !flip;
+      std::swap(plus, minus);
     }
-    s = plus[0];
+    std::string s = plus[0];
     for (std::size_t i = 1; i < plus.size(); ++i) s += " + " + plus[i];
     for (const std::string& m : minus) s += " - " + m;
-    return s;
+    return {s, flip};
   }
 
   // |e| as a product: the coefficient first, then the factors in a fixed order; x^n as x * x.
-  std::string print_product(const ex& e) const {
+  Signed print_term(const ex& e) const {
     std::vector<std::string> factors, divisors;
     std::string coefficient;
+    bool negative = false;
     auto factor = [&](const ex& f) {
       if (is_a<GiNaC::numeric>(f)) {
-        const GiNaC::numeric c = GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(f));
-        if (!c.is_equal(1)) coefficient = literal(c.to_double(), type_);
+        const GiNaC::numeric c = GiNaC::ex_to<GiNaC::numeric>(f);
+        negative = negative != c.is_negative();
+        if (!GiNaC::abs(c).is_equal(1)) coefficient = literal(GiNaC::abs(c).to_double(), type_);
       } else if (is_a<GiNaC::power>(f)) {
         const long k = GiNaC::ex_to<GiNaC::numeric>(f.op(1)).to_long();
-        const std::string base = is_a<GiNaC::add>(f.op(0)) ? "(" + print_sum(f.op(0)) + ")" : print(f.op(0));
+        std::string base = print_atom_or_sum(f.op(0), negative, std::abs(k) % 2 == 1);
         for (long i = 0; i < std::abs(k); ++i) (k > 0 ? factors : divisors).push_back(base);
       } else {
-        factors.push_back(is_a<GiNaC::add>(f) ? "(" + print_sum(f) + ")" : print_atom(f));
+        factors.push_back(print_atom_or_sum(f, negative, true));
       }
     };
     if (is_a<GiNaC::mul>(e)) {
@@ -106,7 +109,15 @@ class Printer {
     std::string s = factors[0];
     for (std::size_t i = 1; i < factors.size(); ++i) s += " * " + factors[i];
     for (const std::string& d : divisors) s += " / " + d;
-    return s;
+    return {s, negative};
+  }
+
+  // A factor: an atom, or an oriented sum in parentheses whose flip (if it counts) toggles `negative`.
+  std::string print_atom_or_sum(const ex& f, bool& negative, bool flip_counts) const {
+    if (!is_a<GiNaC::add>(f)) return print_atom(f);
+    const Signed sum = print_sum(f, true);
+    if (flip_counts) negative = negative != sum.negative;
+    return "(" + sum.text + ")";
   }
 
   ScalarType type_;

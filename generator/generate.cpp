@@ -77,10 +77,12 @@ Program record(const RobotDescription& robot, const SymbolTable& symbols, const 
   return p;
 }
 
-void simplify(Program& p, const SimplifyOptions& options) {
-  eliminate_dead_code(p);
-  inline_single_use(p);
-  if (options.cse) eliminate_common_subexpressions(p);
+void simplify(Program& p, const SimplifyOptions&) {
+  // Inlining can cancel a temp's last use (t - t), so inline until nothing changes.
+  for (std::size_t before = p.temps.size() + 1; p.temps.size() < before;) {
+    before = p.temps.size();
+    inline_single_use(p);  // drops dead temps first
+  }
   renumber(p);
 }
 

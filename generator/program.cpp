@@ -1,7 +1,8 @@
 #include "program.hpp"
 
+#include <fmt/core.h>
+
 #include <map>
-#include <set>
 
 namespace dyngen::gen {
 
@@ -73,83 +74,11 @@ void inline_single_use(Program& p) {
   p.temps = std::move(kept);
 }
 
-namespace {
-
-ex rebuild(const ex& e, const std::vector<ex>& parts) {
-  if (GiNaC::is_a<GiNaC::add>(e)) {
-    ex sum = 0;
-    for (const ex& x : parts) sum += x;
-    return sum;
-  }
-  if (GiNaC::is_a<GiNaC::mul>(e)) {
-    ex product = 1;
-    for (const ex& x : parts) product *= x;
-    return product;
-  }
-  return GiNaC::pow(parts[0], parts[1]);
-}
-
-bool is_compound(const ex& e) {
-  return GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e) || GiNaC::is_a<GiNaC::power>(e);
-}
-
-void count_subexpressions(const ex& e, std::map<ex, int, ex_is_less>& seen) {
-  if (!is_compound(e)) return;
-  if (++seen[e] > 1) return;  // its parts are counted once per distinct parent
-  for (const ex& child : e) count_subexpressions(child, seen);
-}
-
-class CommonSubexpressions {
- public:
-  CommonSubexpressions(std::map<ex, int, ex_is_less> counts, std::size_t first_number)
-      : counts_(std::move(counts)), next_(first_number) {}
-
-  // e with every repeated compound part replaced by a name; new temps go to `before`.
-  ex rewrite(const ex& e, std::vector<Temp>& before, bool top) {
-    if (!is_compound(e)) return e;
-    if (!top)
-      if (auto it = named_.find(e); it != named_.end()) return it->second;
-    std::vector<ex> parts;
-    for (const ex& child : e) parts.push_back(rewrite(child, before, false));
-    const ex rebuilt = rebuild(e, parts);
-    const auto c = counts_.find(e);
-    if (top || c == counts_.end() || c->second < 2 || count_ops(rebuilt).arithmetic() == 0) return rebuilt;
-    GiNaC::symbol t("t" + std::to_string(next_++));
-    before.push_back({t, rebuilt});
-    named_.emplace(e, t);
-    return t;
-  }
-  // Later occurrences of a temp's own definition use its name.
-  void remember(const ex& definition, const ex& name) { named_.emplace(definition, name); }
-
- private:
-  std::map<ex, int, ex_is_less> counts_;
-  std::map<ex, ex, ex_is_less> named_;
-  std::size_t next_;
-};
-
-}  // namespace
-
-void eliminate_common_subexpressions(Program& p) {
-  std::map<ex, int, ex_is_less> counts;
-  for (const Temp& t : p.temps) count_subexpressions(t.definition, counts);
-  for (const ex& o : p.outputs) count_subexpressions(o, counts);
-  CommonSubexpressions cse(std::move(counts), p.temps.size() + 1000000);
-  std::vector<Temp> temps;
-  for (const Temp& t : p.temps) {
-    const ex d = cse.rewrite(t.definition, temps, true);
-    temps.push_back({t.name, d});
-    cse.remember(t.definition, t.name);
-  }
-  for (ex& o : p.outputs) o = cse.rewrite(o, temps, true);
-  p.temps = std::move(temps);
-}
-
 void renumber(Program& p) {
   GiNaC::exmap rename;
   std::vector<Temp> temps;
   for (std::size_t i = 0; i < p.temps.size(); ++i) {
-    GiNaC::symbol t("t" + std::to_string(i + 1));
+    GiNaC::symbol t(fmt::format("t{}", i + 1));
     const ex d = rename.empty() ? p.temps[i].definition
                                 : p.temps[i].definition.subs(rename, GiNaC::subs_options::no_pattern);
     rename[p.temps[i].name] = t;

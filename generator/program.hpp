@@ -21,9 +21,6 @@ struct Program {
 void eliminate_dead_code(Program& p);
 /// Writes each temp used only once into its user: names are kept for shared values only.
 void inline_single_use(Program& p);
-/// Names every compound subexpression that occurs more than once (post-order, so a shared
-/// part of a shared expression is named first).
-void eliminate_common_subexpressions(Program& p);
 /// Renumbers temps t1, t2, ... in program order (stable names in the emitted text).
 void renumber(Program& p);
 

@@ -1,6 +1,9 @@
 #include "symbolic.hpp"
 
+#include <fmt/core.h>
+
 #include <charconv>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "ops.hpp"
@@ -11,11 +14,11 @@ using GiNaC::ex;
 
 SymbolTable::SymbolTable(int n) : dof(n) {
   for (int i = 1; i <= n; ++i) {
-    q.emplace_back("q" + std::to_string(i));
-    qd.emplace_back("qd" + std::to_string(i));
-    qdd.emplace_back("qdd" + std::to_string(i));
-    s.emplace_back("s" + std::to_string(i));
-    c.emplace_back("c" + std::to_string(i));
+    q.emplace_back(fmt::format("q{}", i));
+    qd.emplace_back(fmt::format("qd{}", i));
+    qdd.emplace_back(fmt::format("qdd{}", i));
+    s.emplace_back(fmt::format("s{}", i));
+    c.emplace_back(fmt::format("c{}", i));
   }
 }
 
@@ -59,7 +62,7 @@ ex Tape::name(const ex& e) {
     if (auto it = index_.find(e); it != index_.end()) return it->second;
     if (auto it = index_.find(-e); it != index_.end()) return -it->second;
   }
-  GiNaC::symbol t("t" + std::to_string(temps_.size() + 1));
+  GiNaC::symbol t(fmt::format("t{}", temps_.size() + 1));  // fmt: GCC 12 warns falsely on "t" + to_string
   temps_.push_back({t, e});
   if (options_.cse) index_.emplace(e, t);
   return t;
@@ -68,17 +71,24 @@ ex Tape::name(const ex& e) {
 GiNaC::numeric exact_decimal(double v) {
   char buf[64];
   const auto res = std::to_chars(buf, buf + sizeof buf, v);  // shortest text that round-trips
-  const std::string text(buf, res.ptr);
-  const std::size_t e_pos = text.find_first_of("eE");
-  std::string mantissa = text.substr(0, e_pos);
-  long exponent = e_pos == std::string::npos ? 0 : std::stol(text.substr(e_pos + 1));
-  if (const std::size_t dot = mantissa.find('.'); dot != std::string::npos) {
-    exponent -= static_cast<long>(mantissa.size() - dot - 1);
-    mantissa.erase(dot, 1);
+  std::string digits;  // the decimal digits, sign first, without the point
+  long exponent = 0;
+  bool after_point = false;
+  for (const char* p = buf; p != res.ptr; ++p) {
+    if (*p == 'e') {
+      exponent += std::strtol(p + 1, nullptr, 10);
+      break;
+    }
+    if (*p == '.') {
+      after_point = true;
+      continue;
+    }
+    digits.push_back(*p);
+    if (after_point) --exponent;
   }
-  GiNaC::numeric value(mantissa.c_str());
-  return exponent >= 0 ? value * GiNaC::pow(GiNaC::numeric(10), GiNaC::numeric(exponent))
-                       : value / GiNaC::pow(GiNaC::numeric(10), GiNaC::numeric(-exponent));
+  const GiNaC::numeric value(digits.c_str());
+  const GiNaC::numeric scale = GiNaC::pow(GiNaC::numeric(10), GiNaC::numeric(exponent < 0 ? -exponent : exponent));
+  return exponent >= 0 ? value * scale : value / scale;
 }
 
 Sym Sym::settle(const GiNaC::ex& e) {

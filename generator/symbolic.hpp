@@ -29,8 +29,9 @@ struct SymbolTable {
 struct SimplifyOptions {
   bool fold = true;  // exact constants: cos(90 deg) = 0, products with 0 and +-1 vanish (else rounded doubles)
   bool trig = true;  // s^2 + c^2 = 1 while settling
-  bool cse = true;   // hash-consing on the tape and a final common-subexpression pass
-  int keep_ops = 6;  // largest expression (in operations) kept unnamed while settling
+  bool cse = true;   // hash-consing on the tape: one name per distinct value, over the whole function
+  int keep_ops = 0;  // largest expression (in operations) kept unnamed while settling; naming
+                     // everything and inlining single uses afterwards measured best (fewest ops)
 };
 
 /// A named intermediate: t = definition.

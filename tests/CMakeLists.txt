@@ -1,6 +1,8 @@
 find_package(GTest REQUIRED)
 find_package(orocos_kdl REQUIRED)
+include(GoogleTest)
 
+# ---- interpreted formulations, robot files, oracle, physics ----
 add_executable(dyngen_tests
   test_robot_file.cpp
   test_agreement.cpp
@@ -13,5 +15,73 @@ target_compile_definitions(dyngen_tests PRIVATE
   DYNGEN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_include_directories(dyngen_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(dyngen_tests PRIVATE dyngen::runtime GTest::gtest_main ${orocos_kdl_LIBRARIES})
-include(GoogleTest)
 gtest_discover_tests(dyngen_tests DISCOVERY_TIMEOUT 60)
+
+# ---- every arm in robots/, generated into the build tree with the firmware flags ----
+set(strict_flags -Wall -Wextra -Wpedantic -Wconversion -Werror -fno-exceptions -fno-rtti)
+set(formulations lagrange_euler recursive_lagrange recursive_lagrange_3x3 newton_euler improved_newton_euler)
+file(GLOB robot_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/*.toml)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/generated)
+set(REGISTRY_INCLUDES "")
+set(REGISTRY_ENTRIES "")
+set(c99_includes "")
+set(generated_libraries "")
+foreach(robot_file ${robot_files})
+  get_filename_component(robot ${robot_file} NAME_WE)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/generated/${robot})
+  set(sources "")
+  foreach(f ${formulations})
+    list(APPEND sources ${out}/${robot}_${f}.cpp)
+  endforeach()
+  add_custom_command(
+    OUTPUT ${sources} ${out}/${robot}_dynamics.h
+    COMMAND dyngen generate ${robot_file} --out ${out} --quiet
+    DEPENDS dyngen ${robot_file}
+    COMMENT "Generating ${robot}"
+    VERBATIM)
+  add_library(generated_${robot} STATIC ${sources})
+  set_target_properties(generated_${robot} PROPERTIES CXX_STANDARD 17 CXX_EXTENSIONS OFF)
+  target_compile_options(generated_${robot} PRIVATE ${strict_flags})
+  target_include_directories(generated_${robot} PUBLIC ${out})
+  list(APPEND generated_libraries generated_${robot})
+  string(APPEND REGISTRY_INCLUDES "#include \"${robot}_dynamics.h\"\n")
+  string(APPEND c99_includes "#include \"${robot}_dynamics.h\"\n")
+  set(d "")
+  set(fl "")
+  foreach(f ${formulations})
+    string(APPEND d "${robot}_${f}_tau, ")
+    string(APPEND fl "${robot}_${f}_tau_f, ")
+  endforeach()
+  string(APPEND REGISTRY_ENTRIES
+    "      {\"${robot}\", \"robots/${robot}.toml\",\n"
+    "       {{${d}}, ${robot}_inertia_matrix, ${robot}_coriolis_centrifugal, ${robot}_gravity},\n"
+    "       {{${fl}}, ${robot}_inertia_matrix_f, ${robot}_coriolis_centrifugal_f, ${robot}_gravity_f}},\n")
+endforeach()
+configure_file(generated_registry.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated_registry.cpp @ONLY)
+
+# The generated header must also be valid C99.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/c99_headers.c.in "${c99_includes}int dyngen_c99_headers_compile;\n")
+configure_file(${CMAKE_CURRENT_BINARY_DIR}/c99_headers.c.in ${CMAKE_CURRENT_BINARY_DIR}/c99_headers.c COPYONLY)
+add_library(c99_headers OBJECT ${CMAKE_CURRENT_BINARY_DIR}/c99_headers.c)
+set_target_properties(c99_headers PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+target_compile_options(c99_headers PRIVATE -Wall -Wextra -Wpedantic -Werror)
+foreach(lib ${generated_libraries})
+  target_include_directories(c99_headers PRIVATE $<TARGET_PROPERTY:${lib},INTERFACE_INCLUDE_DIRECTORIES>)
+  add_dependencies(c99_headers ${lib})
+endforeach()
+
+add_executable(dyngen_generated_tests test_generated.cpp ${CMAKE_CURRENT_BINARY_DIR}/generated_registry.cpp
+  $<TARGET_OBJECTS:c99_headers>)
+target_compile_options(dyngen_generated_tests PRIVATE -Wall -Wextra)
+target_compile_definitions(dyngen_generated_tests PRIVATE DYNGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(dyngen_generated_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dyngen_generated_tests PRIVATE dyngen::runtime ${generated_libraries} GTest::gtest_main)
+gtest_discover_tests(dyngen_generated_tests DISCOVERY_TIMEOUT 60)
+
+# ---- the generator's output: committed copy, determinism; the command line ----
+add_test(NAME generated_matches_committed_and_is_deterministic
+  COMMAND ${CMAKE_COMMAND} -DDYNGEN=$<TARGET_FILE:dyngen> -DSOURCE=${PROJECT_SOURCE_DIR}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/drift -P ${CMAKE_CURRENT_SOURCE_DIR}/drift.cmake)
+add_test(NAME command_line
+  COMMAND ${CMAKE_COMMAND} -DDYNGEN=$<TARGET_FILE:dyngen> -DSOURCE=${PROJECT_SOURCE_DIR}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli -P ${CMAKE_CURRENT_SOURCE_DIR}/command_line.cmake)

@@ -1,0 +1,26 @@
+// The generated functions of every arm in robots/, compiled in the build tree (tests/CMakeLists.txt).
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+template <class T> using TauFunction = void (*)(const T*, const T*, const T*, T*);
+template <class T> using InertiaFunction = void (*)(const T*, T*);
+template <class T> using CoriolisFunction = void (*)(const T*, const T*, T*);
+template <class T> using GravityFunction = void (*)(const T*, T*);
+
+template <class T> struct GeneratedFunctions {
+  std::array<TauFunction<T>, 5> tau;  // in the order of dyngen::kFormulations
+  InertiaFunction<T> inertia_matrix;
+  CoriolisFunction<T> coriolis_centrifugal;
+  GravityFunction<T> gravity;
+};
+
+struct GeneratedArm {
+  std::string name;  // robot name = file stem
+  std::string file;  // robots/<name>.toml
+  GeneratedFunctions<double> d;
+  GeneratedFunctions<float> f;
+};
+
+const std::vector<GeneratedArm>& generated_arms();

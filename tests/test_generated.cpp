@@ -1,0 +1,156 @@
+// The generated code is the interpreted code: every generated function of every arm in
+// robots/ against the templated formulation it came from, at seeded random states.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "dyngen/formulations.hpp"
+#include "dyngen/robot_file.hpp"
+#include "generated_registry.hpp"
+
+namespace {
+
+using dyngen::JointVector;
+using Vec = JointVector<double>;
+
+constexpr int kStates = 1000;
+constexpr double kGeneratedTolerance = 1e-10;  // relative to max(1, |tau|)
+constexpr double kFloatTolerance = 1e-4;
+
+struct Arm {
+  const GeneratedArm* generated;
+  dyngen::RobotDescription robot;
+  dyngen::Model<double> model;
+};
+
+Arm load(const GeneratedArm& g) {
+  dyngen::RobotDescription r = dyngen::load_robot_file(std::string(DYNGEN_SOURCE_DIR) + "/" + g.file).robot;
+  return {&g, r, dyngen::build_model<double>(r)};
+}
+
+struct State {
+  Vec q, qd, qdd;
+};
+
+State random_state(const dyngen::RobotDescription& r, std::mt19937& rng) {
+  std::uniform_real_distribution<double> angle(-3.14159, 3.14159), extension(0.1, 1.0), rate(-2, 2), accel(-5, 5);
+  const int n = r.dof();
+  State s{Vec(n), Vec(n), Vec(n)};
+  for (int i = 0; i < n; ++i) {
+    s.q[i] = r.links[static_cast<std::size_t>(i)].joint == dyngen::JointType::revolute ? angle(rng) : extension(rng);
+    s.qd[i] = rate(rng);
+    s.qdd[i] = accel(rng);
+  }
+  return s;
+}
+
+double scaled_error(double got, double want) { return std::abs(got - want) / std::max(1.0, std::abs(want)); }
+
+template <class T> std::vector<T> as(const Vec& v) { return std::vector<T>(v.data(), v.data() + v.size()); }
+
+class Generated : public ::testing::TestWithParam<std::size_t> {
+ protected:
+  Arm arm() const { return load(generated_arms()[GetParam()]); }
+};
+
+TEST_P(Generated, RobotNameIsItsFileStem) {
+  const Arm a = arm();
+  EXPECT_EQ(a.robot.name, a.generated->name) << a.generated->file;
+}
+
+TEST_P(Generated, EveryTauFunctionEqualsItsInterpretedFormulation) {
+  const Arm a = arm();
+  const int n = a.robot.dof();
+  std::mt19937 rng(20261213);
+  for (int k = 0; k < kStates; ++k) {
+    const State s = random_state(a.robot, rng);
+    for (std::size_t f = 0; f < dyngen::kFormulations.size(); ++f) {
+      const Vec want = dyngen::inverse_dynamics(dyngen::kFormulations[f], a.model, s.q, s.qd, s.qdd);
+      std::vector<double> got(static_cast<std::size_t>(n));
+      a.generated->d.tau[f](s.q.data(), s.qd.data(), s.qdd.data(), got.data());
+      for (int i = 0; i < n; ++i)
+        ASSERT_LT(scaled_error(got[static_cast<std::size_t>(i)], want[i]), kGeneratedTolerance)
+            << a.robot.name << " " << dyngen::name(dyngen::kFormulations[f]) << " joint " << i + 1 << " state " << k
+            << ": generated " << got[static_cast<std::size_t>(i)] << ", interpreted " << want[i];
+    }
+  }
+}
+
+TEST_P(Generated, FloatTwinsAgreeWithDouble) {
+  const Arm a = arm();
+  const int n = a.robot.dof();
+  std::mt19937 rng(7);
+  for (int k = 0; k < kStates; ++k) {
+    const State s = random_state(a.robot, rng);
+    const auto qf = as<float>(s.q), qdf = as<float>(s.qd), qddf = as<float>(s.qdd);
+    for (std::size_t f = 0; f < dyngen::kFormulations.size(); ++f) {
+      std::vector<double> d(static_cast<std::size_t>(n));
+      std::vector<float> fl(static_cast<std::size_t>(n));
+      a.generated->d.tau[f](s.q.data(), s.qd.data(), s.qdd.data(), d.data());
+      a.generated->f.tau[f](qf.data(), qdf.data(), qddf.data(), fl.data());
+      for (std::size_t i = 0; i < d.size(); ++i)
+        ASSERT_LT(scaled_error(fl[i], d[i]), kFloatTolerance)
+            << a.robot.name << " " << dyngen::name(dyngen::kFormulations[f]) << " joint " << i + 1 << " state " << k;
+    }
+  }
+}
+
+TEST_P(Generated, LagrangeEulerTermsMatchInterpretedAndRecombineToTau) {
+  const Arm a = arm();
+  const int n = a.robot.dof();
+  const auto un = static_cast<std::size_t>(n);
+  std::mt19937 rng(11);
+  for (int k = 0; k < kStates; ++k) {
+    const State s = random_state(a.robot, rng);
+    std::vector<double> D(un * un), h(un), g(un), tau(un);
+    a.generated->d.inertia_matrix(s.q.data(), D.data());
+    a.generated->d.coriolis_centrifugal(s.q.data(), s.qd.data(), h.data());
+    a.generated->d.gravity(s.q.data(), g.data());
+    a.generated->d.tau[0](s.q.data(), s.qd.data(), s.qdd.data(), tau.data());
+    const auto D_want = dyngen::inertia_matrix(a.model, s.q);
+    const Vec h_want = dyngen::coriolis_centrifugal(a.model, s.q, s.qd);
+    const Vec g_want = dyngen::gravity_loading(a.model, s.q);
+    for (int i = 0; i < n; ++i) {
+      const auto ui = static_cast<std::size_t>(i);
+      double recombined = h[ui] + g[ui] + a.model.link(i + 1).viscous * s.qd[i];
+      for (int j = 0; j < n; ++j) {
+        const double Dij = D[ui * un + static_cast<std::size_t>(j)];
+        ASSERT_LT(scaled_error(Dij, D_want(i, j)), kGeneratedTolerance) << a.robot.name << " D" << i + 1 << j + 1;
+        recombined += Dij * s.qdd[j];
+      }
+      ASSERT_LT(scaled_error(h[ui], h_want[i]), kGeneratedTolerance) << a.robot.name << " h" << i + 1;
+      ASSERT_LT(scaled_error(g[ui], g_want[i]), kGeneratedTolerance) << a.robot.name << " g" << i + 1;
+      ASSERT_LT(scaled_error(recombined, tau[ui]), kGeneratedTolerance) << a.robot.name << " joint " << i + 1;
+    }
+  }
+}
+
+TEST_P(Generated, LagrangeEulerFloatTermsAgreeWithDouble) {
+  const Arm a = arm();
+  const auto un = static_cast<std::size_t>(a.robot.dof());
+  std::mt19937 rng(13);
+  for (int k = 0; k < kStates; ++k) {
+    const State s = random_state(a.robot, rng);
+    const auto qf = as<float>(s.q), qdf = as<float>(s.qd);
+    std::vector<double> D(un * un), h(un), g(un);
+    std::vector<float> Df(un * un), hf(un), gf(un);
+    a.generated->d.inertia_matrix(s.q.data(), D.data());
+    a.generated->f.inertia_matrix(qf.data(), Df.data());
+    a.generated->d.coriolis_centrifugal(s.q.data(), s.qd.data(), h.data());
+    a.generated->f.coriolis_centrifugal(qf.data(), qdf.data(), hf.data());
+    a.generated->d.gravity(s.q.data(), g.data());
+    a.generated->f.gravity(qf.data(), gf.data());
+    for (std::size_t i = 0; i < D.size(); ++i) ASSERT_LT(scaled_error(Df[i], D[i]), kFloatTolerance) << "D " << i;
+    for (std::size_t i = 0; i < un; ++i) {
+      ASSERT_LT(scaled_error(hf[i], h[i]), kFloatTolerance) << "h " << i;
+      ASSERT_LT(scaled_error(gf[i], g[i]), kFloatTolerance) << "g " << i;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryArm, Generated, ::testing::Range<std::size_t>(0, generated_arms().size()),
+                         [](const ::testing::TestParamInfo<std::size_t>& info) {
+                           return generated_arms()[info.param].name;
+                         });
+
+}  // namespace
