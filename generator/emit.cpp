@@ -29,10 +29,10 @@ const char* type_name(ScalarType t) { return t == ScalarType::float_ ? "float" :
 
 class Printer {
  public:
-  Printer(const SymbolTable& symbols, ScalarType type) : type_(type) {
+  Printer(const SymbolTable& symbols, ScalarType type, Trig trig) : type_(type) {
     for (int i = 0; i < symbols.dof; ++i) {
       const auto k = static_cast<std::size_t>(i);
-      names_.emplace(symbols.q[k], fmt::format("q[{}]", i));
+      names_.emplace(symbols.q[k], fmt::format("{}[{}]", trig == Trig::given ? "s" : "q", i));
       names_.emplace(symbols.qd[k], fmt::format("qd[{}]", i));
       names_.emplace(symbols.qdd[k], fmt::format("qdd[{}]", i));
     }
@@ -139,14 +139,28 @@ void trig_used(const FunctionSpec& f, const SymbolTable& symbols, std::vector<bo
   for (const ex& o : f.program.outputs) scan(o);
 }
 
-std::string parameters(const FunctionSpec& f, ScalarType type) {
+// The inputs as the entry point takes them: with Trig::given, q becomes s and c.
+std::vector<Argument> inputs(const FunctionSpec& f, Trig trig) {
+  std::vector<Argument> in;
+  for (const Argument& a : f.inputs) {
+    if (trig == Trig::given && a.name == "q") {
+      in.push_back({"s", a.size});
+      in.push_back({"c", a.size});
+    } else {
+      in.push_back(a);
+    }
+  }
+  return in;
+}
+
+std::string parameters(const FunctionSpec& f, ScalarType type, Trig trig) {
   std::string s;
-  for (const Argument& a : f.inputs) s += fmt::format("const {} {}[{}], ", type_name(type), a.name, a.size);
+  for (const Argument& a : inputs(f, trig)) s += fmt::format("const {} {}[{}], ", type_name(type), a.name, a.size);
   return s + fmt::format("{} {}[{}]", type_name(type), f.output.name, f.output.size);
 }
 
-std::string c_name(const FunctionSpec& f, ScalarType type) {
-  return type == ScalarType::float_ ? f.name + "_f" : f.name;
+std::string c_name(const FunctionSpec& f, ScalarType type, Trig trig) {
+  return f.name + (trig == Trig::given ? "_sc" : "") + (type == ScalarType::float_ ? "_f" : "");
 }
 
 }  // namespace
@@ -160,19 +174,25 @@ OpCount function_ops(const FunctionSpec& f, const SymbolTable& symbols) {
   return n;
 }
 
-std::string emit_declaration(const FunctionSpec& f, ScalarType type) {
-  return fmt::format("void {}({});", c_name(f, type), parameters(f, type));
+std::string emit_declaration(const FunctionSpec& f, ScalarType type, Trig trig) {
+  return fmt::format("void {}({});", c_name(f, type, trig), parameters(f, type, trig));
 }
 
-std::string emit_function(const FunctionSpec& f, const SymbolTable& symbols, ScalarType type) {
-  const Printer printer(symbols, type);
+std::string emit_function(const FunctionSpec& f, const SymbolTable& symbols, ScalarType type, Trig trig) {
+  const Printer printer(symbols, type, trig);
   const char* T = type_name(type);
   std::string body;
-  for (const Argument& a : f.inputs) body += fmt::format("  (void){};\n", a.name);  // an input may not matter
+  for (const Argument& a : inputs(f, trig)) body += fmt::format("  (void){};\n", a.name);  // an input may not matter
   std::vector<bool> s, c;
   trig_used(f, symbols, s, c);
+  // sin and cos of one joint side by side: compilers fuse them into one sincos call.
   for (int i = 0; i < symbols.dof; ++i) {
     const auto k = static_cast<std::size_t>(i);
+    if (trig == Trig::given) {
+      if (s[k]) body += fmt::format("  const {} s{} = s[{}];\n", T, i + 1, i);
+      if (c[k]) body += fmt::format("  const {} c{} = c[{}];\n", T, i + 1, i);
+      continue;
+    }
     if (s[k]) body += fmt::format("  const {} s{} = std::sin(q[{}]);\n", T, i + 1, i);
     if (c[k]) body += fmt::format("  const {} c{} = std::cos(q[{}]);\n", T, i + 1, i);
   }
@@ -182,7 +202,7 @@ std::string emit_function(const FunctionSpec& f, const SymbolTable& symbols, Sca
     body += fmt::format("  {}[{}] = {};\n", f.output.name, k, printer.print(f.program.outputs[k]));
   return fmt::format(fmt::runtime(templates::function), fmt::arg("description", f.description),
                      fmt::arg("ops", function_ops(f, symbols).str()), fmt::arg("declaration",
-                     fmt::format("void {}({})", c_name(f, type), parameters(f, type))), fmt::arg("body", body));
+                     fmt::format("void {}({})", c_name(f, type, trig), parameters(f, type, trig))), fmt::arg("body", body));
 }
 
 }  // namespace dyngen::gen

@@ -11,6 +11,11 @@ namespace dyngen::gen {
 
 enum class ScalarType { double_, float_ };
 
+/// Where a function's joint sines and cosines come from: computed from q, or passed in by a
+/// controller that has them already (the _sc entry points: s[i], c[i] replace q; for a
+/// prismatic joint s[i] carries q_i and c[i] is unused).
+enum class Trig { computed, given };
+
 struct Argument {
   std::string name;  // q, qd, qdd, s, c
   int size;
@@ -26,9 +31,9 @@ struct FunctionSpec {
 };
 
 /// The text of one function (double or float twin).
-std::string emit_function(const FunctionSpec& f, const SymbolTable& symbols, ScalarType type);
+std::string emit_function(const FunctionSpec& f, const SymbolTable& symbols, ScalarType type, Trig trig);
 /// The C declaration of one function.
-std::string emit_declaration(const FunctionSpec& f, ScalarType type);
+std::string emit_declaration(const FunctionSpec& f, ScalarType type, Trig trig);
 /// Arithmetic plus the sin/cos calls the emitted function makes.
 OpCount function_ops(const FunctionSpec& f, const SymbolTable& symbols);
 

@@ -144,10 +144,14 @@ GenerateResult generate(const RobotDescription& robot, const GenerateOptions& op
     for (const FunctionSpec& s : specs) {
       result.functions.push_back({s.name, function_ops(s, symbols)});
       declarations += fmt::format("/* {} */\n", s.description);
-      for (ScalarType t : types) {
-        functions += emit_function(s, symbols, t) + "\n";
-        declarations += emit_declaration(s, t) + "\n";
-      }
+      // The torque functions also come with precomputed sines and cosines (_sc).
+      std::vector<Trig> trigs{Trig::computed};
+      if (s.output.name == "tau") trigs.push_back(Trig::given);
+      for (Trig trig : trigs)
+        for (ScalarType t : types) {
+          functions += emit_function(s, symbols, t, trig) + "\n";
+          declarations += emit_declaration(s, t, trig) + "\n";
+        }
     }
     const std::string file = fmt::format("{}_{}.cpp", robot.name, name(f));
     const auto [a_file, a_version, a_source, a_sha, a_regen] = fill(file);

@@ -48,14 +48,18 @@ foreach(robot_file ${robot_files})
   string(APPEND c99_includes "#include \"${robot}_dynamics.h\"\n")
   set(d "")
   set(fl "")
+  set(dsc "")
+  set(flsc "")
   foreach(f ${formulations})
     string(APPEND d "${robot}_${f}_tau, ")
     string(APPEND fl "${robot}_${f}_tau_f, ")
+    string(APPEND dsc "${robot}_${f}_tau_sc, ")
+    string(APPEND flsc "${robot}_${f}_tau_sc_f, ")
   endforeach()
   string(APPEND REGISTRY_ENTRIES
     "      {\"${robot}\", \"robots/${robot}.toml\",\n"
-    "       {{${d}}, ${robot}_inertia_matrix, ${robot}_coriolis_centrifugal, ${robot}_gravity},\n"
-    "       {{${fl}}, ${robot}_inertia_matrix_f, ${robot}_coriolis_centrifugal_f, ${robot}_gravity_f}},\n")
+    "       {{${d}}, {${dsc}}, ${robot}_inertia_matrix, ${robot}_coriolis_centrifugal, ${robot}_gravity},\n"
+    "       {{${fl}}, {${flsc}}, ${robot}_inertia_matrix_f, ${robot}_coriolis_centrifugal_f, ${robot}_gravity_f}},\n")
 endforeach()
 configure_file(generated_registry.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated_registry.cpp @ONLY)
 

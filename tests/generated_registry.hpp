@@ -5,12 +5,14 @@
 #include <vector>
 
 template <class T> using TauFunction = void (*)(const T*, const T*, const T*, T*);
+template <class T> using TauScFunction = void (*)(const T*, const T*, const T*, const T*, T*);
 template <class T> using InertiaFunction = void (*)(const T*, T*);
 template <class T> using CoriolisFunction = void (*)(const T*, const T*, T*);
 template <class T> using GravityFunction = void (*)(const T*, T*);
 
 template <class T> struct GeneratedFunctions {
   std::array<TauFunction<T>, 5> tau;  // in the order of dyngen::kFormulations
+  std::array<TauScFunction<T>, 5> tau_sc;
   InertiaFunction<T> inertia_matrix;
   CoriolisFunction<T> coriolis_centrifugal;
   GravityFunction<T> gravity;

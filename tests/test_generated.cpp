@@ -76,6 +76,38 @@ TEST_P(Generated, EveryTauFunctionEqualsItsInterpretedFormulation) {
   }
 }
 
+TEST_P(Generated, PrecomputedSinCosEntryPointsEqualTheQEntryPoints) {
+  const Arm a = arm();
+  const int n = a.robot.dof();
+  const auto un = static_cast<std::size_t>(n);
+  std::mt19937 rng(5);
+  for (int k = 0; k < kStates; ++k) {
+    const State st = random_state(a.robot, rng);
+    std::vector<double> s(un), c(un, 0.0);
+    std::vector<float> sf(un), cf(un);
+    for (std::size_t i = 0; i < un; ++i) {
+      const bool revolute = a.robot.links[i].joint == dyngen::JointType::revolute;
+      s[i] = revolute ? std::sin(st.q[static_cast<int>(i)]) : st.q[static_cast<int>(i)];  // prismatic: s carries q
+      c[i] = revolute ? std::cos(st.q[static_cast<int>(i)]) : 0.0;
+      sf[i] = static_cast<float>(s[i]);
+      cf[i] = static_cast<float>(c[i]);
+    }
+    const auto qf = as<float>(st.q), qdf = as<float>(st.qd), qddf = as<float>(st.qdd);
+    for (std::size_t f = 0; f < dyngen::kFormulations.size(); ++f) {
+      std::vector<double> by_q(un), by_sc(un);
+      std::vector<float> by_q_f(un), by_sc_f(un);
+      a.generated->d.tau[f](st.q.data(), st.qd.data(), st.qdd.data(), by_q.data());
+      a.generated->d.tau_sc[f](s.data(), c.data(), st.qd.data(), st.qdd.data(), by_sc.data());
+      a.generated->f.tau[f](qf.data(), qdf.data(), qddf.data(), by_q_f.data());
+      a.generated->f.tau_sc[f](sf.data(), cf.data(), qdf.data(), qddf.data(), by_sc_f.data());
+      for (std::size_t i = 0; i < un; ++i) {
+        ASSERT_LT(scaled_error(by_sc[i], by_q[i]), 1e-13) << a.robot.name << " " << dyngen::name(dyngen::kFormulations[f]);
+        ASSERT_LT(scaled_error(by_sc_f[i], by_q_f[i]), kFloatTolerance) << a.robot.name << " float";
+      }
+    }
+  }
+}
+
 TEST_P(Generated, FloatTwinsAgreeWithDouble) {
   const Arm a = arm();
   const int n = a.robot.dof();

@@ -4,7 +4,9 @@
  *
  * Inverse dynamics of the 6-joint arm "puma560_mdh": joint torques tau from q, qd, qdd, by
  * each formulation of the seed paper. Arrays hold one value per joint, joint 1 first; D is
- * row-major. Every function has a float twin with the suffix _f. C-callable, no allocation.
+ * row-major. Every function has a float twin with the suffix _f. The _tau_sc variants take
+ * s[i] = sin q_i and c[i] = cos q_i instead of q, for controllers that have them already; for
+ * a prismatic joint i, s[i] carries q_i and c[i] is unused. C-callable, no allocation.
  */
 #ifndef PUMA560_MDH_DYNAMICS_H
 #define PUMA560_MDH_DYNAMICS_H
@@ -18,6 +20,8 @@ extern "C" {
 /* tau = inverse dynamics by lagrange_euler (viscous term included) */
 void puma560_mdh_lagrange_euler_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]);
 void puma560_mdh_lagrange_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]);
+void puma560_mdh_lagrange_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]);
+void puma560_mdh_lagrange_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]);
 /* D(q), the inertia matrix of section II-4, row-major */
 void puma560_mdh_inertia_matrix(const double q[6], double D[36]);
 void puma560_mdh_inertia_matrix_f(const float q[6], float D[36]);
@@ -30,15 +34,23 @@ void puma560_mdh_gravity_f(const float q[6], float g[6]);
 /* tau = inverse dynamics by recursive_lagrange (viscous term included) */
 void puma560_mdh_recursive_lagrange_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]);
 void puma560_mdh_recursive_lagrange_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]);
+void puma560_mdh_recursive_lagrange_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]);
+void puma560_mdh_recursive_lagrange_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]);
 /* tau = inverse dynamics by recursive_lagrange_3x3 (viscous term included) */
 void puma560_mdh_recursive_lagrange_3x3_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]);
 void puma560_mdh_recursive_lagrange_3x3_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]);
+void puma560_mdh_recursive_lagrange_3x3_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]);
+void puma560_mdh_recursive_lagrange_3x3_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]);
 /* tau = inverse dynamics by newton_euler (viscous term included) */
 void puma560_mdh_newton_euler_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]);
 void puma560_mdh_newton_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]);
+void puma560_mdh_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]);
+void puma560_mdh_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]);
 /* tau = inverse dynamics by improved_newton_euler (viscous term included) */
 void puma560_mdh_improved_newton_euler_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]);
 void puma560_mdh_improved_newton_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]);
+void puma560_mdh_improved_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]);
+void puma560_mdh_improved_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]);
 
 #ifdef __cplusplus
 }
