@@ -25,7 +25,7 @@ void add_generate_command(CLI::App& app) {
   struct Args {
     std::string path, out, scalar = "both";
     std::vector<std::string> formulations;
-    bool quiet = false, strict = false, no_fold = false, no_trig = false, no_cse = false;
+    bool quiet = false, strict = false, no_fold = false, no_trig = false, no_cse = false, no_factor = false;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("robot", a->path, "Robot file (.toml)")->required();
@@ -37,6 +37,7 @@ void add_generate_command(CLI::App& app) {
   cmd->add_flag("--no-fold", a->no_fold, "Keep robot constants symbolic until emission (shows what folding saves)");
   cmd->add_flag("--no-trig", a->no_trig, "No trigonometric identities");
   cmd->add_flag("--no-cse", a->no_cse, "No common-subexpression elimination");
+  cmd->add_flag("--no-factor", a->no_factor, "No factoring of shared coefficients");
   cmd->callback([a] {
     const auto t0 = std::chrono::steady_clock::now();
     const LoadResult r = load_robot_file(a->path, {.strict = a->strict});
@@ -59,9 +60,11 @@ void add_generate_command(CLI::App& app) {
     o.simplify.fold = !a->no_fold;
     o.simplify.trig = !a->no_trig;
     o.simplify.cse = !a->no_cse;
+    o.simplify.factor = !a->no_factor;
     if (a->no_fold) extra += " --no-fold";
     if (a->no_trig) extra += " --no-trig";
     if (a->no_cse) extra += " --no-cse";
+    if (a->no_factor) extra += " --no-factor";
     o.source_name = a->path;
     o.source_sha256 = gen::sha256_hex(read_bytes(a->path));
     o.regenerate = fmt::format("dyngen generate {}{}", a->path, extra);

@@ -29,7 +29,9 @@ const char* type_name(ScalarType t) { return t == ScalarType::float_ ? "float" :
 
 class Printer {
  public:
-  Printer(const SymbolTable& symbols, ScalarType type, Trig trig) : type_(type) {
+  Printer(const SymbolTable& symbols, const Program& program, ScalarType type, Trig trig)
+      : type_(type), factor_(program.factor) {
+    for (const auto& [k, value] : program.parameters) names_.emplace(k, literal(value, type));
     for (int i = 0; i < symbols.dof; ++i) {
       const auto k = static_cast<std::size_t>(i);
       names_.emplace(symbols.q[k], fmt::format("{}[{}]", trig == Trig::given ? "s" : "q", i));
@@ -60,12 +62,31 @@ class Printer {
     return GiNaC::ex_to<GiNaC::symbol>(e).get_name();
   }
 
-  // Terms sorted by their text, positive ones first. A sum inside a product is oriented so that
-  // its first term is positive (GiNaC may hold it as A * c or as (-A) * (-c), depending on hash
-  // order, which varies between runs); `negative` then says the text is of -e.
+  // Terms sorted by their text, positive ones first; terms that share a coefficient c print as
+  // one term c * (a + b - ...) (ops.hpp counts the same). A sum inside a product is oriented so
+  // that its first term is positive (GiNaC may hold it as A * c or as (-A) * (-c), depending on
+  // hash order, which varies between runs); `negative` then says the text is of -e.
   Signed print_sum(const ex& e, bool orient) const {
+    std::map<std::string, std::vector<Signed>> groups;  // coefficient text -> terms without it
     std::vector<Signed> terms;
-    for (const ex& term : e) terms.push_back(print_term(term));
+    for (const ex& term : e) {
+      const std::string key = coefficient_key(term, factor_);
+      (key.empty() ? terms : groups[key]).push_back(print_term(term, key.empty()));
+    }
+    for (auto& [key, members] : groups) {
+      if (members.size() == 1) {
+        terms.push_back({literal(std::stod(key), type_) + " * " + members[0].text, members[0].negative});
+        continue;
+      }
+      const Signed inner = join(members, true);  // oriented: its text must not depend on GiNaC's signs
+      terms.push_back({literal(std::stod(key), type_) + " * (" + inner.text + ")", inner.negative});
+    }
+    return join(terms, orient);
+  }
+
+  // a + b - c from signed terms, sorted by text. Unless orient, the sign of the whole is kept in
+  // the terms when one of them is positive; -(a + b) only when none is.
+  static Signed join(std::vector<Signed> terms, bool orient) {
     std::sort(terms.begin(), terms.end(), [](const Signed& a, const Signed& b) { return a.text < b.text; });
     bool flip = orient && terms.front().negative;
     std::vector<std::string> plus, minus;
@@ -80,31 +101,19 @@ class Printer {
     return {s, flip};
   }
 
-  // |e| as a product: the coefficient first, then the factors in a fixed order; x^n as x * x.
-  Signed print_term(const ex& e) const {
+  // |e| as a product (ops.hpp's product_form): the coefficient first, then the factors in a
+  // fixed order; x^n as x * x.
+  Signed print_term(const ex& e, bool with_coefficient = true) const {
+    const Product p = product_form(e, factor_);
+    bool negative = p.coefficient.is_negative();
     std::vector<std::string> factors, divisors;
-    std::string coefficient;
-    bool negative = false;
-    auto factor = [&](const ex& f) {
-      if (is_a<GiNaC::numeric>(f)) {
-        const GiNaC::numeric c = GiNaC::ex_to<GiNaC::numeric>(f);
-        negative = negative != c.is_negative();
-        if (!GiNaC::abs(c).is_equal(1)) coefficient = literal(GiNaC::abs(c).to_double(), type_);
-      } else if (is_a<GiNaC::power>(f)) {
-        const long k = GiNaC::ex_to<GiNaC::numeric>(f.op(1)).to_long();
-        std::string base = print_atom_or_sum(f.op(0), negative, std::abs(k) % 2 == 1);
-        for (long i = 0; i < std::abs(k); ++i) (k > 0 ? factors : divisors).push_back(base);
-      } else {
-        factors.push_back(print_atom_or_sum(f, negative, true));
-      }
-    };
-    if (is_a<GiNaC::mul>(e)) {
-      for (const ex& f : e) factor(f);
-    } else {
-      factor(e);
+    for (const auto& [base, k] : p.factors) {
+      const std::string text = print_atom_or_sum(base, negative, std::abs(k) % 2 == 1);
+      for (long i = 0; i < std::abs(k); ++i) (k > 0 ? factors : divisors).push_back(text);
     }
     std::sort(factors.begin(), factors.end());
-    if (!coefficient.empty()) factors.insert(factors.begin(), coefficient);
+    const GiNaC::numeric c = GiNaC::abs(p.coefficient);
+    if (with_coefficient && !c.is_equal(1)) factors.insert(factors.begin(), literal(c.to_double(), type_));
     if (factors.empty()) factors.push_back(literal(1.0, type_));
     std::string s = factors[0];
     for (std::size_t i = 1; i < factors.size(); ++i) s += " * " + factors[i];
@@ -121,6 +130,7 @@ class Printer {
   }
 
   ScalarType type_;
+  bool factor_;
   std::map<ex, std::string, GiNaC::ex_is_less> names_;
 };
 
@@ -179,7 +189,7 @@ std::string emit_declaration(const FunctionSpec& f, ScalarType type, Trig trig) 
 }
 
 std::string emit_function(const FunctionSpec& f, const SymbolTable& symbols, ScalarType type, Trig trig) {
-  const Printer printer(symbols, type, trig);
+  const Printer printer(symbols, f.program, type, trig);
   const char* T = type_name(type);
   std::string body;
   for (const Argument& a : inputs(f, trig)) body += fmt::format("  (void){};\n", a.name);  // an input may not matter

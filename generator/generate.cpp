@@ -40,6 +40,13 @@ std::string title(Formulation f) {
   return {};
 }
 
+// The naming policies tried (SimplifyOptions::keep_ops): name everything; keep small products.
+constexpr int kKeepCandidates[] = {0, 2};
+
+bool better(const OpCount& a, const OpCount& b) {
+  return a.arithmetic() != b.arithmetic() ? a.arithmetic() < b.arithmetic() : a.mul < b.mul;
+}
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -50,6 +57,7 @@ std::string simplify_summary(const SimplifyOptions& o) {
   add(o.fold, "fold");
   add(o.trig, "trig");
   add(o.cse, "cse");
+  add(o.factor, "factor");
   return s;
 }
 
@@ -72,12 +80,12 @@ Program record(const RobotDescription& robot, const SymbolTable& symbols, const 
     }
     outputs = body(model, q, qd, qdd);
   }
-  Program p{tape.temps(), {}};
+  Program p{tape.temps(), {}, tape.parameters(), options.factor};
   for (const Sym& o : outputs) p.outputs.push_back(o.expr());
   return p;
 }
 
-void simplify(Program& p, const SimplifyOptions&) {
+void simplify(Program& p) {
   // Inlining can cancel a temp's last use (t - t), so inline until nothing changes.
   for (std::size_t before = p.temps.size() + 1; p.temps.size() < before;) {
     before = p.temps.size();
@@ -134,11 +142,25 @@ GenerateResult generate(const RobotDescription& robot, const GenerateOptions& op
   std::string declarations;
   for (Formulation f : options.formulations) {
     auto t0 = std::chrono::steady_clock::now();
-    std::vector<FunctionSpec> specs = record_formulation(robot, symbols, f, options.simplify);
-    const double t_expand = seconds_since(t0);
-    t0 = std::chrono::steady_clock::now();
-    for (FunctionSpec& s : specs) simplify(s.program, options.simplify);
-    const double t_simplify = seconds_since(t0);
+    double t_expand = 0, t_simplify = 0;
+    // Record under each naming policy and keep, per function, the program with the fewest operations.
+    std::vector<FunctionSpec> specs;
+    for (int keep : kKeepCandidates) {
+      SimplifyOptions o = options.simplify;
+      o.keep_ops = keep;
+      t0 = std::chrono::steady_clock::now();
+      std::vector<FunctionSpec> candidate = record_formulation(robot, symbols, f, o);
+      t_expand += seconds_since(t0);
+      t0 = std::chrono::steady_clock::now();
+      for (FunctionSpec& s : candidate) simplify(s.program);
+      t_simplify += seconds_since(t0);
+      if (specs.empty()) {
+        specs = std::move(candidate);
+        continue;
+      }
+      for (std::size_t k = 0; k < specs.size(); ++k)
+        if (better(candidate[k].program.ops(), specs[k].program.ops())) specs[k] = std::move(candidate[k]);
+    }
     t0 = std::chrono::steady_clock::now();
     std::string functions;
     for (const FunctionSpec& s : specs) {

@@ -44,7 +44,7 @@ using SymbolicBody = std::function<std::vector<Sym>(const Model<Sym>&, const Joi
                                                     const JointVector<Sym>&, const JointVector<Sym>&)>;
 Program record(const RobotDescription& robot, const SymbolTable& symbols, const SimplifyOptions& options,
                const SymbolicBody& body);
-void simplify(Program& p, const SimplifyOptions& options);
+void simplify(Program& p);
 
 /// The functions of one formulation (tau; for Lagrange-Euler also D, h, G), unsimplified.
 std::vector<FunctionSpec> record_formulation(const RobotDescription& robot, const SymbolTable& symbols,

@@ -2,6 +2,9 @@
 
 #include <fmt/core.h>
 
+#include <charconv>
+#include <set>
+
 namespace dyngen::gen {
 
 using GiNaC::ex;
@@ -13,42 +16,41 @@ namespace {
 
 bool is_unit(const GiNaC::numeric& c) { return c.is_equal(1) || c.is_equal(-1); }
 
-void count(const ex& e, OpCount& n);
-
-// x^k as a factor: k copies of x (a negative k divides).
-void count_power_factor(const ex& e, OpCount& n, long& factors, long& divisors) {
-  const ex base = e.op(0), exponent = e.op(1);
-  if (!is_a<GiNaC::numeric>(exponent) || !GiNaC::ex_to<GiNaC::numeric>(exponent).is_integer())
-    throw std::logic_error("non-integer power in generated expression");
-  const long k = GiNaC::ex_to<GiNaC::numeric>(exponent).to_long();
-  count(base, n);
-  if (k > 0) factors += k;
-  else divisors += -k;
+// Would c * sum need more products written out than c times the sum? Every term that is not
+// a number and has no coefficient of its own would gain one.
+bool worth_distributing(const ex& sum) {
+  for (const ex& term : sum) {
+    if (is_a<GiNaC::numeric>(term)) continue;
+    const ex c = is_a<GiNaC::mul>(term) ? term.op(term.nops() - 1) : ex(1);
+    if (!is_a<GiNaC::numeric>(c) || is_unit(GiNaC::ex_to<GiNaC::numeric>(c))) return false;
+  }
+  return true;
 }
 
-void count(const ex& e, OpCount& n) {
+void count(const ex& e, OpCount& n, bool factor);
+
+void count_product(const Product& p, OpCount& n, bool factor) {
+  long factors = is_unit(p.coefficient) ? 0 : 1, divisors = 0;
+  for (const auto& [base, k] : p.factors) {
+    count(base, n, factor);
+    if (k > 0) factors += k;
+    else divisors -= k;
+  }
+  if (factors > 0) n.mul += factors - 1;
+  n.div += divisors;
+}
+
+void count(const ex& e, OpCount& n, bool factor) {
   if (is_a<GiNaC::add>(e)) {
     n.add += static_cast<long>(e.nops()) - 1;
-    for (const ex& term : e) count(term, n);
-  } else if (is_a<GiNaC::mul>(e)) {
-    long factors = 0, divisors = 0;
-    for (const ex& f : e) {
-      if (is_a<GiNaC::numeric>(f)) {
-        if (!is_unit(GiNaC::ex_to<GiNaC::numeric>(f))) ++factors;
-      } else if (is_a<GiNaC::power>(f)) {
-        count_power_factor(f, n, factors, divisors);
-      } else {
-        ++factors;
-        count(f, n);
-      }
+    std::set<std::string> coefficients;
+    for (const ex& term : e) {
+      count(term, n, factor);
+      const std::string key = coefficient_key(term, factor);
+      if (!key.empty() && !coefficients.insert(key).second) --n.mul;  // c * (a + b): one product saved
     }
-    if (factors > 0) n.mul += factors - 1;
-    n.div += divisors;
-  } else if (is_a<GiNaC::power>(e)) {
-    long factors = 0, divisors = 0;
-    count_power_factor(e, n, factors, divisors);
-    if (factors > 0) n.mul += factors - 1;
-    n.div += divisors;
+  } else if (is_a<GiNaC::mul>(e) || is_a<GiNaC::power>(e)) {
+    count_product(product_form(e, factor), n, factor);
   } else if (!is_a<GiNaC::numeric>(e) && !is_a<GiNaC::symbol>(e)) {
     throw std::logic_error("unexpected expression in generated code");
   }
@@ -56,9 +58,47 @@ void count(const ex& e, OpCount& n) {
 
 }  // namespace
 
-OpCount count_ops(const ex& e) {
+Product product_form(const ex& e, bool factor) {
+  Product p;
+  auto take = [&](const ex& f) {
+    if (is_a<GiNaC::numeric>(f)) {
+      p.coefficient *= GiNaC::ex_to<GiNaC::numeric>(f);
+    } else if (is_a<GiNaC::power>(f)) {
+      if (!is_a<GiNaC::numeric>(f.op(1)) || !GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_integer())
+        throw std::logic_error("non-integer power in generated expression");
+      p.factors.emplace_back(f.op(0), GiNaC::ex_to<GiNaC::numeric>(f.op(1)).to_long());
+    } else {
+      p.factors.emplace_back(f, 1);
+    }
+  };
+  if (is_a<GiNaC::mul>(e)) {
+    for (const ex& f : e) take(f);
+  } else {
+    take(e);
+  }
+  if (!factor || is_unit(p.coefficient)) return p;
+  std::size_t sums = 0, at = 0;
+  for (std::size_t i = 0; i < p.factors.size(); ++i)
+    if (is_a<GiNaC::add>(p.factors[i].first) && p.factors[i].second == 1) ++sums, at = i;
+  if (sums == 1 && worth_distributing(p.factors[at].first)) {
+    p.factors[at].first = (p.coefficient * p.factors[at].first).expand();  // a sum again: c distributes
+    p.coefficient = 1;
+  }
+  return p;
+}
+
+std::string coefficient_key(const ex& term, bool factor) {
+  if (!factor || !is_a<GiNaC::mul>(term)) return {};
+  const Product p = product_form(term, factor);
+  const GiNaC::numeric a = GiNaC::abs(p.coefficient);
+  if (a.is_equal(1) || p.factors.empty()) return {};
+  char buf[32];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, a.to_double()).ptr);
+}
+
+OpCount count_ops(const ex& e, bool factor) {
   OpCount n;
-  count(e, n);
+  count(e, n, factor);
   return n;
 }
 

@@ -11,8 +11,8 @@ using GiNaC::ex_is_less;
 
 OpCount Program::ops() const {
   OpCount n;
-  for (const Temp& t : temps) n += count_ops(t.definition);
-  for (const ex& o : outputs) n += count_ops(o);
+  for (const Temp& t : temps) n += count_ops(t.definition, factor);
+  for (const ex& o : outputs) n += count_ops(o, factor);
   return n;
 }
 

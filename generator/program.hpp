@@ -14,6 +14,8 @@ namespace dyngen::gen {
 struct Program {
   std::vector<Temp> temps;         // each definition uses only inputs and earlier temps
   std::vector<GiNaC::ex> outputs;  // out[k] = outputs[k]
+  std::vector<std::pair<GiNaC::symbol, double>> parameters;  // robot constants left unfolded
+  bool factor = true;              // SimplifyOptions::factor, for counting and printing
   OpCount ops() const;             // arithmetic of all temps and outputs (no trig)
 };
 

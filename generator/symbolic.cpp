@@ -36,25 +36,25 @@ Tape* current_tape() { return active_tape; }
 Recording::Recording(Tape& tape) { active_tape = &tape; }
 Recording::~Recording() { active_tape = nullptr; }
 
-Tape::Tape(const SymbolTable& symbols, const SimplifyOptions& options) : symbols_(symbols), options_(options) {
+Tape::Tape(const SymbolTable& symbols, const SimplifyOptions& options) : symbols_(symbols), options_(options) {}
+
+ex reduce_trig(const ex& e, const SymbolTable& symbols, bool factor) {
+  GiNaC::exmap cos_squared;
   for (int i = 0; i < symbols.dof; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    cos_squared_[GiNaC::pow(symbols.c[k], 2)] = 1 - GiNaC::pow(symbols.s[k], 2);
+    if (e.has(symbols.c[k])) cos_squared[GiNaC::pow(symbols.c[k], 2)] = 1 - GiNaC::pow(symbols.s[k], 2);
   }
-}
-
-ex Tape::reduce_trig(const ex& e) const {
-  if (!options_.trig) return e;
-  const ex reduced = e.subs(cos_squared_, GiNaC::subs_options::algebraic).expand();
-  return count_ops(reduced).arithmetic() < count_ops(e).arithmetic() ? reduced : e;
+  if (cos_squared.empty()) return e;
+  const ex reduced = e.expand().subs(cos_squared, GiNaC::subs_options::algebraic).expand();
+  return count_ops(reduced, factor).arithmetic() < count_ops(e, factor).arithmetic() ? reduced : e;
 }
 
 ex Tape::settle(const ex& e) {
   if (GiNaC::is_a<GiNaC::numeric>(e) || GiNaC::is_a<GiNaC::symbol>(e)) return e;
-  const ex expanded = reduce_trig(e.expand());
-  const int cost_expanded = count_ops(expanded).arithmetic();
-  if (cost_expanded <= options_.keep_ops) return expanded;
-  return name(cost_expanded <= count_ops(e).arithmetic() ? expanded : e);
+  const ex expanded = options_.trig ? reduce_trig(e.expand(), symbols_, options_.factor) : e.expand();
+  const long cost_expanded = count_ops(expanded, options_.factor).arithmetic();
+  if (cost_expanded <= options_.keep_ops && !GiNaC::is_a<GiNaC::add>(expanded)) return expanded;
+  return name(cost_expanded <= count_ops(e, options_.factor).arithmetic() ? expanded : e);
 }
 
 ex Tape::name(const ex& e) {
@@ -66,6 +66,14 @@ ex Tape::name(const ex& e) {
   temps_.push_back({t, e});
   if (options_.cse) index_.emplace(e, t);
   return t;
+}
+
+ex Tape::parameter(double value) {
+  if (auto it = parameter_index_.find(value); it != parameter_index_.end()) return it->second;
+  GiNaC::symbol k(fmt::format("k{}", parameters_.size() + 1));
+  parameters_.emplace_back(k, value);
+  parameter_index_.emplace(value, k);
+  return k;
 }
 
 GiNaC::numeric exact_decimal(double v) {
@@ -111,5 +119,9 @@ Sym cos(const Sym& x) { return Sym(active_tape->symbols().c[static_cast<std::siz
 }  // namespace dyngen::gen
 
 namespace dyngen {
-gen::Sym ScalarTraits<gen::Sym>::constant(double v) { return gen::Sym(gen::exact_decimal(v)); }
+gen::Sym ScalarTraits<gen::Sym>::constant(double v) {
+  gen::Tape* tape = gen::current_tape();
+  if (tape && !tape->options().fold) return gen::Sym(tape->parameter(v));
+  return gen::Sym(gen::exact_decimal(v));
+}
 }  // namespace dyngen

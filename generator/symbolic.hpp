@@ -27,11 +27,15 @@ struct SymbolTable {
 
 /// Switches for the simplification steps (each can be turned off to show its effect).
 struct SimplifyOptions {
-  bool fold = true;  // exact constants: cos(90 deg) = 0, products with 0 and +-1 vanish (else rounded doubles)
-  bool trig = true;  // s^2 + c^2 = 1 while settling
-  bool cse = true;   // hash-consing on the tape: one name per distinct value, over the whole function
-  int keep_ops = 0;  // largest expression (in operations) kept unnamed while settling; naming
-                     // everything and inlining single uses afterwards measured best (fewest ops)
+  bool fold = true;    // robot constants exact, so cos(90 deg) = 0 and products with 0, +-1 vanish;
+                       // off: each constant stays an opaque parameter until it is printed
+  bool trig = true;    // s^2 + c^2 = 1 on the expanded forms considered while settling
+  bool cse = true;     // hash-consing on the tape: one name per distinct value, over the whole function
+  bool factor = true;  // c*a + c*b printed as c*(a + b); a sum's content pushed back into it
+  // Largest product (in multiplications) kept unnamed while settling, so that like terms can
+  // still collect ((Izz - Iyy) w_y w_z); sums are always named, since inlining a sum into
+  // several users repeats its additions. generate() tries each of kKeepCandidates.
+  int keep_ops = 0;
 };
 
 /// A named intermediate: t = definition.
@@ -45,18 +49,20 @@ class Tape {
  public:
   Tape(const SymbolTable& symbols, const SimplifyOptions& options);
   GiNaC::ex settle(const GiNaC::ex& e);  // small expanded form, or a name for e
+  GiNaC::ex parameter(double value);     // an opaque robot constant (fold off)
+  const std::vector<std::pair<GiNaC::symbol, double>>& parameters() const { return parameters_; }
   const std::vector<Temp>& temps() const { return temps_; }
   const SymbolTable& symbols() const { return symbols_; }
   const SimplifyOptions& options() const { return options_; }
 
  private:
   GiNaC::ex name(const GiNaC::ex& e);
-  GiNaC::ex reduce_trig(const GiNaC::ex& e) const;
   const SymbolTable& symbols_;
   SimplifyOptions options_;
   std::vector<Temp> temps_;
   std::map<GiNaC::ex, GiNaC::ex, GiNaC::ex_is_less> index_;  // definition -> name
-  GiNaC::exmap cos_squared_;                                 // c_i^2 -> 1 - s_i^2
+  std::vector<std::pair<GiNaC::symbol, double>> parameters_;
+  std::map<double, GiNaC::symbol> parameter_index_;
 };
 
 /// While a Recording is alive, Sym operations settle on its tape.
@@ -68,6 +74,9 @@ class Recording {
   Recording& operator=(const Recording&) = delete;
 };
 Tape* current_tape();
+
+/// e expanded with c_i^2 replaced by 1 - s_i^2, if that is cheaper; else e.
+GiNaC::ex reduce_trig(const GiNaC::ex& e, const SymbolTable& symbols, bool factor);
 
 /// The exact rational a decimal number in a robot file stands for (0.4318 = 4318/10000).
 GiNaC::numeric exact_decimal(double v);
