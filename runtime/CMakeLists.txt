@@ -11,3 +11,7 @@ target_compile_options(dyngen_runtime PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(dyngen_runtime
   PUBLIC Eigen3::Eigen
   PRIVATE tomlplusplus::tomlplusplus)
+
+if(DYNGEN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -2,83 +2,23 @@
 // built from the RobotDescription (the robot file as written), never from dyngen's Model. Every
 // dyngen formulation must give KDL's torques to 1e-9 relative to max(1, |tau|).
 //
-// KDL conventions, checked against the headers and pinned down by the analytic tests below:
-//   Frame::DH(a, alpha, d, theta)          = Rz(theta) Tz(d) Tx(a) Rx(alpha)   (Paul)
-//   Frame::DH_Craig1989(a, alpha, d, theta) = Rx(alpha) Tx(a) Rz(theta) Tz(d)   (Craig)
-//   Segment(joint, f_tip, I): pose(q) = joint.pose(q) * f_tip, the joint at the segment's root;
-//   I is expressed in the tip frame, RigidBodyInertia(m, c, Ic) with c the COM from the tip
-//   origin and Ic the rotational inertia about the COM (tip-frame axes);
-//   RotationalInertia(Ixx, Iyy, Izz, Ixy, Ixz, Iyz) stores Ixy etc. as the tensor's entries.
-//   ChainIdSolver_RNE(chain, g): g is the gravitational acceleration in the root frame.
+// The chain is built by tests/kdl_chain.hpp, whose header states KDL's conventions; they are
+// pinned down by the analytic tests below.
 // KDL has no viscous friction in its RNE, so the arms are compared with viscous = 0.
 #include <kdl/chain.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
-#include <kdl/frames.hpp>
 #include <kdl/jntarray.hpp>
-#include <kdl/rigidbodyinertia.hpp>
-#include <kdl/rotationalinertia.hpp>
-#include <kdl/segment.hpp>
 
 #include <memory>
 
 #include "dyngen/robot_file.hpp"
+#include "kdl_chain.hpp"
 #include "test_support.hpp"
 
 namespace dyngen_test {
 namespace {
 
 constexpr double kRel = 1e-9;
-
-/// How a modified-DH row becomes KDL segments (two independent constructions).
-enum class CraigBuild {
-  fixed_segments,      // fixed segment Rx(alpha)Tx(a), then joint segment Rz(theta)Tz(d): tip = Craig frame i
-  transformed_inertia  // base segment Rx(alpha_1)Tx(a_1); segment i's tip also holds row i+1's Rx Tx,
-                       // and link i's inertia is moved into that tip frame by KDL's Frame * RigidBodyInertia
-};
-
-KDL::RigidBodyInertia kdl_inertia(const LinkDescription& l) {
-  const auto& t = l.inertia;
-  return KDL::RigidBodyInertia(l.mass, KDL::Vector(l.com[0], l.com[1], l.com[2]),
-                               KDL::RotationalInertia(t[0], t[1], t[2], t[3], t[4], t[5]));
-}
-
-KDL::Joint kdl_joint(const LinkDescription& l) {
-  return KDL::Joint(l.joint == JointType::revolute ? KDL::Joint::RotZ : KDL::Joint::TransZ);
-}
-
-KDL::Chain kdl_chain(const RobotDescription& r, CraigBuild craig = CraigBuild::fixed_segments) {
-  KDL::Chain c;
-  const int n = r.dof();
-  auto row = [&](int i) -> const LinkDescription& { return r.links[static_cast<std::size_t>(i)]; };
-  if (r.convention == Convention::standard) {
-    // Rz(q) Rz(theta) Tz(d) ... = Rz(q + theta) Tz(d) ...: the revolute offset theta rides in f_tip;
-    // Tz(q) Rz(theta) Tz(d) ... = Rz(theta) Tz(q + d) ...: so does the prismatic offset d.
-    for (int i = 0; i < n; ++i)
-      c.addSegment(KDL::Segment(kdl_joint(row(i)), KDL::Frame::DH(row(i).a, radians(row(i).alpha_deg), row(i).d,
-                                                                  radians(row(i).theta_deg)),
-                                kdl_inertia(row(i))));
-    return c;
-  }
-  if (craig == CraigBuild::fixed_segments) {
-    for (int i = 0; i < n; ++i) {
-      c.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::Fixed),
-                                KDL::Frame::DH_Craig1989(row(i).a, radians(row(i).alpha_deg), 0.0, 0.0)));
-      c.addSegment(KDL::Segment(kdl_joint(row(i)), KDL::Frame::DH_Craig1989(0.0, 0.0, row(i).d, radians(row(i).theta_deg)),
-                                kdl_inertia(row(i))));
-    }
-    return c;
-  }
-  c.addSegment(
-      KDL::Segment(KDL::Joint(KDL::Joint::Fixed), KDL::Frame::DH_Craig1989(row(0).a, radians(row(0).alpha_deg), 0.0, 0.0)));
-  for (int i = 0; i < n; ++i) {
-    const KDL::Frame next = i + 1 < n ? KDL::Frame::DH_Craig1989(row(i + 1).a, radians(row(i + 1).alpha_deg), 0.0, 0.0)
-                                      : KDL::Frame::Identity();
-    const KDL::Frame f_tip = KDL::Frame::DH_Craig1989(0.0, 0.0, row(i).d, radians(row(i).theta_deg)) * next;
-    // T_tip_craig = next^-1: the Craig frame seen from the tip frame.
-    c.addSegment(KDL::Segment(kdl_joint(row(i)), f_tip, next.Inverse() * kdl_inertia(row(i))));
-  }
-  return c;
-}
 
 /// A KDL chain and its solver (the solver keeps a reference to the chain: not movable).
 class KdlArm {

@@ -1,0 +1,32 @@
+# dyngen-bench: run time of the PUMA-600's generated, interpreted and KDL inverse dynamics.
+find_package(benchmark REQUIRED)
+find_package(orocos_kdl REQUIRED)
+
+# The committed generated code, compiled as firmware would compile it. -O2 is given explicitly:
+# it follows CMake's Release -O3 on the command line and wins, so every timed path is at -O2.
+set(bench_formulations lagrange_euler recursive_lagrange recursive_lagrange_3x3 newton_euler improved_newton_euler)
+set(puma600_dir ${PROJECT_SOURCE_DIR}/generated/puma600)
+set(puma600_sources "")
+foreach(f ${bench_formulations})
+  list(APPEND puma600_sources ${puma600_dir}/puma600_${f}.cpp)
+endforeach()
+add_library(dyngen_generated_puma600 STATIC ${puma600_sources})
+set_target_properties(dyngen_generated_puma600 PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+target_compile_options(dyngen_generated_puma600 PRIVATE
+  -O2 -Wall -Wextra -Wpedantic -Wconversion -Werror -fno-exceptions -fno-rtti)
+target_include_directories(dyngen_generated_puma600 PUBLIC ${puma600_dir})
+
+add_executable(dyngen-bench bench_main.cpp summary.cpp ops.cpp alloc_count.cpp)
+# -O2 for the interpreted templates too (instantiated in bench_main.cpp); NDEBUG keeps Eigen's
+# range checks out of the timed code whatever the build type.
+target_compile_options(dyngen-bench PRIVATE -O2 -Wall -Wextra)
+target_compile_definitions(dyngen-bench PRIVATE
+  NDEBUG
+  DYNGEN_DEFAULT_ROBOT="${PROJECT_SOURCE_DIR}/robots/puma600.toml"
+  DYNGEN_GENERATED_DIR="${puma600_dir}"
+  DYNGEN_BENCHMARK_VERSION="${benchmark_VERSION}"
+  DYNGEN_KDL_VERSION="${orocos_kdl_VERSION}")
+# tests/kdl_chain.hpp: the KDL chain of the oracle test, shared rather than duplicated.
+target_include_directories(dyngen-bench PRIVATE ${PROJECT_SOURCE_DIR}/tests ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(dyngen-bench PRIVATE
+  dyngen::runtime dyngen_generated_puma600 benchmark::benchmark fmt::fmt ${orocos_kdl_LIBRARIES})

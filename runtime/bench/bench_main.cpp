@@ -1,0 +1,457 @@
+// dyngen-bench: run time of the PUMA-600's inverse dynamics, generated (double, precomputed
+// sin/cos, float), interpreted (the formulation templates on double) and by Orocos KDL, with the
+// generated Lagrange-Euler terms and the trigonometry alone for reference. Every call gets the
+// next of 1024 seeded random states; the result is a Markdown summary (and --out DIR: bench.md,
+// bench.json, bench.svg). Run with --help for the options.
+#include <benchmark/benchmark.h>
+#include <kdl/chainidsolver_recursive_newton_euler.hpp>
+#include <kdl/jntarray.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <numbers>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "alloc_count.hpp"
+#include "dyngen/formulations.hpp"
+#include "dyngen/robot_file.hpp"
+#include "kdl_chain.hpp"
+#include "ops.hpp"
+#include "puma600_dynamics.h"
+#include "summary.hpp"
+
+namespace {
+
+using namespace dyngen_bench;
+using dyngen::Formulation;
+
+constexpr std::size_t kStates = 1024;  // a power of two: the state index wraps with a mask
+constexpr int kDof = PUMA600_DOF;
+using D6 = std::array<double, kDof>;
+using F6 = std::array<float, kDof>;
+using Vec = dyngen::JointVector<double>;
+
+/// The states, in the form each contender takes them, all filled before any timing.
+struct States {
+  std::vector<D6> q, qd, qdd, s, c;    // s, c: sin and cos of q, for the _tau_sc entry points
+  std::vector<F6> qf, qdf, qddf;       // float twins
+  std::vector<Vec> vq, vqd, vqdd;      // interpreted
+  std::vector<KDL::JntArray> kq, kqd, kqdd;  // KDL
+};
+
+States make_states(unsigned seed) {
+  std::mt19937 rng(seed);
+  auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+  States st;
+  for (std::size_t k = 0; k < kStates; ++k) {
+    D6 q, qd, qdd, s, c;
+    for (int i = 0; i < kDof; ++i) {
+      q[i] = uniform(-std::numbers::pi, std::numbers::pi);
+      qd[i] = uniform(-2.0, 2.0);
+      qdd[i] = uniform(-5.0, 5.0);
+      s[i] = std::sin(q[i]);
+      c[i] = std::cos(q[i]);
+    }
+    st.q.push_back(q), st.qd.push_back(qd), st.qdd.push_back(qdd), st.s.push_back(s), st.c.push_back(c);
+    auto to_float = [](const D6& v) {
+      F6 f;
+      for (int i = 0; i < kDof; ++i) f[i] = static_cast<float>(v[i]);
+      return f;
+    };
+    st.qf.push_back(to_float(q)), st.qdf.push_back(to_float(qd)), st.qddf.push_back(to_float(qdd));
+    auto to_vec = [](const D6& v) { return Vec(Eigen::Map<const Eigen::Matrix<double, kDof, 1>>(v.data())); };
+    st.vq.push_back(to_vec(q)), st.vqd.push_back(to_vec(qd)), st.vqdd.push_back(to_vec(qdd));
+    auto to_jnt = [](const D6& v) {
+      KDL::JntArray a(kDof);
+      for (int i = 0; i < kDof; ++i) a(static_cast<unsigned>(i)) = v[i];
+      return a;
+    };
+    st.kq.push_back(to_jnt(q)), st.kqd.push_back(to_jnt(qd)), st.kqdd.push_back(to_jnt(qdd));
+  }
+  return st;
+}
+
+/// KDL as a user would hold it: the chain and solver built once, output and external wrenches
+/// allocated once.
+struct Kdl {
+  explicit Kdl(const dyngen::RobotDescription& r)
+      : chain(dyngen_test::kdl_chain(r)),
+        solver(chain, KDL::Vector(r.gravity[0], r.gravity[1], r.gravity[2])),
+        f_ext(chain.getNrOfSegments(), KDL::Wrench::Zero()),
+        tau(chain.getNrOfJoints()) {}
+  KDL::Chain chain;
+  KDL::ChainIdSolver_RNE solver;  // holds a reference to chain: Kdl is not copied
+  KDL::Wrenches f_ext;
+  KDL::JntArray tau;
+};
+
+struct Bench {
+  States states;
+  dyngen::Model<double> model;
+  Kdl* kdl = nullptr;
+};
+
+std::size_t next(std::size_t k) { return (k + 1) & (kStates - 1); }
+
+/// Heap allocations per call in the loop just timed, as a column of the console and the summary.
+void report_allocations(benchmark::State& st, std::uint64_t before) {
+  st.counters["allocs/call"] =
+      benchmark::Counter(static_cast<double>(allocations() - before), benchmark::Counter::kAvgIterations);
+}
+
+/// The timed loop: `call(k)` with state k, its result kept live. Inputs come from memory that
+/// DoNotOptimize/ClobberMemory make opaque, so nothing can be folded or hoisted.
+template <class Call> void timed(benchmark::State& st, Call&& call) {
+  std::size_t k = 0;
+  const std::uint64_t before = allocations();
+  for (auto _ : st) {
+    call(k);
+    benchmark::ClobberMemory();
+    k = next(k);
+  }
+  report_allocations(st, before);
+}
+
+using TauFn = void (*)(const double*, const double*, const double*, double*);
+using TauScFn = void (*)(const double*, const double*, const double*, const double*, double*);
+using TauFFn = void (*)(const float*, const float*, const float*, float*);
+using BenchFn = void (*)(benchmark::State&, const Bench&);
+
+template <TauFn Fn> void bm_tau(benchmark::State& st, const Bench& b) {
+  D6 tau{};
+  const States& s = b.states;
+  timed(st, [&](std::size_t k) {
+    Fn(s.q[k].data(), s.qd[k].data(), s.qdd[k].data(), tau.data());
+    benchmark::DoNotOptimize(tau);
+  });
+}
+
+template <TauScFn Fn> void bm_tau_sc(benchmark::State& st, const Bench& b) {
+  D6 tau{};
+  const States& s = b.states;
+  timed(st, [&](std::size_t k) {
+    Fn(s.s[k].data(), s.c[k].data(), s.qd[k].data(), s.qdd[k].data(), tau.data());
+    benchmark::DoNotOptimize(tau);
+  });
+}
+
+template <TauFFn Fn> void bm_tau_f(benchmark::State& st, const Bench& b) {
+  F6 tau{};
+  const States& s = b.states;
+  timed(st, [&](std::size_t k) {
+    Fn(s.qf[k].data(), s.qdf[k].data(), s.qddf[k].data(), tau.data());
+    benchmark::DoNotOptimize(tau);
+  });
+}
+
+template <Formulation F> void bm_interpreted(benchmark::State& st, const Bench& b) {
+  const States& s = b.states;
+  timed(st, [&](std::size_t k) {
+    Vec tau = dyngen::inverse_dynamics(F, b.model, s.vq[k], s.vqd[k], s.vqdd[k]);
+    benchmark::DoNotOptimize(tau);
+  });
+}
+
+void bm_kdl(benchmark::State& st, const Bench& b) {
+  const States& s = b.states;
+  Kdl& kdl = *b.kdl;
+  timed(st, [&](std::size_t k) {
+    int rc = kdl.solver.CartToJnt(s.kq[k], s.kqd[k], s.kqdd[k], kdl.f_ext, kdl.tau);
+    benchmark::DoNotOptimize(rc);
+    benchmark::DoNotOptimize(kdl.tau.data.data());
+  });
+}
+
+void bm_inertia_matrix(benchmark::State& st, const Bench& b) {
+  std::array<double, kDof * kDof> D{};
+  timed(st, [&](std::size_t k) {
+    puma600_inertia_matrix(b.states.q[k].data(), D.data());
+    benchmark::DoNotOptimize(D);
+  });
+}
+
+void bm_coriolis_centrifugal(benchmark::State& st, const Bench& b) {
+  D6 h{};
+  timed(st, [&](std::size_t k) {
+    puma600_coriolis_centrifugal(b.states.q[k].data(), b.states.qd[k].data(), h.data());
+    benchmark::DoNotOptimize(h);
+  });
+}
+
+void bm_gravity(benchmark::State& st, const Bench& b) {
+  D6 g{};
+  timed(st, [&](std::size_t k) {
+    puma600_gravity(b.states.q[k].data(), g.data());
+    benchmark::DoNotOptimize(g);
+  });
+}
+
+void bm_trig(benchmark::State& st, const Bench& b) {
+  D6 s{}, c{};
+  timed(st, [&](std::size_t k) {
+    const D6& q = b.states.q[k];
+    for (int i = 0; i < kDof; ++i) {
+      const double x = q[i];  // one load for both, as in the generated code: GCC fuses them into sincos
+      s[i] = std::sin(x);
+      c[i] = std::cos(x);
+    }
+    benchmark::DoNotOptimize(s);
+    benchmark::DoNotOptimize(c);
+  });
+}
+
+struct Row {
+  Formulation f;
+  TauFn tau;
+  TauScFn tau_sc;
+  TauFFn tau_f;
+  BenchFn bm_tau, bm_sc, bm_f, bm_interpreted;
+};
+#define DYNGEN_ROW(F)                                                                                                \
+  Row {                                                                                                              \
+    Formulation::F, puma600_##F##_tau, puma600_##F##_tau_sc, puma600_##F##_tau_f, bm_tau<puma600_##F##_tau>,        \
+        bm_tau_sc<puma600_##F##_tau_sc>, bm_tau_f<puma600_##F##_tau_f>, bm_interpreted<Formulation::F>               \
+  }
+const std::array<Row, 5> kRows = {DYNGEN_ROW(lagrange_euler), DYNGEN_ROW(recursive_lagrange),
+                                  DYNGEN_ROW(recursive_lagrange_3x3), DYNGEN_ROW(newton_euler),
+                                  DYNGEN_ROW(improved_newton_euler)};
+#undef DYNGEN_ROW
+
+/// Before timing anything: every contender gives the same torques at every state.
+bool agree(const Bench& b) {
+  const States& s = b.states;
+  int bad = 0;
+  auto expect = [&](const char* what, Formulation f, std::size_t k, const D6& ref, const D6& got, double rel) {
+    double scale = 1, err = 0;
+    for (int i = 0; i < kDof; ++i) scale = std::max(scale, std::abs(ref[i])), err = std::max(err, std::abs(ref[i] - got[i]));
+    if (!(err <= rel * scale) && bad++ < 5)
+      std::fprintf(stderr, "dyngen-bench: %s %s differs at state %zu by %g\n", what, std::string(dyngen::name(f)).c_str(), k, err);
+  };
+  for (std::size_t k = 0; k < kStates; ++k) {
+    const Vec ref_v = dyngen::improved_newton_euler(b.model, s.vq[k], s.vqd[k], s.vqdd[k]);
+    D6 ref, got;
+    for (int i = 0; i < kDof; ++i) ref[i] = ref_v[i];
+    for (const Row& r : kRows) {
+      const Vec v = dyngen::inverse_dynamics(r.f, b.model, s.vq[k], s.vqd[k], s.vqdd[k]);
+      for (int i = 0; i < kDof; ++i) got[i] = v[i];
+      expect("interpreted", r.f, k, ref, got, 1e-9);
+      r.tau(s.q[k].data(), s.qd[k].data(), s.qdd[k].data(), got.data());
+      expect("generated", r.f, k, ref, got, 1e-9);
+      r.tau_sc(s.s[k].data(), s.c[k].data(), s.qd[k].data(), s.qdd[k].data(), got.data());
+      expect("generated sc", r.f, k, ref, got, 1e-9);
+      F6 tf;
+      r.tau_f(s.qf[k].data(), s.qdf[k].data(), s.qddf[k].data(), tf.data());
+      for (int i = 0; i < kDof; ++i) got[i] = tf[i];
+      expect("float", r.f, k, ref, got, 1e-3);
+    }
+    std::array<double, kDof * kDof> D;
+    D6 h, g;
+    puma600_inertia_matrix(s.q[k].data(), D.data());
+    puma600_coriolis_centrifugal(s.q[k].data(), s.qd[k].data(), h.data());
+    puma600_gravity(s.q[k].data(), g.data());
+    for (int i = 0; i < kDof; ++i) {
+      got[i] = h[i] + g[i] + b.model.links[static_cast<std::size_t>(i)].viscous * s.qd[k][i];
+      for (int j = 0; j < kDof; ++j) got[i] += D[static_cast<std::size_t>(i * kDof + j)] * s.qdd[k][j];
+    }
+    expect("D qdd + h + G + b qd of", Formulation::lagrange_euler, k, ref, got, 1e-9);
+    if (b.kdl->solver.CartToJnt(s.kq[k], s.kqd[k], s.kqdd[k], b.kdl->f_ext, b.kdl->tau) < 0) ++bad;
+    for (int i = 0; i < kDof; ++i) got[i] = b.kdl->tau(static_cast<unsigned>(i));
+    expect("KDL vs", Formulation::improved_newton_euler, k, ref, got, 1e-9);
+  }
+  return bad == 0;
+}
+
+/// Collects every run for the summary; shows the aggregates (or the single run) on the console.
+class Collector : public benchmark::ConsoleReporter {
+ public:
+  Collector() : ConsoleReporter(OO_Tabular) {}
+  std::map<std::string, std::vector<double>> ns;
+  std::map<std::string, double> median_aggregate, allocs;
+
+  void ReportRuns(const std::vector<Run>& runs) override {
+    std::vector<Run> shown;
+    for (const Run& run : runs) {
+      const std::string& name = run.run_name.function_name;
+      const double t = run.GetAdjustedCPUTime() * 1e9 / benchmark::GetTimeUnitMultiplier(run.time_unit);
+      if (run.error_occurred) {
+        shown.push_back(run);
+      } else if (run.run_type == Run::RT_Iteration) {
+        ns[name].push_back(t);
+        if (auto it = run.counters.find("allocs/call"); it != run.counters.end())
+          allocs[name] = std::max(allocs[name], it->second.value);
+        if (run.repetitions <= 1) shown.push_back(run);
+      } else {
+        if (run.aggregate_name == "median") median_aggregate[name] = t;
+        shown.push_back(run);
+      }
+    }
+    if (!shown.empty()) ConsoleReporter::ReportRuns(shown);
+  }
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+void usage() {
+  std::printf(
+      "usage: dyngen-bench [--robot FILE] [--out DIR] [--ops FILE.json] [--seed N] [--benchmark_...]\n"
+      "  --robot FILE   the PUMA-600 robot file (default %s)\n"
+      "  --out DIR      also write DIR/bench.md, DIR/bench.json, DIR/bench.svg\n"
+      "  --ops FILE     op counts of the interpreted formulations (`dyngen ops --json`), optional\n"
+      "  --seed N       seed of the %zu random states (default 600)\n"
+      "Defaults passed to Google Benchmark: --benchmark_repetitions=5 --benchmark_min_time=0.2\n"
+      "(override them, or add any other --benchmark_ flag):\n\n",
+      DYNGEN_DEFAULT_ROBOT, kStates);
+  benchmark::PrintDefaultHelp();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string robot_path = DYNGEN_DEFAULT_ROBOT, out_dir, ops_file;
+  unsigned seed = 600;
+  std::vector<std::string> bench_args = {"--benchmark_repetitions=5", "--benchmark_min_time=0.2"};
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&](const std::string& opt, std::string& into) {
+      if (a == opt && i + 1 < argc) return into = argv[++i], true;
+      if (a.rfind(opt + "=", 0) == 0) return into = a.substr(opt.size() + 1), true;
+      return false;
+    };
+    std::string seed_text;
+    if (a == "--help" || a == "-h") return usage(), 0;
+    if (value("--robot", robot_path) || value("--out", out_dir) || value("--ops", ops_file)) continue;
+    if (value("--seed", seed_text)) {
+      seed = static_cast<unsigned>(std::stoul(seed_text));
+      continue;
+    }
+    if (a.rfind("--benchmark_", 0) == 0) {  // a later flag replaces a default or earlier one
+      const std::string key = a.substr(0, a.find('='));
+      std::erase_if(bench_args, [&](const std::string& b) { return b.substr(0, b.find('=')) == key; });
+      bench_args.push_back(a);
+      continue;
+    }
+    std::fprintf(stderr, "dyngen-bench: unknown argument '%s' (try --help)\n", a.c_str());
+    return 2;
+  }
+
+  Report report;
+  Bench bench;
+  try {
+    const dyngen::LoadResult loaded = dyngen::load_robot_file(robot_path);
+    if (loaded.robot.name != "puma600" || loaded.robot.dof() != kDof) {
+      std::fprintf(stderr, "dyngen-bench: %s is \"%s\"; the generated code linked in is the puma600's\n",
+                   robot_path.c_str(), loaded.robot.name.c_str());
+      return 2;
+    }
+    report.robot = loaded.robot.name;
+    report.robot_file = robot_path;
+    bench.model = dyngen::build_model<double>(loaded.robot);
+    bench.states = make_states(seed);
+    static Kdl kdl(loaded.robot);
+    bench.kdl = &kdl;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "dyngen-bench: %s\n", e.what());
+    return 2;
+  }
+  if (!agree(bench)) {
+    std::fprintf(stderr, "dyngen-bench: the contenders disagree; not timing wrong code\n");
+    return 1;
+  }
+  std::printf("dyngen-bench: %s; generated, interpreted and KDL torques agree at all %zu states; "
+              "allocation counting %s\n",
+              robot_path.c_str(), kStates, allocation_counting_works() ? "on" : "UNAVAILABLE");
+
+  // Registration order is the order of the table and the chart.
+  auto add = [&](const std::string& name, Kind kind, std::string formulation, std::string function, BenchFn fn) {
+    Result r;
+    r.name = name, r.kind = kind, r.formulation = std::move(formulation), r.function = std::move(function);
+    report.results.push_back(r);
+    benchmark::RegisterBenchmark(name.c_str(), [fn, &bench](benchmark::State& st) { fn(st, bench); })
+        ->Unit(benchmark::kNanosecond);
+  };
+  const std::string p = "puma600_";
+  for (const Row& r : kRows) {
+    const std::string f(dyngen::name(r.f));
+    add("generated/" + f, Kind::generated, f, p + f + "_tau", r.bm_tau);
+  }
+  add("generated/inertia_matrix", Kind::generated, "", p + "inertia_matrix", bm_inertia_matrix);
+  add("generated/coriolis_centrifugal", Kind::generated, "", p + "coriolis_centrifugal", bm_coriolis_centrifugal);
+  add("generated/gravity", Kind::generated, "", p + "gravity", bm_gravity);
+  for (const Row& r : kRows) {
+    const std::string f(dyngen::name(r.f));
+    add("generated_sc/" + f, Kind::generated_sc, f, p + f + "_tau_sc", r.bm_sc);
+  }
+  for (const Row& r : kRows) {
+    const std::string f(dyngen::name(r.f));
+    add("float/" + f, Kind::generated_float, f, p + f + "_tau_f", r.bm_f);
+  }
+  for (const Row& r : kRows) {
+    const std::string f(dyngen::name(r.f));
+    add("interpreted/" + f, Kind::interpreted, f, "", r.bm_interpreted);
+  }
+  add("kdl/ChainIdSolver_RNE", Kind::kdl, "", "", bm_kdl);
+  add("trig/6_sin_6_cos", Kind::trig, "", "", bm_trig);
+
+  std::vector<char*> bargv = {argv[0]};
+  for (std::string& a : bench_args) bargv.push_back(a.data());
+  int bargc = static_cast<int>(bargv.size());
+  benchmark::Initialize(&bargc, bargv.data());
+  if (benchmark::ReportUnrecognizedArguments(bargc, bargv.data())) return 2;
+  Collector collector;
+  benchmark::RunSpecifiedBenchmarks(&collector);
+  benchmark::Shutdown();
+
+  // The summary.
+  report.states = static_cast<int>(kStates);
+  report.seed = seed;
+  report.benchmark_args = bench_args;
+  report.machine = this_machine();
+  report.machine.flags = "-O2 (generated code: C++17 -O2 -fno-exceptions -fno-rtti)";  // runtime/bench/CMakeLists.txt
+  report.machine.libraries = "Google Benchmark " DYNGEN_BENCHMARK_VERSION ", Orocos KDL " DYNGEN_KDL_VERSION ", Eigen " +
+                             std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
+                             std::to_string(EIGEN_MINOR_VERSION);
+  const auto gen_ops = generated_ops(DYNGEN_GENERATED_DIR);
+  if (gen_ops.empty()) std::fprintf(stderr, "dyngen-bench: no // ops: comments in %s\n", DYNGEN_GENERATED_DIR);
+  std::map<std::string, Ops> interp_ops;
+  if (!ops_file.empty()) {
+    try {
+      interp_ops = interpreted_ops_from_json(ops_file);
+      if (interp_ops.empty()) std::fprintf(stderr, "dyngen-bench: no interpreted op counts found in %s\n", ops_file.c_str());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "dyngen-bench: --ops %s: %s; op counts of the interpreted rows left blank\n", ops_file.c_str(), e.what());
+    }
+  }
+  for (Result& r : report.results) {
+    r.ns = collector.ns[r.name];
+    r.median_ns = !r.ns.empty() ? median(r.ns) : collector.median_aggregate[r.name];
+    r.allocs_per_call = collector.allocs[r.name];
+    if (auto it = gen_ops.find(r.function); !r.function.empty() && it != gen_ops.end()) r.ops = it->second;
+    if (auto it = interp_ops.find(r.formulation); r.kind == Kind::interpreted && it != interp_ops.end()) r.ops = it->second;
+  }
+  if (collector.ns.empty() && collector.median_aggregate.empty()) return 0;  // e.g. --benchmark_list_tests
+  const std::string md = markdown(report);
+  std::cout << "\n" << md << std::flush;
+  if (!out_dir.empty()) {
+    try {
+      std::filesystem::create_directories(out_dir);
+      write_file_atomic(std::filesystem::path(out_dir) / "bench.md", md);
+      write_file_atomic(std::filesystem::path(out_dir) / "bench.json", json(report));
+      write_file_atomic(std::filesystem::path(out_dir) / "bench.svg", svg(report));
+      std::printf("\nwrote %s/bench.md, bench.json, bench.svg\n", out_dir.c_str());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "dyngen-bench: %s\n", e.what());
+      return 1;
+    }
+  }
+  return 0;
+}
