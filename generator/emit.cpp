@@ -175,8 +175,9 @@ std::string c_name(const FunctionSpec& f, ScalarType type, Trig trig) {
 
 }  // namespace
 
-OpCount function_ops(const FunctionSpec& f, const SymbolTable& symbols) {
+OpCount function_ops(const FunctionSpec& f, const SymbolTable& symbols, Trig trig) {
   OpCount n = f.program.ops();
+  if (trig == Trig::given) return n;
   std::vector<bool> s, c;
   trig_used(f, symbols, s, c);
   n.sin = std::count(s.begin(), s.end(), true);
@@ -211,7 +212,7 @@ std::string emit_function(const FunctionSpec& f, const SymbolTable& symbols, Sca
   for (std::size_t k = 0; k < f.program.outputs.size(); ++k)
     body += fmt::format("  {}[{}] = {};\n", f.output.name, k, printer.print(f.program.outputs[k]));
   return fmt::format(fmt::runtime(templates::function), fmt::arg("description", f.description),
-                     fmt::arg("ops", function_ops(f, symbols).str()), fmt::arg("declaration",
+                     fmt::arg("ops", function_ops(f, symbols, trig).str()), fmt::arg("declaration",
                      fmt::format("void {}({})", c_name(f, type, trig), parameters(f, type, trig))), fmt::arg("body", body));
 }
 

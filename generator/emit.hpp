@@ -34,8 +34,8 @@ struct FunctionSpec {
 std::string emit_function(const FunctionSpec& f, const SymbolTable& symbols, ScalarType type, Trig trig);
 /// The C declaration of one function.
 std::string emit_declaration(const FunctionSpec& f, ScalarType type, Trig trig);
-/// Arithmetic plus the sin/cos calls the emitted function makes.
-OpCount function_ops(const FunctionSpec& f, const SymbolTable& symbols);
+/// Arithmetic plus the sin/cos calls the emitted function makes (none when they are given).
+OpCount function_ops(const FunctionSpec& f, const SymbolTable& symbols, Trig trig = Trig::computed);
 
 /// A number as the shortest literal that round-trips (never %.15g).
 std::string literal(double v, ScalarType type);

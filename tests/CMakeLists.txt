@@ -75,10 +75,11 @@ foreach(lib ${generated_libraries})
   add_dependencies(c99_headers ${lib})
 endforeach()
 
-add_executable(dyngen_generated_tests test_generated.cpp ${CMAKE_CURRENT_BINARY_DIR}/generated_registry.cpp
+add_executable(dyngen_generated_tests test_generated.cpp test_emitted_ops.cpp ${CMAKE_CURRENT_BINARY_DIR}/generated_registry.cpp
   $<TARGET_OBJECTS:c99_headers>)
 target_compile_options(dyngen_generated_tests PRIVATE -Wall -Wextra)
-target_compile_definitions(dyngen_generated_tests PRIVATE DYNGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(dyngen_generated_tests PRIVATE DYNGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  DYNGEN_GENERATED_DIR="${CMAKE_CURRENT_BINARY_DIR}/generated")
 target_include_directories(dyngen_generated_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dyngen_generated_tests PRIVATE dyngen::runtime ${generated_libraries} GTest::gtest_main)
 gtest_discover_tests(dyngen_generated_tests DISCOVERY_TIMEOUT 60)

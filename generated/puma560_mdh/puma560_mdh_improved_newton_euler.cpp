@@ -227,7 +227,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_f(const float q[6], const 
 }
 
 // tau = inverse dynamics by improved_newton_euler (viscous term included)
-// ops: 284 mul, 184 add, 0 div, 5 sin, 5 cos
+// ops: 284 mul, 184 add, 0 div, 0 sin, 0 cos
 extern "C" void puma560_mdh_improved_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)s;
   (void)c;
@@ -337,7 +337,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_sc(const double s[6], cons
 }
 
 // tau = inverse dynamics by improved_newton_euler (viscous term included)
-// ops: 284 mul, 184 add, 0 div, 5 sin, 5 cos
+// ops: 284 mul, 184 add, 0 div, 0 sin, 0 cos
 extern "C" void puma560_mdh_improved_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)s;
   (void)c;

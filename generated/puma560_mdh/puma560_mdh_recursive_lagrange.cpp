@@ -379,7 +379,7 @@ extern "C" void puma560_mdh_recursive_lagrange_tau_f(const float q[6], const flo
 }
 
 // tau = inverse dynamics by recursive_lagrange (viscous term included)
-// ops: 627 mul, 419 add, 0 div, 6 sin, 6 cos
+// ops: 627 mul, 419 add, 0 div, 0 sin, 0 cos
 extern "C" void puma560_mdh_recursive_lagrange_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)s;
   (void)c;
@@ -565,7 +565,7 @@ extern "C" void puma560_mdh_recursive_lagrange_tau_sc(const double s[6], const d
 }
 
 // tau = inverse dynamics by recursive_lagrange (viscous term included)
-// ops: 627 mul, 419 add, 0 div, 6 sin, 6 cos
+// ops: 627 mul, 419 add, 0 div, 0 sin, 0 cos
 extern "C" void puma560_mdh_recursive_lagrange_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)s;
   (void)c;

@@ -219,7 +219,7 @@ extern "C" void puma600_improved_newton_euler_tau_f(const float q[6], const floa
 }
 
 // tau = inverse dynamics by improved_newton_euler (viscous term included)
-// ops: 274 mul, 179 add, 0 div, 5 sin, 5 cos
+// ops: 274 mul, 179 add, 0 div, 0 sin, 0 cos
 extern "C" void puma600_improved_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)s;
   (void)c;
@@ -325,7 +325,7 @@ extern "C" void puma600_improved_newton_euler_tau_sc(const double s[6], const do
 }
 
 // tau = inverse dynamics by improved_newton_euler (viscous term included)
-// ops: 274 mul, 179 add, 0 div, 5 sin, 5 cos
+// ops: 274 mul, 179 add, 0 div, 0 sin, 0 cos
 extern "C" void puma600_improved_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)s;
   (void)c;

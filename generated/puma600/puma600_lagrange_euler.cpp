@@ -1849,7 +1849,7 @@ extern "C" void puma600_lagrange_euler_tau_f(const float q[6], const float qd[6]
 }
 
 // tau = inverse dynamics by lagrange_euler (viscous term included)
-// ops: 3460 mul, 2798 add, 0 div, 6 sin, 6 cos
+// ops: 3460 mul, 2798 add, 0 div, 0 sin, 0 cos
 extern "C" void puma600_lagrange_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)s;
   (void)c;
@@ -2770,7 +2770,7 @@ extern "C" void puma600_lagrange_euler_tau_sc(const double s[6], const double c[
 }
 
 // tau = inverse dynamics by lagrange_euler (viscous term included)
-// ops: 3460 mul, 2798 add, 0 div, 6 sin, 6 cos
+// ops: 3460 mul, 2798 add, 0 div, 0 sin, 0 cos
 extern "C" void puma600_lagrange_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)s;
   (void)c;

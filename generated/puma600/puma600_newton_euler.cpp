@@ -583,7 +583,7 @@ extern "C" void puma600_newton_euler_tau_f(const float q[6], const float qd[6], 
 }
 
 // tau = inverse dynamics by newton_euler (viscous term included)
-// ops: 618 mul, 434 add, 0 div, 6 sin, 6 cos
+// ops: 618 mul, 434 add, 0 div, 0 sin, 0 cos
 extern "C" void puma600_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)s;
   (void)c;
@@ -871,7 +871,7 @@ extern "C" void puma600_newton_euler_tau_sc(const double s[6], const double c[6]
 }
 
 // tau = inverse dynamics by newton_euler (viscous term included)
-// ops: 618 mul, 434 add, 0 div, 6 sin, 6 cos
+// ops: 618 mul, 434 add, 0 div, 0 sin, 0 cos
 extern "C" void puma600_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)s;
   (void)c;

@@ -181,7 +181,7 @@ extern "C" void stanford_improved_newton_euler_tau_f(const float q[6], const flo
 }
 
 // tau = inverse dynamics by improved_newton_euler (viscous term included)
-// ops: 248 mul, 153 add, 0 div, 4 sin, 4 cos
+// ops: 248 mul, 153 add, 0 div, 0 sin, 0 cos
 extern "C" void stanford_improved_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)s;
   (void)c;
@@ -268,7 +268,7 @@ extern "C" void stanford_improved_newton_euler_tau_sc(const double s[6], const d
 }
 
 // tau = inverse dynamics by improved_newton_euler (viscous term included)
-// ops: 248 mul, 153 add, 0 div, 4 sin, 4 cos
+// ops: 248 mul, 153 add, 0 div, 0 sin, 0 cos
 extern "C" void stanford_improved_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)s;
   (void)c;

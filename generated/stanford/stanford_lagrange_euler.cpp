@@ -1273,7 +1273,7 @@ extern "C" void stanford_lagrange_euler_tau_f(const float q[6], const float qd[6
 }
 
 // tau = inverse dynamics by lagrange_euler (viscous term included)
-// ops: 2607 mul, 1958 add, 0 div, 5 sin, 5 cos
+// ops: 2607 mul, 1958 add, 0 div, 0 sin, 0 cos
 extern "C" void stanford_lagrange_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)s;
   (void)c;
@@ -1906,7 +1906,7 @@ extern "C" void stanford_lagrange_euler_tau_sc(const double s[6], const double c
 }
 
 // tau = inverse dynamics by lagrange_euler (viscous term included)
-// ops: 2607 mul, 1958 add, 0 div, 5 sin, 5 cos
+// ops: 2607 mul, 1958 add, 0 div, 0 sin, 0 cos
 extern "C" void stanford_lagrange_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)s;
   (void)c;

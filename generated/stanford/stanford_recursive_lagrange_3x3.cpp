@@ -281,7 +281,7 @@ extern "C" void stanford_recursive_lagrange_3x3_tau_f(const float q[6], const fl
 }
 
 // tau = inverse dynamics by recursive_lagrange_3x3 (viscous term included)
-// ops: 439 mul, 278 add, 0 div, 5 sin, 5 cos
+// ops: 439 mul, 278 add, 0 div, 0 sin, 0 cos
 extern "C" void stanford_recursive_lagrange_3x3_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)s;
   (void)c;
@@ -418,7 +418,7 @@ extern "C" void stanford_recursive_lagrange_3x3_tau_sc(const double s[6], const 
 }
 
 // tau = inverse dynamics by recursive_lagrange_3x3 (viscous term included)
-// ops: 439 mul, 278 add, 0 div, 5 sin, 5 cos
+// ops: 439 mul, 278 add, 0 div, 0 sin, 0 cos
 extern "C" void stanford_recursive_lagrange_3x3_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)s;
   (void)c;

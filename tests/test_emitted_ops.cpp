@@ -1,0 +1,89 @@
+// The operation counts in the generated files are what the emitted text does: every function's
+// "// ops:" comment against a count of the operators in its body.
+#include <gtest/gtest.h>
+
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+namespace {
+
+struct Counted {
+  long mul = 0, add = 0, div = 0, sin = 0, cos = 0;
+};
+
+// Counts binary operators and trig calls in C++ text; numbers (1e-05f) are skipped whole, a
+// minus is binary when it follows an operand (a name, a number or a closing bracket).
+Counted count_text(const std::string& body) {
+  Counted n;
+  bool after_operand = false;
+  for (std::size_t i = 0; i < body.size();) {
+    const char ch = body[i];
+    if (std::isdigit(static_cast<unsigned char>(ch)) || (ch == '.' && i + 1 < body.size() && std::isdigit(body[i + 1]))) {
+      while (i < body.size() && (std::isalnum(static_cast<unsigned char>(body[i])) || body[i] == '.' ||
+                                 ((body[i] == '-' || body[i] == '+') && (body[i - 1] == 'e' || body[i - 1] == 'E'))))
+        ++i;
+      after_operand = true;
+      continue;
+    }
+    if (std::isalpha(static_cast<unsigned char>(ch)) || ch == '_') {
+      std::size_t j = i;
+      while (j < body.size() && (std::isalnum(static_cast<unsigned char>(body[j])) || body[j] == '_' || body[j] == ':')) ++j;
+      const std::string word = body.substr(i, j - i);
+      if (word == "std::sin") ++n.sin;
+      if (word == "std::cos") ++n.cos;
+      after_operand = word != "const" && word != "double" && word != "float" && word != "void";
+      i = j;
+      continue;
+    }
+    if (ch == '*') ++n.mul;
+    if (ch == '/') ++n.div;
+    if (ch == '+') ++n.add;
+    if (ch == '-' && after_operand) ++n.add;
+    if (!std::isspace(static_cast<unsigned char>(ch))) after_operand = ch == ')' || ch == ']';
+    ++i;
+  }
+  return n;
+}
+
+TEST(EmittedOps, EveryOpsCommentMatchesACountOfItsFunctionBody) {
+  const std::regex ops(R"(// ops: (\d+) mul, (\d+) add, (\d+) div, (\d+) sin, (\d+) cos)");
+  int functions = 0;
+  for (const auto& dir : std::filesystem::directory_iterator(DYNGEN_GENERATED_DIR)) {
+    for (const auto& file : std::filesystem::directory_iterator(dir.path())) {
+      if (file.path().extension() != ".cpp") continue;
+      std::ifstream in(file.path());
+      std::stringstream text;
+      text << in.rdbuf();
+      const std::string s = text.str();
+      for (std::sregex_iterator m(s.begin(), s.end(), ops), end; m != end; ++m) {
+        const std::size_t open = s.find('{', static_cast<std::size_t>(m->position()));
+        const std::size_t close = s.find("\n}\n", open);
+        ASSERT_NE(close, std::string::npos) << file.path();
+        // The body minus its "(void)x;" lines, which are casts, not arithmetic.
+        const std::string body = std::regex_replace(s.substr(open + 1, close - open), std::regex(R"(\(void\)\w+;)"), "");
+        const Counted c = count_text(body);
+        const std::string where = file.path().filename().string() + " at offset " + std::to_string(m->position());
+        EXPECT_EQ(c.mul, std::stol((*m)[1])) << where;
+        EXPECT_EQ(c.add, std::stol((*m)[2])) << where;
+        EXPECT_EQ(c.div, std::stol((*m)[3])) << where;
+        EXPECT_EQ(c.sin, std::stol((*m)[4])) << where;
+        EXPECT_EQ(c.cos, std::stol((*m)[5])) << where;
+        ++functions;
+      }
+    }
+  }
+  EXPECT_GT(functions, 0);
+}
+
+TEST(EmittedOps, TheTextCounterSeesBinaryOperatorsOnly) {
+  const Counted c = count_text("const double t1 = -(2.5e-05 * x[0] - y) + 3.0f * -z / w - std::sin(q[0]);");
+  EXPECT_EQ(c.mul, 2);
+  EXPECT_EQ(c.add, 3);
+  EXPECT_EQ(c.div, 1);
+  EXPECT_EQ(c.sin, 1);
+}
+
+}  // namespace
