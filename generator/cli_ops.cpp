@@ -104,8 +104,11 @@ void print_json(const RobotDescription& robot, const std::vector<Row>& rows) {
   fmt::print("{{\"robot\": \"{}\", \"dof\": {}, \"functions\": [\n", robot.name, robot.dof());
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const Row& r = rows[k];
-    fmt::print("  {{\"function\": \"{}\", \"interpreted\": {}, \"generated\": {}, \"generated_without\": {{", r.function,
-               json_count(r.interpreted), json_count(r.generated));
+    const std::string formulation =
+        r.function.ends_with("_tau") ? r.function.substr(0, r.function.size() - 4) : std::string("lagrange_euler");
+    fmt::print("  {{\"function\": \"{}\", \"formulation\": \"{}\", \"interpreted\": {}, \"generated\": {}, "
+               "\"generated_without\": {{",
+               r.function, formulation, json_count(r.interpreted), json_count(r.generated));
     for (std::size_t s = 0; s < r.without.size(); ++s)
       fmt::print("{}\"{}\": {}", s ? ", " : "", r.without[s].first, json_count(r.without[s].second));
     fmt::print("}}");

@@ -47,6 +47,13 @@ bool better(const OpCount& a, const OpCount& b) {
   return a.arithmetic() != b.arithmetic() ? a.arithmetic() < b.arithmetic() : a.mul < b.mul;
 }
 
+std::string formulation_list(const std::vector<Formulation>& fs) {
+  if (fs.size() == kFormulations.size()) return "each formulation of the seed paper";
+  std::string s;
+  for (std::size_t i = 0; i < fs.size(); ++i) s += fmt::format("{}{}", i ? ", " : "", name(fs[i]));
+  return s;
+}
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -200,6 +207,10 @@ GenerateResult generate(const RobotDescription& robot, const GenerateOptions& op
                       {header, fmt::format(fmt::runtime(templates::header), a_file, a_version, a_source, a_sha, a_regen,
                                            fmt::arg("dof", robot.dof()), fmt::arg("robot", robot.name),
                                            fmt::arg("guard", macro + "_DYNAMICS_H"), fmt::arg("macro", macro),
+                                           fmt::arg("formulations", formulation_list(options.formulations)),
+                                           fmt::arg("scalars", types.size() == 2 ? "Every function has a float twin with the suffix _f."
+                                                               : types[0] == ScalarType::float_ ? "Every function is in float (suffix _f)."
+                                                                                                : "Every function is in double."),
                                            fmt::arg("declarations", declarations))});
   return result;
 }
@@ -215,13 +226,14 @@ std::string sha256_hex(const std::string& bytes) {
 
 void write_files(const std::string& dir, const std::vector<GeneratedFile>& files) {
   namespace fs = std::filesystem;
-  const fs::path out(dir);
+  fs::path out = fs::path(dir).lexically_normal();
+  if (out.filename().empty()) out = out.parent_path();  // "a/b/" is the directory a/b
   const fs::path parent = out.has_parent_path() ? out.parent_path() : fs::path(".");
   if (!fs::is_directory(parent))
-    throw std::runtime_error(fmt::format("{}: output directory's parent {} does not exist", dir, parent.string()));
+    throw OutputError(fmt::format("{}: the output directory's parent {} does not exist", dir, parent.string()));
   std::error_code ec;
-  fs::create_directory(out, ec);
-  if (!fs::is_directory(out)) throw std::runtime_error(fmt::format("{}: cannot create output directory", dir));
+  const bool created = fs::create_directory(out, ec);
+  if (!fs::is_directory(out)) throw OutputError(fmt::format("{}: cannot create the output directory", dir));
   std::vector<fs::path> temporaries;
   try {
     for (const GeneratedFile& f : files) {
@@ -230,11 +242,15 @@ void write_files(const std::string& dir, const std::vector<GeneratedFile>& files
       if (s) temporaries.push_back(tmp);
       s << f.text;
       s.close();
-      if (!s) throw std::runtime_error(fmt::format("{}: cannot write (is the directory writable?)", tmp.string()));
+      if (!s) throw OutputError(fmt::format("{}: cannot write (is the directory writable?)", tmp.string()));
     }
-    for (std::size_t i = 0; i < files.size(); ++i) fs::rename(temporaries[i], out / files[i].filename);
+    for (std::size_t i = 0; i < files.size(); ++i) {
+      fs::rename(temporaries[i], out / files[i].filename, ec);
+      if (ec) throw OutputError(fmt::format("{}: cannot write: {}", (out / files[i].filename).string(), ec.message()));
+    }
   } catch (...) {
     for (const fs::path& t : temporaries) fs::remove(t, ec);
+    if (created) fs::remove(out, ec);  // only if empty: nothing of ours is left in it
     throw;
   }
 }

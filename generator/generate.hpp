@@ -1,6 +1,7 @@
 // dyngen generate: run each formulation on the symbolic scalar, simplify, emit C++.
 #pragma once
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -55,8 +56,13 @@ GenerateResult generate(const RobotDescription& robot, const GenerateOptions& op
 /// SHA-256 of a byte string, as 64 hex digits.
 std::string sha256_hex(const std::string& bytes);
 
+/// The output cannot be written (missing parent, not writable).
+struct OutputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 /// Writes every file into dir (created if its parent exists) through temporaries renamed at
-/// the end, so a failure leaves no half-written output. Throws std::runtime_error.
+/// the end, so a failure leaves no half-written output. Throws OutputError.
 void write_files(const std::string& dir, const std::vector<GeneratedFile>& files);
 
 }  // namespace dyngen::gen

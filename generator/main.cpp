@@ -8,6 +8,7 @@
 
 #include "cli.hpp"
 #include "dyngen/robot_file.hpp"
+#include "generate.hpp"
 
 namespace {
 // "--q -1.2,0.8" would read -1.2,0.8 as an option name: glue such values to their option.
@@ -44,6 +45,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   } catch (const dyngen::RobotFileError& e) {
+    fmt::print(stderr, "dyngen: error: {}\n", e.what());
+    return 1;
+  } catch (const dyngen::gen::OutputError& e) {
     fmt::print(stderr, "dyngen: error: {}\n", e.what());
     return 1;
   } catch (const dyngen::cli::UsageError& e) {

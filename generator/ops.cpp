@@ -81,7 +81,9 @@ Product product_form(const ex& e, bool factor) {
   for (std::size_t i = 0; i < p.factors.size(); ++i)
     if (is_a<GiNaC::add>(p.factors[i].first) && p.factors[i].second == 1) ++sums, at = i;
   if (sums == 1 && worth_distributing(p.factors[at].first)) {
-    p.factors[at].first = (p.coefficient * p.factors[at].first).expand();  // a sum again: c distributes
+    ex scaled = 0;  // c times each term; expand() would also multiply out nested products
+    for (const ex& term : p.factors[at].first) scaled += p.coefficient * term;
+    p.factors[at].first = scaled;
     p.coefficient = 1;
   }
   return p;

@@ -35,6 +35,37 @@ template <class F> void for_each_temp(const ex& e, const Index& index, F&& use) 
   for (const ex& child : e) for_each_temp(child, index, use);
 }
 
+// e with symbols replaced by their values in m. GiNaC's subs() with a map of thousands of
+// entries was the slowest step of the generator; this visits each node once and rebuilds only
+// what changed.
+class Substitute : public GiNaC::map_function {
+ public:
+  explicit Substitute(const std::map<ex, ex, ex_is_less>& m) : m_(m) {}
+  ex operator()(const ex& e) override {
+    if (GiNaC::is_a<GiNaC::symbol>(e)) {
+      auto it = m_.find(e);
+      return it == m_.end() ? e : it->second;
+    }
+    if (GiNaC::is_a<GiNaC::numeric>(e) || !has_symbol_in_map(e)) return e;
+    return e.map(*this);
+  }
+
+ private:
+  bool has_symbol_in_map(const ex& e) {
+    if (auto it = seen_.find(e); it != seen_.end()) return it->second;
+    bool found = false;
+    for (const ex& child : e) {
+      found = GiNaC::is_a<GiNaC::symbol>(child) ? m_.count(child) > 0
+                                               : !GiNaC::is_a<GiNaC::numeric>(child) && has_symbol_in_map(child);
+      if (found) break;
+    }
+    seen_.emplace(e, found);
+    return found;
+  }
+  const std::map<ex, ex, ex_is_less>& m_;
+  std::map<ex, bool, ex_is_less> seen_;
+};
+
 std::vector<int> use_counts(const Program& p, const Index& index) {
   std::vector<int> uses(p.temps.size(), 0);
   std::vector<bool> live(p.temps.size(), false);
@@ -60,31 +91,33 @@ void inline_single_use(Program& p) {
   eliminate_dead_code(p);
   const Index index = index_of(p);
   const std::vector<int> uses = use_counts(p, index);
-  GiNaC::exmap inlined;  // temp symbol -> its definition, itself already inlined
+  std::map<ex, ex, ex_is_less> inlined;  // temp symbol -> its definition, itself already inlined
   std::vector<Temp> kept;
   for (std::size_t i = 0; i < p.temps.size(); ++i) {
-    const ex definition = inlined.empty() ? p.temps[i].definition
-                                          : p.temps[i].definition.subs(inlined, GiNaC::subs_options::no_pattern);
+    Substitute substitute(inlined);
+    const ex definition = substitute(p.temps[i].definition);
     if (uses[i] == 1)
       inlined[p.temps[i].name] = definition;
     else
       kept.push_back({p.temps[i].name, definition});
   }
-  for (ex& o : p.outputs) o = o.subs(inlined, GiNaC::subs_options::no_pattern);
+  Substitute substitute(inlined);
+  for (ex& o : p.outputs) o = substitute(o);
   p.temps = std::move(kept);
 }
 
 void renumber(Program& p) {
-  GiNaC::exmap rename;
+  std::map<ex, ex, ex_is_less> rename;
   std::vector<Temp> temps;
   for (std::size_t i = 0; i < p.temps.size(); ++i) {
     GiNaC::symbol t(fmt::format("t{}", i + 1));
-    const ex d = rename.empty() ? p.temps[i].definition
-                                : p.temps[i].definition.subs(rename, GiNaC::subs_options::no_pattern);
+    Substitute substitute(rename);
+    const ex d = substitute(p.temps[i].definition);
     rename[p.temps[i].name] = t;
     temps.push_back({t, d});
   }
-  for (ex& o : p.outputs) o = o.subs(rename, GiNaC::subs_options::no_pattern);
+  Substitute substitute(rename);
+  for (ex& o : p.outputs) o = substitute(o);
   p.temps = std::move(temps);
 }
 

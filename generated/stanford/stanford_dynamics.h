@@ -3,8 +3,8 @@
  * regenerate   dyngen generate robots/stanford.toml
  *
  * Inverse dynamics of the 6-joint arm "stanford": joint torques tau from q, qd, qdd, by
- * each formulation of the seed paper. Arrays hold one value per joint, joint 1 first; D is
- * row-major. Every function has a float twin with the suffix _f. The _tau_sc variants take
+ * each formulation of the seed paper. Arrays hold one value per joint, joint 1 first; D is row-major.
+ * Every function has a float twin with the suffix _f. The _tau_sc variants take
  * s[i] = sin q_i and c[i] = cos q_i instead of q, for controllers that have them already; for
  * a prismatic joint i, s[i] carries q_i and c[i] is unused. C-callable, no allocation.
  */

@@ -2,14 +2,14 @@
 // source       robots/stanford.toml  sha256 21dd47eedd6fed81b4864cfe284a9a7a6e0505a7349b9a09ef2d610cf4bd8b71
 // formulation  improved Newton-Euler, link frames (paper section V): runtime/include/dyngen/improved_newton_euler.hpp
 // simplify     fold, trig, cse, factor (GiNaC 1.8.6)
-// ops          248 mul, 153 add, 0 div, 4 sin, 4 cos
+// ops          245 mul, 153 add, 0 div, 4 sin, 4 cos
 // regenerate   dyngen generate robots/stanford.toml
 #include "stanford_dynamics.h"
 
 #include <cmath>
 
 // tau = inverse dynamics by improved_newton_euler (viscous term included)
-// ops: 248 mul, 153 add, 0 div, 4 sin, 4 cos
+// ops: 245 mul, 153 add, 0 div, 4 sin, 4 cos
 extern "C" void stanford_improved_newton_euler_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)q;
   (void)qd;
@@ -86,7 +86,7 @@ extern "C" void stanford_improved_newton_euler_tau(const double q[6], const doub
   const double t62 = c4 * t58 + s4 * t56;
   const double t63 = 4.25 * t10 - t57;
   const double t64 = q[2] - 0.6447;
-  tau[0] = (0.0643365756 * qd[0] * qd[1] * s2 + 0.0803365756 * t2 - 0.1337 * t62 - 0.243486 * t3 - 0.568225 * t9 - t60) * c2 + 0.3684332225 * qdd[0] + 0.5 * qd[0] - (0.0203 * t57 + 0.154 * t63 + 0.243486 * t4 + 2.5923365756 * t1 + 2.739975 * (c2 * qd[0] * qd[1] * t64 - t1 * t64) + 4.25 * t6 * t64 + c4 * q[2] * t56 + c4 * t61 + s4 * t59 - 0.086275 * t10 - 2.4476634244 * c2 * qd[0] * qd[1] - q[2] * s4 * t58) * s2;
+  tau[0] = (0.0643365756 * qd[0] * qd[1] * s2 + 0.0803365756 * t2 - 0.1337 * t62 - 0.243486 * t3 - 0.568225 * t9 - t60) * c2 + 0.3684332225 * qdd[0] + 0.5 * qd[0] - ((2.739975 * (c2 * qd[0] * qd[1] - t1) + 4.25 * t6) * t64 + (c4 * t56 - s4 * t58) * q[2] + 0.0203 * t57 + 0.154 * t63 + 0.243486 * t4 + 2.5923365756 * t1 + c4 * t61 + s4 * t59 - 0.086275 * t10 - 2.4476634244 * c2 * qd[0] * qd[1]) * s2;
   tau[1] = 0.5 * qd[1] + 2.528 * qdd[1] + 4.25 * t64 * t9 + q[2] * t62 + s4 * t61 - 2.512 * c2 * qd[0] * qd[0] * s2 - c4 * t59;
   tau[2] = 2.0 * qd[2] + t63;
   tau[3] = 0.1 * qd[3] - t60;
@@ -95,7 +95,7 @@ extern "C" void stanford_improved_newton_euler_tau(const double q[6], const doub
 }
 
 // tau = inverse dynamics by improved_newton_euler (viscous term included)
-// ops: 248 mul, 153 add, 0 div, 4 sin, 4 cos
+// ops: 245 mul, 153 add, 0 div, 4 sin, 4 cos
 extern "C" void stanford_improved_newton_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)q;
   (void)qd;
@@ -172,7 +172,7 @@ extern "C" void stanford_improved_newton_euler_tau_f(const float q[6], const flo
   const float t62 = c4 * t58 + s4 * t56;
   const float t63 = 4.25f * t10 - t57;
   const float t64 = q[2] - 0.6447f;
-  tau[0] = (0.064336576f * qd[0] * qd[1] * s2 + 0.08033658f * t2 - 0.1337f * t62 - 0.243486f * t3 - 0.568225f * t9 - t60) * c2 + 0.36843324f * qdd[0] + 0.5f * qd[0] - (0.0203f * t57 + 0.154f * t63 + 0.243486f * t4 + 2.5923367f * t1 + 2.739975f * (c2 * qd[0] * qd[1] * t64 - t1 * t64) + 4.25f * t6 * t64 + c4 * q[2] * t56 + c4 * t61 + s4 * t59 - 0.086275f * t10 - 2.4476633f * c2 * qd[0] * qd[1] - q[2] * s4 * t58) * s2;
+  tau[0] = (0.064336576f * qd[0] * qd[1] * s2 + 0.08033658f * t2 - 0.1337f * t62 - 0.243486f * t3 - 0.568225f * t9 - t60) * c2 + 0.36843324f * qdd[0] + 0.5f * qd[0] - ((2.739975f * (c2 * qd[0] * qd[1] - t1) + 4.25f * t6) * t64 + (c4 * t56 - s4 * t58) * q[2] + 0.0203f * t57 + 0.154f * t63 + 0.243486f * t4 + 2.5923367f * t1 + c4 * t61 + s4 * t59 - 0.086275f * t10 - 2.4476633f * c2 * qd[0] * qd[1]) * s2;
   tau[1] = 0.5f * qd[1] + 2.528f * qdd[1] + 4.25f * t64 * t9 + q[2] * t62 + s4 * t61 - 2.512f * c2 * qd[0] * qd[0] * s2 - c4 * t59;
   tau[2] = 2.0f * qd[2] + t63;
   tau[3] = 0.1f * qd[3] - t60;
@@ -181,7 +181,7 @@ extern "C" void stanford_improved_newton_euler_tau_f(const float q[6], const flo
 }
 
 // tau = inverse dynamics by improved_newton_euler (viscous term included)
-// ops: 248 mul, 153 add, 0 div, 0 sin, 0 cos
+// ops: 245 mul, 153 add, 0 div, 0 sin, 0 cos
 extern "C" void stanford_improved_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)s;
   (void)c;
@@ -259,7 +259,7 @@ extern "C" void stanford_improved_newton_euler_tau_sc(const double s[6], const d
   const double t62 = c4 * t58 + s4 * t56;
   const double t63 = 4.25 * t10 - t57;
   const double t64 = s[2] - 0.6447;
-  tau[0] = (0.0643365756 * qd[0] * qd[1] * s2 + 0.0803365756 * t2 - 0.1337 * t62 - 0.243486 * t3 - 0.568225 * t9 - t60) * c2 + 0.3684332225 * qdd[0] + 0.5 * qd[0] - (0.0203 * t57 + 0.154 * t63 + 0.243486 * t4 + 2.5923365756 * t1 + 2.739975 * (c2 * qd[0] * qd[1] * t64 - t1 * t64) + 4.25 * t6 * t64 + c4 * s[2] * t56 + c4 * t61 + s4 * t59 - 0.086275 * t10 - 2.4476634244 * c2 * qd[0] * qd[1] - s4 * s[2] * t58) * s2;
+  tau[0] = (0.0643365756 * qd[0] * qd[1] * s2 + 0.0803365756 * t2 - 0.1337 * t62 - 0.243486 * t3 - 0.568225 * t9 - t60) * c2 + 0.3684332225 * qdd[0] + 0.5 * qd[0] - ((2.739975 * (c2 * qd[0] * qd[1] - t1) + 4.25 * t6) * t64 + (c4 * t56 - s4 * t58) * s[2] + 0.0203 * t57 + 0.154 * t63 + 0.243486 * t4 + 2.5923365756 * t1 + c4 * t61 + s4 * t59 - 0.086275 * t10 - 2.4476634244 * c2 * qd[0] * qd[1]) * s2;
   tau[1] = 0.5 * qd[1] + 2.528 * qdd[1] + 4.25 * t64 * t9 + s4 * t61 + s[2] * t62 - 2.512 * c2 * qd[0] * qd[0] * s2 - c4 * t59;
   tau[2] = 2.0 * qd[2] + t63;
   tau[3] = 0.1 * qd[3] - t60;
@@ -268,7 +268,7 @@ extern "C" void stanford_improved_newton_euler_tau_sc(const double s[6], const d
 }
 
 // tau = inverse dynamics by improved_newton_euler (viscous term included)
-// ops: 248 mul, 153 add, 0 div, 0 sin, 0 cos
+// ops: 245 mul, 153 add, 0 div, 0 sin, 0 cos
 extern "C" void stanford_improved_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)s;
   (void)c;
@@ -346,7 +346,7 @@ extern "C" void stanford_improved_newton_euler_tau_sc_f(const float s[6], const 
   const float t62 = c4 * t58 + s4 * t56;
   const float t63 = 4.25f * t10 - t57;
   const float t64 = s[2] - 0.6447f;
-  tau[0] = (0.064336576f * qd[0] * qd[1] * s2 + 0.08033658f * t2 - 0.1337f * t62 - 0.243486f * t3 - 0.568225f * t9 - t60) * c2 + 0.36843324f * qdd[0] + 0.5f * qd[0] - (0.0203f * t57 + 0.154f * t63 + 0.243486f * t4 + 2.5923367f * t1 + 2.739975f * (c2 * qd[0] * qd[1] * t64 - t1 * t64) + 4.25f * t6 * t64 + c4 * s[2] * t56 + c4 * t61 + s4 * t59 - 0.086275f * t10 - 2.4476633f * c2 * qd[0] * qd[1] - s4 * s[2] * t58) * s2;
+  tau[0] = (0.064336576f * qd[0] * qd[1] * s2 + 0.08033658f * t2 - 0.1337f * t62 - 0.243486f * t3 - 0.568225f * t9 - t60) * c2 + 0.36843324f * qdd[0] + 0.5f * qd[0] - ((2.739975f * (c2 * qd[0] * qd[1] - t1) + 4.25f * t6) * t64 + (c4 * t56 - s4 * t58) * s[2] + 0.0203f * t57 + 0.154f * t63 + 0.243486f * t4 + 2.5923367f * t1 + c4 * t61 + s4 * t59 - 0.086275f * t10 - 2.4476633f * c2 * qd[0] * qd[1]) * s2;
   tau[1] = 0.5f * qd[1] + 2.528f * qdd[1] + 4.25f * t64 * t9 + s4 * t61 + s[2] * t62 - 2.512f * c2 * qd[0] * qd[0] * s2 - c4 * t59;
   tau[2] = 2.0f * qd[2] + t63;
   tau[3] = 0.1f * qd[3] - t60;

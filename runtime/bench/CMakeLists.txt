@@ -1,6 +1,7 @@
 # dyngen-bench: run time of the PUMA-600's generated, interpreted and KDL inverse dynamics.
 find_package(benchmark REQUIRED)
 find_package(orocos_kdl REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)  # reads the --ops JSON file
 
 # The committed generated code, compiled as firmware would compile it. -O2 is given explicitly:
 # it follows CMake's Release -O3 on the command line and wins, so every timed path is at -O2.
@@ -29,4 +30,4 @@ target_compile_definitions(dyngen-bench PRIVATE
 # tests/kdl_chain.hpp: the KDL chain of the oracle test, shared rather than duplicated.
 target_include_directories(dyngen-bench PRIVATE ${PROJECT_SOURCE_DIR}/tests ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(dyngen-bench PRIVATE
-  dyngen::runtime dyngen_generated_puma600 benchmark::benchmark fmt::fmt ${orocos_kdl_LIBRARIES})
+  dyngen::runtime dyngen_generated_puma600 benchmark::benchmark fmt::fmt nlohmann_json::nlohmann_json ${orocos_kdl_LIBRARIES})

@@ -14,12 +14,10 @@ namespace dyngen_bench {
 /// N cos" line names the function whose definition follows it.
 std::map<std::string, Ops> generated_ops(const std::filesystem::path& dir);
 
-/// Formulation name -> ops of the interpreted formulation, from a JSON file whose exact layout
-/// is not fixed yet. Accepted: any object holding numeric "mul" and "add" (and optionally "div",
-/// "sin", "cos") that is reached through a key equal to a formulation name or sits in an object
-/// with a string value equal to it; an object reached through a key or string "interpreted" is
-/// preferred, and one reached through "generated" is never taken. Throws std::runtime_error on
-/// unreadable or malformed JSON.
+/// Formulation name -> ops of the interpreted formulation, from the file `dyngen ops ROBOT.toml
+/// --json` writes: the "interpreted" counts of the "functions" entry whose "function" is
+/// "<formulation>_tau", for each of the five formulations. Throws std::runtime_error if the file
+/// is unreadable, is not JSON (naming the byte position), or lacks any of those fields.
 std::map<std::string, Ops> interpreted_ops_from_json(const std::filesystem::path& file);
 
 }  // namespace dyngen_bench
