@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The main job on the PUMA-600 of the seed paper: install what is missing, build, generate
-# the torque functions, and evaluate the five formulations at one state.
+# The main job on the PUMA-600 of the seed paper: install what is missing, build, generate the
+# torque functions, print the operation counts, and benchmark every formulation (generated and
+# interpreted) against Orocos KDL. Results go to build/puma600/ and build/bench/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh build
@@ -16,3 +17,12 @@ echo
 echo "== dyngen eval: the five formulations at one state"
 $dyngen eval "$robot" --formulation all --q 0.1,0.2,0.3,0.4,0.5,0.6 --qd 0.7,-0.5,0.3,-0.2,0.9,-1.1 \
   --qdd 1,-2,0.5,3,-1.5,2.5
+echo
+echo "== dyngen ops $robot"
+$dyngen ops "$robot"
+$dyngen ops "$robot" --json > build/puma600_ops.json 2>/dev/null
+echo
+echo "== dyngen-bench (Google Benchmark; about a minute)"
+build/runtime/bench/dyngen-bench --robot "$robot" --ops build/puma600_ops.json --out build/bench
+echo
+echo "Summary: build/bench/bench.md   chart: build/bench/bench.svg   data: build/bench/bench.json"
