@@ -207,8 +207,10 @@ std::string emit_function(const FunctionSpec& f, const SymbolTable& symbols, Sca
     if (s[k]) body += fmt::format("  const {} s{} = std::sin(q[{}]);\n", T, i + 1, i);
     if (c[k]) body += fmt::format("  const {} c{} = std::cos(q[{}]);\n", T, i + 1, i);
   }
-  for (const Temp& t : f.program.temps)
+  for (const Temp& t : f.program.temps) {
+    if (!t.banner.empty()) body += fmt::format("  // ---- {} ----\n", t.banner);
     body += fmt::format("  const {} {} = {};\n", T, t.name.get_name(), printer.print(t.definition));
+  }
   for (std::size_t k = 0; k < f.program.outputs.size(); ++k)
     body += fmt::format("  {}[{}] = {};\n", f.output.name, k, printer.print(f.program.outputs[k]));
   return fmt::format(fmt::runtime(templates::function), fmt::arg("description", f.description),

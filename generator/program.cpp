@@ -82,8 +82,14 @@ void eliminate_dead_code(Program& p) {
   const Index index = index_of(p);
   const std::vector<int> uses = use_counts(p, index);
   std::vector<Temp> kept;
-  for (std::size_t i = 0; i < p.temps.size(); ++i)
-    if (uses[i] > 0) kept.push_back(p.temps[i]);
+  std::string banner;  // of dropped temps, carried to the next kept one
+  for (std::size_t i = 0; i < p.temps.size(); ++i) {
+    if (!p.temps[i].banner.empty()) banner = p.temps[i].banner;
+    if (uses[i] == 0) continue;
+    kept.push_back(p.temps[i]);
+    kept.back().banner = std::move(banner);
+    banner.clear();
+  }
   p.temps = std::move(kept);
 }
 
@@ -93,13 +99,17 @@ void inline_single_use(Program& p) {
   const std::vector<int> uses = use_counts(p, index);
   std::map<ex, ex, ex_is_less> inlined;  // temp symbol -> its definition, itself already inlined
   std::vector<Temp> kept;
+  std::string banner;
   for (std::size_t i = 0; i < p.temps.size(); ++i) {
     Substitute substitute(inlined);
     const ex definition = substitute(p.temps[i].definition);
-    if (uses[i] == 1)
+    if (!p.temps[i].banner.empty()) banner = p.temps[i].banner;
+    if (uses[i] == 1) {
       inlined[p.temps[i].name] = definition;
-    else
-      kept.push_back({p.temps[i].name, definition});
+    } else {
+      kept.push_back({p.temps[i].name, definition, std::move(banner)});
+      banner.clear();
+    }
   }
   Substitute substitute(inlined);
   for (ex& o : p.outputs) o = substitute(o);
@@ -114,7 +124,7 @@ void renumber(Program& p) {
     Substitute substitute(rename);
     const ex d = substitute(p.temps[i].definition);
     rename[p.temps[i].name] = t;
-    temps.push_back({t, d});
+    temps.push_back({t, d, p.temps[i].banner});
   }
   Substitute substitute(rename);
   for (ex& o : p.outputs) o = substitute(o);

@@ -63,7 +63,8 @@ ex Tape::name(const ex& e) {
     if (auto it = index_.find(-e); it != index_.end()) return -it->second;
   }
   GiNaC::symbol t(fmt::format("t{}", temps_.size() + 1));  // fmt: GCC 12 warns falsely on "t" + to_string
-  temps_.push_back({t, e});
+  temps_.push_back({t, e, std::move(pending_banner_)});
+  pending_banner_.clear();
   if (options_.cse) index_.emplace(e, t);
   return t;
 }
@@ -119,6 +120,10 @@ Sym cos(const Sym& x) { return Sym(active_tape->symbols().c[static_cast<std::siz
 }  // namespace dyngen::gen
 
 namespace dyngen {
+void LinkMarker<gen::Sym>::mark(int link, const char* pass) {
+  if (gen::Tape* tape = gen::current_tape()) tape->banner(fmt::format("link {}, {}", link, pass));
+}
+
 gen::Sym ScalarTraits<gen::Sym>::constant(double v) {
   gen::Tape* tape = gen::current_tape();
   if (tape && !tape->options().fold) return gen::Sym(tape->parameter(v));

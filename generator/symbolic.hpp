@@ -42,6 +42,7 @@ struct SimplifyOptions {
 struct Temp {
   GiNaC::symbol name;
   GiNaC::ex definition;
+  std::string banner = {};  // a comment line printed before it: where a link's work starts
 };
 
 /// The record of one symbolic run.
@@ -50,6 +51,7 @@ class Tape {
   Tape(const SymbolTable& symbols, const SimplifyOptions& options);
   GiNaC::ex settle(const GiNaC::ex& e);  // small expanded form, or a name for e
   GiNaC::ex parameter(double value);     // an opaque robot constant (fold off)
+  void banner(std::string text) { pending_banner_ = std::move(text); }  // for the next name
   const std::vector<std::pair<GiNaC::symbol, double>>& parameters() const { return parameters_; }
   const std::vector<Temp>& temps() const { return temps_; }
   const SymbolTable& symbols() const { return symbols_; }
@@ -62,6 +64,7 @@ class Tape {
   std::vector<Temp> temps_;
   std::map<GiNaC::ex, GiNaC::ex, GiNaC::ex_is_less> index_;  // definition -> name
   std::vector<std::pair<GiNaC::symbol, double>> parameters_;
+  std::string pending_banner_;
   std::map<double, GiNaC::symbol> parameter_index_;
 };
 
@@ -116,6 +119,9 @@ Sym cos(const Sym& x);
 namespace dyngen {
 template <> struct ScalarTraits<gen::Sym> {
   static gen::Sym constant(double v);
+};
+template <> struct LinkMarker<gen::Sym> {
+  static void mark(int link, const char* pass);
 };
 }  // namespace dyngen
 

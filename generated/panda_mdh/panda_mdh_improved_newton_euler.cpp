@@ -26,6 +26,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau(const double q[7], const dou
   const double c6 = std::cos(q[5]);
   const double s7 = std::sin(q[6]);
   const double c7 = std::cos(q[6]);
+  // ---- link 2, forward, V.1-V.8 ----
   const double t1 = -qd[0] * s2;
   const double t2 = c2 * qd[0];
   const double t3 = -qd[0] * qd[1];
@@ -42,6 +43,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau(const double q[7], const dou
   const double t14 = 0.003925 * t2 + 0.007962 * t1 + 0.010254 * qd[1];
   const double t15 = 0.010254 * t1 + 0.025995 * qd[1] - 0.000704 * t2;
   const double t16 = 0.003925 * t1 + 0.02811 * t2 - 0.000704 * qd[1];
+  // ---- link 3, forward, V.1-V.8 ----
   const double t17 = qd[2] + t2;
   const double t18 = c3 * t1 + qd[1] * s3;
   const double t19 = s3 * t1 - c3 * qd[1];
@@ -65,6 +67,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau(const double q[7], const dou
   const double t37 = 0.004761 * t19 + 0.037242 * t18 - 0.011396 * t17;
   const double t38 = 0.01083 * t17 + 0.012805 * t19 - 0.011396 * t18;
   const double t39 = 0.004761 * t18 + 0.012805 * t17 + 0.036155 * t19;
+  // ---- link 4, forward, V.1-V.8 ----
   const double t40 = qd[3] + t19;
   const double t41 = c4 * t18 + s4 * t17;
   const double t42 = c4 * t17 - s4 * t18;
@@ -87,6 +90,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau(const double q[7], const dou
   const double t59 = 0.007796 * t42 + 0.025853 * t41 - 0.001332 * t40;
   const double t60 = 0.001332 * t41 - 0.008641 * t42 - 0.028323 * t40;
   const double t61 = 0.007796 * t41 + 0.008641 * t40 + 0.019552 * t42;
+  // ---- link 5, forward, V.1-V.8 ----
   const double t62 = qd[4] + t42;
   const double t63 = c5 * t41 - s5 * t40;
   const double t64 = c5 * t40 + s5 * t41;
@@ -109,6 +113,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau(const double q[7], const dou
   const double t81 = 0.002117 * t64 + 0.035549 * t63 - 0.004037 * t62;
   const double t82 = 0.008627 * t62 - 0.000229 * t64 - 0.004037 * t63;
   const double t83 = 0.002117 * t63 + 0.029474 * t64 - 0.000229 * t62;
+  // ---- link 6, forward, V.1-V.8 ----
   const double t84 = qd[5] + t64;
   const double t85 = c6 * t63 + s6 * t62;
   const double t86 = s6 * t63 - c6 * t62;
@@ -131,6 +136,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau(const double q[7], const dou
   const double t103 = 0.001964 * t85 - 0.000109 * t86 - 0.001158 * t84;
   const double t104 = 0.005433 * t84 - 0.000341 * t86 - 0.001158 * t85;
   const double t105 = 0.004354 * t86 - 0.000109 * t85 - 0.000341 * t84;
+  // ---- link 7, forward, V.1-V.8 ----
   const double t106 = qd[6] + t86;
   const double t107 = c7 * t85 + s7 * t84;
   const double t108 = c7 * t84 - s7 * t85;
@@ -148,9 +154,11 @@ extern "C" void panda_mdh_improved_newton_euler_tau(const double q[7], const dou
   const double t120 = 0.012516 * t107 - 0.000428 * t108 - 0.001196 * t106;
   const double t121 = 0.010027 * t108 - 0.000428 * t107 - 0.000741 * t106;
   const double t122 = 0.004815 * t106 - 0.000741 * t108 - 0.001196 * t107;
+  // ---- link 7, backward, V.9-V.11 ----
   const double t123 = 0.012516 * t112 + t108 * t122 - 0.000428 * t113 - 0.001196 * t111 - 0.004252 * t119 - 0.061597 * t118 - t106 * t121;
   const double t124 = 0.010027 * t113 + 0.061597 * t117 + t106 * t120 - 0.000428 * t112 - 0.000741 * t111 - 0.010517 * t119 - t107 * t122;
   const double t125 = 0.004252 * t117 + 0.004815 * t111 + 0.010517 * t118 + t107 * t121 - 0.000741 * t113 - 0.001196 * t112 - t108 * t120;
+  // ---- link 6, backward, V.9-V.11 ----
   const double t126 = c7 * t118 + s7 * t117;
   const double t127 = c7 * t117 + t100 - s7 * t118;
   const double t128 = t101 + t126;
@@ -158,6 +166,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau(const double q[7], const dou
   const double t130 = 0.001964 * t90 + c7 * t123 + t105 * t84 - 0.000109 * t91 - 0.001158 * t89 - 0.010517 * t102 - 0.014117 * t101 - s7 * t124 - t104 * t86;
   const double t131 = 0.005433 * t89 + 0.014117 * t100 + c7 * t124 + s7 * t123 + t103 * t86 - 0.000341 * t91 - 0.001158 * t90 - 0.060149 * t102 - 0.088 * t119 - t105 * t85;
   const double t132 = 0.004354 * t91 + 0.010517 * t100 + 0.060149 * t101 + 0.088 * t126 + t104 * t85 + t125 - 0.000109 * t90 - 0.000341 * t89 - t103 * t84;
+  // ---- link 5, backward, V.9-V.11 ----
   const double t133 = c6 * t127 + s6 * t129;
   const double t134 = t133 + t78;
   const double t135 = s6 * t127 + t79 - c6 * t129;
@@ -165,6 +174,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau(const double q[7], const dou
   const double t137 = 0.002117 * t69 + 0.035549 * t68 + 0.041065 * t79 + 0.345563 * t80 + 0.384 * t128 + c6 * t130 + s6 * t132 + t62 * t83 - 0.004037 * t67 - t64 * t82;
   const double t138 = 0.008627 * t67 + 0.011953 * t80 + s6 * t130 + t64 * t81 - 0.000229 * t69 - 0.004037 * t68 - 0.041065 * t78 - c6 * t132 - t63 * t83;
   const double t139 = 0.002117 * t68 + 0.029474 * t69 + t131 + t63 * t82 - 0.000229 * t67 - 0.011953 * t79 - 0.345563 * t78 - 0.384 * t133 - t62 * t81;
+  // ---- link 4, backward, V.9-V.11 ----
   const double t140 = s5 * t134 - c5 * t136;
   const double t141 = c5 * t134 + s5 * t136 + t56;
   const double t142 = t140 + t57;
@@ -172,6 +182,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau(const double q[7], const dou
   const double t144 = 0.007796 * t47 + 0.025853 * t46 + c5 * t137 + s5 * t139 - 0.001332 * t45 - 0.027454 * t58 - 0.104419 * t57 - t40 * t61 - t42 * t60;
   const double t145 = 0.001332 * t46 + 0.05317 * t58 + 0.0825 * t135 + 0.104419 * t56 + s5 * t137 + t42 * t59 - 0.008641 * t47 - 0.028323 * t45 - c5 * t139 - t41 * t61;
   const double t146 = 0.007796 * t46 + 0.008641 * t45 + 0.019552 * t47 + 0.027454 * t56 + t138 + t40 * t59 + t41 * t60 - 0.05317 * t57 - 0.0825 * t140;
+  // ---- link 3, backward, V.9-V.11 ----
   const double t147 = 0.004761 * t24 + 0.037242 * t23 + 0.039252 * t35 + 0.249498 * t36 + c4 * t144 + t17 * t39 - 0.011396 * t22 - 0.316 * t142 - s4 * t146 - t19 * t38;
   const double t148 = 0.01083 * t22 + 0.012805 * t24 + 0.0825 * t142 + c4 * t146 + s4 * t144 + t19 * t37 - 0.011396 * t23 - 0.027518 * t36 - 0.039252 * t34 - t18 * t39;
   const double t149 = 0.004761 * t23 + 0.012805 * t22 + 0.027518 * t35 + 0.036155 * t24 + 0.0825 * (c4 * t143 + s4 * t141) + t18 * t38 - 0.249498 * t34 - 0.316 * (c4 * t141 - s4 * t143) - t145 - t17 * t37;
@@ -202,6 +213,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_f(const float q[7], const fl
   const float c6 = std::cos(q[5]);
   const float s7 = std::sin(q[6]);
   const float c7 = std::cos(q[6]);
+  // ---- link 2, forward, V.1-V.8 ----
   const float t1 = -qd[0] * s2;
   const float t2 = c2 * qd[0];
   const float t3 = -qd[0] * qd[1];
@@ -218,6 +230,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_f(const float q[7], const fl
   const float t14 = 0.003925f * t2 + 0.007962f * t1 + 0.010254f * qd[1];
   const float t15 = 0.010254f * t1 + 0.025995f * qd[1] - 0.000704f * t2;
   const float t16 = 0.003925f * t1 + 0.02811f * t2 - 0.000704f * qd[1];
+  // ---- link 3, forward, V.1-V.8 ----
   const float t17 = qd[2] + t2;
   const float t18 = c3 * t1 + qd[1] * s3;
   const float t19 = s3 * t1 - c3 * qd[1];
@@ -241,6 +254,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_f(const float q[7], const fl
   const float t37 = 0.004761f * t19 + 0.037242f * t18 - 0.011396f * t17;
   const float t38 = 0.01083f * t17 + 0.012805f * t19 - 0.011396f * t18;
   const float t39 = 0.004761f * t18 + 0.012805f * t17 + 0.036155f * t19;
+  // ---- link 4, forward, V.1-V.8 ----
   const float t40 = qd[3] + t19;
   const float t41 = c4 * t18 + s4 * t17;
   const float t42 = c4 * t17 - s4 * t18;
@@ -263,6 +277,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_f(const float q[7], const fl
   const float t59 = 0.007796f * t42 + 0.025853f * t41 - 0.001332f * t40;
   const float t60 = 0.001332f * t41 - 0.008641f * t42 - 0.028323f * t40;
   const float t61 = 0.007796f * t41 + 0.008641f * t40 + 0.019552f * t42;
+  // ---- link 5, forward, V.1-V.8 ----
   const float t62 = qd[4] + t42;
   const float t63 = c5 * t41 - s5 * t40;
   const float t64 = c5 * t40 + s5 * t41;
@@ -285,6 +300,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_f(const float q[7], const fl
   const float t81 = 0.002117f * t64 + 0.035549f * t63 - 0.004037f * t62;
   const float t82 = 0.008627f * t62 - 0.000229f * t64 - 0.004037f * t63;
   const float t83 = 0.002117f * t63 + 0.029474f * t64 - 0.000229f * t62;
+  // ---- link 6, forward, V.1-V.8 ----
   const float t84 = qd[5] + t64;
   const float t85 = c6 * t63 + s6 * t62;
   const float t86 = s6 * t63 - c6 * t62;
@@ -307,6 +323,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_f(const float q[7], const fl
   const float t103 = 0.001964f * t85 - 0.000109f * t86 - 0.001158f * t84;
   const float t104 = 0.005433f * t84 - 0.000341f * t86 - 0.001158f * t85;
   const float t105 = 0.004354f * t86 - 0.000109f * t85 - 0.000341f * t84;
+  // ---- link 7, forward, V.1-V.8 ----
   const float t106 = qd[6] + t86;
   const float t107 = c7 * t85 + s7 * t84;
   const float t108 = c7 * t84 - s7 * t85;
@@ -324,9 +341,11 @@ extern "C" void panda_mdh_improved_newton_euler_tau_f(const float q[7], const fl
   const float t120 = 0.012516f * t107 - 0.000428f * t108 - 0.001196f * t106;
   const float t121 = 0.010027f * t108 - 0.000428f * t107 - 0.000741f * t106;
   const float t122 = 0.004815f * t106 - 0.000741f * t108 - 0.001196f * t107;
+  // ---- link 7, backward, V.9-V.11 ----
   const float t123 = 0.012516f * t112 + t108 * t122 - 0.000428f * t113 - 0.001196f * t111 - 0.004252f * t119 - 0.061597f * t118 - t106 * t121;
   const float t124 = 0.010027f * t113 + 0.061597f * t117 + t106 * t120 - 0.000428f * t112 - 0.000741f * t111 - 0.010517f * t119 - t107 * t122;
   const float t125 = 0.004252f * t117 + 0.004815f * t111 + 0.010517f * t118 + t107 * t121 - 0.000741f * t113 - 0.001196f * t112 - t108 * t120;
+  // ---- link 6, backward, V.9-V.11 ----
   const float t126 = c7 * t118 + s7 * t117;
   const float t127 = c7 * t117 + t100 - s7 * t118;
   const float t128 = t101 + t126;
@@ -334,6 +353,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_f(const float q[7], const fl
   const float t130 = 0.001964f * t90 + c7 * t123 + t105 * t84 - 0.000109f * t91 - 0.001158f * t89 - 0.010517f * t102 - 0.014117f * t101 - s7 * t124 - t104 * t86;
   const float t131 = 0.005433f * t89 + 0.014117f * t100 + c7 * t124 + s7 * t123 + t103 * t86 - 0.000341f * t91 - 0.001158f * t90 - 0.060149f * t102 - 0.088f * t119 - t105 * t85;
   const float t132 = 0.004354f * t91 + 0.010517f * t100 + 0.060149f * t101 + 0.088f * t126 + t104 * t85 + t125 - 0.000109f * t90 - 0.000341f * t89 - t103 * t84;
+  // ---- link 5, backward, V.9-V.11 ----
   const float t133 = c6 * t127 + s6 * t129;
   const float t134 = t133 + t78;
   const float t135 = s6 * t127 + t79 - c6 * t129;
@@ -341,6 +361,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_f(const float q[7], const fl
   const float t137 = 0.002117f * t69 + 0.035549f * t68 + 0.041065f * t79 + 0.345563f * t80 + 0.384f * t128 + c6 * t130 + s6 * t132 + t62 * t83 - 0.004037f * t67 - t64 * t82;
   const float t138 = 0.008627f * t67 + 0.011953f * t80 + s6 * t130 + t64 * t81 - 0.000229f * t69 - 0.004037f * t68 - 0.041065f * t78 - c6 * t132 - t63 * t83;
   const float t139 = 0.002117f * t68 + 0.029474f * t69 + t131 + t63 * t82 - 0.000229f * t67 - 0.011953f * t79 - 0.345563f * t78 - 0.384f * t133 - t62 * t81;
+  // ---- link 4, backward, V.9-V.11 ----
   const float t140 = s5 * t134 - c5 * t136;
   const float t141 = c5 * t134 + s5 * t136 + t56;
   const float t142 = t140 + t57;
@@ -348,6 +369,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_f(const float q[7], const fl
   const float t144 = 0.007796f * t47 + 0.025853f * t46 + c5 * t137 + s5 * t139 - 0.001332f * t45 - 0.027454f * t58 - 0.104419f * t57 - t40 * t61 - t42 * t60;
   const float t145 = 0.001332f * t46 + 0.05317f * t58 + 0.0825f * t135 + 0.104419f * t56 + s5 * t137 + t42 * t59 - 0.008641f * t47 - 0.028323f * t45 - c5 * t139 - t41 * t61;
   const float t146 = 0.007796f * t46 + 0.008641f * t45 + 0.019552f * t47 + 0.027454f * t56 + t138 + t40 * t59 + t41 * t60 - 0.05317f * t57 - 0.0825f * t140;
+  // ---- link 3, backward, V.9-V.11 ----
   const float t147 = 0.004761f * t24 + 0.037242f * t23 + 0.039252f * t35 + 0.249498f * t36 + c4 * t144 + t17 * t39 - 0.011396f * t22 - 0.316f * t142 - s4 * t146 - t19 * t38;
   const float t148 = 0.01083f * t22 + 0.012805f * t24 + 0.0825f * t142 + c4 * t146 + s4 * t144 + t19 * t37 - 0.011396f * t23 - 0.027518f * t36 - 0.039252f * t34 - t18 * t39;
   const float t149 = 0.004761f * t23 + 0.012805f * t22 + 0.027518f * t35 + 0.036155f * t24 + 0.0825f * (c4 * t143 + s4 * t141) + t18 * t38 - 0.249498f * t34 - 0.316f * (c4 * t141 - s4 * t143) - t145 - t17 * t37;
@@ -379,6 +401,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_sc(const double s[7], const 
   const double c6 = c[5];
   const double s7 = s[6];
   const double c7 = c[6];
+  // ---- link 2, forward, V.1-V.8 ----
   const double t1 = -qd[0] * s2;
   const double t2 = c2 * qd[0];
   const double t3 = -qd[0] * qd[1];
@@ -395,6 +418,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_sc(const double s[7], const 
   const double t14 = 0.003925 * t2 + 0.007962 * t1 + 0.010254 * qd[1];
   const double t15 = 0.010254 * t1 + 0.025995 * qd[1] - 0.000704 * t2;
   const double t16 = 0.003925 * t1 + 0.02811 * t2 - 0.000704 * qd[1];
+  // ---- link 3, forward, V.1-V.8 ----
   const double t17 = qd[2] + t2;
   const double t18 = c3 * t1 + qd[1] * s3;
   const double t19 = s3 * t1 - c3 * qd[1];
@@ -418,6 +442,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_sc(const double s[7], const 
   const double t37 = 0.004761 * t19 + 0.037242 * t18 - 0.011396 * t17;
   const double t38 = 0.01083 * t17 + 0.012805 * t19 - 0.011396 * t18;
   const double t39 = 0.004761 * t18 + 0.012805 * t17 + 0.036155 * t19;
+  // ---- link 4, forward, V.1-V.8 ----
   const double t40 = qd[3] + t19;
   const double t41 = c4 * t18 + s4 * t17;
   const double t42 = c4 * t17 - s4 * t18;
@@ -440,6 +465,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_sc(const double s[7], const 
   const double t59 = 0.007796 * t42 + 0.025853 * t41 - 0.001332 * t40;
   const double t60 = 0.001332 * t41 - 0.008641 * t42 - 0.028323 * t40;
   const double t61 = 0.007796 * t41 + 0.008641 * t40 + 0.019552 * t42;
+  // ---- link 5, forward, V.1-V.8 ----
   const double t62 = qd[4] + t42;
   const double t63 = c5 * t41 - s5 * t40;
   const double t64 = c5 * t40 + s5 * t41;
@@ -462,6 +488,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_sc(const double s[7], const 
   const double t81 = 0.002117 * t64 + 0.035549 * t63 - 0.004037 * t62;
   const double t82 = 0.008627 * t62 - 0.000229 * t64 - 0.004037 * t63;
   const double t83 = 0.002117 * t63 + 0.029474 * t64 - 0.000229 * t62;
+  // ---- link 6, forward, V.1-V.8 ----
   const double t84 = qd[5] + t64;
   const double t85 = c6 * t63 + s6 * t62;
   const double t86 = s6 * t63 - c6 * t62;
@@ -484,6 +511,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_sc(const double s[7], const 
   const double t103 = 0.001964 * t85 - 0.000109 * t86 - 0.001158 * t84;
   const double t104 = 0.005433 * t84 - 0.000341 * t86 - 0.001158 * t85;
   const double t105 = 0.004354 * t86 - 0.000109 * t85 - 0.000341 * t84;
+  // ---- link 7, forward, V.1-V.8 ----
   const double t106 = qd[6] + t86;
   const double t107 = c7 * t85 + s7 * t84;
   const double t108 = c7 * t84 - s7 * t85;
@@ -501,9 +529,11 @@ extern "C" void panda_mdh_improved_newton_euler_tau_sc(const double s[7], const 
   const double t120 = 0.012516 * t107 - 0.000428 * t108 - 0.001196 * t106;
   const double t121 = 0.010027 * t108 - 0.000428 * t107 - 0.000741 * t106;
   const double t122 = 0.004815 * t106 - 0.000741 * t108 - 0.001196 * t107;
+  // ---- link 7, backward, V.9-V.11 ----
   const double t123 = 0.012516 * t112 + t108 * t122 - 0.000428 * t113 - 0.001196 * t111 - 0.004252 * t119 - 0.061597 * t118 - t106 * t121;
   const double t124 = 0.010027 * t113 + 0.061597 * t117 + t106 * t120 - 0.000428 * t112 - 0.000741 * t111 - 0.010517 * t119 - t107 * t122;
   const double t125 = 0.004252 * t117 + 0.004815 * t111 + 0.010517 * t118 + t107 * t121 - 0.000741 * t113 - 0.001196 * t112 - t108 * t120;
+  // ---- link 6, backward, V.9-V.11 ----
   const double t126 = c7 * t118 + s7 * t117;
   const double t127 = c7 * t117 + t100 - s7 * t118;
   const double t128 = t101 + t126;
@@ -511,6 +541,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_sc(const double s[7], const 
   const double t130 = 0.001964 * t90 + c7 * t123 + t105 * t84 - 0.000109 * t91 - 0.001158 * t89 - 0.010517 * t102 - 0.014117 * t101 - s7 * t124 - t104 * t86;
   const double t131 = 0.005433 * t89 + 0.014117 * t100 + c7 * t124 + s7 * t123 + t103 * t86 - 0.000341 * t91 - 0.001158 * t90 - 0.060149 * t102 - 0.088 * t119 - t105 * t85;
   const double t132 = 0.004354 * t91 + 0.010517 * t100 + 0.060149 * t101 + 0.088 * t126 + t104 * t85 + t125 - 0.000109 * t90 - 0.000341 * t89 - t103 * t84;
+  // ---- link 5, backward, V.9-V.11 ----
   const double t133 = c6 * t127 + s6 * t129;
   const double t134 = t133 + t78;
   const double t135 = s6 * t127 + t79 - c6 * t129;
@@ -518,6 +549,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_sc(const double s[7], const 
   const double t137 = 0.002117 * t69 + 0.035549 * t68 + 0.041065 * t79 + 0.345563 * t80 + 0.384 * t128 + c6 * t130 + s6 * t132 + t62 * t83 - 0.004037 * t67 - t64 * t82;
   const double t138 = 0.008627 * t67 + 0.011953 * t80 + s6 * t130 + t64 * t81 - 0.000229 * t69 - 0.004037 * t68 - 0.041065 * t78 - c6 * t132 - t63 * t83;
   const double t139 = 0.002117 * t68 + 0.029474 * t69 + t131 + t63 * t82 - 0.000229 * t67 - 0.011953 * t79 - 0.345563 * t78 - 0.384 * t133 - t62 * t81;
+  // ---- link 4, backward, V.9-V.11 ----
   const double t140 = s5 * t134 - c5 * t136;
   const double t141 = c5 * t134 + s5 * t136 + t56;
   const double t142 = t140 + t57;
@@ -525,6 +557,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_sc(const double s[7], const 
   const double t144 = 0.007796 * t47 + 0.025853 * t46 + c5 * t137 + s5 * t139 - 0.001332 * t45 - 0.027454 * t58 - 0.104419 * t57 - t40 * t61 - t42 * t60;
   const double t145 = 0.001332 * t46 + 0.05317 * t58 + 0.0825 * t135 + 0.104419 * t56 + s5 * t137 + t42 * t59 - 0.008641 * t47 - 0.028323 * t45 - c5 * t139 - t41 * t61;
   const double t146 = 0.007796 * t46 + 0.008641 * t45 + 0.019552 * t47 + 0.027454 * t56 + t138 + t40 * t59 + t41 * t60 - 0.05317 * t57 - 0.0825 * t140;
+  // ---- link 3, backward, V.9-V.11 ----
   const double t147 = 0.004761 * t24 + 0.037242 * t23 + 0.039252 * t35 + 0.249498 * t36 + c4 * t144 + t17 * t39 - 0.011396 * t22 - 0.316 * t142 - s4 * t146 - t19 * t38;
   const double t148 = 0.01083 * t22 + 0.012805 * t24 + 0.0825 * t142 + c4 * t146 + s4 * t144 + t19 * t37 - 0.011396 * t23 - 0.027518 * t36 - 0.039252 * t34 - t18 * t39;
   const double t149 = 0.004761 * t23 + 0.012805 * t22 + 0.027518 * t35 + 0.036155 * t24 + 0.0825 * (c4 * t143 + s4 * t141) + t18 * t38 - 0.249498 * t34 - 0.316 * (c4 * t141 - s4 * t143) - t145 - t17 * t37;
@@ -556,6 +589,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_sc_f(const float s[7], const
   const float c6 = c[5];
   const float s7 = s[6];
   const float c7 = c[6];
+  // ---- link 2, forward, V.1-V.8 ----
   const float t1 = -qd[0] * s2;
   const float t2 = c2 * qd[0];
   const float t3 = -qd[0] * qd[1];
@@ -572,6 +606,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_sc_f(const float s[7], const
   const float t14 = 0.003925f * t2 + 0.007962f * t1 + 0.010254f * qd[1];
   const float t15 = 0.010254f * t1 + 0.025995f * qd[1] - 0.000704f * t2;
   const float t16 = 0.003925f * t1 + 0.02811f * t2 - 0.000704f * qd[1];
+  // ---- link 3, forward, V.1-V.8 ----
   const float t17 = qd[2] + t2;
   const float t18 = c3 * t1 + qd[1] * s3;
   const float t19 = s3 * t1 - c3 * qd[1];
@@ -595,6 +630,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_sc_f(const float s[7], const
   const float t37 = 0.004761f * t19 + 0.037242f * t18 - 0.011396f * t17;
   const float t38 = 0.01083f * t17 + 0.012805f * t19 - 0.011396f * t18;
   const float t39 = 0.004761f * t18 + 0.012805f * t17 + 0.036155f * t19;
+  // ---- link 4, forward, V.1-V.8 ----
   const float t40 = qd[3] + t19;
   const float t41 = c4 * t18 + s4 * t17;
   const float t42 = c4 * t17 - s4 * t18;
@@ -617,6 +653,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_sc_f(const float s[7], const
   const float t59 = 0.007796f * t42 + 0.025853f * t41 - 0.001332f * t40;
   const float t60 = 0.001332f * t41 - 0.008641f * t42 - 0.028323f * t40;
   const float t61 = 0.007796f * t41 + 0.008641f * t40 + 0.019552f * t42;
+  // ---- link 5, forward, V.1-V.8 ----
   const float t62 = qd[4] + t42;
   const float t63 = c5 * t41 - s5 * t40;
   const float t64 = c5 * t40 + s5 * t41;
@@ -639,6 +676,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_sc_f(const float s[7], const
   const float t81 = 0.002117f * t64 + 0.035549f * t63 - 0.004037f * t62;
   const float t82 = 0.008627f * t62 - 0.000229f * t64 - 0.004037f * t63;
   const float t83 = 0.002117f * t63 + 0.029474f * t64 - 0.000229f * t62;
+  // ---- link 6, forward, V.1-V.8 ----
   const float t84 = qd[5] + t64;
   const float t85 = c6 * t63 + s6 * t62;
   const float t86 = s6 * t63 - c6 * t62;
@@ -661,6 +699,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_sc_f(const float s[7], const
   const float t103 = 0.001964f * t85 - 0.000109f * t86 - 0.001158f * t84;
   const float t104 = 0.005433f * t84 - 0.000341f * t86 - 0.001158f * t85;
   const float t105 = 0.004354f * t86 - 0.000109f * t85 - 0.000341f * t84;
+  // ---- link 7, forward, V.1-V.8 ----
   const float t106 = qd[6] + t86;
   const float t107 = c7 * t85 + s7 * t84;
   const float t108 = c7 * t84 - s7 * t85;
@@ -678,9 +717,11 @@ extern "C" void panda_mdh_improved_newton_euler_tau_sc_f(const float s[7], const
   const float t120 = 0.012516f * t107 - 0.000428f * t108 - 0.001196f * t106;
   const float t121 = 0.010027f * t108 - 0.000428f * t107 - 0.000741f * t106;
   const float t122 = 0.004815f * t106 - 0.000741f * t108 - 0.001196f * t107;
+  // ---- link 7, backward, V.9-V.11 ----
   const float t123 = 0.012516f * t112 + t108 * t122 - 0.000428f * t113 - 0.001196f * t111 - 0.004252f * t119 - 0.061597f * t118 - t106 * t121;
   const float t124 = 0.010027f * t113 + 0.061597f * t117 + t106 * t120 - 0.000428f * t112 - 0.000741f * t111 - 0.010517f * t119 - t107 * t122;
   const float t125 = 0.004252f * t117 + 0.004815f * t111 + 0.010517f * t118 + t107 * t121 - 0.000741f * t113 - 0.001196f * t112 - t108 * t120;
+  // ---- link 6, backward, V.9-V.11 ----
   const float t126 = c7 * t118 + s7 * t117;
   const float t127 = c7 * t117 + t100 - s7 * t118;
   const float t128 = t101 + t126;
@@ -688,6 +729,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_sc_f(const float s[7], const
   const float t130 = 0.001964f * t90 + c7 * t123 + t105 * t84 - 0.000109f * t91 - 0.001158f * t89 - 0.010517f * t102 - 0.014117f * t101 - s7 * t124 - t104 * t86;
   const float t131 = 0.005433f * t89 + 0.014117f * t100 + c7 * t124 + s7 * t123 + t103 * t86 - 0.000341f * t91 - 0.001158f * t90 - 0.060149f * t102 - 0.088f * t119 - t105 * t85;
   const float t132 = 0.004354f * t91 + 0.010517f * t100 + 0.060149f * t101 + 0.088f * t126 + t104 * t85 + t125 - 0.000109f * t90 - 0.000341f * t89 - t103 * t84;
+  // ---- link 5, backward, V.9-V.11 ----
   const float t133 = c6 * t127 + s6 * t129;
   const float t134 = t133 + t78;
   const float t135 = s6 * t127 + t79 - c6 * t129;
@@ -695,6 +737,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_sc_f(const float s[7], const
   const float t137 = 0.002117f * t69 + 0.035549f * t68 + 0.041065f * t79 + 0.345563f * t80 + 0.384f * t128 + c6 * t130 + s6 * t132 + t62 * t83 - 0.004037f * t67 - t64 * t82;
   const float t138 = 0.008627f * t67 + 0.011953f * t80 + s6 * t130 + t64 * t81 - 0.000229f * t69 - 0.004037f * t68 - 0.041065f * t78 - c6 * t132 - t63 * t83;
   const float t139 = 0.002117f * t68 + 0.029474f * t69 + t131 + t63 * t82 - 0.000229f * t67 - 0.011953f * t79 - 0.345563f * t78 - 0.384f * t133 - t62 * t81;
+  // ---- link 4, backward, V.9-V.11 ----
   const float t140 = s5 * t134 - c5 * t136;
   const float t141 = c5 * t134 + s5 * t136 + t56;
   const float t142 = t140 + t57;
@@ -702,6 +745,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_sc_f(const float s[7], const
   const float t144 = 0.007796f * t47 + 0.025853f * t46 + c5 * t137 + s5 * t139 - 0.001332f * t45 - 0.027454f * t58 - 0.104419f * t57 - t40 * t61 - t42 * t60;
   const float t145 = 0.001332f * t46 + 0.05317f * t58 + 0.0825f * t135 + 0.104419f * t56 + s5 * t137 + t42 * t59 - 0.008641f * t47 - 0.028323f * t45 - c5 * t139 - t41 * t61;
   const float t146 = 0.007796f * t46 + 0.008641f * t45 + 0.019552f * t47 + 0.027454f * t56 + t138 + t40 * t59 + t41 * t60 - 0.05317f * t57 - 0.0825f * t140;
+  // ---- link 3, backward, V.9-V.11 ----
   const float t147 = 0.004761f * t24 + 0.037242f * t23 + 0.039252f * t35 + 0.249498f * t36 + c4 * t144 + t17 * t39 - 0.011396f * t22 - 0.316f * t142 - s4 * t146 - t19 * t38;
   const float t148 = 0.01083f * t22 + 0.012805f * t24 + 0.0825f * t142 + c4 * t146 + s4 * t144 + t19 * t37 - 0.011396f * t23 - 0.027518f * t36 - 0.039252f * t34 - t18 * t39;
   const float t149 = 0.004761f * t23 + 0.012805f * t22 + 0.027518f * t35 + 0.036155f * t24 + 0.0825f * (c4 * t143 + s4 * t141) + t18 * t38 - 0.249498f * t34 - 0.316f * (c4 * t141 - s4 * t143) - t145 - t17 * t37;

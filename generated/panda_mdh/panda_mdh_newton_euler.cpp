@@ -28,8 +28,10 @@ extern "C" void panda_mdh_newton_euler_tau(const double q[7], const double qd[7]
   const double c6 = std::cos(q[5]);
   const double s7 = std::sin(q[6]);
   const double c7 = std::cos(q[6]);
+  // ---- link 1, forward, IV-1 and (3) ----
   const double t1 = 0.003875 * c1 - 0.002081 * s1;
   const double t2 = 0.002081 * c1 + 0.003875 * s1;
+  // ---- link 2, forward, IV-1 and (3) ----
   const double t3 = c1 * c2;
   const double t4 = c2 * s1;
   const double t5 = c1 * s2;
@@ -68,6 +70,7 @@ extern "C" void panda_mdh_newton_euler_tau(const double q[7], const double qd[7]
   const double t38 = qd[0] * t25 + t19 * t28 + t22 * t29;
   const double t39 = qd[0] * t26 + t20 * t28 + t23 * t29;
   const double t40 = qd[0] * t27 + t21 * t28 + t24 * t29;
+  // ---- link 3, forward, IV-1 and (3) ----
   const double t41 = c3 * t3 - s1 * s3;
   const double t42 = c1 * s3 + c3 * t4;
   const double t43 = -c3 * s2;
@@ -122,6 +125,7 @@ extern "C" void panda_mdh_newton_euler_tau(const double q[7], const double qd[7]
   const double t92 = t62 * t74 + t65 * t75 + t68 * t76;
   const double t93 = t63 * t74 + t66 * t75 + t69 * t76;
   const double t94 = t64 * t74 + t67 * t75 + t70 * t76;
+  // ---- link 4, forward, IV-1 and (3) ----
   const double t95 = c4 * t41 + s4 * t5;
   const double t96 = c4 * t42 + s4 * t6;
   const double t97 = c2 * s4 + c4 * t43;
@@ -176,6 +180,7 @@ extern "C" void panda_mdh_newton_euler_tau(const double q[7], const double qd[7]
   const double t146 = t116 * t128 + t119 * t129 + t122 * t130;
   const double t147 = t117 * t128 + t120 * t129 + t123 * t130;
   const double t148 = t118 * t128 + t121 * t129 + t124 * t130;
+  // ---- link 5, forward, IV-1 and (3) ----
   const double t149 = c5 * t95 - s5 * t44;
   const double t150 = c5 * t96 - s5 * t45;
   const double t151 = c5 * t97 - s5 * t46;
@@ -230,6 +235,7 @@ extern "C" void panda_mdh_newton_euler_tau(const double q[7], const double qd[7]
   const double t200 = t170 * t182 + t173 * t183 + t176 * t184;
   const double t201 = t171 * t182 + t174 * t183 + t177 * t184;
   const double t202 = t172 * t182 + t175 * t183 + t178 * t184;
+  // ---- link 6, forward, IV-1 and (3) ----
   const double t203 = c6 * t149 + s6 * t98;
   const double t204 = c6 * t150 + s6 * t99;
   const double t205 = c6 * t151 + s6 * t100;
@@ -284,6 +290,7 @@ extern "C" void panda_mdh_newton_euler_tau(const double q[7], const double qd[7]
   const double t254 = t224 * t236 + t227 * t237 + t230 * t238;
   const double t255 = t225 * t236 + t228 * t237 + t231 * t238;
   const double t256 = t226 * t236 + t229 * t237 + t232 * t238;
+  // ---- link 7, forward, IV-1 and (3) ----
   const double t257 = c7 * t203 + s7 * t152;
   const double t258 = c7 * t204 + s7 * t153;
   const double t259 = c7 * t205 + s7 * t154;
@@ -329,9 +336,11 @@ extern "C" void panda_mdh_newton_euler_tau(const double q[7], const double qd[7]
   const double t299 = t275 * t287 + t278 * t288 + t281 * t289;
   const double t300 = t276 * t287 + t279 * t288 + t282 * t289;
   const double t301 = t277 * t287 + t280 * t288 + t283 * t289;
+  // ---- link 7, backward, (4) and (5) ----
   const double t302 = t264 * t298 + t275 * t290 + t278 * t291 + t281 * t292 + t288 * t301 - t265 * t297 - t289 * t300;
   const double t303 = t265 * t296 + t276 * t290 + t279 * t291 + t282 * t292 + t289 * t299 - t263 * t298 - t287 * t301;
   const double t304 = t263 * t297 + t277 * t290 + t280 * t291 + t283 * t292 + t287 * t300 - t264 * t296 - t288 * t299;
+  // ---- link 6, backward, (4) and (5) ----
   const double t305 = t251 + t296;
   const double t306 = t252 + t297;
   const double t307 = t253 + t298;
@@ -341,6 +350,7 @@ extern "C" void panda_mdh_newton_euler_tau(const double q[7], const double qd[7]
   const double t311 = t210 * t298 + t224 * t239 + t227 * t240 + t230 * t241 + t237 * t256 + t253 * t309 + t302 - t211 * t297 - t238 * t255 - t252 * t310;
   const double t312 = t211 * t296 + t225 * t239 + t228 * t240 + t231 * t241 + t238 * t254 + t251 * t310 + t303 - t209 * t298 - t236 * t256 - t253 * t308;
   const double t313 = t209 * t297 + t226 * t239 + t229 * t240 + t232 * t241 + t236 * t255 + t252 * t308 + t304 - t210 * t296 - t237 * t254 - t251 * t309;
+  // ---- link 5, backward, (4) and (5) ----
   const double t314 = t197 + t305;
   const double t315 = t198 + t306;
   const double t316 = t199 + t307;
@@ -350,6 +360,7 @@ extern "C" void panda_mdh_newton_euler_tau(const double q[7], const double qd[7]
   const double t320 = t156 * t307 + t170 * t185 + t173 * t186 + t176 * t187 + t183 * t202 + t199 * t318 + t311 - t157 * t306 - t184 * t201 - t198 * t319;
   const double t321 = t157 * t305 + t171 * t185 + t174 * t186 + t177 * t187 + t184 * t200 + t197 * t319 + t312 - t155 * t307 - t182 * t202 - t199 * t317;
   const double t322 = t155 * t306 + t172 * t185 + t175 * t186 + t178 * t187 + t182 * t201 + t198 * t317 + t313 - t156 * t305 - t183 * t200 - t197 * t318;
+  // ---- link 4, backward, (4) and (5) ----
   const double t323 = t143 + t314;
   const double t324 = t144 + t315;
   const double t325 = t145 + t316;
@@ -359,6 +370,7 @@ extern "C" void panda_mdh_newton_euler_tau(const double q[7], const double qd[7]
   const double t329 = t102 * t316 + t116 * t131 + t119 * t132 + t122 * t133 + t129 * t148 + t145 * t327 + t320 - t103 * t315 - t130 * t147 - t144 * t328;
   const double t330 = t103 * t314 + t117 * t131 + t120 * t132 + t123 * t133 + t130 * t146 + t143 * t328 + t321 - t101 * t316 - t128 * t148 - t145 * t326;
   const double t331 = t101 * t315 + t118 * t131 + t121 * t132 + t124 * t133 + t128 * t147 + t144 * t326 + t322 - t102 * t314 - t129 * t146 - t143 * t327;
+  // ---- link 3, backward, (4) and (5) ----
   const double t332 = t47 + t50;
   const double t333 = t48 + t51;
   const double t334 = t49 + t52;
@@ -394,8 +406,10 @@ extern "C" void panda_mdh_newton_euler_tau_f(const float q[7], const float qd[7]
   const float c6 = std::cos(q[5]);
   const float s7 = std::sin(q[6]);
   const float c7 = std::cos(q[6]);
+  // ---- link 1, forward, IV-1 and (3) ----
   const float t1 = 0.003875f * c1 - 0.002081f * s1;
   const float t2 = 0.002081f * c1 + 0.003875f * s1;
+  // ---- link 2, forward, IV-1 and (3) ----
   const float t3 = c1 * c2;
   const float t4 = c2 * s1;
   const float t5 = c1 * s2;
@@ -434,6 +448,7 @@ extern "C" void panda_mdh_newton_euler_tau_f(const float q[7], const float qd[7]
   const float t38 = qd[0] * t25 + t19 * t28 + t22 * t29;
   const float t39 = qd[0] * t26 + t20 * t28 + t23 * t29;
   const float t40 = qd[0] * t27 + t21 * t28 + t24 * t29;
+  // ---- link 3, forward, IV-1 and (3) ----
   const float t41 = c3 * t3 - s1 * s3;
   const float t42 = c1 * s3 + c3 * t4;
   const float t43 = -c3 * s2;
@@ -488,6 +503,7 @@ extern "C" void panda_mdh_newton_euler_tau_f(const float q[7], const float qd[7]
   const float t92 = t62 * t74 + t65 * t75 + t68 * t76;
   const float t93 = t63 * t74 + t66 * t75 + t69 * t76;
   const float t94 = t64 * t74 + t67 * t75 + t70 * t76;
+  // ---- link 4, forward, IV-1 and (3) ----
   const float t95 = c4 * t41 + s4 * t5;
   const float t96 = c4 * t42 + s4 * t6;
   const float t97 = c2 * s4 + c4 * t43;
@@ -542,6 +558,7 @@ extern "C" void panda_mdh_newton_euler_tau_f(const float q[7], const float qd[7]
   const float t146 = t116 * t128 + t119 * t129 + t122 * t130;
   const float t147 = t117 * t128 + t120 * t129 + t123 * t130;
   const float t148 = t118 * t128 + t121 * t129 + t124 * t130;
+  // ---- link 5, forward, IV-1 and (3) ----
   const float t149 = c5 * t95 - s5 * t44;
   const float t150 = c5 * t96 - s5 * t45;
   const float t151 = c5 * t97 - s5 * t46;
@@ -596,6 +613,7 @@ extern "C" void panda_mdh_newton_euler_tau_f(const float q[7], const float qd[7]
   const float t200 = t170 * t182 + t173 * t183 + t176 * t184;
   const float t201 = t171 * t182 + t174 * t183 + t177 * t184;
   const float t202 = t172 * t182 + t175 * t183 + t178 * t184;
+  // ---- link 6, forward, IV-1 and (3) ----
   const float t203 = c6 * t149 + s6 * t98;
   const float t204 = c6 * t150 + s6 * t99;
   const float t205 = c6 * t151 + s6 * t100;
@@ -650,6 +668,7 @@ extern "C" void panda_mdh_newton_euler_tau_f(const float q[7], const float qd[7]
   const float t254 = t224 * t236 + t227 * t237 + t230 * t238;
   const float t255 = t225 * t236 + t228 * t237 + t231 * t238;
   const float t256 = t226 * t236 + t229 * t237 + t232 * t238;
+  // ---- link 7, forward, IV-1 and (3) ----
   const float t257 = c7 * t203 + s7 * t152;
   const float t258 = c7 * t204 + s7 * t153;
   const float t259 = c7 * t205 + s7 * t154;
@@ -695,9 +714,11 @@ extern "C" void panda_mdh_newton_euler_tau_f(const float q[7], const float qd[7]
   const float t299 = t275 * t287 + t278 * t288 + t281 * t289;
   const float t300 = t276 * t287 + t279 * t288 + t282 * t289;
   const float t301 = t277 * t287 + t280 * t288 + t283 * t289;
+  // ---- link 7, backward, (4) and (5) ----
   const float t302 = t264 * t298 + t275 * t290 + t278 * t291 + t281 * t292 + t288 * t301 - t265 * t297 - t289 * t300;
   const float t303 = t265 * t296 + t276 * t290 + t279 * t291 + t282 * t292 + t289 * t299 - t263 * t298 - t287 * t301;
   const float t304 = t263 * t297 + t277 * t290 + t280 * t291 + t283 * t292 + t287 * t300 - t264 * t296 - t288 * t299;
+  // ---- link 6, backward, (4) and (5) ----
   const float t305 = t251 + t296;
   const float t306 = t252 + t297;
   const float t307 = t253 + t298;
@@ -707,6 +728,7 @@ extern "C" void panda_mdh_newton_euler_tau_f(const float q[7], const float qd[7]
   const float t311 = t210 * t298 + t224 * t239 + t227 * t240 + t230 * t241 + t237 * t256 + t253 * t309 + t302 - t211 * t297 - t238 * t255 - t252 * t310;
   const float t312 = t211 * t296 + t225 * t239 + t228 * t240 + t231 * t241 + t238 * t254 + t251 * t310 + t303 - t209 * t298 - t236 * t256 - t253 * t308;
   const float t313 = t209 * t297 + t226 * t239 + t229 * t240 + t232 * t241 + t236 * t255 + t252 * t308 + t304 - t210 * t296 - t237 * t254 - t251 * t309;
+  // ---- link 5, backward, (4) and (5) ----
   const float t314 = t197 + t305;
   const float t315 = t198 + t306;
   const float t316 = t199 + t307;
@@ -716,6 +738,7 @@ extern "C" void panda_mdh_newton_euler_tau_f(const float q[7], const float qd[7]
   const float t320 = t156 * t307 + t170 * t185 + t173 * t186 + t176 * t187 + t183 * t202 + t199 * t318 + t311 - t157 * t306 - t184 * t201 - t198 * t319;
   const float t321 = t157 * t305 + t171 * t185 + t174 * t186 + t177 * t187 + t184 * t200 + t197 * t319 + t312 - t155 * t307 - t182 * t202 - t199 * t317;
   const float t322 = t155 * t306 + t172 * t185 + t175 * t186 + t178 * t187 + t182 * t201 + t198 * t317 + t313 - t156 * t305 - t183 * t200 - t197 * t318;
+  // ---- link 4, backward, (4) and (5) ----
   const float t323 = t143 + t314;
   const float t324 = t144 + t315;
   const float t325 = t145 + t316;
@@ -725,6 +748,7 @@ extern "C" void panda_mdh_newton_euler_tau_f(const float q[7], const float qd[7]
   const float t329 = t102 * t316 + t116 * t131 + t119 * t132 + t122 * t133 + t129 * t148 + t145 * t327 + t320 - t103 * t315 - t130 * t147 - t144 * t328;
   const float t330 = t103 * t314 + t117 * t131 + t120 * t132 + t123 * t133 + t130 * t146 + t143 * t328 + t321 - t101 * t316 - t128 * t148 - t145 * t326;
   const float t331 = t101 * t315 + t118 * t131 + t121 * t132 + t124 * t133 + t128 * t147 + t144 * t326 + t322 - t102 * t314 - t129 * t146 - t143 * t327;
+  // ---- link 3, backward, (4) and (5) ----
   const float t332 = t47 + t50;
   const float t333 = t48 + t51;
   const float t334 = t49 + t52;
@@ -761,8 +785,10 @@ extern "C" void panda_mdh_newton_euler_tau_sc(const double s[7], const double c[
   const double c6 = c[5];
   const double s7 = s[6];
   const double c7 = c[6];
+  // ---- link 1, forward, IV-1 and (3) ----
   const double t1 = 0.003875 * c1 - 0.002081 * s1;
   const double t2 = 0.002081 * c1 + 0.003875 * s1;
+  // ---- link 2, forward, IV-1 and (3) ----
   const double t3 = c1 * c2;
   const double t4 = c2 * s1;
   const double t5 = c1 * s2;
@@ -801,6 +827,7 @@ extern "C" void panda_mdh_newton_euler_tau_sc(const double s[7], const double c[
   const double t38 = qd[0] * t25 + t19 * t28 + t22 * t29;
   const double t39 = qd[0] * t26 + t20 * t28 + t23 * t29;
   const double t40 = qd[0] * t27 + t21 * t28 + t24 * t29;
+  // ---- link 3, forward, IV-1 and (3) ----
   const double t41 = c3 * t3 - s1 * s3;
   const double t42 = c1 * s3 + c3 * t4;
   const double t43 = -c3 * s2;
@@ -855,6 +882,7 @@ extern "C" void panda_mdh_newton_euler_tau_sc(const double s[7], const double c[
   const double t92 = t62 * t74 + t65 * t75 + t68 * t76;
   const double t93 = t63 * t74 + t66 * t75 + t69 * t76;
   const double t94 = t64 * t74 + t67 * t75 + t70 * t76;
+  // ---- link 4, forward, IV-1 and (3) ----
   const double t95 = c4 * t41 + s4 * t5;
   const double t96 = c4 * t42 + s4 * t6;
   const double t97 = c2 * s4 + c4 * t43;
@@ -909,6 +937,7 @@ extern "C" void panda_mdh_newton_euler_tau_sc(const double s[7], const double c[
   const double t146 = t116 * t128 + t119 * t129 + t122 * t130;
   const double t147 = t117 * t128 + t120 * t129 + t123 * t130;
   const double t148 = t118 * t128 + t121 * t129 + t124 * t130;
+  // ---- link 5, forward, IV-1 and (3) ----
   const double t149 = c5 * t95 - s5 * t44;
   const double t150 = c5 * t96 - s5 * t45;
   const double t151 = c5 * t97 - s5 * t46;
@@ -963,6 +992,7 @@ extern "C" void panda_mdh_newton_euler_tau_sc(const double s[7], const double c[
   const double t200 = t170 * t182 + t173 * t183 + t176 * t184;
   const double t201 = t171 * t182 + t174 * t183 + t177 * t184;
   const double t202 = t172 * t182 + t175 * t183 + t178 * t184;
+  // ---- link 6, forward, IV-1 and (3) ----
   const double t203 = c6 * t149 + s6 * t98;
   const double t204 = c6 * t150 + s6 * t99;
   const double t205 = c6 * t151 + s6 * t100;
@@ -1017,6 +1047,7 @@ extern "C" void panda_mdh_newton_euler_tau_sc(const double s[7], const double c[
   const double t254 = t224 * t236 + t227 * t237 + t230 * t238;
   const double t255 = t225 * t236 + t228 * t237 + t231 * t238;
   const double t256 = t226 * t236 + t229 * t237 + t232 * t238;
+  // ---- link 7, forward, IV-1 and (3) ----
   const double t257 = c7 * t203 + s7 * t152;
   const double t258 = c7 * t204 + s7 * t153;
   const double t259 = c7 * t205 + s7 * t154;
@@ -1062,9 +1093,11 @@ extern "C" void panda_mdh_newton_euler_tau_sc(const double s[7], const double c[
   const double t299 = t275 * t287 + t278 * t288 + t281 * t289;
   const double t300 = t276 * t287 + t279 * t288 + t282 * t289;
   const double t301 = t277 * t287 + t280 * t288 + t283 * t289;
+  // ---- link 7, backward, (4) and (5) ----
   const double t302 = t264 * t298 + t275 * t290 + t278 * t291 + t281 * t292 + t288 * t301 - t265 * t297 - t289 * t300;
   const double t303 = t265 * t296 + t276 * t290 + t279 * t291 + t282 * t292 + t289 * t299 - t263 * t298 - t287 * t301;
   const double t304 = t263 * t297 + t277 * t290 + t280 * t291 + t283 * t292 + t287 * t300 - t264 * t296 - t288 * t299;
+  // ---- link 6, backward, (4) and (5) ----
   const double t305 = t251 + t296;
   const double t306 = t252 + t297;
   const double t307 = t253 + t298;
@@ -1074,6 +1107,7 @@ extern "C" void panda_mdh_newton_euler_tau_sc(const double s[7], const double c[
   const double t311 = t210 * t298 + t224 * t239 + t227 * t240 + t230 * t241 + t237 * t256 + t253 * t309 + t302 - t211 * t297 - t238 * t255 - t252 * t310;
   const double t312 = t211 * t296 + t225 * t239 + t228 * t240 + t231 * t241 + t238 * t254 + t251 * t310 + t303 - t209 * t298 - t236 * t256 - t253 * t308;
   const double t313 = t209 * t297 + t226 * t239 + t229 * t240 + t232 * t241 + t236 * t255 + t252 * t308 + t304 - t210 * t296 - t237 * t254 - t251 * t309;
+  // ---- link 5, backward, (4) and (5) ----
   const double t314 = t197 + t305;
   const double t315 = t198 + t306;
   const double t316 = t199 + t307;
@@ -1083,6 +1117,7 @@ extern "C" void panda_mdh_newton_euler_tau_sc(const double s[7], const double c[
   const double t320 = t156 * t307 + t170 * t185 + t173 * t186 + t176 * t187 + t183 * t202 + t199 * t318 + t311 - t157 * t306 - t184 * t201 - t198 * t319;
   const double t321 = t157 * t305 + t171 * t185 + t174 * t186 + t177 * t187 + t184 * t200 + t197 * t319 + t312 - t155 * t307 - t182 * t202 - t199 * t317;
   const double t322 = t155 * t306 + t172 * t185 + t175 * t186 + t178 * t187 + t182 * t201 + t198 * t317 + t313 - t156 * t305 - t183 * t200 - t197 * t318;
+  // ---- link 4, backward, (4) and (5) ----
   const double t323 = t143 + t314;
   const double t324 = t144 + t315;
   const double t325 = t145 + t316;
@@ -1092,6 +1127,7 @@ extern "C" void panda_mdh_newton_euler_tau_sc(const double s[7], const double c[
   const double t329 = t102 * t316 + t116 * t131 + t119 * t132 + t122 * t133 + t129 * t148 + t145 * t327 + t320 - t103 * t315 - t130 * t147 - t144 * t328;
   const double t330 = t103 * t314 + t117 * t131 + t120 * t132 + t123 * t133 + t130 * t146 + t143 * t328 + t321 - t101 * t316 - t128 * t148 - t145 * t326;
   const double t331 = t101 * t315 + t118 * t131 + t121 * t132 + t124 * t133 + t128 * t147 + t144 * t326 + t322 - t102 * t314 - t129 * t146 - t143 * t327;
+  // ---- link 3, backward, (4) and (5) ----
   const double t332 = t47 + t50;
   const double t333 = t48 + t51;
   const double t334 = t49 + t52;
@@ -1128,8 +1164,10 @@ extern "C" void panda_mdh_newton_euler_tau_sc_f(const float s[7], const float c[
   const float c6 = c[5];
   const float s7 = s[6];
   const float c7 = c[6];
+  // ---- link 1, forward, IV-1 and (3) ----
   const float t1 = 0.003875f * c1 - 0.002081f * s1;
   const float t2 = 0.002081f * c1 + 0.003875f * s1;
+  // ---- link 2, forward, IV-1 and (3) ----
   const float t3 = c1 * c2;
   const float t4 = c2 * s1;
   const float t5 = c1 * s2;
@@ -1168,6 +1206,7 @@ extern "C" void panda_mdh_newton_euler_tau_sc_f(const float s[7], const float c[
   const float t38 = qd[0] * t25 + t19 * t28 + t22 * t29;
   const float t39 = qd[0] * t26 + t20 * t28 + t23 * t29;
   const float t40 = qd[0] * t27 + t21 * t28 + t24 * t29;
+  // ---- link 3, forward, IV-1 and (3) ----
   const float t41 = c3 * t3 - s1 * s3;
   const float t42 = c1 * s3 + c3 * t4;
   const float t43 = -c3 * s2;
@@ -1222,6 +1261,7 @@ extern "C" void panda_mdh_newton_euler_tau_sc_f(const float s[7], const float c[
   const float t92 = t62 * t74 + t65 * t75 + t68 * t76;
   const float t93 = t63 * t74 + t66 * t75 + t69 * t76;
   const float t94 = t64 * t74 + t67 * t75 + t70 * t76;
+  // ---- link 4, forward, IV-1 and (3) ----
   const float t95 = c4 * t41 + s4 * t5;
   const float t96 = c4 * t42 + s4 * t6;
   const float t97 = c2 * s4 + c4 * t43;
@@ -1276,6 +1316,7 @@ extern "C" void panda_mdh_newton_euler_tau_sc_f(const float s[7], const float c[
   const float t146 = t116 * t128 + t119 * t129 + t122 * t130;
   const float t147 = t117 * t128 + t120 * t129 + t123 * t130;
   const float t148 = t118 * t128 + t121 * t129 + t124 * t130;
+  // ---- link 5, forward, IV-1 and (3) ----
   const float t149 = c5 * t95 - s5 * t44;
   const float t150 = c5 * t96 - s5 * t45;
   const float t151 = c5 * t97 - s5 * t46;
@@ -1330,6 +1371,7 @@ extern "C" void panda_mdh_newton_euler_tau_sc_f(const float s[7], const float c[
   const float t200 = t170 * t182 + t173 * t183 + t176 * t184;
   const float t201 = t171 * t182 + t174 * t183 + t177 * t184;
   const float t202 = t172 * t182 + t175 * t183 + t178 * t184;
+  // ---- link 6, forward, IV-1 and (3) ----
   const float t203 = c6 * t149 + s6 * t98;
   const float t204 = c6 * t150 + s6 * t99;
   const float t205 = c6 * t151 + s6 * t100;
@@ -1384,6 +1426,7 @@ extern "C" void panda_mdh_newton_euler_tau_sc_f(const float s[7], const float c[
   const float t254 = t224 * t236 + t227 * t237 + t230 * t238;
   const float t255 = t225 * t236 + t228 * t237 + t231 * t238;
   const float t256 = t226 * t236 + t229 * t237 + t232 * t238;
+  // ---- link 7, forward, IV-1 and (3) ----
   const float t257 = c7 * t203 + s7 * t152;
   const float t258 = c7 * t204 + s7 * t153;
   const float t259 = c7 * t205 + s7 * t154;
@@ -1429,9 +1472,11 @@ extern "C" void panda_mdh_newton_euler_tau_sc_f(const float s[7], const float c[
   const float t299 = t275 * t287 + t278 * t288 + t281 * t289;
   const float t300 = t276 * t287 + t279 * t288 + t282 * t289;
   const float t301 = t277 * t287 + t280 * t288 + t283 * t289;
+  // ---- link 7, backward, (4) and (5) ----
   const float t302 = t264 * t298 + t275 * t290 + t278 * t291 + t281 * t292 + t288 * t301 - t265 * t297 - t289 * t300;
   const float t303 = t265 * t296 + t276 * t290 + t279 * t291 + t282 * t292 + t289 * t299 - t263 * t298 - t287 * t301;
   const float t304 = t263 * t297 + t277 * t290 + t280 * t291 + t283 * t292 + t287 * t300 - t264 * t296 - t288 * t299;
+  // ---- link 6, backward, (4) and (5) ----
   const float t305 = t251 + t296;
   const float t306 = t252 + t297;
   const float t307 = t253 + t298;
@@ -1441,6 +1486,7 @@ extern "C" void panda_mdh_newton_euler_tau_sc_f(const float s[7], const float c[
   const float t311 = t210 * t298 + t224 * t239 + t227 * t240 + t230 * t241 + t237 * t256 + t253 * t309 + t302 - t211 * t297 - t238 * t255 - t252 * t310;
   const float t312 = t211 * t296 + t225 * t239 + t228 * t240 + t231 * t241 + t238 * t254 + t251 * t310 + t303 - t209 * t298 - t236 * t256 - t253 * t308;
   const float t313 = t209 * t297 + t226 * t239 + t229 * t240 + t232 * t241 + t236 * t255 + t252 * t308 + t304 - t210 * t296 - t237 * t254 - t251 * t309;
+  // ---- link 5, backward, (4) and (5) ----
   const float t314 = t197 + t305;
   const float t315 = t198 + t306;
   const float t316 = t199 + t307;
@@ -1450,6 +1496,7 @@ extern "C" void panda_mdh_newton_euler_tau_sc_f(const float s[7], const float c[
   const float t320 = t156 * t307 + t170 * t185 + t173 * t186 + t176 * t187 + t183 * t202 + t199 * t318 + t311 - t157 * t306 - t184 * t201 - t198 * t319;
   const float t321 = t157 * t305 + t171 * t185 + t174 * t186 + t177 * t187 + t184 * t200 + t197 * t319 + t312 - t155 * t307 - t182 * t202 - t199 * t317;
   const float t322 = t155 * t306 + t172 * t185 + t175 * t186 + t178 * t187 + t182 * t201 + t198 * t317 + t313 - t156 * t305 - t183 * t200 - t197 * t318;
+  // ---- link 4, backward, (4) and (5) ----
   const float t323 = t143 + t314;
   const float t324 = t144 + t315;
   const float t325 = t145 + t316;
@@ -1459,6 +1506,7 @@ extern "C" void panda_mdh_newton_euler_tau_sc_f(const float s[7], const float c[
   const float t329 = t102 * t316 + t116 * t131 + t119 * t132 + t122 * t133 + t129 * t148 + t145 * t327 + t320 - t103 * t315 - t130 * t147 - t144 * t328;
   const float t330 = t103 * t314 + t117 * t131 + t120 * t132 + t123 * t133 + t130 * t146 + t143 * t328 + t321 - t101 * t316 - t128 * t148 - t145 * t326;
   const float t331 = t101 * t315 + t118 * t131 + t121 * t132 + t124 * t133 + t128 * t147 + t144 * t326 + t322 - t102 * t314 - t129 * t146 - t143 * t327;
+  // ---- link 3, backward, (4) and (5) ----
   const float t332 = t47 + t50;
   const float t333 = t48 + t51;
   const float t334 = t49 + t52;

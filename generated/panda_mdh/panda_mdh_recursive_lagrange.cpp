@@ -28,11 +28,13 @@ extern "C" void panda_mdh_recursive_lagrange_tau(const double q[7], const double
   const double c6 = std::cos(q[5]);
   const double s7 = std::sin(q[6]);
   const double c7 = std::cos(q[6]);
+  // ---- link 1, base to tip, W, W-dot, W-ddot (III-1) ----
   const double t1 = -qd[0] * s1;
   const double t2 = c1 * qd[0];
   const double t3 = qd[0] * qd[0];
   const double t4 = -(c1 * t3 + qdd[0] * s1);
   const double t5 = c1 * qdd[0] - s1 * t3;
+  // ---- link 2, base to tip, W, W-dot, W-ddot (III-1) ----
   const double t6 = c1 * c2;
   const double t7 = c2 * s1;
   const double t8 = c1 * s2;
@@ -52,6 +54,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau(const double q[7], const double
   const double t22 = c2 * qd[1] * t17 + qdd[1] * t6 + s2 * t4 - t16 * t8;
   const double t23 = c2 * qd[1] * t18 + qdd[1] * t7 + s2 * t5 - t16 * t9;
   const double t24 = -(c2 * t16 + qdd[1] * s2);
+  // ---- link 3, base to tip, W, W-dot, W-ddot (III-1) ----
   const double t25 = 0.0825 * c3;
   const double t26 = 0.0825 * s3;
   const double t27 = c3 * t6 - s1 * s3;
@@ -85,6 +88,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau(const double q[7], const double
   const double t55 = (s1 * t26 - t25 * t6) * t42 + 0.316 * t22 + qdd[2] * t33 + t19 * t25 - (t18 * t25 + t26 * t43) * qd[2] - t26 * t5;
   const double t56 = (t17 * t25 - t26 * t44) * qd[2] + 0.316 * t23 + qdd[2] * t34 + t20 * t25 + t26 * t4 - (c1 * t26 + t25 * t7) * t42;
   const double t57 = 0.316 * t24 + qdd[2] * t35 + s2 * t25 * t42 + t21 * t25 - qd[2] * t26 * t45;
+  // ---- link 4, base to tip, W, W-dot, W-ddot (III-1) ----
   const double t58 = -0.0825 * c4;
   const double t59 = -0.0825 * s4;
   const double t60 = c4 * t27 + s4 * t8;
@@ -118,6 +122,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau(const double q[7], const double
   const double t88 = (t46 * t58 - t59 * t76) * qd[3] + qdd[3] * t66 + t22 * t59 + t49 * t58 + t55 - (t27 * t58 + t59 * t8) * t75;
   const double t89 = (t47 * t58 - t59 * t77) * qd[3] + qdd[3] * t67 + t23 * t59 + t50 * t58 + t56 - (t28 * t58 + t59 * t9) * t75;
   const double t90 = (t48 * t58 - t59 * t78) * qd[3] + qdd[3] * t68 + t24 * t59 + t51 * t58 + t57 - (c2 * t59 + t29 * t58) * t75;
+  // ---- link 5, base to tip, W, W-dot, W-ddot (III-1) ----
   const double t91 = c5 * t60 - s5 * t30;
   const double t92 = c5 * t61 - s5 * t31;
   const double t93 = c5 * t62 - s5 * t32;
@@ -143,6 +148,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau(const double q[7], const double
   const double t113 = (c5 * t104 - s5 * t79) * qd[4] + c5 * t52 + qdd[4] * t91 + s5 * t82 - t100 * t94;
   const double t114 = (c5 * t105 - s5 * t80) * qd[4] + c5 * t53 + qdd[4] * t92 + s5 * t83 - t100 * t95;
   const double t115 = (c5 * t106 - s5 * t81) * qd[4] + c5 * t54 + qdd[4] * t93 + s5 * t84 - t100 * t96;
+  // ---- link 6, base to tip, W, W-dot, W-ddot (III-1) ----
   const double t116 = 0.088 * c6;
   const double t117 = 0.088 * s6;
   const double t118 = c6 * t91 + s6 * t63;
@@ -170,6 +176,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau(const double q[7], const double
   const double t140 = (t107 * t116 - t117 * t128) * qd[5] + qdd[5] * t124 + t101 + t110 * t116 + t117 * t85 - (t116 * t91 + t117 * t63) * t127;
   const double t141 = (t108 * t116 - t117 * t129) * qd[5] + qdd[5] * t125 + t102 + t111 * t116 + t117 * t86 - (t116 * t92 + t117 * t64) * t127;
   const double t142 = (t109 * t116 - t117 * t130) * qd[5] + qdd[5] * t126 + t103 + t112 * t116 + t117 * t87 - (t116 * t93 + t117 * t65) * t127;
+  // ---- link 7, base to tip, W, W-dot, W-ddot (III-1) ----
   const double t143 = c7 * t118 + s7 * t94;
   const double t144 = c7 * t119 + s7 * t95;
   const double t145 = c7 * t120 + s7 * t96;
@@ -186,12 +193,14 @@ extern "C" void panda_mdh_recursive_lagrange_tau(const double q[7], const double
   const double t156 = c7 * t113 - (c7 * t150 + s7 * t131) * qd[6] - qdd[6] * t143 - s7 * t134 - t146 * t149;
   const double t157 = c7 * t114 - (c7 * t151 + s7 * t132) * qd[6] - qdd[6] * t144 - s7 * t135 - t147 * t149;
   const double t158 = c7 * t115 - (c7 * t152 + s7 * t133) * qd[6] - qdd[6] * t145 - s7 * t136 - t148 * t149;
+  // ---- link 7, tip to base, D_i, c_i, F_i (III-2) ----
   const double t159 = 0.000395108718315752 * t156 + 0.001244354094419858 * t153 + 0.001672482661783778 * t137 + 0.007735484874 * t140;
   const double t160 = 0.000395108718315752 * t153 + 0.000548359106408232 * t137 + 0.003665297872941088 * t156 - 0.003127439544 * t140;
   const double t161 = 0.000395108718315752 * t157 + 0.001244354094419858 * t154 + 0.001672482661783778 * t138 + 0.007735484874 * t141;
   const double t162 = 0.000395108718315752 * t154 + 0.000548359106408232 * t138 + 0.003665297872941088 * t157 - 0.003127439544 * t141;
   const double t163 = 0.000395108718315752 * t158 + 0.001244354094419858 * t155 + 0.001672482661783778 * t139 + 0.007735484874 * t142;
   const double t164 = 0.000395108718315752 * t155 + 0.000548359106408232 * t139 + 0.003665297872941088 * t158 - 0.003127439544 * t142;
+  // ---- link 6, tip to base, D_i, c_i, F_i (III-2) ----
   const double t165 = 0.001646148903498685 * t113 + 0.005204210384267555 * t134 + c7 * t159 - 0.000546243707396685 * t137 - 0.046415223305 * t140 - s7 * t160;
   const double t166 = 0.000548359106408232 * t156 + 0.001672482661783778 * t153 + 0.013508337745659894 * t137 + 0.068832705569 * t140 + 9.3569097314605e-05 * t113 - 0.000546243707396685 * t134;
   const double t167 = 0.007735484874 * t153 + 0.068832705569 * t137 + 2.402077 * t140 - 0.003127439544 * t156 - 0.017527158935 * t113 - 0.046415223305 * t134;
@@ -202,6 +211,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau(const double q[7], const double
   const double t172 = 0.000548359106408232 * t158 + 0.001672482661783778 * t155 + 0.013508337745659894 * t139 + 0.068832705569 * t142 + 9.3569097314605e-05 * t115 - 0.000546243707396685 * t136;
   const double t173 = 0.007735484874 * t155 + 0.068832705569 * t139 + 2.402077 * t142 - 0.003127439544 * t158 - 0.017527158935 * t115 - 0.046415223305 * t136;
   const double t174 = 0.003127439544 * s7 + 0.007735484874 * c7 - 0.046415223305;
+  // ---- link 5, tip to base, D_i, c_i, F_i (III-2) ----
   const double t175 = 0.001451156065026714 * t110 + 0.004600245517563106 * t85 + c6 * t165 + s6 * t166 + t116 * t167 - 0.00151524447332703 * t113 - 0.014653732538 * t101;
   const double t176 = 0.001646148903498685 * t134 + 0.00216405205209813 * t85 + 0.010045187828321245 * t113 + 9.3569097314605e-05 * t137 + c7 * t160 + s7 * t159 - 0.00151524447332703 * t110 - 0.017527158935 * t140 - 0.05034347249 * t101;
   const double t177 = 1.225946 * t101 + t167 - 0.014653732538 * t110 - 0.047121686402 * t85 - 0.05034347249 * t113;
@@ -213,6 +223,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau(const double q[7], const double
   const double t183 = 1.225946 * t103 + t173 - 0.014653732538 * t112 - 0.047121686402 * t87 - 0.05034347249 * t115;
   const double t184 = 0.068832705569 * s6 + 2.402077 * t116 + c6 * t174 - 0.014653732538;
   const double t185 = 0.007735484874 * s7 - 0.003127439544 * c7 - 0.067870631425;
+  // ---- link 4, tip to base, D_i, c_i, F_i (III-2) ----
   const double t186 = 0.00319232048678665 * t85 + 0.0042210656934489 * t52 + 0.0140974827270655 * t82 + 0.10523296035 * t88 + c5 * t175 + s5 * t176;
   const double t187 = 0.00164448757736927 * t52 + 0.00216405205209813 * t113 + 0.00319232048678665 * t82 + 0.004600245517563106 * t110 + 0.08644121069970777 * t85 + 0.374644408005 * t88 + 0.384 * t177 + s6 * t165 + t117 * t167 - 0.047121686402 * t101 - c6 * t166;
   const double t188 = 0.09850206933 * t52 + 0.10523296035 * t82 + 0.374644408005 * t85 + 3.587895 * t88 + t177;
@@ -224,6 +235,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau(const double q[7], const double
   const double t194 = 0.09850206933 * t54 + 0.10523296035 * t84 + 0.374644408005 * t87 + 3.587895 * t90 + t183;
   const double t195 = 0.10523296035 + c5 * t184 + s5 * t185;
   const double t196 = 1.720683553603 + 2.402077 * t117 + s6 * t174 - 0.068832705569 * c6;
+  // ---- link 3, tip to base, D_i, c_i, F_i (III-2) ----
   const double t197 = 0.002206822906484256 * t52 + 0.014631635510147695 * t49 + 0.023201109521222257 * t22 + c4 * t186 + t188 * t58 - 0.177515105128 * t55 - s4 * t187;
   const double t198 = 0.00164448757736927 * t85 + 0.002206822906484256 * t49 + 0.0042210656934489 * t82 + 0.022178148964878235 * t52 + 0.09850206933 * t88 + c5 * t176 - 0.004377257121839584 * t22 - 0.126729164208 * t55 - s5 * t175;
   const double t199 = 3.228604 * t55 + t188 - 0.126729164208 * t52 - 0.177515105128 * t49 - 0.214708623208 * t22;
@@ -235,10 +247,12 @@ extern "C" void panda_mdh_recursive_lagrange_tau(const double q[7], const double
   const double t205 = 3.228604 * t57 + t194 - 0.126729164208 * t54 - 0.177515105128 * t51 - 0.214708623208 * t24;
   const double t206 = 7.215918 * t58 + c4 * t195 - 0.177515105128 - s4 * t196;
   const double t207 = c5 * t185 - 0.028227094878 - s5 * t184;
+  // ---- link 2, tip to base, D_i, c_i, F_i (III-2) ----
   const double t208 = 0.01026110182100817 * t5 + 0.023077882494931805 * t19 + c3 * t197 + s3 * t198 + t199 * t25 - 0.00398335888393552 * t22;
   const double t209 = 0.023201109521222257 * t49 + 0.04901916226733682 * t22 + 0.316 * t199 + c4 * t187 + s4 * t186 + t188 * t59 - 0.0007689361029464 * t5 - 0.00398335888393552 * t19 - 0.004377257121839584 * t52 - 0.214708623208 * t55;
   const double t210 = 0.023077882494931805 * t20 + c3 * t200 + s3 * t201 + t202 * t25 - 0.00398335888393552 * t23 - 0.01026110182100817 * t4;
   const double t211 = 0.0007689361029464 * t4 + 0.023201109521222257 * t50 + 0.04901916226733682 * t23 + 0.316 * t202 + c4 * t190 + s4 * t189 + t191 * t59 - 0.00398335888393552 * t20 - 0.004377257121839584 * t53 - 0.214708623208 * t56;
+  // ---- link 1, tip to base, D_i, c_i, F_i (III-2) ----
   const double t212 = -0.0001790829744405 * t5;
   const double t213 = 0.0001790829744405 * t4;
   tau[0] = (0.0062531379269375 * t5 + c2 * t210 + s2 * t211 + t213) * c1 - (0.0007689361029464 * t22 + s3 * t197 + t199 * t26 + t213 - 0.008006428067536875 * t5 - 0.01026110182100817 * t19 - c3 * t198) * c1 - (0.0007689361029464 * t23 + 0.008006428067536875 * t4 + s3 * t200 + t202 * t26 - 0.01026110182100817 * t20 - c3 * t201 - t212) * s1 - (0.0062531379269375 * t4 + c2 * t208 + s2 * t209 + t212) * s1;
@@ -270,11 +284,13 @@ extern "C" void panda_mdh_recursive_lagrange_tau_f(const float q[7], const float
   const float c6 = std::cos(q[5]);
   const float s7 = std::sin(q[6]);
   const float c7 = std::cos(q[6]);
+  // ---- link 1, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t1 = -qd[0] * s1;
   const float t2 = c1 * qd[0];
   const float t3 = qd[0] * qd[0];
   const float t4 = -(c1 * t3 + qdd[0] * s1);
   const float t5 = c1 * qdd[0] - s1 * t3;
+  // ---- link 2, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t6 = c1 * c2;
   const float t7 = c2 * s1;
   const float t8 = c1 * s2;
@@ -294,6 +310,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau_f(const float q[7], const float
   const float t22 = c2 * qd[1] * t17 + qdd[1] * t6 + s2 * t4 - t16 * t8;
   const float t23 = c2 * qd[1] * t18 + qdd[1] * t7 + s2 * t5 - t16 * t9;
   const float t24 = -(c2 * t16 + qdd[1] * s2);
+  // ---- link 3, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t25 = 0.0825f * c3;
   const float t26 = 0.0825f * s3;
   const float t27 = c3 * t6 - s1 * s3;
@@ -327,6 +344,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau_f(const float q[7], const float
   const float t55 = (s1 * t26 - t25 * t6) * t42 + 0.316f * t22 + qdd[2] * t33 + t19 * t25 - (t18 * t25 + t26 * t43) * qd[2] - t26 * t5;
   const float t56 = (t17 * t25 - t26 * t44) * qd[2] + 0.316f * t23 + qdd[2] * t34 + t20 * t25 + t26 * t4 - (c1 * t26 + t25 * t7) * t42;
   const float t57 = 0.316f * t24 + qdd[2] * t35 + s2 * t25 * t42 + t21 * t25 - qd[2] * t26 * t45;
+  // ---- link 4, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t58 = -0.0825f * c4;
   const float t59 = -0.0825f * s4;
   const float t60 = c4 * t27 + s4 * t8;
@@ -360,6 +378,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau_f(const float q[7], const float
   const float t88 = (t46 * t58 - t59 * t76) * qd[3] + qdd[3] * t66 + t22 * t59 + t49 * t58 + t55 - (t27 * t58 + t59 * t8) * t75;
   const float t89 = (t47 * t58 - t59 * t77) * qd[3] + qdd[3] * t67 + t23 * t59 + t50 * t58 + t56 - (t28 * t58 + t59 * t9) * t75;
   const float t90 = (t48 * t58 - t59 * t78) * qd[3] + qdd[3] * t68 + t24 * t59 + t51 * t58 + t57 - (c2 * t59 + t29 * t58) * t75;
+  // ---- link 5, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t91 = c5 * t60 - s5 * t30;
   const float t92 = c5 * t61 - s5 * t31;
   const float t93 = c5 * t62 - s5 * t32;
@@ -385,6 +404,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau_f(const float q[7], const float
   const float t113 = (c5 * t104 - s5 * t79) * qd[4] + c5 * t52 + qdd[4] * t91 + s5 * t82 - t100 * t94;
   const float t114 = (c5 * t105 - s5 * t80) * qd[4] + c5 * t53 + qdd[4] * t92 + s5 * t83 - t100 * t95;
   const float t115 = (c5 * t106 - s5 * t81) * qd[4] + c5 * t54 + qdd[4] * t93 + s5 * t84 - t100 * t96;
+  // ---- link 6, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t116 = 0.088f * c6;
   const float t117 = 0.088f * s6;
   const float t118 = c6 * t91 + s6 * t63;
@@ -412,6 +432,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau_f(const float q[7], const float
   const float t140 = (t107 * t116 - t117 * t128) * qd[5] + qdd[5] * t124 + t101 + t110 * t116 + t117 * t85 - (t116 * t91 + t117 * t63) * t127;
   const float t141 = (t108 * t116 - t117 * t129) * qd[5] + qdd[5] * t125 + t102 + t111 * t116 + t117 * t86 - (t116 * t92 + t117 * t64) * t127;
   const float t142 = (t109 * t116 - t117 * t130) * qd[5] + qdd[5] * t126 + t103 + t112 * t116 + t117 * t87 - (t116 * t93 + t117 * t65) * t127;
+  // ---- link 7, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t143 = c7 * t118 + s7 * t94;
   const float t144 = c7 * t119 + s7 * t95;
   const float t145 = c7 * t120 + s7 * t96;
@@ -428,12 +449,14 @@ extern "C" void panda_mdh_recursive_lagrange_tau_f(const float q[7], const float
   const float t156 = c7 * t113 - (c7 * t150 + s7 * t131) * qd[6] - qdd[6] * t143 - s7 * t134 - t146 * t149;
   const float t157 = c7 * t114 - (c7 * t151 + s7 * t132) * qd[6] - qdd[6] * t144 - s7 * t135 - t147 * t149;
   const float t158 = c7 * t115 - (c7 * t152 + s7 * t133) * qd[6] - qdd[6] * t145 - s7 * t136 - t148 * t149;
+  // ---- link 7, tip to base, D_i, c_i, F_i (III-2) ----
   const float t159 = 0.0003951087f * t156 + 0.0012443541f * t153 + 0.0016724827f * t137 + 0.0077354847f * t140;
   const float t160 = 0.0003951087f * t153 + 0.0005483591f * t137 + 0.0036652978f * t156 - 0.0031274396f * t140;
   const float t161 = 0.0003951087f * t157 + 0.0012443541f * t154 + 0.0016724827f * t138 + 0.0077354847f * t141;
   const float t162 = 0.0003951087f * t154 + 0.0005483591f * t138 + 0.0036652978f * t157 - 0.0031274396f * t141;
   const float t163 = 0.0003951087f * t158 + 0.0012443541f * t155 + 0.0016724827f * t139 + 0.0077354847f * t142;
   const float t164 = 0.0003951087f * t155 + 0.0005483591f * t139 + 0.0036652978f * t158 - 0.0031274396f * t142;
+  // ---- link 6, tip to base, D_i, c_i, F_i (III-2) ----
   const float t165 = 0.0016461489f * t113 + 0.0052042105f * t134 + c7 * t159 - 0.0005462437f * t137 - 0.046415225f * t140 - s7 * t160;
   const float t166 = 0.0005483591f * t156 + 0.0016724827f * t153 + 0.013508338f * t137 + 0.0688327f * t140 + 9.35691e-05f * t113 - 0.0005462437f * t134;
   const float t167 = 0.0077354847f * t153 + 0.0688327f * t137 + 2.402077f * t140 - 0.0031274396f * t156 - 0.01752716f * t113 - 0.046415225f * t134;
@@ -444,6 +467,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau_f(const float q[7], const float
   const float t172 = 0.0005483591f * t158 + 0.0016724827f * t155 + 0.013508338f * t139 + 0.0688327f * t142 + 9.35691e-05f * t115 - 0.0005462437f * t136;
   const float t173 = 0.0077354847f * t155 + 0.0688327f * t139 + 2.402077f * t142 - 0.0031274396f * t158 - 0.01752716f * t115 - 0.046415225f * t136;
   const float t174 = 0.0031274396f * s7 + 0.0077354847f * c7 - 0.046415225f;
+  // ---- link 5, tip to base, D_i, c_i, F_i (III-2) ----
   const float t175 = 0.0014511561f * t110 + 0.0046002455f * t85 + c6 * t165 + s6 * t166 + t116 * t167 - 0.0015152445f * t113 - 0.014653733f * t101;
   const float t176 = 0.0016461489f * t134 + 0.002164052f * t85 + 0.010045188f * t113 + 9.35691e-05f * t137 + c7 * t160 + s7 * t159 - 0.0015152445f * t110 - 0.01752716f * t140 - 0.050343473f * t101;
   const float t177 = 1.225946f * t101 + t167 - 0.014653733f * t110 - 0.047121685f * t85 - 0.050343473f * t113;
@@ -455,6 +479,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau_f(const float q[7], const float
   const float t183 = 1.225946f * t103 + t173 - 0.014653733f * t112 - 0.047121685f * t87 - 0.050343473f * t115;
   const float t184 = 0.0688327f * s6 + 2.402077f * t116 + c6 * t174 - 0.014653733f;
   const float t185 = 0.0077354847f * s7 - 0.0031274396f * c7 - 0.06787063f;
+  // ---- link 4, tip to base, D_i, c_i, F_i (III-2) ----
   const float t186 = 0.0031923205f * t85 + 0.004221066f * t52 + 0.014097483f * t82 + 0.10523296f * t88 + c5 * t175 + s5 * t176;
   const float t187 = 0.0016444876f * t52 + 0.002164052f * t113 + 0.0031923205f * t82 + 0.0046002455f * t110 + 0.08644121f * t85 + 0.3746444f * t88 + 0.384f * t177 + s6 * t165 + t117 * t167 - 0.047121685f * t101 - c6 * t166;
   const float t188 = 0.09850207f * t52 + 0.10523296f * t82 + 0.3746444f * t85 + 3.587895f * t88 + t177;
@@ -466,6 +491,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau_f(const float q[7], const float
   const float t194 = 0.09850207f * t54 + 0.10523296f * t84 + 0.3746444f * t87 + 3.587895f * t90 + t183;
   const float t195 = 0.10523296f + c5 * t184 + s5 * t185;
   const float t196 = 1.7206836f + 2.402077f * t117 + s6 * t174 - 0.0688327f * c6;
+  // ---- link 3, tip to base, D_i, c_i, F_i (III-2) ----
   const float t197 = 0.0022068229f * t52 + 0.0146316355f * t49 + 0.02320111f * t22 + c4 * t186 + t188 * t58 - 0.1775151f * t55 - s4 * t187;
   const float t198 = 0.0016444876f * t85 + 0.0022068229f * t49 + 0.004221066f * t82 + 0.022178149f * t52 + 0.09850207f * t88 + c5 * t176 - 0.004377257f * t22 - 0.12672916f * t55 - s5 * t175;
   const float t199 = 3.228604f * t55 + t188 - 0.12672916f * t52 - 0.1775151f * t49 - 0.21470863f * t22;
@@ -477,10 +503,12 @@ extern "C" void panda_mdh_recursive_lagrange_tau_f(const float q[7], const float
   const float t205 = 3.228604f * t57 + t194 - 0.12672916f * t54 - 0.1775151f * t51 - 0.21470863f * t24;
   const float t206 = 7.215918f * t58 + c4 * t195 - 0.1775151f - s4 * t196;
   const float t207 = c5 * t185 - 0.028227095f - s5 * t184;
+  // ---- link 2, tip to base, D_i, c_i, F_i (III-2) ----
   const float t208 = 0.010261102f * t5 + 0.023077883f * t19 + c3 * t197 + s3 * t198 + t199 * t25 - 0.003983359f * t22;
   const float t209 = 0.02320111f * t49 + 0.04901916f * t22 + 0.316f * t199 + c4 * t187 + s4 * t186 + t188 * t59 - 0.0007689361f * t5 - 0.003983359f * t19 - 0.004377257f * t52 - 0.21470863f * t55;
   const float t210 = 0.023077883f * t20 + c3 * t200 + s3 * t201 + t202 * t25 - 0.003983359f * t23 - 0.010261102f * t4;
   const float t211 = 0.0007689361f * t4 + 0.02320111f * t50 + 0.04901916f * t23 + 0.316f * t202 + c4 * t190 + s4 * t189 + t191 * t59 - 0.003983359f * t20 - 0.004377257f * t53 - 0.21470863f * t56;
+  // ---- link 1, tip to base, D_i, c_i, F_i (III-2) ----
   const float t212 = -0.00017908297f * t5;
   const float t213 = 0.00017908297f * t4;
   tau[0] = (0.0062531377f * t5 + c2 * t210 + s2 * t211 + t213) * c1 - (0.0007689361f * t22 + s3 * t197 + t199 * t26 + t213 - 0.008006428f * t5 - 0.010261102f * t19 - c3 * t198) * c1 - (0.0007689361f * t23 + 0.008006428f * t4 + s3 * t200 + t202 * t26 - 0.010261102f * t20 - c3 * t201 - t212) * s1 - (0.0062531377f * t4 + c2 * t208 + s2 * t209 + t212) * s1;
@@ -513,11 +541,13 @@ extern "C" void panda_mdh_recursive_lagrange_tau_sc(const double s[7], const dou
   const double c6 = c[5];
   const double s7 = s[6];
   const double c7 = c[6];
+  // ---- link 1, base to tip, W, W-dot, W-ddot (III-1) ----
   const double t1 = -qd[0] * s1;
   const double t2 = c1 * qd[0];
   const double t3 = qd[0] * qd[0];
   const double t4 = -(c1 * t3 + qdd[0] * s1);
   const double t5 = c1 * qdd[0] - s1 * t3;
+  // ---- link 2, base to tip, W, W-dot, W-ddot (III-1) ----
   const double t6 = c1 * c2;
   const double t7 = c2 * s1;
   const double t8 = c1 * s2;
@@ -537,6 +567,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau_sc(const double s[7], const dou
   const double t22 = c2 * qd[1] * t17 + qdd[1] * t6 + s2 * t4 - t16 * t8;
   const double t23 = c2 * qd[1] * t18 + qdd[1] * t7 + s2 * t5 - t16 * t9;
   const double t24 = -(c2 * t16 + qdd[1] * s2);
+  // ---- link 3, base to tip, W, W-dot, W-ddot (III-1) ----
   const double t25 = 0.0825 * c3;
   const double t26 = 0.0825 * s3;
   const double t27 = c3 * t6 - s1 * s3;
@@ -570,6 +601,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau_sc(const double s[7], const dou
   const double t55 = (s1 * t26 - t25 * t6) * t42 + 0.316 * t22 + qdd[2] * t33 + t19 * t25 - (t18 * t25 + t26 * t43) * qd[2] - t26 * t5;
   const double t56 = (t17 * t25 - t26 * t44) * qd[2] + 0.316 * t23 + qdd[2] * t34 + t20 * t25 + t26 * t4 - (c1 * t26 + t25 * t7) * t42;
   const double t57 = 0.316 * t24 + qdd[2] * t35 + s2 * t25 * t42 + t21 * t25 - qd[2] * t26 * t45;
+  // ---- link 4, base to tip, W, W-dot, W-ddot (III-1) ----
   const double t58 = -0.0825 * c4;
   const double t59 = -0.0825 * s4;
   const double t60 = c4 * t27 + s4 * t8;
@@ -603,6 +635,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau_sc(const double s[7], const dou
   const double t88 = (t46 * t58 - t59 * t76) * qd[3] + qdd[3] * t66 + t22 * t59 + t49 * t58 + t55 - (t27 * t58 + t59 * t8) * t75;
   const double t89 = (t47 * t58 - t59 * t77) * qd[3] + qdd[3] * t67 + t23 * t59 + t50 * t58 + t56 - (t28 * t58 + t59 * t9) * t75;
   const double t90 = (t48 * t58 - t59 * t78) * qd[3] + qdd[3] * t68 + t24 * t59 + t51 * t58 + t57 - (c2 * t59 + t29 * t58) * t75;
+  // ---- link 5, base to tip, W, W-dot, W-ddot (III-1) ----
   const double t91 = c5 * t60 - s5 * t30;
   const double t92 = c5 * t61 - s5 * t31;
   const double t93 = c5 * t62 - s5 * t32;
@@ -628,6 +661,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau_sc(const double s[7], const dou
   const double t113 = (c5 * t104 - s5 * t79) * qd[4] + c5 * t52 + qdd[4] * t91 + s5 * t82 - t100 * t94;
   const double t114 = (c5 * t105 - s5 * t80) * qd[4] + c5 * t53 + qdd[4] * t92 + s5 * t83 - t100 * t95;
   const double t115 = (c5 * t106 - s5 * t81) * qd[4] + c5 * t54 + qdd[4] * t93 + s5 * t84 - t100 * t96;
+  // ---- link 6, base to tip, W, W-dot, W-ddot (III-1) ----
   const double t116 = 0.088 * c6;
   const double t117 = 0.088 * s6;
   const double t118 = c6 * t91 + s6 * t63;
@@ -655,6 +689,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau_sc(const double s[7], const dou
   const double t140 = (t107 * t116 - t117 * t128) * qd[5] + qdd[5] * t124 + t101 + t110 * t116 + t117 * t85 - (t116 * t91 + t117 * t63) * t127;
   const double t141 = (t108 * t116 - t117 * t129) * qd[5] + qdd[5] * t125 + t102 + t111 * t116 + t117 * t86 - (t116 * t92 + t117 * t64) * t127;
   const double t142 = (t109 * t116 - t117 * t130) * qd[5] + qdd[5] * t126 + t103 + t112 * t116 + t117 * t87 - (t116 * t93 + t117 * t65) * t127;
+  // ---- link 7, base to tip, W, W-dot, W-ddot (III-1) ----
   const double t143 = c7 * t118 + s7 * t94;
   const double t144 = c7 * t119 + s7 * t95;
   const double t145 = c7 * t120 + s7 * t96;
@@ -671,12 +706,14 @@ extern "C" void panda_mdh_recursive_lagrange_tau_sc(const double s[7], const dou
   const double t156 = c7 * t113 - (c7 * t150 + s7 * t131) * qd[6] - qdd[6] * t143 - s7 * t134 - t146 * t149;
   const double t157 = c7 * t114 - (c7 * t151 + s7 * t132) * qd[6] - qdd[6] * t144 - s7 * t135 - t147 * t149;
   const double t158 = c7 * t115 - (c7 * t152 + s7 * t133) * qd[6] - qdd[6] * t145 - s7 * t136 - t148 * t149;
+  // ---- link 7, tip to base, D_i, c_i, F_i (III-2) ----
   const double t159 = 0.000395108718315752 * t156 + 0.001244354094419858 * t153 + 0.001672482661783778 * t137 + 0.007735484874 * t140;
   const double t160 = 0.000395108718315752 * t153 + 0.000548359106408232 * t137 + 0.003665297872941088 * t156 - 0.003127439544 * t140;
   const double t161 = 0.000395108718315752 * t157 + 0.001244354094419858 * t154 + 0.001672482661783778 * t138 + 0.007735484874 * t141;
   const double t162 = 0.000395108718315752 * t154 + 0.000548359106408232 * t138 + 0.003665297872941088 * t157 - 0.003127439544 * t141;
   const double t163 = 0.000395108718315752 * t158 + 0.001244354094419858 * t155 + 0.001672482661783778 * t139 + 0.007735484874 * t142;
   const double t164 = 0.000395108718315752 * t155 + 0.000548359106408232 * t139 + 0.003665297872941088 * t158 - 0.003127439544 * t142;
+  // ---- link 6, tip to base, D_i, c_i, F_i (III-2) ----
   const double t165 = 0.001646148903498685 * t113 + 0.005204210384267555 * t134 + c7 * t159 - 0.000546243707396685 * t137 - 0.046415223305 * t140 - s7 * t160;
   const double t166 = 0.000548359106408232 * t156 + 0.001672482661783778 * t153 + 0.013508337745659894 * t137 + 0.068832705569 * t140 + 9.3569097314605e-05 * t113 - 0.000546243707396685 * t134;
   const double t167 = 0.007735484874 * t153 + 0.068832705569 * t137 + 2.402077 * t140 - 0.003127439544 * t156 - 0.017527158935 * t113 - 0.046415223305 * t134;
@@ -687,6 +724,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau_sc(const double s[7], const dou
   const double t172 = 0.000548359106408232 * t158 + 0.001672482661783778 * t155 + 0.013508337745659894 * t139 + 0.068832705569 * t142 + 9.3569097314605e-05 * t115 - 0.000546243707396685 * t136;
   const double t173 = 0.007735484874 * t155 + 0.068832705569 * t139 + 2.402077 * t142 - 0.003127439544 * t158 - 0.017527158935 * t115 - 0.046415223305 * t136;
   const double t174 = 0.003127439544 * s7 + 0.007735484874 * c7 - 0.046415223305;
+  // ---- link 5, tip to base, D_i, c_i, F_i (III-2) ----
   const double t175 = 0.001451156065026714 * t110 + 0.004600245517563106 * t85 + c6 * t165 + s6 * t166 + t116 * t167 - 0.00151524447332703 * t113 - 0.014653732538 * t101;
   const double t176 = 0.001646148903498685 * t134 + 0.00216405205209813 * t85 + 0.010045187828321245 * t113 + 9.3569097314605e-05 * t137 + c7 * t160 + s7 * t159 - 0.00151524447332703 * t110 - 0.017527158935 * t140 - 0.05034347249 * t101;
   const double t177 = 1.225946 * t101 + t167 - 0.014653732538 * t110 - 0.047121686402 * t85 - 0.05034347249 * t113;
@@ -698,6 +736,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau_sc(const double s[7], const dou
   const double t183 = 1.225946 * t103 + t173 - 0.014653732538 * t112 - 0.047121686402 * t87 - 0.05034347249 * t115;
   const double t184 = 0.068832705569 * s6 + 2.402077 * t116 + c6 * t174 - 0.014653732538;
   const double t185 = 0.007735484874 * s7 - 0.003127439544 * c7 - 0.067870631425;
+  // ---- link 4, tip to base, D_i, c_i, F_i (III-2) ----
   const double t186 = 0.00319232048678665 * t85 + 0.0042210656934489 * t52 + 0.0140974827270655 * t82 + 0.10523296035 * t88 + c5 * t175 + s5 * t176;
   const double t187 = 0.00164448757736927 * t52 + 0.00216405205209813 * t113 + 0.00319232048678665 * t82 + 0.004600245517563106 * t110 + 0.08644121069970777 * t85 + 0.374644408005 * t88 + 0.384 * t177 + s6 * t165 + t117 * t167 - 0.047121686402 * t101 - c6 * t166;
   const double t188 = 0.09850206933 * t52 + 0.10523296035 * t82 + 0.374644408005 * t85 + 3.587895 * t88 + t177;
@@ -709,6 +748,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau_sc(const double s[7], const dou
   const double t194 = 0.09850206933 * t54 + 0.10523296035 * t84 + 0.374644408005 * t87 + 3.587895 * t90 + t183;
   const double t195 = 0.10523296035 + c5 * t184 + s5 * t185;
   const double t196 = 1.720683553603 + 2.402077 * t117 + s6 * t174 - 0.068832705569 * c6;
+  // ---- link 3, tip to base, D_i, c_i, F_i (III-2) ----
   const double t197 = 0.002206822906484256 * t52 + 0.014631635510147695 * t49 + 0.023201109521222257 * t22 + c4 * t186 + t188 * t58 - 0.177515105128 * t55 - s4 * t187;
   const double t198 = 0.00164448757736927 * t85 + 0.002206822906484256 * t49 + 0.0042210656934489 * t82 + 0.022178148964878235 * t52 + 0.09850206933 * t88 + c5 * t176 - 0.004377257121839584 * t22 - 0.126729164208 * t55 - s5 * t175;
   const double t199 = 3.228604 * t55 + t188 - 0.126729164208 * t52 - 0.177515105128 * t49 - 0.214708623208 * t22;
@@ -720,10 +760,12 @@ extern "C" void panda_mdh_recursive_lagrange_tau_sc(const double s[7], const dou
   const double t205 = 3.228604 * t57 + t194 - 0.126729164208 * t54 - 0.177515105128 * t51 - 0.214708623208 * t24;
   const double t206 = 7.215918 * t58 + c4 * t195 - 0.177515105128 - s4 * t196;
   const double t207 = c5 * t185 - 0.028227094878 - s5 * t184;
+  // ---- link 2, tip to base, D_i, c_i, F_i (III-2) ----
   const double t208 = 0.01026110182100817 * t5 + 0.023077882494931805 * t19 + c3 * t197 + s3 * t198 + t199 * t25 - 0.00398335888393552 * t22;
   const double t209 = 0.023201109521222257 * t49 + 0.04901916226733682 * t22 + 0.316 * t199 + c4 * t187 + s4 * t186 + t188 * t59 - 0.0007689361029464 * t5 - 0.00398335888393552 * t19 - 0.004377257121839584 * t52 - 0.214708623208 * t55;
   const double t210 = 0.023077882494931805 * t20 + c3 * t200 + s3 * t201 + t202 * t25 - 0.00398335888393552 * t23 - 0.01026110182100817 * t4;
   const double t211 = 0.0007689361029464 * t4 + 0.023201109521222257 * t50 + 0.04901916226733682 * t23 + 0.316 * t202 + c4 * t190 + s4 * t189 + t191 * t59 - 0.00398335888393552 * t20 - 0.004377257121839584 * t53 - 0.214708623208 * t56;
+  // ---- link 1, tip to base, D_i, c_i, F_i (III-2) ----
   const double t212 = -0.0001790829744405 * t5;
   const double t213 = 0.0001790829744405 * t4;
   tau[0] = (0.0062531379269375 * t5 + c2 * t210 + s2 * t211 + t213) * c1 - (0.0007689361029464 * t22 + s3 * t197 + t199 * t26 + t213 - 0.008006428067536875 * t5 - 0.01026110182100817 * t19 - c3 * t198) * c1 - (0.0007689361029464 * t23 + 0.008006428067536875 * t4 + s3 * t200 + t202 * t26 - 0.01026110182100817 * t20 - c3 * t201 - t212) * s1 - (0.0062531379269375 * t4 + c2 * t208 + s2 * t209 + t212) * s1;
@@ -756,11 +798,13 @@ extern "C" void panda_mdh_recursive_lagrange_tau_sc_f(const float s[7], const fl
   const float c6 = c[5];
   const float s7 = s[6];
   const float c7 = c[6];
+  // ---- link 1, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t1 = -qd[0] * s1;
   const float t2 = c1 * qd[0];
   const float t3 = qd[0] * qd[0];
   const float t4 = -(c1 * t3 + qdd[0] * s1);
   const float t5 = c1 * qdd[0] - s1 * t3;
+  // ---- link 2, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t6 = c1 * c2;
   const float t7 = c2 * s1;
   const float t8 = c1 * s2;
@@ -780,6 +824,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau_sc_f(const float s[7], const fl
   const float t22 = c2 * qd[1] * t17 + qdd[1] * t6 + s2 * t4 - t16 * t8;
   const float t23 = c2 * qd[1] * t18 + qdd[1] * t7 + s2 * t5 - t16 * t9;
   const float t24 = -(c2 * t16 + qdd[1] * s2);
+  // ---- link 3, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t25 = 0.0825f * c3;
   const float t26 = 0.0825f * s3;
   const float t27 = c3 * t6 - s1 * s3;
@@ -813,6 +858,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau_sc_f(const float s[7], const fl
   const float t55 = (s1 * t26 - t25 * t6) * t42 + 0.316f * t22 + qdd[2] * t33 + t19 * t25 - (t18 * t25 + t26 * t43) * qd[2] - t26 * t5;
   const float t56 = (t17 * t25 - t26 * t44) * qd[2] + 0.316f * t23 + qdd[2] * t34 + t20 * t25 + t26 * t4 - (c1 * t26 + t25 * t7) * t42;
   const float t57 = 0.316f * t24 + qdd[2] * t35 + s2 * t25 * t42 + t21 * t25 - qd[2] * t26 * t45;
+  // ---- link 4, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t58 = -0.0825f * c4;
   const float t59 = -0.0825f * s4;
   const float t60 = c4 * t27 + s4 * t8;
@@ -846,6 +892,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau_sc_f(const float s[7], const fl
   const float t88 = (t46 * t58 - t59 * t76) * qd[3] + qdd[3] * t66 + t22 * t59 + t49 * t58 + t55 - (t27 * t58 + t59 * t8) * t75;
   const float t89 = (t47 * t58 - t59 * t77) * qd[3] + qdd[3] * t67 + t23 * t59 + t50 * t58 + t56 - (t28 * t58 + t59 * t9) * t75;
   const float t90 = (t48 * t58 - t59 * t78) * qd[3] + qdd[3] * t68 + t24 * t59 + t51 * t58 + t57 - (c2 * t59 + t29 * t58) * t75;
+  // ---- link 5, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t91 = c5 * t60 - s5 * t30;
   const float t92 = c5 * t61 - s5 * t31;
   const float t93 = c5 * t62 - s5 * t32;
@@ -871,6 +918,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau_sc_f(const float s[7], const fl
   const float t113 = (c5 * t104 - s5 * t79) * qd[4] + c5 * t52 + qdd[4] * t91 + s5 * t82 - t100 * t94;
   const float t114 = (c5 * t105 - s5 * t80) * qd[4] + c5 * t53 + qdd[4] * t92 + s5 * t83 - t100 * t95;
   const float t115 = (c5 * t106 - s5 * t81) * qd[4] + c5 * t54 + qdd[4] * t93 + s5 * t84 - t100 * t96;
+  // ---- link 6, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t116 = 0.088f * c6;
   const float t117 = 0.088f * s6;
   const float t118 = c6 * t91 + s6 * t63;
@@ -898,6 +946,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau_sc_f(const float s[7], const fl
   const float t140 = (t107 * t116 - t117 * t128) * qd[5] + qdd[5] * t124 + t101 + t110 * t116 + t117 * t85 - (t116 * t91 + t117 * t63) * t127;
   const float t141 = (t108 * t116 - t117 * t129) * qd[5] + qdd[5] * t125 + t102 + t111 * t116 + t117 * t86 - (t116 * t92 + t117 * t64) * t127;
   const float t142 = (t109 * t116 - t117 * t130) * qd[5] + qdd[5] * t126 + t103 + t112 * t116 + t117 * t87 - (t116 * t93 + t117 * t65) * t127;
+  // ---- link 7, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t143 = c7 * t118 + s7 * t94;
   const float t144 = c7 * t119 + s7 * t95;
   const float t145 = c7 * t120 + s7 * t96;
@@ -914,12 +963,14 @@ extern "C" void panda_mdh_recursive_lagrange_tau_sc_f(const float s[7], const fl
   const float t156 = c7 * t113 - (c7 * t150 + s7 * t131) * qd[6] - qdd[6] * t143 - s7 * t134 - t146 * t149;
   const float t157 = c7 * t114 - (c7 * t151 + s7 * t132) * qd[6] - qdd[6] * t144 - s7 * t135 - t147 * t149;
   const float t158 = c7 * t115 - (c7 * t152 + s7 * t133) * qd[6] - qdd[6] * t145 - s7 * t136 - t148 * t149;
+  // ---- link 7, tip to base, D_i, c_i, F_i (III-2) ----
   const float t159 = 0.0003951087f * t156 + 0.0012443541f * t153 + 0.0016724827f * t137 + 0.0077354847f * t140;
   const float t160 = 0.0003951087f * t153 + 0.0005483591f * t137 + 0.0036652978f * t156 - 0.0031274396f * t140;
   const float t161 = 0.0003951087f * t157 + 0.0012443541f * t154 + 0.0016724827f * t138 + 0.0077354847f * t141;
   const float t162 = 0.0003951087f * t154 + 0.0005483591f * t138 + 0.0036652978f * t157 - 0.0031274396f * t141;
   const float t163 = 0.0003951087f * t158 + 0.0012443541f * t155 + 0.0016724827f * t139 + 0.0077354847f * t142;
   const float t164 = 0.0003951087f * t155 + 0.0005483591f * t139 + 0.0036652978f * t158 - 0.0031274396f * t142;
+  // ---- link 6, tip to base, D_i, c_i, F_i (III-2) ----
   const float t165 = 0.0016461489f * t113 + 0.0052042105f * t134 + c7 * t159 - 0.0005462437f * t137 - 0.046415225f * t140 - s7 * t160;
   const float t166 = 0.0005483591f * t156 + 0.0016724827f * t153 + 0.013508338f * t137 + 0.0688327f * t140 + 9.35691e-05f * t113 - 0.0005462437f * t134;
   const float t167 = 0.0077354847f * t153 + 0.0688327f * t137 + 2.402077f * t140 - 0.0031274396f * t156 - 0.01752716f * t113 - 0.046415225f * t134;
@@ -930,6 +981,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau_sc_f(const float s[7], const fl
   const float t172 = 0.0005483591f * t158 + 0.0016724827f * t155 + 0.013508338f * t139 + 0.0688327f * t142 + 9.35691e-05f * t115 - 0.0005462437f * t136;
   const float t173 = 0.0077354847f * t155 + 0.0688327f * t139 + 2.402077f * t142 - 0.0031274396f * t158 - 0.01752716f * t115 - 0.046415225f * t136;
   const float t174 = 0.0031274396f * s7 + 0.0077354847f * c7 - 0.046415225f;
+  // ---- link 5, tip to base, D_i, c_i, F_i (III-2) ----
   const float t175 = 0.0014511561f * t110 + 0.0046002455f * t85 + c6 * t165 + s6 * t166 + t116 * t167 - 0.0015152445f * t113 - 0.014653733f * t101;
   const float t176 = 0.0016461489f * t134 + 0.002164052f * t85 + 0.010045188f * t113 + 9.35691e-05f * t137 + c7 * t160 + s7 * t159 - 0.0015152445f * t110 - 0.01752716f * t140 - 0.050343473f * t101;
   const float t177 = 1.225946f * t101 + t167 - 0.014653733f * t110 - 0.047121685f * t85 - 0.050343473f * t113;
@@ -941,6 +993,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau_sc_f(const float s[7], const fl
   const float t183 = 1.225946f * t103 + t173 - 0.014653733f * t112 - 0.047121685f * t87 - 0.050343473f * t115;
   const float t184 = 0.0688327f * s6 + 2.402077f * t116 + c6 * t174 - 0.014653733f;
   const float t185 = 0.0077354847f * s7 - 0.0031274396f * c7 - 0.06787063f;
+  // ---- link 4, tip to base, D_i, c_i, F_i (III-2) ----
   const float t186 = 0.0031923205f * t85 + 0.004221066f * t52 + 0.014097483f * t82 + 0.10523296f * t88 + c5 * t175 + s5 * t176;
   const float t187 = 0.0016444876f * t52 + 0.002164052f * t113 + 0.0031923205f * t82 + 0.0046002455f * t110 + 0.08644121f * t85 + 0.3746444f * t88 + 0.384f * t177 + s6 * t165 + t117 * t167 - 0.047121685f * t101 - c6 * t166;
   const float t188 = 0.09850207f * t52 + 0.10523296f * t82 + 0.3746444f * t85 + 3.587895f * t88 + t177;
@@ -952,6 +1005,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau_sc_f(const float s[7], const fl
   const float t194 = 0.09850207f * t54 + 0.10523296f * t84 + 0.3746444f * t87 + 3.587895f * t90 + t183;
   const float t195 = 0.10523296f + c5 * t184 + s5 * t185;
   const float t196 = 1.7206836f + 2.402077f * t117 + s6 * t174 - 0.0688327f * c6;
+  // ---- link 3, tip to base, D_i, c_i, F_i (III-2) ----
   const float t197 = 0.0022068229f * t52 + 0.0146316355f * t49 + 0.02320111f * t22 + c4 * t186 + t188 * t58 - 0.1775151f * t55 - s4 * t187;
   const float t198 = 0.0016444876f * t85 + 0.0022068229f * t49 + 0.004221066f * t82 + 0.022178149f * t52 + 0.09850207f * t88 + c5 * t176 - 0.004377257f * t22 - 0.12672916f * t55 - s5 * t175;
   const float t199 = 3.228604f * t55 + t188 - 0.12672916f * t52 - 0.1775151f * t49 - 0.21470863f * t22;
@@ -963,10 +1017,12 @@ extern "C" void panda_mdh_recursive_lagrange_tau_sc_f(const float s[7], const fl
   const float t205 = 3.228604f * t57 + t194 - 0.12672916f * t54 - 0.1775151f * t51 - 0.21470863f * t24;
   const float t206 = 7.215918f * t58 + c4 * t195 - 0.1775151f - s4 * t196;
   const float t207 = c5 * t185 - 0.028227095f - s5 * t184;
+  // ---- link 2, tip to base, D_i, c_i, F_i (III-2) ----
   const float t208 = 0.010261102f * t5 + 0.023077883f * t19 + c3 * t197 + s3 * t198 + t199 * t25 - 0.003983359f * t22;
   const float t209 = 0.02320111f * t49 + 0.04901916f * t22 + 0.316f * t199 + c4 * t187 + s4 * t186 + t188 * t59 - 0.0007689361f * t5 - 0.003983359f * t19 - 0.004377257f * t52 - 0.21470863f * t55;
   const float t210 = 0.023077883f * t20 + c3 * t200 + s3 * t201 + t202 * t25 - 0.003983359f * t23 - 0.010261102f * t4;
   const float t211 = 0.0007689361f * t4 + 0.02320111f * t50 + 0.04901916f * t23 + 0.316f * t202 + c4 * t190 + s4 * t189 + t191 * t59 - 0.003983359f * t20 - 0.004377257f * t53 - 0.21470863f * t56;
+  // ---- link 1, tip to base, D_i, c_i, F_i (III-2) ----
   const float t212 = -0.00017908297f * t5;
   const float t213 = 0.00017908297f * t4;
   tau[0] = (0.0062531377f * t5 + c2 * t210 + s2 * t211 + t213) * c1 - (0.0007689361f * t22 + s3 * t197 + t199 * t26 + t213 - 0.008006428f * t5 - 0.010261102f * t19 - c3 * t198) * c1 - (0.0007689361f * t23 + 0.008006428f * t4 + s3 * t200 + t202 * t26 - 0.010261102f * t20 - c3 * t201 - t212) * s1 - (0.0062531377f * t4 + c2 * t208 + s2 * t209 + t212) * s1;

@@ -28,11 +28,13 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau(const double q[7], const do
   const double c6 = std::cos(q[5]);
   const double s7 = std::sin(q[6]);
   const double c7 = std::cos(q[6]);
+  // ---- link 1, base to tip, W, p and derivatives (III-3) ----
   const double t1 = qd[0] * qd[0];
   const double t2 = -qd[0] * s1;
   const double t3 = c1 * qd[0];
   const double t4 = -(c1 * t1 + qdd[0] * s1);
   const double t5 = c1 * qdd[0] - s1 * t1;
+  // ---- link 2, base to tip, W, p and derivatives (III-3) ----
   const double t6 = c1 * c2;
   const double t7 = c2 * s1;
   const double t8 = c1 * s2;
@@ -52,6 +54,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau(const double q[7], const do
   const double t22 = c2 * t5 + s1 * t19 - qd[1] * s2 * t18;
   const double t23 = c1 * t20 + c2 * qd[1] * t17 + s2 * t4;
   const double t24 = c2 * qd[1] * t18 + s1 * t20 + s2 * t5;
+  // ---- link 3, base to tip, W, p and derivatives (III-3) ----
   const double t25 = 0.0825 * c3;
   const double t26 = 0.0825 * s3;
   const double t27 = c3 * t6 - s1 * s3;
@@ -87,6 +90,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau(const double q[7], const do
   const double t57 = (t17 * t25 - t26 * t41) * qd[2] + 0.316 * t24 + c1 * t55 + t22 * t25 + t26 * t4 + t54 * t7;
   const double t58 = 0.316 * t19 - qd[2] * t26 * t42 - s2 * t54 - t20 * t25;
   const double t59 = s2 * t26;
+  // ---- link 4, base to tip, W, p and derivatives (III-3) ----
   const double t60 = -0.0825 * c4;
   const double t61 = -0.0825 * s4;
   const double t62 = c4 * t27 + s4 * t8;
@@ -122,6 +126,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau(const double q[7], const do
   const double t92 = (t44 * t60 - t61 * t76) * qd[3] + t24 * t61 + t28 * t89 + t49 * t60 + t57 + t9 * t90;
   const double t93 = (t45 * t60 - t61 * t77) * qd[3] + c2 * t90 + t19 * t61 + t29 * t89 + t50 * t60 + t58;
   const double t94 = c2 * t60 - t29 * t61;
+  // ---- link 5, base to tip, W, p and derivatives (III-3) ----
   const double t95 = c5 * t62 - s5 * t30;
   const double t96 = c5 * t63 - s5 * t31;
   const double t97 = c5 * t64 - s5 * t32;
@@ -149,6 +154,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau(const double q[7], const do
   const double t119 = (c5 * t108 - s5 * t78) * qd[4] + c5 * t51 + s5 * t83 + t114 * t30 + t115 * t62;
   const double t120 = (c5 * t109 - s5 * t79) * qd[4] + c5 * t52 + s5 * t84 + t114 * t31 + t115 * t63;
   const double t121 = (c5 * t110 - s5 * t80) * qd[4] + c5 * t53 + s5 * t85 + t114 * t32 + t115 * t64;
+  // ---- link 6, base to tip, W, p and derivatives (III-3) ----
   const double t122 = 0.088 * c6;
   const double t123 = 0.088 * s6;
   const double t124 = c6 * t95 + s6 * t65;
@@ -178,6 +184,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau(const double q[7], const do
   const double t148 = (t112 * t122 - t123 * t132) * qd[5] + t102 + t117 * t122 + t123 * t87 + t145 * t96 + t146 * t66;
   const double t149 = (t113 * t122 - t123 * t133) * qd[5] + t103 + t118 * t122 + t123 * t88 + t145 * t97 + t146 * t67;
   const double t150 = t122 * t67 - t123 * t97;
+  // ---- link 7, base to tip, W, p and derivatives (III-3) ----
   const double t151 = c7 * t126 + s7 * t100;
   const double t152 = c7 * t100 - s7 * t126;
   const double t153 = qd[6] * qd[6];
@@ -192,12 +199,14 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau(const double q[7], const do
   const double t162 = c7 * t119 + t157 * t98 - (c7 * t154 + s7 * t134) * qd[6] - s7 * t139 - t124 * t158;
   const double t163 = c7 * t120 + t157 * t99 - (c7 * t155 + s7 * t135) * qd[6] - s7 * t140 - t125 * t158;
   const double t164 = c7 * t121 + t100 * t157 - (c7 * t156 + s7 * t136) * qd[6] - s7 * t141 - t126 * t158;
+  // ---- link 7, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const double t165 = 0.000395108718315752 * t162 + 0.001244354094419858 * t159 + 0.001672482661783778 * t142 + 0.007735484874 * t147;
   const double t166 = 0.000395108718315752 * t159 + 0.000548359106408232 * t142 + 0.003665297872941088 * t162 - 0.003127439544 * t147;
   const double t167 = 0.000395108718315752 * t163 + 0.001244354094419858 * t160 + 0.001672482661783778 * t143 + 0.007735484874 * t148;
   const double t168 = 0.000395108718315752 * t160 + 0.000548359106408232 * t143 + 0.003665297872941088 * t163 - 0.003127439544 * t148;
   const double t169 = 0.000395108718315752 * t164 + 0.001244354094419858 * t161 + 0.001672482661783778 * t144 + 0.007735484874 * t149;
   const double t170 = 0.000395108718315752 * t161 + 0.000548359106408232 * t144 + 0.003665297872941088 * t164 - 0.003127439544 * t149;
+  // ---- link 6, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const double t171 = 0.001646148903498685 * t119 + 0.005204210384267555 * t139 + c7 * t165 - 0.000546243707396685 * t142 - 0.046415223305 * t147 - s7 * t166;
   const double t172 = 0.000548359106408232 * t162 + 0.001672482661783778 * t159 + 0.013508337745659894 * t142 + 0.068832705569 * t147 + 9.3569097314605e-05 * t119 - 0.000546243707396685 * t139;
   const double t173 = 0.001646148903498685 * t120 + 0.005204210384267555 * t140 + c7 * t167 - 0.000546243707396685 * t143 - 0.046415223305 * t148 - s7 * t168;
@@ -208,6 +217,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau(const double q[7], const do
   const double t178 = 0.007735484874 * t159 + 0.068832705569 * t142 + 2.402077 * t147 - 0.003127439544 * t162 - 0.017527158935 * t119 - 0.046415223305 * t139;
   const double t179 = 0.007735484874 * t160 + 0.068832705569 * t143 + 2.402077 * t148 - 0.003127439544 * t163 - 0.017527158935 * t120 - 0.046415223305 * t140;
   const double t180 = 0.007735484874 * t161 + 0.068832705569 * t144 + 2.402077 * t149 - 0.003127439544 * t164 - 0.017527158935 * t121 - 0.046415223305 * t141;
+  // ---- link 5, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const double t181 = 0.001451156065026714 * t116 + 0.004600245517563106 * t86 + c6 * t171 + s6 * t172 + t122 * t178 - 0.00151524447332703 * t119 - 0.014653732538 * t101;
   const double t182 = 0.001646148903498685 * t139 + 0.00216405205209813 * t86 + 0.010045187828321245 * t119 + 9.3569097314605e-05 * t142 + c7 * t166 + s7 * t165 - 0.00151524447332703 * t116 - 0.017527158935 * t147 - 0.05034347249 * t101;
   const double t183 = 0.001451156065026714 * t117 + 0.004600245517563106 * t87 + c6 * t173 + s6 * t174 + t122 * t179 - 0.00151524447332703 * t120 - 0.014653732538 * t102;
@@ -219,6 +229,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau(const double q[7], const do
   const double t189 = 1.225946 * t101 + t178 - 0.014653732538 * t116 - 0.047121686402 * t86 - 0.05034347249 * t119;
   const double t190 = 1.225946 * t102 + t179 - 0.014653732538 * t117 - 0.047121686402 * t87 - 0.05034347249 * t120;
   const double t191 = 1.225946 * t103 + t180 - 0.014653732538 * t118 - 0.047121686402 * t88 - 0.05034347249 * t121;
+  // ---- link 4, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const double t192 = 0.00319232048678665 * t86 + 0.0042210656934489 * t51 + 0.0140974827270655 * t83 + 0.10523296035 * t91 + c5 * t181 + s5 * t182;
   const double t193 = 0.00164448757736927 * t51 + 0.00216405205209813 * t119 + 0.00319232048678665 * t83 + 0.004600245517563106 * t116 + 0.08644121069970777 * t86 + 0.374644408005 * t91 + 0.384 * t189 + s6 * t171 + t123 * t178 - 0.047121686402 * t101 - c6 * t172;
   const double t194 = 0.00319232048678665 * t87 + 0.0042210656934489 * t52 + 0.0140974827270655 * t84 + 0.10523296035 * t92 + c5 * t183 + s5 * t184;
@@ -230,6 +241,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau(const double q[7], const do
   const double t200 = 0.09850206933 * t51 + 0.10523296035 * t83 + 0.374644408005 * t86 + 3.587895 * t91 + t189;
   const double t201 = 0.09850206933 * t52 + 0.10523296035 * t84 + 0.374644408005 * t87 + 3.587895 * t92 + t190;
   const double t202 = 0.09850206933 * t53 + 0.10523296035 * t85 + 0.374644408005 * t88 + 3.587895 * t93 + t191;
+  // ---- link 3, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const double t203 = 0.002206822906484256 * t51 + 0.014631635510147695 * t48 + 0.023201109521222257 * t23 + c4 * t192 + t200 * t60 - 0.177515105128 * t56 - s4 * t193;
   const double t204 = 0.00164448757736927 * t86 + 0.002206822906484256 * t48 + 0.0042210656934489 * t83 + 0.022178148964878235 * t51 + 0.09850206933 * t91 + c5 * t182 - 0.004377257121839584 * t23 - 0.126729164208 * t56 - s5 * t181;
   const double t205 = 0.002206822906484256 * t52 + 0.014631635510147695 * t49 + 0.023201109521222257 * t24 + c4 * t194 + t201 * t60 - 0.177515105128 * t57 - s4 * t195;
@@ -241,10 +253,12 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau(const double q[7], const do
   const double t211 = 3.228604 * t56 + t200 - 0.126729164208 * t51 - 0.177515105128 * t48 - 0.214708623208 * t23;
   const double t212 = 3.228604 * t57 + t201 - 0.126729164208 * t52 - 0.177515105128 * t49 - 0.214708623208 * t24;
   const double t213 = 3.228604 * t58 + t202 - 0.126729164208 * t53 - 0.177515105128 * t50 - 0.214708623208 * t19;
+  // ---- link 2, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const double t214 = 0.01026110182100817 * t5 + 0.023077882494931805 * t21 + c3 * t203 + s3 * t204 + t211 * t25 - 0.00398335888393552 * t23;
   const double t215 = 0.023201109521222257 * t48 + 0.04901916226733682 * t23 + 0.316 * t211 + c4 * t193 + s4 * t192 + t200 * t61 - 0.0007689361029464 * t5 - 0.00398335888393552 * t21 - 0.004377257121839584 * t51 - 0.214708623208 * t56;
   const double t216 = 0.023077882494931805 * t22 + c3 * t205 + s3 * t206 + t212 * t25 - 0.00398335888393552 * t24 - 0.01026110182100817 * t4;
   const double t217 = 0.0007689361029464 * t4 + 0.023201109521222257 * t49 + 0.04901916226733682 * t24 + 0.316 * t212 + c4 * t195 + s4 * t194 + t201 * t61 - 0.00398335888393552 * t22 - 0.004377257121839584 * t52 - 0.214708623208 * t57;
+  // ---- link 1, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const double t218 = -0.0001790829744405 * t5;
   const double t219 = 0.0001790829744405 * t4;
   tau[0] = (0.0062531379269375 * t5 + c2 * t216 + s2 * t217 + t219) * c1 - (0.0007689361029464 * t23 + s3 * t203 + t211 * t26 + t219 - 0.008006428067536875 * t5 - 0.01026110182100817 * t21 - c3 * t204) * c1 - (0.0007689361029464 * t24 + 0.008006428067536875 * t4 + s3 * t205 + t212 * t26 - 0.01026110182100817 * t22 - c3 * t206 - t218) * s1 - (0.0062531379269375 * t4 + c2 * t214 + s2 * t215 + t218) * s1;
@@ -276,11 +290,13 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_f(const float q[7], const f
   const float c6 = std::cos(q[5]);
   const float s7 = std::sin(q[6]);
   const float c7 = std::cos(q[6]);
+  // ---- link 1, base to tip, W, p and derivatives (III-3) ----
   const float t1 = qd[0] * qd[0];
   const float t2 = -qd[0] * s1;
   const float t3 = c1 * qd[0];
   const float t4 = -(c1 * t1 + qdd[0] * s1);
   const float t5 = c1 * qdd[0] - s1 * t1;
+  // ---- link 2, base to tip, W, p and derivatives (III-3) ----
   const float t6 = c1 * c2;
   const float t7 = c2 * s1;
   const float t8 = c1 * s2;
@@ -300,6 +316,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_f(const float q[7], const f
   const float t22 = c2 * t5 + s1 * t19 - qd[1] * s2 * t18;
   const float t23 = c1 * t20 + c2 * qd[1] * t17 + s2 * t4;
   const float t24 = c2 * qd[1] * t18 + s1 * t20 + s2 * t5;
+  // ---- link 3, base to tip, W, p and derivatives (III-3) ----
   const float t25 = 0.0825f * c3;
   const float t26 = 0.0825f * s3;
   const float t27 = c3 * t6 - s1 * s3;
@@ -335,6 +352,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_f(const float q[7], const f
   const float t57 = (t17 * t25 - t26 * t41) * qd[2] + 0.316f * t24 + c1 * t55 + t22 * t25 + t26 * t4 + t54 * t7;
   const float t58 = 0.316f * t19 - qd[2] * t26 * t42 - s2 * t54 - t20 * t25;
   const float t59 = s2 * t26;
+  // ---- link 4, base to tip, W, p and derivatives (III-3) ----
   const float t60 = -0.0825f * c4;
   const float t61 = -0.0825f * s4;
   const float t62 = c4 * t27 + s4 * t8;
@@ -370,6 +388,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_f(const float q[7], const f
   const float t92 = (t44 * t60 - t61 * t76) * qd[3] + t24 * t61 + t28 * t89 + t49 * t60 + t57 + t9 * t90;
   const float t93 = (t45 * t60 - t61 * t77) * qd[3] + c2 * t90 + t19 * t61 + t29 * t89 + t50 * t60 + t58;
   const float t94 = c2 * t60 - t29 * t61;
+  // ---- link 5, base to tip, W, p and derivatives (III-3) ----
   const float t95 = c5 * t62 - s5 * t30;
   const float t96 = c5 * t63 - s5 * t31;
   const float t97 = c5 * t64 - s5 * t32;
@@ -397,6 +416,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_f(const float q[7], const f
   const float t119 = (c5 * t108 - s5 * t78) * qd[4] + c5 * t51 + s5 * t83 + t114 * t30 + t115 * t62;
   const float t120 = (c5 * t109 - s5 * t79) * qd[4] + c5 * t52 + s5 * t84 + t114 * t31 + t115 * t63;
   const float t121 = (c5 * t110 - s5 * t80) * qd[4] + c5 * t53 + s5 * t85 + t114 * t32 + t115 * t64;
+  // ---- link 6, base to tip, W, p and derivatives (III-3) ----
   const float t122 = 0.088f * c6;
   const float t123 = 0.088f * s6;
   const float t124 = c6 * t95 + s6 * t65;
@@ -426,6 +446,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_f(const float q[7], const f
   const float t148 = (t112 * t122 - t123 * t132) * qd[5] + t102 + t117 * t122 + t123 * t87 + t145 * t96 + t146 * t66;
   const float t149 = (t113 * t122 - t123 * t133) * qd[5] + t103 + t118 * t122 + t123 * t88 + t145 * t97 + t146 * t67;
   const float t150 = t122 * t67 - t123 * t97;
+  // ---- link 7, base to tip, W, p and derivatives (III-3) ----
   const float t151 = c7 * t126 + s7 * t100;
   const float t152 = c7 * t100 - s7 * t126;
   const float t153 = qd[6] * qd[6];
@@ -440,12 +461,14 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_f(const float q[7], const f
   const float t162 = c7 * t119 + t157 * t98 - (c7 * t154 + s7 * t134) * qd[6] - s7 * t139 - t124 * t158;
   const float t163 = c7 * t120 + t157 * t99 - (c7 * t155 + s7 * t135) * qd[6] - s7 * t140 - t125 * t158;
   const float t164 = c7 * t121 + t100 * t157 - (c7 * t156 + s7 * t136) * qd[6] - s7 * t141 - t126 * t158;
+  // ---- link 7, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const float t165 = 0.0003951087f * t162 + 0.0012443541f * t159 + 0.0016724827f * t142 + 0.0077354847f * t147;
   const float t166 = 0.0003951087f * t159 + 0.0005483591f * t142 + 0.0036652978f * t162 - 0.0031274396f * t147;
   const float t167 = 0.0003951087f * t163 + 0.0012443541f * t160 + 0.0016724827f * t143 + 0.0077354847f * t148;
   const float t168 = 0.0003951087f * t160 + 0.0005483591f * t143 + 0.0036652978f * t163 - 0.0031274396f * t148;
   const float t169 = 0.0003951087f * t164 + 0.0012443541f * t161 + 0.0016724827f * t144 + 0.0077354847f * t149;
   const float t170 = 0.0003951087f * t161 + 0.0005483591f * t144 + 0.0036652978f * t164 - 0.0031274396f * t149;
+  // ---- link 6, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const float t171 = 0.0016461489f * t119 + 0.0052042105f * t139 + c7 * t165 - 0.0005462437f * t142 - 0.046415225f * t147 - s7 * t166;
   const float t172 = 0.0005483591f * t162 + 0.0016724827f * t159 + 0.013508338f * t142 + 0.0688327f * t147 + 9.35691e-05f * t119 - 0.0005462437f * t139;
   const float t173 = 0.0016461489f * t120 + 0.0052042105f * t140 + c7 * t167 - 0.0005462437f * t143 - 0.046415225f * t148 - s7 * t168;
@@ -456,6 +479,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_f(const float q[7], const f
   const float t178 = 0.0077354847f * t159 + 0.0688327f * t142 + 2.402077f * t147 - 0.0031274396f * t162 - 0.01752716f * t119 - 0.046415225f * t139;
   const float t179 = 0.0077354847f * t160 + 0.0688327f * t143 + 2.402077f * t148 - 0.0031274396f * t163 - 0.01752716f * t120 - 0.046415225f * t140;
   const float t180 = 0.0077354847f * t161 + 0.0688327f * t144 + 2.402077f * t149 - 0.0031274396f * t164 - 0.01752716f * t121 - 0.046415225f * t141;
+  // ---- link 5, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const float t181 = 0.0014511561f * t116 + 0.0046002455f * t86 + c6 * t171 + s6 * t172 + t122 * t178 - 0.0015152445f * t119 - 0.014653733f * t101;
   const float t182 = 0.0016461489f * t139 + 0.002164052f * t86 + 0.010045188f * t119 + 9.35691e-05f * t142 + c7 * t166 + s7 * t165 - 0.0015152445f * t116 - 0.01752716f * t147 - 0.050343473f * t101;
   const float t183 = 0.0014511561f * t117 + 0.0046002455f * t87 + c6 * t173 + s6 * t174 + t122 * t179 - 0.0015152445f * t120 - 0.014653733f * t102;
@@ -467,6 +491,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_f(const float q[7], const f
   const float t189 = 1.225946f * t101 + t178 - 0.014653733f * t116 - 0.047121685f * t86 - 0.050343473f * t119;
   const float t190 = 1.225946f * t102 + t179 - 0.014653733f * t117 - 0.047121685f * t87 - 0.050343473f * t120;
   const float t191 = 1.225946f * t103 + t180 - 0.014653733f * t118 - 0.047121685f * t88 - 0.050343473f * t121;
+  // ---- link 4, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const float t192 = 0.0031923205f * t86 + 0.004221066f * t51 + 0.014097483f * t83 + 0.10523296f * t91 + c5 * t181 + s5 * t182;
   const float t193 = 0.0016444876f * t51 + 0.002164052f * t119 + 0.0031923205f * t83 + 0.0046002455f * t116 + 0.08644121f * t86 + 0.3746444f * t91 + 0.384f * t189 + s6 * t171 + t123 * t178 - 0.047121685f * t101 - c6 * t172;
   const float t194 = 0.0031923205f * t87 + 0.004221066f * t52 + 0.014097483f * t84 + 0.10523296f * t92 + c5 * t183 + s5 * t184;
@@ -478,6 +503,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_f(const float q[7], const f
   const float t200 = 0.09850207f * t51 + 0.10523296f * t83 + 0.3746444f * t86 + 3.587895f * t91 + t189;
   const float t201 = 0.09850207f * t52 + 0.10523296f * t84 + 0.3746444f * t87 + 3.587895f * t92 + t190;
   const float t202 = 0.09850207f * t53 + 0.10523296f * t85 + 0.3746444f * t88 + 3.587895f * t93 + t191;
+  // ---- link 3, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const float t203 = 0.0022068229f * t51 + 0.0146316355f * t48 + 0.02320111f * t23 + c4 * t192 + t200 * t60 - 0.1775151f * t56 - s4 * t193;
   const float t204 = 0.0016444876f * t86 + 0.0022068229f * t48 + 0.004221066f * t83 + 0.022178149f * t51 + 0.09850207f * t91 + c5 * t182 - 0.004377257f * t23 - 0.12672916f * t56 - s5 * t181;
   const float t205 = 0.0022068229f * t52 + 0.0146316355f * t49 + 0.02320111f * t24 + c4 * t194 + t201 * t60 - 0.1775151f * t57 - s4 * t195;
@@ -489,10 +515,12 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_f(const float q[7], const f
   const float t211 = 3.228604f * t56 + t200 - 0.12672916f * t51 - 0.1775151f * t48 - 0.21470863f * t23;
   const float t212 = 3.228604f * t57 + t201 - 0.12672916f * t52 - 0.1775151f * t49 - 0.21470863f * t24;
   const float t213 = 3.228604f * t58 + t202 - 0.12672916f * t53 - 0.1775151f * t50 - 0.21470863f * t19;
+  // ---- link 2, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const float t214 = 0.010261102f * t5 + 0.023077883f * t21 + c3 * t203 + s3 * t204 + t211 * t25 - 0.003983359f * t23;
   const float t215 = 0.02320111f * t48 + 0.04901916f * t23 + 0.316f * t211 + c4 * t193 + s4 * t192 + t200 * t61 - 0.0007689361f * t5 - 0.003983359f * t21 - 0.004377257f * t51 - 0.21470863f * t56;
   const float t216 = 0.023077883f * t22 + c3 * t205 + s3 * t206 + t212 * t25 - 0.003983359f * t24 - 0.010261102f * t4;
   const float t217 = 0.0007689361f * t4 + 0.02320111f * t49 + 0.04901916f * t24 + 0.316f * t212 + c4 * t195 + s4 * t194 + t201 * t61 - 0.003983359f * t22 - 0.004377257f * t52 - 0.21470863f * t57;
+  // ---- link 1, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const float t218 = -0.00017908297f * t5;
   const float t219 = 0.00017908297f * t4;
   tau[0] = (0.0062531377f * t5 + c2 * t216 + s2 * t217 + t219) * c1 - (0.0007689361f * t23 + s3 * t203 + t211 * t26 + t219 - 0.008006428f * t5 - 0.010261102f * t21 - c3 * t204) * c1 - (0.0007689361f * t24 + 0.008006428f * t4 + s3 * t205 + t212 * t26 - 0.010261102f * t22 - c3 * t206 - t218) * s1 - (0.0062531377f * t4 + c2 * t214 + s2 * t215 + t218) * s1;
@@ -525,11 +553,13 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_sc(const double s[7], const
   const double c6 = c[5];
   const double s7 = s[6];
   const double c7 = c[6];
+  // ---- link 1, base to tip, W, p and derivatives (III-3) ----
   const double t1 = qd[0] * qd[0];
   const double t2 = -qd[0] * s1;
   const double t3 = c1 * qd[0];
   const double t4 = -(c1 * t1 + qdd[0] * s1);
   const double t5 = c1 * qdd[0] - s1 * t1;
+  // ---- link 2, base to tip, W, p and derivatives (III-3) ----
   const double t6 = c1 * c2;
   const double t7 = c2 * s1;
   const double t8 = c1 * s2;
@@ -549,6 +579,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_sc(const double s[7], const
   const double t22 = c2 * t5 + s1 * t19 - qd[1] * s2 * t18;
   const double t23 = c1 * t20 + c2 * qd[1] * t17 + s2 * t4;
   const double t24 = c2 * qd[1] * t18 + s1 * t20 + s2 * t5;
+  // ---- link 3, base to tip, W, p and derivatives (III-3) ----
   const double t25 = 0.0825 * c3;
   const double t26 = 0.0825 * s3;
   const double t27 = c3 * t6 - s1 * s3;
@@ -584,6 +615,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_sc(const double s[7], const
   const double t57 = (t17 * t25 - t26 * t41) * qd[2] + 0.316 * t24 + c1 * t55 + t22 * t25 + t26 * t4 + t54 * t7;
   const double t58 = 0.316 * t19 - qd[2] * t26 * t42 - s2 * t54 - t20 * t25;
   const double t59 = s2 * t26;
+  // ---- link 4, base to tip, W, p and derivatives (III-3) ----
   const double t60 = -0.0825 * c4;
   const double t61 = -0.0825 * s4;
   const double t62 = c4 * t27 + s4 * t8;
@@ -619,6 +651,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_sc(const double s[7], const
   const double t92 = (t44 * t60 - t61 * t76) * qd[3] + t24 * t61 + t28 * t89 + t49 * t60 + t57 + t9 * t90;
   const double t93 = (t45 * t60 - t61 * t77) * qd[3] + c2 * t90 + t19 * t61 + t29 * t89 + t50 * t60 + t58;
   const double t94 = c2 * t60 - t29 * t61;
+  // ---- link 5, base to tip, W, p and derivatives (III-3) ----
   const double t95 = c5 * t62 - s5 * t30;
   const double t96 = c5 * t63 - s5 * t31;
   const double t97 = c5 * t64 - s5 * t32;
@@ -646,6 +679,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_sc(const double s[7], const
   const double t119 = (c5 * t108 - s5 * t78) * qd[4] + c5 * t51 + s5 * t83 + t114 * t30 + t115 * t62;
   const double t120 = (c5 * t109 - s5 * t79) * qd[4] + c5 * t52 + s5 * t84 + t114 * t31 + t115 * t63;
   const double t121 = (c5 * t110 - s5 * t80) * qd[4] + c5 * t53 + s5 * t85 + t114 * t32 + t115 * t64;
+  // ---- link 6, base to tip, W, p and derivatives (III-3) ----
   const double t122 = 0.088 * c6;
   const double t123 = 0.088 * s6;
   const double t124 = c6 * t95 + s6 * t65;
@@ -675,6 +709,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_sc(const double s[7], const
   const double t148 = (t112 * t122 - t123 * t132) * qd[5] + t102 + t117 * t122 + t123 * t87 + t145 * t96 + t146 * t66;
   const double t149 = (t113 * t122 - t123 * t133) * qd[5] + t103 + t118 * t122 + t123 * t88 + t145 * t97 + t146 * t67;
   const double t150 = t122 * t67 - t123 * t97;
+  // ---- link 7, base to tip, W, p and derivatives (III-3) ----
   const double t151 = c7 * t126 + s7 * t100;
   const double t152 = c7 * t100 - s7 * t126;
   const double t153 = qd[6] * qd[6];
@@ -689,12 +724,14 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_sc(const double s[7], const
   const double t162 = c7 * t119 + t157 * t98 - (c7 * t154 + s7 * t134) * qd[6] - s7 * t139 - t124 * t158;
   const double t163 = c7 * t120 + t157 * t99 - (c7 * t155 + s7 * t135) * qd[6] - s7 * t140 - t125 * t158;
   const double t164 = c7 * t121 + t100 * t157 - (c7 * t156 + s7 * t136) * qd[6] - s7 * t141 - t126 * t158;
+  // ---- link 7, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const double t165 = 0.000395108718315752 * t162 + 0.001244354094419858 * t159 + 0.001672482661783778 * t142 + 0.007735484874 * t147;
   const double t166 = 0.000395108718315752 * t159 + 0.000548359106408232 * t142 + 0.003665297872941088 * t162 - 0.003127439544 * t147;
   const double t167 = 0.000395108718315752 * t163 + 0.001244354094419858 * t160 + 0.001672482661783778 * t143 + 0.007735484874 * t148;
   const double t168 = 0.000395108718315752 * t160 + 0.000548359106408232 * t143 + 0.003665297872941088 * t163 - 0.003127439544 * t148;
   const double t169 = 0.000395108718315752 * t164 + 0.001244354094419858 * t161 + 0.001672482661783778 * t144 + 0.007735484874 * t149;
   const double t170 = 0.000395108718315752 * t161 + 0.000548359106408232 * t144 + 0.003665297872941088 * t164 - 0.003127439544 * t149;
+  // ---- link 6, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const double t171 = 0.001646148903498685 * t119 + 0.005204210384267555 * t139 + c7 * t165 - 0.000546243707396685 * t142 - 0.046415223305 * t147 - s7 * t166;
   const double t172 = 0.000548359106408232 * t162 + 0.001672482661783778 * t159 + 0.013508337745659894 * t142 + 0.068832705569 * t147 + 9.3569097314605e-05 * t119 - 0.000546243707396685 * t139;
   const double t173 = 0.001646148903498685 * t120 + 0.005204210384267555 * t140 + c7 * t167 - 0.000546243707396685 * t143 - 0.046415223305 * t148 - s7 * t168;
@@ -705,6 +742,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_sc(const double s[7], const
   const double t178 = 0.007735484874 * t159 + 0.068832705569 * t142 + 2.402077 * t147 - 0.003127439544 * t162 - 0.017527158935 * t119 - 0.046415223305 * t139;
   const double t179 = 0.007735484874 * t160 + 0.068832705569 * t143 + 2.402077 * t148 - 0.003127439544 * t163 - 0.017527158935 * t120 - 0.046415223305 * t140;
   const double t180 = 0.007735484874 * t161 + 0.068832705569 * t144 + 2.402077 * t149 - 0.003127439544 * t164 - 0.017527158935 * t121 - 0.046415223305 * t141;
+  // ---- link 5, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const double t181 = 0.001451156065026714 * t116 + 0.004600245517563106 * t86 + c6 * t171 + s6 * t172 + t122 * t178 - 0.00151524447332703 * t119 - 0.014653732538 * t101;
   const double t182 = 0.001646148903498685 * t139 + 0.00216405205209813 * t86 + 0.010045187828321245 * t119 + 9.3569097314605e-05 * t142 + c7 * t166 + s7 * t165 - 0.00151524447332703 * t116 - 0.017527158935 * t147 - 0.05034347249 * t101;
   const double t183 = 0.001451156065026714 * t117 + 0.004600245517563106 * t87 + c6 * t173 + s6 * t174 + t122 * t179 - 0.00151524447332703 * t120 - 0.014653732538 * t102;
@@ -716,6 +754,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_sc(const double s[7], const
   const double t189 = 1.225946 * t101 + t178 - 0.014653732538 * t116 - 0.047121686402 * t86 - 0.05034347249 * t119;
   const double t190 = 1.225946 * t102 + t179 - 0.014653732538 * t117 - 0.047121686402 * t87 - 0.05034347249 * t120;
   const double t191 = 1.225946 * t103 + t180 - 0.014653732538 * t118 - 0.047121686402 * t88 - 0.05034347249 * t121;
+  // ---- link 4, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const double t192 = 0.00319232048678665 * t86 + 0.0042210656934489 * t51 + 0.0140974827270655 * t83 + 0.10523296035 * t91 + c5 * t181 + s5 * t182;
   const double t193 = 0.00164448757736927 * t51 + 0.00216405205209813 * t119 + 0.00319232048678665 * t83 + 0.004600245517563106 * t116 + 0.08644121069970777 * t86 + 0.374644408005 * t91 + 0.384 * t189 + s6 * t171 + t123 * t178 - 0.047121686402 * t101 - c6 * t172;
   const double t194 = 0.00319232048678665 * t87 + 0.0042210656934489 * t52 + 0.0140974827270655 * t84 + 0.10523296035 * t92 + c5 * t183 + s5 * t184;
@@ -727,6 +766,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_sc(const double s[7], const
   const double t200 = 0.09850206933 * t51 + 0.10523296035 * t83 + 0.374644408005 * t86 + 3.587895 * t91 + t189;
   const double t201 = 0.09850206933 * t52 + 0.10523296035 * t84 + 0.374644408005 * t87 + 3.587895 * t92 + t190;
   const double t202 = 0.09850206933 * t53 + 0.10523296035 * t85 + 0.374644408005 * t88 + 3.587895 * t93 + t191;
+  // ---- link 3, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const double t203 = 0.002206822906484256 * t51 + 0.014631635510147695 * t48 + 0.023201109521222257 * t23 + c4 * t192 + t200 * t60 - 0.177515105128 * t56 - s4 * t193;
   const double t204 = 0.00164448757736927 * t86 + 0.002206822906484256 * t48 + 0.0042210656934489 * t83 + 0.022178148964878235 * t51 + 0.09850206933 * t91 + c5 * t182 - 0.004377257121839584 * t23 - 0.126729164208 * t56 - s5 * t181;
   const double t205 = 0.002206822906484256 * t52 + 0.014631635510147695 * t49 + 0.023201109521222257 * t24 + c4 * t194 + t201 * t60 - 0.177515105128 * t57 - s4 * t195;
@@ -738,10 +778,12 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_sc(const double s[7], const
   const double t211 = 3.228604 * t56 + t200 - 0.126729164208 * t51 - 0.177515105128 * t48 - 0.214708623208 * t23;
   const double t212 = 3.228604 * t57 + t201 - 0.126729164208 * t52 - 0.177515105128 * t49 - 0.214708623208 * t24;
   const double t213 = 3.228604 * t58 + t202 - 0.126729164208 * t53 - 0.177515105128 * t50 - 0.214708623208 * t19;
+  // ---- link 2, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const double t214 = 0.01026110182100817 * t5 + 0.023077882494931805 * t21 + c3 * t203 + s3 * t204 + t211 * t25 - 0.00398335888393552 * t23;
   const double t215 = 0.023201109521222257 * t48 + 0.04901916226733682 * t23 + 0.316 * t211 + c4 * t193 + s4 * t192 + t200 * t61 - 0.0007689361029464 * t5 - 0.00398335888393552 * t21 - 0.004377257121839584 * t51 - 0.214708623208 * t56;
   const double t216 = 0.023077882494931805 * t22 + c3 * t205 + s3 * t206 + t212 * t25 - 0.00398335888393552 * t24 - 0.01026110182100817 * t4;
   const double t217 = 0.0007689361029464 * t4 + 0.023201109521222257 * t49 + 0.04901916226733682 * t24 + 0.316 * t212 + c4 * t195 + s4 * t194 + t201 * t61 - 0.00398335888393552 * t22 - 0.004377257121839584 * t52 - 0.214708623208 * t57;
+  // ---- link 1, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const double t218 = -0.0001790829744405 * t5;
   const double t219 = 0.0001790829744405 * t4;
   tau[0] = (0.0062531379269375 * t5 + c2 * t216 + s2 * t217 + t219) * c1 - (0.0007689361029464 * t23 + s3 * t203 + t211 * t26 + t219 - 0.008006428067536875 * t5 - 0.01026110182100817 * t21 - c3 * t204) * c1 - (0.0007689361029464 * t24 + 0.008006428067536875 * t4 + s3 * t205 + t212 * t26 - 0.01026110182100817 * t22 - c3 * t206 - t218) * s1 - (0.0062531379269375 * t4 + c2 * t214 + s2 * t215 + t218) * s1;
@@ -774,11 +816,13 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_sc_f(const float s[7], cons
   const float c6 = c[5];
   const float s7 = s[6];
   const float c7 = c[6];
+  // ---- link 1, base to tip, W, p and derivatives (III-3) ----
   const float t1 = qd[0] * qd[0];
   const float t2 = -qd[0] * s1;
   const float t3 = c1 * qd[0];
   const float t4 = -(c1 * t1 + qdd[0] * s1);
   const float t5 = c1 * qdd[0] - s1 * t1;
+  // ---- link 2, base to tip, W, p and derivatives (III-3) ----
   const float t6 = c1 * c2;
   const float t7 = c2 * s1;
   const float t8 = c1 * s2;
@@ -798,6 +842,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_sc_f(const float s[7], cons
   const float t22 = c2 * t5 + s1 * t19 - qd[1] * s2 * t18;
   const float t23 = c1 * t20 + c2 * qd[1] * t17 + s2 * t4;
   const float t24 = c2 * qd[1] * t18 + s1 * t20 + s2 * t5;
+  // ---- link 3, base to tip, W, p and derivatives (III-3) ----
   const float t25 = 0.0825f * c3;
   const float t26 = 0.0825f * s3;
   const float t27 = c3 * t6 - s1 * s3;
@@ -833,6 +878,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_sc_f(const float s[7], cons
   const float t57 = (t17 * t25 - t26 * t41) * qd[2] + 0.316f * t24 + c1 * t55 + t22 * t25 + t26 * t4 + t54 * t7;
   const float t58 = 0.316f * t19 - qd[2] * t26 * t42 - s2 * t54 - t20 * t25;
   const float t59 = s2 * t26;
+  // ---- link 4, base to tip, W, p and derivatives (III-3) ----
   const float t60 = -0.0825f * c4;
   const float t61 = -0.0825f * s4;
   const float t62 = c4 * t27 + s4 * t8;
@@ -868,6 +914,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_sc_f(const float s[7], cons
   const float t92 = (t44 * t60 - t61 * t76) * qd[3] + t24 * t61 + t28 * t89 + t49 * t60 + t57 + t9 * t90;
   const float t93 = (t45 * t60 - t61 * t77) * qd[3] + c2 * t90 + t19 * t61 + t29 * t89 + t50 * t60 + t58;
   const float t94 = c2 * t60 - t29 * t61;
+  // ---- link 5, base to tip, W, p and derivatives (III-3) ----
   const float t95 = c5 * t62 - s5 * t30;
   const float t96 = c5 * t63 - s5 * t31;
   const float t97 = c5 * t64 - s5 * t32;
@@ -895,6 +942,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_sc_f(const float s[7], cons
   const float t119 = (c5 * t108 - s5 * t78) * qd[4] + c5 * t51 + s5 * t83 + t114 * t30 + t115 * t62;
   const float t120 = (c5 * t109 - s5 * t79) * qd[4] + c5 * t52 + s5 * t84 + t114 * t31 + t115 * t63;
   const float t121 = (c5 * t110 - s5 * t80) * qd[4] + c5 * t53 + s5 * t85 + t114 * t32 + t115 * t64;
+  // ---- link 6, base to tip, W, p and derivatives (III-3) ----
   const float t122 = 0.088f * c6;
   const float t123 = 0.088f * s6;
   const float t124 = c6 * t95 + s6 * t65;
@@ -924,6 +972,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_sc_f(const float s[7], cons
   const float t148 = (t112 * t122 - t123 * t132) * qd[5] + t102 + t117 * t122 + t123 * t87 + t145 * t96 + t146 * t66;
   const float t149 = (t113 * t122 - t123 * t133) * qd[5] + t103 + t118 * t122 + t123 * t88 + t145 * t97 + t146 * t67;
   const float t150 = t122 * t67 - t123 * t97;
+  // ---- link 7, base to tip, W, p and derivatives (III-3) ----
   const float t151 = c7 * t126 + s7 * t100;
   const float t152 = c7 * t100 - s7 * t126;
   const float t153 = qd[6] * qd[6];
@@ -938,12 +987,14 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_sc_f(const float s[7], cons
   const float t162 = c7 * t119 + t157 * t98 - (c7 * t154 + s7 * t134) * qd[6] - s7 * t139 - t124 * t158;
   const float t163 = c7 * t120 + t157 * t99 - (c7 * t155 + s7 * t135) * qd[6] - s7 * t140 - t125 * t158;
   const float t164 = c7 * t121 + t100 * t157 - (c7 * t156 + s7 * t136) * qd[6] - s7 * t141 - t126 * t158;
+  // ---- link 7, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const float t165 = 0.0003951087f * t162 + 0.0012443541f * t159 + 0.0016724827f * t142 + 0.0077354847f * t147;
   const float t166 = 0.0003951087f * t159 + 0.0005483591f * t142 + 0.0036652978f * t162 - 0.0031274396f * t147;
   const float t167 = 0.0003951087f * t163 + 0.0012443541f * t160 + 0.0016724827f * t143 + 0.0077354847f * t148;
   const float t168 = 0.0003951087f * t160 + 0.0005483591f * t143 + 0.0036652978f * t163 - 0.0031274396f * t148;
   const float t169 = 0.0003951087f * t164 + 0.0012443541f * t161 + 0.0016724827f * t144 + 0.0077354847f * t149;
   const float t170 = 0.0003951087f * t161 + 0.0005483591f * t144 + 0.0036652978f * t164 - 0.0031274396f * t149;
+  // ---- link 6, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const float t171 = 0.0016461489f * t119 + 0.0052042105f * t139 + c7 * t165 - 0.0005462437f * t142 - 0.046415225f * t147 - s7 * t166;
   const float t172 = 0.0005483591f * t162 + 0.0016724827f * t159 + 0.013508338f * t142 + 0.0688327f * t147 + 9.35691e-05f * t119 - 0.0005462437f * t139;
   const float t173 = 0.0016461489f * t120 + 0.0052042105f * t140 + c7 * t167 - 0.0005462437f * t143 - 0.046415225f * t148 - s7 * t168;
@@ -954,6 +1005,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_sc_f(const float s[7], cons
   const float t178 = 0.0077354847f * t159 + 0.0688327f * t142 + 2.402077f * t147 - 0.0031274396f * t162 - 0.01752716f * t119 - 0.046415225f * t139;
   const float t179 = 0.0077354847f * t160 + 0.0688327f * t143 + 2.402077f * t148 - 0.0031274396f * t163 - 0.01752716f * t120 - 0.046415225f * t140;
   const float t180 = 0.0077354847f * t161 + 0.0688327f * t144 + 2.402077f * t149 - 0.0031274396f * t164 - 0.01752716f * t121 - 0.046415225f * t141;
+  // ---- link 5, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const float t181 = 0.0014511561f * t116 + 0.0046002455f * t86 + c6 * t171 + s6 * t172 + t122 * t178 - 0.0015152445f * t119 - 0.014653733f * t101;
   const float t182 = 0.0016461489f * t139 + 0.002164052f * t86 + 0.010045188f * t119 + 9.35691e-05f * t142 + c7 * t166 + s7 * t165 - 0.0015152445f * t116 - 0.01752716f * t147 - 0.050343473f * t101;
   const float t183 = 0.0014511561f * t117 + 0.0046002455f * t87 + c6 * t173 + s6 * t174 + t122 * t179 - 0.0015152445f * t120 - 0.014653733f * t102;
@@ -965,6 +1017,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_sc_f(const float s[7], cons
   const float t189 = 1.225946f * t101 + t178 - 0.014653733f * t116 - 0.047121685f * t86 - 0.050343473f * t119;
   const float t190 = 1.225946f * t102 + t179 - 0.014653733f * t117 - 0.047121685f * t87 - 0.050343473f * t120;
   const float t191 = 1.225946f * t103 + t180 - 0.014653733f * t118 - 0.047121685f * t88 - 0.050343473f * t121;
+  // ---- link 4, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const float t192 = 0.0031923205f * t86 + 0.004221066f * t51 + 0.014097483f * t83 + 0.10523296f * t91 + c5 * t181 + s5 * t182;
   const float t193 = 0.0016444876f * t51 + 0.002164052f * t119 + 0.0031923205f * t83 + 0.0046002455f * t116 + 0.08644121f * t86 + 0.3746444f * t91 + 0.384f * t189 + s6 * t171 + t123 * t178 - 0.047121685f * t101 - c6 * t172;
   const float t194 = 0.0031923205f * t87 + 0.004221066f * t52 + 0.014097483f * t84 + 0.10523296f * t92 + c5 * t183 + s5 * t184;
@@ -976,6 +1029,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_sc_f(const float s[7], cons
   const float t200 = 0.09850207f * t51 + 0.10523296f * t83 + 0.3746444f * t86 + 3.587895f * t91 + t189;
   const float t201 = 0.09850207f * t52 + 0.10523296f * t84 + 0.3746444f * t87 + 3.587895f * t92 + t190;
   const float t202 = 0.09850207f * t53 + 0.10523296f * t85 + 0.3746444f * t88 + 3.587895f * t93 + t191;
+  // ---- link 3, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const float t203 = 0.0022068229f * t51 + 0.0146316355f * t48 + 0.02320111f * t23 + c4 * t192 + t200 * t60 - 0.1775151f * t56 - s4 * t193;
   const float t204 = 0.0016444876f * t86 + 0.0022068229f * t48 + 0.004221066f * t83 + 0.022178149f * t51 + 0.09850207f * t91 + c5 * t182 - 0.004377257f * t23 - 0.12672916f * t56 - s5 * t181;
   const float t205 = 0.0022068229f * t52 + 0.0146316355f * t49 + 0.02320111f * t24 + c4 * t194 + t201 * t60 - 0.1775151f * t57 - s4 * t195;
@@ -987,10 +1041,12 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_sc_f(const float s[7], cons
   const float t211 = 3.228604f * t56 + t200 - 0.12672916f * t51 - 0.1775151f * t48 - 0.21470863f * t23;
   const float t212 = 3.228604f * t57 + t201 - 0.12672916f * t52 - 0.1775151f * t49 - 0.21470863f * t24;
   const float t213 = 3.228604f * t58 + t202 - 0.12672916f * t53 - 0.1775151f * t50 - 0.21470863f * t19;
+  // ---- link 2, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const float t214 = 0.010261102f * t5 + 0.023077883f * t21 + c3 * t203 + s3 * t204 + t211 * t25 - 0.003983359f * t23;
   const float t215 = 0.02320111f * t48 + 0.04901916f * t23 + 0.316f * t211 + c4 * t193 + s4 * t192 + t200 * t61 - 0.0007689361f * t5 - 0.003983359f * t21 - 0.004377257f * t51 - 0.21470863f * t56;
   const float t216 = 0.023077883f * t22 + c3 * t205 + s3 * t206 + t212 * t25 - 0.003983359f * t24 - 0.010261102f * t4;
   const float t217 = 0.0007689361f * t4 + 0.02320111f * t49 + 0.04901916f * t24 + 0.316f * t212 + c4 * t195 + s4 * t194 + t201 * t61 - 0.003983359f * t22 - 0.004377257f * t52 - 0.21470863f * t57;
+  // ---- link 1, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const float t218 = -0.00017908297f * t5;
   const float t219 = 0.00017908297f * t4;
   tau[0] = (0.0062531377f * t5 + c2 * t216 + s2 * t217 + t219) * c1 - (0.0007689361f * t23 + s3 * t203 + t211 * t26 + t219 - 0.008006428f * t5 - 0.010261102f * t21 - c3 * t204) * c1 - (0.0007689361f * t24 + 0.008006428f * t4 + s3 * t205 + t212 * t26 - 0.010261102f * t22 - c3 * t206 - t218) * s1 - (0.0062531377f * t4 + c2 * t214 + s2 * t215 + t218) * s1;

@@ -24,6 +24,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau(const double q[6], const d
   const double c5 = std::cos(q[4]);
   const double s6 = std::sin(q[5]);
   const double c6 = std::cos(q[5]);
+  // ---- link 2, forward, V.1-V.8 ----
   const double t1 = -(c2 * qd[0] * qd[1] + qdd[0] * s2);
   const double t2 = qd[0] * qd[1] * s2 - c2 * qdd[0];
   const double t3 = 0.2435 * qd[0] * s2 + 0.4318 * qd[1];
@@ -36,6 +37,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau(const double q[6], const d
   const double t10 = t5 - 0.006 * qdd[1] - 0.016 * t2 - c2 * qd[0] * t7 - qd[1] * t8;
   const double t11 = 0.016 * t1 + qd[0] * s2 * t7 + qd[1] * t9 + t6 - 0.3638 * qdd[1];
   const double t12 = 0.006 * t1 + 0.3638 * t2 + c2 * qd[0] * t9 + t4 - qd[0] * s2 * t8;
+  // ---- link 3, forward, V.1-V.8 ----
   const double t13 = qd[1] + qd[2];
   const double t14 = -(c2 * qd[0] * s3 + c3 * qd[0] * s2);
   const double t15 = c2 * c3 * qd[0] - qd[0] * s2 * s3;
@@ -54,6 +56,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau(const double q[6], const d
   const double t28 = 0.07 * t18 + t13 * t25 + t22 - 0.014 * t20 - t15 * t26;
   const double t29 = 0.0203 * t20 + t15 * t27 + t23 - 0.07 * t19 - t14 * t25;
   const double t30 = 0.014 * t19 + t14 * t26 + t24 - 0.0203 * t18 - t13 * t27;
+  // ---- link 4, forward, V.1-V.8 ----
   const double t31 = qd[3] + t15;
   const double t32 = c4 * t14 + s4 * t13;
   const double t33 = c4 * t13 - s4 * t14;
@@ -67,6 +70,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau(const double q[6], const d
   const double t41 = 0.4331 * (t31 * t33 - t37) + c4 * t23 - s4 * t22;
   const double t42 = t39 - 0.019 * (t31 * t32 + t38);
   const double t43 = t41 - 0.019 * (t31 * t33 - t37);
+  // ---- link 5, forward, V.1-V.8 ----
   const double t44 = qd[4] + t33;
   const double t45 = c5 * t32 - s5 * t31;
   const double t46 = c5 * t31 + s5 * t32;
@@ -76,6 +80,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau(const double q[6], const d
   const double t50 = c5 * t47 + s5 * t48;
   const double t51 = s5 * t47 - c5 * t48;
   const double t52 = c5 * t39 + s5 * t40;
+  // ---- link 6, forward, V.1-V.8 ----
   const double t53 = qd[5] + t46;
   const double t54 = c6 * t45 + s6 * t44;
   const double t55 = c6 * t44 - s6 * t45;
@@ -86,14 +91,17 @@ extern "C" void puma560_mdh_improved_newton_euler_tau(const double q[6], const d
   const double t60 = c6 * t57 - s6 * t56;
   const double t61 = 0.032 * (t53 * t54 + t60) + c6 * t52 + s6 * t41;
   const double t62 = 0.032 * (t53 * t55 - t59) + c6 * t41 - s6 * t52;
+  // ---- link 6, backward, V.9-V.11 ----
   const double t63 = 0.00015 * t59 - 0.00011 * t53 * t55 - 0.00288 * t62;
   const double t64 = 0.00011 * t53 * t54 + 0.00015 * t60 + 0.00288 * t61;
+  // ---- link 5, backward, V.9-V.11 ----
   const double t65 = 0.09 * (c6 * t61 - s6 * t62) + 0.34 * t52;
   const double t66 = 0.09 * (c6 * t62 + s6 * t61) + 0.34 * t41;
   const double t67 = -(0.00288 * (t54 * t54 + t55 * t55) + 0.43 * (c5 * t40 - s5 * t39));
   const double t68 = 3e-04 * t50 + c6 * t63 - 1e-04 * t44 * t46 - s6 * t64;
   const double t69 = 4e-04 * t49 + c6 * t64 + s6 * t63;
   const double t70 = 1e-04 * t44 * t45 + 3e-04 * t51 + 4e-05 * t58;
+  // ---- link 4, backward, V.9-V.11 ----
   const double t71 = c5 * t65 + s5 * t67;
   const double t72 = 0.82 * t42 + t71;
   const double t73 = 0.82 * t40 + s5 * t65 - 0.01558 * (t32 * t32 + t33 * t33) - c5 * t67;
@@ -101,6 +109,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau(const double q[6], const d
   const double t75 = 0.0018 * t37 + c5 * t68 + s5 * t70 - 0.339562 * t43 - 0.4331 * t66 - 5e-04 * t31 * t33;
   const double t76 = s5 * t68 - 0.0013 * t36 - c5 * t70;
   const double t77 = 0.0018 * t38 + 0.339562 * t42 + 0.4331 * t71 + 5e-04 * t31 * t32 + t69;
+  // ---- link 3, backward, V.9-V.11 ----
   const double t78 = c4 * t72 - s4 * t74;
   const double t79 = c4 * t74 + s4 * t72;
   const double t80 = 4.8 * t28 + t78;
@@ -108,6 +117,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau(const double q[6], const d
   const double t82 = 0.066 * t19 + 0.0934 * t73 + c4 * t75 - 0.0535 * t13 * t15 - 0.336 * t29 - 0.38112 * t30 - s4 * t77;
   const double t83 = 0.0535 * t14 * t15 + 0.066 * t18 + 0.336 * t28 + c4 * t77 + s4 * t75 - 0.0203 * t73;
   const double t84 = 0.0125 * t20 + 0.0934 * t78 + 0.38112 * t28 - 0.0203 * t79 - t76;
+  // ---- link 2, backward, V.9-V.11 ----
   const double t85 = s3 * t80 - c3 * t81;
   tau[0] = (0.015 * c2 * qd[0] * qd[1] + 0.2435 * t85 + 3.9585 * t11 - 0.1044 * t12 - 0.13 * t1 - c3 * t82 - s3 * t84) * s2 + 0.35 * qdd[0] - (0.2435 * (c3 * t80 + s3 * t81) + 0.409 * qd[0] * qd[1] * s2 + 0.524 * t2 + 3.9585 * t10 + s3 * t82 - 0.4318 * t79 - 1.1832 * t12 - 2.07264 * t29 - c3 * t84) * c2;
   tau[1] = 0.394 * c2 * qd[0] * qd[0] * s2 + 0.4318 * t85 + 0.539 * qdd[1] + 1.1832 * t11 + t83 - 0.1044 * t10;
@@ -133,6 +143,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_f(const float q[6], const 
   const float c5 = std::cos(q[4]);
   const float s6 = std::sin(q[5]);
   const float c6 = std::cos(q[5]);
+  // ---- link 2, forward, V.1-V.8 ----
   const float t1 = -(c2 * qd[0] * qd[1] + qdd[0] * s2);
   const float t2 = qd[0] * qd[1] * s2 - c2 * qdd[0];
   const float t3 = 0.2435f * qd[0] * s2 + 0.4318f * qd[1];
@@ -145,6 +156,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_f(const float q[6], const 
   const float t10 = t5 - 0.006f * qdd[1] - 0.016f * t2 - c2 * qd[0] * t7 - qd[1] * t8;
   const float t11 = 0.016f * t1 + qd[0] * s2 * t7 + qd[1] * t9 + t6 - 0.3638f * qdd[1];
   const float t12 = 0.006f * t1 + 0.3638f * t2 + c2 * qd[0] * t9 + t4 - qd[0] * s2 * t8;
+  // ---- link 3, forward, V.1-V.8 ----
   const float t13 = qd[1] + qd[2];
   const float t14 = -(c2 * qd[0] * s3 + c3 * qd[0] * s2);
   const float t15 = c2 * c3 * qd[0] - qd[0] * s2 * s3;
@@ -163,6 +175,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_f(const float q[6], const 
   const float t28 = 0.07f * t18 + t13 * t25 + t22 - 0.014f * t20 - t15 * t26;
   const float t29 = 0.0203f * t20 + t15 * t27 + t23 - 0.07f * t19 - t14 * t25;
   const float t30 = 0.014f * t19 + t14 * t26 + t24 - 0.0203f * t18 - t13 * t27;
+  // ---- link 4, forward, V.1-V.8 ----
   const float t31 = qd[3] + t15;
   const float t32 = c4 * t14 + s4 * t13;
   const float t33 = c4 * t13 - s4 * t14;
@@ -176,6 +189,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_f(const float q[6], const 
   const float t41 = 0.4331f * (t31 * t33 - t37) + c4 * t23 - s4 * t22;
   const float t42 = t39 - 0.019f * (t31 * t32 + t38);
   const float t43 = t41 - 0.019f * (t31 * t33 - t37);
+  // ---- link 5, forward, V.1-V.8 ----
   const float t44 = qd[4] + t33;
   const float t45 = c5 * t32 - s5 * t31;
   const float t46 = c5 * t31 + s5 * t32;
@@ -185,6 +199,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_f(const float q[6], const 
   const float t50 = c5 * t47 + s5 * t48;
   const float t51 = s5 * t47 - c5 * t48;
   const float t52 = c5 * t39 + s5 * t40;
+  // ---- link 6, forward, V.1-V.8 ----
   const float t53 = qd[5] + t46;
   const float t54 = c6 * t45 + s6 * t44;
   const float t55 = c6 * t44 - s6 * t45;
@@ -195,14 +210,17 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_f(const float q[6], const 
   const float t60 = c6 * t57 - s6 * t56;
   const float t61 = 0.032f * (t53 * t54 + t60) + c6 * t52 + s6 * t41;
   const float t62 = 0.032f * (t53 * t55 - t59) + c6 * t41 - s6 * t52;
+  // ---- link 6, backward, V.9-V.11 ----
   const float t63 = 0.00015f * t59 - 0.00011f * t53 * t55 - 0.00288f * t62;
   const float t64 = 0.00011f * t53 * t54 + 0.00015f * t60 + 0.00288f * t61;
+  // ---- link 5, backward, V.9-V.11 ----
   const float t65 = 0.09f * (c6 * t61 - s6 * t62) + 0.34f * t52;
   const float t66 = 0.09f * (c6 * t62 + s6 * t61) + 0.34f * t41;
   const float t67 = -(0.00288f * (t54 * t54 + t55 * t55) + 0.43f * (c5 * t40 - s5 * t39));
   const float t68 = 3e-04f * t50 + c6 * t63 - 1e-04f * t44 * t46 - s6 * t64;
   const float t69 = 4e-04f * t49 + c6 * t64 + s6 * t63;
   const float t70 = 1e-04f * t44 * t45 + 3e-04f * t51 + 4e-05f * t58;
+  // ---- link 4, backward, V.9-V.11 ----
   const float t71 = c5 * t65 + s5 * t67;
   const float t72 = 0.82f * t42 + t71;
   const float t73 = 0.82f * t40 + s5 * t65 - 0.01558f * (t32 * t32 + t33 * t33) - c5 * t67;
@@ -210,6 +228,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_f(const float q[6], const 
   const float t75 = 0.0018f * t37 + c5 * t68 + s5 * t70 - 0.339562f * t43 - 0.4331f * t66 - 5e-04f * t31 * t33;
   const float t76 = s5 * t68 - 0.0013f * t36 - c5 * t70;
   const float t77 = 0.0018f * t38 + 0.339562f * t42 + 0.4331f * t71 + 5e-04f * t31 * t32 + t69;
+  // ---- link 3, backward, V.9-V.11 ----
   const float t78 = c4 * t72 - s4 * t74;
   const float t79 = c4 * t74 + s4 * t72;
   const float t80 = 4.8f * t28 + t78;
@@ -217,6 +236,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_f(const float q[6], const 
   const float t82 = 0.066f * t19 + 0.0934f * t73 + c4 * t75 - 0.0535f * t13 * t15 - 0.336f * t29 - 0.38112f * t30 - s4 * t77;
   const float t83 = 0.0535f * t14 * t15 + 0.066f * t18 + 0.336f * t28 + c4 * t77 + s4 * t75 - 0.0203f * t73;
   const float t84 = 0.0125f * t20 + 0.0934f * t78 + 0.38112f * t28 - 0.0203f * t79 - t76;
+  // ---- link 2, backward, V.9-V.11 ----
   const float t85 = s3 * t80 - c3 * t81;
   tau[0] = (0.015f * c2 * qd[0] * qd[1] + 0.2435f * t85 + 3.9585f * t11 - 0.1044f * t12 - 0.13f * t1 - c3 * t82 - s3 * t84) * s2 + 0.35f * qdd[0] - (0.2435f * (c3 * t80 + s3 * t81) + 0.409f * qd[0] * qd[1] * s2 + 0.524f * t2 + 3.9585f * t10 + s3 * t82 - 0.4318f * t79 - 1.1832f * t12 - 2.07264f * t29 - c3 * t84) * c2;
   tau[1] = 0.394f * c2 * qd[0] * qd[0] * s2 + 0.4318f * t85 + 0.539f * qdd[1] + 1.1832f * t11 + t83 - 0.1044f * t10;
@@ -243,6 +263,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_sc(const double s[6], cons
   const double c5 = c[4];
   const double s6 = s[5];
   const double c6 = c[5];
+  // ---- link 2, forward, V.1-V.8 ----
   const double t1 = -(c2 * qd[0] * qd[1] + qdd[0] * s2);
   const double t2 = qd[0] * qd[1] * s2 - c2 * qdd[0];
   const double t3 = 0.2435 * qd[0] * s2 + 0.4318 * qd[1];
@@ -255,6 +276,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_sc(const double s[6], cons
   const double t10 = t5 - 0.006 * qdd[1] - 0.016 * t2 - c2 * qd[0] * t7 - qd[1] * t8;
   const double t11 = 0.016 * t1 + qd[0] * s2 * t7 + qd[1] * t9 + t6 - 0.3638 * qdd[1];
   const double t12 = 0.006 * t1 + 0.3638 * t2 + c2 * qd[0] * t9 + t4 - qd[0] * s2 * t8;
+  // ---- link 3, forward, V.1-V.8 ----
   const double t13 = qd[1] + qd[2];
   const double t14 = -(c2 * qd[0] * s3 + c3 * qd[0] * s2);
   const double t15 = c2 * c3 * qd[0] - qd[0] * s2 * s3;
@@ -273,6 +295,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_sc(const double s[6], cons
   const double t28 = 0.07 * t18 + t13 * t25 + t22 - 0.014 * t20 - t15 * t26;
   const double t29 = 0.0203 * t20 + t15 * t27 + t23 - 0.07 * t19 - t14 * t25;
   const double t30 = 0.014 * t19 + t14 * t26 + t24 - 0.0203 * t18 - t13 * t27;
+  // ---- link 4, forward, V.1-V.8 ----
   const double t31 = qd[3] + t15;
   const double t32 = c4 * t14 + s4 * t13;
   const double t33 = c4 * t13 - s4 * t14;
@@ -286,6 +309,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_sc(const double s[6], cons
   const double t41 = 0.4331 * (t31 * t33 - t37) + c4 * t23 - s4 * t22;
   const double t42 = t39 - 0.019 * (t31 * t32 + t38);
   const double t43 = t41 - 0.019 * (t31 * t33 - t37);
+  // ---- link 5, forward, V.1-V.8 ----
   const double t44 = qd[4] + t33;
   const double t45 = c5 * t32 - s5 * t31;
   const double t46 = c5 * t31 + s5 * t32;
@@ -295,6 +319,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_sc(const double s[6], cons
   const double t50 = c5 * t47 + s5 * t48;
   const double t51 = s5 * t47 - c5 * t48;
   const double t52 = c5 * t39 + s5 * t40;
+  // ---- link 6, forward, V.1-V.8 ----
   const double t53 = qd[5] + t46;
   const double t54 = c6 * t45 + s6 * t44;
   const double t55 = c6 * t44 - s6 * t45;
@@ -305,14 +330,17 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_sc(const double s[6], cons
   const double t60 = c6 * t57 - s6 * t56;
   const double t61 = 0.032 * (t53 * t54 + t60) + c6 * t52 + s6 * t41;
   const double t62 = 0.032 * (t53 * t55 - t59) + c6 * t41 - s6 * t52;
+  // ---- link 6, backward, V.9-V.11 ----
   const double t63 = 0.00015 * t59 - 0.00011 * t53 * t55 - 0.00288 * t62;
   const double t64 = 0.00011 * t53 * t54 + 0.00015 * t60 + 0.00288 * t61;
+  // ---- link 5, backward, V.9-V.11 ----
   const double t65 = 0.09 * (c6 * t61 - s6 * t62) + 0.34 * t52;
   const double t66 = 0.09 * (c6 * t62 + s6 * t61) + 0.34 * t41;
   const double t67 = -(0.00288 * (t54 * t54 + t55 * t55) + 0.43 * (c5 * t40 - s5 * t39));
   const double t68 = 3e-04 * t50 + c6 * t63 - 1e-04 * t44 * t46 - s6 * t64;
   const double t69 = 4e-04 * t49 + c6 * t64 + s6 * t63;
   const double t70 = 1e-04 * t44 * t45 + 3e-04 * t51 + 4e-05 * t58;
+  // ---- link 4, backward, V.9-V.11 ----
   const double t71 = c5 * t65 + s5 * t67;
   const double t72 = 0.82 * t42 + t71;
   const double t73 = 0.82 * t40 + s5 * t65 - 0.01558 * (t32 * t32 + t33 * t33) - c5 * t67;
@@ -320,6 +348,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_sc(const double s[6], cons
   const double t75 = 0.0018 * t37 + c5 * t68 + s5 * t70 - 0.339562 * t43 - 0.4331 * t66 - 5e-04 * t31 * t33;
   const double t76 = s5 * t68 - 0.0013 * t36 - c5 * t70;
   const double t77 = 0.0018 * t38 + 0.339562 * t42 + 0.4331 * t71 + 5e-04 * t31 * t32 + t69;
+  // ---- link 3, backward, V.9-V.11 ----
   const double t78 = c4 * t72 - s4 * t74;
   const double t79 = c4 * t74 + s4 * t72;
   const double t80 = 4.8 * t28 + t78;
@@ -327,6 +356,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_sc(const double s[6], cons
   const double t82 = 0.066 * t19 + 0.0934 * t73 + c4 * t75 - 0.0535 * t13 * t15 - 0.336 * t29 - 0.38112 * t30 - s4 * t77;
   const double t83 = 0.0535 * t14 * t15 + 0.066 * t18 + 0.336 * t28 + c4 * t77 + s4 * t75 - 0.0203 * t73;
   const double t84 = 0.0125 * t20 + 0.0934 * t78 + 0.38112 * t28 - 0.0203 * t79 - t76;
+  // ---- link 2, backward, V.9-V.11 ----
   const double t85 = s3 * t80 - c3 * t81;
   tau[0] = (0.015 * c2 * qd[0] * qd[1] + 0.2435 * t85 + 3.9585 * t11 - 0.1044 * t12 - 0.13 * t1 - c3 * t82 - s3 * t84) * s2 + 0.35 * qdd[0] - (0.2435 * (c3 * t80 + s3 * t81) + 0.409 * qd[0] * qd[1] * s2 + 0.524 * t2 + 3.9585 * t10 + s3 * t82 - 0.4318 * t79 - 1.1832 * t12 - 2.07264 * t29 - c3 * t84) * c2;
   tau[1] = 0.394 * c2 * qd[0] * qd[0] * s2 + 0.4318 * t85 + 0.539 * qdd[1] + 1.1832 * t11 + t83 - 0.1044 * t10;
@@ -353,6 +383,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_sc_f(const float s[6], con
   const float c5 = c[4];
   const float s6 = s[5];
   const float c6 = c[5];
+  // ---- link 2, forward, V.1-V.8 ----
   const float t1 = -(c2 * qd[0] * qd[1] + qdd[0] * s2);
   const float t2 = qd[0] * qd[1] * s2 - c2 * qdd[0];
   const float t3 = 0.2435f * qd[0] * s2 + 0.4318f * qd[1];
@@ -365,6 +396,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_sc_f(const float s[6], con
   const float t10 = t5 - 0.006f * qdd[1] - 0.016f * t2 - c2 * qd[0] * t7 - qd[1] * t8;
   const float t11 = 0.016f * t1 + qd[0] * s2 * t7 + qd[1] * t9 + t6 - 0.3638f * qdd[1];
   const float t12 = 0.006f * t1 + 0.3638f * t2 + c2 * qd[0] * t9 + t4 - qd[0] * s2 * t8;
+  // ---- link 3, forward, V.1-V.8 ----
   const float t13 = qd[1] + qd[2];
   const float t14 = -(c2 * qd[0] * s3 + c3 * qd[0] * s2);
   const float t15 = c2 * c3 * qd[0] - qd[0] * s2 * s3;
@@ -383,6 +415,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_sc_f(const float s[6], con
   const float t28 = 0.07f * t18 + t13 * t25 + t22 - 0.014f * t20 - t15 * t26;
   const float t29 = 0.0203f * t20 + t15 * t27 + t23 - 0.07f * t19 - t14 * t25;
   const float t30 = 0.014f * t19 + t14 * t26 + t24 - 0.0203f * t18 - t13 * t27;
+  // ---- link 4, forward, V.1-V.8 ----
   const float t31 = qd[3] + t15;
   const float t32 = c4 * t14 + s4 * t13;
   const float t33 = c4 * t13 - s4 * t14;
@@ -396,6 +429,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_sc_f(const float s[6], con
   const float t41 = 0.4331f * (t31 * t33 - t37) + c4 * t23 - s4 * t22;
   const float t42 = t39 - 0.019f * (t31 * t32 + t38);
   const float t43 = t41 - 0.019f * (t31 * t33 - t37);
+  // ---- link 5, forward, V.1-V.8 ----
   const float t44 = qd[4] + t33;
   const float t45 = c5 * t32 - s5 * t31;
   const float t46 = c5 * t31 + s5 * t32;
@@ -405,6 +439,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_sc_f(const float s[6], con
   const float t50 = c5 * t47 + s5 * t48;
   const float t51 = s5 * t47 - c5 * t48;
   const float t52 = c5 * t39 + s5 * t40;
+  // ---- link 6, forward, V.1-V.8 ----
   const float t53 = qd[5] + t46;
   const float t54 = c6 * t45 + s6 * t44;
   const float t55 = c6 * t44 - s6 * t45;
@@ -415,14 +450,17 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_sc_f(const float s[6], con
   const float t60 = c6 * t57 - s6 * t56;
   const float t61 = 0.032f * (t53 * t54 + t60) + c6 * t52 + s6 * t41;
   const float t62 = 0.032f * (t53 * t55 - t59) + c6 * t41 - s6 * t52;
+  // ---- link 6, backward, V.9-V.11 ----
   const float t63 = 0.00015f * t59 - 0.00011f * t53 * t55 - 0.00288f * t62;
   const float t64 = 0.00011f * t53 * t54 + 0.00015f * t60 + 0.00288f * t61;
+  // ---- link 5, backward, V.9-V.11 ----
   const float t65 = 0.09f * (c6 * t61 - s6 * t62) + 0.34f * t52;
   const float t66 = 0.09f * (c6 * t62 + s6 * t61) + 0.34f * t41;
   const float t67 = -(0.00288f * (t54 * t54 + t55 * t55) + 0.43f * (c5 * t40 - s5 * t39));
   const float t68 = 3e-04f * t50 + c6 * t63 - 1e-04f * t44 * t46 - s6 * t64;
   const float t69 = 4e-04f * t49 + c6 * t64 + s6 * t63;
   const float t70 = 1e-04f * t44 * t45 + 3e-04f * t51 + 4e-05f * t58;
+  // ---- link 4, backward, V.9-V.11 ----
   const float t71 = c5 * t65 + s5 * t67;
   const float t72 = 0.82f * t42 + t71;
   const float t73 = 0.82f * t40 + s5 * t65 - 0.01558f * (t32 * t32 + t33 * t33) - c5 * t67;
@@ -430,6 +468,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_sc_f(const float s[6], con
   const float t75 = 0.0018f * t37 + c5 * t68 + s5 * t70 - 0.339562f * t43 - 0.4331f * t66 - 5e-04f * t31 * t33;
   const float t76 = s5 * t68 - 0.0013f * t36 - c5 * t70;
   const float t77 = 0.0018f * t38 + 0.339562f * t42 + 0.4331f * t71 + 5e-04f * t31 * t32 + t69;
+  // ---- link 3, backward, V.9-V.11 ----
   const float t78 = c4 * t72 - s4 * t74;
   const float t79 = c4 * t74 + s4 * t72;
   const float t80 = 4.8f * t28 + t78;
@@ -437,6 +476,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_sc_f(const float s[6], con
   const float t82 = 0.066f * t19 + 0.0934f * t73 + c4 * t75 - 0.0535f * t13 * t15 - 0.336f * t29 - 0.38112f * t30 - s4 * t77;
   const float t83 = 0.0535f * t14 * t15 + 0.066f * t18 + 0.336f * t28 + c4 * t77 + s4 * t75 - 0.0203f * t73;
   const float t84 = 0.0125f * t20 + 0.0934f * t78 + 0.38112f * t28 - 0.0203f * t79 - t76;
+  // ---- link 2, backward, V.9-V.11 ----
   const float t85 = s3 * t80 - c3 * t81;
   tau[0] = (0.015f * c2 * qd[0] * qd[1] + 0.2435f * t85 + 3.9585f * t11 - 0.1044f * t12 - 0.13f * t1 - c3 * t82 - s3 * t84) * s2 + 0.35f * qdd[0] - (0.2435f * (c3 * t80 + s3 * t81) + 0.409f * qd[0] * qd[1] * s2 + 0.524f * t2 + 3.9585f * t10 + s3 * t82 - 0.4318f * t79 - 1.1832f * t12 - 2.07264f * t29 - c3 * t84) * c2;
   tau[1] = 0.394f * c2 * qd[0] * qd[0] * s2 + 0.4318f * t85 + 0.539f * qdd[1] + 1.1832f * t11 + t83 - 0.1044f * t10;

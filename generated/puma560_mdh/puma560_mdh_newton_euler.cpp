@@ -26,6 +26,7 @@ extern "C" void puma560_mdh_newton_euler_tau(const double q[6], const double qd[
   const double c5 = std::cos(q[4]);
   const double s6 = std::sin(q[5]);
   const double c6 = std::cos(q[5]);
+  // ---- link 2, forward, IV-1 and (3) ----
   const double t1 = c1 * c2;
   const double t2 = c2 * s1;
   const double t3 = -c1 * s2;
@@ -72,6 +73,7 @@ extern "C" void puma560_mdh_newton_euler_tau(const double q[6], const double qd[
   const double t44 = qd[0] * t25 + t19 * t28 + t22 * t29;
   const double t45 = qd[0] * t26 + t20 * t28 + t23 * t29;
   const double t46 = qd[0] * t27 + t21 * t28 + t24 * t29;
+  // ---- link 3, forward, IV-1 and (3) ----
   const double t47 = c3 * t1 + s3 * t3;
   const double t48 = c3 * t2 + s3 * t4;
   const double t49 = -(c2 * s3 + c3 * s2);
@@ -125,6 +127,7 @@ extern "C" void puma560_mdh_newton_euler_tau(const double q[6], const double qd[
   const double t97 = qd[0] * t75 + t69 * t80 + t72 * t81;
   const double t98 = qd[0] * t76 + t70 * t80 + t73 * t81;
   const double t99 = qd[0] * t77 + t71 * t80 + t74 * t81;
+  // ---- link 4, forward, IV-1 and (3) ----
   const double t100 = c4 * t47 - s1 * s4;
   const double t101 = c1 * s4 + c4 * t48;
   const double t102 = c4 * t49;
@@ -179,6 +182,7 @@ extern "C" void puma560_mdh_newton_euler_tau(const double q[6], const double qd[
   const double t151 = t121 * t133 + t124 * t134 + t127 * t135;
   const double t152 = t122 * t133 + t125 * t134 + t128 * t135;
   const double t153 = t123 * t133 + t126 * t134 + t129 * t135;
+  // ---- link 5, forward, IV-1 and (3) ----
   const double t154 = c5 * t100 - s5 * t50;
   const double t155 = c5 * t101 - s5 * t51;
   const double t156 = c5 * t102 - s5 * t52;
@@ -215,6 +219,7 @@ extern "C" void puma560_mdh_newton_euler_tau(const double q[6], const double qd[
   const double t187 = t169 * t181 + t172 * t182 + t175 * t183;
   const double t188 = t170 * t181 + t173 * t182 + t176 * t183;
   const double t189 = t171 * t181 + t174 * t182 + t177 * t183;
+  // ---- link 6, forward, IV-1 and (3) ----
   const double t190 = c6 * t154 + s6 * t103;
   const double t191 = c6 * t155 + s6 * t104;
   const double t192 = c6 * t156 + s6 * t105;
@@ -260,15 +265,18 @@ extern "C" void puma560_mdh_newton_euler_tau(const double q[6], const double qd[
   const double t232 = t208 * t220 + t211 * t221 + t214 * t222;
   const double t233 = t209 * t220 + t212 * t221 + t215 * t222;
   const double t234 = t210 * t220 + t213 * t221 + t216 * t222;
+  // ---- link 6, backward, (4) and (5) ----
   const double t235 = t197 * t231 + t208 * t223 + t211 * t224 + t214 * t225 + t221 * t234 - t198 * t230 - t222 * t233;
   const double t236 = t198 * t229 + t209 * t223 + t212 * t224 + t215 * t225 + t222 * t232 - t196 * t231 - t220 * t234;
   const double t237 = t196 * t230 + t210 * t223 + t213 * t224 + t216 * t225 + t220 * t233 - t197 * t229 - t221 * t232;
+  // ---- link 5, backward, (4) and (5) ----
   const double t238 = 0.34 * t142 + t229;
   const double t239 = 0.34 * t143 + t230;
   const double t240 = 0.34 * t144 + t231;
   const double t241 = t169 * t184 + t172 * t185 + t175 * t186 + t182 * t189 + t235 - t183 * t188;
   const double t242 = t170 * t184 + t173 * t185 + t176 * t186 + t183 * t187 + t236 - t181 * t189;
   const double t243 = t171 * t184 + t174 * t185 + t177 * t186 + t181 * t188 + t237 - t182 * t187;
+  // ---- link 4, backward, (4) and (5) ----
   const double t244 = t148 + t238;
   const double t245 = t149 + t239;
   const double t246 = t150 + t240;
@@ -278,6 +286,7 @@ extern "C" void puma560_mdh_newton_euler_tau(const double q[6], const double qd[
   const double t250 = t107 * t240 + t121 * t136 + t124 * t137 + t127 * t138 + t134 * t153 + t150 * t248 + t241 - t108 * t239 - t135 * t152 - t149 * t249;
   const double t251 = t108 * t238 + t122 * t136 + t125 * t137 + t128 * t138 + t135 * t151 + t148 * t249 + t242 - t106 * t240 - t133 * t153 - t150 * t247;
   const double t252 = t106 * t239 + t123 * t136 + t126 * t137 + t129 * t138 + t133 * t152 + t149 * t247 + t243 - t107 * t238 - t134 * t151 - t148 * t248;
+  // ---- link 3, backward, (4) and (5) ----
   const double t253 = t244 + t94;
   const double t254 = t245 + t95;
   const double t255 = t246 + t96;
@@ -286,6 +295,7 @@ extern "C" void puma560_mdh_newton_euler_tau(const double q[6], const double qd[
   const double t258 = t57 + t60;
   const double t259 = t246 * t56 + t250 + t257 * t96 + t69 * t82 + t72 * t83 + t75 * t84 + t81 * t99 - qd[0] * t98 - t245 * t57 - t258 * t95;
   const double t260 = qd[0] * t97 + t244 * t57 + t251 + t258 * t94 + t70 * t82 + t73 * t83 + t76 * t84 - t246 * t54 - t256 * t96 - t80 * t99;
+  // ---- link 2, backward, (4) and (5) ----
   const double t261 = t5 + t8;
   const double t262 = t6 + t9;
   const double t263 = t10 + t7;
@@ -315,6 +325,7 @@ extern "C" void puma560_mdh_newton_euler_tau_f(const float q[6], const float qd[
   const float c5 = std::cos(q[4]);
   const float s6 = std::sin(q[5]);
   const float c6 = std::cos(q[5]);
+  // ---- link 2, forward, IV-1 and (3) ----
   const float t1 = c1 * c2;
   const float t2 = c2 * s1;
   const float t3 = -c1 * s2;
@@ -361,6 +372,7 @@ extern "C" void puma560_mdh_newton_euler_tau_f(const float q[6], const float qd[
   const float t44 = qd[0] * t25 + t19 * t28 + t22 * t29;
   const float t45 = qd[0] * t26 + t20 * t28 + t23 * t29;
   const float t46 = qd[0] * t27 + t21 * t28 + t24 * t29;
+  // ---- link 3, forward, IV-1 and (3) ----
   const float t47 = c3 * t1 + s3 * t3;
   const float t48 = c3 * t2 + s3 * t4;
   const float t49 = -(c2 * s3 + c3 * s2);
@@ -414,6 +426,7 @@ extern "C" void puma560_mdh_newton_euler_tau_f(const float q[6], const float qd[
   const float t97 = qd[0] * t75 + t69 * t80 + t72 * t81;
   const float t98 = qd[0] * t76 + t70 * t80 + t73 * t81;
   const float t99 = qd[0] * t77 + t71 * t80 + t74 * t81;
+  // ---- link 4, forward, IV-1 and (3) ----
   const float t100 = c4 * t47 - s1 * s4;
   const float t101 = c1 * s4 + c4 * t48;
   const float t102 = c4 * t49;
@@ -468,6 +481,7 @@ extern "C" void puma560_mdh_newton_euler_tau_f(const float q[6], const float qd[
   const float t151 = t121 * t133 + t124 * t134 + t127 * t135;
   const float t152 = t122 * t133 + t125 * t134 + t128 * t135;
   const float t153 = t123 * t133 + t126 * t134 + t129 * t135;
+  // ---- link 5, forward, IV-1 and (3) ----
   const float t154 = c5 * t100 - s5 * t50;
   const float t155 = c5 * t101 - s5 * t51;
   const float t156 = c5 * t102 - s5 * t52;
@@ -504,6 +518,7 @@ extern "C" void puma560_mdh_newton_euler_tau_f(const float q[6], const float qd[
   const float t187 = t169 * t181 + t172 * t182 + t175 * t183;
   const float t188 = t170 * t181 + t173 * t182 + t176 * t183;
   const float t189 = t171 * t181 + t174 * t182 + t177 * t183;
+  // ---- link 6, forward, IV-1 and (3) ----
   const float t190 = c6 * t154 + s6 * t103;
   const float t191 = c6 * t155 + s6 * t104;
   const float t192 = c6 * t156 + s6 * t105;
@@ -549,15 +564,18 @@ extern "C" void puma560_mdh_newton_euler_tau_f(const float q[6], const float qd[
   const float t232 = t208 * t220 + t211 * t221 + t214 * t222;
   const float t233 = t209 * t220 + t212 * t221 + t215 * t222;
   const float t234 = t210 * t220 + t213 * t221 + t216 * t222;
+  // ---- link 6, backward, (4) and (5) ----
   const float t235 = t197 * t231 + t208 * t223 + t211 * t224 + t214 * t225 + t221 * t234 - t198 * t230 - t222 * t233;
   const float t236 = t198 * t229 + t209 * t223 + t212 * t224 + t215 * t225 + t222 * t232 - t196 * t231 - t220 * t234;
   const float t237 = t196 * t230 + t210 * t223 + t213 * t224 + t216 * t225 + t220 * t233 - t197 * t229 - t221 * t232;
+  // ---- link 5, backward, (4) and (5) ----
   const float t238 = 0.34f * t142 + t229;
   const float t239 = 0.34f * t143 + t230;
   const float t240 = 0.34f * t144 + t231;
   const float t241 = t169 * t184 + t172 * t185 + t175 * t186 + t182 * t189 + t235 - t183 * t188;
   const float t242 = t170 * t184 + t173 * t185 + t176 * t186 + t183 * t187 + t236 - t181 * t189;
   const float t243 = t171 * t184 + t174 * t185 + t177 * t186 + t181 * t188 + t237 - t182 * t187;
+  // ---- link 4, backward, (4) and (5) ----
   const float t244 = t148 + t238;
   const float t245 = t149 + t239;
   const float t246 = t150 + t240;
@@ -567,6 +585,7 @@ extern "C" void puma560_mdh_newton_euler_tau_f(const float q[6], const float qd[
   const float t250 = t107 * t240 + t121 * t136 + t124 * t137 + t127 * t138 + t134 * t153 + t150 * t248 + t241 - t108 * t239 - t135 * t152 - t149 * t249;
   const float t251 = t108 * t238 + t122 * t136 + t125 * t137 + t128 * t138 + t135 * t151 + t148 * t249 + t242 - t106 * t240 - t133 * t153 - t150 * t247;
   const float t252 = t106 * t239 + t123 * t136 + t126 * t137 + t129 * t138 + t133 * t152 + t149 * t247 + t243 - t107 * t238 - t134 * t151 - t148 * t248;
+  // ---- link 3, backward, (4) and (5) ----
   const float t253 = t244 + t94;
   const float t254 = t245 + t95;
   const float t255 = t246 + t96;
@@ -575,6 +594,7 @@ extern "C" void puma560_mdh_newton_euler_tau_f(const float q[6], const float qd[
   const float t258 = t57 + t60;
   const float t259 = t246 * t56 + t250 + t257 * t96 + t69 * t82 + t72 * t83 + t75 * t84 + t81 * t99 - qd[0] * t98 - t245 * t57 - t258 * t95;
   const float t260 = qd[0] * t97 + t244 * t57 + t251 + t258 * t94 + t70 * t82 + t73 * t83 + t76 * t84 - t246 * t54 - t256 * t96 - t80 * t99;
+  // ---- link 2, backward, (4) and (5) ----
   const float t261 = t5 + t8;
   const float t262 = t6 + t9;
   const float t263 = t10 + t7;
@@ -605,6 +625,7 @@ extern "C" void puma560_mdh_newton_euler_tau_sc(const double s[6], const double 
   const double c5 = c[4];
   const double s6 = s[5];
   const double c6 = c[5];
+  // ---- link 2, forward, IV-1 and (3) ----
   const double t1 = c1 * c2;
   const double t2 = c2 * s1;
   const double t3 = -c1 * s2;
@@ -651,6 +672,7 @@ extern "C" void puma560_mdh_newton_euler_tau_sc(const double s[6], const double 
   const double t44 = qd[0] * t25 + t19 * t28 + t22 * t29;
   const double t45 = qd[0] * t26 + t20 * t28 + t23 * t29;
   const double t46 = qd[0] * t27 + t21 * t28 + t24 * t29;
+  // ---- link 3, forward, IV-1 and (3) ----
   const double t47 = c3 * t1 + s3 * t3;
   const double t48 = c3 * t2 + s3 * t4;
   const double t49 = -(c2 * s3 + c3 * s2);
@@ -704,6 +726,7 @@ extern "C" void puma560_mdh_newton_euler_tau_sc(const double s[6], const double 
   const double t97 = qd[0] * t75 + t69 * t80 + t72 * t81;
   const double t98 = qd[0] * t76 + t70 * t80 + t73 * t81;
   const double t99 = qd[0] * t77 + t71 * t80 + t74 * t81;
+  // ---- link 4, forward, IV-1 and (3) ----
   const double t100 = c4 * t47 - s1 * s4;
   const double t101 = c1 * s4 + c4 * t48;
   const double t102 = c4 * t49;
@@ -758,6 +781,7 @@ extern "C" void puma560_mdh_newton_euler_tau_sc(const double s[6], const double 
   const double t151 = t121 * t133 + t124 * t134 + t127 * t135;
   const double t152 = t122 * t133 + t125 * t134 + t128 * t135;
   const double t153 = t123 * t133 + t126 * t134 + t129 * t135;
+  // ---- link 5, forward, IV-1 and (3) ----
   const double t154 = c5 * t100 - s5 * t50;
   const double t155 = c5 * t101 - s5 * t51;
   const double t156 = c5 * t102 - s5 * t52;
@@ -794,6 +818,7 @@ extern "C" void puma560_mdh_newton_euler_tau_sc(const double s[6], const double 
   const double t187 = t169 * t181 + t172 * t182 + t175 * t183;
   const double t188 = t170 * t181 + t173 * t182 + t176 * t183;
   const double t189 = t171 * t181 + t174 * t182 + t177 * t183;
+  // ---- link 6, forward, IV-1 and (3) ----
   const double t190 = c6 * t154 + s6 * t103;
   const double t191 = c6 * t155 + s6 * t104;
   const double t192 = c6 * t156 + s6 * t105;
@@ -839,15 +864,18 @@ extern "C" void puma560_mdh_newton_euler_tau_sc(const double s[6], const double 
   const double t232 = t208 * t220 + t211 * t221 + t214 * t222;
   const double t233 = t209 * t220 + t212 * t221 + t215 * t222;
   const double t234 = t210 * t220 + t213 * t221 + t216 * t222;
+  // ---- link 6, backward, (4) and (5) ----
   const double t235 = t197 * t231 + t208 * t223 + t211 * t224 + t214 * t225 + t221 * t234 - t198 * t230 - t222 * t233;
   const double t236 = t198 * t229 + t209 * t223 + t212 * t224 + t215 * t225 + t222 * t232 - t196 * t231 - t220 * t234;
   const double t237 = t196 * t230 + t210 * t223 + t213 * t224 + t216 * t225 + t220 * t233 - t197 * t229 - t221 * t232;
+  // ---- link 5, backward, (4) and (5) ----
   const double t238 = 0.34 * t142 + t229;
   const double t239 = 0.34 * t143 + t230;
   const double t240 = 0.34 * t144 + t231;
   const double t241 = t169 * t184 + t172 * t185 + t175 * t186 + t182 * t189 + t235 - t183 * t188;
   const double t242 = t170 * t184 + t173 * t185 + t176 * t186 + t183 * t187 + t236 - t181 * t189;
   const double t243 = t171 * t184 + t174 * t185 + t177 * t186 + t181 * t188 + t237 - t182 * t187;
+  // ---- link 4, backward, (4) and (5) ----
   const double t244 = t148 + t238;
   const double t245 = t149 + t239;
   const double t246 = t150 + t240;
@@ -857,6 +885,7 @@ extern "C" void puma560_mdh_newton_euler_tau_sc(const double s[6], const double 
   const double t250 = t107 * t240 + t121 * t136 + t124 * t137 + t127 * t138 + t134 * t153 + t150 * t248 + t241 - t108 * t239 - t135 * t152 - t149 * t249;
   const double t251 = t108 * t238 + t122 * t136 + t125 * t137 + t128 * t138 + t135 * t151 + t148 * t249 + t242 - t106 * t240 - t133 * t153 - t150 * t247;
   const double t252 = t106 * t239 + t123 * t136 + t126 * t137 + t129 * t138 + t133 * t152 + t149 * t247 + t243 - t107 * t238 - t134 * t151 - t148 * t248;
+  // ---- link 3, backward, (4) and (5) ----
   const double t253 = t244 + t94;
   const double t254 = t245 + t95;
   const double t255 = t246 + t96;
@@ -865,6 +894,7 @@ extern "C" void puma560_mdh_newton_euler_tau_sc(const double s[6], const double 
   const double t258 = t57 + t60;
   const double t259 = t246 * t56 + t250 + t257 * t96 + t69 * t82 + t72 * t83 + t75 * t84 + t81 * t99 - qd[0] * t98 - t245 * t57 - t258 * t95;
   const double t260 = qd[0] * t97 + t244 * t57 + t251 + t258 * t94 + t70 * t82 + t73 * t83 + t76 * t84 - t246 * t54 - t256 * t96 - t80 * t99;
+  // ---- link 2, backward, (4) and (5) ----
   const double t261 = t5 + t8;
   const double t262 = t6 + t9;
   const double t263 = t10 + t7;
@@ -895,6 +925,7 @@ extern "C" void puma560_mdh_newton_euler_tau_sc_f(const float s[6], const float 
   const float c5 = c[4];
   const float s6 = s[5];
   const float c6 = c[5];
+  // ---- link 2, forward, IV-1 and (3) ----
   const float t1 = c1 * c2;
   const float t2 = c2 * s1;
   const float t3 = -c1 * s2;
@@ -941,6 +972,7 @@ extern "C" void puma560_mdh_newton_euler_tau_sc_f(const float s[6], const float 
   const float t44 = qd[0] * t25 + t19 * t28 + t22 * t29;
   const float t45 = qd[0] * t26 + t20 * t28 + t23 * t29;
   const float t46 = qd[0] * t27 + t21 * t28 + t24 * t29;
+  // ---- link 3, forward, IV-1 and (3) ----
   const float t47 = c3 * t1 + s3 * t3;
   const float t48 = c3 * t2 + s3 * t4;
   const float t49 = -(c2 * s3 + c3 * s2);
@@ -994,6 +1026,7 @@ extern "C" void puma560_mdh_newton_euler_tau_sc_f(const float s[6], const float 
   const float t97 = qd[0] * t75 + t69 * t80 + t72 * t81;
   const float t98 = qd[0] * t76 + t70 * t80 + t73 * t81;
   const float t99 = qd[0] * t77 + t71 * t80 + t74 * t81;
+  // ---- link 4, forward, IV-1 and (3) ----
   const float t100 = c4 * t47 - s1 * s4;
   const float t101 = c1 * s4 + c4 * t48;
   const float t102 = c4 * t49;
@@ -1048,6 +1081,7 @@ extern "C" void puma560_mdh_newton_euler_tau_sc_f(const float s[6], const float 
   const float t151 = t121 * t133 + t124 * t134 + t127 * t135;
   const float t152 = t122 * t133 + t125 * t134 + t128 * t135;
   const float t153 = t123 * t133 + t126 * t134 + t129 * t135;
+  // ---- link 5, forward, IV-1 and (3) ----
   const float t154 = c5 * t100 - s5 * t50;
   const float t155 = c5 * t101 - s5 * t51;
   const float t156 = c5 * t102 - s5 * t52;
@@ -1084,6 +1118,7 @@ extern "C" void puma560_mdh_newton_euler_tau_sc_f(const float s[6], const float 
   const float t187 = t169 * t181 + t172 * t182 + t175 * t183;
   const float t188 = t170 * t181 + t173 * t182 + t176 * t183;
   const float t189 = t171 * t181 + t174 * t182 + t177 * t183;
+  // ---- link 6, forward, IV-1 and (3) ----
   const float t190 = c6 * t154 + s6 * t103;
   const float t191 = c6 * t155 + s6 * t104;
   const float t192 = c6 * t156 + s6 * t105;
@@ -1129,15 +1164,18 @@ extern "C" void puma560_mdh_newton_euler_tau_sc_f(const float s[6], const float 
   const float t232 = t208 * t220 + t211 * t221 + t214 * t222;
   const float t233 = t209 * t220 + t212 * t221 + t215 * t222;
   const float t234 = t210 * t220 + t213 * t221 + t216 * t222;
+  // ---- link 6, backward, (4) and (5) ----
   const float t235 = t197 * t231 + t208 * t223 + t211 * t224 + t214 * t225 + t221 * t234 - t198 * t230 - t222 * t233;
   const float t236 = t198 * t229 + t209 * t223 + t212 * t224 + t215 * t225 + t222 * t232 - t196 * t231 - t220 * t234;
   const float t237 = t196 * t230 + t210 * t223 + t213 * t224 + t216 * t225 + t220 * t233 - t197 * t229 - t221 * t232;
+  // ---- link 5, backward, (4) and (5) ----
   const float t238 = 0.34f * t142 + t229;
   const float t239 = 0.34f * t143 + t230;
   const float t240 = 0.34f * t144 + t231;
   const float t241 = t169 * t184 + t172 * t185 + t175 * t186 + t182 * t189 + t235 - t183 * t188;
   const float t242 = t170 * t184 + t173 * t185 + t176 * t186 + t183 * t187 + t236 - t181 * t189;
   const float t243 = t171 * t184 + t174 * t185 + t177 * t186 + t181 * t188 + t237 - t182 * t187;
+  // ---- link 4, backward, (4) and (5) ----
   const float t244 = t148 + t238;
   const float t245 = t149 + t239;
   const float t246 = t150 + t240;
@@ -1147,6 +1185,7 @@ extern "C" void puma560_mdh_newton_euler_tau_sc_f(const float s[6], const float 
   const float t250 = t107 * t240 + t121 * t136 + t124 * t137 + t127 * t138 + t134 * t153 + t150 * t248 + t241 - t108 * t239 - t135 * t152 - t149 * t249;
   const float t251 = t108 * t238 + t122 * t136 + t125 * t137 + t128 * t138 + t135 * t151 + t148 * t249 + t242 - t106 * t240 - t133 * t153 - t150 * t247;
   const float t252 = t106 * t239 + t123 * t136 + t126 * t137 + t129 * t138 + t133 * t152 + t149 * t247 + t243 - t107 * t238 - t134 * t151 - t148 * t248;
+  // ---- link 3, backward, (4) and (5) ----
   const float t253 = t244 + t94;
   const float t254 = t245 + t95;
   const float t255 = t246 + t96;
@@ -1155,6 +1194,7 @@ extern "C" void puma560_mdh_newton_euler_tau_sc_f(const float s[6], const float 
   const float t258 = t57 + t60;
   const float t259 = t246 * t56 + t250 + t257 * t96 + t69 * t82 + t72 * t83 + t75 * t84 + t81 * t99 - qd[0] * t98 - t245 * t57 - t258 * t95;
   const float t260 = qd[0] * t97 + t244 * t57 + t251 + t258 * t94 + t70 * t82 + t73 * t83 + t76 * t84 - t246 * t54 - t256 * t96 - t80 * t99;
+  // ---- link 2, backward, (4) and (5) ----
   const float t261 = t5 + t8;
   const float t262 = t6 + t9;
   const float t263 = t10 + t7;

@@ -26,11 +26,13 @@ extern "C" void puma560_mdh_recursive_lagrange_tau(const double q[6], const doub
   const double c5 = std::cos(q[4]);
   const double s6 = std::sin(q[5]);
   const double c6 = std::cos(q[5]);
+  // ---- link 1, base to tip, W, W-dot, W-ddot (III-1) ----
   const double t1 = -qd[0] * s1;
   const double t2 = c1 * qd[0];
   const double t3 = qd[0] * qd[0];
   const double t4 = -(c1 * t3 + qdd[0] * s1);
   const double t5 = c1 * qdd[0] - s1 * t3;
+  // ---- link 2, base to tip, W, W-dot, W-ddot (III-1) ----
   const double t6 = 0.4318 * c2;
   const double t7 = 0.4318 * s2;
   const double t8 = c1 * c2;
@@ -57,6 +59,7 @@ extern "C" void puma560_mdh_recursive_lagrange_tau(const double q[6], const doub
   const double t29 = qdd[1] * t12 + t4 * t6 - 0.2435 * t5 - c1 * t20 * t6 - qd[1] * t21 * t7;
   const double t30 = 0.2435 * t4 + qdd[1] * t13 + t5 * t6 - qd[1] * t22 * t7 - s1 * t20 * t6;
   const double t31 = t20 * t7 - qdd[1] * t6;
+  // ---- link 3, base to tip, W, W-dot, W-ddot (III-1) ----
   const double t32 = -0.0203 * c3;
   const double t33 = -0.0203 * s3;
   const double t34 = c3 * t8 + s3 * t10;
@@ -90,6 +93,7 @@ extern "C" void puma560_mdh_recursive_lagrange_tau(const double q[6], const doub
   const double t62 = (t32 * t53 - t33 * t50) * qd[2] + 0.0934 * t5 + qdd[2] * t40 + t23 * t32 + t26 * t33 + t29 - (t10 * t33 + t32 * t8) * t49;
   const double t63 = (t32 * t54 - t33 * t51) * qd[2] + qdd[2] * t41 + t24 * t32 + t27 * t33 + t30 - (t11 * t33 + t32 * t9) * t49 - 0.0934 * t4;
   const double t64 = (c2 * t33 + s2 * t32) * t49 + (t32 * t55 - t33 * t52) * qd[2] + qdd[2] * t42 + t25 * t32 + t28 * t33 + t31;
+  // ---- link 4, base to tip, W, W-dot, W-ddot (III-1) ----
   const double t65 = c4 * t34 - s1 * s4;
   const double t66 = c1 * s4 + c4 * t35;
   const double t67 = c4 * t36;
@@ -115,6 +119,7 @@ extern "C" void puma560_mdh_recursive_lagrange_tau(const double q[6], const doub
   const double t87 = -((c4 * t78 - s4 * t22) * qd[3] + c4 * t5 + qdd[3] * t65 + s4 * t56 + t68 * t74);
   const double t88 = c4 * t4 - (c4 * t79 + s4 * t21) * qd[3] - qdd[3] * t66 - s4 * t57 - t69 * t74;
   const double t89 = -(c4 * qd[3] * t80 + qdd[3] * t67 + s4 * t58 + t70 * t74);
+  // ---- link 5, base to tip, W, W-dot, W-ddot (III-1) ----
   const double t90 = c5 * t65 - s5 * t37;
   const double t91 = c5 * t66 - s5 * t38;
   const double t92 = c5 * t67 - s5 * t39;
@@ -134,6 +139,7 @@ extern "C" void puma560_mdh_recursive_lagrange_tau(const double q[6], const doub
   const double t106 = (c5 * t97 - s5 * t81) * qd[4] + c5 * t59 + qdd[4] * t90 + s5 * t84 - t93 * t96;
   const double t107 = (c5 * t98 - s5 * t82) * qd[4] + c5 * t60 + qdd[4] * t91 + s5 * t85 - t94 * t96;
   const double t108 = (c5 * t99 - s5 * t83) * qd[4] + c5 * t61 + qdd[4] * t92 + s5 * t86 - t95 * t96;
+  // ---- link 6, base to tip, W, W-dot, W-ddot (III-1) ----
   const double t109 = c6 * t90 + s6 * t68;
   const double t110 = c6 * t91 + s6 * t69;
   const double t111 = c6 * t92 + s6 * t70;
@@ -144,18 +150,21 @@ extern "C" void puma560_mdh_recursive_lagrange_tau(const double q[6], const doub
   const double t116 = 2.0 * (c5 * t71 - qd[4] * t93 - s5 * t46);
   const double t117 = 2.0 * (c5 * t72 - qd[4] * t94 - s5 * t47);
   const double t118 = 2.0 * (c5 * t73 - qd[4] * t95 - s5 * t48);
+  // ---- link 6, tip to base, D_i, c_i, F_i (III-2) ----
   const double t119 = 2e-05 * ((c6 * t100 - s6 * t116) * qd[5] + c6 * t103 + qdd[5] * t112 + s6 * t87 - t109 * t115);
   const double t120 = -(2e-05 * ((c6 * t116 + s6 * t100) * qd[5] + qdd[5] * t109 + s6 * t103 + t112 * t115 - c6 * t87));
   const double t121 = 2e-05 * ((c6 * t101 - s6 * t117) * qd[5] + c6 * t104 + qdd[5] * t113 + s6 * t88 - t110 * t115);
   const double t122 = -(2e-05 * ((c6 * t117 + s6 * t101) * qd[5] + qdd[5] * t110 + s6 * t104 + t113 * t115 - c6 * t88));
   const double t123 = 2e-05 * ((c6 * t102 - s6 * t118) * qd[5] + c6 * t105 + qdd[5] * t114 + s6 * t89 - t111 * t115);
   const double t124 = -(2e-05 * ((c6 * t118 + s6 * t102) * qd[5] + qdd[5] * t111 + s6 * t105 + t114 * t115 - c6 * t89));
+  // ---- link 5, tip to base, D_i, c_i, F_i (III-2) ----
   const double t125 = 2e-04 * t103 + c6 * t119 - s6 * t120;
   const double t126 = 0.00042216 * t106 + 0.00288 * t75;
   const double t127 = 2e-04 * t104 + c6 * t121 - s6 * t122;
   const double t128 = 0.00042216 * t107 + 0.00288 * t76;
   const double t129 = 2e-04 * t105 + c6 * t123 - s6 * t124;
   const double t130 = 0.00042216 * t108 + 0.00288 * t77;
+  // ---- link 4, tip to base, D_i, c_i, F_i (III-2) ----
   const double t131 = 0.00065 * t84 + c5 * t125 + s5 * t126;
   const double t132 = 0.00075 * t87 + c6 * t120 + s6 * t119;
   const double t133 = 0.00288 * t106 + 1.25 * t75 - 0.01558 * t59;
@@ -166,6 +175,7 @@ extern "C" void puma560_mdh_recursive_lagrange_tau(const double q[6], const doub
   const double t138 = 0.00075 * t89 + c6 * t124 + s6 * t123;
   const double t139 = 0.00288 * t108 + 1.25 * t77 - 0.01558 * t61;
   const double t140 = 0.00288 * s5;
+  // ---- link 3, tip to base, D_i, c_i, F_i (III-2) ----
   const double t141 = 0.0068208 * t59 + 0.008228032 * t56 + 0.09744 * t62 + c4 * t131 - 0.00136416 * t5 - s4 * t132;
   const double t142 = 0.0068208 * t56 + 0.08471602 * t59 + 0.336 * t62 + 0.4331 * t133 + c5 * t126 - 0.004704 * t5 - 0.01558 * t75 - s5 * t125;
   const double t143 = 0.09744 * t56 + 0.336 * t59 + 4.8 * t62 + t133 - 0.0672 * t5;
@@ -177,12 +187,14 @@ extern "C" void puma560_mdh_recursive_lagrange_tau(const double q[6], const doub
   const double t149 = 0.09744 * t58 + 0.336 * t61 + 4.8 * t64 + t139;
   const double t150 = 0.09744 + c4 * t140;
   const double t151 = 0.00288 * c5 + 0.861795;
+  // ---- link 2, tip to base, D_i, c_i, F_i (III-2) ----
   const double t152 = 2.769397656 * t23 + c3 * t141 + s3 * t142 + t143 * t32 - 0.03798072 * t26 - 0.10128192 * t5 - 6.33012 * t29;
   const double t153 = 0.0016704 * t5 + 0.0731264 * t26 + 0.1044 * t29 + s3 * t141 + t143 * t33 - 0.03798072 * t23 - c3 * t142;
   const double t154 = 0.1044 * t26 + 0.2784 * t5 + 17.4 * t29 + t143 - 6.33012 * t23;
   const double t155 = 0.10128192 * t4 + 2.769397656 * t24 + c3 * t144 + s3 * t145 + t146 * t32 - 0.03798072 * t27 - 6.33012 * t30;
   const double t156 = 0.0731264 * t27 + 0.1044 * t30 + s3 * t144 + t146 * t33 - 0.0016704 * t4 - 0.03798072 * t24 - c3 * t145;
   const double t157 = 0.1044 * t27 + 17.4 * t30 + t146 - 0.2784 * t4 - 6.33012 * t24;
+  // ---- link 1, tip to base, D_i, c_i, F_i (III-2) ----
   const double t158 = 0.175 * t4;
   const double t159 = -0.175 * t5;
   tau[0] = (c2 * t155 + t157 * t6 - s2 * t156 - t159) * c1 - (0.00136416 * t56 + 0.004704 * t59 + 0.0672 * t62 + 0.10128192 * t23 + 0.2435 * t154 + c4 * t132 + s4 * t131 + t159 - 0.0016704 * t26 - 0.0691452 * t5 - 0.0934 * t143 - 0.2784 * t29) * c1 - (0.00136416 * t57 + 0.004704 * t60 + 0.0672 * t63 + 0.0691452 * t4 + 0.10128192 * t24 + 0.2435 * t157 + c4 * t135 + s4 * t134 + t158 - 0.0016704 * t27 - 0.0934 * t146 - 0.2784 * t30) * s1 - (c2 * t152 + t154 * t6 + t158 - s2 * t153) * s1;
@@ -211,11 +223,13 @@ extern "C" void puma560_mdh_recursive_lagrange_tau_f(const float q[6], const flo
   const float c5 = std::cos(q[4]);
   const float s6 = std::sin(q[5]);
   const float c6 = std::cos(q[5]);
+  // ---- link 1, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t1 = -qd[0] * s1;
   const float t2 = c1 * qd[0];
   const float t3 = qd[0] * qd[0];
   const float t4 = -(c1 * t3 + qdd[0] * s1);
   const float t5 = c1 * qdd[0] - s1 * t3;
+  // ---- link 2, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t6 = 0.4318f * c2;
   const float t7 = 0.4318f * s2;
   const float t8 = c1 * c2;
@@ -242,6 +256,7 @@ extern "C" void puma560_mdh_recursive_lagrange_tau_f(const float q[6], const flo
   const float t29 = qdd[1] * t12 + t4 * t6 - 0.2435f * t5 - c1 * t20 * t6 - qd[1] * t21 * t7;
   const float t30 = 0.2435f * t4 + qdd[1] * t13 + t5 * t6 - qd[1] * t22 * t7 - s1 * t20 * t6;
   const float t31 = t20 * t7 - qdd[1] * t6;
+  // ---- link 3, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t32 = -0.0203f * c3;
   const float t33 = -0.0203f * s3;
   const float t34 = c3 * t8 + s3 * t10;
@@ -275,6 +290,7 @@ extern "C" void puma560_mdh_recursive_lagrange_tau_f(const float q[6], const flo
   const float t62 = (t32 * t53 - t33 * t50) * qd[2] + 0.0934f * t5 + qdd[2] * t40 + t23 * t32 + t26 * t33 + t29 - (t10 * t33 + t32 * t8) * t49;
   const float t63 = (t32 * t54 - t33 * t51) * qd[2] + qdd[2] * t41 + t24 * t32 + t27 * t33 + t30 - (t11 * t33 + t32 * t9) * t49 - 0.0934f * t4;
   const float t64 = (c2 * t33 + s2 * t32) * t49 + (t32 * t55 - t33 * t52) * qd[2] + qdd[2] * t42 + t25 * t32 + t28 * t33 + t31;
+  // ---- link 4, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t65 = c4 * t34 - s1 * s4;
   const float t66 = c1 * s4 + c4 * t35;
   const float t67 = c4 * t36;
@@ -300,6 +316,7 @@ extern "C" void puma560_mdh_recursive_lagrange_tau_f(const float q[6], const flo
   const float t87 = -((c4 * t78 - s4 * t22) * qd[3] + c4 * t5 + qdd[3] * t65 + s4 * t56 + t68 * t74);
   const float t88 = c4 * t4 - (c4 * t79 + s4 * t21) * qd[3] - qdd[3] * t66 - s4 * t57 - t69 * t74;
   const float t89 = -(c4 * qd[3] * t80 + qdd[3] * t67 + s4 * t58 + t70 * t74);
+  // ---- link 5, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t90 = c5 * t65 - s5 * t37;
   const float t91 = c5 * t66 - s5 * t38;
   const float t92 = c5 * t67 - s5 * t39;
@@ -319,6 +336,7 @@ extern "C" void puma560_mdh_recursive_lagrange_tau_f(const float q[6], const flo
   const float t106 = (c5 * t97 - s5 * t81) * qd[4] + c5 * t59 + qdd[4] * t90 + s5 * t84 - t93 * t96;
   const float t107 = (c5 * t98 - s5 * t82) * qd[4] + c5 * t60 + qdd[4] * t91 + s5 * t85 - t94 * t96;
   const float t108 = (c5 * t99 - s5 * t83) * qd[4] + c5 * t61 + qdd[4] * t92 + s5 * t86 - t95 * t96;
+  // ---- link 6, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t109 = c6 * t90 + s6 * t68;
   const float t110 = c6 * t91 + s6 * t69;
   const float t111 = c6 * t92 + s6 * t70;
@@ -329,18 +347,21 @@ extern "C" void puma560_mdh_recursive_lagrange_tau_f(const float q[6], const flo
   const float t116 = 2.0f * (c5 * t71 - qd[4] * t93 - s5 * t46);
   const float t117 = 2.0f * (c5 * t72 - qd[4] * t94 - s5 * t47);
   const float t118 = 2.0f * (c5 * t73 - qd[4] * t95 - s5 * t48);
+  // ---- link 6, tip to base, D_i, c_i, F_i (III-2) ----
   const float t119 = 2e-05f * ((c6 * t100 - s6 * t116) * qd[5] + c6 * t103 + qdd[5] * t112 + s6 * t87 - t109 * t115);
   const float t120 = -(2e-05f * ((c6 * t116 + s6 * t100) * qd[5] + qdd[5] * t109 + s6 * t103 + t112 * t115 - c6 * t87));
   const float t121 = 2e-05f * ((c6 * t101 - s6 * t117) * qd[5] + c6 * t104 + qdd[5] * t113 + s6 * t88 - t110 * t115);
   const float t122 = -(2e-05f * ((c6 * t117 + s6 * t101) * qd[5] + qdd[5] * t110 + s6 * t104 + t113 * t115 - c6 * t88));
   const float t123 = 2e-05f * ((c6 * t102 - s6 * t118) * qd[5] + c6 * t105 + qdd[5] * t114 + s6 * t89 - t111 * t115);
   const float t124 = -(2e-05f * ((c6 * t118 + s6 * t102) * qd[5] + qdd[5] * t111 + s6 * t105 + t114 * t115 - c6 * t89));
+  // ---- link 5, tip to base, D_i, c_i, F_i (III-2) ----
   const float t125 = 2e-04f * t103 + c6 * t119 - s6 * t120;
   const float t126 = 0.00042216f * t106 + 0.00288f * t75;
   const float t127 = 2e-04f * t104 + c6 * t121 - s6 * t122;
   const float t128 = 0.00042216f * t107 + 0.00288f * t76;
   const float t129 = 2e-04f * t105 + c6 * t123 - s6 * t124;
   const float t130 = 0.00042216f * t108 + 0.00288f * t77;
+  // ---- link 4, tip to base, D_i, c_i, F_i (III-2) ----
   const float t131 = 0.00065f * t84 + c5 * t125 + s5 * t126;
   const float t132 = 0.00075f * t87 + c6 * t120 + s6 * t119;
   const float t133 = 0.00288f * t106 + 1.25f * t75 - 0.01558f * t59;
@@ -351,6 +372,7 @@ extern "C" void puma560_mdh_recursive_lagrange_tau_f(const float q[6], const flo
   const float t138 = 0.00075f * t89 + c6 * t124 + s6 * t123;
   const float t139 = 0.00288f * t108 + 1.25f * t77 - 0.01558f * t61;
   const float t140 = 0.00288f * s5;
+  // ---- link 3, tip to base, D_i, c_i, F_i (III-2) ----
   const float t141 = 0.0068208f * t59 + 0.008228032f * t56 + 0.09744f * t62 + c4 * t131 - 0.00136416f * t5 - s4 * t132;
   const float t142 = 0.0068208f * t56 + 0.08471602f * t59 + 0.336f * t62 + 0.4331f * t133 + c5 * t126 - 0.004704f * t5 - 0.01558f * t75 - s5 * t125;
   const float t143 = 0.09744f * t56 + 0.336f * t59 + 4.8f * t62 + t133 - 0.0672f * t5;
@@ -362,12 +384,14 @@ extern "C" void puma560_mdh_recursive_lagrange_tau_f(const float q[6], const flo
   const float t149 = 0.09744f * t58 + 0.336f * t61 + 4.8f * t64 + t139;
   const float t150 = 0.09744f + c4 * t140;
   const float t151 = 0.00288f * c5 + 0.861795f;
+  // ---- link 2, tip to base, D_i, c_i, F_i (III-2) ----
   const float t152 = 2.7693977f * t23 + c3 * t141 + s3 * t142 + t143 * t32 - 0.03798072f * t26 - 0.10128192f * t5 - 6.33012f * t29;
   const float t153 = 0.0016704f * t5 + 0.0731264f * t26 + 0.1044f * t29 + s3 * t141 + t143 * t33 - 0.03798072f * t23 - c3 * t142;
   const float t154 = 0.1044f * t26 + 0.2784f * t5 + 17.4f * t29 + t143 - 6.33012f * t23;
   const float t155 = 0.10128192f * t4 + 2.7693977f * t24 + c3 * t144 + s3 * t145 + t146 * t32 - 0.03798072f * t27 - 6.33012f * t30;
   const float t156 = 0.0731264f * t27 + 0.1044f * t30 + s3 * t144 + t146 * t33 - 0.0016704f * t4 - 0.03798072f * t24 - c3 * t145;
   const float t157 = 0.1044f * t27 + 17.4f * t30 + t146 - 0.2784f * t4 - 6.33012f * t24;
+  // ---- link 1, tip to base, D_i, c_i, F_i (III-2) ----
   const float t158 = 0.175f * t4;
   const float t159 = -0.175f * t5;
   tau[0] = (c2 * t155 + t157 * t6 - s2 * t156 - t159) * c1 - (0.00136416f * t56 + 0.004704f * t59 + 0.0672f * t62 + 0.10128192f * t23 + 0.2435f * t154 + c4 * t132 + s4 * t131 + t159 - 0.0016704f * t26 - 0.0691452f * t5 - 0.0934f * t143 - 0.2784f * t29) * c1 - (0.00136416f * t57 + 0.004704f * t60 + 0.0672f * t63 + 0.0691452f * t4 + 0.10128192f * t24 + 0.2435f * t157 + c4 * t135 + s4 * t134 + t158 - 0.0016704f * t27 - 0.0934f * t146 - 0.2784f * t30) * s1 - (c2 * t152 + t154 * t6 + t158 - s2 * t153) * s1;
@@ -397,11 +421,13 @@ extern "C" void puma560_mdh_recursive_lagrange_tau_sc(const double s[6], const d
   const double c5 = c[4];
   const double s6 = s[5];
   const double c6 = c[5];
+  // ---- link 1, base to tip, W, W-dot, W-ddot (III-1) ----
   const double t1 = -qd[0] * s1;
   const double t2 = c1 * qd[0];
   const double t3 = qd[0] * qd[0];
   const double t4 = -(c1 * t3 + qdd[0] * s1);
   const double t5 = c1 * qdd[0] - s1 * t3;
+  // ---- link 2, base to tip, W, W-dot, W-ddot (III-1) ----
   const double t6 = 0.4318 * c2;
   const double t7 = 0.4318 * s2;
   const double t8 = c1 * c2;
@@ -428,6 +454,7 @@ extern "C" void puma560_mdh_recursive_lagrange_tau_sc(const double s[6], const d
   const double t29 = qdd[1] * t12 + t4 * t6 - 0.2435 * t5 - c1 * t20 * t6 - qd[1] * t21 * t7;
   const double t30 = 0.2435 * t4 + qdd[1] * t13 + t5 * t6 - qd[1] * t22 * t7 - s1 * t20 * t6;
   const double t31 = t20 * t7 - qdd[1] * t6;
+  // ---- link 3, base to tip, W, W-dot, W-ddot (III-1) ----
   const double t32 = -0.0203 * c3;
   const double t33 = -0.0203 * s3;
   const double t34 = c3 * t8 + s3 * t10;
@@ -461,6 +488,7 @@ extern "C" void puma560_mdh_recursive_lagrange_tau_sc(const double s[6], const d
   const double t62 = (t32 * t53 - t33 * t50) * qd[2] + 0.0934 * t5 + qdd[2] * t40 + t23 * t32 + t26 * t33 + t29 - (t10 * t33 + t32 * t8) * t49;
   const double t63 = (t32 * t54 - t33 * t51) * qd[2] + qdd[2] * t41 + t24 * t32 + t27 * t33 + t30 - (t11 * t33 + t32 * t9) * t49 - 0.0934 * t4;
   const double t64 = (c2 * t33 + s2 * t32) * t49 + (t32 * t55 - t33 * t52) * qd[2] + qdd[2] * t42 + t25 * t32 + t28 * t33 + t31;
+  // ---- link 4, base to tip, W, W-dot, W-ddot (III-1) ----
   const double t65 = c4 * t34 - s1 * s4;
   const double t66 = c1 * s4 + c4 * t35;
   const double t67 = c4 * t36;
@@ -486,6 +514,7 @@ extern "C" void puma560_mdh_recursive_lagrange_tau_sc(const double s[6], const d
   const double t87 = -((c4 * t78 - s4 * t22) * qd[3] + c4 * t5 + qdd[3] * t65 + s4 * t56 + t68 * t74);
   const double t88 = c4 * t4 - (c4 * t79 + s4 * t21) * qd[3] - qdd[3] * t66 - s4 * t57 - t69 * t74;
   const double t89 = -(c4 * qd[3] * t80 + qdd[3] * t67 + s4 * t58 + t70 * t74);
+  // ---- link 5, base to tip, W, W-dot, W-ddot (III-1) ----
   const double t90 = c5 * t65 - s5 * t37;
   const double t91 = c5 * t66 - s5 * t38;
   const double t92 = c5 * t67 - s5 * t39;
@@ -505,6 +534,7 @@ extern "C" void puma560_mdh_recursive_lagrange_tau_sc(const double s[6], const d
   const double t106 = (c5 * t97 - s5 * t81) * qd[4] + c5 * t59 + qdd[4] * t90 + s5 * t84 - t93 * t96;
   const double t107 = (c5 * t98 - s5 * t82) * qd[4] + c5 * t60 + qdd[4] * t91 + s5 * t85 - t94 * t96;
   const double t108 = (c5 * t99 - s5 * t83) * qd[4] + c5 * t61 + qdd[4] * t92 + s5 * t86 - t95 * t96;
+  // ---- link 6, base to tip, W, W-dot, W-ddot (III-1) ----
   const double t109 = c6 * t90 + s6 * t68;
   const double t110 = c6 * t91 + s6 * t69;
   const double t111 = c6 * t92 + s6 * t70;
@@ -515,18 +545,21 @@ extern "C" void puma560_mdh_recursive_lagrange_tau_sc(const double s[6], const d
   const double t116 = 2.0 * (c5 * t71 - qd[4] * t93 - s5 * t46);
   const double t117 = 2.0 * (c5 * t72 - qd[4] * t94 - s5 * t47);
   const double t118 = 2.0 * (c5 * t73 - qd[4] * t95 - s5 * t48);
+  // ---- link 6, tip to base, D_i, c_i, F_i (III-2) ----
   const double t119 = 2e-05 * ((c6 * t100 - s6 * t116) * qd[5] + c6 * t103 + qdd[5] * t112 + s6 * t87 - t109 * t115);
   const double t120 = -(2e-05 * ((c6 * t116 + s6 * t100) * qd[5] + qdd[5] * t109 + s6 * t103 + t112 * t115 - c6 * t87));
   const double t121 = 2e-05 * ((c6 * t101 - s6 * t117) * qd[5] + c6 * t104 + qdd[5] * t113 + s6 * t88 - t110 * t115);
   const double t122 = -(2e-05 * ((c6 * t117 + s6 * t101) * qd[5] + qdd[5] * t110 + s6 * t104 + t113 * t115 - c6 * t88));
   const double t123 = 2e-05 * ((c6 * t102 - s6 * t118) * qd[5] + c6 * t105 + qdd[5] * t114 + s6 * t89 - t111 * t115);
   const double t124 = -(2e-05 * ((c6 * t118 + s6 * t102) * qd[5] + qdd[5] * t111 + s6 * t105 + t114 * t115 - c6 * t89));
+  // ---- link 5, tip to base, D_i, c_i, F_i (III-2) ----
   const double t125 = 2e-04 * t103 + c6 * t119 - s6 * t120;
   const double t126 = 0.00042216 * t106 + 0.00288 * t75;
   const double t127 = 2e-04 * t104 + c6 * t121 - s6 * t122;
   const double t128 = 0.00042216 * t107 + 0.00288 * t76;
   const double t129 = 2e-04 * t105 + c6 * t123 - s6 * t124;
   const double t130 = 0.00042216 * t108 + 0.00288 * t77;
+  // ---- link 4, tip to base, D_i, c_i, F_i (III-2) ----
   const double t131 = 0.00065 * t84 + c5 * t125 + s5 * t126;
   const double t132 = 0.00075 * t87 + c6 * t120 + s6 * t119;
   const double t133 = 0.00288 * t106 + 1.25 * t75 - 0.01558 * t59;
@@ -537,6 +570,7 @@ extern "C" void puma560_mdh_recursive_lagrange_tau_sc(const double s[6], const d
   const double t138 = 0.00075 * t89 + c6 * t124 + s6 * t123;
   const double t139 = 0.00288 * t108 + 1.25 * t77 - 0.01558 * t61;
   const double t140 = 0.00288 * s5;
+  // ---- link 3, tip to base, D_i, c_i, F_i (III-2) ----
   const double t141 = 0.0068208 * t59 + 0.008228032 * t56 + 0.09744 * t62 + c4 * t131 - 0.00136416 * t5 - s4 * t132;
   const double t142 = 0.0068208 * t56 + 0.08471602 * t59 + 0.336 * t62 + 0.4331 * t133 + c5 * t126 - 0.004704 * t5 - 0.01558 * t75 - s5 * t125;
   const double t143 = 0.09744 * t56 + 0.336 * t59 + 4.8 * t62 + t133 - 0.0672 * t5;
@@ -548,12 +582,14 @@ extern "C" void puma560_mdh_recursive_lagrange_tau_sc(const double s[6], const d
   const double t149 = 0.09744 * t58 + 0.336 * t61 + 4.8 * t64 + t139;
   const double t150 = 0.09744 + c4 * t140;
   const double t151 = 0.00288 * c5 + 0.861795;
+  // ---- link 2, tip to base, D_i, c_i, F_i (III-2) ----
   const double t152 = 2.769397656 * t23 + c3 * t141 + s3 * t142 + t143 * t32 - 0.03798072 * t26 - 0.10128192 * t5 - 6.33012 * t29;
   const double t153 = 0.0016704 * t5 + 0.0731264 * t26 + 0.1044 * t29 + s3 * t141 + t143 * t33 - 0.03798072 * t23 - c3 * t142;
   const double t154 = 0.1044 * t26 + 0.2784 * t5 + 17.4 * t29 + t143 - 6.33012 * t23;
   const double t155 = 0.10128192 * t4 + 2.769397656 * t24 + c3 * t144 + s3 * t145 + t146 * t32 - 0.03798072 * t27 - 6.33012 * t30;
   const double t156 = 0.0731264 * t27 + 0.1044 * t30 + s3 * t144 + t146 * t33 - 0.0016704 * t4 - 0.03798072 * t24 - c3 * t145;
   const double t157 = 0.1044 * t27 + 17.4 * t30 + t146 - 0.2784 * t4 - 6.33012 * t24;
+  // ---- link 1, tip to base, D_i, c_i, F_i (III-2) ----
   const double t158 = 0.175 * t4;
   const double t159 = -0.175 * t5;
   tau[0] = (c2 * t155 + t157 * t6 - s2 * t156 - t159) * c1 - (0.00136416 * t56 + 0.004704 * t59 + 0.0672 * t62 + 0.10128192 * t23 + 0.2435 * t154 + c4 * t132 + s4 * t131 + t159 - 0.0016704 * t26 - 0.0691452 * t5 - 0.0934 * t143 - 0.2784 * t29) * c1 - (0.00136416 * t57 + 0.004704 * t60 + 0.0672 * t63 + 0.0691452 * t4 + 0.10128192 * t24 + 0.2435 * t157 + c4 * t135 + s4 * t134 + t158 - 0.0016704 * t27 - 0.0934 * t146 - 0.2784 * t30) * s1 - (c2 * t152 + t154 * t6 + t158 - s2 * t153) * s1;
@@ -583,11 +619,13 @@ extern "C" void puma560_mdh_recursive_lagrange_tau_sc_f(const float s[6], const 
   const float c5 = c[4];
   const float s6 = s[5];
   const float c6 = c[5];
+  // ---- link 1, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t1 = -qd[0] * s1;
   const float t2 = c1 * qd[0];
   const float t3 = qd[0] * qd[0];
   const float t4 = -(c1 * t3 + qdd[0] * s1);
   const float t5 = c1 * qdd[0] - s1 * t3;
+  // ---- link 2, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t6 = 0.4318f * c2;
   const float t7 = 0.4318f * s2;
   const float t8 = c1 * c2;
@@ -614,6 +652,7 @@ extern "C" void puma560_mdh_recursive_lagrange_tau_sc_f(const float s[6], const 
   const float t29 = qdd[1] * t12 + t4 * t6 - 0.2435f * t5 - c1 * t20 * t6 - qd[1] * t21 * t7;
   const float t30 = 0.2435f * t4 + qdd[1] * t13 + t5 * t6 - qd[1] * t22 * t7 - s1 * t20 * t6;
   const float t31 = t20 * t7 - qdd[1] * t6;
+  // ---- link 3, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t32 = -0.0203f * c3;
   const float t33 = -0.0203f * s3;
   const float t34 = c3 * t8 + s3 * t10;
@@ -647,6 +686,7 @@ extern "C" void puma560_mdh_recursive_lagrange_tau_sc_f(const float s[6], const 
   const float t62 = (t32 * t53 - t33 * t50) * qd[2] + 0.0934f * t5 + qdd[2] * t40 + t23 * t32 + t26 * t33 + t29 - (t10 * t33 + t32 * t8) * t49;
   const float t63 = (t32 * t54 - t33 * t51) * qd[2] + qdd[2] * t41 + t24 * t32 + t27 * t33 + t30 - (t11 * t33 + t32 * t9) * t49 - 0.0934f * t4;
   const float t64 = (c2 * t33 + s2 * t32) * t49 + (t32 * t55 - t33 * t52) * qd[2] + qdd[2] * t42 + t25 * t32 + t28 * t33 + t31;
+  // ---- link 4, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t65 = c4 * t34 - s1 * s4;
   const float t66 = c1 * s4 + c4 * t35;
   const float t67 = c4 * t36;
@@ -672,6 +712,7 @@ extern "C" void puma560_mdh_recursive_lagrange_tau_sc_f(const float s[6], const 
   const float t87 = -((c4 * t78 - s4 * t22) * qd[3] + c4 * t5 + qdd[3] * t65 + s4 * t56 + t68 * t74);
   const float t88 = c4 * t4 - (c4 * t79 + s4 * t21) * qd[3] - qdd[3] * t66 - s4 * t57 - t69 * t74;
   const float t89 = -(c4 * qd[3] * t80 + qdd[3] * t67 + s4 * t58 + t70 * t74);
+  // ---- link 5, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t90 = c5 * t65 - s5 * t37;
   const float t91 = c5 * t66 - s5 * t38;
   const float t92 = c5 * t67 - s5 * t39;
@@ -691,6 +732,7 @@ extern "C" void puma560_mdh_recursive_lagrange_tau_sc_f(const float s[6], const 
   const float t106 = (c5 * t97 - s5 * t81) * qd[4] + c5 * t59 + qdd[4] * t90 + s5 * t84 - t93 * t96;
   const float t107 = (c5 * t98 - s5 * t82) * qd[4] + c5 * t60 + qdd[4] * t91 + s5 * t85 - t94 * t96;
   const float t108 = (c5 * t99 - s5 * t83) * qd[4] + c5 * t61 + qdd[4] * t92 + s5 * t86 - t95 * t96;
+  // ---- link 6, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t109 = c6 * t90 + s6 * t68;
   const float t110 = c6 * t91 + s6 * t69;
   const float t111 = c6 * t92 + s6 * t70;
@@ -701,18 +743,21 @@ extern "C" void puma560_mdh_recursive_lagrange_tau_sc_f(const float s[6], const 
   const float t116 = 2.0f * (c5 * t71 - qd[4] * t93 - s5 * t46);
   const float t117 = 2.0f * (c5 * t72 - qd[4] * t94 - s5 * t47);
   const float t118 = 2.0f * (c5 * t73 - qd[4] * t95 - s5 * t48);
+  // ---- link 6, tip to base, D_i, c_i, F_i (III-2) ----
   const float t119 = 2e-05f * ((c6 * t100 - s6 * t116) * qd[5] + c6 * t103 + qdd[5] * t112 + s6 * t87 - t109 * t115);
   const float t120 = -(2e-05f * ((c6 * t116 + s6 * t100) * qd[5] + qdd[5] * t109 + s6 * t103 + t112 * t115 - c6 * t87));
   const float t121 = 2e-05f * ((c6 * t101 - s6 * t117) * qd[5] + c6 * t104 + qdd[5] * t113 + s6 * t88 - t110 * t115);
   const float t122 = -(2e-05f * ((c6 * t117 + s6 * t101) * qd[5] + qdd[5] * t110 + s6 * t104 + t113 * t115 - c6 * t88));
   const float t123 = 2e-05f * ((c6 * t102 - s6 * t118) * qd[5] + c6 * t105 + qdd[5] * t114 + s6 * t89 - t111 * t115);
   const float t124 = -(2e-05f * ((c6 * t118 + s6 * t102) * qd[5] + qdd[5] * t111 + s6 * t105 + t114 * t115 - c6 * t89));
+  // ---- link 5, tip to base, D_i, c_i, F_i (III-2) ----
   const float t125 = 2e-04f * t103 + c6 * t119 - s6 * t120;
   const float t126 = 0.00042216f * t106 + 0.00288f * t75;
   const float t127 = 2e-04f * t104 + c6 * t121 - s6 * t122;
   const float t128 = 0.00042216f * t107 + 0.00288f * t76;
   const float t129 = 2e-04f * t105 + c6 * t123 - s6 * t124;
   const float t130 = 0.00042216f * t108 + 0.00288f * t77;
+  // ---- link 4, tip to base, D_i, c_i, F_i (III-2) ----
   const float t131 = 0.00065f * t84 + c5 * t125 + s5 * t126;
   const float t132 = 0.00075f * t87 + c6 * t120 + s6 * t119;
   const float t133 = 0.00288f * t106 + 1.25f * t75 - 0.01558f * t59;
@@ -723,6 +768,7 @@ extern "C" void puma560_mdh_recursive_lagrange_tau_sc_f(const float s[6], const 
   const float t138 = 0.00075f * t89 + c6 * t124 + s6 * t123;
   const float t139 = 0.00288f * t108 + 1.25f * t77 - 0.01558f * t61;
   const float t140 = 0.00288f * s5;
+  // ---- link 3, tip to base, D_i, c_i, F_i (III-2) ----
   const float t141 = 0.0068208f * t59 + 0.008228032f * t56 + 0.09744f * t62 + c4 * t131 - 0.00136416f * t5 - s4 * t132;
   const float t142 = 0.0068208f * t56 + 0.08471602f * t59 + 0.336f * t62 + 0.4331f * t133 + c5 * t126 - 0.004704f * t5 - 0.01558f * t75 - s5 * t125;
   const float t143 = 0.09744f * t56 + 0.336f * t59 + 4.8f * t62 + t133 - 0.0672f * t5;
@@ -734,12 +780,14 @@ extern "C" void puma560_mdh_recursive_lagrange_tau_sc_f(const float s[6], const 
   const float t149 = 0.09744f * t58 + 0.336f * t61 + 4.8f * t64 + t139;
   const float t150 = 0.09744f + c4 * t140;
   const float t151 = 0.00288f * c5 + 0.861795f;
+  // ---- link 2, tip to base, D_i, c_i, F_i (III-2) ----
   const float t152 = 2.7693977f * t23 + c3 * t141 + s3 * t142 + t143 * t32 - 0.03798072f * t26 - 0.10128192f * t5 - 6.33012f * t29;
   const float t153 = 0.0016704f * t5 + 0.0731264f * t26 + 0.1044f * t29 + s3 * t141 + t143 * t33 - 0.03798072f * t23 - c3 * t142;
   const float t154 = 0.1044f * t26 + 0.2784f * t5 + 17.4f * t29 + t143 - 6.33012f * t23;
   const float t155 = 0.10128192f * t4 + 2.7693977f * t24 + c3 * t144 + s3 * t145 + t146 * t32 - 0.03798072f * t27 - 6.33012f * t30;
   const float t156 = 0.0731264f * t27 + 0.1044f * t30 + s3 * t144 + t146 * t33 - 0.0016704f * t4 - 0.03798072f * t24 - c3 * t145;
   const float t157 = 0.1044f * t27 + 17.4f * t30 + t146 - 0.2784f * t4 - 6.33012f * t24;
+  // ---- link 1, tip to base, D_i, c_i, F_i (III-2) ----
   const float t158 = 0.175f * t4;
   const float t159 = -0.175f * t5;
   tau[0] = (c2 * t155 + t157 * t6 - s2 * t156 - t159) * c1 - (0.00136416f * t56 + 0.004704f * t59 + 0.0672f * t62 + 0.10128192f * t23 + 0.2435f * t154 + c4 * t132 + s4 * t131 + t159 - 0.0016704f * t26 - 0.0691452f * t5 - 0.0934f * t143 - 0.2784f * t29) * c1 - (0.00136416f * t57 + 0.004704f * t60 + 0.0672f * t63 + 0.0691452f * t4 + 0.10128192f * t24 + 0.2435f * t157 + c4 * t135 + s4 * t134 + t158 - 0.0016704f * t27 - 0.0934f * t146 - 0.2784f * t30) * s1 - (c2 * t152 + t154 * t6 + t158 - s2 * t153) * s1;

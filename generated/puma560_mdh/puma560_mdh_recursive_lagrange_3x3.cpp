@@ -26,11 +26,13 @@ extern "C" void puma560_mdh_recursive_lagrange_3x3_tau(const double q[6], const 
   const double c5 = std::cos(q[4]);
   const double s6 = std::sin(q[5]);
   const double c6 = std::cos(q[5]);
+  // ---- link 1, base to tip, W, p and derivatives (III-3) ----
   const double t1 = qd[0] * qd[0];
   const double t2 = -qd[0] * s1;
   const double t3 = c1 * qd[0];
   const double t4 = -(c1 * t1 + qdd[0] * s1);
   const double t5 = c1 * qdd[0] - s1 * t1;
+  // ---- link 2, base to tip, W, p and derivatives (III-3) ----
   const double t6 = 0.4318 * c2;
   const double t7 = 0.4318 * s2;
   const double t8 = c1 * c2;
@@ -56,6 +58,7 @@ extern "C" void puma560_mdh_recursive_lagrange_3x3_tau(const double q[6], const 
   const double t28 = qdd[1] * t6 - t12 * t7;
   const double t29 = c1 * t27 + t4 * t6 - 0.2435 * t5 - qd[1] * t19 * t7;
   const double t30 = 0.2435 * t4 + s1 * t27 + t5 * t6 - qd[1] * t20 * t7;
+  // ---- link 3, base to tip, W, p and derivatives (III-3) ----
   const double t31 = -0.0203 * c3;
   const double t32 = -0.0203 * s3;
   const double t33 = c3 * t8 + s3 * t10;
@@ -91,6 +94,7 @@ extern "C" void puma560_mdh_recursive_lagrange_3x3_tau(const double q[6], const 
   const double t63 = (t31 * t50 - t32 * t47) * qd[2] + t11 * t61 + t24 * t31 + t26 * t32 + t30 + t60 * t9 - 0.0934 * t4;
   const double t64 = (t31 * t51 - t32 * t48) * qd[2] - c2 * t61 - s2 * t60 - t21 * t32 - t22 * t31 - t28;
   const double t65 = s2 * t32 - c2 * t31;
+  // ---- link 4, base to tip, W, p and derivatives (III-3) ----
   const double t66 = c4 * t33 - s1 * s4;
   const double t67 = c1 * s4 + c4 * t34;
   const double t68 = c4 * t35;
@@ -118,6 +122,7 @@ extern "C" void puma560_mdh_recursive_lagrange_3x3_tau(const double q[6], const 
   const double t90 = -((c4 * t79 - s4 * t20) * qd[3] + c4 * t5 + s1 * t85 + s4 * t54 + t33 * t86);
   const double t91 = c1 * t85 + c4 * t4 - (c4 * t80 + s4 * t19) * qd[3] - s4 * t55 - t34 * t86;
   const double t92 = -(c4 * qd[3] * t81 + s4 * t56 + t35 * t86);
+  // ---- link 5, base to tip, W, p and derivatives (III-3) ----
   const double t93 = c5 * t66 - s5 * t36;
   const double t94 = c5 * t67 - s5 * t37;
   const double t95 = c5 * t68 - s5 * t38;
@@ -139,24 +144,28 @@ extern "C" void puma560_mdh_recursive_lagrange_3x3_tau(const double q[6], const 
   const double t111 = (c5 * t100 - s5 * t82) * qd[4] + c5 * t57 + s5 * t87 + t106 * t36 + t107 * t66;
   const double t112 = (c5 * t101 - s5 * t83) * qd[4] + c5 * t58 + s5 * t88 + t106 * t37 + t107 * t67;
   const double t113 = (c5 * t102 - s5 * t84) * qd[4] + c5 * t59 + s5 * t89 + t106 * t38 + t107 * t68;
+  // ---- link 6, base to tip, W, p and derivatives (III-3) ----
   const double t114 = qd[5] * qd[5];
   const double t115 = 2.0 * (c5 * t76 - qd[4] * t96 - s5 * t43);
   const double t116 = 2.0 * (c5 * t77 - qd[4] * t97 - s5 * t44);
   const double t117 = 2.0 * (c5 * t78 - qd[4] * t98 - s5 * t45);
   const double t118 = -(c6 * t114 + qdd[5] * s6);
   const double t119 = c6 * qdd[5] - s6 * t114;
+  // ---- link 6, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const double t120 = 2e-05 * ((c6 * t103 - s6 * t115) * qd[5] + c6 * t108 + s6 * t90 + t118 * t93 + t119 * t69);
   const double t121 = -(2e-05 * ((c6 * t115 + s6 * t103) * qd[5] + s6 * t108 + t119 * t93 - c6 * t90 - t118 * t69));
   const double t122 = 2e-05 * ((c6 * t104 - s6 * t116) * qd[5] + c6 * t109 + s6 * t91 + t118 * t94 + t119 * t70);
   const double t123 = -(2e-05 * ((c6 * t116 + s6 * t104) * qd[5] + s6 * t109 + t119 * t94 - c6 * t91 - t118 * t70));
   const double t124 = 2e-05 * ((c6 * t105 - s6 * t117) * qd[5] + c6 * t110 + s6 * t92 + t118 * t95 + t119 * t71);
   const double t125 = -(2e-05 * ((c6 * t117 + s6 * t105) * qd[5] + s6 * t110 + t119 * t95 - c6 * t92 - t118 * t71));
+  // ---- link 5, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const double t126 = 2e-04 * t108 + c6 * t120 - s6 * t121;
   const double t127 = 0.00042216 * t111 + 0.00288 * t72;
   const double t128 = 2e-04 * t109 + c6 * t122 - s6 * t123;
   const double t129 = 0.00042216 * t112 + 0.00288 * t73;
   const double t130 = 2e-04 * t110 + c6 * t124 - s6 * t125;
   const double t131 = 0.00042216 * t113 + 0.00288 * t74;
+  // ---- link 4, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const double t132 = 0.00065 * t87 + c5 * t126 + s5 * t127;
   const double t133 = 0.00075 * t90 + c6 * t121 + s6 * t120;
   const double t134 = 0.00065 * t88 + c5 * t128 + s5 * t129;
@@ -167,6 +176,7 @@ extern "C" void puma560_mdh_recursive_lagrange_3x3_tau(const double q[6], const 
   const double t139 = 0.00288 * t111 + 1.25 * t72 - 0.01558 * t57;
   const double t140 = 0.00288 * t112 + 1.25 * t73 - 0.01558 * t58;
   const double t141 = 0.00288 * t113 + 1.25 * t74 - 0.01558 * t59;
+  // ---- link 3, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const double t142 = 0.0068208 * t57 + 0.008228032 * t54 + 0.09744 * t62 + c4 * t132 - 0.00136416 * t5 - s4 * t133;
   const double t143 = 0.0068208 * t54 + 0.08471602 * t57 + 0.336 * t62 + 0.4331 * t139 + c5 * t127 - 0.004704 * t5 - 0.01558 * t72 - s5 * t126;
   const double t144 = 0.00136416 * t4 + 0.0068208 * t58 + 0.008228032 * t55 + 0.09744 * t63 + c4 * t134 - s4 * t135;
@@ -178,12 +188,14 @@ extern "C" void puma560_mdh_recursive_lagrange_3x3_tau(const double q[6], const 
   const double t150 = 0.09744 * t54 + 0.336 * t57 + 4.8 * t62 + t139 - 0.0672 * t5;
   const double t151 = 0.0672 * t4 + 0.09744 * t55 + 0.336 * t58 + 4.8 * t63 + t140;
   const double t152 = 0.09744 * t56 + 0.336 * t59 + 4.8 * t64 + t141;
+  // ---- link 2, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const double t153 = 2.769397656 * t23 + c3 * t142 + s3 * t143 + t150 * t31 - 0.03798072 * t25 - 0.10128192 * t5 - 6.33012 * t29;
   const double t154 = 0.0016704 * t5 + 0.0731264 * t25 + 0.1044 * t29 + s3 * t142 + t150 * t32 - 0.03798072 * t23 - c3 * t143;
   const double t155 = 0.10128192 * t4 + 2.769397656 * t24 + c3 * t144 + s3 * t145 + t151 * t31 - 0.03798072 * t26 - 6.33012 * t30;
   const double t156 = 0.0731264 * t26 + 0.1044 * t30 + s3 * t144 + t151 * t32 - 0.0016704 * t4 - 0.03798072 * t24 - c3 * t145;
   const double t157 = 0.1044 * t25 + 0.2784 * t5 + 17.4 * t29 + t150 - 6.33012 * t23;
   const double t158 = 0.1044 * t26 + 17.4 * t30 + t151 - 0.2784 * t4 - 6.33012 * t24;
+  // ---- link 1, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const double t159 = 0.175 * t4;
   const double t160 = -0.175 * t5;
   tau[0] = (c2 * t155 + t158 * t6 - s2 * t156 - t160) * c1 - (0.00136416 * t54 + 0.004704 * t57 + 0.0672 * t62 + 0.10128192 * t23 + 0.2435 * t157 + c4 * t133 + s4 * t132 + t160 - 0.0016704 * t25 - 0.0691452 * t5 - 0.0934 * t150 - 0.2784 * t29) * c1 - (0.00136416 * t55 + 0.004704 * t58 + 0.0672 * t63 + 0.0691452 * t4 + 0.10128192 * t24 + 0.2435 * t158 + c4 * t135 + s4 * t134 + t159 - 0.0016704 * t26 - 0.0934 * t151 - 0.2784 * t30) * s1 - (c2 * t153 + t157 * t6 + t159 - s2 * t154) * s1;
@@ -212,11 +224,13 @@ extern "C" void puma560_mdh_recursive_lagrange_3x3_tau_f(const float q[6], const
   const float c5 = std::cos(q[4]);
   const float s6 = std::sin(q[5]);
   const float c6 = std::cos(q[5]);
+  // ---- link 1, base to tip, W, p and derivatives (III-3) ----
   const float t1 = qd[0] * qd[0];
   const float t2 = -qd[0] * s1;
   const float t3 = c1 * qd[0];
   const float t4 = -(c1 * t1 + qdd[0] * s1);
   const float t5 = c1 * qdd[0] - s1 * t1;
+  // ---- link 2, base to tip, W, p and derivatives (III-3) ----
   const float t6 = 0.4318f * c2;
   const float t7 = 0.4318f * s2;
   const float t8 = c1 * c2;
@@ -242,6 +256,7 @@ extern "C" void puma560_mdh_recursive_lagrange_3x3_tau_f(const float q[6], const
   const float t28 = qdd[1] * t6 - t12 * t7;
   const float t29 = c1 * t27 + t4 * t6 - 0.2435f * t5 - qd[1] * t19 * t7;
   const float t30 = 0.2435f * t4 + s1 * t27 + t5 * t6 - qd[1] * t20 * t7;
+  // ---- link 3, base to tip, W, p and derivatives (III-3) ----
   const float t31 = -0.0203f * c3;
   const float t32 = -0.0203f * s3;
   const float t33 = c3 * t8 + s3 * t10;
@@ -277,6 +292,7 @@ extern "C" void puma560_mdh_recursive_lagrange_3x3_tau_f(const float q[6], const
   const float t63 = (t31 * t50 - t32 * t47) * qd[2] + t11 * t61 + t24 * t31 + t26 * t32 + t30 + t60 * t9 - 0.0934f * t4;
   const float t64 = (t31 * t51 - t32 * t48) * qd[2] - c2 * t61 - s2 * t60 - t21 * t32 - t22 * t31 - t28;
   const float t65 = s2 * t32 - c2 * t31;
+  // ---- link 4, base to tip, W, p and derivatives (III-3) ----
   const float t66 = c4 * t33 - s1 * s4;
   const float t67 = c1 * s4 + c4 * t34;
   const float t68 = c4 * t35;
@@ -304,6 +320,7 @@ extern "C" void puma560_mdh_recursive_lagrange_3x3_tau_f(const float q[6], const
   const float t90 = -((c4 * t79 - s4 * t20) * qd[3] + c4 * t5 + s1 * t85 + s4 * t54 + t33 * t86);
   const float t91 = c1 * t85 + c4 * t4 - (c4 * t80 + s4 * t19) * qd[3] - s4 * t55 - t34 * t86;
   const float t92 = -(c4 * qd[3] * t81 + s4 * t56 + t35 * t86);
+  // ---- link 5, base to tip, W, p and derivatives (III-3) ----
   const float t93 = c5 * t66 - s5 * t36;
   const float t94 = c5 * t67 - s5 * t37;
   const float t95 = c5 * t68 - s5 * t38;
@@ -325,24 +342,28 @@ extern "C" void puma560_mdh_recursive_lagrange_3x3_tau_f(const float q[6], const
   const float t111 = (c5 * t100 - s5 * t82) * qd[4] + c5 * t57 + s5 * t87 + t106 * t36 + t107 * t66;
   const float t112 = (c5 * t101 - s5 * t83) * qd[4] + c5 * t58 + s5 * t88 + t106 * t37 + t107 * t67;
   const float t113 = (c5 * t102 - s5 * t84) * qd[4] + c5 * t59 + s5 * t89 + t106 * t38 + t107 * t68;
+  // ---- link 6, base to tip, W, p and derivatives (III-3) ----
   const float t114 = qd[5] * qd[5];
   const float t115 = 2.0f * (c5 * t76 - qd[4] * t96 - s5 * t43);
   const float t116 = 2.0f * (c5 * t77 - qd[4] * t97 - s5 * t44);
   const float t117 = 2.0f * (c5 * t78 - qd[4] * t98 - s5 * t45);
   const float t118 = -(c6 * t114 + qdd[5] * s6);
   const float t119 = c6 * qdd[5] - s6 * t114;
+  // ---- link 6, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const float t120 = 2e-05f * ((c6 * t103 - s6 * t115) * qd[5] + c6 * t108 + s6 * t90 + t118 * t93 + t119 * t69);
   const float t121 = -(2e-05f * ((c6 * t115 + s6 * t103) * qd[5] + s6 * t108 + t119 * t93 - c6 * t90 - t118 * t69));
   const float t122 = 2e-05f * ((c6 * t104 - s6 * t116) * qd[5] + c6 * t109 + s6 * t91 + t118 * t94 + t119 * t70);
   const float t123 = -(2e-05f * ((c6 * t116 + s6 * t104) * qd[5] + s6 * t109 + t119 * t94 - c6 * t91 - t118 * t70));
   const float t124 = 2e-05f * ((c6 * t105 - s6 * t117) * qd[5] + c6 * t110 + s6 * t92 + t118 * t95 + t119 * t71);
   const float t125 = -(2e-05f * ((c6 * t117 + s6 * t105) * qd[5] + s6 * t110 + t119 * t95 - c6 * t92 - t118 * t71));
+  // ---- link 5, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const float t126 = 2e-04f * t108 + c6 * t120 - s6 * t121;
   const float t127 = 0.00042216f * t111 + 0.00288f * t72;
   const float t128 = 2e-04f * t109 + c6 * t122 - s6 * t123;
   const float t129 = 0.00042216f * t112 + 0.00288f * t73;
   const float t130 = 2e-04f * t110 + c6 * t124 - s6 * t125;
   const float t131 = 0.00042216f * t113 + 0.00288f * t74;
+  // ---- link 4, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const float t132 = 0.00065f * t87 + c5 * t126 + s5 * t127;
   const float t133 = 0.00075f * t90 + c6 * t121 + s6 * t120;
   const float t134 = 0.00065f * t88 + c5 * t128 + s5 * t129;
@@ -353,6 +374,7 @@ extern "C" void puma560_mdh_recursive_lagrange_3x3_tau_f(const float q[6], const
   const float t139 = 0.00288f * t111 + 1.25f * t72 - 0.01558f * t57;
   const float t140 = 0.00288f * t112 + 1.25f * t73 - 0.01558f * t58;
   const float t141 = 0.00288f * t113 + 1.25f * t74 - 0.01558f * t59;
+  // ---- link 3, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const float t142 = 0.0068208f * t57 + 0.008228032f * t54 + 0.09744f * t62 + c4 * t132 - 0.00136416f * t5 - s4 * t133;
   const float t143 = 0.0068208f * t54 + 0.08471602f * t57 + 0.336f * t62 + 0.4331f * t139 + c5 * t127 - 0.004704f * t5 - 0.01558f * t72 - s5 * t126;
   const float t144 = 0.00136416f * t4 + 0.0068208f * t58 + 0.008228032f * t55 + 0.09744f * t63 + c4 * t134 - s4 * t135;
@@ -364,12 +386,14 @@ extern "C" void puma560_mdh_recursive_lagrange_3x3_tau_f(const float q[6], const
   const float t150 = 0.09744f * t54 + 0.336f * t57 + 4.8f * t62 + t139 - 0.0672f * t5;
   const float t151 = 0.0672f * t4 + 0.09744f * t55 + 0.336f * t58 + 4.8f * t63 + t140;
   const float t152 = 0.09744f * t56 + 0.336f * t59 + 4.8f * t64 + t141;
+  // ---- link 2, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const float t153 = 2.7693977f * t23 + c3 * t142 + s3 * t143 + t150 * t31 - 0.03798072f * t25 - 0.10128192f * t5 - 6.33012f * t29;
   const float t154 = 0.0016704f * t5 + 0.0731264f * t25 + 0.1044f * t29 + s3 * t142 + t150 * t32 - 0.03798072f * t23 - c3 * t143;
   const float t155 = 0.10128192f * t4 + 2.7693977f * t24 + c3 * t144 + s3 * t145 + t151 * t31 - 0.03798072f * t26 - 6.33012f * t30;
   const float t156 = 0.0731264f * t26 + 0.1044f * t30 + s3 * t144 + t151 * t32 - 0.0016704f * t4 - 0.03798072f * t24 - c3 * t145;
   const float t157 = 0.1044f * t25 + 0.2784f * t5 + 17.4f * t29 + t150 - 6.33012f * t23;
   const float t158 = 0.1044f * t26 + 17.4f * t30 + t151 - 0.2784f * t4 - 6.33012f * t24;
+  // ---- link 1, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const float t159 = 0.175f * t4;
   const float t160 = -0.175f * t5;
   tau[0] = (c2 * t155 + t158 * t6 - s2 * t156 - t160) * c1 - (0.00136416f * t54 + 0.004704f * t57 + 0.0672f * t62 + 0.10128192f * t23 + 0.2435f * t157 + c4 * t133 + s4 * t132 + t160 - 0.0016704f * t25 - 0.0691452f * t5 - 0.0934f * t150 - 0.2784f * t29) * c1 - (0.00136416f * t55 + 0.004704f * t58 + 0.0672f * t63 + 0.0691452f * t4 + 0.10128192f * t24 + 0.2435f * t158 + c4 * t135 + s4 * t134 + t159 - 0.0016704f * t26 - 0.0934f * t151 - 0.2784f * t30) * s1 - (c2 * t153 + t157 * t6 + t159 - s2 * t154) * s1;
@@ -399,11 +423,13 @@ extern "C" void puma560_mdh_recursive_lagrange_3x3_tau_sc(const double s[6], con
   const double c5 = c[4];
   const double s6 = s[5];
   const double c6 = c[5];
+  // ---- link 1, base to tip, W, p and derivatives (III-3) ----
   const double t1 = qd[0] * qd[0];
   const double t2 = -qd[0] * s1;
   const double t3 = c1 * qd[0];
   const double t4 = -(c1 * t1 + qdd[0] * s1);
   const double t5 = c1 * qdd[0] - s1 * t1;
+  // ---- link 2, base to tip, W, p and derivatives (III-3) ----
   const double t6 = 0.4318 * c2;
   const double t7 = 0.4318 * s2;
   const double t8 = c1 * c2;
@@ -429,6 +455,7 @@ extern "C" void puma560_mdh_recursive_lagrange_3x3_tau_sc(const double s[6], con
   const double t28 = qdd[1] * t6 - t12 * t7;
   const double t29 = c1 * t27 + t4 * t6 - 0.2435 * t5 - qd[1] * t19 * t7;
   const double t30 = 0.2435 * t4 + s1 * t27 + t5 * t6 - qd[1] * t20 * t7;
+  // ---- link 3, base to tip, W, p and derivatives (III-3) ----
   const double t31 = -0.0203 * c3;
   const double t32 = -0.0203 * s3;
   const double t33 = c3 * t8 + s3 * t10;
@@ -464,6 +491,7 @@ extern "C" void puma560_mdh_recursive_lagrange_3x3_tau_sc(const double s[6], con
   const double t63 = (t31 * t50 - t32 * t47) * qd[2] + t11 * t61 + t24 * t31 + t26 * t32 + t30 + t60 * t9 - 0.0934 * t4;
   const double t64 = (t31 * t51 - t32 * t48) * qd[2] - c2 * t61 - s2 * t60 - t21 * t32 - t22 * t31 - t28;
   const double t65 = s2 * t32 - c2 * t31;
+  // ---- link 4, base to tip, W, p and derivatives (III-3) ----
   const double t66 = c4 * t33 - s1 * s4;
   const double t67 = c1 * s4 + c4 * t34;
   const double t68 = c4 * t35;
@@ -491,6 +519,7 @@ extern "C" void puma560_mdh_recursive_lagrange_3x3_tau_sc(const double s[6], con
   const double t90 = -((c4 * t79 - s4 * t20) * qd[3] + c4 * t5 + s1 * t85 + s4 * t54 + t33 * t86);
   const double t91 = c1 * t85 + c4 * t4 - (c4 * t80 + s4 * t19) * qd[3] - s4 * t55 - t34 * t86;
   const double t92 = -(c4 * qd[3] * t81 + s4 * t56 + t35 * t86);
+  // ---- link 5, base to tip, W, p and derivatives (III-3) ----
   const double t93 = c5 * t66 - s5 * t36;
   const double t94 = c5 * t67 - s5 * t37;
   const double t95 = c5 * t68 - s5 * t38;
@@ -512,24 +541,28 @@ extern "C" void puma560_mdh_recursive_lagrange_3x3_tau_sc(const double s[6], con
   const double t111 = (c5 * t100 - s5 * t82) * qd[4] + c5 * t57 + s5 * t87 + t106 * t36 + t107 * t66;
   const double t112 = (c5 * t101 - s5 * t83) * qd[4] + c5 * t58 + s5 * t88 + t106 * t37 + t107 * t67;
   const double t113 = (c5 * t102 - s5 * t84) * qd[4] + c5 * t59 + s5 * t89 + t106 * t38 + t107 * t68;
+  // ---- link 6, base to tip, W, p and derivatives (III-3) ----
   const double t114 = qd[5] * qd[5];
   const double t115 = 2.0 * (c5 * t76 - qd[4] * t96 - s5 * t43);
   const double t116 = 2.0 * (c5 * t77 - qd[4] * t97 - s5 * t44);
   const double t117 = 2.0 * (c5 * t78 - qd[4] * t98 - s5 * t45);
   const double t118 = -(c6 * t114 + qdd[5] * s6);
   const double t119 = c6 * qdd[5] - s6 * t114;
+  // ---- link 6, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const double t120 = 2e-05 * ((c6 * t103 - s6 * t115) * qd[5] + c6 * t108 + s6 * t90 + t118 * t93 + t119 * t69);
   const double t121 = -(2e-05 * ((c6 * t115 + s6 * t103) * qd[5] + s6 * t108 + t119 * t93 - c6 * t90 - t118 * t69));
   const double t122 = 2e-05 * ((c6 * t104 - s6 * t116) * qd[5] + c6 * t109 + s6 * t91 + t118 * t94 + t119 * t70);
   const double t123 = -(2e-05 * ((c6 * t116 + s6 * t104) * qd[5] + s6 * t109 + t119 * t94 - c6 * t91 - t118 * t70));
   const double t124 = 2e-05 * ((c6 * t105 - s6 * t117) * qd[5] + c6 * t110 + s6 * t92 + t118 * t95 + t119 * t71);
   const double t125 = -(2e-05 * ((c6 * t117 + s6 * t105) * qd[5] + s6 * t110 + t119 * t95 - c6 * t92 - t118 * t71));
+  // ---- link 5, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const double t126 = 2e-04 * t108 + c6 * t120 - s6 * t121;
   const double t127 = 0.00042216 * t111 + 0.00288 * t72;
   const double t128 = 2e-04 * t109 + c6 * t122 - s6 * t123;
   const double t129 = 0.00042216 * t112 + 0.00288 * t73;
   const double t130 = 2e-04 * t110 + c6 * t124 - s6 * t125;
   const double t131 = 0.00042216 * t113 + 0.00288 * t74;
+  // ---- link 4, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const double t132 = 0.00065 * t87 + c5 * t126 + s5 * t127;
   const double t133 = 0.00075 * t90 + c6 * t121 + s6 * t120;
   const double t134 = 0.00065 * t88 + c5 * t128 + s5 * t129;
@@ -540,6 +573,7 @@ extern "C" void puma560_mdh_recursive_lagrange_3x3_tau_sc(const double s[6], con
   const double t139 = 0.00288 * t111 + 1.25 * t72 - 0.01558 * t57;
   const double t140 = 0.00288 * t112 + 1.25 * t73 - 0.01558 * t58;
   const double t141 = 0.00288 * t113 + 1.25 * t74 - 0.01558 * t59;
+  // ---- link 3, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const double t142 = 0.0068208 * t57 + 0.008228032 * t54 + 0.09744 * t62 + c4 * t132 - 0.00136416 * t5 - s4 * t133;
   const double t143 = 0.0068208 * t54 + 0.08471602 * t57 + 0.336 * t62 + 0.4331 * t139 + c5 * t127 - 0.004704 * t5 - 0.01558 * t72 - s5 * t126;
   const double t144 = 0.00136416 * t4 + 0.0068208 * t58 + 0.008228032 * t55 + 0.09744 * t63 + c4 * t134 - s4 * t135;
@@ -551,12 +585,14 @@ extern "C" void puma560_mdh_recursive_lagrange_3x3_tau_sc(const double s[6], con
   const double t150 = 0.09744 * t54 + 0.336 * t57 + 4.8 * t62 + t139 - 0.0672 * t5;
   const double t151 = 0.0672 * t4 + 0.09744 * t55 + 0.336 * t58 + 4.8 * t63 + t140;
   const double t152 = 0.09744 * t56 + 0.336 * t59 + 4.8 * t64 + t141;
+  // ---- link 2, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const double t153 = 2.769397656 * t23 + c3 * t142 + s3 * t143 + t150 * t31 - 0.03798072 * t25 - 0.10128192 * t5 - 6.33012 * t29;
   const double t154 = 0.0016704 * t5 + 0.0731264 * t25 + 0.1044 * t29 + s3 * t142 + t150 * t32 - 0.03798072 * t23 - c3 * t143;
   const double t155 = 0.10128192 * t4 + 2.769397656 * t24 + c3 * t144 + s3 * t145 + t151 * t31 - 0.03798072 * t26 - 6.33012 * t30;
   const double t156 = 0.0731264 * t26 + 0.1044 * t30 + s3 * t144 + t151 * t32 - 0.0016704 * t4 - 0.03798072 * t24 - c3 * t145;
   const double t157 = 0.1044 * t25 + 0.2784 * t5 + 17.4 * t29 + t150 - 6.33012 * t23;
   const double t158 = 0.1044 * t26 + 17.4 * t30 + t151 - 0.2784 * t4 - 6.33012 * t24;
+  // ---- link 1, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const double t159 = 0.175 * t4;
   const double t160 = -0.175 * t5;
   tau[0] = (c2 * t155 + t158 * t6 - s2 * t156 - t160) * c1 - (0.00136416 * t54 + 0.004704 * t57 + 0.0672 * t62 + 0.10128192 * t23 + 0.2435 * t157 + c4 * t133 + s4 * t132 + t160 - 0.0016704 * t25 - 0.0691452 * t5 - 0.0934 * t150 - 0.2784 * t29) * c1 - (0.00136416 * t55 + 0.004704 * t58 + 0.0672 * t63 + 0.0691452 * t4 + 0.10128192 * t24 + 0.2435 * t158 + c4 * t135 + s4 * t134 + t159 - 0.0016704 * t26 - 0.0934 * t151 - 0.2784 * t30) * s1 - (c2 * t153 + t157 * t6 + t159 - s2 * t154) * s1;
@@ -586,11 +622,13 @@ extern "C" void puma560_mdh_recursive_lagrange_3x3_tau_sc_f(const float s[6], co
   const float c5 = c[4];
   const float s6 = s[5];
   const float c6 = c[5];
+  // ---- link 1, base to tip, W, p and derivatives (III-3) ----
   const float t1 = qd[0] * qd[0];
   const float t2 = -qd[0] * s1;
   const float t3 = c1 * qd[0];
   const float t4 = -(c1 * t1 + qdd[0] * s1);
   const float t5 = c1 * qdd[0] - s1 * t1;
+  // ---- link 2, base to tip, W, p and derivatives (III-3) ----
   const float t6 = 0.4318f * c2;
   const float t7 = 0.4318f * s2;
   const float t8 = c1 * c2;
@@ -616,6 +654,7 @@ extern "C" void puma560_mdh_recursive_lagrange_3x3_tau_sc_f(const float s[6], co
   const float t28 = qdd[1] * t6 - t12 * t7;
   const float t29 = c1 * t27 + t4 * t6 - 0.2435f * t5 - qd[1] * t19 * t7;
   const float t30 = 0.2435f * t4 + s1 * t27 + t5 * t6 - qd[1] * t20 * t7;
+  // ---- link 3, base to tip, W, p and derivatives (III-3) ----
   const float t31 = -0.0203f * c3;
   const float t32 = -0.0203f * s3;
   const float t33 = c3 * t8 + s3 * t10;
@@ -651,6 +690,7 @@ extern "C" void puma560_mdh_recursive_lagrange_3x3_tau_sc_f(const float s[6], co
   const float t63 = (t31 * t50 - t32 * t47) * qd[2] + t11 * t61 + t24 * t31 + t26 * t32 + t30 + t60 * t9 - 0.0934f * t4;
   const float t64 = (t31 * t51 - t32 * t48) * qd[2] - c2 * t61 - s2 * t60 - t21 * t32 - t22 * t31 - t28;
   const float t65 = s2 * t32 - c2 * t31;
+  // ---- link 4, base to tip, W, p and derivatives (III-3) ----
   const float t66 = c4 * t33 - s1 * s4;
   const float t67 = c1 * s4 + c4 * t34;
   const float t68 = c4 * t35;
@@ -678,6 +718,7 @@ extern "C" void puma560_mdh_recursive_lagrange_3x3_tau_sc_f(const float s[6], co
   const float t90 = -((c4 * t79 - s4 * t20) * qd[3] + c4 * t5 + s1 * t85 + s4 * t54 + t33 * t86);
   const float t91 = c1 * t85 + c4 * t4 - (c4 * t80 + s4 * t19) * qd[3] - s4 * t55 - t34 * t86;
   const float t92 = -(c4 * qd[3] * t81 + s4 * t56 + t35 * t86);
+  // ---- link 5, base to tip, W, p and derivatives (III-3) ----
   const float t93 = c5 * t66 - s5 * t36;
   const float t94 = c5 * t67 - s5 * t37;
   const float t95 = c5 * t68 - s5 * t38;
@@ -699,24 +740,28 @@ extern "C" void puma560_mdh_recursive_lagrange_3x3_tau_sc_f(const float s[6], co
   const float t111 = (c5 * t100 - s5 * t82) * qd[4] + c5 * t57 + s5 * t87 + t106 * t36 + t107 * t66;
   const float t112 = (c5 * t101 - s5 * t83) * qd[4] + c5 * t58 + s5 * t88 + t106 * t37 + t107 * t67;
   const float t113 = (c5 * t102 - s5 * t84) * qd[4] + c5 * t59 + s5 * t89 + t106 * t38 + t107 * t68;
+  // ---- link 6, base to tip, W, p and derivatives (III-3) ----
   const float t114 = qd[5] * qd[5];
   const float t115 = 2.0f * (c5 * t76 - qd[4] * t96 - s5 * t43);
   const float t116 = 2.0f * (c5 * t77 - qd[4] * t97 - s5 * t44);
   const float t117 = 2.0f * (c5 * t78 - qd[4] * t98 - s5 * t45);
   const float t118 = -(c6 * t114 + qdd[5] * s6);
   const float t119 = c6 * qdd[5] - s6 * t114;
+  // ---- link 6, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const float t120 = 2e-05f * ((c6 * t103 - s6 * t115) * qd[5] + c6 * t108 + s6 * t90 + t118 * t93 + t119 * t69);
   const float t121 = -(2e-05f * ((c6 * t115 + s6 * t103) * qd[5] + s6 * t108 + t119 * t93 - c6 * t90 - t118 * t69));
   const float t122 = 2e-05f * ((c6 * t104 - s6 * t116) * qd[5] + c6 * t109 + s6 * t91 + t118 * t94 + t119 * t70);
   const float t123 = -(2e-05f * ((c6 * t116 + s6 * t104) * qd[5] + s6 * t109 + t119 * t94 - c6 * t91 - t118 * t70));
   const float t124 = 2e-05f * ((c6 * t105 - s6 * t117) * qd[5] + c6 * t110 + s6 * t92 + t118 * t95 + t119 * t71);
   const float t125 = -(2e-05f * ((c6 * t117 + s6 * t105) * qd[5] + s6 * t110 + t119 * t95 - c6 * t92 - t118 * t71));
+  // ---- link 5, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const float t126 = 2e-04f * t108 + c6 * t120 - s6 * t121;
   const float t127 = 0.00042216f * t111 + 0.00288f * t72;
   const float t128 = 2e-04f * t109 + c6 * t122 - s6 * t123;
   const float t129 = 0.00042216f * t112 + 0.00288f * t73;
   const float t130 = 2e-04f * t110 + c6 * t124 - s6 * t125;
   const float t131 = 0.00042216f * t113 + 0.00288f * t74;
+  // ---- link 4, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const float t132 = 0.00065f * t87 + c5 * t126 + s5 * t127;
   const float t133 = 0.00075f * t90 + c6 * t121 + s6 * t120;
   const float t134 = 0.00065f * t88 + c5 * t128 + s5 * t129;
@@ -727,6 +772,7 @@ extern "C" void puma560_mdh_recursive_lagrange_3x3_tau_sc_f(const float s[6], co
   const float t139 = 0.00288f * t111 + 1.25f * t72 - 0.01558f * t57;
   const float t140 = 0.00288f * t112 + 1.25f * t73 - 0.01558f * t58;
   const float t141 = 0.00288f * t113 + 1.25f * t74 - 0.01558f * t59;
+  // ---- link 3, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const float t142 = 0.0068208f * t57 + 0.008228032f * t54 + 0.09744f * t62 + c4 * t132 - 0.00136416f * t5 - s4 * t133;
   const float t143 = 0.0068208f * t54 + 0.08471602f * t57 + 0.336f * t62 + 0.4331f * t139 + c5 * t127 - 0.004704f * t5 - 0.01558f * t72 - s5 * t126;
   const float t144 = 0.00136416f * t4 + 0.0068208f * t58 + 0.008228032f * t55 + 0.09744f * t63 + c4 * t134 - s4 * t135;
@@ -738,12 +784,14 @@ extern "C" void puma560_mdh_recursive_lagrange_3x3_tau_sc_f(const float s[6], co
   const float t150 = 0.09744f * t54 + 0.336f * t57 + 4.8f * t62 + t139 - 0.0672f * t5;
   const float t151 = 0.0672f * t4 + 0.09744f * t55 + 0.336f * t58 + 4.8f * t63 + t140;
   const float t152 = 0.09744f * t56 + 0.336f * t59 + 4.8f * t64 + t141;
+  // ---- link 2, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const float t153 = 2.7693977f * t23 + c3 * t142 + s3 * t143 + t150 * t31 - 0.03798072f * t25 - 0.10128192f * t5 - 6.33012f * t29;
   const float t154 = 0.0016704f * t5 + 0.0731264f * t25 + 0.1044f * t29 + s3 * t142 + t150 * t32 - 0.03798072f * t23 - c3 * t143;
   const float t155 = 0.10128192f * t4 + 2.7693977f * t24 + c3 * t144 + s3 * t145 + t151 * t31 - 0.03798072f * t26 - 6.33012f * t30;
   const float t156 = 0.0731264f * t26 + 0.1044f * t30 + s3 * t144 + t151 * t32 - 0.0016704f * t4 - 0.03798072f * t24 - c3 * t145;
   const float t157 = 0.1044f * t25 + 0.2784f * t5 + 17.4f * t29 + t150 - 6.33012f * t23;
   const float t158 = 0.1044f * t26 + 17.4f * t30 + t151 - 0.2784f * t4 - 6.33012f * t24;
+  // ---- link 1, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const float t159 = 0.175f * t4;
   const float t160 = -0.175f * t5;
   tau[0] = (c2 * t155 + t158 * t6 - s2 * t156 - t160) * c1 - (0.00136416f * t54 + 0.004704f * t57 + 0.0672f * t62 + 0.10128192f * t23 + 0.2435f * t157 + c4 * t133 + s4 * t132 + t160 - 0.0016704f * t25 - 0.0691452f * t5 - 0.0934f * t150 - 0.2784f * t29) * c1 - (0.00136416f * t55 + 0.004704f * t58 + 0.0672f * t63 + 0.0691452f * t4 + 0.10128192f * t24 + 0.2435f * t158 + c4 * t135 + s4 * t134 + t159 - 0.0016704f * t26 - 0.0934f * t151 - 0.2784f * t30) * s1 - (c2 * t153 + t157 * t6 + t159 - s2 * t154) * s1;

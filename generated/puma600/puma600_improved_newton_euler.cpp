@@ -24,6 +24,7 @@ extern "C" void puma600_improved_newton_euler_tau(const double q[6], const doubl
   const double c5 = std::cos(q[4]);
   const double s6 = std::sin(q[5]);
   const double c6 = std::cos(q[5]);
+  // ---- link 2, forward, V.1-V.8 ----
   const double t1 = -(c2 * qd[0] * qd[1] + qdd[0] * s2);
   const double t2 = qd[0] * qd[1] * s2 - c2 * qdd[0];
   const double t3 = -(0.4318 * (qd[0] * qd[1] * s2 + t2));
@@ -35,6 +36,7 @@ extern "C" void puma600_improved_newton_euler_tau(const double q[6], const doubl
   const double t9 = 0.2275 * t2 + t4 - 0.006 * qdd[1] - c2 * qd[0] * t6 - qd[1] * t7;
   const double t10 = qd[0] * s2 * t6 + qd[1] * t8 + t5 - 0.2275 * t1 - 0.3638 * qdd[1];
   const double t11 = 0.006 * t1 + 0.3638 * t2 + c2 * qd[0] * t8 + t3 - qd[0] * s2 * t7;
+  // ---- link 3, forward, V.1-V.8 ----
   const double t12 = qd[1] + qd[2];
   const double t13 = -(c2 * qd[0] * s3 + c3 * qd[0] * s2);
   const double t14 = c2 * c3 * qd[0] - qd[0] * s2 * s3;
@@ -53,6 +55,7 @@ extern "C" void puma600_improved_newton_euler_tau(const double q[6], const doubl
   const double t27 = 0.0141 * t19 + 0.07 * t17 + t12 * t24 + t21 - t14 * t25;
   const double t28 = t14 * t26 + t22 - 0.0203 * t19 - 0.07 * t18 - t13 * t24;
   const double t29 = 0.0203 * t17 + t13 * t25 + t23 - 0.0141 * t18 - t12 * t26;
+  // ---- link 4, forward, V.1-V.8 ----
   const double t30 = qd[3] + t14;
   const double t31 = c4 * t13 + s4 * t12;
   const double t32 = c4 * t12 - s4 * t13;
@@ -66,6 +69,7 @@ extern "C" void puma600_improved_newton_euler_tau(const double q[6], const doubl
   const double t40 = 0.4318 * (t30 * t32 - t36) + c4 * t22 - s4 * t21;
   const double t41 = t38 - 0.019 * (t30 * t31 + t37);
   const double t42 = t40 - 0.019 * (t30 * t32 - t36);
+  // ---- link 5, forward, V.1-V.8 ----
   const double t43 = qd[4] + t32;
   const double t44 = c5 * t31 - s5 * t30;
   const double t45 = c5 * t30 + s5 * t31;
@@ -75,6 +79,7 @@ extern "C" void puma600_improved_newton_euler_tau(const double q[6], const doubl
   const double t49 = c5 * t46 + s5 * t47;
   const double t50 = s5 * t46 - c5 * t47;
   const double t51 = c5 * t38 + s5 * t39;
+  // ---- link 6, forward, V.1-V.8 ----
   const double t52 = qd[5] + t45;
   const double t53 = c6 * t44 + s6 * t43;
   const double t54 = c6 * t43 - s6 * t44;
@@ -85,14 +90,17 @@ extern "C" void puma600_improved_newton_euler_tau(const double q[6], const doubl
   const double t59 = c6 * t56 - s6 * t55;
   const double t60 = 0.032 * (t52 * t53 + t59) + c6 * t51 + s6 * t40;
   const double t61 = 0.032 * (t52 * t54 - t58) + c6 * t40 - s6 * t51;
+  // ---- link 6, backward, V.9-V.11 ----
   const double t62 = 0.00015 * t58 - 0.00011 * t52 * t54 - 0.00288 * t61;
   const double t63 = 0.00011 * t52 * t53 + 0.00015 * t59 + 0.00288 * t60;
+  // ---- link 5, backward, V.9-V.11 ----
   const double t64 = 0.09 * (c6 * t60 - s6 * t61) + 0.34 * t51;
   const double t65 = 0.09 * (c6 * t61 + s6 * t60) + 0.34 * t40;
   const double t66 = -(0.00288 * (t53 * t53 + t54 * t54) + 0.43 * (c5 * t39 - s5 * t38));
   const double t67 = 3e-04 * t49 + c6 * t62 - 1e-04 * t43 * t45 - s6 * t63;
   const double t68 = 4e-04 * t48 + c6 * t63 + s6 * t62;
   const double t69 = 1e-04 * t43 * t44 + 3e-04 * t50 + 4e-05 * t57;
+  // ---- link 4, backward, V.9-V.11 ----
   const double t70 = c5 * t64 + s5 * t66;
   const double t71 = 0.82 * t41 + t70;
   const double t72 = 0.82 * t39 + s5 * t64 - 0.01558 * (t31 * t31 + t32 * t32) - c5 * t66;
@@ -100,6 +108,7 @@ extern "C" void puma600_improved_newton_euler_tau(const double q[6], const doubl
   const double t74 = 0.0018 * t36 + c5 * t67 + s5 * t69 - 0.338496 * t42 - 0.4318 * t65 - 5e-04 * t30 * t32;
   const double t75 = s5 * t67 - 0.0013 * t35 - c5 * t69;
   const double t76 = 0.0018 * t37 + 0.338496 * t41 + 0.4318 * t70 + 5e-04 * t30 * t31 + t68;
+  // ---- link 3, backward, V.9-V.11 ----
   const double t77 = c4 * t71 - s4 * t73;
   const double t78 = c4 * t73 + s4 * t71;
   const double t79 = 0.066 * t18 + 0.53423904 * t29 + c4 * t74 - 0.0735 * t12 * t14 - 0.1253998 * t72 - 0.336 * t28 - s4 * t76;
@@ -129,6 +138,7 @@ extern "C" void puma600_improved_newton_euler_tau_f(const float q[6], const floa
   const float c5 = std::cos(q[4]);
   const float s6 = std::sin(q[5]);
   const float c6 = std::cos(q[5]);
+  // ---- link 2, forward, V.1-V.8 ----
   const float t1 = -(c2 * qd[0] * qd[1] + qdd[0] * s2);
   const float t2 = qd[0] * qd[1] * s2 - c2 * qdd[0];
   const float t3 = -(0.4318f * (qd[0] * qd[1] * s2 + t2));
@@ -140,6 +150,7 @@ extern "C" void puma600_improved_newton_euler_tau_f(const float q[6], const floa
   const float t9 = 0.2275f * t2 + t4 - 0.006f * qdd[1] - c2 * qd[0] * t6 - qd[1] * t7;
   const float t10 = qd[0] * s2 * t6 + qd[1] * t8 + t5 - 0.2275f * t1 - 0.3638f * qdd[1];
   const float t11 = 0.006f * t1 + 0.3638f * t2 + c2 * qd[0] * t8 + t3 - qd[0] * s2 * t7;
+  // ---- link 3, forward, V.1-V.8 ----
   const float t12 = qd[1] + qd[2];
   const float t13 = -(c2 * qd[0] * s3 + c3 * qd[0] * s2);
   const float t14 = c2 * c3 * qd[0] - qd[0] * s2 * s3;
@@ -158,6 +169,7 @@ extern "C" void puma600_improved_newton_euler_tau_f(const float q[6], const floa
   const float t27 = 0.0141f * t19 + 0.07f * t17 + t12 * t24 + t21 - t14 * t25;
   const float t28 = t14 * t26 + t22 - 0.0203f * t19 - 0.07f * t18 - t13 * t24;
   const float t29 = 0.0203f * t17 + t13 * t25 + t23 - 0.0141f * t18 - t12 * t26;
+  // ---- link 4, forward, V.1-V.8 ----
   const float t30 = qd[3] + t14;
   const float t31 = c4 * t13 + s4 * t12;
   const float t32 = c4 * t12 - s4 * t13;
@@ -171,6 +183,7 @@ extern "C" void puma600_improved_newton_euler_tau_f(const float q[6], const floa
   const float t40 = 0.4318f * (t30 * t32 - t36) + c4 * t22 - s4 * t21;
   const float t41 = t38 - 0.019f * (t30 * t31 + t37);
   const float t42 = t40 - 0.019f * (t30 * t32 - t36);
+  // ---- link 5, forward, V.1-V.8 ----
   const float t43 = qd[4] + t32;
   const float t44 = c5 * t31 - s5 * t30;
   const float t45 = c5 * t30 + s5 * t31;
@@ -180,6 +193,7 @@ extern "C" void puma600_improved_newton_euler_tau_f(const float q[6], const floa
   const float t49 = c5 * t46 + s5 * t47;
   const float t50 = s5 * t46 - c5 * t47;
   const float t51 = c5 * t38 + s5 * t39;
+  // ---- link 6, forward, V.1-V.8 ----
   const float t52 = qd[5] + t45;
   const float t53 = c6 * t44 + s6 * t43;
   const float t54 = c6 * t43 - s6 * t44;
@@ -190,14 +204,17 @@ extern "C" void puma600_improved_newton_euler_tau_f(const float q[6], const floa
   const float t59 = c6 * t56 - s6 * t55;
   const float t60 = 0.032f * (t52 * t53 + t59) + c6 * t51 + s6 * t40;
   const float t61 = 0.032f * (t52 * t54 - t58) + c6 * t40 - s6 * t51;
+  // ---- link 6, backward, V.9-V.11 ----
   const float t62 = 0.00015f * t58 - 0.00011f * t52 * t54 - 0.00288f * t61;
   const float t63 = 0.00011f * t52 * t53 + 0.00015f * t59 + 0.00288f * t60;
+  // ---- link 5, backward, V.9-V.11 ----
   const float t64 = 0.09f * (c6 * t60 - s6 * t61) + 0.34f * t51;
   const float t65 = 0.09f * (c6 * t61 + s6 * t60) + 0.34f * t40;
   const float t66 = -(0.00288f * (t53 * t53 + t54 * t54) + 0.43f * (c5 * t39 - s5 * t38));
   const float t67 = 3e-04f * t49 + c6 * t62 - 1e-04f * t43 * t45 - s6 * t63;
   const float t68 = 4e-04f * t48 + c6 * t63 + s6 * t62;
   const float t69 = 1e-04f * t43 * t44 + 3e-04f * t50 + 4e-05f * t57;
+  // ---- link 4, backward, V.9-V.11 ----
   const float t70 = c5 * t64 + s5 * t66;
   const float t71 = 0.82f * t41 + t70;
   const float t72 = 0.82f * t39 + s5 * t64 - 0.01558f * (t31 * t31 + t32 * t32) - c5 * t66;
@@ -205,6 +222,7 @@ extern "C" void puma600_improved_newton_euler_tau_f(const float q[6], const floa
   const float t74 = 0.0018f * t36 + c5 * t67 + s5 * t69 - 0.338496f * t42 - 0.4318f * t65 - 5e-04f * t30 * t32;
   const float t75 = s5 * t67 - 0.0013f * t35 - c5 * t69;
   const float t76 = 0.0018f * t37 + 0.338496f * t41 + 0.4318f * t70 + 5e-04f * t30 * t31 + t68;
+  // ---- link 3, backward, V.9-V.11 ----
   const float t77 = c4 * t71 - s4 * t73;
   const float t78 = c4 * t73 + s4 * t71;
   const float t79 = 0.066f * t18 + 0.53423905f * t29 + c4 * t74 - 0.0735f * t12 * t14 - 0.1253998f * t72 - 0.336f * t28 - s4 * t76;
@@ -235,6 +253,7 @@ extern "C" void puma600_improved_newton_euler_tau_sc(const double s[6], const do
   const double c5 = c[4];
   const double s6 = s[5];
   const double c6 = c[5];
+  // ---- link 2, forward, V.1-V.8 ----
   const double t1 = -(c2 * qd[0] * qd[1] + qdd[0] * s2);
   const double t2 = qd[0] * qd[1] * s2 - c2 * qdd[0];
   const double t3 = -(0.4318 * (qd[0] * qd[1] * s2 + t2));
@@ -246,6 +265,7 @@ extern "C" void puma600_improved_newton_euler_tau_sc(const double s[6], const do
   const double t9 = 0.2275 * t2 + t4 - 0.006 * qdd[1] - c2 * qd[0] * t6 - qd[1] * t7;
   const double t10 = qd[0] * s2 * t6 + qd[1] * t8 + t5 - 0.2275 * t1 - 0.3638 * qdd[1];
   const double t11 = 0.006 * t1 + 0.3638 * t2 + c2 * qd[0] * t8 + t3 - qd[0] * s2 * t7;
+  // ---- link 3, forward, V.1-V.8 ----
   const double t12 = qd[1] + qd[2];
   const double t13 = -(c2 * qd[0] * s3 + c3 * qd[0] * s2);
   const double t14 = c2 * c3 * qd[0] - qd[0] * s2 * s3;
@@ -264,6 +284,7 @@ extern "C" void puma600_improved_newton_euler_tau_sc(const double s[6], const do
   const double t27 = 0.0141 * t19 + 0.07 * t17 + t12 * t24 + t21 - t14 * t25;
   const double t28 = t14 * t26 + t22 - 0.0203 * t19 - 0.07 * t18 - t13 * t24;
   const double t29 = 0.0203 * t17 + t13 * t25 + t23 - 0.0141 * t18 - t12 * t26;
+  // ---- link 4, forward, V.1-V.8 ----
   const double t30 = qd[3] + t14;
   const double t31 = c4 * t13 + s4 * t12;
   const double t32 = c4 * t12 - s4 * t13;
@@ -277,6 +298,7 @@ extern "C" void puma600_improved_newton_euler_tau_sc(const double s[6], const do
   const double t40 = 0.4318 * (t30 * t32 - t36) + c4 * t22 - s4 * t21;
   const double t41 = t38 - 0.019 * (t30 * t31 + t37);
   const double t42 = t40 - 0.019 * (t30 * t32 - t36);
+  // ---- link 5, forward, V.1-V.8 ----
   const double t43 = qd[4] + t32;
   const double t44 = c5 * t31 - s5 * t30;
   const double t45 = c5 * t30 + s5 * t31;
@@ -286,6 +308,7 @@ extern "C" void puma600_improved_newton_euler_tau_sc(const double s[6], const do
   const double t49 = c5 * t46 + s5 * t47;
   const double t50 = s5 * t46 - c5 * t47;
   const double t51 = c5 * t38 + s5 * t39;
+  // ---- link 6, forward, V.1-V.8 ----
   const double t52 = qd[5] + t45;
   const double t53 = c6 * t44 + s6 * t43;
   const double t54 = c6 * t43 - s6 * t44;
@@ -296,14 +319,17 @@ extern "C" void puma600_improved_newton_euler_tau_sc(const double s[6], const do
   const double t59 = c6 * t56 - s6 * t55;
   const double t60 = 0.032 * (t52 * t53 + t59) + c6 * t51 + s6 * t40;
   const double t61 = 0.032 * (t52 * t54 - t58) + c6 * t40 - s6 * t51;
+  // ---- link 6, backward, V.9-V.11 ----
   const double t62 = 0.00015 * t58 - 0.00011 * t52 * t54 - 0.00288 * t61;
   const double t63 = 0.00011 * t52 * t53 + 0.00015 * t59 + 0.00288 * t60;
+  // ---- link 5, backward, V.9-V.11 ----
   const double t64 = 0.09 * (c6 * t60 - s6 * t61) + 0.34 * t51;
   const double t65 = 0.09 * (c6 * t61 + s6 * t60) + 0.34 * t40;
   const double t66 = -(0.00288 * (t53 * t53 + t54 * t54) + 0.43 * (c5 * t39 - s5 * t38));
   const double t67 = 3e-04 * t49 + c6 * t62 - 1e-04 * t43 * t45 - s6 * t63;
   const double t68 = 4e-04 * t48 + c6 * t63 + s6 * t62;
   const double t69 = 1e-04 * t43 * t44 + 3e-04 * t50 + 4e-05 * t57;
+  // ---- link 4, backward, V.9-V.11 ----
   const double t70 = c5 * t64 + s5 * t66;
   const double t71 = 0.82 * t41 + t70;
   const double t72 = 0.82 * t39 + s5 * t64 - 0.01558 * (t31 * t31 + t32 * t32) - c5 * t66;
@@ -311,6 +337,7 @@ extern "C" void puma600_improved_newton_euler_tau_sc(const double s[6], const do
   const double t74 = 0.0018 * t36 + c5 * t67 + s5 * t69 - 0.338496 * t42 - 0.4318 * t65 - 5e-04 * t30 * t32;
   const double t75 = s5 * t67 - 0.0013 * t35 - c5 * t69;
   const double t76 = 0.0018 * t37 + 0.338496 * t41 + 0.4318 * t70 + 5e-04 * t30 * t31 + t68;
+  // ---- link 3, backward, V.9-V.11 ----
   const double t77 = c4 * t71 - s4 * t73;
   const double t78 = c4 * t73 + s4 * t71;
   const double t79 = 0.066 * t18 + 0.53423904 * t29 + c4 * t74 - 0.0735 * t12 * t14 - 0.1253998 * t72 - 0.336 * t28 - s4 * t76;
@@ -341,6 +368,7 @@ extern "C" void puma600_improved_newton_euler_tau_sc_f(const float s[6], const f
   const float c5 = c[4];
   const float s6 = s[5];
   const float c6 = c[5];
+  // ---- link 2, forward, V.1-V.8 ----
   const float t1 = -(c2 * qd[0] * qd[1] + qdd[0] * s2);
   const float t2 = qd[0] * qd[1] * s2 - c2 * qdd[0];
   const float t3 = -(0.4318f * (qd[0] * qd[1] * s2 + t2));
@@ -352,6 +380,7 @@ extern "C" void puma600_improved_newton_euler_tau_sc_f(const float s[6], const f
   const float t9 = 0.2275f * t2 + t4 - 0.006f * qdd[1] - c2 * qd[0] * t6 - qd[1] * t7;
   const float t10 = qd[0] * s2 * t6 + qd[1] * t8 + t5 - 0.2275f * t1 - 0.3638f * qdd[1];
   const float t11 = 0.006f * t1 + 0.3638f * t2 + c2 * qd[0] * t8 + t3 - qd[0] * s2 * t7;
+  // ---- link 3, forward, V.1-V.8 ----
   const float t12 = qd[1] + qd[2];
   const float t13 = -(c2 * qd[0] * s3 + c3 * qd[0] * s2);
   const float t14 = c2 * c3 * qd[0] - qd[0] * s2 * s3;
@@ -370,6 +399,7 @@ extern "C" void puma600_improved_newton_euler_tau_sc_f(const float s[6], const f
   const float t27 = 0.0141f * t19 + 0.07f * t17 + t12 * t24 + t21 - t14 * t25;
   const float t28 = t14 * t26 + t22 - 0.0203f * t19 - 0.07f * t18 - t13 * t24;
   const float t29 = 0.0203f * t17 + t13 * t25 + t23 - 0.0141f * t18 - t12 * t26;
+  // ---- link 4, forward, V.1-V.8 ----
   const float t30 = qd[3] + t14;
   const float t31 = c4 * t13 + s4 * t12;
   const float t32 = c4 * t12 - s4 * t13;
@@ -383,6 +413,7 @@ extern "C" void puma600_improved_newton_euler_tau_sc_f(const float s[6], const f
   const float t40 = 0.4318f * (t30 * t32 - t36) + c4 * t22 - s4 * t21;
   const float t41 = t38 - 0.019f * (t30 * t31 + t37);
   const float t42 = t40 - 0.019f * (t30 * t32 - t36);
+  // ---- link 5, forward, V.1-V.8 ----
   const float t43 = qd[4] + t32;
   const float t44 = c5 * t31 - s5 * t30;
   const float t45 = c5 * t30 + s5 * t31;
@@ -392,6 +423,7 @@ extern "C" void puma600_improved_newton_euler_tau_sc_f(const float s[6], const f
   const float t49 = c5 * t46 + s5 * t47;
   const float t50 = s5 * t46 - c5 * t47;
   const float t51 = c5 * t38 + s5 * t39;
+  // ---- link 6, forward, V.1-V.8 ----
   const float t52 = qd[5] + t45;
   const float t53 = c6 * t44 + s6 * t43;
   const float t54 = c6 * t43 - s6 * t44;
@@ -402,14 +434,17 @@ extern "C" void puma600_improved_newton_euler_tau_sc_f(const float s[6], const f
   const float t59 = c6 * t56 - s6 * t55;
   const float t60 = 0.032f * (t52 * t53 + t59) + c6 * t51 + s6 * t40;
   const float t61 = 0.032f * (t52 * t54 - t58) + c6 * t40 - s6 * t51;
+  // ---- link 6, backward, V.9-V.11 ----
   const float t62 = 0.00015f * t58 - 0.00011f * t52 * t54 - 0.00288f * t61;
   const float t63 = 0.00011f * t52 * t53 + 0.00015f * t59 + 0.00288f * t60;
+  // ---- link 5, backward, V.9-V.11 ----
   const float t64 = 0.09f * (c6 * t60 - s6 * t61) + 0.34f * t51;
   const float t65 = 0.09f * (c6 * t61 + s6 * t60) + 0.34f * t40;
   const float t66 = -(0.00288f * (t53 * t53 + t54 * t54) + 0.43f * (c5 * t39 - s5 * t38));
   const float t67 = 3e-04f * t49 + c6 * t62 - 1e-04f * t43 * t45 - s6 * t63;
   const float t68 = 4e-04f * t48 + c6 * t63 + s6 * t62;
   const float t69 = 1e-04f * t43 * t44 + 3e-04f * t50 + 4e-05f * t57;
+  // ---- link 4, backward, V.9-V.11 ----
   const float t70 = c5 * t64 + s5 * t66;
   const float t71 = 0.82f * t41 + t70;
   const float t72 = 0.82f * t39 + s5 * t64 - 0.01558f * (t31 * t31 + t32 * t32) - c5 * t66;
@@ -417,6 +452,7 @@ extern "C" void puma600_improved_newton_euler_tau_sc_f(const float s[6], const f
   const float t74 = 0.0018f * t36 + c5 * t67 + s5 * t69 - 0.338496f * t42 - 0.4318f * t65 - 5e-04f * t30 * t32;
   const float t75 = s5 * t67 - 0.0013f * t35 - c5 * t69;
   const float t76 = 0.0018f * t37 + 0.338496f * t41 + 0.4318f * t70 + 5e-04f * t30 * t31 + t68;
+  // ---- link 3, backward, V.9-V.11 ----
   const float t77 = c4 * t71 - s4 * t73;
   const float t78 = c4 * t73 + s4 * t71;
   const float t79 = 0.066f * t18 + 0.53423905f * t29 + c4 * t74 - 0.0735f * t12 * t14 - 0.1253998f * t72 - 0.336f * t28 - s4 * t76;

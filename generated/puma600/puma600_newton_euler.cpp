@@ -26,6 +26,7 @@ extern "C" void puma600_newton_euler_tau(const double q[6], const double qd[6], 
   const double c5 = std::cos(q[4]);
   const double s6 = std::sin(q[5]);
   const double c6 = std::cos(q[5]);
+  // ---- link 2, forward, IV-1 and (3) ----
   const double t1 = c1 * c2;
   const double t2 = c2 * s1;
   const double t3 = -c1 * s2;
@@ -72,6 +73,7 @@ extern "C" void puma600_newton_euler_tau(const double q[6], const double qd[6], 
   const double t44 = qd[0] * t25 + t19 * t28 + t22 * t29;
   const double t45 = qd[0] * t26 + t20 * t28 + t23 * t29;
   const double t46 = qd[0] * t27 + t21 * t28 + t24 * t29;
+  // ---- link 3, forward, IV-1 and (3) ----
   const double t47 = c3 * t1 + s3 * t3;
   const double t48 = c3 * t2 + s3 * t4;
   const double t49 = -(c2 * s3 + c3 * s2);
@@ -123,6 +125,7 @@ extern "C" void puma600_newton_euler_tau(const double q[6], const double qd[6], 
   const double t95 = qd[0] * t73 + t67 * t78 + t70 * t79;
   const double t96 = qd[0] * t74 + t68 * t78 + t71 * t79;
   const double t97 = qd[0] * t75 + t69 * t78 + t72 * t79;
+  // ---- link 4, forward, IV-1 and (3) ----
   const double t98 = c4 * t47 - s1 * s4;
   const double t99 = c1 * s4 + c4 * t48;
   const double t100 = c4 * t49;
@@ -177,6 +180,7 @@ extern "C" void puma600_newton_euler_tau(const double q[6], const double qd[6], 
   const double t149 = t119 * t131 + t122 * t132 + t125 * t133;
   const double t150 = t120 * t131 + t123 * t132 + t126 * t133;
   const double t151 = t121 * t131 + t124 * t132 + t127 * t133;
+  // ---- link 5, forward, IV-1 and (3) ----
   const double t152 = c5 * t98 - s5 * t50;
   const double t153 = c5 * t99 - s5 * t51;
   const double t154 = c5 * t100 - s5 * t52;
@@ -213,6 +217,7 @@ extern "C" void puma600_newton_euler_tau(const double q[6], const double qd[6], 
   const double t185 = t167 * t179 + t170 * t180 + t173 * t181;
   const double t186 = t168 * t179 + t171 * t180 + t174 * t181;
   const double t187 = t169 * t179 + t172 * t180 + t175 * t181;
+  // ---- link 6, forward, IV-1 and (3) ----
   const double t188 = c6 * t152 + s6 * t101;
   const double t189 = c6 * t153 + s6 * t102;
   const double t190 = c6 * t154 + s6 * t103;
@@ -258,15 +263,18 @@ extern "C" void puma600_newton_euler_tau(const double q[6], const double qd[6], 
   const double t230 = t206 * t218 + t209 * t219 + t212 * t220;
   const double t231 = t207 * t218 + t210 * t219 + t213 * t220;
   const double t232 = t208 * t218 + t211 * t219 + t214 * t220;
+  // ---- link 6, backward, (4) and (5) ----
   const double t233 = t195 * t229 + t206 * t221 + t209 * t222 + t212 * t223 + t219 * t232 - t196 * t228 - t220 * t231;
   const double t234 = t196 * t227 + t207 * t221 + t210 * t222 + t213 * t223 + t220 * t230 - t194 * t229 - t218 * t232;
   const double t235 = t194 * t228 + t208 * t221 + t211 * t222 + t214 * t223 + t218 * t231 - t195 * t227 - t219 * t230;
+  // ---- link 5, backward, (4) and (5) ----
   const double t236 = 0.34 * t140 + t227;
   const double t237 = 0.34 * t141 + t228;
   const double t238 = 0.34 * t142 + t229;
   const double t239 = t167 * t182 + t170 * t183 + t173 * t184 + t180 * t187 + t233 - t181 * t186;
   const double t240 = t168 * t182 + t171 * t183 + t174 * t184 + t181 * t185 + t234 - t179 * t187;
   const double t241 = t169 * t182 + t172 * t183 + t175 * t184 + t179 * t186 + t235 - t180 * t185;
+  // ---- link 4, backward, (4) and (5) ----
   const double t242 = t146 + t236;
   const double t243 = t147 + t237;
   const double t244 = t148 + t238;
@@ -276,6 +284,7 @@ extern "C" void puma600_newton_euler_tau(const double q[6], const double qd[6], 
   const double t248 = t105 * t238 + t119 * t134 + t122 * t135 + t125 * t136 + t132 * t151 + t148 * t246 + t239 - t106 * t237 - t133 * t150 - t147 * t247;
   const double t249 = t106 * t236 + t120 * t134 + t123 * t135 + t126 * t136 + t133 * t149 + t146 * t247 + t240 - t104 * t238 - t131 * t151 - t148 * t245;
   const double t250 = t104 * t237 + t121 * t134 + t124 * t135 + t127 * t136 + t131 * t150 + t147 * t245 + t241 - t105 * t236 - t132 * t149 - t146 * t246;
+  // ---- link 3, backward, (4) and (5) ----
   const double t251 = t242 + t92;
   const double t252 = t243 + t93;
   const double t253 = t244 + t94;
@@ -284,6 +293,7 @@ extern "C" void puma600_newton_euler_tau(const double q[6], const double qd[6], 
   const double t256 = t55 + t58;
   const double t257 = t244 * t54 + t248 + t255 * t94 + t67 * t80 + t70 * t81 + t73 * t82 + t79 * t97 - qd[0] * t96 - t243 * t55 - t256 * t93;
   const double t258 = qd[0] * t95 + t242 * t55 + t249 + t256 * t92 + t68 * t80 + t71 * t81 + t74 * t82 - t244 * t53 - t254 * t94 - t78 * t97;
+  // ---- link 2, backward, (4) and (5) ----
   const double t259 = t5 + t8;
   const double t260 = t6 + t9;
   const double t261 = t10 + t7;
@@ -313,6 +323,7 @@ extern "C" void puma600_newton_euler_tau_f(const float q[6], const float qd[6], 
   const float c5 = std::cos(q[4]);
   const float s6 = std::sin(q[5]);
   const float c6 = std::cos(q[5]);
+  // ---- link 2, forward, IV-1 and (3) ----
   const float t1 = c1 * c2;
   const float t2 = c2 * s1;
   const float t3 = -c1 * s2;
@@ -359,6 +370,7 @@ extern "C" void puma600_newton_euler_tau_f(const float q[6], const float qd[6], 
   const float t44 = qd[0] * t25 + t19 * t28 + t22 * t29;
   const float t45 = qd[0] * t26 + t20 * t28 + t23 * t29;
   const float t46 = qd[0] * t27 + t21 * t28 + t24 * t29;
+  // ---- link 3, forward, IV-1 and (3) ----
   const float t47 = c3 * t1 + s3 * t3;
   const float t48 = c3 * t2 + s3 * t4;
   const float t49 = -(c2 * s3 + c3 * s2);
@@ -410,6 +422,7 @@ extern "C" void puma600_newton_euler_tau_f(const float q[6], const float qd[6], 
   const float t95 = qd[0] * t73 + t67 * t78 + t70 * t79;
   const float t96 = qd[0] * t74 + t68 * t78 + t71 * t79;
   const float t97 = qd[0] * t75 + t69 * t78 + t72 * t79;
+  // ---- link 4, forward, IV-1 and (3) ----
   const float t98 = c4 * t47 - s1 * s4;
   const float t99 = c1 * s4 + c4 * t48;
   const float t100 = c4 * t49;
@@ -464,6 +477,7 @@ extern "C" void puma600_newton_euler_tau_f(const float q[6], const float qd[6], 
   const float t149 = t119 * t131 + t122 * t132 + t125 * t133;
   const float t150 = t120 * t131 + t123 * t132 + t126 * t133;
   const float t151 = t121 * t131 + t124 * t132 + t127 * t133;
+  // ---- link 5, forward, IV-1 and (3) ----
   const float t152 = c5 * t98 - s5 * t50;
   const float t153 = c5 * t99 - s5 * t51;
   const float t154 = c5 * t100 - s5 * t52;
@@ -500,6 +514,7 @@ extern "C" void puma600_newton_euler_tau_f(const float q[6], const float qd[6], 
   const float t185 = t167 * t179 + t170 * t180 + t173 * t181;
   const float t186 = t168 * t179 + t171 * t180 + t174 * t181;
   const float t187 = t169 * t179 + t172 * t180 + t175 * t181;
+  // ---- link 6, forward, IV-1 and (3) ----
   const float t188 = c6 * t152 + s6 * t101;
   const float t189 = c6 * t153 + s6 * t102;
   const float t190 = c6 * t154 + s6 * t103;
@@ -545,15 +560,18 @@ extern "C" void puma600_newton_euler_tau_f(const float q[6], const float qd[6], 
   const float t230 = t206 * t218 + t209 * t219 + t212 * t220;
   const float t231 = t207 * t218 + t210 * t219 + t213 * t220;
   const float t232 = t208 * t218 + t211 * t219 + t214 * t220;
+  // ---- link 6, backward, (4) and (5) ----
   const float t233 = t195 * t229 + t206 * t221 + t209 * t222 + t212 * t223 + t219 * t232 - t196 * t228 - t220 * t231;
   const float t234 = t196 * t227 + t207 * t221 + t210 * t222 + t213 * t223 + t220 * t230 - t194 * t229 - t218 * t232;
   const float t235 = t194 * t228 + t208 * t221 + t211 * t222 + t214 * t223 + t218 * t231 - t195 * t227 - t219 * t230;
+  // ---- link 5, backward, (4) and (5) ----
   const float t236 = 0.34f * t140 + t227;
   const float t237 = 0.34f * t141 + t228;
   const float t238 = 0.34f * t142 + t229;
   const float t239 = t167 * t182 + t170 * t183 + t173 * t184 + t180 * t187 + t233 - t181 * t186;
   const float t240 = t168 * t182 + t171 * t183 + t174 * t184 + t181 * t185 + t234 - t179 * t187;
   const float t241 = t169 * t182 + t172 * t183 + t175 * t184 + t179 * t186 + t235 - t180 * t185;
+  // ---- link 4, backward, (4) and (5) ----
   const float t242 = t146 + t236;
   const float t243 = t147 + t237;
   const float t244 = t148 + t238;
@@ -563,6 +581,7 @@ extern "C" void puma600_newton_euler_tau_f(const float q[6], const float qd[6], 
   const float t248 = t105 * t238 + t119 * t134 + t122 * t135 + t125 * t136 + t132 * t151 + t148 * t246 + t239 - t106 * t237 - t133 * t150 - t147 * t247;
   const float t249 = t106 * t236 + t120 * t134 + t123 * t135 + t126 * t136 + t133 * t149 + t146 * t247 + t240 - t104 * t238 - t131 * t151 - t148 * t245;
   const float t250 = t104 * t237 + t121 * t134 + t124 * t135 + t127 * t136 + t131 * t150 + t147 * t245 + t241 - t105 * t236 - t132 * t149 - t146 * t246;
+  // ---- link 3, backward, (4) and (5) ----
   const float t251 = t242 + t92;
   const float t252 = t243 + t93;
   const float t253 = t244 + t94;
@@ -571,6 +590,7 @@ extern "C" void puma600_newton_euler_tau_f(const float q[6], const float qd[6], 
   const float t256 = t55 + t58;
   const float t257 = t244 * t54 + t248 + t255 * t94 + t67 * t80 + t70 * t81 + t73 * t82 + t79 * t97 - qd[0] * t96 - t243 * t55 - t256 * t93;
   const float t258 = qd[0] * t95 + t242 * t55 + t249 + t256 * t92 + t68 * t80 + t71 * t81 + t74 * t82 - t244 * t53 - t254 * t94 - t78 * t97;
+  // ---- link 2, backward, (4) and (5) ----
   const float t259 = t5 + t8;
   const float t260 = t6 + t9;
   const float t261 = t10 + t7;
@@ -601,6 +621,7 @@ extern "C" void puma600_newton_euler_tau_sc(const double s[6], const double c[6]
   const double c5 = c[4];
   const double s6 = s[5];
   const double c6 = c[5];
+  // ---- link 2, forward, IV-1 and (3) ----
   const double t1 = c1 * c2;
   const double t2 = c2 * s1;
   const double t3 = -c1 * s2;
@@ -647,6 +668,7 @@ extern "C" void puma600_newton_euler_tau_sc(const double s[6], const double c[6]
   const double t44 = qd[0] * t25 + t19 * t28 + t22 * t29;
   const double t45 = qd[0] * t26 + t20 * t28 + t23 * t29;
   const double t46 = qd[0] * t27 + t21 * t28 + t24 * t29;
+  // ---- link 3, forward, IV-1 and (3) ----
   const double t47 = c3 * t1 + s3 * t3;
   const double t48 = c3 * t2 + s3 * t4;
   const double t49 = -(c2 * s3 + c3 * s2);
@@ -698,6 +720,7 @@ extern "C" void puma600_newton_euler_tau_sc(const double s[6], const double c[6]
   const double t95 = qd[0] * t73 + t67 * t78 + t70 * t79;
   const double t96 = qd[0] * t74 + t68 * t78 + t71 * t79;
   const double t97 = qd[0] * t75 + t69 * t78 + t72 * t79;
+  // ---- link 4, forward, IV-1 and (3) ----
   const double t98 = c4 * t47 - s1 * s4;
   const double t99 = c1 * s4 + c4 * t48;
   const double t100 = c4 * t49;
@@ -752,6 +775,7 @@ extern "C" void puma600_newton_euler_tau_sc(const double s[6], const double c[6]
   const double t149 = t119 * t131 + t122 * t132 + t125 * t133;
   const double t150 = t120 * t131 + t123 * t132 + t126 * t133;
   const double t151 = t121 * t131 + t124 * t132 + t127 * t133;
+  // ---- link 5, forward, IV-1 and (3) ----
   const double t152 = c5 * t98 - s5 * t50;
   const double t153 = c5 * t99 - s5 * t51;
   const double t154 = c5 * t100 - s5 * t52;
@@ -788,6 +812,7 @@ extern "C" void puma600_newton_euler_tau_sc(const double s[6], const double c[6]
   const double t185 = t167 * t179 + t170 * t180 + t173 * t181;
   const double t186 = t168 * t179 + t171 * t180 + t174 * t181;
   const double t187 = t169 * t179 + t172 * t180 + t175 * t181;
+  // ---- link 6, forward, IV-1 and (3) ----
   const double t188 = c6 * t152 + s6 * t101;
   const double t189 = c6 * t153 + s6 * t102;
   const double t190 = c6 * t154 + s6 * t103;
@@ -833,15 +858,18 @@ extern "C" void puma600_newton_euler_tau_sc(const double s[6], const double c[6]
   const double t230 = t206 * t218 + t209 * t219 + t212 * t220;
   const double t231 = t207 * t218 + t210 * t219 + t213 * t220;
   const double t232 = t208 * t218 + t211 * t219 + t214 * t220;
+  // ---- link 6, backward, (4) and (5) ----
   const double t233 = t195 * t229 + t206 * t221 + t209 * t222 + t212 * t223 + t219 * t232 - t196 * t228 - t220 * t231;
   const double t234 = t196 * t227 + t207 * t221 + t210 * t222 + t213 * t223 + t220 * t230 - t194 * t229 - t218 * t232;
   const double t235 = t194 * t228 + t208 * t221 + t211 * t222 + t214 * t223 + t218 * t231 - t195 * t227 - t219 * t230;
+  // ---- link 5, backward, (4) and (5) ----
   const double t236 = 0.34 * t140 + t227;
   const double t237 = 0.34 * t141 + t228;
   const double t238 = 0.34 * t142 + t229;
   const double t239 = t167 * t182 + t170 * t183 + t173 * t184 + t180 * t187 + t233 - t181 * t186;
   const double t240 = t168 * t182 + t171 * t183 + t174 * t184 + t181 * t185 + t234 - t179 * t187;
   const double t241 = t169 * t182 + t172 * t183 + t175 * t184 + t179 * t186 + t235 - t180 * t185;
+  // ---- link 4, backward, (4) and (5) ----
   const double t242 = t146 + t236;
   const double t243 = t147 + t237;
   const double t244 = t148 + t238;
@@ -851,6 +879,7 @@ extern "C" void puma600_newton_euler_tau_sc(const double s[6], const double c[6]
   const double t248 = t105 * t238 + t119 * t134 + t122 * t135 + t125 * t136 + t132 * t151 + t148 * t246 + t239 - t106 * t237 - t133 * t150 - t147 * t247;
   const double t249 = t106 * t236 + t120 * t134 + t123 * t135 + t126 * t136 + t133 * t149 + t146 * t247 + t240 - t104 * t238 - t131 * t151 - t148 * t245;
   const double t250 = t104 * t237 + t121 * t134 + t124 * t135 + t127 * t136 + t131 * t150 + t147 * t245 + t241 - t105 * t236 - t132 * t149 - t146 * t246;
+  // ---- link 3, backward, (4) and (5) ----
   const double t251 = t242 + t92;
   const double t252 = t243 + t93;
   const double t253 = t244 + t94;
@@ -859,6 +888,7 @@ extern "C" void puma600_newton_euler_tau_sc(const double s[6], const double c[6]
   const double t256 = t55 + t58;
   const double t257 = t244 * t54 + t248 + t255 * t94 + t67 * t80 + t70 * t81 + t73 * t82 + t79 * t97 - qd[0] * t96 - t243 * t55 - t256 * t93;
   const double t258 = qd[0] * t95 + t242 * t55 + t249 + t256 * t92 + t68 * t80 + t71 * t81 + t74 * t82 - t244 * t53 - t254 * t94 - t78 * t97;
+  // ---- link 2, backward, (4) and (5) ----
   const double t259 = t5 + t8;
   const double t260 = t6 + t9;
   const double t261 = t10 + t7;
@@ -889,6 +919,7 @@ extern "C" void puma600_newton_euler_tau_sc_f(const float s[6], const float c[6]
   const float c5 = c[4];
   const float s6 = s[5];
   const float c6 = c[5];
+  // ---- link 2, forward, IV-1 and (3) ----
   const float t1 = c1 * c2;
   const float t2 = c2 * s1;
   const float t3 = -c1 * s2;
@@ -935,6 +966,7 @@ extern "C" void puma600_newton_euler_tau_sc_f(const float s[6], const float c[6]
   const float t44 = qd[0] * t25 + t19 * t28 + t22 * t29;
   const float t45 = qd[0] * t26 + t20 * t28 + t23 * t29;
   const float t46 = qd[0] * t27 + t21 * t28 + t24 * t29;
+  // ---- link 3, forward, IV-1 and (3) ----
   const float t47 = c3 * t1 + s3 * t3;
   const float t48 = c3 * t2 + s3 * t4;
   const float t49 = -(c2 * s3 + c3 * s2);
@@ -986,6 +1018,7 @@ extern "C" void puma600_newton_euler_tau_sc_f(const float s[6], const float c[6]
   const float t95 = qd[0] * t73 + t67 * t78 + t70 * t79;
   const float t96 = qd[0] * t74 + t68 * t78 + t71 * t79;
   const float t97 = qd[0] * t75 + t69 * t78 + t72 * t79;
+  // ---- link 4, forward, IV-1 and (3) ----
   const float t98 = c4 * t47 - s1 * s4;
   const float t99 = c1 * s4 + c4 * t48;
   const float t100 = c4 * t49;
@@ -1040,6 +1073,7 @@ extern "C" void puma600_newton_euler_tau_sc_f(const float s[6], const float c[6]
   const float t149 = t119 * t131 + t122 * t132 + t125 * t133;
   const float t150 = t120 * t131 + t123 * t132 + t126 * t133;
   const float t151 = t121 * t131 + t124 * t132 + t127 * t133;
+  // ---- link 5, forward, IV-1 and (3) ----
   const float t152 = c5 * t98 - s5 * t50;
   const float t153 = c5 * t99 - s5 * t51;
   const float t154 = c5 * t100 - s5 * t52;
@@ -1076,6 +1110,7 @@ extern "C" void puma600_newton_euler_tau_sc_f(const float s[6], const float c[6]
   const float t185 = t167 * t179 + t170 * t180 + t173 * t181;
   const float t186 = t168 * t179 + t171 * t180 + t174 * t181;
   const float t187 = t169 * t179 + t172 * t180 + t175 * t181;
+  // ---- link 6, forward, IV-1 and (3) ----
   const float t188 = c6 * t152 + s6 * t101;
   const float t189 = c6 * t153 + s6 * t102;
   const float t190 = c6 * t154 + s6 * t103;
@@ -1121,15 +1156,18 @@ extern "C" void puma600_newton_euler_tau_sc_f(const float s[6], const float c[6]
   const float t230 = t206 * t218 + t209 * t219 + t212 * t220;
   const float t231 = t207 * t218 + t210 * t219 + t213 * t220;
   const float t232 = t208 * t218 + t211 * t219 + t214 * t220;
+  // ---- link 6, backward, (4) and (5) ----
   const float t233 = t195 * t229 + t206 * t221 + t209 * t222 + t212 * t223 + t219 * t232 - t196 * t228 - t220 * t231;
   const float t234 = t196 * t227 + t207 * t221 + t210 * t222 + t213 * t223 + t220 * t230 - t194 * t229 - t218 * t232;
   const float t235 = t194 * t228 + t208 * t221 + t211 * t222 + t214 * t223 + t218 * t231 - t195 * t227 - t219 * t230;
+  // ---- link 5, backward, (4) and (5) ----
   const float t236 = 0.34f * t140 + t227;
   const float t237 = 0.34f * t141 + t228;
   const float t238 = 0.34f * t142 + t229;
   const float t239 = t167 * t182 + t170 * t183 + t173 * t184 + t180 * t187 + t233 - t181 * t186;
   const float t240 = t168 * t182 + t171 * t183 + t174 * t184 + t181 * t185 + t234 - t179 * t187;
   const float t241 = t169 * t182 + t172 * t183 + t175 * t184 + t179 * t186 + t235 - t180 * t185;
+  // ---- link 4, backward, (4) and (5) ----
   const float t242 = t146 + t236;
   const float t243 = t147 + t237;
   const float t244 = t148 + t238;
@@ -1139,6 +1177,7 @@ extern "C" void puma600_newton_euler_tau_sc_f(const float s[6], const float c[6]
   const float t248 = t105 * t238 + t119 * t134 + t122 * t135 + t125 * t136 + t132 * t151 + t148 * t246 + t239 - t106 * t237 - t133 * t150 - t147 * t247;
   const float t249 = t106 * t236 + t120 * t134 + t123 * t135 + t126 * t136 + t133 * t149 + t146 * t247 + t240 - t104 * t238 - t131 * t151 - t148 * t245;
   const float t250 = t104 * t237 + t121 * t134 + t124 * t135 + t127 * t136 + t131 * t150 + t147 * t245 + t241 - t105 * t236 - t132 * t149 - t146 * t246;
+  // ---- link 3, backward, (4) and (5) ----
   const float t251 = t242 + t92;
   const float t252 = t243 + t93;
   const float t253 = t244 + t94;
@@ -1147,6 +1186,7 @@ extern "C" void puma600_newton_euler_tau_sc_f(const float s[6], const float c[6]
   const float t256 = t55 + t58;
   const float t257 = t244 * t54 + t248 + t255 * t94 + t67 * t80 + t70 * t81 + t73 * t82 + t79 * t97 - qd[0] * t96 - t243 * t55 - t256 * t93;
   const float t258 = qd[0] * t95 + t242 * t55 + t249 + t256 * t92 + t68 * t80 + t71 * t81 + t74 * t82 - t244 * t53 - t254 * t94 - t78 * t97;
+  // ---- link 2, backward, (4) and (5) ----
   const float t259 = t5 + t8;
   const float t260 = t6 + t9;
   const float t261 = t10 + t7;

@@ -22,16 +22,19 @@ extern "C" void stanford_improved_newton_euler_tau(const double q[6], const doub
   const double c5 = std::cos(q[4]);
   const double s6 = std::sin(q[5]);
   const double c6 = std::cos(q[5]);
+  // ---- link 2, forward, V.1-V.8 ----
   const double t1 = -(c2 * qd[0] * qd[1] + qdd[0] * s2);
   const double t2 = c2 * qdd[0] - qd[0] * qd[1] * s2;
   const double t3 = -(0.154 * (qd[0] * qd[1] * s2 + t2) + 9.80665 * s2);
   const double t4 = 0.154 * (c2 * qd[0] * qd[1] + t1) + 9.80665 * c2;
+  // ---- link 3, forward, V.1-V.8 ----
   const double t5 = 0.0203 * c2 * qd[0] + q[2] * qd[1];
   const double t6 = 0.1337 * qd[0] * qd[0] * s2 * s2 + 0.154 * c2 * c2 * qd[0] * qd[0] + q[2] * t1 - 2.0 * qd[0] * qd[2] * s2 - c2 * qd[0] * t5;
   const double t7 = 0.0203 * (qd[0] * qd[1] * s2 + t2) + 2.0 * qd[1] * qd[2] + q[2] * qdd[1] + t3 - c2 * q[2] * qd[0] * qd[0] * s2;
   const double t8 = qdd[2] + t4 - 0.0203 * t1 - q[2] * qd[0] * qd[0] * s2 * s2 - qd[1] * t5;
   const double t9 = 0.6447 * (c2 * qd[0] * qd[0] * s2 - qdd[1]) + t7;
   const double t10 = 0.6447 * (qd[0] * qd[0] * s2 * s2 + qd[1] * qd[1]) + t8;
+  // ---- link 4, forward, V.1-V.8 ----
   const double t11 = c2 * qd[0] + qd[3];
   const double t12 = -(c4 * qd[1] + qd[0] * s2 * s4);
   const double t13 = qd[1] * s4 - c4 * qd[0] * s2;
@@ -46,6 +49,7 @@ extern "C" void stanford_improved_newton_euler_tau(const double q[6], const doub
   const double t22 = t19 - 0.054 * (t12 * t13 - t16) - 0.092 * (t11 * t12 + t18);
   const double t23 = 0.054 * t17 + t13 * t21 - 0.092 * t12 * t12 - t8;
   const double t24 = 0.054 * t12 * t12 + 0.092 * t17 + t11 * t21 + t20;
+  // ---- link 5, forward, V.1-V.8 ----
   const double t25 = qd[4] + t13;
   const double t26 = c5 * t12 - s5 * t11;
   const double t27 = c5 * t11 + s5 * t12;
@@ -60,6 +64,7 @@ extern "C" void stanford_improved_newton_euler_tau(const double q[6], const doub
   const double t36 = 0.003 * (t26 * t27 + t30) + 0.0566 * (t25 * t26 - t32) + t33;
   const double t37 = t20 + t27 * t35 - 0.003 * t31 - 0.0566 * t26 * t26;
   const double t38 = 0.0566 * t31 + t34 - 0.003 * t26 * t26 - t25 * t35;
+  // ---- link 6, forward, V.1-V.8 ----
   const double t39 = qd[5] + t27;
   const double t40 = c6 * t26 + s6 * t25;
   const double t41 = c6 * t25 - s6 * t26;
@@ -70,19 +75,23 @@ extern "C" void stanford_improved_newton_euler_tau(const double q[6], const doub
   const double t46 = c6 * t43 - s6 * t42;
   const double t47 = 0.4184 * (t39 * t40 + t46) + c6 * t33 + s6 * t20;
   const double t48 = 0.4184 * (t39 * t41 - t45) + c6 * t20 - s6 * t33;
+  // ---- link 6, backward, V.9-V.11 ----
   const double t49 = 0.013 * t45 - 0.0127 * t39 * t41 - 0.213384 * t48;
   const double t50 = 0.0127 * t39 * t40 + 0.013 * t46 + 0.213384 * t47;
+  // ---- link 5, backward, V.9-V.11 ----
   const double t51 = 0.51 * (c6 * t47 - s6 * t48) + 0.63 * t36;
   const double t52 = 0.51 * t34 + 0.63 * t38 - 0.213384 * (t40 * t40 + t41 * t41);
   const double t53 = 0.0024 * t25 * t27 + 0.003 * t31 + 0.035658 * t38 + c6 * t49 - 0.00189 * t37 - s6 * t50;
   const double t54 = 0.00189 * t36 + 2e-04 * t26 * t27 + 4e-04 * t30 + c6 * t50 + s6 * t49;
   const double t55 = 0.0028 * t32 + 3e-04 * t44 - 0.0026 * t25 * t26 - 0.035658 * t36;
+  // ---- link 4, backward, V.9-V.11 ----
   const double t56 = 1.08 * t22 + c5 * t51 + s5 * t52;
   const double t57 = 1.08 * t23 + s5 * t51 - c5 * t52;
   const double t58 = 0.51 * (c6 * t48 + s6 * t47) + 0.63 * t37 + 1.08 * t24;
   const double t59 = 0.002 * t17 + 0.05832 * t23 + 0.09936 * t24 + 1e-04 * t11 * t13 + c5 * t53 + s5 * t55;
   const double t60 = 9e-04 * t12 * t13 + s5 * t53 - 0.0012 * t16 - 0.05832 * t22 - c5 * t55;
   const double t61 = 0.0011 * t18 + 8e-04 * t11 * t12 + t54 - 0.09936 * t22;
+  // ---- link 3, backward, V.9-V.11 ----
   const double t62 = c4 * t58 + s4 * t56;
   const double t63 = 4.25 * t10 - t57;
   const double t64 = q[2] - 0.6447;
@@ -108,16 +117,19 @@ extern "C" void stanford_improved_newton_euler_tau_f(const float q[6], const flo
   const float c5 = std::cos(q[4]);
   const float s6 = std::sin(q[5]);
   const float c6 = std::cos(q[5]);
+  // ---- link 2, forward, V.1-V.8 ----
   const float t1 = -(c2 * qd[0] * qd[1] + qdd[0] * s2);
   const float t2 = c2 * qdd[0] - qd[0] * qd[1] * s2;
   const float t3 = -(0.154f * (qd[0] * qd[1] * s2 + t2) + 9.80665f * s2);
   const float t4 = 0.154f * (c2 * qd[0] * qd[1] + t1) + 9.80665f * c2;
+  // ---- link 3, forward, V.1-V.8 ----
   const float t5 = 0.0203f * c2 * qd[0] + q[2] * qd[1];
   const float t6 = 0.1337f * qd[0] * qd[0] * s2 * s2 + 0.154f * c2 * c2 * qd[0] * qd[0] + q[2] * t1 - 2.0f * qd[0] * qd[2] * s2 - c2 * qd[0] * t5;
   const float t7 = 0.0203f * (qd[0] * qd[1] * s2 + t2) + 2.0f * qd[1] * qd[2] + q[2] * qdd[1] + t3 - c2 * q[2] * qd[0] * qd[0] * s2;
   const float t8 = qdd[2] + t4 - 0.0203f * t1 - q[2] * qd[0] * qd[0] * s2 * s2 - qd[1] * t5;
   const float t9 = 0.6447f * (c2 * qd[0] * qd[0] * s2 - qdd[1]) + t7;
   const float t10 = 0.6447f * (qd[0] * qd[0] * s2 * s2 + qd[1] * qd[1]) + t8;
+  // ---- link 4, forward, V.1-V.8 ----
   const float t11 = c2 * qd[0] + qd[3];
   const float t12 = -(c4 * qd[1] + qd[0] * s2 * s4);
   const float t13 = qd[1] * s4 - c4 * qd[0] * s2;
@@ -132,6 +144,7 @@ extern "C" void stanford_improved_newton_euler_tau_f(const float q[6], const flo
   const float t22 = t19 - 0.054f * (t12 * t13 - t16) - 0.092f * (t11 * t12 + t18);
   const float t23 = 0.054f * t17 + t13 * t21 - 0.092f * t12 * t12 - t8;
   const float t24 = 0.054f * t12 * t12 + 0.092f * t17 + t11 * t21 + t20;
+  // ---- link 5, forward, V.1-V.8 ----
   const float t25 = qd[4] + t13;
   const float t26 = c5 * t12 - s5 * t11;
   const float t27 = c5 * t11 + s5 * t12;
@@ -146,6 +159,7 @@ extern "C" void stanford_improved_newton_euler_tau_f(const float q[6], const flo
   const float t36 = 0.003f * (t26 * t27 + t30) + 0.0566f * (t25 * t26 - t32) + t33;
   const float t37 = t20 + t27 * t35 - 0.003f * t31 - 0.0566f * t26 * t26;
   const float t38 = 0.0566f * t31 + t34 - 0.003f * t26 * t26 - t25 * t35;
+  // ---- link 6, forward, V.1-V.8 ----
   const float t39 = qd[5] + t27;
   const float t40 = c6 * t26 + s6 * t25;
   const float t41 = c6 * t25 - s6 * t26;
@@ -156,19 +170,23 @@ extern "C" void stanford_improved_newton_euler_tau_f(const float q[6], const flo
   const float t46 = c6 * t43 - s6 * t42;
   const float t47 = 0.4184f * (t39 * t40 + t46) + c6 * t33 + s6 * t20;
   const float t48 = 0.4184f * (t39 * t41 - t45) + c6 * t20 - s6 * t33;
+  // ---- link 6, backward, V.9-V.11 ----
   const float t49 = 0.013f * t45 - 0.0127f * t39 * t41 - 0.213384f * t48;
   const float t50 = 0.0127f * t39 * t40 + 0.013f * t46 + 0.213384f * t47;
+  // ---- link 5, backward, V.9-V.11 ----
   const float t51 = 0.51f * (c6 * t47 - s6 * t48) + 0.63f * t36;
   const float t52 = 0.51f * t34 + 0.63f * t38 - 0.213384f * (t40 * t40 + t41 * t41);
   const float t53 = 0.0024f * t25 * t27 + 0.003f * t31 + 0.035658f * t38 + c6 * t49 - 0.00189f * t37 - s6 * t50;
   const float t54 = 0.00189f * t36 + 2e-04f * t26 * t27 + 4e-04f * t30 + c6 * t50 + s6 * t49;
   const float t55 = 0.0028f * t32 + 3e-04f * t44 - 0.0026f * t25 * t26 - 0.035658f * t36;
+  // ---- link 4, backward, V.9-V.11 ----
   const float t56 = 1.08f * t22 + c5 * t51 + s5 * t52;
   const float t57 = 1.08f * t23 + s5 * t51 - c5 * t52;
   const float t58 = 0.51f * (c6 * t48 + s6 * t47) + 0.63f * t37 + 1.08f * t24;
   const float t59 = 0.002f * t17 + 0.05832f * t23 + 0.09936f * t24 + 1e-04f * t11 * t13 + c5 * t53 + s5 * t55;
   const float t60 = 9e-04f * t12 * t13 + s5 * t53 - 0.0012f * t16 - 0.05832f * t22 - c5 * t55;
   const float t61 = 0.0011f * t18 + 8e-04f * t11 * t12 + t54 - 0.09936f * t22;
+  // ---- link 3, backward, V.9-V.11 ----
   const float t62 = c4 * t58 + s4 * t56;
   const float t63 = 4.25f * t10 - t57;
   const float t64 = q[2] - 0.6447f;
@@ -195,16 +213,19 @@ extern "C" void stanford_improved_newton_euler_tau_sc(const double s[6], const d
   const double c5 = c[4];
   const double s6 = s[5];
   const double c6 = c[5];
+  // ---- link 2, forward, V.1-V.8 ----
   const double t1 = -(c2 * qd[0] * qd[1] + qdd[0] * s2);
   const double t2 = c2 * qdd[0] - qd[0] * qd[1] * s2;
   const double t3 = -(0.154 * (qd[0] * qd[1] * s2 + t2) + 9.80665 * s2);
   const double t4 = 0.154 * (c2 * qd[0] * qd[1] + t1) + 9.80665 * c2;
+  // ---- link 3, forward, V.1-V.8 ----
   const double t5 = 0.0203 * c2 * qd[0] + qd[1] * s[2];
   const double t6 = 0.1337 * qd[0] * qd[0] * s2 * s2 + 0.154 * c2 * c2 * qd[0] * qd[0] + s[2] * t1 - 2.0 * qd[0] * qd[2] * s2 - c2 * qd[0] * t5;
   const double t7 = 0.0203 * (qd[0] * qd[1] * s2 + t2) + 2.0 * qd[1] * qd[2] + qdd[1] * s[2] + t3 - c2 * qd[0] * qd[0] * s2 * s[2];
   const double t8 = qdd[2] + t4 - 0.0203 * t1 - qd[0] * qd[0] * s2 * s2 * s[2] - qd[1] * t5;
   const double t9 = 0.6447 * (c2 * qd[0] * qd[0] * s2 - qdd[1]) + t7;
   const double t10 = 0.6447 * (qd[0] * qd[0] * s2 * s2 + qd[1] * qd[1]) + t8;
+  // ---- link 4, forward, V.1-V.8 ----
   const double t11 = c2 * qd[0] + qd[3];
   const double t12 = -(c4 * qd[1] + qd[0] * s2 * s4);
   const double t13 = qd[1] * s4 - c4 * qd[0] * s2;
@@ -219,6 +240,7 @@ extern "C" void stanford_improved_newton_euler_tau_sc(const double s[6], const d
   const double t22 = t19 - 0.054 * (t12 * t13 - t16) - 0.092 * (t11 * t12 + t18);
   const double t23 = 0.054 * t17 + t13 * t21 - 0.092 * t12 * t12 - t8;
   const double t24 = 0.054 * t12 * t12 + 0.092 * t17 + t11 * t21 + t20;
+  // ---- link 5, forward, V.1-V.8 ----
   const double t25 = qd[4] + t13;
   const double t26 = c5 * t12 - s5 * t11;
   const double t27 = c5 * t11 + s5 * t12;
@@ -233,6 +255,7 @@ extern "C" void stanford_improved_newton_euler_tau_sc(const double s[6], const d
   const double t36 = 0.003 * (t26 * t27 + t30) + 0.0566 * (t25 * t26 - t32) + t33;
   const double t37 = t20 + t27 * t35 - 0.003 * t31 - 0.0566 * t26 * t26;
   const double t38 = 0.0566 * t31 + t34 - 0.003 * t26 * t26 - t25 * t35;
+  // ---- link 6, forward, V.1-V.8 ----
   const double t39 = qd[5] + t27;
   const double t40 = c6 * t26 + s6 * t25;
   const double t41 = c6 * t25 - s6 * t26;
@@ -243,19 +266,23 @@ extern "C" void stanford_improved_newton_euler_tau_sc(const double s[6], const d
   const double t46 = c6 * t43 - s6 * t42;
   const double t47 = 0.4184 * (t39 * t40 + t46) + c6 * t33 + s6 * t20;
   const double t48 = 0.4184 * (t39 * t41 - t45) + c6 * t20 - s6 * t33;
+  // ---- link 6, backward, V.9-V.11 ----
   const double t49 = 0.013 * t45 - 0.0127 * t39 * t41 - 0.213384 * t48;
   const double t50 = 0.0127 * t39 * t40 + 0.013 * t46 + 0.213384 * t47;
+  // ---- link 5, backward, V.9-V.11 ----
   const double t51 = 0.51 * (c6 * t47 - s6 * t48) + 0.63 * t36;
   const double t52 = 0.51 * t34 + 0.63 * t38 - 0.213384 * (t40 * t40 + t41 * t41);
   const double t53 = 0.0024 * t25 * t27 + 0.003 * t31 + 0.035658 * t38 + c6 * t49 - 0.00189 * t37 - s6 * t50;
   const double t54 = 0.00189 * t36 + 2e-04 * t26 * t27 + 4e-04 * t30 + c6 * t50 + s6 * t49;
   const double t55 = 0.0028 * t32 + 3e-04 * t44 - 0.0026 * t25 * t26 - 0.035658 * t36;
+  // ---- link 4, backward, V.9-V.11 ----
   const double t56 = 1.08 * t22 + c5 * t51 + s5 * t52;
   const double t57 = 1.08 * t23 + s5 * t51 - c5 * t52;
   const double t58 = 0.51 * (c6 * t48 + s6 * t47) + 0.63 * t37 + 1.08 * t24;
   const double t59 = 0.002 * t17 + 0.05832 * t23 + 0.09936 * t24 + 1e-04 * t11 * t13 + c5 * t53 + s5 * t55;
   const double t60 = 9e-04 * t12 * t13 + s5 * t53 - 0.0012 * t16 - 0.05832 * t22 - c5 * t55;
   const double t61 = 0.0011 * t18 + 8e-04 * t11 * t12 + t54 - 0.09936 * t22;
+  // ---- link 3, backward, V.9-V.11 ----
   const double t62 = c4 * t58 + s4 * t56;
   const double t63 = 4.25 * t10 - t57;
   const double t64 = s[2] - 0.6447;
@@ -282,16 +309,19 @@ extern "C" void stanford_improved_newton_euler_tau_sc_f(const float s[6], const 
   const float c5 = c[4];
   const float s6 = s[5];
   const float c6 = c[5];
+  // ---- link 2, forward, V.1-V.8 ----
   const float t1 = -(c2 * qd[0] * qd[1] + qdd[0] * s2);
   const float t2 = c2 * qdd[0] - qd[0] * qd[1] * s2;
   const float t3 = -(0.154f * (qd[0] * qd[1] * s2 + t2) + 9.80665f * s2);
   const float t4 = 0.154f * (c2 * qd[0] * qd[1] + t1) + 9.80665f * c2;
+  // ---- link 3, forward, V.1-V.8 ----
   const float t5 = 0.0203f * c2 * qd[0] + qd[1] * s[2];
   const float t6 = 0.1337f * qd[0] * qd[0] * s2 * s2 + 0.154f * c2 * c2 * qd[0] * qd[0] + s[2] * t1 - 2.0f * qd[0] * qd[2] * s2 - c2 * qd[0] * t5;
   const float t7 = 0.0203f * (qd[0] * qd[1] * s2 + t2) + 2.0f * qd[1] * qd[2] + qdd[1] * s[2] + t3 - c2 * qd[0] * qd[0] * s2 * s[2];
   const float t8 = qdd[2] + t4 - 0.0203f * t1 - qd[0] * qd[0] * s2 * s2 * s[2] - qd[1] * t5;
   const float t9 = 0.6447f * (c2 * qd[0] * qd[0] * s2 - qdd[1]) + t7;
   const float t10 = 0.6447f * (qd[0] * qd[0] * s2 * s2 + qd[1] * qd[1]) + t8;
+  // ---- link 4, forward, V.1-V.8 ----
   const float t11 = c2 * qd[0] + qd[3];
   const float t12 = -(c4 * qd[1] + qd[0] * s2 * s4);
   const float t13 = qd[1] * s4 - c4 * qd[0] * s2;
@@ -306,6 +336,7 @@ extern "C" void stanford_improved_newton_euler_tau_sc_f(const float s[6], const 
   const float t22 = t19 - 0.054f * (t12 * t13 - t16) - 0.092f * (t11 * t12 + t18);
   const float t23 = 0.054f * t17 + t13 * t21 - 0.092f * t12 * t12 - t8;
   const float t24 = 0.054f * t12 * t12 + 0.092f * t17 + t11 * t21 + t20;
+  // ---- link 5, forward, V.1-V.8 ----
   const float t25 = qd[4] + t13;
   const float t26 = c5 * t12 - s5 * t11;
   const float t27 = c5 * t11 + s5 * t12;
@@ -320,6 +351,7 @@ extern "C" void stanford_improved_newton_euler_tau_sc_f(const float s[6], const 
   const float t36 = 0.003f * (t26 * t27 + t30) + 0.0566f * (t25 * t26 - t32) + t33;
   const float t37 = t20 + t27 * t35 - 0.003f * t31 - 0.0566f * t26 * t26;
   const float t38 = 0.0566f * t31 + t34 - 0.003f * t26 * t26 - t25 * t35;
+  // ---- link 6, forward, V.1-V.8 ----
   const float t39 = qd[5] + t27;
   const float t40 = c6 * t26 + s6 * t25;
   const float t41 = c6 * t25 - s6 * t26;
@@ -330,19 +362,23 @@ extern "C" void stanford_improved_newton_euler_tau_sc_f(const float s[6], const 
   const float t46 = c6 * t43 - s6 * t42;
   const float t47 = 0.4184f * (t39 * t40 + t46) + c6 * t33 + s6 * t20;
   const float t48 = 0.4184f * (t39 * t41 - t45) + c6 * t20 - s6 * t33;
+  // ---- link 6, backward, V.9-V.11 ----
   const float t49 = 0.013f * t45 - 0.0127f * t39 * t41 - 0.213384f * t48;
   const float t50 = 0.0127f * t39 * t40 + 0.013f * t46 + 0.213384f * t47;
+  // ---- link 5, backward, V.9-V.11 ----
   const float t51 = 0.51f * (c6 * t47 - s6 * t48) + 0.63f * t36;
   const float t52 = 0.51f * t34 + 0.63f * t38 - 0.213384f * (t40 * t40 + t41 * t41);
   const float t53 = 0.0024f * t25 * t27 + 0.003f * t31 + 0.035658f * t38 + c6 * t49 - 0.00189f * t37 - s6 * t50;
   const float t54 = 0.00189f * t36 + 2e-04f * t26 * t27 + 4e-04f * t30 + c6 * t50 + s6 * t49;
   const float t55 = 0.0028f * t32 + 3e-04f * t44 - 0.0026f * t25 * t26 - 0.035658f * t36;
+  // ---- link 4, backward, V.9-V.11 ----
   const float t56 = 1.08f * t22 + c5 * t51 + s5 * t52;
   const float t57 = 1.08f * t23 + s5 * t51 - c5 * t52;
   const float t58 = 0.51f * (c6 * t48 + s6 * t47) + 0.63f * t37 + 1.08f * t24;
   const float t59 = 0.002f * t17 + 0.05832f * t23 + 0.09936f * t24 + 1e-04f * t11 * t13 + c5 * t53 + s5 * t55;
   const float t60 = 9e-04f * t12 * t13 + s5 * t53 - 0.0012f * t16 - 0.05832f * t22 - c5 * t55;
   const float t61 = 0.0011f * t18 + 8e-04f * t11 * t12 + t54 - 0.09936f * t22;
+  // ---- link 3, backward, V.9-V.11 ----
   const float t62 = c4 * t58 + s4 * t56;
   const float t63 = 4.25f * t10 - t57;
   const float t64 = s[2] - 0.6447f;

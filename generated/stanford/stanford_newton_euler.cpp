@@ -24,8 +24,10 @@ extern "C" void stanford_newton_euler_tau(const double q[6], const double qd[6],
   const double c5 = std::cos(q[4]);
   const double s6 = std::sin(q[5]);
   const double c6 = std::cos(q[5]);
+  // ---- link 1, forward, IV-1 and (3) ----
   const double t1 = 0.1105 * s1;
   const double t2 = -0.1105 * c1;
+  // ---- link 2, forward, IV-1 and (3) ----
   const double t3 = c1 * c2;
   const double t4 = c2 * s1;
   const double t5 = c1 * s2;
@@ -68,6 +70,7 @@ extern "C" void stanford_newton_euler_tau(const double q[6], const double qd[6],
   const double t42 = qd[0] * t25 + t19 * t28 + t22 * t29;
   const double t43 = qd[0] * t26 + t20 * t28 + t23 * t29;
   const double t44 = qd[0] * t27 + t21 * t28 + t24 * t29;
+  // ---- link 3, forward, IV-1 and (3) ----
   const double t45 = 0.0203 * s1 + q[2] * t5;
   const double t46 = q[2] * t6 - 0.0203 * c1;
   const double t47 = c2 * q[2];
@@ -109,6 +112,7 @@ extern "C" void stanford_newton_euler_tau(const double q[6], const double qd[6],
   const double t83 = qd[0] * t65 + t28 * t59 + t29 * t62;
   const double t84 = qd[0] * t66 + t28 * t60 + t29 * t63;
   const double t85 = qd[0] * t67 + t28 * t61 + t29 * t64;
+  // ---- link 4, forward, IV-1 and (3) ----
   const double t86 = c4 * s1 + s4 * t3;
   const double t87 = s4 * t4 - c1 * c4;
   const double t88 = -s2 * s4;
@@ -154,6 +158,7 @@ extern "C" void stanford_newton_euler_tau(const double q[6], const double qd[6],
   const double t128 = t104 * t116 + t107 * t117 + t110 * t118;
   const double t129 = t105 * t116 + t108 * t117 + t111 * t118;
   const double t130 = t106 * t116 + t109 * t117 + t112 * t118;
+  // ---- link 5, forward, IV-1 and (3) ----
   const double t131 = c5 * t86 - s5 * t5;
   const double t132 = c5 * t87 - s5 * t6;
   const double t133 = c5 * t88 - c2 * s5;
@@ -199,6 +204,7 @@ extern "C" void stanford_newton_euler_tau(const double q[6], const double qd[6],
   const double t173 = t149 * t161 + t152 * t162 + t155 * t163;
   const double t174 = t150 * t161 + t153 * t162 + t156 * t163;
   const double t175 = t151 * t161 + t154 * t162 + t157 * t163;
+  // ---- link 6, forward, IV-1 and (3) ----
   const double t176 = c6 * t131 + s6 * t89;
   const double t177 = c6 * t132 + s6 * t90;
   const double t178 = c6 * t133 + s6 * t91;
@@ -250,27 +256,32 @@ extern "C" void stanford_newton_euler_tau(const double q[6], const double qd[6],
   const double t224 = t197 * t209 + t200 * t210 + t203 * t211;
   const double t225 = t198 * t209 + t201 * t210 + t204 * t211;
   const double t226 = t199 * t209 + t202 * t210 + t205 * t211;
+  // ---- link 6, backward, (4) and (5) ----
   const double t227 = t182 + t185;
   const double t228 = t183 + t186;
   const double t229 = t184 + t187;
   const double t230 = t197 * t212 + t200 * t213 + t203 * t214 + t210 * t226 + t223 * t228 - t211 * t225 - t222 * t229;
   const double t231 = t198 * t212 + t201 * t213 + t204 * t214 + t211 * t224 + t221 * t229 - t209 * t226 - t223 * t227;
   const double t232 = t199 * t212 + t202 * t213 + t205 * t214 + t209 * t225 + t222 * t227 - t210 * t224 - t221 * t228;
+  // ---- link 5, backward, (4) and (5) ----
   const double t233 = t138 * t172 + t149 * t164 + t152 * t165 + t155 * t166 + t162 * t175 + t230 - t139 * t171 - t163 * t174;
   const double t234 = t139 * t170 + t150 * t164 + t153 * t165 + t156 * t166 + t163 * t173 + t231 - t137 * t172 - t161 * t175;
   const double t235 = t137 * t171 + t151 * t164 + t154 * t165 + t157 * t166 + t161 * t174 + t232 - t138 * t170 - t162 * t173;
+  // ---- link 4, backward, (4) and (5) ----
   const double t236 = t125 + t170 + t221;
   const double t237 = t126 + t171 + t222;
   const double t238 = t127 + t172 + t223;
   const double t239 = t104 * t119 + t107 * t120 + t110 * t121 + t117 * t130 + t127 * t93 + t233 - t118 * t129 - t126 * t94;
   const double t240 = t105 * t119 + t108 * t120 + t111 * t121 + t118 * t128 + t125 * t94 + t234 - t116 * t130 - t127 * t92;
   const double t241 = t106 * t119 + t109 * t120 + t112 * t121 + t116 * t129 + t126 * t92 + t235 - t117 * t128 - t125 * t93;
+  // ---- link 3, backward, (4) and (5) ----
   const double t242 = t236 + t80;
   const double t243 = t237 + t81;
   const double t244 = t238 + t82;
   const double t245 = t45 + t48;
   const double t246 = t46 + t49;
   const double t247 = t47 + t50;
+  // ---- link 2, backward, (4) and (5) ----
   const double t248 = t7 + t9;
   const double t249 = t10 + t8;
   tau[0] = 0.255 * qdd[0] + 0.5 * qd[0] + 5.01 * ((qd[0] * t39 + qdd[0] * t10 - t29 * t38 - t35) * t249 - (qd[0] * t40 + t28 * t38 - qdd[0] * t9 - t36) * t248) + 9.29 * ((qd[0] * qd[0] * t1 + qdd[0] * t2) * t2 - (qd[0] * qd[0] * t2 - qdd[0] * t1) * t1) + qdd[0] * t27 + qdd[0] * t67 + t21 * t30 + t237 * t45 + t24 * t31 + t241 + t243 * t7 + t245 * t81 + t28 * t43 + t28 * t84 + t30 * t61 + t31 * t64 - t236 * t46 - t242 * t8 - t246 * t80 - t29 * t42 - t29 * t83;
@@ -297,8 +308,10 @@ extern "C" void stanford_newton_euler_tau_f(const float q[6], const float qd[6],
   const float c5 = std::cos(q[4]);
   const float s6 = std::sin(q[5]);
   const float c6 = std::cos(q[5]);
+  // ---- link 1, forward, IV-1 and (3) ----
   const float t1 = 0.1105f * s1;
   const float t2 = -0.1105f * c1;
+  // ---- link 2, forward, IV-1 and (3) ----
   const float t3 = c1 * c2;
   const float t4 = c2 * s1;
   const float t5 = c1 * s2;
@@ -341,6 +354,7 @@ extern "C" void stanford_newton_euler_tau_f(const float q[6], const float qd[6],
   const float t42 = qd[0] * t25 + t19 * t28 + t22 * t29;
   const float t43 = qd[0] * t26 + t20 * t28 + t23 * t29;
   const float t44 = qd[0] * t27 + t21 * t28 + t24 * t29;
+  // ---- link 3, forward, IV-1 and (3) ----
   const float t45 = 0.0203f * s1 + q[2] * t5;
   const float t46 = q[2] * t6 - 0.0203f * c1;
   const float t47 = c2 * q[2];
@@ -382,6 +396,7 @@ extern "C" void stanford_newton_euler_tau_f(const float q[6], const float qd[6],
   const float t83 = qd[0] * t65 + t28 * t59 + t29 * t62;
   const float t84 = qd[0] * t66 + t28 * t60 + t29 * t63;
   const float t85 = qd[0] * t67 + t28 * t61 + t29 * t64;
+  // ---- link 4, forward, IV-1 and (3) ----
   const float t86 = c4 * s1 + s4 * t3;
   const float t87 = s4 * t4 - c1 * c4;
   const float t88 = -s2 * s4;
@@ -427,6 +442,7 @@ extern "C" void stanford_newton_euler_tau_f(const float q[6], const float qd[6],
   const float t128 = t104 * t116 + t107 * t117 + t110 * t118;
   const float t129 = t105 * t116 + t108 * t117 + t111 * t118;
   const float t130 = t106 * t116 + t109 * t117 + t112 * t118;
+  // ---- link 5, forward, IV-1 and (3) ----
   const float t131 = c5 * t86 - s5 * t5;
   const float t132 = c5 * t87 - s5 * t6;
   const float t133 = c5 * t88 - c2 * s5;
@@ -472,6 +488,7 @@ extern "C" void stanford_newton_euler_tau_f(const float q[6], const float qd[6],
   const float t173 = t149 * t161 + t152 * t162 + t155 * t163;
   const float t174 = t150 * t161 + t153 * t162 + t156 * t163;
   const float t175 = t151 * t161 + t154 * t162 + t157 * t163;
+  // ---- link 6, forward, IV-1 and (3) ----
   const float t176 = c6 * t131 + s6 * t89;
   const float t177 = c6 * t132 + s6 * t90;
   const float t178 = c6 * t133 + s6 * t91;
@@ -523,27 +540,32 @@ extern "C" void stanford_newton_euler_tau_f(const float q[6], const float qd[6],
   const float t224 = t197 * t209 + t200 * t210 + t203 * t211;
   const float t225 = t198 * t209 + t201 * t210 + t204 * t211;
   const float t226 = t199 * t209 + t202 * t210 + t205 * t211;
+  // ---- link 6, backward, (4) and (5) ----
   const float t227 = t182 + t185;
   const float t228 = t183 + t186;
   const float t229 = t184 + t187;
   const float t230 = t197 * t212 + t200 * t213 + t203 * t214 + t210 * t226 + t223 * t228 - t211 * t225 - t222 * t229;
   const float t231 = t198 * t212 + t201 * t213 + t204 * t214 + t211 * t224 + t221 * t229 - t209 * t226 - t223 * t227;
   const float t232 = t199 * t212 + t202 * t213 + t205 * t214 + t209 * t225 + t222 * t227 - t210 * t224 - t221 * t228;
+  // ---- link 5, backward, (4) and (5) ----
   const float t233 = t138 * t172 + t149 * t164 + t152 * t165 + t155 * t166 + t162 * t175 + t230 - t139 * t171 - t163 * t174;
   const float t234 = t139 * t170 + t150 * t164 + t153 * t165 + t156 * t166 + t163 * t173 + t231 - t137 * t172 - t161 * t175;
   const float t235 = t137 * t171 + t151 * t164 + t154 * t165 + t157 * t166 + t161 * t174 + t232 - t138 * t170 - t162 * t173;
+  // ---- link 4, backward, (4) and (5) ----
   const float t236 = t125 + t170 + t221;
   const float t237 = t126 + t171 + t222;
   const float t238 = t127 + t172 + t223;
   const float t239 = t104 * t119 + t107 * t120 + t110 * t121 + t117 * t130 + t127 * t93 + t233 - t118 * t129 - t126 * t94;
   const float t240 = t105 * t119 + t108 * t120 + t111 * t121 + t118 * t128 + t125 * t94 + t234 - t116 * t130 - t127 * t92;
   const float t241 = t106 * t119 + t109 * t120 + t112 * t121 + t116 * t129 + t126 * t92 + t235 - t117 * t128 - t125 * t93;
+  // ---- link 3, backward, (4) and (5) ----
   const float t242 = t236 + t80;
   const float t243 = t237 + t81;
   const float t244 = t238 + t82;
   const float t245 = t45 + t48;
   const float t246 = t46 + t49;
   const float t247 = t47 + t50;
+  // ---- link 2, backward, (4) and (5) ----
   const float t248 = t7 + t9;
   const float t249 = t10 + t8;
   tau[0] = 0.255f * qdd[0] + 0.5f * qd[0] + 5.01f * ((qd[0] * t39 + qdd[0] * t10 - t29 * t38 - t35) * t249 - (qd[0] * t40 + t28 * t38 - qdd[0] * t9 - t36) * t248) + 9.29f * ((qd[0] * qd[0] * t1 + qdd[0] * t2) * t2 - (qd[0] * qd[0] * t2 - qdd[0] * t1) * t1) + qdd[0] * t27 + qdd[0] * t67 + t21 * t30 + t237 * t45 + t24 * t31 + t241 + t243 * t7 + t245 * t81 + t28 * t43 + t28 * t84 + t30 * t61 + t31 * t64 - t236 * t46 - t242 * t8 - t246 * t80 - t29 * t42 - t29 * t83;
@@ -571,8 +593,10 @@ extern "C" void stanford_newton_euler_tau_sc(const double s[6], const double c[6
   const double c5 = c[4];
   const double s6 = s[5];
   const double c6 = c[5];
+  // ---- link 1, forward, IV-1 and (3) ----
   const double t1 = 0.1105 * s1;
   const double t2 = -0.1105 * c1;
+  // ---- link 2, forward, IV-1 and (3) ----
   const double t3 = c1 * c2;
   const double t4 = c2 * s1;
   const double t5 = c1 * s2;
@@ -615,6 +639,7 @@ extern "C" void stanford_newton_euler_tau_sc(const double s[6], const double c[6
   const double t42 = qd[0] * t25 + t19 * t28 + t22 * t29;
   const double t43 = qd[0] * t26 + t20 * t28 + t23 * t29;
   const double t44 = qd[0] * t27 + t21 * t28 + t24 * t29;
+  // ---- link 3, forward, IV-1 and (3) ----
   const double t45 = 0.0203 * s1 + s[2] * t5;
   const double t46 = s[2] * t6 - 0.0203 * c1;
   const double t47 = c2 * s[2];
@@ -656,6 +681,7 @@ extern "C" void stanford_newton_euler_tau_sc(const double s[6], const double c[6
   const double t83 = qd[0] * t65 + t28 * t59 + t29 * t62;
   const double t84 = qd[0] * t66 + t28 * t60 + t29 * t63;
   const double t85 = qd[0] * t67 + t28 * t61 + t29 * t64;
+  // ---- link 4, forward, IV-1 and (3) ----
   const double t86 = c4 * s1 + s4 * t3;
   const double t87 = s4 * t4 - c1 * c4;
   const double t88 = -s2 * s4;
@@ -701,6 +727,7 @@ extern "C" void stanford_newton_euler_tau_sc(const double s[6], const double c[6
   const double t128 = t104 * t116 + t107 * t117 + t110 * t118;
   const double t129 = t105 * t116 + t108 * t117 + t111 * t118;
   const double t130 = t106 * t116 + t109 * t117 + t112 * t118;
+  // ---- link 5, forward, IV-1 and (3) ----
   const double t131 = c5 * t86 - s5 * t5;
   const double t132 = c5 * t87 - s5 * t6;
   const double t133 = c5 * t88 - c2 * s5;
@@ -746,6 +773,7 @@ extern "C" void stanford_newton_euler_tau_sc(const double s[6], const double c[6
   const double t173 = t149 * t161 + t152 * t162 + t155 * t163;
   const double t174 = t150 * t161 + t153 * t162 + t156 * t163;
   const double t175 = t151 * t161 + t154 * t162 + t157 * t163;
+  // ---- link 6, forward, IV-1 and (3) ----
   const double t176 = c6 * t131 + s6 * t89;
   const double t177 = c6 * t132 + s6 * t90;
   const double t178 = c6 * t133 + s6 * t91;
@@ -797,27 +825,32 @@ extern "C" void stanford_newton_euler_tau_sc(const double s[6], const double c[6
   const double t224 = t197 * t209 + t200 * t210 + t203 * t211;
   const double t225 = t198 * t209 + t201 * t210 + t204 * t211;
   const double t226 = t199 * t209 + t202 * t210 + t205 * t211;
+  // ---- link 6, backward, (4) and (5) ----
   const double t227 = t182 + t185;
   const double t228 = t183 + t186;
   const double t229 = t184 + t187;
   const double t230 = t197 * t212 + t200 * t213 + t203 * t214 + t210 * t226 + t223 * t228 - t211 * t225 - t222 * t229;
   const double t231 = t198 * t212 + t201 * t213 + t204 * t214 + t211 * t224 + t221 * t229 - t209 * t226 - t223 * t227;
   const double t232 = t199 * t212 + t202 * t213 + t205 * t214 + t209 * t225 + t222 * t227 - t210 * t224 - t221 * t228;
+  // ---- link 5, backward, (4) and (5) ----
   const double t233 = t138 * t172 + t149 * t164 + t152 * t165 + t155 * t166 + t162 * t175 + t230 - t139 * t171 - t163 * t174;
   const double t234 = t139 * t170 + t150 * t164 + t153 * t165 + t156 * t166 + t163 * t173 + t231 - t137 * t172 - t161 * t175;
   const double t235 = t137 * t171 + t151 * t164 + t154 * t165 + t157 * t166 + t161 * t174 + t232 - t138 * t170 - t162 * t173;
+  // ---- link 4, backward, (4) and (5) ----
   const double t236 = t125 + t170 + t221;
   const double t237 = t126 + t171 + t222;
   const double t238 = t127 + t172 + t223;
   const double t239 = t104 * t119 + t107 * t120 + t110 * t121 + t117 * t130 + t127 * t93 + t233 - t118 * t129 - t126 * t94;
   const double t240 = t105 * t119 + t108 * t120 + t111 * t121 + t118 * t128 + t125 * t94 + t234 - t116 * t130 - t127 * t92;
   const double t241 = t106 * t119 + t109 * t120 + t112 * t121 + t116 * t129 + t126 * t92 + t235 - t117 * t128 - t125 * t93;
+  // ---- link 3, backward, (4) and (5) ----
   const double t242 = t236 + t80;
   const double t243 = t237 + t81;
   const double t244 = t238 + t82;
   const double t245 = t45 + t48;
   const double t246 = t46 + t49;
   const double t247 = t47 + t50;
+  // ---- link 2, backward, (4) and (5) ----
   const double t248 = t7 + t9;
   const double t249 = t10 + t8;
   tau[0] = 0.255 * qdd[0] + 0.5 * qd[0] + 5.01 * ((qd[0] * t39 + qdd[0] * t10 - t29 * t38 - t35) * t249 - (qd[0] * t40 + t28 * t38 - qdd[0] * t9 - t36) * t248) + 9.29 * ((qd[0] * qd[0] * t1 + qdd[0] * t2) * t2 - (qd[0] * qd[0] * t2 - qdd[0] * t1) * t1) + qdd[0] * t27 + qdd[0] * t67 + t21 * t30 + t237 * t45 + t24 * t31 + t241 + t243 * t7 + t245 * t81 + t28 * t43 + t28 * t84 + t30 * t61 + t31 * t64 - t236 * t46 - t242 * t8 - t246 * t80 - t29 * t42 - t29 * t83;
@@ -845,8 +878,10 @@ extern "C" void stanford_newton_euler_tau_sc_f(const float s[6], const float c[6
   const float c5 = c[4];
   const float s6 = s[5];
   const float c6 = c[5];
+  // ---- link 1, forward, IV-1 and (3) ----
   const float t1 = 0.1105f * s1;
   const float t2 = -0.1105f * c1;
+  // ---- link 2, forward, IV-1 and (3) ----
   const float t3 = c1 * c2;
   const float t4 = c2 * s1;
   const float t5 = c1 * s2;
@@ -889,6 +924,7 @@ extern "C" void stanford_newton_euler_tau_sc_f(const float s[6], const float c[6
   const float t42 = qd[0] * t25 + t19 * t28 + t22 * t29;
   const float t43 = qd[0] * t26 + t20 * t28 + t23 * t29;
   const float t44 = qd[0] * t27 + t21 * t28 + t24 * t29;
+  // ---- link 3, forward, IV-1 and (3) ----
   const float t45 = 0.0203f * s1 + s[2] * t5;
   const float t46 = s[2] * t6 - 0.0203f * c1;
   const float t47 = c2 * s[2];
@@ -930,6 +966,7 @@ extern "C" void stanford_newton_euler_tau_sc_f(const float s[6], const float c[6
   const float t83 = qd[0] * t65 + t28 * t59 + t29 * t62;
   const float t84 = qd[0] * t66 + t28 * t60 + t29 * t63;
   const float t85 = qd[0] * t67 + t28 * t61 + t29 * t64;
+  // ---- link 4, forward, IV-1 and (3) ----
   const float t86 = c4 * s1 + s4 * t3;
   const float t87 = s4 * t4 - c1 * c4;
   const float t88 = -s2 * s4;
@@ -975,6 +1012,7 @@ extern "C" void stanford_newton_euler_tau_sc_f(const float s[6], const float c[6
   const float t128 = t104 * t116 + t107 * t117 + t110 * t118;
   const float t129 = t105 * t116 + t108 * t117 + t111 * t118;
   const float t130 = t106 * t116 + t109 * t117 + t112 * t118;
+  // ---- link 5, forward, IV-1 and (3) ----
   const float t131 = c5 * t86 - s5 * t5;
   const float t132 = c5 * t87 - s5 * t6;
   const float t133 = c5 * t88 - c2 * s5;
@@ -1020,6 +1058,7 @@ extern "C" void stanford_newton_euler_tau_sc_f(const float s[6], const float c[6
   const float t173 = t149 * t161 + t152 * t162 + t155 * t163;
   const float t174 = t150 * t161 + t153 * t162 + t156 * t163;
   const float t175 = t151 * t161 + t154 * t162 + t157 * t163;
+  // ---- link 6, forward, IV-1 and (3) ----
   const float t176 = c6 * t131 + s6 * t89;
   const float t177 = c6 * t132 + s6 * t90;
   const float t178 = c6 * t133 + s6 * t91;
@@ -1071,27 +1110,32 @@ extern "C" void stanford_newton_euler_tau_sc_f(const float s[6], const float c[6
   const float t224 = t197 * t209 + t200 * t210 + t203 * t211;
   const float t225 = t198 * t209 + t201 * t210 + t204 * t211;
   const float t226 = t199 * t209 + t202 * t210 + t205 * t211;
+  // ---- link 6, backward, (4) and (5) ----
   const float t227 = t182 + t185;
   const float t228 = t183 + t186;
   const float t229 = t184 + t187;
   const float t230 = t197 * t212 + t200 * t213 + t203 * t214 + t210 * t226 + t223 * t228 - t211 * t225 - t222 * t229;
   const float t231 = t198 * t212 + t201 * t213 + t204 * t214 + t211 * t224 + t221 * t229 - t209 * t226 - t223 * t227;
   const float t232 = t199 * t212 + t202 * t213 + t205 * t214 + t209 * t225 + t222 * t227 - t210 * t224 - t221 * t228;
+  // ---- link 5, backward, (4) and (5) ----
   const float t233 = t138 * t172 + t149 * t164 + t152 * t165 + t155 * t166 + t162 * t175 + t230 - t139 * t171 - t163 * t174;
   const float t234 = t139 * t170 + t150 * t164 + t153 * t165 + t156 * t166 + t163 * t173 + t231 - t137 * t172 - t161 * t175;
   const float t235 = t137 * t171 + t151 * t164 + t154 * t165 + t157 * t166 + t161 * t174 + t232 - t138 * t170 - t162 * t173;
+  // ---- link 4, backward, (4) and (5) ----
   const float t236 = t125 + t170 + t221;
   const float t237 = t126 + t171 + t222;
   const float t238 = t127 + t172 + t223;
   const float t239 = t104 * t119 + t107 * t120 + t110 * t121 + t117 * t130 + t127 * t93 + t233 - t118 * t129 - t126 * t94;
   const float t240 = t105 * t119 + t108 * t120 + t111 * t121 + t118 * t128 + t125 * t94 + t234 - t116 * t130 - t127 * t92;
   const float t241 = t106 * t119 + t109 * t120 + t112 * t121 + t116 * t129 + t126 * t92 + t235 - t117 * t128 - t125 * t93;
+  // ---- link 3, backward, (4) and (5) ----
   const float t242 = t236 + t80;
   const float t243 = t237 + t81;
   const float t244 = t238 + t82;
   const float t245 = t45 + t48;
   const float t246 = t46 + t49;
   const float t247 = t47 + t50;
+  // ---- link 2, backward, (4) and (5) ----
   const float t248 = t7 + t9;
   const float t249 = t10 + t8;
   tau[0] = 0.255f * qdd[0] + 0.5f * qd[0] + 5.01f * ((qd[0] * t39 + qdd[0] * t10 - t29 * t38 - t35) * t249 - (qd[0] * t40 + t28 * t38 - qdd[0] * t9 - t36) * t248) + 9.29f * ((qd[0] * qd[0] * t1 + qdd[0] * t2) * t2 - (qd[0] * qd[0] * t2 - qdd[0] * t1) * t1) + qdd[0] * t27 + qdd[0] * t67 + t21 * t30 + t237 * t45 + t24 * t31 + t241 + t243 * t7 + t245 * t81 + t28 * t43 + t28 * t84 + t30 * t61 + t31 * t64 - t236 * t46 - t242 * t8 - t246 * t80 - t29 * t42 - t29 * t83;

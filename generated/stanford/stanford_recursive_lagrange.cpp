@@ -24,11 +24,13 @@ extern "C" void stanford_recursive_lagrange_tau(const double q[6], const double 
   const double c5 = std::cos(q[4]);
   const double s6 = std::sin(q[5]);
   const double c6 = std::cos(q[5]);
+  // ---- link 1, base to tip, W, W-dot, W-ddot (III-1) ----
   const double t1 = -qd[0] * s1;
   const double t2 = c1 * qd[0];
   const double t3 = qd[0] * qd[0];
   const double t4 = -(c1 * t3 + qdd[0] * s1);
   const double t5 = c1 * qdd[0] - s1 * t3;
+  // ---- link 2, base to tip, W, W-dot, W-ddot (III-1) ----
   const double t6 = c1 * c2;
   const double t7 = c2 * s1;
   const double t8 = c1 * s2;
@@ -50,6 +52,7 @@ extern "C" void stanford_recursive_lagrange_tau(const double q[6], const double 
   const double t24 = c2 * qd[1] * t19 + qdd[1] * t6 + s2 * t4 - t16 * t8;
   const double t25 = c2 * qd[1] * t20 + qdd[1] * t7 + s2 * t5 - t16 * t9;
   const double t26 = -(c2 * t16 + qdd[1] * s2);
+  // ---- link 3, base to tip, W, W-dot, W-ddot (III-1) ----
   const double t27 = 2.0 * t10;
   const double t28 = 2.0 * t11;
   const double t29 = 2.0 * t12;
@@ -59,6 +62,7 @@ extern "C" void stanford_recursive_lagrange_tau(const double q[6], const double 
   const double t33 = 0.0203 * t5 + q[2] * t24 + qd[2] * t30 + qdd[2] * t8 + t17;
   const double t34 = q[2] * t25 + qd[2] * t31 + qdd[2] * t9 + t18 - 0.0203 * t4;
   const double t35 = c2 * qdd[2] + q[2] * t26 + qd[2] * t32;
+  // ---- link 4, base to tip, W, W-dot, W-ddot (III-1) ----
   const double t36 = c4 * s1 + s4 * t6;
   const double t37 = s4 * t7 - c1 * c4;
   const double t38 = -s2 * s4;
@@ -75,6 +79,7 @@ extern "C" void stanford_recursive_lagrange_tau(const double q[6], const double 
   const double t49 = c4 * t21 - (c4 * t20 + s4 * t27) * qd[3] - qdd[3] * t36 - s4 * t5 - t39 * t45;
   const double t50 = (c4 * t19 - s4 * t28) * qd[3] + c4 * t22 + s4 * t4 - qdd[3] * t37 - t40 * t45;
   const double t51 = c4 * t23 - qd[3] * s4 * t29 - qdd[3] * t38 - t41 * t45;
+  // ---- link 5, base to tip, W, W-dot, W-ddot (III-1) ----
   const double t52 = c5 * t36 - s5 * t8;
   const double t53 = c5 * t37 - s5 * t9;
   const double t54 = c5 * t38 - c2 * s5;
@@ -94,6 +99,7 @@ extern "C" void stanford_recursive_lagrange_tau(const double q[6], const double 
   const double t68 = (c5 * t59 - s5 * t30) * qd[4] + c5 * t24 + qdd[4] * t52 + s5 * t46 - t55 * t58;
   const double t69 = (c5 * t60 - s5 * t31) * qd[4] + c5 * t25 + qdd[4] * t53 + s5 * t47 - t56 * t58;
   const double t70 = (c5 * t61 - s5 * t32) * qd[4] + c5 * t26 + qdd[4] * t54 + s5 * t48 - t57 * t58;
+  // ---- link 6, base to tip, W, W-dot, W-ddot (III-1) ----
   const double t71 = c6 * t52 + s6 * t39;
   const double t72 = c6 * t53 + s6 * t40;
   const double t73 = c6 * t54 + s6 * t41;
@@ -107,6 +113,7 @@ extern "C" void stanford_recursive_lagrange_tau(const double q[6], const double 
   const double t81 = 2.0 * (c5 * t42 - qd[4] * t55 - s5 * t13);
   const double t82 = 2.0 * (c5 * t43 - qd[4] * t56 - s5 * t14);
   const double t83 = 2.0 * (c5 * t44 - qd[4] * t57 - s5 * t15);
+  // ---- link 6, tip to base, D_i, c_i, F_i (III-2) ----
   const double t84 = 0.00015 * ((c6 * t62 - s6 * t81) * qd[5] + c6 * t65 + qdd[5] * t74 + s6 * t49 - t71 * t77);
   const double t85 = -(0.00015 * ((c6 * t81 + s6 * t62) * qd[5] + qdd[5] * t71 + s6 * t65 + t74 * t77 - c6 * t49));
   const double t86 = 0.079254 * t68 + 0.51 * t78;
@@ -116,12 +123,14 @@ extern "C" void stanford_recursive_lagrange_tau(const double q[6], const double 
   const double t90 = 0.00015 * ((c6 * t64 - s6 * t83) * qd[5] + c6 * t67 + qdd[5] * t76 + s6 * t51 - t73 * t77);
   const double t91 = -(0.00015 * ((c6 * t83 + s6 * t64) * qd[5] + qdd[5] * t73 + s6 * t67 + t76 * t77 - c6 * t51));
   const double t92 = 0.079254 * t70 + 0.51 * t80;
+  // ---- link 5, tip to base, D_i, c_i, F_i (III-2) ----
   const double t93 = 1e-04 * t65 + c6 * t84 - s6 * t85;
   const double t94 = 0.000106974 * t49 + 0.00189 * t33 + 0.0254717416 * t68 + 0.079254 * t78 + 0.263 * t86;
   const double t95 = 1e-04 * t66 + c6 * t87 - s6 * t88;
   const double t96 = 0.000106974 * t50 + 0.00189 * t34 + 0.0254717416 * t69 + 0.079254 * t79 + 0.263 * t89;
   const double t97 = 1e-04 * t67 + c6 * t90 - s6 * t91;
   const double t98 = 0.000106974 * t51 + 0.00189 * t35 + 0.0254717416 * t70 + 0.079254 * t80 + 0.263 * t92;
+  // ---- link 4, tip to base, D_i, c_i, F_i (III-2) ----
   const double t99 = 0.00015 * t46 + c5 * t93 + s5 * t94;
   const double t100 = 0.000106974 * t68 + 0.00536544 * t24 + 0.0089175228 * t49 + c6 * t85 + s6 * t84 - 0.022662 * t33;
   const double t101 = 0.00015 * t47 + c5 * t95 + s5 * t96;
@@ -129,9 +138,11 @@ extern "C" void stanford_recursive_lagrange_tau(const double q[6], const double 
   const double t103 = 0.00015 * t48 + c5 * t97 + s5 * t98;
   const double t104 = 0.000106974 * t70 + 0.00536544 * t26 + 0.0089175228 * t51 + c6 * t91 + s6 * t90 - 0.022662 * t35;
   const double t105 = 0.215274 * s5;
+  // ---- link 3, tip to base, D_i, c_i, F_i (III-2) ----
   const double t106 = 0.00189 * t68 + 5.96 * t33 + t86 - 0.022662 * t49 - 2.839335 * t24;
   const double t107 = 0.00189 * t69 + 5.96 * t34 + t89 - 0.022662 * t50 - 2.839335 * t25;
   const double t108 = 0.00189 * t70 + 5.96 * t35 + t92 - 0.022662 * t51 - 2.839335 * t26;
+  // ---- link 2, tip to base, D_i, c_i, F_i (III-2) ----
   const double t109 = 0.008 * t21 + c4 * t100 + s4 * t99;
   const double t110 = 0.00536544 * t49 + 4.2965530025 * t24 + c5 * t94 + q[2] * t106 - 2.839335 * t33 - s5 * t93;
   const double t111 = 0.008 * t22 + c4 * t102 + s4 * t101;
@@ -160,11 +171,13 @@ extern "C" void stanford_recursive_lagrange_tau_f(const float q[6], const float 
   const float c5 = std::cos(q[4]);
   const float s6 = std::sin(q[5]);
   const float c6 = std::cos(q[5]);
+  // ---- link 1, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t1 = -qd[0] * s1;
   const float t2 = c1 * qd[0];
   const float t3 = qd[0] * qd[0];
   const float t4 = -(c1 * t3 + qdd[0] * s1);
   const float t5 = c1 * qdd[0] - s1 * t3;
+  // ---- link 2, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t6 = c1 * c2;
   const float t7 = c2 * s1;
   const float t8 = c1 * s2;
@@ -186,6 +199,7 @@ extern "C" void stanford_recursive_lagrange_tau_f(const float q[6], const float 
   const float t24 = c2 * qd[1] * t19 + qdd[1] * t6 + s2 * t4 - t16 * t8;
   const float t25 = c2 * qd[1] * t20 + qdd[1] * t7 + s2 * t5 - t16 * t9;
   const float t26 = -(c2 * t16 + qdd[1] * s2);
+  // ---- link 3, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t27 = 2.0f * t10;
   const float t28 = 2.0f * t11;
   const float t29 = 2.0f * t12;
@@ -195,6 +209,7 @@ extern "C" void stanford_recursive_lagrange_tau_f(const float q[6], const float 
   const float t33 = 0.0203f * t5 + q[2] * t24 + qd[2] * t30 + qdd[2] * t8 + t17;
   const float t34 = q[2] * t25 + qd[2] * t31 + qdd[2] * t9 + t18 - 0.0203f * t4;
   const float t35 = c2 * qdd[2] + q[2] * t26 + qd[2] * t32;
+  // ---- link 4, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t36 = c4 * s1 + s4 * t6;
   const float t37 = s4 * t7 - c1 * c4;
   const float t38 = -s2 * s4;
@@ -211,6 +226,7 @@ extern "C" void stanford_recursive_lagrange_tau_f(const float q[6], const float 
   const float t49 = c4 * t21 - (c4 * t20 + s4 * t27) * qd[3] - qdd[3] * t36 - s4 * t5 - t39 * t45;
   const float t50 = (c4 * t19 - s4 * t28) * qd[3] + c4 * t22 + s4 * t4 - qdd[3] * t37 - t40 * t45;
   const float t51 = c4 * t23 - qd[3] * s4 * t29 - qdd[3] * t38 - t41 * t45;
+  // ---- link 5, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t52 = c5 * t36 - s5 * t8;
   const float t53 = c5 * t37 - s5 * t9;
   const float t54 = c5 * t38 - c2 * s5;
@@ -230,6 +246,7 @@ extern "C" void stanford_recursive_lagrange_tau_f(const float q[6], const float 
   const float t68 = (c5 * t59 - s5 * t30) * qd[4] + c5 * t24 + qdd[4] * t52 + s5 * t46 - t55 * t58;
   const float t69 = (c5 * t60 - s5 * t31) * qd[4] + c5 * t25 + qdd[4] * t53 + s5 * t47 - t56 * t58;
   const float t70 = (c5 * t61 - s5 * t32) * qd[4] + c5 * t26 + qdd[4] * t54 + s5 * t48 - t57 * t58;
+  // ---- link 6, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t71 = c6 * t52 + s6 * t39;
   const float t72 = c6 * t53 + s6 * t40;
   const float t73 = c6 * t54 + s6 * t41;
@@ -243,6 +260,7 @@ extern "C" void stanford_recursive_lagrange_tau_f(const float q[6], const float 
   const float t81 = 2.0f * (c5 * t42 - qd[4] * t55 - s5 * t13);
   const float t82 = 2.0f * (c5 * t43 - qd[4] * t56 - s5 * t14);
   const float t83 = 2.0f * (c5 * t44 - qd[4] * t57 - s5 * t15);
+  // ---- link 6, tip to base, D_i, c_i, F_i (III-2) ----
   const float t84 = 0.00015f * ((c6 * t62 - s6 * t81) * qd[5] + c6 * t65 + qdd[5] * t74 + s6 * t49 - t71 * t77);
   const float t85 = -(0.00015f * ((c6 * t81 + s6 * t62) * qd[5] + qdd[5] * t71 + s6 * t65 + t74 * t77 - c6 * t49));
   const float t86 = 0.079254f * t68 + 0.51f * t78;
@@ -252,12 +270,14 @@ extern "C" void stanford_recursive_lagrange_tau_f(const float q[6], const float 
   const float t90 = 0.00015f * ((c6 * t64 - s6 * t83) * qd[5] + c6 * t67 + qdd[5] * t76 + s6 * t51 - t73 * t77);
   const float t91 = -(0.00015f * ((c6 * t83 + s6 * t64) * qd[5] + qdd[5] * t73 + s6 * t67 + t76 * t77 - c6 * t51));
   const float t92 = 0.079254f * t70 + 0.51f * t80;
+  // ---- link 5, tip to base, D_i, c_i, F_i (III-2) ----
   const float t93 = 1e-04f * t65 + c6 * t84 - s6 * t85;
   const float t94 = 0.000106974f * t49 + 0.00189f * t33 + 0.025471741f * t68 + 0.079254f * t78 + 0.263f * t86;
   const float t95 = 1e-04f * t66 + c6 * t87 - s6 * t88;
   const float t96 = 0.000106974f * t50 + 0.00189f * t34 + 0.025471741f * t69 + 0.079254f * t79 + 0.263f * t89;
   const float t97 = 1e-04f * t67 + c6 * t90 - s6 * t91;
   const float t98 = 0.000106974f * t51 + 0.00189f * t35 + 0.025471741f * t70 + 0.079254f * t80 + 0.263f * t92;
+  // ---- link 4, tip to base, D_i, c_i, F_i (III-2) ----
   const float t99 = 0.00015f * t46 + c5 * t93 + s5 * t94;
   const float t100 = 0.000106974f * t68 + 0.00536544f * t24 + 0.008917523f * t49 + c6 * t85 + s6 * t84 - 0.022662f * t33;
   const float t101 = 0.00015f * t47 + c5 * t95 + s5 * t96;
@@ -265,9 +285,11 @@ extern "C" void stanford_recursive_lagrange_tau_f(const float q[6], const float 
   const float t103 = 0.00015f * t48 + c5 * t97 + s5 * t98;
   const float t104 = 0.000106974f * t70 + 0.00536544f * t26 + 0.008917523f * t51 + c6 * t91 + s6 * t90 - 0.022662f * t35;
   const float t105 = 0.215274f * s5;
+  // ---- link 3, tip to base, D_i, c_i, F_i (III-2) ----
   const float t106 = 0.00189f * t68 + 5.96f * t33 + t86 - 0.022662f * t49 - 2.839335f * t24;
   const float t107 = 0.00189f * t69 + 5.96f * t34 + t89 - 0.022662f * t50 - 2.839335f * t25;
   const float t108 = 0.00189f * t70 + 5.96f * t35 + t92 - 0.022662f * t51 - 2.839335f * t26;
+  // ---- link 2, tip to base, D_i, c_i, F_i (III-2) ----
   const float t109 = 0.008f * t21 + c4 * t100 + s4 * t99;
   const float t110 = 0.00536544f * t49 + 4.296553f * t24 + c5 * t94 + q[2] * t106 - 2.839335f * t33 - s5 * t93;
   const float t111 = 0.008f * t22 + c4 * t102 + s4 * t101;
@@ -297,11 +319,13 @@ extern "C" void stanford_recursive_lagrange_tau_sc(const double s[6], const doub
   const double c5 = c[4];
   const double s6 = s[5];
   const double c6 = c[5];
+  // ---- link 1, base to tip, W, W-dot, W-ddot (III-1) ----
   const double t1 = -qd[0] * s1;
   const double t2 = c1 * qd[0];
   const double t3 = qd[0] * qd[0];
   const double t4 = -(c1 * t3 + qdd[0] * s1);
   const double t5 = c1 * qdd[0] - s1 * t3;
+  // ---- link 2, base to tip, W, W-dot, W-ddot (III-1) ----
   const double t6 = c1 * c2;
   const double t7 = c2 * s1;
   const double t8 = c1 * s2;
@@ -323,6 +347,7 @@ extern "C" void stanford_recursive_lagrange_tau_sc(const double s[6], const doub
   const double t24 = c2 * qd[1] * t19 + qdd[1] * t6 + s2 * t4 - t16 * t8;
   const double t25 = c2 * qd[1] * t20 + qdd[1] * t7 + s2 * t5 - t16 * t9;
   const double t26 = -(c2 * t16 + qdd[1] * s2);
+  // ---- link 3, base to tip, W, W-dot, W-ddot (III-1) ----
   const double t27 = 2.0 * t10;
   const double t28 = 2.0 * t11;
   const double t29 = 2.0 * t12;
@@ -332,6 +357,7 @@ extern "C" void stanford_recursive_lagrange_tau_sc(const double s[6], const doub
   const double t33 = 0.0203 * t5 + qd[2] * t30 + qdd[2] * t8 + s[2] * t24 + t17;
   const double t34 = qd[2] * t31 + qdd[2] * t9 + s[2] * t25 + t18 - 0.0203 * t4;
   const double t35 = c2 * qdd[2] + qd[2] * t32 + s[2] * t26;
+  // ---- link 4, base to tip, W, W-dot, W-ddot (III-1) ----
   const double t36 = c4 * s1 + s4 * t6;
   const double t37 = s4 * t7 - c1 * c4;
   const double t38 = -s2 * s4;
@@ -348,6 +374,7 @@ extern "C" void stanford_recursive_lagrange_tau_sc(const double s[6], const doub
   const double t49 = c4 * t21 - (c4 * t20 + s4 * t27) * qd[3] - qdd[3] * t36 - s4 * t5 - t39 * t45;
   const double t50 = (c4 * t19 - s4 * t28) * qd[3] + c4 * t22 + s4 * t4 - qdd[3] * t37 - t40 * t45;
   const double t51 = c4 * t23 - qd[3] * s4 * t29 - qdd[3] * t38 - t41 * t45;
+  // ---- link 5, base to tip, W, W-dot, W-ddot (III-1) ----
   const double t52 = c5 * t36 - s5 * t8;
   const double t53 = c5 * t37 - s5 * t9;
   const double t54 = c5 * t38 - c2 * s5;
@@ -367,6 +394,7 @@ extern "C" void stanford_recursive_lagrange_tau_sc(const double s[6], const doub
   const double t68 = (c5 * t59 - s5 * t30) * qd[4] + c5 * t24 + qdd[4] * t52 + s5 * t46 - t55 * t58;
   const double t69 = (c5 * t60 - s5 * t31) * qd[4] + c5 * t25 + qdd[4] * t53 + s5 * t47 - t56 * t58;
   const double t70 = (c5 * t61 - s5 * t32) * qd[4] + c5 * t26 + qdd[4] * t54 + s5 * t48 - t57 * t58;
+  // ---- link 6, base to tip, W, W-dot, W-ddot (III-1) ----
   const double t71 = c6 * t52 + s6 * t39;
   const double t72 = c6 * t53 + s6 * t40;
   const double t73 = c6 * t54 + s6 * t41;
@@ -380,6 +408,7 @@ extern "C" void stanford_recursive_lagrange_tau_sc(const double s[6], const doub
   const double t81 = 2.0 * (c5 * t42 - qd[4] * t55 - s5 * t13);
   const double t82 = 2.0 * (c5 * t43 - qd[4] * t56 - s5 * t14);
   const double t83 = 2.0 * (c5 * t44 - qd[4] * t57 - s5 * t15);
+  // ---- link 6, tip to base, D_i, c_i, F_i (III-2) ----
   const double t84 = 0.00015 * ((c6 * t62 - s6 * t81) * qd[5] + c6 * t65 + qdd[5] * t74 + s6 * t49 - t71 * t77);
   const double t85 = -(0.00015 * ((c6 * t81 + s6 * t62) * qd[5] + qdd[5] * t71 + s6 * t65 + t74 * t77 - c6 * t49));
   const double t86 = 0.079254 * t68 + 0.51 * t78;
@@ -389,12 +418,14 @@ extern "C" void stanford_recursive_lagrange_tau_sc(const double s[6], const doub
   const double t90 = 0.00015 * ((c6 * t64 - s6 * t83) * qd[5] + c6 * t67 + qdd[5] * t76 + s6 * t51 - t73 * t77);
   const double t91 = -(0.00015 * ((c6 * t83 + s6 * t64) * qd[5] + qdd[5] * t73 + s6 * t67 + t76 * t77 - c6 * t51));
   const double t92 = 0.079254 * t70 + 0.51 * t80;
+  // ---- link 5, tip to base, D_i, c_i, F_i (III-2) ----
   const double t93 = 1e-04 * t65 + c6 * t84 - s6 * t85;
   const double t94 = 0.000106974 * t49 + 0.00189 * t33 + 0.0254717416 * t68 + 0.079254 * t78 + 0.263 * t86;
   const double t95 = 1e-04 * t66 + c6 * t87 - s6 * t88;
   const double t96 = 0.000106974 * t50 + 0.00189 * t34 + 0.0254717416 * t69 + 0.079254 * t79 + 0.263 * t89;
   const double t97 = 1e-04 * t67 + c6 * t90 - s6 * t91;
   const double t98 = 0.000106974 * t51 + 0.00189 * t35 + 0.0254717416 * t70 + 0.079254 * t80 + 0.263 * t92;
+  // ---- link 4, tip to base, D_i, c_i, F_i (III-2) ----
   const double t99 = 0.00015 * t46 + c5 * t93 + s5 * t94;
   const double t100 = 0.000106974 * t68 + 0.00536544 * t24 + 0.0089175228 * t49 + c6 * t85 + s6 * t84 - 0.022662 * t33;
   const double t101 = 0.00015 * t47 + c5 * t95 + s5 * t96;
@@ -402,9 +433,11 @@ extern "C" void stanford_recursive_lagrange_tau_sc(const double s[6], const doub
   const double t103 = 0.00015 * t48 + c5 * t97 + s5 * t98;
   const double t104 = 0.000106974 * t70 + 0.00536544 * t26 + 0.0089175228 * t51 + c6 * t91 + s6 * t90 - 0.022662 * t35;
   const double t105 = 0.215274 * s5;
+  // ---- link 3, tip to base, D_i, c_i, F_i (III-2) ----
   const double t106 = 0.00189 * t68 + 5.96 * t33 + t86 - 0.022662 * t49 - 2.839335 * t24;
   const double t107 = 0.00189 * t69 + 5.96 * t34 + t89 - 0.022662 * t50 - 2.839335 * t25;
   const double t108 = 0.00189 * t70 + 5.96 * t35 + t92 - 0.022662 * t51 - 2.839335 * t26;
+  // ---- link 2, tip to base, D_i, c_i, F_i (III-2) ----
   const double t109 = 0.008 * t21 + c4 * t100 + s4 * t99;
   const double t110 = 0.00536544 * t49 + 4.2965530025 * t24 + c5 * t94 + s[2] * t106 - 2.839335 * t33 - s5 * t93;
   const double t111 = 0.008 * t22 + c4 * t102 + s4 * t101;
@@ -434,11 +467,13 @@ extern "C" void stanford_recursive_lagrange_tau_sc_f(const float s[6], const flo
   const float c5 = c[4];
   const float s6 = s[5];
   const float c6 = c[5];
+  // ---- link 1, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t1 = -qd[0] * s1;
   const float t2 = c1 * qd[0];
   const float t3 = qd[0] * qd[0];
   const float t4 = -(c1 * t3 + qdd[0] * s1);
   const float t5 = c1 * qdd[0] - s1 * t3;
+  // ---- link 2, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t6 = c1 * c2;
   const float t7 = c2 * s1;
   const float t8 = c1 * s2;
@@ -460,6 +495,7 @@ extern "C" void stanford_recursive_lagrange_tau_sc_f(const float s[6], const flo
   const float t24 = c2 * qd[1] * t19 + qdd[1] * t6 + s2 * t4 - t16 * t8;
   const float t25 = c2 * qd[1] * t20 + qdd[1] * t7 + s2 * t5 - t16 * t9;
   const float t26 = -(c2 * t16 + qdd[1] * s2);
+  // ---- link 3, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t27 = 2.0f * t10;
   const float t28 = 2.0f * t11;
   const float t29 = 2.0f * t12;
@@ -469,6 +505,7 @@ extern "C" void stanford_recursive_lagrange_tau_sc_f(const float s[6], const flo
   const float t33 = 0.0203f * t5 + qd[2] * t30 + qdd[2] * t8 + s[2] * t24 + t17;
   const float t34 = qd[2] * t31 + qdd[2] * t9 + s[2] * t25 + t18 - 0.0203f * t4;
   const float t35 = c2 * qdd[2] + qd[2] * t32 + s[2] * t26;
+  // ---- link 4, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t36 = c4 * s1 + s4 * t6;
   const float t37 = s4 * t7 - c1 * c4;
   const float t38 = -s2 * s4;
@@ -485,6 +522,7 @@ extern "C" void stanford_recursive_lagrange_tau_sc_f(const float s[6], const flo
   const float t49 = c4 * t21 - (c4 * t20 + s4 * t27) * qd[3] - qdd[3] * t36 - s4 * t5 - t39 * t45;
   const float t50 = (c4 * t19 - s4 * t28) * qd[3] + c4 * t22 + s4 * t4 - qdd[3] * t37 - t40 * t45;
   const float t51 = c4 * t23 - qd[3] * s4 * t29 - qdd[3] * t38 - t41 * t45;
+  // ---- link 5, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t52 = c5 * t36 - s5 * t8;
   const float t53 = c5 * t37 - s5 * t9;
   const float t54 = c5 * t38 - c2 * s5;
@@ -504,6 +542,7 @@ extern "C" void stanford_recursive_lagrange_tau_sc_f(const float s[6], const flo
   const float t68 = (c5 * t59 - s5 * t30) * qd[4] + c5 * t24 + qdd[4] * t52 + s5 * t46 - t55 * t58;
   const float t69 = (c5 * t60 - s5 * t31) * qd[4] + c5 * t25 + qdd[4] * t53 + s5 * t47 - t56 * t58;
   const float t70 = (c5 * t61 - s5 * t32) * qd[4] + c5 * t26 + qdd[4] * t54 + s5 * t48 - t57 * t58;
+  // ---- link 6, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t71 = c6 * t52 + s6 * t39;
   const float t72 = c6 * t53 + s6 * t40;
   const float t73 = c6 * t54 + s6 * t41;
@@ -517,6 +556,7 @@ extern "C" void stanford_recursive_lagrange_tau_sc_f(const float s[6], const flo
   const float t81 = 2.0f * (c5 * t42 - qd[4] * t55 - s5 * t13);
   const float t82 = 2.0f * (c5 * t43 - qd[4] * t56 - s5 * t14);
   const float t83 = 2.0f * (c5 * t44 - qd[4] * t57 - s5 * t15);
+  // ---- link 6, tip to base, D_i, c_i, F_i (III-2) ----
   const float t84 = 0.00015f * ((c6 * t62 - s6 * t81) * qd[5] + c6 * t65 + qdd[5] * t74 + s6 * t49 - t71 * t77);
   const float t85 = -(0.00015f * ((c6 * t81 + s6 * t62) * qd[5] + qdd[5] * t71 + s6 * t65 + t74 * t77 - c6 * t49));
   const float t86 = 0.079254f * t68 + 0.51f * t78;
@@ -526,12 +566,14 @@ extern "C" void stanford_recursive_lagrange_tau_sc_f(const float s[6], const flo
   const float t90 = 0.00015f * ((c6 * t64 - s6 * t83) * qd[5] + c6 * t67 + qdd[5] * t76 + s6 * t51 - t73 * t77);
   const float t91 = -(0.00015f * ((c6 * t83 + s6 * t64) * qd[5] + qdd[5] * t73 + s6 * t67 + t76 * t77 - c6 * t51));
   const float t92 = 0.079254f * t70 + 0.51f * t80;
+  // ---- link 5, tip to base, D_i, c_i, F_i (III-2) ----
   const float t93 = 1e-04f * t65 + c6 * t84 - s6 * t85;
   const float t94 = 0.000106974f * t49 + 0.00189f * t33 + 0.025471741f * t68 + 0.079254f * t78 + 0.263f * t86;
   const float t95 = 1e-04f * t66 + c6 * t87 - s6 * t88;
   const float t96 = 0.000106974f * t50 + 0.00189f * t34 + 0.025471741f * t69 + 0.079254f * t79 + 0.263f * t89;
   const float t97 = 1e-04f * t67 + c6 * t90 - s6 * t91;
   const float t98 = 0.000106974f * t51 + 0.00189f * t35 + 0.025471741f * t70 + 0.079254f * t80 + 0.263f * t92;
+  // ---- link 4, tip to base, D_i, c_i, F_i (III-2) ----
   const float t99 = 0.00015f * t46 + c5 * t93 + s5 * t94;
   const float t100 = 0.000106974f * t68 + 0.00536544f * t24 + 0.008917523f * t49 + c6 * t85 + s6 * t84 - 0.022662f * t33;
   const float t101 = 0.00015f * t47 + c5 * t95 + s5 * t96;
@@ -539,9 +581,11 @@ extern "C" void stanford_recursive_lagrange_tau_sc_f(const float s[6], const flo
   const float t103 = 0.00015f * t48 + c5 * t97 + s5 * t98;
   const float t104 = 0.000106974f * t70 + 0.00536544f * t26 + 0.008917523f * t51 + c6 * t91 + s6 * t90 - 0.022662f * t35;
   const float t105 = 0.215274f * s5;
+  // ---- link 3, tip to base, D_i, c_i, F_i (III-2) ----
   const float t106 = 0.00189f * t68 + 5.96f * t33 + t86 - 0.022662f * t49 - 2.839335f * t24;
   const float t107 = 0.00189f * t69 + 5.96f * t34 + t89 - 0.022662f * t50 - 2.839335f * t25;
   const float t108 = 0.00189f * t70 + 5.96f * t35 + t92 - 0.022662f * t51 - 2.839335f * t26;
+  // ---- link 2, tip to base, D_i, c_i, F_i (III-2) ----
   const float t109 = 0.008f * t21 + c4 * t100 + s4 * t99;
   const float t110 = 0.00536544f * t49 + 4.296553f * t24 + c5 * t94 + s[2] * t106 - 2.839335f * t33 - s5 * t93;
   const float t111 = 0.008f * t22 + c4 * t102 + s4 * t101;

@@ -24,11 +24,13 @@ extern "C" void stanford_recursive_lagrange_3x3_tau(const double q[6], const dou
   const double c5 = std::cos(q[4]);
   const double s6 = std::sin(q[5]);
   const double c6 = std::cos(q[5]);
+  // ---- link 1, base to tip, W, p and derivatives (III-3) ----
   const double t1 = qd[0] * qd[0];
   const double t2 = -qd[0] * s1;
   const double t3 = c1 * qd[0];
   const double t4 = -(c1 * t1 + qdd[0] * s1);
   const double t5 = c1 * qdd[0] - s1 * t1;
+  // ---- link 2, base to tip, W, p and derivatives (III-3) ----
   const double t6 = c1 * c2;
   const double t7 = c2 * s1;
   const double t8 = c1 * s2;
@@ -50,6 +52,7 @@ extern "C" void stanford_recursive_lagrange_3x3_tau(const double q[6], const dou
   const double t24 = c2 * t5 + s1 * t21 - qd[1] * s2 * t20;
   const double t25 = c1 * t22 + c2 * qd[1] * t19 + s2 * t4;
   const double t26 = c2 * qd[1] * t20 + s1 * t22 + s2 * t5;
+  // ---- link 3, base to tip, W, p and derivatives (III-3) ----
   const double t27 = 2.0 * t16;
   const double t28 = 2.0 * t13;
   const double t29 = 2.0 * t17;
@@ -59,6 +62,7 @@ extern "C" void stanford_recursive_lagrange_3x3_tau(const double q[6], const dou
   const double t33 = 0.0203 * t5 + q[2] * t25 + qd[2] * t27 + qdd[2] * t8 + t10;
   const double t34 = q[2] * t26 + qd[2] * t29 + qdd[2] * t9 + t11 - 0.0203 * t4;
   const double t35 = c2 * qdd[2] + q[2] * t21 + qd[2] * t31;
+  // ---- link 4, base to tip, W, p and derivatives (III-3) ----
   const double t36 = c4 * s1 + s4 * t6;
   const double t37 = s4 * t7 - c1 * c4;
   const double t38 = -s2 * s4;
@@ -77,6 +81,7 @@ extern "C" void stanford_recursive_lagrange_3x3_tau(const double q[6], const dou
   const double t51 = c4 * t23 + t46 * t6 - (c4 * t20 + s4 * t28) * qd[3] - s1 * t47 - s4 * t5;
   const double t52 = (c4 * t19 - s4 * t30) * qd[3] + c1 * t47 + c4 * t24 + s4 * t4 + t46 * t7;
   const double t53 = -(c4 * t22 + qd[3] * s4 * t32 + s2 * t46);
+  // ---- link 5, base to tip, W, p and derivatives (III-3) ----
   const double t54 = c5 * t36 - s5 * t8;
   const double t55 = c5 * t37 - s5 * t9;
   const double t56 = c5 * t38 - c2 * s5;
@@ -98,6 +103,7 @@ extern "C" void stanford_recursive_lagrange_3x3_tau(const double q[6], const dou
   const double t72 = (c5 * t61 - s5 * t27) * qd[4] + c5 * t25 + s5 * t48 + t36 * t68 + t67 * t8;
   const double t73 = (c5 * t62 - s5 * t29) * qd[4] + c5 * t26 + s5 * t49 + t37 * t68 + t67 * t9;
   const double t74 = (c5 * t63 - s5 * t31) * qd[4] + c2 * t67 + c5 * t21 + s5 * t50 + t38 * t68;
+  // ---- link 6, base to tip, W, p and derivatives (III-3) ----
   const double t75 = 0.263 * t72 + t33;
   const double t76 = 0.263 * t73 + t34;
   const double t77 = 0.263 * t74 + t35;
@@ -107,6 +113,7 @@ extern "C" void stanford_recursive_lagrange_3x3_tau(const double q[6], const dou
   const double t81 = 2.0 * (c5 * t45 - qd[4] * t59 - s5 * t18);
   const double t82 = -(c6 * t78 + qdd[5] * s6);
   const double t83 = c6 * qdd[5] - s6 * t78;
+  // ---- link 6, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const double t84 = 0.079254 * t72 + 0.51 * t75;
   const double t85 = 0.079254 * t73 + 0.51 * t76;
   const double t86 = 0.079254 * t74 + 0.51 * t77;
@@ -116,12 +123,14 @@ extern "C" void stanford_recursive_lagrange_3x3_tau(const double q[6], const dou
   const double t90 = -(0.00015 * ((c6 * t80 + s6 * t65) * qd[5] + s6 * t70 + t55 * t83 - c6 * t52 - t40 * t82));
   const double t91 = 0.00015 * ((c6 * t66 - s6 * t81) * qd[5] + c6 * t71 + s6 * t53 + t41 * t83 + t56 * t82);
   const double t92 = -(0.00015 * ((c6 * t81 + s6 * t66) * qd[5] + s6 * t71 + t56 * t83 - c6 * t53 - t41 * t82));
+  // ---- link 5, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const double t93 = 1e-04 * t69 + c6 * t87 - s6 * t88;
   const double t94 = 0.000106974 * t51 + 0.00189 * t33 + 0.0254717416 * t72 + 0.079254 * t75 + 0.263 * t84;
   const double t95 = 1e-04 * t70 + c6 * t89 - s6 * t90;
   const double t96 = 0.000106974 * t52 + 0.00189 * t34 + 0.0254717416 * t73 + 0.079254 * t76 + 0.263 * t85;
   const double t97 = 1e-04 * t71 + c6 * t91 - s6 * t92;
   const double t98 = 0.000106974 * t53 + 0.00189 * t35 + 0.0254717416 * t74 + 0.079254 * t77 + 0.263 * t86;
+  // ---- link 4, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const double t99 = 0.00015 * t48 + c5 * t93 + s5 * t94;
   const double t100 = 0.000106974 * t72 + 0.00536544 * t25 + 0.0089175228 * t51 + c6 * t88 + s6 * t87 - 0.022662 * t33;
   const double t101 = 0.00015 * t49 + c5 * t95 + s5 * t96;
@@ -129,9 +138,11 @@ extern "C" void stanford_recursive_lagrange_3x3_tau(const double q[6], const dou
   const double t103 = 0.00015 * t50 + c5 * t97 + s5 * t98;
   const double t104 = 0.000106974 * t74 + 0.00536544 * t21 + 0.0089175228 * t53 + c6 * t92 + s6 * t91 - 0.022662 * t35;
   const double t105 = 0.215274 * s5;
+  // ---- link 3, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const double t106 = 0.00189 * t72 + 5.96 * t33 + t84 - 0.022662 * t51 - 2.839335 * t25;
   const double t107 = 0.00189 * t73 + 5.96 * t34 + t85 - 0.022662 * t52 - 2.839335 * t26;
   const double t108 = 0.00189 * t74 + 5.96 * t35 + t86 - 0.022662 * t53 - 2.839335 * t21;
+  // ---- link 2, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const double t109 = 0.008 * t23 + c4 * t100 + s4 * t99;
   const double t110 = 0.00536544 * t51 + 4.2965530025 * t25 + c5 * t94 + q[2] * t106 - 2.839335 * t33 - s5 * t93;
   const double t111 = 0.008 * t24 + c4 * t102 + s4 * t101;
@@ -160,11 +171,13 @@ extern "C" void stanford_recursive_lagrange_3x3_tau_f(const float q[6], const fl
   const float c5 = std::cos(q[4]);
   const float s6 = std::sin(q[5]);
   const float c6 = std::cos(q[5]);
+  // ---- link 1, base to tip, W, p and derivatives (III-3) ----
   const float t1 = qd[0] * qd[0];
   const float t2 = -qd[0] * s1;
   const float t3 = c1 * qd[0];
   const float t4 = -(c1 * t1 + qdd[0] * s1);
   const float t5 = c1 * qdd[0] - s1 * t1;
+  // ---- link 2, base to tip, W, p and derivatives (III-3) ----
   const float t6 = c1 * c2;
   const float t7 = c2 * s1;
   const float t8 = c1 * s2;
@@ -186,6 +199,7 @@ extern "C" void stanford_recursive_lagrange_3x3_tau_f(const float q[6], const fl
   const float t24 = c2 * t5 + s1 * t21 - qd[1] * s2 * t20;
   const float t25 = c1 * t22 + c2 * qd[1] * t19 + s2 * t4;
   const float t26 = c2 * qd[1] * t20 + s1 * t22 + s2 * t5;
+  // ---- link 3, base to tip, W, p and derivatives (III-3) ----
   const float t27 = 2.0f * t16;
   const float t28 = 2.0f * t13;
   const float t29 = 2.0f * t17;
@@ -195,6 +209,7 @@ extern "C" void stanford_recursive_lagrange_3x3_tau_f(const float q[6], const fl
   const float t33 = 0.0203f * t5 + q[2] * t25 + qd[2] * t27 + qdd[2] * t8 + t10;
   const float t34 = q[2] * t26 + qd[2] * t29 + qdd[2] * t9 + t11 - 0.0203f * t4;
   const float t35 = c2 * qdd[2] + q[2] * t21 + qd[2] * t31;
+  // ---- link 4, base to tip, W, p and derivatives (III-3) ----
   const float t36 = c4 * s1 + s4 * t6;
   const float t37 = s4 * t7 - c1 * c4;
   const float t38 = -s2 * s4;
@@ -213,6 +228,7 @@ extern "C" void stanford_recursive_lagrange_3x3_tau_f(const float q[6], const fl
   const float t51 = c4 * t23 + t46 * t6 - (c4 * t20 + s4 * t28) * qd[3] - s1 * t47 - s4 * t5;
   const float t52 = (c4 * t19 - s4 * t30) * qd[3] + c1 * t47 + c4 * t24 + s4 * t4 + t46 * t7;
   const float t53 = -(c4 * t22 + qd[3] * s4 * t32 + s2 * t46);
+  // ---- link 5, base to tip, W, p and derivatives (III-3) ----
   const float t54 = c5 * t36 - s5 * t8;
   const float t55 = c5 * t37 - s5 * t9;
   const float t56 = c5 * t38 - c2 * s5;
@@ -234,6 +250,7 @@ extern "C" void stanford_recursive_lagrange_3x3_tau_f(const float q[6], const fl
   const float t72 = (c5 * t61 - s5 * t27) * qd[4] + c5 * t25 + s5 * t48 + t36 * t68 + t67 * t8;
   const float t73 = (c5 * t62 - s5 * t29) * qd[4] + c5 * t26 + s5 * t49 + t37 * t68 + t67 * t9;
   const float t74 = (c5 * t63 - s5 * t31) * qd[4] + c2 * t67 + c5 * t21 + s5 * t50 + t38 * t68;
+  // ---- link 6, base to tip, W, p and derivatives (III-3) ----
   const float t75 = 0.263f * t72 + t33;
   const float t76 = 0.263f * t73 + t34;
   const float t77 = 0.263f * t74 + t35;
@@ -243,6 +260,7 @@ extern "C" void stanford_recursive_lagrange_3x3_tau_f(const float q[6], const fl
   const float t81 = 2.0f * (c5 * t45 - qd[4] * t59 - s5 * t18);
   const float t82 = -(c6 * t78 + qdd[5] * s6);
   const float t83 = c6 * qdd[5] - s6 * t78;
+  // ---- link 6, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const float t84 = 0.079254f * t72 + 0.51f * t75;
   const float t85 = 0.079254f * t73 + 0.51f * t76;
   const float t86 = 0.079254f * t74 + 0.51f * t77;
@@ -252,12 +270,14 @@ extern "C" void stanford_recursive_lagrange_3x3_tau_f(const float q[6], const fl
   const float t90 = -(0.00015f * ((c6 * t80 + s6 * t65) * qd[5] + s6 * t70 + t55 * t83 - c6 * t52 - t40 * t82));
   const float t91 = 0.00015f * ((c6 * t66 - s6 * t81) * qd[5] + c6 * t71 + s6 * t53 + t41 * t83 + t56 * t82);
   const float t92 = -(0.00015f * ((c6 * t81 + s6 * t66) * qd[5] + s6 * t71 + t56 * t83 - c6 * t53 - t41 * t82));
+  // ---- link 5, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const float t93 = 1e-04f * t69 + c6 * t87 - s6 * t88;
   const float t94 = 0.000106974f * t51 + 0.00189f * t33 + 0.025471741f * t72 + 0.079254f * t75 + 0.263f * t84;
   const float t95 = 1e-04f * t70 + c6 * t89 - s6 * t90;
   const float t96 = 0.000106974f * t52 + 0.00189f * t34 + 0.025471741f * t73 + 0.079254f * t76 + 0.263f * t85;
   const float t97 = 1e-04f * t71 + c6 * t91 - s6 * t92;
   const float t98 = 0.000106974f * t53 + 0.00189f * t35 + 0.025471741f * t74 + 0.079254f * t77 + 0.263f * t86;
+  // ---- link 4, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const float t99 = 0.00015f * t48 + c5 * t93 + s5 * t94;
   const float t100 = 0.000106974f * t72 + 0.00536544f * t25 + 0.008917523f * t51 + c6 * t88 + s6 * t87 - 0.022662f * t33;
   const float t101 = 0.00015f * t49 + c5 * t95 + s5 * t96;
@@ -265,9 +285,11 @@ extern "C" void stanford_recursive_lagrange_3x3_tau_f(const float q[6], const fl
   const float t103 = 0.00015f * t50 + c5 * t97 + s5 * t98;
   const float t104 = 0.000106974f * t74 + 0.00536544f * t21 + 0.008917523f * t53 + c6 * t92 + s6 * t91 - 0.022662f * t35;
   const float t105 = 0.215274f * s5;
+  // ---- link 3, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const float t106 = 0.00189f * t72 + 5.96f * t33 + t84 - 0.022662f * t51 - 2.839335f * t25;
   const float t107 = 0.00189f * t73 + 5.96f * t34 + t85 - 0.022662f * t52 - 2.839335f * t26;
   const float t108 = 0.00189f * t74 + 5.96f * t35 + t86 - 0.022662f * t53 - 2.839335f * t21;
+  // ---- link 2, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const float t109 = 0.008f * t23 + c4 * t100 + s4 * t99;
   const float t110 = 0.00536544f * t51 + 4.296553f * t25 + c5 * t94 + q[2] * t106 - 2.839335f * t33 - s5 * t93;
   const float t111 = 0.008f * t24 + c4 * t102 + s4 * t101;
@@ -297,11 +319,13 @@ extern "C" void stanford_recursive_lagrange_3x3_tau_sc(const double s[6], const 
   const double c5 = c[4];
   const double s6 = s[5];
   const double c6 = c[5];
+  // ---- link 1, base to tip, W, p and derivatives (III-3) ----
   const double t1 = qd[0] * qd[0];
   const double t2 = -qd[0] * s1;
   const double t3 = c1 * qd[0];
   const double t4 = -(c1 * t1 + qdd[0] * s1);
   const double t5 = c1 * qdd[0] - s1 * t1;
+  // ---- link 2, base to tip, W, p and derivatives (III-3) ----
   const double t6 = c1 * c2;
   const double t7 = c2 * s1;
   const double t8 = c1 * s2;
@@ -323,6 +347,7 @@ extern "C" void stanford_recursive_lagrange_3x3_tau_sc(const double s[6], const 
   const double t24 = c2 * t5 + s1 * t21 - qd[1] * s2 * t20;
   const double t25 = c1 * t22 + c2 * qd[1] * t19 + s2 * t4;
   const double t26 = c2 * qd[1] * t20 + s1 * t22 + s2 * t5;
+  // ---- link 3, base to tip, W, p and derivatives (III-3) ----
   const double t27 = 2.0 * t16;
   const double t28 = 2.0 * t13;
   const double t29 = 2.0 * t17;
@@ -332,6 +357,7 @@ extern "C" void stanford_recursive_lagrange_3x3_tau_sc(const double s[6], const 
   const double t33 = 0.0203 * t5 + qd[2] * t27 + qdd[2] * t8 + s[2] * t25 + t10;
   const double t34 = qd[2] * t29 + qdd[2] * t9 + s[2] * t26 + t11 - 0.0203 * t4;
   const double t35 = c2 * qdd[2] + qd[2] * t31 + s[2] * t21;
+  // ---- link 4, base to tip, W, p and derivatives (III-3) ----
   const double t36 = c4 * s1 + s4 * t6;
   const double t37 = s4 * t7 - c1 * c4;
   const double t38 = -s2 * s4;
@@ -350,6 +376,7 @@ extern "C" void stanford_recursive_lagrange_3x3_tau_sc(const double s[6], const 
   const double t51 = c4 * t23 + t46 * t6 - (c4 * t20 + s4 * t28) * qd[3] - s1 * t47 - s4 * t5;
   const double t52 = (c4 * t19 - s4 * t30) * qd[3] + c1 * t47 + c4 * t24 + s4 * t4 + t46 * t7;
   const double t53 = -(c4 * t22 + qd[3] * s4 * t32 + s2 * t46);
+  // ---- link 5, base to tip, W, p and derivatives (III-3) ----
   const double t54 = c5 * t36 - s5 * t8;
   const double t55 = c5 * t37 - s5 * t9;
   const double t56 = c5 * t38 - c2 * s5;
@@ -371,6 +398,7 @@ extern "C" void stanford_recursive_lagrange_3x3_tau_sc(const double s[6], const 
   const double t72 = (c5 * t61 - s5 * t27) * qd[4] + c5 * t25 + s5 * t48 + t36 * t68 + t67 * t8;
   const double t73 = (c5 * t62 - s5 * t29) * qd[4] + c5 * t26 + s5 * t49 + t37 * t68 + t67 * t9;
   const double t74 = (c5 * t63 - s5 * t31) * qd[4] + c2 * t67 + c5 * t21 + s5 * t50 + t38 * t68;
+  // ---- link 6, base to tip, W, p and derivatives (III-3) ----
   const double t75 = 0.263 * t72 + t33;
   const double t76 = 0.263 * t73 + t34;
   const double t77 = 0.263 * t74 + t35;
@@ -380,6 +408,7 @@ extern "C" void stanford_recursive_lagrange_3x3_tau_sc(const double s[6], const 
   const double t81 = 2.0 * (c5 * t45 - qd[4] * t59 - s5 * t18);
   const double t82 = -(c6 * t78 + qdd[5] * s6);
   const double t83 = c6 * qdd[5] - s6 * t78;
+  // ---- link 6, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const double t84 = 0.079254 * t72 + 0.51 * t75;
   const double t85 = 0.079254 * t73 + 0.51 * t76;
   const double t86 = 0.079254 * t74 + 0.51 * t77;
@@ -389,12 +418,14 @@ extern "C" void stanford_recursive_lagrange_3x3_tau_sc(const double s[6], const 
   const double t90 = -(0.00015 * ((c6 * t80 + s6 * t65) * qd[5] + s6 * t70 + t55 * t83 - c6 * t52 - t40 * t82));
   const double t91 = 0.00015 * ((c6 * t66 - s6 * t81) * qd[5] + c6 * t71 + s6 * t53 + t41 * t83 + t56 * t82);
   const double t92 = -(0.00015 * ((c6 * t81 + s6 * t66) * qd[5] + s6 * t71 + t56 * t83 - c6 * t53 - t41 * t82));
+  // ---- link 5, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const double t93 = 1e-04 * t69 + c6 * t87 - s6 * t88;
   const double t94 = 0.000106974 * t51 + 0.00189 * t33 + 0.0254717416 * t72 + 0.079254 * t75 + 0.263 * t84;
   const double t95 = 1e-04 * t70 + c6 * t89 - s6 * t90;
   const double t96 = 0.000106974 * t52 + 0.00189 * t34 + 0.0254717416 * t73 + 0.079254 * t76 + 0.263 * t85;
   const double t97 = 1e-04 * t71 + c6 * t91 - s6 * t92;
   const double t98 = 0.000106974 * t53 + 0.00189 * t35 + 0.0254717416 * t74 + 0.079254 * t77 + 0.263 * t86;
+  // ---- link 4, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const double t99 = 0.00015 * t48 + c5 * t93 + s5 * t94;
   const double t100 = 0.000106974 * t72 + 0.00536544 * t25 + 0.0089175228 * t51 + c6 * t88 + s6 * t87 - 0.022662 * t33;
   const double t101 = 0.00015 * t49 + c5 * t95 + s5 * t96;
@@ -402,9 +433,11 @@ extern "C" void stanford_recursive_lagrange_3x3_tau_sc(const double s[6], const 
   const double t103 = 0.00015 * t50 + c5 * t97 + s5 * t98;
   const double t104 = 0.000106974 * t74 + 0.00536544 * t21 + 0.0089175228 * t53 + c6 * t92 + s6 * t91 - 0.022662 * t35;
   const double t105 = 0.215274 * s5;
+  // ---- link 3, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const double t106 = 0.00189 * t72 + 5.96 * t33 + t84 - 0.022662 * t51 - 2.839335 * t25;
   const double t107 = 0.00189 * t73 + 5.96 * t34 + t85 - 0.022662 * t52 - 2.839335 * t26;
   const double t108 = 0.00189 * t74 + 5.96 * t35 + t86 - 0.022662 * t53 - 2.839335 * t21;
+  // ---- link 2, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const double t109 = 0.008 * t23 + c4 * t100 + s4 * t99;
   const double t110 = 0.00536544 * t51 + 4.2965530025 * t25 + c5 * t94 + s[2] * t106 - 2.839335 * t33 - s5 * t93;
   const double t111 = 0.008 * t24 + c4 * t102 + s4 * t101;
@@ -434,11 +467,13 @@ extern "C" void stanford_recursive_lagrange_3x3_tau_sc_f(const float s[6], const
   const float c5 = c[4];
   const float s6 = s[5];
   const float c6 = c[5];
+  // ---- link 1, base to tip, W, p and derivatives (III-3) ----
   const float t1 = qd[0] * qd[0];
   const float t2 = -qd[0] * s1;
   const float t3 = c1 * qd[0];
   const float t4 = -(c1 * t1 + qdd[0] * s1);
   const float t5 = c1 * qdd[0] - s1 * t1;
+  // ---- link 2, base to tip, W, p and derivatives (III-3) ----
   const float t6 = c1 * c2;
   const float t7 = c2 * s1;
   const float t8 = c1 * s2;
@@ -460,6 +495,7 @@ extern "C" void stanford_recursive_lagrange_3x3_tau_sc_f(const float s[6], const
   const float t24 = c2 * t5 + s1 * t21 - qd[1] * s2 * t20;
   const float t25 = c1 * t22 + c2 * qd[1] * t19 + s2 * t4;
   const float t26 = c2 * qd[1] * t20 + s1 * t22 + s2 * t5;
+  // ---- link 3, base to tip, W, p and derivatives (III-3) ----
   const float t27 = 2.0f * t16;
   const float t28 = 2.0f * t13;
   const float t29 = 2.0f * t17;
@@ -469,6 +505,7 @@ extern "C" void stanford_recursive_lagrange_3x3_tau_sc_f(const float s[6], const
   const float t33 = 0.0203f * t5 + qd[2] * t27 + qdd[2] * t8 + s[2] * t25 + t10;
   const float t34 = qd[2] * t29 + qdd[2] * t9 + s[2] * t26 + t11 - 0.0203f * t4;
   const float t35 = c2 * qdd[2] + qd[2] * t31 + s[2] * t21;
+  // ---- link 4, base to tip, W, p and derivatives (III-3) ----
   const float t36 = c4 * s1 + s4 * t6;
   const float t37 = s4 * t7 - c1 * c4;
   const float t38 = -s2 * s4;
@@ -487,6 +524,7 @@ extern "C" void stanford_recursive_lagrange_3x3_tau_sc_f(const float s[6], const
   const float t51 = c4 * t23 + t46 * t6 - (c4 * t20 + s4 * t28) * qd[3] - s1 * t47 - s4 * t5;
   const float t52 = (c4 * t19 - s4 * t30) * qd[3] + c1 * t47 + c4 * t24 + s4 * t4 + t46 * t7;
   const float t53 = -(c4 * t22 + qd[3] * s4 * t32 + s2 * t46);
+  // ---- link 5, base to tip, W, p and derivatives (III-3) ----
   const float t54 = c5 * t36 - s5 * t8;
   const float t55 = c5 * t37 - s5 * t9;
   const float t56 = c5 * t38 - c2 * s5;
@@ -508,6 +546,7 @@ extern "C" void stanford_recursive_lagrange_3x3_tau_sc_f(const float s[6], const
   const float t72 = (c5 * t61 - s5 * t27) * qd[4] + c5 * t25 + s5 * t48 + t36 * t68 + t67 * t8;
   const float t73 = (c5 * t62 - s5 * t29) * qd[4] + c5 * t26 + s5 * t49 + t37 * t68 + t67 * t9;
   const float t74 = (c5 * t63 - s5 * t31) * qd[4] + c2 * t67 + c5 * t21 + s5 * t50 + t38 * t68;
+  // ---- link 6, base to tip, W, p and derivatives (III-3) ----
   const float t75 = 0.263f * t72 + t33;
   const float t76 = 0.263f * t73 + t34;
   const float t77 = 0.263f * t74 + t35;
@@ -517,6 +556,7 @@ extern "C" void stanford_recursive_lagrange_3x3_tau_sc_f(const float s[6], const
   const float t81 = 2.0f * (c5 * t45 - qd[4] * t59 - s5 * t18);
   const float t82 = -(c6 * t78 + qdd[5] * s6);
   const float t83 = c6 * qdd[5] - s6 * t78;
+  // ---- link 6, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const float t84 = 0.079254f * t72 + 0.51f * t75;
   const float t85 = 0.079254f * t73 + 0.51f * t76;
   const float t86 = 0.079254f * t74 + 0.51f * t77;
@@ -526,12 +566,14 @@ extern "C" void stanford_recursive_lagrange_3x3_tau_sc_f(const float s[6], const
   const float t90 = -(0.00015f * ((c6 * t80 + s6 * t65) * qd[5] + s6 * t70 + t55 * t83 - c6 * t52 - t40 * t82));
   const float t91 = 0.00015f * ((c6 * t66 - s6 * t81) * qd[5] + c6 * t71 + s6 * t53 + t41 * t83 + t56 * t82);
   const float t92 = -(0.00015f * ((c6 * t81 + s6 * t66) * qd[5] + s6 * t71 + t56 * t83 - c6 * t53 - t41 * t82));
+  // ---- link 5, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const float t93 = 1e-04f * t69 + c6 * t87 - s6 * t88;
   const float t94 = 0.000106974f * t51 + 0.00189f * t33 + 0.025471741f * t72 + 0.079254f * t75 + 0.263f * t84;
   const float t95 = 1e-04f * t70 + c6 * t89 - s6 * t90;
   const float t96 = 0.000106974f * t52 + 0.00189f * t34 + 0.025471741f * t73 + 0.079254f * t76 + 0.263f * t85;
   const float t97 = 1e-04f * t71 + c6 * t91 - s6 * t92;
   const float t98 = 0.000106974f * t53 + 0.00189f * t35 + 0.025471741f * t74 + 0.079254f * t77 + 0.263f * t86;
+  // ---- link 4, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const float t99 = 0.00015f * t48 + c5 * t93 + s5 * t94;
   const float t100 = 0.000106974f * t72 + 0.00536544f * t25 + 0.008917523f * t51 + c6 * t88 + s6 * t87 - 0.022662f * t33;
   const float t101 = 0.00015f * t49 + c5 * t95 + s5 * t96;
@@ -539,9 +581,11 @@ extern "C" void stanford_recursive_lagrange_3x3_tau_sc_f(const float s[6], const
   const float t103 = 0.00015f * t50 + c5 * t97 + s5 * t98;
   const float t104 = 0.000106974f * t74 + 0.00536544f * t21 + 0.008917523f * t53 + c6 * t92 + s6 * t91 - 0.022662f * t35;
   const float t105 = 0.215274f * s5;
+  // ---- link 3, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const float t106 = 0.00189f * t72 + 5.96f * t33 + t84 - 0.022662f * t51 - 2.839335f * t25;
   const float t107 = 0.00189f * t73 + 5.96f * t34 + t85 - 0.022662f * t52 - 2.839335f * t26;
   const float t108 = 0.00189f * t74 + 5.96f * t35 + t86 - 0.022662f * t53 - 2.839335f * t21;
+  // ---- link 2, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
   const float t109 = 0.008f * t23 + c4 * t100 + s4 * t99;
   const float t110 = 0.00536544f * t51 + 4.296553f * t25 + c5 * t94 + s[2] * t106 - 2.839335f * t33 - s5 * t93;
   const float t111 = 0.008f * t24 + c4 * t102 + s4 * t101;

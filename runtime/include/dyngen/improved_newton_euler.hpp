@@ -21,6 +21,7 @@ JointVector<S> improved_newton_euler(const Model<S>& arm, const JointVector<S>& 
   omega[0] = omega_dot[0] = Vec3<S>::Zero();
   v_dot[0] = -arm.gravity;  // VI-4 step 1: gravity as an acceleration of the base
   for (int i = 1; i <= n; ++i) {  // forward, base to tip (VI-4 steps 4-8)
+    begin_link<S>(i, "forward, V.1-V.8");
     const Link<S>& L = arm.link(i);
     R[i] = L.rotation(sin_cos(q[i - 1]));
     const Mat3<S> Rt = R[i].transpose();  // {i}R_{i-1}
@@ -47,6 +48,7 @@ JointVector<S> improved_newton_euler(const Model<S>& arm, const JointVector<S>& 
   f[n + 1] = n_[n + 1] = Vec3<S>::Zero();  // nothing held at the tip
   R[n + 1] = Mat3<S>::Identity();
   for (int i = n; i >= 1; --i) {  // backward, tip to base (VI-4 steps 9-10)
+    begin_link<S>(i, "backward, V.9-V.11");
     const Link<S>& L = arm.link(i);
     const Vec3<S> f_next = R[i + 1] * f[i + 1];  // {i}R_{i+1} f_{i+1}
     f[i] = f_next + F[i];                                                                      // (V.9)

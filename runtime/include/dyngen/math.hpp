@@ -26,6 +26,13 @@ template <class S> struct ScalarTraits {
 };
 template <class S> S constant(double v) { return ScalarTraits<S>::constant(v); }
 
+/// Marks where a pass starts its work on link i. Numbers ignore it; the generator's scalar
+/// records it, so that generated code carries one banner per link, as its source does.
+template <class S> struct LinkMarker {
+  static void mark(int /*link*/, const char* /*pass*/) {}
+};
+template <class S> void begin_link(int link, const char* pass) { LinkMarker<S>::mark(link, pass); }
+
 /// sin and cos of one joint variable, computed together.
 template <class S> struct SinCos {
   S s, c;

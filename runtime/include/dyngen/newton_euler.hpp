@@ -23,6 +23,7 @@ JointVector<S> newton_euler(const Model<S>& arm, const JointVector<S>& q, const 
   omega[0] = omega_dot[0] = Vec3<S>::Zero();
   v_dot[0] = -arm.gravity;  // VI-3 step 1
   for (int i = 1; i <= n; ++i) {  // forward, base to tip (VI-3 steps 4-8)
+    begin_link<S>(i, "forward, IV-1 and (3)");
     const Link<S>& L = arm.link(i);
     R0[i] = R0[i - 1] * L.rotation(sin_cos(q[i - 1]));
     z[i] = R0[i].col(2);
@@ -49,6 +50,7 @@ JointVector<S> newton_euler(const Model<S>& arm, const JointVector<S>& q, const 
   JointVector<S> tau(n);
   f[n + 1] = n_[n + 1] = Vec3<S>::Zero();
   for (int i = n; i >= 1; --i) {  // backward, tip to base (VI-3 steps 9-10)
+    begin_link<S>(i, "backward, (4) and (5)");
     const Link<S>& L = arm.link(i);
     f[i] = F[i] + f[i + 1];                                                                  // (4)
     n_[i] = n_[i + 1] + p_star[i].cross(f[i + 1]) + (p_star[i] + s[i]).cross(F[i]) + N[i];   // (5)

@@ -19,6 +19,7 @@ JointVector<S> recursive_lagrange(const Model<S>& arm, const JointVector<S>& q, 
   W[0] = Mat4<S>::Identity();
   W_dot[0] = W_ddot[0] = Mat4<S>::Zero();
   for (int i = 1; i <= n; ++i) {  // III-1: base to tip
+    begin_link<S>(i, "base to tip, W, W-dot, W-ddot (III-1)");
     const Link<S>& L = arm.link(i);
     A[i] = L.transform(q[i - 1], sin_cos(q[i - 1]));
     dA[i] = apply_Q(L.joint, A[i]);                   // dA_i/dq_i = Q_i A_i
@@ -31,6 +32,7 @@ JointVector<S> recursive_lagrange(const Model<S>& arm, const JointVector<S>& q, 
   const Vec4<S> g = homogeneous_direction(arm.gravity);
   JointVector<S> tau(n);
   for (int i = n; i >= 1; --i) {  // III-2: tip to base
+    begin_link<S>(i, "tip to base, D_i, c_i, F_i (III-2)");
     const Link<S>& L = arm.link(i);
     D[i] = L.pseudo_inertia() * W_ddot[i].transpose();                   // D_i = J_i W-ddot_i^T + A_{i+1} D_{i+1}
     c[i] = L.mass * homogeneous_point(L.com);                            // c_i = m_i r-bar_i + A_{i+1} c_{i+1}

@@ -33,6 +33,7 @@ JointVector<S> recursive_lagrange_3x3(const Model<S>& arm, const JointVector<S>&
   W_dot[0] = W_ddot[0] = Mat3<S>::Zero();
   p_ddot[0] = Vec3<S>::Zero();
   for (int i = 1; i <= n; ++i) {  // base to tip
+    begin_link<S>(i, "base to tip, W, p and derivatives (III-3)");
     const Link<S>& L = arm.link(i);
     const SinCos<S> sc = sin_cos(q[i - 1]);
     R[i] = L.rotation(sc);
@@ -62,6 +63,7 @@ JointVector<S> recursive_lagrange_3x3(const Model<S>& arm, const JointVector<S>&
   JointVector<S> tau(n);
   S M = S(0);
   for (int i = n; i >= 1; --i) {  // tip to base
+    begin_link<S>(i, "tip to base, a_i, D_i, c_i, tau_i (III-3)");
     const Link<S>& L = arm.link(i);
     const Vec3<S> n_i = L.mass * L.com;
     const Mat3<S> J = L.pseudo_inertia().template topLeftCorner<3, 3>();
