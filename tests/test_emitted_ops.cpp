@@ -62,8 +62,9 @@ TEST(EmittedOps, EveryOpsCommentMatchesACountOfItsFunctionBody) {
         const std::size_t open = s.find('{', static_cast<std::size_t>(m->position()));
         const std::size_t close = s.find("\n}\n", open);
         ASSERT_NE(close, std::string::npos) << file.path();
-        // The body minus its "(void)x;" lines, which are casts, not arithmetic.
-        const std::string body = std::regex_replace(s.substr(open + 1, close - open), std::regex(R"(\(void\)\w+;)"), "");
+        // The body minus its comments and its "(void)x;" lines, which are casts, not arithmetic.
+        std::string body = std::regex_replace(s.substr(open + 1, close - open), std::regex(R"(//[^\n]*)"), "");
+        body = std::regex_replace(body, std::regex(R"(\(void\)\w+;)"), "");
         const Counted c = count_text(body);
         const std::string where = file.path().filename().string() + " at offset " + std::to_string(m->position());
         EXPECT_EQ(c.mul, std::stol((*m)[1])) << where;
