@@ -209,7 +209,8 @@ std::string emit_function(const FunctionSpec& f, const SymbolTable& symbols, Sca
   }
   for (const Temp& t : f.program.temps) {
     if (!t.banner.empty()) body += fmt::format("  // ---- {} ----\n", t.banner);
-    body += fmt::format("  const {} {} = {};\n", T, t.name.get_name(), printer.print(t.definition));
+    body += fmt::format("  const {} {} = {};\n", T, GiNaC::ex_to<GiNaC::symbol>(t.name).get_name(),
+                        printer.print(t.definition));
   }
   for (std::size_t k = 0; k < f.program.outputs.size(); ++k)
     body += fmt::format("  {}[{}] = {};\n", f.output.name, k, printer.print(f.program.outputs[k]));

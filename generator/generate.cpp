@@ -40,8 +40,9 @@ std::string title(Formulation f) {
   return {};
 }
 
-// The naming policies tried (SimplifyOptions::keep_ops): name everything; keep small products.
-constexpr int kKeepCandidates[] = {0, 2};
+// The recording policies tried, {keep_ops, angle_sums}: name everything, or keep small products
+// unnamed; with or without angle sums, which pay only where a sum is used often.
+constexpr std::pair<int, bool> kCandidates[] = {{0, false}, {2, false}, {0, true}, {2, true}};
 
 bool better(const OpCount& a, const OpCount& b) {
   return a.arithmetic() != b.arithmetic() ? a.arithmetic() < b.arithmetic() : a.mul < b.mul;
@@ -87,7 +88,15 @@ Program record(const RobotDescription& robot, const SymbolTable& symbols, const 
     }
     outputs = body(model, q, qd, qdd);
   }
-  Program p{tape.temps(), {}, tape.parameters(), options.factor};
+  Program p{{}, {}, tape.parameters(), options.factor};
+  if (options.trig && options.angle_sums)  // defined up front; dead-code elimination drops the unused
+    for (const SymbolTable::AngleSum& a : symbols.angle_sums) {
+      const auto i = static_cast<std::size_t>(a.i), j = static_cast<std::size_t>(a.j);
+      p.temps.push_back({a.s, symbols.s[i] * symbols.c[j] + symbols.c[i] * symbols.s[j],
+                         fmt::format("angle sums of parallel axes {} and {}", a.i + 1, a.j + 1), true});
+      p.temps.push_back({a.c, symbols.c[i] * symbols.c[j] - symbols.s[i] * symbols.s[j], {}, true});
+    }
+  p.temps.insert(p.temps.end(), tape.temps().begin(), tape.temps().end());
   for (const Sym& o : outputs) p.outputs.push_back(o.expr());
   return p;
 }
@@ -134,9 +143,21 @@ std::vector<FunctionSpec> record_formulation(const RobotDescription& robot, cons
   return specs;
 }
 
+SymbolTable symbols_for(const RobotDescription& robot) {
+  SymbolTable symbols(robot.dof());
+  const Model<double> model = build_model<double>(robot);
+  for (int i = 1; i < robot.dof(); ++i) {
+    const Link<double>& L = model.link(i);
+    // Joint i+1 turns about the same axis direction as joint i: C_i maps z onto z.
+    const bool parallel = L.R_C(0, 2) == 0 && L.R_C(1, 2) == 0 && L.R_C(2, 2) == 1;
+    if (L.revolute() && model.link(i + 1).revolute() && parallel) symbols.add_angle_sum(i - 1, i);
+  }
+  return symbols;
+}
+
 GenerateResult generate(const RobotDescription& robot, const GenerateOptions& options, const Progress& progress) {
   GenerateResult result;
-  const SymbolTable symbols(robot.dof());
+  const SymbolTable symbols = symbols_for(robot);
   const std::string header = robot.name + "_dynamics.h";
   auto fill = [&](const std::string& file) {
     return std::make_tuple(fmt::arg("file", file), fmt::arg("version", DYNGEN_VERSION),
@@ -152,9 +173,11 @@ GenerateResult generate(const RobotDescription& robot, const GenerateOptions& op
     double t_expand = 0, t_simplify = 0;
     // Record under each naming policy and keep, per function, the program with the fewest operations.
     std::vector<FunctionSpec> specs;
-    for (int keep : kKeepCandidates) {
+    for (const auto [keep, angle_sums] : kCandidates) {
+      if (angle_sums && (symbols.angle_sums.empty() || !options.simplify.trig)) continue;
       SimplifyOptions o = options.simplify;
       o.keep_ops = keep;
+      o.angle_sums = angle_sums;
       t0 = std::chrono::steady_clock::now();
       std::vector<FunctionSpec> candidate = record_formulation(robot, symbols, f, o);
       t_expand += seconds_since(t0);

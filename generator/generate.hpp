@@ -39,6 +39,9 @@ struct GenerateResult {
 /// Called with a line of progress ("expand improved_newton_euler: 0.12 s").
 using Progress = std::function<void(const std::string&)>;
 
+/// The joint symbols of an arm, with angle sums for consecutive parallel revolute axes.
+SymbolTable symbols_for(const RobotDescription& robot);
+
 /// The straight-line program of one function, recorded and simplified.
 /// body(model, q, qd, qdd) returns the outputs, in order.
 using SymbolicBody = std::function<std::vector<Sym>(const Model<Sym>&, const JointVector<Sym>&,

@@ -107,7 +107,7 @@ void inline_single_use(Program& p) {
     if (uses[i] == 1) {
       inlined[p.temps[i].name] = definition;
     } else {
-      kept.push_back({p.temps[i].name, definition, std::move(banner)});
+      kept.push_back({p.temps[i].name, definition, std::move(banner), p.temps[i].fixed_name});
       banner.clear();
     }
   }
@@ -119,12 +119,17 @@ void inline_single_use(Program& p) {
 void renumber(Program& p) {
   std::map<ex, ex, ex_is_less> rename;
   std::vector<Temp> temps;
-  for (std::size_t i = 0; i < p.temps.size(); ++i) {
-    GiNaC::symbol t(fmt::format("t{}", i + 1));
+  std::size_t number = 0;
+  for (const Temp& old : p.temps) {
     Substitute substitute(rename);
-    const ex d = substitute(p.temps[i].definition);
-    rename[p.temps[i].name] = t;
-    temps.push_back({t, d, p.temps[i].banner});
+    const ex d = substitute(old.definition);
+    if (old.fixed_name) {
+      temps.push_back({old.name, d, old.banner, true});
+      continue;
+    }
+    GiNaC::symbol t(fmt::format("t{}", ++number));
+    rename[old.name] = t;
+    temps.push_back({t, d, old.banner});
   }
   Substitute substitute(rename);
   for (ex& o : p.outputs) o = substitute(o);

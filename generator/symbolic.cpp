@@ -22,6 +22,11 @@ SymbolTable::SymbolTable(int n) : dof(n) {
   }
 }
 
+void SymbolTable::add_angle_sum(int i, int j) {
+  const std::string ij = j < 9 ? fmt::format("{}{}", i + 1, j + 1) : fmt::format("{}_{}", i + 1, j + 1);
+  angle_sums.push_back({i, j, GiNaC::realsymbol("s" + ij), GiNaC::realsymbol("c" + ij)});
+}
+
 int SymbolTable::joint_of_q(const ex& e) const {
   for (int i = 0; i < dof; ++i)
     if (e.is_equal(q[static_cast<std::size_t>(i)])) return i;
@@ -38,20 +43,33 @@ Recording::~Recording() { active_tape = nullptr; }
 
 Tape::Tape(const SymbolTable& symbols, const SimplifyOptions& options) : symbols_(symbols), options_(options) {}
 
-ex reduce_trig(const ex& e, const SymbolTable& symbols, bool factor) {
+ex reduce_trig(const ex& e, const SymbolTable& symbols, bool factor, bool angle_sums) {
   GiNaC::exmap cos_squared;
   for (int i = 0; i < symbols.dof; ++i) {
     const auto k = static_cast<std::size_t>(i);
     if (e.has(symbols.c[k])) cos_squared[GiNaC::pow(symbols.c[k], 2)] = 1 - GiNaC::pow(symbols.s[k], 2);
   }
   if (cos_squared.empty()) return e;
-  const ex reduced = e.expand().subs(cos_squared, GiNaC::subs_options::algebraic).expand();
-  return count_ops(reduced, factor).arithmetic() < count_ops(e, factor).arithmetic() ? reduced : e;
+  ex best = e;
+  auto try_rewrite = [&](const GiNaC::exmap& rules) {
+    const ex r = best.expand().subs(rules, GiNaC::subs_options::algebraic).expand();
+    if (count_ops(r, factor).arithmetic() < count_ops(best, factor).arithmetic()) best = r;
+  };
+  if (!cos_squared.empty()) try_rewrite(cos_squared);
+  for (const SymbolTable::AngleSum& a : symbols.angle_sums) {
+    if (!angle_sums) break;
+    const auto i = static_cast<std::size_t>(a.i), j = static_cast<std::size_t>(a.j);
+    if (!best.has(symbols.c[i]) || !best.has(symbols.c[j])) continue;
+    // cos(qi + qj) = ci cj - si sj, sin(qi + qj) = si cj + ci sj
+    try_rewrite({{symbols.c[i] * symbols.c[j], a.c + symbols.s[i] * symbols.s[j]},
+                 {symbols.s[i] * symbols.c[j], a.s - symbols.c[i] * symbols.s[j]}});
+  }
+  return best;
 }
 
 ex Tape::settle(const ex& e) {
   if (GiNaC::is_a<GiNaC::numeric>(e) || GiNaC::is_a<GiNaC::symbol>(e)) return e;
-  const ex expanded = options_.trig ? reduce_trig(e.expand(), symbols_, options_.factor) : e.expand();
+  const ex expanded = options_.trig ? reduce_trig(e.expand(), symbols_, options_.factor, options_.angle_sums) : e.expand();
   const long cost_expanded = count_ops(expanded, options_.factor).arithmetic();
   if (cost_expanded <= options_.keep_ops && !GiNaC::is_a<GiNaC::add>(expanded)) return expanded;
   return name(cost_expanded <= count_ops(e, options_.factor).arithmetic() ? expanded : e);

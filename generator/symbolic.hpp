@@ -23,6 +23,14 @@ struct SymbolTable {
   int dof;
   std::vector<GiNaC::realsymbol> q, qd, qdd, s, c;  // s[i] = sin q_i, c[i] = cos q_i
   int joint_of_q(const GiNaC::ex& e) const;         // index i if e is q[i], else -1
+
+  /// sin and cos of q_i + q_j for a pair of joints (0-based i < j), used where it is cheaper.
+  struct AngleSum {
+    int i, j;
+    GiNaC::realsymbol s, c;
+  };
+  std::vector<AngleSum> angle_sums;
+  void add_angle_sum(int i, int j);
 };
 
 /// Switches for the simplification steps (each can be turned off to show its effect).
@@ -30,6 +38,7 @@ struct SimplifyOptions {
   bool fold = true;    // robot constants exact, so cos(90 deg) = 0 and products with 0, +-1 vanish;
                        // off: each constant stays an opaque parameter until it is printed
   bool trig = true;    // s^2 + c^2 = 1 on the expanded forms considered while settling
+  bool angle_sums = true;  // with trig: also cos/sin(q_i + q_j) for consecutive parallel axes
   bool cse = true;     // hash-consing on the tape: one name per distinct value, over the whole function
   bool factor = true;  // c*a + c*b printed as c*(a + b); a sum's content pushed back into it
   // Largest product (in multiplications) kept unnamed while settling, so that like terms can
@@ -40,9 +49,10 @@ struct SimplifyOptions {
 
 /// A named intermediate: t = definition.
 struct Temp {
-  GiNaC::symbol name;
+  GiNaC::ex name;           // a symbol
   GiNaC::ex definition;
   std::string banner = {};  // a comment line printed before it: where a link's work starts
+  bool fixed_name = false;  // keeps its name (s23, c23) when temps are renumbered
 };
 
 /// The record of one symbolic run.
@@ -78,8 +88,9 @@ class Recording {
 };
 Tape* current_tape();
 
-/// e expanded with c_i^2 replaced by 1 - s_i^2, if that is cheaper; else e.
-GiNaC::ex reduce_trig(const GiNaC::ex& e, const SymbolTable& symbols, bool factor);
+/// e expanded with c_i^2 replaced by 1 - s_i^2, and with c_i c_j - s_i s_j and s_i c_j + c_i s_j
+/// replaced by the angle sums of the table, where that is cheaper; else e.
+GiNaC::ex reduce_trig(const GiNaC::ex& e, const SymbolTable& symbols, bool factor, bool angle_sums);
 
 /// The exact rational a decimal number in a robot file stands for (0.4318 = 4318/10000).
 GiNaC::numeric exact_decimal(double v);

@@ -6103,7 +6103,7 @@ extern "C" void puma560_mdh_coriolis_centrifugal_f(const float q[6], const float
 }
 
 // G(q), the gravity loading vector of section II-4
-// ops: 41 mul, 20 add, 0 div, 4 sin, 4 cos
+// ops: 35 mul, 16 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_mdh_gravity(const double q[6], double g[6]) {
   (void)q;
   const double s2 = std::sin(q[1]);
@@ -6114,19 +6114,19 @@ extern "C" void puma560_mdh_gravity(const double q[6], double g[6]) {
   const double c4 = std::cos(q[3]);
   const double s5 = std::sin(q[4]);
   const double c5 = std::cos(q[4]);
-  const double t1 = -(c2 * s3 + c3 * s2);
-  const double t2 = c2 * c3 - s2 * s3;
-  const double t3 = -(0.0203 * (c2 * c3 - s2 * s3));
+  // ---- angle sums of parallel axes 2 and 3 ----
+  const double s23 = c2 * s3 + c3 * s2;
+  const double c23 = c2 * c3 - s2 * s3;
   g[0] = 0.0;
-  g[1] = 1.02381426 * s2 + 8.45132193675 * t1 - 0.028243152 * (c4 * s5 * t2 - c5 * t1) - 0.955559976 * t2 - 37.2220226735 * c2 - 59.3302325 * t3;
-  g[2] = (0.24884374375 * c3 - 5.30907514375 * s3) * c2 + 3.142246793 * t1 - (0.24884374375 * s3 + 5.30907514375 * c3) * s2 - 0.028243152 * ((c3 * c4 * s5 + c5 * s3) * c2 + (c3 * c5 - c4 * s3 * s5) * s2) - 0.955559976 * t2 - 47.07192 * t3;
-  g[3] = -0.028243152 * s4 * s5 * t1;
-  g[4] = 0.028243152 * (c4 * c5 * t1 - s5 * t2);
+  g[1] = 0.24884374375 * c23 + 1.02381426 * s2 - 0.028243152 * (c23 * c4 * s5 + c5 * s23) - 37.2220226735 * c2 - 8.45132193675 * s23;
+  g[2] = (0.24884374375 * c3 - 5.30907514375 * s3) * c2 - (0.24884374375 * s3 + 5.30907514375 * c3) * s2 - 0.028243152 * ((c3 * c4 * s5 + c5 * s3) * c2 + (c3 * c5 - c4 * s3 * s5) * s2) - 3.142246793 * s23;
+  g[3] = 0.028243152 * s23 * s4 * s5;
+  g[4] = -(0.028243152 * (c23 * s5 + c4 * c5 * s23));
   g[5] = 0.0;
 }
 
 // G(q), the gravity loading vector of section II-4
-// ops: 41 mul, 20 add, 0 div, 4 sin, 4 cos
+// ops: 35 mul, 16 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_mdh_gravity_f(const float q[6], float g[6]) {
   (void)q;
   const float s2 = std::sin(q[1]);
@@ -6137,14 +6137,14 @@ extern "C" void puma560_mdh_gravity_f(const float q[6], float g[6]) {
   const float c4 = std::cos(q[3]);
   const float s5 = std::sin(q[4]);
   const float c5 = std::cos(q[4]);
-  const float t1 = -(c2 * s3 + c3 * s2);
-  const float t2 = c2 * c3 - s2 * s3;
-  const float t3 = -(0.0203f * (c2 * c3 - s2 * s3));
+  // ---- angle sums of parallel axes 2 and 3 ----
+  const float s23 = c2 * s3 + c3 * s2;
+  const float c23 = c2 * c3 - s2 * s3;
   g[0] = 0.0f;
-  g[1] = 1.0238142f * s2 + 8.451322f * t1 - 0.028243152f * (c4 * s5 * t2 - c5 * t1) - 0.95555997f * t2 - 37.222023f * c2 - 59.33023f * t3;
-  g[2] = (0.24884374f * c3 - 5.3090754f * s3) * c2 + 3.1422467f * t1 - (0.24884374f * s3 + 5.3090754f * c3) * s2 - 0.028243152f * ((c3 * c4 * s5 + c5 * s3) * c2 + (c3 * c5 - c4 * s3 * s5) * s2) - 0.95555997f * t2 - 47.07192f * t3;
-  g[3] = -0.028243152f * s4 * s5 * t1;
-  g[4] = 0.028243152f * (c4 * c5 * t1 - s5 * t2);
+  g[1] = 0.24884374f * c23 + 1.0238142f * s2 - 0.028243152f * (c23 * c4 * s5 + c5 * s23) - 37.222023f * c2 - 8.451322f * s23;
+  g[2] = (0.24884374f * c3 - 5.3090754f * s3) * c2 - (0.24884374f * s3 + 5.3090754f * c3) * s2 - 0.028243152f * ((c3 * c4 * s5 + c5 * s3) * c2 + (c3 * c5 - c4 * s3 * s5) * s2) - 3.1422467f * s23;
+  g[3] = 0.028243152f * s23 * s4 * s5;
+  g[4] = -(0.028243152f * (c23 * s5 + c4 * c5 * s23));
   g[5] = 0.0f;
 }
 

@@ -6139,7 +6139,7 @@ extern "C" void puma600_coriolis_centrifugal_f(const float q[6], const float qd[
 }
 
 // G(q), the gravity loading vector of section II-4
-// ops: 41 mul, 20 add, 0 div, 4 sin, 4 cos
+// ops: 36 mul, 17 add, 0 div, 4 sin, 4 cos
 extern "C" void puma600_gravity(const double q[6], double g[6]) {
   (void)q;
   const double s2 = std::sin(q[1]);
@@ -6150,19 +6150,19 @@ extern "C" void puma600_gravity(const double q[6], double g[6]) {
   const double c4 = std::cos(q[3]);
   const double s5 = std::sin(q[4]);
   const double c5 = std::cos(q[4]);
-  const double t1 = -(c2 * s3 + c3 * s2);
-  const double t2 = c2 * c3 - s2 * s3;
-  const double t3 = 0.01905 * (c2 * c3 - s2 * s3);
+  // ---- angle sums of parallel axes 2 and 3 ----
+  const double s23 = c2 * s3 + c3 * s2;
+  const double c23 = c2 * c3 - s2 * s3;
   g[0] = 0.0;
-  g[1] = 0.955559976 * t2 + 1.02381426 * s2 + 8.4353861305 * t1 - 0.028243152 * (c4 * s5 * t2 - c5 * t1) - 37.2220226735 * c2 - 59.3302325 * t3;
-  g[2] = (0.233520853125 * s3 - 5.2931393375 * c3) * s2 + 0.955559976 * t2 + 3.142246793 * t1 - (0.233520853125 * c3 + 5.2931393375 * s3) * c2 - 0.028243152 * ((c3 * c4 * s5 + c5 * s3) * c2 + (c3 * c5 - c4 * s3 * s5) * s2) - 47.07192 * t3;
-  g[3] = -0.028243152 * s4 * s5 * t1;
-  g[4] = 0.028243152 * (c4 * c5 * t1 - s5 * t2);
+  g[1] = 1.02381426 * s2 - 0.028243152 * (c23 * c4 * s5 + c5 * s23) - 0.174680953125 * c23 - 37.2220226735 * c2 - 8.4353861305 * s23;
+  g[2] = (0.233520853125 * s3 - 5.2931393375 * c3) * s2 + 0.0588399 * c23 - (0.233520853125 * c3 + 5.2931393375 * s3) * c2 - 0.028243152 * ((c3 * c4 * s5 + c5 * s3) * c2 + (c3 * c5 - c4 * s3 * s5) * s2) - 3.142246793 * s23;
+  g[3] = 0.028243152 * s23 * s4 * s5;
+  g[4] = -(0.028243152 * (c23 * s5 + c4 * c5 * s23));
   g[5] = 0.0;
 }
 
 // G(q), the gravity loading vector of section II-4
-// ops: 41 mul, 20 add, 0 div, 4 sin, 4 cos
+// ops: 36 mul, 17 add, 0 div, 4 sin, 4 cos
 extern "C" void puma600_gravity_f(const float q[6], float g[6]) {
   (void)q;
   const float s2 = std::sin(q[1]);
@@ -6173,14 +6173,14 @@ extern "C" void puma600_gravity_f(const float q[6], float g[6]) {
   const float c4 = std::cos(q[3]);
   const float s5 = std::sin(q[4]);
   const float c5 = std::cos(q[4]);
-  const float t1 = -(c2 * s3 + c3 * s2);
-  const float t2 = c2 * c3 - s2 * s3;
-  const float t3 = 0.01905f * (c2 * c3 - s2 * s3);
+  // ---- angle sums of parallel axes 2 and 3 ----
+  const float s23 = c2 * s3 + c3 * s2;
+  const float c23 = c2 * c3 - s2 * s3;
   g[0] = 0.0f;
-  g[1] = 0.95555997f * t2 + 1.0238142f * s2 + 8.435386f * t1 - 0.028243152f * (c4 * s5 * t2 - c5 * t1) - 37.222023f * c2 - 59.33023f * t3;
-  g[2] = (0.23352085f * s3 - 5.2931395f * c3) * s2 + 0.95555997f * t2 + 3.1422467f * t1 - (0.23352085f * c3 + 5.2931395f * s3) * c2 - 0.028243152f * ((c3 * c4 * s5 + c5 * s3) * c2 + (c3 * c5 - c4 * s3 * s5) * s2) - 47.07192f * t3;
-  g[3] = -0.028243152f * s4 * s5 * t1;
-  g[4] = 0.028243152f * (c4 * c5 * t1 - s5 * t2);
+  g[1] = 1.0238142f * s2 - 0.028243152f * (c23 * c4 * s5 + c5 * s23) - 0.17468095f * c23 - 37.222023f * c2 - 8.435386f * s23;
+  g[2] = (0.23352085f * s3 - 5.2931395f * c3) * s2 + 0.0588399f * c23 - (0.23352085f * c3 + 5.2931395f * s3) * c2 - 0.028243152f * ((c3 * c4 * s5 + c5 * s3) * c2 + (c3 * c5 - c4 * s3 * s5) * s2) - 3.1422467f * s23;
+  g[3] = 0.028243152f * s23 * s4 * s5;
+  g[4] = -(0.028243152f * (c23 * s5 + c4 * c5 * s23));
   g[5] = 0.0f;
 }
 
