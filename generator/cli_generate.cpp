@@ -1,7 +1,9 @@
 // dyngen generate: flat C++ torque functions from a robot file.
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -50,6 +52,8 @@ void add_generate_command(CLI::App& app) {
       for (const std::string& f : a->formulations) {
         const auto parsed = formulation_from_name(f);
         if (!parsed) throw UsageError(fmt::format("--formulation: unknown formulation '{}'", f));
+        if (std::find(o.formulations.begin(), o.formulations.end(), *parsed) != o.formulations.end())
+          throw UsageError(fmt::format("--formulation: '{}' given twice", f));
         o.formulations.push_back(*parsed);
         extra += " --formulation " + f;
       }
@@ -65,15 +69,17 @@ void add_generate_command(CLI::App& app) {
     if (a->no_trig) extra += " --no-trig";
     if (a->no_cse) extra += " --no-cse";
     if (a->no_factor) extra += " --no-factor";
-    o.source_name = a->path;
+    // The path as given, normalized (./robots/x.toml and robots/x.toml give the same bytes).
+    const std::string source = std::filesystem::path(a->path).lexically_normal().generic_string();
+    o.source_name = source;
     o.source_sha256 = gen::sha256_hex(read_bytes(a->path));
-    o.regenerate = fmt::format("dyngen generate {}{}", a->path, extra);
+    o.regenerate = fmt::format("dyngen generate {}{}", source, extra);
     const std::string out = a->out.empty() ? "generated/" + r.robot.name : a->out;
     const gen::Progress progress = [a](const std::string& line) {
       if (!a->quiet) fmt::print(stderr, "dyngen: {}\n", line);
     };
     const gen::GenerateResult result = gen::generate(r.robot, o, progress);
-    gen::write_files(out, result.files);
+    gen::write_files(out, result.files, gen::output_names(r.robot));
     if (a->quiet) return;
     fmt::print(stderr, "dyngen: wrote {} files to {} in {:.2f} s (expand {:.2f} s, simplify {:.2f} s, emit {:.2f} s)\n",
                result.files.size(), out, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),

@@ -4,6 +4,7 @@
 #include <openssl/evp.h>
 
 #include <chrono>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -173,7 +174,7 @@ GenerateResult generate(const RobotDescription& robot, const GenerateOptions& op
     double t_expand = 0, t_simplify = 0;
     // Record under each naming policy and keep, per function, the program with the fewest operations.
     std::vector<FunctionSpec> specs;
-    for (const auto [keep, angle_sums] : kCandidates) {
+    for (const auto& [keep, angle_sums] : kCandidates) {
       if (angle_sums && (symbols.angle_sums.empty() || !options.simplify.trig)) continue;
       SimplifyOptions o = options.simplify;
       o.keep_ops = keep;
@@ -247,7 +248,8 @@ std::string sha256_hex(const std::string& bytes) {
   return hex;
 }
 
-void write_files(const std::string& dir, const std::vector<GeneratedFile>& files) {
+void write_files(const std::string& dir, const std::vector<GeneratedFile>& files,
+                 const std::vector<std::string>& owned) {
   namespace fs = std::filesystem;
   fs::path out = fs::path(dir).lexically_normal();
   if (out.filename().empty()) out = out.parent_path();  // "a/b/" is the directory a/b
@@ -257,7 +259,19 @@ void write_files(const std::string& dir, const std::vector<GeneratedFile>& files
   std::error_code ec;
   const bool created = fs::create_directory(out, ec);
   if (!fs::is_directory(out)) throw OutputError(fmt::format("{}: cannot create the output directory", dir));
-  std::vector<fs::path> temporaries;
+  // Three steps, each undone on failure: write temporaries; move the old files aside; move the
+  // new ones in. Only then are the old files, and outputs of an earlier run that this one no
+  // longer makes, removed.
+  std::vector<fs::path> temporaries, set_aside, moved_in;
+  auto undo = [&] {
+    for (const fs::path& f : moved_in) fs::remove(f, ec);
+    for (const fs::path& old : set_aside) {
+      std::string name = old.filename().string();  // ".x.cpp.old" -> "x.cpp"
+      fs::rename(old, out / name.substr(1, name.size() - 5), ec);
+    }
+    for (const fs::path& t : temporaries) fs::remove(t, ec);
+    if (created) fs::remove(out, ec);  // only if empty
+  };
   try {
     for (const GeneratedFile& f : files) {
       const fs::path tmp = out / ("." + f.filename + ".tmp");
@@ -267,15 +281,33 @@ void write_files(const std::string& dir, const std::vector<GeneratedFile>& files
       s.close();
       if (!s) throw OutputError(fmt::format("{}: cannot write (is the directory writable?)", tmp.string()));
     }
+    for (const GeneratedFile& f : files) {
+      if (!fs::exists(out / f.filename)) continue;
+      const fs::path old = out / ("." + f.filename + ".old");
+      fs::rename(out / f.filename, old, ec);
+      if (ec) throw OutputError(fmt::format("{}: cannot replace: {}", (out / f.filename).string(), ec.message()));
+      set_aside.push_back(old);
+    }
     for (std::size_t i = 0; i < files.size(); ++i) {
       fs::rename(temporaries[i], out / files[i].filename, ec);
       if (ec) throw OutputError(fmt::format("{}: cannot write: {}", (out / files[i].filename).string(), ec.message()));
+      moved_in.push_back(out / files[i].filename);
     }
   } catch (...) {
-    for (const fs::path& t : temporaries) fs::remove(t, ec);
-    if (created) fs::remove(out, ec);  // only if empty: nothing of ours is left in it
+    undo();
     throw;
   }
+  for (const fs::path& old : set_aside) fs::remove(old, ec);
+  for (const std::string& name : owned) {
+    const bool written = std::any_of(files.begin(), files.end(), [&](const GeneratedFile& f) { return f.filename == name; });
+    if (!written) fs::remove(out / name, ec);
+  }
+}
+
+std::vector<std::string> output_names(const RobotDescription& robot) {
+  std::vector<std::string> names{robot.name + "_dynamics.h"};
+  for (Formulation f : kFormulations) names.push_back(fmt::format("{}_{}.cpp", robot.name, name(f)));
+  return names;
 }
 
 }  // namespace dyngen::gen

@@ -65,7 +65,11 @@ struct OutputError : std::runtime_error {
 };
 
 /// Writes every file into dir (created if its parent exists) through temporaries renamed at
-/// the end, so a failure leaves no half-written output. Throws OutputError.
-void write_files(const std::string& dir, const std::vector<GeneratedFile>& files);
+/// the end; a failure restores what was there. Files in `owned` that this run did not write
+/// (a formulation generated before, not now) are removed. Throws OutputError.
+void write_files(const std::string& dir, const std::vector<GeneratedFile>& files,
+                 const std::vector<std::string>& owned);
+/// Every file name generate() can write for this arm.
+std::vector<std::string> output_names(const RobotDescription& robot);
 
 }  // namespace dyngen::gen

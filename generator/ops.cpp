@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <charconv>
+#include <cstdlib>
 #include <set>
 
 namespace dyngen::gen {
@@ -32,7 +33,7 @@ void count(const ex& e, OpCount& n, bool factor);
 void count_product(const Product& p, OpCount& n, bool factor) {
   long factors = is_unit(p.coefficient) ? 0 : 1, divisors = 0;
   for (const auto& [base, k] : p.factors) {
-    count(base, n, factor);
+    for (long j = 0; j < std::abs(k); ++j) count(base, n, factor);  // printed |k| times
     if (k > 0) factors += k;
     else divisors -= k;
   }
@@ -58,7 +59,7 @@ void count(const ex& e, OpCount& n, bool factor) {
 
 }  // namespace
 
-Product product_form(const ex& e, bool factor) {
+Product product_form(const ex& e, bool /*factor: grouping only, see coefficient_key*/) {
   Product p;
   auto take = [&](const ex& f) {
     if (is_a<GiNaC::numeric>(f)) {
@@ -76,7 +77,9 @@ Product product_form(const ex& e, bool factor) {
   } else {
     take(e);
   }
-  if (!factor || is_unit(p.coefficient)) return p;
+  // Pushing the content back is not optional: GiNaC's content can be a tiny rational times sums
+  // of huge integers (1.7e-16 * (1e16 x + ...)), which float cannot even represent.
+  if (is_unit(p.coefficient)) return p;
   std::size_t sums = 0, at = 0;
   for (std::size_t i = 0; i < p.factors.size(); ++i)
     if (is_a<GiNaC::add>(p.factors[i].first) && p.factors[i].second == 1) ++sums, at = i;

@@ -26,7 +26,7 @@ struct OpCount {
   std::string str() const;  // "198 mul, 161 add, 0 div, 6 sin, 6 cos"
 };
 
-/// With factor off, no grouping by coefficient and no content pushed back into sums.
+/// With factor off, terms are not grouped by coefficient.
 OpCount count_ops(const GiNaC::ex& e, bool factor = true);
 
 /// A product as the emitter writes it: a coefficient, then factors base^k (k a non-zero

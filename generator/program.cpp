@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <cstdlib>
 #include <map>
 
 namespace dyngen::gen {
@@ -30,6 +31,11 @@ Index index_of(const Program& p) {
 template <class F> void for_each_temp(const ex& e, const Index& index, F&& use) {
   if (GiNaC::is_a<GiNaC::symbol>(e)) {
     if (auto it = index.find(e); it != index.end()) use(it->second);
+    return;
+  }
+  if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::symbol>(e.op(0))) {  // t^k is printed t * ... * t
+    const long k = GiNaC::ex_to<GiNaC::numeric>(e.op(1)).to_long();
+    for (long j = 0; j < std::abs(k); ++j) for_each_temp(e.op(0), index, use);
     return;
   }
   for (const ex& child : e) for_each_temp(child, index, use);

@@ -38,8 +38,8 @@ thread_local Tape* active_tape = nullptr;
 }
 
 Tape* current_tape() { return active_tape; }
-Recording::Recording(Tape& tape) { active_tape = &tape; }
-Recording::~Recording() { active_tape = nullptr; }
+Recording::Recording(Tape& tape) : previous_(active_tape) { active_tape = &tape; }
+Recording::~Recording() { active_tape = previous_; }
 
 Tape::Tape(const SymbolTable& symbols, const SimplifyOptions& options) : symbols_(symbols), options_(options) {}
 

@@ -85,6 +85,9 @@ class Recording {
   ~Recording();
   Recording(const Recording&) = delete;
   Recording& operator=(const Recording&) = delete;
+
+ private:
+  Tape* previous_;
 };
 Tape* current_tape();
 

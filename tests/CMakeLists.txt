@@ -21,7 +21,9 @@ gtest_discover_tests(dyngen_tests DISCOVERY_TIMEOUT 60)
 # ---- every arm in robots/, generated into the build tree with the firmware flags ----
 set(strict_flags -Wall -Wextra -Wpedantic -Wconversion -Werror -fno-exceptions -fno-rtti)
 set(formulations lagrange_euler recursive_lagrange recursive_lagrange_3x3 newton_euler improved_newton_euler)
-file(GLOB robot_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/*.toml)
+# robots/ and the test arms of tests/data/arms (prismatic first, modified DH with prismatic joints,
+# one joint), which exercise what the real arms do not.
+file(GLOB robot_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/*.toml ${CMAKE_CURRENT_SOURCE_DIR}/data/arms/*.toml)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set(REGISTRY_INCLUDES "")
 set(REGISTRY_ENTRIES "")
@@ -29,6 +31,7 @@ set(c99_includes "")
 set(generated_libraries "")
 foreach(robot_file ${robot_files})
   get_filename_component(robot ${robot_file} NAME_WE)
+  file(RELATIVE_PATH robot_path ${PROJECT_SOURCE_DIR} ${robot_file})
   set(out ${CMAKE_CURRENT_BINARY_DIR}/generated/${robot})
   set(sources "")
   foreach(f ${formulations})
@@ -58,7 +61,7 @@ foreach(robot_file ${robot_files})
     string(APPEND flsc "${robot}_${f}_tau_sc_f, ")
   endforeach()
   string(APPEND REGISTRY_ENTRIES
-    "      {\"${robot}\", \"robots/${robot}.toml\",\n"
+    "      {\"${robot}\", \"${robot_path}\",\n"
     "       {{${d}}, {${dsc}}, ${robot}_inertia_matrix, ${robot}_coriolis_centrifugal, ${robot}_gravity},\n"
     "       {{${fl}}, {${flsc}}, ${robot}_inertia_matrix_f, ${robot}_coriolis_centrifugal_f, ${robot}_gravity_f}},\n")
 endforeach()
@@ -89,5 +92,5 @@ add_test(NAME generated_matches_committed_and_is_deterministic
   COMMAND ${CMAKE_COMMAND} -DDYNGEN=$<TARGET_FILE:dyngen> -DSOURCE=${PROJECT_SOURCE_DIR}
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/drift -P ${CMAKE_CURRENT_SOURCE_DIR}/drift.cmake)
 add_test(NAME command_line
-  COMMAND ${CMAKE_COMMAND} -DDYNGEN=$<TARGET_FILE:dyngen> -DSOURCE=${PROJECT_SOURCE_DIR}
+  COMMAND ${CMAKE_COMMAND} -DDYNGEN=$<TARGET_FILE:dyngen> -DSOURCE=${PROJECT_SOURCE_DIR} -DCXX=${CMAKE_CXX_COMPILER}
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli -P ${CMAKE_CURRENT_SOURCE_DIR}/command_line.cmake)

@@ -77,6 +77,30 @@ if(NOT written STREQUAL "puma600_dynamics.h;puma600_improved_newton_euler.cpp")
 endif()
 run(generate_progress ok "expand.*simplify.*emit.*puma600_improved_newton_euler_tau" generate robots/puma600.toml --out "${WORK}/all")
 
+# Every simplification switch and the float-only output still give firmware-clean code.
+foreach(flags "--no-fold" "--no-trig" "--no-cse" "--no-factor" "--scalar;float")
+  string(REPLACE ";" "_" tag "${flags}")
+  run(generate${tag} ok "" generate tests/data/arms/prismatic_first.toml --out "${WORK}/flags${tag}" --quiet ${flags})
+  file(GLOB sources "${WORK}/flags${tag}/*.cpp")
+  foreach(src ${sources})
+    execute_process(COMMAND "${CXX}" -std=c++17 -Wall -Wextra -Wpedantic -Wconversion -Werror -fno-exceptions -fno-rtti
+                            -c "${src}" -o "${src}.o" -I "${WORK}/flags${tag}"
+                    RESULT_VARIABLE rc ERROR_VARIABLE err)
+    if(NOT rc EQUAL 0)
+      list(APPEND failures "generate ${flags}: ${src} does not compile: ${err}")
+    endif()
+  endforeach()
+endforeach()
+
+# A repeated formulation is a usage error; regenerating fewer formulations removes the others.
+run(generate_twice fail "given twice" generate robots/puma600.toml --out "${WORK}/twice" --formulation improved_newton_euler
+    --formulation newton_euler --formulation newton_euler --quiet)
+run(generate_fewer ok "" generate robots/puma600.toml --out "${WORK}/all" --formulation newton_euler --quiet)
+file(GLOB left RELATIVE "${WORK}/all" "${WORK}/all/*")
+if(NOT left STREQUAL "puma600_dynamics.h;puma600_newton_euler.cpp")
+  list(APPEND failures "generate_fewer: ${WORK}/all holds [${left}]")
+endif()
+
 if(failures)
   list(JOIN failures "\n  " text)
   message(FATAL_ERROR "command line:\n  ${text}")

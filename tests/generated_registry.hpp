@@ -20,7 +20,7 @@ template <class T> struct GeneratedFunctions {
 
 struct GeneratedArm {
   std::string name;  // robot name = file stem
-  std::string file;  // robots/<name>.toml
+  std::string file;  // the robot file, relative to the repository
   GeneratedFunctions<double> d;
   GeneratedFunctions<float> f;
 };

@@ -2,11 +2,12 @@
  * source       robots/panda_mdh.toml  sha256 b9ab0e5e94fa9604b190d462523e87e6cc4cc85f96088352dc973b53bd7d5d00
  * regenerate   dyngen generate robots/panda_mdh.toml
  *
- * Inverse dynamics of the 7-joint arm "panda_mdh": joint torques tau from q, qd, qdd, by
- * each formulation of the seed paper. Arrays hold one value per joint, joint 1 first; D is row-major.
- * Every function has a float twin with the suffix _f. The _tau_sc variants take
- * s[i] = sin q_i and c[i] = cos q_i instead of q, for controllers that have them already; for
- * a prismatic joint i, s[i] carries q_i and c[i] is unused. C-callable, no allocation.
+ * Inverse dynamics of the 7-joint arm "panda_mdh": joint torques tau from q, qd, qdd,
+ * by each formulation of the seed paper.
+ * Arrays hold one value per joint, joint 1 first; D is row-major. Every function has a float twin with the suffix _f.
+ * The _tau_sc variants take s[i] = sin q_i and c[i] = cos q_i instead of q, for controllers
+ * that have them already; for a prismatic joint i, s[i] carries q_i and c[i] is unused.
+ * C-callable, no allocation.
  */
 #ifndef PANDA_MDH_DYNAMICS_H
 #define PANDA_MDH_DYNAMICS_H

@@ -2,11 +2,12 @@
  * source       robots/puma560_mdh.toml  sha256 c79cdb619295bcb23f7e1db2f4e7faa9af6bb996b23f8dec155f4dce02c4f45f
  * regenerate   dyngen generate robots/puma560_mdh.toml
  *
- * Inverse dynamics of the 6-joint arm "puma560_mdh": joint torques tau from q, qd, qdd, by
- * each formulation of the seed paper. Arrays hold one value per joint, joint 1 first; D is row-major.
- * Every function has a float twin with the suffix _f. The _tau_sc variants take
- * s[i] = sin q_i and c[i] = cos q_i instead of q, for controllers that have them already; for
- * a prismatic joint i, s[i] carries q_i and c[i] is unused. C-callable, no allocation.
+ * Inverse dynamics of the 6-joint arm "puma560_mdh": joint torques tau from q, qd, qdd,
+ * by each formulation of the seed paper.
+ * Arrays hold one value per joint, joint 1 first; D is row-major. Every function has a float twin with the suffix _f.
+ * The _tau_sc variants take s[i] = sin q_i and c[i] = cos q_i instead of q, for controllers
+ * that have them already; for a prismatic joint i, s[i] carries q_i and c[i] is unused.
+ * C-callable, no allocation.
  */
 #ifndef PUMA560_MDH_DYNAMICS_H
 #define PUMA560_MDH_DYNAMICS_H

@@ -2,11 +2,12 @@
  * source       robots/puma600.toml  sha256 b36c7fb497f8a738051cf411e9bbdfea5b9c0a95126731aa5814a2b03cb6ca86
  * regenerate   dyngen generate robots/puma600.toml
  *
- * Inverse dynamics of the 6-joint arm "puma600": joint torques tau from q, qd, qdd, by
- * each formulation of the seed paper. Arrays hold one value per joint, joint 1 first; D is row-major.
- * Every function has a float twin with the suffix _f. The _tau_sc variants take
- * s[i] = sin q_i and c[i] = cos q_i instead of q, for controllers that have them already; for
- * a prismatic joint i, s[i] carries q_i and c[i] is unused. C-callable, no allocation.
+ * Inverse dynamics of the 6-joint arm "puma600": joint torques tau from q, qd, qdd,
+ * by each formulation of the seed paper.
+ * Arrays hold one value per joint, joint 1 first; D is row-major. Every function has a float twin with the suffix _f.
+ * The _tau_sc variants take s[i] = sin q_i and c[i] = cos q_i instead of q, for controllers
+ * that have them already; for a prismatic joint i, s[i] carries q_i and c[i] is unused.
+ * C-callable, no allocation.
  */
 #ifndef PUMA600_DYNAMICS_H
 #define PUMA600_DYNAMICS_H

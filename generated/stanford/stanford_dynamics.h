@@ -2,11 +2,12 @@
  * source       robots/stanford.toml  sha256 21dd47eedd6fed81b4864cfe284a9a7a6e0505a7349b9a09ef2d610cf4bd8b71
  * regenerate   dyngen generate robots/stanford.toml
  *
- * Inverse dynamics of the 6-joint arm "stanford": joint torques tau from q, qd, qdd, by
- * each formulation of the seed paper. Arrays hold one value per joint, joint 1 first; D is row-major.
- * Every function has a float twin with the suffix _f. The _tau_sc variants take
- * s[i] = sin q_i and c[i] = cos q_i instead of q, for controllers that have them already; for
- * a prismatic joint i, s[i] carries q_i and c[i] is unused. C-callable, no allocation.
+ * Inverse dynamics of the 6-joint arm "stanford": joint torques tau from q, qd, qdd,
+ * by each formulation of the seed paper.
+ * Arrays hold one value per joint, joint 1 first; D is row-major. Every function has a float twin with the suffix _f.
+ * The _tau_sc variants take s[i] = sin q_i and c[i] = cos q_i instead of q, for controllers
+ * that have them already; for a prismatic joint i, s[i] carries q_i and c[i] is unused.
+ * C-callable, no allocation.
  */
 #ifndef STANFORD_DYNAMICS_H
 #define STANFORD_DYNAMICS_H
