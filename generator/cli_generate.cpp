@@ -27,7 +27,7 @@ void add_generate_command(CLI::App& app) {
   struct Args {
     std::string path, out, scalar = "both";
     std::vector<std::string> formulations;
-    bool quiet = false, strict = false, no_fold = false, no_trig = false, no_cse = false, no_factor = false;
+    bool quiet = false, list_outputs = false, strict = false, no_fold = false, no_trig = false, no_cse = false, no_factor = false;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("robot", a->path, "Robot file (.toml)")->required();
@@ -36,6 +36,9 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("--scalar", a->scalar, "double, float or both")->check(CLI::IsMember({"double", "float", "both"}));
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->add_flag("--strict", a->strict, "Treat warnings as errors");
+  cmd->add_flag("--list-outputs", a->list_outputs,
+                "Print the names of the files that would be written, one per line, and write nothing "
+                "(for build systems)");
   cmd->add_flag("--no-fold", a->no_fold, "Keep robot constants symbolic until emission (shows what folding saves)");
   cmd->add_flag("--no-trig", a->no_trig, "No trigonometric identities");
   cmd->add_flag("--no-cse", a->no_cse, "No common-subexpression elimination");
@@ -75,6 +78,11 @@ void add_generate_command(CLI::App& app) {
     o.source_sha256 = gen::sha256_hex(read_bytes(a->path));
     o.regenerate = fmt::format("dyngen generate {}{}", source, extra);
     const std::string out = a->out.empty() ? "generated/" + r.robot.name : a->out;
+    if (a->list_outputs) {
+      fmt::print("{}_dynamics.h\n", r.robot.name);
+      for (Formulation f : o.formulations) fmt::print("{}_{}.cpp\n", r.robot.name, name(f));
+      return;
+    }
     const gen::Progress progress = [a](const std::string& line) {
       if (!a->quiet) fmt::print(stderr, "dyngen: {}\n", line);
     };
