@@ -80,10 +80,18 @@ Product product_form(const ex& e, bool /*factor: grouping only, see coefficient_
   // Pushing the content back is not optional: GiNaC's content can be a tiny rational times sums
   // of huge integers (1.7e-16 * (1e16 x + ...)), which float cannot even represent.
   if (is_unit(p.coefficient)) return p;
-  std::size_t sums = 0, at = 0;
+  // Such contents are far from any physical constant (URDF data, whose constants are 15-digit
+  // decimals, gives 1.6e-36 * (2.5e35 c2 + ...)): those go into the sum even when that costs a
+  // product, or float code could not hold them.
+  const double magnitude = GiNaC::abs(p.coefficient).to_double();
+  const bool extreme = magnitude < 1e-15 || magnitude > 1e15;
+  std::size_t sums = 0, at = p.factors.size();
   for (std::size_t i = 0; i < p.factors.size(); ++i)
-    if (is_a<GiNaC::add>(p.factors[i].first) && p.factors[i].second == 1) ++sums, at = i;
-  if (sums == 1 && worth_distributing(p.factors[at].first)) {
+    if (is_a<GiNaC::add>(p.factors[i].first) && p.factors[i].second == 1) {
+      if (at == p.factors.size()) at = i;
+      ++sums;
+    }
+  if ((sums == 1 && worth_distributing(p.factors[at].first)) || (sums >= 1 && extreme)) {
     ex scaled = 0;  // c times each term; expand() would also multiply out nested products
     for (const ex& term : p.factors[at].first) scaled += p.coefficient * term;
     p.factors[at].first = scaled;
