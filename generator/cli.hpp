@@ -2,6 +2,9 @@
 #pragma once
 #include <CLI/CLI.hpp>
 #include <string>
+#include <vector>
+
+#include "dyngen/urdf_file.hpp"
 
 namespace dyngen::cli {
 
@@ -9,6 +12,18 @@ namespace dyngen::cli {
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+/// The robot positional and the options that read it: --strict, and URDF's --base, --tip,
+/// --gravity, --lock.
+struct RobotArgs {
+  std::string path, base, tip, gravity;
+  std::vector<std::string> locks;
+  bool strict = false;
+  std::string options_text() const;  // the URDF options as given, for "regenerate with" lines
+};
+void add_robot_options(CLI::App* cmd, RobotArgs& args);
+/// Loads the robot (either kind of file); prints its warnings on stderr unless told not to.
+LoadResult load_robot(const RobotArgs& args, bool print_warnings = true);
 
 void add_check_command(CLI::App& app);
 void add_eval_command(CLI::App& app);

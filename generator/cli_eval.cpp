@@ -29,12 +29,6 @@ std::vector<double> parse_vector(const std::string& text, const std::string& opt
 
 namespace {
 
-LoadResult load(const std::string& path, bool strict) {
-  LoadResult r = load_robot_file(path, {.strict = strict});
-  for (const std::string& w : r.warnings) fmt::print(stderr, "dyngen: warning: {}\n", w);
-  return r;
-}
-
 JointVector<double> joint_vector(const std::string& text, const std::string& option, int dof) {
   const std::vector<double> v = parse_vector(text, option);
   if (static_cast<int>(v.size()) != dof)
@@ -51,33 +45,40 @@ std::string format_torques(const JointVector<double>& tau, const char* separator
 }
 
 void print_summary(const RobotDescription& r, std::size_t warnings) {
-  fmt::print("{}: {} joints, {} DH, gravity ({:g}, {:g}, {:g}) m/s^2, from {}\n", r.name, r.dof(),
-             r.convention == Convention::standard ? "standard (Paul)" : "modified (Craig)", r.gravity[0],
+  const bool urdf = r.convention == Convention::transforms;
+  const char* kind = urdf ? "URDF chain" : r.convention == Convention::standard ? "standard (Paul) DH" : "modified (Craig) DH";
+  fmt::print("{}: {} joints, {}, gravity ({:g}, {:g}, {:g}) m/s^2, from {}\n", r.name, r.dof(), kind, r.gravity[0],
              r.gravity[1], r.gravity[2], r.source);
-  fmt::print("{:>5} {:>9} {:>8} {:>9} {:>9} {:>8} {:>8}  {:<26} {}\n", "joint", "type", "alpha", "a", "d", "theta",
-             "mass", "com", "Ixx Iyy Izz");
+  if (urdf)
+    fmt::print("{:>5} {:<24} {:>9} {:>8}  {:<30} {}\n", "joint", "URDF joint", "type", "mass", "com (frame i)",
+               "Ixx Iyy Izz");
+  else
+    fmt::print("{:>5} {:>9} {:>8} {:>9} {:>9} {:>8} {:>8}  {:<26} {}\n", "joint", "type", "alpha", "a", "d", "theta",
+               "mass", "com", "Ixx Iyy Izz");
   double total = 0;
   for (int i = 0; i < r.dof(); ++i) {
     const LinkDescription& L = r.links[static_cast<std::size_t>(i)];
     total += L.mass;
     const std::string com = fmt::format("({:g}, {:g}, {:g})", L.com[0], L.com[1], L.com[2]);
-    fmt::print("{:>5} {:>9} {:>8g} {:>9g} {:>9g} {:>8g} {:>8g}  {:<26} {:g} {:g} {:g}\n", i + 1,
-               L.joint == JointType::revolute ? "revolute" : "prismatic", L.alpha_deg, L.a, L.d, L.theta_deg, L.mass,
-               com, L.inertia[0], L.inertia[1], L.inertia[2]);
+    const char* type = L.joint == JointType::revolute ? "revolute" : "prismatic";
+    if (urdf)
+      fmt::print("{:>5} {:<24} {:>9} {:>8g}  {:<30} {:g} {:g} {:g}\n", i + 1, L.joint_name, type, L.mass, com,
+                 L.inertia[0], L.inertia[1], L.inertia[2]);
+    else
+      fmt::print("{:>5} {:>9} {:>8g} {:>9g} {:>9g} {:>8g} {:>8g}  {:<26} {:g} {:g} {:g}\n", i + 1, type, L.alpha_deg,
+                 L.a, L.d, L.theta_deg, L.mass, com, L.inertia[0], L.inertia[1], L.inertia[2]);
   }
-  fmt::print("total mass {:g} kg; {} warning(s)\n", total, warnings);
+  fmt::print("total moving mass {:g} kg; {} warning(s)\n", total, warnings);
 }
 
 }  // namespace
 
 void add_check_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("check", "Validate a robot file and print a summary");
-  auto path = std::make_shared<std::string>();
-  auto strict = std::make_shared<bool>(false);
-  cmd->add_option("robot", *path, "Robot file (.toml)")->required();
-  cmd->add_flag("--strict", *strict, "Treat warnings as errors");
+  auto robot = std::make_shared<RobotArgs>();
+  add_robot_options(cmd, *robot);
   cmd->callback([=] {
-    const LoadResult r = load(*path, *strict);
+    const LoadResult r = load_robot(*robot);
     print_summary(r.robot, r.warnings.size());
   });
 }
@@ -85,12 +86,13 @@ void add_check_command(CLI::App& app) {
 void add_eval_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("eval", "Joint torques from the interpreted formulations");
   struct Args {
-    std::string path, formulation = "all", q, qd, qdd;
+    RobotArgs robot;
+    std::string formulation = "all", q, qd, qdd;
     std::string precision = "quad";
-    bool json = false, strict = false;
+    bool json = false;
   };
   auto a = std::make_shared<Args>();
-  cmd->add_option("robot", a->path, "Robot file (.toml)")->required();
+  add_robot_options(cmd, a->robot);
   cmd->add_option("--formulation", a->formulation, "Formulation name, or all")->capture_default_str();
   cmd->add_option("--q", a->q, "Joint positions q1,q2,... (rad or m)")->required();
   cmd->add_option("--qd", a->qd, "Joint velocities")->required();
@@ -101,7 +103,6 @@ void add_eval_command(CLI::App& app) {
       ->check(CLI::IsMember({"quad", "double"}))
       ->capture_default_str();
   cmd->add_flag("--json", a->json, "Machine-readable output");
-  cmd->add_flag("--strict", a->strict, "Treat warnings as errors");
   cmd->callback([a] {
     std::vector<Formulation> chosen;
     if (a->formulation == "all") {
@@ -113,7 +114,7 @@ void add_eval_command(CLI::App& app) {
       for (Formulation f : kFormulations) known += fmt::format(", {}", name(f));
       throw UsageError(fmt::format("--formulation: unknown formulation '{}' (known: {})", a->formulation, known));
     }
-    const LoadResult r = load(a->path, a->strict);
+    const LoadResult r = load_robot(a->robot);
     const int n = r.robot.dof();
     const JointVector<double> q = joint_vector(a->q, "--q", n), qd = joint_vector(a->qd, "--qd", n),
                               qdd = joint_vector(a->qdd, "--qdd", n);

@@ -25,17 +25,17 @@ std::string read_bytes(const std::string& path) {
 void add_generate_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("generate", "Generate flat C++ torque functions");
   struct Args {
-    std::string path, out, scalar = "both";
+    RobotArgs robot;
+    std::string out, scalar = "both";
     std::vector<std::string> formulations;
-    bool quiet = false, list_outputs = false, strict = false, no_fold = false, no_trig = false, no_cse = false, no_factor = false;
+    bool quiet = false, list_outputs = false, no_fold = false, no_trig = false, no_cse = false, no_factor = false;
   };
   auto a = std::make_shared<Args>();
-  cmd->add_option("robot", a->path, "Robot file (.toml)")->required();
+  add_robot_options(cmd, a->robot);
   cmd->add_option("--out", a->out, "Output directory (default generated/<name>; its parent must exist)");
   cmd->add_option("--formulation", a->formulations, "Formulation to generate (repeatable; default all)");
   cmd->add_option("--scalar", a->scalar, "double, float or both")->check(CLI::IsMember({"double", "float", "both"}));
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
-  cmd->add_flag("--strict", a->strict, "Treat warnings as errors");
   cmd->add_flag("--list-outputs", a->list_outputs,
                 "Print the names of the files that would be written, one per line, and write nothing "
                 "(for build systems)");
@@ -45,11 +45,9 @@ void add_generate_command(CLI::App& app) {
   cmd->add_flag("--no-factor", a->no_factor, "No factoring of shared coefficients");
   cmd->callback([a] {
     const auto t0 = std::chrono::steady_clock::now();
-    const LoadResult r = load_robot_file(a->path, {.strict = a->strict});
-    for (const std::string& w : r.warnings)
-      if (!a->quiet) fmt::print(stderr, "dyngen: warning: {}\n", w);
+    const LoadResult r = load_robot(a->robot, !a->quiet);
     gen::GenerateOptions o;
-    std::string extra;
+    std::string extra = a->robot.options_text();
     if (!a->formulations.empty() && !(a->formulations.size() == 1 && a->formulations[0] == "all")) {
       o.formulations.clear();
       for (const std::string& f : a->formulations) {
@@ -73,9 +71,9 @@ void add_generate_command(CLI::App& app) {
     if (a->no_cse) extra += " --no-cse";
     if (a->no_factor) extra += " --no-factor";
     // The path as given, normalized (./robots/x.toml and robots/x.toml give the same bytes).
-    const std::string source = std::filesystem::path(a->path).lexically_normal().generic_string();
+    const std::string source = std::filesystem::path(a->robot.path).lexically_normal().generic_string();
     o.source_name = source;
-    o.source_sha256 = gen::sha256_hex(read_bytes(a->path));
+    o.source_sha256 = gen::sha256_hex(read_bytes(a->robot.path));
     o.regenerate = fmt::format("dyngen generate {}{}", source, extra);
     const std::string out = a->out.empty() ? "generated/" + r.robot.name : a->out;
     if (a->list_outputs) {

@@ -156,15 +156,12 @@ void print_table(const RobotDescription& robot, const std::vector<Row>& rows) {
 
 void add_ops_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("ops", "Operation counts: interpreted, generated (each step off in turn), published");
-  auto path = std::make_shared<std::string>();
+  auto robot = std::make_shared<RobotArgs>();
   auto json = std::make_shared<bool>(false);
-  auto strict = std::make_shared<bool>(false);
-  cmd->add_option("robot", *path, "Robot file (.toml)")->required();
+  add_robot_options(cmd, *robot);
   cmd->add_flag("--json", *json, "Machine-readable output");
-  cmd->add_flag("--strict", *strict, "Treat warnings as errors");
   cmd->callback([=] {
-    const LoadResult r = load_robot_file(*path, {.strict = *strict});
-    for (const std::string& w : r.warnings) fmt::print(stderr, "dyngen: warning: {}\n", w);
+    const LoadResult r = load_robot(*robot);
     const std::vector<Row> rows = measure(r.robot);
     if (*json)
       print_json(r.robot, rows);

@@ -17,7 +17,7 @@ std::vector<std::string> glue_negative_values(int argc, char** argv) {
   std::vector<std::string> out;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    const bool vector_option = a == "--q" || a == "--qd" || a == "--qdd";
+    const bool vector_option = a == "--q" || a == "--qd" || a == "--qdd" || a == "--gravity";
     if (vector_option && i + 1 < args.size() && args[i + 1].size() > 1 && args[i + 1][0] == '-' &&
         (std::isdigit(static_cast<unsigned char>(args[i + 1][1])) || args[i + 1][1] == '.')) {
       out.push_back(a + "=" + args[i + 1]);

@@ -12,6 +12,16 @@ target_link_libraries(dyngen_runtime
   PUBLIC Eigen3::Eigen
   PRIVATE tomlplusplus::tomlplusplus)
 
+# URDF input (urdfdom; tinyxml, which urdfdom reads with, for line numbers). Kept apart so that
+# a program that only reads robot files does not link them.
+find_package(urdfdom REQUIRED)
+pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
+add_library(dyngen_urdf src/urdf_file.cpp)
+add_library(dyngen::urdf ALIAS dyngen_urdf)
+target_compile_options(dyngen_urdf PRIVATE -Wall -Wextra -Wpedantic)
+target_include_directories(dyngen_urdf SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(dyngen_urdf PUBLIC dyngen_runtime PRIVATE ${urdfdom_LIBRARIES} PkgConfig::TINYXML)
+
 if(DYNGEN_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

@@ -6,7 +6,8 @@ cd "$(dirname "$0")/.."
 build_dir=${1:-build}
 
 packages=(build-essential cmake pkg-config libginac-dev libeigen3-dev libfmt-dev libtomlplusplus-dev
-          libcli11-dev libssl-dev liborocos-kdl-dev libgtest-dev libbenchmark-dev nlohmann-json3-dev)
+          libcli11-dev libssl-dev liborocos-kdl-dev libgtest-dev libbenchmark-dev nlohmann-json3-dev
+          liburdfdom-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

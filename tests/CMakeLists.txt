@@ -29,9 +29,29 @@ set(REGISTRY_INCLUDES "")
 set(REGISTRY_ENTRIES "")
 set(c99_includes "")
 set(generated_libraries "")
+# URDF arms: name|file|options of dyngen generate
+set(urdf_arms
+  "ur5|tests/data/urdf/ur5_robot.urdf|"
+  "panda|tests/data/urdf/panda.urdf|--lock panda_finger_joint1=0 --lock panda_finger_joint2=0.02")
+set(arms "")
 foreach(robot_file ${robot_files})
   get_filename_component(robot ${robot_file} NAME_WE)
   file(RELATIVE_PATH robot_path ${PROJECT_SOURCE_DIR} ${robot_file})
+  list(APPEND arms "${robot}|${robot_path}|")
+endforeach()
+list(APPEND arms ${urdf_arms})
+foreach(arm ${arms})
+  string(REGEX MATCH "^([^|]*)[|]([^|]*)[|](.*)$" matched "${arm}")
+  set(robot ${CMAKE_MATCH_1})
+  set(robot_path ${CMAKE_MATCH_2})
+  separate_arguments(options UNIX_COMMAND "${CMAKE_MATCH_3}")
+  set(robot_file ${PROJECT_SOURCE_DIR}/${robot_path})
+  set(locks "")
+  foreach(o ${options})
+    if(o MATCHES "^(.+)=(.+)$")
+      string(APPEND locks "{\"${CMAKE_MATCH_1}\", ${CMAKE_MATCH_2}}, ")
+    endif()
+  endforeach()
   set(out ${CMAKE_CURRENT_BINARY_DIR}/generated/${robot})
   set(sources "")
   foreach(f ${formulations})
@@ -39,7 +59,7 @@ foreach(robot_file ${robot_files})
   endforeach()
   add_custom_command(
     OUTPUT ${sources} ${out}/${robot}_dynamics.h
-    COMMAND dyngen generate ${robot_file} --out ${out} --quiet
+    COMMAND dyngen generate ${robot_file} ${options} --out ${out} --quiet
     DEPENDS dyngen ${robot_file}
     COMMENT "Generating ${robot}"
     VERBATIM)
@@ -61,7 +81,7 @@ foreach(robot_file ${robot_files})
     string(APPEND flsc "${robot}_${f}_tau_sc_f, ")
   endforeach()
   string(APPEND REGISTRY_ENTRIES
-    "      {\"${robot}\", \"${robot_path}\",\n"
+    "      {\"${robot}\", \"${robot_path}\", {${locks}},\n"
     "       {{${d}}, {${dsc}}, ${robot}_inertia_matrix, ${robot}_coriolis_centrifugal, ${robot}_gravity},\n"
     "       {{${fl}}, {${flsc}}, ${robot}_inertia_matrix_f, ${robot}_coriolis_centrifugal_f, ${robot}_gravity_f}},\n")
 endforeach()
@@ -78,13 +98,17 @@ foreach(lib ${generated_libraries})
   add_dependencies(c99_headers ${lib})
 endforeach()
 
-add_executable(dyngen_generated_tests test_generated.cpp test_emitted_ops.cpp ${CMAKE_CURRENT_BINARY_DIR}/generated_registry.cpp
+find_package(urdfdom REQUIRED)
+add_executable(dyngen_generated_tests test_generated.cpp test_emitted_ops.cpp test_urdf.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated_registry.cpp
   $<TARGET_OBJECTS:c99_headers>)
 target_compile_options(dyngen_generated_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(dyngen_generated_tests PRIVATE DYNGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  DYNGEN_GENERATED_DIR="${CMAKE_CURRENT_BINARY_DIR}/generated")
-target_include_directories(dyngen_generated_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dyngen_generated_tests PRIVATE dyngen::runtime ${generated_libraries} GTest::gtest_main)
+  DYNGEN_GENERATED_DIR="${CMAKE_CURRENT_BINARY_DIR}/generated" DYNGEN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_include_directories(dyngen_generated_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${orocos_kdl_INCLUDE_DIRS})
+target_include_directories(dyngen_generated_tests SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(dyngen_generated_tests PRIVATE dyngen::urdf ${generated_libraries} GTest::gtest_main
+  ${orocos_kdl_LIBRARIES} ${urdfdom_LIBRARIES})
 gtest_discover_tests(dyngen_generated_tests DISCOVERY_TIMEOUT 60)
 
 # ---- the generator's output: committed copy, determinism; the command line ----
@@ -94,3 +118,4 @@ add_test(NAME generated_matches_committed_and_is_deterministic
 add_test(NAME command_line
   COMMAND ${CMAKE_COMMAND} -DDYNGEN=$<TARGET_FILE:dyngen> -DSOURCE=${PROJECT_SOURCE_DIR} -DCXX=${CMAKE_CXX_COMPILER}
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli -P ${CMAKE_CURRENT_SOURCE_DIR}/command_line.cmake)
+

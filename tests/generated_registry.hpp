@@ -2,6 +2,7 @@
 #pragma once
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 template <class T> using TauFunction = void (*)(const T*, const T*, const T*, T*);
@@ -19,8 +20,9 @@ template <class T> struct GeneratedFunctions {
 };
 
 struct GeneratedArm {
-  std::string name;  // robot name = file stem
-  std::string file;  // the robot file, relative to the repository
+  std::string name;  // the robot's name (robot files: their stem)
+  std::string file;  // the robot file (.toml or .urdf), relative to the repository
+  std::vector<std::pair<std::string, double>> locks;  // URDF: joints fixed with --lock
   GeneratedFunctions<double> d;
   GeneratedFunctions<float> f;
 };

@@ -5,7 +5,7 @@
 #include <random>
 
 #include "dyngen/formulations.hpp"
-#include "dyngen/robot_file.hpp"
+#include "dyngen/urdf_file.hpp"
 #include "generated_registry.hpp"
 
 namespace {
@@ -24,7 +24,9 @@ struct Arm {
 };
 
 Arm load(const GeneratedArm& g) {
-  dyngen::RobotDescription r = dyngen::load_robot_file(std::string(DYNGEN_SOURCE_DIR) + "/" + g.file).robot;
+  dyngen::UrdfOptions urdf;
+  urdf.locks = g.locks;
+  dyngen::RobotDescription r = dyngen::load_robot(std::string(DYNGEN_SOURCE_DIR) + "/" + g.file, urdf).robot;
   return {&g, r, dyngen::build_model<double>(r)};
 }
 
@@ -53,7 +55,7 @@ class Generated : public ::testing::TestWithParam<std::size_t> {
   Arm arm() const { return load(generated_arms()[GetParam()]); }
 };
 
-TEST_P(Generated, RobotNameIsItsFileStem) {
+TEST_P(Generated, RobotNameIsTheRegisteredOne) {
   const Arm a = arm();
   EXPECT_EQ(a.robot.name, a.generated->name) << a.generated->file;
 }

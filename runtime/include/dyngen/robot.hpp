@@ -6,7 +6,9 @@
 // The paper's Q_i then applies unchanged (dA/dq = Q A), and frame i sits at the distal end
 // of link i, so p*_i (origin i-1 to origin i, seen from frame i) is constant for revolute
 // joints. Modified DH (Craig 1986) maps onto it by a constant base transform and by moving
-// each link's inertial data from Craig's frame into the distal frame (build_model).
+// each link's inertial data from Craig's frame into the distal frame (build_model). A URDF
+// chain (urdf_file.hpp) is given directly as the C_i and a base rotation, its inertial data
+// already moved into frame i (Convention::transforms).
 #pragma once
 #include <array>
 #include <string>
@@ -17,7 +19,11 @@
 namespace dyngen {
 
 enum class JointType { revolute, prismatic };
-enum class Convention { standard, modified };
+enum class Convention {
+  standard,   // Paul's DH rows, as in the paper
+  modified,   // Craig's DH rows
+  transforms  // no DH rows: each link's C_i given directly (URDF); not a robot-file value
+};
 
 /// One row of the robot file, exactly as written (angles in degrees, SI units).
 struct LinkDescription {
@@ -27,6 +33,10 @@ struct LinkDescription {
   std::array<double, 3> com{};
   std::array<double, 6> inertia{};  // Ixx Iyy Izz Ixy Ixz Iyz about the COM, link-frame axes
   double viscous = 0;
+  // Convention::transforms only: C_i = (R_C row-major, p_C), and com and inertia in frame i.
+  std::array<double, 9> R_C{1, 0, 0, 0, 1, 0, 0, 0, 1};
+  std::array<double, 3> p_C{};
+  std::string joint_name;  // the URDF joint, for messages; empty for robot files
 };
 
 /// A robot file, validated.
@@ -34,6 +44,7 @@ struct RobotDescription {
   std::string name;
   Convention convention = Convention::standard;
   std::array<double, 3> gravity{0, 0, -9.80665};
+  std::array<double, 9> base_rotation{1, 0, 0, 0, 1, 0, 0, 0, 1};  // transforms only: frame 0 in the base frame
   std::vector<LinkDescription> links;
   std::string source;  // path it was read from, for messages and provenance
   int dof() const { return static_cast<int>(links.size()); }
@@ -128,7 +139,17 @@ template <class S> Model<S> build_model(const RobotDescription& robot) {
     const Frame<S> offset = rot_z_deg<S>(row.theta_deg) * trans<S>(0, 0, row.d);
     Frame<S> C;           // C_i
     Frame<S> file_frame;  // the frame the file's com and inertia are given in, seen from frame i
-    if (robot.convention == Convention::standard) {
+    if (robot.convention == Convention::transforms) {
+      C.R << constant<S>(row.R_C[0]), constant<S>(row.R_C[1]), constant<S>(row.R_C[2]),  //
+          constant<S>(row.R_C[3]), constant<S>(row.R_C[4]), constant<S>(row.R_C[5]),     //
+          constant<S>(row.R_C[6]), constant<S>(row.R_C[7]), constant<S>(row.R_C[8]);
+      C.p = Vec3<S>(constant<S>(row.p_C[0]), constant<S>(row.p_C[1]), constant<S>(row.p_C[2]));
+      if (i == 0) {
+        const auto& b = robot.base_rotation;
+        R_base << constant<S>(b[0]), constant<S>(b[1]), constant<S>(b[2]), constant<S>(b[3]), constant<S>(b[4]),
+            constant<S>(b[5]), constant<S>(b[6]), constant<S>(b[7]), constant<S>(b[8]);
+      }
+    } else if (robot.convention == Convention::standard) {
       C = offset * trans<S>(row.a, 0, 0) * rot_x_deg<S>(row.alpha_deg);  // Paul: Rz Tz Tx Rx
     } else {
       // Craig: {i-1}T_i = Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(theta_i) Tz(d_i). Row 1's twist and length

@@ -24,6 +24,14 @@ struct LoadResult {
   std::vector<std::string> warnings;  // "FILE:LINE: links[2].inertia: ..." — the caller prints them
 };
 
+/// What is physically wrong with an inertia tensor (Ixx Iyy Izz Ixy Ixz Iyz): `error` if it is
+/// not positive semi-definite, `warning` if its principal moments violate the triangle
+/// inequality; empty strings if nothing. Shared by every loader.
+struct InertiaProblems {
+  std::string error, warning;
+};
+InertiaProblems inertia_problems(const std::array<double, 6>& inertia);
+
 /// Reads and validates a robot file. Throws RobotFileError.
 LoadResult load_robot_file(const std::string& path, const LoadOptions& options = {});
 

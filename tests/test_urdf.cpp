@@ -1,0 +1,287 @@
+// URDF input: the UR5 and the Panda, as their authors wrote them, against KDL; and every way a
+// URDF can be unusable.
+//
+// The oracle is built here from urdfdom's model, the way kdl_parser does it (one KDL segment per
+// URDF joint, the inertial moved into the child link's frame), and solved with KDL's *tree*
+// RNE, so that side branches (the Panda's hand and fingers) count without any lumping: nothing
+// of dyngen's own conversion (urdf_file.cpp) is used to build it.
+#include <gtest/gtest.h>
+#include <kdl/tree.hpp>
+#include <kdl/treeidsolver_recursive_newton_euler.hpp>
+#include <urdf_parser/urdf_parser.h>
+
+#include <fstream>
+#include <map>
+#include <random>
+#include <sstream>
+
+#include "dyngen/formulations.hpp"
+#include "dyngen/urdf_file.hpp"
+#include "generated_registry.hpp"
+
+namespace {
+
+using dyngen::JointVector;
+using Locks = std::vector<std::pair<std::string, double>>;
+
+std::string data(const std::string& name) { return std::string(DYNGEN_TEST_DATA) + "/urdf/" + name; }
+
+KDL::Frame to_kdl(const urdf::Pose& p) {
+  return {KDL::Rotation::Quaternion(p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w),
+          KDL::Vector(p.position.x, p.position.y, p.position.z)};
+}
+
+KDL::RigidBodyInertia to_kdl(const urdf::InertialSharedPtr& i) {
+  if (!i) return KDL::RigidBodyInertia::Zero();
+  const KDL::Frame origin = to_kdl(i->origin);
+  const KDL::RotationalInertia about_com(i->ixx, i->iyy, i->izz, i->ixy, i->ixz, i->iyz);
+  // KDL wants link-frame axes; URDF gives the inertial frame's: rotate with a massless body.
+  const KDL::RotationalInertia rotated = (origin.M * KDL::RigidBodyInertia(0, KDL::Vector::Zero(), about_com))
+                                             .getRotationalInertia();
+  return KDL::RigidBodyInertia(i->mass, origin.p, rotated);
+}
+
+// A locked joint becomes a fixed segment whose tip frame includes the locked motion.
+void add_children(KDL::Tree& tree, const urdf::Link& link, const std::map<std::string, double>& locks) {
+  for (const urdf::LinkSharedPtr& child : link.child_links) {
+    const urdf::Joint& j = *child->parent_joint;
+    const KDL::Frame origin = to_kdl(j.parent_to_joint_origin_transform);
+    const KDL::Vector axis = origin.M * KDL::Vector(j.axis.x, j.axis.y, j.axis.z);
+    KDL::Joint joint(j.name, KDL::Joint::None);
+    KDL::Frame tip = origin;
+    const bool revolute = j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::CONTINUOUS;
+    const bool prismatic = j.type == urdf::Joint::PRISMATIC;
+    if (const auto lock = locks.find(j.name); lock != locks.end()) {
+      KDL::Vector a(j.axis.x, j.axis.y, j.axis.z);
+      a.Normalize();
+      tip = origin * (revolute ? KDL::Frame(KDL::Rotation::Rot2(a, lock->second)) : KDL::Frame(lock->second * a));
+    } else if (revolute) {
+      joint = KDL::Joint(j.name, origin.p, axis, KDL::Joint::RotAxis);
+    } else if (prismatic) {
+      joint = KDL::Joint(j.name, origin.p, axis, KDL::Joint::TransAxis);
+    }
+    tree.addSegment(KDL::Segment(child->name, joint, tip, to_kdl(child->inertial)), link.name);
+    add_children(tree, *child, locks);
+  }
+}
+
+struct Oracle {
+  KDL::Tree tree;
+  std::vector<std::string> joint_names;  // in dyngen's order
+  std::vector<double> damping;
+  std::map<std::string, unsigned> q_nr;
+
+  Oracle(const std::string& file, const Locks& locks, const dyngen::RobotDescription& robot) {
+    const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(file);
+    if (!model) throw std::runtime_error("urdfdom cannot read " + file);
+    tree = KDL::Tree(model->getRoot()->name);
+    add_children(tree, *model->getRoot(), {locks.begin(), locks.end()});
+    for (const auto& [name, element] : tree.getSegments()) {
+      const KDL::Joint& j = element.segment.getJoint();
+      if (j.getType() != KDL::Joint::None) q_nr[j.getName()] = element.q_nr;
+    }
+    for (const dyngen::LinkDescription& L : robot.links) {
+      joint_names.push_back(L.joint_name);
+      const urdf::JointConstSharedPtr j = model->getJoint(L.joint_name);
+      damping.push_back(j && j->dynamics ? j->dynamics->damping : 0.0);
+    }
+  }
+
+  JointVector<double> tau(const JointVector<double>& q, const JointVector<double>& qd, const JointVector<double>& qdd) {
+    const unsigned n = tree.getNrOfJoints();
+    KDL::JntArray kq(n), kqd(n), kqdd(n), torque(n);
+    for (std::size_t i = 0; i < joint_names.size(); ++i) {
+      const unsigned k = q_nr.at(joint_names[i]);
+      kq(k) = q[static_cast<int>(i)];
+      kqd(k) = qd[static_cast<int>(i)];
+      kqdd(k) = qdd[static_cast<int>(i)];
+    }
+    KDL::TreeIdSolver_RNE solver(tree, KDL::Vector(0, 0, -9.80665));
+    KDL::WrenchMap no_external;
+    if (solver.CartToJnt(kq, kqd, kqdd, no_external, torque) < 0) throw std::runtime_error("KDL tree RNE failed");
+    JointVector<double> out(static_cast<int>(joint_names.size()));
+    for (std::size_t i = 0; i < joint_names.size(); ++i)
+      out[static_cast<int>(i)] = torque(q_nr.at(joint_names[i])) + damping[i] * qd[static_cast<int>(i)];
+    return out;
+  }
+};
+
+struct Case {
+  std::string arm, file;  // registered name, file under tests/data/urdf
+  Locks locks;
+  int dof;
+};
+
+const std::vector<Case>& cases() {
+  static const std::vector<Case> c = {
+      {"ur5", "ur5_robot.urdf", {}, 6},
+      {"panda", "panda.urdf", {{"panda_finger_joint1", 0.0}, {"panda_finger_joint2", 0.02}}, 7},
+  };
+  return c;
+}
+
+const GeneratedArm& generated(const std::string& name) {
+  for (const GeneratedArm& g : generated_arms())
+    if (g.name == name) return g;
+  throw std::runtime_error("not generated in the build tree: " + name);
+}
+
+class UrdfArm : public ::testing::TestWithParam<std::size_t> {};
+
+TEST_P(UrdfArm, EveryFormulationInterpretedAndGeneratedMatchesKdlTree) {
+  const Case& c = cases()[GetParam()];
+  dyngen::UrdfOptions options;
+  options.locks = c.locks;
+  const dyngen::RobotDescription robot = dyngen::load_urdf_file(data(c.file), options).robot;
+  ASSERT_EQ(robot.dof(), c.dof);
+  ASSERT_EQ(robot.name, c.arm);
+  const dyngen::Model<double> model = dyngen::build_model<double>(robot);
+  Oracle oracle(data(c.file), c.locks, robot);
+  const GeneratedArm& g = generated(c.arm);
+  std::mt19937 rng(20261216);
+  std::uniform_real_distribution<double> angle(-3.14159, 3.14159), rate(-2, 2), accel(-5, 5);
+  const int n = robot.dof();
+  double worst = 0;
+  for (int k = 0; k < 300; ++k) {
+    JointVector<double> q(n), qd(n), qdd(n);
+    for (int i = 0; i < n; ++i) q[i] = angle(rng), qd[i] = rate(rng), qdd[i] = accel(rng);
+    const JointVector<double> want = oracle.tau(q, qd, qdd);
+    const double scale = std::max(1.0, want.cwiseAbs().maxCoeff());
+    for (std::size_t f = 0; f < dyngen::kFormulations.size(); ++f) {
+      const JointVector<double> interpreted = dyngen::inverse_dynamics(dyngen::kFormulations[f], model, q, qd, qdd);
+      JointVector<double> emitted(n);
+      g.d.tau[f](q.data(), qd.data(), qdd.data(), emitted.data());
+      for (int i = 0; i < n; ++i) {
+        const double e1 = std::abs(interpreted[i] - want[i]) / scale, e2 = std::abs(emitted[i] - want[i]) / scale;
+        worst = std::max({worst, e1, e2});
+        ASSERT_LT(e1, 1e-9) << c.arm << " interpreted " << dyngen::name(dyngen::kFormulations[f]) << " joint " << i + 1;
+        ASSERT_LT(e2, 1e-9) << c.arm << " generated " << dyngen::name(dyngen::kFormulations[f]) << " joint " << i + 1;
+      }
+    }
+  }
+  RecordProperty("worst_relative_error", std::to_string(worst));
+}
+
+INSTANTIATE_TEST_SUITE_P(RealFiles, UrdfArm, ::testing::Range<std::size_t>(0, 2),
+                         [](const auto& info) { return cases()[info.param].arm; });
+
+// ---- what a URDF can get wrong ----
+
+// A two-link arm; each test breaks one thing in it.
+std::string arm(const std::string& joint2_axis = "0 1 0", const std::string& link2_inertial =
+                    "<inertial><mass value=\"1\"/><inertia ixx=\"0.1\" iyy=\"0.1\" izz=\"0.1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>",
+                const std::string& extra = "") {
+  return R"(<?xml version="1.0"?>
+<robot name="two-link arm">
+  <link name="base"/>
+  <link name="l1"><inertial><mass value="1"/><inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <link name="l2">)" + link2_inertial + R"(</link>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="l1"/><axis xyz="0 0 1"/>
+    <limit effort="1" velocity="1" lower="-1" upper="1"/></joint>
+  <joint name="j2" type="continuous"><parent link="l1"/><child link="l2"/><origin xyz="0.3 0 0"/><axis xyz=")" +
+         joint2_axis + R"("/></joint>
+)" + extra + "</robot>\n";
+}
+
+std::string error_of(const std::string& text, const dyngen::UrdfOptions& options = {},
+                     const dyngen::LoadOptions& load = {}) {
+  try {
+    dyngen::parse_urdf(text, "arm.urdf", options, load);
+  } catch (const dyngen::RobotFileError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(UrdfFile, AWellFormedArmLoadsAndNamesItsCodeAsACIdentifier) {
+  const dyngen::LoadResult r = dyngen::parse_urdf(arm(), "arm.urdf");
+  EXPECT_EQ(r.robot.name, "two_link_arm");
+  EXPECT_EQ(r.robot.dof(), 2);
+  EXPECT_TRUE(r.warnings.empty());
+}
+
+TEST(UrdfFile, MalformedXmlNamesTheLine) {
+  EXPECT_EQ(error_of("<robot name=\"x\">\n<link name=\"a\">\n</robot>\n").rfind("arm.urdf:", 0), 0u);
+  EXPECT_NE(error_of("<robot name=\"x\">\n<link name=\"a\">\n</robot>\n").find("XML syntax error"), std::string::npos);
+  EXPECT_NE(error_of("<robot><link/></robot>").find("not a valid URDF"), std::string::npos);
+}
+
+TEST(UrdfFile, AMovingLinkWithoutInertialIsAnError) {
+  const std::string e = error_of(arm("0 1 0", ""));
+  EXPECT_NE(e.find("arm.urdf:5: link 'l2'"), std::string::npos) << e;
+  EXPECT_NE(e.find("has no <inertial>"), std::string::npos) << e;
+}
+
+TEST(UrdfFile, ClosedLoopsAreErrors) {
+  const std::string two_parents = error_of(arm(
+      "0 1 0", "<inertial><mass value=\"1\"/><inertia ixx=\"0.1\" iyy=\"0.1\" izz=\"0.1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>",
+      "  <joint name=\"j3\" type=\"fixed\"><parent link=\"base\"/><child link=\"l2\"/></joint>\n"));
+  EXPECT_NE(two_parents.find("joint 'j3'"), std::string::npos) << two_parents;
+  EXPECT_NE(two_parents.find("closed kinematic loops"), std::string::npos) << two_parents;
+  const std::string cycle = error_of(
+      "<robot name=\"c\"><link name=\"a\"/><link name=\"b\"/>"
+      "<joint name=\"ab\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint>"
+      "<joint name=\"ba\" type=\"fixed\"><parent link=\"b\"/><child link=\"a\"/></joint></robot>");
+  EXPECT_NE(cycle.find("closes a kinematic loop"), std::string::npos) << cycle;
+}
+
+TEST(UrdfFile, AZeroLengthAxisIsAnError) {
+  const std::string e = error_of(arm("0 0 0"));
+  EXPECT_NE(e.find("arm.urdf:8: joint 'j2': axis"), std::string::npos) << e;
+}
+
+TEST(UrdfFile, AnInertiaThatIsNotPositiveSemiDefiniteIsAnError) {
+  const std::string e = error_of(arm(
+      "0 1 0", "<inertial><mass value=\"1\"/><inertia ixx=\"0.1\" iyy=\"0.1\" izz=\"-0.1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>"));
+  EXPECT_NE(e.find("link 'l2': inertial: inertia tensor is not positive semi-definite"), std::string::npos) << e;
+  const std::string m = error_of(arm(
+      "0 1 0", "<inertial><mass value=\"-1\"/><inertia ixx=\"0.1\" iyy=\"0.1\" izz=\"0.1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>"));
+  EXPECT_NE(m.find("negative"), std::string::npos) << m;
+}
+
+TEST(UrdfFile, TheTriangleInequalityWarnsAndIsAnErrorWhenStrict) {
+  const std::string flat =
+      "<inertial><mass value=\"1\"/><inertia ixx=\"0\" iyy=\"0\" izz=\"0.35\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>";
+  const dyngen::LoadResult r = dyngen::parse_urdf(arm("0 1 0", flat), "arm.urdf");
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_NE(r.warnings[0].find("link 'l2'"), std::string::npos) << r.warnings[0];
+  EXPECT_NE(r.warnings[0].find("triangle inequality"), std::string::npos);
+  EXPECT_NE(error_of(arm("0 1 0", flat), {}, {.strict = true}).find("an error in strict mode"), std::string::npos);
+}
+
+TEST(UrdfFile, UnknownBaseTipOrLockedJointAreNamed) {
+  dyngen::UrdfOptions o;
+  o.base = "nowhere";
+  EXPECT_NE(error_of(arm(), o).find("--base: no link named 'nowhere'"), std::string::npos);
+  o = {};
+  o.tip = "nowhere";
+  EXPECT_NE(error_of(arm(), o).find("--tip: no link named 'nowhere'"), std::string::npos);
+  o = {};
+  o.locks = {{"j9", 0.0}};
+  EXPECT_NE(error_of(arm(), o).find("--lock: no joint named 'j9'"), std::string::npos);
+  o = {};
+  o.base = "l2";
+  o.tip = "l1";
+  EXPECT_NE(error_of(arm(), o).find("is not below the base link"), std::string::npos);
+}
+
+TEST(UrdfFile, SeveralTipsOrABranchThatMovesAreErrorsUntilLocked) {
+  const std::string finger =
+      "  <link name=\"f\"><inertial><mass value=\"0.1\"/><inertia ixx=\"0.01\" iyy=\"0.01\" izz=\"0.01\" ixy=\"0\" "
+      "ixz=\"0\" iyz=\"0\"/></inertial></link>\n"
+      "  <joint name=\"jf\" type=\"prismatic\"><parent link=\"l1\"/><child link=\"f\"/><axis xyz=\"0 1 0\"/>"
+      "<limit effort=\"1\" velocity=\"1\" lower=\"0\" upper=\"0.1\"/></joint>\n";
+  const std::string text = arm("0 1 0", "<inertial><mass value=\"1\"/><inertia ixx=\"0.1\" iyy=\"0.1\" izz=\"0.1\" "
+                                        "ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>", finger);
+  EXPECT_NE(error_of(text).find("several tips reached through moving joints (f, l2)"), std::string::npos)
+      << error_of(text);
+  dyngen::UrdfOptions o;
+  o.tip = "l2";
+  EXPECT_NE(error_of(text, o).find("joint 'jf' moves link 'f', which is not on the chain"), std::string::npos);
+  o.locks = {{"jf", 0.05}};
+  const dyngen::LoadResult locked = dyngen::parse_urdf(text, "arm.urdf", o);
+  EXPECT_EQ(locked.robot.dof(), 2);
+  EXPECT_DOUBLE_EQ(locked.robot.links[0].mass, 1.1);  // the locked finger rides on l1
+}
+
+}  // namespace
