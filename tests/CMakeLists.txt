@@ -32,7 +32,8 @@ set(generated_libraries "")
 # URDF arms: name|file|options of dyngen generate
 set(urdf_arms
   "ur5|tests/data/urdf/ur5_robot.urdf|"
-  "panda|tests/data/urdf/panda.urdf|--lock panda_finger_joint1=0 --lock panda_finger_joint2=0.02")
+  "panda|tests/data/urdf/panda.urdf|--lock panda_finger_joint1=0 --lock panda_finger_joint2=0.02"
+  "skew_arm|tests/data/urdf/skew_arm.urdf|--lock side_joint=0.7 --gravity 1.5,-2,-9.5")
 set(arms "")
 foreach(robot_file ${robot_files})
   get_filename_component(robot ${robot_file} NAME_WE)
@@ -47,9 +48,12 @@ foreach(arm ${arms})
   separate_arguments(options UNIX_COMMAND "${CMAKE_MATCH_3}")
   set(robot_file ${PROJECT_SOURCE_DIR}/${robot_path})
   set(locks "")
+  set(gravity "")
   foreach(o ${options})
     if(o MATCHES "^(.+)=(.+)$")
       string(APPEND locks "{\"${CMAKE_MATCH_1}\", ${CMAKE_MATCH_2}}, ")
+    elseif(o MATCHES "^[-0-9.]+,[-0-9.]+,[-0-9.]+$")
+      set(gravity ${o})
     endif()
   endforeach()
   set(out ${CMAKE_CURRENT_BINARY_DIR}/generated/${robot})
@@ -81,7 +85,7 @@ foreach(arm ${arms})
     string(APPEND flsc "${robot}_${f}_tau_sc_f, ")
   endforeach()
   string(APPEND REGISTRY_ENTRIES
-    "      {\"${robot}\", \"${robot_path}\", {${locks}},\n"
+    "      {\"${robot}\", \"${robot_path}\", {${locks}}, {${gravity}},\n"
     "       {{${d}}, {${dsc}}, ${robot}_inertia_matrix, ${robot}_coriolis_centrifugal, ${robot}_gravity},\n"
     "       {{${fl}}, {${flsc}}, ${robot}_inertia_matrix_f, ${robot}_coriolis_centrifugal_f, ${robot}_gravity_f}},\n")
 endforeach()

@@ -23,6 +23,7 @@ struct GeneratedArm {
   std::string name;  // the robot's name (robot files: their stem)
   std::string file;  // the robot file (.toml or .urdf), relative to the repository
   std::vector<std::pair<std::string, double>> locks;  // URDF: joints fixed with --lock
+  std::vector<double> gravity;                        // URDF: --gravity, if given
   GeneratedFunctions<double> d;
   GeneratedFunctions<float> f;
 };

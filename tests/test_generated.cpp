@@ -26,6 +26,7 @@ struct Arm {
 Arm load(const GeneratedArm& g) {
   dyngen::UrdfOptions urdf;
   urdf.locks = g.locks;
+  if (g.gravity.size() == 3) urdf.gravity = std::array<double, 3>{g.gravity[0], g.gravity[1], g.gravity[2]};
   dyngen::RobotDescription r = dyngen::load_robot(std::string(DYNGEN_SOURCE_DIR) + "/" + g.file, urdf).robot;
   return {&g, r, dyngen::build_model<double>(r)};
 }

@@ -1,5 +1,5 @@
-// URDF input: the UR5 and the Panda, as their authors wrote them, against KDL; and every way a
-// URDF can be unusable.
+// URDF input: the UR5 and the Panda, as their authors wrote them, and a skewed test arm, against
+// KDL; and every way a URDF can be unusable.
 //
 // The oracle is built here from urdfdom's model, the way kdl_parser does it (one KDL segment per
 // URDF joint, the inertial moved into the child link's frame), and solved with KDL's *tree*
@@ -12,6 +12,7 @@
 
 #include <fstream>
 #include <map>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -71,7 +72,10 @@ struct Oracle {
   std::vector<double> damping;
   std::map<std::string, unsigned> q_nr;
 
-  Oracle(const std::string& file, const Locks& locks, const dyngen::RobotDescription& robot) {
+  KDL::Vector gravity;
+
+  Oracle(const std::string& file, const Locks& locks, const dyngen::RobotDescription& robot)
+      : gravity(robot.gravity[0], robot.gravity[1], robot.gravity[2]) {
     const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(file);
     if (!model) throw std::runtime_error("urdfdom cannot read " + file);
     tree = KDL::Tree(model->getRoot()->name);
@@ -96,7 +100,7 @@ struct Oracle {
       kqd(k) = qd[static_cast<int>(i)];
       kqdd(k) = qdd[static_cast<int>(i)];
     }
-    KDL::TreeIdSolver_RNE solver(tree, KDL::Vector(0, 0, -9.80665));
+    KDL::TreeIdSolver_RNE solver(tree, gravity);  // both in the root frame, the base here
     KDL::WrenchMap no_external;
     if (solver.CartToJnt(kq, kqd, kqdd, no_external, torque) < 0) throw std::runtime_error("KDL tree RNE failed");
     JointVector<double> out(static_cast<int>(joint_names.size()));
@@ -110,12 +114,15 @@ struct Case {
   std::string arm, file;  // registered name, file under tests/data/urdf
   Locks locks;
   int dof;
+  std::optional<std::array<double, 3>> gravity;
 };
 
 const std::vector<Case>& cases() {
   static const std::vector<Case> c = {
-      {"ur5", "ur5_robot.urdf", {}, 6},
-      {"panda", "panda.urdf", {{"panda_finger_joint1", 0.0}, {"panda_finger_joint2", 0.02}}, 7},
+      {"ur5", "ur5_robot.urdf", {}, 6, {}},
+      {"panda", "panda.urdf", {{"panda_finger_joint1", 0.0}, {"panda_finger_joint2", 0.02}}, 7, {}},
+      // axes of any direction and length, rotated inertials, prismatic mid-chain, a locked branch
+      {"skew_arm", "skew_arm.urdf", {{"side_joint", 0.7}}, 4, std::array<double, 3>{1.5, -2, -9.5}},
   };
   return c;
 }
@@ -132,6 +139,7 @@ TEST_P(UrdfArm, EveryFormulationInterpretedAndGeneratedMatchesKdlTree) {
   const Case& c = cases()[GetParam()];
   dyngen::UrdfOptions options;
   options.locks = c.locks;
+  options.gravity = c.gravity;
   const dyngen::RobotDescription robot = dyngen::load_urdf_file(data(c.file), options).robot;
   ASSERT_EQ(robot.dof(), c.dof);
   ASSERT_EQ(robot.name, c.arm);
@@ -162,7 +170,7 @@ TEST_P(UrdfArm, EveryFormulationInterpretedAndGeneratedMatchesKdlTree) {
   RecordProperty("worst_relative_error", std::to_string(worst));
 }
 
-INSTANTIATE_TEST_SUITE_P(RealFiles, UrdfArm, ::testing::Range<std::size_t>(0, 2),
+INSTANTIATE_TEST_SUITE_P(UrdfFiles, UrdfArm, ::testing::Range<std::size_t>(0, 3),
                          [](const auto& info) { return cases()[info.param].arm; });
 
 // ---- what a URDF can get wrong ----
