@@ -7,7 +7,8 @@ build_dir=${1:-build}
 
 packages=(build-essential cmake pkg-config libginac-dev libeigen3-dev libfmt-dev libtomlplusplus-dev
           libcli11-dev libssl-dev liborocos-kdl-dev libgtest-dev libbenchmark-dev nlohmann-json3-dev
-          liburdfdom-dev)
+          liburdfdom-dev gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
+          qemu-system-arm)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

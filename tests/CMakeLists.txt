@@ -129,3 +129,15 @@ add_test(NAME package
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package "-DGENERATOR=${CMAKE_GENERATOR}"
           -DCXX=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/package.cmake)
 set_tests_properties(package PROPERTIES TIMEOUT 600)
+
+# ---- the float twins on a Cortex-M4F: cross-compiled, run under QEMU (mps2-an386, semihosting),
+# compared with the double results; firmware/. Skipped when the cross tools are absent. ----
+find_program(ARM_GXX arm-none-eabi-g++)
+find_program(QEMU_ARM qemu-system-arm)
+add_test(NAME firmware_cortex_m4f
+  COMMAND ${CMAKE_COMMAND} -DARM_GXX=${ARM_GXX} -DQEMU=${QEMU_ARM} -DHOST_CXX=${CMAKE_CXX_COMPILER}
+          -DGENERATED=${CMAKE_CURRENT_BINARY_DIR}/generated/puma600 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/firmware
+          -P ${PROJECT_SOURCE_DIR}/firmware/run_firmware_test.cmake)
+# The script prints this line, and succeeds, only when a tool is missing.
+set_tests_properties(firmware_cortex_m4f PROPERTIES SKIP_REGULAR_EXPRESSION "dyngen firmware test SKIPPED"
+                     TIMEOUT 1800)

@@ -1,0 +1,43 @@
+# The PUMA-600 torque functions on a Cortex-M4F, and their host reference. One project, two builds:
+#   with -DCMAKE_TOOLCHAIN_FILE=cortex-m4f.cmake: puma600_firmware.elf, the float twins on the
+#     bare-metal mps2-an386 under QEMU;
+#   without: puma600_host_reference (the double functions, same main.cpp) and compare_torques.
+# run_firmware_test.cmake drives both; see INTEGRATION.md.
+cmake_minimum_required(VERSION 3.25)
+project(dyngen_firmware LANGUAGES C CXX)
+
+set(DYNGEN_GENERATED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../generated/puma600" CACHE PATH
+    "Directory holding puma600_dynamics.h and the generated puma600_*.cpp")
+set(formulations lagrange_euler recursive_lagrange recursive_lagrange_3x3 newton_euler improved_newton_euler)
+set(generated_sources "")
+foreach(f ${formulations})
+  list(APPEND generated_sources "${DYNGEN_GENERATED_DIR}/puma600_${f}.cpp")
+endforeach()
+
+# The project's firmware flags (tests/CMakeLists.txt: strict_flags), here for every source; -O2
+# explicitly, so that no build type adds its own optimisation level.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_C_EXTENSIONS OFF)
+add_compile_options(-O2 -Wall -Wextra -Wpedantic -Wconversion -Werror
+                    "$<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions;-fno-rtti>")
+include_directories("${DYNGEN_GENERATED_DIR}")
+
+if(CMAKE_CROSSCOMPILING)
+  # One section per function: the linker drops what main does not call (the double functions,
+  # the _sc variants), and each function's size is its symbol's size.
+  add_compile_options(-ffunction-sections -fdata-sections)
+  add_executable(puma600_firmware.elf main.cpp startup.c ${generated_sources})
+  target_compile_definitions(puma600_firmware.elf PRIVATE DYNGEN_FIRMWARE)
+  # rdimon.specs: newlib with librdimon, whose system calls are semihosting. -nostartfiles:
+  # startup.c instead of rdimon's crt0.
+  set(linker_script "${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386.ld")
+  target_link_options(puma600_firmware.elf PRIVATE --specs=rdimon.specs -nostartfiles -T "${linker_script}"
+                      -Wl,--gc-sections -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/puma600_firmware.map)
+  set_target_properties(puma600_firmware.elf PROPERTIES LINK_DEPENDS "${linker_script}")
+else()
+  add_executable(puma600_host_reference main.cpp ${generated_sources})
+  add_executable(compare_torques compare.cpp)
+endif()
