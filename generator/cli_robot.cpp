@@ -24,7 +24,7 @@ LoadResult load_robot(const RobotArgs& a, bool print_warnings) {
     urdf.gravity = std::array<double, 3>{g[0], g[1], g[2]};
   }
   for (const std::string& lock : a.locks) {
-    const std::size_t eq = lock.find('=');
+    const std::size_t eq = lock.rfind('=');  // joint names may hold '=', numbers do not
     if (eq == std::string::npos || eq == 0)
       throw UsageError(fmt::format("--lock: '{}' is not JOINT=POSITION", lock));
     const std::vector<double> v = parse_vector(lock.substr(eq + 1), "--lock " + lock.substr(0, eq));

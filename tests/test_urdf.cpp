@@ -292,4 +292,39 @@ TEST(UrdfFile, SeveralTipsOrABranchThatMovesAreErrorsUntilLocked) {
   EXPECT_DOUBLE_EQ(locked.robot.links[0].mass, 1.1);  // the locked finger rides on l1
 }
 
+TEST(UrdfFile, WhatUrdfdomLogsAndSkipsIsAnError) {
+  // urdfdom logs a mass of "1kg" and goes on with mass 0: that would be a massless link.
+  const std::string e = error_of(arm(
+      "0 1 0", "<inertial><mass value=\"1kg\"/><inertia ixx=\"0.1\" iyy=\"0.1\" izz=\"0.1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>"));
+  EXPECT_NE(e.find("not a valid URDF"), std::string::npos) << e;
+  EXPECT_NE(e.find("arm.urdf:5:"), std::string::npos) << e;  // the line of link l2, named in urdfdom's message
+}
+
+TEST(UrdfFile, ALockedJointNeedsAnAxisTooAndIsLockedOnce) {
+  dyngen::UrdfOptions o;
+  o.tip = "l1";
+  o.locks = {{"j2", 0.5}};
+  EXPECT_NE(error_of(arm("0 0 0"), o).find("joint 'j2': axis (0, 0, 0) has no direction"), std::string::npos);
+  o.locks = {{"j2", 0.5}, {"j2", 0.6}};
+  EXPECT_NE(error_of(arm(), o).find("locked twice"), std::string::npos);
+}
+
+TEST(UrdfFile, NegativeDampingAndAnEmptyChainAreErrors) {
+  std::string text = arm();
+  text.replace(text.find("<axis xyz=\"0 1 0\"/>"), 18, "<axis xyz=\"0 1 0\"/><dynamics damping=\"-0.5\"/>");
+  EXPECT_NE(error_of(text).find("joint 'j2': dynamics damping -0.5 is not a finite non-negative number"),
+            std::string::npos) << error_of(text);
+  dyngen::UrdfOptions o;
+  o.tip = "base";
+  EXPECT_NE(error_of(arm(), o).find("is the base link"), std::string::npos);
+}
+
+TEST(UrdfFile, LockingAJointOnTheChainLeavesTheOthersMoving) {
+  dyngen::UrdfOptions o;
+  o.locks = {{"j1", 0.3}};
+  const dyngen::LoadResult r = dyngen::parse_urdf(arm(), "arm.urdf", o);
+  ASSERT_EQ(r.robot.dof(), 1);
+  EXPECT_EQ(r.robot.links[0].joint_name, "j2");
+}
+
 }  // namespace

@@ -24,6 +24,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <mutex>
 #include <set>
 #include <stdexcept>
 #include <sstream>
@@ -77,6 +78,12 @@ Matrix3d z_onto(const Vector3d& a) {
   Matrix3d K;
   K << 0, -k.z(), k.y(), k.z(), 0, -k.x(), -k.y(), k.x(), 0;
   return snap(a.z() * Matrix3d::Identity() + s * K + (1 - a.z()) * k * k.transpose());
+}
+
+std::string number(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
 }
 
 std::string c_identifier(const std::string& name) {
@@ -135,6 +142,7 @@ class Reader {
   void scan_xml(const std::string& text);
   urdf::LinkConstSharedPtr find_link(const std::string& name, const char* option) const;
   bool moves(const urdf::Joint& j) const { return movable_type(j.type) && !locks_.count(j.name); }
+  Vector3d unit_axis(const urdf::Joint& j) const;
   Pose joint_motion(const urdf::Joint& j, double q) const;
   void check_inertial(const urdf::Link& link);
   void add_inertial(Body& body, const urdf::Link& link, const Pose& T);
@@ -152,10 +160,14 @@ class Reader {
 // parent of a link that has two, and says only "no root" for a cycle.
 void Reader::scan_xml(const std::string& text) {
   TiXmlDocument doc;
-  doc.Parse(text.c_str(), nullptr, TIXML_ENCODING_UTF8);
+  // tinyxml 2.6 reads up to 3 bytes past a truncated UTF-8 sequence at the end: pad with NULs.
+  const std::string padded = text + std::string(4, '\0');
+  doc.Parse(padded.c_str(), nullptr, TIXML_ENCODING_UNKNOWN);  // the file's declaration decides
   if (doc.Error()) {
-    throw RobotFileError(path_ + ":" + std::to_string(doc.ErrorRow()) + ":" + std::to_string(doc.ErrorCol()) +
-                         ": XML syntax error: " + doc.ErrorDesc());
+    const std::string where = doc.ErrorRow() > 0
+                                  ? ":" + std::to_string(doc.ErrorRow()) + ":" + std::to_string(doc.ErrorCol())
+                                  : "";
+    throw RobotFileError(path_ + where + ": XML syntax error: " + doc.ErrorDesc());
   }
   const TiXmlElement* robot = doc.RootElement();
   if (!robot || std::string(robot->Value()) != "robot") fail(robot ? robot->Row() : 0, "the root element is not <robot>");
@@ -181,13 +193,18 @@ void Reader::scan_xml(const std::string& text) {
       parent_link[c] = parent->Attribute("link");
     }
   }
-  // Walk up from every link: reaching a link twice on one walk is a cycle.
+  // Walk up from every link: reaching a link twice on one walk is a cycle. A walk stops at a
+  // link an earlier walk has cleared, so that the whole check is linear.
+  std::set<std::string> cleared;
   for (const auto& [start, line] : link_lines_) {
     std::set<std::string> seen{start};
-    for (auto it = parent_link.find(start); it != parent_link.end(); it = parent_link.find(it->second))
+    for (auto it = parent_link.find(start); it != parent_link.end() && !cleared.count(it->first);
+         it = parent_link.find(it->second))
       if (!seen.insert(it->second).second)
-        fail(line_of_joint(parent_joint[it->first]), "joint '" + parent_joint[it->first] + "' closes a kinematic loop through link '" +
-                                                  it->second + "': the links must form a tree");
+        fail(line_of_joint(parent_joint[it->first]), "joint '" + parent_joint[it->first] +
+                                                         "' closes a kinematic loop through link '" + it->second +
+                                                         "': the links must form a tree");
+    cleared.insert(seen.begin(), seen.end());
   }
 }
 
@@ -201,11 +218,21 @@ urdf::LinkConstSharedPtr Reader::find_link(const std::string& name, const char* 
   return link;
 }
 
+Vector3d Reader::unit_axis(const urdf::Joint& j) const {
+  Vector3d a(j.axis.x, j.axis.y, j.axis.z);
+  if (!a.allFinite() || a.norm() < 1e-12)
+    fail(line_of_joint(j.name), "joint '" + j.name + "': axis (" + number(a.x()) + ", " + number(a.y()) + ", " +
+                                    number(a.z()) + ") has no direction");
+  a.normalize();
+  for (double& v : a) v = std::abs(v) < 1e-12 ? 0.0 : v;  // rounding noise of an axis-aligned axis
+  return a.normalized();
+}
+
 Pose Reader::joint_motion(const urdf::Joint& j, double q) const {
-  const Vector3d a = Vector3d(j.axis.x, j.axis.y, j.axis.z).normalized();
+  if (!movable_type(j.type)) return {};
+  const Vector3d a = unit_axis(j);
   if (j.type == urdf::Joint::PRISMATIC) return {Matrix3d::Identity(), q * a};
-  if (movable_type(j.type)) return {Eigen::AngleAxisd(q, a).toRotationMatrix(), Vector3d::Zero()};
-  return {};
+  return {Eigen::AngleAxisd(q, a).toRotationMatrix(), Vector3d::Zero()};
 }
 
 void Reader::check_inertial(const urdf::Link& link) {
@@ -217,7 +244,7 @@ void Reader::check_inertial(const urdf::Link& link) {
                                    in.origin.position.y, in.origin.position.z};
   if (!std::all_of(all.begin(), all.end(), [](double v) { return std::isfinite(v); }))
     fail(line, where + "a number is not finite");
-  if (in.mass < 0) fail(line, where + "mass " + std::to_string(in.mass) + " is negative");
+  if (in.mass < 0) fail(line, where + "mass " + number(in.mass) + " is negative");
   const InertiaProblems p = inertia_problems(t);
   if (!p.error.empty()) fail(line, where + p.error);
   if (!p.warning.empty()) warn(line, where + p.warning);
@@ -241,18 +268,39 @@ void Reader::add_inertial(Body& body, const urdf::Link& link, const Pose& T) {
 LoadResult Reader::read(const std::string& text) {
   scan_xml(text);
   {
+    // console_bridge's handler is process-wide: one parse at a time.
+    static std::mutex parsing;
+    const std::lock_guard<std::mutex> lock(parsing);
     CapturedLog log;
     model_ = urdf::parseURDF(text);
-    if (!model_) fail(0, "not a valid URDF: " + (log.errors.empty() ? std::string("urdfdom rejects it") : log.errors.back()));
+    // urdfdom logs some rejections (a mass of "1kg", an <inertia> without izz) and goes on with
+    // zeros: any error it logs is ours too. Its messages name the element in brackets.
+    if (!model_ || !log.errors.empty()) {
+      std::string all;
+      for (const std::string& e : log.errors) all += (all.empty() ? "" : "; ") + e;
+      int line = 0;  // of the first joint or link named in brackets
+      for (std::size_t open = all.find('['); open != std::string::npos && line == 0; open = all.find('[', open + 1)) {
+        const std::size_t close = all.find(']', open + 1);
+        if (close == std::string::npos) break;
+        const std::string name = all.substr(open + 1, close - open - 1);
+        line = line_of_joint(name) ? line_of_joint(name) : line_of_link(name);
+      }
+      fail(line, "not a valid URDF: " + (all.empty() ? std::string("urdfdom rejects it") : all));
+    }
   }
   for (const auto& [name, value] : urdf_.locks) {
     const auto it = model_->joints_.find(name);
     if (it == model_->joints_.end()) fail(0, "--lock: no joint named '" + name + "'");
     if (!movable_type(it->second->type)) fail(line_of_joint(name), "--lock: joint '" + name + "' does not move");
     if (!std::isfinite(value)) fail(0, "--lock: the position of joint '" + name + "' is not finite");
-    locks_[name] = value;
+    unit_axis(*it->second);
+    if (!locks_.emplace(name, value).second) fail(0, "--lock: joint '" + name + "' is locked twice");
   }
   const urdf::LinkConstSharedPtr base = urdf_.base.empty() ? model_->getRoot() : find_link(urdf_.base, "--base");
+  for (const auto& [name, joint] : model_->joints_)
+    if (joint->mimic && movable_type(joint->type) && !locks_.count(name))
+      fail(line_of_joint(name), "joint '" + name + "' mimics joint '" + joint->mimic->joint_name +
+                                    "': coupled joints are not supported; fix it with --lock " + name + "=POSITION");
 
   // Every joint below the base must be one we can handle; collect the tips of moving chains.
   std::vector<std::string> tips;
@@ -285,6 +333,7 @@ LoadResult Reader::read(const std::string& text) {
     }
     tip = model_->getLink(tips.front());
   }
+  if (tip == base) fail(0, "--tip: link '" + tip->name + "' is the base link: the chain has no joints");
   // The chain, as the set of its links, base excluded.
   std::set<std::string> on_chain;
   for (urdf::LinkConstSharedPtr l = tip; l != base; l = l->getParent()) {
@@ -329,13 +378,7 @@ LoadResult Reader::read(const std::string& text) {
   std::vector<Matrix3d> R_a(n + 1);
   for (std::size_t k = 1; k <= n; ++k) {
     const urdf::Joint& j = *joints[k];
-    Vector3d a(j.axis.x, j.axis.y, j.axis.z);
-    if (!a.allFinite() || a.norm() < 1e-12)
-      fail(line_of_joint(j.name), "joint '" + j.name + "': axis (" + std::to_string(a.x()) + ", " +
-                                      std::to_string(a.y()) + ", " + std::to_string(a.z()) + ") has no direction");
-    a.normalize();
-    for (double& v : a) v = std::abs(v) < 1e-12 ? 0.0 : v;
-    R_a[k] = z_onto(a.normalized());
+    R_a[k] = z_onto(unit_axis(j));
     if (!bodies[k].has_inertial)
       fail(line_of_link(bodies[k].anchor), "link '" + bodies[k].anchor + "', moved by joint '" + j.name +
                                                "', has no <inertial>, nor has any link fixed to it");
@@ -353,13 +396,17 @@ LoadResult Reader::read(const std::string& text) {
     const Body& body = bodies[k];
     const Pose X = k < n ? G[k + 1] * Pose{R_a[k + 1], Vector3d::Zero()} : Pose{R_a[k], Vector3d::Zero()};
     const Pose C{R_a[k].transpose() * X.R, R_a[k].transpose() * X.p};
-    if ((C.R.transpose() * C.R - Matrix3d::Identity()).norm() > 1e-9 || C.R.determinant() < 0)
+    if (!C.p.allFinite() || !X.p.allFinite() || !body.I_origin.allFinite() || !body.first_moment.allFinite())
+      fail(line_of_joint(j.name), "joint '" + j.name + "': the chain's lengths or inertials overflow (a number near 1e308?)");
+    if (!((C.R.transpose() * C.R - Matrix3d::Identity()).norm() <= 1e-9) || !(C.R.determinant() > 0))
       throw std::logic_error("urdf_file.cpp: C_" + std::to_string(k) + " is not a rotation");
     LinkDescription L;
     L.joint = j.type == urdf::Joint::PRISMATIC ? JointType::prismatic : JointType::revolute;
     L.joint_name = j.name;
     L.viscous = j.dynamics ? j.dynamics->damping : 0.0;
-    if (!std::isfinite(L.viscous)) fail(line_of_joint(j.name), "joint '" + j.name + "': dynamics damping is not finite");
+    if (!std::isfinite(L.viscous) || L.viscous < 0)
+      fail(line_of_joint(j.name), "joint '" + j.name + "': dynamics damping " + number(L.viscous) +
+                                      " is not a finite non-negative number");
     L.mass = body.mass;
     const Vector3d com_anchor = body.mass > 0 ? Vector3d(body.first_moment / body.mass) : Vector3d::Zero();
     const Matrix3d I_com = body.I_origin - body.mass * (com_anchor.dot(com_anchor) * Matrix3d::Identity() -
@@ -372,6 +419,9 @@ LoadResult Reader::read(const std::string& text) {
       L.p_C[static_cast<std::size_t>(r)] = C.p[r];
       for (int c = 0; c < 3; ++c) L.R_C[static_cast<std::size_t>(3 * r + c)] = C.R(r, c);
     }
+    const bool finite = std::isfinite(L.mass) && std::all_of(L.com.begin(), L.com.end(), [](double v) { return std::isfinite(v); }) &&
+                        std::all_of(L.inertia.begin(), L.inertia.end(), [](double v) { return std::isfinite(v); });
+    if (!finite) fail(line_of_link(body.anchor), "link '" + body.anchor + "': its lumped inertial data overflow");
     robot.links.push_back(L);
   }
   result.warnings = std::move(warnings_);
