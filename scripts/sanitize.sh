@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# Builds the library, the generator and the tests with AddressSanitizer (leaks included) and
+# UndefinedBehaviorSanitizer in a separate build directory, and runs the whole test suite there.
+# Fails on any failing test and on any sanitizer report, also one from a process whose exit
+# status a test does not look at (dyngen run by a CMake-script test, or while building the
+# example in the 'package' test): reports go to files, which are printed and counted at the end.
+#
+# Usage: scripts/sanitize.sh [BUILD_DIR]     (default build-asan)
+# Environment: CC, CXX (default: the system's, GCC), JOBS (default: the number of CPUs).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build_dir=${1:-build-asan}
+jobs=${JOBS:-$(nproc)}
+
+logs=$PWD/$build_dir/sanitizer-reports
+rm -rf "$logs"
+mkdir -p "$logs"
+# The options hold for the build too: it runs dyngen (generated code of every arm) and the test
+# executables (test discovery). log_path: one file per reporting process, PREFIX.PID; a clean
+# process writes none.
+# hard_rss_limit_mb: a process that runs away with memory is stopped with a report, not the machine.
+asan="detect_leaks=1:detect_stack_use_after_return=1:check_initialization_order=1:strict_init_order=1:hard_rss_limit_mb=6144"
+export ASAN_OPTIONS="$asan:log_path=$logs/asan${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:log_path=$logs/ubsan${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
+# Leaks at exit of CLN's static objects, and nothing else: see fuzz/lsan.supp.
+export LSAN_OPTIONS="suppressions=$PWD/fuzz/lsan.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
+
+status=0
+flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+nice -n 10 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDYNGEN_BUILD_BENCH=OFF \
+  -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" \
+  -DCMAKE_EXE_LINKER_FLAGS="$flags" -DCMAKE_SHARED_LINKER_FLAGS="$flags" -DCMAKE_MODULE_LINKER_FLAGS="$flags" ||
+  status=$?
+((status)) || nice -n 10 cmake --build "$build_dir" -j "$jobs" || status=$?
+# The firmware test cross-compiles for the target, where no sanitizer runs: the plain build has it.
+((status)) || nice -n 10 ctest --test-dir "$build_dir" --output-on-failure -j "$jobs" -E firmware_cortex_m4f ||
+  status=$?
+
+shopt -s nullglob
+reports=("$logs"/*)
+if ((${#reports[@]})); then
+  echo "sanitize.sh: ${#reports[@]} sanitizer report(s):" >&2
+  for r in "${reports[@]}"; do
+    echo "==== $r" >&2
+    cat "$r" >&2
+  done
+  ((status)) || status=1
+fi
+if ((status)); then
+  echo "sanitize.sh: FAILED" >&2
+  exit "$status"
+fi
+echo "sanitize.sh: all tests pass under ASan and UBSan, no sanitizer report"
