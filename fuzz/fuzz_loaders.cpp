@@ -62,11 +62,12 @@ dyngen::UrdfOptions urdf_options(std::string_view tail, dyngen::LoadOptions& loa
   return o;
 }
 
-#ifdef DYNGEN_FUZZ_EMULATE_URDF_UTF8_CHECK
-// Off by default. Emulates the check proposed for runtime/src/urdf_file.cpp in fuzz/INTEGRATION.md
-// (finding 3: tinyxml 2.6.2 reads past the end of a text that ends inside a UTF-8 sequence), so
-// that the rest of the URDF loader can be fuzzed until that check lands:
-//   FUZZ_CXXFLAGS=-DDYNGEN_FUZZ_EMULATE_URDF_UTF8_CHECK bash scripts/fuzz.sh
+#ifdef DYNGEN_FUZZ_EMULATE_URDF_CHECKS
+// Off by default. Emulates the two checks proposed for runtime/src/urdf_file.cpp in
+// fuzz/INTEGRATION.md (finding 3: tinyxml 2.6.2 reads past the end of a text that ends inside a
+// UTF-8 sequence; finding 4: urdfdom 3.0 uses attribute values as printf formats; here coarser:
+// no '%' at all), so that the rest of the URDF loader can be fuzzed until they land:
+//   FUZZ_CXXFLAGS=-DDYNGEN_FUZZ_EMULATE_URDF_CHECKS bash scripts/fuzz.sh
 bool well_formed_utf8_without_nul(std::string_view s) {
   for (std::size_t i = 0; i < s.size();) {
     const auto b = static_cast<unsigned char>(s[i]);
@@ -126,8 +127,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const dyngen::UrdfOptions urdf =
       urdf_options(nul == std::string::npos ? std::string_view() : std::string_view(text).substr(nul + 1), load);
   const std::string urdf_text = text.substr(0, nul);
-#ifdef DYNGEN_FUZZ_EMULATE_URDF_UTF8_CHECK
-  if (!well_formed_utf8_without_nul(urdf_text)) return 0;
+#ifdef DYNGEN_FUZZ_EMULATE_URDF_CHECKS
+  if (!well_formed_utf8_without_nul(urdf_text) || urdf_text.find('%') != std::string::npos) return 0;
 #endif
   try {
     exercise(dyngen::parse_urdf(urdf_text, "fuzz.urdf", urdf, load));

@@ -103,7 +103,11 @@ GiNaC::numeric exact_decimal(double v) {
   bool after_point = false;
   for (const char* p = buf; p != res.ptr; ++p) {
     if (*p == 'e') {
-      exponent += std::strtol(p + 1, nullptr, 10);
+      long e = 0;
+      const char* q = p + 1;
+      if (q != res.ptr && *q == '+') ++q;  // to_chars writes "1e+300"; from_chars takes no '+'
+      std::from_chars(q, res.ptr, e);      // bounded: buf is not NUL-terminated (strtol read on)
+      exponent += e;
       break;
     }
     if (*p == '.') {

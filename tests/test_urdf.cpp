@@ -214,6 +214,14 @@ TEST(UrdfFile, MalformedXmlNamesTheLine) {
   EXPECT_NE(error_of("<robot><link/></robot>").find("not a valid URDF"), std::string::npos);
 }
 
+TEST(UrdfFile, OnlyWellFormedUtf8ReachesTheXmlParsers) {
+  // tinyxml reads past the buffer on a truncated UTF-8 sequence at the end (found by fuzzing).
+  const std::string truncated = error_of(std::string("<robot name=\"x\">\xf4"));
+  EXPECT_EQ(truncated.rfind("arm.urdf:1:", 0), 0u) << truncated;
+  EXPECT_NE(truncated.find("not UTF-8"), std::string::npos) << truncated;
+  EXPECT_NE(error_of(std::string("<robot name=\"x\">\0</robot>", 24)).find("a NUL byte"), std::string::npos);
+}
+
 TEST(UrdfFile, AMovingLinkWithoutInertialIsAnError) {
   const std::string e = error_of(arm("0 1 0", ""));
   EXPECT_NE(e.find("arm.urdf:5: link 'l2'"), std::string::npos) << e;

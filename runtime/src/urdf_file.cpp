@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -265,7 +266,42 @@ void Reader::add_inertial(Body& body, const urdf::Link& link, const Pose& T) {
   body.I_origin += frame.R * I * frame.R.transpose() + in.mass * (c.dot(c) * Matrix3d::Identity() - c * c.transpose());
 }
 
+// tinyxml 2.6 steps over a whole UTF-8 sequence by its lead byte even where the text ends first
+// (TiXmlBase::GetChar) and reads past the buffer; urdfdom parses the text with it again. So both
+// get only well-formed UTF-8 without NUL bytes, which is all XML 1.0 allows anyway.
+void check_utf8(const std::string& path, const std::string& text) {
+  int line = 1, column = 1;
+  for (std::size_t i = 0; i < text.size();) {
+    const auto b = static_cast<unsigned char>(text[i]);
+    std::size_t len = b < 0x80 ? 1 : b >= 0xC2 && b <= 0xDF ? 2 : b >= 0xE0 && b <= 0xEF ? 3 : b >= 0xF0 && b <= 0xF4 ? 4 : 0;
+    char32_t c = len == 1 ? b : b & (len == 2 ? 0x1Fu : len == 3 ? 0x0Fu : 0x07u);
+    for (std::size_t k = 1; len && k < len; ++k) {
+      const auto cont = i + k < text.size() ? static_cast<unsigned char>(text[i + k]) : 0;
+      if ((cont & 0xC0) != 0x80)
+        len = 0;
+      else
+        c = (c << 6) | (cont & 0x3Fu);
+    }
+    if (len && ((len == 3 && c < 0x800) || (len == 4 && (c < 0x10000 || c > 0x10FFFF)) || (c >= 0xD800 && c <= 0xDFFF)))
+      len = 0;
+    if (b == 0 || len == 0) {
+      char what[64];
+      std::snprintf(what, sizeof what, b == 0 ? "a NUL byte" : "not UTF-8 (byte 0x%02X)", b);
+      throw RobotFileError(path + ":" + std::to_string(line) + ":" + std::to_string(column) +
+                           ": XML syntax error: " + what + "; a URDF file must be UTF-8");
+    }
+    if (b == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+    i += len;
+  }
+}
+
 LoadResult Reader::read(const std::string& text) {
+  check_utf8(path_, text);
   scan_xml(text);
   {
     // console_bridge's handler is process-wide: one parse at a time.
