@@ -222,6 +222,16 @@ TEST(UrdfFile, OnlyWellFormedUtf8ReachesTheXmlParsers) {
   EXPECT_NE(error_of(std::string("<robot name=\"x\">\0</robot>", 24)).find("a NUL byte"), std::string::npos);
 }
 
+TEST(UrdfFile, APercentSignOutsideCommentsIsRefusedBeforeUrdfdomPrintsIt) {
+  // urdfdom quotes attribute values in printf formats: "%n" in a bad origin crashed it (fuzzing).
+  std::string text = arm();
+  text.replace(text.find("<origin xyz=\"0.3 0 0\"/>"), 23, "<origin xyz=\"%n%n 0 0\"/>");
+  EXPECT_NE(error_of(text).find("arm.urdf:8: '%' outside a comment"), std::string::npos) << error_of(text);
+  std::string commented = arm();
+  commented.insert(commented.find("<link name=\"base\"/>"), "<!-- 100% made up -->");
+  EXPECT_NO_THROW(dyngen::parse_urdf(commented, "arm.urdf"));
+}
+
 TEST(UrdfFile, AMovingLinkWithoutInertialIsAnError) {
   const std::string e = error_of(arm("0 1 0", ""));
   EXPECT_NE(e.find("arm.urdf:5: link 'l2'"), std::string::npos) << e;

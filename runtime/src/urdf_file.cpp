@@ -300,8 +300,29 @@ void check_utf8(const std::string& path, const std::string& text) {
   }
 }
 
+// urdfdom 3.0 hands its messages, which quote the file's attribute values, to console_bridge as
+// printf formats: a '%' there is a format-string attack ("%n" writes; found by fuzzing). So a '%'
+// is allowed in comments only.
+void check_no_percent(const std::string& path, const std::string& text) {
+  int line = 1;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text.compare(i, 4, "<!--") == 0) {
+      const std::size_t end = text.find("-->", i + 4);
+      for (std::size_t k = i; k < std::min(end, text.size()); ++k) line += text[k] == '\n';
+      if (end == std::string::npos) return;  // tinyxml reports the unclosed comment
+      i = end + 2;
+      continue;
+    }
+    if (text[i] == '\n') ++line;
+    if (text[i] == '%')
+      throw RobotFileError(path + ":" + std::to_string(line) +
+                           ": '%' outside a comment: urdfdom 3.0 would pass it to printf as a format; remove it");
+  }
+}
+
 LoadResult Reader::read(const std::string& text) {
   check_utf8(path_, text);
+  check_no_percent(path_, text);
   scan_xml(text);
   {
     // console_bridge's handler is process-wide: one parse at a time.
