@@ -227,6 +227,10 @@ TEST(UrdfFile, APercentSignOutsideCommentsIsRefusedBeforeUrdfdomPrintsIt) {
   std::string text = arm();
   text.replace(text.find("<origin xyz=\"0.3 0 0\"/>"), 23, "<origin xyz=\"%n%n 0 0\"/>");
   EXPECT_NE(error_of(text).find("arm.urdf:8: '%' outside a comment"), std::string::npos) << error_of(text);
+  // tinyxml decodes character references before urdfdom sees the value.
+  EXPECT_NE(error_of(arm("&#37;n&#37;n 0 0")).find("arm.urdf:8: <axis> attribute 'xyz': a '%'"), std::string::npos)
+      << error_of(arm("&#37;n&#37;n 0 0"));
+  EXPECT_NE(error_of(arm("&#x25;s 0 0")).find("a '%' is not supported"), std::string::npos);
   std::string commented = arm();
   commented.insert(commented.find("<link name=\"base\"/>"), "<!-- 100% made up -->");
   EXPECT_NO_THROW(dyngen::parse_urdf(commented, "arm.urdf"));

@@ -21,6 +21,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -141,6 +142,7 @@ class Reader {
   }
 
   void scan_xml(const std::string& text);
+  void refuse_percent(const TiXmlElement* e) const;
   urdf::LinkConstSharedPtr find_link(const std::string& name, const char* option) const;
   bool moves(const urdf::Joint& j) const { return movable_type(j.type) && !locks_.count(j.name); }
   Vector3d unit_axis(const urdf::Joint& j) const;
@@ -159,6 +161,19 @@ class Reader {
 
 // Lines of the elements, and the tree checks urdfdom leaves out: it silently keeps the last
 // parent of a link that has two, and says only "no root" for a cycle.
+// urdfdom 3.0 hands console_bridge messages that contain attribute values as the printf format
+// (fixed in urdfdom 5.1, ros/urdfdom pull requests 243 and 244): "%s" there crashes, "%n" writes.
+// The values are checked as tinyxml decodes them, so that "&#37;" counts too.
+void Reader::refuse_percent(const TiXmlElement* e) const {
+  for (; e; e = e->NextSiblingElement()) {
+    for (const TiXmlAttribute* a = e->FirstAttribute(); a; a = a->Next())
+      if (std::strchr(a->Value(), '%'))
+        fail(e->Row(), "<" + std::string(e->Value()) + "> attribute '" + a->Name() +
+                           "': a '%' is not supported (urdfdom 3.0 would take the value for a printf format)");
+    refuse_percent(e->FirstChildElement());
+  }
+}
+
 void Reader::scan_xml(const std::string& text) {
   TiXmlDocument doc;
   // tinyxml 2.6 reads up to 3 bytes past a truncated UTF-8 sequence at the end: pad with NULs.
@@ -172,6 +187,7 @@ void Reader::scan_xml(const std::string& text) {
   }
   const TiXmlElement* robot = doc.RootElement();
   if (!robot || std::string(robot->Value()) != "robot") fail(robot ? robot->Row() : 0, "the root element is not <robot>");
+  refuse_percent(robot);
   std::map<std::string, std::string> parent_joint;  // child link -> joint
   std::map<std::string, std::string> parent_link;
   for (const TiXmlElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
