@@ -62,36 +62,6 @@ dyngen::UrdfOptions urdf_options(std::string_view tail, dyngen::LoadOptions& loa
   return o;
 }
 
-#ifdef DYNGEN_FUZZ_EMULATE_URDF_CHECKS
-// Off by default. Emulates the two checks proposed for runtime/src/urdf_file.cpp in
-// fuzz/INTEGRATION.md (finding 3: tinyxml 2.6.2 reads past the end of a text that ends inside a
-// UTF-8 sequence; finding 4: urdfdom 3.0 uses attribute values as printf formats; here coarser:
-// no '%' at all), so that the rest of the URDF loader can be fuzzed until they land:
-//   FUZZ_CXXFLAGS=-DDYNGEN_FUZZ_EMULATE_URDF_CHECKS bash scripts/fuzz.sh
-bool well_formed_utf8_without_nul(std::string_view s) {
-  for (std::size_t i = 0; i < s.size();) {
-    const auto b = static_cast<unsigned char>(s[i]);
-    if (b == 0) return false;
-    if (b < 0x80) {
-      ++i;
-      continue;
-    }
-    const std::size_t len = b >= 0xC2 && b <= 0xDF ? 2 : b >= 0xE0 && b <= 0xEF ? 3 : b >= 0xF0 && b <= 0xF4 ? 4 : 0;
-    if (len == 0 || i + len > s.size()) return false;
-    std::uint32_t c = b & (len == 2 ? 0x1Fu : len == 3 ? 0x0Fu : 0x07u);
-    for (std::size_t k = 1; k < len; ++k) {
-      const auto cont = static_cast<unsigned char>(s[i + k]);
-      if ((cont & 0xC0) != 0x80) return false;
-      c = (c << 6) | (cont & 0x3Fu);
-    }
-    if ((len == 3 && c < 0x800) || (len == 4 && (c < 0x10000 || c > 0x10FFFF)) || (c >= 0xD800 && c <= 0xDFFF))
-      return false;
-    i += len;
-  }
-  return true;
-}
-#endif
-
 void exercise(const dyngen::LoadResult& loaded) {
   const dyngen::RobotDescription& robot = loaded.robot;
   if (robot.dof() < 1 || robot.dof() > dyngen::kMaxDof) std::abort();  // a loader's promise, broken
@@ -127,9 +97,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const dyngen::UrdfOptions urdf =
       urdf_options(nul == std::string::npos ? std::string_view() : std::string_view(text).substr(nul + 1), load);
   const std::string urdf_text = text.substr(0, nul);
-#ifdef DYNGEN_FUZZ_EMULATE_URDF_CHECKS
-  if (!well_formed_utf8_without_nul(urdf_text) || urdf_text.find('%') != std::string::npos) return 0;
-#endif
   try {
     exercise(dyngen::parse_urdf(urdf_text, "fuzz.urdf", urdf, load));
   } catch (const dyngen::RobotFileError&) {

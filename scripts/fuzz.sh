@@ -26,18 +26,8 @@ else
   build_dir=${2:-$build_dir}
   [[ $seconds =~ ^[0-9]+$ ]] || { echo "fuzz.sh: SECONDS must be a whole number, got '$seconds'" >&2; exit 2; }
 fi
-# clang and its fuzzer/sanitizer runtimes, installed like scripts/setup.sh does: only when missing.
-missing=()
-for p in clang libclang-rt-14-dev; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if ((${#missing[@]})); then
-  echo "fuzz.sh: installing ${missing[*]}"
-  sudo_=""
-  [ "$(id -u)" -eq 0 ] || sudo_="sudo"
-  $sudo_ apt-get update -q
-  DEBIAN_FRONTEND=noninteractive $sudo_ apt-get install -y -q "${missing[@]}"
-fi
+# clang and its fuzzer/sanitizer runtimes, only when missing.
+bash scripts/install_missing.sh clang libclang-rt-14-dev
 cxx=${CXX:-clang++}
 command -v "$cxx" >/dev/null || { echo "fuzz.sh: $cxx not found (apt-get install clang libclang-rt-14-dev)" >&2; exit 2; }
 "$cxx" --version | head -1 | grep -q clang || { echo "fuzz.sh: $cxx is not clang; libFuzzer needs clang" >&2; exit 2; }
