@@ -28,7 +28,7 @@ void add_generate_command(CLI::App& app) {
     RobotArgs robot;
     std::string out, scalar = "both";
     std::vector<std::string> formulations;
-    bool quiet = false, list_outputs = false, no_fold = false, no_trig = false, no_cse = false, no_factor = false;
+    bool quiet = false, list_outputs = false, no_fold = false, no_trig = false, no_cse = false, no_factor = false, no_group = false;
   };
   auto a = std::make_shared<Args>();
   add_robot_options(cmd, a->robot);
@@ -43,6 +43,7 @@ void add_generate_command(CLI::App& app) {
   cmd->add_flag("--no-trig", a->no_trig, "No trigonometric identities");
   cmd->add_flag("--no-cse", a->no_cse, "No common-subexpression elimination");
   cmd->add_flag("--no-factor", a->no_factor, "No factoring of shared coefficients");
+  cmd->add_flag("--no-group", a->no_group, "Compute with the inertial parameters as given, not grouped");
   cmd->callback([a] {
     const auto t0 = std::chrono::steady_clock::now();
     const LoadResult r = load_robot(a->robot, !a->quiet);
@@ -66,10 +67,12 @@ void add_generate_command(CLI::App& app) {
     o.simplify.trig = !a->no_trig;
     o.simplify.cse = !a->no_cse;
     o.simplify.factor = !a->no_factor;
+    o.simplify.group = !a->no_group;
     if (a->no_fold) extra += " --no-fold";
     if (a->no_trig) extra += " --no-trig";
     if (a->no_cse) extra += " --no-cse";
     if (a->no_factor) extra += " --no-factor";
+    if (a->no_group) extra += " --no-group";
     // The path as given, normalized (./robots/x.toml and robots/x.toml give the same bytes).
     const std::string source = std::filesystem::path(a->robot.path).lexically_normal().generic_string();
     o.source_name = source;

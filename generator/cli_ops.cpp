@@ -68,6 +68,7 @@ std::vector<Row> measure(const RobotDescription& robot) {
       {"trig", [](gen::SimplifyOptions& o) { o.trig = false; }},
       {"cse", [](gen::SimplifyOptions& o) { o.cse = false; }},
       {"factor", [](gen::SimplifyOptions& o) { o.factor = false; }},
+      {"group", [](gen::SimplifyOptions& o) { o.group = false; }},
   };
   const gen::GenerateResult full = gen::generate(robot, all, nullptr);
   std::vector<gen::GenerateResult> partial;
@@ -124,8 +125,9 @@ void print_json(const RobotDescription& robot, const std::vector<Row>& rows) {
 void print_table(const RobotDescription& robot, const std::vector<Row>& rows) {
   fmt::print("Operation counts for {} ({} joints): multiplications / additions (subtractions included)\n\n",
              robot.name, robot.dof());
-  fmt::print("{:<28} {:>13} {:>11} {:>5} | generated with one step off: {:>11} {:>11} {:>11} {:>11} | {:>11}\n",
-             "function", "interpreted", "generated", "trig", "no fold", "no trig", "no cse", "no factor", "published");
+  fmt::print("{:<28} {:>13} {:>11} {:>5} | generated with one step off: {:>11} {:>11} {:>11} {:>11} {:>11} | {:>11}\n",
+             "function", "interpreted", "generated", "trig", "no fold", "no trig", "no cse", "no factor", "no group",
+             "published");
   for (const Row& r : rows) {
     std::string without;
     for (const auto& [step, c] : r.without) without += fmt::format(" {:>11}", fmt::format("{}/{}", c.mul, c.add));
@@ -149,7 +151,8 @@ void print_table(const RobotDescription& robot, const std::vector<Row>& rows) {
       "the generated code fuses each joint's pair into one sincos). The published general-n figures count\n"
       "the algorithm with generic link parameters and, as usual in that literature, leave out the\n"
       "evaluation of sin and cos; the customized PUMA figures exploit the PUMA's zero parameters, as the\n"
-      "generated column does, but for the PUMA 560's own parameter set.\n");
+      "generated column does, but for the PUMA 560's own parameter set. The generated code, like those\n"
+      "customized models, computes with grouped inertial parameters (\"no group\": with the file's own).\n");
 }
 
 }  // namespace

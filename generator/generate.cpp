@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "dyngen/grouped_parameters.hpp"
 #include "templates.hpp"
 
 namespace dyngen::gen {
@@ -67,6 +68,7 @@ std::string simplify_summary(const SimplifyOptions& o) {
   add(o.trig, "trig");
   add(o.cse, "cse");
   add(o.factor, "factor");
+  add(o.group, "group");
   return s;
 }
 
@@ -78,7 +80,8 @@ Program record(const RobotDescription& robot, const SymbolTable& symbols, const 
   std::vector<Sym> outputs;
   {
     const Recording recording(tape);
-    const Model<Sym> model = build_model<Sym>(robot);
+    const Model<Sym> model =
+        options.group ? group_inertial_parameters(build_model<Sym>(robot)) : build_model<Sym>(robot);
     const int n = robot.dof();
     JointVector<Sym> q(n), qd(n), qdd(n);
     for (int i = 0; i < n; ++i) {
@@ -102,12 +105,16 @@ Program record(const RobotDescription& robot, const SymbolTable& symbols, const 
   return p;
 }
 
-void simplify(Program& p) {
-  // Inlining can cancel a temp's last use (t - t), so inline until nothing changes.
-  for (std::size_t before = p.temps.size() + 1; p.temps.size() < before;) {
-    before = p.temps.size();
-    inline_single_use(p);  // drops dead temps first
-  }
+void simplify(Program& p, const SymbolTable& symbols, const SimplifyOptions& options) {
+  auto inline_all = [&] {
+    // Inlining can cancel a temp's last use (t - t), so inline until nothing changes.
+    for (std::size_t before = p.temps.size() + 1; p.temps.size() < before;) {
+      before = p.temps.size();
+      inline_single_use(p);  // drops dead temps first
+    }
+  };
+  inline_all();
+  if (options.trig && cancel_rotations(p, symbols)) inline_all();
   renumber(p);
 }
 
@@ -183,7 +190,7 @@ GenerateResult generate(const RobotDescription& robot, const GenerateOptions& op
       std::vector<FunctionSpec> candidate = record_formulation(robot, symbols, f, o);
       t_expand += seconds_since(t0);
       t0 = std::chrono::steady_clock::now();
-      for (FunctionSpec& s : candidate) simplify(s.program);
+      for (FunctionSpec& s : candidate) simplify(s.program, symbols, o);
       t_simplify += seconds_since(t0);
       if (specs.empty()) {
         specs = std::move(candidate);

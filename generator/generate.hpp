@@ -48,7 +48,7 @@ using SymbolicBody = std::function<std::vector<Sym>(const Model<Sym>&, const Joi
                                                     const JointVector<Sym>&, const JointVector<Sym>&)>;
 Program record(const RobotDescription& robot, const SymbolTable& symbols, const SimplifyOptions& options,
                const SymbolicBody& body);
-void simplify(Program& p);
+void simplify(Program& p, const SymbolTable& symbols, const SimplifyOptions& options);
 
 /// The functions of one formulation (tau; for Lagrange-Euler also D, h, G), unsimplified.
 std::vector<FunctionSpec> record_formulation(const RobotDescription& robot, const SymbolTable& symbols,

@@ -122,6 +122,47 @@ void inline_single_use(Program& p) {
   p.temps = std::move(kept);
 }
 
+bool cancel_rotations(Program& p, const SymbolTable& symbols) {
+  bool improved = false;
+  for (int k = 0; k < symbols.dof; ++k) {
+    const ex& s_k = symbols.s[static_cast<std::size_t>(k)];
+    const ex& c_k = symbols.c[static_cast<std::size_t>(k)];
+    auto has_trig = [&](const ex& e) { return e.has(s_k) || e.has(c_k); };
+    std::map<ex, ex, ex_is_less> rotated;  // temps that multiply by s_k or c_k -> their definitions
+    for (const Temp& t : p.temps)
+      if (!t.fixed_name && has_trig(t.definition)) rotated.emplace(t.name, t.definition);
+    if (rotated.empty()) continue;
+    auto uses_rotated = [&](const ex& e) {
+      for (const auto& [name, definition] : rotated)
+        if (e.has(name)) return true;
+      return false;
+    };
+    // In each user that itself multiplies by s_k or c_k, the terms that do are expanded with the
+    // rotated temps written out, and s_k^2 + c_k^2 = 1 is applied; the other terms stay as they are.
+    auto rewrite = [&](const ex& e) -> ex {
+      if (!has_trig(e) || !uses_rotated(e)) return e;
+      ex touched = 0, rest = 0;
+      if (GiNaC::is_a<GiNaC::add>(e)) {
+        for (const ex& term : e) (has_trig(term) && uses_rotated(term) ? touched : rest) += term;
+      } else {
+        touched = e;
+      }
+      Substitute substitute(rotated);
+      return rest + reduce_trig(substitute(touched).expand(), symbols, p.factor, false);
+    };
+    Program trial = p;
+    for (Temp& t : trial.temps) t.definition = rewrite(t.definition);
+    for (ex& o : trial.outputs) o = rewrite(o);
+    eliminate_dead_code(trial);
+    const OpCount before = p.ops(), after = trial.ops();
+    if (after.arithmetic() < before.arithmetic() || (after.arithmetic() == before.arithmetic() && after.mul < before.mul)) {
+      p = std::move(trial);
+      improved = true;
+    }
+  }
+  return improved;
+}
+
 void renumber(Program& p) {
   std::map<ex, ex, ex_is_less> rename;
   std::vector<Temp> temps;

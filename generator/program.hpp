@@ -23,6 +23,10 @@ struct Program {
 void eliminate_dead_code(Program& p);
 /// Writes each temp used only once into its user: names are kept for shared values only.
 void inline_single_use(Program& p);
+/// Where a temp multiplies by sin q_k or cos q_k and a user multiplies it back (a vector rotated
+/// into a frame and out again), writes the temp out in that user and applies s_k^2 + c_k^2 = 1,
+/// if the program gets cheaper by it. Returns whether it changed anything.
+bool cancel_rotations(Program& p, const SymbolTable& symbols);
 /// Renumbers temps t1, t2, ... in program order (stable names in the emitted text).
 void renumber(Program& p);
 

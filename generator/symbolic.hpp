@@ -41,6 +41,7 @@ struct SimplifyOptions {
   bool angle_sums = true;  // with trig: also cos/sin(q_i + q_j) for consecutive parallel axes
   bool cse = true;     // hash-consing on the tape: one name per distinct value, over the whole function
   bool factor = true;  // c*a + c*b printed as c*(a + b); a sum's content pushed back into it
+  bool group = true;   // inertial parameters grouped (grouped_parameters.hpp), many of them 0
   // Largest product (in multiplications) kept unnamed while settling, so that like terms can
   // still collect ((Izz - Iyy) w_y w_z); sums are always named, since inlining a sum into
   // several users repeats its additions. generate() tries each of kKeepCandidates.

@@ -6,6 +6,7 @@ include(GoogleTest)
 add_executable(dyngen_tests
   test_robot_file.cpp
   test_agreement.cpp
+  test_grouped_parameters.cpp
   test_oracle_kdl.cpp
   test_physics.cpp
   test_op_counts.cpp

@@ -38,11 +38,12 @@ JointVector<S> improved_newton_euler(const Model<S>& arm, const JointVector<S>& 
                + S(2) * omega[i].cross(Rt * (z0 * qd[i - 1]))
                + omega[i].cross(omega[i].cross(p_star[i]));                                  // (V.4)
     }
-    const Vec3<S>& s_bar = L.com;
-    const Vec3<S> v_bar_dot =
-        omega_dot[i].cross(s_bar) + omega[i].cross(omega[i].cross(s_bar)) + v_dot[i];       // (V.8)
-    F[i] = L.mass * v_bar_dot;                                                                 // (V.5)
-    N[i] = L.I_c * omega_dot[i] + omega[i].cross(L.I_c * omega[i]);                           // (V.6)
+    // (V.5)-(V.8) with the link's ten parameters (robot.hpp): h = m_i s-bar_i, I_o about origin i.
+    // F_i = m_i v-bar-dot_i, (V.8) multiplied out; N_i is (V.6) plus s-bar_i x F_i, the moment of
+    // the inertial forces about origin i rather than about the centre of mass.
+    const Vec3<S>& h = L.first_moment;
+    F[i] = omega_dot[i].cross(h) + omega[i].cross(omega[i].cross(h)) + L.mass * v_dot[i];    // (V.5), (V.8)
+    N[i] = L.I_o * omega_dot[i] + omega[i].cross(L.I_o * omega[i]) + h.cross(v_dot[i]);     // (V.6)
   }
   JointVector<S> tau(n);
   f[n + 1] = n_[n + 1] = Vec3<S>::Zero();  // nothing held at the tip
@@ -52,8 +53,7 @@ JointVector<S> improved_newton_euler(const Model<S>& arm, const JointVector<S>& 
     const Link<S>& L = arm.link(i);
     const Vec3<S> f_next = R[i + 1] * f[i + 1];  // {i}R_{i+1} f_{i+1}
     f[i] = f_next + F[i];                                                                      // (V.9)
-    n_[i] = R[i + 1] * n_[i + 1] + p_star[i].cross(f_next) + (p_star[i] + L.com).cross(F[i])
-          + N[i];                                                                              // (V.10)
+    n_[i] = R[i + 1] * n_[i + 1] + p_star[i].cross(f[i]) + N[i];  // (V.10), s-bar_i x F_i being in N_i
     const Vec3<S> z_axis = R[i].transpose() * z0;  // z_{i-1} seen from frame i
     tau[i - 1] = (L.revolute() ? n_[i].dot(z_axis) : f[i].dot(z_axis)) + L.viscous * qd[i - 1];  // (V.11)
   }

@@ -100,7 +100,9 @@ template <class S> JointVector<S> gravity_loading(const Model<S>& arm, const Lag
     S sum = S(0);
     for (int j = i; j <= n; ++j) {
       const Link<S>& L = arm.link(j);
-      sum -= L.mass * g.dot(K.U[j][i] * homogeneous_point(L.com));
+      Vec4<S> m_r_bar;  // m_j r-bar_j, homogeneous
+      m_r_bar << L.first_moment, L.mass;
+      sum -= g.dot(K.U[j][i] * m_r_bar);
     }
     G[i - 1] = sum;
   }

@@ -28,8 +28,9 @@ JointVector<S> newton_euler(const Model<S>& arm, const JointVector<S>& q, const 
     R0[i] = R0[i - 1] * L.rotation(sin_cos(q[i - 1]));
     z[i] = R0[i].col(2);
     p_star[i] = R0[i] * L.p_star(q[i - 1]);
-    s[i] = R0[i] * L.com;
-    const Mat3<S> J = R0[i] * L.I_c * R0[i].transpose();  // inertia about the COM, base axes
+    // The link's ten parameters (robot.hpp) in base axes: s_i = m_i s-bar_i, J about origin i.
+    s[i] = R0[i] * L.first_moment;
+    const Mat3<S> J = R0[i] * L.I_o * R0[i].transpose();
     const Vec3<S> zq = z[i - 1] * qd[i - 1];
     if (L.revolute()) {
       omega[i] = omega[i - 1] + zq;                                                         // IV-1
@@ -42,10 +43,10 @@ JointVector<S> newton_euler(const Model<S>& arm, const JointVector<S>& q, const 
       v_dot[i] = z[i - 1] * qdd[i - 1] + omega_dot[i].cross(p_star[i]) + S(2) * omega[i].cross(zq)
                + omega[i].cross(omega[i].cross(p_star[i])) + v_dot[i - 1];                  // (3)
     }
-    const Vec3<S> v_bar_dot =
-        omega_dot[i].cross(s[i]) + omega[i].cross(omega[i].cross(s[i])) + v_dot[i];         // IV-2
-    F[i] = L.mass * v_bar_dot;                                                              // IV-2
-    N[i] = J * omega_dot[i] + omega[i].cross(J * omega[i]);                                 // IV-2
+    // IV-2 multiplied out: F_i = m_i v-bar-dot_i, and N_i the moment about origin i (N_i of the
+    // paper plus s-bar_i x F_i), so that (5) needs one cross product.
+    F[i] = omega_dot[i].cross(s[i]) + omega[i].cross(omega[i].cross(s[i])) + L.mass * v_dot[i];  // IV-2
+    N[i] = J * omega_dot[i] + omega[i].cross(J * omega[i]) + s[i].cross(v_dot[i]);             // IV-2
   }
   JointVector<S> tau(n);
   f[n + 1] = n_[n + 1] = Vec3<S>::Zero();
@@ -53,7 +54,7 @@ JointVector<S> newton_euler(const Model<S>& arm, const JointVector<S>& q, const 
     begin_link<S>(i, "backward, (4) and (5)");
     const Link<S>& L = arm.link(i);
     f[i] = F[i] + f[i + 1];                                                                  // (4)
-    n_[i] = n_[i + 1] + p_star[i].cross(f[i + 1]) + (p_star[i] + s[i]).cross(F[i]) + N[i];   // (5)
+    n_[i] = n_[i + 1] + p_star[i].cross(f[i]) + N[i];  // (5), s-bar_i x F_i being in N_i
     tau[i - 1] = (L.revolute() ? n_[i].dot(z[i - 1]) : f[i].dot(z[i - 1])) + L.viscous * qd[i - 1];  // IV-2
   }
   return tau;

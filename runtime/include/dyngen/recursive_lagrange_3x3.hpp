@@ -65,7 +65,7 @@ JointVector<S> recursive_lagrange_3x3(const Model<S>& arm, const JointVector<S>&
   for (int i = n; i >= 1; --i) {  // tip to base
     begin_link<S>(i, "tip to base, a_i, D_i, c_i, tau_i (III-3)");
     const Link<S>& L = arm.link(i);
-    const Vec3<S> n_i = L.mass * L.com;
+    const Vec3<S>& n_i = L.first_moment;  // m_i r-bar_i
     const Mat3<S> J = L.pseudo_inertia().template topLeftCorner<3, 3>();
     a[i] = W_ddot[i] * n_i + L.mass * p_ddot[i];
     D[i] = J * W_ddot[i].transpose() + n_i * p_ddot[i].transpose();

@@ -55,10 +55,13 @@ template <class S> struct Link {
   JointType joint = JointType::revolute;
   Mat3<S> R_C = Mat3<S>::Identity();  // rotation of C_i
   Vec3<S> p_C = Vec3<S>::Zero();      // translation of C_i, in the frame after the motion
-  S mass = S(0);
-  Vec3<S> com = Vec3<S>::Zero();      // r-bar_i: centre of mass in frame i
-  Mat3<S> I_c = Mat3<S>::Zero();      // inertia about the centre of mass, frame-i axes
-  S viscous = S(0);                   // b_i
+  // The inertial parameters, linear in the torques (the "barycentric" ten, Khalil & Kleinfinger
+  // 1987): with them a link may have no mass and still a first moment, as grouped parameters do
+  // (base_parameters.hpp).
+  S mass = S(0);                                 // m_i
+  Vec3<S> first_moment = Vec3<S>::Zero();        // m_i r-bar_i, r-bar_i the centre of mass in frame i
+  Mat3<S> I_o = Mat3<S>::Zero();                 // inertia about origin i, frame-i axes
+  S viscous = S(0);                              // b_i
 
   bool revolute() const { return joint == JointType::revolute; }
 
@@ -82,12 +85,11 @@ template <class S> struct Link {
   }
   /// J_i = integral of r r^T dm over link i, r homogeneous in frame i (paper II-2).
   Mat4<S> pseudo_inertia() const {
-    const Mat3<S> I_o = I_c + mass * (com.dot(com) * Mat3<S>::Identity() - com * com.transpose());
     const Mat3<S> second_moment = S(0.5) * I_o.trace() * Mat3<S>::Identity() - I_o;
     Mat4<S> J;
     J.template topLeftCorner<3, 3>() = second_moment;
-    J.template topRightCorner<3, 1>() = mass * com;
-    J.template bottomLeftCorner<1, 3>() = (mass * com).transpose();
+    J.template topRightCorner<3, 1>() = first_moment;
+    J.template bottomLeftCorner<1, 3>() = first_moment.transpose();
     J(3, 3) = mass;
     return J;
   }
@@ -172,8 +174,10 @@ template <class S> Model<S> build_model(const RobotDescription& robot) {
     I << constant<S>(t[0]), constant<S>(t[3]), constant<S>(t[4]),  //
         constant<S>(t[3]), constant<S>(t[1]), constant<S>(t[5]),   //
         constant<S>(t[4]), constant<S>(t[5]), constant<S>(t[2]);
-    L.com = file_frame.R * com + file_frame.p;
-    L.I_c = file_frame.R * I * file_frame.R.transpose();
+    const Vec3<S> r_bar = file_frame.R * com + file_frame.p;  // in frame i
+    L.first_moment = L.mass * r_bar;
+    L.I_o = file_frame.R * I * file_frame.R.transpose()
+          + L.mass * (r_bar.dot(r_bar) * Mat3<S>::Identity() - r_bar * r_bar.transpose());  // parallel axes
     L.viscous = constant<S>(row.viscous);
   }
   m.gravity = R_base.transpose() * g;  // the base translation does not matter to a fixed base
