@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "cli.hpp"
+#include "dyngen/coriolis_matrix.hpp"
 #include "dyngen/op_counter.hpp"
 #include "dyngen/robot_file.hpp"
 #include "generate.hpp"
@@ -58,6 +59,7 @@ OpTally interpreted_term(const std::string& term, const RobotDescription& robot)
   for (int i = 0; i < n; ++i) q[i] = 0.3 + 0.17 * i, qd[i] = 0.7 - 0.23 * i;
   if (term == "inertia_matrix") return count_ops([&] { inertia_matrix(arm, q); });
   if (term == "coriolis_centrifugal") return count_ops([&] { coriolis_centrifugal(arm, q, qd); });
+  if (term == "coriolis_matrix") return count_ops([&] { coriolis_matrix(arm, q, qd); });
   return count_ops([&] { gravity_loading(arm, q); });
 }
 

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "dyngen/coriolis_matrix.hpp"
 #include "dyngen/grouped_parameters.hpp"
 #include "templates.hpp"
 
@@ -141,6 +142,12 @@ std::vector<FunctionSpec> record_formulation(const RobotDescription& robot, cons
                      {q, qd}, {"h", n},
                      record(robot, symbols, options, [](const auto& m, const auto& q_, const auto& qd_, const auto&) {
                        return as_vector(coriolis_centrifugal(m, q_, qd_));
+                     })});
+    specs.push_back({prefix + "_coriolis_matrix",
+                     "C(q, qd), row-major, from the Christoffel symbols of D: C qd = h, dD/dt - 2C skew-symmetric",
+                     {q, qd}, {"C", n * n},
+                     record(robot, symbols, options, [](const auto& m, const auto& q_, const auto& qd_, const auto&) {
+                       return row_major(coriolis_matrix(m, q_, qd_));
                      })});
     specs.push_back({prefix + "_gravity", "G(q), the gravity loading vector of section II-4",
                      {q}, {"g", n},

@@ -7,6 +7,7 @@ add_executable(dyngen_tests
   test_robot_file.cpp
   test_agreement.cpp
   test_grouped_parameters.cpp
+  test_coriolis_matrix.cpp
   test_oracle_kdl.cpp
   test_physics.cpp
   test_op_counts.cpp
@@ -87,8 +88,8 @@ foreach(arm ${arms})
   endforeach()
   string(APPEND REGISTRY_ENTRIES
     "      {\"${robot}\", \"${robot_path}\", {${locks}}, {${gravity}},\n"
-    "       {{${d}}, {${dsc}}, ${robot}_inertia_matrix, ${robot}_coriolis_centrifugal, ${robot}_gravity},\n"
-    "       {{${fl}}, {${flsc}}, ${robot}_inertia_matrix_f, ${robot}_coriolis_centrifugal_f, ${robot}_gravity_f}},\n")
+    "       {{${d}}, {${dsc}}, ${robot}_inertia_matrix, ${robot}_coriolis_centrifugal, ${robot}_coriolis_matrix, ${robot}_gravity},\n"
+    "       {{${fl}}, {${flsc}}, ${robot}_inertia_matrix_f, ${robot}_coriolis_centrifugal_f, ${robot}_coriolis_matrix_f, ${robot}_gravity_f}},\n")
 endforeach()
 configure_file(generated_registry.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated_registry.cpp @ONLY)
 

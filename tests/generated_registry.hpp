@@ -16,6 +16,7 @@ template <class T> struct GeneratedFunctions {
   std::array<TauScFunction<T>, 5> tau_sc;
   InertiaFunction<T> inertia_matrix;
   CoriolisFunction<T> coriolis_centrifugal;
+  CoriolisFunction<T> coriolis_matrix;  // (q, qd, C), C row-major
   GravityFunction<T> gravity;
 };
 

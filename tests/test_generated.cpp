@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "dyngen/coriolis_matrix.hpp"
 #include "dyngen/formulations.hpp"
 #include "dyngen/urdf_file.hpp"
 #include "generated_registry.hpp"
@@ -156,6 +157,34 @@ TEST_P(Generated, LagrangeEulerTermsMatchInterpretedAndRecombineToTau) {
       ASSERT_LT(scaled_error(h[ui], h_want[i]), kGeneratedTolerance) << a.robot.name << " h" << i + 1;
       ASSERT_LT(scaled_error(g[ui], g_want[i]), kGeneratedTolerance) << a.robot.name << " g" << i + 1;
       ASSERT_LT(scaled_error(recombined, tau[ui]), kGeneratedTolerance) << a.robot.name << " joint " << i + 1;
+    }
+  }
+}
+
+TEST_P(Generated, CoriolisMatrixMatchesInterpretedMultipliesQdToHAndHasAFloatTwin) {
+  const Arm a = arm();
+  const int n = a.robot.dof();
+  const auto un = static_cast<std::size_t>(n);
+  std::mt19937 rng(17);
+  for (int k = 0; k < kStates; ++k) {
+    const State s = random_state(a.robot, rng);
+    std::vector<double> C(un * un), h(un);
+    std::vector<float> Cf(un * un);
+    a.generated->d.coriolis_matrix(s.q.data(), s.qd.data(), C.data());
+    a.generated->d.coriolis_centrifugal(s.q.data(), s.qd.data(), h.data());
+    const auto qf = as<float>(s.q), qdf = as<float>(s.qd);
+    a.generated->f.coriolis_matrix(qf.data(), qdf.data(), Cf.data());
+    const auto C_want = dyngen::coriolis_matrix(a.model, s.q, s.qd);
+    for (int i = 0; i < n; ++i) {
+      const auto ui = static_cast<std::size_t>(i);
+      double C_qd = 0;
+      for (int j = 0; j < n; ++j) {
+        const std::size_t ij = ui * un + static_cast<std::size_t>(j);
+        ASSERT_LT(scaled_error(C[ij], C_want(i, j)), kGeneratedTolerance) << a.robot.name << " C" << i + 1 << j + 1;
+        ASSERT_LT(scaled_error(Cf[ij], C[ij]), kFloatTolerance) << a.robot.name << " float C" << i + 1 << j + 1;
+        C_qd += C[ij] * s.qd[j];
+      }
+      ASSERT_LT(scaled_error(C_qd, h[ui]), kGeneratedTolerance) << a.robot.name << " (C qd)" << i + 1;
     }
   }
 }

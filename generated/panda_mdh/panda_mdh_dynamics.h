@@ -29,6 +29,9 @@ void panda_mdh_inertia_matrix_f(const float q[7], float D[49]);
 /* h(q, qd), the Coriolis and centrifugal vector of section II-4 */
 void panda_mdh_coriolis_centrifugal(const double q[7], const double qd[7], double h[7]);
 void panda_mdh_coriolis_centrifugal_f(const float q[7], const float qd[7], float h[7]);
+/* C(q, qd), row-major, from the Christoffel symbols of D: C qd = h, dD/dt - 2C skew-symmetric */
+void panda_mdh_coriolis_matrix(const double q[7], const double qd[7], double C[49]);
+void panda_mdh_coriolis_matrix_f(const float q[7], const float qd[7], float C[49]);
 /* G(q), the gravity loading vector of section II-4 */
 void panda_mdh_gravity(const double q[7], double g[7]);
 void panda_mdh_gravity_f(const float q[7], float g[7]);

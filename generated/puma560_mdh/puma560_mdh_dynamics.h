@@ -29,6 +29,9 @@ void puma560_mdh_inertia_matrix_f(const float q[6], float D[36]);
 /* h(q, qd), the Coriolis and centrifugal vector of section II-4 */
 void puma560_mdh_coriolis_centrifugal(const double q[6], const double qd[6], double h[6]);
 void puma560_mdh_coriolis_centrifugal_f(const float q[6], const float qd[6], float h[6]);
+/* C(q, qd), row-major, from the Christoffel symbols of D: C qd = h, dD/dt - 2C skew-symmetric */
+void puma560_mdh_coriolis_matrix(const double q[6], const double qd[6], double C[36]);
+void puma560_mdh_coriolis_matrix_f(const float q[6], const float qd[6], float C[36]);
 /* G(q), the gravity loading vector of section II-4 */
 void puma560_mdh_gravity(const double q[6], double g[6]);
 void puma560_mdh_gravity_f(const float q[6], float g[6]);

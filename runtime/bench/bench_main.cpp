@@ -184,6 +184,14 @@ void bm_coriolis_centrifugal(benchmark::State& st, const Bench& b) {
   });
 }
 
+void bm_coriolis_matrix(benchmark::State& st, const Bench& b) {
+  std::array<double, kDof * kDof> C{};
+  timed(st, [&](std::size_t k) {
+    puma600_coriolis_matrix(b.states.q[k].data(), b.states.qd[k].data(), C.data());
+    benchmark::DoNotOptimize(C);
+  });
+}
+
 void bm_gravity(benchmark::State& st, const Bench& b) {
   D6 g{};
   timed(st, [&](std::size_t k) {
@@ -308,8 +316,10 @@ void usage() {
       "  --out DIR      also write DIR/bench.md, DIR/bench.json, DIR/bench.svg\n"
       "  --ops FILE     op counts of the interpreted formulations (`dyngen ops --json`), optional\n"
       "  --seed N       seed of the %zu random states (default 600)\n"
-      "Defaults passed to Google Benchmark: --benchmark_repetitions=5 --benchmark_min_time=0.2\n"
-      "(override them, or add any other --benchmark_ flag):\n\n",
+      "Defaults passed to Google Benchmark: --benchmark_repetitions=9 --benchmark_min_time=0.2\n"
+      "--benchmark_enable_random_interleaving=true (repetitions of all benchmarks shuffled, so that a\n"
+      "burst of load on a shared machine spreads over all of them and the ratios stay put; override\n"
+      "them, or add any other --benchmark_ flag):\n\n",
       DYNGEN_DEFAULT_ROBOT, kStates);
   benchmark::PrintDefaultHelp();
 }
@@ -319,7 +329,8 @@ void usage() {
 int main(int argc, char** argv) {
   std::string robot_path = DYNGEN_DEFAULT_ROBOT, out_dir, ops_file;
   unsigned seed = 600;
-  std::vector<std::string> bench_args = {"--benchmark_repetitions=5", "--benchmark_min_time=0.2"};
+  std::vector<std::string> bench_args = {"--benchmark_repetitions=9", "--benchmark_min_time=0.2",
+                                         "--benchmark_enable_random_interleaving=true"};
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&](const std::string& opt, std::string& into) {
@@ -386,6 +397,7 @@ int main(int argc, char** argv) {
   }
   add("generated/inertia_matrix", Kind::generated, "", p + "inertia_matrix", bm_inertia_matrix);
   add("generated/coriolis_centrifugal", Kind::generated, "", p + "coriolis_centrifugal", bm_coriolis_centrifugal);
+  add("generated/coriolis_matrix", Kind::generated, "", p + "coriolis_matrix", bm_coriolis_matrix);
   add("generated/gravity", Kind::generated, "", p + "gravity", bm_gravity);
   for (const Row& r : kRows) {
     const std::string f(dyngen::name(r.f));
