@@ -214,6 +214,22 @@ std::string emit_function(const FunctionSpec& f, const SymbolTable& symbols, Sca
     if (s[k]) body += fmt::format("  const {} s{} = std::sin(q[{}]);\n", T, i + 1, i);
     if (c[k]) body += fmt::format("  const {} c{} = std::cos(q[{}]);\n", T, i + 1, i);
   }
+  // Coulomb friction by the sign of the joint velocity, zero at rest (no stiction model).
+  auto used = [&](const ex& symbol) {
+    for (const Temp& t : f.program.temps)
+      if (t.definition.has(symbol)) return true;
+    for (const ex& o : f.program.outputs)
+      if (o.has(symbol)) return true;
+    return false;
+  };
+  for (int i = 0; i < symbols.dof; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (!used(symbols.fc[k])) continue;
+    const auto [positive, negative] = symbols.coulomb[k];
+    body += fmt::format("  const {} fc{} = qd[{}] > {} ? {} : (qd[{}] < {} ? {} : {});\n", T, i + 1, i,
+                        literal(0.0, type), literal(positive, type), i, literal(0.0, type),
+                        negative < 0 ? fmt::format("({})", literal(negative, type)) : literal(negative, type), literal(0.0, type));
+  }
   for (const Temp& t : f.program.temps) {
     if (!t.banner.empty()) body += fmt::format("  // ---- {} ----\n", t.banner);
     body += fmt::format("  const {} {} = {};\n", T, GiNaC::ex_to<GiNaC::symbol>(t.name).get_name(),

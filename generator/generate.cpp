@@ -126,7 +126,7 @@ std::vector<FunctionSpec> record_formulation(const RobotDescription& robot, cons
   const Argument q{"q", n}, qd{"qd", n}, qdd{"qdd", n};
   std::vector<FunctionSpec> specs;
   specs.push_back({fmt::format("{}_{}_tau", prefix, name(f)),
-                   fmt::format("tau = inverse dynamics by {} (viscous term included)", name(f)),
+                   fmt::format("tau = inverse dynamics by {} (friction and rotor inertia included)", name(f)),
                    {q, qd, qdd},
                    {"tau", n},
                    record(robot, symbols, options, [f](const auto& m, const auto& q_, const auto& qd_, const auto& qdd_) {
@@ -160,6 +160,7 @@ std::vector<FunctionSpec> record_formulation(const RobotDescription& robot, cons
 
 SymbolTable symbols_for(const RobotDescription& robot) {
   SymbolTable symbols(robot.dof());
+  for (std::size_t i = 0; i < robot.links.size(); ++i) symbols.coulomb[i] = robot.links[i].coulomb;
   const Model<double> model = build_model<double>(robot);
   for (int i = 1; i < robot.dof(); ++i) {
     const Link<double>& L = model.link(i);

@@ -20,6 +20,8 @@ SymbolTable::SymbolTable(int n) : dof(n) {
     s.emplace_back(fmt::format("s{}", i));
     c.emplace_back(fmt::format("c{}", i));
   }
+  for (int i = 1; i <= n; ++i) fc.emplace_back(fmt::format("fc{}", i));
+  coulomb.assign(static_cast<std::size_t>(n), {0.0, 0.0});
 }
 
 void SymbolTable::add_angle_sum(int i, int j) {
@@ -30,6 +32,12 @@ void SymbolTable::add_angle_sum(int i, int j) {
 int SymbolTable::joint_of_q(const ex& e) const {
   for (int i = 0; i < dof; ++i)
     if (e.is_equal(q[static_cast<std::size_t>(i)])) return i;
+  return -1;
+}
+
+int SymbolTable::joint_of_qd(const ex& e) const {
+  for (int i = 0; i < dof; ++i)
+    if (e.is_equal(qd[static_cast<std::size_t>(i)])) return i;
   return -1;
 }
 
@@ -144,6 +152,13 @@ Sym cos(const Sym& x) { return Sym(active_tape->symbols().c[static_cast<std::siz
 namespace dyngen {
 void LinkMarker<gen::Sym>::mark(int link, const char* pass) {
   if (gen::Tape* tape = gen::current_tape()) tape->banner(fmt::format("link {}, {}", link, pass));
+}
+
+gen::Sym CoulombFriction<gen::Sym>::of(const gen::Sym& qd, const gen::Sym&, const gen::Sym&) {
+  gen::Tape* tape = gen::current_tape();
+  const int i = tape ? tape->symbols().joint_of_qd(qd.expr()) : -1;
+  if (i < 0) throw std::logic_error("Coulomb friction of an expression that is not a joint velocity");
+  return gen::Sym(tape->symbols().fc[static_cast<std::size_t>(i)]);  // values: SymbolTable::coulomb
 }
 
 gen::Sym ScalarTraits<gen::Sym>::constant(double v) {

@@ -8,6 +8,7 @@
 #pragma once
 #include <ginac/ginac.h>
 
+#include <array>
 #include <map>
 #include <string>
 #include <vector>
@@ -22,7 +23,12 @@ struct SymbolTable {
   explicit SymbolTable(int dof);
   int dof;
   std::vector<GiNaC::realsymbol> q, qd, qdd, s, c;  // s[i] = sin q_i, c[i] = cos q_i
+  // fc[i]: joint i's Coulomb friction torque, coulomb[i][0] if qd_i > 0, coulomb[i][1] if qd_i < 0,
+  // else 0; computed by a comparison at the top of a function that uses it.
+  std::vector<GiNaC::realsymbol> fc;
+  std::vector<std::array<double, 2>> coulomb;
   int joint_of_q(const GiNaC::ex& e) const;         // index i if e is q[i], else -1
+  int joint_of_qd(const GiNaC::ex& e) const;        // index i if e is qd[i], else -1
 
   /// sin and cos of q_i + q_j for a pair of joints (0-based i < j), used where it is cheaper.
   struct AngleSum {
@@ -134,6 +140,9 @@ Sym cos(const Sym& x);
 namespace dyngen {
 template <> struct ScalarTraits<gen::Sym> {
   static gen::Sym constant(double v);
+};
+template <> struct CoulombFriction<gen::Sym> {
+  static gen::Sym of(const gen::Sym& qd, const gen::Sym& positive, const gen::Sym& negative);
 };
 template <> struct LinkMarker<gen::Sym> {
   static void mark(int link, const char* pass);

@@ -105,7 +105,7 @@ foreach(lib ${generated_libraries})
 endforeach()
 
 find_package(urdfdom REQUIRED)
-add_executable(dyngen_generated_tests test_generated.cpp test_emitted_ops.cpp test_urdf.cpp
+add_executable(dyngen_generated_tests test_generated.cpp test_emitted_ops.cpp test_urdf.cpp test_corke_puma560.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated_registry.cpp
   $<TARGET_OBJECTS:c99_headers>)
 target_compile_options(dyngen_generated_tests PRIVATE -Wall -Wextra)

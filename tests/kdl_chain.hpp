@@ -11,7 +11,7 @@
 //   origin and Ic the rotational inertia about the COM (tip-frame axes);
 //   RotationalInertia(Ixx, Iyy, Izz, Ixy, Ixz, Iyz) stores Ixy etc. as the tensor's entries.
 //   ChainIdSolver_RNE(chain, g): g is the gravitational acceleration in the root frame.
-// KDL has no viscous friction in its RNE.
+// KDL has no friction and no rotor inertia in its RNE.
 #pragma once
 #include <kdl/chain.hpp>
 #include <kdl/frames.hpp>

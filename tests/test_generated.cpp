@@ -148,7 +148,7 @@ TEST_P(Generated, LagrangeEulerTermsMatchInterpretedAndRecombineToTau) {
     const Vec g_want = dyngen::gravity_loading(a.model, s.q);
     for (int i = 0; i < n; ++i) {
       const auto ui = static_cast<std::size_t>(i);
-      double recombined = h[ui] + g[ui] + a.model.link(i + 1).viscous * s.qd[i];
+      double recombined = h[ui] + g[ui] + a.model.link(i + 1).friction(s.qd[i]);
       for (int j = 0; j < n; ++j) {
         const double Dij = D[ui * un + static_cast<std::size_t>(j)];
         ASSERT_LT(scaled_error(Dij, D_want(i, j)), kGeneratedTolerance) << a.robot.name << " D" << i + 1 << j + 1;

@@ -4,7 +4,7 @@
 //
 // The chain is built by tests/kdl_chain.hpp, whose header states KDL's conventions; they are
 // pinned down by the analytic tests below.
-// KDL has no viscous friction in its RNE, so the arms are compared with viscous = 0.
+// KDL models no friction and no rotor inertia in its RNE, so the arms are compared without them.
 #include <kdl/chain.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
 #include <kdl/jntarray.hpp>
@@ -55,7 +55,7 @@ class KdlArm {
 /// Every formulation against KDL at `states` random states; stops at the first failing state.
 void expect_matches_kdl(const RobotDescription& described, std::mt19937& rng, int states,
                         CraigBuild craig = CraigBuild::fixed_segments) {
-  const RobotDescription r = without_viscous(described);
+  const RobotDescription r = without_friction_and_armature(described);
   const Model model = model_of(r);
   KdlArm kdl(r, craig);
   ASSERT_EQ(kdl.joints(), static_cast<unsigned>(r.dof())) << r.name;

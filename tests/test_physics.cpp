@@ -26,21 +26,19 @@ Vec tau_of(Formulation f, const Model& m, const Vec& q, const Vec& qd, const Vec
   return dyngen::inverse_dynamics(f, m, q, qd, qdd);
 }
 
-Vec viscous_of(const RobotDescription& r, const Vec& qd) {
-  Vec b(r.dof());
-  for (int i = 0; i < r.dof(); ++i) b[i] = r.links[static_cast<std::size_t>(i)].viscous * qd[i];
-  return b;
-}
-
-/// h(q, qd) as formulation f sees it: tau(q, qd, 0) - tau(q, 0, 0) - b o qd.
+/// h(q, qd) as formulation f sees it: tau(q, qd, 0) - tau(q, 0, 0) - friction(qd).
 Vec coriolis_by(Formulation f, const RobotDescription& r, const Model& m, const Vec& q, const Vec& qd) {
   const int n = r.dof();
-  return tau_of(f, m, q, qd, zeros(n)) - tau_of(f, m, q, zeros(n), zeros(n)) - viscous_of(r, qd);
+  return tau_of(f, m, q, qd, zeros(n)) - tau_of(f, m, q, zeros(n), zeros(n)) - friction_of(r, qd);
 }
 
-RobotDescription with_random_viscous(RobotDescription r, std::mt19937& rng) {
+RobotDescription with_random_friction_and_armature(RobotDescription r, std::mt19937& rng) {
   std::uniform_real_distribution<double> u(0.1, 3.0);
-  for (auto& l : r.links) l.viscous = u(rng);
+  for (auto& l : r.links) {
+    l.viscous = u(rng);
+    l.armature = u(rng) / 10;
+    l.coulomb = {u(rng), -u(rng)};
+  }
   return r;
 }
 
@@ -185,7 +183,7 @@ void check_power_balance(const RobotDescription& r, std::mt19937& rng, int sampl
     const double dE = (energy(t + kStep) - energy(t - kStep)) / (2 * kStep);
     for (Formulation f : kFormulations) {
       const Vec tau = tau_of(f, m, s.q, s.qd, s.qdd);
-      const Vec work = tau - viscous_of(r, s.qd);
+      const Vec work = tau - friction_of(r, s.qd);
       const double power = s.qd.dot(work);
       const double scale = std::max(1.0, s.qd.cwiseAbs().dot(work.cwiseAbs()));
       EXPECT_NEAR(dE, power, kFdRel * scale) << dyngen::name(f) << ": d(K+P)/dt vs qd^T (tau - b o qd)";
@@ -265,17 +263,18 @@ void check_coriolis_christoffel(const RobotDescription& r, std::mt19937& rng, in
   }
 }
 
-void check_viscous(const RobotDescription& described, std::mt19937& rng, int states) {
-  const RobotDescription r = with_random_viscous(described, rng);
-  const Model with_b = model_of(r), without_b = model_of(without_viscous(r));
+void check_friction_and_armature(const RobotDescription& described, std::mt19937& rng, int states) {
+  const RobotDescription r = with_random_friction_and_armature(described, rng);
+  const Model with = model_of(r), without = model_of(without_friction_and_armature(r));
   for (int k = 0; k < states; ++k) {
-    const State s = random_state(r, rng);
+    State s = random_state(r, rng);
+    if (k % 4 == 0) s.qd[k % r.dof()] = 0.0;  // Coulomb friction is 0 at rest
     SCOPED_TRACE(describe(r, s, k));
-    const Vec expected = viscous_of(r, s.qd);
+    Vec expected = friction_of(r, s.qd);
+    for (int i = 0; i < r.dof(); ++i) expected[i] += r.links[static_cast<std::size_t>(i)].armature * s.qdd[i];
     for (Formulation f : kFormulations)
-      EXPECT_TRUE(vectors_near(expected,
-                               Vec(tau_of(f, with_b, s.q, s.qd, s.qdd) - tau_of(f, without_b, s.q, s.qd, s.qdd)), kRel))
-          << dyngen::name(f) << ": tau with b - tau without b vs b o qd";
+      EXPECT_TRUE(vectors_near(expected, Vec(tau_of(f, with, s.q, s.qd, s.qdd) - tau_of(f, without, s.q, s.qd, s.qdd)), kRel))
+          << dyngen::name(f) << ": tau with motor terms - tau without vs b o qd + Coulomb + armature o qdd";
     if (::testing::Test::HasFailure()) return;
   }
 }
@@ -319,8 +318,8 @@ TEST(PhysicsCoriolis, CoriolisFollowsFromInertiaMatrixByLagrange) {
   for_each_arm(109u, kRandomArms, [](const RobotDescription& r, std::mt19937& rng) { check_coriolis_christoffel(r, rng, kStates); });
 }
 
-TEST(PhysicsFriction, ViscousTermIsBTimesVelocity) {
-  for_each_arm(110u, kRandomArms, [](const RobotDescription& r, std::mt19937& rng) { check_viscous(r, rng, kStates); });
+TEST(PhysicsFriction, FrictionAndRotorInertiaTermsAreTheRobotFilesDefinitions) {
+  for_each_arm(110u, kRandomArms, [](const RobotDescription& r, std::mt19937& rng) { check_friction_and_armature(r, rng, kStates); });
 }
 
 // Our own kinematics and energy must themselves be right: a single pendulum and a lift.
@@ -367,7 +366,7 @@ TEST(PhysicsRobotFiles, EveryRobotFileObeysPhysics) {
     check_coriolis_quadratic(r, rng, kStates);
     check_coriolis_power(r, rng, kStates);
     check_coriolis_christoffel(r, rng, kStates);
-    check_viscous(r, rng, kStates);
+    check_friction_and_armature(r, rng, kStates);
     if (HasFailure()) return;
   }
 }

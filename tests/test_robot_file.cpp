@@ -180,6 +180,30 @@ TEST(RobotFile, ModifiedConventionAndPrismaticJointAreRead) {
   EXPECT_EQ(r.robot.source, kInline);
 }
 
+TEST(RobotFile, MotorTermsAreOptionalAndReadWhenGiven) {
+  RobotText text;
+  const auto plain = dyngen::parse_robot(text.str(), kInline).robot.links[0];
+  EXPECT_EQ(plain.armature, 0.0);
+  EXPECT_EQ(plain.coulomb[0], 0.0);
+  EXPECT_EQ(plain.coulomb[1], 0.0);
+  text.set("viscous", "0.1\narmature = 0.75\ncoulomb = [1.5, -2]");
+  const auto motor = dyngen::parse_robot(text.str(), kInline).robot.links[0];
+  EXPECT_EQ(motor.armature, 0.75);
+  EXPECT_EQ(motor.coulomb[0], 1.5);
+  EXPECT_EQ(motor.coulomb[1], -2.0);
+}
+
+TEST(RobotFile, Puma560CarriesTheToolboxsReflectedMotorTerms) {
+  const auto r = dyngen::load_robot_file(std::string(DYNGEN_SOURCE_DIR) + "/robots/puma560.toml").robot;
+  ASSERT_EQ(r.dof(), 6);
+  // Joint 1: G = -62.6111, Jm = 200e-6, B = 1.48e-3, Tc = [0.395, -0.435] (mdl_puma560.m).
+  const double G = -62.6111;
+  EXPECT_NEAR(r.links[0].armature, G * G * 200e-6, 1e-12);
+  EXPECT_NEAR(r.links[0].viscous, G * G * 1.48e-3, 1e-12);
+  EXPECT_NEAR(r.links[0].coulomb[0], -G * 0.395, 1e-12);
+  EXPECT_NEAR(r.links[0].coulomb[1], -G * -0.435, 1e-12);
+}
+
 TEST(RobotFile, RodPointMassAndPlateOnTheTriangleBoundaryGiveNoWarning) {
   for (const std::string inertia : {"[0.0, 0.2, 0.2, 0.0, 0.0, 0.0]", "[0.0, 0.0, 0.0, 0.0, 0.0, 0.0]",
                                     "[0.15, 0.1, 0.05, 0.0, 0.0, 0.0]"}) {
@@ -243,6 +267,25 @@ TEST(RobotFileErrors, UnknownLinkKeyIsNamed) {
 }
 
 // ---- Types and lengths --------------------------------------------------------------------------
+
+TEST(RobotFileErrors, NegativeArmature) {
+  RobotText text;
+  text.set("viscous", "0.1\narmature = -0.5");
+  EXPECT_TRUE(reads(parse_error_of(text), kInline, 14, "links[1].armature", "must not be negative, got -0.5"));
+}
+
+TEST(RobotFileErrors, CoulombFrictionThatPushesInsteadOfOpposing) {
+  RobotText text;
+  text.set("viscous", "0.1\ncoulomb = [-1.0, 2.0]");
+  EXPECT_TRUE(reads(parse_error_of(text), kInline, 14, "links[1].coulomb", "must oppose the motion"));
+}
+
+TEST(RobotFileErrors, CoulombFrictionNeedsTwoNumbers) {
+  RobotText text;
+  text.set("viscous", "0.1\ncoulomb = [1.0]");
+  const std::string e = parse_error_of(text);
+  EXPECT_TRUE(contains(e, "inline.toml:14") && contains(e, "links[1].coulomb")) << e;
+}
 
 TEST(RobotFileErrors, StringWhereANumberIsExpected) {
   EXPECT_TRUE(rejects("string_for_number.toml", 20, "links[2].a", "expected a number, got a string"));

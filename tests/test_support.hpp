@@ -180,14 +180,30 @@ inline RobotDescription random_arm(std::mt19937& rng, Convention convention, int
     const Eigen::Matrix3d I = Rp * principal.asDiagonal() * Rp.transpose();
     l.inertia = {I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)};
     l.viscous = chance(0.3) ? 0.0 : uni(0.0, 3.0);
+    l.armature = chance(0.5) ? 0.0 : uni(0.0, 0.5);
+    if (chance(0.5)) l.coulomb = {uni(0.0, 2.0), -uni(0.0, 2.0)};
     r.links.push_back(l);
   }
   return r;
 }
 
-inline RobotDescription without_viscous(RobotDescription r) {
-  for (auto& l : r.links) l.viscous = 0.0;
+inline RobotDescription without_friction_and_armature(RobotDescription r) {
+  for (auto& l : r.links) {
+    l.viscous = 0.0;
+    l.armature = 0.0;
+    l.coulomb = {0.0, 0.0};
+  }
   return r;
+}
+
+/// b qd + Coulomb friction of every joint, written here from the robot file's definition.
+inline Vec friction_of(const RobotDescription& r, const Vec& qd) {
+  Vec t(r.dof());
+  for (int i = 0; i < r.dof(); ++i) {
+    const LinkDescription& l = r.links[static_cast<std::size_t>(i)];
+    t[i] = l.viscous * qd[i] + (qd[i] > 0 ? l.coulomb[0] : qd[i] < 0 ? l.coulomb[1] : 0.0);
+  }
+  return t;
 }
 
 inline Model model_of(const RobotDescription& r) { return dyngen::build_model<double>(r); }
@@ -333,7 +349,8 @@ inline Eigen::Matrix3d inertia_tensor(const LinkDescription& l) {
   return I;
 }
 
-/// D(q) = sum_j m_j Jv_j^T Jv_j + Jw_j^T I_j Jw_j, from geometric Jacobians of each link's COM.
+/// D(q) = sum_j m_j Jv_j^T Jv_j + Jw_j^T I_j Jw_j + diag(armature), from geometric Jacobians of
+/// each link's COM.
 inline Mat jacobian_inertia_matrix(const RobotDescription& r, const Vec& q) {
   const int n = r.dof();
   const Kinematics k = forward_kinematics(r, q);
@@ -352,6 +369,7 @@ inline Mat jacobian_inertia_matrix(const RobotDescription& r, const Vec& q) {
     }
     const Eigen::Matrix3d I0 = k.link[j].R * inertia_tensor(l) * k.link[j].R.transpose();
     D += l.mass * Jv.transpose() * Jv + Jw.transpose() * I0 * Jw;
+    D(j, j) += l.armature;  // the rotor, turning with the joint's own velocity
   }
   return D;
 }

@@ -18,7 +18,7 @@ extern "C" {
 
 #define PANDA_MDH_DOF 7
 
-/* tau = inverse dynamics by lagrange_euler (viscous term included) */
+/* tau = inverse dynamics by lagrange_euler (friction and rotor inertia included) */
 void panda_mdh_lagrange_euler_tau(const double q[7], const double qd[7], const double qdd[7], double tau[7]);
 void panda_mdh_lagrange_euler_tau_f(const float q[7], const float qd[7], const float qdd[7], float tau[7]);
 void panda_mdh_lagrange_euler_tau_sc(const double s[7], const double c[7], const double qd[7], const double qdd[7], double tau[7]);
@@ -35,22 +35,22 @@ void panda_mdh_coriolis_matrix_f(const float q[7], const float qd[7], float C[49
 /* G(q), the gravity loading vector of section II-4 */
 void panda_mdh_gravity(const double q[7], double g[7]);
 void panda_mdh_gravity_f(const float q[7], float g[7]);
-/* tau = inverse dynamics by recursive_lagrange (viscous term included) */
+/* tau = inverse dynamics by recursive_lagrange (friction and rotor inertia included) */
 void panda_mdh_recursive_lagrange_tau(const double q[7], const double qd[7], const double qdd[7], double tau[7]);
 void panda_mdh_recursive_lagrange_tau_f(const float q[7], const float qd[7], const float qdd[7], float tau[7]);
 void panda_mdh_recursive_lagrange_tau_sc(const double s[7], const double c[7], const double qd[7], const double qdd[7], double tau[7]);
 void panda_mdh_recursive_lagrange_tau_sc_f(const float s[7], const float c[7], const float qd[7], const float qdd[7], float tau[7]);
-/* tau = inverse dynamics by recursive_lagrange_3x3 (viscous term included) */
+/* tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included) */
 void panda_mdh_recursive_lagrange_3x3_tau(const double q[7], const double qd[7], const double qdd[7], double tau[7]);
 void panda_mdh_recursive_lagrange_3x3_tau_f(const float q[7], const float qd[7], const float qdd[7], float tau[7]);
 void panda_mdh_recursive_lagrange_3x3_tau_sc(const double s[7], const double c[7], const double qd[7], const double qdd[7], double tau[7]);
 void panda_mdh_recursive_lagrange_3x3_tau_sc_f(const float s[7], const float c[7], const float qd[7], const float qdd[7], float tau[7]);
-/* tau = inverse dynamics by newton_euler (viscous term included) */
+/* tau = inverse dynamics by newton_euler (friction and rotor inertia included) */
 void panda_mdh_newton_euler_tau(const double q[7], const double qd[7], const double qdd[7], double tau[7]);
 void panda_mdh_newton_euler_tau_f(const float q[7], const float qd[7], const float qdd[7], float tau[7]);
 void panda_mdh_newton_euler_tau_sc(const double s[7], const double c[7], const double qd[7], const double qdd[7], double tau[7]);
 void panda_mdh_newton_euler_tau_sc_f(const float s[7], const float c[7], const float qd[7], const float qdd[7], float tau[7]);
-/* tau = inverse dynamics by improved_newton_euler (viscous term included) */
+/* tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included) */
 void panda_mdh_improved_newton_euler_tau(const double q[7], const double qd[7], const double qdd[7], double tau[7]);
 void panda_mdh_improved_newton_euler_tau_f(const float q[7], const float qd[7], const float qdd[7], float tau[7]);
 void panda_mdh_improved_newton_euler_tau_sc(const double s[7], const double c[7], const double qd[7], const double qdd[7], double tau[7]);

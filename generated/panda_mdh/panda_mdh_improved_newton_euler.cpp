@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-// tau = inverse dynamics by improved_newton_euler (viscous term included)
+// tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
 // ops: 391 mul, 297 add, 0 div, 6 sin, 6 cos
 extern "C" void panda_mdh_improved_newton_euler_tau(const double q[7], const double qd[7], const double qdd[7], double tau[7]) {
   (void)q;
@@ -172,7 +172,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau(const double q[7], const dou
   tau[6] = t106;
 }
 
-// tau = inverse dynamics by improved_newton_euler (viscous term included)
+// tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
 // ops: 391 mul, 297 add, 0 div, 6 sin, 6 cos
 extern "C" void panda_mdh_improved_newton_euler_tau_f(const float q[7], const float qd[7], const float qdd[7], float tau[7]) {
   (void)q;
@@ -336,7 +336,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_f(const float q[7], const fl
   tau[6] = t106;
 }
 
-// tau = inverse dynamics by improved_newton_euler (viscous term included)
+// tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
 // ops: 391 mul, 297 add, 0 div, 0 sin, 0 cos
 extern "C" void panda_mdh_improved_newton_euler_tau_sc(const double s[7], const double c[7], const double qd[7], const double qdd[7], double tau[7]) {
   (void)s;
@@ -501,7 +501,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_sc(const double s[7], const 
   tau[6] = t106;
 }
 
-// tau = inverse dynamics by improved_newton_euler (viscous term included)
+// tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
 // ops: 391 mul, 297 add, 0 div, 0 sin, 0 cos
 extern "C" void panda_mdh_improved_newton_euler_tau_sc_f(const float s[7], const float c[7], const float qd[7], const float qdd[7], float tau[7]) {
   (void)s;

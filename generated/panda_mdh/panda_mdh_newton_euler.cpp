@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-// tau = inverse dynamics by newton_euler (viscous term included)
+// tau = inverse dynamics by newton_euler (friction and rotor inertia included)
 // ops: 864 mul, 632 add, 0 div, 7 sin, 7 cos
 extern "C" void panda_mdh_newton_euler_tau(const double q[7], const double qd[7], const double qdd[7], double tau[7]) {
   (void)q;
@@ -349,7 +349,7 @@ extern "C" void panda_mdh_newton_euler_tau(const double q[7], const double qd[7]
   tau[6] = t186 * t276 + t187 * t277 + t188 * t278;
 }
 
-// tau = inverse dynamics by newton_euler (viscous term included)
+// tau = inverse dynamics by newton_euler (friction and rotor inertia included)
 // ops: 864 mul, 632 add, 0 div, 7 sin, 7 cos
 extern "C" void panda_mdh_newton_euler_tau_f(const float q[7], const float qd[7], const float qdd[7], float tau[7]) {
   (void)q;
@@ -690,7 +690,7 @@ extern "C" void panda_mdh_newton_euler_tau_f(const float q[7], const float qd[7]
   tau[6] = t186 * t276 + t187 * t277 + t188 * t278;
 }
 
-// tau = inverse dynamics by newton_euler (viscous term included)
+// tau = inverse dynamics by newton_euler (friction and rotor inertia included)
 // ops: 864 mul, 632 add, 0 div, 0 sin, 0 cos
 extern "C" void panda_mdh_newton_euler_tau_sc(const double s[7], const double c[7], const double qd[7], const double qdd[7], double tau[7]) {
   (void)s;
@@ -1032,7 +1032,7 @@ extern "C" void panda_mdh_newton_euler_tau_sc(const double s[7], const double c[
   tau[6] = t186 * t276 + t187 * t277 + t188 * t278;
 }
 
-// tau = inverse dynamics by newton_euler (viscous term included)
+// tau = inverse dynamics by newton_euler (friction and rotor inertia included)
 // ops: 864 mul, 632 add, 0 div, 0 sin, 0 cos
 extern "C" void panda_mdh_newton_euler_tau_sc_f(const float s[7], const float c[7], const float qd[7], const float qdd[7], float tau[7]) {
   (void)s;

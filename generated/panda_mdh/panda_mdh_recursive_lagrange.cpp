@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-// tau = inverse dynamics by recursive_lagrange (viscous term included)
+// tau = inverse dynamics by recursive_lagrange (friction and rotor inertia included)
 // ops: 886 mul, 625 add, 0 div, 7 sin, 7 cos
 extern "C" void panda_mdh_recursive_lagrange_tau(const double q[7], const double qd[7], const double qdd[7], double tau[7]) {
   (void)q;
@@ -264,7 +264,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau(const double q[7], const double
   tau[6] = 0.0306697050041676 * t145 + 0.0758591927396121 * t148 + t146 * t159 + t147 * t161 + t148 * t163 - t143 * t160 - t144 * t162 - t145 * t164;
 }
 
-// tau = inverse dynamics by recursive_lagrange (viscous term included)
+// tau = inverse dynamics by recursive_lagrange (friction and rotor inertia included)
 // ops: 886 mul, 625 add, 0 div, 7 sin, 7 cos
 extern "C" void panda_mdh_recursive_lagrange_tau_f(const float q[7], const float qd[7], const float qdd[7], float tau[7]) {
   (void)q;
@@ -520,7 +520,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau_f(const float q[7], const float
   tau[6] = 0.030669704f * t145 + 0.07585919f * t148 + t146 * t159 + t147 * t161 + t148 * t163 - t143 * t160 - t144 * t162 - t145 * t164;
 }
 
-// tau = inverse dynamics by recursive_lagrange (viscous term included)
+// tau = inverse dynamics by recursive_lagrange (friction and rotor inertia included)
 // ops: 886 mul, 625 add, 0 div, 0 sin, 0 cos
 extern "C" void panda_mdh_recursive_lagrange_tau_sc(const double s[7], const double c[7], const double qd[7], const double qdd[7], double tau[7]) {
   (void)s;
@@ -777,7 +777,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau_sc(const double s[7], const dou
   tau[6] = 0.0306697050041676 * t145 + 0.0758591927396121 * t148 + t146 * t159 + t147 * t161 + t148 * t163 - t143 * t160 - t144 * t162 - t145 * t164;
 }
 
-// tau = inverse dynamics by recursive_lagrange (viscous term included)
+// tau = inverse dynamics by recursive_lagrange (friction and rotor inertia included)
 // ops: 886 mul, 625 add, 0 div, 0 sin, 0 cos
 extern "C" void panda_mdh_recursive_lagrange_tau_sc_f(const float s[7], const float c[7], const float qd[7], const float qdd[7], float tau[7]) {
   (void)s;

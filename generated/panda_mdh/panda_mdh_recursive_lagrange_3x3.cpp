@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-// tau = inverse dynamics by recursive_lagrange_3x3 (viscous term included)
+// tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included)
 // ops: 894 mul, 626 add, 0 div, 7 sin, 7 cos
 extern "C" void panda_mdh_recursive_lagrange_3x3_tau(const double q[7], const double qd[7], const double qdd[7], double tau[7]) {
   (void)q;
@@ -267,7 +267,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau(const double q[7], const do
   tau[6] = (c7 * t96 - s7 * t122) * t162 + (c7 * t97 - s7 * t123) * t164 + 0.0306697050041676 * t148 + 0.0758591927396121 * t149 + t149 * t166 - (c7 * t122 + s7 * t96) * t163 - (c7 * t123 + s7 * t97) * t165 - t148 * t167;
 }
 
-// tau = inverse dynamics by recursive_lagrange_3x3 (viscous term included)
+// tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included)
 // ops: 894 mul, 626 add, 0 div, 7 sin, 7 cos
 extern "C" void panda_mdh_recursive_lagrange_3x3_tau_f(const float q[7], const float qd[7], const float qdd[7], float tau[7]) {
   (void)q;
@@ -526,7 +526,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_f(const float q[7], const f
   tau[6] = (c7 * t96 - s7 * t122) * t162 + (c7 * t97 - s7 * t123) * t164 + 0.030669704f * t148 + 0.07585919f * t149 + t149 * t166 - (c7 * t122 + s7 * t96) * t163 - (c7 * t123 + s7 * t97) * t165 - t148 * t167;
 }
 
-// tau = inverse dynamics by recursive_lagrange_3x3 (viscous term included)
+// tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included)
 // ops: 894 mul, 626 add, 0 div, 0 sin, 0 cos
 extern "C" void panda_mdh_recursive_lagrange_3x3_tau_sc(const double s[7], const double c[7], const double qd[7], const double qdd[7], double tau[7]) {
   (void)s;
@@ -786,7 +786,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_sc(const double s[7], const
   tau[6] = (c7 * t96 - s7 * t122) * t162 + (c7 * t97 - s7 * t123) * t164 + 0.0306697050041676 * t148 + 0.0758591927396121 * t149 + t149 * t166 - (c7 * t122 + s7 * t96) * t163 - (c7 * t123 + s7 * t97) * t165 - t148 * t167;
 }
 
-// tau = inverse dynamics by recursive_lagrange_3x3 (viscous term included)
+// tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included)
 // ops: 894 mul, 626 add, 0 div, 0 sin, 0 cos
 extern "C" void panda_mdh_recursive_lagrange_3x3_tau_sc_f(const float s[7], const float c[7], const float qd[7], const float qdd[7], float tau[7]) {
   (void)s;

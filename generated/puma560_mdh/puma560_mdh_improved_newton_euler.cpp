@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-// tau = inverse dynamics by improved_newton_euler (viscous term included)
+// tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
 // ops: 230 mul, 166 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_mdh_improved_newton_euler_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)q;
@@ -118,7 +118,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau(const double q[6], const d
   tau[5] = t65;
 }
 
-// tau = inverse dynamics by improved_newton_euler (viscous term included)
+// tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
 // ops: 230 mul, 166 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_mdh_improved_newton_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)q;
@@ -228,7 +228,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_f(const float q[6], const 
   tau[5] = t65;
 }
 
-// tau = inverse dynamics by improved_newton_euler (viscous term included)
+// tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
 // ops: 230 mul, 166 add, 0 div, 0 sin, 0 cos
 extern "C" void puma560_mdh_improved_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)s;
@@ -339,7 +339,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_sc(const double s[6], cons
   tau[5] = t65;
 }
 
-// tau = inverse dynamics by improved_newton_euler (viscous term included)
+// tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
 // ops: 230 mul, 166 add, 0 div, 0 sin, 0 cos
 extern "C" void puma560_mdh_improved_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)s;

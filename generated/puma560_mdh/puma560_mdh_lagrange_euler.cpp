@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-// tau = inverse dynamics by lagrange_euler (viscous term included)
+// tau = inverse dynamics by lagrange_euler (friction and rotor inertia included)
 // ops: 3259 mul, 2560 add, 0 div, 6 sin, 6 cos
 extern "C" void puma560_mdh_lagrange_euler_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)q;
@@ -855,7 +855,7 @@ extern "C" void puma560_mdh_lagrange_euler_tau(const double q[6], const double q
   tau[5] = (t338 + t339 + t777 + t778 + t779) * qd[5] * qd[5] + (t338 + t339 + t777) * qd[0] * qd[0] + (t396 * t43 + t397 * t44 + t778 + t779 - t399 * t40 - t400 * t41) * qd[1] * qd[1] + 2.0 * ((t237 + t238 + t239 + t240) * qd[0] * qd[5] + (t274 + t275 + t276 + t277 + t45 * t494 - t42 * t495) * qd[1] * qd[5] + (t300 + t301 + t302 + t303 + t45 * t586 - t42 * t587) * qd[2] * qd[5] + (t320 + t321 + t322 + t323 + t45 * t633 - t42 * t634) * qd[3] * qd[5] + (t334 + t335 + t336 + t337 + t45 * t645 - t42 * t646) * qd[4] * qd[5] + (t496 + t497 + t498 + t499) * qd[0] * qd[1] + (t588 + t589 + t590 + t591) * qd[0] * qd[2] + (t635 + t636 + t637 + t638) * qd[0] * qd[3] + (t647 + t648 + t649 + t650) * qd[0] * qd[4] - (t40 * t438 + t41 * t439 - t43 * t435 - t436 * t44 - t780 - t781) * qd[1] * qd[2] - (t40 * t468 + t41 * t469 + t42 * t470 - t43 * t465 - t44 * t466 - t45 * t467) * qd[1] * qd[3] - (t40 * t488 + t41 * t489 + t42 * t490 - t43 * t485 - t44 * t486 - t45 * t487) * qd[1] * qd[4] - (t40 * t558 + t41 * t559 + t42 * t560 - t43 * t555 - t44 * t556 - t45 * t557) * qd[2] * qd[3] - (t40 * t580 + t41 * t581 + t42 * t582 - t43 * t577 - t44 * t578 - t45 * t579) * qd[2] * qd[4] - (t40 * t627 + t41 * t628 + t42 * t629 - t43 * t624 - t44 * t625 - t45 * t626) * qd[3] * qd[4]) + qdd[0] * t817 + qdd[1] * t818 + qdd[2] * t819 + qdd[3] * t820 + qdd[4] * t821 - (t398 * t42 + t401 * t45 - t782 - t783 - t784 - t785) * qdd[5] - (t40 * t522 + t41 * t523 - t43 * t520 - t44 * t521 - t780 - t781) * qd[2] * qd[2] - (t40 * t607 + t41 * t608 + t42 * t609 - t43 * t604 - t44 * t605 - t45 * t606) * qd[3] * qd[3] - (t40 * t642 + t41 * t643 + t42 * t644 - t43 * t639 - t44 * t640 - t45 * t641) * qd[4] * qd[4];
 }
 
-// tau = inverse dynamics by lagrange_euler (viscous term included)
+// tau = inverse dynamics by lagrange_euler (friction and rotor inertia included)
 // ops: 3259 mul, 2560 add, 0 div, 6 sin, 6 cos
 extern "C" void puma560_mdh_lagrange_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)q;
@@ -1702,7 +1702,7 @@ extern "C" void puma560_mdh_lagrange_euler_tau_f(const float q[6], const float q
   tau[5] = (t338 + t339 + t777 + t778 + t779) * qd[5] * qd[5] + (t338 + t339 + t777) * qd[0] * qd[0] + (t396 * t43 + t397 * t44 + t778 + t779 - t399 * t40 - t400 * t41) * qd[1] * qd[1] + 2.0f * ((t237 + t238 + t239 + t240) * qd[0] * qd[5] + (t274 + t275 + t276 + t277 + t45 * t494 - t42 * t495) * qd[1] * qd[5] + (t300 + t301 + t302 + t303 + t45 * t586 - t42 * t587) * qd[2] * qd[5] + (t320 + t321 + t322 + t323 + t45 * t633 - t42 * t634) * qd[3] * qd[5] + (t334 + t335 + t336 + t337 + t45 * t645 - t42 * t646) * qd[4] * qd[5] + (t496 + t497 + t498 + t499) * qd[0] * qd[1] + (t588 + t589 + t590 + t591) * qd[0] * qd[2] + (t635 + t636 + t637 + t638) * qd[0] * qd[3] + (t647 + t648 + t649 + t650) * qd[0] * qd[4] - (t40 * t438 + t41 * t439 - t43 * t435 - t436 * t44 - t780 - t781) * qd[1] * qd[2] - (t40 * t468 + t41 * t469 + t42 * t470 - t43 * t465 - t44 * t466 - t45 * t467) * qd[1] * qd[3] - (t40 * t488 + t41 * t489 + t42 * t490 - t43 * t485 - t44 * t486 - t45 * t487) * qd[1] * qd[4] - (t40 * t558 + t41 * t559 + t42 * t560 - t43 * t555 - t44 * t556 - t45 * t557) * qd[2] * qd[3] - (t40 * t580 + t41 * t581 + t42 * t582 - t43 * t577 - t44 * t578 - t45 * t579) * qd[2] * qd[4] - (t40 * t627 + t41 * t628 + t42 * t629 - t43 * t624 - t44 * t625 - t45 * t626) * qd[3] * qd[4]) + qdd[0] * t817 + qdd[1] * t818 + qdd[2] * t819 + qdd[3] * t820 + qdd[4] * t821 - (t398 * t42 + t401 * t45 - t782 - t783 - t784 - t785) * qdd[5] - (t40 * t522 + t41 * t523 - t43 * t520 - t44 * t521 - t780 - t781) * qd[2] * qd[2] - (t40 * t607 + t41 * t608 + t42 * t609 - t43 * t604 - t44 * t605 - t45 * t606) * qd[3] * qd[3] - (t40 * t642 + t41 * t643 + t42 * t644 - t43 * t639 - t44 * t640 - t45 * t641) * qd[4] * qd[4];
 }
 
-// tau = inverse dynamics by lagrange_euler (viscous term included)
+// tau = inverse dynamics by lagrange_euler (friction and rotor inertia included)
 // ops: 3259 mul, 2560 add, 0 div, 0 sin, 0 cos
 extern "C" void puma560_mdh_lagrange_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)s;
@@ -2550,7 +2550,7 @@ extern "C" void puma560_mdh_lagrange_euler_tau_sc(const double s[6], const doubl
   tau[5] = (t338 + t339 + t777 + t778 + t779) * qd[5] * qd[5] + (t338 + t339 + t777) * qd[0] * qd[0] + (t396 * t43 + t397 * t44 + t778 + t779 - t399 * t40 - t400 * t41) * qd[1] * qd[1] + 2.0 * ((t237 + t238 + t239 + t240) * qd[0] * qd[5] + (t274 + t275 + t276 + t277 + t45 * t494 - t42 * t495) * qd[1] * qd[5] + (t300 + t301 + t302 + t303 + t45 * t586 - t42 * t587) * qd[2] * qd[5] + (t320 + t321 + t322 + t323 + t45 * t633 - t42 * t634) * qd[3] * qd[5] + (t334 + t335 + t336 + t337 + t45 * t645 - t42 * t646) * qd[4] * qd[5] + (t496 + t497 + t498 + t499) * qd[0] * qd[1] + (t588 + t589 + t590 + t591) * qd[0] * qd[2] + (t635 + t636 + t637 + t638) * qd[0] * qd[3] + (t647 + t648 + t649 + t650) * qd[0] * qd[4] - (t40 * t438 + t41 * t439 - t43 * t435 - t436 * t44 - t780 - t781) * qd[1] * qd[2] - (t40 * t468 + t41 * t469 + t42 * t470 - t43 * t465 - t44 * t466 - t45 * t467) * qd[1] * qd[3] - (t40 * t488 + t41 * t489 + t42 * t490 - t43 * t485 - t44 * t486 - t45 * t487) * qd[1] * qd[4] - (t40 * t558 + t41 * t559 + t42 * t560 - t43 * t555 - t44 * t556 - t45 * t557) * qd[2] * qd[3] - (t40 * t580 + t41 * t581 + t42 * t582 - t43 * t577 - t44 * t578 - t45 * t579) * qd[2] * qd[4] - (t40 * t627 + t41 * t628 + t42 * t629 - t43 * t624 - t44 * t625 - t45 * t626) * qd[3] * qd[4]) + qdd[0] * t817 + qdd[1] * t818 + qdd[2] * t819 + qdd[3] * t820 + qdd[4] * t821 - (t398 * t42 + t401 * t45 - t782 - t783 - t784 - t785) * qdd[5] - (t40 * t522 + t41 * t523 - t43 * t520 - t44 * t521 - t780 - t781) * qd[2] * qd[2] - (t40 * t607 + t41 * t608 + t42 * t609 - t43 * t604 - t44 * t605 - t45 * t606) * qd[3] * qd[3] - (t40 * t642 + t41 * t643 + t42 * t644 - t43 * t639 - t44 * t640 - t45 * t641) * qd[4] * qd[4];
 }
 
-// tau = inverse dynamics by lagrange_euler (viscous term included)
+// tau = inverse dynamics by lagrange_euler (friction and rotor inertia included)
 // ops: 3259 mul, 2560 add, 0 div, 0 sin, 0 cos
 extern "C" void puma560_mdh_lagrange_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)s;

@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-// tau = inverse dynamics by newton_euler (viscous term included)
+// tau = inverse dynamics by newton_euler (friction and rotor inertia included)
 // ops: 545 mul, 377 add, 0 div, 5 sin, 5 cos
 extern "C" void puma560_mdh_newton_euler_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)q;
@@ -259,7 +259,7 @@ extern "C" void puma560_mdh_newton_euler_tau(const double q[6], const double qd[
   tau[5] = t139 * t202 + t140 * t203 + t141 * t204;
 }
 
-// tau = inverse dynamics by newton_euler (viscous term included)
+// tau = inverse dynamics by newton_euler (friction and rotor inertia included)
 // ops: 545 mul, 377 add, 0 div, 5 sin, 5 cos
 extern "C" void puma560_mdh_newton_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)q;
@@ -510,7 +510,7 @@ extern "C" void puma560_mdh_newton_euler_tau_f(const float q[6], const float qd[
   tau[5] = t139 * t202 + t140 * t203 + t141 * t204;
 }
 
-// tau = inverse dynamics by newton_euler (viscous term included)
+// tau = inverse dynamics by newton_euler (friction and rotor inertia included)
 // ops: 545 mul, 377 add, 0 div, 0 sin, 0 cos
 extern "C" void puma560_mdh_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)s;
@@ -762,7 +762,7 @@ extern "C" void puma560_mdh_newton_euler_tau_sc(const double s[6], const double 
   tau[5] = t139 * t202 + t140 * t203 + t141 * t204;
 }
 
-// tau = inverse dynamics by newton_euler (viscous term included)
+// tau = inverse dynamics by newton_euler (friction and rotor inertia included)
 // ops: 545 mul, 377 add, 0 div, 0 sin, 0 cos
 extern "C" void puma560_mdh_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)s;

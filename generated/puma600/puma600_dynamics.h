@@ -18,7 +18,7 @@ extern "C" {
 
 #define PUMA600_DOF 6
 
-/* tau = inverse dynamics by lagrange_euler (viscous term included) */
+/* tau = inverse dynamics by lagrange_euler (friction and rotor inertia included) */
 void puma600_lagrange_euler_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]);
 void puma600_lagrange_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]);
 void puma600_lagrange_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]);
@@ -35,22 +35,22 @@ void puma600_coriolis_matrix_f(const float q[6], const float qd[6], float C[36])
 /* G(q), the gravity loading vector of section II-4 */
 void puma600_gravity(const double q[6], double g[6]);
 void puma600_gravity_f(const float q[6], float g[6]);
-/* tau = inverse dynamics by recursive_lagrange (viscous term included) */
+/* tau = inverse dynamics by recursive_lagrange (friction and rotor inertia included) */
 void puma600_recursive_lagrange_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]);
 void puma600_recursive_lagrange_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]);
 void puma600_recursive_lagrange_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]);
 void puma600_recursive_lagrange_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]);
-/* tau = inverse dynamics by recursive_lagrange_3x3 (viscous term included) */
+/* tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included) */
 void puma600_recursive_lagrange_3x3_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]);
 void puma600_recursive_lagrange_3x3_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]);
 void puma600_recursive_lagrange_3x3_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]);
 void puma600_recursive_lagrange_3x3_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]);
-/* tau = inverse dynamics by newton_euler (viscous term included) */
+/* tau = inverse dynamics by newton_euler (friction and rotor inertia included) */
 void puma600_newton_euler_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]);
 void puma600_newton_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]);
 void puma600_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]);
 void puma600_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]);
-/* tau = inverse dynamics by improved_newton_euler (viscous term included) */
+/* tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included) */
 void puma600_improved_newton_euler_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]);
 void puma600_improved_newton_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]);
 void puma600_improved_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]);

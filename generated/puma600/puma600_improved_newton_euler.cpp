@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-// tau = inverse dynamics by improved_newton_euler (viscous term included)
+// tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
 // ops: 220 mul, 159 add, 0 div, 4 sin, 4 cos
 extern "C" void puma600_improved_newton_euler_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)q;
@@ -113,7 +113,7 @@ extern "C" void puma600_improved_newton_euler_tau(const double q[6], const doubl
   tau[5] = t62;
 }
 
-// tau = inverse dynamics by improved_newton_euler (viscous term included)
+// tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
 // ops: 220 mul, 159 add, 0 div, 4 sin, 4 cos
 extern "C" void puma600_improved_newton_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)q;
@@ -218,7 +218,7 @@ extern "C" void puma600_improved_newton_euler_tau_f(const float q[6], const floa
   tau[5] = t62;
 }
 
-// tau = inverse dynamics by improved_newton_euler (viscous term included)
+// tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
 // ops: 220 mul, 159 add, 0 div, 0 sin, 0 cos
 extern "C" void puma600_improved_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)s;
@@ -324,7 +324,7 @@ extern "C" void puma600_improved_newton_euler_tau_sc(const double s[6], const do
   tau[5] = t62;
 }
 
-// tau = inverse dynamics by improved_newton_euler (viscous term included)
+// tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
 // ops: 220 mul, 159 add, 0 div, 0 sin, 0 cos
 extern "C" void puma600_improved_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)s;

@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-// tau = inverse dynamics by lagrange_euler (viscous term included)
+// tau = inverse dynamics by lagrange_euler (friction and rotor inertia included)
 // ops: 3259 mul, 2570 add, 0 div, 6 sin, 6 cos
 extern "C" void puma600_lagrange_euler_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)q;
@@ -859,7 +859,7 @@ extern "C" void puma600_lagrange_euler_tau(const double q[6], const double qd[6]
   tau[5] = (t342 + t343 + t781 + t782 + t783) * qd[5] * qd[5] + (t342 + t343 + t781) * qd[0] * qd[0] + 2.0 * ((t241 + t242 + t243 + t244) * qd[0] * qd[5] + (t278 + t279 + t280 + t281 + t43 * t498 - t40 * t499) * qd[1] * qd[5] + (t304 + t305 + t306 + t307 + t43 * t590 - t40 * t591) * qd[2] * qd[5] + (t324 + t325 + t326 + t327 + t43 * t637 - t40 * t638) * qd[3] * qd[5] + (t338 + t339 + t340 + t341 + t43 * t649 - t40 * t650) * qd[4] * qd[5] + (t500 + t501 + t502 + t503) * qd[0] * qd[1] + (t592 + t593 + t594 + t595) * qd[0] * qd[2] + (t639 + t640 + t641 + t642) * qd[0] * qd[3] + (t651 + t652 + t653 + t654) * qd[0] * qd[4] - (t38 * t442 + t39 * t443 - t41 * t439 - t42 * t440 - t784 - t785) * qd[1] * qd[2] - (t38 * t472 + t39 * t473 + t40 * t474 - t41 * t469 - t42 * t470 - t43 * t471) * qd[1] * qd[3] - (t38 * t492 + t39 * t493 + t40 * t494 - t41 * t489 - t42 * t490 - t43 * t491) * qd[1] * qd[4] - (t38 * t562 + t39 * t563 + t40 * t564 - t41 * t559 - t42 * t560 - t43 * t561) * qd[2] * qd[3] - (t38 * t584 + t39 * t585 + t40 * t586 - t41 * t581 - t42 * t582 - t43 * t583) * qd[2] * qd[4] - (t38 * t631 + t39 * t632 + t40 * t633 - t41 * t628 - t42 * t629 - t43 * t630) * qd[3] * qd[4]) + qdd[0] * t821 + qdd[1] * t822 + qdd[2] * t823 + qdd[3] * t824 + qdd[4] * t825 - (t38 * t403 + t39 * t404 - t400 * t41 - t401 * t42 - t782 - t783) * qd[1] * qd[1] - (t38 * t526 + t39 * t527 - t41 * t524 - t42 * t525 - t784 - t785) * qd[2] * qd[2] - (t38 * t611 + t39 * t612 + t40 * t613 - t41 * t608 - t42 * t609 - t43 * t610) * qd[3] * qd[3] - (t38 * t646 + t39 * t647 + t40 * t648 - t41 * t643 - t42 * t644 - t43 * t645) * qd[4] * qd[4] - (t40 * t402 + t405 * t43 - t786 - t787 - t788 - t789) * qdd[5];
 }
 
-// tau = inverse dynamics by lagrange_euler (viscous term included)
+// tau = inverse dynamics by lagrange_euler (friction and rotor inertia included)
 // ops: 3259 mul, 2570 add, 0 div, 6 sin, 6 cos
 extern "C" void puma600_lagrange_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)q;
@@ -1710,7 +1710,7 @@ extern "C" void puma600_lagrange_euler_tau_f(const float q[6], const float qd[6]
   tau[5] = (t342 + t343 + t781 + t782 + t783) * qd[5] * qd[5] + (t342 + t343 + t781) * qd[0] * qd[0] + 2.0f * ((t241 + t242 + t243 + t244) * qd[0] * qd[5] + (t278 + t279 + t280 + t281 + t43 * t498 - t40 * t499) * qd[1] * qd[5] + (t304 + t305 + t306 + t307 + t43 * t590 - t40 * t591) * qd[2] * qd[5] + (t324 + t325 + t326 + t327 + t43 * t637 - t40 * t638) * qd[3] * qd[5] + (t338 + t339 + t340 + t341 + t43 * t649 - t40 * t650) * qd[4] * qd[5] + (t500 + t501 + t502 + t503) * qd[0] * qd[1] + (t592 + t593 + t594 + t595) * qd[0] * qd[2] + (t639 + t640 + t641 + t642) * qd[0] * qd[3] + (t651 + t652 + t653 + t654) * qd[0] * qd[4] - (t38 * t442 + t39 * t443 - t41 * t439 - t42 * t440 - t784 - t785) * qd[1] * qd[2] - (t38 * t472 + t39 * t473 + t40 * t474 - t41 * t469 - t42 * t470 - t43 * t471) * qd[1] * qd[3] - (t38 * t492 + t39 * t493 + t40 * t494 - t41 * t489 - t42 * t490 - t43 * t491) * qd[1] * qd[4] - (t38 * t562 + t39 * t563 + t40 * t564 - t41 * t559 - t42 * t560 - t43 * t561) * qd[2] * qd[3] - (t38 * t584 + t39 * t585 + t40 * t586 - t41 * t581 - t42 * t582 - t43 * t583) * qd[2] * qd[4] - (t38 * t631 + t39 * t632 + t40 * t633 - t41 * t628 - t42 * t629 - t43 * t630) * qd[3] * qd[4]) + qdd[0] * t821 + qdd[1] * t822 + qdd[2] * t823 + qdd[3] * t824 + qdd[4] * t825 - (t38 * t403 + t39 * t404 - t400 * t41 - t401 * t42 - t782 - t783) * qd[1] * qd[1] - (t38 * t526 + t39 * t527 - t41 * t524 - t42 * t525 - t784 - t785) * qd[2] * qd[2] - (t38 * t611 + t39 * t612 + t40 * t613 - t41 * t608 - t42 * t609 - t43 * t610) * qd[3] * qd[3] - (t38 * t646 + t39 * t647 + t40 * t648 - t41 * t643 - t42 * t644 - t43 * t645) * qd[4] * qd[4] - (t40 * t402 + t405 * t43 - t786 - t787 - t788 - t789) * qdd[5];
 }
 
-// tau = inverse dynamics by lagrange_euler (viscous term included)
+// tau = inverse dynamics by lagrange_euler (friction and rotor inertia included)
 // ops: 3259 mul, 2570 add, 0 div, 0 sin, 0 cos
 extern "C" void puma600_lagrange_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)s;
@@ -2562,7 +2562,7 @@ extern "C" void puma600_lagrange_euler_tau_sc(const double s[6], const double c[
   tau[5] = (t342 + t343 + t781 + t782 + t783) * qd[5] * qd[5] + (t342 + t343 + t781) * qd[0] * qd[0] + 2.0 * ((t241 + t242 + t243 + t244) * qd[0] * qd[5] + (t278 + t279 + t280 + t281 + t43 * t498 - t40 * t499) * qd[1] * qd[5] + (t304 + t305 + t306 + t307 + t43 * t590 - t40 * t591) * qd[2] * qd[5] + (t324 + t325 + t326 + t327 + t43 * t637 - t40 * t638) * qd[3] * qd[5] + (t338 + t339 + t340 + t341 + t43 * t649 - t40 * t650) * qd[4] * qd[5] + (t500 + t501 + t502 + t503) * qd[0] * qd[1] + (t592 + t593 + t594 + t595) * qd[0] * qd[2] + (t639 + t640 + t641 + t642) * qd[0] * qd[3] + (t651 + t652 + t653 + t654) * qd[0] * qd[4] - (t38 * t442 + t39 * t443 - t41 * t439 - t42 * t440 - t784 - t785) * qd[1] * qd[2] - (t38 * t472 + t39 * t473 + t40 * t474 - t41 * t469 - t42 * t470 - t43 * t471) * qd[1] * qd[3] - (t38 * t492 + t39 * t493 + t40 * t494 - t41 * t489 - t42 * t490 - t43 * t491) * qd[1] * qd[4] - (t38 * t562 + t39 * t563 + t40 * t564 - t41 * t559 - t42 * t560 - t43 * t561) * qd[2] * qd[3] - (t38 * t584 + t39 * t585 + t40 * t586 - t41 * t581 - t42 * t582 - t43 * t583) * qd[2] * qd[4] - (t38 * t631 + t39 * t632 + t40 * t633 - t41 * t628 - t42 * t629 - t43 * t630) * qd[3] * qd[4]) + qdd[0] * t821 + qdd[1] * t822 + qdd[2] * t823 + qdd[3] * t824 + qdd[4] * t825 - (t38 * t403 + t39 * t404 - t400 * t41 - t401 * t42 - t782 - t783) * qd[1] * qd[1] - (t38 * t526 + t39 * t527 - t41 * t524 - t42 * t525 - t784 - t785) * qd[2] * qd[2] - (t38 * t611 + t39 * t612 + t40 * t613 - t41 * t608 - t42 * t609 - t43 * t610) * qd[3] * qd[3] - (t38 * t646 + t39 * t647 + t40 * t648 - t41 * t643 - t42 * t644 - t43 * t645) * qd[4] * qd[4] - (t40 * t402 + t405 * t43 - t786 - t787 - t788 - t789) * qdd[5];
 }
 
-// tau = inverse dynamics by lagrange_euler (viscous term included)
+// tau = inverse dynamics by lagrange_euler (friction and rotor inertia included)
 // ops: 3259 mul, 2570 add, 0 div, 0 sin, 0 cos
 extern "C" void puma600_lagrange_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)s;

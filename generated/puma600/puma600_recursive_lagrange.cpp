@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-// tau = inverse dynamics by recursive_lagrange (viscous term included)
+// tau = inverse dynamics by recursive_lagrange (friction and rotor inertia included)
 // ops: 596 mul, 388 add, 0 div, 6 sin, 6 cos
 extern "C" void puma600_recursive_lagrange_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)q;
@@ -202,7 +202,7 @@ extern "C" void puma600_recursive_lagrange_tau(const double q[6], const double q
   tau[5] = t109 * t116 + t110 * t118 + t111 * t120 - t106 * t117 - t107 * t119 - t108 * t121;
 }
 
-// tau = inverse dynamics by recursive_lagrange (viscous term included)
+// tau = inverse dynamics by recursive_lagrange (friction and rotor inertia included)
 // ops: 596 mul, 388 add, 0 div, 6 sin, 6 cos
 extern "C" void puma600_recursive_lagrange_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)q;
@@ -396,7 +396,7 @@ extern "C" void puma600_recursive_lagrange_tau_f(const float q[6], const float q
   tau[5] = t109 * t116 + t110 * t118 + t111 * t120 - t106 * t117 - t107 * t119 - t108 * t121;
 }
 
-// tau = inverse dynamics by recursive_lagrange (viscous term included)
+// tau = inverse dynamics by recursive_lagrange (friction and rotor inertia included)
 // ops: 596 mul, 388 add, 0 div, 0 sin, 0 cos
 extern "C" void puma600_recursive_lagrange_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)s;
@@ -591,7 +591,7 @@ extern "C" void puma600_recursive_lagrange_tau_sc(const double s[6], const doubl
   tau[5] = t109 * t116 + t110 * t118 + t111 * t120 - t106 * t117 - t107 * t119 - t108 * t121;
 }
 
-// tau = inverse dynamics by recursive_lagrange (viscous term included)
+// tau = inverse dynamics by recursive_lagrange (friction and rotor inertia included)
 // ops: 596 mul, 388 add, 0 div, 0 sin, 0 cos
 extern "C" void puma600_recursive_lagrange_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)s;

@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-// tau = inverse dynamics by recursive_lagrange_3x3 (viscous term included)
+// tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included)
 // ops: 602 mul, 388 add, 0 div, 6 sin, 6 cos
 extern "C" void puma600_recursive_lagrange_3x3_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)q;
@@ -202,7 +202,7 @@ extern "C" void puma600_recursive_lagrange_3x3_tau(const double q[6], const doub
   tau[5] = (c6 * t68 - s6 * t89) * t116 + (c6 * t69 - s6 * t90) * t118 + (c6 * t70 - s6 * t91) * t120 - (c6 * t89 + s6 * t68) * t117 - (c6 * t90 + s6 * t69) * t119 - (c6 * t91 + s6 * t70) * t121;
 }
 
-// tau = inverse dynamics by recursive_lagrange_3x3 (viscous term included)
+// tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included)
 // ops: 602 mul, 388 add, 0 div, 6 sin, 6 cos
 extern "C" void puma600_recursive_lagrange_3x3_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)q;
@@ -396,7 +396,7 @@ extern "C" void puma600_recursive_lagrange_3x3_tau_f(const float q[6], const flo
   tau[5] = (c6 * t68 - s6 * t89) * t116 + (c6 * t69 - s6 * t90) * t118 + (c6 * t70 - s6 * t91) * t120 - (c6 * t89 + s6 * t68) * t117 - (c6 * t90 + s6 * t69) * t119 - (c6 * t91 + s6 * t70) * t121;
 }
 
-// tau = inverse dynamics by recursive_lagrange_3x3 (viscous term included)
+// tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included)
 // ops: 602 mul, 388 add, 0 div, 0 sin, 0 cos
 extern "C" void puma600_recursive_lagrange_3x3_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)s;
@@ -591,7 +591,7 @@ extern "C" void puma600_recursive_lagrange_3x3_tau_sc(const double s[6], const d
   tau[5] = (c6 * t68 - s6 * t89) * t116 + (c6 * t69 - s6 * t90) * t118 + (c6 * t70 - s6 * t91) * t120 - (c6 * t89 + s6 * t68) * t117 - (c6 * t90 + s6 * t69) * t119 - (c6 * t91 + s6 * t70) * t121;
 }
 
-// tau = inverse dynamics by recursive_lagrange_3x3 (viscous term included)
+// tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included)
 // ops: 602 mul, 388 add, 0 div, 0 sin, 0 cos
 extern "C" void puma600_recursive_lagrange_3x3_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)s;

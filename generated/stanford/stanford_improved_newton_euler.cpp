@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-// tau = inverse dynamics by improved_newton_euler (viscous term included)
+// tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
 // ops: 174 mul, 123 add, 0 div, 3 sin, 3 cos
 extern "C" void stanford_improved_newton_euler_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)q;
@@ -98,7 +98,7 @@ extern "C" void stanford_improved_newton_euler_tau(const double q[6], const doub
   tau[5] = 0.05 * qd[5] + t52;
 }
 
-// tau = inverse dynamics by improved_newton_euler (viscous term included)
+// tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
 // ops: 174 mul, 123 add, 0 div, 3 sin, 3 cos
 extern "C" void stanford_improved_newton_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)q;
@@ -188,7 +188,7 @@ extern "C" void stanford_improved_newton_euler_tau_f(const float q[6], const flo
   tau[5] = 0.05f * qd[5] + t52;
 }
 
-// tau = inverse dynamics by improved_newton_euler (viscous term included)
+// tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
 // ops: 174 mul, 123 add, 0 div, 0 sin, 0 cos
 extern "C" void stanford_improved_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)s;
@@ -279,7 +279,7 @@ extern "C" void stanford_improved_newton_euler_tau_sc(const double s[6], const d
   tau[5] = 0.05 * qd[5] + t52;
 }
 
-// tau = inverse dynamics by improved_newton_euler (viscous term included)
+// tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
 // ops: 174 mul, 123 add, 0 div, 0 sin, 0 cos
 extern "C" void stanford_improved_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)s;

@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-// tau = inverse dynamics by lagrange_euler (viscous term included)
+// tau = inverse dynamics by lagrange_euler (friction and rotor inertia included)
 // ops: 2055 mul, 1520 add, 0 div, 5 sin, 5 cos
 extern "C" void stanford_lagrange_euler_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)q;
@@ -540,7 +540,7 @@ extern "C" void stanford_lagrange_euler_tau(const double q[6], const double qd[6
   tau[5] = (t242 + t243 + t478 + t479 + t480) * qd[5] * qd[5] + (t242 + t243 + t478) * qd[0] * qd[0] + 0.05 * qd[5] + 2.0 * ((t165 + t166 + t167 + t168) * qd[0] * qd[5] + (t196 + t197 + t198 + t199 + t25 * t362 - t22 * t363) * qd[1] * qd[5] + (t364 + t365 + t366 + t367) * qd[0] * qd[1] + (t417 + t418 + t419 + t420) * qd[0] * qd[3] + (t429 + t430 + t431 + t432) * qd[0] * qd[4] - (t20 * t333 + t21 * t334 + t22 * t335 - t23 * t330 - t24 * t331 - t25 * t332) * qd[1] * qd[3] - (t20 * t356 + t21 * t357 + t22 * t358 - t23 * t353 - t24 * t354 - t25 * t355) * qd[1] * qd[4] - (t20 * t409 + t21 * t410 + t22 * t411 - t23 * t406 - t24 * t407 - t25 * t408) * qd[3] * qd[4] - (t22 * t416 - t222 - t223 - t224 - t225 - t25 * t415) * qd[3] * qd[5] - (t22 * t428 - t238 - t239 - t240 - t241 - t25 * t427) * qd[4] * qd[5]) + qdd[0] * t505 + qdd[1] * t506 + qdd[3] * t507 + qdd[4] * t508 - (t20 * t289 + t21 * t290 - t23 * t286 - t24 * t287 - t479 - t480) * qd[1] * qd[1] - (t20 * t388 + t21 * t389 + t22 * t390 - t23 * t385 - t24 * t386 - t25 * t387) * qd[3] * qd[3] - (t20 * t424 + t21 * t425 + t22 * t426 - t23 * t421 - t24 * t422 - t25 * t423) * qd[4] * qd[4] - (t22 * t288 + t25 * t291 - t481 - t482 - t483 - t484) * qdd[5];
 }
 
-// tau = inverse dynamics by lagrange_euler (viscous term included)
+// tau = inverse dynamics by lagrange_euler (friction and rotor inertia included)
 // ops: 2055 mul, 1520 add, 0 div, 5 sin, 5 cos
 extern "C" void stanford_lagrange_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)q;
@@ -1072,7 +1072,7 @@ extern "C" void stanford_lagrange_euler_tau_f(const float q[6], const float qd[6
   tau[5] = (t242 + t243 + t478 + t479 + t480) * qd[5] * qd[5] + (t242 + t243 + t478) * qd[0] * qd[0] + 0.05f * qd[5] + 2.0f * ((t165 + t166 + t167 + t168) * qd[0] * qd[5] + (t196 + t197 + t198 + t199 + t25 * t362 - t22 * t363) * qd[1] * qd[5] + (t364 + t365 + t366 + t367) * qd[0] * qd[1] + (t417 + t418 + t419 + t420) * qd[0] * qd[3] + (t429 + t430 + t431 + t432) * qd[0] * qd[4] - (t20 * t333 + t21 * t334 + t22 * t335 - t23 * t330 - t24 * t331 - t25 * t332) * qd[1] * qd[3] - (t20 * t356 + t21 * t357 + t22 * t358 - t23 * t353 - t24 * t354 - t25 * t355) * qd[1] * qd[4] - (t20 * t409 + t21 * t410 + t22 * t411 - t23 * t406 - t24 * t407 - t25 * t408) * qd[3] * qd[4] - (t22 * t416 - t222 - t223 - t224 - t225 - t25 * t415) * qd[3] * qd[5] - (t22 * t428 - t238 - t239 - t240 - t241 - t25 * t427) * qd[4] * qd[5]) + qdd[0] * t505 + qdd[1] * t506 + qdd[3] * t507 + qdd[4] * t508 - (t20 * t289 + t21 * t290 - t23 * t286 - t24 * t287 - t479 - t480) * qd[1] * qd[1] - (t20 * t388 + t21 * t389 + t22 * t390 - t23 * t385 - t24 * t386 - t25 * t387) * qd[3] * qd[3] - (t20 * t424 + t21 * t425 + t22 * t426 - t23 * t421 - t24 * t422 - t25 * t423) * qd[4] * qd[4] - (t22 * t288 + t25 * t291 - t481 - t482 - t483 - t484) * qdd[5];
 }
 
-// tau = inverse dynamics by lagrange_euler (viscous term included)
+// tau = inverse dynamics by lagrange_euler (friction and rotor inertia included)
 // ops: 2055 mul, 1520 add, 0 div, 0 sin, 0 cos
 extern "C" void stanford_lagrange_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)s;
@@ -1605,7 +1605,7 @@ extern "C" void stanford_lagrange_euler_tau_sc(const double s[6], const double c
   tau[5] = (t242 + t243 + t478 + t479 + t480) * qd[5] * qd[5] + (t242 + t243 + t478) * qd[0] * qd[0] + 0.05 * qd[5] + 2.0 * ((t165 + t166 + t167 + t168) * qd[0] * qd[5] + (t196 + t197 + t198 + t199 + t25 * t362 - t22 * t363) * qd[1] * qd[5] + (t364 + t365 + t366 + t367) * qd[0] * qd[1] + (t417 + t418 + t419 + t420) * qd[0] * qd[3] + (t429 + t430 + t431 + t432) * qd[0] * qd[4] - (t20 * t333 + t21 * t334 + t22 * t335 - t23 * t330 - t24 * t331 - t25 * t332) * qd[1] * qd[3] - (t20 * t356 + t21 * t357 + t22 * t358 - t23 * t353 - t24 * t354 - t25 * t355) * qd[1] * qd[4] - (t20 * t409 + t21 * t410 + t22 * t411 - t23 * t406 - t24 * t407 - t25 * t408) * qd[3] * qd[4] - (t22 * t416 - t222 - t223 - t224 - t225 - t25 * t415) * qd[3] * qd[5] - (t22 * t428 - t238 - t239 - t240 - t241 - t25 * t427) * qd[4] * qd[5]) + qdd[0] * t505 + qdd[1] * t506 + qdd[3] * t507 + qdd[4] * t508 - (t20 * t289 + t21 * t290 - t23 * t286 - t24 * t287 - t479 - t480) * qd[1] * qd[1] - (t20 * t388 + t21 * t389 + t22 * t390 - t23 * t385 - t24 * t386 - t25 * t387) * qd[3] * qd[3] - (t20 * t424 + t21 * t425 + t22 * t426 - t23 * t421 - t24 * t422 - t25 * t423) * qd[4] * qd[4] - (t22 * t288 + t25 * t291 - t481 - t482 - t483 - t484) * qdd[5];
 }
 
-// tau = inverse dynamics by lagrange_euler (viscous term included)
+// tau = inverse dynamics by lagrange_euler (friction and rotor inertia included)
 // ops: 2055 mul, 1520 add, 0 div, 0 sin, 0 cos
 extern "C" void stanford_lagrange_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)s;

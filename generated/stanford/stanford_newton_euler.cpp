@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-// tau = inverse dynamics by newton_euler (viscous term included)
+// tau = inverse dynamics by newton_euler (friction and rotor inertia included)
 // ops: 506 mul, 347 add, 0 div, 4 sin, 4 cos
 extern "C" void stanford_newton_euler_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)q;
@@ -231,7 +231,7 @@ extern "C" void stanford_newton_euler_tau(const double q[6], const double qd[6],
   tau[5] = 0.05 * qd[5] + t119 * t182 + t120 * t183 + t121 * t184;
 }
 
-// tau = inverse dynamics by newton_euler (viscous term included)
+// tau = inverse dynamics by newton_euler (friction and rotor inertia included)
 // ops: 506 mul, 347 add, 0 div, 4 sin, 4 cos
 extern "C" void stanford_newton_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)q;
@@ -454,7 +454,7 @@ extern "C" void stanford_newton_euler_tau_f(const float q[6], const float qd[6],
   tau[5] = 0.05f * qd[5] + t119 * t182 + t120 * t183 + t121 * t184;
 }
 
-// tau = inverse dynamics by newton_euler (viscous term included)
+// tau = inverse dynamics by newton_euler (friction and rotor inertia included)
 // ops: 506 mul, 347 add, 0 div, 0 sin, 0 cos
 extern "C" void stanford_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)s;
@@ -678,7 +678,7 @@ extern "C" void stanford_newton_euler_tau_sc(const double s[6], const double c[6
   tau[5] = 0.05 * qd[5] + t119 * t182 + t120 * t183 + t121 * t184;
 }
 
-// tau = inverse dynamics by newton_euler (viscous term included)
+// tau = inverse dynamics by newton_euler (friction and rotor inertia included)
 // ops: 506 mul, 347 add, 0 div, 0 sin, 0 cos
 extern "C" void stanford_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)s;

@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-// tau = inverse dynamics by recursive_lagrange (viscous term included)
+// tau = inverse dynamics by recursive_lagrange (friction and rotor inertia included)
 // ops: 413 mul, 261 add, 0 div, 5 sin, 5 cos
 extern "C" void stanford_recursive_lagrange_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)q;
@@ -150,7 +150,7 @@ extern "C" void stanford_recursive_lagrange_tau(const double q[6], const double 
   tau[5] = 0.05 * qd[5] + t72 * t79 + t73 * t81 + t74 * t83 - t69 * t80 - t70 * t82 - t71 * t84;
 }
 
-// tau = inverse dynamics by recursive_lagrange (viscous term included)
+// tau = inverse dynamics by recursive_lagrange (friction and rotor inertia included)
 // ops: 413 mul, 261 add, 0 div, 5 sin, 5 cos
 extern "C" void stanford_recursive_lagrange_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)q;
@@ -292,7 +292,7 @@ extern "C" void stanford_recursive_lagrange_tau_f(const float q[6], const float 
   tau[5] = 0.05f * qd[5] + t72 * t79 + t73 * t81 + t74 * t83 - t69 * t80 - t70 * t82 - t71 * t84;
 }
 
-// tau = inverse dynamics by recursive_lagrange (viscous term included)
+// tau = inverse dynamics by recursive_lagrange (friction and rotor inertia included)
 // ops: 413 mul, 261 add, 0 div, 0 sin, 0 cos
 extern "C" void stanford_recursive_lagrange_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)s;
@@ -435,7 +435,7 @@ extern "C" void stanford_recursive_lagrange_tau_sc(const double s[6], const doub
   tau[5] = 0.05 * qd[5] + t72 * t79 + t73 * t81 + t74 * t83 - t69 * t80 - t70 * t82 - t71 * t84;
 }
 
-// tau = inverse dynamics by recursive_lagrange (viscous term included)
+// tau = inverse dynamics by recursive_lagrange (friction and rotor inertia included)
 // ops: 413 mul, 261 add, 0 div, 0 sin, 0 cos
 extern "C" void stanford_recursive_lagrange_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)s;

@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-// tau = inverse dynamics by recursive_lagrange_3x3 (viscous term included)
+// tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included)
 // ops: 419 mul, 261 add, 0 div, 5 sin, 5 cos
 extern "C" void stanford_recursive_lagrange_3x3_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)q;
@@ -150,7 +150,7 @@ extern "C" void stanford_recursive_lagrange_3x3_tau(const double q[6], const dou
   tau[5] = (c6 * t37 - s6 * t52) * t79 + (c6 * t38 - s6 * t53) * t81 + (c6 * t39 - s6 * t54) * t83 + 0.05 * qd[5] - (c6 * t52 + s6 * t37) * t80 - (c6 * t53 + s6 * t38) * t82 - (c6 * t54 + s6 * t39) * t84;
 }
 
-// tau = inverse dynamics by recursive_lagrange_3x3 (viscous term included)
+// tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included)
 // ops: 419 mul, 261 add, 0 div, 5 sin, 5 cos
 extern "C" void stanford_recursive_lagrange_3x3_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)q;
@@ -292,7 +292,7 @@ extern "C" void stanford_recursive_lagrange_3x3_tau_f(const float q[6], const fl
   tau[5] = (c6 * t37 - s6 * t52) * t79 + (c6 * t38 - s6 * t53) * t81 + (c6 * t39 - s6 * t54) * t83 + 0.05f * qd[5] - (c6 * t52 + s6 * t37) * t80 - (c6 * t53 + s6 * t38) * t82 - (c6 * t54 + s6 * t39) * t84;
 }
 
-// tau = inverse dynamics by recursive_lagrange_3x3 (viscous term included)
+// tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included)
 // ops: 419 mul, 261 add, 0 div, 0 sin, 0 cos
 extern "C" void stanford_recursive_lagrange_3x3_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)s;
@@ -435,7 +435,7 @@ extern "C" void stanford_recursive_lagrange_3x3_tau_sc(const double s[6], const 
   tau[5] = (c6 * t37 - s6 * t52) * t79 + (c6 * t38 - s6 * t53) * t81 + (c6 * t39 - s6 * t54) * t83 + 0.05 * qd[5] - (c6 * t52 + s6 * t37) * t80 - (c6 * t53 + s6 * t38) * t82 - (c6 * t54 + s6 * t39) * t84;
 }
 
-// tau = inverse dynamics by recursive_lagrange_3x3 (viscous term included)
+// tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included)
 // ops: 419 mul, 261 add, 0 div, 0 sin, 0 cos
 extern "C" void stanford_recursive_lagrange_3x3_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)s;

@@ -264,7 +264,7 @@ bool agree(const Bench& b) {
     puma600_coriolis_centrifugal(s.q[k].data(), s.qd[k].data(), h.data());
     puma600_gravity(s.q[k].data(), g.data());
     for (int i = 0; i < kDof; ++i) {
-      got[i] = h[i] + g[i] + b.model.links[static_cast<std::size_t>(i)].viscous * s.qd[k][i];
+      got[i] = h[i] + g[i] + b.model.links[static_cast<std::size_t>(i)].friction(s.qd[k][i]);
       for (int j = 0; j < kDof; ++j) got[i] += D[static_cast<std::size_t>(i * kDof + j)] * s.qdd[k][j];
     }
     expect("D qdd + h + G + b qd of", Formulation::lagrange_euler, k, ref, got, 1e-9);

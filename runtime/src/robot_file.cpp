@@ -30,8 +30,8 @@ namespace {
 using Line = toml::source_index;
 
 constexpr std::array<std::string_view, 4> kTopKeys{"name", "convention", "gravity", "links"};
-constexpr std::array<std::string_view, 9> kLinkKeys{"joint", "alpha", "a",       "d",      "theta",
-                                                    "mass",  "com",   "inertia", "viscous"};
+constexpr std::array<std::string_view, 11> kLinkKeys{"joint", "alpha",   "a",       "d",        "theta",  "mass",
+                                                     "com",   "inertia", "viscous", "armature", "coulomb"};
 
 std::string format_number(double v) {
   std::ostringstream os;
@@ -160,7 +160,8 @@ template <std::size_t N> std::array<double, N> Parser::numbers(const Field& f) c
   const toml::array* a = f.node.as_array();
   const std::string expected = "expected an array of " + std::to_string(N) + " numbers";
   if (!a) fail(f.line(), f.path, expected + ", got " + describe_type(f.node));
-  if (a->size() != N) fail(f.line(), f.path, expected + ", got " + std::to_string(a->size()) + " elements");
+  if (a->size() != N)
+    fail(f.line(), f.path, expected + ", got " + std::to_string(a->size()) + (a->size() == 1 ? " element" : " elements"));
   std::array<double, N> out{};
   for (std::size_t k = 0; k < N; ++k) out[k] = number({*a->get(k), element(f.path, k)});
   return out;
@@ -235,6 +236,16 @@ LinkDescription Parser::read_link(const toml::node& node, std::size_t zero_based
   const Field inertia = get(*t, "inertia", prefix);
   link.inertia = numbers<6>(inertia);
   link.viscous = non_negative(get(*t, "viscous", prefix));
+  // Optional motor terms (issue #6), 0 when absent: reflected rotor inertia, Coulomb friction.
+  if (t->contains("armature")) link.armature = non_negative(get(*t, "armature", prefix));
+  if (t->contains("coulomb")) {
+    const Field coulomb = get(*t, "coulomb", prefix);
+    link.coulomb = numbers<2>(coulomb);
+    if (link.coulomb[0] < 0 || link.coulomb[1] > 0)
+      fail(coulomb.line(), coulomb.path,
+           "Coulomb friction [positive, negative] = [" + format_list({link.coulomb[0], link.coulomb[1]}) +
+               "] must oppose the motion: the first (for qd > 0) >= 0, the second (for qd < 0) <= 0");
+  }
   check_inertia(inertia, link.inertia);
   return link;
 }

@@ -480,6 +480,11 @@ LoadResult Reader::read(const std::string& text) {
     if (!std::isfinite(L.viscous) || L.viscous < 0)
       fail(line_of_joint(j.name), "joint '" + j.name + "': dynamics damping " + number(L.viscous) +
                                       " is not a finite non-negative number");
+    const double friction = j.dynamics ? j.dynamics->friction : 0.0;  // URDF's is symmetric Coulomb friction
+    if (!std::isfinite(friction) || friction < 0)
+      fail(line_of_joint(j.name), "joint '" + j.name + "': dynamics friction " + number(friction) +
+                                      " is not a finite non-negative number");
+    L.coulomb = {friction, -friction};
     L.mass = body.mass;
     const Vector3d com_anchor = body.mass > 0 ? Vector3d(body.first_moment / body.mass) : Vector3d::Zero();
     const Matrix3d I_com = body.I_origin - body.mass * (com_anchor.dot(com_anchor) * Matrix3d::Identity() -

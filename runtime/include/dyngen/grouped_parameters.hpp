@@ -63,7 +63,7 @@ template <class S> bool exactly_orthogonal(const Mat3<S>& R) {
 }
 }  // namespace detail
 
-/// arm with its inertial parameters grouped (see above); viscous friction is kept as it is.
+/// arm with its inertial parameters grouped (see above); friction and rotor inertia are kept as they are.
 template <class S> Model<S> group_inertial_parameters(Model<S> arm) {
   using detail::Inertial;
   using detail::exactly_orthogonal;

@@ -10,7 +10,7 @@
 
 namespace dyngen {
 
-/// tau = D(q) qdd + h(q, qd) + g(q) + b qd, in O(n).
+/// tau = D(q) qdd + h(q, qd) + g(q) + friction(qd), in O(n) (D with the rotor inertias).
 template <class S>
 JointVector<S> improved_newton_euler(const Model<S>& arm, const JointVector<S>& q, const JointVector<S>& qd,
                                      const JointVector<S>& qdd) {
@@ -55,7 +55,8 @@ JointVector<S> improved_newton_euler(const Model<S>& arm, const JointVector<S>& 
     f[i] = f_next + F[i];                                                                      // (V.9)
     n_[i] = R[i + 1] * n_[i + 1] + p_star[i].cross(f[i]) + N[i];  // (V.10), s-bar_i x F_i being in N_i
     const Vec3<S> z_axis = R[i].transpose() * z0;  // z_{i-1} seen from frame i
-    tau[i - 1] = (L.revolute() ? n_[i].dot(z_axis) : f[i].dot(z_axis)) + L.viscous * qd[i - 1];  // (V.11)
+    tau[i - 1] = (L.revolute() ? n_[i].dot(z_axis) : f[i].dot(z_axis)) + L.friction(qd[i - 1])
+               + L.armature * qdd[i - 1];  // (V.11); friction and rotor inertia
   }
   return tau;
 }

@@ -1,6 +1,6 @@
 // Lagrange-Euler in the 4x4 form of Uicker (1965) and Kahn (1969): seed paper section II and
 // algorithm VI-1, as in Fu, Gonzalez & Lee (1987) ch. 3. The terms keep their physical meaning:
-//   tau = D(q) qdd + h(q, qd) + G(q) + b qd                                         (II-4)
+//   tau = D(q) qdd + h(q, qd) + G(q) + b qd (+ Coulomb friction, issue #6)           (II-4)
 // D is the inertia matrix, h the Coriolis and centrifugal vector, G the gravity loading.
 // The cost is O(n^4); that is what the recursive formulations of sections III-V remove.
 #pragma once
@@ -58,6 +58,7 @@ template <class S> S trace_of_product_with_transpose(const Mat4<S>& A, const Mat
 }  // namespace detail
 
 /// D_ik = sum_{j >= max(i,k)} Tr(U_jk J_j U_ji^T)                                  (II-4)
+/// plus each joint's reflected rotor inertia on the diagonal (armature), as a motor adds it.
 template <class S> JointMatrix<S> inertia_matrix(const Model<S>& arm, const LagrangeEulerKinematics<S>& K) {
   const int n = arm.n;
   JointMatrix<S> D(n, n);
@@ -66,6 +67,7 @@ template <class S> JointMatrix<S> inertia_matrix(const Model<S>& arm, const Lagr
       S sum = S(0);
       for (int j = i; j <= n; ++j)
         sum += detail::trace_of_product_with_transpose<S>(K.U[j][k] * arm.link(j).pseudo_inertia(), K.U[j][i]);
+      if (i == k) sum += arm.link(i).armature;
       D(i - 1, k - 1) = sum;
       D(k - 1, i - 1) = sum;  // D is symmetric: Tr(X) = Tr(X^T) and J_j is symmetric
     }
@@ -109,7 +111,7 @@ template <class S> JointVector<S> gravity_loading(const Model<S>& arm, const Lag
   return G;
 }
 
-/// D(q), h(q, qd), G(q) and the viscous term, each on its own.
+/// D(q), h(q, qd), G(q), each on its own.
 template <class S> JointMatrix<S> inertia_matrix(const Model<S>& arm, const JointVector<S>& q) {
   return inertia_matrix(arm, LagrangeEulerKinematics<S>(arm, q));
 }
@@ -121,13 +123,13 @@ template <class S> JointVector<S> gravity_loading(const Model<S>& arm, const Joi
   return gravity_loading(arm, LagrangeEulerKinematics<S>(arm, q));
 }
 
-/// tau = D qdd + h + G + b qd                                                      (II-4)
+/// tau = D qdd + h + G + b qd + Coulomb friction                                 (II-4, friction added)
 template <class S>
 JointVector<S> lagrange_euler(const Model<S>& arm, const JointVector<S>& q, const JointVector<S>& qd,
                               const JointVector<S>& qdd) {
   const LagrangeEulerKinematics<S> K(arm, q);
   JointVector<S> tau = inertia_matrix(arm, K) * qdd + coriolis_centrifugal(arm, K, qd) + gravity_loading(arm, K);
-  for (int i = 1; i <= arm.n; ++i) tau[i - 1] += arm.link(i).viscous * qd[i - 1];
+  for (int i = 1; i <= arm.n; ++i) tau[i - 1] += arm.link(i).friction(qd[i - 1]);
   return tau;
 }
 

@@ -26,6 +26,14 @@ template <class S> struct ScalarTraits {
 };
 template <class S> S constant(double v) { return ScalarTraits<S>::constant(v); }
 
+/// Coulomb friction by the sign of the joint velocity. The generator's scalar specializes it to a
+/// named input computed by a comparison in the emitted code (symbolic.hpp).
+template <class S> struct CoulombFriction {
+  static S of(const S& qd, const S& positive, const S& negative) {
+    return qd > S(0) ? positive : (qd < S(0) ? negative : S(0));
+  }
+};
+
 /// Marks where a pass starts its work on link i. Numbers ignore it; the generator's scalar
 /// records it, so that generated code carries one banner per link, as its source does.
 template <class S> struct LinkMarker {

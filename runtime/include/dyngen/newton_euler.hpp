@@ -11,7 +11,7 @@
 
 namespace dyngen {
 
-/// tau = D(q) qdd + h(q, qd) + g(q) + b qd, in O(n), all vectors in frame 0.
+/// tau = D(q) qdd + h(q, qd) + g(q) + friction(qd), in O(n), all vectors in frame 0.
 template <class S>
 JointVector<S> newton_euler(const Model<S>& arm, const JointVector<S>& q, const JointVector<S>& qd,
                             const JointVector<S>& qdd) {
@@ -55,7 +55,8 @@ JointVector<S> newton_euler(const Model<S>& arm, const JointVector<S>& q, const 
     const Link<S>& L = arm.link(i);
     f[i] = F[i] + f[i + 1];                                                                  // (4)
     n_[i] = n_[i + 1] + p_star[i].cross(f[i]) + N[i];  // (5), s-bar_i x F_i being in N_i
-    tau[i - 1] = (L.revolute() ? n_[i].dot(z[i - 1]) : f[i].dot(z[i - 1])) + L.viscous * qd[i - 1];  // IV-2
+    tau[i - 1] = (L.revolute() ? n_[i].dot(z[i - 1]) : f[i].dot(z[i - 1])) + L.friction(qd[i - 1])
+               + L.armature * qdd[i - 1];  // IV-2; friction and rotor inertia
   }
   return tau;
 }

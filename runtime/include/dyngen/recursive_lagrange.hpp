@@ -41,7 +41,8 @@ JointVector<S> recursive_lagrange(const Model<S>& arm, const JointVector<S>& q, 
       c[i] += A[i + 1] * c[i + 1];
     }
     const Mat4<S> dW = W[i - 1] * dA[i];                                 // dW_i/dq_i
-    tau[i - 1] = (dW * D[i]).trace() - g.dot(dW * c[i]) + L.viscous * qd[i - 1];  // F_i, III-2
+    tau[i - 1] = (dW * D[i]).trace() - g.dot(dW * c[i]) + L.friction(qd[i - 1])
+               + L.armature * qdd[i - 1];  // F_i, III-2; friction and rotor inertia
   }
   return tau;
 }

@@ -77,7 +77,7 @@ JointVector<S> recursive_lagrange_3x3(const Model<S>& arm, const JointVector<S>&
     }
     M += L.mass;
     tau[i - 1] = (dW[i] * D[i]).trace() + a[i].dot(dp[i]) - g.dot(dW[i] * c[i] + dp[i] * M)
-               + L.viscous * qd[i - 1];
+               + L.friction(qd[i - 1]) + L.armature * qdd[i - 1];  // friction and rotor inertia
   }
   return tau;
 }

@@ -33,6 +33,8 @@ struct LinkDescription {
   std::array<double, 3> com{};
   std::array<double, 6> inertia{};  // Ixx Iyy Izz Ixy Ixz Iyz about the COM, link-frame axes
   double viscous = 0;
+  double armature = 0;                  // reflected rotor inertia: tau += armature qdd
+  std::array<double, 2> coulomb{};      // [positive, negative]: tau += positive if qd > 0, negative if qd < 0
   // Convention::transforms only: C_i = (R_C row-major, p_C), and com and inertia in frame i.
   std::array<double, 9> R_C{1, 0, 0, 0, 1, 0, 0, 0, 1};
   std::array<double, 3> p_C{};
@@ -62,8 +64,18 @@ template <class S> struct Link {
   Vec3<S> first_moment = Vec3<S>::Zero();        // m_i r-bar_i, r-bar_i the centre of mass in frame i
   Mat3<S> I_o = Mat3<S>::Zero();                 // inertia about origin i, frame-i axes
   S viscous = S(0);                              // b_i
+  S armature = S(0);                             // reflected rotor inertia (enters D(q) on the diagonal)
+  S coulomb_positive = S(0), coulomb_negative = S(0);  // Coulomb friction torque for qd > 0, qd < 0
 
   bool revolute() const { return joint == JointType::revolute; }
+
+  /// The joint's friction, beside the rigid-body torque: b_i qd + Coulomb (zero at qd = 0).
+  S friction(const S& qd) const {
+    S t = viscous * qd;
+    if (coulomb_positive != S(0) || coulomb_negative != S(0))
+      t += CoulombFriction<S>::of(qd, coulomb_positive, coulomb_negative);
+    return t;
+  }
 
   /// {i-1}R_i: the rotation of link i's transform.
   Mat3<S> rotation(const SinCos<S>& q) const {
@@ -179,6 +191,9 @@ template <class S> Model<S> build_model(const RobotDescription& robot) {
     L.I_o = file_frame.R * I * file_frame.R.transpose()
           + L.mass * (r_bar.dot(r_bar) * Mat3<S>::Identity() - r_bar * r_bar.transpose());  // parallel axes
     L.viscous = constant<S>(row.viscous);
+    L.armature = constant<S>(row.armature);
+    L.coulomb_positive = constant<S>(row.coulomb[0]);
+    L.coulomb_negative = constant<S>(row.coulomb[1]);
   }
   m.gravity = R_base.transpose() * g;  // the base translation does not matter to a fixed base
   return m;
