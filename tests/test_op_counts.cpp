@@ -415,7 +415,10 @@ bool has_value_at(const Published& p, int n) { return has_polynomial(p) || (n ==
 long published_mul(const Published& p, int n) { return p.mul_slope * n + p.mul_intercept; }
 long published_add(const Published& p, int n) { return p.add_slope * n + p.add_intercept; }
 
-TEST(OpCountPublished, RecordsOurCountsBesideThePublishedPolynomials) {
+// Prints our counts beside the published ones (the record), and holds each to within a factor of
+// two of its published figure at every n where one exists: a counter that lost Eigen's kernels or
+// counted them twice would leave that band, as would a template that computed something else.
+TEST(OpCountPublished, OurCountsStayWithinAFactorOfTwoOfThePublishedOnes) {
   std::printf("[ op count ] interpreted templates on all-revolute generic arms vs published general-n counts\n");
   std::printf("[ op count ] %-24s %2s %9s %9s %8s   %9s %9s %8s %6s %4s %4s  %s\n", "formulation", "n", "ours mul",
               "publ mul", "diff", "ours add", "publ add", "diff", "neg", "sin", "cos", "published");
@@ -426,6 +429,10 @@ TEST(OpCountPublished, RecordsOurCountsBesideThePublishedPolynomials) {
       const auto k = static_cast<std::size_t>(n - kFirstN);
       if (has_value_at(p, n)) {
         const long pm = published_mul(p, n), pa = published_add(p, n);
+        EXPECT_GE(2 * c.mul[k], pm) << fname << " n = " << n;
+        EXPECT_LE(c.mul[k], 2 * pm) << fname << " n = " << n;
+        EXPECT_GE(2 * c.add[k], pa) << fname << " n = " << n;
+        EXPECT_LE(c.add[k], 2 * pa) << fname << " n = " << n;
         std::printf("[ op count ] %-24s %2d %9ld %9ld %+8ld   %9ld %9ld %+8ld %6ld %4ld %4ld  %s\n", fname.c_str(), n,
                     c.mul[k], pm, c.mul[k] - pm, c.add[k], pa, c.add[k] - pa, c.neg[k], c.sin[k], c.cos[k], p.source);
       } else {

@@ -21,8 +21,9 @@
 //   - an operand read several times (by a product, a cross product) is either evaluated once into
 //     a temporary or recomputed at each read, as NumTraits' costs decide; OpCount has double's
 //     costs, so that it takes double's decisions (v.cross(z0 * qd) recomputes z0 * qd at each read).
-// Comparisons are not arithmetic and are not counted; the formulations never compare scalars
-// (they branch on the joint type only), which is why the counts do not depend on the state.
+// Comparisons are not arithmetic and are not counted; the formulations compare only the joint
+// velocity's sign for Coulomb friction, which selects a constant, so the counts do not depend on
+// the state.
 #pragma once
 #include <Eigen/Core>
 #include <cmath>
