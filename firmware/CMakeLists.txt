@@ -2,7 +2,7 @@
 #   with -DCMAKE_TOOLCHAIN_FILE=cortex-m4f.cmake: puma600_firmware.elf, the float twins on the
 #     bare-metal mps2-an386 under QEMU;
 #   without: puma600_host_reference (the double functions, same main.cpp) and compare_torques.
-# run_firmware_test.cmake drives both; see INTEGRATION.md.
+# run_firmware_test.cmake drives both; see firmware/README.md.
 cmake_minimum_required(VERSION 3.25)
 project(dyngen_firmware LANGUAGES C CXX)
 

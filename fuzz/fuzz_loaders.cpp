@@ -1,5 +1,5 @@
 // libFuzzer target for both robot-file loaders (issue #5, "Robustness"). Built and run by
-// scripts/fuzz.sh; see fuzz/INTEGRATION.md.
+// scripts/fuzz.sh; see fuzz/README.md.
 //
 // Every input goes to both loaders:
 //   - dyngen::parse_robot (TOML, toml++) gets all the bytes;
