@@ -29,6 +29,7 @@ void add_check_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_generate_command(CLI::App& app);
 void add_ops_command(CLI::App& app);
+void add_simulate_command(CLI::App& app);
 
 /// Parses "v1,v2,..." into numbers; names the option in any error.
 std::vector<double> parse_vector(const std::string& text, const std::string& option);

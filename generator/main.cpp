@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   dyngen::cli::add_eval_command(app);
   dyngen::cli::add_generate_command(app);
   dyngen::cli::add_ops_command(app);
+  dyngen::cli::add_simulate_command(app);
   std::vector<std::string> args = glue_negative_values(argc, argv);
   std::vector<char*> argv2;
   for (auto& a : args) argv2.push_back(a.data());

@@ -8,6 +8,7 @@ add_executable(dyngen_tests
   test_agreement.cpp
   test_grouped_parameters.cpp
   test_coriolis_matrix.cpp
+  test_forward_dynamics.cpp
   test_oracle_kdl.cpp
   test_physics.cpp
   test_op_counts.cpp

@@ -78,7 +78,7 @@ endif()
 run(generate_progress ok "expand.*simplify.*emit.*puma600_improved_newton_euler_tau" generate robots/puma600.toml --out "${WORK}/all")
 
 # Every simplification switch and the float-only output still give firmware-clean code.
-foreach(flags "--no-fold" "--no-trig" "--no-cse" "--no-factor" "--scalar;float")
+foreach(flags "--no-fold" "--no-trig" "--no-cse" "--no-factor" "--no-group" "--scalar;float")
   string(REPLACE ";" "_" tag "${flags}")
   run(generate${tag} ok "" generate tests/data/arms/prismatic_first.toml --out "${WORK}/flags${tag}" --quiet ${flags})
   file(GLOB sources "${WORK}/flags${tag}/*.cpp")
@@ -99,6 +99,28 @@ run(generate_fewer ok "" generate robots/puma600.toml --out "${WORK}/all" --form
 file(GLOB left RELATIVE "${WORK}/all" "${WORK}/all/*")
 if(NOT left STREQUAL "puma600_dynamics.h;puma600_newton_euler.cpp")
   list(APPEND failures "generate_fewer: ${WORK}/all holds [${left}]")
+endif()
+
+# simulate: CSV with a header and one row per sample, an SVG beside it; bad values are usage errors.
+file(MAKE_DIRECTORY "${WORK}/sim")
+run(simulate ok "" simulate robots/puma560.toml --duration 0.2 --dt 0.001 --every 20 --q0 0,0.5,0.3,0,0.2,0
+    --tau 0 --out "${WORK}/sim/run.csv")
+file(STRINGS "${WORK}/sim/run.csv" csv_rows)
+list(LENGTH csv_rows csv_count)
+list(GET csv_rows 0 csv_header)
+if(NOT csv_count EQUAL 12 OR NOT csv_header STREQUAL "t,q1,q2,q3,q4,q5,q6,qd1,qd2,qd3,qd4,qd5,qd6,energy")
+  list(APPEND failures "simulate: ${csv_count} rows, header '${csv_header}'")
+endif()
+if(NOT EXISTS "${WORK}/sim/run.svg" OR EXISTS "${WORK}/sim/run.csv.tmp")
+  list(APPEND failures "simulate: no run.svg beside run.csv, or a temporary left behind")
+endif()
+run(simulate_bad_dt fail "--dt: must be positive" simulate robots/puma600.toml --dt 0 --out "${WORK}/sim/x.csv")
+run(simulate_short_q0 fail "--q0: 5 values given, the arm has 6 joints" simulate robots/puma600.toml --q0 1,2,3,4,5
+    --out "${WORK}/sim/x.csv")
+run(simulate_steps fail "not a whole number of steps" simulate robots/puma600.toml --duration 0.0015 --dt 0.001
+    --out "${WORK}/sim/x.csv")
+if(EXISTS "${WORK}/sim/x.csv")
+  list(APPEND failures "simulate: a failed run wrote x.csv")
 endif()
 
 if(failures)

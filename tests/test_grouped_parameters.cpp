@@ -93,10 +93,13 @@ TEST(GroupedParameters, RevoluteLinksHandDownMassAxialMomentAndYyPrismaticLinksT
       EXPECT_NEAR(b.I_o.cwiseAbs().maxCoeff(), 0.0, 1e-12);
     }
   }
-  // Nothing is lost: the total mass is on the prismatic links and the grouping moved it there.
-  double mass_before = 0, mass_after = 0;
-  for (int i = 1; i <= grouped.n; ++i) mass_before += model_of(r).link(i).mass, mass_after += grouped.link(i).mass;
-  EXPECT_GT(mass_before, mass_after);
+  // Where the mass went: the revolute links 4-6 hand theirs down to the prismatic link 3, which
+  // keeps it; links 1 and 2 hand theirs to the base.
+  const Model original = model_of(r);
+  EXPECT_NEAR(grouped.link(3).mass,
+              original.link(3).mass + original.link(4).mass + original.link(5).mass + original.link(6).mass, 1e-12);
+  EXPECT_EQ(grouped.link(1).mass, 0.0);
+  EXPECT_EQ(grouped.link(2).mass, 0.0);
 }
 
 TEST(GroupedParameters, Puma600NeedsNoMassAnywhere) {

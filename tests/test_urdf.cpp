@@ -201,6 +201,21 @@ std::string error_of(const std::string& text, const dyngen::UrdfOptions& options
   return "";
 }
 
+TEST(UrdfFile, DynamicsDampingIsViscousAndFrictionIsSymmetricCoulombFriction) {
+  // The axis attribute's text closes <axis> and opens <dynamics> on joint j2.
+  const auto with = [](const std::string& friction) {
+    return arm("0 1 0\"/><dynamics damping=\"0.2\" friction=\"" + friction);
+  };
+  const dyngen::LoadResult r = dyngen::parse_urdf(with("0.5"), "arm.urdf");
+  EXPECT_EQ(r.robot.links[1].viscous, 0.2);
+  EXPECT_EQ(r.robot.links[1].coulomb[0], 0.5);
+  EXPECT_EQ(r.robot.links[1].coulomb[1], -0.5);
+  EXPECT_EQ(r.robot.links[0].coulomb[0], 0.0);
+  EXPECT_NE(error_of(with("-1")).find("joint 'j2': dynamics friction -1 is not a finite non-negative number"),
+            std::string::npos)
+      << error_of(with("-1"));
+}
+
 TEST(UrdfFile, AWellFormedArmLoadsAndNamesItsCodeAsACIdentifier) {
   const dyngen::LoadResult r = dyngen::parse_urdf(arm(), "arm.urdf");
   EXPECT_EQ(r.robot.name, "two_link_arm");

@@ -21,9 +21,10 @@
 //   - an operand read several times (by a product, a cross product) is either evaluated once into
 //     a temporary or recomputed at each read, as NumTraits' costs decide; OpCount has double's
 //     costs, so that it takes double's decisions (v.cross(z0 * qd) recomputes z0 * qd at each read).
-// Comparisons are not arithmetic and are not counted; the formulations compare only the joint
+// Comparisons are not arithmetic and are not counted. The formulations compare the joint
 // velocity's sign for Coulomb friction, which selects a constant, so the counts do not depend on
-// the state.
+// the state; they depend on the joint types and on which joints have Coulomb friction at all
+// (one addition each), since Link::friction skips a joint whose Coulomb values are both 0.
 #pragma once
 #include <Eigen/Core>
 #include <cmath>

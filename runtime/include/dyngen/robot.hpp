@@ -59,7 +59,7 @@ template <class S> struct Link {
   Vec3<S> p_C = Vec3<S>::Zero();      // translation of C_i, in the frame after the motion
   // The inertial parameters, linear in the torques (the "barycentric" ten, Khalil & Kleinfinger
   // 1987): with them a link may have no mass and still a first moment, as grouped parameters do
-  // (base_parameters.hpp).
+  // (grouped_parameters.hpp).
   S mass = S(0);                                 // m_i
   Vec3<S> first_moment = Vec3<S>::Zero();        // m_i r-bar_i, r-bar_i the centre of mass in frame i
   Mat3<S> I_o = Mat3<S>::Zero();                 // inertia about origin i, frame-i axes
