@@ -33,5 +33,7 @@ void add_simulate_command(CLI::App& app);
 
 /// Parses "v1,v2,..." into numbers; names the option in any error.
 std::vector<double> parse_vector(const std::string& text, const std::string& option);
+/// parse_vector with exactly dof values.
+JointVector<double> joint_vector(const std::string& text, const std::string& option, int dof);
 
 }  // namespace dyngen::cli

@@ -27,8 +27,6 @@ std::vector<double> parse_vector(const std::string& text, const std::string& opt
   return values;
 }
 
-namespace {
-
 JointVector<double> joint_vector(const std::string& text, const std::string& option, int dof) {
   const std::vector<double> v = parse_vector(text, option);
   if (static_cast<int>(v.size()) != dof)
@@ -37,6 +35,8 @@ JointVector<double> joint_vector(const std::string& text, const std::string& opt
   for (int i = 0; i < dof; ++i) out[i] = v[static_cast<std::size_t>(i)];
   return out;
 }
+
+namespace {
 
 std::string format_torques(const JointVector<double>& tau, const char* separator) {
   std::string s;

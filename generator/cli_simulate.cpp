@@ -21,15 +21,12 @@ struct SimulateArgs {
   long every = 10;
 };
 
+// Empty: zeros; with one_for_all a single value stands for every joint.
 JointVector<double> joint_values(const std::string& text, const std::string& option, int dof, bool one_for_all) {
-  JointVector<double> v = JointVector<double>::Zero(dof);
-  if (text.empty()) return v;
-  const std::vector<double> values = parse_vector(text, option);
-  if (one_for_all && values.size() == 1) return JointVector<double>::Constant(dof, values[0]);
-  if (static_cast<int>(values.size()) != dof)
-    throw UsageError(fmt::format("{}: {} values given, the arm has {} joints", option, values.size(), dof));
-  for (int i = 0; i < dof; ++i) v[i] = values[static_cast<std::size_t>(i)];
-  return v;
+  if (text.empty()) return JointVector<double>::Zero(dof);
+  if (one_for_all && text.find(',') == std::string::npos)
+    return JointVector<double>::Constant(dof, parse_vector(text, option)[0]);
+  return joint_vector(text, option, dof);
 }
 
 void write_atomically(const std::filesystem::path& path, const std::string& text) {

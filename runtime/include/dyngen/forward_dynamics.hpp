@@ -54,11 +54,7 @@ template <class S> S mechanical_energy(const Model<S>& arm, const JointVector<S>
   const LagrangeEulerKinematics<S> K(arm, q);
   S energy = S(0.5) * qd.dot(inertia_matrix(arm, K) * qd);
   const Vec4<S> g = homogeneous_direction(arm.gravity);
-  for (int j = 1; j <= arm.n; ++j) {
-    Vec4<S> m_r_bar;
-    m_r_bar << arm.link(j).first_moment, arm.link(j).mass;
-    energy -= g.dot(K.chain[0][j] * m_r_bar);
-  }
+  for (int j = 1; j <= arm.n; ++j) energy -= g.dot(K.chain[0][j] * arm.link(j).homogeneous_first_moment());
   return energy;
 }
 

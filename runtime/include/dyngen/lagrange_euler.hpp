@@ -100,12 +100,7 @@ template <class S> JointVector<S> gravity_loading(const Model<S>& arm, const Lag
   JointVector<S> G(n);
   for (int i = 1; i <= n; ++i) {
     S sum = S(0);
-    for (int j = i; j <= n; ++j) {
-      const Link<S>& L = arm.link(j);
-      Vec4<S> m_r_bar;  // m_j r-bar_j, homogeneous
-      m_r_bar << L.first_moment, L.mass;
-      sum -= g.dot(K.U[j][i] * m_r_bar);
-    }
+    for (int j = i; j <= n; ++j) sum -= g.dot(K.U[j][i] * arm.link(j).homogeneous_first_moment());
     G[i - 1] = sum;
   }
   return G;

@@ -35,7 +35,7 @@ JointVector<S> recursive_lagrange(const Model<S>& arm, const JointVector<S>& q, 
     begin_link<S>(i, "tip to base, D_i, c_i, F_i (III-2)");
     const Link<S>& L = arm.link(i);
     D[i] = L.pseudo_inertia() * W_ddot[i].transpose();                   // D_i = J_i W-ddot_i^T + A_{i+1} D_{i+1}
-    c[i] << L.first_moment, L.mass;                                      // c_i = m_i r-bar_i + A_{i+1} c_{i+1}
+    c[i] = L.homogeneous_first_moment();                                 // c_i = m_i r-bar_i + A_{i+1} c_{i+1}
     if (i < n) {
       D[i] += A[i + 1] * D[i + 1];
       c[i] += A[i + 1] * c[i + 1];

@@ -91,6 +91,12 @@ template <class S> struct Link {
     if (revolute()) return R_C.transpose() * p_C;
     return R_C.transpose() * (p_C + Vec3<S>(S(0), S(0), q));
   }
+  /// (m_i r-bar_i, m_i): the first moment as a homogeneous 4-vector, the last column of J_i.
+  Vec4<S> homogeneous_first_moment() const {
+    Vec4<S> h;
+    h << first_moment, mass;
+    return h;
+  }
   /// {i-1}A_i as a homogeneous transform.
   Mat4<S> transform(const S& q, const SinCos<S>& sc) const {
     return homogeneous(rotation(sc), translation(q, sc));
