@@ -12,6 +12,7 @@ add_executable(dyngen_tests
   test_oracle_kdl.cpp
   test_physics.cpp
   test_op_counts.cpp
+  test_regressor.cpp
 )
 target_compile_options(dyngen_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(dyngen_tests PRIVATE
