@@ -26,14 +26,21 @@ void add_generate_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("generate", "Generate flat C++ torque functions");
   struct Args {
     RobotArgs robot;
-    std::string out, scalar = "both";
-    std::vector<std::string> formulations;
+    std::string out, scalar = "both", parameters = "baked";
+    std::vector<std::string> formulations, extras;
     bool quiet = false, list_outputs = false, no_fold = false, no_trig = false, no_cse = false, no_factor = false, no_group = false;
   };
   auto a = std::make_shared<Args>();
   add_robot_options(cmd, a->robot);
   cmd->add_option("--out", a->out, "Output directory (default generated/<name>; its parent must exist)");
   cmd->add_option("--formulation", a->formulations, "Formulation to generate (repeatable; default all)");
+  cmd->add_option("--extra", a->extras,
+                  "What to generate beside the formulations: regressor (Y, base regressor, base parameters), "
+                  "forward_dynamics, or none (repeatable; default both)");
+  cmd->add_option("--parameters", a->parameters,
+                  "baked: the robot file's parameters folded into the code; runtime: functions (suffix _p) that "
+                  "take them as an argument pi[]")
+      ->check(CLI::IsMember({"baked", "runtime"}));
   cmd->add_option("--scalar", a->scalar, "double, float or both")->check(CLI::IsMember({"double", "float", "both"}));
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->add_flag("--list-outputs", a->list_outputs,
@@ -60,6 +67,22 @@ void add_generate_command(CLI::App& app) {
         extra += " --formulation " + f;
       }
     }
+    if (!a->extras.empty()) {
+      o.extras.clear();
+      for (const std::string& e : a->extras) {
+        auto it = std::find_if(gen::kExtras.begin(), gen::kExtras.end(), [&](gen::Extra x) { return gen::name(x) == e; });
+        if (e == "none" && a->extras.size() == 1) break;
+        if (it == gen::kExtras.end())
+          throw UsageError(fmt::format("--extra: unknown '{}' (regressor, forward_dynamics or none)", e));
+        if (std::find(o.extras.begin(), o.extras.end(), *it) != o.extras.end())
+          throw UsageError(fmt::format("--extra: '{}' given twice", e));
+        o.extras.push_back(*it);
+        extra += " --extra " + e;
+      }
+      if (o.extras.empty()) extra += " --extra none";
+    }
+    o.parameters = a->parameters == "runtime" ? gen::Parameters::runtime : gen::Parameters::baked;
+    if (o.parameters == gen::Parameters::runtime) extra += " --parameters runtime";
     o.emit_double = a->scalar != "float";
     o.emit_float = a->scalar != "double";
     if (a->scalar != "both") extra += " --scalar " + a->scalar;
@@ -80,15 +103,14 @@ void add_generate_command(CLI::App& app) {
     o.regenerate = fmt::format("dyngen generate {}{}", source, extra);
     const std::string out = a->out.empty() ? "generated/" + r.robot.name : a->out;
     if (a->list_outputs) {
-      fmt::print("{}_dynamics.h\n", r.robot.name);
-      for (Formulation f : o.formulations) fmt::print("{}_{}.cpp\n", r.robot.name, name(f));
+      for (const std::string& f : gen::output_names(r.robot, o)) fmt::print("{}\n", f);
       return;
     }
     const gen::Progress progress = [a](const std::string& line) {
       if (!a->quiet) fmt::print(stderr, "dyngen: {}\n", line);
     };
     const gen::GenerateResult result = gen::generate(r.robot, o, progress);
-    gen::write_files(out, result.files, gen::output_names(r.robot));
+    gen::write_files(out, result.files, gen::output_names(r.robot, o.parameters));
     if (a->quiet) return;
     fmt::print(stderr, "dyngen: wrote {} files to {} in {:.2f} s (expand {:.2f} s, simplify {:.2f} s, emit {:.2f} s)\n",
                result.files.size(), out, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),

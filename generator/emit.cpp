@@ -43,6 +43,8 @@ class Printer {
       names_.emplace(symbols.qd[k], fmt::format("qd[{}]", i));
       names_.emplace(symbols.qdd[k], fmt::format("qdd[{}]", i));
     }
+    for (std::size_t i = 0; i < symbols.tau.size(); ++i) names_.emplace(symbols.tau[i], fmt::format("tau[{}]", i));
+    for (std::size_t k = 0; k < symbols.pi.size(); ++k) names_.emplace(symbols.pi[k], fmt::format("pi[{}]", k));
   }
 
   // The whole expression. A top-level sum prints its positive terms first ("a + b - c").
@@ -222,13 +224,21 @@ std::string emit_function(const FunctionSpec& f, const SymbolTable& symbols, Sca
       if (o.has(symbol)) return true;
     return false;
   };
+  auto value = [&](const ex& v) {  // a number as a literal, in parentheses if negative; or pi[k]
+    if (!is_a<GiNaC::numeric>(v)) return printer.print(v);
+    const double x = GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+    return x < 0 ? fmt::format("({})", literal(x, type)) : literal(x, type);
+  };
+  const std::string zero = literal(0.0, type), one = literal(1.0, type);
   for (int i = 0; i < symbols.dof; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    if (!used(symbols.fc[k])) continue;
-    const auto [positive, negative] = symbols.coulomb[k];
-    body += fmt::format("  const {} fc{} = qd[{}] > {} ? {} : (qd[{}] < {} ? {} : {});\n", T, i + 1, i,
-                        literal(0.0, type), literal(positive, type), i, literal(0.0, type),
-                        negative < 0 ? fmt::format("({})", literal(negative, type)) : literal(negative, type), literal(0.0, type));
+    if (used(symbols.fc[k]))
+      body += fmt::format("  const {} fc{} = qd[{}] > {} ? {} : (qd[{}] < {} ? {} : {});\n", T, i + 1, i, zero,
+                          value(symbols.coulomb[k][0]), i, zero, value(symbols.coulomb[k][1]), zero);
+    if (!symbols.moving_up.empty() && used(symbols.moving_up[k]))
+      body += fmt::format("  const {} up{} = qd[{}] > {} ? {} : {};\n", T, i + 1, i, zero, one, zero);
+    if (!symbols.moving_down.empty() && used(symbols.moving_down[k]))
+      body += fmt::format("  const {} down{} = qd[{}] < {} ? {} : {};\n", T, i + 1, i, zero, one, zero);
   }
   for (const Temp& t : f.program.temps) {
     if (!t.banner.empty()) body += fmt::format("  // ---- {} ----\n", t.banner);

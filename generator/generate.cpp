@@ -8,8 +8,12 @@
 #include <filesystem>
 #include <fstream>
 
+#include "dyngen/base_parameters.hpp"
 #include "dyngen/coriolis_matrix.hpp"
+#include "dyngen/forward_dynamics.hpp"
 #include "dyngen/grouped_parameters.hpp"
+#include "dyngen/parameters.hpp"
+#include "dyngen/regressor.hpp"
 #include "templates.hpp"
 
 namespace dyngen::gen {
@@ -58,6 +62,12 @@ std::string formulation_list(const std::vector<Formulation>& fs) {
   return s;
 }
 
+std::string macro_name(const RobotDescription& robot) {
+  std::string macro = robot.name;
+  for (char& ch : macro) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+  return macro;
+}
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -81,8 +91,13 @@ Program record(const RobotDescription& robot, const SymbolTable& symbols, const 
   std::vector<Sym> outputs;
   {
     const Recording recording(tape);
-    const Model<Sym> model =
-        options.group ? group_inertial_parameters(build_model<Sym>(robot)) : build_model<Sym>(robot);
+    Model<Sym> model = build_model<Sym>(robot);
+    if (!symbols.pi.empty()) {
+      ParameterVector<Sym> pi(static_cast<int>(symbols.pi.size()));
+      for (std::size_t k = 0; k < symbols.pi.size(); ++k) pi[static_cast<int>(k)] = Sym(symbols.pi[k]);
+      model = with_parameters(model, pi);
+    }
+    if (options.group) model = group_inertial_parameters(model);
     const int n = robot.dof();
     JointVector<Sym> q(n), qd(n), qdd(n);
     for (int i = 0; i < n; ++i) {
@@ -118,6 +133,18 @@ void simplify(Program& p, const SymbolTable& symbols, const SimplifyOptions& opt
   if (options.trig && cancel_rotations(p, symbols)) inline_all();
   renumber(p);
 }
+
+namespace {
+// With runtime parameters every function takes pi[] first and has the suffix _p.
+void take_parameters(std::vector<FunctionSpec>& specs, const SymbolTable& symbols) {
+  if (symbols.pi.empty()) return;
+  for (FunctionSpec& s : specs) {
+    s.name += "_p";
+    s.inputs.insert(s.inputs.begin(), {"pi", static_cast<int>(symbols.pi.size())});
+    s.description += "; parameters pi[] at run time";
+  }
+}
+}  // namespace
 
 std::vector<FunctionSpec> record_formulation(const RobotDescription& robot, const SymbolTable& symbols, Formulation f,
                                              const SimplifyOptions& options) {
@@ -155,12 +182,77 @@ std::vector<FunctionSpec> record_formulation(const RobotDescription& robot, cons
                        return as_vector(gravity_loading(m, q_));
                      })});
   }
+  take_parameters(specs, symbols);
+  return specs;
+}
+
+std::vector<FunctionSpec> record_extra(const RobotDescription& robot, const SymbolTable& symbols, Extra e,
+                                       const SimplifyOptions& options) {
+  const int n = robot.dof();
+  const Argument q{"q", n}, qd{"qd", n}, qdd{"qdd", n};
+  std::vector<FunctionSpec> specs;
+  if (e == Extra::forward_dynamics) {
+    specs.push_back({robot.name + "_forward_dynamics",
+                     "qdd = D(q)^-1 (tau - tau(q, qd, 0)): D of Lagrange-Euler, the bias of the improved Newton-Euler, "
+                     "an LDL^T solve",
+                     {q, qd, {"tau", n}},
+                     {"qdd", n},
+                     record(robot, symbols, options, [&symbols, n](const auto& m, const auto& q_, const auto& qd_, const auto&) {
+                       JointVector<Sym> tau(n);
+                       for (int i = 0; i < n; ++i) tau[i] = Sym(symbols.tau[static_cast<std::size_t>(i)]);
+                       return as_vector(forward_dynamics(m, q_, qd_, tau));
+                     })});
+    take_parameters(specs, symbols);
+    return specs;
+  }
+  // The regressor of the file's kinematics: its parameters do not enter.
+  const int p = kParametersPerLink * n;
+  SimplifyOptions o = options;
+  o.group = false;
+  Program Y = record(robot, symbols, o, [](const auto& m, const auto& q_, const auto& qd_, const auto& qdd_) {
+    const RegressorMatrix<Sym> R = regressor(m, q_, qd_, qdd_);
+    std::vector<Sym> out;
+    for (int i = 0; i < R.rows(); ++i)
+      for (int k = 0; k < R.cols(); ++k) out.push_back(R(i, k));
+    return out;
+  });
+  const BaseParameters base = find_base_parameters(build_model<double>(robot));
+  const int r = base.rank();
+  Program Y_base = Y;
+  Y_base.outputs.clear();
+  for (int i = 0; i < n; ++i)
+    for (int b : base.independent) Y_base.outputs.push_back(Y.outputs[static_cast<std::size_t>(i * p + b)]);
+  Program map{{}, {}, {}, options.factor}, own{{}, {}, {}, options.factor};
+  for (int b = 0; b < r; ++b) {
+    GiNaC::ex sum = 0;
+    for (int k = 0; k < p; ++k)
+      if (base.K(b, k) != 0) sum += exact_decimal(base.K(b, k)) * symbols.pi[static_cast<std::size_t>(k)];
+    map.outputs.push_back(sum);
+  }
+  const ParameterVector<double> pi = parameter_vector(build_model<double>(robot));
+  for (int k = 0; k < p; ++k) own.outputs.push_back(exact_decimal(pi[k]));
+  specs.push_back({robot.name + "_regressor",
+                   fmt::format("Y(q, qd, qdd), {} x {} row-major: tau = Y pi, pi as {}_parameters orders it", n, p,
+                               robot.name),
+                   {q, qd, qdd}, {"Y", n * p}, std::move(Y)});
+  specs.push_back({robot.name + "_base_regressor",
+                   fmt::format("Y_B(q, qd, qdd), {} x {} row-major: tau = Y_B pi_B, the columns of Y kept as base", n, r),
+                   {q, qd, qdd}, {"YB", n * r}, std::move(Y_base)});
+  specs.push_back({robot.name + "_base_parameters",
+                   fmt::format("pi_B = K pi: the {} base parameters, the combinations of pi that the torques depend on",
+                               r),
+                   {{"pi", p}}, {"piB", r}, std::move(map)});
+  specs.push_back({robot.name + "_parameters",
+                   "pi of the robot file: per link m, m r-bar (3), I about the link origin (Ixx Ixy Ixz Iyy Iyz Izz), "
+                   "fv, fc+, fc-, Ia",
+                   {}, {"pi", p}, std::move(own)});
   return specs;
 }
 
 SymbolTable symbols_for(const RobotDescription& robot) {
   SymbolTable symbols(robot.dof());
-  for (std::size_t i = 0; i < robot.links.size(); ++i) symbols.coulomb[i] = robot.links[i].coulomb;
+  for (std::size_t i = 0; i < robot.links.size(); ++i)
+    for (std::size_t k = 0; k < 2; ++k) symbols.coulomb[i][k] = exact_decimal(robot.links[i].coulomb[k]);
   const Model<double> model = build_model<double>(robot);
   for (int i = 1; i < robot.dof(); ++i) {
     const Link<double>& L = model.link(i);
@@ -171,10 +263,44 @@ SymbolTable symbols_for(const RobotDescription& robot) {
   return symbols;
 }
 
+std::string_view name(Extra e) { return e == Extra::regressor ? "regressor" : "forward_dynamics"; }
+
+namespace {
+
+// One output file: a formulation, or an extra.
+struct Unit {
+  std::string stem;  // "lagrange_euler", "regressor"
+  std::string title;
+  std::function<std::vector<FunctionSpec>(const SymbolTable&, const SimplifyOptions&)> record;
+  bool tries_angle_sums = true;
+};
+
+std::string suffix(Parameters p) { return p == Parameters::runtime ? "_p" : ""; }
+
+std::vector<Unit> units(const RobotDescription& robot, const GenerateOptions& options) {
+  std::vector<Unit> out;
+  for (Formulation f : options.formulations)
+    out.push_back({std::string(name(f)), title(f), [&robot, f](const SymbolTable& t, const SimplifyOptions& o) {
+                     return record_formulation(robot, t, f, o);
+                   }});
+  for (Extra e : options.extras) {
+    if (e == Extra::regressor && options.parameters == Parameters::runtime) continue;  // has no parameters
+    const std::string t = e == Extra::regressor
+                              ? "regressor Y and base parameters: runtime/include/dyngen/regressor.hpp, base_parameters.hpp"
+                              : "forward dynamics: runtime/include/dyngen/forward_dynamics.hpp";
+    out.push_back({std::string(name(e)), t, [&robot, e](const SymbolTable& s, const SimplifyOptions& o) {
+                     return record_extra(robot, s, e, o);
+                   }});
+  }
+  return out;
+}
+
+}  // namespace
+
 GenerateResult generate(const RobotDescription& robot, const GenerateOptions& options, const Progress& progress) {
   GenerateResult result;
-  const SymbolTable symbols = symbols_for(robot);
-  const std::string header = robot.name + "_dynamics.h";
+  SymbolTable symbols = symbols_for(robot);
+  const std::string header = robot.name + "_dynamics" + suffix(options.parameters) + ".h";
   auto fill = [&](const std::string& file) {
     return std::make_tuple(fmt::arg("file", file), fmt::arg("version", DYNGEN_VERSION),
                            fmt::arg("source", options.source_name), fmt::arg("sha256", options.source_sha256),
@@ -183,22 +309,44 @@ GenerateResult generate(const RobotDescription& robot, const GenerateOptions& op
   std::vector<ScalarType> types;
   if (options.emit_double) types.push_back(ScalarType::double_);
   if (options.emit_float) types.push_back(ScalarType::float_);
+  const int p = kParametersPerLink * robot.dof();
   std::string declarations;
-  for (Formulation f : options.formulations) {
+  if (options.parameters == Parameters::runtime || !options.extras.empty())
+    declarations += fmt::format("#define {}_PARAMETERS {} /* entries of pi[] */\n", macro_name(robot), p);
+  // The symbols an extra needs are made after the formulations' runs: GiNaC orders terms by
+  // creation serial, and the formulations' code stays as it was before the extras existed.
+  bool extra_symbols = false;
+  for (const Unit& unit : units(robot, options)) {
+    const bool is_extra = unit.stem == "regressor" || unit.stem == "forward_dynamics";
+    if ((is_extra || options.parameters == Parameters::runtime) && !extra_symbols) {
+      symbols.add_tau();
+      symbols.add_parameters(p);
+      symbols.add_motion_signs();
+      extra_symbols = true;
+    }
+    SymbolTable table = symbols;  // the regressor switches Coulomb friction by motion signs, the rest not
+    if (unit.stem != "regressor") table.moving_up.clear(), table.moving_down.clear();
+    if (options.parameters == Parameters::baked || unit.stem == "regressor") {
+      if (unit.stem != "regressor") table.pi.clear();
+    } else {
+      for (std::size_t i = 0; i < robot.links.size(); ++i)
+        for (std::size_t k = 0; k < 2; ++k)
+          table.coulomb[i][k] = table.pi[i * kParametersPerLink + 11 + k];
+    }
     auto t0 = std::chrono::steady_clock::now();
     double t_expand = 0, t_simplify = 0;
     // Record under each naming policy and keep, per function, the program with the fewest operations.
     std::vector<FunctionSpec> specs;
     for (const auto& [keep, angle_sums] : kCandidates) {
-      if (angle_sums && (symbols.angle_sums.empty() || !options.simplify.trig)) continue;
+      if (angle_sums && (table.angle_sums.empty() || !options.simplify.trig)) continue;
       SimplifyOptions o = options.simplify;
       o.keep_ops = keep;
       o.angle_sums = angle_sums;
       t0 = std::chrono::steady_clock::now();
-      std::vector<FunctionSpec> candidate = record_formulation(robot, symbols, f, o);
+      std::vector<FunctionSpec> candidate = unit.record(table, o);
       t_expand += seconds_since(t0);
       t0 = std::chrono::steady_clock::now();
-      for (FunctionSpec& s : candidate) simplify(s.program, symbols, o);
+      for (FunctionSpec& s : candidate) simplify(s.program, table, o);
       t_simplify += seconds_since(t0);
       if (specs.empty()) {
         specs = std::move(candidate);
@@ -209,44 +357,50 @@ GenerateResult generate(const RobotDescription& robot, const GenerateOptions& op
     }
     t0 = std::chrono::steady_clock::now();
     std::string functions;
+    if (unit.stem == "regressor")
+      declarations += fmt::format("#define {}_BASE_PARAMETERS {} /* entries of piB[] */\n", macro_name(robot),
+                                  specs[2].output.size);
     for (const FunctionSpec& s : specs) {
-      result.functions.push_back({s.name, function_ops(s, symbols)});
+      result.functions.push_back({s.name, function_ops(s, table)});
       declarations += fmt::format("/* {} */\n", s.description);
       // The torque functions also come with precomputed sines and cosines (_sc).
       std::vector<Trig> trigs{Trig::computed};
       if (s.output.name == "tau") trigs.push_back(Trig::given);
       for (Trig trig : trigs)
         for (ScalarType t : types) {
-          functions += emit_function(s, symbols, t, trig) + "\n";
+          functions += emit_function(s, table, t, trig) + "\n";
           declarations += emit_declaration(s, t, trig) + "\n";
         }
     }
-    const std::string file = fmt::format("{}_{}.cpp", robot.name, name(f));
+    const std::string file = fmt::format("{}_{}{}.cpp", robot.name, unit.stem, suffix(options.parameters));
     const auto [a_file, a_version, a_source, a_sha, a_regen] = fill(file);
     result.files.push_back({file, fmt::format(fmt::runtime(templates::source), a_file, a_version, a_source, a_sha,
-                                              a_regen, fmt::arg("formulation", title(f)),
+                                              a_regen, fmt::arg("formulation", unit.title),
                                               fmt::arg("simplify", simplify_summary(options.simplify)),
                                               fmt::arg("ginac", fmt::format("{}.{}.{}", GINACLIB_MAJOR_VERSION,
                                                                             GINACLIB_MINOR_VERSION,
                                                                             GINACLIB_MICRO_VERSION)),
-                                              fmt::arg("ops", function_ops(specs[0], symbols).str()),
+                                              fmt::arg("ops", function_ops(specs[0], table).str()),
                                               fmt::arg("header", header), fmt::arg("functions", functions))});
     const double t_emit = seconds_since(t0);
     result.seconds_expand += t_expand;
     result.seconds_simplify += t_simplify;
     result.seconds_emit += t_emit;
     if (progress)
-      progress(fmt::format("{:<24} expand {:6.3f} s   simplify {:6.3f} s   emit {:6.3f} s", name(f), t_expand,
+      progress(fmt::format("{:<24} expand {:6.3f} s   simplify {:6.3f} s   emit {:6.3f} s", unit.stem, t_expand,
                            t_simplify, t_emit));
   }
-  std::string macro = robot.name;
-  for (char& ch : macro) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+  const std::string macro = macro_name(robot);
   const auto [a_file, a_version, a_source, a_sha, a_regen] = fill(header);
+  std::string what = formulation_list(options.formulations);
+  if (options.parameters == Parameters::runtime)
+    what += fmt::format(",\n * with the dynamic parameters an argument pi[{}_PARAMETERS] (suffix _p)", macro);
   result.files.insert(result.files.begin(),
                       {header, fmt::format(fmt::runtime(templates::header), a_file, a_version, a_source, a_sha, a_regen,
                                            fmt::arg("dof", robot.dof()), fmt::arg("robot", robot.name),
-                                           fmt::arg("guard", macro + "_DYNAMICS_H"), fmt::arg("macro", macro),
-                                           fmt::arg("formulations", formulation_list(options.formulations)),
+                                           fmt::arg("guard", macro + "_DYNAMICS" + (options.parameters == Parameters::runtime ? "_P" : "") + "_H"),
+                                           fmt::arg("macro", macro),
+                                           fmt::arg("formulations", what),
                                            fmt::arg("scalars", types.size() == 2 ? "Every function has a float twin with the suffix _f."
                                                                : types[0] == ScalarType::float_ ? "Every function is in float (suffix _f)."
                                                                                                 : "Every function is in double."),
@@ -319,9 +473,16 @@ void write_files(const std::string& dir, const std::vector<GeneratedFile>& files
   }
 }
 
-std::vector<std::string> output_names(const RobotDescription& robot) {
-  std::vector<std::string> names{robot.name + "_dynamics.h"};
-  for (Formulation f : kFormulations) names.push_back(fmt::format("{}_{}.cpp", robot.name, name(f)));
+std::vector<std::string> output_names(const RobotDescription& robot, Parameters parameters) {
+  GenerateOptions all;
+  all.parameters = parameters;
+  return output_names(robot, all);
+}
+
+std::vector<std::string> output_names(const RobotDescription& robot, const GenerateOptions& options) {
+  std::vector<std::string> names{robot.name + "_dynamics" + suffix(options.parameters) + ".h"};
+  for (const Unit& u : units(robot, options))
+    names.push_back(fmt::format("{}_{}{}.cpp", robot.name, u.stem, suffix(options.parameters)));
   return names;
 }
 

@@ -1,6 +1,8 @@
 // dyngen generate: run each formulation on the symbolic scalar, simplify, emit C++.
 #pragma once
+#include <array>
 #include <functional>
+#include <string_view>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -11,8 +13,21 @@
 
 namespace dyngen::gen {
 
+/// What generate() makes beside the formulations' torque functions.
+enum class Extra { regressor, forward_dynamics };
+inline constexpr std::array<Extra, 2> kExtras = {Extra::regressor, Extra::forward_dynamics};
+std::string_view name(Extra e);
+
+/// Where the dynamic parameters of the emitted functions come from.
+enum class Parameters {
+  baked,   // the robot file's numbers, folded into the code
+  runtime  // an argument pi[] (parameters.hpp's order); names and files get the suffix _p
+};
+
 struct GenerateOptions {
   std::vector<Formulation> formulations{kFormulations.begin(), kFormulations.end()};
+  std::vector<Extra> extras{kExtras.begin(), kExtras.end()};
+  Parameters parameters = Parameters::baked;
   bool emit_double = true, emit_float = true;
   SimplifyOptions simplify;
   std::string source_name;  // the robot file as the user named it, for provenance
@@ -46,13 +61,19 @@ SymbolTable symbols_for(const RobotDescription& robot);
 /// body(model, q, qd, qdd) returns the outputs, in order.
 using SymbolicBody = std::function<std::vector<Sym>(const Model<Sym>&, const JointVector<Sym>&,
                                                     const JointVector<Sym>&, const JointVector<Sym>&)>;
+/// The model is the robot file's, with pi as its parameters if symbols.pi is not empty, grouped
+/// if options.group.
 Program record(const RobotDescription& robot, const SymbolTable& symbols, const SimplifyOptions& options,
                const SymbolicBody& body);
 void simplify(Program& p, const SymbolTable& symbols, const SimplifyOptions& options);
 
-/// The functions of one formulation (tau; for Lagrange-Euler also D, h, G), unsimplified.
+/// The functions of one formulation (tau; for Lagrange-Euler also D, h, C, G), unsimplified.
+/// With symbols.pi, each takes pi[] first and has the suffix _p.
 std::vector<FunctionSpec> record_formulation(const RobotDescription& robot, const SymbolTable& symbols,
                                              Formulation f, const SimplifyOptions& options);
+/// The functions of an extra (forward dynamics; the regressor, base regressor and parameter maps).
+std::vector<FunctionSpec> record_extra(const RobotDescription& robot, const SymbolTable& symbols, Extra e,
+                                       const SimplifyOptions& options);
 
 GenerateResult generate(const RobotDescription& robot, const GenerateOptions& options, const Progress& progress);
 
@@ -69,7 +90,9 @@ struct OutputError : std::runtime_error {
 /// (a formulation generated before, not now) are removed. Throws OutputError.
 void write_files(const std::string& dir, const std::vector<GeneratedFile>& files,
                  const std::vector<std::string>& owned);
-/// Every file name generate() can write for this arm.
-std::vector<std::string> output_names(const RobotDescription& robot);
+/// Every file name generate() can write for this arm with these parameters.
+std::vector<std::string> output_names(const RobotDescription& robot, Parameters parameters);
+/// The names of the files generate() writes with these options.
+std::vector<std::string> output_names(const RobotDescription& robot, const GenerateOptions& options);
 
 }  // namespace dyngen::gen

@@ -82,6 +82,22 @@ std::vector<int> use_counts(const Program& p, const Index& index) {
   return uses;
 }
 
+// Temps that some expression divides by. They keep their names: inlined, a sum as a divisor
+// would have GiNaC take out its content (1/(c A) = c^-1 A^-1, A with integer coefficients), and
+// for the rationals of a URDF's decimals that content is far beyond float (1.25e43 / (1e41 x + ...)).
+std::vector<bool> divisors(const Program& p, const Index& index) {
+  std::vector<bool> divisor(p.temps.size(), false);
+  auto scan = [&](const ex& e) {
+    for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
+      if (GiNaC::is_a<GiNaC::power>(*it) && GiNaC::is_a<GiNaC::symbol>(it->op(0)) &&
+          GiNaC::ex_to<GiNaC::numeric>(it->op(1)).is_negative())
+        if (auto t = index.find(it->op(0)); t != index.end()) divisor[t->second] = true;
+  };
+  for (const Temp& t : p.temps) scan(t.definition);
+  for (const ex& o : p.outputs) scan(o);
+  return divisor;
+}
+
 }  // namespace
 
 void eliminate_dead_code(Program& p) {
@@ -103,6 +119,7 @@ void inline_single_use(Program& p) {
   eliminate_dead_code(p);
   const Index index = index_of(p);
   const std::vector<int> uses = use_counts(p, index);
+  const std::vector<bool> divisor = divisors(p, index);
   std::map<ex, ex, ex_is_less> inlined;  // temp symbol -> its definition, itself already inlined
   std::vector<Temp> kept;
   std::string banner;
@@ -110,7 +127,7 @@ void inline_single_use(Program& p) {
     Substitute substitute(inlined);
     const ex definition = substitute(p.temps[i].definition);
     if (!p.temps[i].banner.empty()) banner = p.temps[i].banner;
-    if (uses[i] == 1) {
+    if (uses[i] == 1 && !divisor[i]) {
       inlined[p.temps[i].name] = definition;
     } else {
       kept.push_back({p.temps[i].name, definition, std::move(banner), p.temps[i].fixed_name});

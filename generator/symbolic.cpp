@@ -21,7 +21,22 @@ SymbolTable::SymbolTable(int n) : dof(n) {
     c.emplace_back(fmt::format("c{}", i));
   }
   for (int i = 1; i <= n; ++i) fc.emplace_back(fmt::format("fc{}", i));
-  coulomb.assign(static_cast<std::size_t>(n), {0.0, 0.0});
+  coulomb.assign(static_cast<std::size_t>(n), {GiNaC::ex(0), GiNaC::ex(0)});
+}
+
+void SymbolTable::add_tau() {
+  for (int i = 1; i <= dof; ++i) tau.emplace_back(fmt::format("tau{}", i));
+}
+
+void SymbolTable::add_parameters(int count) {
+  for (int k = 0; k < count; ++k) pi.emplace_back(fmt::format("pi{}", k));
+}
+
+void SymbolTable::add_motion_signs() {
+  for (int i = 1; i <= dof; ++i) {
+    moving_up.emplace_back(fmt::format("up{}", i));
+    moving_down.emplace_back(fmt::format("down{}", i));
+  }
 }
 
 void SymbolTable::add_angle_sum(int i, int j) {
@@ -154,11 +169,15 @@ void LinkMarker<gen::Sym>::mark(int link, const char* pass) {
   if (gen::Tape* tape = gen::current_tape()) tape->banner(fmt::format("link {}, {}", link, pass));
 }
 
-gen::Sym CoulombFriction<gen::Sym>::of(const gen::Sym& qd, const gen::Sym&, const gen::Sym&) {
+gen::Sym CoulombFriction<gen::Sym>::of(const gen::Sym& qd, const gen::Sym& positive, const gen::Sym& negative) {
   gen::Tape* tape = gen::current_tape();
   const int i = tape ? tape->symbols().joint_of_qd(qd.expr()) : -1;
   if (i < 0) throw std::logic_error("Coulomb friction of an expression that is not a joint velocity");
-  return gen::Sym(tape->symbols().fc[static_cast<std::size_t>(i)]);  // values: SymbolTable::coulomb
+  const gen::SymbolTable& t = tape->symbols();
+  const auto k = static_cast<std::size_t>(i);
+  if (!t.moving_up.empty())  // the regressor: any values, by the two switches
+    return positive * gen::Sym(t.moving_up[k]) + negative * gen::Sym(t.moving_down[k]);
+  return gen::Sym(t.fc[k]);  // its values: SymbolTable::coulomb
 }
 
 gen::Sym ScalarTraits<gen::Sym>::constant(double v) {

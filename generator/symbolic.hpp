@@ -24,9 +24,18 @@ struct SymbolTable {
   int dof;
   std::vector<GiNaC::realsymbol> q, qd, qdd, s, c;  // s[i] = sin q_i, c[i] = cos q_i
   // fc[i]: joint i's Coulomb friction torque, coulomb[i][0] if qd_i > 0, coulomb[i][1] if qd_i < 0,
-  // else 0; computed by a comparison at the top of a function that uses it.
+  // else 0; computed by a comparison at the top of a function that uses it. The values are the
+  // robot file's numbers, or entries of pi with --parameters runtime.
   std::vector<GiNaC::realsymbol> fc;
-  std::vector<std::array<double, 2>> coulomb;
+  std::vector<std::array<GiNaC::ex, 2>> coulomb;
+  // Created on request only, after the symbols above, so that adding them changes no other
+  // function's text (GiNaC orders terms by creation serial).
+  std::vector<GiNaC::realsymbol> tau;                   // forward dynamics' input
+  std::vector<GiNaC::realsymbol> pi;                    // --parameters runtime: pi[k], parameters.hpp's order
+  std::vector<GiNaC::realsymbol> moving_up, moving_down;  // regressor: 1 if qd_i > 0 (< 0), else 0
+  void add_tau();
+  void add_parameters(int count);
+  void add_motion_signs();
   int joint_of_q(const GiNaC::ex& e) const;         // index i if e is q[i], else -1
   int joint_of_qd(const GiNaC::ex& e) const;        // index i if e is qd[i], else -1
 

@@ -25,6 +25,7 @@ gtest_discover_tests(dyngen_tests DISCOVERY_TIMEOUT 60)
 # ---- every arm in robots/, generated into the build tree with the firmware flags ----
 set(strict_flags -Wall -Wextra -Wpedantic -Wconversion -Werror -fno-exceptions -fno-rtti)
 set(formulations lagrange_euler recursive_lagrange recursive_lagrange_3x3 newton_euler improved_newton_euler)
+set(runtime_formulations recursive_lagrange recursive_lagrange_3x3 newton_euler improved_newton_euler)
 # robots/ and the test arms of tests/data/arms (prismatic first, modified DH with prismatic joints,
 # one joint), which exercise what the real arms do not.
 file(GLOB robot_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/*.toml ${CMAKE_CURRENT_SOURCE_DIR}/data/arms/*.toml)
@@ -62,7 +63,7 @@ foreach(arm ${arms})
   endforeach()
   set(out ${CMAKE_CURRENT_BINARY_DIR}/generated/${robot})
   set(sources "")
-  foreach(f ${formulations})
+  foreach(f ${formulations} regressor forward_dynamics)
     list(APPEND sources ${out}/${robot}_${f}.cpp)
   endforeach()
   add_custom_command(
@@ -71,27 +72,62 @@ foreach(arm ${arms})
     DEPENDS dyngen ${robot_file}
     COMMENT "Generating ${robot}"
     VERBATIM)
+  # The same with the parameters an argument (--parameters runtime), for every formulation but
+  # Lagrange-Euler, whose runtime-parameter code (0.5-1.4 MB an arm) would double the build.
+  set(runtime_sources "")
+  set(runtime_options "")
+  foreach(f ${runtime_formulations})
+    list(APPEND runtime_sources ${out}/${robot}_${f}_p.cpp)
+    list(APPEND runtime_options --formulation ${f})
+  endforeach()
+  list(APPEND runtime_sources ${out}/${robot}_forward_dynamics_p.cpp)
+  add_custom_command(
+    OUTPUT ${runtime_sources} ${out}/${robot}_dynamics_p.h
+    COMMAND dyngen generate ${robot_file} ${options} --parameters runtime ${runtime_options} --out ${out} --quiet
+    DEPENDS dyngen ${robot_file} ${sources}
+    COMMENT "Generating ${robot} with runtime parameters"
+    VERBATIM)
+  list(APPEND sources ${runtime_sources})
   add_library(generated_${robot} STATIC ${sources})
   set_target_properties(generated_${robot} PROPERTIES CXX_STANDARD 17 CXX_EXTENSIONS OFF)
   target_compile_options(generated_${robot} PRIVATE ${strict_flags})
   target_include_directories(generated_${robot} PUBLIC ${out})
   list(APPEND generated_libraries generated_${robot})
-  string(APPEND REGISTRY_INCLUDES "#include \"${robot}_dynamics.h\"\n")
-  string(APPEND c99_includes "#include \"${robot}_dynamics.h\"\n")
+  string(APPEND REGISTRY_INCLUDES "#include \"${robot}_dynamics.h\"\n#include \"${robot}_dynamics_p.h\"\n")
+  string(APPEND c99_includes "#include \"${robot}_dynamics.h\"\n#include \"${robot}_dynamics_p.h\"\n")
   set(d "")
   set(fl "")
   set(dsc "")
   set(flsc "")
+  set(dp "")
+  set(flp "")
   foreach(f ${formulations})
     string(APPEND d "${robot}_${f}_tau, ")
     string(APPEND fl "${robot}_${f}_tau_f, ")
     string(APPEND dsc "${robot}_${f}_tau_sc, ")
     string(APPEND flsc "${robot}_${f}_tau_sc_f, ")
+    if(f IN_LIST runtime_formulations)
+      string(APPEND dp "${robot}_${f}_tau_p, ")
+      string(APPEND flp "${robot}_${f}_tau_p_f, ")
+    else()
+      string(APPEND dp "nullptr, ")
+      string(APPEND flp "nullptr, ")
+    endif()
   endforeach()
+  foreach(t "" "_f")
+    string(APPEND REGISTRY_ENTRIES_${robot}${t}
+      "{{${d}}, {${dsc}}, ${robot}_inertia_matrix${t}, ${robot}_coriolis_centrifugal${t}, ${robot}_coriolis_matrix${t}, ${robot}_gravity${t},\n"
+      "        ${robot}_forward_dynamics${t}, ${robot}_regressor${t}, ${robot}_base_regressor${t}, ${robot}_base_parameters${t},\n"
+      "        ${robot}_parameters${t}, {${dp}}, ${robot}_forward_dynamics_p${t}}")
+    set(d "${fl}")
+    set(dsc "${flsc}")
+    set(dp "${flp}")
+  endforeach()
+  string(TOUPPER ${robot} macro)
   string(APPEND REGISTRY_ENTRIES
-    "      {\"${robot}\", \"${robot_path}\", {${locks}}, {${gravity}},\n"
-    "       {{${d}}, {${dsc}}, ${robot}_inertia_matrix, ${robot}_coriolis_centrifugal, ${robot}_coriolis_matrix, ${robot}_gravity},\n"
-    "       {{${fl}}, {${flsc}}, ${robot}_inertia_matrix_f, ${robot}_coriolis_centrifugal_f, ${robot}_coriolis_matrix_f, ${robot}_gravity_f}},\n")
+    "      {\"${robot}\", \"${robot_path}\", {${locks}}, {${gravity}}, ${macro}_PARAMETERS, ${macro}_BASE_PARAMETERS,\n"
+    "       ${REGISTRY_ENTRIES_${robot}},\n"
+    "       ${REGISTRY_ENTRIES_${robot}_f}},\n")
 endforeach()
 configure_file(generated_registry.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated_registry.cpp @ONLY)
 

@@ -4,7 +4,11 @@
 
 #include <random>
 
+#include <Eigen/SVD>
+
 #include "dyngen/coriolis_matrix.hpp"
+#include "dyngen/forward_dynamics.hpp"
+#include "dyngen/regressor.hpp"
 #include "dyngen/formulations.hpp"
 #include "dyngen/urdf_file.hpp"
 #include "generated_registry.hpp"
@@ -209,6 +213,139 @@ TEST_P(Generated, LagrangeEulerFloatTermsAgreeWithDouble) {
       ASSERT_LT(scaled_error(hf[i], h[i]), kFloatTolerance) << "h " << i;
       ASSERT_LT(scaled_error(gf[i], g[i]), kFloatTolerance) << "g " << i;
     }
+  }
+}
+
+// ---- issue #6: forward dynamics, the regressor and base parameters, runtime parameters ----
+
+TEST_P(Generated, ForwardDynamicsInvertsTheTorquesAndMatchesInterpreted) {
+  const Arm a = arm();
+  const int n = a.robot.dof();
+  const auto un = static_cast<std::size_t>(n);
+  std::mt19937 rng(6);
+  for (int k = 0; k < 300; ++k) {
+    const State s = random_state(a.robot, rng);
+    std::vector<double> tau(un), qdd(un);
+    a.generated->d.tau[4](s.q.data(), s.qd.data(), s.qdd.data(), tau.data());
+    a.generated->d.forward_dynamics(s.q.data(), s.qd.data(), tau.data(), qdd.data());
+    const Vec want = dyngen::forward_dynamics(a.model, s.q, s.qd, Vec(Eigen::Map<const Vec>(tau.data(), n)));
+    for (int i = 0; i < n; ++i) {
+      const auto u = static_cast<std::size_t>(i);
+      ASSERT_LT(scaled_error(qdd[u], s.qdd[i]), 1e-8) << a.robot.name << " forward(tau(qdd)) joint " << i + 1;
+      ASSERT_LT(scaled_error(qdd[u], want[i]), 1e-8) << a.robot.name << " generated vs interpreted joint " << i + 1;
+    }
+    const auto qf = as<float>(s.q), qdf = as<float>(s.qd), tauf = as<float>(Eigen::Map<const Vec>(tau.data(), n));
+    std::vector<float> qddf(un);
+    a.generated->f.forward_dynamics(qf.data(), qdf.data(), tauf.data(), qddf.data());
+    for (std::size_t i = 0; i < un; ++i)  // D^-1 amplifies float rounding by its condition number
+      ASSERT_LT(scaled_error(qddf[i], qdd[i]), 2e-2) << a.robot.name << " float qdd" << i + 1;
+  }
+}
+
+TEST_P(Generated, RegressorTimesTheFilesParametersIsTau) {
+  const Arm a = arm();
+  const int n = a.robot.dof(), p = a.generated->parameters;
+  ASSERT_EQ(p, dyngen::kParametersPerLink * n);
+  std::vector<double> pi(static_cast<std::size_t>(p));
+  a.generated->d.parameters(pi.data());
+  const dyngen::ParameterVector<double> own = dyngen::parameter_vector(a.model);
+  for (int k = 0; k < p; ++k)
+    ASSERT_NEAR(pi[static_cast<std::size_t>(k)], own[k], 1e-12 * std::max(1.0, std::abs(own[k]))) << dyngen::parameter_name(k);
+  std::mt19937 rng(7);
+  for (int k = 0; k < 300; ++k) {
+    State s = random_state(a.robot, rng);
+    if (k % 3 == 0) s.qd[k % n] = 0;  // Coulomb friction: nothing at rest
+    std::vector<double> Y(static_cast<std::size_t>(n * p)), tau(static_cast<std::size_t>(n));
+    a.generated->d.regressor(s.q.data(), s.qd.data(), s.qdd.data(), Y.data());
+    a.generated->d.tau[4](s.q.data(), s.qd.data(), s.qdd.data(), tau.data());
+    const dyngen::RegressorMatrix<double> want = dyngen::regressor(a.model, s.q, s.qd, s.qdd);
+    for (int i = 0; i < n; ++i) {
+      double Ypi = 0;
+      for (int j = 0; j < p; ++j) {
+        const double y = Y[static_cast<std::size_t>(i * p + j)];
+        ASSERT_LT(scaled_error(y, want(i, j)), kGeneratedTolerance) << a.robot.name << " Y" << i + 1 << "," << dyngen::parameter_name(j);
+        Ypi += y * pi[static_cast<std::size_t>(j)];
+      }
+      ASSERT_LT(scaled_error(Ypi, tau[static_cast<std::size_t>(i)]), 1e-9) << a.robot.name << " (Y pi - tau) joint " << i + 1;
+    }
+  }
+}
+
+TEST_P(Generated, BaseRegressorHasFullRankAndGivesTauWithTheBaseParameters) {
+  const Arm a = arm();
+  const int n = a.robot.dof(), p = a.generated->parameters, r = a.generated->base_parameters;
+  ASSERT_GT(r, 0);
+  ASSERT_LE(r, p);
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> u(-1, 1);
+  // Any pi, physical or not: tau is linear in it. The runtime-parameter torques say what tau is.
+  std::vector<double> pi(static_cast<std::size_t>(p)), piB(static_cast<std::size_t>(r));
+  const int states = 3 * r / n + 4;
+  Eigen::MatrixXd stacked(states * n, r);
+  for (int k = 0; k < states; ++k) {
+    State s = random_state(a.robot, rng);
+    // Joints at rest now and then: only there does Coulomb friction (fc+ + fc- = 1 while moving)
+    // differ from a constant torque, such as gravity along a prismatic axis.
+    if (k % 2 == 0) s.qd[(k / 2) % n] = 0;
+    for (double& x : pi) x = u(rng);
+    a.generated->d.base_parameters(pi.data(), piB.data());
+    std::vector<double> YB(static_cast<std::size_t>(n * r)), tau(static_cast<std::size_t>(n));
+    a.generated->d.base_regressor(s.q.data(), s.qd.data(), s.qdd.data(), YB.data());
+    a.generated->d.tau_p[4](pi.data(), s.q.data(), s.qd.data(), s.qdd.data(), tau.data());
+    for (int i = 0; i < n; ++i) {
+      double YBpiB = 0;
+      for (int b = 0; b < r; ++b) {
+        YBpiB += YB[static_cast<std::size_t>(i * r + b)] * piB[static_cast<std::size_t>(b)];
+        stacked(k * n + i, b) = YB[static_cast<std::size_t>(i * r + b)];
+      }
+      // K is rounded to 10 digits (base_parameters.hpp), and random pi cancel: 1e-7, not 1e-10.
+      ASSERT_LT(scaled_error(YBpiB, tau[static_cast<std::size_t>(i)]), 1e-7) << a.robot.name << " joint " << i + 1;
+    }
+  }
+  for (int b = 0; b < r; ++b) stacked.col(b).normalize();
+  const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(stacked).singularValues();
+  EXPECT_GT(sv(r - 1) / sv(0), 1e-8) << a.robot.name << ": the base regressor is rank-deficient";
+}
+
+TEST_P(Generated, RuntimeParametersGiveTheBakedTorquesAndFollowNewParameters) {
+  const Arm a = arm();
+  const int n = a.robot.dof(), p = a.generated->parameters;
+  const auto un = static_cast<std::size_t>(n);
+  std::vector<double> pi(static_cast<std::size_t>(p));
+  a.generated->d.parameters(pi.data());
+  // A payload-like change: every link 30% heavier, its friction and rotor inertia too.
+  std::vector<double> heavier(pi);
+  for (double& x : heavier) x *= 1.3;
+  dyngen::ParameterVector<double> heavier_v(p);
+  for (int k = 0; k < p; ++k) heavier_v[k] = heavier[static_cast<std::size_t>(k)];
+  const dyngen::Model<double> heavier_model = dyngen::with_parameters(a.model, heavier_v);
+  std::mt19937 rng(9);
+  for (int k = 0; k < 300; ++k) {
+    const State s = random_state(a.robot, rng);
+    for (std::size_t f = 0; f < dyngen::kFormulations.size(); ++f) {
+      if (!a.generated->d.tau_p[f]) continue;
+      std::vector<double> baked(un), runtime(un), moved(un);
+      a.generated->d.tau[f](s.q.data(), s.qd.data(), s.qdd.data(), baked.data());
+      a.generated->d.tau_p[f](pi.data(), s.q.data(), s.qd.data(), s.qdd.data(), runtime.data());
+      a.generated->d.tau_p[f](heavier.data(), s.q.data(), s.qd.data(), s.qdd.data(), moved.data());
+      const Vec want = dyngen::inverse_dynamics(dyngen::kFormulations[f], heavier_model, s.q, s.qd, s.qdd);
+      for (std::size_t i = 0; i < un; ++i) {
+        ASSERT_LT(scaled_error(runtime[i], baked[i]), kGeneratedTolerance)
+            << a.robot.name << " " << dyngen::name(dyngen::kFormulations[f]) << " joint " << i + 1;
+        ASSERT_LT(scaled_error(moved[i], want[static_cast<int>(i)]), kGeneratedTolerance)
+            << a.robot.name << " " << dyngen::name(dyngen::kFormulations[f]) << " heavier, joint " << i + 1;
+      }
+      const std::vector<float> pf(pi.begin(), pi.end());
+      const auto qf = as<float>(s.q), qdf = as<float>(s.qd), qddf = as<float>(s.qdd);
+      std::vector<float> runtime_f(un);
+      a.generated->f.tau_p[f](pf.data(), qf.data(), qdf.data(), qddf.data(), runtime_f.data());
+      for (std::size_t i = 0; i < un; ++i) ASSERT_LT(scaled_error(runtime_f[i], baked[i]), kFloatTolerance) << a.robot.name;
+    }
+    std::vector<double> tau(un), qdd(un), qdd_p(un);
+    a.generated->d.tau[4](s.q.data(), s.qd.data(), s.qdd.data(), tau.data());
+    a.generated->d.forward_dynamics(s.q.data(), s.qd.data(), tau.data(), qdd.data());
+    a.generated->d.forward_dynamics_p(pi.data(), s.q.data(), s.qd.data(), tau.data(), qdd_p.data());
+    for (std::size_t i = 0; i < un; ++i) ASSERT_LT(scaled_error(qdd_p[i], qdd[i]), 1e-8) << a.robot.name << " qdd";
   }
 }
 

@@ -18,6 +18,7 @@ extern "C" {
 
 #define PANDA_MDH_DOF 7
 
+#define PANDA_MDH_PARAMETERS 98 /* entries of pi[] */
 /* tau = inverse dynamics by lagrange_euler (friction and rotor inertia included) */
 void panda_mdh_lagrange_euler_tau(const double q[7], const double qd[7], const double qdd[7], double tau[7]);
 void panda_mdh_lagrange_euler_tau_f(const float q[7], const float qd[7], const float qdd[7], float tau[7]);
@@ -55,6 +56,22 @@ void panda_mdh_improved_newton_euler_tau(const double q[7], const double qd[7], 
 void panda_mdh_improved_newton_euler_tau_f(const float q[7], const float qd[7], const float qdd[7], float tau[7]);
 void panda_mdh_improved_newton_euler_tau_sc(const double s[7], const double c[7], const double qd[7], const double qdd[7], double tau[7]);
 void panda_mdh_improved_newton_euler_tau_sc_f(const float s[7], const float c[7], const float qd[7], const float qdd[7], float tau[7]);
+#define PANDA_MDH_BASE_PARAMETERS 69 /* entries of piB[] */
+/* Y(q, qd, qdd), 7 x 98 row-major: tau = Y pi, pi as panda_mdh_parameters orders it */
+void panda_mdh_regressor(const double q[7], const double qd[7], const double qdd[7], double Y[686]);
+void panda_mdh_regressor_f(const float q[7], const float qd[7], const float qdd[7], float Y[686]);
+/* Y_B(q, qd, qdd), 7 x 69 row-major: tau = Y_B pi_B, the columns of Y kept as base */
+void panda_mdh_base_regressor(const double q[7], const double qd[7], const double qdd[7], double YB[483]);
+void panda_mdh_base_regressor_f(const float q[7], const float qd[7], const float qdd[7], float YB[483]);
+/* pi_B = K pi: the 69 base parameters, the combinations of pi that the torques depend on */
+void panda_mdh_base_parameters(const double pi[98], double piB[69]);
+void panda_mdh_base_parameters_f(const float pi[98], float piB[69]);
+/* pi of the robot file: per link m, m r-bar (3), I about the link origin (Ixx Ixy Ixz Iyy Iyz Izz), fv, fc+, fc-, Ia */
+void panda_mdh_parameters(double pi[98]);
+void panda_mdh_parameters_f(float pi[98]);
+/* qdd = D(q)^-1 (tau - tau(q, qd, 0)): D of Lagrange-Euler, the bias of the improved Newton-Euler, an LDL^T solve */
+void panda_mdh_forward_dynamics(const double q[7], const double qd[7], const double tau[7], double qdd[7]);
+void panda_mdh_forward_dynamics_f(const float q[7], const float qd[7], const float tau[7], float qdd[7]);
 
 #ifdef __cplusplus
 }

@@ -18,6 +18,7 @@ extern "C" {
 
 #define PUMA560_MDH_DOF 6
 
+#define PUMA560_MDH_PARAMETERS 84 /* entries of pi[] */
 /* tau = inverse dynamics by lagrange_euler (friction and rotor inertia included) */
 void puma560_mdh_lagrange_euler_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]);
 void puma560_mdh_lagrange_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]);
@@ -55,6 +56,22 @@ void puma560_mdh_improved_newton_euler_tau(const double q[6], const double qd[6]
 void puma560_mdh_improved_newton_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]);
 void puma560_mdh_improved_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]);
 void puma560_mdh_improved_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]);
+#define PUMA560_MDH_BASE_PARAMETERS 58 /* entries of piB[] */
+/* Y(q, qd, qdd), 6 x 84 row-major: tau = Y pi, pi as puma560_mdh_parameters orders it */
+void puma560_mdh_regressor(const double q[6], const double qd[6], const double qdd[6], double Y[504]);
+void puma560_mdh_regressor_f(const float q[6], const float qd[6], const float qdd[6], float Y[504]);
+/* Y_B(q, qd, qdd), 6 x 58 row-major: tau = Y_B pi_B, the columns of Y kept as base */
+void puma560_mdh_base_regressor(const double q[6], const double qd[6], const double qdd[6], double YB[348]);
+void puma560_mdh_base_regressor_f(const float q[6], const float qd[6], const float qdd[6], float YB[348]);
+/* pi_B = K pi: the 58 base parameters, the combinations of pi that the torques depend on */
+void puma560_mdh_base_parameters(const double pi[84], double piB[58]);
+void puma560_mdh_base_parameters_f(const float pi[84], float piB[58]);
+/* pi of the robot file: per link m, m r-bar (3), I about the link origin (Ixx Ixy Ixz Iyy Iyz Izz), fv, fc+, fc-, Ia */
+void puma560_mdh_parameters(double pi[84]);
+void puma560_mdh_parameters_f(float pi[84]);
+/* qdd = D(q)^-1 (tau - tau(q, qd, 0)): D of Lagrange-Euler, the bias of the improved Newton-Euler, an LDL^T solve */
+void puma560_mdh_forward_dynamics(const double q[6], const double qd[6], const double tau[6], double qdd[6]);
+void puma560_mdh_forward_dynamics_f(const float q[6], const float qd[6], const float tau[6], float qdd[6]);
 
 #ifdef __cplusplus
 }

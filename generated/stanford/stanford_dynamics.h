@@ -18,6 +18,7 @@ extern "C" {
 
 #define STANFORD_DOF 6
 
+#define STANFORD_PARAMETERS 84 /* entries of pi[] */
 /* tau = inverse dynamics by lagrange_euler (friction and rotor inertia included) */
 void stanford_lagrange_euler_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]);
 void stanford_lagrange_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]);
@@ -55,6 +56,22 @@ void stanford_improved_newton_euler_tau(const double q[6], const double qd[6], c
 void stanford_improved_newton_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]);
 void stanford_improved_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]);
 void stanford_improved_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]);
+#define STANFORD_BASE_PARAMETERS 55 /* entries of piB[] */
+/* Y(q, qd, qdd), 6 x 84 row-major: tau = Y pi, pi as stanford_parameters orders it */
+void stanford_regressor(const double q[6], const double qd[6], const double qdd[6], double Y[504]);
+void stanford_regressor_f(const float q[6], const float qd[6], const float qdd[6], float Y[504]);
+/* Y_B(q, qd, qdd), 6 x 55 row-major: tau = Y_B pi_B, the columns of Y kept as base */
+void stanford_base_regressor(const double q[6], const double qd[6], const double qdd[6], double YB[330]);
+void stanford_base_regressor_f(const float q[6], const float qd[6], const float qdd[6], float YB[330]);
+/* pi_B = K pi: the 55 base parameters, the combinations of pi that the torques depend on */
+void stanford_base_parameters(const double pi[84], double piB[55]);
+void stanford_base_parameters_f(const float pi[84], float piB[55]);
+/* pi of the robot file: per link m, m r-bar (3), I about the link origin (Ixx Ixy Ixz Iyy Iyz Izz), fv, fc+, fc-, Ia */
+void stanford_parameters(double pi[84]);
+void stanford_parameters_f(float pi[84]);
+/* qdd = D(q)^-1 (tau - tau(q, qd, 0)): D of Lagrange-Euler, the bias of the improved Newton-Euler, an LDL^T solve */
+void stanford_forward_dynamics(const double q[6], const double qd[6], const double tau[6], double qdd[6]);
+void stanford_forward_dynamics_f(const float q[6], const float qd[6], const float tau[6], float qdd[6]);
 
 #ifdef __cplusplus
 }
