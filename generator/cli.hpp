@@ -25,6 +25,7 @@ void add_robot_options(CLI::App* cmd, RobotArgs& args);
 /// Loads the robot (either kind of file); prints its warnings on stderr unless told not to.
 LoadResult load_robot(const RobotArgs& args, bool print_warnings = true);
 
+void add_base_parameters_command(CLI::App& app);
 void add_check_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_generate_command(CLI::App& app);

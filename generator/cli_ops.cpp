@@ -6,6 +6,8 @@
 
 #include "cli.hpp"
 #include "dyngen/coriolis_matrix.hpp"
+#include "dyngen/forward_dynamics.hpp"
+#include "dyngen/regressor.hpp"
 #include "dyngen/op_counter.hpp"
 #include "dyngen/robot_file.hpp"
 #include "generate.hpp"
@@ -52,11 +54,19 @@ std::optional<Published> published(Formulation f, int n) {
   return std::nullopt;
 }
 
-OpTally interpreted_term(const std::string& term, const RobotDescription& robot) {
+// The interpreted counterpart of a generated function that is not a formulation's tau. The
+// interpreted code always takes its parameters at run time, so X_p counts as X.
+OpTally interpreted_term(std::string term, const RobotDescription& robot) {
   const Model<OpCount> arm = build_model<OpCount>(robot);
   const int n = arm.n;
-  JointVector<OpCount> q(n), qd(n);
-  for (int i = 0; i < n; ++i) q[i] = 0.3 + 0.17 * i, qd[i] = 0.7 - 0.23 * i;
+  JointVector<OpCount> q(n), qd(n), qdd(n);
+  for (int i = 0; i < n; ++i) q[i] = 0.3 + 0.17 * i, qd[i] = 0.7 - 0.23 * i, qdd[i] = 0.2 * i - 0.5;
+  if (term.ends_with("_p")) term.resize(term.size() - 2);
+  if (term.ends_with("_tau")) return interpreted_ops(*formulation_from_name(term.substr(0, term.size() - 4)), robot);
+  if (term == "forward_dynamics") return count_ops([&] { forward_dynamics(arm, q, qd, qdd); });
+  // The base regressor is the regressor's columns; the interpreted code computes them all.
+  if (term == "regressor" || term == "base_regressor") return count_ops([&] { regressor(arm, q, qd, qdd); });
+  if (term == "base_parameters" || term == "parameters") return {};  // a matrix product, a copy: no interpreted twin
   if (term == "inertia_matrix") return count_ops([&] { inertia_matrix(arm, q); });
   if (term == "coriolis_centrifugal") return count_ops([&] { coriolis_centrifugal(arm, q, qd); });
   if (term == "coriolis_matrix") return count_ops([&] { coriolis_matrix(arm, q, qd); });
@@ -72,29 +82,40 @@ std::vector<Row> measure(const RobotDescription& robot) {
       {"factor", [](gen::SimplifyOptions& o) { o.factor = false; }},
       {"group", [](gen::SimplifyOptions& o) { o.group = false; }},
   };
-  const gen::GenerateResult full = gen::generate(robot, all, nullptr);
-  std::vector<gen::GenerateResult> partial;
-  for (const auto& [step, off] : steps) {
-    gen::GenerateOptions o = all;
-    off(o.simplify);
-    partial.push_back(gen::generate(robot, o, nullptr));
-  }
-  std::vector<Row> rows;
-  for (std::size_t k = 0; k < full.functions.size(); ++k) {
-    Row row;
-    const std::string& fn = full.functions[k].name;
-    row.function = fn.substr(robot.name.size() + 1);  // drop "<robot>_"
-    row.generated = from(full.functions[k].ops);
-    for (std::size_t s = 0; s < steps.size(); ++s) row.without.emplace_back(steps[s].first, from(partial[s].functions[k].ops));
-    if (row.function.size() > 4 && row.function.ends_with("_tau")) {
-      const Formulation f = *formulation_from_name(row.function.substr(0, row.function.size() - 4));
-      row.interpreted = from(interpreted_ops(f, robot));
-      row.published = published(f, robot.dof());
-    } else {
-      row.interpreted = from(interpreted_term(row.function, robot));
+  auto each_step_off = [&](const gen::GenerateOptions& base) {
+    std::vector<gen::GenerateResult> partial;
+    for (const auto& [step, off] : steps) {
+      gen::GenerateOptions o = base;
+      off(o.simplify);
+      partial.push_back(gen::generate(robot, o, nullptr));
     }
-    rows.push_back(row);
-  }
+    return partial;
+  };
+  const gen::GenerateResult full = gen::generate(robot, all, nullptr);
+  const std::vector<gen::GenerateResult> partial = each_step_off(all);
+  // With the parameters an argument: the improved N-E, and forward dynamics.
+  gen::GenerateOptions runtime = all;
+  runtime.parameters = gen::Parameters::runtime;
+  runtime.formulations = {Formulation::improved_newton_euler};
+  runtime.extras = {gen::Extra::forward_dynamics};
+  const gen::GenerateResult full_p = gen::generate(robot, runtime, nullptr);
+  const std::vector<gen::GenerateResult> partial_p = each_step_off(runtime);
+  std::vector<Row> rows;
+  auto add_rows = [&](const gen::GenerateResult& result, const std::vector<gen::GenerateResult>& without) {
+    for (std::size_t k = 0; k < result.functions.size(); ++k) {
+      Row row;
+      const std::string& fn = result.functions[k].name;
+      row.function = fn.substr(robot.name.size() + 1);  // drop "<robot>_"
+      row.generated = from(result.functions[k].ops);
+      for (std::size_t s = 0; s < steps.size(); ++s) row.without.emplace_back(steps[s].first, from(without[s].functions[k].ops));
+      row.interpreted = from(interpreted_term(row.function, robot));
+      if (row.function.size() > 4 && row.function.ends_with("_tau"))
+        row.published = published(*formulation_from_name(row.function.substr(0, row.function.size() - 4)), robot.dof());
+      rows.push_back(row);
+    }
+  };
+  add_rows(full, partial);
+  add_rows(full_p, partial_p);
   return rows;
 }
 
@@ -107,8 +128,13 @@ void print_json(const RobotDescription& robot, const std::vector<Row>& rows) {
   fmt::print("{{\"robot\": \"{}\", \"dof\": {}, \"functions\": [\n", robot.name, robot.dof());
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const Row& r = rows[k];
-    const std::string formulation =
-        r.function.ends_with("_tau") ? r.function.substr(0, r.function.size() - 4) : std::string("lagrange_euler");
+    std::string formulation = r.function;  // what the function belongs to
+    if (formulation.ends_with("_p")) formulation.resize(formulation.size() - 2);
+    if (formulation.ends_with("_tau")) formulation.resize(formulation.size() - 4);
+    else if (formulation.find("regressor") != std::string::npos || formulation.find("parameters") != std::string::npos)
+      formulation = "regressor";
+    else if (formulation != "forward_dynamics")
+      formulation = "lagrange_euler";
     fmt::print("  {{\"function\": \"{}\", \"formulation\": \"{}\", \"interpreted\": {}, \"generated\": {}, "
                "\"generated_without\": {{",
                r.function, formulation, json_count(r.interpreted), json_count(r.generated));
@@ -154,7 +180,11 @@ void print_table(const RobotDescription& robot, const std::vector<Row>& rows) {
       "the algorithm with generic link parameters and, as usual in that literature, leave out the\n"
       "evaluation of sin and cos; the customized PUMA figures exploit the PUMA's zero parameters, as the\n"
       "generated column does, but for the PUMA 560's own parameter set. The generated code, like those\n"
-      "customized models, computes with grouped inertial parameters (\"no group\": with the file's own).\n");
+      "customized models, computes with grouped inertial parameters (\"no group\": with the file's own).\n"
+      "Beyond the paper: the regressor Y (the improved N-E once per parameter) and the base regressor\n"
+      "(its independent columns; interpreted, the whole Y is computed); base_parameters is K pi;\n"
+      "forward_dynamics also divides once per joint (the JSON has the divisions); _p functions take the\n"
+      "parameters as an argument, as the interpreted code always does.\n");
 }
 
 }  // namespace

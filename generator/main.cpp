@@ -33,6 +33,7 @@ std::vector<std::string> glue_negative_values(int argc, char** argv) {
 int main(int argc, char** argv) {
   CLI::App app{"dyngen: symbolic inverse dynamics for serial robot arms"};
   app.require_subcommand(1);
+  dyngen::cli::add_base_parameters_command(app);
   dyngen::cli::add_check_command(app);
   dyngen::cli::add_eval_command(app);
   dyngen::cli::add_generate_command(app);

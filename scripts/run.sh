@@ -22,7 +22,10 @@ echo "== dyngen ops $robot"
 $dyngen ops "$robot"
 $dyngen ops "$robot" --json > build/puma600_ops.json 2>/dev/null
 echo
-echo "== dyngen-bench (Google Benchmark; about a minute)"
+echo "== dyngen base-parameters $robot   (the combinations of parameters the torques depend on)"
+$dyngen base-parameters "$robot"
+echo
+echo "== dyngen-bench (Google Benchmark; about two minutes)"
 build/runtime/bench/dyngen-bench --robot "$robot" --ops build/puma600_ops.json --out build/bench
 echo
 echo "Summary: build/bench/bench.md   chart: build/bench/bench.svg   data: build/bench/bench.json"

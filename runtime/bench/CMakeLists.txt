@@ -8,7 +8,7 @@ find_package(nlohmann_json 3 REQUIRED)  # reads the --ops JSON file
 set(bench_formulations lagrange_euler recursive_lagrange recursive_lagrange_3x3 newton_euler improved_newton_euler)
 set(puma600_dir ${PROJECT_SOURCE_DIR}/generated/puma600)
 set(puma600_sources "")
-foreach(f ${bench_formulations})
+foreach(f ${bench_formulations} regressor forward_dynamics improved_newton_euler_p forward_dynamics_p)
   list(APPEND puma600_sources ${puma600_dir}/puma600_${f}.cpp)
 endforeach()
 add_library(dyngen_generated_puma600 STATIC ${puma600_sources})

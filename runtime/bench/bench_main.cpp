@@ -20,10 +20,13 @@
 
 #include "alloc_count.hpp"
 #include "dyngen/formulations.hpp"
+#include "dyngen/forward_dynamics.hpp"
+#include "dyngen/regressor.hpp"
 #include "dyngen/robot_file.hpp"
 #include "kdl_chain.hpp"
 #include "ops.hpp"
 #include "puma600_dynamics.h"
+#include "puma600_dynamics_p.h"
 #include "summary.hpp"
 
 namespace {
@@ -95,6 +98,7 @@ struct Bench {
   States states;
   dyngen::Model<double> model;
   Kdl* kdl = nullptr;
+  std::array<double, PUMA600_PARAMETERS> pi{};  // the robot file's parameters, for the _p functions
 };
 
 std::size_t next(std::size_t k) { return (k + 1) & (kStates - 1); }
@@ -200,6 +204,58 @@ void bm_gravity(benchmark::State& st, const Bench& b) {
   });
 }
 
+// Issue #6: forward dynamics (qdd from q, qd and tau; the states' qdd serve as tau), the
+// regressor, and the improved N-E with the parameters an argument.
+void bm_forward_dynamics(benchmark::State& st, const Bench& b) {
+  D6 qdd{};
+  timed(st, [&](std::size_t k) {
+    puma600_forward_dynamics(b.states.q[k].data(), b.states.qd[k].data(), b.states.qdd[k].data(), qdd.data());
+    benchmark::DoNotOptimize(qdd);
+  });
+}
+
+void bm_forward_dynamics_p(benchmark::State& st, const Bench& b) {
+  D6 qdd{};
+  timed(st, [&](std::size_t k) {
+    puma600_forward_dynamics_p(b.pi.data(), b.states.q[k].data(), b.states.qd[k].data(), b.states.qdd[k].data(), qdd.data());
+    benchmark::DoNotOptimize(qdd);
+  });
+}
+
+void bm_improved_newton_euler_p(benchmark::State& st, const Bench& b) {
+  D6 tau{};
+  const States& s = b.states;
+  timed(st, [&](std::size_t k) {
+    puma600_improved_newton_euler_tau_p(b.pi.data(), s.q[k].data(), s.qd[k].data(), s.qdd[k].data(), tau.data());
+    benchmark::DoNotOptimize(tau);
+  });
+}
+
+template <TauFn Fn, std::size_t N> void bm_regressor(benchmark::State& st, const Bench& b) {
+  std::array<double, N> Y{};
+  const States& s = b.states;
+  timed(st, [&](std::size_t k) {
+    Fn(s.q[k].data(), s.qd[k].data(), s.qdd[k].data(), Y.data());
+    benchmark::DoNotOptimize(Y);
+  });
+}
+
+void bm_interpreted_forward_dynamics(benchmark::State& st, const Bench& b) {
+  const States& s = b.states;
+  timed(st, [&](std::size_t k) {
+    Vec qdd = dyngen::forward_dynamics(b.model, s.vq[k], s.vqd[k], s.vqdd[k]);
+    benchmark::DoNotOptimize(qdd);
+  });
+}
+
+void bm_interpreted_regressor(benchmark::State& st, const Bench& b) {
+  const States& s = b.states;
+  timed(st, [&](std::size_t k) {
+    dyngen::RegressorMatrix<double> Y = dyngen::regressor(b.model, s.vq[k], s.vqd[k], s.vqdd[k]);
+    benchmark::DoNotOptimize(Y.data());
+  });
+}
+
 void bm_trig(benchmark::State& st, const Bench& b) {
   D6 s{}, c{};
   timed(st, [&](std::size_t k) {
@@ -271,6 +327,21 @@ bool agree(const Bench& b) {
     if (b.kdl->solver.CartToJnt(s.kq[k], s.kqd[k], s.kqdd[k], b.kdl->f_ext, b.kdl->tau) < 0) ++bad;
     for (int i = 0; i < kDof; ++i) got[i] = b.kdl->tau(static_cast<unsigned>(i));
     expect("KDL vs", Formulation::improved_newton_euler, k, ref, got, 1e-9);
+    puma600_improved_newton_euler_tau_p(b.pi.data(), s.q[k].data(), s.qd[k].data(), s.qdd[k].data(), got.data());
+    expect("runtime-parameter", Formulation::improved_newton_euler, k, ref, got, 1e-9);
+    std::array<double, kDof * PUMA600_PARAMETERS> Y;
+    puma600_regressor(s.q[k].data(), s.qd[k].data(), s.qdd[k].data(), Y.data());
+    for (int i = 0; i < kDof; ++i) {
+      got[i] = 0;
+      for (int j = 0; j < PUMA600_PARAMETERS; ++j) got[i] += Y[static_cast<std::size_t>(i * PUMA600_PARAMETERS + j)] * b.pi[static_cast<std::size_t>(j)];
+    }
+    expect("Y pi of the regressor vs", Formulation::improved_newton_euler, k, ref, got, 1e-9);
+    D6 qdd_back;  // forward dynamics undoes the inverse
+    puma600_forward_dynamics(s.q[k].data(), s.qd[k].data(), ref.data(), qdd_back.data());
+    for (int i = 0; i < kDof; ++i) ref[i] = s.qdd[k][i];
+    expect("forward dynamics of", Formulation::improved_newton_euler, k, ref, qdd_back, 1e-8);
+    puma600_forward_dynamics_p(b.pi.data(), s.q[k].data(), s.qd[k].data(), ref_v.data(), qdd_back.data());
+    expect("runtime-parameter forward dynamics of", Formulation::improved_newton_euler, k, ref, qdd_back, 1e-8);
   }
   return bad == 0;
 }
@@ -368,6 +439,7 @@ int main(int argc, char** argv) {
     report.robot_file = robot_path;
     bench.model = dyngen::build_model<double>(loaded.robot);
     bench.states = make_states(seed);
+    puma600_parameters(bench.pi.data());
     static Kdl kdl(loaded.robot);
     bench.kdl = &kdl;
   } catch (const std::exception& e) {
@@ -399,6 +471,12 @@ int main(int argc, char** argv) {
   add("generated/coriolis_centrifugal", Kind::generated, "", p + "coriolis_centrifugal", bm_coriolis_centrifugal);
   add("generated/coriolis_matrix", Kind::generated, "", p + "coriolis_matrix", bm_coriolis_matrix);
   add("generated/gravity", Kind::generated, "", p + "gravity", bm_gravity);
+  add("generated/improved_newton_euler_p", Kind::generated, "", p + "improved_newton_euler_tau_p", bm_improved_newton_euler_p);
+  add("generated/forward_dynamics", Kind::generated, "", p + "forward_dynamics", bm_forward_dynamics);
+  add("generated/forward_dynamics_p", Kind::generated, "", p + "forward_dynamics_p", bm_forward_dynamics_p);
+  add("generated/regressor", Kind::generated, "", p + "regressor", bm_regressor<puma600_regressor, kDof * PUMA600_PARAMETERS>);
+  add("generated/base_regressor", Kind::generated, "", p + "base_regressor",
+      bm_regressor<puma600_base_regressor, kDof * PUMA600_BASE_PARAMETERS>);
   for (const Row& r : kRows) {
     const std::string f(dyngen::name(r.f));
     add("generated_sc/" + f, Kind::generated_sc, f, p + f + "_tau_sc", r.bm_sc);
@@ -411,6 +489,8 @@ int main(int argc, char** argv) {
     const std::string f(dyngen::name(r.f));
     add("interpreted/" + f, Kind::interpreted, f, "", r.bm_interpreted);
   }
+  add("interpreted/forward_dynamics", Kind::interpreted, "", "", bm_interpreted_forward_dynamics);
+  add("interpreted/regressor", Kind::interpreted, "", "", bm_interpreted_regressor);
   add("kdl/ChainIdSolver_RNE", Kind::kdl, "", "", bm_kdl);
   add("trig/6_sin_6_cos", Kind::trig, "", "", bm_trig);
 
