@@ -69,9 +69,13 @@ void add_generate_command(CLI::App& app) {
     }
     if (!a->extras.empty()) {
       o.extras.clear();
+      o.extras_requested = true;
       for (const std::string& e : a->extras) {
         auto it = std::find_if(gen::kExtras.begin(), gen::kExtras.end(), [&](gen::Extra x) { return gen::name(x) == e; });
         if (e == "none" && a->extras.size() == 1) break;
+        if (e == "none" && std::count(a->extras.begin(), a->extras.end(), e) > 1)
+          throw UsageError("--extra: 'none' given twice");
+        if (e == "none") throw UsageError("--extra: 'none' cannot be combined with other extras");
         if (it == gen::kExtras.end())
           throw UsageError(fmt::format("--extra: unknown '{}' (regressor, forward_dynamics or none)", e));
         if (std::find(o.extras.begin(), o.extras.end(), *it) != o.extras.end())
@@ -111,6 +115,7 @@ void add_generate_command(CLI::App& app) {
     };
     const gen::GenerateResult result = gen::generate(r.robot, o, progress);
     gen::write_files(out, result.files, gen::output_names(r.robot, o.parameters));
+    for (const std::string& w : result.warnings) fmt::print(stderr, "dyngen: warning: {}\n", w);
     if (a->quiet) return;
     fmt::print(stderr, "dyngen: wrote {} files to {} in {:.2f} s (expand {:.2f} s, simplify {:.2f} s, emit {:.2f} s)\n",
                result.files.size(), out, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),

@@ -4,6 +4,7 @@
 #include <openssl/evp.h>
 
 #include <chrono>
+#include <random>
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -284,7 +285,18 @@ std::vector<Unit> units(const RobotDescription& robot, const GenerateOptions& op
                      return record_formulation(robot, t, f, o);
                    }});
   for (Extra e : options.extras) {
-    if (e == Extra::regressor && options.parameters == Parameters::runtime) continue;  // has no parameters
+    if (e == Extra::regressor && options.parameters == Parameters::runtime) {  // it has no parameters
+      if (options.extras_requested)
+        throw ModelError("--extra regressor: the regressor has no parameters; generate it with --parameters baked");
+      continue;
+    }
+    if (e == Extra::forward_dynamics) {
+      if (const std::string why = singular_inertia(robot); !why.empty()) {
+        if (options.extras_requested)
+          throw ModelError(fmt::format("{}: no forward dynamics: {}", robot.source.empty() ? robot.name : robot.source, why));
+        continue;  // generate() says so
+      }
+    }
     const std::string t = e == Extra::regressor
                               ? "regressor Y and base parameters: runtime/include/dyngen/regressor.hpp, base_parameters.hpp"
                               : "forward dynamics: runtime/include/dyngen/forward_dynamics.hpp";
@@ -297,8 +309,40 @@ std::vector<Unit> units(const RobotDescription& robot, const GenerateOptions& op
 
 }  // namespace
 
+std::string singular_inertia(const RobotDescription& robot) {
+  const Model<double> arm = build_model<double>(robot);
+  const int n = arm.n;
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> angle(-3.0, 3.0);
+  for (int sample = 0; sample < 3; ++sample) {
+    JointVector<double> q(n);
+    for (int i = 0; i < n; ++i) q[i] = arm.link(i + 1).revolute() ? angle(rng) : 0.5;
+    const JointMatrix<double> D = inertia_matrix(arm, q);
+    const double scale = D.diagonal().cwiseAbs().maxCoeff();
+    // LDL^T in joint order, as the generated solve does it: pivot j is what joint j adds.
+    JointMatrix<double> L = JointMatrix<double>::Identity(n, n);
+    JointVector<double> d(n);
+    for (int j = 0; j < n; ++j) {
+      d[j] = D(j, j);
+      for (int k = 0; k < j; ++k) d[j] -= L(j, k) * L(j, k) * d[k];
+      if (!(d[j] > 1e-12 * scale))
+        return fmt::format("D(q) is singular at joint {}: the links from joint {} on have no inertia about it, "
+                           "and it has no armature", j + 1, j + 1);
+      for (int i = j + 1; i < n; ++i) {
+        double w = D(i, j);
+        for (int k = 0; k < j; ++k) w -= L(i, k) * L(j, k) * d[k];
+        L(i, j) = w / d[j];
+      }
+    }
+  }
+  return {};
+}
+
 GenerateResult generate(const RobotDescription& robot, const GenerateOptions& options, const Progress& progress) {
   GenerateResult result;
+  if (std::find(options.extras.begin(), options.extras.end(), Extra::forward_dynamics) != options.extras.end())
+    if (const std::string why = singular_inertia(robot); !why.empty() && !options.extras_requested)
+      result.warnings.push_back("no forward dynamics generated: " + why);
   SymbolTable symbols = symbols_for(robot);
   const std::string header = robot.name + "_dynamics" + suffix(options.parameters) + ".h";
   auto fill = [&](const std::string& file) {
@@ -394,7 +438,10 @@ GenerateResult generate(const RobotDescription& robot, const GenerateOptions& op
   const auto [a_file, a_version, a_source, a_sha, a_regen] = fill(header);
   std::string what = formulation_list(options.formulations);
   if (options.parameters == Parameters::runtime)
-    what += fmt::format(",\n * with the dynamic parameters an argument pi[{}_PARAMETERS] (suffix _p)", macro);
+    what += fmt::format(",\n * with the dynamic parameters an argument pi[{}_PARAMETERS] (suffix _p): per link, link 1\n"
+                        " * first, m, m*rbar (3), inertia about the link origin (Ixx Ixy Ixz Iyy Iyz Izz), viscous,\n"
+                        " * Coulomb for qd > 0, for qd < 0, rotor inertia (runtime/include/dyngen/parameters.hpp);\n"
+                        " * {}_parameters() of the baked regressor file gives the robot file's pi", macro, robot.name);
   result.files.insert(result.files.begin(),
                       {header, fmt::format(fmt::runtime(templates::header), a_file, a_version, a_source, a_sha, a_regen,
                                            fmt::arg("dof", robot.dof()), fmt::arg("robot", robot.name),

@@ -28,6 +28,10 @@ struct GenerateOptions {
   std::vector<Formulation> formulations{kFormulations.begin(), kFormulations.end()};
   std::vector<Extra> extras{kExtras.begin(), kExtras.end()};
   Parameters parameters = Parameters::baked;
+  // The extras were asked for by name: one that cannot be made is an error (ModelError), not
+  // skipped (forward dynamics of an arm whose D(q) is singular; the regressor with runtime
+  // parameters, which has none).
+  bool extras_requested = false;
   bool emit_double = true, emit_float = true;
   SimplifyOptions simplify;
   std::string source_name;  // the robot file as the user named it, for provenance
@@ -49,6 +53,7 @@ struct GenerateResult {
   std::vector<GeneratedFile> files;
   std::vector<GeneratedFunction> functions;
   double seconds_expand = 0, seconds_simplify = 0, seconds_emit = 0;
+  std::vector<std::string> warnings;  // what was left out, and why
 };
 
 /// Called with a line of progress ("expand improved_newton_euler: 0.12 s").
@@ -79,6 +84,14 @@ GenerateResult generate(const RobotDescription& robot, const GenerateOptions& op
 
 /// SHA-256 of a byte string, as 64 hex digits.
 std::string sha256_hex(const std::string& bytes);
+
+/// What was asked for cannot be made from this arm (a singular D(q) for forward dynamics).
+struct ModelError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// Why the arm's D(q) is singular (a joint whose pivot vanishes), or empty if it is not.
+std::string singular_inertia(const RobotDescription& robot);
 
 /// The output cannot be written (missing parent, not writable).
 struct OutputError : std::runtime_error {

@@ -49,6 +49,9 @@ int main(int argc, char** argv) {
   } catch (const dyngen::RobotFileError& e) {
     fmt::print(stderr, "dyngen: error: {}\n", e.what());
     return 1;
+  } catch (const dyngen::gen::ModelError& e) {
+    fmt::print(stderr, "dyngen: error: {}\n", e.what());
+    return 1;
   } catch (const dyngen::gen::OutputError& e) {
     fmt::print(stderr, "dyngen: error: {}\n", e.what());
     return 1;

@@ -81,6 +81,10 @@ if(NOT written STREQUAL "puma600_dynamics.h;puma600_improved_newton_euler.cpp")
   list(APPEND failures "generate_no_extra: wrote [${written}]")
 endif()
 run(generate_bad_extra fail "--extra: unknown 'jacobian'" generate robots/puma600.toml --out "${WORK}/bad" --extra jacobian)
+run(generate_none_and_more fail "--extra: 'none' cannot be combined" generate robots/puma600.toml --out "${WORK}/bad"
+    --extra none --extra regressor)
+run(generate_none_twice fail "--extra: 'none' given twice" generate robots/puma600.toml --out "${WORK}/bad"
+    --extra none --extra none)
 run(generate_bad_parameters fail "--parameters" generate robots/puma600.toml --out "${WORK}/bad" --parameters soft)
 if(EXISTS "${WORK}/bad")
   list(APPEND failures "generate_bad_extra/parameters: wrote ${WORK}/bad")
@@ -165,6 +169,47 @@ endif()
 if(NOT out MATCHES "largest [|]identified - robot file[|] ([0-9.]+e-(0[89]|1[0-9])|0) ")
   list(APPEND failures "identify: the robot file's base parameters did not come back: ${out}")
 endif()
+# The same samples with a header and spaces after the commas; the same rows again and again
+# excite nothing new, which is an error, not an answer.
+file(READ "${WORK}/samples.csv" plain)
+string(REPLACE "," ", " spaced "${plain}")
+file(WRITE "${WORK}/spaced.csv" "q1,q2,q3,q4,q5,q6,qd1,qd2,qd3,qd4,qd5,qd6,qdd1,qdd2,qdd3,qdd4,qdd5,qdd6,tau1,tau2,tau3,tau4,tau5,tau6\n${spaced}")
+run(identify_spaced ok "" base-parameters robots/puma600.toml --data "${WORK}/spaced.csv")
+if(NOT out MATCHES "identified from 30 samples")
+  list(APPEND failures "identify_spaced: ${out}")
+endif()
+string(REGEX MATCH "\n[^#][^\n]*\n" one_row "${plain}")
+string(REPEAT "${one_row}" 20 same_rows)
+file(WRITE "${WORK}/same.csv" "${same_rows}")
+run(identify_not_exciting fail "do not excite every base parameter" base-parameters robots/puma600.toml --data "${WORK}/same.csv")
+if(NOT out STREQUAL "")
+  list(APPEND failures "identify_not_exciting: printed a result: ${out}")
+endif()
+file(WRITE "${WORK}/nan.csv" "nan${one_row}")
+run(identify_nan_first fail "nan.csv:1: 'nan" base-parameters robots/puma600.toml --data "${WORK}/nan.csv")
+
+# An arm whose D(q) is singular (a last link with nothing to move): the torques are generated,
+# forward dynamics is left out with a warning, and asking for it by name is an error.
+file(WRITE "${WORK}/massless.toml" "name = \"massless\"\nconvention = \"standard\"\ngravity = [0.0, 0.0, -9.80665]\n"
+  "[[links]]\njoint = \"revolute\"\nalpha = 90.0\na = 0.3\nd = 0.0\ntheta = 0.0\nmass = 1.2\ncom = [0.15, 0.02, 0.0]\n"
+  "inertia = [0.001, 0.01, 0.01, 0.0, 0.0, 0.0]\nviscous = 0.0\n"
+  "[[links]]\njoint = \"revolute\"\nalpha = 0.0\na = 0.1\nd = 0.0\ntheta = 0.0\nmass = 0.0\ncom = [0.0, 0.0, 0.0]\n"
+  "inertia = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]\nviscous = 0.0\n")
+run(generate_singular ok "no forward dynamics generated: D[(]q[)] is singular at joint 2" generate "${WORK}/massless.toml"
+    --out "${WORK}/massless" --quiet)
+run(generate_singular_listed ok "" generate "${WORK}/massless.toml" --list-outputs)
+file(GLOB written RELATIVE "${WORK}/massless" "${WORK}/massless/*")
+string(REPLACE "\n" ";" listed "${out}")
+list(REMOVE_ITEM listed "")
+list(SORT listed)
+if(NOT written STREQUAL listed OR written MATCHES "forward_dynamics")
+  list(APPEND failures "generate_singular: wrote [${written}], lists [${listed}]")
+endif()
+run(generate_singular_asked fail "massless.toml: no forward dynamics: D[(]q[)] is singular" generate "${WORK}/massless.toml"
+    --out "${WORK}/massless2" --extra forward_dynamics --quiet)
+run(generate_runtime_regressor fail "the regressor has no parameters" generate robots/puma600.toml --out "${WORK}/bad"
+    --parameters runtime --extra regressor --quiet)
+
 file(WRITE "${WORK}/short.csv" "q\n1,2,3,4,5\n")
 run(identify_short_row fail "short.csv:2: 5 values, expected 24" base-parameters robots/puma600.toml --data "${WORK}/short.csv")
 file(WRITE "${WORK}/few.csv" "0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0\n")

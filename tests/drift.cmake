@@ -7,7 +7,7 @@ set(failures "")
 foreach(robot ${robots})
   get_filename_component(name "${robot}" NAME_WE)
   # Two commands make generated/<name>/: the baked functions, and the runtime-parameter
-  # improved Newton-Euler and forward dynamics (README, "Parameters at run time").
+  # improved Newton-Euler and forward dynamics (README, "Generated code").
   foreach(run first second)
     foreach(options "" "--parameters;runtime;--formulation;improved_newton_euler")
       execute_process(COMMAND "${DYNGEN}" generate "${robot}" ${options} --out "${WORK}/${run}/${name}" --quiet

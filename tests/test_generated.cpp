@@ -237,8 +237,9 @@ TEST_P(Generated, ForwardDynamicsInvertsTheTorquesAndMatchesInterpreted) {
     const auto qf = as<float>(s.q), qdf = as<float>(s.qd), tauf = as<float>(Eigen::Map<const Vec>(tau.data(), n));
     std::vector<float> qddf(un);
     a.generated->f.forward_dynamics(qf.data(), qdf.data(), tauf.data(), qddf.data());
-    for (std::size_t i = 0; i < un; ++i)  // D^-1 amplifies float rounding by its condition number
-      ASSERT_LT(scaled_error(qddf[i], qdd[i]), 2e-2) << a.robot.name << " float qdd" << i + 1;
+    // D^-1 amplifies float rounding by D's condition number: up to 1.1e-4 on the Panda at 2000 states.
+    for (std::size_t i = 0; i < un; ++i)
+      ASSERT_LT(scaled_error(qddf[i], qdd[i]), 2e-3) << a.robot.name << " float qdd" << i + 1;
   }
 }
 
@@ -319,6 +320,19 @@ TEST_P(Generated, RuntimeParametersGiveTheBakedTorquesAndFollowNewParameters) {
   dyngen::ParameterVector<double> heavier_v(p);
   for (int k = 0; k < p; ++k) heavier_v[k] = heavier[static_cast<std::size_t>(k)];
   const dyngen::Model<double> heavier_model = dyngen::with_parameters(a.model, heavier_v);
+  // A point mass of 2 kg held off the last link's origin: a physical pi, so D stays definite.
+  std::vector<double> payload(pi);
+  const double m = 2, r[3] = {0.03, -0.02, 0.05}, rr = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+  const std::size_t last = static_cast<std::size_t>(dyngen::kParametersPerLink * (n - 1));
+  payload[last] += m;
+  for (std::size_t c = 0; c < 3; ++c) payload[last + 1 + c] += m * r[c];
+  const std::size_t inertia[3][3] = {{4, 5, 6}, {5, 7, 8}, {6, 8, 9}};  // Ixx Ixy Ixz Iyy Iyz Izz
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = i; j < 3; ++j) payload[last + inertia[i][j]] += m * ((i == j ? rr : 0) - r[i] * r[j]);
+  dyngen::ParameterVector<double> payload_v(p);
+  for (int j = 0; j < p; ++j) payload_v[j] = payload[static_cast<std::size_t>(j)];
+  const dyngen::Model<double> payload_model = dyngen::with_parameters(a.model, payload_v);
+  std::uniform_real_distribution<double> u(-1, 1);
   std::mt19937 rng(9);
   for (int k = 0; k < 300; ++k) {
     const State s = random_state(a.robot, rng);
@@ -341,11 +355,30 @@ TEST_P(Generated, RuntimeParametersGiveTheBakedTorquesAndFollowNewParameters) {
       a.generated->f.tau_p[f](pf.data(), qf.data(), qdf.data(), qddf.data(), runtime_f.data());
       for (std::size_t i = 0; i < un; ++i) ASSERT_LT(scaled_error(runtime_f[i], baked[i]), kFloatTolerance) << a.robot.name;
     }
+    // Any pi, each entry on its own: a wrong index, or a constant left baked in, shows.
+    std::vector<double> any(static_cast<std::size_t>(p));
+    for (double& x : any) x = u(rng);
+    dyngen::ParameterVector<double> any_v(p);
+    for (int j = 0; j < p; ++j) any_v[j] = any[static_cast<std::size_t>(j)];
+    const dyngen::Model<double> any_model = dyngen::with_parameters(a.model, any_v);
+    for (std::size_t f = 0; f < dyngen::kFormulations.size(); ++f) {
+      if (!a.generated->d.tau_p[f]) continue;
+      std::vector<double> got(un);
+      a.generated->d.tau_p[f](any.data(), s.q.data(), s.qd.data(), s.qdd.data(), got.data());
+      const Vec want = dyngen::inverse_dynamics(dyngen::kFormulations[f], any_model, s.q, s.qd, s.qdd);
+      for (std::size_t i = 0; i < un; ++i)
+        ASSERT_LT(scaled_error(got[i], want[static_cast<int>(i)]), kGeneratedTolerance)
+            << a.robot.name << " " << dyngen::name(dyngen::kFormulations[f]) << " random pi, joint " << i + 1;
+    }
     std::vector<double> tau(un), qdd(un), qdd_p(un);
     a.generated->d.tau[4](s.q.data(), s.qd.data(), s.qdd.data(), tau.data());
     a.generated->d.forward_dynamics(s.q.data(), s.qd.data(), tau.data(), qdd.data());
     a.generated->d.forward_dynamics_p(pi.data(), s.q.data(), s.qd.data(), tau.data(), qdd_p.data());
     for (std::size_t i = 0; i < un; ++i) ASSERT_LT(scaled_error(qdd_p[i], qdd[i]), 1e-8) << a.robot.name << " qdd";
+    a.generated->d.forward_dynamics_p(payload.data(), s.q.data(), s.qd.data(), tau.data(), qdd_p.data());
+    const Vec want = dyngen::forward_dynamics(payload_model, s.q, s.qd, Vec(Eigen::Map<const Vec>(tau.data(), n)));
+    for (std::size_t i = 0; i < un; ++i)
+      ASSERT_LT(scaled_error(qdd_p[i], want[static_cast<int>(i)]), 1e-8) << a.robot.name << " qdd with a payload";
   }
 }
 

@@ -4,7 +4,10 @@
  *
  * Inverse dynamics of the 6-joint arm "puma600": joint torques tau from q, qd, qdd,
  * by improved_newton_euler,
- * with the dynamic parameters an argument pi[PUMA600_PARAMETERS] (suffix _p).
+ * with the dynamic parameters an argument pi[PUMA600_PARAMETERS] (suffix _p): per link, link 1
+ * first, m, m*rbar (3), inertia about the link origin (Ixx Ixy Ixz Iyy Iyz Izz), viscous,
+ * Coulomb for qd > 0, for qd < 0, rotor inertia (runtime/include/dyngen/parameters.hpp);
+ * puma600_parameters() of the baked regressor file gives the robot file's pi.
  * Arrays hold one value per joint, joint 1 first; D is row-major. Every function has a float twin with the suffix _f.
  * The _tau_sc variants take s[i] = sin q_i and c[i] = cos q_i instead of q, for controllers
  * that have them already; for a prismatic joint i, s[i] carries q_i and c[i] is unused.

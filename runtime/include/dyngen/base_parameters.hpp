@@ -13,13 +13,16 @@
 //  2. Scale every column to unit norm; a column of norm <= 1e-10 of the largest is zero: its
 //     parameter does not act on the torques (unidentifiable) and is never kept.
 //  3. Go through the columns in a fixed priority order (links 1..n; in each link Ixx, Ixy, Ixz,
-//     Iyz, Izz, mx, my, Iyy, mz, m, Ia, fv, fc+, fc-, so that, as in Khalil's rules, Iyy, mz and m
-//     of link j are the ones absorbed into others) and keep a column iff its residual after
-//     modified Gram-Schmidt against the kept ones (with one reorthogonalisation) is > 1e-8 of it.
+//     Iyz, Izz, mx, my, Iyy, mz, m, Ia, fv, fc+, fc-: second moments before first moments and
+//     the mass, so that, as in Khalil's rules, link j's mass is absorbed into the links before it;
+//     which inertia and first-moment terms go depends on the frame, Izz3 and my3 on the PUMA-600)
+//     and keep a column iff its residual after modified Gram-Schmidt against the kept ones (with
+//     one reorthogonalisation) is > 1e-8 of it.
 //  4. independent = the kept columns, increasing. For each other column d, solve Y_B beta_d = Y_d
 //     by least squares (column-pivoting Householder QR on the unscaled stacked Y_B): K = identity
 //     on the kept columns, beta_d on column d. Entries below 1e-10 are snapped to 0 and every
-//     entry is rounded to 10 significant digits, so that K is the same for other seeds and machines.
+//     entry is rounded to 10 significant digits, so that K agrees for other seeds (a test: to 1e-8;
+//     in practice bit for bit) and the emitted constants do not carry sampling noise.
 // Y depends on the kinematics and gravity only, so the base set is that of the arm's geometry;
 // pi enters only through pi_B = K pi. Host code: heap and dynamic Eigen matrices.
 #pragma once
