@@ -32,7 +32,9 @@ void add_generate_command(CLI::App& app) {
   };
   auto a = std::make_shared<Args>();
   add_robot_options(cmd, a->robot);
-  cmd->add_option("--out", a->out, "Output directory (default generated/<name>; its parent must exist)");
+  cmd->add_option("--out", a->out,
+                  "Output directory (default generated/<name>, with --parameters runtime generated/runtime/<name>; "
+                  "its parent must exist)");
   cmd->add_option("--formulation", a->formulations, "Formulation to generate (repeatable; default all)");
   cmd->add_option("--extra", a->extras,
                   "What to generate beside the formulations: regressor (Y, base regressor, base parameters), "
@@ -105,7 +107,11 @@ void add_generate_command(CLI::App& app) {
     o.source_name = source;
     o.source_sha256 = gen::sha256_hex(read_bytes(a->robot.path));
     o.regenerate = fmt::format("dyngen generate {}{}", source, extra);
-    const std::string out = a->out.empty() ? "generated/" + r.robot.name : a->out;
+    // Runtime-parameter code defaults to a directory of its own: generated/<name>/ is then exactly
+    // what the plain command makes.
+    const std::string out = !a->out.empty() ? a->out
+                            : o.parameters == gen::Parameters::runtime ? "generated/runtime/" + r.robot.name
+                                                                       : "generated/" + r.robot.name;
     if (a->list_outputs) {
       for (const std::string& f : gen::output_names(r.robot, o)) fmt::print("{}\n", f);
       return;

@@ -7,15 +7,17 @@ find_package(nlohmann_json 3 REQUIRED)  # reads the --ops JSON file
 # it follows CMake's Release -O3 on the command line and wins, so every timed path is at -O2.
 set(bench_formulations lagrange_euler recursive_lagrange recursive_lagrange_3x3 newton_euler improved_newton_euler)
 set(puma600_dir ${PROJECT_SOURCE_DIR}/generated/puma600)
-set(puma600_sources "")
-foreach(f ${bench_formulations} regressor forward_dynamics improved_newton_euler_p forward_dynamics_p)
+set(puma600_runtime_dir ${PROJECT_SOURCE_DIR}/generated/runtime/puma600)  # --parameters runtime
+set(puma600_sources ${puma600_runtime_dir}/puma600_improved_newton_euler_p.cpp
+                    ${puma600_runtime_dir}/puma600_forward_dynamics_p.cpp)
+foreach(f ${bench_formulations} regressor forward_dynamics)
   list(APPEND puma600_sources ${puma600_dir}/puma600_${f}.cpp)
 endforeach()
 add_library(dyngen_generated_puma600 STATIC ${puma600_sources})
 set_target_properties(dyngen_generated_puma600 PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
 target_compile_options(dyngen_generated_puma600 PRIVATE
   -O2 -Wall -Wextra -Wpedantic -Wconversion -Werror -fno-exceptions -fno-rtti)
-target_include_directories(dyngen_generated_puma600 PUBLIC ${puma600_dir})
+target_include_directories(dyngen_generated_puma600 PUBLIC ${puma600_dir} ${puma600_runtime_dir})
 
 add_executable(dyngen-bench bench_main.cpp summary.cpp ops.cpp alloc_count.cpp)
 # -O2 for the interpreted templates too (instantiated in bench_main.cpp); NDEBUG keeps Eigen's
@@ -25,6 +27,7 @@ target_compile_definitions(dyngen-bench PRIVATE
   NDEBUG
   DYNGEN_DEFAULT_ROBOT="${PROJECT_SOURCE_DIR}/robots/puma600.toml"
   DYNGEN_GENERATED_DIR="${puma600_dir}"
+  DYNGEN_GENERATED_RUNTIME_DIR="${puma600_runtime_dir}"
   DYNGEN_BENCHMARK_VERSION="${benchmark_VERSION}"
   DYNGEN_KDL_VERSION="${orocos_kdl_VERSION}")
 # tests/kdl_chain.hpp: the KDL chain of the oracle test, shared rather than duplicated.

@@ -512,7 +512,8 @@ int main(int argc, char** argv) {
   report.machine.libraries = "Google Benchmark " DYNGEN_BENCHMARK_VERSION ", Orocos KDL " DYNGEN_KDL_VERSION ", Eigen " +
                              std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
                              std::to_string(EIGEN_MINOR_VERSION);
-  const auto gen_ops = generated_ops(DYNGEN_GENERATED_DIR);
+  auto gen_ops = generated_ops(DYNGEN_GENERATED_DIR);
+  gen_ops.merge(generated_ops(DYNGEN_GENERATED_RUNTIME_DIR));
   if (gen_ops.empty()) std::fprintf(stderr, "dyngen-bench: no // ops: comments in %s\n", DYNGEN_GENERATED_DIR);
   std::map<std::string, Ops> interp_ops;
   if (!ops_file.empty()) {
