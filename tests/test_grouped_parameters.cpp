@@ -72,7 +72,7 @@ struct InFrameBeforeC {
 InFrameBeforeC in_joint_frame(const dyngen::Link<double>& L) {
   const Eigen::Matrix3d R = L.R_C;
   const Eigen::Vector3d p = L.p_C, Rh = R * L.first_moment;
-  const Eigen::Matrix3d P = dyngen::detail::skew<double>(p), H = dyngen::detail::skew<double>(Rh);
+  const Eigen::Matrix3d P = dyngen::skew<double>(p), H = dyngen::skew<double>(Rh);
   const Eigen::Matrix3d I = R * L.I_o * R.transpose() - H * P - P * H - L.mass * P * P;
   return {L.mass, (Rh + L.mass * p)(2), I};
 }

@@ -26,12 +26,6 @@
 namespace dyngen {
 
 namespace detail {
-template <class S> Mat3<S> skew(const Vec3<S>& v) {
-  Mat3<S> m;
-  m << S(0), -v(2), v(1), v(2), S(0), -v(0), -v(1), v(0), S(0);
-  return m;
-}
-
 /// A body's ten parameters (mass, first moment, inertia about the origin).
 template <class S> struct Inertial {
   S mass;

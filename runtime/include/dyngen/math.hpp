@@ -74,6 +74,13 @@ template <class S> Mat3<S> rot_x(const S& s, const S& c) {
   return R;
 }
 
+/// The skew-symmetric matrix of a: skew(a) b = a x b.
+template <class S> Mat3<S> skew(const Vec3<S>& a) {
+  Mat3<S> X;
+  X << S(0), -a(2), a(1), a(2), S(0), -a(0), -a(1), a(0), S(0);
+  return X;
+}
+
 /// Homogeneous 4x4 transform from a rotation and a translation.
 template <class S> Mat4<S> homogeneous(const Mat3<S>& R, const Vec3<S>& p) {
   Mat4<S> A = Mat4<S>::Zero();
