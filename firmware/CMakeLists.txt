@@ -10,7 +10,7 @@ set(DYNGEN_GENERATED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../generated/puma600" CACH
     "Directory holding puma600_dynamics.h and the generated puma600_*.cpp")
 set(formulations lagrange_euler recursive_lagrange recursive_lagrange_3x3 newton_euler improved_newton_euler)
 set(generated_sources "")
-foreach(f ${formulations})
+foreach(f ${formulations} inertia bias forward_dynamics derivatives)
   list(APPEND generated_sources "${DYNGEN_GENERATED_DIR}/puma600_${f}.cpp")
 endforeach()
 

@@ -87,13 +87,37 @@ int main() {
     print("newton_euler", k, tau, kDof);
     DYNGEN_FN(puma600_improved_newton_euler_tau)(s.q, s.qd, s.qdd, tau);
     print("improved_newton_euler", k, tau, kDof);
+    DYNGEN_FN(puma600_lagrange_euler_inertia_matrix)(s.q, D);
+    print("lagrange_euler_inertia_matrix", k, D, kDof * kDof);
+    DYNGEN_FN(puma600_lagrange_euler_coriolis_centrifugal)(s.q, s.qd, h);
+    print("lagrange_euler_coriolis_centrifugal", k, h, kDof);
+    DYNGEN_FN(puma600_lagrange_euler_gravity)(s.q, g);
+    print("lagrange_euler_gravity", k, g, kDof);
+    // The dynamics family (issue #11); the states' qdd serve as tau for the forward dynamics.
+    Real M[kDof * kDof], M2[kDof * kDof], M3[kDof * kDof];
     DYNGEN_FN(puma600_inertia_matrix)(s.q, D);
     print("inertia_matrix", k, D, kDof * kDof);
+    DYNGEN_FN(puma600_inverse_inertia_matrix)(s.q, M);
+    print("inverse_inertia_matrix", k, M, kDof * kDof);
     DYNGEN_FN(puma600_coriolis_centrifugal)(s.q, s.qd, h);
     print("coriolis_centrifugal", k, h, kDof);
     DYNGEN_FN(puma600_gravity)(s.q, g);
     print("gravity", k, g, kDof);
-    lines += 9;
+    DYNGEN_FN(puma600_coriolis_matrix)(s.q, s.qd, M);
+    print("coriolis_matrix", k, M, kDof * kDof);
+    Real status[1];
+    status[0] = static_cast<Real>(DYNGEN_FN(puma600_forward_dynamics)(s.q, s.qd, s.qdd, tau));
+    print("forward_dynamics", k, tau, kDof);
+    print("forward_dynamics_status", k, status, 1);
+    DYNGEN_FN(puma600_inverse_dynamics_derivatives)(s.q, s.qd, s.qdd, M, M2);
+    print("dtau_dq", k, M, kDof * kDof);
+    print("dtau_dqd", k, M2, kDof * kDof);
+    status[0] = static_cast<Real>(DYNGEN_FN(puma600_forward_dynamics_derivatives)(s.q, s.qd, s.qdd, M, M2, M3));
+    print("dqdd_dq", k, M, kDof * kDof);
+    print("dqdd_dqd", k, M2, kDof * kDof);
+    print("dqdd_dtau", k, M3, kDof * kDof);
+    print("forward_dynamics_derivatives_status", k, status, 1);
+    lines += 22;
   }
   // The last line says the run was complete; compare.cpp requires it.
   std::printf("end %d\n", lines);

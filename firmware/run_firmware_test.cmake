@@ -134,9 +134,17 @@ set(rows
   "recursive_lagrange_3x3_tau_f|recursive_lagrange_3x3|recursive L-E 3x3"
   "newton_euler_tau_f|newton_euler|N-E, base coordinates"
   "improved_newton_euler_tau_f|improved_newton_euler|improved N-E"
-  "inertia_matrix_f|lagrange_euler|D(q), from L-E"
-  "coriolis_centrifugal_f|lagrange_euler|h(q, qd), from L-E"
-  "gravity_f|lagrange_euler|G(q), from L-E")
+  "lagrange_euler_inertia_matrix_f|lagrange_euler|D(q), from L-E"
+  "lagrange_euler_coriolis_centrifugal_f|lagrange_euler|h(q, qd), from L-E"
+  "lagrange_euler_gravity_f|lagrange_euler|G(q), from L-E"
+  "inertia_matrix_f|inertia|D(q), composite rigid body"
+  "inverse_inertia_matrix_f|inertia|D(q)^-1"
+  "coriolis_centrifugal_f|bias|h(q, qd), N-E"
+  "gravity_f|bias|g(q), N-E"
+  "coriolis_matrix_f|bias|C(q, qd), N-E on dual numbers"
+  "forward_dynamics_f|forward_dynamics|forward dynamics"
+  "inverse_dynamics_derivatives_f|derivatives|d tau / d(q, qd)"
+  "forward_dynamics_derivatives_f|derivatives|d qdd / d(q, qd, tau)")
 set(table "| function | | .text bytes | mul | add | div | sin | cos | calls |\n|---|---|--:|--:|--:|--:|--:|--:|---|\n")
 set(bad_calls "")
 foreach(row ${rows})
@@ -150,7 +158,7 @@ foreach(row ${rows})
   endif()
   math(EXPR bytes "0x${CMAKE_MATCH_2}")
   file(READ "${GENERATED}/puma600_${source}.cpp" text)
-  if(NOT text MATCHES "// ops: ([0-9]+) mul, ([0-9]+) add, ([0-9]+) div, ([0-9]+) sin, ([0-9]+) cos\nextern \"C\" void ${symbol}\\(")
+  if(NOT text MATCHES "// ops: ([0-9]+) mul, ([0-9]+) add, ([0-9]+) div, ([0-9]+) sin, ([0-9]+) cos\nextern \"C\" (void|int) ${symbol}\\(")
     message(FATAL_ERROR "dyngen firmware test: no // ops: line above ${symbol} in puma600_${source}.cpp")
   endif()
   set(ops "${CMAKE_MATCH_1} | ${CMAKE_MATCH_2} | ${CMAKE_MATCH_3} | ${CMAKE_MATCH_4} | ${CMAKE_MATCH_5}")

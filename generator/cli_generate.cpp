@@ -37,8 +37,9 @@ void add_generate_command(CLI::App& app) {
                   "its parent must exist)");
   cmd->add_option("--formulation", a->formulations, "Formulation to generate (repeatable; default all)");
   cmd->add_option("--extra", a->extras,
-                  "What to generate beside the formulations: regressor (Y, base regressor, base parameters), "
-                  "forward_dynamics, or none (repeatable; default both)");
+                  "What to generate beside the formulations: inertia (D, D^-1), bias (h, g, C), forward_dynamics, "
+                  "derivatives (of the inverse and forward dynamics), regressor (Y, base regressor, base parameters), "
+                  "or none (repeatable; default all)");
   cmd->add_option("--parameters", a->parameters,
                   "baked: the robot file's parameters folded into the code; runtime: functions (suffix _p) that "
                   "take them as an argument pi[]")
@@ -79,7 +80,7 @@ void add_generate_command(CLI::App& app) {
           throw UsageError("--extra: 'none' given twice");
         if (e == "none") throw UsageError("--extra: 'none' cannot be combined with other extras");
         if (it == gen::kExtras.end())
-          throw UsageError(fmt::format("--extra: unknown '{}' (regressor, forward_dynamics or none)", e));
+          throw UsageError(fmt::format("--extra: unknown '{}' (inertia, bias, forward_dynamics, derivatives, regressor or none)", e));
         if (std::find(o.extras.begin(), o.extras.end(), *it) != o.extras.end())
           throw UsageError(fmt::format("--extra: '{}' given twice", e));
         o.extras.push_back(*it);

@@ -175,7 +175,9 @@ std::vector<Argument> inputs(const FunctionSpec& f, Trig trig) {
 std::string parameters(const FunctionSpec& f, ScalarType type, Trig trig) {
   std::string s;
   for (const Argument& a : inputs(f, trig)) s += fmt::format("const {} {}[{}], ", type_name(type), a.name, a.size);
-  return s + fmt::format("{} {}[{}]", type_name(type), f.output.name, f.output.size);
+  for (std::size_t k = 0; k < f.outputs.size(); ++k)
+    s += fmt::format("{}{} {}[{}]", k ? ", " : "", type_name(type), f.outputs[k].name, f.outputs[k].size);
+  return s;
 }
 
 std::string c_name(const FunctionSpec& f, ScalarType type, Trig trig) {
@@ -186,6 +188,7 @@ std::string c_name(const FunctionSpec& f, ScalarType type, Trig trig) {
 
 OpCount function_ops(const FunctionSpec& f, const SymbolTable& symbols, Trig trig) {
   OpCount n = f.program.ops();
+  n.mul += f.pivots;  // each pivot's threshold, tolerance * D_jj
   if (trig == Trig::given) return n;
   std::vector<bool> s, c;
   trig_used(f, symbols, s, c);
@@ -195,7 +198,7 @@ OpCount function_ops(const FunctionSpec& f, const SymbolTable& symbols, Trig tri
 }
 
 std::string emit_declaration(const FunctionSpec& f, ScalarType type, Trig trig) {
-  return fmt::format("void {}({});", c_name(f, type, trig), parameters(f, type, trig));
+  return fmt::format("{} {}({});", f.pivots ? "int" : "void", c_name(f, type, trig), parameters(f, type, trig));
 }
 
 std::string emit_function(const FunctionSpec& f, const SymbolTable& symbols, ScalarType type, Trig trig) {
@@ -245,11 +248,28 @@ std::string emit_function(const FunctionSpec& f, const SymbolTable& symbols, Sca
     body += fmt::format("  const {} {} = {};\n", T, GiNaC::ex_to<GiNaC::symbol>(t.name).get_name(),
                         printer.print(t.definition));
   }
-  for (std::size_t k = 0; k < f.program.outputs.size(); ++k)
-    body += fmt::format("  {}[{}] = {};\n", f.output.name, k, printer.print(f.program.outputs[k]));
+  std::size_t k = 0;
+  for (const Argument& out : f.outputs)
+    for (int i = 0; i < out.size; ++i, ++k)
+      body += fmt::format("  {}[{}] = {};\n", out.name, i, printer.print(f.program.outputs[k]));
+  // The pivots, in order: the first that is not numerically positive and finite (NaN compares
+  // false) is reported. Pivot j is compared with its scale (D_jj): below 1e-12 of it in double,
+  // 1e-6 in float, D is singular to working precision. The outputs are then finite or NaN, never
+  // a trap, as IEEE division by 0 gives inf.
+  const std::string huge = type == ScalarType::float_ ? "HUGE_VALF" : "HUGE_VAL";
+  const std::string tolerance = literal(type == ScalarType::float_ ? 1e-6 : 1e-12, type);
+  for (int j = 0; j < f.pivots; ++j, ++k) {
+    body += fmt::format("  const {} pivot{} = {};\n", T, j + 1, printer.print(f.program.outputs[k]));
+    body += fmt::format("  const {} scale{} = {};\n", T, j + 1,
+                        printer.print(f.program.outputs[k + static_cast<std::size_t>(f.pivots)]));
+  }
+  for (int j = 1; j <= f.pivots; ++j)
+    body += fmt::format("  if (!(pivot{} > {} * scale{} && pivot{} < {})) return {};\n", j, tolerance, j, j, huge, j);
+  if (f.pivots) body += "  return 0;\n";
   return fmt::format(fmt::runtime(templates::function), fmt::arg("description", f.description),
                      fmt::arg("ops", function_ops(f, symbols, trig).str()), fmt::arg("declaration",
-                     fmt::format("void {}({})", c_name(f, type, trig), parameters(f, type, trig))), fmt::arg("body", body));
+                     fmt::format("{} {}({})", f.pivots ? "int" : "void", c_name(f, type, trig),
+                                 parameters(f, type, trig))), fmt::arg("body", body));
 }
 
 }  // namespace dyngen::gen

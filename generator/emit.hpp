@@ -21,13 +21,22 @@ struct Argument {
   int size;
 };
 
-/// One C entry point computing `output` from `inputs`.
+/// One C entry point computing `outputs` from `inputs`.
 struct FunctionSpec {
   std::string name;         // C name without the float suffix
   std::string description;  // one line, for the comment above it
   std::vector<Argument> inputs;
-  Argument output;
+  std::vector<Argument> outputs;  // program.outputs in this order, then the pivots and their scales
   Program program;
+  // The last 2 * pivots outputs of the program are the pivots d_j of a factorization of D, then
+  // their scales D_jj: the function returns int, 0 if each d_j is positive (above a rounding
+  // threshold of D_jj) and finite, else the 1-based index of the first that is not.
+  int pivots = 0;
+  int output_size() const {
+    int k = 0;
+    for (const Argument& a : outputs) k += a.size;
+    return k;
+  }
 };
 
 /// The text of one function (double or float twin).

@@ -9,9 +9,16 @@
 #include <filesystem>
 #include <fstream>
 
+#include "dyngen/articulated_body.hpp"
 #include "dyngen/base_parameters.hpp"
+#include "dyngen/bias_forces.hpp"
+#include "dyngen/composite_rigid_body.hpp"
 #include "dyngen/coriolis_matrix.hpp"
 #include "dyngen/forward_dynamics.hpp"
+#include "dyngen/forward_dynamics_derivatives.hpp"
+#include "dyngen/inverse_dynamics_derivatives.hpp"
+#include "dyngen/inverse_inertia_matrix.hpp"
+#include "dyngen/ldlt.hpp"
 #include "dyngen/grouped_parameters.hpp"
 #include "dyngen/parameters.hpp"
 #include "dyngen/regressor.hpp"
@@ -156,29 +163,32 @@ std::vector<FunctionSpec> record_formulation(const RobotDescription& robot, cons
   specs.push_back({fmt::format("{}_{}_tau", prefix, name(f)),
                    fmt::format("tau = inverse dynamics by {} (friction and rotor inertia included)", name(f)),
                    {q, qd, qdd},
-                   {"tau", n},
+                   {{"tau", n}},
                    record(robot, symbols, options, [f](const auto& m, const auto& q_, const auto& qd_, const auto& qdd_) {
                      return as_vector(inverse_dynamics(f, m, q_, qd_, qdd_));
                    })});
   if (f == Formulation::lagrange_euler) {
-    specs.push_back({prefix + "_inertia_matrix", "D(q), the inertia matrix of section II-4, row-major",
-                     {q}, {"D", n * n},
+    // The paper's section II-4 terms, by-products of Lagrange-Euler; the dynamics family
+    // (record_extra) computes the same at Newton-Euler cost.
+    specs.push_back({prefix + "_lagrange_euler_inertia_matrix", "D(q), the inertia matrix of section II-4, row-major",
+                     {q}, {{"D", n * n}},
                      record(robot, symbols, options, [](const auto& m, const auto& q_, const auto&, const auto&) {
                        return row_major(inertia_matrix(m, q_));
                      })});
-    specs.push_back({prefix + "_coriolis_centrifugal", "h(q, qd), the Coriolis and centrifugal vector of section II-4",
-                     {q, qd}, {"h", n},
+    specs.push_back({prefix + "_lagrange_euler_coriolis_centrifugal",
+                     "h(q, qd), the Coriolis and centrifugal vector of section II-4",
+                     {q, qd}, {{"h", n}},
                      record(robot, symbols, options, [](const auto& m, const auto& q_, const auto& qd_, const auto&) {
                        return as_vector(coriolis_centrifugal(m, q_, qd_));
                      })});
-    specs.push_back({prefix + "_coriolis_matrix",
+    specs.push_back({prefix + "_lagrange_euler_coriolis_matrix",
                      "C(q, qd), row-major, from the Christoffel symbols of D: C qd = h, dD/dt - 2C skew-symmetric",
-                     {q, qd}, {"C", n * n},
+                     {q, qd}, {{"C", n * n}},
                      record(robot, symbols, options, [](const auto& m, const auto& q_, const auto& qd_, const auto&) {
                        return row_major(coriolis_matrix(m, q_, qd_));
                      })});
-    specs.push_back({prefix + "_gravity", "G(q), the gravity loading vector of section II-4",
-                     {q}, {"g", n},
+    specs.push_back({prefix + "_lagrange_euler_gravity", "G(q), the gravity loading vector of section II-4",
+                     {q}, {{"g", n}},
                      record(robot, symbols, options, [](const auto& m, const auto& q_, const auto&, const auto&) {
                        return as_vector(gravity_loading(m, q_));
                      })});
@@ -188,21 +198,108 @@ std::vector<FunctionSpec> record_formulation(const RobotDescription& robot, cons
 }
 
 std::vector<FunctionSpec> record_extra(const RobotDescription& robot, const SymbolTable& symbols, Extra e,
-                                       const SimplifyOptions& options) {
+                                       const SimplifyOptions& options, int algorithm) {
   const int n = robot.dof();
   const Argument q{"q", n}, qd{"qd", n}, qdd{"qdd", n};
   std::vector<FunctionSpec> specs;
-  if (e == Extra::forward_dynamics) {
-    specs.push_back({robot.name + "_forward_dynamics",
-                     "qdd = D(q)^-1 (tau - tau(q, qd, 0)): D of Lagrange-Euler, the bias of the improved Newton-Euler, "
-                     "an LDL^T solve",
-                     {q, qd, {"tau", n}},
-                     {"qdd", n},
-                     record(robot, symbols, options, [&symbols, n](const auto& m, const auto& q_, const auto& qd_, const auto&) {
-                       JointVector<Sym> tau(n);
-                       for (int i = 0; i < n; ++i) tau[i] = Sym(symbols.tau[static_cast<std::size_t>(i)]);
-                       return as_vector(forward_dynamics(m, q_, qd_, tau));
+  auto tau_symbols = [&symbols, n] {
+    JointVector<Sym> tau(n);
+    for (int i = 0; i < n; ++i) tau[i] = Sym(symbols.tau[static_cast<std::size_t>(i)]);
+    return tau;
+  };
+  const std::string& name = robot.name;
+  // D^-1 divides by D's pivots: an arm whose D(q) is singular everywhere has none (units()).
+  const bool invertible = singular_inertia(robot).empty();
+  if (e == Extra::inertia) {
+    specs.push_back({name + "_inertia_matrix",
+                     "D(q), row-major, rotor inertias on the diagonal: the composite-rigid-body algorithm "
+                     "(Walker & Orin 1982, method 3) in link frames",
+                     {q}, {{"D", n * n}},
+                     record(robot, symbols, options, [](const auto& m, const auto& q_, const auto&, const auto&) {
+                       return row_major(composite_rigid_body_inertia(m, q_));
                      })});
+    if (invertible)
+      specs.push_back({name + "_inverse_inertia_matrix",
+                       "D(q)^-1, row-major: the composite-rigid-body D, D = L diag(d) L^T, L^-T diag(1/d) L^-1",
+                       {q}, {{"Dinv", n * n}},
+                       record(robot, symbols, options, [](const auto& m, const auto& q_, const auto&, const auto&) {
+                         return row_major(inverse_inertia_matrix(m, q_));
+                       })});
+  } else if (e == Extra::bias) {
+    specs.push_back({name + "_coriolis_centrifugal",
+                     "h(q, qd): Coriolis and centrifugal torques of the rigid bodies (no gravity, no friction), "
+                     "by the improved Newton-Euler at qdd = 0",
+                     {q, qd}, {{"h", n}},
+                     record(robot, symbols, options, [](const auto& m, const auto& q_, const auto& qd_, const auto&) {
+                       return as_vector(coriolis_centrifugal_newton_euler(m, q_, qd_));
+                     })});
+    specs.push_back({name + "_gravity", "g(q): the torques that hold the arm at rest, by the improved Newton-Euler",
+                     {q}, {{"g", n}},
+                     record(robot, symbols, options, [](const auto& m, const auto& q_, const auto&, const auto&) {
+                       return as_vector(gravity_newton_euler(m, q_));
+                     })});
+    specs.push_back({name + "_coriolis_matrix",
+                     "C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h "
+                     "in qd, by the improved Newton-Euler on dual numbers",
+                     {q, qd}, {{"C", n * n}},
+                     record(robot, symbols, options, [](const auto& m, const auto& q_, const auto& qd_, const auto&) {
+                       return row_major(coriolis_matrix_newton_euler(m, q_, qd_));
+                     })});
+  } else if (e == Extra::forward_dynamics) {
+    specs.push_back({name + "_forward_dynamics",
+                     "qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D "
+                     "that is not positive and finite (D singular)",
+                     {q, qd, {"tau", n}},
+                     {{"qdd", n}},
+                     record(robot, symbols, options, [&](const auto& m, const auto& q_, const auto& qd_, const auto&) {
+                       std::vector<Sym> out;
+                       if (algorithm == 0) {
+                         const ForwardDynamics<Sym> fd = forward_dynamics_composite(m, q_, qd_, tau_symbols());
+                         out = as_vector(fd.qdd);
+                         for (int i = 0; i < n; ++i) out.push_back(fd.pivots[i]);
+                         for (int i = 0; i < n; ++i) out.push_back(fd.scales[i]);
+                       } else {
+                         // Its pivots vanish at the same singular poses (at another joint), and are
+                         // compared with the same D_jj, which the check then costs.
+                         const ArticulatedBodyResult<Sym> fd = articulated_body(m, q_, qd_, tau_symbols());
+                         const JointMatrix<Sym> D = composite_rigid_body_inertia(m, q_);
+                         out = as_vector(fd.qdd);
+                         for (int i = 0; i < n; ++i) out.push_back(fd.pivots[i]);
+                         for (int i = 0; i < n; ++i) out.push_back(D(i, i));
+                       }
+                       return out;
+                     })});
+    specs.back().description += "; by the " + kForwardDynamicsAlgorithms[static_cast<std::size_t>(algorithm)];
+    specs.back().pivots = n;
+  } else if (e == Extra::derivatives) {
+    specs.push_back({name + "_inverse_dynamics_derivatives",
+                     "d tau / dq and d tau / dqd, row-major, (i, j) = d tau_i / d x_j, friction included (viscous on "
+                     "the diagonal, Coulomb 0 away from qd = 0): the improved Newton-Euler on dual numbers",
+                     {q, qd, qdd}, {{"dtau_dq", n * n}, {"dtau_dqd", n * n}},
+                     record(robot, symbols, options, [](const auto& m, const auto& q_, const auto& qd_, const auto& qdd_) {
+                       const InverseDynamicsDerivatives<Sym> d = inverse_dynamics_derivatives(m, q_, qd_, qdd_);
+                       std::vector<Sym> out = row_major(d.dtau_dq);
+                       for (const Sym& x : row_major(d.dtau_dqd)) out.push_back(x);
+                       return out;
+                     })});
+    if (invertible) {
+      specs.push_back({name + "_forward_dynamics_derivatives",
+                       "d qdd / dq, d qdd / dqd, d qdd / dtau = D^-1, row-major, at qdd = FD(q, qd, tau); returns 0, "
+                       "or the 1-based index of the first pivot of D that is not positive and finite",
+                       {q, qd, {"tau", n}}, {{"dqdd_dq", n * n}, {"dqdd_dqd", n * n}, {"dqdd_dtau", n * n}},
+                       record(robot, symbols, options, [&](const auto& m, const auto& q_, const auto& qd_, const auto&) {
+                         const ForwardDynamicsDerivatives<Sym> d = forward_dynamics_derivatives(m, q_, qd_, tau_symbols());
+                         std::vector<Sym> out = row_major(d.dqdd_dq);
+                         for (const Sym& x : row_major(d.dqdd_dqd)) out.push_back(x);
+                         for (const Sym& x : row_major(d.dqdd_dtau)) out.push_back(x);
+                         for (int i = 0; i < n; ++i) out.push_back(d.pivots[i]);
+                         for (int i = 0; i < n; ++i) out.push_back(d.scales[i]);
+                         return out;
+                       })});
+      specs.back().pivots = n;
+    }
+  }
+  if (e != Extra::regressor) {
     take_parameters(specs, symbols);
     return specs;
   }
@@ -235,18 +332,18 @@ std::vector<FunctionSpec> record_extra(const RobotDescription& robot, const Symb
   specs.push_back({robot.name + "_regressor",
                    fmt::format("Y(q, qd, qdd), {} x {} row-major: tau = Y pi, pi as {}_parameters orders it", n, p,
                                robot.name),
-                   {q, qd, qdd}, {"Y", n * p}, std::move(Y)});
+                   {q, qd, qdd}, {{"Y", n * p}}, std::move(Y)});
   specs.push_back({robot.name + "_base_regressor",
                    fmt::format("Y_B(q, qd, qdd), {} x {} row-major: tau = Y_B pi_B, the columns of Y kept as base", n, r),
-                   {q, qd, qdd}, {"YB", n * r}, std::move(Y_base)});
+                   {q, qd, qdd}, {{"YB", n * r}}, std::move(Y_base)});
   specs.push_back({robot.name + "_base_parameters",
                    fmt::format("pi_B = K pi: the {} base parameters, the combinations of pi that the torques depend on",
                                r),
-                   {{"pi", p}}, {"piB", r}, std::move(map)});
+                   {{"pi", p}}, {{"piB", r}}, std::move(map)});
   specs.push_back({robot.name + "_parameters",
                    "pi of the robot file: per link m, m r-bar (3), I about the link origin (Ixx Ixy Ixz Iyy Iyz Izz), "
                    "fv, fc+, fc-, Ia",
-                   {}, {"pi", p}, std::move(own)});
+                   {}, {{"pi", p}}, std::move(own)});
   return specs;
 }
 
@@ -264,7 +361,16 @@ SymbolTable symbols_for(const RobotDescription& robot) {
   return symbols;
 }
 
-std::string_view name(Extra e) { return e == Extra::regressor ? "regressor" : "forward_dynamics"; }
+std::string_view name(Extra e) {
+  switch (e) {
+    case Extra::regressor: return "regressor";
+    case Extra::inertia: return "inertia";
+    case Extra::bias: return "bias";
+    case Extra::forward_dynamics: return "forward_dynamics";
+    case Extra::derivatives: return "derivatives";
+  }
+  return {};
+}
 
 namespace {
 
@@ -272,8 +378,11 @@ namespace {
 struct Unit {
   std::string stem;  // "lagrange_euler", "regressor"
   std::string title;
-  std::function<std::vector<FunctionSpec>(const SymbolTable&, const SimplifyOptions&)> record;
+  std::function<std::vector<FunctionSpec>(const SymbolTable&, const SimplifyOptions&, int algorithm)> record;
   bool tries_angle_sums = true;
+  bool regressor = false;  // switches Coulomb friction by motion signs, and has no runtime parameters
+  bool extra = false;      // needs the symbols made after the formulations' (tau, pi, motion signs)
+  std::vector<std::string> algorithms = {""};  // record's alternatives, each tried; the cheaper kept
 };
 
 std::string suffix(Parameters p) { return p == Parameters::runtime ? "_p" : ""; }
@@ -281,7 +390,7 @@ std::string suffix(Parameters p) { return p == Parameters::runtime ? "_p" : ""; 
 std::vector<Unit> units(const RobotDescription& robot, const GenerateOptions& options) {
   std::vector<Unit> out;
   for (Formulation f : options.formulations)
-    out.push_back({std::string(name(f)), title(f), [&robot, f](const SymbolTable& t, const SimplifyOptions& o) {
+    out.push_back({std::string(name(f)), title(f), [&robot, f](const SymbolTable& t, const SimplifyOptions& o, int) {
                      return record_formulation(robot, t, f, o);
                    }});
   for (Extra e : options.extras) {
@@ -297,12 +406,25 @@ std::vector<Unit> units(const RobotDescription& robot, const GenerateOptions& op
         continue;  // generate() says so
       }
     }
-    const std::string t = e == Extra::regressor
-                              ? "regressor Y and base parameters: runtime/include/dyngen/regressor.hpp, base_parameters.hpp"
-                              : "forward dynamics: runtime/include/dyngen/forward_dynamics.hpp";
-    out.push_back({std::string(name(e)), t, [&robot, e](const SymbolTable& s, const SimplifyOptions& o) {
-                     return record_extra(robot, s, e, o);
-                   }});
+    std::string t;
+    switch (e) {
+      case Extra::regressor: t = "regressor Y and base parameters: runtime/include/dyngen/regressor.hpp, base_parameters.hpp"; break;
+      case Extra::inertia:
+        t = "D(q) and D(q)^-1: runtime/include/dyngen/composite_rigid_body.hpp, inverse_inertia_matrix.hpp";
+        break;
+      case Extra::bias:
+        t = "h(q, qd), g(q), C(q, qd): runtime/include/dyngen/bias_forces.hpp, inverse_dynamics_derivatives.hpp";
+        break;
+      case Extra::forward_dynamics: t = "forward dynamics: runtime/include/dyngen/forward_dynamics.hpp"; break;
+      case Extra::derivatives:
+        t = "derivatives of the inverse and forward dynamics: runtime/include/dyngen/inverse_dynamics_derivatives.hpp, "
+            "forward_dynamics_derivatives.hpp";
+        break;
+    }
+    out.push_back({std::string(name(e)), t, [&robot, e](const SymbolTable& s, const SimplifyOptions& o, int algorithm) {
+                     return record_extra(robot, s, e, o, algorithm);
+                   }, true, e == Extra::regressor, true});
+    if (e == Extra::forward_dynamics) out.back().algorithms = kForwardDynamicsAlgorithms;
   }
   return out;
 }
@@ -317,32 +439,21 @@ std::string singular_inertia(const RobotDescription& robot) {
   for (int sample = 0; sample < 3; ++sample) {
     JointVector<double> q(n);
     for (int i = 0; i < n; ++i) q[i] = arm.link(i + 1).revolute() ? angle(rng) : 0.5;
-    const JointMatrix<double> D = inertia_matrix(arm, q);
-    const double scale = D.diagonal().cwiseAbs().maxCoeff();
-    // LDL^T in joint order, as the generated solve does it: pivot j is what joint j adds.
-    JointMatrix<double> L = JointMatrix<double>::Identity(n, n);
-    JointVector<double> d(n);
-    for (int j = 0; j < n; ++j) {
-      d[j] = D(j, j);
-      for (int k = 0; k < j; ++k) d[j] -= L(j, k) * L(j, k) * d[k];
-      if (!(d[j] > 1e-12 * scale))
-        return fmt::format("D(q) is singular at joint {}: the links from joint {} on have no inertia about it, "
-                           "and it has no armature", j + 1, j + 1);
-      for (int i = j + 1; i < n; ++i) {
-        double w = D(i, j);
-        for (int k = 0; k < j; ++k) w -= L(i, k) * L(j, k) * d[k];
-        L(i, j) = w / d[j];
-      }
-    }
+    // Pivot j of D = L diag(d) L^T in joint order, as the generated solve has it, is what joint j adds.
+    const JointMatrix<double> D = composite_rigid_body_inertia(arm, q);
+    if (const int j = first_bad_pivot(ldlt(D), D.diagonal()))
+      return fmt::format("D(q) is singular at joint {}: the links from joint {} on have no inertia about it, "
+                         "and it has no armature", j, j);
   }
   return {};
 }
 
 GenerateResult generate(const RobotDescription& robot, const GenerateOptions& options, const Progress& progress) {
   GenerateResult result;
-  if (std::find(options.extras.begin(), options.extras.end(), Extra::forward_dynamics) != options.extras.end())
+  const auto divides = [](Extra e) { return e == Extra::inertia || e == Extra::forward_dynamics || e == Extra::derivatives; };
+  if (std::any_of(options.extras.begin(), options.extras.end(), divides))
     if (const std::string why = singular_inertia(robot); !why.empty() && !options.extras_requested)
-      result.warnings.push_back("no forward dynamics generated: " + why);
+      result.warnings.push_back("no D^-1, forward dynamics or its derivatives generated: " + why);
   SymbolTable symbols = symbols_for(robot);
   const std::string header = robot.name + "_dynamics" + suffix(options.parameters) + ".h";
   auto fill = [&](const std::string& file) {
@@ -361,17 +472,16 @@ GenerateResult generate(const RobotDescription& robot, const GenerateOptions& op
   // creation serial, and the formulations' code stays as it was before the extras existed.
   bool extra_symbols = false;
   for (const Unit& unit : units(robot, options)) {
-    const bool is_extra = unit.stem == "regressor" || unit.stem == "forward_dynamics";
-    if ((is_extra || options.parameters == Parameters::runtime) && !extra_symbols) {
+    if ((unit.extra || options.parameters == Parameters::runtime) && !extra_symbols) {
       symbols.add_tau();
       symbols.add_parameters(p);
       symbols.add_motion_signs();
       extra_symbols = true;
     }
     SymbolTable table = symbols;  // the regressor switches Coulomb friction by motion signs, the rest not
-    if (unit.stem != "regressor") table.moving_up.clear(), table.moving_down.clear();
-    if (options.parameters == Parameters::baked || unit.stem == "regressor") {
-      if (unit.stem != "regressor") table.pi.clear();
+    if (!unit.regressor) table.moving_up.clear(), table.moving_down.clear();
+    if (options.parameters == Parameters::baked || unit.regressor) {
+      if (!unit.regressor) table.pi.clear();
     } else {
       for (std::size_t i = 0; i < robot.links.size(); ++i)
         for (std::size_t k = 0; k < 2; ++k)
@@ -381,35 +491,48 @@ GenerateResult generate(const RobotDescription& robot, const GenerateOptions& op
     double t_expand = 0, t_simplify = 0;
     // Record under each naming policy and keep, per function, the program with the fewest operations.
     std::vector<FunctionSpec> specs;
-    for (const auto& [keep, angle_sums] : kCandidates) {
-      if (angle_sums && (table.angle_sums.empty() || !options.simplify.trig)) continue;
-      SimplifyOptions o = options.simplify;
-      o.keep_ops = keep;
-      o.angle_sums = angle_sums;
-      t0 = std::chrono::steady_clock::now();
-      std::vector<FunctionSpec> candidate = unit.record(table, o);
-      t_expand += seconds_since(t0);
-      t0 = std::chrono::steady_clock::now();
-      for (FunctionSpec& s : candidate) simplify(s.program, table, o);
-      t_simplify += seconds_since(t0);
-      if (specs.empty()) {
-        specs = std::move(candidate);
-        continue;
+    // best[k][a]: function k's fewest operations by algorithm a, for the op tables.
+    std::vector<std::vector<OpCount>> best;
+    for (std::size_t algorithm = 0; algorithm < unit.algorithms.size(); ++algorithm)
+      for (const auto& [keep, angle_sums] : kCandidates) {
+        if (angle_sums && (table.angle_sums.empty() || !options.simplify.trig)) continue;
+        SimplifyOptions o = options.simplify;
+        o.keep_ops = keep;
+        o.angle_sums = angle_sums;
+        t0 = std::chrono::steady_clock::now();
+        std::vector<FunctionSpec> candidate = unit.record(table, o, static_cast<int>(algorithm));
+        t_expand += seconds_since(t0);
+        t0 = std::chrono::steady_clock::now();
+        for (FunctionSpec& s : candidate) simplify(s.program, table, o);
+        t_simplify += seconds_since(t0);
+        if (best.empty()) best.assign(candidate.size(), std::vector<OpCount>(unit.algorithms.size()));
+        for (std::size_t k = 0; k < candidate.size(); ++k) {
+          const OpCount c = function_ops(candidate[k], table);
+          if (best[k][algorithm].arithmetic() == 0 || better(c, best[k][algorithm])) best[k][algorithm] = c;
+        }
+        if (specs.empty()) {
+          specs = std::move(candidate);
+          continue;
+        }
+        for (std::size_t k = 0; k < specs.size(); ++k)
+          if (better(candidate[k].program.ops(), specs[k].program.ops())) specs[k] = std::move(candidate[k]);
       }
-      for (std::size_t k = 0; k < specs.size(); ++k)
-        if (better(candidate[k].program.ops(), specs[k].program.ops())) specs[k] = std::move(candidate[k]);
-    }
     t0 = std::chrono::steady_clock::now();
     std::string functions;
-    if (unit.stem == "regressor")
-      declarations += fmt::format("#define {}_BASE_PARAMETERS {} /* entries of piB[] */\n", macro_name(robot),
-                                  specs[2].output.size);
-    for (const FunctionSpec& s : specs) {
-      result.functions.push_back({s.name, function_ops(s, table)});
+    for (const FunctionSpec& s : specs)
+      if (s.outputs[0].name == "piB")
+        declarations += fmt::format("#define {}_BASE_PARAMETERS {} /* entries of piB[] */\n", macro_name(robot),
+                                    s.outputs[0].size);
+    for (std::size_t k = 0; k < specs.size(); ++k) {
+      const FunctionSpec& s = specs[k];
+      result.functions.push_back({s.name, function_ops(s, table), {}});
+      if (unit.algorithms.size() > 1)
+        for (std::size_t a = 0; a < unit.algorithms.size(); ++a)
+          result.functions.back().algorithms.emplace_back(unit.algorithms[a], best[k][a]);
       declarations += fmt::format("/* {} */\n", s.description);
       // The torque functions also come with precomputed sines and cosines (_sc).
       std::vector<Trig> trigs{Trig::computed};
-      if (s.output.name == "tau") trigs.push_back(Trig::given);
+      if (s.outputs[0].name == "tau") trigs.push_back(Trig::given);
       for (Trig trig : trigs)
         for (ScalarType t : types) {
           functions += emit_function(s, table, t, trig) + "\n";

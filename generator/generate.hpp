@@ -13,10 +13,16 @@
 
 namespace dyngen::gen {
 
-/// What generate() makes beside the formulations' torque functions.
-enum class Extra { regressor, forward_dynamics };
-inline constexpr std::array<Extra, 2> kExtras = {Extra::regressor, Extra::forward_dynamics};
+/// What generate() makes beside the formulations' torque functions, one file each: the
+/// regressor; and the dynamics family at Newton-Euler cost (issue #11): D and D^-1; h, g and C;
+/// the forward dynamics; the derivatives of the inverse and forward dynamics.
+enum class Extra { regressor, inertia, bias, forward_dynamics, derivatives };
+inline constexpr std::array<Extra, 5> kExtras = {Extra::regressor, Extra::inertia, Extra::bias,
+                                                 Extra::forward_dynamics, Extra::derivatives};
 std::string_view name(Extra e);
+/// The family without the regressor: what dyngen_add_robot() generates by default.
+inline constexpr std::array<Extra, 4> kFamily = {Extra::inertia, Extra::bias, Extra::forward_dynamics,
+                                                 Extra::derivatives};
 
 /// Where the dynamic parameters of the emitted functions come from.
 enum class Parameters {
@@ -47,6 +53,9 @@ struct GeneratedFile {
 struct GeneratedFunction {
   std::string name;
   OpCount ops;
+  // Where two algorithms compute the function (forward dynamics: composite rigid body + LDL^T,
+  // articulated body), the best count of each; the one kept is the cheaper.
+  std::vector<std::pair<std::string, OpCount>> algorithms;
 };
 
 struct GenerateResult {
@@ -76,9 +85,14 @@ void simplify(Program& p, const SymbolTable& symbols, const SimplifyOptions& opt
 /// With symbols.pi, each takes pi[] first and has the suffix _p.
 std::vector<FunctionSpec> record_formulation(const RobotDescription& robot, const SymbolTable& symbols,
                                              Formulation f, const SimplifyOptions& options);
-/// The functions of an extra (forward dynamics; the regressor, base regressor and parameter maps).
+/// The functions of an extra (the dynamics family; the regressor, base regressor and parameter
+/// maps). Where a function has two algorithms, `algorithm` indexes kForwardDynamicsAlgorithms.
 std::vector<FunctionSpec> record_extra(const RobotDescription& robot, const SymbolTable& symbols, Extra e,
-                                       const SimplifyOptions& options);
+                                       const SimplifyOptions& options, int algorithm = 0);
+/// The forward dynamics' algorithms: generate() records both and keeps the cheaper for the arm.
+inline const std::vector<std::string> kForwardDynamicsAlgorithms = {
+    "composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3)",
+    "articulated-body algorithm (Featherstone 1983)"};
 
 GenerateResult generate(const RobotDescription& robot, const GenerateOptions& options, const Progress& progress);
 
@@ -90,7 +104,8 @@ struct ModelError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Why the arm's D(q) is singular (a joint whose pivot vanishes), or empty if it is not.
+/// Why the arm's D(q) is singular at every q (a joint whose pivot vanishes at random
+/// configurations), or empty if it is not: then nothing that divides by D's pivots is generated.
 std::string singular_inertia(const RobotDescription& robot);
 
 /// The output cannot be written (missing parent, not writable).

@@ -9,5 +9,5 @@ dyngen=${DYNGEN:-build/generator/dyngen}
 mkdir -p generated/runtime
 for robot in robots/*.toml; do
   "$dyngen" generate "$robot" --quiet
-  "$dyngen" generate "$robot" --parameters runtime --formulation improved_newton_euler --quiet
+  "$dyngen" generate "$robot" --parameters runtime --formulation improved_newton_euler --extra forward_dynamics --quiet
 done

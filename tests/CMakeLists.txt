@@ -13,13 +13,15 @@ add_executable(dyngen_tests
   test_physics.cpp
   test_op_counts.cpp
   test_regressor.cpp
+  test_articulated_body.cpp
+  test_dynamics_family.cpp
 )
 target_compile_options(dyngen_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(dyngen_tests PRIVATE
   DYNGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   DYNGEN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_include_directories(dyngen_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${orocos_kdl_INCLUDE_DIRS})
-target_link_libraries(dyngen_tests PRIVATE dyngen::runtime GTest::gtest_main ${orocos_kdl_LIBRARIES})
+target_link_libraries(dyngen_tests PRIVATE dyngen::runtime dyngen::urdf GTest::gtest_main ${orocos_kdl_LIBRARIES} quadmath)
 gtest_discover_tests(dyngen_tests DISCOVERY_TIMEOUT 60)
 
 # ---- every arm in robots/, generated into the build tree with the firmware flags ----
@@ -46,6 +48,20 @@ foreach(robot_file ${robot_files})
   list(APPEND arms "${robot}|${robot_path}|")
 endforeach()
 list(APPEND arms ${urdf_arms})
+# DYNGEN_TEST_ARMS limits the arms whose generated code the tests build (scripts/sanitize.sh builds
+# a few under the sanitizers, where compiling every arm's code would take most of CI's time);
+# tests of an arm left out skip, saying so. Empty: every arm.
+set(DYNGEN_TEST_ARMS "" CACHE STRING "Arms whose generated code the tests build (empty: all)")
+if(DYNGEN_TEST_ARMS)
+  set(kept "")
+  foreach(arm ${arms})
+    string(REGEX MATCH "^[^|]*" name "${arm}")
+    if(name IN_LIST DYNGEN_TEST_ARMS)
+      list(APPEND kept "${arm}")
+    endif()
+  endforeach()
+  set(arms ${kept})
+endif()
 foreach(arm ${arms})
   string(REGEX MATCH "^([^|]*)[|]([^|]*)[|](.*)$" matched "${arm}")
   set(robot ${CMAKE_MATCH_1})
@@ -63,7 +79,7 @@ foreach(arm ${arms})
   endforeach()
   set(out ${CMAKE_CURRENT_BINARY_DIR}/generated/${robot})
   set(sources "")
-  foreach(f ${formulations} regressor forward_dynamics)
+  foreach(f ${formulations} regressor inertia bias forward_dynamics derivatives)
     list(APPEND sources ${out}/${robot}_${f}.cpp)
   endforeach()
   add_custom_command(
@@ -83,7 +99,8 @@ foreach(arm ${arms})
   list(APPEND runtime_sources ${out}/${robot}_forward_dynamics_p.cpp)
   add_custom_command(
     OUTPUT ${runtime_sources} ${out}/${robot}_dynamics_p.h
-    COMMAND dyngen generate ${robot_file} ${options} --parameters runtime ${runtime_options} --out ${out} --quiet
+    COMMAND dyngen generate ${robot_file} ${options} --parameters runtime ${runtime_options} --extra forward_dynamics
+            --out ${out} --quiet
     DEPENDS dyngen ${robot_file} ${sources}
     COMMENT "Generating ${robot} with runtime parameters"
     VERBATIM)
@@ -116,8 +133,12 @@ foreach(arm ${arms})
   endforeach()
   foreach(t "" "_f")
     string(APPEND REGISTRY_ENTRIES_${robot}${t}
-      "{{${d}}, {${dsc}}, ${robot}_inertia_matrix${t}, ${robot}_coriolis_centrifugal${t}, ${robot}_coriolis_matrix${t}, ${robot}_gravity${t},\n"
-      "        ${robot}_forward_dynamics${t}, ${robot}_regressor${t}, ${robot}_base_regressor${t}, ${robot}_base_parameters${t},\n"
+      "{{${d}}, {${dsc}}, ${robot}_lagrange_euler_inertia_matrix${t}, ${robot}_lagrange_euler_coriolis_centrifugal${t},\n"
+      "        ${robot}_lagrange_euler_coriolis_matrix${t}, ${robot}_lagrange_euler_gravity${t},\n"
+      "        ${robot}_inertia_matrix${t}, ${robot}_inverse_inertia_matrix${t}, ${robot}_coriolis_centrifugal${t},\n"
+      "        ${robot}_coriolis_matrix${t}, ${robot}_gravity${t}, ${robot}_forward_dynamics${t},\n"
+      "        ${robot}_inverse_dynamics_derivatives${t}, ${robot}_forward_dynamics_derivatives${t},\n"
+      "        ${robot}_regressor${t}, ${robot}_base_regressor${t}, ${robot}_base_parameters${t},\n"
       "        ${robot}_parameters${t}, {${dp}}, ${robot}_forward_dynamics_p${t}}")
     set(d "${fl}")
     set(dsc "${flsc}")
@@ -143,7 +164,7 @@ foreach(lib ${generated_libraries})
 endforeach()
 
 find_package(urdfdom REQUIRED)
-add_executable(dyngen_generated_tests test_generated.cpp test_emitted_ops.cpp test_urdf.cpp test_corke_puma560.cpp
+add_executable(dyngen_generated_tests test_generated.cpp test_generated_family.cpp test_emitted_ops.cpp test_urdf.cpp test_corke_puma560.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated_registry.cpp
   $<TARGET_OBJECTS:c99_headers>)
 target_compile_options(dyngen_generated_tests PRIVATE -Wall -Wextra)

@@ -72,7 +72,7 @@ if(EXISTS "${WORK}/bad")
 endif()
 run(generate_one ok "" generate robots/puma600.toml --out "${WORK}/ine" --formulation improved_newton_euler --scalar float --quiet)
 file(GLOB written RELATIVE "${WORK}/ine" "${WORK}/ine/*")
-if(NOT written STREQUAL "puma600_dynamics.h;puma600_forward_dynamics.cpp;puma600_improved_newton_euler.cpp;puma600_regressor.cpp")
+if(NOT written STREQUAL "puma600_bias.cpp;puma600_derivatives.cpp;puma600_dynamics.h;puma600_forward_dynamics.cpp;puma600_improved_newton_euler.cpp;puma600_inertia.cpp;puma600_regressor.cpp")
   list(APPEND failures "generate_one: wrote [${written}]")
 endif()
 run(generate_no_extra ok "" generate robots/puma600.toml --out "${WORK}/bare" --formulation improved_newton_euler --extra none --quiet)
@@ -90,7 +90,7 @@ if(EXISTS "${WORK}/bad")
   list(APPEND failures "generate_bad_extra/parameters: wrote ${WORK}/bad")
 endif()
 run(generate_list_runtime ok "" generate robots/puma600.toml --parameters runtime --formulation improved_newton_euler --list-outputs)
-if(NOT out STREQUAL "puma600_dynamics_p.h\npuma600_improved_newton_euler_p.cpp\npuma600_forward_dynamics_p.cpp\n")
+if(NOT out STREQUAL "puma600_dynamics_p.h\npuma600_improved_newton_euler_p.cpp\npuma600_inertia_p.cpp\npuma600_bias_p.cpp\npuma600_forward_dynamics_p.cpp\npuma600_derivatives_p.cpp\n")
   list(APPEND failures "generate_list_runtime: '${out}'")
 endif()
 run(generate_progress ok "expand.*simplify.*emit.*puma600_improved_newton_euler_tau" generate robots/puma600.toml --out "${WORK}/all")
@@ -116,14 +116,14 @@ run(generate_twice fail "given twice" generate robots/puma600.toml --out "${WORK
     --formulation newton_euler --formulation newton_euler --quiet)
 run(generate_fewer ok "" generate robots/puma600.toml --out "${WORK}/all" --formulation newton_euler --quiet)
 file(GLOB left RELATIVE "${WORK}/all" "${WORK}/all/*")
-if(NOT left STREQUAL "puma600_dynamics.h;puma600_forward_dynamics.cpp;puma600_newton_euler.cpp;puma600_regressor.cpp")
+if(NOT left STREQUAL "puma600_bias.cpp;puma600_derivatives.cpp;puma600_dynamics.h;puma600_forward_dynamics.cpp;puma600_inertia.cpp;puma600_newton_euler.cpp;puma600_regressor.cpp")
   list(APPEND failures "generate_fewer: ${WORK}/all holds [${left}]")
 endif()
 # Runtime-parameter files live beside the baked ones; each kind removes only its own.
 run(generate_runtime ok "" generate robots/puma600.toml --out "${WORK}/all" --parameters runtime
-    --formulation improved_newton_euler --quiet)
+    --formulation improved_newton_euler --extra forward_dynamics --quiet)
 file(GLOB left RELATIVE "${WORK}/all" "${WORK}/all/*")
-if(NOT left STREQUAL "puma600_dynamics.h;puma600_dynamics_p.h;puma600_forward_dynamics.cpp;puma600_forward_dynamics_p.cpp;puma600_improved_newton_euler_p.cpp;puma600_newton_euler.cpp;puma600_regressor.cpp")
+if(NOT left STREQUAL "puma600_bias.cpp;puma600_derivatives.cpp;puma600_dynamics.h;puma600_dynamics_p.h;puma600_forward_dynamics.cpp;puma600_forward_dynamics_p.cpp;puma600_improved_newton_euler_p.cpp;puma600_inertia.cpp;puma600_newton_euler.cpp;puma600_regressor.cpp")
   list(APPEND failures "generate_runtime: ${WORK}/all holds [${left}]")
 endif()
 
@@ -195,7 +195,8 @@ file(WRITE "${WORK}/massless.toml" "name = \"massless\"\nconvention = \"standard
   "inertia = [0.001, 0.01, 0.01, 0.0, 0.0, 0.0]\nviscous = 0.0\n"
   "[[links]]\njoint = \"revolute\"\nalpha = 0.0\na = 0.1\nd = 0.0\ntheta = 0.0\nmass = 0.0\ncom = [0.0, 0.0, 0.0]\n"
   "inertia = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]\nviscous = 0.0\n")
-run(generate_singular ok "no forward dynamics generated: D[(]q[)] is singular at joint 2" generate "${WORK}/massless.toml"
+run(generate_singular ok "no D.-1, forward dynamics or its derivatives generated: D[(]q[)] is singular at joint 2"
+    generate "${WORK}/massless.toml"
     --out "${WORK}/massless" --quiet)
 run(generate_singular_listed ok "" generate "${WORK}/massless.toml" --list-outputs)
 file(GLOB written RELATIVE "${WORK}/massless" "${WORK}/massless/*")
@@ -207,6 +208,33 @@ if(NOT written STREQUAL listed OR written MATCHES "forward_dynamics")
 endif()
 run(generate_singular_asked fail "massless.toml: no forward dynamics: D[(]q[)] is singular" generate "${WORK}/massless.toml"
     --out "${WORK}/massless2" --extra forward_dynamics --quiet)
+# An arm whose D(q) is singular only where two axes line up (the PUMA-600 with massless links 4
+# and 5: at q5 = 0 joints 4 and 6 turn link 6 alike): everything is generated, and the functions
+# that factorize D return the index of the pivot that vanishes there, 6, and 0 elsewhere.
+run(generate_wrist_singular ok "" generate tests/data/singular/puma600_massless_wrist.toml --out "${WORK}/wrist"
+    --formulation improved_newton_euler --extra inertia --extra forward_dynamics --extra derivatives --quiet)
+file(WRITE "${WORK}/wrist/main.cpp" "#include <cstdio>\n#include \"puma600_massless_wrist_dynamics.h\"\n"
+  "int main() {\n  double q[6] = {0.1, 0.2, 0.3, 0.4, 0.0, 0.6}, qd[6] = {0.1, -0.2, 0.3, 0.4, -0.5, 0.6}, tau[6] = {1, 2, 3, 4, 5, 6};\n"
+  "  double qdd[6], a[36], b[36], c[36];\n  float qf[6], qdf[6], tauf[6], qddf[6], af[36], bf[36], cf[36];\n"
+  "  for (int i = 0; i < 6; ++i) qf[i] = (float)q[i], qdf[i] = (float)qd[i], tauf[i] = (float)tau[i];\n"
+  "  const int s0 = puma600_massless_wrist_forward_dynamics(q, qd, tau, qdd);\n"
+  "  const int s1 = puma600_massless_wrist_forward_dynamics_derivatives(q, qd, tau, a, b, c);\n"
+  "  const int s2 = puma600_massless_wrist_forward_dynamics_f(qf, qdf, tauf, qddf);\n"
+  "  const int s3 = puma600_massless_wrist_forward_dynamics_derivatives_f(qf, qdf, tauf, af, bf, cf);\n"
+  "  q[4] = 0.7;\n  const int s4 = puma600_massless_wrist_forward_dynamics(q, qd, tau, qdd);\n"
+  "  const int s5 = puma600_massless_wrist_forward_dynamics_derivatives(q, qd, tau, a, b, c);\n"
+  "  std::printf(\"%d %d %d %d %d %d\\n\", s0, s1, s2, s3, s4, s5);\n  return 0;\n}\n")
+file(GLOB wrist_sources "${WORK}/wrist/*.cpp")
+execute_process(COMMAND "${CXX}" -std=c++17 -O1 -Wall -Wextra -Werror ${wrist_sources} -I "${WORK}/wrist" -o "${WORK}/wrist/run"
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  list(APPEND failures "wrist: does not compile: ${err}")
+else()
+  execute_process(COMMAND "${WORK}/wrist/run" RESULT_VARIABLE rc OUTPUT_VARIABLE statuses)
+  if(NOT statuses STREQUAL "6 6 6 6 0 0\n")
+    list(APPEND failures "wrist: the pivot statuses at q5 = 0 (double, float) and at q5 = 0.7 are '${statuses}', not '6 6 6 6 0 0'")
+  endif()
+endif()
 run(generate_runtime_regressor fail "the regressor has no parameters" generate robots/puma600.toml --out "${WORK}/bad"
     --parameters runtime --extra regressor --quiet)
 

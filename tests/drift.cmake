@@ -14,7 +14,7 @@ foreach(robot ${robots})
       set(options "")
       set(dir "${WORK}/${run}/${name}")
       if(kind STREQUAL "runtime")
-        set(options --parameters runtime --formulation improved_newton_euler)
+        set(options --parameters runtime --formulation improved_newton_euler --extra forward_dynamics)
         set(dir "${WORK}/${run}/runtime/${name}")
       endif()
       execute_process(COMMAND "${DYNGEN}" generate "${robot}" ${options} --out "${dir}" --quiet

@@ -10,20 +10,31 @@ template <class T> using TauScFunction = void (*)(const T*, const T*, const T*, 
 template <class T> using InertiaFunction = void (*)(const T*, T*);
 template <class T> using CoriolisFunction = void (*)(const T*, const T*, T*);
 template <class T> using GravityFunction = void (*)(const T*, T*);
-template <class T> using ForwardFunction = void (*)(const T*, const T*, const T*, T*);  // (q, qd, tau, qdd)
+template <class T> using ForwardFunction = int (*)(const T*, const T*, const T*, T*);  // (q, qd, tau, qdd) -> pivot
+template <class T> using InverseDerivativesFunction = void (*)(const T*, const T*, const T*, T*, T*);  // (q, qd, qdd, dq, dqd)
+template <class T> using ForwardDerivativesFunction = int (*)(const T*, const T*, const T*, T*, T*, T*);  // (q, qd, tau, dq, dqd, dtau)
 template <class T> using MapFunction = void (*)(const T*, T*);                          // (pi, piB)
 template <class T> using ParametersFunction = void (*)(T*);                             // (pi)
 template <class T> using TauPFunction = void (*)(const T*, const T*, const T*, const T*, T*);  // (pi, q, qd, qdd, tau)
-template <class T> using ForwardPFunction = void (*)(const T*, const T*, const T*, const T*, T*);
+template <class T> using ForwardPFunction = int (*)(const T*, const T*, const T*, const T*, T*);
 
 template <class T> struct GeneratedFunctions {
   std::array<TauFunction<T>, 5> tau;  // in the order of dyngen::kFormulations
   std::array<TauScFunction<T>, 5> tau_sc;
+  // The paper's section II-4 terms, from the Lagrange-Euler file.
+  InertiaFunction<T> lagrange_euler_inertia_matrix;
+  CoriolisFunction<T> lagrange_euler_coriolis_centrifugal;
+  CoriolisFunction<T> lagrange_euler_coriolis_matrix;  // (q, qd, C), C row-major
+  GravityFunction<T> lagrange_euler_gravity;
+  // The dynamics family at Newton-Euler cost (issue #11).
   InertiaFunction<T> inertia_matrix;
+  InertiaFunction<T> inverse_inertia_matrix;
   CoriolisFunction<T> coriolis_centrifugal;
-  CoriolisFunction<T> coriolis_matrix;  // (q, qd, C), C row-major
+  CoriolisFunction<T> coriolis_matrix;
   GravityFunction<T> gravity;
   ForwardFunction<T> forward_dynamics;
+  InverseDerivativesFunction<T> inverse_dynamics_derivatives;
+  ForwardDerivativesFunction<T> forward_dynamics_derivatives;
   TauFunction<T> regressor;       // (q, qd, qdd, Y), Y n x p row-major
   TauFunction<T> base_regressor;  // (q, qd, qdd, YB), YB n x r row-major
   MapFunction<T> base_parameters;

@@ -12,49 +12,20 @@
 #include "dyngen/formulations.hpp"
 #include "dyngen/urdf_file.hpp"
 #include "generated_registry.hpp"
+#include "generated_support.hpp"
 
 namespace {
 
 using dyngen::JointVector;
 using Vec = JointVector<double>;
+using namespace generated_support;
 
 constexpr int kStates = 1000;
 constexpr double kGeneratedTolerance = 1e-10;  // relative to max(1, |tau|)
 constexpr double kFloatTolerance = 1e-4;
 
-struct Arm {
-  const GeneratedArm* generated;
-  dyngen::RobotDescription robot;
-  dyngen::Model<double> model;
-};
-
-Arm load(const GeneratedArm& g) {
-  dyngen::UrdfOptions urdf;
-  urdf.locks = g.locks;
-  if (g.gravity.size() == 3) urdf.gravity = std::array<double, 3>{g.gravity[0], g.gravity[1], g.gravity[2]};
-  dyngen::RobotDescription r = dyngen::load_robot(std::string(DYNGEN_SOURCE_DIR) + "/" + g.file, urdf).robot;
-  return {&g, r, dyngen::build_model<double>(r)};
-}
-
-struct State {
-  Vec q, qd, qdd;
-};
-
-State random_state(const dyngen::RobotDescription& r, std::mt19937& rng) {
-  std::uniform_real_distribution<double> angle(-3.14159, 3.14159), extension(0.1, 1.0), rate(-2, 2), accel(-5, 5);
-  const int n = r.dof();
-  State s{Vec(n), Vec(n), Vec(n)};
-  for (int i = 0; i < n; ++i) {
-    s.q[i] = r.links[static_cast<std::size_t>(i)].joint == dyngen::JointType::revolute ? angle(rng) : extension(rng);
-    s.qd[i] = rate(rng);
-    s.qdd[i] = accel(rng);
-  }
-  return s;
-}
-
 double scaled_error(double got, double want) { return std::abs(got - want) / std::max(1.0, std::abs(want)); }
 
-template <class T> std::vector<T> as(const Vec& v) { return std::vector<T>(v.data(), v.data() + v.size()); }
 
 class Generated : public ::testing::TestWithParam<std::size_t> {
  protected:
@@ -143,9 +114,9 @@ TEST_P(Generated, LagrangeEulerTermsMatchInterpretedAndRecombineToTau) {
   for (int k = 0; k < kStates; ++k) {
     const State s = random_state(a.robot, rng);
     std::vector<double> D(un * un), h(un), g(un), tau(un);
-    a.generated->d.inertia_matrix(s.q.data(), D.data());
-    a.generated->d.coriolis_centrifugal(s.q.data(), s.qd.data(), h.data());
-    a.generated->d.gravity(s.q.data(), g.data());
+    a.generated->d.lagrange_euler_inertia_matrix(s.q.data(), D.data());
+    a.generated->d.lagrange_euler_coriolis_centrifugal(s.q.data(), s.qd.data(), h.data());
+    a.generated->d.lagrange_euler_gravity(s.q.data(), g.data());
     a.generated->d.tau[0](s.q.data(), s.qd.data(), s.qdd.data(), tau.data());
     const auto D_want = dyngen::inertia_matrix(a.model, s.q);
     const Vec h_want = dyngen::coriolis_centrifugal(a.model, s.q, s.qd);
@@ -174,10 +145,10 @@ TEST_P(Generated, CoriolisMatrixMatchesInterpretedMultipliesQdToHAndHasAFloatTwi
     const State s = random_state(a.robot, rng);
     std::vector<double> C(un * un), h(un);
     std::vector<float> Cf(un * un);
-    a.generated->d.coriolis_matrix(s.q.data(), s.qd.data(), C.data());
-    a.generated->d.coriolis_centrifugal(s.q.data(), s.qd.data(), h.data());
+    a.generated->d.lagrange_euler_coriolis_matrix(s.q.data(), s.qd.data(), C.data());
+    a.generated->d.lagrange_euler_coriolis_centrifugal(s.q.data(), s.qd.data(), h.data());
     const auto qf = as<float>(s.q), qdf = as<float>(s.qd);
-    a.generated->f.coriolis_matrix(qf.data(), qdf.data(), Cf.data());
+    a.generated->f.lagrange_euler_coriolis_matrix(qf.data(), qdf.data(), Cf.data());
     const auto C_want = dyngen::coriolis_matrix(a.model, s.q, s.qd);
     for (int i = 0; i < n; ++i) {
       const auto ui = static_cast<std::size_t>(i);
@@ -202,12 +173,12 @@ TEST_P(Generated, LagrangeEulerFloatTermsAgreeWithDouble) {
     const auto qf = as<float>(s.q), qdf = as<float>(s.qd);
     std::vector<double> D(un * un), h(un), g(un);
     std::vector<float> Df(un * un), hf(un), gf(un);
-    a.generated->d.inertia_matrix(s.q.data(), D.data());
-    a.generated->f.inertia_matrix(qf.data(), Df.data());
-    a.generated->d.coriolis_centrifugal(s.q.data(), s.qd.data(), h.data());
-    a.generated->f.coriolis_centrifugal(qf.data(), qdf.data(), hf.data());
-    a.generated->d.gravity(s.q.data(), g.data());
-    a.generated->f.gravity(qf.data(), gf.data());
+    a.generated->d.lagrange_euler_inertia_matrix(s.q.data(), D.data());
+    a.generated->f.lagrange_euler_inertia_matrix(qf.data(), Df.data());
+    a.generated->d.lagrange_euler_coriolis_centrifugal(s.q.data(), s.qd.data(), h.data());
+    a.generated->f.lagrange_euler_coriolis_centrifugal(qf.data(), qdf.data(), hf.data());
+    a.generated->d.lagrange_euler_gravity(s.q.data(), g.data());
+    a.generated->f.lagrange_euler_gravity(qf.data(), gf.data());
     for (std::size_t i = 0; i < D.size(); ++i) ASSERT_LT(scaled_error(Df[i], D[i]), kFloatTolerance) << "D " << i;
     for (std::size_t i = 0; i < un; ++i) {
       ASSERT_LT(scaled_error(hf[i], h[i]), kFloatTolerance) << "h " << i;

@@ -127,10 +127,10 @@ const std::vector<Case>& cases() {
   return c;
 }
 
-const GeneratedArm& generated(const std::string& name) {
+const GeneratedArm* generated(const std::string& name) {
   for (const GeneratedArm& g : generated_arms())
-    if (g.name == name) return g;
-  throw std::runtime_error("not generated in the build tree: " + name);
+    if (g.name == name) return &g;
+  return nullptr;  // not built here (DYNGEN_TEST_ARMS)
 }
 
 class UrdfArm : public ::testing::TestWithParam<std::size_t> {};
@@ -145,7 +145,9 @@ TEST_P(UrdfArm, EveryFormulationInterpretedAndGeneratedMatchesKdlTree) {
   ASSERT_EQ(robot.name, c.arm);
   const dyngen::Model<double> model = dyngen::build_model<double>(robot);
   Oracle oracle(data(c.file), c.locks, robot);
-  const GeneratedArm& g = generated(c.arm);
+  const GeneratedArm* built = generated(c.arm);
+  if (!built) GTEST_SKIP() << c.arm << "'s code is not built here (DYNGEN_TEST_ARMS)";
+  const GeneratedArm& g = *built;
   std::mt19937 rng(20261216);
   std::uniform_real_distribution<double> angle(-3.14159, 3.14159), rate(-2, 2), accel(-5, 5);
   const int n = robot.dof();

@@ -25,17 +25,17 @@ void panda_mdh_lagrange_euler_tau_f(const float q[7], const float qd[7], const f
 void panda_mdh_lagrange_euler_tau_sc(const double s[7], const double c[7], const double qd[7], const double qdd[7], double tau[7]);
 void panda_mdh_lagrange_euler_tau_sc_f(const float s[7], const float c[7], const float qd[7], const float qdd[7], float tau[7]);
 /* D(q), the inertia matrix of section II-4, row-major */
-void panda_mdh_inertia_matrix(const double q[7], double D[49]);
-void panda_mdh_inertia_matrix_f(const float q[7], float D[49]);
+void panda_mdh_lagrange_euler_inertia_matrix(const double q[7], double D[49]);
+void panda_mdh_lagrange_euler_inertia_matrix_f(const float q[7], float D[49]);
 /* h(q, qd), the Coriolis and centrifugal vector of section II-4 */
-void panda_mdh_coriolis_centrifugal(const double q[7], const double qd[7], double h[7]);
-void panda_mdh_coriolis_centrifugal_f(const float q[7], const float qd[7], float h[7]);
+void panda_mdh_lagrange_euler_coriolis_centrifugal(const double q[7], const double qd[7], double h[7]);
+void panda_mdh_lagrange_euler_coriolis_centrifugal_f(const float q[7], const float qd[7], float h[7]);
 /* C(q, qd), row-major, from the Christoffel symbols of D: C qd = h, dD/dt - 2C skew-symmetric */
-void panda_mdh_coriolis_matrix(const double q[7], const double qd[7], double C[49]);
-void panda_mdh_coriolis_matrix_f(const float q[7], const float qd[7], float C[49]);
+void panda_mdh_lagrange_euler_coriolis_matrix(const double q[7], const double qd[7], double C[49]);
+void panda_mdh_lagrange_euler_coriolis_matrix_f(const float q[7], const float qd[7], float C[49]);
 /* G(q), the gravity loading vector of section II-4 */
-void panda_mdh_gravity(const double q[7], double g[7]);
-void panda_mdh_gravity_f(const float q[7], float g[7]);
+void panda_mdh_lagrange_euler_gravity(const double q[7], double g[7]);
+void panda_mdh_lagrange_euler_gravity_f(const float q[7], float g[7]);
 /* tau = inverse dynamics by recursive_lagrange (friction and rotor inertia included) */
 void panda_mdh_recursive_lagrange_tau(const double q[7], const double qd[7], const double qdd[7], double tau[7]);
 void panda_mdh_recursive_lagrange_tau_f(const float q[7], const float qd[7], const float qdd[7], float tau[7]);
@@ -69,9 +69,30 @@ void panda_mdh_base_parameters_f(const float pi[98], float piB[69]);
 /* pi of the robot file: per link m, m r-bar (3), I about the link origin (Ixx Ixy Ixz Iyy Iyz Izz), fv, fc+, fc-, Ia */
 void panda_mdh_parameters(double pi[98]);
 void panda_mdh_parameters_f(float pi[98]);
-/* qdd = D(q)^-1 (tau - tau(q, qd, 0)): D of Lagrange-Euler, the bias of the improved Newton-Euler, an LDL^T solve */
-void panda_mdh_forward_dynamics(const double q[7], const double qd[7], const double tau[7], double qdd[7]);
-void panda_mdh_forward_dynamics_f(const float q[7], const float qd[7], const float tau[7], float qdd[7]);
+/* D(q), row-major, rotor inertias on the diagonal: the composite-rigid-body algorithm (Walker & Orin 1982, method 3) in link frames */
+void panda_mdh_inertia_matrix(const double q[7], double D[49]);
+void panda_mdh_inertia_matrix_f(const float q[7], float D[49]);
+/* D(q)^-1, row-major: the composite-rigid-body D, D = L diag(d) L^T, L^-T diag(1/d) L^-1 */
+void panda_mdh_inverse_inertia_matrix(const double q[7], double Dinv[49]);
+void panda_mdh_inverse_inertia_matrix_f(const float q[7], float Dinv[49]);
+/* h(q, qd): Coriolis and centrifugal torques of the rigid bodies (no gravity, no friction), by the improved Newton-Euler at qdd = 0 */
+void panda_mdh_coriolis_centrifugal(const double q[7], const double qd[7], double h[7]);
+void panda_mdh_coriolis_centrifugal_f(const float q[7], const float qd[7], float h[7]);
+/* g(q): the torques that hold the arm at rest, by the improved Newton-Euler */
+void panda_mdh_gravity(const double q[7], double g[7]);
+void panda_mdh_gravity_f(const float q[7], float g[7]);
+/* C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the improved Newton-Euler on dual numbers */
+void panda_mdh_coriolis_matrix(const double q[7], const double qd[7], double C[49]);
+void panda_mdh_coriolis_matrix_f(const float q[7], const float qd[7], float C[49]);
+/* qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3) */
+int panda_mdh_forward_dynamics(const double q[7], const double qd[7], const double tau[7], double qdd[7]);
+int panda_mdh_forward_dynamics_f(const float q[7], const float qd[7], const float tau[7], float qdd[7]);
+/* d tau / dq and d tau / dqd, row-major, (i, j) = d tau_i / d x_j, friction included (viscous on the diagonal, Coulomb 0 away from qd = 0): the improved Newton-Euler on dual numbers */
+void panda_mdh_inverse_dynamics_derivatives(const double q[7], const double qd[7], const double qdd[7], double dtau_dq[49], double dtau_dqd[49]);
+void panda_mdh_inverse_dynamics_derivatives_f(const float q[7], const float qd[7], const float qdd[7], float dtau_dq[49], float dtau_dqd[49]);
+/* d qdd / dq, d qdd / dqd, d qdd / dtau = D^-1, row-major, at qdd = FD(q, qd, tau); returns 0, or the 1-based index of the first pivot of D that is not positive and finite */
+int panda_mdh_forward_dynamics_derivatives(const double q[7], const double qd[7], const double tau[7], double dqdd_dq[49], double dqdd_dqd[49], double dqdd_dtau[49]);
+int panda_mdh_forward_dynamics_derivatives_f(const float q[7], const float qd[7], const float tau[7], float dqdd_dq[49], float dqdd_dqd[49], float dqdd_dtau[49]);
 
 #ifdef __cplusplus
 }

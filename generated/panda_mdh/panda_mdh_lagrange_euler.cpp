@@ -7328,7 +7328,7 @@ extern "C" void panda_mdh_lagrange_euler_tau_sc_f(const float s[7], const float 
 
 // D(q), the inertia matrix of section II-4, row-major
 // ops: 1970 mul, 1486 add, 0 div, 7 sin, 7 cos
-extern "C" void panda_mdh_inertia_matrix(const double q[7], double D[49]) {
+extern "C" void panda_mdh_lagrange_euler_inertia_matrix(const double q[7], double D[49]) {
   (void)q;
   const double s1 = std::sin(q[0]);
   const double c1 = std::cos(q[0]);
@@ -7878,7 +7878,7 @@ extern "C" void panda_mdh_inertia_matrix(const double q[7], double D[49]) {
 
 // D(q), the inertia matrix of section II-4, row-major
 // ops: 1970 mul, 1486 add, 0 div, 7 sin, 7 cos
-extern "C" void panda_mdh_inertia_matrix_f(const float q[7], float D[49]) {
+extern "C" void panda_mdh_lagrange_euler_inertia_matrix_f(const float q[7], float D[49]) {
   (void)q;
   const float s1 = std::sin(q[0]);
   const float c1 = std::cos(q[0]);
@@ -8428,7 +8428,7 @@ extern "C" void panda_mdh_inertia_matrix_f(const float q[7], float D[49]) {
 
 // h(q, qd), the Coriolis and centrifugal vector of section II-4
 // ops: 7934 mul, 6400 add, 0 div, 7 sin, 7 cos
-extern "C" void panda_mdh_coriolis_centrifugal(const double q[7], const double qd[7], double h[7]) {
+extern "C" void panda_mdh_lagrange_euler_coriolis_centrifugal(const double q[7], const double qd[7], double h[7]) {
   (void)q;
   (void)qd;
   const double s1 = std::sin(q[0]);
@@ -10139,7 +10139,7 @@ extern "C" void panda_mdh_coriolis_centrifugal(const double q[7], const double q
 
 // h(q, qd), the Coriolis and centrifugal vector of section II-4
 // ops: 7934 mul, 6400 add, 0 div, 7 sin, 7 cos
-extern "C" void panda_mdh_coriolis_centrifugal_f(const float q[7], const float qd[7], float h[7]) {
+extern "C" void panda_mdh_lagrange_euler_coriolis_centrifugal_f(const float q[7], const float qd[7], float h[7]) {
   (void)q;
   (void)qd;
   const float s1 = std::sin(q[0]);
@@ -11850,7 +11850,7 @@ extern "C" void panda_mdh_coriolis_centrifugal_f(const float q[7], const float q
 
 // C(q, qd), row-major, from the Christoffel symbols of D: C qd = h, dD/dt - 2C skew-symmetric
 // ops: 7876 mul, 6505 add, 0 div, 7 sin, 7 cos
-extern "C" void panda_mdh_coriolis_matrix(const double q[7], const double qd[7], double C[49]) {
+extern "C" void panda_mdh_lagrange_euler_coriolis_matrix(const double q[7], const double qd[7], double C[49]) {
   (void)q;
   (void)qd;
   const double s1 = std::sin(q[0]);
@@ -13750,7 +13750,7 @@ extern "C" void panda_mdh_coriolis_matrix(const double q[7], const double qd[7],
 
 // C(q, qd), row-major, from the Christoffel symbols of D: C qd = h, dD/dt - 2C skew-symmetric
 // ops: 7876 mul, 6505 add, 0 div, 7 sin, 7 cos
-extern "C" void panda_mdh_coriolis_matrix_f(const float q[7], const float qd[7], float C[49]) {
+extern "C" void panda_mdh_lagrange_euler_coriolis_matrix_f(const float q[7], const float qd[7], float C[49]) {
   (void)q;
   (void)qd;
   const float s1 = std::sin(q[0]);
@@ -15650,7 +15650,7 @@ extern "C" void panda_mdh_coriolis_matrix_f(const float q[7], const float qd[7],
 
 // G(q), the gravity loading vector of section II-4
 // ops: 160 mul, 82 add, 0 div, 6 sin, 6 cos
-extern "C" void panda_mdh_gravity(const double q[7], double g[7]) {
+extern "C" void panda_mdh_lagrange_euler_gravity(const double q[7], double g[7]) {
   (void)q;
   const double s2 = std::sin(q[1]);
   const double c2 = std::cos(q[1]);
@@ -15702,7 +15702,7 @@ extern "C" void panda_mdh_gravity(const double q[7], double g[7]) {
 
 // G(q), the gravity loading vector of section II-4
 // ops: 160 mul, 82 add, 0 div, 6 sin, 6 cos
-extern "C" void panda_mdh_gravity_f(const float q[7], float g[7]) {
+extern "C" void panda_mdh_lagrange_euler_gravity_f(const float q[7], float g[7]) {
   (void)q;
   const float s2 = std::sin(q[1]);
   const float c2 = std::cos(q[1]);

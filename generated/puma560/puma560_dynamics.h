@@ -25,17 +25,17 @@ void puma560_lagrange_euler_tau_f(const float q[6], const float qd[6], const flo
 void puma560_lagrange_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]);
 void puma560_lagrange_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]);
 /* D(q), the inertia matrix of section II-4, row-major */
-void puma560_inertia_matrix(const double q[6], double D[36]);
-void puma560_inertia_matrix_f(const float q[6], float D[36]);
+void puma560_lagrange_euler_inertia_matrix(const double q[6], double D[36]);
+void puma560_lagrange_euler_inertia_matrix_f(const float q[6], float D[36]);
 /* h(q, qd), the Coriolis and centrifugal vector of section II-4 */
-void puma560_coriolis_centrifugal(const double q[6], const double qd[6], double h[6]);
-void puma560_coriolis_centrifugal_f(const float q[6], const float qd[6], float h[6]);
+void puma560_lagrange_euler_coriolis_centrifugal(const double q[6], const double qd[6], double h[6]);
+void puma560_lagrange_euler_coriolis_centrifugal_f(const float q[6], const float qd[6], float h[6]);
 /* C(q, qd), row-major, from the Christoffel symbols of D: C qd = h, dD/dt - 2C skew-symmetric */
-void puma560_coriolis_matrix(const double q[6], const double qd[6], double C[36]);
-void puma560_coriolis_matrix_f(const float q[6], const float qd[6], float C[36]);
+void puma560_lagrange_euler_coriolis_matrix(const double q[6], const double qd[6], double C[36]);
+void puma560_lagrange_euler_coriolis_matrix_f(const float q[6], const float qd[6], float C[36]);
 /* G(q), the gravity loading vector of section II-4 */
-void puma560_gravity(const double q[6], double g[6]);
-void puma560_gravity_f(const float q[6], float g[6]);
+void puma560_lagrange_euler_gravity(const double q[6], double g[6]);
+void puma560_lagrange_euler_gravity_f(const float q[6], float g[6]);
 /* tau = inverse dynamics by recursive_lagrange (friction and rotor inertia included) */
 void puma560_recursive_lagrange_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]);
 void puma560_recursive_lagrange_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]);
@@ -69,9 +69,30 @@ void puma560_base_parameters_f(const float pi[84], float piB[58]);
 /* pi of the robot file: per link m, m r-bar (3), I about the link origin (Ixx Ixy Ixz Iyy Iyz Izz), fv, fc+, fc-, Ia */
 void puma560_parameters(double pi[84]);
 void puma560_parameters_f(float pi[84]);
-/* qdd = D(q)^-1 (tau - tau(q, qd, 0)): D of Lagrange-Euler, the bias of the improved Newton-Euler, an LDL^T solve */
-void puma560_forward_dynamics(const double q[6], const double qd[6], const double tau[6], double qdd[6]);
-void puma560_forward_dynamics_f(const float q[6], const float qd[6], const float tau[6], float qdd[6]);
+/* D(q), row-major, rotor inertias on the diagonal: the composite-rigid-body algorithm (Walker & Orin 1982, method 3) in link frames */
+void puma560_inertia_matrix(const double q[6], double D[36]);
+void puma560_inertia_matrix_f(const float q[6], float D[36]);
+/* D(q)^-1, row-major: the composite-rigid-body D, D = L diag(d) L^T, L^-T diag(1/d) L^-1 */
+void puma560_inverse_inertia_matrix(const double q[6], double Dinv[36]);
+void puma560_inverse_inertia_matrix_f(const float q[6], float Dinv[36]);
+/* h(q, qd): Coriolis and centrifugal torques of the rigid bodies (no gravity, no friction), by the improved Newton-Euler at qdd = 0 */
+void puma560_coriolis_centrifugal(const double q[6], const double qd[6], double h[6]);
+void puma560_coriolis_centrifugal_f(const float q[6], const float qd[6], float h[6]);
+/* g(q): the torques that hold the arm at rest, by the improved Newton-Euler */
+void puma560_gravity(const double q[6], double g[6]);
+void puma560_gravity_f(const float q[6], float g[6]);
+/* C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the improved Newton-Euler on dual numbers */
+void puma560_coriolis_matrix(const double q[6], const double qd[6], double C[36]);
+void puma560_coriolis_matrix_f(const float q[6], const float qd[6], float C[36]);
+/* qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3) */
+int puma560_forward_dynamics(const double q[6], const double qd[6], const double tau[6], double qdd[6]);
+int puma560_forward_dynamics_f(const float q[6], const float qd[6], const float tau[6], float qdd[6]);
+/* d tau / dq and d tau / dqd, row-major, (i, j) = d tau_i / d x_j, friction included (viscous on the diagonal, Coulomb 0 away from qd = 0): the improved Newton-Euler on dual numbers */
+void puma560_inverse_dynamics_derivatives(const double q[6], const double qd[6], const double qdd[6], double dtau_dq[36], double dtau_dqd[36]);
+void puma560_inverse_dynamics_derivatives_f(const float q[6], const float qd[6], const float qdd[6], float dtau_dq[36], float dtau_dqd[36]);
+/* d qdd / dq, d qdd / dqd, d qdd / dtau = D^-1, row-major, at qdd = FD(q, qd, tau); returns 0, or the 1-based index of the first pivot of D that is not positive and finite */
+int puma560_forward_dynamics_derivatives(const double q[6], const double qd[6], const double tau[6], double dqdd_dq[36], double dqdd_dqd[36], double dqdd_dtau[36]);
+int puma560_forward_dynamics_derivatives_f(const float q[6], const float qd[6], const float tau[6], float dqdd_dq[36], float dqdd_dqd[36], float dqdd_dtau[36]);
 
 #ifdef __cplusplus
 }

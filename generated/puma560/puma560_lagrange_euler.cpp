@@ -3432,7 +3432,7 @@ extern "C" void puma560_lagrange_euler_tau_sc_f(const float s[6], const float c[
 
 // D(q), the inertia matrix of section II-4, row-major
 // ops: 819 mul, 556 add, 0 div, 6 sin, 6 cos
-extern "C" void puma560_inertia_matrix(const double q[6], double D[36]) {
+extern "C" void puma560_lagrange_euler_inertia_matrix(const double q[6], double D[36]) {
   (void)q;
   const double s1 = std::sin(q[0]);
   const double c1 = std::cos(q[0]);
@@ -3772,7 +3772,7 @@ extern "C" void puma560_inertia_matrix(const double q[6], double D[36]) {
 
 // D(q), the inertia matrix of section II-4, row-major
 // ops: 819 mul, 556 add, 0 div, 6 sin, 6 cos
-extern "C" void puma560_inertia_matrix_f(const float q[6], float D[36]) {
+extern "C" void puma560_lagrange_euler_inertia_matrix_f(const float q[6], float D[36]) {
   (void)q;
   const float s1 = std::sin(q[0]);
   const float c1 = std::cos(q[0]);
@@ -4112,7 +4112,7 @@ extern "C" void puma560_inertia_matrix_f(const float q[6], float D[36]) {
 
 // h(q, qd), the Coriolis and centrifugal vector of section II-4
 // ops: 2756 mul, 2106 add, 0 div, 6 sin, 6 cos
-extern "C" void puma560_coriolis_centrifugal(const double q[6], const double qd[6], double h[6]) {
+extern "C" void puma560_lagrange_euler_coriolis_centrifugal(const double q[6], const double qd[6], double h[6]) {
   (void)q;
   (void)qd;
   const double s1 = std::sin(q[0]);
@@ -4907,7 +4907,7 @@ extern "C" void puma560_coriolis_centrifugal(const double q[6], const double qd[
 
 // h(q, qd), the Coriolis and centrifugal vector of section II-4
 // ops: 2756 mul, 2106 add, 0 div, 6 sin, 6 cos
-extern "C" void puma560_coriolis_centrifugal_f(const float q[6], const float qd[6], float h[6]) {
+extern "C" void puma560_lagrange_euler_coriolis_centrifugal_f(const float q[6], const float qd[6], float h[6]) {
   (void)q;
   (void)qd;
   const float s1 = std::sin(q[0]);
@@ -5702,7 +5702,7 @@ extern "C" void puma560_coriolis_centrifugal_f(const float q[6], const float qd[
 
 // C(q, qd), row-major, from the Christoffel symbols of D: C qd = h, dD/dt - 2C skew-symmetric
 // ops: 2711 mul, 2166 add, 0 div, 6 sin, 6 cos
-extern "C" void puma560_coriolis_matrix(const double q[6], const double qd[6], double C[36]) {
+extern "C" void puma560_lagrange_euler_coriolis_matrix(const double q[6], const double qd[6], double C[36]) {
   (void)q;
   (void)qd;
   const double s1 = std::sin(q[0]);
@@ -6617,7 +6617,7 @@ extern "C" void puma560_coriolis_matrix(const double q[6], const double qd[6], d
 
 // C(q, qd), row-major, from the Christoffel symbols of D: C qd = h, dD/dt - 2C skew-symmetric
 // ops: 2711 mul, 2166 add, 0 div, 6 sin, 6 cos
-extern "C" void puma560_coriolis_matrix_f(const float q[6], const float qd[6], float C[36]) {
+extern "C" void puma560_lagrange_euler_coriolis_matrix_f(const float q[6], const float qd[6], float C[36]) {
   (void)q;
   (void)qd;
   const float s1 = std::sin(q[0]);
@@ -7532,7 +7532,7 @@ extern "C" void puma560_coriolis_matrix_f(const float q[6], const float qd[6], f
 
 // G(q), the gravity loading vector of section II-4
 // ops: 28 mul, 12 add, 0 div, 4 sin, 4 cos
-extern "C" void puma560_gravity(const double q[6], double g[6]) {
+extern "C" void puma560_lagrange_euler_gravity(const double q[6], double g[6]) {
   (void)q;
   const double s2 = std::sin(q[1]);
   const double c2 = std::cos(q[1]);
@@ -7555,7 +7555,7 @@ extern "C" void puma560_gravity(const double q[6], double g[6]) {
 
 // G(q), the gravity loading vector of section II-4
 // ops: 28 mul, 12 add, 0 div, 4 sin, 4 cos
-extern "C" void puma560_gravity_f(const float q[6], float g[6]) {
+extern "C" void puma560_lagrange_euler_gravity_f(const float q[6], float g[6]) {
   (void)q;
   const float s2 = std::sin(q[1]);
   const float c2 = std::cos(q[1]);

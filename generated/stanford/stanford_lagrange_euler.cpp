@@ -2140,7 +2140,7 @@ extern "C" void stanford_lagrange_euler_tau_sc_f(const float s[6], const float c
 
 // D(q), the inertia matrix of section II-4, row-major
 // ops: 548 mul, 351 add, 0 div, 5 sin, 5 cos
-extern "C" void stanford_inertia_matrix(const double q[6], double D[36]) {
+extern "C" void stanford_lagrange_euler_inertia_matrix(const double q[6], double D[36]) {
   (void)q;
   const double s1 = std::sin(q[0]);
   const double c1 = std::cos(q[0]);
@@ -2377,7 +2377,7 @@ extern "C" void stanford_inertia_matrix(const double q[6], double D[36]) {
 
 // D(q), the inertia matrix of section II-4, row-major
 // ops: 548 mul, 351 add, 0 div, 5 sin, 5 cos
-extern "C" void stanford_inertia_matrix_f(const float q[6], float D[36]) {
+extern "C" void stanford_lagrange_euler_inertia_matrix_f(const float q[6], float D[36]) {
   (void)q;
   const float s1 = std::sin(q[0]);
   const float c1 = std::cos(q[0]);
@@ -2614,7 +2614,7 @@ extern "C" void stanford_inertia_matrix_f(const float q[6], float D[36]) {
 
 // h(q, qd), the Coriolis and centrifugal vector of section II-4
 // ops: 1699 mul, 1198 add, 0 div, 5 sin, 5 cos
-extern "C" void stanford_coriolis_centrifugal(const double q[6], const double qd[6], double h[6]) {
+extern "C" void stanford_lagrange_euler_coriolis_centrifugal(const double q[6], const double qd[6], double h[6]) {
   (void)q;
   (void)qd;
   const double s1 = std::sin(q[0]);
@@ -3106,7 +3106,7 @@ extern "C" void stanford_coriolis_centrifugal(const double q[6], const double qd
 
 // h(q, qd), the Coriolis and centrifugal vector of section II-4
 // ops: 1699 mul, 1198 add, 0 div, 5 sin, 5 cos
-extern "C" void stanford_coriolis_centrifugal_f(const float q[6], const float qd[6], float h[6]) {
+extern "C" void stanford_lagrange_euler_coriolis_centrifugal_f(const float q[6], const float qd[6], float h[6]) {
   (void)q;
   (void)qd;
   const float s1 = std::sin(q[0]);
@@ -3598,7 +3598,7 @@ extern "C" void stanford_coriolis_centrifugal_f(const float q[6], const float qd
 
 // C(q, qd), row-major, from the Christoffel symbols of D: C qd = h, dD/dt - 2C skew-symmetric
 // ops: 1662 mul, 1236 add, 0 div, 5 sin, 5 cos
-extern "C" void stanford_coriolis_matrix(const double q[6], const double qd[6], double C[36]) {
+extern "C" void stanford_lagrange_euler_coriolis_matrix(const double q[6], const double qd[6], double C[36]) {
   (void)q;
   (void)qd;
   const double s1 = std::sin(q[0]);
@@ -4186,7 +4186,7 @@ extern "C" void stanford_coriolis_matrix(const double q[6], const double qd[6], 
 
 // C(q, qd), row-major, from the Christoffel symbols of D: C qd = h, dD/dt - 2C skew-symmetric
 // ops: 1662 mul, 1236 add, 0 div, 5 sin, 5 cos
-extern "C" void stanford_coriolis_matrix_f(const float q[6], const float qd[6], float C[36]) {
+extern "C" void stanford_lagrange_euler_coriolis_matrix_f(const float q[6], const float qd[6], float C[36]) {
   (void)q;
   (void)qd;
   const float s1 = std::sin(q[0]);
@@ -4774,7 +4774,7 @@ extern "C" void stanford_coriolis_matrix_f(const float q[6], const float qd[6], 
 
 // G(q), the gravity loading vector of section II-4
 // ops: 18 mul, 6 add, 0 div, 3 sin, 3 cos
-extern "C" void stanford_gravity(const double q[6], double g[6]) {
+extern "C" void stanford_lagrange_euler_gravity(const double q[6], double g[6]) {
   (void)q;
   const double s2 = std::sin(q[1]);
   const double c2 = std::cos(q[1]);
@@ -4793,7 +4793,7 @@ extern "C" void stanford_gravity(const double q[6], double g[6]) {
 
 // G(q), the gravity loading vector of section II-4
 // ops: 18 mul, 6 add, 0 div, 3 sin, 3 cos
-extern "C" void stanford_gravity_f(const float q[6], float g[6]) {
+extern "C" void stanford_lagrange_euler_gravity_f(const float q[6], float g[6]) {
   (void)q;
   const float s2 = std::sin(q[1]);
   const float c2 = std::cos(q[1]);

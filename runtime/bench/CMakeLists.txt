@@ -10,7 +10,7 @@ set(puma600_dir ${PROJECT_SOURCE_DIR}/generated/puma600)
 set(puma600_runtime_dir ${PROJECT_SOURCE_DIR}/generated/runtime/puma600)  # --parameters runtime
 set(puma600_sources ${puma600_runtime_dir}/puma600_improved_newton_euler_p.cpp
                     ${puma600_runtime_dir}/puma600_forward_dynamics_p.cpp)
-foreach(f ${bench_formulations} regressor forward_dynamics)
+foreach(f ${bench_formulations} regressor inertia bias forward_dynamics derivatives)
   list(APPEND puma600_sources ${puma600_dir}/puma600_${f}.cpp)
 endforeach()
 add_library(dyngen_generated_puma600 STATIC ${puma600_sources})
@@ -19,8 +19,8 @@ target_compile_options(dyngen_generated_puma600 PRIVATE
   -O2 -Wall -Wextra -Wpedantic -Wconversion -Werror -fno-exceptions -fno-rtti)
 target_include_directories(dyngen_generated_puma600 PUBLIC ${puma600_dir} ${puma600_runtime_dir})
 
-add_executable(dyngen-bench bench_main.cpp summary.cpp ops.cpp alloc_count.cpp)
-# -O2 for the interpreted templates too (instantiated in bench_main.cpp); NDEBUG keeps Eigen's
+add_executable(dyngen-bench bench_main.cpp family.cpp summary.cpp ops.cpp alloc_count.cpp)
+# -O2 for the interpreted templates too (instantiated in bench_main.cpp and family.cpp); NDEBUG keeps Eigen's
 # range checks out of the timed code whatever the build type.
 target_compile_options(dyngen-bench PRIVATE -O2 -Wall -Wextra)
 target_compile_definitions(dyngen-bench PRIVATE

@@ -1,12 +1,9 @@
 // dyngen-bench: run time of the PUMA-600's inverse dynamics, generated (double, precomputed
 // sin/cos, float), interpreted (the formulation templates on double) and by Orocos KDL, with the
-// generated Lagrange-Euler terms and the trigonometry alone for reference. Every call gets the
+// dynamics family and the paper's Lagrange-Euler terms (family.cpp), the regressor and the
+// trigonometry alone for reference. Every call gets the
 // next of 1024 seeded random states; the result is a Markdown summary (and --out DIR: bench.md,
 // bench.json, bench.svg). Run with --help for the options.
-#include <benchmark/benchmark.h>
-#include <kdl/chainidsolver_recursive_newton_euler.hpp>
-#include <kdl/jntarray.hpp>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -18,12 +15,10 @@
 #include <string>
 #include <vector>
 
-#include "alloc_count.hpp"
+#include "bench.hpp"
 #include "dyngen/formulations.hpp"
-#include "dyngen/forward_dynamics.hpp"
 #include "dyngen/regressor.hpp"
 #include "dyngen/robot_file.hpp"
-#include "kdl_chain.hpp"
 #include "ops.hpp"
 #include "puma600_dynamics.h"
 #include "puma600_dynamics_p.h"
@@ -33,20 +28,6 @@ namespace {
 
 using namespace dyngen_bench;
 using dyngen::Formulation;
-
-constexpr std::size_t kStates = 1024;  // a power of two: the state index wraps with a mask
-constexpr int kDof = PUMA600_DOF;
-using D6 = std::array<double, kDof>;
-using F6 = std::array<float, kDof>;
-using Vec = dyngen::JointVector<double>;
-
-/// The states, in the form each contender takes them, all filled before any timing.
-struct States {
-  std::vector<D6> q, qd, qdd, s, c;    // s, c: sin and cos of q, for the _tau_sc entry points
-  std::vector<F6> qf, qdf, qddf;       // float twins
-  std::vector<Vec> vq, vqd, vqdd;      // interpreted
-  std::vector<KDL::JntArray> kq, kqd, kqdd;  // KDL
-};
 
 States make_states(unsigned seed) {
   std::mt19937 rng(seed);
@@ -80,52 +61,9 @@ States make_states(unsigned seed) {
   return st;
 }
 
-/// KDL as a user would hold it: the chain and solver built once, output and external wrenches
-/// allocated once.
-struct Kdl {
-  explicit Kdl(const dyngen::RobotDescription& r)
-      : chain(dyngen_test::kdl_chain(r)),
-        solver(chain, KDL::Vector(r.gravity[0], r.gravity[1], r.gravity[2])),
-        f_ext(chain.getNrOfSegments(), KDL::Wrench::Zero()),
-        tau(chain.getNrOfJoints()) {}
-  KDL::Chain chain;
-  KDL::ChainIdSolver_RNE solver;  // holds a reference to chain: Kdl is not copied
-  KDL::Wrenches f_ext;
-  KDL::JntArray tau;
-};
-
-struct Bench {
-  States states;
-  dyngen::Model<double> model;
-  Kdl* kdl = nullptr;
-  std::array<double, PUMA600_PARAMETERS> pi{};  // the robot file's parameters, for the _p functions
-};
-
-std::size_t next(std::size_t k) { return (k + 1) & (kStates - 1); }
-
-/// Heap allocations per call in the loop just timed, as a column of the console and the summary.
-void report_allocations(benchmark::State& st, std::uint64_t before) {
-  st.counters["allocs/call"] =
-      benchmark::Counter(static_cast<double>(allocations() - before), benchmark::Counter::kAvgIterations);
-}
-
-/// The timed loop: `call(k)` with state k, its result kept live. Inputs come from memory that
-/// DoNotOptimize/ClobberMemory make opaque, so nothing can be folded or hoisted.
-template <class Call> void timed(benchmark::State& st, Call&& call) {
-  std::size_t k = 0;
-  const std::uint64_t before = allocations();
-  for (auto _ : st) {
-    call(k);
-    benchmark::ClobberMemory();
-    k = next(k);
-  }
-  report_allocations(st, before);
-}
-
 using TauFn = void (*)(const double*, const double*, const double*, double*);
 using TauScFn = void (*)(const double*, const double*, const double*, const double*, double*);
 using TauFFn = void (*)(const float*, const float*, const float*, float*);
-using BenchFn = void (*)(benchmark::State&, const Bench&);
 
 template <TauFn Fn> void bm_tau(benchmark::State& st, const Bench& b) {
   D6 tau{};
@@ -172,48 +110,9 @@ void bm_kdl(benchmark::State& st, const Bench& b) {
   });
 }
 
-void bm_inertia_matrix(benchmark::State& st, const Bench& b) {
-  std::array<double, kDof * kDof> D{};
-  timed(st, [&](std::size_t k) {
-    puma600_inertia_matrix(b.states.q[k].data(), D.data());
-    benchmark::DoNotOptimize(D);
-  });
-}
-
-void bm_coriolis_centrifugal(benchmark::State& st, const Bench& b) {
-  D6 h{};
-  timed(st, [&](std::size_t k) {
-    puma600_coriolis_centrifugal(b.states.q[k].data(), b.states.qd[k].data(), h.data());
-    benchmark::DoNotOptimize(h);
-  });
-}
-
-void bm_coriolis_matrix(benchmark::State& st, const Bench& b) {
-  std::array<double, kDof * kDof> C{};
-  timed(st, [&](std::size_t k) {
-    puma600_coriolis_matrix(b.states.q[k].data(), b.states.qd[k].data(), C.data());
-    benchmark::DoNotOptimize(C);
-  });
-}
-
-void bm_gravity(benchmark::State& st, const Bench& b) {
-  D6 g{};
-  timed(st, [&](std::size_t k) {
-    puma600_gravity(b.states.q[k].data(), g.data());
-    benchmark::DoNotOptimize(g);
-  });
-}
-
-// Issue #6: forward dynamics (qdd from q, qd and tau; the states' qdd serve as tau), the
-// regressor, and the improved N-E with the parameters an argument.
-void bm_forward_dynamics(benchmark::State& st, const Bench& b) {
-  D6 qdd{};
-  timed(st, [&](std::size_t k) {
-    puma600_forward_dynamics(b.states.q[k].data(), b.states.qd[k].data(), b.states.qdd[k].data(), qdd.data());
-    benchmark::DoNotOptimize(qdd);
-  });
-}
-
+// Issue #6: forward dynamics with the parameters an argument (qdd from q, qd and tau; the states'
+// qdd serve as tau), the regressor, and the improved N-E with the parameters an argument. The
+// dynamics family (D, D^-1, h, C, g, forward dynamics, derivatives) is in family.cpp.
 void bm_forward_dynamics_p(benchmark::State& st, const Bench& b) {
   D6 qdd{};
   timed(st, [&](std::size_t k) {
@@ -237,14 +136,6 @@ template <TauFn Fn, std::size_t N> void bm_regressor(benchmark::State& st, const
   timed(st, [&](std::size_t k) {
     Fn(s.q[k].data(), s.qd[k].data(), s.qdd[k].data(), Y.data());
     benchmark::DoNotOptimize(Y);
-  });
-}
-
-void bm_interpreted_forward_dynamics(benchmark::State& st, const Bench& b) {
-  const States& s = b.states;
-  timed(st, [&](std::size_t k) {
-    Vec qdd = dyngen::forward_dynamics(b.model, s.vq[k], s.vqd[k], s.vqdd[k]);
-    benchmark::DoNotOptimize(qdd);
   });
 }
 
@@ -294,6 +185,8 @@ bool agree(const Bench& b) {
   auto expect = [&](const char* what, Formulation f, std::size_t k, const D6& ref, const D6& got, double rel) {
     double scale = 1, err = 0;
     for (int i = 0; i < kDof; ++i) scale = std::max(scale, std::abs(ref[i])), err = std::max(err, std::abs(ref[i] - got[i]));
+    for (int i = 0; i < kDof; ++i)
+      if (!std::isfinite(got[i])) err = got[i];  // std::max drops a NaN
     if (!(err <= rel * scale) && bad++ < 5)
       std::fprintf(stderr, "dyngen-bench: %s %s differs at state %zu by %g\n", what, std::string(dyngen::name(f)).c_str(), k, err);
   };
@@ -323,7 +216,15 @@ bool agree(const Bench& b) {
       got[i] = h[i] + g[i] + b.model.links[static_cast<std::size_t>(i)].friction(s.qd[k][i]);
       for (int j = 0; j < kDof; ++j) got[i] += D[static_cast<std::size_t>(i * kDof + j)] * s.qdd[k][j];
     }
-    expect("D qdd + h + G + b qd of", Formulation::lagrange_euler, k, ref, got, 1e-9);
+    expect("D qdd + h + g + friction (dynamics family) vs", Formulation::improved_newton_euler, k, ref, got, 1e-9);
+    puma600_lagrange_euler_inertia_matrix(s.q[k].data(), D.data());
+    puma600_lagrange_euler_coriolis_centrifugal(s.q[k].data(), s.qd[k].data(), h.data());
+    puma600_lagrange_euler_gravity(s.q[k].data(), g.data());
+    for (int i = 0; i < kDof; ++i) {
+      got[i] = h[i] + g[i] + b.model.links[static_cast<std::size_t>(i)].friction(s.qd[k][i]);
+      for (int j = 0; j < kDof; ++j) got[i] += D[static_cast<std::size_t>(i * kDof + j)] * s.qdd[k][j];
+    }
+    expect("D qdd + h + G + b qd (Lagrange-Euler terms) of", Formulation::lagrange_euler, k, ref, got, 1e-9);
     if (b.kdl->solver.CartToJnt(s.kq[k], s.kqd[k], s.kqdd[k], b.kdl->f_ext, b.kdl->tau) < 0) ++bad;
     for (int i = 0; i < kDof; ++i) got[i] = b.kdl->tau(static_cast<unsigned>(i));
     expect("KDL vs", Formulation::improved_newton_euler, k, ref, got, 1e-9);
@@ -337,13 +238,13 @@ bool agree(const Bench& b) {
     }
     expect("Y pi of the regressor vs", Formulation::improved_newton_euler, k, ref, got, 1e-9);
     D6 qdd_back;  // forward dynamics undoes the inverse
-    puma600_forward_dynamics(s.q[k].data(), s.qd[k].data(), ref.data(), qdd_back.data());
+    if (puma600_forward_dynamics(s.q[k].data(), s.qd[k].data(), ref.data(), qdd_back.data()) != 0) ++bad;
     for (int i = 0; i < kDof; ++i) ref[i] = s.qdd[k][i];
     expect("forward dynamics of", Formulation::improved_newton_euler, k, ref, qdd_back, 1e-8);
-    puma600_forward_dynamics_p(b.pi.data(), s.q[k].data(), s.qd[k].data(), ref_v.data(), qdd_back.data());
+    if (puma600_forward_dynamics_p(b.pi.data(), s.q[k].data(), s.qd[k].data(), ref_v.data(), qdd_back.data()) != 0) ++bad;
     expect("runtime-parameter forward dynamics of", Formulation::improved_newton_euler, k, ref, qdd_back, 1e-8);
   }
-  return bad == 0;
+  return bad + family_disagreements(b) == 0;
 }
 
 /// Collects every run for the summary; shows the aggregates (or the single run) on the console.
@@ -385,7 +286,7 @@ void usage() {
       "usage: dyngen-bench [--robot FILE] [--out DIR] [--ops FILE.json] [--seed N] [--benchmark_...]\n"
       "  --robot FILE   the PUMA-600 robot file (default %s)\n"
       "  --out DIR      also write DIR/bench.md, DIR/bench.json, DIR/bench.svg\n"
-      "  --ops FILE     op counts of the interpreted formulations (`dyngen ops --json`), optional\n"
+      "  --ops FILE     op counts of the interpreted rows (`dyngen ops --json`), optional\n"
       "  --seed N       seed of the %zu random states (default 600)\n"
       "Defaults passed to Google Benchmark: --benchmark_repetitions=9 --benchmark_min_time=0.2\n"
       "--benchmark_enable_random_interleaving=true (repetitions of all benchmarks shuffled, so that a\n"
@@ -450,12 +351,12 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "dyngen-bench: the contenders disagree; not timing wrong code\n");
     return 1;
   }
-  std::printf("dyngen-bench: %s; generated, interpreted and KDL torques agree at all %zu states; "
+  std::printf("dyngen-bench: %s; generated, interpreted and KDL torques (and the dynamics family) agree at all %zu states; "
               "allocation counting %s\n",
               robot_path.c_str(), kStates, allocation_counting_works() ? "on" : "UNAVAILABLE");
 
   // Registration order is the order of the table and the chart.
-  auto add = [&](const std::string& name, Kind kind, std::string formulation, std::string function, BenchFn fn) {
+  const Add add = [&](const std::string& name, Kind kind, std::string formulation, std::string function, BenchFn fn) {
     Result r;
     r.name = name, r.kind = kind, r.formulation = std::move(formulation), r.function = std::move(function);
     report.results.push_back(r);
@@ -467,12 +368,8 @@ int main(int argc, char** argv) {
     const std::string f(dyngen::name(r.f));
     add("generated/" + f, Kind::generated, f, p + f + "_tau", r.bm_tau);
   }
-  add("generated/inertia_matrix", Kind::generated, "", p + "inertia_matrix", bm_inertia_matrix);
-  add("generated/coriolis_centrifugal", Kind::generated, "", p + "coriolis_centrifugal", bm_coriolis_centrifugal);
-  add("generated/coriolis_matrix", Kind::generated, "", p + "coriolis_matrix", bm_coriolis_matrix);
-  add("generated/gravity", Kind::generated, "", p + "gravity", bm_gravity);
+  add_family_generated(add);
   add("generated/improved_newton_euler_p", Kind::generated, "", p + "improved_newton_euler_tau_p", bm_improved_newton_euler_p);
-  add("generated/forward_dynamics", Kind::generated, "", p + "forward_dynamics", bm_forward_dynamics);
   add("generated/forward_dynamics_p", Kind::generated, "", p + "forward_dynamics_p", bm_forward_dynamics_p);
   add("generated/regressor", Kind::generated, "", p + "regressor", bm_regressor<puma600_regressor, kDof * PUMA600_PARAMETERS>);
   add("generated/base_regressor", Kind::generated, "", p + "base_regressor",
@@ -489,9 +386,10 @@ int main(int argc, char** argv) {
     const std::string f(dyngen::name(r.f));
     add("interpreted/" + f, Kind::interpreted, f, "", r.bm_interpreted);
   }
-  add("interpreted/forward_dynamics", Kind::interpreted, "", "", bm_interpreted_forward_dynamics);
+  add_family_interpreted(add);
   add("interpreted/regressor", Kind::interpreted, "", "", bm_interpreted_regressor);
   add("kdl/ChainIdSolver_RNE", Kind::kdl, "", "", bm_kdl);
+  add_family_kdl(add);
   add("trig/6_sin_6_cos", Kind::trig, "", "", bm_trig);
 
   std::vector<char*> bargv = {argv[0]};
@@ -529,7 +427,9 @@ int main(int argc, char** argv) {
     r.median_ns = !r.ns.empty() ? median(r.ns) : collector.median_aggregate[r.name];
     r.allocs_per_call = collector.allocs[r.name];
     if (auto it = gen_ops.find(r.function); !r.function.empty() && it != gen_ops.end()) r.ops = it->second;
-    if (auto it = interp_ops.find(r.formulation); r.kind == Kind::interpreted && it != interp_ops.end()) r.ops = it->second;
+    // An interpreted row's counts: of its formulation, else of the function its name ends in.
+    const std::string interp_key = !r.formulation.empty() ? r.formulation : r.name.substr(r.name.find('/') + 1);
+    if (auto it = interp_ops.find(interp_key); r.kind == Kind::interpreted && it != interp_ops.end()) r.ops = it->second;
   }
   if (collector.ns.empty() && collector.median_aggregate.empty()) return 0;  // e.g. --benchmark_list_tests
   const std::string md = markdown(report);

@@ -14,7 +14,7 @@ namespace dyngen_bench {
 
 std::map<std::string, Ops> generated_ops(const std::filesystem::path& dir) {
   static const std::regex ops_line(R"(^// ops: (\d+) mul, (\d+) add, (\d+) div, (\d+) sin, (\d+) cos\s*$)");
-  static const std::regex function_line(R"(\bvoid\s+(\w+)\s*\()");
+  static const std::regex function_line(R"(\b(?:void|int)\s+(\w+)\s*\()");
   std::map<std::string, Ops> out;
   std::error_code ec;
   for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
@@ -75,6 +75,21 @@ std::map<std::string, Ops> interpreted_ops_from_json(const std::filesystem::path
     if (counts == entry->end() || !counts->is_object()) throw std::runtime_error(where + ": missing or not an object");
     out[f] = Ops{count(*counts, "mul", where), count(*counts, "add", where), count(*counts, "div", where),
                  count(*counts, "sin", where), count(*counts, "cos", where)};
+  }
+  // Every other entry with complete interpreted counts, by its function name (the dynamics
+  // family, the Lagrange-Euler terms, the regressor, ...); an entry without them is skipped.
+  for (const nlohmann::json& e : *functions) {
+    const auto name = e.is_object() ? e.find("function") : e.end();
+    if (name == e.end() || !name->is_string()) continue;
+    const auto counts = e.find("interpreted");
+    if (counts == e.end() || !counts->is_object()) continue;
+    try {
+      const std::string where = "\"" + name->get<std::string>() + "\" \"interpreted\"";
+      const Ops ops{count(*counts, "mul", where), count(*counts, "add", where), count(*counts, "div", where),
+                    count(*counts, "sin", where), count(*counts, "cos", where)};
+      if (ops.mul + ops.add + ops.div + ops.sin + ops.cos > 0) out.emplace(name->get<std::string>(), ops);
+    } catch (const std::runtime_error&) {
+    }
   }
   return out;
 }

@@ -120,11 +120,11 @@ std::string settings_line(const Report& r) {
 
 std::string markdown(const Report& r) {
   const Machine& m = r.machine;
-  std::string out = fmt::format("# dyngen-bench: inverse dynamics of {}\n\n", r.robot);
+  std::string out = fmt::format("# dyngen-bench: dynamics of {}\n\n", r.robot);
   out += fmt::format("- robot file: {}\n- CPU: {}, {} logical CPUs\n- compiler: {}; timed code {}\n- libraries: {}\n- method: {}\n\n",
                      r.robot_file, m.cpu, m.logical_cpus, m.compiler, m.flags, m.libraries, settings_line(r));
   out += "ops: mul/add/sin/cos from the `// ops:` comment above each generated function "
-         "(interpreted: from --ops JSON when given). \"in kind\": a torque row over the improved N-E "
+         "(interpreted: from --ops JSON when given, by formulation or by the function the row is named after). \"in kind\": a torque row over the improved N-E "
          "of the same kind. paper: Table-2 run time over improved N-E (IBM PC/XT).\n\n";
   out += "| benchmark | kind | ns/call (median) | x gen. improved N-E | mul | add | sin | cos | allocs/call | in kind | paper Table-2 |\n";
   out += "|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n";
@@ -268,7 +268,7 @@ std::string svg(const Report& r) {
       "<rect width=\"{0}\" height=\"{1}\" fill=\"#ffffff\"/>\n",
       width, height);
   o += fmt::format("<text x=\"{}\" y=\"30\" font-size=\"18\" font-weight=\"bold\">{}</text>\n", 20,
-                   xml("dyngen-bench: inverse dynamics of " + r.robot + ", time per call (log scale)"));
+                   xml("dyngen-bench: dynamics of " + r.robot + ", time per call (log scale)"));
   o += fmt::format("<text x=\"20\" y=\"52\" font-size=\"12\" fill=\"#333333\">{}</text>\n",
                    xml(fmt::format("{}, {} logical CPUs; {}, {}; median CPU time, {} random states", r.machine.cpu,
                                    r.machine.logical_cpus, r.machine.compiler, r.machine.flags, r.states)));

@@ -3,7 +3,7 @@
 // formulation  improved Newton-Euler, link frames (paper section V): runtime/include/dyngen/improved_newton_euler.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
 // ops          445 mul, 385 add, 0 div, 6 sin, 6 cos
-// regenerate   dyngen generate robots/panda_mdh.toml --formulation improved_newton_euler --parameters runtime
+// regenerate   dyngen generate robots/panda_mdh.toml --formulation improved_newton_euler --extra forward_dynamics --parameters runtime
 #include "panda_mdh_dynamics_p.h"
 
 #include <cmath>

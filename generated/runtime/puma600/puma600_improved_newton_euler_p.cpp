@@ -3,7 +3,7 @@
 // formulation  improved Newton-Euler, link frames (paper section V): runtime/include/dyngen/improved_newton_euler.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
 // ops          378 mul, 325 add, 0 div, 5 sin, 5 cos
-// regenerate   dyngen generate robots/puma600.toml --formulation improved_newton_euler --parameters runtime
+// regenerate   dyngen generate robots/puma600.toml --formulation improved_newton_euler --extra forward_dynamics --parameters runtime
 #include "puma600_dynamics_p.h"
 
 #include <cmath>

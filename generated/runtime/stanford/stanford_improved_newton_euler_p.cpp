@@ -3,7 +3,7 @@
 // formulation  improved Newton-Euler, link frames (paper section V): runtime/include/dyngen/improved_newton_euler.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
 // ops          348 mul, 301 add, 0 div, 4 sin, 4 cos
-// regenerate   dyngen generate robots/stanford.toml --formulation improved_newton_euler --parameters runtime
+// regenerate   dyngen generate robots/stanford.toml --formulation improved_newton_euler --extra forward_dynamics --parameters runtime
 #include "stanford_dynamics_p.h"
 
 #include <cmath>
