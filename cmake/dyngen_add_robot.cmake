@@ -1,14 +1,17 @@
 # dyngen_add_robot(TARGET <lib> ROBOT <file>
-#                  [FORMULATIONS <name>...] [SCALAR double|float|both] [OPTIONS <arg>...])
+#                  [FORMULATIONS <name>...] [EXTRAS <name>...] [SCALAR double|float|both] [OPTIONS <arg>...])
 #
-# Makes the static library <lib> from the torque functions dyngen generates for <file>, with the
+# Makes the static library <lib> from the functions dyngen generates for <file>, with the
 # directory of <name>_dynamics.h as a PUBLIC include directory. The sources are regenerated at
-# build time whenever the robot file or dyngen changes. FORMULATIONS defaults to all of them,
-# SCALAR to both; OPTIONS are passed verbatim to `dyngen generate` (e.g. URDF's --base, --tip).
+# build time whenever the robot file or dyngen changes. FORMULATIONS defaults to the improved
+# Newton-Euler (the cheapest torque function), EXTRAS to the dynamics family (inertia bias
+# forward_dynamics derivatives: D, D^-1, h, g, C, forward dynamics and their derivatives; add
+# regressor, or give none), SCALAR to both; OPTIONS are passed verbatim to `dyngen generate`
+# (e.g. URDF's --base, --tip).
 include_guard(GLOBAL)
 
 function(dyngen_add_robot)
-  cmake_parse_arguments(PARSE_ARGV 0 arg "" "TARGET;ROBOT;SCALAR" "FORMULATIONS;OPTIONS")
+  cmake_parse_arguments(PARSE_ARGV 0 arg "" "TARGET;ROBOT;SCALAR" "FORMULATIONS;EXTRAS;OPTIONS")
   set(where "dyngen_add_robot(${arg_TARGET})")
   if(arg_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "${where}: unexpected arguments: ${arg_UNPARSED_ARGUMENTS}")
@@ -35,9 +38,18 @@ function(dyngen_add_robot)
     message(FATAL_ERROR "${where}: no dyngen::dyngen; call find_package(dyngen REQUIRED) first")
   endif()
 
+  if(NOT arg_FORMULATIONS)
+    set(arg_FORMULATIONS improved_newton_euler)
+  endif()
+  if(NOT arg_EXTRAS)
+    set(arg_EXTRAS inertia bias forward_dynamics derivatives)
+  endif()
   set(args ${arg_OPTIONS} --scalar ${arg_SCALAR})
   foreach(f IN LISTS arg_FORMULATIONS)
     list(APPEND args --formulation ${f})
+  endforeach()
+  foreach(e IN LISTS arg_EXTRAS)
+    list(APPEND args --extra ${e})
   endforeach()
 
   # The file names depend on the robot's name inside the file: ask dyngen now, and configure

@@ -27,13 +27,21 @@ export LSAN_OPTIONS="suppressions=$PWD/fuzz/lsan.supp:print_suppressions=0${LSAN
 
 status=0
 flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+# The generated code of a few arms only, which between them have both DH conventions, prismatic
+# joints, one joint, and a URDF chain: compiling every arm's straight-line code with the
+# sanitizers took most of CI's time and adds no coverage of the generator or the runtime, which
+# run in full (the plain build compiles and tests every arm).
+test_arms="puma600;mdh_prismatic;prismatic_first;one_joint;skew_arm"
 nice -n 10 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDYNGEN_BUILD_BENCH=OFF \
+  "-DDYNGEN_TEST_ARMS=$test_arms" \
   -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="$flags" -DCMAKE_SHARED_LINKER_FLAGS="$flags" -DCMAKE_MODULE_LINKER_FLAGS="$flags" ||
   status=$?
 ((status)) || nice -n 10 cmake --build "$build_dir" -j "$jobs" || status=$?
-# The firmware test cross-compiles for the target, where no sanitizer runs: the plain build has it.
-((status)) || nice -n 10 ctest --test-dir "$build_dir" --output-on-failure -j "$jobs" -E firmware_cortex_m4f ||
+# The firmware test cross-compiles for the target, where no sanitizer runs, and the drift test
+# regenerates every arm of robots/ twice to compare bytes: the plain build runs both.
+((status)) || nice -n 10 ctest --test-dir "$build_dir" --output-on-failure -j "$jobs" \
+  -E "firmware_cortex_m4f|generated_matches_committed_and_is_deterministic" ||
   status=$?
 
 shopt -s nullglob

@@ -9,8 +9,8 @@ find_package(dyngen 0.1 REQUIRED)
 # puma600_*).
 set(PUMA600_ROBOT_FILE "${CMAKE_CURRENT_SOURCE_DIR}/../../robots/puma600.toml" CACHE FILEPATH
     "The PUMA-600 robot file")
-dyngen_add_robot(TARGET puma600_dynamics ROBOT "${PUMA600_ROBOT_FILE}"
-                 FORMULATIONS improved_newton_euler lagrange_euler SCALAR both)
+# The defaults: the improved Newton-Euler torques and the dynamics family (D(q), forward dynamics, ...).
+dyngen_add_robot(TARGET puma600_dynamics ROBOT "${PUMA600_ROBOT_FILE}" SCALAR both)
 
 add_executable(controller main.cpp)
 set_target_properties(controller PROPERTIES CXX_STANDARD 17 CXX_EXTENSIONS OFF)

@@ -24,7 +24,7 @@ void desired(double t, double q[n], double qd[n], double qdd[n]) {
   }
 }
 
-// The simulated arm: D(q) qdd = tau - (h + g + b qd), with D from Lagrange-Euler and the bias
+// The simulated arm: D(q) qdd = tau - (h + g + b qd), with the generated D (composite rigid body) and the bias
 // h + g + b qd as the improved N-E torque at qdd = 0; solved by Cholesky (D is positive definite).
 bool forward_dynamics(const double q[n], const double qd[n], const double tau[n], double qdd[n]) {
   double D[n * n], bias[n], L[n * n] = {}, y[n];
