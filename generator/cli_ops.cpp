@@ -216,7 +216,9 @@ void print_table(const RobotDescription& robot, const std::vector<Row>& rows) {
       "the lagrange_euler_* rows are the paper's section II-4 terms. The regressor Y (the improved N-E once\n"
       "per parameter) and the base regressor\n"
       "(its independent columns; interpreted, the whole Y is computed); base_parameters is K pi;\n"
-      "forward_dynamics also divides once per joint (the JSON has the divisions); _p functions take the\n"
+      "inverse_inertia_matrix, forward_dynamics and its derivatives also divide once per joint (the JSON\n"
+      "has the divisions; the two that return a pivot status multiply once more per joint for its\n"
+      "threshold); _p functions take the\n"
       "parameters as an argument, as the interpreted code always does.\n");
 }
 

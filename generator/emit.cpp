@@ -264,7 +264,8 @@ std::string emit_function(const FunctionSpec& f, const SymbolTable& symbols, Sca
                         printer.print(f.program.outputs[k + static_cast<std::size_t>(f.pivots)]));
   }
   for (int j = 1; j <= f.pivots; ++j)
-    body += fmt::format("  if (!(pivot{} > {} * scale{} && pivot{} < {})) return {};\n", j, tolerance, j, j, huge, j);
+    body += fmt::format("  if (!(pivot{} > {} * scale{} && pivot{} < {})) return {};\n", j, tolerance, j, j, huge,
+                        f.pivots_tip_first ? f.pivots + 1 - j : j);
   if (f.pivots) body += "  return 0;\n";
   return fmt::format(fmt::runtime(templates::function), fmt::arg("description", f.description),
                      fmt::arg("ops", function_ops(f, symbols, trig).str()), fmt::arg("declaration",

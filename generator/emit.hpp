@@ -32,6 +32,7 @@ struct FunctionSpec {
   // their scales D_jj: the function returns int, 0 if each d_j is positive (above a rounding
   // threshold of D_jj) and finite, else the 1-based index of the first that is not.
   int pivots = 0;
+  bool pivots_tip_first = false;  // the pivots are joint n's first (articulated body): the index returned is the joint's
   int output_size() const {
     int k = 0;
     for (const Argument& a : outputs) k += a.size;

@@ -259,18 +259,19 @@ std::vector<FunctionSpec> record_extra(const RobotDescription& robot, const Symb
                          for (int i = 0; i < n; ++i) out.push_back(fd.pivots[i]);
                          for (int i = 0; i < n; ++i) out.push_back(fd.scales[i]);
                        } else {
-                         // Its pivots vanish at the same singular poses (at another joint), and are
-                         // compared with the same D_jj, which the check then costs.
+                         // Its pivots factorize D tip first: checked in that order, each compared
+                         // with its D_jj (which the check then costs), and reported by joint.
                          const ArticulatedBodyResult<Sym> fd = articulated_body(m, q_, qd_, tau_symbols());
                          const JointMatrix<Sym> D = composite_rigid_body_inertia(m, q_);
                          out = as_vector(fd.qdd);
-                         for (int i = 0; i < n; ++i) out.push_back(fd.pivots[i]);
-                         for (int i = 0; i < n; ++i) out.push_back(D(i, i));
+                         for (int i = n - 1; i >= 0; --i) out.push_back(fd.pivots[i]);
+                         for (int i = n - 1; i >= 0; --i) out.push_back(D(i, i));
                        }
                        return out;
                      })});
     specs.back().description += "; by the " + kForwardDynamicsAlgorithms[static_cast<std::size_t>(algorithm)];
     specs.back().pivots = n;
+    specs.back().pivots_tip_first = algorithm == 1;
   } else if (e == Extra::derivatives) {
     specs.push_back({name + "_inverse_dynamics_derivatives",
                      "d tau / dq and d tau / dqd, row-major, (i, j) = d tau_i / d x_j, friction included (viscous on "
@@ -399,11 +400,16 @@ std::vector<Unit> units(const RobotDescription& robot, const GenerateOptions& op
         throw ModelError("--extra regressor: the regressor has no parameters; generate it with --parameters baked");
       continue;
     }
-    if (e == Extra::forward_dynamics) {
+    if (e == Extra::forward_dynamics || e == Extra::inertia || e == Extra::derivatives) {
       if (const std::string why = singular_inertia(robot); !why.empty()) {
+        // Asked for by name, what cannot be made is an error: D^-1 (inertia) and the forward-dynamics
+        // derivatives (derivatives) too, not only the forward dynamics.
+        const char* what = e == Extra::forward_dynamics ? "no forward dynamics"
+                           : e == Extra::inertia        ? "no D^-1 (--extra inertia)"
+                                                        : "no forward-dynamics derivatives (--extra derivatives)";
         if (options.extras_requested)
-          throw ModelError(fmt::format("{}: no forward dynamics: {}", robot.source.empty() ? robot.name : robot.source, why));
-        continue;  // generate() says so
+          throw ModelError(fmt::format("{}: {}: {}", robot.source.empty() ? robot.name : robot.source, what, why));
+        if (e == Extra::forward_dynamics) continue;  // generate() says so; the others keep what needs no D^-1
       }
     }
     std::string t;

@@ -168,6 +168,9 @@ add_executable(dyngen_generated_tests test_generated.cpp test_generated_family.c
   ${CMAKE_CURRENT_BINARY_DIR}/generated_registry.cpp
   $<TARGET_OBJECTS:c99_headers>)
 target_compile_options(dyngen_generated_tests PRIVATE -Wall -Wextra)
+if(DYNGEN_TEST_ARMS)  # tests of the arms left out skip; otherwise a missing arm fails
+  target_compile_definitions(dyngen_generated_tests PRIVATE DYNGEN_TEST_ARMS_LIMITED)
+endif()
 target_compile_definitions(dyngen_generated_tests PRIVATE DYNGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   DYNGEN_GENERATED_DIR="${CMAKE_CURRENT_BINARY_DIR}/generated" DYNGEN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_include_directories(dyngen_generated_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${orocos_kdl_INCLUDE_DIRS})

@@ -235,6 +235,9 @@ else()
     list(APPEND failures "wrist: the pivot statuses at q5 = 0 (double, float) and at q5 = 0.7 are '${statuses}', not '6 6 6 6 0 0'")
   endif()
 endif()
+run(generate_singular_inertia_asked fail "massless.toml: no D.-1 [(]--extra inertia[)]: D[(]q[)] is singular" generate
+    "${WORK}/massless.toml" --out "${WORK}/massless3" --extra inertia --quiet)
+run(generate_singular_bias_asked ok "" generate "${WORK}/massless.toml" --out "${WORK}/massless4" --extra bias --quiet)
 run(generate_runtime_regressor fail "the regressor has no parameters" generate robots/puma600.toml --out "${WORK}/bad"
     --parameters runtime --extra regressor --quiet)
 

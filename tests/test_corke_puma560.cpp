@@ -71,7 +71,10 @@ TEST(CorkePuma560, GeneratedFunctionsGiveTheToolboxsRne) {
   const GeneratedArm* arm = nullptr;
   for (const GeneratedArm& a : generated_arms())
     if (a.name == "puma560") arm = &a;
+#ifdef DYNGEN_TEST_ARMS_LIMITED
   if (!arm) GTEST_SKIP() << "robots/puma560.toml's code is not built here (DYNGEN_TEST_ARMS)";
+#endif
+  ASSERT_NE(arm, nullptr) << "robots/puma560.toml is not among the generated arms";
   for (const Case& c : kCases)
     for (std::size_t f = 0; f < dyngen::kFormulations.size(); ++f) {
       std::array<double, 6> tau{};

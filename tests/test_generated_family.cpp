@@ -23,12 +23,14 @@ using namespace generated_support;
 using Mat = dyngen::JointMatrix<double>;
 
 constexpr int kStates = 1000;
-constexpr double kGenerated = 1e-10;  // generated double against interpreted, relative to the row's scale
-constexpr double kGeneratedSolve = 1e-11;  // the same through D^-1 (largest seen: 4e-14, the Panda)
+// Generated double against interpreted, relative to the row's scale; the largest seen is 4e-14
+// (through D^-1, the Panda), 7e-12 where an output is zero but for rounding (h of one joint).
+constexpr double kGenerated = 1e-10;
 // Float against double, relative to the row's full scale: the largest seen over every arm is
 // 1.0e-6 (dtau_dq, prismatic_first), and 1.6e-5 through D^-1 (forward dynamics, the Panda),
-// whose condition number amplifies float rounding. Each bound is about ten times that, so that a
-// 1% error anywhere fails.
+// whose condition number amplifies float rounding. Each bound is about ten times that: a 1% error
+// fails in every entry above 1e-3 (1e-2 through D^-1) of its row's largest, which holds for the
+// wrist's diagonal entries and torques (D_66 is the largest of D's row 6).
 constexpr double kFloat = 1e-5;
 constexpr double kFloatSolve = 1e-4;
 
@@ -156,7 +158,7 @@ TEST_P(GeneratedFamily, EqualsInterpretedAndHoldsTheIdentities) {
   }
   for (const Output* o : {&D, &h, &grav, &C, &dq, &dqd, &tau_sum, &Cqd, &le_D}) expect_within(*o, kGenerated, a.robot.name);
   // Through D^-1, whose condition number amplifies rounding.
-  for (const Output* o : {&Dinv, &qdd, &fq, &fqd, &ftau, &identity, &inverts}) expect_within(*o, kGeneratedSolve, a.robot.name);
+  for (const Output* o : {&Dinv, &qdd, &fq, &fqd, &ftau, &identity, &inverts}) expect_within(*o, kGenerated, a.robot.name);
 }
 
 // The float twins against the double functions, per row.
@@ -193,16 +195,16 @@ TEST_P(GeneratedFamily, FloatTwinsAgreeWithDoublePerRow) {
     both(grav, un, [&](double* o) { g.gravity(q.data(), o); }, [&](float* o) { f.gravity(qf.data(), o); });
     both(C, nn, [&](double* o) { g.coriolis_matrix(q.data(), qd.data(), o); },
          [&](float* o) { f.coriolis_matrix(qf.data(), qdf.data(), o); });
-    both(qdd, un, [&](double* o) { g.forward_dynamics(q.data(), qd.data(), tau_in.data(), o); },
-         [&](float* o) { f.forward_dynamics(qf.data(), qdf.data(), tauf.data(), o); });
+    both(qdd, un, [&](double* o) { EXPECT_EQ(g.forward_dynamics(q.data(), qd.data(), tau_in.data(), o), 0); },
+         [&](float* o) { EXPECT_EQ(f.forward_dynamics(qf.data(), qdf.data(), tauf.data(), o), 0); });
     std::vector<double> a1(nn), a2(nn), a3(nn);
     std::vector<float> b1(nn), b2(nn), b3(nn);
     g.inverse_dynamics_derivatives(q.data(), qd.data(), qdd_in.data(), a1.data(), a2.data());
     f.inverse_dynamics_derivatives(qf.data(), qdf.data(), qddf.data(), b1.data(), b2.data());
     dq.add(widen(b1), a1);
     dqd.add(widen(b2), a2);
-    g.forward_dynamics_derivatives(q.data(), qd.data(), tau_in.data(), a1.data(), a2.data(), a3.data());
-    f.forward_dynamics_derivatives(qf.data(), qdf.data(), tauf.data(), b1.data(), b2.data(), b3.data());
+    EXPECT_EQ(g.forward_dynamics_derivatives(q.data(), qd.data(), tau_in.data(), a1.data(), a2.data(), a3.data()), 0);
+    EXPECT_EQ(f.forward_dynamics_derivatives(qf.data(), qdf.data(), tauf.data(), b1.data(), b2.data(), b3.data()), 0);
     fq.add(widen(b1), a1);
     fqd.add(widen(b2), a2);
     ftau.add(widen(b3), a3);

@@ -146,7 +146,10 @@ TEST_P(UrdfArm, EveryFormulationInterpretedAndGeneratedMatchesKdlTree) {
   const dyngen::Model<double> model = dyngen::build_model<double>(robot);
   Oracle oracle(data(c.file), c.locks, robot);
   const GeneratedArm* built = generated(c.arm);
+#ifdef DYNGEN_TEST_ARMS_LIMITED
   if (!built) GTEST_SKIP() << c.arm << "'s code is not built here (DYNGEN_TEST_ARMS)";
+#endif
+  ASSERT_NE(built, nullptr) << c.arm << " is not among the generated arms";
   const GeneratedArm& g = *built;
   std::mt19937 rng(20261216);
   std::uniform_real_distribution<double> angle(-3.14159, 3.14159), rate(-2, 2), accel(-5, 5);

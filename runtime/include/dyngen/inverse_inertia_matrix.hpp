@@ -1,6 +1,7 @@
 // D(q)^-1: the composite-rigid-body D (composite_rigid_body.hpp), factorized as L diag(d) L^T and
-// inverted, L^-T diag(1/d) L^-1 (ldlt.hpp): O(n^3), which for the arms of this library
-// (n <= 10) costs less than the composite-rigid-body D it starts from.
+// inverted, L^-T diag(1/d) L^-1 (ldlt.hpp): O(n^3). Generated for the PUMA-600 the
+// factorization and inversion cost 155 multiplications beside D's 116. No pivot status: at a
+// singular D the entries are inf or NaN (the forward dynamics, which returns one, tells).
 #pragma once
 #include "dyngen/composite_rigid_body.hpp"
 #include "dyngen/ldlt.hpp"
