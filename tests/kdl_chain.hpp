@@ -1,6 +1,6 @@
 // An Orocos KDL chain built from a RobotDescription (the robot file as written), never from
 // dyngen's Model: the independent oracle of tests/test_oracle_kdl.cpp and the KDL row of
-// dyngen-bench. Header-only, no GoogleTest.
+// dyngen-bench (URDF chains too, from their C_i: test_dynamics_family.cpp). Header-only, no GoogleTest.
 //
 // KDL conventions, checked against the headers and pinned down by the analytic tests in
 // tests/test_oracle_kdl.cpp:
@@ -47,8 +47,25 @@ inline KDL::Joint kdl_joint(const dyngen::LinkDescription& l) {
   return KDL::Joint(l.joint == dyngen::JointType::revolute ? KDL::Joint::RotZ : KDL::Joint::TransZ);
 }
 
+/// A KDL chain of a URDF description (Convention::transforms): a fixed segment for the base
+/// rotation, then one segment per joint with f_tip = C_i and the inertia in frame i.
+inline KDL::Chain kdl_transforms_chain(const dyngen::RobotDescription& r) {
+  KDL::Chain c;
+  const auto& b = r.base_rotation;
+  c.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::Fixed),
+                            KDL::Frame(KDL::Rotation(b[0], b[1], b[2], b[3], b[4], b[5], b[6], b[7], b[8]))));
+  for (const dyngen::LinkDescription& l : r.links) {
+    const auto& R = l.R_C;
+    const KDL::Frame C(KDL::Rotation(R[0], R[1], R[2], R[3], R[4], R[5], R[6], R[7], R[8]),
+                       KDL::Vector(l.p_C[0], l.p_C[1], l.p_C[2]));
+    c.addSegment(KDL::Segment(kdl_joint(l), C, kdl_inertia(l)));
+  }
+  return c;
+}
+
 inline KDL::Chain kdl_chain(const dyngen::RobotDescription& r, CraigBuild craig = CraigBuild::fixed_segments) {
   using kdl_detail::radians;
+  if (r.convention == dyngen::Convention::transforms) return kdl_transforms_chain(r);
   KDL::Chain c;
   const int n = r.dof();
   auto row = [&](int i) -> const dyngen::LinkDescription& { return r.links[static_cast<std::size_t>(i)]; };

@@ -205,27 +205,11 @@ Mat rotors(const Model& m) {
 // ---------------------------------------------------------------------------------------------
 // 1. KDL's ChainDynParam
 
-/// A KDL chain of a URDF description (Convention::transforms): a fixed segment for the base
-/// rotation, then one segment per joint with f_tip = C_i and the inertia in frame i.
-KDL::Chain kdl_transforms_chain(const RobotDescription& r) {
-  KDL::Chain c;
-  const auto& b = r.base_rotation;
-  c.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::Fixed),
-                            KDL::Frame(KDL::Rotation(b[0], b[1], b[2], b[3], b[4], b[5], b[6], b[7], b[8]))));
-  for (const LinkDescription& l : r.links) {
-    const auto& R = l.R_C;
-    const KDL::Frame C(KDL::Rotation(R[0], R[1], R[2], R[3], R[4], R[5], R[6], R[7], R[8]),
-                       KDL::Vector(l.p_C[0], l.p_C[1], l.p_C[2]));
-    c.addSegment(KDL::Segment(kdl_joint(l), C, kdl_inertia(l)));
-  }
-  return c;
-}
-
 /// A chain and its ChainDynParam (which keeps a reference to the chain: not movable).
 class KdlDynamics {
  public:
   KdlDynamics(const RobotDescription& r, CraigBuild craig)
-      : chain_(r.convention == Convention::transforms ? kdl_transforms_chain(r) : kdl_chain(r, craig)),
+      : chain_(kdl_chain(r, craig)),
         solver_(chain_, KDL::Vector(r.gravity[0], r.gravity[1], r.gravity[2])),
         n_(r.dof()) {}
   KdlDynamics(const KdlDynamics&) = delete;
