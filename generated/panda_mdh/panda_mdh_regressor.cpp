@@ -2,14 +2,14 @@
 // source       robots/panda_mdh.toml  sha256 b9ab0e5e94fa9604b190d462523e87e6cc4cc85f96088352dc973b53bd7d5d00
 // formulation  regressor Y and base parameters: runtime/include/dyngen/regressor.hpp, base_parameters.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          1083 mul, 696 add, 0 div, 6 sin, 6 cos
+// ops          1050 mul, 692 add, 0 div, 6 sin, 6 cos
 // regenerate   dyngen generate robots/panda_mdh.toml
 #include "panda_mdh_dynamics.h"
 
 #include <cmath>
 
 // Y(q, qd, qdd), 7 x 98 row-major: tau = Y pi, pi as panda_mdh_parameters orders it
-// ops: 1083 mul, 696 add, 0 div, 6 sin, 6 cos
+// ops: 1050 mul, 692 add, 0 div, 6 sin, 6 cos
 extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const double qdd[7], double Y[686]) {
   (void)q;
   (void)qd;
@@ -46,708 +46,698 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   const double t3 = -qd[0] * qd[1];
   const double t4 = c2 * t3 - qdd[0] * s2;
   const double t5 = c2 * qdd[0] + s2 * t3;
-  const double t6 = -9.80665 * s2;
-  const double t7 = 9.80665 * c2;
+  const double t6 = t2 * t2;
+  const double t7 = qd[1] * qd[1];
+  const double t8 = t1 * t1;
+  const double t9 = qd[1] * t1;
+  const double t10 = t1 * t2;
+  const double t11 = qd[1] * t2;
+  const double t12 = -9.80665 * s2;
+  const double t13 = 9.80665 * c2;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t8 = qd[2] + t2;
-  const double t9 = c3 * t1 + qd[1] * s3;
-  const double t10 = s3 * t1 - c3 * qd[1];
-  const double t11 = qd[1] * qd[2] + t4;
-  const double t12 = qdd[1] - qd[2] * t1;
-  const double t13 = qdd[2] + t5;
-  const double t14 = c3 * t11 + s3 * t12;
-  const double t15 = s3 * t11 - c3 * t12;
-  const double t16 = 0.316 * t9 - 0.0825 * t8;
-  const double t17 = 0.0825 * t10;
-  const double t18 = 0.316 * t10;
-  const double t19 = c3 * t6 + t16 * t8 - 0.316 * t15 - t10 * t17;
-  const double t20 = 0.0825 * t15 + t7 - t10 * t18 - t16 * t9;
-  const double t21 = 0.316 * t14 + s3 * t6 + t17 * t9 + t18 * t8 - 0.0825 * t13;
+  const double t14 = qd[2] + t2;
+  const double t15 = c3 * t1 + qd[1] * s3;
+  const double t16 = s3 * t1 - c3 * qd[1];
+  const double t17 = qd[1] * qd[2] + t4;
+  const double t18 = qdd[1] - qd[2] * t1;
+  const double t19 = qdd[2] + t5;
+  const double t20 = c3 * t17 + s3 * t18;
+  const double t21 = s3 * t17 - c3 * t18;
+  const double t22 = t16 * t16;
+  const double t23 = t14 * t14;
+  const double t24 = t15 * t15;
+  const double t25 = t22 + t23 + t24;
+  const double t26 = t24 - t25;
+  const double t27 = t14 * t15;
+  const double t28 = t21 + t27;
+  const double t29 = t15 * t16;
+  const double t30 = t29 - t19;
+  const double t31 = t27 - t21;
+  const double t32 = t23 - t25;
+  const double t33 = t14 * t16;
+  const double t34 = t20 + t33;
+  const double t35 = t19 + t29;
+  const double t36 = t33 - t20;
+  const double t37 = t22 - t25;
+  const double t38 = 0.316 * t31;
+  const double t39 = 0.0825 * t28;
+  const double t40 = 0.316 * t34;
+  const double t41 = 0.0825 * t30;
+  const double t42 = 0.0825 * t26 + c3 * t12 + t38;
+  const double t43 = 0.316 * t32 + t13 + t39;
+  const double t44 = s3 * t12 + t40 + t41;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t22 = qd[3] + t10;
-  const double t23 = c4 * t9 + s4 * t8;
-  const double t24 = c4 * t8 - s4 * t9;
-  const double t25 = qd[3] * t8 + t14;
-  const double t26 = t13 - qd[3] * t9;
-  const double t27 = qdd[3] + t15;
-  const double t28 = c4 * t25 + s4 * t26;
-  const double t29 = c4 * t26 - s4 * t25;
-  const double t30 = 0.0825 * t22;
-  const double t31 = -0.0825 * t24;
-  const double t32 = c4 * t19 + s4 * t20 + t22 * t30 - t24 * t31;
-  const double t33 = t23 * t30 - 0.0825 * t29 - t21;
-  const double t34 = c4 * t20 + t23 * t31 - 0.0825 * t27 - s4 * t19;
+  const double t45 = qd[3] + t16;
+  const double t46 = c4 * t15 + s4 * t14;
+  const double t47 = c4 * t14 - s4 * t15;
+  const double t48 = qd[3] * t14 + t20;
+  const double t49 = t19 - qd[3] * t15;
+  const double t50 = qdd[3] + t21;
+  const double t51 = c4 * t48 + s4 * t49;
+  const double t52 = c4 * t49 - s4 * t48;
+  const double t53 = t47 * t47;
+  const double t54 = t45 * t45;
+  const double t55 = t46 * t46;
+  const double t56 = t53 + t54 + t55;
+  const double t57 = t55 - t56;
+  const double t58 = -t45 * t46;
+  const double t59 = t52 + t58;
+  const double t60 = t46 * t47;
+  const double t61 = t50 + t60;
+  const double t62 = t58 - t52;
+  const double t63 = t54 - t56;
+  const double t64 = -t45 * t47;
+  const double t65 = t51 + t64;
+  const double t66 = t60 - t50;
+  const double t67 = t64 - t51;
+  const double t68 = t53 - t56;
+  const double t69 = -0.0825 * t59;
+  const double t70 = -0.0825 * t61;
+  const double t71 = c4 * t42 + s4 * t43 - 0.0825 * t57;
+  const double t72 = t69 - t44;
+  const double t73 = c4 * t43 + t70 - s4 * t42;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t35 = qd[4] + t24;
-  const double t36 = c5 * t23 - s5 * t22;
-  const double t37 = c5 * t22 + s5 * t23;
-  const double t38 = t28 - qd[4] * t22;
-  const double t39 = -(qd[4] * t23 + t27);
-  const double t40 = qdd[4] + t29;
-  const double t41 = c5 * t38 + s5 * t39;
-  const double t42 = s5 * t38 - c5 * t39;
-  const double t43 = 0.384 * t36;
-  const double t44 = 0.384 * t37;
-  const double t45 = c5 * t32 + s5 * t33 + t35 * t43 - 0.384 * t42;
-  const double t46 = t34 - t36 * t43 - t37 * t44;
-  const double t47 = 0.384 * t41 + s5 * t32 + t35 * t44 - c5 * t33;
+  const double t74 = qd[4] + t47;
+  const double t75 = c5 * t46 - s5 * t45;
+  const double t76 = c5 * t45 + s5 * t46;
+  const double t77 = t51 - qd[4] * t45;
+  const double t78 = -(qd[4] * t46 + t50);
+  const double t79 = qdd[4] + t52;
+  const double t80 = c5 * t77 + s5 * t78;
+  const double t81 = s5 * t77 - c5 * t78;
+  const double t82 = t76 * t76;
+  const double t83 = t74 * t74;
+  const double t84 = t75 * t75;
+  const double t85 = t82 + t83 + t84;
+  const double t86 = t84 - t85;
+  const double t87 = t74 * t75;
+  const double t88 = t81 + t87;
+  const double t89 = t75 * t76;
+  const double t90 = t89 - t79;
+  const double t91 = t87 - t81;
+  const double t92 = t83 - t85;
+  const double t93 = t74 * t76;
+  const double t94 = t80 + t93;
+  const double t95 = t79 + t89;
+  const double t96 = t93 - t80;
+  const double t97 = t82 - t85;
+  const double t98 = 0.384 * t91;
+  const double t99 = 0.384 * t94;
+  const double t100 = c5 * t71 + s5 * t72 + t98;
+  const double t101 = 0.384 * t92 + t73;
+  const double t102 = s5 * t71 + t99 - c5 * t72;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t48 = qd[5] + t37;
-  const double t49 = c6 * t36 + s6 * t35;
-  const double t50 = s6 * t36 - c6 * t35;
-  const double t51 = qd[5] * t35 + t41;
-  const double t52 = t40 - qd[5] * t36;
-  const double t53 = qdd[5] + t42;
-  const double t54 = c6 * t51 + s6 * t52;
-  const double t55 = s6 * t51 - c6 * t52;
-  const double t56 = 0.088 * t48;
-  const double t57 = 0.088 * t50;
-  const double t58 = c6 * t45 + s6 * t46 - t48 * t56 - t50 * t57;
-  const double t59 = 0.088 * t55 + t47 + t49 * t56;
-  const double t60 = s6 * t45 + t49 * t57 - 0.088 * t53 - c6 * t46;
+  const double t103 = qd[5] + t76;
+  const double t104 = c6 * t75 + s6 * t74;
+  const double t105 = s6 * t75 - c6 * t74;
+  const double t106 = qd[5] * t74 + t80;
+  const double t107 = t79 - qd[5] * t75;
+  const double t108 = qdd[5] + t81;
+  const double t109 = c6 * t106 + s6 * t107;
+  const double t110 = s6 * t106 - c6 * t107;
+  const double t111 = t105 * t105;
+  const double t112 = t103 * t103;
+  const double t113 = t104 * t104;
+  const double t114 = t111 + t112 + t113;
+  const double t115 = t113 - t114;
+  const double t116 = t103 * t104;
+  const double t117 = t110 + t116;
+  const double t118 = t104 * t105;
+  const double t119 = t118 - t108;
+  const double t120 = t116 - t110;
+  const double t121 = t112 - t114;
+  const double t122 = t103 * t105;
+  const double t123 = t109 + t122;
+  const double t124 = t108 + t118;
+  const double t125 = t122 - t109;
+  const double t126 = t111 - t114;
+  const double t127 = 0.088 * t117;
+  const double t128 = 0.088 * t119;
+  const double t129 = 0.088 * t115 + c6 * t100 + s6 * t101;
+  const double t130 = t102 + t127;
+  const double t131 = s6 * t100 + t128 - c6 * t101;
   // ---- link 7, forward, V.1-V.8 ----
-  const double t61 = qd[6] + t50;
-  const double t62 = c7 * t49 + s7 * t48;
-  const double t63 = c7 * t48 - s7 * t49;
-  const double t64 = qd[6] * t48 + t54;
-  const double t65 = t53 - qd[6] * t49;
-  const double t66 = qdd[6] + t55;
-  const double t67 = c7 * t64 + s7 * t65;
-  const double t68 = c7 * t65 - s7 * t64;
-  const double t69 = c7 * t58 + s7 * t59;
-  const double t70 = c7 * t59 - s7 * t58;
-  // ---- link 2, forward, V.1-V.8 ----
-  const double t71 = t1 * t2;
-  const double t72 = -qd[1] * t1;
-  const double t73 = t2 * t2;
-  const double t74 = -qd[1] * qd[1];
-  // ---- link 2, forward, V.1-V.8 ----
-  const double t75 = -qd[1] * t2;
-  const double t76 = t1 * t1;
+  const double t132 = qd[6] + t105;
+  const double t133 = c7 * t104 + s7 * t103;
+  const double t134 = c7 * t103 - s7 * t104;
+  const double t135 = qd[6] * t103 + t109;
+  const double t136 = t108 - qd[6] * t104;
+  const double t137 = qdd[6] + t110;
+  const double t138 = c7 * t135 + s7 * t136;
+  const double t139 = c7 * t136 - s7 * t135;
+  const double t140 = t132 * t132;
+  const double t141 = t134 * t134;
+  const double t142 = t133 * t133;
+  const double t143 = t140 + t141 + t142;
+  const double t144 = t142 - t143;
+  const double t145 = t133 * t134;
+  const double t146 = t137 + t145;
+  const double t147 = t132 * t133;
+  const double t148 = t147 - t139;
+  const double t149 = t145 - t137;
+  const double t150 = t141 - t143;
+  const double t151 = t132 * t134;
+  const double t152 = t138 + t151;
+  const double t153 = t139 + t147;
+  const double t154 = t151 - t138;
+  const double t155 = t140 - t143;
+  const double t156 = c7 * t129 + s7 * t130;
+  const double t157 = c7 * t130 - s7 * t129;
   // ---- link 1, backward, V.9-V.11 ----
-  const double t77 = -c2 * t72;
+  const double t158 = c2 * t9;
   // ---- link 1, backward, V.9-V.11 ----
-  const double t78 = s2 * t75;
+  const double t159 = -s2 * t11;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t79 = 0.0825 * t20 - 0.316 * t19;
-  const double t80 = 0.0825 * t21;
-  const double t81 = 0.316 * t21;
-  // ---- link 3, forward, V.1-V.8 ----
-  const double t82 = t10 * t9;
-  const double t83 = -t8 * t9;
-  const double t84 = t10 * t10;
-  const double t85 = -t8 * t8;
-  const double t86 = t15 - t83;
-  const double t87 = t82 - t13;
+  const double t160 = 0.0825 * t43 - 0.316 * t42;
+  const double t161 = 0.0825 * t44;
+  const double t162 = 0.316 * t44;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t88 = 0.316 * t87;
-  const double t89 = -(0.0825 * t87 + t21);
-  const double t90 = 0.0825 * t86 + 0.316 * (t84 - t85) + t20;
-  // ---- link 3, forward, V.1-V.8 ----
-  const double t91 = -t10 * t8;
-  const double t92 = t9 * t9;
-  const double t93 = -(t15 + t83);
-  const double t94 = t14 - t91;
+  const double t163 = 0.316 * t30;
+  const double t164 = -(t41 + t44);
+  const double t165 = t39 + t43 - 0.316 * t26;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t95 = 0.0825 * t94;
-  const double t96 = 0.316 * t94 + t21;
-  const double t97 = -(0.0825 * (t84 + t92) + 0.316 * t93 + t19);
-  // ---- link 3, forward, V.1-V.8 ----
-  const double t98 = t85 - t92;
-  const double t99 = t13 + t82;
-  const double t100 = -(t14 + t91);
+  const double t166 = 0.0825 * t34;
+  const double t167 = t40 + t44;
+  const double t168 = 0.0825 * t32 - t38 - t42;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t101 = 0.0825 * t100 - 0.316 * t99;
-  const double t102 = 0.316 * t98 - t20;
-  const double t103 = t19 - 0.0825 * t98;
+  const double t169 = 0.0825 * t36 - 0.316 * t35;
+  const double t170 = 0.316 * t37 - t43;
+  const double t171 = t42 - 0.0825 * t37;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t104 = s3 * t83;
-  const double t105 = -c3 * t83;
+  const double t172 = -s3 * t27;
+  const double t173 = c3 * t27;
   // ---- link 1, backward, V.9-V.11 ----
-  const double t106 = -c2 * t82;
+  const double t174 = -c2 * t29;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t107 = t85 + t92;
+  const double t175 = t24 - t23;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t108 = t84 - t92;
+  const double t176 = t22 - t24;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t109 = c3 * t91;
-  const double t110 = s3 * t91;
+  const double t177 = -c3 * t33;
+  const double t178 = -s3 * t33;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t111 = -(t84 + t85);
+  const double t179 = t23 - t22;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t112 = -0.0825 * t33;
-  const double t113 = -0.0825 * t34;
+  const double t180 = -0.0825 * t72;
+  const double t181 = -0.0825 * t73;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t114 = -s4 * t34;
-  const double t115 = c4 * t34;
-  const double t116 = -(0.316 * t33 + s4 * t112);
-  const double t117 = c4 * t112 - t112;
-  const double t118 = 0.0825 * (s4 * t32 + t115) + t113 - 0.316 * (c4 * t32 + t114);
-  // ---- link 4, forward, V.1-V.8 ----
-  const double t119 = t23 * t24;
-  const double t120 = t22 * t23;
-  const double t121 = t24 * t24;
-  const double t122 = -t22 * t22;
-  const double t123 = t122 - t121;
-  const double t124 = t29 - t120;
-  const double t125 = t119 + t27;
+  const double t182 = -s4 * t73;
+  const double t183 = c4 * t73;
+  const double t184 = -(0.316 * t72 + s4 * t180);
+  const double t185 = c4 * t180 - t180;
+  const double t186 = 0.0825 * (s4 * t71 + t183) + t181 - 0.316 * (c4 * t71 + t182);
   // ---- link 4, backward, V.9-V.11 ----
-  const double t126 = -0.0825 * t124;
-  const double t127 = 0.0825 * t125 - t34;
-  const double t128 = t126 + t33;
+  const double t187 = -(t70 + t73);
+  const double t188 = t69 + t72;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t129 = -s4 * t125;
-  const double t130 = c4 * t125;
-  const double t131 = -(0.316 * t124 + s4 * t128);
-  const double t132 = c4 * t128 - t126;
-  const double t133 = 0.0825 * (s4 * t123 + t130) - 0.316 * (c4 * t123 + t129) - t127;
-  // ---- link 4, forward, V.1-V.8 ----
-  const double t134 = t22 * t24;
-  const double t135 = t23 * t23;
-  const double t136 = -(t121 + t135);
-  const double t137 = -(t120 + t29);
-  const double t138 = t28 - t134;
+  const double t189 = -s4 * t61;
+  const double t190 = c4 * t61;
+  const double t191 = -(0.316 * t59 + s4 * t188);
+  const double t192 = c4 * t188 - t69;
+  const double t193 = 0.0825 * (s4 * t57 + t190) - 0.316 * (c4 * t57 + t189) - t187;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t139 = -0.0825 * t136;
-  const double t140 = -0.0825 * t138;
-  const double t141 = t139 - t32;
+  const double t194 = -0.0825 * t63;
+  const double t195 = -0.0825 * t65;
+  const double t196 = t194 - t71;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t142 = t115 - 0.316 * t136 - s4 * t141;
-  const double t143 = c4 * t141 - t114 - t139;
-  const double t144 = 0.0825 * (c4 * t138 + s4 * t137) + t140 - 0.316 * (c4 * t137 - s4 * t138);
-  // ---- link 4, forward, V.1-V.8 ----
-  const double t145 = t122 - t135;
-  const double t146 = t119 - t27;
-  const double t147 = -(t134 + t28);
+  const double t197 = t183 - 0.316 * t63 - s4 * t196;
+  const double t198 = c4 * t196 - t182 - t194;
+  const double t199 = 0.0825 * (c4 * t65 + s4 * t62) + t195 - 0.316 * (c4 * t62 - s4 * t65);
   // ---- link 4, backward, V.9-V.11 ----
-  const double t148 = -0.0825 * t147;
-  const double t149 = 0.0825 * t145 + t32;
+  const double t200 = -0.0825 * t67;
+  const double t201 = 0.0825 * t68 + t71;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t150 = c4 * t146;
-  const double t151 = s4 * t146;
-  const double t152 = -(0.316 * t147 + c4 * t33 + s4 * t148);
-  const double t153 = c4 * t148 - s4 * t33 - t148;
-  const double t154 = 0.0825 * (c4 * t145 + t151) + 0.316 * (s4 * t145 - t150) - t149;
+  const double t202 = c4 * t66;
+  const double t203 = s4 * t66;
+  const double t204 = -(0.316 * t67 + c4 * t72 + s4 * t200);
+  const double t205 = c4 * t200 - s4 * t72 - t200;
+  const double t206 = 0.0825 * (c4 * t68 + t203) + 0.316 * (s4 * t68 - t202) - t201;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t155 = -s4 * t120;
-  const double t156 = c4 * t28 + t155;
-  const double t157 = c4 * t120;
-  const double t158 = s4 * t28 + t157;
+  const double t207 = s4 * t58;
+  const double t208 = c4 * t51 + t207;
+  const double t209 = -c4 * t58;
+  const double t210 = s4 * t51 + t209;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t159 = -s3 * t119;
-  const double t160 = c3 * t119;
+  const double t211 = -s3 * t60;
+  const double t212 = c3 * t60;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t161 = t122 + t135;
+  const double t213 = t55 - t54;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t162 = -(s4 * t161 + t130);
-  const double t163 = c4 * t161 + t129;
+  const double t214 = -(s4 * t213 + t190);
+  const double t215 = c4 * t213 + t189;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t164 = t121 - t135;
+  const double t216 = t53 - t55;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t165 = c4 * t124 + s4 * t147;
-  const double t166 = s4 * t124 - c4 * t147;
+  const double t217 = c4 * t59 + s4 * t67;
+  const double t218 = s4 * t59 - c4 * t67;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t167 = c4 * t134;
-  const double t168 = t167 - t155;
-  const double t169 = s4 * t134;
-  const double t170 = t169 - t157;
+  const double t219 = -c4 * t64;
+  const double t220 = t219 - t207;
+  const double t221 = -s4 * t64;
+  const double t222 = t221 - t209;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t171 = -(t121 + t122);
+  const double t223 = t54 - t53;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t172 = c4 * t171 - t151;
-  const double t173 = s4 * t171 + t150;
+  const double t224 = c4 * t223 - t203;
+  const double t225 = s4 * t223 + t202;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t174 = -(s4 * t29 + t167);
-  const double t175 = c4 * t29 - t169;
+  const double t226 = -(s4 * t52 + t219);
+  const double t227 = c4 * t52 - t221;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t176 = 0.384 * t45;
-  const double t177 = 0.384 * t47;
+  const double t228 = 0.384 * t100;
+  const double t229 = 0.384 * t102;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t178 = c5 * t45 + s5 * t47;
-  const double t179 = s5 * t45 - c5 * t47;
-  const double t180 = -0.0825 * t179;
-  const double t181 = c5 * t177 - s5 * t176;
-  const double t182 = 0.0825 * t46 + c5 * t176 + s5 * t177;
+  const double t230 = c5 * t100 + s5 * t102;
+  const double t231 = s5 * t100 - c5 * t102;
+  const double t232 = -0.0825 * t231;
+  const double t233 = c5 * t229 - s5 * t228;
+  const double t234 = 0.0825 * t101 + c5 * t228 + s5 * t229;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t183 = c4 * t181 - 0.316 * t179 - s4 * t180;
-  const double t184 = c4 * t180 + s4 * t181 - t180;
-  const double t185 = 0.0825 * (c4 * t46 + s4 * t178) - 0.316 * (c4 * t178 - s4 * t46) - t182;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t186 = t36 * t37;
-  const double t187 = -t35 * t36;
-  const double t188 = t37 * t37;
-  const double t189 = -t35 * t35;
-  const double t190 = t189 - t188;
-  const double t191 = t42 - t187;
-  const double t192 = t186 - t40;
+  const double t235 = c4 * t233 - 0.316 * t231 - s4 * t232;
+  const double t236 = c4 * t232 + s4 * t233 - t232;
+  const double t237 = 0.0825 * (c4 * t101 + s4 * t230) - 0.316 * (c4 * t230 - s4 * t101) - t234;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t193 = 0.384 * t192;
-  const double t194 = t46 - 0.384 * t190;
+  const double t238 = 0.384 * t90;
+  const double t239 = t101 - 0.384 * t86;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t195 = s5 * t192;
-  const double t196 = c5 * t190 + t195;
-  const double t197 = -c5 * t192;
-  const double t198 = s5 * t190 + t197;
-  const double t199 = -0.0825 * t198;
-  const double t200 = c5 * t193 + s5 * t194;
-  const double t201 = 0.0825 * t191 + s5 * t193 - c5 * t194;
-  const double t202 = t199 - t47;
+  const double t240 = s5 * t90;
+  const double t241 = c5 * t86 + t240;
+  const double t242 = -c5 * t90;
+  const double t243 = s5 * t86 + t242;
+  const double t244 = -0.0825 * t243;
+  const double t245 = c5 * t238 + s5 * t239;
+  const double t246 = 0.0825 * t88 + s5 * t238 - c5 * t239;
+  const double t247 = t244 - t102;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t203 = c4 * t200 - 0.316 * t198 - s4 * t202;
-  const double t204 = c4 * t202 + s4 * t200 - t199;
-  const double t205 = 0.0825 * (c4 * t191 + s4 * t196) - 0.316 * (c4 * t196 - s4 * t191) - t201;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t206 = -t35 * t37;
-  const double t207 = t36 * t36;
-  const double t208 = -(t188 + t207);
-  const double t209 = -(t187 + t42);
-  const double t210 = t41 - t206;
+  const double t248 = c4 * t245 - 0.316 * t243 - s4 * t247;
+  const double t249 = c4 * t247 + s4 * t245 - t244;
+  const double t250 = 0.0825 * (c4 * t88 + s4 * t241) - 0.316 * (c4 * t241 - s4 * t88) - t246;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t211 = 0.384 * t210 + t47;
-  const double t212 = -(0.384 * t209 + t45);
+  const double t251 = t102 + t99;
+  const double t252 = -(t100 + t98);
   // ---- link 4, backward, V.9-V.11 ----
-  const double t213 = c5 * t209 + s5 * t210;
-  const double t214 = s5 * t209 - c5 * t210;
-  const double t215 = -0.0825 * t214;
-  const double t216 = c5 * t211 + s5 * t212;
-  const double t217 = 0.0825 * t208 + s5 * t211 - c5 * t212;
+  const double t253 = c5 * t91 + s5 * t94;
+  const double t254 = s5 * t91 - c5 * t94;
+  const double t255 = -0.0825 * t254;
+  const double t256 = c5 * t251 + s5 * t252;
+  const double t257 = 0.0825 * t92 + s5 * t251 - c5 * t252;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t218 = c4 * t216 - 0.316 * t214 - s4 * t215;
-  const double t219 = c4 * t215 + s4 * t216 - t215;
-  const double t220 = 0.0825 * (c4 * t208 + s4 * t213) - 0.316 * (c4 * t213 - s4 * t208) - t217;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t221 = t189 - t207;
-  const double t222 = t186 + t40;
-  const double t223 = -(t206 + t41);
+  const double t258 = c4 * t256 - 0.316 * t254 - s4 * t255;
+  const double t259 = c4 * t255 + s4 * t256 - t255;
+  const double t260 = 0.0825 * (c4 * t92 + s4 * t253) - 0.316 * (c4 * t253 - s4 * t92) - t257;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t224 = 0.384 * t222;
-  const double t225 = 0.384 * t221 - t46;
+  const double t261 = 0.384 * t95;
+  const double t262 = 0.384 * t97 - t101;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t226 = c5 * t222;
-  const double t227 = s5 * t221 + t226;
-  const double t228 = s5 * t222;
-  const double t229 = t228 - c5 * t221;
-  const double t230 = -0.0825 * t229;
-  const double t231 = c5 * t225 - s5 * t224;
-  const double t232 = 0.0825 * t223 + c5 * t224 + s5 * t225;
-  const double t233 = t230 + t45;
+  const double t263 = c5 * t95;
+  const double t264 = s5 * t97 + t263;
+  const double t265 = s5 * t95;
+  const double t266 = t265 - c5 * t97;
+  const double t267 = -0.0825 * t266;
+  const double t268 = c5 * t262 - s5 * t261;
+  const double t269 = 0.0825 * t96 + c5 * t261 + s5 * t262;
+  const double t270 = t100 + t267;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t234 = c4 * t231 - 0.316 * t229 - s4 * t233;
-  const double t235 = c4 * t233 + s4 * t231 - t230;
-  const double t236 = 0.0825 * (c4 * t223 + s4 * t227) - 0.316 * (c4 * t227 - s4 * t223) - t232;
+  const double t271 = c4 * t268 - 0.316 * t266 - s4 * t270;
+  const double t272 = c4 * t270 + s4 * t268 - t267;
+  const double t273 = 0.0825 * (c4 * t96 + s4 * t264) - 0.316 * (c4 * t264 - s4 * t96) - t269;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t237 = s5 * t187;
-  const double t238 = c5 * t41 + t237;
-  const double t239 = -c5 * t187;
-  const double t240 = s5 * t41 + t239;
+  const double t274 = -s5 * t87;
+  const double t275 = c5 * t80 + t274;
+  const double t276 = c5 * t87;
+  const double t277 = s5 * t80 + t276;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t241 = -s4 * t186;
-  const double t242 = c4 * t238 + t241;
-  const double t243 = c4 * t186;
-  const double t244 = s4 * t238 + t243;
+  const double t278 = -s4 * t89;
+  const double t279 = c4 * t275 + t278;
+  const double t280 = c4 * t89;
+  const double t281 = s4 * t275 + t280;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t245 = t189 + t207;
+  const double t282 = t84 - t83;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t246 = s5 * t245 + t197;
-  const double t247 = -(c5 * t245 + t195);
+  const double t283 = s5 * t282 + t242;
+  const double t284 = -(c5 * t282 + t240);
   // ---- link 3, backward, V.9-V.11 ----
-  const double t248 = c4 * t246 - s4 * t210;
-  const double t249 = c4 * t210 + s4 * t246;
+  const double t285 = c4 * t283 - s4 * t94;
+  const double t286 = c4 * t94 + s4 * t283;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t250 = t188 - t207;
+  const double t287 = t82 - t84;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t251 = c5 * t191 - s5 * t223;
-  const double t252 = c5 * t223 + s5 * t191;
+  const double t288 = c5 * t88 - s5 * t96;
+  const double t289 = c5 * t96 + s5 * t88;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t253 = c4 * t251 - s4 * t250;
-  const double t254 = c4 * t250 + s4 * t251;
+  const double t290 = c4 * t288 - s4 * t287;
+  const double t291 = c4 * t287 + s4 * t288;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t255 = c5 * t206;
-  const double t256 = t255 - t237;
-  const double t257 = s5 * t206;
-  const double t258 = t257 - t239;
+  const double t292 = -c5 * t93;
+  const double t293 = t292 - t274;
+  const double t294 = -s5 * t93;
+  const double t295 = t294 - t276;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t259 = c4 * t256 - s4 * t40;
-  const double t260 = c4 * t40 + s4 * t256;
+  const double t296 = c4 * t293 - s4 * t79;
+  const double t297 = c4 * t79 + s4 * t293;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t261 = -(t188 + t189);
+  const double t298 = t83 - t82;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t262 = c5 * t261 + t228;
-  const double t263 = s5 * t261 - t226;
+  const double t299 = c5 * t298 + t265;
+  const double t300 = s5 * t298 - t263;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t264 = c4 * t262 + s4 * t209;
-  const double t265 = s4 * t262 - c4 * t209;
+  const double t301 = c4 * t299 + s4 * t91;
+  const double t302 = s4 * t299 - c4 * t91;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t266 = s5 * t42 - t255;
-  const double t267 = -(c5 * t42 + t257);
+  const double t303 = s5 * t81 - t292;
+  const double t304 = -(c5 * t81 + t294);
   // ---- link 3, backward, V.9-V.11 ----
-  const double t268 = c4 * t266 - t241;
-  const double t269 = s4 * t266 - t243;
+  const double t305 = c4 * t303 - t278;
+  const double t306 = s4 * t303 - t280;
   // ---- link 6, backward, V.9-V.11 ----
-  const double t270 = 0.088 * t59;
-  const double t271 = 0.088 * t60;
+  const double t307 = 0.088 * t130;
+  const double t308 = 0.088 * t131;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t272 = s6 * t60;
-  const double t273 = c6 * t58 + t272;
-  const double t274 = -c6 * t60;
-  const double t275 = s6 * t58 + t274;
-  const double t276 = -c6 * t270;
-  const double t277 = 0.384 * t59 + s6 * t270;
-  const double t278 = -(0.384 * t273 + t271);
+  const double t309 = s6 * t131;
+  const double t310 = c6 * t129 + t309;
+  const double t311 = -c6 * t131;
+  const double t312 = s6 * t129 + t311;
+  const double t313 = -c6 * t307;
+  const double t314 = 0.384 * t130 + s6 * t307;
+  const double t315 = -(0.384 * t310 + t308);
   // ---- link 4, backward, V.9-V.11 ----
-  const double t279 = c5 * t273 + s5 * t59;
-  const double t280 = s5 * t273 - c5 * t59;
-  const double t281 = -0.0825 * t280;
-  const double t282 = c5 * t277 + s5 * t278;
-  const double t283 = 0.0825 * t275 + s5 * t277 - c5 * t278;
-  const double t284 = t276 + t281;
+  const double t316 = c5 * t310 + s5 * t130;
+  const double t317 = s5 * t310 - c5 * t130;
+  const double t318 = -0.0825 * t317;
+  const double t319 = c5 * t314 + s5 * t315;
+  const double t320 = 0.0825 * t312 + s5 * t314 - c5 * t315;
+  const double t321 = t313 + t318;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t285 = c4 * t282 - 0.316 * t280 - s4 * t284;
-  const double t286 = c4 * t284 + s4 * t282 - t281;
-  const double t287 = 0.0825 * (c4 * t275 + s4 * t279) - 0.316 * (c4 * t279 - s4 * t275) - t283;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t288 = t49 * t50;
-  const double t289 = -t48 * t49;
-  const double t290 = t50 * t50;
-  const double t291 = -t48 * t48;
-  const double t292 = t291 - t290;
-  const double t293 = t55 - t289;
-  const double t294 = t288 - t53;
+  const double t322 = c4 * t319 - 0.316 * t317 - s4 * t321;
+  const double t323 = c4 * t321 + s4 * t319 - t318;
+  const double t324 = 0.0825 * (c4 * t312 + s4 * t316) - 0.316 * (c4 * t316 - s4 * t312) - t320;
   // ---- link 6, backward, V.9-V.11 ----
-  const double t295 = -(0.088 * t294 + t60);
-  const double t296 = 0.088 * t293 + t59;
+  const double t325 = -(t128 + t131);
+  const double t326 = t127 + t130;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t297 = s6 * t294;
-  const double t298 = c6 * t292 + t297;
-  const double t299 = -c6 * t294;
-  const double t300 = s6 * t292 + t299;
-  const double t301 = -c6 * t296;
-  const double t302 = 0.384 * t293 + s6 * t296;
-  const double t303 = t295 - 0.384 * t298;
+  const double t327 = s6 * t119;
+  const double t328 = c6 * t115 + t327;
+  const double t329 = -c6 * t119;
+  const double t330 = s6 * t115 + t329;
+  const double t331 = -c6 * t326;
+  const double t332 = 0.384 * t117 + s6 * t326;
+  const double t333 = t325 - 0.384 * t328;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t304 = c5 * t298 + s5 * t293;
-  const double t305 = s5 * t298 - c5 * t293;
-  const double t306 = -0.0825 * t305;
-  const double t307 = c5 * t302 + s5 * t303;
-  const double t308 = 0.0825 * t300 + s5 * t302 - c5 * t303;
-  const double t309 = t301 + t306;
+  const double t334 = c5 * t328 + s5 * t117;
+  const double t335 = s5 * t328 - c5 * t117;
+  const double t336 = -0.0825 * t335;
+  const double t337 = c5 * t332 + s5 * t333;
+  const double t338 = 0.0825 * t330 + s5 * t332 - c5 * t333;
+  const double t339 = t331 + t336;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t310 = c4 * t307 - 0.316 * t305 - s4 * t309;
-  const double t311 = c4 * t309 + s4 * t307 - t306;
-  const double t312 = 0.0825 * (c4 * t300 + s4 * t304) - 0.316 * (c4 * t304 - s4 * t300) - t308;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t313 = -t48 * t50;
-  const double t314 = t49 * t49;
-  const double t315 = -(t290 + t314);
-  const double t316 = -(t289 + t55);
-  const double t317 = t54 - t313;
+  const double t340 = c4 * t337 - 0.316 * t335 - s4 * t339;
+  const double t341 = c4 * t339 + s4 * t337 - t336;
+  const double t342 = 0.0825 * (c4 * t330 + s4 * t334) - 0.316 * (c4 * t334 - s4 * t330) - t338;
   // ---- link 6, backward, V.9-V.11 ----
-  const double t318 = 0.088 * t317;
-  const double t319 = 0.088 * t315 - t58;
+  const double t343 = 0.088 * t123;
+  const double t344 = 0.088 * t121 - t129;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t320 = c6 * t316 + s6 * t317;
-  const double t321 = s6 * t316 - c6 * t317;
-  const double t322 = t272 - c6 * t319;
-  const double t323 = 0.384 * t315 + s6 * t319 - t274;
-  const double t324 = -(0.384 * t320 + t318);
+  const double t345 = c6 * t120 + s6 * t123;
+  const double t346 = s6 * t120 - c6 * t123;
+  const double t347 = t309 - c6 * t344;
+  const double t348 = 0.384 * t121 + s6 * t344 - t311;
+  const double t349 = -(0.384 * t345 + t343);
   // ---- link 4, backward, V.9-V.11 ----
-  const double t325 = c5 * t320 + s5 * t315;
-  const double t326 = s5 * t320 - c5 * t315;
-  const double t327 = -0.0825 * t326;
-  const double t328 = c5 * t323 + s5 * t324;
-  const double t329 = 0.0825 * t321 + s5 * t323 - c5 * t324;
-  const double t330 = t322 + t327;
+  const double t350 = c5 * t345 + s5 * t121;
+  const double t351 = s5 * t345 - c5 * t121;
+  const double t352 = -0.0825 * t351;
+  const double t353 = c5 * t348 + s5 * t349;
+  const double t354 = 0.0825 * t346 + s5 * t348 - c5 * t349;
+  const double t355 = t347 + t352;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t331 = c4 * t328 - 0.316 * t326 - s4 * t330;
-  const double t332 = c4 * t330 + s4 * t328 - t327;
-  const double t333 = 0.0825 * (c4 * t321 + s4 * t325) - 0.316 * (c4 * t325 - s4 * t321) - t329;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t334 = t291 - t314;
-  const double t335 = t288 + t53;
-  const double t336 = -(t313 + t54);
+  const double t356 = c4 * t353 - 0.316 * t351 - s4 * t355;
+  const double t357 = c4 * t355 + s4 * t353 - t352;
+  const double t358 = 0.0825 * (c4 * t346 + s4 * t350) - 0.316 * (c4 * t350 - s4 * t346) - t354;
   // ---- link 6, backward, V.9-V.11 ----
-  const double t337 = 0.088 * t336;
-  const double t338 = t58 - 0.088 * t334;
+  const double t359 = 0.088 * t125;
+  const double t360 = t129 - 0.088 * t126;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t339 = c6 * t335;
-  const double t340 = s6 * t334 + t339;
-  const double t341 = s6 * t335;
-  const double t342 = t341 - c6 * t334;
-  const double t343 = -(c6 * t337 + s6 * t59);
-  const double t344 = 0.384 * t336 + s6 * t337 - c6 * t59;
-  const double t345 = t338 - 0.384 * t340;
+  const double t361 = c6 * t124;
+  const double t362 = s6 * t126 + t361;
+  const double t363 = s6 * t124;
+  const double t364 = t363 - c6 * t126;
+  const double t365 = -(c6 * t359 + s6 * t130);
+  const double t366 = 0.384 * t125 + s6 * t359 - c6 * t130;
+  const double t367 = t360 - 0.384 * t362;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t346 = c5 * t340 + s5 * t336;
-  const double t347 = s5 * t340 - c5 * t336;
-  const double t348 = -0.0825 * t347;
-  const double t349 = c5 * t344 + s5 * t345;
-  const double t350 = 0.0825 * t342 + s5 * t344 - c5 * t345;
-  const double t351 = t343 + t348;
+  const double t368 = c5 * t362 + s5 * t125;
+  const double t369 = s5 * t362 - c5 * t125;
+  const double t370 = -0.0825 * t369;
+  const double t371 = c5 * t366 + s5 * t367;
+  const double t372 = 0.0825 * t364 + s5 * t366 - c5 * t367;
+  const double t373 = t365 + t370;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t352 = c4 * t349 - 0.316 * t347 - s4 * t351;
-  const double t353 = c4 * t351 + s4 * t349 - t348;
-  const double t354 = 0.0825 * (c4 * t342 + s4 * t346) - 0.316 * (c4 * t346 - s4 * t342) - t350;
+  const double t374 = c4 * t371 - 0.316 * t369 - s4 * t373;
+  const double t375 = c4 * t373 + s4 * t371 - t370;
+  const double t376 = 0.0825 * (c4 * t364 + s4 * t368) - 0.316 * (c4 * t368 - s4 * t364) - t372;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t355 = s6 * t289;
-  const double t356 = c6 * t54 + t355;
-  const double t357 = -c6 * t289;
-  const double t358 = s6 * t54 + t357;
+  const double t377 = -s6 * t116;
+  const double t378 = c6 * t109 + t377;
+  const double t379 = c6 * t116;
+  const double t380 = s6 * t109 + t379;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t359 = s5 * t288;
-  const double t360 = c5 * t356 + t359;
-  const double t361 = -c5 * t288;
-  const double t362 = s5 * t356 + t361;
+  const double t381 = s5 * t118;
+  const double t382 = c5 * t378 + t381;
+  const double t383 = -c5 * t118;
+  const double t384 = s5 * t378 + t383;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t363 = c4 * t360 - s4 * t358;
-  const double t364 = c4 * t358 + s4 * t360;
+  const double t385 = c4 * t382 - s4 * t380;
+  const double t386 = c4 * t380 + s4 * t382;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t365 = t291 + t314;
+  const double t387 = t113 - t112;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t366 = s6 * t365 + t299;
-  const double t367 = -(c6 * t365 + t297);
+  const double t388 = s6 * t387 + t329;
+  const double t389 = -(c6 * t387 + t327);
   // ---- link 4, backward, V.9-V.11 ----
-  const double t368 = c5 * t366 + s5 * t317;
-  const double t369 = s5 * t366 - c5 * t317;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t370 = c4 * t368 - s4 * t367;
-  const double t371 = c4 * t367 + s4 * t368;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t372 = t290 - t314;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t373 = c6 * t293 - s6 * t336;
-  const double t374 = c6 * t336 + s6 * t293;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t375 = c5 * t373 + s5 * t372;
-  const double t376 = s5 * t373 - c5 * t372;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t377 = c4 * t375 - s4 * t374;
-  const double t378 = c4 * t374 + s4 * t375;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t379 = c6 * t313;
-  const double t380 = t379 - t355;
-  const double t381 = s6 * t313;
-  const double t382 = t381 - t357;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t383 = c5 * t380 + s5 * t53;
-  const double t384 = s5 * t380 - c5 * t53;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t385 = c4 * t383 - s4 * t382;
-  const double t386 = c4 * t382 + s4 * t383;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t387 = -(t290 + t291);
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t388 = c6 * t387 + t341;
-  const double t389 = s6 * t387 - t339;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t390 = c5 * t388 - s5 * t316;
-  const double t391 = c5 * t316 + s5 * t388;
+  const double t390 = c5 * t388 + s5 * t123;
+  const double t391 = s5 * t388 - c5 * t123;
   // ---- link 3, backward, V.9-V.11 ----
   const double t392 = c4 * t390 - s4 * t389;
   const double t393 = c4 * t389 + s4 * t390;
+  // ---- link 6, forward, V.1-V.8 ----
+  const double t394 = t111 - t113;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t394 = s6 * t55 - t379;
-  const double t395 = -(c6 * t55 + t381);
+  const double t395 = c6 * t117 - s6 * t125;
+  const double t396 = c6 * t125 + s6 * t117;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t396 = c5 * t394 - t359;
-  const double t397 = s5 * t394 - t361;
+  const double t397 = c5 * t395 + s5 * t394;
+  const double t398 = s5 * t395 - c5 * t394;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t398 = c4 * t396 - s4 * t395;
-  const double t399 = c4 * t395 + s4 * t396;
+  const double t399 = c4 * t397 - s4 * t396;
+  const double t400 = c4 * t396 + s4 * t397;
+  // ---- link 5, backward, V.9-V.11 ----
+  const double t401 = -c6 * t122;
+  const double t402 = t401 - t377;
+  const double t403 = -s6 * t122;
+  const double t404 = t403 - t379;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t405 = c5 * t402 + s5 * t108;
+  const double t406 = s5 * t402 - c5 * t108;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t407 = c4 * t405 - s4 * t404;
+  const double t408 = c4 * t404 + s4 * t405;
+  // ---- link 6, forward, V.1-V.8 ----
+  const double t409 = t112 - t111;
+  // ---- link 5, backward, V.9-V.11 ----
+  const double t410 = c6 * t409 + t363;
+  const double t411 = s6 * t409 - t361;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t412 = c5 * t410 - s5 * t120;
+  const double t413 = c5 * t120 + s5 * t410;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t414 = c4 * t412 - s4 * t411;
+  const double t415 = c4 * t411 + s4 * t412;
+  // ---- link 5, backward, V.9-V.11 ----
+  const double t416 = s6 * t110 - t401;
+  const double t417 = -(c6 * t110 + t403);
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t418 = c5 * t416 - t381;
+  const double t419 = s5 * t416 - t383;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t420 = c4 * t418 - s4 * t417;
+  const double t421 = c4 * t417 + s4 * t418;
   // ---- link 6, backward, V.9-V.11 ----
-  const double t400 = c7 * t69 - s7 * t70;
-  const double t401 = c7 * t70 + s7 * t69;
-  const double t402 = 0.088 * t401;
+  const double t422 = c7 * t156 - s7 * t157;
+  const double t423 = c7 * t157 + s7 * t156;
+  const double t424 = 0.088 * t423;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t403 = c6 * t400 + t272;
-  const double t404 = s6 * t400 + t274;
-  const double t405 = -c6 * t402;
-  const double t406 = 0.384 * t401 + s6 * t402;
-  const double t407 = -(0.384 * t403 + t271);
+  const double t425 = c6 * t422 + t309;
+  const double t426 = s6 * t422 + t311;
+  const double t427 = -c6 * t424;
+  const double t428 = 0.384 * t423 + s6 * t424;
+  const double t429 = -(0.384 * t425 + t308);
   // ---- link 4, backward, V.9-V.11 ----
-  const double t408 = c5 * t403 + s5 * t401;
-  const double t409 = s5 * t403 - c5 * t401;
-  const double t410 = -0.0825 * t409;
-  const double t411 = c5 * t406 + s5 * t407;
-  const double t412 = 0.0825 * t404 + s5 * t406 - c5 * t407;
-  const double t413 = t405 + t410;
+  const double t430 = c5 * t425 + s5 * t423;
+  const double t431 = s5 * t425 - c5 * t423;
+  const double t432 = -0.0825 * t431;
+  const double t433 = c5 * t428 + s5 * t429;
+  const double t434 = 0.0825 * t426 + s5 * t428 - c5 * t429;
+  const double t435 = t427 + t432;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t414 = c4 * t411 - 0.316 * t409 - s4 * t413;
-  const double t415 = c4 * t413 + s4 * t411 - t410;
-  const double t416 = 0.0825 * (c4 * t404 + s4 * t408) - 0.316 * (c4 * t408 - s4 * t404) - t412;
+  const double t436 = c4 * t433 - 0.316 * t431 - s4 * t435;
+  const double t437 = c4 * t435 + s4 * t433 - t432;
+  const double t438 = 0.0825 * (c4 * t426 + s4 * t430) - 0.316 * (c4 * t430 - s4 * t426) - t434;
+  // ---- link 6, backward, V.9-V.11 ----
+  const double t439 = -s7 * t146;
+  const double t440 = c7 * t144 + t439;
+  const double t441 = c7 * t146;
+  const double t442 = s7 * t144 + t441;
+  const double t443 = s7 * t131;
+  const double t444 = -c7 * t131;
+  const double t445 = t444 - 0.088 * t148;
+  const double t446 = 0.088 * t442 + t157;
+  // ---- link 5, backward, V.9-V.11 ----
+  const double t447 = c6 * t440 + s6 * t148;
+  const double t448 = s6 * t440 - c6 * t148;
+  const double t449 = s6 * t443 - c6 * t446;
+  const double t450 = 0.384 * t442 + c6 * t443 + s6 * t446;
+  const double t451 = t445 - 0.384 * t447;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t452 = c5 * t447 + s5 * t442;
+  const double t453 = s5 * t447 - c5 * t442;
+  const double t454 = -0.0825 * t453;
+  const double t455 = c5 * t450 + s5 * t451;
+  const double t456 = 0.0825 * t448 + s5 * t450 - c5 * t451;
+  const double t457 = t449 + t454;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t458 = c4 * t455 - 0.316 * t453 - s4 * t457;
+  const double t459 = c4 * t457 + s4 * t455 - t454;
+  const double t460 = 0.0825 * (c4 * t448 + s4 * t452) - 0.316 * (c4 * t452 - s4 * t448) - t456;
+  // ---- link 6, backward, V.9-V.11 ----
+  const double t461 = c7 * t149;
+  const double t462 = t461 - s7 * t150;
+  const double t463 = s7 * t149;
+  const double t464 = c7 * t150 + t463;
+  const double t465 = t443 - 0.088 * t152;
+  const double t466 = 0.088 * t464 - t156;
+  // ---- link 5, backward, V.9-V.11 ----
+  const double t467 = c6 * t462 + s6 * t152;
+  const double t468 = s6 * t462 - c6 * t152;
+  const double t469 = -(c6 * t466 + s6 * t444);
+  const double t470 = 0.384 * t464 + s6 * t466 - c6 * t444;
+  const double t471 = t465 - 0.384 * t467;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t472 = c5 * t467 + s5 * t464;
+  const double t473 = s5 * t467 - c5 * t464;
+  const double t474 = -0.0825 * t473;
+  const double t475 = c5 * t470 + s5 * t471;
+  const double t476 = 0.0825 * t468 + s5 * t470 - c5 * t471;
+  const double t477 = t469 + t474;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t478 = c4 * t475 - 0.316 * t473 - s4 * t477;
+  const double t479 = c4 * t477 + s4 * t475 - t474;
+  const double t480 = 0.0825 * (c4 * t468 + s4 * t472) - 0.316 * (c4 * t472 - s4 * t468) - t476;
+  // ---- link 6, backward, V.9-V.11 ----
+  const double t481 = c7 * t153 - s7 * t154;
+  const double t482 = c7 * t154 + s7 * t153;
+  const double t483 = 0.088 * t482;
+  const double t484 = t422 - 0.088 * t155;
+  // ---- link 5, backward, V.9-V.11 ----
+  const double t485 = c6 * t481 + s6 * t155;
+  const double t486 = s6 * t481 - c6 * t155;
+  const double t487 = -(c6 * t483 + s6 * t423);
+  const double t488 = 0.384 * t482 + s6 * t483 - c6 * t423;
+  const double t489 = t484 - 0.384 * t485;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t490 = c5 * t485 + s5 * t482;
+  const double t491 = s5 * t485 - c5 * t482;
+  const double t492 = -0.0825 * t491;
+  const double t493 = c5 * t488 + s5 * t489;
+  const double t494 = 0.0825 * t486 + s5 * t488 - c5 * t489;
+  const double t495 = t487 + t492;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t496 = c4 * t493 - 0.316 * t491 - s4 * t495;
+  const double t497 = c4 * t495 + s4 * t493 - t492;
+  const double t498 = 0.0825 * (c4 * t486 + s4 * t490) - 0.316 * (c4 * t490 - s4 * t486) - t494;
+  // ---- link 6, backward, V.9-V.11 ----
+  const double t499 = -s7 * t147;
+  const double t500 = c7 * t138 + t499;
+  const double t501 = c7 * t147;
+  const double t502 = s7 * t138 + t501;
+  // ---- link 5, backward, V.9-V.11 ----
+  const double t503 = -s6 * t145;
+  const double t504 = c6 * t500 + t503;
+  const double t505 = c6 * t145;
+  const double t506 = s6 * t500 + t505;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t507 = c5 * t504 + s5 * t502;
+  const double t508 = s5 * t504 - c5 * t502;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t509 = c4 * t507 - s4 * t506;
+  const double t510 = c4 * t506 + s4 * t507;
   // ---- link 7, forward, V.1-V.8 ----
-  const double t417 = t61 * t62;
-  const double t418 = -t62 * t63;
-  const double t419 = t61 * t61;
-  const double t420 = -t63 * t63;
-  const double t421 = t420 - t419;
-  const double t422 = t66 - t418;
-  const double t423 = t417 - t68;
+  const double t511 = t142 - t141;
   // ---- link 6, backward, V.9-V.11 ----
-  const double t424 = -s7 * t422;
-  const double t425 = c7 * t421 + t424;
-  const double t426 = c7 * t422;
-  const double t427 = s7 * t421 + t426;
-  const double t428 = s7 * t60;
-  const double t429 = -c7 * t60;
-  const double t430 = t429 - 0.088 * t423;
-  const double t431 = 0.088 * t427 + t70;
+  const double t512 = -(c7 * t148 + s7 * t152);
+  const double t513 = c7 * t152 - s7 * t148;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t432 = c6 * t425 + s6 * t423;
-  const double t433 = s6 * t425 - c6 * t423;
-  const double t434 = s6 * t428 - c6 * t431;
-  const double t435 = 0.384 * t427 + c6 * t428 + s6 * t431;
-  const double t436 = t430 - 0.384 * t432;
+  const double t514 = c6 * t512 + s6 * t511;
+  const double t515 = s6 * t512 - c6 * t511;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t437 = c5 * t432 + s5 * t427;
-  const double t438 = s5 * t432 - c5 * t427;
-  const double t439 = -0.0825 * t438;
-  const double t440 = c5 * t435 + s5 * t436;
-  const double t441 = 0.0825 * t433 + s5 * t435 - c5 * t436;
-  const double t442 = t434 + t439;
+  const double t516 = c5 * t514 + s5 * t513;
+  const double t517 = s5 * t514 - c5 * t513;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t443 = c4 * t440 - 0.316 * t438 - s4 * t442;
-  const double t444 = c4 * t442 + s4 * t440 - t439;
-  const double t445 = 0.0825 * (c4 * t433 + s4 * t437) - 0.316 * (c4 * t437 - s4 * t433) - t441;
+  const double t518 = c4 * t516 - s4 * t515;
+  const double t519 = c4 * t515 + s4 * t516;
   // ---- link 7, forward, V.1-V.8 ----
-  const double t446 = -t61 * t63;
-  const double t447 = t62 * t62;
-  const double t448 = -(t419 + t447);
-  const double t449 = -(t418 + t66);
-  const double t450 = t67 - t446;
+  const double t520 = t140 - t142;
   // ---- link 6, backward, V.9-V.11 ----
-  const double t451 = c7 * t449;
-  const double t452 = t451 - s7 * t448;
-  const double t453 = s7 * t449;
-  const double t454 = c7 * t448 + t453;
-  const double t455 = t428 - 0.088 * t450;
-  const double t456 = 0.088 * t454 - t69;
+  const double t521 = t441 - s7 * t520;
+  const double t522 = c7 * t520 - t439;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t457 = c6 * t452 + s6 * t450;
-  const double t458 = s6 * t452 - c6 * t450;
-  const double t459 = -(c6 * t456 + s6 * t429);
-  const double t460 = 0.384 * t454 + s6 * t456 - c6 * t429;
-  const double t461 = t455 - 0.384 * t457;
+  const double t523 = c6 * t521 - s6 * t154;
+  const double t524 = c6 * t154 + s6 * t521;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t462 = c5 * t457 + s5 * t454;
-  const double t463 = s5 * t457 - c5 * t454;
-  const double t464 = -0.0825 * t463;
-  const double t465 = c5 * t460 + s5 * t461;
-  const double t466 = 0.0825 * t458 + s5 * t460 - c5 * t461;
-  const double t467 = t459 + t464;
+  const double t525 = c5 * t523 + s5 * t522;
+  const double t526 = s5 * t523 - c5 * t522;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t468 = c4 * t465 - 0.316 * t463 - s4 * t467;
-  const double t469 = c4 * t467 + s4 * t465 - t464;
-  const double t470 = 0.0825 * (c4 * t458 + s4 * t462) - 0.316 * (c4 * t462 - s4 * t458) - t466;
+  const double t527 = c4 * t525 - s4 * t524;
+  const double t528 = c4 * t524 + s4 * t525;
+  // ---- link 6, backward, V.9-V.11 ----
+  const double t529 = -c7 * t151;
+  const double t530 = t529 - s7 * t139;
+  const double t531 = -s7 * t151;
+  const double t532 = c7 * t139 + t531;
+  // ---- link 5, backward, V.9-V.11 ----
+  const double t533 = c6 * t530 - t503;
+  const double t534 = s6 * t530 - t505;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t535 = c5 * t533 + s5 * t532;
+  const double t536 = s5 * t533 - c5 * t532;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t537 = c4 * t535 - s4 * t534;
+  const double t538 = c4 * t534 + s4 * t535;
   // ---- link 7, forward, V.1-V.8 ----
-  const double t471 = t420 - t447;
-  const double t472 = t417 + t68;
-  const double t473 = -(t446 + t67);
+  const double t539 = t141 - t140;
   // ---- link 6, backward, V.9-V.11 ----
-  const double t474 = c7 * t472 - s7 * t473;
-  const double t475 = c7 * t473 + s7 * t472;
-  const double t476 = 0.088 * t475;
-  const double t477 = t400 - 0.088 * t471;
+  const double t540 = c7 * t539 + t463;
+  const double t541 = s7 * t539 - t461;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t478 = c6 * t474 + s6 * t471;
-  const double t479 = s6 * t474 - c6 * t471;
-  const double t480 = -(c6 * t476 + s6 * t401);
-  const double t481 = 0.384 * t475 + s6 * t476 - c6 * t401;
-  const double t482 = t477 - 0.384 * t478;
+  const double t542 = c6 * t540 + s6 * t153;
+  const double t543 = s6 * t540 - c6 * t153;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t483 = c5 * t478 + s5 * t475;
-  const double t484 = s5 * t478 - c5 * t475;
-  const double t485 = -0.0825 * t484;
-  const double t486 = c5 * t481 + s5 * t482;
-  const double t487 = 0.0825 * t479 + s5 * t481 - c5 * t482;
-  const double t488 = t480 + t485;
+  const double t544 = c5 * t542 + s5 * t541;
+  const double t545 = s5 * t542 - c5 * t541;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t489 = c4 * t486 - 0.316 * t484 - s4 * t488;
-  const double t490 = c4 * t488 + s4 * t486 - t485;
-  const double t491 = 0.0825 * (c4 * t479 + s4 * t483) - 0.316 * (c4 * t483 - s4 * t479) - t487;
+  const double t546 = c4 * t544 - s4 * t543;
+  const double t547 = c4 * t543 + s4 * t544;
   // ---- link 6, backward, V.9-V.11 ----
-  const double t492 = -s7 * t417;
-  const double t493 = c7 * t67 + t492;
-  const double t494 = c7 * t417;
-  const double t495 = s7 * t67 + t494;
+  const double t548 = -(t499 + t529);
+  const double t549 = -(t501 + t531);
   // ---- link 5, backward, V.9-V.11 ----
-  const double t496 = s6 * t418;
-  const double t497 = c6 * t493 + t496;
-  const double t498 = -c6 * t418;
-  const double t499 = s6 * t493 + t498;
+  const double t550 = c6 * t548 + s6 * t137;
+  const double t551 = s6 * t548 - c6 * t137;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t500 = c5 * t497 + s5 * t495;
-  const double t501 = s5 * t497 - c5 * t495;
+  const double t552 = c5 * t550 + s5 * t549;
+  const double t553 = s5 * t550 - c5 * t549;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t502 = c4 * t500 - s4 * t499;
-  const double t503 = c4 * t499 + s4 * t500;
-  // ---- link 7, forward, V.1-V.8 ----
-  const double t504 = t420 + t447;
-  // ---- link 6, backward, V.9-V.11 ----
-  const double t505 = -(c7 * t423 + s7 * t450);
-  const double t506 = c7 * t450 - s7 * t423;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t507 = c6 * t505 + s6 * t504;
-  const double t508 = s6 * t505 - c6 * t504;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t509 = c5 * t507 + s5 * t506;
-  const double t510 = s5 * t507 - c5 * t506;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t511 = c4 * t509 - s4 * t508;
-  const double t512 = c4 * t508 + s4 * t509;
-  // ---- link 7, forward, V.1-V.8 ----
-  const double t513 = t419 - t447;
-  // ---- link 6, backward, V.9-V.11 ----
-  const double t514 = t426 - s7 * t513;
-  const double t515 = c7 * t513 - t424;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t516 = c6 * t514 - s6 * t473;
-  const double t517 = c6 * t473 + s6 * t514;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t518 = c5 * t516 + s5 * t515;
-  const double t519 = s5 * t516 - c5 * t515;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t520 = c4 * t518 - s4 * t517;
-  const double t521 = c4 * t517 + s4 * t518;
-  // ---- link 6, backward, V.9-V.11 ----
-  const double t522 = c7 * t446;
-  const double t523 = t522 - s7 * t68;
-  const double t524 = s7 * t446;
-  const double t525 = c7 * t68 + t524;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t526 = c6 * t523 - t496;
-  const double t527 = s6 * t523 - t498;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t528 = c5 * t526 + s5 * t525;
-  const double t529 = s5 * t526 - c5 * t525;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t530 = c4 * t528 - s4 * t527;
-  const double t531 = c4 * t527 + s4 * t528;
-  // ---- link 7, forward, V.1-V.8 ----
-  const double t532 = -(t419 + t420);
-  // ---- link 6, backward, V.9-V.11 ----
-  const double t533 = c7 * t532 + t453;
-  const double t534 = s7 * t532 - t451;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t535 = c6 * t533 + s6 * t472;
-  const double t536 = s6 * t533 - c6 * t472;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t537 = c5 * t535 + s5 * t534;
-  const double t538 = s5 * t535 - c5 * t534;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t539 = c4 * t537 - s4 * t536;
-  const double t540 = c4 * t536 + s4 * t537;
-  // ---- link 6, backward, V.9-V.11 ----
-  const double t541 = -(t492 + t522);
-  const double t542 = -(t494 + t524);
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t543 = c6 * t541 + s6 * t66;
-  const double t544 = s6 * t541 - c6 * t66;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t545 = c5 * t543 + s5 * t542;
-  const double t546 = s5 * t543 - c5 * t542;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t547 = c4 * t545 - s4 * t544;
-  const double t548 = c4 * t544 + s4 * t545;
+  const double t554 = c4 * t552 - s4 * t551;
+  const double t555 = c4 * t551 + s4 * t552;
   Y[0] = 0.0;
   Y[1] = 0.0;
   Y[2] = 0.0;
@@ -764,84 +754,84 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   Y[13] = qdd[0];
   Y[14] = 0.0;
   Y[15] = 0.0;
-  Y[16] = -(c2 * t6 + s2 * t7);
+  Y[16] = -(c2 * t12 + s2 * t13);
   Y[17] = 0.0;
-  Y[18] = -(s2 * t4 + t77);
-  Y[19] = (t74 + t76) * c2 - (qdd[1] - t71) * s2;
-  Y[20] = (t4 + t75) * c2 - (t5 - t72) * s2;
-  Y[21] = t77 - t78;
-  Y[22] = (qdd[1] + t71) * c2 + (t73 + t74) * s2;
-  Y[23] = c2 * t5 + t78;
+  Y[18] = -(s2 * t4 + t158);
+  Y[19] = -((qdd[1] - t10) * s2 + (t7 - t8) * c2);
+  Y[20] = -((t11 - t4) * c2 + (t5 + t9) * s2);
+  Y[21] = t158 - t159;
+  Y[22] = (qdd[1] + t10) * c2 + (t6 - t7) * s2;
+  Y[23] = c2 * t5 + t159;
   Y[24] = 0.0;
   Y[25] = 0.0;
   Y[26] = 0.0;
   Y[27] = 0.0;
-  Y[28] = -((c3 * t81 + s3 * t79) * s2 + c2 * t80);
-  Y[29] = c2 * t89 - (c3 * t88 + s3 * t90) * s2;
-  Y[30] = -((c3 * t96 + s3 * t97) * s2 + c2 * t95);
-  Y[31] = c2 * t103 - (c3 * t102 + s3 * t101) * s2;
-  Y[32] = -((c3 * t14 + t104) * s2 + t106);
-  Y[33] = (c3 * t87 - s3 * t107) * s2 + c2 * t94;
-  Y[34] = c2 * t108 - (c3 * t86 - s3 * t100) * s2;
-  Y[35] = (t104 - t109) * s2 + c2 * t13;
-  Y[36] = -((c3 * t111 + s3 * t99) * s2 + c2 * t93);
-  Y[37] = t106 - (s3 * t15 - t109) * s2;
+  Y[28] = -((c3 * t162 + s3 * t160) * s2 + c2 * t161);
+  Y[29] = c2 * t164 - (c3 * t163 + s3 * t165) * s2;
+  Y[30] = -((c3 * t167 + s3 * t168) * s2 + c2 * t166);
+  Y[31] = c2 * t171 - (c3 * t170 + s3 * t169) * s2;
+  Y[32] = -((c3 * t20 + t172) * s2 + t174);
+  Y[33] = (c3 * t30 - s3 * t175) * s2 + c2 * t34;
+  Y[34] = c2 * t176 - (c3 * t28 - s3 * t36) * s2;
+  Y[35] = (t172 - t177) * s2 + c2 * t19;
+  Y[36] = -((c3 * t179 + s3 * t35) * s2 + c2 * t31);
+  Y[37] = t174 - (s3 * t21 - t177) * s2;
   Y[38] = 0.0;
   Y[39] = 0.0;
   Y[40] = 0.0;
   Y[41] = 0.0;
-  Y[42] = c2 * t117 - (c3 * t116 + s3 * t118) * s2;
-  Y[43] = c2 * t132 - (c3 * t131 + s3 * t133) * s2;
-  Y[44] = c2 * t143 - (c3 * t142 + s3 * t144) * s2;
-  Y[45] = c2 * t153 - (c3 * t152 + s3 * t154) * s2;
-  Y[46] = c2 * t158 - (c3 * t156 + t159) * s2;
-  Y[47] = c2 * t163 - (c3 * t162 - s3 * t138) * s2;
-  Y[48] = c2 * t166 - (c3 * t165 - s3 * t164) * s2;
-  Y[49] = c2 * t170 - (c3 * t168 + s3 * t27) * s2;
-  Y[50] = c2 * t173 - (c3 * t172 + s3 * t137) * s2;
-  Y[51] = c2 * t175 - (c3 * t174 - t159) * s2;
+  Y[42] = c2 * t185 - (c3 * t184 + s3 * t186) * s2;
+  Y[43] = c2 * t192 - (c3 * t191 + s3 * t193) * s2;
+  Y[44] = c2 * t198 - (c3 * t197 + s3 * t199) * s2;
+  Y[45] = c2 * t205 - (c3 * t204 + s3 * t206) * s2;
+  Y[46] = c2 * t210 - (c3 * t208 + t211) * s2;
+  Y[47] = c2 * t215 - (c3 * t214 - s3 * t65) * s2;
+  Y[48] = c2 * t218 - (c3 * t217 - s3 * t216) * s2;
+  Y[49] = c2 * t222 - (c3 * t220 + s3 * t50) * s2;
+  Y[50] = c2 * t225 - (c3 * t224 + s3 * t62) * s2;
+  Y[51] = c2 * t227 - (c3 * t226 - t211) * s2;
   Y[52] = 0.0;
   Y[53] = 0.0;
   Y[54] = 0.0;
   Y[55] = 0.0;
-  Y[56] = c2 * t184 - (c3 * t183 + s3 * t185) * s2;
-  Y[57] = c2 * t204 - (c3 * t203 + s3 * t205) * s2;
-  Y[58] = c2 * t219 - (c3 * t218 + s3 * t220) * s2;
-  Y[59] = c2 * t235 - (c3 * t234 + s3 * t236) * s2;
-  Y[60] = c2 * t244 - (c3 * t242 - s3 * t240) * s2;
-  Y[61] = c2 * t249 - (c3 * t248 - s3 * t247) * s2;
-  Y[62] = c2 * t254 - (c3 * t253 - s3 * t252) * s2;
-  Y[63] = c2 * t260 - (c3 * t259 - s3 * t258) * s2;
-  Y[64] = c2 * t265 - (c3 * t264 - s3 * t263) * s2;
-  Y[65] = c2 * t269 - (c3 * t268 - s3 * t267) * s2;
+  Y[56] = c2 * t236 - (c3 * t235 + s3 * t237) * s2;
+  Y[57] = c2 * t249 - (c3 * t248 + s3 * t250) * s2;
+  Y[58] = c2 * t259 - (c3 * t258 + s3 * t260) * s2;
+  Y[59] = c2 * t272 - (c3 * t271 + s3 * t273) * s2;
+  Y[60] = c2 * t281 - (c3 * t279 - s3 * t277) * s2;
+  Y[61] = c2 * t286 - (c3 * t285 - s3 * t284) * s2;
+  Y[62] = c2 * t291 - (c3 * t290 - s3 * t289) * s2;
+  Y[63] = c2 * t297 - (c3 * t296 - s3 * t295) * s2;
+  Y[64] = c2 * t302 - (c3 * t301 - s3 * t300) * s2;
+  Y[65] = c2 * t306 - (c3 * t305 - s3 * t304) * s2;
   Y[66] = 0.0;
   Y[67] = 0.0;
   Y[68] = 0.0;
   Y[69] = 0.0;
-  Y[70] = c2 * t286 - (c3 * t285 + s3 * t287) * s2;
-  Y[71] = c2 * t311 - (c3 * t310 + s3 * t312) * s2;
-  Y[72] = c2 * t332 - (c3 * t331 + s3 * t333) * s2;
-  Y[73] = c2 * t353 - (c3 * t352 + s3 * t354) * s2;
-  Y[74] = c2 * t364 - (c3 * t363 - s3 * t362) * s2;
-  Y[75] = c2 * t371 - (c3 * t370 - s3 * t369) * s2;
-  Y[76] = c2 * t378 - (c3 * t377 - s3 * t376) * s2;
-  Y[77] = c2 * t386 - (c3 * t385 - s3 * t384) * s2;
-  Y[78] = c2 * t393 - (c3 * t392 - s3 * t391) * s2;
-  Y[79] = c2 * t399 - (c3 * t398 - s3 * t397) * s2;
+  Y[70] = c2 * t323 - (c3 * t322 + s3 * t324) * s2;
+  Y[71] = c2 * t341 - (c3 * t340 + s3 * t342) * s2;
+  Y[72] = c2 * t357 - (c3 * t356 + s3 * t358) * s2;
+  Y[73] = c2 * t375 - (c3 * t374 + s3 * t376) * s2;
+  Y[74] = c2 * t386 - (c3 * t385 - s3 * t384) * s2;
+  Y[75] = c2 * t393 - (c3 * t392 - s3 * t391) * s2;
+  Y[76] = c2 * t400 - (c3 * t399 - s3 * t398) * s2;
+  Y[77] = c2 * t408 - (c3 * t407 - s3 * t406) * s2;
+  Y[78] = c2 * t415 - (c3 * t414 - s3 * t413) * s2;
+  Y[79] = c2 * t421 - (c3 * t420 - s3 * t419) * s2;
   Y[80] = 0.0;
   Y[81] = 0.0;
   Y[82] = 0.0;
   Y[83] = 0.0;
-  Y[84] = c2 * t415 - (c3 * t414 + s3 * t416) * s2;
-  Y[85] = c2 * t444 - (c3 * t443 + s3 * t445) * s2;
-  Y[86] = c2 * t469 - (c3 * t468 + s3 * t470) * s2;
-  Y[87] = c2 * t490 - (c3 * t489 + s3 * t491) * s2;
-  Y[88] = c2 * t503 - (c3 * t502 - s3 * t501) * s2;
-  Y[89] = c2 * t512 - (c3 * t511 - s3 * t510) * s2;
-  Y[90] = c2 * t521 - (c3 * t520 - s3 * t519) * s2;
-  Y[91] = c2 * t531 - (c3 * t530 - s3 * t529) * s2;
-  Y[92] = c2 * t540 - (c3 * t539 - s3 * t538) * s2;
-  Y[93] = c2 * t548 - (c3 * t547 - s3 * t546) * s2;
+  Y[84] = c2 * t437 - (c3 * t436 + s3 * t438) * s2;
+  Y[85] = c2 * t459 - (c3 * t458 + s3 * t460) * s2;
+  Y[86] = c2 * t479 - (c3 * t478 + s3 * t480) * s2;
+  Y[87] = c2 * t497 - (c3 * t496 + s3 * t498) * s2;
+  Y[88] = c2 * t510 - (c3 * t509 - s3 * t508) * s2;
+  Y[89] = c2 * t519 - (c3 * t518 - s3 * t517) * s2;
+  Y[90] = c2 * t528 - (c3 * t527 - s3 * t526) * s2;
+  Y[91] = c2 * t538 - (c3 * t537 - s3 * t536) * s2;
+  Y[92] = c2 * t547 - (c3 * t546 - s3 * t545) * s2;
+  Y[93] = c2 * t555 - (c3 * t554 - s3 * t553) * s2;
   Y[94] = 0.0;
   Y[95] = 0.0;
   Y[96] = 0.0;
@@ -861,85 +851,85 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   Y[110] = 0.0;
   Y[111] = 0.0;
   Y[112] = 0.0;
-  Y[113] = -t7;
+  Y[113] = -t13;
   Y[114] = 0.0;
-  Y[115] = t6;
-  Y[116] = t71;
-  Y[117] = t4 - t75;
-  Y[118] = t73 - t76;
+  Y[115] = t12;
+  Y[116] = t10;
+  Y[117] = t11 + t4;
+  Y[118] = t6 - t8;
   Y[119] = qdd[1];
-  Y[120] = t5 + t72;
-  Y[121] = -t71;
+  Y[120] = t5 - t9;
+  Y[121] = -t10;
   Y[122] = qd[1];
   Y[123] = up2;
   Y[124] = down2;
   Y[125] = qdd[1];
-  Y[126] = s3 * t81 - c3 * t79;
-  Y[127] = s3 * t88 - c3 * t90;
-  Y[128] = s3 * t96 - c3 * t97;
-  Y[129] = s3 * t102 - c3 * t101;
-  Y[130] = s3 * t14 + t105;
-  Y[131] = -(c3 * t107 + s3 * t87);
-  Y[132] = c3 * t100 + s3 * t86;
-  Y[133] = t110 - t105;
-  Y[134] = s3 * t111 - c3 * t99;
-  Y[135] = -(c3 * t15 + t110);
+  Y[126] = s3 * t162 - c3 * t160;
+  Y[127] = s3 * t163 - c3 * t165;
+  Y[128] = s3 * t167 - c3 * t168;
+  Y[129] = s3 * t170 - c3 * t169;
+  Y[130] = s3 * t20 + t173;
+  Y[131] = -(c3 * t175 + s3 * t30);
+  Y[132] = c3 * t36 + s3 * t28;
+  Y[133] = t178 - t173;
+  Y[134] = s3 * t179 - c3 * t35;
+  Y[135] = -(c3 * t21 + t178);
   Y[136] = 0.0;
   Y[137] = 0.0;
   Y[138] = 0.0;
   Y[139] = 0.0;
-  Y[140] = s3 * t116 - c3 * t118;
-  Y[141] = s3 * t131 - c3 * t133;
-  Y[142] = s3 * t142 - c3 * t144;
-  Y[143] = s3 * t152 - c3 * t154;
-  Y[144] = s3 * t156 + t160;
-  Y[145] = c3 * t138 + s3 * t162;
-  Y[146] = c3 * t164 + s3 * t165;
-  Y[147] = s3 * t168 - c3 * t27;
-  Y[148] = s3 * t172 - c3 * t137;
-  Y[149] = s3 * t174 - t160;
+  Y[140] = s3 * t184 - c3 * t186;
+  Y[141] = s3 * t191 - c3 * t193;
+  Y[142] = s3 * t197 - c3 * t199;
+  Y[143] = s3 * t204 - c3 * t206;
+  Y[144] = s3 * t208 + t212;
+  Y[145] = c3 * t65 + s3 * t214;
+  Y[146] = c3 * t216 + s3 * t217;
+  Y[147] = s3 * t220 - c3 * t50;
+  Y[148] = s3 * t224 - c3 * t62;
+  Y[149] = s3 * t226 - t212;
   Y[150] = 0.0;
   Y[151] = 0.0;
   Y[152] = 0.0;
   Y[153] = 0.0;
-  Y[154] = s3 * t183 - c3 * t185;
-  Y[155] = s3 * t203 - c3 * t205;
-  Y[156] = s3 * t218 - c3 * t220;
-  Y[157] = s3 * t234 - c3 * t236;
-  Y[158] = c3 * t240 + s3 * t242;
-  Y[159] = c3 * t247 + s3 * t248;
-  Y[160] = c3 * t252 + s3 * t253;
-  Y[161] = c3 * t258 + s3 * t259;
-  Y[162] = c3 * t263 + s3 * t264;
-  Y[163] = c3 * t267 + s3 * t268;
+  Y[154] = s3 * t235 - c3 * t237;
+  Y[155] = s3 * t248 - c3 * t250;
+  Y[156] = s3 * t258 - c3 * t260;
+  Y[157] = s3 * t271 - c3 * t273;
+  Y[158] = c3 * t277 + s3 * t279;
+  Y[159] = c3 * t284 + s3 * t285;
+  Y[160] = c3 * t289 + s3 * t290;
+  Y[161] = c3 * t295 + s3 * t296;
+  Y[162] = c3 * t300 + s3 * t301;
+  Y[163] = c3 * t304 + s3 * t305;
   Y[164] = 0.0;
   Y[165] = 0.0;
   Y[166] = 0.0;
   Y[167] = 0.0;
-  Y[168] = s3 * t285 - c3 * t287;
-  Y[169] = s3 * t310 - c3 * t312;
-  Y[170] = s3 * t331 - c3 * t333;
-  Y[171] = s3 * t352 - c3 * t354;
-  Y[172] = c3 * t362 + s3 * t363;
-  Y[173] = c3 * t369 + s3 * t370;
-  Y[174] = c3 * t376 + s3 * t377;
-  Y[175] = c3 * t384 + s3 * t385;
-  Y[176] = c3 * t391 + s3 * t392;
-  Y[177] = c3 * t397 + s3 * t398;
+  Y[168] = s3 * t322 - c3 * t324;
+  Y[169] = s3 * t340 - c3 * t342;
+  Y[170] = s3 * t356 - c3 * t358;
+  Y[171] = s3 * t374 - c3 * t376;
+  Y[172] = c3 * t384 + s3 * t385;
+  Y[173] = c3 * t391 + s3 * t392;
+  Y[174] = c3 * t398 + s3 * t399;
+  Y[175] = c3 * t406 + s3 * t407;
+  Y[176] = c3 * t413 + s3 * t414;
+  Y[177] = c3 * t419 + s3 * t420;
   Y[178] = 0.0;
   Y[179] = 0.0;
   Y[180] = 0.0;
   Y[181] = 0.0;
-  Y[182] = s3 * t414 - c3 * t416;
-  Y[183] = s3 * t443 - c3 * t445;
-  Y[184] = s3 * t468 - c3 * t470;
-  Y[185] = s3 * t489 - c3 * t491;
-  Y[186] = c3 * t501 + s3 * t502;
-  Y[187] = c3 * t510 + s3 * t511;
-  Y[188] = c3 * t519 + s3 * t520;
-  Y[189] = c3 * t529 + s3 * t530;
-  Y[190] = c3 * t538 + s3 * t539;
-  Y[191] = c3 * t546 + s3 * t547;
+  Y[182] = s3 * t436 - c3 * t438;
+  Y[183] = s3 * t458 - c3 * t460;
+  Y[184] = s3 * t478 - c3 * t480;
+  Y[185] = s3 * t496 - c3 * t498;
+  Y[186] = c3 * t508 + s3 * t509;
+  Y[187] = c3 * t517 + s3 * t518;
+  Y[188] = c3 * t526 + s3 * t527;
+  Y[189] = c3 * t536 + s3 * t537;
+  Y[190] = c3 * t545 + s3 * t546;
+  Y[191] = c3 * t553 + s3 * t554;
   Y[192] = 0.0;
   Y[193] = 0.0;
   Y[194] = 0.0;
@@ -972,72 +962,72 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   Y[221] = 0.0;
   Y[222] = 0.0;
   Y[223] = 0.0;
-  Y[224] = -t80;
-  Y[225] = t89;
-  Y[226] = -t95;
-  Y[227] = t103;
-  Y[228] = t82;
-  Y[229] = t94;
-  Y[230] = t108;
-  Y[231] = t13;
-  Y[232] = -t93;
-  Y[233] = -t82;
+  Y[224] = -t161;
+  Y[225] = t164;
+  Y[226] = -t166;
+  Y[227] = t171;
+  Y[228] = t29;
+  Y[229] = t34;
+  Y[230] = t176;
+  Y[231] = t19;
+  Y[232] = -t31;
+  Y[233] = -t29;
   Y[234] = qd[2];
   Y[235] = up3;
   Y[236] = down3;
   Y[237] = qdd[2];
-  Y[238] = t117;
-  Y[239] = t132;
-  Y[240] = t143;
-  Y[241] = t153;
-  Y[242] = t158;
-  Y[243] = t163;
-  Y[244] = t166;
-  Y[245] = t170;
-  Y[246] = t173;
-  Y[247] = t175;
+  Y[238] = t185;
+  Y[239] = t192;
+  Y[240] = t198;
+  Y[241] = t205;
+  Y[242] = t210;
+  Y[243] = t215;
+  Y[244] = t218;
+  Y[245] = t222;
+  Y[246] = t225;
+  Y[247] = t227;
   Y[248] = 0.0;
   Y[249] = 0.0;
   Y[250] = 0.0;
   Y[251] = 0.0;
-  Y[252] = t184;
-  Y[253] = t204;
-  Y[254] = t219;
-  Y[255] = t235;
-  Y[256] = t244;
-  Y[257] = t249;
-  Y[258] = t254;
-  Y[259] = t260;
-  Y[260] = t265;
-  Y[261] = t269;
+  Y[252] = t236;
+  Y[253] = t249;
+  Y[254] = t259;
+  Y[255] = t272;
+  Y[256] = t281;
+  Y[257] = t286;
+  Y[258] = t291;
+  Y[259] = t297;
+  Y[260] = t302;
+  Y[261] = t306;
   Y[262] = 0.0;
   Y[263] = 0.0;
   Y[264] = 0.0;
   Y[265] = 0.0;
-  Y[266] = t286;
-  Y[267] = t311;
-  Y[268] = t332;
-  Y[269] = t353;
-  Y[270] = t364;
-  Y[271] = t371;
-  Y[272] = t378;
-  Y[273] = t386;
-  Y[274] = t393;
-  Y[275] = t399;
+  Y[266] = t323;
+  Y[267] = t341;
+  Y[268] = t357;
+  Y[269] = t375;
+  Y[270] = t386;
+  Y[271] = t393;
+  Y[272] = t400;
+  Y[273] = t408;
+  Y[274] = t415;
+  Y[275] = t421;
   Y[276] = 0.0;
   Y[277] = 0.0;
   Y[278] = 0.0;
   Y[279] = 0.0;
-  Y[280] = t415;
-  Y[281] = t444;
-  Y[282] = t469;
-  Y[283] = t490;
-  Y[284] = t503;
-  Y[285] = t512;
-  Y[286] = t521;
-  Y[287] = t531;
-  Y[288] = t540;
-  Y[289] = t548;
+  Y[280] = t437;
+  Y[281] = t459;
+  Y[282] = t479;
+  Y[283] = t497;
+  Y[284] = t510;
+  Y[285] = t519;
+  Y[286] = t528;
+  Y[287] = t538;
+  Y[288] = t547;
+  Y[289] = t555;
   Y[290] = 0.0;
   Y[291] = 0.0;
   Y[292] = 0.0;
@@ -1084,58 +1074,58 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   Y[333] = 0.0;
   Y[334] = 0.0;
   Y[335] = 0.0;
-  Y[336] = t113;
-  Y[337] = -t127;
-  Y[338] = t140;
-  Y[339] = -t149;
-  Y[340] = -t119;
-  Y[341] = -t138;
-  Y[342] = -t164;
-  Y[343] = t27;
-  Y[344] = t137;
-  Y[345] = t119;
+  Y[336] = t181;
+  Y[337] = -t187;
+  Y[338] = t195;
+  Y[339] = -t201;
+  Y[340] = -t60;
+  Y[341] = -t65;
+  Y[342] = -t216;
+  Y[343] = t50;
+  Y[344] = t62;
+  Y[345] = t60;
   Y[346] = qd[3];
   Y[347] = up4;
   Y[348] = down4;
   Y[349] = qdd[3];
-  Y[350] = -t182;
-  Y[351] = -t201;
-  Y[352] = -t217;
-  Y[353] = -t232;
-  Y[354] = -t240;
-  Y[355] = -t247;
-  Y[356] = -t252;
-  Y[357] = -t258;
-  Y[358] = -t263;
-  Y[359] = -t267;
+  Y[350] = -t234;
+  Y[351] = -t246;
+  Y[352] = -t257;
+  Y[353] = -t269;
+  Y[354] = -t277;
+  Y[355] = -t284;
+  Y[356] = -t289;
+  Y[357] = -t295;
+  Y[358] = -t300;
+  Y[359] = -t304;
   Y[360] = 0.0;
   Y[361] = 0.0;
   Y[362] = 0.0;
   Y[363] = 0.0;
-  Y[364] = -t283;
-  Y[365] = -t308;
-  Y[366] = -t329;
-  Y[367] = -t350;
-  Y[368] = -t362;
-  Y[369] = -t369;
-  Y[370] = -t376;
-  Y[371] = -t384;
-  Y[372] = -t391;
-  Y[373] = -t397;
+  Y[364] = -t320;
+  Y[365] = -t338;
+  Y[366] = -t354;
+  Y[367] = -t372;
+  Y[368] = -t384;
+  Y[369] = -t391;
+  Y[370] = -t398;
+  Y[371] = -t406;
+  Y[372] = -t413;
+  Y[373] = -t419;
   Y[374] = 0.0;
   Y[375] = 0.0;
   Y[376] = 0.0;
   Y[377] = 0.0;
-  Y[378] = -t412;
-  Y[379] = -t441;
-  Y[380] = -t466;
-  Y[381] = -t487;
-  Y[382] = -t501;
-  Y[383] = -t510;
-  Y[384] = -t519;
-  Y[385] = -t529;
-  Y[386] = -t538;
-  Y[387] = -t546;
+  Y[378] = -t434;
+  Y[379] = -t456;
+  Y[380] = -t476;
+  Y[381] = -t494;
+  Y[382] = -t508;
+  Y[383] = -t517;
+  Y[384] = -t526;
+  Y[385] = -t536;
+  Y[386] = -t545;
+  Y[387] = -t553;
   Y[388] = 0.0;
   Y[389] = 0.0;
   Y[390] = 0.0;
@@ -1197,43 +1187,43 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   Y[446] = 0.0;
   Y[447] = 0.0;
   Y[448] = 0.0;
-  Y[449] = -t47;
+  Y[449] = -t102;
   Y[450] = 0.0;
-  Y[451] = t45;
-  Y[452] = t186;
-  Y[453] = t210;
-  Y[454] = t250;
-  Y[455] = t40;
-  Y[456] = -t209;
-  Y[457] = -t186;
+  Y[451] = t100;
+  Y[452] = t89;
+  Y[453] = t94;
+  Y[454] = t287;
+  Y[455] = t79;
+  Y[456] = -t91;
+  Y[457] = -t89;
   Y[458] = qd[4];
   Y[459] = up5;
   Y[460] = down5;
   Y[461] = qdd[4];
-  Y[462] = t276;
-  Y[463] = t301;
-  Y[464] = t322;
-  Y[465] = t343;
-  Y[466] = t358;
-  Y[467] = t367;
-  Y[468] = t374;
-  Y[469] = t382;
-  Y[470] = t389;
-  Y[471] = t395;
+  Y[462] = t313;
+  Y[463] = t331;
+  Y[464] = t347;
+  Y[465] = t365;
+  Y[466] = t380;
+  Y[467] = t389;
+  Y[468] = t396;
+  Y[469] = t404;
+  Y[470] = t411;
+  Y[471] = t417;
   Y[472] = 0.0;
   Y[473] = 0.0;
   Y[474] = 0.0;
   Y[475] = 0.0;
-  Y[476] = t405;
-  Y[477] = t434;
-  Y[478] = t459;
-  Y[479] = t480;
-  Y[480] = t499;
-  Y[481] = t508;
-  Y[482] = t517;
-  Y[483] = t527;
-  Y[484] = t536;
-  Y[485] = t544;
+  Y[476] = t427;
+  Y[477] = t449;
+  Y[478] = t469;
+  Y[479] = t487;
+  Y[480] = t506;
+  Y[481] = t515;
+  Y[482] = t524;
+  Y[483] = t534;
+  Y[484] = t543;
+  Y[485] = t551;
   Y[486] = 0.0;
   Y[487] = 0.0;
   Y[488] = 0.0;
@@ -1308,30 +1298,30 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   Y[557] = 0.0;
   Y[558] = 0.0;
   Y[559] = 0.0;
-  Y[560] = -t271;
-  Y[561] = t295;
-  Y[562] = -t318;
-  Y[563] = t338;
-  Y[564] = t288;
-  Y[565] = t317;
-  Y[566] = t372;
-  Y[567] = t53;
-  Y[568] = -t316;
-  Y[569] = -t288;
+  Y[560] = -t308;
+  Y[561] = t325;
+  Y[562] = -t343;
+  Y[563] = t360;
+  Y[564] = t118;
+  Y[565] = t123;
+  Y[566] = t394;
+  Y[567] = t108;
+  Y[568] = -t120;
+  Y[569] = -t118;
   Y[570] = qd[5];
   Y[571] = up6;
   Y[572] = down6;
   Y[573] = qdd[5];
-  Y[574] = -t271;
-  Y[575] = t430;
-  Y[576] = t455;
-  Y[577] = t477;
-  Y[578] = t495;
-  Y[579] = t506;
-  Y[580] = t515;
-  Y[581] = t525;
-  Y[582] = t534;
-  Y[583] = t542;
+  Y[574] = -t308;
+  Y[575] = t445;
+  Y[576] = t465;
+  Y[577] = t484;
+  Y[578] = t502;
+  Y[579] = t513;
+  Y[580] = t522;
+  Y[581] = t532;
+  Y[582] = t541;
+  Y[583] = t549;
   Y[584] = 0.0;
   Y[585] = 0.0;
   Y[586] = 0.0;
@@ -1421,15 +1411,15 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   Y[670] = 0.0;
   Y[671] = 0.0;
   Y[672] = 0.0;
-  Y[673] = t70;
-  Y[674] = -t69;
+  Y[673] = t157;
+  Y[674] = -t156;
   Y[675] = 0.0;
-  Y[676] = t418;
-  Y[677] = t504;
-  Y[678] = -t473;
-  Y[679] = -t418;
-  Y[680] = t472;
-  Y[681] = t66;
+  Y[676] = -t145;
+  Y[677] = t511;
+  Y[678] = -t154;
+  Y[679] = t145;
+  Y[680] = t153;
+  Y[681] = t137;
   Y[682] = qd[6];
   Y[683] = up7;
   Y[684] = down7;
@@ -1437,7 +1427,7 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
 }
 
 // Y(q, qd, qdd), 7 x 98 row-major: tau = Y pi, pi as panda_mdh_parameters orders it
-// ops: 1083 mul, 696 add, 0 div, 6 sin, 6 cos
+// ops: 1050 mul, 692 add, 0 div, 6 sin, 6 cos
 extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const float qdd[7], float Y[686]) {
   (void)q;
   (void)qd;
@@ -1474,708 +1464,698 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   const float t3 = -qd[0] * qd[1];
   const float t4 = c2 * t3 - qdd[0] * s2;
   const float t5 = c2 * qdd[0] + s2 * t3;
-  const float t6 = -9.80665f * s2;
-  const float t7 = 9.80665f * c2;
+  const float t6 = t2 * t2;
+  const float t7 = qd[1] * qd[1];
+  const float t8 = t1 * t1;
+  const float t9 = qd[1] * t1;
+  const float t10 = t1 * t2;
+  const float t11 = qd[1] * t2;
+  const float t12 = -9.80665f * s2;
+  const float t13 = 9.80665f * c2;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t8 = qd[2] + t2;
-  const float t9 = c3 * t1 + qd[1] * s3;
-  const float t10 = s3 * t1 - c3 * qd[1];
-  const float t11 = qd[1] * qd[2] + t4;
-  const float t12 = qdd[1] - qd[2] * t1;
-  const float t13 = qdd[2] + t5;
-  const float t14 = c3 * t11 + s3 * t12;
-  const float t15 = s3 * t11 - c3 * t12;
-  const float t16 = 0.316f * t9 - 0.0825f * t8;
-  const float t17 = 0.0825f * t10;
-  const float t18 = 0.316f * t10;
-  const float t19 = c3 * t6 + t16 * t8 - 0.316f * t15 - t10 * t17;
-  const float t20 = 0.0825f * t15 + t7 - t10 * t18 - t16 * t9;
-  const float t21 = 0.316f * t14 + s3 * t6 + t17 * t9 + t18 * t8 - 0.0825f * t13;
+  const float t14 = qd[2] + t2;
+  const float t15 = c3 * t1 + qd[1] * s3;
+  const float t16 = s3 * t1 - c3 * qd[1];
+  const float t17 = qd[1] * qd[2] + t4;
+  const float t18 = qdd[1] - qd[2] * t1;
+  const float t19 = qdd[2] + t5;
+  const float t20 = c3 * t17 + s3 * t18;
+  const float t21 = s3 * t17 - c3 * t18;
+  const float t22 = t16 * t16;
+  const float t23 = t14 * t14;
+  const float t24 = t15 * t15;
+  const float t25 = t22 + t23 + t24;
+  const float t26 = t24 - t25;
+  const float t27 = t14 * t15;
+  const float t28 = t21 + t27;
+  const float t29 = t15 * t16;
+  const float t30 = t29 - t19;
+  const float t31 = t27 - t21;
+  const float t32 = t23 - t25;
+  const float t33 = t14 * t16;
+  const float t34 = t20 + t33;
+  const float t35 = t19 + t29;
+  const float t36 = t33 - t20;
+  const float t37 = t22 - t25;
+  const float t38 = 0.316f * t31;
+  const float t39 = 0.0825f * t28;
+  const float t40 = 0.316f * t34;
+  const float t41 = 0.0825f * t30;
+  const float t42 = 0.0825f * t26 + c3 * t12 + t38;
+  const float t43 = 0.316f * t32 + t13 + t39;
+  const float t44 = s3 * t12 + t40 + t41;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t22 = qd[3] + t10;
-  const float t23 = c4 * t9 + s4 * t8;
-  const float t24 = c4 * t8 - s4 * t9;
-  const float t25 = qd[3] * t8 + t14;
-  const float t26 = t13 - qd[3] * t9;
-  const float t27 = qdd[3] + t15;
-  const float t28 = c4 * t25 + s4 * t26;
-  const float t29 = c4 * t26 - s4 * t25;
-  const float t30 = 0.0825f * t22;
-  const float t31 = -0.0825f * t24;
-  const float t32 = c4 * t19 + s4 * t20 + t22 * t30 - t24 * t31;
-  const float t33 = t23 * t30 - 0.0825f * t29 - t21;
-  const float t34 = c4 * t20 + t23 * t31 - 0.0825f * t27 - s4 * t19;
+  const float t45 = qd[3] + t16;
+  const float t46 = c4 * t15 + s4 * t14;
+  const float t47 = c4 * t14 - s4 * t15;
+  const float t48 = qd[3] * t14 + t20;
+  const float t49 = t19 - qd[3] * t15;
+  const float t50 = qdd[3] + t21;
+  const float t51 = c4 * t48 + s4 * t49;
+  const float t52 = c4 * t49 - s4 * t48;
+  const float t53 = t47 * t47;
+  const float t54 = t45 * t45;
+  const float t55 = t46 * t46;
+  const float t56 = t53 + t54 + t55;
+  const float t57 = t55 - t56;
+  const float t58 = -t45 * t46;
+  const float t59 = t52 + t58;
+  const float t60 = t46 * t47;
+  const float t61 = t50 + t60;
+  const float t62 = t58 - t52;
+  const float t63 = t54 - t56;
+  const float t64 = -t45 * t47;
+  const float t65 = t51 + t64;
+  const float t66 = t60 - t50;
+  const float t67 = t64 - t51;
+  const float t68 = t53 - t56;
+  const float t69 = -0.0825f * t59;
+  const float t70 = -0.0825f * t61;
+  const float t71 = c4 * t42 + s4 * t43 - 0.0825f * t57;
+  const float t72 = t69 - t44;
+  const float t73 = c4 * t43 + t70 - s4 * t42;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t35 = qd[4] + t24;
-  const float t36 = c5 * t23 - s5 * t22;
-  const float t37 = c5 * t22 + s5 * t23;
-  const float t38 = t28 - qd[4] * t22;
-  const float t39 = -(qd[4] * t23 + t27);
-  const float t40 = qdd[4] + t29;
-  const float t41 = c5 * t38 + s5 * t39;
-  const float t42 = s5 * t38 - c5 * t39;
-  const float t43 = 0.384f * t36;
-  const float t44 = 0.384f * t37;
-  const float t45 = c5 * t32 + s5 * t33 + t35 * t43 - 0.384f * t42;
-  const float t46 = t34 - t36 * t43 - t37 * t44;
-  const float t47 = 0.384f * t41 + s5 * t32 + t35 * t44 - c5 * t33;
+  const float t74 = qd[4] + t47;
+  const float t75 = c5 * t46 - s5 * t45;
+  const float t76 = c5 * t45 + s5 * t46;
+  const float t77 = t51 - qd[4] * t45;
+  const float t78 = -(qd[4] * t46 + t50);
+  const float t79 = qdd[4] + t52;
+  const float t80 = c5 * t77 + s5 * t78;
+  const float t81 = s5 * t77 - c5 * t78;
+  const float t82 = t76 * t76;
+  const float t83 = t74 * t74;
+  const float t84 = t75 * t75;
+  const float t85 = t82 + t83 + t84;
+  const float t86 = t84 - t85;
+  const float t87 = t74 * t75;
+  const float t88 = t81 + t87;
+  const float t89 = t75 * t76;
+  const float t90 = t89 - t79;
+  const float t91 = t87 - t81;
+  const float t92 = t83 - t85;
+  const float t93 = t74 * t76;
+  const float t94 = t80 + t93;
+  const float t95 = t79 + t89;
+  const float t96 = t93 - t80;
+  const float t97 = t82 - t85;
+  const float t98 = 0.384f * t91;
+  const float t99 = 0.384f * t94;
+  const float t100 = c5 * t71 + s5 * t72 + t98;
+  const float t101 = 0.384f * t92 + t73;
+  const float t102 = s5 * t71 + t99 - c5 * t72;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t48 = qd[5] + t37;
-  const float t49 = c6 * t36 + s6 * t35;
-  const float t50 = s6 * t36 - c6 * t35;
-  const float t51 = qd[5] * t35 + t41;
-  const float t52 = t40 - qd[5] * t36;
-  const float t53 = qdd[5] + t42;
-  const float t54 = c6 * t51 + s6 * t52;
-  const float t55 = s6 * t51 - c6 * t52;
-  const float t56 = 0.088f * t48;
-  const float t57 = 0.088f * t50;
-  const float t58 = c6 * t45 + s6 * t46 - t48 * t56 - t50 * t57;
-  const float t59 = 0.088f * t55 + t47 + t49 * t56;
-  const float t60 = s6 * t45 + t49 * t57 - 0.088f * t53 - c6 * t46;
+  const float t103 = qd[5] + t76;
+  const float t104 = c6 * t75 + s6 * t74;
+  const float t105 = s6 * t75 - c6 * t74;
+  const float t106 = qd[5] * t74 + t80;
+  const float t107 = t79 - qd[5] * t75;
+  const float t108 = qdd[5] + t81;
+  const float t109 = c6 * t106 + s6 * t107;
+  const float t110 = s6 * t106 - c6 * t107;
+  const float t111 = t105 * t105;
+  const float t112 = t103 * t103;
+  const float t113 = t104 * t104;
+  const float t114 = t111 + t112 + t113;
+  const float t115 = t113 - t114;
+  const float t116 = t103 * t104;
+  const float t117 = t110 + t116;
+  const float t118 = t104 * t105;
+  const float t119 = t118 - t108;
+  const float t120 = t116 - t110;
+  const float t121 = t112 - t114;
+  const float t122 = t103 * t105;
+  const float t123 = t109 + t122;
+  const float t124 = t108 + t118;
+  const float t125 = t122 - t109;
+  const float t126 = t111 - t114;
+  const float t127 = 0.088f * t117;
+  const float t128 = 0.088f * t119;
+  const float t129 = 0.088f * t115 + c6 * t100 + s6 * t101;
+  const float t130 = t102 + t127;
+  const float t131 = s6 * t100 + t128 - c6 * t101;
   // ---- link 7, forward, V.1-V.8 ----
-  const float t61 = qd[6] + t50;
-  const float t62 = c7 * t49 + s7 * t48;
-  const float t63 = c7 * t48 - s7 * t49;
-  const float t64 = qd[6] * t48 + t54;
-  const float t65 = t53 - qd[6] * t49;
-  const float t66 = qdd[6] + t55;
-  const float t67 = c7 * t64 + s7 * t65;
-  const float t68 = c7 * t65 - s7 * t64;
-  const float t69 = c7 * t58 + s7 * t59;
-  const float t70 = c7 * t59 - s7 * t58;
-  // ---- link 2, forward, V.1-V.8 ----
-  const float t71 = t1 * t2;
-  const float t72 = -qd[1] * t1;
-  const float t73 = t2 * t2;
-  const float t74 = -qd[1] * qd[1];
-  // ---- link 2, forward, V.1-V.8 ----
-  const float t75 = -qd[1] * t2;
-  const float t76 = t1 * t1;
+  const float t132 = qd[6] + t105;
+  const float t133 = c7 * t104 + s7 * t103;
+  const float t134 = c7 * t103 - s7 * t104;
+  const float t135 = qd[6] * t103 + t109;
+  const float t136 = t108 - qd[6] * t104;
+  const float t137 = qdd[6] + t110;
+  const float t138 = c7 * t135 + s7 * t136;
+  const float t139 = c7 * t136 - s7 * t135;
+  const float t140 = t132 * t132;
+  const float t141 = t134 * t134;
+  const float t142 = t133 * t133;
+  const float t143 = t140 + t141 + t142;
+  const float t144 = t142 - t143;
+  const float t145 = t133 * t134;
+  const float t146 = t137 + t145;
+  const float t147 = t132 * t133;
+  const float t148 = t147 - t139;
+  const float t149 = t145 - t137;
+  const float t150 = t141 - t143;
+  const float t151 = t132 * t134;
+  const float t152 = t138 + t151;
+  const float t153 = t139 + t147;
+  const float t154 = t151 - t138;
+  const float t155 = t140 - t143;
+  const float t156 = c7 * t129 + s7 * t130;
+  const float t157 = c7 * t130 - s7 * t129;
   // ---- link 1, backward, V.9-V.11 ----
-  const float t77 = -c2 * t72;
+  const float t158 = c2 * t9;
   // ---- link 1, backward, V.9-V.11 ----
-  const float t78 = s2 * t75;
+  const float t159 = -s2 * t11;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t79 = 0.0825f * t20 - 0.316f * t19;
-  const float t80 = 0.0825f * t21;
-  const float t81 = 0.316f * t21;
-  // ---- link 3, forward, V.1-V.8 ----
-  const float t82 = t10 * t9;
-  const float t83 = -t8 * t9;
-  const float t84 = t10 * t10;
-  const float t85 = -t8 * t8;
-  const float t86 = t15 - t83;
-  const float t87 = t82 - t13;
+  const float t160 = 0.0825f * t43 - 0.316f * t42;
+  const float t161 = 0.0825f * t44;
+  const float t162 = 0.316f * t44;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t88 = 0.316f * t87;
-  const float t89 = -(0.0825f * t87 + t21);
-  const float t90 = 0.0825f * t86 + 0.316f * (t84 - t85) + t20;
-  // ---- link 3, forward, V.1-V.8 ----
-  const float t91 = -t10 * t8;
-  const float t92 = t9 * t9;
-  const float t93 = -(t15 + t83);
-  const float t94 = t14 - t91;
+  const float t163 = 0.316f * t30;
+  const float t164 = -(t41 + t44);
+  const float t165 = t39 + t43 - 0.316f * t26;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t95 = 0.0825f * t94;
-  const float t96 = 0.316f * t94 + t21;
-  const float t97 = -(0.0825f * (t84 + t92) + 0.316f * t93 + t19);
-  // ---- link 3, forward, V.1-V.8 ----
-  const float t98 = t85 - t92;
-  const float t99 = t13 + t82;
-  const float t100 = -(t14 + t91);
+  const float t166 = 0.0825f * t34;
+  const float t167 = t40 + t44;
+  const float t168 = 0.0825f * t32 - t38 - t42;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t101 = 0.0825f * t100 - 0.316f * t99;
-  const float t102 = 0.316f * t98 - t20;
-  const float t103 = t19 - 0.0825f * t98;
+  const float t169 = 0.0825f * t36 - 0.316f * t35;
+  const float t170 = 0.316f * t37 - t43;
+  const float t171 = t42 - 0.0825f * t37;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t104 = s3 * t83;
-  const float t105 = -c3 * t83;
+  const float t172 = -s3 * t27;
+  const float t173 = c3 * t27;
   // ---- link 1, backward, V.9-V.11 ----
-  const float t106 = -c2 * t82;
+  const float t174 = -c2 * t29;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t107 = t85 + t92;
+  const float t175 = t24 - t23;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t108 = t84 - t92;
+  const float t176 = t22 - t24;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t109 = c3 * t91;
-  const float t110 = s3 * t91;
+  const float t177 = -c3 * t33;
+  const float t178 = -s3 * t33;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t111 = -(t84 + t85);
+  const float t179 = t23 - t22;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t112 = -0.0825f * t33;
-  const float t113 = -0.0825f * t34;
+  const float t180 = -0.0825f * t72;
+  const float t181 = -0.0825f * t73;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t114 = -s4 * t34;
-  const float t115 = c4 * t34;
-  const float t116 = -(0.316f * t33 + s4 * t112);
-  const float t117 = c4 * t112 - t112;
-  const float t118 = 0.0825f * (s4 * t32 + t115) + t113 - 0.316f * (c4 * t32 + t114);
-  // ---- link 4, forward, V.1-V.8 ----
-  const float t119 = t23 * t24;
-  const float t120 = t22 * t23;
-  const float t121 = t24 * t24;
-  const float t122 = -t22 * t22;
-  const float t123 = t122 - t121;
-  const float t124 = t29 - t120;
-  const float t125 = t119 + t27;
+  const float t182 = -s4 * t73;
+  const float t183 = c4 * t73;
+  const float t184 = -(0.316f * t72 + s4 * t180);
+  const float t185 = c4 * t180 - t180;
+  const float t186 = 0.0825f * (s4 * t71 + t183) + t181 - 0.316f * (c4 * t71 + t182);
   // ---- link 4, backward, V.9-V.11 ----
-  const float t126 = -0.0825f * t124;
-  const float t127 = 0.0825f * t125 - t34;
-  const float t128 = t126 + t33;
+  const float t187 = -(t70 + t73);
+  const float t188 = t69 + t72;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t129 = -s4 * t125;
-  const float t130 = c4 * t125;
-  const float t131 = -(0.316f * t124 + s4 * t128);
-  const float t132 = c4 * t128 - t126;
-  const float t133 = 0.0825f * (s4 * t123 + t130) - 0.316f * (c4 * t123 + t129) - t127;
-  // ---- link 4, forward, V.1-V.8 ----
-  const float t134 = t22 * t24;
-  const float t135 = t23 * t23;
-  const float t136 = -(t121 + t135);
-  const float t137 = -(t120 + t29);
-  const float t138 = t28 - t134;
+  const float t189 = -s4 * t61;
+  const float t190 = c4 * t61;
+  const float t191 = -(0.316f * t59 + s4 * t188);
+  const float t192 = c4 * t188 - t69;
+  const float t193 = 0.0825f * (s4 * t57 + t190) - 0.316f * (c4 * t57 + t189) - t187;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t139 = -0.0825f * t136;
-  const float t140 = -0.0825f * t138;
-  const float t141 = t139 - t32;
+  const float t194 = -0.0825f * t63;
+  const float t195 = -0.0825f * t65;
+  const float t196 = t194 - t71;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t142 = t115 - 0.316f * t136 - s4 * t141;
-  const float t143 = c4 * t141 - t114 - t139;
-  const float t144 = 0.0825f * (c4 * t138 + s4 * t137) + t140 - 0.316f * (c4 * t137 - s4 * t138);
-  // ---- link 4, forward, V.1-V.8 ----
-  const float t145 = t122 - t135;
-  const float t146 = t119 - t27;
-  const float t147 = -(t134 + t28);
+  const float t197 = t183 - 0.316f * t63 - s4 * t196;
+  const float t198 = c4 * t196 - t182 - t194;
+  const float t199 = 0.0825f * (c4 * t65 + s4 * t62) + t195 - 0.316f * (c4 * t62 - s4 * t65);
   // ---- link 4, backward, V.9-V.11 ----
-  const float t148 = -0.0825f * t147;
-  const float t149 = 0.0825f * t145 + t32;
+  const float t200 = -0.0825f * t67;
+  const float t201 = 0.0825f * t68 + t71;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t150 = c4 * t146;
-  const float t151 = s4 * t146;
-  const float t152 = -(0.316f * t147 + c4 * t33 + s4 * t148);
-  const float t153 = c4 * t148 - s4 * t33 - t148;
-  const float t154 = 0.0825f * (c4 * t145 + t151) + 0.316f * (s4 * t145 - t150) - t149;
+  const float t202 = c4 * t66;
+  const float t203 = s4 * t66;
+  const float t204 = -(0.316f * t67 + c4 * t72 + s4 * t200);
+  const float t205 = c4 * t200 - s4 * t72 - t200;
+  const float t206 = 0.0825f * (c4 * t68 + t203) + 0.316f * (s4 * t68 - t202) - t201;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t155 = -s4 * t120;
-  const float t156 = c4 * t28 + t155;
-  const float t157 = c4 * t120;
-  const float t158 = s4 * t28 + t157;
+  const float t207 = s4 * t58;
+  const float t208 = c4 * t51 + t207;
+  const float t209 = -c4 * t58;
+  const float t210 = s4 * t51 + t209;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t159 = -s3 * t119;
-  const float t160 = c3 * t119;
+  const float t211 = -s3 * t60;
+  const float t212 = c3 * t60;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t161 = t122 + t135;
+  const float t213 = t55 - t54;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t162 = -(s4 * t161 + t130);
-  const float t163 = c4 * t161 + t129;
+  const float t214 = -(s4 * t213 + t190);
+  const float t215 = c4 * t213 + t189;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t164 = t121 - t135;
+  const float t216 = t53 - t55;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t165 = c4 * t124 + s4 * t147;
-  const float t166 = s4 * t124 - c4 * t147;
+  const float t217 = c4 * t59 + s4 * t67;
+  const float t218 = s4 * t59 - c4 * t67;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t167 = c4 * t134;
-  const float t168 = t167 - t155;
-  const float t169 = s4 * t134;
-  const float t170 = t169 - t157;
+  const float t219 = -c4 * t64;
+  const float t220 = t219 - t207;
+  const float t221 = -s4 * t64;
+  const float t222 = t221 - t209;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t171 = -(t121 + t122);
+  const float t223 = t54 - t53;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t172 = c4 * t171 - t151;
-  const float t173 = s4 * t171 + t150;
+  const float t224 = c4 * t223 - t203;
+  const float t225 = s4 * t223 + t202;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t174 = -(s4 * t29 + t167);
-  const float t175 = c4 * t29 - t169;
+  const float t226 = -(s4 * t52 + t219);
+  const float t227 = c4 * t52 - t221;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t176 = 0.384f * t45;
-  const float t177 = 0.384f * t47;
+  const float t228 = 0.384f * t100;
+  const float t229 = 0.384f * t102;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t178 = c5 * t45 + s5 * t47;
-  const float t179 = s5 * t45 - c5 * t47;
-  const float t180 = -0.0825f * t179;
-  const float t181 = c5 * t177 - s5 * t176;
-  const float t182 = 0.0825f * t46 + c5 * t176 + s5 * t177;
+  const float t230 = c5 * t100 + s5 * t102;
+  const float t231 = s5 * t100 - c5 * t102;
+  const float t232 = -0.0825f * t231;
+  const float t233 = c5 * t229 - s5 * t228;
+  const float t234 = 0.0825f * t101 + c5 * t228 + s5 * t229;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t183 = c4 * t181 - 0.316f * t179 - s4 * t180;
-  const float t184 = c4 * t180 + s4 * t181 - t180;
-  const float t185 = 0.0825f * (c4 * t46 + s4 * t178) - 0.316f * (c4 * t178 - s4 * t46) - t182;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t186 = t36 * t37;
-  const float t187 = -t35 * t36;
-  const float t188 = t37 * t37;
-  const float t189 = -t35 * t35;
-  const float t190 = t189 - t188;
-  const float t191 = t42 - t187;
-  const float t192 = t186 - t40;
+  const float t235 = c4 * t233 - 0.316f * t231 - s4 * t232;
+  const float t236 = c4 * t232 + s4 * t233 - t232;
+  const float t237 = 0.0825f * (c4 * t101 + s4 * t230) - 0.316f * (c4 * t230 - s4 * t101) - t234;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t193 = 0.384f * t192;
-  const float t194 = t46 - 0.384f * t190;
+  const float t238 = 0.384f * t90;
+  const float t239 = t101 - 0.384f * t86;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t195 = s5 * t192;
-  const float t196 = c5 * t190 + t195;
-  const float t197 = -c5 * t192;
-  const float t198 = s5 * t190 + t197;
-  const float t199 = -0.0825f * t198;
-  const float t200 = c5 * t193 + s5 * t194;
-  const float t201 = 0.0825f * t191 + s5 * t193 - c5 * t194;
-  const float t202 = t199 - t47;
+  const float t240 = s5 * t90;
+  const float t241 = c5 * t86 + t240;
+  const float t242 = -c5 * t90;
+  const float t243 = s5 * t86 + t242;
+  const float t244 = -0.0825f * t243;
+  const float t245 = c5 * t238 + s5 * t239;
+  const float t246 = 0.0825f * t88 + s5 * t238 - c5 * t239;
+  const float t247 = t244 - t102;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t203 = c4 * t200 - 0.316f * t198 - s4 * t202;
-  const float t204 = c4 * t202 + s4 * t200 - t199;
-  const float t205 = 0.0825f * (c4 * t191 + s4 * t196) - 0.316f * (c4 * t196 - s4 * t191) - t201;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t206 = -t35 * t37;
-  const float t207 = t36 * t36;
-  const float t208 = -(t188 + t207);
-  const float t209 = -(t187 + t42);
-  const float t210 = t41 - t206;
+  const float t248 = c4 * t245 - 0.316f * t243 - s4 * t247;
+  const float t249 = c4 * t247 + s4 * t245 - t244;
+  const float t250 = 0.0825f * (c4 * t88 + s4 * t241) - 0.316f * (c4 * t241 - s4 * t88) - t246;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t211 = 0.384f * t210 + t47;
-  const float t212 = -(0.384f * t209 + t45);
+  const float t251 = t102 + t99;
+  const float t252 = -(t100 + t98);
   // ---- link 4, backward, V.9-V.11 ----
-  const float t213 = c5 * t209 + s5 * t210;
-  const float t214 = s5 * t209 - c5 * t210;
-  const float t215 = -0.0825f * t214;
-  const float t216 = c5 * t211 + s5 * t212;
-  const float t217 = 0.0825f * t208 + s5 * t211 - c5 * t212;
+  const float t253 = c5 * t91 + s5 * t94;
+  const float t254 = s5 * t91 - c5 * t94;
+  const float t255 = -0.0825f * t254;
+  const float t256 = c5 * t251 + s5 * t252;
+  const float t257 = 0.0825f * t92 + s5 * t251 - c5 * t252;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t218 = c4 * t216 - 0.316f * t214 - s4 * t215;
-  const float t219 = c4 * t215 + s4 * t216 - t215;
-  const float t220 = 0.0825f * (c4 * t208 + s4 * t213) - 0.316f * (c4 * t213 - s4 * t208) - t217;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t221 = t189 - t207;
-  const float t222 = t186 + t40;
-  const float t223 = -(t206 + t41);
+  const float t258 = c4 * t256 - 0.316f * t254 - s4 * t255;
+  const float t259 = c4 * t255 + s4 * t256 - t255;
+  const float t260 = 0.0825f * (c4 * t92 + s4 * t253) - 0.316f * (c4 * t253 - s4 * t92) - t257;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t224 = 0.384f * t222;
-  const float t225 = 0.384f * t221 - t46;
+  const float t261 = 0.384f * t95;
+  const float t262 = 0.384f * t97 - t101;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t226 = c5 * t222;
-  const float t227 = s5 * t221 + t226;
-  const float t228 = s5 * t222;
-  const float t229 = t228 - c5 * t221;
-  const float t230 = -0.0825f * t229;
-  const float t231 = c5 * t225 - s5 * t224;
-  const float t232 = 0.0825f * t223 + c5 * t224 + s5 * t225;
-  const float t233 = t230 + t45;
+  const float t263 = c5 * t95;
+  const float t264 = s5 * t97 + t263;
+  const float t265 = s5 * t95;
+  const float t266 = t265 - c5 * t97;
+  const float t267 = -0.0825f * t266;
+  const float t268 = c5 * t262 - s5 * t261;
+  const float t269 = 0.0825f * t96 + c5 * t261 + s5 * t262;
+  const float t270 = t100 + t267;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t234 = c4 * t231 - 0.316f * t229 - s4 * t233;
-  const float t235 = c4 * t233 + s4 * t231 - t230;
-  const float t236 = 0.0825f * (c4 * t223 + s4 * t227) - 0.316f * (c4 * t227 - s4 * t223) - t232;
+  const float t271 = c4 * t268 - 0.316f * t266 - s4 * t270;
+  const float t272 = c4 * t270 + s4 * t268 - t267;
+  const float t273 = 0.0825f * (c4 * t96 + s4 * t264) - 0.316f * (c4 * t264 - s4 * t96) - t269;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t237 = s5 * t187;
-  const float t238 = c5 * t41 + t237;
-  const float t239 = -c5 * t187;
-  const float t240 = s5 * t41 + t239;
+  const float t274 = -s5 * t87;
+  const float t275 = c5 * t80 + t274;
+  const float t276 = c5 * t87;
+  const float t277 = s5 * t80 + t276;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t241 = -s4 * t186;
-  const float t242 = c4 * t238 + t241;
-  const float t243 = c4 * t186;
-  const float t244 = s4 * t238 + t243;
+  const float t278 = -s4 * t89;
+  const float t279 = c4 * t275 + t278;
+  const float t280 = c4 * t89;
+  const float t281 = s4 * t275 + t280;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t245 = t189 + t207;
+  const float t282 = t84 - t83;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t246 = s5 * t245 + t197;
-  const float t247 = -(c5 * t245 + t195);
+  const float t283 = s5 * t282 + t242;
+  const float t284 = -(c5 * t282 + t240);
   // ---- link 3, backward, V.9-V.11 ----
-  const float t248 = c4 * t246 - s4 * t210;
-  const float t249 = c4 * t210 + s4 * t246;
+  const float t285 = c4 * t283 - s4 * t94;
+  const float t286 = c4 * t94 + s4 * t283;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t250 = t188 - t207;
+  const float t287 = t82 - t84;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t251 = c5 * t191 - s5 * t223;
-  const float t252 = c5 * t223 + s5 * t191;
+  const float t288 = c5 * t88 - s5 * t96;
+  const float t289 = c5 * t96 + s5 * t88;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t253 = c4 * t251 - s4 * t250;
-  const float t254 = c4 * t250 + s4 * t251;
+  const float t290 = c4 * t288 - s4 * t287;
+  const float t291 = c4 * t287 + s4 * t288;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t255 = c5 * t206;
-  const float t256 = t255 - t237;
-  const float t257 = s5 * t206;
-  const float t258 = t257 - t239;
+  const float t292 = -c5 * t93;
+  const float t293 = t292 - t274;
+  const float t294 = -s5 * t93;
+  const float t295 = t294 - t276;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t259 = c4 * t256 - s4 * t40;
-  const float t260 = c4 * t40 + s4 * t256;
+  const float t296 = c4 * t293 - s4 * t79;
+  const float t297 = c4 * t79 + s4 * t293;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t261 = -(t188 + t189);
+  const float t298 = t83 - t82;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t262 = c5 * t261 + t228;
-  const float t263 = s5 * t261 - t226;
+  const float t299 = c5 * t298 + t265;
+  const float t300 = s5 * t298 - t263;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t264 = c4 * t262 + s4 * t209;
-  const float t265 = s4 * t262 - c4 * t209;
+  const float t301 = c4 * t299 + s4 * t91;
+  const float t302 = s4 * t299 - c4 * t91;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t266 = s5 * t42 - t255;
-  const float t267 = -(c5 * t42 + t257);
+  const float t303 = s5 * t81 - t292;
+  const float t304 = -(c5 * t81 + t294);
   // ---- link 3, backward, V.9-V.11 ----
-  const float t268 = c4 * t266 - t241;
-  const float t269 = s4 * t266 - t243;
+  const float t305 = c4 * t303 - t278;
+  const float t306 = s4 * t303 - t280;
   // ---- link 6, backward, V.9-V.11 ----
-  const float t270 = 0.088f * t59;
-  const float t271 = 0.088f * t60;
+  const float t307 = 0.088f * t130;
+  const float t308 = 0.088f * t131;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t272 = s6 * t60;
-  const float t273 = c6 * t58 + t272;
-  const float t274 = -c6 * t60;
-  const float t275 = s6 * t58 + t274;
-  const float t276 = -c6 * t270;
-  const float t277 = 0.384f * t59 + s6 * t270;
-  const float t278 = -(0.384f * t273 + t271);
+  const float t309 = s6 * t131;
+  const float t310 = c6 * t129 + t309;
+  const float t311 = -c6 * t131;
+  const float t312 = s6 * t129 + t311;
+  const float t313 = -c6 * t307;
+  const float t314 = 0.384f * t130 + s6 * t307;
+  const float t315 = -(0.384f * t310 + t308);
   // ---- link 4, backward, V.9-V.11 ----
-  const float t279 = c5 * t273 + s5 * t59;
-  const float t280 = s5 * t273 - c5 * t59;
-  const float t281 = -0.0825f * t280;
-  const float t282 = c5 * t277 + s5 * t278;
-  const float t283 = 0.0825f * t275 + s5 * t277 - c5 * t278;
-  const float t284 = t276 + t281;
+  const float t316 = c5 * t310 + s5 * t130;
+  const float t317 = s5 * t310 - c5 * t130;
+  const float t318 = -0.0825f * t317;
+  const float t319 = c5 * t314 + s5 * t315;
+  const float t320 = 0.0825f * t312 + s5 * t314 - c5 * t315;
+  const float t321 = t313 + t318;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t285 = c4 * t282 - 0.316f * t280 - s4 * t284;
-  const float t286 = c4 * t284 + s4 * t282 - t281;
-  const float t287 = 0.0825f * (c4 * t275 + s4 * t279) - 0.316f * (c4 * t279 - s4 * t275) - t283;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t288 = t49 * t50;
-  const float t289 = -t48 * t49;
-  const float t290 = t50 * t50;
-  const float t291 = -t48 * t48;
-  const float t292 = t291 - t290;
-  const float t293 = t55 - t289;
-  const float t294 = t288 - t53;
+  const float t322 = c4 * t319 - 0.316f * t317 - s4 * t321;
+  const float t323 = c4 * t321 + s4 * t319 - t318;
+  const float t324 = 0.0825f * (c4 * t312 + s4 * t316) - 0.316f * (c4 * t316 - s4 * t312) - t320;
   // ---- link 6, backward, V.9-V.11 ----
-  const float t295 = -(0.088f * t294 + t60);
-  const float t296 = 0.088f * t293 + t59;
+  const float t325 = -(t128 + t131);
+  const float t326 = t127 + t130;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t297 = s6 * t294;
-  const float t298 = c6 * t292 + t297;
-  const float t299 = -c6 * t294;
-  const float t300 = s6 * t292 + t299;
-  const float t301 = -c6 * t296;
-  const float t302 = 0.384f * t293 + s6 * t296;
-  const float t303 = t295 - 0.384f * t298;
+  const float t327 = s6 * t119;
+  const float t328 = c6 * t115 + t327;
+  const float t329 = -c6 * t119;
+  const float t330 = s6 * t115 + t329;
+  const float t331 = -c6 * t326;
+  const float t332 = 0.384f * t117 + s6 * t326;
+  const float t333 = t325 - 0.384f * t328;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t304 = c5 * t298 + s5 * t293;
-  const float t305 = s5 * t298 - c5 * t293;
-  const float t306 = -0.0825f * t305;
-  const float t307 = c5 * t302 + s5 * t303;
-  const float t308 = 0.0825f * t300 + s5 * t302 - c5 * t303;
-  const float t309 = t301 + t306;
+  const float t334 = c5 * t328 + s5 * t117;
+  const float t335 = s5 * t328 - c5 * t117;
+  const float t336 = -0.0825f * t335;
+  const float t337 = c5 * t332 + s5 * t333;
+  const float t338 = 0.0825f * t330 + s5 * t332 - c5 * t333;
+  const float t339 = t331 + t336;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t310 = c4 * t307 - 0.316f * t305 - s4 * t309;
-  const float t311 = c4 * t309 + s4 * t307 - t306;
-  const float t312 = 0.0825f * (c4 * t300 + s4 * t304) - 0.316f * (c4 * t304 - s4 * t300) - t308;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t313 = -t48 * t50;
-  const float t314 = t49 * t49;
-  const float t315 = -(t290 + t314);
-  const float t316 = -(t289 + t55);
-  const float t317 = t54 - t313;
+  const float t340 = c4 * t337 - 0.316f * t335 - s4 * t339;
+  const float t341 = c4 * t339 + s4 * t337 - t336;
+  const float t342 = 0.0825f * (c4 * t330 + s4 * t334) - 0.316f * (c4 * t334 - s4 * t330) - t338;
   // ---- link 6, backward, V.9-V.11 ----
-  const float t318 = 0.088f * t317;
-  const float t319 = 0.088f * t315 - t58;
+  const float t343 = 0.088f * t123;
+  const float t344 = 0.088f * t121 - t129;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t320 = c6 * t316 + s6 * t317;
-  const float t321 = s6 * t316 - c6 * t317;
-  const float t322 = t272 - c6 * t319;
-  const float t323 = 0.384f * t315 + s6 * t319 - t274;
-  const float t324 = -(0.384f * t320 + t318);
+  const float t345 = c6 * t120 + s6 * t123;
+  const float t346 = s6 * t120 - c6 * t123;
+  const float t347 = t309 - c6 * t344;
+  const float t348 = 0.384f * t121 + s6 * t344 - t311;
+  const float t349 = -(0.384f * t345 + t343);
   // ---- link 4, backward, V.9-V.11 ----
-  const float t325 = c5 * t320 + s5 * t315;
-  const float t326 = s5 * t320 - c5 * t315;
-  const float t327 = -0.0825f * t326;
-  const float t328 = c5 * t323 + s5 * t324;
-  const float t329 = 0.0825f * t321 + s5 * t323 - c5 * t324;
-  const float t330 = t322 + t327;
+  const float t350 = c5 * t345 + s5 * t121;
+  const float t351 = s5 * t345 - c5 * t121;
+  const float t352 = -0.0825f * t351;
+  const float t353 = c5 * t348 + s5 * t349;
+  const float t354 = 0.0825f * t346 + s5 * t348 - c5 * t349;
+  const float t355 = t347 + t352;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t331 = c4 * t328 - 0.316f * t326 - s4 * t330;
-  const float t332 = c4 * t330 + s4 * t328 - t327;
-  const float t333 = 0.0825f * (c4 * t321 + s4 * t325) - 0.316f * (c4 * t325 - s4 * t321) - t329;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t334 = t291 - t314;
-  const float t335 = t288 + t53;
-  const float t336 = -(t313 + t54);
+  const float t356 = c4 * t353 - 0.316f * t351 - s4 * t355;
+  const float t357 = c4 * t355 + s4 * t353 - t352;
+  const float t358 = 0.0825f * (c4 * t346 + s4 * t350) - 0.316f * (c4 * t350 - s4 * t346) - t354;
   // ---- link 6, backward, V.9-V.11 ----
-  const float t337 = 0.088f * t336;
-  const float t338 = t58 - 0.088f * t334;
+  const float t359 = 0.088f * t125;
+  const float t360 = t129 - 0.088f * t126;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t339 = c6 * t335;
-  const float t340 = s6 * t334 + t339;
-  const float t341 = s6 * t335;
-  const float t342 = t341 - c6 * t334;
-  const float t343 = -(c6 * t337 + s6 * t59);
-  const float t344 = 0.384f * t336 + s6 * t337 - c6 * t59;
-  const float t345 = t338 - 0.384f * t340;
+  const float t361 = c6 * t124;
+  const float t362 = s6 * t126 + t361;
+  const float t363 = s6 * t124;
+  const float t364 = t363 - c6 * t126;
+  const float t365 = -(c6 * t359 + s6 * t130);
+  const float t366 = 0.384f * t125 + s6 * t359 - c6 * t130;
+  const float t367 = t360 - 0.384f * t362;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t346 = c5 * t340 + s5 * t336;
-  const float t347 = s5 * t340 - c5 * t336;
-  const float t348 = -0.0825f * t347;
-  const float t349 = c5 * t344 + s5 * t345;
-  const float t350 = 0.0825f * t342 + s5 * t344 - c5 * t345;
-  const float t351 = t343 + t348;
+  const float t368 = c5 * t362 + s5 * t125;
+  const float t369 = s5 * t362 - c5 * t125;
+  const float t370 = -0.0825f * t369;
+  const float t371 = c5 * t366 + s5 * t367;
+  const float t372 = 0.0825f * t364 + s5 * t366 - c5 * t367;
+  const float t373 = t365 + t370;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t352 = c4 * t349 - 0.316f * t347 - s4 * t351;
-  const float t353 = c4 * t351 + s4 * t349 - t348;
-  const float t354 = 0.0825f * (c4 * t342 + s4 * t346) - 0.316f * (c4 * t346 - s4 * t342) - t350;
+  const float t374 = c4 * t371 - 0.316f * t369 - s4 * t373;
+  const float t375 = c4 * t373 + s4 * t371 - t370;
+  const float t376 = 0.0825f * (c4 * t364 + s4 * t368) - 0.316f * (c4 * t368 - s4 * t364) - t372;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t355 = s6 * t289;
-  const float t356 = c6 * t54 + t355;
-  const float t357 = -c6 * t289;
-  const float t358 = s6 * t54 + t357;
+  const float t377 = -s6 * t116;
+  const float t378 = c6 * t109 + t377;
+  const float t379 = c6 * t116;
+  const float t380 = s6 * t109 + t379;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t359 = s5 * t288;
-  const float t360 = c5 * t356 + t359;
-  const float t361 = -c5 * t288;
-  const float t362 = s5 * t356 + t361;
+  const float t381 = s5 * t118;
+  const float t382 = c5 * t378 + t381;
+  const float t383 = -c5 * t118;
+  const float t384 = s5 * t378 + t383;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t363 = c4 * t360 - s4 * t358;
-  const float t364 = c4 * t358 + s4 * t360;
+  const float t385 = c4 * t382 - s4 * t380;
+  const float t386 = c4 * t380 + s4 * t382;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t365 = t291 + t314;
+  const float t387 = t113 - t112;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t366 = s6 * t365 + t299;
-  const float t367 = -(c6 * t365 + t297);
+  const float t388 = s6 * t387 + t329;
+  const float t389 = -(c6 * t387 + t327);
   // ---- link 4, backward, V.9-V.11 ----
-  const float t368 = c5 * t366 + s5 * t317;
-  const float t369 = s5 * t366 - c5 * t317;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t370 = c4 * t368 - s4 * t367;
-  const float t371 = c4 * t367 + s4 * t368;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t372 = t290 - t314;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t373 = c6 * t293 - s6 * t336;
-  const float t374 = c6 * t336 + s6 * t293;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t375 = c5 * t373 + s5 * t372;
-  const float t376 = s5 * t373 - c5 * t372;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t377 = c4 * t375 - s4 * t374;
-  const float t378 = c4 * t374 + s4 * t375;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t379 = c6 * t313;
-  const float t380 = t379 - t355;
-  const float t381 = s6 * t313;
-  const float t382 = t381 - t357;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t383 = c5 * t380 + s5 * t53;
-  const float t384 = s5 * t380 - c5 * t53;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t385 = c4 * t383 - s4 * t382;
-  const float t386 = c4 * t382 + s4 * t383;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t387 = -(t290 + t291);
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t388 = c6 * t387 + t341;
-  const float t389 = s6 * t387 - t339;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t390 = c5 * t388 - s5 * t316;
-  const float t391 = c5 * t316 + s5 * t388;
+  const float t390 = c5 * t388 + s5 * t123;
+  const float t391 = s5 * t388 - c5 * t123;
   // ---- link 3, backward, V.9-V.11 ----
   const float t392 = c4 * t390 - s4 * t389;
   const float t393 = c4 * t389 + s4 * t390;
+  // ---- link 6, forward, V.1-V.8 ----
+  const float t394 = t111 - t113;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t394 = s6 * t55 - t379;
-  const float t395 = -(c6 * t55 + t381);
+  const float t395 = c6 * t117 - s6 * t125;
+  const float t396 = c6 * t125 + s6 * t117;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t396 = c5 * t394 - t359;
-  const float t397 = s5 * t394 - t361;
+  const float t397 = c5 * t395 + s5 * t394;
+  const float t398 = s5 * t395 - c5 * t394;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t398 = c4 * t396 - s4 * t395;
-  const float t399 = c4 * t395 + s4 * t396;
+  const float t399 = c4 * t397 - s4 * t396;
+  const float t400 = c4 * t396 + s4 * t397;
+  // ---- link 5, backward, V.9-V.11 ----
+  const float t401 = -c6 * t122;
+  const float t402 = t401 - t377;
+  const float t403 = -s6 * t122;
+  const float t404 = t403 - t379;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t405 = c5 * t402 + s5 * t108;
+  const float t406 = s5 * t402 - c5 * t108;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t407 = c4 * t405 - s4 * t404;
+  const float t408 = c4 * t404 + s4 * t405;
+  // ---- link 6, forward, V.1-V.8 ----
+  const float t409 = t112 - t111;
+  // ---- link 5, backward, V.9-V.11 ----
+  const float t410 = c6 * t409 + t363;
+  const float t411 = s6 * t409 - t361;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t412 = c5 * t410 - s5 * t120;
+  const float t413 = c5 * t120 + s5 * t410;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t414 = c4 * t412 - s4 * t411;
+  const float t415 = c4 * t411 + s4 * t412;
+  // ---- link 5, backward, V.9-V.11 ----
+  const float t416 = s6 * t110 - t401;
+  const float t417 = -(c6 * t110 + t403);
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t418 = c5 * t416 - t381;
+  const float t419 = s5 * t416 - t383;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t420 = c4 * t418 - s4 * t417;
+  const float t421 = c4 * t417 + s4 * t418;
   // ---- link 6, backward, V.9-V.11 ----
-  const float t400 = c7 * t69 - s7 * t70;
-  const float t401 = c7 * t70 + s7 * t69;
-  const float t402 = 0.088f * t401;
+  const float t422 = c7 * t156 - s7 * t157;
+  const float t423 = c7 * t157 + s7 * t156;
+  const float t424 = 0.088f * t423;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t403 = c6 * t400 + t272;
-  const float t404 = s6 * t400 + t274;
-  const float t405 = -c6 * t402;
-  const float t406 = 0.384f * t401 + s6 * t402;
-  const float t407 = -(0.384f * t403 + t271);
+  const float t425 = c6 * t422 + t309;
+  const float t426 = s6 * t422 + t311;
+  const float t427 = -c6 * t424;
+  const float t428 = 0.384f * t423 + s6 * t424;
+  const float t429 = -(0.384f * t425 + t308);
   // ---- link 4, backward, V.9-V.11 ----
-  const float t408 = c5 * t403 + s5 * t401;
-  const float t409 = s5 * t403 - c5 * t401;
-  const float t410 = -0.0825f * t409;
-  const float t411 = c5 * t406 + s5 * t407;
-  const float t412 = 0.0825f * t404 + s5 * t406 - c5 * t407;
-  const float t413 = t405 + t410;
+  const float t430 = c5 * t425 + s5 * t423;
+  const float t431 = s5 * t425 - c5 * t423;
+  const float t432 = -0.0825f * t431;
+  const float t433 = c5 * t428 + s5 * t429;
+  const float t434 = 0.0825f * t426 + s5 * t428 - c5 * t429;
+  const float t435 = t427 + t432;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t414 = c4 * t411 - 0.316f * t409 - s4 * t413;
-  const float t415 = c4 * t413 + s4 * t411 - t410;
-  const float t416 = 0.0825f * (c4 * t404 + s4 * t408) - 0.316f * (c4 * t408 - s4 * t404) - t412;
+  const float t436 = c4 * t433 - 0.316f * t431 - s4 * t435;
+  const float t437 = c4 * t435 + s4 * t433 - t432;
+  const float t438 = 0.0825f * (c4 * t426 + s4 * t430) - 0.316f * (c4 * t430 - s4 * t426) - t434;
+  // ---- link 6, backward, V.9-V.11 ----
+  const float t439 = -s7 * t146;
+  const float t440 = c7 * t144 + t439;
+  const float t441 = c7 * t146;
+  const float t442 = s7 * t144 + t441;
+  const float t443 = s7 * t131;
+  const float t444 = -c7 * t131;
+  const float t445 = t444 - 0.088f * t148;
+  const float t446 = 0.088f * t442 + t157;
+  // ---- link 5, backward, V.9-V.11 ----
+  const float t447 = c6 * t440 + s6 * t148;
+  const float t448 = s6 * t440 - c6 * t148;
+  const float t449 = s6 * t443 - c6 * t446;
+  const float t450 = 0.384f * t442 + c6 * t443 + s6 * t446;
+  const float t451 = t445 - 0.384f * t447;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t452 = c5 * t447 + s5 * t442;
+  const float t453 = s5 * t447 - c5 * t442;
+  const float t454 = -0.0825f * t453;
+  const float t455 = c5 * t450 + s5 * t451;
+  const float t456 = 0.0825f * t448 + s5 * t450 - c5 * t451;
+  const float t457 = t449 + t454;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t458 = c4 * t455 - 0.316f * t453 - s4 * t457;
+  const float t459 = c4 * t457 + s4 * t455 - t454;
+  const float t460 = 0.0825f * (c4 * t448 + s4 * t452) - 0.316f * (c4 * t452 - s4 * t448) - t456;
+  // ---- link 6, backward, V.9-V.11 ----
+  const float t461 = c7 * t149;
+  const float t462 = t461 - s7 * t150;
+  const float t463 = s7 * t149;
+  const float t464 = c7 * t150 + t463;
+  const float t465 = t443 - 0.088f * t152;
+  const float t466 = 0.088f * t464 - t156;
+  // ---- link 5, backward, V.9-V.11 ----
+  const float t467 = c6 * t462 + s6 * t152;
+  const float t468 = s6 * t462 - c6 * t152;
+  const float t469 = -(c6 * t466 + s6 * t444);
+  const float t470 = 0.384f * t464 + s6 * t466 - c6 * t444;
+  const float t471 = t465 - 0.384f * t467;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t472 = c5 * t467 + s5 * t464;
+  const float t473 = s5 * t467 - c5 * t464;
+  const float t474 = -0.0825f * t473;
+  const float t475 = c5 * t470 + s5 * t471;
+  const float t476 = 0.0825f * t468 + s5 * t470 - c5 * t471;
+  const float t477 = t469 + t474;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t478 = c4 * t475 - 0.316f * t473 - s4 * t477;
+  const float t479 = c4 * t477 + s4 * t475 - t474;
+  const float t480 = 0.0825f * (c4 * t468 + s4 * t472) - 0.316f * (c4 * t472 - s4 * t468) - t476;
+  // ---- link 6, backward, V.9-V.11 ----
+  const float t481 = c7 * t153 - s7 * t154;
+  const float t482 = c7 * t154 + s7 * t153;
+  const float t483 = 0.088f * t482;
+  const float t484 = t422 - 0.088f * t155;
+  // ---- link 5, backward, V.9-V.11 ----
+  const float t485 = c6 * t481 + s6 * t155;
+  const float t486 = s6 * t481 - c6 * t155;
+  const float t487 = -(c6 * t483 + s6 * t423);
+  const float t488 = 0.384f * t482 + s6 * t483 - c6 * t423;
+  const float t489 = t484 - 0.384f * t485;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t490 = c5 * t485 + s5 * t482;
+  const float t491 = s5 * t485 - c5 * t482;
+  const float t492 = -0.0825f * t491;
+  const float t493 = c5 * t488 + s5 * t489;
+  const float t494 = 0.0825f * t486 + s5 * t488 - c5 * t489;
+  const float t495 = t487 + t492;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t496 = c4 * t493 - 0.316f * t491 - s4 * t495;
+  const float t497 = c4 * t495 + s4 * t493 - t492;
+  const float t498 = 0.0825f * (c4 * t486 + s4 * t490) - 0.316f * (c4 * t490 - s4 * t486) - t494;
+  // ---- link 6, backward, V.9-V.11 ----
+  const float t499 = -s7 * t147;
+  const float t500 = c7 * t138 + t499;
+  const float t501 = c7 * t147;
+  const float t502 = s7 * t138 + t501;
+  // ---- link 5, backward, V.9-V.11 ----
+  const float t503 = -s6 * t145;
+  const float t504 = c6 * t500 + t503;
+  const float t505 = c6 * t145;
+  const float t506 = s6 * t500 + t505;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t507 = c5 * t504 + s5 * t502;
+  const float t508 = s5 * t504 - c5 * t502;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t509 = c4 * t507 - s4 * t506;
+  const float t510 = c4 * t506 + s4 * t507;
   // ---- link 7, forward, V.1-V.8 ----
-  const float t417 = t61 * t62;
-  const float t418 = -t62 * t63;
-  const float t419 = t61 * t61;
-  const float t420 = -t63 * t63;
-  const float t421 = t420 - t419;
-  const float t422 = t66 - t418;
-  const float t423 = t417 - t68;
+  const float t511 = t142 - t141;
   // ---- link 6, backward, V.9-V.11 ----
-  const float t424 = -s7 * t422;
-  const float t425 = c7 * t421 + t424;
-  const float t426 = c7 * t422;
-  const float t427 = s7 * t421 + t426;
-  const float t428 = s7 * t60;
-  const float t429 = -c7 * t60;
-  const float t430 = t429 - 0.088f * t423;
-  const float t431 = 0.088f * t427 + t70;
+  const float t512 = -(c7 * t148 + s7 * t152);
+  const float t513 = c7 * t152 - s7 * t148;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t432 = c6 * t425 + s6 * t423;
-  const float t433 = s6 * t425 - c6 * t423;
-  const float t434 = s6 * t428 - c6 * t431;
-  const float t435 = 0.384f * t427 + c6 * t428 + s6 * t431;
-  const float t436 = t430 - 0.384f * t432;
+  const float t514 = c6 * t512 + s6 * t511;
+  const float t515 = s6 * t512 - c6 * t511;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t437 = c5 * t432 + s5 * t427;
-  const float t438 = s5 * t432 - c5 * t427;
-  const float t439 = -0.0825f * t438;
-  const float t440 = c5 * t435 + s5 * t436;
-  const float t441 = 0.0825f * t433 + s5 * t435 - c5 * t436;
-  const float t442 = t434 + t439;
+  const float t516 = c5 * t514 + s5 * t513;
+  const float t517 = s5 * t514 - c5 * t513;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t443 = c4 * t440 - 0.316f * t438 - s4 * t442;
-  const float t444 = c4 * t442 + s4 * t440 - t439;
-  const float t445 = 0.0825f * (c4 * t433 + s4 * t437) - 0.316f * (c4 * t437 - s4 * t433) - t441;
+  const float t518 = c4 * t516 - s4 * t515;
+  const float t519 = c4 * t515 + s4 * t516;
   // ---- link 7, forward, V.1-V.8 ----
-  const float t446 = -t61 * t63;
-  const float t447 = t62 * t62;
-  const float t448 = -(t419 + t447);
-  const float t449 = -(t418 + t66);
-  const float t450 = t67 - t446;
+  const float t520 = t140 - t142;
   // ---- link 6, backward, V.9-V.11 ----
-  const float t451 = c7 * t449;
-  const float t452 = t451 - s7 * t448;
-  const float t453 = s7 * t449;
-  const float t454 = c7 * t448 + t453;
-  const float t455 = t428 - 0.088f * t450;
-  const float t456 = 0.088f * t454 - t69;
+  const float t521 = t441 - s7 * t520;
+  const float t522 = c7 * t520 - t439;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t457 = c6 * t452 + s6 * t450;
-  const float t458 = s6 * t452 - c6 * t450;
-  const float t459 = -(c6 * t456 + s6 * t429);
-  const float t460 = 0.384f * t454 + s6 * t456 - c6 * t429;
-  const float t461 = t455 - 0.384f * t457;
+  const float t523 = c6 * t521 - s6 * t154;
+  const float t524 = c6 * t154 + s6 * t521;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t462 = c5 * t457 + s5 * t454;
-  const float t463 = s5 * t457 - c5 * t454;
-  const float t464 = -0.0825f * t463;
-  const float t465 = c5 * t460 + s5 * t461;
-  const float t466 = 0.0825f * t458 + s5 * t460 - c5 * t461;
-  const float t467 = t459 + t464;
+  const float t525 = c5 * t523 + s5 * t522;
+  const float t526 = s5 * t523 - c5 * t522;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t468 = c4 * t465 - 0.316f * t463 - s4 * t467;
-  const float t469 = c4 * t467 + s4 * t465 - t464;
-  const float t470 = 0.0825f * (c4 * t458 + s4 * t462) - 0.316f * (c4 * t462 - s4 * t458) - t466;
+  const float t527 = c4 * t525 - s4 * t524;
+  const float t528 = c4 * t524 + s4 * t525;
+  // ---- link 6, backward, V.9-V.11 ----
+  const float t529 = -c7 * t151;
+  const float t530 = t529 - s7 * t139;
+  const float t531 = -s7 * t151;
+  const float t532 = c7 * t139 + t531;
+  // ---- link 5, backward, V.9-V.11 ----
+  const float t533 = c6 * t530 - t503;
+  const float t534 = s6 * t530 - t505;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t535 = c5 * t533 + s5 * t532;
+  const float t536 = s5 * t533 - c5 * t532;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t537 = c4 * t535 - s4 * t534;
+  const float t538 = c4 * t534 + s4 * t535;
   // ---- link 7, forward, V.1-V.8 ----
-  const float t471 = t420 - t447;
-  const float t472 = t417 + t68;
-  const float t473 = -(t446 + t67);
+  const float t539 = t141 - t140;
   // ---- link 6, backward, V.9-V.11 ----
-  const float t474 = c7 * t472 - s7 * t473;
-  const float t475 = c7 * t473 + s7 * t472;
-  const float t476 = 0.088f * t475;
-  const float t477 = t400 - 0.088f * t471;
+  const float t540 = c7 * t539 + t463;
+  const float t541 = s7 * t539 - t461;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t478 = c6 * t474 + s6 * t471;
-  const float t479 = s6 * t474 - c6 * t471;
-  const float t480 = -(c6 * t476 + s6 * t401);
-  const float t481 = 0.384f * t475 + s6 * t476 - c6 * t401;
-  const float t482 = t477 - 0.384f * t478;
+  const float t542 = c6 * t540 + s6 * t153;
+  const float t543 = s6 * t540 - c6 * t153;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t483 = c5 * t478 + s5 * t475;
-  const float t484 = s5 * t478 - c5 * t475;
-  const float t485 = -0.0825f * t484;
-  const float t486 = c5 * t481 + s5 * t482;
-  const float t487 = 0.0825f * t479 + s5 * t481 - c5 * t482;
-  const float t488 = t480 + t485;
+  const float t544 = c5 * t542 + s5 * t541;
+  const float t545 = s5 * t542 - c5 * t541;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t489 = c4 * t486 - 0.316f * t484 - s4 * t488;
-  const float t490 = c4 * t488 + s4 * t486 - t485;
-  const float t491 = 0.0825f * (c4 * t479 + s4 * t483) - 0.316f * (c4 * t483 - s4 * t479) - t487;
+  const float t546 = c4 * t544 - s4 * t543;
+  const float t547 = c4 * t543 + s4 * t544;
   // ---- link 6, backward, V.9-V.11 ----
-  const float t492 = -s7 * t417;
-  const float t493 = c7 * t67 + t492;
-  const float t494 = c7 * t417;
-  const float t495 = s7 * t67 + t494;
+  const float t548 = -(t499 + t529);
+  const float t549 = -(t501 + t531);
   // ---- link 5, backward, V.9-V.11 ----
-  const float t496 = s6 * t418;
-  const float t497 = c6 * t493 + t496;
-  const float t498 = -c6 * t418;
-  const float t499 = s6 * t493 + t498;
+  const float t550 = c6 * t548 + s6 * t137;
+  const float t551 = s6 * t548 - c6 * t137;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t500 = c5 * t497 + s5 * t495;
-  const float t501 = s5 * t497 - c5 * t495;
+  const float t552 = c5 * t550 + s5 * t549;
+  const float t553 = s5 * t550 - c5 * t549;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t502 = c4 * t500 - s4 * t499;
-  const float t503 = c4 * t499 + s4 * t500;
-  // ---- link 7, forward, V.1-V.8 ----
-  const float t504 = t420 + t447;
-  // ---- link 6, backward, V.9-V.11 ----
-  const float t505 = -(c7 * t423 + s7 * t450);
-  const float t506 = c7 * t450 - s7 * t423;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t507 = c6 * t505 + s6 * t504;
-  const float t508 = s6 * t505 - c6 * t504;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t509 = c5 * t507 + s5 * t506;
-  const float t510 = s5 * t507 - c5 * t506;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t511 = c4 * t509 - s4 * t508;
-  const float t512 = c4 * t508 + s4 * t509;
-  // ---- link 7, forward, V.1-V.8 ----
-  const float t513 = t419 - t447;
-  // ---- link 6, backward, V.9-V.11 ----
-  const float t514 = t426 - s7 * t513;
-  const float t515 = c7 * t513 - t424;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t516 = c6 * t514 - s6 * t473;
-  const float t517 = c6 * t473 + s6 * t514;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t518 = c5 * t516 + s5 * t515;
-  const float t519 = s5 * t516 - c5 * t515;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t520 = c4 * t518 - s4 * t517;
-  const float t521 = c4 * t517 + s4 * t518;
-  // ---- link 6, backward, V.9-V.11 ----
-  const float t522 = c7 * t446;
-  const float t523 = t522 - s7 * t68;
-  const float t524 = s7 * t446;
-  const float t525 = c7 * t68 + t524;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t526 = c6 * t523 - t496;
-  const float t527 = s6 * t523 - t498;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t528 = c5 * t526 + s5 * t525;
-  const float t529 = s5 * t526 - c5 * t525;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t530 = c4 * t528 - s4 * t527;
-  const float t531 = c4 * t527 + s4 * t528;
-  // ---- link 7, forward, V.1-V.8 ----
-  const float t532 = -(t419 + t420);
-  // ---- link 6, backward, V.9-V.11 ----
-  const float t533 = c7 * t532 + t453;
-  const float t534 = s7 * t532 - t451;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t535 = c6 * t533 + s6 * t472;
-  const float t536 = s6 * t533 - c6 * t472;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t537 = c5 * t535 + s5 * t534;
-  const float t538 = s5 * t535 - c5 * t534;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t539 = c4 * t537 - s4 * t536;
-  const float t540 = c4 * t536 + s4 * t537;
-  // ---- link 6, backward, V.9-V.11 ----
-  const float t541 = -(t492 + t522);
-  const float t542 = -(t494 + t524);
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t543 = c6 * t541 + s6 * t66;
-  const float t544 = s6 * t541 - c6 * t66;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t545 = c5 * t543 + s5 * t542;
-  const float t546 = s5 * t543 - c5 * t542;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t547 = c4 * t545 - s4 * t544;
-  const float t548 = c4 * t544 + s4 * t545;
+  const float t554 = c4 * t552 - s4 * t551;
+  const float t555 = c4 * t551 + s4 * t552;
   Y[0] = 0.0f;
   Y[1] = 0.0f;
   Y[2] = 0.0f;
@@ -2192,84 +2172,84 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   Y[13] = qdd[0];
   Y[14] = 0.0f;
   Y[15] = 0.0f;
-  Y[16] = -(c2 * t6 + s2 * t7);
+  Y[16] = -(c2 * t12 + s2 * t13);
   Y[17] = 0.0f;
-  Y[18] = -(s2 * t4 + t77);
-  Y[19] = (t74 + t76) * c2 - (qdd[1] - t71) * s2;
-  Y[20] = (t4 + t75) * c2 - (t5 - t72) * s2;
-  Y[21] = t77 - t78;
-  Y[22] = (qdd[1] + t71) * c2 + (t73 + t74) * s2;
-  Y[23] = c2 * t5 + t78;
+  Y[18] = -(s2 * t4 + t158);
+  Y[19] = -((qdd[1] - t10) * s2 + (t7 - t8) * c2);
+  Y[20] = -((t11 - t4) * c2 + (t5 + t9) * s2);
+  Y[21] = t158 - t159;
+  Y[22] = (qdd[1] + t10) * c2 + (t6 - t7) * s2;
+  Y[23] = c2 * t5 + t159;
   Y[24] = 0.0f;
   Y[25] = 0.0f;
   Y[26] = 0.0f;
   Y[27] = 0.0f;
-  Y[28] = -((c3 * t81 + s3 * t79) * s2 + c2 * t80);
-  Y[29] = c2 * t89 - (c3 * t88 + s3 * t90) * s2;
-  Y[30] = -((c3 * t96 + s3 * t97) * s2 + c2 * t95);
-  Y[31] = c2 * t103 - (c3 * t102 + s3 * t101) * s2;
-  Y[32] = -((c3 * t14 + t104) * s2 + t106);
-  Y[33] = (c3 * t87 - s3 * t107) * s2 + c2 * t94;
-  Y[34] = c2 * t108 - (c3 * t86 - s3 * t100) * s2;
-  Y[35] = (t104 - t109) * s2 + c2 * t13;
-  Y[36] = -((c3 * t111 + s3 * t99) * s2 + c2 * t93);
-  Y[37] = t106 - (s3 * t15 - t109) * s2;
+  Y[28] = -((c3 * t162 + s3 * t160) * s2 + c2 * t161);
+  Y[29] = c2 * t164 - (c3 * t163 + s3 * t165) * s2;
+  Y[30] = -((c3 * t167 + s3 * t168) * s2 + c2 * t166);
+  Y[31] = c2 * t171 - (c3 * t170 + s3 * t169) * s2;
+  Y[32] = -((c3 * t20 + t172) * s2 + t174);
+  Y[33] = (c3 * t30 - s3 * t175) * s2 + c2 * t34;
+  Y[34] = c2 * t176 - (c3 * t28 - s3 * t36) * s2;
+  Y[35] = (t172 - t177) * s2 + c2 * t19;
+  Y[36] = -((c3 * t179 + s3 * t35) * s2 + c2 * t31);
+  Y[37] = t174 - (s3 * t21 - t177) * s2;
   Y[38] = 0.0f;
   Y[39] = 0.0f;
   Y[40] = 0.0f;
   Y[41] = 0.0f;
-  Y[42] = c2 * t117 - (c3 * t116 + s3 * t118) * s2;
-  Y[43] = c2 * t132 - (c3 * t131 + s3 * t133) * s2;
-  Y[44] = c2 * t143 - (c3 * t142 + s3 * t144) * s2;
-  Y[45] = c2 * t153 - (c3 * t152 + s3 * t154) * s2;
-  Y[46] = c2 * t158 - (c3 * t156 + t159) * s2;
-  Y[47] = c2 * t163 - (c3 * t162 - s3 * t138) * s2;
-  Y[48] = c2 * t166 - (c3 * t165 - s3 * t164) * s2;
-  Y[49] = c2 * t170 - (c3 * t168 + s3 * t27) * s2;
-  Y[50] = c2 * t173 - (c3 * t172 + s3 * t137) * s2;
-  Y[51] = c2 * t175 - (c3 * t174 - t159) * s2;
+  Y[42] = c2 * t185 - (c3 * t184 + s3 * t186) * s2;
+  Y[43] = c2 * t192 - (c3 * t191 + s3 * t193) * s2;
+  Y[44] = c2 * t198 - (c3 * t197 + s3 * t199) * s2;
+  Y[45] = c2 * t205 - (c3 * t204 + s3 * t206) * s2;
+  Y[46] = c2 * t210 - (c3 * t208 + t211) * s2;
+  Y[47] = c2 * t215 - (c3 * t214 - s3 * t65) * s2;
+  Y[48] = c2 * t218 - (c3 * t217 - s3 * t216) * s2;
+  Y[49] = c2 * t222 - (c3 * t220 + s3 * t50) * s2;
+  Y[50] = c2 * t225 - (c3 * t224 + s3 * t62) * s2;
+  Y[51] = c2 * t227 - (c3 * t226 - t211) * s2;
   Y[52] = 0.0f;
   Y[53] = 0.0f;
   Y[54] = 0.0f;
   Y[55] = 0.0f;
-  Y[56] = c2 * t184 - (c3 * t183 + s3 * t185) * s2;
-  Y[57] = c2 * t204 - (c3 * t203 + s3 * t205) * s2;
-  Y[58] = c2 * t219 - (c3 * t218 + s3 * t220) * s2;
-  Y[59] = c2 * t235 - (c3 * t234 + s3 * t236) * s2;
-  Y[60] = c2 * t244 - (c3 * t242 - s3 * t240) * s2;
-  Y[61] = c2 * t249 - (c3 * t248 - s3 * t247) * s2;
-  Y[62] = c2 * t254 - (c3 * t253 - s3 * t252) * s2;
-  Y[63] = c2 * t260 - (c3 * t259 - s3 * t258) * s2;
-  Y[64] = c2 * t265 - (c3 * t264 - s3 * t263) * s2;
-  Y[65] = c2 * t269 - (c3 * t268 - s3 * t267) * s2;
+  Y[56] = c2 * t236 - (c3 * t235 + s3 * t237) * s2;
+  Y[57] = c2 * t249 - (c3 * t248 + s3 * t250) * s2;
+  Y[58] = c2 * t259 - (c3 * t258 + s3 * t260) * s2;
+  Y[59] = c2 * t272 - (c3 * t271 + s3 * t273) * s2;
+  Y[60] = c2 * t281 - (c3 * t279 - s3 * t277) * s2;
+  Y[61] = c2 * t286 - (c3 * t285 - s3 * t284) * s2;
+  Y[62] = c2 * t291 - (c3 * t290 - s3 * t289) * s2;
+  Y[63] = c2 * t297 - (c3 * t296 - s3 * t295) * s2;
+  Y[64] = c2 * t302 - (c3 * t301 - s3 * t300) * s2;
+  Y[65] = c2 * t306 - (c3 * t305 - s3 * t304) * s2;
   Y[66] = 0.0f;
   Y[67] = 0.0f;
   Y[68] = 0.0f;
   Y[69] = 0.0f;
-  Y[70] = c2 * t286 - (c3 * t285 + s3 * t287) * s2;
-  Y[71] = c2 * t311 - (c3 * t310 + s3 * t312) * s2;
-  Y[72] = c2 * t332 - (c3 * t331 + s3 * t333) * s2;
-  Y[73] = c2 * t353 - (c3 * t352 + s3 * t354) * s2;
-  Y[74] = c2 * t364 - (c3 * t363 - s3 * t362) * s2;
-  Y[75] = c2 * t371 - (c3 * t370 - s3 * t369) * s2;
-  Y[76] = c2 * t378 - (c3 * t377 - s3 * t376) * s2;
-  Y[77] = c2 * t386 - (c3 * t385 - s3 * t384) * s2;
-  Y[78] = c2 * t393 - (c3 * t392 - s3 * t391) * s2;
-  Y[79] = c2 * t399 - (c3 * t398 - s3 * t397) * s2;
+  Y[70] = c2 * t323 - (c3 * t322 + s3 * t324) * s2;
+  Y[71] = c2 * t341 - (c3 * t340 + s3 * t342) * s2;
+  Y[72] = c2 * t357 - (c3 * t356 + s3 * t358) * s2;
+  Y[73] = c2 * t375 - (c3 * t374 + s3 * t376) * s2;
+  Y[74] = c2 * t386 - (c3 * t385 - s3 * t384) * s2;
+  Y[75] = c2 * t393 - (c3 * t392 - s3 * t391) * s2;
+  Y[76] = c2 * t400 - (c3 * t399 - s3 * t398) * s2;
+  Y[77] = c2 * t408 - (c3 * t407 - s3 * t406) * s2;
+  Y[78] = c2 * t415 - (c3 * t414 - s3 * t413) * s2;
+  Y[79] = c2 * t421 - (c3 * t420 - s3 * t419) * s2;
   Y[80] = 0.0f;
   Y[81] = 0.0f;
   Y[82] = 0.0f;
   Y[83] = 0.0f;
-  Y[84] = c2 * t415 - (c3 * t414 + s3 * t416) * s2;
-  Y[85] = c2 * t444 - (c3 * t443 + s3 * t445) * s2;
-  Y[86] = c2 * t469 - (c3 * t468 + s3 * t470) * s2;
-  Y[87] = c2 * t490 - (c3 * t489 + s3 * t491) * s2;
-  Y[88] = c2 * t503 - (c3 * t502 - s3 * t501) * s2;
-  Y[89] = c2 * t512 - (c3 * t511 - s3 * t510) * s2;
-  Y[90] = c2 * t521 - (c3 * t520 - s3 * t519) * s2;
-  Y[91] = c2 * t531 - (c3 * t530 - s3 * t529) * s2;
-  Y[92] = c2 * t540 - (c3 * t539 - s3 * t538) * s2;
-  Y[93] = c2 * t548 - (c3 * t547 - s3 * t546) * s2;
+  Y[84] = c2 * t437 - (c3 * t436 + s3 * t438) * s2;
+  Y[85] = c2 * t459 - (c3 * t458 + s3 * t460) * s2;
+  Y[86] = c2 * t479 - (c3 * t478 + s3 * t480) * s2;
+  Y[87] = c2 * t497 - (c3 * t496 + s3 * t498) * s2;
+  Y[88] = c2 * t510 - (c3 * t509 - s3 * t508) * s2;
+  Y[89] = c2 * t519 - (c3 * t518 - s3 * t517) * s2;
+  Y[90] = c2 * t528 - (c3 * t527 - s3 * t526) * s2;
+  Y[91] = c2 * t538 - (c3 * t537 - s3 * t536) * s2;
+  Y[92] = c2 * t547 - (c3 * t546 - s3 * t545) * s2;
+  Y[93] = c2 * t555 - (c3 * t554 - s3 * t553) * s2;
   Y[94] = 0.0f;
   Y[95] = 0.0f;
   Y[96] = 0.0f;
@@ -2289,85 +2269,85 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   Y[110] = 0.0f;
   Y[111] = 0.0f;
   Y[112] = 0.0f;
-  Y[113] = -t7;
+  Y[113] = -t13;
   Y[114] = 0.0f;
-  Y[115] = t6;
-  Y[116] = t71;
-  Y[117] = t4 - t75;
-  Y[118] = t73 - t76;
+  Y[115] = t12;
+  Y[116] = t10;
+  Y[117] = t11 + t4;
+  Y[118] = t6 - t8;
   Y[119] = qdd[1];
-  Y[120] = t5 + t72;
-  Y[121] = -t71;
+  Y[120] = t5 - t9;
+  Y[121] = -t10;
   Y[122] = qd[1];
   Y[123] = up2;
   Y[124] = down2;
   Y[125] = qdd[1];
-  Y[126] = s3 * t81 - c3 * t79;
-  Y[127] = s3 * t88 - c3 * t90;
-  Y[128] = s3 * t96 - c3 * t97;
-  Y[129] = s3 * t102 - c3 * t101;
-  Y[130] = s3 * t14 + t105;
-  Y[131] = -(c3 * t107 + s3 * t87);
-  Y[132] = c3 * t100 + s3 * t86;
-  Y[133] = t110 - t105;
-  Y[134] = s3 * t111 - c3 * t99;
-  Y[135] = -(c3 * t15 + t110);
+  Y[126] = s3 * t162 - c3 * t160;
+  Y[127] = s3 * t163 - c3 * t165;
+  Y[128] = s3 * t167 - c3 * t168;
+  Y[129] = s3 * t170 - c3 * t169;
+  Y[130] = s3 * t20 + t173;
+  Y[131] = -(c3 * t175 + s3 * t30);
+  Y[132] = c3 * t36 + s3 * t28;
+  Y[133] = t178 - t173;
+  Y[134] = s3 * t179 - c3 * t35;
+  Y[135] = -(c3 * t21 + t178);
   Y[136] = 0.0f;
   Y[137] = 0.0f;
   Y[138] = 0.0f;
   Y[139] = 0.0f;
-  Y[140] = s3 * t116 - c3 * t118;
-  Y[141] = s3 * t131 - c3 * t133;
-  Y[142] = s3 * t142 - c3 * t144;
-  Y[143] = s3 * t152 - c3 * t154;
-  Y[144] = s3 * t156 + t160;
-  Y[145] = c3 * t138 + s3 * t162;
-  Y[146] = c3 * t164 + s3 * t165;
-  Y[147] = s3 * t168 - c3 * t27;
-  Y[148] = s3 * t172 - c3 * t137;
-  Y[149] = s3 * t174 - t160;
+  Y[140] = s3 * t184 - c3 * t186;
+  Y[141] = s3 * t191 - c3 * t193;
+  Y[142] = s3 * t197 - c3 * t199;
+  Y[143] = s3 * t204 - c3 * t206;
+  Y[144] = s3 * t208 + t212;
+  Y[145] = c3 * t65 + s3 * t214;
+  Y[146] = c3 * t216 + s3 * t217;
+  Y[147] = s3 * t220 - c3 * t50;
+  Y[148] = s3 * t224 - c3 * t62;
+  Y[149] = s3 * t226 - t212;
   Y[150] = 0.0f;
   Y[151] = 0.0f;
   Y[152] = 0.0f;
   Y[153] = 0.0f;
-  Y[154] = s3 * t183 - c3 * t185;
-  Y[155] = s3 * t203 - c3 * t205;
-  Y[156] = s3 * t218 - c3 * t220;
-  Y[157] = s3 * t234 - c3 * t236;
-  Y[158] = c3 * t240 + s3 * t242;
-  Y[159] = c3 * t247 + s3 * t248;
-  Y[160] = c3 * t252 + s3 * t253;
-  Y[161] = c3 * t258 + s3 * t259;
-  Y[162] = c3 * t263 + s3 * t264;
-  Y[163] = c3 * t267 + s3 * t268;
+  Y[154] = s3 * t235 - c3 * t237;
+  Y[155] = s3 * t248 - c3 * t250;
+  Y[156] = s3 * t258 - c3 * t260;
+  Y[157] = s3 * t271 - c3 * t273;
+  Y[158] = c3 * t277 + s3 * t279;
+  Y[159] = c3 * t284 + s3 * t285;
+  Y[160] = c3 * t289 + s3 * t290;
+  Y[161] = c3 * t295 + s3 * t296;
+  Y[162] = c3 * t300 + s3 * t301;
+  Y[163] = c3 * t304 + s3 * t305;
   Y[164] = 0.0f;
   Y[165] = 0.0f;
   Y[166] = 0.0f;
   Y[167] = 0.0f;
-  Y[168] = s3 * t285 - c3 * t287;
-  Y[169] = s3 * t310 - c3 * t312;
-  Y[170] = s3 * t331 - c3 * t333;
-  Y[171] = s3 * t352 - c3 * t354;
-  Y[172] = c3 * t362 + s3 * t363;
-  Y[173] = c3 * t369 + s3 * t370;
-  Y[174] = c3 * t376 + s3 * t377;
-  Y[175] = c3 * t384 + s3 * t385;
-  Y[176] = c3 * t391 + s3 * t392;
-  Y[177] = c3 * t397 + s3 * t398;
+  Y[168] = s3 * t322 - c3 * t324;
+  Y[169] = s3 * t340 - c3 * t342;
+  Y[170] = s3 * t356 - c3 * t358;
+  Y[171] = s3 * t374 - c3 * t376;
+  Y[172] = c3 * t384 + s3 * t385;
+  Y[173] = c3 * t391 + s3 * t392;
+  Y[174] = c3 * t398 + s3 * t399;
+  Y[175] = c3 * t406 + s3 * t407;
+  Y[176] = c3 * t413 + s3 * t414;
+  Y[177] = c3 * t419 + s3 * t420;
   Y[178] = 0.0f;
   Y[179] = 0.0f;
   Y[180] = 0.0f;
   Y[181] = 0.0f;
-  Y[182] = s3 * t414 - c3 * t416;
-  Y[183] = s3 * t443 - c3 * t445;
-  Y[184] = s3 * t468 - c3 * t470;
-  Y[185] = s3 * t489 - c3 * t491;
-  Y[186] = c3 * t501 + s3 * t502;
-  Y[187] = c3 * t510 + s3 * t511;
-  Y[188] = c3 * t519 + s3 * t520;
-  Y[189] = c3 * t529 + s3 * t530;
-  Y[190] = c3 * t538 + s3 * t539;
-  Y[191] = c3 * t546 + s3 * t547;
+  Y[182] = s3 * t436 - c3 * t438;
+  Y[183] = s3 * t458 - c3 * t460;
+  Y[184] = s3 * t478 - c3 * t480;
+  Y[185] = s3 * t496 - c3 * t498;
+  Y[186] = c3 * t508 + s3 * t509;
+  Y[187] = c3 * t517 + s3 * t518;
+  Y[188] = c3 * t526 + s3 * t527;
+  Y[189] = c3 * t536 + s3 * t537;
+  Y[190] = c3 * t545 + s3 * t546;
+  Y[191] = c3 * t553 + s3 * t554;
   Y[192] = 0.0f;
   Y[193] = 0.0f;
   Y[194] = 0.0f;
@@ -2400,72 +2380,72 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   Y[221] = 0.0f;
   Y[222] = 0.0f;
   Y[223] = 0.0f;
-  Y[224] = -t80;
-  Y[225] = t89;
-  Y[226] = -t95;
-  Y[227] = t103;
-  Y[228] = t82;
-  Y[229] = t94;
-  Y[230] = t108;
-  Y[231] = t13;
-  Y[232] = -t93;
-  Y[233] = -t82;
+  Y[224] = -t161;
+  Y[225] = t164;
+  Y[226] = -t166;
+  Y[227] = t171;
+  Y[228] = t29;
+  Y[229] = t34;
+  Y[230] = t176;
+  Y[231] = t19;
+  Y[232] = -t31;
+  Y[233] = -t29;
   Y[234] = qd[2];
   Y[235] = up3;
   Y[236] = down3;
   Y[237] = qdd[2];
-  Y[238] = t117;
-  Y[239] = t132;
-  Y[240] = t143;
-  Y[241] = t153;
-  Y[242] = t158;
-  Y[243] = t163;
-  Y[244] = t166;
-  Y[245] = t170;
-  Y[246] = t173;
-  Y[247] = t175;
+  Y[238] = t185;
+  Y[239] = t192;
+  Y[240] = t198;
+  Y[241] = t205;
+  Y[242] = t210;
+  Y[243] = t215;
+  Y[244] = t218;
+  Y[245] = t222;
+  Y[246] = t225;
+  Y[247] = t227;
   Y[248] = 0.0f;
   Y[249] = 0.0f;
   Y[250] = 0.0f;
   Y[251] = 0.0f;
-  Y[252] = t184;
-  Y[253] = t204;
-  Y[254] = t219;
-  Y[255] = t235;
-  Y[256] = t244;
-  Y[257] = t249;
-  Y[258] = t254;
-  Y[259] = t260;
-  Y[260] = t265;
-  Y[261] = t269;
+  Y[252] = t236;
+  Y[253] = t249;
+  Y[254] = t259;
+  Y[255] = t272;
+  Y[256] = t281;
+  Y[257] = t286;
+  Y[258] = t291;
+  Y[259] = t297;
+  Y[260] = t302;
+  Y[261] = t306;
   Y[262] = 0.0f;
   Y[263] = 0.0f;
   Y[264] = 0.0f;
   Y[265] = 0.0f;
-  Y[266] = t286;
-  Y[267] = t311;
-  Y[268] = t332;
-  Y[269] = t353;
-  Y[270] = t364;
-  Y[271] = t371;
-  Y[272] = t378;
-  Y[273] = t386;
-  Y[274] = t393;
-  Y[275] = t399;
+  Y[266] = t323;
+  Y[267] = t341;
+  Y[268] = t357;
+  Y[269] = t375;
+  Y[270] = t386;
+  Y[271] = t393;
+  Y[272] = t400;
+  Y[273] = t408;
+  Y[274] = t415;
+  Y[275] = t421;
   Y[276] = 0.0f;
   Y[277] = 0.0f;
   Y[278] = 0.0f;
   Y[279] = 0.0f;
-  Y[280] = t415;
-  Y[281] = t444;
-  Y[282] = t469;
-  Y[283] = t490;
-  Y[284] = t503;
-  Y[285] = t512;
-  Y[286] = t521;
-  Y[287] = t531;
-  Y[288] = t540;
-  Y[289] = t548;
+  Y[280] = t437;
+  Y[281] = t459;
+  Y[282] = t479;
+  Y[283] = t497;
+  Y[284] = t510;
+  Y[285] = t519;
+  Y[286] = t528;
+  Y[287] = t538;
+  Y[288] = t547;
+  Y[289] = t555;
   Y[290] = 0.0f;
   Y[291] = 0.0f;
   Y[292] = 0.0f;
@@ -2512,58 +2492,58 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   Y[333] = 0.0f;
   Y[334] = 0.0f;
   Y[335] = 0.0f;
-  Y[336] = t113;
-  Y[337] = -t127;
-  Y[338] = t140;
-  Y[339] = -t149;
-  Y[340] = -t119;
-  Y[341] = -t138;
-  Y[342] = -t164;
-  Y[343] = t27;
-  Y[344] = t137;
-  Y[345] = t119;
+  Y[336] = t181;
+  Y[337] = -t187;
+  Y[338] = t195;
+  Y[339] = -t201;
+  Y[340] = -t60;
+  Y[341] = -t65;
+  Y[342] = -t216;
+  Y[343] = t50;
+  Y[344] = t62;
+  Y[345] = t60;
   Y[346] = qd[3];
   Y[347] = up4;
   Y[348] = down4;
   Y[349] = qdd[3];
-  Y[350] = -t182;
-  Y[351] = -t201;
-  Y[352] = -t217;
-  Y[353] = -t232;
-  Y[354] = -t240;
-  Y[355] = -t247;
-  Y[356] = -t252;
-  Y[357] = -t258;
-  Y[358] = -t263;
-  Y[359] = -t267;
+  Y[350] = -t234;
+  Y[351] = -t246;
+  Y[352] = -t257;
+  Y[353] = -t269;
+  Y[354] = -t277;
+  Y[355] = -t284;
+  Y[356] = -t289;
+  Y[357] = -t295;
+  Y[358] = -t300;
+  Y[359] = -t304;
   Y[360] = 0.0f;
   Y[361] = 0.0f;
   Y[362] = 0.0f;
   Y[363] = 0.0f;
-  Y[364] = -t283;
-  Y[365] = -t308;
-  Y[366] = -t329;
-  Y[367] = -t350;
-  Y[368] = -t362;
-  Y[369] = -t369;
-  Y[370] = -t376;
-  Y[371] = -t384;
-  Y[372] = -t391;
-  Y[373] = -t397;
+  Y[364] = -t320;
+  Y[365] = -t338;
+  Y[366] = -t354;
+  Y[367] = -t372;
+  Y[368] = -t384;
+  Y[369] = -t391;
+  Y[370] = -t398;
+  Y[371] = -t406;
+  Y[372] = -t413;
+  Y[373] = -t419;
   Y[374] = 0.0f;
   Y[375] = 0.0f;
   Y[376] = 0.0f;
   Y[377] = 0.0f;
-  Y[378] = -t412;
-  Y[379] = -t441;
-  Y[380] = -t466;
-  Y[381] = -t487;
-  Y[382] = -t501;
-  Y[383] = -t510;
-  Y[384] = -t519;
-  Y[385] = -t529;
-  Y[386] = -t538;
-  Y[387] = -t546;
+  Y[378] = -t434;
+  Y[379] = -t456;
+  Y[380] = -t476;
+  Y[381] = -t494;
+  Y[382] = -t508;
+  Y[383] = -t517;
+  Y[384] = -t526;
+  Y[385] = -t536;
+  Y[386] = -t545;
+  Y[387] = -t553;
   Y[388] = 0.0f;
   Y[389] = 0.0f;
   Y[390] = 0.0f;
@@ -2625,43 +2605,43 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   Y[446] = 0.0f;
   Y[447] = 0.0f;
   Y[448] = 0.0f;
-  Y[449] = -t47;
+  Y[449] = -t102;
   Y[450] = 0.0f;
-  Y[451] = t45;
-  Y[452] = t186;
-  Y[453] = t210;
-  Y[454] = t250;
-  Y[455] = t40;
-  Y[456] = -t209;
-  Y[457] = -t186;
+  Y[451] = t100;
+  Y[452] = t89;
+  Y[453] = t94;
+  Y[454] = t287;
+  Y[455] = t79;
+  Y[456] = -t91;
+  Y[457] = -t89;
   Y[458] = qd[4];
   Y[459] = up5;
   Y[460] = down5;
   Y[461] = qdd[4];
-  Y[462] = t276;
-  Y[463] = t301;
-  Y[464] = t322;
-  Y[465] = t343;
-  Y[466] = t358;
-  Y[467] = t367;
-  Y[468] = t374;
-  Y[469] = t382;
-  Y[470] = t389;
-  Y[471] = t395;
+  Y[462] = t313;
+  Y[463] = t331;
+  Y[464] = t347;
+  Y[465] = t365;
+  Y[466] = t380;
+  Y[467] = t389;
+  Y[468] = t396;
+  Y[469] = t404;
+  Y[470] = t411;
+  Y[471] = t417;
   Y[472] = 0.0f;
   Y[473] = 0.0f;
   Y[474] = 0.0f;
   Y[475] = 0.0f;
-  Y[476] = t405;
-  Y[477] = t434;
-  Y[478] = t459;
-  Y[479] = t480;
-  Y[480] = t499;
-  Y[481] = t508;
-  Y[482] = t517;
-  Y[483] = t527;
-  Y[484] = t536;
-  Y[485] = t544;
+  Y[476] = t427;
+  Y[477] = t449;
+  Y[478] = t469;
+  Y[479] = t487;
+  Y[480] = t506;
+  Y[481] = t515;
+  Y[482] = t524;
+  Y[483] = t534;
+  Y[484] = t543;
+  Y[485] = t551;
   Y[486] = 0.0f;
   Y[487] = 0.0f;
   Y[488] = 0.0f;
@@ -2736,30 +2716,30 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   Y[557] = 0.0f;
   Y[558] = 0.0f;
   Y[559] = 0.0f;
-  Y[560] = -t271;
-  Y[561] = t295;
-  Y[562] = -t318;
-  Y[563] = t338;
-  Y[564] = t288;
-  Y[565] = t317;
-  Y[566] = t372;
-  Y[567] = t53;
-  Y[568] = -t316;
-  Y[569] = -t288;
+  Y[560] = -t308;
+  Y[561] = t325;
+  Y[562] = -t343;
+  Y[563] = t360;
+  Y[564] = t118;
+  Y[565] = t123;
+  Y[566] = t394;
+  Y[567] = t108;
+  Y[568] = -t120;
+  Y[569] = -t118;
   Y[570] = qd[5];
   Y[571] = up6;
   Y[572] = down6;
   Y[573] = qdd[5];
-  Y[574] = -t271;
-  Y[575] = t430;
-  Y[576] = t455;
-  Y[577] = t477;
-  Y[578] = t495;
-  Y[579] = t506;
-  Y[580] = t515;
-  Y[581] = t525;
-  Y[582] = t534;
-  Y[583] = t542;
+  Y[574] = -t308;
+  Y[575] = t445;
+  Y[576] = t465;
+  Y[577] = t484;
+  Y[578] = t502;
+  Y[579] = t513;
+  Y[580] = t522;
+  Y[581] = t532;
+  Y[582] = t541;
+  Y[583] = t549;
   Y[584] = 0.0f;
   Y[585] = 0.0f;
   Y[586] = 0.0f;
@@ -2849,15 +2829,15 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   Y[670] = 0.0f;
   Y[671] = 0.0f;
   Y[672] = 0.0f;
-  Y[673] = t70;
-  Y[674] = -t69;
+  Y[673] = t157;
+  Y[674] = -t156;
   Y[675] = 0.0f;
-  Y[676] = t418;
-  Y[677] = t504;
-  Y[678] = -t473;
-  Y[679] = -t418;
-  Y[680] = t472;
-  Y[681] = t66;
+  Y[676] = -t145;
+  Y[677] = t511;
+  Y[678] = -t154;
+  Y[679] = t145;
+  Y[680] = t153;
+  Y[681] = t137;
   Y[682] = qd[6];
   Y[683] = up7;
   Y[684] = down7;
@@ -2865,7 +2845,7 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
 }
 
 // Y_B(q, qd, qdd), 7 x 69 row-major: tau = Y_B pi_B, the columns of Y kept as base
-// ops: 762 mul, 495 add, 0 div, 6 sin, 6 cos
+// ops: 733 mul, 493 add, 0 div, 6 sin, 6 cos
 extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], const double qdd[7], double YB[483]) {
   (void)q;
   (void)qd;
@@ -2902,579 +2882,564 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
   const double t3 = -qd[0] * qd[1];
   const double t4 = c2 * t3 - qdd[0] * s2;
   const double t5 = c2 * qdd[0] + s2 * t3;
-  const double t6 = -9.80665 * s2;
-  const double t7 = 9.80665 * c2;
+  const double t6 = t2 * t2;
+  const double t7 = qd[1] * qd[1];
+  const double t8 = t1 * t1;
+  const double t9 = qd[1] * t1;
+  const double t10 = t1 * t2;
+  const double t11 = qd[1] * t2;
+  const double t12 = -9.80665 * s2;
+  const double t13 = 9.80665 * c2;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t8 = qd[2] + t2;
-  const double t9 = c3 * t1 + qd[1] * s3;
-  const double t10 = s3 * t1 - c3 * qd[1];
-  const double t11 = qd[1] * qd[2] + t4;
-  const double t12 = qdd[1] - qd[2] * t1;
-  const double t13 = qdd[2] + t5;
-  const double t14 = c3 * t11 + s3 * t12;
-  const double t15 = s3 * t11 - c3 * t12;
-  const double t16 = 0.316 * t9 - 0.0825 * t8;
-  const double t17 = 0.0825 * t10;
-  const double t18 = 0.316 * t10;
-  const double t19 = c3 * t6 + t16 * t8 - 0.316 * t15 - t10 * t17;
-  const double t20 = 0.0825 * t15 + t7 - t10 * t18 - t16 * t9;
-  const double t21 = 0.316 * t14 + s3 * t6 + t17 * t9 + t18 * t8 - 0.0825 * t13;
+  const double t14 = qd[2] + t2;
+  const double t15 = c3 * t1 + qd[1] * s3;
+  const double t16 = s3 * t1 - c3 * qd[1];
+  const double t17 = qd[1] * qd[2] + t4;
+  const double t18 = qdd[1] - qd[2] * t1;
+  const double t19 = qdd[2] + t5;
+  const double t20 = c3 * t17 + s3 * t18;
+  const double t21 = s3 * t17 - c3 * t18;
+  const double t22 = t16 * t16;
+  const double t23 = t14 * t14;
+  const double t24 = t15 * t15;
+  const double t25 = t22 + t23 + t24;
+  const double t26 = t24 - t25;
+  const double t27 = t14 * t15;
+  const double t28 = t21 + t27;
+  const double t29 = t15 * t16;
+  const double t30 = t29 - t19;
+  const double t31 = t27 - t21;
+  const double t32 = t14 * t16;
+  const double t33 = t20 + t32;
+  const double t34 = t19 + t29;
+  const double t35 = t32 - t20;
+  const double t36 = t22 - t25;
+  const double t37 = 0.0825 * t28;
+  const double t38 = 0.0825 * t30;
+  const double t39 = 0.0825 * t26 + 0.316 * t31 + c3 * t12;
+  const double t40 = 0.316 * (t23 - t25) + t13 + t37;
+  const double t41 = 0.316 * t33 + s3 * t12 + t38;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t22 = qd[3] + t10;
-  const double t23 = c4 * t9 + s4 * t8;
-  const double t24 = c4 * t8 - s4 * t9;
-  const double t25 = qd[3] * t8 + t14;
-  const double t26 = t13 - qd[3] * t9;
-  const double t27 = qdd[3] + t15;
-  const double t28 = c4 * t25 + s4 * t26;
-  const double t29 = c4 * t26 - s4 * t25;
-  const double t30 = 0.0825 * t22;
-  const double t31 = -0.0825 * t24;
-  const double t32 = c4 * t19 + s4 * t20 + t22 * t30 - t24 * t31;
-  const double t33 = t23 * t30 - 0.0825 * t29 - t21;
-  const double t34 = c4 * t20 + t23 * t31 - 0.0825 * t27 - s4 * t19;
+  const double t42 = qd[3] + t16;
+  const double t43 = c4 * t15 + s4 * t14;
+  const double t44 = c4 * t14 - s4 * t15;
+  const double t45 = qd[3] * t14 + t20;
+  const double t46 = t19 - qd[3] * t15;
+  const double t47 = qdd[3] + t21;
+  const double t48 = c4 * t45 + s4 * t46;
+  const double t49 = c4 * t46 - s4 * t45;
+  const double t50 = t44 * t44;
+  const double t51 = t42 * t42;
+  const double t52 = t43 * t43;
+  const double t53 = t50 + t51 + t52;
+  const double t54 = t52 - t53;
+  const double t55 = -t42 * t43;
+  const double t56 = t49 + t55;
+  const double t57 = t43 * t44;
+  const double t58 = t47 + t57;
+  const double t59 = t55 - t49;
+  const double t60 = -t42 * t44;
+  const double t61 = t48 + t60;
+  const double t62 = t57 - t47;
+  const double t63 = t60 - t48;
+  const double t64 = t50 - t53;
+  const double t65 = -0.0825 * t56;
+  const double t66 = -0.0825 * t58;
+  const double t67 = c4 * t39 + s4 * t40 - 0.0825 * t54;
+  const double t68 = t65 - t41;
+  const double t69 = c4 * t40 + t66 - s4 * t39;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t35 = qd[4] + t24;
-  const double t36 = c5 * t23 - s5 * t22;
-  const double t37 = c5 * t22 + s5 * t23;
-  const double t38 = t28 - qd[4] * t22;
-  const double t39 = -(qd[4] * t23 + t27);
-  const double t40 = qdd[4] + t29;
-  const double t41 = c5 * t38 + s5 * t39;
-  const double t42 = s5 * t38 - c5 * t39;
-  const double t43 = 0.384 * t36;
-  const double t44 = 0.384 * t37;
-  const double t45 = c5 * t32 + s5 * t33 + t35 * t43 - 0.384 * t42;
-  const double t46 = t34 - t36 * t43 - t37 * t44;
-  const double t47 = 0.384 * t41 + s5 * t32 + t35 * t44 - c5 * t33;
+  const double t70 = qd[4] + t44;
+  const double t71 = c5 * t43 - s5 * t42;
+  const double t72 = c5 * t42 + s5 * t43;
+  const double t73 = t48 - qd[4] * t42;
+  const double t74 = -(qd[4] * t43 + t47);
+  const double t75 = qdd[4] + t49;
+  const double t76 = c5 * t73 + s5 * t74;
+  const double t77 = s5 * t73 - c5 * t74;
+  const double t78 = t72 * t72;
+  const double t79 = t70 * t70;
+  const double t80 = t71 * t71;
+  const double t81 = t78 + t79 + t80;
+  const double t82 = t80 - t81;
+  const double t83 = t70 * t71;
+  const double t84 = t77 + t83;
+  const double t85 = t71 * t72;
+  const double t86 = t85 - t75;
+  const double t87 = t83 - t77;
+  const double t88 = t70 * t72;
+  const double t89 = t76 + t88;
+  const double t90 = t75 + t85;
+  const double t91 = t88 - t76;
+  const double t92 = t78 - t81;
+  const double t93 = 0.384 * t87 + c5 * t67 + s5 * t68;
+  const double t94 = 0.384 * (t79 - t81) + t69;
+  const double t95 = 0.384 * t89 + s5 * t67 - c5 * t68;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t48 = qd[5] + t37;
-  const double t49 = c6 * t36 + s6 * t35;
-  const double t50 = s6 * t36 - c6 * t35;
-  const double t51 = qd[5] * t35 + t41;
-  const double t52 = t40 - qd[5] * t36;
-  const double t53 = qdd[5] + t42;
-  const double t54 = c6 * t51 + s6 * t52;
-  const double t55 = s6 * t51 - c6 * t52;
-  const double t56 = 0.088 * t48;
-  const double t57 = 0.088 * t50;
-  const double t58 = c6 * t45 + s6 * t46 - t48 * t56 - t50 * t57;
-  const double t59 = 0.088 * t55 + t47 + t49 * t56;
-  const double t60 = s6 * t45 + t49 * t57 - 0.088 * t53 - c6 * t46;
+  const double t96 = qd[5] + t72;
+  const double t97 = c6 * t71 + s6 * t70;
+  const double t98 = s6 * t71 - c6 * t70;
+  const double t99 = qd[5] * t70 + t76;
+  const double t100 = t75 - qd[5] * t71;
+  const double t101 = qdd[5] + t77;
+  const double t102 = c6 * t99 + s6 * t100;
+  const double t103 = s6 * t99 - c6 * t100;
+  const double t104 = t98 * t98;
+  const double t105 = t96 * t96;
+  const double t106 = t97 * t97;
+  const double t107 = t104 + t105 + t106;
+  const double t108 = t106 - t107;
+  const double t109 = t96 * t97;
+  const double t110 = t103 + t109;
+  const double t111 = t97 * t98;
+  const double t112 = t111 - t101;
+  const double t113 = t109 - t103;
+  const double t114 = t96 * t98;
+  const double t115 = t102 + t114;
+  const double t116 = t101 + t111;
+  const double t117 = t114 - t102;
+  const double t118 = t104 - t107;
+  const double t119 = 0.088 * t110;
+  const double t120 = 0.088 * t112;
+  const double t121 = 0.088 * t108 + c6 * t93 + s6 * t94;
+  const double t122 = t119 + t95;
+  const double t123 = s6 * t93 + t120 - c6 * t94;
   // ---- link 7, forward, V.1-V.8 ----
-  const double t61 = qd[6] + t50;
-  const double t62 = c7 * t49 + s7 * t48;
-  const double t63 = c7 * t48 - s7 * t49;
-  const double t64 = qd[6] * t48 + t54;
-  const double t65 = t53 - qd[6] * t49;
-  const double t66 = qdd[6] + t55;
-  const double t67 = c7 * t64 + s7 * t65;
-  const double t68 = c7 * t65 - s7 * t64;
-  const double t69 = c7 * t58 + s7 * t59;
-  const double t70 = c7 * t59 - s7 * t58;
-  // ---- link 2, forward, V.1-V.8 ----
-  const double t71 = t1 * t2;
-  const double t72 = -qd[1] * t1;
-  const double t73 = t2 * t2;
-  const double t74 = -qd[1] * qd[1];
-  // ---- link 2, forward, V.1-V.8 ----
-  const double t75 = -qd[1] * t2;
-  const double t76 = t1 * t1;
+  const double t124 = qd[6] + t98;
+  const double t125 = c7 * t97 + s7 * t96;
+  const double t126 = c7 * t96 - s7 * t97;
+  const double t127 = qd[6] * t96 + t102;
+  const double t128 = t101 - qd[6] * t97;
+  const double t129 = qdd[6] + t103;
+  const double t130 = c7 * t127 + s7 * t128;
+  const double t131 = c7 * t128 - s7 * t127;
+  const double t132 = t124 * t124;
+  const double t133 = t126 * t126;
+  const double t134 = t125 * t125;
+  const double t135 = t132 + t133 + t134;
+  const double t136 = t134 - t135;
+  const double t137 = t125 * t126;
+  const double t138 = t129 + t137;
+  const double t139 = t124 * t125;
+  const double t140 = t139 - t131;
+  const double t141 = t137 - t129;
+  const double t142 = t133 - t135;
+  const double t143 = t124 * t126;
+  const double t144 = t130 + t143;
+  const double t145 = t131 + t139;
+  const double t146 = t143 - t130;
+  const double t147 = c7 * t121 + s7 * t122;
+  const double t148 = c7 * t122 - s7 * t121;
   // ---- link 1, backward, V.9-V.11 ----
-  const double t77 = -c2 * t72;
-  // ---- link 3, forward, V.1-V.8 ----
-  const double t78 = t10 * t9;
-  const double t79 = -t8 * t9;
-  const double t80 = t10 * t10;
-  const double t81 = -t8 * t8;
-  const double t82 = t15 - t79;
-  const double t83 = t78 - t13;
+  const double t149 = c2 * t9;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t84 = 0.316 * t83;
-  const double t85 = -(0.0825 * t83 + t21);
-  const double t86 = 0.0825 * t82 + 0.316 * (t80 - t81) + t20;
-  // ---- link 3, forward, V.1-V.8 ----
-  const double t87 = -t10 * t8;
-  const double t88 = t9 * t9;
-  const double t89 = -(t15 + t79);
-  const double t90 = t14 - t87;
-  // ---- link 3, forward, V.1-V.8 ----
-  const double t91 = t81 - t88;
-  const double t92 = t13 + t78;
-  const double t93 = -(t14 + t87);
+  const double t150 = 0.316 * t30;
+  const double t151 = -(t38 + t41);
+  const double t152 = t37 + t40 - 0.316 * t26;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t94 = 0.0825 * t93 - 0.316 * t92;
-  const double t95 = 0.316 * t91 - t20;
-  const double t96 = t19 - 0.0825 * t91;
+  const double t153 = 0.0825 * t35 - 0.316 * t34;
+  const double t154 = 0.316 * t36 - t40;
+  const double t155 = t39 - 0.0825 * t36;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t97 = s3 * t79;
-  const double t98 = -c3 * t79;
+  const double t156 = -s3 * t27;
+  const double t157 = c3 * t27;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t99 = t81 + t88;
+  const double t158 = t24 - t23;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t100 = t80 - t88;
+  const double t159 = t22 - t24;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t101 = -(t80 + t81);
+  const double t160 = t23 - t22;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t161 = -(t66 + t69);
+  const double t162 = t65 + t68;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t163 = -s4 * t58;
+  const double t164 = c4 * t58;
+  const double t165 = -(0.316 * t56 + s4 * t162);
+  const double t166 = c4 * t162 - t65;
+  const double t167 = 0.0825 * (s4 * t54 + t164) - 0.316 * (c4 * t54 + t163) - t161;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t168 = -0.0825 * t63;
+  const double t169 = 0.0825 * t64 + t67;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t170 = c4 * t62;
+  const double t171 = s4 * t62;
+  const double t172 = -(0.316 * t63 + c4 * t68 + s4 * t168);
+  const double t173 = c4 * t168 - s4 * t68 - t168;
+  const double t174 = 0.0825 * (c4 * t64 + t171) + 0.316 * (s4 * t64 - t170) - t169;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t175 = s4 * t55;
+  const double t176 = c4 * t48 + t175;
+  const double t177 = -c4 * t55;
+  const double t178 = s4 * t48 + t177;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t102 = t23 * t24;
-  const double t103 = t22 * t23;
-  const double t104 = t24 * t24;
-  const double t105 = -t22 * t22;
-  const double t106 = t105 - t104;
-  const double t107 = t29 - t103;
-  const double t108 = t102 + t27;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t109 = -0.0825 * t107;
-  const double t110 = 0.0825 * t108 - t34;
-  const double t111 = t109 + t33;
+  const double t179 = t52 - t51;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t112 = -s4 * t108;
-  const double t113 = c4 * t108;
-  const double t114 = -(0.316 * t107 + s4 * t111);
-  const double t115 = c4 * t111 - t109;
-  const double t116 = 0.0825 * (s4 * t106 + t113) - 0.316 * (c4 * t106 + t112) - t110;
+  const double t180 = -(s4 * t179 + t164);
+  const double t181 = c4 * t179 + t163;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t117 = t22 * t24;
-  const double t118 = t23 * t23;
-  const double t119 = -(t103 + t29);
-  const double t120 = t28 - t117;
+  const double t182 = t50 - t52;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t183 = c4 * t56 + s4 * t63;
+  const double t184 = s4 * t56 - c4 * t63;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t185 = -(c4 * t60 + t175);
+  const double t186 = -(s4 * t60 + t177);
   // ---- link 4, forward, V.1-V.8 ----
-  const double t121 = t105 - t118;
-  const double t122 = t102 - t27;
-  const double t123 = -(t117 + t28);
+  const double t187 = t51 - t50;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t188 = c4 * t187 - t171;
+  const double t189 = s4 * t187 + t170;
+  // ---- link 5, backward, V.9-V.11 ----
+  const double t190 = 0.384 * t86;
+  const double t191 = t94 - 0.384 * t82;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t124 = -0.0825 * t123;
-  const double t125 = 0.0825 * t121 + t32;
+  const double t192 = s5 * t86;
+  const double t193 = c5 * t82 + t192;
+  const double t194 = -c5 * t86;
+  const double t195 = s5 * t82 + t194;
+  const double t196 = -0.0825 * t195;
+  const double t197 = c5 * t190 + s5 * t191;
+  const double t198 = 0.0825 * t84 + s5 * t190 - c5 * t191;
+  const double t199 = t196 - t95;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t126 = c4 * t122;
-  const double t127 = s4 * t122;
-  const double t128 = -(0.316 * t123 + c4 * t33 + s4 * t124);
-  const double t129 = c4 * t124 - s4 * t33 - t124;
-  const double t130 = 0.0825 * (c4 * t121 + t127) + 0.316 * (s4 * t121 - t126) - t125;
+  const double t200 = c4 * t197 - 0.316 * t195 - s4 * t199;
+  const double t201 = c4 * t199 + s4 * t197 - t196;
+  const double t202 = 0.0825 * (c4 * t84 + s4 * t193) - 0.316 * (c4 * t193 - s4 * t84) - t198;
+  // ---- link 5, backward, V.9-V.11 ----
+  const double t203 = 0.384 * t90;
+  const double t204 = 0.384 * t92 - t94;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t205 = c5 * t90;
+  const double t206 = s5 * t92 + t205;
+  const double t207 = s5 * t90;
+  const double t208 = t207 - c5 * t92;
+  const double t209 = -0.0825 * t208;
+  const double t210 = c5 * t204 - s5 * t203;
+  const double t211 = 0.0825 * t91 + c5 * t203 + s5 * t204;
+  const double t212 = t209 + t93;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t131 = -s4 * t103;
-  const double t132 = c4 * t28 + t131;
-  const double t133 = c4 * t103;
-  const double t134 = s4 * t28 + t133;
-  // ---- link 4, forward, V.1-V.8 ----
-  const double t135 = t105 + t118;
+  const double t213 = c4 * t210 - 0.316 * t208 - s4 * t212;
+  const double t214 = c4 * t212 + s4 * t210 - t209;
+  const double t215 = 0.0825 * (c4 * t91 + s4 * t206) - 0.316 * (c4 * t206 - s4 * t91) - t211;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t216 = -s5 * t83;
+  const double t217 = c5 * t76 + t216;
+  const double t218 = c5 * t83;
+  const double t219 = s5 * t76 + t218;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t136 = -(s4 * t135 + t113);
-  const double t137 = c4 * t135 + t112;
-  // ---- link 4, forward, V.1-V.8 ----
-  const double t138 = t104 - t118;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t139 = c4 * t107 + s4 * t123;
-  const double t140 = s4 * t107 - c4 * t123;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t141 = c4 * t117 - t131;
-  const double t142 = s4 * t117 - t133;
-  // ---- link 4, forward, V.1-V.8 ----
-  const double t143 = -(t104 + t105);
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t144 = c4 * t143 - t127;
-  const double t145 = s4 * t143 + t126;
+  const double t220 = c4 * t217 - s4 * t85;
+  const double t221 = c4 * t85 + s4 * t217;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t146 = t36 * t37;
-  const double t147 = -t35 * t36;
-  const double t148 = t37 * t37;
-  const double t149 = -t35 * t35;
-  const double t150 = t149 - t148;
-  const double t151 = t42 - t147;
-  const double t152 = t146 - t40;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t153 = 0.384 * t152;
-  const double t154 = t46 - 0.384 * t150;
+  const double t222 = t80 - t79;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t155 = s5 * t152;
-  const double t156 = c5 * t150 + t155;
-  const double t157 = -c5 * t152;
-  const double t158 = s5 * t150 + t157;
-  const double t159 = -0.0825 * t158;
-  const double t160 = c5 * t153 + s5 * t154;
-  const double t161 = 0.0825 * t151 + s5 * t153 - c5 * t154;
-  const double t162 = t159 - t47;
+  const double t223 = s5 * t222 + t194;
+  const double t224 = -(c5 * t222 + t192);
   // ---- link 3, backward, V.9-V.11 ----
-  const double t163 = c4 * t160 - 0.316 * t158 - s4 * t162;
-  const double t164 = c4 * t162 + s4 * t160 - t159;
-  const double t165 = 0.0825 * (c4 * t151 + s4 * t156) - 0.316 * (c4 * t156 - s4 * t151) - t161;
+  const double t225 = c4 * t223 - s4 * t89;
+  const double t226 = c4 * t89 + s4 * t223;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t166 = -t35 * t37;
-  const double t167 = t36 * t36;
-  const double t168 = -(t147 + t42);
-  const double t169 = t41 - t166;
+  const double t227 = t78 - t80;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t228 = c5 * t84 - s5 * t91;
+  const double t229 = c5 * t91 + s5 * t84;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t230 = c4 * t228 - s4 * t227;
+  const double t231 = c4 * t227 + s4 * t228;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t232 = -(c5 * t88 + t216);
+  const double t233 = -(s5 * t88 + t218);
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t234 = c4 * t232 - s4 * t75;
+  const double t235 = c4 * t75 + s4 * t232;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t170 = t149 - t167;
-  const double t171 = t146 + t40;
-  const double t172 = -(t166 + t41);
+  const double t236 = t79 - t78;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t237 = c5 * t236 + t207;
+  const double t238 = s5 * t236 - t205;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t239 = c4 * t237 + s4 * t87;
+  const double t240 = s4 * t237 - c4 * t87;
+  // ---- link 6, backward, V.9-V.11 ----
+  const double t241 = -(t120 + t123);
+  const double t242 = t119 + t122;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t173 = 0.384 * t171;
-  const double t174 = 0.384 * t170 - t46;
+  const double t243 = s6 * t112;
+  const double t244 = c6 * t108 + t243;
+  const double t245 = -c6 * t112;
+  const double t246 = s6 * t108 + t245;
+  const double t247 = -c6 * t242;
+  const double t248 = 0.384 * t110 + s6 * t242;
+  const double t249 = t241 - 0.384 * t244;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t175 = c5 * t171;
-  const double t176 = s5 * t170 + t175;
-  const double t177 = s5 * t171;
-  const double t178 = t177 - c5 * t170;
-  const double t179 = -0.0825 * t178;
-  const double t180 = c5 * t174 - s5 * t173;
-  const double t181 = 0.0825 * t172 + c5 * t173 + s5 * t174;
-  const double t182 = t179 + t45;
+  const double t250 = c5 * t244 + s5 * t110;
+  const double t251 = s5 * t244 - c5 * t110;
+  const double t252 = -0.0825 * t251;
+  const double t253 = c5 * t248 + s5 * t249;
+  const double t254 = 0.0825 * t246 + s5 * t248 - c5 * t249;
+  const double t255 = t247 + t252;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t183 = c4 * t180 - 0.316 * t178 - s4 * t182;
-  const double t184 = c4 * t182 + s4 * t180 - t179;
-  const double t185 = 0.0825 * (c4 * t172 + s4 * t176) - 0.316 * (c4 * t176 - s4 * t172) - t181;
+  const double t256 = c4 * t253 - 0.316 * t251 - s4 * t255;
+  const double t257 = c4 * t255 + s4 * t253 - t252;
+  const double t258 = 0.0825 * (c4 * t246 + s4 * t250) - 0.316 * (c4 * t250 - s4 * t246) - t254;
+  // ---- link 6, backward, V.9-V.11 ----
+  const double t259 = 0.088 * t117;
+  const double t260 = t121 - 0.088 * t118;
+  // ---- link 5, backward, V.9-V.11 ----
+  const double t261 = c6 * t116;
+  const double t262 = s6 * t118 + t261;
+  const double t263 = s6 * t116;
+  const double t264 = t263 - c6 * t118;
+  const double t265 = -(c6 * t259 + s6 * t122);
+  const double t266 = 0.384 * t117 + s6 * t259 - c6 * t122;
+  const double t267 = t260 - 0.384 * t262;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t186 = s5 * t147;
-  const double t187 = c5 * t41 + t186;
-  const double t188 = -c5 * t147;
-  const double t189 = s5 * t41 + t188;
+  const double t268 = c5 * t262 + s5 * t117;
+  const double t269 = s5 * t262 - c5 * t117;
+  const double t270 = -0.0825 * t269;
+  const double t271 = c5 * t266 + s5 * t267;
+  const double t272 = 0.0825 * t264 + s5 * t266 - c5 * t267;
+  const double t273 = t265 + t270;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t190 = c4 * t187 - s4 * t146;
-  const double t191 = c4 * t146 + s4 * t187;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t192 = t149 + t167;
+  const double t274 = c4 * t271 - 0.316 * t269 - s4 * t273;
+  const double t275 = c4 * t273 + s4 * t271 - t270;
+  const double t276 = 0.0825 * (c4 * t264 + s4 * t268) - 0.316 * (c4 * t268 - s4 * t264) - t272;
+  // ---- link 5, backward, V.9-V.11 ----
+  const double t277 = -s6 * t109;
+  const double t278 = c6 * t102 + t277;
+  const double t279 = c6 * t109;
+  const double t280 = s6 * t102 + t279;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t193 = s5 * t192 + t157;
-  const double t194 = -(c5 * t192 + t155);
+  const double t281 = c5 * t278 + s5 * t111;
+  const double t282 = s5 * t278 - c5 * t111;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t195 = c4 * t193 - s4 * t169;
-  const double t196 = c4 * t169 + s4 * t193;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t197 = t148 - t167;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t198 = c5 * t151 - s5 * t172;
-  const double t199 = c5 * t172 + s5 * t151;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t200 = c4 * t198 - s4 * t197;
-  const double t201 = c4 * t197 + s4 * t198;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t202 = c5 * t166 - t186;
-  const double t203 = s5 * t166 - t188;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t204 = c4 * t202 - s4 * t40;
-  const double t205 = c4 * t40 + s4 * t202;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t206 = -(t148 + t149);
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t207 = c5 * t206 + t177;
-  const double t208 = s5 * t206 - t175;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t209 = c4 * t207 + s4 * t168;
-  const double t210 = s4 * t207 - c4 * t168;
+  const double t283 = c4 * t281 - s4 * t280;
+  const double t284 = c4 * t280 + s4 * t281;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t211 = t49 * t50;
-  const double t212 = -t48 * t49;
-  const double t213 = t50 * t50;
-  const double t214 = -t48 * t48;
-  const double t215 = t214 - t213;
-  const double t216 = t55 - t212;
-  const double t217 = t211 - t53;
-  // ---- link 6, backward, V.9-V.11 ----
-  const double t218 = -(0.088 * t217 + t60);
-  const double t219 = 0.088 * t216 + t59;
+  const double t285 = t106 - t105;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t220 = s6 * t217;
-  const double t221 = c6 * t215 + t220;
-  const double t222 = -c6 * t217;
-  const double t223 = s6 * t215 + t222;
-  const double t224 = -c6 * t219;
-  const double t225 = 0.384 * t216 + s6 * t219;
-  const double t226 = t218 - 0.384 * t221;
+  const double t286 = s6 * t285 + t245;
+  const double t287 = -(c6 * t285 + t243);
   // ---- link 4, backward, V.9-V.11 ----
-  const double t227 = c5 * t221 + s5 * t216;
-  const double t228 = s5 * t221 - c5 * t216;
-  const double t229 = -0.0825 * t228;
-  const double t230 = c5 * t225 + s5 * t226;
-  const double t231 = 0.0825 * t223 + s5 * t225 - c5 * t226;
-  const double t232 = t224 + t229;
+  const double t288 = c5 * t286 + s5 * t115;
+  const double t289 = s5 * t286 - c5 * t115;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t233 = c4 * t230 - 0.316 * t228 - s4 * t232;
-  const double t234 = c4 * t232 + s4 * t230 - t229;
-  const double t235 = 0.0825 * (c4 * t223 + s4 * t227) - 0.316 * (c4 * t227 - s4 * t223) - t231;
+  const double t290 = c4 * t288 - s4 * t287;
+  const double t291 = c4 * t287 + s4 * t288;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t236 = -t48 * t50;
-  const double t237 = t49 * t49;
-  const double t238 = -(t212 + t55);
-  const double t239 = t54 - t236;
+  const double t292 = t104 - t106;
+  // ---- link 5, backward, V.9-V.11 ----
+  const double t293 = c6 * t110 - s6 * t117;
+  const double t294 = c6 * t117 + s6 * t110;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t295 = c5 * t293 + s5 * t292;
+  const double t296 = s5 * t293 - c5 * t292;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t297 = c4 * t295 - s4 * t294;
+  const double t298 = c4 * t294 + s4 * t295;
+  // ---- link 5, backward, V.9-V.11 ----
+  const double t299 = -(c6 * t114 + t277);
+  const double t300 = -(s6 * t114 + t279);
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t301 = c5 * t299 + s5 * t101;
+  const double t302 = s5 * t299 - c5 * t101;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t303 = c4 * t301 - s4 * t300;
+  const double t304 = c4 * t300 + s4 * t301;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t240 = t214 - t237;
-  const double t241 = t211 + t53;
-  const double t242 = -(t236 + t54);
+  const double t305 = t105 - t104;
+  // ---- link 5, backward, V.9-V.11 ----
+  const double t306 = c6 * t305 + t263;
+  const double t307 = s6 * t305 - t261;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t308 = c5 * t306 - s5 * t113;
+  const double t309 = c5 * t113 + s5 * t306;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t310 = c4 * t308 - s4 * t307;
+  const double t311 = c4 * t307 + s4 * t308;
   // ---- link 6, backward, V.9-V.11 ----
-  const double t243 = 0.088 * t242;
-  const double t244 = t58 - 0.088 * t240;
+  const double t312 = -s7 * t138;
+  const double t313 = c7 * t136 + t312;
+  const double t314 = c7 * t138;
+  const double t315 = s7 * t136 + t314;
+  const double t316 = s7 * t123;
+  const double t317 = -c7 * t123;
+  const double t318 = t317 - 0.088 * t140;
+  const double t319 = 0.088 * t315 + t148;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t245 = c6 * t241;
-  const double t246 = s6 * t240 + t245;
-  const double t247 = s6 * t241;
-  const double t248 = t247 - c6 * t240;
-  const double t249 = -(c6 * t243 + s6 * t59);
-  const double t250 = 0.384 * t242 + s6 * t243 - c6 * t59;
-  const double t251 = t244 - 0.384 * t246;
+  const double t320 = c6 * t313 + s6 * t140;
+  const double t321 = s6 * t313 - c6 * t140;
+  const double t322 = s6 * t316 - c6 * t319;
+  const double t323 = 0.384 * t315 + c6 * t316 + s6 * t319;
+  const double t324 = t318 - 0.384 * t320;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t252 = c5 * t246 + s5 * t242;
-  const double t253 = s5 * t246 - c5 * t242;
-  const double t254 = -0.0825 * t253;
-  const double t255 = c5 * t250 + s5 * t251;
-  const double t256 = 0.0825 * t248 + s5 * t250 - c5 * t251;
-  const double t257 = t249 + t254;
+  const double t325 = c5 * t320 + s5 * t315;
+  const double t326 = s5 * t320 - c5 * t315;
+  const double t327 = -0.0825 * t326;
+  const double t328 = c5 * t323 + s5 * t324;
+  const double t329 = 0.0825 * t321 + s5 * t323 - c5 * t324;
+  const double t330 = t322 + t327;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t258 = c4 * t255 - 0.316 * t253 - s4 * t257;
-  const double t259 = c4 * t257 + s4 * t255 - t254;
-  const double t260 = 0.0825 * (c4 * t248 + s4 * t252) - 0.316 * (c4 * t252 - s4 * t248) - t256;
+  const double t331 = c4 * t328 - 0.316 * t326 - s4 * t330;
+  const double t332 = c4 * t330 + s4 * t328 - t327;
+  const double t333 = 0.0825 * (c4 * t321 + s4 * t325) - 0.316 * (c4 * t325 - s4 * t321) - t329;
+  // ---- link 6, backward, V.9-V.11 ----
+  const double t334 = c7 * t141;
+  const double t335 = t334 - s7 * t142;
+  const double t336 = s7 * t141;
+  const double t337 = c7 * t142 + t336;
+  const double t338 = t316 - 0.088 * t144;
+  const double t339 = 0.088 * t337 - t147;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t261 = s6 * t212;
-  const double t262 = c6 * t54 + t261;
-  const double t263 = -c6 * t212;
-  const double t264 = s6 * t54 + t263;
+  const double t340 = c6 * t335 + s6 * t144;
+  const double t341 = s6 * t335 - c6 * t144;
+  const double t342 = -(c6 * t339 + s6 * t317);
+  const double t343 = 0.384 * t337 + s6 * t339 - c6 * t317;
+  const double t344 = t338 - 0.384 * t340;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t265 = c5 * t262 + s5 * t211;
-  const double t266 = s5 * t262 - c5 * t211;
+  const double t345 = c5 * t340 + s5 * t337;
+  const double t346 = s5 * t340 - c5 * t337;
+  const double t347 = -0.0825 * t346;
+  const double t348 = c5 * t343 + s5 * t344;
+  const double t349 = 0.0825 * t341 + s5 * t343 - c5 * t344;
+  const double t350 = t342 + t347;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t267 = c4 * t265 - s4 * t264;
-  const double t268 = c4 * t264 + s4 * t265;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t269 = t214 + t237;
+  const double t351 = c4 * t348 - 0.316 * t346 - s4 * t350;
+  const double t352 = c4 * t350 + s4 * t348 - t347;
+  const double t353 = 0.0825 * (c4 * t341 + s4 * t345) - 0.316 * (c4 * t345 - s4 * t341) - t349;
+  // ---- link 6, backward, V.9-V.11 ----
+  const double t354 = -s7 * t139;
+  const double t355 = c7 * t130 + t354;
+  const double t356 = c7 * t139;
+  const double t357 = s7 * t130 + t356;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t270 = s6 * t269 + t222;
-  const double t271 = -(c6 * t269 + t220);
+  const double t358 = c6 * t355 - s6 * t137;
+  const double t359 = c6 * t137 + s6 * t355;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t272 = c5 * t270 + s5 * t239;
-  const double t273 = s5 * t270 - c5 * t239;
+  const double t360 = c5 * t358 + s5 * t357;
+  const double t361 = s5 * t358 - c5 * t357;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t274 = c4 * t272 - s4 * t271;
-  const double t275 = c4 * t271 + s4 * t272;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t276 = t213 - t237;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t277 = c6 * t216 - s6 * t242;
-  const double t278 = c6 * t242 + s6 * t216;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t279 = c5 * t277 + s5 * t276;
-  const double t280 = s5 * t277 - c5 * t276;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t281 = c4 * t279 - s4 * t278;
-  const double t282 = c4 * t278 + s4 * t279;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t283 = c6 * t236 - t261;
-  const double t284 = s6 * t236 - t263;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t285 = c5 * t283 + s5 * t53;
-  const double t286 = s5 * t283 - c5 * t53;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t287 = c4 * t285 - s4 * t284;
-  const double t288 = c4 * t284 + s4 * t285;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t289 = -(t213 + t214);
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t290 = c6 * t289 + t247;
-  const double t291 = s6 * t289 - t245;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t292 = c5 * t290 - s5 * t238;
-  const double t293 = c5 * t238 + s5 * t290;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t294 = c4 * t292 - s4 * t291;
-  const double t295 = c4 * t291 + s4 * t292;
+  const double t362 = c4 * t360 - s4 * t359;
+  const double t363 = c4 * t359 + s4 * t360;
   // ---- link 7, forward, V.1-V.8 ----
-  const double t296 = t61 * t62;
-  const double t297 = -t62 * t63;
-  const double t298 = t61 * t61;
-  const double t299 = -t63 * t63;
-  const double t300 = t299 - t298;
-  const double t301 = t66 - t297;
-  const double t302 = t296 - t68;
+  const double t364 = t134 - t133;
   // ---- link 6, backward, V.9-V.11 ----
-  const double t303 = -s7 * t301;
-  const double t304 = c7 * t300 + t303;
-  const double t305 = c7 * t301;
-  const double t306 = s7 * t300 + t305;
-  const double t307 = s7 * t60;
-  const double t308 = -c7 * t60;
-  const double t309 = t308 - 0.088 * t302;
-  const double t310 = 0.088 * t306 + t70;
+  const double t365 = -(c7 * t140 + s7 * t144);
+  const double t366 = c7 * t144 - s7 * t140;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t311 = c6 * t304 + s6 * t302;
-  const double t312 = s6 * t304 - c6 * t302;
-  const double t313 = s6 * t307 - c6 * t310;
-  const double t314 = 0.384 * t306 + c6 * t307 + s6 * t310;
-  const double t315 = t309 - 0.384 * t311;
+  const double t367 = c6 * t365 + s6 * t364;
+  const double t368 = s6 * t365 - c6 * t364;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t316 = c5 * t311 + s5 * t306;
-  const double t317 = s5 * t311 - c5 * t306;
-  const double t318 = -0.0825 * t317;
-  const double t319 = c5 * t314 + s5 * t315;
-  const double t320 = 0.0825 * t312 + s5 * t314 - c5 * t315;
-  const double t321 = t313 + t318;
+  const double t369 = c5 * t367 + s5 * t366;
+  const double t370 = s5 * t367 - c5 * t366;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t322 = c4 * t319 - 0.316 * t317 - s4 * t321;
-  const double t323 = c4 * t321 + s4 * t319 - t318;
-  const double t324 = 0.0825 * (c4 * t312 + s4 * t316) - 0.316 * (c4 * t316 - s4 * t312) - t320;
+  const double t371 = c4 * t369 - s4 * t368;
+  const double t372 = c4 * t368 + s4 * t369;
   // ---- link 7, forward, V.1-V.8 ----
-  const double t325 = -t61 * t63;
-  const double t326 = t62 * t62;
-  const double t327 = -(t298 + t326);
-  const double t328 = -(t297 + t66);
-  const double t329 = t67 - t325;
+  const double t373 = t132 - t134;
   // ---- link 6, backward, V.9-V.11 ----
-  const double t330 = c7 * t328;
-  const double t331 = t330 - s7 * t327;
-  const double t332 = s7 * t328;
-  const double t333 = c7 * t327 + t332;
-  const double t334 = t307 - 0.088 * t329;
-  const double t335 = 0.088 * t333 - t69;
+  const double t374 = t314 - s7 * t373;
+  const double t375 = c7 * t373 - t312;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t336 = c6 * t331 + s6 * t329;
-  const double t337 = s6 * t331 - c6 * t329;
-  const double t338 = -(c6 * t335 + s6 * t308);
-  const double t339 = 0.384 * t333 + s6 * t335 - c6 * t308;
-  const double t340 = t334 - 0.384 * t336;
+  const double t376 = c6 * t374 - s6 * t146;
+  const double t377 = c6 * t146 + s6 * t374;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t341 = c5 * t336 + s5 * t333;
-  const double t342 = s5 * t336 - c5 * t333;
-  const double t343 = -0.0825 * t342;
-  const double t344 = c5 * t339 + s5 * t340;
-  const double t345 = 0.0825 * t337 + s5 * t339 - c5 * t340;
-  const double t346 = t338 + t343;
+  const double t378 = c5 * t376 + s5 * t375;
+  const double t379 = s5 * t376 - c5 * t375;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t347 = c4 * t344 - 0.316 * t342 - s4 * t346;
-  const double t348 = c4 * t346 + s4 * t344 - t343;
-  const double t349 = 0.0825 * (c4 * t337 + s4 * t341) - 0.316 * (c4 * t341 - s4 * t337) - t345;
+  const double t380 = c4 * t378 - s4 * t377;
+  const double t381 = c4 * t377 + s4 * t378;
   // ---- link 7, forward, V.1-V.8 ----
-  const double t350 = t296 + t68;
-  const double t351 = -(t325 + t67);
+  const double t382 = t133 - t132;
   // ---- link 6, backward, V.9-V.11 ----
-  const double t352 = -s7 * t296;
-  const double t353 = c7 * t67 + t352;
-  const double t354 = c7 * t296;
-  const double t355 = s7 * t67 + t354;
+  const double t383 = c7 * t382 + t336;
+  const double t384 = s7 * t382 - t334;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t356 = c6 * t353 + s6 * t297;
-  const double t357 = s6 * t353 - c6 * t297;
+  const double t385 = c6 * t383 + s6 * t145;
+  const double t386 = s6 * t383 - c6 * t145;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t358 = c5 * t356 + s5 * t355;
-  const double t359 = s5 * t356 - c5 * t355;
+  const double t387 = c5 * t385 + s5 * t384;
+  const double t388 = s5 * t385 - c5 * t384;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t360 = c4 * t358 - s4 * t357;
-  const double t361 = c4 * t357 + s4 * t358;
-  // ---- link 7, forward, V.1-V.8 ----
-  const double t362 = t299 + t326;
+  const double t389 = c4 * t387 - s4 * t386;
+  const double t390 = c4 * t386 + s4 * t387;
   // ---- link 6, backward, V.9-V.11 ----
-  const double t363 = -(c7 * t302 + s7 * t329);
-  const double t364 = c7 * t329 - s7 * t302;
+  const double t391 = c7 * t143 - t354;
+  const double t392 = s7 * t143 - t356;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t365 = c6 * t363 + s6 * t362;
-  const double t366 = s6 * t363 - c6 * t362;
+  const double t393 = c6 * t391 + s6 * t129;
+  const double t394 = s6 * t391 - c6 * t129;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t367 = c5 * t365 + s5 * t364;
-  const double t368 = s5 * t365 - c5 * t364;
+  const double t395 = c5 * t393 + s5 * t392;
+  const double t396 = s5 * t393 - c5 * t392;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t369 = c4 * t367 - s4 * t366;
-  const double t370 = c4 * t366 + s4 * t367;
-  // ---- link 7, forward, V.1-V.8 ----
-  const double t371 = t298 - t326;
-  // ---- link 6, backward, V.9-V.11 ----
-  const double t372 = t305 - s7 * t371;
-  const double t373 = c7 * t371 - t303;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t374 = c6 * t372 - s6 * t351;
-  const double t375 = c6 * t351 + s6 * t372;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t376 = c5 * t374 + s5 * t373;
-  const double t377 = s5 * t374 - c5 * t373;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t378 = c4 * t376 - s4 * t375;
-  const double t379 = c4 * t375 + s4 * t376;
-  // ---- link 7, forward, V.1-V.8 ----
-  const double t380 = -(t298 + t299);
-  // ---- link 6, backward, V.9-V.11 ----
-  const double t381 = c7 * t380 + t332;
-  const double t382 = s7 * t380 - t330;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t383 = c6 * t381 + s6 * t350;
-  const double t384 = s6 * t381 - c6 * t350;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t385 = c5 * t383 + s5 * t382;
-  const double t386 = s5 * t383 - c5 * t382;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t387 = c4 * t385 - s4 * t384;
-  const double t388 = c4 * t384 + s4 * t385;
-  // ---- link 6, backward, V.9-V.11 ----
-  const double t389 = -(c7 * t325 + t352);
-  const double t390 = -(s7 * t325 + t354);
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t391 = c6 * t389 + s6 * t66;
-  const double t392 = s6 * t389 - c6 * t66;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t393 = c5 * t391 + s5 * t390;
-  const double t394 = s5 * t391 - c5 * t390;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t395 = c4 * t393 - s4 * t392;
-  const double t396 = c4 * t392 + s4 * t393;
+  const double t397 = c4 * t395 - s4 * t394;
+  const double t398 = c4 * t394 + s4 * t395;
   YB[0] = qdd[0];
   YB[1] = qd[0];
   YB[2] = up1;
   YB[3] = down1;
   YB[4] = 0.0;
   YB[5] = 0.0;
-  YB[6] = -(s2 * t4 + t77);
-  YB[7] = (t74 + t76) * c2 - (qdd[1] - t71) * s2;
-  YB[8] = (t4 + t75) * c2 - (t5 - t72) * s2;
-  YB[9] = t77 - s2 * t75;
-  YB[10] = (qdd[1] + t71) * c2 + (t73 + t74) * s2;
+  YB[6] = -(s2 * t4 + t149);
+  YB[7] = -((qdd[1] - t10) * s2 + (t7 - t8) * c2);
+  YB[8] = -((t11 - t4) * c2 + (t5 + t9) * s2);
+  YB[9] = s2 * t11 + t149;
+  YB[10] = (qdd[1] + t10) * c2 + (t6 - t7) * s2;
   YB[11] = 0.0;
   YB[12] = 0.0;
   YB[13] = 0.0;
-  YB[14] = c2 * t85 - (c3 * t84 + s3 * t86) * s2;
-  YB[15] = c2 * t96 - (c3 * t95 + s3 * t94) * s2;
-  YB[16] = c2 * t78 - (c3 * t14 + t97) * s2;
-  YB[17] = (c3 * t83 - s3 * t99) * s2 + c2 * t90;
-  YB[18] = c2 * t100 - (c3 * t82 - s3 * t93) * s2;
-  YB[19] = c2 * t13 - (c3 * t87 - t97) * s2;
-  YB[20] = -((c3 * t101 + s3 * t92) * s2 + c2 * t89);
+  YB[14] = c2 * t151 - (c3 * t150 + s3 * t152) * s2;
+  YB[15] = c2 * t155 - (c3 * t154 + s3 * t153) * s2;
+  YB[16] = c2 * t29 - (c3 * t20 + t156) * s2;
+  YB[17] = (c3 * t30 - s3 * t158) * s2 + c2 * t33;
+  YB[18] = c2 * t159 - (c3 * t28 - s3 * t35) * s2;
+  YB[19] = (c3 * t32 + t156) * s2 + c2 * t19;
+  YB[20] = -((c3 * t160 + s3 * t34) * s2 + c2 * t31);
   YB[21] = 0.0;
   YB[22] = 0.0;
   YB[23] = 0.0;
   YB[24] = 0.0;
-  YB[25] = c2 * t115 - (c3 * t114 + s3 * t116) * s2;
-  YB[26] = c2 * t129 - (c3 * t128 + s3 * t130) * s2;
-  YB[27] = c2 * t134 - (c3 * t132 - s3 * t102) * s2;
-  YB[28] = c2 * t137 - (c3 * t136 - s3 * t120) * s2;
-  YB[29] = c2 * t140 - (c3 * t139 - s3 * t138) * s2;
-  YB[30] = c2 * t142 - (c3 * t141 + s3 * t27) * s2;
-  YB[31] = c2 * t145 - (c3 * t144 + s3 * t119) * s2;
+  YB[25] = c2 * t166 - (c3 * t165 + s3 * t167) * s2;
+  YB[26] = c2 * t173 - (c3 * t172 + s3 * t174) * s2;
+  YB[27] = c2 * t178 - (c3 * t176 - s3 * t57) * s2;
+  YB[28] = c2 * t181 - (c3 * t180 - s3 * t61) * s2;
+  YB[29] = c2 * t184 - (c3 * t183 - s3 * t182) * s2;
+  YB[30] = c2 * t186 - (c3 * t185 + s3 * t47) * s2;
+  YB[31] = c2 * t189 - (c3 * t188 + s3 * t59) * s2;
   YB[32] = 0.0;
   YB[33] = 0.0;
   YB[34] = 0.0;
   YB[35] = 0.0;
-  YB[36] = c2 * t164 - (c3 * t163 + s3 * t165) * s2;
-  YB[37] = c2 * t184 - (c3 * t183 + s3 * t185) * s2;
-  YB[38] = c2 * t191 - (c3 * t190 - s3 * t189) * s2;
-  YB[39] = c2 * t196 - (c3 * t195 - s3 * t194) * s2;
-  YB[40] = c2 * t201 - (c3 * t200 - s3 * t199) * s2;
-  YB[41] = c2 * t205 - (c3 * t204 - s3 * t203) * s2;
-  YB[42] = c2 * t210 - (c3 * t209 - s3 * t208) * s2;
+  YB[36] = c2 * t201 - (c3 * t200 + s3 * t202) * s2;
+  YB[37] = c2 * t214 - (c3 * t213 + s3 * t215) * s2;
+  YB[38] = c2 * t221 - (c3 * t220 - s3 * t219) * s2;
+  YB[39] = c2 * t226 - (c3 * t225 - s3 * t224) * s2;
+  YB[40] = c2 * t231 - (c3 * t230 - s3 * t229) * s2;
+  YB[41] = c2 * t235 - (c3 * t234 - s3 * t233) * s2;
+  YB[42] = c2 * t240 - (c3 * t239 - s3 * t238) * s2;
   YB[43] = 0.0;
   YB[44] = 0.0;
   YB[45] = 0.0;
   YB[46] = 0.0;
-  YB[47] = c2 * t234 - (c3 * t233 + s3 * t235) * s2;
-  YB[48] = c2 * t259 - (c3 * t258 + s3 * t260) * s2;
-  YB[49] = c2 * t268 - (c3 * t267 - s3 * t266) * s2;
-  YB[50] = c2 * t275 - (c3 * t274 - s3 * t273) * s2;
-  YB[51] = c2 * t282 - (c3 * t281 - s3 * t280) * s2;
-  YB[52] = c2 * t288 - (c3 * t287 - s3 * t286) * s2;
-  YB[53] = c2 * t295 - (c3 * t294 - s3 * t293) * s2;
+  YB[47] = c2 * t257 - (c3 * t256 + s3 * t258) * s2;
+  YB[48] = c2 * t275 - (c3 * t274 + s3 * t276) * s2;
+  YB[49] = c2 * t284 - (c3 * t283 - s3 * t282) * s2;
+  YB[50] = c2 * t291 - (c3 * t290 - s3 * t289) * s2;
+  YB[51] = c2 * t298 - (c3 * t297 - s3 * t296) * s2;
+  YB[52] = c2 * t304 - (c3 * t303 - s3 * t302) * s2;
+  YB[53] = c2 * t311 - (c3 * t310 - s3 * t309) * s2;
   YB[54] = 0.0;
   YB[55] = 0.0;
   YB[56] = 0.0;
   YB[57] = 0.0;
-  YB[58] = c2 * t323 - (c3 * t322 + s3 * t324) * s2;
-  YB[59] = c2 * t348 - (c3 * t347 + s3 * t349) * s2;
-  YB[60] = c2 * t361 - (c3 * t360 - s3 * t359) * s2;
-  YB[61] = c2 * t370 - (c3 * t369 - s3 * t368) * s2;
-  YB[62] = c2 * t379 - (c3 * t378 - s3 * t377) * s2;
-  YB[63] = c2 * t388 - (c3 * t387 - s3 * t386) * s2;
-  YB[64] = c2 * t396 - (c3 * t395 - s3 * t394) * s2;
+  YB[58] = c2 * t332 - (c3 * t331 + s3 * t333) * s2;
+  YB[59] = c2 * t352 - (c3 * t351 + s3 * t353) * s2;
+  YB[60] = c2 * t363 - (c3 * t362 - s3 * t361) * s2;
+  YB[61] = c2 * t372 - (c3 * t371 - s3 * t370) * s2;
+  YB[62] = c2 * t381 - (c3 * t380 - s3 * t379) * s2;
+  YB[63] = c2 * t390 - (c3 * t389 - s3 * t388) * s2;
+  YB[64] = c2 * t398 - (c3 * t397 - s3 * t396) * s2;
   YB[65] = 0.0;
   YB[66] = 0.0;
   YB[67] = 0.0;
@@ -3483,67 +3448,67 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
   YB[70] = 0.0;
   YB[71] = 0.0;
   YB[72] = 0.0;
-  YB[73] = -t7;
-  YB[74] = t6;
-  YB[75] = t71;
-  YB[76] = t4 - t75;
-  YB[77] = t73 - t76;
+  YB[73] = -t13;
+  YB[74] = t12;
+  YB[75] = t10;
+  YB[76] = t11 + t4;
+  YB[77] = t6 - t8;
   YB[78] = qdd[1];
-  YB[79] = t5 + t72;
+  YB[79] = t5 - t9;
   YB[80] = qd[1];
   YB[81] = up2;
   YB[82] = down2;
-  YB[83] = s3 * t84 - c3 * t86;
-  YB[84] = s3 * t95 - c3 * t94;
-  YB[85] = s3 * t14 + t98;
-  YB[86] = -(c3 * t99 + s3 * t83);
-  YB[87] = c3 * t93 + s3 * t82;
-  YB[88] = s3 * t87 - t98;
-  YB[89] = s3 * t101 - c3 * t92;
+  YB[83] = s3 * t150 - c3 * t152;
+  YB[84] = s3 * t154 - c3 * t153;
+  YB[85] = s3 * t20 + t157;
+  YB[86] = -(c3 * t158 + s3 * t30);
+  YB[87] = c3 * t35 + s3 * t28;
+  YB[88] = -(s3 * t32 + t157);
+  YB[89] = s3 * t160 - c3 * t34;
   YB[90] = 0.0;
   YB[91] = 0.0;
   YB[92] = 0.0;
   YB[93] = 0.0;
-  YB[94] = s3 * t114 - c3 * t116;
-  YB[95] = s3 * t128 - c3 * t130;
-  YB[96] = c3 * t102 + s3 * t132;
-  YB[97] = c3 * t120 + s3 * t136;
-  YB[98] = c3 * t138 + s3 * t139;
-  YB[99] = s3 * t141 - c3 * t27;
-  YB[100] = s3 * t144 - c3 * t119;
+  YB[94] = s3 * t165 - c3 * t167;
+  YB[95] = s3 * t172 - c3 * t174;
+  YB[96] = c3 * t57 + s3 * t176;
+  YB[97] = c3 * t61 + s3 * t180;
+  YB[98] = c3 * t182 + s3 * t183;
+  YB[99] = s3 * t185 - c3 * t47;
+  YB[100] = s3 * t188 - c3 * t59;
   YB[101] = 0.0;
   YB[102] = 0.0;
   YB[103] = 0.0;
   YB[104] = 0.0;
-  YB[105] = s3 * t163 - c3 * t165;
-  YB[106] = s3 * t183 - c3 * t185;
-  YB[107] = c3 * t189 + s3 * t190;
-  YB[108] = c3 * t194 + s3 * t195;
-  YB[109] = c3 * t199 + s3 * t200;
-  YB[110] = c3 * t203 + s3 * t204;
-  YB[111] = c3 * t208 + s3 * t209;
+  YB[105] = s3 * t200 - c3 * t202;
+  YB[106] = s3 * t213 - c3 * t215;
+  YB[107] = c3 * t219 + s3 * t220;
+  YB[108] = c3 * t224 + s3 * t225;
+  YB[109] = c3 * t229 + s3 * t230;
+  YB[110] = c3 * t233 + s3 * t234;
+  YB[111] = c3 * t238 + s3 * t239;
   YB[112] = 0.0;
   YB[113] = 0.0;
   YB[114] = 0.0;
   YB[115] = 0.0;
-  YB[116] = s3 * t233 - c3 * t235;
-  YB[117] = s3 * t258 - c3 * t260;
-  YB[118] = c3 * t266 + s3 * t267;
-  YB[119] = c3 * t273 + s3 * t274;
-  YB[120] = c3 * t280 + s3 * t281;
-  YB[121] = c3 * t286 + s3 * t287;
-  YB[122] = c3 * t293 + s3 * t294;
+  YB[116] = s3 * t256 - c3 * t258;
+  YB[117] = s3 * t274 - c3 * t276;
+  YB[118] = c3 * t282 + s3 * t283;
+  YB[119] = c3 * t289 + s3 * t290;
+  YB[120] = c3 * t296 + s3 * t297;
+  YB[121] = c3 * t302 + s3 * t303;
+  YB[122] = c3 * t309 + s3 * t310;
   YB[123] = 0.0;
   YB[124] = 0.0;
   YB[125] = 0.0;
   YB[126] = 0.0;
-  YB[127] = s3 * t322 - c3 * t324;
-  YB[128] = s3 * t347 - c3 * t349;
-  YB[129] = c3 * t359 + s3 * t360;
-  YB[130] = c3 * t368 + s3 * t369;
-  YB[131] = c3 * t377 + s3 * t378;
-  YB[132] = c3 * t386 + s3 * t387;
-  YB[133] = c3 * t394 + s3 * t395;
+  YB[127] = s3 * t331 - c3 * t333;
+  YB[128] = s3 * t351 - c3 * t353;
+  YB[129] = c3 * t361 + s3 * t362;
+  YB[130] = c3 * t370 + s3 * t371;
+  YB[131] = c3 * t379 + s3 * t380;
+  YB[132] = c3 * t388 + s3 * t389;
+  YB[133] = c3 * t396 + s3 * t397;
   YB[134] = 0.0;
   YB[135] = 0.0;
   YB[136] = 0.0;
@@ -3562,57 +3527,57 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
   YB[149] = 0.0;
   YB[150] = 0.0;
   YB[151] = 0.0;
-  YB[152] = t85;
-  YB[153] = t96;
-  YB[154] = t78;
-  YB[155] = t90;
-  YB[156] = t100;
-  YB[157] = t13;
-  YB[158] = -t89;
+  YB[152] = t151;
+  YB[153] = t155;
+  YB[154] = t29;
+  YB[155] = t33;
+  YB[156] = t159;
+  YB[157] = t19;
+  YB[158] = -t31;
   YB[159] = qd[2];
   YB[160] = up3;
   YB[161] = down3;
   YB[162] = qdd[2];
-  YB[163] = t115;
-  YB[164] = t129;
-  YB[165] = t134;
-  YB[166] = t137;
-  YB[167] = t140;
-  YB[168] = t142;
-  YB[169] = t145;
+  YB[163] = t166;
+  YB[164] = t173;
+  YB[165] = t178;
+  YB[166] = t181;
+  YB[167] = t184;
+  YB[168] = t186;
+  YB[169] = t189;
   YB[170] = 0.0;
   YB[171] = 0.0;
   YB[172] = 0.0;
   YB[173] = 0.0;
-  YB[174] = t164;
-  YB[175] = t184;
-  YB[176] = t191;
-  YB[177] = t196;
-  YB[178] = t201;
-  YB[179] = t205;
-  YB[180] = t210;
+  YB[174] = t201;
+  YB[175] = t214;
+  YB[176] = t221;
+  YB[177] = t226;
+  YB[178] = t231;
+  YB[179] = t235;
+  YB[180] = t240;
   YB[181] = 0.0;
   YB[182] = 0.0;
   YB[183] = 0.0;
   YB[184] = 0.0;
-  YB[185] = t234;
-  YB[186] = t259;
-  YB[187] = t268;
-  YB[188] = t275;
-  YB[189] = t282;
-  YB[190] = t288;
-  YB[191] = t295;
+  YB[185] = t257;
+  YB[186] = t275;
+  YB[187] = t284;
+  YB[188] = t291;
+  YB[189] = t298;
+  YB[190] = t304;
+  YB[191] = t311;
   YB[192] = 0.0;
   YB[193] = 0.0;
   YB[194] = 0.0;
   YB[195] = 0.0;
-  YB[196] = t323;
-  YB[197] = t348;
-  YB[198] = t361;
-  YB[199] = t370;
-  YB[200] = t379;
-  YB[201] = t388;
-  YB[202] = t396;
+  YB[196] = t332;
+  YB[197] = t352;
+  YB[198] = t363;
+  YB[199] = t372;
+  YB[200] = t381;
+  YB[201] = t390;
+  YB[202] = t398;
   YB[203] = 0.0;
   YB[204] = 0.0;
   YB[205] = 0.0;
@@ -3642,46 +3607,46 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
   YB[229] = 0.0;
   YB[230] = 0.0;
   YB[231] = 0.0;
-  YB[232] = -t110;
-  YB[233] = -t125;
-  YB[234] = -t102;
-  YB[235] = -t120;
-  YB[236] = -t138;
-  YB[237] = t27;
-  YB[238] = t119;
+  YB[232] = -t161;
+  YB[233] = -t169;
+  YB[234] = -t57;
+  YB[235] = -t61;
+  YB[236] = -t182;
+  YB[237] = t47;
+  YB[238] = t59;
   YB[239] = qd[3];
   YB[240] = up4;
   YB[241] = down4;
   YB[242] = qdd[3];
-  YB[243] = -t161;
-  YB[244] = -t181;
-  YB[245] = -t189;
-  YB[246] = -t194;
-  YB[247] = -t199;
-  YB[248] = -t203;
-  YB[249] = -t208;
+  YB[243] = -t198;
+  YB[244] = -t211;
+  YB[245] = -t219;
+  YB[246] = -t224;
+  YB[247] = -t229;
+  YB[248] = -t233;
+  YB[249] = -t238;
   YB[250] = 0.0;
   YB[251] = 0.0;
   YB[252] = 0.0;
   YB[253] = 0.0;
-  YB[254] = -t231;
-  YB[255] = -t256;
-  YB[256] = -t266;
-  YB[257] = -t273;
-  YB[258] = -t280;
-  YB[259] = -t286;
-  YB[260] = -t293;
+  YB[254] = -t254;
+  YB[255] = -t272;
+  YB[256] = -t282;
+  YB[257] = -t289;
+  YB[258] = -t296;
+  YB[259] = -t302;
+  YB[260] = -t309;
   YB[261] = 0.0;
   YB[262] = 0.0;
   YB[263] = 0.0;
   YB[264] = 0.0;
-  YB[265] = -t320;
-  YB[266] = -t345;
-  YB[267] = -t359;
-  YB[268] = -t368;
-  YB[269] = -t377;
-  YB[270] = -t386;
-  YB[271] = -t394;
+  YB[265] = -t329;
+  YB[266] = -t349;
+  YB[267] = -t361;
+  YB[268] = -t370;
+  YB[269] = -t379;
+  YB[270] = -t388;
+  YB[271] = -t396;
   YB[272] = 0.0;
   YB[273] = 0.0;
   YB[274] = 0.0;
@@ -3722,35 +3687,35 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
   YB[309] = 0.0;
   YB[310] = 0.0;
   YB[311] = 0.0;
-  YB[312] = -t47;
-  YB[313] = t45;
-  YB[314] = t146;
-  YB[315] = t169;
-  YB[316] = t197;
-  YB[317] = t40;
-  YB[318] = -t168;
+  YB[312] = -t95;
+  YB[313] = t93;
+  YB[314] = t85;
+  YB[315] = t89;
+  YB[316] = t227;
+  YB[317] = t75;
+  YB[318] = -t87;
   YB[319] = qd[4];
   YB[320] = up5;
   YB[321] = down5;
   YB[322] = qdd[4];
-  YB[323] = t224;
-  YB[324] = t249;
-  YB[325] = t264;
-  YB[326] = t271;
-  YB[327] = t278;
-  YB[328] = t284;
-  YB[329] = t291;
+  YB[323] = t247;
+  YB[324] = t265;
+  YB[325] = t280;
+  YB[326] = t287;
+  YB[327] = t294;
+  YB[328] = t300;
+  YB[329] = t307;
   YB[330] = 0.0;
   YB[331] = 0.0;
   YB[332] = 0.0;
   YB[333] = 0.0;
-  YB[334] = t313;
-  YB[335] = t338;
-  YB[336] = t357;
-  YB[337] = t366;
-  YB[338] = t375;
-  YB[339] = t384;
-  YB[340] = t392;
+  YB[334] = t322;
+  YB[335] = t342;
+  YB[336] = t359;
+  YB[337] = t368;
+  YB[338] = t377;
+  YB[339] = t386;
+  YB[340] = t394;
   YB[341] = 0.0;
   YB[342] = 0.0;
   YB[343] = 0.0;
@@ -3802,24 +3767,24 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
   YB[389] = 0.0;
   YB[390] = 0.0;
   YB[391] = 0.0;
-  YB[392] = t218;
-  YB[393] = t244;
-  YB[394] = t211;
-  YB[395] = t239;
-  YB[396] = t276;
-  YB[397] = t53;
-  YB[398] = -t238;
+  YB[392] = t241;
+  YB[393] = t260;
+  YB[394] = t111;
+  YB[395] = t115;
+  YB[396] = t292;
+  YB[397] = t101;
+  YB[398] = -t113;
   YB[399] = qd[5];
   YB[400] = up6;
   YB[401] = down6;
   YB[402] = qdd[5];
-  YB[403] = t309;
-  YB[404] = t334;
-  YB[405] = t355;
-  YB[406] = t364;
-  YB[407] = t373;
-  YB[408] = t382;
-  YB[409] = t390;
+  YB[403] = t318;
+  YB[404] = t338;
+  YB[405] = t357;
+  YB[406] = t366;
+  YB[407] = t375;
+  YB[408] = t384;
+  YB[409] = t392;
   YB[410] = 0.0;
   YB[411] = 0.0;
   YB[412] = 0.0;
@@ -3882,13 +3847,13 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
   YB[469] = 0.0;
   YB[470] = 0.0;
   YB[471] = 0.0;
-  YB[472] = t70;
-  YB[473] = -t69;
-  YB[474] = t297;
-  YB[475] = t362;
-  YB[476] = -t351;
-  YB[477] = t350;
-  YB[478] = t66;
+  YB[472] = t148;
+  YB[473] = -t147;
+  YB[474] = -t137;
+  YB[475] = t364;
+  YB[476] = -t146;
+  YB[477] = t145;
+  YB[478] = t129;
   YB[479] = qd[6];
   YB[480] = up7;
   YB[481] = down7;
@@ -3896,7 +3861,7 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
 }
 
 // Y_B(q, qd, qdd), 7 x 69 row-major: tau = Y_B pi_B, the columns of Y kept as base
-// ops: 762 mul, 495 add, 0 div, 6 sin, 6 cos
+// ops: 733 mul, 493 add, 0 div, 6 sin, 6 cos
 extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], const float qdd[7], float YB[483]) {
   (void)q;
   (void)qd;
@@ -3933,579 +3898,564 @@ extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], 
   const float t3 = -qd[0] * qd[1];
   const float t4 = c2 * t3 - qdd[0] * s2;
   const float t5 = c2 * qdd[0] + s2 * t3;
-  const float t6 = -9.80665f * s2;
-  const float t7 = 9.80665f * c2;
+  const float t6 = t2 * t2;
+  const float t7 = qd[1] * qd[1];
+  const float t8 = t1 * t1;
+  const float t9 = qd[1] * t1;
+  const float t10 = t1 * t2;
+  const float t11 = qd[1] * t2;
+  const float t12 = -9.80665f * s2;
+  const float t13 = 9.80665f * c2;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t8 = qd[2] + t2;
-  const float t9 = c3 * t1 + qd[1] * s3;
-  const float t10 = s3 * t1 - c3 * qd[1];
-  const float t11 = qd[1] * qd[2] + t4;
-  const float t12 = qdd[1] - qd[2] * t1;
-  const float t13 = qdd[2] + t5;
-  const float t14 = c3 * t11 + s3 * t12;
-  const float t15 = s3 * t11 - c3 * t12;
-  const float t16 = 0.316f * t9 - 0.0825f * t8;
-  const float t17 = 0.0825f * t10;
-  const float t18 = 0.316f * t10;
-  const float t19 = c3 * t6 + t16 * t8 - 0.316f * t15 - t10 * t17;
-  const float t20 = 0.0825f * t15 + t7 - t10 * t18 - t16 * t9;
-  const float t21 = 0.316f * t14 + s3 * t6 + t17 * t9 + t18 * t8 - 0.0825f * t13;
+  const float t14 = qd[2] + t2;
+  const float t15 = c3 * t1 + qd[1] * s3;
+  const float t16 = s3 * t1 - c3 * qd[1];
+  const float t17 = qd[1] * qd[2] + t4;
+  const float t18 = qdd[1] - qd[2] * t1;
+  const float t19 = qdd[2] + t5;
+  const float t20 = c3 * t17 + s3 * t18;
+  const float t21 = s3 * t17 - c3 * t18;
+  const float t22 = t16 * t16;
+  const float t23 = t14 * t14;
+  const float t24 = t15 * t15;
+  const float t25 = t22 + t23 + t24;
+  const float t26 = t24 - t25;
+  const float t27 = t14 * t15;
+  const float t28 = t21 + t27;
+  const float t29 = t15 * t16;
+  const float t30 = t29 - t19;
+  const float t31 = t27 - t21;
+  const float t32 = t14 * t16;
+  const float t33 = t20 + t32;
+  const float t34 = t19 + t29;
+  const float t35 = t32 - t20;
+  const float t36 = t22 - t25;
+  const float t37 = 0.0825f * t28;
+  const float t38 = 0.0825f * t30;
+  const float t39 = 0.0825f * t26 + 0.316f * t31 + c3 * t12;
+  const float t40 = 0.316f * (t23 - t25) + t13 + t37;
+  const float t41 = 0.316f * t33 + s3 * t12 + t38;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t22 = qd[3] + t10;
-  const float t23 = c4 * t9 + s4 * t8;
-  const float t24 = c4 * t8 - s4 * t9;
-  const float t25 = qd[3] * t8 + t14;
-  const float t26 = t13 - qd[3] * t9;
-  const float t27 = qdd[3] + t15;
-  const float t28 = c4 * t25 + s4 * t26;
-  const float t29 = c4 * t26 - s4 * t25;
-  const float t30 = 0.0825f * t22;
-  const float t31 = -0.0825f * t24;
-  const float t32 = c4 * t19 + s4 * t20 + t22 * t30 - t24 * t31;
-  const float t33 = t23 * t30 - 0.0825f * t29 - t21;
-  const float t34 = c4 * t20 + t23 * t31 - 0.0825f * t27 - s4 * t19;
+  const float t42 = qd[3] + t16;
+  const float t43 = c4 * t15 + s4 * t14;
+  const float t44 = c4 * t14 - s4 * t15;
+  const float t45 = qd[3] * t14 + t20;
+  const float t46 = t19 - qd[3] * t15;
+  const float t47 = qdd[3] + t21;
+  const float t48 = c4 * t45 + s4 * t46;
+  const float t49 = c4 * t46 - s4 * t45;
+  const float t50 = t44 * t44;
+  const float t51 = t42 * t42;
+  const float t52 = t43 * t43;
+  const float t53 = t50 + t51 + t52;
+  const float t54 = t52 - t53;
+  const float t55 = -t42 * t43;
+  const float t56 = t49 + t55;
+  const float t57 = t43 * t44;
+  const float t58 = t47 + t57;
+  const float t59 = t55 - t49;
+  const float t60 = -t42 * t44;
+  const float t61 = t48 + t60;
+  const float t62 = t57 - t47;
+  const float t63 = t60 - t48;
+  const float t64 = t50 - t53;
+  const float t65 = -0.0825f * t56;
+  const float t66 = -0.0825f * t58;
+  const float t67 = c4 * t39 + s4 * t40 - 0.0825f * t54;
+  const float t68 = t65 - t41;
+  const float t69 = c4 * t40 + t66 - s4 * t39;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t35 = qd[4] + t24;
-  const float t36 = c5 * t23 - s5 * t22;
-  const float t37 = c5 * t22 + s5 * t23;
-  const float t38 = t28 - qd[4] * t22;
-  const float t39 = -(qd[4] * t23 + t27);
-  const float t40 = qdd[4] + t29;
-  const float t41 = c5 * t38 + s5 * t39;
-  const float t42 = s5 * t38 - c5 * t39;
-  const float t43 = 0.384f * t36;
-  const float t44 = 0.384f * t37;
-  const float t45 = c5 * t32 + s5 * t33 + t35 * t43 - 0.384f * t42;
-  const float t46 = t34 - t36 * t43 - t37 * t44;
-  const float t47 = 0.384f * t41 + s5 * t32 + t35 * t44 - c5 * t33;
+  const float t70 = qd[4] + t44;
+  const float t71 = c5 * t43 - s5 * t42;
+  const float t72 = c5 * t42 + s5 * t43;
+  const float t73 = t48 - qd[4] * t42;
+  const float t74 = -(qd[4] * t43 + t47);
+  const float t75 = qdd[4] + t49;
+  const float t76 = c5 * t73 + s5 * t74;
+  const float t77 = s5 * t73 - c5 * t74;
+  const float t78 = t72 * t72;
+  const float t79 = t70 * t70;
+  const float t80 = t71 * t71;
+  const float t81 = t78 + t79 + t80;
+  const float t82 = t80 - t81;
+  const float t83 = t70 * t71;
+  const float t84 = t77 + t83;
+  const float t85 = t71 * t72;
+  const float t86 = t85 - t75;
+  const float t87 = t83 - t77;
+  const float t88 = t70 * t72;
+  const float t89 = t76 + t88;
+  const float t90 = t75 + t85;
+  const float t91 = t88 - t76;
+  const float t92 = t78 - t81;
+  const float t93 = 0.384f * t87 + c5 * t67 + s5 * t68;
+  const float t94 = 0.384f * (t79 - t81) + t69;
+  const float t95 = 0.384f * t89 + s5 * t67 - c5 * t68;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t48 = qd[5] + t37;
-  const float t49 = c6 * t36 + s6 * t35;
-  const float t50 = s6 * t36 - c6 * t35;
-  const float t51 = qd[5] * t35 + t41;
-  const float t52 = t40 - qd[5] * t36;
-  const float t53 = qdd[5] + t42;
-  const float t54 = c6 * t51 + s6 * t52;
-  const float t55 = s6 * t51 - c6 * t52;
-  const float t56 = 0.088f * t48;
-  const float t57 = 0.088f * t50;
-  const float t58 = c6 * t45 + s6 * t46 - t48 * t56 - t50 * t57;
-  const float t59 = 0.088f * t55 + t47 + t49 * t56;
-  const float t60 = s6 * t45 + t49 * t57 - 0.088f * t53 - c6 * t46;
+  const float t96 = qd[5] + t72;
+  const float t97 = c6 * t71 + s6 * t70;
+  const float t98 = s6 * t71 - c6 * t70;
+  const float t99 = qd[5] * t70 + t76;
+  const float t100 = t75 - qd[5] * t71;
+  const float t101 = qdd[5] + t77;
+  const float t102 = c6 * t99 + s6 * t100;
+  const float t103 = s6 * t99 - c6 * t100;
+  const float t104 = t98 * t98;
+  const float t105 = t96 * t96;
+  const float t106 = t97 * t97;
+  const float t107 = t104 + t105 + t106;
+  const float t108 = t106 - t107;
+  const float t109 = t96 * t97;
+  const float t110 = t103 + t109;
+  const float t111 = t97 * t98;
+  const float t112 = t111 - t101;
+  const float t113 = t109 - t103;
+  const float t114 = t96 * t98;
+  const float t115 = t102 + t114;
+  const float t116 = t101 + t111;
+  const float t117 = t114 - t102;
+  const float t118 = t104 - t107;
+  const float t119 = 0.088f * t110;
+  const float t120 = 0.088f * t112;
+  const float t121 = 0.088f * t108 + c6 * t93 + s6 * t94;
+  const float t122 = t119 + t95;
+  const float t123 = s6 * t93 + t120 - c6 * t94;
   // ---- link 7, forward, V.1-V.8 ----
-  const float t61 = qd[6] + t50;
-  const float t62 = c7 * t49 + s7 * t48;
-  const float t63 = c7 * t48 - s7 * t49;
-  const float t64 = qd[6] * t48 + t54;
-  const float t65 = t53 - qd[6] * t49;
-  const float t66 = qdd[6] + t55;
-  const float t67 = c7 * t64 + s7 * t65;
-  const float t68 = c7 * t65 - s7 * t64;
-  const float t69 = c7 * t58 + s7 * t59;
-  const float t70 = c7 * t59 - s7 * t58;
-  // ---- link 2, forward, V.1-V.8 ----
-  const float t71 = t1 * t2;
-  const float t72 = -qd[1] * t1;
-  const float t73 = t2 * t2;
-  const float t74 = -qd[1] * qd[1];
-  // ---- link 2, forward, V.1-V.8 ----
-  const float t75 = -qd[1] * t2;
-  const float t76 = t1 * t1;
+  const float t124 = qd[6] + t98;
+  const float t125 = c7 * t97 + s7 * t96;
+  const float t126 = c7 * t96 - s7 * t97;
+  const float t127 = qd[6] * t96 + t102;
+  const float t128 = t101 - qd[6] * t97;
+  const float t129 = qdd[6] + t103;
+  const float t130 = c7 * t127 + s7 * t128;
+  const float t131 = c7 * t128 - s7 * t127;
+  const float t132 = t124 * t124;
+  const float t133 = t126 * t126;
+  const float t134 = t125 * t125;
+  const float t135 = t132 + t133 + t134;
+  const float t136 = t134 - t135;
+  const float t137 = t125 * t126;
+  const float t138 = t129 + t137;
+  const float t139 = t124 * t125;
+  const float t140 = t139 - t131;
+  const float t141 = t137 - t129;
+  const float t142 = t133 - t135;
+  const float t143 = t124 * t126;
+  const float t144 = t130 + t143;
+  const float t145 = t131 + t139;
+  const float t146 = t143 - t130;
+  const float t147 = c7 * t121 + s7 * t122;
+  const float t148 = c7 * t122 - s7 * t121;
   // ---- link 1, backward, V.9-V.11 ----
-  const float t77 = -c2 * t72;
-  // ---- link 3, forward, V.1-V.8 ----
-  const float t78 = t10 * t9;
-  const float t79 = -t8 * t9;
-  const float t80 = t10 * t10;
-  const float t81 = -t8 * t8;
-  const float t82 = t15 - t79;
-  const float t83 = t78 - t13;
+  const float t149 = c2 * t9;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t84 = 0.316f * t83;
-  const float t85 = -(0.0825f * t83 + t21);
-  const float t86 = 0.0825f * t82 + 0.316f * (t80 - t81) + t20;
-  // ---- link 3, forward, V.1-V.8 ----
-  const float t87 = -t10 * t8;
-  const float t88 = t9 * t9;
-  const float t89 = -(t15 + t79);
-  const float t90 = t14 - t87;
-  // ---- link 3, forward, V.1-V.8 ----
-  const float t91 = t81 - t88;
-  const float t92 = t13 + t78;
-  const float t93 = -(t14 + t87);
+  const float t150 = 0.316f * t30;
+  const float t151 = -(t38 + t41);
+  const float t152 = t37 + t40 - 0.316f * t26;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t94 = 0.0825f * t93 - 0.316f * t92;
-  const float t95 = 0.316f * t91 - t20;
-  const float t96 = t19 - 0.0825f * t91;
+  const float t153 = 0.0825f * t35 - 0.316f * t34;
+  const float t154 = 0.316f * t36 - t40;
+  const float t155 = t39 - 0.0825f * t36;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t97 = s3 * t79;
-  const float t98 = -c3 * t79;
+  const float t156 = -s3 * t27;
+  const float t157 = c3 * t27;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t99 = t81 + t88;
+  const float t158 = t24 - t23;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t100 = t80 - t88;
+  const float t159 = t22 - t24;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t101 = -(t80 + t81);
+  const float t160 = t23 - t22;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t161 = -(t66 + t69);
+  const float t162 = t65 + t68;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t163 = -s4 * t58;
+  const float t164 = c4 * t58;
+  const float t165 = -(0.316f * t56 + s4 * t162);
+  const float t166 = c4 * t162 - t65;
+  const float t167 = 0.0825f * (s4 * t54 + t164) - 0.316f * (c4 * t54 + t163) - t161;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t168 = -0.0825f * t63;
+  const float t169 = 0.0825f * t64 + t67;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t170 = c4 * t62;
+  const float t171 = s4 * t62;
+  const float t172 = -(0.316f * t63 + c4 * t68 + s4 * t168);
+  const float t173 = c4 * t168 - s4 * t68 - t168;
+  const float t174 = 0.0825f * (c4 * t64 + t171) + 0.316f * (s4 * t64 - t170) - t169;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t175 = s4 * t55;
+  const float t176 = c4 * t48 + t175;
+  const float t177 = -c4 * t55;
+  const float t178 = s4 * t48 + t177;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t102 = t23 * t24;
-  const float t103 = t22 * t23;
-  const float t104 = t24 * t24;
-  const float t105 = -t22 * t22;
-  const float t106 = t105 - t104;
-  const float t107 = t29 - t103;
-  const float t108 = t102 + t27;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t109 = -0.0825f * t107;
-  const float t110 = 0.0825f * t108 - t34;
-  const float t111 = t109 + t33;
+  const float t179 = t52 - t51;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t112 = -s4 * t108;
-  const float t113 = c4 * t108;
-  const float t114 = -(0.316f * t107 + s4 * t111);
-  const float t115 = c4 * t111 - t109;
-  const float t116 = 0.0825f * (s4 * t106 + t113) - 0.316f * (c4 * t106 + t112) - t110;
+  const float t180 = -(s4 * t179 + t164);
+  const float t181 = c4 * t179 + t163;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t117 = t22 * t24;
-  const float t118 = t23 * t23;
-  const float t119 = -(t103 + t29);
-  const float t120 = t28 - t117;
+  const float t182 = t50 - t52;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t183 = c4 * t56 + s4 * t63;
+  const float t184 = s4 * t56 - c4 * t63;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t185 = -(c4 * t60 + t175);
+  const float t186 = -(s4 * t60 + t177);
   // ---- link 4, forward, V.1-V.8 ----
-  const float t121 = t105 - t118;
-  const float t122 = t102 - t27;
-  const float t123 = -(t117 + t28);
+  const float t187 = t51 - t50;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t188 = c4 * t187 - t171;
+  const float t189 = s4 * t187 + t170;
+  // ---- link 5, backward, V.9-V.11 ----
+  const float t190 = 0.384f * t86;
+  const float t191 = t94 - 0.384f * t82;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t124 = -0.0825f * t123;
-  const float t125 = 0.0825f * t121 + t32;
+  const float t192 = s5 * t86;
+  const float t193 = c5 * t82 + t192;
+  const float t194 = -c5 * t86;
+  const float t195 = s5 * t82 + t194;
+  const float t196 = -0.0825f * t195;
+  const float t197 = c5 * t190 + s5 * t191;
+  const float t198 = 0.0825f * t84 + s5 * t190 - c5 * t191;
+  const float t199 = t196 - t95;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t126 = c4 * t122;
-  const float t127 = s4 * t122;
-  const float t128 = -(0.316f * t123 + c4 * t33 + s4 * t124);
-  const float t129 = c4 * t124 - s4 * t33 - t124;
-  const float t130 = 0.0825f * (c4 * t121 + t127) + 0.316f * (s4 * t121 - t126) - t125;
+  const float t200 = c4 * t197 - 0.316f * t195 - s4 * t199;
+  const float t201 = c4 * t199 + s4 * t197 - t196;
+  const float t202 = 0.0825f * (c4 * t84 + s4 * t193) - 0.316f * (c4 * t193 - s4 * t84) - t198;
+  // ---- link 5, backward, V.9-V.11 ----
+  const float t203 = 0.384f * t90;
+  const float t204 = 0.384f * t92 - t94;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t205 = c5 * t90;
+  const float t206 = s5 * t92 + t205;
+  const float t207 = s5 * t90;
+  const float t208 = t207 - c5 * t92;
+  const float t209 = -0.0825f * t208;
+  const float t210 = c5 * t204 - s5 * t203;
+  const float t211 = 0.0825f * t91 + c5 * t203 + s5 * t204;
+  const float t212 = t209 + t93;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t131 = -s4 * t103;
-  const float t132 = c4 * t28 + t131;
-  const float t133 = c4 * t103;
-  const float t134 = s4 * t28 + t133;
-  // ---- link 4, forward, V.1-V.8 ----
-  const float t135 = t105 + t118;
+  const float t213 = c4 * t210 - 0.316f * t208 - s4 * t212;
+  const float t214 = c4 * t212 + s4 * t210 - t209;
+  const float t215 = 0.0825f * (c4 * t91 + s4 * t206) - 0.316f * (c4 * t206 - s4 * t91) - t211;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t216 = -s5 * t83;
+  const float t217 = c5 * t76 + t216;
+  const float t218 = c5 * t83;
+  const float t219 = s5 * t76 + t218;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t136 = -(s4 * t135 + t113);
-  const float t137 = c4 * t135 + t112;
-  // ---- link 4, forward, V.1-V.8 ----
-  const float t138 = t104 - t118;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t139 = c4 * t107 + s4 * t123;
-  const float t140 = s4 * t107 - c4 * t123;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t141 = c4 * t117 - t131;
-  const float t142 = s4 * t117 - t133;
-  // ---- link 4, forward, V.1-V.8 ----
-  const float t143 = -(t104 + t105);
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t144 = c4 * t143 - t127;
-  const float t145 = s4 * t143 + t126;
+  const float t220 = c4 * t217 - s4 * t85;
+  const float t221 = c4 * t85 + s4 * t217;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t146 = t36 * t37;
-  const float t147 = -t35 * t36;
-  const float t148 = t37 * t37;
-  const float t149 = -t35 * t35;
-  const float t150 = t149 - t148;
-  const float t151 = t42 - t147;
-  const float t152 = t146 - t40;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t153 = 0.384f * t152;
-  const float t154 = t46 - 0.384f * t150;
+  const float t222 = t80 - t79;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t155 = s5 * t152;
-  const float t156 = c5 * t150 + t155;
-  const float t157 = -c5 * t152;
-  const float t158 = s5 * t150 + t157;
-  const float t159 = -0.0825f * t158;
-  const float t160 = c5 * t153 + s5 * t154;
-  const float t161 = 0.0825f * t151 + s5 * t153 - c5 * t154;
-  const float t162 = t159 - t47;
+  const float t223 = s5 * t222 + t194;
+  const float t224 = -(c5 * t222 + t192);
   // ---- link 3, backward, V.9-V.11 ----
-  const float t163 = c4 * t160 - 0.316f * t158 - s4 * t162;
-  const float t164 = c4 * t162 + s4 * t160 - t159;
-  const float t165 = 0.0825f * (c4 * t151 + s4 * t156) - 0.316f * (c4 * t156 - s4 * t151) - t161;
+  const float t225 = c4 * t223 - s4 * t89;
+  const float t226 = c4 * t89 + s4 * t223;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t166 = -t35 * t37;
-  const float t167 = t36 * t36;
-  const float t168 = -(t147 + t42);
-  const float t169 = t41 - t166;
+  const float t227 = t78 - t80;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t228 = c5 * t84 - s5 * t91;
+  const float t229 = c5 * t91 + s5 * t84;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t230 = c4 * t228 - s4 * t227;
+  const float t231 = c4 * t227 + s4 * t228;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t232 = -(c5 * t88 + t216);
+  const float t233 = -(s5 * t88 + t218);
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t234 = c4 * t232 - s4 * t75;
+  const float t235 = c4 * t75 + s4 * t232;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t170 = t149 - t167;
-  const float t171 = t146 + t40;
-  const float t172 = -(t166 + t41);
+  const float t236 = t79 - t78;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t237 = c5 * t236 + t207;
+  const float t238 = s5 * t236 - t205;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t239 = c4 * t237 + s4 * t87;
+  const float t240 = s4 * t237 - c4 * t87;
+  // ---- link 6, backward, V.9-V.11 ----
+  const float t241 = -(t120 + t123);
+  const float t242 = t119 + t122;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t173 = 0.384f * t171;
-  const float t174 = 0.384f * t170 - t46;
+  const float t243 = s6 * t112;
+  const float t244 = c6 * t108 + t243;
+  const float t245 = -c6 * t112;
+  const float t246 = s6 * t108 + t245;
+  const float t247 = -c6 * t242;
+  const float t248 = 0.384f * t110 + s6 * t242;
+  const float t249 = t241 - 0.384f * t244;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t175 = c5 * t171;
-  const float t176 = s5 * t170 + t175;
-  const float t177 = s5 * t171;
-  const float t178 = t177 - c5 * t170;
-  const float t179 = -0.0825f * t178;
-  const float t180 = c5 * t174 - s5 * t173;
-  const float t181 = 0.0825f * t172 + c5 * t173 + s5 * t174;
-  const float t182 = t179 + t45;
+  const float t250 = c5 * t244 + s5 * t110;
+  const float t251 = s5 * t244 - c5 * t110;
+  const float t252 = -0.0825f * t251;
+  const float t253 = c5 * t248 + s5 * t249;
+  const float t254 = 0.0825f * t246 + s5 * t248 - c5 * t249;
+  const float t255 = t247 + t252;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t183 = c4 * t180 - 0.316f * t178 - s4 * t182;
-  const float t184 = c4 * t182 + s4 * t180 - t179;
-  const float t185 = 0.0825f * (c4 * t172 + s4 * t176) - 0.316f * (c4 * t176 - s4 * t172) - t181;
+  const float t256 = c4 * t253 - 0.316f * t251 - s4 * t255;
+  const float t257 = c4 * t255 + s4 * t253 - t252;
+  const float t258 = 0.0825f * (c4 * t246 + s4 * t250) - 0.316f * (c4 * t250 - s4 * t246) - t254;
+  // ---- link 6, backward, V.9-V.11 ----
+  const float t259 = 0.088f * t117;
+  const float t260 = t121 - 0.088f * t118;
+  // ---- link 5, backward, V.9-V.11 ----
+  const float t261 = c6 * t116;
+  const float t262 = s6 * t118 + t261;
+  const float t263 = s6 * t116;
+  const float t264 = t263 - c6 * t118;
+  const float t265 = -(c6 * t259 + s6 * t122);
+  const float t266 = 0.384f * t117 + s6 * t259 - c6 * t122;
+  const float t267 = t260 - 0.384f * t262;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t186 = s5 * t147;
-  const float t187 = c5 * t41 + t186;
-  const float t188 = -c5 * t147;
-  const float t189 = s5 * t41 + t188;
+  const float t268 = c5 * t262 + s5 * t117;
+  const float t269 = s5 * t262 - c5 * t117;
+  const float t270 = -0.0825f * t269;
+  const float t271 = c5 * t266 + s5 * t267;
+  const float t272 = 0.0825f * t264 + s5 * t266 - c5 * t267;
+  const float t273 = t265 + t270;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t190 = c4 * t187 - s4 * t146;
-  const float t191 = c4 * t146 + s4 * t187;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t192 = t149 + t167;
+  const float t274 = c4 * t271 - 0.316f * t269 - s4 * t273;
+  const float t275 = c4 * t273 + s4 * t271 - t270;
+  const float t276 = 0.0825f * (c4 * t264 + s4 * t268) - 0.316f * (c4 * t268 - s4 * t264) - t272;
+  // ---- link 5, backward, V.9-V.11 ----
+  const float t277 = -s6 * t109;
+  const float t278 = c6 * t102 + t277;
+  const float t279 = c6 * t109;
+  const float t280 = s6 * t102 + t279;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t193 = s5 * t192 + t157;
-  const float t194 = -(c5 * t192 + t155);
+  const float t281 = c5 * t278 + s5 * t111;
+  const float t282 = s5 * t278 - c5 * t111;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t195 = c4 * t193 - s4 * t169;
-  const float t196 = c4 * t169 + s4 * t193;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t197 = t148 - t167;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t198 = c5 * t151 - s5 * t172;
-  const float t199 = c5 * t172 + s5 * t151;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t200 = c4 * t198 - s4 * t197;
-  const float t201 = c4 * t197 + s4 * t198;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t202 = c5 * t166 - t186;
-  const float t203 = s5 * t166 - t188;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t204 = c4 * t202 - s4 * t40;
-  const float t205 = c4 * t40 + s4 * t202;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t206 = -(t148 + t149);
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t207 = c5 * t206 + t177;
-  const float t208 = s5 * t206 - t175;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t209 = c4 * t207 + s4 * t168;
-  const float t210 = s4 * t207 - c4 * t168;
+  const float t283 = c4 * t281 - s4 * t280;
+  const float t284 = c4 * t280 + s4 * t281;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t211 = t49 * t50;
-  const float t212 = -t48 * t49;
-  const float t213 = t50 * t50;
-  const float t214 = -t48 * t48;
-  const float t215 = t214 - t213;
-  const float t216 = t55 - t212;
-  const float t217 = t211 - t53;
-  // ---- link 6, backward, V.9-V.11 ----
-  const float t218 = -(0.088f * t217 + t60);
-  const float t219 = 0.088f * t216 + t59;
+  const float t285 = t106 - t105;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t220 = s6 * t217;
-  const float t221 = c6 * t215 + t220;
-  const float t222 = -c6 * t217;
-  const float t223 = s6 * t215 + t222;
-  const float t224 = -c6 * t219;
-  const float t225 = 0.384f * t216 + s6 * t219;
-  const float t226 = t218 - 0.384f * t221;
+  const float t286 = s6 * t285 + t245;
+  const float t287 = -(c6 * t285 + t243);
   // ---- link 4, backward, V.9-V.11 ----
-  const float t227 = c5 * t221 + s5 * t216;
-  const float t228 = s5 * t221 - c5 * t216;
-  const float t229 = -0.0825f * t228;
-  const float t230 = c5 * t225 + s5 * t226;
-  const float t231 = 0.0825f * t223 + s5 * t225 - c5 * t226;
-  const float t232 = t224 + t229;
+  const float t288 = c5 * t286 + s5 * t115;
+  const float t289 = s5 * t286 - c5 * t115;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t233 = c4 * t230 - 0.316f * t228 - s4 * t232;
-  const float t234 = c4 * t232 + s4 * t230 - t229;
-  const float t235 = 0.0825f * (c4 * t223 + s4 * t227) - 0.316f * (c4 * t227 - s4 * t223) - t231;
+  const float t290 = c4 * t288 - s4 * t287;
+  const float t291 = c4 * t287 + s4 * t288;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t236 = -t48 * t50;
-  const float t237 = t49 * t49;
-  const float t238 = -(t212 + t55);
-  const float t239 = t54 - t236;
+  const float t292 = t104 - t106;
+  // ---- link 5, backward, V.9-V.11 ----
+  const float t293 = c6 * t110 - s6 * t117;
+  const float t294 = c6 * t117 + s6 * t110;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t295 = c5 * t293 + s5 * t292;
+  const float t296 = s5 * t293 - c5 * t292;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t297 = c4 * t295 - s4 * t294;
+  const float t298 = c4 * t294 + s4 * t295;
+  // ---- link 5, backward, V.9-V.11 ----
+  const float t299 = -(c6 * t114 + t277);
+  const float t300 = -(s6 * t114 + t279);
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t301 = c5 * t299 + s5 * t101;
+  const float t302 = s5 * t299 - c5 * t101;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t303 = c4 * t301 - s4 * t300;
+  const float t304 = c4 * t300 + s4 * t301;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t240 = t214 - t237;
-  const float t241 = t211 + t53;
-  const float t242 = -(t236 + t54);
+  const float t305 = t105 - t104;
+  // ---- link 5, backward, V.9-V.11 ----
+  const float t306 = c6 * t305 + t263;
+  const float t307 = s6 * t305 - t261;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t308 = c5 * t306 - s5 * t113;
+  const float t309 = c5 * t113 + s5 * t306;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t310 = c4 * t308 - s4 * t307;
+  const float t311 = c4 * t307 + s4 * t308;
   // ---- link 6, backward, V.9-V.11 ----
-  const float t243 = 0.088f * t242;
-  const float t244 = t58 - 0.088f * t240;
+  const float t312 = -s7 * t138;
+  const float t313 = c7 * t136 + t312;
+  const float t314 = c7 * t138;
+  const float t315 = s7 * t136 + t314;
+  const float t316 = s7 * t123;
+  const float t317 = -c7 * t123;
+  const float t318 = t317 - 0.088f * t140;
+  const float t319 = 0.088f * t315 + t148;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t245 = c6 * t241;
-  const float t246 = s6 * t240 + t245;
-  const float t247 = s6 * t241;
-  const float t248 = t247 - c6 * t240;
-  const float t249 = -(c6 * t243 + s6 * t59);
-  const float t250 = 0.384f * t242 + s6 * t243 - c6 * t59;
-  const float t251 = t244 - 0.384f * t246;
+  const float t320 = c6 * t313 + s6 * t140;
+  const float t321 = s6 * t313 - c6 * t140;
+  const float t322 = s6 * t316 - c6 * t319;
+  const float t323 = 0.384f * t315 + c6 * t316 + s6 * t319;
+  const float t324 = t318 - 0.384f * t320;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t252 = c5 * t246 + s5 * t242;
-  const float t253 = s5 * t246 - c5 * t242;
-  const float t254 = -0.0825f * t253;
-  const float t255 = c5 * t250 + s5 * t251;
-  const float t256 = 0.0825f * t248 + s5 * t250 - c5 * t251;
-  const float t257 = t249 + t254;
+  const float t325 = c5 * t320 + s5 * t315;
+  const float t326 = s5 * t320 - c5 * t315;
+  const float t327 = -0.0825f * t326;
+  const float t328 = c5 * t323 + s5 * t324;
+  const float t329 = 0.0825f * t321 + s5 * t323 - c5 * t324;
+  const float t330 = t322 + t327;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t258 = c4 * t255 - 0.316f * t253 - s4 * t257;
-  const float t259 = c4 * t257 + s4 * t255 - t254;
-  const float t260 = 0.0825f * (c4 * t248 + s4 * t252) - 0.316f * (c4 * t252 - s4 * t248) - t256;
+  const float t331 = c4 * t328 - 0.316f * t326 - s4 * t330;
+  const float t332 = c4 * t330 + s4 * t328 - t327;
+  const float t333 = 0.0825f * (c4 * t321 + s4 * t325) - 0.316f * (c4 * t325 - s4 * t321) - t329;
+  // ---- link 6, backward, V.9-V.11 ----
+  const float t334 = c7 * t141;
+  const float t335 = t334 - s7 * t142;
+  const float t336 = s7 * t141;
+  const float t337 = c7 * t142 + t336;
+  const float t338 = t316 - 0.088f * t144;
+  const float t339 = 0.088f * t337 - t147;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t261 = s6 * t212;
-  const float t262 = c6 * t54 + t261;
-  const float t263 = -c6 * t212;
-  const float t264 = s6 * t54 + t263;
+  const float t340 = c6 * t335 + s6 * t144;
+  const float t341 = s6 * t335 - c6 * t144;
+  const float t342 = -(c6 * t339 + s6 * t317);
+  const float t343 = 0.384f * t337 + s6 * t339 - c6 * t317;
+  const float t344 = t338 - 0.384f * t340;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t265 = c5 * t262 + s5 * t211;
-  const float t266 = s5 * t262 - c5 * t211;
+  const float t345 = c5 * t340 + s5 * t337;
+  const float t346 = s5 * t340 - c5 * t337;
+  const float t347 = -0.0825f * t346;
+  const float t348 = c5 * t343 + s5 * t344;
+  const float t349 = 0.0825f * t341 + s5 * t343 - c5 * t344;
+  const float t350 = t342 + t347;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t267 = c4 * t265 - s4 * t264;
-  const float t268 = c4 * t264 + s4 * t265;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t269 = t214 + t237;
+  const float t351 = c4 * t348 - 0.316f * t346 - s4 * t350;
+  const float t352 = c4 * t350 + s4 * t348 - t347;
+  const float t353 = 0.0825f * (c4 * t341 + s4 * t345) - 0.316f * (c4 * t345 - s4 * t341) - t349;
+  // ---- link 6, backward, V.9-V.11 ----
+  const float t354 = -s7 * t139;
+  const float t355 = c7 * t130 + t354;
+  const float t356 = c7 * t139;
+  const float t357 = s7 * t130 + t356;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t270 = s6 * t269 + t222;
-  const float t271 = -(c6 * t269 + t220);
+  const float t358 = c6 * t355 - s6 * t137;
+  const float t359 = c6 * t137 + s6 * t355;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t272 = c5 * t270 + s5 * t239;
-  const float t273 = s5 * t270 - c5 * t239;
+  const float t360 = c5 * t358 + s5 * t357;
+  const float t361 = s5 * t358 - c5 * t357;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t274 = c4 * t272 - s4 * t271;
-  const float t275 = c4 * t271 + s4 * t272;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t276 = t213 - t237;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t277 = c6 * t216 - s6 * t242;
-  const float t278 = c6 * t242 + s6 * t216;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t279 = c5 * t277 + s5 * t276;
-  const float t280 = s5 * t277 - c5 * t276;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t281 = c4 * t279 - s4 * t278;
-  const float t282 = c4 * t278 + s4 * t279;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t283 = c6 * t236 - t261;
-  const float t284 = s6 * t236 - t263;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t285 = c5 * t283 + s5 * t53;
-  const float t286 = s5 * t283 - c5 * t53;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t287 = c4 * t285 - s4 * t284;
-  const float t288 = c4 * t284 + s4 * t285;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t289 = -(t213 + t214);
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t290 = c6 * t289 + t247;
-  const float t291 = s6 * t289 - t245;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t292 = c5 * t290 - s5 * t238;
-  const float t293 = c5 * t238 + s5 * t290;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t294 = c4 * t292 - s4 * t291;
-  const float t295 = c4 * t291 + s4 * t292;
+  const float t362 = c4 * t360 - s4 * t359;
+  const float t363 = c4 * t359 + s4 * t360;
   // ---- link 7, forward, V.1-V.8 ----
-  const float t296 = t61 * t62;
-  const float t297 = -t62 * t63;
-  const float t298 = t61 * t61;
-  const float t299 = -t63 * t63;
-  const float t300 = t299 - t298;
-  const float t301 = t66 - t297;
-  const float t302 = t296 - t68;
+  const float t364 = t134 - t133;
   // ---- link 6, backward, V.9-V.11 ----
-  const float t303 = -s7 * t301;
-  const float t304 = c7 * t300 + t303;
-  const float t305 = c7 * t301;
-  const float t306 = s7 * t300 + t305;
-  const float t307 = s7 * t60;
-  const float t308 = -c7 * t60;
-  const float t309 = t308 - 0.088f * t302;
-  const float t310 = 0.088f * t306 + t70;
+  const float t365 = -(c7 * t140 + s7 * t144);
+  const float t366 = c7 * t144 - s7 * t140;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t311 = c6 * t304 + s6 * t302;
-  const float t312 = s6 * t304 - c6 * t302;
-  const float t313 = s6 * t307 - c6 * t310;
-  const float t314 = 0.384f * t306 + c6 * t307 + s6 * t310;
-  const float t315 = t309 - 0.384f * t311;
+  const float t367 = c6 * t365 + s6 * t364;
+  const float t368 = s6 * t365 - c6 * t364;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t316 = c5 * t311 + s5 * t306;
-  const float t317 = s5 * t311 - c5 * t306;
-  const float t318 = -0.0825f * t317;
-  const float t319 = c5 * t314 + s5 * t315;
-  const float t320 = 0.0825f * t312 + s5 * t314 - c5 * t315;
-  const float t321 = t313 + t318;
+  const float t369 = c5 * t367 + s5 * t366;
+  const float t370 = s5 * t367 - c5 * t366;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t322 = c4 * t319 - 0.316f * t317 - s4 * t321;
-  const float t323 = c4 * t321 + s4 * t319 - t318;
-  const float t324 = 0.0825f * (c4 * t312 + s4 * t316) - 0.316f * (c4 * t316 - s4 * t312) - t320;
+  const float t371 = c4 * t369 - s4 * t368;
+  const float t372 = c4 * t368 + s4 * t369;
   // ---- link 7, forward, V.1-V.8 ----
-  const float t325 = -t61 * t63;
-  const float t326 = t62 * t62;
-  const float t327 = -(t298 + t326);
-  const float t328 = -(t297 + t66);
-  const float t329 = t67 - t325;
+  const float t373 = t132 - t134;
   // ---- link 6, backward, V.9-V.11 ----
-  const float t330 = c7 * t328;
-  const float t331 = t330 - s7 * t327;
-  const float t332 = s7 * t328;
-  const float t333 = c7 * t327 + t332;
-  const float t334 = t307 - 0.088f * t329;
-  const float t335 = 0.088f * t333 - t69;
+  const float t374 = t314 - s7 * t373;
+  const float t375 = c7 * t373 - t312;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t336 = c6 * t331 + s6 * t329;
-  const float t337 = s6 * t331 - c6 * t329;
-  const float t338 = -(c6 * t335 + s6 * t308);
-  const float t339 = 0.384f * t333 + s6 * t335 - c6 * t308;
-  const float t340 = t334 - 0.384f * t336;
+  const float t376 = c6 * t374 - s6 * t146;
+  const float t377 = c6 * t146 + s6 * t374;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t341 = c5 * t336 + s5 * t333;
-  const float t342 = s5 * t336 - c5 * t333;
-  const float t343 = -0.0825f * t342;
-  const float t344 = c5 * t339 + s5 * t340;
-  const float t345 = 0.0825f * t337 + s5 * t339 - c5 * t340;
-  const float t346 = t338 + t343;
+  const float t378 = c5 * t376 + s5 * t375;
+  const float t379 = s5 * t376 - c5 * t375;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t347 = c4 * t344 - 0.316f * t342 - s4 * t346;
-  const float t348 = c4 * t346 + s4 * t344 - t343;
-  const float t349 = 0.0825f * (c4 * t337 + s4 * t341) - 0.316f * (c4 * t341 - s4 * t337) - t345;
+  const float t380 = c4 * t378 - s4 * t377;
+  const float t381 = c4 * t377 + s4 * t378;
   // ---- link 7, forward, V.1-V.8 ----
-  const float t350 = t296 + t68;
-  const float t351 = -(t325 + t67);
+  const float t382 = t133 - t132;
   // ---- link 6, backward, V.9-V.11 ----
-  const float t352 = -s7 * t296;
-  const float t353 = c7 * t67 + t352;
-  const float t354 = c7 * t296;
-  const float t355 = s7 * t67 + t354;
+  const float t383 = c7 * t382 + t336;
+  const float t384 = s7 * t382 - t334;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t356 = c6 * t353 + s6 * t297;
-  const float t357 = s6 * t353 - c6 * t297;
+  const float t385 = c6 * t383 + s6 * t145;
+  const float t386 = s6 * t383 - c6 * t145;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t358 = c5 * t356 + s5 * t355;
-  const float t359 = s5 * t356 - c5 * t355;
+  const float t387 = c5 * t385 + s5 * t384;
+  const float t388 = s5 * t385 - c5 * t384;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t360 = c4 * t358 - s4 * t357;
-  const float t361 = c4 * t357 + s4 * t358;
-  // ---- link 7, forward, V.1-V.8 ----
-  const float t362 = t299 + t326;
+  const float t389 = c4 * t387 - s4 * t386;
+  const float t390 = c4 * t386 + s4 * t387;
   // ---- link 6, backward, V.9-V.11 ----
-  const float t363 = -(c7 * t302 + s7 * t329);
-  const float t364 = c7 * t329 - s7 * t302;
+  const float t391 = c7 * t143 - t354;
+  const float t392 = s7 * t143 - t356;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t365 = c6 * t363 + s6 * t362;
-  const float t366 = s6 * t363 - c6 * t362;
+  const float t393 = c6 * t391 + s6 * t129;
+  const float t394 = s6 * t391 - c6 * t129;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t367 = c5 * t365 + s5 * t364;
-  const float t368 = s5 * t365 - c5 * t364;
+  const float t395 = c5 * t393 + s5 * t392;
+  const float t396 = s5 * t393 - c5 * t392;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t369 = c4 * t367 - s4 * t366;
-  const float t370 = c4 * t366 + s4 * t367;
-  // ---- link 7, forward, V.1-V.8 ----
-  const float t371 = t298 - t326;
-  // ---- link 6, backward, V.9-V.11 ----
-  const float t372 = t305 - s7 * t371;
-  const float t373 = c7 * t371 - t303;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t374 = c6 * t372 - s6 * t351;
-  const float t375 = c6 * t351 + s6 * t372;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t376 = c5 * t374 + s5 * t373;
-  const float t377 = s5 * t374 - c5 * t373;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t378 = c4 * t376 - s4 * t375;
-  const float t379 = c4 * t375 + s4 * t376;
-  // ---- link 7, forward, V.1-V.8 ----
-  const float t380 = -(t298 + t299);
-  // ---- link 6, backward, V.9-V.11 ----
-  const float t381 = c7 * t380 + t332;
-  const float t382 = s7 * t380 - t330;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t383 = c6 * t381 + s6 * t350;
-  const float t384 = s6 * t381 - c6 * t350;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t385 = c5 * t383 + s5 * t382;
-  const float t386 = s5 * t383 - c5 * t382;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t387 = c4 * t385 - s4 * t384;
-  const float t388 = c4 * t384 + s4 * t385;
-  // ---- link 6, backward, V.9-V.11 ----
-  const float t389 = -(c7 * t325 + t352);
-  const float t390 = -(s7 * t325 + t354);
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t391 = c6 * t389 + s6 * t66;
-  const float t392 = s6 * t389 - c6 * t66;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t393 = c5 * t391 + s5 * t390;
-  const float t394 = s5 * t391 - c5 * t390;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t395 = c4 * t393 - s4 * t392;
-  const float t396 = c4 * t392 + s4 * t393;
+  const float t397 = c4 * t395 - s4 * t394;
+  const float t398 = c4 * t394 + s4 * t395;
   YB[0] = qdd[0];
   YB[1] = qd[0];
   YB[2] = up1;
   YB[3] = down1;
   YB[4] = 0.0f;
   YB[5] = 0.0f;
-  YB[6] = -(s2 * t4 + t77);
-  YB[7] = (t74 + t76) * c2 - (qdd[1] - t71) * s2;
-  YB[8] = (t4 + t75) * c2 - (t5 - t72) * s2;
-  YB[9] = t77 - s2 * t75;
-  YB[10] = (qdd[1] + t71) * c2 + (t73 + t74) * s2;
+  YB[6] = -(s2 * t4 + t149);
+  YB[7] = -((qdd[1] - t10) * s2 + (t7 - t8) * c2);
+  YB[8] = -((t11 - t4) * c2 + (t5 + t9) * s2);
+  YB[9] = s2 * t11 + t149;
+  YB[10] = (qdd[1] + t10) * c2 + (t6 - t7) * s2;
   YB[11] = 0.0f;
   YB[12] = 0.0f;
   YB[13] = 0.0f;
-  YB[14] = c2 * t85 - (c3 * t84 + s3 * t86) * s2;
-  YB[15] = c2 * t96 - (c3 * t95 + s3 * t94) * s2;
-  YB[16] = c2 * t78 - (c3 * t14 + t97) * s2;
-  YB[17] = (c3 * t83 - s3 * t99) * s2 + c2 * t90;
-  YB[18] = c2 * t100 - (c3 * t82 - s3 * t93) * s2;
-  YB[19] = c2 * t13 - (c3 * t87 - t97) * s2;
-  YB[20] = -((c3 * t101 + s3 * t92) * s2 + c2 * t89);
+  YB[14] = c2 * t151 - (c3 * t150 + s3 * t152) * s2;
+  YB[15] = c2 * t155 - (c3 * t154 + s3 * t153) * s2;
+  YB[16] = c2 * t29 - (c3 * t20 + t156) * s2;
+  YB[17] = (c3 * t30 - s3 * t158) * s2 + c2 * t33;
+  YB[18] = c2 * t159 - (c3 * t28 - s3 * t35) * s2;
+  YB[19] = (c3 * t32 + t156) * s2 + c2 * t19;
+  YB[20] = -((c3 * t160 + s3 * t34) * s2 + c2 * t31);
   YB[21] = 0.0f;
   YB[22] = 0.0f;
   YB[23] = 0.0f;
   YB[24] = 0.0f;
-  YB[25] = c2 * t115 - (c3 * t114 + s3 * t116) * s2;
-  YB[26] = c2 * t129 - (c3 * t128 + s3 * t130) * s2;
-  YB[27] = c2 * t134 - (c3 * t132 - s3 * t102) * s2;
-  YB[28] = c2 * t137 - (c3 * t136 - s3 * t120) * s2;
-  YB[29] = c2 * t140 - (c3 * t139 - s3 * t138) * s2;
-  YB[30] = c2 * t142 - (c3 * t141 + s3 * t27) * s2;
-  YB[31] = c2 * t145 - (c3 * t144 + s3 * t119) * s2;
+  YB[25] = c2 * t166 - (c3 * t165 + s3 * t167) * s2;
+  YB[26] = c2 * t173 - (c3 * t172 + s3 * t174) * s2;
+  YB[27] = c2 * t178 - (c3 * t176 - s3 * t57) * s2;
+  YB[28] = c2 * t181 - (c3 * t180 - s3 * t61) * s2;
+  YB[29] = c2 * t184 - (c3 * t183 - s3 * t182) * s2;
+  YB[30] = c2 * t186 - (c3 * t185 + s3 * t47) * s2;
+  YB[31] = c2 * t189 - (c3 * t188 + s3 * t59) * s2;
   YB[32] = 0.0f;
   YB[33] = 0.0f;
   YB[34] = 0.0f;
   YB[35] = 0.0f;
-  YB[36] = c2 * t164 - (c3 * t163 + s3 * t165) * s2;
-  YB[37] = c2 * t184 - (c3 * t183 + s3 * t185) * s2;
-  YB[38] = c2 * t191 - (c3 * t190 - s3 * t189) * s2;
-  YB[39] = c2 * t196 - (c3 * t195 - s3 * t194) * s2;
-  YB[40] = c2 * t201 - (c3 * t200 - s3 * t199) * s2;
-  YB[41] = c2 * t205 - (c3 * t204 - s3 * t203) * s2;
-  YB[42] = c2 * t210 - (c3 * t209 - s3 * t208) * s2;
+  YB[36] = c2 * t201 - (c3 * t200 + s3 * t202) * s2;
+  YB[37] = c2 * t214 - (c3 * t213 + s3 * t215) * s2;
+  YB[38] = c2 * t221 - (c3 * t220 - s3 * t219) * s2;
+  YB[39] = c2 * t226 - (c3 * t225 - s3 * t224) * s2;
+  YB[40] = c2 * t231 - (c3 * t230 - s3 * t229) * s2;
+  YB[41] = c2 * t235 - (c3 * t234 - s3 * t233) * s2;
+  YB[42] = c2 * t240 - (c3 * t239 - s3 * t238) * s2;
   YB[43] = 0.0f;
   YB[44] = 0.0f;
   YB[45] = 0.0f;
   YB[46] = 0.0f;
-  YB[47] = c2 * t234 - (c3 * t233 + s3 * t235) * s2;
-  YB[48] = c2 * t259 - (c3 * t258 + s3 * t260) * s2;
-  YB[49] = c2 * t268 - (c3 * t267 - s3 * t266) * s2;
-  YB[50] = c2 * t275 - (c3 * t274 - s3 * t273) * s2;
-  YB[51] = c2 * t282 - (c3 * t281 - s3 * t280) * s2;
-  YB[52] = c2 * t288 - (c3 * t287 - s3 * t286) * s2;
-  YB[53] = c2 * t295 - (c3 * t294 - s3 * t293) * s2;
+  YB[47] = c2 * t257 - (c3 * t256 + s3 * t258) * s2;
+  YB[48] = c2 * t275 - (c3 * t274 + s3 * t276) * s2;
+  YB[49] = c2 * t284 - (c3 * t283 - s3 * t282) * s2;
+  YB[50] = c2 * t291 - (c3 * t290 - s3 * t289) * s2;
+  YB[51] = c2 * t298 - (c3 * t297 - s3 * t296) * s2;
+  YB[52] = c2 * t304 - (c3 * t303 - s3 * t302) * s2;
+  YB[53] = c2 * t311 - (c3 * t310 - s3 * t309) * s2;
   YB[54] = 0.0f;
   YB[55] = 0.0f;
   YB[56] = 0.0f;
   YB[57] = 0.0f;
-  YB[58] = c2 * t323 - (c3 * t322 + s3 * t324) * s2;
-  YB[59] = c2 * t348 - (c3 * t347 + s3 * t349) * s2;
-  YB[60] = c2 * t361 - (c3 * t360 - s3 * t359) * s2;
-  YB[61] = c2 * t370 - (c3 * t369 - s3 * t368) * s2;
-  YB[62] = c2 * t379 - (c3 * t378 - s3 * t377) * s2;
-  YB[63] = c2 * t388 - (c3 * t387 - s3 * t386) * s2;
-  YB[64] = c2 * t396 - (c3 * t395 - s3 * t394) * s2;
+  YB[58] = c2 * t332 - (c3 * t331 + s3 * t333) * s2;
+  YB[59] = c2 * t352 - (c3 * t351 + s3 * t353) * s2;
+  YB[60] = c2 * t363 - (c3 * t362 - s3 * t361) * s2;
+  YB[61] = c2 * t372 - (c3 * t371 - s3 * t370) * s2;
+  YB[62] = c2 * t381 - (c3 * t380 - s3 * t379) * s2;
+  YB[63] = c2 * t390 - (c3 * t389 - s3 * t388) * s2;
+  YB[64] = c2 * t398 - (c3 * t397 - s3 * t396) * s2;
   YB[65] = 0.0f;
   YB[66] = 0.0f;
   YB[67] = 0.0f;
@@ -4514,67 +4464,67 @@ extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], 
   YB[70] = 0.0f;
   YB[71] = 0.0f;
   YB[72] = 0.0f;
-  YB[73] = -t7;
-  YB[74] = t6;
-  YB[75] = t71;
-  YB[76] = t4 - t75;
-  YB[77] = t73 - t76;
+  YB[73] = -t13;
+  YB[74] = t12;
+  YB[75] = t10;
+  YB[76] = t11 + t4;
+  YB[77] = t6 - t8;
   YB[78] = qdd[1];
-  YB[79] = t5 + t72;
+  YB[79] = t5 - t9;
   YB[80] = qd[1];
   YB[81] = up2;
   YB[82] = down2;
-  YB[83] = s3 * t84 - c3 * t86;
-  YB[84] = s3 * t95 - c3 * t94;
-  YB[85] = s3 * t14 + t98;
-  YB[86] = -(c3 * t99 + s3 * t83);
-  YB[87] = c3 * t93 + s3 * t82;
-  YB[88] = s3 * t87 - t98;
-  YB[89] = s3 * t101 - c3 * t92;
+  YB[83] = s3 * t150 - c3 * t152;
+  YB[84] = s3 * t154 - c3 * t153;
+  YB[85] = s3 * t20 + t157;
+  YB[86] = -(c3 * t158 + s3 * t30);
+  YB[87] = c3 * t35 + s3 * t28;
+  YB[88] = -(s3 * t32 + t157);
+  YB[89] = s3 * t160 - c3 * t34;
   YB[90] = 0.0f;
   YB[91] = 0.0f;
   YB[92] = 0.0f;
   YB[93] = 0.0f;
-  YB[94] = s3 * t114 - c3 * t116;
-  YB[95] = s3 * t128 - c3 * t130;
-  YB[96] = c3 * t102 + s3 * t132;
-  YB[97] = c3 * t120 + s3 * t136;
-  YB[98] = c3 * t138 + s3 * t139;
-  YB[99] = s3 * t141 - c3 * t27;
-  YB[100] = s3 * t144 - c3 * t119;
+  YB[94] = s3 * t165 - c3 * t167;
+  YB[95] = s3 * t172 - c3 * t174;
+  YB[96] = c3 * t57 + s3 * t176;
+  YB[97] = c3 * t61 + s3 * t180;
+  YB[98] = c3 * t182 + s3 * t183;
+  YB[99] = s3 * t185 - c3 * t47;
+  YB[100] = s3 * t188 - c3 * t59;
   YB[101] = 0.0f;
   YB[102] = 0.0f;
   YB[103] = 0.0f;
   YB[104] = 0.0f;
-  YB[105] = s3 * t163 - c3 * t165;
-  YB[106] = s3 * t183 - c3 * t185;
-  YB[107] = c3 * t189 + s3 * t190;
-  YB[108] = c3 * t194 + s3 * t195;
-  YB[109] = c3 * t199 + s3 * t200;
-  YB[110] = c3 * t203 + s3 * t204;
-  YB[111] = c3 * t208 + s3 * t209;
+  YB[105] = s3 * t200 - c3 * t202;
+  YB[106] = s3 * t213 - c3 * t215;
+  YB[107] = c3 * t219 + s3 * t220;
+  YB[108] = c3 * t224 + s3 * t225;
+  YB[109] = c3 * t229 + s3 * t230;
+  YB[110] = c3 * t233 + s3 * t234;
+  YB[111] = c3 * t238 + s3 * t239;
   YB[112] = 0.0f;
   YB[113] = 0.0f;
   YB[114] = 0.0f;
   YB[115] = 0.0f;
-  YB[116] = s3 * t233 - c3 * t235;
-  YB[117] = s3 * t258 - c3 * t260;
-  YB[118] = c3 * t266 + s3 * t267;
-  YB[119] = c3 * t273 + s3 * t274;
-  YB[120] = c3 * t280 + s3 * t281;
-  YB[121] = c3 * t286 + s3 * t287;
-  YB[122] = c3 * t293 + s3 * t294;
+  YB[116] = s3 * t256 - c3 * t258;
+  YB[117] = s3 * t274 - c3 * t276;
+  YB[118] = c3 * t282 + s3 * t283;
+  YB[119] = c3 * t289 + s3 * t290;
+  YB[120] = c3 * t296 + s3 * t297;
+  YB[121] = c3 * t302 + s3 * t303;
+  YB[122] = c3 * t309 + s3 * t310;
   YB[123] = 0.0f;
   YB[124] = 0.0f;
   YB[125] = 0.0f;
   YB[126] = 0.0f;
-  YB[127] = s3 * t322 - c3 * t324;
-  YB[128] = s3 * t347 - c3 * t349;
-  YB[129] = c3 * t359 + s3 * t360;
-  YB[130] = c3 * t368 + s3 * t369;
-  YB[131] = c3 * t377 + s3 * t378;
-  YB[132] = c3 * t386 + s3 * t387;
-  YB[133] = c3 * t394 + s3 * t395;
+  YB[127] = s3 * t331 - c3 * t333;
+  YB[128] = s3 * t351 - c3 * t353;
+  YB[129] = c3 * t361 + s3 * t362;
+  YB[130] = c3 * t370 + s3 * t371;
+  YB[131] = c3 * t379 + s3 * t380;
+  YB[132] = c3 * t388 + s3 * t389;
+  YB[133] = c3 * t396 + s3 * t397;
   YB[134] = 0.0f;
   YB[135] = 0.0f;
   YB[136] = 0.0f;
@@ -4593,57 +4543,57 @@ extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], 
   YB[149] = 0.0f;
   YB[150] = 0.0f;
   YB[151] = 0.0f;
-  YB[152] = t85;
-  YB[153] = t96;
-  YB[154] = t78;
-  YB[155] = t90;
-  YB[156] = t100;
-  YB[157] = t13;
-  YB[158] = -t89;
+  YB[152] = t151;
+  YB[153] = t155;
+  YB[154] = t29;
+  YB[155] = t33;
+  YB[156] = t159;
+  YB[157] = t19;
+  YB[158] = -t31;
   YB[159] = qd[2];
   YB[160] = up3;
   YB[161] = down3;
   YB[162] = qdd[2];
-  YB[163] = t115;
-  YB[164] = t129;
-  YB[165] = t134;
-  YB[166] = t137;
-  YB[167] = t140;
-  YB[168] = t142;
-  YB[169] = t145;
+  YB[163] = t166;
+  YB[164] = t173;
+  YB[165] = t178;
+  YB[166] = t181;
+  YB[167] = t184;
+  YB[168] = t186;
+  YB[169] = t189;
   YB[170] = 0.0f;
   YB[171] = 0.0f;
   YB[172] = 0.0f;
   YB[173] = 0.0f;
-  YB[174] = t164;
-  YB[175] = t184;
-  YB[176] = t191;
-  YB[177] = t196;
-  YB[178] = t201;
-  YB[179] = t205;
-  YB[180] = t210;
+  YB[174] = t201;
+  YB[175] = t214;
+  YB[176] = t221;
+  YB[177] = t226;
+  YB[178] = t231;
+  YB[179] = t235;
+  YB[180] = t240;
   YB[181] = 0.0f;
   YB[182] = 0.0f;
   YB[183] = 0.0f;
   YB[184] = 0.0f;
-  YB[185] = t234;
-  YB[186] = t259;
-  YB[187] = t268;
-  YB[188] = t275;
-  YB[189] = t282;
-  YB[190] = t288;
-  YB[191] = t295;
+  YB[185] = t257;
+  YB[186] = t275;
+  YB[187] = t284;
+  YB[188] = t291;
+  YB[189] = t298;
+  YB[190] = t304;
+  YB[191] = t311;
   YB[192] = 0.0f;
   YB[193] = 0.0f;
   YB[194] = 0.0f;
   YB[195] = 0.0f;
-  YB[196] = t323;
-  YB[197] = t348;
-  YB[198] = t361;
-  YB[199] = t370;
-  YB[200] = t379;
-  YB[201] = t388;
-  YB[202] = t396;
+  YB[196] = t332;
+  YB[197] = t352;
+  YB[198] = t363;
+  YB[199] = t372;
+  YB[200] = t381;
+  YB[201] = t390;
+  YB[202] = t398;
   YB[203] = 0.0f;
   YB[204] = 0.0f;
   YB[205] = 0.0f;
@@ -4673,46 +4623,46 @@ extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], 
   YB[229] = 0.0f;
   YB[230] = 0.0f;
   YB[231] = 0.0f;
-  YB[232] = -t110;
-  YB[233] = -t125;
-  YB[234] = -t102;
-  YB[235] = -t120;
-  YB[236] = -t138;
-  YB[237] = t27;
-  YB[238] = t119;
+  YB[232] = -t161;
+  YB[233] = -t169;
+  YB[234] = -t57;
+  YB[235] = -t61;
+  YB[236] = -t182;
+  YB[237] = t47;
+  YB[238] = t59;
   YB[239] = qd[3];
   YB[240] = up4;
   YB[241] = down4;
   YB[242] = qdd[3];
-  YB[243] = -t161;
-  YB[244] = -t181;
-  YB[245] = -t189;
-  YB[246] = -t194;
-  YB[247] = -t199;
-  YB[248] = -t203;
-  YB[249] = -t208;
+  YB[243] = -t198;
+  YB[244] = -t211;
+  YB[245] = -t219;
+  YB[246] = -t224;
+  YB[247] = -t229;
+  YB[248] = -t233;
+  YB[249] = -t238;
   YB[250] = 0.0f;
   YB[251] = 0.0f;
   YB[252] = 0.0f;
   YB[253] = 0.0f;
-  YB[254] = -t231;
-  YB[255] = -t256;
-  YB[256] = -t266;
-  YB[257] = -t273;
-  YB[258] = -t280;
-  YB[259] = -t286;
-  YB[260] = -t293;
+  YB[254] = -t254;
+  YB[255] = -t272;
+  YB[256] = -t282;
+  YB[257] = -t289;
+  YB[258] = -t296;
+  YB[259] = -t302;
+  YB[260] = -t309;
   YB[261] = 0.0f;
   YB[262] = 0.0f;
   YB[263] = 0.0f;
   YB[264] = 0.0f;
-  YB[265] = -t320;
-  YB[266] = -t345;
-  YB[267] = -t359;
-  YB[268] = -t368;
-  YB[269] = -t377;
-  YB[270] = -t386;
-  YB[271] = -t394;
+  YB[265] = -t329;
+  YB[266] = -t349;
+  YB[267] = -t361;
+  YB[268] = -t370;
+  YB[269] = -t379;
+  YB[270] = -t388;
+  YB[271] = -t396;
   YB[272] = 0.0f;
   YB[273] = 0.0f;
   YB[274] = 0.0f;
@@ -4753,35 +4703,35 @@ extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], 
   YB[309] = 0.0f;
   YB[310] = 0.0f;
   YB[311] = 0.0f;
-  YB[312] = -t47;
-  YB[313] = t45;
-  YB[314] = t146;
-  YB[315] = t169;
-  YB[316] = t197;
-  YB[317] = t40;
-  YB[318] = -t168;
+  YB[312] = -t95;
+  YB[313] = t93;
+  YB[314] = t85;
+  YB[315] = t89;
+  YB[316] = t227;
+  YB[317] = t75;
+  YB[318] = -t87;
   YB[319] = qd[4];
   YB[320] = up5;
   YB[321] = down5;
   YB[322] = qdd[4];
-  YB[323] = t224;
-  YB[324] = t249;
-  YB[325] = t264;
-  YB[326] = t271;
-  YB[327] = t278;
-  YB[328] = t284;
-  YB[329] = t291;
+  YB[323] = t247;
+  YB[324] = t265;
+  YB[325] = t280;
+  YB[326] = t287;
+  YB[327] = t294;
+  YB[328] = t300;
+  YB[329] = t307;
   YB[330] = 0.0f;
   YB[331] = 0.0f;
   YB[332] = 0.0f;
   YB[333] = 0.0f;
-  YB[334] = t313;
-  YB[335] = t338;
-  YB[336] = t357;
-  YB[337] = t366;
-  YB[338] = t375;
-  YB[339] = t384;
-  YB[340] = t392;
+  YB[334] = t322;
+  YB[335] = t342;
+  YB[336] = t359;
+  YB[337] = t368;
+  YB[338] = t377;
+  YB[339] = t386;
+  YB[340] = t394;
   YB[341] = 0.0f;
   YB[342] = 0.0f;
   YB[343] = 0.0f;
@@ -4833,24 +4783,24 @@ extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], 
   YB[389] = 0.0f;
   YB[390] = 0.0f;
   YB[391] = 0.0f;
-  YB[392] = t218;
-  YB[393] = t244;
-  YB[394] = t211;
-  YB[395] = t239;
-  YB[396] = t276;
-  YB[397] = t53;
-  YB[398] = -t238;
+  YB[392] = t241;
+  YB[393] = t260;
+  YB[394] = t111;
+  YB[395] = t115;
+  YB[396] = t292;
+  YB[397] = t101;
+  YB[398] = -t113;
   YB[399] = qd[5];
   YB[400] = up6;
   YB[401] = down6;
   YB[402] = qdd[5];
-  YB[403] = t309;
-  YB[404] = t334;
-  YB[405] = t355;
-  YB[406] = t364;
-  YB[407] = t373;
-  YB[408] = t382;
-  YB[409] = t390;
+  YB[403] = t318;
+  YB[404] = t338;
+  YB[405] = t357;
+  YB[406] = t366;
+  YB[407] = t375;
+  YB[408] = t384;
+  YB[409] = t392;
   YB[410] = 0.0f;
   YB[411] = 0.0f;
   YB[412] = 0.0f;
@@ -4913,13 +4863,13 @@ extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], 
   YB[469] = 0.0f;
   YB[470] = 0.0f;
   YB[471] = 0.0f;
-  YB[472] = t70;
-  YB[473] = -t69;
-  YB[474] = t297;
-  YB[475] = t362;
-  YB[476] = -t351;
-  YB[477] = t350;
-  YB[478] = t66;
+  YB[472] = t148;
+  YB[473] = -t147;
+  YB[474] = -t137;
+  YB[475] = t364;
+  YB[476] = -t146;
+  YB[477] = t145;
+  YB[478] = t129;
   YB[479] = qd[6];
   YB[480] = up7;
   YB[481] = down7;

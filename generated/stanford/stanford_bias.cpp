@@ -2,14 +2,14 @@
 // source       robots/stanford.toml  sha256 21dd47eedd6fed81b4864cfe284a9a7a6e0505a7349b9a09ef2d610cf4bd8b71
 // formulation  h(q, qd), g(q), C(q, qd): runtime/include/dyngen/bias_forces.hpp, inverse_dynamics_derivatives.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          160 mul, 104 add, 0 div, 3 sin, 3 cos
+// ops          148 mul, 103 add, 0 div, 3 sin, 3 cos
 // regenerate   dyngen generate robots/stanford.toml
 #include "stanford_dynamics.h"
 
 #include <cmath>
 
 // h(q, qd): Coriolis and centrifugal torques of the rigid bodies (no gravity, no friction), by the improved Newton-Euler at qdd = 0
-// ops: 160 mul, 104 add, 0 div, 3 sin, 3 cos
+// ops: 148 mul, 103 add, 0 div, 3 sin, 3 cos
 extern "C" void stanford_coriolis_centrifugal(const double q[6], const double qd[6], double h[6]) {
   (void)q;
   (void)qd;
@@ -25,78 +25,75 @@ extern "C" void stanford_coriolis_centrifugal(const double q[6], const double qd
   const double t3 = -qd[0] * qd[1];
   const double t4 = c2 * t3;
   const double t5 = s2 * t3;
-  const double t6 = 0.154 * t1;
-  const double t7 = 0.154 * t2;
-  const double t8 = 4.2887030025 * t1;
-  const double t9 = -0.0576385005 * t2;
-  const double t10 = 4.3047030025 * qd[1] + t9;
-  const double t11 = -0.0576385005 * qd[1];
+  const double t6 = t2 * t2;
+  const double t7 = qd[1] * qd[1];
+  const double t8 = t1 * t1;
+  const double t9 = t1 * t2;
+  const double t10 = qd[1] * t2;
+  const double t11 = t10 - t4;
+  const double t12 = 4.2887030025 * t1;
+  const double t13 = -0.0576385005 * t2;
+  const double t14 = 4.3047030025 * qd[1] + t13;
+  const double t15 = -0.0576385005 * qd[1];
   // ---- link 3, forward, V.1-V.8 ----
-  const double t12 = 0.0203 * t1;
-  const double t13 = 0.0203 * t2 + q[2] * qd[1];
-  const double t14 = q[2] * t1;
-  const double t15 = 2.0 * qd[2] * t1 + q[2] * t4 + t1 * t6 + t2 * t7 - t1 * t12 - t13 * t2;
-  const double t16 = 2.0 * qd[1] * qd[2] + qd[1] * t6 + t14 * t2 - 0.1337 * t5 - qd[1] * t12;
-  const double t17 = 0.1337 * t4 + qd[1] * t7 - qd[1] * t13 - t1 * t14;
-  const double t18 = 2.839335 * qd[1];
-  const double t19 = -2.839335 * t1;
-  const double t20 = -0.0026662223 * t1;
-  const double t21 = -(0.0026662223 * t2 + t11);
+  const double t16 = t6 + t7 + t8;
+  const double t17 = t6 - t16;
+  const double t18 = 0.154 * (t6 + t8) + 2.0 * qd[2] * t1 - 0.0203 * (t16 - t7) - q[2] * t11;
+  const double t19 = 0.1337 * (qd[1] * t1 - t5) + 2.0 * qd[1] * qd[2] + q[2] * t9;
+  const double t20 = 0.1337 * (t10 + t4) + q[2] * t17;
+  const double t21 = -0.0026662223 * t1;
+  const double t22 = -(0.0026662223 * t2 + t15);
   // ---- link 4, forward, V.1-V.8 ----
-  const double t22 = qd[3] + t2;
-  const double t23 = s4 * t1 - c4 * qd[1];
-  const double t24 = c4 * t1 + qd[1] * s4;
-  const double t25 = qd[3] * t1;
-  const double t26 = qd[1] * qd[3] + t4;
-  const double t27 = c4 * t25 + s4 * t26;
-  const double t28 = c4 * t26 - s4 * t25;
-  const double t29 = c4 * t15 + s4 * t16;
-  const double t30 = -0.022662 * t23;
-  const double t31 = 0.022662 * t22;
-  const double t32 = 0.0088675228 * t23;
-  const double t33 = 0.00536544 * t24 - 0.0091675228 * t22;
-  const double t34 = -0.00536544 * t22;
+  const double t23 = qd[3] + t2;
+  const double t24 = s4 * t1 - c4 * qd[1];
+  const double t25 = c4 * t1 + qd[1] * s4;
+  const double t26 = qd[3] * t1;
+  const double t27 = qd[1] * qd[3] + t4;
+  const double t28 = c4 * t26 + s4 * t27;
+  const double t29 = c4 * t27 - s4 * t26;
+  const double t30 = c4 * t18 + s4 * t19;
+  const double t31 = 0.0088675228 * t24;
+  const double t32 = 0.00536544 * t25 - 0.0091675228 * t23;
+  const double t33 = -0.00536544 * t23;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t35 = qd[4] + t24;
-  const double t36 = c5 * t23 - s5 * t22;
-  const double t37 = c5 * t22 + s5 * t23;
-  const double t38 = t27 - qd[4] * t22;
-  const double t39 = -(qd[4] * t23 + t5);
-  const double t40 = c5 * t38 + s5 * t39;
-  const double t41 = s5 * t38 - c5 * t39;
-  const double t42 = 0.215274 * t36;
-  const double t43 = 0.215274 * t35;
-  const double t44 = -(t35 * t43 + t36 * t42);
-  const double t45 = 0.215274 * t28 + t37 * t42;
-  const double t46 = 0.1024855356 * t36;
-  const double t47 = 0.1026855356 * t35 - 0.000106974 * t37;
-  const double t48 = -0.000106974 * t35;
+  const double t34 = qd[4] + t25;
+  const double t35 = c5 * t24 - s5 * t23;
+  const double t36 = c5 * t23 + s5 * t24;
+  const double t37 = t28 - qd[4] * t23;
+  const double t38 = -(qd[4] * t24 + t5);
+  const double t39 = c5 * t37 + s5 * t38;
+  const double t40 = s5 * t37 - c5 * t38;
+  const double t41 = 0.215274 * (t29 + t35 * t36);
+  const double t42 = -(0.215274 * (t34 * t34 + t35 * t35));
+  const double t43 = 0.1024855356 * t35;
+  const double t44 = 0.1026855356 * t34 - 0.000106974 * t36;
+  const double t45 = -0.000106974 * t34;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t49 = 3e-04 * (qd[5] + t37);
-  const double t50 = 3e-04 * t41;
+  const double t46 = 3e-04 * (qd[5] + t36);
+  const double t47 = 3e-04 * t40;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t51 = 0.1024855356 * t40 + t35 * t48 + t35 * t49 - 0.215274 * (c4 * t16 - s4 * t15) - t37 * t47;
-  const double t52 = 0.1026855356 * t28 + 0.215274 * (c5 * t29 - s5 * t17) + t37 * t46 - 0.000106974 * t41 - t36 * t48 - t36 * t49;
-  const double t53 = t36 * t47 + t50 - 0.000106974 * t28 - t35 * t46;
+  const double t48 = 0.1024855356 * t39 + t34 * t45 + t34 * t46 - 0.215274 * (c4 * t19 - s4 * t18) - t36 * t44;
+  const double t49 = 0.1026855356 * t29 + 0.215274 * (c5 * t30 - s5 * t20) + t36 * t43 - 0.000106974 * t40 - t35 * t45 - t35 * t46;
+  const double t50 = t35 * t44 + t47 - 0.000106974 * t29 - t34 * t43;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t54 = 0.022662 * t5 + c5 * t45 + s5 * t44 + t24 * t30;
-  const double t55 = t22 * t31 + t37 * t43 - 0.215274 * t40 - t23 * t30;
-  const double t56 = 0.0088675228 * t27 + c5 * t51 + s5 * t53 - 0.022662 * t17 - t22 * t34 - t24 * t33;
-  const double t57 = 0.00536544 * t28 + s5 * t51 + t24 * t32 - 0.0091675228 * t5 - 0.022662 * t29 - c5 * t53 - t23 * t34;
-  const double t58 = t22 * t32 + t23 * t33 + t52 - 0.00536544 * t5;
+  const double t51 = c5 * t41 + s5 * t42 - 0.022662 * (t24 * t25 - t5);
+  const double t52 = 0.022662 * (t23 * t23 + t24 * t24) + 0.215274 * (t34 * t36 - t39);
+  const double t53 = 0.0088675228 * t28 + c5 * t48 + s5 * t50 - 0.022662 * t20 - t23 * t33 - t25 * t32;
+  const double t54 = 0.00536544 * t29 + s5 * t48 + t25 * t31 - 0.0091675228 * t5 - 0.022662 * t30 - c5 * t50 - t24 * t33;
+  const double t55 = t23 * t31 + t24 * t32 + t49 - 0.00536544 * t5;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t59 = 6.47 * t16 + c4 * t55 + s4 * t54 + t19 * t2;
-  const double t60 = 6.47 * t17 + c5 * t44 + qd[1] * t18 - 0.022662 * t27 - s5 * t45 - t1 * t19 - t24 * t31;
-  h[0] = ((2.839335 * t4 + s4 * t55 - 6.47 * t15 - c4 * t54 - t18 * t2) * q[2] + 2.839335 * t15 + t10 * t2 - 0.1337 * t60 - 4.2860367802 * t4 - c4 * t58 - qd[1] * t11 - qd[1] * t21 - s4 * t56 - t2 * t9) * s2 - (0.0026662223 * t5 + 0.1337 * t59 + qd[1] * t20 + qd[1] * t8 + t1 * t9 + t57 - t1 * t10) * c2;
-  h[1] = q[2] * t59 + s4 * t58 + t2 * t20 + t2 * t8 - 2.839335 * t16 - c4 * t56 - t1 * t11 - t1 * t21;
-  h[2] = t60;
-  h[3] = -t57;
-  h[4] = t52;
-  h[5] = t50;
+  const double t56 = 6.47 * t19 + c4 * t52 + s4 * t51 - 2.839335 * t9;
+  const double t57 = 6.47 * t20 + c5 * t42 - 0.022662 * (t23 * t25 + t28) - 2.839335 * t17 - s5 * t41;
+  h[0] = -(((2.839335 * t11 + 6.47 * t18 + c4 * t51 - s4 * t52) * q[2] + 0.1337 * t57 + 4.2860367802 * t4 + c4 * t55 + qd[1] * t15 + qd[1] * t22 + s4 * t53 + t13 * t2 - 2.839335 * t18 - t14 * t2) * s2 + (0.0026662223 * t5 + 0.1337 * t56 + qd[1] * t12 + qd[1] * t21 + t1 * t13 + t54 - t1 * t14) * c2);
+  h[1] = q[2] * t56 + s4 * t55 + t12 * t2 + t2 * t21 - 2.839335 * t19 - c4 * t53 - t1 * t15 - t1 * t22;
+  h[2] = t57;
+  h[3] = -t54;
+  h[4] = t49;
+  h[5] = t47;
 }
 
 // h(q, qd): Coriolis and centrifugal torques of the rigid bodies (no gravity, no friction), by the improved Newton-Euler at qdd = 0
-// ops: 160 mul, 104 add, 0 div, 3 sin, 3 cos
+// ops: 148 mul, 103 add, 0 div, 3 sin, 3 cos
 extern "C" void stanford_coriolis_centrifugal_f(const float q[6], const float qd[6], float h[6]) {
   (void)q;
   (void)qd;
@@ -112,74 +109,71 @@ extern "C" void stanford_coriolis_centrifugal_f(const float q[6], const float qd
   const float t3 = -qd[0] * qd[1];
   const float t4 = c2 * t3;
   const float t5 = s2 * t3;
-  const float t6 = 0.154f * t1;
-  const float t7 = 0.154f * t2;
-  const float t8 = 4.288703f * t1;
-  const float t9 = -0.0576385f * t2;
-  const float t10 = 4.304703f * qd[1] + t9;
-  const float t11 = -0.0576385f * qd[1];
+  const float t6 = t2 * t2;
+  const float t7 = qd[1] * qd[1];
+  const float t8 = t1 * t1;
+  const float t9 = t1 * t2;
+  const float t10 = qd[1] * t2;
+  const float t11 = t10 - t4;
+  const float t12 = 4.288703f * t1;
+  const float t13 = -0.0576385f * t2;
+  const float t14 = 4.304703f * qd[1] + t13;
+  const float t15 = -0.0576385f * qd[1];
   // ---- link 3, forward, V.1-V.8 ----
-  const float t12 = 0.0203f * t1;
-  const float t13 = 0.0203f * t2 + q[2] * qd[1];
-  const float t14 = q[2] * t1;
-  const float t15 = 2.0f * qd[2] * t1 + q[2] * t4 + t1 * t6 + t2 * t7 - t1 * t12 - t13 * t2;
-  const float t16 = 2.0f * qd[1] * qd[2] + qd[1] * t6 + t14 * t2 - 0.1337f * t5 - qd[1] * t12;
-  const float t17 = 0.1337f * t4 + qd[1] * t7 - qd[1] * t13 - t1 * t14;
-  const float t18 = 2.839335f * qd[1];
-  const float t19 = -2.839335f * t1;
-  const float t20 = -0.0026662224f * t1;
-  const float t21 = -(0.0026662224f * t2 + t11);
+  const float t16 = t6 + t7 + t8;
+  const float t17 = t6 - t16;
+  const float t18 = 0.154f * (t6 + t8) + 2.0f * qd[2] * t1 - 0.0203f * (t16 - t7) - q[2] * t11;
+  const float t19 = 0.1337f * (qd[1] * t1 - t5) + 2.0f * qd[1] * qd[2] + q[2] * t9;
+  const float t20 = 0.1337f * (t10 + t4) + q[2] * t17;
+  const float t21 = -0.0026662224f * t1;
+  const float t22 = -(0.0026662224f * t2 + t15);
   // ---- link 4, forward, V.1-V.8 ----
-  const float t22 = qd[3] + t2;
-  const float t23 = s4 * t1 - c4 * qd[1];
-  const float t24 = c4 * t1 + qd[1] * s4;
-  const float t25 = qd[3] * t1;
-  const float t26 = qd[1] * qd[3] + t4;
-  const float t27 = c4 * t25 + s4 * t26;
-  const float t28 = c4 * t26 - s4 * t25;
-  const float t29 = c4 * t15 + s4 * t16;
-  const float t30 = -0.022662f * t23;
-  const float t31 = 0.022662f * t22;
-  const float t32 = 0.008867523f * t23;
-  const float t33 = 0.00536544f * t24 - 0.009167523f * t22;
-  const float t34 = -0.00536544f * t22;
+  const float t23 = qd[3] + t2;
+  const float t24 = s4 * t1 - c4 * qd[1];
+  const float t25 = c4 * t1 + qd[1] * s4;
+  const float t26 = qd[3] * t1;
+  const float t27 = qd[1] * qd[3] + t4;
+  const float t28 = c4 * t26 + s4 * t27;
+  const float t29 = c4 * t27 - s4 * t26;
+  const float t30 = c4 * t18 + s4 * t19;
+  const float t31 = 0.008867523f * t24;
+  const float t32 = 0.00536544f * t25 - 0.009167523f * t23;
+  const float t33 = -0.00536544f * t23;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t35 = qd[4] + t24;
-  const float t36 = c5 * t23 - s5 * t22;
-  const float t37 = c5 * t22 + s5 * t23;
-  const float t38 = t27 - qd[4] * t22;
-  const float t39 = -(qd[4] * t23 + t5);
-  const float t40 = c5 * t38 + s5 * t39;
-  const float t41 = s5 * t38 - c5 * t39;
-  const float t42 = 0.215274f * t36;
-  const float t43 = 0.215274f * t35;
-  const float t44 = -(t35 * t43 + t36 * t42);
-  const float t45 = 0.215274f * t28 + t37 * t42;
-  const float t46 = 0.10248554f * t36;
-  const float t47 = 0.10268553f * t35 - 0.000106974f * t37;
-  const float t48 = -0.000106974f * t35;
+  const float t34 = qd[4] + t25;
+  const float t35 = c5 * t24 - s5 * t23;
+  const float t36 = c5 * t23 + s5 * t24;
+  const float t37 = t28 - qd[4] * t23;
+  const float t38 = -(qd[4] * t24 + t5);
+  const float t39 = c5 * t37 + s5 * t38;
+  const float t40 = s5 * t37 - c5 * t38;
+  const float t41 = 0.215274f * (t29 + t35 * t36);
+  const float t42 = -(0.215274f * (t34 * t34 + t35 * t35));
+  const float t43 = 0.10248554f * t35;
+  const float t44 = 0.10268553f * t34 - 0.000106974f * t36;
+  const float t45 = -0.000106974f * t34;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t49 = 3e-04f * (qd[5] + t37);
-  const float t50 = 3e-04f * t41;
+  const float t46 = 3e-04f * (qd[5] + t36);
+  const float t47 = 3e-04f * t40;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t51 = 0.10248554f * t40 + t35 * t48 + t35 * t49 - 0.215274f * (c4 * t16 - s4 * t15) - t37 * t47;
-  const float t52 = 0.10268553f * t28 + 0.215274f * (c5 * t29 - s5 * t17) + t37 * t46 - 0.000106974f * t41 - t36 * t48 - t36 * t49;
-  const float t53 = t36 * t47 + t50 - 0.000106974f * t28 - t35 * t46;
+  const float t48 = 0.10248554f * t39 + t34 * t45 + t34 * t46 - 0.215274f * (c4 * t19 - s4 * t18) - t36 * t44;
+  const float t49 = 0.10268553f * t29 + 0.215274f * (c5 * t30 - s5 * t20) + t36 * t43 - 0.000106974f * t40 - t35 * t45 - t35 * t46;
+  const float t50 = t35 * t44 + t47 - 0.000106974f * t29 - t34 * t43;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t54 = 0.022662f * t5 + c5 * t45 + s5 * t44 + t24 * t30;
-  const float t55 = t22 * t31 + t37 * t43 - 0.215274f * t40 - t23 * t30;
-  const float t56 = 0.008867523f * t27 + c5 * t51 + s5 * t53 - 0.022662f * t17 - t22 * t34 - t24 * t33;
-  const float t57 = 0.00536544f * t28 + s5 * t51 + t24 * t32 - 0.009167523f * t5 - 0.022662f * t29 - c5 * t53 - t23 * t34;
-  const float t58 = t22 * t32 + t23 * t33 + t52 - 0.00536544f * t5;
+  const float t51 = c5 * t41 + s5 * t42 - 0.022662f * (t24 * t25 - t5);
+  const float t52 = 0.022662f * (t23 * t23 + t24 * t24) + 0.215274f * (t34 * t36 - t39);
+  const float t53 = 0.008867523f * t28 + c5 * t48 + s5 * t50 - 0.022662f * t20 - t23 * t33 - t25 * t32;
+  const float t54 = 0.00536544f * t29 + s5 * t48 + t25 * t31 - 0.009167523f * t5 - 0.022662f * t30 - c5 * t50 - t24 * t33;
+  const float t55 = t23 * t31 + t24 * t32 + t49 - 0.00536544f * t5;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t59 = 6.47f * t16 + c4 * t55 + s4 * t54 + t19 * t2;
-  const float t60 = 6.47f * t17 + c5 * t44 + qd[1] * t18 - 0.022662f * t27 - s5 * t45 - t1 * t19 - t24 * t31;
-  h[0] = ((2.839335f * t4 + s4 * t55 - 6.47f * t15 - c4 * t54 - t18 * t2) * q[2] + 2.839335f * t15 + t10 * t2 - 0.1337f * t60 - 4.286037f * t4 - c4 * t58 - qd[1] * t11 - qd[1] * t21 - s4 * t56 - t2 * t9) * s2 - (0.0026662224f * t5 + 0.1337f * t59 + qd[1] * t20 + qd[1] * t8 + t1 * t9 + t57 - t1 * t10) * c2;
-  h[1] = q[2] * t59 + s4 * t58 + t2 * t20 + t2 * t8 - 2.839335f * t16 - c4 * t56 - t1 * t11 - t1 * t21;
-  h[2] = t60;
-  h[3] = -t57;
-  h[4] = t52;
-  h[5] = t50;
+  const float t56 = 6.47f * t19 + c4 * t52 + s4 * t51 - 2.839335f * t9;
+  const float t57 = 6.47f * t20 + c5 * t42 - 0.022662f * (t23 * t25 + t28) - 2.839335f * t17 - s5 * t41;
+  h[0] = -(((2.839335f * t11 + 6.47f * t18 + c4 * t51 - s4 * t52) * q[2] + 0.1337f * t57 + 4.286037f * t4 + c4 * t55 + qd[1] * t15 + qd[1] * t22 + s4 * t53 + t13 * t2 - 2.839335f * t18 - t14 * t2) * s2 + (0.0026662224f * t5 + 0.1337f * t56 + qd[1] * t12 + qd[1] * t21 + t1 * t13 + t54 - t1 * t14) * c2);
+  h[1] = q[2] * t56 + s4 * t55 + t12 * t2 + t2 * t21 - 2.839335f * t19 - c4 * t53 - t1 * t15 - t1 * t22;
+  h[2] = t57;
+  h[3] = -t54;
+  h[4] = t49;
+  h[5] = t47;
 }
 
 // g(q): the torques that hold the arm at rest, by the improved Newton-Euler
@@ -219,7 +213,7 @@ extern "C" void stanford_gravity_f(const float q[6], float g[6]) {
 }
 
 // C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the improved Newton-Euler on dual numbers
-// ops: 469 mul, 296 add, 0 div, 4 sin, 4 cos
+// ops: 431 mul, 271 add, 0 div, 4 sin, 4 cos
 extern "C" void stanford_coriolis_matrix(const double q[6], const double qd[6], double C[36]) {
   (void)q;
   (void)qd;
@@ -236,235 +230,219 @@ extern "C" void stanford_coriolis_matrix(const double q[6], const double qd[6], 
   const double t2 = c2 * qd[0];
   const double t3 = -c2 * qd[1];
   const double t4 = -qd[1] * s2;
-  const double t5 = -0.154 * s2;
-  const double t6 = 0.154 * c2;
-  const double t7 = 2.14435150125 * t1;
-  const double t8 = -2.14435150125 * s2;
-  const double t9 = -0.02881925025 * t2;
-  const double t10 = 2.15235150125 * qd[1] + t9;
-  const double t11 = -0.02881925025 * qd[1];
+  const double t5 = 2.0 * c2 * t2;
+  const double t6 = t5 - 2.0 * s2 * t1;
+  const double t7 = c2 * t1 - s2 * t2;
+  const double t8 = -2.0 * t3;
+  const double t9 = t5 - t6;
+  const double t10 = 2.14435150125 * t1;
+  const double t11 = -2.14435150125 * s2;
+  const double t12 = -0.02881925025 * t2;
+  const double t13 = 2.15235150125 * qd[1] + t12;
+  const double t14 = -0.02881925025 * qd[1];
   // ---- link 3, forward, V.1-V.8 ----
-  const double t12 = -0.0203 * s2;
-  const double t13 = -q[2] * qd[1];
-  const double t14 = 0.0203 * t2;
-  const double t15 = 0.0203 * c2;
-  const double t16 = t14 - t13;
-  const double t17 = q[2] * t1;
-  const double t18 = -q[2] * s2;
-  const double t19 = 0.154 * c2 * t2 + q[2] * t3 + t1 * t5 + t2 * t6 - 0.1337 * s2 * t1 - 2.0 * qd[2] * s2 - c2 * t16 - t1 * t12 - t15 * t2;
-  const double t20 = c2 * t17 + qd[1] * t5 + t18 * t2 - 0.1337 * t4 - qd[1] * t12;
-  const double t21 = 0.1337 * t3 + qd[1] * t6 + s2 * t17 - qd[1] * t15 - t1 * t18;
-  const double t22 = 1.4196675 * qd[1];
-  const double t23 = -1.4196675 * t1;
-  const double t24 = 1.4196675 * s2;
-  const double t25 = 0.00133311115 * s2;
-  const double t26 = -0.00133311115 * t2;
-  const double t27 = -0.00133311115 * c2;
-  const double t28 = t26 - t11;
+  const double t15 = q[2] * t7;
+  const double t16 = q[2] * t9;
+  const double t17 = 0.1337 * t6 - 2.0 * qd[2] * s2 - q[2] * t8;
+  const double t18 = 0.00133311115 * s2;
+  const double t19 = -0.00133311115 * t2;
+  const double t20 = -0.00133311115 * c2;
+  const double t21 = t19 - t14;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t29 = qd[3] + t2;
-  const double t30 = -s2 * s4;
-  const double t31 = s4 * t1 - c4 * qd[1];
-  const double t32 = -c4 * s2;
-  const double t33 = c4 * t1 + qd[1] * s4;
-  const double t34 = -qd[3] * s2;
-  const double t35 = c4 * t34 + s4 * t3;
-  const double t36 = c4 * t3 - s4 * t34;
-  const double t37 = c4 * t19 + s4 * t20;
-  const double t38 = -0.011331 * t31;
-  const double t39 = -0.011331 * t30;
-  const double t40 = 0.011331 * t29;
-  const double t41 = 0.011331 * c2;
-  const double t42 = 0.0044337614 * t31;
-  const double t43 = 0.0044337614 * t30;
-  const double t44 = 0.00268272 * t33 - 0.0045837614 * t29;
-  const double t45 = 0.00268272 * t32 - 0.0045837614 * c2;
-  const double t46 = -0.00268272 * t29;
-  const double t47 = -0.00268272 * c2;
+  const double t22 = qd[3] + t2;
+  const double t23 = -s2 * s4;
+  const double t24 = s4 * t1 - c4 * qd[1];
+  const double t25 = -c4 * s2;
+  const double t26 = c4 * t1 + qd[1] * s4;
+  const double t27 = -qd[3] * s2;
+  const double t28 = c4 * t27 + s4 * t3;
+  const double t29 = c4 * t3 - s4 * t27;
+  const double t30 = c4 * t17 + s4 * t15;
+  const double t31 = 0.0044337614 * t24;
+  const double t32 = 0.0044337614 * t23;
+  const double t33 = 0.00268272 * t26 - 0.0045837614 * t22;
+  const double t34 = 0.00268272 * t25 - 0.0045837614 * c2;
+  const double t35 = -0.00268272 * t22;
+  const double t36 = -0.00268272 * c2;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t48 = qd[4] + t33;
-  const double t49 = c5 * t31 - s5 * t29;
-  const double t50 = c5 * t30 - c2 * s5;
-  const double t51 = c5 * t29 + s5 * t31;
-  const double t52 = c2 * c5 + s5 * t30;
-  const double t53 = t35 - c2 * qd[4];
-  const double t54 = -(qd[4] * t30 + t4);
-  const double t55 = c5 * t53 + s5 * t54;
-  const double t56 = s5 * t53 - c5 * t54;
-  const double t57 = 0.107637 * t49;
-  const double t58 = 0.107637 * t50;
-  const double t59 = 0.107637 * t48;
-  const double t60 = 0.107637 * t32;
-  const double t61 = -(t32 * t59 + t48 * t60 + t49 * t58 + t50 * t57);
-  const double t62 = 0.107637 * t36 + t51 * t58 + t52 * t57;
-  const double t63 = 0.0512427678 * t49;
-  const double t64 = 0.0512427678 * t50;
-  const double t65 = 0.0513427678 * t48 - 5.3487e-05 * t51;
-  const double t66 = 0.0513427678 * t32 - 5.3487e-05 * t52;
-  const double t67 = -5.3487e-05 * t48;
-  const double t68 = -5.3487e-05 * t32;
+  const double t37 = qd[4] + t26;
+  const double t38 = c5 * t24 - s5 * t22;
+  const double t39 = c5 * t23 - c2 * s5;
+  const double t40 = c5 * t22 + s5 * t24;
+  const double t41 = c2 * c5 + s5 * t23;
+  const double t42 = t28 - c2 * qd[4];
+  const double t43 = -(qd[4] * t23 + t4);
+  const double t44 = c5 * t42 + s5 * t43;
+  const double t45 = s5 * t42 - c5 * t43;
+  const double t46 = 0.107637 * (t29 + t38 * t41 + t39 * t40);
+  const double t47 = -(0.215274 * (t25 * t37 + t38 * t39));
+  const double t48 = 0.0512427678 * t38;
+  const double t49 = 0.0512427678 * t39;
+  const double t50 = 0.0513427678 * t37 - 5.3487e-05 * t40;
+  const double t51 = 0.0513427678 * t25 - 5.3487e-05 * t41;
+  const double t52 = -5.3487e-05 * t37;
+  const double t53 = -5.3487e-05 * t25;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t69 = c6 * t49 + s6 * t48;
-  const double t70 = c6 * t48 - s6 * t49;
-  const double t71 = 0.00015 * (qd[5] + t51);
-  const double t72 = 0.00015 * t52;
-  const double t73 = 0.00015 * t56;
+  const double t54 = c6 * t38 + s6 * t37;
+  const double t55 = c6 * t37 - s6 * t38;
+  const double t56 = 0.00015 * (qd[5] + t40);
+  const double t57 = 0.00015 * t41;
+  const double t58 = 0.00015 * t45;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t74 = 0.0512427678 * t55 + c6 * t70 * t72 + s6 * t69 * t72 + t32 * t67 + t32 * t71 + t48 * t68 - 0.107637 * (c4 * t20 - s4 * t19) - t51 * t66 - t52 * t65;
-  const double t75 = 0.0513427678 * t36 + 0.107637 * (c5 * t37 - s5 * t21) + s6 * t70 * t72 + t51 * t64 + t52 * t63 - 5.3487e-05 * t56 - c6 * t69 * t72 - t49 * t68 - t50 * t67 - t50 * t71;
-  const double t76 = t49 * t66 + t50 * t65 + t73 - 5.3487e-05 * t36 - t32 * t63 - t48 * t64;
+  const double t59 = 0.0512427678 * t44 + c6 * t55 * t57 + s6 * t54 * t57 + t25 * t52 + t25 * t56 + t37 * t53 - 0.107637 * (c4 * t15 - s4 * t17) - t40 * t51 - t41 * t50;
+  const double t60 = 0.0513427678 * t29 + 0.107637 * (c5 * t30 - s5 * t16) + s6 * t55 * t57 + t40 * t49 + t41 * t48 - 5.3487e-05 * t45 - c6 * t54 * t57 - t38 * t53 - t39 * t52 - t39 * t56;
+  const double t61 = t38 * t51 + t39 * t50 + t58 - 5.3487e-05 * t29 - t25 * t48 - t37 * t49;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t77 = 0.011331 * t4 + c5 * t62 + s5 * t61 + t32 * t38 + t33 * t39;
-  const double t78 = c2 * t40 + t29 * t41 + t51 * t60 + t52 * t59 - 0.107637 * t55 - t30 * t38 - t31 * t39;
-  const double t79 = 0.0044337614 * t35 + c5 * t74 + s5 * t76 - 0.011331 * t21 - c2 * t46 - t29 * t47 - t32 * t44 - t33 * t45;
-  const double t80 = 0.00268272 * t36 + s5 * t74 + t32 * t42 + t33 * t43 - 0.0045837614 * t4 - 0.011331 * t37 - c5 * t76 - t30 * t46 - t31 * t47;
-  const double t81 = c2 * t42 + t29 * t43 + t30 * t44 + t31 * t45 + t75 - 0.00268272 * t4;
+  const double t62 = c5 * t46 + s5 * t47 - 0.011331 * (t23 * t26 + t24 * t25 - t4);
+  const double t63 = 0.022662 * (c2 * t22 + t23 * t24) + 0.107637 * (t25 * t40 + t37 * t41 - t44);
+  const double t64 = 0.0044337614 * t28 + c5 * t59 + s5 * t61 - 0.011331 * t16 - c2 * t35 - t22 * t36 - t25 * t33 - t26 * t34;
+  const double t65 = 0.00268272 * t29 + s5 * t59 + t25 * t31 + t26 * t32 - 0.0045837614 * t4 - 0.011331 * t30 - c5 * t61 - t23 * t35 - t24 * t36;
+  const double t66 = c2 * t31 + t22 * t32 + t23 * t33 + t24 * t34 + t60 - 0.00268272 * t4;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t82 = 3.235 * t20 + c2 * t23 + c4 * t78 + s4 * t77 + t2 * t24;
-  const double t83 = 3.235 * t21 + c5 * t61 + s2 * t23 - 0.011331 * t35 - s5 * t62 - t1 * t24 - t32 * t40 - t33 * t41;
+  const double t67 = 3.235 * t15 + c4 * t63 + s4 * t62 - 1.4196675 * t7;
+  const double t68 = 3.235 * t16 + c5 * t47 - 0.011331 * (c2 * t26 + t22 * t25 + t28) - 1.4196675 * t9 - s5 * t46;
+  // ---- link 2, forward, V.1-V.8 ----
+  const double t69 = 2.0 * qd[1];
+  const double t70 = 2.0 * t1;
+  const double t71 = 2.0 * t2;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t84 = -2.0 * q[2] * t2;
-  const double t85 = 2.0 * qd[2];
-  const double t86 = t13 + t14 - t16;
+  const double t72 = -q[2] * t71;
+  const double t73 = -q[2] * t69;
+  const double t74 = 2.0 * qd[2];
+  const double t75 = 1.4196675 * t69;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t87 = qd[3] - t2;
-  const double t88 = s4 * t87;
-  const double t89 = c4 * t87;
-  const double t90 = c4 * t84 + s4 * t85;
-  const double t91 = 0.011331 * c4;
-  const double t92 = -0.0044337614 * c4;
-  const double t93 = 0.00268272 * s4;
+  const double t76 = qd[3] - t2;
+  const double t77 = s4 * t76;
+  const double t78 = c4 * t76;
+  const double t79 = c4 * t72 + s4 * t74;
+  const double t80 = -0.0044337614 * c4;
+  const double t81 = 0.00268272 * s4;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t94 = -c4 * c5;
-  const double t95 = -c4 * s5;
-  const double t96 = c4 * qd[4] - t1;
-  const double t97 = c5 * t88 + s5 * t96;
-  const double t98 = s5 * t88 - c5 * t96;
-  const double t99 = 0.107637 * t94;
-  const double t100 = 0.107637 * s4;
-  const double t101 = -(s4 * t59 + t100 * t48 + t49 * t99 + t57 * t94);
-  const double t102 = 0.107637 * t89 + t51 * t99 + t57 * t95;
-  const double t103 = 0.0512427678 * t94;
-  const double t104 = 0.0513427678 * s4 - 5.3487e-05 * t95;
-  const double t105 = -5.3487e-05 * s4;
+  const double t82 = -c4 * c5;
+  const double t83 = -c4 * s5;
+  const double t84 = c4 * qd[4] - t1;
+  const double t85 = c5 * t77 + s5 * t84;
+  const double t86 = s5 * t77 - c5 * t84;
+  const double t87 = 0.107637 * (t38 * t83 + t40 * t82 + t78);
+  const double t88 = -(0.215274 * (s4 * t37 + t38 * t82));
+  const double t89 = 0.0512427678 * t82;
+  const double t90 = 0.0513427678 * s4 - 5.3487e-05 * t83;
+  const double t91 = -5.3487e-05 * s4;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t106 = 0.00015 * t95;
-  const double t107 = 0.00015 * t98;
+  const double t92 = 0.00015 * t83;
+  const double t93 = 0.00015 * t86;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t108 = 0.0512427678 * t97 + c6 * t106 * t70 + s4 * t67 + s4 * t71 + s6 * t106 * t69 + t105 * t48 - 0.107637 * (c4 * t85 - s4 * t84) - t104 * t51 - t65 * t95;
-  const double t109 = 0.0513427678 * t89 + 0.107637 * (c5 * t90 - s5 * t86) + s6 * t106 * t70 + t103 * t51 + t63 * t95 - 5.3487e-05 * t98 - c6 * t106 * t69 - t105 * t49 - t67 * t94 - t71 * t94;
-  const double t110 = t104 * t49 + t107 + t65 * t94 - 5.3487e-05 * t89 - s4 * t63 - t103 * t48;
+  const double t94 = 0.0512427678 * t85 + c6 * t55 * t92 + s4 * t52 + s4 * t56 + s6 * t54 * t92 + t37 * t91 - 0.107637 * (c4 * t74 - s4 * t72) - t40 * t90 - t50 * t83;
+  const double t95 = 0.0513427678 * t78 + 0.107637 * (c5 * t79 - s5 * t73) + s6 * t55 * t92 + t40 * t89 + t48 * t83 - 5.3487e-05 * t86 - c6 * t54 * t92 - t38 * t91 - t52 * t82 - t56 * t82;
+  const double t96 = t38 * t90 + t50 * t82 + t93 - 5.3487e-05 * t78 - s4 * t48 - t37 * t89;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t111 = 0.011331 * t1 + c5 * t102 + s4 * t38 + s5 * t101 + t33 * t91;
-  const double t112 = c4 * t38 + t100 * t51 + t59 * t95 - 0.107637 * t97 - t31 * t91;
-  const double t113 = 0.0044337614 * t88 + c5 * t108 + s5 * t110 - 0.011331 * t86 - s4 * t44 - t33 * t93;
-  const double t114 = 0.00268272 * t89 + c4 * t46 + s4 * t42 + s5 * t108 + t33 * t92 - 0.0045837614 * t1 - 0.011331 * t90 - c5 * t110;
-  const double t115 = t109 + t29 * t92 + t31 * t93 - 0.00268272 * t1 - c4 * t44;
+  const double t97 = 0.011331 * (c4 * t26 + t1 - s4 * t24) + c5 * t87 + s5 * t88;
+  const double t98 = 0.107637 * (s4 * t40 + t37 * t83 - t85) - 0.022662 * c4 * t24;
+  const double t99 = 0.0044337614 * t77 + c5 * t94 + s5 * t96 - 0.011331 * t73 - s4 * t33 - t26 * t81;
+  const double t100 = 0.00268272 * t78 + c4 * t35 + s4 * t31 + s5 * t94 + t26 * t80 - 0.0045837614 * t1 - 0.011331 * t79 - c5 * t96;
+  const double t101 = t22 * t80 + t24 * t81 + t95 - 0.00268272 * t1 - c4 * t33;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t116 = 3.235 * t85 + c4 * t112 + s4 * t111;
-  const double t117 = 2.0 * t22 + 3.235 * t86 + c5 * t101 - 0.011331 * t88 - s4 * t40 - s5 * t102;
+  const double t102 = 3.235 * t74 + c4 * t98 + s4 * t97;
+  const double t103 = 3.235 * t73 + c5 * t88 + t75 - 0.011331 * (s4 * t22 + t77) - s5 * t87;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t118 = 2.0 * t1;
-  const double t119 = 2.0 * qd[1];
-  const double t120 = 3.235 * t119;
+  const double t104 = 3.235 * t69;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t121 = c4 * t118 + s4 * t119;
+  const double t105 = c4 * t70 + s4 * t69;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t122 = 0.107637 * c5 * t121;
-  const double t123 = 0.107637 * (c4 * t119 - s4 * t118);
+  const double t106 = 0.107637 * c5 * t105;
+  const double t107 = 0.107637 * (c4 * t69 - s4 * t70);
   // ---- link 4, backward, V.9-V.11 ----
-  const double t124 = -c5 * t123;
-  const double t125 = -(0.011331 * t121 + s5 * t123);
+  const double t108 = -c5 * t107;
+  const double t109 = -(0.011331 * t105 + s5 * t107);
   // ---- link 5, forward, V.1-V.8 ----
-  const double t126 = t33 - qd[4];
-  const double t127 = c5 * t126;
-  const double t128 = s5 * t126;
-  const double t129 = -0.107637 * s5;
-  const double t130 = s5 * t57 - t129 * t49;
-  const double t131 = c5 * t57 + t129 * t51 - 0.107637 * t31;
-  const double t132 = -0.0512427678 * s5;
-  const double t133 = -5.3487e-05 * c5;
+  const double t110 = t26 - qd[4];
+  const double t111 = c5 * t110;
+  const double t112 = s5 * t110;
+  const double t113 = 0.107637 * (c5 * t38 - s5 * t40 - t24);
+  const double t114 = 0.215274 * s5 * t38;
+  const double t115 = -0.0512427678 * s5;
+  const double t116 = -5.3487e-05 * c5;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t134 = 0.00015 * c5;
-  const double t135 = 0.00015 * t128;
+  const double t117 = 0.00015 * c5;
+  const double t118 = 0.00015 * t112;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t136 = 0.0512427678 * t127 + c6 * t134 * t70 + s6 * t134 * t69 - c5 * t65 - t133 * t51;
-  const double t137 = c5 * t63 + s5 * t67 + s5 * t71 + s6 * t134 * t70 + t132 * t51 - 0.0513427678 * t31 - 5.3487e-05 * t128 - c6 * t134 * t69;
-  const double t138 = 5.3487e-05 * t31 + t133 * t49 + t135 - s5 * t65 - t132 * t48;
+  const double t119 = 0.0512427678 * t111 + c6 * t117 * t55 + s6 * t117 * t54 - c5 * t50 - t116 * t40;
+  const double t120 = c5 * t48 + s5 * t52 + s5 * t56 + s6 * t117 * t55 + t115 * t40 - 0.0513427678 * t24 - 5.3487e-05 * t112 - c6 * t117 * t54;
+  const double t121 = 5.3487e-05 * t24 + t116 * t38 + t118 - s5 * t50 - t115 * t37;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t139 = c5 * t131 + s5 * t130;
-  const double t140 = 0.022662 * t33 + s5 * t131 - c5 * t130;
-  const double t141 = 2.0 * t40 + c5 * t59 - 0.107637 * t127;
-  const double t142 = s5 * t136 - c5 * t138;
-  const double t143 = 0.0090175228 * t33 + c5 * t136 + s5 * t138 - 2.0 * t46;
-  const double t144 = t137 + t42 - 0.0045837614 * t31;
+  const double t122 = c5 * t113 + s5 * t114;
+  const double t123 = 0.022662 * t26 + s5 * t113 - c5 * t114;
+  const double t124 = 0.022662 * t22 + 0.107637 * (c5 * t37 - t111);
+  const double t125 = s5 * t119 - c5 * t121;
+  const double t126 = 0.0090175228 * t26 + c5 * t119 + s5 * t121 - 2.0 * t35;
+  const double t127 = t120 + t31 - 0.0045837614 * t24;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t145 = c4 * t141 + s4 * t139;
+  const double t128 = c4 * t124 + s4 * t122;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t146 = 2.0 * t59;
-  const double t147 = 0.215274 * t51;
+  const double t129 = 0.215274 * t40;
+  const double t130 = -0.215274 * t37;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t148 = 0.00015 * t49;
+  const double t131 = 0.00015 * t38;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t149 = 0.0;
-  const double t150 = 2.0 * t67 + t71 - 0.1025855356 * t51;
-  const double t151 = 0.0513427678 * t49 + t148 - t63;
+  const double t132 = 0.0;
+  const double t133 = 2.0 * t52 + t56 - 0.1025855356 * t40;
+  const double t134 = 0.0513427678 * t38 + t131 - t48;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t152 = -s5 * t146;
-  const double t153 = c5 * t146;
-  const double t154 = c5 * t150 + s5 * t151;
-  const double t155 = s5 * t150 - c5 * t151;
+  const double t135 = s5 * t130;
+  const double t136 = -c5 * t130;
+  const double t137 = c5 * t133 + s5 * t134;
+  const double t138 = s5 * t133 - c5 * t134;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t156 = c4 * t147 + s4 * t152;
+  const double t139 = c4 * t129 + s4 * t135;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t157 = 0.00015 * t69;
-  const double t158 = 0.00015 * t70;
+  const double t140 = 0.00015 * t54;
+  const double t141 = 0.00015 * t55;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t159 = c6 * t158 + s6 * t157;
-  const double t160 = s6 * t158 - c6 * t157;
+  const double t142 = c6 * t141 + s6 * t140;
+  const double t143 = s6 * t141 - c6 * t140;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t161 = c5 * t159;
-  const double t162 = s5 * t159;
-  C[0] = ((1.4196675 * t3 + s4 * t78 - 3.235 * t19 - c2 * t22 - c4 * t77) * q[2] + 1.4196675 * t19 + c2 * t10 - 0.1337 * t83 - 2.1430183901 * t3 - c2 * t9 - c4 * t81 - qd[1] * t27 - s4 * t79) * s2 - (0.00133311115 * t4 + 0.1337 * t82 + qd[1] * t25 + qd[1] * t8 + s2 * t10 + t80 - s2 * t9) * c2;
-  C[1] = -(((2.839335 * t2 + 3.235 * t84 + c4 * t111 - s4 * t112) * q[2] + 0.1337 * t117 + c4 * t115 + s4 * t113 + t11 + t28 - 1.4196675 * t84 - 4.2967030025 * t2 - t26) * s2 + (0.1337 * t116 + t114 + t7 - 2.15235150125 * t1) * c2);
-  C[2] = (1.4196675 * t118 - 3.235 * q[2] * t118 - c4 * t122 - s4 * t124) * s2 - (0.1337 * t120 + t125) * c2;
-  C[3] = -(((c4 * t139 - s4 * t141) * q[2] + c4 * t144 + s4 * t143 - 0.1337 * t140) * s2 + (0.1337 * t145 + t142) * c2);
-  C[4] = -(((c4 * t152 - s4 * t147) * q[2] + c4 * t149 + s4 * t154 - 0.1337 * t153) * s2 + (0.1337 * t156 + t155) * c2);
-  C[5] = -((c4 * t160 + s4 * t161) * s2 + c2 * t162);
-  C[6] = c2 * t7 + q[2] * t82 + s2 * t11 + s2 * t28 + s4 * t81 + t2 * t25 + t2 * t8 - 0.00133311115 * c2 * t1 - 1.4196675 * t20 - c4 * t79 - t1 * t27;
-  C[7] = q[2] * t116 + s4 * t115 - 1.4196675 * t85 - c4 * t113;
-  C[8] = q[2] * t120 + s4 * t122 - 1.4196675 * t119 - c4 * t124;
-  C[9] = q[2] * t145 + s4 * t144 - c4 * t143;
-  C[10] = q[2] * t156 + s4 * t149 - c4 * t154;
-  C[11] = s4 * t160 - c4 * t161;
-  C[12] = t83;
-  C[13] = t117;
+  const double t144 = c5 * t142;
+  const double t145 = s5 * t142;
+  C[0] = -(((1.4196675 * t8 + 3.235 * t17 + c4 * t62 - s4 * t63) * q[2] + 0.1337 * t68 + 2.1430183901 * t3 + c2 * t12 + c4 * t66 + qd[1] * t20 + s4 * t64 - 1.4196675 * t17 - c2 * t13) * s2 + (0.00133311115 * t4 + 0.1337 * t67 + qd[1] * t11 + qd[1] * t18 + s2 * t13 + t65 - s2 * t12) * c2);
+  C[1] = -(((1.4196675 * t71 + 3.235 * t72 + c4 * t97 - s4 * t98) * q[2] + 0.1337 * t103 + c4 * t101 + s4 * t99 + t14 + t21 - 1.4196675 * t72 - 4.2967030025 * t2 - t19) * s2 + (0.1337 * t102 + t10 + t100 - 2.15235150125 * t1) * c2);
+  C[2] = (1.4196675 * t70 - 3.235 * q[2] * t70 - c4 * t106 - s4 * t108) * s2 - (0.1337 * t104 + t109) * c2;
+  C[3] = -(((c4 * t122 - s4 * t124) * q[2] + c4 * t127 + s4 * t126 - 0.1337 * t123) * s2 + (0.1337 * t128 + t125) * c2);
+  C[4] = -(((c4 * t135 - s4 * t129) * q[2] + c4 * t132 + s4 * t137 - 0.1337 * t136) * s2 + (0.1337 * t139 + t138) * c2);
+  C[5] = -((c4 * t143 + s4 * t144) * s2 + c2 * t145);
+  C[6] = c2 * t10 + q[2] * t67 + s2 * t14 + s2 * t21 + s4 * t66 + t11 * t2 + t18 * t2 - 0.00133311115 * c2 * t1 - 1.4196675 * t15 - c4 * t64 - t1 * t20;
+  C[7] = q[2] * t102 + s4 * t101 - 1.4196675 * t74 - c4 * t99;
+  C[8] = q[2] * t104 + s4 * t106 - c4 * t108 - t75;
+  C[9] = q[2] * t128 + s4 * t127 - c4 * t126;
+  C[10] = q[2] * t139 + s4 * t132 - c4 * t137;
+  C[11] = s4 * t143 - c4 * t144;
+  C[12] = t68;
+  C[13] = t103;
   C[14] = 0.0;
-  C[15] = -t140;
-  C[16] = -t153;
+  C[15] = -t123;
+  C[16] = -t136;
   C[17] = 0.0;
-  C[18] = -t80;
-  C[19] = -t114;
-  C[20] = -t125;
-  C[21] = -t142;
-  C[22] = -t155;
-  C[23] = -t162;
-  C[24] = t75;
-  C[25] = t109;
-  C[26] = t122;
-  C[27] = t137;
-  C[28] = t149;
-  C[29] = t160;
-  C[30] = t73;
-  C[31] = t107;
+  C[18] = -t65;
+  C[19] = -t100;
+  C[20] = -t109;
+  C[21] = -t125;
+  C[22] = -t138;
+  C[23] = -t145;
+  C[24] = t60;
+  C[25] = t95;
+  C[26] = t106;
+  C[27] = t120;
+  C[28] = t132;
+  C[29] = t143;
+  C[30] = t58;
+  C[31] = t93;
   C[32] = 0.0;
-  C[33] = t135;
-  C[34] = t148;
+  C[33] = t118;
+  C[34] = t131;
   C[35] = 0.0;
 }
 
 // C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the improved Newton-Euler on dual numbers
-// ops: 469 mul, 296 add, 0 div, 4 sin, 4 cos
+// ops: 431 mul, 271 add, 0 div, 4 sin, 4 cos
 extern "C" void stanford_coriolis_matrix_f(const float q[6], const float qd[6], float C[36]) {
   (void)q;
   (void)qd;
@@ -481,230 +459,214 @@ extern "C" void stanford_coriolis_matrix_f(const float q[6], const float qd[6], 
   const float t2 = c2 * qd[0];
   const float t3 = -c2 * qd[1];
   const float t4 = -qd[1] * s2;
-  const float t5 = -0.154f * s2;
-  const float t6 = 0.154f * c2;
-  const float t7 = 2.1443515f * t1;
-  const float t8 = -2.1443515f * s2;
-  const float t9 = -0.02881925f * t2;
-  const float t10 = 2.1523516f * qd[1] + t9;
-  const float t11 = -0.02881925f * qd[1];
+  const float t5 = 2.0f * c2 * t2;
+  const float t6 = t5 - 2.0f * s2 * t1;
+  const float t7 = c2 * t1 - s2 * t2;
+  const float t8 = -2.0f * t3;
+  const float t9 = t5 - t6;
+  const float t10 = 2.1443515f * t1;
+  const float t11 = -2.1443515f * s2;
+  const float t12 = -0.02881925f * t2;
+  const float t13 = 2.1523516f * qd[1] + t12;
+  const float t14 = -0.02881925f * qd[1];
   // ---- link 3, forward, V.1-V.8 ----
-  const float t12 = -0.0203f * s2;
-  const float t13 = -q[2] * qd[1];
-  const float t14 = 0.0203f * t2;
-  const float t15 = 0.0203f * c2;
-  const float t16 = t14 - t13;
-  const float t17 = q[2] * t1;
-  const float t18 = -q[2] * s2;
-  const float t19 = 0.154f * c2 * t2 + q[2] * t3 + t1 * t5 + t2 * t6 - 0.1337f * s2 * t1 - 2.0f * qd[2] * s2 - c2 * t16 - t1 * t12 - t15 * t2;
-  const float t20 = c2 * t17 + qd[1] * t5 + t18 * t2 - 0.1337f * t4 - qd[1] * t12;
-  const float t21 = 0.1337f * t3 + qd[1] * t6 + s2 * t17 - qd[1] * t15 - t1 * t18;
-  const float t22 = 1.4196675f * qd[1];
-  const float t23 = -1.4196675f * t1;
-  const float t24 = 1.4196675f * s2;
-  const float t25 = 0.0013331112f * s2;
-  const float t26 = -0.0013331112f * t2;
-  const float t27 = -0.0013331112f * c2;
-  const float t28 = t26 - t11;
+  const float t15 = q[2] * t7;
+  const float t16 = q[2] * t9;
+  const float t17 = 0.1337f * t6 - 2.0f * qd[2] * s2 - q[2] * t8;
+  const float t18 = 0.0013331112f * s2;
+  const float t19 = -0.0013331112f * t2;
+  const float t20 = -0.0013331112f * c2;
+  const float t21 = t19 - t14;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t29 = qd[3] + t2;
-  const float t30 = -s2 * s4;
-  const float t31 = s4 * t1 - c4 * qd[1];
-  const float t32 = -c4 * s2;
-  const float t33 = c4 * t1 + qd[1] * s4;
-  const float t34 = -qd[3] * s2;
-  const float t35 = c4 * t34 + s4 * t3;
-  const float t36 = c4 * t3 - s4 * t34;
-  const float t37 = c4 * t19 + s4 * t20;
-  const float t38 = -0.011331f * t31;
-  const float t39 = -0.011331f * t30;
-  const float t40 = 0.011331f * t29;
-  const float t41 = 0.011331f * c2;
-  const float t42 = 0.0044337614f * t31;
-  const float t43 = 0.0044337614f * t30;
-  const float t44 = 0.00268272f * t33 - 0.0045837616f * t29;
-  const float t45 = 0.00268272f * t32 - 0.0045837616f * c2;
-  const float t46 = -0.00268272f * t29;
-  const float t47 = -0.00268272f * c2;
+  const float t22 = qd[3] + t2;
+  const float t23 = -s2 * s4;
+  const float t24 = s4 * t1 - c4 * qd[1];
+  const float t25 = -c4 * s2;
+  const float t26 = c4 * t1 + qd[1] * s4;
+  const float t27 = -qd[3] * s2;
+  const float t28 = c4 * t27 + s4 * t3;
+  const float t29 = c4 * t3 - s4 * t27;
+  const float t30 = c4 * t17 + s4 * t15;
+  const float t31 = 0.0044337614f * t24;
+  const float t32 = 0.0044337614f * t23;
+  const float t33 = 0.00268272f * t26 - 0.0045837616f * t22;
+  const float t34 = 0.00268272f * t25 - 0.0045837616f * c2;
+  const float t35 = -0.00268272f * t22;
+  const float t36 = -0.00268272f * c2;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t48 = qd[4] + t33;
-  const float t49 = c5 * t31 - s5 * t29;
-  const float t50 = c5 * t30 - c2 * s5;
-  const float t51 = c5 * t29 + s5 * t31;
-  const float t52 = c2 * c5 + s5 * t30;
-  const float t53 = t35 - c2 * qd[4];
-  const float t54 = -(qd[4] * t30 + t4);
-  const float t55 = c5 * t53 + s5 * t54;
-  const float t56 = s5 * t53 - c5 * t54;
-  const float t57 = 0.107637f * t49;
-  const float t58 = 0.107637f * t50;
-  const float t59 = 0.107637f * t48;
-  const float t60 = 0.107637f * t32;
-  const float t61 = -(t32 * t59 + t48 * t60 + t49 * t58 + t50 * t57);
-  const float t62 = 0.107637f * t36 + t51 * t58 + t52 * t57;
-  const float t63 = 0.05124277f * t49;
-  const float t64 = 0.05124277f * t50;
-  const float t65 = 0.051342767f * t48 - 5.3487e-05f * t51;
-  const float t66 = 0.051342767f * t32 - 5.3487e-05f * t52;
-  const float t67 = -5.3487e-05f * t48;
-  const float t68 = -5.3487e-05f * t32;
+  const float t37 = qd[4] + t26;
+  const float t38 = c5 * t24 - s5 * t22;
+  const float t39 = c5 * t23 - c2 * s5;
+  const float t40 = c5 * t22 + s5 * t24;
+  const float t41 = c2 * c5 + s5 * t23;
+  const float t42 = t28 - c2 * qd[4];
+  const float t43 = -(qd[4] * t23 + t4);
+  const float t44 = c5 * t42 + s5 * t43;
+  const float t45 = s5 * t42 - c5 * t43;
+  const float t46 = 0.107637f * (t29 + t38 * t41 + t39 * t40);
+  const float t47 = -(0.215274f * (t25 * t37 + t38 * t39));
+  const float t48 = 0.05124277f * t38;
+  const float t49 = 0.05124277f * t39;
+  const float t50 = 0.051342767f * t37 - 5.3487e-05f * t40;
+  const float t51 = 0.051342767f * t25 - 5.3487e-05f * t41;
+  const float t52 = -5.3487e-05f * t37;
+  const float t53 = -5.3487e-05f * t25;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t69 = c6 * t49 + s6 * t48;
-  const float t70 = c6 * t48 - s6 * t49;
-  const float t71 = 0.00015f * (qd[5] + t51);
-  const float t72 = 0.00015f * t52;
-  const float t73 = 0.00015f * t56;
+  const float t54 = c6 * t38 + s6 * t37;
+  const float t55 = c6 * t37 - s6 * t38;
+  const float t56 = 0.00015f * (qd[5] + t40);
+  const float t57 = 0.00015f * t41;
+  const float t58 = 0.00015f * t45;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t74 = 0.05124277f * t55 + c6 * t70 * t72 + s6 * t69 * t72 + t32 * t67 + t32 * t71 + t48 * t68 - 0.107637f * (c4 * t20 - s4 * t19) - t51 * t66 - t52 * t65;
-  const float t75 = 0.051342767f * t36 + 0.107637f * (c5 * t37 - s5 * t21) + s6 * t70 * t72 + t51 * t64 + t52 * t63 - 5.3487e-05f * t56 - c6 * t69 * t72 - t49 * t68 - t50 * t67 - t50 * t71;
-  const float t76 = t49 * t66 + t50 * t65 + t73 - 5.3487e-05f * t36 - t32 * t63 - t48 * t64;
+  const float t59 = 0.05124277f * t44 + c6 * t55 * t57 + s6 * t54 * t57 + t25 * t52 + t25 * t56 + t37 * t53 - 0.107637f * (c4 * t15 - s4 * t17) - t40 * t51 - t41 * t50;
+  const float t60 = 0.051342767f * t29 + 0.107637f * (c5 * t30 - s5 * t16) + s6 * t55 * t57 + t40 * t49 + t41 * t48 - 5.3487e-05f * t45 - c6 * t54 * t57 - t38 * t53 - t39 * t52 - t39 * t56;
+  const float t61 = t38 * t51 + t39 * t50 + t58 - 5.3487e-05f * t29 - t25 * t48 - t37 * t49;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t77 = 0.011331f * t4 + c5 * t62 + s5 * t61 + t32 * t38 + t33 * t39;
-  const float t78 = c2 * t40 + t29 * t41 + t51 * t60 + t52 * t59 - 0.107637f * t55 - t30 * t38 - t31 * t39;
-  const float t79 = 0.0044337614f * t35 + c5 * t74 + s5 * t76 - 0.011331f * t21 - c2 * t46 - t29 * t47 - t32 * t44 - t33 * t45;
-  const float t80 = 0.00268272f * t36 + s5 * t74 + t32 * t42 + t33 * t43 - 0.0045837616f * t4 - 0.011331f * t37 - c5 * t76 - t30 * t46 - t31 * t47;
-  const float t81 = c2 * t42 + t29 * t43 + t30 * t44 + t31 * t45 + t75 - 0.00268272f * t4;
+  const float t62 = c5 * t46 + s5 * t47 - 0.011331f * (t23 * t26 + t24 * t25 - t4);
+  const float t63 = 0.022662f * (c2 * t22 + t23 * t24) + 0.107637f * (t25 * t40 + t37 * t41 - t44);
+  const float t64 = 0.0044337614f * t28 + c5 * t59 + s5 * t61 - 0.011331f * t16 - c2 * t35 - t22 * t36 - t25 * t33 - t26 * t34;
+  const float t65 = 0.00268272f * t29 + s5 * t59 + t25 * t31 + t26 * t32 - 0.0045837616f * t4 - 0.011331f * t30 - c5 * t61 - t23 * t35 - t24 * t36;
+  const float t66 = c2 * t31 + t22 * t32 + t23 * t33 + t24 * t34 + t60 - 0.00268272f * t4;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t82 = 3.235f * t20 + c2 * t23 + c4 * t78 + s4 * t77 + t2 * t24;
-  const float t83 = 3.235f * t21 + c5 * t61 + s2 * t23 - 0.011331f * t35 - s5 * t62 - t1 * t24 - t32 * t40 - t33 * t41;
+  const float t67 = 3.235f * t15 + c4 * t63 + s4 * t62 - 1.4196675f * t7;
+  const float t68 = 3.235f * t16 + c5 * t47 - 0.011331f * (c2 * t26 + t22 * t25 + t28) - 1.4196675f * t9 - s5 * t46;
+  // ---- link 2, forward, V.1-V.8 ----
+  const float t69 = 2.0f * qd[1];
+  const float t70 = 2.0f * t1;
+  const float t71 = 2.0f * t2;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t84 = -2.0f * q[2] * t2;
-  const float t85 = 2.0f * qd[2];
-  const float t86 = t13 + t14 - t16;
+  const float t72 = -q[2] * t71;
+  const float t73 = -q[2] * t69;
+  const float t74 = 2.0f * qd[2];
+  const float t75 = 1.4196675f * t69;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t87 = qd[3] - t2;
-  const float t88 = s4 * t87;
-  const float t89 = c4 * t87;
-  const float t90 = c4 * t84 + s4 * t85;
-  const float t91 = 0.011331f * c4;
-  const float t92 = -0.0044337614f * c4;
-  const float t93 = 0.00268272f * s4;
+  const float t76 = qd[3] - t2;
+  const float t77 = s4 * t76;
+  const float t78 = c4 * t76;
+  const float t79 = c4 * t72 + s4 * t74;
+  const float t80 = -0.0044337614f * c4;
+  const float t81 = 0.00268272f * s4;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t94 = -c4 * c5;
-  const float t95 = -c4 * s5;
-  const float t96 = c4 * qd[4] - t1;
-  const float t97 = c5 * t88 + s5 * t96;
-  const float t98 = s5 * t88 - c5 * t96;
-  const float t99 = 0.107637f * t94;
-  const float t100 = 0.107637f * s4;
-  const float t101 = -(s4 * t59 + t100 * t48 + t49 * t99 + t57 * t94);
-  const float t102 = 0.107637f * t89 + t51 * t99 + t57 * t95;
-  const float t103 = 0.05124277f * t94;
-  const float t104 = 0.051342767f * s4 - 5.3487e-05f * t95;
-  const float t105 = -5.3487e-05f * s4;
+  const float t82 = -c4 * c5;
+  const float t83 = -c4 * s5;
+  const float t84 = c4 * qd[4] - t1;
+  const float t85 = c5 * t77 + s5 * t84;
+  const float t86 = s5 * t77 - c5 * t84;
+  const float t87 = 0.107637f * (t38 * t83 + t40 * t82 + t78);
+  const float t88 = -(0.215274f * (s4 * t37 + t38 * t82));
+  const float t89 = 0.05124277f * t82;
+  const float t90 = 0.051342767f * s4 - 5.3487e-05f * t83;
+  const float t91 = -5.3487e-05f * s4;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t106 = 0.00015f * t95;
-  const float t107 = 0.00015f * t98;
+  const float t92 = 0.00015f * t83;
+  const float t93 = 0.00015f * t86;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t108 = 0.05124277f * t97 + c6 * t106 * t70 + s4 * t67 + s4 * t71 + s6 * t106 * t69 + t105 * t48 - 0.107637f * (c4 * t85 - s4 * t84) - t104 * t51 - t65 * t95;
-  const float t109 = 0.051342767f * t89 + 0.107637f * (c5 * t90 - s5 * t86) + s6 * t106 * t70 + t103 * t51 + t63 * t95 - 5.3487e-05f * t98 - c6 * t106 * t69 - t105 * t49 - t67 * t94 - t71 * t94;
-  const float t110 = t104 * t49 + t107 + t65 * t94 - 5.3487e-05f * t89 - s4 * t63 - t103 * t48;
+  const float t94 = 0.05124277f * t85 + c6 * t55 * t92 + s4 * t52 + s4 * t56 + s6 * t54 * t92 + t37 * t91 - 0.107637f * (c4 * t74 - s4 * t72) - t40 * t90 - t50 * t83;
+  const float t95 = 0.051342767f * t78 + 0.107637f * (c5 * t79 - s5 * t73) + s6 * t55 * t92 + t40 * t89 + t48 * t83 - 5.3487e-05f * t86 - c6 * t54 * t92 - t38 * t91 - t52 * t82 - t56 * t82;
+  const float t96 = t38 * t90 + t50 * t82 + t93 - 5.3487e-05f * t78 - s4 * t48 - t37 * t89;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t111 = 0.011331f * t1 + c5 * t102 + s4 * t38 + s5 * t101 + t33 * t91;
-  const float t112 = c4 * t38 + t100 * t51 + t59 * t95 - 0.107637f * t97 - t31 * t91;
-  const float t113 = 0.0044337614f * t88 + c5 * t108 + s5 * t110 - 0.011331f * t86 - s4 * t44 - t33 * t93;
-  const float t114 = 0.00268272f * t89 + c4 * t46 + s4 * t42 + s5 * t108 + t33 * t92 - 0.0045837616f * t1 - 0.011331f * t90 - c5 * t110;
-  const float t115 = t109 + t29 * t92 + t31 * t93 - 0.00268272f * t1 - c4 * t44;
+  const float t97 = 0.011331f * (c4 * t26 + t1 - s4 * t24) + c5 * t87 + s5 * t88;
+  const float t98 = 0.107637f * (s4 * t40 + t37 * t83 - t85) - 0.022662f * c4 * t24;
+  const float t99 = 0.0044337614f * t77 + c5 * t94 + s5 * t96 - 0.011331f * t73 - s4 * t33 - t26 * t81;
+  const float t100 = 0.00268272f * t78 + c4 * t35 + s4 * t31 + s5 * t94 + t26 * t80 - 0.0045837616f * t1 - 0.011331f * t79 - c5 * t96;
+  const float t101 = t22 * t80 + t24 * t81 + t95 - 0.00268272f * t1 - c4 * t33;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t116 = 3.235f * t85 + c4 * t112 + s4 * t111;
-  const float t117 = 2.0f * t22 + 3.235f * t86 + c5 * t101 - 0.011331f * t88 - s4 * t40 - s5 * t102;
+  const float t102 = 3.235f * t74 + c4 * t98 + s4 * t97;
+  const float t103 = 3.235f * t73 + c5 * t88 + t75 - 0.011331f * (s4 * t22 + t77) - s5 * t87;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t118 = 2.0f * t1;
-  const float t119 = 2.0f * qd[1];
-  const float t120 = 3.235f * t119;
+  const float t104 = 3.235f * t69;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t121 = c4 * t118 + s4 * t119;
+  const float t105 = c4 * t70 + s4 * t69;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t122 = 0.107637f * c5 * t121;
-  const float t123 = 0.107637f * (c4 * t119 - s4 * t118);
+  const float t106 = 0.107637f * c5 * t105;
+  const float t107 = 0.107637f * (c4 * t69 - s4 * t70);
   // ---- link 4, backward, V.9-V.11 ----
-  const float t124 = -c5 * t123;
-  const float t125 = -(0.011331f * t121 + s5 * t123);
+  const float t108 = -c5 * t107;
+  const float t109 = -(0.011331f * t105 + s5 * t107);
   // ---- link 5, forward, V.1-V.8 ----
-  const float t126 = t33 - qd[4];
-  const float t127 = c5 * t126;
-  const float t128 = s5 * t126;
-  const float t129 = -0.107637f * s5;
-  const float t130 = s5 * t57 - t129 * t49;
-  const float t131 = c5 * t57 + t129 * t51 - 0.107637f * t31;
-  const float t132 = -0.05124277f * s5;
-  const float t133 = -5.3487e-05f * c5;
+  const float t110 = t26 - qd[4];
+  const float t111 = c5 * t110;
+  const float t112 = s5 * t110;
+  const float t113 = 0.107637f * (c5 * t38 - s5 * t40 - t24);
+  const float t114 = 0.215274f * s5 * t38;
+  const float t115 = -0.05124277f * s5;
+  const float t116 = -5.3487e-05f * c5;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t134 = 0.00015f * c5;
-  const float t135 = 0.00015f * t128;
+  const float t117 = 0.00015f * c5;
+  const float t118 = 0.00015f * t112;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t136 = 0.05124277f * t127 + c6 * t134 * t70 + s6 * t134 * t69 - c5 * t65 - t133 * t51;
-  const float t137 = c5 * t63 + s5 * t67 + s5 * t71 + s6 * t134 * t70 + t132 * t51 - 0.051342767f * t31 - 5.3487e-05f * t128 - c6 * t134 * t69;
-  const float t138 = 5.3487e-05f * t31 + t133 * t49 + t135 - s5 * t65 - t132 * t48;
+  const float t119 = 0.05124277f * t111 + c6 * t117 * t55 + s6 * t117 * t54 - c5 * t50 - t116 * t40;
+  const float t120 = c5 * t48 + s5 * t52 + s5 * t56 + s6 * t117 * t55 + t115 * t40 - 0.051342767f * t24 - 5.3487e-05f * t112 - c6 * t117 * t54;
+  const float t121 = 5.3487e-05f * t24 + t116 * t38 + t118 - s5 * t50 - t115 * t37;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t139 = c5 * t131 + s5 * t130;
-  const float t140 = 0.022662f * t33 + s5 * t131 - c5 * t130;
-  const float t141 = 2.0f * t40 + c5 * t59 - 0.107637f * t127;
-  const float t142 = s5 * t136 - c5 * t138;
-  const float t143 = 0.009017522f * t33 + c5 * t136 + s5 * t138 - 2.0f * t46;
-  const float t144 = t137 + t42 - 0.0045837616f * t31;
+  const float t122 = c5 * t113 + s5 * t114;
+  const float t123 = 0.022662f * t26 + s5 * t113 - c5 * t114;
+  const float t124 = 0.022662f * t22 + 0.107637f * (c5 * t37 - t111);
+  const float t125 = s5 * t119 - c5 * t121;
+  const float t126 = 0.009017522f * t26 + c5 * t119 + s5 * t121 - 2.0f * t35;
+  const float t127 = t120 + t31 - 0.0045837616f * t24;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t145 = c4 * t141 + s4 * t139;
+  const float t128 = c4 * t124 + s4 * t122;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t146 = 2.0f * t59;
-  const float t147 = 0.215274f * t51;
+  const float t129 = 0.215274f * t40;
+  const float t130 = -0.215274f * t37;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t148 = 0.00015f * t49;
+  const float t131 = 0.00015f * t38;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t149 = 0.0f;
-  const float t150 = 2.0f * t67 + t71 - 0.10258554f * t51;
-  const float t151 = 0.051342767f * t49 + t148 - t63;
+  const float t132 = 0.0f;
+  const float t133 = 2.0f * t52 + t56 - 0.10258554f * t40;
+  const float t134 = 0.051342767f * t38 + t131 - t48;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t152 = -s5 * t146;
-  const float t153 = c5 * t146;
-  const float t154 = c5 * t150 + s5 * t151;
-  const float t155 = s5 * t150 - c5 * t151;
+  const float t135 = s5 * t130;
+  const float t136 = -c5 * t130;
+  const float t137 = c5 * t133 + s5 * t134;
+  const float t138 = s5 * t133 - c5 * t134;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t156 = c4 * t147 + s4 * t152;
+  const float t139 = c4 * t129 + s4 * t135;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t157 = 0.00015f * t69;
-  const float t158 = 0.00015f * t70;
+  const float t140 = 0.00015f * t54;
+  const float t141 = 0.00015f * t55;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t159 = c6 * t158 + s6 * t157;
-  const float t160 = s6 * t158 - c6 * t157;
+  const float t142 = c6 * t141 + s6 * t140;
+  const float t143 = s6 * t141 - c6 * t140;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t161 = c5 * t159;
-  const float t162 = s5 * t159;
-  C[0] = ((1.4196675f * t3 + s4 * t78 - 3.235f * t19 - c2 * t22 - c4 * t77) * q[2] + 1.4196675f * t19 + c2 * t10 - 0.1337f * t83 - 2.1430185f * t3 - c2 * t9 - c4 * t81 - qd[1] * t27 - s4 * t79) * s2 - (0.0013331112f * t4 + 0.1337f * t82 + qd[1] * t25 + qd[1] * t8 + s2 * t10 + t80 - s2 * t9) * c2;
-  C[1] = -(((2.839335f * t2 + 3.235f * t84 + c4 * t111 - s4 * t112) * q[2] + 0.1337f * t117 + c4 * t115 + s4 * t113 + t11 + t28 - 1.4196675f * t84 - 4.296703f * t2 - t26) * s2 + (0.1337f * t116 + t114 + t7 - 2.1523516f * t1) * c2);
-  C[2] = (1.4196675f * t118 - 3.235f * q[2] * t118 - c4 * t122 - s4 * t124) * s2 - (0.1337f * t120 + t125) * c2;
-  C[3] = -(((c4 * t139 - s4 * t141) * q[2] + c4 * t144 + s4 * t143 - 0.1337f * t140) * s2 + (0.1337f * t145 + t142) * c2);
-  C[4] = -(((c4 * t152 - s4 * t147) * q[2] + c4 * t149 + s4 * t154 - 0.1337f * t153) * s2 + (0.1337f * t156 + t155) * c2);
-  C[5] = -((c4 * t160 + s4 * t161) * s2 + c2 * t162);
-  C[6] = c2 * t7 + q[2] * t82 + s2 * t11 + s2 * t28 + s4 * t81 + t2 * t25 + t2 * t8 - 0.0013331112f * c2 * t1 - 1.4196675f * t20 - c4 * t79 - t1 * t27;
-  C[7] = q[2] * t116 + s4 * t115 - 1.4196675f * t85 - c4 * t113;
-  C[8] = q[2] * t120 + s4 * t122 - 1.4196675f * t119 - c4 * t124;
-  C[9] = q[2] * t145 + s4 * t144 - c4 * t143;
-  C[10] = q[2] * t156 + s4 * t149 - c4 * t154;
-  C[11] = s4 * t160 - c4 * t161;
-  C[12] = t83;
-  C[13] = t117;
+  const float t144 = c5 * t142;
+  const float t145 = s5 * t142;
+  C[0] = -(((1.4196675f * t8 + 3.235f * t17 + c4 * t62 - s4 * t63) * q[2] + 0.1337f * t68 + 2.1430185f * t3 + c2 * t12 + c4 * t66 + qd[1] * t20 + s4 * t64 - 1.4196675f * t17 - c2 * t13) * s2 + (0.0013331112f * t4 + 0.1337f * t67 + qd[1] * t11 + qd[1] * t18 + s2 * t13 + t65 - s2 * t12) * c2);
+  C[1] = -(((1.4196675f * t71 + 3.235f * t72 + c4 * t97 - s4 * t98) * q[2] + 0.1337f * t103 + c4 * t101 + s4 * t99 + t14 + t21 - 1.4196675f * t72 - 4.296703f * t2 - t19) * s2 + (0.1337f * t102 + t10 + t100 - 2.1523516f * t1) * c2);
+  C[2] = (1.4196675f * t70 - 3.235f * q[2] * t70 - c4 * t106 - s4 * t108) * s2 - (0.1337f * t104 + t109) * c2;
+  C[3] = -(((c4 * t122 - s4 * t124) * q[2] + c4 * t127 + s4 * t126 - 0.1337f * t123) * s2 + (0.1337f * t128 + t125) * c2);
+  C[4] = -(((c4 * t135 - s4 * t129) * q[2] + c4 * t132 + s4 * t137 - 0.1337f * t136) * s2 + (0.1337f * t139 + t138) * c2);
+  C[5] = -((c4 * t143 + s4 * t144) * s2 + c2 * t145);
+  C[6] = c2 * t10 + q[2] * t67 + s2 * t14 + s2 * t21 + s4 * t66 + t11 * t2 + t18 * t2 - 0.0013331112f * c2 * t1 - 1.4196675f * t15 - c4 * t64 - t1 * t20;
+  C[7] = q[2] * t102 + s4 * t101 - 1.4196675f * t74 - c4 * t99;
+  C[8] = q[2] * t104 + s4 * t106 - c4 * t108 - t75;
+  C[9] = q[2] * t128 + s4 * t127 - c4 * t126;
+  C[10] = q[2] * t139 + s4 * t132 - c4 * t137;
+  C[11] = s4 * t143 - c4 * t144;
+  C[12] = t68;
+  C[13] = t103;
   C[14] = 0.0f;
-  C[15] = -t140;
-  C[16] = -t153;
+  C[15] = -t123;
+  C[16] = -t136;
   C[17] = 0.0f;
-  C[18] = -t80;
-  C[19] = -t114;
-  C[20] = -t125;
-  C[21] = -t142;
-  C[22] = -t155;
-  C[23] = -t162;
-  C[24] = t75;
-  C[25] = t109;
-  C[26] = t122;
-  C[27] = t137;
-  C[28] = t149;
-  C[29] = t160;
-  C[30] = t73;
-  C[31] = t107;
+  C[18] = -t65;
+  C[19] = -t100;
+  C[20] = -t109;
+  C[21] = -t125;
+  C[22] = -t138;
+  C[23] = -t145;
+  C[24] = t60;
+  C[25] = t95;
+  C[26] = t106;
+  C[27] = t120;
+  C[28] = t132;
+  C[29] = t143;
+  C[30] = t58;
+  C[31] = t93;
   C[32] = 0.0f;
-  C[33] = t135;
-  C[34] = t148;
+  C[33] = t118;
+  C[34] = t131;
   C[35] = 0.0f;
 }
 

@@ -2,14 +2,14 @@
 // source       robots/stanford.toml  sha256 21dd47eedd6fed81b4864cfe284a9a7a6e0505a7349b9a09ef2d610cf4bd8b71
 // formulation  improved Newton-Euler, link frames (paper section V): runtime/include/dyngen/improved_newton_euler.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          174 mul, 123 add, 0 div, 3 sin, 3 cos
+// ops          160 mul, 121 add, 0 div, 3 sin, 3 cos
 // regenerate   dyngen generate robots/stanford.toml
 #include "stanford_dynamics.h"
 
 #include <cmath>
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 174 mul, 123 add, 0 div, 3 sin, 3 cos
+// ops: 160 mul, 121 add, 0 div, 3 sin, 3 cos
 extern "C" void stanford_improved_newton_euler_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)q;
   (void)qd;
@@ -26,80 +26,77 @@ extern "C" void stanford_improved_newton_euler_tau(const double q[6], const doub
   const double t3 = -qd[0] * qd[1];
   const double t4 = c2 * t3 - qdd[0] * s2;
   const double t5 = c2 * qdd[0] + s2 * t3;
-  const double t6 = 0.154 * t1;
-  const double t7 = 0.154 * t2;
-  const double t8 = 4.2887030025 * t1;
-  const double t9 = -0.0576385005 * t2;
-  const double t10 = 4.3047030025 * qd[1] + t9;
-  const double t11 = -0.0576385005 * qd[1];
+  const double t6 = t2 * t2;
+  const double t7 = qd[1] * qd[1];
+  const double t8 = t1 * t1;
+  const double t9 = qd[1] * t2;
+  const double t10 = qdd[1] + t1 * t2;
+  const double t11 = t9 - t4;
+  const double t12 = 4.2887030025 * t1;
+  const double t13 = -0.0576385005 * t2;
+  const double t14 = 4.3047030025 * qd[1] + t13;
+  const double t15 = -0.0576385005 * qd[1];
   // ---- link 3, forward, V.1-V.8 ----
-  const double t12 = 0.0203 * t1;
-  const double t13 = 0.0203 * t2 + q[2] * qd[1];
-  const double t14 = q[2] * t1;
-  const double t15 = 2.0 * qd[2] * t1 + q[2] * t4 + t1 * t6 + t2 * t7 - t1 * t12 - t13 * t2;
-  const double t16 = 2.0 * qd[1] * qd[2] + q[2] * qdd[1] + qd[1] * t6 + t14 * t2 - 0.1337 * t5 - 9.80665 * s2 - qd[1] * t12;
-  const double t17 = 0.1337 * t4 + 9.80665 * c2 + qd[1] * t7 + qdd[2] - qd[1] * t13 - t1 * t14;
-  const double t18 = 2.839335 * qd[1];
-  const double t19 = -2.839335 * t1;
-  const double t20 = -0.0026662223 * t1;
-  const double t21 = -(0.0026662223 * t2 + t11);
+  const double t16 = t6 + t7 + t8;
+  const double t17 = t6 - t16;
+  const double t18 = 0.154 * (t6 + t8) + 2.0 * qd[2] * t1 - 0.0203 * (t16 - t7) - q[2] * t11;
+  const double t19 = 0.1337 * (qd[1] * t1 - t5) + 2.0 * qd[1] * qd[2] + q[2] * t10 - 9.80665 * s2;
+  const double t20 = 0.1337 * (t4 + t9) + 9.80665 * c2 + q[2] * t17 + qdd[2];
+  const double t21 = -0.0026662223 * t1;
+  const double t22 = -(0.0026662223 * t2 + t15);
   // ---- link 4, forward, V.1-V.8 ----
-  const double t22 = qd[3] + t2;
-  const double t23 = s4 * t1 - c4 * qd[1];
-  const double t24 = c4 * t1 + qd[1] * s4;
-  const double t25 = qd[3] * t1 - qdd[1];
-  const double t26 = qd[1] * qd[3] + t4;
-  const double t27 = qdd[3] + t5;
-  const double t28 = c4 * t25 + s4 * t26;
-  const double t29 = c4 * t26 - s4 * t25;
-  const double t30 = c4 * t15 + s4 * t16;
-  const double t31 = -0.022662 * t23;
-  const double t32 = 0.022662 * t22;
-  const double t33 = 0.0088675228 * t23;
-  const double t34 = 0.00536544 * t24 - 0.0091675228 * t22;
-  const double t35 = -0.00536544 * t22;
+  const double t23 = qd[3] + t2;
+  const double t24 = s4 * t1 - c4 * qd[1];
+  const double t25 = c4 * t1 + qd[1] * s4;
+  const double t26 = qd[3] * t1 - qdd[1];
+  const double t27 = qd[1] * qd[3] + t4;
+  const double t28 = qdd[3] + t5;
+  const double t29 = c4 * t26 + s4 * t27;
+  const double t30 = c4 * t27 - s4 * t26;
+  const double t31 = c4 * t18 + s4 * t19;
+  const double t32 = 0.0088675228 * t24;
+  const double t33 = 0.00536544 * t25 - 0.0091675228 * t23;
+  const double t34 = -0.00536544 * t23;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t36 = qd[4] + t24;
-  const double t37 = c5 * t23 - s5 * t22;
-  const double t38 = c5 * t22 + s5 * t23;
-  const double t39 = t28 - qd[4] * t22;
-  const double t40 = -(qd[4] * t23 + t27);
-  const double t41 = qdd[4] + t29;
-  const double t42 = c5 * t39 + s5 * t40;
-  const double t43 = s5 * t39 - c5 * t40;
-  const double t44 = 0.215274 * t37;
-  const double t45 = 0.215274 * t36;
-  const double t46 = -(t36 * t45 + t37 * t44);
-  const double t47 = 0.215274 * t41 + t38 * t44;
-  const double t48 = 0.1024855356 * t37;
-  const double t49 = 0.1026855356 * t36 - 0.000106974 * t38;
-  const double t50 = -0.000106974 * t36;
+  const double t35 = qd[4] + t25;
+  const double t36 = c5 * t24 - s5 * t23;
+  const double t37 = c5 * t23 + s5 * t24;
+  const double t38 = t29 - qd[4] * t23;
+  const double t39 = -(qd[4] * t24 + t28);
+  const double t40 = qdd[4] + t30;
+  const double t41 = c5 * t38 + s5 * t39;
+  const double t42 = s5 * t38 - c5 * t39;
+  const double t43 = 0.215274 * (t36 * t37 + t40);
+  const double t44 = -(0.215274 * (t35 * t35 + t36 * t36));
+  const double t45 = 0.1024855356 * t36;
+  const double t46 = 0.1026855356 * t35 - 0.000106974 * t37;
+  const double t47 = -0.000106974 * t35;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t51 = 3e-04 * (qd[5] + t38);
-  const double t52 = 3e-04 * (qdd[5] + t43);
+  const double t48 = 3e-04 * (qd[5] + t37);
+  const double t49 = 3e-04 * (qdd[5] + t42);
   // ---- link 5, backward, V.9-V.11 ----
-  const double t53 = 0.1024855356 * t42 + t36 * t50 + t36 * t51 - 0.215274 * (c4 * t16 - s4 * t15) - t38 * t49;
-  const double t54 = 0.1026855356 * t41 + 0.215274 * (c5 * t30 - s5 * t17) + t38 * t48 - 0.000106974 * t43 - t37 * t50 - t37 * t51;
-  const double t55 = t37 * t49 + t52 - 0.000106974 * t41 - t36 * t48;
+  const double t50 = 0.1024855356 * t41 + t35 * t47 + t35 * t48 - 0.215274 * (c4 * t19 - s4 * t18) - t37 * t46;
+  const double t51 = 0.1026855356 * t40 + 0.215274 * (c5 * t31 - s5 * t20) + t37 * t45 - 0.000106974 * t42 - t36 * t47 - t36 * t48;
+  const double t52 = t36 * t46 + t49 - 0.000106974 * t40 - t35 * t45;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t56 = 0.022662 * t27 + c5 * t47 + s5 * t46 + t24 * t31;
-  const double t57 = t22 * t32 + t38 * t45 - 0.215274 * t42 - t23 * t31;
-  const double t58 = 0.0088675228 * t28 + c5 * t53 + s5 * t55 - 0.022662 * t17 - t22 * t35 - t24 * t34;
-  const double t59 = 0.00536544 * t29 + s5 * t53 + t24 * t33 - 0.0091675228 * t27 - 0.022662 * t30 - c5 * t55 - t23 * t35;
-  const double t60 = t22 * t33 + t23 * t34 + t54 - 0.00536544 * t27;
+  const double t53 = c5 * t43 + s5 * t44 - 0.022662 * (t24 * t25 - t28);
+  const double t54 = 0.022662 * (t23 * t23 + t24 * t24) + 0.215274 * (t35 * t37 - t41);
+  const double t55 = 0.0088675228 * t29 + c5 * t50 + s5 * t52 - 0.022662 * t20 - t23 * t34 - t25 * t33;
+  const double t56 = 0.00536544 * t30 + s5 * t50 + t25 * t32 - 0.0091675228 * t28 - 0.022662 * t31 - c5 * t52 - t24 * t34;
+  const double t57 = t23 * t32 + t24 * t33 + t51 - 0.00536544 * t28;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t61 = 6.47 * t16 + c4 * t57 + s4 * t56 + t19 * t2 - 2.839335 * qdd[1];
-  const double t62 = 6.47 * t17 + c5 * t46 + qd[1] * t18 - 0.022662 * t28 - s5 * t47 - t1 * t19 - t24 * t32;
-  tau[0] = ((2.839335 * t4 + s4 * t57 - 6.47 * t15 - c4 * t56 - t18 * t2) * q[2] + 2.839335 * t15 + t10 * t2 - 0.1337 * t62 - 4.2860367802 * t4 - c4 * t60 - qd[1] * t11 - qd[1] * t21 - s4 * t58 - t2 * t9) * s2 + 0.4889328644 * qdd[0] + 0.5 * qd[0] - (0.0026662223 * t5 + 0.1337 * t61 + qd[1] * t20 + qd[1] * t8 + t1 * t9 + t59 - t1 * t10) * c2;
-  tau[1] = 0.5 * qd[1] + 4.3047030025 * qdd[1] + q[2] * t61 + s4 * t60 + t2 * t20 + t2 * t8 - 2.839335 * t16 - c4 * t58 - t1 * t11 - t1 * t21;
-  tau[2] = 2.0 * qd[2] + t62;
-  tau[3] = 0.1 * qd[3] - t59;
-  tau[4] = 0.1 * qd[4] + t54;
-  tau[5] = 0.05 * qd[5] + t52;
+  const double t58 = 6.47 * t19 + c4 * t54 + s4 * t53 - 2.839335 * t10;
+  const double t59 = 6.47 * t20 + c5 * t44 - 0.022662 * (t23 * t25 + t29) - 2.839335 * t17 - s5 * t43;
+  tau[0] = 0.4889328644 * qdd[0] + 0.5 * qd[0] - ((2.839335 * t11 + 6.47 * t18 + c4 * t53 - s4 * t54) * q[2] + 0.1337 * t59 + 4.2860367802 * t4 + c4 * t57 + qd[1] * t15 + qd[1] * t22 + s4 * t55 + t13 * t2 - 2.839335 * t18 - t14 * t2) * s2 - (0.0026662223 * t5 + 0.1337 * t58 + qd[1] * t12 + qd[1] * t21 + t1 * t13 + t56 - t1 * t14) * c2;
+  tau[1] = 0.5 * qd[1] + 4.3047030025 * qdd[1] + q[2] * t58 + s4 * t57 + t12 * t2 + t2 * t21 - 2.839335 * t19 - c4 * t55 - t1 * t15 - t1 * t22;
+  tau[2] = 2.0 * qd[2] + t59;
+  tau[3] = 0.1 * qd[3] - t56;
+  tau[4] = 0.1 * qd[4] + t51;
+  tau[5] = 0.05 * qd[5] + t49;
 }
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 174 mul, 123 add, 0 div, 3 sin, 3 cos
+// ops: 160 mul, 121 add, 0 div, 3 sin, 3 cos
 extern "C" void stanford_improved_newton_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)q;
   (void)qd;
@@ -116,80 +113,77 @@ extern "C" void stanford_improved_newton_euler_tau_f(const float q[6], const flo
   const float t3 = -qd[0] * qd[1];
   const float t4 = c2 * t3 - qdd[0] * s2;
   const float t5 = c2 * qdd[0] + s2 * t3;
-  const float t6 = 0.154f * t1;
-  const float t7 = 0.154f * t2;
-  const float t8 = 4.288703f * t1;
-  const float t9 = -0.0576385f * t2;
-  const float t10 = 4.304703f * qd[1] + t9;
-  const float t11 = -0.0576385f * qd[1];
+  const float t6 = t2 * t2;
+  const float t7 = qd[1] * qd[1];
+  const float t8 = t1 * t1;
+  const float t9 = qd[1] * t2;
+  const float t10 = qdd[1] + t1 * t2;
+  const float t11 = t9 - t4;
+  const float t12 = 4.288703f * t1;
+  const float t13 = -0.0576385f * t2;
+  const float t14 = 4.304703f * qd[1] + t13;
+  const float t15 = -0.0576385f * qd[1];
   // ---- link 3, forward, V.1-V.8 ----
-  const float t12 = 0.0203f * t1;
-  const float t13 = 0.0203f * t2 + q[2] * qd[1];
-  const float t14 = q[2] * t1;
-  const float t15 = 2.0f * qd[2] * t1 + q[2] * t4 + t1 * t6 + t2 * t7 - t1 * t12 - t13 * t2;
-  const float t16 = 2.0f * qd[1] * qd[2] + q[2] * qdd[1] + qd[1] * t6 + t14 * t2 - 0.1337f * t5 - 9.80665f * s2 - qd[1] * t12;
-  const float t17 = 0.1337f * t4 + 9.80665f * c2 + qd[1] * t7 + qdd[2] - qd[1] * t13 - t1 * t14;
-  const float t18 = 2.839335f * qd[1];
-  const float t19 = -2.839335f * t1;
-  const float t20 = -0.0026662224f * t1;
-  const float t21 = -(0.0026662224f * t2 + t11);
+  const float t16 = t6 + t7 + t8;
+  const float t17 = t6 - t16;
+  const float t18 = 0.154f * (t6 + t8) + 2.0f * qd[2] * t1 - 0.0203f * (t16 - t7) - q[2] * t11;
+  const float t19 = 0.1337f * (qd[1] * t1 - t5) + 2.0f * qd[1] * qd[2] + q[2] * t10 - 9.80665f * s2;
+  const float t20 = 0.1337f * (t4 + t9) + 9.80665f * c2 + q[2] * t17 + qdd[2];
+  const float t21 = -0.0026662224f * t1;
+  const float t22 = -(0.0026662224f * t2 + t15);
   // ---- link 4, forward, V.1-V.8 ----
-  const float t22 = qd[3] + t2;
-  const float t23 = s4 * t1 - c4 * qd[1];
-  const float t24 = c4 * t1 + qd[1] * s4;
-  const float t25 = qd[3] * t1 - qdd[1];
-  const float t26 = qd[1] * qd[3] + t4;
-  const float t27 = qdd[3] + t5;
-  const float t28 = c4 * t25 + s4 * t26;
-  const float t29 = c4 * t26 - s4 * t25;
-  const float t30 = c4 * t15 + s4 * t16;
-  const float t31 = -0.022662f * t23;
-  const float t32 = 0.022662f * t22;
-  const float t33 = 0.008867523f * t23;
-  const float t34 = 0.00536544f * t24 - 0.009167523f * t22;
-  const float t35 = -0.00536544f * t22;
+  const float t23 = qd[3] + t2;
+  const float t24 = s4 * t1 - c4 * qd[1];
+  const float t25 = c4 * t1 + qd[1] * s4;
+  const float t26 = qd[3] * t1 - qdd[1];
+  const float t27 = qd[1] * qd[3] + t4;
+  const float t28 = qdd[3] + t5;
+  const float t29 = c4 * t26 + s4 * t27;
+  const float t30 = c4 * t27 - s4 * t26;
+  const float t31 = c4 * t18 + s4 * t19;
+  const float t32 = 0.008867523f * t24;
+  const float t33 = 0.00536544f * t25 - 0.009167523f * t23;
+  const float t34 = -0.00536544f * t23;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t36 = qd[4] + t24;
-  const float t37 = c5 * t23 - s5 * t22;
-  const float t38 = c5 * t22 + s5 * t23;
-  const float t39 = t28 - qd[4] * t22;
-  const float t40 = -(qd[4] * t23 + t27);
-  const float t41 = qdd[4] + t29;
-  const float t42 = c5 * t39 + s5 * t40;
-  const float t43 = s5 * t39 - c5 * t40;
-  const float t44 = 0.215274f * t37;
-  const float t45 = 0.215274f * t36;
-  const float t46 = -(t36 * t45 + t37 * t44);
-  const float t47 = 0.215274f * t41 + t38 * t44;
-  const float t48 = 0.10248554f * t37;
-  const float t49 = 0.10268553f * t36 - 0.000106974f * t38;
-  const float t50 = -0.000106974f * t36;
+  const float t35 = qd[4] + t25;
+  const float t36 = c5 * t24 - s5 * t23;
+  const float t37 = c5 * t23 + s5 * t24;
+  const float t38 = t29 - qd[4] * t23;
+  const float t39 = -(qd[4] * t24 + t28);
+  const float t40 = qdd[4] + t30;
+  const float t41 = c5 * t38 + s5 * t39;
+  const float t42 = s5 * t38 - c5 * t39;
+  const float t43 = 0.215274f * (t36 * t37 + t40);
+  const float t44 = -(0.215274f * (t35 * t35 + t36 * t36));
+  const float t45 = 0.10248554f * t36;
+  const float t46 = 0.10268553f * t35 - 0.000106974f * t37;
+  const float t47 = -0.000106974f * t35;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t51 = 3e-04f * (qd[5] + t38);
-  const float t52 = 3e-04f * (qdd[5] + t43);
+  const float t48 = 3e-04f * (qd[5] + t37);
+  const float t49 = 3e-04f * (qdd[5] + t42);
   // ---- link 5, backward, V.9-V.11 ----
-  const float t53 = 0.10248554f * t42 + t36 * t50 + t36 * t51 - 0.215274f * (c4 * t16 - s4 * t15) - t38 * t49;
-  const float t54 = 0.10268553f * t41 + 0.215274f * (c5 * t30 - s5 * t17) + t38 * t48 - 0.000106974f * t43 - t37 * t50 - t37 * t51;
-  const float t55 = t37 * t49 + t52 - 0.000106974f * t41 - t36 * t48;
+  const float t50 = 0.10248554f * t41 + t35 * t47 + t35 * t48 - 0.215274f * (c4 * t19 - s4 * t18) - t37 * t46;
+  const float t51 = 0.10268553f * t40 + 0.215274f * (c5 * t31 - s5 * t20) + t37 * t45 - 0.000106974f * t42 - t36 * t47 - t36 * t48;
+  const float t52 = t36 * t46 + t49 - 0.000106974f * t40 - t35 * t45;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t56 = 0.022662f * t27 + c5 * t47 + s5 * t46 + t24 * t31;
-  const float t57 = t22 * t32 + t38 * t45 - 0.215274f * t42 - t23 * t31;
-  const float t58 = 0.008867523f * t28 + c5 * t53 + s5 * t55 - 0.022662f * t17 - t22 * t35 - t24 * t34;
-  const float t59 = 0.00536544f * t29 + s5 * t53 + t24 * t33 - 0.009167523f * t27 - 0.022662f * t30 - c5 * t55 - t23 * t35;
-  const float t60 = t22 * t33 + t23 * t34 + t54 - 0.00536544f * t27;
+  const float t53 = c5 * t43 + s5 * t44 - 0.022662f * (t24 * t25 - t28);
+  const float t54 = 0.022662f * (t23 * t23 + t24 * t24) + 0.215274f * (t35 * t37 - t41);
+  const float t55 = 0.008867523f * t29 + c5 * t50 + s5 * t52 - 0.022662f * t20 - t23 * t34 - t25 * t33;
+  const float t56 = 0.00536544f * t30 + s5 * t50 + t25 * t32 - 0.009167523f * t28 - 0.022662f * t31 - c5 * t52 - t24 * t34;
+  const float t57 = t23 * t32 + t24 * t33 + t51 - 0.00536544f * t28;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t61 = 6.47f * t16 + c4 * t57 + s4 * t56 + t19 * t2 - 2.839335f * qdd[1];
-  const float t62 = 6.47f * t17 + c5 * t46 + qd[1] * t18 - 0.022662f * t28 - s5 * t47 - t1 * t19 - t24 * t32;
-  tau[0] = ((2.839335f * t4 + s4 * t57 - 6.47f * t15 - c4 * t56 - t18 * t2) * q[2] + 2.839335f * t15 + t10 * t2 - 0.1337f * t62 - 4.286037f * t4 - c4 * t60 - qd[1] * t11 - qd[1] * t21 - s4 * t58 - t2 * t9) * s2 + 0.48893288f * qdd[0] + 0.5f * qd[0] - (0.0026662224f * t5 + 0.1337f * t61 + qd[1] * t20 + qd[1] * t8 + t1 * t9 + t59 - t1 * t10) * c2;
-  tau[1] = 0.5f * qd[1] + 4.304703f * qdd[1] + q[2] * t61 + s4 * t60 + t2 * t20 + t2 * t8 - 2.839335f * t16 - c4 * t58 - t1 * t11 - t1 * t21;
-  tau[2] = 2.0f * qd[2] + t62;
-  tau[3] = 0.1f * qd[3] - t59;
-  tau[4] = 0.1f * qd[4] + t54;
-  tau[5] = 0.05f * qd[5] + t52;
+  const float t58 = 6.47f * t19 + c4 * t54 + s4 * t53 - 2.839335f * t10;
+  const float t59 = 6.47f * t20 + c5 * t44 - 0.022662f * (t23 * t25 + t29) - 2.839335f * t17 - s5 * t43;
+  tau[0] = 0.48893288f * qdd[0] + 0.5f * qd[0] - ((2.839335f * t11 + 6.47f * t18 + c4 * t53 - s4 * t54) * q[2] + 0.1337f * t59 + 4.286037f * t4 + c4 * t57 + qd[1] * t15 + qd[1] * t22 + s4 * t55 + t13 * t2 - 2.839335f * t18 - t14 * t2) * s2 - (0.0026662224f * t5 + 0.1337f * t58 + qd[1] * t12 + qd[1] * t21 + t1 * t13 + t56 - t1 * t14) * c2;
+  tau[1] = 0.5f * qd[1] + 4.304703f * qdd[1] + q[2] * t58 + s4 * t57 + t12 * t2 + t2 * t21 - 2.839335f * t19 - c4 * t55 - t1 * t15 - t1 * t22;
+  tau[2] = 2.0f * qd[2] + t59;
+  tau[3] = 0.1f * qd[3] - t56;
+  tau[4] = 0.1f * qd[4] + t51;
+  tau[5] = 0.05f * qd[5] + t49;
 }
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 174 mul, 123 add, 0 div, 0 sin, 0 cos
+// ops: 160 mul, 121 add, 0 div, 0 sin, 0 cos
 extern "C" void stanford_improved_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)s;
   (void)c;
@@ -207,80 +201,77 @@ extern "C" void stanford_improved_newton_euler_tau_sc(const double s[6], const d
   const double t3 = -qd[0] * qd[1];
   const double t4 = c2 * t3 - qdd[0] * s2;
   const double t5 = c2 * qdd[0] + s2 * t3;
-  const double t6 = 0.154 * t1;
-  const double t7 = 0.154 * t2;
-  const double t8 = 4.2887030025 * t1;
-  const double t9 = -0.0576385005 * t2;
-  const double t10 = 4.3047030025 * qd[1] + t9;
-  const double t11 = -0.0576385005 * qd[1];
+  const double t6 = t2 * t2;
+  const double t7 = qd[1] * qd[1];
+  const double t8 = t1 * t1;
+  const double t9 = qd[1] * t2;
+  const double t10 = qdd[1] + t1 * t2;
+  const double t11 = t9 - t4;
+  const double t12 = 4.2887030025 * t1;
+  const double t13 = -0.0576385005 * t2;
+  const double t14 = 4.3047030025 * qd[1] + t13;
+  const double t15 = -0.0576385005 * qd[1];
   // ---- link 3, forward, V.1-V.8 ----
-  const double t12 = 0.0203 * t1;
-  const double t13 = 0.0203 * t2 + qd[1] * s[2];
-  const double t14 = s[2] * t1;
-  const double t15 = 2.0 * qd[2] * t1 + s[2] * t4 + t1 * t6 + t2 * t7 - t1 * t12 - t13 * t2;
-  const double t16 = 2.0 * qd[1] * qd[2] + qd[1] * t6 + qdd[1] * s[2] + t14 * t2 - 0.1337 * t5 - 9.80665 * s2 - qd[1] * t12;
-  const double t17 = 0.1337 * t4 + 9.80665 * c2 + qd[1] * t7 + qdd[2] - qd[1] * t13 - t1 * t14;
-  const double t18 = 2.839335 * qd[1];
-  const double t19 = -2.839335 * t1;
-  const double t20 = -0.0026662223 * t1;
-  const double t21 = -(0.0026662223 * t2 + t11);
+  const double t16 = t6 + t7 + t8;
+  const double t17 = t6 - t16;
+  const double t18 = 0.154 * (t6 + t8) + 2.0 * qd[2] * t1 - 0.0203 * (t16 - t7) - s[2] * t11;
+  const double t19 = 0.1337 * (qd[1] * t1 - t5) + 2.0 * qd[1] * qd[2] + s[2] * t10 - 9.80665 * s2;
+  const double t20 = 0.1337 * (t4 + t9) + 9.80665 * c2 + qdd[2] + s[2] * t17;
+  const double t21 = -0.0026662223 * t1;
+  const double t22 = -(0.0026662223 * t2 + t15);
   // ---- link 4, forward, V.1-V.8 ----
-  const double t22 = qd[3] + t2;
-  const double t23 = s4 * t1 - c4 * qd[1];
-  const double t24 = c4 * t1 + qd[1] * s4;
-  const double t25 = qd[3] * t1 - qdd[1];
-  const double t26 = qd[1] * qd[3] + t4;
-  const double t27 = qdd[3] + t5;
-  const double t28 = c4 * t25 + s4 * t26;
-  const double t29 = c4 * t26 - s4 * t25;
-  const double t30 = c4 * t15 + s4 * t16;
-  const double t31 = -0.022662 * t23;
-  const double t32 = 0.022662 * t22;
-  const double t33 = 0.0088675228 * t23;
-  const double t34 = 0.00536544 * t24 - 0.0091675228 * t22;
-  const double t35 = -0.00536544 * t22;
+  const double t23 = qd[3] + t2;
+  const double t24 = s4 * t1 - c4 * qd[1];
+  const double t25 = c4 * t1 + qd[1] * s4;
+  const double t26 = qd[3] * t1 - qdd[1];
+  const double t27 = qd[1] * qd[3] + t4;
+  const double t28 = qdd[3] + t5;
+  const double t29 = c4 * t26 + s4 * t27;
+  const double t30 = c4 * t27 - s4 * t26;
+  const double t31 = c4 * t18 + s4 * t19;
+  const double t32 = 0.0088675228 * t24;
+  const double t33 = 0.00536544 * t25 - 0.0091675228 * t23;
+  const double t34 = -0.00536544 * t23;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t36 = qd[4] + t24;
-  const double t37 = c5 * t23 - s5 * t22;
-  const double t38 = c5 * t22 + s5 * t23;
-  const double t39 = t28 - qd[4] * t22;
-  const double t40 = -(qd[4] * t23 + t27);
-  const double t41 = qdd[4] + t29;
-  const double t42 = c5 * t39 + s5 * t40;
-  const double t43 = s5 * t39 - c5 * t40;
-  const double t44 = 0.215274 * t37;
-  const double t45 = 0.215274 * t36;
-  const double t46 = -(t36 * t45 + t37 * t44);
-  const double t47 = 0.215274 * t41 + t38 * t44;
-  const double t48 = 0.1024855356 * t37;
-  const double t49 = 0.1026855356 * t36 - 0.000106974 * t38;
-  const double t50 = -0.000106974 * t36;
+  const double t35 = qd[4] + t25;
+  const double t36 = c5 * t24 - s5 * t23;
+  const double t37 = c5 * t23 + s5 * t24;
+  const double t38 = t29 - qd[4] * t23;
+  const double t39 = -(qd[4] * t24 + t28);
+  const double t40 = qdd[4] + t30;
+  const double t41 = c5 * t38 + s5 * t39;
+  const double t42 = s5 * t38 - c5 * t39;
+  const double t43 = 0.215274 * (t36 * t37 + t40);
+  const double t44 = -(0.215274 * (t35 * t35 + t36 * t36));
+  const double t45 = 0.1024855356 * t36;
+  const double t46 = 0.1026855356 * t35 - 0.000106974 * t37;
+  const double t47 = -0.000106974 * t35;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t51 = 3e-04 * (qd[5] + t38);
-  const double t52 = 3e-04 * (qdd[5] + t43);
+  const double t48 = 3e-04 * (qd[5] + t37);
+  const double t49 = 3e-04 * (qdd[5] + t42);
   // ---- link 5, backward, V.9-V.11 ----
-  const double t53 = 0.1024855356 * t42 + t36 * t50 + t36 * t51 - 0.215274 * (c4 * t16 - s4 * t15) - t38 * t49;
-  const double t54 = 0.1026855356 * t41 + 0.215274 * (c5 * t30 - s5 * t17) + t38 * t48 - 0.000106974 * t43 - t37 * t50 - t37 * t51;
-  const double t55 = t37 * t49 + t52 - 0.000106974 * t41 - t36 * t48;
+  const double t50 = 0.1024855356 * t41 + t35 * t47 + t35 * t48 - 0.215274 * (c4 * t19 - s4 * t18) - t37 * t46;
+  const double t51 = 0.1026855356 * t40 + 0.215274 * (c5 * t31 - s5 * t20) + t37 * t45 - 0.000106974 * t42 - t36 * t47 - t36 * t48;
+  const double t52 = t36 * t46 + t49 - 0.000106974 * t40 - t35 * t45;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t56 = 0.022662 * t27 + c5 * t47 + s5 * t46 + t24 * t31;
-  const double t57 = t22 * t32 + t38 * t45 - 0.215274 * t42 - t23 * t31;
-  const double t58 = 0.0088675228 * t28 + c5 * t53 + s5 * t55 - 0.022662 * t17 - t22 * t35 - t24 * t34;
-  const double t59 = 0.00536544 * t29 + s5 * t53 + t24 * t33 - 0.0091675228 * t27 - 0.022662 * t30 - c5 * t55 - t23 * t35;
-  const double t60 = t22 * t33 + t23 * t34 + t54 - 0.00536544 * t27;
+  const double t53 = c5 * t43 + s5 * t44 - 0.022662 * (t24 * t25 - t28);
+  const double t54 = 0.022662 * (t23 * t23 + t24 * t24) + 0.215274 * (t35 * t37 - t41);
+  const double t55 = 0.0088675228 * t29 + c5 * t50 + s5 * t52 - 0.022662 * t20 - t23 * t34 - t25 * t33;
+  const double t56 = 0.00536544 * t30 + s5 * t50 + t25 * t32 - 0.0091675228 * t28 - 0.022662 * t31 - c5 * t52 - t24 * t34;
+  const double t57 = t23 * t32 + t24 * t33 + t51 - 0.00536544 * t28;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t61 = 6.47 * t16 + c4 * t57 + s4 * t56 + t19 * t2 - 2.839335 * qdd[1];
-  const double t62 = 6.47 * t17 + c5 * t46 + qd[1] * t18 - 0.022662 * t28 - s5 * t47 - t1 * t19 - t24 * t32;
-  tau[0] = ((2.839335 * t4 + s4 * t57 - 6.47 * t15 - c4 * t56 - t18 * t2) * s[2] + 2.839335 * t15 + t10 * t2 - 0.1337 * t62 - 4.2860367802 * t4 - c4 * t60 - qd[1] * t11 - qd[1] * t21 - s4 * t58 - t2 * t9) * s2 + 0.4889328644 * qdd[0] + 0.5 * qd[0] - (0.0026662223 * t5 + 0.1337 * t61 + qd[1] * t20 + qd[1] * t8 + t1 * t9 + t59 - t1 * t10) * c2;
-  tau[1] = 0.5 * qd[1] + 4.3047030025 * qdd[1] + s4 * t60 + s[2] * t61 + t2 * t20 + t2 * t8 - 2.839335 * t16 - c4 * t58 - t1 * t11 - t1 * t21;
-  tau[2] = 2.0 * qd[2] + t62;
-  tau[3] = 0.1 * qd[3] - t59;
-  tau[4] = 0.1 * qd[4] + t54;
-  tau[5] = 0.05 * qd[5] + t52;
+  const double t58 = 6.47 * t19 + c4 * t54 + s4 * t53 - 2.839335 * t10;
+  const double t59 = 6.47 * t20 + c5 * t44 - 0.022662 * (t23 * t25 + t29) - 2.839335 * t17 - s5 * t43;
+  tau[0] = 0.4889328644 * qdd[0] + 0.5 * qd[0] - ((2.839335 * t11 + 6.47 * t18 + c4 * t53 - s4 * t54) * s[2] + 0.1337 * t59 + 4.2860367802 * t4 + c4 * t57 + qd[1] * t15 + qd[1] * t22 + s4 * t55 + t13 * t2 - 2.839335 * t18 - t14 * t2) * s2 - (0.0026662223 * t5 + 0.1337 * t58 + qd[1] * t12 + qd[1] * t21 + t1 * t13 + t56 - t1 * t14) * c2;
+  tau[1] = 0.5 * qd[1] + 4.3047030025 * qdd[1] + s4 * t57 + s[2] * t58 + t12 * t2 + t2 * t21 - 2.839335 * t19 - c4 * t55 - t1 * t15 - t1 * t22;
+  tau[2] = 2.0 * qd[2] + t59;
+  tau[3] = 0.1 * qd[3] - t56;
+  tau[4] = 0.1 * qd[4] + t51;
+  tau[5] = 0.05 * qd[5] + t49;
 }
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 174 mul, 123 add, 0 div, 0 sin, 0 cos
+// ops: 160 mul, 121 add, 0 div, 0 sin, 0 cos
 extern "C" void stanford_improved_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)s;
   (void)c;
@@ -298,76 +289,73 @@ extern "C" void stanford_improved_newton_euler_tau_sc_f(const float s[6], const 
   const float t3 = -qd[0] * qd[1];
   const float t4 = c2 * t3 - qdd[0] * s2;
   const float t5 = c2 * qdd[0] + s2 * t3;
-  const float t6 = 0.154f * t1;
-  const float t7 = 0.154f * t2;
-  const float t8 = 4.288703f * t1;
-  const float t9 = -0.0576385f * t2;
-  const float t10 = 4.304703f * qd[1] + t9;
-  const float t11 = -0.0576385f * qd[1];
+  const float t6 = t2 * t2;
+  const float t7 = qd[1] * qd[1];
+  const float t8 = t1 * t1;
+  const float t9 = qd[1] * t2;
+  const float t10 = qdd[1] + t1 * t2;
+  const float t11 = t9 - t4;
+  const float t12 = 4.288703f * t1;
+  const float t13 = -0.0576385f * t2;
+  const float t14 = 4.304703f * qd[1] + t13;
+  const float t15 = -0.0576385f * qd[1];
   // ---- link 3, forward, V.1-V.8 ----
-  const float t12 = 0.0203f * t1;
-  const float t13 = 0.0203f * t2 + qd[1] * s[2];
-  const float t14 = s[2] * t1;
-  const float t15 = 2.0f * qd[2] * t1 + s[2] * t4 + t1 * t6 + t2 * t7 - t1 * t12 - t13 * t2;
-  const float t16 = 2.0f * qd[1] * qd[2] + qd[1] * t6 + qdd[1] * s[2] + t14 * t2 - 0.1337f * t5 - 9.80665f * s2 - qd[1] * t12;
-  const float t17 = 0.1337f * t4 + 9.80665f * c2 + qd[1] * t7 + qdd[2] - qd[1] * t13 - t1 * t14;
-  const float t18 = 2.839335f * qd[1];
-  const float t19 = -2.839335f * t1;
-  const float t20 = -0.0026662224f * t1;
-  const float t21 = -(0.0026662224f * t2 + t11);
+  const float t16 = t6 + t7 + t8;
+  const float t17 = t6 - t16;
+  const float t18 = 0.154f * (t6 + t8) + 2.0f * qd[2] * t1 - 0.0203f * (t16 - t7) - s[2] * t11;
+  const float t19 = 0.1337f * (qd[1] * t1 - t5) + 2.0f * qd[1] * qd[2] + s[2] * t10 - 9.80665f * s2;
+  const float t20 = 0.1337f * (t4 + t9) + 9.80665f * c2 + qdd[2] + s[2] * t17;
+  const float t21 = -0.0026662224f * t1;
+  const float t22 = -(0.0026662224f * t2 + t15);
   // ---- link 4, forward, V.1-V.8 ----
-  const float t22 = qd[3] + t2;
-  const float t23 = s4 * t1 - c4 * qd[1];
-  const float t24 = c4 * t1 + qd[1] * s4;
-  const float t25 = qd[3] * t1 - qdd[1];
-  const float t26 = qd[1] * qd[3] + t4;
-  const float t27 = qdd[3] + t5;
-  const float t28 = c4 * t25 + s4 * t26;
-  const float t29 = c4 * t26 - s4 * t25;
-  const float t30 = c4 * t15 + s4 * t16;
-  const float t31 = -0.022662f * t23;
-  const float t32 = 0.022662f * t22;
-  const float t33 = 0.008867523f * t23;
-  const float t34 = 0.00536544f * t24 - 0.009167523f * t22;
-  const float t35 = -0.00536544f * t22;
+  const float t23 = qd[3] + t2;
+  const float t24 = s4 * t1 - c4 * qd[1];
+  const float t25 = c4 * t1 + qd[1] * s4;
+  const float t26 = qd[3] * t1 - qdd[1];
+  const float t27 = qd[1] * qd[3] + t4;
+  const float t28 = qdd[3] + t5;
+  const float t29 = c4 * t26 + s4 * t27;
+  const float t30 = c4 * t27 - s4 * t26;
+  const float t31 = c4 * t18 + s4 * t19;
+  const float t32 = 0.008867523f * t24;
+  const float t33 = 0.00536544f * t25 - 0.009167523f * t23;
+  const float t34 = -0.00536544f * t23;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t36 = qd[4] + t24;
-  const float t37 = c5 * t23 - s5 * t22;
-  const float t38 = c5 * t22 + s5 * t23;
-  const float t39 = t28 - qd[4] * t22;
-  const float t40 = -(qd[4] * t23 + t27);
-  const float t41 = qdd[4] + t29;
-  const float t42 = c5 * t39 + s5 * t40;
-  const float t43 = s5 * t39 - c5 * t40;
-  const float t44 = 0.215274f * t37;
-  const float t45 = 0.215274f * t36;
-  const float t46 = -(t36 * t45 + t37 * t44);
-  const float t47 = 0.215274f * t41 + t38 * t44;
-  const float t48 = 0.10248554f * t37;
-  const float t49 = 0.10268553f * t36 - 0.000106974f * t38;
-  const float t50 = -0.000106974f * t36;
+  const float t35 = qd[4] + t25;
+  const float t36 = c5 * t24 - s5 * t23;
+  const float t37 = c5 * t23 + s5 * t24;
+  const float t38 = t29 - qd[4] * t23;
+  const float t39 = -(qd[4] * t24 + t28);
+  const float t40 = qdd[4] + t30;
+  const float t41 = c5 * t38 + s5 * t39;
+  const float t42 = s5 * t38 - c5 * t39;
+  const float t43 = 0.215274f * (t36 * t37 + t40);
+  const float t44 = -(0.215274f * (t35 * t35 + t36 * t36));
+  const float t45 = 0.10248554f * t36;
+  const float t46 = 0.10268553f * t35 - 0.000106974f * t37;
+  const float t47 = -0.000106974f * t35;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t51 = 3e-04f * (qd[5] + t38);
-  const float t52 = 3e-04f * (qdd[5] + t43);
+  const float t48 = 3e-04f * (qd[5] + t37);
+  const float t49 = 3e-04f * (qdd[5] + t42);
   // ---- link 5, backward, V.9-V.11 ----
-  const float t53 = 0.10248554f * t42 + t36 * t50 + t36 * t51 - 0.215274f * (c4 * t16 - s4 * t15) - t38 * t49;
-  const float t54 = 0.10268553f * t41 + 0.215274f * (c5 * t30 - s5 * t17) + t38 * t48 - 0.000106974f * t43 - t37 * t50 - t37 * t51;
-  const float t55 = t37 * t49 + t52 - 0.000106974f * t41 - t36 * t48;
+  const float t50 = 0.10248554f * t41 + t35 * t47 + t35 * t48 - 0.215274f * (c4 * t19 - s4 * t18) - t37 * t46;
+  const float t51 = 0.10268553f * t40 + 0.215274f * (c5 * t31 - s5 * t20) + t37 * t45 - 0.000106974f * t42 - t36 * t47 - t36 * t48;
+  const float t52 = t36 * t46 + t49 - 0.000106974f * t40 - t35 * t45;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t56 = 0.022662f * t27 + c5 * t47 + s5 * t46 + t24 * t31;
-  const float t57 = t22 * t32 + t38 * t45 - 0.215274f * t42 - t23 * t31;
-  const float t58 = 0.008867523f * t28 + c5 * t53 + s5 * t55 - 0.022662f * t17 - t22 * t35 - t24 * t34;
-  const float t59 = 0.00536544f * t29 + s5 * t53 + t24 * t33 - 0.009167523f * t27 - 0.022662f * t30 - c5 * t55 - t23 * t35;
-  const float t60 = t22 * t33 + t23 * t34 + t54 - 0.00536544f * t27;
+  const float t53 = c5 * t43 + s5 * t44 - 0.022662f * (t24 * t25 - t28);
+  const float t54 = 0.022662f * (t23 * t23 + t24 * t24) + 0.215274f * (t35 * t37 - t41);
+  const float t55 = 0.008867523f * t29 + c5 * t50 + s5 * t52 - 0.022662f * t20 - t23 * t34 - t25 * t33;
+  const float t56 = 0.00536544f * t30 + s5 * t50 + t25 * t32 - 0.009167523f * t28 - 0.022662f * t31 - c5 * t52 - t24 * t34;
+  const float t57 = t23 * t32 + t24 * t33 + t51 - 0.00536544f * t28;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t61 = 6.47f * t16 + c4 * t57 + s4 * t56 + t19 * t2 - 2.839335f * qdd[1];
-  const float t62 = 6.47f * t17 + c5 * t46 + qd[1] * t18 - 0.022662f * t28 - s5 * t47 - t1 * t19 - t24 * t32;
-  tau[0] = ((2.839335f * t4 + s4 * t57 - 6.47f * t15 - c4 * t56 - t18 * t2) * s[2] + 2.839335f * t15 + t10 * t2 - 0.1337f * t62 - 4.286037f * t4 - c4 * t60 - qd[1] * t11 - qd[1] * t21 - s4 * t58 - t2 * t9) * s2 + 0.48893288f * qdd[0] + 0.5f * qd[0] - (0.0026662224f * t5 + 0.1337f * t61 + qd[1] * t20 + qd[1] * t8 + t1 * t9 + t59 - t1 * t10) * c2;
-  tau[1] = 0.5f * qd[1] + 4.304703f * qdd[1] + s4 * t60 + s[2] * t61 + t2 * t20 + t2 * t8 - 2.839335f * t16 - c4 * t58 - t1 * t11 - t1 * t21;
-  tau[2] = 2.0f * qd[2] + t62;
-  tau[3] = 0.1f * qd[3] - t59;
-  tau[4] = 0.1f * qd[4] + t54;
-  tau[5] = 0.05f * qd[5] + t52;
+  const float t58 = 6.47f * t19 + c4 * t54 + s4 * t53 - 2.839335f * t10;
+  const float t59 = 6.47f * t20 + c5 * t44 - 0.022662f * (t23 * t25 + t29) - 2.839335f * t17 - s5 * t43;
+  tau[0] = 0.48893288f * qdd[0] + 0.5f * qd[0] - ((2.839335f * t11 + 6.47f * t18 + c4 * t53 - s4 * t54) * s[2] + 0.1337f * t59 + 4.286037f * t4 + c4 * t57 + qd[1] * t15 + qd[1] * t22 + s4 * t55 + t13 * t2 - 2.839335f * t18 - t14 * t2) * s2 - (0.0026662224f * t5 + 0.1337f * t58 + qd[1] * t12 + qd[1] * t21 + t1 * t13 + t56 - t1 * t14) * c2;
+  tau[1] = 0.5f * qd[1] + 4.304703f * qdd[1] + s4 * t57 + s[2] * t58 + t12 * t2 + t2 * t21 - 2.839335f * t19 - c4 * t55 - t1 * t15 - t1 * t22;
+  tau[2] = 2.0f * qd[2] + t59;
+  tau[3] = 0.1f * qd[3] - t56;
+  tau[4] = 0.1f * qd[4] + t51;
+  tau[5] = 0.05f * qd[5] + t49;
 }
 
 

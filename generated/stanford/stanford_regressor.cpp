@@ -2,14 +2,14 @@
 // source       robots/stanford.toml  sha256 21dd47eedd6fed81b4864cfe284a9a7a6e0505a7349b9a09ef2d610cf4bd8b71
 // formulation  regressor Y and base parameters: runtime/include/dyngen/regressor.hpp, base_parameters.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          541 mul, 360 add, 0 div, 4 sin, 4 cos
+// ops          515 mul, 360 add, 0 div, 4 sin, 4 cos
 // regenerate   dyngen generate robots/stanford.toml
 #include "stanford_dynamics.h"
 
 #include <cmath>
 
 // Y(q, qd, qdd), 6 x 84 row-major: tau = Y pi, pi as stanford_parameters orders it
-// ops: 541 mul, 360 add, 0 div, 4 sin, 4 cos
+// ops: 515 mul, 360 add, 0 div, 4 sin, 4 cos
 extern "C" void stanford_regressor(const double q[6], const double qd[6], const double qdd[6], double Y[504]) {
   (void)q;
   (void)qd;
@@ -40,354 +40,344 @@ extern "C" void stanford_regressor(const double q[6], const double qd[6], const 
   const double t3 = -qd[0] * qd[1];
   const double t4 = c2 * t3 - qdd[0] * s2;
   const double t5 = c2 * qdd[0] + s2 * t3;
-  const double t6 = 0.154 * t1;
-  const double t7 = 0.154 * t2;
-  const double t8 = -(t1 * t6 + t2 * t7);
-  const double t9 = qd[1] * t6 - 0.154 * t5 - 9.80665 * s2;
-  const double t10 = 0.154 * t4 + 9.80665 * c2 + qd[1] * t7;
+  const double t6 = t2 * t2;
+  const double t7 = qd[1] * qd[1];
+  const double t8 = t1 * t1;
+  const double t9 = t6 + t7 + t8;
+  const double t10 = qd[1] * t1;
+  const double t11 = t10 + t5;
+  const double t12 = t1 * t2;
+  const double t13 = t12 - qdd[1];
+  const double t14 = t10 - t5;
+  const double t15 = qd[1] * t2;
+  const double t16 = t15 + t4;
+  const double t17 = qdd[1] + t12;
+  const double t18 = t15 - t4;
+  const double t19 = 0.154 * t14;
+  const double t20 = 0.154 * (t7 - t9);
+  const double t21 = 0.154 * t16;
+  const double t22 = t19 - 9.80665 * s2;
+  const double t23 = 9.80665 * c2 + t21;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t11 = 0.0203 * t1;
-  const double t12 = 0.0203 * t2 + q[2] * qd[1];
-  const double t13 = q[2] * t1;
-  const double t14 = 2.0 * qd[2] * t1 + q[2] * t4 - t1 * t11 - t12 * t2 - t8;
-  const double t15 = 0.0203 * t5 + 2.0 * qd[1] * qd[2] + q[2] * qdd[1] + t13 * t2 + t9 - qd[1] * t11;
-  const double t16 = qdd[2] + t10 - 0.0203 * t4 - qd[1] * t12 - t1 * t13;
+  const double t24 = t6 + t7 + t8;
+  const double t25 = t7 - t24;
+  const double t26 = t8 - t24;
+  const double t27 = t6 - t24;
+  const double t28 = -q[2] * t18;
+  const double t29 = q[2] * t17;
+  const double t30 = -0.0203 * t14;
+  const double t31 = -0.0203 * t16;
+  const double t32 = 0.0203 * t25 + 2.0 * qd[2] * t1 + t28 - t20;
+  const double t33 = 2.0 * qd[1] * qd[2] + t22 + t29 + t30;
+  const double t34 = q[2] * t27 + qdd[2] + t23 + t31;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t17 = qd[3] + t2;
-  const double t18 = s4 * t1 - c4 * qd[1];
-  const double t19 = c4 * t1 + qd[1] * s4;
-  const double t20 = qd[3] * t1 - qdd[1];
-  const double t21 = qd[1] * qd[3] + t4;
-  const double t22 = qdd[3] + t5;
-  const double t23 = c4 * t20 + s4 * t21;
-  const double t24 = c4 * t21 - s4 * t20;
-  const double t25 = c4 * t14 + s4 * t15;
-  const double t26 = c4 * t15 - s4 * t14;
+  const double t35 = qd[3] + t2;
+  const double t36 = s4 * t1 - c4 * qd[1];
+  const double t37 = c4 * t1 + qd[1] * s4;
+  const double t38 = qd[3] * t1 - qdd[1];
+  const double t39 = qd[1] * qd[3] + t4;
+  const double t40 = qdd[3] + t5;
+  const double t41 = c4 * t38 + s4 * t39;
+  const double t42 = c4 * t39 - s4 * t38;
+  const double t43 = t37 * t37;
+  const double t44 = t35 * t35;
+  const double t45 = t36 * t36;
+  const double t46 = t43 + t44 + t45;
+  const double t47 = t45 - t46;
+  const double t48 = -t35 * t36;
+  const double t49 = t42 + t48;
+  const double t50 = t36 * t37;
+  const double t51 = t40 + t50;
+  const double t52 = t48 - t42;
+  const double t53 = t44 - t46;
+  const double t54 = -t35 * t37;
+  const double t55 = t41 + t54;
+  const double t56 = t50 - t40;
+  const double t57 = t54 - t41;
+  const double t58 = t43 - t46;
+  const double t59 = c4 * t32 + s4 * t33;
+  const double t60 = c4 * t33 - s4 * t32;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t27 = qd[4] + t19;
-  const double t28 = c5 * t18 - s5 * t17;
-  const double t29 = c5 * t17 + s5 * t18;
-  const double t30 = t23 - qd[4] * t17;
-  const double t31 = -(qd[4] * t18 + t22);
-  const double t32 = qdd[4] + t24;
-  const double t33 = c5 * t30 + s5 * t31;
-  const double t34 = s5 * t30 - c5 * t31;
-  const double t35 = c5 * t25 - s5 * t16;
-  const double t36 = c5 * t16 + s5 * t25;
+  const double t61 = qd[4] + t37;
+  const double t62 = c5 * t36 - s5 * t35;
+  const double t63 = c5 * t35 + s5 * t36;
+  const double t64 = t41 - qd[4] * t35;
+  const double t65 = -(qd[4] * t36 + t40);
+  const double t66 = qdd[4] + t42;
+  const double t67 = c5 * t64 + s5 * t65;
+  const double t68 = s5 * t64 - c5 * t65;
+  const double t69 = t63 * t63;
+  const double t70 = t61 * t61;
+  const double t71 = t62 * t62;
+  const double t72 = t69 + t70 + t71;
+  const double t73 = t71 - t72;
+  const double t74 = t61 * t62;
+  const double t75 = t68 + t74;
+  const double t76 = t62 * t63;
+  const double t77 = t76 - t66;
+  const double t78 = t74 - t68;
+  const double t79 = t70 - t72;
+  const double t80 = t61 * t63;
+  const double t81 = t67 + t80;
+  const double t82 = t66 + t76;
+  const double t83 = t80 - t67;
+  const double t84 = t69 - t72;
+  const double t85 = c5 * t59 - s5 * t34;
+  const double t86 = c5 * t34 + s5 * t59;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t37 = qd[5] + t29;
-  const double t38 = c6 * t28 + s6 * t27;
-  const double t39 = c6 * t27 - s6 * t28;
-  const double t40 = qd[5] * t27 + t33;
-  const double t41 = t32 - qd[5] * t28;
-  const double t42 = qdd[5] + t34;
-  const double t43 = c6 * t40 + s6 * t41;
-  const double t44 = c6 * t41 - s6 * t40;
-  const double t45 = 0.263 * t38;
-  const double t46 = 0.263 * t39;
-  const double t47 = 0.263 * t44 + c6 * t35 + s6 * t26 + t37 * t45;
-  const double t48 = c6 * t26 + t37 * t46 - 0.263 * t43 - s6 * t35;
-  const double t49 = t36 - t38 * t45 - t39 * t46;
-  // ---- link 2, forward, V.1-V.8 ----
-  const double t50 = t1 * t2;
-  const double t51 = -qd[1] * t1;
-  const double t52 = t2 * t2;
-  const double t53 = -qd[1] * qd[1];
-  const double t54 = t53 - t52;
-  const double t55 = t5 - t51;
-  const double t56 = t50 - qdd[1];
+  const double t87 = qd[5] + t63;
+  const double t88 = c6 * t62 + s6 * t61;
+  const double t89 = c6 * t61 - s6 * t62;
+  const double t90 = qd[5] * t61 + t67;
+  const double t91 = t66 - qd[5] * t62;
+  const double t92 = qdd[5] + t68;
+  const double t93 = c6 * t90 + s6 * t91;
+  const double t94 = c6 * t91 - s6 * t90;
+  const double t95 = t87 * t87;
+  const double t96 = t89 * t89;
+  const double t97 = t88 * t88;
+  const double t98 = t95 + t96 + t97;
+  const double t99 = t97 - t98;
+  const double t100 = t88 * t89;
+  const double t101 = t100 + t92;
+  const double t102 = t87 * t88;
+  const double t103 = t102 - t94;
+  const double t104 = t100 - t92;
+  const double t105 = t96 - t98;
+  const double t106 = t87 * t89;
+  const double t107 = t106 + t93;
+  const double t108 = t102 + t94;
+  const double t109 = t106 - t93;
+  const double t110 = t95 - t98;
+  const double t111 = 0.263 * t108;
+  const double t112 = 0.263 * t109;
+  const double t113 = c6 * t85 + s6 * t60 + t111;
+  const double t114 = c6 * t60 + t112 - s6 * t85;
+  const double t115 = 0.263 * t110 + t86;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t57 = 0.154 * t54;
-  const double t58 = 0.154 * t56;
-  // ---- link 2, forward, V.1-V.8 ----
-  const double t59 = -qd[1] * t2;
-  const double t60 = t1 * t1;
-  const double t61 = -(t5 + t51);
-  const double t62 = t4 - t59;
+  const double t116 = 0.154 * t13;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t63 = 0.154 * t61;
-  const double t64 = 0.154 * t62;
+  const double t117 = 0.154 * t17;
+  // ---- link 1, backward, V.9-V.11 ----
+  const double t118 = c2 * t10;
+  const double t119 = s2 * t4 + t118;
+  // ---- link 1, backward, V.9-V.11 ----
+  const double t120 = (t7 - t8) * c2 - s2 * t13;
   // ---- link 2, forward, V.1-V.8 ----
-  const double t65 = t53 - t60;
-  const double t66 = qdd[1] + t50;
-  const double t67 = -(t4 + t59);
+  const double t121 = t6 - t8;
+  // ---- link 1, backward, V.9-V.11 ----
+  const double t122 = c2 * t18 + s2 * t11;
+  // ---- link 1, backward, V.9-V.11 ----
+  const double t123 = -s2 * t15;
+  const double t124 = t123 - t118;
+  // ---- link 1, backward, V.9-V.11 ----
+  const double t125 = -((t6 - t7) * s2 + c2 * t17);
+  // ---- link 1, backward, V.9-V.11 ----
+  const double t126 = -(c2 * t5 + t123);
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t127 = 0.0203 * t34;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t68 = 0.154 * t66;
-  const double t69 = 0.154 * t65;
-  // ---- link 1, backward, V.9-V.11 ----
-  const double t70 = -c2 * t51;
-  const double t71 = s2 * t4 + t70;
-  // ---- link 1, backward, V.9-V.11 ----
-  const double t72 = -((t53 + t60) * c2 + s2 * t56);
-  // ---- link 2, forward, V.1-V.8 ----
-  const double t73 = t52 - t60;
-  // ---- link 1, backward, V.9-V.11 ----
-  const double t74 = c2 * t67 + s2 * t55;
-  // ---- link 1, backward, V.9-V.11 ----
-  const double t75 = s2 * t59;
-  const double t76 = t75 - t70;
-  // ---- link 1, backward, V.9-V.11 ----
-  const double t77 = -((t52 + t53) * s2 + c2 * t66);
-  // ---- link 1, backward, V.9-V.11 ----
-  const double t78 = -(c2 * t5 + t75);
+  const double t128 = 0.154 * t34;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t79 = 0.0203 * t16;
-  // ---- link 2, backward, V.9-V.11 ----
-  const double t80 = 0.154 * t16;
+  const double t129 = -s4 * t60;
+  const double t130 = c4 * t59 + t129;
+  const double t131 = c4 * t60;
+  const double t132 = s4 * t59 + t131;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t81 = -s4 * t26;
-  const double t82 = c4 * t25 + t81;
-  const double t83 = c4 * t26;
-  const double t84 = s4 * t25 + t83;
+  const double t133 = -s4 * t51;
+  const double t134 = c4 * t51;
+  const double t135 = s4 * t47 + t134;
+  const double t136 = s4 * t34;
+  const double t137 = -c4 * t34;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t138 = c4 * t55 + s4 * t52;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t139 = c4 * t56;
+  const double t140 = s4 * t56;
+  const double t141 = c4 * t58 + t140;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t142 = s4 * t48;
+  const double t143 = -c4 * t48;
+  // ---- link 1, backward, V.9-V.11 ----
+  const double t144 = c2 * t50;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t85 = t18 * t19;
-  const double t86 = t17 * t18;
-  const double t87 = t19 * t19;
-  const double t88 = -t17 * t17;
-  const double t89 = t88 - t87;
-  const double t90 = t24 - t86;
-  const double t91 = t22 + t85;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t92 = -s4 * t91;
-  const double t93 = c4 * t91;
-  const double t94 = s4 * t89 + t93;
-  const double t95 = s4 * t16;
-  const double t96 = -c4 * t16;
+  const double t145 = t45 - t44;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t97 = t17 * t19;
-  const double t98 = t18 * t18;
-  const double t99 = -(t87 + t98);
-  const double t100 = -(t24 + t86);
-  const double t101 = t23 - t97;
+  const double t146 = t43 - t45;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t102 = c4 * t101 + s4 * t100;
+  const double t147 = -c4 * t54;
+  const double t148 = -s4 * t54;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t103 = t88 - t98;
-  const double t104 = t85 - t22;
-  const double t105 = -(t23 + t97);
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t106 = c4 * t104;
-  const double t107 = s4 * t104;
-  const double t108 = c4 * t103 + t107;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t109 = -s4 * t86;
-  const double t110 = c4 * t86;
-  // ---- link 1, backward, V.9-V.11 ----
-  const double t111 = c2 * t85;
-  // ---- link 4, forward, V.1-V.8 ----
-  const double t112 = t88 + t98;
-  // ---- link 4, forward, V.1-V.8 ----
-  const double t113 = t87 - t98;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t114 = c4 * t97;
-  const double t115 = s4 * t97;
-  // ---- link 4, forward, V.1-V.8 ----
-  const double t116 = -(t87 + t88);
+  const double t149 = t44 - t43;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t117 = c5 * t35 + s5 * t36;
-  const double t118 = s5 * t35 - c5 * t36;
+  const double t150 = c5 * t85 + s5 * t86;
+  const double t151 = s5 * t85 - c5 * t86;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t119 = s4 * t117 + t83;
+  const double t152 = s4 * t150 + t131;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t153 = s5 * t77;
+  const double t154 = c5 * t73 + t153;
+  const double t155 = -c5 * t77;
+  const double t156 = s5 * t73 + t155;
+  const double t157 = s5 * t60;
+  const double t158 = -c5 * t60;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t159 = c4 * t75 + s4 * t154;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t160 = c5 * t78 + s5 * t81;
+  const double t161 = s5 * t78 - c5 * t81;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t162 = c4 * t79 + s4 * t160;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t163 = c5 * t82;
+  const double t164 = s5 * t84 + t163;
+  const double t165 = s5 * t82;
+  const double t166 = t165 - c5 * t84;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t167 = c4 * t83 + s4 * t164;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t168 = -s5 * t74;
+  const double t169 = c5 * t67 + t168;
+  const double t170 = c5 * t74;
+  const double t171 = s5 * t67 + t170;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t172 = -s4 * t76;
+  const double t173 = c4 * t76;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t120 = t28 * t29;
-  const double t121 = -t27 * t28;
-  const double t122 = t29 * t29;
-  const double t123 = -t27 * t27;
-  const double t124 = t123 - t122;
-  const double t125 = t34 - t121;
-  const double t126 = t120 - t32;
+  const double t174 = t71 - t70;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t127 = s5 * t126;
-  const double t128 = c5 * t124 + t127;
-  const double t129 = -c5 * t126;
-  const double t130 = s5 * t124 + t129;
-  const double t131 = s5 * t26;
-  const double t132 = -c5 * t26;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t133 = c4 * t125 + s4 * t128;
+  const double t175 = s5 * t174 + t155;
+  const double t176 = -(c5 * t174 + t153);
   // ---- link 5, forward, V.1-V.8 ----
-  const double t134 = -t27 * t29;
-  const double t135 = t28 * t28;
-  const double t136 = -(t122 + t135);
-  const double t137 = -(t121 + t34);
-  const double t138 = t33 - t134;
+  const double t177 = t69 - t71;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t139 = c5 * t137 + s5 * t138;
-  const double t140 = s5 * t137 - c5 * t138;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t141 = c4 * t136 + s4 * t139;
+  const double t178 = c5 * t75 - s5 * t83;
+  const double t179 = c5 * t83 + s5 * t75;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t180 = -c5 * t80;
+  const double t181 = t180 - t168;
+  const double t182 = -s5 * t80;
+  const double t183 = t182 - t170;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t142 = t123 - t135;
-  const double t143 = t120 + t32;
-  const double t144 = -(t134 + t33);
+  const double t184 = t70 - t69;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t145 = c5 * t143;
-  const double t146 = s5 * t142 + t145;
-  const double t147 = s5 * t143;
-  const double t148 = t147 - c5 * t142;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t149 = c4 * t144 + s4 * t146;
+  const double t185 = c5 * t184 + t165;
+  const double t186 = s5 * t184 - t163;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t150 = s5 * t121;
-  const double t151 = c5 * t33 + t150;
-  const double t152 = -c5 * t121;
-  const double t153 = s5 * t33 + t152;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t154 = -s4 * t120;
-  const double t155 = c4 * t120;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t156 = t123 + t135;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t157 = s5 * t156 + t129;
-  const double t158 = -(c5 * t156 + t127);
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t159 = t122 - t135;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t160 = c5 * t125 - s5 * t144;
-  const double t161 = c5 * t144 + s5 * t125;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t162 = c5 * t134;
-  const double t163 = t162 - t150;
-  const double t164 = s5 * t134;
-  const double t165 = t164 - t152;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t166 = -(t122 + t123);
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t167 = c5 * t166 + t147;
-  const double t168 = s5 * t166 - t145;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t169 = s5 * t34 - t162;
-  const double t170 = -(c5 * t34 + t164);
+  const double t187 = s5 * t68 - t180;
+  const double t188 = -(c5 * t68 + t182);
   // ---- link 6, backward, V.9-V.11 ----
-  const double t171 = 0.263 * t47;
-  const double t172 = 0.263 * t48;
+  const double t189 = 0.263 * t113;
+  const double t190 = 0.263 * t114;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t173 = c6 * t47 - s6 * t48;
-  const double t174 = c6 * t48 + s6 * t47;
-  const double t175 = -(c6 * t172 + s6 * t171);
-  const double t176 = c6 * t171 - s6 * t172;
+  const double t191 = c6 * t113 - s6 * t114;
+  const double t192 = c6 * t114 + s6 * t113;
+  const double t193 = -(c6 * t190 + s6 * t189);
+  const double t194 = c6 * t189 - s6 * t190;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t177 = c5 * t173 + s5 * t49;
-  const double t178 = s5 * t173 - c5 * t49;
-  const double t179 = c5 * t175;
-  const double t180 = s5 * t175;
+  const double t195 = c5 * t191 + s5 * t115;
+  const double t196 = s5 * t191 - c5 * t115;
+  const double t197 = c5 * t193;
+  const double t198 = s5 * t193;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t181 = c4 * t174 + s4 * t177;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t182 = t37 * t38;
-  const double t183 = -t38 * t39;
-  const double t184 = t37 * t37;
-  const double t185 = -t39 * t39;
-  const double t186 = t185 - t184;
-  const double t187 = t42 - t183;
-  const double t188 = t182 - t44;
+  const double t199 = c4 * t192 + s4 * t195;
   // ---- link 6, backward, V.9-V.11 ----
-  const double t189 = 0.263 * t187;
-  const double t190 = 0.263 * t186 - t49;
+  const double t200 = 0.263 * t101;
+  const double t201 = 0.263 * t99 - t115;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t191 = -s6 * t187;
-  const double t192 = c6 * t186 + t191;
-  const double t193 = c6 * t187;
-  const double t194 = s6 * t186 + t193;
-  const double t195 = -(c6 * t189 + s6 * t190);
-  const double t196 = c6 * t190 - s6 * t189;
+  const double t202 = -s6 * t101;
+  const double t203 = c6 * t99 + t202;
+  const double t204 = c6 * t101;
+  const double t205 = s6 * t99 + t204;
+  const double t206 = -(c6 * t200 + s6 * t201);
+  const double t207 = c6 * t201 - s6 * t200;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t197 = c5 * t192 + s5 * t188;
-  const double t198 = s5 * t192 - c5 * t188;
-  const double t199 = c5 * t195 + s5 * t48;
-  const double t200 = s5 * t195 - c5 * t48;
+  const double t208 = c5 * t203 + s5 * t103;
+  const double t209 = s5 * t203 - c5 * t103;
+  const double t210 = c5 * t206 + s5 * t114;
+  const double t211 = s5 * t206 - c5 * t114;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t201 = c4 * t194 + s4 * t197;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t202 = -t37 * t39;
-  const double t203 = t38 * t38;
-  const double t204 = -(t184 + t203);
-  const double t205 = -(t183 + t42);
-  const double t206 = t43 - t202;
+  const double t212 = c4 * t205 + s4 * t208;
   // ---- link 6, backward, V.9-V.11 ----
-  const double t207 = 0.263 * t205;
-  const double t208 = t49 - 0.263 * t204;
+  const double t213 = 0.263 * t104;
+  const double t214 = t115 - 0.263 * t105;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t209 = c6 * t205;
-  const double t210 = t209 - s6 * t204;
-  const double t211 = s6 * t205;
-  const double t212 = c6 * t204 + t211;
-  const double t213 = c6 * t208 - s6 * t207;
-  const double t214 = c6 * t207 + s6 * t208;
+  const double t215 = c6 * t104;
+  const double t216 = t215 - s6 * t105;
+  const double t217 = s6 * t104;
+  const double t218 = c6 * t105 + t217;
+  const double t219 = c6 * t214 - s6 * t213;
+  const double t220 = c6 * t213 + s6 * t214;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t215 = c5 * t210 + s5 * t206;
-  const double t216 = s5 * t210 - c5 * t206;
-  const double t217 = c5 * t213 - s5 * t47;
-  const double t218 = c5 * t47 + s5 * t213;
+  const double t221 = c5 * t216 + s5 * t107;
+  const double t222 = s5 * t216 - c5 * t107;
+  const double t223 = c5 * t219 - s5 * t113;
+  const double t224 = c5 * t113 + s5 * t219;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t219 = c4 * t212 + s4 * t215;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t220 = t185 - t203;
-  const double t221 = t182 + t44;
-  const double t222 = -(t202 + t43);
+  const double t225 = c4 * t218 + s4 * t221;
   // ---- link 6, backward, V.9-V.11 ----
-  const double t223 = -(0.263 * t222 + t48);
-  const double t224 = 0.263 * t221 + t47;
+  const double t226 = -(t112 + t114);
+  const double t227 = t111 + t113;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t225 = c6 * t221 - s6 * t222;
-  const double t226 = c6 * t222 + s6 * t221;
-  const double t227 = c6 * t223 - s6 * t224;
-  const double t228 = c6 * t224 + s6 * t223;
+  const double t228 = c6 * t108 - s6 * t109;
+  const double t229 = c6 * t109 + s6 * t108;
+  const double t230 = c6 * t226 - s6 * t227;
+  const double t231 = c6 * t227 + s6 * t226;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t229 = c5 * t225 + s5 * t220;
-  const double t230 = s5 * t225 - c5 * t220;
-  const double t231 = c5 * t227;
-  const double t232 = s5 * t227;
+  const double t232 = c5 * t228 + s5 * t110;
+  const double t233 = s5 * t228 - c5 * t110;
+  const double t234 = c5 * t230;
+  const double t235 = s5 * t230;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t233 = c4 * t226 + s4 * t229;
+  const double t236 = c4 * t229 + s4 * t232;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t234 = -s6 * t182;
-  const double t235 = c6 * t43 + t234;
-  const double t236 = c6 * t182;
-  const double t237 = s6 * t43 + t236;
+  const double t237 = -s6 * t102;
+  const double t238 = c6 * t93 + t237;
+  const double t239 = c6 * t102;
+  const double t240 = s6 * t93 + t239;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t238 = s5 * t183;
-  const double t239 = c5 * t235 + t238;
-  const double t240 = -c5 * t183;
-  const double t241 = s5 * t235 + t240;
+  const double t241 = -s5 * t100;
+  const double t242 = c5 * t238 + t241;
+  const double t243 = c5 * t100;
+  const double t244 = s5 * t238 + t243;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t242 = t185 + t203;
+  const double t245 = t97 - t96;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t243 = -(c6 * t188 + s6 * t206);
-  const double t244 = c6 * t206 - s6 * t188;
+  const double t246 = -(c6 * t103 + s6 * t107);
+  const double t247 = c6 * t107 - s6 * t103;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t245 = c5 * t243 + s5 * t242;
-  const double t246 = s5 * t243 - c5 * t242;
+  const double t248 = c5 * t246 + s5 * t245;
+  const double t249 = s5 * t246 - c5 * t245;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t247 = t184 - t203;
+  const double t250 = t95 - t97;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t248 = t193 - s6 * t247;
-  const double t249 = c6 * t247 - t191;
+  const double t251 = t204 - s6 * t250;
+  const double t252 = c6 * t250 - t202;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t250 = c5 * t248 - s5 * t222;
-  const double t251 = c5 * t222 + s5 * t248;
+  const double t253 = c5 * t251 - s5 * t109;
+  const double t254 = c5 * t109 + s5 * t251;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t252 = c6 * t202;
-  const double t253 = t252 - s6 * t44;
-  const double t254 = s6 * t202;
-  const double t255 = c6 * t44 + t254;
+  const double t255 = -c6 * t106;
+  const double t256 = t255 - s6 * t94;
+  const double t257 = -s6 * t106;
+  const double t258 = c6 * t94 + t257;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t256 = c5 * t253 - t238;
-  const double t257 = s5 * t253 - t240;
+  const double t259 = c5 * t256 - t241;
+  const double t260 = s5 * t256 - t243;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t258 = -(t184 + t185);
+  const double t261 = t96 - t95;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t259 = c6 * t258 + t211;
-  const double t260 = s6 * t258 - t209;
+  const double t262 = c6 * t261 + t217;
+  const double t263 = s6 * t261 - t215;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t261 = c5 * t259 + s5 * t221;
-  const double t262 = s5 * t259 - c5 * t221;
+  const double t264 = c5 * t262 + s5 * t108;
+  const double t265 = s5 * t262 - c5 * t108;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t263 = -(t234 + t252);
-  const double t264 = -(t236 + t254);
+  const double t266 = -(t237 + t255);
+  const double t267 = -(t239 + t257);
   // ---- link 4, backward, V.9-V.11 ----
-  const double t265 = c5 * t263 + s5 * t42;
-  const double t266 = s5 * t263 - c5 * t42;
+  const double t268 = c5 * t266 + s5 * t92;
+  const double t269 = s5 * t266 - c5 * t92;
   Y[0] = 0.0;
   Y[1] = 0.0;
   Y[2] = 0.0;
@@ -402,72 +392,72 @@ extern "C" void stanford_regressor(const double q[6], const double qd[6], const 
   Y[11] = up1;
   Y[12] = down1;
   Y[13] = qdd[0];
-  Y[14] = -(0.154 * (c2 * t9 + s2 * t10));
-  Y[15] = -((t57 - t8) * c2 + s2 * t58);
-  Y[16] = -((t10 + t64) * s2 + (t63 + t9) * c2);
-  Y[17] = -((t69 - t8) * s2 + c2 * t68);
-  Y[18] = -t71;
-  Y[19] = -t72;
-  Y[20] = -t74;
-  Y[21] = -t76;
-  Y[22] = -t77;
-  Y[23] = -t78;
+  Y[14] = -(0.154 * (c2 * t22 + s2 * t23));
+  Y[15] = -((0.154 * (t8 - t9) - t20) * c2 + s2 * t116);
+  Y[16] = -((t19 + t22) * c2 + (t21 + t23) * s2);
+  Y[17] = -((0.154 * (t6 - t9) - t20) * s2 + c2 * t117);
+  Y[18] = -t119;
+  Y[19] = -t120;
+  Y[20] = -t122;
+  Y[21] = -t124;
+  Y[22] = -t125;
+  Y[23] = -t126;
   Y[24] = 0.0;
   Y[25] = 0.0;
   Y[26] = 0.0;
   Y[27] = 0.0;
-  Y[28] = -((q[2] * t14 + t80 - t79) * s2 + 0.1337 * c2 * t15);
-  Y[29] = ((t52 + t60) * q[2] + t16 + t64 - 0.0203 * t62) * s2 - (0.0203 * t61 - t15 - t63) * c2;
-  Y[30] = (0.0203 * t54 - t14 - t57) * c2 + (0.0203 * t56 + q[2] * t55 - t58) * s2;
-  Y[31] = (0.0203 * t65 + q[2] * t67 - t14 - t69) * s2 + (0.0203 * t66 - t68) * c2;
-  Y[32] = -t76;
-  Y[33] = t72;
-  Y[34] = t77;
-  Y[35] = -t71;
-  Y[36] = -t74;
-  Y[37] = -t78;
+  Y[28] = -((q[2] * t32 + t128 - t127) * s2 + 0.1337 * c2 * t33);
+  Y[29] = (t19 + t30 + t33) * c2 - (q[2] * t25 - t21 - t31 - t34) * s2;
+  Y[30] = (0.0203 * t13 + q[2] * t11 - t116) * s2 - (0.1337 * t26 + t32) * c2;
+  Y[31] = (0.0203 * t17 - t117) * c2 - (0.1337 * t27 + t28 + t32) * s2;
+  Y[32] = -t124;
+  Y[33] = t120;
+  Y[34] = t125;
+  Y[35] = -t119;
+  Y[36] = -t122;
+  Y[37] = -t126;
   Y[38] = 0.0;
   Y[39] = 0.0;
   Y[40] = 0.0;
   Y[41] = 0.0;
-  Y[42] = -((q[2] * t82 + t80 - t79) * s2 + 0.1337 * c2 * t84);
-  Y[43] = -(((c4 * t89 + t92) * q[2] + t96 - 0.1337 * t90) * s2 + (0.1337 * t94 - t26) * c2);
-  Y[44] = -(((c4 * t100 - s4 * t101) * q[2] - 0.1337 * t99 - t82) * s2 + 0.1337 * c2 * t102);
-  Y[45] = ((s4 * t103 - t106) * q[2] + 0.1337 * t105 - t95) * s2 - (0.1337 * t108 + t25) * c2;
-  Y[46] = -((s4 * t23 + t110) * s2 + t111);
-  Y[47] = -((c4 * t112 + t92) * s2 + c2 * t101);
-  Y[48] = (c4 * t105 - s4 * t90) * s2 - c2 * t113;
-  Y[49] = (t110 - t115) * s2 + c2 * t22;
-  Y[50] = c2 * t100 - (s4 * t116 + t106) * s2;
-  Y[51] = t111 - (c4 * t24 - t115) * s2;
+  Y[42] = -((q[2] * t130 + t128 - t127) * s2 + 0.1337 * c2 * t132);
+  Y[43] = -(((c4 * t47 + t133) * q[2] + t137 - 0.1337 * t49) * s2 + (0.1337 * t135 - t60) * c2);
+  Y[44] = -(((c4 * t52 - s4 * t55) * q[2] - 0.1337 * t53 - t130) * s2 + 0.1337 * c2 * t138);
+  Y[45] = ((s4 * t58 - t139) * q[2] + 0.1337 * t57 - t136) * s2 - (0.1337 * t141 + t59) * c2;
+  Y[46] = -((s4 * t41 + t143) * s2 + t144);
+  Y[47] = -((c4 * t145 + t133) * s2 + c2 * t55);
+  Y[48] = (c4 * t57 - s4 * t49) * s2 - c2 * t146;
+  Y[49] = (t143 - t148) * s2 + c2 * t40;
+  Y[50] = c2 * t52 - (s4 * t149 + t139) * s2;
+  Y[51] = t144 - (c4 * t42 - t148) * s2;
   Y[52] = 0.0;
   Y[53] = 0.0;
   Y[54] = 0.0;
   Y[55] = 0.0;
-  Y[56] = -(((c4 * t117 + t81) * q[2] - 0.1337 * t118) * s2 + 0.1337 * c2 * t119);
-  Y[57] = -(((c4 * t128 - s4 * t125) * q[2] + s4 * t131 - 0.1337 * t130 - c4 * t36) * s2 + (0.1337 * t133 + t132) * c2);
-  Y[58] = -(((c4 * t139 - s4 * t136) * q[2] - 0.1337 * t140 - s4 * t118) * s2 + (0.1337 * t141 + t117) * c2);
-  Y[59] = -(((c4 * t146 - s4 * t144) * q[2] + c4 * t35 + s4 * t132 - 0.1337 * t148) * s2 + (0.1337 * t149 - t131) * c2);
-  Y[60] = -((s4 * t151 + t155) * s2 + c2 * t153);
-  Y[61] = -((c4 * t138 + s4 * t157) * s2 + c2 * t158);
-  Y[62] = -((c4 * t159 + s4 * t160) * s2 + c2 * t161);
-  Y[63] = -((c4 * t32 + s4 * t163) * s2 + c2 * t165);
-  Y[64] = (c4 * t137 - s4 * t167) * s2 - c2 * t168;
-  Y[65] = -((s4 * t169 - t155) * s2 + c2 * t170);
+  Y[56] = -(((c4 * t150 + t129) * q[2] - 0.1337 * t151) * s2 + 0.1337 * c2 * t152);
+  Y[57] = -(((c4 * t154 - s4 * t75) * q[2] + s4 * t157 - 0.1337 * t156 - c4 * t86) * s2 + (0.1337 * t159 + t158) * c2);
+  Y[58] = -(((c4 * t160 - s4 * t79) * q[2] - 0.1337 * t161 - s4 * t151) * s2 + (0.1337 * t162 + t150) * c2);
+  Y[59] = -(((c4 * t164 - s4 * t83) * q[2] + c4 * t85 + s4 * t158 - 0.1337 * t166) * s2 + (0.1337 * t167 - t157) * c2);
+  Y[60] = -((s4 * t169 + t173) * s2 + c2 * t171);
+  Y[61] = -((c4 * t81 + s4 * t175) * s2 + c2 * t176);
+  Y[62] = -((c4 * t177 + s4 * t178) * s2 + c2 * t179);
+  Y[63] = -((c4 * t66 + s4 * t181) * s2 + c2 * t183);
+  Y[64] = (c4 * t78 - s4 * t185) * s2 - c2 * t186;
+  Y[65] = -((s4 * t187 - t173) * s2 + c2 * t188);
   Y[66] = 0.0;
   Y[67] = 0.0;
   Y[68] = 0.0;
   Y[69] = 0.0;
-  Y[70] = -(((c4 * t177 - s4 * t174) * q[2] + c4 * t176 + s4 * t179 - 0.1337 * t178) * s2 + (0.1337 * t181 + t180) * c2);
-  Y[71] = -(((c4 * t197 - s4 * t194) * q[2] + c4 * t196 + s4 * t199 - 0.1337 * t198) * s2 + (0.1337 * t201 + t200) * c2);
-  Y[72] = -(((c4 * t215 - s4 * t212) * q[2] + c4 * t214 + s4 * t217 - 0.1337 * t216) * s2 + (0.1337 * t219 + t218) * c2);
-  Y[73] = -(((c4 * t229 - s4 * t226) * q[2] + c4 * t228 + s4 * t231 - 0.1337 * t230) * s2 + (0.1337 * t233 + t232) * c2);
-  Y[74] = -((c4 * t237 + s4 * t239) * s2 + c2 * t241);
-  Y[75] = -((c4 * t244 + s4 * t245) * s2 + c2 * t246);
-  Y[76] = -((c4 * t249 + s4 * t250) * s2 + c2 * t251);
-  Y[77] = -((c4 * t255 + s4 * t256) * s2 + c2 * t257);
-  Y[78] = -((c4 * t260 + s4 * t261) * s2 + c2 * t262);
-  Y[79] = -((c4 * t264 + s4 * t265) * s2 + c2 * t266);
+  Y[70] = -(((c4 * t195 - s4 * t192) * q[2] + c4 * t194 + s4 * t197 - 0.1337 * t196) * s2 + (0.1337 * t199 + t198) * c2);
+  Y[71] = -(((c4 * t208 - s4 * t205) * q[2] + c4 * t207 + s4 * t210 - 0.1337 * t209) * s2 + (0.1337 * t212 + t211) * c2);
+  Y[72] = -(((c4 * t221 - s4 * t218) * q[2] + c4 * t220 + s4 * t223 - 0.1337 * t222) * s2 + (0.1337 * t225 + t224) * c2);
+  Y[73] = -(((c4 * t232 - s4 * t229) * q[2] + c4 * t231 + s4 * t234 - 0.1337 * t233) * s2 + (0.1337 * t236 + t235) * c2);
+  Y[74] = -((c4 * t240 + s4 * t242) * s2 + c2 * t244);
+  Y[75] = -((c4 * t247 + s4 * t248) * s2 + c2 * t249);
+  Y[76] = -((c4 * t252 + s4 * t253) * s2 + c2 * t254);
+  Y[77] = -((c4 * t258 + s4 * t259) * s2 + c2 * t260);
+  Y[78] = -((c4 * t263 + s4 * t264) * s2 + c2 * t265);
+  Y[79] = -((c4 * t267 + s4 * t268) * s2 + c2 * t269);
   Y[80] = 0.0;
   Y[81] = 0.0;
   Y[82] = 0.0;
@@ -487,71 +477,71 @@ extern "C" void stanford_regressor(const double q[6], const double qd[6], const 
   Y[96] = 0.0;
   Y[97] = 0.0;
   Y[98] = 0.0;
-  Y[99] = -t10;
+  Y[99] = -t23;
   Y[100] = 0.0;
-  Y[101] = t9;
-  Y[102] = t50;
-  Y[103] = t62;
-  Y[104] = t73;
+  Y[101] = t22;
+  Y[102] = t12;
+  Y[103] = t16;
+  Y[104] = t121;
   Y[105] = qdd[1];
-  Y[106] = -t61;
-  Y[107] = -t50;
+  Y[106] = -t14;
+  Y[107] = -t12;
   Y[108] = qd[1];
   Y[109] = up2;
   Y[110] = down2;
   Y[111] = qdd[1];
-  Y[112] = q[2] * t15;
-  Y[113] = -q[2] * t61;
-  Y[114] = q[2] * t54 - t16;
-  Y[115] = q[2] * t66 + t15;
+  Y[112] = q[2] * t33;
+  Y[113] = -q[2] * t14;
+  Y[114] = q[2] * t26 - t34;
+  Y[115] = t29 + t33;
   Y[116] = qdd[1];
-  Y[117] = -t62;
-  Y[118] = t61;
-  Y[119] = t50;
-  Y[120] = t73;
-  Y[121] = -t50;
+  Y[117] = -t16;
+  Y[118] = t14;
+  Y[119] = t12;
+  Y[120] = t121;
+  Y[121] = -t12;
   Y[122] = 0.0;
   Y[123] = 0.0;
   Y[124] = 0.0;
   Y[125] = 0.0;
-  Y[126] = q[2] * t84;
-  Y[127] = q[2] * t94 - t95;
-  Y[128] = q[2] * t102 - t84;
-  Y[129] = q[2] * t108 + t96;
-  Y[130] = -(c4 * t23 + t109);
-  Y[131] = s4 * t112 + t93;
-  Y[132] = -(c4 * t90 + s4 * t105);
-  Y[133] = t109 - t114;
-  Y[134] = t107 - c4 * t116;
-  Y[135] = s4 * t24 + t114;
+  Y[126] = q[2] * t132;
+  Y[127] = q[2] * t135 - t136;
+  Y[128] = q[2] * t138 - t132;
+  Y[129] = q[2] * t141 + t137;
+  Y[130] = -(c4 * t41 + t142);
+  Y[131] = s4 * t145 + t134;
+  Y[132] = -(c4 * t49 + s4 * t57);
+  Y[133] = t142 - t147;
+  Y[134] = t140 - c4 * t149;
+  Y[135] = s4 * t42 + t147;
   Y[136] = 0.0;
   Y[137] = 0.0;
   Y[138] = 0.0;
   Y[139] = 0.0;
-  Y[140] = q[2] * t119;
-  Y[141] = q[2] * t133 - c4 * t131 - s4 * t36;
-  Y[142] = c4 * t118 + q[2] * t141;
-  Y[143] = q[2] * t149 + s4 * t35 - c4 * t132;
-  Y[144] = -(c4 * t151 + t154);
-  Y[145] = s4 * t138 - c4 * t157;
-  Y[146] = s4 * t159 - c4 * t160;
-  Y[147] = s4 * t32 - c4 * t163;
-  Y[148] = -(c4 * t167 + s4 * t137);
-  Y[149] = t154 - c4 * t169;
+  Y[140] = q[2] * t152;
+  Y[141] = q[2] * t159 - c4 * t157 - s4 * t86;
+  Y[142] = c4 * t151 + q[2] * t162;
+  Y[143] = q[2] * t167 + s4 * t85 - c4 * t158;
+  Y[144] = -(c4 * t169 + t172);
+  Y[145] = s4 * t81 - c4 * t175;
+  Y[146] = s4 * t177 - c4 * t178;
+  Y[147] = s4 * t66 - c4 * t181;
+  Y[148] = -(c4 * t185 + s4 * t78);
+  Y[149] = t172 - c4 * t187;
   Y[150] = 0.0;
   Y[151] = 0.0;
   Y[152] = 0.0;
   Y[153] = 0.0;
-  Y[154] = q[2] * t181 + s4 * t176 - c4 * t179;
-  Y[155] = q[2] * t201 + s4 * t196 - c4 * t199;
-  Y[156] = q[2] * t219 + s4 * t214 - c4 * t217;
-  Y[157] = q[2] * t233 + s4 * t228 - c4 * t231;
-  Y[158] = s4 * t237 - c4 * t239;
-  Y[159] = s4 * t244 - c4 * t245;
-  Y[160] = s4 * t249 - c4 * t250;
-  Y[161] = s4 * t255 - c4 * t256;
-  Y[162] = s4 * t260 - c4 * t261;
-  Y[163] = s4 * t264 - c4 * t265;
+  Y[154] = q[2] * t199 + s4 * t194 - c4 * t197;
+  Y[155] = q[2] * t212 + s4 * t207 - c4 * t210;
+  Y[156] = q[2] * t225 + s4 * t220 - c4 * t223;
+  Y[157] = q[2] * t236 + s4 * t231 - c4 * t234;
+  Y[158] = s4 * t240 - c4 * t242;
+  Y[159] = s4 * t247 - c4 * t248;
+  Y[160] = s4 * t252 - c4 * t253;
+  Y[161] = s4 * t258 - c4 * t259;
+  Y[162] = s4 * t263 - c4 * t264;
+  Y[163] = s4 * t267 - c4 * t268;
   Y[164] = 0.0;
   Y[165] = 0.0;
   Y[166] = 0.0;
@@ -584,10 +574,10 @@ extern "C" void stanford_regressor(const double q[6], const double qd[6], const 
   Y[193] = 0.0;
   Y[194] = 0.0;
   Y[195] = 0.0;
-  Y[196] = t16;
-  Y[197] = -t62;
-  Y[198] = t56;
-  Y[199] = t65;
+  Y[196] = t34;
+  Y[197] = -t16;
+  Y[198] = t13;
+  Y[199] = t27;
   Y[200] = 0.0;
   Y[201] = 0.0;
   Y[202] = 0.0;
@@ -598,10 +588,10 @@ extern "C" void stanford_regressor(const double q[6], const double qd[6], const 
   Y[207] = up3;
   Y[208] = down3;
   Y[209] = qdd[2];
-  Y[210] = t16;
-  Y[211] = -t90;
-  Y[212] = -t99;
-  Y[213] = -t105;
+  Y[210] = t34;
+  Y[211] = -t49;
+  Y[212] = -t53;
+  Y[213] = -t57;
   Y[214] = 0.0;
   Y[215] = 0.0;
   Y[216] = 0.0;
@@ -612,10 +602,10 @@ extern "C" void stanford_regressor(const double q[6], const double qd[6], const 
   Y[221] = 0.0;
   Y[222] = 0.0;
   Y[223] = 0.0;
-  Y[224] = -t118;
-  Y[225] = -t130;
-  Y[226] = -t140;
-  Y[227] = -t148;
+  Y[224] = -t151;
+  Y[225] = -t156;
+  Y[226] = -t161;
+  Y[227] = -t166;
   Y[228] = 0.0;
   Y[229] = 0.0;
   Y[230] = 0.0;
@@ -626,10 +616,10 @@ extern "C" void stanford_regressor(const double q[6], const double qd[6], const 
   Y[235] = 0.0;
   Y[236] = 0.0;
   Y[237] = 0.0;
-  Y[238] = -t178;
-  Y[239] = -t198;
-  Y[240] = -t216;
-  Y[241] = -t230;
+  Y[238] = -t196;
+  Y[239] = -t209;
+  Y[240] = -t222;
+  Y[241] = -t233;
   Y[242] = 0.0;
   Y[243] = 0.0;
   Y[244] = 0.0;
@@ -683,43 +673,43 @@ extern "C" void stanford_regressor(const double q[6], const double qd[6], const 
   Y[292] = 0.0;
   Y[293] = 0.0;
   Y[294] = 0.0;
-  Y[295] = t26;
+  Y[295] = t60;
   Y[296] = 0.0;
-  Y[297] = -t25;
-  Y[298] = -t85;
-  Y[299] = -t101;
-  Y[300] = -t113;
-  Y[301] = t22;
-  Y[302] = t100;
-  Y[303] = t85;
+  Y[297] = -t59;
+  Y[298] = -t50;
+  Y[299] = -t55;
+  Y[300] = -t146;
+  Y[301] = t40;
+  Y[302] = t52;
+  Y[303] = t50;
   Y[304] = qd[3];
   Y[305] = up4;
   Y[306] = down4;
   Y[307] = qdd[3];
   Y[308] = 0.0;
-  Y[309] = -t132;
-  Y[310] = -t117;
-  Y[311] = t131;
-  Y[312] = -t153;
-  Y[313] = -t158;
-  Y[314] = -t161;
-  Y[315] = -t165;
-  Y[316] = -t168;
-  Y[317] = -t170;
+  Y[309] = -t158;
+  Y[310] = -t150;
+  Y[311] = t157;
+  Y[312] = -t171;
+  Y[313] = -t176;
+  Y[314] = -t179;
+  Y[315] = -t183;
+  Y[316] = -t186;
+  Y[317] = -t188;
   Y[318] = 0.0;
   Y[319] = 0.0;
   Y[320] = 0.0;
   Y[321] = 0.0;
-  Y[322] = -t180;
-  Y[323] = -t200;
-  Y[324] = -t218;
-  Y[325] = -t232;
-  Y[326] = -t241;
-  Y[327] = -t246;
-  Y[328] = -t251;
-  Y[329] = -t257;
-  Y[330] = -t262;
-  Y[331] = -t266;
+  Y[322] = -t198;
+  Y[323] = -t211;
+  Y[324] = -t224;
+  Y[325] = -t235;
+  Y[326] = -t244;
+  Y[327] = -t249;
+  Y[328] = -t254;
+  Y[329] = -t260;
+  Y[330] = -t265;
+  Y[331] = -t269;
   Y[332] = 0.0;
   Y[333] = 0.0;
   Y[334] = 0.0;
@@ -781,29 +771,29 @@ extern "C" void stanford_regressor(const double q[6], const double qd[6], const 
   Y[390] = 0.0;
   Y[391] = 0.0;
   Y[392] = 0.0;
-  Y[393] = -t36;
+  Y[393] = -t86;
   Y[394] = 0.0;
-  Y[395] = t35;
-  Y[396] = t120;
-  Y[397] = t138;
-  Y[398] = t159;
-  Y[399] = t32;
-  Y[400] = -t137;
-  Y[401] = -t120;
+  Y[395] = t85;
+  Y[396] = t76;
+  Y[397] = t81;
+  Y[398] = t177;
+  Y[399] = t66;
+  Y[400] = -t78;
+  Y[401] = -t76;
   Y[402] = qd[4];
   Y[403] = up5;
   Y[404] = down5;
   Y[405] = qdd[4];
-  Y[406] = t176;
-  Y[407] = t196;
-  Y[408] = t214;
-  Y[409] = t228;
-  Y[410] = t237;
-  Y[411] = t244;
-  Y[412] = t249;
-  Y[413] = t255;
-  Y[414] = t260;
-  Y[415] = t264;
+  Y[406] = t194;
+  Y[407] = t207;
+  Y[408] = t220;
+  Y[409] = t231;
+  Y[410] = t240;
+  Y[411] = t247;
+  Y[412] = t252;
+  Y[413] = t258;
+  Y[414] = t263;
+  Y[415] = t267;
   Y[416] = 0.0;
   Y[417] = 0.0;
   Y[418] = 0.0;
@@ -879,15 +869,15 @@ extern "C" void stanford_regressor(const double q[6], const double qd[6], const 
   Y[488] = 0.0;
   Y[489] = 0.0;
   Y[490] = 0.0;
-  Y[491] = t48;
-  Y[492] = -t47;
+  Y[491] = t114;
+  Y[492] = -t113;
   Y[493] = 0.0;
-  Y[494] = t183;
-  Y[495] = t242;
-  Y[496] = -t222;
-  Y[497] = -t183;
-  Y[498] = t221;
-  Y[499] = t42;
+  Y[494] = -t100;
+  Y[495] = t245;
+  Y[496] = -t109;
+  Y[497] = t100;
+  Y[498] = t108;
+  Y[499] = t92;
   Y[500] = qd[5];
   Y[501] = up6;
   Y[502] = down6;
@@ -895,7 +885,7 @@ extern "C" void stanford_regressor(const double q[6], const double qd[6], const 
 }
 
 // Y(q, qd, qdd), 6 x 84 row-major: tau = Y pi, pi as stanford_parameters orders it
-// ops: 541 mul, 360 add, 0 div, 4 sin, 4 cos
+// ops: 515 mul, 360 add, 0 div, 4 sin, 4 cos
 extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const float qdd[6], float Y[504]) {
   (void)q;
   (void)qd;
@@ -926,354 +916,344 @@ extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const 
   const float t3 = -qd[0] * qd[1];
   const float t4 = c2 * t3 - qdd[0] * s2;
   const float t5 = c2 * qdd[0] + s2 * t3;
-  const float t6 = 0.154f * t1;
-  const float t7 = 0.154f * t2;
-  const float t8 = -(t1 * t6 + t2 * t7);
-  const float t9 = qd[1] * t6 - 0.154f * t5 - 9.80665f * s2;
-  const float t10 = 0.154f * t4 + 9.80665f * c2 + qd[1] * t7;
+  const float t6 = t2 * t2;
+  const float t7 = qd[1] * qd[1];
+  const float t8 = t1 * t1;
+  const float t9 = t6 + t7 + t8;
+  const float t10 = qd[1] * t1;
+  const float t11 = t10 + t5;
+  const float t12 = t1 * t2;
+  const float t13 = t12 - qdd[1];
+  const float t14 = t10 - t5;
+  const float t15 = qd[1] * t2;
+  const float t16 = t15 + t4;
+  const float t17 = qdd[1] + t12;
+  const float t18 = t15 - t4;
+  const float t19 = 0.154f * t14;
+  const float t20 = 0.154f * (t7 - t9);
+  const float t21 = 0.154f * t16;
+  const float t22 = t19 - 9.80665f * s2;
+  const float t23 = 9.80665f * c2 + t21;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t11 = 0.0203f * t1;
-  const float t12 = 0.0203f * t2 + q[2] * qd[1];
-  const float t13 = q[2] * t1;
-  const float t14 = 2.0f * qd[2] * t1 + q[2] * t4 - t1 * t11 - t12 * t2 - t8;
-  const float t15 = 0.0203f * t5 + 2.0f * qd[1] * qd[2] + q[2] * qdd[1] + t13 * t2 + t9 - qd[1] * t11;
-  const float t16 = qdd[2] + t10 - 0.0203f * t4 - qd[1] * t12 - t1 * t13;
+  const float t24 = t6 + t7 + t8;
+  const float t25 = t7 - t24;
+  const float t26 = t8 - t24;
+  const float t27 = t6 - t24;
+  const float t28 = -q[2] * t18;
+  const float t29 = q[2] * t17;
+  const float t30 = -0.0203f * t14;
+  const float t31 = -0.0203f * t16;
+  const float t32 = 0.0203f * t25 + 2.0f * qd[2] * t1 + t28 - t20;
+  const float t33 = 2.0f * qd[1] * qd[2] + t22 + t29 + t30;
+  const float t34 = q[2] * t27 + qdd[2] + t23 + t31;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t17 = qd[3] + t2;
-  const float t18 = s4 * t1 - c4 * qd[1];
-  const float t19 = c4 * t1 + qd[1] * s4;
-  const float t20 = qd[3] * t1 - qdd[1];
-  const float t21 = qd[1] * qd[3] + t4;
-  const float t22 = qdd[3] + t5;
-  const float t23 = c4 * t20 + s4 * t21;
-  const float t24 = c4 * t21 - s4 * t20;
-  const float t25 = c4 * t14 + s4 * t15;
-  const float t26 = c4 * t15 - s4 * t14;
+  const float t35 = qd[3] + t2;
+  const float t36 = s4 * t1 - c4 * qd[1];
+  const float t37 = c4 * t1 + qd[1] * s4;
+  const float t38 = qd[3] * t1 - qdd[1];
+  const float t39 = qd[1] * qd[3] + t4;
+  const float t40 = qdd[3] + t5;
+  const float t41 = c4 * t38 + s4 * t39;
+  const float t42 = c4 * t39 - s4 * t38;
+  const float t43 = t37 * t37;
+  const float t44 = t35 * t35;
+  const float t45 = t36 * t36;
+  const float t46 = t43 + t44 + t45;
+  const float t47 = t45 - t46;
+  const float t48 = -t35 * t36;
+  const float t49 = t42 + t48;
+  const float t50 = t36 * t37;
+  const float t51 = t40 + t50;
+  const float t52 = t48 - t42;
+  const float t53 = t44 - t46;
+  const float t54 = -t35 * t37;
+  const float t55 = t41 + t54;
+  const float t56 = t50 - t40;
+  const float t57 = t54 - t41;
+  const float t58 = t43 - t46;
+  const float t59 = c4 * t32 + s4 * t33;
+  const float t60 = c4 * t33 - s4 * t32;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t27 = qd[4] + t19;
-  const float t28 = c5 * t18 - s5 * t17;
-  const float t29 = c5 * t17 + s5 * t18;
-  const float t30 = t23 - qd[4] * t17;
-  const float t31 = -(qd[4] * t18 + t22);
-  const float t32 = qdd[4] + t24;
-  const float t33 = c5 * t30 + s5 * t31;
-  const float t34 = s5 * t30 - c5 * t31;
-  const float t35 = c5 * t25 - s5 * t16;
-  const float t36 = c5 * t16 + s5 * t25;
+  const float t61 = qd[4] + t37;
+  const float t62 = c5 * t36 - s5 * t35;
+  const float t63 = c5 * t35 + s5 * t36;
+  const float t64 = t41 - qd[4] * t35;
+  const float t65 = -(qd[4] * t36 + t40);
+  const float t66 = qdd[4] + t42;
+  const float t67 = c5 * t64 + s5 * t65;
+  const float t68 = s5 * t64 - c5 * t65;
+  const float t69 = t63 * t63;
+  const float t70 = t61 * t61;
+  const float t71 = t62 * t62;
+  const float t72 = t69 + t70 + t71;
+  const float t73 = t71 - t72;
+  const float t74 = t61 * t62;
+  const float t75 = t68 + t74;
+  const float t76 = t62 * t63;
+  const float t77 = t76 - t66;
+  const float t78 = t74 - t68;
+  const float t79 = t70 - t72;
+  const float t80 = t61 * t63;
+  const float t81 = t67 + t80;
+  const float t82 = t66 + t76;
+  const float t83 = t80 - t67;
+  const float t84 = t69 - t72;
+  const float t85 = c5 * t59 - s5 * t34;
+  const float t86 = c5 * t34 + s5 * t59;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t37 = qd[5] + t29;
-  const float t38 = c6 * t28 + s6 * t27;
-  const float t39 = c6 * t27 - s6 * t28;
-  const float t40 = qd[5] * t27 + t33;
-  const float t41 = t32 - qd[5] * t28;
-  const float t42 = qdd[5] + t34;
-  const float t43 = c6 * t40 + s6 * t41;
-  const float t44 = c6 * t41 - s6 * t40;
-  const float t45 = 0.263f * t38;
-  const float t46 = 0.263f * t39;
-  const float t47 = 0.263f * t44 + c6 * t35 + s6 * t26 + t37 * t45;
-  const float t48 = c6 * t26 + t37 * t46 - 0.263f * t43 - s6 * t35;
-  const float t49 = t36 - t38 * t45 - t39 * t46;
-  // ---- link 2, forward, V.1-V.8 ----
-  const float t50 = t1 * t2;
-  const float t51 = -qd[1] * t1;
-  const float t52 = t2 * t2;
-  const float t53 = -qd[1] * qd[1];
-  const float t54 = t53 - t52;
-  const float t55 = t5 - t51;
-  const float t56 = t50 - qdd[1];
+  const float t87 = qd[5] + t63;
+  const float t88 = c6 * t62 + s6 * t61;
+  const float t89 = c6 * t61 - s6 * t62;
+  const float t90 = qd[5] * t61 + t67;
+  const float t91 = t66 - qd[5] * t62;
+  const float t92 = qdd[5] + t68;
+  const float t93 = c6 * t90 + s6 * t91;
+  const float t94 = c6 * t91 - s6 * t90;
+  const float t95 = t87 * t87;
+  const float t96 = t89 * t89;
+  const float t97 = t88 * t88;
+  const float t98 = t95 + t96 + t97;
+  const float t99 = t97 - t98;
+  const float t100 = t88 * t89;
+  const float t101 = t100 + t92;
+  const float t102 = t87 * t88;
+  const float t103 = t102 - t94;
+  const float t104 = t100 - t92;
+  const float t105 = t96 - t98;
+  const float t106 = t87 * t89;
+  const float t107 = t106 + t93;
+  const float t108 = t102 + t94;
+  const float t109 = t106 - t93;
+  const float t110 = t95 - t98;
+  const float t111 = 0.263f * t108;
+  const float t112 = 0.263f * t109;
+  const float t113 = c6 * t85 + s6 * t60 + t111;
+  const float t114 = c6 * t60 + t112 - s6 * t85;
+  const float t115 = 0.263f * t110 + t86;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t57 = 0.154f * t54;
-  const float t58 = 0.154f * t56;
-  // ---- link 2, forward, V.1-V.8 ----
-  const float t59 = -qd[1] * t2;
-  const float t60 = t1 * t1;
-  const float t61 = -(t5 + t51);
-  const float t62 = t4 - t59;
+  const float t116 = 0.154f * t13;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t63 = 0.154f * t61;
-  const float t64 = 0.154f * t62;
+  const float t117 = 0.154f * t17;
+  // ---- link 1, backward, V.9-V.11 ----
+  const float t118 = c2 * t10;
+  const float t119 = s2 * t4 + t118;
+  // ---- link 1, backward, V.9-V.11 ----
+  const float t120 = (t7 - t8) * c2 - s2 * t13;
   // ---- link 2, forward, V.1-V.8 ----
-  const float t65 = t53 - t60;
-  const float t66 = qdd[1] + t50;
-  const float t67 = -(t4 + t59);
+  const float t121 = t6 - t8;
+  // ---- link 1, backward, V.9-V.11 ----
+  const float t122 = c2 * t18 + s2 * t11;
+  // ---- link 1, backward, V.9-V.11 ----
+  const float t123 = -s2 * t15;
+  const float t124 = t123 - t118;
+  // ---- link 1, backward, V.9-V.11 ----
+  const float t125 = -((t6 - t7) * s2 + c2 * t17);
+  // ---- link 1, backward, V.9-V.11 ----
+  const float t126 = -(c2 * t5 + t123);
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t127 = 0.0203f * t34;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t68 = 0.154f * t66;
-  const float t69 = 0.154f * t65;
-  // ---- link 1, backward, V.9-V.11 ----
-  const float t70 = -c2 * t51;
-  const float t71 = s2 * t4 + t70;
-  // ---- link 1, backward, V.9-V.11 ----
-  const float t72 = -((t53 + t60) * c2 + s2 * t56);
-  // ---- link 2, forward, V.1-V.8 ----
-  const float t73 = t52 - t60;
-  // ---- link 1, backward, V.9-V.11 ----
-  const float t74 = c2 * t67 + s2 * t55;
-  // ---- link 1, backward, V.9-V.11 ----
-  const float t75 = s2 * t59;
-  const float t76 = t75 - t70;
-  // ---- link 1, backward, V.9-V.11 ----
-  const float t77 = -((t52 + t53) * s2 + c2 * t66);
-  // ---- link 1, backward, V.9-V.11 ----
-  const float t78 = -(c2 * t5 + t75);
+  const float t128 = 0.154f * t34;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t79 = 0.0203f * t16;
-  // ---- link 2, backward, V.9-V.11 ----
-  const float t80 = 0.154f * t16;
+  const float t129 = -s4 * t60;
+  const float t130 = c4 * t59 + t129;
+  const float t131 = c4 * t60;
+  const float t132 = s4 * t59 + t131;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t81 = -s4 * t26;
-  const float t82 = c4 * t25 + t81;
-  const float t83 = c4 * t26;
-  const float t84 = s4 * t25 + t83;
+  const float t133 = -s4 * t51;
+  const float t134 = c4 * t51;
+  const float t135 = s4 * t47 + t134;
+  const float t136 = s4 * t34;
+  const float t137 = -c4 * t34;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t138 = c4 * t55 + s4 * t52;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t139 = c4 * t56;
+  const float t140 = s4 * t56;
+  const float t141 = c4 * t58 + t140;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t142 = s4 * t48;
+  const float t143 = -c4 * t48;
+  // ---- link 1, backward, V.9-V.11 ----
+  const float t144 = c2 * t50;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t85 = t18 * t19;
-  const float t86 = t17 * t18;
-  const float t87 = t19 * t19;
-  const float t88 = -t17 * t17;
-  const float t89 = t88 - t87;
-  const float t90 = t24 - t86;
-  const float t91 = t22 + t85;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t92 = -s4 * t91;
-  const float t93 = c4 * t91;
-  const float t94 = s4 * t89 + t93;
-  const float t95 = s4 * t16;
-  const float t96 = -c4 * t16;
+  const float t145 = t45 - t44;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t97 = t17 * t19;
-  const float t98 = t18 * t18;
-  const float t99 = -(t87 + t98);
-  const float t100 = -(t24 + t86);
-  const float t101 = t23 - t97;
+  const float t146 = t43 - t45;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t102 = c4 * t101 + s4 * t100;
+  const float t147 = -c4 * t54;
+  const float t148 = -s4 * t54;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t103 = t88 - t98;
-  const float t104 = t85 - t22;
-  const float t105 = -(t23 + t97);
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t106 = c4 * t104;
-  const float t107 = s4 * t104;
-  const float t108 = c4 * t103 + t107;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t109 = -s4 * t86;
-  const float t110 = c4 * t86;
-  // ---- link 1, backward, V.9-V.11 ----
-  const float t111 = c2 * t85;
-  // ---- link 4, forward, V.1-V.8 ----
-  const float t112 = t88 + t98;
-  // ---- link 4, forward, V.1-V.8 ----
-  const float t113 = t87 - t98;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t114 = c4 * t97;
-  const float t115 = s4 * t97;
-  // ---- link 4, forward, V.1-V.8 ----
-  const float t116 = -(t87 + t88);
+  const float t149 = t44 - t43;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t117 = c5 * t35 + s5 * t36;
-  const float t118 = s5 * t35 - c5 * t36;
+  const float t150 = c5 * t85 + s5 * t86;
+  const float t151 = s5 * t85 - c5 * t86;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t119 = s4 * t117 + t83;
+  const float t152 = s4 * t150 + t131;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t153 = s5 * t77;
+  const float t154 = c5 * t73 + t153;
+  const float t155 = -c5 * t77;
+  const float t156 = s5 * t73 + t155;
+  const float t157 = s5 * t60;
+  const float t158 = -c5 * t60;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t159 = c4 * t75 + s4 * t154;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t160 = c5 * t78 + s5 * t81;
+  const float t161 = s5 * t78 - c5 * t81;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t162 = c4 * t79 + s4 * t160;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t163 = c5 * t82;
+  const float t164 = s5 * t84 + t163;
+  const float t165 = s5 * t82;
+  const float t166 = t165 - c5 * t84;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t167 = c4 * t83 + s4 * t164;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t168 = -s5 * t74;
+  const float t169 = c5 * t67 + t168;
+  const float t170 = c5 * t74;
+  const float t171 = s5 * t67 + t170;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t172 = -s4 * t76;
+  const float t173 = c4 * t76;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t120 = t28 * t29;
-  const float t121 = -t27 * t28;
-  const float t122 = t29 * t29;
-  const float t123 = -t27 * t27;
-  const float t124 = t123 - t122;
-  const float t125 = t34 - t121;
-  const float t126 = t120 - t32;
+  const float t174 = t71 - t70;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t127 = s5 * t126;
-  const float t128 = c5 * t124 + t127;
-  const float t129 = -c5 * t126;
-  const float t130 = s5 * t124 + t129;
-  const float t131 = s5 * t26;
-  const float t132 = -c5 * t26;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t133 = c4 * t125 + s4 * t128;
+  const float t175 = s5 * t174 + t155;
+  const float t176 = -(c5 * t174 + t153);
   // ---- link 5, forward, V.1-V.8 ----
-  const float t134 = -t27 * t29;
-  const float t135 = t28 * t28;
-  const float t136 = -(t122 + t135);
-  const float t137 = -(t121 + t34);
-  const float t138 = t33 - t134;
+  const float t177 = t69 - t71;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t139 = c5 * t137 + s5 * t138;
-  const float t140 = s5 * t137 - c5 * t138;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t141 = c4 * t136 + s4 * t139;
+  const float t178 = c5 * t75 - s5 * t83;
+  const float t179 = c5 * t83 + s5 * t75;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t180 = -c5 * t80;
+  const float t181 = t180 - t168;
+  const float t182 = -s5 * t80;
+  const float t183 = t182 - t170;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t142 = t123 - t135;
-  const float t143 = t120 + t32;
-  const float t144 = -(t134 + t33);
+  const float t184 = t70 - t69;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t145 = c5 * t143;
-  const float t146 = s5 * t142 + t145;
-  const float t147 = s5 * t143;
-  const float t148 = t147 - c5 * t142;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t149 = c4 * t144 + s4 * t146;
+  const float t185 = c5 * t184 + t165;
+  const float t186 = s5 * t184 - t163;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t150 = s5 * t121;
-  const float t151 = c5 * t33 + t150;
-  const float t152 = -c5 * t121;
-  const float t153 = s5 * t33 + t152;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t154 = -s4 * t120;
-  const float t155 = c4 * t120;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t156 = t123 + t135;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t157 = s5 * t156 + t129;
-  const float t158 = -(c5 * t156 + t127);
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t159 = t122 - t135;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t160 = c5 * t125 - s5 * t144;
-  const float t161 = c5 * t144 + s5 * t125;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t162 = c5 * t134;
-  const float t163 = t162 - t150;
-  const float t164 = s5 * t134;
-  const float t165 = t164 - t152;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t166 = -(t122 + t123);
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t167 = c5 * t166 + t147;
-  const float t168 = s5 * t166 - t145;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t169 = s5 * t34 - t162;
-  const float t170 = -(c5 * t34 + t164);
+  const float t187 = s5 * t68 - t180;
+  const float t188 = -(c5 * t68 + t182);
   // ---- link 6, backward, V.9-V.11 ----
-  const float t171 = 0.263f * t47;
-  const float t172 = 0.263f * t48;
+  const float t189 = 0.263f * t113;
+  const float t190 = 0.263f * t114;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t173 = c6 * t47 - s6 * t48;
-  const float t174 = c6 * t48 + s6 * t47;
-  const float t175 = -(c6 * t172 + s6 * t171);
-  const float t176 = c6 * t171 - s6 * t172;
+  const float t191 = c6 * t113 - s6 * t114;
+  const float t192 = c6 * t114 + s6 * t113;
+  const float t193 = -(c6 * t190 + s6 * t189);
+  const float t194 = c6 * t189 - s6 * t190;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t177 = c5 * t173 + s5 * t49;
-  const float t178 = s5 * t173 - c5 * t49;
-  const float t179 = c5 * t175;
-  const float t180 = s5 * t175;
+  const float t195 = c5 * t191 + s5 * t115;
+  const float t196 = s5 * t191 - c5 * t115;
+  const float t197 = c5 * t193;
+  const float t198 = s5 * t193;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t181 = c4 * t174 + s4 * t177;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t182 = t37 * t38;
-  const float t183 = -t38 * t39;
-  const float t184 = t37 * t37;
-  const float t185 = -t39 * t39;
-  const float t186 = t185 - t184;
-  const float t187 = t42 - t183;
-  const float t188 = t182 - t44;
+  const float t199 = c4 * t192 + s4 * t195;
   // ---- link 6, backward, V.9-V.11 ----
-  const float t189 = 0.263f * t187;
-  const float t190 = 0.263f * t186 - t49;
+  const float t200 = 0.263f * t101;
+  const float t201 = 0.263f * t99 - t115;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t191 = -s6 * t187;
-  const float t192 = c6 * t186 + t191;
-  const float t193 = c6 * t187;
-  const float t194 = s6 * t186 + t193;
-  const float t195 = -(c6 * t189 + s6 * t190);
-  const float t196 = c6 * t190 - s6 * t189;
+  const float t202 = -s6 * t101;
+  const float t203 = c6 * t99 + t202;
+  const float t204 = c6 * t101;
+  const float t205 = s6 * t99 + t204;
+  const float t206 = -(c6 * t200 + s6 * t201);
+  const float t207 = c6 * t201 - s6 * t200;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t197 = c5 * t192 + s5 * t188;
-  const float t198 = s5 * t192 - c5 * t188;
-  const float t199 = c5 * t195 + s5 * t48;
-  const float t200 = s5 * t195 - c5 * t48;
+  const float t208 = c5 * t203 + s5 * t103;
+  const float t209 = s5 * t203 - c5 * t103;
+  const float t210 = c5 * t206 + s5 * t114;
+  const float t211 = s5 * t206 - c5 * t114;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t201 = c4 * t194 + s4 * t197;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t202 = -t37 * t39;
-  const float t203 = t38 * t38;
-  const float t204 = -(t184 + t203);
-  const float t205 = -(t183 + t42);
-  const float t206 = t43 - t202;
+  const float t212 = c4 * t205 + s4 * t208;
   // ---- link 6, backward, V.9-V.11 ----
-  const float t207 = 0.263f * t205;
-  const float t208 = t49 - 0.263f * t204;
+  const float t213 = 0.263f * t104;
+  const float t214 = t115 - 0.263f * t105;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t209 = c6 * t205;
-  const float t210 = t209 - s6 * t204;
-  const float t211 = s6 * t205;
-  const float t212 = c6 * t204 + t211;
-  const float t213 = c6 * t208 - s6 * t207;
-  const float t214 = c6 * t207 + s6 * t208;
+  const float t215 = c6 * t104;
+  const float t216 = t215 - s6 * t105;
+  const float t217 = s6 * t104;
+  const float t218 = c6 * t105 + t217;
+  const float t219 = c6 * t214 - s6 * t213;
+  const float t220 = c6 * t213 + s6 * t214;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t215 = c5 * t210 + s5 * t206;
-  const float t216 = s5 * t210 - c5 * t206;
-  const float t217 = c5 * t213 - s5 * t47;
-  const float t218 = c5 * t47 + s5 * t213;
+  const float t221 = c5 * t216 + s5 * t107;
+  const float t222 = s5 * t216 - c5 * t107;
+  const float t223 = c5 * t219 - s5 * t113;
+  const float t224 = c5 * t113 + s5 * t219;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t219 = c4 * t212 + s4 * t215;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t220 = t185 - t203;
-  const float t221 = t182 + t44;
-  const float t222 = -(t202 + t43);
+  const float t225 = c4 * t218 + s4 * t221;
   // ---- link 6, backward, V.9-V.11 ----
-  const float t223 = -(0.263f * t222 + t48);
-  const float t224 = 0.263f * t221 + t47;
+  const float t226 = -(t112 + t114);
+  const float t227 = t111 + t113;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t225 = c6 * t221 - s6 * t222;
-  const float t226 = c6 * t222 + s6 * t221;
-  const float t227 = c6 * t223 - s6 * t224;
-  const float t228 = c6 * t224 + s6 * t223;
+  const float t228 = c6 * t108 - s6 * t109;
+  const float t229 = c6 * t109 + s6 * t108;
+  const float t230 = c6 * t226 - s6 * t227;
+  const float t231 = c6 * t227 + s6 * t226;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t229 = c5 * t225 + s5 * t220;
-  const float t230 = s5 * t225 - c5 * t220;
-  const float t231 = c5 * t227;
-  const float t232 = s5 * t227;
+  const float t232 = c5 * t228 + s5 * t110;
+  const float t233 = s5 * t228 - c5 * t110;
+  const float t234 = c5 * t230;
+  const float t235 = s5 * t230;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t233 = c4 * t226 + s4 * t229;
+  const float t236 = c4 * t229 + s4 * t232;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t234 = -s6 * t182;
-  const float t235 = c6 * t43 + t234;
-  const float t236 = c6 * t182;
-  const float t237 = s6 * t43 + t236;
+  const float t237 = -s6 * t102;
+  const float t238 = c6 * t93 + t237;
+  const float t239 = c6 * t102;
+  const float t240 = s6 * t93 + t239;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t238 = s5 * t183;
-  const float t239 = c5 * t235 + t238;
-  const float t240 = -c5 * t183;
-  const float t241 = s5 * t235 + t240;
+  const float t241 = -s5 * t100;
+  const float t242 = c5 * t238 + t241;
+  const float t243 = c5 * t100;
+  const float t244 = s5 * t238 + t243;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t242 = t185 + t203;
+  const float t245 = t97 - t96;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t243 = -(c6 * t188 + s6 * t206);
-  const float t244 = c6 * t206 - s6 * t188;
+  const float t246 = -(c6 * t103 + s6 * t107);
+  const float t247 = c6 * t107 - s6 * t103;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t245 = c5 * t243 + s5 * t242;
-  const float t246 = s5 * t243 - c5 * t242;
+  const float t248 = c5 * t246 + s5 * t245;
+  const float t249 = s5 * t246 - c5 * t245;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t247 = t184 - t203;
+  const float t250 = t95 - t97;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t248 = t193 - s6 * t247;
-  const float t249 = c6 * t247 - t191;
+  const float t251 = t204 - s6 * t250;
+  const float t252 = c6 * t250 - t202;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t250 = c5 * t248 - s5 * t222;
-  const float t251 = c5 * t222 + s5 * t248;
+  const float t253 = c5 * t251 - s5 * t109;
+  const float t254 = c5 * t109 + s5 * t251;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t252 = c6 * t202;
-  const float t253 = t252 - s6 * t44;
-  const float t254 = s6 * t202;
-  const float t255 = c6 * t44 + t254;
+  const float t255 = -c6 * t106;
+  const float t256 = t255 - s6 * t94;
+  const float t257 = -s6 * t106;
+  const float t258 = c6 * t94 + t257;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t256 = c5 * t253 - t238;
-  const float t257 = s5 * t253 - t240;
+  const float t259 = c5 * t256 - t241;
+  const float t260 = s5 * t256 - t243;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t258 = -(t184 + t185);
+  const float t261 = t96 - t95;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t259 = c6 * t258 + t211;
-  const float t260 = s6 * t258 - t209;
+  const float t262 = c6 * t261 + t217;
+  const float t263 = s6 * t261 - t215;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t261 = c5 * t259 + s5 * t221;
-  const float t262 = s5 * t259 - c5 * t221;
+  const float t264 = c5 * t262 + s5 * t108;
+  const float t265 = s5 * t262 - c5 * t108;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t263 = -(t234 + t252);
-  const float t264 = -(t236 + t254);
+  const float t266 = -(t237 + t255);
+  const float t267 = -(t239 + t257);
   // ---- link 4, backward, V.9-V.11 ----
-  const float t265 = c5 * t263 + s5 * t42;
-  const float t266 = s5 * t263 - c5 * t42;
+  const float t268 = c5 * t266 + s5 * t92;
+  const float t269 = s5 * t266 - c5 * t92;
   Y[0] = 0.0f;
   Y[1] = 0.0f;
   Y[2] = 0.0f;
@@ -1288,72 +1268,72 @@ extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const 
   Y[11] = up1;
   Y[12] = down1;
   Y[13] = qdd[0];
-  Y[14] = -(0.154f * (c2 * t9 + s2 * t10));
-  Y[15] = -((t57 - t8) * c2 + s2 * t58);
-  Y[16] = -((t10 + t64) * s2 + (t63 + t9) * c2);
-  Y[17] = -((t69 - t8) * s2 + c2 * t68);
-  Y[18] = -t71;
-  Y[19] = -t72;
-  Y[20] = -t74;
-  Y[21] = -t76;
-  Y[22] = -t77;
-  Y[23] = -t78;
+  Y[14] = -(0.154f * (c2 * t22 + s2 * t23));
+  Y[15] = -((0.154f * (t8 - t9) - t20) * c2 + s2 * t116);
+  Y[16] = -((t19 + t22) * c2 + (t21 + t23) * s2);
+  Y[17] = -((0.154f * (t6 - t9) - t20) * s2 + c2 * t117);
+  Y[18] = -t119;
+  Y[19] = -t120;
+  Y[20] = -t122;
+  Y[21] = -t124;
+  Y[22] = -t125;
+  Y[23] = -t126;
   Y[24] = 0.0f;
   Y[25] = 0.0f;
   Y[26] = 0.0f;
   Y[27] = 0.0f;
-  Y[28] = -((q[2] * t14 + t80 - t79) * s2 + 0.1337f * c2 * t15);
-  Y[29] = ((t52 + t60) * q[2] + t16 + t64 - 0.0203f * t62) * s2 - (0.0203f * t61 - t15 - t63) * c2;
-  Y[30] = (0.0203f * t54 - t14 - t57) * c2 + (0.0203f * t56 + q[2] * t55 - t58) * s2;
-  Y[31] = (0.0203f * t65 + q[2] * t67 - t14 - t69) * s2 + (0.0203f * t66 - t68) * c2;
-  Y[32] = -t76;
-  Y[33] = t72;
-  Y[34] = t77;
-  Y[35] = -t71;
-  Y[36] = -t74;
-  Y[37] = -t78;
+  Y[28] = -((q[2] * t32 + t128 - t127) * s2 + 0.1337f * c2 * t33);
+  Y[29] = (t19 + t30 + t33) * c2 - (q[2] * t25 - t21 - t31 - t34) * s2;
+  Y[30] = (0.0203f * t13 + q[2] * t11 - t116) * s2 - (0.1337f * t26 + t32) * c2;
+  Y[31] = (0.0203f * t17 - t117) * c2 - (0.1337f * t27 + t28 + t32) * s2;
+  Y[32] = -t124;
+  Y[33] = t120;
+  Y[34] = t125;
+  Y[35] = -t119;
+  Y[36] = -t122;
+  Y[37] = -t126;
   Y[38] = 0.0f;
   Y[39] = 0.0f;
   Y[40] = 0.0f;
   Y[41] = 0.0f;
-  Y[42] = -((q[2] * t82 + t80 - t79) * s2 + 0.1337f * c2 * t84);
-  Y[43] = -(((c4 * t89 + t92) * q[2] + t96 - 0.1337f * t90) * s2 + (0.1337f * t94 - t26) * c2);
-  Y[44] = -(((c4 * t100 - s4 * t101) * q[2] - 0.1337f * t99 - t82) * s2 + 0.1337f * c2 * t102);
-  Y[45] = ((s4 * t103 - t106) * q[2] + 0.1337f * t105 - t95) * s2 - (0.1337f * t108 + t25) * c2;
-  Y[46] = -((s4 * t23 + t110) * s2 + t111);
-  Y[47] = -((c4 * t112 + t92) * s2 + c2 * t101);
-  Y[48] = (c4 * t105 - s4 * t90) * s2 - c2 * t113;
-  Y[49] = (t110 - t115) * s2 + c2 * t22;
-  Y[50] = c2 * t100 - (s4 * t116 + t106) * s2;
-  Y[51] = t111 - (c4 * t24 - t115) * s2;
+  Y[42] = -((q[2] * t130 + t128 - t127) * s2 + 0.1337f * c2 * t132);
+  Y[43] = -(((c4 * t47 + t133) * q[2] + t137 - 0.1337f * t49) * s2 + (0.1337f * t135 - t60) * c2);
+  Y[44] = -(((c4 * t52 - s4 * t55) * q[2] - 0.1337f * t53 - t130) * s2 + 0.1337f * c2 * t138);
+  Y[45] = ((s4 * t58 - t139) * q[2] + 0.1337f * t57 - t136) * s2 - (0.1337f * t141 + t59) * c2;
+  Y[46] = -((s4 * t41 + t143) * s2 + t144);
+  Y[47] = -((c4 * t145 + t133) * s2 + c2 * t55);
+  Y[48] = (c4 * t57 - s4 * t49) * s2 - c2 * t146;
+  Y[49] = (t143 - t148) * s2 + c2 * t40;
+  Y[50] = c2 * t52 - (s4 * t149 + t139) * s2;
+  Y[51] = t144 - (c4 * t42 - t148) * s2;
   Y[52] = 0.0f;
   Y[53] = 0.0f;
   Y[54] = 0.0f;
   Y[55] = 0.0f;
-  Y[56] = -(((c4 * t117 + t81) * q[2] - 0.1337f * t118) * s2 + 0.1337f * c2 * t119);
-  Y[57] = -(((c4 * t128 - s4 * t125) * q[2] + s4 * t131 - 0.1337f * t130 - c4 * t36) * s2 + (0.1337f * t133 + t132) * c2);
-  Y[58] = -(((c4 * t139 - s4 * t136) * q[2] - 0.1337f * t140 - s4 * t118) * s2 + (0.1337f * t141 + t117) * c2);
-  Y[59] = -(((c4 * t146 - s4 * t144) * q[2] + c4 * t35 + s4 * t132 - 0.1337f * t148) * s2 + (0.1337f * t149 - t131) * c2);
-  Y[60] = -((s4 * t151 + t155) * s2 + c2 * t153);
-  Y[61] = -((c4 * t138 + s4 * t157) * s2 + c2 * t158);
-  Y[62] = -((c4 * t159 + s4 * t160) * s2 + c2 * t161);
-  Y[63] = -((c4 * t32 + s4 * t163) * s2 + c2 * t165);
-  Y[64] = (c4 * t137 - s4 * t167) * s2 - c2 * t168;
-  Y[65] = -((s4 * t169 - t155) * s2 + c2 * t170);
+  Y[56] = -(((c4 * t150 + t129) * q[2] - 0.1337f * t151) * s2 + 0.1337f * c2 * t152);
+  Y[57] = -(((c4 * t154 - s4 * t75) * q[2] + s4 * t157 - 0.1337f * t156 - c4 * t86) * s2 + (0.1337f * t159 + t158) * c2);
+  Y[58] = -(((c4 * t160 - s4 * t79) * q[2] - 0.1337f * t161 - s4 * t151) * s2 + (0.1337f * t162 + t150) * c2);
+  Y[59] = -(((c4 * t164 - s4 * t83) * q[2] + c4 * t85 + s4 * t158 - 0.1337f * t166) * s2 + (0.1337f * t167 - t157) * c2);
+  Y[60] = -((s4 * t169 + t173) * s2 + c2 * t171);
+  Y[61] = -((c4 * t81 + s4 * t175) * s2 + c2 * t176);
+  Y[62] = -((c4 * t177 + s4 * t178) * s2 + c2 * t179);
+  Y[63] = -((c4 * t66 + s4 * t181) * s2 + c2 * t183);
+  Y[64] = (c4 * t78 - s4 * t185) * s2 - c2 * t186;
+  Y[65] = -((s4 * t187 - t173) * s2 + c2 * t188);
   Y[66] = 0.0f;
   Y[67] = 0.0f;
   Y[68] = 0.0f;
   Y[69] = 0.0f;
-  Y[70] = -(((c4 * t177 - s4 * t174) * q[2] + c4 * t176 + s4 * t179 - 0.1337f * t178) * s2 + (0.1337f * t181 + t180) * c2);
-  Y[71] = -(((c4 * t197 - s4 * t194) * q[2] + c4 * t196 + s4 * t199 - 0.1337f * t198) * s2 + (0.1337f * t201 + t200) * c2);
-  Y[72] = -(((c4 * t215 - s4 * t212) * q[2] + c4 * t214 + s4 * t217 - 0.1337f * t216) * s2 + (0.1337f * t219 + t218) * c2);
-  Y[73] = -(((c4 * t229 - s4 * t226) * q[2] + c4 * t228 + s4 * t231 - 0.1337f * t230) * s2 + (0.1337f * t233 + t232) * c2);
-  Y[74] = -((c4 * t237 + s4 * t239) * s2 + c2 * t241);
-  Y[75] = -((c4 * t244 + s4 * t245) * s2 + c2 * t246);
-  Y[76] = -((c4 * t249 + s4 * t250) * s2 + c2 * t251);
-  Y[77] = -((c4 * t255 + s4 * t256) * s2 + c2 * t257);
-  Y[78] = -((c4 * t260 + s4 * t261) * s2 + c2 * t262);
-  Y[79] = -((c4 * t264 + s4 * t265) * s2 + c2 * t266);
+  Y[70] = -(((c4 * t195 - s4 * t192) * q[2] + c4 * t194 + s4 * t197 - 0.1337f * t196) * s2 + (0.1337f * t199 + t198) * c2);
+  Y[71] = -(((c4 * t208 - s4 * t205) * q[2] + c4 * t207 + s4 * t210 - 0.1337f * t209) * s2 + (0.1337f * t212 + t211) * c2);
+  Y[72] = -(((c4 * t221 - s4 * t218) * q[2] + c4 * t220 + s4 * t223 - 0.1337f * t222) * s2 + (0.1337f * t225 + t224) * c2);
+  Y[73] = -(((c4 * t232 - s4 * t229) * q[2] + c4 * t231 + s4 * t234 - 0.1337f * t233) * s2 + (0.1337f * t236 + t235) * c2);
+  Y[74] = -((c4 * t240 + s4 * t242) * s2 + c2 * t244);
+  Y[75] = -((c4 * t247 + s4 * t248) * s2 + c2 * t249);
+  Y[76] = -((c4 * t252 + s4 * t253) * s2 + c2 * t254);
+  Y[77] = -((c4 * t258 + s4 * t259) * s2 + c2 * t260);
+  Y[78] = -((c4 * t263 + s4 * t264) * s2 + c2 * t265);
+  Y[79] = -((c4 * t267 + s4 * t268) * s2 + c2 * t269);
   Y[80] = 0.0f;
   Y[81] = 0.0f;
   Y[82] = 0.0f;
@@ -1373,71 +1353,71 @@ extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const 
   Y[96] = 0.0f;
   Y[97] = 0.0f;
   Y[98] = 0.0f;
-  Y[99] = -t10;
+  Y[99] = -t23;
   Y[100] = 0.0f;
-  Y[101] = t9;
-  Y[102] = t50;
-  Y[103] = t62;
-  Y[104] = t73;
+  Y[101] = t22;
+  Y[102] = t12;
+  Y[103] = t16;
+  Y[104] = t121;
   Y[105] = qdd[1];
-  Y[106] = -t61;
-  Y[107] = -t50;
+  Y[106] = -t14;
+  Y[107] = -t12;
   Y[108] = qd[1];
   Y[109] = up2;
   Y[110] = down2;
   Y[111] = qdd[1];
-  Y[112] = q[2] * t15;
-  Y[113] = -q[2] * t61;
-  Y[114] = q[2] * t54 - t16;
-  Y[115] = q[2] * t66 + t15;
+  Y[112] = q[2] * t33;
+  Y[113] = -q[2] * t14;
+  Y[114] = q[2] * t26 - t34;
+  Y[115] = t29 + t33;
   Y[116] = qdd[1];
-  Y[117] = -t62;
-  Y[118] = t61;
-  Y[119] = t50;
-  Y[120] = t73;
-  Y[121] = -t50;
+  Y[117] = -t16;
+  Y[118] = t14;
+  Y[119] = t12;
+  Y[120] = t121;
+  Y[121] = -t12;
   Y[122] = 0.0f;
   Y[123] = 0.0f;
   Y[124] = 0.0f;
   Y[125] = 0.0f;
-  Y[126] = q[2] * t84;
-  Y[127] = q[2] * t94 - t95;
-  Y[128] = q[2] * t102 - t84;
-  Y[129] = q[2] * t108 + t96;
-  Y[130] = -(c4 * t23 + t109);
-  Y[131] = s4 * t112 + t93;
-  Y[132] = -(c4 * t90 + s4 * t105);
-  Y[133] = t109 - t114;
-  Y[134] = t107 - c4 * t116;
-  Y[135] = s4 * t24 + t114;
+  Y[126] = q[2] * t132;
+  Y[127] = q[2] * t135 - t136;
+  Y[128] = q[2] * t138 - t132;
+  Y[129] = q[2] * t141 + t137;
+  Y[130] = -(c4 * t41 + t142);
+  Y[131] = s4 * t145 + t134;
+  Y[132] = -(c4 * t49 + s4 * t57);
+  Y[133] = t142 - t147;
+  Y[134] = t140 - c4 * t149;
+  Y[135] = s4 * t42 + t147;
   Y[136] = 0.0f;
   Y[137] = 0.0f;
   Y[138] = 0.0f;
   Y[139] = 0.0f;
-  Y[140] = q[2] * t119;
-  Y[141] = q[2] * t133 - c4 * t131 - s4 * t36;
-  Y[142] = c4 * t118 + q[2] * t141;
-  Y[143] = q[2] * t149 + s4 * t35 - c4 * t132;
-  Y[144] = -(c4 * t151 + t154);
-  Y[145] = s4 * t138 - c4 * t157;
-  Y[146] = s4 * t159 - c4 * t160;
-  Y[147] = s4 * t32 - c4 * t163;
-  Y[148] = -(c4 * t167 + s4 * t137);
-  Y[149] = t154 - c4 * t169;
+  Y[140] = q[2] * t152;
+  Y[141] = q[2] * t159 - c4 * t157 - s4 * t86;
+  Y[142] = c4 * t151 + q[2] * t162;
+  Y[143] = q[2] * t167 + s4 * t85 - c4 * t158;
+  Y[144] = -(c4 * t169 + t172);
+  Y[145] = s4 * t81 - c4 * t175;
+  Y[146] = s4 * t177 - c4 * t178;
+  Y[147] = s4 * t66 - c4 * t181;
+  Y[148] = -(c4 * t185 + s4 * t78);
+  Y[149] = t172 - c4 * t187;
   Y[150] = 0.0f;
   Y[151] = 0.0f;
   Y[152] = 0.0f;
   Y[153] = 0.0f;
-  Y[154] = q[2] * t181 + s4 * t176 - c4 * t179;
-  Y[155] = q[2] * t201 + s4 * t196 - c4 * t199;
-  Y[156] = q[2] * t219 + s4 * t214 - c4 * t217;
-  Y[157] = q[2] * t233 + s4 * t228 - c4 * t231;
-  Y[158] = s4 * t237 - c4 * t239;
-  Y[159] = s4 * t244 - c4 * t245;
-  Y[160] = s4 * t249 - c4 * t250;
-  Y[161] = s4 * t255 - c4 * t256;
-  Y[162] = s4 * t260 - c4 * t261;
-  Y[163] = s4 * t264 - c4 * t265;
+  Y[154] = q[2] * t199 + s4 * t194 - c4 * t197;
+  Y[155] = q[2] * t212 + s4 * t207 - c4 * t210;
+  Y[156] = q[2] * t225 + s4 * t220 - c4 * t223;
+  Y[157] = q[2] * t236 + s4 * t231 - c4 * t234;
+  Y[158] = s4 * t240 - c4 * t242;
+  Y[159] = s4 * t247 - c4 * t248;
+  Y[160] = s4 * t252 - c4 * t253;
+  Y[161] = s4 * t258 - c4 * t259;
+  Y[162] = s4 * t263 - c4 * t264;
+  Y[163] = s4 * t267 - c4 * t268;
   Y[164] = 0.0f;
   Y[165] = 0.0f;
   Y[166] = 0.0f;
@@ -1470,10 +1450,10 @@ extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const 
   Y[193] = 0.0f;
   Y[194] = 0.0f;
   Y[195] = 0.0f;
-  Y[196] = t16;
-  Y[197] = -t62;
-  Y[198] = t56;
-  Y[199] = t65;
+  Y[196] = t34;
+  Y[197] = -t16;
+  Y[198] = t13;
+  Y[199] = t27;
   Y[200] = 0.0f;
   Y[201] = 0.0f;
   Y[202] = 0.0f;
@@ -1484,10 +1464,10 @@ extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const 
   Y[207] = up3;
   Y[208] = down3;
   Y[209] = qdd[2];
-  Y[210] = t16;
-  Y[211] = -t90;
-  Y[212] = -t99;
-  Y[213] = -t105;
+  Y[210] = t34;
+  Y[211] = -t49;
+  Y[212] = -t53;
+  Y[213] = -t57;
   Y[214] = 0.0f;
   Y[215] = 0.0f;
   Y[216] = 0.0f;
@@ -1498,10 +1478,10 @@ extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const 
   Y[221] = 0.0f;
   Y[222] = 0.0f;
   Y[223] = 0.0f;
-  Y[224] = -t118;
-  Y[225] = -t130;
-  Y[226] = -t140;
-  Y[227] = -t148;
+  Y[224] = -t151;
+  Y[225] = -t156;
+  Y[226] = -t161;
+  Y[227] = -t166;
   Y[228] = 0.0f;
   Y[229] = 0.0f;
   Y[230] = 0.0f;
@@ -1512,10 +1492,10 @@ extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const 
   Y[235] = 0.0f;
   Y[236] = 0.0f;
   Y[237] = 0.0f;
-  Y[238] = -t178;
-  Y[239] = -t198;
-  Y[240] = -t216;
-  Y[241] = -t230;
+  Y[238] = -t196;
+  Y[239] = -t209;
+  Y[240] = -t222;
+  Y[241] = -t233;
   Y[242] = 0.0f;
   Y[243] = 0.0f;
   Y[244] = 0.0f;
@@ -1569,43 +1549,43 @@ extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const 
   Y[292] = 0.0f;
   Y[293] = 0.0f;
   Y[294] = 0.0f;
-  Y[295] = t26;
+  Y[295] = t60;
   Y[296] = 0.0f;
-  Y[297] = -t25;
-  Y[298] = -t85;
-  Y[299] = -t101;
-  Y[300] = -t113;
-  Y[301] = t22;
-  Y[302] = t100;
-  Y[303] = t85;
+  Y[297] = -t59;
+  Y[298] = -t50;
+  Y[299] = -t55;
+  Y[300] = -t146;
+  Y[301] = t40;
+  Y[302] = t52;
+  Y[303] = t50;
   Y[304] = qd[3];
   Y[305] = up4;
   Y[306] = down4;
   Y[307] = qdd[3];
   Y[308] = 0.0f;
-  Y[309] = -t132;
-  Y[310] = -t117;
-  Y[311] = t131;
-  Y[312] = -t153;
-  Y[313] = -t158;
-  Y[314] = -t161;
-  Y[315] = -t165;
-  Y[316] = -t168;
-  Y[317] = -t170;
+  Y[309] = -t158;
+  Y[310] = -t150;
+  Y[311] = t157;
+  Y[312] = -t171;
+  Y[313] = -t176;
+  Y[314] = -t179;
+  Y[315] = -t183;
+  Y[316] = -t186;
+  Y[317] = -t188;
   Y[318] = 0.0f;
   Y[319] = 0.0f;
   Y[320] = 0.0f;
   Y[321] = 0.0f;
-  Y[322] = -t180;
-  Y[323] = -t200;
-  Y[324] = -t218;
-  Y[325] = -t232;
-  Y[326] = -t241;
-  Y[327] = -t246;
-  Y[328] = -t251;
-  Y[329] = -t257;
-  Y[330] = -t262;
-  Y[331] = -t266;
+  Y[322] = -t198;
+  Y[323] = -t211;
+  Y[324] = -t224;
+  Y[325] = -t235;
+  Y[326] = -t244;
+  Y[327] = -t249;
+  Y[328] = -t254;
+  Y[329] = -t260;
+  Y[330] = -t265;
+  Y[331] = -t269;
   Y[332] = 0.0f;
   Y[333] = 0.0f;
   Y[334] = 0.0f;
@@ -1667,29 +1647,29 @@ extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const 
   Y[390] = 0.0f;
   Y[391] = 0.0f;
   Y[392] = 0.0f;
-  Y[393] = -t36;
+  Y[393] = -t86;
   Y[394] = 0.0f;
-  Y[395] = t35;
-  Y[396] = t120;
-  Y[397] = t138;
-  Y[398] = t159;
-  Y[399] = t32;
-  Y[400] = -t137;
-  Y[401] = -t120;
+  Y[395] = t85;
+  Y[396] = t76;
+  Y[397] = t81;
+  Y[398] = t177;
+  Y[399] = t66;
+  Y[400] = -t78;
+  Y[401] = -t76;
   Y[402] = qd[4];
   Y[403] = up5;
   Y[404] = down5;
   Y[405] = qdd[4];
-  Y[406] = t176;
-  Y[407] = t196;
-  Y[408] = t214;
-  Y[409] = t228;
-  Y[410] = t237;
-  Y[411] = t244;
-  Y[412] = t249;
-  Y[413] = t255;
-  Y[414] = t260;
-  Y[415] = t264;
+  Y[406] = t194;
+  Y[407] = t207;
+  Y[408] = t220;
+  Y[409] = t231;
+  Y[410] = t240;
+  Y[411] = t247;
+  Y[412] = t252;
+  Y[413] = t258;
+  Y[414] = t263;
+  Y[415] = t267;
   Y[416] = 0.0f;
   Y[417] = 0.0f;
   Y[418] = 0.0f;
@@ -1765,15 +1745,15 @@ extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const 
   Y[488] = 0.0f;
   Y[489] = 0.0f;
   Y[490] = 0.0f;
-  Y[491] = t48;
-  Y[492] = -t47;
+  Y[491] = t114;
+  Y[492] = -t113;
   Y[493] = 0.0f;
-  Y[494] = t183;
-  Y[495] = t242;
-  Y[496] = -t222;
-  Y[497] = -t183;
-  Y[498] = t221;
-  Y[499] = t42;
+  Y[494] = -t100;
+  Y[495] = t245;
+  Y[496] = -t109;
+  Y[497] = t100;
+  Y[498] = t108;
+  Y[499] = t92;
   Y[500] = qd[5];
   Y[501] = up6;
   Y[502] = down6;
@@ -1781,7 +1761,7 @@ extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const 
 }
 
 // Y_B(q, qd, qdd), 6 x 55 row-major: tau = Y_B pi_B, the columns of Y kept as base
-// ops: 406 mul, 276 add, 0 div, 4 sin, 4 cos
+// ops: 384 mul, 279 add, 0 div, 4 sin, 4 cos
 extern "C" void stanford_base_regressor(const double q[6], const double qd[6], const double qdd[6], double YB[330]) {
   (void)q;
   (void)qd;
@@ -1812,311 +1792,302 @@ extern "C" void stanford_base_regressor(const double q[6], const double qd[6], c
   const double t3 = -qd[0] * qd[1];
   const double t4 = c2 * t3 - qdd[0] * s2;
   const double t5 = c2 * qdd[0] + s2 * t3;
-  const double t6 = 0.154 * t1;
-  const double t7 = 0.154 * t2;
-  const double t8 = -(t1 * t6 + t2 * t7);
-  const double t9 = qd[1] * t6 - 0.154 * t5 - 9.80665 * s2;
-  const double t10 = 0.154 * t4 + 9.80665 * c2 + qd[1] * t7;
+  const double t6 = t2 * t2;
+  const double t7 = qd[1] * qd[1];
+  const double t8 = t1 * t1;
+  const double t9 = t6 + t7 + t8;
+  const double t10 = qd[1] * t1;
+  const double t11 = t10 + t5;
+  const double t12 = t1 * t2;
+  const double t13 = t12 - qdd[1];
+  const double t14 = t10 - t5;
+  const double t15 = qd[1] * t2;
+  const double t16 = t15 + t4;
+  const double t17 = qdd[1] + t12;
+  const double t18 = t15 - t4;
+  const double t19 = 0.154 * t14;
+  const double t20 = 0.154 * (t7 - t9);
+  const double t21 = 0.154 * t16;
+  const double t22 = t19 - 9.80665 * s2;
+  const double t23 = 9.80665 * c2 + t21;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t11 = 0.0203 * t1;
-  const double t12 = 0.0203 * t2 + q[2] * qd[1];
-  const double t13 = q[2] * t1;
-  const double t14 = 2.0 * qd[2] * t1 + q[2] * t4 - t1 * t11 - t12 * t2 - t8;
-  const double t15 = 0.0203 * t5 + 2.0 * qd[1] * qd[2] + q[2] * qdd[1] + t13 * t2 + t9 - qd[1] * t11;
-  const double t16 = qdd[2] + t10 - 0.0203 * t4 - qd[1] * t12 - t1 * t13;
+  const double t24 = t6 + t7 + t8;
+  const double t25 = t7 - t24;
+  const double t26 = t8 - t24;
+  const double t27 = t6 - t24;
+  const double t28 = -q[2] * t18;
+  const double t29 = q[2] * t17;
+  const double t30 = -0.0203 * t14;
+  const double t31 = -0.0203 * t16;
+  const double t32 = 0.0203 * t25 + 2.0 * qd[2] * t1 + t28 - t20;
+  const double t33 = 2.0 * qd[1] * qd[2] + t22 + t29 + t30;
+  const double t34 = q[2] * t27 + qdd[2] + t23 + t31;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t17 = qd[3] + t2;
-  const double t18 = s4 * t1 - c4 * qd[1];
-  const double t19 = c4 * t1 + qd[1] * s4;
-  const double t20 = qd[3] * t1 - qdd[1];
-  const double t21 = qd[1] * qd[3] + t4;
-  const double t22 = qdd[3] + t5;
-  const double t23 = c4 * t20 + s4 * t21;
-  const double t24 = c4 * t21 - s4 * t20;
-  const double t25 = c4 * t14 + s4 * t15;
-  const double t26 = c4 * t15 - s4 * t14;
+  const double t35 = qd[3] + t2;
+  const double t36 = s4 * t1 - c4 * qd[1];
+  const double t37 = c4 * t1 + qd[1] * s4;
+  const double t38 = qd[3] * t1 - qdd[1];
+  const double t39 = qd[1] * qd[3] + t4;
+  const double t40 = qdd[3] + t5;
+  const double t41 = c4 * t38 + s4 * t39;
+  const double t42 = c4 * t39 - s4 * t38;
+  const double t43 = t37 * t37;
+  const double t44 = t35 * t35;
+  const double t45 = t36 * t36;
+  const double t46 = t43 + t44 + t45;
+  const double t47 = t45 - t46;
+  const double t48 = -t35 * t36;
+  const double t49 = t42 + t48;
+  const double t50 = t36 * t37;
+  const double t51 = t40 + t50;
+  const double t52 = t48 - t42;
+  const double t53 = -t35 * t37;
+  const double t54 = t41 + t53;
+  const double t55 = t50 - t40;
+  const double t56 = t53 - t41;
+  const double t57 = t43 - t46;
+  const double t58 = c4 * t32 + s4 * t33;
+  const double t59 = c4 * t33 - s4 * t32;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t27 = qd[4] + t19;
-  const double t28 = c5 * t18 - s5 * t17;
-  const double t29 = c5 * t17 + s5 * t18;
-  const double t30 = t23 - qd[4] * t17;
-  const double t31 = -(qd[4] * t18 + t22);
-  const double t32 = qdd[4] + t24;
-  const double t33 = c5 * t30 + s5 * t31;
-  const double t34 = s5 * t30 - c5 * t31;
-  const double t35 = c5 * t25 - s5 * t16;
-  const double t36 = c5 * t16 + s5 * t25;
+  const double t60 = qd[4] + t37;
+  const double t61 = c5 * t36 - s5 * t35;
+  const double t62 = c5 * t35 + s5 * t36;
+  const double t63 = t41 - qd[4] * t35;
+  const double t64 = -(qd[4] * t36 + t40);
+  const double t65 = qdd[4] + t42;
+  const double t66 = c5 * t63 + s5 * t64;
+  const double t67 = s5 * t63 - c5 * t64;
+  const double t68 = t62 * t62;
+  const double t69 = t60 * t60;
+  const double t70 = t61 * t61;
+  const double t71 = t68 + t69 + t70;
+  const double t72 = t70 - t71;
+  const double t73 = t60 * t61;
+  const double t74 = t67 + t73;
+  const double t75 = t61 * t62;
+  const double t76 = t75 - t65;
+  const double t77 = t73 - t67;
+  const double t78 = t60 * t62;
+  const double t79 = t66 + t78;
+  const double t80 = t65 + t75;
+  const double t81 = t78 - t66;
+  const double t82 = t68 - t71;
+  const double t83 = c5 * t58 - s5 * t34;
+  const double t84 = c5 * t34 + s5 * t58;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t37 = qd[5] + t29;
-  const double t38 = c6 * t28 + s6 * t27;
-  const double t39 = c6 * t27 - s6 * t28;
-  const double t40 = qd[5] * t27 + t33;
-  const double t41 = t32 - qd[5] * t28;
-  const double t42 = qdd[5] + t34;
-  const double t43 = c6 * t40 + s6 * t41;
-  const double t44 = c6 * t41 - s6 * t40;
-  const double t45 = 0.263 * t38;
-  const double t46 = 0.263 * t39;
-  const double t47 = 0.263 * t44 + c6 * t35 + s6 * t26 + t37 * t45;
-  const double t48 = c6 * t26 + t37 * t46 - 0.263 * t43 - s6 * t35;
-  const double t49 = t36 - t38 * t45 - t39 * t46;
-  // ---- link 2, forward, V.1-V.8 ----
-  const double t50 = t1 * t2;
-  const double t51 = -qd[1] * t1;
-  const double t52 = t2 * t2;
-  const double t53 = -qd[1] * qd[1];
-  const double t54 = t53 - t52;
-  const double t55 = t5 - t51;
-  const double t56 = t50 - qdd[1];
+  const double t85 = qd[5] + t62;
+  const double t86 = c6 * t61 + s6 * t60;
+  const double t87 = c6 * t60 - s6 * t61;
+  const double t88 = qd[5] * t60 + t66;
+  const double t89 = t65 - qd[5] * t61;
+  const double t90 = qdd[5] + t67;
+  const double t91 = c6 * t88 + s6 * t89;
+  const double t92 = c6 * t89 - s6 * t88;
+  const double t93 = t85 * t85;
+  const double t94 = t87 * t87;
+  const double t95 = t86 * t86;
+  const double t96 = t93 + t94 + t95;
+  const double t97 = t95 - t96;
+  const double t98 = t86 * t87;
+  const double t99 = t90 + t98;
+  const double t100 = t85 * t86;
+  const double t101 = t100 - t92;
+  const double t102 = t98 - t90;
+  const double t103 = t94 - t96;
+  const double t104 = t85 * t87;
+  const double t105 = t104 + t91;
+  const double t106 = t100 + t92;
+  const double t107 = t104 - t91;
+  const double t108 = 0.263 * t106 + c6 * t83 + s6 * t59;
+  const double t109 = 0.263 * t107 + c6 * t59 - s6 * t83;
+  const double t110 = 0.263 * (t93 - t96) + t84;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t57 = 0.154 * t54;
-  const double t58 = 0.154 * t56;
-  // ---- link 2, forward, V.1-V.8 ----
-  const double t59 = -qd[1] * t2;
-  const double t60 = t1 * t1;
-  const double t61 = -(t5 + t51);
-  const double t62 = t4 - t59;
-  // ---- link 2, forward, V.1-V.8 ----
-  const double t63 = t53 - t60;
-  const double t64 = qdd[1] + t50;
-  const double t65 = -(t4 + t59);
+  const double t111 = 0.154 * t13;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t66 = 0.154 * t64;
-  const double t67 = 0.154 * t63;
+  const double t112 = 0.154 * t17;
   // ---- link 1, backward, V.9-V.11 ----
-  const double t68 = -c2 * t51;
-  // ---- link 4, forward, V.1-V.8 ----
-  const double t69 = t18 * t19;
-  const double t70 = t17 * t18;
-  const double t71 = t19 * t19;
-  const double t72 = -t17 * t17;
-  const double t73 = t72 - t71;
-  const double t74 = t24 - t70;
-  const double t75 = t22 + t69;
+  const double t113 = c2 * t10;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t76 = -s4 * t75;
-  const double t77 = c4 * t75;
-  const double t78 = s4 * t73 + t77;
-  const double t79 = s4 * t16;
-  const double t80 = -c4 * t16;
-  // ---- link 4, forward, V.1-V.8 ----
-  const double t81 = t17 * t19;
-  const double t82 = t18 * t18;
-  const double t83 = -(t24 + t70);
-  const double t84 = t23 - t81;
-  // ---- link 4, forward, V.1-V.8 ----
-  const double t85 = t72 - t82;
-  const double t86 = t69 - t22;
-  const double t87 = -(t23 + t81);
+  const double t114 = -s4 * t51;
+  const double t115 = c4 * t51;
+  const double t116 = s4 * t47 + t115;
+  const double t117 = s4 * t34;
+  const double t118 = -c4 * t34;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t88 = c4 * t86;
-  const double t89 = s4 * t86;
-  const double t90 = c4 * t85 + t89;
+  const double t119 = c4 * t55;
+  const double t120 = s4 * t55;
+  const double t121 = c4 * t57 + t120;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t91 = -s4 * t70;
-  const double t92 = c4 * t70;
+  const double t122 = s4 * t48;
+  const double t123 = -c4 * t48;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t93 = t72 + t82;
+  const double t124 = t45 - t44;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t94 = t71 - t82;
+  const double t125 = t43 - t45;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t95 = -(t71 + t72);
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t96 = t28 * t29;
-  const double t97 = -t27 * t28;
-  const double t98 = t29 * t29;
-  const double t99 = -t27 * t27;
-  const double t100 = t99 - t98;
-  const double t101 = t34 - t97;
-  const double t102 = t96 - t32;
+  const double t126 = t44 - t43;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t103 = s5 * t102;
-  const double t104 = c5 * t100 + t103;
-  const double t105 = -c5 * t102;
-  const double t106 = s5 * t100 + t105;
-  const double t107 = s5 * t26;
-  const double t108 = -c5 * t26;
+  const double t127 = s5 * t76;
+  const double t128 = c5 * t72 + t127;
+  const double t129 = -c5 * t76;
+  const double t130 = s5 * t72 + t129;
+  const double t131 = s5 * t59;
+  const double t132 = -c5 * t59;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t109 = c4 * t101 + s4 * t104;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t110 = -t27 * t29;
-  const double t111 = t28 * t28;
-  const double t112 = -(t34 + t97);
-  const double t113 = t33 - t110;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t114 = t99 - t111;
-  const double t115 = t32 + t96;
-  const double t116 = -(t110 + t33);
+  const double t133 = c4 * t74 + s4 * t128;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t117 = c5 * t115;
-  const double t118 = s5 * t114 + t117;
-  const double t119 = s5 * t115;
-  const double t120 = t119 - c5 * t114;
+  const double t134 = c5 * t80;
+  const double t135 = s5 * t82 + t134;
+  const double t136 = s5 * t80;
+  const double t137 = t136 - c5 * t82;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t121 = c4 * t116 + s4 * t118;
+  const double t138 = c4 * t81 + s4 * t135;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t122 = s5 * t97;
-  const double t123 = c5 * t33 + t122;
-  const double t124 = -c5 * t97;
-  const double t125 = s5 * t33 + t124;
+  const double t139 = -s5 * t73;
+  const double t140 = c5 * t66 + t139;
+  const double t141 = c5 * t73;
+  const double t142 = s5 * t66 + t141;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t126 = t111 + t99;
+  const double t143 = t70 - t69;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t127 = s5 * t126 + t105;
-  const double t128 = -(c5 * t126 + t103);
+  const double t144 = s5 * t143 + t129;
+  const double t145 = -(c5 * t143 + t127);
   // ---- link 5, forward, V.1-V.8 ----
-  const double t129 = t98 - t111;
+  const double t146 = t68 - t70;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t130 = c5 * t101 - s5 * t116;
-  const double t131 = c5 * t116 + s5 * t101;
+  const double t147 = c5 * t74 - s5 * t81;
+  const double t148 = c5 * t81 + s5 * t74;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t132 = c5 * t110 - t122;
-  const double t133 = s5 * t110 - t124;
+  const double t149 = -(c5 * t78 + t139);
+  const double t150 = -(s5 * t78 + t141);
   // ---- link 5, forward, V.1-V.8 ----
-  const double t134 = -(t98 + t99);
+  const double t151 = t69 - t68;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t135 = c5 * t134 + t119;
-  const double t136 = s5 * t134 - t117;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t137 = t37 * t38;
-  const double t138 = -t38 * t39;
-  const double t139 = t37 * t37;
-  const double t140 = -t39 * t39;
-  const double t141 = t140 - t139;
-  const double t142 = t42 - t138;
-  const double t143 = t137 - t44;
+  const double t152 = c5 * t151 + t136;
+  const double t153 = s5 * t151 - t134;
   // ---- link 6, backward, V.9-V.11 ----
-  const double t144 = 0.263 * t142;
-  const double t145 = 0.263 * t141 - t49;
+  const double t154 = 0.263 * t99;
+  const double t155 = 0.263 * t97 - t110;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t146 = -s6 * t142;
-  const double t147 = c6 * t141 + t146;
-  const double t148 = c6 * t142;
-  const double t149 = s6 * t141 + t148;
-  const double t150 = -(c6 * t144 + s6 * t145);
-  const double t151 = c6 * t145 - s6 * t144;
+  const double t156 = -s6 * t99;
+  const double t157 = c6 * t97 + t156;
+  const double t158 = c6 * t99;
+  const double t159 = s6 * t97 + t158;
+  const double t160 = -(c6 * t154 + s6 * t155);
+  const double t161 = c6 * t155 - s6 * t154;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t152 = c5 * t147 + s5 * t143;
-  const double t153 = s5 * t147 - c5 * t143;
-  const double t154 = c5 * t150 + s5 * t48;
-  const double t155 = s5 * t150 - c5 * t48;
+  const double t162 = c5 * t157 + s5 * t101;
+  const double t163 = s5 * t157 - c5 * t101;
+  const double t164 = c5 * t160 + s5 * t109;
+  const double t165 = s5 * t160 - c5 * t109;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t156 = c4 * t149 + s4 * t152;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t157 = -t37 * t39;
-  const double t158 = t38 * t38;
-  const double t159 = -(t139 + t158);
-  const double t160 = -(t138 + t42);
-  const double t161 = t43 - t157;
+  const double t166 = c4 * t159 + s4 * t162;
   // ---- link 6, backward, V.9-V.11 ----
-  const double t162 = 0.263 * t160;
-  const double t163 = t49 - 0.263 * t159;
+  const double t167 = 0.263 * t102;
+  const double t168 = t110 - 0.263 * t103;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t164 = c6 * t160;
-  const double t165 = t164 - s6 * t159;
-  const double t166 = s6 * t160;
-  const double t167 = c6 * t159 + t166;
-  const double t168 = c6 * t163 - s6 * t162;
-  const double t169 = c6 * t162 + s6 * t163;
+  const double t169 = c6 * t102;
+  const double t170 = t169 - s6 * t103;
+  const double t171 = s6 * t102;
+  const double t172 = c6 * t103 + t171;
+  const double t173 = c6 * t168 - s6 * t167;
+  const double t174 = c6 * t167 + s6 * t168;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t170 = c5 * t165 + s5 * t161;
-  const double t171 = s5 * t165 - c5 * t161;
-  const double t172 = c5 * t168 - s5 * t47;
-  const double t173 = c5 * t47 + s5 * t168;
+  const double t175 = c5 * t170 + s5 * t105;
+  const double t176 = s5 * t170 - c5 * t105;
+  const double t177 = c5 * t173 - s5 * t108;
+  const double t178 = c5 * t108 + s5 * t173;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t174 = c4 * t167 + s4 * t170;
+  const double t179 = c4 * t172 + s4 * t175;
+  // ---- link 5, backward, V.9-V.11 ----
+  const double t180 = -s6 * t100;
+  const double t181 = c6 * t91 + t180;
+  const double t182 = c6 * t100;
+  const double t183 = s6 * t91 + t182;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t184 = c5 * t181 - s5 * t98;
+  const double t185 = c5 * t98 + s5 * t181;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t175 = t137 + t44;
-  const double t176 = -(t157 + t43);
+  const double t186 = t95 - t94;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t177 = -s6 * t137;
-  const double t178 = c6 * t43 + t177;
-  const double t179 = c6 * t137;
-  const double t180 = s6 * t43 + t179;
+  const double t187 = -(c6 * t101 + s6 * t105);
+  const double t188 = c6 * t105 - s6 * t101;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t181 = c5 * t178 + s5 * t138;
-  const double t182 = s5 * t178 - c5 * t138;
+  const double t189 = c5 * t187 + s5 * t186;
+  const double t190 = s5 * t187 - c5 * t186;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t183 = t140 + t158;
+  const double t191 = t93 - t95;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t184 = -(c6 * t143 + s6 * t161);
-  const double t185 = c6 * t161 - s6 * t143;
+  const double t192 = t158 - s6 * t191;
+  const double t193 = c6 * t191 - t156;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t186 = c5 * t184 + s5 * t183;
-  const double t187 = s5 * t184 - c5 * t183;
+  const double t194 = c5 * t192 - s5 * t107;
+  const double t195 = c5 * t107 + s5 * t192;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t188 = t139 - t158;
+  const double t196 = t94 - t93;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t189 = t148 - s6 * t188;
-  const double t190 = c6 * t188 - t146;
+  const double t197 = c6 * t196 + t171;
+  const double t198 = s6 * t196 - t169;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t191 = c5 * t189 - s5 * t176;
-  const double t192 = c5 * t176 + s5 * t189;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t193 = -(t139 + t140);
+  const double t199 = c5 * t197 + s5 * t106;
+  const double t200 = s5 * t197 - c5 * t106;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t194 = c6 * t193 + t166;
-  const double t195 = s6 * t193 - t164;
+  const double t201 = c6 * t104 - t180;
+  const double t202 = s6 * t104 - t182;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t196 = c5 * t194 + s5 * t175;
-  const double t197 = s5 * t194 - c5 * t175;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t198 = -(c6 * t157 + t177);
-  const double t199 = -(s6 * t157 + t179);
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t200 = c5 * t198 + s5 * t42;
-  const double t201 = s5 * t198 - c5 * t42;
+  const double t203 = c5 * t201 + s5 * t90;
+  const double t204 = s5 * t201 - c5 * t90;
   YB[0] = qdd[0];
   YB[1] = qd[0];
   YB[2] = up1;
   YB[3] = down1;
-  YB[4] = -((t57 - t8) * c2 + s2 * t58);
-  YB[5] = -((t67 - t8) * s2 + c2 * t66);
-  YB[6] = -(s2 * t4 + t68);
-  YB[7] = (t53 + t60) * c2 + s2 * t56;
-  YB[8] = -(c2 * t65 + s2 * t55);
-  YB[9] = t68 - s2 * t59;
-  YB[10] = (t52 + t53) * s2 + c2 * t64;
+  YB[4] = -((0.154 * (t8 - t9) - t20) * c2 + s2 * t111);
+  YB[5] = -((0.154 * (t6 - t9) - t20) * s2 + c2 * t112);
+  YB[6] = -(s2 * t4 + t113);
+  YB[7] = s2 * t13 - (t7 - t8) * c2;
+  YB[8] = -(c2 * t18 + s2 * t11);
+  YB[9] = s2 * t15 + t113;
+  YB[10] = (t6 - t7) * s2 + c2 * t17;
   YB[11] = 0.0;
   YB[12] = 0.0;
   YB[13] = 0.0;
-  YB[14] = -((0.1337 * t16 + q[2] * t14) * s2 + 0.1337 * c2 * t15);
-  YB[15] = ((t52 + t60) * q[2] + 0.1337 * t62 + t16) * s2 + (0.1337 * t61 + t15) * c2;
-  YB[16] = (0.0203 * t54 - t14 - t57) * c2 + (0.0203 * t56 + q[2] * t55 - t58) * s2;
-  YB[17] = (0.0203 * t63 + q[2] * t65 - t14 - t67) * s2 + (0.0203 * t64 - t66) * c2;
+  YB[14] = -((0.1337 * t34 + q[2] * t32) * s2 + 0.1337 * c2 * t33);
+  YB[15] = (t19 + t30 + t33) * c2 - (q[2] * t25 - t21 - t31 - t34) * s2;
+  YB[16] = (0.0203 * t13 + q[2] * t11 - t111) * s2 - (0.1337 * t26 + t32) * c2;
+  YB[17] = (0.0203 * t17 - t112) * c2 - (0.1337 * t27 + t28 + t32) * s2;
   YB[18] = 0.0;
   YB[19] = 0.0;
   YB[20] = 0.0;
   YB[21] = 0.0;
-  YB[22] = -(((c4 * t73 + t76) * q[2] + t80 - 0.1337 * t74) * s2 + (0.1337 * t78 - t26) * c2);
-  YB[23] = ((s4 * t85 - t88) * q[2] + 0.1337 * t87 - t79) * s2 - (0.1337 * t90 + t25) * c2;
-  YB[24] = -((s4 * t23 + t92) * s2 + c2 * t69);
-  YB[25] = -((c4 * t93 + t76) * s2 + c2 * t84);
-  YB[26] = (c4 * t87 - s4 * t74) * s2 - c2 * t94;
-  YB[27] = c2 * t22 - (s4 * t81 - t92) * s2;
-  YB[28] = c2 * t83 - (s4 * t95 + t88) * s2;
+  YB[22] = -(((c4 * t47 + t114) * q[2] + t118 - 0.1337 * t49) * s2 + (0.1337 * t116 - t59) * c2);
+  YB[23] = ((s4 * t57 - t119) * q[2] + 0.1337 * t56 - t117) * s2 - (0.1337 * t121 + t58) * c2;
+  YB[24] = -((s4 * t41 + t123) * s2 + c2 * t50);
+  YB[25] = -((c4 * t124 + t114) * s2 + c2 * t54);
+  YB[26] = (c4 * t56 - s4 * t49) * s2 - c2 * t125;
+  YB[27] = (s4 * t53 + t123) * s2 + c2 * t40;
+  YB[28] = c2 * t52 - (s4 * t126 + t119) * s2;
   YB[29] = 0.0;
   YB[30] = 0.0;
   YB[31] = 0.0;
   YB[32] = 0.0;
-  YB[33] = -(((c4 * t104 - s4 * t101) * q[2] + s4 * t107 - 0.1337 * t106 - c4 * t36) * s2 + (0.1337 * t109 + t108) * c2);
-  YB[34] = -(((c4 * t118 - s4 * t116) * q[2] + c4 * t35 + s4 * t108 - 0.1337 * t120) * s2 + (0.1337 * t121 - t107) * c2);
-  YB[35] = -((c4 * t96 + s4 * t123) * s2 + c2 * t125);
-  YB[36] = -((c4 * t113 + s4 * t127) * s2 + c2 * t128);
-  YB[37] = -((c4 * t129 + s4 * t130) * s2 + c2 * t131);
-  YB[38] = -((c4 * t32 + s4 * t132) * s2 + c2 * t133);
-  YB[39] = (c4 * t112 - s4 * t135) * s2 - c2 * t136;
+  YB[33] = -(((c4 * t128 - s4 * t74) * q[2] + s4 * t131 - 0.1337 * t130 - c4 * t84) * s2 + (0.1337 * t133 + t132) * c2);
+  YB[34] = -(((c4 * t135 - s4 * t81) * q[2] + c4 * t83 + s4 * t132 - 0.1337 * t137) * s2 + (0.1337 * t138 - t131) * c2);
+  YB[35] = -((c4 * t75 + s4 * t140) * s2 + c2 * t142);
+  YB[36] = -((c4 * t79 + s4 * t144) * s2 + c2 * t145);
+  YB[37] = -((c4 * t146 + s4 * t147) * s2 + c2 * t148);
+  YB[38] = -((c4 * t65 + s4 * t149) * s2 + c2 * t150);
+  YB[39] = (c4 * t77 - s4 * t152) * s2 - c2 * t153;
   YB[40] = 0.0;
   YB[41] = 0.0;
   YB[42] = 0.0;
   YB[43] = 0.0;
-  YB[44] = -(((c4 * t152 - s4 * t149) * q[2] + c4 * t151 + s4 * t154 - 0.1337 * t153) * s2 + (0.1337 * t156 + t155) * c2);
-  YB[45] = -(((c4 * t170 - s4 * t167) * q[2] + c4 * t169 + s4 * t172 - 0.1337 * t171) * s2 + (0.1337 * t174 + t173) * c2);
-  YB[46] = -((c4 * t180 + s4 * t181) * s2 + c2 * t182);
-  YB[47] = -((c4 * t185 + s4 * t186) * s2 + c2 * t187);
-  YB[48] = -((c4 * t190 + s4 * t191) * s2 + c2 * t192);
-  YB[49] = -((c4 * t195 + s4 * t196) * s2 + c2 * t197);
-  YB[50] = -((c4 * t199 + s4 * t200) * s2 + c2 * t201);
+  YB[44] = -(((c4 * t162 - s4 * t159) * q[2] + c4 * t161 + s4 * t164 - 0.1337 * t163) * s2 + (0.1337 * t166 + t165) * c2);
+  YB[45] = -(((c4 * t175 - s4 * t172) * q[2] + c4 * t174 + s4 * t177 - 0.1337 * t176) * s2 + (0.1337 * t179 + t178) * c2);
+  YB[46] = -((c4 * t183 + s4 * t184) * s2 + c2 * t185);
+  YB[47] = -((c4 * t188 + s4 * t189) * s2 + c2 * t190);
+  YB[48] = -((c4 * t193 + s4 * t194) * s2 + c2 * t195);
+  YB[49] = -((c4 * t198 + s4 * t199) * s2 + c2 * t200);
+  YB[50] = -((c4 * t202 + s4 * t203) * s2 + c2 * t204);
   YB[51] = 0.0;
   YB[52] = 0.0;
   YB[53] = 0.0;
@@ -2125,53 +2096,53 @@ extern "C" void stanford_base_regressor(const double q[6], const double qd[6], c
   YB[56] = 0.0;
   YB[57] = 0.0;
   YB[58] = 0.0;
-  YB[59] = -t10;
-  YB[60] = t9;
-  YB[61] = t50;
-  YB[62] = t62;
-  YB[63] = t52 - t60;
+  YB[59] = -t23;
+  YB[60] = t22;
+  YB[61] = t12;
+  YB[62] = t16;
+  YB[63] = t6 - t8;
   YB[64] = qdd[1];
-  YB[65] = -t61;
+  YB[65] = -t14;
   YB[66] = qd[1];
   YB[67] = up2;
   YB[68] = down2;
-  YB[69] = q[2] * t15;
-  YB[70] = -q[2] * t61;
-  YB[71] = q[2] * t54 - t16;
-  YB[72] = q[2] * t64 + t15;
+  YB[69] = q[2] * t33;
+  YB[70] = -q[2] * t14;
+  YB[71] = q[2] * t26 - t34;
+  YB[72] = t29 + t33;
   YB[73] = 0.0;
   YB[74] = 0.0;
   YB[75] = 0.0;
   YB[76] = 0.0;
-  YB[77] = q[2] * t78 - t79;
-  YB[78] = q[2] * t90 + t80;
-  YB[79] = -(c4 * t23 + t91);
-  YB[80] = s4 * t93 + t77;
-  YB[81] = -(c4 * t74 + s4 * t87);
-  YB[82] = t91 - c4 * t81;
-  YB[83] = t89 - c4 * t95;
+  YB[77] = q[2] * t116 - t117;
+  YB[78] = q[2] * t121 + t118;
+  YB[79] = -(c4 * t41 + t122);
+  YB[80] = s4 * t124 + t115;
+  YB[81] = -(c4 * t49 + s4 * t56);
+  YB[82] = c4 * t53 + t122;
+  YB[83] = t120 - c4 * t126;
   YB[84] = 0.0;
   YB[85] = 0.0;
   YB[86] = 0.0;
   YB[87] = 0.0;
-  YB[88] = q[2] * t109 - c4 * t107 - s4 * t36;
-  YB[89] = q[2] * t121 + s4 * t35 - c4 * t108;
-  YB[90] = s4 * t96 - c4 * t123;
-  YB[91] = s4 * t113 - c4 * t127;
-  YB[92] = s4 * t129 - c4 * t130;
-  YB[93] = s4 * t32 - c4 * t132;
-  YB[94] = -(c4 * t135 + s4 * t112);
+  YB[88] = q[2] * t133 - c4 * t131 - s4 * t84;
+  YB[89] = q[2] * t138 + s4 * t83 - c4 * t132;
+  YB[90] = s4 * t75 - c4 * t140;
+  YB[91] = s4 * t79 - c4 * t144;
+  YB[92] = s4 * t146 - c4 * t147;
+  YB[93] = s4 * t65 - c4 * t149;
+  YB[94] = -(c4 * t152 + s4 * t77);
   YB[95] = 0.0;
   YB[96] = 0.0;
   YB[97] = 0.0;
   YB[98] = 0.0;
-  YB[99] = q[2] * t156 + s4 * t151 - c4 * t154;
-  YB[100] = q[2] * t174 + s4 * t169 - c4 * t172;
-  YB[101] = s4 * t180 - c4 * t181;
-  YB[102] = s4 * t185 - c4 * t186;
-  YB[103] = s4 * t190 - c4 * t191;
-  YB[104] = s4 * t195 - c4 * t196;
-  YB[105] = s4 * t199 - c4 * t200;
+  YB[99] = q[2] * t166 + s4 * t161 - c4 * t164;
+  YB[100] = q[2] * t179 + s4 * t174 - c4 * t177;
+  YB[101] = s4 * t183 - c4 * t184;
+  YB[102] = s4 * t188 - c4 * t189;
+  YB[103] = s4 * t193 - c4 * t194;
+  YB[104] = s4 * t198 - c4 * t199;
+  YB[105] = s4 * t202 - c4 * t203;
   YB[106] = 0.0;
   YB[107] = 0.0;
   YB[108] = 0.0;
@@ -2190,16 +2161,16 @@ extern "C" void stanford_base_regressor(const double q[6], const double qd[6], c
   YB[121] = 0.0;
   YB[122] = 0.0;
   YB[123] = 0.0;
-  YB[124] = t16;
-  YB[125] = -t62;
-  YB[126] = t56;
-  YB[127] = t63;
+  YB[124] = t34;
+  YB[125] = -t16;
+  YB[126] = t13;
+  YB[127] = t27;
   YB[128] = qd[2];
   YB[129] = up3;
   YB[130] = down3;
   YB[131] = qdd[2];
-  YB[132] = -t74;
-  YB[133] = -t87;
+  YB[132] = -t49;
+  YB[133] = -t56;
   YB[134] = 0.0;
   YB[135] = 0.0;
   YB[136] = 0.0;
@@ -2209,8 +2180,8 @@ extern "C" void stanford_base_regressor(const double q[6], const double qd[6], c
   YB[140] = 0.0;
   YB[141] = 0.0;
   YB[142] = 0.0;
-  YB[143] = -t106;
-  YB[144] = -t120;
+  YB[143] = -t130;
+  YB[144] = -t137;
   YB[145] = 0.0;
   YB[146] = 0.0;
   YB[147] = 0.0;
@@ -2220,8 +2191,8 @@ extern "C" void stanford_base_regressor(const double q[6], const double qd[6], c
   YB[151] = 0.0;
   YB[152] = 0.0;
   YB[153] = 0.0;
-  YB[154] = -t153;
-  YB[155] = -t171;
+  YB[154] = -t163;
+  YB[155] = -t176;
   YB[156] = 0.0;
   YB[157] = 0.0;
   YB[158] = 0.0;
@@ -2253,35 +2224,35 @@ extern "C" void stanford_base_regressor(const double q[6], const double qd[6], c
   YB[184] = 0.0;
   YB[185] = 0.0;
   YB[186] = 0.0;
-  YB[187] = t26;
-  YB[188] = -t25;
-  YB[189] = -t69;
-  YB[190] = -t84;
-  YB[191] = -t94;
-  YB[192] = t22;
-  YB[193] = t83;
+  YB[187] = t59;
+  YB[188] = -t58;
+  YB[189] = -t50;
+  YB[190] = -t54;
+  YB[191] = -t125;
+  YB[192] = t40;
+  YB[193] = t52;
   YB[194] = qd[3];
   YB[195] = up4;
   YB[196] = down4;
   YB[197] = qdd[3];
-  YB[198] = -t108;
-  YB[199] = t107;
-  YB[200] = -t125;
-  YB[201] = -t128;
-  YB[202] = -t131;
-  YB[203] = -t133;
-  YB[204] = -t136;
+  YB[198] = -t132;
+  YB[199] = t131;
+  YB[200] = -t142;
+  YB[201] = -t145;
+  YB[202] = -t148;
+  YB[203] = -t150;
+  YB[204] = -t153;
   YB[205] = 0.0;
   YB[206] = 0.0;
   YB[207] = 0.0;
   YB[208] = 0.0;
-  YB[209] = -t155;
-  YB[210] = -t173;
-  YB[211] = -t182;
-  YB[212] = -t187;
-  YB[213] = -t192;
-  YB[214] = -t197;
-  YB[215] = -t201;
+  YB[209] = -t165;
+  YB[210] = -t178;
+  YB[211] = -t185;
+  YB[212] = -t190;
+  YB[213] = -t195;
+  YB[214] = -t200;
+  YB[215] = -t204;
   YB[216] = 0.0;
   YB[217] = 0.0;
   YB[218] = 0.0;
@@ -2319,24 +2290,24 @@ extern "C" void stanford_base_regressor(const double q[6], const double qd[6], c
   YB[250] = 0.0;
   YB[251] = 0.0;
   YB[252] = 0.0;
-  YB[253] = -t36;
-  YB[254] = t35;
-  YB[255] = t96;
-  YB[256] = t113;
-  YB[257] = t129;
-  YB[258] = t32;
-  YB[259] = -t112;
+  YB[253] = -t84;
+  YB[254] = t83;
+  YB[255] = t75;
+  YB[256] = t79;
+  YB[257] = t146;
+  YB[258] = t65;
+  YB[259] = -t77;
   YB[260] = qd[4];
   YB[261] = up5;
   YB[262] = down5;
   YB[263] = qdd[4];
-  YB[264] = t151;
-  YB[265] = t169;
-  YB[266] = t180;
-  YB[267] = t185;
-  YB[268] = t190;
-  YB[269] = t195;
-  YB[270] = t199;
+  YB[264] = t161;
+  YB[265] = t174;
+  YB[266] = t183;
+  YB[267] = t188;
+  YB[268] = t193;
+  YB[269] = t198;
+  YB[270] = t202;
   YB[271] = 0.0;
   YB[272] = 0.0;
   YB[273] = 0.0;
@@ -2385,13 +2356,13 @@ extern "C" void stanford_base_regressor(const double q[6], const double qd[6], c
   YB[316] = 0.0;
   YB[317] = 0.0;
   YB[318] = 0.0;
-  YB[319] = t48;
-  YB[320] = -t47;
-  YB[321] = t138;
-  YB[322] = t183;
-  YB[323] = -t176;
-  YB[324] = t175;
-  YB[325] = t42;
+  YB[319] = t109;
+  YB[320] = -t108;
+  YB[321] = -t98;
+  YB[322] = t186;
+  YB[323] = -t107;
+  YB[324] = t106;
+  YB[325] = t90;
   YB[326] = qd[5];
   YB[327] = up6;
   YB[328] = down6;
@@ -2399,7 +2370,7 @@ extern "C" void stanford_base_regressor(const double q[6], const double qd[6], c
 }
 
 // Y_B(q, qd, qdd), 6 x 55 row-major: tau = Y_B pi_B, the columns of Y kept as base
-// ops: 406 mul, 276 add, 0 div, 4 sin, 4 cos
+// ops: 384 mul, 279 add, 0 div, 4 sin, 4 cos
 extern "C" void stanford_base_regressor_f(const float q[6], const float qd[6], const float qdd[6], float YB[330]) {
   (void)q;
   (void)qd;
@@ -2430,311 +2401,302 @@ extern "C" void stanford_base_regressor_f(const float q[6], const float qd[6], c
   const float t3 = -qd[0] * qd[1];
   const float t4 = c2 * t3 - qdd[0] * s2;
   const float t5 = c2 * qdd[0] + s2 * t3;
-  const float t6 = 0.154f * t1;
-  const float t7 = 0.154f * t2;
-  const float t8 = -(t1 * t6 + t2 * t7);
-  const float t9 = qd[1] * t6 - 0.154f * t5 - 9.80665f * s2;
-  const float t10 = 0.154f * t4 + 9.80665f * c2 + qd[1] * t7;
+  const float t6 = t2 * t2;
+  const float t7 = qd[1] * qd[1];
+  const float t8 = t1 * t1;
+  const float t9 = t6 + t7 + t8;
+  const float t10 = qd[1] * t1;
+  const float t11 = t10 + t5;
+  const float t12 = t1 * t2;
+  const float t13 = t12 - qdd[1];
+  const float t14 = t10 - t5;
+  const float t15 = qd[1] * t2;
+  const float t16 = t15 + t4;
+  const float t17 = qdd[1] + t12;
+  const float t18 = t15 - t4;
+  const float t19 = 0.154f * t14;
+  const float t20 = 0.154f * (t7 - t9);
+  const float t21 = 0.154f * t16;
+  const float t22 = t19 - 9.80665f * s2;
+  const float t23 = 9.80665f * c2 + t21;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t11 = 0.0203f * t1;
-  const float t12 = 0.0203f * t2 + q[2] * qd[1];
-  const float t13 = q[2] * t1;
-  const float t14 = 2.0f * qd[2] * t1 + q[2] * t4 - t1 * t11 - t12 * t2 - t8;
-  const float t15 = 0.0203f * t5 + 2.0f * qd[1] * qd[2] + q[2] * qdd[1] + t13 * t2 + t9 - qd[1] * t11;
-  const float t16 = qdd[2] + t10 - 0.0203f * t4 - qd[1] * t12 - t1 * t13;
+  const float t24 = t6 + t7 + t8;
+  const float t25 = t7 - t24;
+  const float t26 = t8 - t24;
+  const float t27 = t6 - t24;
+  const float t28 = -q[2] * t18;
+  const float t29 = q[2] * t17;
+  const float t30 = -0.0203f * t14;
+  const float t31 = -0.0203f * t16;
+  const float t32 = 0.0203f * t25 + 2.0f * qd[2] * t1 + t28 - t20;
+  const float t33 = 2.0f * qd[1] * qd[2] + t22 + t29 + t30;
+  const float t34 = q[2] * t27 + qdd[2] + t23 + t31;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t17 = qd[3] + t2;
-  const float t18 = s4 * t1 - c4 * qd[1];
-  const float t19 = c4 * t1 + qd[1] * s4;
-  const float t20 = qd[3] * t1 - qdd[1];
-  const float t21 = qd[1] * qd[3] + t4;
-  const float t22 = qdd[3] + t5;
-  const float t23 = c4 * t20 + s4 * t21;
-  const float t24 = c4 * t21 - s4 * t20;
-  const float t25 = c4 * t14 + s4 * t15;
-  const float t26 = c4 * t15 - s4 * t14;
+  const float t35 = qd[3] + t2;
+  const float t36 = s4 * t1 - c4 * qd[1];
+  const float t37 = c4 * t1 + qd[1] * s4;
+  const float t38 = qd[3] * t1 - qdd[1];
+  const float t39 = qd[1] * qd[3] + t4;
+  const float t40 = qdd[3] + t5;
+  const float t41 = c4 * t38 + s4 * t39;
+  const float t42 = c4 * t39 - s4 * t38;
+  const float t43 = t37 * t37;
+  const float t44 = t35 * t35;
+  const float t45 = t36 * t36;
+  const float t46 = t43 + t44 + t45;
+  const float t47 = t45 - t46;
+  const float t48 = -t35 * t36;
+  const float t49 = t42 + t48;
+  const float t50 = t36 * t37;
+  const float t51 = t40 + t50;
+  const float t52 = t48 - t42;
+  const float t53 = -t35 * t37;
+  const float t54 = t41 + t53;
+  const float t55 = t50 - t40;
+  const float t56 = t53 - t41;
+  const float t57 = t43 - t46;
+  const float t58 = c4 * t32 + s4 * t33;
+  const float t59 = c4 * t33 - s4 * t32;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t27 = qd[4] + t19;
-  const float t28 = c5 * t18 - s5 * t17;
-  const float t29 = c5 * t17 + s5 * t18;
-  const float t30 = t23 - qd[4] * t17;
-  const float t31 = -(qd[4] * t18 + t22);
-  const float t32 = qdd[4] + t24;
-  const float t33 = c5 * t30 + s5 * t31;
-  const float t34 = s5 * t30 - c5 * t31;
-  const float t35 = c5 * t25 - s5 * t16;
-  const float t36 = c5 * t16 + s5 * t25;
+  const float t60 = qd[4] + t37;
+  const float t61 = c5 * t36 - s5 * t35;
+  const float t62 = c5 * t35 + s5 * t36;
+  const float t63 = t41 - qd[4] * t35;
+  const float t64 = -(qd[4] * t36 + t40);
+  const float t65 = qdd[4] + t42;
+  const float t66 = c5 * t63 + s5 * t64;
+  const float t67 = s5 * t63 - c5 * t64;
+  const float t68 = t62 * t62;
+  const float t69 = t60 * t60;
+  const float t70 = t61 * t61;
+  const float t71 = t68 + t69 + t70;
+  const float t72 = t70 - t71;
+  const float t73 = t60 * t61;
+  const float t74 = t67 + t73;
+  const float t75 = t61 * t62;
+  const float t76 = t75 - t65;
+  const float t77 = t73 - t67;
+  const float t78 = t60 * t62;
+  const float t79 = t66 + t78;
+  const float t80 = t65 + t75;
+  const float t81 = t78 - t66;
+  const float t82 = t68 - t71;
+  const float t83 = c5 * t58 - s5 * t34;
+  const float t84 = c5 * t34 + s5 * t58;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t37 = qd[5] + t29;
-  const float t38 = c6 * t28 + s6 * t27;
-  const float t39 = c6 * t27 - s6 * t28;
-  const float t40 = qd[5] * t27 + t33;
-  const float t41 = t32 - qd[5] * t28;
-  const float t42 = qdd[5] + t34;
-  const float t43 = c6 * t40 + s6 * t41;
-  const float t44 = c6 * t41 - s6 * t40;
-  const float t45 = 0.263f * t38;
-  const float t46 = 0.263f * t39;
-  const float t47 = 0.263f * t44 + c6 * t35 + s6 * t26 + t37 * t45;
-  const float t48 = c6 * t26 + t37 * t46 - 0.263f * t43 - s6 * t35;
-  const float t49 = t36 - t38 * t45 - t39 * t46;
-  // ---- link 2, forward, V.1-V.8 ----
-  const float t50 = t1 * t2;
-  const float t51 = -qd[1] * t1;
-  const float t52 = t2 * t2;
-  const float t53 = -qd[1] * qd[1];
-  const float t54 = t53 - t52;
-  const float t55 = t5 - t51;
-  const float t56 = t50 - qdd[1];
+  const float t85 = qd[5] + t62;
+  const float t86 = c6 * t61 + s6 * t60;
+  const float t87 = c6 * t60 - s6 * t61;
+  const float t88 = qd[5] * t60 + t66;
+  const float t89 = t65 - qd[5] * t61;
+  const float t90 = qdd[5] + t67;
+  const float t91 = c6 * t88 + s6 * t89;
+  const float t92 = c6 * t89 - s6 * t88;
+  const float t93 = t85 * t85;
+  const float t94 = t87 * t87;
+  const float t95 = t86 * t86;
+  const float t96 = t93 + t94 + t95;
+  const float t97 = t95 - t96;
+  const float t98 = t86 * t87;
+  const float t99 = t90 + t98;
+  const float t100 = t85 * t86;
+  const float t101 = t100 - t92;
+  const float t102 = t98 - t90;
+  const float t103 = t94 - t96;
+  const float t104 = t85 * t87;
+  const float t105 = t104 + t91;
+  const float t106 = t100 + t92;
+  const float t107 = t104 - t91;
+  const float t108 = 0.263f * t106 + c6 * t83 + s6 * t59;
+  const float t109 = 0.263f * t107 + c6 * t59 - s6 * t83;
+  const float t110 = 0.263f * (t93 - t96) + t84;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t57 = 0.154f * t54;
-  const float t58 = 0.154f * t56;
-  // ---- link 2, forward, V.1-V.8 ----
-  const float t59 = -qd[1] * t2;
-  const float t60 = t1 * t1;
-  const float t61 = -(t5 + t51);
-  const float t62 = t4 - t59;
-  // ---- link 2, forward, V.1-V.8 ----
-  const float t63 = t53 - t60;
-  const float t64 = qdd[1] + t50;
-  const float t65 = -(t4 + t59);
+  const float t111 = 0.154f * t13;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t66 = 0.154f * t64;
-  const float t67 = 0.154f * t63;
+  const float t112 = 0.154f * t17;
   // ---- link 1, backward, V.9-V.11 ----
-  const float t68 = -c2 * t51;
-  // ---- link 4, forward, V.1-V.8 ----
-  const float t69 = t18 * t19;
-  const float t70 = t17 * t18;
-  const float t71 = t19 * t19;
-  const float t72 = -t17 * t17;
-  const float t73 = t72 - t71;
-  const float t74 = t24 - t70;
-  const float t75 = t22 + t69;
+  const float t113 = c2 * t10;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t76 = -s4 * t75;
-  const float t77 = c4 * t75;
-  const float t78 = s4 * t73 + t77;
-  const float t79 = s4 * t16;
-  const float t80 = -c4 * t16;
-  // ---- link 4, forward, V.1-V.8 ----
-  const float t81 = t17 * t19;
-  const float t82 = t18 * t18;
-  const float t83 = -(t24 + t70);
-  const float t84 = t23 - t81;
-  // ---- link 4, forward, V.1-V.8 ----
-  const float t85 = t72 - t82;
-  const float t86 = t69 - t22;
-  const float t87 = -(t23 + t81);
+  const float t114 = -s4 * t51;
+  const float t115 = c4 * t51;
+  const float t116 = s4 * t47 + t115;
+  const float t117 = s4 * t34;
+  const float t118 = -c4 * t34;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t88 = c4 * t86;
-  const float t89 = s4 * t86;
-  const float t90 = c4 * t85 + t89;
+  const float t119 = c4 * t55;
+  const float t120 = s4 * t55;
+  const float t121 = c4 * t57 + t120;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t91 = -s4 * t70;
-  const float t92 = c4 * t70;
+  const float t122 = s4 * t48;
+  const float t123 = -c4 * t48;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t93 = t72 + t82;
+  const float t124 = t45 - t44;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t94 = t71 - t82;
+  const float t125 = t43 - t45;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t95 = -(t71 + t72);
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t96 = t28 * t29;
-  const float t97 = -t27 * t28;
-  const float t98 = t29 * t29;
-  const float t99 = -t27 * t27;
-  const float t100 = t99 - t98;
-  const float t101 = t34 - t97;
-  const float t102 = t96 - t32;
+  const float t126 = t44 - t43;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t103 = s5 * t102;
-  const float t104 = c5 * t100 + t103;
-  const float t105 = -c5 * t102;
-  const float t106 = s5 * t100 + t105;
-  const float t107 = s5 * t26;
-  const float t108 = -c5 * t26;
+  const float t127 = s5 * t76;
+  const float t128 = c5 * t72 + t127;
+  const float t129 = -c5 * t76;
+  const float t130 = s5 * t72 + t129;
+  const float t131 = s5 * t59;
+  const float t132 = -c5 * t59;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t109 = c4 * t101 + s4 * t104;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t110 = -t27 * t29;
-  const float t111 = t28 * t28;
-  const float t112 = -(t34 + t97);
-  const float t113 = t33 - t110;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t114 = t99 - t111;
-  const float t115 = t32 + t96;
-  const float t116 = -(t110 + t33);
+  const float t133 = c4 * t74 + s4 * t128;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t117 = c5 * t115;
-  const float t118 = s5 * t114 + t117;
-  const float t119 = s5 * t115;
-  const float t120 = t119 - c5 * t114;
+  const float t134 = c5 * t80;
+  const float t135 = s5 * t82 + t134;
+  const float t136 = s5 * t80;
+  const float t137 = t136 - c5 * t82;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t121 = c4 * t116 + s4 * t118;
+  const float t138 = c4 * t81 + s4 * t135;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t122 = s5 * t97;
-  const float t123 = c5 * t33 + t122;
-  const float t124 = -c5 * t97;
-  const float t125 = s5 * t33 + t124;
+  const float t139 = -s5 * t73;
+  const float t140 = c5 * t66 + t139;
+  const float t141 = c5 * t73;
+  const float t142 = s5 * t66 + t141;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t126 = t111 + t99;
+  const float t143 = t70 - t69;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t127 = s5 * t126 + t105;
-  const float t128 = -(c5 * t126 + t103);
+  const float t144 = s5 * t143 + t129;
+  const float t145 = -(c5 * t143 + t127);
   // ---- link 5, forward, V.1-V.8 ----
-  const float t129 = t98 - t111;
+  const float t146 = t68 - t70;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t130 = c5 * t101 - s5 * t116;
-  const float t131 = c5 * t116 + s5 * t101;
+  const float t147 = c5 * t74 - s5 * t81;
+  const float t148 = c5 * t81 + s5 * t74;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t132 = c5 * t110 - t122;
-  const float t133 = s5 * t110 - t124;
+  const float t149 = -(c5 * t78 + t139);
+  const float t150 = -(s5 * t78 + t141);
   // ---- link 5, forward, V.1-V.8 ----
-  const float t134 = -(t98 + t99);
+  const float t151 = t69 - t68;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t135 = c5 * t134 + t119;
-  const float t136 = s5 * t134 - t117;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t137 = t37 * t38;
-  const float t138 = -t38 * t39;
-  const float t139 = t37 * t37;
-  const float t140 = -t39 * t39;
-  const float t141 = t140 - t139;
-  const float t142 = t42 - t138;
-  const float t143 = t137 - t44;
+  const float t152 = c5 * t151 + t136;
+  const float t153 = s5 * t151 - t134;
   // ---- link 6, backward, V.9-V.11 ----
-  const float t144 = 0.263f * t142;
-  const float t145 = 0.263f * t141 - t49;
+  const float t154 = 0.263f * t99;
+  const float t155 = 0.263f * t97 - t110;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t146 = -s6 * t142;
-  const float t147 = c6 * t141 + t146;
-  const float t148 = c6 * t142;
-  const float t149 = s6 * t141 + t148;
-  const float t150 = -(c6 * t144 + s6 * t145);
-  const float t151 = c6 * t145 - s6 * t144;
+  const float t156 = -s6 * t99;
+  const float t157 = c6 * t97 + t156;
+  const float t158 = c6 * t99;
+  const float t159 = s6 * t97 + t158;
+  const float t160 = -(c6 * t154 + s6 * t155);
+  const float t161 = c6 * t155 - s6 * t154;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t152 = c5 * t147 + s5 * t143;
-  const float t153 = s5 * t147 - c5 * t143;
-  const float t154 = c5 * t150 + s5 * t48;
-  const float t155 = s5 * t150 - c5 * t48;
+  const float t162 = c5 * t157 + s5 * t101;
+  const float t163 = s5 * t157 - c5 * t101;
+  const float t164 = c5 * t160 + s5 * t109;
+  const float t165 = s5 * t160 - c5 * t109;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t156 = c4 * t149 + s4 * t152;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t157 = -t37 * t39;
-  const float t158 = t38 * t38;
-  const float t159 = -(t139 + t158);
-  const float t160 = -(t138 + t42);
-  const float t161 = t43 - t157;
+  const float t166 = c4 * t159 + s4 * t162;
   // ---- link 6, backward, V.9-V.11 ----
-  const float t162 = 0.263f * t160;
-  const float t163 = t49 - 0.263f * t159;
+  const float t167 = 0.263f * t102;
+  const float t168 = t110 - 0.263f * t103;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t164 = c6 * t160;
-  const float t165 = t164 - s6 * t159;
-  const float t166 = s6 * t160;
-  const float t167 = c6 * t159 + t166;
-  const float t168 = c6 * t163 - s6 * t162;
-  const float t169 = c6 * t162 + s6 * t163;
+  const float t169 = c6 * t102;
+  const float t170 = t169 - s6 * t103;
+  const float t171 = s6 * t102;
+  const float t172 = c6 * t103 + t171;
+  const float t173 = c6 * t168 - s6 * t167;
+  const float t174 = c6 * t167 + s6 * t168;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t170 = c5 * t165 + s5 * t161;
-  const float t171 = s5 * t165 - c5 * t161;
-  const float t172 = c5 * t168 - s5 * t47;
-  const float t173 = c5 * t47 + s5 * t168;
+  const float t175 = c5 * t170 + s5 * t105;
+  const float t176 = s5 * t170 - c5 * t105;
+  const float t177 = c5 * t173 - s5 * t108;
+  const float t178 = c5 * t108 + s5 * t173;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t174 = c4 * t167 + s4 * t170;
+  const float t179 = c4 * t172 + s4 * t175;
+  // ---- link 5, backward, V.9-V.11 ----
+  const float t180 = -s6 * t100;
+  const float t181 = c6 * t91 + t180;
+  const float t182 = c6 * t100;
+  const float t183 = s6 * t91 + t182;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t184 = c5 * t181 - s5 * t98;
+  const float t185 = c5 * t98 + s5 * t181;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t175 = t137 + t44;
-  const float t176 = -(t157 + t43);
+  const float t186 = t95 - t94;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t177 = -s6 * t137;
-  const float t178 = c6 * t43 + t177;
-  const float t179 = c6 * t137;
-  const float t180 = s6 * t43 + t179;
+  const float t187 = -(c6 * t101 + s6 * t105);
+  const float t188 = c6 * t105 - s6 * t101;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t181 = c5 * t178 + s5 * t138;
-  const float t182 = s5 * t178 - c5 * t138;
+  const float t189 = c5 * t187 + s5 * t186;
+  const float t190 = s5 * t187 - c5 * t186;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t183 = t140 + t158;
+  const float t191 = t93 - t95;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t184 = -(c6 * t143 + s6 * t161);
-  const float t185 = c6 * t161 - s6 * t143;
+  const float t192 = t158 - s6 * t191;
+  const float t193 = c6 * t191 - t156;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t186 = c5 * t184 + s5 * t183;
-  const float t187 = s5 * t184 - c5 * t183;
+  const float t194 = c5 * t192 - s5 * t107;
+  const float t195 = c5 * t107 + s5 * t192;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t188 = t139 - t158;
+  const float t196 = t94 - t93;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t189 = t148 - s6 * t188;
-  const float t190 = c6 * t188 - t146;
+  const float t197 = c6 * t196 + t171;
+  const float t198 = s6 * t196 - t169;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t191 = c5 * t189 - s5 * t176;
-  const float t192 = c5 * t176 + s5 * t189;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t193 = -(t139 + t140);
+  const float t199 = c5 * t197 + s5 * t106;
+  const float t200 = s5 * t197 - c5 * t106;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t194 = c6 * t193 + t166;
-  const float t195 = s6 * t193 - t164;
+  const float t201 = c6 * t104 - t180;
+  const float t202 = s6 * t104 - t182;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t196 = c5 * t194 + s5 * t175;
-  const float t197 = s5 * t194 - c5 * t175;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t198 = -(c6 * t157 + t177);
-  const float t199 = -(s6 * t157 + t179);
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t200 = c5 * t198 + s5 * t42;
-  const float t201 = s5 * t198 - c5 * t42;
+  const float t203 = c5 * t201 + s5 * t90;
+  const float t204 = s5 * t201 - c5 * t90;
   YB[0] = qdd[0];
   YB[1] = qd[0];
   YB[2] = up1;
   YB[3] = down1;
-  YB[4] = -((t57 - t8) * c2 + s2 * t58);
-  YB[5] = -((t67 - t8) * s2 + c2 * t66);
-  YB[6] = -(s2 * t4 + t68);
-  YB[7] = (t53 + t60) * c2 + s2 * t56;
-  YB[8] = -(c2 * t65 + s2 * t55);
-  YB[9] = t68 - s2 * t59;
-  YB[10] = (t52 + t53) * s2 + c2 * t64;
+  YB[4] = -((0.154f * (t8 - t9) - t20) * c2 + s2 * t111);
+  YB[5] = -((0.154f * (t6 - t9) - t20) * s2 + c2 * t112);
+  YB[6] = -(s2 * t4 + t113);
+  YB[7] = s2 * t13 - (t7 - t8) * c2;
+  YB[8] = -(c2 * t18 + s2 * t11);
+  YB[9] = s2 * t15 + t113;
+  YB[10] = (t6 - t7) * s2 + c2 * t17;
   YB[11] = 0.0f;
   YB[12] = 0.0f;
   YB[13] = 0.0f;
-  YB[14] = -((0.1337f * t16 + q[2] * t14) * s2 + 0.1337f * c2 * t15);
-  YB[15] = ((t52 + t60) * q[2] + 0.1337f * t62 + t16) * s2 + (0.1337f * t61 + t15) * c2;
-  YB[16] = (0.0203f * t54 - t14 - t57) * c2 + (0.0203f * t56 + q[2] * t55 - t58) * s2;
-  YB[17] = (0.0203f * t63 + q[2] * t65 - t14 - t67) * s2 + (0.0203f * t64 - t66) * c2;
+  YB[14] = -((0.1337f * t34 + q[2] * t32) * s2 + 0.1337f * c2 * t33);
+  YB[15] = (t19 + t30 + t33) * c2 - (q[2] * t25 - t21 - t31 - t34) * s2;
+  YB[16] = (0.0203f * t13 + q[2] * t11 - t111) * s2 - (0.1337f * t26 + t32) * c2;
+  YB[17] = (0.0203f * t17 - t112) * c2 - (0.1337f * t27 + t28 + t32) * s2;
   YB[18] = 0.0f;
   YB[19] = 0.0f;
   YB[20] = 0.0f;
   YB[21] = 0.0f;
-  YB[22] = -(((c4 * t73 + t76) * q[2] + t80 - 0.1337f * t74) * s2 + (0.1337f * t78 - t26) * c2);
-  YB[23] = ((s4 * t85 - t88) * q[2] + 0.1337f * t87 - t79) * s2 - (0.1337f * t90 + t25) * c2;
-  YB[24] = -((s4 * t23 + t92) * s2 + c2 * t69);
-  YB[25] = -((c4 * t93 + t76) * s2 + c2 * t84);
-  YB[26] = (c4 * t87 - s4 * t74) * s2 - c2 * t94;
-  YB[27] = c2 * t22 - (s4 * t81 - t92) * s2;
-  YB[28] = c2 * t83 - (s4 * t95 + t88) * s2;
+  YB[22] = -(((c4 * t47 + t114) * q[2] + t118 - 0.1337f * t49) * s2 + (0.1337f * t116 - t59) * c2);
+  YB[23] = ((s4 * t57 - t119) * q[2] + 0.1337f * t56 - t117) * s2 - (0.1337f * t121 + t58) * c2;
+  YB[24] = -((s4 * t41 + t123) * s2 + c2 * t50);
+  YB[25] = -((c4 * t124 + t114) * s2 + c2 * t54);
+  YB[26] = (c4 * t56 - s4 * t49) * s2 - c2 * t125;
+  YB[27] = (s4 * t53 + t123) * s2 + c2 * t40;
+  YB[28] = c2 * t52 - (s4 * t126 + t119) * s2;
   YB[29] = 0.0f;
   YB[30] = 0.0f;
   YB[31] = 0.0f;
   YB[32] = 0.0f;
-  YB[33] = -(((c4 * t104 - s4 * t101) * q[2] + s4 * t107 - 0.1337f * t106 - c4 * t36) * s2 + (0.1337f * t109 + t108) * c2);
-  YB[34] = -(((c4 * t118 - s4 * t116) * q[2] + c4 * t35 + s4 * t108 - 0.1337f * t120) * s2 + (0.1337f * t121 - t107) * c2);
-  YB[35] = -((c4 * t96 + s4 * t123) * s2 + c2 * t125);
-  YB[36] = -((c4 * t113 + s4 * t127) * s2 + c2 * t128);
-  YB[37] = -((c4 * t129 + s4 * t130) * s2 + c2 * t131);
-  YB[38] = -((c4 * t32 + s4 * t132) * s2 + c2 * t133);
-  YB[39] = (c4 * t112 - s4 * t135) * s2 - c2 * t136;
+  YB[33] = -(((c4 * t128 - s4 * t74) * q[2] + s4 * t131 - 0.1337f * t130 - c4 * t84) * s2 + (0.1337f * t133 + t132) * c2);
+  YB[34] = -(((c4 * t135 - s4 * t81) * q[2] + c4 * t83 + s4 * t132 - 0.1337f * t137) * s2 + (0.1337f * t138 - t131) * c2);
+  YB[35] = -((c4 * t75 + s4 * t140) * s2 + c2 * t142);
+  YB[36] = -((c4 * t79 + s4 * t144) * s2 + c2 * t145);
+  YB[37] = -((c4 * t146 + s4 * t147) * s2 + c2 * t148);
+  YB[38] = -((c4 * t65 + s4 * t149) * s2 + c2 * t150);
+  YB[39] = (c4 * t77 - s4 * t152) * s2 - c2 * t153;
   YB[40] = 0.0f;
   YB[41] = 0.0f;
   YB[42] = 0.0f;
   YB[43] = 0.0f;
-  YB[44] = -(((c4 * t152 - s4 * t149) * q[2] + c4 * t151 + s4 * t154 - 0.1337f * t153) * s2 + (0.1337f * t156 + t155) * c2);
-  YB[45] = -(((c4 * t170 - s4 * t167) * q[2] + c4 * t169 + s4 * t172 - 0.1337f * t171) * s2 + (0.1337f * t174 + t173) * c2);
-  YB[46] = -((c4 * t180 + s4 * t181) * s2 + c2 * t182);
-  YB[47] = -((c4 * t185 + s4 * t186) * s2 + c2 * t187);
-  YB[48] = -((c4 * t190 + s4 * t191) * s2 + c2 * t192);
-  YB[49] = -((c4 * t195 + s4 * t196) * s2 + c2 * t197);
-  YB[50] = -((c4 * t199 + s4 * t200) * s2 + c2 * t201);
+  YB[44] = -(((c4 * t162 - s4 * t159) * q[2] + c4 * t161 + s4 * t164 - 0.1337f * t163) * s2 + (0.1337f * t166 + t165) * c2);
+  YB[45] = -(((c4 * t175 - s4 * t172) * q[2] + c4 * t174 + s4 * t177 - 0.1337f * t176) * s2 + (0.1337f * t179 + t178) * c2);
+  YB[46] = -((c4 * t183 + s4 * t184) * s2 + c2 * t185);
+  YB[47] = -((c4 * t188 + s4 * t189) * s2 + c2 * t190);
+  YB[48] = -((c4 * t193 + s4 * t194) * s2 + c2 * t195);
+  YB[49] = -((c4 * t198 + s4 * t199) * s2 + c2 * t200);
+  YB[50] = -((c4 * t202 + s4 * t203) * s2 + c2 * t204);
   YB[51] = 0.0f;
   YB[52] = 0.0f;
   YB[53] = 0.0f;
@@ -2743,53 +2705,53 @@ extern "C" void stanford_base_regressor_f(const float q[6], const float qd[6], c
   YB[56] = 0.0f;
   YB[57] = 0.0f;
   YB[58] = 0.0f;
-  YB[59] = -t10;
-  YB[60] = t9;
-  YB[61] = t50;
-  YB[62] = t62;
-  YB[63] = t52 - t60;
+  YB[59] = -t23;
+  YB[60] = t22;
+  YB[61] = t12;
+  YB[62] = t16;
+  YB[63] = t6 - t8;
   YB[64] = qdd[1];
-  YB[65] = -t61;
+  YB[65] = -t14;
   YB[66] = qd[1];
   YB[67] = up2;
   YB[68] = down2;
-  YB[69] = q[2] * t15;
-  YB[70] = -q[2] * t61;
-  YB[71] = q[2] * t54 - t16;
-  YB[72] = q[2] * t64 + t15;
+  YB[69] = q[2] * t33;
+  YB[70] = -q[2] * t14;
+  YB[71] = q[2] * t26 - t34;
+  YB[72] = t29 + t33;
   YB[73] = 0.0f;
   YB[74] = 0.0f;
   YB[75] = 0.0f;
   YB[76] = 0.0f;
-  YB[77] = q[2] * t78 - t79;
-  YB[78] = q[2] * t90 + t80;
-  YB[79] = -(c4 * t23 + t91);
-  YB[80] = s4 * t93 + t77;
-  YB[81] = -(c4 * t74 + s4 * t87);
-  YB[82] = t91 - c4 * t81;
-  YB[83] = t89 - c4 * t95;
+  YB[77] = q[2] * t116 - t117;
+  YB[78] = q[2] * t121 + t118;
+  YB[79] = -(c4 * t41 + t122);
+  YB[80] = s4 * t124 + t115;
+  YB[81] = -(c4 * t49 + s4 * t56);
+  YB[82] = c4 * t53 + t122;
+  YB[83] = t120 - c4 * t126;
   YB[84] = 0.0f;
   YB[85] = 0.0f;
   YB[86] = 0.0f;
   YB[87] = 0.0f;
-  YB[88] = q[2] * t109 - c4 * t107 - s4 * t36;
-  YB[89] = q[2] * t121 + s4 * t35 - c4 * t108;
-  YB[90] = s4 * t96 - c4 * t123;
-  YB[91] = s4 * t113 - c4 * t127;
-  YB[92] = s4 * t129 - c4 * t130;
-  YB[93] = s4 * t32 - c4 * t132;
-  YB[94] = -(c4 * t135 + s4 * t112);
+  YB[88] = q[2] * t133 - c4 * t131 - s4 * t84;
+  YB[89] = q[2] * t138 + s4 * t83 - c4 * t132;
+  YB[90] = s4 * t75 - c4 * t140;
+  YB[91] = s4 * t79 - c4 * t144;
+  YB[92] = s4 * t146 - c4 * t147;
+  YB[93] = s4 * t65 - c4 * t149;
+  YB[94] = -(c4 * t152 + s4 * t77);
   YB[95] = 0.0f;
   YB[96] = 0.0f;
   YB[97] = 0.0f;
   YB[98] = 0.0f;
-  YB[99] = q[2] * t156 + s4 * t151 - c4 * t154;
-  YB[100] = q[2] * t174 + s4 * t169 - c4 * t172;
-  YB[101] = s4 * t180 - c4 * t181;
-  YB[102] = s4 * t185 - c4 * t186;
-  YB[103] = s4 * t190 - c4 * t191;
-  YB[104] = s4 * t195 - c4 * t196;
-  YB[105] = s4 * t199 - c4 * t200;
+  YB[99] = q[2] * t166 + s4 * t161 - c4 * t164;
+  YB[100] = q[2] * t179 + s4 * t174 - c4 * t177;
+  YB[101] = s4 * t183 - c4 * t184;
+  YB[102] = s4 * t188 - c4 * t189;
+  YB[103] = s4 * t193 - c4 * t194;
+  YB[104] = s4 * t198 - c4 * t199;
+  YB[105] = s4 * t202 - c4 * t203;
   YB[106] = 0.0f;
   YB[107] = 0.0f;
   YB[108] = 0.0f;
@@ -2808,16 +2770,16 @@ extern "C" void stanford_base_regressor_f(const float q[6], const float qd[6], c
   YB[121] = 0.0f;
   YB[122] = 0.0f;
   YB[123] = 0.0f;
-  YB[124] = t16;
-  YB[125] = -t62;
-  YB[126] = t56;
-  YB[127] = t63;
+  YB[124] = t34;
+  YB[125] = -t16;
+  YB[126] = t13;
+  YB[127] = t27;
   YB[128] = qd[2];
   YB[129] = up3;
   YB[130] = down3;
   YB[131] = qdd[2];
-  YB[132] = -t74;
-  YB[133] = -t87;
+  YB[132] = -t49;
+  YB[133] = -t56;
   YB[134] = 0.0f;
   YB[135] = 0.0f;
   YB[136] = 0.0f;
@@ -2827,8 +2789,8 @@ extern "C" void stanford_base_regressor_f(const float q[6], const float qd[6], c
   YB[140] = 0.0f;
   YB[141] = 0.0f;
   YB[142] = 0.0f;
-  YB[143] = -t106;
-  YB[144] = -t120;
+  YB[143] = -t130;
+  YB[144] = -t137;
   YB[145] = 0.0f;
   YB[146] = 0.0f;
   YB[147] = 0.0f;
@@ -2838,8 +2800,8 @@ extern "C" void stanford_base_regressor_f(const float q[6], const float qd[6], c
   YB[151] = 0.0f;
   YB[152] = 0.0f;
   YB[153] = 0.0f;
-  YB[154] = -t153;
-  YB[155] = -t171;
+  YB[154] = -t163;
+  YB[155] = -t176;
   YB[156] = 0.0f;
   YB[157] = 0.0f;
   YB[158] = 0.0f;
@@ -2871,35 +2833,35 @@ extern "C" void stanford_base_regressor_f(const float q[6], const float qd[6], c
   YB[184] = 0.0f;
   YB[185] = 0.0f;
   YB[186] = 0.0f;
-  YB[187] = t26;
-  YB[188] = -t25;
-  YB[189] = -t69;
-  YB[190] = -t84;
-  YB[191] = -t94;
-  YB[192] = t22;
-  YB[193] = t83;
+  YB[187] = t59;
+  YB[188] = -t58;
+  YB[189] = -t50;
+  YB[190] = -t54;
+  YB[191] = -t125;
+  YB[192] = t40;
+  YB[193] = t52;
   YB[194] = qd[3];
   YB[195] = up4;
   YB[196] = down4;
   YB[197] = qdd[3];
-  YB[198] = -t108;
-  YB[199] = t107;
-  YB[200] = -t125;
-  YB[201] = -t128;
-  YB[202] = -t131;
-  YB[203] = -t133;
-  YB[204] = -t136;
+  YB[198] = -t132;
+  YB[199] = t131;
+  YB[200] = -t142;
+  YB[201] = -t145;
+  YB[202] = -t148;
+  YB[203] = -t150;
+  YB[204] = -t153;
   YB[205] = 0.0f;
   YB[206] = 0.0f;
   YB[207] = 0.0f;
   YB[208] = 0.0f;
-  YB[209] = -t155;
-  YB[210] = -t173;
-  YB[211] = -t182;
-  YB[212] = -t187;
-  YB[213] = -t192;
-  YB[214] = -t197;
-  YB[215] = -t201;
+  YB[209] = -t165;
+  YB[210] = -t178;
+  YB[211] = -t185;
+  YB[212] = -t190;
+  YB[213] = -t195;
+  YB[214] = -t200;
+  YB[215] = -t204;
   YB[216] = 0.0f;
   YB[217] = 0.0f;
   YB[218] = 0.0f;
@@ -2937,24 +2899,24 @@ extern "C" void stanford_base_regressor_f(const float q[6], const float qd[6], c
   YB[250] = 0.0f;
   YB[251] = 0.0f;
   YB[252] = 0.0f;
-  YB[253] = -t36;
-  YB[254] = t35;
-  YB[255] = t96;
-  YB[256] = t113;
-  YB[257] = t129;
-  YB[258] = t32;
-  YB[259] = -t112;
+  YB[253] = -t84;
+  YB[254] = t83;
+  YB[255] = t75;
+  YB[256] = t79;
+  YB[257] = t146;
+  YB[258] = t65;
+  YB[259] = -t77;
   YB[260] = qd[4];
   YB[261] = up5;
   YB[262] = down5;
   YB[263] = qdd[4];
-  YB[264] = t151;
-  YB[265] = t169;
-  YB[266] = t180;
-  YB[267] = t185;
-  YB[268] = t190;
-  YB[269] = t195;
-  YB[270] = t199;
+  YB[264] = t161;
+  YB[265] = t174;
+  YB[266] = t183;
+  YB[267] = t188;
+  YB[268] = t193;
+  YB[269] = t198;
+  YB[270] = t202;
   YB[271] = 0.0f;
   YB[272] = 0.0f;
   YB[273] = 0.0f;
@@ -3003,13 +2965,13 @@ extern "C" void stanford_base_regressor_f(const float q[6], const float qd[6], c
   YB[316] = 0.0f;
   YB[317] = 0.0f;
   YB[318] = 0.0f;
-  YB[319] = t48;
-  YB[320] = -t47;
-  YB[321] = t138;
-  YB[322] = t183;
-  YB[323] = -t176;
-  YB[324] = t175;
-  YB[325] = t42;
+  YB[319] = t109;
+  YB[320] = -t108;
+  YB[321] = -t98;
+  YB[322] = t186;
+  YB[323] = -t107;
+  YB[324] = t106;
+  YB[325] = t90;
   YB[326] = qd[5];
   YB[327] = up6;
   YB[328] = down6;

@@ -29,20 +29,23 @@ JointVector<S> improved_newton_euler(const Model<S>& arm, const JointVector<S>& 
     if (L.revolute()) {
       omega[i] = Rt * (omega[i - 1] + z0 * qd[i - 1]);                                        // (V.1)
       omega_dot[i] = Rt * (omega_dot[i - 1] + z0 * qdd[i - 1] + omega[i - 1].cross(z0 * qd[i - 1]));  // (V.2)
-      v_dot[i] = omega_dot[i].cross(p_star[i]) + omega[i].cross(omega[i].cross(p_star[i]))
-               + Rt * v_dot[i - 1];                                                            // (V.4)
     } else {
       omega[i] = Rt * omega[i - 1];                                                            // (V.1)
       omega_dot[i] = Rt * omega_dot[i - 1];                                                    // (V.2)
-      v_dot[i] = Rt * (z0 * qdd[i - 1] + v_dot[i - 1]) + omega_dot[i].cross(p_star[i])
-               + S(2) * omega[i].cross(Rt * (z0 * qd[i - 1]))
-               + omega[i].cross(omega[i].cross(p_star[i]));                                  // (V.4)
     }
+    // omega_dot x p + omega x (omega x p) = U p, with Khalil's U = [omega_dot]x + [omega]x^2
+    // (Khalil & Kleinfinger 1987): its six products omega_a omega_b serve p*_i and s-bar_i alike.
+    const Mat3<S> U = skew(omega_dot[i]) + omega[i] * omega[i].transpose() - omega[i].squaredNorm() * Mat3<S>::Identity();
+    if (L.revolute())
+      v_dot[i] = U * p_star[i] + Rt * v_dot[i - 1];                                            // (V.4)
+    else
+      v_dot[i] = Rt * (z0 * qdd[i - 1] + v_dot[i - 1]) + U * p_star[i]
+               + S(2) * omega[i].cross(Rt * (z0 * qd[i - 1]));                                 // (V.4)
     // (V.5)-(V.8) with the link's ten parameters (robot.hpp): h = m_i s-bar_i, I_o about origin i.
     // F_i = m_i v-bar-dot_i, (V.8) multiplied out; N_i is (V.6) plus s-bar_i x F_i, the moment of
     // the inertial forces about origin i rather than about the centre of mass.
     const Vec3<S>& h = L.first_moment;
-    F[i] = omega_dot[i].cross(h) + omega[i].cross(omega[i].cross(h)) + L.mass * v_dot[i];    // (V.5), (V.8)
+    F[i] = U * h + L.mass * v_dot[i];                                                       // (V.5), (V.8)
     N[i] = L.I_o * omega_dot[i] + omega[i].cross(L.I_o * omega[i]) + h.cross(v_dot[i]);     // (V.6)
   }
   JointVector<S> tau(n);
