@@ -27,14 +27,19 @@ export LSAN_OPTIONS="suppressions=$PWD/fuzz/lsan.supp:print_suppressions=0${LSAN
 
 status=0
 flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+# -O1 -g1, not RelWithDebInfo's -O2 -g: line tables are all a report's stack trace needs, and
+# GCC's variable tracking at -O2 -g on the template-heavy files (the generator, the tests that
+# instantiate every formulation) was most of this script's time; -O1 is what ASan recommends.
+build_flags="-O1 -g1 -DNDEBUG"
 # The generated code of a few arms only, which between them have both DH conventions, prismatic
 # joints, one joint, and a URDF chain: compiling every arm's straight-line code with the
 # sanitizers took most of CI's time and adds no coverage of the generator or the runtime, which
 # run in full (the plain build compiles and tests every arm).
 test_arms="puma600;mdh_prismatic;prismatic_first;one_joint;skew_arm"
-nice -n 10 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDYNGEN_BUILD_BENCH=OFF \
+nice -n 10 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Sanitize -DDYNGEN_BUILD_BENCH=OFF \
   "-DDYNGEN_TEST_ARMS=$test_arms" \
   -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" \
+  -DCMAKE_C_FLAGS_SANITIZE="$build_flags" -DCMAKE_CXX_FLAGS_SANITIZE="$build_flags" \
   -DCMAKE_EXE_LINKER_FLAGS="$flags" -DCMAKE_SHARED_LINKER_FLAGS="$flags" -DCMAKE_MODULE_LINKER_FLAGS="$flags" ||
   status=$?
 ((status)) || nice -n 10 cmake --build "$build_dir" -j "$jobs" || status=$?
