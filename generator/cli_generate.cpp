@@ -26,7 +26,7 @@ void add_generate_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("generate", "Generate flat C++ torque functions");
   struct Args {
     RobotArgs robot;
-    std::string out, scalar = "both", parameters = "baked";
+    std::string out, scalar = "both", parameters = "baked", forward_dynamics = "fewest";
     std::vector<std::string> formulations, extras;
     bool quiet = false, list_outputs = false, no_fold = false, no_trig = false, no_cse = false, no_factor = false, no_group = false;
   };
@@ -44,6 +44,10 @@ void add_generate_command(CLI::App& app) {
                   "baked: the robot file's parameters folded into the code; runtime: functions (suffix _p) that "
                   "take them as an argument pi[]")
       ->check(CLI::IsMember({"baked", "runtime"}));
+  cmd->add_option("--forward-dynamics", a->forward_dynamics,
+                  "The forward dynamics' algorithm: crba (composite-rigid-body + LDL^T), aba (articulated-body) or "
+                  "fewest (default: the one with fewer operations for the arm; dyngen ops shows both)")
+      ->check(CLI::IsMember({"fewest", "crba", "aba"}));
   cmd->add_option("--scalar", a->scalar, "double, float or both")->check(CLI::IsMember({"double", "float", "both"}));
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->add_flag("--list-outputs", a->list_outputs,
@@ -90,6 +94,10 @@ void add_generate_command(CLI::App& app) {
     }
     o.parameters = a->parameters == "runtime" ? gen::Parameters::runtime : gen::Parameters::baked;
     if (o.parameters == gen::Parameters::runtime) extra += " --parameters runtime";
+    if (a->forward_dynamics != "fewest") {
+      o.forward_dynamics_algorithm = a->forward_dynamics == "crba" ? 0 : 1;
+      extra += " --forward-dynamics " + a->forward_dynamics;
+    }
     o.emit_double = a->scalar != "float";
     o.emit_float = a->scalar != "double";
     if (a->scalar != "both") extra += " --scalar " + a->scalar;

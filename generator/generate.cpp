@@ -384,6 +384,7 @@ struct Unit {
   bool regressor = false;  // switches Coulomb friction by motion signs, and has no runtime parameters
   bool extra = false;      // needs the symbols made after the formulations' (tau, pi, motion signs)
   std::vector<std::string> algorithms = {""};  // record's alternatives, each tried; the cheaper kept
+  int only_algorithm = -1;                      // >= 0: the one alternative tried (--forward-dynamics)
 };
 
 std::string suffix(Parameters p) { return p == Parameters::runtime ? "_p" : ""; }
@@ -430,7 +431,10 @@ std::vector<Unit> units(const RobotDescription& robot, const GenerateOptions& op
     out.push_back({std::string(name(e)), t, [&robot, e](const SymbolTable& s, const SimplifyOptions& o, int algorithm) {
                      return record_extra(robot, s, e, o, algorithm);
                    }, true, e == Extra::regressor, true});
-    if (e == Extra::forward_dynamics) out.back().algorithms = kForwardDynamicsAlgorithms;
+    if (e == Extra::forward_dynamics) {
+      out.back().algorithms = kForwardDynamicsAlgorithms;
+      out.back().only_algorithm = options.forward_dynamics_algorithm;
+    }
   }
   return out;
 }
@@ -501,6 +505,7 @@ GenerateResult generate(const RobotDescription& robot, const GenerateOptions& op
     std::vector<std::vector<OpCount>> best;
     for (std::size_t algorithm = 0; algorithm < unit.algorithms.size(); ++algorithm)
       for (const auto& [keep, angle_sums] : kCandidates) {
+        if (unit.only_algorithm >= 0 && static_cast<int>(algorithm) != unit.only_algorithm) continue;
         if (angle_sums && (table.angle_sums.empty() || !options.simplify.trig)) continue;
         SimplifyOptions o = options.simplify;
         o.keep_ops = keep;
@@ -521,7 +526,7 @@ GenerateResult generate(const RobotDescription& robot, const GenerateOptions& op
           continue;
         }
         for (std::size_t k = 0; k < specs.size(); ++k)
-          if (better(candidate[k].program.ops(), specs[k].program.ops())) specs[k] = std::move(candidate[k]);
+          if (better(function_ops(candidate[k], table), function_ops(specs[k], table))) specs[k] = std::move(candidate[k]);
       }
     t0 = std::chrono::steady_clock::now();
     std::string functions;
@@ -534,7 +539,8 @@ GenerateResult generate(const RobotDescription& robot, const GenerateOptions& op
       result.functions.push_back({s.name, function_ops(s, table), {}});
       if (unit.algorithms.size() > 1)
         for (std::size_t a = 0; a < unit.algorithms.size(); ++a)
-          result.functions.back().algorithms.emplace_back(unit.algorithms[a], best[k][a]);
+          if (best[k][a].arithmetic() > 0)  // tried
+            result.functions.back().algorithms.emplace_back(unit.algorithms[a], best[k][a]);
       declarations += fmt::format("/* {} */\n", s.description);
       // The torque functions also come with precomputed sines and cosines (_sc).
       std::vector<Trig> trigs{Trig::computed};

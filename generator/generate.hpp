@@ -38,6 +38,8 @@ struct GenerateOptions {
   // skipped (forward dynamics of an arm whose D(q) is singular; the regressor with runtime
   // parameters, which has none).
   bool extras_requested = false;
+  // The forward dynamics' algorithm, an index of kForwardDynamicsAlgorithms; -1: the one with fewer operations.
+  int forward_dynamics_algorithm = -1;
   bool emit_double = true, emit_float = true;
   SimplifyOptions simplify;
   std::string source_name;  // the robot file as the user named it, for provenance

@@ -235,6 +235,53 @@ else()
     list(APPEND failures "wrist: the pivot statuses at q5 = 0 (double, float) and at q5 = 0.7 are '${statuses}', not '6 6 6 6 0 0'")
   endif()
 endif()
+# --forward-dynamics aba: the articulated-body algorithm's code, which the PUMA-600 does not pick
+# by itself (it costs more there), emitted, compiled and checked: it inverts the generated torques,
+# and on the massless wrist it reports a wrist pivot at q5 = 0 and none at q5 = 0.7.
+run(generate_aba ok "" generate robots/puma600.toml --out "${WORK}/aba" --formulation improved_newton_euler
+    --extra forward_dynamics --forward-dynamics aba --quiet)
+file(READ "${WORK}/aba/puma600_dynamics.h" aba_header)
+if(NOT aba_header MATCHES "articulated-body algorithm")
+  list(APPEND failures "generate --forward-dynamics aba: the header does not say the articulated-body algorithm")
+endif()
+run(generate_aba_wrist ok "" generate tests/data/singular/puma600_massless_wrist.toml --out "${WORK}/aba_wrist"
+    --formulation improved_newton_euler --extra forward_dynamics --forward-dynamics aba --quiet)
+file(READ "${WORK}/aba_wrist/puma600_massless_wrist_dynamics.h" aba_header)
+if(NOT aba_header MATCHES "articulated-body algorithm")
+  list(APPEND failures "generate --forward-dynamics aba (wrist): the header does not say the articulated-body algorithm")
+endif()
+file(WRITE "${WORK}/aba/main.cpp" "#include <cmath>\n#include <cstdio>\n#include \"puma600_dynamics.h\"\n"
+  "int main() {\n  double worst = 0, worst_f = 0;\n  int status = 0;\n"
+  "  for (int k = 0; k < 100; ++k) {\n    double q[6], qd[6], qdd[6], tau[6], out[6];\n    float qf[6], qdf[6], tauf[6], outf[6];\n"
+  "    for (int i = 0; i < 6; ++i) q[i] = std::sin(1.3 * k + i), qd[i] = 2 * std::cos(0.7 * k + 2 * i), qdd[i] = 5 * std::sin(0.3 * k - i);\n"
+  "    puma600_improved_newton_euler_tau(q, qd, qdd, tau);\n    status |= puma600_forward_dynamics(q, qd, tau, out);\n"
+  "    for (int i = 0; i < 6; ++i) qf[i] = (float)q[i], qdf[i] = (float)qd[i], tauf[i] = (float)tau[i];\n"
+  "    status |= puma600_forward_dynamics_f(qf, qdf, tauf, outf);\n"
+  "    for (int i = 0; i < 6; ++i) {\n      worst = std::fmax(worst, std::fabs(out[i] - qdd[i]) / 5);\n"
+  "      worst_f = std::fmax(worst_f, std::fabs(outf[i] - qdd[i]) / 5);\n    }\n  }\n"
+  "  std::printf(\"%d %d %d\\n\", status, worst < 1e-9, worst_f < 1e-2);\n  return 0;\n}\n")
+file(WRITE "${WORK}/aba_wrist/main.cpp" "#include <cstdio>\n#include \"puma600_massless_wrist_dynamics.h\"\n"
+  "int main() {\n  double q[6] = {0.1, 0.2, 0.3, 0.4, 0.0, 0.6}, qd[6] = {0.1, -0.2, 0.3, 0.4, -0.5, 0.6}, tau[6] = {1, 2, 3, 4, 5, 6}, qdd[6];\n"
+  "  const int s0 = puma600_massless_wrist_forward_dynamics(q, qd, tau, qdd);\n"
+  "  q[4] = 0.7;\n  const int s1 = puma600_massless_wrist_forward_dynamics(q, qd, tau, qdd);\n"
+  "  std::printf(\"%d %d\\n\", s0 >= 4 && s0 <= 6, s1);\n  return 0;\n}\n")
+foreach(case aba aba_wrist)
+  file(GLOB case_sources "${WORK}/${case}/*.cpp")
+  execute_process(COMMAND "${CXX}" -std=c++17 -O1 -Wall -Wextra -Wpedantic -Werror ${case_sources} -I "${WORK}/${case}"
+                  -o "${WORK}/${case}/run" RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    list(APPEND failures "${case}: does not compile: ${err}")
+    continue()
+  endif()
+  execute_process(COMMAND "${WORK}/${case}/run" RESULT_VARIABLE rc OUTPUT_VARIABLE printed)
+  set(expected "0 1 1\n")
+  if(case STREQUAL "aba_wrist")
+    set(expected "1 0\n")
+  endif()
+  if(NOT printed STREQUAL expected)
+    list(APPEND failures "${case}: printed '${printed}', expected '${expected}' (statuses, then whether FD(tau(qdd)) = qdd in double and float)")
+  endif()
+endforeach()
 run(generate_singular_inertia_asked fail "massless.toml: no D.-1 [(]--extra inertia[)]: D[(]q[)] is singular" generate
     "${WORK}/massless.toml" --out "${WORK}/massless3" --extra inertia --quiet)
 run(generate_singular_bias_asked ok "" generate "${WORK}/massless.toml" --out "${WORK}/massless4" --extra bias --quiet)
