@@ -51,6 +51,8 @@ list(APPEND arms ${urdf_arms})
 # DYNGEN_TEST_ARMS limits the arms whose generated code the tests build (scripts/sanitize.sh builds
 # a few under the sanitizers, where compiling every arm's code would take most of CI's time);
 # tests of an arm left out skip, saying so. Empty: every arm.
+set(runtime_family_arms puma600 mdh_prismatic)
+set(runtime_family_definitions "")
 set(DYNGEN_TEST_ARMS "" CACHE STRING "Arms whose generated code the tests build (empty: all)")
 if(DYNGEN_TEST_ARMS)
   set(kept "")
@@ -96,16 +98,30 @@ foreach(arm ${arms})
     list(APPEND runtime_sources ${out}/${robot}_${f}_p.cpp)
     list(APPEND runtime_options --formulation ${f})
   endforeach()
-  list(APPEND runtime_sources ${out}/${robot}_forward_dynamics_p.cpp)
+  # The whole family with runtime parameters, as `dyngen generate --parameters runtime` gives it by
+  # default, for two arms that between them have both conventions and a prismatic joint
+  # (test_generated_family.cpp); the others only the forward dynamics, to keep the build short.
+  if(robot IN_LIST runtime_family_arms)
+    set(runtime_extras inertia bias forward_dynamics derivatives)
+  else()
+    set(runtime_extras forward_dynamics)
+  endif()
+  foreach(e ${runtime_extras})
+    list(APPEND runtime_sources ${out}/${robot}_${e}_p.cpp)
+  endforeach()
   add_custom_command(
     OUTPUT ${runtime_sources} ${out}/${robot}_dynamics_p.h
-    COMMAND dyngen generate ${robot_file} ${options} --parameters runtime ${runtime_options} --extra forward_dynamics
+    COMMAND dyngen generate ${robot_file} ${options} --parameters runtime ${runtime_options} --extra ${runtime_extras}
             --out ${out} --quiet
     DEPENDS dyngen ${robot_file} ${sources}
     COMMENT "Generating ${robot} with runtime parameters"
     VERBATIM)
   list(APPEND sources ${runtime_sources})
   add_library(generated_${robot} STATIC ${sources})
+  if(robot IN_LIST runtime_family_arms)
+    string(TOUPPER ${robot} upper)
+    list(APPEND runtime_family_definitions DYNGEN_RUNTIME_FAMILY_${upper})
+  endif()
   set_target_properties(generated_${robot} PROPERTIES CXX_STANDARD 17 CXX_EXTENSIONS OFF)
   target_compile_options(generated_${robot} PRIVATE ${strict_flags})
   target_include_directories(generated_${robot} PUBLIC ${out})
@@ -171,6 +187,7 @@ target_compile_options(dyngen_generated_tests PRIVATE -Wall -Wextra)
 if(DYNGEN_TEST_ARMS)  # tests of the arms left out skip; otherwise a missing arm fails
   target_compile_definitions(dyngen_generated_tests PRIVATE DYNGEN_TEST_ARMS_LIMITED)
 endif()
+target_compile_definitions(dyngen_generated_tests PRIVATE ${runtime_family_definitions})
 target_compile_definitions(dyngen_generated_tests PRIVATE DYNGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   DYNGEN_GENERATED_DIR="${CMAKE_CURRENT_BINARY_DIR}/generated" DYNGEN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_include_directories(dyngen_generated_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${orocos_kdl_INCLUDE_DIRS})

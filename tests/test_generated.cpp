@@ -22,7 +22,13 @@ using namespace generated_support;
 
 constexpr int kStates = 1000;
 constexpr double kGeneratedTolerance = 1e-10;  // relative to max(1, |tau|)
-constexpr double kFloatTolerance = 1e-4;
+// Float against double, relative to the output row's full scale over the states (Output in
+// generated_support.hpp), so that a 1% error in the smallest wrist entry fails. The largest seen
+// over every arm is printed by each test ("worst"); each bound is about ten times that.
+// Seen: 4.7e-7 (tau_f, tau_sc_f), 7.7e-7 (tau_p_f), 6.2e-7 (the Lagrange-Euler terms of the UR5),
+// 1.5e-5 (forward dynamics of the Panda, through D^-1, whose condition number amplifies rounding).
+constexpr double kFloatTau = 1e-5;
+constexpr double kFloatSolve = 1e-4;
 
 double scaled_error(double got, double want) { return std::abs(got - want) / std::max(1.0, std::abs(want)); }
 
@@ -31,11 +37,6 @@ class Generated : public ::testing::TestWithParam<std::size_t> {
  protected:
   Arm arm() const { return load(generated_arms()[GetParam()]); }
 };
-
-TEST_P(Generated, RobotNameIsTheRegisteredOne) {
-  const Arm a = arm();
-  EXPECT_EQ(a.robot.name, a.generated->name) << a.generated->file;
-}
 
 TEST_P(Generated, EveryTauFunctionEqualsItsInterpretedFormulation) {
   const Arm a = arm();
@@ -60,6 +61,9 @@ TEST_P(Generated, PrecomputedSinCosEntryPointsEqualTheQEntryPoints) {
   const int n = a.robot.dof();
   const auto un = static_cast<std::size_t>(n);
   std::mt19937 rng(5);
+  std::vector<Output> sc_float;
+  for (dyngen::Formulation f : dyngen::kFormulations)
+    sc_float.push_back({std::string(dyngen::name(f)) + " tau_sc_f", n, 1, {}, {}});
   for (int k = 0; k < kStates; ++k) {
     const State st = random_state(a.robot, rng);
     std::vector<double> s(un), c(un, 0.0);
@@ -79,31 +83,37 @@ TEST_P(Generated, PrecomputedSinCosEntryPointsEqualTheQEntryPoints) {
       a.generated->d.tau_sc[f](s.data(), c.data(), st.qd.data(), st.qdd.data(), by_sc.data());
       a.generated->f.tau[f](qf.data(), qdf.data(), qddf.data(), by_q_f.data());
       a.generated->f.tau_sc[f](sf.data(), cf.data(), qdf.data(), qddf.data(), by_sc_f.data());
-      for (std::size_t i = 0; i < un; ++i) {
+      for (std::size_t i = 0; i < un; ++i)
         ASSERT_LT(scaled_error(by_sc[i], by_q[i]), 1e-13) << a.robot.name << " " << dyngen::name(dyngen::kFormulations[f]);
-        ASSERT_LT(scaled_error(by_sc_f[i], by_q_f[i]), kFloatTolerance) << a.robot.name << " float";
-      }
+      // The float _sc against the double one: the float _sc and the float q entry point differ by
+      // the rounding of sin and cos alone, which this would not see.
+      sc_float[f].add(widen(by_sc_f), by_sc);
     }
   }
+  for (const Output& o : sc_float) expect_within(o, kFloatTau, a.robot.name);
 }
 
 TEST_P(Generated, FloatTwinsAgreeWithDouble) {
   const Arm a = arm();
   const int n = a.robot.dof();
   std::mt19937 rng(7);
+  std::vector<Output> tau_float;
+  for (dyngen::Formulation f : dyngen::kFormulations)
+    tau_float.push_back({std::string(dyngen::name(f)) + " tau_f", n, 1, {}, {}});
   for (int k = 0; k < kStates; ++k) {
     const State s = random_state(a.robot, rng);
     const auto qf = as<float>(s.q), qdf = as<float>(s.qd), qddf = as<float>(s.qdd);
+    // The double function on the float inputs, so that only the arithmetic differs.
+    const auto q = widen(qf), qd = widen(qdf), qdd = widen(qddf);
     for (std::size_t f = 0; f < dyngen::kFormulations.size(); ++f) {
       std::vector<double> d(static_cast<std::size_t>(n));
       std::vector<float> fl(static_cast<std::size_t>(n));
-      a.generated->d.tau[f](s.q.data(), s.qd.data(), s.qdd.data(), d.data());
+      a.generated->d.tau[f](q.data(), qd.data(), qdd.data(), d.data());
       a.generated->f.tau[f](qf.data(), qdf.data(), qddf.data(), fl.data());
-      for (std::size_t i = 0; i < d.size(); ++i)
-        ASSERT_LT(scaled_error(fl[i], d[i]), kFloatTolerance)
-            << a.robot.name << " " << dyngen::name(dyngen::kFormulations[f]) << " joint " << i + 1 << " state " << k;
+      tau_float[f].add(widen(fl), d);
     }
   }
+  for (const Output& o : tau_float) expect_within(o, kFloatTau, a.robot.name);
 }
 
 TEST_P(Generated, LagrangeEulerTermsMatchInterpretedAndRecombineToTau) {
@@ -141,14 +151,17 @@ TEST_P(Generated, CoriolisMatrixMatchesInterpretedMultipliesQdToHAndHasAFloatTwi
   const int n = a.robot.dof();
   const auto un = static_cast<std::size_t>(n);
   std::mt19937 rng(17);
+  Output C_float{"Lagrange-Euler C float", n, n, {}, {}};
   for (int k = 0; k < kStates; ++k) {
     const State s = random_state(a.robot, rng);
-    std::vector<double> C(un * un), h(un);
+    std::vector<double> C(un * un), h(un), C_at_float(un * un);
     std::vector<float> Cf(un * un);
     a.generated->d.lagrange_euler_coriolis_matrix(s.q.data(), s.qd.data(), C.data());
     a.generated->d.lagrange_euler_coriolis_centrifugal(s.q.data(), s.qd.data(), h.data());
     const auto qf = as<float>(s.q), qdf = as<float>(s.qd);
     a.generated->f.lagrange_euler_coriolis_matrix(qf.data(), qdf.data(), Cf.data());
+    a.generated->d.lagrange_euler_coriolis_matrix(widen(qf).data(), widen(qdf).data(), C_at_float.data());
+    C_float.add(widen(Cf), C_at_float);
     const auto C_want = dyngen::coriolis_matrix(a.model, s.q, s.qd);
     for (int i = 0; i < n; ++i) {
       const auto ui = static_cast<std::size_t>(i);
@@ -156,35 +169,38 @@ TEST_P(Generated, CoriolisMatrixMatchesInterpretedMultipliesQdToHAndHasAFloatTwi
       for (int j = 0; j < n; ++j) {
         const std::size_t ij = ui * un + static_cast<std::size_t>(j);
         ASSERT_LT(scaled_error(C[ij], C_want(i, j)), kGeneratedTolerance) << a.robot.name << " C" << i + 1 << j + 1;
-        ASSERT_LT(scaled_error(Cf[ij], C[ij]), kFloatTolerance) << a.robot.name << " float C" << i + 1 << j + 1;
         C_qd += C[ij] * s.qd[j];
       }
       ASSERT_LT(scaled_error(C_qd, h[ui]), kGeneratedTolerance) << a.robot.name << " (C qd)" << i + 1;
     }
   }
+  expect_within(C_float, kFloatTau, a.robot.name);
 }
 
 TEST_P(Generated, LagrangeEulerFloatTermsAgreeWithDouble) {
   const Arm a = arm();
   const auto un = static_cast<std::size_t>(a.robot.dof());
   std::mt19937 rng(13);
+  const int n = a.robot.dof();
+  Output D_float{"Lagrange-Euler D float", n, n, {}, {}}, h_float{"Lagrange-Euler h float", n, 1, {}, {}},
+      g_float{"Lagrange-Euler g float", n, 1, {}, {}};
   for (int k = 0; k < kStates; ++k) {
     const State s = random_state(a.robot, rng);
     const auto qf = as<float>(s.q), qdf = as<float>(s.qd);
+    const auto q = widen(qf), qd = widen(qdf);
     std::vector<double> D(un * un), h(un), g(un);
     std::vector<float> Df(un * un), hf(un), gf(un);
-    a.generated->d.lagrange_euler_inertia_matrix(s.q.data(), D.data());
+    a.generated->d.lagrange_euler_inertia_matrix(q.data(), D.data());
     a.generated->f.lagrange_euler_inertia_matrix(qf.data(), Df.data());
-    a.generated->d.lagrange_euler_coriolis_centrifugal(s.q.data(), s.qd.data(), h.data());
+    a.generated->d.lagrange_euler_coriolis_centrifugal(q.data(), qd.data(), h.data());
     a.generated->f.lagrange_euler_coriolis_centrifugal(qf.data(), qdf.data(), hf.data());
-    a.generated->d.lagrange_euler_gravity(s.q.data(), g.data());
+    a.generated->d.lagrange_euler_gravity(q.data(), g.data());
     a.generated->f.lagrange_euler_gravity(qf.data(), gf.data());
-    for (std::size_t i = 0; i < D.size(); ++i) ASSERT_LT(scaled_error(Df[i], D[i]), kFloatTolerance) << "D " << i;
-    for (std::size_t i = 0; i < un; ++i) {
-      ASSERT_LT(scaled_error(hf[i], h[i]), kFloatTolerance) << "h " << i;
-      ASSERT_LT(scaled_error(gf[i], g[i]), kFloatTolerance) << "g " << i;
-    }
+    D_float.add(widen(Df), D);
+    h_float.add(widen(hf), h);
+    g_float.add(widen(gf), g);
   }
+  for (const Output* o : {&D_float, &h_float, &g_float}) expect_within(*o, kFloatTau, a.robot.name);
 }
 
 // ---- issue #6: forward dynamics, the regressor and base parameters, runtime parameters ----
@@ -194,6 +210,7 @@ TEST_P(Generated, ForwardDynamicsInvertsTheTorquesAndMatchesInterpreted) {
   const int n = a.robot.dof();
   const auto un = static_cast<std::size_t>(n);
   std::mt19937 rng(6);
+  Output qdd_float{"forward_dynamics float", n, 1, {}, {}};
   for (int k = 0; k < 300; ++k) {
     const State s = random_state(a.robot, rng);
     std::vector<double> tau(un), qdd(un);
@@ -207,11 +224,12 @@ TEST_P(Generated, ForwardDynamicsInvertsTheTorquesAndMatchesInterpreted) {
     }
     const auto qf = as<float>(s.q), qdf = as<float>(s.qd), tauf = as<float>(Eigen::Map<const Vec>(tau.data(), n));
     std::vector<float> qddf(un);
+    std::vector<double> qdd_at_float(un);
     a.generated->f.forward_dynamics(qf.data(), qdf.data(), tauf.data(), qddf.data());
-    // D^-1 amplifies float rounding by D's condition number: up to 1.1e-4 on the Panda at 2000 states.
-    for (std::size_t i = 0; i < un; ++i)
-      ASSERT_LT(scaled_error(qddf[i], qdd[i]), 2e-3) << a.robot.name << " float qdd" << i + 1;
+    a.generated->d.forward_dynamics(widen(qf).data(), widen(qdf).data(), widen(tauf).data(), qdd_at_float.data());
+    qdd_float.add(widen(qddf), qdd_at_float);
   }
+  expect_within(qdd_float, kFloatSolve, a.robot.name);
 }
 
 TEST_P(Generated, RegressorTimesTheFilesParametersIsTau) {
@@ -305,6 +323,9 @@ TEST_P(Generated, RuntimeParametersGiveTheBakedTorquesAndFollowNewParameters) {
   const dyngen::Model<double> payload_model = dyngen::with_parameters(a.model, payload_v);
   std::uniform_real_distribution<double> u(-1, 1);
   std::mt19937 rng(9);
+  std::vector<Output> tau_p_float;
+  for (dyngen::Formulation f : dyngen::kFormulations)
+    tau_p_float.push_back({std::string(dyngen::name(f)) + " tau_p_f", n, 1, {}, {}});
   for (int k = 0; k < 300; ++k) {
     const State s = random_state(a.robot, rng);
     for (std::size_t f = 0; f < dyngen::kFormulations.size(); ++f) {
@@ -323,8 +344,11 @@ TEST_P(Generated, RuntimeParametersGiveTheBakedTorquesAndFollowNewParameters) {
       const std::vector<float> pf(pi.begin(), pi.end());
       const auto qf = as<float>(s.q), qdf = as<float>(s.qd), qddf = as<float>(s.qdd);
       std::vector<float> runtime_f(un);
+      std::vector<double> runtime_at_float(un);
       a.generated->f.tau_p[f](pf.data(), qf.data(), qdf.data(), qddf.data(), runtime_f.data());
-      for (std::size_t i = 0; i < un; ++i) ASSERT_LT(scaled_error(runtime_f[i], baked[i]), kFloatTolerance) << a.robot.name;
+      a.generated->d.tau_p[f](widen(pf).data(), widen(qf).data(), widen(qdf).data(), widen(qddf).data(),
+                              runtime_at_float.data());
+      tau_p_float[f].add(widen(runtime_f), runtime_at_float);
     }
     // Any pi, each entry on its own: a wrong index, or a constant left baked in, shows.
     std::vector<double> any(static_cast<std::size_t>(p));
@@ -351,6 +375,8 @@ TEST_P(Generated, RuntimeParametersGiveTheBakedTorquesAndFollowNewParameters) {
     for (std::size_t i = 0; i < un; ++i)
       ASSERT_LT(scaled_error(qdd_p[i], want[static_cast<int>(i)]), 1e-8) << a.robot.name << " qdd with a payload";
   }
+  for (std::size_t f = 0; f < dyngen::kFormulations.size(); ++f)
+    if (a.generated->d.tau_p[f]) expect_within(tau_p_float[f], kFloatTau, a.robot.name);
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryArm, Generated, ::testing::Range<std::size_t>(0, generated_arms().size()),

@@ -15,7 +15,14 @@
 #include "dyngen/forward_dynamics_derivatives.hpp"
 #include "dyngen/inverse_dynamics_derivatives.hpp"
 #include "dyngen/inverse_inertia_matrix.hpp"
+#include "dyngen/parameters.hpp"
 #include "generated_support.hpp"
+#ifdef DYNGEN_RUNTIME_FAMILY_PUMA600
+#include "puma600_dynamics_p.h"
+#endif
+#ifdef DYNGEN_RUNTIME_FAMILY_MDH_PRISMATIC
+#include "mdh_prismatic_dynamics_p.h"
+#endif
 
 namespace {
 
@@ -34,48 +41,6 @@ constexpr double kGenerated = 1e-10;
 constexpr double kFloat = 1e-5;
 constexpr double kFloatSolve = 1e-4;
 
-// One output of one function over many states: rows of `cols` entries each (a vector is a
-// column of rows of one entry). Compares got with want row by row, each row scaled by its
-// largest |want| over every state, so that a 1% error in a small wrist row (D_66 is 1e-5 of
-// D_11 on the PUMA-600) is 1% of its scale.
-struct Output {
-  std::string name;
-  int rows, cols;
-  std::vector<std::vector<double>> got, want;  // per state, rows * cols row-major
-  void add(const std::vector<double>& g, const std::vector<double>& w) {
-    got.push_back(g);
-    want.push_back(w);
-  }
-  // The largest error of any entry relative to its row's full scale.
-  double worst(std::string* where = nullptr) const {
-    std::vector<double> scale(static_cast<std::size_t>(rows), 0.0);
-    for (const auto& w : want)
-      for (int r = 0; r < rows; ++r)
-        for (int c = 0; c < cols; ++c)
-          scale[static_cast<std::size_t>(r)] = std::max(scale[static_cast<std::size_t>(r)], std::abs(w[static_cast<std::size_t>(r * cols + c)]));
-    // A row that is zero but for rounding (g_1 of an arm whose first axis is vertical) has no
-    // scale of its own: it is held to the output's; an output that is zero but for rounding (h
-    // of a one-joint arm, 1e-17), to an absolute 1e-6, far below any entry that is not zero.
-    const double full = std::max(*std::max_element(scale.begin(), scale.end()), 1e-6);
-    for (double& s : scale) s = s < 1e-10 * full ? full : s;
-    double worst = 0;
-    for (std::size_t k = 0; k < got.size(); ++k)
-      for (int r = 0; r < rows; ++r) {
-        const double s = scale[static_cast<std::size_t>(r)];
-        if (s == 0) continue;
-        for (int c = 0; c < cols; ++c) {
-          const auto e = static_cast<std::size_t>(r * cols + c);
-          const double err = std::abs(got[k][e] - want[k][e]) / s;
-          if (!(err <= worst)) {  // NaN is the worst
-            worst = std::isnan(err) ? INFINITY : err;
-            if (where) *where = name + " state " + std::to_string(k) + " row " + std::to_string(r + 1) + " col " + std::to_string(c + 1);
-          }
-        }
-      }
-    return worst;
-  }
-};
-
 std::vector<double> flat(const Vec& v) { return {v.data(), v.data() + v.size()}; }
 std::vector<double> flat(const Mat& M) {
   std::vector<double> out;
@@ -83,7 +48,6 @@ std::vector<double> flat(const Mat& M) {
     for (int j = 0; j < M.cols(); ++j) out.push_back(M(i, j));
   return out;
 }
-template <class T> std::vector<double> widen(const std::vector<T>& v) { return {v.begin(), v.end()}; }
 Mat matrix(const std::vector<double>& v, int n) {
   Mat M(n, n);
   for (int i = 0; i < n; ++i)
@@ -91,13 +55,6 @@ Mat matrix(const std::vector<double>& v, int n) {
   return M;
 }
 Vec vec(const std::vector<double>& v) { return Eigen::Map<const Vec>(v.data(), static_cast<Eigen::Index>(v.size())); }
-
-void expect_within(const Output& o, double bound, const std::string& arm) {
-  std::string where;
-  const double w = o.worst(&where);
-  EXPECT_LT(w, bound) << arm << " " << where;
-  std::printf("[  worst   ] %-12s %-36s %.2e\n", arm.c_str(), o.name.c_str(), w);
-}
 
 class GeneratedFamily : public ::testing::TestWithParam<std::size_t> {
  protected:
@@ -211,6 +168,141 @@ TEST_P(GeneratedFamily, FloatTwinsAgreeWithDoublePerRow) {
   }
   for (const Output* o : {&D, &h, &grav, &C, &dq, &dqd}) expect_within(*o, kFloat, a.robot.name);
   for (const Output* o : {&Dinv, &qdd, &fq, &fqd, &ftau}) expect_within(*o, kFloatSolve, a.robot.name);
+}
+
+// ---- The family with the parameters an argument (--parameters runtime, suffix _p) ----
+
+template <class T> struct RuntimeFamily {
+  void (*inertia_matrix)(const T*, const T*, T*);
+  void (*inverse_inertia_matrix)(const T*, const T*, T*);
+  void (*coriolis_centrifugal)(const T*, const T*, const T*, T*);
+  void (*gravity)(const T*, const T*, T*);
+  void (*coriolis_matrix)(const T*, const T*, const T*, T*);
+  int (*forward_dynamics)(const T*, const T*, const T*, const T*, T*);
+  void (*inverse_dynamics_derivatives)(const T*, const T*, const T*, const T*, T*, T*);
+  int (*forward_dynamics_derivatives)(const T*, const T*, const T*, const T*, T*, T*, T*);
+};
+struct RuntimeFamilyArm {
+  std::string name;
+  RuntimeFamily<double> d;
+  RuntimeFamily<float> f;
+};
+#define DYNGEN_FAMILY_P(arm, t)                                                                                 \
+  {arm##_inertia_matrix_p##t, arm##_inverse_inertia_matrix_p##t, arm##_coriolis_centrifugal_p##t,              \
+   arm##_gravity_p##t, arm##_coriolis_matrix_p##t, arm##_forward_dynamics_p##t,                                \
+   arm##_inverse_dynamics_derivatives_p##t, arm##_forward_dynamics_derivatives_p##t}
+
+std::vector<RuntimeFamilyArm> runtime_family_arms() {
+  std::vector<RuntimeFamilyArm> arms;
+#ifdef DYNGEN_RUNTIME_FAMILY_PUMA600
+  arms.push_back({"puma600", DYNGEN_FAMILY_P(puma600, ), DYNGEN_FAMILY_P(puma600, _f)});
+#endif
+#ifdef DYNGEN_RUNTIME_FAMILY_MDH_PRISMATIC
+  arms.push_back({"mdh_prismatic", DYNGEN_FAMILY_P(mdh_prismatic, ), DYNGEN_FAMILY_P(mdh_prismatic, _f)});
+#endif
+  return arms;
+}
+
+// Each _p function, given the robot file's pi, is the interpreted template of the robot file's
+// model; given another pi (the last link carrying a 2 kg point mass, every other parameter 20%
+// larger), the template of that model. The float twins against the double _p per row.
+TEST(GeneratedRuntimeFamily, FollowsTheParametersItIsGiven) {
+  const std::vector<RuntimeFamilyArm> arms = runtime_family_arms();
+  if (arms.size() < 2) {
+#ifdef DYNGEN_TEST_ARMS_LIMITED
+    GTEST_SKIP() << "DYNGEN_TEST_ARMS leaves out an arm of the runtime-parameter family";
+#else
+    FAIL() << "the runtime-parameter family of puma600 and mdh_prismatic was not built";
+#endif
+  }
+  for (const RuntimeFamilyArm& rf : arms) {
+    const auto it = std::find_if(generated_arms().begin(), generated_arms().end(),
+                                 [&](const GeneratedArm& g) { return g.name == rf.name; });
+    ASSERT_NE(it, generated_arms().end()) << rf.name;
+    const Arm a = load(*it);
+    const int n = a.robot.dof();
+    const auto un = static_cast<std::size_t>(n), nn = un * un;
+    const dyngen::ParameterVector<double> pi0 = dyngen::parameter_vector(a.model);
+    dyngen::ParameterVector<double> pi1 = 1.2 * pi0;
+    const int last = dyngen::kParametersPerLink * (n - 1);
+    const double m = 2, r[3] = {0.03, -0.02, 0.05}, rr = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+    const int inertia[3][3] = {{4, 5, 6}, {5, 7, 8}, {6, 8, 9}};  // Ixx Ixy Ixz Iyy Iyz Izz
+    pi1[last] += m;
+    for (int c = 0; c < 3; ++c) pi1[last + 1 + c] += m * r[c];
+    for (int i = 0; i < 3; ++i)
+      for (int j = i; j < 3; ++j) pi1[last + inertia[i][j]] += m * ((i == j ? rr : 0) - r[i] * r[j]);
+    std::mt19937 rng(13);
+    for (int which = 0; which < 2; ++which) {
+      const dyngen::ParameterVector<double>& pi = which == 0 ? pi0 : pi1;
+      const dyngen::Model<double> model = dyngen::with_parameters(a.model, pi);
+      const std::vector<double> p(pi.data(), pi.data() + pi.size());
+      const std::vector<float> pf(p.begin(), p.end());
+      const std::string tag = rf.name + (which == 0 ? " (robot file's pi)" : " (other pi)");
+      Output D{"D_p", n, n, {}, {}}, Dinv{"Dinv_p", n, n, {}, {}}, h{"h_p", n, 1, {}, {}}, grav{"g_p", n, 1, {}, {}},
+          C{"C_p", n, n, {}, {}}, qdd{"forward_dynamics_p", n, 1, {}, {}}, dq{"dtau_dq_p", n, n, {}, {}},
+          dqd{"dtau_dqd_p", n, n, {}, {}}, fq{"dqdd_dq_p", n, n, {}, {}}, fqd{"dqdd_dqd_p", n, n, {}, {}},
+          ftau{"dqdd_dtau_p", n, n, {}, {}}, Df{"D_p_f", n, n, {}, {}}, hf{"h_p_f", n, 1, {}, {}},
+          Cf{"C_p_f", n, n, {}, {}}, dqf{"dtau_dq_p_f", n, n, {}, {}}, qdd_float{"forward_dynamics_p_f", n, 1, {}, {}},
+          fqf{"dqdd_dq_p_f", n, n, {}, {}};
+      for (int k = 0; k < 300; ++k) {
+        const State s = random_state(a.robot, rng);
+        const Vec tau = dyngen::improved_newton_euler(model, s.q, s.qd, s.qdd);
+        std::vector<double> v1(nn), v2(nn), v3(nn), w(un);
+        rf.d.inertia_matrix(p.data(), s.q.data(), v1.data());
+        D.add(v1, flat(dyngen::composite_rigid_body_inertia(model, s.q)));
+        rf.d.inverse_inertia_matrix(p.data(), s.q.data(), v1.data());
+        Dinv.add(v1, flat(dyngen::inverse_inertia_matrix(model, s.q)));
+        rf.d.coriolis_centrifugal(p.data(), s.q.data(), s.qd.data(), w.data());
+        h.add(w, flat(dyngen::coriolis_centrifugal_newton_euler(model, s.q, s.qd)));
+        rf.d.gravity(p.data(), s.q.data(), w.data());
+        grav.add(w, flat(dyngen::gravity_newton_euler(model, s.q)));
+        rf.d.coriolis_matrix(p.data(), s.q.data(), s.qd.data(), v1.data());
+        C.add(v1, flat(dyngen::coriolis_matrix_newton_euler(model, s.q, s.qd)));
+        ASSERT_EQ(rf.d.forward_dynamics(p.data(), s.q.data(), s.qd.data(), tau.data(), w.data()), 0) << tag;
+        qdd.add(w, flat(s.qdd));
+        rf.d.inverse_dynamics_derivatives(p.data(), s.q.data(), s.qd.data(), s.qdd.data(), v1.data(), v2.data());
+        const auto id = dyngen::inverse_dynamics_derivatives(model, s.q, s.qd, s.qdd);
+        dq.add(v1, flat(id.dtau_dq));
+        dqd.add(v2, flat(id.dtau_dqd));
+        ASSERT_EQ(rf.d.forward_dynamics_derivatives(p.data(), s.q.data(), s.qd.data(), tau.data(), v1.data(), v2.data(),
+                                                    v3.data()), 0) << tag;
+        const auto fd = dyngen::forward_dynamics_derivatives(model, s.q, s.qd, tau);
+        fq.add(v1, flat(fd.dqdd_dq));
+        fqd.add(v2, flat(fd.dqdd_dqd));
+        ftau.add(v3, flat(fd.dqdd_dtau));
+        // The float twins, on the float inputs, against the double _p on the same inputs.
+        const auto qf = as<float>(s.q), qdf = as<float>(s.qd), qddf = as<float>(s.qdd), tauf = as<float>(tau);
+        const auto q = widen(qf), qd = widen(qdf), qdd_in = widen(qddf), tau_in = widen(tauf);
+        std::vector<float> f1(nn), f2(nn), f3(nn), fw(un);
+        rf.d.inertia_matrix(p.data(), q.data(), v1.data());
+        rf.f.inertia_matrix(pf.data(), qf.data(), f1.data());
+        Df.add(widen(f1), v1);
+        rf.d.coriolis_centrifugal(p.data(), q.data(), qd.data(), w.data());
+        rf.f.coriolis_centrifugal(pf.data(), qf.data(), qdf.data(), fw.data());
+        hf.add(widen(fw), w);
+        rf.d.coriolis_matrix(p.data(), q.data(), qd.data(), v1.data());
+        rf.f.coriolis_matrix(pf.data(), qf.data(), qdf.data(), f1.data());
+        Cf.add(widen(f1), v1);
+        rf.d.inverse_dynamics_derivatives(p.data(), q.data(), qd.data(), qdd_in.data(), v1.data(), v2.data());
+        rf.f.inverse_dynamics_derivatives(pf.data(), qf.data(), qdf.data(), qddf.data(), f1.data(), f2.data());
+        dqf.add(widen(f1), v1);
+        EXPECT_EQ(rf.d.forward_dynamics(p.data(), q.data(), qd.data(), tau_in.data(), w.data()), 0);
+        EXPECT_EQ(rf.f.forward_dynamics(pf.data(), qf.data(), qdf.data(), tauf.data(), fw.data()), 0);
+        qdd_float.add(widen(fw), w);
+        EXPECT_EQ(rf.d.forward_dynamics_derivatives(p.data(), q.data(), qd.data(), tau_in.data(), v1.data(), v2.data(),
+                                                    v3.data()), 0);
+        EXPECT_EQ(rf.f.forward_dynamics_derivatives(pf.data(), qf.data(), qdf.data(), tauf.data(), f1.data(), f2.data(),
+                                                    f3.data()), 0);
+        fqf.add(widen(f1), v1);
+      }
+      for (const Output* o : {&D, &h, &grav, &C, &dq, &dqd, &Dinv, &qdd, &fq, &fqd, &ftau})
+        expect_within(*o, kGenerated, tag);
+      for (const Output* o : {&Df, &hf, &Cf, &dqf}) expect_within(*o, kFloat, tag);
+      // With the payload, D of the PUMA-600 is worse conditioned: 7.0e-5 seen in its float
+      // forward dynamics (4.1e-6 with the file's pi), hence three times kFloatSolve there.
+      for (const Output* o : {&qdd_float, &fqf}) expect_within(*o, which == 0 ? kFloatSolve : 3 * kFloatSolve, tag);
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryArm, GeneratedFamily, ::testing::Range<std::size_t>(0, generated_arms().size()),
