@@ -16,7 +16,7 @@ target_link_libraries(dyngen_runtime
 # a program that only reads robot files does not link them.
 find_package(urdfdom REQUIRED)
 pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
-add_library(dyngen_urdf src/urdf_file.cpp)
+add_library(dyngen_urdf src/urdf_file.cpp src/urdf_xml.cpp src/urdf_off_chain.cpp src/load_robot.cpp)
 add_library(dyngen::urdf ALIAS dyngen_urdf)
 target_compile_options(dyngen_urdf PRIVATE -Wall -Wextra -Wpedantic)
 target_include_directories(dyngen_urdf SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})

@@ -49,7 +49,7 @@ read -r -a extra_flags <<<"${FUZZ_CXXFLAGS:-}"
 cxxflags+=("${extra_flags[@]}")
 read -r -a pc_cflags <<<"$(pkg-config --cflags urdfdom tinyxml)"
 read -r -a pc_libs <<<"$(pkg-config --libs urdfdom tinyxml)"
-sources=(fuzz/fuzz_loaders.cpp runtime/src/robot_file.cpp runtime/src/urdf_file.cpp runtime/src/math.cpp)
+sources=(fuzz/fuzz_loaders.cpp runtime/src/robot_file.cpp runtime/src/urdf_file.cpp runtime/src/urdf_xml.cpp runtime/src/urdf_off_chain.cpp runtime/src/math.cpp)
 objects=()
 relink=0
 [[ -x $binary ]] || relink=1
@@ -103,7 +103,7 @@ if [[ -d ../shared/urdf ]]; then
   for f in ../shared/urdf/*.urdf; do [[ -f $f ]] && cp "$f" "$seeds/shared_$(basename "$f")"; done
 fi
 # The Panda loads only with its fingers locked, as the tests do: the options follow a NUL.
-{ cat tests/data/urdf/panda.urdf; printf '\0lock=panda_finger_joint1=0\nlock=panda_finger_joint2=0.02\n'; } \
+[[ -f ../shared/urdf/panda.urdf ]] && { cat ../shared/urdf/panda.urdf; printf '\0lock=panda_finger_joint1=0\nlock=panda_finger_joint2=0.02\n'; } \
   >"$seeds/panda_locked.urdf.opts"
 # The working corpus lives on between runs in BUILD_DIR/corpus (a fresh clone starts from seeds).
 corpus=$build_dir/corpus

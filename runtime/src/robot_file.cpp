@@ -508,7 +508,16 @@ LoadResult parse_robot(const std::string& text, const std::string& path, const L
     if (const std::optional<UnsafeText> unsafe = find_unsafe_text(text)) throw syntax_error(unsafe->at, unsafe->what);
   }
   const toml::table root = read(text, {});
-  return Parser(path, options).parse(root);
+  LoadResult result = Parser(path, options).parse(root);
+  apply_friction(result.robot, options.friction);
+  return result;
+}
+
+void apply_friction(RobotDescription& robot, Friction friction) {
+  for (LinkDescription& L : robot.links) {
+    if (friction != Friction::all) L.coulomb = {0.0, 0.0};
+    if (friction == Friction::none) L.viscous = 0.0;
+  }
 }
 
 LoadResult load_robot_file(const std::string& path, const LoadOptions& options) {

@@ -13,26 +13,26 @@
 #include "dyngen/urdf_file.hpp"
 
 #include <console_bridge/console.h>
-#include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <mutex>
 #include <set>
 #include <stdexcept>
-#include <sstream>
+
+#include "urdf_off_chain.hpp"
+#include "urdf_xml.hpp"
 
 namespace dyngen {
 namespace {
+
+using urdf_off_chain::movable_type;
+using urdf_off_chain::number;
 
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
@@ -82,21 +82,11 @@ Matrix3d z_onto(const Vector3d& a) {
   return snap(a.z() * Matrix3d::Identity() + s * K + (1 - a.z()) * k * k.transpose());
 }
 
-std::string number(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
 std::string c_identifier(const std::string& name) {
   std::string out;
   for (char ch : name) out += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
   if (out.empty() || std::isdigit(static_cast<unsigned char>(out[0]))) out = "robot_" + out;
   return out;
-}
-
-bool movable_type(int type) {
-  return type == urdf::Joint::REVOLUTE || type == urdf::Joint::CONTINUOUS || type == urdf::Joint::PRISMATIC;
 }
 
 // console_bridge is where urdfdom reports what it rejects: keep it for our message.
@@ -114,10 +104,24 @@ class CapturedLog : public console_bridge::OutputHandler {
 struct Body {
   std::string anchor;     // the link joint k moves
   bool has_inertial = false;
+  std::vector<UrdfLumpedLink> links;  // the anchor, then every link lumped into it
   double mass = 0;
   Vector3d first_moment = Vector3d::Zero();  // sum of m c, in the anchor frame
   Matrix3d I_origin = Matrix3d::Zero();      // about the anchor origin, anchor axes
 };
+
+// A frame as URDF writes one: xyz and roll-pitch-yaw, R = Rz(yaw) Ry(pitch) Rx(roll).
+void set_frame(std::array<double, 3>& xyz, std::array<double, 3>& rpy, const Pose& f) {
+  const Matrix3d& R = f.R;
+  const double pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
+  if (std::abs(R(2, 0)) < 1 - 1e-12) {
+    rpy = {std::atan2(R(2, 1), R(2, 2)), pitch, std::atan2(R(1, 0), R(0, 0))};
+  } else {
+    rpy = {0.0, pitch, std::atan2(-R(0, 1), R(1, 1))};  // gimbal lock: all of the rotation in yaw
+  }
+  for (double& v : rpy) v = std::abs(v) < 1e-15 ? 0.0 : v;
+  xyz = {f.p.x(), f.p.y(), f.p.z()};
+}
 
 class Reader {
  public:
@@ -134,15 +138,12 @@ class Reader {
     if (options_.strict) fail(line, what + " (an error in strict mode)");
     warnings_.push_back(path_ + (line > 0 ? ":" + std::to_string(line) : "") + ": " + what);
   }
-  int line_of_joint(const std::string& name) const { return lookup(joint_lines_, name); }
-  int line_of_link(const std::string& name) const { return lookup(link_lines_, name); }
-  static int lookup(const std::map<std::string, int>& m, const std::string& k) {
-    const auto it = m.find(k);
-    return it == m.end() ? 0 : it->second;
-  }
+  int line_of_joint(const std::string& name) const { return lines_.joint(name); }
+  int line_of_link(const std::string& name) const { return lines_.link(name); }
 
-  void scan_xml(const std::string& text);
-  void refuse_percent(const TiXmlElement* e) const;
+  void parse(const std::string& text);
+  void lock(const urdf::Joint& j, double value, const std::string& option);
+  void off_chain(const urdf::Link& base, const urdf::Link& tip, const std::set<std::string>& on_chain);
   urdf::LinkConstSharedPtr find_link(const std::string& name, const char* option) const;
   bool moves(const urdf::Joint& j) const { return movable_type(j.type) && !locks_.count(j.name); }
   Vector3d unit_axis(const urdf::Joint& j) const;
@@ -154,76 +155,11 @@ class Reader {
   const UrdfOptions& urdf_;
   const LoadOptions& options_;
   std::vector<std::string> warnings_;
-  std::map<std::string, int> joint_lines_, link_lines_, inertial_lines_;
+  std::vector<std::string> notes_, ignored_;
+  urdf_xml::Lines lines_;
   std::map<std::string, double> locks_;
   urdf::ModelInterfaceSharedPtr model_;
 };
-
-// Lines of the elements, and the tree checks urdfdom leaves out: it silently keeps the last
-// parent of a link that has two, and says only "no root" for a cycle.
-// urdfdom 3.0 hands console_bridge messages that contain attribute values as the printf format
-// (fixed in urdfdom 5.1, ros/urdfdom pull requests 243 and 244): "%s" there crashes, "%n" writes.
-// The values are checked as tinyxml decodes them, so that "&#37;" counts too.
-void Reader::refuse_percent(const TiXmlElement* e) const {
-  for (; e; e = e->NextSiblingElement()) {
-    for (const TiXmlAttribute* a = e->FirstAttribute(); a; a = a->Next())
-      if (std::strchr(a->Value(), '%'))
-        fail(e->Row(), "<" + std::string(e->Value()) + "> attribute '" + a->Name() +
-                           "': a '%' is not supported (urdfdom 3.0 would take the value for a printf format)");
-    refuse_percent(e->FirstChildElement());
-  }
-}
-
-void Reader::scan_xml(const std::string& text) {
-  TiXmlDocument doc;
-  // tinyxml 2.6 reads up to 3 bytes past a truncated UTF-8 sequence at the end: pad with NULs.
-  const std::string padded = text + std::string(4, '\0');
-  doc.Parse(padded.c_str(), nullptr, TIXML_ENCODING_UNKNOWN);  // the file's declaration decides
-  if (doc.Error()) {
-    const std::string where = doc.ErrorRow() > 0
-                                  ? ":" + std::to_string(doc.ErrorRow()) + ":" + std::to_string(doc.ErrorCol())
-                                  : "";
-    throw RobotFileError(path_ + where + ": XML syntax error: " + doc.ErrorDesc());
-  }
-  const TiXmlElement* robot = doc.RootElement();
-  if (!robot || std::string(robot->Value()) != "robot") fail(robot ? robot->Row() : 0, "the root element is not <robot>");
-  refuse_percent(robot);
-  std::map<std::string, std::string> parent_joint;  // child link -> joint
-  std::map<std::string, std::string> parent_link;
-  for (const TiXmlElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
-    const char* name = e->Attribute("name");
-    if (!name) continue;  // urdfdom names what is missing
-    if (std::string(e->Value()) == "link") {
-      link_lines_[name] = e->Row();
-      if (const TiXmlElement* in = e->FirstChildElement("inertial")) inertial_lines_[name] = in->Row();
-    } else if (std::string(e->Value()) == "joint") {
-      joint_lines_[name] = e->Row();
-      const TiXmlElement* child = e->FirstChildElement("child");
-      const TiXmlElement* parent = e->FirstChildElement("parent");
-      if (!child || !child->Attribute("link") || !parent || !parent->Attribute("link")) continue;
-      const std::string c = child->Attribute("link");
-      if (const auto it = parent_joint.find(c); it != parent_joint.end())
-        fail(e->Row(), "joint '" + std::string(name) + "': link '" + c + "' is already the child of joint '" +
-                           it->second + "' (line " + std::to_string(line_of_joint(it->second)) +
-                           "): closed kinematic loops are not supported, the links must form a tree");
-      parent_joint[c] = name;
-      parent_link[c] = parent->Attribute("link");
-    }
-  }
-  // Walk up from every link: reaching a link twice on one walk is a cycle. A walk stops at a
-  // link an earlier walk has cleared, so that the whole check is linear.
-  std::set<std::string> cleared;
-  for (const auto& [start, line] : link_lines_) {
-    std::set<std::string> seen{start};
-    for (auto it = parent_link.find(start); it != parent_link.end() && !cleared.count(it->first);
-         it = parent_link.find(it->second))
-      if (!seen.insert(it->second).second)
-        fail(line_of_joint(parent_joint[it->first]), "joint '" + parent_joint[it->first] +
-                                                         "' closes a kinematic loop through link '" + it->second +
-                                                         "': the links must form a tree");
-    cleared.insert(seen.begin(), seen.end());
-  }
-}
 
 urdf::LinkConstSharedPtr Reader::find_link(const std::string& name, const char* option) const {
   urdf::LinkConstSharedPtr link = model_->getLink(name);
@@ -254,7 +190,7 @@ Pose Reader::joint_motion(const urdf::Joint& j, double q) const {
 
 void Reader::check_inertial(const urdf::Link& link) {
   const urdf::Inertial& in = *link.inertial;
-  const int line = lookup(inertial_lines_, link.name);
+  const int line = lines_.inertial(link.name);
   const std::string where = "link '" + link.name + "': inertial: ";
   const std::array<double, 6> t{in.ixx, in.iyy, in.izz, in.ixy, in.ixz, in.iyz};
   const std::array<double, 10> all{in.mass, t[0], t[1], t[2], t[3], t[4], t[5], in.origin.position.x,
@@ -282,107 +218,107 @@ void Reader::add_inertial(Body& body, const urdf::Link& link, const Pose& T) {
   body.I_origin += frame.R * I * frame.R.transpose() + in.mass * (c.dot(c) * Matrix3d::Identity() - c * c.transpose());
 }
 
-// tinyxml 2.6 steps over a whole UTF-8 sequence by its lead byte even where the text ends first
-// (TiXmlBase::GetChar) and reads past the buffer; urdfdom parses the text with it again. So both
-// get only well-formed UTF-8 without NUL bytes, which is all XML 1.0 allows anyway.
-void check_utf8(const std::string& path, const std::string& text) {
-  int line = 1, column = 1;
-  for (std::size_t i = 0; i < text.size();) {
-    const auto b = static_cast<unsigned char>(text[i]);
-    std::size_t len = b < 0x80 ? 1 : b >= 0xC2 && b <= 0xDF ? 2 : b >= 0xE0 && b <= 0xEF ? 3 : b >= 0xF0 && b <= 0xF4 ? 4 : 0;
-    char32_t c = len == 1 ? b : b & (len == 2 ? 0x1Fu : len == 3 ? 0x0Fu : 0x07u);
-    for (std::size_t k = 1; len && k < len; ++k) {
-      const auto cont = i + k < text.size() ? static_cast<unsigned char>(text[i + k]) : 0;
-      if ((cont & 0xC0) != 0x80)
-        len = 0;
-      else
-        c = (c << 6) | (cont & 0x3Fu);
+void Reader::parse(const std::string& text) {
+  lines_ = urdf_xml::check(path_, text);
+  // console_bridge's handler is process-wide: one parse at a time.
+  static std::mutex parsing;
+  const std::lock_guard<std::mutex> lock(parsing);
+  CapturedLog log;
+  model_ = urdf::parseURDF(text);
+  // urdfdom logs some rejections (a mass of "1kg", an <inertia> without izz) and goes on with
+  // zeros: any error it logs is ours too. Its messages name the element in brackets.
+  if (!model_ || !log.errors.empty()) {
+    std::string all;
+    for (const std::string& e : log.errors) all += (all.empty() ? "" : "; ") + e;
+    int line = 0;  // of the first joint or link named in brackets
+    for (std::size_t open = all.find('['); open != std::string::npos && line == 0; open = all.find('[', open + 1)) {
+      const std::size_t close = all.find(']', open + 1);
+      if (close == std::string::npos) break;
+      const std::string name = all.substr(open + 1, close - open - 1);
+      line = line_of_joint(name) ? line_of_joint(name) : line_of_link(name);
     }
-    if (len && ((len == 3 && c < 0x800) || (len == 4 && (c < 0x10000 || c > 0x10FFFF)) || (c >= 0xD800 && c <= 0xDFFF)))
-      len = 0;
-    if (b == 0 || len == 0) {
-      char what[64];
-      std::snprintf(what, sizeof what, b == 0 ? "a NUL byte" : "not UTF-8 (byte 0x%02X)", b);
-      throw RobotFileError(path + ":" + std::to_string(line) + ":" + std::to_string(column) +
-                           ": XML syntax error: " + what + "; a URDF file must be UTF-8");
-    }
-    if (b == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-    i += len;
+    fail(line, "not a valid URDF: " + (all.empty() ? std::string("urdfdom rejects it") : all));
   }
 }
 
-// urdfdom 3.0 hands its messages, which quote the file's attribute values, to console_bridge as
-// printf formats: a '%' there is a format-string attack ("%n" writes; found by fuzzing). So a '%'
-// is allowed in comments only.
-void check_no_percent(const std::string& path, const std::string& text) {
-  int line = 1;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    if (text.compare(i, 4, "<!--") == 0) {
-      const std::size_t end = text.find("-->", i + 4);
-      for (std::size_t k = i; k < std::min(end, text.size()); ++k) line += text[k] == '\n';
-      if (end == std::string::npos) return;  // tinyxml reports the unclosed comment
-      i = end + 2;
-      continue;
-    }
-    if (text[i] == '\n') ++line;
-    if (text[i] == '%')
-      throw RobotFileError(path + ":" + std::to_string(line) +
-                           ": '%' outside a comment: urdfdom 3.0 would pass it to printf as a format; remove it");
+// Fixes a movable joint at `value`; a position outside its <limit> is a warning.
+void Reader::lock(const urdf::Joint& j, double value, const std::string& option) {
+  if (!std::isfinite(value)) fail(0, option + ": the position of joint '" + j.name + "' is not finite");
+  unit_axis(j);
+  if (!locks_.emplace(j.name, value).second) fail(0, option + ": joint '" + j.name + "' is locked twice");
+  if (j.type != urdf::Joint::CONTINUOUS && j.limits && j.limits->lower < j.limits->upper &&
+      (value < j.limits->lower || value > j.limits->upper))
+    warn(line_of_joint(j.name), "joint '" + j.name + "': " + option + " position " + number(value) +
+                                    " is outside its <limit> [" + number(j.limits->lower) + ", " +
+                                    number(j.limits->upper) + "]");
+}
+
+// The joints off the chain: those on links fixed to the base are left out with a note; all the
+// others are locked by --lock-rest, or reported in one error with the --lock list that fixes them.
+void Reader::off_chain(const urdf::Link& base, const urdf::Link& tip, const std::set<std::string>& on_chain) {
+  const urdf_off_chain::OffChain o = urdf_off_chain::classify(*model_, base, on_chain, locks_);
+  const auto names = [](const std::vector<const urdf::Joint*>& joints) {
+    std::string list;
+    for (const urdf::Joint* j : joints) list += (list.empty() ? "" : ", ") + j->name;
+    return list;
+  };
+  for (const urdf::Joint* j : o.ignored) ignored_.push_back(j->name);
+  if (!o.ignored.empty())
+    notes_.push_back(path_ + ": " + std::to_string(o.ignored.size()) + " joint(s) off the chain hang from links fixed to '" +
+                     base.name + "' and cannot move its torques, ignored: " + names(o.ignored));
+  if (!o.need_lock.empty() && urdf_.lock_rest) {
+    for (const urdf::Joint* j : o.need_lock) lock(*j, *urdf_.lock_rest, "--lock-rest");
+    notes_.push_back(path_ + ": --lock-rest fixed " + std::to_string(o.need_lock.size()) + " joint(s) at " +
+                     number(*urdf_.lock_rest) + ": " + names(o.need_lock));
   }
+  std::vector<std::string> problems;
+  int line = 0;
+  const auto first_line = [&](const std::vector<const urdf::Joint*>& joints) {
+    if (!line && !joints.empty()) line = line_of_joint(joints.front()->name);
+  };
+  if (!o.need_lock.empty() && !urdf_.lock_rest) {
+    first_line(o.need_lock);
+    std::string paste;
+    for (const urdf::Joint* j : o.need_lock) paste += " --lock " + j->name + "=" + number(urdf_off_chain::suggested_lock(*j));
+    problems.push_back(std::to_string(o.need_lock.size()) + " joint(s) off the chain from '" + base.name + "' to '" +
+                       tip.name + "' ride on its moving links and must be fixed: " + names(o.need_lock) +
+                       "; add" + paste + " (positions inside each <limit>; or fix them all at one position with "
+                       "--lock-rest VALUE), or choose another --base or --tip");
+  }
+  if (!o.unsupported.empty()) {
+    first_line(o.unsupported);
+    problems.push_back("joint(s) " + names(o.unsupported) +
+                       " off the chain ride on its moving links and are neither revolute, continuous, prismatic "
+                       "nor fixed, so they cannot be locked: choose another --base or --tip");
+  }
+  for (const urdf::Joint* j : o.mimic_on_chain) {
+    first_line(o.mimic_on_chain);
+    problems.push_back("joint '" + j->name + "' on the chain mimics joint '" + j->mimic->joint_name +
+                       "': coupled joints are not supported; fix it with --lock " + j->name + "=" +
+                       number(urdf_off_chain::suggested_lock(*j)));
+  }
+  if (problems.empty()) return;
+  std::string all;
+  for (const std::string& p : problems) all += (all.empty() ? "" : "; and ") + p;
+  fail(line, all);
 }
 
 LoadResult Reader::read(const std::string& text) {
-  check_utf8(path_, text);
-  check_no_percent(path_, text);
-  scan_xml(text);
-  {
-    // console_bridge's handler is process-wide: one parse at a time.
-    static std::mutex parsing;
-    const std::lock_guard<std::mutex> lock(parsing);
-    CapturedLog log;
-    model_ = urdf::parseURDF(text);
-    // urdfdom logs some rejections (a mass of "1kg", an <inertia> without izz) and goes on with
-    // zeros: any error it logs is ours too. Its messages name the element in brackets.
-    if (!model_ || !log.errors.empty()) {
-      std::string all;
-      for (const std::string& e : log.errors) all += (all.empty() ? "" : "; ") + e;
-      int line = 0;  // of the first joint or link named in brackets
-      for (std::size_t open = all.find('['); open != std::string::npos && line == 0; open = all.find('[', open + 1)) {
-        const std::size_t close = all.find(']', open + 1);
-        if (close == std::string::npos) break;
-        const std::string name = all.substr(open + 1, close - open - 1);
-        line = line_of_joint(name) ? line_of_joint(name) : line_of_link(name);
-      }
-      fail(line, "not a valid URDF: " + (all.empty() ? std::string("urdfdom rejects it") : all));
-    }
-  }
+  parse(text);
   for (const auto& [name, value] : urdf_.locks) {
     const auto it = model_->joints_.find(name);
     if (it == model_->joints_.end()) fail(0, "--lock: no joint named '" + name + "'");
     if (!movable_type(it->second->type)) fail(line_of_joint(name), "--lock: joint '" + name + "' does not move");
-    if (!std::isfinite(value)) fail(0, "--lock: the position of joint '" + name + "' is not finite");
-    unit_axis(*it->second);
-    if (!locks_.emplace(name, value).second) fail(0, "--lock: joint '" + name + "' is locked twice");
+    lock(*it->second, value, "--lock");
   }
+  if (urdf_.lock_rest && !std::isfinite(*urdf_.lock_rest)) fail(0, "--lock-rest: the position is not finite");
   const urdf::LinkConstSharedPtr base = urdf_.base.empty() ? model_->getRoot() : find_link(urdf_.base, "--base");
-  for (const auto& [name, joint] : model_->joints_)
-    if (joint->mimic && movable_type(joint->type) && !locks_.count(name))
-      fail(line_of_joint(name), "joint '" + name + "' mimics joint '" + joint->mimic->joint_name +
-                                    "': coupled joints are not supported; fix it with --lock " + name + "=POSITION");
 
-  // Every joint below the base must be one we can handle; collect the tips of moving chains.
+  // The tips of the moving chains below the base.
   std::vector<std::string> tips;
   std::function<bool(const urdf::Link&)> scan = [&](const urdf::Link& link) {
     bool moving_below = false;
     for (const urdf::JointSharedPtr& j : link.child_joints) {
-      if (!movable_type(j->type) && j->type != urdf::Joint::FIXED)
-        fail(line_of_joint(j->name), "joint '" + j->name +
-                                         "': only revolute, continuous, prismatic and fixed joints are supported");
       const urdf::LinkConstSharedPtr child = model_->getLink(j->child_link_name);
       const bool below = scan(*child);
       if (moves(*j) && !below) tips.push_back(child->name);
@@ -411,11 +347,17 @@ LoadResult Reader::read(const std::string& text) {
   std::set<std::string> on_chain;
   for (urdf::LinkConstSharedPtr l = tip; l != base; l = l->getParent()) {
     if (!l->getParent()) fail(0, "--tip: link '" + tip->name + "' is not below the base link '" + base->name + "'");
+    const urdf::Joint& j = *l->parent_joint;
+    if (!movable_type(j.type) && j.type != urdf::Joint::FIXED)
+      fail(line_of_joint(j.name), "joint '" + j.name +
+                                      "' on the chain: only revolute, continuous, prismatic and fixed joints are supported");
     on_chain.insert(l->name);
   }
+  off_chain(*base, *tip, on_chain);
 
   // Walk the tree from the base: a moving joint on the chain starts the next body; anything else
-  // is fixed to the body it hangs from. T is the current link's frame in its body's anchor frame.
+  // is fixed to the body it hangs from, or, on the base's body, ignored (off_chain()).
+  // T is the current link's frame in its body's anchor frame.
   LoadResult result;
   RobotDescription& robot = result.robot;
   std::vector<Body> bodies(1);  // bodies[0]: the base, which does not move
@@ -427,23 +369,28 @@ LoadResult Reader::read(const std::string& text) {
     for (const urdf::JointSharedPtr& j : link.child_joints) {
       const urdf::Link& child = *model_->getLink(j->child_link_name);
       const Pose origin = T * to_pose(j->parent_to_joint_origin_transform);
-      if (!moves(*j)) {
-        const auto lock = locks_.find(j->name);
-        walk(child, b, origin * joint_motion(*j, lock == locks_.end() ? 0.0 : lock->second));
-      } else if (on_chain.count(child.name)) {
-        bodies.push_back({child.name});
+      const auto lumped = [&](bool locked, double position) {
+        const double mass = child.inertial ? child.inertial->mass : 0.0;
+        return UrdfLumpedLink{child.name, j->name, locked, position, child.inertial != nullptr, mass};
+      };
+      if (moves(*j) && on_chain.count(child.name)) {
+        bodies.emplace_back();
+        bodies.back().anchor = child.name;
+        bodies.back().links.push_back(lumped(false, 0));
         G.push_back(origin);
         joints.push_back(j.get());
         walk(child, bodies.size() - 1, Pose{});
-      } else {
-        fail(line_of_joint(j->name), "joint '" + j->name + "' moves link '" + child.name +
-                                         "', which is not on the chain from '" + base->name + "' to '" + tip->name +
-                                         "': fix it with --lock " + j->name + "=POSITION, or choose another --tip");
+      } else if (j->type == urdf::Joint::FIXED || locks_.count(j->name)) {
+        const auto lock = locks_.find(j->name);
+        const double q = lock == locks_.end() ? 0.0 : lock->second;
+        bodies[b].links.push_back(lumped(lock != locks_.end(), q));
+        walk(child, b, origin * joint_motion(*j, q));
+      } else if (b != 0) {
+        throw std::logic_error("urdf_file.cpp: joint '" + j->name + "' off the chain passed off_chain()");
       }
     }
   };
   walk(*base, 0, Pose{});
-
   const std::size_t n = bodies.size() - 1;
   if (n == 0) fail(0, "no moving joint between link '" + base->name + "' and link '" + tip->name + "'");
   if (n > static_cast<std::size_t>(kMaxDof))
@@ -460,8 +407,14 @@ LoadResult Reader::read(const std::string& text) {
   robot.name = c_identifier(model_->getName());
   robot.convention = Convention::transforms;
   robot.source = path_;
+  robot.urdf_base = base->name;
+  robot.urdf_tip = tip->name;
   if (urdf_.gravity) robot.gravity = *urdf_.gravity;
   const Matrix3d base_rotation = G[1].R * R_a[1];
+  UrdfReport& report = result.urdf.emplace();
+  report.base = base->name;
+  report.tip = tip->name;
+  set_frame(report.frame_xyz, report.frame_rpy, {base_rotation, G[1].p});
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) robot.base_rotation[static_cast<std::size_t>(3 * r + c)] = base_rotation(r, c);
   for (std::size_t k = 1; k <= n; ++k) {
@@ -501,19 +454,14 @@ LoadResult Reader::read(const std::string& text) {
                         std::all_of(L.inertia.begin(), L.inertia.end(), [](double v) { return std::isfinite(v); });
     if (!finite) fail(line_of_link(body.anchor), "link '" + body.anchor + "': its lumped inertial data overflow");
     robot.links.push_back(L);
+    report.chain.push_back({body.links, {}, {}});
+    set_frame(report.chain.back().frame_xyz, report.chain.back().frame_rpy, X);
   }
+  report.ignored = ignored_;
+  apply_friction(robot, options_.friction);
   result.warnings = std::move(warnings_);
+  result.notes = std::move(notes_);
   return result;
-}
-
-std::string read_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw RobotFileError(path + ": cannot read robot file: is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw RobotFileError(path + ": cannot open robot file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 }  // namespace
@@ -521,23 +469,6 @@ std::string read_file(const std::string& path) {
 LoadResult parse_urdf(const std::string& text, const std::string& path, const UrdfOptions& urdf,
                       const LoadOptions& options) {
   return Reader(path, urdf, options).read(text);
-}
-
-LoadResult load_urdf_file(const std::string& path, const UrdfOptions& urdf, const LoadOptions& options) {
-  return parse_urdf(read_file(path), path, urdf, options);
-}
-
-bool is_urdf_path(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return std::tolower(ch); });
-  return ext == ".urdf";
-}
-
-LoadResult load_robot(const std::string& path, const UrdfOptions& urdf, const LoadOptions& options) {
-  if (is_urdf_path(path)) return load_urdf_file(path, urdf, options);
-  if (!urdf.base.empty() || !urdf.tip.empty() || urdf.gravity || !urdf.locks.empty())
-    throw RobotFileError(path + ": --base, --tip, --gravity and --lock apply to URDF files only");
-  return load_robot_file(path, options);
 }
 
 }  // namespace dyngen

@@ -49,6 +49,7 @@ struct RobotDescription {
   std::array<double, 9> base_rotation{1, 0, 0, 0, 1, 0, 0, 0, 1};  // transforms only: frame 0 in the base frame
   std::vector<LinkDescription> links;
   std::string source;  // path it was read from, for messages and provenance
+  std::string urdf_base, urdf_tip;  // URDF: the links the chain runs between; empty for robot files
   int dof() const { return static_cast<int>(links.size()); }
 };
 

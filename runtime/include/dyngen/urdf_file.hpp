@@ -20,20 +20,27 @@ struct UrdfOptions {
   std::string tip;                               // empty: the one link that ends a chain of moving joints
   std::optional<std::array<double, 3>> gravity;  // in the base link's frame; default (0, 0, -9.80665)
   std::vector<std::pair<std::string, double>> locks;  // joint name, position it is fixed at (rad or m)
+  std::optional<double> lock_rest;  // fixes every joint off the chain that rides on it, at this position
 };
 
 /// Reads a URDF file and extracts the chain base -> tip. Throws RobotFileError, whose what()
 /// reads "FILE:LINE: joint 'x': what is wrong" (LINE of the element, where there is one).
+/// Joints off the chain on links fixed to the base are ignored (a note); all others that move
+/// must be locked (--lock, or urdf.lock_rest), else one error lists them with a --lock list.
 LoadResult load_urdf_file(const std::string& path, const UrdfOptions& urdf = {}, const LoadOptions& options = {});
 
 /// The same, from text (path is used in messages only).
 LoadResult parse_urdf(const std::string& text, const std::string& path, const UrdfOptions& urdf = {},
                       const LoadOptions& options = {});
 
-/// True for a path that names a URDF file (extension .urdf, any case).
-bool is_urdf_path(const std::string& path);
+enum class RobotFileKind { toml, urdf };
+/// The kind of a robot file, from its content: "<robot" (or any XML) is URDF, the rest TOML; any
+/// extension. A xacro file (.xacro, or a xacro namespace) is a RobotFileError: run xacro first.
+RobotFileKind robot_file_kind(const std::string& path, const std::string& text);
+/// robot_file_kind() of the file's content; throws RobotFileError if it cannot be read.
+bool is_urdf_file(const std::string& path);
 
-/// A robot file of either kind, by its extension: URDF (.urdf) or dyngen's TOML (anything else).
+/// A robot file of either kind, by its content (robot_file_kind()).
 LoadResult load_robot(const std::string& path, const UrdfOptions& urdf = {}, const LoadOptions& options = {});
 
 }  // namespace dyngen
