@@ -80,6 +80,11 @@ void add_check_command(CLI::App& app) {
   cmd->callback([=] {
     const LoadResult r = load_robot(*robot);
     print_summary(r.robot, r.warnings.size());
+    print_friction(stdout, r.robot, robot->friction);
+    if (r.urdf) {
+      print_link_frames(stdout, *r.urdf, r.robot);
+      print_lumping(stdout, *r.urdf);
+    }
   });
 }
 

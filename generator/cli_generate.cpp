@@ -57,6 +57,7 @@ void add_generate_command(CLI::App& app) {
   cmd->callback([a] {
     const auto t0 = std::chrono::steady_clock::now();
     const LoadResult r = load_robot(a->robot, !a->quiet);
+    if (r.urdf && !a->quiet && !a->list_outputs) print_link_frames(stderr, *r.urdf, r.robot);
     gen::GenerateOptions o;
     std::string extra = a->robot.options_text();
     if (!a->formulations.empty() && !(a->formulations.size() == 1 && a->formulations[0] == "all")) {

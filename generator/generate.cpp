@@ -454,6 +454,32 @@ std::string singular_inertia(const RobotDescription& robot) {
   return {};
 }
 
+// A URDF arm's joints by name, in the order of q, and the links its frames are those of; nothing
+// for a robot file (whose generated/ must not change).
+static std::string c_string(const std::string& s) {
+  std::string out = "\"";
+  for (char ch : s) {
+    if (ch == '"' || ch == '\\') out += '\\';
+    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f || ch == '?') {  // '?': no trigraphs
+      out += fmt::format("\\{:03o}", static_cast<unsigned char>(ch));
+      continue;
+    }
+    out += ch;
+  }
+  return out + "\"";
+}
+
+static std::string urdf_names(const RobotDescription& robot) {
+  if (robot.urdf_base.empty()) return "";
+  const std::string macro = macro_name(robot);
+  std::string names;
+  for (const LinkDescription& L : robot.links) names += (names.empty() ? "" : ", ") + c_string(L.joint_name);
+  return fmt::format("/* URDF: q[i] and tau[i] are the position and effort of joint i of this list, gravity is in the\n"
+                     " * base link's frame, and the chain ends at the tip link (dyngen check prints its frames). */\n"
+                     "#define {0}_JOINT_NAMES {{{1}}}\n#define {0}_BASE_LINK {2}\n#define {0}_TIP_LINK {3}\n",
+                     macro, names, c_string(robot.urdf_base), c_string(robot.urdf_tip));
+}
+
 GenerateResult generate(const RobotDescription& robot, const GenerateOptions& options, const Progress& progress) {
   GenerateResult result;
   const auto divides = [](Extra e) { return e == Extra::inertia || e == Extra::forward_dynamics || e == Extra::derivatives; };
@@ -574,6 +600,7 @@ GenerateResult generate(const RobotDescription& robot, const GenerateOptions& op
   result.files.insert(result.files.begin(),
                       {header, fmt::format(fmt::runtime(templates::header), a_file, a_version, a_source, a_sha, a_regen,
                                            fmt::arg("dof", robot.dof()), fmt::arg("robot", robot.name),
+                                           fmt::arg("urdf", urdf_names(robot)),
                                            fmt::arg("guard", macro + "_DYNAMICS" + (options.parameters == Parameters::runtime ? "_P" : "") + "_H"),
                                            fmt::arg("macro", macro),
                                            fmt::arg("formulations", what),
