@@ -70,10 +70,9 @@ std::vector<Arm> robot_file_arms() {
   return arms;
 }
 
-/// The directory the UR5 and Panda URDFs are in: tests/data/urdf (copied there), else ../shared/urdf.
+/// The directory the UR5 and Panda URDFs are in: ../shared/urdf beside the repository.
 std::optional<std::filesystem::path> third_party_urdf_dir() {
-  for (const auto& d : {std::filesystem::path(DYNGEN_TEST_DATA) / "urdf",
-                        std::filesystem::path(DYNGEN_SOURCE_DIR) / ".." / "shared" / "urdf"})
+  for (const auto& d : {std::filesystem::path(DYNGEN_SOURCE_DIR) / ".." / "shared" / "urdf"})
     if (std::filesystem::exists(d / "ur5_robot.urdf") && std::filesystem::exists(d / "panda.urdf")) return d;
   return std::nullopt;
 }
@@ -308,7 +307,7 @@ TEST(DynamicsFamily, KdlOracleOnUrdfArms) {
     if (HasFailure()) return;
   }
   report("KDL, URDF arms", worst);
-  if (!third_party_urdf_dir()) GTEST_SKIP() << "ur5_robot.urdf and panda.urdf not found (tests/data/urdf, ../shared/urdf): skew_arm only";
+  if (!third_party_urdf_dir()) GTEST_SKIP() << "ur5_robot.urdf and panda.urdf not found in ../shared/urdf: skew_arm only";
 }
 
 TEST(DynamicsFamily, KdlOracleOnRandomArms) {

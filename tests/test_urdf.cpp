@@ -6,9 +6,6 @@
 // RNE, so that side branches (the Panda's hand and fingers) count without any lumping: nothing
 // of dyngen's own conversion (urdf_file.cpp) is used to build it.
 #include <gtest/gtest.h>
-#include <kdl/tree.hpp>
-#include <kdl/treeidsolver_recursive_newton_euler.hpp>
-#include <urdf_parser/urdf_parser.h>
 
 #include <fstream>
 #include <map>
@@ -19,13 +16,20 @@
 #include "dyngen/formulations.hpp"
 #include "dyngen/urdf_file.hpp"
 #include "generated_registry.hpp"
+#include "urdf_kdl_tree.hpp"
+#include "urdf_test_arm.hpp"
 
 namespace {
 
 using dyngen::JointVector;
-using Locks = std::vector<std::pair<std::string, double>>;
+using dyngen_test::Locks;
+using dyngen_test::Oracle;
+using dyngen_test::arm;
+using dyngen_test::error_of;
 
 std::string data(const std::string& name) { return std::string(DYNGEN_TEST_DATA) + "/urdf/" + name; }
+/// Other people's URDF files: ../shared/urdf beside the repository, never copied into it.
+std::string shared(const std::string& name) { return std::string(DYNGEN_SOURCE_DIR) + "/../shared/urdf/" + name; }
 
 KDL::Frame to_kdl(const urdf::Pose& p) {
   return {KDL::Rotation::Quaternion(p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w),
@@ -111,7 +115,7 @@ struct Oracle {
 };
 
 struct Case {
-  std::string arm, file;  // registered name, file under tests/data/urdf
+  std::string arm, file;  // registered name, path
   Locks locks;
   int dof;
   std::optional<std::array<double, 3>> gravity;
@@ -119,10 +123,10 @@ struct Case {
 
 const std::vector<Case>& cases() {
   static const std::vector<Case> c = {
-      {"ur5", "ur5_robot.urdf", {}, 6, {}},
-      {"panda", "panda.urdf", {{"panda_finger_joint1", 0.0}, {"panda_finger_joint2", 0.02}}, 7, {}},
+      {"ur5", shared("ur5_robot.urdf"), {}, 6, {}},
+      {"panda", shared("panda.urdf"), {{"panda_finger_joint1", 0.0}, {"panda_finger_joint2", 0.02}}, 7, {}},
       // axes of any direction and length, rotated inertials, prismatic mid-chain, a locked branch
-      {"skew_arm", "skew_arm.urdf", {{"side_joint", 0.7}}, 4, std::array<double, 3>{1.5, -2, -9.5}},
+      {"skew_arm", data("skew_arm.urdf"), {{"side_joint", 0.7}}, 4, std::array<double, 3>{1.5, -2, -9.5}},
   };
   return c;
 }
@@ -137,14 +141,15 @@ class UrdfArm : public ::testing::TestWithParam<std::size_t> {};
 
 TEST_P(UrdfArm, EveryFormulationInterpretedAndGeneratedMatchesKdlTree) {
   const Case& c = cases()[GetParam()];
+  if (!std::ifstream(c.file)) GTEST_SKIP() << c.file << " not found (other people's files live in ../shared/urdf)";
   dyngen::UrdfOptions options;
   options.locks = c.locks;
   options.gravity = c.gravity;
-  const dyngen::RobotDescription robot = dyngen::load_urdf_file(data(c.file), options).robot;
+  const dyngen::RobotDescription robot = dyngen::load_urdf_file(c.file, options).robot;
   ASSERT_EQ(robot.dof(), c.dof);
   ASSERT_EQ(robot.name, c.arm);
   const dyngen::Model<double> model = dyngen::build_model<double>(robot);
-  Oracle oracle(data(c.file), c.locks, robot);
+  Oracle oracle(c.file, c.locks, robot);
   const GeneratedArm* built = generated(c.arm);
 #ifdef DYNGEN_TEST_ARMS_LIMITED
   if (!built) GTEST_SKIP() << c.arm << "'s code is not built here (DYNGEN_TEST_ARMS)";
@@ -179,32 +184,6 @@ INSTANTIATE_TEST_SUITE_P(UrdfFiles, UrdfArm, ::testing::Range<std::size_t>(0, 3)
                          [](const auto& info) { return cases()[info.param].arm; });
 
 // ---- what a URDF can get wrong ----
-
-// A two-link arm; each test breaks one thing in it.
-std::string arm(const std::string& joint2_axis = "0 1 0", const std::string& link2_inertial =
-                    "<inertial><mass value=\"1\"/><inertia ixx=\"0.1\" iyy=\"0.1\" izz=\"0.1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>",
-                const std::string& extra = "") {
-  return R"(<?xml version="1.0"?>
-<robot name="two-link arm">
-  <link name="base"/>
-  <link name="l1"><inertial><mass value="1"/><inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0"/></inertial></link>
-  <link name="l2">)" + link2_inertial + R"(</link>
-  <joint name="j1" type="revolute"><parent link="base"/><child link="l1"/><axis xyz="0 0 1"/>
-    <limit effort="1" velocity="1" lower="-1" upper="1"/></joint>
-  <joint name="j2" type="continuous"><parent link="l1"/><child link="l2"/><origin xyz="0.3 0 0"/><axis xyz=")" +
-         joint2_axis + R"("/></joint>
-)" + extra + "</robot>\n";
-}
-
-std::string error_of(const std::string& text, const dyngen::UrdfOptions& options = {},
-                     const dyngen::LoadOptions& load = {}) {
-  try {
-    dyngen::parse_urdf(text, "arm.urdf", options, load);
-  } catch (const dyngen::RobotFileError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 TEST(UrdfFile, DynamicsDampingIsViscousAndFrictionIsSymmetricCoulombFriction) {
   // The axis attribute's text closes <axis> and opens <dynamics> on joint j2.
@@ -327,7 +306,10 @@ TEST(UrdfFile, SeveralTipsOrABranchThatMovesAreErrorsUntilLocked) {
       << error_of(text);
   dyngen::UrdfOptions o;
   o.tip = "l2";
-  EXPECT_NE(error_of(text, o).find("joint 'jf' moves link 'f', which is not on the chain"), std::string::npos);
+  EXPECT_NE(error_of(text, o).find("arm.urdf:10: 1 joint(s) off the chain from 'base' to 'l2' ride on its moving links "
+                                   "and must be fixed: jf; add --lock jf=0 "),
+            std::string::npos)
+      << error_of(text, o);
   o.locks = {{"jf", 0.05}};
   const dyngen::LoadResult locked = dyngen::parse_urdf(text, "arm.urdf", o);
   EXPECT_EQ(locked.robot.dof(), 2);
