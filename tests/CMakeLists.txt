@@ -15,6 +15,7 @@ add_executable(dyngen_tests
   test_regressor.cpp
   test_articulated_body.cpp
   test_dynamics_family.cpp
+  test_urdf_chain.cpp
 )
 target_compile_options(dyngen_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(dyngen_tests PRIVATE
@@ -36,11 +37,17 @@ set(REGISTRY_INCLUDES "")
 set(REGISTRY_ENTRIES "")
 set(c99_includes "")
 set(generated_libraries "")
-# URDF arms: name|file|options of dyngen generate
-set(urdf_arms
-  "ur5|tests/data/urdf/ur5_robot.urdf|"
-  "panda|tests/data/urdf/panda.urdf|--lock panda_finger_joint1=0 --lock panda_finger_joint2=0.02"
-  "skew_arm|tests/data/urdf/skew_arm.urdf|--lock side_joint=0.7 --gravity 1.5,-2,-9.5")
+# URDF arms: name|file|options of dyngen generate. The UR5 and the Panda are other people's files,
+# read from ../shared/urdf beside the repository (never copied into it); without it they are left
+# out and their tests skip.
+set(urdf_arms "skew_arm|tests/data/urdf/skew_arm.urdf|--lock side_joint=0.7 --gravity 1.5,-2,-9.5")
+if(EXISTS ${PROJECT_SOURCE_DIR}/../shared/urdf/ur5_robot.urdf AND EXISTS ${PROJECT_SOURCE_DIR}/../shared/urdf/panda.urdf)
+  list(PREPEND urdf_arms
+    "ur5|../shared/urdf/ur5_robot.urdf|"
+    "panda|../shared/urdf/panda.urdf|--lock panda_finger_joint1=0 --lock panda_finger_joint2=0.02")
+else()
+  message(STATUS "../shared/urdf not found: the UR5 and Panda tests skip")
+endif()
 set(arms "")
 foreach(robot_file ${robot_files})
   get_filename_component(robot ${robot_file} NAME_WE)
@@ -186,6 +193,9 @@ add_test(NAME generated_matches_committed_and_is_deterministic
 add_test(NAME command_line
   COMMAND ${CMAKE_COMMAND} -DDYNGEN=$<TARGET_FILE:dyngen> -DSOURCE=${PROJECT_SOURCE_DIR} -DCXX=${CMAKE_CXX_COMPILER}
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli -P ${CMAKE_CURRENT_SOURCE_DIR}/command_line.cmake)
+add_test(NAME command_line_urdf
+  COMMAND ${CMAKE_COMMAND} -DDYNGEN=$<TARGET_FILE:dyngen> -DSOURCE=${PROJECT_SOURCE_DIR}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_urdf -P ${CMAKE_CURRENT_SOURCE_DIR}/command_line_urdf.cmake)
 
 # ---- the installed package: find_package(dyngen), dyngen_add_robot(), examples/controller ----
 add_test(NAME package
