@@ -71,6 +71,8 @@ run(lock_limit ok "warning: .*skew_arm.urdf:[0-9]+: joint 'side_joint': --lock p
     check ${skew} --lock side_joint=99)
 run(lock_limit_strict fail "joint 'side_joint': --lock position 99 is outside its <limit>.*strict" check ${skew}
     --lock side_joint=99 --strict)
+run(lock_limit_generate fail "outside its <limit>" generate ${skew} --lock side_joint=99 --strict --out "${WORK}/limit" --quiet)
+expect_nothing_written(lock_limit_generate "${WORK}/limit")
 
 # The kind of file from its content, any extension; a xacro file is told to run xacro.
 file(COPY_FILE "${SOURCE}/${skew}" "${WORK}/skew_arm.xml")
@@ -78,6 +80,8 @@ run(urdf_as_xml ok "" check "${WORK}/skew_arm.xml" --lock side_joint=0)
 expect_out(urdf_as_xml "skew_arm: 4 joints, URDF chain")
 file(WRITE "${WORK}/arm.urdf.xacro" "<robot xmlns:xacro=\"http://www.ros.org/wiki/xacro\" name=\"a\">\n<xacro:include filename=\"x.xacro\"/>\n</robot>\n")
 run(xacro fail "arm.urdf.xacro: a xacro file, not a URDF: run xacro first" check "${WORK}/arm.urdf.xacro")
+run(xacro_generate fail "run xacro first" generate "${WORK}/arm.urdf.xacro" --out "${WORK}/xacro" --quiet)
+expect_nothing_written(xacro_generate "${WORK}/xacro")
 file(COPY_FILE "${SOURCE}/robots/puma600.toml" "${WORK}/puma600.robot")
 run(toml_any_extension ok "" check "${WORK}/puma600.robot")
 expect_out(toml_any_extension "puma600: 6 joints, standard")
