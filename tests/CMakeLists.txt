@@ -215,3 +215,4 @@ add_test(NAME firmware_cortex_m4f
 # The script prints this line, and succeeds, only when a tool is missing.
 set_tests_properties(firmware_cortex_m4f PROPERTIES SKIP_REGULAR_EXPRESSION "dyngen firmware test SKIPPED"
                      TIMEOUT 1800)
+include(${CMAKE_CURRENT_SOURCE_DIR}/urdf_corpus.cmake)
