@@ -3,6 +3,7 @@
 // files that must be rejected are, clearly; the joints off a chain are named all at once.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <random>
 #include <regex>
@@ -79,7 +80,9 @@ TEST_P(CorpusArmTest, GeneratedTorquesMatchAKdlTreeOfTheFile) {
       }
     }
   }
-  RecordProperty("worst_relative_error", std::to_string(worst));
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", worst);
+  RecordProperty("worst_relative_error", text);
 }
 
 INSTANTIATE_TEST_SUITE_P(Corpus, CorpusArmTest, ::testing::Range<std::size_t>(0, corpus_arms().size()),
