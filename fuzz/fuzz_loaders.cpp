@@ -43,6 +43,8 @@ dyngen::UrdfOptions urdf_options(std::string_view tail, dyngen::LoadOptions& loa
       o.base = *v;
     } else if (auto t = value_of("tip=")) {
       o.tip = *t;
+    } else if (auto r = value_of("lock-rest=")) {
+      o.lock_rest = to_double(*r);
     } else if (auto l = value_of("lock=")) {
       const std::size_t eq = l->rfind('=');
       if (eq != std::string::npos) o.locks.emplace_back(l->substr(0, eq), to_double(l->substr(eq + 1)));
@@ -57,6 +59,8 @@ dyngen::UrdfOptions urdf_options(std::string_view tail, dyngen::LoadOptions& loa
       o.gravity = gravity;
     } else if (line == "strict") {
       load.strict = true;
+    } else if (line == "friction=none") {
+      load.friction = dyngen::Friction::none;
     }
   }
   return o;
