@@ -1,10 +1,9 @@
 // URDF input: the UR5 and the Panda, as their authors wrote them, and a skewed test arm, against
 // KDL; and every way a URDF can be unusable.
 //
-// The oracle is built here from urdfdom's model, the way kdl_parser does it (one KDL segment per
-// URDF joint, the inertial moved into the child link's frame), and solved with KDL's *tree*
-// RNE, so that side branches (the Panda's hand and fingers) count without any lumping: nothing
-// of dyngen's own conversion (urdf_file.cpp) is used to build it.
+// The oracle (urdf_kdl_tree.hpp) is built from urdfdom's model, the way kdl_parser does it, and
+// solved with KDL's *tree* RNE, so that side branches (the Panda's hand and fingers) count
+// without any lumping: nothing of dyngen's own conversion (urdf_file.cpp) is used to build it.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -30,89 +29,6 @@ using dyngen_test::error_of;
 std::string data(const std::string& name) { return std::string(DYNGEN_TEST_DATA) + "/urdf/" + name; }
 /// Other people's URDF files: ../shared/urdf beside the repository, never copied into it.
 std::string shared(const std::string& name) { return std::string(DYNGEN_SOURCE_DIR) + "/../shared/urdf/" + name; }
-
-KDL::Frame to_kdl(const urdf::Pose& p) {
-  return {KDL::Rotation::Quaternion(p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w),
-          KDL::Vector(p.position.x, p.position.y, p.position.z)};
-}
-
-KDL::RigidBodyInertia to_kdl(const urdf::InertialSharedPtr& i) {
-  if (!i) return KDL::RigidBodyInertia::Zero();
-  const KDL::Frame origin = to_kdl(i->origin);
-  const KDL::RotationalInertia about_com(i->ixx, i->iyy, i->izz, i->ixy, i->ixz, i->iyz);
-  // KDL wants link-frame axes; URDF gives the inertial frame's: rotate with a massless body.
-  const KDL::RotationalInertia rotated = (origin.M * KDL::RigidBodyInertia(0, KDL::Vector::Zero(), about_com))
-                                             .getRotationalInertia();
-  return KDL::RigidBodyInertia(i->mass, origin.p, rotated);
-}
-
-// A locked joint becomes a fixed segment whose tip frame includes the locked motion.
-void add_children(KDL::Tree& tree, const urdf::Link& link, const std::map<std::string, double>& locks) {
-  for (const urdf::LinkSharedPtr& child : link.child_links) {
-    const urdf::Joint& j = *child->parent_joint;
-    const KDL::Frame origin = to_kdl(j.parent_to_joint_origin_transform);
-    const KDL::Vector axis = origin.M * KDL::Vector(j.axis.x, j.axis.y, j.axis.z);
-    KDL::Joint joint(j.name, KDL::Joint::None);
-    KDL::Frame tip = origin;
-    const bool revolute = j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::CONTINUOUS;
-    const bool prismatic = j.type == urdf::Joint::PRISMATIC;
-    if (const auto lock = locks.find(j.name); lock != locks.end()) {
-      KDL::Vector a(j.axis.x, j.axis.y, j.axis.z);
-      a.Normalize();
-      tip = origin * (revolute ? KDL::Frame(KDL::Rotation::Rot2(a, lock->second)) : KDL::Frame(lock->second * a));
-    } else if (revolute) {
-      joint = KDL::Joint(j.name, origin.p, axis, KDL::Joint::RotAxis);
-    } else if (prismatic) {
-      joint = KDL::Joint(j.name, origin.p, axis, KDL::Joint::TransAxis);
-    }
-    tree.addSegment(KDL::Segment(child->name, joint, tip, to_kdl(child->inertial)), link.name);
-    add_children(tree, *child, locks);
-  }
-}
-
-struct Oracle {
-  KDL::Tree tree;
-  std::vector<std::string> joint_names;  // in dyngen's order
-  std::vector<double> damping;
-  std::map<std::string, unsigned> q_nr;
-
-  KDL::Vector gravity;
-
-  Oracle(const std::string& file, const Locks& locks, const dyngen::RobotDescription& robot)
-      : gravity(robot.gravity[0], robot.gravity[1], robot.gravity[2]) {
-    const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(file);
-    if (!model) throw std::runtime_error("urdfdom cannot read " + file);
-    tree = KDL::Tree(model->getRoot()->name);
-    add_children(tree, *model->getRoot(), {locks.begin(), locks.end()});
-    for (const auto& [name, element] : tree.getSegments()) {
-      const KDL::Joint& j = element.segment.getJoint();
-      if (j.getType() != KDL::Joint::None) q_nr[j.getName()] = element.q_nr;
-    }
-    for (const dyngen::LinkDescription& L : robot.links) {
-      joint_names.push_back(L.joint_name);
-      const urdf::JointConstSharedPtr j = model->getJoint(L.joint_name);
-      damping.push_back(j && j->dynamics ? j->dynamics->damping : 0.0);
-    }
-  }
-
-  JointVector<double> tau(const JointVector<double>& q, const JointVector<double>& qd, const JointVector<double>& qdd) {
-    const unsigned n = tree.getNrOfJoints();
-    KDL::JntArray kq(n), kqd(n), kqdd(n), torque(n);
-    for (std::size_t i = 0; i < joint_names.size(); ++i) {
-      const unsigned k = q_nr.at(joint_names[i]);
-      kq(k) = q[static_cast<int>(i)];
-      kqd(k) = qd[static_cast<int>(i)];
-      kqdd(k) = qdd[static_cast<int>(i)];
-    }
-    KDL::TreeIdSolver_RNE solver(tree, gravity);  // both in the root frame, the base here
-    KDL::WrenchMap no_external;
-    if (solver.CartToJnt(kq, kqd, kqdd, no_external, torque) < 0) throw std::runtime_error("KDL tree RNE failed");
-    JointVector<double> out(static_cast<int>(joint_names.size()));
-    for (std::size_t i = 0; i < joint_names.size(); ++i)
-      out[static_cast<int>(i)] = torque(q_nr.at(joint_names[i])) + damping[i] * qd[static_cast<int>(i)];
-    return out;
-  }
-};
 
 struct Case {
   std::string arm, file;  // registered name, path
