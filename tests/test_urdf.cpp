@@ -1,14 +1,10 @@
 // URDF input: the UR5 and the Panda, as their authors wrote them, and a skewed test arm, against
 // KDL; and every way a URDF can be unusable.
 //
-// The oracle is built here from urdfdom's model, the way kdl_parser does it (one KDL segment per
-// URDF joint, the inertial moved into the child link's frame), and solved with KDL's *tree*
-// RNE, so that side branches (the Panda's hand and fingers) count without any lumping: nothing
-// of dyngen's own conversion (urdf_file.cpp) is used to build it.
+// The oracle (urdf_kdl_tree.hpp) is built from urdfdom's model, the way kdl_parser does it, and
+// solved with KDL's *tree* RNE, so that side branches (the Panda's hand and fingers) count
+// without any lumping: nothing of dyngen's own conversion (urdf_file.cpp) is used to build it.
 #include <gtest/gtest.h>
-#include <kdl/tree.hpp>
-#include <kdl/treeidsolver_recursive_newton_euler.hpp>
-#include <urdf_parser/urdf_parser.h>
 
 #include <fstream>
 #include <map>
@@ -19,99 +15,23 @@
 #include "dyngen/formulations.hpp"
 #include "dyngen/urdf_file.hpp"
 #include "generated_registry.hpp"
+#include "urdf_kdl_tree.hpp"
+#include "urdf_test_arm.hpp"
 
 namespace {
 
 using dyngen::JointVector;
-using Locks = std::vector<std::pair<std::string, double>>;
+using dyngen_test::Locks;
+using dyngen_test::Oracle;
+using dyngen_test::arm;
+using dyngen_test::error_of;
 
 std::string data(const std::string& name) { return std::string(DYNGEN_TEST_DATA) + "/urdf/" + name; }
-
-KDL::Frame to_kdl(const urdf::Pose& p) {
-  return {KDL::Rotation::Quaternion(p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w),
-          KDL::Vector(p.position.x, p.position.y, p.position.z)};
-}
-
-KDL::RigidBodyInertia to_kdl(const urdf::InertialSharedPtr& i) {
-  if (!i) return KDL::RigidBodyInertia::Zero();
-  const KDL::Frame origin = to_kdl(i->origin);
-  const KDL::RotationalInertia about_com(i->ixx, i->iyy, i->izz, i->ixy, i->ixz, i->iyz);
-  // KDL wants link-frame axes; URDF gives the inertial frame's: rotate with a massless body.
-  const KDL::RotationalInertia rotated = (origin.M * KDL::RigidBodyInertia(0, KDL::Vector::Zero(), about_com))
-                                             .getRotationalInertia();
-  return KDL::RigidBodyInertia(i->mass, origin.p, rotated);
-}
-
-// A locked joint becomes a fixed segment whose tip frame includes the locked motion.
-void add_children(KDL::Tree& tree, const urdf::Link& link, const std::map<std::string, double>& locks) {
-  for (const urdf::LinkSharedPtr& child : link.child_links) {
-    const urdf::Joint& j = *child->parent_joint;
-    const KDL::Frame origin = to_kdl(j.parent_to_joint_origin_transform);
-    const KDL::Vector axis = origin.M * KDL::Vector(j.axis.x, j.axis.y, j.axis.z);
-    KDL::Joint joint(j.name, KDL::Joint::None);
-    KDL::Frame tip = origin;
-    const bool revolute = j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::CONTINUOUS;
-    const bool prismatic = j.type == urdf::Joint::PRISMATIC;
-    if (const auto lock = locks.find(j.name); lock != locks.end()) {
-      KDL::Vector a(j.axis.x, j.axis.y, j.axis.z);
-      a.Normalize();
-      tip = origin * (revolute ? KDL::Frame(KDL::Rotation::Rot2(a, lock->second)) : KDL::Frame(lock->second * a));
-    } else if (revolute) {
-      joint = KDL::Joint(j.name, origin.p, axis, KDL::Joint::RotAxis);
-    } else if (prismatic) {
-      joint = KDL::Joint(j.name, origin.p, axis, KDL::Joint::TransAxis);
-    }
-    tree.addSegment(KDL::Segment(child->name, joint, tip, to_kdl(child->inertial)), link.name);
-    add_children(tree, *child, locks);
-  }
-}
-
-struct Oracle {
-  KDL::Tree tree;
-  std::vector<std::string> joint_names;  // in dyngen's order
-  std::vector<double> damping;
-  std::map<std::string, unsigned> q_nr;
-
-  KDL::Vector gravity;
-
-  Oracle(const std::string& file, const Locks& locks, const dyngen::RobotDescription& robot)
-      : gravity(robot.gravity[0], robot.gravity[1], robot.gravity[2]) {
-    const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(file);
-    if (!model) throw std::runtime_error("urdfdom cannot read " + file);
-    tree = KDL::Tree(model->getRoot()->name);
-    add_children(tree, *model->getRoot(), {locks.begin(), locks.end()});
-    for (const auto& [name, element] : tree.getSegments()) {
-      const KDL::Joint& j = element.segment.getJoint();
-      if (j.getType() != KDL::Joint::None) q_nr[j.getName()] = element.q_nr;
-    }
-    for (const dyngen::LinkDescription& L : robot.links) {
-      joint_names.push_back(L.joint_name);
-      const urdf::JointConstSharedPtr j = model->getJoint(L.joint_name);
-      damping.push_back(j && j->dynamics ? j->dynamics->damping : 0.0);
-    }
-  }
-
-  JointVector<double> tau(const JointVector<double>& q, const JointVector<double>& qd, const JointVector<double>& qdd) {
-    const unsigned n = tree.getNrOfJoints();
-    KDL::JntArray kq(n), kqd(n), kqdd(n), torque(n);
-    for (std::size_t i = 0; i < joint_names.size(); ++i) {
-      const unsigned k = q_nr.at(joint_names[i]);
-      kq(k) = q[static_cast<int>(i)];
-      kqd(k) = qd[static_cast<int>(i)];
-      kqdd(k) = qdd[static_cast<int>(i)];
-    }
-    KDL::TreeIdSolver_RNE solver(tree, gravity);  // both in the root frame, the base here
-    KDL::WrenchMap no_external;
-    if (solver.CartToJnt(kq, kqd, kqdd, no_external, torque) < 0) throw std::runtime_error("KDL tree RNE failed");
-    JointVector<double> out(static_cast<int>(joint_names.size()));
-    for (std::size_t i = 0; i < joint_names.size(); ++i)
-      out[static_cast<int>(i)] = torque(q_nr.at(joint_names[i])) + damping[i] * qd[static_cast<int>(i)];
-    return out;
-  }
-};
+/// Other people's URDF files: ../shared/urdf beside the repository, never copied into it.
+std::string shared(const std::string& name) { return std::string(DYNGEN_SOURCE_DIR) + "/../shared/urdf/" + name; }
 
 struct Case {
-  std::string arm, file;  // registered name, file under tests/data/urdf
+  std::string arm, file;  // registered name, path
   Locks locks;
   int dof;
   std::optional<std::array<double, 3>> gravity;
@@ -119,10 +39,10 @@ struct Case {
 
 const std::vector<Case>& cases() {
   static const std::vector<Case> c = {
-      {"ur5", "ur5_robot.urdf", {}, 6, {}},
-      {"panda", "panda.urdf", {{"panda_finger_joint1", 0.0}, {"panda_finger_joint2", 0.02}}, 7, {}},
+      {"ur5", shared("ur5_robot.urdf"), {}, 6, {}},
+      {"panda", shared("panda.urdf"), {{"panda_finger_joint1", 0.0}, {"panda_finger_joint2", 0.02}}, 7, {}},
       // axes of any direction and length, rotated inertials, prismatic mid-chain, a locked branch
-      {"skew_arm", "skew_arm.urdf", {{"side_joint", 0.7}}, 4, std::array<double, 3>{1.5, -2, -9.5}},
+      {"skew_arm", data("skew_arm.urdf"), {{"side_joint", 0.7}}, 4, std::array<double, 3>{1.5, -2, -9.5}},
   };
   return c;
 }
@@ -137,14 +57,15 @@ class UrdfArm : public ::testing::TestWithParam<std::size_t> {};
 
 TEST_P(UrdfArm, EveryFormulationInterpretedAndGeneratedMatchesKdlTree) {
   const Case& c = cases()[GetParam()];
+  if (!std::ifstream(c.file)) GTEST_SKIP() << c.file << " not found (other people's files live in ../shared/urdf)";
   dyngen::UrdfOptions options;
   options.locks = c.locks;
   options.gravity = c.gravity;
-  const dyngen::RobotDescription robot = dyngen::load_urdf_file(data(c.file), options).robot;
+  const dyngen::RobotDescription robot = dyngen::load_urdf_file(c.file, options).robot;
   ASSERT_EQ(robot.dof(), c.dof);
   ASSERT_EQ(robot.name, c.arm);
   const dyngen::Model<double> model = dyngen::build_model<double>(robot);
-  Oracle oracle(data(c.file), c.locks, robot);
+  Oracle oracle(c.file, c.locks, robot);
   const GeneratedArm* built = generated(c.arm);
 #ifdef DYNGEN_TEST_ARMS_LIMITED
   if (!built) GTEST_SKIP() << c.arm << "'s code is not built here (DYNGEN_TEST_ARMS)";
@@ -179,32 +100,6 @@ INSTANTIATE_TEST_SUITE_P(UrdfFiles, UrdfArm, ::testing::Range<std::size_t>(0, 3)
                          [](const auto& info) { return cases()[info.param].arm; });
 
 // ---- what a URDF can get wrong ----
-
-// A two-link arm; each test breaks one thing in it.
-std::string arm(const std::string& joint2_axis = "0 1 0", const std::string& link2_inertial =
-                    "<inertial><mass value=\"1\"/><inertia ixx=\"0.1\" iyy=\"0.1\" izz=\"0.1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>",
-                const std::string& extra = "") {
-  return R"(<?xml version="1.0"?>
-<robot name="two-link arm">
-  <link name="base"/>
-  <link name="l1"><inertial><mass value="1"/><inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0"/></inertial></link>
-  <link name="l2">)" + link2_inertial + R"(</link>
-  <joint name="j1" type="revolute"><parent link="base"/><child link="l1"/><axis xyz="0 0 1"/>
-    <limit effort="1" velocity="1" lower="-1" upper="1"/></joint>
-  <joint name="j2" type="continuous"><parent link="l1"/><child link="l2"/><origin xyz="0.3 0 0"/><axis xyz=")" +
-         joint2_axis + R"("/></joint>
-)" + extra + "</robot>\n";
-}
-
-std::string error_of(const std::string& text, const dyngen::UrdfOptions& options = {},
-                     const dyngen::LoadOptions& load = {}) {
-  try {
-    dyngen::parse_urdf(text, "arm.urdf", options, load);
-  } catch (const dyngen::RobotFileError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 TEST(UrdfFile, DynamicsDampingIsViscousAndFrictionIsSymmetricCoulombFriction) {
   // The axis attribute's text closes <axis> and opens <dynamics> on joint j2.
@@ -327,7 +222,10 @@ TEST(UrdfFile, SeveralTipsOrABranchThatMovesAreErrorsUntilLocked) {
       << error_of(text);
   dyngen::UrdfOptions o;
   o.tip = "l2";
-  EXPECT_NE(error_of(text, o).find("joint 'jf' moves link 'f', which is not on the chain"), std::string::npos);
+  EXPECT_NE(error_of(text, o).find("arm.urdf:10: 1 joint(s) off the chain from 'base' to 'l2' ride on its moving links "
+                                   "and must be fixed: jf; add --lock jf=0 "),
+            std::string::npos)
+      << error_of(text, o);
   o.locks = {{"jf", 0.05}};
   const dyngen::LoadResult locked = dyngen::parse_urdf(text, "arm.urdf", o);
   EXPECT_EQ(locked.robot.dof(), 2);
