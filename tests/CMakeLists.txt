@@ -15,6 +15,7 @@ add_executable(dyngen_tests
   test_regressor.cpp
   test_articulated_body.cpp
   test_dynamics_family.cpp
+  test_sincos.cpp
 )
 target_compile_options(dyngen_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(dyngen_tests PRIVATE

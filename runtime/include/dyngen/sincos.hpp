@@ -1,0 +1,108 @@
+// The joint trigonometry of `dyngen generate --trig builtin`: sin and cos of N angles in one
+// branch-free kernel, written as a plain loop over the angles so that GCC vectorizes it across
+// joints (no intrinsics, nothing beyond <cmath>, no heap; double and float).
+//
+// The text between the two marker lines is the ONE source of this code: the interpreted
+// runtime and the accuracy test use it from here (namespace dyngen), and the generator embeds
+// it at build time (templates/embed.cmake) and prints it, unchanged, into each generated file
+// that uses it (in an anonymous namespace there), so the coefficients exist once.
+//
+// Accuracy (tests/test_sincos.cpp, against libquadmath's sincosq): at most 2 ulp in double and
+// in float for |q| <= 1e4 rad; measured maxima are in generator/README.md.
+// Range: |q| <= limit (1e6 rad in double, 1.25e4 rad in float), where k * pio2[p] below is
+// exact. Beyond it, and for inf and NaN, the kernel falls back to std::sin and std::cos, lane
+// by lane: one test of each |q| after the vectorized loop, a branch that is never taken for a
+// robot's joint angles, so it costs a compare per angle.
+// Do not compile with -ffast-math: the rounding by adding and subtracting `shifter`, and the
+// two-sum error terms, rely on IEEE arithmetic as written (fused multiply-adds are harmless).
+#pragma once
+#include <cmath>
+
+namespace dyngen {
+
+// ---- dyngen sincos kernel begin ----
+// sin and cos of q[0..N-1] (dyngen: runtime/include/dyngen/sincos.hpp). For each angle:
+// k = nearest integer to q * 2/pi; r = q - k pi/2 as an unevaluated sum hi + lo (Cody & Waite:
+// pi/2 in parts whose products with k are exact, each subtraction's rounding error kept
+// exactly by a two-sum); minimax polynomials for sin and cos on [-pi/4, pi/4]; the quadrant
+// k mod 4 swaps and negates them by selects, not branches.
+// Polynomials: double, fdlibm's __kernel_sin and __kernel_cos (k_sin.c, k_cos.c; Copyright
+// (C) 1993 by Sun Microsystems, Inc. All rights reserved. Developed at SunPro, a Sun
+// Microsystems, Inc. business. Permission to use, copy, modify, and distribute this software
+// is freely granted, provided that this notice is preserved); float, Cephes' sinf and cosf
+// (S. L. Moshier), evaluated in float, since a Cortex-M4F has no double unit.
+template <class T> struct dyngen_sincos_constants;
+
+template <> struct dyngen_sincos_constants<double> {
+  static constexpr double limit = 1e6;  // |k| < 2^20: k times a 33-bit part is exact
+  static constexpr double two_over_pi = 0x1.45f306dc9c883p-1;
+  static constexpr double shifter = 0x1.8p52;  // (v + shifter) - shifter rounds v, |v| < 2^51
+  static constexpr int parts = 3;              // pio2[0..2]: 33 bits each; pio2[3]: the rest
+  static constexpr double pio2[4] = {0x1.921fb544p+0, 0x1.0b4611a6p-34, 0x1.3198a2ep-69,
+                                     0x1.b839a252049c1p-104};
+  static constexpr int sin_terms = 6, cos_terms = 6;
+  static constexpr double sin_poly[6] = {-1.66666666666666324348e-01, 8.33333333332248946124e-03,
+                                         -1.98412698298579493134e-04, 2.75573137070700676789e-06,
+                                         -2.50507602534068634195e-08, 1.58969099521155010221e-10};
+  static constexpr double cos_poly[6] = {4.16666666666666019037e-02,  -1.38888888888741095749e-03,
+                                         2.48015872894767294178e-05,  -2.75573143513906633035e-07,
+                                         2.08757232129817482790e-09,  -1.13596475577881948265e-11};
+};
+
+template <> struct dyngen_sincos_constants<float> {
+  static constexpr float limit = 1.25e4f;  // |k| < 2^13: k times an 11-bit part is exact
+  static constexpr float two_over_pi = 0x1.45f306p-1f;
+  static constexpr float shifter = 0x1.8p23f;  // rounds v, |v| < 2^22
+  static constexpr int parts = 5;              // pio2[0..4]: 11 bits each; pio2[5]: the rest
+  static constexpr float pio2[6] = {0x1.92p+0f,   0x1.fb4p-12f,  0x1.444p-24f,
+                                    0x1.68cp-39f, 0x1.1a8p-54f, -0x1.d9ccecp-66f};
+  static constexpr int sin_terms = 3, cos_terms = 3;
+  static constexpr float sin_poly[3] = {-1.6666654611e-1f, 8.3321608736e-3f, -1.9515295891e-4f};
+  static constexpr float cos_poly[3] = {4.166664568298827e-2f, -1.388731625493765e-3f, 2.443315711809948e-5f};
+};
+
+template <class T, int N>
+inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
+  using K = dyngen_sincos_constants<T>;
+  const T zero = static_cast<T>(0), half = static_cast<T>(0.5), one = static_cast<T>(1);
+  for (int i = 0; i < N; ++i) {
+    const T x = q[i];
+    const T k = (x * K::two_over_pi + K::shifter) - K::shifter;
+    // r = x - k pi/2 = hi + lo. The first product cancels against x exactly (Sterbenz).
+    T hi = x - k * K::pio2[0], lo = zero;
+    for (int p = 1; p < K::parts; ++p) {
+      const T t = k * K::pio2[p];
+      const T u = hi - t, v = u - hi;  // two-sum: hi - t = u + error, exactly
+      lo += (hi - (u - v)) - (t + v);
+      hi = u;
+    }
+    lo -= k * K::pio2[K::parts];
+    const T r = hi + lo;  // renormalized: |lo| is below half an ulp of r
+    lo -= r - hi;
+    const T z = r * r;
+    T ps = K::sin_poly[K::sin_terms - 1], pc = K::cos_poly[K::cos_terms - 1];
+    for (int j = K::sin_terms - 2; j >= 0; --j) ps = ps * z + K::sin_poly[j];
+    for (int j = K::cos_terms - 2; j >= 0; --j) pc = pc * z + K::cos_poly[j];
+    // sin(r + lo) = r + r^3 P(r^2) + lo (1 - r^2 / 2); cos(r + lo) = 1 - r^2/2 + r^4 Q(r^2) - r lo,
+    // 1 - r^2/2 with its rounding error put back (fdlibm's __kernel_cos).
+    const T sr = r + (r * z * ps + (lo - half * z * lo));
+    const T hz = half * z, w = one - hz;
+    const T cr = w + (((one - w) - hz) + (z * z * pc - r * lo));
+    // k mod 4 as m in {-2, ..., 2}: k/4 rounded the same way as k was.
+    const T m = k - 4 * ((k * static_cast<T>(0.25) + K::shifter) - K::shifter);
+    const bool odd = m == one || m == -one;
+    const T sv = odd ? cr : sr, cv = odd ? sr : cr;
+    const T sq = (m < zero || m > static_cast<T>(1.5)) ? -sv : sv;        // k mod 4 = 2 or 3
+    c[i] = (m > half || m < static_cast<T>(-1.5)) ? -cv : cv;            // k mod 4 = 1 or 2
+    s[i] = x == zero ? x : sq;  // sin(-0) = -0: hi + lo above would give +0
+  }
+  // Beyond the reduction's range (and inf, NaN): libm, for that angle only.
+  for (int i = 0; i < N; ++i)
+    if (!(std::fabs(q[i]) <= K::limit)) {
+      s[i] = std::sin(q[i]);
+      c[i] = std::cos(q[i]);
+    }
+}
+// ---- dyngen sincos kernel end ----
+
+}  // namespace dyngen

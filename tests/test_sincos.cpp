@@ -1,0 +1,178 @@
+// The builtin joint trigonometry (runtime/include/dyngen/sincos.hpp, the kernel that
+// `dyngen generate --trig builtin` prints into the generated code) against a binary128
+// reference (libquadmath's sincosq): at most 2 ulp in double and in float over |q| <= 1e4 rad,
+// on random angles, edge cases, and the libm fallback beyond the reduction's range.
+// 2e5 random angles per type here; DYNGEN_SINCOS_SAMPLES=10000000 runs the long sweep.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "dyngen/quad.hpp"
+#include "dyngen/sincos.hpp"
+#include "test_support.hpp"
+
+namespace {
+
+constexpr double kMaxUlp = 2.0;  // the documented bound
+constexpr int kLanes = 8;        // angles per kernel call, as a generated function passes them
+
+long samples() {
+  const char* env = std::getenv("DYNGEN_SINCOS_SAMPLES");
+  return env ? std::strtol(env, nullptr, 10) : 200000;
+}
+
+// |got - exact| in units of the last place of T at exact (subnormal spacing below the normals).
+template <class T> double ulp_error(T got, __float128 exact) {
+  if (std::isnan(got)) return std::numeric_limits<double>::infinity();
+  const __float128 a = fabsq(exact);
+  int e = 0;
+  frexpq(a, &e);  // a = f 2^e, 0.5 <= f < 1: an ulp of T there is 2^(e - digits)
+  e = std::max(e, std::numeric_limits<T>::min_exponent);
+  const __float128 ulp = ldexpq(1, e - std::numeric_limits<T>::digits);
+  return static_cast<double>(fabsq(static_cast<__float128>(got) - exact) / ulp);
+}
+
+template <class T> struct Worst {
+  double ulp = 0;
+  T at = 0;
+  const char* what = "";
+  void take(double u, T x, const char* w) {
+    if (u > ulp) ulp = u, at = x, what = w;
+  }
+};
+
+// Runs the kernel on the angles kLanes at a time and keeps the largest error of sin and cos.
+template <class T> Worst<T> check(const std::vector<T>& angles) {
+  Worst<T> worst;
+  for (std::size_t first = 0; first < angles.size(); first += kLanes) {
+    T q[kLanes] = {}, s[kLanes], c[kLanes];
+    const std::size_t n = std::min<std::size_t>(kLanes, angles.size() - first);
+    for (std::size_t i = 0; i < n; ++i) q[i] = angles[first + i];
+    dyngen::dyngen_sincos(q, s, c);
+    for (std::size_t i = 0; i < n; ++i) {
+      __float128 es, ec;
+      sincosq(static_cast<__float128>(q[i]), &es, &ec);
+      worst.take(ulp_error(s[i], es), q[i], "sin");
+      worst.take(ulp_error(c[i], ec), q[i], "cos");
+    }
+  }
+  return worst;
+}
+
+template <class T> std::vector<T> random_angles(long count, double range, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> uniform(-range, range);
+  std::uniform_real_distribution<double> exponent(-30, std::log2(range));
+  std::vector<T> v;
+  for (long i = 0; i < count; ++i) {
+    // Half uniform in [-range, range], half log-uniform in magnitude: small angles are where
+    // sin q ~ q needs every bit.
+    const double x = i % 2 ? uniform(rng) : std::copysign(std::exp2(exponent(rng)), uniform(rng));
+    v.push_back(static_cast<T>(x));
+  }
+  return v;
+}
+
+// Edge cases: +-0, subnormals, the smallest normals, and the representable angles nearest to
+// every multiple of pi/4 up to 1e4 (and near the kernel's limit), where the reduced argument
+// cancels to a few bits of q; plus 1000 multiples near the largest |q| of the range.
+template <class T> std::vector<T> edge_angles() {
+  using L = std::numeric_limits<T>;
+  std::vector<T> v = {T(0), -T(0), L::denorm_min(), -L::denorm_min(), L::min(), -L::min(),
+                      L::min() / 3, -L::min() / 7, L::epsilon(), T(1), T(-1)};
+  auto near = [&](__float128 x) {
+    const T t = static_cast<T>(x);  // nearest, and its neighbours
+    for (T y : {std::nextafter(t, -L::infinity()), t, std::nextafter(t, L::infinity())}) v.push_back(y), v.push_back(-y);
+  };
+  const __float128 pio4 = acosq(-1) / 4;
+  for (int k = 1; k * 0.785398 <= 1e4; ++k) near(k * pio4);
+  const double limit = dyngen::dyngen_sincos_constants<T>::limit;
+  for (int k = 0; k < 1000; ++k) near(static_cast<__float128>(static_cast<long>(limit / 0.7853981633974483) - k) * pio4);
+  return v;
+}
+
+template <class T> void expect_within_bound(const Worst<T>& w, const std::string& where) {
+  EXPECT_LE(w.ulp, kMaxUlp) << where << ": " << w.what << "(" << static_cast<double>(w.at) << ") is " << w.ulp << " ulp off";
+  std::printf("%s: max %.3f ulp (%s at %.17g)\n", where.c_str(), w.ulp, w.what, static_cast<double>(w.at));
+}
+
+template <class T> void random_within_bound(const char* type) {
+  const unsigned seed = dyngen_test::test_seed(14);
+  const Worst<T> w = check(random_angles<T>(samples(), 1e4, seed));
+  expect_within_bound(w, std::string(type) + ", |q| <= 1e4, " + std::to_string(samples()) + " random angles");
+}
+
+TEST(BuiltinSinCos, DoubleWithinTwoUlpOfBinary128) { random_within_bound<double>("double"); }
+TEST(BuiltinSinCos, FloatWithinTwoUlpOfBinary128) { random_within_bound<float>("float"); }
+
+TEST(BuiltinSinCos, EdgeCasesWithinTwoUlp) {
+  expect_within_bound(check(edge_angles<double>()), "double, edge cases");
+  expect_within_bound(check(edge_angles<float>()), "float, edge cases");
+  // Up to the limit of the reduction, with fewer samples.
+  expect_within_bound(check(random_angles<double>(20000, dyngen::dyngen_sincos_constants<double>::limit, 7)),
+                      "double, |q| <= limit");
+  expect_within_bound(check(random_angles<float>(20000, dyngen::dyngen_sincos_constants<float>::limit, 7)),
+                      "float, |q| <= limit");
+}
+
+TEST(BuiltinSinCos, SignedZeroAndExactValues) {
+  double q[4] = {0.0, -0.0, 1e-300, -5e-324}, s[4], c[4];
+  dyngen::dyngen_sincos(q, s, c);
+  EXPECT_FALSE(std::signbit(s[0]));
+  EXPECT_TRUE(std::signbit(s[1]));
+  EXPECT_EQ(s[2], 1e-300);
+  EXPECT_EQ(s[3], -5e-324);
+  for (double v : c) EXPECT_EQ(v, 1.0);
+  float qf[2] = {-0.0f, 0.0f}, sf[2], cf[2];
+  dyngen::dyngen_sincos(qf, sf, cf);
+  EXPECT_TRUE(std::signbit(sf[0]));
+  EXPECT_FALSE(std::signbit(sf[1]));
+  EXPECT_EQ(cf[0], 1.0f);
+}
+
+// Beyond the limit, and for inf and NaN, the kernel's answer is libm's, lane by lane; the lanes
+// inside the range keep the kernel's.
+template <class T> void falls_back_to_libm() {
+  const T limit = dyngen::dyngen_sincos_constants<T>::limit;
+  const T inside = static_cast<T>(0.5);
+  T q[5] = {std::nextafter(limit, 2 * limit), inside, -4 * limit, std::numeric_limits<T>::infinity(),
+            std::numeric_limits<T>::quiet_NaN()};
+  T s[5], c[5];
+  dyngen::dyngen_sincos(q, s, c);
+  for (int i : {0, 2}) {
+    EXPECT_EQ(s[i], std::sin(q[i])) << q[i];
+    EXPECT_EQ(c[i], std::cos(q[i])) << q[i];
+  }
+  T one[1] = {inside}, s1[1], c1[1];
+  dyngen::dyngen_sincos(one, s1, c1);
+  EXPECT_EQ(s[1], s1[0]);
+  EXPECT_EQ(c[1], c1[0]);
+  EXPECT_TRUE(std::isnan(s[3]) && std::isnan(c[3]));
+  EXPECT_TRUE(std::isnan(s[4]) && std::isnan(c[4]));
+  // At the limit itself the kernel still answers, within the bound.
+  T at[1] = {limit}, sa[1], ca[1];
+  dyngen::dyngen_sincos(at, sa, ca);
+  __float128 es, ec;
+  sincosq(static_cast<__float128>(limit), &es, &ec);
+  EXPECT_LE(ulp_error(sa[0], es), kMaxUlp);
+  EXPECT_LE(ulp_error(ca[0], ec), kMaxUlp);
+}
+
+TEST(BuiltinSinCos, FallsBackToLibmBeyondTheLimit) {
+  falls_back_to_libm<double>();
+  falls_back_to_libm<float>();
+}
+
+// The ulp measure itself can fail: one ulp off is 1, libm's float sin is not 2 ulp off.
+TEST(BuiltinSinCos, UlpMeasureCanFail) {
+  EXPECT_EQ(ulp_error(std::nextafter(1.0, 2.0), __float128(1)), 1.0);
+  EXPECT_EQ(ulp_error(1.5f + 0x1p-23f, __float128(1.5)), 1.0);
+  EXPECT_GT(ulp_error(static_cast<float>(std::sin(1.0) * (1 + 1e-6)), sinq(1)), kMaxUlp);
+}
+
+}  // namespace
