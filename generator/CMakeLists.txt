@@ -4,7 +4,8 @@ find_package(OpenSSL REQUIRED)
 set(template_files
   ${PROJECT_SOURCE_DIR}/templates/header.h.in
   ${PROJECT_SOURCE_DIR}/templates/source.cpp.in
-  ${PROJECT_SOURCE_DIR}/templates/function.in)
+  ${PROJECT_SOURCE_DIR}/templates/function.in
+  ${PROJECT_SOURCE_DIR}/runtime/include/dyngen/sincos.hpp)  # the --trig builtin kernel
 add_custom_command(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/templates.hpp
   COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/templates.hpp "-DIN=${template_files}"

@@ -26,7 +26,7 @@ void add_generate_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("generate", "Generate flat C++ torque functions");
   struct Args {
     RobotArgs robot;
-    std::string out, scalar = "both", parameters = "baked";
+    std::string out, scalar = "both", parameters = "baked", trig;
     std::vector<std::string> formulations, extras;
     bool quiet = false, list_outputs = false, no_fold = false, no_trig = false, no_cse = false, no_factor = false, no_group = false;
   };
@@ -45,6 +45,13 @@ void add_generate_command(CLI::App& app) {
                   "take them as an argument pi[]")
       ->check(CLI::IsMember({"baked", "runtime"}));
   cmd->add_option("--scalar", a->scalar, "double, float or both")->check(CLI::IsMember({"double", "float", "both"}));
+  cmd->add_option("--trig", a->trig,
+                  fmt::format("How the joints' sin and cos are computed: libm (std::sin, std::cos) or builtin (one "
+                              "vectorizable polynomial kernel per function, within 2 ulp; libm beyond its range); "
+                              "default {} in double, {} in float (what measured faster)",
+                              gen::name(gen::default_trig_method(gen::ScalarType::double_)),
+                              gen::name(gen::default_trig_method(gen::ScalarType::float_))))
+      ->check(CLI::IsMember({"libm", "builtin"}));
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->add_flag("--list-outputs", a->list_outputs,
                 "Print the names of the files that would be written, one per line, and write nothing "
@@ -93,6 +100,10 @@ void add_generate_command(CLI::App& app) {
     o.emit_double = a->scalar != "float";
     o.emit_float = a->scalar != "double";
     if (a->scalar != "both") extra += " --scalar " + a->scalar;
+    if (!a->trig.empty()) {
+      o.trig_method = a->trig == "builtin" ? gen::TrigMethod::builtin : gen::TrigMethod::libm;
+      extra += " --trig " + a->trig;
+    }
     o.simplify.fold = !a->no_fold;
     o.simplify.trig = !a->no_trig;
     o.simplify.cse = !a->no_cse;

@@ -201,23 +201,76 @@ std::string emit_declaration(const FunctionSpec& f, ScalarType type, Trig trig) 
   return fmt::format("{} {}({});", f.pivots ? "int" : "void", c_name(f, type, trig), parameters(f, type, trig));
 }
 
-std::string emit_function(const FunctionSpec& f, const SymbolTable& symbols, ScalarType type, Trig trig) {
+const char* name(TrigMethod m) { return m == TrigMethod::builtin ? "builtin" : "libm"; }
+
+bool uses_kernel(const FunctionSpec& f, const SymbolTable& symbols, Trig trig, TrigMethod method) {
+  if (trig == Trig::given || method != TrigMethod::builtin) return false;
+  std::vector<bool> s, c;
+  trig_used(f, symbols, s, c);
+  for (std::size_t k = 0; k < s.size(); ++k)
+    if (s[k] || c[k]) return true;
+  return false;
+}
+
+std::string kernel_text() {
+  // In an anonymous namespace: each file has its own copy, and no name leaves it.
+  return fmt::format("// The joint trigonometry of --trig builtin, as in dyngen {}'s runtime/include/dyngen/sincos.hpp.\n"
+                     "namespace {{\n\n{}\n}}  // namespace\n",
+                     DYNGEN_VERSION, templates::sincos);
+}
+
+namespace {
+// The joints' sines and cosines, from q. libm: sin and cos of one joint side by side, which
+// compilers fuse into one sincos call. builtin: one kernel call over every angle needed, its
+// arrays padded with zeros to a multiple of 4, so that GCC -O2 vectorizes each of its loops
+// (2 doubles or 4 floats per SSE register) without a scalar remainder.
+std::string computed_trig(const std::vector<bool>& s, const std::vector<bool>& c, ScalarType type, TrigMethod method) {
+  const char* T = type_name(type);
+  std::string text;
+  std::vector<int> angles;
+  for (std::size_t k = 0; k < s.size(); ++k)
+    if (s[k] || c[k]) angles.push_back(static_cast<int>(k));
+  if (method == TrigMethod::libm || angles.empty()) {
+    for (int i : angles) {
+      const auto k = static_cast<std::size_t>(i);
+      if (s[k]) text += fmt::format("  const {} s{} = std::sin(q[{}]);\n", T, i + 1, i);
+      if (c[k]) text += fmt::format("  const {} c{} = std::cos(q[{}]);\n", T, i + 1, i);
+    }
+    return text;
+  }
+  const std::size_t lanes = (angles.size() + 3) / 4 * 4;
+  std::string list;
+  for (std::size_t j = 0; j < lanes; ++j)
+    list += (j ? ", " : "") + (j < angles.size() ? fmt::format("q[{}]", angles[j]) : literal(0.0, type));
+  text += fmt::format("  const {} trig_q[{}] = {{{}}};\n", T, lanes, list);
+  text += fmt::format("  {} trig_s[{}], trig_c[{}];\n", T, lanes, lanes);
+  text += "  dyngen_sincos(trig_q, trig_s, trig_c);\n";
+  for (std::size_t j = 0; j < angles.size(); ++j) {
+    const int i = angles[j];
+    const auto k = static_cast<std::size_t>(i);
+    if (s[k]) text += fmt::format("  const {} s{} = trig_s[{}];\n", T, i + 1, j);
+    if (c[k]) text += fmt::format("  const {} c{} = trig_c[{}];\n", T, i + 1, j);
+  }
+  return text;
+}
+}  // namespace
+
+std::string emit_function(const FunctionSpec& f, const SymbolTable& symbols, ScalarType type, Trig trig,
+                          TrigMethod method) {
   const Printer printer(symbols, f.program, type, trig);
   const char* T = type_name(type);
   std::string body;
   for (const Argument& a : inputs(f, trig)) body += fmt::format("  (void){};\n", a.name);  // an input may not matter
   std::vector<bool> s, c;
   trig_used(f, symbols, s, c);
-  // sin and cos of one joint side by side: compilers fuse them into one sincos call.
-  for (int i = 0; i < symbols.dof; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    if (trig == Trig::given) {
+  if (trig == Trig::given) {
+    for (int i = 0; i < symbols.dof; ++i) {
+      const auto k = static_cast<std::size_t>(i);
       if (s[k]) body += fmt::format("  const {} s{} = s[{}];\n", T, i + 1, i);
       if (c[k]) body += fmt::format("  const {} c{} = c[{}];\n", T, i + 1, i);
-      continue;
     }
-    if (s[k]) body += fmt::format("  const {} s{} = std::sin(q[{}]);\n", T, i + 1, i);
-    if (c[k]) body += fmt::format("  const {} c{} = std::cos(q[{}]);\n", T, i + 1, i);
+  } else {
+    body += computed_trig(s, c, type, method);
   }
   // Coulomb friction by the sign of the joint velocity, zero at rest (no stiction model).
   auto used = [&](const ex& symbol) {

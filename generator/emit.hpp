@@ -16,6 +16,20 @@ enum class ScalarType { double_, float_ };
 /// prismatic joint s[i] carries q_i and c[i] is unused).
 enum class Trig { computed, given };
 
+/// How computed sines and cosines are evaluated (--trig): by libm's std::sin and std::cos, side
+/// by side per joint (GCC fuses them into sincos calls), or by the one polynomial kernel of
+/// runtime/include/dyngen/sincos.hpp over all the angles a function needs, printed into the
+/// file (`kernel_text`).
+enum class TrigMethod { libm, builtin };
+const char* name(TrigMethod m);
+/// The default, per scalar type, fixed here and never chosen at generation time: the one that
+/// measured faster for the PUMA-600's improved N-E tau in dyngen-bench on the development
+/// machine (generator/README.md, "Joint trigonometry"): the kernel in double; libm in float,
+/// where glibc's sinf and cosf beat a one-vector kernel on x86-64.
+constexpr TrigMethod default_trig_method(ScalarType t) {
+  return t == ScalarType::double_ ? TrigMethod::builtin : TrigMethod::libm;
+}
+
 struct Argument {
   std::string name;  // q, qd, qdd, s, c
   int size;
@@ -41,7 +55,12 @@ struct FunctionSpec {
 };
 
 /// The text of one function (double or float twin).
-std::string emit_function(const FunctionSpec& f, const SymbolTable& symbols, ScalarType type, Trig trig);
+std::string emit_function(const FunctionSpec& f, const SymbolTable& symbols, ScalarType type, Trig trig,
+                          TrigMethod method);
+/// Whether the function's text calls the builtin kernel (it computes some joint's sin or cos).
+bool uses_kernel(const FunctionSpec& f, const SymbolTable& symbols, Trig trig, TrigMethod method);
+/// The kernel as a generated file holds it, once, before its functions.
+std::string kernel_text();
 /// The C declaration of one function.
 std::string emit_declaration(const FunctionSpec& f, ScalarType type, Trig trig);
 /// Arithmetic plus the sin/cos calls the emitted function makes (none when they are given).

@@ -525,6 +525,7 @@ GenerateResult generate(const RobotDescription& robot, const GenerateOptions& op
       }
     t0 = std::chrono::steady_clock::now();
     std::string functions;
+    bool kernel = false;  // the file holds the builtin sincos kernel only if one of its functions calls it
     for (const FunctionSpec& s : specs)
       if (s.outputs[0].name == "piB")
         declarations += fmt::format("#define {}_BASE_PARAMETERS {} /* entries of piB[] */\n", macro_name(robot),
@@ -541,7 +542,9 @@ GenerateResult generate(const RobotDescription& robot, const GenerateOptions& op
       if (s.outputs[0].name == "tau") trigs.push_back(Trig::given);
       for (Trig trig : trigs)
         for (ScalarType t : types) {
-          functions += emit_function(s, table, t, trig) + "\n";
+          const TrigMethod method = options.trig_method.value_or(default_trig_method(t));
+          functions += emit_function(s, table, t, trig, method) + "\n";
+          kernel = kernel || uses_kernel(s, table, trig, method);
           declarations += emit_declaration(s, t, trig) + "\n";
         }
     }
@@ -554,7 +557,9 @@ GenerateResult generate(const RobotDescription& robot, const GenerateOptions& op
                                                                             GINACLIB_MINOR_VERSION,
                                                                             GINACLIB_MICRO_VERSION)),
                                               fmt::arg("ops", function_ops(specs[0], table).str()),
-                                              fmt::arg("header", header), fmt::arg("functions", functions))});
+                                              fmt::arg("header", header),
+                                              fmt::arg("kernel", kernel ? kernel_text() + "\n" : ""),
+                                              fmt::arg("functions", functions))});
     const double t_emit = seconds_since(t0);
     result.seconds_expand += t_expand;
     result.seconds_simplify += t_simplify;

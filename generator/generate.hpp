@@ -2,6 +2,7 @@
 #pragma once
 #include <array>
 #include <functional>
+#include <optional>
 #include <string_view>
 #include <stdexcept>
 #include <string>
@@ -39,6 +40,8 @@ struct GenerateOptions {
   // parameters, which has none).
   bool extras_requested = false;
   bool emit_double = true, emit_float = true;
+  // --trig: how the joints' sin and cos are computed; unset, default_trig_method() of each type.
+  std::optional<TrigMethod> trig_method;
   SimplifyOptions simplify;
   std::string source_name;  // the robot file as the user named it, for provenance
   std::string source_sha256;

@@ -153,6 +153,42 @@ foreach(arm ${arms})
 endforeach()
 configure_file(generated_registry.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated_registry.cpp @ONLY)
 
+# ---- issue #14: --trig builtin against --trig libm (test_generated_trig.cpp) ----
+# The improved N-E and the forward dynamics of two arms (revolute; modified DH with prismatic
+# joints), generated with each --trig under names of their own (the robot file copied as
+# <arm>_libm and <arm>_builtin), so that both link into one test binary. Built whatever
+# DYNGEN_TEST_ARMS says: the comparison is the point of the test, and they are small.
+set(trig_arms "puma600|robots/puma600.toml" "mdh_prismatic|tests/data/arms/mdh_prismatic.toml")
+set(trig_libraries "")
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/trig)
+foreach(entry ${trig_arms})
+  string(REGEX MATCH "^([^|]*)[|](.*)$" matched "${entry}")
+  set(arm ${CMAKE_MATCH_1})
+  set(arm_file ${PROJECT_SOURCE_DIR}/${CMAKE_MATCH_2})
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${arm_file})
+  file(READ ${arm_file} toml)
+  foreach(trig libm builtin)
+    set(name ${arm}_${trig})
+    set(out ${CMAKE_CURRENT_BINARY_DIR}/generated/${name})
+    set(toml_file ${CMAKE_CURRENT_BINARY_DIR}/trig/${name}.toml)
+    string(REPLACE "name = \"${arm}\"" "name = \"${name}\"" renamed "${toml}")
+    file(WRITE ${toml_file}.new "${renamed}")
+    configure_file(${toml_file}.new ${toml_file} COPYONLY)  # touched only when it changes
+    add_custom_command(
+      OUTPUT ${out}/${name}_improved_newton_euler.cpp ${out}/${name}_forward_dynamics.cpp ${out}/${name}_dynamics.h
+      COMMAND dyngen generate ${toml_file} --formulation improved_newton_euler --extra forward_dynamics --trig ${trig}
+              --out ${out} --quiet
+      DEPENDS dyngen ${toml_file}
+      COMMENT "Generating ${arm} with --trig ${trig}"
+      VERBATIM)
+    add_library(generated_trig_${name} STATIC ${out}/${name}_improved_newton_euler.cpp ${out}/${name}_forward_dynamics.cpp)
+    set_target_properties(generated_trig_${name} PROPERTIES CXX_STANDARD 17 CXX_EXTENSIONS OFF)
+    target_compile_options(generated_trig_${name} PRIVATE ${strict_flags})
+    target_include_directories(generated_trig_${name} PUBLIC ${out})
+    list(APPEND trig_libraries generated_trig_${name})
+  endforeach()
+endforeach()
+
 # The generated header must also be valid C99.
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/c99_headers.c.in "${c99_includes}int dyngen_c99_headers_compile;\n")
 configure_file(${CMAKE_CURRENT_BINARY_DIR}/c99_headers.c.in ${CMAKE_CURRENT_BINARY_DIR}/c99_headers.c COPYONLY)
@@ -166,6 +202,7 @@ endforeach()
 
 find_package(urdfdom REQUIRED)
 add_executable(dyngen_generated_tests test_generated.cpp test_generated_family.cpp test_emitted_ops.cpp test_urdf.cpp test_corke_puma560.cpp
+  test_generated_trig.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated_registry.cpp
   $<TARGET_OBJECTS:c99_headers>)
 target_compile_options(dyngen_generated_tests PRIVATE -Wall -Wextra)
@@ -176,7 +213,7 @@ target_compile_definitions(dyngen_generated_tests PRIVATE DYNGEN_SOURCE_DIR="${P
   DYNGEN_GENERATED_DIR="${CMAKE_CURRENT_BINARY_DIR}/generated" DYNGEN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_include_directories(dyngen_generated_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${orocos_kdl_INCLUDE_DIRS})
 target_include_directories(dyngen_generated_tests SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(dyngen_generated_tests PRIVATE dyngen::urdf ${generated_libraries} GTest::gtest_main
+target_link_libraries(dyngen_generated_tests PRIVATE dyngen::urdf ${generated_libraries} ${trig_libraries} GTest::gtest_main
   ${orocos_kdl_LIBRARIES} ${urdfdom_LIBRARIES})
 gtest_discover_tests(dyngen_generated_tests DISCOVERY_TIMEOUT 60)
 

@@ -15,10 +15,13 @@ struct Counted {
 };
 
 // Counts binary operators and trig calls in C++ text; numbers (1e-05f) are skipped whole, a
-// minus is binary when it follows an operand (a name, a number or a closing bracket).
+// minus is binary when it follows an operand (a name, a number or a closing bracket). With
+// --trig builtin a sine is a value read from the kernel's output, `= trig_s[j]` (its
+// declaration and the kernel call are not reads).
 Counted count_text(const std::string& body) {
   Counted n;
   bool after_operand = false;
+  char previous = 0;  // the last character that is not a space
   for (std::size_t i = 0; i < body.size();) {
     const char ch = body[i];
     if (std::isdigit(static_cast<unsigned char>(ch)) || (ch == '.' && i + 1 < body.size() && std::isdigit(body[i + 1]))) {
@@ -26,14 +29,17 @@ Counted count_text(const std::string& body) {
                                  ((body[i] == '-' || body[i] == '+') && (body[i - 1] == 'e' || body[i - 1] == 'E'))))
         ++i;
       after_operand = true;
+      previous = '0';
       continue;
     }
     if (std::isalpha(static_cast<unsigned char>(ch)) || ch == '_') {
       std::size_t j = i;
       while (j < body.size() && (std::isalnum(static_cast<unsigned char>(body[j])) || body[j] == '_' || body[j] == ':')) ++j;
       const std::string word = body.substr(i, j - i);
-      if (word == "std::sin") ++n.sin;
-      if (word == "std::cos") ++n.cos;
+      const bool read = previous == '=' && j < body.size() && body[j] == '[';
+      if (word == "std::sin" || (word == "trig_s" && read)) ++n.sin;
+      if (word == "std::cos" || (word == "trig_c" && read)) ++n.cos;
+      previous = 'a';
       after_operand = word != "const" && word != "double" && word != "float" && word != "void";
       i = j;
       continue;
@@ -42,7 +48,7 @@ Counted count_text(const std::string& body) {
     if (ch == '/') ++n.div;
     if (ch == '+') ++n.add;
     if (ch == '-' && after_operand) ++n.add;
-    if (!std::isspace(static_cast<unsigned char>(ch))) after_operand = ch == ')' || ch == ']';
+    if (!std::isspace(static_cast<unsigned char>(ch))) after_operand = ch == ')' || ch == ']', previous = ch;
     ++i;
   }
   return n;
@@ -85,6 +91,12 @@ TEST(EmittedOps, TheTextCounterSeesBinaryOperatorsOnly) {
   EXPECT_EQ(c.add, 3);
   EXPECT_EQ(c.div, 1);
   EXPECT_EQ(c.sin, 1);
+  // --trig builtin: the reads of the kernel's outputs, not its declaration or its call.
+  const Counted k = count_text("double trig_s[4], trig_c[4];\n  dyngen_sincos(trig_q, trig_s, trig_c);\n"
+                               "  const double s2 = trig_s[0];\n  const double c2 = trig_c[0];\n  const double s3 = trig_s[1];");
+  EXPECT_EQ(k.sin, 2);
+  EXPECT_EQ(k.cos, 1);
+  EXPECT_EQ(k.mul + k.add + k.div, 0);
 }
 
 }  // namespace
