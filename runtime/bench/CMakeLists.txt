@@ -19,7 +19,37 @@ target_compile_options(dyngen_generated_puma600 PRIVATE
   -O2 -Wall -Wextra -Wpedantic -Wconversion -Werror -fno-exceptions -fno-rtti)
 target_include_directories(dyngen_generated_puma600 PUBLIC ${puma600_dir} ${puma600_runtime_dir})
 
-add_executable(dyngen-bench bench_main.cpp family.cpp summary.cpp ops.cpp alloc_count.cpp)
+# Issue #14: the improved N-E generated with each --trig, built here by the dyngen of this build
+# from a copy of robots/puma600.toml renamed puma600_libm and puma600_builtin, so that both sit
+# in one binary under names of their own (trig.cpp times them).
+set(trig_dir ${CMAKE_CURRENT_BINARY_DIR}/trig)
+file(MAKE_DIRECTORY ${trig_dir})
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/puma600.toml)
+file(READ ${PROJECT_SOURCE_DIR}/robots/puma600.toml puma600_toml)
+set(trig_sources "")
+set(trig_includes "")
+foreach(trig libm builtin)
+  set(arm puma600_${trig})
+  string(REPLACE "name = \"puma600\"" "name = \"${arm}\"" toml "${puma600_toml}")
+  file(WRITE ${trig_dir}/${arm}.toml.new "${toml}")
+  configure_file(${trig_dir}/${arm}.toml.new ${trig_dir}/${arm}.toml COPYONLY)  # touched only when it changes
+  add_custom_command(
+    OUTPUT ${trig_dir}/${arm}/${arm}_improved_newton_euler.cpp ${trig_dir}/${arm}/${arm}_dynamics.h
+    COMMAND dyngen generate ${trig_dir}/${arm}.toml --formulation improved_newton_euler --extra none --trig ${trig}
+            --out ${trig_dir}/${arm} --quiet
+    DEPENDS dyngen ${trig_dir}/${arm}.toml
+    COMMENT "Generating the PUMA-600 improved N-E with --trig ${trig}"
+    VERBATIM)
+  list(APPEND trig_sources ${trig_dir}/${arm}/${arm}_improved_newton_euler.cpp)
+  list(APPEND trig_includes ${trig_dir}/${arm})
+endforeach()
+add_library(dyngen_generated_trig STATIC ${trig_sources})
+set_target_properties(dyngen_generated_trig PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+target_compile_options(dyngen_generated_trig PRIVATE
+  -O2 -Wall -Wextra -Wpedantic -Wconversion -Werror -fno-exceptions -fno-rtti)
+target_include_directories(dyngen_generated_trig PUBLIC ${trig_includes})
+
+add_executable(dyngen-bench bench_main.cpp family.cpp trig.cpp summary.cpp ops.cpp alloc_count.cpp)
 # -O2 for the interpreted templates too (instantiated in bench_main.cpp and family.cpp); NDEBUG keeps Eigen's
 # range checks out of the timed code whatever the build type.
 target_compile_options(dyngen-bench PRIVATE -O2 -Wall -Wextra)
@@ -28,9 +58,10 @@ target_compile_definitions(dyngen-bench PRIVATE
   DYNGEN_DEFAULT_ROBOT="${PROJECT_SOURCE_DIR}/robots/puma600.toml"
   DYNGEN_GENERATED_DIR="${puma600_dir}"
   DYNGEN_GENERATED_RUNTIME_DIR="${puma600_runtime_dir}"
+  DYNGEN_GENERATED_TRIG_DIR="${trig_dir}"
   DYNGEN_BENCHMARK_VERSION="${benchmark_VERSION}"
   DYNGEN_KDL_VERSION="${orocos_kdl_VERSION}")
 # tests/kdl_chain.hpp: the KDL chain of the oracle test, shared rather than duplicated.
 target_include_directories(dyngen-bench PRIVATE ${PROJECT_SOURCE_DIR}/tests ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(dyngen-bench PRIVATE
-  dyngen::runtime dyngen_generated_puma600 benchmark::benchmark fmt::fmt nlohmann_json::nlohmann_json ${orocos_kdl_LIBRARIES})
+  dyngen::runtime dyngen_generated_puma600 dyngen_generated_trig benchmark::benchmark fmt::fmt nlohmann_json::nlohmann_json ${orocos_kdl_LIBRARIES})

@@ -99,4 +99,10 @@ void add_family_kdl(const Add& add);          // kdl/ChainDynParam_..., kdl/Chai
 /// Generated against interpreted at every state (and KDL, which only warns); the failures.
 int family_disagreements(const Bench& b);
 
+// trig.cpp (issue #14): the improved N-E generated with --trig libm and --trig builtin.
+void add_trig(const Add& add);         // trig_libm/..., trig_builtin/..., and their float twins
+void add_trig_kernel(const Add& add);  // trig/builtin_sincos_6, the kernel alone
+/// Both against the interpreted improved N-E at every state; the failures.
+int trig_disagreements(const Bench& b);
+
 }  // namespace dyngen_bench

@@ -244,7 +244,7 @@ bool agree(const Bench& b) {
     if (puma600_forward_dynamics_p(b.pi.data(), s.q[k].data(), s.qd[k].data(), ref_v.data(), qdd_back.data()) != 0) ++bad;
     expect("runtime-parameter forward dynamics of", Formulation::improved_newton_euler, k, ref, qdd_back, 1e-8);
   }
-  return bad + family_disagreements(b) == 0;
+  return bad + family_disagreements(b) + trig_disagreements(b) == 0;
 }
 
 /// Collects every run for the summary; shows the aggregates (or the single run) on the console.
@@ -382,6 +382,7 @@ int main(int argc, char** argv) {
     const std::string f(dyngen::name(r.f));
     add("float/" + f, Kind::generated_float, f, p + f + "_tau_f", r.bm_f);
   }
+  add_trig(add);
   for (const Row& r : kRows) {
     const std::string f(dyngen::name(r.f));
     add("interpreted/" + f, Kind::interpreted, f, "", r.bm_interpreted);
@@ -391,6 +392,7 @@ int main(int argc, char** argv) {
   add("kdl/ChainIdSolver_RNE", Kind::kdl, "", "", bm_kdl);
   add_family_kdl(add);
   add("trig/6_sin_6_cos", Kind::trig, "", "", bm_trig);
+  add_trig_kernel(add);
 
   std::vector<char*> bargv = {argv[0]};
   for (std::string& a : bench_args) bargv.push_back(a.data());
@@ -412,6 +414,7 @@ int main(int argc, char** argv) {
                              std::to_string(EIGEN_MINOR_VERSION);
   auto gen_ops = generated_ops(DYNGEN_GENERATED_DIR);
   gen_ops.merge(generated_ops(DYNGEN_GENERATED_RUNTIME_DIR));
+  for (const char* arm : {"/puma600_libm", "/puma600_builtin"}) gen_ops.merge(generated_ops(DYNGEN_GENERATED_TRIG_DIR + std::string(arm)));
   if (gen_ops.empty()) std::fprintf(stderr, "dyngen-bench: no // ops: comments in %s\n", DYNGEN_GENERATED_DIR);
   std::map<std::string, Ops> interp_ops;
   if (!ops_file.empty()) {
