@@ -83,8 +83,9 @@ template <class T> std::vector<T> random_angles(long count, double range, unsign
 // cancels to a few bits of q; plus 1000 multiples near the largest |q| of the range.
 template <class T> std::vector<T> edge_angles() {
   using L = std::numeric_limits<T>;
+  // 252.898209f is the float closest to a multiple of pi/2 (2^-27.8 away) below the float limit.
   std::vector<T> v = {T(0), -T(0), L::denorm_min(), -L::denorm_min(), L::min(), -L::min(),
-                      L::min() / 3, -L::min() / 7, L::epsilon(), T(1), T(-1)};
+                      L::min() / 3, -L::min() / 7, L::epsilon(), T(1), T(-1), T(252.898209f), T(-252.898209f)};
   auto near = [&](__float128 x) {
     const T t = static_cast<T>(x);  // nearest, and its neighbours
     for (T y : {std::nextafter(t, -L::infinity()), t, std::nextafter(t, L::infinity())}) v.push_back(y), v.push_back(-y);
