@@ -97,7 +97,7 @@ run(generate_progress ok "expand.*simplify.*emit.*puma600_improved_newton_euler_
 
 # Every simplification switch and the float-only output still give firmware-clean code.
 foreach(flags "--no-fold" "--no-trig" "--no-cse" "--no-factor" "--no-group" "--scalar;float" "--parameters;runtime"
-              "--parameters;runtime;--no-fold")
+              "--parameters;runtime;--no-fold" "--trig;libm" "--trig;builtin" "--trig;builtin;--scalar;float")
   string(REPLACE ";" "_" tag "${flags}")
   run(generate${tag} ok "" generate tests/data/arms/prismatic_first.toml --out "${WORK}/flags${tag}" --quiet ${flags})
   file(GLOB sources "${WORK}/flags${tag}/*.cpp")
@@ -110,6 +110,13 @@ foreach(flags "--no-fold" "--no-trig" "--no-cse" "--no-factor" "--no-group" "--s
     endif()
   endforeach()
 endforeach()
+
+# --trig takes libm or builtin only; whichever is given is in the regenerate line.
+run(generate_bad_trig fail "trig" generate robots/puma600.toml --out "${WORK}/badtrig" --trig fast --quiet)
+file(READ "${WORK}/flags--trig_libm/prismatic_first_improved_newton_euler.cpp" text)
+if(NOT text MATCHES "regenerate   dyngen generate tests/data/arms/prismatic_first.toml --trig libm\n")
+  list(APPEND failures "--trig libm: not in the regenerate line")
+endif()
 
 # A repeated formulation is a usage error; regenerating fewer formulations removes the others.
 run(generate_twice fail "given twice" generate robots/puma600.toml --out "${WORK}/twice" --formulation improved_newton_euler
