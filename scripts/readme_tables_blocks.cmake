@@ -1,0 +1,180 @@
+# The content of each marker block (included by readme_tables.cmake). block_<NAME>(OUT) sets OUT
+# to the block's full text, header included, so that the table's shape lives here and its
+# numbers in docs/; the row labels are prose and stay with the table.
+
+# README: the torque function and its variants, with the references they are measured against.
+function(block_bench-torque out)
+  set(t "| | ns/call | vs. generated improved N-E |\n|---|--:|--:|\n")
+  foreach(row
+      "generated improved N-E, `puma600_improved_newton_euler_tau`|generated/improved_newton_euler"
+      "… with precomputed sin/cos, `_tau_sc`|generated_sc/improved_newton_euler"
+      "… in float, `_tau_f`|float/improved_newton_euler"
+      "… with the parameters an argument, `_tau_p`|generated/improved_newton_euler_p"
+      "interpreted improved N-E (the template on `double`)|interpreted/improved_newton_euler"
+      "Orocos KDL `ChainIdSolver_RNE`|kdl/ChainIdSolver_RNE"
+      "six `sin` + six `cos` alone|trig/6_sin_6_cos"
+      "generated regressor Y, 6 × 84|generated/regressor"
+      "interpreted regressor Y|interpreted/regressor"
+      "generated base regressor Y_B, 6 × 58|generated/base_regressor")
+    string(REPLACE "|" ";" row "${row}")
+    list(GET row 0 label)
+    list(GET row 1 name)
+    bench(ns "${name}" median)
+    bench(ratio "${name}" ratio)
+    string(APPEND t "| ${label} | ${ns} | ${ratio} |\n")
+  endforeach()
+  set(${out} "${t}" PARENT_SCOPE)
+endfunction()
+
+# README: the dynamics family, generated beside interpreted and KDL.
+function(block_bench-family out)
+  set(t "| function | generated ns | vs. τ | interpreted ns | KDL ns |\n|---|--:|--:|--:|--:|\n")
+  foreach(row
+      "D(q) `inertia_matrix`|inertia_matrix|ChainDynParam_JntToMass"
+      "D(q)⁻¹ `inverse_inertia_matrix`|inverse_inertia_matrix|"
+      "h(q, q̇) `coriolis_centrifugal`|coriolis_centrifugal|ChainDynParam_JntToCoriolis"
+      "g(q) `gravity`|gravity|ChainDynParam_JntToGravity"
+      "C(q, q̇) `coriolis_matrix`|coriolis_matrix|"
+      "forward dynamics `forward_dynamics`|forward_dynamics|ChainFdSolver_RNE"
+      "… with the parameters an argument, `forward_dynamics_p`|forward_dynamics_p|"
+      "∂τ/∂q, ∂τ/∂q̇ `inverse_dynamics_derivatives`|inverse_dynamics_derivatives|"
+      "∂q̈/∂(q, q̇, τ) `forward_dynamics_derivatives`|forward_dynamics_derivatives|"
+      "the paper's L-E D, `lagrange_euler_inertia_matrix`|lagrange_euler_inertia_matrix|"
+      "the paper's L-E h, `lagrange_euler_coriolis_centrifugal`|lagrange_euler_coriolis_centrifugal|")
+    string(REPLACE "|" ";" row "${row}")
+    list(GET row 0 label)
+    list(GET row 1 fn)
+    list(GET row 2 kdl)
+    bench(ns "generated/${fn}" median)
+    bench(ratio "generated/${fn}" ratio)
+    if(fn STREQUAL "forward_dynamics_p")  # the interpreted code always takes its parameters
+      bench(ins "interpreted/forward_dynamics" median)
+    else()
+      bench(ins "interpreted/${fn}" median)
+    endif()
+    set(k "–")
+    if(kdl)
+      bench(k "kdl/${kdl}" median)
+      string(REGEX REPLACE "^ChainDynParam_" "" shown "${kdl}")
+      set(k "${k} (`${shown}`)")
+    endif()
+    string(APPEND t "| ${label} | ${ns} | ${ratio} | ${ins} | ${k} |\n")
+  endforeach()
+  set(${out} "${t}" PARENT_SCOPE)
+endfunction()
+
+# README: the paper's Table-2 beside the same ratios here (ratio to the improved N-E of one kind).
+function(block_table2 out)
+  string(CONCAT t "| formulation | paper | interpreted | generated | mul / add interpreted | mul / add generated |\n"
+                  "|---|--:|--:|--:|--:|--:|\n")
+  foreach(row "Lagrange–Euler|lagrange_euler" "recursive L-E 4×4|recursive_lagrange"
+              "recursive L-E 3×3|recursive_lagrange_3x3" "N-E, base coordinates|newton_euler"
+              "improved N-E|improved_newton_euler")
+    string(REPLACE "|" ";" row "${row}")
+    list(GET row 0 label)
+    list(GET row 1 f)
+    bench(paper "generated/${f}" paper)
+    bench(ri "interpreted/${f}" in_kind)
+    bench(rg "generated/${f}" in_kind)
+    bench(im "interpreted/${f}" mul)
+    bench(ia "interpreted/${f}" add)
+    bench(gm "generated/${f}" mul)
+    bench(ga "generated/${f}" add)
+    string(APPEND t "| ${label} | ${paper} | ${ri} | ${rg} | ${im} / ${ia} | ${gm} / ${ga} |\n")
+  endforeach()
+  set(${out} "${t}" PARENT_SCOPE)
+endfunction()
+
+# README: the float twins on the Cortex-M4F, from the firmware test's own table.
+function(block_firmware-sizes out)
+  set(t "| function | mul / add / div | sin+cos | Cortex-M4F `.text`, bytes |\n|---|--:|--:|--:|\n")
+  foreach(row
+      "Lagrange–Euler|lagrange_euler_tau_f" "recursive L-E 4×4|recursive_lagrange_tau_f"
+      "recursive L-E 3×3|recursive_lagrange_3x3_tau_f" "N-E, base coordinates|newton_euler_tau_f"
+      "improved N-E|improved_newton_euler_tau_f" "D(q), composite rigid body,|inertia_matrix_f"
+      "D(q)⁻¹|inverse_inertia_matrix_f" "h(q, q̇)|coriolis_centrifugal_f" "g(q)|gravity_f"
+      "C(q, q̇)|coriolis_matrix_f" "forward dynamics|forward_dynamics_f"
+      "∂τ/∂(q, q̇)|inverse_dynamics_derivatives_f" "∂q̈/∂(q, q̇, τ)|forward_dynamics_derivatives_f"
+      "D(q) from L-E,|lagrange_euler_inertia_matrix_f" "h(q, q̇) from L-E,|lagrange_euler_coriolis_centrifugal_f"
+      "G(q) from L-E,|lagrange_euler_gravity_f")
+    string(REPLACE "|" ";" row "${row}")
+    list(GET row 0 label)
+    list(GET row 1 fn)
+    firmware_row(line "${label}" "${fn}")
+    string(APPEND t "${line}")
+  endforeach()
+  set(${out} "${t}" PARENT_SCOPE)
+endfunction()
+
+# README: one sentence, the worst float-vs-double error the firmware test printed.
+function(block_firmware-accuracy out)
+  set(${out} "Measured by the firmware test (`docs/firmware-puma600.md`): the largest error over all \
+outputs and states is ${fw_worst} (${fw_worst_at}), relative as `firmware/compare.cpp` defines it; the \
+test allows ${fw_tolerance}.\n" PARENT_SCOPE)
+endfunction()
+
+# generator/README.md: each simplification step switched off in turn.
+function(block_ops-steps out)
+  set(t "| function | all steps | no fold | no trig | no cse | no factor | no group |\n|---|--:|--:|--:|--:|--:|--:|\n")
+  foreach(row
+      "improved N-E τ|improved_newton_euler_tau" "N-E in base coordinates τ|newton_euler_tau"
+      "recursive L-E 3×3 τ|recursive_lagrange_3x3_tau" "recursive L-E 4×4 τ|recursive_lagrange_tau"
+      "Lagrange–Euler τ|lagrange_euler_tau" "D(q), L-E|lagrange_euler_inertia_matrix"
+      "h(q, q̇), L-E|lagrange_euler_coriolis_centrifugal" "C(q, q̇), L-E|lagrange_euler_coriolis_matrix"
+      "G(q), L-E|lagrange_euler_gravity")
+    string(REPLACE "|" ";" row "${row}")
+    list(GET row 0 label)
+    list(GET row 1 fn)
+    ops(all "${fn}" generated)
+    string(APPEND t "| ${label} | ${all}")
+    foreach(step fold trig cse factor group)
+      ops(c "${fn}" no_${step})
+      string(APPEND t " | ${c}")
+    endforeach()
+    string(APPEND t " |\n")
+  endforeach()
+  set(${out} "${t}" PARENT_SCOPE)
+endfunction()
+
+# generator/README.md: what folding and CSE are worth, as ranges over the functions of
+# ops-steps (per cent of the multiplications folding removes; no-cse over all-steps multiplications).
+function(block_ops-worth out)
+  set(fold_lo 101)
+  set(fold_hi -1)
+  foreach(fn improved_newton_euler_tau newton_euler_tau recursive_lagrange_3x3_tau recursive_lagrange_tau
+             lagrange_euler_tau lagrange_euler_inertia_matrix lagrange_euler_coriolis_centrifugal
+             lagrange_euler_coriolis_matrix lagrange_euler_gravity)
+    set(g "${ops_${fn}_generated_mul}")
+    set(nf "${ops_${fn}_no_fold_mul}")
+    if(g STREQUAL "" OR nf STREQUAL "")
+      message(FATAL_ERROR "readme_tables: ${ops_file} has no counts for '${fn}'")
+    endif()
+    math(EXPR pct "(100 * (${nf} - ${g}) + ${nf} / 2) / ${nf}")  # rounded to the nearest per cent
+    if(pct LESS fold_lo)
+      set(fold_lo ${pct})
+    endif()
+    if(pct GREATER fold_hi)
+      set(fold_hi ${pct})
+    endif()
+  endforeach()
+  set(g "${ops_lagrange_euler_tau_generated_mul}")
+  set(nc "${ops_lagrange_euler_tau_no_cse_mul}")
+  math(EXPR x100 "(100 * ${nc} + ${g} / 2) / ${g}")
+  math(EXPR xi "${x100} / 100")
+  math(EXPR xf "${x100} % 100")
+  if(xf LESS 10)
+    set(xf "0${xf}")
+  endif()
+  set(${out} "Measured by `dyngen ops robots/puma600.toml --json` (`docs/ops-puma600.json`), over the \
+nine functions of the table above: folding removes ${fold_lo}% to ${fold_hi}% of the multiplications \
+(by function); without CSE, Lagrange–Euler's τ needs ${xi}.${xf}× the multiplications.\n" PARENT_SCOPE)
+endfunction()
+
+# Which docs/ file each block needs, so that a README holding only some blocks needs only those.
+set(block_source_bench-torque bench)
+set(block_source_bench-family bench)
+set(block_source_table2 bench)
+set(block_source_firmware-sizes firmware)
+set(block_source_firmware-accuracy firmware)
+set(block_source_ops-steps ops)
+set(block_source_ops-worth ops)
