@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # The main job on the PUMA-600 of the seed paper: install what is missing, build, generate the
 # torque functions, print the operation counts, and benchmark every formulation (generated and
-# interpreted) against Orocos KDL. Results go to build/puma600/ and build/bench/.
+# interpreted) against Orocos KDL. Results go to build/puma600/, and the op counts and the
+# benchmark to docs/ (ops-puma600.json, bench-puma600.*), from which the README's tables are then
+# rewritten (scripts/readme_tables.cmake): one run refreshes every published number but the
+# firmware's (docs/firmware-puma600.md, from the firmware test, which this job does not run).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh build
@@ -20,12 +23,21 @@ $dyngen eval "$robot" --formulation all --q 0.1,0.2,0.3,0.4,0.5,0.6 --qd 0.7,-0.
 echo
 echo "== dyngen ops $robot"
 $dyngen ops "$robot"
-$dyngen ops "$robot" --json > build/puma600_ops.json 2>/dev/null
+# Each file is written beside its target and renamed, so an interrupted run leaves docs/ whole.
+$dyngen ops "$robot" --json > docs/ops-puma600.json.tmp 2>/dev/null
+mv docs/ops-puma600.json.tmp docs/ops-puma600.json
 echo
 echo "== dyngen base-parameters $robot   (the combinations of parameters the torques depend on)"
 $dyngen base-parameters "$robot"
 echo
 echo "== dyngen-bench (Google Benchmark; about two minutes)"
-build/runtime/bench/dyngen-bench --robot "$robot" --ops build/puma600_ops.json --out build/bench
+build/runtime/bench/dyngen-bench --robot "$robot" --ops docs/ops-puma600.json --out build/bench
+for ext in json md svg; do
+  cp "build/bench/bench.$ext" "docs/bench-puma600.$ext.tmp"
+  mv "docs/bench-puma600.$ext.tmp" "docs/bench-puma600.$ext"
+done
 echo
-echo "Summary: build/bench/bench.md   chart: build/bench/bench.svg   data: build/bench/bench.json"
+echo "== the README's tables from docs/"
+cmake -P scripts/readme_tables.cmake
+echo
+echo "Summary: docs/bench-puma600.md   chart: docs/bench-puma600.svg   data: docs/bench-puma600.json, docs/ops-puma600.json"
