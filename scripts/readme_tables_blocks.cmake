@@ -170,6 +170,52 @@ nine functions of the table above: folding removes ${fold_lo}% to ${fold_hi}% of
 (by function); without CSE, Lagrange–Euler's τ needs ${xi}.${xf}× the multiplications.\n" PARENT_SCOPE)
 endfunction()
 
+# README: the dynamics family's op counts beside issue #11's goals (the goals are prose, kept
+# here with the table; the counts come from docs/), and which goals the counts miss.
+function(block_ops-family out)
+  string(CONCAT t "| function | algorithm (file in `runtime/include/dyngen/`) | PUMA-600 generated mul / add "
+                  "| goal (issue #11) | Lagrange–Euler's |\n|---|---|--:|--:|--:|\n")
+  ops(fd0 forward_dynamics alg0)
+  ops(fd1 forward_dynamics alg1)
+  set(missed "")
+  foreach(row
+      "D(q)|composite rigid body, Walker & Orin method 3, link frames (`composite_rigid_body.hpp`)|inertia_matrix|200|lagrange_euler_inertia_matrix"
+      "D⁻¹(q)|the same D, L diag(d) Lᵀ, L⁻ᵀ diag(1/d) L⁻¹ (`inverse_inertia_matrix.hpp`, `ldlt.hpp`)|inverse_inertia_matrix|400|"
+      "h(q, q̇)|improved N-E at q̈ = 0, no gravity (`bias_forces.hpp`)|coriolis_centrifugal|200|lagrange_euler_coriolis_centrifugal"
+      "g(q)|improved N-E at rest (`bias_forces.hpp`)|gravity||lagrange_euler_gravity"
+      "C(q, q̇)|½ ∂h/∂q̇: the improved N-E of the arm at half its inertial parameters, on dual numbers (`inverse_dynamics_derivatives.hpp`, `dual.hpp`)|coriolis_matrix|500|lagrange_euler_coriolis_matrix"
+      "forward dynamics|cheaper of CRBA + LDLᵀ (${fd0}) and the articulated-body algorithm (${fd1}) (`forward_dynamics.hpp`, `articulated_body.hpp`)|forward_dynamics|500|"
+      "∂τ/∂q, ∂τ/∂q̇|the improved N-E on dual numbers, once per joint and direction (`inverse_dynamics_derivatives.hpp`)|inverse_dynamics_derivatives|1200|"
+      "∂q̈/∂(q, q̇, τ)|−D⁻¹ ∂τ/∂(q, q̇) at q̈ = FD, and D⁻¹ (`forward_dynamics_derivatives.hpp`)|forward_dynamics_derivatives|1700|")
+    string(REPLACE "|" ";" row "${row}")
+    list(GET row 0 label)
+    list(GET row 1 algorithm)
+    list(GET row 2 fn)
+    list(GET row 3 goal)
+    list(GET row 4 le)
+    ops(g "${fn}" generated)
+    set(l "–")
+    if(le)
+      ops(l "${le}" generated)
+    endif()
+    set(goal_cell "–")
+    if(goal)
+      set(goal_cell "≤ ${goal}")
+      if(ops_${fn}_generated_mul GREATER goal)
+        list(APPEND missed "${label} (${ops_${fn}_generated_mul}, goal ${goal})")
+      endif()
+    endif()
+    string(APPEND t "| ${label} | ${algorithm} | ${g} | ${goal_cell} | ${l} |\n")
+  endforeach()
+  if(missed)
+    list(JOIN missed ", " missed)
+    string(APPEND t "\nIn these counts, issue #11's multiplication goals not reached: ${missed}.\n")
+  else()
+    string(APPEND t "\nIn these counts, every multiplication goal of issue #11 is reached.\n")
+  endif()
+  set(${out} "${t}" PARENT_SCOPE)
+endfunction()
+
 # Which docs/ file each block needs, so that a README holding only some blocks needs only those.
 set(block_source_bench-torque bench)
 set(block_source_bench-family bench)
@@ -178,3 +224,4 @@ set(block_source_firmware-sizes firmware)
 set(block_source_firmware-accuracy firmware)
 set(block_source_ops-steps ops)
 set(block_source_ops-worth ops)
+set(block_source_ops-family ops)
