@@ -187,6 +187,10 @@ add_test(NAME command_line
   COMMAND ${CMAKE_COMMAND} -DDYNGEN=$<TARGET_FILE:dyngen> -DSOURCE=${PROJECT_SOURCE_DIR} -DCXX=${CMAKE_CXX_COMPILER}
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli -P ${CMAKE_CURRENT_SOURCE_DIR}/command_line.cmake)
 
+# ---- the README's published numbers: every marker block equals what docs/ makes of it (no build) ----
+add_test(NAME readme_numbers
+  COMMAND ${CMAKE_COMMAND} -DCHECK=ON -DSOURCE=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/scripts/readme_tables.cmake)
+
 # ---- the installed package: find_package(dyngen), dyngen_add_robot(), examples/controller ----
 add_test(NAME package
   COMMAND ${CMAKE_COMMAND} -DDYNGEN_BUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
