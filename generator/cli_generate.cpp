@@ -123,6 +123,11 @@ void add_generate_command(CLI::App& app) {
     const gen::GenerateResult result = gen::generate(r.robot, o, progress);
     gen::write_files(out, result.files, gen::output_names(r.robot, o.parameters));
     for (const std::string& w : result.warnings) fmt::print(stderr, "dyngen: warning: {}\n", w);
+    if (!result.errors.empty()) {  // files written; the exit status says that something is missing
+      std::string text = result.errors[0];
+      for (std::size_t i = 1; i < result.errors.size(); ++i) text += "\ndyngen: error: " + result.errors[i];
+      throw gen::ModelError(text);
+    }
     if (a->quiet) return;
     fmt::print(stderr, "dyngen: wrote {} files to {} in {:.2f} s (expand {:.2f} s, simplify {:.2f} s, emit {:.2f} s)\n",
                result.files.size(), out, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),

@@ -1,6 +1,7 @@
 // From a simplified Program to C++ text. The layout lives in templates/ (rendered with fmt);
 // this file only prints expressions and fills in the placeholders.
 #pragma once
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -40,14 +41,21 @@ struct FunctionSpec {
   }
 };
 
-/// The text of one function (double or float twin).
+/// A constant of a function is outside the range of the scalar type (float, mostly): names
+/// the function and the temp or output that holds it.
+struct UnprintableConstant : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// The text of one function (double or float twin). Throws UnprintableConstant.
 std::string emit_function(const FunctionSpec& f, const SymbolTable& symbols, ScalarType type, Trig trig);
 /// The C declaration of one function.
 std::string emit_declaration(const FunctionSpec& f, ScalarType type, Trig trig);
 /// Arithmetic plus the sin/cos calls the emitted function makes (none when they are given).
 OpCount function_ops(const FunctionSpec& f, const SymbolTable& symbols, Trig trig = Trig::computed);
 
-/// A number as the shortest literal that round-trips (never %.15g).
+/// A number as the shortest literal that round-trips (never %.15g); std::range_error if the
+/// type cannot hold it.
 std::string literal(double v, ScalarType type);
 
 }  // namespace dyngen::gen

@@ -541,7 +541,13 @@ GenerateResult generate(const RobotDescription& robot, const GenerateOptions& op
       if (s.outputs[0].name == "tau") trigs.push_back(Trig::given);
       for (Trig trig : trigs)
         for (ScalarType t : types) {
-          functions += emit_function(s, table, t, trig) + "\n";
+          try {
+            functions += emit_function(s, table, t, trig) + "\n";
+          } catch (const UnprintableConstant& e) {
+            if (t == ScalarType::double_) throw;  // a double that overflows: no code can be right
+            result.errors.push_back(fmt::format("{} (its float twin is left out; the double code is written)", e.what()));
+            continue;
+          }
           declarations += emit_declaration(s, t, trig) + "\n";
         }
     }

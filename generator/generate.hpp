@@ -63,6 +63,10 @@ struct GenerateResult {
   std::vector<GeneratedFunction> functions;
   double seconds_expand = 0, seconds_simplify = 0, seconds_emit = 0;
   std::vector<std::string> warnings;  // what was left out, and why
+  // Float twins left out because a constant is beyond float (each names the function and the
+  // output); the files are complete otherwise, the double code included. dyngen generate writes
+  // them and then fails.
+  std::vector<std::string> errors;
 };
 
 /// Called with a line of progress ("expand improved_newton_euler: 0.12 s").

@@ -52,6 +52,9 @@ int main(int argc, char** argv) {
   } catch (const dyngen::gen::ModelError& e) {
     fmt::print(stderr, "dyngen: error: {}\n", e.what());
     return 1;
+  } catch (const dyngen::gen::UnprintableConstant& e) {  // a double constant out of range
+    fmt::print(stderr, "dyngen: error: {}\n", e.what());
+    return 1;
   } catch (const dyngen::gen::OutputError& e) {
     fmt::print(stderr, "dyngen: error: {}\n", e.what());
     return 1;

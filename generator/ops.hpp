@@ -2,13 +2,16 @@
 // k terms costs k-1 additions (subtractions included), a product of k factors k-1
 // multiplications plus one for a numeric coefficient other than +-1, x^n costs n-1
 // multiplications; signs are free. Terms of a sum that share a coefficient are printed as
-// c * (a + b - ...), so the coefficient multiplies once per group.
+// c * (a + b - ...), so the coefficient multiplies once per group. Counted on the normal form
+// (normal_form.hpp), where numeric contents are where the printer puts them.
 #pragma once
 #include <ginac/ginac.h>
 
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "normal_form.hpp"
 
 namespace dyngen::gen {
 
@@ -29,17 +32,11 @@ struct OpCount {
 /// With factor off, terms are not grouped by coefficient.
 OpCount count_ops(const GiNaC::ex& e, bool factor = true);
 
-/// A product as the emitter writes it: a coefficient, then factors base^k (k a non-zero
-/// integer). GiNaC pulls a sum's numeric content out into the coefficient, c * (a x + b y) * z;
-/// the content goes back into the sum when that saves the multiplication by c.
-struct Product {
-  GiNaC::numeric coefficient{1};
-  std::vector<std::pair<GiNaC::ex, long>> factors;
-};
-Product product_form(const GiNaC::ex& e, bool factor = true);
+/// Operation counts of an expression in normal form (normal_form.hpp), as the emitter prints it.
+OpCount count_ops(const Node& n, bool factor = true);
 
 /// The key under which a term of a sum is grouped with others of the same coefficient:
 /// the shortest text of |c|, or empty if the term has none to share (c = +-1, or a number).
-std::string coefficient_key(const GiNaC::ex& term, bool factor = true);
+std::string coefficient_key(const Node& term, bool factor = true);
 
 }  // namespace dyngen::gen

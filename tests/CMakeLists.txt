@@ -24,6 +24,13 @@ target_include_directories(dyngen_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${or
 target_link_libraries(dyngen_tests PRIVATE dyngen::runtime dyngen::urdf GTest::gtest_main ${orocos_kdl_LIBRARIES} quadmath)
 gtest_discover_tests(dyngen_tests DISCOVERY_TIMEOUT 60)
 
+# ---- the generator's passes, in process (GiNaC) ----
+add_executable(dyngen_generator_tests test_normal_form.cpp)
+target_compile_options(dyngen_generator_tests PRIVATE -Wall -Wextra)
+target_compile_definitions(dyngen_generator_tests PRIVATE DYNGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(dyngen_generator_tests PRIVATE dyngen_symbolic GTest::gtest_main)
+gtest_discover_tests(dyngen_generator_tests DISCOVERY_TIMEOUT 60)
+
 # ---- every arm in robots/, generated into the build tree with the firmware flags ----
 set(strict_flags -Wall -Wextra -Wpedantic -Wconversion -Werror -fno-exceptions -fno-rtti)
 set(formulations lagrange_euler recursive_lagrange recursive_lagrange_3x3 newton_euler improved_newton_euler)
