@@ -22,6 +22,7 @@
 #include "dyngen/grouped_parameters.hpp"
 #include "dyngen/parameters.hpp"
 #include "dyngen/regressor.hpp"
+#include "renormalize.hpp"
 #include "templates.hpp"
 
 namespace dyngen::gen {
@@ -139,6 +140,7 @@ void simplify(Program& p, const SymbolTable& symbols, const SimplifyOptions& opt
   };
   inline_all();
   if (options.trig && cancel_rotations(p, symbols)) inline_all();
+  if (renormalize(p, symbols, options)) inline_all();  // what inlining brought together
   renumber(p);
 }
 

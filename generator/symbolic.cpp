@@ -67,18 +67,29 @@ Recording::~Recording() { active_tape = previous_; }
 Tape::Tape(const SymbolTable& symbols, const SimplifyOptions& options) : symbols_(symbols), options_(options) {}
 
 ex reduce_trig(const ex& e, const SymbolTable& symbols, bool factor, bool angle_sums) {
-  GiNaC::exmap cos_squared;
+  // Each rule is substituted on its own, in a fixed order (joints in order; for an angle sum the
+  // cosine before the sine), never as one exmap: a map is ordered by GiNaC's hash order, and
+  // where two rules match one term (c_i c_j and s_i c_j in s_i c_i c_j) the first applied wins.
+  using Rule = std::pair<ex, ex>;
+  auto apply = [](const ex& x, const std::vector<Rule>& rules) {
+    ex r = x.expand();
+    for (const Rule& rule : rules) r = r.subs(rule.first == rule.second, GiNaC::subs_options::algebraic).expand();
+    return r;
+  };
+  std::vector<Rule> cos_squared;
   for (int i = 0; i < symbols.dof; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    if (e.has(symbols.c[k])) cos_squared[GiNaC::pow(symbols.c[k], 2)] = 1 - GiNaC::pow(symbols.s[k], 2);
+    if (e.has(symbols.c[k])) cos_squared.emplace_back(GiNaC::pow(symbols.c[k], 2), 1 - GiNaC::pow(symbols.s[k], 2));
   }
   if (cos_squared.empty()) return e;
   ex best = e;
-  auto try_rewrite = [&](const GiNaC::exmap& rules) {
-    const ex r = best.expand().subs(rules, GiNaC::subs_options::algebraic).expand();
-    if (count_ops(r, factor).arithmetic() < count_ops(best, factor).arithmetic()) best = r;
+  long best_cost = count_ops(best, factor).arithmetic();
+  auto try_rewrite = [&](const std::vector<Rule>& rules) {
+    const ex r = apply(best, rules);
+    const long cost = count_ops(r, factor).arithmetic();
+    if (cost < best_cost) best = r, best_cost = cost;
   };
-  if (!cos_squared.empty()) try_rewrite(cos_squared);
+  try_rewrite(cos_squared);
   for (const SymbolTable::AngleSum& a : symbols.angle_sums) {
     if (!angle_sums) break;
     const auto i = static_cast<std::size_t>(a.i), j = static_cast<std::size_t>(a.j);
