@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "dyngen/articulated_body.hpp"
 #include "dyngen/base_parameters.hpp"
@@ -22,6 +23,7 @@
 #include "dyngen/grouped_parameters.hpp"
 #include "dyngen/parameters.hpp"
 #include "dyngen/regressor.hpp"
+#include "exact_base_parameters.hpp"
 #include "renormalize.hpp"
 #include "templates.hpp"
 
@@ -199,6 +201,34 @@ std::vector<FunctionSpec> record_formulation(const RobotDescription& robot, cons
   return specs;
 }
 
+namespace {
+// The exact base parameters of an arm, computed once per arm and run (generate() records the
+// regressor under every naming policy; the values do not depend on the policy).
+const ExactBaseParameters& exact_base_for(const RobotDescription& robot, const Program& Y, const SymbolTable& symbols) {
+  static std::map<std::string, ExactBaseParameters> cache;  // by what Y depends on: kinematics, gravity
+  std::string key = fmt::format("{} {:a} {:a} {:a}", static_cast<int>(robot.convention), robot.gravity[0],
+                                robot.gravity[1], robot.gravity[2]);
+  for (double x : robot.base_rotation) key += fmt::format(" {:a}", x);
+  for (const LinkDescription& l : robot.links) {
+    key += fmt::format("; {} {:a} {:a} {:a} {:a}", static_cast<int>(l.joint), l.alpha_deg, l.a, l.d, l.theta_deg);
+    for (double x : l.R_C) key += fmt::format(" {:a}", x);
+    for (double x : l.p_C) key += fmt::format(" {:a}", x);
+  }
+  auto it = cache.find(key);
+  if (it == cache.end()) {
+    // Only for exact kinematics: with a rotation that is orthogonal only to 1e-17 (a URDF's rpy,
+    // a 30 deg twist) exact arithmetic sees dependencies the arm has as broken, and its rationals
+    // grow long; such an arm keeps the numeric K (an empty result here).
+    const Model<Sym> exact_model = build_model<Sym>(robot);
+    bool exact = true;
+    for (int i = 1; i <= exact_model.n; ++i) exact = exact && detail::exactly_orthogonal(exact_model.link(i).R_C);
+    const int n = robot.dof();
+    it = cache.emplace(key, exact ? exact_base_parameters(Y, symbols, n, kParametersPerLink * n) : ExactBaseParameters{}).first;
+  }
+  return it->second;
+}
+}  // namespace
+
 std::vector<FunctionSpec> record_extra(const RobotDescription& robot, const SymbolTable& symbols, Extra e,
                                        const SimplifyOptions& options, int algorithm) {
   const int n = robot.dof();
@@ -319,6 +349,10 @@ std::vector<FunctionSpec> record_extra(const RobotDescription& robot, const Symb
   });
   const BaseParameters base = find_base_parameters(build_model<double>(robot));
   const int r = base.rank();
+  // K exactly where the arm's numbers are exact and the exact base set is the numeric one (every
+  // DH file); else (a URDF's rounded rotations) the numeric K, rounded to short decimals.
+  const ExactBaseParameters& exact = exact_base_for(robot, Y, symbols);
+  const bool exact_k = exact.independent == base.independent;
   Program Y_base = Y;
   Y_base.outputs.clear();
   for (int i = 0; i < n; ++i)
@@ -327,7 +361,8 @@ std::vector<FunctionSpec> record_extra(const RobotDescription& robot, const Symb
   for (int b = 0; b < r; ++b) {
     GiNaC::ex sum = 0;
     for (int k = 0; k < p; ++k)
-      if (base.K(b, k) != 0) sum += exact_decimal(base.K(b, k)) * symbols.pi[static_cast<std::size_t>(k)];
+      sum += (exact_k ? GiNaC::ex(exact.K[static_cast<std::size_t>(b)][static_cast<std::size_t>(k)])
+                      : GiNaC::ex(exact_decimal(base.K(b, k)))) * symbols.pi[static_cast<std::size_t>(k)];
     map.outputs.push_back(sum);
   }
   const ParameterVector<double> pi = parameter_vector(build_model<double>(robot));
@@ -443,10 +478,9 @@ std::string singular_inertia(const RobotDescription& robot) {
   const Model<double> arm = build_model<double>(robot);
   const int n = arm.n;
   std::mt19937 rng(1);
-  std::uniform_real_distribution<double> angle(-3.0, 3.0);
   for (int sample = 0; sample < 3; ++sample) {
-    JointVector<double> q(n);
-    for (int i = 0; i < n; ++i) q[i] = arm.link(i + 1).revolute() ? angle(rng) : 0.5;
+    JointVector<double> q(n);  // detail::uniform: the same states with every standard library
+    for (int i = 0; i < n; ++i) q[i] = arm.link(i + 1).revolute() ? detail::uniform(rng, -3.0, 3.0) : 0.5;
     // Pivot j of D = L diag(d) L^T in joint order, as the generated solve has it, is what joint j adds.
     const JointMatrix<double> D = composite_rigid_body_inertia(arm, q);
     if (const int j = first_bad_pivot(ldlt(D), D.diagonal()))

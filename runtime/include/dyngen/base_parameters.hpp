@@ -6,7 +6,9 @@
 // numerically, as in M. Gautier, "Numerical calculation of the base inertial parameters of
 // robots", J. Robotic Systems 8(4), 1991 (QR of the regressor stacked over random samples):
 //  1. Stack Y(q, qd, qdd) over ceil(samples_per_parameter p / n) random states (q uniform in
-//     [-pi, pi], qd and qdd in [-2, 2], std::mt19937 seeded with `seed`): >= samples_per_parameter p rows.
+//     [-3, 3], qd and qdd in [-2, 2], from std::mt19937 seeded with `seed` through
+//     detail::uniform, not std::uniform_real_distribution, whose output the standard leaves to
+//     the library): >= samples_per_parameter p rows.
 //     In every third state about half the joints are exactly at rest, where Coulomb friction is
 //     0: at moving joints only, fc+ + fc- of a joint would be 1 at every sample, and so look
 //     dependent on a constant torque (gravity along a prismatic joint 1), which it is not.
@@ -21,8 +23,11 @@
 //  4. independent = the kept columns, increasing. For each other column d, solve Y_B beta_d = Y_d
 //     by least squares (column-pivoting Householder QR on the unscaled stacked Y_B): K = identity
 //     on the kept columns, beta_d on column d. Entries below 1e-10 are snapped to 0 and every
-//     entry is rounded to 10 significant digits, so that K agrees for other seeds (a test: to 1e-8;
-//     in practice bit for bit) and the emitted constants do not carry sampling noise.
+//     entry is rounded to the shortest decimal within 1e-11 of it (relative): the entries are
+//     polynomials in the arm's decimal lengths, and the rounding takes off the sampling and
+//     rounding noise (about 1e-14, which differs between machines and libraries) and gives
+//     those decimals exactly (test_base_parameters_exact.cpp checks K against an exact rational
+//     elimination), so that the emitted constants are the same on every machine.
 // Y depends on the kinematics and gravity only, so the base set is that of the arm's geometry;
 // pi enters only through pi_B = K pi. Host code: heap and dynamic Eigen matrices.
 #pragma once
@@ -65,11 +70,23 @@ struct BaseParameters {
 };
 
 namespace detail {
-/// x rounded to 10 significant digits (through decimal text, the same on every machine).
-inline double round_10_digits(double x) {
+/// The shortest decimal (1 to 17 significant digits) within 1e-11 |x| of x, through decimal
+/// text, the same on every machine.
+inline double round_to_short_decimal(double x) {
   char buf[40];
-  std::snprintf(buf, sizeof buf, "%.9e", x);
-  return std::strtod(buf, nullptr);
+  for (int digits = 1; digits < 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*e", digits - 1, x);
+    const double y = std::strtod(buf, nullptr);
+    if (std::abs(y - x) <= 1e-11 * std::abs(x)) return y;
+  }
+  return x;
+}
+
+/// A number in [lo, hi) from rng, the same for every standard library: 32 random bits k give
+/// lo + (hi - lo) k / 2^32, exact for the small integer bounds used here (no rounding, so no
+/// difference from fused multiply-adds either).
+inline double uniform(std::mt19937& rng, double lo, double hi) {
+  return lo + (hi - lo) * (static_cast<double>(rng()) / 4294967296.0);
 }
 }  // namespace detail
 
@@ -78,16 +95,17 @@ inline BaseParameters find_base_parameters(const Model<double>& arm, unsigned se
   const int n = arm.n, p = kParametersPerLink * n;
   const int states = (samples_per_parameter * p + n - 1) / n;
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> angle(-std::acos(-1.0), std::acos(-1.0)), rate(-2.0, 2.0);
+  auto angle = [&] { return detail::uniform(rng, -3.0, 3.0); };
+  auto rate = [&] { return detail::uniform(rng, -2.0, 2.0); };
   Eigen::MatrixXd W(states * n, p);  // the stacked regressor
   for (int s = 0; s < states; ++s) {
     JointVector<double> q(n), qd(n), qdd(n);
-    for (int j = 0; j < n; ++j) q[j] = angle(rng);
-    for (int j = 0; j < n; ++j) qd[j] = rate(rng);
+    for (int j = 0; j < n; ++j) q[j] = angle();
+    for (int j = 0; j < n; ++j) qd[j] = rate();
     if (s % 3 == 2)  // some joints exactly at rest, where Coulomb friction is 0 (see above)
       for (int j = 0; j < n; ++j)
         if (rng() % 2) qd[j] = 0.0;
-    for (int j = 0; j < n; ++j) qdd[j] = rate(rng);
+    for (int j = 0; j < n; ++j) qdd[j] = rate();
     W.middleRows(s * n, n) = regressor(arm, q, qd, qdd);
   }
   const Eigen::VectorXd norms = W.colwise().norm().transpose();
@@ -121,7 +139,7 @@ inline BaseParameters find_base_parameters(const Model<double>& arm, unsigned se
     if (!(norms[k] > 1e-10 * largest)) continue;  // unidentifiable: in no base parameter
     for (int i = 0; i < r; ++i) {
       const double x = beta(i, k);
-      b.K(i, k) = std::abs(x) < 1e-10 ? 0.0 : detail::round_10_digits(x);
+      b.K(i, k) = std::abs(x) < 1e-10 ? 0.0 : detail::round_to_short_decimal(x);
     }
   }
   for (int i = 0; i < r; ++i) {
