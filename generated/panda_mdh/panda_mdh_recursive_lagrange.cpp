@@ -2,14 +2,14 @@
 // source       robots/panda_mdh.toml  sha256 b9ab0e5e94fa9604b190d462523e87e6cc4cc85f96088352dc973b53bd7d5d00
 // formulation  recursive Lagrange-Euler, Hollerbach 4x4 (paper III-1/2): runtime/include/dyngen/recursive_lagrange.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          886 mul, 625 add, 0 div, 7 sin, 7 cos
+// ops          885 mul, 625 add, 0 div, 7 sin, 7 cos
 // regenerate   dyngen generate robots/panda_mdh.toml
 #include "panda_mdh_dynamics.h"
 
 #include <cmath>
 
 // tau = inverse dynamics by recursive_lagrange (friction and rotor inertia included)
-// ops: 886 mul, 625 add, 0 div, 7 sin, 7 cos
+// ops: 885 mul, 625 add, 0 div, 7 sin, 7 cos
 extern "C" void panda_mdh_recursive_lagrange_tau(const double q[7], const double qd[7], const double qdd[7], double tau[7]) {
   (void)q;
   (void)qd;
@@ -256,7 +256,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau(const double q[7], const double
   const double t212 = 0.01866872424470309 * t4;
   const double t213 = -0.01866872424470309 * t5;
   tau[0] = (c2 * t210 + s2 * t211 - t213) * c1 - (0.0007689361029464 * t22 + 0.023077882494931805 * t5 + s3 * t197 + t199 * t26 + t213 - 0.01026110182100817 * t19 - c3 * t198) * c1 - (0.0007689361029464 * t23 + s3 * t200 + t202 * t26 + t212 - 0.01026110182100817 * t20 - 0.023077882494931805 * t4 - c3 * t201) * s1 - (c2 * t208 + s2 * t209 + t212) * s1;
-  tau[1] = (0.00398335888393552 * t21 + 0.004377257121839584 * t54 - 0.005487648106562256 * t51 - 0.316 * t205 - 0.9562715012318808 * t24 - c4 * t193 - s4 * t192 - t194 * t59) * s2 + (0.00398335888393552 * t24 - 0.023077882494931805 * t21 - c3 * t203 - s3 * t204 - t205 * t25) * c2 + (0.0199270595106639 - 9.80665 * (c3 * t206 + s3 * t207)) * c2 + t209 * t6 + t211 * t7 - (30.443176287706954 + 9.80665 * (c4 * t196 + s4 * t195)) * s2 - t208 * t8 - t210 * t9;
+  tau[1] = (0.00398335888393552 * t21 + 0.004377257121839584 * t54 - 0.005487648106562256 * t51 - 0.316 * t205 - 0.9562715012318808 * t24 - c4 * t193 - s4 * t192 - t194 * t59) * s2 + (0.00398335888393552 * t24 - 0.023077882494931805 * t21 - c3 * t203 - s3 * t204 - t205 * t25) * c2 + 9.80665 * ((0.002031994566 - c3 * t206 - s3 * t207) * c2 - (3.104340043512 + c4 * t196 + s4 * t195) * s2) + t209 * t6 + t211 * t7 - t208 * t8 - t210 * t9;
   tau[2] = t198 * t27 + t199 * t33 + t201 * t28 + t202 * t34 + t204 * t29 + t205 * t35 - 9.80665 * (t206 * t32 - t207 * t29) - t197 * t30 - t200 * t31 - t203 * t32;
   tau[3] = 9.80665 * (t195 * t65 - t196 * t62) + t186 * t63 + t188 * t66 + t189 * t64 + t191 * t67 + t192 * t65 + t194 * t68 - t187 * t60 - t190 * t61 - t193 * t62;
   tau[4] = t176 * t91 + t179 * t92 + t182 * t93 - 9.80665 * (t184 * t96 - t185 * t93) - t175 * t94 - t178 * t95 - t181 * t96;
@@ -265,7 +265,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau(const double q[7], const double
 }
 
 // tau = inverse dynamics by recursive_lagrange (friction and rotor inertia included)
-// ops: 886 mul, 625 add, 0 div, 7 sin, 7 cos
+// ops: 885 mul, 625 add, 0 div, 7 sin, 7 cos
 extern "C" void panda_mdh_recursive_lagrange_tau_f(const float q[7], const float qd[7], const float qdd[7], float tau[7]) {
   (void)q;
   (void)qd;
@@ -512,7 +512,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau_f(const float q[7], const float
   const float t212 = 0.018668724f * t4;
   const float t213 = -0.018668724f * t5;
   tau[0] = (c2 * t210 + s2 * t211 - t213) * c1 - (0.0007689361f * t22 + 0.023077883f * t5 + s3 * t197 + t199 * t26 + t213 - 0.010261102f * t19 - c3 * t198) * c1 - (0.0007689361f * t23 + s3 * t200 + t202 * t26 + t212 - 0.010261102f * t20 - 0.023077883f * t4 - c3 * t201) * s1 - (c2 * t208 + s2 * t209 + t212) * s1;
-  tau[1] = (0.003983359f * t21 + 0.004377257f * t54 - 0.0054876483f * t51 - 0.316f * t205 - 0.9562715f * t24 - c4 * t193 - s4 * t192 - t194 * t59) * s2 + (0.003983359f * t24 - 0.023077883f * t21 - c3 * t203 - s3 * t204 - t205 * t25) * c2 + (0.01992706f - 9.80665f * (c3 * t206 + s3 * t207)) * c2 + t209 * t6 + t211 * t7 - (30.443176f + 9.80665f * (c4 * t196 + s4 * t195)) * s2 - t208 * t8 - t210 * t9;
+  tau[1] = (0.003983359f * t21 + 0.004377257f * t54 - 0.0054876483f * t51 - 0.316f * t205 - 0.9562715f * t24 - c4 * t193 - s4 * t192 - t194 * t59) * s2 + (0.003983359f * t24 - 0.023077883f * t21 - c3 * t203 - s3 * t204 - t205 * t25) * c2 + 9.80665f * ((0.0020319945f - c3 * t206 - s3 * t207) * c2 - (3.10434f + c4 * t196 + s4 * t195) * s2) + t209 * t6 + t211 * t7 - t208 * t8 - t210 * t9;
   tau[2] = t198 * t27 + t199 * t33 + t201 * t28 + t202 * t34 + t204 * t29 + t205 * t35 - 9.80665f * (t206 * t32 - t207 * t29) - t197 * t30 - t200 * t31 - t203 * t32;
   tau[3] = 9.80665f * (t195 * t65 - t196 * t62) + t186 * t63 + t188 * t66 + t189 * t64 + t191 * t67 + t192 * t65 + t194 * t68 - t187 * t60 - t190 * t61 - t193 * t62;
   tau[4] = t176 * t91 + t179 * t92 + t182 * t93 - 9.80665f * (t184 * t96 - t185 * t93) - t175 * t94 - t178 * t95 - t181 * t96;
@@ -521,7 +521,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau_f(const float q[7], const float
 }
 
 // tau = inverse dynamics by recursive_lagrange (friction and rotor inertia included)
-// ops: 886 mul, 625 add, 0 div, 0 sin, 0 cos
+// ops: 885 mul, 625 add, 0 div, 0 sin, 0 cos
 extern "C" void panda_mdh_recursive_lagrange_tau_sc(const double s[7], const double c[7], const double qd[7], const double qdd[7], double tau[7]) {
   (void)s;
   (void)c;
@@ -769,7 +769,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau_sc(const double s[7], const dou
   const double t212 = 0.01866872424470309 * t4;
   const double t213 = -0.01866872424470309 * t5;
   tau[0] = (c2 * t210 + s2 * t211 - t213) * c1 - (0.0007689361029464 * t22 + 0.023077882494931805 * t5 + s3 * t197 + t199 * t26 + t213 - 0.01026110182100817 * t19 - c3 * t198) * c1 - (0.0007689361029464 * t23 + s3 * t200 + t202 * t26 + t212 - 0.01026110182100817 * t20 - 0.023077882494931805 * t4 - c3 * t201) * s1 - (c2 * t208 + s2 * t209 + t212) * s1;
-  tau[1] = (0.00398335888393552 * t21 + 0.004377257121839584 * t54 - 0.005487648106562256 * t51 - 0.316 * t205 - 0.9562715012318808 * t24 - c4 * t193 - s4 * t192 - t194 * t59) * s2 + (0.00398335888393552 * t24 - 0.023077882494931805 * t21 - c3 * t203 - s3 * t204 - t205 * t25) * c2 + (0.0199270595106639 - 9.80665 * (c3 * t206 + s3 * t207)) * c2 + t209 * t6 + t211 * t7 - (30.443176287706954 + 9.80665 * (c4 * t196 + s4 * t195)) * s2 - t208 * t8 - t210 * t9;
+  tau[1] = (0.00398335888393552 * t21 + 0.004377257121839584 * t54 - 0.005487648106562256 * t51 - 0.316 * t205 - 0.9562715012318808 * t24 - c4 * t193 - s4 * t192 - t194 * t59) * s2 + (0.00398335888393552 * t24 - 0.023077882494931805 * t21 - c3 * t203 - s3 * t204 - t205 * t25) * c2 + 9.80665 * ((0.002031994566 - c3 * t206 - s3 * t207) * c2 - (3.104340043512 + c4 * t196 + s4 * t195) * s2) + t209 * t6 + t211 * t7 - t208 * t8 - t210 * t9;
   tau[2] = t198 * t27 + t199 * t33 + t201 * t28 + t202 * t34 + t204 * t29 + t205 * t35 - 9.80665 * (t206 * t32 - t207 * t29) - t197 * t30 - t200 * t31 - t203 * t32;
   tau[3] = 9.80665 * (t195 * t65 - t196 * t62) + t186 * t63 + t188 * t66 + t189 * t64 + t191 * t67 + t192 * t65 + t194 * t68 - t187 * t60 - t190 * t61 - t193 * t62;
   tau[4] = t176 * t91 + t179 * t92 + t182 * t93 - 9.80665 * (t184 * t96 - t185 * t93) - t175 * t94 - t178 * t95 - t181 * t96;
@@ -778,7 +778,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau_sc(const double s[7], const dou
 }
 
 // tau = inverse dynamics by recursive_lagrange (friction and rotor inertia included)
-// ops: 886 mul, 625 add, 0 div, 0 sin, 0 cos
+// ops: 885 mul, 625 add, 0 div, 0 sin, 0 cos
 extern "C" void panda_mdh_recursive_lagrange_tau_sc_f(const float s[7], const float c[7], const float qd[7], const float qdd[7], float tau[7]) {
   (void)s;
   (void)c;
@@ -1026,7 +1026,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau_sc_f(const float s[7], const fl
   const float t212 = 0.018668724f * t4;
   const float t213 = -0.018668724f * t5;
   tau[0] = (c2 * t210 + s2 * t211 - t213) * c1 - (0.0007689361f * t22 + 0.023077883f * t5 + s3 * t197 + t199 * t26 + t213 - 0.010261102f * t19 - c3 * t198) * c1 - (0.0007689361f * t23 + s3 * t200 + t202 * t26 + t212 - 0.010261102f * t20 - 0.023077883f * t4 - c3 * t201) * s1 - (c2 * t208 + s2 * t209 + t212) * s1;
-  tau[1] = (0.003983359f * t21 + 0.004377257f * t54 - 0.0054876483f * t51 - 0.316f * t205 - 0.9562715f * t24 - c4 * t193 - s4 * t192 - t194 * t59) * s2 + (0.003983359f * t24 - 0.023077883f * t21 - c3 * t203 - s3 * t204 - t205 * t25) * c2 + (0.01992706f - 9.80665f * (c3 * t206 + s3 * t207)) * c2 + t209 * t6 + t211 * t7 - (30.443176f + 9.80665f * (c4 * t196 + s4 * t195)) * s2 - t208 * t8 - t210 * t9;
+  tau[1] = (0.003983359f * t21 + 0.004377257f * t54 - 0.0054876483f * t51 - 0.316f * t205 - 0.9562715f * t24 - c4 * t193 - s4 * t192 - t194 * t59) * s2 + (0.003983359f * t24 - 0.023077883f * t21 - c3 * t203 - s3 * t204 - t205 * t25) * c2 + 9.80665f * ((0.0020319945f - c3 * t206 - s3 * t207) * c2 - (3.10434f + c4 * t196 + s4 * t195) * s2) + t209 * t6 + t211 * t7 - t208 * t8 - t210 * t9;
   tau[2] = t198 * t27 + t199 * t33 + t201 * t28 + t202 * t34 + t204 * t29 + t205 * t35 - 9.80665f * (t206 * t32 - t207 * t29) - t197 * t30 - t200 * t31 - t203 * t32;
   tau[3] = 9.80665f * (t195 * t65 - t196 * t62) + t186 * t63 + t188 * t66 + t189 * t64 + t191 * t67 + t192 * t65 + t194 * t68 - t187 * t60 - t190 * t61 - t193 * t62;
   tau[4] = t176 * t91 + t179 * t92 + t182 * t93 - 9.80665f * (t184 * t96 - t185 * t93) - t175 * t94 - t178 * t95 - t181 * t96;

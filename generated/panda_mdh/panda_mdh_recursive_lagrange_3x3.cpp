@@ -2,14 +2,14 @@
 // source       robots/panda_mdh.toml  sha256 b9ab0e5e94fa9604b190d462523e87e6cc4cc85f96088352dc973b53bd7d5d00
 // formulation  recursive Lagrange-Euler, Hollerbach 3x3 (paper III-3): runtime/include/dyngen/recursive_lagrange_3x3.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          894 mul, 626 add, 0 div, 7 sin, 7 cos
+// ops          893 mul, 626 add, 0 div, 7 sin, 7 cos
 // regenerate   dyngen generate robots/panda_mdh.toml
 #include "panda_mdh_dynamics.h"
 
 #include <cmath>
 
 // tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included)
-// ops: 894 mul, 626 add, 0 div, 7 sin, 7 cos
+// ops: 893 mul, 626 add, 0 div, 7 sin, 7 cos
 extern "C" void panda_mdh_recursive_lagrange_3x3_tau(const double q[7], const double qd[7], const double qdd[7], double tau[7]) {
   (void)q;
   (void)qd;
@@ -259,7 +259,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau(const double q[7], const do
   const double t215 = 0.01866872424470309 * t4;
   const double t216 = -0.01866872424470309 * t5;
   tau[0] = (c2 * t213 + s2 * t214 - t216) * c1 - (0.0007689361029464 * t23 + 0.023077882494931805 * t5 + s3 * t200 + t208 * t26 + t216 - 0.01026110182100817 * t21 - c3 * t201) * c1 - (0.0007689361029464 * t24 + s3 * t202 + t209 * t26 + t215 - 0.01026110182100817 * t22 - 0.023077882494931805 * t4 - c3 * t203) * s1 - (c2 * t211 + s2 * t212 + t215) * s1;
-  tau[1] = (0.00398335888393552 * t19 + 0.023077882494931805 * t20 - c3 * t204 - s3 * t205 - t210 * t25) * c2 + (0.0199270595106639 - 9.80665 * (c3 * t206 + s3 * t207)) * c2 + t212 * t6 + t214 * t7 - (0.00398335888393552 * t20 + 0.005487648106562256 * t50 + 0.316 * t210 + 0.9562715012318808 * t19 + c4 * t194 + s4 * t193 + t199 * t60 - 0.004377257121839584 * t53) * s2 - (30.443176287706954 + 9.80665 * (c4 * t196 + s4 * t195)) * s2 - t211 * t8 - t213 * t9;
+  tau[1] = (0.00398335888393552 * t19 + 0.023077882494931805 * t20 - c3 * t204 - s3 * t205 - t210 * t25) * c2 + 9.80665 * ((0.002031994566 - c3 * t206 - s3 * t207) * c2 - (3.104340043512 + c4 * t196 + s4 * t195) * s2) + t212 * t6 + t214 * t7 - (0.00398335888393552 * t20 + 0.005487648106562256 * t50 + 0.316 * t210 + 0.9562715012318808 * t19 + c4 * t194 + s4 * t193 + t199 * t60 - 0.004377257121839584 * t53) * s2 - t211 * t8 - t213 * t9;
   tau[2] = (c1 * t25 - t26 * t7) * t209 + s2 * t210 * t26 + t201 * t27 + t203 * t28 + t205 * t29 - (s1 * t25 + t26 * t6) * t208 - 9.80665 * (t206 * t32 - t207 * t29) - t200 * t30 - t202 * t31 - t204 * t32;
   tau[3] = (c2 * t59 - t29 * t60) * t199 + 9.80665 * (t195 * t66 - t196 * t63) + t189 * t64 + t191 * t65 + t193 * t66 - (t27 * t60 - t59 * t8) * t197 - (t28 * t60 - t59 * t9) * t198 - t190 * t61 - t192 * t62 - t194 * t63;
   tau[4] = t179 * t93 + t181 * t94 + t183 * t95 - 9.80665 * (t184 * t98 - t185 * t95) - t178 * t96 - t180 * t97 - t182 * t98;
@@ -268,7 +268,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau(const double q[7], const do
 }
 
 // tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included)
-// ops: 894 mul, 626 add, 0 div, 7 sin, 7 cos
+// ops: 893 mul, 626 add, 0 div, 7 sin, 7 cos
 extern "C" void panda_mdh_recursive_lagrange_3x3_tau_f(const float q[7], const float qd[7], const float qdd[7], float tau[7]) {
   (void)q;
   (void)qd;
@@ -518,7 +518,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_f(const float q[7], const f
   const float t215 = 0.018668724f * t4;
   const float t216 = -0.018668724f * t5;
   tau[0] = (c2 * t213 + s2 * t214 - t216) * c1 - (0.0007689361f * t23 + 0.023077883f * t5 + s3 * t200 + t208 * t26 + t216 - 0.010261102f * t21 - c3 * t201) * c1 - (0.0007689361f * t24 + s3 * t202 + t209 * t26 + t215 - 0.010261102f * t22 - 0.023077883f * t4 - c3 * t203) * s1 - (c2 * t211 + s2 * t212 + t215) * s1;
-  tau[1] = (0.003983359f * t19 + 0.023077883f * t20 - c3 * t204 - s3 * t205 - t210 * t25) * c2 + (0.01992706f - 9.80665f * (c3 * t206 + s3 * t207)) * c2 + t212 * t6 + t214 * t7 - (0.003983359f * t20 + 0.0054876483f * t50 + 0.316f * t210 + 0.9562715f * t19 + c4 * t194 + s4 * t193 + t199 * t60 - 0.004377257f * t53) * s2 - (30.443176f + 9.80665f * (c4 * t196 + s4 * t195)) * s2 - t211 * t8 - t213 * t9;
+  tau[1] = (0.003983359f * t19 + 0.023077883f * t20 - c3 * t204 - s3 * t205 - t210 * t25) * c2 + 9.80665f * ((0.0020319945f - c3 * t206 - s3 * t207) * c2 - (3.10434f + c4 * t196 + s4 * t195) * s2) + t212 * t6 + t214 * t7 - (0.003983359f * t20 + 0.0054876483f * t50 + 0.316f * t210 + 0.9562715f * t19 + c4 * t194 + s4 * t193 + t199 * t60 - 0.004377257f * t53) * s2 - t211 * t8 - t213 * t9;
   tau[2] = (c1 * t25 - t26 * t7) * t209 + s2 * t210 * t26 + t201 * t27 + t203 * t28 + t205 * t29 - (s1 * t25 + t26 * t6) * t208 - 9.80665f * (t206 * t32 - t207 * t29) - t200 * t30 - t202 * t31 - t204 * t32;
   tau[3] = (c2 * t59 - t29 * t60) * t199 + 9.80665f * (t195 * t66 - t196 * t63) + t189 * t64 + t191 * t65 + t193 * t66 - (t27 * t60 - t59 * t8) * t197 - (t28 * t60 - t59 * t9) * t198 - t190 * t61 - t192 * t62 - t194 * t63;
   tau[4] = t179 * t93 + t181 * t94 + t183 * t95 - 9.80665f * (t184 * t98 - t185 * t95) - t178 * t96 - t180 * t97 - t182 * t98;
@@ -527,7 +527,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_f(const float q[7], const f
 }
 
 // tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included)
-// ops: 894 mul, 626 add, 0 div, 0 sin, 0 cos
+// ops: 893 mul, 626 add, 0 div, 0 sin, 0 cos
 extern "C" void panda_mdh_recursive_lagrange_3x3_tau_sc(const double s[7], const double c[7], const double qd[7], const double qdd[7], double tau[7]) {
   (void)s;
   (void)c;
@@ -778,7 +778,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_sc(const double s[7], const
   const double t215 = 0.01866872424470309 * t4;
   const double t216 = -0.01866872424470309 * t5;
   tau[0] = (c2 * t213 + s2 * t214 - t216) * c1 - (0.0007689361029464 * t23 + 0.023077882494931805 * t5 + s3 * t200 + t208 * t26 + t216 - 0.01026110182100817 * t21 - c3 * t201) * c1 - (0.0007689361029464 * t24 + s3 * t202 + t209 * t26 + t215 - 0.01026110182100817 * t22 - 0.023077882494931805 * t4 - c3 * t203) * s1 - (c2 * t211 + s2 * t212 + t215) * s1;
-  tau[1] = (0.00398335888393552 * t19 + 0.023077882494931805 * t20 - c3 * t204 - s3 * t205 - t210 * t25) * c2 + (0.0199270595106639 - 9.80665 * (c3 * t206 + s3 * t207)) * c2 + t212 * t6 + t214 * t7 - (0.00398335888393552 * t20 + 0.005487648106562256 * t50 + 0.316 * t210 + 0.9562715012318808 * t19 + c4 * t194 + s4 * t193 + t199 * t60 - 0.004377257121839584 * t53) * s2 - (30.443176287706954 + 9.80665 * (c4 * t196 + s4 * t195)) * s2 - t211 * t8 - t213 * t9;
+  tau[1] = (0.00398335888393552 * t19 + 0.023077882494931805 * t20 - c3 * t204 - s3 * t205 - t210 * t25) * c2 + 9.80665 * ((0.002031994566 - c3 * t206 - s3 * t207) * c2 - (3.104340043512 + c4 * t196 + s4 * t195) * s2) + t212 * t6 + t214 * t7 - (0.00398335888393552 * t20 + 0.005487648106562256 * t50 + 0.316 * t210 + 0.9562715012318808 * t19 + c4 * t194 + s4 * t193 + t199 * t60 - 0.004377257121839584 * t53) * s2 - t211 * t8 - t213 * t9;
   tau[2] = (c1 * t25 - t26 * t7) * t209 + s2 * t210 * t26 + t201 * t27 + t203 * t28 + t205 * t29 - (s1 * t25 + t26 * t6) * t208 - 9.80665 * (t206 * t32 - t207 * t29) - t200 * t30 - t202 * t31 - t204 * t32;
   tau[3] = (c2 * t59 - t29 * t60) * t199 + 9.80665 * (t195 * t66 - t196 * t63) + t189 * t64 + t191 * t65 + t193 * t66 - (t27 * t60 - t59 * t8) * t197 - (t28 * t60 - t59 * t9) * t198 - t190 * t61 - t192 * t62 - t194 * t63;
   tau[4] = t179 * t93 + t181 * t94 + t183 * t95 - 9.80665 * (t184 * t98 - t185 * t95) - t178 * t96 - t180 * t97 - t182 * t98;
@@ -787,7 +787,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_sc(const double s[7], const
 }
 
 // tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included)
-// ops: 894 mul, 626 add, 0 div, 0 sin, 0 cos
+// ops: 893 mul, 626 add, 0 div, 0 sin, 0 cos
 extern "C" void panda_mdh_recursive_lagrange_3x3_tau_sc_f(const float s[7], const float c[7], const float qd[7], const float qdd[7], float tau[7]) {
   (void)s;
   (void)c;
@@ -1038,7 +1038,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_sc_f(const float s[7], cons
   const float t215 = 0.018668724f * t4;
   const float t216 = -0.018668724f * t5;
   tau[0] = (c2 * t213 + s2 * t214 - t216) * c1 - (0.0007689361f * t23 + 0.023077883f * t5 + s3 * t200 + t208 * t26 + t216 - 0.010261102f * t21 - c3 * t201) * c1 - (0.0007689361f * t24 + s3 * t202 + t209 * t26 + t215 - 0.010261102f * t22 - 0.023077883f * t4 - c3 * t203) * s1 - (c2 * t211 + s2 * t212 + t215) * s1;
-  tau[1] = (0.003983359f * t19 + 0.023077883f * t20 - c3 * t204 - s3 * t205 - t210 * t25) * c2 + (0.01992706f - 9.80665f * (c3 * t206 + s3 * t207)) * c2 + t212 * t6 + t214 * t7 - (0.003983359f * t20 + 0.0054876483f * t50 + 0.316f * t210 + 0.9562715f * t19 + c4 * t194 + s4 * t193 + t199 * t60 - 0.004377257f * t53) * s2 - (30.443176f + 9.80665f * (c4 * t196 + s4 * t195)) * s2 - t211 * t8 - t213 * t9;
+  tau[1] = (0.003983359f * t19 + 0.023077883f * t20 - c3 * t204 - s3 * t205 - t210 * t25) * c2 + 9.80665f * ((0.0020319945f - c3 * t206 - s3 * t207) * c2 - (3.10434f + c4 * t196 + s4 * t195) * s2) + t212 * t6 + t214 * t7 - (0.003983359f * t20 + 0.0054876483f * t50 + 0.316f * t210 + 0.9562715f * t19 + c4 * t194 + s4 * t193 + t199 * t60 - 0.004377257f * t53) * s2 - t211 * t8 - t213 * t9;
   tau[2] = (c1 * t25 - t26 * t7) * t209 + s2 * t210 * t26 + t201 * t27 + t203 * t28 + t205 * t29 - (s1 * t25 + t26 * t6) * t208 - 9.80665f * (t206 * t32 - t207 * t29) - t200 * t30 - t202 * t31 - t204 * t32;
   tau[3] = (c2 * t59 - t29 * t60) * t199 + 9.80665f * (t195 * t66 - t196 * t63) + t189 * t64 + t191 * t65 + t193 * t66 - (t27 * t60 - t59 * t8) * t197 - (t28 * t60 - t59 * t9) * t198 - t190 * t61 - t192 * t62 - t194 * t63;
   tau[4] = t179 * t93 + t181 * t94 + t183 * t95 - 9.80665f * (t184 * t98 - t185 * t95) - t178 * t96 - t180 * t97 - t182 * t98;

@@ -2,14 +2,14 @@
 // source       robots/puma560.toml  sha256 666a3639d66545de7728b40633bd81d5542231265d709b15e3ea8589745e492b
 // formulation  h(q, qd), g(q), C(q, qd): runtime/include/dyngen/bias_forces.hpp, inverse_dynamics_derivatives.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          202 mul, 136 add, 0 div, 4 sin, 4 cos
+// ops          215 mul, 117 add, 0 div, 4 sin, 4 cos
 // regenerate   dyngen generate robots/puma560.toml
 #include "puma560_dynamics.h"
 
 #include <cmath>
 
 // h(q, qd): Coriolis and centrifugal torques of the rigid bodies (no gravity, no friction), by the improved Newton-Euler at qdd = 0
-// ops: 202 mul, 136 add, 0 div, 4 sin, 4 cos
+// ops: 215 mul, 117 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_coriolis_centrifugal(const double q[6], const double qd[6], double h[6]) {
   (void)q;
   (void)qd;
@@ -22,95 +22,70 @@ extern "C" void puma560_coriolis_centrifugal(const double q[6], const double qd[
   const double s5 = std::sin(q[4]);
   const double c5 = std::cos(q[4]);
   // ---- link 2, forward, V.1-V.8 ----
-  const double t1 = qd[0] * s2;
-  const double t2 = c2 * qd[0];
-  const double t3 = qd[0] * qd[1];
-  const double t4 = c2 * t3;
-  const double t5 = -s2 * t3;
-  const double t6 = 0.4318 * t2;
-  const double t7 = 0.4318 * qd[1];
-  const double t8 = -t1 * t6;
-  const double t9 = -(qd[1] * t7 + t2 * t6);
-  const double t10 = t1 * t7 - 0.4318 * t5;
-  const double t11 = 0.1044 * qd[1];
-  const double t12 = 0.03798072 * t2 - 0.6903913435 * qd[1] - 1.601861202 * t1;
-  const double t13 = 0.03798072 * t1 - 0.023751 * qd[1] - 3.277871524 * t2;
-  const double t14 = -(0.023751 * t2 + 0.6903913435 * t1 + 1.529757522 * qd[1]);
+  const double t1 = -0.4318 * c2 * qd[0] * qd[0] * s2;
+  const double t2 = -(0.4318 * (c2 * c2 * qd[0] * qd[0] + qd[1] * qd[1]));
   // ---- link 3, forward, V.1-V.8 ----
-  const double t15 = qd[1] + qd[2];
-  const double t16 = c3 * t1 + s3 * t2;
-  const double t17 = c3 * t2 - s3 * t1;
-  const double t18 = qd[2] * t2 + t4;
-  const double t19 = t5 - qd[2] * t1;
-  const double t20 = c3 * t18 + s3 * t19;
-  const double t21 = c3 * t19 - s3 * t18;
-  const double t22 = 0.0203 * t15 - 0.15005 * t16;
-  const double t23 = 0.0203 * t17;
-  const double t24 = -0.15005 * t17;
-  const double t25 = 0.15005 * t21 + c3 * t9 - s3 * t8 - t15 * t22 - t17 * t23;
-  const double t26 = 0.0203 * t21 - t10 - t16 * t22 - t17 * t24;
-  const double t27 = t16 * t23 - 0.15005 * t20 - c3 * t8 - s3 * t9 - t15 * t24;
-  const double t28 = -0.025375 * t15;
-  const double t29 = 0.025375 * t17 - 0.89133 * t16;
-  const double t30 = -0.89133 * t15;
-  const double t31 = 0.0068208 * t17 + 0.3251198455 * t16;
-  const double t32 = 0.0047376 * t17 - 0.3576198455 * t15;
-  const double t33 = 0.0068208 * t16 - 0.001030225 * t17 - 0.0047376 * t15;
+  const double t3 = qd[1] + qd[2];
+  const double t4 = c2 * qd[0] * s3 + c3 * qd[0] * s2;
+  const double t5 = c2 * c3 * qd[0] - qd[0] * s2 * s3;
+  const double t6 = c2 * qd[0] * qd[1] + c2 * qd[0] * qd[2];
+  const double t7 = -(qd[0] * qd[1] * s2 + qd[0] * qd[2] * s2);
+  const double t8 = c3 * t6 + s3 * t7;
+  const double t9 = c3 * t7 - s3 * t6;
+  const double t10 = 0.0203 * t3 - 0.15005 * t4;
+  const double t11 = 0.15005 * t9 + c3 * t2 - 0.0203 * t5 * t5 - s3 * t1 - t10 * t3;
+  const double t12 = 0.0203 * t9 + 0.15005 * t5 * t5 - 0.8636 * qd[0] * qd[1] * s2 - t10 * t4;
+  const double t13 = 0.0203 * t4 * t5 + 0.15005 * (t3 * t5 - t8) - c3 * t1 - s3 * t2;
+  const double t14 = 0.025375 * t5 - 0.89133 * t4;
+  const double t15 = 0.0068208 * t5 + 0.3251198455 * t4;
+  const double t16 = 0.0047376 * t5 - 0.3576198455 * t3;
+  const double t17 = 0.0068208 * t4 - 0.001030225 * t5 - 0.0047376 * t3;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t34 = qd[3] + t17;
-  const double t35 = c4 * t16 - s4 * t15;
-  const double t36 = c4 * t15 + s4 * t16;
-  const double t37 = qd[3] * t16;
-  const double t38 = t20 - qd[3] * t15;
-  const double t39 = c4 * t38 - s4 * t37;
-  const double t40 = c4 * t37 + s4 * t38;
-  const double t41 = 0.4318 * t35;
-  const double t42 = 0.4318 * t36;
-  const double t43 = 3e-04 * t35;
-  const double t44 = 0.0016 * t34;
+  const double t18 = qd[3] + t5;
+  const double t19 = c4 * t4 - s4 * t3;
+  const double t20 = c4 * t3 + s4 * t4;
+  const double t21 = t8 - qd[3] * t3;
+  const double t22 = c4 * t21 - qd[3] * s4 * t4;
+  const double t23 = c4 * qd[3] * t4 + s4 * t21;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t45 = qd[4] + t36;
-  const double t46 = c5 * t35 + s5 * t34;
-  const double t47 = c5 * t34 - s5 * t35;
-  const double t48 = qd[4] * t34 + t39;
-  const double t49 = t21 - qd[4] * t35;
-  const double t50 = c5 * t48 + s5 * t49;
-  const double t51 = 0.00288 * t46;
-  const double t52 = -0.00288 * t45;
-  const double t53 = t45 * t52 - t46 * t51;
-  const double t54 = t47 * t51 - 0.00288 * t40;
-  const double t55 = t47 * t52 - 0.00288 * t50;
-  const double t56 = 0.00024216 * t46;
-  const double t57 = -0.00064216 * t45;
+  const double t24 = qd[4] + t20;
+  const double t25 = c5 * t19 + s5 * t18;
+  const double t26 = c5 * t18 - s5 * t19;
+  const double t27 = qd[4] * t18 + t22;
+  const double t28 = t9 - qd[4] * t19;
+  const double t29 = c5 * t27 + s5 * t28;
+  const double t30 = c5 * t28 - s5 * t27;
+  const double t31 = -(0.00288 * (t24 * t24 + t25 * t25));
+  const double t32 = -(0.00288 * (t23 - t25 * t26));
+  const double t33 = -(0.00288 * (t24 * t26 + t29));
   // ---- link 6, forward, V.1-V.8 ----
-  const double t58 = 4e-05 * (qd[5] + t47);
-  const double t59 = 4e-05 * (c5 * t49 - s5 * t48);
+  const double t34 = qd[5] + t26;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t60 = 0.00024216 * t50 + 0.001243584 * t39 - 0.00288 * (c4 * t26 - s4 * t25 - t34 * t42) - t45 * t58 - t47 * t57;
-  const double t61 = 0.00288 * (t27 - t35 * t41 - t36 * t42) * s5 + t47 * t56 - (0.001243584 * t40 - 0.00288 * (c4 * t25 + s4 * t26 + t34 * t41)) * c5 - 0.00064216 * t40 - t46 * t58;
-  const double t62 = t45 * t56 + t46 * t57 + t59;
+  const double t35 = 0.00024216 * t29 + 0.00064216 * t24 * t26 + 0.001243584 * (t18 * t20 + t22) - 0.00288 * (c4 * t12 - s4 * t11) - 4e-05 * t24 * t34;
+  const double t36 = 0.00024216 * t25 * t26 + 0.001243584 * (2.3158869847151458 * t13 - t19 * t19 - t20 * t20) * s5 + 0.00288 * (0.4318 * (t18 * t19 - t23) + c4 * t11 + s4 * t12) * c5 - 0.00064216 * t23 - 4e-05 * t25 * t34;
+  const double t37 = 4e-05 * t30 - 4e-04 * t24 * t25;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t63 = c5 * t54 - s5 * t53;
-  const double t64 = 3e-04 * t39 + c5 * t60 - 0.4318 * t55 - s5 * t62 - t36 * t44;
-  const double t65 = 0.0016 * t21 + c5 * t62 + s5 * t60 + t36 * t43;
-  const double t66 = t35 * t44 - 0.4318 * t63 - t34 * t43 - t61;
+  const double t38 = c5 * t32 - s5 * t31;
+  const double t39 = 3e-04 * t22 + c5 * t35 - 0.0016 * t18 * t20 - 0.4318 * t33 - s5 * t37;
+  const double t40 = 0.0016 * t9 + 3e-04 * t19 * t20 + c5 * t37 + s5 * t35;
+  const double t41 = 0.0013 * t18 * t19 - 0.4318 * t38 - t36;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t67 = c4 * t63 + t15 * t28 - s4 * t55 - t17 * t29;
-  const double t68 = 0.025375 * t21 + c4 * t55 + s4 * t63 + t16 * t28 + t17 * t30 - 0.89133 * t20;
-  const double t69 = c5 * t53 + s5 * t54 + t15 * t30 + t16 * t29;
-  const double t70 = 0.0068208 * t21 + 0.3251198455 * t20 + c4 * t64 + s4 * t66 - 0.15005 * t69 - 0.89133 * t26 - t15 * t33 - t17 * t32;
-  const double t71 = 0.0047376 * t21 + 0.89133 * t25 + s4 * t64 + t17 * t31 - 0.0203 * t69 - 0.025375 * t27 - c4 * t66 - t16 * t33;
-  const double t72 = 0.0068208 * t20 + 0.0203 * t68 + 0.025375 * t26 + 0.15005 * t67 + t15 * t31 + t16 * t32 + t65 - 0.001030225 * t21;
-  h[0] = (0.03798072 * t5 + 0.1044 * t10 + c3 * t70 + t14 * t2 - 1.601861202 * t4 - qd[1] * t13 - s3 * t72) * s2 - (0.0070992 * t4 + 0.4318 * (t11 * t2 - t68) + 1.638935762 * (qd[1] * t1 + t5) + 3.79559 * t10 + t1 * t14 - c3 * t72 - qd[1] * t12 - s3 * t70) * c2;
-  h[1] = 0.4318 * (c3 * t69 + s3 * t67 - qd[1] * t11) + t1 * t13 - (0.04507992 * t1 - 1.638935762 * t2) * t1 - 0.023751 * t5 - 0.1044 * t9 - 0.6903913435 * t4 - 3.79559 * t8 - t12 * t2 - t71;
-  h[2] = -t71;
-  h[3] = t65;
-  h[4] = -t61;
-  h[5] = t59;
+  const double t42 = c4 * t38 - 0.025375 * t3 * t3 - s4 * t33 - t14 * t5;
+  const double t43 = c4 * t33 + s4 * t38 - 0.025375 * (t3 * t4 - t9) - 0.89133 * (t3 * t5 + t8);
+  const double t44 = c5 * t31 + s5 * t32 + t14 * t4 - 0.89133 * t3 * t3;
+  const double t45 = 0.0068208 * t9 + 0.3251198455 * t8 + c4 * t39 + s4 * t41 - 0.15005 * t44 - 0.89133 * t12 - t16 * t5 - t17 * t3;
+  const double t46 = 0.0047376 * t9 + 0.89133 * t11 + s4 * t39 + t15 * t5 - 0.0203 * t44 - 0.025375 * t13 - c4 * t41 - t17 * t4;
+  const double t47 = 0.0068208 * t8 + 0.0203 * t43 + 0.025375 * t12 + 0.15005 * t42 + t15 * t3 + t16 * t4 + t40 - 0.001030225 * t9;
+  h[0] = 0.023751 * qd[1] * qd[1] * s2 + 0.0283968 * qd[0] * qd[1] * s2 * s2 + 0.4318 * c2 * t43 + c2 * c3 * t47 + c2 * s3 * t45 + c3 * s2 * t45 - 0.0141984 * qd[0] * qd[1] - 0.6903913435 * c2 * qd[1] * qd[1] - 3.203722404 * c2 * qd[0] * qd[1] * s2 - s2 * s3 * t47;
+  h[1] = 0.03088152 * qd[0] * qd[0] * s2 * s2 + 0.4318 * (c3 * t44 + s3 * t42) - 0.03707456 * c2 * qd[0] * qd[0] * s2 - 0.03798072 * qd[0] * qd[0] - 0.04507992 * qd[1] * qd[1] - 0.1044 * t2 - 3.79559 * t1 - t46;
+  h[2] = -t46;
+  h[3] = t40;
+  h[4] = -t36;
+  h[5] = 4e-05 * t30;
 }
 
 // h(q, qd): Coriolis and centrifugal torques of the rigid bodies (no gravity, no friction), by the improved Newton-Euler at qdd = 0
-// ops: 202 mul, 136 add, 0 div, 4 sin, 4 cos
+// ops: 215 mul, 117 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_coriolis_centrifugal_f(const float q[6], const float qd[6], float h[6]) {
   (void)q;
   (void)qd;
@@ -123,91 +98,66 @@ extern "C" void puma560_coriolis_centrifugal_f(const float q[6], const float qd[
   const float s5 = std::sin(q[4]);
   const float c5 = std::cos(q[4]);
   // ---- link 2, forward, V.1-V.8 ----
-  const float t1 = qd[0] * s2;
-  const float t2 = c2 * qd[0];
-  const float t3 = qd[0] * qd[1];
-  const float t4 = c2 * t3;
-  const float t5 = -s2 * t3;
-  const float t6 = 0.4318f * t2;
-  const float t7 = 0.4318f * qd[1];
-  const float t8 = -t1 * t6;
-  const float t9 = -(qd[1] * t7 + t2 * t6);
-  const float t10 = t1 * t7 - 0.4318f * t5;
-  const float t11 = 0.1044f * qd[1];
-  const float t12 = 0.03798072f * t2 - 0.69039136f * qd[1] - 1.6018612f * t1;
-  const float t13 = 0.03798072f * t1 - 0.023751f * qd[1] - 3.2778716f * t2;
-  const float t14 = -(0.023751f * t2 + 0.69039136f * t1 + 1.5297575f * qd[1]);
+  const float t1 = -0.4318f * c2 * qd[0] * qd[0] * s2;
+  const float t2 = -(0.4318f * (c2 * c2 * qd[0] * qd[0] + qd[1] * qd[1]));
   // ---- link 3, forward, V.1-V.8 ----
-  const float t15 = qd[1] + qd[2];
-  const float t16 = c3 * t1 + s3 * t2;
-  const float t17 = c3 * t2 - s3 * t1;
-  const float t18 = qd[2] * t2 + t4;
-  const float t19 = t5 - qd[2] * t1;
-  const float t20 = c3 * t18 + s3 * t19;
-  const float t21 = c3 * t19 - s3 * t18;
-  const float t22 = 0.0203f * t15 - 0.15005f * t16;
-  const float t23 = 0.0203f * t17;
-  const float t24 = -0.15005f * t17;
-  const float t25 = 0.15005f * t21 + c3 * t9 - s3 * t8 - t15 * t22 - t17 * t23;
-  const float t26 = 0.0203f * t21 - t10 - t16 * t22 - t17 * t24;
-  const float t27 = t16 * t23 - 0.15005f * t20 - c3 * t8 - s3 * t9 - t15 * t24;
-  const float t28 = -0.025375f * t15;
-  const float t29 = 0.025375f * t17 - 0.89133f * t16;
-  const float t30 = -0.89133f * t15;
-  const float t31 = 0.0068208f * t17 + 0.32511985f * t16;
-  const float t32 = 0.0047376f * t17 - 0.35761985f * t15;
-  const float t33 = 0.0068208f * t16 - 0.001030225f * t17 - 0.0047376f * t15;
+  const float t3 = qd[1] + qd[2];
+  const float t4 = c2 * qd[0] * s3 + c3 * qd[0] * s2;
+  const float t5 = c2 * c3 * qd[0] - qd[0] * s2 * s3;
+  const float t6 = c2 * qd[0] * qd[1] + c2 * qd[0] * qd[2];
+  const float t7 = -(qd[0] * qd[1] * s2 + qd[0] * qd[2] * s2);
+  const float t8 = c3 * t6 + s3 * t7;
+  const float t9 = c3 * t7 - s3 * t6;
+  const float t10 = 0.0203f * t3 - 0.15005f * t4;
+  const float t11 = 0.15005f * t9 + c3 * t2 - 0.0203f * t5 * t5 - s3 * t1 - t10 * t3;
+  const float t12 = 0.0203f * t9 + 0.15005f * t5 * t5 - 0.8636f * qd[0] * qd[1] * s2 - t10 * t4;
+  const float t13 = 0.0203f * t4 * t5 + 0.15005f * (t3 * t5 - t8) - c3 * t1 - s3 * t2;
+  const float t14 = 0.025375f * t5 - 0.89133f * t4;
+  const float t15 = 0.0068208f * t5 + 0.32511985f * t4;
+  const float t16 = 0.0047376f * t5 - 0.35761985f * t3;
+  const float t17 = 0.0068208f * t4 - 0.001030225f * t5 - 0.0047376f * t3;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t34 = qd[3] + t17;
-  const float t35 = c4 * t16 - s4 * t15;
-  const float t36 = c4 * t15 + s4 * t16;
-  const float t37 = qd[3] * t16;
-  const float t38 = t20 - qd[3] * t15;
-  const float t39 = c4 * t38 - s4 * t37;
-  const float t40 = c4 * t37 + s4 * t38;
-  const float t41 = 0.4318f * t35;
-  const float t42 = 0.4318f * t36;
-  const float t43 = 3e-04f * t35;
-  const float t44 = 0.0016f * t34;
+  const float t18 = qd[3] + t5;
+  const float t19 = c4 * t4 - s4 * t3;
+  const float t20 = c4 * t3 + s4 * t4;
+  const float t21 = t8 - qd[3] * t3;
+  const float t22 = c4 * t21 - qd[3] * s4 * t4;
+  const float t23 = c4 * qd[3] * t4 + s4 * t21;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t45 = qd[4] + t36;
-  const float t46 = c5 * t35 + s5 * t34;
-  const float t47 = c5 * t34 - s5 * t35;
-  const float t48 = qd[4] * t34 + t39;
-  const float t49 = t21 - qd[4] * t35;
-  const float t50 = c5 * t48 + s5 * t49;
-  const float t51 = 0.00288f * t46;
-  const float t52 = -0.00288f * t45;
-  const float t53 = t45 * t52 - t46 * t51;
-  const float t54 = t47 * t51 - 0.00288f * t40;
-  const float t55 = t47 * t52 - 0.00288f * t50;
-  const float t56 = 0.00024216f * t46;
-  const float t57 = -0.00064216f * t45;
+  const float t24 = qd[4] + t20;
+  const float t25 = c5 * t19 + s5 * t18;
+  const float t26 = c5 * t18 - s5 * t19;
+  const float t27 = qd[4] * t18 + t22;
+  const float t28 = t9 - qd[4] * t19;
+  const float t29 = c5 * t27 + s5 * t28;
+  const float t30 = c5 * t28 - s5 * t27;
+  const float t31 = -(0.00288f * (t24 * t24 + t25 * t25));
+  const float t32 = -(0.00288f * (t23 - t25 * t26));
+  const float t33 = -(0.00288f * (t24 * t26 + t29));
   // ---- link 6, forward, V.1-V.8 ----
-  const float t58 = 4e-05f * (qd[5] + t47);
-  const float t59 = 4e-05f * (c5 * t49 - s5 * t48);
+  const float t34 = qd[5] + t26;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t60 = 0.00024216f * t50 + 0.001243584f * t39 - 0.00288f * (c4 * t26 - s4 * t25 - t34 * t42) - t45 * t58 - t47 * t57;
-  const float t61 = 0.00288f * (t27 - t35 * t41 - t36 * t42) * s5 + t47 * t56 - (0.001243584f * t40 - 0.00288f * (c4 * t25 + s4 * t26 + t34 * t41)) * c5 - 0.00064216f * t40 - t46 * t58;
-  const float t62 = t45 * t56 + t46 * t57 + t59;
+  const float t35 = 0.00024216f * t29 + 0.00064216f * t24 * t26 + 0.001243584f * (t18 * t20 + t22) - 0.00288f * (c4 * t12 - s4 * t11) - 4e-05f * t24 * t34;
+  const float t36 = 0.00024216f * t25 * t26 + 0.001243584f * (2.315887f * t13 - t19 * t19 - t20 * t20) * s5 + 0.00288f * (0.4318f * (t18 * t19 - t23) + c4 * t11 + s4 * t12) * c5 - 0.00064216f * t23 - 4e-05f * t25 * t34;
+  const float t37 = 4e-05f * t30 - 4e-04f * t24 * t25;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t63 = c5 * t54 - s5 * t53;
-  const float t64 = 3e-04f * t39 + c5 * t60 - 0.4318f * t55 - s5 * t62 - t36 * t44;
-  const float t65 = 0.0016f * t21 + c5 * t62 + s5 * t60 + t36 * t43;
-  const float t66 = t35 * t44 - 0.4318f * t63 - t34 * t43 - t61;
+  const float t38 = c5 * t32 - s5 * t31;
+  const float t39 = 3e-04f * t22 + c5 * t35 - 0.0016f * t18 * t20 - 0.4318f * t33 - s5 * t37;
+  const float t40 = 0.0016f * t9 + 3e-04f * t19 * t20 + c5 * t37 + s5 * t35;
+  const float t41 = 0.0013f * t18 * t19 - 0.4318f * t38 - t36;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t67 = c4 * t63 + t15 * t28 - s4 * t55 - t17 * t29;
-  const float t68 = 0.025375f * t21 + c4 * t55 + s4 * t63 + t16 * t28 + t17 * t30 - 0.89133f * t20;
-  const float t69 = c5 * t53 + s5 * t54 + t15 * t30 + t16 * t29;
-  const float t70 = 0.0068208f * t21 + 0.32511985f * t20 + c4 * t64 + s4 * t66 - 0.15005f * t69 - 0.89133f * t26 - t15 * t33 - t17 * t32;
-  const float t71 = 0.0047376f * t21 + 0.89133f * t25 + s4 * t64 + t17 * t31 - 0.0203f * t69 - 0.025375f * t27 - c4 * t66 - t16 * t33;
-  const float t72 = 0.0068208f * t20 + 0.0203f * t68 + 0.025375f * t26 + 0.15005f * t67 + t15 * t31 + t16 * t32 + t65 - 0.001030225f * t21;
-  h[0] = (0.03798072f * t5 + 0.1044f * t10 + c3 * t70 + t14 * t2 - 1.6018612f * t4 - qd[1] * t13 - s3 * t72) * s2 - (0.0070992f * t4 + 0.4318f * (t11 * t2 - t68) + 1.6389358f * (qd[1] * t1 + t5) + 3.79559f * t10 + t1 * t14 - c3 * t72 - qd[1] * t12 - s3 * t70) * c2;
-  h[1] = 0.4318f * (c3 * t69 + s3 * t67 - qd[1] * t11) + t1 * t13 - (0.04507992f * t1 - 1.6389358f * t2) * t1 - 0.023751f * t5 - 0.1044f * t9 - 0.69039136f * t4 - 3.79559f * t8 - t12 * t2 - t71;
-  h[2] = -t71;
-  h[3] = t65;
-  h[4] = -t61;
-  h[5] = t59;
+  const float t42 = c4 * t38 - 0.025375f * t3 * t3 - s4 * t33 - t14 * t5;
+  const float t43 = c4 * t33 + s4 * t38 - 0.025375f * (t3 * t4 - t9) - 0.89133f * (t3 * t5 + t8);
+  const float t44 = c5 * t31 + s5 * t32 + t14 * t4 - 0.89133f * t3 * t3;
+  const float t45 = 0.0068208f * t9 + 0.32511985f * t8 + c4 * t39 + s4 * t41 - 0.15005f * t44 - 0.89133f * t12 - t16 * t5 - t17 * t3;
+  const float t46 = 0.0047376f * t9 + 0.89133f * t11 + s4 * t39 + t15 * t5 - 0.0203f * t44 - 0.025375f * t13 - c4 * t41 - t17 * t4;
+  const float t47 = 0.0068208f * t8 + 0.0203f * t43 + 0.025375f * t12 + 0.15005f * t42 + t15 * t3 + t16 * t4 + t40 - 0.001030225f * t9;
+  h[0] = 0.023751f * qd[1] * qd[1] * s2 + 0.0283968f * qd[0] * qd[1] * s2 * s2 + 0.4318f * c2 * t43 + c2 * c3 * t47 + c2 * s3 * t45 + c3 * s2 * t45 - 0.0141984f * qd[0] * qd[1] - 0.69039136f * c2 * qd[1] * qd[1] - 3.2037225f * c2 * qd[0] * qd[1] * s2 - s2 * s3 * t47;
+  h[1] = 0.03088152f * qd[0] * qd[0] * s2 * s2 + 0.4318f * (c3 * t44 + s3 * t42) - 0.03707456f * c2 * qd[0] * qd[0] * s2 - 0.03798072f * qd[0] * qd[0] - 0.04507992f * qd[1] * qd[1] - 0.1044f * t2 - 3.79559f * t1 - t46;
+  h[2] = -t46;
+  h[3] = t40;
+  h[4] = -t36;
+  h[5] = 4e-05f * t30;
 }
 
 // g(q): the torques that hold the arm at rest, by the improved Newton-Euler
@@ -267,7 +217,7 @@ extern "C" void puma560_gravity_f(const float q[6], float g[6]) {
 }
 
 // C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the improved Newton-Euler on dual numbers
-// ops: 586 mul, 317 add, 0 div, 5 sin, 5 cos
+// ops: 571 mul, 312 add, 0 div, 5 sin, 5 cos
 extern "C" void puma560_coriolis_matrix(const double q[6], const double qd[6], double C[36]) {
   (void)q;
   (void)qd;
@@ -330,7 +280,7 @@ extern "C" void puma560_coriolis_matrix(const double q[6], const double qd[6], d
   const double t42 = -(c6 * t28 + s6 * t29);
   // ---- link 5, backward, V.9-V.11 ----
   const double t43 = 0.00012108 * t35 + 0.00032108 * (s4 * t31 * t5 + t28 * t32) + 0.000621792 * (s4 * t23 * t5 + t25 * t7 + t26) + 2e-05 * (c6 * t32 * t42 + s6 * t32 * t41 - s4 * t40 * t5) - 0.00144 * (c4 * t14 - s4 * t13);
-  const double t44 = (0.000621792 * (c4 * t23 * t5 + t24 * t7 - t27) + 0.00144 * (c4 * t13 + s4 * t14)) * c5 + 0.00012108 * (t29 * t32 + t30 * t31) - (0.001243584 * (c4 * t24 * t5 + s4 * t25 * t5) - 0.00144 * t15) * s5 - 0.00032108 * t27 - 2e-05 * (c6 * t32 * t41 + t30 * t40 - s6 * t32 * t42);
+  const double t44 = 0.00012108 * (t29 * t32 + t30 * t31) + 0.000621792 * (2.3158869847151458 * (c4 * t13 + s4 * t14) + c4 * t23 * t5 + t24 * t7 - t27) * c5 + 0.001243584 * (1.1579434923575729 * t15 - c4 * t24 * t5 - s4 * t25 * t5) * s5 - 0.00032108 * t27 - 2e-05 * (c6 * t32 * t41 + t30 * t40 - s6 * t32 * t42);
   const double t45 = 2e-05 * t36 - 2e-04 * (s4 * t29 * t5 + t28 * t30);
   // ---- link 4, backward, V.9-V.11 ----
   const double t46 = c5 * t38 - s5 * t37;
@@ -370,7 +320,7 @@ extern "C" void puma560_coriolis_matrix(const double q[6], const double qd[6], d
   const double t75 = -(2e-05 * (c4 * t40 - c6 * s4 * s5 * t42 - s4 * s5 * s6 * t41));
   const double t76 = 2e-05 * (c5 * s4 * t40 + s4 * s5 * s6 * t42 - c6 * s4 * s5 * t41);
   const double t77 = t73 + t75 - 0.00144 * (c4 * t58 - s4 * t57 - t64);
-  const double t78 = (0.001243584 * qd[1] * s3 + 0.00144 * t62) * s5 + 0.00144 * (c4 * t57 + s4 * t58 + t63) * c5 + t74 + t76;
+  const double t78 = 0.00144 * ((0.8636 * qd[1] * s3 + t62) * s5 + (c4 * t57 + s4 * t58 + t63) * c5) + t74 + t76;
   const double t79 = 2e-05 * t69 - 2e-04 * (c4 * t29 - c5 * s4 * t28);
   // ---- link 4, backward, V.9-V.11 ----
   const double t80 = c5 * t71 - s5 * t70;
@@ -389,7 +339,7 @@ extern "C" void puma560_coriolis_matrix(const double q[6], const double qd[6], d
   const double t91 = c3 * t86 + s3 * t84;
   // ---- link 5, backward, V.9-V.11 ----
   const double t92 = 0.00144 * (s4 * t56 + t64) + 5.8464e-05 * c4 * t4 + t73 + t75;
-  const double t93 = (0.00144 * (c4 * t56 + t63) - 5.8464e-05 * s4 * t4) * c5 + 0.00144 * s5 * t62 + t74 + t76;
+  const double t93 = t74 + t76 - 0.00144 * ((0.0406 * s4 * t4 - c4 * t56 - t63) * c5 - s5 * t62);
   // ---- link 4, backward, V.9-V.11 ----
   const double t94 = c5 * t92 + t65 - 0.4318 * t72 - s5 * t79;
   const double t95 = c5 * t79 + s5 * t92 + t66;
@@ -419,7 +369,7 @@ extern "C" void puma560_coriolis_matrix(const double q[6], const double qd[6], d
   const double t114 = s4 * t109 - 0.0203 * t107 - c4 * t110;
   const double t115 = 0.0203 * t112 + 0.15005 * t111 + t108;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t116 = 0.00044216 * t31 - 2e-05 * (c6 * c6 * t40 + s6 * s6 * t40);
+  const double t116 = 0.00044216 * t31 - 2e-05 * t40;
   // ---- link 4, backward, V.9-V.11 ----
   const double t117 = s5 * t116 - 0.00022 * c5 * t29;
   const double t118 = 0.00022 * s5 * t29 + 0.001243584 * t31 + c5 * t116;
@@ -441,7 +391,7 @@ extern "C" void puma560_coriolis_matrix(const double q[6], const double qd[6], d
   C[3] = (0.4318 * t112 + c3 * t115 + s3 * t113) * c2 + (c3 * t113 - s3 * t115) * s2;
   C[4] = (0.4318 * t120 + c3 * t123 + s3 * t121) * c2 + (c3 * t121 - s3 * t123) * s2;
   C[5] = (c3 * s5 * t124 + s3 * t126) * c2 + (c3 * t126 - s3 * s5 * t124) * s2;
-  C[6] = 0.07596144 * qd[0] * s2 * s2 + 0.4318 * (c3 * t52 + s3 * t50) - (0.02253996 * qd[0] * s2 - 0.819467881 * c2 * qd[0]) * s2 - (0.02253996 * s2 - 0.819467881 * c2) * qd[0] * s2 - 0.03798072 * qd[0] - 0.1044 * t2 - 1.676010322 * c2 * qd[0] * s2 - 3.79559 * t1 - t54;
+  C[6] = 0.03088152 * qd[0] * s2 * s2 + 0.4318 * (c3 * t52 + s3 * t50) - 0.03707456 * c2 * qd[0] * s2 - 0.03798072 * qd[0] - 0.1044 * t2 - 3.79559 * t1 - t54;
   C[7] = 0.4318 * t91 - t89;
   C[8] = 0.4318 * t91 - t98;
   C[9] = 0.4318 * (c3 * t107 + s3 * t111) - t114;
@@ -474,7 +424,7 @@ extern "C" void puma560_coriolis_matrix(const double q[6], const double qd[6], d
 }
 
 // C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the improved Newton-Euler on dual numbers
-// ops: 586 mul, 317 add, 0 div, 5 sin, 5 cos
+// ops: 571 mul, 312 add, 0 div, 5 sin, 5 cos
 extern "C" void puma560_coriolis_matrix_f(const float q[6], const float qd[6], float C[36]) {
   (void)q;
   (void)qd;
@@ -537,7 +487,7 @@ extern "C" void puma560_coriolis_matrix_f(const float q[6], const float qd[6], f
   const float t42 = -(c6 * t28 + s6 * t29);
   // ---- link 5, backward, V.9-V.11 ----
   const float t43 = 0.00012108f * t35 + 0.00032108f * (s4 * t31 * t5 + t28 * t32) + 0.000621792f * (s4 * t23 * t5 + t25 * t7 + t26) + 2e-05f * (c6 * t32 * t42 + s6 * t32 * t41 - s4 * t40 * t5) - 0.00144f * (c4 * t14 - s4 * t13);
-  const float t44 = (0.000621792f * (c4 * t23 * t5 + t24 * t7 - t27) + 0.00144f * (c4 * t13 + s4 * t14)) * c5 + 0.00012108f * (t29 * t32 + t30 * t31) - (0.001243584f * (c4 * t24 * t5 + s4 * t25 * t5) - 0.00144f * t15) * s5 - 0.00032108f * t27 - 2e-05f * (c6 * t32 * t41 + t30 * t40 - s6 * t32 * t42);
+  const float t44 = 0.00012108f * (t29 * t32 + t30 * t31) + 0.000621792f * (2.315887f * (c4 * t13 + s4 * t14) + c4 * t23 * t5 + t24 * t7 - t27) * c5 + 0.001243584f * (1.1579435f * t15 - c4 * t24 * t5 - s4 * t25 * t5) * s5 - 0.00032108f * t27 - 2e-05f * (c6 * t32 * t41 + t30 * t40 - s6 * t32 * t42);
   const float t45 = 2e-05f * t36 - 2e-04f * (s4 * t29 * t5 + t28 * t30);
   // ---- link 4, backward, V.9-V.11 ----
   const float t46 = c5 * t38 - s5 * t37;
@@ -577,7 +527,7 @@ extern "C" void puma560_coriolis_matrix_f(const float q[6], const float qd[6], f
   const float t75 = -(2e-05f * (c4 * t40 - c6 * s4 * s5 * t42 - s4 * s5 * s6 * t41));
   const float t76 = 2e-05f * (c5 * s4 * t40 + s4 * s5 * s6 * t42 - c6 * s4 * s5 * t41);
   const float t77 = t73 + t75 - 0.00144f * (c4 * t58 - s4 * t57 - t64);
-  const float t78 = (0.001243584f * qd[1] * s3 + 0.00144f * t62) * s5 + 0.00144f * (c4 * t57 + s4 * t58 + t63) * c5 + t74 + t76;
+  const float t78 = 0.00144f * ((0.8636f * qd[1] * s3 + t62) * s5 + (c4 * t57 + s4 * t58 + t63) * c5) + t74 + t76;
   const float t79 = 2e-05f * t69 - 2e-04f * (c4 * t29 - c5 * s4 * t28);
   // ---- link 4, backward, V.9-V.11 ----
   const float t80 = c5 * t71 - s5 * t70;
@@ -596,7 +546,7 @@ extern "C" void puma560_coriolis_matrix_f(const float q[6], const float qd[6], f
   const float t91 = c3 * t86 + s3 * t84;
   // ---- link 5, backward, V.9-V.11 ----
   const float t92 = 0.00144f * (s4 * t56 + t64) + 5.8464e-05f * c4 * t4 + t73 + t75;
-  const float t93 = (0.00144f * (c4 * t56 + t63) - 5.8464e-05f * s4 * t4) * c5 + 0.00144f * s5 * t62 + t74 + t76;
+  const float t93 = t74 + t76 - 0.00144f * ((0.0406f * s4 * t4 - c4 * t56 - t63) * c5 - s5 * t62);
   // ---- link 4, backward, V.9-V.11 ----
   const float t94 = c5 * t92 + t65 - 0.4318f * t72 - s5 * t79;
   const float t95 = c5 * t79 + s5 * t92 + t66;
@@ -626,7 +576,7 @@ extern "C" void puma560_coriolis_matrix_f(const float q[6], const float qd[6], f
   const float t114 = s4 * t109 - 0.0203f * t107 - c4 * t110;
   const float t115 = 0.0203f * t112 + 0.15005f * t111 + t108;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t116 = 0.00044216f * t31 - 2e-05f * (c6 * c6 * t40 + s6 * s6 * t40);
+  const float t116 = 0.00044216f * t31 - 2e-05f * t40;
   // ---- link 4, backward, V.9-V.11 ----
   const float t117 = s5 * t116 - 0.00022f * c5 * t29;
   const float t118 = 0.00022f * s5 * t29 + 0.001243584f * t31 + c5 * t116;
@@ -648,7 +598,7 @@ extern "C" void puma560_coriolis_matrix_f(const float q[6], const float qd[6], f
   C[3] = (0.4318f * t112 + c3 * t115 + s3 * t113) * c2 + (c3 * t113 - s3 * t115) * s2;
   C[4] = (0.4318f * t120 + c3 * t123 + s3 * t121) * c2 + (c3 * t121 - s3 * t123) * s2;
   C[5] = (c3 * s5 * t124 + s3 * t126) * c2 + (c3 * t126 - s3 * s5 * t124) * s2;
-  C[6] = 0.07596144f * qd[0] * s2 * s2 + 0.4318f * (c3 * t52 + s3 * t50) - (0.02253996f * qd[0] * s2 - 0.8194679f * c2 * qd[0]) * s2 - (0.02253996f * s2 - 0.8194679f * c2) * qd[0] * s2 - 0.03798072f * qd[0] - 0.1044f * t2 - 1.6760104f * c2 * qd[0] * s2 - 3.79559f * t1 - t54;
+  C[6] = 0.03088152f * qd[0] * s2 * s2 + 0.4318f * (c3 * t52 + s3 * t50) - 0.03707456f * c2 * qd[0] * s2 - 0.03798072f * qd[0] - 0.1044f * t2 - 3.79559f * t1 - t54;
   C[7] = 0.4318f * t91 - t89;
   C[8] = 0.4318f * t91 - t98;
   C[9] = 0.4318f * (c3 * t107 + s3 * t111) - t114;

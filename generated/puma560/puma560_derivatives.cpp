@@ -2,14 +2,14 @@
 // source       robots/puma560.toml  sha256 666a3639d66545de7728b40633bd81d5542231265d709b15e3ea8589745e492b
 // formulation  derivatives of the inverse and forward dynamics: runtime/include/dyngen/inverse_dynamics_derivatives.hpp, forward_dynamics_derivatives.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          1042 mul, 792 add, 0 div, 5 sin, 5 cos
+// ops          1041 mul, 792 add, 0 div, 5 sin, 5 cos
 // regenerate   dyngen generate robots/puma560.toml
 #include "puma560_dynamics.h"
 
 #include <cmath>
 
 // d tau / dq and d tau / dqd, row-major, (i, j) = d tau_i / d x_j, friction included (viscous on the diagonal, Coulomb 0 away from qd = 0): the improved Newton-Euler on dual numbers
-// ops: 1042 mul, 792 add, 0 div, 5 sin, 5 cos
+// ops: 1041 mul, 792 add, 0 div, 5 sin, 5 cos
 extern "C" void puma560_inverse_dynamics_derivatives(const double q[6], const double qd[6], const double qdd[6], double dtau_dq[36], double dtau_dqd[36]) {
   (void)q;
   (void)qd;
@@ -380,7 +380,7 @@ extern "C" void puma560_inverse_dynamics_derivatives(const double q[6], const do
   const double t316 = 4e-05 * (c5 * t306 - s5 * t305);
   // ---- link 5, backward, V.9-V.11 ----
   const double t317 = 0.00024216 * t307 + 0.001243584 * t297 + c6 * t103 * t315 + s6 * t102 * t315 - 0.00288 * (c4 * t288 - s4 * t287 - t279 * t75 - t300 * t66) - t104 * t295 - t304 * t99 - t314 * t85;
-  const double t318 = 0.00288 * (t289 - t294 * t74 - t295 * t75 - t299 * t67 - t300 * t68) * s5 + s6 * t103 * t315 + t304 * t98 + t313 * t85 - (0.001243584 * t298 - 0.00288 * (c4 * t287 + s4 * t288 + t279 * t74 + t299 * t66)) * c5 - 0.00064216 * t298 - c6 * t102 * t315 - t104 * t303;
+  const double t318 = s6 * t103 * t315 + t304 * t98 + t313 * t85 - 0.00064216 * t298 - 0.00288 * ((0.4318 * t298 - c4 * t287 - s4 * t288 - t279 * t74 - t299 * t66) * c5 - (t289 - t294 * t74 - t295 * t75 - t299 * t67 - t300 * t68) * s5) - c6 * t102 * t315 - t104 * t303;
   const double t319 = t295 * t98 + t303 * t99 + t313 * t83 + t314 * t84 + t316;
   // ---- link 4, backward, V.9-V.11 ----
   const double t320 = c5 * t311 - s5 * t310;
@@ -573,7 +573,7 @@ extern "C" void puma560_inverse_dynamics_derivatives(const double q[6], const do
   dtau_dqd[3] = (0.4318 * t415 + c3 * t418 + s3 * t416) * c2 + (c3 * t416 - s3 * t418) * s2;
   dtau_dqd[4] = (0.4318 * t430 + c3 * t433 + s3 * t431) * c2 + (c3 * t431 - s3 * t433) * s2;
   dtau_dqd[5] = (c3 * t439 + s3 * t440) * c2 + (c3 * t440 - s3 * t439) * s2;
-  dtau_dqd[6] = 0.4318 * (c3 * t326 + s3 * t324 - s2 * t15) + s2 * t23 + t1 * t276 - (0.04507992 * s2 - 1.638935762 * c2) * t1 - 0.023751 * t270 - 0.1044 * t273 - 0.6903913435 * t269 - 3.79559 * t272 - c2 * t20 - t2 * t275 - t328;
+  dtau_dqd[6] = 0.4318 * (c3 * t326 + s3 * t324 - s2 * t15) + s2 * t23 + t1 * t276 - 0.023751 * t270 - 0.1044 * t273 - 0.6903913435 * t269 - 1.638935762 * (0.027505605189180073 * s2 - c2) * t1 - 3.79559 * t272 - c2 * t20 - t2 * t275 - t328;
   dtau_dqd[7] = 0.1044 * t330 + 0.4318 * t388 + 9.496868641825 - 0.8636 * t17 - t386;
   dtau_dqd[8] = 0.4318 * t388 - t395;
   dtau_dqd[9] = 0.4318 * (c3 * t410 + s3 * t414) - t417;
@@ -606,7 +606,7 @@ extern "C" void puma560_inverse_dynamics_derivatives(const double q[6], const do
 }
 
 // d tau / dq and d tau / dqd, row-major, (i, j) = d tau_i / d x_j, friction included (viscous on the diagonal, Coulomb 0 away from qd = 0): the improved Newton-Euler on dual numbers
-// ops: 1042 mul, 792 add, 0 div, 5 sin, 5 cos
+// ops: 1041 mul, 792 add, 0 div, 5 sin, 5 cos
 extern "C" void puma560_inverse_dynamics_derivatives_f(const float q[6], const float qd[6], const float qdd[6], float dtau_dq[36], float dtau_dqd[36]) {
   (void)q;
   (void)qd;
@@ -977,7 +977,7 @@ extern "C" void puma560_inverse_dynamics_derivatives_f(const float q[6], const f
   const float t316 = 4e-05f * (c5 * t306 - s5 * t305);
   // ---- link 5, backward, V.9-V.11 ----
   const float t317 = 0.00024216f * t307 + 0.001243584f * t297 + c6 * t103 * t315 + s6 * t102 * t315 - 0.00288f * (c4 * t288 - s4 * t287 - t279 * t75 - t300 * t66) - t104 * t295 - t304 * t99 - t314 * t85;
-  const float t318 = 0.00288f * (t289 - t294 * t74 - t295 * t75 - t299 * t67 - t300 * t68) * s5 + s6 * t103 * t315 + t304 * t98 + t313 * t85 - (0.001243584f * t298 - 0.00288f * (c4 * t287 + s4 * t288 + t279 * t74 + t299 * t66)) * c5 - 0.00064216f * t298 - c6 * t102 * t315 - t104 * t303;
+  const float t318 = s6 * t103 * t315 + t304 * t98 + t313 * t85 - 0.00064216f * t298 - 0.00288f * ((0.4318f * t298 - c4 * t287 - s4 * t288 - t279 * t74 - t299 * t66) * c5 - (t289 - t294 * t74 - t295 * t75 - t299 * t67 - t300 * t68) * s5) - c6 * t102 * t315 - t104 * t303;
   const float t319 = t295 * t98 + t303 * t99 + t313 * t83 + t314 * t84 + t316;
   // ---- link 4, backward, V.9-V.11 ----
   const float t320 = c5 * t311 - s5 * t310;
@@ -1170,7 +1170,7 @@ extern "C" void puma560_inverse_dynamics_derivatives_f(const float q[6], const f
   dtau_dqd[3] = (0.4318f * t415 + c3 * t418 + s3 * t416) * c2 + (c3 * t416 - s3 * t418) * s2;
   dtau_dqd[4] = (0.4318f * t430 + c3 * t433 + s3 * t431) * c2 + (c3 * t431 - s3 * t433) * s2;
   dtau_dqd[5] = (c3 * t439 + s3 * t440) * c2 + (c3 * t440 - s3 * t439) * s2;
-  dtau_dqd[6] = 0.4318f * (c3 * t326 + s3 * t324 - s2 * t15) + s2 * t23 + t1 * t276 - (0.04507992f * s2 - 1.6389358f * c2) * t1 - 0.023751f * t270 - 0.1044f * t273 - 0.69039136f * t269 - 3.79559f * t272 - c2 * t20 - t2 * t275 - t328;
+  dtau_dqd[6] = 0.4318f * (c3 * t326 + s3 * t324 - s2 * t15) + s2 * t23 + t1 * t276 - 0.023751f * t270 - 0.1044f * t273 - 0.69039136f * t269 - 1.6389358f * (0.027505605f * s2 - c2) * t1 - 3.79559f * t272 - c2 * t20 - t2 * t275 - t328;
   dtau_dqd[7] = 0.1044f * t330 + 0.4318f * t388 + 9.496869f - 0.8636f * t17 - t386;
   dtau_dqd[8] = 0.4318f * t388 - t395;
   dtau_dqd[9] = 0.4318f * (c3 * t410 + s3 * t414) - t417;
@@ -1203,7 +1203,7 @@ extern "C" void puma560_inverse_dynamics_derivatives_f(const float q[6], const f
 }
 
 // d qdd / dq, d qdd / dqd, d qdd / dtau = D^-1, row-major, at qdd = FD(q, qd, tau); returns 0, or the 1-based index of the first pivot of D that is not positive and finite
-// ops: 1798 mul, 1403 add, 6 div, 5 sin, 5 cos
+// ops: 1790 mul, 1403 add, 6 div, 5 sin, 5 cos
 extern "C" int puma560_forward_dynamics_derivatives(const double q[6], const double qd[6], const double tau[6], double dqdd_dq[36], double dqdd_dqd[36], double dqdd_dtau[36]) {
   (void)q;
   (void)qd;
@@ -1353,7 +1353,7 @@ extern "C" int puma560_forward_dynamics_derivatives(const double q[6], const dou
   const double t121 = c6 * t119 + s6 * t118;
   const double t122 = s6 * t119 - c6 * t118;
   const double t123 = 0.00024216 * t100 + 0.001243584 * t80 + t121 - 0.00288 * (c4 * t53 + t84 - s4 * t52) - t114;
-  const double t124 = 0.00288 * (t55 + t85) * s5 + t113 + t122 - (0.001243584 * t81 - 0.00288 * (c4 * t52 + s4 * t53 + t86)) * c5 - 0.00064216 * t81;
+  const double t124 = t113 + t122 - 0.00064216 * t81 - 0.00288 * ((0.4318 * t81 - c4 * t52 - s4 * t53 - t86) * c5 - (t55 + t85) * s5);
   const double t125 = t112 + t120;
   // ---- link 4, backward, V.9-V.11 ----
   const double t126 = -s5 * t104;
@@ -1428,7 +1428,7 @@ extern "C" int puma560_forward_dynamics_derivatives(const double q[6], const dou
   const double t189 = (0.4318 * t160 - 0.6903913435 - t182) * s2 - (0.023751 + t183) * c2;
   const double t190 = 0.795057323 + t176 - 2.0 * t188;
   // ---- link 1, composite body, column of D ----
-  const double t191 = 2e-09 * ((5e+08 * (c3 * t180 - s3 * t184) - 800930601.0) * s2 + 5e+08 * c2 * t187) * s2 + 3.937572254267 + 4e-09 * ((2.5e+08 * ((c3 * t177 - t179) * c3 + (s3 * t174 + t181) * s3) - 5e+08 * t188 - 819467881.0) * c2 + 2.5e+08 * s2 * t187) * c2;
+  const double t191 = (((c3 * t177 - t179) * c3 + (s3 * t174 + t181) * s3 - 2.0 * t188 - 3.277871524) * c2 + s2 * t187) * c2 + 3.937572254267 - ((1.601861202 + s3 * t184 - c3 * t180) * s2 - c2 * t187) * s2;
   const double t192 = 1.0 / t191;
   const double t193 = t189 * t192;
   const double t194 = t186 * t192;
@@ -1772,7 +1772,7 @@ extern "C" int puma560_forward_dynamics_derivatives(const double q[6], const dou
   const double t488 = 4e-05 * (c5 * t478 - s5 * t477);
   // ---- link 5, backward, V.9-V.11 ----
   const double t489 = 0.00024216 * t479 + 0.001243584 * t469 + c6 * t116 * t487 + s6 * t115 * t487 - 0.00288 * (c4 * t460 - s4 * t459 - t451 * t83 - t472 * t74) - t110 * t476 - t117 * t467 - t486 * t95;
-  const double t490 = 0.00288 * (t461 - t466 * t82 - t467 * t83 - t471 * t75 - t472 * t76) * s5 + s6 * t116 * t487 + t109 * t476 + t485 * t95 - (0.001243584 * t470 - 0.00288 * (c4 * t459 + s4 * t460 + t451 * t82 + t471 * t74)) * c5 - 0.00064216 * t470 - c6 * t115 * t487 - t117 * t475;
+  const double t490 = s6 * t116 * t487 + t109 * t476 + t485 * t95 - 0.00064216 * t470 - 0.00288 * ((0.4318 * t470 - c4 * t459 - s4 * t460 - t451 * t82 - t471 * t74) * c5 - (t461 - t466 * t82 - t467 * t83 - t471 * t75 - t472 * t76) * s5) - c6 * t115 * t487 - t117 * t475;
   const double t491 = t109 * t467 + t110 * t475 + t485 * t93 + t486 * t94 + t488;
   // ---- link 4, backward, V.9-V.11 ----
   const double t492 = c5 * t483 - s5 * t482;
@@ -1787,7 +1787,7 @@ extern "C" int puma560_forward_dynamics_derivatives(const double q[6], const dou
   const double t500 = 0.0047376 * t455 + 0.89133 * t459 + s4 * t493 + t33 * t463 + t451 * t65 - 0.0203 * t498 - 0.025375 * t461 - c4 * t495 - t32 * t465 - t450 * t69;
   const double t501 = 0.0068208 * t454 + 0.0203 * t497 + 0.025375 * t460 + 0.15005 * t496 + t31 * t463 + t32 * t464 + t450 * t66 + t494 - 0.001030225 * t455;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t502 = 0.4318 * (c3 * t498 + s3 * t496 - s2 * t16) + s2 * t25 + t1 * t448 - (0.04507992 * s2 - 1.638935762 * c2) * t1 - 0.023751 * t442 - 0.1044 * t445 - 0.6903913435 * t441 - 3.79559 * t444 - c2 * t22 - t2 * t447 - t500;
+  const double t502 = 0.4318 * (c3 * t498 + s3 * t496 - s2 * t16) + s2 * t25 + t1 * t448 - 0.023751 * t442 - 0.1044 * t445 - 0.6903913435 * t441 - 1.638935762 * (0.027505605189180073 * s2 - c2) * t1 - 3.79559 * t444 - c2 * t22 - t2 * t447 - t500;
   // ---- link 1, backward, V.9-V.11 ----
   const double t503 = (0.03798072 * t442 + 0.1044 * t446 + c2 * t26 + c3 * t499 + t2 * t449 - 1.601861202 * t441 - qd[1] * t448 - s3 * t501) * s2 + 5.8018217679508 - (0.0070992 * t441 + 0.4318 * (c2 * t18 + s2 * t17 - t497) + 1.638935762 * t442 + 3.79559 * t446 + s2 * t26 + t1 * t449 - c3 * t501 - qd[1] * t447 - s3 * t499) * c2;
   // ---- link 2, forward, V.1-V.8 ----
@@ -2117,7 +2117,7 @@ extern "C" int puma560_forward_dynamics_derivatives(const double q[6], const dou
 }
 
 // d qdd / dq, d qdd / dqd, d qdd / dtau = D^-1, row-major, at qdd = FD(q, qd, tau); returns 0, or the 1-based index of the first pivot of D that is not positive and finite
-// ops: 1798 mul, 1403 add, 6 div, 5 sin, 5 cos
+// ops: 1790 mul, 1403 add, 6 div, 5 sin, 5 cos
 extern "C" int puma560_forward_dynamics_derivatives_f(const float q[6], const float qd[6], const float tau[6], float dqdd_dq[36], float dqdd_dqd[36], float dqdd_dtau[36]) {
   (void)q;
   (void)qd;
@@ -2267,7 +2267,7 @@ extern "C" int puma560_forward_dynamics_derivatives_f(const float q[6], const fl
   const float t121 = c6 * t119 + s6 * t118;
   const float t122 = s6 * t119 - c6 * t118;
   const float t123 = 0.00024216f * t100 + 0.001243584f * t80 + t121 - 0.00288f * (c4 * t53 + t84 - s4 * t52) - t114;
-  const float t124 = 0.00288f * (t55 + t85) * s5 + t113 + t122 - (0.001243584f * t81 - 0.00288f * (c4 * t52 + s4 * t53 + t86)) * c5 - 0.00064216f * t81;
+  const float t124 = t113 + t122 - 0.00064216f * t81 - 0.00288f * ((0.4318f * t81 - c4 * t52 - s4 * t53 - t86) * c5 - (t55 + t85) * s5);
   const float t125 = t112 + t120;
   // ---- link 4, backward, V.9-V.11 ----
   const float t126 = -s5 * t104;
@@ -2342,7 +2342,7 @@ extern "C" int puma560_forward_dynamics_derivatives_f(const float q[6], const fl
   const float t189 = (0.4318f * t160 - 0.69039136f - t182) * s2 - (0.023751f + t183) * c2;
   const float t190 = 0.7950573f + t176 - 2.0f * t188;
   // ---- link 1, composite body, column of D ----
-  const float t191 = 2e-09f * ((5e+08f * (c3 * t180 - s3 * t184) - 800930624.0f) * s2 + 5e+08f * c2 * t187) * s2 + 3.9375722f + 4e-09f * ((2.5e+08f * ((c3 * t177 - t179) * c3 + (s3 * t174 + t181) * s3) - 5e+08f * t188 - 819467904.0f) * c2 + 2.5e+08f * s2 * t187) * c2;
+  const float t191 = (((c3 * t177 - t179) * c3 + (s3 * t174 + t181) * s3 - 2.0f * t188 - 3.2778716f) * c2 + s2 * t187) * c2 + 3.9375722f - ((1.6018612f + s3 * t184 - c3 * t180) * s2 - c2 * t187) * s2;
   const float t192 = 1.0f / t191;
   const float t193 = t189 * t192;
   const float t194 = t186 * t192;
@@ -2686,7 +2686,7 @@ extern "C" int puma560_forward_dynamics_derivatives_f(const float q[6], const fl
   const float t488 = 4e-05f * (c5 * t478 - s5 * t477);
   // ---- link 5, backward, V.9-V.11 ----
   const float t489 = 0.00024216f * t479 + 0.001243584f * t469 + c6 * t116 * t487 + s6 * t115 * t487 - 0.00288f * (c4 * t460 - s4 * t459 - t451 * t83 - t472 * t74) - t110 * t476 - t117 * t467 - t486 * t95;
-  const float t490 = 0.00288f * (t461 - t466 * t82 - t467 * t83 - t471 * t75 - t472 * t76) * s5 + s6 * t116 * t487 + t109 * t476 + t485 * t95 - (0.001243584f * t470 - 0.00288f * (c4 * t459 + s4 * t460 + t451 * t82 + t471 * t74)) * c5 - 0.00064216f * t470 - c6 * t115 * t487 - t117 * t475;
+  const float t490 = s6 * t116 * t487 + t109 * t476 + t485 * t95 - 0.00064216f * t470 - 0.00288f * ((0.4318f * t470 - c4 * t459 - s4 * t460 - t451 * t82 - t471 * t74) * c5 - (t461 - t466 * t82 - t467 * t83 - t471 * t75 - t472 * t76) * s5) - c6 * t115 * t487 - t117 * t475;
   const float t491 = t109 * t467 + t110 * t475 + t485 * t93 + t486 * t94 + t488;
   // ---- link 4, backward, V.9-V.11 ----
   const float t492 = c5 * t483 - s5 * t482;
@@ -2701,7 +2701,7 @@ extern "C" int puma560_forward_dynamics_derivatives_f(const float q[6], const fl
   const float t500 = 0.0047376f * t455 + 0.89133f * t459 + s4 * t493 + t33 * t463 + t451 * t65 - 0.0203f * t498 - 0.025375f * t461 - c4 * t495 - t32 * t465 - t450 * t69;
   const float t501 = 0.0068208f * t454 + 0.0203f * t497 + 0.025375f * t460 + 0.15005f * t496 + t31 * t463 + t32 * t464 + t450 * t66 + t494 - 0.001030225f * t455;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t502 = 0.4318f * (c3 * t498 + s3 * t496 - s2 * t16) + s2 * t25 + t1 * t448 - (0.04507992f * s2 - 1.6389358f * c2) * t1 - 0.023751f * t442 - 0.1044f * t445 - 0.69039136f * t441 - 3.79559f * t444 - c2 * t22 - t2 * t447 - t500;
+  const float t502 = 0.4318f * (c3 * t498 + s3 * t496 - s2 * t16) + s2 * t25 + t1 * t448 - 0.023751f * t442 - 0.1044f * t445 - 0.69039136f * t441 - 1.6389358f * (0.027505605f * s2 - c2) * t1 - 3.79559f * t444 - c2 * t22 - t2 * t447 - t500;
   // ---- link 1, backward, V.9-V.11 ----
   const float t503 = (0.03798072f * t442 + 0.1044f * t446 + c2 * t26 + c3 * t499 + t2 * t449 - 1.6018612f * t441 - qd[1] * t448 - s3 * t501) * s2 + 5.8018217f - (0.0070992f * t441 + 0.4318f * (c2 * t18 + s2 * t17 - t497) + 1.6389358f * t442 + 3.79559f * t446 + s2 * t26 + t1 * t449 - c3 * t501 - qd[1] * t447 - s3 * t499) * c2;
   // ---- link 2, forward, V.1-V.8 ----

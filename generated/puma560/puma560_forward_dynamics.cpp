@@ -2,14 +2,14 @@
 // source       robots/puma560.toml  sha256 666a3639d66545de7728b40633bd81d5542231265d709b15e3ea8589745e492b
 // formulation  forward dynamics: runtime/include/dyngen/forward_dynamics.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          417 mul, 294 add, 6 div, 4 sin, 4 cos
+// ops          408 mul, 293 add, 6 div, 4 sin, 4 cos
 // regenerate   dyngen generate robots/puma560.toml
 #include "puma560_dynamics.h"
 
 #include <cmath>
 
 // qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3)
-// ops: 417 mul, 294 add, 6 div, 4 sin, 4 cos
+// ops: 408 mul, 293 add, 6 div, 4 sin, 4 cos
 extern "C" int puma560_forward_dynamics(const double q[6], const double qd[6], const double tau[6], double qdd[6]) {
   (void)q;
   (void)qd;
@@ -94,7 +94,7 @@ extern "C" int puma560_forward_dynamics(const double q[6], const double qd[6], c
   const double t59 = 4e-05 * (c5 * t49 - s5 * t48);
   // ---- link 5, backward, V.9-V.11 ----
   const double t60 = 0.00024216 * t50 + 0.001243584 * t39 - 0.00288 * (c4 * t26 - s4 * t25 - t34 * t42) - t45 * t58 - t47 * t57;
-  const double t61 = 0.00288 * (t27 - t35 * t41 - t36 * t42) * s5 + t47 * t56 - (0.001243584 * t40 - 0.00288 * (c4 * t25 + s4 * t26 + t34 * t41)) * c5 - 0.00064216 * t40 - t46 * t58;
+  const double t61 = t47 * t56 - 0.00064216 * t40 - 0.00288 * ((0.4318 * t40 - c4 * t25 - s4 * t26 - t34 * t41) * c5 - (t27 - t35 * t41 - t36 * t42) * s5) - t46 * t58;
   const double t62 = t45 * t56 + t46 * t57 + t59;
   // ---- link 4, backward, V.9-V.11 ----
   const double t63 = c5 * t54 - s5 * t53;
@@ -126,7 +126,7 @@ extern "C" int puma560_forward_dynamics(const double q[6], const double qd[6], c
   const double t86 = -(0.0203 * t78 + c4 * t81);
   const double t87 = (0.4318 * t83 + c3 * t84 + s3 * t85) * c2 + (c3 * t85 - s3 * t84) * s2;
   // ---- link 4, composite body, column of D ----
-  const double t88 = 0.00024216 * s5 * s5 + 0.0016 + 4e-05 * c5 * c5;
+  const double t88 = 0.00020216 * s5 * s5 + 0.00164;
   const double t89 = 0.00020216 * c5 * s5 - 0.4318 * t78;
   const double t90 = 0.00054216 - 0.00020216 * s5 * s5 - 2.0 * t80;
   const double t91 = t81 - t80;
@@ -165,7 +165,7 @@ extern "C" int puma560_forward_dynamics(const double q[6], const double qd[6], c
   const double t122 = (0.4318 * t93 - 0.6903913435 - t115) * s2 - (0.023751 + t116) * c2;
   const double t123 = 0.795057323 + t109 - 2.0 * t121;
   // ---- link 1, composite body, column of D ----
-  const double t124 = 2e-09 * ((5e+08 * (c3 * t113 - s3 * t117) - 800930601.0) * s2 + 5e+08 * c2 * t120) * s2 + 3.937572254267 + 4e-09 * ((2.5e+08 * ((c3 * t110 - t112) * c3 + (s3 * t107 + t114) * s3) - 5e+08 * t121 - 819467881.0) * c2 + 2.5e+08 * s2 * t120) * c2;
+  const double t124 = (((c3 * t110 - t112) * c3 + (s3 * t107 + t114) * s3 - 2.0 * t121 - 3.277871524) * c2 + s2 * t120) * c2 + 3.937572254267 - ((1.601861202 + s3 * t117 - c3 * t113) * s2 - c2 * t120) * s2;
   const double t125 = 1.0 / t124;
   const double t126 = t122 * t125;
   const double t127 = t119 * t125;
@@ -202,7 +202,7 @@ extern "C" int puma560_forward_dynamics(const double q[6], const double qd[6], c
   const double t158 = t156 * t157;
   const double t159 = 0.194104505668 - t130 * t77 - t139 * t140 - t147 * t148 - t153 * t154 - t157 * t158;
   const double t160 = (0.0070992 * t4 + 0.4318 * (t11 * t2 - t68) + 1.638935762 * (qd[1] * t1 + t5) + 3.79559 * t8 + t1 * t14 - c3 * t72 - qd[1] * t12 - s3 * t70) * c2 + tau[0] - (0.03798072 * t5 + 0.1044 * t8 + c3 * t70 + t14 * t2 - 1.601861202 * t4 - qd[1] * t13 - s3 * t72) * s2 - 5.8018217679508 * qd[0] - fc1;
-  const double t161 = (0.04507992 * t1 - 1.638935762 * t2) * t1 + 0.023751 * t5 + 0.1044 * t9 + 0.6903913435 * t4 + t12 * t2 + t71 + tau[1] - 0.4318 * (c3 * t69 + s3 * t67 - qd[1] * t11) - 3.79559 * t10 - 9.496868641825 * qd[1] - fc2 - t1 * t13 - t126 * t160;
+  const double t161 = 0.023751 * t5 + 0.1044 * t9 + 0.6903913435 * t4 + 1.638935762 * (0.027505605189180073 * t1 - t2) * t1 + t12 * t2 + t71 + tau[1] - 0.4318 * (c3 * t69 + s3 * t67 - qd[1] * t11) - 3.79559 * t10 - 9.496868641825 * qd[1] - fc2 - t1 * t13 - t126 * t160;
   const double t162 = t71 + tau[2] - 3.9804259903722 * qd[2] - fc3 - t127 * t160 - t134 * t161;
   const double t163 = tau[3] - 0.411645229697152 * qd[3] - fc4 - t128 * t160 - t136 * t161 - t144 * t162 - t65;
   const double t164 = t61 + tau[4] - 0.4272830209354 * qd[4] - fc5 - t129 * t160 - t138 * t161 - t146 * t162 - t152 * t163;
@@ -239,7 +239,7 @@ extern "C" int puma560_forward_dynamics(const double q[6], const double qd[6], c
 }
 
 // qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3)
-// ops: 417 mul, 294 add, 6 div, 4 sin, 4 cos
+// ops: 408 mul, 293 add, 6 div, 4 sin, 4 cos
 extern "C" int puma560_forward_dynamics_f(const float q[6], const float qd[6], const float tau[6], float qdd[6]) {
   (void)q;
   (void)qd;
@@ -324,7 +324,7 @@ extern "C" int puma560_forward_dynamics_f(const float q[6], const float qd[6], c
   const float t59 = 4e-05f * (c5 * t49 - s5 * t48);
   // ---- link 5, backward, V.9-V.11 ----
   const float t60 = 0.00024216f * t50 + 0.001243584f * t39 - 0.00288f * (c4 * t26 - s4 * t25 - t34 * t42) - t45 * t58 - t47 * t57;
-  const float t61 = 0.00288f * (t27 - t35 * t41 - t36 * t42) * s5 + t47 * t56 - (0.001243584f * t40 - 0.00288f * (c4 * t25 + s4 * t26 + t34 * t41)) * c5 - 0.00064216f * t40 - t46 * t58;
+  const float t61 = t47 * t56 - 0.00064216f * t40 - 0.00288f * ((0.4318f * t40 - c4 * t25 - s4 * t26 - t34 * t41) * c5 - (t27 - t35 * t41 - t36 * t42) * s5) - t46 * t58;
   const float t62 = t45 * t56 + t46 * t57 + t59;
   // ---- link 4, backward, V.9-V.11 ----
   const float t63 = c5 * t54 - s5 * t53;
@@ -356,7 +356,7 @@ extern "C" int puma560_forward_dynamics_f(const float q[6], const float qd[6], c
   const float t86 = -(0.0203f * t78 + c4 * t81);
   const float t87 = (0.4318f * t83 + c3 * t84 + s3 * t85) * c2 + (c3 * t85 - s3 * t84) * s2;
   // ---- link 4, composite body, column of D ----
-  const float t88 = 0.00024216f * s5 * s5 + 0.0016f + 4e-05f * c5 * c5;
+  const float t88 = 0.00020216f * s5 * s5 + 0.00164f;
   const float t89 = 0.00020216f * c5 * s5 - 0.4318f * t78;
   const float t90 = 0.00054216f - 0.00020216f * s5 * s5 - 2.0f * t80;
   const float t91 = t81 - t80;
@@ -395,7 +395,7 @@ extern "C" int puma560_forward_dynamics_f(const float q[6], const float qd[6], c
   const float t122 = (0.4318f * t93 - 0.69039136f - t115) * s2 - (0.023751f + t116) * c2;
   const float t123 = 0.7950573f + t109 - 2.0f * t121;
   // ---- link 1, composite body, column of D ----
-  const float t124 = 2e-09f * ((5e+08f * (c3 * t113 - s3 * t117) - 800930624.0f) * s2 + 5e+08f * c2 * t120) * s2 + 3.9375722f + 4e-09f * ((2.5e+08f * ((c3 * t110 - t112) * c3 + (s3 * t107 + t114) * s3) - 5e+08f * t121 - 819467904.0f) * c2 + 2.5e+08f * s2 * t120) * c2;
+  const float t124 = (((c3 * t110 - t112) * c3 + (s3 * t107 + t114) * s3 - 2.0f * t121 - 3.2778716f) * c2 + s2 * t120) * c2 + 3.9375722f - ((1.6018612f + s3 * t117 - c3 * t113) * s2 - c2 * t120) * s2;
   const float t125 = 1.0f / t124;
   const float t126 = t122 * t125;
   const float t127 = t119 * t125;
@@ -432,7 +432,7 @@ extern "C" int puma560_forward_dynamics_f(const float q[6], const float qd[6], c
   const float t158 = t156 * t157;
   const float t159 = 0.19410451f - t130 * t77 - t139 * t140 - t147 * t148 - t153 * t154 - t157 * t158;
   const float t160 = (0.0070992f * t4 + 0.4318f * (t11 * t2 - t68) + 1.6389358f * (qd[1] * t1 + t5) + 3.79559f * t8 + t1 * t14 - c3 * t72 - qd[1] * t12 - s3 * t70) * c2 + tau[0] - (0.03798072f * t5 + 0.1044f * t8 + c3 * t70 + t14 * t2 - 1.6018612f * t4 - qd[1] * t13 - s3 * t72) * s2 - 5.8018217f * qd[0] - fc1;
-  const float t161 = (0.04507992f * t1 - 1.6389358f * t2) * t1 + 0.023751f * t5 + 0.1044f * t9 + 0.69039136f * t4 + t12 * t2 + t71 + tau[1] - 0.4318f * (c3 * t69 + s3 * t67 - qd[1] * t11) - 3.79559f * t10 - 9.496869f * qd[1] - fc2 - t1 * t13 - t126 * t160;
+  const float t161 = 0.023751f * t5 + 0.1044f * t9 + 0.69039136f * t4 + 1.6389358f * (0.027505605f * t1 - t2) * t1 + t12 * t2 + t71 + tau[1] - 0.4318f * (c3 * t69 + s3 * t67 - qd[1] * t11) - 3.79559f * t10 - 9.496869f * qd[1] - fc2 - t1 * t13 - t126 * t160;
   const float t162 = t71 + tau[2] - 3.980426f * qd[2] - fc3 - t127 * t160 - t134 * t161;
   const float t163 = tau[3] - 0.41164523f * qd[3] - fc4 - t128 * t160 - t136 * t161 - t144 * t162 - t65;
   const float t164 = t61 + tau[4] - 0.42728302f * qd[4] - fc5 - t129 * t160 - t138 * t161 - t146 * t162 - t152 * t163;

@@ -2,14 +2,14 @@
 // source       robots/puma560.toml  sha256 666a3639d66545de7728b40633bd81d5542231265d709b15e3ea8589745e492b
 // formulation  improved Newton-Euler, link frames (paper section V): runtime/include/dyngen/improved_newton_euler.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          226 mul, 171 add, 0 div, 4 sin, 4 cos
+// ops          225 mul, 171 add, 0 div, 4 sin, 4 cos
 // regenerate   dyngen generate robots/puma560.toml
 #include "puma560_dynamics.h"
 
 #include <cmath>
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 226 mul, 171 add, 0 div, 4 sin, 4 cos
+// ops: 225 mul, 171 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_improved_newton_euler_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)q;
   (void)qd;
@@ -97,7 +97,7 @@ extern "C" void puma560_improved_newton_euler_tau(const double q[6], const doubl
   const double t62 = 4e-05 * (c5 * t51 + qdd[5] - s5 * t50);
   // ---- link 5, backward, V.9-V.11 ----
   const double t63 = 0.00024216 * t53 + 0.001243584 * t41 - 0.00288 * (c4 * t27 - s4 * t26 - t35 * t44) - t47 * t61 - t49 * t60;
-  const double t64 = 0.00288 * (t28 - t36 * t43 - t37 * t44) * s5 + t49 * t59 - (0.001243584 * t42 - 0.00288 * (c4 * t26 + s4 * t27 + t35 * t43)) * c5 - 0.00064216 * t52 - t48 * t61;
+  const double t64 = t49 * t59 - 0.00064216 * t52 - 0.00288 * ((0.4318 * t42 - c4 * t26 - s4 * t27 - t35 * t43) * c5 - (t28 - t36 * t43 - t37 * t44) * s5) - t48 * t61;
   const double t65 = t47 * t59 + t48 * t60 + t62;
   // ---- link 4, backward, V.9-V.11 ----
   const double t66 = c5 * t57 - s5 * t56;
@@ -112,7 +112,7 @@ extern "C" void puma560_improved_newton_euler_tau(const double q[6], const doubl
   const double t74 = 0.0047376 * t22 + 0.89133 * t26 + s4 * t67 + t17 * t32 - 0.0203 * t72 - 0.025375 * t28 - 0.3576198455 * t20 - c4 * t69 - t16 * t34;
   const double t75 = 0.0068208 * t21 + 0.0203 * t71 + 0.025375 * t27 + 0.15005 * t70 + t15 * t32 + t16 * t33 + t68 - 0.001030225 * t22 - 0.0047376 * t20;
   tau[0] = (0.03798072 * t5 + 0.1044 * t8 + c3 * t73 + t14 * t2 - 0.6903913435 * qdd[1] - 1.601861202 * t4 - qd[1] * t13 - s3 * t75) * s2 + 3.937572254267 * qdd[0] + 5.8018217679508 * qd[0] + fc1 - (0.0070992 * t4 + 0.023751 * qdd[1] + 0.4318 * (t11 * t2 - t71) + 1.638935762 * (qd[1] * t1 + t5) + 3.79559 * t8 + t1 * t14 - c3 * t75 - qd[1] * t12 - s3 * t73) * c2;
-  tau[1] = 0.4318 * (c3 * t72 + s3 * t70 - qd[1] * t11) + 2.433993085 * qdd[1] + 3.79559 * t10 + 9.496868641825 * qd[1] + fc2 + t1 * t13 - (0.04507992 * t1 - 1.638935762 * t2) * t1 - 0.023751 * t5 - 0.1044 * t9 - 0.6903913435 * t4 - t12 * t2 - t74;
+  tau[1] = 0.4318 * (c3 * t72 + s3 * t70 - qd[1] * t11) + 2.433993085 * qdd[1] + 3.79559 * t10 + 9.496868641825 * qd[1] + fc2 + t1 * t13 - 0.023751 * t5 - 0.1044 * t9 - 0.6903913435 * t4 - 1.638935762 * (0.027505605189180073 * t1 - t2) * t1 - t12 * t2 - t74;
   tau[2] = 0.576873331938 * qdd[2] + 3.9804259903722 * qd[2] + fc3 - t74;
   tau[3] = 0.19079062612368 * qdd[3] + 0.411645229697152 * qd[3] + fc4 + t68;
   tau[4] = 0.170706291657 * qdd[4] + 0.4272830209354 * qd[4] + fc5 - t64;
@@ -120,7 +120,7 @@ extern "C" void puma560_improved_newton_euler_tau(const double q[6], const doubl
 }
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 226 mul, 171 add, 0 div, 4 sin, 4 cos
+// ops: 225 mul, 171 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_improved_newton_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)q;
   (void)qd;
@@ -208,7 +208,7 @@ extern "C" void puma560_improved_newton_euler_tau_f(const float q[6], const floa
   const float t62 = 4e-05f * (c5 * t51 + qdd[5] - s5 * t50);
   // ---- link 5, backward, V.9-V.11 ----
   const float t63 = 0.00024216f * t53 + 0.001243584f * t41 - 0.00288f * (c4 * t27 - s4 * t26 - t35 * t44) - t47 * t61 - t49 * t60;
-  const float t64 = 0.00288f * (t28 - t36 * t43 - t37 * t44) * s5 + t49 * t59 - (0.001243584f * t42 - 0.00288f * (c4 * t26 + s4 * t27 + t35 * t43)) * c5 - 0.00064216f * t52 - t48 * t61;
+  const float t64 = t49 * t59 - 0.00064216f * t52 - 0.00288f * ((0.4318f * t42 - c4 * t26 - s4 * t27 - t35 * t43) * c5 - (t28 - t36 * t43 - t37 * t44) * s5) - t48 * t61;
   const float t65 = t47 * t59 + t48 * t60 + t62;
   // ---- link 4, backward, V.9-V.11 ----
   const float t66 = c5 * t57 - s5 * t56;
@@ -223,7 +223,7 @@ extern "C" void puma560_improved_newton_euler_tau_f(const float q[6], const floa
   const float t74 = 0.0047376f * t22 + 0.89133f * t26 + s4 * t67 + t17 * t32 - 0.0203f * t72 - 0.025375f * t28 - 0.35761985f * t20 - c4 * t69 - t16 * t34;
   const float t75 = 0.0068208f * t21 + 0.0203f * t71 + 0.025375f * t27 + 0.15005f * t70 + t15 * t32 + t16 * t33 + t68 - 0.001030225f * t22 - 0.0047376f * t20;
   tau[0] = (0.03798072f * t5 + 0.1044f * t8 + c3 * t73 + t14 * t2 - 0.69039136f * qdd[1] - 1.6018612f * t4 - qd[1] * t13 - s3 * t75) * s2 + 3.9375722f * qdd[0] + 5.8018217f * qd[0] + fc1 - (0.0070992f * t4 + 0.023751f * qdd[1] + 0.4318f * (t11 * t2 - t71) + 1.6389358f * (qd[1] * t1 + t5) + 3.79559f * t8 + t1 * t14 - c3 * t75 - qd[1] * t12 - s3 * t73) * c2;
-  tau[1] = 0.4318f * (c3 * t72 + s3 * t70 - qd[1] * t11) + 2.433993f * qdd[1] + 3.79559f * t10 + 9.496869f * qd[1] + fc2 + t1 * t13 - (0.04507992f * t1 - 1.6389358f * t2) * t1 - 0.023751f * t5 - 0.1044f * t9 - 0.69039136f * t4 - t12 * t2 - t74;
+  tau[1] = 0.4318f * (c3 * t72 + s3 * t70 - qd[1] * t11) + 2.433993f * qdd[1] + 3.79559f * t10 + 9.496869f * qd[1] + fc2 + t1 * t13 - 0.023751f * t5 - 0.1044f * t9 - 0.69039136f * t4 - 1.6389358f * (0.027505605f * t1 - t2) * t1 - t12 * t2 - t74;
   tau[2] = 0.5768733f * qdd[2] + 3.980426f * qd[2] + fc3 - t74;
   tau[3] = 0.19079062f * qdd[3] + 0.41164523f * qd[3] + fc4 + t68;
   tau[4] = 0.17070629f * qdd[4] + 0.42728302f * qd[4] + fc5 - t64;
@@ -231,7 +231,7 @@ extern "C" void puma560_improved_newton_euler_tau_f(const float q[6], const floa
 }
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 226 mul, 171 add, 0 div, 0 sin, 0 cos
+// ops: 225 mul, 171 add, 0 div, 0 sin, 0 cos
 extern "C" void puma560_improved_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)s;
   (void)c;
@@ -320,7 +320,7 @@ extern "C" void puma560_improved_newton_euler_tau_sc(const double s[6], const do
   const double t62 = 4e-05 * (c5 * t51 + qdd[5] - s5 * t50);
   // ---- link 5, backward, V.9-V.11 ----
   const double t63 = 0.00024216 * t53 + 0.001243584 * t41 - 0.00288 * (c4 * t27 - s4 * t26 - t35 * t44) - t47 * t61 - t49 * t60;
-  const double t64 = 0.00288 * (t28 - t36 * t43 - t37 * t44) * s5 + t49 * t59 - (0.001243584 * t42 - 0.00288 * (c4 * t26 + s4 * t27 + t35 * t43)) * c5 - 0.00064216 * t52 - t48 * t61;
+  const double t64 = t49 * t59 - 0.00064216 * t52 - 0.00288 * ((0.4318 * t42 - c4 * t26 - s4 * t27 - t35 * t43) * c5 - (t28 - t36 * t43 - t37 * t44) * s5) - t48 * t61;
   const double t65 = t47 * t59 + t48 * t60 + t62;
   // ---- link 4, backward, V.9-V.11 ----
   const double t66 = c5 * t57 - s5 * t56;
@@ -335,7 +335,7 @@ extern "C" void puma560_improved_newton_euler_tau_sc(const double s[6], const do
   const double t74 = 0.0047376 * t22 + 0.89133 * t26 + s4 * t67 + t17 * t32 - 0.0203 * t72 - 0.025375 * t28 - 0.3576198455 * t20 - c4 * t69 - t16 * t34;
   const double t75 = 0.0068208 * t21 + 0.0203 * t71 + 0.025375 * t27 + 0.15005 * t70 + t15 * t32 + t16 * t33 + t68 - 0.001030225 * t22 - 0.0047376 * t20;
   tau[0] = (0.03798072 * t5 + 0.1044 * t8 + c3 * t73 + t14 * t2 - 0.6903913435 * qdd[1] - 1.601861202 * t4 - qd[1] * t13 - s3 * t75) * s2 + 3.937572254267 * qdd[0] + 5.8018217679508 * qd[0] + fc1 - (0.0070992 * t4 + 0.023751 * qdd[1] + 0.4318 * (t11 * t2 - t71) + 1.638935762 * (qd[1] * t1 + t5) + 3.79559 * t8 + t1 * t14 - c3 * t75 - qd[1] * t12 - s3 * t73) * c2;
-  tau[1] = 0.4318 * (c3 * t72 + s3 * t70 - qd[1] * t11) + 2.433993085 * qdd[1] + 3.79559 * t10 + 9.496868641825 * qd[1] + fc2 + t1 * t13 - (0.04507992 * t1 - 1.638935762 * t2) * t1 - 0.023751 * t5 - 0.1044 * t9 - 0.6903913435 * t4 - t12 * t2 - t74;
+  tau[1] = 0.4318 * (c3 * t72 + s3 * t70 - qd[1] * t11) + 2.433993085 * qdd[1] + 3.79559 * t10 + 9.496868641825 * qd[1] + fc2 + t1 * t13 - 0.023751 * t5 - 0.1044 * t9 - 0.6903913435 * t4 - 1.638935762 * (0.027505605189180073 * t1 - t2) * t1 - t12 * t2 - t74;
   tau[2] = 0.576873331938 * qdd[2] + 3.9804259903722 * qd[2] + fc3 - t74;
   tau[3] = 0.19079062612368 * qdd[3] + 0.411645229697152 * qd[3] + fc4 + t68;
   tau[4] = 0.170706291657 * qdd[4] + 0.4272830209354 * qd[4] + fc5 - t64;
@@ -343,7 +343,7 @@ extern "C" void puma560_improved_newton_euler_tau_sc(const double s[6], const do
 }
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 226 mul, 171 add, 0 div, 0 sin, 0 cos
+// ops: 225 mul, 171 add, 0 div, 0 sin, 0 cos
 extern "C" void puma560_improved_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)s;
   (void)c;
@@ -432,7 +432,7 @@ extern "C" void puma560_improved_newton_euler_tau_sc_f(const float s[6], const f
   const float t62 = 4e-05f * (c5 * t51 + qdd[5] - s5 * t50);
   // ---- link 5, backward, V.9-V.11 ----
   const float t63 = 0.00024216f * t53 + 0.001243584f * t41 - 0.00288f * (c4 * t27 - s4 * t26 - t35 * t44) - t47 * t61 - t49 * t60;
-  const float t64 = 0.00288f * (t28 - t36 * t43 - t37 * t44) * s5 + t49 * t59 - (0.001243584f * t42 - 0.00288f * (c4 * t26 + s4 * t27 + t35 * t43)) * c5 - 0.00064216f * t52 - t48 * t61;
+  const float t64 = t49 * t59 - 0.00064216f * t52 - 0.00288f * ((0.4318f * t42 - c4 * t26 - s4 * t27 - t35 * t43) * c5 - (t28 - t36 * t43 - t37 * t44) * s5) - t48 * t61;
   const float t65 = t47 * t59 + t48 * t60 + t62;
   // ---- link 4, backward, V.9-V.11 ----
   const float t66 = c5 * t57 - s5 * t56;
@@ -447,7 +447,7 @@ extern "C" void puma560_improved_newton_euler_tau_sc_f(const float s[6], const f
   const float t74 = 0.0047376f * t22 + 0.89133f * t26 + s4 * t67 + t17 * t32 - 0.0203f * t72 - 0.025375f * t28 - 0.35761985f * t20 - c4 * t69 - t16 * t34;
   const float t75 = 0.0068208f * t21 + 0.0203f * t71 + 0.025375f * t27 + 0.15005f * t70 + t15 * t32 + t16 * t33 + t68 - 0.001030225f * t22 - 0.0047376f * t20;
   tau[0] = (0.03798072f * t5 + 0.1044f * t8 + c3 * t73 + t14 * t2 - 0.69039136f * qdd[1] - 1.6018612f * t4 - qd[1] * t13 - s3 * t75) * s2 + 3.9375722f * qdd[0] + 5.8018217f * qd[0] + fc1 - (0.0070992f * t4 + 0.023751f * qdd[1] + 0.4318f * (t11 * t2 - t71) + 1.6389358f * (qd[1] * t1 + t5) + 3.79559f * t8 + t1 * t14 - c3 * t75 - qd[1] * t12 - s3 * t73) * c2;
-  tau[1] = 0.4318f * (c3 * t72 + s3 * t70 - qd[1] * t11) + 2.433993f * qdd[1] + 3.79559f * t10 + 9.496869f * qd[1] + fc2 + t1 * t13 - (0.04507992f * t1 - 1.6389358f * t2) * t1 - 0.023751f * t5 - 0.1044f * t9 - 0.69039136f * t4 - t12 * t2 - t74;
+  tau[1] = 0.4318f * (c3 * t72 + s3 * t70 - qd[1] * t11) + 2.433993f * qdd[1] + 3.79559f * t10 + 9.496869f * qd[1] + fc2 + t1 * t13 - 0.023751f * t5 - 0.1044f * t9 - 0.69039136f * t4 - 1.6389358f * (0.027505605f * t1 - t2) * t1 - t12 * t2 - t74;
   tau[2] = 0.5768733f * qdd[2] + 3.980426f * qd[2] + fc3 - t74;
   tau[3] = 0.19079062f * qdd[3] + 0.41164523f * qd[3] + fc4 + t68;
   tau[4] = 0.17070629f * qdd[4] + 0.42728302f * qd[4] + fc5 - t64;

@@ -2,14 +2,14 @@
 // source       robots/puma560.toml  sha256 666a3639d66545de7728b40633bd81d5542231265d709b15e3ea8589745e492b
 // formulation  D(q) and D(q)^-1: runtime/include/dyngen/composite_rigid_body.hpp, inverse_inertia_matrix.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          116 mul, 75 add, 0 div, 4 sin, 4 cos
+// ops          108 mul, 74 add, 0 div, 4 sin, 4 cos
 // regenerate   dyngen generate robots/puma560.toml
 #include "puma560_dynamics.h"
 
 #include <cmath>
 
 // D(q), row-major, rotor inertias on the diagonal: the composite-rigid-body algorithm (Walker & Orin 1982, method 3) in link frames
-// ops: 116 mul, 75 add, 0 div, 4 sin, 4 cos
+// ops: 108 mul, 74 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_inertia_matrix(const double q[6], double D[36]) {
   (void)q;
   const double s2 = std::sin(q[1]);
@@ -39,7 +39,7 @@ extern "C" void puma560_inertia_matrix(const double q[6], double D[36]) {
   const double t15 = 0.4318 * (c3 * t6 + s3 * t10) - t14;
   const double t16 = (0.4318 * t11 + c3 * t12 + s3 * t13) * c2 + (c3 * t13 - s3 * t12) * s2;
   // ---- link 4, composite body, column of D ----
-  const double t17 = 0.00024216 * s5 * s5 + 0.0016 + 4e-05 * c5 * c5;
+  const double t17 = 0.00020216 * s5 * s5 + 0.00164;
   const double t18 = 0.00020216 * c5 * s5 - 0.4318 * t6;
   const double t19 = 0.00054216 - 0.00020216 * s5 * s5 - 2.0 * t8;
   const double t20 = t9 - t8;
@@ -76,7 +76,7 @@ extern "C" void puma560_inertia_matrix(const double q[6], double D[36]) {
   const double t49 = c3 * t46 + s3 * t42 - 0.0070992 - 0.4318 * (c3 * t32 + s3 * t31);
   const double t50 = -(0.4318 * t40 + 1.638935762);
   const double t51 = (0.4318 * t22 - 0.6903913435 - t44) * s2 - (0.023751 + t45) * c2;
-  D[0] = 2e-09 * ((5e+08 * (c3 * t42 - s3 * t46) - 800930601.0) * s2 + 5e+08 * c2 * t49) * s2 + 3.937572254267 + 4e-09 * ((2.5e+08 * ((c3 * t39 - t41) * c3 + (s3 * t36 + t43) * s3) - 5e+08 * t50 - 819467881.0) * c2 + 2.5e+08 * s2 * t49) * c2;
+  D[0] = (((c3 * t39 - t41) * c3 + (s3 * t36 + t43) * s3 - 2.0 * t50 - 3.277871524) * c2 + s2 * t49) * c2 + 3.937572254267 - ((1.601861202 + s3 * t46 - c3 * t42) * s2 - c2 * t49) * s2;
   D[1] = t51;
   D[2] = t48;
   D[3] = t30;
@@ -115,7 +115,7 @@ extern "C" void puma560_inertia_matrix(const double q[6], double D[36]) {
 }
 
 // D(q), row-major, rotor inertias on the diagonal: the composite-rigid-body algorithm (Walker & Orin 1982, method 3) in link frames
-// ops: 116 mul, 75 add, 0 div, 4 sin, 4 cos
+// ops: 108 mul, 74 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_inertia_matrix_f(const float q[6], float D[36]) {
   (void)q;
   const float s2 = std::sin(q[1]);
@@ -145,7 +145,7 @@ extern "C" void puma560_inertia_matrix_f(const float q[6], float D[36]) {
   const float t15 = 0.4318f * (c3 * t6 + s3 * t10) - t14;
   const float t16 = (0.4318f * t11 + c3 * t12 + s3 * t13) * c2 + (c3 * t13 - s3 * t12) * s2;
   // ---- link 4, composite body, column of D ----
-  const float t17 = 0.00024216f * s5 * s5 + 0.0016f + 4e-05f * c5 * c5;
+  const float t17 = 0.00020216f * s5 * s5 + 0.00164f;
   const float t18 = 0.00020216f * c5 * s5 - 0.4318f * t6;
   const float t19 = 0.00054216f - 0.00020216f * s5 * s5 - 2.0f * t8;
   const float t20 = t9 - t8;
@@ -182,7 +182,7 @@ extern "C" void puma560_inertia_matrix_f(const float q[6], float D[36]) {
   const float t49 = c3 * t46 + s3 * t42 - 0.0070992f - 0.4318f * (c3 * t32 + s3 * t31);
   const float t50 = -(0.4318f * t40 + 1.6389358f);
   const float t51 = (0.4318f * t22 - 0.69039136f - t44) * s2 - (0.023751f + t45) * c2;
-  D[0] = 2e-09f * ((5e+08f * (c3 * t42 - s3 * t46) - 800930624.0f) * s2 + 5e+08f * c2 * t49) * s2 + 3.9375722f + 4e-09f * ((2.5e+08f * ((c3 * t39 - t41) * c3 + (s3 * t36 + t43) * s3) - 5e+08f * t50 - 819467904.0f) * c2 + 2.5e+08f * s2 * t49) * c2;
+  D[0] = (((c3 * t39 - t41) * c3 + (s3 * t36 + t43) * s3 - 2.0f * t50 - 3.2778716f) * c2 + s2 * t49) * c2 + 3.9375722f - ((1.6018612f + s3 * t46 - c3 * t42) * s2 - c2 * t49) * s2;
   D[1] = t51;
   D[2] = t48;
   D[3] = t30;
@@ -221,7 +221,7 @@ extern "C" void puma560_inertia_matrix_f(const float q[6], float D[36]) {
 }
 
 // D(q)^-1, row-major: the composite-rigid-body D, D = L diag(d) L^T, L^-T diag(1/d) L^-1
-// ops: 271 mul, 163 add, 6 div, 4 sin, 4 cos
+// ops: 263 mul, 162 add, 6 div, 4 sin, 4 cos
 extern "C" void puma560_inverse_inertia_matrix(const double q[6], double Dinv[36]) {
   (void)q;
   const double s2 = std::sin(q[1]);
@@ -250,7 +250,7 @@ extern "C" void puma560_inverse_inertia_matrix(const double q[6], double Dinv[36
   const double t14 = -(0.0203 * t6 + c4 * t9);
   const double t15 = (0.4318 * t11 + c3 * t12 + s3 * t13) * c2 + (c3 * t13 - s3 * t12) * s2;
   // ---- link 4, composite body, column of D ----
-  const double t16 = 0.00024216 * s5 * s5 + 0.0016 + 4e-05 * c5 * c5;
+  const double t16 = 0.00020216 * s5 * s5 + 0.00164;
   const double t17 = 0.00020216 * c5 * s5 - 0.4318 * t6;
   const double t18 = 0.00054216 - 0.00020216 * s5 * s5 - 2.0 * t8;
   const double t19 = t9 - t8;
@@ -286,7 +286,7 @@ extern "C" void puma560_inverse_inertia_matrix(const double q[6], double Dinv[36
   const double t47 = -(0.4318 * t38 + 1.638935762);
   const double t48 = (0.4318 * t21 - 0.6903913435 - t42) * s2 - (0.023751 + t43) * c2;
   // ---- link 1, composite body, column of D ----
-  const double t49 = 2e-09 * ((5e+08 * (c3 * t40 - s3 * t44) - 800930601.0) * s2 + 5e+08 * c2 * t46) * s2 + 3.937572254267 + 4e-09 * ((2.5e+08 * ((c3 * t37 - t39) * c3 + (s3 * t34 + t41) * s3) - 5e+08 * t47 - 819467881.0) * c2 + 2.5e+08 * s2 * t46) * c2;
+  const double t49 = (((c3 * t37 - t39) * c3 + (s3 * t34 + t41) * s3 - 2.0 * t47 - 3.277871524) * c2 + s2 * t46) * c2 + 3.937572254267 - ((1.601861202 + s3 * t44 - c3 * t40) * s2 - c2 * t46) * s2;
   const double t50 = 1.0 / t49;
   const double t51 = t48 * t50;
   const double t52 = t45 * t50;
@@ -387,7 +387,7 @@ extern "C" void puma560_inverse_inertia_matrix(const double q[6], double Dinv[36
 }
 
 // D(q)^-1, row-major: the composite-rigid-body D, D = L diag(d) L^T, L^-T diag(1/d) L^-1
-// ops: 271 mul, 163 add, 6 div, 4 sin, 4 cos
+// ops: 263 mul, 162 add, 6 div, 4 sin, 4 cos
 extern "C" void puma560_inverse_inertia_matrix_f(const float q[6], float Dinv[36]) {
   (void)q;
   const float s2 = std::sin(q[1]);
@@ -416,7 +416,7 @@ extern "C" void puma560_inverse_inertia_matrix_f(const float q[6], float Dinv[36
   const float t14 = -(0.0203f * t6 + c4 * t9);
   const float t15 = (0.4318f * t11 + c3 * t12 + s3 * t13) * c2 + (c3 * t13 - s3 * t12) * s2;
   // ---- link 4, composite body, column of D ----
-  const float t16 = 0.00024216f * s5 * s5 + 0.0016f + 4e-05f * c5 * c5;
+  const float t16 = 0.00020216f * s5 * s5 + 0.00164f;
   const float t17 = 0.00020216f * c5 * s5 - 0.4318f * t6;
   const float t18 = 0.00054216f - 0.00020216f * s5 * s5 - 2.0f * t8;
   const float t19 = t9 - t8;
@@ -452,7 +452,7 @@ extern "C" void puma560_inverse_inertia_matrix_f(const float q[6], float Dinv[36
   const float t47 = -(0.4318f * t38 + 1.6389358f);
   const float t48 = (0.4318f * t21 - 0.69039136f - t42) * s2 - (0.023751f + t43) * c2;
   // ---- link 1, composite body, column of D ----
-  const float t49 = 2e-09f * ((5e+08f * (c3 * t40 - s3 * t44) - 800930624.0f) * s2 + 5e+08f * c2 * t46) * s2 + 3.9375722f + 4e-09f * ((2.5e+08f * ((c3 * t37 - t39) * c3 + (s3 * t34 + t41) * s3) - 5e+08f * t47 - 819467904.0f) * c2 + 2.5e+08f * s2 * t46) * c2;
+  const float t49 = (((c3 * t37 - t39) * c3 + (s3 * t34 + t41) * s3 - 2.0f * t47 - 3.2778716f) * c2 + s2 * t46) * c2 + 3.9375722f - ((1.6018612f + s3 * t44 - c3 * t40) * s2 - c2 * t46) * s2;
   const float t50 = 1.0f / t49;
   const float t51 = t48 * t50;
   const float t52 = t45 * t50;

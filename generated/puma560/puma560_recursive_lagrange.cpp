@@ -2,14 +2,14 @@
 // source       robots/puma560.toml  sha256 666a3639d66545de7728b40633bd81d5542231265d709b15e3ea8589745e492b
 // formulation  recursive Lagrange-Euler, Hollerbach 4x4 (paper III-1/2): runtime/include/dyngen/recursive_lagrange.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          604 mul, 402 add, 0 div, 6 sin, 6 cos
+// ops          603 mul, 402 add, 0 div, 6 sin, 6 cos
 // regenerate   dyngen generate robots/puma560.toml
 #include "puma560_dynamics.h"
 
 #include <cmath>
 
 // tau = inverse dynamics by recursive_lagrange (friction and rotor inertia included)
-// ops: 604 mul, 402 add, 0 div, 6 sin, 6 cos
+// ops: 603 mul, 402 add, 0 div, 6 sin, 6 cos
 extern "C" void puma560_recursive_lagrange_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)q;
   (void)qd;
@@ -201,7 +201,7 @@ extern "C" void puma560_recursive_lagrange_tau(const double q[6], const double q
   const double t155 = 1.5767711428125 * t4;
   const double t156 = 1.5767711428125 * t5;
   tau[0] = (0.0047376 * t59 + 0.023751 * t26 + 0.15005 * t140 + 0.6903913435 * t23 + c4 * t132 + t156 - 1.6917527145 * t5 - s4 * t131) * c1 + (0.0047376 * t60 + 0.023751 * t27 + 0.15005 * t143 + 0.6903913435 * t24 + 1.6917527145 * t4 + c4 * t134 - s4 * t133 - t155) * s1 + (c2 * t152 + t154 * t6 + t156 - s2 * t153) * c1 + 0.784029968642 * qdd[0] + 5.8018217679508 * qd[0] + fc1 - (c2 * t149 + t151 * t6 + t155 - s2 * t150) * s1;
-  tau[1] = (0.03798072 * t25 - 0.0731264 * t28 - 0.1044 * t31 - c3 * t145 - s3 * t144 - t146 * t33) * s2 + (0.1044 * t28 + 3.79559 * t25 + t146) * t6 + (37.2347379 + 9.81 * (c3 * t147 - s3 * t148)) * c2 + 2.324814845 * qdd[1] + 9.496868641825 * qd[1] + fc2 + t10 * t149 + t11 * t152 + t12 * t151 + t13 * t154 - (0.03798072 * t28 + 1.602883922 * t25 + s3 * t145 - 3.79559 * t31 - c3 * t144 - t146 * t32) * c2 - (1.024164 + 9.81 * (c3 * t148 + s3 * t147)) * s2 - t150 * t8 - t153 * t9;
+  tau[1] = (0.03798072 * t25 - 0.0731264 * t28 - 0.1044 * t31 - c3 * t145 - s3 * t144 - t146 * t33) * s2 + (0.1044 * t28 + 3.79559 * t25 + t146) * t6 + 2.324814845 * qdd[1] + 9.496868641825 * qd[1] + fc2 + t10 * t149 + t11 * t152 + t12 * t151 + t13 * t154 - (0.03798072 * t28 + 1.602883922 * t25 + s3 * t145 - 3.79559 * t31 - c3 * t144 - t146 * t32) * c2 - 9.81 * ((0.1044 + c3 * t148 + s3 * t147) * s2 - (3.79559 + c3 * t147 - s3 * t148) * c2) - t150 * t8 - t153 * t9;
   tau[2] = 0.576873331938 * qdd[2] + 3.9804259903722 * qd[2] + 9.81 * (t147 * t39 - t148 * t36) + fc3 + t138 * t37 + t140 * t40 + t141 * t38 + t143 * t41 + t144 * t39 + t146 * t42 - t139 * t34 - t142 * t35 - t145 * t36;
   tau[3] = 0.19079062612368 * qdd[3] + 0.411645229697152 * qd[3] + fc4 + t132 * t65 + t134 * t66 + t136 * t67 - 9.81 * t137 * t70 - t131 * t68 - t133 * t69 - t135 * t70;
   tau[4] = 0.170706291657 * qdd[4] + 0.4272830209354 * qd[4] + fc5 + t125 * t90 + t127 * t91 + t129 * t92 - 0.0282528 * t89 - t126 * t87 - t128 * t88 - t130 * t89;
@@ -209,7 +209,7 @@ extern "C" void puma560_recursive_lagrange_tau(const double q[6], const double q
 }
 
 // tau = inverse dynamics by recursive_lagrange (friction and rotor inertia included)
-// ops: 604 mul, 402 add, 0 div, 6 sin, 6 cos
+// ops: 603 mul, 402 add, 0 div, 6 sin, 6 cos
 extern "C" void puma560_recursive_lagrange_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)q;
   (void)qd;
@@ -401,7 +401,7 @@ extern "C" void puma560_recursive_lagrange_tau_f(const float q[6], const float q
   const float t155 = 1.5767711f * t4;
   const float t156 = 1.5767711f * t5;
   tau[0] = (0.0047376f * t59 + 0.023751f * t26 + 0.15005f * t140 + 0.69039136f * t23 + c4 * t132 + t156 - 1.6917527f * t5 - s4 * t131) * c1 + (0.0047376f * t60 + 0.023751f * t27 + 0.15005f * t143 + 0.69039136f * t24 + 1.6917527f * t4 + c4 * t134 - s4 * t133 - t155) * s1 + (c2 * t152 + t154 * t6 + t156 - s2 * t153) * c1 + 0.78402996f * qdd[0] + 5.8018217f * qd[0] + fc1 - (c2 * t149 + t151 * t6 + t155 - s2 * t150) * s1;
-  tau[1] = (0.03798072f * t25 - 0.0731264f * t28 - 0.1044f * t31 - c3 * t145 - s3 * t144 - t146 * t33) * s2 + (0.1044f * t28 + 3.79559f * t25 + t146) * t6 + (37.234737f + 9.81f * (c3 * t147 - s3 * t148)) * c2 + 2.3248148f * qdd[1] + 9.496869f * qd[1] + fc2 + t10 * t149 + t11 * t152 + t12 * t151 + t13 * t154 - (0.03798072f * t28 + 1.6028839f * t25 + s3 * t145 - 3.79559f * t31 - c3 * t144 - t146 * t32) * c2 - (1.024164f + 9.81f * (c3 * t148 + s3 * t147)) * s2 - t150 * t8 - t153 * t9;
+  tau[1] = (0.03798072f * t25 - 0.0731264f * t28 - 0.1044f * t31 - c3 * t145 - s3 * t144 - t146 * t33) * s2 + (0.1044f * t28 + 3.79559f * t25 + t146) * t6 + 2.3248148f * qdd[1] + 9.496869f * qd[1] + fc2 + t10 * t149 + t11 * t152 + t12 * t151 + t13 * t154 - (0.03798072f * t28 + 1.6028839f * t25 + s3 * t145 - 3.79559f * t31 - c3 * t144 - t146 * t32) * c2 - 9.81f * ((0.1044f + c3 * t148 + s3 * t147) * s2 - (3.79559f + c3 * t147 - s3 * t148) * c2) - t150 * t8 - t153 * t9;
   tau[2] = 0.5768733f * qdd[2] + 3.980426f * qd[2] + 9.81f * (t147 * t39 - t148 * t36) + fc3 + t138 * t37 + t140 * t40 + t141 * t38 + t143 * t41 + t144 * t39 + t146 * t42 - t139 * t34 - t142 * t35 - t145 * t36;
   tau[3] = 0.19079062f * qdd[3] + 0.41164523f * qd[3] + fc4 + t132 * t65 + t134 * t66 + t136 * t67 - 9.81f * t137 * t70 - t131 * t68 - t133 * t69 - t135 * t70;
   tau[4] = 0.17070629f * qdd[4] + 0.42728302f * qd[4] + fc5 + t125 * t90 + t127 * t91 + t129 * t92 - 0.0282528f * t89 - t126 * t87 - t128 * t88 - t130 * t89;
@@ -409,7 +409,7 @@ extern "C" void puma560_recursive_lagrange_tau_f(const float q[6], const float q
 }
 
 // tau = inverse dynamics by recursive_lagrange (friction and rotor inertia included)
-// ops: 604 mul, 402 add, 0 div, 0 sin, 0 cos
+// ops: 603 mul, 402 add, 0 div, 0 sin, 0 cos
 extern "C" void puma560_recursive_lagrange_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)s;
   (void)c;
@@ -602,7 +602,7 @@ extern "C" void puma560_recursive_lagrange_tau_sc(const double s[6], const doubl
   const double t155 = 1.5767711428125 * t4;
   const double t156 = 1.5767711428125 * t5;
   tau[0] = (0.0047376 * t59 + 0.023751 * t26 + 0.15005 * t140 + 0.6903913435 * t23 + c4 * t132 + t156 - 1.6917527145 * t5 - s4 * t131) * c1 + (0.0047376 * t60 + 0.023751 * t27 + 0.15005 * t143 + 0.6903913435 * t24 + 1.6917527145 * t4 + c4 * t134 - s4 * t133 - t155) * s1 + (c2 * t152 + t154 * t6 + t156 - s2 * t153) * c1 + 0.784029968642 * qdd[0] + 5.8018217679508 * qd[0] + fc1 - (c2 * t149 + t151 * t6 + t155 - s2 * t150) * s1;
-  tau[1] = (0.03798072 * t25 - 0.0731264 * t28 - 0.1044 * t31 - c3 * t145 - s3 * t144 - t146 * t33) * s2 + (0.1044 * t28 + 3.79559 * t25 + t146) * t6 + (37.2347379 + 9.81 * (c3 * t147 - s3 * t148)) * c2 + 2.324814845 * qdd[1] + 9.496868641825 * qd[1] + fc2 + t10 * t149 + t11 * t152 + t12 * t151 + t13 * t154 - (0.03798072 * t28 + 1.602883922 * t25 + s3 * t145 - 3.79559 * t31 - c3 * t144 - t146 * t32) * c2 - (1.024164 + 9.81 * (c3 * t148 + s3 * t147)) * s2 - t150 * t8 - t153 * t9;
+  tau[1] = (0.03798072 * t25 - 0.0731264 * t28 - 0.1044 * t31 - c3 * t145 - s3 * t144 - t146 * t33) * s2 + (0.1044 * t28 + 3.79559 * t25 + t146) * t6 + 2.324814845 * qdd[1] + 9.496868641825 * qd[1] + fc2 + t10 * t149 + t11 * t152 + t12 * t151 + t13 * t154 - (0.03798072 * t28 + 1.602883922 * t25 + s3 * t145 - 3.79559 * t31 - c3 * t144 - t146 * t32) * c2 - 9.81 * ((0.1044 + c3 * t148 + s3 * t147) * s2 - (3.79559 + c3 * t147 - s3 * t148) * c2) - t150 * t8 - t153 * t9;
   tau[2] = 0.576873331938 * qdd[2] + 3.9804259903722 * qd[2] + 9.81 * (t147 * t39 - t148 * t36) + fc3 + t138 * t37 + t140 * t40 + t141 * t38 + t143 * t41 + t144 * t39 + t146 * t42 - t139 * t34 - t142 * t35 - t145 * t36;
   tau[3] = 0.19079062612368 * qdd[3] + 0.411645229697152 * qd[3] + fc4 + t132 * t65 + t134 * t66 + t136 * t67 - 9.81 * t137 * t70 - t131 * t68 - t133 * t69 - t135 * t70;
   tau[4] = 0.170706291657 * qdd[4] + 0.4272830209354 * qd[4] + fc5 + t125 * t90 + t127 * t91 + t129 * t92 - 0.0282528 * t89 - t126 * t87 - t128 * t88 - t130 * t89;
@@ -610,7 +610,7 @@ extern "C" void puma560_recursive_lagrange_tau_sc(const double s[6], const doubl
 }
 
 // tau = inverse dynamics by recursive_lagrange (friction and rotor inertia included)
-// ops: 604 mul, 402 add, 0 div, 0 sin, 0 cos
+// ops: 603 mul, 402 add, 0 div, 0 sin, 0 cos
 extern "C" void puma560_recursive_lagrange_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)s;
   (void)c;
@@ -803,7 +803,7 @@ extern "C" void puma560_recursive_lagrange_tau_sc_f(const float s[6], const floa
   const float t155 = 1.5767711f * t4;
   const float t156 = 1.5767711f * t5;
   tau[0] = (0.0047376f * t59 + 0.023751f * t26 + 0.15005f * t140 + 0.69039136f * t23 + c4 * t132 + t156 - 1.6917527f * t5 - s4 * t131) * c1 + (0.0047376f * t60 + 0.023751f * t27 + 0.15005f * t143 + 0.69039136f * t24 + 1.6917527f * t4 + c4 * t134 - s4 * t133 - t155) * s1 + (c2 * t152 + t154 * t6 + t156 - s2 * t153) * c1 + 0.78402996f * qdd[0] + 5.8018217f * qd[0] + fc1 - (c2 * t149 + t151 * t6 + t155 - s2 * t150) * s1;
-  tau[1] = (0.03798072f * t25 - 0.0731264f * t28 - 0.1044f * t31 - c3 * t145 - s3 * t144 - t146 * t33) * s2 + (0.1044f * t28 + 3.79559f * t25 + t146) * t6 + (37.234737f + 9.81f * (c3 * t147 - s3 * t148)) * c2 + 2.3248148f * qdd[1] + 9.496869f * qd[1] + fc2 + t10 * t149 + t11 * t152 + t12 * t151 + t13 * t154 - (0.03798072f * t28 + 1.6028839f * t25 + s3 * t145 - 3.79559f * t31 - c3 * t144 - t146 * t32) * c2 - (1.024164f + 9.81f * (c3 * t148 + s3 * t147)) * s2 - t150 * t8 - t153 * t9;
+  tau[1] = (0.03798072f * t25 - 0.0731264f * t28 - 0.1044f * t31 - c3 * t145 - s3 * t144 - t146 * t33) * s2 + (0.1044f * t28 + 3.79559f * t25 + t146) * t6 + 2.3248148f * qdd[1] + 9.496869f * qd[1] + fc2 + t10 * t149 + t11 * t152 + t12 * t151 + t13 * t154 - (0.03798072f * t28 + 1.6028839f * t25 + s3 * t145 - 3.79559f * t31 - c3 * t144 - t146 * t32) * c2 - 9.81f * ((0.1044f + c3 * t148 + s3 * t147) * s2 - (3.79559f + c3 * t147 - s3 * t148) * c2) - t150 * t8 - t153 * t9;
   tau[2] = 0.5768733f * qdd[2] + 3.980426f * qd[2] + 9.81f * (t147 * t39 - t148 * t36) + fc3 + t138 * t37 + t140 * t40 + t141 * t38 + t143 * t41 + t144 * t39 + t146 * t42 - t139 * t34 - t142 * t35 - t145 * t36;
   tau[3] = 0.19079062f * qdd[3] + 0.41164523f * qd[3] + fc4 + t132 * t65 + t134 * t66 + t136 * t67 - 9.81f * t137 * t70 - t131 * t68 - t133 * t69 - t135 * t70;
   tau[4] = 0.17070629f * qdd[4] + 0.42728302f * qd[4] + fc5 + t125 * t90 + t127 * t91 + t129 * t92 - 0.0282528f * t89 - t126 * t87 - t128 * t88 - t130 * t89;

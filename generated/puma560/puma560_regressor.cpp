@@ -2,14 +2,14 @@
 // source       robots/puma560.toml  sha256 666a3639d66545de7728b40633bd81d5542231265d709b15e3ea8589745e492b
 // formulation  regressor Y and base parameters: runtime/include/dyngen/regressor.hpp, base_parameters.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          800 mul, 520 add, 0 div, 5 sin, 5 cos
+// ops          801 mul, 520 add, 0 div, 5 sin, 5 cos
 // regenerate   dyngen generate robots/puma560.toml
 #include "puma560_dynamics.h"
 
 #include <cmath>
 
 // Y(q, qd, qdd), 6 x 84 row-major: tau = Y pi, pi as puma560_parameters orders it
-// ops: 800 mul, 520 add, 0 div, 5 sin, 5 cos
+// ops: 801 mul, 520 add, 0 div, 5 sin, 5 cos
 extern "C" void puma560_regressor(const double q[6], const double qd[6], const double qdd[6], double Y[504]) {
   (void)q;
   (void)qd;
@@ -541,7 +541,7 @@ extern "C" void puma560_regressor(const double q[6], const double qd[6], const d
   Y[14] = -0.4318 * c2 * t8;
   Y[15] = -(0.4318 * t63 + t8) * c2;
   Y[16] = s2 * t8 - 0.4318 * c2 * t66;
-  Y[17] = -((0.4318 * (t61 - t65) - t9) * c2 + s2 * t10);
+  Y[17] = 0.4318 * (2.3158869847151458 * t9 + t65 - t61) * c2 - s2 * t10;
   Y[18] = s2 * t4 + t68;
   Y[19] = c2 * t66 - s2 * t63;
   Y[20] = (t60 - t65) * c2 + s2 * t62;
@@ -1031,7 +1031,7 @@ extern "C" void puma560_regressor(const double q[6], const double qd[6], const d
 }
 
 // Y(q, qd, qdd), 6 x 84 row-major: tau = Y pi, pi as puma560_parameters orders it
-// ops: 800 mul, 520 add, 0 div, 5 sin, 5 cos
+// ops: 801 mul, 520 add, 0 div, 5 sin, 5 cos
 extern "C" void puma560_regressor_f(const float q[6], const float qd[6], const float qdd[6], float Y[504]) {
   (void)q;
   (void)qd;
@@ -1563,7 +1563,7 @@ extern "C" void puma560_regressor_f(const float q[6], const float qd[6], const f
   Y[14] = -0.4318f * c2 * t8;
   Y[15] = -(0.4318f * t63 + t8) * c2;
   Y[16] = s2 * t8 - 0.4318f * c2 * t66;
-  Y[17] = -((0.4318f * (t61 - t65) - t9) * c2 + s2 * t10);
+  Y[17] = 0.4318f * (2.315887f * t9 + t65 - t61) * c2 - s2 * t10;
   Y[18] = s2 * t4 + t68;
   Y[19] = c2 * t66 - s2 * t63;
   Y[20] = (t60 - t65) * c2 + s2 * t62;

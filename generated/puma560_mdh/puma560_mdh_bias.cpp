@@ -2,14 +2,14 @@
 // source       robots/puma560_mdh.toml  sha256 c79cdb619295bcb23f7e1db2f4e7faa9af6bb996b23f8dec155f4dce02c4f45f
 // formulation  h(q, qd), g(q), C(q, qd): runtime/include/dyngen/bias_forces.hpp, inverse_dynamics_derivatives.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          215 mul, 146 add, 0 div, 4 sin, 4 cos
+// ops          214 mul, 146 add, 0 div, 4 sin, 4 cos
 // regenerate   dyngen generate robots/puma560_mdh.toml
 #include "puma560_mdh_dynamics.h"
 
 #include <cmath>
 
 // h(q, qd): Coriolis and centrifugal torques of the rigid bodies (no gravity, no friction), by the improved Newton-Euler at qdd = 0
-// ops: 215 mul, 146 add, 0 div, 4 sin, 4 cos
+// ops: 214 mul, 146 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_mdh_coriolis_centrifugal(const double q[6], const double qd[6], double h[6]) {
   (void)q;
   (void)qd;
@@ -90,7 +90,7 @@ extern "C" void puma560_mdh_coriolis_centrifugal(const double q[6], const double
   const double t62 = -(4e-05 * (c5 * t52 - s5 * t51));
   // ---- link 5, backward, V.9-V.11 ----
   const double t63 = 0.00024216 * t53 + 0.001247328 * t42 + t48 * t61 - 0.00288 * (c4 * t29 - s4 * t28 - t37 * t45) - t50 * t60;
-  const double t64 = (0.001247328 * t43 + 0.00288 * (c4 * t28 + s4 * t29 - t37 * t44)) * c5 + 0.00064216 * t43 + t50 * t59 - 0.00288 * (t30 + t38 * t44 + t39 * t45) * s5 - t49 * t61;
+  const double t64 = 0.00064216 * t43 + 0.00288 * ((0.4331 * t43 + c4 * t28 + s4 * t29 - t37 * t44) * c5 - (t30 + t38 * t44 + t39 * t45) * s5) + t50 * t59 - t49 * t61;
   const double t65 = t49 * t60 + t62 - t48 * t59;
   // ---- link 4, backward, V.9-V.11 ----
   const double t66 = c5 * t57 + s5 * t56;
@@ -115,7 +115,7 @@ extern "C" void puma560_mdh_coriolis_centrifugal(const double q[6], const double
 }
 
 // h(q, qd): Coriolis and centrifugal torques of the rigid bodies (no gravity, no friction), by the improved Newton-Euler at qdd = 0
-// ops: 215 mul, 146 add, 0 div, 4 sin, 4 cos
+// ops: 214 mul, 146 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_mdh_coriolis_centrifugal_f(const float q[6], const float qd[6], float h[6]) {
   (void)q;
   (void)qd;
@@ -196,7 +196,7 @@ extern "C" void puma560_mdh_coriolis_centrifugal_f(const float q[6], const float
   const float t62 = -(4e-05f * (c5 * t52 - s5 * t51));
   // ---- link 5, backward, V.9-V.11 ----
   const float t63 = 0.00024216f * t53 + 0.001247328f * t42 + t48 * t61 - 0.00288f * (c4 * t29 - s4 * t28 - t37 * t45) - t50 * t60;
-  const float t64 = (0.001247328f * t43 + 0.00288f * (c4 * t28 + s4 * t29 - t37 * t44)) * c5 + 0.00064216f * t43 + t50 * t59 - 0.00288f * (t30 + t38 * t44 + t39 * t45) * s5 - t49 * t61;
+  const float t64 = 0.00064216f * t43 + 0.00288f * ((0.4331f * t43 + c4 * t28 + s4 * t29 - t37 * t44) * c5 - (t30 + t38 * t44 + t39 * t45) * s5) + t50 * t59 - t49 * t61;
   const float t65 = t49 * t60 + t62 - t48 * t59;
   // ---- link 4, backward, V.9-V.11 ----
   const float t66 = c5 * t57 + s5 * t56;
@@ -277,7 +277,7 @@ extern "C" void puma560_mdh_gravity_f(const float q[6], float g[6]) {
 }
 
 // C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the improved Newton-Euler on dual numbers
-// ops: 577 mul, 402 add, 0 div, 5 sin, 5 cos
+// ops: 616 mul, 337 add, 0 div, 5 sin, 5 cos
 extern "C" void puma560_mdh_coriolis_matrix(const double q[6], const double qd[6], double C[36]) {
   (void)q;
   (void)qd;
@@ -292,313 +292,208 @@ extern "C" void puma560_mdh_coriolis_matrix(const double q[6], const double qd[6
   const double s6 = std::sin(q[5]);
   const double c6 = std::cos(q[5]);
   // ---- link 2, forward, V.1-V.8 ----
-  const double t1 = -qd[0] * s2;
-  const double t2 = -c2 * qd[0];
-  const double t3 = -c2 * qd[1];
-  const double t4 = qd[1] * s2;
-  const double t5 = 0.4318 * t2;
-  const double t6 = -0.4318 * c2;
-  const double t7 = 0.2435 * t1;
-  const double t8 = -0.2435 * s2;
-  const double t9 = 0.4318 * qd[1];
-  const double t10 = t9 - t7;
-  const double t11 = -0.2435 * c2;
-  const double t12 = 0.2435 * t4 + c2 * t5 + qd[1] * t8 - t2 * t6;
-  const double t13 = qd[1] * t11 + t1 * t6 - 0.2435 * t3 - s2 * t5;
-  const double t14 = 0.2435 * c2 * t2 - 0.4318 * t4 - s2 * t10 - t1 * t8 - t11 * t2;
-  const double t15 = 0.0522 * t1 - 1.897795 * t2;
-  const double t16 = 1.897795 * c2 - 0.0522 * s2;
-  const double t17 = 1.897795 * qd[1];
-  const double t18 = 0.0522 * qd[1];
-  const double t19 = 0.116955733 * qd[1];
-  const double t20 = 0.01899036 * t2;
-  const double t21 = t19 + t20 - 0.800930601 * t1;
-  const double t22 = 0.800930601 * s2 - 0.01899036 * c2;
-  const double t23 = 0.0008352 * qd[1];
-  const double t24 = 0.01899036 * t1;
-  const double t25 = t23 + t24 - 1.638935762 * t2;
-  const double t26 = 1.638935762 * c2 - 0.01899036 * s2;
-  const double t27 = 0.0008352 * t2 + 0.116955733 * t1 - 0.764878761 * qd[1];
-  const double t28 = -(0.0008352 * c2 + 0.116955733 * s2);
+  const double t1 = 0.2435 * qd[0] * s2 + 0.4318 * qd[1];
+  const double t2 = -0.8636 * c2 * c2 * qd[0];
+  const double t3 = 0.8636 * c2 * qd[0] * s2;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t29 = qd[1] + qd[2];
-  const double t30 = c3 * t1 + s3 * t2;
-  const double t31 = -(c2 * s3 + c3 * s2);
-  const double t32 = s3 * t1 - c3 * t2;
-  const double t33 = c2 * c3 - s2 * s3;
-  const double t34 = t3 - c2 * qd[2];
-  const double t35 = qd[2] * s2 + t4;
-  const double t36 = c3 * t34 + s3 * t35;
-  const double t37 = s3 * t34 - c3 * t35;
-  const double t38 = -0.0203 * t29;
-  const double t39 = -0.0934 * t30;
-  const double t40 = -0.0934 * t31;
-  const double t41 = t39 - t38;
-  const double t42 = -0.0203 * t32;
-  const double t43 = -0.0203 * t33;
-  const double t44 = -0.0934 * t33;
-  const double t45 = 0.0934 * t37 + c3 * t12 + s3 * t13 + t29 * t40 - t32 * t43 - t33 * t42;
-  const double t46 = 0.0934 * t32 * t33 + t14 - 0.0203 * t37 - t30 * t40 - t31 * t41 - t32 * t44;
-  const double t47 = s3 * t12 + t29 * t44 + t30 * t43 + t31 * t42 - 0.0934 * t36 - c3 * t13;
-  const double t48 = -0.0126875 * t29;
-  const double t49 = -(0.0126875 * t32 + 0.4308975 * t30);
-  const double t50 = -(0.0126875 * t33 + 0.4308975 * t31);
-  const double t51 = 0.4308975 * t29;
-  const double t52 = -0.0034104 * t32;
-  const double t53 = 0.149787512 * t30 + t52;
-  const double t54 = 0.149787512 * t31 - 0.0034104 * t33;
-  const double t55 = -0.002352 * t33;
-  const double t56 = 0.156037512 * t29 - 0.002352 * t32;
-  const double t57 = -0.002352 * t29;
-  const double t58 = -0.0034104 * t30;
-  const double t59 = t57 + t58 - 0.0005151125 * t32;
-  const double t60 = -(0.0005151125 * t33 + 0.0034104 * t31);
+  const double t4 = qd[1] + qd[2];
+  const double t5 = -(c2 * qd[0] * s3 + c3 * qd[0] * s2);
+  const double t6 = -(c2 * s3 + c3 * s2);
+  const double t7 = c2 * c3 * qd[0] - qd[0] * s2 * s3;
+  const double t8 = c2 * c3 - s2 * s3;
+  const double t9 = -(c2 * qd[1] + c2 * qd[2]);
+  const double t10 = qd[1] * s2 + qd[2] * s2;
+  const double t11 = c3 * t9 + s3 * t10;
+  const double t12 = s3 * t9 - c3 * t10;
+  const double t13 = 0.0203 * t4 - 0.0934 * t5;
+  const double t14 = 0.0406 * t7 * t8 + 0.0934 * (t12 - t4 * t6) + c3 * t2 + s3 * t3;
+  const double t15 = 0.0934 * t5 * t6 + 0.1868 * t7 * t8 - 0.0203 * t12 - 0.487 * qd[0] - 0.8636 * qd[1] * s2 - t13 * t6;
+  const double t16 = s3 * t2 - 0.0203 * (t5 * t8 + t6 * t7) - 0.0934 * (t11 + t4 * t8) - c3 * t3;
+  const double t17 = -(0.0126875 * t7 + 0.4308975 * t5);
+  const double t18 = -(0.0126875 * t8 + 0.4308975 * t6);
+  const double t19 = 0.149787512 * t5 - 0.0034104 * t7;
+  const double t20 = 0.149787512 * t6 - 0.0034104 * t8;
+  const double t21 = 0.156037512 * t4 - 0.002352 * t7;
+  const double t22 = -(0.0005151125 * t7 + 0.002352 * t4 + 0.0034104 * t5);
+  const double t23 = -(0.0005151125 * t8 + 0.0034104 * t6);
   // ---- link 4, forward, V.1-V.8 ----
-  const double t61 = qd[3] + t32;
-  const double t62 = c4 * t31;
-  const double t63 = c4 * t30 + s4 * t29;
-  const double t64 = -s4 * t31;
-  const double t65 = c4 * t29 - s4 * t30;
-  const double t66 = qd[3] * t31;
-  const double t67 = c4 * t36 - s4 * t66;
-  const double t68 = -(c4 * t66 + s4 * t36);
-  const double t69 = -0.4331 * t63;
-  const double t70 = -0.4331 * t62;
-  const double t71 = -0.4331 * t65;
-  const double t72 = -0.4331 * t64;
-  const double t73 = 0.00015 * t63;
-  const double t74 = 0.00015 * t62;
-  const double t75 = -8e-04 * t61;
-  const double t76 = -8e-04 * t33;
+  const double t24 = qd[3] + t7;
+  const double t25 = c4 * t5 + s4 * t4;
+  const double t26 = c4 * t4 - s4 * t5;
+  const double t27 = c4 * t11 - qd[3] * s4 * t6;
+  const double t28 = -(c4 * qd[3] * t6 + s4 * t11);
   // ---- link 5, forward, V.1-V.8 ----
-  const double t77 = qd[4] + t65;
-  const double t78 = c5 * t63 - s5 * t61;
-  const double t79 = c5 * t62 - s5 * t33;
-  const double t80 = c5 * t61 + s5 * t63;
-  const double t81 = c5 * t33 + s5 * t62;
-  const double t82 = t67 - qd[4] * t33;
-  const double t83 = -(qd[4] * t62 + t37);
-  const double t84 = c5 * t82 + s5 * t83;
-  const double t85 = 0.00144 * t78;
-  const double t86 = 0.00144 * t79;
-  const double t87 = 0.00144 * t77;
-  const double t88 = 0.00144 * t64;
-  const double t89 = -(t64 * t87 + t77 * t88 + t78 * t86 + t79 * t85);
-  const double t90 = 0.00144 * t68 + t80 * t86 + t81 * t85;
-  const double t91 = t80 * t88 + t81 * t87 - 0.00144 * t84;
-  const double t92 = 0.00012108 * t78;
-  const double t93 = 0.00012108 * t79;
-  const double t94 = 0.00032108 * t77;
-  const double t95 = 0.00032108 * t64;
+  const double t29 = qd[4] + t26;
+  const double t30 = c5 * t25 - s5 * t24;
+  const double t31 = c4 * c5 * t6 - s5 * t8;
+  const double t32 = c5 * t24 + s5 * t25;
+  const double t33 = c4 * s5 * t6 + c5 * t8;
+  const double t34 = t27 - qd[4] * t8;
+  const double t35 = -(c4 * qd[4] * t6 + t12);
+  const double t36 = c5 * t34 + s5 * t35;
+  const double t37 = s5 * t34 - c5 * t35;
+  const double t38 = 0.00288 * (s4 * t29 * t6 - t30 * t31);
+  const double t39 = 0.00144 * (t28 + t30 * t33 + t31 * t32);
+  const double t40 = -(0.00144 * (s4 * t32 * t6 + t36 - t29 * t33));
   // ---- link 6, forward, V.1-V.8 ----
-  const double t96 = c6 * t78 + s6 * t77;
-  const double t97 = c6 * t77 - s6 * t78;
-  const double t98 = 2e-05 * (qd[5] + t80);
-  const double t99 = 2e-05 * t81;
-  const double t100 = -(2e-05 * (c5 * t83 - s5 * t82));
+  const double t41 = qd[5] + t32;
+  const double t42 = c6 * t30 + s6 * t29;
+  const double t43 = c6 * t29 - s6 * t30;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t101 = 0.00012108 * t84 + 0.000623664 * t67 + c6 * t97 * t99 + s6 * t96 * t99 + t64 * t98 - 0.00144 * (c4 * t46 - s4 * t45 - t33 * t71 - t61 * t72) - t80 * t95 - t81 * t94;
-  const double t102 = (0.000623664 * t68 + 0.00144 * (c4 * t45 + s4 * t46 - t33 * t69 - t61 * t70)) * c5 + 0.00032108 * t68 + s6 * t97 * t99 + t80 * t93 + t81 * t92 - 0.00144 * (t47 + t62 * t69 + t63 * t70 + t64 * t71 + t65 * t72) * s5 - c6 * t96 * t99 - t79 * t98;
-  const double t103 = t100 + t78 * t95 + t79 * t94 - t64 * t92 - t77 * t93;
+  const double t44 = 0.00012108 * t36 + 0.00032108 * (s4 * t32 * t6 - t29 * t33) + 0.000623664 * (s4 * t24 * t6 + t27 - t26 * t8) + 2e-05 * (c6 * t33 * t43 + s6 * t33 * t42 - s4 * t41 * t6) - 0.00144 * (c4 * t15 - s4 * t14);
+  const double t45 = 0.00012108 * (t30 * t33 + t31 * t32) + 0.00032108 * t28 + 0.000623664 * (2.3089355806972987 * (c4 * t14 + s4 * t15) + c4 * t24 * t6 + t25 * t8 + t28) * c5 - 0.001247328 * (1.1544677903486493 * t16 + s4 * t26 * t6 - c4 * t25 * t6) * s5 - 2e-05 * (c6 * t33 * t42 + t31 * t41 - s6 * t33 * t43);
+  const double t46 = 2e-05 * t37 - 2e-04 * (s4 * t30 * t6 - t29 * t31);
   // ---- link 4, backward, V.9-V.11 ----
-  const double t104 = c5 * t90 + s5 * t89;
-  const double t105 = 0.00015 * t67 + c5 * t101 + s5 * t103 - 0.4331 * t91 - t64 * t75 - t65 * t76;
-  const double t106 = s5 * t101 + t64 * t73 + t65 * t74 - 8e-04 * t37 - c5 * t103;
-  const double t107 = 0.4331 * t104 + t102 + t33 * t73 + t61 * t74 + t62 * t75 + t63 * t76;
+  const double t47 = c5 * t39 + s5 * t38;
+  const double t48 = 0.00015 * t27 + c5 * t44 + s5 * t46 - 0.4331 * t40 - 8e-04 * (s4 * t24 * t6 - t26 * t8);
+  const double t49 = 0.00015 * (c4 * t26 * t6 - s4 * t25 * t6) + s5 * t44 - 8e-04 * t12 - c5 * t46;
+  const double t50 = 0.4331 * t47 + t45 - 0.00065 * (c4 * t24 * t6 + t25 * t8);
   // ---- link 3, backward, V.9-V.11 ----
-  const double t108 = c4 * t104 - s4 * t91 - t32 * t50 - t33 * t49;
-  const double t109 = c4 * t91 + s4 * t104 + t31 * t48 + t33 * t51 - 0.0126875 * t37 - 0.4308975 * t36;
-  const double t110 = c5 * t89 + t30 * t50 + t31 * t49 - s5 * t90;
-  const double t111 = 0.149787512 * t36 + c4 * t105 + t29 * t60 - 0.0034104 * t37 - 0.0934 * t110 - 0.4308975 * t46 - s4 * t107 - t32 * t55 - t33 * t56;
-  const double t112 = 0.0126875 * t47 + 0.0203 * t110 + 0.4308975 * t45 + c4 * t107 + s4 * t105 + t32 * t54 + t33 * t53 - 0.002352 * t37 - t30 * t60 - t31 * t59;
-  const double t113 = 0.0934 * t108 + t30 * t55 + t31 * t56 - 0.0005151125 * t37 - 0.0034104 * t36 - 0.0126875 * t46 - 0.0203 * t109 - t106 - t29 * t54;
-  // ---- link 2, backward, V.9-V.11 ----
-  const double t114 = s2 * t15 + s3 * t108 - c3 * t110 - t1 * t16;
+  const double t51 = c4 * t47 - s4 * t40 - t17 * t8 - t18 * t7;
+  const double t52 = c4 * t40 + s4 * t47 - 0.0126875 * (t12 + t4 * t6) - 0.4308975 * (t11 - t4 * t8);
+  const double t53 = c5 * t38 + t17 * t6 + t18 * t5 - s5 * t39;
+  const double t54 = 0.002352 * t7 * t8 + 0.149787512 * t11 + c4 * t48 + t23 * t4 - 0.0034104 * t12 - 0.0934 * t53 - 0.4308975 * t15 - s4 * t50 - t21 * t8;
+  const double t55 = 0.0126875 * t16 + 0.0203 * t53 + 0.4308975 * t14 + c4 * t50 + s4 * t48 + t19 * t8 + t20 * t7 - 0.002352 * t12 - t22 * t6 - t23 * t5;
+  const double t56 = 0.0934 * t51 + t21 * t6 - 0.0005151125 * t12 - 0.002352 * t5 * t8 - 0.0034104 * t11 - 0.0126875 * t15 - 0.0203 * t52 - t20 * t4 - t49;
   // ---- link 2, forward, V.1-V.8 ----
-  const double t115 = -(t10 + t7 + t9);
-  const double t116 = 0.8636 * t1;
+  const double t57 = 0.2435 * qd[0] * s2 - 0.4318 * qd[1] - t1;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t117 = t41 - t38 - t39;
-  const double t118 = -0.0406 * t30;
-  const double t119 = c3 * t115 + t117;
-  const double t120 = t116 + t118;
-  const double t121 = s3 * t115;
-  const double t122 = t57 + t58 + t59 - 0.305825024 * t32;
-  const double t123 = 0.1555223995 * t30 - t52 - t53;
+  const double t58 = 0.0203 * t4 + 0.0934 * t5 + t13;
+  const double t59 = c3 * t57 + t58;
+  const double t60 = -(0.0406 * t5 + 0.8636 * qd[0] * s2);
+  const double t61 = t22 - 0.002352 * t4 - 0.0034104 * t5 - 0.305825024 * t7;
+  const double t62 = 0.0034104 * t7 + 0.1555223995 * t5 - t19;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t124 = qd[3] - t32;
-  const double t125 = c4 * t124;
-  const double t126 = -s4 * t124;
-  const double t127 = -0.4331 * s4;
-  const double t128 = -0.4331 * c4;
-  const double t129 = -(c4 * t71 + s4 * t69 + t127 * t63 + t128 * t65);
-  const double t130 = 0.4331 * t126 - t127 * t61;
-  const double t131 = -(0.4331 * t125 + t128 * t61);
-  const double t132 = 0.00015 * s4;
-  const double t133 = s4 * t75 + t132 * t61;
-  const double t134 = 0.00015 * t125 - c4 * t75;
-  const double t135 = c4 * t73 + t132 * t65 - 8e-04 * t30;
+  const double t63 = qd[3] - t7;
+  const double t64 = 0.8662 * (c4 * t26 + s4 * t25);
+  const double t65 = 0.4331 * (s4 * t24 - s4 * t63);
+  const double t66 = 0.4331 * (c4 * t24 - c4 * t63);
+  const double t67 = 0.00015 * c4 * t63 + 8e-04 * c4 * t24;
+  const double t68 = 0.00015 * (c4 * t25 + s4 * t26) - 8e-04 * t5;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t136 = c5 * s4;
-  const double t137 = s4 * s5;
-  const double t138 = -(qd[4] * s4 + t30);
-  const double t139 = c5 * t125 + s5 * t138;
-  const double t140 = 0.00144 * t136;
-  const double t141 = 0.00144 * c4;
-  const double t142 = -(c4 * t87 + t136 * t85 + t140 * t78 + t141 * t77);
-  const double t143 = 0.00144 * t126 + t137 * t85 + t140 * t80;
-  const double t144 = t137 * t87 + t141 * t80 - 0.00144 * t139;
-  const double t145 = 0.00012108 * t136;
-  const double t146 = 0.00032108 * c4;
-  const double t147 = 0.00012108 * t139 - t137 * t94 - t146 * t80;
-  const double t148 = 0.00032108 * t126 + t137 * t92 + t145 * t80;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t149 = 2e-05 * t137;
-  const double t150 = -(2e-05 * (c5 * t138 - s5 * t125));
+  const double t69 = -(qd[4] * s4 + t5);
+  const double t70 = c4 * c5 * t63 + s5 * t69;
+  const double t71 = c4 * s5 * t63 - c5 * t69;
+  const double t72 = -(0.00288 * (c4 * t29 + c5 * s4 * t30));
+  const double t73 = 0.00144 * (c5 * s4 * t32 + s4 * s5 * t30 - s4 * t63);
+  const double t74 = 0.00144 * (c4 * t32 + s4 * s5 * t29 - t70);
+  const double t75 = 0.00012108 * t70 - 0.00032108 * (c4 * t32 + s4 * s5 * t29);
+  const double t76 = 0.00012108 * (c5 * s4 * t32 + s4 * s5 * t30) - 0.00032108 * s4 * t63;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t151 = c4 * t98 + c6 * t149 * t97 + s6 * t149 * t96;
-  const double t152 = s6 * t149 * t97 - c6 * t149 * t96 - t136 * t98;
-  const double t153 = t147 + t151 - 0.00144 * (c4 * t120 + t131 - s4 * t119);
-  const double t154 = 0.00144 * ((c4 * t119 + s4 * t120 + t130) * c5 - (t121 - t129) * s5) + t148 + t152;
-  const double t155 = t136 * t94 + t146 * t78 + t150 - c4 * t92 - t145 * t77;
+  const double t77 = 2e-05 * (c4 * t41 + c6 * s4 * s5 * t43 + s4 * s5 * s6 * t42);
+  const double t78 = -(2e-05 * (c5 * s4 * t41 + c6 * s4 * s5 * t42 - s4 * s5 * s6 * t43));
+  const double t79 = t75 + t77 - 0.00144 * (c4 * t60 + t66 - s4 * t59);
+  const double t80 = 0.00144 * ((c4 * t59 + s4 * t60 + t65) * c5 - (s3 * t57 - t64) * s5) + t76 + t78;
+  const double t81 = 2e-04 * (c4 * t30 + c5 * s4 * t29) + 2e-05 * t71;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t156 = c5 * t143 + s5 * t142;
-  const double t157 = -0.4331 * t156;
-  const double t158 = -0.4331 * t144;
-  const double t159 = s5 * t155;
-  const double t160 = -c5 * t155;
-  const double t161 = c5 * t153 + t134 + t158 + t159;
-  const double t162 = s5 * t153 + t135 + t160;
-  const double t163 = t133 + t154 - t157;
+  const double t82 = c5 * t73 + s5 * t72;
+  const double t83 = c5 * t79 + s5 * t81 + t67 - 0.4331 * t74;
+  const double t84 = s5 * t79 + t68 - c5 * t81;
+  const double t85 = 0.4331 * t82 + t80 - 0.00065 * s4 * t24;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t164 = c4 * t156 - 2.0 * t48 - s4 * t144;
-  const double t165 = 0.861795 * t32 + c4 * t144 + s4 * t156 - 0.025375 * t30;
-  const double t166 = c5 * t142 - 2.0 * t51 - s5 * t143;
-  const double t167 = 0.0934 * t164 - 0.0203 * t165;
-  const double t168 = -0.0203 * t166;
-  const double t169 = -0.0934 * t166;
-  const double t170 = c4 * t161 + t122 + t169 - 0.4308975 * t120 - s4 * t163;
-  const double t171 = 0.0126875 * t121 + 0.4308975 * t119 + c4 * t163 + s4 * t161 - t168;
-  const double t172 = t123 + t167 - 0.0126875 * t120 - t162;
+  const double t86 = 0.025375 * t4 + c4 * t82 - s4 * t74;
+  const double t87 = 0.861795 * t7 + c4 * t74 + s4 * t82 - 0.025375 * t5;
+  const double t88 = c5 * t72 - 0.861795 * t4 - s5 * t73;
+  const double t89 = 0.0934 * t86 - 0.0203 * t87;
+  const double t90 = c4 * t83 + t61 - 0.0934 * t88 - 0.4308975 * t60 - s4 * t85;
+  const double t91 = 0.0126875 * s3 * t57 + 0.0203 * t88 + 0.4308975 * t59 + c4 * t85 + s4 * t83;
+  const double t92 = t62 + t89 - 0.0126875 * t60 - t84;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t173 = c3 * t164 + s3 * t166;
-  const double t174 = s3 * t164 - c3 * t166;
-  const double t175 = t174 - 2.0 * t18;
+  const double t93 = c3 * t86 + s3 * t88;
+  const double t94 = s3 * t86 - c3 * t88;
+  const double t95 = t94 - 0.1044 * qd[1];
   // ---- link 5, backward, V.9-V.11 ----
-  const double t176 = t147 + t151 - 0.00144 * (c4 * t118 + t131 - s4 * t117);
-  const double t177 = 0.00144 * ((c4 * t117 + s4 * t118 + t130) * c5 + s5 * t129) + t148 + t152;
+  const double t96 = 0.00144 * (s4 * t58 - t66) + 5.8464e-05 * c4 * t5 + t75 + t77;
+  const double t97 = t76 + t78 - 0.00144 * ((0.0406 * s4 * t5 - c4 * t58 - t65) * c5 - s5 * t64);
   // ---- link 4, backward, V.9-V.11 ----
-  const double t178 = c5 * t176 + t134 + t158 + t159;
-  const double t179 = s5 * t176 + t135 + t160;
-  const double t180 = t133 + t177 - t157;
+  const double t98 = c5 * t96 + s5 * t81 + t67 - 0.4331 * t74;
+  const double t99 = s5 * t96 + t68 - c5 * t81;
+  const double t100 = 0.4331 * t82 + t97 - 0.00065 * s4 * t24;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t181 = c4 * t178 + t122 + t169 - 0.4308975 * t118 - s4 * t180;
-  const double t182 = 0.4308975 * t117 + c4 * t180 + s4 * t178 - t168;
-  const double t183 = t123 + t167 - 0.0126875 * t118 - t179;
+  const double t101 = 0.0174944385 * t5 + c4 * t98 + t61 - 0.0934 * t88 - s4 * t100;
+  const double t102 = 0.0203 * t88 + 0.4308975 * t58 + c4 * t100 + s4 * t98;
+  const double t103 = 0.0005151125 * t5 + t62 + t89 - t99;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t184 = t65 - qd[4];
-  const double t185 = c5 * t184;
-  const double t186 = -0.00144 * s5;
-  const double t187 = s5 * t85 - t186 * t78;
-  const double t188 = c5 * t85 + t186 * t80 - 0.00144 * t63;
-  const double t189 = c5 * t87 - 0.00144 * t185;
-  const double t190 = -0.00012108 * s5;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t191 = 2e-05 * c5;
-  const double t192 = 2e-05 * s5 * t184;
+  const double t104 = t26 - qd[4];
+  const double t105 = 0.00144 * (c5 * t30 - s5 * t32 - t25);
+  const double t106 = -(0.00144 * (c5 * t104 - c5 * t29));
   // ---- link 5, backward, V.9-V.11 ----
-  const double t193 = 0.00012108 * t185 + c6 * t191 * t97 + s6 * t191 * t96 - c5 * t94;
-  const double t194 = c5 * t92 + s5 * t98 + s6 * t191 * t97 + t190 * t80 - 0.00032108 * t63 - c6 * t191 * t96;
-  const double t195 = t192 - s5 * t94 - t190 * t77;
+  const double t107 = 0.00012108 * c5 * t104 + 2e-05 * (c5 * c6 * t43 + c5 * s6 * t42) - 0.00032108 * c5 * t29;
+  const double t108 = 0.00012108 * (c5 * t30 - s5 * t32) - 0.00032108 * t25 - 2e-05 * (c5 * c6 * t42 - c5 * s6 * t43 - s5 * t41);
+  const double t109 = 2e-05 * s5 * t104 - 2e-04 * s5 * t29;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t196 = c5 * t188 + s5 * t187;
-  const double t197 = s5 * t188 - c5 * t187;
-  const double t198 = s5 * t193 - c5 * t195;
-  const double t199 = 0.00095 * t65 + c5 * t193 + s5 * t195 - 0.4331 * t189;
-  const double t200 = 0.4331 * t196 + t194 + t73 - 8e-04 * t63;
+  const double t110 = 0.00288 * s5 * s5 * t30 + c5 * t105;
+  const double t111 = s5 * t105 - 0.00288 * c5 * s5 * t30;
+  const double t112 = s5 * t107 - c5 * t109;
+  const double t113 = 0.00095 * t26 + c5 * t107 + s5 * t109 - 0.4331 * t106;
+  const double t114 = 0.4331 * t110 + t108 - 0.00065 * t25;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t201 = c4 * t196 - s4 * t189;
-  const double t202 = c4 * t189 + s4 * t196;
-  const double t203 = 0.0934 * t197 + c4 * t199 - s4 * t200;
-  const double t204 = c4 * t200 + s4 * t199 - 0.0203 * t197;
-  const double t205 = 0.0934 * t201 - 0.0203 * t202 - t198;
+  const double t115 = c4 * t110 - s4 * t106;
+  const double t116 = c4 * t106 + s4 * t110;
+  const double t117 = 0.0934 * t111 + c4 * t113 - s4 * t114;
+  const double t118 = c4 * t114 + s4 * t113 - 0.0203 * t111;
+  const double t119 = 0.0934 * t115 - 0.0203 * t116 - t112;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t206 = c3 * t197 + s3 * t201;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t207 = 2.0 * t87;
-  const double t208 = 0.00288 * t80;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t209 = 2e-05 * t78;
+  const double t120 = c3 * t111 + s3 * t115;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t210 = 0.0;
-  const double t211 = t98 - 0.00044216 * t80;
-  const double t212 = 0.00032108 * t78 + t209 - t92;
+  const double t121 = 2e-05 * t41 - 0.00044216 * t32;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t213 = -s5 * t207;
-  const double t214 = c5 * t207;
-  const double t215 = s5 * t211 - c5 * t212;
-  const double t216 = c5 * t211 + s5 * t212 - 0.4331 * t208;
-  const double t217 = 0.4331 * t213 + t210;
+  const double t122 = s5 * t121 - 0.00022 * c5 * t30;
+  const double t123 = 0.00022 * s5 * t30 + c5 * t121 - 0.001247328 * t32;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t218 = c4 * t213 - s4 * t208;
-  const double t219 = c4 * t208 + s4 * t213;
-  const double t220 = 0.0934 * t214 + c4 * t216 - s4 * t217;
-  const double t221 = c4 * t217 + s4 * t216 - 0.0203 * t214;
-  const double t222 = 0.0934 * t218 - 0.0203 * t219 - t215;
+  const double t124 = -(0.00288 * (c4 * s5 * t29 + s4 * t32));
+  const double t125 = 0.00288 * (c4 * t32 - s4 * s5 * t29);
+  const double t126 = 0.000268992 * c5 * t29 + 0.001247328 * s4 * s5 * t29 + c4 * t123;
+  const double t127 = s4 * t123 - 0.001247328 * c4 * s5 * t29 - 5.8464e-05 * c5 * t29;
+  const double t128 = 0.0934 * t124 - 0.0203 * t125 - t122;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t223 = c3 * t214 + s3 * t218;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t224 = 2e-05 * t96;
-  const double t225 = 2e-05 * t97;
+  const double t129 = 0.00288 * c3 * c5 * t29 + s3 * t124;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t226 = c6 * t225 + s6 * t224;
-  const double t227 = s6 * t225 - c6 * t224;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t228 = c5 * t226;
-  const double t229 = s5 * t226;
+  const double t130 = 2e-05 * t29;
+  const double t131 = -2e-05 * t30;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t230 = c4 * t228 - s4 * t227;
-  const double t231 = c4 * t227 + s4 * t228;
-  C[0] = (0.0035496 * t3 + 0.2435 * (c2 * t15 - c3 * t108 - s3 * t110 - t16 * t2) + 0.819467881 * t4 + 1.897795 * t14 + c3 * t113 + t1 * t28 - 0.4318 * (c2 * t18 + s2 * t17 - t109) - qd[1] * t22 - s2 * t27 - s3 * t111) * c2 - (0.01899036 * t4 + 0.0522 * t14 + c3 * t111 + s3 * t113 + t2 * t28 - 0.2435 * t114 - 0.800930601 * t3 - c2 * t27 - qd[1] * t26) * s2;
-  C[1] = (0.04507992 * t2 + 0.4318 * t165 + 0.487 * t17 + 1.897795 * t116 + c3 * t172 - 0.2435 * t173 - 0.764878761 * t1 - s3 * t170 - t19 - t20 - t21) * c2 - (0.0522 * t116 + c3 * t170 + s3 * t172 - 0.2435 * t175 - 1.565809362 * t2 - t23 - t24 - t25) * s2;
-  C[2] = (0.2435 * t174 - c3 * t181 - s3 * t183) * s2 - (0.2435 * t173 + s3 * t181 - 0.4318 * t165 - c3 * t183) * c2;
-  C[3] = (0.2435 * t206 - c3 * t203 - s3 * t205) * s2 - (0.2435 * (c3 * t201 - s3 * t197) + s3 * t203 - 0.4318 * t202 - c3 * t205) * c2;
-  C[4] = (0.2435 * t223 - c3 * t220 - s3 * t222) * s2 - (0.2435 * (c3 * t218 - s3 * t214) + s3 * t220 - 0.4318 * t219 - c3 * t222) * c2;
-  C[5] = -((c3 * t229 + s3 * t230) * c2 + (c3 * t230 - s3 * t229) * s2);
-  C[6] = 0.0008352 * t4 + 0.116955733 * t3 + 0.4318 * t114 + 1.897795 * t13 + c2 * t21 + t1 * t26 + t112 - 0.0522 * t12 - s2 * t25 - t2 * t22;
-  C[7] = 0.4318 * t175 + t171 - 0.0522 * t115;
-  C[8] = 0.4318 * t174 + t182;
-  C[9] = 0.4318 * t206 + t204;
-  C[10] = 0.4318 * t223 + t221;
-  C[11] = t231;
-  C[12] = t112;
-  C[13] = t171;
-  C[14] = t182;
-  C[15] = t204;
-  C[16] = t221;
-  C[17] = t231;
-  C[18] = -t106;
-  C[19] = -t162;
-  C[20] = -t179;
-  C[21] = -t198;
-  C[22] = -t215;
-  C[23] = -t229;
-  C[24] = t102;
-  C[25] = t154;
-  C[26] = t177;
-  C[27] = t194;
-  C[28] = t210;
-  C[29] = t227;
-  C[30] = t100;
-  C[31] = t150;
-  C[32] = t150;
-  C[33] = t192;
-  C[34] = t209;
+  const double t132 = c4 * c5 * t130 - s4 * t131;
+  const double t133 = c4 * t131 + c5 * s4 * t130;
+  C[0] = 0.0522 * s2 * s2 * t1 + 0.4318 * c2 * t52 + 0.4621130825 * c2 * qd[0] * s2 * s2 + c2 * c3 * t56 - 0.0070992 * qd[1] - 0.00834156 * qd[1] * s2 * s2 - 0.0127107 * qd[0] * s2 * s2 * s2 - 0.2435 * (c2 * c3 * t51 + c2 * s3 * t53 + c3 * s2 * t53 - s2 * s3 * t51) - 0.782393321 * c2 * qd[1] * s2 - 1.897795 * c2 * s2 * t1 - c2 * s3 * t54 - c3 * s2 * t54 - s2 * s3 * t56;
+  C[1] = 0.0016704 * qd[1] * s2 + 0.0141984 * qd[0] * s2 * s2 + 0.4318 * c2 * t87 + 0.690314699 * c2 * qd[1] + c2 * c3 * t92 - 0.0070992 * qd[0] - 0.2435 * (c2 * t93 - s2 * t95) - 1.601861202 * c2 * qd[0] * s2 - c2 * s3 * t90 - c3 * s2 * t90 - s2 * s3 * t92;
+  C[2] = (0.2435 * t94 - c3 * t101 - s3 * t103) * s2 - (0.2435 * t93 + s3 * t101 - 0.4318 * t87 - c3 * t103) * c2;
+  C[3] = (0.2435 * t120 - c3 * t117 - s3 * t119) * s2 - (0.2435 * (c3 * t115 - s3 * t111) + s3 * t117 - 0.4318 * t116 - c3 * t119) * c2;
+  C[4] = (0.00070128 * c5 * s3 * t29 + 0.4318 * t125 + c3 * t128 - 0.2435 * c3 * t124 - s3 * t126) * c2 + (0.2435 * t129 - c3 * t126 - s3 * t128) * s2;
+  C[5] = -((c3 * s5 * t130 + s3 * t132) * c2 + (c3 * t132 - s3 * s5 * t130) * s2);
+  C[6] = 0.03088152 * qd[0] * s2 * s2 + 1.897795 * t3 + t55 - 0.03707456 * c2 * qd[0] * s2 - 0.03798072 * qd[0] - 0.0522 * t2 - 0.4318 * (c3 * t53 - s3 * t51);
+  C[7] = 0.4318 * t95 + t91 - 0.0522 * t57;
+  C[8] = 0.4318 * t94 + t102;
+  C[9] = 0.4318 * t120 + t118;
+  C[10] = 0.4318 * t129 + t127;
+  C[11] = t133;
+  C[12] = t55;
+  C[13] = t91;
+  C[14] = t102;
+  C[15] = t118;
+  C[16] = t127;
+  C[17] = t133;
+  C[18] = -t49;
+  C[19] = -t84;
+  C[20] = -t99;
+  C[21] = -t112;
+  C[22] = -t122;
+  C[23] = -s5 * t130;
+  C[24] = t45;
+  C[25] = t80;
+  C[26] = t97;
+  C[27] = t108;
+  C[28] = 0.0;
+  C[29] = t131;
+  C[30] = 2e-05 * t37;
+  C[31] = 2e-05 * t71;
+  C[32] = 2e-05 * t71;
+  C[33] = 2e-05 * s5 * t104;
+  C[34] = 2e-05 * t30;
   C[35] = 0.0;
 }
 
 // C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the improved Newton-Euler on dual numbers
-// ops: 577 mul, 402 add, 0 div, 5 sin, 5 cos
+// ops: 616 mul, 337 add, 0 div, 5 sin, 5 cos
 extern "C" void puma560_mdh_coriolis_matrix_f(const float q[6], const float qd[6], float C[36]) {
   (void)q;
   (void)qd;
@@ -613,308 +508,203 @@ extern "C" void puma560_mdh_coriolis_matrix_f(const float q[6], const float qd[6
   const float s6 = std::sin(q[5]);
   const float c6 = std::cos(q[5]);
   // ---- link 2, forward, V.1-V.8 ----
-  const float t1 = -qd[0] * s2;
-  const float t2 = -c2 * qd[0];
-  const float t3 = -c2 * qd[1];
-  const float t4 = qd[1] * s2;
-  const float t5 = 0.4318f * t2;
-  const float t6 = -0.4318f * c2;
-  const float t7 = 0.2435f * t1;
-  const float t8 = -0.2435f * s2;
-  const float t9 = 0.4318f * qd[1];
-  const float t10 = t9 - t7;
-  const float t11 = -0.2435f * c2;
-  const float t12 = 0.2435f * t4 + c2 * t5 + qd[1] * t8 - t2 * t6;
-  const float t13 = qd[1] * t11 + t1 * t6 - 0.2435f * t3 - s2 * t5;
-  const float t14 = 0.2435f * c2 * t2 - 0.4318f * t4 - s2 * t10 - t1 * t8 - t11 * t2;
-  const float t15 = 0.0522f * t1 - 1.897795f * t2;
-  const float t16 = 1.897795f * c2 - 0.0522f * s2;
-  const float t17 = 1.897795f * qd[1];
-  const float t18 = 0.0522f * qd[1];
-  const float t19 = 0.116955735f * qd[1];
-  const float t20 = 0.01899036f * t2;
-  const float t21 = t19 + t20 - 0.8009306f * t1;
-  const float t22 = 0.8009306f * s2 - 0.01899036f * c2;
-  const float t23 = 0.0008352f * qd[1];
-  const float t24 = 0.01899036f * t1;
-  const float t25 = t23 + t24 - 1.6389358f * t2;
-  const float t26 = 1.6389358f * c2 - 0.01899036f * s2;
-  const float t27 = 0.0008352f * t2 + 0.116955735f * t1 - 0.76487875f * qd[1];
-  const float t28 = -(0.0008352f * c2 + 0.116955735f * s2);
+  const float t1 = 0.2435f * qd[0] * s2 + 0.4318f * qd[1];
+  const float t2 = -0.8636f * c2 * c2 * qd[0];
+  const float t3 = 0.8636f * c2 * qd[0] * s2;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t29 = qd[1] + qd[2];
-  const float t30 = c3 * t1 + s3 * t2;
-  const float t31 = -(c2 * s3 + c3 * s2);
-  const float t32 = s3 * t1 - c3 * t2;
-  const float t33 = c2 * c3 - s2 * s3;
-  const float t34 = t3 - c2 * qd[2];
-  const float t35 = qd[2] * s2 + t4;
-  const float t36 = c3 * t34 + s3 * t35;
-  const float t37 = s3 * t34 - c3 * t35;
-  const float t38 = -0.0203f * t29;
-  const float t39 = -0.0934f * t30;
-  const float t40 = -0.0934f * t31;
-  const float t41 = t39 - t38;
-  const float t42 = -0.0203f * t32;
-  const float t43 = -0.0203f * t33;
-  const float t44 = -0.0934f * t33;
-  const float t45 = 0.0934f * t37 + c3 * t12 + s3 * t13 + t29 * t40 - t32 * t43 - t33 * t42;
-  const float t46 = 0.0934f * t32 * t33 + t14 - 0.0203f * t37 - t30 * t40 - t31 * t41 - t32 * t44;
-  const float t47 = s3 * t12 + t29 * t44 + t30 * t43 + t31 * t42 - 0.0934f * t36 - c3 * t13;
-  const float t48 = -0.0126875f * t29;
-  const float t49 = -(0.0126875f * t32 + 0.4308975f * t30);
-  const float t50 = -(0.0126875f * t33 + 0.4308975f * t31);
-  const float t51 = 0.4308975f * t29;
-  const float t52 = -0.0034104f * t32;
-  const float t53 = 0.14978752f * t30 + t52;
-  const float t54 = 0.14978752f * t31 - 0.0034104f * t33;
-  const float t55 = -0.002352f * t33;
-  const float t56 = 0.15603751f * t29 - 0.002352f * t32;
-  const float t57 = -0.002352f * t29;
-  const float t58 = -0.0034104f * t30;
-  const float t59 = t57 + t58 - 0.0005151125f * t32;
-  const float t60 = -(0.0005151125f * t33 + 0.0034104f * t31);
+  const float t4 = qd[1] + qd[2];
+  const float t5 = -(c2 * qd[0] * s3 + c3 * qd[0] * s2);
+  const float t6 = -(c2 * s3 + c3 * s2);
+  const float t7 = c2 * c3 * qd[0] - qd[0] * s2 * s3;
+  const float t8 = c2 * c3 - s2 * s3;
+  const float t9 = -(c2 * qd[1] + c2 * qd[2]);
+  const float t10 = qd[1] * s2 + qd[2] * s2;
+  const float t11 = c3 * t9 + s3 * t10;
+  const float t12 = s3 * t9 - c3 * t10;
+  const float t13 = 0.0203f * t4 - 0.0934f * t5;
+  const float t14 = 0.0406f * t7 * t8 + 0.0934f * (t12 - t4 * t6) + c3 * t2 + s3 * t3;
+  const float t15 = 0.0934f * t5 * t6 + 0.1868f * t7 * t8 - 0.0203f * t12 - 0.487f * qd[0] - 0.8636f * qd[1] * s2 - t13 * t6;
+  const float t16 = s3 * t2 - 0.0203f * (t5 * t8 + t6 * t7) - 0.0934f * (t11 + t4 * t8) - c3 * t3;
+  const float t17 = -(0.0126875f * t7 + 0.4308975f * t5);
+  const float t18 = -(0.0126875f * t8 + 0.4308975f * t6);
+  const float t19 = 0.14978752f * t5 - 0.0034104f * t7;
+  const float t20 = 0.14978752f * t6 - 0.0034104f * t8;
+  const float t21 = 0.15603751f * t4 - 0.002352f * t7;
+  const float t22 = -(0.0005151125f * t7 + 0.002352f * t4 + 0.0034104f * t5);
+  const float t23 = -(0.0005151125f * t8 + 0.0034104f * t6);
   // ---- link 4, forward, V.1-V.8 ----
-  const float t61 = qd[3] + t32;
-  const float t62 = c4 * t31;
-  const float t63 = c4 * t30 + s4 * t29;
-  const float t64 = -s4 * t31;
-  const float t65 = c4 * t29 - s4 * t30;
-  const float t66 = qd[3] * t31;
-  const float t67 = c4 * t36 - s4 * t66;
-  const float t68 = -(c4 * t66 + s4 * t36);
-  const float t69 = -0.4331f * t63;
-  const float t70 = -0.4331f * t62;
-  const float t71 = -0.4331f * t65;
-  const float t72 = -0.4331f * t64;
-  const float t73 = 0.00015f * t63;
-  const float t74 = 0.00015f * t62;
-  const float t75 = -8e-04f * t61;
-  const float t76 = -8e-04f * t33;
+  const float t24 = qd[3] + t7;
+  const float t25 = c4 * t5 + s4 * t4;
+  const float t26 = c4 * t4 - s4 * t5;
+  const float t27 = c4 * t11 - qd[3] * s4 * t6;
+  const float t28 = -(c4 * qd[3] * t6 + s4 * t11);
   // ---- link 5, forward, V.1-V.8 ----
-  const float t77 = qd[4] + t65;
-  const float t78 = c5 * t63 - s5 * t61;
-  const float t79 = c5 * t62 - s5 * t33;
-  const float t80 = c5 * t61 + s5 * t63;
-  const float t81 = c5 * t33 + s5 * t62;
-  const float t82 = t67 - qd[4] * t33;
-  const float t83 = -(qd[4] * t62 + t37);
-  const float t84 = c5 * t82 + s5 * t83;
-  const float t85 = 0.00144f * t78;
-  const float t86 = 0.00144f * t79;
-  const float t87 = 0.00144f * t77;
-  const float t88 = 0.00144f * t64;
-  const float t89 = -(t64 * t87 + t77 * t88 + t78 * t86 + t79 * t85);
-  const float t90 = 0.00144f * t68 + t80 * t86 + t81 * t85;
-  const float t91 = t80 * t88 + t81 * t87 - 0.00144f * t84;
-  const float t92 = 0.00012108f * t78;
-  const float t93 = 0.00012108f * t79;
-  const float t94 = 0.00032108f * t77;
-  const float t95 = 0.00032108f * t64;
+  const float t29 = qd[4] + t26;
+  const float t30 = c5 * t25 - s5 * t24;
+  const float t31 = c4 * c5 * t6 - s5 * t8;
+  const float t32 = c5 * t24 + s5 * t25;
+  const float t33 = c4 * s5 * t6 + c5 * t8;
+  const float t34 = t27 - qd[4] * t8;
+  const float t35 = -(c4 * qd[4] * t6 + t12);
+  const float t36 = c5 * t34 + s5 * t35;
+  const float t37 = s5 * t34 - c5 * t35;
+  const float t38 = 0.00288f * (s4 * t29 * t6 - t30 * t31);
+  const float t39 = 0.00144f * (t28 + t30 * t33 + t31 * t32);
+  const float t40 = -(0.00144f * (s4 * t32 * t6 + t36 - t29 * t33));
   // ---- link 6, forward, V.1-V.8 ----
-  const float t96 = c6 * t78 + s6 * t77;
-  const float t97 = c6 * t77 - s6 * t78;
-  const float t98 = 2e-05f * (qd[5] + t80);
-  const float t99 = 2e-05f * t81;
-  const float t100 = -(2e-05f * (c5 * t83 - s5 * t82));
+  const float t41 = qd[5] + t32;
+  const float t42 = c6 * t30 + s6 * t29;
+  const float t43 = c6 * t29 - s6 * t30;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t101 = 0.00012108f * t84 + 0.000623664f * t67 + c6 * t97 * t99 + s6 * t96 * t99 + t64 * t98 - 0.00144f * (c4 * t46 - s4 * t45 - t33 * t71 - t61 * t72) - t80 * t95 - t81 * t94;
-  const float t102 = (0.000623664f * t68 + 0.00144f * (c4 * t45 + s4 * t46 - t33 * t69 - t61 * t70)) * c5 + 0.00032108f * t68 + s6 * t97 * t99 + t80 * t93 + t81 * t92 - 0.00144f * (t47 + t62 * t69 + t63 * t70 + t64 * t71 + t65 * t72) * s5 - c6 * t96 * t99 - t79 * t98;
-  const float t103 = t100 + t78 * t95 + t79 * t94 - t64 * t92 - t77 * t93;
+  const float t44 = 0.00012108f * t36 + 0.00032108f * (s4 * t32 * t6 - t29 * t33) + 0.000623664f * (s4 * t24 * t6 + t27 - t26 * t8) + 2e-05f * (c6 * t33 * t43 + s6 * t33 * t42 - s4 * t41 * t6) - 0.00144f * (c4 * t15 - s4 * t14);
+  const float t45 = 0.00012108f * (t30 * t33 + t31 * t32) + 0.00032108f * t28 + 0.000623664f * (2.3089356f * (c4 * t14 + s4 * t15) + c4 * t24 * t6 + t25 * t8 + t28) * c5 - 0.001247328f * (1.1544678f * t16 + s4 * t26 * t6 - c4 * t25 * t6) * s5 - 2e-05f * (c6 * t33 * t42 + t31 * t41 - s6 * t33 * t43);
+  const float t46 = 2e-05f * t37 - 2e-04f * (s4 * t30 * t6 - t29 * t31);
   // ---- link 4, backward, V.9-V.11 ----
-  const float t104 = c5 * t90 + s5 * t89;
-  const float t105 = 0.00015f * t67 + c5 * t101 + s5 * t103 - 0.4331f * t91 - t64 * t75 - t65 * t76;
-  const float t106 = s5 * t101 + t64 * t73 + t65 * t74 - 8e-04f * t37 - c5 * t103;
-  const float t107 = 0.4331f * t104 + t102 + t33 * t73 + t61 * t74 + t62 * t75 + t63 * t76;
+  const float t47 = c5 * t39 + s5 * t38;
+  const float t48 = 0.00015f * t27 + c5 * t44 + s5 * t46 - 0.4331f * t40 - 8e-04f * (s4 * t24 * t6 - t26 * t8);
+  const float t49 = 0.00015f * (c4 * t26 * t6 - s4 * t25 * t6) + s5 * t44 - 8e-04f * t12 - c5 * t46;
+  const float t50 = 0.4331f * t47 + t45 - 0.00065f * (c4 * t24 * t6 + t25 * t8);
   // ---- link 3, backward, V.9-V.11 ----
-  const float t108 = c4 * t104 - s4 * t91 - t32 * t50 - t33 * t49;
-  const float t109 = c4 * t91 + s4 * t104 + t31 * t48 + t33 * t51 - 0.0126875f * t37 - 0.4308975f * t36;
-  const float t110 = c5 * t89 + t30 * t50 + t31 * t49 - s5 * t90;
-  const float t111 = 0.14978752f * t36 + c4 * t105 + t29 * t60 - 0.0034104f * t37 - 0.0934f * t110 - 0.4308975f * t46 - s4 * t107 - t32 * t55 - t33 * t56;
-  const float t112 = 0.0126875f * t47 + 0.0203f * t110 + 0.4308975f * t45 + c4 * t107 + s4 * t105 + t32 * t54 + t33 * t53 - 0.002352f * t37 - t30 * t60 - t31 * t59;
-  const float t113 = 0.0934f * t108 + t30 * t55 + t31 * t56 - 0.0005151125f * t37 - 0.0034104f * t36 - 0.0126875f * t46 - 0.0203f * t109 - t106 - t29 * t54;
-  // ---- link 2, backward, V.9-V.11 ----
-  const float t114 = s2 * t15 + s3 * t108 - c3 * t110 - t1 * t16;
+  const float t51 = c4 * t47 - s4 * t40 - t17 * t8 - t18 * t7;
+  const float t52 = c4 * t40 + s4 * t47 - 0.0126875f * (t12 + t4 * t6) - 0.4308975f * (t11 - t4 * t8);
+  const float t53 = c5 * t38 + t17 * t6 + t18 * t5 - s5 * t39;
+  const float t54 = 0.002352f * t7 * t8 + 0.14978752f * t11 + c4 * t48 + t23 * t4 - 0.0034104f * t12 - 0.0934f * t53 - 0.4308975f * t15 - s4 * t50 - t21 * t8;
+  const float t55 = 0.0126875f * t16 + 0.0203f * t53 + 0.4308975f * t14 + c4 * t50 + s4 * t48 + t19 * t8 + t20 * t7 - 0.002352f * t12 - t22 * t6 - t23 * t5;
+  const float t56 = 0.0934f * t51 + t21 * t6 - 0.0005151125f * t12 - 0.002352f * t5 * t8 - 0.0034104f * t11 - 0.0126875f * t15 - 0.0203f * t52 - t20 * t4 - t49;
   // ---- link 2, forward, V.1-V.8 ----
-  const float t115 = -(t10 + t7 + t9);
-  const float t116 = 0.8636f * t1;
+  const float t57 = 0.2435f * qd[0] * s2 - 0.4318f * qd[1] - t1;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t117 = t41 - t38 - t39;
-  const float t118 = -0.0406f * t30;
-  const float t119 = c3 * t115 + t117;
-  const float t120 = t116 + t118;
-  const float t121 = s3 * t115;
-  const float t122 = t57 + t58 + t59 - 0.30582502f * t32;
-  const float t123 = 0.1555224f * t30 - t52 - t53;
+  const float t58 = 0.0203f * t4 + 0.0934f * t5 + t13;
+  const float t59 = c3 * t57 + t58;
+  const float t60 = -(0.0406f * t5 + 0.8636f * qd[0] * s2);
+  const float t61 = t22 - 0.002352f * t4 - 0.0034104f * t5 - 0.30582502f * t7;
+  const float t62 = 0.0034104f * t7 + 0.1555224f * t5 - t19;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t124 = qd[3] - t32;
-  const float t125 = c4 * t124;
-  const float t126 = -s4 * t124;
-  const float t127 = -0.4331f * s4;
-  const float t128 = -0.4331f * c4;
-  const float t129 = -(c4 * t71 + s4 * t69 + t127 * t63 + t128 * t65);
-  const float t130 = 0.4331f * t126 - t127 * t61;
-  const float t131 = -(0.4331f * t125 + t128 * t61);
-  const float t132 = 0.00015f * s4;
-  const float t133 = s4 * t75 + t132 * t61;
-  const float t134 = 0.00015f * t125 - c4 * t75;
-  const float t135 = c4 * t73 + t132 * t65 - 8e-04f * t30;
+  const float t63 = qd[3] - t7;
+  const float t64 = 0.8662f * (c4 * t26 + s4 * t25);
+  const float t65 = 0.4331f * (s4 * t24 - s4 * t63);
+  const float t66 = 0.4331f * (c4 * t24 - c4 * t63);
+  const float t67 = 0.00015f * c4 * t63 + 8e-04f * c4 * t24;
+  const float t68 = 0.00015f * (c4 * t25 + s4 * t26) - 8e-04f * t5;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t136 = c5 * s4;
-  const float t137 = s4 * s5;
-  const float t138 = -(qd[4] * s4 + t30);
-  const float t139 = c5 * t125 + s5 * t138;
-  const float t140 = 0.00144f * t136;
-  const float t141 = 0.00144f * c4;
-  const float t142 = -(c4 * t87 + t136 * t85 + t140 * t78 + t141 * t77);
-  const float t143 = 0.00144f * t126 + t137 * t85 + t140 * t80;
-  const float t144 = t137 * t87 + t141 * t80 - 0.00144f * t139;
-  const float t145 = 0.00012108f * t136;
-  const float t146 = 0.00032108f * c4;
-  const float t147 = 0.00012108f * t139 - t137 * t94 - t146 * t80;
-  const float t148 = 0.00032108f * t126 + t137 * t92 + t145 * t80;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t149 = 2e-05f * t137;
-  const float t150 = -(2e-05f * (c5 * t138 - s5 * t125));
+  const float t69 = -(qd[4] * s4 + t5);
+  const float t70 = c4 * c5 * t63 + s5 * t69;
+  const float t71 = c4 * s5 * t63 - c5 * t69;
+  const float t72 = -(0.00288f * (c4 * t29 + c5 * s4 * t30));
+  const float t73 = 0.00144f * (c5 * s4 * t32 + s4 * s5 * t30 - s4 * t63);
+  const float t74 = 0.00144f * (c4 * t32 + s4 * s5 * t29 - t70);
+  const float t75 = 0.00012108f * t70 - 0.00032108f * (c4 * t32 + s4 * s5 * t29);
+  const float t76 = 0.00012108f * (c5 * s4 * t32 + s4 * s5 * t30) - 0.00032108f * s4 * t63;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t151 = c4 * t98 + c6 * t149 * t97 + s6 * t149 * t96;
-  const float t152 = s6 * t149 * t97 - c6 * t149 * t96 - t136 * t98;
-  const float t153 = t147 + t151 - 0.00144f * (c4 * t120 + t131 - s4 * t119);
-  const float t154 = 0.00144f * ((c4 * t119 + s4 * t120 + t130) * c5 - (t121 - t129) * s5) + t148 + t152;
-  const float t155 = t136 * t94 + t146 * t78 + t150 - c4 * t92 - t145 * t77;
+  const float t77 = 2e-05f * (c4 * t41 + c6 * s4 * s5 * t43 + s4 * s5 * s6 * t42);
+  const float t78 = -(2e-05f * (c5 * s4 * t41 + c6 * s4 * s5 * t42 - s4 * s5 * s6 * t43));
+  const float t79 = t75 + t77 - 0.00144f * (c4 * t60 + t66 - s4 * t59);
+  const float t80 = 0.00144f * ((c4 * t59 + s4 * t60 + t65) * c5 - (s3 * t57 - t64) * s5) + t76 + t78;
+  const float t81 = 2e-04f * (c4 * t30 + c5 * s4 * t29) + 2e-05f * t71;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t156 = c5 * t143 + s5 * t142;
-  const float t157 = -0.4331f * t156;
-  const float t158 = -0.4331f * t144;
-  const float t159 = s5 * t155;
-  const float t160 = -c5 * t155;
-  const float t161 = c5 * t153 + t134 + t158 + t159;
-  const float t162 = s5 * t153 + t135 + t160;
-  const float t163 = t133 + t154 - t157;
+  const float t82 = c5 * t73 + s5 * t72;
+  const float t83 = c5 * t79 + s5 * t81 + t67 - 0.4331f * t74;
+  const float t84 = s5 * t79 + t68 - c5 * t81;
+  const float t85 = 0.4331f * t82 + t80 - 0.00065f * s4 * t24;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t164 = c4 * t156 - 2.0f * t48 - s4 * t144;
-  const float t165 = 0.861795f * t32 + c4 * t144 + s4 * t156 - 0.025375f * t30;
-  const float t166 = c5 * t142 - 2.0f * t51 - s5 * t143;
-  const float t167 = 0.0934f * t164 - 0.0203f * t165;
-  const float t168 = -0.0203f * t166;
-  const float t169 = -0.0934f * t166;
-  const float t170 = c4 * t161 + t122 + t169 - 0.4308975f * t120 - s4 * t163;
-  const float t171 = 0.0126875f * t121 + 0.4308975f * t119 + c4 * t163 + s4 * t161 - t168;
-  const float t172 = t123 + t167 - 0.0126875f * t120 - t162;
+  const float t86 = 0.025375f * t4 + c4 * t82 - s4 * t74;
+  const float t87 = 0.861795f * t7 + c4 * t74 + s4 * t82 - 0.025375f * t5;
+  const float t88 = c5 * t72 - 0.861795f * t4 - s5 * t73;
+  const float t89 = 0.0934f * t86 - 0.0203f * t87;
+  const float t90 = c4 * t83 + t61 - 0.0934f * t88 - 0.4308975f * t60 - s4 * t85;
+  const float t91 = 0.0126875f * s3 * t57 + 0.0203f * t88 + 0.4308975f * t59 + c4 * t85 + s4 * t83;
+  const float t92 = t62 + t89 - 0.0126875f * t60 - t84;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t173 = c3 * t164 + s3 * t166;
-  const float t174 = s3 * t164 - c3 * t166;
-  const float t175 = t174 - 2.0f * t18;
+  const float t93 = c3 * t86 + s3 * t88;
+  const float t94 = s3 * t86 - c3 * t88;
+  const float t95 = t94 - 0.1044f * qd[1];
   // ---- link 5, backward, V.9-V.11 ----
-  const float t176 = t147 + t151 - 0.00144f * (c4 * t118 + t131 - s4 * t117);
-  const float t177 = 0.00144f * ((c4 * t117 + s4 * t118 + t130) * c5 + s5 * t129) + t148 + t152;
+  const float t96 = 0.00144f * (s4 * t58 - t66) + 5.8464e-05f * c4 * t5 + t75 + t77;
+  const float t97 = t76 + t78 - 0.00144f * ((0.0406f * s4 * t5 - c4 * t58 - t65) * c5 - s5 * t64);
   // ---- link 4, backward, V.9-V.11 ----
-  const float t178 = c5 * t176 + t134 + t158 + t159;
-  const float t179 = s5 * t176 + t135 + t160;
-  const float t180 = t133 + t177 - t157;
+  const float t98 = c5 * t96 + s5 * t81 + t67 - 0.4331f * t74;
+  const float t99 = s5 * t96 + t68 - c5 * t81;
+  const float t100 = 0.4331f * t82 + t97 - 0.00065f * s4 * t24;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t181 = c4 * t178 + t122 + t169 - 0.4308975f * t118 - s4 * t180;
-  const float t182 = 0.4308975f * t117 + c4 * t180 + s4 * t178 - t168;
-  const float t183 = t123 + t167 - 0.0126875f * t118 - t179;
+  const float t101 = 0.017494438f * t5 + c4 * t98 + t61 - 0.0934f * t88 - s4 * t100;
+  const float t102 = 0.0203f * t88 + 0.4308975f * t58 + c4 * t100 + s4 * t98;
+  const float t103 = 0.0005151125f * t5 + t62 + t89 - t99;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t184 = t65 - qd[4];
-  const float t185 = c5 * t184;
-  const float t186 = -0.00144f * s5;
-  const float t187 = s5 * t85 - t186 * t78;
-  const float t188 = c5 * t85 + t186 * t80 - 0.00144f * t63;
-  const float t189 = c5 * t87 - 0.00144f * t185;
-  const float t190 = -0.00012108f * s5;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t191 = 2e-05f * c5;
-  const float t192 = 2e-05f * s5 * t184;
+  const float t104 = t26 - qd[4];
+  const float t105 = 0.00144f * (c5 * t30 - s5 * t32 - t25);
+  const float t106 = -(0.00144f * (c5 * t104 - c5 * t29));
   // ---- link 5, backward, V.9-V.11 ----
-  const float t193 = 0.00012108f * t185 + c6 * t191 * t97 + s6 * t191 * t96 - c5 * t94;
-  const float t194 = c5 * t92 + s5 * t98 + s6 * t191 * t97 + t190 * t80 - 0.00032108f * t63 - c6 * t191 * t96;
-  const float t195 = t192 - s5 * t94 - t190 * t77;
+  const float t107 = 0.00012108f * c5 * t104 + 2e-05f * (c5 * c6 * t43 + c5 * s6 * t42) - 0.00032108f * c5 * t29;
+  const float t108 = 0.00012108f * (c5 * t30 - s5 * t32) - 0.00032108f * t25 - 2e-05f * (c5 * c6 * t42 - c5 * s6 * t43 - s5 * t41);
+  const float t109 = 2e-05f * s5 * t104 - 2e-04f * s5 * t29;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t196 = c5 * t188 + s5 * t187;
-  const float t197 = s5 * t188 - c5 * t187;
-  const float t198 = s5 * t193 - c5 * t195;
-  const float t199 = 0.00095f * t65 + c5 * t193 + s5 * t195 - 0.4331f * t189;
-  const float t200 = 0.4331f * t196 + t194 + t73 - 8e-04f * t63;
+  const float t110 = 0.00288f * s5 * s5 * t30 + c5 * t105;
+  const float t111 = s5 * t105 - 0.00288f * c5 * s5 * t30;
+  const float t112 = s5 * t107 - c5 * t109;
+  const float t113 = 0.00095f * t26 + c5 * t107 + s5 * t109 - 0.4331f * t106;
+  const float t114 = 0.4331f * t110 + t108 - 0.00065f * t25;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t201 = c4 * t196 - s4 * t189;
-  const float t202 = c4 * t189 + s4 * t196;
-  const float t203 = 0.0934f * t197 + c4 * t199 - s4 * t200;
-  const float t204 = c4 * t200 + s4 * t199 - 0.0203f * t197;
-  const float t205 = 0.0934f * t201 - 0.0203f * t202 - t198;
+  const float t115 = c4 * t110 - s4 * t106;
+  const float t116 = c4 * t106 + s4 * t110;
+  const float t117 = 0.0934f * t111 + c4 * t113 - s4 * t114;
+  const float t118 = c4 * t114 + s4 * t113 - 0.0203f * t111;
+  const float t119 = 0.0934f * t115 - 0.0203f * t116 - t112;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t206 = c3 * t197 + s3 * t201;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t207 = 2.0f * t87;
-  const float t208 = 0.00288f * t80;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t209 = 2e-05f * t78;
+  const float t120 = c3 * t111 + s3 * t115;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t210 = 0.0f;
-  const float t211 = t98 - 0.00044216f * t80;
-  const float t212 = 0.00032108f * t78 + t209 - t92;
+  const float t121 = 2e-05f * t41 - 0.00044216f * t32;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t213 = -s5 * t207;
-  const float t214 = c5 * t207;
-  const float t215 = s5 * t211 - c5 * t212;
-  const float t216 = c5 * t211 + s5 * t212 - 0.4331f * t208;
-  const float t217 = 0.4331f * t213 + t210;
+  const float t122 = s5 * t121 - 0.00022f * c5 * t30;
+  const float t123 = 0.00022f * s5 * t30 + c5 * t121 - 0.001247328f * t32;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t218 = c4 * t213 - s4 * t208;
-  const float t219 = c4 * t208 + s4 * t213;
-  const float t220 = 0.0934f * t214 + c4 * t216 - s4 * t217;
-  const float t221 = c4 * t217 + s4 * t216 - 0.0203f * t214;
-  const float t222 = 0.0934f * t218 - 0.0203f * t219 - t215;
+  const float t124 = -(0.00288f * (c4 * s5 * t29 + s4 * t32));
+  const float t125 = 0.00288f * (c4 * t32 - s4 * s5 * t29);
+  const float t126 = 0.000268992f * c5 * t29 + 0.001247328f * s4 * s5 * t29 + c4 * t123;
+  const float t127 = s4 * t123 - 0.001247328f * c4 * s5 * t29 - 5.8464e-05f * c5 * t29;
+  const float t128 = 0.0934f * t124 - 0.0203f * t125 - t122;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t223 = c3 * t214 + s3 * t218;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t224 = 2e-05f * t96;
-  const float t225 = 2e-05f * t97;
+  const float t129 = 0.00288f * c3 * c5 * t29 + s3 * t124;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t226 = c6 * t225 + s6 * t224;
-  const float t227 = s6 * t225 - c6 * t224;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t228 = c5 * t226;
-  const float t229 = s5 * t226;
+  const float t130 = 2e-05f * t29;
+  const float t131 = -2e-05f * t30;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t230 = c4 * t228 - s4 * t227;
-  const float t231 = c4 * t227 + s4 * t228;
-  C[0] = (0.0035496f * t3 + 0.2435f * (c2 * t15 - c3 * t108 - s3 * t110 - t16 * t2) + 0.8194679f * t4 + 1.897795f * t14 + c3 * t113 + t1 * t28 - 0.4318f * (c2 * t18 + s2 * t17 - t109) - qd[1] * t22 - s2 * t27 - s3 * t111) * c2 - (0.01899036f * t4 + 0.0522f * t14 + c3 * t111 + s3 * t113 + t2 * t28 - 0.2435f * t114 - 0.8009306f * t3 - c2 * t27 - qd[1] * t26) * s2;
-  C[1] = (0.04507992f * t2 + 0.4318f * t165 + 0.487f * t17 + 1.897795f * t116 + c3 * t172 - 0.2435f * t173 - 0.76487875f * t1 - s3 * t170 - t19 - t20 - t21) * c2 - (0.0522f * t116 + c3 * t170 + s3 * t172 - 0.2435f * t175 - 1.5658094f * t2 - t23 - t24 - t25) * s2;
-  C[2] = (0.2435f * t174 - c3 * t181 - s3 * t183) * s2 - (0.2435f * t173 + s3 * t181 - 0.4318f * t165 - c3 * t183) * c2;
-  C[3] = (0.2435f * t206 - c3 * t203 - s3 * t205) * s2 - (0.2435f * (c3 * t201 - s3 * t197) + s3 * t203 - 0.4318f * t202 - c3 * t205) * c2;
-  C[4] = (0.2435f * t223 - c3 * t220 - s3 * t222) * s2 - (0.2435f * (c3 * t218 - s3 * t214) + s3 * t220 - 0.4318f * t219 - c3 * t222) * c2;
-  C[5] = -((c3 * t229 + s3 * t230) * c2 + (c3 * t230 - s3 * t229) * s2);
-  C[6] = 0.0008352f * t4 + 0.116955735f * t3 + 0.4318f * t114 + 1.897795f * t13 + c2 * t21 + t1 * t26 + t112 - 0.0522f * t12 - s2 * t25 - t2 * t22;
-  C[7] = 0.4318f * t175 + t171 - 0.0522f * t115;
-  C[8] = 0.4318f * t174 + t182;
-  C[9] = 0.4318f * t206 + t204;
-  C[10] = 0.4318f * t223 + t221;
-  C[11] = t231;
-  C[12] = t112;
-  C[13] = t171;
-  C[14] = t182;
-  C[15] = t204;
-  C[16] = t221;
-  C[17] = t231;
-  C[18] = -t106;
-  C[19] = -t162;
-  C[20] = -t179;
-  C[21] = -t198;
-  C[22] = -t215;
-  C[23] = -t229;
-  C[24] = t102;
-  C[25] = t154;
-  C[26] = t177;
-  C[27] = t194;
-  C[28] = t210;
-  C[29] = t227;
-  C[30] = t100;
-  C[31] = t150;
-  C[32] = t150;
-  C[33] = t192;
-  C[34] = t209;
+  const float t132 = c4 * c5 * t130 - s4 * t131;
+  const float t133 = c4 * t131 + c5 * s4 * t130;
+  C[0] = 0.0522f * s2 * s2 * t1 + 0.4318f * c2 * t52 + 0.46211308f * c2 * qd[0] * s2 * s2 + c2 * c3 * t56 - 0.0070992f * qd[1] - 0.00834156f * qd[1] * s2 * s2 - 0.0127107f * qd[0] * s2 * s2 * s2 - 0.2435f * (c2 * c3 * t51 + c2 * s3 * t53 + c3 * s2 * t53 - s2 * s3 * t51) - 0.78239334f * c2 * qd[1] * s2 - 1.897795f * c2 * s2 * t1 - c2 * s3 * t54 - c3 * s2 * t54 - s2 * s3 * t56;
+  C[1] = 0.0016704f * qd[1] * s2 + 0.0141984f * qd[0] * s2 * s2 + 0.4318f * c2 * t87 + 0.6903147f * c2 * qd[1] + c2 * c3 * t92 - 0.0070992f * qd[0] - 0.2435f * (c2 * t93 - s2 * t95) - 1.6018612f * c2 * qd[0] * s2 - c2 * s3 * t90 - c3 * s2 * t90 - s2 * s3 * t92;
+  C[2] = (0.2435f * t94 - c3 * t101 - s3 * t103) * s2 - (0.2435f * t93 + s3 * t101 - 0.4318f * t87 - c3 * t103) * c2;
+  C[3] = (0.2435f * t120 - c3 * t117 - s3 * t119) * s2 - (0.2435f * (c3 * t115 - s3 * t111) + s3 * t117 - 0.4318f * t116 - c3 * t119) * c2;
+  C[4] = (0.00070128f * c5 * s3 * t29 + 0.4318f * t125 + c3 * t128 - 0.2435f * c3 * t124 - s3 * t126) * c2 + (0.2435f * t129 - c3 * t126 - s3 * t128) * s2;
+  C[5] = -((c3 * s5 * t130 + s3 * t132) * c2 + (c3 * t132 - s3 * s5 * t130) * s2);
+  C[6] = 0.03088152f * qd[0] * s2 * s2 + 1.897795f * t3 + t55 - 0.03707456f * c2 * qd[0] * s2 - 0.03798072f * qd[0] - 0.0522f * t2 - 0.4318f * (c3 * t53 - s3 * t51);
+  C[7] = 0.4318f * t95 + t91 - 0.0522f * t57;
+  C[8] = 0.4318f * t94 + t102;
+  C[9] = 0.4318f * t120 + t118;
+  C[10] = 0.4318f * t129 + t127;
+  C[11] = t133;
+  C[12] = t55;
+  C[13] = t91;
+  C[14] = t102;
+  C[15] = t118;
+  C[16] = t127;
+  C[17] = t133;
+  C[18] = -t49;
+  C[19] = -t84;
+  C[20] = -t99;
+  C[21] = -t112;
+  C[22] = -t122;
+  C[23] = -s5 * t130;
+  C[24] = t45;
+  C[25] = t80;
+  C[26] = t97;
+  C[27] = t108;
+  C[28] = 0.0f;
+  C[29] = t131;
+  C[30] = 2e-05f * t37;
+  C[31] = 2e-05f * t71;
+  C[32] = 2e-05f * t71;
+  C[33] = 2e-05f * s5 * t104;
+  C[34] = 2e-05f * t30;
   C[35] = 0.0f;
 }
 

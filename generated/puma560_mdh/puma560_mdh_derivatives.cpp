@@ -2,14 +2,14 @@
 // source       robots/puma560_mdh.toml  sha256 c79cdb619295bcb23f7e1db2f4e7faa9af6bb996b23f8dec155f4dce02c4f45f
 // formulation  derivatives of the inverse and forward dynamics: runtime/include/dyngen/inverse_dynamics_derivatives.hpp, forward_dynamics_derivatives.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          1101 mul, 847 add, 0 div, 5 sin, 5 cos
+// ops          1100 mul, 847 add, 0 div, 5 sin, 5 cos
 // regenerate   dyngen generate robots/puma560_mdh.toml
 #include "puma560_mdh_dynamics.h"
 
 #include <cmath>
 
 // d tau / dq and d tau / dqd, row-major, (i, j) = d tau_i / d x_j, friction included (viscous on the diagonal, Coulomb 0 away from qd = 0): the improved Newton-Euler on dual numbers
-// ops: 1101 mul, 847 add, 0 div, 5 sin, 5 cos
+// ops: 1100 mul, 847 add, 0 div, 5 sin, 5 cos
 extern "C" void puma560_mdh_inverse_dynamics_derivatives(const double q[6], const double qd[6], const double qdd[6], double dtau_dq[36], double dtau_dqd[36]) {
   (void)q;
   (void)qd;
@@ -404,7 +404,7 @@ extern "C" void puma560_mdh_inverse_dynamics_derivatives(const double q[6], cons
   const double t337 = -(4e-05 * (c5 * t327 - s5 * t326));
   // ---- link 5, backward, V.9-V.11 ----
   const double t338 = 0.00024216 * t328 + 0.001247328 * t318 + c6 * t111 * t336 + s6 * t110 * t336 + t112 * t316 - 0.00288 * (c4 * t309 - s4 * t308 - t300 * t83 - t321 * t74) - t107 * t325 - t335 * t93;
-  const double t339 = (0.001247328 * t319 + 0.00288 * (c4 * t308 + s4 * t309 - t300 * t82 - t320 * t74)) * c5 + 0.00064216 * t319 + s6 * t111 * t336 + t106 * t325 + t334 * t93 - 0.00288 * (t310 + t315 * t82 + t316 * t83 + t320 * t75 + t321 * t76) * s5 - c6 * t110 * t336 - t112 * t324;
+  const double t339 = 0.00064216 * t319 + 0.00288 * ((0.4331 * t319 + c4 * t308 + s4 * t309 - t300 * t82 - t320 * t74) * c5 - (t310 + t315 * t82 + t316 * t83 + t320 * t75 + t321 * t76) * s5) + s6 * t111 * t336 + t106 * t325 + t334 * t93 - c6 * t110 * t336 - t112 * t324;
   const double t340 = t107 * t324 + t335 * t92 + t337 - t106 * t316 - t334 * t91;
   // ---- link 4, backward, V.9-V.11 ----
   const double t341 = c5 * t332 + s5 * t331;
@@ -638,7 +638,7 @@ extern "C" void puma560_mdh_inverse_dynamics_derivatives(const double q[6], cons
 }
 
 // d tau / dq and d tau / dqd, row-major, (i, j) = d tau_i / d x_j, friction included (viscous on the diagonal, Coulomb 0 away from qd = 0): the improved Newton-Euler on dual numbers
-// ops: 1101 mul, 847 add, 0 div, 5 sin, 5 cos
+// ops: 1100 mul, 847 add, 0 div, 5 sin, 5 cos
 extern "C" void puma560_mdh_inverse_dynamics_derivatives_f(const float q[6], const float qd[6], const float qdd[6], float dtau_dq[36], float dtau_dqd[36]) {
   (void)q;
   (void)qd;
@@ -1033,7 +1033,7 @@ extern "C" void puma560_mdh_inverse_dynamics_derivatives_f(const float q[6], con
   const float t337 = -(4e-05f * (c5 * t327 - s5 * t326));
   // ---- link 5, backward, V.9-V.11 ----
   const float t338 = 0.00024216f * t328 + 0.001247328f * t318 + c6 * t111 * t336 + s6 * t110 * t336 + t112 * t316 - 0.00288f * (c4 * t309 - s4 * t308 - t300 * t83 - t321 * t74) - t107 * t325 - t335 * t93;
-  const float t339 = (0.001247328f * t319 + 0.00288f * (c4 * t308 + s4 * t309 - t300 * t82 - t320 * t74)) * c5 + 0.00064216f * t319 + s6 * t111 * t336 + t106 * t325 + t334 * t93 - 0.00288f * (t310 + t315 * t82 + t316 * t83 + t320 * t75 + t321 * t76) * s5 - c6 * t110 * t336 - t112 * t324;
+  const float t339 = 0.00064216f * t319 + 0.00288f * ((0.4331f * t319 + c4 * t308 + s4 * t309 - t300 * t82 - t320 * t74) * c5 - (t310 + t315 * t82 + t316 * t83 + t320 * t75 + t321 * t76) * s5) + s6 * t111 * t336 + t106 * t325 + t334 * t93 - c6 * t110 * t336 - t112 * t324;
   const float t340 = t107 * t324 + t335 * t92 + t337 - t106 * t316 - t334 * t91;
   // ---- link 4, backward, V.9-V.11 ----
   const float t341 = c5 * t332 + s5 * t331;
@@ -1267,7 +1267,7 @@ extern "C" void puma560_mdh_inverse_dynamics_derivatives_f(const float q[6], con
 }
 
 // d qdd / dq, d qdd / dqd, d qdd / dtau = D^-1, row-major, at qdd = FD(q, qd, tau); returns 0, or the 1-based index of the first pivot of D that is not positive and finite
-// ops: 1864 mul, 1456 add, 6 div, 5 sin, 5 cos
+// ops: 1857 mul, 1456 add, 6 div, 5 sin, 5 cos
 extern "C" int puma560_mdh_forward_dynamics_derivatives(const double q[6], const double qd[6], const double tau[6], double dqdd_dq[36], double dqdd_dqd[36], double dqdd_dtau[36]) {
   (void)q;
   (void)qd;
@@ -1419,7 +1419,7 @@ extern "C" int puma560_mdh_forward_dynamics_derivatives(const double q[6], const
   const double t129 = c6 * t127 + s6 * t126;
   const double t130 = s6 * t127 - c6 * t126;
   const double t131 = 0.00024216 * t108 + 0.001247328 * t88 + t129 - 0.00288 * (c4 * t62 - s4 * t61 - t92) - t122;
-  const double t132 = (0.001247328 * t89 + 0.00288 * (c4 * t61 + s4 * t62 + t94)) * c5 + 0.00064216 * t89 + t121 + t130 - 0.00288 * (t63 - t93) * s5;
+  const double t132 = 0.00064216 * t89 + 0.00288 * ((0.4331 * t89 + c4 * t61 + s4 * t62 + t94) * c5 - (t63 - t93) * s5) + t121 + t130;
   const double t133 = t120 + t128;
   // ---- link 4, backward, V.9-V.11 ----
   const double t134 = s5 * t112;
@@ -1500,7 +1500,7 @@ extern "C" int puma560_mdh_forward_dynamics_derivatives(const double q[6], const
   const double t202 = t186 - 1.529757522 - 2.0 * t201;
   const double t203 = (0.0016704 + t194 - 0.2435 * t198) * c2 + (0.233911466 + t193 - 0.2435 * t197 - 0.4318 * t170) * s2;
   // ---- link 1, composite body, column of D ----
-  const double t204 = 3.153482265 + 4e-09 * ((2.5e+08 * ((c3 * t187 - t190) * c3 + (s3 * t184 + t192) * s3) - 5e+08 * (t199 + t201) - 819467881.0) * c2 + 2.5e+08 * s2 * t200) * c2 - 2e-09 * ((1e+09 * t199 + 800930601.0 - 5e+08 * (c3 * t191 + s3 * t195)) * s2 - 5e+08 * c2 * t200) * s2;
+  const double t204 = (2.0 * (0.5 * ((c3 * t187 - t190) * c3 + (s3 * t184 + t192) * s3) - 1.638935762 - t199 - t201) * c2 + s2 * t200) * c2 + 3.153482265 - ((1.601861202 + 2.0 * t199 - c3 * t191 - s3 * t195) * s2 - c2 * t200) * s2;
   const double t205 = 1.0 / t204;
   const double t206 = -t203 * t205;
   const double t207 = -t196 * t205;
@@ -1860,7 +1860,7 @@ extern "C" int puma560_mdh_forward_dynamics_derivatives(const double q[6], const
   const double t517 = -(4e-05 * (c5 * t507 - s5 * t506));
   // ---- link 5, backward, V.9-V.11 ----
   const double t518 = 0.00024216 * t508 + 0.001247328 * t498 + c6 * t124 * t516 + s6 * t123 * t516 + t125 * t496 - 0.00288 * (c4 * t489 - s4 * t488 - t480 * t91 - t501 * t82) - t103 * t515 - t118 * t505;
-  const double t519 = (0.001247328 * t499 + 0.00288 * (c4 * t488 + s4 * t489 - t480 * t90 - t500 * t82)) * c5 + 0.00064216 * t499 + s6 * t124 * t516 + t103 * t514 + t117 * t505 - 0.00288 * (t490 + t495 * t90 + t496 * t91 + t500 * t83 + t501 * t84) * s5 - c6 * t123 * t516 - t125 * t504;
+  const double t519 = 0.00064216 * t499 + 0.00288 * ((0.4331 * t499 + c4 * t488 + s4 * t489 - t480 * t90 - t500 * t82) * c5 - (t490 + t495 * t90 + t496 * t91 + t500 * t83 + t501 * t84) * s5) + s6 * t124 * t516 + t103 * t514 + t117 * t505 - c6 * t123 * t516 - t125 * t504;
   const double t520 = t102 * t515 + t118 * t504 + t517 - t101 * t514 - t117 * t496;
   // ---- link 4, backward, V.9-V.11 ----
   const double t521 = c5 * t512 + s5 * t511;
@@ -2207,7 +2207,7 @@ extern "C" int puma560_mdh_forward_dynamics_derivatives(const double q[6], const
 }
 
 // d qdd / dq, d qdd / dqd, d qdd / dtau = D^-1, row-major, at qdd = FD(q, qd, tau); returns 0, or the 1-based index of the first pivot of D that is not positive and finite
-// ops: 1864 mul, 1456 add, 6 div, 5 sin, 5 cos
+// ops: 1857 mul, 1456 add, 6 div, 5 sin, 5 cos
 extern "C" int puma560_mdh_forward_dynamics_derivatives_f(const float q[6], const float qd[6], const float tau[6], float dqdd_dq[36], float dqdd_dqd[36], float dqdd_dtau[36]) {
   (void)q;
   (void)qd;
@@ -2359,7 +2359,7 @@ extern "C" int puma560_mdh_forward_dynamics_derivatives_f(const float q[6], cons
   const float t129 = c6 * t127 + s6 * t126;
   const float t130 = s6 * t127 - c6 * t126;
   const float t131 = 0.00024216f * t108 + 0.001247328f * t88 + t129 - 0.00288f * (c4 * t62 - s4 * t61 - t92) - t122;
-  const float t132 = (0.001247328f * t89 + 0.00288f * (c4 * t61 + s4 * t62 + t94)) * c5 + 0.00064216f * t89 + t121 + t130 - 0.00288f * (t63 - t93) * s5;
+  const float t132 = 0.00064216f * t89 + 0.00288f * ((0.4331f * t89 + c4 * t61 + s4 * t62 + t94) * c5 - (t63 - t93) * s5) + t121 + t130;
   const float t133 = t120 + t128;
   // ---- link 4, backward, V.9-V.11 ----
   const float t134 = s5 * t112;
@@ -2440,7 +2440,7 @@ extern "C" int puma560_mdh_forward_dynamics_derivatives_f(const float q[6], cons
   const float t202 = t186 - 1.5297575f - 2.0f * t201;
   const float t203 = (0.0016704f + t194 - 0.2435f * t198) * c2 + (0.23391147f + t193 - 0.2435f * t197 - 0.4318f * t170) * s2;
   // ---- link 1, composite body, column of D ----
-  const float t204 = 3.1534822f + 4e-09f * ((2.5e+08f * ((c3 * t187 - t190) * c3 + (s3 * t184 + t192) * s3) - 5e+08f * (t199 + t201) - 819467904.0f) * c2 + 2.5e+08f * s2 * t200) * c2 - 2e-09f * ((1e+09f * t199 + 800930624.0f - 5e+08f * (c3 * t191 + s3 * t195)) * s2 - 5e+08f * c2 * t200) * s2;
+  const float t204 = (2.0f * (0.5f * ((c3 * t187 - t190) * c3 + (s3 * t184 + t192) * s3) - 1.6389358f - t199 - t201) * c2 + s2 * t200) * c2 + 3.1534822f - ((1.6018612f + 2.0f * t199 - c3 * t191 - s3 * t195) * s2 - c2 * t200) * s2;
   const float t205 = 1.0f / t204;
   const float t206 = -t203 * t205;
   const float t207 = -t196 * t205;
@@ -2800,7 +2800,7 @@ extern "C" int puma560_mdh_forward_dynamics_derivatives_f(const float q[6], cons
   const float t517 = -(4e-05f * (c5 * t507 - s5 * t506));
   // ---- link 5, backward, V.9-V.11 ----
   const float t518 = 0.00024216f * t508 + 0.001247328f * t498 + c6 * t124 * t516 + s6 * t123 * t516 + t125 * t496 - 0.00288f * (c4 * t489 - s4 * t488 - t480 * t91 - t501 * t82) - t103 * t515 - t118 * t505;
-  const float t519 = (0.001247328f * t499 + 0.00288f * (c4 * t488 + s4 * t489 - t480 * t90 - t500 * t82)) * c5 + 0.00064216f * t499 + s6 * t124 * t516 + t103 * t514 + t117 * t505 - 0.00288f * (t490 + t495 * t90 + t496 * t91 + t500 * t83 + t501 * t84) * s5 - c6 * t123 * t516 - t125 * t504;
+  const float t519 = 0.00064216f * t499 + 0.00288f * ((0.4331f * t499 + c4 * t488 + s4 * t489 - t480 * t90 - t500 * t82) * c5 - (t490 + t495 * t90 + t496 * t91 + t500 * t83 + t501 * t84) * s5) + s6 * t124 * t516 + t103 * t514 + t117 * t505 - c6 * t123 * t516 - t125 * t504;
   const float t520 = t102 * t515 + t118 * t504 + t517 - t101 * t514 - t117 * t496;
   // ---- link 4, backward, V.9-V.11 ----
   const float t521 = c5 * t512 + s5 * t511;

@@ -2,14 +2,14 @@
 // source       robots/puma560_mdh.toml  sha256 c79cdb619295bcb23f7e1db2f4e7faa9af6bb996b23f8dec155f4dce02c4f45f
 // formulation  forward dynamics: runtime/include/dyngen/forward_dynamics.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          437 mul, 302 add, 6 div, 4 sin, 4 cos
+// ops          429 mul, 301 add, 6 div, 4 sin, 4 cos
 // regenerate   dyngen generate robots/puma560_mdh.toml
 #include "puma560_mdh_dynamics.h"
 
 #include <cmath>
 
 // qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3)
-// ops: 437 mul, 302 add, 6 div, 4 sin, 4 cos
+// ops: 429 mul, 301 add, 6 div, 4 sin, 4 cos
 extern "C" int puma560_mdh_forward_dynamics(const double q[6], const double qd[6], const double tau[6], double qdd[6]) {
   (void)q;
   (void)qd;
@@ -91,7 +91,7 @@ extern "C" int puma560_mdh_forward_dynamics(const double q[6], const double qd[6
   const double t62 = -(4e-05 * (c5 * t52 - s5 * t51));
   // ---- link 5, backward, V.9-V.11 ----
   const double t63 = 0.00024216 * t53 + 0.001247328 * t42 + t48 * t61 - 0.00288 * (c4 * t29 - s4 * t28 - t37 * t45) - t50 * t60;
-  const double t64 = (0.001247328 * t43 + 0.00288 * (c4 * t28 + s4 * t29 - t37 * t44)) * c5 + 0.00064216 * t43 + t50 * t59 - 0.00288 * (t30 + t38 * t44 + t39 * t45) * s5 - t49 * t61;
+  const double t64 = 0.00064216 * t43 + 0.00288 * ((0.4331 * t43 + c4 * t28 + s4 * t29 - t37 * t44) * c5 - (t30 + t38 * t44 + t39 * t45) * s5) + t50 * t59 - t49 * t61;
   const double t65 = t49 * t60 + t62 - t48 * t59;
   // ---- link 4, backward, V.9-V.11 ----
   const double t66 = c5 * t57 + s5 * t56;
@@ -126,7 +126,7 @@ extern "C" int puma560_mdh_forward_dynamics(const double q[6], const double qd[6
   const double t91 = c3 * t82 + s3 * t86;
   const double t92 = (0.2435 * (c3 * t86 - s3 * t82) + s3 * t89 - 0.4318 * t87 - c3 * t88) * c2 - (0.2435 * t91 - c3 * t89 - s3 * t88) * s2;
   // ---- link 4, composite body, column of D ----
-  const double t93 = 0.00024216 * s5 * s5 + 0.0016 + 4e-05 * c5 * c5;
+  const double t93 = 0.00020216 * s5 * s5 + 0.00164;
   const double t94 = 0.00020216 * c5 * s5 + 0.4331 * t82;
   const double t95 = 0.00054216 - 0.00020216 * s5 * s5 - 2.0 * t84;
   const double t96 = t85 - t84;
@@ -168,7 +168,7 @@ extern "C" int puma560_mdh_forward_dynamics(const double q[6], const double qd[6
   const double t130 = t114 - 1.529757522 - 2.0 * t129;
   const double t131 = (0.0016704 + t122 - 0.2435 * t126) * c2 + (0.233911466 + t121 - 0.2435 * t125 - 0.4318 * t98) * s2;
   // ---- link 1, composite body, column of D ----
-  const double t132 = 3.153482265 + 4e-09 * ((2.5e+08 * ((c3 * t115 - t118) * c3 + (s3 * t112 + t120) * s3) - 5e+08 * (t127 + t129) - 819467881.0) * c2 + 2.5e+08 * s2 * t128) * c2 - 2e-09 * ((1e+09 * t127 + 800930601.0 - 5e+08 * (c3 * t119 + s3 * t123)) * s2 - 5e+08 * c2 * t128) * s2;
+  const double t132 = (2.0 * (0.5 * ((c3 * t115 - t118) * c3 + (s3 * t112 + t120) * s3) - 1.638935762 - t127 - t129) * c2 + s2 * t128) * c2 + 3.153482265 - ((1.601861202 + 2.0 * t127 - c3 * t119 - s3 * t123) * s2 - c2 * t128) * s2;
   const double t133 = 1.0 / t132;
   const double t134 = -t131 * t133;
   const double t135 = -t124 * t133;
@@ -242,7 +242,7 @@ extern "C" int puma560_mdh_forward_dynamics(const double q[6], const double qd[6
 }
 
 // qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3)
-// ops: 437 mul, 302 add, 6 div, 4 sin, 4 cos
+// ops: 429 mul, 301 add, 6 div, 4 sin, 4 cos
 extern "C" int puma560_mdh_forward_dynamics_f(const float q[6], const float qd[6], const float tau[6], float qdd[6]) {
   (void)q;
   (void)qd;
@@ -324,7 +324,7 @@ extern "C" int puma560_mdh_forward_dynamics_f(const float q[6], const float qd[6
   const float t62 = -(4e-05f * (c5 * t52 - s5 * t51));
   // ---- link 5, backward, V.9-V.11 ----
   const float t63 = 0.00024216f * t53 + 0.001247328f * t42 + t48 * t61 - 0.00288f * (c4 * t29 - s4 * t28 - t37 * t45) - t50 * t60;
-  const float t64 = (0.001247328f * t43 + 0.00288f * (c4 * t28 + s4 * t29 - t37 * t44)) * c5 + 0.00064216f * t43 + t50 * t59 - 0.00288f * (t30 + t38 * t44 + t39 * t45) * s5 - t49 * t61;
+  const float t64 = 0.00064216f * t43 + 0.00288f * ((0.4331f * t43 + c4 * t28 + s4 * t29 - t37 * t44) * c5 - (t30 + t38 * t44 + t39 * t45) * s5) + t50 * t59 - t49 * t61;
   const float t65 = t49 * t60 + t62 - t48 * t59;
   // ---- link 4, backward, V.9-V.11 ----
   const float t66 = c5 * t57 + s5 * t56;
@@ -359,7 +359,7 @@ extern "C" int puma560_mdh_forward_dynamics_f(const float q[6], const float qd[6
   const float t91 = c3 * t82 + s3 * t86;
   const float t92 = (0.2435f * (c3 * t86 - s3 * t82) + s3 * t89 - 0.4318f * t87 - c3 * t88) * c2 - (0.2435f * t91 - c3 * t89 - s3 * t88) * s2;
   // ---- link 4, composite body, column of D ----
-  const float t93 = 0.00024216f * s5 * s5 + 0.0016f + 4e-05f * c5 * c5;
+  const float t93 = 0.00020216f * s5 * s5 + 0.00164f;
   const float t94 = 0.00020216f * c5 * s5 + 0.4331f * t82;
   const float t95 = 0.00054216f - 0.00020216f * s5 * s5 - 2.0f * t84;
   const float t96 = t85 - t84;
@@ -401,7 +401,7 @@ extern "C" int puma560_mdh_forward_dynamics_f(const float q[6], const float qd[6
   const float t130 = t114 - 1.5297575f - 2.0f * t129;
   const float t131 = (0.0016704f + t122 - 0.2435f * t126) * c2 + (0.23391147f + t121 - 0.2435f * t125 - 0.4318f * t98) * s2;
   // ---- link 1, composite body, column of D ----
-  const float t132 = 3.1534822f + 4e-09f * ((2.5e+08f * ((c3 * t115 - t118) * c3 + (s3 * t112 + t120) * s3) - 5e+08f * (t127 + t129) - 819467904.0f) * c2 + 2.5e+08f * s2 * t128) * c2 - 2e-09f * ((1e+09f * t127 + 800930624.0f - 5e+08f * (c3 * t119 + s3 * t123)) * s2 - 5e+08f * c2 * t128) * s2;
+  const float t132 = (2.0f * (0.5f * ((c3 * t115 - t118) * c3 + (s3 * t112 + t120) * s3) - 1.6389358f - t127 - t129) * c2 + s2 * t128) * c2 + 3.1534822f - ((1.6018612f + 2.0f * t127 - c3 * t119 - s3 * t123) * s2 - c2 * t128) * s2;
   const float t133 = 1.0f / t132;
   const float t134 = -t131 * t133;
   const float t135 = -t124 * t133;

@@ -2,14 +2,14 @@
 // source       robots/puma560_mdh.toml  sha256 c79cdb619295bcb23f7e1db2f4e7faa9af6bb996b23f8dec155f4dce02c4f45f
 // formulation  improved Newton-Euler, link frames (paper section V): runtime/include/dyngen/improved_newton_euler.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          230 mul, 166 add, 0 div, 4 sin, 4 cos
+// ops          229 mul, 166 add, 0 div, 4 sin, 4 cos
 // regenerate   dyngen generate robots/puma560_mdh.toml
 #include "puma560_mdh_dynamics.h"
 
 #include <cmath>
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 230 mul, 166 add, 0 div, 4 sin, 4 cos
+// ops: 229 mul, 166 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_mdh_improved_newton_euler_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)q;
   (void)qd;
@@ -94,7 +94,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau(const double q[6], const d
   const double t65 = -(4e-05 * (c5 * t54 - qdd[5] - s5 * t53));
   // ---- link 5, backward, V.9-V.11 ----
   const double t66 = 0.00024216 * t56 + 0.001247328 * t44 + t50 * t64 - 0.00288 * (c4 * t30 - s4 * t29 - t38 * t47) - t52 * t63;
-  const double t67 = (0.001247328 * t45 + 0.00288 * (c4 * t29 + s4 * t30 - t38 * t46)) * c5 + 0.00064216 * t55 + t52 * t62 - 0.00288 * (t31 + t39 * t46 + t40 * t47) * s5 - t51 * t64;
+  const double t67 = 0.00064216 * t55 + 0.00288 * ((0.4331 * t45 + c4 * t29 + s4 * t30 - t38 * t46) * c5 - (t31 + t39 * t46 + t40 * t47) * s5) + t52 * t62 - t51 * t64;
   const double t68 = t51 * t63 + t65 - t50 * t62;
   // ---- link 4, backward, V.9-V.11 ----
   const double t69 = c5 * t60 + s5 * t59;
@@ -119,7 +119,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau(const double q[6], const d
 }
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 230 mul, 166 add, 0 div, 4 sin, 4 cos
+// ops: 229 mul, 166 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_mdh_improved_newton_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)q;
   (void)qd;
@@ -204,7 +204,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_f(const float q[6], const 
   const float t65 = -(4e-05f * (c5 * t54 - qdd[5] - s5 * t53));
   // ---- link 5, backward, V.9-V.11 ----
   const float t66 = 0.00024216f * t56 + 0.001247328f * t44 + t50 * t64 - 0.00288f * (c4 * t30 - s4 * t29 - t38 * t47) - t52 * t63;
-  const float t67 = (0.001247328f * t45 + 0.00288f * (c4 * t29 + s4 * t30 - t38 * t46)) * c5 + 0.00064216f * t55 + t52 * t62 - 0.00288f * (t31 + t39 * t46 + t40 * t47) * s5 - t51 * t64;
+  const float t67 = 0.00064216f * t55 + 0.00288f * ((0.4331f * t45 + c4 * t29 + s4 * t30 - t38 * t46) * c5 - (t31 + t39 * t46 + t40 * t47) * s5) + t52 * t62 - t51 * t64;
   const float t68 = t51 * t63 + t65 - t50 * t62;
   // ---- link 4, backward, V.9-V.11 ----
   const float t69 = c5 * t60 + s5 * t59;
@@ -229,7 +229,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_f(const float q[6], const 
 }
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 230 mul, 166 add, 0 div, 0 sin, 0 cos
+// ops: 229 mul, 166 add, 0 div, 0 sin, 0 cos
 extern "C" void puma560_mdh_improved_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)s;
   (void)c;
@@ -315,7 +315,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_sc(const double s[6], cons
   const double t65 = -(4e-05 * (c5 * t54 - qdd[5] - s5 * t53));
   // ---- link 5, backward, V.9-V.11 ----
   const double t66 = 0.00024216 * t56 + 0.001247328 * t44 + t50 * t64 - 0.00288 * (c4 * t30 - s4 * t29 - t38 * t47) - t52 * t63;
-  const double t67 = (0.001247328 * t45 + 0.00288 * (c4 * t29 + s4 * t30 - t38 * t46)) * c5 + 0.00064216 * t55 + t52 * t62 - 0.00288 * (t31 + t39 * t46 + t40 * t47) * s5 - t51 * t64;
+  const double t67 = 0.00064216 * t55 + 0.00288 * ((0.4331 * t45 + c4 * t29 + s4 * t30 - t38 * t46) * c5 - (t31 + t39 * t46 + t40 * t47) * s5) + t52 * t62 - t51 * t64;
   const double t68 = t51 * t63 + t65 - t50 * t62;
   // ---- link 4, backward, V.9-V.11 ----
   const double t69 = c5 * t60 + s5 * t59;
@@ -340,7 +340,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_sc(const double s[6], cons
 }
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 230 mul, 166 add, 0 div, 0 sin, 0 cos
+// ops: 229 mul, 166 add, 0 div, 0 sin, 0 cos
 extern "C" void puma560_mdh_improved_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)s;
   (void)c;
@@ -426,7 +426,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_sc_f(const float s[6], con
   const float t65 = -(4e-05f * (c5 * t54 - qdd[5] - s5 * t53));
   // ---- link 5, backward, V.9-V.11 ----
   const float t66 = 0.00024216f * t56 + 0.001247328f * t44 + t50 * t64 - 0.00288f * (c4 * t30 - s4 * t29 - t38 * t47) - t52 * t63;
-  const float t67 = (0.001247328f * t45 + 0.00288f * (c4 * t29 + s4 * t30 - t38 * t46)) * c5 + 0.00064216f * t55 + t52 * t62 - 0.00288f * (t31 + t39 * t46 + t40 * t47) * s5 - t51 * t64;
+  const float t67 = 0.00064216f * t55 + 0.00288f * ((0.4331f * t45 + c4 * t29 + s4 * t30 - t38 * t46) * c5 - (t31 + t39 * t46 + t40 * t47) * s5) + t52 * t62 - t51 * t64;
   const float t68 = t51 * t63 + t65 - t50 * t62;
   // ---- link 4, backward, V.9-V.11 ----
   const float t69 = c5 * t60 + s5 * t59;

@@ -2,14 +2,14 @@
 // source       robots/puma560_mdh.toml  sha256 c79cdb619295bcb23f7e1db2f4e7faa9af6bb996b23f8dec155f4dce02c4f45f
 // formulation  D(q) and D(q)^-1: runtime/include/dyngen/composite_rigid_body.hpp, inverse_inertia_matrix.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          129 mul, 85 add, 0 div, 4 sin, 4 cos
+// ops          122 mul, 84 add, 0 div, 4 sin, 4 cos
 // regenerate   dyngen generate robots/puma560_mdh.toml
 #include "puma560_mdh_dynamics.h"
 
 #include <cmath>
 
 // D(q), row-major, rotor inertias on the diagonal: the composite-rigid-body algorithm (Walker & Orin 1982, method 3) in link frames
-// ops: 129 mul, 85 add, 0 div, 4 sin, 4 cos
+// ops: 122 mul, 84 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_mdh_inertia_matrix(const double q[6], double D[36]) {
   (void)q;
   const double s2 = std::sin(q[1]);
@@ -40,7 +40,7 @@ extern "C" void puma560_mdh_inertia_matrix(const double q[6], double D[36]) {
   const double t16 = 0.4318 * t15 + t14;
   const double t17 = (0.2435 * (c3 * t10 - s3 * t6) + s3 * t13 - 0.4318 * t11 - c3 * t12) * c2 - (0.2435 * t15 - c3 * t13 - s3 * t12) * s2;
   // ---- link 4, composite body, column of D ----
-  const double t18 = 0.00024216 * s5 * s5 + 0.0016 + 4e-05 * c5 * c5;
+  const double t18 = 0.00020216 * s5 * s5 + 0.00164;
   const double t19 = 0.00020216 * c5 * s5 + 0.4331 * t6;
   const double t20 = 0.00054216 - 0.00020216 * s5 * s5 - 2.0 * t8;
   const double t21 = t9 - t8;
@@ -82,7 +82,7 @@ extern "C" void puma560_mdh_inertia_matrix(const double q[6], double D[36]) {
   const double t55 = 0.03798072 + s3 * t45 - 0.4318 * t53 - c3 * t49;
   const double t56 = -0.4318 * t52;
   const double t57 = (0.0016704 + t48 - 0.2435 * t53) * c2 + (0.233911466 + t47 - 0.2435 * t52 - 0.4318 * t23) * s2;
-  D[0] = 3.153482265 + 4e-09 * ((2.5e+08 * ((c3 * t41 - t44) * c3 + (s3 * t38 + t46) * s3) - 5e+08 * (t54 + t56) - 819467881.0) * c2 + 2.5e+08 * s2 * t55) * c2 - 2e-09 * ((1e+09 * t54 + 800930601.0 - 5e+08 * (c3 * t45 + s3 * t49)) * s2 - 5e+08 * c2 * t55) * s2;
+  D[0] = (2.0 * (0.5 * ((c3 * t41 - t44) * c3 + (s3 * t38 + t46) * s3) - 1.638935762 - t54 - t56) * c2 + s2 * t55) * c2 + 3.153482265 - ((1.601861202 + 2.0 * t54 - c3 * t45 - s3 * t49) * s2 - c2 * t55) * s2;
   D[1] = -t57;
   D[2] = -t51;
   D[3] = -t32;
@@ -121,7 +121,7 @@ extern "C" void puma560_mdh_inertia_matrix(const double q[6], double D[36]) {
 }
 
 // D(q), row-major, rotor inertias on the diagonal: the composite-rigid-body algorithm (Walker & Orin 1982, method 3) in link frames
-// ops: 129 mul, 85 add, 0 div, 4 sin, 4 cos
+// ops: 122 mul, 84 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_mdh_inertia_matrix_f(const float q[6], float D[36]) {
   (void)q;
   const float s2 = std::sin(q[1]);
@@ -152,7 +152,7 @@ extern "C" void puma560_mdh_inertia_matrix_f(const float q[6], float D[36]) {
   const float t16 = 0.4318f * t15 + t14;
   const float t17 = (0.2435f * (c3 * t10 - s3 * t6) + s3 * t13 - 0.4318f * t11 - c3 * t12) * c2 - (0.2435f * t15 - c3 * t13 - s3 * t12) * s2;
   // ---- link 4, composite body, column of D ----
-  const float t18 = 0.00024216f * s5 * s5 + 0.0016f + 4e-05f * c5 * c5;
+  const float t18 = 0.00020216f * s5 * s5 + 0.00164f;
   const float t19 = 0.00020216f * c5 * s5 + 0.4331f * t6;
   const float t20 = 0.00054216f - 0.00020216f * s5 * s5 - 2.0f * t8;
   const float t21 = t9 - t8;
@@ -194,7 +194,7 @@ extern "C" void puma560_mdh_inertia_matrix_f(const float q[6], float D[36]) {
   const float t55 = 0.03798072f + s3 * t45 - 0.4318f * t53 - c3 * t49;
   const float t56 = -0.4318f * t52;
   const float t57 = (0.0016704f + t48 - 0.2435f * t53) * c2 + (0.23391147f + t47 - 0.2435f * t52 - 0.4318f * t23) * s2;
-  D[0] = 3.1534822f + 4e-09f * ((2.5e+08f * ((c3 * t41 - t44) * c3 + (s3 * t38 + t46) * s3) - 5e+08f * (t54 + t56) - 819467904.0f) * c2 + 2.5e+08f * s2 * t55) * c2 - 2e-09f * ((1e+09f * t54 + 800930624.0f - 5e+08f * (c3 * t45 + s3 * t49)) * s2 - 5e+08f * c2 * t55) * s2;
+  D[0] = (2.0f * (0.5f * ((c3 * t41 - t44) * c3 + (s3 * t38 + t46) * s3) - 1.6389358f - t54 - t56) * c2 + s2 * t55) * c2 + 3.1534822f - ((1.6018612f + 2.0f * t54 - c3 * t45 - s3 * t49) * s2 - c2 * t55) * s2;
   D[1] = -t57;
   D[2] = -t51;
   D[3] = -t32;
@@ -233,7 +233,7 @@ extern "C" void puma560_mdh_inertia_matrix_f(const float q[6], float D[36]) {
 }
 
 // D(q)^-1, row-major: the composite-rigid-body D, D = L diag(d) L^T, L^-T diag(1/d) L^-1
-// ops: 284 mul, 173 add, 6 div, 4 sin, 4 cos
+// ops: 277 mul, 172 add, 6 div, 4 sin, 4 cos
 extern "C" void puma560_mdh_inverse_inertia_matrix(const double q[6], double Dinv[36]) {
   (void)q;
   const double s2 = std::sin(q[1]);
@@ -263,7 +263,7 @@ extern "C" void puma560_mdh_inverse_inertia_matrix(const double q[6], double Din
   const double t15 = c3 * t6 + s3 * t10;
   const double t16 = (0.2435 * (c3 * t10 - s3 * t6) + s3 * t13 - 0.4318 * t11 - c3 * t12) * c2 - (0.2435 * t15 - c3 * t13 - s3 * t12) * s2;
   // ---- link 4, composite body, column of D ----
-  const double t17 = 0.00024216 * s5 * s5 + 0.0016 + 4e-05 * c5 * c5;
+  const double t17 = 0.00020216 * s5 * s5 + 0.00164;
   const double t18 = 0.00020216 * c5 * s5 + 0.4331 * t6;
   const double t19 = 0.00054216 - 0.00020216 * s5 * s5 - 2.0 * t8;
   const double t20 = t9 - t8;
@@ -304,7 +304,7 @@ extern "C" void puma560_mdh_inverse_inertia_matrix(const double q[6], double Din
   const double t53 = -0.4318 * t49;
   const double t54 = (0.0016704 + t46 - 0.2435 * t50) * c2 + (0.233911466 + t45 - 0.2435 * t49 - 0.4318 * t22) * s2;
   // ---- link 1, composite body, column of D ----
-  const double t55 = 3.153482265 + 4e-09 * ((2.5e+08 * ((c3 * t39 - t42) * c3 + (s3 * t36 + t44) * s3) - 5e+08 * (t51 + t53) - 819467881.0) * c2 + 2.5e+08 * s2 * t52) * c2 - 2e-09 * ((1e+09 * t51 + 800930601.0 - 5e+08 * (c3 * t43 + s3 * t47)) * s2 - 5e+08 * c2 * t52) * s2;
+  const double t55 = (2.0 * (0.5 * ((c3 * t39 - t42) * c3 + (s3 * t36 + t44) * s3) - 1.638935762 - t51 - t53) * c2 + s2 * t52) * c2 + 3.153482265 - ((1.601861202 + 2.0 * t51 - c3 * t43 - s3 * t47) * s2 - c2 * t52) * s2;
   const double t56 = 1.0 / t55;
   const double t57 = -t54 * t56;
   const double t58 = -t48 * t56;
@@ -405,7 +405,7 @@ extern "C" void puma560_mdh_inverse_inertia_matrix(const double q[6], double Din
 }
 
 // D(q)^-1, row-major: the composite-rigid-body D, D = L diag(d) L^T, L^-T diag(1/d) L^-1
-// ops: 284 mul, 173 add, 6 div, 4 sin, 4 cos
+// ops: 277 mul, 172 add, 6 div, 4 sin, 4 cos
 extern "C" void puma560_mdh_inverse_inertia_matrix_f(const float q[6], float Dinv[36]) {
   (void)q;
   const float s2 = std::sin(q[1]);
@@ -435,7 +435,7 @@ extern "C" void puma560_mdh_inverse_inertia_matrix_f(const float q[6], float Din
   const float t15 = c3 * t6 + s3 * t10;
   const float t16 = (0.2435f * (c3 * t10 - s3 * t6) + s3 * t13 - 0.4318f * t11 - c3 * t12) * c2 - (0.2435f * t15 - c3 * t13 - s3 * t12) * s2;
   // ---- link 4, composite body, column of D ----
-  const float t17 = 0.00024216f * s5 * s5 + 0.0016f + 4e-05f * c5 * c5;
+  const float t17 = 0.00020216f * s5 * s5 + 0.00164f;
   const float t18 = 0.00020216f * c5 * s5 + 0.4331f * t6;
   const float t19 = 0.00054216f - 0.00020216f * s5 * s5 - 2.0f * t8;
   const float t20 = t9 - t8;
@@ -476,7 +476,7 @@ extern "C" void puma560_mdh_inverse_inertia_matrix_f(const float q[6], float Din
   const float t53 = -0.4318f * t49;
   const float t54 = (0.0016704f + t46 - 0.2435f * t50) * c2 + (0.23391147f + t45 - 0.2435f * t49 - 0.4318f * t22) * s2;
   // ---- link 1, composite body, column of D ----
-  const float t55 = 3.1534822f + 4e-09f * ((2.5e+08f * ((c3 * t39 - t42) * c3 + (s3 * t36 + t44) * s3) - 5e+08f * (t51 + t53) - 819467904.0f) * c2 + 2.5e+08f * s2 * t52) * c2 - 2e-09f * ((1e+09f * t51 + 800930624.0f - 5e+08f * (c3 * t43 + s3 * t47)) * s2 - 5e+08f * c2 * t52) * s2;
+  const float t55 = (2.0f * (0.5f * ((c3 * t39 - t42) * c3 + (s3 * t36 + t44) * s3) - 1.6389358f - t51 - t53) * c2 + s2 * t52) * c2 + 3.1534822f - ((1.6018612f + 2.0f * t51 - c3 * t43 - s3 * t47) * s2 - c2 * t52) * s2;
   const float t56 = 1.0f / t55;
   const float t57 = -t54 * t56;
   const float t58 = -t48 * t56;

@@ -2,14 +2,14 @@
 // source       robots/puma560_mdh.toml  sha256 c79cdb619295bcb23f7e1db2f4e7faa9af6bb996b23f8dec155f4dce02c4f45f
 // formulation  recursive Lagrange-Euler, Hollerbach 3x3 (paper III-3): runtime/include/dyngen/recursive_lagrange_3x3.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          602 mul, 388 add, 0 div, 6 sin, 6 cos
+// ops          601 mul, 388 add, 0 div, 6 sin, 6 cos
 // regenerate   dyngen generate robots/puma560_mdh.toml
 #include "puma560_mdh_dynamics.h"
 
 #include <cmath>
 
 // tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included)
-// ops: 602 mul, 388 add, 0 div, 6 sin, 6 cos
+// ops: 601 mul, 388 add, 0 div, 6 sin, 6 cos
 extern "C" void puma560_mdh_recursive_lagrange_3x3_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)q;
   (void)qd;
@@ -195,7 +195,7 @@ extern "C" void puma560_mdh_recursive_lagrange_3x3_tau(const double q[6], const 
   const double t155 = 1.5767411325 * t4;
   const double t156 = -1.5767411325 * t5;
   tau[0] = (0.0016704 * t25 + 0.0934 * t146 + 0.233911466 * t23 - 0.004704 * t57 - 0.2435 * t153 - 1.6817527145 * t5 - c4 * t132 - s4 * t131 - t156) * c1 + (0.0016704 * t26 + 0.0934 * t147 + 0.233911466 * t24 + 1.6817527145 * t4 - 0.004704 * t58 - 0.2435 * t154 - c4 * t134 - s4 * t133 - t155) * s1 + (c2 * t151 + t154 * t6 - s2 * t152 - t156) * c1 - (c2 * t149 + t153 * t6 + t155 - s2 * t150) * s1;
-  tau[1] = (0.03798072 * t22 + s3 * t142 + t148 * t32 - 0.0731264 * t21 - 0.1044 * t28 - c3 * t143) * s2 + (0.1044 * t21 + 3.79559 * t22 - t148) * t6 + (1.02381426 - 9.80665 * (c3 * t145 - s3 * t144)) * s2 + t10 * t149 + t11 * t151 - (0.03798072 * t21 + 1.602883922 * t22 + c3 * t142 + s3 * t143 + t148 * t31 - 3.79559 * t28) * c2 - (37.2220226735 + 9.80665 * (c3 * t144 + s3 * t145)) * c2 - c1 * t153 * t7 - s1 * t154 * t7 - t150 * t8 - t152 * t9;
+  tau[1] = (0.03798072 * t22 + s3 * t142 + t148 * t32 - 0.0731264 * t21 - 0.1044 * t28 - c3 * t143) * s2 + (0.1044 * t21 + 3.79559 * t22 - t148) * t6 + 9.80665 * ((0.1044 + s3 * t144 - c3 * t145) * s2 - (3.79559 + c3 * t144 + s3 * t145) * c2) + t10 * t149 + t11 * t151 - (0.03798072 * t21 + 1.602883922 * t22 + c3 * t142 + s3 * t143 + t148 * t31 - 3.79559 * t28) * c2 - c1 * t153 * t7 - s1 * t154 * t7 - t150 * t8 - t152 * t9;
   tau[2] = (t10 * t31 - t32 * t8) * t146 + (t11 * t31 - t32 * t9) * t147 + t139 * t33 + t141 * t34 + t143 * t35 - (c2 * t31 - s2 * t32) * t148 - 9.80665 * (t144 * t38 - t145 * t35) - t138 * t36 - t140 * t37 - t142 * t38;
   tau[3] = 9.80665 * t137 * t70 + t131 * t68 + t133 * t69 + t135 * t70 - t132 * t65 - t134 * t66 - t136 * t67;
   tau[4] = 0.028243152 * t91 + t126 * t89 + t128 * t90 + t130 * t91 - t125 * t92 - t127 * t93 - t129 * t94;
@@ -203,7 +203,7 @@ extern "C" void puma560_mdh_recursive_lagrange_3x3_tau(const double q[6], const 
 }
 
 // tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included)
-// ops: 602 mul, 388 add, 0 div, 6 sin, 6 cos
+// ops: 601 mul, 388 add, 0 div, 6 sin, 6 cos
 extern "C" void puma560_mdh_recursive_lagrange_3x3_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)q;
   (void)qd;
@@ -389,7 +389,7 @@ extern "C" void puma560_mdh_recursive_lagrange_3x3_tau_f(const float q[6], const
   const float t155 = 1.5767411f * t4;
   const float t156 = -1.5767411f * t5;
   tau[0] = (0.0016704f * t25 + 0.0934f * t146 + 0.23391147f * t23 - 0.004704f * t57 - 0.2435f * t153 - 1.6817527f * t5 - c4 * t132 - s4 * t131 - t156) * c1 + (0.0016704f * t26 + 0.0934f * t147 + 0.23391147f * t24 + 1.6817527f * t4 - 0.004704f * t58 - 0.2435f * t154 - c4 * t134 - s4 * t133 - t155) * s1 + (c2 * t151 + t154 * t6 - s2 * t152 - t156) * c1 - (c2 * t149 + t153 * t6 + t155 - s2 * t150) * s1;
-  tau[1] = (0.03798072f * t22 + s3 * t142 + t148 * t32 - 0.0731264f * t21 - 0.1044f * t28 - c3 * t143) * s2 + (0.1044f * t21 + 3.79559f * t22 - t148) * t6 + (1.0238142f - 9.80665f * (c3 * t145 - s3 * t144)) * s2 + t10 * t149 + t11 * t151 - (0.03798072f * t21 + 1.6028839f * t22 + c3 * t142 + s3 * t143 + t148 * t31 - 3.79559f * t28) * c2 - (37.222023f + 9.80665f * (c3 * t144 + s3 * t145)) * c2 - c1 * t153 * t7 - s1 * t154 * t7 - t150 * t8 - t152 * t9;
+  tau[1] = (0.03798072f * t22 + s3 * t142 + t148 * t32 - 0.0731264f * t21 - 0.1044f * t28 - c3 * t143) * s2 + (0.1044f * t21 + 3.79559f * t22 - t148) * t6 + 9.80665f * ((0.1044f + s3 * t144 - c3 * t145) * s2 - (3.79559f + c3 * t144 + s3 * t145) * c2) + t10 * t149 + t11 * t151 - (0.03798072f * t21 + 1.6028839f * t22 + c3 * t142 + s3 * t143 + t148 * t31 - 3.79559f * t28) * c2 - c1 * t153 * t7 - s1 * t154 * t7 - t150 * t8 - t152 * t9;
   tau[2] = (t10 * t31 - t32 * t8) * t146 + (t11 * t31 - t32 * t9) * t147 + t139 * t33 + t141 * t34 + t143 * t35 - (c2 * t31 - s2 * t32) * t148 - 9.80665f * (t144 * t38 - t145 * t35) - t138 * t36 - t140 * t37 - t142 * t38;
   tau[3] = 9.80665f * t137 * t70 + t131 * t68 + t133 * t69 + t135 * t70 - t132 * t65 - t134 * t66 - t136 * t67;
   tau[4] = 0.028243152f * t91 + t126 * t89 + t128 * t90 + t130 * t91 - t125 * t92 - t127 * t93 - t129 * t94;
@@ -397,7 +397,7 @@ extern "C" void puma560_mdh_recursive_lagrange_3x3_tau_f(const float q[6], const
 }
 
 // tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included)
-// ops: 602 mul, 388 add, 0 div, 0 sin, 0 cos
+// ops: 601 mul, 388 add, 0 div, 0 sin, 0 cos
 extern "C" void puma560_mdh_recursive_lagrange_3x3_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)s;
   (void)c;
@@ -584,7 +584,7 @@ extern "C" void puma560_mdh_recursive_lagrange_3x3_tau_sc(const double s[6], con
   const double t155 = 1.5767411325 * t4;
   const double t156 = -1.5767411325 * t5;
   tau[0] = (0.0016704 * t25 + 0.0934 * t146 + 0.233911466 * t23 - 0.004704 * t57 - 0.2435 * t153 - 1.6817527145 * t5 - c4 * t132 - s4 * t131 - t156) * c1 + (0.0016704 * t26 + 0.0934 * t147 + 0.233911466 * t24 + 1.6817527145 * t4 - 0.004704 * t58 - 0.2435 * t154 - c4 * t134 - s4 * t133 - t155) * s1 + (c2 * t151 + t154 * t6 - s2 * t152 - t156) * c1 - (c2 * t149 + t153 * t6 + t155 - s2 * t150) * s1;
-  tau[1] = (0.03798072 * t22 + s3 * t142 + t148 * t32 - 0.0731264 * t21 - 0.1044 * t28 - c3 * t143) * s2 + (0.1044 * t21 + 3.79559 * t22 - t148) * t6 + (1.02381426 - 9.80665 * (c3 * t145 - s3 * t144)) * s2 + t10 * t149 + t11 * t151 - (0.03798072 * t21 + 1.602883922 * t22 + c3 * t142 + s3 * t143 + t148 * t31 - 3.79559 * t28) * c2 - (37.2220226735 + 9.80665 * (c3 * t144 + s3 * t145)) * c2 - c1 * t153 * t7 - s1 * t154 * t7 - t150 * t8 - t152 * t9;
+  tau[1] = (0.03798072 * t22 + s3 * t142 + t148 * t32 - 0.0731264 * t21 - 0.1044 * t28 - c3 * t143) * s2 + (0.1044 * t21 + 3.79559 * t22 - t148) * t6 + 9.80665 * ((0.1044 + s3 * t144 - c3 * t145) * s2 - (3.79559 + c3 * t144 + s3 * t145) * c2) + t10 * t149 + t11 * t151 - (0.03798072 * t21 + 1.602883922 * t22 + c3 * t142 + s3 * t143 + t148 * t31 - 3.79559 * t28) * c2 - c1 * t153 * t7 - s1 * t154 * t7 - t150 * t8 - t152 * t9;
   tau[2] = (t10 * t31 - t32 * t8) * t146 + (t11 * t31 - t32 * t9) * t147 + t139 * t33 + t141 * t34 + t143 * t35 - (c2 * t31 - s2 * t32) * t148 - 9.80665 * (t144 * t38 - t145 * t35) - t138 * t36 - t140 * t37 - t142 * t38;
   tau[3] = 9.80665 * t137 * t70 + t131 * t68 + t133 * t69 + t135 * t70 - t132 * t65 - t134 * t66 - t136 * t67;
   tau[4] = 0.028243152 * t91 + t126 * t89 + t128 * t90 + t130 * t91 - t125 * t92 - t127 * t93 - t129 * t94;
@@ -592,7 +592,7 @@ extern "C" void puma560_mdh_recursive_lagrange_3x3_tau_sc(const double s[6], con
 }
 
 // tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included)
-// ops: 602 mul, 388 add, 0 div, 0 sin, 0 cos
+// ops: 601 mul, 388 add, 0 div, 0 sin, 0 cos
 extern "C" void puma560_mdh_recursive_lagrange_3x3_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)s;
   (void)c;
@@ -779,7 +779,7 @@ extern "C" void puma560_mdh_recursive_lagrange_3x3_tau_sc_f(const float s[6], co
   const float t155 = 1.5767411f * t4;
   const float t156 = -1.5767411f * t5;
   tau[0] = (0.0016704f * t25 + 0.0934f * t146 + 0.23391147f * t23 - 0.004704f * t57 - 0.2435f * t153 - 1.6817527f * t5 - c4 * t132 - s4 * t131 - t156) * c1 + (0.0016704f * t26 + 0.0934f * t147 + 0.23391147f * t24 + 1.6817527f * t4 - 0.004704f * t58 - 0.2435f * t154 - c4 * t134 - s4 * t133 - t155) * s1 + (c2 * t151 + t154 * t6 - s2 * t152 - t156) * c1 - (c2 * t149 + t153 * t6 + t155 - s2 * t150) * s1;
-  tau[1] = (0.03798072f * t22 + s3 * t142 + t148 * t32 - 0.0731264f * t21 - 0.1044f * t28 - c3 * t143) * s2 + (0.1044f * t21 + 3.79559f * t22 - t148) * t6 + (1.0238142f - 9.80665f * (c3 * t145 - s3 * t144)) * s2 + t10 * t149 + t11 * t151 - (0.03798072f * t21 + 1.6028839f * t22 + c3 * t142 + s3 * t143 + t148 * t31 - 3.79559f * t28) * c2 - (37.222023f + 9.80665f * (c3 * t144 + s3 * t145)) * c2 - c1 * t153 * t7 - s1 * t154 * t7 - t150 * t8 - t152 * t9;
+  tau[1] = (0.03798072f * t22 + s3 * t142 + t148 * t32 - 0.0731264f * t21 - 0.1044f * t28 - c3 * t143) * s2 + (0.1044f * t21 + 3.79559f * t22 - t148) * t6 + 9.80665f * ((0.1044f + s3 * t144 - c3 * t145) * s2 - (3.79559f + c3 * t144 + s3 * t145) * c2) + t10 * t149 + t11 * t151 - (0.03798072f * t21 + 1.6028839f * t22 + c3 * t142 + s3 * t143 + t148 * t31 - 3.79559f * t28) * c2 - c1 * t153 * t7 - s1 * t154 * t7 - t150 * t8 - t152 * t9;
   tau[2] = (t10 * t31 - t32 * t8) * t146 + (t11 * t31 - t32 * t9) * t147 + t139 * t33 + t141 * t34 + t143 * t35 - (c2 * t31 - s2 * t32) * t148 - 9.80665f * (t144 * t38 - t145 * t35) - t138 * t36 - t140 * t37 - t142 * t38;
   tau[3] = 9.80665f * t137 * t70 + t131 * t68 + t133 * t69 + t135 * t70 - t132 * t65 - t134 * t66 - t136 * t67;
   tau[4] = 0.028243152f * t91 + t126 * t89 + t128 * t90 + t130 * t91 - t125 * t92 - t127 * t93 - t129 * t94;

@@ -2,14 +2,14 @@
 // source       robots/puma560_mdh.toml  sha256 c79cdb619295bcb23f7e1db2f4e7faa9af6bb996b23f8dec155f4dce02c4f45f
 // formulation  regressor Y and base parameters: runtime/include/dyngen/regressor.hpp, base_parameters.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          878 mul, 582 add, 0 div, 5 sin, 5 cos
+// ops          879 mul, 582 add, 0 div, 5 sin, 5 cos
 // regenerate   dyngen generate robots/puma560_mdh.toml
 #include "puma560_mdh_dynamics.h"
 
 #include <cmath>
 
 // Y(q, qd, qdd), 6 x 84 row-major: tau = Y pi, pi as puma560_mdh_parameters orders it
-// ops: 878 mul, 582 add, 0 div, 5 sin, 5 cos
+// ops: 879 mul, 582 add, 0 div, 5 sin, 5 cos
 extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], const double qdd[6], double Y[504]) {
   (void)q;
   (void)qd;
@@ -574,10 +574,10 @@ extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], con
   Y[11] = up1;
   Y[12] = down1;
   Y[13] = qdd[0];
-  Y[14] = 0.2435 * s2 * t11 - (0.2435 * t10 - 0.4318 * t9) * c2;
-  Y[15] = (0.2435 * (t61 - t62) + 0.4318 * t64 + t9) * c2 + 0.2435 * s2 * t63;
-  Y[16] = (0.2435 * t67 - t9) * s2 - (0.2435 * t68 - 0.4318 * t69) * c2;
-  Y[17] = (0.2435 * t71 + t11) * s2 - (0.2435 * t70 + t10 - 0.4318 * (t62 - t66)) * c2;
+  Y[14] = 0.2435 * s2 * t11 - 0.4318 * (0.563918480778138 * t10 - t9) * c2;
+  Y[15] = 0.2435 * ((1.773305954825462 * t64 + 4.1067761806981515 * t9 + t61 - t62) * c2 + s2 * t63);
+  Y[16] = (0.2435 * t67 - t9) * s2 - 0.4318 * (0.563918480778138 * t68 - t69) * c2;
+  Y[17] = (0.2435 * t71 + t11) * s2 - 0.4318 * (0.563918480778138 * t70 + 2.3158869847151458 * t10 + t66 - t62) * c2;
   Y[18] = -(s2 * t4 + t72);
   Y[19] = s2 * t64 - c2 * t69;
   Y[20] = -((t61 - t66) * c2 + s2 * t63);
@@ -1067,7 +1067,7 @@ extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], con
 }
 
 // Y(q, qd, qdd), 6 x 84 row-major: tau = Y pi, pi as puma560_mdh_parameters orders it
-// ops: 878 mul, 582 add, 0 div, 5 sin, 5 cos
+// ops: 879 mul, 582 add, 0 div, 5 sin, 5 cos
 extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], const float qdd[6], float Y[504]) {
   (void)q;
   (void)qd;
@@ -1632,10 +1632,10 @@ extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], con
   Y[11] = up1;
   Y[12] = down1;
   Y[13] = qdd[0];
-  Y[14] = 0.2435f * s2 * t11 - (0.2435f * t10 - 0.4318f * t9) * c2;
-  Y[15] = (0.2435f * (t61 - t62) + 0.4318f * t64 + t9) * c2 + 0.2435f * s2 * t63;
-  Y[16] = (0.2435f * t67 - t9) * s2 - (0.2435f * t68 - 0.4318f * t69) * c2;
-  Y[17] = (0.2435f * t71 + t11) * s2 - (0.2435f * t70 + t10 - 0.4318f * (t62 - t66)) * c2;
+  Y[14] = 0.2435f * s2 * t11 - 0.4318f * (0.5639185f * t10 - t9) * c2;
+  Y[15] = 0.2435f * ((1.773306f * t64 + 4.106776f * t9 + t61 - t62) * c2 + s2 * t63);
+  Y[16] = (0.2435f * t67 - t9) * s2 - 0.4318f * (0.5639185f * t68 - t69) * c2;
+  Y[17] = (0.2435f * t71 + t11) * s2 - 0.4318f * (0.5639185f * t70 + 2.315887f * t10 + t66 - t62) * c2;
   Y[18] = -(s2 * t4 + t72);
   Y[19] = s2 * t64 - c2 * t69;
   Y[20] = -((t61 - t66) * c2 + s2 * t63);
@@ -2539,8 +2539,8 @@ extern "C" void puma560_mdh_base_regressor(const double q[6], const double qd[6]
   YB[1] = qd[0];
   YB[2] = up1;
   YB[3] = down1;
-  YB[4] = (0.2435 * (t61 - t62) + 0.4318 * t64 + t9) * c2 + 0.2435 * s2 * t63;
-  YB[5] = (0.2435 * t67 - t9) * s2 - (0.2435 * t68 - 0.4318 * t69) * c2;
+  YB[4] = 0.2435 * ((1.773305954825462 * t64 + 4.1067761806981515 * t9 + t61 - t62) * c2 + s2 * t63);
+  YB[5] = (0.2435 * t67 - t9) * s2 - 0.4318 * (0.563918480778138 * t68 - t69) * c2;
   YB[6] = -(s2 * t4 + t70);
   YB[7] = s2 * t64 - c2 * t69;
   YB[8] = -((t61 - t66) * c2 + s2 * t63);
@@ -3300,8 +3300,8 @@ extern "C" void puma560_mdh_base_regressor_f(const float q[6], const float qd[6]
   YB[1] = qd[0];
   YB[2] = up1;
   YB[3] = down1;
-  YB[4] = (0.2435f * (t61 - t62) + 0.4318f * t64 + t9) * c2 + 0.2435f * s2 * t63;
-  YB[5] = (0.2435f * t67 - t9) * s2 - (0.2435f * t68 - 0.4318f * t69) * c2;
+  YB[4] = 0.2435f * ((1.773306f * t64 + 4.106776f * t9 + t61 - t62) * c2 + s2 * t63);
+  YB[5] = (0.2435f * t67 - t9) * s2 - 0.4318f * (0.5639185f * t68 - t69) * c2;
   YB[6] = -(s2 * t4 + t70);
   YB[7] = s2 * t64 - c2 * t69;
   YB[8] = -((t61 - t66) * c2 + s2 * t63);

@@ -2,14 +2,14 @@
 // source       robots/puma600.toml  sha256 b36c7fb497f8a738051cf411e9bbdfea5b9c0a95126731aa5814a2b03cb6ca86
 // formulation  h(q, qd), g(q), C(q, qd): runtime/include/dyngen/bias_forces.hpp, inverse_dynamics_derivatives.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          205 mul, 139 add, 0 div, 4 sin, 4 cos
+// ops          218 mul, 120 add, 0 div, 4 sin, 4 cos
 // regenerate   dyngen generate robots/puma600.toml
 #include "puma600_dynamics.h"
 
 #include <cmath>
 
 // h(q, qd): Coriolis and centrifugal torques of the rigid bodies (no gravity, no friction), by the improved Newton-Euler at qdd = 0
-// ops: 205 mul, 139 add, 0 div, 4 sin, 4 cos
+// ops: 218 mul, 120 add, 0 div, 4 sin, 4 cos
 extern "C" void puma600_coriolis_centrifugal(const double q[6], const double qd[6], double h[6]) {
   (void)q;
   (void)qd;
@@ -22,95 +22,70 @@ extern "C" void puma600_coriolis_centrifugal(const double q[6], const double qd[
   const double s5 = std::sin(q[4]);
   const double c5 = std::cos(q[4]);
   // ---- link 2, forward, V.1-V.8 ----
-  const double t1 = -qd[0] * s2;
-  const double t2 = -c2 * qd[0];
-  const double t3 = -qd[0] * qd[1];
-  const double t4 = c2 * t3;
-  const double t5 = -s2 * t3;
-  const double t6 = 0.4318 * t2;
-  const double t7 = 0.4318 * qd[1];
-  const double t8 = -t1 * t6;
-  const double t9 = -(qd[1] * t7 + t2 * t6);
-  const double t10 = t1 * t7 - 0.4318 * t5;
-  const double t11 = 0.1044 * qd[1];
-  const double t12 = 0.03798072 * t2 - 0.567546959522 * qd[1] - 1.601861202 * t1;
-  const double t13 = 0.03798072 * t1 - 0.023751 * qd[1] - 3.277871524 * t2;
-  const double t14 = -(0.023751 * t2 + 0.567546959522 * t1 + 1.529757522 * qd[1]);
+  const double t1 = -0.4318 * c2 * qd[0] * qd[0] * s2;
+  const double t2 = -(0.4318 * (c2 * c2 * qd[0] * qd[0] + qd[1] * qd[1]));
   // ---- link 3, forward, V.1-V.8 ----
-  const double t15 = qd[1] + qd[2];
-  const double t16 = c3 * t1 + s3 * t2;
-  const double t17 = s3 * t1 - c3 * t2;
-  const double t18 = qd[2] * t2 + t4;
-  const double t19 = t5 - qd[2] * t1;
-  const double t20 = c3 * t18 + s3 * t19;
-  const double t21 = s3 * t18 - c3 * t19;
-  const double t22 = 0.1253998 * t16 - 0.01905 * t15;
-  const double t23 = 0.01905 * t17;
-  const double t24 = 0.1253998 * t17;
-  const double t25 = c3 * t9 + t15 * t22 - 0.1253998 * t21 - s3 * t8 - t17 * t23;
-  const double t26 = 0.01905 * t21 + t10 - t16 * t22 - t17 * t24;
-  const double t27 = 0.1253998 * t20 + c3 * t8 + s3 * t9 + t15 * t24 + t16 * t23;
-  const double t28 = 0.0178125 * t15;
-  const double t29 = 0.0178125 * t17 - 0.86017 * t16;
-  const double t30 = 0.86017 * t15;
-  const double t31 = 0.0068208 * t17 + 0.298264053875 * t16 - 8.46e-05 * t15;
-  const double t32 = 0.0047376 * t17 + 0.331007653875 * t15 - 8.46e-05 * t16;
-  const double t33 = 0.0047376 * t15 + 0.0068208 * t16 - 0.00067865625 * t17;
+  const double t3 = qd[1] + qd[2];
+  const double t4 = -(c2 * qd[0] * s3 + c3 * qd[0] * s2);
+  const double t5 = c2 * c3 * qd[0] - qd[0] * s2 * s3;
+  const double t6 = -(c2 * qd[0] * qd[1] + c2 * qd[0] * qd[2]);
+  const double t7 = qd[0] * qd[1] * s2 + qd[0] * qd[2] * s2;
+  const double t8 = c3 * t6 + s3 * t7;
+  const double t9 = s3 * t6 - c3 * t7;
+  const double t10 = 0.1253998 * t4 - 0.01905 * t3;
+  const double t11 = c3 * t2 + t10 * t3 - 0.01905 * t5 * t5 - 0.1253998 * t9 - s3 * t1;
+  const double t12 = 0.01905 * t9 - 0.1253998 * t5 * t5 - 0.8636 * qd[0] * qd[1] * s2 - t10 * t4;
+  const double t13 = 0.01905 * t4 * t5 + 0.1253998 * (t3 * t5 + t8) + c3 * t1 + s3 * t2;
+  const double t14 = 0.0178125 * t5 - 0.86017 * t4;
+  const double t15 = 0.0068208 * t5 + 0.298264053875 * t4 - 8.46e-05 * t3;
+  const double t16 = 0.0047376 * t5 + 0.331007653875 * t3 - 8.46e-05 * t4;
+  const double t17 = 0.0047376 * t3 + 0.0068208 * t4 - 0.00067865625 * t5;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t34 = qd[3] + t17;
-  const double t35 = c4 * t16 + s4 * t15;
-  const double t36 = c4 * t15 - s4 * t16;
-  const double t37 = qd[3] * t16;
-  const double t38 = qd[3] * t15 + t20;
-  const double t39 = c4 * t38 - s4 * t37;
-  const double t40 = -(c4 * t37 + s4 * t38);
-  const double t41 = -0.4318 * t35;
-  const double t42 = -0.4318 * t36;
-  const double t43 = 3e-04 * t35;
-  const double t44 = -0.0016 * t34;
+  const double t18 = qd[3] + t5;
+  const double t19 = c4 * t4 + s4 * t3;
+  const double t20 = c4 * t3 - s4 * t4;
+  const double t21 = qd[3] * t3 + t8;
+  const double t22 = c4 * t21 - qd[3] * s4 * t4;
+  const double t23 = -(c4 * qd[3] * t4 + s4 * t21);
   // ---- link 5, forward, V.1-V.8 ----
-  const double t45 = qd[4] + t36;
-  const double t46 = c5 * t35 - s5 * t34;
-  const double t47 = c5 * t34 + s5 * t35;
-  const double t48 = t39 - qd[4] * t34;
-  const double t49 = -(qd[4] * t35 + t21);
-  const double t50 = c5 * t48 + s5 * t49;
-  const double t51 = 0.00288 * t46;
-  const double t52 = 0.00288 * t45;
-  const double t53 = -(t45 * t52 + t46 * t51);
-  const double t54 = 0.00288 * t40 + t47 * t51;
-  const double t55 = t47 * t52 - 0.00288 * t50;
-  const double t56 = 0.00024216 * t46;
-  const double t57 = 0.00064216 * t45;
+  const double t24 = qd[4] + t20;
+  const double t25 = c5 * t19 - s5 * t18;
+  const double t26 = c5 * t18 + s5 * t19;
+  const double t27 = t22 - qd[4] * t18;
+  const double t28 = -(qd[4] * t19 + t9);
+  const double t29 = c5 * t27 + s5 * t28;
+  const double t30 = s5 * t27 - c5 * t28;
+  const double t31 = -(0.00288 * (t24 * t24 + t25 * t25));
+  const double t32 = 0.00288 * (t23 + t25 * t26);
+  const double t33 = 0.00288 * (t24 * t26 - t29);
   // ---- link 6, forward, V.1-V.8 ----
-  const double t58 = 4e-05 * (qd[5] + t47);
-  const double t59 = -(4e-05 * (c5 * t49 - s5 * t48));
+  const double t34 = qd[5] + t26;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t60 = 0.00024216 * t50 + 0.001243584 * t39 + t45 * t58 - 0.00288 * (c4 * t26 - s4 * t25 - t34 * t42) - t47 * t57;
-  const double t61 = (0.001243584 * t40 + 0.00288 * (c4 * t25 + s4 * t26 - t34 * t41)) * c5 + 0.00064216 * t40 + t47 * t56 - 0.00288 * (t27 + t35 * t41 + t36 * t42) * s5 - t46 * t58;
-  const double t62 = t46 * t57 + t59 - t45 * t56;
+  const double t35 = 0.00024216 * t29 + 4e-05 * t24 * t34 - 0.00064216 * t24 * t26 - 0.001243584 * (t18 * t20 - t22) - 0.00288 * (c4 * t12 - s4 * t11);
+  const double t36 = 0.00024216 * t25 * t26 + 0.00064216 * t23 + 0.00288 * (0.4318 * (t18 * t19 + t23) + c4 * t11 + s4 * t12) * c5 - 0.001243584 * (2.3158869847151458 * t13 - t19 * t19 - t20 * t20) * s5 - 4e-05 * t25 * t34;
+  const double t37 = 4e-04 * t24 * t25 + 4e-05 * t30;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t63 = c5 * t54 + s5 * t53;
-  const double t64 = 3e-04 * t39 + c5 * t60 + s5 * t62 - 0.4318 * t55 - t36 * t44;
-  const double t65 = s5 * t60 + t36 * t43 - 0.0016 * t21 - c5 * t62;
-  const double t66 = 0.4318 * t63 + t34 * t43 + t35 * t44 + t61;
+  const double t38 = c5 * t32 + s5 * t31;
+  const double t39 = 0.0016 * t18 * t20 + 3e-04 * t22 + c5 * t35 + s5 * t37 - 0.4318 * t33;
+  const double t40 = 3e-04 * t19 * t20 + s5 * t35 - 0.0016 * t9 - c5 * t37;
+  const double t41 = 0.4318 * t38 + t36 - 0.0013 * t18 * t19;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t67 = c4 * t63 - s4 * t55 - t15 * t28 - t17 * t29;
-  const double t68 = 0.0178125 * t21 + c4 * t55 + s4 * t63 + t16 * t28 + t17 * t30 - 0.86017 * t20;
-  const double t69 = c5 * t53 + t16 * t29 - s5 * t54 - t15 * t30;
-  const double t70 = 0.0068208 * t21 + 0.1253998 * t69 + 0.298264053875 * t20 + c4 * t64 + t15 * t33 - 0.86017 * t26 - s4 * t66 - t17 * t32;
-  const double t71 = 0.0047376 * t21 + 0.86017 * t25 + c4 * t66 + s4 * t64 + t17 * t31 - 0.0178125 * t27 - 0.01905 * t69 - 8.46e-05 * t20 - t16 * t33;
-  const double t72 = 0.0068208 * t20 + 0.0178125 * t26 + 0.01905 * t68 + t16 * t32 - 0.00067865625 * t21 - 0.1253998 * t67 - t15 * t31 - t65;
-  h[0] = (0.0070992 * t4 + 0.4318 * (t11 * t2 + t68) + 1.638935762 * (qd[1] * t1 + t5) + 3.79559 * t10 + c3 * t72 + t1 * t14 - qd[1] * t12 - s3 * t70) * c2 - (0.03798072 * t5 + 0.1044 * t10 + c3 * t70 + s3 * t72 + t14 * t2 - 1.601861202 * t4 - qd[1] * t13) * s2;
-  h[1] = t1 * t13 + t71 - (0.04507992 * t1 - 1.638935762 * t2) * t1 - 0.023751 * t5 - 0.1044 * t9 - 0.4318 * (c3 * t69 + qd[1] * t11 - s3 * t67) - 0.567546959522 * t4 - 3.79559 * t8 - t12 * t2;
-  h[2] = t71;
-  h[3] = -t65;
-  h[4] = t61;
-  h[5] = t59;
+  const double t42 = c4 * t38 - 0.0178125 * t3 * t3 - s4 * t33 - t14 * t5;
+  const double t43 = 0.0178125 * (t3 * t4 + t9) + 0.86017 * (t3 * t5 - t8) + c4 * t33 + s4 * t38;
+  const double t44 = c5 * t31 + t14 * t4 - 0.86017 * t3 * t3 - s5 * t32;
+  const double t45 = 0.0068208 * t9 + 0.1253998 * t44 + 0.298264053875 * t8 + c4 * t39 + t17 * t3 - 0.86017 * t12 - s4 * t41 - t16 * t5;
+  const double t46 = 0.0047376 * t9 + 0.86017 * t11 + c4 * t41 + s4 * t39 + t15 * t5 - 0.0178125 * t13 - 0.01905 * t44 - 8.46e-05 * t8 - t17 * t4;
+  const double t47 = 0.0068208 * t8 + 0.0178125 * t12 + 0.01905 * t43 + t16 * t4 - 0.00067865625 * t9 - 0.1253998 * t42 - t15 * t3 - t40;
+  h[0] = 0.0283968 * qd[0] * qd[1] * s2 * s2 + 0.4318 * c2 * t43 + 0.567546959522 * c2 * qd[1] * qd[1] + c2 * c3 * t47 - 0.0141984 * qd[0] * qd[1] - 0.023751 * qd[1] * qd[1] * s2 - 3.203722404 * c2 * qd[0] * qd[1] * s2 - c2 * s3 * t45 - c3 * s2 * t45 - s2 * s3 * t47;
+  h[1] = 0.03088152 * qd[0] * qd[0] * s2 * s2 + t46 - 0.03707456 * c2 * qd[0] * qd[0] * s2 - 0.03798072 * qd[0] * qd[0] - 0.04507992 * qd[1] * qd[1] - 0.1044 * t2 - 0.4318 * (c3 * t44 - s3 * t42) - 3.79559 * t1;
+  h[2] = t46;
+  h[3] = -t40;
+  h[4] = t36;
+  h[5] = 4e-05 * t30;
 }
 
 // h(q, qd): Coriolis and centrifugal torques of the rigid bodies (no gravity, no friction), by the improved Newton-Euler at qdd = 0
-// ops: 205 mul, 139 add, 0 div, 4 sin, 4 cos
+// ops: 218 mul, 120 add, 0 div, 4 sin, 4 cos
 extern "C" void puma600_coriolis_centrifugal_f(const float q[6], const float qd[6], float h[6]) {
   (void)q;
   (void)qd;
@@ -123,91 +98,66 @@ extern "C" void puma600_coriolis_centrifugal_f(const float q[6], const float qd[
   const float s5 = std::sin(q[4]);
   const float c5 = std::cos(q[4]);
   // ---- link 2, forward, V.1-V.8 ----
-  const float t1 = -qd[0] * s2;
-  const float t2 = -c2 * qd[0];
-  const float t3 = -qd[0] * qd[1];
-  const float t4 = c2 * t3;
-  const float t5 = -s2 * t3;
-  const float t6 = 0.4318f * t2;
-  const float t7 = 0.4318f * qd[1];
-  const float t8 = -t1 * t6;
-  const float t9 = -(qd[1] * t7 + t2 * t6);
-  const float t10 = t1 * t7 - 0.4318f * t5;
-  const float t11 = 0.1044f * qd[1];
-  const float t12 = 0.03798072f * t2 - 0.56754696f * qd[1] - 1.6018612f * t1;
-  const float t13 = 0.03798072f * t1 - 0.023751f * qd[1] - 3.2778716f * t2;
-  const float t14 = -(0.023751f * t2 + 0.56754696f * t1 + 1.5297575f * qd[1]);
+  const float t1 = -0.4318f * c2 * qd[0] * qd[0] * s2;
+  const float t2 = -(0.4318f * (c2 * c2 * qd[0] * qd[0] + qd[1] * qd[1]));
   // ---- link 3, forward, V.1-V.8 ----
-  const float t15 = qd[1] + qd[2];
-  const float t16 = c3 * t1 + s3 * t2;
-  const float t17 = s3 * t1 - c3 * t2;
-  const float t18 = qd[2] * t2 + t4;
-  const float t19 = t5 - qd[2] * t1;
-  const float t20 = c3 * t18 + s3 * t19;
-  const float t21 = s3 * t18 - c3 * t19;
-  const float t22 = 0.1253998f * t16 - 0.01905f * t15;
-  const float t23 = 0.01905f * t17;
-  const float t24 = 0.1253998f * t17;
-  const float t25 = c3 * t9 + t15 * t22 - 0.1253998f * t21 - s3 * t8 - t17 * t23;
-  const float t26 = 0.01905f * t21 + t10 - t16 * t22 - t17 * t24;
-  const float t27 = 0.1253998f * t20 + c3 * t8 + s3 * t9 + t15 * t24 + t16 * t23;
-  const float t28 = 0.0178125f * t15;
-  const float t29 = 0.0178125f * t17 - 0.86017f * t16;
-  const float t30 = 0.86017f * t15;
-  const float t31 = 0.0068208f * t17 + 0.29826406f * t16 - 8.46e-05f * t15;
-  const float t32 = 0.0047376f * t17 + 0.33100766f * t15 - 8.46e-05f * t16;
-  const float t33 = 0.0047376f * t15 + 0.0068208f * t16 - 0.0006786563f * t17;
+  const float t3 = qd[1] + qd[2];
+  const float t4 = -(c2 * qd[0] * s3 + c3 * qd[0] * s2);
+  const float t5 = c2 * c3 * qd[0] - qd[0] * s2 * s3;
+  const float t6 = -(c2 * qd[0] * qd[1] + c2 * qd[0] * qd[2]);
+  const float t7 = qd[0] * qd[1] * s2 + qd[0] * qd[2] * s2;
+  const float t8 = c3 * t6 + s3 * t7;
+  const float t9 = s3 * t6 - c3 * t7;
+  const float t10 = 0.1253998f * t4 - 0.01905f * t3;
+  const float t11 = c3 * t2 + t10 * t3 - 0.01905f * t5 * t5 - 0.1253998f * t9 - s3 * t1;
+  const float t12 = 0.01905f * t9 - 0.1253998f * t5 * t5 - 0.8636f * qd[0] * qd[1] * s2 - t10 * t4;
+  const float t13 = 0.01905f * t4 * t5 + 0.1253998f * (t3 * t5 + t8) + c3 * t1 + s3 * t2;
+  const float t14 = 0.0178125f * t5 - 0.86017f * t4;
+  const float t15 = 0.0068208f * t5 + 0.29826406f * t4 - 8.46e-05f * t3;
+  const float t16 = 0.0047376f * t5 + 0.33100766f * t3 - 8.46e-05f * t4;
+  const float t17 = 0.0047376f * t3 + 0.0068208f * t4 - 0.0006786563f * t5;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t34 = qd[3] + t17;
-  const float t35 = c4 * t16 + s4 * t15;
-  const float t36 = c4 * t15 - s4 * t16;
-  const float t37 = qd[3] * t16;
-  const float t38 = qd[3] * t15 + t20;
-  const float t39 = c4 * t38 - s4 * t37;
-  const float t40 = -(c4 * t37 + s4 * t38);
-  const float t41 = -0.4318f * t35;
-  const float t42 = -0.4318f * t36;
-  const float t43 = 3e-04f * t35;
-  const float t44 = -0.0016f * t34;
+  const float t18 = qd[3] + t5;
+  const float t19 = c4 * t4 + s4 * t3;
+  const float t20 = c4 * t3 - s4 * t4;
+  const float t21 = qd[3] * t3 + t8;
+  const float t22 = c4 * t21 - qd[3] * s4 * t4;
+  const float t23 = -(c4 * qd[3] * t4 + s4 * t21);
   // ---- link 5, forward, V.1-V.8 ----
-  const float t45 = qd[4] + t36;
-  const float t46 = c5 * t35 - s5 * t34;
-  const float t47 = c5 * t34 + s5 * t35;
-  const float t48 = t39 - qd[4] * t34;
-  const float t49 = -(qd[4] * t35 + t21);
-  const float t50 = c5 * t48 + s5 * t49;
-  const float t51 = 0.00288f * t46;
-  const float t52 = 0.00288f * t45;
-  const float t53 = -(t45 * t52 + t46 * t51);
-  const float t54 = 0.00288f * t40 + t47 * t51;
-  const float t55 = t47 * t52 - 0.00288f * t50;
-  const float t56 = 0.00024216f * t46;
-  const float t57 = 0.00064216f * t45;
+  const float t24 = qd[4] + t20;
+  const float t25 = c5 * t19 - s5 * t18;
+  const float t26 = c5 * t18 + s5 * t19;
+  const float t27 = t22 - qd[4] * t18;
+  const float t28 = -(qd[4] * t19 + t9);
+  const float t29 = c5 * t27 + s5 * t28;
+  const float t30 = s5 * t27 - c5 * t28;
+  const float t31 = -(0.00288f * (t24 * t24 + t25 * t25));
+  const float t32 = 0.00288f * (t23 + t25 * t26);
+  const float t33 = 0.00288f * (t24 * t26 - t29);
   // ---- link 6, forward, V.1-V.8 ----
-  const float t58 = 4e-05f * (qd[5] + t47);
-  const float t59 = -(4e-05f * (c5 * t49 - s5 * t48));
+  const float t34 = qd[5] + t26;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t60 = 0.00024216f * t50 + 0.001243584f * t39 + t45 * t58 - 0.00288f * (c4 * t26 - s4 * t25 - t34 * t42) - t47 * t57;
-  const float t61 = (0.001243584f * t40 + 0.00288f * (c4 * t25 + s4 * t26 - t34 * t41)) * c5 + 0.00064216f * t40 + t47 * t56 - 0.00288f * (t27 + t35 * t41 + t36 * t42) * s5 - t46 * t58;
-  const float t62 = t46 * t57 + t59 - t45 * t56;
+  const float t35 = 0.00024216f * t29 + 4e-05f * t24 * t34 - 0.00064216f * t24 * t26 - 0.001243584f * (t18 * t20 - t22) - 0.00288f * (c4 * t12 - s4 * t11);
+  const float t36 = 0.00024216f * t25 * t26 + 0.00064216f * t23 + 0.00288f * (0.4318f * (t18 * t19 + t23) + c4 * t11 + s4 * t12) * c5 - 0.001243584f * (2.315887f * t13 - t19 * t19 - t20 * t20) * s5 - 4e-05f * t25 * t34;
+  const float t37 = 4e-04f * t24 * t25 + 4e-05f * t30;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t63 = c5 * t54 + s5 * t53;
-  const float t64 = 3e-04f * t39 + c5 * t60 + s5 * t62 - 0.4318f * t55 - t36 * t44;
-  const float t65 = s5 * t60 + t36 * t43 - 0.0016f * t21 - c5 * t62;
-  const float t66 = 0.4318f * t63 + t34 * t43 + t35 * t44 + t61;
+  const float t38 = c5 * t32 + s5 * t31;
+  const float t39 = 0.0016f * t18 * t20 + 3e-04f * t22 + c5 * t35 + s5 * t37 - 0.4318f * t33;
+  const float t40 = 3e-04f * t19 * t20 + s5 * t35 - 0.0016f * t9 - c5 * t37;
+  const float t41 = 0.4318f * t38 + t36 - 0.0013f * t18 * t19;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t67 = c4 * t63 - s4 * t55 - t15 * t28 - t17 * t29;
-  const float t68 = 0.0178125f * t21 + c4 * t55 + s4 * t63 + t16 * t28 + t17 * t30 - 0.86017f * t20;
-  const float t69 = c5 * t53 + t16 * t29 - s5 * t54 - t15 * t30;
-  const float t70 = 0.0068208f * t21 + 0.1253998f * t69 + 0.29826406f * t20 + c4 * t64 + t15 * t33 - 0.86017f * t26 - s4 * t66 - t17 * t32;
-  const float t71 = 0.0047376f * t21 + 0.86017f * t25 + c4 * t66 + s4 * t64 + t17 * t31 - 0.0178125f * t27 - 0.01905f * t69 - 8.46e-05f * t20 - t16 * t33;
-  const float t72 = 0.0068208f * t20 + 0.0178125f * t26 + 0.01905f * t68 + t16 * t32 - 0.0006786563f * t21 - 0.1253998f * t67 - t15 * t31 - t65;
-  h[0] = (0.0070992f * t4 + 0.4318f * (t11 * t2 + t68) + 1.6389358f * (qd[1] * t1 + t5) + 3.79559f * t10 + c3 * t72 + t1 * t14 - qd[1] * t12 - s3 * t70) * c2 - (0.03798072f * t5 + 0.1044f * t10 + c3 * t70 + s3 * t72 + t14 * t2 - 1.6018612f * t4 - qd[1] * t13) * s2;
-  h[1] = t1 * t13 + t71 - (0.04507992f * t1 - 1.6389358f * t2) * t1 - 0.023751f * t5 - 0.1044f * t9 - 0.4318f * (c3 * t69 + qd[1] * t11 - s3 * t67) - 0.56754696f * t4 - 3.79559f * t8 - t12 * t2;
-  h[2] = t71;
-  h[3] = -t65;
-  h[4] = t61;
-  h[5] = t59;
+  const float t42 = c4 * t38 - 0.0178125f * t3 * t3 - s4 * t33 - t14 * t5;
+  const float t43 = 0.0178125f * (t3 * t4 + t9) + 0.86017f * (t3 * t5 - t8) + c4 * t33 + s4 * t38;
+  const float t44 = c5 * t31 + t14 * t4 - 0.86017f * t3 * t3 - s5 * t32;
+  const float t45 = 0.0068208f * t9 + 0.1253998f * t44 + 0.29826406f * t8 + c4 * t39 + t17 * t3 - 0.86017f * t12 - s4 * t41 - t16 * t5;
+  const float t46 = 0.0047376f * t9 + 0.86017f * t11 + c4 * t41 + s4 * t39 + t15 * t5 - 0.0178125f * t13 - 0.01905f * t44 - 8.46e-05f * t8 - t17 * t4;
+  const float t47 = 0.0068208f * t8 + 0.0178125f * t12 + 0.01905f * t43 + t16 * t4 - 0.0006786563f * t9 - 0.1253998f * t42 - t15 * t3 - t40;
+  h[0] = 0.0283968f * qd[0] * qd[1] * s2 * s2 + 0.4318f * c2 * t43 + 0.56754696f * c2 * qd[1] * qd[1] + c2 * c3 * t47 - 0.0141984f * qd[0] * qd[1] - 0.023751f * qd[1] * qd[1] * s2 - 3.2037225f * c2 * qd[0] * qd[1] * s2 - c2 * s3 * t45 - c3 * s2 * t45 - s2 * s3 * t47;
+  h[1] = 0.03088152f * qd[0] * qd[0] * s2 * s2 + t46 - 0.03707456f * c2 * qd[0] * qd[0] * s2 - 0.03798072f * qd[0] * qd[0] - 0.04507992f * qd[1] * qd[1] - 0.1044f * t2 - 0.4318f * (c3 * t44 - s3 * t42) - 3.79559f * t1;
+  h[2] = t46;
+  h[3] = -t40;
+  h[4] = t36;
+  h[5] = 4e-05f * t30;
 }
 
 // g(q): the torques that hold the arm at rest, by the improved Newton-Euler
@@ -267,7 +217,7 @@ extern "C" void puma600_gravity_f(const float q[6], float g[6]) {
 }
 
 // C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the improved Newton-Euler on dual numbers
-// ops: 590 mul, 322 add, 0 div, 5 sin, 5 cos
+// ops: 575 mul, 317 add, 0 div, 5 sin, 5 cos
 extern "C" void puma600_coriolis_matrix(const double q[6], const double qd[6], double C[36]) {
   (void)q;
   (void)qd;
@@ -331,7 +281,7 @@ extern "C" void puma600_coriolis_matrix(const double q[6], const double qd[6], d
   const double t43 = c6 * t29 - s6 * t30;
   // ---- link 5, backward, V.9-V.11 ----
   const double t44 = 0.00012108 * t36 + 0.00032108 * (s4 * t32 * t5 - t29 * t33) + 0.000621792 * (s4 * t24 * t5 + t27 - t26 * t7) + 2e-05 * (c6 * t33 * t43 + s6 * t33 * t42 - s4 * t41 * t5) - 0.00144 * (c4 * t14 - s4 * t13);
-  const double t45 = (0.000621792 * (c4 * t24 * t5 + t25 * t7 + t28) + 0.00144 * (c4 * t13 + s4 * t14)) * c5 + (0.001243584 * (c4 * t25 * t5 - s4 * t26 * t5) - 0.00144 * t15) * s5 + 0.00012108 * (t30 * t33 + t31 * t32) + 0.00032108 * t28 - 2e-05 * (c6 * t33 * t42 + t31 * t41 - s6 * t33 * t43);
+  const double t45 = 0.00012108 * (t30 * t33 + t31 * t32) + 0.00032108 * t28 + 0.000621792 * (2.3158869847151458 * (c4 * t13 + s4 * t14) + c4 * t24 * t5 + t25 * t7 + t28) * c5 - 0.001243584 * (1.1579434923575729 * t15 + s4 * t26 * t5 - c4 * t25 * t5) * s5 - 2e-05 * (c6 * t33 * t42 + t31 * t41 - s6 * t33 * t43);
   const double t46 = 2e-05 * t37 - 2e-04 * (s4 * t30 * t5 - t29 * t31);
   // ---- link 4, backward, V.9-V.11 ----
   const double t47 = c5 * t39 + s5 * t38;
@@ -371,7 +321,7 @@ extern "C" void puma600_coriolis_matrix(const double q[6], const double qd[6], d
   const double t76 = 2e-05 * (c4 * t41 + c6 * s4 * s5 * t43 + s4 * s5 * s6 * t42);
   const double t77 = -(2e-05 * (c5 * s4 * t41 + c6 * s4 * s5 * t42 - s4 * s5 * s6 * t43));
   const double t78 = t74 + t76 - 0.00144 * (c4 * t59 + t65 - s4 * t58);
-  const double t79 = (0.001243584 * qd[1] * s3 + 0.00144 * t63) * s5 + 0.00144 * (c4 * t58 + s4 * t59 + t64) * c5 + t75 + t77;
+  const double t79 = 0.00144 * ((0.8636 * qd[1] * s3 + t63) * s5 + (c4 * t58 + s4 * t59 + t64) * c5) + t75 + t77;
   const double t80 = 2e-04 * (c4 * t30 + c5 * s4 * t29) + 2e-05 * t70;
   // ---- link 4, backward, V.9-V.11 ----
   const double t81 = c5 * t72 + s5 * t71;
@@ -390,7 +340,7 @@ extern "C" void puma600_coriolis_matrix(const double q[6], const double qd[6], d
   const double t92 = s3 * t85 - c3 * t87;
   // ---- link 5, backward, V.9-V.11 ----
   const double t93 = 0.00144 * (s4 * t57 - t65) + t74 + t76 - 5.4864e-05 * c4 * t4;
-  const double t94 = (0.00144 * (c4 * t57 + t64) + 5.4864e-05 * s4 * t4) * c5 + 0.00144 * s5 * t63 + t75 + t77;
+  const double t94 = 0.00144 * ((0.0381 * s4 * t4 + c4 * t57 + t64) * c5 + s5 * t63) + t75 + t77;
   // ---- link 4, backward, V.9-V.11 ----
   const double t95 = c5 * t93 + s5 * t80 + t66 - 0.4318 * t73;
   const double t96 = s5 * t93 + t67 - c5 * t80;
@@ -420,7 +370,7 @@ extern "C" void puma600_coriolis_matrix(const double q[6], const double qd[6], d
   const double t115 = 0.01905 * t108 + c4 * t111 + s4 * t110;
   const double t116 = 0.01905 * t113 - 0.1253998 * t112 - t109;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t117 = 2e-05 * (c6 * c6 * t41 + s6 * s6 * t41) - 0.00044216 * t32;
+  const double t117 = 2e-05 * t41 - 0.00044216 * t32;
   // ---- link 4, backward, V.9-V.11 ----
   const double t118 = s5 * t117 - 0.00022 * c5 * t30;
   const double t119 = 0.00022 * s5 * t30 + c5 * t117 - 0.001243584 * t32;
@@ -442,7 +392,7 @@ extern "C" void puma600_coriolis_matrix(const double q[6], const double qd[6], d
   C[3] = (0.4318 * t113 + c3 * t116 - s3 * t114) * c2 - (c3 * t114 + s3 * t116) * s2;
   C[4] = (0.4318 * t121 + c3 * t124 - s3 * t122) * c2 - (c3 * t122 + s3 * t124) * s2;
   C[5] = -((c3 * s5 * t125 + s3 * t127) * c2 + (c3 * t127 - s3 * s5 * t125) * s2);
-  C[6] = 0.07596144 * qd[0] * s2 * s2 + t55 - (0.02253996 * qd[0] * s2 - 0.819467881 * c2 * qd[0]) * s2 - (0.02253996 * s2 - 0.819467881 * c2) * qd[0] * s2 - 0.03798072 * qd[0] - 0.1044 * t2 - 0.4318 * (c3 * t53 - s3 * t51) - 1.676010322 * c2 * qd[0] * s2 - 3.79559 * t1;
+  C[6] = 0.03088152 * qd[0] * s2 * s2 + t55 - 0.03707456 * c2 * qd[0] * s2 - 0.03798072 * qd[0] - 0.1044 * t2 - 0.4318 * (c3 * t53 - s3 * t51) - 3.79559 * t1;
   C[7] = 0.4318 * t92 + t90;
   C[8] = 0.4318 * t92 + t99;
   C[9] = 0.4318 * (c3 * t108 + s3 * t112) + t115;
@@ -475,7 +425,7 @@ extern "C" void puma600_coriolis_matrix(const double q[6], const double qd[6], d
 }
 
 // C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the improved Newton-Euler on dual numbers
-// ops: 590 mul, 322 add, 0 div, 5 sin, 5 cos
+// ops: 575 mul, 317 add, 0 div, 5 sin, 5 cos
 extern "C" void puma600_coriolis_matrix_f(const float q[6], const float qd[6], float C[36]) {
   (void)q;
   (void)qd;
@@ -539,7 +489,7 @@ extern "C" void puma600_coriolis_matrix_f(const float q[6], const float qd[6], f
   const float t43 = c6 * t29 - s6 * t30;
   // ---- link 5, backward, V.9-V.11 ----
   const float t44 = 0.00012108f * t36 + 0.00032108f * (s4 * t32 * t5 - t29 * t33) + 0.000621792f * (s4 * t24 * t5 + t27 - t26 * t7) + 2e-05f * (c6 * t33 * t43 + s6 * t33 * t42 - s4 * t41 * t5) - 0.00144f * (c4 * t14 - s4 * t13);
-  const float t45 = (0.000621792f * (c4 * t24 * t5 + t25 * t7 + t28) + 0.00144f * (c4 * t13 + s4 * t14)) * c5 + (0.001243584f * (c4 * t25 * t5 - s4 * t26 * t5) - 0.00144f * t15) * s5 + 0.00012108f * (t30 * t33 + t31 * t32) + 0.00032108f * t28 - 2e-05f * (c6 * t33 * t42 + t31 * t41 - s6 * t33 * t43);
+  const float t45 = 0.00012108f * (t30 * t33 + t31 * t32) + 0.00032108f * t28 + 0.000621792f * (2.315887f * (c4 * t13 + s4 * t14) + c4 * t24 * t5 + t25 * t7 + t28) * c5 - 0.001243584f * (1.1579435f * t15 + s4 * t26 * t5 - c4 * t25 * t5) * s5 - 2e-05f * (c6 * t33 * t42 + t31 * t41 - s6 * t33 * t43);
   const float t46 = 2e-05f * t37 - 2e-04f * (s4 * t30 * t5 - t29 * t31);
   // ---- link 4, backward, V.9-V.11 ----
   const float t47 = c5 * t39 + s5 * t38;
@@ -579,7 +529,7 @@ extern "C" void puma600_coriolis_matrix_f(const float q[6], const float qd[6], f
   const float t76 = 2e-05f * (c4 * t41 + c6 * s4 * s5 * t43 + s4 * s5 * s6 * t42);
   const float t77 = -(2e-05f * (c5 * s4 * t41 + c6 * s4 * s5 * t42 - s4 * s5 * s6 * t43));
   const float t78 = t74 + t76 - 0.00144f * (c4 * t59 + t65 - s4 * t58);
-  const float t79 = (0.001243584f * qd[1] * s3 + 0.00144f * t63) * s5 + 0.00144f * (c4 * t58 + s4 * t59 + t64) * c5 + t75 + t77;
+  const float t79 = 0.00144f * ((0.8636f * qd[1] * s3 + t63) * s5 + (c4 * t58 + s4 * t59 + t64) * c5) + t75 + t77;
   const float t80 = 2e-04f * (c4 * t30 + c5 * s4 * t29) + 2e-05f * t70;
   // ---- link 4, backward, V.9-V.11 ----
   const float t81 = c5 * t72 + s5 * t71;
@@ -598,7 +548,7 @@ extern "C" void puma600_coriolis_matrix_f(const float q[6], const float qd[6], f
   const float t92 = s3 * t85 - c3 * t87;
   // ---- link 5, backward, V.9-V.11 ----
   const float t93 = 0.00144f * (s4 * t57 - t65) + t74 + t76 - 5.4864e-05f * c4 * t4;
-  const float t94 = (0.00144f * (c4 * t57 + t64) + 5.4864e-05f * s4 * t4) * c5 + 0.00144f * s5 * t63 + t75 + t77;
+  const float t94 = 0.00144f * ((0.0381f * s4 * t4 + c4 * t57 + t64) * c5 + s5 * t63) + t75 + t77;
   // ---- link 4, backward, V.9-V.11 ----
   const float t95 = c5 * t93 + s5 * t80 + t66 - 0.4318f * t73;
   const float t96 = s5 * t93 + t67 - c5 * t80;
@@ -628,7 +578,7 @@ extern "C" void puma600_coriolis_matrix_f(const float q[6], const float qd[6], f
   const float t115 = 0.01905f * t108 + c4 * t111 + s4 * t110;
   const float t116 = 0.01905f * t113 - 0.1253998f * t112 - t109;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t117 = 2e-05f * (c6 * c6 * t41 + s6 * s6 * t41) - 0.00044216f * t32;
+  const float t117 = 2e-05f * t41 - 0.00044216f * t32;
   // ---- link 4, backward, V.9-V.11 ----
   const float t118 = s5 * t117 - 0.00022f * c5 * t30;
   const float t119 = 0.00022f * s5 * t30 + c5 * t117 - 0.001243584f * t32;
@@ -650,7 +600,7 @@ extern "C" void puma600_coriolis_matrix_f(const float q[6], const float qd[6], f
   C[3] = (0.4318f * t113 + c3 * t116 - s3 * t114) * c2 - (c3 * t114 + s3 * t116) * s2;
   C[4] = (0.4318f * t121 + c3 * t124 - s3 * t122) * c2 - (c3 * t122 + s3 * t124) * s2;
   C[5] = -((c3 * s5 * t125 + s3 * t127) * c2 + (c3 * t127 - s3 * s5 * t125) * s2);
-  C[6] = 0.07596144f * qd[0] * s2 * s2 + t55 - (0.02253996f * qd[0] * s2 - 0.8194679f * c2 * qd[0]) * s2 - (0.02253996f * s2 - 0.8194679f * c2) * qd[0] * s2 - 0.03798072f * qd[0] - 0.1044f * t2 - 0.4318f * (c3 * t53 - s3 * t51) - 1.6760104f * c2 * qd[0] * s2 - 3.79559f * t1;
+  C[6] = 0.03088152f * qd[0] * s2 * s2 + t55 - 0.03707456f * c2 * qd[0] * s2 - 0.03798072f * qd[0] - 0.1044f * t2 - 0.4318f * (c3 * t53 - s3 * t51) - 3.79559f * t1;
   C[7] = 0.4318f * t92 + t90;
   C[8] = 0.4318f * t92 + t99;
   C[9] = 0.4318f * (c3 * t108 + s3 * t112) + t115;

@@ -2,14 +2,14 @@
 // source       robots/puma600.toml  sha256 b36c7fb497f8a738051cf411e9bbdfea5b9c0a95126731aa5814a2b03cb6ca86
 // formulation  derivatives of the inverse and forward dynamics: runtime/include/dyngen/inverse_dynamics_derivatives.hpp, forward_dynamics_derivatives.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          1049 mul, 795 add, 0 div, 5 sin, 5 cos
+// ops          1048 mul, 795 add, 0 div, 5 sin, 5 cos
 // regenerate   dyngen generate robots/puma600.toml
 #include "puma600_dynamics.h"
 
 #include <cmath>
 
 // d tau / dq and d tau / dqd, row-major, (i, j) = d tau_i / d x_j, friction included (viscous on the diagonal, Coulomb 0 away from qd = 0): the improved Newton-Euler on dual numbers
-// ops: 1049 mul, 795 add, 0 div, 5 sin, 5 cos
+// ops: 1048 mul, 795 add, 0 div, 5 sin, 5 cos
 extern "C" void puma600_inverse_dynamics_derivatives(const double q[6], const double qd[6], const double qdd[6], double dtau_dq[36], double dtau_dqd[36]) {
   (void)q;
   (void)qd;
@@ -381,7 +381,7 @@ extern "C" void puma600_inverse_dynamics_derivatives(const double q[6], const do
   const double t317 = -(4e-05 * (c5 * t307 - s5 * t306));
   // ---- link 5, backward, V.9-V.11 ----
   const double t318 = 0.00024216 * t308 + 0.001243584 * t298 + c6 * t104 * t316 + s6 * t103 * t316 + t105 * t296 - 0.00288 * (c4 * t289 - s4 * t288 - t280 * t76 - t301 * t67) - t100 * t305 - t315 * t86;
-  const double t319 = (0.001243584 * t299 + 0.00288 * (c4 * t288 + s4 * t289 - t280 * t75 - t300 * t67)) * c5 + 0.00064216 * t299 + s6 * t104 * t316 + t305 * t99 + t314 * t86 - 0.00288 * (t290 + t295 * t75 + t296 * t76 + t300 * t68 + t301 * t69) * s5 - c6 * t103 * t316 - t105 * t304;
+  const double t319 = 0.00064216 * t299 + 0.00288 * ((0.4318 * t299 + c4 * t288 + s4 * t289 - t280 * t75 - t300 * t67) * c5 - (t290 + t295 * t75 + t296 * t76 + t300 * t68 + t301 * t69) * s5) + s6 * t104 * t316 + t305 * t99 + t314 * t86 - c6 * t103 * t316 - t105 * t304;
   const double t320 = t100 * t304 + t315 * t85 + t317 - t296 * t99 - t314 * t84;
   // ---- link 4, backward, V.9-V.11 ----
   const double t321 = c5 * t312 + s5 * t311;
@@ -574,7 +574,7 @@ extern "C" void puma600_inverse_dynamics_derivatives(const double q[6], const do
   dtau_dqd[3] = (0.4318 * t416 + c3 * t419 - s3 * t417) * c2 - (c3 * t417 + s3 * t419) * s2;
   dtau_dqd[4] = (0.4318 * t431 + c3 * t434 - s3 * t432) * c2 - (c3 * t432 + s3 * t434) * s2;
   dtau_dqd[5] = -((c3 * t440 + s3 * t441) * c2 + (c3 * t441 - s3 * t440) * s2);
-  dtau_dqd[6] = (0.04507992 * s2 - 1.638935762 * c2) * t1 + c2 * t20 + t1 * t277 + t329 - 0.023751 * t271 - 0.1044 * t274 - 0.4318 * (c3 * t327 - s2 * t15 - s3 * t325) - 0.567546959522 * t270 - 3.79559 * t273 - s2 * t23 - t2 * t276;
+  dtau_dqd[6] = 1.638935762 * (0.027505605189180073 * s2 - c2) * t1 + c2 * t20 + t1 * t277 + t329 - 0.023751 * t271 - 0.1044 * t274 - 0.4318 * (c3 * t327 - s2 * t15 - s3 * t325) - 0.567546959522 * t270 - 3.79559 * t273 - s2 * t23 - t2 * t276;
   dtau_dqd[7] = 0.1044 * t331 + 0.4318 * t389 + t387 - 0.8636 * t17;
   dtau_dqd[8] = 0.4318 * t389 + t396;
   dtau_dqd[9] = 0.4318 * (c3 * t411 + s3 * t415) + t418;
@@ -607,7 +607,7 @@ extern "C" void puma600_inverse_dynamics_derivatives(const double q[6], const do
 }
 
 // d tau / dq and d tau / dqd, row-major, (i, j) = d tau_i / d x_j, friction included (viscous on the diagonal, Coulomb 0 away from qd = 0): the improved Newton-Euler on dual numbers
-// ops: 1049 mul, 795 add, 0 div, 5 sin, 5 cos
+// ops: 1048 mul, 795 add, 0 div, 5 sin, 5 cos
 extern "C" void puma600_inverse_dynamics_derivatives_f(const float q[6], const float qd[6], const float qdd[6], float dtau_dq[36], float dtau_dqd[36]) {
   (void)q;
   (void)qd;
@@ -979,7 +979,7 @@ extern "C" void puma600_inverse_dynamics_derivatives_f(const float q[6], const f
   const float t317 = -(4e-05f * (c5 * t307 - s5 * t306));
   // ---- link 5, backward, V.9-V.11 ----
   const float t318 = 0.00024216f * t308 + 0.001243584f * t298 + c6 * t104 * t316 + s6 * t103 * t316 + t105 * t296 - 0.00288f * (c4 * t289 - s4 * t288 - t280 * t76 - t301 * t67) - t100 * t305 - t315 * t86;
-  const float t319 = (0.001243584f * t299 + 0.00288f * (c4 * t288 + s4 * t289 - t280 * t75 - t300 * t67)) * c5 + 0.00064216f * t299 + s6 * t104 * t316 + t305 * t99 + t314 * t86 - 0.00288f * (t290 + t295 * t75 + t296 * t76 + t300 * t68 + t301 * t69) * s5 - c6 * t103 * t316 - t105 * t304;
+  const float t319 = 0.00064216f * t299 + 0.00288f * ((0.4318f * t299 + c4 * t288 + s4 * t289 - t280 * t75 - t300 * t67) * c5 - (t290 + t295 * t75 + t296 * t76 + t300 * t68 + t301 * t69) * s5) + s6 * t104 * t316 + t305 * t99 + t314 * t86 - c6 * t103 * t316 - t105 * t304;
   const float t320 = t100 * t304 + t315 * t85 + t317 - t296 * t99 - t314 * t84;
   // ---- link 4, backward, V.9-V.11 ----
   const float t321 = c5 * t312 + s5 * t311;
@@ -1172,7 +1172,7 @@ extern "C" void puma600_inverse_dynamics_derivatives_f(const float q[6], const f
   dtau_dqd[3] = (0.4318f * t416 + c3 * t419 - s3 * t417) * c2 - (c3 * t417 + s3 * t419) * s2;
   dtau_dqd[4] = (0.4318f * t431 + c3 * t434 - s3 * t432) * c2 - (c3 * t432 + s3 * t434) * s2;
   dtau_dqd[5] = -((c3 * t440 + s3 * t441) * c2 + (c3 * t441 - s3 * t440) * s2);
-  dtau_dqd[6] = (0.04507992f * s2 - 1.6389358f * c2) * t1 + c2 * t20 + t1 * t277 + t329 - 0.023751f * t271 - 0.1044f * t274 - 0.4318f * (c3 * t327 - s2 * t15 - s3 * t325) - 0.56754696f * t270 - 3.79559f * t273 - s2 * t23 - t2 * t276;
+  dtau_dqd[6] = 1.6389358f * (0.027505605f * s2 - c2) * t1 + c2 * t20 + t1 * t277 + t329 - 0.023751f * t271 - 0.1044f * t274 - 0.4318f * (c3 * t327 - s2 * t15 - s3 * t325) - 0.56754696f * t270 - 3.79559f * t273 - s2 * t23 - t2 * t276;
   dtau_dqd[7] = 0.1044f * t331 + 0.4318f * t389 + t387 - 0.8636f * t17;
   dtau_dqd[8] = 0.4318f * t389 + t396;
   dtau_dqd[9] = 0.4318f * (c3 * t411 + s3 * t415) + t418;
@@ -1205,7 +1205,7 @@ extern "C" void puma600_inverse_dynamics_derivatives_f(const float q[6], const f
 }
 
 // d qdd / dq, d qdd / dqd, d qdd / dtau = D^-1, row-major, at qdd = FD(q, qd, tau); returns 0, or the 1-based index of the first pivot of D that is not positive and finite
-// ops: 1794 mul, 1388 add, 6 div, 5 sin, 5 cos
+// ops: 1786 mul, 1388 add, 6 div, 5 sin, 5 cos
 extern "C" int puma600_forward_dynamics_derivatives(const double q[6], const double qd[6], const double tau[6], double dqdd_dq[36], double dqdd_dqd[36], double dqdd_dtau[36]) {
   (void)q;
   (void)qd;
@@ -1350,7 +1350,7 @@ extern "C" int puma600_forward_dynamics_derivatives(const double q[6], const dou
   const double t122 = c6 * t120 + s6 * t119;
   const double t123 = s6 * t120 - c6 * t119;
   const double t124 = 0.00024216 * t101 + 0.001243584 * t81 + t122 - 0.00288 * (c4 * t53 - s4 * t52 - t85) - t115;
-  const double t125 = (0.001243584 * t82 + 0.00288 * (c4 * t52 + s4 * t53 + t87)) * c5 + 0.00064216 * t82 + t114 + t123 - 0.00288 * (t55 - t86) * s5;
+  const double t125 = 0.00064216 * t82 + 0.00288 * ((0.4318 * t82 + c4 * t52 + s4 * t53 + t87) * c5 - (t55 - t86) * s5) + t114 + t123;
   const double t126 = t113 + t121;
   // ---- link 4, backward, V.9-V.11 ----
   const double t127 = s5 * t105;
@@ -1423,7 +1423,7 @@ extern "C" int puma600_forward_dynamics_derivatives(const double q[6], const dou
   const double t188 = t176 - 1.529757522 - 2.0 * t187;
   const double t189 = -((0.023751 - t183) * c2 + (0.4318 * t161 + 0.567546959522 - t182) * s2);
   // ---- link 1, composite body, column of D ----
-  const double t190 = 2e-09 * ((5e+08 * (c3 * t180 + s3 * t184) - 800930601.0) * s2 + 5e+08 * c2 * t186) * s2 + 3.075124565729242 + 4e-09 * ((2.5e+08 * ((c3 * t177 - t179) * c3 + (s3 * t174 + t181) * s3) - 5e+08 * t187 - 819467881.0) * c2 + 2.5e+08 * s2 * t186) * c2;
+  const double t190 = (((c3 * t177 - t179) * c3 + (s3 * t174 + t181) * s3 - 2.0 * t187 - 3.277871524) * c2 + s2 * t186) * c2 + 3.075124565729242 - ((1.601861202 - c3 * t180 - s3 * t184) * s2 - c2 * t186) * s2;
   const double t191 = 1.0 / t190;
   const double t192 = -t189 * t191;
   const double t193 = -t185 * t191;
@@ -1767,7 +1767,7 @@ extern "C" int puma600_forward_dynamics_derivatives(const double q[6], const dou
   const double t487 = -(4e-05 * (c5 * t477 - s5 * t476));
   // ---- link 5, backward, V.9-V.11 ----
   const double t488 = 0.00024216 * t478 + 0.001243584 * t468 + c6 * t117 * t486 + s6 * t116 * t486 + t118 * t466 - 0.00288 * (c4 * t459 - s4 * t458 - t450 * t84 - t471 * t75) - t111 * t475 - t485 * t96;
-  const double t489 = (0.001243584 * t469 + 0.00288 * (c4 * t458 + s4 * t459 - t450 * t83 - t470 * t75)) * c5 + 0.00064216 * t469 + s6 * t117 * t486 + t110 * t475 + t484 * t96 - 0.00288 * (t460 + t465 * t83 + t466 * t84 + t470 * t76 + t471 * t77) * s5 - c6 * t116 * t486 - t118 * t474;
+  const double t489 = 0.00064216 * t469 + 0.00288 * ((0.4318 * t469 + c4 * t458 + s4 * t459 - t450 * t83 - t470 * t75) * c5 - (t460 + t465 * t83 + t466 * t84 + t470 * t76 + t471 * t77) * s5) + s6 * t117 * t486 + t110 * t475 + t484 * t96 - c6 * t116 * t486 - t118 * t474;
   const double t490 = t111 * t474 + t485 * t95 + t487 - t110 * t466 - t484 * t94;
   // ---- link 4, backward, V.9-V.11 ----
   const double t491 = c5 * t482 + s5 * t481;
@@ -1782,7 +1782,7 @@ extern "C" int puma600_forward_dynamics_derivatives(const double q[6], const dou
   const double t499 = 0.0047376 * t454 + 0.86017 * t458 + c4 * t494 + s4 * t492 + t33 * t462 + t450 * t66 - 0.0178125 * t460 - 0.01905 * t497 - 8.46e-05 * t453 - t32 * t464 - t449 * t70;
   const double t500 = 0.0068208 * t453 + 0.0178125 * t459 + 0.01905 * t496 + t32 * t463 + t449 * t67 - 0.00067865625 * t454 - 0.1253998 * t495 - t31 * t462 - t493;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t501 = (0.04507992 * s2 - 1.638935762 * c2) * t1 + c2 * t22 + t1 * t447 + t499 - 0.023751 * t441 - 0.1044 * t444 - 0.4318 * (c3 * t497 - s2 * t16 - s3 * t495) - 0.567546959522 * t440 - 3.79559 * t443 - s2 * t25 - t2 * t446;
+  const double t501 = 1.638935762 * (0.027505605189180073 * s2 - c2) * t1 + c2 * t22 + t1 * t447 + t499 - 0.023751 * t441 - 0.1044 * t444 - 0.4318 * (c3 * t497 - s2 * t16 - s3 * t495) - 0.567546959522 * t440 - 3.79559 * t443 - s2 * t25 - t2 * t446;
   // ---- link 1, backward, V.9-V.11 ----
   const double t502 = (0.03798072 * t441 + 0.1044 * t445 + c3 * t498 + s3 * t500 + t2 * t448 - 1.601861202 * t440 - c2 * t26 - qd[1] * t447) * s2 - (0.0070992 * t440 + 1.638935762 * t441 + 3.79559 * t445 + c3 * t500 + t1 * t448 - 0.4318 * (c2 * t18 + s2 * t17 - t496) - qd[1] * t446 - s2 * t26 - s3 * t498) * c2;
   // ---- link 2, forward, V.1-V.8 ----
@@ -2109,7 +2109,7 @@ extern "C" int puma600_forward_dynamics_derivatives(const double q[6], const dou
 }
 
 // d qdd / dq, d qdd / dqd, d qdd / dtau = D^-1, row-major, at qdd = FD(q, qd, tau); returns 0, or the 1-based index of the first pivot of D that is not positive and finite
-// ops: 1794 mul, 1388 add, 6 div, 5 sin, 5 cos
+// ops: 1786 mul, 1388 add, 6 div, 5 sin, 5 cos
 extern "C" int puma600_forward_dynamics_derivatives_f(const float q[6], const float qd[6], const float tau[6], float dqdd_dq[36], float dqdd_dqd[36], float dqdd_dtau[36]) {
   (void)q;
   (void)qd;
@@ -2254,7 +2254,7 @@ extern "C" int puma600_forward_dynamics_derivatives_f(const float q[6], const fl
   const float t122 = c6 * t120 + s6 * t119;
   const float t123 = s6 * t120 - c6 * t119;
   const float t124 = 0.00024216f * t101 + 0.001243584f * t81 + t122 - 0.00288f * (c4 * t53 - s4 * t52 - t85) - t115;
-  const float t125 = (0.001243584f * t82 + 0.00288f * (c4 * t52 + s4 * t53 + t87)) * c5 + 0.00064216f * t82 + t114 + t123 - 0.00288f * (t55 - t86) * s5;
+  const float t125 = 0.00064216f * t82 + 0.00288f * ((0.4318f * t82 + c4 * t52 + s4 * t53 + t87) * c5 - (t55 - t86) * s5) + t114 + t123;
   const float t126 = t113 + t121;
   // ---- link 4, backward, V.9-V.11 ----
   const float t127 = s5 * t105;
@@ -2327,7 +2327,7 @@ extern "C" int puma600_forward_dynamics_derivatives_f(const float q[6], const fl
   const float t188 = t176 - 1.5297575f - 2.0f * t187;
   const float t189 = -((0.023751f - t183) * c2 + (0.4318f * t161 + 0.56754696f - t182) * s2);
   // ---- link 1, composite body, column of D ----
-  const float t190 = 2e-09f * ((5e+08f * (c3 * t180 + s3 * t184) - 800930624.0f) * s2 + 5e+08f * c2 * t186) * s2 + 3.0751245f + 4e-09f * ((2.5e+08f * ((c3 * t177 - t179) * c3 + (s3 * t174 + t181) * s3) - 5e+08f * t187 - 819467904.0f) * c2 + 2.5e+08f * s2 * t186) * c2;
+  const float t190 = (((c3 * t177 - t179) * c3 + (s3 * t174 + t181) * s3 - 2.0f * t187 - 3.2778716f) * c2 + s2 * t186) * c2 + 3.0751245f - ((1.6018612f - c3 * t180 - s3 * t184) * s2 - c2 * t186) * s2;
   const float t191 = 1.0f / t190;
   const float t192 = -t189 * t191;
   const float t193 = -t185 * t191;
@@ -2671,7 +2671,7 @@ extern "C" int puma600_forward_dynamics_derivatives_f(const float q[6], const fl
   const float t487 = -(4e-05f * (c5 * t477 - s5 * t476));
   // ---- link 5, backward, V.9-V.11 ----
   const float t488 = 0.00024216f * t478 + 0.001243584f * t468 + c6 * t117 * t486 + s6 * t116 * t486 + t118 * t466 - 0.00288f * (c4 * t459 - s4 * t458 - t450 * t84 - t471 * t75) - t111 * t475 - t485 * t96;
-  const float t489 = (0.001243584f * t469 + 0.00288f * (c4 * t458 + s4 * t459 - t450 * t83 - t470 * t75)) * c5 + 0.00064216f * t469 + s6 * t117 * t486 + t110 * t475 + t484 * t96 - 0.00288f * (t460 + t465 * t83 + t466 * t84 + t470 * t76 + t471 * t77) * s5 - c6 * t116 * t486 - t118 * t474;
+  const float t489 = 0.00064216f * t469 + 0.00288f * ((0.4318f * t469 + c4 * t458 + s4 * t459 - t450 * t83 - t470 * t75) * c5 - (t460 + t465 * t83 + t466 * t84 + t470 * t76 + t471 * t77) * s5) + s6 * t117 * t486 + t110 * t475 + t484 * t96 - c6 * t116 * t486 - t118 * t474;
   const float t490 = t111 * t474 + t485 * t95 + t487 - t110 * t466 - t484 * t94;
   // ---- link 4, backward, V.9-V.11 ----
   const float t491 = c5 * t482 + s5 * t481;
@@ -2686,7 +2686,7 @@ extern "C" int puma600_forward_dynamics_derivatives_f(const float q[6], const fl
   const float t499 = 0.0047376f * t454 + 0.86017f * t458 + c4 * t494 + s4 * t492 + t33 * t462 + t450 * t66 - 0.0178125f * t460 - 0.01905f * t497 - 8.46e-05f * t453 - t32 * t464 - t449 * t70;
   const float t500 = 0.0068208f * t453 + 0.0178125f * t459 + 0.01905f * t496 + t32 * t463 + t449 * t67 - 0.0006786563f * t454 - 0.1253998f * t495 - t31 * t462 - t493;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t501 = (0.04507992f * s2 - 1.6389358f * c2) * t1 + c2 * t22 + t1 * t447 + t499 - 0.023751f * t441 - 0.1044f * t444 - 0.4318f * (c3 * t497 - s2 * t16 - s3 * t495) - 0.56754696f * t440 - 3.79559f * t443 - s2 * t25 - t2 * t446;
+  const float t501 = 1.6389358f * (0.027505605f * s2 - c2) * t1 + c2 * t22 + t1 * t447 + t499 - 0.023751f * t441 - 0.1044f * t444 - 0.4318f * (c3 * t497 - s2 * t16 - s3 * t495) - 0.56754696f * t440 - 3.79559f * t443 - s2 * t25 - t2 * t446;
   // ---- link 1, backward, V.9-V.11 ----
   const float t502 = (0.03798072f * t441 + 0.1044f * t445 + c3 * t498 + s3 * t500 + t2 * t448 - 1.6018612f * t440 - c2 * t26 - qd[1] * t447) * s2 - (0.0070992f * t440 + 1.6389358f * t441 + 3.79559f * t445 + c3 * t500 + t1 * t448 - 0.4318f * (c2 * t18 + s2 * t17 - t496) - qd[1] * t446 - s2 * t26 - s3 * t498) * c2;
   // ---- link 2, forward, V.1-V.8 ----

@@ -2,14 +2,14 @@
 // source       robots/puma600.toml  sha256 b36c7fb497f8a738051cf411e9bbdfea5b9c0a95126731aa5814a2b03cb6ca86
 // formulation  forward dynamics: runtime/include/dyngen/forward_dynamics.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          414 mul, 284 add, 6 div, 4 sin, 4 cos
+// ops          405 mul, 283 add, 6 div, 4 sin, 4 cos
 // regenerate   dyngen generate robots/puma600.toml
 #include "puma600_dynamics.h"
 
 #include <cmath>
 
 // qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3)
-// ops: 414 mul, 284 add, 6 div, 4 sin, 4 cos
+// ops: 405 mul, 283 add, 6 div, 4 sin, 4 cos
 extern "C" int puma600_forward_dynamics(const double q[6], const double qd[6], const double tau[6], double qdd[6]) {
   (void)q;
   (void)qd;
@@ -88,7 +88,7 @@ extern "C" int puma600_forward_dynamics(const double q[6], const double qd[6], c
   const double t59 = -(4e-05 * (c5 * t49 - s5 * t48));
   // ---- link 5, backward, V.9-V.11 ----
   const double t60 = 0.00024216 * t50 + 0.001243584 * t39 + t45 * t58 - 0.00288 * (c4 * t26 - s4 * t25 - t34 * t42) - t47 * t57;
-  const double t61 = (0.001243584 * t40 + 0.00288 * (c4 * t25 + s4 * t26 - t34 * t41)) * c5 + 0.00064216 * t40 + t47 * t56 - 0.00288 * (t27 + t35 * t41 + t36 * t42) * s5 - t46 * t58;
+  const double t61 = 0.00064216 * t40 + 0.00288 * ((0.4318 * t40 + c4 * t25 + s4 * t26 - t34 * t41) * c5 - (t27 + t35 * t41 + t36 * t42) * s5) + t47 * t56 - t46 * t58;
   const double t62 = t46 * t57 + t59 - t45 * t56;
   // ---- link 4, backward, V.9-V.11 ----
   const double t63 = c5 * t54 + s5 * t53;
@@ -120,7 +120,7 @@ extern "C" int puma600_forward_dynamics(const double q[6], const double qd[6], c
   const double t86 = 0.01905 * t78 + c4 * t81;
   const double t87 = (c3 * t85 + s3 * t84) * s2 - (0.4318 * t83 + c3 * t84 - s3 * t85) * c2;
   // ---- link 4, composite body, column of D ----
-  const double t88 = 0.00024216 * s5 * s5 + 0.0016 + 4e-05 * c5 * c5;
+  const double t88 = 0.00020216 * s5 * s5 + 0.00164;
   const double t89 = 0.00020216 * c5 * s5 + 0.4318 * t78;
   const double t90 = 0.00054216 - 0.00020216 * s5 * s5 - 2.0 * t80;
   const double t91 = t81 - t80;
@@ -157,7 +157,7 @@ extern "C" int puma600_forward_dynamics(const double q[6], const double qd[6], c
   const double t120 = t108 - 1.529757522 - 2.0 * t119;
   const double t121 = -((0.023751 - t115) * c2 + (0.4318 * t93 + 0.567546959522 - t114) * s2);
   // ---- link 1, composite body, column of D ----
-  const double t122 = 2e-09 * ((5e+08 * (c3 * t112 + s3 * t116) - 800930601.0) * s2 + 5e+08 * c2 * t118) * s2 + 3.075124565729242 + 4e-09 * ((2.5e+08 * ((c3 * t109 - t111) * c3 + (s3 * t106 + t113) * s3) - 5e+08 * t119 - 819467881.0) * c2 + 2.5e+08 * s2 * t118) * c2;
+  const double t122 = (((c3 * t109 - t111) * c3 + (s3 * t106 + t113) * s3 - 2.0 * t119 - 3.277871524) * c2 + s2 * t118) * c2 + 3.075124565729242 - ((1.601861202 - c3 * t112 - s3 * t116) * s2 - c2 * t118) * s2;
   const double t123 = 1.0 / t122;
   const double t124 = -t121 * t123;
   const double t125 = -t117 * t123;
@@ -194,7 +194,7 @@ extern "C" int puma600_forward_dynamics(const double q[6], const double qd[6], c
   const double t156 = t154 * t155;
   const double t157 = 4e-05 + t128 * t77 - t137 * t138 - t145 * t146 - t151 * t152 - t155 * t156;
   const double t158 = (0.03798072 * t5 + 0.1044 * t8 + c3 * t70 + s3 * t72 + t14 * t2 - 1.601861202 * t4 - qd[1] * t13) * s2 + tau[0] - (0.0070992 * t4 + 0.4318 * (t11 * t2 + t68) + 1.638935762 * (qd[1] * t1 + t5) + 3.79559 * t8 + c3 * t72 + t1 * t14 - qd[1] * t12 - s3 * t70) * c2;
-  const double t159 = (0.04507992 * t1 - 1.638935762 * t2) * t1 + 0.023751 * t5 + 0.1044 * t9 + 0.4318 * (c3 * t69 + qd[1] * t11 - s3 * t67) + 0.567546959522 * t4 + t12 * t2 + tau[1] - 3.79559 * t10 - t1 * t13 - t124 * t158 - t71;
+  const double t159 = 0.023751 * t5 + 0.1044 * t9 + 0.4318 * (c3 * t69 + qd[1] * t11 - s3 * t67) + 0.567546959522 * t4 + 1.638935762 * (0.027505605189180073 * t1 - t2) * t1 + t12 * t2 + tau[1] - 3.79559 * t10 - t1 * t13 - t124 * t158 - t71;
   const double t160 = tau[2] - t125 * t158 - t132 * t159 - t71;
   const double t161 = t65 + tau[3] - t126 * t158 - t134 * t159 - t142 * t160;
   const double t162 = tau[4] - t127 * t158 - t136 * t159 - t144 * t160 - t150 * t161 - t61;
@@ -231,7 +231,7 @@ extern "C" int puma600_forward_dynamics(const double q[6], const double qd[6], c
 }
 
 // qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3)
-// ops: 414 mul, 284 add, 6 div, 4 sin, 4 cos
+// ops: 405 mul, 283 add, 6 div, 4 sin, 4 cos
 extern "C" int puma600_forward_dynamics_f(const float q[6], const float qd[6], const float tau[6], float qdd[6]) {
   (void)q;
   (void)qd;
@@ -310,7 +310,7 @@ extern "C" int puma600_forward_dynamics_f(const float q[6], const float qd[6], c
   const float t59 = -(4e-05f * (c5 * t49 - s5 * t48));
   // ---- link 5, backward, V.9-V.11 ----
   const float t60 = 0.00024216f * t50 + 0.001243584f * t39 + t45 * t58 - 0.00288f * (c4 * t26 - s4 * t25 - t34 * t42) - t47 * t57;
-  const float t61 = (0.001243584f * t40 + 0.00288f * (c4 * t25 + s4 * t26 - t34 * t41)) * c5 + 0.00064216f * t40 + t47 * t56 - 0.00288f * (t27 + t35 * t41 + t36 * t42) * s5 - t46 * t58;
+  const float t61 = 0.00064216f * t40 + 0.00288f * ((0.4318f * t40 + c4 * t25 + s4 * t26 - t34 * t41) * c5 - (t27 + t35 * t41 + t36 * t42) * s5) + t47 * t56 - t46 * t58;
   const float t62 = t46 * t57 + t59 - t45 * t56;
   // ---- link 4, backward, V.9-V.11 ----
   const float t63 = c5 * t54 + s5 * t53;
@@ -342,7 +342,7 @@ extern "C" int puma600_forward_dynamics_f(const float q[6], const float qd[6], c
   const float t86 = 0.01905f * t78 + c4 * t81;
   const float t87 = (c3 * t85 + s3 * t84) * s2 - (0.4318f * t83 + c3 * t84 - s3 * t85) * c2;
   // ---- link 4, composite body, column of D ----
-  const float t88 = 0.00024216f * s5 * s5 + 0.0016f + 4e-05f * c5 * c5;
+  const float t88 = 0.00020216f * s5 * s5 + 0.00164f;
   const float t89 = 0.00020216f * c5 * s5 + 0.4318f * t78;
   const float t90 = 0.00054216f - 0.00020216f * s5 * s5 - 2.0f * t80;
   const float t91 = t81 - t80;
@@ -379,7 +379,7 @@ extern "C" int puma600_forward_dynamics_f(const float q[6], const float qd[6], c
   const float t120 = t108 - 1.5297575f - 2.0f * t119;
   const float t121 = -((0.023751f - t115) * c2 + (0.4318f * t93 + 0.56754696f - t114) * s2);
   // ---- link 1, composite body, column of D ----
-  const float t122 = 2e-09f * ((5e+08f * (c3 * t112 + s3 * t116) - 800930624.0f) * s2 + 5e+08f * c2 * t118) * s2 + 3.0751245f + 4e-09f * ((2.5e+08f * ((c3 * t109 - t111) * c3 + (s3 * t106 + t113) * s3) - 5e+08f * t119 - 819467904.0f) * c2 + 2.5e+08f * s2 * t118) * c2;
+  const float t122 = (((c3 * t109 - t111) * c3 + (s3 * t106 + t113) * s3 - 2.0f * t119 - 3.2778716f) * c2 + s2 * t118) * c2 + 3.0751245f - ((1.6018612f - c3 * t112 - s3 * t116) * s2 - c2 * t118) * s2;
   const float t123 = 1.0f / t122;
   const float t124 = -t121 * t123;
   const float t125 = -t117 * t123;
@@ -416,7 +416,7 @@ extern "C" int puma600_forward_dynamics_f(const float q[6], const float qd[6], c
   const float t156 = t154 * t155;
   const float t157 = 4e-05f + t128 * t77 - t137 * t138 - t145 * t146 - t151 * t152 - t155 * t156;
   const float t158 = (0.03798072f * t5 + 0.1044f * t8 + c3 * t70 + s3 * t72 + t14 * t2 - 1.6018612f * t4 - qd[1] * t13) * s2 + tau[0] - (0.0070992f * t4 + 0.4318f * (t11 * t2 + t68) + 1.6389358f * (qd[1] * t1 + t5) + 3.79559f * t8 + c3 * t72 + t1 * t14 - qd[1] * t12 - s3 * t70) * c2;
-  const float t159 = (0.04507992f * t1 - 1.6389358f * t2) * t1 + 0.023751f * t5 + 0.1044f * t9 + 0.4318f * (c3 * t69 + qd[1] * t11 - s3 * t67) + 0.56754696f * t4 + t12 * t2 + tau[1] - 3.79559f * t10 - t1 * t13 - t124 * t158 - t71;
+  const float t159 = 0.023751f * t5 + 0.1044f * t9 + 0.4318f * (c3 * t69 + qd[1] * t11 - s3 * t67) + 0.56754696f * t4 + 1.6389358f * (0.027505605f * t1 - t2) * t1 + t12 * t2 + tau[1] - 3.79559f * t10 - t1 * t13 - t124 * t158 - t71;
   const float t160 = tau[2] - t125 * t158 - t132 * t159 - t71;
   const float t161 = t65 + tau[3] - t126 * t158 - t134 * t159 - t142 * t160;
   const float t162 = tau[4] - t127 * t158 - t136 * t159 - t144 * t160 - t150 * t161 - t61;

@@ -2,14 +2,14 @@
 // source       robots/puma600.toml  sha256 b36c7fb497f8a738051cf411e9bbdfea5b9c0a95126731aa5814a2b03cb6ca86
 // formulation  improved Newton-Euler, link frames (paper section V): runtime/include/dyngen/improved_newton_euler.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          220 mul, 159 add, 0 div, 4 sin, 4 cos
+// ops          219 mul, 159 add, 0 div, 4 sin, 4 cos
 // regenerate   dyngen generate robots/puma600.toml
 #include "puma600_dynamics.h"
 
 #include <cmath>
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 220 mul, 159 add, 0 div, 4 sin, 4 cos
+// ops: 219 mul, 159 add, 0 div, 4 sin, 4 cos
 extern "C" void puma600_improved_newton_euler_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)q;
   (void)qd;
@@ -91,7 +91,7 @@ extern "C" void puma600_improved_newton_euler_tau(const double q[6], const doubl
   const double t62 = -(4e-05 * (c5 * t51 - qdd[5] - s5 * t50));
   // ---- link 5, backward, V.9-V.11 ----
   const double t63 = 0.00024216 * t53 + 0.001243584 * t41 + t47 * t61 - 0.00288 * (c4 * t27 - s4 * t26 - t35 * t44) - t49 * t60;
-  const double t64 = (0.001243584 * t42 + 0.00288 * (c4 * t26 + s4 * t27 - t35 * t43)) * c5 + 0.00064216 * t52 + t49 * t59 - 0.00288 * (t28 + t36 * t43 + t37 * t44) * s5 - t48 * t61;
+  const double t64 = 0.00064216 * t52 + 0.00288 * ((0.4318 * t42 + c4 * t26 + s4 * t27 - t35 * t43) * c5 - (t28 + t36 * t43 + t37 * t44) * s5) + t49 * t59 - t48 * t61;
   const double t65 = t48 * t60 + t62 - t47 * t59;
   // ---- link 4, backward, V.9-V.11 ----
   const double t66 = c5 * t57 + s5 * t56;
@@ -106,7 +106,7 @@ extern "C" void puma600_improved_newton_euler_tau(const double q[6], const doubl
   const double t74 = 0.0047376 * t22 + 0.331007653875 * t20 + 0.86017 * t26 + c4 * t69 + s4 * t67 + t17 * t32 - 0.0178125 * t28 - 0.01905 * t72 - 8.46e-05 * t21 - t16 * t34;
   const double t75 = 0.0047376 * t20 + 0.0068208 * t21 + 0.0178125 * t27 + 0.01905 * t71 + t16 * t33 - 0.00067865625 * t22 - 0.1253998 * t70 - t15 * t32 - t68;
   tau[0] = (0.0070992 * t4 + 0.023751 * qdd[1] + 0.4318 * (t11 * t2 + t71) + 1.638935762 * (qd[1] * t1 + t5) + 3.79559 * t8 + c3 * t75 + t1 * t14 - qd[1] * t12 - s3 * t73) * c2 + 3.075124565729242 * qdd[0] - (0.03798072 * t5 + 0.1044 * t8 + c3 * t73 + s3 * t75 + t14 * t2 - 0.567546959522 * qdd[1] - 1.601861202 * t4 - qd[1] * t13) * s2;
-  tau[1] = 0.10917824 * qdd[1] + 3.79559 * t10 + t1 * t13 + t74 - (0.04507992 * t1 - 1.638935762 * t2) * t1 - 0.023751 * t5 - 0.1044 * t9 - 0.4318 * (c3 * t72 + qd[1] * t11 - s3 * t70) - 0.567546959522 * t4 - t12 * t2;
+  tau[1] = 0.10917824 * qdd[1] + 3.79559 * t10 + t1 * t13 + t74 - 0.023751 * t5 - 0.1044 * t9 - 0.4318 * (c3 * t72 + qd[1] * t11 - s3 * t70) - 0.567546959522 * t4 - 1.638935762 * (0.027505605189180073 * t1 - t2) * t1 - t12 * t2;
   tau[2] = t74;
   tau[3] = -t68;
   tau[4] = t64;
@@ -114,7 +114,7 @@ extern "C" void puma600_improved_newton_euler_tau(const double q[6], const doubl
 }
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 220 mul, 159 add, 0 div, 4 sin, 4 cos
+// ops: 219 mul, 159 add, 0 div, 4 sin, 4 cos
 extern "C" void puma600_improved_newton_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)q;
   (void)qd;
@@ -196,7 +196,7 @@ extern "C" void puma600_improved_newton_euler_tau_f(const float q[6], const floa
   const float t62 = -(4e-05f * (c5 * t51 - qdd[5] - s5 * t50));
   // ---- link 5, backward, V.9-V.11 ----
   const float t63 = 0.00024216f * t53 + 0.001243584f * t41 + t47 * t61 - 0.00288f * (c4 * t27 - s4 * t26 - t35 * t44) - t49 * t60;
-  const float t64 = (0.001243584f * t42 + 0.00288f * (c4 * t26 + s4 * t27 - t35 * t43)) * c5 + 0.00064216f * t52 + t49 * t59 - 0.00288f * (t28 + t36 * t43 + t37 * t44) * s5 - t48 * t61;
+  const float t64 = 0.00064216f * t52 + 0.00288f * ((0.4318f * t42 + c4 * t26 + s4 * t27 - t35 * t43) * c5 - (t28 + t36 * t43 + t37 * t44) * s5) + t49 * t59 - t48 * t61;
   const float t65 = t48 * t60 + t62 - t47 * t59;
   // ---- link 4, backward, V.9-V.11 ----
   const float t66 = c5 * t57 + s5 * t56;
@@ -211,7 +211,7 @@ extern "C" void puma600_improved_newton_euler_tau_f(const float q[6], const floa
   const float t74 = 0.0047376f * t22 + 0.33100766f * t20 + 0.86017f * t26 + c4 * t69 + s4 * t67 + t17 * t32 - 0.0178125f * t28 - 0.01905f * t72 - 8.46e-05f * t21 - t16 * t34;
   const float t75 = 0.0047376f * t20 + 0.0068208f * t21 + 0.0178125f * t27 + 0.01905f * t71 + t16 * t33 - 0.0006786563f * t22 - 0.1253998f * t70 - t15 * t32 - t68;
   tau[0] = (0.0070992f * t4 + 0.023751f * qdd[1] + 0.4318f * (t11 * t2 + t71) + 1.6389358f * (qd[1] * t1 + t5) + 3.79559f * t8 + c3 * t75 + t1 * t14 - qd[1] * t12 - s3 * t73) * c2 + 3.0751245f * qdd[0] - (0.03798072f * t5 + 0.1044f * t8 + c3 * t73 + s3 * t75 + t14 * t2 - 0.56754696f * qdd[1] - 1.6018612f * t4 - qd[1] * t13) * s2;
-  tau[1] = 0.10917824f * qdd[1] + 3.79559f * t10 + t1 * t13 + t74 - (0.04507992f * t1 - 1.6389358f * t2) * t1 - 0.023751f * t5 - 0.1044f * t9 - 0.4318f * (c3 * t72 + qd[1] * t11 - s3 * t70) - 0.56754696f * t4 - t12 * t2;
+  tau[1] = 0.10917824f * qdd[1] + 3.79559f * t10 + t1 * t13 + t74 - 0.023751f * t5 - 0.1044f * t9 - 0.4318f * (c3 * t72 + qd[1] * t11 - s3 * t70) - 0.56754696f * t4 - 1.6389358f * (0.027505605f * t1 - t2) * t1 - t12 * t2;
   tau[2] = t74;
   tau[3] = -t68;
   tau[4] = t64;
@@ -219,7 +219,7 @@ extern "C" void puma600_improved_newton_euler_tau_f(const float q[6], const floa
 }
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 220 mul, 159 add, 0 div, 0 sin, 0 cos
+// ops: 219 mul, 159 add, 0 div, 0 sin, 0 cos
 extern "C" void puma600_improved_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)s;
   (void)c;
@@ -302,7 +302,7 @@ extern "C" void puma600_improved_newton_euler_tau_sc(const double s[6], const do
   const double t62 = -(4e-05 * (c5 * t51 - qdd[5] - s5 * t50));
   // ---- link 5, backward, V.9-V.11 ----
   const double t63 = 0.00024216 * t53 + 0.001243584 * t41 + t47 * t61 - 0.00288 * (c4 * t27 - s4 * t26 - t35 * t44) - t49 * t60;
-  const double t64 = (0.001243584 * t42 + 0.00288 * (c4 * t26 + s4 * t27 - t35 * t43)) * c5 + 0.00064216 * t52 + t49 * t59 - 0.00288 * (t28 + t36 * t43 + t37 * t44) * s5 - t48 * t61;
+  const double t64 = 0.00064216 * t52 + 0.00288 * ((0.4318 * t42 + c4 * t26 + s4 * t27 - t35 * t43) * c5 - (t28 + t36 * t43 + t37 * t44) * s5) + t49 * t59 - t48 * t61;
   const double t65 = t48 * t60 + t62 - t47 * t59;
   // ---- link 4, backward, V.9-V.11 ----
   const double t66 = c5 * t57 + s5 * t56;
@@ -317,7 +317,7 @@ extern "C" void puma600_improved_newton_euler_tau_sc(const double s[6], const do
   const double t74 = 0.0047376 * t22 + 0.331007653875 * t20 + 0.86017 * t26 + c4 * t69 + s4 * t67 + t17 * t32 - 0.0178125 * t28 - 0.01905 * t72 - 8.46e-05 * t21 - t16 * t34;
   const double t75 = 0.0047376 * t20 + 0.0068208 * t21 + 0.0178125 * t27 + 0.01905 * t71 + t16 * t33 - 0.00067865625 * t22 - 0.1253998 * t70 - t15 * t32 - t68;
   tau[0] = (0.0070992 * t4 + 0.023751 * qdd[1] + 0.4318 * (t11 * t2 + t71) + 1.638935762 * (qd[1] * t1 + t5) + 3.79559 * t8 + c3 * t75 + t1 * t14 - qd[1] * t12 - s3 * t73) * c2 + 3.075124565729242 * qdd[0] - (0.03798072 * t5 + 0.1044 * t8 + c3 * t73 + s3 * t75 + t14 * t2 - 0.567546959522 * qdd[1] - 1.601861202 * t4 - qd[1] * t13) * s2;
-  tau[1] = 0.10917824 * qdd[1] + 3.79559 * t10 + t1 * t13 + t74 - (0.04507992 * t1 - 1.638935762 * t2) * t1 - 0.023751 * t5 - 0.1044 * t9 - 0.4318 * (c3 * t72 + qd[1] * t11 - s3 * t70) - 0.567546959522 * t4 - t12 * t2;
+  tau[1] = 0.10917824 * qdd[1] + 3.79559 * t10 + t1 * t13 + t74 - 0.023751 * t5 - 0.1044 * t9 - 0.4318 * (c3 * t72 + qd[1] * t11 - s3 * t70) - 0.567546959522 * t4 - 1.638935762 * (0.027505605189180073 * t1 - t2) * t1 - t12 * t2;
   tau[2] = t74;
   tau[3] = -t68;
   tau[4] = t64;
@@ -325,7 +325,7 @@ extern "C" void puma600_improved_newton_euler_tau_sc(const double s[6], const do
 }
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 220 mul, 159 add, 0 div, 0 sin, 0 cos
+// ops: 219 mul, 159 add, 0 div, 0 sin, 0 cos
 extern "C" void puma600_improved_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)s;
   (void)c;
@@ -408,7 +408,7 @@ extern "C" void puma600_improved_newton_euler_tau_sc_f(const float s[6], const f
   const float t62 = -(4e-05f * (c5 * t51 - qdd[5] - s5 * t50));
   // ---- link 5, backward, V.9-V.11 ----
   const float t63 = 0.00024216f * t53 + 0.001243584f * t41 + t47 * t61 - 0.00288f * (c4 * t27 - s4 * t26 - t35 * t44) - t49 * t60;
-  const float t64 = (0.001243584f * t42 + 0.00288f * (c4 * t26 + s4 * t27 - t35 * t43)) * c5 + 0.00064216f * t52 + t49 * t59 - 0.00288f * (t28 + t36 * t43 + t37 * t44) * s5 - t48 * t61;
+  const float t64 = 0.00064216f * t52 + 0.00288f * ((0.4318f * t42 + c4 * t26 + s4 * t27 - t35 * t43) * c5 - (t28 + t36 * t43 + t37 * t44) * s5) + t49 * t59 - t48 * t61;
   const float t65 = t48 * t60 + t62 - t47 * t59;
   // ---- link 4, backward, V.9-V.11 ----
   const float t66 = c5 * t57 + s5 * t56;
@@ -423,7 +423,7 @@ extern "C" void puma600_improved_newton_euler_tau_sc_f(const float s[6], const f
   const float t74 = 0.0047376f * t22 + 0.33100766f * t20 + 0.86017f * t26 + c4 * t69 + s4 * t67 + t17 * t32 - 0.0178125f * t28 - 0.01905f * t72 - 8.46e-05f * t21 - t16 * t34;
   const float t75 = 0.0047376f * t20 + 0.0068208f * t21 + 0.0178125f * t27 + 0.01905f * t71 + t16 * t33 - 0.0006786563f * t22 - 0.1253998f * t70 - t15 * t32 - t68;
   tau[0] = (0.0070992f * t4 + 0.023751f * qdd[1] + 0.4318f * (t11 * t2 + t71) + 1.6389358f * (qd[1] * t1 + t5) + 3.79559f * t8 + c3 * t75 + t1 * t14 - qd[1] * t12 - s3 * t73) * c2 + 3.0751245f * qdd[0] - (0.03798072f * t5 + 0.1044f * t8 + c3 * t73 + s3 * t75 + t14 * t2 - 0.56754696f * qdd[1] - 1.6018612f * t4 - qd[1] * t13) * s2;
-  tau[1] = 0.10917824f * qdd[1] + 3.79559f * t10 + t1 * t13 + t74 - (0.04507992f * t1 - 1.6389358f * t2) * t1 - 0.023751f * t5 - 0.1044f * t9 - 0.4318f * (c3 * t72 + qd[1] * t11 - s3 * t70) - 0.56754696f * t4 - t12 * t2;
+  tau[1] = 0.10917824f * qdd[1] + 3.79559f * t10 + t1 * t13 + t74 - 0.023751f * t5 - 0.1044f * t9 - 0.4318f * (c3 * t72 + qd[1] * t11 - s3 * t70) - 0.56754696f * t4 - 1.6389358f * (0.027505605f * t1 - t2) * t1 - t12 * t2;
   tau[2] = t74;
   tau[3] = -t68;
   tau[4] = t64;

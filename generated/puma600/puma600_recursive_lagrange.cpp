@@ -2,14 +2,14 @@
 // source       robots/puma600.toml  sha256 b36c7fb497f8a738051cf411e9bbdfea5b9c0a95126731aa5814a2b03cb6ca86
 // formulation  recursive Lagrange-Euler, Hollerbach 4x4 (paper III-1/2): runtime/include/dyngen/recursive_lagrange.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          596 mul, 388 add, 0 div, 6 sin, 6 cos
+// ops          595 mul, 388 add, 0 div, 6 sin, 6 cos
 // regenerate   dyngen generate robots/puma600.toml
 #include "puma600_dynamics.h"
 
 #include <cmath>
 
 // tau = inverse dynamics by recursive_lagrange (friction and rotor inertia included)
-// ops: 596 mul, 388 add, 0 div, 6 sin, 6 cos
+// ops: 595 mul, 388 add, 0 div, 6 sin, 6 cos
 extern "C" void puma600_recursive_lagrange_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)q;
   (void)qd;
@@ -195,7 +195,7 @@ extern "C" void puma600_recursive_lagrange_tau(const double q[6], const double q
   const double t155 = 1.537562282864621 * t4;
   const double t156 = -1.537562282864621 * t5;
   tau[0] = (0.0047376 * t59 - 0.023751 * t26 - 0.1253998 * t140 - 0.567546959522 * t23 - 1.691698730125 * t5 - 8.46e-05 * t56 - c4 * t132 - s4 * t131 - t156) * c1 + (0.0047376 * t60 + 1.691698730125 * t4 - 0.023751 * t27 - 0.1253998 * t143 - 0.567546959522 * t24 - 8.46e-05 * t57 - c4 * t134 - s4 * t133 - t155) * s1 + (c2 * t152 + t154 * t6 - s2 * t153 - t156) * c1 - (c2 * t149 + t151 * t6 + t155 - s2 * t150) * s1;
-  tau[1] = (0.03798072 * t28 + 1.602883922 * t25 - 3.79559 * t31 - c3 * t144 - s3 * t145 - t146 * t32) * c2 + (1.02381426 - 9.80665 * (c3 * t148 - s3 * t147)) * s2 + t10 * t149 + t11 * t152 + t12 * t151 + t13 * t154 - (0.03798072 * t25 + c3 * t145 - 0.0731264 * t28 - 0.1044 * t31 - s3 * t144 - t146 * t33) * s2 - (0.1044 * t28 + 3.79559 * t25 + t146) * t6 - (37.2220226735 + 9.80665 * (c3 * t147 + s3 * t148)) * c2 - t150 * t8 - t153 * t9;
+  tau[1] = (0.03798072 * t28 + 1.602883922 * t25 - 3.79559 * t31 - c3 * t144 - s3 * t145 - t146 * t32) * c2 + 9.80665 * ((0.1044 + s3 * t147 - c3 * t148) * s2 - (3.79559 + c3 * t147 + s3 * t148) * c2) + t10 * t149 + t11 * t152 + t12 * t151 + t13 * t154 - (0.03798072 * t25 + c3 * t145 - 0.0731264 * t28 - 0.1044 * t31 - s3 * t144 - t146 * t33) * s2 - (0.1044 * t28 + 3.79559 * t25 + t146) * t6 - t150 * t8 - t153 * t9;
   tau[2] = t139 * t34 + t140 * t40 + t142 * t35 + t143 * t41 + t145 * t36 + t146 * t42 - 9.80665 * (t147 * t39 - t148 * t36) - t138 * t37 - t141 * t38 - t144 * t39;
   tau[3] = 9.80665 * t137 * t70 + t131 * t68 + t133 * t69 + t135 * t70 - t132 * t65 - t134 * t66 - t136 * t67;
   tau[4] = 0.028243152 * t89 + t126 * t87 + t128 * t88 + t130 * t89 - t125 * t90 - t127 * t91 - t129 * t92;
@@ -203,7 +203,7 @@ extern "C" void puma600_recursive_lagrange_tau(const double q[6], const double q
 }
 
 // tau = inverse dynamics by recursive_lagrange (friction and rotor inertia included)
-// ops: 596 mul, 388 add, 0 div, 6 sin, 6 cos
+// ops: 595 mul, 388 add, 0 div, 6 sin, 6 cos
 extern "C" void puma600_recursive_lagrange_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)q;
   (void)qd;
@@ -389,7 +389,7 @@ extern "C" void puma600_recursive_lagrange_tau_f(const float q[6], const float q
   const float t155 = 1.5375623f * t4;
   const float t156 = -1.5375623f * t5;
   tau[0] = (0.0047376f * t59 - 0.023751f * t26 - 0.1253998f * t140 - 0.56754696f * t23 - 1.6916988f * t5 - 8.46e-05f * t56 - c4 * t132 - s4 * t131 - t156) * c1 + (0.0047376f * t60 + 1.6916988f * t4 - 0.023751f * t27 - 0.1253998f * t143 - 0.56754696f * t24 - 8.46e-05f * t57 - c4 * t134 - s4 * t133 - t155) * s1 + (c2 * t152 + t154 * t6 - s2 * t153 - t156) * c1 - (c2 * t149 + t151 * t6 + t155 - s2 * t150) * s1;
-  tau[1] = (0.03798072f * t28 + 1.6028839f * t25 - 3.79559f * t31 - c3 * t144 - s3 * t145 - t146 * t32) * c2 + (1.0238142f - 9.80665f * (c3 * t148 - s3 * t147)) * s2 + t10 * t149 + t11 * t152 + t12 * t151 + t13 * t154 - (0.03798072f * t25 + c3 * t145 - 0.0731264f * t28 - 0.1044f * t31 - s3 * t144 - t146 * t33) * s2 - (0.1044f * t28 + 3.79559f * t25 + t146) * t6 - (37.222023f + 9.80665f * (c3 * t147 + s3 * t148)) * c2 - t150 * t8 - t153 * t9;
+  tau[1] = (0.03798072f * t28 + 1.6028839f * t25 - 3.79559f * t31 - c3 * t144 - s3 * t145 - t146 * t32) * c2 + 9.80665f * ((0.1044f + s3 * t147 - c3 * t148) * s2 - (3.79559f + c3 * t147 + s3 * t148) * c2) + t10 * t149 + t11 * t152 + t12 * t151 + t13 * t154 - (0.03798072f * t25 + c3 * t145 - 0.0731264f * t28 - 0.1044f * t31 - s3 * t144 - t146 * t33) * s2 - (0.1044f * t28 + 3.79559f * t25 + t146) * t6 - t150 * t8 - t153 * t9;
   tau[2] = t139 * t34 + t140 * t40 + t142 * t35 + t143 * t41 + t145 * t36 + t146 * t42 - 9.80665f * (t147 * t39 - t148 * t36) - t138 * t37 - t141 * t38 - t144 * t39;
   tau[3] = 9.80665f * t137 * t70 + t131 * t68 + t133 * t69 + t135 * t70 - t132 * t65 - t134 * t66 - t136 * t67;
   tau[4] = 0.028243152f * t89 + t126 * t87 + t128 * t88 + t130 * t89 - t125 * t90 - t127 * t91 - t129 * t92;
@@ -397,7 +397,7 @@ extern "C" void puma600_recursive_lagrange_tau_f(const float q[6], const float q
 }
 
 // tau = inverse dynamics by recursive_lagrange (friction and rotor inertia included)
-// ops: 596 mul, 388 add, 0 div, 0 sin, 0 cos
+// ops: 595 mul, 388 add, 0 div, 0 sin, 0 cos
 extern "C" void puma600_recursive_lagrange_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)s;
   (void)c;
@@ -584,7 +584,7 @@ extern "C" void puma600_recursive_lagrange_tau_sc(const double s[6], const doubl
   const double t155 = 1.537562282864621 * t4;
   const double t156 = -1.537562282864621 * t5;
   tau[0] = (0.0047376 * t59 - 0.023751 * t26 - 0.1253998 * t140 - 0.567546959522 * t23 - 1.691698730125 * t5 - 8.46e-05 * t56 - c4 * t132 - s4 * t131 - t156) * c1 + (0.0047376 * t60 + 1.691698730125 * t4 - 0.023751 * t27 - 0.1253998 * t143 - 0.567546959522 * t24 - 8.46e-05 * t57 - c4 * t134 - s4 * t133 - t155) * s1 + (c2 * t152 + t154 * t6 - s2 * t153 - t156) * c1 - (c2 * t149 + t151 * t6 + t155 - s2 * t150) * s1;
-  tau[1] = (0.03798072 * t28 + 1.602883922 * t25 - 3.79559 * t31 - c3 * t144 - s3 * t145 - t146 * t32) * c2 + (1.02381426 - 9.80665 * (c3 * t148 - s3 * t147)) * s2 + t10 * t149 + t11 * t152 + t12 * t151 + t13 * t154 - (0.03798072 * t25 + c3 * t145 - 0.0731264 * t28 - 0.1044 * t31 - s3 * t144 - t146 * t33) * s2 - (0.1044 * t28 + 3.79559 * t25 + t146) * t6 - (37.2220226735 + 9.80665 * (c3 * t147 + s3 * t148)) * c2 - t150 * t8 - t153 * t9;
+  tau[1] = (0.03798072 * t28 + 1.602883922 * t25 - 3.79559 * t31 - c3 * t144 - s3 * t145 - t146 * t32) * c2 + 9.80665 * ((0.1044 + s3 * t147 - c3 * t148) * s2 - (3.79559 + c3 * t147 + s3 * t148) * c2) + t10 * t149 + t11 * t152 + t12 * t151 + t13 * t154 - (0.03798072 * t25 + c3 * t145 - 0.0731264 * t28 - 0.1044 * t31 - s3 * t144 - t146 * t33) * s2 - (0.1044 * t28 + 3.79559 * t25 + t146) * t6 - t150 * t8 - t153 * t9;
   tau[2] = t139 * t34 + t140 * t40 + t142 * t35 + t143 * t41 + t145 * t36 + t146 * t42 - 9.80665 * (t147 * t39 - t148 * t36) - t138 * t37 - t141 * t38 - t144 * t39;
   tau[3] = 9.80665 * t137 * t70 + t131 * t68 + t133 * t69 + t135 * t70 - t132 * t65 - t134 * t66 - t136 * t67;
   tau[4] = 0.028243152 * t89 + t126 * t87 + t128 * t88 + t130 * t89 - t125 * t90 - t127 * t91 - t129 * t92;
@@ -592,7 +592,7 @@ extern "C" void puma600_recursive_lagrange_tau_sc(const double s[6], const doubl
 }
 
 // tau = inverse dynamics by recursive_lagrange (friction and rotor inertia included)
-// ops: 596 mul, 388 add, 0 div, 0 sin, 0 cos
+// ops: 595 mul, 388 add, 0 div, 0 sin, 0 cos
 extern "C" void puma600_recursive_lagrange_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)s;
   (void)c;
@@ -779,7 +779,7 @@ extern "C" void puma600_recursive_lagrange_tau_sc_f(const float s[6], const floa
   const float t155 = 1.5375623f * t4;
   const float t156 = -1.5375623f * t5;
   tau[0] = (0.0047376f * t59 - 0.023751f * t26 - 0.1253998f * t140 - 0.56754696f * t23 - 1.6916988f * t5 - 8.46e-05f * t56 - c4 * t132 - s4 * t131 - t156) * c1 + (0.0047376f * t60 + 1.6916988f * t4 - 0.023751f * t27 - 0.1253998f * t143 - 0.56754696f * t24 - 8.46e-05f * t57 - c4 * t134 - s4 * t133 - t155) * s1 + (c2 * t152 + t154 * t6 - s2 * t153 - t156) * c1 - (c2 * t149 + t151 * t6 + t155 - s2 * t150) * s1;
-  tau[1] = (0.03798072f * t28 + 1.6028839f * t25 - 3.79559f * t31 - c3 * t144 - s3 * t145 - t146 * t32) * c2 + (1.0238142f - 9.80665f * (c3 * t148 - s3 * t147)) * s2 + t10 * t149 + t11 * t152 + t12 * t151 + t13 * t154 - (0.03798072f * t25 + c3 * t145 - 0.0731264f * t28 - 0.1044f * t31 - s3 * t144 - t146 * t33) * s2 - (0.1044f * t28 + 3.79559f * t25 + t146) * t6 - (37.222023f + 9.80665f * (c3 * t147 + s3 * t148)) * c2 - t150 * t8 - t153 * t9;
+  tau[1] = (0.03798072f * t28 + 1.6028839f * t25 - 3.79559f * t31 - c3 * t144 - s3 * t145 - t146 * t32) * c2 + 9.80665f * ((0.1044f + s3 * t147 - c3 * t148) * s2 - (3.79559f + c3 * t147 + s3 * t148) * c2) + t10 * t149 + t11 * t152 + t12 * t151 + t13 * t154 - (0.03798072f * t25 + c3 * t145 - 0.0731264f * t28 - 0.1044f * t31 - s3 * t144 - t146 * t33) * s2 - (0.1044f * t28 + 3.79559f * t25 + t146) * t6 - t150 * t8 - t153 * t9;
   tau[2] = t139 * t34 + t140 * t40 + t142 * t35 + t143 * t41 + t145 * t36 + t146 * t42 - 9.80665f * (t147 * t39 - t148 * t36) - t138 * t37 - t141 * t38 - t144 * t39;
   tau[3] = 9.80665f * t137 * t70 + t131 * t68 + t133 * t69 + t135 * t70 - t132 * t65 - t134 * t66 - t136 * t67;
   tau[4] = 0.028243152f * t89 + t126 * t87 + t128 * t88 + t130 * t89 - t125 * t90 - t127 * t91 - t129 * t92;

@@ -2,14 +2,14 @@
 // source       robots/puma600.toml  sha256 b36c7fb497f8a738051cf411e9bbdfea5b9c0a95126731aa5814a2b03cb6ca86
 // formulation  recursive Lagrange-Euler, Hollerbach 3x3 (paper III-3): runtime/include/dyngen/recursive_lagrange_3x3.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          602 mul, 388 add, 0 div, 6 sin, 6 cos
+// ops          601 mul, 388 add, 0 div, 6 sin, 6 cos
 // regenerate   dyngen generate robots/puma600.toml
 #include "puma600_dynamics.h"
 
 #include <cmath>
 
 // tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included)
-// ops: 602 mul, 388 add, 0 div, 6 sin, 6 cos
+// ops: 601 mul, 388 add, 0 div, 6 sin, 6 cos
 extern "C" void puma600_recursive_lagrange_3x3_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)q;
   (void)qd;
@@ -195,7 +195,7 @@ extern "C" void puma600_recursive_lagrange_3x3_tau(const double q[6], const doub
   const double t155 = 1.537562282864621 * t4;
   const double t156 = -1.537562282864621 * t5;
   tau[0] = (0.0047376 * t57 - 0.023751 * t25 - 0.1253998 * t146 - 0.567546959522 * t23 - 1.691698730125 * t5 - 8.46e-05 * t54 - c4 * t132 - s4 * t131 - t156) * c1 + (0.0047376 * t58 + 1.691698730125 * t4 - 0.023751 * t26 - 0.1253998 * t147 - 0.567546959522 * t24 - 8.46e-05 * t55 - c4 * t134 - s4 * t133 - t155) * s1 + (c2 * t151 + t154 * t6 - s2 * t152 - t156) * c1 - (c2 * t149 + t153 * t6 + t155 - s2 * t150) * s1;
-  tau[1] = (0.03798072 * t22 + s3 * t142 + t148 * t32 - 0.0731264 * t21 - 0.1044 * t28 - c3 * t143) * s2 + (0.1044 * t21 + 3.79559 * t22 - t148) * t6 + (1.02381426 - 9.80665 * (c3 * t145 - s3 * t144)) * s2 + t10 * t149 + t11 * t151 - (0.03798072 * t21 + 1.602883922 * t22 + c3 * t142 + s3 * t143 + t148 * t31 - 3.79559 * t28) * c2 - (37.2220226735 + 9.80665 * (c3 * t144 + s3 * t145)) * c2 - c1 * t153 * t7 - s1 * t154 * t7 - t150 * t8 - t152 * t9;
+  tau[1] = (0.03798072 * t22 + s3 * t142 + t148 * t32 - 0.0731264 * t21 - 0.1044 * t28 - c3 * t143) * s2 + (0.1044 * t21 + 3.79559 * t22 - t148) * t6 + 9.80665 * ((0.1044 + s3 * t144 - c3 * t145) * s2 - (3.79559 + c3 * t144 + s3 * t145) * c2) + t10 * t149 + t11 * t151 - (0.03798072 * t21 + 1.602883922 * t22 + c3 * t142 + s3 * t143 + t148 * t31 - 3.79559 * t28) * c2 - c1 * t153 * t7 - s1 * t154 * t7 - t150 * t8 - t152 * t9;
   tau[2] = (t10 * t31 - t32 * t8) * t146 + (t11 * t31 - t32 * t9) * t147 + t139 * t33 + t141 * t34 + t143 * t35 - (c2 * t31 - s2 * t32) * t148 - 9.80665 * (t144 * t38 - t145 * t35) - t138 * t36 - t140 * t37 - t142 * t38;
   tau[3] = 9.80665 * t137 * t70 + t131 * t68 + t133 * t69 + t135 * t70 - t132 * t65 - t134 * t66 - t136 * t67;
   tau[4] = 0.028243152 * t91 + t126 * t89 + t128 * t90 + t130 * t91 - t125 * t92 - t127 * t93 - t129 * t94;
@@ -203,7 +203,7 @@ extern "C" void puma600_recursive_lagrange_3x3_tau(const double q[6], const doub
 }
 
 // tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included)
-// ops: 602 mul, 388 add, 0 div, 6 sin, 6 cos
+// ops: 601 mul, 388 add, 0 div, 6 sin, 6 cos
 extern "C" void puma600_recursive_lagrange_3x3_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)q;
   (void)qd;
@@ -389,7 +389,7 @@ extern "C" void puma600_recursive_lagrange_3x3_tau_f(const float q[6], const flo
   const float t155 = 1.5375623f * t4;
   const float t156 = -1.5375623f * t5;
   tau[0] = (0.0047376f * t57 - 0.023751f * t25 - 0.1253998f * t146 - 0.56754696f * t23 - 1.6916988f * t5 - 8.46e-05f * t54 - c4 * t132 - s4 * t131 - t156) * c1 + (0.0047376f * t58 + 1.6916988f * t4 - 0.023751f * t26 - 0.1253998f * t147 - 0.56754696f * t24 - 8.46e-05f * t55 - c4 * t134 - s4 * t133 - t155) * s1 + (c2 * t151 + t154 * t6 - s2 * t152 - t156) * c1 - (c2 * t149 + t153 * t6 + t155 - s2 * t150) * s1;
-  tau[1] = (0.03798072f * t22 + s3 * t142 + t148 * t32 - 0.0731264f * t21 - 0.1044f * t28 - c3 * t143) * s2 + (0.1044f * t21 + 3.79559f * t22 - t148) * t6 + (1.0238142f - 9.80665f * (c3 * t145 - s3 * t144)) * s2 + t10 * t149 + t11 * t151 - (0.03798072f * t21 + 1.6028839f * t22 + c3 * t142 + s3 * t143 + t148 * t31 - 3.79559f * t28) * c2 - (37.222023f + 9.80665f * (c3 * t144 + s3 * t145)) * c2 - c1 * t153 * t7 - s1 * t154 * t7 - t150 * t8 - t152 * t9;
+  tau[1] = (0.03798072f * t22 + s3 * t142 + t148 * t32 - 0.0731264f * t21 - 0.1044f * t28 - c3 * t143) * s2 + (0.1044f * t21 + 3.79559f * t22 - t148) * t6 + 9.80665f * ((0.1044f + s3 * t144 - c3 * t145) * s2 - (3.79559f + c3 * t144 + s3 * t145) * c2) + t10 * t149 + t11 * t151 - (0.03798072f * t21 + 1.6028839f * t22 + c3 * t142 + s3 * t143 + t148 * t31 - 3.79559f * t28) * c2 - c1 * t153 * t7 - s1 * t154 * t7 - t150 * t8 - t152 * t9;
   tau[2] = (t10 * t31 - t32 * t8) * t146 + (t11 * t31 - t32 * t9) * t147 + t139 * t33 + t141 * t34 + t143 * t35 - (c2 * t31 - s2 * t32) * t148 - 9.80665f * (t144 * t38 - t145 * t35) - t138 * t36 - t140 * t37 - t142 * t38;
   tau[3] = 9.80665f * t137 * t70 + t131 * t68 + t133 * t69 + t135 * t70 - t132 * t65 - t134 * t66 - t136 * t67;
   tau[4] = 0.028243152f * t91 + t126 * t89 + t128 * t90 + t130 * t91 - t125 * t92 - t127 * t93 - t129 * t94;
@@ -397,7 +397,7 @@ extern "C" void puma600_recursive_lagrange_3x3_tau_f(const float q[6], const flo
 }
 
 // tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included)
-// ops: 602 mul, 388 add, 0 div, 0 sin, 0 cos
+// ops: 601 mul, 388 add, 0 div, 0 sin, 0 cos
 extern "C" void puma600_recursive_lagrange_3x3_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)s;
   (void)c;
@@ -584,7 +584,7 @@ extern "C" void puma600_recursive_lagrange_3x3_tau_sc(const double s[6], const d
   const double t155 = 1.537562282864621 * t4;
   const double t156 = -1.537562282864621 * t5;
   tau[0] = (0.0047376 * t57 - 0.023751 * t25 - 0.1253998 * t146 - 0.567546959522 * t23 - 1.691698730125 * t5 - 8.46e-05 * t54 - c4 * t132 - s4 * t131 - t156) * c1 + (0.0047376 * t58 + 1.691698730125 * t4 - 0.023751 * t26 - 0.1253998 * t147 - 0.567546959522 * t24 - 8.46e-05 * t55 - c4 * t134 - s4 * t133 - t155) * s1 + (c2 * t151 + t154 * t6 - s2 * t152 - t156) * c1 - (c2 * t149 + t153 * t6 + t155 - s2 * t150) * s1;
-  tau[1] = (0.03798072 * t22 + s3 * t142 + t148 * t32 - 0.0731264 * t21 - 0.1044 * t28 - c3 * t143) * s2 + (0.1044 * t21 + 3.79559 * t22 - t148) * t6 + (1.02381426 - 9.80665 * (c3 * t145 - s3 * t144)) * s2 + t10 * t149 + t11 * t151 - (0.03798072 * t21 + 1.602883922 * t22 + c3 * t142 + s3 * t143 + t148 * t31 - 3.79559 * t28) * c2 - (37.2220226735 + 9.80665 * (c3 * t144 + s3 * t145)) * c2 - c1 * t153 * t7 - s1 * t154 * t7 - t150 * t8 - t152 * t9;
+  tau[1] = (0.03798072 * t22 + s3 * t142 + t148 * t32 - 0.0731264 * t21 - 0.1044 * t28 - c3 * t143) * s2 + (0.1044 * t21 + 3.79559 * t22 - t148) * t6 + 9.80665 * ((0.1044 + s3 * t144 - c3 * t145) * s2 - (3.79559 + c3 * t144 + s3 * t145) * c2) + t10 * t149 + t11 * t151 - (0.03798072 * t21 + 1.602883922 * t22 + c3 * t142 + s3 * t143 + t148 * t31 - 3.79559 * t28) * c2 - c1 * t153 * t7 - s1 * t154 * t7 - t150 * t8 - t152 * t9;
   tau[2] = (t10 * t31 - t32 * t8) * t146 + (t11 * t31 - t32 * t9) * t147 + t139 * t33 + t141 * t34 + t143 * t35 - (c2 * t31 - s2 * t32) * t148 - 9.80665 * (t144 * t38 - t145 * t35) - t138 * t36 - t140 * t37 - t142 * t38;
   tau[3] = 9.80665 * t137 * t70 + t131 * t68 + t133 * t69 + t135 * t70 - t132 * t65 - t134 * t66 - t136 * t67;
   tau[4] = 0.028243152 * t91 + t126 * t89 + t128 * t90 + t130 * t91 - t125 * t92 - t127 * t93 - t129 * t94;
@@ -592,7 +592,7 @@ extern "C" void puma600_recursive_lagrange_3x3_tau_sc(const double s[6], const d
 }
 
 // tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included)
-// ops: 602 mul, 388 add, 0 div, 0 sin, 0 cos
+// ops: 601 mul, 388 add, 0 div, 0 sin, 0 cos
 extern "C" void puma600_recursive_lagrange_3x3_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)s;
   (void)c;
@@ -779,7 +779,7 @@ extern "C" void puma600_recursive_lagrange_3x3_tau_sc_f(const float s[6], const 
   const float t155 = 1.5375623f * t4;
   const float t156 = -1.5375623f * t5;
   tau[0] = (0.0047376f * t57 - 0.023751f * t25 - 0.1253998f * t146 - 0.56754696f * t23 - 1.6916988f * t5 - 8.46e-05f * t54 - c4 * t132 - s4 * t131 - t156) * c1 + (0.0047376f * t58 + 1.6916988f * t4 - 0.023751f * t26 - 0.1253998f * t147 - 0.56754696f * t24 - 8.46e-05f * t55 - c4 * t134 - s4 * t133 - t155) * s1 + (c2 * t151 + t154 * t6 - s2 * t152 - t156) * c1 - (c2 * t149 + t153 * t6 + t155 - s2 * t150) * s1;
-  tau[1] = (0.03798072f * t22 + s3 * t142 + t148 * t32 - 0.0731264f * t21 - 0.1044f * t28 - c3 * t143) * s2 + (0.1044f * t21 + 3.79559f * t22 - t148) * t6 + (1.0238142f - 9.80665f * (c3 * t145 - s3 * t144)) * s2 + t10 * t149 + t11 * t151 - (0.03798072f * t21 + 1.6028839f * t22 + c3 * t142 + s3 * t143 + t148 * t31 - 3.79559f * t28) * c2 - (37.222023f + 9.80665f * (c3 * t144 + s3 * t145)) * c2 - c1 * t153 * t7 - s1 * t154 * t7 - t150 * t8 - t152 * t9;
+  tau[1] = (0.03798072f * t22 + s3 * t142 + t148 * t32 - 0.0731264f * t21 - 0.1044f * t28 - c3 * t143) * s2 + (0.1044f * t21 + 3.79559f * t22 - t148) * t6 + 9.80665f * ((0.1044f + s3 * t144 - c3 * t145) * s2 - (3.79559f + c3 * t144 + s3 * t145) * c2) + t10 * t149 + t11 * t151 - (0.03798072f * t21 + 1.6028839f * t22 + c3 * t142 + s3 * t143 + t148 * t31 - 3.79559f * t28) * c2 - c1 * t153 * t7 - s1 * t154 * t7 - t150 * t8 - t152 * t9;
   tau[2] = (t10 * t31 - t32 * t8) * t146 + (t11 * t31 - t32 * t9) * t147 + t139 * t33 + t141 * t34 + t143 * t35 - (c2 * t31 - s2 * t32) * t148 - 9.80665f * (t144 * t38 - t145 * t35) - t138 * t36 - t140 * t37 - t142 * t38;
   tau[3] = 9.80665f * t137 * t70 + t131 * t68 + t133 * t69 + t135 * t70 - t132 * t65 - t134 * t66 - t136 * t67;
   tau[4] = 0.028243152f * t91 + t126 * t89 + t128 * t90 + t130 * t91 - t125 * t92 - t127 * t93 - t129 * t94;

@@ -2,14 +2,14 @@
 // source       robots/puma600.toml  sha256 b36c7fb497f8a738051cf411e9bbdfea5b9c0a95126731aa5814a2b03cb6ca86
 // formulation  regressor Y and base parameters: runtime/include/dyngen/regressor.hpp, base_parameters.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          800 mul, 520 add, 0 div, 5 sin, 5 cos
+// ops          801 mul, 520 add, 0 div, 5 sin, 5 cos
 // regenerate   dyngen generate robots/puma600.toml
 #include "puma600_dynamics.h"
 
 #include <cmath>
 
 // Y(q, qd, qdd), 6 x 84 row-major: tau = Y pi, pi as puma600_parameters orders it
-// ops: 800 mul, 520 add, 0 div, 5 sin, 5 cos
+// ops: 801 mul, 520 add, 0 div, 5 sin, 5 cos
 extern "C" void puma600_regressor(const double q[6], const double qd[6], const double qdd[6], double Y[504]) {
   (void)q;
   (void)qd;
@@ -541,7 +541,7 @@ extern "C" void puma600_regressor(const double q[6], const double qd[6], const d
   Y[14] = 0.4318 * c2 * t8;
   Y[15] = (0.4318 * t63 + t8) * c2;
   Y[16] = 0.4318 * c2 * t66 - s2 * t8;
-  Y[17] = (0.4318 * (t61 - t65) - t9) * c2 + s2 * t10;
+  Y[17] = s2 * t10 - 0.4318 * (2.3158869847151458 * t9 + t65 - t61) * c2;
   Y[18] = -(s2 * t4 + t68);
   Y[19] = s2 * t63 - c2 * t66;
   Y[20] = -((t60 - t65) * c2 + s2 * t62);
@@ -1031,7 +1031,7 @@ extern "C" void puma600_regressor(const double q[6], const double qd[6], const d
 }
 
 // Y(q, qd, qdd), 6 x 84 row-major: tau = Y pi, pi as puma600_parameters orders it
-// ops: 800 mul, 520 add, 0 div, 5 sin, 5 cos
+// ops: 801 mul, 520 add, 0 div, 5 sin, 5 cos
 extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const float qdd[6], float Y[504]) {
   (void)q;
   (void)qd;
@@ -1563,7 +1563,7 @@ extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const f
   Y[14] = 0.4318f * c2 * t8;
   Y[15] = (0.4318f * t63 + t8) * c2;
   Y[16] = 0.4318f * c2 * t66 - s2 * t8;
-  Y[17] = (0.4318f * (t61 - t65) - t9) * c2 + s2 * t10;
+  Y[17] = s2 * t10 - 0.4318f * (2.315887f * t9 + t65 - t61) * c2;
   Y[18] = -(s2 * t4 + t68);
   Y[19] = s2 * t63 - c2 * t66;
   Y[20] = -((t60 - t65) * c2 + s2 * t62);
@@ -3540,7 +3540,7 @@ extern "C" void puma600_base_regressor_f(const float q[6], const float qd[6], co
 // ops: 17 mul, 63 add, 0 div, 0 sin, 0 cos
 extern "C" void puma600_base_parameters(const double pi[84], double piB[58]) {
   (void)pi;
-  piB[0] = 0.2507996 * pi[30] + pi[13] + pi[21] + pi[37] + pi[7] - 0.1710890327 * (pi[28] + pi[42] + pi[56] + pi[70]) - 0.18645124 * pi[14];
+  piB[0] = 0.2507996 * pi[30] + pi[13] + pi[21] + pi[37] + pi[7] - 0.17108903265996 * (pi[28] + pi[42] + pi[56] + pi[70]) - 0.18645124 * pi[14];
   piB[1] = pi[10];
   piB[2] = pi[11];
   piB[3] = pi[12];

@@ -969,7 +969,7 @@ extern "C" void stanford_inverse_dynamics_derivatives_f(const float q[6], const 
 }
 
 // d qdd / dq, d qdd / dqd, d qdd / dtau = D^-1, row-major, at qdd = FD(q, qd, tau); returns 0, or the 1-based index of the first pivot of D that is not positive and finite
-// ops: 1601 mul, 1198 add, 6 div, 4 sin, 4 cos
+// ops: 1594 mul, 1198 add, 6 div, 4 sin, 4 cos
 extern "C" int stanford_forward_dynamics_derivatives(const double q[6], const double qd[6], const double tau[6], double dqdd_dq[36], double dqdd_dqd[36], double dqdd_dtau[36]) {
   (void)q;
   (void)qd;
@@ -1155,7 +1155,7 @@ extern "C" int stanford_forward_dynamics_derivatives(const double q[6], const do
   const double t158 = 0.154 * t149;
   const double t159 = -((0.0203 * t148 + q[2] * t149 + t143 - 0.154 * t150) * c2 + (0.1337 * t141 + c4 * t131 + s4 * t142) * s2);
   // ---- link 1, composite body, column of D ----
-  const double t160 = 0.4889328644 + 1e-10 * ((1e+10 * (t137 + t144 - t152 - t157 - t158) - 26662223.0) * c2 - 1e+10 * t146) * c2 + 2e-10 * ((21430183901.0 + 5e+09 * ((s4 * t136 + t130) * s4 + c4 * t133 + t144 - t151 - t152 - t153 - t157 - t158)) * s2 - 5e+09 * c2 * t145) * s2;
+  const double t160 = (((s4 * t136 + t130) * s4 + 4.2860367802 + c4 * t133 + t144 - t151 - t152 - t153 - t157 - t158) * s2 - c2 * t145) * s2 + 0.4889328644 - ((0.0026662223 + t152 + t157 + t158 - t137 - t144) * c2 + t146) * c2;
   const double t161 = 1.0 / t160;
   const double t162 = -t159 * t161;
   const double t163 = -t155 * t161;
@@ -1197,7 +1197,7 @@ extern "C" int stanford_forward_dynamics_derivatives(const double q[6], const do
   const double t199 = tau[2] - t117 - t118 - t163 * t197 - t170 * t198;
   const double t200 = t114 + tau[3] - 0.1 * qd[3] - t164 * t197 - t172 * t198 - t180 * t199;
   const double t201 = tau[4] - 0.1 * qd[4] - t107 - t165 * t197 - t174 * t198 - t182 * t199 - t188 * t200;
-  const double t202 = -0.05 * (20.0 * (t103 + t166 * t197 + t176 * t198 + t184 * t199 + t190 * t200 + t194 * t201 - tau[5]) + qd[5]) * t196;
+  const double t202 = -(0.05 * qd[5] + t103 + t166 * t197 + t176 * t198 + t184 * t199 + t190 * t200 + t194 * t201 - tau[5]) * t196;
   const double t203 = t192 * t201 - t194 * t202;
   const double t204 = t186 * t200 - t188 * t203 - t190 * t202;
   const double t205 = t178 * t199 - t180 * t204 - t182 * t203 - t184 * t202;
@@ -1726,7 +1726,7 @@ extern "C" int stanford_forward_dynamics_derivatives(const double q[6], const do
 }
 
 // d qdd / dq, d qdd / dqd, d qdd / dtau = D^-1, row-major, at qdd = FD(q, qd, tau); returns 0, or the 1-based index of the first pivot of D that is not positive and finite
-// ops: 1601 mul, 1198 add, 6 div, 4 sin, 4 cos
+// ops: 1594 mul, 1198 add, 6 div, 4 sin, 4 cos
 extern "C" int stanford_forward_dynamics_derivatives_f(const float q[6], const float qd[6], const float tau[6], float dqdd_dq[36], float dqdd_dqd[36], float dqdd_dtau[36]) {
   (void)q;
   (void)qd;
@@ -1912,7 +1912,7 @@ extern "C" int stanford_forward_dynamics_derivatives_f(const float q[6], const f
   const float t158 = 0.154f * t149;
   const float t159 = -((0.0203f * t148 + q[2] * t149 + t143 - 0.154f * t150) * c2 + (0.1337f * t141 + c4 * t131 + s4 * t142) * s2);
   // ---- link 1, composite body, column of D ----
-  const float t160 = 0.48893288f + 1e-10f * ((1e+10f * (t137 + t144 - t152 - t157 - t158) - 26662224.0f) * c2 - 1e+10f * t146) * c2 + 2e-10f * ((21430183936.0f + 5e+09f * ((s4 * t136 + t130) * s4 + c4 * t133 + t144 - t151 - t152 - t153 - t157 - t158)) * s2 - 5e+09f * c2 * t145) * s2;
+  const float t160 = (((s4 * t136 + t130) * s4 + 4.286037f + c4 * t133 + t144 - t151 - t152 - t153 - t157 - t158) * s2 - c2 * t145) * s2 + 0.48893288f - ((0.0026662224f + t152 + t157 + t158 - t137 - t144) * c2 + t146) * c2;
   const float t161 = 1.0f / t160;
   const float t162 = -t159 * t161;
   const float t163 = -t155 * t161;
@@ -1954,7 +1954,7 @@ extern "C" int stanford_forward_dynamics_derivatives_f(const float q[6], const f
   const float t199 = tau[2] - t117 - t118 - t163 * t197 - t170 * t198;
   const float t200 = t114 + tau[3] - 0.1f * qd[3] - t164 * t197 - t172 * t198 - t180 * t199;
   const float t201 = tau[4] - 0.1f * qd[4] - t107 - t165 * t197 - t174 * t198 - t182 * t199 - t188 * t200;
-  const float t202 = -0.05f * (20.0f * (t103 + t166 * t197 + t176 * t198 + t184 * t199 + t190 * t200 + t194 * t201 - tau[5]) + qd[5]) * t196;
+  const float t202 = -(0.05f * qd[5] + t103 + t166 * t197 + t176 * t198 + t184 * t199 + t190 * t200 + t194 * t201 - tau[5]) * t196;
   const float t203 = t192 * t201 - t194 * t202;
   const float t204 = t186 * t200 - t188 * t203 - t190 * t202;
   const float t205 = t178 * t199 - t180 * t204 - t182 * t203 - t184 * t202;

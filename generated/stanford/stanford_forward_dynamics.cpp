@@ -2,14 +2,14 @@
 // source       robots/stanford.toml  sha256 21dd47eedd6fed81b4864cfe284a9a7a6e0505a7349b9a09ef2d610cf4bd8b71
 // formulation  forward dynamics: runtime/include/dyngen/forward_dynamics.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          336 mul, 234 add, 6 div, 3 sin, 3 cos
+// ops          327 mul, 233 add, 6 div, 3 sin, 3 cos
 // regenerate   dyngen generate robots/stanford.toml
 #include "stanford_dynamics.h"
 
 #include <cmath>
 
 // qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3)
-// ops: 336 mul, 234 add, 6 div, 3 sin, 3 cos
+// ops: 327 mul, 233 add, 6 div, 3 sin, 3 cos
 extern "C" int stanford_forward_dynamics(const double q[6], const double qd[6], const double tau[6], double qdd[6]) {
   (void)q;
   (void)qd;
@@ -106,7 +106,7 @@ extern "C" int stanford_forward_dynamics(const double q[6], const double qd[6], 
   const double t74 = (0.1337 * t73 + t67) * c2 - (0.1337 * t64 + c4 * q[2] * t65 - t72) * s2;
   // ---- link 4, composite body, column of D ----
   const double t75 = 0.1113530584 - 0.1021855356 * s5 * s5;
-  const double t76 = 0.0091675228 + 0.1024855356 * s5 * s5 + 3e-04 * c5 * c5;
+  const double t76 = 0.0094675228 + 0.1021855356 * s5 * s5;
   const double t77 = 0.00536544 + t67;
   const double t78 = 0.022662 * s4 + c4 * t64;
   const double t79 = s4 * t64 - 0.022662 * c4;
@@ -131,7 +131,7 @@ extern "C" int stanford_forward_dynamics(const double q[6], const double qd[6], 
   const double t96 = 0.154 * t87;
   const double t97 = -((0.0203 * t86 + q[2] * t87 + t81 - 0.154 * t88) * c2 + (0.1337 * t79 + c4 * t70 + s4 * t80) * s2);
   // ---- link 1, composite body, column of D ----
-  const double t98 = 0.4889328644 + 1e-10 * ((1e+10 * (t76 + t82 - t90 - t95 - t96) - 26662223.0) * c2 - 1e+10 * t84) * c2 + 2e-10 * ((21430183901.0 + 5e+09 * ((s4 * t75 + t69) * s4 + c4 * t72 + t82 - t89 - t90 - t91 - t95 - t96)) * s2 - 5e+09 * c2 * t83) * s2;
+  const double t98 = (((s4 * t75 + t69) * s4 + 4.2860367802 + c4 * t72 + t82 - t89 - t90 - t91 - t95 - t96) * s2 - c2 * t83) * s2 + 0.4889328644 - ((0.0026662223 + t90 + t95 + t96 - t76 - t82) * c2 + t84) * c2;
   const double t99 = 1.0 / t98;
   const double t100 = -t97 * t99;
   const double t101 = -t93 * t99;
@@ -172,7 +172,7 @@ extern "C" int stanford_forward_dynamics(const double q[6], const double qd[6], 
   const double t136 = tau[2] - 2.0 * qd[2] - t101 * t134 - t108 * t135 - t60;
   const double t137 = t57 + tau[3] - 0.1 * qd[3] - t102 * t134 - t110 * t135 - t118 * t136;
   const double t138 = tau[4] - 0.1 * qd[4] - t103 * t134 - t112 * t135 - t120 * t136 - t126 * t137 - t52;
-  const double t139 = -0.05 * (20.0 * (t104 * t134 + t114 * t135 + t122 * t136 + t128 * t137 + t132 * t138 + t50 - tau[5]) + qd[5]) / t133;
+  const double t139 = -(0.05 * qd[5] + t104 * t134 + t114 * t135 + t122 * t136 + t128 * t137 + t132 * t138 + t50 - tau[5]) / t133;
   const double t140 = t130 * t138 - t132 * t139;
   const double t141 = t124 * t137 - t126 * t140 - t128 * t139;
   const double t142 = t116 * t136 - t118 * t141 - t120 * t140 - t122 * t139;
@@ -205,7 +205,7 @@ extern "C" int stanford_forward_dynamics(const double q[6], const double qd[6], 
 }
 
 // qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3)
-// ops: 336 mul, 234 add, 6 div, 3 sin, 3 cos
+// ops: 327 mul, 233 add, 6 div, 3 sin, 3 cos
 extern "C" int stanford_forward_dynamics_f(const float q[6], const float qd[6], const float tau[6], float qdd[6]) {
   (void)q;
   (void)qd;
@@ -302,7 +302,7 @@ extern "C" int stanford_forward_dynamics_f(const float q[6], const float qd[6], 
   const float t74 = (0.1337f * t73 + t67) * c2 - (0.1337f * t64 + c4 * q[2] * t65 - t72) * s2;
   // ---- link 4, composite body, column of D ----
   const float t75 = 0.11135306f - 0.10218553f * s5 * s5;
-  const float t76 = 0.009167523f + 0.10248554f * s5 * s5 + 3e-04f * c5 * c5;
+  const float t76 = 0.009467523f + 0.10218553f * s5 * s5;
   const float t77 = 0.00536544f + t67;
   const float t78 = 0.022662f * s4 + c4 * t64;
   const float t79 = s4 * t64 - 0.022662f * c4;
@@ -327,7 +327,7 @@ extern "C" int stanford_forward_dynamics_f(const float q[6], const float qd[6], 
   const float t96 = 0.154f * t87;
   const float t97 = -((0.0203f * t86 + q[2] * t87 + t81 - 0.154f * t88) * c2 + (0.1337f * t79 + c4 * t70 + s4 * t80) * s2);
   // ---- link 1, composite body, column of D ----
-  const float t98 = 0.48893288f + 1e-10f * ((1e+10f * (t76 + t82 - t90 - t95 - t96) - 26662224.0f) * c2 - 1e+10f * t84) * c2 + 2e-10f * ((21430183936.0f + 5e+09f * ((s4 * t75 + t69) * s4 + c4 * t72 + t82 - t89 - t90 - t91 - t95 - t96)) * s2 - 5e+09f * c2 * t83) * s2;
+  const float t98 = (((s4 * t75 + t69) * s4 + 4.286037f + c4 * t72 + t82 - t89 - t90 - t91 - t95 - t96) * s2 - c2 * t83) * s2 + 0.48893288f - ((0.0026662224f + t90 + t95 + t96 - t76 - t82) * c2 + t84) * c2;
   const float t99 = 1.0f / t98;
   const float t100 = -t97 * t99;
   const float t101 = -t93 * t99;
@@ -368,7 +368,7 @@ extern "C" int stanford_forward_dynamics_f(const float q[6], const float qd[6], 
   const float t136 = tau[2] - 2.0f * qd[2] - t101 * t134 - t108 * t135 - t60;
   const float t137 = t57 + tau[3] - 0.1f * qd[3] - t102 * t134 - t110 * t135 - t118 * t136;
   const float t138 = tau[4] - 0.1f * qd[4] - t103 * t134 - t112 * t135 - t120 * t136 - t126 * t137 - t52;
-  const float t139 = -0.05f * (20.0f * (t104 * t134 + t114 * t135 + t122 * t136 + t128 * t137 + t132 * t138 + t50 - tau[5]) + qd[5]) / t133;
+  const float t139 = -(0.05f * qd[5] + t104 * t134 + t114 * t135 + t122 * t136 + t128 * t137 + t132 * t138 + t50 - tau[5]) / t133;
   const float t140 = t130 * t138 - t132 * t139;
   const float t141 = t124 * t137 - t126 * t140 - t128 * t139;
   const float t142 = t116 * t136 - t118 * t141 - t120 * t140 - t122 * t139;

@@ -2,14 +2,14 @@
 // source       robots/stanford.toml  sha256 21dd47eedd6fed81b4864cfe284a9a7a6e0505a7349b9a09ef2d610cf4bd8b71
 // formulation  D(q) and D(q)^-1: runtime/include/dyngen/composite_rigid_body.hpp, inverse_inertia_matrix.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          76 mul, 54 add, 0 div, 3 sin, 3 cos
+// ops          68 mul, 53 add, 0 div, 3 sin, 3 cos
 // regenerate   dyngen generate robots/stanford.toml
 #include "stanford_dynamics.h"
 
 #include <cmath>
 
 // D(q), row-major, rotor inertias on the diagonal: the composite-rigid-body algorithm (Walker & Orin 1982, method 3) in link frames
-// ops: 76 mul, 54 add, 0 div, 3 sin, 3 cos
+// ops: 68 mul, 53 add, 0 div, 3 sin, 3 cos
 extern "C" void stanford_inertia_matrix(const double q[6], double D[36]) {
   (void)q;
   const double s2 = std::sin(q[1]);
@@ -38,7 +38,7 @@ extern "C" void stanford_inertia_matrix(const double q[6], double D[36]) {
   const double t16 = (0.1337 * t14 + t8) * c2 - (0.1337 * t5 + c4 * q[2] * t6 - t13) * s2;
   // ---- link 4, composite body, column of D ----
   const double t17 = 0.1113530584 - 0.1021855356 * s5 * s5;
-  const double t18 = 0.0091675228 + 0.1024855356 * s5 * s5 + 3e-04 * c5 * c5;
+  const double t18 = 0.0094675228 + 0.1021855356 * s5 * s5;
   const double t19 = 0.00536544 + t8;
   const double t20 = 0.022662 * s4 + c4 * t5;
   const double t21 = s4 * t5 - 0.022662 * c4;
@@ -62,7 +62,7 @@ extern "C" void stanford_inertia_matrix(const double q[6], double D[36]) {
   const double t37 = -0.154 * t35;
   const double t38 = 0.154 * t30;
   const double t39 = -((0.0203 * t29 + q[2] * t30 + t23 - 0.154 * t31) * c2 + (0.1337 * t21 + c4 * t11 + s4 * t22) * s2);
-  D[0] = 0.4889328644 + 1e-10 * ((1e+10 * (t18 + t24 - t33 - t37 - t38) - 26662223.0) * c2 - 1e+10 * t27) * c2 + 2e-10 * ((21430183901.0 + 5e+09 * ((s4 * t17 + t10) * s4 + c4 * t13 + t24 - t32 - t33 - t34 - t37 - t38)) * s2 - 5e+09 * c2 * t26) * s2;
+  D[0] = (((s4 * t17 + t10) * s4 + 4.2860367802 + c4 * t13 + t24 - t32 - t33 - t34 - t37 - t38) * s2 - c2 * t26) * s2 + 0.4889328644 - ((0.0026662223 + t33 + t37 + t38 - t18 - t24) * c2 + t27) * c2;
   D[1] = -t39;
   D[2] = -t36;
   D[3] = -t28;
@@ -101,7 +101,7 @@ extern "C" void stanford_inertia_matrix(const double q[6], double D[36]) {
 }
 
 // D(q), row-major, rotor inertias on the diagonal: the composite-rigid-body algorithm (Walker & Orin 1982, method 3) in link frames
-// ops: 76 mul, 54 add, 0 div, 3 sin, 3 cos
+// ops: 68 mul, 53 add, 0 div, 3 sin, 3 cos
 extern "C" void stanford_inertia_matrix_f(const float q[6], float D[36]) {
   (void)q;
   const float s2 = std::sin(q[1]);
@@ -130,7 +130,7 @@ extern "C" void stanford_inertia_matrix_f(const float q[6], float D[36]) {
   const float t16 = (0.1337f * t14 + t8) * c2 - (0.1337f * t5 + c4 * q[2] * t6 - t13) * s2;
   // ---- link 4, composite body, column of D ----
   const float t17 = 0.11135306f - 0.10218553f * s5 * s5;
-  const float t18 = 0.009167523f + 0.10248554f * s5 * s5 + 3e-04f * c5 * c5;
+  const float t18 = 0.009467523f + 0.10218553f * s5 * s5;
   const float t19 = 0.00536544f + t8;
   const float t20 = 0.022662f * s4 + c4 * t5;
   const float t21 = s4 * t5 - 0.022662f * c4;
@@ -154,7 +154,7 @@ extern "C" void stanford_inertia_matrix_f(const float q[6], float D[36]) {
   const float t37 = -0.154f * t35;
   const float t38 = 0.154f * t30;
   const float t39 = -((0.0203f * t29 + q[2] * t30 + t23 - 0.154f * t31) * c2 + (0.1337f * t21 + c4 * t11 + s4 * t22) * s2);
-  D[0] = 0.48893288f + 1e-10f * ((1e+10f * (t18 + t24 - t33 - t37 - t38) - 26662224.0f) * c2 - 1e+10f * t27) * c2 + 2e-10f * ((21430183936.0f + 5e+09f * ((s4 * t17 + t10) * s4 + c4 * t13 + t24 - t32 - t33 - t34 - t37 - t38)) * s2 - 5e+09f * c2 * t26) * s2;
+  D[0] = (((s4 * t17 + t10) * s4 + 4.286037f + c4 * t13 + t24 - t32 - t33 - t34 - t37 - t38) * s2 - c2 * t26) * s2 + 0.48893288f - ((0.0026662224f + t33 + t37 + t38 - t18 - t24) * c2 + t27) * c2;
   D[1] = -t39;
   D[2] = -t36;
   D[3] = -t28;
@@ -193,7 +193,7 @@ extern "C" void stanford_inertia_matrix_f(const float q[6], float D[36]) {
 }
 
 // D(q)^-1, row-major: the composite-rigid-body D, D = L diag(d) L^T, L^-T diag(1/d) L^-1
-// ops: 231 mul, 141 add, 6 div, 3 sin, 3 cos
+// ops: 223 mul, 140 add, 6 div, 3 sin, 3 cos
 extern "C" void stanford_inverse_inertia_matrix(const double q[6], double Dinv[36]) {
   (void)q;
   const double s2 = std::sin(q[1]);
@@ -220,7 +220,7 @@ extern "C" void stanford_inverse_inertia_matrix(const double q[6], double Dinv[3
   const double t14 = (0.1337 * t13 + t7) * c2 - (0.1337 * t4 + c4 * q[2] * t5 - t12) * s2;
   // ---- link 4, composite body, column of D ----
   const double t15 = 0.1113530584 - 0.1021855356 * s5 * s5;
-  const double t16 = 0.0091675228 + 0.1024855356 * s5 * s5 + 3e-04 * c5 * c5;
+  const double t16 = 0.0094675228 + 0.1021855356 * s5 * s5;
   const double t17 = 0.00536544 + t7;
   const double t18 = 0.022662 * s4 + c4 * t4;
   const double t19 = s4 * t4 - 0.022662 * c4;
@@ -244,7 +244,7 @@ extern "C" void stanford_inverse_inertia_matrix(const double q[6], double Dinv[3
   const double t35 = 0.154 * t27;
   const double t36 = -((0.0203 * t26 + q[2] * t27 + t21 - 0.154 * t28) * c2 + (0.1337 * t19 + c4 * t10 + s4 * t20) * s2);
   // ---- link 1, composite body, column of D ----
-  const double t37 = 0.4889328644 + 1e-10 * ((1e+10 * (t16 + t22 - t30 - t34 - t35) - 26662223.0) * c2 - 1e+10 * t24) * c2 + 2e-10 * ((21430183901.0 + 5e+09 * ((s4 * t15 + t9) * s4 + c4 * t12 + t22 - t29 - t30 - t31 - t34 - t35)) * s2 - 5e+09 * c2 * t23) * s2;
+  const double t37 = (((s4 * t15 + t9) * s4 + 4.2860367802 + c4 * t12 + t22 - t29 - t30 - t31 - t34 - t35) * s2 - c2 * t23) * s2 + 0.4889328644 - ((0.0026662223 + t30 + t34 + t35 - t16 - t22) * c2 + t24) * c2;
   const double t38 = 1.0 / t37;
   const double t39 = -t36 * t38;
   const double t40 = -t33 * t38;
@@ -345,7 +345,7 @@ extern "C" void stanford_inverse_inertia_matrix(const double q[6], double Dinv[3
 }
 
 // D(q)^-1, row-major: the composite-rigid-body D, D = L diag(d) L^T, L^-T diag(1/d) L^-1
-// ops: 231 mul, 141 add, 6 div, 3 sin, 3 cos
+// ops: 223 mul, 140 add, 6 div, 3 sin, 3 cos
 extern "C" void stanford_inverse_inertia_matrix_f(const float q[6], float Dinv[36]) {
   (void)q;
   const float s2 = std::sin(q[1]);
@@ -372,7 +372,7 @@ extern "C" void stanford_inverse_inertia_matrix_f(const float q[6], float Dinv[3
   const float t14 = (0.1337f * t13 + t7) * c2 - (0.1337f * t4 + c4 * q[2] * t5 - t12) * s2;
   // ---- link 4, composite body, column of D ----
   const float t15 = 0.11135306f - 0.10218553f * s5 * s5;
-  const float t16 = 0.009167523f + 0.10248554f * s5 * s5 + 3e-04f * c5 * c5;
+  const float t16 = 0.009467523f + 0.10218553f * s5 * s5;
   const float t17 = 0.00536544f + t7;
   const float t18 = 0.022662f * s4 + c4 * t4;
   const float t19 = s4 * t4 - 0.022662f * c4;
@@ -396,7 +396,7 @@ extern "C" void stanford_inverse_inertia_matrix_f(const float q[6], float Dinv[3
   const float t35 = 0.154f * t27;
   const float t36 = -((0.0203f * t26 + q[2] * t27 + t21 - 0.154f * t28) * c2 + (0.1337f * t19 + c4 * t10 + s4 * t20) * s2);
   // ---- link 1, composite body, column of D ----
-  const float t37 = 0.48893288f + 1e-10f * ((1e+10f * (t16 + t22 - t30 - t34 - t35) - 26662224.0f) * c2 - 1e+10f * t24) * c2 + 2e-10f * ((21430183936.0f + 5e+09f * ((s4 * t15 + t9) * s4 + c4 * t12 + t22 - t29 - t30 - t31 - t34 - t35)) * s2 - 5e+09f * c2 * t23) * s2;
+  const float t37 = (((s4 * t15 + t9) * s4 + 4.286037f + c4 * t12 + t22 - t29 - t30 - t31 - t34 - t35) * s2 - c2 * t23) * s2 + 0.48893288f - ((0.0026662224f + t30 + t34 + t35 - t16 - t22) * c2 + t24) * c2;
   const float t38 = 1.0f / t37;
   const float t39 = -t36 * t38;
   const float t40 = -t33 * t38;

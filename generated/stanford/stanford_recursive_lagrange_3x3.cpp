@@ -2,14 +2,14 @@
 // source       robots/stanford.toml  sha256 21dd47eedd6fed81b4864cfe284a9a7a6e0505a7349b9a09ef2d610cf4bd8b71
 // formulation  recursive Lagrange-Euler, Hollerbach 3x3 (paper III-3): runtime/include/dyngen/recursive_lagrange_3x3.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          419 mul, 261 add, 0 div, 5 sin, 5 cos
+// ops          418 mul, 261 add, 0 div, 5 sin, 5 cos
 // regenerate   dyngen generate robots/stanford.toml
 #include "stanford_dynamics.h"
 
 #include <cmath>
 
 // tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included)
-// ops: 419 mul, 261 add, 0 div, 5 sin, 5 cos
+// ops: 418 mul, 261 add, 0 div, 5 sin, 5 cos
 extern "C" void stanford_recursive_lagrange_3x3_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)q;
   (void)qd;
@@ -143,7 +143,7 @@ extern "C" void stanford_recursive_lagrange_3x3_tau(const double q[6], const dou
   const double t105 = 0.2444664322 * t4;
   const double t106 = -0.2444664322 * t5;
   tau[0] = (0.0106662223 * t4 + c4 * t93 - 0.1337 * t99 - s4 * t94 - t105) * s1 + (c2 * t103 + s2 * t104 - t106) * c1 + 0.5 * qd[0] - (0.0106662223 * t5 + 0.1337 * t98 + s4 * t92 + t106 - c4 * t91) * c1 - (c2 * t101 + s2 * t102 + t105) * s1;
-  tau[1] = (0.2222383023 * c4 - 9.80665 * s4 * t97) * c2 + 0.5 * qd[1] + t102 * t6 + t104 * t7 - (0.00536544 * t51 + 4.2965530025 * t19 + c5 * t90 + q[2] * t100 - 2.839335 * t33 - s5 * t89) * s2 - (2.1111167721 * c5 + 63.4490255 * q[2] - 27.84436457775) * s2 - 0.008 * (125.0 * (c4 * t96 + s4 * t95) - t20) * c2 - t101 * t8 - t103 * t9;
+  tau[1] = (0.008 * t20 - c4 * t96 - s4 * t95) * c2 + 0.5 * qd[1] + 9.80665 * (0.022662 * c4 - s4 * t97) * c2 + t102 * t6 + t104 * t7 - (0.00536544 * t51 + 4.2965530025 * t19 + c5 * t90 + q[2] * t100 - 2.839335 * t33 - s5 * t89) * s2 - 63.4490255 * (0.0332726429675425 * c5 + q[2] - 0.4388462132921175) * s2 - t101 * t8 - t103 * t9;
   tau[2] = 2.0 * qd[2] + 63.4490255 * c2 + c2 * t100 + t8 * t98 + t9 * t99;
   tau[3] = 0.1 * qd[3] + 0.2222383023 * t36 + 9.80665 * t39 * t97 + t37 * t91 + t38 * t93 + t39 * t95 - t34 * t92 - t35 * t94 - t36 * t96;
   tau[4] = 0.1 * qd[4] + 2.1111167721 * t54 + t52 * t86 + t53 * t88 + t54 * t90 - t55 * t85 - t56 * t87 - t57 * t89;
@@ -151,7 +151,7 @@ extern "C" void stanford_recursive_lagrange_3x3_tau(const double q[6], const dou
 }
 
 // tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included)
-// ops: 419 mul, 261 add, 0 div, 5 sin, 5 cos
+// ops: 418 mul, 261 add, 0 div, 5 sin, 5 cos
 extern "C" void stanford_recursive_lagrange_3x3_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)q;
   (void)qd;
@@ -285,7 +285,7 @@ extern "C" void stanford_recursive_lagrange_3x3_tau_f(const float q[6], const fl
   const float t105 = 0.24446644f * t4;
   const float t106 = -0.24446644f * t5;
   tau[0] = (0.010666222f * t4 + c4 * t93 - 0.1337f * t99 - s4 * t94 - t105) * s1 + (c2 * t103 + s2 * t104 - t106) * c1 + 0.5f * qd[0] - (0.010666222f * t5 + 0.1337f * t98 + s4 * t92 + t106 - c4 * t91) * c1 - (c2 * t101 + s2 * t102 + t105) * s1;
-  tau[1] = (0.2222383f * c4 - 9.80665f * s4 * t97) * c2 + 0.5f * qd[1] + t102 * t6 + t104 * t7 - (0.00536544f * t51 + 4.296553f * t19 + c5 * t90 + q[2] * t100 - 2.839335f * t33 - s5 * t89) * s2 - (2.111117f * c5 + 63.449024f * q[2] - 27.844364f) * s2 - 0.008f * (125.0f * (c4 * t96 + s4 * t95) - t20) * c2 - t101 * t8 - t103 * t9;
+  tau[1] = (0.008f * t20 - c4 * t96 - s4 * t95) * c2 + 0.5f * qd[1] + 9.80665f * (0.022662f * c4 - s4 * t97) * c2 + t102 * t6 + t104 * t7 - (0.00536544f * t51 + 4.296553f * t19 + c5 * t90 + q[2] * t100 - 2.839335f * t33 - s5 * t89) * s2 - 63.449024f * (0.033272643f * c5 + q[2] - 0.4388462f) * s2 - t101 * t8 - t103 * t9;
   tau[2] = 2.0f * qd[2] + 63.449024f * c2 + c2 * t100 + t8 * t98 + t9 * t99;
   tau[3] = 0.1f * qd[3] + 0.2222383f * t36 + 9.80665f * t39 * t97 + t37 * t91 + t38 * t93 + t39 * t95 - t34 * t92 - t35 * t94 - t36 * t96;
   tau[4] = 0.1f * qd[4] + 2.111117f * t54 + t52 * t86 + t53 * t88 + t54 * t90 - t55 * t85 - t56 * t87 - t57 * t89;
@@ -293,7 +293,7 @@ extern "C" void stanford_recursive_lagrange_3x3_tau_f(const float q[6], const fl
 }
 
 // tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included)
-// ops: 419 mul, 261 add, 0 div, 0 sin, 0 cos
+// ops: 418 mul, 261 add, 0 div, 0 sin, 0 cos
 extern "C" void stanford_recursive_lagrange_3x3_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)s;
   (void)c;
@@ -428,7 +428,7 @@ extern "C" void stanford_recursive_lagrange_3x3_tau_sc(const double s[6], const 
   const double t105 = 0.2444664322 * t4;
   const double t106 = -0.2444664322 * t5;
   tau[0] = (0.0106662223 * t4 + c4 * t93 - 0.1337 * t99 - s4 * t94 - t105) * s1 + (c2 * t103 + s2 * t104 - t106) * c1 + 0.5 * qd[0] - (0.0106662223 * t5 + 0.1337 * t98 + s4 * t92 + t106 - c4 * t91) * c1 - (c2 * t101 + s2 * t102 + t105) * s1;
-  tau[1] = (0.2222383023 * c4 - 9.80665 * s4 * t97) * c2 + 0.5 * qd[1] + t102 * t6 + t104 * t7 - (0.00536544 * t51 + 4.2965530025 * t19 + c5 * t90 + s[2] * t100 - 2.839335 * t33 - s5 * t89) * s2 - (2.1111167721 * c5 + 63.4490255 * s[2] - 27.84436457775) * s2 - 0.008 * (125.0 * (c4 * t96 + s4 * t95) - t20) * c2 - t101 * t8 - t103 * t9;
+  tau[1] = (0.008 * t20 - c4 * t96 - s4 * t95) * c2 + 0.5 * qd[1] + 9.80665 * (0.022662 * c4 - s4 * t97) * c2 + t102 * t6 + t104 * t7 - (0.00536544 * t51 + 4.2965530025 * t19 + c5 * t90 + s[2] * t100 - 2.839335 * t33 - s5 * t89) * s2 - 63.4490255 * (0.0332726429675425 * c5 + s[2] - 0.4388462132921175) * s2 - t101 * t8 - t103 * t9;
   tau[2] = 2.0 * qd[2] + 63.4490255 * c2 + c2 * t100 + t8 * t98 + t9 * t99;
   tau[3] = 0.1 * qd[3] + 0.2222383023 * t36 + 9.80665 * t39 * t97 + t37 * t91 + t38 * t93 + t39 * t95 - t34 * t92 - t35 * t94 - t36 * t96;
   tau[4] = 0.1 * qd[4] + 2.1111167721 * t54 + t52 * t86 + t53 * t88 + t54 * t90 - t55 * t85 - t56 * t87 - t57 * t89;
@@ -436,7 +436,7 @@ extern "C" void stanford_recursive_lagrange_3x3_tau_sc(const double s[6], const 
 }
 
 // tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included)
-// ops: 419 mul, 261 add, 0 div, 0 sin, 0 cos
+// ops: 418 mul, 261 add, 0 div, 0 sin, 0 cos
 extern "C" void stanford_recursive_lagrange_3x3_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)s;
   (void)c;
@@ -571,7 +571,7 @@ extern "C" void stanford_recursive_lagrange_3x3_tau_sc_f(const float s[6], const
   const float t105 = 0.24446644f * t4;
   const float t106 = -0.24446644f * t5;
   tau[0] = (0.010666222f * t4 + c4 * t93 - 0.1337f * t99 - s4 * t94 - t105) * s1 + (c2 * t103 + s2 * t104 - t106) * c1 + 0.5f * qd[0] - (0.010666222f * t5 + 0.1337f * t98 + s4 * t92 + t106 - c4 * t91) * c1 - (c2 * t101 + s2 * t102 + t105) * s1;
-  tau[1] = (0.2222383f * c4 - 9.80665f * s4 * t97) * c2 + 0.5f * qd[1] + t102 * t6 + t104 * t7 - (0.00536544f * t51 + 4.296553f * t19 + c5 * t90 + s[2] * t100 - 2.839335f * t33 - s5 * t89) * s2 - (2.111117f * c5 + 63.449024f * s[2] - 27.844364f) * s2 - 0.008f * (125.0f * (c4 * t96 + s4 * t95) - t20) * c2 - t101 * t8 - t103 * t9;
+  tau[1] = (0.008f * t20 - c4 * t96 - s4 * t95) * c2 + 0.5f * qd[1] + 9.80665f * (0.022662f * c4 - s4 * t97) * c2 + t102 * t6 + t104 * t7 - (0.00536544f * t51 + 4.296553f * t19 + c5 * t90 + s[2] * t100 - 2.839335f * t33 - s5 * t89) * s2 - 63.449024f * (0.033272643f * c5 + s[2] - 0.4388462f) * s2 - t101 * t8 - t103 * t9;
   tau[2] = 2.0f * qd[2] + 63.449024f * c2 + c2 * t100 + t8 * t98 + t9 * t99;
   tau[3] = 0.1f * qd[3] + 0.2222383f * t36 + 9.80665f * t39 * t97 + t37 * t91 + t38 * t93 + t39 * t95 - t34 * t92 - t35 * t94 - t36 * t96;
   tau[4] = 0.1f * qd[4] + 2.111117f * t54 + t52 * t86 + t53 * t88 + t54 * t90 - t55 * t85 - t56 * t87 - t57 * t89;

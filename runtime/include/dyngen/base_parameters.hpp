@@ -23,11 +23,11 @@
 //  4. independent = the kept columns, increasing. For each other column d, solve Y_B beta_d = Y_d
 //     by least squares (column-pivoting Householder QR on the unscaled stacked Y_B): K = identity
 //     on the kept columns, beta_d on column d. Entries below 1e-10 are snapped to 0 and every
-//     entry is rounded to the shortest decimal within 1e-11 of it (relative): the entries are
-//     polynomials in the arm's decimal lengths, and the rounding takes off the sampling and
-//     rounding noise (about 1e-14, which differs between machines and libraries) and gives
-//     those decimals exactly (test_base_parameters_exact.cpp checks K against an exact rational
-//     elimination), so that the emitted constants are the same on every machine.
+//     entry is rounded to the shortest decimal within 1e-11 of it (relative), which takes off
+//     most of the sampling and rounding noise (about 1e-14, different between machines). The
+//     generator does not emit this K where it can compute K exactly
+//     (generator/exact_base_parameters.cpp); test_base_parameters_exact.cpp holds this one to
+//     the exact K to 1e-9 and to the same base set.
 // Y depends on the kinematics and gravity only, so the base set is that of the arm's geometry;
 // pi enters only through pi_B = K pi. Host code: heap and dynamic Eigen matrices.
 #pragma once
