@@ -2,8 +2,11 @@
 <!-- A test arm with the numbers of an exported humanoid arm (issue #12: Romeo's and EVE r3's
      left arms made dyngen emit constants float cannot hold, 3.9e39, different on every run):
      rpy of 1.5708 that is not pi/2 (cos = -3.67e-6, kept exact, so rotations are nearly but
-     not exactly orthogonal and leave tiny residues in exact arithmetic), and lengths, masses and
-     inertias that went through float on export (0.0980000019073486). dyngen's own file. -->
+     not exactly orthogonal and leave tiny residues in exact arithmetic) mixed with small
+     angles of 15 digits, and lengths, masses and inertias that went through float on export
+     (0.0980000019073486). Before the normal form (generator/normal_form.cpp), its float
+     Lagrange-Euler failed with "internal error: constant 1.61e+48 cannot be printed as a
+     finite float" (3.07e+48 on the next run). dyngen's own file. -->
 <robot name="awkward-arm">
   <link name="torso"/>
   <link name="shoulder">
@@ -43,21 +46,21 @@
                iyy="3.6102e-05" iyz="-2.1e-08" izz="3.3417e-05"/></inertial>
   </link>
   <joint name="shoulder_pitch" type="revolute"><parent link="torso"/><child link="shoulder"/>
-    <origin xyz="0 0.0980000019073486 0.100000001490116" rpy="0 0 0"/><axis xyz="0 1 0"/>
+    <origin xyz="0 0.0980000019073486 0.100000001490116" rpy="1.5708 0.0872664600610733 -1.5708"/><axis xyz="0 1 0"/>
     <limit effort="10" velocity="5" lower="-2.0857" upper="2.0857"/></joint>
   <joint name="shoulder_roll" type="revolute"><parent link="shoulder"/><child link="biceps"/>
-    <origin xyz="0 0 0" rpy="0 0 0"/><axis xyz="0 0 1"/>
+    <origin xyz="0 0 0" rpy="-1.5708 0 0.174532920122147"/><axis xyz="0 0 1"/>
     <limit effort="10" velocity="5" lower="-0.3142" upper="1.3265"/></joint>
   <joint name="elbow_yaw" type="revolute"><parent link="biceps"/><child link="elbow"/>
-    <origin xyz="0.105000004172325 0.0149999996647239 0" rpy="1.5708 0 0"/><axis xyz="1 0 0"/>
+    <origin xyz="0.105000004172325 0.0149999996647239 0" rpy="1.5708 -0.0872664600610733 0"/><axis xyz="1 0 0"/>
     <limit effort="10" velocity="5" lower="-2.0857" upper="2.0857"/></joint>
   <joint name="elbow_roll" type="revolute"><parent link="elbow"/><child link="forearm"/>
-    <origin xyz="0 0 0" rpy="-1.5708 0 0"/><axis xyz="0 0 1"/>
+    <origin xyz="0 0 0" rpy="0 1.5708 0.261799395084381"/><axis xyz="0 0 1"/>
     <limit effort="10" velocity="5" lower="-1.5446" upper="-0.0349"/></joint>
   <joint name="wrist_yaw" type="revolute"><parent link="forearm"/><child link="wrist"/>
-    <origin xyz="0.0550000071525574 0 0" rpy="1.5708 0 0"/><axis xyz="1 0 0"/>
+    <origin xyz="0.0550000071525574 0 0" rpy="-1.5708 0.0523598790168762 1.5708"/><axis xyz="1 0 0"/>
     <limit effort="10" velocity="5" lower="-1.8238" upper="1.8238"/></joint>
   <joint name="wrist_pitch" type="revolute"><parent link="wrist"/><child link="hand"/>
-    <origin xyz="0.0577899999916554 0 -0.0123100001364946" rpy="-1.5708 0.7853981634 0"/><axis xyz="0 1 0"/>
+    <origin xyz="0.0577899999916554 0 -0.0123100001364946" rpy="1.5708 0 -0.0872664600610733"/><axis xyz="0 1 0"/>
     <limit effort="10" velocity="5" lower="-1.5" upper="1.5"/></joint>
 </robot>
