@@ -102,14 +102,11 @@ Node product_of(const ex& e) {
       base = f.op(0);
       k = GiNaC::ex_to<numeric>(f.op(1)).to_long();
     }
-    if (is_a<GiNaC::add>(base)) {
+    if (is_a<GiNaC::add>(base)) {  // sum_of gives a sum: an add has two or more terms
       Node s = sum_of(base);
-      if (s.kind == Node::Kind::sum) {
-        p.value *= GiNaC::pow(normalize_factor(s), numeric(k));
-        p.factors.emplace_back(std::move(s), k);
-        return;
-      }
-      base = ex(0);  // unreachable: an add has two or more terms
+      p.value *= GiNaC::pow(normalize_factor(s), numeric(k));
+      p.factors.emplace_back(std::move(s), k);
+      return;
     }
     if (!is_a<GiNaC::symbol>(base)) throw std::logic_error("unexpected factor in generated expression");
     Node a;
@@ -190,33 +187,60 @@ Node normal_form(const ex& e) {
   throw std::logic_error("unexpected expression in generated code");
 }
 
-std::string node_text(const Node& n) {
+namespace {
+
+// The text of sign * n with sums oriented (of a sum and its negation, the smaller text), so that
+// it does not depend on whether GiNaC holds A * c or (-A) * (-c); `flipped` says the oriented
+// text is of -(sign * n).
+std::string oriented_text(const Node& n, int sign, bool& flipped) {
+  flipped = false;
   switch (n.kind) {
     case Node::Kind::number: {
       std::ostringstream s;
-      s << n.value;
+      s << n.value * sign;
       return s.str();
     }
-    case Node::Kind::atom: return GiNaC::ex_to<GiNaC::symbol>(n.atom).get_name();
+    case Node::Kind::atom: {  // not "-" + name: GCC 12 warns falsely (-Wrestrict) on that
+      std::string s = GiNaC::ex_to<GiNaC::symbol>(n.atom).get_name();
+      return sign < 0 ? s.insert(0, 1, '-') : s;
+    }
     case Node::Kind::sum: {
-      std::vector<std::string> texts;
-      for (const Node& t : n.terms) texts.push_back(node_text(t));
-      std::sort(texts.begin(), texts.end());
-      std::string s = "(";
-      for (const std::string& t : texts) s += t + "+";
-      return s + ")";
+      auto join = [&](int term_sign) {
+        std::vector<std::string> texts;
+        bool unused = false;
+        for (const Node& t : n.terms) texts.push_back(oriented_text(t, term_sign, unused));
+        std::sort(texts.begin(), texts.end());
+        std::string s = "(";
+        for (const std::string& t : texts) s += t + "+";
+        return s + ")";
+      };
+      const std::string plus = join(sign), minus = join(-sign);
+      flipped = minus < plus;
+      return flipped ? minus : plus;
     }
     case Node::Kind::product: {
+      bool negative = (n.value * sign).is_negative();
       std::vector<std::string> texts;
-      for (const auto& [f, k] : n.factors) texts.push_back(node_text(f) + "^" + std::to_string(k));
+      for (const auto& [f, k] : n.factors) {
+        bool flip = false;
+        texts.push_back(oriented_text(f, 1, flip) + "^" + std::to_string(k));
+        if (flip && k % 2 != 0) negative = !negative;
+      }
       std::sort(texts.begin(), texts.end());
       std::ostringstream s;
-      s << n.value;
+      s << (negative ? "-" : "") << GiNaC::abs(n.value);
       for (const std::string& t : texts) s << "*" << t;
       return s.str();
     }
   }
   return {};
+}
+
+}  // namespace
+
+std::string node_text(const Node& n) {
+  bool flipped = false;
+  return oriented_text(n, 1, flipped);
 }
 
 }  // namespace dyngen::gen

@@ -32,7 +32,8 @@ struct Node {
 /// and integer powers).
 Node normal_form(const GiNaC::ex& e);
 
-/// A text of the node that depends only on symbol names and exact values: for ordering.
+/// A text of the node that depends only on symbol names and exact values, up to the sign of a
+/// sum (GiNaC may hold A * c or (-A) * (-c)): for choosing between sums.
 std::string node_text(const Node& n);
 
 }  // namespace dyngen::gen
