@@ -2,137 +2,28 @@
 // source       robots/stanford.toml  sha256 21dd47eedd6fed81b4864cfe284a9a7a6e0505a7349b9a09ef2d610cf4bd8b71
 // formulation  Lagrange-Euler, Uicker/Kahn 4x4 form (paper section II): runtime/include/dyngen/lagrange_euler.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          2055 mul, 1520 add, 0 div, 5 sin, 5 cos
+// ops          2054 mul, 1520 add, 0 div, 5 sin, 5 cos
 // regenerate   dyngen generate robots/stanford.toml
 #include "stanford_dynamics.h"
 
 #include <cmath>
 
-// The joint trigonometry of --trig builtin, as in dyngen 0.1.0's runtime/include/dyngen/sincos.hpp.
-namespace {
-
-// ---- dyngen sincos kernel begin ----
-// sin and cos of q[0..N-1] (dyngen: runtime/include/dyngen/sincos.hpp). For each angle:
-// k = nearest integer to q * 2/pi; r = q - k pi/2 as an unevaluated sum hi + lo (Cody & Waite:
-// pi/2 in parts whose products with k are exact, each subtraction's rounding error kept
-// exactly by a two-sum); minimax polynomials for sin and cos on [-pi/4, pi/4]; the quadrant
-// k mod 4 swaps and negates them by selects, not branches.
-// Polynomials: double, fdlibm's __kernel_sin and __kernel_cos (k_sin.c, k_cos.c; Copyright
-// (C) 1993 by Sun Microsystems, Inc. All rights reserved. Developed at SunPro, a Sun
-// Microsystems, Inc. business. Permission to use, copy, modify, and distribute this software
-// is freely granted, provided that this notice is preserved); float, Cephes' sinf and cosf
-// (S. L. Moshier), evaluated in float, since a Cortex-M4F has no double unit.
-template <class T> struct dyngen_sincos_constants;
-
-template <> struct dyngen_sincos_constants<double> {
-  static constexpr double limit = 1e6;  // |k| < 2^20: k times a 33-bit part is exact
-  static constexpr double two_over_pi = 0x1.45f306dc9c883p-1;
-  static constexpr double shifter = 0x1.8p52;  // (v + shifter) - shifter rounds v, |v| < 2^51
-  static constexpr int parts = 3;              // pio2[0..2]: 33 bits each; pio2[3]: the rest, to 2^-160
-  static constexpr int exact = 1;              // q - k pio2[0] is exact; the next parts need two-sums
-  static constexpr double pio2[4] = {0x1.921fb544p+0, 0x1.0b4611a6p-34, 0x1.3198a2ep-69,
-                                     0x1.b839a252049c1p-104};
-  static constexpr int sin_terms = 6, cos_terms = 6;
-  static constexpr double sin_poly[6] = {-1.66666666666666324348e-01, 8.33333333332248946124e-03,
-                                         -1.98412698298579493134e-04, 2.75573137070700676789e-06,
-                                         -2.50507602534068634195e-08, 1.58969099521155010221e-10};
-  static constexpr double cos_poly[6] = {4.16666666666666019037e-02,  -1.38888888888741095749e-03,
-                                         2.48015872894767294178e-05,  -2.75573143513906633035e-07,
-                                         2.08757232129817482790e-09,  -1.13596475577881948265e-11};
-};
-
-template <> struct dyngen_sincos_constants<float> {
-  static constexpr float limit = 1.25e4f;  // |k| < 2^13: k times an 11-bit part is exact
-  static constexpr float two_over_pi = 0x1.45f306p-1f;
-  static constexpr float shifter = 0x1.8p23f;  // rounds v, |v| < 2^22
-  // pio2[0..3]: 11 bits each; pio2[4]: the rest, to 2^-78. The closest a float up to the limit
-  // comes to a multiple of pi/2 is 2^-27.8 (at 252.898209; found by trying every float), so
-  // k times the error, under 2^-65, stays far below an ulp of the reduced argument.
-  static constexpr int parts = 4;
-  // q - k pio2[0] - k pio2[1] is exact: every term is a multiple of 2^-22 or of ulp(q), and the
-  // result, below 1, has room for them all (Cody & Waite); the next parts need two-sums.
-  static constexpr int exact = 2;
-  static constexpr float pio2[5] = {0x1.92p+0f, 0x1.fb4p-12f, 0x1.444p-24f, 0x1.68cp-39f, 0x1.1a6264p-54f};
-  static constexpr int sin_terms = 3, cos_terms = 3;
-  static constexpr float sin_poly[3] = {-1.6666654611e-1f, 8.3321608736e-3f, -1.9515295891e-4f};
-  static constexpr float cos_poly[3] = {4.166664568298827e-2f, -1.388731625493765e-3f, 2.443315711809948e-5f};
-};
-
-template <class T, int N>
-inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
-  using K = dyngen_sincos_constants<T>;
-  const T zero = static_cast<T>(0), half = static_cast<T>(0.5), one = static_cast<T>(1);
-  // Each stage is a loop over the angles, on local arrays: GCC -O2 vectorizes such a loop when
-  // it has no inner loop left (a loop over the parts inside would stay a loop and stop it) and
-  // when it knows that nothing overlaps (its cheap cost model adds no run-time check).
-  T k[N], hi[N], lo[N];
-  for (int i = 0; i < N; ++i) {
-    k[i] = (q[i] * K::two_over_pi + K::shifter) - K::shifter;
-    hi[i] = q[i];
-    for (int p = 0; p < K::exact; ++p) hi[i] -= k[i] * K::pio2[p];  // exact; the first by Sterbenz
-    lo[i] = zero;
-  }
-  // r = q - k pi/2 = hi + lo: each further part's subtraction with its rounding error, by a two-sum.
-  for (int p = K::exact; p < K::parts; ++p)
-    for (int i = 0; i < N; ++i) {
-      const T t = k[i] * K::pio2[p];
-      const T u = hi[i] - t, v = u - hi[i];
-      lo[i] += (hi[i] - (u - v)) - (t + v);
-      hi[i] = u;
-    }
-  T ss[N], cs[N];
-  for (int i = 0; i < N; ++i) {
-    const T l = lo[i] - k[i] * K::pio2[K::parts];
-    const T r = hi[i] + l, e = l - (r - hi[i]);  // renormalized: |e| is below half an ulp of r
-    const T z = r * r;
-    T ps = K::sin_poly[K::sin_terms - 1], pc = K::cos_poly[K::cos_terms - 1];
-    for (int j = K::sin_terms - 2; j >= 0; --j) ps = ps * z + K::sin_poly[j];
-    for (int j = K::cos_terms - 2; j >= 0; --j) pc = pc * z + K::cos_poly[j];
-    // sin(r + e) = r + r^3 P(r^2) + e (1 - r^2/2); cos(r + e) = 1 - r^2/2 + r^4 Q(r^2) - r e,
-    // with the rounding error of 1 - r^2/2 put back (fdlibm's __kernel_cos).
-    const T sr = r + (r * z * ps + (e - half * z * e));
-    const T hz = half * z, w = one - hz;
-    const T cr = w + (((one - w) - hz) + (z * z * pc - r * e));
-    // k mod 4 as m in {-2, ..., 2}: k/4 rounded the same way as k was.
-    const T m = k[i] - 4 * ((k[i] * static_cast<T>(0.25) + K::shifter) - K::shifter);
-    // Selects, not branches: `|`, not `||`, since GCC does not if-convert a comparison that
-    // runs only sometimes (it could trap), and then does not vectorize the loop.
-    const bool odd = std::fabs(m) == one;
-    const T sv = odd ? cr : sr, cv = odd ? sr : cr;
-    const T sq = ((m < zero) | (m > static_cast<T>(1.5))) ? -sv : sv;  // k mod 4 = 2 or 3
-    cs[i] = ((m > half) | (m < static_cast<T>(-1.5))) ? -cv : cv;     // k mod 4 = 1 or 2
-    ss[i] = q[i] == zero ? q[i] : sq;  // sin(-0) = -0, where hi + lo gives +0
-  }
-  for (int i = 0; i < N; ++i) s[i] = ss[i], c[i] = cs[i];
-  // Beyond the reduction's range (and inf, NaN): libm, for that angle only.
-  for (int i = 0; i < N; ++i)
-    if (!(std::fabs(q[i]) <= K::limit)) {
-      s[i] = std::sin(q[i]);
-      c[i] = std::cos(q[i]);
-    }
-}
-
-}  // namespace
-
 // tau = inverse dynamics by lagrange_euler (friction and rotor inertia included)
-// ops: 2055 mul, 1520 add, 0 div, 5 sin, 5 cos
+// ops: 2054 mul, 1520 add, 0 div, 5 sin, 5 cos
 extern "C" void stanford_lagrange_euler_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)q;
   (void)qd;
   (void)qdd;
-  const double trig_q[8] = {q[0], q[1], q[3], q[4], q[5], 0.0, 0.0, 0.0};
-  double trig_s[8], trig_c[8];
-  dyngen_sincos(trig_q, trig_s, trig_c);
-  const double s1 = trig_s[0];
-  const double c1 = trig_c[0];
-  const double s2 = trig_s[1];
-  const double c2 = trig_c[1];
-  const double s4 = trig_s[2];
-  const double c4 = trig_c[2];
-  const double s5 = trig_s[3];
-  const double c5 = trig_c[3];
-  const double s6 = trig_s[4];
-  const double c6 = trig_c[4];
+  const double s1 = std::sin(q[0]);
+  const double c1 = std::cos(q[0]);
+  const double s2 = std::sin(q[1]);
+  const double c2 = std::cos(q[1]);
+  const double s4 = std::sin(q[3]);
+  const double c4 = std::cos(q[3]);
+  const double s5 = std::sin(q[4]);
+  const double c5 = std::cos(q[4]);
+  const double s6 = std::sin(q[5]);
+  const double c6 = std::cos(q[5]);
   const double t1 = c1 * c2;
   const double t2 = c2 * s1;
   const double t3 = c1 * s2;
@@ -642,15 +533,15 @@ extern "C" void stanford_lagrange_euler_tau(const double q[6], const double qd[6
   const double t507 = t21 * t218 + t217 * t23 - t20 * t219 - t216 * t24 - t22 * t415 - t25 * t416;
   const double t508 = t21 * t234 + t23 * t233 - t20 * t235 - t22 * t427 - t232 * t24 - t25 * t428;
   tau[0] = (2.0 * (c1 * t107 - s1 * t106) + c1 * t121 + s1 * t122 + t11 * t138 + t11 * t149 + t119 * t3 + t120 + t124 * t3 + t129 * t4 + t139 + t140 + t141 + t155 * t17 + t156 + t157 + t158 + t169 + t170 + t171 + t5 * t78 + t6 * t80 - c1 * t111 - s1 * t113 - t116 * t4 - t12 * t135 - t12 * t146 - t123 * t4 - t132 * t3 - t152 * t18) * qd[0] * qd[0] + (t11 * t136 + t11 * t377 + t127 * t4 + t139 + t14 * t374 + t140 + t141 + t17 * t380 + t17 * t392 + t20 * t386 + t23 * t389 + t383 * t5 - t12 * t133 - t12 * t376 - t130 * t3 - t15 * t373 - t18 * t379 - t18 * t391 - t21 * t385 - t24 * t388 - t382 * t6) * qd[3] * qd[3] + (t11 * t147 + t153 * t17 + t156 + t157 + t158 + t170 + t171 + t20 * t422 + t23 * t425 - t12 * t144 - t150 * t18 - t21 * t421 - t24 * t424) * qd[4] * qd[4] + (t11 * t262 + t11 * t274 + t117 * t3 + t120 + t14 * t271 + t17 * t279 + t17 * t293 + t20 * t287 + t23 * t290 + t249 * t3 + t251 * t5 + t256 * t8 + t258 * t4 + t266 * t5 + t284 * t5 - t114 * t4 - t12 * t261 - t12 * t273 - t15 * t270 - t18 * t278 - t18 * t292 - t21 * t286 - t24 * t289 - t248 * t4 - t250 * t6 - t255 * t9 - t259 * t3 - t265 * t6 - t283 * t6) * qd[1] * qd[1] + 0.5 * qd[0] + 2.0 * ((t1 * t173 + t11 * t183 + t11 * t187 + t14 * t185 + t17 * t189 + t17 * t195 + t175 * t3 + t177 * t3 + t179 * t8 + t180 * t4 + t196 + t197 + t198 + t199 + t5 * t86 + t5 * t91 + t5 * t94 + t6 * t88 + t6 * t92 + t6 * t95 - t12 * t182 - t12 * t186 - t15 * t184 - t172 * t2 - t174 * t4 - t176 * t4 - t178 * t9 - t18 * t188 - t18 * t194 - t181 * t3) * qd[0] * qd[1] + (t100 * t5 + t101 * t6 + t102 * t5 + t103 * t6 + t11 * t209 + t11 * t213 + t14 * t211 + t17 * t215 + t17 * t221 + t205 * t8 + t206 * t4 + t222 + t223 + t224 + t225 - t12 * t208 - t12 * t212 - t15 * t210 - t18 * t214 - t18 * t220 - t204 * t9 - t207 * t3) * qd[0] * qd[3] + (t104 * t5 + t105 * t6 + t11 * t229 + t14 * t227 + t17 * t231 + t17 * t237 + t238 + t239 + t240 + t241 - t12 * t228 - t15 * t226 - t18 * t230 - t18 * t236) * qd[0] * qd[4] + (t11 * t201 + t17 * t203 + t3 * t79 + t5 * t97 + t6 * t98 - t12 * t200 - t18 * t202 - t4 * t77) * qd[0] * qd[2] + (t11 * t299 + t17 * t302 + t296 * t5 + t3 * t87 - t12 * t298 - t18 * t301 - t295 * t6 - t4 * t85) * qd[1] * qd[2] + (t11 * t310 + t11 * t322 + t14 * t319 + t17 * t325 + t17 * t337 + t20 * t331 + t23 * t334 + t305 * t8 + t307 * t4 + t313 * t5 + t328 * t5 - t12 * t309 - t12 * t321 - t15 * t318 - t18 * t324 - t18 * t336 - t21 * t330 - t24 * t333 - t3 * t308 - t304 * t9 - t312 * t6 - t327 * t6) * qd[1] * qd[3] + (t11 * t343 + t14 * t340 + t17 * t346 + t17 * t360 + t20 * t354 + t23 * t357 + t349 * t5 - t12 * t342 - t15 * t339 - t18 * t345 - t18 * t359 - t21 * t353 - t24 * t356 - t348 * t6) * qd[1] * qd[4] + (t11 * t398 + t14 * t395 + t17 * t401 + t17 * t413 + t20 * t407 + t23 * t410 + t404 * t5 - t12 * t397 - t15 * t394 - t18 * t400 - t18 * t412 - t21 * t406 - t24 * t409 - t403 * t6) * qd[3] * qd[4] + (t242 + t243 + t244 + t245) * qd[0] * qd[5] + (t364 + t365 + t366 + t367) * qd[1] * qd[5] + (t417 + t418 + t419 + t420) * qd[3] * qd[5] + (t429 + t430 + t431 + t432) * qd[4] * qd[5]) + qd[5] * qd[5] * t169 + qdd[1] * t485 + qdd[2] * t492 + qdd[3] * t495 + qdd[4] * t501 + qdd[5] * t505 - (2.0 * (c1 * t106 + s1 * t107) + c1 * t113 + s1 * t121 + t1 * t108 + t109 * t2 + t11 * t135 + t11 * t146 + t116 * t3 + t119 * t4 + t12 * t138 + t12 * t149 + t123 * t3 + t124 * t4 + t125 * t8 + t126 * t9 + t14 * t142 + t143 * t15 + t152 * t17 + t155 * t18 + t163 * t17 + t164 * t18 + t6 * t78 + t6 * t81 + t6 * t83 - c1 * t122 - s1 * t111 - t129 * t3 - t132 * t4 - t481 - t482 - t483 - t484 - t5 * t80 - t5 * t82 - t5 * t84) * qdd[0];
-  tau[1] = (s2 * t260 + t133 * t49 + t136 * t50 + t373 * t51 + t374 * t52 + t376 * t49 + t377 * t50 + t379 * t53 + t380 * t54 + t382 * t45 + t383 * t46 + t385 * t61 + t386 * t62 + t388 * t63 + t389 * t64 + t391 * t53 + t392 * t54 + t434 + t435 + t436 + t445 + t446 - t1 * t127 - t130 * t2 - t26 * t384 - t263 * t28 - t28 * t378 - t29 * t375 - t31 * t381 - t31 * t393 - t33 * t387 - t35 * t390) * qd[3] * qd[3] + (t1 * t116 + t1 * t123 + t119 * t2 + t124 * t2 + t135 * t49 + t138 * t50 + t146 * t49 + t149 * t50 + t152 * t53 + t155 * t54 + t433 + t434 + t435 + t436 + t437 + t438 + t439 + t440 + t441 + t442 + t443 + t444 + t46 * t78 - t1 * t129 - t132 * t2 - t45 * t80) * qd[0] * qd[0] + (t144 * t49 + t147 * t50 + t150 * t53 + t153 * t54 + t421 * t61 + t422 * t62 + t424 * t63 + t425 * t64 + t437 + t438 + t439 + t443 + t444 + t447 + t448 + t451 - t275 * t28 - t280 * t31 - t33 * t423 - t35 * t426) * qd[4] * qd[4] + (t440 + t441 + t442 + t449 + t450) * qd[5] * qd[5] + 0.5 * qd[1] + 9.80665 * (t90 + t93 + t96) + qdd[0] * t485 + qdd[2] * t493 + qdd[3] * t496 + qdd[4] * t502 + qdd[5] * t506 - ((0.00015 * c2 - t260) * s2 + 2.839335 * s2 * t7 + t1 * t258 + t2 * t259 + t252 * t26 + t264 * t28 + t277 * t28 + t282 * t31 - 4.2887030025 * c2 * s2 - t1 * t114 - t1 * t248 - t117 * t2 - t2 * t249 - t250 * t45 - t251 * t46 - t255 * t47 - t256 * t48 - t261 * t49 - t262 * t50 - t265 * t45 - t266 * t46 - t270 * t51 - t271 * t52 - t273 * t49 - t274 * t50 - t278 * t53 - t279 * t54 - t283 * t45 - t284 * t46 - t286 * t61 - t287 * t62 - t289 * t63 - t290 * t64 - t292 * t53 - t293 * t54 - t433 - t445 - t446 - t447 - t448 - t449 - t450 - t451) * qd[1] * qd[1] - ((0.00015 * s2 - 0.00536544 * t28) * s2 + 2.839335 * s2 * t26 + t1 * t181 + t173 * t3 + t174 * t2 + t176 * t2 + t178 * t48 + t182 * t50 + t184 * t52 + t186 * t50 + t188 * t54 + t190 * t62 + t192 * t64 + t194 * t54 + t26 * t90 + t26 * t93 + t26 * t96 + t27 * t486 + t28 * t487 + t28 * t489 + t29 * t488 + t31 * t490 + t31 * t491 + t35 * t362 - 0.008 * c2 * c2 - 4.2967030025 * s2 * s2 - t1 * t175 - t1 * t177 - t172 * t4 - t179 * t47 - t180 * t2 - t183 * t49 - t185 * t51 - t187 * t49 - t189 * t53 - t191 * t61 - t193 * t63 - t195 * t53 - t33 * t363 - t45 * t86 - t45 * t91 - t45 * t94 - t46 * t88 - t46 * t92 - t46 * t95) * qdd[1] - (0.01073088 * s2 * t27 + 2.0 * (t1 * t307 + t2 * t308 + t26 * t314 + t26 * t329 + t27 * t306 + t28 * t311 + t28 * t323 + t29 * t320 + t31 * t326 + t31 * t338 + t33 * t332 + t335 * t35 - t304 * t47 - t305 * t48 - t309 * t49 - t310 * t50 - t312 * t45 - t313 * t46 - t318 * t51 - t319 * t52 - t321 * t49 - t322 * t50 - t324 * t53 - t325 * t54 - t327 * t45 - t328 * t46 - t330 * t61 - t331 * t62 - t333 * t63 - t334 * t64 - t336 * t53 - t337 * t54)) * qd[1] * qd[3] - 2.0 * ((s2 * t89 + t26 * t297 + t28 * t300 + t303 * t31 - t1 * t85 - t2 * t87 - t295 * t45 - t296 * t46 - t298 * t49 - t299 * t50 - t301 * t53 - t302 * t54) * qd[1] * qd[2] + (t1 * t206 + t101 * t45 + t103 * t45 + t2 * t207 - t100 * t46 - t102 * t46 - t204 * t47 - t205 * t48 - t208 * t49 - t209 * t50 - t210 * t51 - t211 * t52 - t212 * t49 - t213 * t50 - t214 * t53 - t215 * t54 - t216 * t61 - t217 * t62 - t218 * t63 - t219 * t64 - t220 * t53 - t221 * t54) * qd[0] * qd[3] + (t26 * t350 + t28 * t344 + t29 * t341 + t31 * t347 + t31 * t361 + t33 * t355 + t35 * t358 - t339 * t51 - t340 * t52 - t342 * t49 - t343 * t50 - t345 * t53 - t346 * t54 - t348 * t45 - t349 * t46 - t353 * t61 - t354 * t62 - t356 * t63 - t357 * t64 - t359 * t53 - t360 * t54) * qd[1] * qd[4] + (t26 * t405 + t28 * t399 + t29 * t396 + t31 * t402 + t31 * t414 + t33 * t408 + t35 * t411 - t394 * t51 - t395 * t52 - t397 * t49 - t398 * t50 - t400 * t53 - t401 * t54 - t403 * t45 - t404 * t46 - t406 * t61 - t407 * t62 - t409 * t63 - t410 * t64 - t412 * t53 - t413 * t54) * qd[3] * qd[4] - (t1 * t174 + t1 * t176 + t175 * t2 + t177 * t2 + t178 * t47 + t179 * t48 + t182 * t49 + t183 * t50 + t184 * t51 + t185 * t52 + t186 * t49 + t187 * t50 + t188 * t53 + t189 * t54 + t190 * t61 + t191 * t62 + t192 * t63 + t193 * t64 + t194 * t53 + t195 * t54 + t46 * t86 + t46 * t91 + t46 * t94 - t1 * t180 - t172 * t3 - t173 * t4 - t181 * t2 - t45 * t88 - t45 * t92 - t45 * t95) * qd[0] * qd[1] - (t1 * t77 + t2 * t79 + t200 * t49 + t201 * t50 + t202 * t53 + t203 * t54 + t46 * t97 - t45 * t98) * qd[0] * qd[2] - (t104 * t46 + t226 * t51 + t227 * t52 + t228 * t49 + t229 * t50 + t230 * t53 + t231 * t54 + t232 * t61 + t233 * t62 + t234 * t63 + t235 * t64 + t236 * t53 + t237 * t54 - t105 * t45) * qd[0] * qd[4] - (t159 * t64 + t162 * t61 - t160 * t63 - t161 * t62) * qd[0] * qd[5] - (t190 * t64 + t193 * t61 - t191 * t63 - t192 * t62 - t33 * t362 - t35 * t363) * qd[1] * qd[5] - (t216 * t64 + t219 * t61 - t217 * t63 - t218 * t62 - t33 * t415 - t35 * t416) * qd[3] * qd[5] - (t232 * t64 + t235 * t61 - t233 * t63 - t234 * t62 - t33 * t427 - t35 * t428) * qd[4] * qd[5]);
+  tau[1] = (s2 * t260 + t133 * t49 + t136 * t50 + t373 * t51 + t374 * t52 + t376 * t49 + t377 * t50 + t379 * t53 + t380 * t54 + t382 * t45 + t383 * t46 + t385 * t61 + t386 * t62 + t388 * t63 + t389 * t64 + t391 * t53 + t392 * t54 + t434 + t435 + t436 + t445 + t446 - t1 * t127 - t130 * t2 - t26 * t384 - t263 * t28 - t28 * t378 - t29 * t375 - t31 * t381 - t31 * t393 - t33 * t387 - t35 * t390) * qd[3] * qd[3] + (t1 * t116 + t1 * t123 + t119 * t2 + t124 * t2 + t135 * t49 + t138 * t50 + t146 * t49 + t149 * t50 + t152 * t53 + t155 * t54 + t433 + t434 + t435 + t436 + t437 + t438 + t439 + t440 + t441 + t442 + t443 + t444 + t46 * t78 - t1 * t129 - t132 * t2 - t45 * t80) * qd[0] * qd[0] + (t144 * t49 + t147 * t50 + t150 * t53 + t153 * t54 + t421 * t61 + t422 * t62 + t424 * t63 + t425 * t64 + t437 + t438 + t439 + t443 + t444 + t447 + t448 + t451 - t275 * t28 - t280 * t31 - t33 * t423 - t35 * t426) * qd[4] * qd[4] + (t440 + t441 + t442 + t449 + t450) * qd[5] * qd[5] + 0.5 * qd[1] + 9.80665 * (t90 + t93 + t96) + qdd[0] * t485 + qdd[2] * t493 + qdd[3] * t496 + qdd[4] * t502 + qdd[5] * t506 - ((0.00015 * c2 - t260) * s2 + 2.839335 * s2 * t7 + t1 * t258 + t2 * t259 + t252 * t26 + t264 * t28 + t277 * t28 + t282 * t31 - 4.2887030025 * c2 * s2 - t1 * t114 - t1 * t248 - t117 * t2 - t2 * t249 - t250 * t45 - t251 * t46 - t255 * t47 - t256 * t48 - t261 * t49 - t262 * t50 - t265 * t45 - t266 * t46 - t270 * t51 - t271 * t52 - t273 * t49 - t274 * t50 - t278 * t53 - t279 * t54 - t283 * t45 - t284 * t46 - t286 * t61 - t287 * t62 - t289 * t63 - t290 * t64 - t292 * t53 - t293 * t54 - t433 - t445 - t446 - t447 - t448 - t449 - t450 - t451) * qd[1] * qd[1] - (0.00536544 * (0.027956700662014673 * s2 - t28) * s2 + 2.839335 * s2 * t26 + t1 * t181 + t173 * t3 + t174 * t2 + t176 * t2 + t178 * t48 + t182 * t50 + t184 * t52 + t186 * t50 + t188 * t54 + t190 * t62 + t192 * t64 + t194 * t54 + t26 * t90 + t26 * t93 + t26 * t96 + t27 * t486 + t28 * t487 + t28 * t489 + t29 * t488 + t31 * t490 + t31 * t491 + t35 * t362 - 0.008 * c2 * c2 - 4.2967030025 * s2 * s2 - t1 * t175 - t1 * t177 - t172 * t4 - t179 * t47 - t180 * t2 - t183 * t49 - t185 * t51 - t187 * t49 - t189 * t53 - t191 * t61 - t193 * t63 - t195 * t53 - t33 * t363 - t45 * t86 - t45 * t91 - t45 * t94 - t46 * t88 - t46 * t92 - t46 * t95) * qdd[1] - 2.0 * ((0.00536544 * s2 * t27 + t1 * t307 + t2 * t308 + t26 * t314 + t26 * t329 + t27 * t306 + t28 * t311 + t28 * t323 + t29 * t320 + t31 * t326 + t31 * t338 + t33 * t332 + t335 * t35 - t304 * t47 - t305 * t48 - t309 * t49 - t310 * t50 - t312 * t45 - t313 * t46 - t318 * t51 - t319 * t52 - t321 * t49 - t322 * t50 - t324 * t53 - t325 * t54 - t327 * t45 - t328 * t46 - t330 * t61 - t331 * t62 - t333 * t63 - t334 * t64 - t336 * t53 - t337 * t54) * qd[1] * qd[3] + (s2 * t89 + t26 * t297 + t28 * t300 + t303 * t31 - t1 * t85 - t2 * t87 - t295 * t45 - t296 * t46 - t298 * t49 - t299 * t50 - t301 * t53 - t302 * t54) * qd[1] * qd[2] + (t1 * t206 + t101 * t45 + t103 * t45 + t2 * t207 - t100 * t46 - t102 * t46 - t204 * t47 - t205 * t48 - t208 * t49 - t209 * t50 - t210 * t51 - t211 * t52 - t212 * t49 - t213 * t50 - t214 * t53 - t215 * t54 - t216 * t61 - t217 * t62 - t218 * t63 - t219 * t64 - t220 * t53 - t221 * t54) * qd[0] * qd[3] + (t26 * t350 + t28 * t344 + t29 * t341 + t31 * t347 + t31 * t361 + t33 * t355 + t35 * t358 - t339 * t51 - t340 * t52 - t342 * t49 - t343 * t50 - t345 * t53 - t346 * t54 - t348 * t45 - t349 * t46 - t353 * t61 - t354 * t62 - t356 * t63 - t357 * t64 - t359 * t53 - t360 * t54) * qd[1] * qd[4] + (t26 * t405 + t28 * t399 + t29 * t396 + t31 * t402 + t31 * t414 + t33 * t408 + t35 * t411 - t394 * t51 - t395 * t52 - t397 * t49 - t398 * t50 - t400 * t53 - t401 * t54 - t403 * t45 - t404 * t46 - t406 * t61 - t407 * t62 - t409 * t63 - t410 * t64 - t412 * t53 - t413 * t54) * qd[3] * qd[4] - (t1 * t174 + t1 * t176 + t175 * t2 + t177 * t2 + t178 * t47 + t179 * t48 + t182 * t49 + t183 * t50 + t184 * t51 + t185 * t52 + t186 * t49 + t187 * t50 + t188 * t53 + t189 * t54 + t190 * t61 + t191 * t62 + t192 * t63 + t193 * t64 + t194 * t53 + t195 * t54 + t46 * t86 + t46 * t91 + t46 * t94 - t1 * t180 - t172 * t3 - t173 * t4 - t181 * t2 - t45 * t88 - t45 * t92 - t45 * t95) * qd[0] * qd[1] - (t1 * t77 + t2 * t79 + t200 * t49 + t201 * t50 + t202 * t53 + t203 * t54 + t46 * t97 - t45 * t98) * qd[0] * qd[2] - (t104 * t46 + t226 * t51 + t227 * t52 + t228 * t49 + t229 * t50 + t230 * t53 + t231 * t54 + t232 * t61 + t233 * t62 + t234 * t63 + t235 * t64 + t236 * t53 + t237 * t54 - t105 * t45) * qd[0] * qd[4] - (t159 * t64 + t162 * t61 - t160 * t63 - t161 * t62) * qd[0] * qd[5] - (t190 * t64 + t193 * t61 - t191 * t63 - t192 * t62 - t33 * t362 - t35 * t363) * qd[1] * qd[5] - (t216 * t64 + t219 * t61 - t217 * t63 - t218 * t62 - t33 * t415 - t35 * t416) * qd[3] * qd[5] - (t232 * t64 + t235 * t61 - t233 * t63 - t234 * t62 - t33 * t427 - t35 * t428) * qd[4] * qd[5]);
   tau[2] = (c2 * t252 + t250 * t3 + t251 * t4 + t265 * t3 + t266 * t4 + t283 * t3 + t284 * t4 + t454 + t455) * qd[1] * qd[1] + (c2 * t384 + t3 * t382 + t383 * t4 + t452 + t454) * qd[3] * qd[3] + (c2 * t99 + t3 * t97 + t4 * t98) * qdd[2] + (t453 + t455) * qd[4] * qd[4] + 2.0 * ((c2 * t297 + t295 * t3 + t296 * t4) * qd[1] * qd[2] + (c2 * t314 + c2 * t329 + t3 * t312 + t3 * t327 + t313 * t4 + t328 * t4) * qd[1] * qd[3] + (c2 * t350 + t3 * t348 + t349 * t4) * qd[1] * qd[4] + (c2 * t405 + t3 * t403 + t4 * t404) * qd[3] * qd[4] + (t100 * t4 + t102 * t4 - t101 * t3 - t103 * t3) * qd[0] * qd[3] + (t104 * t4 - t105 * t3) * qd[0] * qd[4] + qd[2] - (t3 * t88 + t3 * t92 + t3 * t95 - t4 * t86 - t4 * t91 - t4 * t94) * qd[0] * qd[1] - (t3 * t98 - t4 * t97) * qd[0] * qd[2]) + 9.80665 * t99 + qdd[0] * t492 + qdd[1] * t493 + qdd[3] * t497 + qdd[4] * t503 - (t3 * t80 - t4 * t78 - t452 - t453) * qd[0] * qd[0];
-  tau[3] = (t458 + t459 + t460 + t465 + t466) * qd[5] * qd[5] + 0.1 * qd[3] + 0.2222383023 * t10 + 2.1111167721 * t60 + qdd[0] * t495 + qdd[1] * t496 + qdd[2] * t497 + qdd[4] * t504 + qdd[5] * t507 - ((0.000106974 * t60 + 1e-04 * t10) * t10 + t12 * t204 + t209 * t8 + t210 * t56 + t213 * t8 + t214 * t59 + t216 * t66 + t218 * t69 + t220 * t59 + t416 * t67 - 0.00015 * t13 * t13 - 0.0090175228 * t10 * t10 - t11 * t205 - t208 * t9 - t211 * t55 - t212 * t9 - t215 * t58 - t217 * t65 - t219 * t68 - t221 * t58 - t415 * t70 - t498 * t57 - t499 * t60 - t500 * t60) * qdd[3] - (t10 * t263 + t10 * t378 + t133 * t8 + t136 * t9 + t376 * t8 + t377 * t9 - t373 * t55 - t374 * t56 - t375 * t57 - t379 * t58 - t380 * t59 - t381 * t60 - t385 * t65 - t386 * t66 - t387 * t67 - t388 * t68 - t389 * t69 - t390 * t70 - t391 * t58 - t392 * t59 - t393 * t60 - t456 - t463) * qd[3] * qd[3] - (t10 * t264 + t10 * t277 + t261 * t8 + t262 * t9 + t273 * t8 + t274 * t9 - t11 * t255 - t12 * t256 - t270 * t55 - t271 * t56 - t278 * t58 - t279 * t59 - t282 * t60 - t286 * t65 - t287 * t66 - t289 * t68 - t290 * t69 - t292 * t58 - t293 * t59 - t463 - t464 - t465 - t466 - t467) * qd[1] * qd[1] - (t10 * t275 + t144 * t8 + t147 * t9 - t150 * t58 - t153 * t59 - t280 * t60 - t421 * t65 - t422 * t66 - t423 * t67 - t424 * t68 - t425 * t69 - t426 * t70 - t457 - t461 - t462 - t464 - t467) * qd[4] * qd[4] - (t135 * t8 + t138 * t9 + t146 * t8 + t149 * t9 - t152 * t58 - t155 * t59 - t456 - t457 - t458 - t459 - t460 - t461 - t462) * qd[0] * qd[0] - 2.0 * ((t10 * t300 + t298 * t8 + t299 * t9 - t301 * t58 - t302 * t59 - t303 * t60) * qd[1] * qd[2] + (t10 * t311 + t10 * t323 + t309 * t8 + t310 * t9 + t321 * t8 + t322 * t9 - t11 * t304 - t12 * t305 - t13 * t306 - t318 * t55 - t319 * t56 - t320 * t57 - t324 * t58 - t325 * t59 - t326 * t60 - t330 * t65 - t331 * t66 - t332 * t67 - t333 * t68 - t334 * t69 - t335 * t70 - t336 * t58 - t337 * t59 - t338 * t60) * qd[1] * qd[3] + (t10 * t344 + t342 * t8 + t343 * t9 - t339 * t55 - t340 * t56 - t341 * t57 - t345 * t58 - t346 * t59 - t347 * t60 - t353 * t65 - t354 * t66 - t355 * t67 - t356 * t68 - t357 * t69 - t358 * t70 - t359 * t58 - t360 * t59 - t361 * t60) * qd[1] * qd[4] + (t10 * t399 + t397 * t8 + t398 * t9 - t394 * t55 - t395 * t56 - t396 * t57 - t400 * t58 - t401 * t59 - t402 * t60 - t406 * t65 - t407 * t66 - t408 * t67 - t409 * t68 - t410 * t69 - t411 * t70 - t412 * t58 - t413 * t59 - t414 * t60) * qd[3] * qd[4] + (t200 * t8 + t201 * t9 - t202 * t58 - t203 * t59) * qd[0] * qd[2] - (t11 * t178 + t12 * t179 + t184 * t55 + t185 * t56 + t188 * t58 + t189 * t59 + t190 * t65 + t191 * t66 + t192 * t68 + t193 * t69 + t194 * t58 + t195 * t59 - t182 * t8 - t183 * t9 - t186 * t8 - t187 * t9) * qd[0] * qd[1] - (t11 * t204 + t12 * t205 + t210 * t55 + t211 * t56 + t214 * t58 + t215 * t59 + t216 * t65 + t217 * t66 + t218 * t68 + t219 * t69 + t220 * t58 + t221 * t59 - t208 * t8 - t209 * t9 - t212 * t8 - t213 * t9) * qd[0] * qd[3] - (t159 * t69 + t162 * t65 - t160 * t68 - t161 * t66) * qd[0] * qd[5] - (t190 * t69 + t193 * t65 + t362 * t67 + t363 * t70 - t191 * t68 - t192 * t66) * qd[1] * qd[5] - (t216 * t69 + t219 * t65 + t415 * t67 + t416 * t70 - t217 * t68 - t218 * t66) * qd[3] * qd[5] - (t226 * t55 + t227 * t56 + t230 * t58 + t231 * t59 + t232 * t65 + t233 * t66 + t234 * t68 + t235 * t69 + t236 * t58 + t237 * t59 - t228 * t8 - t229 * t9) * qd[0] * qd[4] - (t232 * t69 + t235 * t65 + t427 * t67 + t428 * t70 - t233 * t68 - t234 * t66) * qd[4] * qd[5]);
+  tau[3] = (t458 + t459 + t460 + t465 + t466) * qd[5] * qd[5] + 0.1 * qd[3] + 0.2222383023 * t10 + 2.1111167721 * t60 + qdd[0] * t495 + qdd[1] * t496 + qdd[2] * t497 + qdd[4] * t504 + qdd[5] * t507 - (0.000106974 * (0.9348065885168358 * t10 + t60) * t10 + t12 * t204 + t209 * t8 + t210 * t56 + t213 * t8 + t214 * t59 + t216 * t66 + t218 * t69 + t220 * t59 + t416 * t67 - 0.00015 * t13 * t13 - 0.0090175228 * t10 * t10 - t11 * t205 - t208 * t9 - t211 * t55 - t212 * t9 - t215 * t58 - t217 * t65 - t219 * t68 - t221 * t58 - t415 * t70 - t498 * t57 - t499 * t60 - t500 * t60) * qdd[3] - (t10 * t263 + t10 * t378 + t133 * t8 + t136 * t9 + t376 * t8 + t377 * t9 - t373 * t55 - t374 * t56 - t375 * t57 - t379 * t58 - t380 * t59 - t381 * t60 - t385 * t65 - t386 * t66 - t387 * t67 - t388 * t68 - t389 * t69 - t390 * t70 - t391 * t58 - t392 * t59 - t393 * t60 - t456 - t463) * qd[3] * qd[3] - (t10 * t264 + t10 * t277 + t261 * t8 + t262 * t9 + t273 * t8 + t274 * t9 - t11 * t255 - t12 * t256 - t270 * t55 - t271 * t56 - t278 * t58 - t279 * t59 - t282 * t60 - t286 * t65 - t287 * t66 - t289 * t68 - t290 * t69 - t292 * t58 - t293 * t59 - t463 - t464 - t465 - t466 - t467) * qd[1] * qd[1] - (t10 * t275 + t144 * t8 + t147 * t9 - t150 * t58 - t153 * t59 - t280 * t60 - t421 * t65 - t422 * t66 - t423 * t67 - t424 * t68 - t425 * t69 - t426 * t70 - t457 - t461 - t462 - t464 - t467) * qd[4] * qd[4] - (t135 * t8 + t138 * t9 + t146 * t8 + t149 * t9 - t152 * t58 - t155 * t59 - t456 - t457 - t458 - t459 - t460 - t461 - t462) * qd[0] * qd[0] - 2.0 * ((t10 * t300 + t298 * t8 + t299 * t9 - t301 * t58 - t302 * t59 - t303 * t60) * qd[1] * qd[2] + (t10 * t311 + t10 * t323 + t309 * t8 + t310 * t9 + t321 * t8 + t322 * t9 - t11 * t304 - t12 * t305 - t13 * t306 - t318 * t55 - t319 * t56 - t320 * t57 - t324 * t58 - t325 * t59 - t326 * t60 - t330 * t65 - t331 * t66 - t332 * t67 - t333 * t68 - t334 * t69 - t335 * t70 - t336 * t58 - t337 * t59 - t338 * t60) * qd[1] * qd[3] + (t10 * t344 + t342 * t8 + t343 * t9 - t339 * t55 - t340 * t56 - t341 * t57 - t345 * t58 - t346 * t59 - t347 * t60 - t353 * t65 - t354 * t66 - t355 * t67 - t356 * t68 - t357 * t69 - t358 * t70 - t359 * t58 - t360 * t59 - t361 * t60) * qd[1] * qd[4] + (t10 * t399 + t397 * t8 + t398 * t9 - t394 * t55 - t395 * t56 - t396 * t57 - t400 * t58 - t401 * t59 - t402 * t60 - t406 * t65 - t407 * t66 - t408 * t67 - t409 * t68 - t410 * t69 - t411 * t70 - t412 * t58 - t413 * t59 - t414 * t60) * qd[3] * qd[4] + (t200 * t8 + t201 * t9 - t202 * t58 - t203 * t59) * qd[0] * qd[2] - (t11 * t178 + t12 * t179 + t184 * t55 + t185 * t56 + t188 * t58 + t189 * t59 + t190 * t65 + t191 * t66 + t192 * t68 + t193 * t69 + t194 * t58 + t195 * t59 - t182 * t8 - t183 * t9 - t186 * t8 - t187 * t9) * qd[0] * qd[1] - (t11 * t204 + t12 * t205 + t210 * t55 + t211 * t56 + t214 * t58 + t215 * t59 + t216 * t65 + t217 * t66 + t218 * t68 + t219 * t69 + t220 * t58 + t221 * t59 - t208 * t8 - t209 * t9 - t212 * t8 - t213 * t9) * qd[0] * qd[3] - (t159 * t69 + t162 * t65 - t160 * t68 - t161 * t66) * qd[0] * qd[5] - (t190 * t69 + t193 * t65 + t362 * t67 + t363 * t70 - t191 * t68 - t192 * t66) * qd[1] * qd[5] - (t216 * t69 + t219 * t65 + t415 * t67 + t416 * t70 - t217 * t68 - t218 * t66) * qd[3] * qd[5] - (t226 * t55 + t227 * t56 + t230 * t58 + t231 * t59 + t232 * t65 + t233 * t66 + t234 * t68 + t235 * t69 + t236 * t58 + t237 * t59 - t228 * t8 - t229 * t9) * qd[0] * qd[4] - (t232 * t69 + t235 * t65 + t427 * t67 + t428 * t70 - t233 * t68 - t234 * t66) * qd[4] * qd[5]);
   tau[4] = (0.1024355356 * t16 * t16 + 1e-04 * t19 * t19 + t14 * t231 + t14 * t237 + t18 * t226 + t233 * t71 + t235 * t74 + t427 * t76 - t15 * t230 - t15 * t236 - t17 * t227 - t232 * t72 - t234 * t75 - t428 * t73) * qdd[4] + (t14 * t150 + t15 * t153 + t16 * t280 + t421 * t71 + t422 * t72 + t423 * t73 + t424 * t74 + t425 * t75 + t426 * t76 + t468 + t472 + t473 + t474 + t477) * qd[4] * qd[4] + (t14 * t152 + t15 * t155 + t468 + t469 + t470 + t471 + t472 + t473) * qd[0] * qd[0] + (t14 * t278 + t14 * t292 + t15 * t279 + t15 * t293 + t16 * t282 + t286 * t71 + t287 * t72 + t289 * t74 + t290 * t75 + t474 + t475 + t476 + t477 - t17 * t270 - t18 * t271) * qd[1] * qd[1] + (t14 * t379 + t14 * t391 + t15 * t380 + t15 * t392 + t16 * t381 + t16 * t393 + t385 * t71 + t386 * t72 + t387 * t73 + t388 * t74 + t389 * t75 + t390 * t76 - t17 * t373 - t18 * t374 - t19 * t375) * qd[3] * qd[3] + (t469 + t470 + t471 + t475 + t476) * qd[5] * qd[5] + 0.1 * qd[4] + 2.0 * ((t14 * t188 + t14 * t194 + t15 * t189 + t15 * t195 + t190 * t71 + t191 * t72 + t192 * t74 + t193 * t75 - t17 * t184 - t18 * t185) * qd[0] * qd[1] + (t14 * t202 + t15 * t203) * qd[0] * qd[2] + (t14 * t214 + t14 * t220 + t15 * t215 + t15 * t221 + t216 * t71 + t217 * t72 + t218 * t74 + t219 * t75 - t17 * t210 - t18 * t211) * qd[0] * qd[3] + (t14 * t230 + t14 * t236 + t15 * t231 + t15 * t237 + t232 * t71 + t233 * t72 + t234 * t74 + t235 * t75 - t17 * t226 - t18 * t227) * qd[0] * qd[4] + (t14 * t301 + t15 * t302 + t16 * t303) * qd[1] * qd[2] + (t14 * t324 + t14 * t336 + t15 * t325 + t15 * t337 + t16 * t326 + t16 * t338 + t330 * t71 + t331 * t72 + t332 * t73 + t333 * t74 + t334 * t75 + t335 * t76 - t17 * t318 - t18 * t319 - t19 * t320) * qd[1] * qd[3] + (t14 * t345 + t14 * t359 + t15 * t346 + t15 * t360 + t16 * t347 + t16 * t361 + t353 * t71 + t354 * t72 + t355 * t73 + t356 * t74 + t357 * t75 + t358 * t76 - t17 * t339 - t18 * t340 - t19 * t341) * qd[1] * qd[4] + (t14 * t400 + t14 * t412 + t15 * t401 + t15 * t413 + t16 * t402 + t16 * t414 + t406 * t71 + t407 * t72 + t408 * t73 + t409 * t74 + t410 * t75 + t411 * t76 - t17 * t394 - t18 * t395 - t19 * t396) * qd[3] * qd[4] + (t159 * t75 + t162 * t71 - t160 * t74 - t161 * t72) * qd[0] * qd[5] + (t190 * t75 + t193 * t71 + t362 * t73 + t363 * t76 - t191 * t74 - t192 * t72) * qd[1] * qd[5] + (t216 * t75 + t219 * t71 + t415 * t73 + t416 * t76 - t217 * t74 - t218 * t72) * qd[3] * qd[5] + (t232 * t75 + t235 * t71 + t427 * t73 + t428 * t76 - t233 * t74 - t234 * t72) * qd[4] * qd[5]) + 2.1111167721 * t16 + qdd[0] * t501 + qdd[1] * t502 + qdd[2] * t503 + qdd[3] * t504 + qdd[5] * t508;
   tau[5] = (t242 + t243 + t478 + t479 + t480) * qd[5] * qd[5] + (t242 + t243 + t478) * qd[0] * qd[0] + 0.05 * qd[5] + 2.0 * ((t165 + t166 + t167 + t168) * qd[0] * qd[5] + (t196 + t197 + t198 + t199 + t25 * t362 - t22 * t363) * qd[1] * qd[5] + (t364 + t365 + t366 + t367) * qd[0] * qd[1] + (t417 + t418 + t419 + t420) * qd[0] * qd[3] + (t429 + t430 + t431 + t432) * qd[0] * qd[4] - (t20 * t333 + t21 * t334 + t22 * t335 - t23 * t330 - t24 * t331 - t25 * t332) * qd[1] * qd[3] - (t20 * t356 + t21 * t357 + t22 * t358 - t23 * t353 - t24 * t354 - t25 * t355) * qd[1] * qd[4] - (t20 * t409 + t21 * t410 + t22 * t411 - t23 * t406 - t24 * t407 - t25 * t408) * qd[3] * qd[4] - (t22 * t416 - t222 - t223 - t224 - t225 - t25 * t415) * qd[3] * qd[5] - (t22 * t428 - t238 - t239 - t240 - t241 - t25 * t427) * qd[4] * qd[5]) + qdd[0] * t505 + qdd[1] * t506 + qdd[3] * t507 + qdd[4] * t508 - (t20 * t289 + t21 * t290 - t23 * t286 - t24 * t287 - t479 - t480) * qd[1] * qd[1] - (t20 * t388 + t21 * t389 + t22 * t390 - t23 * t385 - t24 * t386 - t25 * t387) * qd[3] * qd[3] - (t20 * t424 + t21 * t425 + t22 * t426 - t23 * t421 - t24 * t422 - t25 * t423) * qd[4] * qd[4] - (t22 * t288 + t25 * t291 - t481 - t482 - t483 - t484) * qdd[5];
 }
 
 // tau = inverse dynamics by lagrange_euler (friction and rotor inertia included)
-// ops: 2055 mul, 1520 add, 0 div, 5 sin, 5 cos
+// ops: 2054 mul, 1520 add, 0 div, 5 sin, 5 cos
 extern "C" void stanford_lagrange_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)q;
   (void)qd;
@@ -1174,15 +1065,15 @@ extern "C" void stanford_lagrange_euler_tau_f(const float q[6], const float qd[6
   const float t507 = t21 * t218 + t217 * t23 - t20 * t219 - t216 * t24 - t22 * t415 - t25 * t416;
   const float t508 = t21 * t234 + t23 * t233 - t20 * t235 - t22 * t427 - t232 * t24 - t25 * t428;
   tau[0] = (2.0f * (c1 * t107 - s1 * t106) + c1 * t121 + s1 * t122 + t11 * t138 + t11 * t149 + t119 * t3 + t120 + t124 * t3 + t129 * t4 + t139 + t140 + t141 + t155 * t17 + t156 + t157 + t158 + t169 + t170 + t171 + t5 * t78 + t6 * t80 - c1 * t111 - s1 * t113 - t116 * t4 - t12 * t135 - t12 * t146 - t123 * t4 - t132 * t3 - t152 * t18) * qd[0] * qd[0] + (t11 * t136 + t11 * t377 + t127 * t4 + t139 + t14 * t374 + t140 + t141 + t17 * t380 + t17 * t392 + t20 * t386 + t23 * t389 + t383 * t5 - t12 * t133 - t12 * t376 - t130 * t3 - t15 * t373 - t18 * t379 - t18 * t391 - t21 * t385 - t24 * t388 - t382 * t6) * qd[3] * qd[3] + (t11 * t147 + t153 * t17 + t156 + t157 + t158 + t170 + t171 + t20 * t422 + t23 * t425 - t12 * t144 - t150 * t18 - t21 * t421 - t24 * t424) * qd[4] * qd[4] + (t11 * t262 + t11 * t274 + t117 * t3 + t120 + t14 * t271 + t17 * t279 + t17 * t293 + t20 * t287 + t23 * t290 + t249 * t3 + t251 * t5 + t256 * t8 + t258 * t4 + t266 * t5 + t284 * t5 - t114 * t4 - t12 * t261 - t12 * t273 - t15 * t270 - t18 * t278 - t18 * t292 - t21 * t286 - t24 * t289 - t248 * t4 - t250 * t6 - t255 * t9 - t259 * t3 - t265 * t6 - t283 * t6) * qd[1] * qd[1] + 0.5f * qd[0] + 2.0f * ((t1 * t173 + t11 * t183 + t11 * t187 + t14 * t185 + t17 * t189 + t17 * t195 + t175 * t3 + t177 * t3 + t179 * t8 + t180 * t4 + t196 + t197 + t198 + t199 + t5 * t86 + t5 * t91 + t5 * t94 + t6 * t88 + t6 * t92 + t6 * t95 - t12 * t182 - t12 * t186 - t15 * t184 - t172 * t2 - t174 * t4 - t176 * t4 - t178 * t9 - t18 * t188 - t18 * t194 - t181 * t3) * qd[0] * qd[1] + (t100 * t5 + t101 * t6 + t102 * t5 + t103 * t6 + t11 * t209 + t11 * t213 + t14 * t211 + t17 * t215 + t17 * t221 + t205 * t8 + t206 * t4 + t222 + t223 + t224 + t225 - t12 * t208 - t12 * t212 - t15 * t210 - t18 * t214 - t18 * t220 - t204 * t9 - t207 * t3) * qd[0] * qd[3] + (t104 * t5 + t105 * t6 + t11 * t229 + t14 * t227 + t17 * t231 + t17 * t237 + t238 + t239 + t240 + t241 - t12 * t228 - t15 * t226 - t18 * t230 - t18 * t236) * qd[0] * qd[4] + (t11 * t201 + t17 * t203 + t3 * t79 + t5 * t97 + t6 * t98 - t12 * t200 - t18 * t202 - t4 * t77) * qd[0] * qd[2] + (t11 * t299 + t17 * t302 + t296 * t5 + t3 * t87 - t12 * t298 - t18 * t301 - t295 * t6 - t4 * t85) * qd[1] * qd[2] + (t11 * t310 + t11 * t322 + t14 * t319 + t17 * t325 + t17 * t337 + t20 * t331 + t23 * t334 + t305 * t8 + t307 * t4 + t313 * t5 + t328 * t5 - t12 * t309 - t12 * t321 - t15 * t318 - t18 * t324 - t18 * t336 - t21 * t330 - t24 * t333 - t3 * t308 - t304 * t9 - t312 * t6 - t327 * t6) * qd[1] * qd[3] + (t11 * t343 + t14 * t340 + t17 * t346 + t17 * t360 + t20 * t354 + t23 * t357 + t349 * t5 - t12 * t342 - t15 * t339 - t18 * t345 - t18 * t359 - t21 * t353 - t24 * t356 - t348 * t6) * qd[1] * qd[4] + (t11 * t398 + t14 * t395 + t17 * t401 + t17 * t413 + t20 * t407 + t23 * t410 + t404 * t5 - t12 * t397 - t15 * t394 - t18 * t400 - t18 * t412 - t21 * t406 - t24 * t409 - t403 * t6) * qd[3] * qd[4] + (t242 + t243 + t244 + t245) * qd[0] * qd[5] + (t364 + t365 + t366 + t367) * qd[1] * qd[5] + (t417 + t418 + t419 + t420) * qd[3] * qd[5] + (t429 + t430 + t431 + t432) * qd[4] * qd[5]) + qd[5] * qd[5] * t169 + qdd[1] * t485 + qdd[2] * t492 + qdd[3] * t495 + qdd[4] * t501 + qdd[5] * t505 - (2.0f * (c1 * t106 + s1 * t107) + c1 * t113 + s1 * t121 + t1 * t108 + t109 * t2 + t11 * t135 + t11 * t146 + t116 * t3 + t119 * t4 + t12 * t138 + t12 * t149 + t123 * t3 + t124 * t4 + t125 * t8 + t126 * t9 + t14 * t142 + t143 * t15 + t152 * t17 + t155 * t18 + t163 * t17 + t164 * t18 + t6 * t78 + t6 * t81 + t6 * t83 - c1 * t122 - s1 * t111 - t129 * t3 - t132 * t4 - t481 - t482 - t483 - t484 - t5 * t80 - t5 * t82 - t5 * t84) * qdd[0];
-  tau[1] = (s2 * t260 + t133 * t49 + t136 * t50 + t373 * t51 + t374 * t52 + t376 * t49 + t377 * t50 + t379 * t53 + t380 * t54 + t382 * t45 + t383 * t46 + t385 * t61 + t386 * t62 + t388 * t63 + t389 * t64 + t391 * t53 + t392 * t54 + t434 + t435 + t436 + t445 + t446 - t1 * t127 - t130 * t2 - t26 * t384 - t263 * t28 - t28 * t378 - t29 * t375 - t31 * t381 - t31 * t393 - t33 * t387 - t35 * t390) * qd[3] * qd[3] + (t1 * t116 + t1 * t123 + t119 * t2 + t124 * t2 + t135 * t49 + t138 * t50 + t146 * t49 + t149 * t50 + t152 * t53 + t155 * t54 + t433 + t434 + t435 + t436 + t437 + t438 + t439 + t440 + t441 + t442 + t443 + t444 + t46 * t78 - t1 * t129 - t132 * t2 - t45 * t80) * qd[0] * qd[0] + (t144 * t49 + t147 * t50 + t150 * t53 + t153 * t54 + t421 * t61 + t422 * t62 + t424 * t63 + t425 * t64 + t437 + t438 + t439 + t443 + t444 + t447 + t448 + t451 - t275 * t28 - t280 * t31 - t33 * t423 - t35 * t426) * qd[4] * qd[4] + (t440 + t441 + t442 + t449 + t450) * qd[5] * qd[5] + 0.5f * qd[1] + 9.80665f * (t90 + t93 + t96) + qdd[0] * t485 + qdd[2] * t493 + qdd[3] * t496 + qdd[4] * t502 + qdd[5] * t506 - ((0.00015f * c2 - t260) * s2 + 2.839335f * s2 * t7 + t1 * t258 + t2 * t259 + t252 * t26 + t264 * t28 + t277 * t28 + t282 * t31 - 4.288703f * c2 * s2 - t1 * t114 - t1 * t248 - t117 * t2 - t2 * t249 - t250 * t45 - t251 * t46 - t255 * t47 - t256 * t48 - t261 * t49 - t262 * t50 - t265 * t45 - t266 * t46 - t270 * t51 - t271 * t52 - t273 * t49 - t274 * t50 - t278 * t53 - t279 * t54 - t283 * t45 - t284 * t46 - t286 * t61 - t287 * t62 - t289 * t63 - t290 * t64 - t292 * t53 - t293 * t54 - t433 - t445 - t446 - t447 - t448 - t449 - t450 - t451) * qd[1] * qd[1] - ((0.00015f * s2 - 0.00536544f * t28) * s2 + 2.839335f * s2 * t26 + t1 * t181 + t173 * t3 + t174 * t2 + t176 * t2 + t178 * t48 + t182 * t50 + t184 * t52 + t186 * t50 + t188 * t54 + t190 * t62 + t192 * t64 + t194 * t54 + t26 * t90 + t26 * t93 + t26 * t96 + t27 * t486 + t28 * t487 + t28 * t489 + t29 * t488 + t31 * t490 + t31 * t491 + t35 * t362 - 0.008f * c2 * c2 - 4.296703f * s2 * s2 - t1 * t175 - t1 * t177 - t172 * t4 - t179 * t47 - t180 * t2 - t183 * t49 - t185 * t51 - t187 * t49 - t189 * t53 - t191 * t61 - t193 * t63 - t195 * t53 - t33 * t363 - t45 * t86 - t45 * t91 - t45 * t94 - t46 * t88 - t46 * t92 - t46 * t95) * qdd[1] - (0.01073088f * s2 * t27 + 2.0f * (t1 * t307 + t2 * t308 + t26 * t314 + t26 * t329 + t27 * t306 + t28 * t311 + t28 * t323 + t29 * t320 + t31 * t326 + t31 * t338 + t33 * t332 + t335 * t35 - t304 * t47 - t305 * t48 - t309 * t49 - t310 * t50 - t312 * t45 - t313 * t46 - t318 * t51 - t319 * t52 - t321 * t49 - t322 * t50 - t324 * t53 - t325 * t54 - t327 * t45 - t328 * t46 - t330 * t61 - t331 * t62 - t333 * t63 - t334 * t64 - t336 * t53 - t337 * t54)) * qd[1] * qd[3] - 2.0f * ((s2 * t89 + t26 * t297 + t28 * t300 + t303 * t31 - t1 * t85 - t2 * t87 - t295 * t45 - t296 * t46 - t298 * t49 - t299 * t50 - t301 * t53 - t302 * t54) * qd[1] * qd[2] + (t1 * t206 + t101 * t45 + t103 * t45 + t2 * t207 - t100 * t46 - t102 * t46 - t204 * t47 - t205 * t48 - t208 * t49 - t209 * t50 - t210 * t51 - t211 * t52 - t212 * t49 - t213 * t50 - t214 * t53 - t215 * t54 - t216 * t61 - t217 * t62 - t218 * t63 - t219 * t64 - t220 * t53 - t221 * t54) * qd[0] * qd[3] + (t26 * t350 + t28 * t344 + t29 * t341 + t31 * t347 + t31 * t361 + t33 * t355 + t35 * t358 - t339 * t51 - t340 * t52 - t342 * t49 - t343 * t50 - t345 * t53 - t346 * t54 - t348 * t45 - t349 * t46 - t353 * t61 - t354 * t62 - t356 * t63 - t357 * t64 - t359 * t53 - t360 * t54) * qd[1] * qd[4] + (t26 * t405 + t28 * t399 + t29 * t396 + t31 * t402 + t31 * t414 + t33 * t408 + t35 * t411 - t394 * t51 - t395 * t52 - t397 * t49 - t398 * t50 - t400 * t53 - t401 * t54 - t403 * t45 - t404 * t46 - t406 * t61 - t407 * t62 - t409 * t63 - t410 * t64 - t412 * t53 - t413 * t54) * qd[3] * qd[4] - (t1 * t174 + t1 * t176 + t175 * t2 + t177 * t2 + t178 * t47 + t179 * t48 + t182 * t49 + t183 * t50 + t184 * t51 + t185 * t52 + t186 * t49 + t187 * t50 + t188 * t53 + t189 * t54 + t190 * t61 + t191 * t62 + t192 * t63 + t193 * t64 + t194 * t53 + t195 * t54 + t46 * t86 + t46 * t91 + t46 * t94 - t1 * t180 - t172 * t3 - t173 * t4 - t181 * t2 - t45 * t88 - t45 * t92 - t45 * t95) * qd[0] * qd[1] - (t1 * t77 + t2 * t79 + t200 * t49 + t201 * t50 + t202 * t53 + t203 * t54 + t46 * t97 - t45 * t98) * qd[0] * qd[2] - (t104 * t46 + t226 * t51 + t227 * t52 + t228 * t49 + t229 * t50 + t230 * t53 + t231 * t54 + t232 * t61 + t233 * t62 + t234 * t63 + t235 * t64 + t236 * t53 + t237 * t54 - t105 * t45) * qd[0] * qd[4] - (t159 * t64 + t162 * t61 - t160 * t63 - t161 * t62) * qd[0] * qd[5] - (t190 * t64 + t193 * t61 - t191 * t63 - t192 * t62 - t33 * t362 - t35 * t363) * qd[1] * qd[5] - (t216 * t64 + t219 * t61 - t217 * t63 - t218 * t62 - t33 * t415 - t35 * t416) * qd[3] * qd[5] - (t232 * t64 + t235 * t61 - t233 * t63 - t234 * t62 - t33 * t427 - t35 * t428) * qd[4] * qd[5]);
+  tau[1] = (s2 * t260 + t133 * t49 + t136 * t50 + t373 * t51 + t374 * t52 + t376 * t49 + t377 * t50 + t379 * t53 + t380 * t54 + t382 * t45 + t383 * t46 + t385 * t61 + t386 * t62 + t388 * t63 + t389 * t64 + t391 * t53 + t392 * t54 + t434 + t435 + t436 + t445 + t446 - t1 * t127 - t130 * t2 - t26 * t384 - t263 * t28 - t28 * t378 - t29 * t375 - t31 * t381 - t31 * t393 - t33 * t387 - t35 * t390) * qd[3] * qd[3] + (t1 * t116 + t1 * t123 + t119 * t2 + t124 * t2 + t135 * t49 + t138 * t50 + t146 * t49 + t149 * t50 + t152 * t53 + t155 * t54 + t433 + t434 + t435 + t436 + t437 + t438 + t439 + t440 + t441 + t442 + t443 + t444 + t46 * t78 - t1 * t129 - t132 * t2 - t45 * t80) * qd[0] * qd[0] + (t144 * t49 + t147 * t50 + t150 * t53 + t153 * t54 + t421 * t61 + t422 * t62 + t424 * t63 + t425 * t64 + t437 + t438 + t439 + t443 + t444 + t447 + t448 + t451 - t275 * t28 - t280 * t31 - t33 * t423 - t35 * t426) * qd[4] * qd[4] + (t440 + t441 + t442 + t449 + t450) * qd[5] * qd[5] + 0.5f * qd[1] + 9.80665f * (t90 + t93 + t96) + qdd[0] * t485 + qdd[2] * t493 + qdd[3] * t496 + qdd[4] * t502 + qdd[5] * t506 - ((0.00015f * c2 - t260) * s2 + 2.839335f * s2 * t7 + t1 * t258 + t2 * t259 + t252 * t26 + t264 * t28 + t277 * t28 + t282 * t31 - 4.288703f * c2 * s2 - t1 * t114 - t1 * t248 - t117 * t2 - t2 * t249 - t250 * t45 - t251 * t46 - t255 * t47 - t256 * t48 - t261 * t49 - t262 * t50 - t265 * t45 - t266 * t46 - t270 * t51 - t271 * t52 - t273 * t49 - t274 * t50 - t278 * t53 - t279 * t54 - t283 * t45 - t284 * t46 - t286 * t61 - t287 * t62 - t289 * t63 - t290 * t64 - t292 * t53 - t293 * t54 - t433 - t445 - t446 - t447 - t448 - t449 - t450 - t451) * qd[1] * qd[1] - (0.00536544f * (0.0279567f * s2 - t28) * s2 + 2.839335f * s2 * t26 + t1 * t181 + t173 * t3 + t174 * t2 + t176 * t2 + t178 * t48 + t182 * t50 + t184 * t52 + t186 * t50 + t188 * t54 + t190 * t62 + t192 * t64 + t194 * t54 + t26 * t90 + t26 * t93 + t26 * t96 + t27 * t486 + t28 * t487 + t28 * t489 + t29 * t488 + t31 * t490 + t31 * t491 + t35 * t362 - 0.008f * c2 * c2 - 4.296703f * s2 * s2 - t1 * t175 - t1 * t177 - t172 * t4 - t179 * t47 - t180 * t2 - t183 * t49 - t185 * t51 - t187 * t49 - t189 * t53 - t191 * t61 - t193 * t63 - t195 * t53 - t33 * t363 - t45 * t86 - t45 * t91 - t45 * t94 - t46 * t88 - t46 * t92 - t46 * t95) * qdd[1] - 2.0f * ((0.00536544f * s2 * t27 + t1 * t307 + t2 * t308 + t26 * t314 + t26 * t329 + t27 * t306 + t28 * t311 + t28 * t323 + t29 * t320 + t31 * t326 + t31 * t338 + t33 * t332 + t335 * t35 - t304 * t47 - t305 * t48 - t309 * t49 - t310 * t50 - t312 * t45 - t313 * t46 - t318 * t51 - t319 * t52 - t321 * t49 - t322 * t50 - t324 * t53 - t325 * t54 - t327 * t45 - t328 * t46 - t330 * t61 - t331 * t62 - t333 * t63 - t334 * t64 - t336 * t53 - t337 * t54) * qd[1] * qd[3] + (s2 * t89 + t26 * t297 + t28 * t300 + t303 * t31 - t1 * t85 - t2 * t87 - t295 * t45 - t296 * t46 - t298 * t49 - t299 * t50 - t301 * t53 - t302 * t54) * qd[1] * qd[2] + (t1 * t206 + t101 * t45 + t103 * t45 + t2 * t207 - t100 * t46 - t102 * t46 - t204 * t47 - t205 * t48 - t208 * t49 - t209 * t50 - t210 * t51 - t211 * t52 - t212 * t49 - t213 * t50 - t214 * t53 - t215 * t54 - t216 * t61 - t217 * t62 - t218 * t63 - t219 * t64 - t220 * t53 - t221 * t54) * qd[0] * qd[3] + (t26 * t350 + t28 * t344 + t29 * t341 + t31 * t347 + t31 * t361 + t33 * t355 + t35 * t358 - t339 * t51 - t340 * t52 - t342 * t49 - t343 * t50 - t345 * t53 - t346 * t54 - t348 * t45 - t349 * t46 - t353 * t61 - t354 * t62 - t356 * t63 - t357 * t64 - t359 * t53 - t360 * t54) * qd[1] * qd[4] + (t26 * t405 + t28 * t399 + t29 * t396 + t31 * t402 + t31 * t414 + t33 * t408 + t35 * t411 - t394 * t51 - t395 * t52 - t397 * t49 - t398 * t50 - t400 * t53 - t401 * t54 - t403 * t45 - t404 * t46 - t406 * t61 - t407 * t62 - t409 * t63 - t410 * t64 - t412 * t53 - t413 * t54) * qd[3] * qd[4] - (t1 * t174 + t1 * t176 + t175 * t2 + t177 * t2 + t178 * t47 + t179 * t48 + t182 * t49 + t183 * t50 + t184 * t51 + t185 * t52 + t186 * t49 + t187 * t50 + t188 * t53 + t189 * t54 + t190 * t61 + t191 * t62 + t192 * t63 + t193 * t64 + t194 * t53 + t195 * t54 + t46 * t86 + t46 * t91 + t46 * t94 - t1 * t180 - t172 * t3 - t173 * t4 - t181 * t2 - t45 * t88 - t45 * t92 - t45 * t95) * qd[0] * qd[1] - (t1 * t77 + t2 * t79 + t200 * t49 + t201 * t50 + t202 * t53 + t203 * t54 + t46 * t97 - t45 * t98) * qd[0] * qd[2] - (t104 * t46 + t226 * t51 + t227 * t52 + t228 * t49 + t229 * t50 + t230 * t53 + t231 * t54 + t232 * t61 + t233 * t62 + t234 * t63 + t235 * t64 + t236 * t53 + t237 * t54 - t105 * t45) * qd[0] * qd[4] - (t159 * t64 + t162 * t61 - t160 * t63 - t161 * t62) * qd[0] * qd[5] - (t190 * t64 + t193 * t61 - t191 * t63 - t192 * t62 - t33 * t362 - t35 * t363) * qd[1] * qd[5] - (t216 * t64 + t219 * t61 - t217 * t63 - t218 * t62 - t33 * t415 - t35 * t416) * qd[3] * qd[5] - (t232 * t64 + t235 * t61 - t233 * t63 - t234 * t62 - t33 * t427 - t35 * t428) * qd[4] * qd[5]);
   tau[2] = (c2 * t252 + t250 * t3 + t251 * t4 + t265 * t3 + t266 * t4 + t283 * t3 + t284 * t4 + t454 + t455) * qd[1] * qd[1] + (c2 * t384 + t3 * t382 + t383 * t4 + t452 + t454) * qd[3] * qd[3] + (c2 * t99 + t3 * t97 + t4 * t98) * qdd[2] + (t453 + t455) * qd[4] * qd[4] + 2.0f * ((c2 * t297 + t295 * t3 + t296 * t4) * qd[1] * qd[2] + (c2 * t314 + c2 * t329 + t3 * t312 + t3 * t327 + t313 * t4 + t328 * t4) * qd[1] * qd[3] + (c2 * t350 + t3 * t348 + t349 * t4) * qd[1] * qd[4] + (c2 * t405 + t3 * t403 + t4 * t404) * qd[3] * qd[4] + (t100 * t4 + t102 * t4 - t101 * t3 - t103 * t3) * qd[0] * qd[3] + (t104 * t4 - t105 * t3) * qd[0] * qd[4] + qd[2] - (t3 * t88 + t3 * t92 + t3 * t95 - t4 * t86 - t4 * t91 - t4 * t94) * qd[0] * qd[1] - (t3 * t98 - t4 * t97) * qd[0] * qd[2]) + 9.80665f * t99 + qdd[0] * t492 + qdd[1] * t493 + qdd[3] * t497 + qdd[4] * t503 - (t3 * t80 - t4 * t78 - t452 - t453) * qd[0] * qd[0];
-  tau[3] = (t458 + t459 + t460 + t465 + t466) * qd[5] * qd[5] + 0.1f * qd[3] + 0.2222383f * t10 + 2.111117f * t60 + qdd[0] * t495 + qdd[1] * t496 + qdd[2] * t497 + qdd[4] * t504 + qdd[5] * t507 - ((0.000106974f * t60 + 1e-04f * t10) * t10 + t12 * t204 + t209 * t8 + t210 * t56 + t213 * t8 + t214 * t59 + t216 * t66 + t218 * t69 + t220 * t59 + t416 * t67 - 0.00015f * t13 * t13 - 0.009017522f * t10 * t10 - t11 * t205 - t208 * t9 - t211 * t55 - t212 * t9 - t215 * t58 - t217 * t65 - t219 * t68 - t221 * t58 - t415 * t70 - t498 * t57 - t499 * t60 - t500 * t60) * qdd[3] - (t10 * t263 + t10 * t378 + t133 * t8 + t136 * t9 + t376 * t8 + t377 * t9 - t373 * t55 - t374 * t56 - t375 * t57 - t379 * t58 - t380 * t59 - t381 * t60 - t385 * t65 - t386 * t66 - t387 * t67 - t388 * t68 - t389 * t69 - t390 * t70 - t391 * t58 - t392 * t59 - t393 * t60 - t456 - t463) * qd[3] * qd[3] - (t10 * t264 + t10 * t277 + t261 * t8 + t262 * t9 + t273 * t8 + t274 * t9 - t11 * t255 - t12 * t256 - t270 * t55 - t271 * t56 - t278 * t58 - t279 * t59 - t282 * t60 - t286 * t65 - t287 * t66 - t289 * t68 - t290 * t69 - t292 * t58 - t293 * t59 - t463 - t464 - t465 - t466 - t467) * qd[1] * qd[1] - (t10 * t275 + t144 * t8 + t147 * t9 - t150 * t58 - t153 * t59 - t280 * t60 - t421 * t65 - t422 * t66 - t423 * t67 - t424 * t68 - t425 * t69 - t426 * t70 - t457 - t461 - t462 - t464 - t467) * qd[4] * qd[4] - (t135 * t8 + t138 * t9 + t146 * t8 + t149 * t9 - t152 * t58 - t155 * t59 - t456 - t457 - t458 - t459 - t460 - t461 - t462) * qd[0] * qd[0] - 2.0f * ((t10 * t300 + t298 * t8 + t299 * t9 - t301 * t58 - t302 * t59 - t303 * t60) * qd[1] * qd[2] + (t10 * t311 + t10 * t323 + t309 * t8 + t310 * t9 + t321 * t8 + t322 * t9 - t11 * t304 - t12 * t305 - t13 * t306 - t318 * t55 - t319 * t56 - t320 * t57 - t324 * t58 - t325 * t59 - t326 * t60 - t330 * t65 - t331 * t66 - t332 * t67 - t333 * t68 - t334 * t69 - t335 * t70 - t336 * t58 - t337 * t59 - t338 * t60) * qd[1] * qd[3] + (t10 * t344 + t342 * t8 + t343 * t9 - t339 * t55 - t340 * t56 - t341 * t57 - t345 * t58 - t346 * t59 - t347 * t60 - t353 * t65 - t354 * t66 - t355 * t67 - t356 * t68 - t357 * t69 - t358 * t70 - t359 * t58 - t360 * t59 - t361 * t60) * qd[1] * qd[4] + (t10 * t399 + t397 * t8 + t398 * t9 - t394 * t55 - t395 * t56 - t396 * t57 - t400 * t58 - t401 * t59 - t402 * t60 - t406 * t65 - t407 * t66 - t408 * t67 - t409 * t68 - t410 * t69 - t411 * t70 - t412 * t58 - t413 * t59 - t414 * t60) * qd[3] * qd[4] + (t200 * t8 + t201 * t9 - t202 * t58 - t203 * t59) * qd[0] * qd[2] - (t11 * t178 + t12 * t179 + t184 * t55 + t185 * t56 + t188 * t58 + t189 * t59 + t190 * t65 + t191 * t66 + t192 * t68 + t193 * t69 + t194 * t58 + t195 * t59 - t182 * t8 - t183 * t9 - t186 * t8 - t187 * t9) * qd[0] * qd[1] - (t11 * t204 + t12 * t205 + t210 * t55 + t211 * t56 + t214 * t58 + t215 * t59 + t216 * t65 + t217 * t66 + t218 * t68 + t219 * t69 + t220 * t58 + t221 * t59 - t208 * t8 - t209 * t9 - t212 * t8 - t213 * t9) * qd[0] * qd[3] - (t159 * t69 + t162 * t65 - t160 * t68 - t161 * t66) * qd[0] * qd[5] - (t190 * t69 + t193 * t65 + t362 * t67 + t363 * t70 - t191 * t68 - t192 * t66) * qd[1] * qd[5] - (t216 * t69 + t219 * t65 + t415 * t67 + t416 * t70 - t217 * t68 - t218 * t66) * qd[3] * qd[5] - (t226 * t55 + t227 * t56 + t230 * t58 + t231 * t59 + t232 * t65 + t233 * t66 + t234 * t68 + t235 * t69 + t236 * t58 + t237 * t59 - t228 * t8 - t229 * t9) * qd[0] * qd[4] - (t232 * t69 + t235 * t65 + t427 * t67 + t428 * t70 - t233 * t68 - t234 * t66) * qd[4] * qd[5]);
+  tau[3] = (t458 + t459 + t460 + t465 + t466) * qd[5] * qd[5] + 0.1f * qd[3] + 0.2222383f * t10 + 2.111117f * t60 + qdd[0] * t495 + qdd[1] * t496 + qdd[2] * t497 + qdd[4] * t504 + qdd[5] * t507 - (0.000106974f * (0.9348066f * t10 + t60) * t10 + t12 * t204 + t209 * t8 + t210 * t56 + t213 * t8 + t214 * t59 + t216 * t66 + t218 * t69 + t220 * t59 + t416 * t67 - 0.00015f * t13 * t13 - 0.009017522f * t10 * t10 - t11 * t205 - t208 * t9 - t211 * t55 - t212 * t9 - t215 * t58 - t217 * t65 - t219 * t68 - t221 * t58 - t415 * t70 - t498 * t57 - t499 * t60 - t500 * t60) * qdd[3] - (t10 * t263 + t10 * t378 + t133 * t8 + t136 * t9 + t376 * t8 + t377 * t9 - t373 * t55 - t374 * t56 - t375 * t57 - t379 * t58 - t380 * t59 - t381 * t60 - t385 * t65 - t386 * t66 - t387 * t67 - t388 * t68 - t389 * t69 - t390 * t70 - t391 * t58 - t392 * t59 - t393 * t60 - t456 - t463) * qd[3] * qd[3] - (t10 * t264 + t10 * t277 + t261 * t8 + t262 * t9 + t273 * t8 + t274 * t9 - t11 * t255 - t12 * t256 - t270 * t55 - t271 * t56 - t278 * t58 - t279 * t59 - t282 * t60 - t286 * t65 - t287 * t66 - t289 * t68 - t290 * t69 - t292 * t58 - t293 * t59 - t463 - t464 - t465 - t466 - t467) * qd[1] * qd[1] - (t10 * t275 + t144 * t8 + t147 * t9 - t150 * t58 - t153 * t59 - t280 * t60 - t421 * t65 - t422 * t66 - t423 * t67 - t424 * t68 - t425 * t69 - t426 * t70 - t457 - t461 - t462 - t464 - t467) * qd[4] * qd[4] - (t135 * t8 + t138 * t9 + t146 * t8 + t149 * t9 - t152 * t58 - t155 * t59 - t456 - t457 - t458 - t459 - t460 - t461 - t462) * qd[0] * qd[0] - 2.0f * ((t10 * t300 + t298 * t8 + t299 * t9 - t301 * t58 - t302 * t59 - t303 * t60) * qd[1] * qd[2] + (t10 * t311 + t10 * t323 + t309 * t8 + t310 * t9 + t321 * t8 + t322 * t9 - t11 * t304 - t12 * t305 - t13 * t306 - t318 * t55 - t319 * t56 - t320 * t57 - t324 * t58 - t325 * t59 - t326 * t60 - t330 * t65 - t331 * t66 - t332 * t67 - t333 * t68 - t334 * t69 - t335 * t70 - t336 * t58 - t337 * t59 - t338 * t60) * qd[1] * qd[3] + (t10 * t344 + t342 * t8 + t343 * t9 - t339 * t55 - t340 * t56 - t341 * t57 - t345 * t58 - t346 * t59 - t347 * t60 - t353 * t65 - t354 * t66 - t355 * t67 - t356 * t68 - t357 * t69 - t358 * t70 - t359 * t58 - t360 * t59 - t361 * t60) * qd[1] * qd[4] + (t10 * t399 + t397 * t8 + t398 * t9 - t394 * t55 - t395 * t56 - t396 * t57 - t400 * t58 - t401 * t59 - t402 * t60 - t406 * t65 - t407 * t66 - t408 * t67 - t409 * t68 - t410 * t69 - t411 * t70 - t412 * t58 - t413 * t59 - t414 * t60) * qd[3] * qd[4] + (t200 * t8 + t201 * t9 - t202 * t58 - t203 * t59) * qd[0] * qd[2] - (t11 * t178 + t12 * t179 + t184 * t55 + t185 * t56 + t188 * t58 + t189 * t59 + t190 * t65 + t191 * t66 + t192 * t68 + t193 * t69 + t194 * t58 + t195 * t59 - t182 * t8 - t183 * t9 - t186 * t8 - t187 * t9) * qd[0] * qd[1] - (t11 * t204 + t12 * t205 + t210 * t55 + t211 * t56 + t214 * t58 + t215 * t59 + t216 * t65 + t217 * t66 + t218 * t68 + t219 * t69 + t220 * t58 + t221 * t59 - t208 * t8 - t209 * t9 - t212 * t8 - t213 * t9) * qd[0] * qd[3] - (t159 * t69 + t162 * t65 - t160 * t68 - t161 * t66) * qd[0] * qd[5] - (t190 * t69 + t193 * t65 + t362 * t67 + t363 * t70 - t191 * t68 - t192 * t66) * qd[1] * qd[5] - (t216 * t69 + t219 * t65 + t415 * t67 + t416 * t70 - t217 * t68 - t218 * t66) * qd[3] * qd[5] - (t226 * t55 + t227 * t56 + t230 * t58 + t231 * t59 + t232 * t65 + t233 * t66 + t234 * t68 + t235 * t69 + t236 * t58 + t237 * t59 - t228 * t8 - t229 * t9) * qd[0] * qd[4] - (t232 * t69 + t235 * t65 + t427 * t67 + t428 * t70 - t233 * t68 - t234 * t66) * qd[4] * qd[5]);
   tau[4] = (0.10243554f * t16 * t16 + 1e-04f * t19 * t19 + t14 * t231 + t14 * t237 + t18 * t226 + t233 * t71 + t235 * t74 + t427 * t76 - t15 * t230 - t15 * t236 - t17 * t227 - t232 * t72 - t234 * t75 - t428 * t73) * qdd[4] + (t14 * t150 + t15 * t153 + t16 * t280 + t421 * t71 + t422 * t72 + t423 * t73 + t424 * t74 + t425 * t75 + t426 * t76 + t468 + t472 + t473 + t474 + t477) * qd[4] * qd[4] + (t14 * t152 + t15 * t155 + t468 + t469 + t470 + t471 + t472 + t473) * qd[0] * qd[0] + (t14 * t278 + t14 * t292 + t15 * t279 + t15 * t293 + t16 * t282 + t286 * t71 + t287 * t72 + t289 * t74 + t290 * t75 + t474 + t475 + t476 + t477 - t17 * t270 - t18 * t271) * qd[1] * qd[1] + (t14 * t379 + t14 * t391 + t15 * t380 + t15 * t392 + t16 * t381 + t16 * t393 + t385 * t71 + t386 * t72 + t387 * t73 + t388 * t74 + t389 * t75 + t390 * t76 - t17 * t373 - t18 * t374 - t19 * t375) * qd[3] * qd[3] + (t469 + t470 + t471 + t475 + t476) * qd[5] * qd[5] + 0.1f * qd[4] + 2.0f * ((t14 * t188 + t14 * t194 + t15 * t189 + t15 * t195 + t190 * t71 + t191 * t72 + t192 * t74 + t193 * t75 - t17 * t184 - t18 * t185) * qd[0] * qd[1] + (t14 * t202 + t15 * t203) * qd[0] * qd[2] + (t14 * t214 + t14 * t220 + t15 * t215 + t15 * t221 + t216 * t71 + t217 * t72 + t218 * t74 + t219 * t75 - t17 * t210 - t18 * t211) * qd[0] * qd[3] + (t14 * t230 + t14 * t236 + t15 * t231 + t15 * t237 + t232 * t71 + t233 * t72 + t234 * t74 + t235 * t75 - t17 * t226 - t18 * t227) * qd[0] * qd[4] + (t14 * t301 + t15 * t302 + t16 * t303) * qd[1] * qd[2] + (t14 * t324 + t14 * t336 + t15 * t325 + t15 * t337 + t16 * t326 + t16 * t338 + t330 * t71 + t331 * t72 + t332 * t73 + t333 * t74 + t334 * t75 + t335 * t76 - t17 * t318 - t18 * t319 - t19 * t320) * qd[1] * qd[3] + (t14 * t345 + t14 * t359 + t15 * t346 + t15 * t360 + t16 * t347 + t16 * t361 + t353 * t71 + t354 * t72 + t355 * t73 + t356 * t74 + t357 * t75 + t358 * t76 - t17 * t339 - t18 * t340 - t19 * t341) * qd[1] * qd[4] + (t14 * t400 + t14 * t412 + t15 * t401 + t15 * t413 + t16 * t402 + t16 * t414 + t406 * t71 + t407 * t72 + t408 * t73 + t409 * t74 + t410 * t75 + t411 * t76 - t17 * t394 - t18 * t395 - t19 * t396) * qd[3] * qd[4] + (t159 * t75 + t162 * t71 - t160 * t74 - t161 * t72) * qd[0] * qd[5] + (t190 * t75 + t193 * t71 + t362 * t73 + t363 * t76 - t191 * t74 - t192 * t72) * qd[1] * qd[5] + (t216 * t75 + t219 * t71 + t415 * t73 + t416 * t76 - t217 * t74 - t218 * t72) * qd[3] * qd[5] + (t232 * t75 + t235 * t71 + t427 * t73 + t428 * t76 - t233 * t74 - t234 * t72) * qd[4] * qd[5]) + 2.111117f * t16 + qdd[0] * t501 + qdd[1] * t502 + qdd[2] * t503 + qdd[3] * t504 + qdd[5] * t508;
   tau[5] = (t242 + t243 + t478 + t479 + t480) * qd[5] * qd[5] + (t242 + t243 + t478) * qd[0] * qd[0] + 0.05f * qd[5] + 2.0f * ((t165 + t166 + t167 + t168) * qd[0] * qd[5] + (t196 + t197 + t198 + t199 + t25 * t362 - t22 * t363) * qd[1] * qd[5] + (t364 + t365 + t366 + t367) * qd[0] * qd[1] + (t417 + t418 + t419 + t420) * qd[0] * qd[3] + (t429 + t430 + t431 + t432) * qd[0] * qd[4] - (t20 * t333 + t21 * t334 + t22 * t335 - t23 * t330 - t24 * t331 - t25 * t332) * qd[1] * qd[3] - (t20 * t356 + t21 * t357 + t22 * t358 - t23 * t353 - t24 * t354 - t25 * t355) * qd[1] * qd[4] - (t20 * t409 + t21 * t410 + t22 * t411 - t23 * t406 - t24 * t407 - t25 * t408) * qd[3] * qd[4] - (t22 * t416 - t222 - t223 - t224 - t225 - t25 * t415) * qd[3] * qd[5] - (t22 * t428 - t238 - t239 - t240 - t241 - t25 * t427) * qd[4] * qd[5]) + qdd[0] * t505 + qdd[1] * t506 + qdd[3] * t507 + qdd[4] * t508 - (t20 * t289 + t21 * t290 - t23 * t286 - t24 * t287 - t479 - t480) * qd[1] * qd[1] - (t20 * t388 + t21 * t389 + t22 * t390 - t23 * t385 - t24 * t386 - t25 * t387) * qd[3] * qd[3] - (t20 * t424 + t21 * t425 + t22 * t426 - t23 * t421 - t24 * t422 - t25 * t423) * qd[4] * qd[4] - (t22 * t288 + t25 * t291 - t481 - t482 - t483 - t484) * qdd[5];
 }
 
 // tau = inverse dynamics by lagrange_euler (friction and rotor inertia included)
-// ops: 2055 mul, 1520 add, 0 div, 0 sin, 0 cos
+// ops: 2054 mul, 1520 add, 0 div, 0 sin, 0 cos
 extern "C" void stanford_lagrange_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)s;
   (void)c;
@@ -1707,15 +1598,15 @@ extern "C" void stanford_lagrange_euler_tau_sc(const double s[6], const double c
   const double t507 = t21 * t218 + t217 * t23 - t20 * t219 - t216 * t24 - t22 * t415 - t25 * t416;
   const double t508 = t21 * t234 + t23 * t233 - t20 * t235 - t22 * t427 - t232 * t24 - t25 * t428;
   tau[0] = (2.0 * (c1 * t107 - s1 * t106) + c1 * t121 + s1 * t122 + t11 * t138 + t11 * t149 + t119 * t3 + t120 + t124 * t3 + t129 * t4 + t139 + t140 + t141 + t155 * t17 + t156 + t157 + t158 + t169 + t170 + t171 + t5 * t78 + t6 * t80 - c1 * t111 - s1 * t113 - t116 * t4 - t12 * t135 - t12 * t146 - t123 * t4 - t132 * t3 - t152 * t18) * qd[0] * qd[0] + (t11 * t136 + t11 * t377 + t127 * t4 + t139 + t14 * t374 + t140 + t141 + t17 * t380 + t17 * t392 + t20 * t386 + t23 * t389 + t383 * t5 - t12 * t133 - t12 * t376 - t130 * t3 - t15 * t373 - t18 * t379 - t18 * t391 - t21 * t385 - t24 * t388 - t382 * t6) * qd[3] * qd[3] + (t11 * t147 + t153 * t17 + t156 + t157 + t158 + t170 + t171 + t20 * t422 + t23 * t425 - t12 * t144 - t150 * t18 - t21 * t421 - t24 * t424) * qd[4] * qd[4] + (t11 * t262 + t11 * t274 + t117 * t3 + t120 + t14 * t271 + t17 * t279 + t17 * t293 + t20 * t287 + t23 * t290 + t249 * t3 + t251 * t5 + t256 * t8 + t258 * t4 + t266 * t5 + t284 * t5 - t114 * t4 - t12 * t261 - t12 * t273 - t15 * t270 - t18 * t278 - t18 * t292 - t21 * t286 - t24 * t289 - t248 * t4 - t250 * t6 - t255 * t9 - t259 * t3 - t265 * t6 - t283 * t6) * qd[1] * qd[1] + 0.5 * qd[0] + 2.0 * ((t1 * t173 + t11 * t183 + t11 * t187 + t14 * t185 + t17 * t189 + t17 * t195 + t175 * t3 + t177 * t3 + t179 * t8 + t180 * t4 + t196 + t197 + t198 + t199 + t5 * t86 + t5 * t91 + t5 * t94 + t6 * t88 + t6 * t92 + t6 * t95 - t12 * t182 - t12 * t186 - t15 * t184 - t172 * t2 - t174 * t4 - t176 * t4 - t178 * t9 - t18 * t188 - t18 * t194 - t181 * t3) * qd[0] * qd[1] + (t100 * t5 + t101 * t6 + t102 * t5 + t103 * t6 + t11 * t209 + t11 * t213 + t14 * t211 + t17 * t215 + t17 * t221 + t205 * t8 + t206 * t4 + t222 + t223 + t224 + t225 - t12 * t208 - t12 * t212 - t15 * t210 - t18 * t214 - t18 * t220 - t204 * t9 - t207 * t3) * qd[0] * qd[3] + (t104 * t5 + t105 * t6 + t11 * t229 + t14 * t227 + t17 * t231 + t17 * t237 + t238 + t239 + t240 + t241 - t12 * t228 - t15 * t226 - t18 * t230 - t18 * t236) * qd[0] * qd[4] + (t11 * t201 + t17 * t203 + t3 * t79 + t5 * t97 + t6 * t98 - t12 * t200 - t18 * t202 - t4 * t77) * qd[0] * qd[2] + (t11 * t299 + t17 * t302 + t296 * t5 + t3 * t87 - t12 * t298 - t18 * t301 - t295 * t6 - t4 * t85) * qd[1] * qd[2] + (t11 * t310 + t11 * t322 + t14 * t319 + t17 * t325 + t17 * t337 + t20 * t331 + t23 * t334 + t305 * t8 + t307 * t4 + t313 * t5 + t328 * t5 - t12 * t309 - t12 * t321 - t15 * t318 - t18 * t324 - t18 * t336 - t21 * t330 - t24 * t333 - t3 * t308 - t304 * t9 - t312 * t6 - t327 * t6) * qd[1] * qd[3] + (t11 * t343 + t14 * t340 + t17 * t346 + t17 * t360 + t20 * t354 + t23 * t357 + t349 * t5 - t12 * t342 - t15 * t339 - t18 * t345 - t18 * t359 - t21 * t353 - t24 * t356 - t348 * t6) * qd[1] * qd[4] + (t11 * t398 + t14 * t395 + t17 * t401 + t17 * t413 + t20 * t407 + t23 * t410 + t404 * t5 - t12 * t397 - t15 * t394 - t18 * t400 - t18 * t412 - t21 * t406 - t24 * t409 - t403 * t6) * qd[3] * qd[4] + (t242 + t243 + t244 + t245) * qd[0] * qd[5] + (t364 + t365 + t366 + t367) * qd[1] * qd[5] + (t417 + t418 + t419 + t420) * qd[3] * qd[5] + (t429 + t430 + t431 + t432) * qd[4] * qd[5]) + qd[5] * qd[5] * t169 + qdd[1] * t485 + qdd[2] * t492 + qdd[3] * t495 + qdd[4] * t501 + qdd[5] * t505 - (2.0 * (c1 * t106 + s1 * t107) + c1 * t113 + s1 * t121 + t1 * t108 + t109 * t2 + t11 * t135 + t11 * t146 + t116 * t3 + t119 * t4 + t12 * t138 + t12 * t149 + t123 * t3 + t124 * t4 + t125 * t8 + t126 * t9 + t14 * t142 + t143 * t15 + t152 * t17 + t155 * t18 + t163 * t17 + t164 * t18 + t6 * t78 + t6 * t81 + t6 * t83 - c1 * t122 - s1 * t111 - t129 * t3 - t132 * t4 - t481 - t482 - t483 - t484 - t5 * t80 - t5 * t82 - t5 * t84) * qdd[0];
-  tau[1] = (s2 * t260 + t133 * t49 + t136 * t50 + t373 * t51 + t374 * t52 + t376 * t49 + t377 * t50 + t379 * t53 + t380 * t54 + t382 * t45 + t383 * t46 + t385 * t61 + t386 * t62 + t388 * t63 + t389 * t64 + t391 * t53 + t392 * t54 + t434 + t435 + t436 + t445 + t446 - t1 * t127 - t130 * t2 - t26 * t384 - t263 * t28 - t28 * t378 - t29 * t375 - t31 * t381 - t31 * t393 - t33 * t387 - t35 * t390) * qd[3] * qd[3] + (t1 * t116 + t1 * t123 + t119 * t2 + t124 * t2 + t135 * t49 + t138 * t50 + t146 * t49 + t149 * t50 + t152 * t53 + t155 * t54 + t433 + t434 + t435 + t436 + t437 + t438 + t439 + t440 + t441 + t442 + t443 + t444 + t46 * t78 - t1 * t129 - t132 * t2 - t45 * t80) * qd[0] * qd[0] + (t144 * t49 + t147 * t50 + t150 * t53 + t153 * t54 + t421 * t61 + t422 * t62 + t424 * t63 + t425 * t64 + t437 + t438 + t439 + t443 + t444 + t447 + t448 + t451 - t275 * t28 - t280 * t31 - t33 * t423 - t35 * t426) * qd[4] * qd[4] + (t440 + t441 + t442 + t449 + t450) * qd[5] * qd[5] + 0.5 * qd[1] + 9.80665 * (t90 + t93 + t96) + qdd[0] * t485 + qdd[2] * t493 + qdd[3] * t496 + qdd[4] * t502 + qdd[5] * t506 - ((0.00015 * c2 - t260) * s2 + 2.839335 * s2 * t7 + t1 * t258 + t2 * t259 + t252 * t26 + t264 * t28 + t277 * t28 + t282 * t31 - 4.2887030025 * c2 * s2 - t1 * t114 - t1 * t248 - t117 * t2 - t2 * t249 - t250 * t45 - t251 * t46 - t255 * t47 - t256 * t48 - t261 * t49 - t262 * t50 - t265 * t45 - t266 * t46 - t270 * t51 - t271 * t52 - t273 * t49 - t274 * t50 - t278 * t53 - t279 * t54 - t283 * t45 - t284 * t46 - t286 * t61 - t287 * t62 - t289 * t63 - t290 * t64 - t292 * t53 - t293 * t54 - t433 - t445 - t446 - t447 - t448 - t449 - t450 - t451) * qd[1] * qd[1] - ((0.00015 * s2 - 0.00536544 * t28) * s2 + 2.839335 * s2 * t26 + t1 * t181 + t173 * t3 + t174 * t2 + t176 * t2 + t178 * t48 + t182 * t50 + t184 * t52 + t186 * t50 + t188 * t54 + t190 * t62 + t192 * t64 + t194 * t54 + t26 * t90 + t26 * t93 + t26 * t96 + t27 * t486 + t28 * t487 + t28 * t489 + t29 * t488 + t31 * t490 + t31 * t491 + t35 * t362 - 0.008 * c2 * c2 - 4.2967030025 * s2 * s2 - t1 * t175 - t1 * t177 - t172 * t4 - t179 * t47 - t180 * t2 - t183 * t49 - t185 * t51 - t187 * t49 - t189 * t53 - t191 * t61 - t193 * t63 - t195 * t53 - t33 * t363 - t45 * t86 - t45 * t91 - t45 * t94 - t46 * t88 - t46 * t92 - t46 * t95) * qdd[1] - (0.01073088 * s2 * t27 + 2.0 * (t1 * t307 + t2 * t308 + t26 * t314 + t26 * t329 + t27 * t306 + t28 * t311 + t28 * t323 + t29 * t320 + t31 * t326 + t31 * t338 + t33 * t332 + t335 * t35 - t304 * t47 - t305 * t48 - t309 * t49 - t310 * t50 - t312 * t45 - t313 * t46 - t318 * t51 - t319 * t52 - t321 * t49 - t322 * t50 - t324 * t53 - t325 * t54 - t327 * t45 - t328 * t46 - t330 * t61 - t331 * t62 - t333 * t63 - t334 * t64 - t336 * t53 - t337 * t54)) * qd[1] * qd[3] - 2.0 * ((s2 * t89 + t26 * t297 + t28 * t300 + t303 * t31 - t1 * t85 - t2 * t87 - t295 * t45 - t296 * t46 - t298 * t49 - t299 * t50 - t301 * t53 - t302 * t54) * qd[1] * qd[2] + (t1 * t206 + t101 * t45 + t103 * t45 + t2 * t207 - t100 * t46 - t102 * t46 - t204 * t47 - t205 * t48 - t208 * t49 - t209 * t50 - t210 * t51 - t211 * t52 - t212 * t49 - t213 * t50 - t214 * t53 - t215 * t54 - t216 * t61 - t217 * t62 - t218 * t63 - t219 * t64 - t220 * t53 - t221 * t54) * qd[0] * qd[3] + (t26 * t350 + t28 * t344 + t29 * t341 + t31 * t347 + t31 * t361 + t33 * t355 + t35 * t358 - t339 * t51 - t340 * t52 - t342 * t49 - t343 * t50 - t345 * t53 - t346 * t54 - t348 * t45 - t349 * t46 - t353 * t61 - t354 * t62 - t356 * t63 - t357 * t64 - t359 * t53 - t360 * t54) * qd[1] * qd[4] + (t26 * t405 + t28 * t399 + t29 * t396 + t31 * t402 + t31 * t414 + t33 * t408 + t35 * t411 - t394 * t51 - t395 * t52 - t397 * t49 - t398 * t50 - t400 * t53 - t401 * t54 - t403 * t45 - t404 * t46 - t406 * t61 - t407 * t62 - t409 * t63 - t410 * t64 - t412 * t53 - t413 * t54) * qd[3] * qd[4] - (t1 * t174 + t1 * t176 + t175 * t2 + t177 * t2 + t178 * t47 + t179 * t48 + t182 * t49 + t183 * t50 + t184 * t51 + t185 * t52 + t186 * t49 + t187 * t50 + t188 * t53 + t189 * t54 + t190 * t61 + t191 * t62 + t192 * t63 + t193 * t64 + t194 * t53 + t195 * t54 + t46 * t86 + t46 * t91 + t46 * t94 - t1 * t180 - t172 * t3 - t173 * t4 - t181 * t2 - t45 * t88 - t45 * t92 - t45 * t95) * qd[0] * qd[1] - (t1 * t77 + t2 * t79 + t200 * t49 + t201 * t50 + t202 * t53 + t203 * t54 + t46 * t97 - t45 * t98) * qd[0] * qd[2] - (t104 * t46 + t226 * t51 + t227 * t52 + t228 * t49 + t229 * t50 + t230 * t53 + t231 * t54 + t232 * t61 + t233 * t62 + t234 * t63 + t235 * t64 + t236 * t53 + t237 * t54 - t105 * t45) * qd[0] * qd[4] - (t159 * t64 + t162 * t61 - t160 * t63 - t161 * t62) * qd[0] * qd[5] - (t190 * t64 + t193 * t61 - t191 * t63 - t192 * t62 - t33 * t362 - t35 * t363) * qd[1] * qd[5] - (t216 * t64 + t219 * t61 - t217 * t63 - t218 * t62 - t33 * t415 - t35 * t416) * qd[3] * qd[5] - (t232 * t64 + t235 * t61 - t233 * t63 - t234 * t62 - t33 * t427 - t35 * t428) * qd[4] * qd[5]);
+  tau[1] = (s2 * t260 + t133 * t49 + t136 * t50 + t373 * t51 + t374 * t52 + t376 * t49 + t377 * t50 + t379 * t53 + t380 * t54 + t382 * t45 + t383 * t46 + t385 * t61 + t386 * t62 + t388 * t63 + t389 * t64 + t391 * t53 + t392 * t54 + t434 + t435 + t436 + t445 + t446 - t1 * t127 - t130 * t2 - t26 * t384 - t263 * t28 - t28 * t378 - t29 * t375 - t31 * t381 - t31 * t393 - t33 * t387 - t35 * t390) * qd[3] * qd[3] + (t1 * t116 + t1 * t123 + t119 * t2 + t124 * t2 + t135 * t49 + t138 * t50 + t146 * t49 + t149 * t50 + t152 * t53 + t155 * t54 + t433 + t434 + t435 + t436 + t437 + t438 + t439 + t440 + t441 + t442 + t443 + t444 + t46 * t78 - t1 * t129 - t132 * t2 - t45 * t80) * qd[0] * qd[0] + (t144 * t49 + t147 * t50 + t150 * t53 + t153 * t54 + t421 * t61 + t422 * t62 + t424 * t63 + t425 * t64 + t437 + t438 + t439 + t443 + t444 + t447 + t448 + t451 - t275 * t28 - t280 * t31 - t33 * t423 - t35 * t426) * qd[4] * qd[4] + (t440 + t441 + t442 + t449 + t450) * qd[5] * qd[5] + 0.5 * qd[1] + 9.80665 * (t90 + t93 + t96) + qdd[0] * t485 + qdd[2] * t493 + qdd[3] * t496 + qdd[4] * t502 + qdd[5] * t506 - ((0.00015 * c2 - t260) * s2 + 2.839335 * s2 * t7 + t1 * t258 + t2 * t259 + t252 * t26 + t264 * t28 + t277 * t28 + t282 * t31 - 4.2887030025 * c2 * s2 - t1 * t114 - t1 * t248 - t117 * t2 - t2 * t249 - t250 * t45 - t251 * t46 - t255 * t47 - t256 * t48 - t261 * t49 - t262 * t50 - t265 * t45 - t266 * t46 - t270 * t51 - t271 * t52 - t273 * t49 - t274 * t50 - t278 * t53 - t279 * t54 - t283 * t45 - t284 * t46 - t286 * t61 - t287 * t62 - t289 * t63 - t290 * t64 - t292 * t53 - t293 * t54 - t433 - t445 - t446 - t447 - t448 - t449 - t450 - t451) * qd[1] * qd[1] - (0.00536544 * (0.027956700662014673 * s2 - t28) * s2 + 2.839335 * s2 * t26 + t1 * t181 + t173 * t3 + t174 * t2 + t176 * t2 + t178 * t48 + t182 * t50 + t184 * t52 + t186 * t50 + t188 * t54 + t190 * t62 + t192 * t64 + t194 * t54 + t26 * t90 + t26 * t93 + t26 * t96 + t27 * t486 + t28 * t487 + t28 * t489 + t29 * t488 + t31 * t490 + t31 * t491 + t35 * t362 - 0.008 * c2 * c2 - 4.2967030025 * s2 * s2 - t1 * t175 - t1 * t177 - t172 * t4 - t179 * t47 - t180 * t2 - t183 * t49 - t185 * t51 - t187 * t49 - t189 * t53 - t191 * t61 - t193 * t63 - t195 * t53 - t33 * t363 - t45 * t86 - t45 * t91 - t45 * t94 - t46 * t88 - t46 * t92 - t46 * t95) * qdd[1] - 2.0 * ((0.00536544 * s2 * t27 + t1 * t307 + t2 * t308 + t26 * t314 + t26 * t329 + t27 * t306 + t28 * t311 + t28 * t323 + t29 * t320 + t31 * t326 + t31 * t338 + t33 * t332 + t335 * t35 - t304 * t47 - t305 * t48 - t309 * t49 - t310 * t50 - t312 * t45 - t313 * t46 - t318 * t51 - t319 * t52 - t321 * t49 - t322 * t50 - t324 * t53 - t325 * t54 - t327 * t45 - t328 * t46 - t330 * t61 - t331 * t62 - t333 * t63 - t334 * t64 - t336 * t53 - t337 * t54) * qd[1] * qd[3] + (s2 * t89 + t26 * t297 + t28 * t300 + t303 * t31 - t1 * t85 - t2 * t87 - t295 * t45 - t296 * t46 - t298 * t49 - t299 * t50 - t301 * t53 - t302 * t54) * qd[1] * qd[2] + (t1 * t206 + t101 * t45 + t103 * t45 + t2 * t207 - t100 * t46 - t102 * t46 - t204 * t47 - t205 * t48 - t208 * t49 - t209 * t50 - t210 * t51 - t211 * t52 - t212 * t49 - t213 * t50 - t214 * t53 - t215 * t54 - t216 * t61 - t217 * t62 - t218 * t63 - t219 * t64 - t220 * t53 - t221 * t54) * qd[0] * qd[3] + (t26 * t350 + t28 * t344 + t29 * t341 + t31 * t347 + t31 * t361 + t33 * t355 + t35 * t358 - t339 * t51 - t340 * t52 - t342 * t49 - t343 * t50 - t345 * t53 - t346 * t54 - t348 * t45 - t349 * t46 - t353 * t61 - t354 * t62 - t356 * t63 - t357 * t64 - t359 * t53 - t360 * t54) * qd[1] * qd[4] + (t26 * t405 + t28 * t399 + t29 * t396 + t31 * t402 + t31 * t414 + t33 * t408 + t35 * t411 - t394 * t51 - t395 * t52 - t397 * t49 - t398 * t50 - t400 * t53 - t401 * t54 - t403 * t45 - t404 * t46 - t406 * t61 - t407 * t62 - t409 * t63 - t410 * t64 - t412 * t53 - t413 * t54) * qd[3] * qd[4] - (t1 * t174 + t1 * t176 + t175 * t2 + t177 * t2 + t178 * t47 + t179 * t48 + t182 * t49 + t183 * t50 + t184 * t51 + t185 * t52 + t186 * t49 + t187 * t50 + t188 * t53 + t189 * t54 + t190 * t61 + t191 * t62 + t192 * t63 + t193 * t64 + t194 * t53 + t195 * t54 + t46 * t86 + t46 * t91 + t46 * t94 - t1 * t180 - t172 * t3 - t173 * t4 - t181 * t2 - t45 * t88 - t45 * t92 - t45 * t95) * qd[0] * qd[1] - (t1 * t77 + t2 * t79 + t200 * t49 + t201 * t50 + t202 * t53 + t203 * t54 + t46 * t97 - t45 * t98) * qd[0] * qd[2] - (t104 * t46 + t226 * t51 + t227 * t52 + t228 * t49 + t229 * t50 + t230 * t53 + t231 * t54 + t232 * t61 + t233 * t62 + t234 * t63 + t235 * t64 + t236 * t53 + t237 * t54 - t105 * t45) * qd[0] * qd[4] - (t159 * t64 + t162 * t61 - t160 * t63 - t161 * t62) * qd[0] * qd[5] - (t190 * t64 + t193 * t61 - t191 * t63 - t192 * t62 - t33 * t362 - t35 * t363) * qd[1] * qd[5] - (t216 * t64 + t219 * t61 - t217 * t63 - t218 * t62 - t33 * t415 - t35 * t416) * qd[3] * qd[5] - (t232 * t64 + t235 * t61 - t233 * t63 - t234 * t62 - t33 * t427 - t35 * t428) * qd[4] * qd[5]);
   tau[2] = (c2 * t252 + t250 * t3 + t251 * t4 + t265 * t3 + t266 * t4 + t283 * t3 + t284 * t4 + t454 + t455) * qd[1] * qd[1] + (c2 * t384 + t3 * t382 + t383 * t4 + t452 + t454) * qd[3] * qd[3] + (c2 * t99 + t3 * t97 + t4 * t98) * qdd[2] + (t453 + t455) * qd[4] * qd[4] + 2.0 * ((c2 * t297 + t295 * t3 + t296 * t4) * qd[1] * qd[2] + (c2 * t314 + c2 * t329 + t3 * t312 + t3 * t327 + t313 * t4 + t328 * t4) * qd[1] * qd[3] + (c2 * t350 + t3 * t348 + t349 * t4) * qd[1] * qd[4] + (c2 * t405 + t3 * t403 + t4 * t404) * qd[3] * qd[4] + (t100 * t4 + t102 * t4 - t101 * t3 - t103 * t3) * qd[0] * qd[3] + (t104 * t4 - t105 * t3) * qd[0] * qd[4] + qd[2] - (t3 * t88 + t3 * t92 + t3 * t95 - t4 * t86 - t4 * t91 - t4 * t94) * qd[0] * qd[1] - (t3 * t98 - t4 * t97) * qd[0] * qd[2]) + 9.80665 * t99 + qdd[0] * t492 + qdd[1] * t493 + qdd[3] * t497 + qdd[4] * t503 - (t3 * t80 - t4 * t78 - t452 - t453) * qd[0] * qd[0];
-  tau[3] = (t458 + t459 + t460 + t465 + t466) * qd[5] * qd[5] + 0.1 * qd[3] + 0.2222383023 * t10 + 2.1111167721 * t60 + qdd[0] * t495 + qdd[1] * t496 + qdd[2] * t497 + qdd[4] * t504 + qdd[5] * t507 - ((0.000106974 * t60 + 1e-04 * t10) * t10 + t12 * t204 + t209 * t8 + t210 * t56 + t213 * t8 + t214 * t59 + t216 * t66 + t218 * t69 + t220 * t59 + t416 * t67 - 0.00015 * t13 * t13 - 0.0090175228 * t10 * t10 - t11 * t205 - t208 * t9 - t211 * t55 - t212 * t9 - t215 * t58 - t217 * t65 - t219 * t68 - t221 * t58 - t415 * t70 - t498 * t57 - t499 * t60 - t500 * t60) * qdd[3] - (t10 * t263 + t10 * t378 + t133 * t8 + t136 * t9 + t376 * t8 + t377 * t9 - t373 * t55 - t374 * t56 - t375 * t57 - t379 * t58 - t380 * t59 - t381 * t60 - t385 * t65 - t386 * t66 - t387 * t67 - t388 * t68 - t389 * t69 - t390 * t70 - t391 * t58 - t392 * t59 - t393 * t60 - t456 - t463) * qd[3] * qd[3] - (t10 * t264 + t10 * t277 + t261 * t8 + t262 * t9 + t273 * t8 + t274 * t9 - t11 * t255 - t12 * t256 - t270 * t55 - t271 * t56 - t278 * t58 - t279 * t59 - t282 * t60 - t286 * t65 - t287 * t66 - t289 * t68 - t290 * t69 - t292 * t58 - t293 * t59 - t463 - t464 - t465 - t466 - t467) * qd[1] * qd[1] - (t10 * t275 + t144 * t8 + t147 * t9 - t150 * t58 - t153 * t59 - t280 * t60 - t421 * t65 - t422 * t66 - t423 * t67 - t424 * t68 - t425 * t69 - t426 * t70 - t457 - t461 - t462 - t464 - t467) * qd[4] * qd[4] - (t135 * t8 + t138 * t9 + t146 * t8 + t149 * t9 - t152 * t58 - t155 * t59 - t456 - t457 - t458 - t459 - t460 - t461 - t462) * qd[0] * qd[0] - 2.0 * ((t10 * t300 + t298 * t8 + t299 * t9 - t301 * t58 - t302 * t59 - t303 * t60) * qd[1] * qd[2] + (t10 * t311 + t10 * t323 + t309 * t8 + t310 * t9 + t321 * t8 + t322 * t9 - t11 * t304 - t12 * t305 - t13 * t306 - t318 * t55 - t319 * t56 - t320 * t57 - t324 * t58 - t325 * t59 - t326 * t60 - t330 * t65 - t331 * t66 - t332 * t67 - t333 * t68 - t334 * t69 - t335 * t70 - t336 * t58 - t337 * t59 - t338 * t60) * qd[1] * qd[3] + (t10 * t344 + t342 * t8 + t343 * t9 - t339 * t55 - t340 * t56 - t341 * t57 - t345 * t58 - t346 * t59 - t347 * t60 - t353 * t65 - t354 * t66 - t355 * t67 - t356 * t68 - t357 * t69 - t358 * t70 - t359 * t58 - t360 * t59 - t361 * t60) * qd[1] * qd[4] + (t10 * t399 + t397 * t8 + t398 * t9 - t394 * t55 - t395 * t56 - t396 * t57 - t400 * t58 - t401 * t59 - t402 * t60 - t406 * t65 - t407 * t66 - t408 * t67 - t409 * t68 - t410 * t69 - t411 * t70 - t412 * t58 - t413 * t59 - t414 * t60) * qd[3] * qd[4] + (t200 * t8 + t201 * t9 - t202 * t58 - t203 * t59) * qd[0] * qd[2] - (t11 * t178 + t12 * t179 + t184 * t55 + t185 * t56 + t188 * t58 + t189 * t59 + t190 * t65 + t191 * t66 + t192 * t68 + t193 * t69 + t194 * t58 + t195 * t59 - t182 * t8 - t183 * t9 - t186 * t8 - t187 * t9) * qd[0] * qd[1] - (t11 * t204 + t12 * t205 + t210 * t55 + t211 * t56 + t214 * t58 + t215 * t59 + t216 * t65 + t217 * t66 + t218 * t68 + t219 * t69 + t220 * t58 + t221 * t59 - t208 * t8 - t209 * t9 - t212 * t8 - t213 * t9) * qd[0] * qd[3] - (t159 * t69 + t162 * t65 - t160 * t68 - t161 * t66) * qd[0] * qd[5] - (t190 * t69 + t193 * t65 + t362 * t67 + t363 * t70 - t191 * t68 - t192 * t66) * qd[1] * qd[5] - (t216 * t69 + t219 * t65 + t415 * t67 + t416 * t70 - t217 * t68 - t218 * t66) * qd[3] * qd[5] - (t226 * t55 + t227 * t56 + t230 * t58 + t231 * t59 + t232 * t65 + t233 * t66 + t234 * t68 + t235 * t69 + t236 * t58 + t237 * t59 - t228 * t8 - t229 * t9) * qd[0] * qd[4] - (t232 * t69 + t235 * t65 + t427 * t67 + t428 * t70 - t233 * t68 - t234 * t66) * qd[4] * qd[5]);
+  tau[3] = (t458 + t459 + t460 + t465 + t466) * qd[5] * qd[5] + 0.1 * qd[3] + 0.2222383023 * t10 + 2.1111167721 * t60 + qdd[0] * t495 + qdd[1] * t496 + qdd[2] * t497 + qdd[4] * t504 + qdd[5] * t507 - (0.000106974 * (0.9348065885168358 * t10 + t60) * t10 + t12 * t204 + t209 * t8 + t210 * t56 + t213 * t8 + t214 * t59 + t216 * t66 + t218 * t69 + t220 * t59 + t416 * t67 - 0.00015 * t13 * t13 - 0.0090175228 * t10 * t10 - t11 * t205 - t208 * t9 - t211 * t55 - t212 * t9 - t215 * t58 - t217 * t65 - t219 * t68 - t221 * t58 - t415 * t70 - t498 * t57 - t499 * t60 - t500 * t60) * qdd[3] - (t10 * t263 + t10 * t378 + t133 * t8 + t136 * t9 + t376 * t8 + t377 * t9 - t373 * t55 - t374 * t56 - t375 * t57 - t379 * t58 - t380 * t59 - t381 * t60 - t385 * t65 - t386 * t66 - t387 * t67 - t388 * t68 - t389 * t69 - t390 * t70 - t391 * t58 - t392 * t59 - t393 * t60 - t456 - t463) * qd[3] * qd[3] - (t10 * t264 + t10 * t277 + t261 * t8 + t262 * t9 + t273 * t8 + t274 * t9 - t11 * t255 - t12 * t256 - t270 * t55 - t271 * t56 - t278 * t58 - t279 * t59 - t282 * t60 - t286 * t65 - t287 * t66 - t289 * t68 - t290 * t69 - t292 * t58 - t293 * t59 - t463 - t464 - t465 - t466 - t467) * qd[1] * qd[1] - (t10 * t275 + t144 * t8 + t147 * t9 - t150 * t58 - t153 * t59 - t280 * t60 - t421 * t65 - t422 * t66 - t423 * t67 - t424 * t68 - t425 * t69 - t426 * t70 - t457 - t461 - t462 - t464 - t467) * qd[4] * qd[4] - (t135 * t8 + t138 * t9 + t146 * t8 + t149 * t9 - t152 * t58 - t155 * t59 - t456 - t457 - t458 - t459 - t460 - t461 - t462) * qd[0] * qd[0] - 2.0 * ((t10 * t300 + t298 * t8 + t299 * t9 - t301 * t58 - t302 * t59 - t303 * t60) * qd[1] * qd[2] + (t10 * t311 + t10 * t323 + t309 * t8 + t310 * t9 + t321 * t8 + t322 * t9 - t11 * t304 - t12 * t305 - t13 * t306 - t318 * t55 - t319 * t56 - t320 * t57 - t324 * t58 - t325 * t59 - t326 * t60 - t330 * t65 - t331 * t66 - t332 * t67 - t333 * t68 - t334 * t69 - t335 * t70 - t336 * t58 - t337 * t59 - t338 * t60) * qd[1] * qd[3] + (t10 * t344 + t342 * t8 + t343 * t9 - t339 * t55 - t340 * t56 - t341 * t57 - t345 * t58 - t346 * t59 - t347 * t60 - t353 * t65 - t354 * t66 - t355 * t67 - t356 * t68 - t357 * t69 - t358 * t70 - t359 * t58 - t360 * t59 - t361 * t60) * qd[1] * qd[4] + (t10 * t399 + t397 * t8 + t398 * t9 - t394 * t55 - t395 * t56 - t396 * t57 - t400 * t58 - t401 * t59 - t402 * t60 - t406 * t65 - t407 * t66 - t408 * t67 - t409 * t68 - t410 * t69 - t411 * t70 - t412 * t58 - t413 * t59 - t414 * t60) * qd[3] * qd[4] + (t200 * t8 + t201 * t9 - t202 * t58 - t203 * t59) * qd[0] * qd[2] - (t11 * t178 + t12 * t179 + t184 * t55 + t185 * t56 + t188 * t58 + t189 * t59 + t190 * t65 + t191 * t66 + t192 * t68 + t193 * t69 + t194 * t58 + t195 * t59 - t182 * t8 - t183 * t9 - t186 * t8 - t187 * t9) * qd[0] * qd[1] - (t11 * t204 + t12 * t205 + t210 * t55 + t211 * t56 + t214 * t58 + t215 * t59 + t216 * t65 + t217 * t66 + t218 * t68 + t219 * t69 + t220 * t58 + t221 * t59 - t208 * t8 - t209 * t9 - t212 * t8 - t213 * t9) * qd[0] * qd[3] - (t159 * t69 + t162 * t65 - t160 * t68 - t161 * t66) * qd[0] * qd[5] - (t190 * t69 + t193 * t65 + t362 * t67 + t363 * t70 - t191 * t68 - t192 * t66) * qd[1] * qd[5] - (t216 * t69 + t219 * t65 + t415 * t67 + t416 * t70 - t217 * t68 - t218 * t66) * qd[3] * qd[5] - (t226 * t55 + t227 * t56 + t230 * t58 + t231 * t59 + t232 * t65 + t233 * t66 + t234 * t68 + t235 * t69 + t236 * t58 + t237 * t59 - t228 * t8 - t229 * t9) * qd[0] * qd[4] - (t232 * t69 + t235 * t65 + t427 * t67 + t428 * t70 - t233 * t68 - t234 * t66) * qd[4] * qd[5]);
   tau[4] = (0.1024355356 * t16 * t16 + 1e-04 * t19 * t19 + t14 * t231 + t14 * t237 + t18 * t226 + t233 * t71 + t235 * t74 + t427 * t76 - t15 * t230 - t15 * t236 - t17 * t227 - t232 * t72 - t234 * t75 - t428 * t73) * qdd[4] + (t14 * t150 + t15 * t153 + t16 * t280 + t421 * t71 + t422 * t72 + t423 * t73 + t424 * t74 + t425 * t75 + t426 * t76 + t468 + t472 + t473 + t474 + t477) * qd[4] * qd[4] + (t14 * t152 + t15 * t155 + t468 + t469 + t470 + t471 + t472 + t473) * qd[0] * qd[0] + (t14 * t278 + t14 * t292 + t15 * t279 + t15 * t293 + t16 * t282 + t286 * t71 + t287 * t72 + t289 * t74 + t290 * t75 + t474 + t475 + t476 + t477 - t17 * t270 - t18 * t271) * qd[1] * qd[1] + (t14 * t379 + t14 * t391 + t15 * t380 + t15 * t392 + t16 * t381 + t16 * t393 + t385 * t71 + t386 * t72 + t387 * t73 + t388 * t74 + t389 * t75 + t390 * t76 - t17 * t373 - t18 * t374 - t19 * t375) * qd[3] * qd[3] + (t469 + t470 + t471 + t475 + t476) * qd[5] * qd[5] + 0.1 * qd[4] + 2.0 * ((t14 * t188 + t14 * t194 + t15 * t189 + t15 * t195 + t190 * t71 + t191 * t72 + t192 * t74 + t193 * t75 - t17 * t184 - t18 * t185) * qd[0] * qd[1] + (t14 * t202 + t15 * t203) * qd[0] * qd[2] + (t14 * t214 + t14 * t220 + t15 * t215 + t15 * t221 + t216 * t71 + t217 * t72 + t218 * t74 + t219 * t75 - t17 * t210 - t18 * t211) * qd[0] * qd[3] + (t14 * t230 + t14 * t236 + t15 * t231 + t15 * t237 + t232 * t71 + t233 * t72 + t234 * t74 + t235 * t75 - t17 * t226 - t18 * t227) * qd[0] * qd[4] + (t14 * t301 + t15 * t302 + t16 * t303) * qd[1] * qd[2] + (t14 * t324 + t14 * t336 + t15 * t325 + t15 * t337 + t16 * t326 + t16 * t338 + t330 * t71 + t331 * t72 + t332 * t73 + t333 * t74 + t334 * t75 + t335 * t76 - t17 * t318 - t18 * t319 - t19 * t320) * qd[1] * qd[3] + (t14 * t345 + t14 * t359 + t15 * t346 + t15 * t360 + t16 * t347 + t16 * t361 + t353 * t71 + t354 * t72 + t355 * t73 + t356 * t74 + t357 * t75 + t358 * t76 - t17 * t339 - t18 * t340 - t19 * t341) * qd[1] * qd[4] + (t14 * t400 + t14 * t412 + t15 * t401 + t15 * t413 + t16 * t402 + t16 * t414 + t406 * t71 + t407 * t72 + t408 * t73 + t409 * t74 + t410 * t75 + t411 * t76 - t17 * t394 - t18 * t395 - t19 * t396) * qd[3] * qd[4] + (t159 * t75 + t162 * t71 - t160 * t74 - t161 * t72) * qd[0] * qd[5] + (t190 * t75 + t193 * t71 + t362 * t73 + t363 * t76 - t191 * t74 - t192 * t72) * qd[1] * qd[5] + (t216 * t75 + t219 * t71 + t415 * t73 + t416 * t76 - t217 * t74 - t218 * t72) * qd[3] * qd[5] + (t232 * t75 + t235 * t71 + t427 * t73 + t428 * t76 - t233 * t74 - t234 * t72) * qd[4] * qd[5]) + 2.1111167721 * t16 + qdd[0] * t501 + qdd[1] * t502 + qdd[2] * t503 + qdd[3] * t504 + qdd[5] * t508;
   tau[5] = (t242 + t243 + t478 + t479 + t480) * qd[5] * qd[5] + (t242 + t243 + t478) * qd[0] * qd[0] + 0.05 * qd[5] + 2.0 * ((t165 + t166 + t167 + t168) * qd[0] * qd[5] + (t196 + t197 + t198 + t199 + t25 * t362 - t22 * t363) * qd[1] * qd[5] + (t364 + t365 + t366 + t367) * qd[0] * qd[1] + (t417 + t418 + t419 + t420) * qd[0] * qd[3] + (t429 + t430 + t431 + t432) * qd[0] * qd[4] - (t20 * t333 + t21 * t334 + t22 * t335 - t23 * t330 - t24 * t331 - t25 * t332) * qd[1] * qd[3] - (t20 * t356 + t21 * t357 + t22 * t358 - t23 * t353 - t24 * t354 - t25 * t355) * qd[1] * qd[4] - (t20 * t409 + t21 * t410 + t22 * t411 - t23 * t406 - t24 * t407 - t25 * t408) * qd[3] * qd[4] - (t22 * t416 - t222 - t223 - t224 - t225 - t25 * t415) * qd[3] * qd[5] - (t22 * t428 - t238 - t239 - t240 - t241 - t25 * t427) * qd[4] * qd[5]) + qdd[0] * t505 + qdd[1] * t506 + qdd[3] * t507 + qdd[4] * t508 - (t20 * t289 + t21 * t290 - t23 * t286 - t24 * t287 - t479 - t480) * qd[1] * qd[1] - (t20 * t388 + t21 * t389 + t22 * t390 - t23 * t385 - t24 * t386 - t25 * t387) * qd[3] * qd[3] - (t20 * t424 + t21 * t425 + t22 * t426 - t23 * t421 - t24 * t422 - t25 * t423) * qd[4] * qd[4] - (t22 * t288 + t25 * t291 - t481 - t482 - t483 - t484) * qdd[5];
 }
 
 // tau = inverse dynamics by lagrange_euler (friction and rotor inertia included)
-// ops: 2055 mul, 1520 add, 0 div, 0 sin, 0 cos
+// ops: 2054 mul, 1520 add, 0 div, 0 sin, 0 cos
 extern "C" void stanford_lagrange_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)s;
   (void)c;
@@ -2240,255 +2131,132 @@ extern "C" void stanford_lagrange_euler_tau_sc_f(const float s[6], const float c
   const float t507 = t21 * t218 + t217 * t23 - t20 * t219 - t216 * t24 - t22 * t415 - t25 * t416;
   const float t508 = t21 * t234 + t23 * t233 - t20 * t235 - t22 * t427 - t232 * t24 - t25 * t428;
   tau[0] = (2.0f * (c1 * t107 - s1 * t106) + c1 * t121 + s1 * t122 + t11 * t138 + t11 * t149 + t119 * t3 + t120 + t124 * t3 + t129 * t4 + t139 + t140 + t141 + t155 * t17 + t156 + t157 + t158 + t169 + t170 + t171 + t5 * t78 + t6 * t80 - c1 * t111 - s1 * t113 - t116 * t4 - t12 * t135 - t12 * t146 - t123 * t4 - t132 * t3 - t152 * t18) * qd[0] * qd[0] + (t11 * t136 + t11 * t377 + t127 * t4 + t139 + t14 * t374 + t140 + t141 + t17 * t380 + t17 * t392 + t20 * t386 + t23 * t389 + t383 * t5 - t12 * t133 - t12 * t376 - t130 * t3 - t15 * t373 - t18 * t379 - t18 * t391 - t21 * t385 - t24 * t388 - t382 * t6) * qd[3] * qd[3] + (t11 * t147 + t153 * t17 + t156 + t157 + t158 + t170 + t171 + t20 * t422 + t23 * t425 - t12 * t144 - t150 * t18 - t21 * t421 - t24 * t424) * qd[4] * qd[4] + (t11 * t262 + t11 * t274 + t117 * t3 + t120 + t14 * t271 + t17 * t279 + t17 * t293 + t20 * t287 + t23 * t290 + t249 * t3 + t251 * t5 + t256 * t8 + t258 * t4 + t266 * t5 + t284 * t5 - t114 * t4 - t12 * t261 - t12 * t273 - t15 * t270 - t18 * t278 - t18 * t292 - t21 * t286 - t24 * t289 - t248 * t4 - t250 * t6 - t255 * t9 - t259 * t3 - t265 * t6 - t283 * t6) * qd[1] * qd[1] + 0.5f * qd[0] + 2.0f * ((t1 * t173 + t11 * t183 + t11 * t187 + t14 * t185 + t17 * t189 + t17 * t195 + t175 * t3 + t177 * t3 + t179 * t8 + t180 * t4 + t196 + t197 + t198 + t199 + t5 * t86 + t5 * t91 + t5 * t94 + t6 * t88 + t6 * t92 + t6 * t95 - t12 * t182 - t12 * t186 - t15 * t184 - t172 * t2 - t174 * t4 - t176 * t4 - t178 * t9 - t18 * t188 - t18 * t194 - t181 * t3) * qd[0] * qd[1] + (t100 * t5 + t101 * t6 + t102 * t5 + t103 * t6 + t11 * t209 + t11 * t213 + t14 * t211 + t17 * t215 + t17 * t221 + t205 * t8 + t206 * t4 + t222 + t223 + t224 + t225 - t12 * t208 - t12 * t212 - t15 * t210 - t18 * t214 - t18 * t220 - t204 * t9 - t207 * t3) * qd[0] * qd[3] + (t104 * t5 + t105 * t6 + t11 * t229 + t14 * t227 + t17 * t231 + t17 * t237 + t238 + t239 + t240 + t241 - t12 * t228 - t15 * t226 - t18 * t230 - t18 * t236) * qd[0] * qd[4] + (t11 * t201 + t17 * t203 + t3 * t79 + t5 * t97 + t6 * t98 - t12 * t200 - t18 * t202 - t4 * t77) * qd[0] * qd[2] + (t11 * t299 + t17 * t302 + t296 * t5 + t3 * t87 - t12 * t298 - t18 * t301 - t295 * t6 - t4 * t85) * qd[1] * qd[2] + (t11 * t310 + t11 * t322 + t14 * t319 + t17 * t325 + t17 * t337 + t20 * t331 + t23 * t334 + t305 * t8 + t307 * t4 + t313 * t5 + t328 * t5 - t12 * t309 - t12 * t321 - t15 * t318 - t18 * t324 - t18 * t336 - t21 * t330 - t24 * t333 - t3 * t308 - t304 * t9 - t312 * t6 - t327 * t6) * qd[1] * qd[3] + (t11 * t343 + t14 * t340 + t17 * t346 + t17 * t360 + t20 * t354 + t23 * t357 + t349 * t5 - t12 * t342 - t15 * t339 - t18 * t345 - t18 * t359 - t21 * t353 - t24 * t356 - t348 * t6) * qd[1] * qd[4] + (t11 * t398 + t14 * t395 + t17 * t401 + t17 * t413 + t20 * t407 + t23 * t410 + t404 * t5 - t12 * t397 - t15 * t394 - t18 * t400 - t18 * t412 - t21 * t406 - t24 * t409 - t403 * t6) * qd[3] * qd[4] + (t242 + t243 + t244 + t245) * qd[0] * qd[5] + (t364 + t365 + t366 + t367) * qd[1] * qd[5] + (t417 + t418 + t419 + t420) * qd[3] * qd[5] + (t429 + t430 + t431 + t432) * qd[4] * qd[5]) + qd[5] * qd[5] * t169 + qdd[1] * t485 + qdd[2] * t492 + qdd[3] * t495 + qdd[4] * t501 + qdd[5] * t505 - (2.0f * (c1 * t106 + s1 * t107) + c1 * t113 + s1 * t121 + t1 * t108 + t109 * t2 + t11 * t135 + t11 * t146 + t116 * t3 + t119 * t4 + t12 * t138 + t12 * t149 + t123 * t3 + t124 * t4 + t125 * t8 + t126 * t9 + t14 * t142 + t143 * t15 + t152 * t17 + t155 * t18 + t163 * t17 + t164 * t18 + t6 * t78 + t6 * t81 + t6 * t83 - c1 * t122 - s1 * t111 - t129 * t3 - t132 * t4 - t481 - t482 - t483 - t484 - t5 * t80 - t5 * t82 - t5 * t84) * qdd[0];
-  tau[1] = (s2 * t260 + t133 * t49 + t136 * t50 + t373 * t51 + t374 * t52 + t376 * t49 + t377 * t50 + t379 * t53 + t380 * t54 + t382 * t45 + t383 * t46 + t385 * t61 + t386 * t62 + t388 * t63 + t389 * t64 + t391 * t53 + t392 * t54 + t434 + t435 + t436 + t445 + t446 - t1 * t127 - t130 * t2 - t26 * t384 - t263 * t28 - t28 * t378 - t29 * t375 - t31 * t381 - t31 * t393 - t33 * t387 - t35 * t390) * qd[3] * qd[3] + (t1 * t116 + t1 * t123 + t119 * t2 + t124 * t2 + t135 * t49 + t138 * t50 + t146 * t49 + t149 * t50 + t152 * t53 + t155 * t54 + t433 + t434 + t435 + t436 + t437 + t438 + t439 + t440 + t441 + t442 + t443 + t444 + t46 * t78 - t1 * t129 - t132 * t2 - t45 * t80) * qd[0] * qd[0] + (t144 * t49 + t147 * t50 + t150 * t53 + t153 * t54 + t421 * t61 + t422 * t62 + t424 * t63 + t425 * t64 + t437 + t438 + t439 + t443 + t444 + t447 + t448 + t451 - t275 * t28 - t280 * t31 - t33 * t423 - t35 * t426) * qd[4] * qd[4] + (t440 + t441 + t442 + t449 + t450) * qd[5] * qd[5] + 0.5f * qd[1] + 9.80665f * (t90 + t93 + t96) + qdd[0] * t485 + qdd[2] * t493 + qdd[3] * t496 + qdd[4] * t502 + qdd[5] * t506 - ((0.00015f * c2 - t260) * s2 + 2.839335f * s2 * t7 + t1 * t258 + t2 * t259 + t252 * t26 + t264 * t28 + t277 * t28 + t282 * t31 - 4.288703f * c2 * s2 - t1 * t114 - t1 * t248 - t117 * t2 - t2 * t249 - t250 * t45 - t251 * t46 - t255 * t47 - t256 * t48 - t261 * t49 - t262 * t50 - t265 * t45 - t266 * t46 - t270 * t51 - t271 * t52 - t273 * t49 - t274 * t50 - t278 * t53 - t279 * t54 - t283 * t45 - t284 * t46 - t286 * t61 - t287 * t62 - t289 * t63 - t290 * t64 - t292 * t53 - t293 * t54 - t433 - t445 - t446 - t447 - t448 - t449 - t450 - t451) * qd[1] * qd[1] - ((0.00015f * s2 - 0.00536544f * t28) * s2 + 2.839335f * s2 * t26 + t1 * t181 + t173 * t3 + t174 * t2 + t176 * t2 + t178 * t48 + t182 * t50 + t184 * t52 + t186 * t50 + t188 * t54 + t190 * t62 + t192 * t64 + t194 * t54 + t26 * t90 + t26 * t93 + t26 * t96 + t27 * t486 + t28 * t487 + t28 * t489 + t29 * t488 + t31 * t490 + t31 * t491 + t35 * t362 - 0.008f * c2 * c2 - 4.296703f * s2 * s2 - t1 * t175 - t1 * t177 - t172 * t4 - t179 * t47 - t180 * t2 - t183 * t49 - t185 * t51 - t187 * t49 - t189 * t53 - t191 * t61 - t193 * t63 - t195 * t53 - t33 * t363 - t45 * t86 - t45 * t91 - t45 * t94 - t46 * t88 - t46 * t92 - t46 * t95) * qdd[1] - (0.01073088f * s2 * t27 + 2.0f * (t1 * t307 + t2 * t308 + t26 * t314 + t26 * t329 + t27 * t306 + t28 * t311 + t28 * t323 + t29 * t320 + t31 * t326 + t31 * t338 + t33 * t332 + t335 * t35 - t304 * t47 - t305 * t48 - t309 * t49 - t310 * t50 - t312 * t45 - t313 * t46 - t318 * t51 - t319 * t52 - t321 * t49 - t322 * t50 - t324 * t53 - t325 * t54 - t327 * t45 - t328 * t46 - t330 * t61 - t331 * t62 - t333 * t63 - t334 * t64 - t336 * t53 - t337 * t54)) * qd[1] * qd[3] - 2.0f * ((s2 * t89 + t26 * t297 + t28 * t300 + t303 * t31 - t1 * t85 - t2 * t87 - t295 * t45 - t296 * t46 - t298 * t49 - t299 * t50 - t301 * t53 - t302 * t54) * qd[1] * qd[2] + (t1 * t206 + t101 * t45 + t103 * t45 + t2 * t207 - t100 * t46 - t102 * t46 - t204 * t47 - t205 * t48 - t208 * t49 - t209 * t50 - t210 * t51 - t211 * t52 - t212 * t49 - t213 * t50 - t214 * t53 - t215 * t54 - t216 * t61 - t217 * t62 - t218 * t63 - t219 * t64 - t220 * t53 - t221 * t54) * qd[0] * qd[3] + (t26 * t350 + t28 * t344 + t29 * t341 + t31 * t347 + t31 * t361 + t33 * t355 + t35 * t358 - t339 * t51 - t340 * t52 - t342 * t49 - t343 * t50 - t345 * t53 - t346 * t54 - t348 * t45 - t349 * t46 - t353 * t61 - t354 * t62 - t356 * t63 - t357 * t64 - t359 * t53 - t360 * t54) * qd[1] * qd[4] + (t26 * t405 + t28 * t399 + t29 * t396 + t31 * t402 + t31 * t414 + t33 * t408 + t35 * t411 - t394 * t51 - t395 * t52 - t397 * t49 - t398 * t50 - t400 * t53 - t401 * t54 - t403 * t45 - t404 * t46 - t406 * t61 - t407 * t62 - t409 * t63 - t410 * t64 - t412 * t53 - t413 * t54) * qd[3] * qd[4] - (t1 * t174 + t1 * t176 + t175 * t2 + t177 * t2 + t178 * t47 + t179 * t48 + t182 * t49 + t183 * t50 + t184 * t51 + t185 * t52 + t186 * t49 + t187 * t50 + t188 * t53 + t189 * t54 + t190 * t61 + t191 * t62 + t192 * t63 + t193 * t64 + t194 * t53 + t195 * t54 + t46 * t86 + t46 * t91 + t46 * t94 - t1 * t180 - t172 * t3 - t173 * t4 - t181 * t2 - t45 * t88 - t45 * t92 - t45 * t95) * qd[0] * qd[1] - (t1 * t77 + t2 * t79 + t200 * t49 + t201 * t50 + t202 * t53 + t203 * t54 + t46 * t97 - t45 * t98) * qd[0] * qd[2] - (t104 * t46 + t226 * t51 + t227 * t52 + t228 * t49 + t229 * t50 + t230 * t53 + t231 * t54 + t232 * t61 + t233 * t62 + t234 * t63 + t235 * t64 + t236 * t53 + t237 * t54 - t105 * t45) * qd[0] * qd[4] - (t159 * t64 + t162 * t61 - t160 * t63 - t161 * t62) * qd[0] * qd[5] - (t190 * t64 + t193 * t61 - t191 * t63 - t192 * t62 - t33 * t362 - t35 * t363) * qd[1] * qd[5] - (t216 * t64 + t219 * t61 - t217 * t63 - t218 * t62 - t33 * t415 - t35 * t416) * qd[3] * qd[5] - (t232 * t64 + t235 * t61 - t233 * t63 - t234 * t62 - t33 * t427 - t35 * t428) * qd[4] * qd[5]);
+  tau[1] = (s2 * t260 + t133 * t49 + t136 * t50 + t373 * t51 + t374 * t52 + t376 * t49 + t377 * t50 + t379 * t53 + t380 * t54 + t382 * t45 + t383 * t46 + t385 * t61 + t386 * t62 + t388 * t63 + t389 * t64 + t391 * t53 + t392 * t54 + t434 + t435 + t436 + t445 + t446 - t1 * t127 - t130 * t2 - t26 * t384 - t263 * t28 - t28 * t378 - t29 * t375 - t31 * t381 - t31 * t393 - t33 * t387 - t35 * t390) * qd[3] * qd[3] + (t1 * t116 + t1 * t123 + t119 * t2 + t124 * t2 + t135 * t49 + t138 * t50 + t146 * t49 + t149 * t50 + t152 * t53 + t155 * t54 + t433 + t434 + t435 + t436 + t437 + t438 + t439 + t440 + t441 + t442 + t443 + t444 + t46 * t78 - t1 * t129 - t132 * t2 - t45 * t80) * qd[0] * qd[0] + (t144 * t49 + t147 * t50 + t150 * t53 + t153 * t54 + t421 * t61 + t422 * t62 + t424 * t63 + t425 * t64 + t437 + t438 + t439 + t443 + t444 + t447 + t448 + t451 - t275 * t28 - t280 * t31 - t33 * t423 - t35 * t426) * qd[4] * qd[4] + (t440 + t441 + t442 + t449 + t450) * qd[5] * qd[5] + 0.5f * qd[1] + 9.80665f * (t90 + t93 + t96) + qdd[0] * t485 + qdd[2] * t493 + qdd[3] * t496 + qdd[4] * t502 + qdd[5] * t506 - ((0.00015f * c2 - t260) * s2 + 2.839335f * s2 * t7 + t1 * t258 + t2 * t259 + t252 * t26 + t264 * t28 + t277 * t28 + t282 * t31 - 4.288703f * c2 * s2 - t1 * t114 - t1 * t248 - t117 * t2 - t2 * t249 - t250 * t45 - t251 * t46 - t255 * t47 - t256 * t48 - t261 * t49 - t262 * t50 - t265 * t45 - t266 * t46 - t270 * t51 - t271 * t52 - t273 * t49 - t274 * t50 - t278 * t53 - t279 * t54 - t283 * t45 - t284 * t46 - t286 * t61 - t287 * t62 - t289 * t63 - t290 * t64 - t292 * t53 - t293 * t54 - t433 - t445 - t446 - t447 - t448 - t449 - t450 - t451) * qd[1] * qd[1] - (0.00536544f * (0.0279567f * s2 - t28) * s2 + 2.839335f * s2 * t26 + t1 * t181 + t173 * t3 + t174 * t2 + t176 * t2 + t178 * t48 + t182 * t50 + t184 * t52 + t186 * t50 + t188 * t54 + t190 * t62 + t192 * t64 + t194 * t54 + t26 * t90 + t26 * t93 + t26 * t96 + t27 * t486 + t28 * t487 + t28 * t489 + t29 * t488 + t31 * t490 + t31 * t491 + t35 * t362 - 0.008f * c2 * c2 - 4.296703f * s2 * s2 - t1 * t175 - t1 * t177 - t172 * t4 - t179 * t47 - t180 * t2 - t183 * t49 - t185 * t51 - t187 * t49 - t189 * t53 - t191 * t61 - t193 * t63 - t195 * t53 - t33 * t363 - t45 * t86 - t45 * t91 - t45 * t94 - t46 * t88 - t46 * t92 - t46 * t95) * qdd[1] - 2.0f * ((0.00536544f * s2 * t27 + t1 * t307 + t2 * t308 + t26 * t314 + t26 * t329 + t27 * t306 + t28 * t311 + t28 * t323 + t29 * t320 + t31 * t326 + t31 * t338 + t33 * t332 + t335 * t35 - t304 * t47 - t305 * t48 - t309 * t49 - t310 * t50 - t312 * t45 - t313 * t46 - t318 * t51 - t319 * t52 - t321 * t49 - t322 * t50 - t324 * t53 - t325 * t54 - t327 * t45 - t328 * t46 - t330 * t61 - t331 * t62 - t333 * t63 - t334 * t64 - t336 * t53 - t337 * t54) * qd[1] * qd[3] + (s2 * t89 + t26 * t297 + t28 * t300 + t303 * t31 - t1 * t85 - t2 * t87 - t295 * t45 - t296 * t46 - t298 * t49 - t299 * t50 - t301 * t53 - t302 * t54) * qd[1] * qd[2] + (t1 * t206 + t101 * t45 + t103 * t45 + t2 * t207 - t100 * t46 - t102 * t46 - t204 * t47 - t205 * t48 - t208 * t49 - t209 * t50 - t210 * t51 - t211 * t52 - t212 * t49 - t213 * t50 - t214 * t53 - t215 * t54 - t216 * t61 - t217 * t62 - t218 * t63 - t219 * t64 - t220 * t53 - t221 * t54) * qd[0] * qd[3] + (t26 * t350 + t28 * t344 + t29 * t341 + t31 * t347 + t31 * t361 + t33 * t355 + t35 * t358 - t339 * t51 - t340 * t52 - t342 * t49 - t343 * t50 - t345 * t53 - t346 * t54 - t348 * t45 - t349 * t46 - t353 * t61 - t354 * t62 - t356 * t63 - t357 * t64 - t359 * t53 - t360 * t54) * qd[1] * qd[4] + (t26 * t405 + t28 * t399 + t29 * t396 + t31 * t402 + t31 * t414 + t33 * t408 + t35 * t411 - t394 * t51 - t395 * t52 - t397 * t49 - t398 * t50 - t400 * t53 - t401 * t54 - t403 * t45 - t404 * t46 - t406 * t61 - t407 * t62 - t409 * t63 - t410 * t64 - t412 * t53 - t413 * t54) * qd[3] * qd[4] - (t1 * t174 + t1 * t176 + t175 * t2 + t177 * t2 + t178 * t47 + t179 * t48 + t182 * t49 + t183 * t50 + t184 * t51 + t185 * t52 + t186 * t49 + t187 * t50 + t188 * t53 + t189 * t54 + t190 * t61 + t191 * t62 + t192 * t63 + t193 * t64 + t194 * t53 + t195 * t54 + t46 * t86 + t46 * t91 + t46 * t94 - t1 * t180 - t172 * t3 - t173 * t4 - t181 * t2 - t45 * t88 - t45 * t92 - t45 * t95) * qd[0] * qd[1] - (t1 * t77 + t2 * t79 + t200 * t49 + t201 * t50 + t202 * t53 + t203 * t54 + t46 * t97 - t45 * t98) * qd[0] * qd[2] - (t104 * t46 + t226 * t51 + t227 * t52 + t228 * t49 + t229 * t50 + t230 * t53 + t231 * t54 + t232 * t61 + t233 * t62 + t234 * t63 + t235 * t64 + t236 * t53 + t237 * t54 - t105 * t45) * qd[0] * qd[4] - (t159 * t64 + t162 * t61 - t160 * t63 - t161 * t62) * qd[0] * qd[5] - (t190 * t64 + t193 * t61 - t191 * t63 - t192 * t62 - t33 * t362 - t35 * t363) * qd[1] * qd[5] - (t216 * t64 + t219 * t61 - t217 * t63 - t218 * t62 - t33 * t415 - t35 * t416) * qd[3] * qd[5] - (t232 * t64 + t235 * t61 - t233 * t63 - t234 * t62 - t33 * t427 - t35 * t428) * qd[4] * qd[5]);
   tau[2] = (c2 * t252 + t250 * t3 + t251 * t4 + t265 * t3 + t266 * t4 + t283 * t3 + t284 * t4 + t454 + t455) * qd[1] * qd[1] + (c2 * t384 + t3 * t382 + t383 * t4 + t452 + t454) * qd[3] * qd[3] + (c2 * t99 + t3 * t97 + t4 * t98) * qdd[2] + (t453 + t455) * qd[4] * qd[4] + 2.0f * ((c2 * t297 + t295 * t3 + t296 * t4) * qd[1] * qd[2] + (c2 * t314 + c2 * t329 + t3 * t312 + t3 * t327 + t313 * t4 + t328 * t4) * qd[1] * qd[3] + (c2 * t350 + t3 * t348 + t349 * t4) * qd[1] * qd[4] + (c2 * t405 + t3 * t403 + t4 * t404) * qd[3] * qd[4] + (t100 * t4 + t102 * t4 - t101 * t3 - t103 * t3) * qd[0] * qd[3] + (t104 * t4 - t105 * t3) * qd[0] * qd[4] + qd[2] - (t3 * t88 + t3 * t92 + t3 * t95 - t4 * t86 - t4 * t91 - t4 * t94) * qd[0] * qd[1] - (t3 * t98 - t4 * t97) * qd[0] * qd[2]) + 9.80665f * t99 + qdd[0] * t492 + qdd[1] * t493 + qdd[3] * t497 + qdd[4] * t503 - (t3 * t80 - t4 * t78 - t452 - t453) * qd[0] * qd[0];
-  tau[3] = (t458 + t459 + t460 + t465 + t466) * qd[5] * qd[5] + 0.1f * qd[3] + 0.2222383f * t10 + 2.111117f * t60 + qdd[0] * t495 + qdd[1] * t496 + qdd[2] * t497 + qdd[4] * t504 + qdd[5] * t507 - ((0.000106974f * t60 + 1e-04f * t10) * t10 + t12 * t204 + t209 * t8 + t210 * t56 + t213 * t8 + t214 * t59 + t216 * t66 + t218 * t69 + t220 * t59 + t416 * t67 - 0.00015f * t13 * t13 - 0.009017522f * t10 * t10 - t11 * t205 - t208 * t9 - t211 * t55 - t212 * t9 - t215 * t58 - t217 * t65 - t219 * t68 - t221 * t58 - t415 * t70 - t498 * t57 - t499 * t60 - t500 * t60) * qdd[3] - (t10 * t263 + t10 * t378 + t133 * t8 + t136 * t9 + t376 * t8 + t377 * t9 - t373 * t55 - t374 * t56 - t375 * t57 - t379 * t58 - t380 * t59 - t381 * t60 - t385 * t65 - t386 * t66 - t387 * t67 - t388 * t68 - t389 * t69 - t390 * t70 - t391 * t58 - t392 * t59 - t393 * t60 - t456 - t463) * qd[3] * qd[3] - (t10 * t264 + t10 * t277 + t261 * t8 + t262 * t9 + t273 * t8 + t274 * t9 - t11 * t255 - t12 * t256 - t270 * t55 - t271 * t56 - t278 * t58 - t279 * t59 - t282 * t60 - t286 * t65 - t287 * t66 - t289 * t68 - t290 * t69 - t292 * t58 - t293 * t59 - t463 - t464 - t465 - t466 - t467) * qd[1] * qd[1] - (t10 * t275 + t144 * t8 + t147 * t9 - t150 * t58 - t153 * t59 - t280 * t60 - t421 * t65 - t422 * t66 - t423 * t67 - t424 * t68 - t425 * t69 - t426 * t70 - t457 - t461 - t462 - t464 - t467) * qd[4] * qd[4] - (t135 * t8 + t138 * t9 + t146 * t8 + t149 * t9 - t152 * t58 - t155 * t59 - t456 - t457 - t458 - t459 - t460 - t461 - t462) * qd[0] * qd[0] - 2.0f * ((t10 * t300 + t298 * t8 + t299 * t9 - t301 * t58 - t302 * t59 - t303 * t60) * qd[1] * qd[2] + (t10 * t311 + t10 * t323 + t309 * t8 + t310 * t9 + t321 * t8 + t322 * t9 - t11 * t304 - t12 * t305 - t13 * t306 - t318 * t55 - t319 * t56 - t320 * t57 - t324 * t58 - t325 * t59 - t326 * t60 - t330 * t65 - t331 * t66 - t332 * t67 - t333 * t68 - t334 * t69 - t335 * t70 - t336 * t58 - t337 * t59 - t338 * t60) * qd[1] * qd[3] + (t10 * t344 + t342 * t8 + t343 * t9 - t339 * t55 - t340 * t56 - t341 * t57 - t345 * t58 - t346 * t59 - t347 * t60 - t353 * t65 - t354 * t66 - t355 * t67 - t356 * t68 - t357 * t69 - t358 * t70 - t359 * t58 - t360 * t59 - t361 * t60) * qd[1] * qd[4] + (t10 * t399 + t397 * t8 + t398 * t9 - t394 * t55 - t395 * t56 - t396 * t57 - t400 * t58 - t401 * t59 - t402 * t60 - t406 * t65 - t407 * t66 - t408 * t67 - t409 * t68 - t410 * t69 - t411 * t70 - t412 * t58 - t413 * t59 - t414 * t60) * qd[3] * qd[4] + (t200 * t8 + t201 * t9 - t202 * t58 - t203 * t59) * qd[0] * qd[2] - (t11 * t178 + t12 * t179 + t184 * t55 + t185 * t56 + t188 * t58 + t189 * t59 + t190 * t65 + t191 * t66 + t192 * t68 + t193 * t69 + t194 * t58 + t195 * t59 - t182 * t8 - t183 * t9 - t186 * t8 - t187 * t9) * qd[0] * qd[1] - (t11 * t204 + t12 * t205 + t210 * t55 + t211 * t56 + t214 * t58 + t215 * t59 + t216 * t65 + t217 * t66 + t218 * t68 + t219 * t69 + t220 * t58 + t221 * t59 - t208 * t8 - t209 * t9 - t212 * t8 - t213 * t9) * qd[0] * qd[3] - (t159 * t69 + t162 * t65 - t160 * t68 - t161 * t66) * qd[0] * qd[5] - (t190 * t69 + t193 * t65 + t362 * t67 + t363 * t70 - t191 * t68 - t192 * t66) * qd[1] * qd[5] - (t216 * t69 + t219 * t65 + t415 * t67 + t416 * t70 - t217 * t68 - t218 * t66) * qd[3] * qd[5] - (t226 * t55 + t227 * t56 + t230 * t58 + t231 * t59 + t232 * t65 + t233 * t66 + t234 * t68 + t235 * t69 + t236 * t58 + t237 * t59 - t228 * t8 - t229 * t9) * qd[0] * qd[4] - (t232 * t69 + t235 * t65 + t427 * t67 + t428 * t70 - t233 * t68 - t234 * t66) * qd[4] * qd[5]);
+  tau[3] = (t458 + t459 + t460 + t465 + t466) * qd[5] * qd[5] + 0.1f * qd[3] + 0.2222383f * t10 + 2.111117f * t60 + qdd[0] * t495 + qdd[1] * t496 + qdd[2] * t497 + qdd[4] * t504 + qdd[5] * t507 - (0.000106974f * (0.9348066f * t10 + t60) * t10 + t12 * t204 + t209 * t8 + t210 * t56 + t213 * t8 + t214 * t59 + t216 * t66 + t218 * t69 + t220 * t59 + t416 * t67 - 0.00015f * t13 * t13 - 0.009017522f * t10 * t10 - t11 * t205 - t208 * t9 - t211 * t55 - t212 * t9 - t215 * t58 - t217 * t65 - t219 * t68 - t221 * t58 - t415 * t70 - t498 * t57 - t499 * t60 - t500 * t60) * qdd[3] - (t10 * t263 + t10 * t378 + t133 * t8 + t136 * t9 + t376 * t8 + t377 * t9 - t373 * t55 - t374 * t56 - t375 * t57 - t379 * t58 - t380 * t59 - t381 * t60 - t385 * t65 - t386 * t66 - t387 * t67 - t388 * t68 - t389 * t69 - t390 * t70 - t391 * t58 - t392 * t59 - t393 * t60 - t456 - t463) * qd[3] * qd[3] - (t10 * t264 + t10 * t277 + t261 * t8 + t262 * t9 + t273 * t8 + t274 * t9 - t11 * t255 - t12 * t256 - t270 * t55 - t271 * t56 - t278 * t58 - t279 * t59 - t282 * t60 - t286 * t65 - t287 * t66 - t289 * t68 - t290 * t69 - t292 * t58 - t293 * t59 - t463 - t464 - t465 - t466 - t467) * qd[1] * qd[1] - (t10 * t275 + t144 * t8 + t147 * t9 - t150 * t58 - t153 * t59 - t280 * t60 - t421 * t65 - t422 * t66 - t423 * t67 - t424 * t68 - t425 * t69 - t426 * t70 - t457 - t461 - t462 - t464 - t467) * qd[4] * qd[4] - (t135 * t8 + t138 * t9 + t146 * t8 + t149 * t9 - t152 * t58 - t155 * t59 - t456 - t457 - t458 - t459 - t460 - t461 - t462) * qd[0] * qd[0] - 2.0f * ((t10 * t300 + t298 * t8 + t299 * t9 - t301 * t58 - t302 * t59 - t303 * t60) * qd[1] * qd[2] + (t10 * t311 + t10 * t323 + t309 * t8 + t310 * t9 + t321 * t8 + t322 * t9 - t11 * t304 - t12 * t305 - t13 * t306 - t318 * t55 - t319 * t56 - t320 * t57 - t324 * t58 - t325 * t59 - t326 * t60 - t330 * t65 - t331 * t66 - t332 * t67 - t333 * t68 - t334 * t69 - t335 * t70 - t336 * t58 - t337 * t59 - t338 * t60) * qd[1] * qd[3] + (t10 * t344 + t342 * t8 + t343 * t9 - t339 * t55 - t340 * t56 - t341 * t57 - t345 * t58 - t346 * t59 - t347 * t60 - t353 * t65 - t354 * t66 - t355 * t67 - t356 * t68 - t357 * t69 - t358 * t70 - t359 * t58 - t360 * t59 - t361 * t60) * qd[1] * qd[4] + (t10 * t399 + t397 * t8 + t398 * t9 - t394 * t55 - t395 * t56 - t396 * t57 - t400 * t58 - t401 * t59 - t402 * t60 - t406 * t65 - t407 * t66 - t408 * t67 - t409 * t68 - t410 * t69 - t411 * t70 - t412 * t58 - t413 * t59 - t414 * t60) * qd[3] * qd[4] + (t200 * t8 + t201 * t9 - t202 * t58 - t203 * t59) * qd[0] * qd[2] - (t11 * t178 + t12 * t179 + t184 * t55 + t185 * t56 + t188 * t58 + t189 * t59 + t190 * t65 + t191 * t66 + t192 * t68 + t193 * t69 + t194 * t58 + t195 * t59 - t182 * t8 - t183 * t9 - t186 * t8 - t187 * t9) * qd[0] * qd[1] - (t11 * t204 + t12 * t205 + t210 * t55 + t211 * t56 + t214 * t58 + t215 * t59 + t216 * t65 + t217 * t66 + t218 * t68 + t219 * t69 + t220 * t58 + t221 * t59 - t208 * t8 - t209 * t9 - t212 * t8 - t213 * t9) * qd[0] * qd[3] - (t159 * t69 + t162 * t65 - t160 * t68 - t161 * t66) * qd[0] * qd[5] - (t190 * t69 + t193 * t65 + t362 * t67 + t363 * t70 - t191 * t68 - t192 * t66) * qd[1] * qd[5] - (t216 * t69 + t219 * t65 + t415 * t67 + t416 * t70 - t217 * t68 - t218 * t66) * qd[3] * qd[5] - (t226 * t55 + t227 * t56 + t230 * t58 + t231 * t59 + t232 * t65 + t233 * t66 + t234 * t68 + t235 * t69 + t236 * t58 + t237 * t59 - t228 * t8 - t229 * t9) * qd[0] * qd[4] - (t232 * t69 + t235 * t65 + t427 * t67 + t428 * t70 - t233 * t68 - t234 * t66) * qd[4] * qd[5]);
   tau[4] = (0.10243554f * t16 * t16 + 1e-04f * t19 * t19 + t14 * t231 + t14 * t237 + t18 * t226 + t233 * t71 + t235 * t74 + t427 * t76 - t15 * t230 - t15 * t236 - t17 * t227 - t232 * t72 - t234 * t75 - t428 * t73) * qdd[4] + (t14 * t150 + t15 * t153 + t16 * t280 + t421 * t71 + t422 * t72 + t423 * t73 + t424 * t74 + t425 * t75 + t426 * t76 + t468 + t472 + t473 + t474 + t477) * qd[4] * qd[4] + (t14 * t152 + t15 * t155 + t468 + t469 + t470 + t471 + t472 + t473) * qd[0] * qd[0] + (t14 * t278 + t14 * t292 + t15 * t279 + t15 * t293 + t16 * t282 + t286 * t71 + t287 * t72 + t289 * t74 + t290 * t75 + t474 + t475 + t476 + t477 - t17 * t270 - t18 * t271) * qd[1] * qd[1] + (t14 * t379 + t14 * t391 + t15 * t380 + t15 * t392 + t16 * t381 + t16 * t393 + t385 * t71 + t386 * t72 + t387 * t73 + t388 * t74 + t389 * t75 + t390 * t76 - t17 * t373 - t18 * t374 - t19 * t375) * qd[3] * qd[3] + (t469 + t470 + t471 + t475 + t476) * qd[5] * qd[5] + 0.1f * qd[4] + 2.0f * ((t14 * t188 + t14 * t194 + t15 * t189 + t15 * t195 + t190 * t71 + t191 * t72 + t192 * t74 + t193 * t75 - t17 * t184 - t18 * t185) * qd[0] * qd[1] + (t14 * t202 + t15 * t203) * qd[0] * qd[2] + (t14 * t214 + t14 * t220 + t15 * t215 + t15 * t221 + t216 * t71 + t217 * t72 + t218 * t74 + t219 * t75 - t17 * t210 - t18 * t211) * qd[0] * qd[3] + (t14 * t230 + t14 * t236 + t15 * t231 + t15 * t237 + t232 * t71 + t233 * t72 + t234 * t74 + t235 * t75 - t17 * t226 - t18 * t227) * qd[0] * qd[4] + (t14 * t301 + t15 * t302 + t16 * t303) * qd[1] * qd[2] + (t14 * t324 + t14 * t336 + t15 * t325 + t15 * t337 + t16 * t326 + t16 * t338 + t330 * t71 + t331 * t72 + t332 * t73 + t333 * t74 + t334 * t75 + t335 * t76 - t17 * t318 - t18 * t319 - t19 * t320) * qd[1] * qd[3] + (t14 * t345 + t14 * t359 + t15 * t346 + t15 * t360 + t16 * t347 + t16 * t361 + t353 * t71 + t354 * t72 + t355 * t73 + t356 * t74 + t357 * t75 + t358 * t76 - t17 * t339 - t18 * t340 - t19 * t341) * qd[1] * qd[4] + (t14 * t400 + t14 * t412 + t15 * t401 + t15 * t413 + t16 * t402 + t16 * t414 + t406 * t71 + t407 * t72 + t408 * t73 + t409 * t74 + t410 * t75 + t411 * t76 - t17 * t394 - t18 * t395 - t19 * t396) * qd[3] * qd[4] + (t159 * t75 + t162 * t71 - t160 * t74 - t161 * t72) * qd[0] * qd[5] + (t190 * t75 + t193 * t71 + t362 * t73 + t363 * t76 - t191 * t74 - t192 * t72) * qd[1] * qd[5] + (t216 * t75 + t219 * t71 + t415 * t73 + t416 * t76 - t217 * t74 - t218 * t72) * qd[3] * qd[5] + (t232 * t75 + t235 * t71 + t427 * t73 + t428 * t76 - t233 * t74 - t234 * t72) * qd[4] * qd[5]) + 2.111117f * t16 + qdd[0] * t501 + qdd[1] * t502 + qdd[2] * t503 + qdd[3] * t504 + qdd[5] * t508;
   tau[5] = (t242 + t243 + t478 + t479 + t480) * qd[5] * qd[5] + (t242 + t243 + t478) * qd[0] * qd[0] + 0.05f * qd[5] + 2.0f * ((t165 + t166 + t167 + t168) * qd[0] * qd[5] + (t196 + t197 + t198 + t199 + t25 * t362 - t22 * t363) * qd[1] * qd[5] + (t364 + t365 + t366 + t367) * qd[0] * qd[1] + (t417 + t418 + t419 + t420) * qd[0] * qd[3] + (t429 + t430 + t431 + t432) * qd[0] * qd[4] - (t20 * t333 + t21 * t334 + t22 * t335 - t23 * t330 - t24 * t331 - t25 * t332) * qd[1] * qd[3] - (t20 * t356 + t21 * t357 + t22 * t358 - t23 * t353 - t24 * t354 - t25 * t355) * qd[1] * qd[4] - (t20 * t409 + t21 * t410 + t22 * t411 - t23 * t406 - t24 * t407 - t25 * t408) * qd[3] * qd[4] - (t22 * t416 - t222 - t223 - t224 - t225 - t25 * t415) * qd[3] * qd[5] - (t22 * t428 - t238 - t239 - t240 - t241 - t25 * t427) * qd[4] * qd[5]) + qdd[0] * t505 + qdd[1] * t506 + qdd[3] * t507 + qdd[4] * t508 - (t20 * t289 + t21 * t290 - t23 * t286 - t24 * t287 - t479 - t480) * qd[1] * qd[1] - (t20 * t388 + t21 * t389 + t22 * t390 - t23 * t385 - t24 * t386 - t25 * t387) * qd[3] * qd[3] - (t20 * t424 + t21 * t425 + t22 * t426 - t23 * t421 - t24 * t422 - t25 * t423) * qd[4] * qd[4] - (t22 * t288 + t25 * t291 - t481 - t482 - t483 - t484) * qdd[5];
 }
 
 // D(q), the inertia matrix of section II-4, row-major
-// ops: 548 mul, 351 add, 0 div, 5 sin, 5 cos
+// ops: 579 mul, 252 add, 0 div, 5 sin, 5 cos
 extern "C" void stanford_lagrange_euler_inertia_matrix(const double q[6], double D[36]) {
   (void)q;
-  const double trig_q[8] = {q[0], q[1], q[3], q[4], q[5], 0.0, 0.0, 0.0};
-  double trig_s[8], trig_c[8];
-  dyngen_sincos(trig_q, trig_s, trig_c);
-  const double s1 = trig_s[0];
-  const double c1 = trig_c[0];
-  const double s2 = trig_s[1];
-  const double c2 = trig_c[1];
-  const double s4 = trig_s[2];
-  const double c4 = trig_c[2];
-  const double s5 = trig_s[3];
-  const double c5 = trig_c[3];
-  const double s6 = trig_s[4];
-  const double c6 = trig_c[4];
-  const double t1 = c1 * c2;
-  const double t2 = c2 * s1;
-  const double t3 = c1 * s2;
-  const double t4 = s1 * s2;
-  const double t5 = q[2] * t3 - 0.1337 * s1;
-  const double t6 = 0.1337 * c1 + q[2] * t4;
-  const double t7 = c2 * q[2];
-  const double t8 = c4 * s1 + s4 * t1;
-  const double t9 = s4 * t2 - c1 * c4;
-  const double t10 = -s2 * s4;
-  const double t11 = c4 * t1 - s1 * s4;
-  const double t12 = c1 * s4 + c4 * t2;
-  const double t13 = -c4 * s2;
-  const double t14 = c5 * t8 - s5 * t3;
-  const double t15 = c5 * t9 - s5 * t4;
-  const double t16 = c5 * t10 - c2 * s5;
-  const double t17 = c5 * t3 + s5 * t8;
-  const double t18 = c5 * t4 + s5 * t9;
-  const double t19 = c2 * c5 + s5 * t10;
-  const double t20 = c6 * t14 + s6 * t11;
-  const double t21 = c6 * t15 + s6 * t12;
-  const double t22 = c6 * t16 + s6 * t13;
-  const double t23 = c6 * t11 - s6 * t14;
-  const double t24 = c6 * t12 - s6 * t15;
-  const double t25 = c6 * t13 - s6 * t16;
-  const double t26 = q[2] * s2;
-  const double t27 = c2 * s4;
-  const double t28 = c2 * c4;
-  const double t29 = c5 * t27 - s2 * s5;
-  const double t30 = -c4 * c5;
-  const double t31 = c5 * s2 + s5 * t27;
-  const double t32 = -c4 * s5;
-  const double t33 = c6 * t29 + s6 * t28;
-  const double t34 = c6 * t30 + s4 * s6;
-  const double t35 = c6 * t28 - s6 * t29;
-  const double t36 = c6 * s4 - s6 * t30;
-  const double t37 = c5 * s4;
-  const double t38 = s4 * s5;
-  const double t39 = c4 * s6 + c6 * t37;
-  const double t40 = -c6 * s5;
-  const double t41 = c4 * c6 - s6 * t37;
-  const double t42 = s5 * s6;
-  const double t43 = c5 * c6;
-  const double t44 = -c5 * s6;
-  const double t45 = c1 * t7;
-  const double t46 = s1 * t7;
-  const double t47 = c1 * t10;
-  const double t48 = s1 * t10;
-  const double t49 = c1 * t13;
-  const double t50 = s1 * t13;
-  const double t51 = c1 * t16;
-  const double t52 = s1 * t16;
-  const double t53 = c1 * t19;
-  const double t54 = s1 * t19;
-  const double t55 = -(s1 * t37 + t1 * t30);
-  const double t56 = c1 * t37 - t2 * t30;
-  const double t57 = s2 * t30;
-  const double t58 = -(s1 * t38 + t1 * t32);
-  const double t59 = c1 * t38 - t2 * t32;
-  const double t60 = s2 * t32;
-  const double t61 = c1 * t22;
-  const double t62 = s1 * t22;
-  const double t63 = c1 * t25;
-  const double t64 = s1 * t25;
-  const double t65 = -(s1 * t39 + t1 * t34);
-  const double t66 = c1 * t39 - t2 * t34;
-  const double t67 = s2 * t34;
-  const double t68 = -(s1 * t41 + t1 * t36);
-  const double t69 = c1 * t41 - t2 * t36;
-  const double t70 = s2 * t36;
-  const double t71 = t40 * t8 - t3 * t43;
-  const double t72 = t40 * t9 - t4 * t43;
-  const double t73 = t10 * t40 - c2 * t43;
-  const double t74 = t42 * t8 - t3 * t44;
-  const double t75 = t42 * t9 - t4 * t44;
-  const double t76 = t10 * t42 - c2 * t44;
-  const double t77 = -0.008 * t2;
-  const double t78 = 0.008 * t1;
-  const double t79 = -0.0576385005 * t4;
-  const double t80 = 0.0576385005 * t3;
-  const double t81 = -0.0576385005 * c1;
-  const double t82 = t81 - 4.2967030025 * t4;
-  const double t83 = -0.0576385005 * s1;
-  const double t84 = 4.2967030025 * t3 + t83;
-  const double t85 = 2.839335 * t6 - t81;
-  const double t86 = -(2.839335 * t5 + t83);
-  const double t87 = 2.839335 * t4 - 6.47 * t6;
-  const double t88 = 6.47 * t5 - 2.839335 * t3;
-  const double t89 = -0.00015 * t9;
-  const double t90 = 0.00015 * t8;
-  const double t91 = 0.00536544 * t12 - 0.00015 * t4;
-  const double t92 = 0.00015 * t3 - 0.00536544 * t11;
-  const double t93 = 0.022662 * t6 - 0.00536544 * t4 - 0.0090175228 * t12;
-  const double t94 = 0.00536544 * t3 + 0.0090175228 * t11 - 0.022662 * t5;
-  const double t95 = 0.022662 * t12;
-  const double t96 = -0.022662 * t11;
-  const double t97 = -1e-04 * t15;
-  const double t98 = 1e-04 * t14;
-  const double t99 = 1e-04 * t12 - 0.000106974 * t18;
-  const double t100 = 0.000106974 * t17 - 1e-04 * t11;
-  const double t101 = -(0.000106974 * t12 + 0.1025855356 * t18 + 0.215274 * t6);
-  const double t102 = 0.000106974 * t11 + 0.1025855356 * t17 + 0.215274 * t5;
-  const double t103 = -0.215274 * t18;
-  const double t104 = 0.215274 * t17;
-  const double t105 = -0.00015 * t21;
-  const double t106 = 0.00015 * t20;
-  const double t107 = -0.00015 * t24;
-  const double t108 = 0.00015 * t23;
-  const double t109 = 0.00015 * t18;
-  const double t110 = -0.00015 * t17;
-  const double t111 = -t105 * t21;
-  const double t112 = t106 * t20;
-  const double t113 = -t107 * t24;
-  const double t114 = t108 * t23;
-  const double t115 = t1 * t82 + t1 * t85 + t100 * t50 + t101 * t53 + t102 * t54 + t103 * t45 + t104 * t46 + t105 * t61 + t106 * t62 + t107 * t63 + t108 * t64 + t109 * t53 + t110 * t54 + t2 * t84 + t2 * t86 + t45 * t87 + t45 * t95 + t46 * t88 + t46 * t96 + t47 * t89 + t48 * t90 + t49 * t93 + t49 * t99 + t50 * t94 + t51 * t97 + t52 * t98 - t1 * t91 - t2 * t92 - t3 * t77 - t4 * t78;
-  const double t116 = 6.47 * t45 - 2.839335 * t1;
-  const double t117 = 6.47 * t46 - 2.839335 * t2;
-  const double t118 = 2.839335 * s2 - 6.47 * t26;
-  const double t119 = 0.00015 * t47;
-  const double t120 = 0.00015 * t48;
-  const double t121 = -0.00015 * t27;
-  const double t122 = 0.00536544 * t1 + 0.0090175228 * t49 - 0.022662 * t45;
-  const double t123 = 0.00536544 * t2 + 0.0090175228 * t50 - 0.022662 * t46;
-  const double t124 = 0.022662 * t26 - 0.00536544 * s2 - 0.0090175228 * t28;
-  const double t125 = -0.022662 * t49;
-  const double t126 = -0.022662 * t50;
-  const double t127 = 0.022662 * t28;
-  const double t128 = 1e-04 * t51;
-  const double t129 = 1e-04 * t52;
-  const double t130 = -1e-04 * t29;
-  const double t131 = 0.000106974 * t53 - 1e-04 * t49;
-  const double t132 = 0.000106974 * t54 - 1e-04 * t50;
-  const double t133 = 1e-04 * t28 - 0.000106974 * t31;
-  const double t134 = 0.000106974 * t49 + 0.1025855356 * t53 + 0.215274 * t45;
-  const double t135 = 0.000106974 * t50 + 0.1025855356 * t54 + 0.215274 * t46;
-  const double t136 = -(0.000106974 * t28 + 0.1025855356 * t31 + 0.215274 * t26);
-  const double t137 = 0.215274 * t53;
-  const double t138 = 0.215274 * t54;
-  const double t139 = -0.215274 * t31;
-  const double t140 = 0.00015 * t61;
-  const double t141 = 0.00015 * t62;
-  const double t142 = -0.00015 * t33;
-  const double t143 = 0.00015 * t63;
-  const double t144 = 0.00015 * t64;
-  const double t145 = -0.00015 * t35;
-  const double t146 = -0.00015 * t53;
-  const double t147 = -0.00015 * t54;
-  const double t148 = 0.00015 * t31;
-  const double t149 = t103 * t3 + t104 * t4 + t3 * t87 + t3 * t95 + t4 * t88 + t4 * t96;
-  const double t150 = c2 * t118 + c2 * t127 + c2 * t139 + t116 * t3 + t117 * t4 + t125 * t3 + t126 * t4 + t137 * t3 + t138 * t4;
-  const double t151 = 0.215274 * t3;
-  const double t152 = 0.215274 * t4;
-  const double t153 = 0.215274 * c2;
-  const double t154 = t101 * t58 + t102 * t59 + t105 * t65 + t106 * t66 + t107 * t68 + t108 * t69 + t109 * t58 + t11 * t89 + t110 * t59 + t12 * t90 + t55 * t97 + t56 * t98 - t100 * t9 - t8 * t93 - t8 * t99 - t9 * t94;
-  const double t155 = t11 * t119 + t12 * t120 + t121 * t13 + t128 * t55 + t129 * t56 + t130 * t57 + t134 * t58 + t135 * t59 + t136 * t60 + t140 * t65 + t141 * t66 + t142 * t67 + t143 * t68 + t144 * t69 + t145 * t70 + t146 * t58 + t147 * t59 + t148 * t60 - t10 * t124 - t10 * t133 - t122 * t8 - t123 * t9 - t131 * t8 - t132 * t9;
-  const double t156 = 0.022662 * (c2 * t10 + t3 * t8 + t4 * t9) + t151 * t58 + t152 * t59 + t153 * t60;
-  const double t157 = 1e-04 * t55;
-  const double t158 = 1e-04 * t56;
-  const double t159 = 1e-04 * t57;
-  const double t160 = 0.1025855356 * t58 - 0.000106974 * t8;
-  const double t161 = 0.1025855356 * t59 - 0.000106974 * t9;
-  const double t162 = 0.1025855356 * t60 - 0.000106974 * t10;
-  const double t163 = 0.00015 * t65;
-  const double t164 = 0.00015 * t66;
-  const double t165 = 0.00015 * t67;
-  const double t166 = 0.00015 * t68;
-  const double t167 = 0.00015 * t69;
-  const double t168 = 0.00015 * t70;
-  const double t169 = -0.00015 * t58;
-  const double t170 = -0.00015 * t59;
-  const double t171 = -0.00015 * t60;
-  const double t172 = t101 * t14 + t102 * t15 + t105 * t71 + t106 * t72 + t107 * t74 + t108 * t75 + t109 * t14 + t110 * t15 - t17 * t97 - t18 * t98;
-  const double t173 = t134 * t14 + t135 * t15 + t136 * t16 + t14 * t146 + t140 * t71 + t141 * t72 + t142 * t73 + t143 * t74 + t144 * t75 + t145 * t76 + t147 * t15 + t148 * t16 - t128 * t17 - t129 * t18 - t130 * t19;
-  const double t174 = t14 * t151 + t15 * t152 + t153 * t16;
-  const double t175 = t14 * t160 + t14 * t169 + t15 * t161 + t15 * t170 + t16 * t162 + t16 * t171 + t163 * t71 + t164 * t72 + t165 * t73 + t166 * t74 + t167 * t75 + t168 * t76 - t157 * t17 - t158 * t18 - t159 * t19;
-  const double t176 = 0.00015 * t71;
-  const double t177 = 0.00015 * t72;
-  const double t178 = 0.00015 * t73;
-  const double t179 = 0.00015 * t74;
-  const double t180 = 0.00015 * t75;
-  const double t181 = 0.00015 * t76;
-  const double t182 = t105 * t23 + t106 * t24 - t107 * t20 - t108 * t21;
-  const double t183 = t140 * t23 + t141 * t24 + t142 * t25 - t143 * t20 - t144 * t21 - t145 * t22;
-  const double t184 = t163 * t23 + t164 * t24 + t165 * t25 - t166 * t20 - t167 * t21 - t168 * t22;
-  const double t185 = t176 * t23 + t177 * t24 + t178 * t25 - t179 * t20 - t180 * t21 - t181 * t22;
-  D[0] = 0.4889328644 * (c1 * c1 + s1 * s1) + t1 * t78 + t100 * t11 + t102 * t17 + t104 * t5 + t11 * t94 + t110 * t17 + t111 + t112 + t113 + t114 + t14 * t98 + t3 * t84 + t3 * t86 + t4 * t91 + t5 * t88 + t5 * t96 + t8 * t90 - (0.0026662223 * c1 - t79) * c1 - (0.0026662223 * s1 - t80) * s1 - 0.008 * ((125.0 * t79 + c1) * c1 + (125.0 * t80 + s1) * s1) - t101 * t18 - t103 * t6 - t109 * t18 - t12 * t93 - t12 * t99 - t15 * t97 - t2 * t77 - t3 * t92 - t4 * t82 - t4 * t85 - t6 * t87 - t6 * t95 - t89 * t9;
-  D[1] = t115;
-  D[2] = t149;
-  D[3] = t154;
-  D[4] = t172;
-  D[5] = t182;
-  D[6] = t115;
-  D[7] = 0.008 * (c2 * c2 + t3 * t3 + t4 * t4) + 4.2967030025 * (s2 * s2 + t1 * t1 + t2 * t2) + t116 * t45 + t117 * t46 + t119 * t47 + t120 * t48 + t122 * t49 + t123 * t50 + t125 * t45 + t126 * t46 + t128 * t51 + t129 * t52 + t131 * t49 + t132 * t50 + t134 * t53 + t135 * t54 + t137 * t45 + t138 * t46 + t140 * t61 + t141 * t62 + t143 * t63 + t144 * t64 + t146 * t53 + t147 * t54 - (0.00015 * s2 - 0.00536544 * t28) * s2 - (0.00015 * t1 - 0.00536544 * t49) * t1 - (0.00015 * t2 - 0.00536544 * t50) * t2 - 2.839335 * (s2 * t26 + t1 * t45 + t2 * t46) - t118 * t26 - t121 * t27 - t124 * t28 - t127 * t26 - t130 * t29 - t133 * t28 - t136 * t31 - t139 * t26 - t142 * t33 - t145 * t35 - t148 * t31;
-  D[8] = t150;
-  D[9] = t155;
-  D[10] = t173;
-  D[11] = t183;
-  D[12] = t149;
-  D[13] = t150;
-  D[14] = 6.47 * (c2 * c2 + t3 * t3 + t4 * t4);
-  D[15] = t156;
-  D[16] = t174;
+  const double s1 = std::sin(q[0]);
+  const double c1 = std::cos(q[0]);
+  const double s2 = std::sin(q[1]);
+  const double c2 = std::cos(q[1]);
+  const double s4 = std::sin(q[3]);
+  const double c4 = std::cos(q[3]);
+  const double s5 = std::sin(q[4]);
+  const double c5 = std::cos(q[4]);
+  const double s6 = std::sin(q[5]);
+  const double c6 = std::cos(q[5]);
+  const double t1 = c1 * q[2] * s2 - 0.1337 * s1;
+  const double t2 = 0.1337 * c1 + q[2] * s1 * s2;
+  const double t3 = c1 * c2 * s4 + c4 * s1;
+  const double t4 = c2 * s1 * s4 - c1 * c4;
+  const double t5 = c1 * c2 * c4 - s1 * s4;
+  const double t6 = c1 * s4 + c2 * c4 * s1;
+  const double t7 = c5 * t3 - c1 * s2 * s5;
+  const double t8 = c5 * t4 - s1 * s2 * s5;
+  const double t9 = -(c2 * s5 + c5 * s2 * s4);
+  const double t10 = c1 * c5 * s2 + s5 * t3;
+  const double t11 = c5 * s1 * s2 + s5 * t4;
+  const double t12 = c2 * c5 - s2 * s4 * s5;
+  const double t13 = c6 * t7 + s6 * t5;
+  const double t14 = c6 * t8 + s6 * t6;
+  const double t15 = c6 * t9 - c4 * s2 * s6;
+  const double t16 = c6 * t5 - s6 * t7;
+  const double t17 = c6 * t6 - s6 * t8;
+  const double t18 = -(c4 * c6 * s2 + s6 * t9);
+  const double t19 = c2 * c5 * s4 - s2 * s5;
+  const double t20 = c2 * s4 * s5 + c5 * s2;
+  const double t21 = c2 * c4 * s6 + c6 * t19;
+  const double t22 = s4 * s6 - c4 * c5 * c6;
+  const double t23 = c2 * c4 * c6 - s6 * t19;
+  const double t24 = c4 * c5 * s6 + c6 * s4;
+  const double t25 = c4 * s6 + c5 * c6 * s4;
+  const double t26 = c4 * c6 - c5 * s4 * s6;
+  const double t27 = c1 * c2 * c4 * c5 - c5 * s1 * s4;
+  const double t28 = c1 * c5 * s4 + c2 * c4 * c5 * s1;
+  const double t29 = c1 * c2 * c4 * s5 - s1 * s4 * s5;
+  const double t30 = c1 * s4 * s5 + c2 * c4 * s1 * s5;
+  const double t31 = -(c1 * c2 * t22 + s1 * t25);
+  const double t32 = c1 * t25 - c2 * s1 * t22;
+  const double t33 = -(c1 * c2 * t24 + s1 * t26);
+  const double t34 = c1 * t26 - c2 * s1 * t24;
+  const double t35 = -(c1 * c5 * c6 * s2 + c6 * s5 * t3);
+  const double t36 = -(c5 * c6 * s1 * s2 + c6 * s5 * t4);
+  const double t37 = c6 * s2 * s4 * s5 - c2 * c5 * c6;
+  const double t38 = c1 * c5 * s2 * s6 + s5 * s6 * t3;
+  const double t39 = c5 * s1 * s2 * s6 + s5 * s6 * t4;
+  const double t40 = c2 * c5 * s6 - s2 * s4 * s5 * s6;
+  const double t41 = 0.022662 * t2 - 0.00536544 * s1 * s2 - 0.0090175228 * t6;
+  const double t42 = 0.00536544 * c1 * s2 + 0.0090175228 * t5 - 0.022662 * t1;
+  const double t43 = 1e-04 * t6 - 0.000106974 * t11;
+  const double t44 = 0.000106974 * t10 - 1e-04 * t5;
+  const double t45 = -(0.000106974 * t6 + 0.1025855356 * t11 + 0.215274 * t2);
+  const double t46 = 0.000106974 * t5 + 0.1025855356 * t10 + 0.215274 * t1;
+  const double t47 = 0.00015 * (c1 * s5 * t12 * t4 + s1 * t13 * t15 + s1 * t16 * t18 - c1 * t14 * t15 - c1 * t17 * t18 - s1 * s5 * t12 * t3) + 0.0088675228 * c4 * s2 * s4 + 0.022662 * c2 * q[2] * s4 + 0.215274 * c2 * c4 * q[2] * s5 + 0.3796190895 * c2 + c1 * t12 * t45 + s1 * t12 * t46 - 0.0030299094 * c4 * s2 - 0.00536544 * c2 * s4 - 0.865039 * c2 * q[2] - 1e-04 * (c1 * c5 * t4 * t9 - c5 * s1 * t3 * t9) - c1 * c4 * s2 * t43 - c4 * s1 * s2 * t44;
+  const double t48 = 0.1025855356 * c1 * t12 + 0.215274 * c1 * c2 * q[2] - 0.000106974 * c1 * c4 * s2;
+  const double t49 = 0.1025855356 * s1 * t12 + 0.215274 * c2 * q[2] * s1 - 0.000106974 * c4 * s1 * s2;
+  const double t50 = -(0.000106974 * c2 * c4 + 0.1025855356 * t20 + 0.215274 * q[2] * s2);
+  const double t51 = 0.022662 * s2 * s4 + 0.215274 * c4 * s2 * s5 - 0.865039 * s2;
+  const double t52 = 0.022662 * c4 - 0.215274 * s4 * s5;
+  const double t53 = t29 * t45 + t30 * t46 - 0.00015 * (t10 * t30 + t14 * t31 + t17 * t33 + t4 * t5 - t11 * t29 - t13 * t32 - t16 * t34 - t3 * t6) - 1e-04 * (t27 * t8 - t28 * t7) - t3 * t41 - t3 * t43 - t4 * t42 - t4 * t44;
+  const double t54 = 0.0089175228 * (c1 * c4 * s2 * t3 + c4 * s1 * s2 * t4) + 0.022662 * (c1 * c2 * q[2] * t3 + c2 * q[2] * s1 * t4 + q[2] * s2 * s2 * s4) + 0.1025855356 * c4 * s2 * s5 * t20 + 0.215274 * c4 * q[2] * s2 * s2 * s5 + t29 * t48 + t30 * t49 - 0.000106974 * (c1 * t12 * t3 + c2 * s2 * s4 * s4 * s5 + s1 * t12 * t4 + s2 * s4 * t20 - c2 * s2 * s5) - 0.00015 * (c1 * s2 * s4 * t5 + s1 * s2 * s4 * t6 - c2 * c4 * c5 * t9 - c4 * c5 * s2 * t19) - 0.00025 * c4 * c5 * s5 - 0.00536544 * (c1 * c2 * t3 + c2 * s1 * t4 + s2 * s2 * s4) - 0.0087675228 * c2 * c4 * s2 * s4;
+  const double t55 = 0.0;
+  const double t56 = 0.1025855356 * t29 - 0.000106974 * t3;
+  const double t57 = 0.1025855356 * t30 - 0.000106974 * t4;
+  const double t58 = 0.00015 * (t13 * t36 + t16 * t39 - t14 * t35 - t17 * t38) + t45 * t7 + t46 * t8 - 5e-05 * (t10 * t8 - t11 * t7);
+  const double t59 = 1e-04 * (s2 * s2 * s4 + t12 * t19) + t48 * t7 + t49 * t8 + t50 * t9 - 0.00015 * (c1 * c5 * t12 * t3 + c5 * s1 * t12 * t4 + c5 * s2 * t9 + t21 * t37 + t23 * t40 - t20 * t9) - 0.00025 * (c1 * s5 * t3 * t9 + s1 * s5 * t4 * t9 + s2 * s2 * s4 * s5 * s5 - c2 * c5 * s2 * s5);
+  const double t60 = -0.215274 * s5;
+  const double t61 = 0.000106974 * s2 * s4 * t9 + 0.00015 * (c2 * c4 * s2 + t31 * t35 + t32 * t36 + t33 * t38 + t34 * t39 - c2 * c4 * s2 * s5 * s5 - c4 * c5 * s2 * s2 * s4 * s5 - t29 * t7 - t30 * t8) + 1e-04 * (c4 * c5 * s2 * t12 - t10 * t27 - t11 * t28) + t56 * t7 + t57 * t8 - 0.1024355356 * c4 * s2 * s5 * t9;
+  const double t62 = 3e-04 * (t13 * t17 - t14 * t16);
+  const double t63 = -(0.00015 * (c1 * t13 * t18 + s1 * t14 * t18 + t18 * t21 - c1 * t15 * t16 - s1 * t15 * t17 - t15 * t23));
+  const double t64 = 0.00015 * (c5 * s2 * s2 + t16 * t31 + t17 * t32 - c5 * s2 * s2 * s4 * s4 - s2 * s4 * t9 - t13 * t33 - t14 * t34);
+  const double t65 = -(0.00015 * (t13 * t38 + t14 * t39 + t15 * t40 - t16 * t35 - t17 * t36 - t18 * t37));
+  D[0] = 0.00536544 * c2 * c4 * s2 + 0.215274 * (t1 * t10 + t11 * t2) + 0.4862666421 + 1e-04 * (t7 * t7 + t8 * t8) + 4.2885530025 * s2 * s2 + 6.47 * (t1 * t1 + t2 * t2) + t10 * t46 + t42 * t5 + t44 * t5 - 0.00015 * (t10 * t10 + t11 * t11 - t13 * t13 - t14 * t14 - t16 * t16 - t17 * t17 - t3 * t3 - t4 * t4) - 0.022662 * (t1 * t5 + t2 * t6) - 2.839335 * (c1 * s2 * t1 + q[2] * s2 * s2 + s1 * s2 * t2) - t11 * t45 - t41 * t6 - t43 * t6;
+  D[1] = t47;
+  D[2] = t51;
+  D[3] = t53;
+  D[4] = t58;
+  D[5] = t62;
+  D[6] = t47;
+  D[7] = 0.000106974 * c2 * c4 * t20 + 0.00015 * (t15 * t15 + t18 * t18 + t21 * t21 + t23 * t23 - t20 * t20) + 0.1024355356 * t12 * t12 + 0.430548 * c5 * q[2] + 1e-04 * (t19 * t19 + t9 * t9) + 4.3134705253 + 6.47 * q[2] * q[2] - 0.000213948 * (c2 * c4 * c5 * s2 - c4 * s2 * s2 * s4 * s5) - 0.0087675228 * s4 * s4 - 0.215274 * (c2 * q[2] * s2 * s4 * s5 + c5 * q[2] * s2 * s2) - 5.67867 * q[2] - t20 * t50;
+  D[8] = t52;
+  D[9] = t54;
+  D[10] = t59;
+  D[11] = t63;
+  D[12] = t51;
+  D[13] = t52;
+  D[14] = 6.47;
+  D[15] = t55;
+  D[16] = t60;
   D[17] = 0.0;
-  D[18] = t154;
-  D[19] = t155;
-  D[20] = t156;
-  D[21] = 0.00015 * (t11 * t11 + t12 * t12 + t13 * t13) + 0.0090175228 * (t10 * t10 + t8 * t8 + t9 * t9) + t157 * t55 + t158 * t56 + t159 * t57 + t160 * t58 + t161 * t59 + t162 * t60 + t163 * t65 + t164 * t66 + t165 * t67 + t166 * t68 + t167 * t69 + t168 * t70 + t169 * t58 + t170 * t59 + t171 * t60 - (0.000106974 * t58 + 1e-04 * t8) * t8 - (0.000106974 * t59 + 1e-04 * t9) * t9 - (0.000106974 * t60 + 1e-04 * t10) * t10;
-  D[22] = t175;
-  D[23] = t184;
-  D[24] = t172;
-  D[25] = t173;
-  D[26] = t174;
-  D[27] = t175;
-  D[28] = 0.1024355356 * (t14 * t14 + t15 * t15 + t16 * t16) + 1e-04 * (t17 * t17 + t18 * t18 + t19 * t19) + t176 * t71 + t177 * t72 + t178 * t73 + t179 * t74 + t180 * t75 + t181 * t76;
-  D[29] = t185;
-  D[30] = t182;
-  D[31] = t183;
+  D[18] = t53;
+  D[19] = t54;
+  D[20] = t55;
+  D[21] = 0.00015 * (s2 * s2 * t22 * t22 + s2 * s2 * t24 * t24 + t31 * t31 + t32 * t32 + t33 * t33 + t34 * t34 + t5 * t5 + t6 * t6 - t29 * t29 - t30 * t30) + 0.00025 * s2 * s2 + 0.0086675228 * s2 * s2 * s4 * s4 + 0.0089175228 * (t3 * t3 + t4 * t4) + 1e-04 * (t27 * t27 + t28 * t28) + t29 * t56 + t30 * t57 - 0.000106974 * (t29 * t3 + t30 * t4) - 0.000213948 * c4 * s2 * s2 * s4 * s5 - 0.1023355356 * (s2 * s2 * s4 * s4 * s5 * s5 - s2 * s2 * s5 * s5);
+  D[22] = t61;
+  D[23] = t64;
+  D[24] = t58;
+  D[25] = t59;
+  D[26] = t60;
+  D[27] = t61;
+  D[28] = 0.00015 * (t35 * t35 + t36 * t36 + t37 * t37 + t38 * t38 + t39 * t39 + t40 * t40) + 0.1024355356 * (t7 * t7 + t8 * t8 + t9 * t9) + 1e-04 * (t10 * t10 + t11 * t11 + t12 * t12);
+  D[29] = t65;
+  D[30] = t62;
+  D[31] = t63;
   D[32] = 0.0;
-  D[33] = t184;
-  D[34] = t185;
-  D[35] = 0.00015 * (t22 * t22 + t25 * t25) + t111 + t112 + t113 + t114;
+  D[33] = t64;
+  D[34] = t65;
+  D[35] = 0.00015 * (t13 * t13 + t14 * t14 + t15 * t15 + t16 * t16 + t17 * t17 + t18 * t18);
 }
 
 // D(q), the inertia matrix of section II-4, row-major
-// ops: 548 mul, 351 add, 0 div, 5 sin, 5 cos
+// ops: 579 mul, 252 add, 0 div, 5 sin, 5 cos
 extern "C" void stanford_lagrange_euler_inertia_matrix_f(const float q[6], float D[36]) {
   (void)q;
   const float s1 = std::sin(q[0]);
@@ -2501,247 +2269,124 @@ extern "C" void stanford_lagrange_euler_inertia_matrix_f(const float q[6], float
   const float c5 = std::cos(q[4]);
   const float s6 = std::sin(q[5]);
   const float c6 = std::cos(q[5]);
-  const float t1 = c1 * c2;
-  const float t2 = c2 * s1;
-  const float t3 = c1 * s2;
-  const float t4 = s1 * s2;
-  const float t5 = q[2] * t3 - 0.1337f * s1;
-  const float t6 = 0.1337f * c1 + q[2] * t4;
-  const float t7 = c2 * q[2];
-  const float t8 = c4 * s1 + s4 * t1;
-  const float t9 = s4 * t2 - c1 * c4;
-  const float t10 = -s2 * s4;
-  const float t11 = c4 * t1 - s1 * s4;
-  const float t12 = c1 * s4 + c4 * t2;
-  const float t13 = -c4 * s2;
-  const float t14 = c5 * t8 - s5 * t3;
-  const float t15 = c5 * t9 - s5 * t4;
-  const float t16 = c5 * t10 - c2 * s5;
-  const float t17 = c5 * t3 + s5 * t8;
-  const float t18 = c5 * t4 + s5 * t9;
-  const float t19 = c2 * c5 + s5 * t10;
-  const float t20 = c6 * t14 + s6 * t11;
-  const float t21 = c6 * t15 + s6 * t12;
-  const float t22 = c6 * t16 + s6 * t13;
-  const float t23 = c6 * t11 - s6 * t14;
-  const float t24 = c6 * t12 - s6 * t15;
-  const float t25 = c6 * t13 - s6 * t16;
-  const float t26 = q[2] * s2;
-  const float t27 = c2 * s4;
-  const float t28 = c2 * c4;
-  const float t29 = c5 * t27 - s2 * s5;
-  const float t30 = -c4 * c5;
-  const float t31 = c5 * s2 + s5 * t27;
-  const float t32 = -c4 * s5;
-  const float t33 = c6 * t29 + s6 * t28;
-  const float t34 = c6 * t30 + s4 * s6;
-  const float t35 = c6 * t28 - s6 * t29;
-  const float t36 = c6 * s4 - s6 * t30;
-  const float t37 = c5 * s4;
-  const float t38 = s4 * s5;
-  const float t39 = c4 * s6 + c6 * t37;
-  const float t40 = -c6 * s5;
-  const float t41 = c4 * c6 - s6 * t37;
-  const float t42 = s5 * s6;
-  const float t43 = c5 * c6;
-  const float t44 = -c5 * s6;
-  const float t45 = c1 * t7;
-  const float t46 = s1 * t7;
-  const float t47 = c1 * t10;
-  const float t48 = s1 * t10;
-  const float t49 = c1 * t13;
-  const float t50 = s1 * t13;
-  const float t51 = c1 * t16;
-  const float t52 = s1 * t16;
-  const float t53 = c1 * t19;
-  const float t54 = s1 * t19;
-  const float t55 = -(s1 * t37 + t1 * t30);
-  const float t56 = c1 * t37 - t2 * t30;
-  const float t57 = s2 * t30;
-  const float t58 = -(s1 * t38 + t1 * t32);
-  const float t59 = c1 * t38 - t2 * t32;
-  const float t60 = s2 * t32;
-  const float t61 = c1 * t22;
-  const float t62 = s1 * t22;
-  const float t63 = c1 * t25;
-  const float t64 = s1 * t25;
-  const float t65 = -(s1 * t39 + t1 * t34);
-  const float t66 = c1 * t39 - t2 * t34;
-  const float t67 = s2 * t34;
-  const float t68 = -(s1 * t41 + t1 * t36);
-  const float t69 = c1 * t41 - t2 * t36;
-  const float t70 = s2 * t36;
-  const float t71 = t40 * t8 - t3 * t43;
-  const float t72 = t40 * t9 - t4 * t43;
-  const float t73 = t10 * t40 - c2 * t43;
-  const float t74 = t42 * t8 - t3 * t44;
-  const float t75 = t42 * t9 - t4 * t44;
-  const float t76 = t10 * t42 - c2 * t44;
-  const float t77 = -0.008f * t2;
-  const float t78 = 0.008f * t1;
-  const float t79 = -0.0576385f * t4;
-  const float t80 = 0.0576385f * t3;
-  const float t81 = -0.0576385f * c1;
-  const float t82 = t81 - 4.296703f * t4;
-  const float t83 = -0.0576385f * s1;
-  const float t84 = 4.296703f * t3 + t83;
-  const float t85 = 2.839335f * t6 - t81;
-  const float t86 = -(2.839335f * t5 + t83);
-  const float t87 = 2.839335f * t4 - 6.47f * t6;
-  const float t88 = 6.47f * t5 - 2.839335f * t3;
-  const float t89 = -0.00015f * t9;
-  const float t90 = 0.00015f * t8;
-  const float t91 = 0.00536544f * t12 - 0.00015f * t4;
-  const float t92 = 0.00015f * t3 - 0.00536544f * t11;
-  const float t93 = 0.022662f * t6 - 0.00536544f * t4 - 0.009017522f * t12;
-  const float t94 = 0.00536544f * t3 + 0.009017522f * t11 - 0.022662f * t5;
-  const float t95 = 0.022662f * t12;
-  const float t96 = -0.022662f * t11;
-  const float t97 = -1e-04f * t15;
-  const float t98 = 1e-04f * t14;
-  const float t99 = 1e-04f * t12 - 0.000106974f * t18;
-  const float t100 = 0.000106974f * t17 - 1e-04f * t11;
-  const float t101 = -(0.000106974f * t12 + 0.10258554f * t18 + 0.215274f * t6);
-  const float t102 = 0.000106974f * t11 + 0.10258554f * t17 + 0.215274f * t5;
-  const float t103 = -0.215274f * t18;
-  const float t104 = 0.215274f * t17;
-  const float t105 = -0.00015f * t21;
-  const float t106 = 0.00015f * t20;
-  const float t107 = -0.00015f * t24;
-  const float t108 = 0.00015f * t23;
-  const float t109 = 0.00015f * t18;
-  const float t110 = -0.00015f * t17;
-  const float t111 = -t105 * t21;
-  const float t112 = t106 * t20;
-  const float t113 = -t107 * t24;
-  const float t114 = t108 * t23;
-  const float t115 = t1 * t82 + t1 * t85 + t100 * t50 + t101 * t53 + t102 * t54 + t103 * t45 + t104 * t46 + t105 * t61 + t106 * t62 + t107 * t63 + t108 * t64 + t109 * t53 + t110 * t54 + t2 * t84 + t2 * t86 + t45 * t87 + t45 * t95 + t46 * t88 + t46 * t96 + t47 * t89 + t48 * t90 + t49 * t93 + t49 * t99 + t50 * t94 + t51 * t97 + t52 * t98 - t1 * t91 - t2 * t92 - t3 * t77 - t4 * t78;
-  const float t116 = 6.47f * t45 - 2.839335f * t1;
-  const float t117 = 6.47f * t46 - 2.839335f * t2;
-  const float t118 = 2.839335f * s2 - 6.47f * t26;
-  const float t119 = 0.00015f * t47;
-  const float t120 = 0.00015f * t48;
-  const float t121 = -0.00015f * t27;
-  const float t122 = 0.00536544f * t1 + 0.009017522f * t49 - 0.022662f * t45;
-  const float t123 = 0.00536544f * t2 + 0.009017522f * t50 - 0.022662f * t46;
-  const float t124 = 0.022662f * t26 - 0.00536544f * s2 - 0.009017522f * t28;
-  const float t125 = -0.022662f * t49;
-  const float t126 = -0.022662f * t50;
-  const float t127 = 0.022662f * t28;
-  const float t128 = 1e-04f * t51;
-  const float t129 = 1e-04f * t52;
-  const float t130 = -1e-04f * t29;
-  const float t131 = 0.000106974f * t53 - 1e-04f * t49;
-  const float t132 = 0.000106974f * t54 - 1e-04f * t50;
-  const float t133 = 1e-04f * t28 - 0.000106974f * t31;
-  const float t134 = 0.000106974f * t49 + 0.10258554f * t53 + 0.215274f * t45;
-  const float t135 = 0.000106974f * t50 + 0.10258554f * t54 + 0.215274f * t46;
-  const float t136 = -(0.000106974f * t28 + 0.10258554f * t31 + 0.215274f * t26);
-  const float t137 = 0.215274f * t53;
-  const float t138 = 0.215274f * t54;
-  const float t139 = -0.215274f * t31;
-  const float t140 = 0.00015f * t61;
-  const float t141 = 0.00015f * t62;
-  const float t142 = -0.00015f * t33;
-  const float t143 = 0.00015f * t63;
-  const float t144 = 0.00015f * t64;
-  const float t145 = -0.00015f * t35;
-  const float t146 = -0.00015f * t53;
-  const float t147 = -0.00015f * t54;
-  const float t148 = 0.00015f * t31;
-  const float t149 = t103 * t3 + t104 * t4 + t3 * t87 + t3 * t95 + t4 * t88 + t4 * t96;
-  const float t150 = c2 * t118 + c2 * t127 + c2 * t139 + t116 * t3 + t117 * t4 + t125 * t3 + t126 * t4 + t137 * t3 + t138 * t4;
-  const float t151 = 0.215274f * t3;
-  const float t152 = 0.215274f * t4;
-  const float t153 = 0.215274f * c2;
-  const float t154 = t101 * t58 + t102 * t59 + t105 * t65 + t106 * t66 + t107 * t68 + t108 * t69 + t109 * t58 + t11 * t89 + t110 * t59 + t12 * t90 + t55 * t97 + t56 * t98 - t100 * t9 - t8 * t93 - t8 * t99 - t9 * t94;
-  const float t155 = t11 * t119 + t12 * t120 + t121 * t13 + t128 * t55 + t129 * t56 + t130 * t57 + t134 * t58 + t135 * t59 + t136 * t60 + t140 * t65 + t141 * t66 + t142 * t67 + t143 * t68 + t144 * t69 + t145 * t70 + t146 * t58 + t147 * t59 + t148 * t60 - t10 * t124 - t10 * t133 - t122 * t8 - t123 * t9 - t131 * t8 - t132 * t9;
-  const float t156 = 0.022662f * (c2 * t10 + t3 * t8 + t4 * t9) + t151 * t58 + t152 * t59 + t153 * t60;
-  const float t157 = 1e-04f * t55;
-  const float t158 = 1e-04f * t56;
-  const float t159 = 1e-04f * t57;
-  const float t160 = 0.10258554f * t58 - 0.000106974f * t8;
-  const float t161 = 0.10258554f * t59 - 0.000106974f * t9;
-  const float t162 = 0.10258554f * t60 - 0.000106974f * t10;
-  const float t163 = 0.00015f * t65;
-  const float t164 = 0.00015f * t66;
-  const float t165 = 0.00015f * t67;
-  const float t166 = 0.00015f * t68;
-  const float t167 = 0.00015f * t69;
-  const float t168 = 0.00015f * t70;
-  const float t169 = -0.00015f * t58;
-  const float t170 = -0.00015f * t59;
-  const float t171 = -0.00015f * t60;
-  const float t172 = t101 * t14 + t102 * t15 + t105 * t71 + t106 * t72 + t107 * t74 + t108 * t75 + t109 * t14 + t110 * t15 - t17 * t97 - t18 * t98;
-  const float t173 = t134 * t14 + t135 * t15 + t136 * t16 + t14 * t146 + t140 * t71 + t141 * t72 + t142 * t73 + t143 * t74 + t144 * t75 + t145 * t76 + t147 * t15 + t148 * t16 - t128 * t17 - t129 * t18 - t130 * t19;
-  const float t174 = t14 * t151 + t15 * t152 + t153 * t16;
-  const float t175 = t14 * t160 + t14 * t169 + t15 * t161 + t15 * t170 + t16 * t162 + t16 * t171 + t163 * t71 + t164 * t72 + t165 * t73 + t166 * t74 + t167 * t75 + t168 * t76 - t157 * t17 - t158 * t18 - t159 * t19;
-  const float t176 = 0.00015f * t71;
-  const float t177 = 0.00015f * t72;
-  const float t178 = 0.00015f * t73;
-  const float t179 = 0.00015f * t74;
-  const float t180 = 0.00015f * t75;
-  const float t181 = 0.00015f * t76;
-  const float t182 = t105 * t23 + t106 * t24 - t107 * t20 - t108 * t21;
-  const float t183 = t140 * t23 + t141 * t24 + t142 * t25 - t143 * t20 - t144 * t21 - t145 * t22;
-  const float t184 = t163 * t23 + t164 * t24 + t165 * t25 - t166 * t20 - t167 * t21 - t168 * t22;
-  const float t185 = t176 * t23 + t177 * t24 + t178 * t25 - t179 * t20 - t180 * t21 - t181 * t22;
-  D[0] = 0.48893288f * (c1 * c1 + s1 * s1) + t1 * t78 + t100 * t11 + t102 * t17 + t104 * t5 + t11 * t94 + t110 * t17 + t111 + t112 + t113 + t114 + t14 * t98 + t3 * t84 + t3 * t86 + t4 * t91 + t5 * t88 + t5 * t96 + t8 * t90 - (0.0026662224f * c1 - t79) * c1 - (0.0026662224f * s1 - t80) * s1 - 0.008f * ((125.0f * t79 + c1) * c1 + (125.0f * t80 + s1) * s1) - t101 * t18 - t103 * t6 - t109 * t18 - t12 * t93 - t12 * t99 - t15 * t97 - t2 * t77 - t3 * t92 - t4 * t82 - t4 * t85 - t6 * t87 - t6 * t95 - t89 * t9;
-  D[1] = t115;
-  D[2] = t149;
-  D[3] = t154;
-  D[4] = t172;
-  D[5] = t182;
-  D[6] = t115;
-  D[7] = 0.008f * (c2 * c2 + t3 * t3 + t4 * t4) + 4.296703f * (s2 * s2 + t1 * t1 + t2 * t2) + t116 * t45 + t117 * t46 + t119 * t47 + t120 * t48 + t122 * t49 + t123 * t50 + t125 * t45 + t126 * t46 + t128 * t51 + t129 * t52 + t131 * t49 + t132 * t50 + t134 * t53 + t135 * t54 + t137 * t45 + t138 * t46 + t140 * t61 + t141 * t62 + t143 * t63 + t144 * t64 + t146 * t53 + t147 * t54 - (0.00015f * s2 - 0.00536544f * t28) * s2 - (0.00015f * t1 - 0.00536544f * t49) * t1 - (0.00015f * t2 - 0.00536544f * t50) * t2 - 2.839335f * (s2 * t26 + t1 * t45 + t2 * t46) - t118 * t26 - t121 * t27 - t124 * t28 - t127 * t26 - t130 * t29 - t133 * t28 - t136 * t31 - t139 * t26 - t142 * t33 - t145 * t35 - t148 * t31;
-  D[8] = t150;
-  D[9] = t155;
-  D[10] = t173;
-  D[11] = t183;
-  D[12] = t149;
-  D[13] = t150;
-  D[14] = 6.47f * (c2 * c2 + t3 * t3 + t4 * t4);
-  D[15] = t156;
-  D[16] = t174;
+  const float t1 = c1 * q[2] * s2 - 0.1337f * s1;
+  const float t2 = 0.1337f * c1 + q[2] * s1 * s2;
+  const float t3 = c1 * c2 * s4 + c4 * s1;
+  const float t4 = c2 * s1 * s4 - c1 * c4;
+  const float t5 = c1 * c2 * c4 - s1 * s4;
+  const float t6 = c1 * s4 + c2 * c4 * s1;
+  const float t7 = c5 * t3 - c1 * s2 * s5;
+  const float t8 = c5 * t4 - s1 * s2 * s5;
+  const float t9 = -(c2 * s5 + c5 * s2 * s4);
+  const float t10 = c1 * c5 * s2 + s5 * t3;
+  const float t11 = c5 * s1 * s2 + s5 * t4;
+  const float t12 = c2 * c5 - s2 * s4 * s5;
+  const float t13 = c6 * t7 + s6 * t5;
+  const float t14 = c6 * t8 + s6 * t6;
+  const float t15 = c6 * t9 - c4 * s2 * s6;
+  const float t16 = c6 * t5 - s6 * t7;
+  const float t17 = c6 * t6 - s6 * t8;
+  const float t18 = -(c4 * c6 * s2 + s6 * t9);
+  const float t19 = c2 * c5 * s4 - s2 * s5;
+  const float t20 = c2 * s4 * s5 + c5 * s2;
+  const float t21 = c2 * c4 * s6 + c6 * t19;
+  const float t22 = s4 * s6 - c4 * c5 * c6;
+  const float t23 = c2 * c4 * c6 - s6 * t19;
+  const float t24 = c4 * c5 * s6 + c6 * s4;
+  const float t25 = c4 * s6 + c5 * c6 * s4;
+  const float t26 = c4 * c6 - c5 * s4 * s6;
+  const float t27 = c1 * c2 * c4 * c5 - c5 * s1 * s4;
+  const float t28 = c1 * c5 * s4 + c2 * c4 * c5 * s1;
+  const float t29 = c1 * c2 * c4 * s5 - s1 * s4 * s5;
+  const float t30 = c1 * s4 * s5 + c2 * c4 * s1 * s5;
+  const float t31 = -(c1 * c2 * t22 + s1 * t25);
+  const float t32 = c1 * t25 - c2 * s1 * t22;
+  const float t33 = -(c1 * c2 * t24 + s1 * t26);
+  const float t34 = c1 * t26 - c2 * s1 * t24;
+  const float t35 = -(c1 * c5 * c6 * s2 + c6 * s5 * t3);
+  const float t36 = -(c5 * c6 * s1 * s2 + c6 * s5 * t4);
+  const float t37 = c6 * s2 * s4 * s5 - c2 * c5 * c6;
+  const float t38 = c1 * c5 * s2 * s6 + s5 * s6 * t3;
+  const float t39 = c5 * s1 * s2 * s6 + s5 * s6 * t4;
+  const float t40 = c2 * c5 * s6 - s2 * s4 * s5 * s6;
+  const float t41 = 0.022662f * t2 - 0.00536544f * s1 * s2 - 0.009017522f * t6;
+  const float t42 = 0.00536544f * c1 * s2 + 0.009017522f * t5 - 0.022662f * t1;
+  const float t43 = 1e-04f * t6 - 0.000106974f * t11;
+  const float t44 = 0.000106974f * t10 - 1e-04f * t5;
+  const float t45 = -(0.000106974f * t6 + 0.10258554f * t11 + 0.215274f * t2);
+  const float t46 = 0.000106974f * t5 + 0.10258554f * t10 + 0.215274f * t1;
+  const float t47 = 0.00015f * (c1 * s5 * t12 * t4 + s1 * t13 * t15 + s1 * t16 * t18 - c1 * t14 * t15 - c1 * t17 * t18 - s1 * s5 * t12 * t3) + 0.008867523f * c4 * s2 * s4 + 0.022662f * c2 * q[2] * s4 + 0.215274f * c2 * c4 * q[2] * s5 + 0.3796191f * c2 + c1 * t12 * t45 + s1 * t12 * t46 - 0.0030299095f * c4 * s2 - 0.00536544f * c2 * s4 - 0.865039f * c2 * q[2] - 1e-04f * (c1 * c5 * t4 * t9 - c5 * s1 * t3 * t9) - c1 * c4 * s2 * t43 - c4 * s1 * s2 * t44;
+  const float t48 = 0.10258554f * c1 * t12 + 0.215274f * c1 * c2 * q[2] - 0.000106974f * c1 * c4 * s2;
+  const float t49 = 0.10258554f * s1 * t12 + 0.215274f * c2 * q[2] * s1 - 0.000106974f * c4 * s1 * s2;
+  const float t50 = -(0.000106974f * c2 * c4 + 0.10258554f * t20 + 0.215274f * q[2] * s2);
+  const float t51 = 0.022662f * s2 * s4 + 0.215274f * c4 * s2 * s5 - 0.865039f * s2;
+  const float t52 = 0.022662f * c4 - 0.215274f * s4 * s5;
+  const float t53 = t29 * t45 + t30 * t46 - 0.00015f * (t10 * t30 + t14 * t31 + t17 * t33 + t4 * t5 - t11 * t29 - t13 * t32 - t16 * t34 - t3 * t6) - 1e-04f * (t27 * t8 - t28 * t7) - t3 * t41 - t3 * t43 - t4 * t42 - t4 * t44;
+  const float t54 = 0.008917523f * (c1 * c4 * s2 * t3 + c4 * s1 * s2 * t4) + 0.022662f * (c1 * c2 * q[2] * t3 + c2 * q[2] * s1 * t4 + q[2] * s2 * s2 * s4) + 0.10258554f * c4 * s2 * s5 * t20 + 0.215274f * c4 * q[2] * s2 * s2 * s5 + t29 * t48 + t30 * t49 - 0.000106974f * (c1 * t12 * t3 + c2 * s2 * s4 * s4 * s5 + s1 * t12 * t4 + s2 * s4 * t20 - c2 * s2 * s5) - 0.00015f * (c1 * s2 * s4 * t5 + s1 * s2 * s4 * t6 - c2 * c4 * c5 * t9 - c4 * c5 * s2 * t19) - 0.00025f * c4 * c5 * s5 - 0.00536544f * (c1 * c2 * t3 + c2 * s1 * t4 + s2 * s2 * s4) - 0.008767523f * c2 * c4 * s2 * s4;
+  const float t55 = 0.0f;
+  const float t56 = 0.10258554f * t29 - 0.000106974f * t3;
+  const float t57 = 0.10258554f * t30 - 0.000106974f * t4;
+  const float t58 = 0.00015f * (t13 * t36 + t16 * t39 - t14 * t35 - t17 * t38) + t45 * t7 + t46 * t8 - 5e-05f * (t10 * t8 - t11 * t7);
+  const float t59 = 1e-04f * (s2 * s2 * s4 + t12 * t19) + t48 * t7 + t49 * t8 + t50 * t9 - 0.00015f * (c1 * c5 * t12 * t3 + c5 * s1 * t12 * t4 + c5 * s2 * t9 + t21 * t37 + t23 * t40 - t20 * t9) - 0.00025f * (c1 * s5 * t3 * t9 + s1 * s5 * t4 * t9 + s2 * s2 * s4 * s5 * s5 - c2 * c5 * s2 * s5);
+  const float t60 = -0.215274f * s5;
+  const float t61 = 0.000106974f * s2 * s4 * t9 + 0.00015f * (c2 * c4 * s2 + t31 * t35 + t32 * t36 + t33 * t38 + t34 * t39 - c2 * c4 * s2 * s5 * s5 - c4 * c5 * s2 * s2 * s4 * s5 - t29 * t7 - t30 * t8) + 1e-04f * (c4 * c5 * s2 * t12 - t10 * t27 - t11 * t28) + t56 * t7 + t57 * t8 - 0.10243554f * c4 * s2 * s5 * t9;
+  const float t62 = 3e-04f * (t13 * t17 - t14 * t16);
+  const float t63 = -(0.00015f * (c1 * t13 * t18 + s1 * t14 * t18 + t18 * t21 - c1 * t15 * t16 - s1 * t15 * t17 - t15 * t23));
+  const float t64 = 0.00015f * (c5 * s2 * s2 + t16 * t31 + t17 * t32 - c5 * s2 * s2 * s4 * s4 - s2 * s4 * t9 - t13 * t33 - t14 * t34);
+  const float t65 = -(0.00015f * (t13 * t38 + t14 * t39 + t15 * t40 - t16 * t35 - t17 * t36 - t18 * t37));
+  D[0] = 0.00536544f * c2 * c4 * s2 + 0.215274f * (t1 * t10 + t11 * t2) + 0.48626664f + 1e-04f * (t7 * t7 + t8 * t8) + 4.288553f * s2 * s2 + 6.47f * (t1 * t1 + t2 * t2) + t10 * t46 + t42 * t5 + t44 * t5 - 0.00015f * (t10 * t10 + t11 * t11 - t13 * t13 - t14 * t14 - t16 * t16 - t17 * t17 - t3 * t3 - t4 * t4) - 0.022662f * (t1 * t5 + t2 * t6) - 2.839335f * (c1 * s2 * t1 + q[2] * s2 * s2 + s1 * s2 * t2) - t11 * t45 - t41 * t6 - t43 * t6;
+  D[1] = t47;
+  D[2] = t51;
+  D[3] = t53;
+  D[4] = t58;
+  D[5] = t62;
+  D[6] = t47;
+  D[7] = 0.000106974f * c2 * c4 * t20 + 0.00015f * (t15 * t15 + t18 * t18 + t21 * t21 + t23 * t23 - t20 * t20) + 0.10243554f * t12 * t12 + 0.430548f * c5 * q[2] + 1e-04f * (t19 * t19 + t9 * t9) + 4.3134704f + 6.47f * q[2] * q[2] - 0.000213948f * (c2 * c4 * c5 * s2 - c4 * s2 * s2 * s4 * s5) - 0.008767523f * s4 * s4 - 0.215274f * (c2 * q[2] * s2 * s4 * s5 + c5 * q[2] * s2 * s2) - 5.67867f * q[2] - t20 * t50;
+  D[8] = t52;
+  D[9] = t54;
+  D[10] = t59;
+  D[11] = t63;
+  D[12] = t51;
+  D[13] = t52;
+  D[14] = 6.47f;
+  D[15] = t55;
+  D[16] = t60;
   D[17] = 0.0f;
-  D[18] = t154;
-  D[19] = t155;
-  D[20] = t156;
-  D[21] = 0.00015f * (t11 * t11 + t12 * t12 + t13 * t13) + 0.009017522f * (t10 * t10 + t8 * t8 + t9 * t9) + t157 * t55 + t158 * t56 + t159 * t57 + t160 * t58 + t161 * t59 + t162 * t60 + t163 * t65 + t164 * t66 + t165 * t67 + t166 * t68 + t167 * t69 + t168 * t70 + t169 * t58 + t170 * t59 + t171 * t60 - (0.000106974f * t58 + 1e-04f * t8) * t8 - (0.000106974f * t59 + 1e-04f * t9) * t9 - (0.000106974f * t60 + 1e-04f * t10) * t10;
-  D[22] = t175;
-  D[23] = t184;
-  D[24] = t172;
-  D[25] = t173;
-  D[26] = t174;
-  D[27] = t175;
-  D[28] = 0.10243554f * (t14 * t14 + t15 * t15 + t16 * t16) + 1e-04f * (t17 * t17 + t18 * t18 + t19 * t19) + t176 * t71 + t177 * t72 + t178 * t73 + t179 * t74 + t180 * t75 + t181 * t76;
-  D[29] = t185;
-  D[30] = t182;
-  D[31] = t183;
+  D[18] = t53;
+  D[19] = t54;
+  D[20] = t55;
+  D[21] = 0.00015f * (s2 * s2 * t22 * t22 + s2 * s2 * t24 * t24 + t31 * t31 + t32 * t32 + t33 * t33 + t34 * t34 + t5 * t5 + t6 * t6 - t29 * t29 - t30 * t30) + 0.00025f * s2 * s2 + 0.008667523f * s2 * s2 * s4 * s4 + 0.008917523f * (t3 * t3 + t4 * t4) + 1e-04f * (t27 * t27 + t28 * t28) + t29 * t56 + t30 * t57 - 0.000106974f * (t29 * t3 + t30 * t4) - 0.000213948f * c4 * s2 * s2 * s4 * s5 - 0.102335535f * (s2 * s2 * s4 * s4 * s5 * s5 - s2 * s2 * s5 * s5);
+  D[22] = t61;
+  D[23] = t64;
+  D[24] = t58;
+  D[25] = t59;
+  D[26] = t60;
+  D[27] = t61;
+  D[28] = 0.00015f * (t35 * t35 + t36 * t36 + t37 * t37 + t38 * t38 + t39 * t39 + t40 * t40) + 0.10243554f * (t7 * t7 + t8 * t8 + t9 * t9) + 1e-04f * (t10 * t10 + t11 * t11 + t12 * t12);
+  D[29] = t65;
+  D[30] = t62;
+  D[31] = t63;
   D[32] = 0.0f;
-  D[33] = t184;
-  D[34] = t185;
-  D[35] = 0.00015f * (t22 * t22 + t25 * t25) + t111 + t112 + t113 + t114;
+  D[33] = t64;
+  D[34] = t65;
+  D[35] = 0.00015f * (t13 * t13 + t14 * t14 + t15 * t15 + t16 * t16 + t17 * t17 + t18 * t18);
 }
 
 // h(q, qd), the Coriolis and centrifugal vector of section II-4
-// ops: 1699 mul, 1198 add, 0 div, 5 sin, 5 cos
+// ops: 1692 mul, 1198 add, 0 div, 5 sin, 5 cos
 extern "C" void stanford_lagrange_euler_coriolis_centrifugal(const double q[6], const double qd[6], double h[6]) {
   (void)q;
   (void)qd;
-  const double trig_q[8] = {q[0], q[1], q[3], q[4], q[5], 0.0, 0.0, 0.0};
-  double trig_s[8], trig_c[8];
-  dyngen_sincos(trig_q, trig_s, trig_c);
-  const double s1 = trig_s[0];
-  const double c1 = trig_c[0];
-  const double s2 = trig_s[1];
-  const double c2 = trig_c[1];
-  const double s4 = trig_s[2];
-  const double c4 = trig_c[2];
-  const double s5 = trig_s[3];
-  const double c5 = trig_c[3];
-  const double s6 = trig_s[4];
-  const double c6 = trig_c[4];
+  const double s1 = std::sin(q[0]);
+  const double c1 = std::cos(q[0]);
+  const double s2 = std::sin(q[1]);
+  const double c2 = std::cos(q[1]);
+  const double s4 = std::sin(q[3]);
+  const double c4 = std::cos(q[3]);
+  const double s5 = std::sin(q[4]);
+  const double c5 = std::cos(q[4]);
+  const double s6 = std::sin(q[5]);
+  const double c6 = std::cos(q[5]);
   const double t1 = c1 * c2;
   const double t2 = c2 * s1;
   const double t3 = c1 * s2;
@@ -3211,8 +2856,8 @@ extern "C" void stanford_lagrange_euler_coriolis_centrifugal(const double q[6], 
   const double t467 = t233 + t234;
   const double t468 = t25 * t277;
   const double t469 = -t22 * t280;
-  h[0] = (t11 * t118 + t124 * t17 + t129 + t130 + t131 + t143 + t144 + t20 * t411 + t23 * t414 - t115 * t12 - t121 * t18 - t21 * t410 - t24 * t413) * qd[4] * qd[4] + (t11 * t251 + t11 * t263 + t14 * t260 + t17 * t268 + t17 * t282 + t20 * t276 + t23 * t279 + t238 * t3 + t240 * t5 + t245 * t8 + t247 * t4 + t255 * t5 + t273 * t5 + t3 * t84 + t87 - t12 * t250 - t12 * t262 - t15 * t259 - t18 * t267 - t18 * t281 - t21 * t275 - t237 * t4 - t239 * t6 - t24 * t278 - t244 * t9 - t248 * t3 - t254 * t6 - t272 * t6 - t4 * t81) * qd[1] * qd[1] + 1e-10 * ((1e+10 * t79 + 26662223.0 * s1) * c1 + (1e+10 * t80 - 26662223.0 * c1) * s1 - 1e+10 * (t101 * t3 + t104 * t12 + t117 * t12 + t123 * t18 + t4 * t83 + t4 * t88 + t6 * t91 - t107 * t11 - t11 * t120 - t110 - t111 - t112 - t126 * t17 - t129 - t130 - t131 - t142 - t143 - t144 - t3 * t86 - t3 * t89 - t4 * t98 - t5 * t93 - t87) - 8e+07 * ((125.0 * t79 - s1) * c1 + (125.0 * t80 + c1) * s1)) * qd[0] * qd[0] + 2.0 * ((t1 * t146 + t11 * t160 + t11 * t166 + t14 * t164 + t148 * t3 + t150 * t3 + t154 * t5 + t156 * t8 + t157 * t4 + t162 * t5 + t168 * t17 + t17 * t176 + t170 * t5 + t177 + t178 + t179 + t180 - t12 * t159 - t12 * t165 - t145 * t2 - t147 * t4 - t149 * t4 - t15 * t163 - t152 * t6 - t155 * t9 - t158 * t3 - t161 * t6 - t167 * t18 - t169 * t6 - t175 * t18) * qd[0] * qd[1] + (t11 * t184 + t17 * t186 + t182 * t5 - t12 * t183 - t18 * t185 - t181 * t6 - t3 * t90 - t4 * t92) * qd[0] * qd[2] + (t11 * t192 + t11 * t198 + t14 * t196 + t17 * t200 + t17 * t208 + t188 * t8 + t189 * t4 + t194 * t5 + t202 * t5 + t209 + t210 + t211 + t212 - t12 * t191 - t12 * t197 - t15 * t195 - t18 * t199 - t18 * t207 - t187 * t9 - t190 * t3 - t193 * t6 - t201 * t6) * qd[0] * qd[3] + (t11 * t216 + t14 * t214 + t17 * t218 + t17 * t226 + t220 * t5 + t227 + t228 + t229 + t230 - t12 * t215 - t15 * t213 - t18 * t217 - t18 * t225 - t219 * t6) * qd[0] * qd[4] + (t11 * t288 + t17 * t291 + t285 * t5 - t12 * t287 - t151 * t3 - t153 * t4 - t18 * t290 - t284 * t6) * qd[1] * qd[2] + (t11 * t299 + t11 * t311 + t14 * t308 + t17 * t314 + t17 * t326 + t20 * t320 + t23 * t323 + t294 * t8 + t296 * t4 + t302 * t5 + t317 * t5 - t12 * t298 - t12 * t310 - t15 * t307 - t18 * t313 - t18 * t325 - t21 * t319 - t24 * t322 - t293 * t9 - t297 * t3 - t301 * t6 - t316 * t6) * qd[1] * qd[3] + (t11 * t332 + t14 * t329 + t17 * t335 + t17 * t349 + t20 * t343 + t23 * t346 + t338 * t5 - t12 * t331 - t15 * t328 - t18 * t334 - t18 * t348 - t21 * t342 - t24 * t345 - t337 * t6) * qd[1] * qd[4] + (t11 * t387 + t14 * t384 + t17 * t390 + t17 * t402 + t20 * t396 + t23 * t399 + t393 * t5 - t12 * t386 - t15 * t383 - t18 * t389 - t18 * t401 - t21 * t395 - t24 * t398 - t392 * t6) * qd[3] * qd[4] + (t231 + t232 + t233 + t234) * qd[0] * qd[5] + (t353 + t354 + t355 + t356) * qd[1] * qd[5] + (t406 + t407 + t408 + t409) * qd[3] * qd[5] + (t418 + t419 + t420 + t421) * qd[4] * qd[5]) + qd[5] * qd[5] * t142 - (t102 * t12 + t12 * t365 + t15 * t362 + t18 * t368 + t18 * t380 + t21 * t374 + t24 * t377 + t3 * t99 + t371 * t6 - t105 * t11 - t11 * t366 - t110 - t111 - t112 - t14 * t363 - t17 * t369 - t17 * t381 - t20 * t375 - t23 * t378 - t372 * t5 - t4 * t96) * qd[3] * qd[3];
-  h[1] = (2.0 * (t1 * t153 + t284 * t45 + t285 * t46 + t287 * t49 + t288 * t50 + t290 * t53 + t291 * t54 - t151 * t2 - t26 * t286 - t28 * t289 - t292 * t31) - 5.67867 * s2 * s2) * qd[1] * qd[2] + (s2 * t249 + t102 * t49 + t105 * t50 + t362 * t51 + t363 * t52 + t365 * t49 + t366 * t50 + t368 * t53 + t369 * t54 + t371 * t45 + t372 * t46 + t374 * t61 + t375 * t62 + t377 * t63 + t378 * t64 + t380 * t53 + t381 * t54 + t423 + t424 + t425 + t434 + t435 - t1 * t96 - t2 * t99 - t252 * t28 - t26 * t373 - t28 * t367 - t29 * t364 - t31 * t370 - t31 * t382 - t33 * t376 - t35 * t379) * qd[3] * qd[3] + (t1 * t83 + t1 * t88 + t104 * t49 + t107 * t50 + t117 * t49 + t120 * t50 + t123 * t53 + t126 * t54 + t2 * t86 + t2 * t89 + t422 + t423 + t424 + t425 + t426 + t427 + t428 + t429 + t430 + t431 + t432 + t433 + t45 * t91 + t46 * t93 - t1 * t98 - t101 * t2) * qd[0] * qd[0] + (t115 * t49 + t118 * t50 + t121 * t53 + t124 * t54 + t410 * t61 + t411 * t62 + t413 * t63 + t414 * t64 + t426 + t427 + t428 + t432 + t433 + t436 + t437 + t440 - t264 * t28 - t269 * t31 - t33 * t412 - t35 * t415) * qd[4] * qd[4] + (t429 + t430 + t431 + t438 + t439) * qd[5] * qd[5] + 2.0 * ((t1 * t147 + t1 * t149 + t148 * t2 + t150 * t2 + t152 * t45 + t154 * t46 + t155 * t47 + t156 * t48 + t159 * t49 + t160 * t50 + t161 * t45 + t162 * t46 + t163 * t51 + t164 * t52 + t165 * t49 + t166 * t50 + t167 * t53 + t168 * t54 + t169 * t45 + t170 * t46 + t171 * t61 + t172 * t62 + t173 * t63 + t174 * t64 + t175 * t53 + t176 * t54 - t1 * t157 - t145 * t3 - t146 * t4 - t158 * t2) * qd[0] * qd[1] + (t1 * t92 + t181 * t45 + t182 * t46 + t183 * t49 + t184 * t50 + t185 * t53 + t186 * t54 - t2 * t90) * qd[0] * qd[2] + (t132 * t64 + t135 * t61 - t133 * t63 - t134 * t62) * qd[0] * qd[5] + (t171 * t64 + t174 * t61 - t172 * t63 - t173 * t62 - t33 * t351 - t35 * t352) * qd[1] * qd[5] + (t203 * t64 + t206 * t61 - t204 * t63 - t205 * t62 - t33 * t404 - t35 * t405) * qd[3] * qd[5] + (t213 * t51 + t214 * t52 + t215 * t49 + t216 * t50 + t217 * t53 + t218 * t54 + t219 * t45 + t220 * t46 + t221 * t61 + t222 * t62 + t223 * t63 + t224 * t64 + t225 * t53 + t226 * t54) * qd[0] * qd[4] + (t221 * t64 + t224 * t61 - t222 * t63 - t223 * t62 - t33 * t416 - t35 * t417) * qd[4] * qd[5] - (t1 * t189 + t190 * t2 - t187 * t47 - t188 * t48 - t191 * t49 - t192 * t50 - t193 * t45 - t194 * t46 - t195 * t51 - t196 * t52 - t197 * t49 - t198 * t50 - t199 * t53 - t200 * t54 - t201 * t45 - t202 * t46 - t203 * t61 - t204 * t62 - t205 * t63 - t206 * t64 - t207 * t53 - t208 * t54) * qd[0] * qd[3] - (t26 * t339 + t28 * t333 + t29 * t330 + t31 * t336 + t31 * t350 + t33 * t344 + t347 * t35 - t328 * t51 - t329 * t52 - t331 * t49 - t332 * t50 - t334 * t53 - t335 * t54 - t337 * t45 - t338 * t46 - t342 * t61 - t343 * t62 - t345 * t63 - t346 * t64 - t348 * t53 - t349 * t54) * qd[1] * qd[4] - (t26 * t394 + t28 * t388 + t29 * t385 + t31 * t391 + t31 * t403 + t33 * t397 + t35 * t400 - t383 * t51 - t384 * t52 - t386 * t49 - t387 * t50 - t389 * t53 - t390 * t54 - t392 * t45 - t393 * t46 - t395 * t61 - t396 * t62 - t398 * t63 - t399 * t64 - t401 * t53 - t402 * t54) * qd[3] * qd[4]) - ((0.00015 * c2 - t249) * s2 + 2.839335 * s2 * t7 + t1 * t247 + t2 * t248 + t241 * t26 + t253 * t28 + t266 * t28 + t271 * t31 - 4.2887030025 * c2 * s2 - t1 * t237 - t1 * t81 - t2 * t238 - t2 * t84 - t239 * t45 - t240 * t46 - t244 * t47 - t245 * t48 - t250 * t49 - t251 * t50 - t254 * t45 - t255 * t46 - t259 * t51 - t260 * t52 - t262 * t49 - t263 * t50 - t267 * t53 - t268 * t54 - t272 * t45 - t273 * t46 - t275 * t61 - t276 * t62 - t278 * t63 - t279 * t64 - t281 * t53 - t282 * t54 - t422 - t434 - t435 - t436 - t437 - t438 - t439 - t440) * qd[1] * qd[1] - (0.01073088 * s2 * t27 + 2.0 * (t1 * t296 + t2 * t297 + t26 * t303 + t26 * t318 + t27 * t295 + t28 * t300 + t28 * t312 + t29 * t309 + t31 * t315 + t31 * t327 + t321 * t33 + t324 * t35 - t293 * t47 - t294 * t48 - t298 * t49 - t299 * t50 - t301 * t45 - t302 * t46 - t307 * t51 - t308 * t52 - t310 * t49 - t311 * t50 - t313 * t53 - t314 * t54 - t316 * t45 - t317 * t46 - t319 * t61 - t320 * t62 - t322 * t63 - t323 * t64 - t325 * t53 - t326 * t54)) * qd[1] * qd[3];
+  h[0] = (t11 * t118 + t124 * t17 + t129 + t130 + t131 + t143 + t144 + t20 * t411 + t23 * t414 - t115 * t12 - t121 * t18 - t21 * t410 - t24 * t413) * qd[4] * qd[4] + (t11 * t251 + t11 * t263 + t14 * t260 + t17 * t268 + t17 * t282 + t20 * t276 + t23 * t279 + t238 * t3 + t240 * t5 + t245 * t8 + t247 * t4 + t255 * t5 + t273 * t5 + t3 * t84 + t87 - t12 * t250 - t12 * t262 - t15 * t259 - t18 * t267 - t18 * t281 - t21 * t275 - t237 * t4 - t239 * t6 - t24 * t278 - t244 * t9 - t248 * t3 - t254 * t6 - t272 * t6 - t4 * t81) * qd[1] * qd[1] + 2.0 * ((t1 * t146 + t11 * t160 + t11 * t166 + t14 * t164 + t148 * t3 + t150 * t3 + t154 * t5 + t156 * t8 + t157 * t4 + t162 * t5 + t168 * t17 + t17 * t176 + t170 * t5 + t177 + t178 + t179 + t180 - t12 * t159 - t12 * t165 - t145 * t2 - t147 * t4 - t149 * t4 - t15 * t163 - t152 * t6 - t155 * t9 - t158 * t3 - t161 * t6 - t167 * t18 - t169 * t6 - t175 * t18) * qd[0] * qd[1] + (t11 * t184 + t17 * t186 + t182 * t5 - t12 * t183 - t18 * t185 - t181 * t6 - t3 * t90 - t4 * t92) * qd[0] * qd[2] + (t11 * t192 + t11 * t198 + t14 * t196 + t17 * t200 + t17 * t208 + t188 * t8 + t189 * t4 + t194 * t5 + t202 * t5 + t209 + t210 + t211 + t212 - t12 * t191 - t12 * t197 - t15 * t195 - t18 * t199 - t18 * t207 - t187 * t9 - t190 * t3 - t193 * t6 - t201 * t6) * qd[0] * qd[3] + (t11 * t216 + t14 * t214 + t17 * t218 + t17 * t226 + t220 * t5 + t227 + t228 + t229 + t230 - t12 * t215 - t15 * t213 - t18 * t217 - t18 * t225 - t219 * t6) * qd[0] * qd[4] + (t11 * t288 + t17 * t291 + t285 * t5 - t12 * t287 - t151 * t3 - t153 * t4 - t18 * t290 - t284 * t6) * qd[1] * qd[2] + (t11 * t299 + t11 * t311 + t14 * t308 + t17 * t314 + t17 * t326 + t20 * t320 + t23 * t323 + t294 * t8 + t296 * t4 + t302 * t5 + t317 * t5 - t12 * t298 - t12 * t310 - t15 * t307 - t18 * t313 - t18 * t325 - t21 * t319 - t24 * t322 - t293 * t9 - t297 * t3 - t301 * t6 - t316 * t6) * qd[1] * qd[3] + (t11 * t332 + t14 * t329 + t17 * t335 + t17 * t349 + t20 * t343 + t23 * t346 + t338 * t5 - t12 * t331 - t15 * t328 - t18 * t334 - t18 * t348 - t21 * t342 - t24 * t345 - t337 * t6) * qd[1] * qd[4] + (t11 * t387 + t14 * t384 + t17 * t390 + t17 * t402 + t20 * t396 + t23 * t399 + t393 * t5 - t12 * t386 - t15 * t383 - t18 * t389 - t18 * t401 - t21 * t395 - t24 * t398 - t392 * t6) * qd[3] * qd[4] + (t231 + t232 + t233 + t234) * qd[0] * qd[5] + (t353 + t354 + t355 + t356) * qd[1] * qd[5] + (t406 + t407 + t408 + t409) * qd[3] * qd[5] + (t418 + t419 + t420 + t421) * qd[4] * qd[5]) + qd[5] * qd[5] * t142 - ((0.0026662223 * c1 - t80) * s1 + (0.008 * c1 + t80) * s1 + t101 * t3 + t104 * t12 + t117 * t12 + t123 * t18 + t4 * t83 + t4 * t88 + t6 * t91 - (0.0026662223 * s1 + t79) * c1 - (0.008 * s1 - t79) * c1 - t107 * t11 - t11 * t120 - t110 - t111 - t112 - t126 * t17 - t129 - t130 - t131 - t142 - t143 - t144 - t3 * t86 - t3 * t89 - t4 * t98 - t5 * t93 - t87) * qd[0] * qd[0] - (t102 * t12 + t12 * t365 + t15 * t362 + t18 * t368 + t18 * t380 + t21 * t374 + t24 * t377 + t3 * t99 + t371 * t6 - t105 * t11 - t11 * t366 - t110 - t111 - t112 - t14 * t363 - t17 * t369 - t17 * t381 - t20 * t375 - t23 * t378 - t372 * t5 - t4 * t96) * qd[3] * qd[3];
+  h[1] = (s2 * t249 + t102 * t49 + t105 * t50 + t362 * t51 + t363 * t52 + t365 * t49 + t366 * t50 + t368 * t53 + t369 * t54 + t371 * t45 + t372 * t46 + t374 * t61 + t375 * t62 + t377 * t63 + t378 * t64 + t380 * t53 + t381 * t54 + t423 + t424 + t425 + t434 + t435 - t1 * t96 - t2 * t99 - t252 * t28 - t26 * t373 - t28 * t367 - t29 * t364 - t31 * t370 - t31 * t382 - t33 * t376 - t35 * t379) * qd[3] * qd[3] + (t1 * t83 + t1 * t88 + t104 * t49 + t107 * t50 + t117 * t49 + t120 * t50 + t123 * t53 + t126 * t54 + t2 * t86 + t2 * t89 + t422 + t423 + t424 + t425 + t426 + t427 + t428 + t429 + t430 + t431 + t432 + t433 + t45 * t91 + t46 * t93 - t1 * t98 - t101 * t2) * qd[0] * qd[0] + (t115 * t49 + t118 * t50 + t121 * t53 + t124 * t54 + t410 * t61 + t411 * t62 + t413 * t63 + t414 * t64 + t426 + t427 + t428 + t432 + t433 + t436 + t437 + t440 - t264 * t28 - t269 * t31 - t33 * t412 - t35 * t415) * qd[4] * qd[4] + (t429 + t430 + t431 + t438 + t439) * qd[5] * qd[5] - ((0.00015 * c2 - t249) * s2 + 2.839335 * s2 * t7 + t1 * t247 + t2 * t248 + t241 * t26 + t253 * t28 + t266 * t28 + t271 * t31 - 4.2887030025 * c2 * s2 - t1 * t237 - t1 * t81 - t2 * t238 - t2 * t84 - t239 * t45 - t240 * t46 - t244 * t47 - t245 * t48 - t250 * t49 - t251 * t50 - t254 * t45 - t255 * t46 - t259 * t51 - t260 * t52 - t262 * t49 - t263 * t50 - t267 * t53 - t268 * t54 - t272 * t45 - t273 * t46 - t275 * t61 - t276 * t62 - t278 * t63 - t279 * t64 - t281 * t53 - t282 * t54 - t422 - t434 - t435 - t436 - t437 - t438 - t439 - t440) * qd[1] * qd[1] - 2.0 * ((0.00536544 * s2 * t27 + t1 * t296 + t2 * t297 + t26 * t303 + t26 * t318 + t27 * t295 + t28 * t300 + t28 * t312 + t29 * t309 + t31 * t315 + t31 * t327 + t321 * t33 + t324 * t35 - t293 * t47 - t294 * t48 - t298 * t49 - t299 * t50 - t301 * t45 - t302 * t46 - t307 * t51 - t308 * t52 - t310 * t49 - t311 * t50 - t313 * t53 - t314 * t54 - t316 * t45 - t317 * t46 - t319 * t61 - t320 * t62 - t322 * t63 - t323 * t64 - t325 * t53 - t326 * t54) * qd[1] * qd[3] + (2.839335 * s2 * s2 + t151 * t2 + t26 * t286 + t28 * t289 + t292 * t31 - t1 * t153 - t284 * t45 - t285 * t46 - t287 * t49 - t288 * t50 - t290 * t53 - t291 * t54) * qd[1] * qd[2] + (t1 * t189 + t190 * t2 - t187 * t47 - t188 * t48 - t191 * t49 - t192 * t50 - t193 * t45 - t194 * t46 - t195 * t51 - t196 * t52 - t197 * t49 - t198 * t50 - t199 * t53 - t200 * t54 - t201 * t45 - t202 * t46 - t203 * t61 - t204 * t62 - t205 * t63 - t206 * t64 - t207 * t53 - t208 * t54) * qd[0] * qd[3] + (t26 * t339 + t28 * t333 + t29 * t330 + t31 * t336 + t31 * t350 + t33 * t344 + t347 * t35 - t328 * t51 - t329 * t52 - t331 * t49 - t332 * t50 - t334 * t53 - t335 * t54 - t337 * t45 - t338 * t46 - t342 * t61 - t343 * t62 - t345 * t63 - t346 * t64 - t348 * t53 - t349 * t54) * qd[1] * qd[4] + (t26 * t394 + t28 * t388 + t29 * t385 + t31 * t391 + t31 * t403 + t33 * t397 + t35 * t400 - t383 * t51 - t384 * t52 - t386 * t49 - t387 * t50 - t389 * t53 - t390 * t54 - t392 * t45 - t393 * t46 - t395 * t61 - t396 * t62 - t398 * t63 - t399 * t64 - t401 * t53 - t402 * t54) * qd[3] * qd[4] - (t1 * t147 + t1 * t149 + t148 * t2 + t150 * t2 + t152 * t45 + t154 * t46 + t155 * t47 + t156 * t48 + t159 * t49 + t160 * t50 + t161 * t45 + t162 * t46 + t163 * t51 + t164 * t52 + t165 * t49 + t166 * t50 + t167 * t53 + t168 * t54 + t169 * t45 + t170 * t46 + t171 * t61 + t172 * t62 + t173 * t63 + t174 * t64 + t175 * t53 + t176 * t54 - t1 * t157 - t145 * t3 - t146 * t4 - t158 * t2) * qd[0] * qd[1] - (t1 * t92 + t181 * t45 + t182 * t46 + t183 * t49 + t184 * t50 + t185 * t53 + t186 * t54 - t2 * t90) * qd[0] * qd[2] - (t132 * t64 + t135 * t61 - t133 * t63 - t134 * t62) * qd[0] * qd[5] - (t171 * t64 + t174 * t61 - t172 * t63 - t173 * t62 - t33 * t351 - t35 * t352) * qd[1] * qd[5] - (t203 * t64 + t206 * t61 - t204 * t63 - t205 * t62 - t33 * t404 - t35 * t405) * qd[3] * qd[5] - (t213 * t51 + t214 * t52 + t215 * t49 + t216 * t50 + t217 * t53 + t218 * t54 + t219 * t45 + t220 * t46 + t221 * t61 + t222 * t62 + t223 * t63 + t224 * t64 + t225 * t53 + t226 * t54) * qd[0] * qd[4] - (t221 * t64 + t224 * t61 - t222 * t63 - t223 * t62 - t33 * t416 - t35 * t417) * qd[4] * qd[5]);
   h[2] = (c2 * t241 + t239 * t3 + t240 * t4 + t254 * t3 + t255 * t4 + t272 * t3 + t273 * t4 + t443 + t444) * qd[1] * qd[1] + (c2 * t373 + t3 * t371 + t372 * t4 + t441 + t443) * qd[3] * qd[3] + (t3 * t91 + t4 * t93 + t441 + t442) * qd[0] * qd[0] + (t442 + t444) * qd[4] * qd[4] + 2.0 * ((c2 * t286 + t284 * t3 + t285 * t4) * qd[1] * qd[2] + (c2 * t303 + c2 * t318 + t3 * t301 + t3 * t316 + t302 * t4 + t317 * t4) * qd[1] * qd[3] + (c2 * t339 + t3 * t337 + t338 * t4) * qd[1] * qd[4] + (c2 * t394 + t3 * t392 + t393 * t4) * qd[3] * qd[4] + (t152 * t3 + t154 * t4 + t161 * t3 + t162 * t4 + t169 * t3 + t170 * t4) * qd[0] * qd[1] + (t181 * t3 + t182 * t4) * qd[0] * qd[2] + (t193 * t3 + t194 * t4 + t201 * t3 + t202 * t4) * qd[0] * qd[3] + (t219 * t3 + t220 * t4) * qd[0] * qd[4]);
   h[3] = (t447 + t448 + t449 + t454 + t455) * qd[5] * qd[5] - (t10 * t252 + t10 * t367 + t102 * t8 + t105 * t9 + t365 * t8 + t366 * t9 - t362 * t55 - t363 * t56 - t364 * t57 - t368 * t58 - t369 * t59 - t370 * t60 - t374 * t65 - t375 * t66 - t376 * t67 - t377 * t68 - t378 * t69 - t379 * t70 - t380 * t58 - t381 * t59 - t382 * t60 - t445 - t452) * qd[3] * qd[3] - (t10 * t253 + t10 * t266 + t250 * t8 + t251 * t9 + t262 * t8 + t263 * t9 - t11 * t244 - t12 * t245 - t259 * t55 - t260 * t56 - t267 * t58 - t268 * t59 - t271 * t60 - t275 * t65 - t276 * t66 - t278 * t68 - t279 * t69 - t281 * t58 - t282 * t59 - t452 - t453 - t454 - t455 - t456) * qd[1] * qd[1] - (t10 * t264 + t115 * t8 + t118 * t9 - t121 * t58 - t124 * t59 - t269 * t60 - t410 * t65 - t411 * t66 - t412 * t67 - t413 * t68 - t414 * t69 - t415 * t70 - t446 - t450 - t451 - t453 - t456) * qd[4] * qd[4] - (t104 * t8 + t107 * t9 + t117 * t8 + t120 * t9 - t123 * t58 - t126 * t59 - t445 - t446 - t447 - t448 - t449 - t450 - t451) * qd[0] * qd[0] - 2.0 * ((t10 * t289 + t287 * t8 + t288 * t9 - t290 * t58 - t291 * t59 - t292 * t60) * qd[1] * qd[2] + (t10 * t300 + t10 * t312 + t298 * t8 + t299 * t9 + t310 * t8 + t311 * t9 - t11 * t293 - t12 * t294 - t13 * t295 - t307 * t55 - t308 * t56 - t309 * t57 - t313 * t58 - t314 * t59 - t315 * t60 - t319 * t65 - t320 * t66 - t321 * t67 - t322 * t68 - t323 * t69 - t324 * t70 - t325 * t58 - t326 * t59 - t327 * t60) * qd[1] * qd[3] + (t10 * t333 + t331 * t8 + t332 * t9 - t328 * t55 - t329 * t56 - t330 * t57 - t334 * t58 - t335 * t59 - t336 * t60 - t342 * t65 - t343 * t66 - t344 * t67 - t345 * t68 - t346 * t69 - t347 * t70 - t348 * t58 - t349 * t59 - t350 * t60) * qd[1] * qd[4] + (t10 * t388 + t386 * t8 + t387 * t9 - t383 * t55 - t384 * t56 - t385 * t57 - t389 * t58 - t390 * t59 - t391 * t60 - t395 * t65 - t396 * t66 - t397 * t67 - t398 * t68 - t399 * t69 - t400 * t70 - t401 * t58 - t402 * t59 - t403 * t60) * qd[3] * qd[4] + (t183 * t8 + t184 * t9 - t185 * t58 - t186 * t59) * qd[0] * qd[2] - (t11 * t155 + t12 * t156 + t163 * t55 + t164 * t56 + t167 * t58 + t168 * t59 + t171 * t65 + t172 * t66 + t173 * t68 + t174 * t69 + t175 * t58 + t176 * t59 - t159 * t8 - t160 * t9 - t165 * t8 - t166 * t9) * qd[0] * qd[1] - (t11 * t187 + t12 * t188 + t195 * t55 + t196 * t56 + t199 * t58 + t200 * t59 + t203 * t65 + t204 * t66 + t205 * t68 + t206 * t69 + t207 * t58 + t208 * t59 - t191 * t8 - t192 * t9 - t197 * t8 - t198 * t9) * qd[0] * qd[3] - (t132 * t69 + t135 * t65 - t133 * t68 - t134 * t66) * qd[0] * qd[5] - (t171 * t69 + t174 * t65 + t351 * t67 + t352 * t70 - t172 * t68 - t173 * t66) * qd[1] * qd[5] - (t203 * t69 + t206 * t65 + t404 * t67 + t405 * t70 - t204 * t68 - t205 * t66) * qd[3] * qd[5] - (t213 * t55 + t214 * t56 + t217 * t58 + t218 * t59 + t221 * t65 + t222 * t66 + t223 * t68 + t224 * t69 + t225 * t58 + t226 * t59 - t215 * t8 - t216 * t9) * qd[0] * qd[4] - (t221 * t69 + t224 * t65 + t416 * t67 + t417 * t70 - t222 * t68 - t223 * t66) * qd[4] * qd[5]);
   h[4] = (t121 * t14 + t124 * t15 + t16 * t269 + t410 * t71 + t411 * t72 + t412 * t73 + t413 * t74 + t414 * t75 + t415 * t76 + t457 + t461 + t462 + t463 + t466) * qd[4] * qd[4] + (t123 * t14 + t126 * t15 + t457 + t458 + t459 + t460 + t461 + t462) * qd[0] * qd[0] + (t14 * t267 + t14 * t281 + t15 * t268 + t15 * t282 + t16 * t271 + t275 * t71 + t276 * t72 + t278 * t74 + t279 * t75 + t463 + t464 + t465 + t466 - t17 * t259 - t18 * t260) * qd[1] * qd[1] + (t14 * t368 + t14 * t380 + t15 * t369 + t15 * t381 + t16 * t370 + t16 * t382 + t374 * t71 + t375 * t72 + t376 * t73 + t377 * t74 + t378 * t75 + t379 * t76 - t17 * t362 - t18 * t363 - t19 * t364) * qd[3] * qd[3] + (t458 + t459 + t460 + t464 + t465) * qd[5] * qd[5] + 2.0 * ((t132 * t75 + t135 * t71 - t133 * t74 - t134 * t72) * qd[0] * qd[5] + (t14 * t167 + t14 * t175 + t15 * t168 + t15 * t176 + t171 * t71 + t172 * t72 + t173 * t74 + t174 * t75 - t163 * t17 - t164 * t18) * qd[0] * qd[1] + (t14 * t185 + t15 * t186) * qd[0] * qd[2] + (t14 * t199 + t14 * t207 + t15 * t200 + t15 * t208 + t203 * t71 + t204 * t72 + t205 * t74 + t206 * t75 - t17 * t195 - t18 * t196) * qd[0] * qd[3] + (t14 * t217 + t14 * t225 + t15 * t218 + t15 * t226 + t221 * t71 + t222 * t72 + t223 * t74 + t224 * t75 - t17 * t213 - t18 * t214) * qd[0] * qd[4] + (t14 * t290 + t15 * t291 + t16 * t292) * qd[1] * qd[2] + (t14 * t313 + t14 * t325 + t15 * t314 + t15 * t326 + t16 * t315 + t16 * t327 + t319 * t71 + t320 * t72 + t321 * t73 + t322 * t74 + t323 * t75 + t324 * t76 - t17 * t307 - t18 * t308 - t19 * t309) * qd[1] * qd[3] + (t14 * t334 + t14 * t348 + t15 * t335 + t15 * t349 + t16 * t336 + t16 * t350 + t342 * t71 + t343 * t72 + t344 * t73 + t345 * t74 + t346 * t75 + t347 * t76 - t17 * t328 - t18 * t329 - t19 * t330) * qd[1] * qd[4] + (t14 * t389 + t14 * t401 + t15 * t390 + t15 * t402 + t16 * t391 + t16 * t403 + t395 * t71 + t396 * t72 + t397 * t73 + t398 * t74 + t399 * t75 + t400 * t76 - t17 * t383 - t18 * t384 - t19 * t385) * qd[3] * qd[4] + (t171 * t75 + t174 * t71 + t351 * t73 + t352 * t76 - t172 * t74 - t173 * t72) * qd[1] * qd[5] + (t203 * t75 + t206 * t71 + t404 * t73 + t405 * t76 - t204 * t74 - t205 * t72) * qd[3] * qd[5] + (t221 * t75 + t224 * t71 + t416 * t73 + t417 * t76 - t222 * t74 - t223 * t72) * qd[4] * qd[5]);
@@ -3220,7 +2865,7 @@ extern "C" void stanford_lagrange_euler_coriolis_centrifugal(const double q[6], 
 }
 
 // h(q, qd), the Coriolis and centrifugal vector of section II-4
-// ops: 1699 mul, 1198 add, 0 div, 5 sin, 5 cos
+// ops: 1692 mul, 1198 add, 0 div, 5 sin, 5 cos
 extern "C" void stanford_lagrange_euler_coriolis_centrifugal_f(const float q[6], const float qd[6], float h[6]) {
   (void)q;
   (void)qd;
@@ -3703,8 +3348,8 @@ extern "C" void stanford_lagrange_euler_coriolis_centrifugal_f(const float q[6],
   const float t467 = t233 + t234;
   const float t468 = t25 * t277;
   const float t469 = -t22 * t280;
-  h[0] = (t11 * t118 + t124 * t17 + t129 + t130 + t131 + t143 + t144 + t20 * t411 + t23 * t414 - t115 * t12 - t121 * t18 - t21 * t410 - t24 * t413) * qd[4] * qd[4] + (t11 * t251 + t11 * t263 + t14 * t260 + t17 * t268 + t17 * t282 + t20 * t276 + t23 * t279 + t238 * t3 + t240 * t5 + t245 * t8 + t247 * t4 + t255 * t5 + t273 * t5 + t3 * t84 + t87 - t12 * t250 - t12 * t262 - t15 * t259 - t18 * t267 - t18 * t281 - t21 * t275 - t237 * t4 - t239 * t6 - t24 * t278 - t244 * t9 - t248 * t3 - t254 * t6 - t272 * t6 - t4 * t81) * qd[1] * qd[1] + 1e-10f * ((1e+10f * t79 + 26662224.0f * s1) * c1 + (1e+10f * t80 - 26662224.0f * c1) * s1 - 1e+10f * (t101 * t3 + t104 * t12 + t117 * t12 + t123 * t18 + t4 * t83 + t4 * t88 + t6 * t91 - t107 * t11 - t11 * t120 - t110 - t111 - t112 - t126 * t17 - t129 - t130 - t131 - t142 - t143 - t144 - t3 * t86 - t3 * t89 - t4 * t98 - t5 * t93 - t87) - 8e+07f * ((125.0f * t79 - s1) * c1 + (125.0f * t80 + c1) * s1)) * qd[0] * qd[0] + 2.0f * ((t1 * t146 + t11 * t160 + t11 * t166 + t14 * t164 + t148 * t3 + t150 * t3 + t154 * t5 + t156 * t8 + t157 * t4 + t162 * t5 + t168 * t17 + t17 * t176 + t170 * t5 + t177 + t178 + t179 + t180 - t12 * t159 - t12 * t165 - t145 * t2 - t147 * t4 - t149 * t4 - t15 * t163 - t152 * t6 - t155 * t9 - t158 * t3 - t161 * t6 - t167 * t18 - t169 * t6 - t175 * t18) * qd[0] * qd[1] + (t11 * t184 + t17 * t186 + t182 * t5 - t12 * t183 - t18 * t185 - t181 * t6 - t3 * t90 - t4 * t92) * qd[0] * qd[2] + (t11 * t192 + t11 * t198 + t14 * t196 + t17 * t200 + t17 * t208 + t188 * t8 + t189 * t4 + t194 * t5 + t202 * t5 + t209 + t210 + t211 + t212 - t12 * t191 - t12 * t197 - t15 * t195 - t18 * t199 - t18 * t207 - t187 * t9 - t190 * t3 - t193 * t6 - t201 * t6) * qd[0] * qd[3] + (t11 * t216 + t14 * t214 + t17 * t218 + t17 * t226 + t220 * t5 + t227 + t228 + t229 + t230 - t12 * t215 - t15 * t213 - t18 * t217 - t18 * t225 - t219 * t6) * qd[0] * qd[4] + (t11 * t288 + t17 * t291 + t285 * t5 - t12 * t287 - t151 * t3 - t153 * t4 - t18 * t290 - t284 * t6) * qd[1] * qd[2] + (t11 * t299 + t11 * t311 + t14 * t308 + t17 * t314 + t17 * t326 + t20 * t320 + t23 * t323 + t294 * t8 + t296 * t4 + t302 * t5 + t317 * t5 - t12 * t298 - t12 * t310 - t15 * t307 - t18 * t313 - t18 * t325 - t21 * t319 - t24 * t322 - t293 * t9 - t297 * t3 - t301 * t6 - t316 * t6) * qd[1] * qd[3] + (t11 * t332 + t14 * t329 + t17 * t335 + t17 * t349 + t20 * t343 + t23 * t346 + t338 * t5 - t12 * t331 - t15 * t328 - t18 * t334 - t18 * t348 - t21 * t342 - t24 * t345 - t337 * t6) * qd[1] * qd[4] + (t11 * t387 + t14 * t384 + t17 * t390 + t17 * t402 + t20 * t396 + t23 * t399 + t393 * t5 - t12 * t386 - t15 * t383 - t18 * t389 - t18 * t401 - t21 * t395 - t24 * t398 - t392 * t6) * qd[3] * qd[4] + (t231 + t232 + t233 + t234) * qd[0] * qd[5] + (t353 + t354 + t355 + t356) * qd[1] * qd[5] + (t406 + t407 + t408 + t409) * qd[3] * qd[5] + (t418 + t419 + t420 + t421) * qd[4] * qd[5]) + qd[5] * qd[5] * t142 - (t102 * t12 + t12 * t365 + t15 * t362 + t18 * t368 + t18 * t380 + t21 * t374 + t24 * t377 + t3 * t99 + t371 * t6 - t105 * t11 - t11 * t366 - t110 - t111 - t112 - t14 * t363 - t17 * t369 - t17 * t381 - t20 * t375 - t23 * t378 - t372 * t5 - t4 * t96) * qd[3] * qd[3];
-  h[1] = (2.0f * (t1 * t153 + t284 * t45 + t285 * t46 + t287 * t49 + t288 * t50 + t290 * t53 + t291 * t54 - t151 * t2 - t26 * t286 - t28 * t289 - t292 * t31) - 5.67867f * s2 * s2) * qd[1] * qd[2] + (s2 * t249 + t102 * t49 + t105 * t50 + t362 * t51 + t363 * t52 + t365 * t49 + t366 * t50 + t368 * t53 + t369 * t54 + t371 * t45 + t372 * t46 + t374 * t61 + t375 * t62 + t377 * t63 + t378 * t64 + t380 * t53 + t381 * t54 + t423 + t424 + t425 + t434 + t435 - t1 * t96 - t2 * t99 - t252 * t28 - t26 * t373 - t28 * t367 - t29 * t364 - t31 * t370 - t31 * t382 - t33 * t376 - t35 * t379) * qd[3] * qd[3] + (t1 * t83 + t1 * t88 + t104 * t49 + t107 * t50 + t117 * t49 + t120 * t50 + t123 * t53 + t126 * t54 + t2 * t86 + t2 * t89 + t422 + t423 + t424 + t425 + t426 + t427 + t428 + t429 + t430 + t431 + t432 + t433 + t45 * t91 + t46 * t93 - t1 * t98 - t101 * t2) * qd[0] * qd[0] + (t115 * t49 + t118 * t50 + t121 * t53 + t124 * t54 + t410 * t61 + t411 * t62 + t413 * t63 + t414 * t64 + t426 + t427 + t428 + t432 + t433 + t436 + t437 + t440 - t264 * t28 - t269 * t31 - t33 * t412 - t35 * t415) * qd[4] * qd[4] + (t429 + t430 + t431 + t438 + t439) * qd[5] * qd[5] + 2.0f * ((t1 * t147 + t1 * t149 + t148 * t2 + t150 * t2 + t152 * t45 + t154 * t46 + t155 * t47 + t156 * t48 + t159 * t49 + t160 * t50 + t161 * t45 + t162 * t46 + t163 * t51 + t164 * t52 + t165 * t49 + t166 * t50 + t167 * t53 + t168 * t54 + t169 * t45 + t170 * t46 + t171 * t61 + t172 * t62 + t173 * t63 + t174 * t64 + t175 * t53 + t176 * t54 - t1 * t157 - t145 * t3 - t146 * t4 - t158 * t2) * qd[0] * qd[1] + (t1 * t92 + t181 * t45 + t182 * t46 + t183 * t49 + t184 * t50 + t185 * t53 + t186 * t54 - t2 * t90) * qd[0] * qd[2] + (t132 * t64 + t135 * t61 - t133 * t63 - t134 * t62) * qd[0] * qd[5] + (t171 * t64 + t174 * t61 - t172 * t63 - t173 * t62 - t33 * t351 - t35 * t352) * qd[1] * qd[5] + (t203 * t64 + t206 * t61 - t204 * t63 - t205 * t62 - t33 * t404 - t35 * t405) * qd[3] * qd[5] + (t213 * t51 + t214 * t52 + t215 * t49 + t216 * t50 + t217 * t53 + t218 * t54 + t219 * t45 + t220 * t46 + t221 * t61 + t222 * t62 + t223 * t63 + t224 * t64 + t225 * t53 + t226 * t54) * qd[0] * qd[4] + (t221 * t64 + t224 * t61 - t222 * t63 - t223 * t62 - t33 * t416 - t35 * t417) * qd[4] * qd[5] - (t1 * t189 + t190 * t2 - t187 * t47 - t188 * t48 - t191 * t49 - t192 * t50 - t193 * t45 - t194 * t46 - t195 * t51 - t196 * t52 - t197 * t49 - t198 * t50 - t199 * t53 - t200 * t54 - t201 * t45 - t202 * t46 - t203 * t61 - t204 * t62 - t205 * t63 - t206 * t64 - t207 * t53 - t208 * t54) * qd[0] * qd[3] - (t26 * t339 + t28 * t333 + t29 * t330 + t31 * t336 + t31 * t350 + t33 * t344 + t347 * t35 - t328 * t51 - t329 * t52 - t331 * t49 - t332 * t50 - t334 * t53 - t335 * t54 - t337 * t45 - t338 * t46 - t342 * t61 - t343 * t62 - t345 * t63 - t346 * t64 - t348 * t53 - t349 * t54) * qd[1] * qd[4] - (t26 * t394 + t28 * t388 + t29 * t385 + t31 * t391 + t31 * t403 + t33 * t397 + t35 * t400 - t383 * t51 - t384 * t52 - t386 * t49 - t387 * t50 - t389 * t53 - t390 * t54 - t392 * t45 - t393 * t46 - t395 * t61 - t396 * t62 - t398 * t63 - t399 * t64 - t401 * t53 - t402 * t54) * qd[3] * qd[4]) - ((0.00015f * c2 - t249) * s2 + 2.839335f * s2 * t7 + t1 * t247 + t2 * t248 + t241 * t26 + t253 * t28 + t266 * t28 + t271 * t31 - 4.288703f * c2 * s2 - t1 * t237 - t1 * t81 - t2 * t238 - t2 * t84 - t239 * t45 - t240 * t46 - t244 * t47 - t245 * t48 - t250 * t49 - t251 * t50 - t254 * t45 - t255 * t46 - t259 * t51 - t260 * t52 - t262 * t49 - t263 * t50 - t267 * t53 - t268 * t54 - t272 * t45 - t273 * t46 - t275 * t61 - t276 * t62 - t278 * t63 - t279 * t64 - t281 * t53 - t282 * t54 - t422 - t434 - t435 - t436 - t437 - t438 - t439 - t440) * qd[1] * qd[1] - (0.01073088f * s2 * t27 + 2.0f * (t1 * t296 + t2 * t297 + t26 * t303 + t26 * t318 + t27 * t295 + t28 * t300 + t28 * t312 + t29 * t309 + t31 * t315 + t31 * t327 + t321 * t33 + t324 * t35 - t293 * t47 - t294 * t48 - t298 * t49 - t299 * t50 - t301 * t45 - t302 * t46 - t307 * t51 - t308 * t52 - t310 * t49 - t311 * t50 - t313 * t53 - t314 * t54 - t316 * t45 - t317 * t46 - t319 * t61 - t320 * t62 - t322 * t63 - t323 * t64 - t325 * t53 - t326 * t54)) * qd[1] * qd[3];
+  h[0] = (t11 * t118 + t124 * t17 + t129 + t130 + t131 + t143 + t144 + t20 * t411 + t23 * t414 - t115 * t12 - t121 * t18 - t21 * t410 - t24 * t413) * qd[4] * qd[4] + (t11 * t251 + t11 * t263 + t14 * t260 + t17 * t268 + t17 * t282 + t20 * t276 + t23 * t279 + t238 * t3 + t240 * t5 + t245 * t8 + t247 * t4 + t255 * t5 + t273 * t5 + t3 * t84 + t87 - t12 * t250 - t12 * t262 - t15 * t259 - t18 * t267 - t18 * t281 - t21 * t275 - t237 * t4 - t239 * t6 - t24 * t278 - t244 * t9 - t248 * t3 - t254 * t6 - t272 * t6 - t4 * t81) * qd[1] * qd[1] + 2.0f * ((t1 * t146 + t11 * t160 + t11 * t166 + t14 * t164 + t148 * t3 + t150 * t3 + t154 * t5 + t156 * t8 + t157 * t4 + t162 * t5 + t168 * t17 + t17 * t176 + t170 * t5 + t177 + t178 + t179 + t180 - t12 * t159 - t12 * t165 - t145 * t2 - t147 * t4 - t149 * t4 - t15 * t163 - t152 * t6 - t155 * t9 - t158 * t3 - t161 * t6 - t167 * t18 - t169 * t6 - t175 * t18) * qd[0] * qd[1] + (t11 * t184 + t17 * t186 + t182 * t5 - t12 * t183 - t18 * t185 - t181 * t6 - t3 * t90 - t4 * t92) * qd[0] * qd[2] + (t11 * t192 + t11 * t198 + t14 * t196 + t17 * t200 + t17 * t208 + t188 * t8 + t189 * t4 + t194 * t5 + t202 * t5 + t209 + t210 + t211 + t212 - t12 * t191 - t12 * t197 - t15 * t195 - t18 * t199 - t18 * t207 - t187 * t9 - t190 * t3 - t193 * t6 - t201 * t6) * qd[0] * qd[3] + (t11 * t216 + t14 * t214 + t17 * t218 + t17 * t226 + t220 * t5 + t227 + t228 + t229 + t230 - t12 * t215 - t15 * t213 - t18 * t217 - t18 * t225 - t219 * t6) * qd[0] * qd[4] + (t11 * t288 + t17 * t291 + t285 * t5 - t12 * t287 - t151 * t3 - t153 * t4 - t18 * t290 - t284 * t6) * qd[1] * qd[2] + (t11 * t299 + t11 * t311 + t14 * t308 + t17 * t314 + t17 * t326 + t20 * t320 + t23 * t323 + t294 * t8 + t296 * t4 + t302 * t5 + t317 * t5 - t12 * t298 - t12 * t310 - t15 * t307 - t18 * t313 - t18 * t325 - t21 * t319 - t24 * t322 - t293 * t9 - t297 * t3 - t301 * t6 - t316 * t6) * qd[1] * qd[3] + (t11 * t332 + t14 * t329 + t17 * t335 + t17 * t349 + t20 * t343 + t23 * t346 + t338 * t5 - t12 * t331 - t15 * t328 - t18 * t334 - t18 * t348 - t21 * t342 - t24 * t345 - t337 * t6) * qd[1] * qd[4] + (t11 * t387 + t14 * t384 + t17 * t390 + t17 * t402 + t20 * t396 + t23 * t399 + t393 * t5 - t12 * t386 - t15 * t383 - t18 * t389 - t18 * t401 - t21 * t395 - t24 * t398 - t392 * t6) * qd[3] * qd[4] + (t231 + t232 + t233 + t234) * qd[0] * qd[5] + (t353 + t354 + t355 + t356) * qd[1] * qd[5] + (t406 + t407 + t408 + t409) * qd[3] * qd[5] + (t418 + t419 + t420 + t421) * qd[4] * qd[5]) + qd[5] * qd[5] * t142 - ((0.0026662224f * c1 - t80) * s1 + (0.008f * c1 + t80) * s1 + t101 * t3 + t104 * t12 + t117 * t12 + t123 * t18 + t4 * t83 + t4 * t88 + t6 * t91 - (0.0026662224f * s1 + t79) * c1 - (0.008f * s1 - t79) * c1 - t107 * t11 - t11 * t120 - t110 - t111 - t112 - t126 * t17 - t129 - t130 - t131 - t142 - t143 - t144 - t3 * t86 - t3 * t89 - t4 * t98 - t5 * t93 - t87) * qd[0] * qd[0] - (t102 * t12 + t12 * t365 + t15 * t362 + t18 * t368 + t18 * t380 + t21 * t374 + t24 * t377 + t3 * t99 + t371 * t6 - t105 * t11 - t11 * t366 - t110 - t111 - t112 - t14 * t363 - t17 * t369 - t17 * t381 - t20 * t375 - t23 * t378 - t372 * t5 - t4 * t96) * qd[3] * qd[3];
+  h[1] = (s2 * t249 + t102 * t49 + t105 * t50 + t362 * t51 + t363 * t52 + t365 * t49 + t366 * t50 + t368 * t53 + t369 * t54 + t371 * t45 + t372 * t46 + t374 * t61 + t375 * t62 + t377 * t63 + t378 * t64 + t380 * t53 + t381 * t54 + t423 + t424 + t425 + t434 + t435 - t1 * t96 - t2 * t99 - t252 * t28 - t26 * t373 - t28 * t367 - t29 * t364 - t31 * t370 - t31 * t382 - t33 * t376 - t35 * t379) * qd[3] * qd[3] + (t1 * t83 + t1 * t88 + t104 * t49 + t107 * t50 + t117 * t49 + t120 * t50 + t123 * t53 + t126 * t54 + t2 * t86 + t2 * t89 + t422 + t423 + t424 + t425 + t426 + t427 + t428 + t429 + t430 + t431 + t432 + t433 + t45 * t91 + t46 * t93 - t1 * t98 - t101 * t2) * qd[0] * qd[0] + (t115 * t49 + t118 * t50 + t121 * t53 + t124 * t54 + t410 * t61 + t411 * t62 + t413 * t63 + t414 * t64 + t426 + t427 + t428 + t432 + t433 + t436 + t437 + t440 - t264 * t28 - t269 * t31 - t33 * t412 - t35 * t415) * qd[4] * qd[4] + (t429 + t430 + t431 + t438 + t439) * qd[5] * qd[5] - ((0.00015f * c2 - t249) * s2 + 2.839335f * s2 * t7 + t1 * t247 + t2 * t248 + t241 * t26 + t253 * t28 + t266 * t28 + t271 * t31 - 4.288703f * c2 * s2 - t1 * t237 - t1 * t81 - t2 * t238 - t2 * t84 - t239 * t45 - t240 * t46 - t244 * t47 - t245 * t48 - t250 * t49 - t251 * t50 - t254 * t45 - t255 * t46 - t259 * t51 - t260 * t52 - t262 * t49 - t263 * t50 - t267 * t53 - t268 * t54 - t272 * t45 - t273 * t46 - t275 * t61 - t276 * t62 - t278 * t63 - t279 * t64 - t281 * t53 - t282 * t54 - t422 - t434 - t435 - t436 - t437 - t438 - t439 - t440) * qd[1] * qd[1] - 2.0f * ((0.00536544f * s2 * t27 + t1 * t296 + t2 * t297 + t26 * t303 + t26 * t318 + t27 * t295 + t28 * t300 + t28 * t312 + t29 * t309 + t31 * t315 + t31 * t327 + t321 * t33 + t324 * t35 - t293 * t47 - t294 * t48 - t298 * t49 - t299 * t50 - t301 * t45 - t302 * t46 - t307 * t51 - t308 * t52 - t310 * t49 - t311 * t50 - t313 * t53 - t314 * t54 - t316 * t45 - t317 * t46 - t319 * t61 - t320 * t62 - t322 * t63 - t323 * t64 - t325 * t53 - t326 * t54) * qd[1] * qd[3] + (2.839335f * s2 * s2 + t151 * t2 + t26 * t286 + t28 * t289 + t292 * t31 - t1 * t153 - t284 * t45 - t285 * t46 - t287 * t49 - t288 * t50 - t290 * t53 - t291 * t54) * qd[1] * qd[2] + (t1 * t189 + t190 * t2 - t187 * t47 - t188 * t48 - t191 * t49 - t192 * t50 - t193 * t45 - t194 * t46 - t195 * t51 - t196 * t52 - t197 * t49 - t198 * t50 - t199 * t53 - t200 * t54 - t201 * t45 - t202 * t46 - t203 * t61 - t204 * t62 - t205 * t63 - t206 * t64 - t207 * t53 - t208 * t54) * qd[0] * qd[3] + (t26 * t339 + t28 * t333 + t29 * t330 + t31 * t336 + t31 * t350 + t33 * t344 + t347 * t35 - t328 * t51 - t329 * t52 - t331 * t49 - t332 * t50 - t334 * t53 - t335 * t54 - t337 * t45 - t338 * t46 - t342 * t61 - t343 * t62 - t345 * t63 - t346 * t64 - t348 * t53 - t349 * t54) * qd[1] * qd[4] + (t26 * t394 + t28 * t388 + t29 * t385 + t31 * t391 + t31 * t403 + t33 * t397 + t35 * t400 - t383 * t51 - t384 * t52 - t386 * t49 - t387 * t50 - t389 * t53 - t390 * t54 - t392 * t45 - t393 * t46 - t395 * t61 - t396 * t62 - t398 * t63 - t399 * t64 - t401 * t53 - t402 * t54) * qd[3] * qd[4] - (t1 * t147 + t1 * t149 + t148 * t2 + t150 * t2 + t152 * t45 + t154 * t46 + t155 * t47 + t156 * t48 + t159 * t49 + t160 * t50 + t161 * t45 + t162 * t46 + t163 * t51 + t164 * t52 + t165 * t49 + t166 * t50 + t167 * t53 + t168 * t54 + t169 * t45 + t170 * t46 + t171 * t61 + t172 * t62 + t173 * t63 + t174 * t64 + t175 * t53 + t176 * t54 - t1 * t157 - t145 * t3 - t146 * t4 - t158 * t2) * qd[0] * qd[1] - (t1 * t92 + t181 * t45 + t182 * t46 + t183 * t49 + t184 * t50 + t185 * t53 + t186 * t54 - t2 * t90) * qd[0] * qd[2] - (t132 * t64 + t135 * t61 - t133 * t63 - t134 * t62) * qd[0] * qd[5] - (t171 * t64 + t174 * t61 - t172 * t63 - t173 * t62 - t33 * t351 - t35 * t352) * qd[1] * qd[5] - (t203 * t64 + t206 * t61 - t204 * t63 - t205 * t62 - t33 * t404 - t35 * t405) * qd[3] * qd[5] - (t213 * t51 + t214 * t52 + t215 * t49 + t216 * t50 + t217 * t53 + t218 * t54 + t219 * t45 + t220 * t46 + t221 * t61 + t222 * t62 + t223 * t63 + t224 * t64 + t225 * t53 + t226 * t54) * qd[0] * qd[4] - (t221 * t64 + t224 * t61 - t222 * t63 - t223 * t62 - t33 * t416 - t35 * t417) * qd[4] * qd[5]);
   h[2] = (c2 * t241 + t239 * t3 + t240 * t4 + t254 * t3 + t255 * t4 + t272 * t3 + t273 * t4 + t443 + t444) * qd[1] * qd[1] + (c2 * t373 + t3 * t371 + t372 * t4 + t441 + t443) * qd[3] * qd[3] + (t3 * t91 + t4 * t93 + t441 + t442) * qd[0] * qd[0] + (t442 + t444) * qd[4] * qd[4] + 2.0f * ((c2 * t286 + t284 * t3 + t285 * t4) * qd[1] * qd[2] + (c2 * t303 + c2 * t318 + t3 * t301 + t3 * t316 + t302 * t4 + t317 * t4) * qd[1] * qd[3] + (c2 * t339 + t3 * t337 + t338 * t4) * qd[1] * qd[4] + (c2 * t394 + t3 * t392 + t393 * t4) * qd[3] * qd[4] + (t152 * t3 + t154 * t4 + t161 * t3 + t162 * t4 + t169 * t3 + t170 * t4) * qd[0] * qd[1] + (t181 * t3 + t182 * t4) * qd[0] * qd[2] + (t193 * t3 + t194 * t4 + t201 * t3 + t202 * t4) * qd[0] * qd[3] + (t219 * t3 + t220 * t4) * qd[0] * qd[4]);
   h[3] = (t447 + t448 + t449 + t454 + t455) * qd[5] * qd[5] - (t10 * t252 + t10 * t367 + t102 * t8 + t105 * t9 + t365 * t8 + t366 * t9 - t362 * t55 - t363 * t56 - t364 * t57 - t368 * t58 - t369 * t59 - t370 * t60 - t374 * t65 - t375 * t66 - t376 * t67 - t377 * t68 - t378 * t69 - t379 * t70 - t380 * t58 - t381 * t59 - t382 * t60 - t445 - t452) * qd[3] * qd[3] - (t10 * t253 + t10 * t266 + t250 * t8 + t251 * t9 + t262 * t8 + t263 * t9 - t11 * t244 - t12 * t245 - t259 * t55 - t260 * t56 - t267 * t58 - t268 * t59 - t271 * t60 - t275 * t65 - t276 * t66 - t278 * t68 - t279 * t69 - t281 * t58 - t282 * t59 - t452 - t453 - t454 - t455 - t456) * qd[1] * qd[1] - (t10 * t264 + t115 * t8 + t118 * t9 - t121 * t58 - t124 * t59 - t269 * t60 - t410 * t65 - t411 * t66 - t412 * t67 - t413 * t68 - t414 * t69 - t415 * t70 - t446 - t450 - t451 - t453 - t456) * qd[4] * qd[4] - (t104 * t8 + t107 * t9 + t117 * t8 + t120 * t9 - t123 * t58 - t126 * t59 - t445 - t446 - t447 - t448 - t449 - t450 - t451) * qd[0] * qd[0] - 2.0f * ((t10 * t289 + t287 * t8 + t288 * t9 - t290 * t58 - t291 * t59 - t292 * t60) * qd[1] * qd[2] + (t10 * t300 + t10 * t312 + t298 * t8 + t299 * t9 + t310 * t8 + t311 * t9 - t11 * t293 - t12 * t294 - t13 * t295 - t307 * t55 - t308 * t56 - t309 * t57 - t313 * t58 - t314 * t59 - t315 * t60 - t319 * t65 - t320 * t66 - t321 * t67 - t322 * t68 - t323 * t69 - t324 * t70 - t325 * t58 - t326 * t59 - t327 * t60) * qd[1] * qd[3] + (t10 * t333 + t331 * t8 + t332 * t9 - t328 * t55 - t329 * t56 - t330 * t57 - t334 * t58 - t335 * t59 - t336 * t60 - t342 * t65 - t343 * t66 - t344 * t67 - t345 * t68 - t346 * t69 - t347 * t70 - t348 * t58 - t349 * t59 - t350 * t60) * qd[1] * qd[4] + (t10 * t388 + t386 * t8 + t387 * t9 - t383 * t55 - t384 * t56 - t385 * t57 - t389 * t58 - t390 * t59 - t391 * t60 - t395 * t65 - t396 * t66 - t397 * t67 - t398 * t68 - t399 * t69 - t400 * t70 - t401 * t58 - t402 * t59 - t403 * t60) * qd[3] * qd[4] + (t183 * t8 + t184 * t9 - t185 * t58 - t186 * t59) * qd[0] * qd[2] - (t11 * t155 + t12 * t156 + t163 * t55 + t164 * t56 + t167 * t58 + t168 * t59 + t171 * t65 + t172 * t66 + t173 * t68 + t174 * t69 + t175 * t58 + t176 * t59 - t159 * t8 - t160 * t9 - t165 * t8 - t166 * t9) * qd[0] * qd[1] - (t11 * t187 + t12 * t188 + t195 * t55 + t196 * t56 + t199 * t58 + t200 * t59 + t203 * t65 + t204 * t66 + t205 * t68 + t206 * t69 + t207 * t58 + t208 * t59 - t191 * t8 - t192 * t9 - t197 * t8 - t198 * t9) * qd[0] * qd[3] - (t132 * t69 + t135 * t65 - t133 * t68 - t134 * t66) * qd[0] * qd[5] - (t171 * t69 + t174 * t65 + t351 * t67 + t352 * t70 - t172 * t68 - t173 * t66) * qd[1] * qd[5] - (t203 * t69 + t206 * t65 + t404 * t67 + t405 * t70 - t204 * t68 - t205 * t66) * qd[3] * qd[5] - (t213 * t55 + t214 * t56 + t217 * t58 + t218 * t59 + t221 * t65 + t222 * t66 + t223 * t68 + t224 * t69 + t225 * t58 + t226 * t59 - t215 * t8 - t216 * t9) * qd[0] * qd[4] - (t221 * t69 + t224 * t65 + t416 * t67 + t417 * t70 - t222 * t68 - t223 * t66) * qd[4] * qd[5]);
   h[4] = (t121 * t14 + t124 * t15 + t16 * t269 + t410 * t71 + t411 * t72 + t412 * t73 + t413 * t74 + t414 * t75 + t415 * t76 + t457 + t461 + t462 + t463 + t466) * qd[4] * qd[4] + (t123 * t14 + t126 * t15 + t457 + t458 + t459 + t460 + t461 + t462) * qd[0] * qd[0] + (t14 * t267 + t14 * t281 + t15 * t268 + t15 * t282 + t16 * t271 + t275 * t71 + t276 * t72 + t278 * t74 + t279 * t75 + t463 + t464 + t465 + t466 - t17 * t259 - t18 * t260) * qd[1] * qd[1] + (t14 * t368 + t14 * t380 + t15 * t369 + t15 * t381 + t16 * t370 + t16 * t382 + t374 * t71 + t375 * t72 + t376 * t73 + t377 * t74 + t378 * t75 + t379 * t76 - t17 * t362 - t18 * t363 - t19 * t364) * qd[3] * qd[3] + (t458 + t459 + t460 + t464 + t465) * qd[5] * qd[5] + 2.0f * ((t132 * t75 + t135 * t71 - t133 * t74 - t134 * t72) * qd[0] * qd[5] + (t14 * t167 + t14 * t175 + t15 * t168 + t15 * t176 + t171 * t71 + t172 * t72 + t173 * t74 + t174 * t75 - t163 * t17 - t164 * t18) * qd[0] * qd[1] + (t14 * t185 + t15 * t186) * qd[0] * qd[2] + (t14 * t199 + t14 * t207 + t15 * t200 + t15 * t208 + t203 * t71 + t204 * t72 + t205 * t74 + t206 * t75 - t17 * t195 - t18 * t196) * qd[0] * qd[3] + (t14 * t217 + t14 * t225 + t15 * t218 + t15 * t226 + t221 * t71 + t222 * t72 + t223 * t74 + t224 * t75 - t17 * t213 - t18 * t214) * qd[0] * qd[4] + (t14 * t290 + t15 * t291 + t16 * t292) * qd[1] * qd[2] + (t14 * t313 + t14 * t325 + t15 * t314 + t15 * t326 + t16 * t315 + t16 * t327 + t319 * t71 + t320 * t72 + t321 * t73 + t322 * t74 + t323 * t75 + t324 * t76 - t17 * t307 - t18 * t308 - t19 * t309) * qd[1] * qd[3] + (t14 * t334 + t14 * t348 + t15 * t335 + t15 * t349 + t16 * t336 + t16 * t350 + t342 * t71 + t343 * t72 + t344 * t73 + t345 * t74 + t346 * t75 + t347 * t76 - t17 * t328 - t18 * t329 - t19 * t330) * qd[1] * qd[4] + (t14 * t389 + t14 * t401 + t15 * t390 + t15 * t402 + t16 * t391 + t16 * t403 + t395 * t71 + t396 * t72 + t397 * t73 + t398 * t74 + t399 * t75 + t400 * t76 - t17 * t383 - t18 * t384 - t19 * t385) * qd[3] * qd[4] + (t171 * t75 + t174 * t71 + t351 * t73 + t352 * t76 - t172 * t74 - t173 * t72) * qd[1] * qd[5] + (t203 * t75 + t206 * t71 + t404 * t73 + t405 * t76 - t204 * t74 - t205 * t72) * qd[3] * qd[5] + (t221 * t75 + t224 * t71 + t416 * t73 + t417 * t76 - t222 * t74 - t223 * t72) * qd[4] * qd[5]);
@@ -3712,23 +3357,20 @@ extern "C" void stanford_lagrange_euler_coriolis_centrifugal_f(const float q[6],
 }
 
 // C(q, qd), row-major, from the Christoffel symbols of D: C qd = h, dD/dt - 2C skew-symmetric
-// ops: 1662 mul, 1236 add, 0 div, 5 sin, 5 cos
+// ops: 1657 mul, 1236 add, 0 div, 5 sin, 5 cos
 extern "C" void stanford_lagrange_euler_coriolis_matrix(const double q[6], const double qd[6], double C[36]) {
   (void)q;
   (void)qd;
-  const double trig_q[8] = {q[0], q[1], q[3], q[4], q[5], 0.0, 0.0, 0.0};
-  double trig_s[8], trig_c[8];
-  dyngen_sincos(trig_q, trig_s, trig_c);
-  const double s1 = trig_s[0];
-  const double c1 = trig_c[0];
-  const double s2 = trig_s[1];
-  const double c2 = trig_c[1];
-  const double s4 = trig_s[2];
-  const double c4 = trig_c[2];
-  const double s5 = trig_s[3];
-  const double c5 = trig_c[3];
-  const double s6 = trig_s[4];
-  const double c6 = trig_c[4];
+  const double s1 = std::sin(q[0]);
+  const double c1 = std::cos(q[0]);
+  const double s2 = std::sin(q[1]);
+  const double c2 = std::cos(q[1]);
+  const double s4 = std::sin(q[3]);
+  const double c4 = std::cos(q[3]);
+  const double s5 = std::sin(q[4]);
+  const double c5 = std::cos(q[4]);
+  const double s6 = std::sin(q[5]);
+  const double c6 = std::cos(q[5]);
   const double t1 = c1 * c2;
   const double t2 = c2 * s1;
   const double t3 = c1 * s2;
@@ -4264,7 +3906,7 @@ extern "C" void stanford_lagrange_euler_coriolis_matrix(const double q[6], const
   const double t533 = t23 * t404 + t24 * t405 + t25 * t406 - t20 * t407 - t21 * t408 - t22 * t409;
   const double t534 = t211 + t212 + t213 + t214 + t25 * t414 - t22 * t415;
   const double t535 = t230 + t231 + t232 + t233 + t25 * t427 - t22 * t428;
-  C[0] = 1e-10 * ((1e+10 * t79 + 26662223.0 * s1) * c1 + (1e+10 * t80 - 26662223.0 * c1) * s1 - 1e+10 * (t101 * t3 + t104 * t12 + t117 * t12 + t123 * t18 + t4 * t83 + t4 * t88 + t6 * t91 - t107 * t11 - t11 * t120 - t110 - t111 - t112 - t126 * t17 - t129 - t130 - t131 - t142 - t143 - t144 - t3 * t86 - t3 * t89 - t4 * t98 - t5 * t93 - t87) - 8e+07 * ((125.0 * t79 - s1) * c1 + (125.0 * t80 + c1) * s1)) * qd[0] + qd[1] * t181 + qd[2] * t188 + qd[3] * t215 + qd[4] * t234 + qd[5] * t239;
+  C[0] = qd[1] * t181 + qd[2] * t188 + qd[3] * t215 + qd[4] * t234 + qd[5] * t239 - ((0.0026662223 * c1 - t80) * s1 + (0.008 * c1 + t80) * s1 + t101 * t3 + t104 * t12 + t117 * t12 + t123 * t18 + t4 * t83 + t4 * t88 + t6 * t91 - (0.0026662223 * s1 + t79) * c1 - (0.008 * s1 - t79) * c1 - t107 * t11 - t11 * t120 - t110 - t111 - t112 - t126 * t17 - t129 - t130 - t131 - t142 - t143 - t144 - t3 * t86 - t3 * t89 - t4 * t98 - t5 * t93 - t87) * qd[0];
   C[1] = (t11 * t256 + t11 * t268 + t14 * t265 + t17 * t273 + t17 * t287 + t20 * t281 + t23 * t284 + t243 * t3 + t245 * t5 + t250 * t8 + t252 * t4 + t260 * t5 + t278 * t5 + t3 * t84 + t87 - t12 * t255 - t12 * t267 - t15 * t264 - t18 * t272 - t18 * t286 - t21 * t280 - t24 * t283 - t242 * t4 - t244 * t6 - t249 * t9 - t253 * t3 - t259 * t6 - t277 * t6 - t4 * t81) * qd[1] + qd[0] * t181 + qd[2] * t298 + qd[3] * t334 + qd[4] * t358 + qd[5] * t365;
   C[2] = qd[0] * t188 + qd[1] * t298;
   C[3] = qd[0] * t215 + qd[1] * t334 + qd[4] * t413 + qd[5] * t420 - (t102 * t12 + t12 * t374 + t15 * t371 + t18 * t377 + t18 * t389 + t21 * t383 + t24 * t386 + t3 * t99 + t380 * t6 - t105 * t11 - t11 * t375 - t110 - t111 - t112 - t14 * t372 - t17 * t378 - t17 * t390 - t20 * t384 - t23 * t387 - t381 * t5 - t4 * t96) * qd[3];
@@ -4303,7 +3945,7 @@ extern "C" void stanford_lagrange_euler_coriolis_matrix(const double q[6], const
 }
 
 // C(q, qd), row-major, from the Christoffel symbols of D: C qd = h, dD/dt - 2C skew-symmetric
-// ops: 1662 mul, 1236 add, 0 div, 5 sin, 5 cos
+// ops: 1657 mul, 1236 add, 0 div, 5 sin, 5 cos
 extern "C" void stanford_lagrange_euler_coriolis_matrix_f(const float q[6], const float qd[6], float C[36]) {
   (void)q;
   (void)qd;
@@ -4852,7 +4494,7 @@ extern "C" void stanford_lagrange_euler_coriolis_matrix_f(const float q[6], cons
   const float t533 = t23 * t404 + t24 * t405 + t25 * t406 - t20 * t407 - t21 * t408 - t22 * t409;
   const float t534 = t211 + t212 + t213 + t214 + t25 * t414 - t22 * t415;
   const float t535 = t230 + t231 + t232 + t233 + t25 * t427 - t22 * t428;
-  C[0] = 1e-10f * ((1e+10f * t79 + 26662224.0f * s1) * c1 + (1e+10f * t80 - 26662224.0f * c1) * s1 - 1e+10f * (t101 * t3 + t104 * t12 + t117 * t12 + t123 * t18 + t4 * t83 + t4 * t88 + t6 * t91 - t107 * t11 - t11 * t120 - t110 - t111 - t112 - t126 * t17 - t129 - t130 - t131 - t142 - t143 - t144 - t3 * t86 - t3 * t89 - t4 * t98 - t5 * t93 - t87) - 8e+07f * ((125.0f * t79 - s1) * c1 + (125.0f * t80 + c1) * s1)) * qd[0] + qd[1] * t181 + qd[2] * t188 + qd[3] * t215 + qd[4] * t234 + qd[5] * t239;
+  C[0] = qd[1] * t181 + qd[2] * t188 + qd[3] * t215 + qd[4] * t234 + qd[5] * t239 - ((0.0026662224f * c1 - t80) * s1 + (0.008f * c1 + t80) * s1 + t101 * t3 + t104 * t12 + t117 * t12 + t123 * t18 + t4 * t83 + t4 * t88 + t6 * t91 - (0.0026662224f * s1 + t79) * c1 - (0.008f * s1 - t79) * c1 - t107 * t11 - t11 * t120 - t110 - t111 - t112 - t126 * t17 - t129 - t130 - t131 - t142 - t143 - t144 - t3 * t86 - t3 * t89 - t4 * t98 - t5 * t93 - t87) * qd[0];
   C[1] = (t11 * t256 + t11 * t268 + t14 * t265 + t17 * t273 + t17 * t287 + t20 * t281 + t23 * t284 + t243 * t3 + t245 * t5 + t250 * t8 + t252 * t4 + t260 * t5 + t278 * t5 + t3 * t84 + t87 - t12 * t255 - t12 * t267 - t15 * t264 - t18 * t272 - t18 * t286 - t21 * t280 - t24 * t283 - t242 * t4 - t244 * t6 - t249 * t9 - t253 * t3 - t259 * t6 - t277 * t6 - t4 * t81) * qd[1] + qd[0] * t181 + qd[2] * t298 + qd[3] * t334 + qd[4] * t358 + qd[5] * t365;
   C[2] = qd[0] * t188 + qd[1] * t298;
   C[3] = qd[0] * t215 + qd[1] * t334 + qd[4] * t413 + qd[5] * t420 - (t102 * t12 + t12 * t374 + t15 * t371 + t18 * t377 + t18 * t389 + t21 * t383 + t24 * t386 + t3 * t99 + t380 * t6 - t105 * t11 - t11 * t375 - t110 - t111 - t112 - t14 * t372 - t17 * t378 - t17 * t390 - t20 * t384 - t23 * t387 - t381 * t5 - t4 * t96) * qd[3];
@@ -4894,15 +4536,12 @@ extern "C" void stanford_lagrange_euler_coriolis_matrix_f(const float q[6], cons
 // ops: 18 mul, 6 add, 0 div, 3 sin, 3 cos
 extern "C" void stanford_lagrange_euler_gravity(const double q[6], double g[6]) {
   (void)q;
-  const double trig_q[4] = {q[1], q[3], q[4], 0.0};
-  double trig_s[4], trig_c[4];
-  dyngen_sincos(trig_q, trig_s, trig_c);
-  const double s2 = trig_s[0];
-  const double c2 = trig_c[0];
-  const double s4 = trig_s[1];
-  const double c4 = trig_c[1];
-  const double s5 = trig_s[2];
-  const double c5 = trig_c[2];
+  const double s2 = std::sin(q[1]);
+  const double c2 = std::cos(q[1]);
+  const double s4 = std::sin(q[3]);
+  const double c4 = std::cos(q[3]);
+  const double s5 = std::sin(q[4]);
+  const double c5 = std::cos(q[4]);
   const double t1 = -s2 * s4;
   g[0] = 0.0;
   g[1] = 0.2222383023 * c2 * c4 + 27.84436457775 * s2 - 2.1111167721 * (c2 * s4 * s5 + c5 * s2) - 63.4490255 * q[2] * s2;
