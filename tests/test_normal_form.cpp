@@ -22,7 +22,7 @@ namespace gen = dyngen::gen;
 std::string print(const ex& e, gen::ScalarType type) {
   const gen::SymbolTable symbols(1);
   gen::FunctionSpec f{"f", "test", {}, {{"out", 1}}, gen::Program{{}, {e}, {}, true}};
-  return gen::emit_function(f, symbols, type, gen::Trig::computed);
+  return gen::emit_function(f, symbols, type, gen::Trig::computed, gen::TrigMethod::libm);
 }
 
 // The largest and smallest magnitude of the numeric literals in the output's line (0 left out).

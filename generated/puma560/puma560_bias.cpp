@@ -2,90 +2,225 @@
 // source       robots/puma560.toml  sha256 666a3639d66545de7728b40633bd81d5542231265d709b15e3ea8589745e492b
 // formulation  h(q, qd), g(q), C(q, qd): runtime/include/dyngen/bias_forces.hpp, inverse_dynamics_derivatives.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          215 mul, 117 add, 0 div, 4 sin, 4 cos
+// ops          192 mul, 140 add, 0 div, 4 sin, 4 cos
 // regenerate   dyngen generate robots/puma560.toml
 #include "puma560_dynamics.h"
 
 #include <cmath>
 
+// The joint trigonometry of --trig builtin, as in dyngen 0.1.0's runtime/include/dyngen/sincos.hpp.
+namespace {
+
+// ---- dyngen sincos kernel begin ----
+// sin and cos of q[0..N-1] (dyngen: runtime/include/dyngen/sincos.hpp). For each angle:
+// k = nearest integer to q * 2/pi; r = q - k pi/2 as an unevaluated sum hi + lo (Cody & Waite:
+// pi/2 in parts whose products with k are exact, each subtraction's rounding error kept
+// exactly by a two-sum); minimax polynomials for sin and cos on [-pi/4, pi/4]; the quadrant
+// k mod 4 swaps and negates them by selects, not branches.
+// Polynomials: double, fdlibm's __kernel_sin and __kernel_cos (k_sin.c, k_cos.c; Copyright
+// (C) 1993 by Sun Microsystems, Inc. All rights reserved. Developed at SunPro, a Sun
+// Microsystems, Inc. business. Permission to use, copy, modify, and distribute this software
+// is freely granted, provided that this notice is preserved); float, Cephes' sinf and cosf
+// (S. L. Moshier), evaluated in float, since a Cortex-M4F has no double unit.
+template <class T> struct dyngen_sincos_constants;
+
+template <> struct dyngen_sincos_constants<double> {
+  static constexpr double limit = 1e6;  // |k| < 2^20: k times a 33-bit part is exact
+  static constexpr double two_over_pi = 0x1.45f306dc9c883p-1;
+  static constexpr double shifter = 0x1.8p52;  // (v + shifter) - shifter rounds v, |v| < 2^51
+  static constexpr int parts = 3;              // pio2[0..2]: 33 bits each; pio2[3]: the rest, to 2^-160
+  static constexpr int exact = 1;              // q - k pio2[0] is exact; the next parts need two-sums
+  static constexpr double pio2[4] = {0x1.921fb544p+0, 0x1.0b4611a6p-34, 0x1.3198a2ep-69,
+                                     0x1.b839a252049c1p-104};
+  static constexpr int sin_terms = 6, cos_terms = 6;
+  static constexpr double sin_poly[6] = {-1.66666666666666324348e-01, 8.33333333332248946124e-03,
+                                         -1.98412698298579493134e-04, 2.75573137070700676789e-06,
+                                         -2.50507602534068634195e-08, 1.58969099521155010221e-10};
+  static constexpr double cos_poly[6] = {4.16666666666666019037e-02,  -1.38888888888741095749e-03,
+                                         2.48015872894767294178e-05,  -2.75573143513906633035e-07,
+                                         2.08757232129817482790e-09,  -1.13596475577881948265e-11};
+};
+
+template <> struct dyngen_sincos_constants<float> {
+  static constexpr float limit = 1.25e4f;  // |k| < 2^13: k times an 11-bit part is exact
+  static constexpr float two_over_pi = 0x1.45f306p-1f;
+  static constexpr float shifter = 0x1.8p23f;  // rounds v, |v| < 2^22
+  // pio2[0..3]: 11 bits each; pio2[4]: the rest, to 2^-78. The closest a float up to the limit
+  // comes to a multiple of pi/2 is 2^-27.8 (at 252.898209; found by trying every float), so
+  // k times the error, under 2^-65, stays far below an ulp of the reduced argument.
+  static constexpr int parts = 4;
+  // q - k pio2[0] - k pio2[1] is exact: every term is a multiple of 2^-22 or of ulp(q), and the
+  // result, below 1, has room for them all (Cody & Waite); the next parts need two-sums.
+  static constexpr int exact = 2;
+  static constexpr float pio2[5] = {0x1.92p+0f, 0x1.fb4p-12f, 0x1.444p-24f, 0x1.68cp-39f, 0x1.1a6264p-54f};
+  static constexpr int sin_terms = 3, cos_terms = 3;
+  static constexpr float sin_poly[3] = {-1.6666654611e-1f, 8.3321608736e-3f, -1.9515295891e-4f};
+  static constexpr float cos_poly[3] = {4.166664568298827e-2f, -1.388731625493765e-3f, 2.443315711809948e-5f};
+};
+
+template <class T, int N>
+inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
+  using K = dyngen_sincos_constants<T>;
+  const T zero = static_cast<T>(0), half = static_cast<T>(0.5), one = static_cast<T>(1);
+  // Each stage is a loop over the angles, on local arrays: GCC -O2 vectorizes such a loop when
+  // it has no inner loop left (a loop over the parts inside would stay a loop and stop it) and
+  // when it knows that nothing overlaps (its cheap cost model adds no run-time check).
+  T k[N], hi[N], lo[N];
+  for (int i = 0; i < N; ++i) {
+    k[i] = (q[i] * K::two_over_pi + K::shifter) - K::shifter;
+    hi[i] = q[i];
+    for (int p = 0; p < K::exact; ++p) hi[i] -= k[i] * K::pio2[p];  // exact; the first by Sterbenz
+    lo[i] = zero;
+  }
+  // r = q - k pi/2 = hi + lo: each further part's subtraction with its rounding error, by a two-sum.
+  for (int p = K::exact; p < K::parts; ++p)
+    for (int i = 0; i < N; ++i) {
+      const T t = k[i] * K::pio2[p];
+      const T u = hi[i] - t, v = u - hi[i];
+      lo[i] += (hi[i] - (u - v)) - (t + v);
+      hi[i] = u;
+    }
+  T ss[N], cs[N];
+  for (int i = 0; i < N; ++i) {
+    const T l = lo[i] - k[i] * K::pio2[K::parts];
+    const T r = hi[i] + l, e = l - (r - hi[i]);  // renormalized: |e| is below half an ulp of r
+    const T z = r * r;
+    T ps = K::sin_poly[K::sin_terms - 1], pc = K::cos_poly[K::cos_terms - 1];
+    for (int j = K::sin_terms - 2; j >= 0; --j) ps = ps * z + K::sin_poly[j];
+    for (int j = K::cos_terms - 2; j >= 0; --j) pc = pc * z + K::cos_poly[j];
+    // sin(r + e) = r + r^3 P(r^2) + e (1 - r^2/2); cos(r + e) = 1 - r^2/2 + r^4 Q(r^2) - r e,
+    // with the rounding error of 1 - r^2/2 put back (fdlibm's __kernel_cos).
+    const T sr = r + (r * z * ps + (e - half * z * e));
+    const T hz = half * z, w = one - hz;
+    const T cr = w + (((one - w) - hz) + (z * z * pc - r * e));
+    // k mod 4 as m in {-2, ..., 2}: k/4 rounded the same way as k was.
+    const T m = k[i] - 4 * ((k[i] * static_cast<T>(0.25) + K::shifter) - K::shifter);
+    // Selects, not branches: `|`, not `||`, since GCC does not if-convert a comparison that
+    // runs only sometimes (it could trap), and then does not vectorize the loop.
+    const bool odd = std::fabs(m) == one;
+    const T sv = odd ? cr : sr, cv = odd ? sr : cr;
+    const T sq = ((m < zero) | (m > static_cast<T>(1.5))) ? -sv : sv;  // k mod 4 = 2 or 3
+    cs[i] = ((m > half) | (m < static_cast<T>(-1.5))) ? -cv : cv;     // k mod 4 = 1 or 2
+    ss[i] = q[i] == zero ? q[i] : sq;  // sin(-0) = -0, where hi + lo gives +0
+  }
+  for (int i = 0; i < N; ++i) s[i] = ss[i], c[i] = cs[i];
+  // Beyond the reduction's range (and inf, NaN): libm, for that angle only.
+  for (int i = 0; i < N; ++i)
+    if (!(std::fabs(q[i]) <= K::limit)) {
+      s[i] = std::sin(q[i]);
+      c[i] = std::cos(q[i]);
+    }
+}
+
+}  // namespace
+
 // h(q, qd): Coriolis and centrifugal torques of the rigid bodies (no gravity, no friction), by the improved Newton-Euler at qdd = 0
-// ops: 215 mul, 117 add, 0 div, 4 sin, 4 cos
+// ops: 192 mul, 140 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_coriolis_centrifugal(const double q[6], const double qd[6], double h[6]) {
   (void)q;
   (void)qd;
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
+  const double trig_q[4] = {q[1], q[2], q[3], q[4]};
+  double trig_s[4], trig_c[4];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const double s2 = trig_s[0];
+  const double c2 = trig_c[0];
+  const double s3 = trig_s[1];
+  const double c3 = trig_c[1];
+  const double s4 = trig_s[2];
+  const double c4 = trig_c[2];
+  const double s5 = trig_s[3];
+  const double c5 = trig_c[3];
   // ---- link 2, forward, V.1-V.8 ----
-  const double t1 = -0.4318 * c2 * qd[0] * qd[0] * s2;
-  const double t2 = -(0.4318 * (c2 * c2 * qd[0] * qd[0] + qd[1] * qd[1]));
+  const double t1 = qd[0] * s2;
+  const double t2 = c2 * qd[0];
+  const double t3 = qd[0] * qd[1];
+  const double t4 = c2 * t3;
+  const double t5 = -s2 * t3;
+  const double t6 = t2 * t2;
+  const double t7 = t1 * t1;
+  const double t8 = qd[1] * qd[1] + t6 + t7;
+  const double t9 = t1 * t2;
+  const double t10 = qd[1] * t1 - t5;
+  const double t11 = 0.4318 * (t7 - t8);
+  const double t12 = 0.4318 * t9;
+  const double t13 = 0.4318 * t10;
+  const double t14 = 0.03798072 * t2 - 0.6903913435 * qd[1] - 1.601861202 * t1;
+  const double t15 = 0.03798072 * t1 - 0.023751 * qd[1] - 3.277871524 * t2;
+  const double t16 = -(0.023751 * t2 + 0.6903913435 * t1 + 1.529757522 * qd[1]);
   // ---- link 3, forward, V.1-V.8 ----
-  const double t3 = qd[1] + qd[2];
-  const double t4 = c2 * qd[0] * s3 + c3 * qd[0] * s2;
-  const double t5 = c2 * c3 * qd[0] - qd[0] * s2 * s3;
-  const double t6 = c2 * qd[0] * qd[1] + c2 * qd[0] * qd[2];
-  const double t7 = -(qd[0] * qd[1] * s2 + qd[0] * qd[2] * s2);
-  const double t8 = c3 * t6 + s3 * t7;
-  const double t9 = c3 * t7 - s3 * t6;
-  const double t10 = 0.0203 * t3 - 0.15005 * t4;
-  const double t11 = 0.15005 * t9 + c3 * t2 - 0.0203 * t5 * t5 - s3 * t1 - t10 * t3;
-  const double t12 = 0.0203 * t9 + 0.15005 * t5 * t5 - 0.8636 * qd[0] * qd[1] * s2 - t10 * t4;
-  const double t13 = 0.0203 * t4 * t5 + 0.15005 * (t3 * t5 - t8) - c3 * t1 - s3 * t2;
-  const double t14 = 0.025375 * t5 - 0.89133 * t4;
-  const double t15 = 0.0068208 * t5 + 0.3251198455 * t4;
-  const double t16 = 0.0047376 * t5 - 0.3576198455 * t3;
-  const double t17 = 0.0068208 * t4 - 0.001030225 * t5 - 0.0047376 * t3;
+  const double t17 = qd[1] + qd[2];
+  const double t18 = c3 * t1 + s3 * t2;
+  const double t19 = c3 * t2 - s3 * t1;
+  const double t20 = qd[2] * t2 + t4;
+  const double t21 = t5 - qd[2] * t1;
+  const double t22 = c3 * t20 + s3 * t21;
+  const double t23 = c3 * t21 - s3 * t20;
+  const double t24 = t19 * t19;
+  const double t25 = t17 * t17;
+  const double t26 = t18 * t18;
+  const double t27 = t24 + t25 + t26;
+  const double t28 = t26 - t27;
+  const double t29 = -t17 * t18;
+  const double t30 = t23 + t29;
+  const double t31 = t18 * t19;
+  const double t32 = -t17 * t19;
+  const double t33 = 0.0203 * t28 + 0.15005 * (t23 - t29) + c3 * t11 + s3 * t12;
+  const double t34 = 0.0203 * t30 - 0.15005 * (t25 - t27) - t13;
+  const double t35 = 0.0203 * t31 + c3 * t12 - 0.15005 * (t22 + t32) - s3 * t11;
+  const double t36 = 0.0068208 * t19 + 0.3251198455 * t18;
+  const double t37 = 0.0047376 * t19 - 0.3576198455 * t17;
+  const double t38 = 0.0068208 * t18 - 0.001030225 * t19 - 0.0047376 * t17;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t18 = qd[3] + t5;
-  const double t19 = c4 * t4 - s4 * t3;
-  const double t20 = c4 * t3 + s4 * t4;
-  const double t21 = t8 - qd[3] * t3;
-  const double t22 = c4 * t21 - qd[3] * s4 * t4;
-  const double t23 = c4 * qd[3] * t4 + s4 * t21;
+  const double t39 = qd[3] + t19;
+  const double t40 = c4 * t18 - s4 * t17;
+  const double t41 = c4 * t17 + s4 * t18;
+  const double t42 = qd[3] * t18;
+  const double t43 = t22 - qd[3] * t17;
+  const double t44 = c4 * t43 - s4 * t42;
+  const double t45 = c4 * t42 + s4 * t43;
+  const double t46 = 3e-04 * t40;
+  const double t47 = 0.0016 * t39;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t24 = qd[4] + t20;
-  const double t25 = c5 * t19 + s5 * t18;
-  const double t26 = c5 * t18 - s5 * t19;
-  const double t27 = qd[4] * t18 + t22;
-  const double t28 = t9 - qd[4] * t19;
-  const double t29 = c5 * t27 + s5 * t28;
-  const double t30 = c5 * t28 - s5 * t27;
-  const double t31 = -(0.00288 * (t24 * t24 + t25 * t25));
-  const double t32 = -(0.00288 * (t23 - t25 * t26));
-  const double t33 = -(0.00288 * (t24 * t26 + t29));
+  const double t48 = qd[4] + t41;
+  const double t49 = c5 * t40 + s5 * t39;
+  const double t50 = c5 * t39 - s5 * t40;
+  const double t51 = qd[4] * t39 + t44;
+  const double t52 = t23 - qd[4] * t40;
+  const double t53 = c5 * t51 + s5 * t52;
+  const double t54 = -(0.00288 * (t45 - t49 * t50));
+  const double t55 = -(0.00288 * (t48 * t50 + t53));
+  const double t56 = -(0.00288 * (t48 * t48 + t49 * t49));
+  const double t57 = 0.00024216 * t49;
+  const double t58 = -0.00064216 * t48;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t34 = qd[5] + t26;
+  const double t59 = 4e-05 * (qd[5] + t50);
+  const double t60 = 4e-05 * (c5 * t52 - s5 * t51);
   // ---- link 5, backward, V.9-V.11 ----
-  const double t35 = 0.00024216 * t29 + 0.00064216 * t24 * t26 + 0.001243584 * (t18 * t20 + t22) - 0.00288 * (c4 * t12 - s4 * t11) - 4e-05 * t24 * t34;
-  const double t36 = 0.00024216 * t25 * t26 + 0.001243584 * (2.3158869847151458 * t13 - t19 * t19 - t20 * t20) * s5 + 0.00288 * (0.4318 * (t18 * t19 - t23) + c4 * t11 + s4 * t12) * c5 - 0.00064216 * t23 - 4e-05 * t25 * t34;
-  const double t37 = 4e-05 * t30 - 4e-04 * t24 * t25;
+  const double t61 = 0.00024216 * t53 + 0.001243584 * (t39 * t41 + t44) - 0.00288 * (c4 * t34 - s4 * t33) - t48 * t59 - t50 * t58;
+  const double t62 = 0.001243584 * (2.3158869847151458 * t35 - t40 * t40 - t41 * t41) * s5 + 0.00288 * (0.4318 * (t39 * t40 - t45) + c4 * t33 + s4 * t34) * c5 + t50 * t57 - 0.00064216 * t45 - t49 * t59;
+  const double t63 = t48 * t57 + t49 * t58 + t60;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t38 = c5 * t32 - s5 * t31;
-  const double t39 = 3e-04 * t22 + c5 * t35 - 0.0016 * t18 * t20 - 0.4318 * t33 - s5 * t37;
-  const double t40 = 0.0016 * t9 + 3e-04 * t19 * t20 + c5 * t37 + s5 * t35;
-  const double t41 = 0.0013 * t18 * t19 - 0.4318 * t38 - t36;
+  const double t64 = c5 * t54 - s5 * t56;
+  const double t65 = 3e-04 * t44 + c5 * t61 - 0.4318 * t55 - s5 * t63 - t41 * t47;
+  const double t66 = 0.0016 * t23 + c5 * t63 + s5 * t61 + t41 * t46;
+  const double t67 = t40 * t47 - 0.4318 * t64 - t39 * t46 - t62;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t42 = c4 * t38 - 0.025375 * t3 * t3 - s4 * t33 - t14 * t5;
-  const double t43 = c4 * t33 + s4 * t38 - 0.025375 * (t3 * t4 - t9) - 0.89133 * (t3 * t5 + t8);
-  const double t44 = c5 * t31 + s5 * t32 + t14 * t4 - 0.89133 * t3 * t3;
-  const double t45 = 0.0068208 * t9 + 0.3251198455 * t8 + c4 * t39 + s4 * t41 - 0.15005 * t44 - 0.89133 * t12 - t16 * t5 - t17 * t3;
-  const double t46 = 0.0047376 * t9 + 0.89133 * t11 + s4 * t39 + t15 * t5 - 0.0203 * t44 - 0.025375 * t13 - c4 * t41 - t17 * t4;
-  const double t47 = 0.0068208 * t8 + 0.0203 * t43 + 0.025375 * t12 + 0.15005 * t42 + t15 * t3 + t16 * t4 + t40 - 0.001030225 * t9;
-  h[0] = 0.023751 * qd[1] * qd[1] * s2 + 0.0283968 * qd[0] * qd[1] * s2 * s2 + 0.4318 * c2 * t43 + c2 * c3 * t47 + c2 * s3 * t45 + c3 * s2 * t45 - 0.0141984 * qd[0] * qd[1] - 0.6903913435 * c2 * qd[1] * qd[1] - 3.203722404 * c2 * qd[0] * qd[1] * s2 - s2 * s3 * t47;
-  h[1] = 0.03088152 * qd[0] * qd[0] * s2 * s2 + 0.4318 * (c3 * t44 + s3 * t42) - 0.03707456 * c2 * qd[0] * qd[0] * s2 - 0.03798072 * qd[0] * qd[0] - 0.04507992 * qd[1] * qd[1] - 0.1044 * t2 - 3.79559 * t1 - t46;
-  h[2] = -t46;
-  h[3] = t40;
-  h[4] = -t36;
-  h[5] = 4e-05 * t30;
+  const double t68 = 0.025375 * t28 + 0.89133 * t31 + c4 * t64 - s4 * t55;
+  const double t69 = 0.025375 * t30 + c4 * t55 + s4 * t64 - 0.89133 * (t22 - t32);
+  const double t70 = 0.025375 * t31 + 0.89133 * (t24 - t27) + c5 * t56 + s5 * t54;
+  const double t71 = 0.0068208 * t23 + 0.3251198455 * t22 + c4 * t65 + s4 * t67 - 0.15005 * t70 - 0.89133 * t34 - t17 * t38 - t19 * t37;
+  const double t72 = 0.0047376 * t23 + 0.89133 * t33 + s4 * t65 + t19 * t36 - 0.0203 * t70 - 0.025375 * t35 - c4 * t67 - t18 * t38;
+  const double t73 = 0.0068208 * t22 + 0.0203 * t69 + 0.025375 * t34 + 0.15005 * t68 + t17 * t36 + t18 * t37 + t66 - 0.001030225 * t23;
+  h[0] = (0.03798072 * t5 + 0.1044 * t13 + c3 * t71 + t16 * t2 - 1.601861202 * t4 - qd[1] * t15 - s3 * t73) * s2 - (0.0070992 * t4 + 0.04507992 * qd[1] * t2 + 1.638935762 * t10 + 3.277871524 * t5 + 3.79559 * t13 + t1 * t16 - 0.4318 * t69 - c3 * t73 - qd[1] * t14 - s3 * t71) * c2;
+  h[1] = 0.04507992 * (t6 - t8) + 0.4318 * (c3 * t70 + s3 * t68) + 1.638935762 * t9 + 3.79559 * t12 + t1 * t15 - 0.023751 * t5 - 0.1044 * t11 - 0.6903913435 * t4 - t14 * t2 - t72;
+  h[2] = -t72;
+  h[3] = t66;
+  h[4] = -t62;
+  h[5] = t60;
 }
 
 // h(q, qd): Coriolis and centrifugal torques of the rigid bodies (no gravity, no friction), by the improved Newton-Euler at qdd = 0
-// ops: 215 mul, 117 add, 0 div, 4 sin, 4 cos
+// ops: 192 mul, 140 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_coriolis_centrifugal_f(const float q[6], const float qd[6], float h[6]) {
   (void)q;
   (void)qd;
@@ -98,80 +233,109 @@ extern "C" void puma560_coriolis_centrifugal_f(const float q[6], const float qd[
   const float s5 = std::sin(q[4]);
   const float c5 = std::cos(q[4]);
   // ---- link 2, forward, V.1-V.8 ----
-  const float t1 = -0.4318f * c2 * qd[0] * qd[0] * s2;
-  const float t2 = -(0.4318f * (c2 * c2 * qd[0] * qd[0] + qd[1] * qd[1]));
+  const float t1 = qd[0] * s2;
+  const float t2 = c2 * qd[0];
+  const float t3 = qd[0] * qd[1];
+  const float t4 = c2 * t3;
+  const float t5 = -s2 * t3;
+  const float t6 = t2 * t2;
+  const float t7 = t1 * t1;
+  const float t8 = qd[1] * qd[1] + t6 + t7;
+  const float t9 = t1 * t2;
+  const float t10 = qd[1] * t1 - t5;
+  const float t11 = 0.4318f * (t7 - t8);
+  const float t12 = 0.4318f * t9;
+  const float t13 = 0.4318f * t10;
+  const float t14 = 0.03798072f * t2 - 0.69039136f * qd[1] - 1.6018612f * t1;
+  const float t15 = 0.03798072f * t1 - 0.023751f * qd[1] - 3.2778716f * t2;
+  const float t16 = -(0.023751f * t2 + 0.69039136f * t1 + 1.5297575f * qd[1]);
   // ---- link 3, forward, V.1-V.8 ----
-  const float t3 = qd[1] + qd[2];
-  const float t4 = c2 * qd[0] * s3 + c3 * qd[0] * s2;
-  const float t5 = c2 * c3 * qd[0] - qd[0] * s2 * s3;
-  const float t6 = c2 * qd[0] * qd[1] + c2 * qd[0] * qd[2];
-  const float t7 = -(qd[0] * qd[1] * s2 + qd[0] * qd[2] * s2);
-  const float t8 = c3 * t6 + s3 * t7;
-  const float t9 = c3 * t7 - s3 * t6;
-  const float t10 = 0.0203f * t3 - 0.15005f * t4;
-  const float t11 = 0.15005f * t9 + c3 * t2 - 0.0203f * t5 * t5 - s3 * t1 - t10 * t3;
-  const float t12 = 0.0203f * t9 + 0.15005f * t5 * t5 - 0.8636f * qd[0] * qd[1] * s2 - t10 * t4;
-  const float t13 = 0.0203f * t4 * t5 + 0.15005f * (t3 * t5 - t8) - c3 * t1 - s3 * t2;
-  const float t14 = 0.025375f * t5 - 0.89133f * t4;
-  const float t15 = 0.0068208f * t5 + 0.32511985f * t4;
-  const float t16 = 0.0047376f * t5 - 0.35761985f * t3;
-  const float t17 = 0.0068208f * t4 - 0.001030225f * t5 - 0.0047376f * t3;
+  const float t17 = qd[1] + qd[2];
+  const float t18 = c3 * t1 + s3 * t2;
+  const float t19 = c3 * t2 - s3 * t1;
+  const float t20 = qd[2] * t2 + t4;
+  const float t21 = t5 - qd[2] * t1;
+  const float t22 = c3 * t20 + s3 * t21;
+  const float t23 = c3 * t21 - s3 * t20;
+  const float t24 = t19 * t19;
+  const float t25 = t17 * t17;
+  const float t26 = t18 * t18;
+  const float t27 = t24 + t25 + t26;
+  const float t28 = t26 - t27;
+  const float t29 = -t17 * t18;
+  const float t30 = t23 + t29;
+  const float t31 = t18 * t19;
+  const float t32 = -t17 * t19;
+  const float t33 = 0.0203f * t28 + 0.15005f * (t23 - t29) + c3 * t11 + s3 * t12;
+  const float t34 = 0.0203f * t30 - 0.15005f * (t25 - t27) - t13;
+  const float t35 = 0.0203f * t31 + c3 * t12 - 0.15005f * (t22 + t32) - s3 * t11;
+  const float t36 = 0.0068208f * t19 + 0.32511985f * t18;
+  const float t37 = 0.0047376f * t19 - 0.35761985f * t17;
+  const float t38 = 0.0068208f * t18 - 0.001030225f * t19 - 0.0047376f * t17;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t18 = qd[3] + t5;
-  const float t19 = c4 * t4 - s4 * t3;
-  const float t20 = c4 * t3 + s4 * t4;
-  const float t21 = t8 - qd[3] * t3;
-  const float t22 = c4 * t21 - qd[3] * s4 * t4;
-  const float t23 = c4 * qd[3] * t4 + s4 * t21;
+  const float t39 = qd[3] + t19;
+  const float t40 = c4 * t18 - s4 * t17;
+  const float t41 = c4 * t17 + s4 * t18;
+  const float t42 = qd[3] * t18;
+  const float t43 = t22 - qd[3] * t17;
+  const float t44 = c4 * t43 - s4 * t42;
+  const float t45 = c4 * t42 + s4 * t43;
+  const float t46 = 3e-04f * t40;
+  const float t47 = 0.0016f * t39;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t24 = qd[4] + t20;
-  const float t25 = c5 * t19 + s5 * t18;
-  const float t26 = c5 * t18 - s5 * t19;
-  const float t27 = qd[4] * t18 + t22;
-  const float t28 = t9 - qd[4] * t19;
-  const float t29 = c5 * t27 + s5 * t28;
-  const float t30 = c5 * t28 - s5 * t27;
-  const float t31 = -(0.00288f * (t24 * t24 + t25 * t25));
-  const float t32 = -(0.00288f * (t23 - t25 * t26));
-  const float t33 = -(0.00288f * (t24 * t26 + t29));
+  const float t48 = qd[4] + t41;
+  const float t49 = c5 * t40 + s5 * t39;
+  const float t50 = c5 * t39 - s5 * t40;
+  const float t51 = qd[4] * t39 + t44;
+  const float t52 = t23 - qd[4] * t40;
+  const float t53 = c5 * t51 + s5 * t52;
+  const float t54 = -(0.00288f * (t45 - t49 * t50));
+  const float t55 = -(0.00288f * (t48 * t50 + t53));
+  const float t56 = -(0.00288f * (t48 * t48 + t49 * t49));
+  const float t57 = 0.00024216f * t49;
+  const float t58 = -0.00064216f * t48;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t34 = qd[5] + t26;
+  const float t59 = 4e-05f * (qd[5] + t50);
+  const float t60 = 4e-05f * (c5 * t52 - s5 * t51);
   // ---- link 5, backward, V.9-V.11 ----
-  const float t35 = 0.00024216f * t29 + 0.00064216f * t24 * t26 + 0.001243584f * (t18 * t20 + t22) - 0.00288f * (c4 * t12 - s4 * t11) - 4e-05f * t24 * t34;
-  const float t36 = 0.00024216f * t25 * t26 + 0.001243584f * (2.315887f * t13 - t19 * t19 - t20 * t20) * s5 + 0.00288f * (0.4318f * (t18 * t19 - t23) + c4 * t11 + s4 * t12) * c5 - 0.00064216f * t23 - 4e-05f * t25 * t34;
-  const float t37 = 4e-05f * t30 - 4e-04f * t24 * t25;
+  const float t61 = 0.00024216f * t53 + 0.001243584f * (t39 * t41 + t44) - 0.00288f * (c4 * t34 - s4 * t33) - t48 * t59 - t50 * t58;
+  const float t62 = 0.001243584f * (2.315887f * t35 - t40 * t40 - t41 * t41) * s5 + 0.00288f * (0.4318f * (t39 * t40 - t45) + c4 * t33 + s4 * t34) * c5 + t50 * t57 - 0.00064216f * t45 - t49 * t59;
+  const float t63 = t48 * t57 + t49 * t58 + t60;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t38 = c5 * t32 - s5 * t31;
-  const float t39 = 3e-04f * t22 + c5 * t35 - 0.0016f * t18 * t20 - 0.4318f * t33 - s5 * t37;
-  const float t40 = 0.0016f * t9 + 3e-04f * t19 * t20 + c5 * t37 + s5 * t35;
-  const float t41 = 0.0013f * t18 * t19 - 0.4318f * t38 - t36;
+  const float t64 = c5 * t54 - s5 * t56;
+  const float t65 = 3e-04f * t44 + c5 * t61 - 0.4318f * t55 - s5 * t63 - t41 * t47;
+  const float t66 = 0.0016f * t23 + c5 * t63 + s5 * t61 + t41 * t46;
+  const float t67 = t40 * t47 - 0.4318f * t64 - t39 * t46 - t62;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t42 = c4 * t38 - 0.025375f * t3 * t3 - s4 * t33 - t14 * t5;
-  const float t43 = c4 * t33 + s4 * t38 - 0.025375f * (t3 * t4 - t9) - 0.89133f * (t3 * t5 + t8);
-  const float t44 = c5 * t31 + s5 * t32 + t14 * t4 - 0.89133f * t3 * t3;
-  const float t45 = 0.0068208f * t9 + 0.32511985f * t8 + c4 * t39 + s4 * t41 - 0.15005f * t44 - 0.89133f * t12 - t16 * t5 - t17 * t3;
-  const float t46 = 0.0047376f * t9 + 0.89133f * t11 + s4 * t39 + t15 * t5 - 0.0203f * t44 - 0.025375f * t13 - c4 * t41 - t17 * t4;
-  const float t47 = 0.0068208f * t8 + 0.0203f * t43 + 0.025375f * t12 + 0.15005f * t42 + t15 * t3 + t16 * t4 + t40 - 0.001030225f * t9;
-  h[0] = 0.023751f * qd[1] * qd[1] * s2 + 0.0283968f * qd[0] * qd[1] * s2 * s2 + 0.4318f * c2 * t43 + c2 * c3 * t47 + c2 * s3 * t45 + c3 * s2 * t45 - 0.0141984f * qd[0] * qd[1] - 0.69039136f * c2 * qd[1] * qd[1] - 3.2037225f * c2 * qd[0] * qd[1] * s2 - s2 * s3 * t47;
-  h[1] = 0.03088152f * qd[0] * qd[0] * s2 * s2 + 0.4318f * (c3 * t44 + s3 * t42) - 0.03707456f * c2 * qd[0] * qd[0] * s2 - 0.03798072f * qd[0] * qd[0] - 0.04507992f * qd[1] * qd[1] - 0.1044f * t2 - 3.79559f * t1 - t46;
-  h[2] = -t46;
-  h[3] = t40;
-  h[4] = -t36;
-  h[5] = 4e-05f * t30;
+  const float t68 = 0.025375f * t28 + 0.89133f * t31 + c4 * t64 - s4 * t55;
+  const float t69 = 0.025375f * t30 + c4 * t55 + s4 * t64 - 0.89133f * (t22 - t32);
+  const float t70 = 0.025375f * t31 + 0.89133f * (t24 - t27) + c5 * t56 + s5 * t54;
+  const float t71 = 0.0068208f * t23 + 0.32511985f * t22 + c4 * t65 + s4 * t67 - 0.15005f * t70 - 0.89133f * t34 - t17 * t38 - t19 * t37;
+  const float t72 = 0.0047376f * t23 + 0.89133f * t33 + s4 * t65 + t19 * t36 - 0.0203f * t70 - 0.025375f * t35 - c4 * t67 - t18 * t38;
+  const float t73 = 0.0068208f * t22 + 0.0203f * t69 + 0.025375f * t34 + 0.15005f * t68 + t17 * t36 + t18 * t37 + t66 - 0.001030225f * t23;
+  h[0] = (0.03798072f * t5 + 0.1044f * t13 + c3 * t71 + t16 * t2 - 1.6018612f * t4 - qd[1] * t15 - s3 * t73) * s2 - (0.0070992f * t4 + 0.04507992f * qd[1] * t2 + 1.6389358f * t10 + 3.2778716f * t5 + 3.79559f * t13 + t1 * t16 - 0.4318f * t69 - c3 * t73 - qd[1] * t14 - s3 * t71) * c2;
+  h[1] = 0.04507992f * (t6 - t8) + 0.4318f * (c3 * t70 + s3 * t68) + 1.6389358f * t9 + 3.79559f * t12 + t1 * t15 - 0.023751f * t5 - 0.1044f * t11 - 0.69039136f * t4 - t14 * t2 - t72;
+  h[2] = -t72;
+  h[3] = t66;
+  h[4] = -t62;
+  h[5] = t60;
 }
 
 // g(q): the torques that hold the arm at rest, by the improved Newton-Euler
 // ops: 28 mul, 11 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_gravity(const double q[6], double g[6]) {
   (void)q;
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
+  const double trig_q[4] = {q[1], q[2], q[3], q[4]};
+  double trig_s[4], trig_c[4];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const double s2 = trig_s[0];
+  const double c2 = trig_c[0];
+  const double s3 = trig_s[1];
+  const double c3 = trig_c[1];
+  const double s4 = trig_s[2];
+  const double c4 = trig_c[2];
+  const double s5 = trig_s[3];
+  const double c5 = trig_c[3];
   // ---- angle sums of parallel axes 2 and 3 ----
   const double s23 = c2 * s3 + c3 * s2;
   const double c23 = c2 * c3 - s2 * s3;
@@ -217,214 +381,305 @@ extern "C" void puma560_gravity_f(const float q[6], float g[6]) {
 }
 
 // C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the improved Newton-Euler on dual numbers
-// ops: 571 mul, 312 add, 0 div, 5 sin, 5 cos
+// ops: 515 mul, 359 add, 0 div, 5 sin, 5 cos
 extern "C" void puma560_coriolis_matrix(const double q[6], const double qd[6], double C[36]) {
   (void)q;
   (void)qd;
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
+  const double trig_q[8] = {q[1], q[2], q[3], q[4], q[5], 0.0, 0.0, 0.0};
+  double trig_s[8], trig_c[8];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const double s2 = trig_s[0];
+  const double c2 = trig_c[0];
+  const double s3 = trig_s[1];
+  const double c3 = trig_c[1];
+  const double s4 = trig_s[2];
+  const double c4 = trig_c[2];
+  const double s5 = trig_s[3];
+  const double c5 = trig_c[3];
+  const double s6 = trig_s[4];
+  const double c6 = trig_c[4];
   // ---- link 2, forward, V.1-V.8 ----
-  const double t1 = -0.4318 * c2 * qd[0] * s2;
-  const double t2 = -0.4318 * c2 * c2 * qd[0];
+  const double t1 = qd[0] * s2;
+  const double t2 = c2 * qd[0];
+  const double t3 = c2 * qd[1];
+  const double t4 = -qd[1] * s2;
+  const double t5 = 2.0 * c2 * t2;
+  const double t6 = 2.0 * s2 * t1;
+  const double t7 = t5 + t6;
+  const double t8 = c2 * t1 + s2 * t2;
+  const double t9 = -2.0 * t4;
+  const double t10 = 0.4318 * (t6 - t7);
+  const double t11 = 0.4318 * t8;
+  const double t12 = 0.4318 * t9;
+  const double t13 = -0.34519567175 * qd[1];
+  const double t14 = 0.01899036 * t2;
+  const double t15 = t13 + t14 - 0.800930601 * t1;
+  const double t16 = 0.01899036 * c2 - 0.800930601 * s2;
+  const double t17 = -0.0118755 * qd[1];
+  const double t18 = 0.01899036 * t1;
+  const double t19 = t17 + t18 - 1.638935762 * t2;
+  const double t20 = 0.01899036 * s2 - 1.638935762 * c2;
+  const double t21 = -(0.0118755 * t2 + 0.34519567175 * t1 + 0.764878761 * qd[1]);
+  const double t22 = -(0.0118755 * c2 + 0.34519567175 * s2);
   // ---- link 3, forward, V.1-V.8 ----
-  const double t3 = qd[1] + qd[2];
-  const double t4 = c2 * qd[0] * s3 + c3 * qd[0] * s2;
-  const double t5 = c2 * s3 + c3 * s2;
-  const double t6 = c2 * c3 * qd[0] - qd[0] * s2 * s3;
-  const double t7 = c2 * c3 - s2 * s3;
-  const double t8 = c2 * qd[1] + c2 * qd[2];
-  const double t9 = -(qd[1] * s2 + qd[2] * s2);
-  const double t10 = c3 * t8 + s3 * t9;
-  const double t11 = c3 * t9 - s3 * t8;
-  const double t12 = 0.0203 * t3 - 0.15005 * t4;
-  const double t13 = 0.15005 * (t11 + t3 * t5) + 2.0 * (c3 * t2 - s3 * t1) - 0.0406 * t6 * t7;
-  const double t14 = 0.0203 * t11 + 0.15005 * t4 * t5 + 0.3001 * t6 * t7 - 0.8636 * qd[1] * s2 - t12 * t5;
-  const double t15 = 0.0203 * (t4 * t7 + t5 * t6) - 0.15005 * (t10 - t3 * t7) - 2.0 * (c3 * t1 + s3 * t2);
-  const double t16 = 0.0126875 * t6 - 0.445665 * t4;
-  const double t17 = 0.0126875 * t7 - 0.445665 * t5;
-  const double t18 = 0.0034104 * t6 + 0.16255992275 * t4;
-  const double t19 = 0.0034104 * t7 + 0.16255992275 * t5;
-  const double t20 = 0.0023688 * t6 - 0.17880992275 * t3;
-  const double t21 = 0.0034104 * t4 - 0.0005151125 * t6 - 0.0023688 * t3;
-  const double t22 = 0.0034104 * t5 - 0.0005151125 * t7;
+  const double t23 = qd[1] + qd[2];
+  const double t24 = c3 * t1 + s3 * t2;
+  const double t25 = c2 * s3 + c3 * s2;
+  const double t26 = c3 * t2 - s3 * t1;
+  const double t27 = c2 * c3 - s2 * s3;
+  const double t28 = c2 * qd[2] + t3;
+  const double t29 = t4 - qd[2] * s2;
+  const double t30 = c3 * t28 + s3 * t29;
+  const double t31 = c3 * t29 - s3 * t28;
+  const double t32 = 2.0 * t26 * t27;
+  const double t33 = 2.0 * t24 * t25;
+  const double t34 = t32 + t33;
+  const double t35 = t33 - t34;
+  const double t36 = -t23 * t25;
+  const double t37 = t31 + t36;
+  const double t38 = t24 * t27 + t25 * t26;
+  const double t39 = -t23 * t27;
+  const double t40 = 0.0203 * t35 + 0.15005 * (t31 - t36) + c3 * t10 + s3 * t11;
+  const double t41 = 0.0203 * t37 + 0.15005 * t34 - t12;
+  const double t42 = 0.0203 * t38 + c3 * t11 - 0.15005 * (t30 + t39) - s3 * t10;
+  const double t43 = 0.0034104 * t26;
+  const double t44 = 0.16255992275 * t24 + t43;
+  const double t45 = 0.0034104 * t27 + 0.16255992275 * t25;
+  const double t46 = 0.0023688 * t27;
+  const double t47 = 0.0023688 * t26 - 0.17880992275 * t23;
+  const double t48 = -0.0023688 * t23;
+  const double t49 = 0.0034104 * t24;
+  const double t50 = t48 + t49 - 0.0005151125 * t26;
+  const double t51 = 0.0034104 * t25 - 0.0005151125 * t27;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t23 = qd[3] + t6;
-  const double t24 = c4 * t4 - s4 * t3;
-  const double t25 = c4 * t3 + s4 * t4;
-  const double t26 = c4 * t10 - qd[3] * s4 * t5;
-  const double t27 = c4 * qd[3] * t5 + s4 * t10;
+  const double t52 = qd[3] + t26;
+  const double t53 = c4 * t25;
+  const double t54 = c4 * t24 - s4 * t23;
+  const double t55 = s4 * t25;
+  const double t56 = c4 * t23 + s4 * t24;
+  const double t57 = qd[3] * t25;
+  const double t58 = c4 * t30 - s4 * t57;
+  const double t59 = c4 * t57 + s4 * t30;
+  const double t60 = 0.00015 * t54;
+  const double t61 = 0.00015 * t53;
+  const double t62 = 8e-04 * t52;
+  const double t63 = 8e-04 * t27;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t28 = qd[4] + t25;
-  const double t29 = c5 * t24 + s5 * t23;
-  const double t30 = c4 * c5 * t5 + s5 * t7;
-  const double t31 = c5 * t23 - s5 * t24;
-  const double t32 = c5 * t7 - c4 * s5 * t5;
-  const double t33 = qd[4] * t7 + t26;
-  const double t34 = t11 - c4 * qd[4] * t5;
-  const double t35 = c5 * t33 + s5 * t34;
-  const double t36 = c5 * t34 - s5 * t33;
-  const double t37 = -(0.00288 * (s4 * t28 * t5 + t29 * t30));
-  const double t38 = -(0.00144 * (t27 - t29 * t32 - t30 * t31));
-  const double t39 = -(0.00144 * (s4 * t31 * t5 + t28 * t32 + t35));
+  const double t64 = qd[4] + t56;
+  const double t65 = c5 * t54 + s5 * t52;
+  const double t66 = c5 * t53 + s5 * t27;
+  const double t67 = c5 * t52 - s5 * t54;
+  const double t68 = c5 * t27 - s5 * t53;
+  const double t69 = qd[4] * t27 + t58;
+  const double t70 = t31 - qd[4] * t53;
+  const double t71 = c5 * t69 + s5 * t70;
+  const double t72 = -(0.00144 * (t59 - t65 * t68 - t66 * t67));
+  const double t73 = -(0.00144 * (t55 * t67 + t64 * t68 + t71));
+  const double t74 = -(0.00288 * (t55 * t64 + t65 * t66));
+  const double t75 = 0.00012108 * t65;
+  const double t76 = 0.00012108 * t66;
+  const double t77 = -0.00032108 * t64;
+  const double t78 = -0.00032108 * t55;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t40 = qd[5] + t31;
-  const double t41 = c6 * t29 - s6 * t28;
-  const double t42 = -(c6 * t28 + s6 * t29);
+  const double t79 = c6 * t65 - s6 * t64;
+  const double t80 = -(c6 * t64 + s6 * t65);
+  const double t81 = 2e-05 * (qd[5] + t67);
+  const double t82 = 2e-05 * t68;
+  const double t83 = 2e-05 * (c5 * t70 - s5 * t69);
   // ---- link 5, backward, V.9-V.11 ----
-  const double t43 = 0.00012108 * t35 + 0.00032108 * (s4 * t31 * t5 + t28 * t32) + 0.000621792 * (s4 * t23 * t5 + t25 * t7 + t26) + 2e-05 * (c6 * t32 * t42 + s6 * t32 * t41 - s4 * t40 * t5) - 0.00144 * (c4 * t14 - s4 * t13);
-  const double t44 = 0.00012108 * (t29 * t32 + t30 * t31) + 0.000621792 * (2.3158869847151458 * (c4 * t13 + s4 * t14) + c4 * t23 * t5 + t24 * t7 - t27) * c5 + 0.001243584 * (1.1579434923575729 * t15 - c4 * t24 * t5 - s4 * t25 * t5) * s5 - 0.00032108 * t27 - 2e-05 * (c6 * t32 * t41 + t30 * t40 - s6 * t32 * t42);
-  const double t45 = 2e-05 * t36 - 2e-04 * (s4 * t29 * t5 + t28 * t30);
+  const double t84 = 0.00012108 * t71 + 0.000621792 * (t27 * t56 + t52 * t55 + t58) + c6 * t80 * t82 + s6 * t79 * t82 - 0.00144 * (c4 * t41 - s4 * t40) - t55 * t81 - t67 * t78 - t68 * t77;
+  const double t85 = 0.000621792 * (2.3158869847151458 * (c4 * t40 + s4 * t41) + t27 * t54 + t52 * t53 - t59) * c5 + 0.001243584 * (1.1579434923575729 * t42 - t53 * t54 - t55 * t56) * s5 + s6 * t80 * t82 + t67 * t76 + t68 * t75 - 0.00032108 * t59 - c6 * t79 * t82 - t66 * t81;
+  const double t86 = t55 * t75 + t64 * t76 + t65 * t78 + t66 * t77 + t83;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t46 = c5 * t38 - s5 * t37;
-  const double t47 = 0.00015 * t26 + c5 * t43 - 0.4318 * t39 - 8e-04 * (s4 * t23 * t5 + t25 * t7) - s5 * t45;
-  const double t48 = 0.00015 * (c4 * t25 * t5 + s4 * t24 * t5) + 8e-04 * t11 + c5 * t45 + s5 * t43;
-  const double t49 = 0.00065 * (c4 * t23 * t5 + t24 * t7) - 0.4318 * t46 - t44;
+  const double t87 = c5 * t72 - s5 * t74;
+  const double t88 = 0.00015 * t58 + c5 * t84 - 0.4318 * t73 - s5 * t86 - t55 * t62 - t56 * t63;
+  const double t89 = 8e-04 * t31 + c5 * t86 + s5 * t84 + t55 * t60 + t56 * t61;
+  const double t90 = t53 * t62 + t54 * t63 - 0.4318 * t87 - t27 * t60 - t52 * t61 - t85;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t50 = c4 * t46 - s4 * t39 - t16 * t7 - t17 * t6;
-  const double t51 = 0.0126875 * (t11 - t3 * t5) + c4 * t39 + s4 * t46 - 0.445665 * (t10 + t3 * t7);
-  const double t52 = c5 * t37 + s5 * t38 + t16 * t5 + t17 * t4;
-  const double t53 = 0.0034104 * t11 + 0.16255992275 * t10 + c4 * t47 + s4 * t49 - 0.0023688 * t6 * t7 - 0.15005 * t52 - 0.445665 * t14 - t20 * t7 - t22 * t3;
-  const double t54 = 0.0023688 * t11 + 0.445665 * t13 + s4 * t47 + t18 * t7 + t19 * t6 - 0.0126875 * t15 - 0.0203 * t52 - c4 * t49 - t21 * t5 - t22 * t4;
-  const double t55 = 0.0023688 * t4 * t7 + 0.0034104 * t10 + 0.0126875 * t14 + 0.0203 * t51 + 0.15005 * t50 + t19 * t3 + t20 * t5 + t48 - 0.0005151125 * t11;
+  const double t91 = 0.0126875 * t35 + 0.445665 * t38 + c4 * t87 - s4 * t73;
+  const double t92 = 0.0126875 * t37 + c4 * t73 + s4 * t87 - 0.445665 * (t30 - t39);
+  const double t93 = 0.0126875 * t38 + 0.445665 * (t32 - t34) + c5 * t74 + s5 * t72;
+  const double t94 = 0.0034104 * t31 + 0.16255992275 * t30 + c4 * t88 + s4 * t90 - 0.15005 * t93 - 0.445665 * t41 - t23 * t51 - t26 * t46 - t27 * t47;
+  const double t95 = 0.0023688 * t31 + 0.445665 * t40 + s4 * t88 + t26 * t45 + t27 * t44 - 0.0126875 * t42 - 0.0203 * t93 - c4 * t90 - t24 * t51 - t25 * t50;
+  const double t96 = 0.0034104 * t30 + 0.0126875 * t41 + 0.0203 * t92 + 0.15005 * t91 + t23 * t45 + t24 * t46 + t25 * t47 + t89 - 0.0005151125 * t31;
+  // ---- link 2, forward, V.1-V.8 ----
+  const double t97 = 2.0 * qd[1];
+  const double t98 = 2.0 * t1;
+  const double t99 = -0.4318 * t97;
+  const double t100 = 0.4318 * t98;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t56 = -(0.0203 * t3 + 0.15005 * t4 + t12);
-  const double t57 = t56 - 0.8636 * c3 * qd[1];
-  const double t58 = -(0.0406 * t4 + 0.8636 * qd[0] * s2);
-  const double t59 = 0.0023688 * t3 + 0.3413698455 * t6 - 0.0034104 * t4 - t21;
-  const double t60 = 0.0034104 * t6 + t18 - 0.17829481025 * t4;
+  const double t101 = 2.0 * t23;
+  const double t102 = -2.0 * t24;
+  const double t103 = -0.0203 * t101;
+  const double t104 = 0.0203 * t102;
+  const double t105 = c3 * t99 + t103;
+  const double t106 = t104 - t100;
+  const double t107 = -s3 * t99;
+  const double t108 = 0.3413698455 * t26 - t48 - t49 - t50;
+  const double t109 = t43 + t44 - 0.17829481025 * t24;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t61 = t6 - qd[3];
-  const double t62 = -(0.8636 * (c4 * t25 - s4 * t24));
-  const double t63 = -(0.4318 * (s4 * t23 + s4 * t61));
-  const double t64 = 0.4318 * (c4 * t23 + c4 * t61);
-  const double t65 = 0.00015 * c4 * t61 - 8e-04 * c4 * t23;
-  const double t66 = 0.00015 * (c4 * t24 - s4 * t25) - 8e-04 * t4;
+  const double t110 = t26 - qd[3];
+  const double t111 = c4 * t110;
+  const double t112 = s4 * t110;
+  const double t113 = -(0.4318 * (s4 * t52 + t112));
+  const double t114 = -(0.8636 * (c4 * t56 - s4 * t54));
+  const double t115 = 0.4318 * (c4 * t52 + t111);
+  const double t116 = -0.00015 * s4;
+  const double t117 = -(s4 * t62 + t116 * t52);
+  const double t118 = 0.00015 * t111 - c4 * t62;
+  const double t119 = c4 * t60 + t116 * t56 - 8e-04 * t24;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t67 = qd[4] * s4 - t4;
-  const double t68 = c4 * c5 * t61 + s5 * t67;
-  const double t69 = c5 * t67 - c4 * s5 * t61;
-  const double t70 = -(0.00288 * (c4 * t28 - c5 * s4 * t29));
-  const double t71 = -(0.00144 * (c5 * s4 * t31 + s4 * t61 - s4 * s5 * t29));
-  const double t72 = -(0.00144 * (c4 * t31 + s4 * s5 * t28 + t68));
-  const double t73 = 0.00012108 * t68 + 0.00032108 * (c4 * t31 + s4 * s5 * t28);
-  const double t74 = -(0.00012108 * (c5 * s4 * t31 - s4 * s5 * t29) + 0.00032108 * s4 * t61);
+  const double t120 = -c5 * s4;
+  const double t121 = s4 * s5;
+  const double t122 = qd[4] * s4 - t24;
+  const double t123 = c5 * t111 + s5 * t122;
+  const double t124 = -(0.00144 * (t112 - t120 * t67 - t121 * t65));
+  const double t125 = -(0.00144 * (c4 * t67 + t121 * t64 + t123));
+  const double t126 = -(0.00288 * (c4 * t64 + t120 * t65));
+  const double t127 = 0.00012108 * t120;
+  const double t128 = -0.00032108 * c4;
+  const double t129 = 0.00012108 * t123 - t121 * t77 - t128 * t67;
+  const double t130 = t121 * t75 + t127 * t67 - 0.00032108 * t112;
+  // ---- link 6, forward, V.1-V.8 ----
+  const double t131 = 2e-05 * t121;
+  const double t132 = 2e-05 * (c5 * t122 - s5 * t111);
   // ---- link 5, backward, V.9-V.11 ----
-  const double t75 = -(2e-05 * (c4 * t40 - c6 * s4 * s5 * t42 - s4 * s5 * s6 * t41));
-  const double t76 = 2e-05 * (c5 * s4 * t40 + s4 * s5 * s6 * t42 - c6 * s4 * s5 * t41);
-  const double t77 = t73 + t75 - 0.00144 * (c4 * t58 - s4 * t57 - t64);
-  const double t78 = 0.00144 * ((0.8636 * qd[1] * s3 + t62) * s5 + (c4 * t57 + s4 * t58 + t63) * c5) + t74 + t76;
-  const double t79 = 2e-05 * t69 - 2e-04 * (c4 * t29 - c5 * s4 * t28);
+  const double t133 = c6 * t131 * t80 + s6 * t131 * t79 - c4 * t81;
+  const double t134 = s6 * t131 * t80 - c6 * t131 * t79 - t120 * t81;
+  const double t135 = t129 + t133 - 0.00144 * (c4 * t106 - s4 * t105 - t115);
+  const double t136 = 0.00144 * ((c4 * t105 + s4 * t106 + t113) * c5 + (t107 + t114) * s5) + t130 + t134;
+  const double t137 = c4 * t75 + t120 * t77 + t127 * t64 + t128 * t65 + t132;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t80 = c5 * t71 - s5 * t70;
-  const double t81 = c5 * t77 + t65 - 0.4318 * t72 - s5 * t79;
-  const double t82 = c5 * t79 + s5 * t77 + t66;
-  const double t83 = -(0.00065 * s4 * t23 + 0.4318 * t80 + t78);
+  const double t138 = c5 * t124 - s5 * t126;
+  const double t139 = 0.4318 * t138;
+  const double t140 = -0.4318 * t125;
+  const double t141 = -s5 * t137;
+  const double t142 = c5 * t137;
+  const double t143 = c5 * t135 + t118 + t140 + t141;
+  const double t144 = s5 * t135 + t119 + t142;
+  const double t145 = t117 - t136 - t139;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t84 = c4 * t80 - 0.025375 * t3 - s4 * t72;
-  const double t85 = c4 * t72 + s4 * t80 - 0.025375 * t4 - 0.89133 * t6;
-  const double t86 = c5 * t70 + s5 * t71 - 0.89133 * t3;
-  const double t87 = 0.0203 * t85 + 0.15005 * t84;
-  const double t88 = c4 * t81 + s4 * t83 + t59 - 0.15005 * t86 - 0.445665 * t58;
-  const double t89 = 0.445665 * t57 + s4 * t81 - 0.010956925 * qd[1] * s3 - 0.0203 * t86 - c4 * t83;
-  const double t90 = 0.0126875 * t58 + t60 + t82 + t87;
+  const double t146 = c4 * t138 - 0.0126875 * t101 - s4 * t125;
+  const double t147 = 0.0126875 * t102 + c4 * t125 + s4 * t138 - 0.89133 * t26;
+  const double t148 = c5 * t126 + s5 * t124 - 0.445665 * t101;
+  const double t149 = 0.0203 * t147 + 0.15005 * t146;
+  const double t150 = 0.0203 * t148;
+  const double t151 = -0.15005 * t148;
+  const double t152 = c4 * t143 + s4 * t145 + t108 + t151 - 0.445665 * t106;
+  const double t153 = 0.445665 * t105 + s4 * t143 - 0.0126875 * t107 - c4 * t145 - t150;
+  const double t154 = 0.0126875 * t106 + t109 + t144 + t149;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t91 = c3 * t86 + s3 * t84;
+  const double t155 = c3 * t148 + s3 * t146;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t92 = 0.00144 * (s4 * t56 + t64) + 5.8464e-05 * c4 * t4 + t73 + t75;
-  const double t93 = t74 + t76 - 0.00144 * ((0.0406 * s4 * t4 - c4 * t56 - t63) * c5 - s5 * t62);
+  const double t156 = t129 + t133 - 0.00144 * (c4 * t104 - s4 * t103 - t115);
+  const double t157 = 0.00144 * ((c4 * t103 + s4 * t104 + t113) * c5 + s5 * t114) + t130 + t134;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t94 = c5 * t92 + t65 - 0.4318 * t72 - s5 * t79;
-  const double t95 = c5 * t79 + s5 * t92 + t66;
-  const double t96 = -(0.00065 * s4 * t23 + 0.4318 * t80 + t93);
+  const double t158 = c5 * t156 + t118 + t140 + t141;
+  const double t159 = s5 * t156 + t119 + t142;
+  const double t160 = t117 - t139 - t157;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t97 = 0.018093999 * t4 + c4 * t94 + s4 * t96 + t59 - 0.15005 * t86;
-  const double t98 = 0.445665 * t56 + s4 * t94 - 0.0203 * t86 - c4 * t96;
-  const double t99 = t60 + t87 + t95 - 0.0005151125 * t4;
+  const double t161 = c4 * t158 + s4 * t160 + t108 + t151 - 0.445665 * t104;
+  const double t162 = 0.445665 * t103 + s4 * t158 - c4 * t160 - t150;
+  const double t163 = 0.0126875 * t104 + t109 + t149 + t159;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t100 = qd[4] - t25;
-  const double t101 = 0.00144 * (c5 * t29 + s5 * t31 - t24);
-  const double t102 = -(0.00144 * (c5 * t100 + c5 * t28));
+  const double t164 = qd[4] - t56;
+  const double t165 = c5 * t164;
+  const double t166 = 0.00144 * (c5 * t65 + s5 * t67 - t54);
+  const double t167 = -(0.00144 * (c5 * t64 + t165));
+  const double t168 = -0.00288 * s5 * t65;
+  const double t169 = 0.00012108 * s5;
+  // ---- link 6, forward, V.1-V.8 ----
+  const double t170 = 2e-05 * c5;
+  const double t171 = -2e-05 * s5 * t164;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t103 = 0.00012108 * c5 * t100 + 0.00032108 * c5 * t28 + 2e-05 * (c5 * c6 * t42 + c5 * s6 * t41);
-  const double t104 = 0.00012108 * (c5 * t29 + s5 * t31) - 0.00032108 * t24 - 2e-05 * (c5 * c6 * t41 + s5 * t40 - c5 * s6 * t42);
-  const double t105 = -(2e-04 * s5 * t28 + 2e-05 * s5 * t100);
+  const double t172 = 0.00012108 * t165 + c6 * t170 * t80 + s6 * t170 * t79 - c5 * t77;
+  const double t173 = c5 * t75 + s6 * t170 * t80 + t169 * t67 - 0.00032108 * t54 - c6 * t170 * t79 - s5 * t81;
+  const double t174 = s5 * t77 + t169 * t64 + t171;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t106 = 0.00288 * s5 * s5 * t29 + c5 * t101;
-  const double t107 = s5 * t101 - 0.00288 * c5 * s5 * t29;
-  const double t108 = c5 * t105 + s5 * t103;
-  const double t109 = c5 * t103 - 0.00095 * t25 - 0.4318 * t102 - s5 * t105;
-  const double t110 = 0.00065 * t24 - 0.4318 * t106 - t104;
+  const double t175 = c5 * t166 - s5 * t168;
+  const double t176 = c5 * t168 + s5 * t166;
+  const double t177 = c5 * t174 + s5 * t172;
+  const double t178 = c5 * t172 - 0.00095 * t56 - 0.4318 * t167 - s5 * t174;
+  const double t179 = 8e-04 * t54 - 0.4318 * t175 - t173 - t60;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t111 = c4 * t106 - s4 * t102;
-  const double t112 = c4 * t102 + s4 * t106;
-  const double t113 = c4 * t109 + s4 * t110 - 0.15005 * t107;
-  const double t114 = s4 * t109 - 0.0203 * t107 - c4 * t110;
-  const double t115 = 0.0203 * t112 + 0.15005 * t111 + t108;
+  const double t180 = c4 * t175 - s4 * t167;
+  const double t181 = c4 * t167 + s4 * t175;
+  const double t182 = c4 * t178 + s4 * t179 - 0.15005 * t176;
+  const double t183 = s4 * t178 - 0.0203 * t176 - c4 * t179;
+  const double t184 = 0.0203 * t181 + 0.15005 * t180 + t177;
+  // ---- link 5, forward, V.1-V.8 ----
+  const double t185 = -0.00288 * t67;
+  const double t186 = -0.00288 * t64;
+  // ---- link 6, forward, V.1-V.8 ----
+  const double t187 = -2e-05 * t65;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t116 = 0.00044216 * t31 - 2e-05 * t40;
+  const double t188 = 0.0;
+  const double t189 = 0.00044216 * t67 - t81;
+  const double t190 = t187 + t75 - 0.00032108 * t65;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t117 = s5 * t116 - 0.00022 * c5 * t29;
-  const double t118 = 0.00022 * s5 * t29 + 0.001243584 * t31 + c5 * t116;
+  const double t191 = -s5 * t186;
+  const double t192 = c5 * t186;
+  const double t193 = c5 * t190 + s5 * t189;
+  const double t194 = c5 * t189 - 0.4318 * t185 - s5 * t190;
+  const double t195 = -(0.4318 * t191 + t188);
   // ---- link 3, backward, V.9-V.11 ----
-  const double t119 = 0.00288 * (c4 * s5 * t28 + s4 * t31);
-  const double t120 = -(0.00288 * (c4 * t31 - s4 * s5 * t28));
-  const double t121 = 0.000432144 * c5 * t28 + c4 * t118 - 0.001243584 * s4 * s5 * t28;
-  const double t122 = 0.001243584 * c4 * s5 * t28 + 5.8464e-05 * c5 * t28 + s4 * t118;
-  const double t123 = 0.0203 * t120 + 0.15005 * t119 + t117;
+  const double t196 = c4 * t191 - s4 * t185;
+  const double t197 = c4 * t185 + s4 * t191;
+  const double t198 = c4 * t194 + s4 * t195 - 0.15005 * t192;
+  const double t199 = s4 * t194 - 0.0203 * t192 - c4 * t195;
+  const double t200 = 0.0203 * t197 + 0.15005 * t196 + t193;
+  // ---- link 6, forward, V.1-V.8 ----
+  const double t201 = 2e-05 * t79;
+  const double t202 = 2e-05 * t80;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t124 = -2e-05 * t28;
-  const double t125 = -2e-05 * t29;
+  const double t203 = c6 * t202 + s6 * t201;
+  const double t204 = s6 * t202 - c6 * t201;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t205 = c5 * t203;
+  const double t206 = s5 * t203;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t126 = c4 * c5 * t124 - s4 * t125;
-  const double t127 = c4 * t125 + c5 * s4 * t124;
-  C[0] = 0.0141984 * qd[1] * s2 * s2 + 0.4318 * c2 * t51 + c2 * c3 * t55 + c2 * s3 * t53 + c3 * s2 * t53 - 0.0070992 * qd[1] - 1.601861202 * c2 * qd[1] * s2 - s2 * s3 * t55;
-  C[1] = 0.0141984 * qd[0] * s2 * s2 + 0.023751 * qd[1] * s2 + 0.4318 * c2 * t85 + c2 * c3 * t90 + c2 * s3 * t88 + c3 * s2 * t88 - 0.0070992 * qd[0] - 0.6903913435 * c2 * qd[1] - 1.601861202 * c2 * qd[0] * s2 - s2 * s3 * t90;
-  C[2] = (0.4318 * t85 + c3 * t99 + s3 * t97) * c2 + (c3 * t97 - s3 * t99) * s2;
-  C[3] = (0.4318 * t112 + c3 * t115 + s3 * t113) * c2 + (c3 * t113 - s3 * t115) * s2;
-  C[4] = (0.4318 * t120 + c3 * t123 + s3 * t121) * c2 + (c3 * t121 - s3 * t123) * s2;
-  C[5] = (c3 * s5 * t124 + s3 * t126) * c2 + (c3 * t126 - s3 * s5 * t124) * s2;
-  C[6] = 0.03088152 * qd[0] * s2 * s2 + 0.4318 * (c3 * t52 + s3 * t50) - 0.03707456 * c2 * qd[0] * s2 - 0.03798072 * qd[0] - 0.1044 * t2 - 3.79559 * t1 - t54;
-  C[7] = 0.4318 * t91 - t89;
-  C[8] = 0.4318 * t91 - t98;
-  C[9] = 0.4318 * (c3 * t107 + s3 * t111) - t114;
-  C[10] = 0.4318 * s3 * t119 - 0.001243584 * c3 * c5 * t28 - t122;
-  C[11] = -t127;
-  C[12] = -t54;
-  C[13] = -t89;
-  C[14] = -t98;
-  C[15] = -t114;
-  C[16] = -t122;
-  C[17] = -t127;
-  C[18] = t48;
-  C[19] = t82;
-  C[20] = t95;
-  C[21] = t108;
-  C[22] = t117;
-  C[23] = s5 * t124;
-  C[24] = -t44;
-  C[25] = -t78;
-  C[26] = -t93;
-  C[27] = -t104;
-  C[28] = 0.0;
-  C[29] = -t125;
-  C[30] = 2e-05 * t36;
-  C[31] = 2e-05 * t69;
-  C[32] = 2e-05 * t69;
-  C[33] = -2e-05 * s5 * t100;
-  C[34] = -2e-05 * t29;
+  const double t207 = c4 * t205 - s4 * t204;
+  const double t208 = c4 * t204 + s4 * t205;
+  C[0] = (0.01899036 * t4 + 0.0522 * t12 + c2 * t21 + c3 * t94 + t2 * t22 - 0.800930601 * t3 - qd[1] * t20 - s3 * t96) * s2 - (0.02608956 * t3 + 0.819467881 * t9 + 1.638935762 * t4 + 1.897795 * t12 + s2 * t21 + t1 * t22 - 0.4318 * t92 - c3 * t96 - qd[1] * t16 - s3 * t94) * c2;
+  C[1] = (0.0522 * t100 + c3 * t152 - 1.565809362 * t2 - s3 * t154 - t17 - t18 - t19) * s2 - (0.04507992 * t2 + 0.819467881 * t98 + 1.897795 * t100 - 0.4318 * t147 - 2.403814523 * t1 - c3 * t154 - s3 * t152 - t13 - t14 - t15) * c2;
+  C[2] = (0.4318 * t147 + c3 * t163 + s3 * t161) * c2 + (c3 * t161 - s3 * t163) * s2;
+  C[3] = (0.4318 * t181 + c3 * t184 + s3 * t182) * c2 + (c3 * t182 - s3 * t184) * s2;
+  C[4] = (0.4318 * t197 + c3 * t200 + s3 * t198) * c2 + (c3 * t198 - s3 * t200) * s2;
+  C[5] = (c3 * t206 + s3 * t207) * c2 + (c3 * t207 - s3 * t206) * s2;
+  C[6] = 0.02253996 * (t5 - t7) + 0.4318 * (c3 * t93 + s3 * t91) + 0.819467881 * t8 + 1.897795 * t11 + s2 * t19 + t1 * t20 - 0.0118755 * t4 - 0.0522 * t10 - 0.34519567175 * t3 - c2 * t15 - t16 * t2 - t95;
+  C[7] = 0.4318 * t155 - 0.02253996 * t97 - 0.0522 * t99 - t153;
+  C[8] = 0.4318 * t155 - t162;
+  C[9] = 0.4318 * (c3 * t176 + s3 * t180) - t183;
+  C[10] = 0.4318 * (c3 * t192 + s3 * t196) - t199;
+  C[11] = -t208;
+  C[12] = -t95;
+  C[13] = -t153;
+  C[14] = -t162;
+  C[15] = -t183;
+  C[16] = -t199;
+  C[17] = -t208;
+  C[18] = t89;
+  C[19] = t144;
+  C[20] = t159;
+  C[21] = t177;
+  C[22] = t193;
+  C[23] = t206;
+  C[24] = -t85;
+  C[25] = -t136;
+  C[26] = -t157;
+  C[27] = -t173;
+  C[28] = -t188;
+  C[29] = -t204;
+  C[30] = t83;
+  C[31] = t132;
+  C[32] = t132;
+  C[33] = t171;
+  C[34] = t187;
   C[35] = 0.0;
 }
 
 // C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the improved Newton-Euler on dual numbers
-// ops: 571 mul, 312 add, 0 div, 5 sin, 5 cos
+// ops: 515 mul, 359 add, 0 div, 5 sin, 5 cos
 extern "C" void puma560_coriolis_matrix_f(const float q[6], const float qd[6], float C[36]) {
   (void)q;
   (void)qd;
@@ -439,194 +694,282 @@ extern "C" void puma560_coriolis_matrix_f(const float q[6], const float qd[6], f
   const float s6 = std::sin(q[5]);
   const float c6 = std::cos(q[5]);
   // ---- link 2, forward, V.1-V.8 ----
-  const float t1 = -0.4318f * c2 * qd[0] * s2;
-  const float t2 = -0.4318f * c2 * c2 * qd[0];
+  const float t1 = qd[0] * s2;
+  const float t2 = c2 * qd[0];
+  const float t3 = c2 * qd[1];
+  const float t4 = -qd[1] * s2;
+  const float t5 = 2.0f * c2 * t2;
+  const float t6 = 2.0f * s2 * t1;
+  const float t7 = t5 + t6;
+  const float t8 = c2 * t1 + s2 * t2;
+  const float t9 = -2.0f * t4;
+  const float t10 = 0.4318f * (t6 - t7);
+  const float t11 = 0.4318f * t8;
+  const float t12 = 0.4318f * t9;
+  const float t13 = -0.34519568f * qd[1];
+  const float t14 = 0.01899036f * t2;
+  const float t15 = t13 + t14 - 0.8009306f * t1;
+  const float t16 = 0.01899036f * c2 - 0.8009306f * s2;
+  const float t17 = -0.0118755f * qd[1];
+  const float t18 = 0.01899036f * t1;
+  const float t19 = t17 + t18 - 1.6389358f * t2;
+  const float t20 = 0.01899036f * s2 - 1.6389358f * c2;
+  const float t21 = -(0.0118755f * t2 + 0.34519568f * t1 + 0.76487875f * qd[1]);
+  const float t22 = -(0.0118755f * c2 + 0.34519568f * s2);
   // ---- link 3, forward, V.1-V.8 ----
-  const float t3 = qd[1] + qd[2];
-  const float t4 = c2 * qd[0] * s3 + c3 * qd[0] * s2;
-  const float t5 = c2 * s3 + c3 * s2;
-  const float t6 = c2 * c3 * qd[0] - qd[0] * s2 * s3;
-  const float t7 = c2 * c3 - s2 * s3;
-  const float t8 = c2 * qd[1] + c2 * qd[2];
-  const float t9 = -(qd[1] * s2 + qd[2] * s2);
-  const float t10 = c3 * t8 + s3 * t9;
-  const float t11 = c3 * t9 - s3 * t8;
-  const float t12 = 0.0203f * t3 - 0.15005f * t4;
-  const float t13 = 0.15005f * (t11 + t3 * t5) + 2.0f * (c3 * t2 - s3 * t1) - 0.0406f * t6 * t7;
-  const float t14 = 0.0203f * t11 + 0.15005f * t4 * t5 + 0.3001f * t6 * t7 - 0.8636f * qd[1] * s2 - t12 * t5;
-  const float t15 = 0.0203f * (t4 * t7 + t5 * t6) - 0.15005f * (t10 - t3 * t7) - 2.0f * (c3 * t1 + s3 * t2);
-  const float t16 = 0.0126875f * t6 - 0.445665f * t4;
-  const float t17 = 0.0126875f * t7 - 0.445665f * t5;
-  const float t18 = 0.0034104f * t6 + 0.16255993f * t4;
-  const float t19 = 0.0034104f * t7 + 0.16255993f * t5;
-  const float t20 = 0.0023688f * t6 - 0.17880993f * t3;
-  const float t21 = 0.0034104f * t4 - 0.0005151125f * t6 - 0.0023688f * t3;
-  const float t22 = 0.0034104f * t5 - 0.0005151125f * t7;
+  const float t23 = qd[1] + qd[2];
+  const float t24 = c3 * t1 + s3 * t2;
+  const float t25 = c2 * s3 + c3 * s2;
+  const float t26 = c3 * t2 - s3 * t1;
+  const float t27 = c2 * c3 - s2 * s3;
+  const float t28 = c2 * qd[2] + t3;
+  const float t29 = t4 - qd[2] * s2;
+  const float t30 = c3 * t28 + s3 * t29;
+  const float t31 = c3 * t29 - s3 * t28;
+  const float t32 = 2.0f * t26 * t27;
+  const float t33 = 2.0f * t24 * t25;
+  const float t34 = t32 + t33;
+  const float t35 = t33 - t34;
+  const float t36 = -t23 * t25;
+  const float t37 = t31 + t36;
+  const float t38 = t24 * t27 + t25 * t26;
+  const float t39 = -t23 * t27;
+  const float t40 = 0.0203f * t35 + 0.15005f * (t31 - t36) + c3 * t10 + s3 * t11;
+  const float t41 = 0.0203f * t37 + 0.15005f * t34 - t12;
+  const float t42 = 0.0203f * t38 + c3 * t11 - 0.15005f * (t30 + t39) - s3 * t10;
+  const float t43 = 0.0034104f * t26;
+  const float t44 = 0.16255993f * t24 + t43;
+  const float t45 = 0.0034104f * t27 + 0.16255993f * t25;
+  const float t46 = 0.0023688f * t27;
+  const float t47 = 0.0023688f * t26 - 0.17880993f * t23;
+  const float t48 = -0.0023688f * t23;
+  const float t49 = 0.0034104f * t24;
+  const float t50 = t48 + t49 - 0.0005151125f * t26;
+  const float t51 = 0.0034104f * t25 - 0.0005151125f * t27;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t23 = qd[3] + t6;
-  const float t24 = c4 * t4 - s4 * t3;
-  const float t25 = c4 * t3 + s4 * t4;
-  const float t26 = c4 * t10 - qd[3] * s4 * t5;
-  const float t27 = c4 * qd[3] * t5 + s4 * t10;
+  const float t52 = qd[3] + t26;
+  const float t53 = c4 * t25;
+  const float t54 = c4 * t24 - s4 * t23;
+  const float t55 = s4 * t25;
+  const float t56 = c4 * t23 + s4 * t24;
+  const float t57 = qd[3] * t25;
+  const float t58 = c4 * t30 - s4 * t57;
+  const float t59 = c4 * t57 + s4 * t30;
+  const float t60 = 0.00015f * t54;
+  const float t61 = 0.00015f * t53;
+  const float t62 = 8e-04f * t52;
+  const float t63 = 8e-04f * t27;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t28 = qd[4] + t25;
-  const float t29 = c5 * t24 + s5 * t23;
-  const float t30 = c4 * c5 * t5 + s5 * t7;
-  const float t31 = c5 * t23 - s5 * t24;
-  const float t32 = c5 * t7 - c4 * s5 * t5;
-  const float t33 = qd[4] * t7 + t26;
-  const float t34 = t11 - c4 * qd[4] * t5;
-  const float t35 = c5 * t33 + s5 * t34;
-  const float t36 = c5 * t34 - s5 * t33;
-  const float t37 = -(0.00288f * (s4 * t28 * t5 + t29 * t30));
-  const float t38 = -(0.00144f * (t27 - t29 * t32 - t30 * t31));
-  const float t39 = -(0.00144f * (s4 * t31 * t5 + t28 * t32 + t35));
+  const float t64 = qd[4] + t56;
+  const float t65 = c5 * t54 + s5 * t52;
+  const float t66 = c5 * t53 + s5 * t27;
+  const float t67 = c5 * t52 - s5 * t54;
+  const float t68 = c5 * t27 - s5 * t53;
+  const float t69 = qd[4] * t27 + t58;
+  const float t70 = t31 - qd[4] * t53;
+  const float t71 = c5 * t69 + s5 * t70;
+  const float t72 = -(0.00144f * (t59 - t65 * t68 - t66 * t67));
+  const float t73 = -(0.00144f * (t55 * t67 + t64 * t68 + t71));
+  const float t74 = -(0.00288f * (t55 * t64 + t65 * t66));
+  const float t75 = 0.00012108f * t65;
+  const float t76 = 0.00012108f * t66;
+  const float t77 = -0.00032108f * t64;
+  const float t78 = -0.00032108f * t55;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t40 = qd[5] + t31;
-  const float t41 = c6 * t29 - s6 * t28;
-  const float t42 = -(c6 * t28 + s6 * t29);
+  const float t79 = c6 * t65 - s6 * t64;
+  const float t80 = -(c6 * t64 + s6 * t65);
+  const float t81 = 2e-05f * (qd[5] + t67);
+  const float t82 = 2e-05f * t68;
+  const float t83 = 2e-05f * (c5 * t70 - s5 * t69);
   // ---- link 5, backward, V.9-V.11 ----
-  const float t43 = 0.00012108f * t35 + 0.00032108f * (s4 * t31 * t5 + t28 * t32) + 0.000621792f * (s4 * t23 * t5 + t25 * t7 + t26) + 2e-05f * (c6 * t32 * t42 + s6 * t32 * t41 - s4 * t40 * t5) - 0.00144f * (c4 * t14 - s4 * t13);
-  const float t44 = 0.00012108f * (t29 * t32 + t30 * t31) + 0.000621792f * (2.315887f * (c4 * t13 + s4 * t14) + c4 * t23 * t5 + t24 * t7 - t27) * c5 + 0.001243584f * (1.1579435f * t15 - c4 * t24 * t5 - s4 * t25 * t5) * s5 - 0.00032108f * t27 - 2e-05f * (c6 * t32 * t41 + t30 * t40 - s6 * t32 * t42);
-  const float t45 = 2e-05f * t36 - 2e-04f * (s4 * t29 * t5 + t28 * t30);
+  const float t84 = 0.00012108f * t71 + 0.000621792f * (t27 * t56 + t52 * t55 + t58) + c6 * t80 * t82 + s6 * t79 * t82 - 0.00144f * (c4 * t41 - s4 * t40) - t55 * t81 - t67 * t78 - t68 * t77;
+  const float t85 = 0.000621792f * (2.315887f * (c4 * t40 + s4 * t41) + t27 * t54 + t52 * t53 - t59) * c5 + 0.001243584f * (1.1579435f * t42 - t53 * t54 - t55 * t56) * s5 + s6 * t80 * t82 + t67 * t76 + t68 * t75 - 0.00032108f * t59 - c6 * t79 * t82 - t66 * t81;
+  const float t86 = t55 * t75 + t64 * t76 + t65 * t78 + t66 * t77 + t83;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t46 = c5 * t38 - s5 * t37;
-  const float t47 = 0.00015f * t26 + c5 * t43 - 0.4318f * t39 - 8e-04f * (s4 * t23 * t5 + t25 * t7) - s5 * t45;
-  const float t48 = 0.00015f * (c4 * t25 * t5 + s4 * t24 * t5) + 8e-04f * t11 + c5 * t45 + s5 * t43;
-  const float t49 = 0.00065f * (c4 * t23 * t5 + t24 * t7) - 0.4318f * t46 - t44;
+  const float t87 = c5 * t72 - s5 * t74;
+  const float t88 = 0.00015f * t58 + c5 * t84 - 0.4318f * t73 - s5 * t86 - t55 * t62 - t56 * t63;
+  const float t89 = 8e-04f * t31 + c5 * t86 + s5 * t84 + t55 * t60 + t56 * t61;
+  const float t90 = t53 * t62 + t54 * t63 - 0.4318f * t87 - t27 * t60 - t52 * t61 - t85;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t50 = c4 * t46 - s4 * t39 - t16 * t7 - t17 * t6;
-  const float t51 = 0.0126875f * (t11 - t3 * t5) + c4 * t39 + s4 * t46 - 0.445665f * (t10 + t3 * t7);
-  const float t52 = c5 * t37 + s5 * t38 + t16 * t5 + t17 * t4;
-  const float t53 = 0.0034104f * t11 + 0.16255993f * t10 + c4 * t47 + s4 * t49 - 0.0023688f * t6 * t7 - 0.15005f * t52 - 0.445665f * t14 - t20 * t7 - t22 * t3;
-  const float t54 = 0.0023688f * t11 + 0.445665f * t13 + s4 * t47 + t18 * t7 + t19 * t6 - 0.0126875f * t15 - 0.0203f * t52 - c4 * t49 - t21 * t5 - t22 * t4;
-  const float t55 = 0.0023688f * t4 * t7 + 0.0034104f * t10 + 0.0126875f * t14 + 0.0203f * t51 + 0.15005f * t50 + t19 * t3 + t20 * t5 + t48 - 0.0005151125f * t11;
+  const float t91 = 0.0126875f * t35 + 0.445665f * t38 + c4 * t87 - s4 * t73;
+  const float t92 = 0.0126875f * t37 + c4 * t73 + s4 * t87 - 0.445665f * (t30 - t39);
+  const float t93 = 0.0126875f * t38 + 0.445665f * (t32 - t34) + c5 * t74 + s5 * t72;
+  const float t94 = 0.0034104f * t31 + 0.16255993f * t30 + c4 * t88 + s4 * t90 - 0.15005f * t93 - 0.445665f * t41 - t23 * t51 - t26 * t46 - t27 * t47;
+  const float t95 = 0.0023688f * t31 + 0.445665f * t40 + s4 * t88 + t26 * t45 + t27 * t44 - 0.0126875f * t42 - 0.0203f * t93 - c4 * t90 - t24 * t51 - t25 * t50;
+  const float t96 = 0.0034104f * t30 + 0.0126875f * t41 + 0.0203f * t92 + 0.15005f * t91 + t23 * t45 + t24 * t46 + t25 * t47 + t89 - 0.0005151125f * t31;
+  // ---- link 2, forward, V.1-V.8 ----
+  const float t97 = 2.0f * qd[1];
+  const float t98 = 2.0f * t1;
+  const float t99 = -0.4318f * t97;
+  const float t100 = 0.4318f * t98;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t56 = -(0.0203f * t3 + 0.15005f * t4 + t12);
-  const float t57 = t56 - 0.8636f * c3 * qd[1];
-  const float t58 = -(0.0406f * t4 + 0.8636f * qd[0] * s2);
-  const float t59 = 0.0023688f * t3 + 0.34136984f * t6 - 0.0034104f * t4 - t21;
-  const float t60 = 0.0034104f * t6 + t18 - 0.17829481f * t4;
+  const float t101 = 2.0f * t23;
+  const float t102 = -2.0f * t24;
+  const float t103 = -0.0203f * t101;
+  const float t104 = 0.0203f * t102;
+  const float t105 = c3 * t99 + t103;
+  const float t106 = t104 - t100;
+  const float t107 = -s3 * t99;
+  const float t108 = 0.34136984f * t26 - t48 - t49 - t50;
+  const float t109 = t43 + t44 - 0.17829481f * t24;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t61 = t6 - qd[3];
-  const float t62 = -(0.8636f * (c4 * t25 - s4 * t24));
-  const float t63 = -(0.4318f * (s4 * t23 + s4 * t61));
-  const float t64 = 0.4318f * (c4 * t23 + c4 * t61);
-  const float t65 = 0.00015f * c4 * t61 - 8e-04f * c4 * t23;
-  const float t66 = 0.00015f * (c4 * t24 - s4 * t25) - 8e-04f * t4;
+  const float t110 = t26 - qd[3];
+  const float t111 = c4 * t110;
+  const float t112 = s4 * t110;
+  const float t113 = -(0.4318f * (s4 * t52 + t112));
+  const float t114 = -(0.8636f * (c4 * t56 - s4 * t54));
+  const float t115 = 0.4318f * (c4 * t52 + t111);
+  const float t116 = -0.00015f * s4;
+  const float t117 = -(s4 * t62 + t116 * t52);
+  const float t118 = 0.00015f * t111 - c4 * t62;
+  const float t119 = c4 * t60 + t116 * t56 - 8e-04f * t24;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t67 = qd[4] * s4 - t4;
-  const float t68 = c4 * c5 * t61 + s5 * t67;
-  const float t69 = c5 * t67 - c4 * s5 * t61;
-  const float t70 = -(0.00288f * (c4 * t28 - c5 * s4 * t29));
-  const float t71 = -(0.00144f * (c5 * s4 * t31 + s4 * t61 - s4 * s5 * t29));
-  const float t72 = -(0.00144f * (c4 * t31 + s4 * s5 * t28 + t68));
-  const float t73 = 0.00012108f * t68 + 0.00032108f * (c4 * t31 + s4 * s5 * t28);
-  const float t74 = -(0.00012108f * (c5 * s4 * t31 - s4 * s5 * t29) + 0.00032108f * s4 * t61);
+  const float t120 = -c5 * s4;
+  const float t121 = s4 * s5;
+  const float t122 = qd[4] * s4 - t24;
+  const float t123 = c5 * t111 + s5 * t122;
+  const float t124 = -(0.00144f * (t112 - t120 * t67 - t121 * t65));
+  const float t125 = -(0.00144f * (c4 * t67 + t121 * t64 + t123));
+  const float t126 = -(0.00288f * (c4 * t64 + t120 * t65));
+  const float t127 = 0.00012108f * t120;
+  const float t128 = -0.00032108f * c4;
+  const float t129 = 0.00012108f * t123 - t121 * t77 - t128 * t67;
+  const float t130 = t121 * t75 + t127 * t67 - 0.00032108f * t112;
+  // ---- link 6, forward, V.1-V.8 ----
+  const float t131 = 2e-05f * t121;
+  const float t132 = 2e-05f * (c5 * t122 - s5 * t111);
   // ---- link 5, backward, V.9-V.11 ----
-  const float t75 = -(2e-05f * (c4 * t40 - c6 * s4 * s5 * t42 - s4 * s5 * s6 * t41));
-  const float t76 = 2e-05f * (c5 * s4 * t40 + s4 * s5 * s6 * t42 - c6 * s4 * s5 * t41);
-  const float t77 = t73 + t75 - 0.00144f * (c4 * t58 - s4 * t57 - t64);
-  const float t78 = 0.00144f * ((0.8636f * qd[1] * s3 + t62) * s5 + (c4 * t57 + s4 * t58 + t63) * c5) + t74 + t76;
-  const float t79 = 2e-05f * t69 - 2e-04f * (c4 * t29 - c5 * s4 * t28);
+  const float t133 = c6 * t131 * t80 + s6 * t131 * t79 - c4 * t81;
+  const float t134 = s6 * t131 * t80 - c6 * t131 * t79 - t120 * t81;
+  const float t135 = t129 + t133 - 0.00144f * (c4 * t106 - s4 * t105 - t115);
+  const float t136 = 0.00144f * ((c4 * t105 + s4 * t106 + t113) * c5 + (t107 + t114) * s5) + t130 + t134;
+  const float t137 = c4 * t75 + t120 * t77 + t127 * t64 + t128 * t65 + t132;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t80 = c5 * t71 - s5 * t70;
-  const float t81 = c5 * t77 + t65 - 0.4318f * t72 - s5 * t79;
-  const float t82 = c5 * t79 + s5 * t77 + t66;
-  const float t83 = -(0.00065f * s4 * t23 + 0.4318f * t80 + t78);
+  const float t138 = c5 * t124 - s5 * t126;
+  const float t139 = 0.4318f * t138;
+  const float t140 = -0.4318f * t125;
+  const float t141 = -s5 * t137;
+  const float t142 = c5 * t137;
+  const float t143 = c5 * t135 + t118 + t140 + t141;
+  const float t144 = s5 * t135 + t119 + t142;
+  const float t145 = t117 - t136 - t139;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t84 = c4 * t80 - 0.025375f * t3 - s4 * t72;
-  const float t85 = c4 * t72 + s4 * t80 - 0.025375f * t4 - 0.89133f * t6;
-  const float t86 = c5 * t70 + s5 * t71 - 0.89133f * t3;
-  const float t87 = 0.0203f * t85 + 0.15005f * t84;
-  const float t88 = c4 * t81 + s4 * t83 + t59 - 0.15005f * t86 - 0.445665f * t58;
-  const float t89 = 0.445665f * t57 + s4 * t81 - 0.010956925f * qd[1] * s3 - 0.0203f * t86 - c4 * t83;
-  const float t90 = 0.0126875f * t58 + t60 + t82 + t87;
+  const float t146 = c4 * t138 - 0.0126875f * t101 - s4 * t125;
+  const float t147 = 0.0126875f * t102 + c4 * t125 + s4 * t138 - 0.89133f * t26;
+  const float t148 = c5 * t126 + s5 * t124 - 0.445665f * t101;
+  const float t149 = 0.0203f * t147 + 0.15005f * t146;
+  const float t150 = 0.0203f * t148;
+  const float t151 = -0.15005f * t148;
+  const float t152 = c4 * t143 + s4 * t145 + t108 + t151 - 0.445665f * t106;
+  const float t153 = 0.445665f * t105 + s4 * t143 - 0.0126875f * t107 - c4 * t145 - t150;
+  const float t154 = 0.0126875f * t106 + t109 + t144 + t149;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t91 = c3 * t86 + s3 * t84;
+  const float t155 = c3 * t148 + s3 * t146;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t92 = 0.00144f * (s4 * t56 + t64) + 5.8464e-05f * c4 * t4 + t73 + t75;
-  const float t93 = t74 + t76 - 0.00144f * ((0.0406f * s4 * t4 - c4 * t56 - t63) * c5 - s5 * t62);
+  const float t156 = t129 + t133 - 0.00144f * (c4 * t104 - s4 * t103 - t115);
+  const float t157 = 0.00144f * ((c4 * t103 + s4 * t104 + t113) * c5 + s5 * t114) + t130 + t134;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t94 = c5 * t92 + t65 - 0.4318f * t72 - s5 * t79;
-  const float t95 = c5 * t79 + s5 * t92 + t66;
-  const float t96 = -(0.00065f * s4 * t23 + 0.4318f * t80 + t93);
+  const float t158 = c5 * t156 + t118 + t140 + t141;
+  const float t159 = s5 * t156 + t119 + t142;
+  const float t160 = t117 - t139 - t157;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t97 = 0.018094f * t4 + c4 * t94 + s4 * t96 + t59 - 0.15005f * t86;
-  const float t98 = 0.445665f * t56 + s4 * t94 - 0.0203f * t86 - c4 * t96;
-  const float t99 = t60 + t87 + t95 - 0.0005151125f * t4;
+  const float t161 = c4 * t158 + s4 * t160 + t108 + t151 - 0.445665f * t104;
+  const float t162 = 0.445665f * t103 + s4 * t158 - c4 * t160 - t150;
+  const float t163 = 0.0126875f * t104 + t109 + t149 + t159;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t100 = qd[4] - t25;
-  const float t101 = 0.00144f * (c5 * t29 + s5 * t31 - t24);
-  const float t102 = -(0.00144f * (c5 * t100 + c5 * t28));
+  const float t164 = qd[4] - t56;
+  const float t165 = c5 * t164;
+  const float t166 = 0.00144f * (c5 * t65 + s5 * t67 - t54);
+  const float t167 = -(0.00144f * (c5 * t64 + t165));
+  const float t168 = -0.00288f * s5 * t65;
+  const float t169 = 0.00012108f * s5;
+  // ---- link 6, forward, V.1-V.8 ----
+  const float t170 = 2e-05f * c5;
+  const float t171 = -2e-05f * s5 * t164;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t103 = 0.00012108f * c5 * t100 + 0.00032108f * c5 * t28 + 2e-05f * (c5 * c6 * t42 + c5 * s6 * t41);
-  const float t104 = 0.00012108f * (c5 * t29 + s5 * t31) - 0.00032108f * t24 - 2e-05f * (c5 * c6 * t41 + s5 * t40 - c5 * s6 * t42);
-  const float t105 = -(2e-04f * s5 * t28 + 2e-05f * s5 * t100);
+  const float t172 = 0.00012108f * t165 + c6 * t170 * t80 + s6 * t170 * t79 - c5 * t77;
+  const float t173 = c5 * t75 + s6 * t170 * t80 + t169 * t67 - 0.00032108f * t54 - c6 * t170 * t79 - s5 * t81;
+  const float t174 = s5 * t77 + t169 * t64 + t171;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t106 = 0.00288f * s5 * s5 * t29 + c5 * t101;
-  const float t107 = s5 * t101 - 0.00288f * c5 * s5 * t29;
-  const float t108 = c5 * t105 + s5 * t103;
-  const float t109 = c5 * t103 - 0.00095f * t25 - 0.4318f * t102 - s5 * t105;
-  const float t110 = 0.00065f * t24 - 0.4318f * t106 - t104;
+  const float t175 = c5 * t166 - s5 * t168;
+  const float t176 = c5 * t168 + s5 * t166;
+  const float t177 = c5 * t174 + s5 * t172;
+  const float t178 = c5 * t172 - 0.00095f * t56 - 0.4318f * t167 - s5 * t174;
+  const float t179 = 8e-04f * t54 - 0.4318f * t175 - t173 - t60;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t111 = c4 * t106 - s4 * t102;
-  const float t112 = c4 * t102 + s4 * t106;
-  const float t113 = c4 * t109 + s4 * t110 - 0.15005f * t107;
-  const float t114 = s4 * t109 - 0.0203f * t107 - c4 * t110;
-  const float t115 = 0.0203f * t112 + 0.15005f * t111 + t108;
+  const float t180 = c4 * t175 - s4 * t167;
+  const float t181 = c4 * t167 + s4 * t175;
+  const float t182 = c4 * t178 + s4 * t179 - 0.15005f * t176;
+  const float t183 = s4 * t178 - 0.0203f * t176 - c4 * t179;
+  const float t184 = 0.0203f * t181 + 0.15005f * t180 + t177;
+  // ---- link 5, forward, V.1-V.8 ----
+  const float t185 = -0.00288f * t67;
+  const float t186 = -0.00288f * t64;
+  // ---- link 6, forward, V.1-V.8 ----
+  const float t187 = -2e-05f * t65;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t116 = 0.00044216f * t31 - 2e-05f * t40;
+  const float t188 = 0.0f;
+  const float t189 = 0.00044216f * t67 - t81;
+  const float t190 = t187 + t75 - 0.00032108f * t65;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t117 = s5 * t116 - 0.00022f * c5 * t29;
-  const float t118 = 0.00022f * s5 * t29 + 0.001243584f * t31 + c5 * t116;
+  const float t191 = -s5 * t186;
+  const float t192 = c5 * t186;
+  const float t193 = c5 * t190 + s5 * t189;
+  const float t194 = c5 * t189 - 0.4318f * t185 - s5 * t190;
+  const float t195 = -(0.4318f * t191 + t188);
   // ---- link 3, backward, V.9-V.11 ----
-  const float t119 = 0.00288f * (c4 * s5 * t28 + s4 * t31);
-  const float t120 = -(0.00288f * (c4 * t31 - s4 * s5 * t28));
-  const float t121 = 0.000432144f * c5 * t28 + c4 * t118 - 0.001243584f * s4 * s5 * t28;
-  const float t122 = 0.001243584f * c4 * s5 * t28 + 5.8464e-05f * c5 * t28 + s4 * t118;
-  const float t123 = 0.0203f * t120 + 0.15005f * t119 + t117;
+  const float t196 = c4 * t191 - s4 * t185;
+  const float t197 = c4 * t185 + s4 * t191;
+  const float t198 = c4 * t194 + s4 * t195 - 0.15005f * t192;
+  const float t199 = s4 * t194 - 0.0203f * t192 - c4 * t195;
+  const float t200 = 0.0203f * t197 + 0.15005f * t196 + t193;
+  // ---- link 6, forward, V.1-V.8 ----
+  const float t201 = 2e-05f * t79;
+  const float t202 = 2e-05f * t80;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t124 = -2e-05f * t28;
-  const float t125 = -2e-05f * t29;
+  const float t203 = c6 * t202 + s6 * t201;
+  const float t204 = s6 * t202 - c6 * t201;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t205 = c5 * t203;
+  const float t206 = s5 * t203;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t126 = c4 * c5 * t124 - s4 * t125;
-  const float t127 = c4 * t125 + c5 * s4 * t124;
-  C[0] = 0.0141984f * qd[1] * s2 * s2 + 0.4318f * c2 * t51 + c2 * c3 * t55 + c2 * s3 * t53 + c3 * s2 * t53 - 0.0070992f * qd[1] - 1.6018612f * c2 * qd[1] * s2 - s2 * s3 * t55;
-  C[1] = 0.0141984f * qd[0] * s2 * s2 + 0.023751f * qd[1] * s2 + 0.4318f * c2 * t85 + c2 * c3 * t90 + c2 * s3 * t88 + c3 * s2 * t88 - 0.0070992f * qd[0] - 0.69039136f * c2 * qd[1] - 1.6018612f * c2 * qd[0] * s2 - s2 * s3 * t90;
-  C[2] = (0.4318f * t85 + c3 * t99 + s3 * t97) * c2 + (c3 * t97 - s3 * t99) * s2;
-  C[3] = (0.4318f * t112 + c3 * t115 + s3 * t113) * c2 + (c3 * t113 - s3 * t115) * s2;
-  C[4] = (0.4318f * t120 + c3 * t123 + s3 * t121) * c2 + (c3 * t121 - s3 * t123) * s2;
-  C[5] = (c3 * s5 * t124 + s3 * t126) * c2 + (c3 * t126 - s3 * s5 * t124) * s2;
-  C[6] = 0.03088152f * qd[0] * s2 * s2 + 0.4318f * (c3 * t52 + s3 * t50) - 0.03707456f * c2 * qd[0] * s2 - 0.03798072f * qd[0] - 0.1044f * t2 - 3.79559f * t1 - t54;
-  C[7] = 0.4318f * t91 - t89;
-  C[8] = 0.4318f * t91 - t98;
-  C[9] = 0.4318f * (c3 * t107 + s3 * t111) - t114;
-  C[10] = 0.4318f * s3 * t119 - 0.001243584f * c3 * c5 * t28 - t122;
-  C[11] = -t127;
-  C[12] = -t54;
-  C[13] = -t89;
-  C[14] = -t98;
-  C[15] = -t114;
-  C[16] = -t122;
-  C[17] = -t127;
-  C[18] = t48;
-  C[19] = t82;
-  C[20] = t95;
-  C[21] = t108;
-  C[22] = t117;
-  C[23] = s5 * t124;
-  C[24] = -t44;
-  C[25] = -t78;
-  C[26] = -t93;
-  C[27] = -t104;
-  C[28] = 0.0f;
-  C[29] = -t125;
-  C[30] = 2e-05f * t36;
-  C[31] = 2e-05f * t69;
-  C[32] = 2e-05f * t69;
-  C[33] = -2e-05f * s5 * t100;
-  C[34] = -2e-05f * t29;
+  const float t207 = c4 * t205 - s4 * t204;
+  const float t208 = c4 * t204 + s4 * t205;
+  C[0] = (0.01899036f * t4 + 0.0522f * t12 + c2 * t21 + c3 * t94 + t2 * t22 - 0.8009306f * t3 - qd[1] * t20 - s3 * t96) * s2 - (0.02608956f * t3 + 0.8194679f * t9 + 1.6389358f * t4 + 1.897795f * t12 + s2 * t21 + t1 * t22 - 0.4318f * t92 - c3 * t96 - qd[1] * t16 - s3 * t94) * c2;
+  C[1] = (0.0522f * t100 + c3 * t152 - 1.5658094f * t2 - s3 * t154 - t17 - t18 - t19) * s2 - (0.04507992f * t2 + 0.8194679f * t98 + 1.897795f * t100 - 0.4318f * t147 - 2.4038146f * t1 - c3 * t154 - s3 * t152 - t13 - t14 - t15) * c2;
+  C[2] = (0.4318f * t147 + c3 * t163 + s3 * t161) * c2 + (c3 * t161 - s3 * t163) * s2;
+  C[3] = (0.4318f * t181 + c3 * t184 + s3 * t182) * c2 + (c3 * t182 - s3 * t184) * s2;
+  C[4] = (0.4318f * t197 + c3 * t200 + s3 * t198) * c2 + (c3 * t198 - s3 * t200) * s2;
+  C[5] = (c3 * t206 + s3 * t207) * c2 + (c3 * t207 - s3 * t206) * s2;
+  C[6] = 0.02253996f * (t5 - t7) + 0.4318f * (c3 * t93 + s3 * t91) + 0.8194679f * t8 + 1.897795f * t11 + s2 * t19 + t1 * t20 - 0.0118755f * t4 - 0.0522f * t10 - 0.34519568f * t3 - c2 * t15 - t16 * t2 - t95;
+  C[7] = 0.4318f * t155 - 0.02253996f * t97 - 0.0522f * t99 - t153;
+  C[8] = 0.4318f * t155 - t162;
+  C[9] = 0.4318f * (c3 * t176 + s3 * t180) - t183;
+  C[10] = 0.4318f * (c3 * t192 + s3 * t196) - t199;
+  C[11] = -t208;
+  C[12] = -t95;
+  C[13] = -t153;
+  C[14] = -t162;
+  C[15] = -t183;
+  C[16] = -t199;
+  C[17] = -t208;
+  C[18] = t89;
+  C[19] = t144;
+  C[20] = t159;
+  C[21] = t177;
+  C[22] = t193;
+  C[23] = t206;
+  C[24] = -t85;
+  C[25] = -t136;
+  C[26] = -t157;
+  C[27] = -t173;
+  C[28] = -t188;
+  C[29] = -t204;
+  C[30] = t83;
+  C[31] = t132;
+  C[32] = t132;
+  C[33] = t171;
+  C[34] = t187;
   C[35] = 0.0f;
 }
 

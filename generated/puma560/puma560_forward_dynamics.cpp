@@ -2,26 +2,135 @@
 // source       robots/puma560.toml  sha256 666a3639d66545de7728b40633bd81d5542231265d709b15e3ea8589745e492b
 // formulation  forward dynamics: runtime/include/dyngen/forward_dynamics.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          408 mul, 293 add, 6 div, 4 sin, 4 cos
+// ops          399 mul, 297 add, 6 div, 4 sin, 4 cos
 // regenerate   dyngen generate robots/puma560.toml
 #include "puma560_dynamics.h"
 
 #include <cmath>
 
+// The joint trigonometry of --trig builtin, as in dyngen 0.1.0's runtime/include/dyngen/sincos.hpp.
+namespace {
+
+// ---- dyngen sincos kernel begin ----
+// sin and cos of q[0..N-1] (dyngen: runtime/include/dyngen/sincos.hpp). For each angle:
+// k = nearest integer to q * 2/pi; r = q - k pi/2 as an unevaluated sum hi + lo (Cody & Waite:
+// pi/2 in parts whose products with k are exact, each subtraction's rounding error kept
+// exactly by a two-sum); minimax polynomials for sin and cos on [-pi/4, pi/4]; the quadrant
+// k mod 4 swaps and negates them by selects, not branches.
+// Polynomials: double, fdlibm's __kernel_sin and __kernel_cos (k_sin.c, k_cos.c; Copyright
+// (C) 1993 by Sun Microsystems, Inc. All rights reserved. Developed at SunPro, a Sun
+// Microsystems, Inc. business. Permission to use, copy, modify, and distribute this software
+// is freely granted, provided that this notice is preserved); float, Cephes' sinf and cosf
+// (S. L. Moshier), evaluated in float, since a Cortex-M4F has no double unit.
+template <class T> struct dyngen_sincos_constants;
+
+template <> struct dyngen_sincos_constants<double> {
+  static constexpr double limit = 1e6;  // |k| < 2^20: k times a 33-bit part is exact
+  static constexpr double two_over_pi = 0x1.45f306dc9c883p-1;
+  static constexpr double shifter = 0x1.8p52;  // (v + shifter) - shifter rounds v, |v| < 2^51
+  static constexpr int parts = 3;              // pio2[0..2]: 33 bits each; pio2[3]: the rest, to 2^-160
+  static constexpr int exact = 1;              // q - k pio2[0] is exact; the next parts need two-sums
+  static constexpr double pio2[4] = {0x1.921fb544p+0, 0x1.0b4611a6p-34, 0x1.3198a2ep-69,
+                                     0x1.b839a252049c1p-104};
+  static constexpr int sin_terms = 6, cos_terms = 6;
+  static constexpr double sin_poly[6] = {-1.66666666666666324348e-01, 8.33333333332248946124e-03,
+                                         -1.98412698298579493134e-04, 2.75573137070700676789e-06,
+                                         -2.50507602534068634195e-08, 1.58969099521155010221e-10};
+  static constexpr double cos_poly[6] = {4.16666666666666019037e-02,  -1.38888888888741095749e-03,
+                                         2.48015872894767294178e-05,  -2.75573143513906633035e-07,
+                                         2.08757232129817482790e-09,  -1.13596475577881948265e-11};
+};
+
+template <> struct dyngen_sincos_constants<float> {
+  static constexpr float limit = 1.25e4f;  // |k| < 2^13: k times an 11-bit part is exact
+  static constexpr float two_over_pi = 0x1.45f306p-1f;
+  static constexpr float shifter = 0x1.8p23f;  // rounds v, |v| < 2^22
+  // pio2[0..3]: 11 bits each; pio2[4]: the rest, to 2^-78. The closest a float up to the limit
+  // comes to a multiple of pi/2 is 2^-27.8 (at 252.898209; found by trying every float), so
+  // k times the error, under 2^-65, stays far below an ulp of the reduced argument.
+  static constexpr int parts = 4;
+  // q - k pio2[0] - k pio2[1] is exact: every term is a multiple of 2^-22 or of ulp(q), and the
+  // result, below 1, has room for them all (Cody & Waite); the next parts need two-sums.
+  static constexpr int exact = 2;
+  static constexpr float pio2[5] = {0x1.92p+0f, 0x1.fb4p-12f, 0x1.444p-24f, 0x1.68cp-39f, 0x1.1a6264p-54f};
+  static constexpr int sin_terms = 3, cos_terms = 3;
+  static constexpr float sin_poly[3] = {-1.6666654611e-1f, 8.3321608736e-3f, -1.9515295891e-4f};
+  static constexpr float cos_poly[3] = {4.166664568298827e-2f, -1.388731625493765e-3f, 2.443315711809948e-5f};
+};
+
+template <class T, int N>
+inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
+  using K = dyngen_sincos_constants<T>;
+  const T zero = static_cast<T>(0), half = static_cast<T>(0.5), one = static_cast<T>(1);
+  // Each stage is a loop over the angles, on local arrays: GCC -O2 vectorizes such a loop when
+  // it has no inner loop left (a loop over the parts inside would stay a loop and stop it) and
+  // when it knows that nothing overlaps (its cheap cost model adds no run-time check).
+  T k[N], hi[N], lo[N];
+  for (int i = 0; i < N; ++i) {
+    k[i] = (q[i] * K::two_over_pi + K::shifter) - K::shifter;
+    hi[i] = q[i];
+    for (int p = 0; p < K::exact; ++p) hi[i] -= k[i] * K::pio2[p];  // exact; the first by Sterbenz
+    lo[i] = zero;
+  }
+  // r = q - k pi/2 = hi + lo: each further part's subtraction with its rounding error, by a two-sum.
+  for (int p = K::exact; p < K::parts; ++p)
+    for (int i = 0; i < N; ++i) {
+      const T t = k[i] * K::pio2[p];
+      const T u = hi[i] - t, v = u - hi[i];
+      lo[i] += (hi[i] - (u - v)) - (t + v);
+      hi[i] = u;
+    }
+  T ss[N], cs[N];
+  for (int i = 0; i < N; ++i) {
+    const T l = lo[i] - k[i] * K::pio2[K::parts];
+    const T r = hi[i] + l, e = l - (r - hi[i]);  // renormalized: |e| is below half an ulp of r
+    const T z = r * r;
+    T ps = K::sin_poly[K::sin_terms - 1], pc = K::cos_poly[K::cos_terms - 1];
+    for (int j = K::sin_terms - 2; j >= 0; --j) ps = ps * z + K::sin_poly[j];
+    for (int j = K::cos_terms - 2; j >= 0; --j) pc = pc * z + K::cos_poly[j];
+    // sin(r + e) = r + r^3 P(r^2) + e (1 - r^2/2); cos(r + e) = 1 - r^2/2 + r^4 Q(r^2) - r e,
+    // with the rounding error of 1 - r^2/2 put back (fdlibm's __kernel_cos).
+    const T sr = r + (r * z * ps + (e - half * z * e));
+    const T hz = half * z, w = one - hz;
+    const T cr = w + (((one - w) - hz) + (z * z * pc - r * e));
+    // k mod 4 as m in {-2, ..., 2}: k/4 rounded the same way as k was.
+    const T m = k[i] - 4 * ((k[i] * static_cast<T>(0.25) + K::shifter) - K::shifter);
+    // Selects, not branches: `|`, not `||`, since GCC does not if-convert a comparison that
+    // runs only sometimes (it could trap), and then does not vectorize the loop.
+    const bool odd = std::fabs(m) == one;
+    const T sv = odd ? cr : sr, cv = odd ? sr : cr;
+    const T sq = ((m < zero) | (m > static_cast<T>(1.5))) ? -sv : sv;  // k mod 4 = 2 or 3
+    cs[i] = ((m > half) | (m < static_cast<T>(-1.5))) ? -cv : cv;     // k mod 4 = 1 or 2
+    ss[i] = q[i] == zero ? q[i] : sq;  // sin(-0) = -0, where hi + lo gives +0
+  }
+  for (int i = 0; i < N; ++i) s[i] = ss[i], c[i] = cs[i];
+  // Beyond the reduction's range (and inf, NaN): libm, for that angle only.
+  for (int i = 0; i < N; ++i)
+    if (!(std::fabs(q[i]) <= K::limit)) {
+      s[i] = std::sin(q[i]);
+      c[i] = std::cos(q[i]);
+    }
+}
+
+}  // namespace
+
 // qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3)
-// ops: 408 mul, 293 add, 6 div, 4 sin, 4 cos
+// ops: 399 mul, 297 add, 6 div, 4 sin, 4 cos
 extern "C" int puma560_forward_dynamics(const double q[6], const double qd[6], const double tau[6], double qdd[6]) {
   (void)q;
   (void)qd;
   (void)tau;
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
+  const double trig_q[4] = {q[1], q[2], q[3], q[4]};
+  double trig_s[4], trig_c[4];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const double s2 = trig_s[0];
+  const double c2 = trig_c[0];
+  const double s3 = trig_s[1];
+  const double c3 = trig_c[1];
+  const double s4 = trig_s[2];
+  const double c4 = trig_c[2];
+  const double s5 = trig_s[3];
+  const double c5 = trig_c[3];
   const double fc1 = qd[0] > 0.0 ? 24.7313845 : (qd[0] < 0.0 ? (-27.2358285) : 0.0);
   const double fc2 = qd[1] > 0.0 ? 13.58469 : (qd[1] < 0.0 ? (-7.654865) : 0.0);
   const double fc3 = qd[2] > 0.0 ? 7.0892316 : (qd[2] < 0.0 ? (-5.6391615) : 0.0);
@@ -34,200 +143,201 @@ extern "C" int puma560_forward_dynamics(const double q[6], const double qd[6], c
   const double t3 = qd[0] * qd[1];
   const double t4 = c2 * t3;
   const double t5 = -s2 * t3;
-  const double t6 = 0.4318 * t2;
-  const double t7 = 0.4318 * qd[1];
-  const double t8 = t1 * t7 - 0.4318 * t5;
-  const double t9 = 9.81 * s2 - qd[1] * t7 - t2 * t6;
-  const double t10 = 9.81 * c2 + t1 * t6;
-  const double t11 = 0.1044 * qd[1];
-  const double t12 = 0.03798072 * t2 - 0.6903913435 * qd[1] - 1.601861202 * t1;
-  const double t13 = 0.03798072 * t1 - 0.023751 * qd[1] - 3.277871524 * t2;
-  const double t14 = -(0.023751 * t2 + 0.6903913435 * t1 + 1.529757522 * qd[1]);
+  const double t6 = t2 * t2;
+  const double t7 = t1 * t1;
+  const double t8 = qd[1] * qd[1] + t6 + t7;
+  const double t9 = t1 * t2;
+  const double t10 = qd[1] * t1 - t5;
+  const double t11 = 0.4318 * t10;
+  const double t12 = 0.4318 * (t7 - t8) + 9.81 * s2;
+  const double t13 = 0.4318 * t9 + 9.81 * c2;
+  const double t14 = 0.03798072 * t2 - 0.6903913435 * qd[1] - 1.601861202 * t1;
+  const double t15 = 0.03798072 * t1 - 0.023751 * qd[1] - 3.277871524 * t2;
+  const double t16 = -(0.023751 * t2 + 0.6903913435 * t1 + 1.529757522 * qd[1]);
   // ---- link 3, forward, V.1-V.8 ----
-  const double t15 = qd[1] + qd[2];
-  const double t16 = c3 * t1 + s3 * t2;
-  const double t17 = c3 * t2 - s3 * t1;
-  const double t18 = qd[2] * t2 + t4;
-  const double t19 = t5 - qd[2] * t1;
-  const double t20 = c3 * t18 + s3 * t19;
-  const double t21 = c3 * t19 - s3 * t18;
-  const double t22 = 0.0203 * t15 - 0.15005 * t16;
-  const double t23 = 0.0203 * t17;
-  const double t24 = -0.15005 * t17;
-  const double t25 = 0.15005 * t21 + c3 * t9 + s3 * t10 - t15 * t22 - t17 * t23;
-  const double t26 = 0.0203 * t21 - t16 * t22 - t17 * t24 - t8;
-  const double t27 = c3 * t10 + t16 * t23 - 0.15005 * t20 - s3 * t9 - t15 * t24;
-  const double t28 = -0.025375 * t15;
-  const double t29 = 0.025375 * t17 - 0.89133 * t16;
-  const double t30 = -0.89133 * t15;
-  const double t31 = 0.0068208 * t17 + 0.3251198455 * t16;
-  const double t32 = 0.0047376 * t17 - 0.3576198455 * t15;
-  const double t33 = 0.0068208 * t16 - 0.001030225 * t17 - 0.0047376 * t15;
+  const double t17 = qd[1] + qd[2];
+  const double t18 = c3 * t1 + s3 * t2;
+  const double t19 = c3 * t2 - s3 * t1;
+  const double t20 = qd[2] * t2 + t4;
+  const double t21 = t5 - qd[2] * t1;
+  const double t22 = c3 * t20 + s3 * t21;
+  const double t23 = c3 * t21 - s3 * t20;
+  const double t24 = t19 * t19;
+  const double t25 = t17 * t17;
+  const double t26 = t18 * t18;
+  const double t27 = t24 + t25 + t26;
+  const double t28 = t26 - t27;
+  const double t29 = -t17 * t18;
+  const double t30 = t23 + t29;
+  const double t31 = t18 * t19;
+  const double t32 = -t17 * t19;
+  const double t33 = 0.0203 * t28 + 0.15005 * (t23 - t29) + c3 * t12 + s3 * t13;
+  const double t34 = 0.0203 * t30 - 0.15005 * (t25 - t27) - t11;
+  const double t35 = 0.0203 * t31 + c3 * t13 - 0.15005 * (t22 + t32) - s3 * t12;
+  const double t36 = 0.0068208 * t19 + 0.3251198455 * t18;
+  const double t37 = 0.0047376 * t19 - 0.3576198455 * t17;
+  const double t38 = 0.0068208 * t18 - 0.001030225 * t19 - 0.0047376 * t17;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t34 = qd[3] + t17;
-  const double t35 = c4 * t16 - s4 * t15;
-  const double t36 = c4 * t15 + s4 * t16;
-  const double t37 = qd[3] * t16;
-  const double t38 = t20 - qd[3] * t15;
-  const double t39 = c4 * t38 - s4 * t37;
-  const double t40 = c4 * t37 + s4 * t38;
-  const double t41 = 0.4318 * t35;
-  const double t42 = 0.4318 * t36;
-  const double t43 = 3e-04 * t35;
-  const double t44 = 0.0016 * t34;
+  const double t39 = qd[3] + t19;
+  const double t40 = c4 * t18 - s4 * t17;
+  const double t41 = c4 * t17 + s4 * t18;
+  const double t42 = qd[3] * t18;
+  const double t43 = t22 - qd[3] * t17;
+  const double t44 = c4 * t43 - s4 * t42;
+  const double t45 = c4 * t42 + s4 * t43;
+  const double t46 = 3e-04 * t40;
+  const double t47 = 0.0016 * t39;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t45 = qd[4] + t36;
-  const double t46 = c5 * t35 + s5 * t34;
-  const double t47 = c5 * t34 - s5 * t35;
-  const double t48 = qd[4] * t34 + t39;
-  const double t49 = t21 - qd[4] * t35;
-  const double t50 = c5 * t48 + s5 * t49;
-  const double t51 = 0.00288 * t46;
-  const double t52 = -0.00288 * t45;
-  const double t53 = t45 * t52 - t46 * t51;
-  const double t54 = t47 * t51 - 0.00288 * t40;
-  const double t55 = t47 * t52 - 0.00288 * t50;
-  const double t56 = 0.00024216 * t46;
-  const double t57 = -0.00064216 * t45;
+  const double t48 = qd[4] + t41;
+  const double t49 = c5 * t40 + s5 * t39;
+  const double t50 = c5 * t39 - s5 * t40;
+  const double t51 = qd[4] * t39 + t44;
+  const double t52 = t23 - qd[4] * t40;
+  const double t53 = c5 * t51 + s5 * t52;
+  const double t54 = -(0.00288 * (t45 - t49 * t50));
+  const double t55 = -(0.00288 * (t48 * t50 + t53));
+  const double t56 = -(0.00288 * (t48 * t48 + t49 * t49));
+  const double t57 = 0.00024216 * t49;
+  const double t58 = -0.00064216 * t48;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t58 = 4e-05 * (qd[5] + t47);
-  const double t59 = 4e-05 * (c5 * t49 - s5 * t48);
+  const double t59 = 4e-05 * (qd[5] + t50);
+  const double t60 = 4e-05 * (c5 * t52 - s5 * t51);
   // ---- link 5, backward, V.9-V.11 ----
-  const double t60 = 0.00024216 * t50 + 0.001243584 * t39 - 0.00288 * (c4 * t26 - s4 * t25 - t34 * t42) - t45 * t58 - t47 * t57;
-  const double t61 = t47 * t56 - 0.00064216 * t40 - 0.00288 * ((0.4318 * t40 - c4 * t25 - s4 * t26 - t34 * t41) * c5 - (t27 - t35 * t41 - t36 * t42) * s5) - t46 * t58;
-  const double t62 = t45 * t56 + t46 * t57 + t59;
+  const double t61 = 0.00024216 * t53 + 0.001243584 * (t39 * t41 + t44) - 0.00288 * (c4 * t34 - s4 * t33) - t48 * t59 - t50 * t58;
+  const double t62 = 0.001243584 * (2.3158869847151458 * t35 - t40 * t40 - t41 * t41) * s5 + 0.00288 * (0.4318 * (t39 * t40 - t45) + c4 * t33 + s4 * t34) * c5 + t50 * t57 - 0.00064216 * t45 - t49 * t59;
+  const double t63 = t48 * t57 + t49 * t58 + t60;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t63 = c5 * t54 - s5 * t53;
-  const double t64 = 3e-04 * t39 + c5 * t60 - 0.4318 * t55 - s5 * t62 - t36 * t44;
-  const double t65 = 0.0016 * t21 + c5 * t62 + s5 * t60 + t36 * t43;
-  const double t66 = t35 * t44 - 0.4318 * t63 - t34 * t43 - t61;
+  const double t64 = c5 * t54 - s5 * t56;
+  const double t65 = 3e-04 * t44 + c5 * t61 - 0.4318 * t55 - s5 * t63 - t41 * t47;
+  const double t66 = 0.0016 * t23 + c5 * t63 + s5 * t61 + t41 * t46;
+  const double t67 = t40 * t47 - 0.4318 * t64 - t39 * t46 - t62;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t67 = c4 * t63 + t15 * t28 - s4 * t55 - t17 * t29;
-  const double t68 = 0.025375 * t21 + c4 * t55 + s4 * t63 + t16 * t28 + t17 * t30 - 0.89133 * t20;
-  const double t69 = c5 * t53 + s5 * t54 + t15 * t30 + t16 * t29;
-  const double t70 = 0.0068208 * t21 + 0.3251198455 * t20 + c4 * t64 + s4 * t66 - 0.15005 * t69 - 0.89133 * t26 - t15 * t33 - t17 * t32;
-  const double t71 = 0.0047376 * t21 + 0.89133 * t25 + s4 * t64 + t17 * t31 - 0.0203 * t69 - 0.025375 * t27 - c4 * t66 - t16 * t33;
-  const double t72 = 0.0068208 * t20 + 0.0203 * t68 + 0.025375 * t26 + 0.15005 * t67 + t15 * t31 + t16 * t32 + t65 - 0.001030225 * t21;
+  const double t68 = 0.025375 * t28 + 0.89133 * t31 + c4 * t64 - s4 * t55;
+  const double t69 = 0.025375 * t30 + c4 * t55 + s4 * t64 - 0.89133 * (t22 - t32);
+  const double t70 = 0.025375 * t31 + 0.89133 * (t24 - t27) + c5 * t56 + s5 * t54;
+  const double t71 = 0.0068208 * t23 + 0.3251198455 * t22 + c4 * t65 + s4 * t67 - 0.15005 * t70 - 0.89133 * t34 - t17 * t38 - t19 * t37;
+  const double t72 = 0.0047376 * t23 + 0.89133 * t33 + s4 * t65 + t19 * t36 - 0.0203 * t70 - 0.025375 * t35 - c4 * t67 - t18 * t38;
+  const double t73 = 0.0068208 * t22 + 0.0203 * t69 + 0.025375 * t34 + 0.15005 * t68 + t17 * t36 + t18 * t37 + t66 - 0.001030225 * t23;
   // ---- link 6, composite body, column of D ----
-  const double t73 = -4e-05 * s5;
-  const double t74 = 4e-05 * c5;
-  const double t75 = c4 * t73;
-  const double t76 = s4 * t73;
-  const double t77 = (c3 * t74 + s3 * t75) * c2 + (c3 * t75 - s3 * t74) * s2;
+  const double t74 = -4e-05 * s5;
+  const double t75 = 4e-05 * c5;
+  const double t76 = c4 * t74;
+  const double t77 = s4 * t74;
+  const double t78 = (c3 * t75 + s3 * t76) * c2 + (c3 * t76 - s3 * t75) * s2;
   // ---- link 5, composite body, column of D ----
-  const double t78 = -0.00288 * s5;
-  const double t79 = 0.00288 * c5;
-  const double t80 = -0.4318 * t79;
-  const double t81 = 0.00064216 - t80;
-  const double t82 = -c4 * t79;
-  const double t83 = -s4 * t79;
-  const double t84 = 0.0203 * t83 + 0.15005 * t82;
-  const double t85 = s4 * t81 - 0.15005 * t78;
-  const double t86 = -(0.0203 * t78 + c4 * t81);
-  const double t87 = (0.4318 * t83 + c3 * t84 + s3 * t85) * c2 + (c3 * t85 - s3 * t84) * s2;
+  const double t79 = -0.00288 * s5;
+  const double t80 = 0.00288 * c5;
+  const double t81 = -0.4318 * t80;
+  const double t82 = 0.00064216 - t81;
+  const double t83 = -c4 * t80;
+  const double t84 = -s4 * t80;
+  const double t85 = 0.0203 * t84 + 0.15005 * t83;
+  const double t86 = s4 * t82 - 0.15005 * t79;
+  const double t87 = -(0.0203 * t79 + c4 * t82);
+  const double t88 = (0.4318 * t84 + c3 * t85 + s3 * t86) * c2 + (c3 * t86 - s3 * t85) * s2;
   // ---- link 4, composite body, column of D ----
-  const double t88 = 0.00020216 * s5 * s5 + 0.00164;
-  const double t89 = 0.00020216 * c5 * s5 - 0.4318 * t78;
-  const double t90 = 0.00054216 - 0.00020216 * s5 * s5 - 2.0 * t80;
-  const double t91 = t81 - t80;
-  const double t92 = c4 * t78;
-  const double t93 = s4 * t78;
-  const double t94 = c4 * t90;
-  const double t95 = c4 * t89;
-  const double t96 = s4 * t89;
-  const double t97 = s4 * t91;
-  const double t98 = 0.19079062612368 + t88;
-  const double t99 = 0.15005 * t93;
-  const double t100 = 0.0203 * t92 + t88 - t99;
-  const double t101 = (0.4318 * t92 + c3 * t100 + s3 * t95) * c2 + (c3 * t95 - s3 * t100) * s2;
+  const double t89 = 0.00020216 * s5 * s5 + 0.00164;
+  const double t90 = 0.00020216 * c5 * s5 - 0.4318 * t79;
+  const double t91 = 0.00054216 - 0.00020216 * s5 * s5 - 2.0 * t81;
+  const double t92 = t82 - t81;
+  const double t93 = c4 * t79;
+  const double t94 = s4 * t79;
+  const double t95 = c4 * t91;
+  const double t96 = c4 * t90;
+  const double t97 = s4 * t90;
+  const double t98 = s4 * t92;
+  const double t99 = 0.19079062612368 + t89;
+  const double t100 = 0.15005 * t94;
+  const double t101 = 0.0203 * t93 + t89 - t100;
+  const double t102 = (0.4318 * t93 + c3 * t101 + s3 * t96) * c2 + (c3 * t96 - s3 * t101) * s2;
   // ---- link 3, composite body, column of D ----
-  const double t102 = 0.025375 + t92;
-  const double t103 = 0.89133 + t79;
-  const double t104 = 0.0068208 + t95 - 0.0203 * t103;
-  const double t105 = -0.0203 * t102;
-  const double t106 = 0.0047376 + 0.15005 * t103 + t96;
-  const double t107 = 0.3251198455 + c4 * t94 + s4 * t97 - 2.0 * t99;
-  const double t108 = 0.15005 * t102 + s4 * t94 - 0.0203 * t93 - c4 * t97;
-  const double t109 = 0.3576198455 + c4 * c4 * t91 + s4 * s4 * t90 - 2.0 * t105;
-  const double t110 = t88 - 0.001030225 - 2.0 * (t105 + t99);
-  const double t111 = c3 * t102 - s3 * t103;
-  const double t112 = -s3 * t104;
-  const double t113 = c3 * t107 + t112;
-  const double t114 = c3 * t104;
-  const double t115 = c3 * t108 - s3 * t106;
-  const double t116 = c3 * t106 + s3 * t108;
-  const double t117 = t114 - s3 * t110;
-  const double t118 = 0.576873331938 + t109;
-  const double t119 = -(c2 * t116 + s2 * t115);
+  const double t103 = 0.025375 + t93;
+  const double t104 = 0.89133 + t80;
+  const double t105 = 0.0068208 + t96 - 0.0203 * t104;
+  const double t106 = -0.0203 * t103;
+  const double t107 = 0.0047376 + 0.15005 * t104 + t97;
+  const double t108 = 0.3251198455 + c4 * t95 + s4 * t98 - 2.0 * t100;
+  const double t109 = 0.15005 * t103 + s4 * t95 - 0.0203 * t94 - c4 * t98;
+  const double t110 = 0.3576198455 + c4 * c4 * t92 + s4 * s4 * t91 - 2.0 * t106;
+  const double t111 = t89 - 0.001030225 - 2.0 * (t100 + t106);
+  const double t112 = c3 * t103 - s3 * t104;
+  const double t113 = -s3 * t105;
+  const double t114 = c3 * t108 + t113;
+  const double t115 = c3 * t105;
+  const double t116 = c3 * t109 - s3 * t107;
+  const double t117 = c3 * t107 + s3 * t109;
+  const double t118 = t115 - s3 * t111;
+  const double t119 = 0.576873331938 + t110;
+  const double t120 = -(c2 * t117 + s2 * t116);
   // ---- link 2, composite body, column of D ----
-  const double t120 = c3 * t117 + s3 * t113 - 0.0070992 - 0.4318 * (c3 * t103 + s3 * t102);
-  const double t121 = -(0.4318 * t111 + 1.638935762);
-  const double t122 = (0.4318 * t93 - 0.6903913435 - t115) * s2 - (0.023751 + t116) * c2;
-  const double t123 = 0.795057323 + t109 - 2.0 * t121;
+  const double t121 = c3 * t118 + s3 * t114 - 0.0070992 - 0.4318 * (c3 * t104 + s3 * t103);
+  const double t122 = -(0.4318 * t112 + 1.638935762);
+  const double t123 = (0.4318 * t94 - 0.6903913435 - t116) * s2 - (0.023751 + t117) * c2;
+  const double t124 = 0.795057323 + t110 - 2.0 * t122;
   // ---- link 1, composite body, column of D ----
-  const double t124 = (((c3 * t110 - t112) * c3 + (s3 * t107 + t114) * s3 - 2.0 * t121 - 3.277871524) * c2 + s2 * t120) * c2 + 3.937572254267 - ((1.601861202 + s3 * t117 - c3 * t113) * s2 - c2 * t120) * s2;
-  const double t125 = 1.0 / t124;
-  const double t126 = t122 * t125;
-  const double t127 = t119 * t125;
-  const double t128 = t101 * t125;
-  const double t129 = t125 * t87;
-  const double t130 = t125 * t77;
-  const double t131 = t123 - t122 * t126;
-  const double t132 = 1.0 / t131;
-  const double t133 = 0.4318 * t111 + t109 - t122 * t127;
-  const double t134 = t132 * t133;
-  const double t135 = -(0.4318 * s3 * t93 + t122 * t128 + t96);
-  const double t136 = t132 * t135;
-  const double t137 = 0.4318 * (c3 * t78 + s3 * t82) - t122 * t129 - t86;
-  const double t138 = t132 * t137;
-  const double t139 = -(t122 * t130 + t76);
-  const double t140 = t132 * t139;
-  const double t141 = t118 - t119 * t127 - t133 * t134;
-  const double t142 = 1.0 / t141;
-  const double t143 = -(t119 * t128 + t133 * t136 + t96);
-  const double t144 = t142 * t143;
-  const double t145 = -(t119 * t129 + t133 * t138 + t86);
-  const double t146 = t142 * t145;
-  const double t147 = -(t119 * t130 + t133 * t140 + t76);
-  const double t148 = t142 * t147;
-  const double t149 = t98 - t101 * t128 - t135 * t136 - t143 * t144;
-  const double t150 = 1.0 / t149;
-  const double t151 = -(t101 * t129 + t135 * t138 + t143 * t146);
-  const double t152 = t150 * t151;
-  const double t153 = t74 - t101 * t130 - t135 * t140 - t143 * t148;
-  const double t154 = t150 * t153;
-  const double t155 = 0.171348451657 - t129 * t87 - t137 * t138 - t145 * t146 - t151 * t152;
-  const double t156 = 1.0 / t155;
-  const double t157 = -(t130 * t87 + t137 * t140 + t145 * t148 + t151 * t154);
-  const double t158 = t156 * t157;
-  const double t159 = 0.194104505668 - t130 * t77 - t139 * t140 - t147 * t148 - t153 * t154 - t157 * t158;
-  const double t160 = (0.0070992 * t4 + 0.4318 * (t11 * t2 - t68) + 1.638935762 * (qd[1] * t1 + t5) + 3.79559 * t8 + t1 * t14 - c3 * t72 - qd[1] * t12 - s3 * t70) * c2 + tau[0] - (0.03798072 * t5 + 0.1044 * t8 + c3 * t70 + t14 * t2 - 1.601861202 * t4 - qd[1] * t13 - s3 * t72) * s2 - 5.8018217679508 * qd[0] - fc1;
-  const double t161 = 0.023751 * t5 + 0.1044 * t9 + 0.6903913435 * t4 + 1.638935762 * (0.027505605189180073 * t1 - t2) * t1 + t12 * t2 + t71 + tau[1] - 0.4318 * (c3 * t69 + s3 * t67 - qd[1] * t11) - 3.79559 * t10 - 9.496868641825 * qd[1] - fc2 - t1 * t13 - t126 * t160;
-  const double t162 = t71 + tau[2] - 3.9804259903722 * qd[2] - fc3 - t127 * t160 - t134 * t161;
-  const double t163 = tau[3] - 0.411645229697152 * qd[3] - fc4 - t128 * t160 - t136 * t161 - t144 * t162 - t65;
-  const double t164 = t61 + tau[4] - 0.4272830209354 * qd[4] - fc5 - t129 * t160 - t138 * t161 - t146 * t162 - t152 * t163;
-  const double t165 = -(0.2158232532732 * qd[5] + fc6 + t130 * t160 + t140 * t161 + t148 * t162 + t154 * t163 + t158 * t164 + t59 - tau[5]) / t159;
-  const double t166 = t156 * t164 - t158 * t165;
-  const double t167 = t150 * t163 - t152 * t166 - t154 * t165;
-  const double t168 = t142 * t162 - t144 * t167 - t146 * t166 - t148 * t165;
-  const double t169 = t132 * t161 - t134 * t168 - t136 * t167 - t138 * t166 - t140 * t165;
-  qdd[0] = t125 * t160 - t126 * t169 - t127 * t168 - t128 * t167 - t129 * t166 - t130 * t165;
-  qdd[1] = t169;
-  qdd[2] = t168;
-  qdd[3] = t167;
-  qdd[4] = t166;
-  qdd[5] = t165;
-  const double pivot1 = t124;
-  const double scale1 = t124;
-  const double pivot2 = t131;
-  const double scale2 = t123;
-  const double pivot3 = t141;
-  const double scale3 = t118;
-  const double pivot4 = t149;
-  const double scale4 = t98;
-  const double pivot5 = t155;
+  const double t125 = (((c3 * t111 - t113) * c3 + (s3 * t108 + t115) * s3 - 2.0 * t122 - 3.277871524) * c2 + s2 * t121) * c2 + 3.937572254267 - ((1.601861202 + s3 * t118 - c3 * t114) * s2 - c2 * t121) * s2;
+  const double t126 = 1.0 / t125;
+  const double t127 = t123 * t126;
+  const double t128 = t120 * t126;
+  const double t129 = t102 * t126;
+  const double t130 = t126 * t88;
+  const double t131 = t126 * t78;
+  const double t132 = t124 - t123 * t127;
+  const double t133 = 1.0 / t132;
+  const double t134 = 0.4318 * t112 + t110 - t123 * t128;
+  const double t135 = t133 * t134;
+  const double t136 = -(0.4318 * s3 * t94 + t123 * t129 + t97);
+  const double t137 = t133 * t136;
+  const double t138 = 0.4318 * (c3 * t79 + s3 * t83) - t123 * t130 - t87;
+  const double t139 = t133 * t138;
+  const double t140 = -(t123 * t131 + t77);
+  const double t141 = t133 * t140;
+  const double t142 = t119 - t120 * t128 - t134 * t135;
+  const double t143 = 1.0 / t142;
+  const double t144 = -(t120 * t129 + t134 * t137 + t97);
+  const double t145 = t143 * t144;
+  const double t146 = -(t120 * t130 + t134 * t139 + t87);
+  const double t147 = t143 * t146;
+  const double t148 = -(t120 * t131 + t134 * t141 + t77);
+  const double t149 = t143 * t148;
+  const double t150 = t99 - t102 * t129 - t136 * t137 - t144 * t145;
+  const double t151 = 1.0 / t150;
+  const double t152 = -(t102 * t130 + t136 * t139 + t144 * t147);
+  const double t153 = t151 * t152;
+  const double t154 = t75 - t102 * t131 - t136 * t141 - t144 * t149;
+  const double t155 = t151 * t154;
+  const double t156 = 0.171348451657 - t130 * t88 - t138 * t139 - t146 * t147 - t152 * t153;
+  const double t157 = 1.0 / t156;
+  const double t158 = -(t131 * t88 + t138 * t141 + t146 * t149 + t152 * t155);
+  const double t159 = t157 * t158;
+  const double t160 = 0.194104505668 - t131 * t78 - t140 * t141 - t148 * t149 - t154 * t155 - t158 * t159;
+  const double t161 = (0.0070992 * t4 + 0.04507992 * qd[1] * t2 + 1.638935762 * t10 + 3.277871524 * t5 + 3.79559 * t11 + t1 * t16 - 0.4318 * t69 - c3 * t73 - qd[1] * t14 - s3 * t71) * c2 + tau[0] - (0.03798072 * t5 + 0.1044 * t11 + c3 * t71 + t16 * t2 - 1.601861202 * t4 - qd[1] * t15 - s3 * t73) * s2 - 5.8018217679508 * qd[0] - fc1;
+  const double t162 = 0.023751 * t5 + 0.1044 * t12 + 0.6903913435 * t4 + t14 * t2 + t72 + tau[1] - 0.04507992 * (t6 - t8) - 0.4318 * (c3 * t70 + s3 * t68) - 1.638935762 * t9 - 3.79559 * t13 - 9.496868641825 * qd[1] - fc2 - t1 * t15 - t127 * t161;
+  const double t163 = t72 + tau[2] - 3.9804259903722 * qd[2] - fc3 - t128 * t161 - t135 * t162;
+  const double t164 = tau[3] - 0.411645229697152 * qd[3] - fc4 - t129 * t161 - t137 * t162 - t145 * t163 - t66;
+  const double t165 = t62 + tau[4] - 0.4272830209354 * qd[4] - fc5 - t130 * t161 - t139 * t162 - t147 * t163 - t153 * t164;
+  const double t166 = -(0.2158232532732 * qd[5] + fc6 + t131 * t161 + t141 * t162 + t149 * t163 + t155 * t164 + t159 * t165 + t60 - tau[5]) / t160;
+  const double t167 = t157 * t165 - t159 * t166;
+  const double t168 = t151 * t164 - t153 * t167 - t155 * t166;
+  const double t169 = t143 * t163 - t145 * t168 - t147 * t167 - t149 * t166;
+  const double t170 = t133 * t162 - t135 * t169 - t137 * t168 - t139 * t167 - t141 * t166;
+  qdd[0] = t126 * t161 - t127 * t170 - t128 * t169 - t129 * t168 - t130 * t167 - t131 * t166;
+  qdd[1] = t170;
+  qdd[2] = t169;
+  qdd[3] = t168;
+  qdd[4] = t167;
+  qdd[5] = t166;
+  const double pivot1 = t125;
+  const double scale1 = t125;
+  const double pivot2 = t132;
+  const double scale2 = t124;
+  const double pivot3 = t142;
+  const double scale3 = t119;
+  const double pivot4 = t150;
+  const double scale4 = t99;
+  const double pivot5 = t156;
   const double scale5 = 0.171348451657;
-  const double pivot6 = t159;
+  const double pivot6 = t160;
   const double scale6 = 0.194104505668;
   if (!(pivot1 > 1e-12 * scale1 && pivot1 < HUGE_VAL)) return 1;
   if (!(pivot2 > 1e-12 * scale2 && pivot2 < HUGE_VAL)) return 2;
@@ -239,7 +349,7 @@ extern "C" int puma560_forward_dynamics(const double q[6], const double qd[6], c
 }
 
 // qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3)
-// ops: 408 mul, 293 add, 6 div, 4 sin, 4 cos
+// ops: 399 mul, 297 add, 6 div, 4 sin, 4 cos
 extern "C" int puma560_forward_dynamics_f(const float q[6], const float qd[6], const float tau[6], float qdd[6]) {
   (void)q;
   (void)qd;
@@ -264,200 +374,201 @@ extern "C" int puma560_forward_dynamics_f(const float q[6], const float qd[6], c
   const float t3 = qd[0] * qd[1];
   const float t4 = c2 * t3;
   const float t5 = -s2 * t3;
-  const float t6 = 0.4318f * t2;
-  const float t7 = 0.4318f * qd[1];
-  const float t8 = t1 * t7 - 0.4318f * t5;
-  const float t9 = 9.81f * s2 - qd[1] * t7 - t2 * t6;
-  const float t10 = 9.81f * c2 + t1 * t6;
-  const float t11 = 0.1044f * qd[1];
-  const float t12 = 0.03798072f * t2 - 0.69039136f * qd[1] - 1.6018612f * t1;
-  const float t13 = 0.03798072f * t1 - 0.023751f * qd[1] - 3.2778716f * t2;
-  const float t14 = -(0.023751f * t2 + 0.69039136f * t1 + 1.5297575f * qd[1]);
+  const float t6 = t2 * t2;
+  const float t7 = t1 * t1;
+  const float t8 = qd[1] * qd[1] + t6 + t7;
+  const float t9 = t1 * t2;
+  const float t10 = qd[1] * t1 - t5;
+  const float t11 = 0.4318f * t10;
+  const float t12 = 0.4318f * (t7 - t8) + 9.81f * s2;
+  const float t13 = 0.4318f * t9 + 9.81f * c2;
+  const float t14 = 0.03798072f * t2 - 0.69039136f * qd[1] - 1.6018612f * t1;
+  const float t15 = 0.03798072f * t1 - 0.023751f * qd[1] - 3.2778716f * t2;
+  const float t16 = -(0.023751f * t2 + 0.69039136f * t1 + 1.5297575f * qd[1]);
   // ---- link 3, forward, V.1-V.8 ----
-  const float t15 = qd[1] + qd[2];
-  const float t16 = c3 * t1 + s3 * t2;
-  const float t17 = c3 * t2 - s3 * t1;
-  const float t18 = qd[2] * t2 + t4;
-  const float t19 = t5 - qd[2] * t1;
-  const float t20 = c3 * t18 + s3 * t19;
-  const float t21 = c3 * t19 - s3 * t18;
-  const float t22 = 0.0203f * t15 - 0.15005f * t16;
-  const float t23 = 0.0203f * t17;
-  const float t24 = -0.15005f * t17;
-  const float t25 = 0.15005f * t21 + c3 * t9 + s3 * t10 - t15 * t22 - t17 * t23;
-  const float t26 = 0.0203f * t21 - t16 * t22 - t17 * t24 - t8;
-  const float t27 = c3 * t10 + t16 * t23 - 0.15005f * t20 - s3 * t9 - t15 * t24;
-  const float t28 = -0.025375f * t15;
-  const float t29 = 0.025375f * t17 - 0.89133f * t16;
-  const float t30 = -0.89133f * t15;
-  const float t31 = 0.0068208f * t17 + 0.32511985f * t16;
-  const float t32 = 0.0047376f * t17 - 0.35761985f * t15;
-  const float t33 = 0.0068208f * t16 - 0.001030225f * t17 - 0.0047376f * t15;
+  const float t17 = qd[1] + qd[2];
+  const float t18 = c3 * t1 + s3 * t2;
+  const float t19 = c3 * t2 - s3 * t1;
+  const float t20 = qd[2] * t2 + t4;
+  const float t21 = t5 - qd[2] * t1;
+  const float t22 = c3 * t20 + s3 * t21;
+  const float t23 = c3 * t21 - s3 * t20;
+  const float t24 = t19 * t19;
+  const float t25 = t17 * t17;
+  const float t26 = t18 * t18;
+  const float t27 = t24 + t25 + t26;
+  const float t28 = t26 - t27;
+  const float t29 = -t17 * t18;
+  const float t30 = t23 + t29;
+  const float t31 = t18 * t19;
+  const float t32 = -t17 * t19;
+  const float t33 = 0.0203f * t28 + 0.15005f * (t23 - t29) + c3 * t12 + s3 * t13;
+  const float t34 = 0.0203f * t30 - 0.15005f * (t25 - t27) - t11;
+  const float t35 = 0.0203f * t31 + c3 * t13 - 0.15005f * (t22 + t32) - s3 * t12;
+  const float t36 = 0.0068208f * t19 + 0.32511985f * t18;
+  const float t37 = 0.0047376f * t19 - 0.35761985f * t17;
+  const float t38 = 0.0068208f * t18 - 0.001030225f * t19 - 0.0047376f * t17;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t34 = qd[3] + t17;
-  const float t35 = c4 * t16 - s4 * t15;
-  const float t36 = c4 * t15 + s4 * t16;
-  const float t37 = qd[3] * t16;
-  const float t38 = t20 - qd[3] * t15;
-  const float t39 = c4 * t38 - s4 * t37;
-  const float t40 = c4 * t37 + s4 * t38;
-  const float t41 = 0.4318f * t35;
-  const float t42 = 0.4318f * t36;
-  const float t43 = 3e-04f * t35;
-  const float t44 = 0.0016f * t34;
+  const float t39 = qd[3] + t19;
+  const float t40 = c4 * t18 - s4 * t17;
+  const float t41 = c4 * t17 + s4 * t18;
+  const float t42 = qd[3] * t18;
+  const float t43 = t22 - qd[3] * t17;
+  const float t44 = c4 * t43 - s4 * t42;
+  const float t45 = c4 * t42 + s4 * t43;
+  const float t46 = 3e-04f * t40;
+  const float t47 = 0.0016f * t39;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t45 = qd[4] + t36;
-  const float t46 = c5 * t35 + s5 * t34;
-  const float t47 = c5 * t34 - s5 * t35;
-  const float t48 = qd[4] * t34 + t39;
-  const float t49 = t21 - qd[4] * t35;
-  const float t50 = c5 * t48 + s5 * t49;
-  const float t51 = 0.00288f * t46;
-  const float t52 = -0.00288f * t45;
-  const float t53 = t45 * t52 - t46 * t51;
-  const float t54 = t47 * t51 - 0.00288f * t40;
-  const float t55 = t47 * t52 - 0.00288f * t50;
-  const float t56 = 0.00024216f * t46;
-  const float t57 = -0.00064216f * t45;
+  const float t48 = qd[4] + t41;
+  const float t49 = c5 * t40 + s5 * t39;
+  const float t50 = c5 * t39 - s5 * t40;
+  const float t51 = qd[4] * t39 + t44;
+  const float t52 = t23 - qd[4] * t40;
+  const float t53 = c5 * t51 + s5 * t52;
+  const float t54 = -(0.00288f * (t45 - t49 * t50));
+  const float t55 = -(0.00288f * (t48 * t50 + t53));
+  const float t56 = -(0.00288f * (t48 * t48 + t49 * t49));
+  const float t57 = 0.00024216f * t49;
+  const float t58 = -0.00064216f * t48;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t58 = 4e-05f * (qd[5] + t47);
-  const float t59 = 4e-05f * (c5 * t49 - s5 * t48);
+  const float t59 = 4e-05f * (qd[5] + t50);
+  const float t60 = 4e-05f * (c5 * t52 - s5 * t51);
   // ---- link 5, backward, V.9-V.11 ----
-  const float t60 = 0.00024216f * t50 + 0.001243584f * t39 - 0.00288f * (c4 * t26 - s4 * t25 - t34 * t42) - t45 * t58 - t47 * t57;
-  const float t61 = t47 * t56 - 0.00064216f * t40 - 0.00288f * ((0.4318f * t40 - c4 * t25 - s4 * t26 - t34 * t41) * c5 - (t27 - t35 * t41 - t36 * t42) * s5) - t46 * t58;
-  const float t62 = t45 * t56 + t46 * t57 + t59;
+  const float t61 = 0.00024216f * t53 + 0.001243584f * (t39 * t41 + t44) - 0.00288f * (c4 * t34 - s4 * t33) - t48 * t59 - t50 * t58;
+  const float t62 = 0.001243584f * (2.315887f * t35 - t40 * t40 - t41 * t41) * s5 + 0.00288f * (0.4318f * (t39 * t40 - t45) + c4 * t33 + s4 * t34) * c5 + t50 * t57 - 0.00064216f * t45 - t49 * t59;
+  const float t63 = t48 * t57 + t49 * t58 + t60;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t63 = c5 * t54 - s5 * t53;
-  const float t64 = 3e-04f * t39 + c5 * t60 - 0.4318f * t55 - s5 * t62 - t36 * t44;
-  const float t65 = 0.0016f * t21 + c5 * t62 + s5 * t60 + t36 * t43;
-  const float t66 = t35 * t44 - 0.4318f * t63 - t34 * t43 - t61;
+  const float t64 = c5 * t54 - s5 * t56;
+  const float t65 = 3e-04f * t44 + c5 * t61 - 0.4318f * t55 - s5 * t63 - t41 * t47;
+  const float t66 = 0.0016f * t23 + c5 * t63 + s5 * t61 + t41 * t46;
+  const float t67 = t40 * t47 - 0.4318f * t64 - t39 * t46 - t62;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t67 = c4 * t63 + t15 * t28 - s4 * t55 - t17 * t29;
-  const float t68 = 0.025375f * t21 + c4 * t55 + s4 * t63 + t16 * t28 + t17 * t30 - 0.89133f * t20;
-  const float t69 = c5 * t53 + s5 * t54 + t15 * t30 + t16 * t29;
-  const float t70 = 0.0068208f * t21 + 0.32511985f * t20 + c4 * t64 + s4 * t66 - 0.15005f * t69 - 0.89133f * t26 - t15 * t33 - t17 * t32;
-  const float t71 = 0.0047376f * t21 + 0.89133f * t25 + s4 * t64 + t17 * t31 - 0.0203f * t69 - 0.025375f * t27 - c4 * t66 - t16 * t33;
-  const float t72 = 0.0068208f * t20 + 0.0203f * t68 + 0.025375f * t26 + 0.15005f * t67 + t15 * t31 + t16 * t32 + t65 - 0.001030225f * t21;
+  const float t68 = 0.025375f * t28 + 0.89133f * t31 + c4 * t64 - s4 * t55;
+  const float t69 = 0.025375f * t30 + c4 * t55 + s4 * t64 - 0.89133f * (t22 - t32);
+  const float t70 = 0.025375f * t31 + 0.89133f * (t24 - t27) + c5 * t56 + s5 * t54;
+  const float t71 = 0.0068208f * t23 + 0.32511985f * t22 + c4 * t65 + s4 * t67 - 0.15005f * t70 - 0.89133f * t34 - t17 * t38 - t19 * t37;
+  const float t72 = 0.0047376f * t23 + 0.89133f * t33 + s4 * t65 + t19 * t36 - 0.0203f * t70 - 0.025375f * t35 - c4 * t67 - t18 * t38;
+  const float t73 = 0.0068208f * t22 + 0.0203f * t69 + 0.025375f * t34 + 0.15005f * t68 + t17 * t36 + t18 * t37 + t66 - 0.001030225f * t23;
   // ---- link 6, composite body, column of D ----
-  const float t73 = -4e-05f * s5;
-  const float t74 = 4e-05f * c5;
-  const float t75 = c4 * t73;
-  const float t76 = s4 * t73;
-  const float t77 = (c3 * t74 + s3 * t75) * c2 + (c3 * t75 - s3 * t74) * s2;
+  const float t74 = -4e-05f * s5;
+  const float t75 = 4e-05f * c5;
+  const float t76 = c4 * t74;
+  const float t77 = s4 * t74;
+  const float t78 = (c3 * t75 + s3 * t76) * c2 + (c3 * t76 - s3 * t75) * s2;
   // ---- link 5, composite body, column of D ----
-  const float t78 = -0.00288f * s5;
-  const float t79 = 0.00288f * c5;
-  const float t80 = -0.4318f * t79;
-  const float t81 = 0.00064216f - t80;
-  const float t82 = -c4 * t79;
-  const float t83 = -s4 * t79;
-  const float t84 = 0.0203f * t83 + 0.15005f * t82;
-  const float t85 = s4 * t81 - 0.15005f * t78;
-  const float t86 = -(0.0203f * t78 + c4 * t81);
-  const float t87 = (0.4318f * t83 + c3 * t84 + s3 * t85) * c2 + (c3 * t85 - s3 * t84) * s2;
+  const float t79 = -0.00288f * s5;
+  const float t80 = 0.00288f * c5;
+  const float t81 = -0.4318f * t80;
+  const float t82 = 0.00064216f - t81;
+  const float t83 = -c4 * t80;
+  const float t84 = -s4 * t80;
+  const float t85 = 0.0203f * t84 + 0.15005f * t83;
+  const float t86 = s4 * t82 - 0.15005f * t79;
+  const float t87 = -(0.0203f * t79 + c4 * t82);
+  const float t88 = (0.4318f * t84 + c3 * t85 + s3 * t86) * c2 + (c3 * t86 - s3 * t85) * s2;
   // ---- link 4, composite body, column of D ----
-  const float t88 = 0.00020216f * s5 * s5 + 0.00164f;
-  const float t89 = 0.00020216f * c5 * s5 - 0.4318f * t78;
-  const float t90 = 0.00054216f - 0.00020216f * s5 * s5 - 2.0f * t80;
-  const float t91 = t81 - t80;
-  const float t92 = c4 * t78;
-  const float t93 = s4 * t78;
-  const float t94 = c4 * t90;
-  const float t95 = c4 * t89;
-  const float t96 = s4 * t89;
-  const float t97 = s4 * t91;
-  const float t98 = 0.19079062f + t88;
-  const float t99 = 0.15005f * t93;
-  const float t100 = 0.0203f * t92 + t88 - t99;
-  const float t101 = (0.4318f * t92 + c3 * t100 + s3 * t95) * c2 + (c3 * t95 - s3 * t100) * s2;
+  const float t89 = 0.00020216f * s5 * s5 + 0.00164f;
+  const float t90 = 0.00020216f * c5 * s5 - 0.4318f * t79;
+  const float t91 = 0.00054216f - 0.00020216f * s5 * s5 - 2.0f * t81;
+  const float t92 = t82 - t81;
+  const float t93 = c4 * t79;
+  const float t94 = s4 * t79;
+  const float t95 = c4 * t91;
+  const float t96 = c4 * t90;
+  const float t97 = s4 * t90;
+  const float t98 = s4 * t92;
+  const float t99 = 0.19079062f + t89;
+  const float t100 = 0.15005f * t94;
+  const float t101 = 0.0203f * t93 + t89 - t100;
+  const float t102 = (0.4318f * t93 + c3 * t101 + s3 * t96) * c2 + (c3 * t96 - s3 * t101) * s2;
   // ---- link 3, composite body, column of D ----
-  const float t102 = 0.025375f + t92;
-  const float t103 = 0.89133f + t79;
-  const float t104 = 0.0068208f + t95 - 0.0203f * t103;
-  const float t105 = -0.0203f * t102;
-  const float t106 = 0.0047376f + 0.15005f * t103 + t96;
-  const float t107 = 0.32511985f + c4 * t94 + s4 * t97 - 2.0f * t99;
-  const float t108 = 0.15005f * t102 + s4 * t94 - 0.0203f * t93 - c4 * t97;
-  const float t109 = 0.35761985f + c4 * c4 * t91 + s4 * s4 * t90 - 2.0f * t105;
-  const float t110 = t88 - 0.001030225f - 2.0f * (t105 + t99);
-  const float t111 = c3 * t102 - s3 * t103;
-  const float t112 = -s3 * t104;
-  const float t113 = c3 * t107 + t112;
-  const float t114 = c3 * t104;
-  const float t115 = c3 * t108 - s3 * t106;
-  const float t116 = c3 * t106 + s3 * t108;
-  const float t117 = t114 - s3 * t110;
-  const float t118 = 0.5768733f + t109;
-  const float t119 = -(c2 * t116 + s2 * t115);
+  const float t103 = 0.025375f + t93;
+  const float t104 = 0.89133f + t80;
+  const float t105 = 0.0068208f + t96 - 0.0203f * t104;
+  const float t106 = -0.0203f * t103;
+  const float t107 = 0.0047376f + 0.15005f * t104 + t97;
+  const float t108 = 0.32511985f + c4 * t95 + s4 * t98 - 2.0f * t100;
+  const float t109 = 0.15005f * t103 + s4 * t95 - 0.0203f * t94 - c4 * t98;
+  const float t110 = 0.35761985f + c4 * c4 * t92 + s4 * s4 * t91 - 2.0f * t106;
+  const float t111 = t89 - 0.001030225f - 2.0f * (t100 + t106);
+  const float t112 = c3 * t103 - s3 * t104;
+  const float t113 = -s3 * t105;
+  const float t114 = c3 * t108 + t113;
+  const float t115 = c3 * t105;
+  const float t116 = c3 * t109 - s3 * t107;
+  const float t117 = c3 * t107 + s3 * t109;
+  const float t118 = t115 - s3 * t111;
+  const float t119 = 0.5768733f + t110;
+  const float t120 = -(c2 * t117 + s2 * t116);
   // ---- link 2, composite body, column of D ----
-  const float t120 = c3 * t117 + s3 * t113 - 0.0070992f - 0.4318f * (c3 * t103 + s3 * t102);
-  const float t121 = -(0.4318f * t111 + 1.6389358f);
-  const float t122 = (0.4318f * t93 - 0.69039136f - t115) * s2 - (0.023751f + t116) * c2;
-  const float t123 = 0.7950573f + t109 - 2.0f * t121;
+  const float t121 = c3 * t118 + s3 * t114 - 0.0070992f - 0.4318f * (c3 * t104 + s3 * t103);
+  const float t122 = -(0.4318f * t112 + 1.6389358f);
+  const float t123 = (0.4318f * t94 - 0.69039136f - t116) * s2 - (0.023751f + t117) * c2;
+  const float t124 = 0.7950573f + t110 - 2.0f * t122;
   // ---- link 1, composite body, column of D ----
-  const float t124 = (((c3 * t110 - t112) * c3 + (s3 * t107 + t114) * s3 - 2.0f * t121 - 3.2778716f) * c2 + s2 * t120) * c2 + 3.9375722f - ((1.6018612f + s3 * t117 - c3 * t113) * s2 - c2 * t120) * s2;
-  const float t125 = 1.0f / t124;
-  const float t126 = t122 * t125;
-  const float t127 = t119 * t125;
-  const float t128 = t101 * t125;
-  const float t129 = t125 * t87;
-  const float t130 = t125 * t77;
-  const float t131 = t123 - t122 * t126;
-  const float t132 = 1.0f / t131;
-  const float t133 = 0.4318f * t111 + t109 - t122 * t127;
-  const float t134 = t132 * t133;
-  const float t135 = -(0.4318f * s3 * t93 + t122 * t128 + t96);
-  const float t136 = t132 * t135;
-  const float t137 = 0.4318f * (c3 * t78 + s3 * t82) - t122 * t129 - t86;
-  const float t138 = t132 * t137;
-  const float t139 = -(t122 * t130 + t76);
-  const float t140 = t132 * t139;
-  const float t141 = t118 - t119 * t127 - t133 * t134;
-  const float t142 = 1.0f / t141;
-  const float t143 = -(t119 * t128 + t133 * t136 + t96);
-  const float t144 = t142 * t143;
-  const float t145 = -(t119 * t129 + t133 * t138 + t86);
-  const float t146 = t142 * t145;
-  const float t147 = -(t119 * t130 + t133 * t140 + t76);
-  const float t148 = t142 * t147;
-  const float t149 = t98 - t101 * t128 - t135 * t136 - t143 * t144;
-  const float t150 = 1.0f / t149;
-  const float t151 = -(t101 * t129 + t135 * t138 + t143 * t146);
-  const float t152 = t150 * t151;
-  const float t153 = t74 - t101 * t130 - t135 * t140 - t143 * t148;
-  const float t154 = t150 * t153;
-  const float t155 = 0.17134845f - t129 * t87 - t137 * t138 - t145 * t146 - t151 * t152;
-  const float t156 = 1.0f / t155;
-  const float t157 = -(t130 * t87 + t137 * t140 + t145 * t148 + t151 * t154);
-  const float t158 = t156 * t157;
-  const float t159 = 0.19410451f - t130 * t77 - t139 * t140 - t147 * t148 - t153 * t154 - t157 * t158;
-  const float t160 = (0.0070992f * t4 + 0.4318f * (t11 * t2 - t68) + 1.6389358f * (qd[1] * t1 + t5) + 3.79559f * t8 + t1 * t14 - c3 * t72 - qd[1] * t12 - s3 * t70) * c2 + tau[0] - (0.03798072f * t5 + 0.1044f * t8 + c3 * t70 + t14 * t2 - 1.6018612f * t4 - qd[1] * t13 - s3 * t72) * s2 - 5.8018217f * qd[0] - fc1;
-  const float t161 = 0.023751f * t5 + 0.1044f * t9 + 0.69039136f * t4 + 1.6389358f * (0.027505605f * t1 - t2) * t1 + t12 * t2 + t71 + tau[1] - 0.4318f * (c3 * t69 + s3 * t67 - qd[1] * t11) - 3.79559f * t10 - 9.496869f * qd[1] - fc2 - t1 * t13 - t126 * t160;
-  const float t162 = t71 + tau[2] - 3.980426f * qd[2] - fc3 - t127 * t160 - t134 * t161;
-  const float t163 = tau[3] - 0.41164523f * qd[3] - fc4 - t128 * t160 - t136 * t161 - t144 * t162 - t65;
-  const float t164 = t61 + tau[4] - 0.42728302f * qd[4] - fc5 - t129 * t160 - t138 * t161 - t146 * t162 - t152 * t163;
-  const float t165 = -(0.21582325f * qd[5] + fc6 + t130 * t160 + t140 * t161 + t148 * t162 + t154 * t163 + t158 * t164 + t59 - tau[5]) / t159;
-  const float t166 = t156 * t164 - t158 * t165;
-  const float t167 = t150 * t163 - t152 * t166 - t154 * t165;
-  const float t168 = t142 * t162 - t144 * t167 - t146 * t166 - t148 * t165;
-  const float t169 = t132 * t161 - t134 * t168 - t136 * t167 - t138 * t166 - t140 * t165;
-  qdd[0] = t125 * t160 - t126 * t169 - t127 * t168 - t128 * t167 - t129 * t166 - t130 * t165;
-  qdd[1] = t169;
-  qdd[2] = t168;
-  qdd[3] = t167;
-  qdd[4] = t166;
-  qdd[5] = t165;
-  const float pivot1 = t124;
-  const float scale1 = t124;
-  const float pivot2 = t131;
-  const float scale2 = t123;
-  const float pivot3 = t141;
-  const float scale3 = t118;
-  const float pivot4 = t149;
-  const float scale4 = t98;
-  const float pivot5 = t155;
+  const float t125 = (((c3 * t111 - t113) * c3 + (s3 * t108 + t115) * s3 - 2.0f * t122 - 3.2778716f) * c2 + s2 * t121) * c2 + 3.9375722f - ((1.6018612f + s3 * t118 - c3 * t114) * s2 - c2 * t121) * s2;
+  const float t126 = 1.0f / t125;
+  const float t127 = t123 * t126;
+  const float t128 = t120 * t126;
+  const float t129 = t102 * t126;
+  const float t130 = t126 * t88;
+  const float t131 = t126 * t78;
+  const float t132 = t124 - t123 * t127;
+  const float t133 = 1.0f / t132;
+  const float t134 = 0.4318f * t112 + t110 - t123 * t128;
+  const float t135 = t133 * t134;
+  const float t136 = -(0.4318f * s3 * t94 + t123 * t129 + t97);
+  const float t137 = t133 * t136;
+  const float t138 = 0.4318f * (c3 * t79 + s3 * t83) - t123 * t130 - t87;
+  const float t139 = t133 * t138;
+  const float t140 = -(t123 * t131 + t77);
+  const float t141 = t133 * t140;
+  const float t142 = t119 - t120 * t128 - t134 * t135;
+  const float t143 = 1.0f / t142;
+  const float t144 = -(t120 * t129 + t134 * t137 + t97);
+  const float t145 = t143 * t144;
+  const float t146 = -(t120 * t130 + t134 * t139 + t87);
+  const float t147 = t143 * t146;
+  const float t148 = -(t120 * t131 + t134 * t141 + t77);
+  const float t149 = t143 * t148;
+  const float t150 = t99 - t102 * t129 - t136 * t137 - t144 * t145;
+  const float t151 = 1.0f / t150;
+  const float t152 = -(t102 * t130 + t136 * t139 + t144 * t147);
+  const float t153 = t151 * t152;
+  const float t154 = t75 - t102 * t131 - t136 * t141 - t144 * t149;
+  const float t155 = t151 * t154;
+  const float t156 = 0.17134845f - t130 * t88 - t138 * t139 - t146 * t147 - t152 * t153;
+  const float t157 = 1.0f / t156;
+  const float t158 = -(t131 * t88 + t138 * t141 + t146 * t149 + t152 * t155);
+  const float t159 = t157 * t158;
+  const float t160 = 0.19410451f - t131 * t78 - t140 * t141 - t148 * t149 - t154 * t155 - t158 * t159;
+  const float t161 = (0.0070992f * t4 + 0.04507992f * qd[1] * t2 + 1.6389358f * t10 + 3.2778716f * t5 + 3.79559f * t11 + t1 * t16 - 0.4318f * t69 - c3 * t73 - qd[1] * t14 - s3 * t71) * c2 + tau[0] - (0.03798072f * t5 + 0.1044f * t11 + c3 * t71 + t16 * t2 - 1.6018612f * t4 - qd[1] * t15 - s3 * t73) * s2 - 5.8018217f * qd[0] - fc1;
+  const float t162 = 0.023751f * t5 + 0.1044f * t12 + 0.69039136f * t4 + t14 * t2 + t72 + tau[1] - 0.04507992f * (t6 - t8) - 0.4318f * (c3 * t70 + s3 * t68) - 1.6389358f * t9 - 3.79559f * t13 - 9.496869f * qd[1] - fc2 - t1 * t15 - t127 * t161;
+  const float t163 = t72 + tau[2] - 3.980426f * qd[2] - fc3 - t128 * t161 - t135 * t162;
+  const float t164 = tau[3] - 0.41164523f * qd[3] - fc4 - t129 * t161 - t137 * t162 - t145 * t163 - t66;
+  const float t165 = t62 + tau[4] - 0.42728302f * qd[4] - fc5 - t130 * t161 - t139 * t162 - t147 * t163 - t153 * t164;
+  const float t166 = -(0.21582325f * qd[5] + fc6 + t131 * t161 + t141 * t162 + t149 * t163 + t155 * t164 + t159 * t165 + t60 - tau[5]) / t160;
+  const float t167 = t157 * t165 - t159 * t166;
+  const float t168 = t151 * t164 - t153 * t167 - t155 * t166;
+  const float t169 = t143 * t163 - t145 * t168 - t147 * t167 - t149 * t166;
+  const float t170 = t133 * t162 - t135 * t169 - t137 * t168 - t139 * t167 - t141 * t166;
+  qdd[0] = t126 * t161 - t127 * t170 - t128 * t169 - t129 * t168 - t130 * t167 - t131 * t166;
+  qdd[1] = t170;
+  qdd[2] = t169;
+  qdd[3] = t168;
+  qdd[4] = t167;
+  qdd[5] = t166;
+  const float pivot1 = t125;
+  const float scale1 = t125;
+  const float pivot2 = t132;
+  const float scale2 = t124;
+  const float pivot3 = t142;
+  const float scale3 = t119;
+  const float pivot4 = t150;
+  const float scale4 = t99;
+  const float pivot5 = t156;
   const float scale5 = 0.17134845f;
-  const float pivot6 = t159;
+  const float pivot6 = t160;
   const float scale6 = 0.19410451f;
   if (!(pivot1 > 1e-06f * scale1 && pivot1 < HUGE_VALF)) return 1;
   if (!(pivot2 > 1e-06f * scale2 && pivot2 < HUGE_VALF)) return 2;

@@ -2,26 +2,135 @@
 // source       robots/puma560.toml  sha256 666a3639d66545de7728b40633bd81d5542231265d709b15e3ea8589745e492b
 // formulation  improved Newton-Euler, link frames (paper section V): runtime/include/dyngen/improved_newton_euler.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          225 mul, 171 add, 0 div, 4 sin, 4 cos
+// ops          212 mul, 174 add, 0 div, 4 sin, 4 cos
 // regenerate   dyngen generate robots/puma560.toml
 #include "puma560_dynamics.h"
 
 #include <cmath>
 
+// The joint trigonometry of --trig builtin, as in dyngen 0.1.0's runtime/include/dyngen/sincos.hpp.
+namespace {
+
+// ---- dyngen sincos kernel begin ----
+// sin and cos of q[0..N-1] (dyngen: runtime/include/dyngen/sincos.hpp). For each angle:
+// k = nearest integer to q * 2/pi; r = q - k pi/2 as an unevaluated sum hi + lo (Cody & Waite:
+// pi/2 in parts whose products with k are exact, each subtraction's rounding error kept
+// exactly by a two-sum); minimax polynomials for sin and cos on [-pi/4, pi/4]; the quadrant
+// k mod 4 swaps and negates them by selects, not branches.
+// Polynomials: double, fdlibm's __kernel_sin and __kernel_cos (k_sin.c, k_cos.c; Copyright
+// (C) 1993 by Sun Microsystems, Inc. All rights reserved. Developed at SunPro, a Sun
+// Microsystems, Inc. business. Permission to use, copy, modify, and distribute this software
+// is freely granted, provided that this notice is preserved); float, Cephes' sinf and cosf
+// (S. L. Moshier), evaluated in float, since a Cortex-M4F has no double unit.
+template <class T> struct dyngen_sincos_constants;
+
+template <> struct dyngen_sincos_constants<double> {
+  static constexpr double limit = 1e6;  // |k| < 2^20: k times a 33-bit part is exact
+  static constexpr double two_over_pi = 0x1.45f306dc9c883p-1;
+  static constexpr double shifter = 0x1.8p52;  // (v + shifter) - shifter rounds v, |v| < 2^51
+  static constexpr int parts = 3;              // pio2[0..2]: 33 bits each; pio2[3]: the rest, to 2^-160
+  static constexpr int exact = 1;              // q - k pio2[0] is exact; the next parts need two-sums
+  static constexpr double pio2[4] = {0x1.921fb544p+0, 0x1.0b4611a6p-34, 0x1.3198a2ep-69,
+                                     0x1.b839a252049c1p-104};
+  static constexpr int sin_terms = 6, cos_terms = 6;
+  static constexpr double sin_poly[6] = {-1.66666666666666324348e-01, 8.33333333332248946124e-03,
+                                         -1.98412698298579493134e-04, 2.75573137070700676789e-06,
+                                         -2.50507602534068634195e-08, 1.58969099521155010221e-10};
+  static constexpr double cos_poly[6] = {4.16666666666666019037e-02,  -1.38888888888741095749e-03,
+                                         2.48015872894767294178e-05,  -2.75573143513906633035e-07,
+                                         2.08757232129817482790e-09,  -1.13596475577881948265e-11};
+};
+
+template <> struct dyngen_sincos_constants<float> {
+  static constexpr float limit = 1.25e4f;  // |k| < 2^13: k times an 11-bit part is exact
+  static constexpr float two_over_pi = 0x1.45f306p-1f;
+  static constexpr float shifter = 0x1.8p23f;  // rounds v, |v| < 2^22
+  // pio2[0..3]: 11 bits each; pio2[4]: the rest, to 2^-78. The closest a float up to the limit
+  // comes to a multiple of pi/2 is 2^-27.8 (at 252.898209; found by trying every float), so
+  // k times the error, under 2^-65, stays far below an ulp of the reduced argument.
+  static constexpr int parts = 4;
+  // q - k pio2[0] - k pio2[1] is exact: every term is a multiple of 2^-22 or of ulp(q), and the
+  // result, below 1, has room for them all (Cody & Waite); the next parts need two-sums.
+  static constexpr int exact = 2;
+  static constexpr float pio2[5] = {0x1.92p+0f, 0x1.fb4p-12f, 0x1.444p-24f, 0x1.68cp-39f, 0x1.1a6264p-54f};
+  static constexpr int sin_terms = 3, cos_terms = 3;
+  static constexpr float sin_poly[3] = {-1.6666654611e-1f, 8.3321608736e-3f, -1.9515295891e-4f};
+  static constexpr float cos_poly[3] = {4.166664568298827e-2f, -1.388731625493765e-3f, 2.443315711809948e-5f};
+};
+
+template <class T, int N>
+inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
+  using K = dyngen_sincos_constants<T>;
+  const T zero = static_cast<T>(0), half = static_cast<T>(0.5), one = static_cast<T>(1);
+  // Each stage is a loop over the angles, on local arrays: GCC -O2 vectorizes such a loop when
+  // it has no inner loop left (a loop over the parts inside would stay a loop and stop it) and
+  // when it knows that nothing overlaps (its cheap cost model adds no run-time check).
+  T k[N], hi[N], lo[N];
+  for (int i = 0; i < N; ++i) {
+    k[i] = (q[i] * K::two_over_pi + K::shifter) - K::shifter;
+    hi[i] = q[i];
+    for (int p = 0; p < K::exact; ++p) hi[i] -= k[i] * K::pio2[p];  // exact; the first by Sterbenz
+    lo[i] = zero;
+  }
+  // r = q - k pi/2 = hi + lo: each further part's subtraction with its rounding error, by a two-sum.
+  for (int p = K::exact; p < K::parts; ++p)
+    for (int i = 0; i < N; ++i) {
+      const T t = k[i] * K::pio2[p];
+      const T u = hi[i] - t, v = u - hi[i];
+      lo[i] += (hi[i] - (u - v)) - (t + v);
+      hi[i] = u;
+    }
+  T ss[N], cs[N];
+  for (int i = 0; i < N; ++i) {
+    const T l = lo[i] - k[i] * K::pio2[K::parts];
+    const T r = hi[i] + l, e = l - (r - hi[i]);  // renormalized: |e| is below half an ulp of r
+    const T z = r * r;
+    T ps = K::sin_poly[K::sin_terms - 1], pc = K::cos_poly[K::cos_terms - 1];
+    for (int j = K::sin_terms - 2; j >= 0; --j) ps = ps * z + K::sin_poly[j];
+    for (int j = K::cos_terms - 2; j >= 0; --j) pc = pc * z + K::cos_poly[j];
+    // sin(r + e) = r + r^3 P(r^2) + e (1 - r^2/2); cos(r + e) = 1 - r^2/2 + r^4 Q(r^2) - r e,
+    // with the rounding error of 1 - r^2/2 put back (fdlibm's __kernel_cos).
+    const T sr = r + (r * z * ps + (e - half * z * e));
+    const T hz = half * z, w = one - hz;
+    const T cr = w + (((one - w) - hz) + (z * z * pc - r * e));
+    // k mod 4 as m in {-2, ..., 2}: k/4 rounded the same way as k was.
+    const T m = k[i] - 4 * ((k[i] * static_cast<T>(0.25) + K::shifter) - K::shifter);
+    // Selects, not branches: `|`, not `||`, since GCC does not if-convert a comparison that
+    // runs only sometimes (it could trap), and then does not vectorize the loop.
+    const bool odd = std::fabs(m) == one;
+    const T sv = odd ? cr : sr, cv = odd ? sr : cr;
+    const T sq = ((m < zero) | (m > static_cast<T>(1.5))) ? -sv : sv;  // k mod 4 = 2 or 3
+    cs[i] = ((m > half) | (m < static_cast<T>(-1.5))) ? -cv : cv;     // k mod 4 = 1 or 2
+    ss[i] = q[i] == zero ? q[i] : sq;  // sin(-0) = -0, where hi + lo gives +0
+  }
+  for (int i = 0; i < N; ++i) s[i] = ss[i], c[i] = cs[i];
+  // Beyond the reduction's range (and inf, NaN): libm, for that angle only.
+  for (int i = 0; i < N; ++i)
+    if (!(std::fabs(q[i]) <= K::limit)) {
+      s[i] = std::sin(q[i]);
+      c[i] = std::cos(q[i]);
+    }
+}
+
+}  // namespace
+
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 225 mul, 171 add, 0 div, 4 sin, 4 cos
+// ops: 212 mul, 174 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_improved_newton_euler_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)q;
   (void)qd;
   (void)qdd;
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
+  const double trig_q[4] = {q[1], q[2], q[3], q[4]};
+  double trig_s[4], trig_c[4];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const double s2 = trig_s[0];
+  const double c2 = trig_c[0];
+  const double s3 = trig_s[1];
+  const double c3 = trig_c[1];
+  const double s4 = trig_s[2];
+  const double c4 = trig_c[2];
+  const double s5 = trig_s[3];
+  const double c5 = trig_c[3];
   const double fc1 = qd[0] > 0.0 ? 24.7313845 : (qd[0] < 0.0 ? (-27.2358285) : 0.0);
   const double fc2 = qd[1] > 0.0 ? 13.58469 : (qd[1] < 0.0 ? (-7.654865) : 0.0);
   const double fc3 = qd[2] > 0.0 ? 7.0892316 : (qd[2] < 0.0 ? (-5.6391615) : 0.0);
@@ -34,93 +143,95 @@ extern "C" void puma560_improved_newton_euler_tau(const double q[6], const doubl
   const double t3 = qd[0] * qd[1];
   const double t4 = c2 * t3 + qdd[0] * s2;
   const double t5 = c2 * qdd[0] - s2 * t3;
-  const double t6 = 0.4318 * t2;
-  const double t7 = 0.4318 * qd[1];
-  const double t8 = t1 * t7 - 0.4318 * t5;
-  const double t9 = 9.81 * s2 - qd[1] * t7 - t2 * t6;
-  const double t10 = 0.4318 * qdd[1] + 9.81 * c2 + t1 * t6;
-  const double t11 = 0.1044 * qd[1];
-  const double t12 = 0.03798072 * t2 - 0.6903913435 * qd[1] - 1.601861202 * t1;
-  const double t13 = 0.03798072 * t1 - 0.023751 * qd[1] - 3.277871524 * t2;
-  const double t14 = -(0.023751 * t2 + 0.6903913435 * t1 + 1.529757522 * qd[1]);
+  const double t6 = t2 * t2;
+  const double t7 = t1 * t1;
+  const double t8 = qd[1] * qd[1] + t6 + t7;
+  const double t9 = qdd[1] + t1 * t2;
+  const double t10 = qd[1] * t1 - t5;
+  const double t11 = 0.4318 * t10;
+  const double t12 = 0.4318 * (t7 - t8) + 9.81 * s2;
+  const double t13 = 0.4318 * t9 + 9.81 * c2;
+  const double t14 = 0.03798072 * t2 - 0.6903913435 * qd[1] - 1.601861202 * t1;
+  const double t15 = 0.03798072 * t1 - 0.023751 * qd[1] - 3.277871524 * t2;
+  const double t16 = -(0.023751 * t2 + 0.6903913435 * t1 + 1.529757522 * qd[1]);
   // ---- link 3, forward, V.1-V.8 ----
-  const double t15 = qd[1] + qd[2];
-  const double t16 = c3 * t1 + s3 * t2;
-  const double t17 = c3 * t2 - s3 * t1;
-  const double t18 = qd[2] * t2 + t4;
-  const double t19 = t5 - qd[2] * t1;
-  const double t20 = qdd[1] + qdd[2];
-  const double t21 = c3 * t18 + s3 * t19;
-  const double t22 = c3 * t19 - s3 * t18;
-  const double t23 = 0.0203 * t15 - 0.15005 * t16;
-  const double t24 = 0.0203 * t17;
-  const double t25 = -0.15005 * t17;
-  const double t26 = 0.15005 * t22 + c3 * t9 + s3 * t10 - t15 * t23 - t17 * t24;
-  const double t27 = 0.0203 * t22 - t16 * t23 - t17 * t25 - t8;
-  const double t28 = 0.0203 * t20 + c3 * t10 + t16 * t24 - 0.15005 * t21 - s3 * t9 - t15 * t25;
-  const double t29 = -0.025375 * t15;
-  const double t30 = 0.025375 * t17 - 0.89133 * t16;
-  const double t31 = -0.89133 * t15;
-  const double t32 = 0.0068208 * t17 + 0.3251198455 * t16;
-  const double t33 = 0.0047376 * t17 - 0.3576198455 * t15;
-  const double t34 = 0.0068208 * t16 - 0.001030225 * t17 - 0.0047376 * t15;
+  const double t17 = qd[1] + qd[2];
+  const double t18 = c3 * t1 + s3 * t2;
+  const double t19 = c3 * t2 - s3 * t1;
+  const double t20 = qd[2] * t2 + t4;
+  const double t21 = t5 - qd[2] * t1;
+  const double t22 = qdd[1] + qdd[2];
+  const double t23 = c3 * t20 + s3 * t21;
+  const double t24 = c3 * t21 - s3 * t20;
+  const double t25 = t19 * t19;
+  const double t26 = t17 * t17;
+  const double t27 = t18 * t18;
+  const double t28 = t25 + t26 + t27;
+  const double t29 = t27 - t28;
+  const double t30 = -t17 * t18;
+  const double t31 = t24 + t30;
+  const double t32 = t18 * t19;
+  const double t33 = t22 + t32;
+  const double t34 = -t17 * t19;
+  const double t35 = 0.0203 * t29 + 0.15005 * (t24 - t30) + c3 * t12 + s3 * t13;
+  const double t36 = 0.0203 * t31 - 0.15005 * (t26 - t28) - t11;
+  const double t37 = 0.0203 * t33 + c3 * t13 - 0.15005 * (t23 + t34) - s3 * t12;
+  const double t38 = 0.0068208 * t19 + 0.3251198455 * t18;
+  const double t39 = 0.0047376 * t19 - 0.3576198455 * t17;
+  const double t40 = 0.0068208 * t18 - 0.001030225 * t19 - 0.0047376 * t17;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t35 = qd[3] + t17;
-  const double t36 = c4 * t16 - s4 * t15;
-  const double t37 = c4 * t15 + s4 * t16;
-  const double t38 = t21 - qd[3] * t15;
-  const double t39 = -(qd[3] * t16 + t20);
-  const double t40 = qdd[3] + t22;
-  const double t41 = c4 * t38 + s4 * t39;
-  const double t42 = s4 * t38 - c4 * t39;
-  const double t43 = 0.4318 * t36;
-  const double t44 = 0.4318 * t37;
-  const double t45 = 3e-04 * t36;
-  const double t46 = 0.0016 * t35;
+  const double t41 = qd[3] + t19;
+  const double t42 = c4 * t18 - s4 * t17;
+  const double t43 = c4 * t17 + s4 * t18;
+  const double t44 = t23 - qd[3] * t17;
+  const double t45 = -(qd[3] * t18 + t22);
+  const double t46 = qdd[3] + t24;
+  const double t47 = c4 * t44 + s4 * t45;
+  const double t48 = s4 * t44 - c4 * t45;
+  const double t49 = 3e-04 * t42;
+  const double t50 = 0.0016 * t41;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t47 = qd[4] + t37;
-  const double t48 = c5 * t36 + s5 * t35;
-  const double t49 = c5 * t35 - s5 * t36;
-  const double t50 = qd[4] * t35 + t41;
-  const double t51 = t40 - qd[4] * t36;
-  const double t52 = qdd[4] + t42;
-  const double t53 = c5 * t50 + s5 * t51;
-  const double t54 = 0.00288 * t48;
-  const double t55 = -0.00288 * t47;
-  const double t56 = t47 * t55 - t48 * t54;
-  const double t57 = t49 * t54 - 0.00288 * t52;
-  const double t58 = t49 * t55 - 0.00288 * t53;
-  const double t59 = 0.00024216 * t48;
-  const double t60 = -0.00064216 * t47;
+  const double t51 = qd[4] + t43;
+  const double t52 = c5 * t42 + s5 * t41;
+  const double t53 = c5 * t41 - s5 * t42;
+  const double t54 = qd[4] * t41 + t47;
+  const double t55 = t46 - qd[4] * t42;
+  const double t56 = qdd[4] + t48;
+  const double t57 = c5 * t54 + s5 * t55;
+  const double t58 = 0.00288 * (t52 * t53 - t56);
+  const double t59 = -(0.00288 * (t51 * t53 + t57));
+  const double t60 = -(0.00288 * (t51 * t51 + t52 * t52));
+  const double t61 = 0.00024216 * t52;
+  const double t62 = -0.00064216 * t51;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t61 = 4e-05 * (qd[5] + t49);
-  const double t62 = 4e-05 * (c5 * t51 + qdd[5] - s5 * t50);
+  const double t63 = 4e-05 * (qd[5] + t53);
+  const double t64 = 4e-05 * (c5 * t55 + qdd[5] - s5 * t54);
   // ---- link 5, backward, V.9-V.11 ----
-  const double t63 = 0.00024216 * t53 + 0.001243584 * t41 - 0.00288 * (c4 * t27 - s4 * t26 - t35 * t44) - t47 * t61 - t49 * t60;
-  const double t64 = t49 * t59 - 0.00064216 * t52 - 0.00288 * ((0.4318 * t42 - c4 * t26 - s4 * t27 - t35 * t43) * c5 - (t28 - t36 * t43 - t37 * t44) * s5) - t48 * t61;
-  const double t65 = t47 * t59 + t48 * t60 + t62;
+  const double t65 = 0.00024216 * t57 + 0.001243584 * (t41 * t43 + t47) - 0.00288 * (c4 * t36 - s4 * t35) - t51 * t63 - t53 * t62;
+  const double t66 = 0.001243584 * (2.3158869847151458 * t37 - t42 * t42 - t43 * t43) * s5 + 0.00288 * (0.4318 * (t41 * t42 - t48) + c4 * t35 + s4 * t36) * c5 + t53 * t61 - 0.00064216 * t56 - t52 * t63;
+  const double t67 = t51 * t61 + t52 * t62 + t64;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t66 = c5 * t57 - s5 * t56;
-  const double t67 = 3e-04 * t41 + c5 * t63 - 0.4318 * t58 - s5 * t65 - t37 * t46;
-  const double t68 = 0.0016 * t40 + c5 * t65 + s5 * t63 + t37 * t45;
-  const double t69 = t36 * t46 - 0.4318 * t66 - t35 * t45 - t64;
+  const double t68 = c5 * t58 - s5 * t60;
+  const double t69 = 3e-04 * t47 + c5 * t65 - 0.4318 * t59 - s5 * t67 - t43 * t50;
+  const double t70 = 0.0016 * t46 + c5 * t67 + s5 * t65 + t43 * t49;
+  const double t71 = t42 * t50 - 0.4318 * t68 - t41 * t49 - t66;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t70 = c4 * t66 + t15 * t29 - 0.89133 * t20 - s4 * t58 - t17 * t30;
-  const double t71 = 0.025375 * t22 + c4 * t58 + s4 * t66 + t16 * t29 + t17 * t31 - 0.89133 * t21;
-  const double t72 = 0.025375 * t20 + c5 * t56 + s5 * t57 + t15 * t31 + t16 * t30;
-  const double t73 = 0.0068208 * t22 + 0.3251198455 * t21 + c4 * t67 + s4 * t69 - 0.15005 * t72 - 0.89133 * t27 - t15 * t34 - t17 * t33;
-  const double t74 = 0.0047376 * t22 + 0.89133 * t26 + s4 * t67 + t17 * t32 - 0.0203 * t72 - 0.025375 * t28 - 0.3576198455 * t20 - c4 * t69 - t16 * t34;
-  const double t75 = 0.0068208 * t21 + 0.0203 * t71 + 0.025375 * t27 + 0.15005 * t70 + t15 * t32 + t16 * t33 + t68 - 0.001030225 * t22 - 0.0047376 * t20;
-  tau[0] = (0.03798072 * t5 + 0.1044 * t8 + c3 * t73 + t14 * t2 - 0.6903913435 * qdd[1] - 1.601861202 * t4 - qd[1] * t13 - s3 * t75) * s2 + 3.937572254267 * qdd[0] + 5.8018217679508 * qd[0] + fc1 - (0.0070992 * t4 + 0.023751 * qdd[1] + 0.4318 * (t11 * t2 - t71) + 1.638935762 * (qd[1] * t1 + t5) + 3.79559 * t8 + t1 * t14 - c3 * t75 - qd[1] * t12 - s3 * t73) * c2;
-  tau[1] = 0.4318 * (c3 * t72 + s3 * t70 - qd[1] * t11) + 2.433993085 * qdd[1] + 3.79559 * t10 + 9.496868641825 * qd[1] + fc2 + t1 * t13 - 0.023751 * t5 - 0.1044 * t9 - 0.6903913435 * t4 - 1.638935762 * (0.027505605189180073 * t1 - t2) * t1 - t12 * t2 - t74;
-  tau[2] = 0.576873331938 * qdd[2] + 3.9804259903722 * qd[2] + fc3 - t74;
-  tau[3] = 0.19079062612368 * qdd[3] + 0.411645229697152 * qd[3] + fc4 + t68;
-  tau[4] = 0.170706291657 * qdd[4] + 0.4272830209354 * qd[4] + fc5 - t64;
-  tau[5] = 0.194064505668 * qdd[5] + 0.2158232532732 * qd[5] + fc6 + t62;
+  const double t72 = 0.025375 * t29 + c4 * t68 - 0.89133 * (t22 - t32) - s4 * t59;
+  const double t73 = 0.025375 * t31 + c4 * t59 + s4 * t68 - 0.89133 * (t23 - t34);
+  const double t74 = 0.025375 * t33 + 0.89133 * (t25 - t28) + c5 * t60 + s5 * t58;
+  const double t75 = 0.0068208 * t24 + 0.3251198455 * t23 + c4 * t69 + s4 * t71 - 0.15005 * t74 - 0.89133 * t36 - t17 * t40 - t19 * t39;
+  const double t76 = 0.0047376 * t24 + 0.89133 * t35 + s4 * t69 + t19 * t38 - 0.0203 * t74 - 0.025375 * t37 - 0.3576198455 * t22 - c4 * t71 - t18 * t40;
+  const double t77 = 0.0068208 * t23 + 0.0203 * t73 + 0.025375 * t36 + 0.15005 * t72 + t17 * t38 + t18 * t39 + t70 - 0.001030225 * t24 - 0.0047376 * t22;
+  tau[0] = (0.03798072 * t5 + 0.1044 * t11 + c3 * t75 + t16 * t2 - 0.6903913435 * qdd[1] - 1.601861202 * t4 - qd[1] * t15 - s3 * t77) * s2 + 3.937572254267 * qdd[0] + 5.8018217679508 * qd[0] + fc1 - (0.0070992 * t4 + 0.023751 * qdd[1] + 0.04507992 * qd[1] * t2 + 1.638935762 * t10 + 3.277871524 * t5 + 3.79559 * t11 + t1 * t16 - 0.4318 * t73 - c3 * t77 - qd[1] * t14 - s3 * t75) * c2;
+  tau[1] = 0.04507992 * (t6 - t8) + 0.4318 * (c3 * t74 + s3 * t72) + 0.795057323 * qdd[1] + 1.638935762 * t9 + 3.79559 * t13 + 9.496868641825 * qd[1] + fc2 + t1 * t15 - 0.023751 * t5 - 0.1044 * t12 - 0.6903913435 * t4 - t14 * t2 - t76;
+  tau[2] = 0.576873331938 * qdd[2] + 3.9804259903722 * qd[2] + fc3 - t76;
+  tau[3] = 0.19079062612368 * qdd[3] + 0.411645229697152 * qd[3] + fc4 + t70;
+  tau[4] = 0.170706291657 * qdd[4] + 0.4272830209354 * qd[4] + fc5 - t66;
+  tau[5] = 0.194064505668 * qdd[5] + 0.2158232532732 * qd[5] + fc6 + t64;
 }
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 225 mul, 171 add, 0 div, 4 sin, 4 cos
+// ops: 212 mul, 174 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_improved_newton_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)q;
   (void)qd;
@@ -145,93 +256,95 @@ extern "C" void puma560_improved_newton_euler_tau_f(const float q[6], const floa
   const float t3 = qd[0] * qd[1];
   const float t4 = c2 * t3 + qdd[0] * s2;
   const float t5 = c2 * qdd[0] - s2 * t3;
-  const float t6 = 0.4318f * t2;
-  const float t7 = 0.4318f * qd[1];
-  const float t8 = t1 * t7 - 0.4318f * t5;
-  const float t9 = 9.81f * s2 - qd[1] * t7 - t2 * t6;
-  const float t10 = 0.4318f * qdd[1] + 9.81f * c2 + t1 * t6;
-  const float t11 = 0.1044f * qd[1];
-  const float t12 = 0.03798072f * t2 - 0.69039136f * qd[1] - 1.6018612f * t1;
-  const float t13 = 0.03798072f * t1 - 0.023751f * qd[1] - 3.2778716f * t2;
-  const float t14 = -(0.023751f * t2 + 0.69039136f * t1 + 1.5297575f * qd[1]);
+  const float t6 = t2 * t2;
+  const float t7 = t1 * t1;
+  const float t8 = qd[1] * qd[1] + t6 + t7;
+  const float t9 = qdd[1] + t1 * t2;
+  const float t10 = qd[1] * t1 - t5;
+  const float t11 = 0.4318f * t10;
+  const float t12 = 0.4318f * (t7 - t8) + 9.81f * s2;
+  const float t13 = 0.4318f * t9 + 9.81f * c2;
+  const float t14 = 0.03798072f * t2 - 0.69039136f * qd[1] - 1.6018612f * t1;
+  const float t15 = 0.03798072f * t1 - 0.023751f * qd[1] - 3.2778716f * t2;
+  const float t16 = -(0.023751f * t2 + 0.69039136f * t1 + 1.5297575f * qd[1]);
   // ---- link 3, forward, V.1-V.8 ----
-  const float t15 = qd[1] + qd[2];
-  const float t16 = c3 * t1 + s3 * t2;
-  const float t17 = c3 * t2 - s3 * t1;
-  const float t18 = qd[2] * t2 + t4;
-  const float t19 = t5 - qd[2] * t1;
-  const float t20 = qdd[1] + qdd[2];
-  const float t21 = c3 * t18 + s3 * t19;
-  const float t22 = c3 * t19 - s3 * t18;
-  const float t23 = 0.0203f * t15 - 0.15005f * t16;
-  const float t24 = 0.0203f * t17;
-  const float t25 = -0.15005f * t17;
-  const float t26 = 0.15005f * t22 + c3 * t9 + s3 * t10 - t15 * t23 - t17 * t24;
-  const float t27 = 0.0203f * t22 - t16 * t23 - t17 * t25 - t8;
-  const float t28 = 0.0203f * t20 + c3 * t10 + t16 * t24 - 0.15005f * t21 - s3 * t9 - t15 * t25;
-  const float t29 = -0.025375f * t15;
-  const float t30 = 0.025375f * t17 - 0.89133f * t16;
-  const float t31 = -0.89133f * t15;
-  const float t32 = 0.0068208f * t17 + 0.32511985f * t16;
-  const float t33 = 0.0047376f * t17 - 0.35761985f * t15;
-  const float t34 = 0.0068208f * t16 - 0.001030225f * t17 - 0.0047376f * t15;
+  const float t17 = qd[1] + qd[2];
+  const float t18 = c3 * t1 + s3 * t2;
+  const float t19 = c3 * t2 - s3 * t1;
+  const float t20 = qd[2] * t2 + t4;
+  const float t21 = t5 - qd[2] * t1;
+  const float t22 = qdd[1] + qdd[2];
+  const float t23 = c3 * t20 + s3 * t21;
+  const float t24 = c3 * t21 - s3 * t20;
+  const float t25 = t19 * t19;
+  const float t26 = t17 * t17;
+  const float t27 = t18 * t18;
+  const float t28 = t25 + t26 + t27;
+  const float t29 = t27 - t28;
+  const float t30 = -t17 * t18;
+  const float t31 = t24 + t30;
+  const float t32 = t18 * t19;
+  const float t33 = t22 + t32;
+  const float t34 = -t17 * t19;
+  const float t35 = 0.0203f * t29 + 0.15005f * (t24 - t30) + c3 * t12 + s3 * t13;
+  const float t36 = 0.0203f * t31 - 0.15005f * (t26 - t28) - t11;
+  const float t37 = 0.0203f * t33 + c3 * t13 - 0.15005f * (t23 + t34) - s3 * t12;
+  const float t38 = 0.0068208f * t19 + 0.32511985f * t18;
+  const float t39 = 0.0047376f * t19 - 0.35761985f * t17;
+  const float t40 = 0.0068208f * t18 - 0.001030225f * t19 - 0.0047376f * t17;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t35 = qd[3] + t17;
-  const float t36 = c4 * t16 - s4 * t15;
-  const float t37 = c4 * t15 + s4 * t16;
-  const float t38 = t21 - qd[3] * t15;
-  const float t39 = -(qd[3] * t16 + t20);
-  const float t40 = qdd[3] + t22;
-  const float t41 = c4 * t38 + s4 * t39;
-  const float t42 = s4 * t38 - c4 * t39;
-  const float t43 = 0.4318f * t36;
-  const float t44 = 0.4318f * t37;
-  const float t45 = 3e-04f * t36;
-  const float t46 = 0.0016f * t35;
+  const float t41 = qd[3] + t19;
+  const float t42 = c4 * t18 - s4 * t17;
+  const float t43 = c4 * t17 + s4 * t18;
+  const float t44 = t23 - qd[3] * t17;
+  const float t45 = -(qd[3] * t18 + t22);
+  const float t46 = qdd[3] + t24;
+  const float t47 = c4 * t44 + s4 * t45;
+  const float t48 = s4 * t44 - c4 * t45;
+  const float t49 = 3e-04f * t42;
+  const float t50 = 0.0016f * t41;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t47 = qd[4] + t37;
-  const float t48 = c5 * t36 + s5 * t35;
-  const float t49 = c5 * t35 - s5 * t36;
-  const float t50 = qd[4] * t35 + t41;
-  const float t51 = t40 - qd[4] * t36;
-  const float t52 = qdd[4] + t42;
-  const float t53 = c5 * t50 + s5 * t51;
-  const float t54 = 0.00288f * t48;
-  const float t55 = -0.00288f * t47;
-  const float t56 = t47 * t55 - t48 * t54;
-  const float t57 = t49 * t54 - 0.00288f * t52;
-  const float t58 = t49 * t55 - 0.00288f * t53;
-  const float t59 = 0.00024216f * t48;
-  const float t60 = -0.00064216f * t47;
+  const float t51 = qd[4] + t43;
+  const float t52 = c5 * t42 + s5 * t41;
+  const float t53 = c5 * t41 - s5 * t42;
+  const float t54 = qd[4] * t41 + t47;
+  const float t55 = t46 - qd[4] * t42;
+  const float t56 = qdd[4] + t48;
+  const float t57 = c5 * t54 + s5 * t55;
+  const float t58 = 0.00288f * (t52 * t53 - t56);
+  const float t59 = -(0.00288f * (t51 * t53 + t57));
+  const float t60 = -(0.00288f * (t51 * t51 + t52 * t52));
+  const float t61 = 0.00024216f * t52;
+  const float t62 = -0.00064216f * t51;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t61 = 4e-05f * (qd[5] + t49);
-  const float t62 = 4e-05f * (c5 * t51 + qdd[5] - s5 * t50);
+  const float t63 = 4e-05f * (qd[5] + t53);
+  const float t64 = 4e-05f * (c5 * t55 + qdd[5] - s5 * t54);
   // ---- link 5, backward, V.9-V.11 ----
-  const float t63 = 0.00024216f * t53 + 0.001243584f * t41 - 0.00288f * (c4 * t27 - s4 * t26 - t35 * t44) - t47 * t61 - t49 * t60;
-  const float t64 = t49 * t59 - 0.00064216f * t52 - 0.00288f * ((0.4318f * t42 - c4 * t26 - s4 * t27 - t35 * t43) * c5 - (t28 - t36 * t43 - t37 * t44) * s5) - t48 * t61;
-  const float t65 = t47 * t59 + t48 * t60 + t62;
+  const float t65 = 0.00024216f * t57 + 0.001243584f * (t41 * t43 + t47) - 0.00288f * (c4 * t36 - s4 * t35) - t51 * t63 - t53 * t62;
+  const float t66 = 0.001243584f * (2.315887f * t37 - t42 * t42 - t43 * t43) * s5 + 0.00288f * (0.4318f * (t41 * t42 - t48) + c4 * t35 + s4 * t36) * c5 + t53 * t61 - 0.00064216f * t56 - t52 * t63;
+  const float t67 = t51 * t61 + t52 * t62 + t64;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t66 = c5 * t57 - s5 * t56;
-  const float t67 = 3e-04f * t41 + c5 * t63 - 0.4318f * t58 - s5 * t65 - t37 * t46;
-  const float t68 = 0.0016f * t40 + c5 * t65 + s5 * t63 + t37 * t45;
-  const float t69 = t36 * t46 - 0.4318f * t66 - t35 * t45 - t64;
+  const float t68 = c5 * t58 - s5 * t60;
+  const float t69 = 3e-04f * t47 + c5 * t65 - 0.4318f * t59 - s5 * t67 - t43 * t50;
+  const float t70 = 0.0016f * t46 + c5 * t67 + s5 * t65 + t43 * t49;
+  const float t71 = t42 * t50 - 0.4318f * t68 - t41 * t49 - t66;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t70 = c4 * t66 + t15 * t29 - 0.89133f * t20 - s4 * t58 - t17 * t30;
-  const float t71 = 0.025375f * t22 + c4 * t58 + s4 * t66 + t16 * t29 + t17 * t31 - 0.89133f * t21;
-  const float t72 = 0.025375f * t20 + c5 * t56 + s5 * t57 + t15 * t31 + t16 * t30;
-  const float t73 = 0.0068208f * t22 + 0.32511985f * t21 + c4 * t67 + s4 * t69 - 0.15005f * t72 - 0.89133f * t27 - t15 * t34 - t17 * t33;
-  const float t74 = 0.0047376f * t22 + 0.89133f * t26 + s4 * t67 + t17 * t32 - 0.0203f * t72 - 0.025375f * t28 - 0.35761985f * t20 - c4 * t69 - t16 * t34;
-  const float t75 = 0.0068208f * t21 + 0.0203f * t71 + 0.025375f * t27 + 0.15005f * t70 + t15 * t32 + t16 * t33 + t68 - 0.001030225f * t22 - 0.0047376f * t20;
-  tau[0] = (0.03798072f * t5 + 0.1044f * t8 + c3 * t73 + t14 * t2 - 0.69039136f * qdd[1] - 1.6018612f * t4 - qd[1] * t13 - s3 * t75) * s2 + 3.9375722f * qdd[0] + 5.8018217f * qd[0] + fc1 - (0.0070992f * t4 + 0.023751f * qdd[1] + 0.4318f * (t11 * t2 - t71) + 1.6389358f * (qd[1] * t1 + t5) + 3.79559f * t8 + t1 * t14 - c3 * t75 - qd[1] * t12 - s3 * t73) * c2;
-  tau[1] = 0.4318f * (c3 * t72 + s3 * t70 - qd[1] * t11) + 2.433993f * qdd[1] + 3.79559f * t10 + 9.496869f * qd[1] + fc2 + t1 * t13 - 0.023751f * t5 - 0.1044f * t9 - 0.69039136f * t4 - 1.6389358f * (0.027505605f * t1 - t2) * t1 - t12 * t2 - t74;
-  tau[2] = 0.5768733f * qdd[2] + 3.980426f * qd[2] + fc3 - t74;
-  tau[3] = 0.19079062f * qdd[3] + 0.41164523f * qd[3] + fc4 + t68;
-  tau[4] = 0.17070629f * qdd[4] + 0.42728302f * qd[4] + fc5 - t64;
-  tau[5] = 0.19406451f * qdd[5] + 0.21582325f * qd[5] + fc6 + t62;
+  const float t72 = 0.025375f * t29 + c4 * t68 - 0.89133f * (t22 - t32) - s4 * t59;
+  const float t73 = 0.025375f * t31 + c4 * t59 + s4 * t68 - 0.89133f * (t23 - t34);
+  const float t74 = 0.025375f * t33 + 0.89133f * (t25 - t28) + c5 * t60 + s5 * t58;
+  const float t75 = 0.0068208f * t24 + 0.32511985f * t23 + c4 * t69 + s4 * t71 - 0.15005f * t74 - 0.89133f * t36 - t17 * t40 - t19 * t39;
+  const float t76 = 0.0047376f * t24 + 0.89133f * t35 + s4 * t69 + t19 * t38 - 0.0203f * t74 - 0.025375f * t37 - 0.35761985f * t22 - c4 * t71 - t18 * t40;
+  const float t77 = 0.0068208f * t23 + 0.0203f * t73 + 0.025375f * t36 + 0.15005f * t72 + t17 * t38 + t18 * t39 + t70 - 0.001030225f * t24 - 0.0047376f * t22;
+  tau[0] = (0.03798072f * t5 + 0.1044f * t11 + c3 * t75 + t16 * t2 - 0.69039136f * qdd[1] - 1.6018612f * t4 - qd[1] * t15 - s3 * t77) * s2 + 3.9375722f * qdd[0] + 5.8018217f * qd[0] + fc1 - (0.0070992f * t4 + 0.023751f * qdd[1] + 0.04507992f * qd[1] * t2 + 1.6389358f * t10 + 3.2778716f * t5 + 3.79559f * t11 + t1 * t16 - 0.4318f * t73 - c3 * t77 - qd[1] * t14 - s3 * t75) * c2;
+  tau[1] = 0.04507992f * (t6 - t8) + 0.4318f * (c3 * t74 + s3 * t72) + 0.7950573f * qdd[1] + 1.6389358f * t9 + 3.79559f * t13 + 9.496869f * qd[1] + fc2 + t1 * t15 - 0.023751f * t5 - 0.1044f * t12 - 0.69039136f * t4 - t14 * t2 - t76;
+  tau[2] = 0.5768733f * qdd[2] + 3.980426f * qd[2] + fc3 - t76;
+  tau[3] = 0.19079062f * qdd[3] + 0.41164523f * qd[3] + fc4 + t70;
+  tau[4] = 0.17070629f * qdd[4] + 0.42728302f * qd[4] + fc5 - t66;
+  tau[5] = 0.19406451f * qdd[5] + 0.21582325f * qd[5] + fc6 + t64;
 }
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 225 mul, 171 add, 0 div, 0 sin, 0 cos
+// ops: 212 mul, 174 add, 0 div, 0 sin, 0 cos
 extern "C" void puma560_improved_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)s;
   (void)c;
@@ -257,93 +370,95 @@ extern "C" void puma560_improved_newton_euler_tau_sc(const double s[6], const do
   const double t3 = qd[0] * qd[1];
   const double t4 = c2 * t3 + qdd[0] * s2;
   const double t5 = c2 * qdd[0] - s2 * t3;
-  const double t6 = 0.4318 * t2;
-  const double t7 = 0.4318 * qd[1];
-  const double t8 = t1 * t7 - 0.4318 * t5;
-  const double t9 = 9.81 * s2 - qd[1] * t7 - t2 * t6;
-  const double t10 = 0.4318 * qdd[1] + 9.81 * c2 + t1 * t6;
-  const double t11 = 0.1044 * qd[1];
-  const double t12 = 0.03798072 * t2 - 0.6903913435 * qd[1] - 1.601861202 * t1;
-  const double t13 = 0.03798072 * t1 - 0.023751 * qd[1] - 3.277871524 * t2;
-  const double t14 = -(0.023751 * t2 + 0.6903913435 * t1 + 1.529757522 * qd[1]);
+  const double t6 = t2 * t2;
+  const double t7 = t1 * t1;
+  const double t8 = qd[1] * qd[1] + t6 + t7;
+  const double t9 = qdd[1] + t1 * t2;
+  const double t10 = qd[1] * t1 - t5;
+  const double t11 = 0.4318 * t10;
+  const double t12 = 0.4318 * (t7 - t8) + 9.81 * s2;
+  const double t13 = 0.4318 * t9 + 9.81 * c2;
+  const double t14 = 0.03798072 * t2 - 0.6903913435 * qd[1] - 1.601861202 * t1;
+  const double t15 = 0.03798072 * t1 - 0.023751 * qd[1] - 3.277871524 * t2;
+  const double t16 = -(0.023751 * t2 + 0.6903913435 * t1 + 1.529757522 * qd[1]);
   // ---- link 3, forward, V.1-V.8 ----
-  const double t15 = qd[1] + qd[2];
-  const double t16 = c3 * t1 + s3 * t2;
-  const double t17 = c3 * t2 - s3 * t1;
-  const double t18 = qd[2] * t2 + t4;
-  const double t19 = t5 - qd[2] * t1;
-  const double t20 = qdd[1] + qdd[2];
-  const double t21 = c3 * t18 + s3 * t19;
-  const double t22 = c3 * t19 - s3 * t18;
-  const double t23 = 0.0203 * t15 - 0.15005 * t16;
-  const double t24 = 0.0203 * t17;
-  const double t25 = -0.15005 * t17;
-  const double t26 = 0.15005 * t22 + c3 * t9 + s3 * t10 - t15 * t23 - t17 * t24;
-  const double t27 = 0.0203 * t22 - t16 * t23 - t17 * t25 - t8;
-  const double t28 = 0.0203 * t20 + c3 * t10 + t16 * t24 - 0.15005 * t21 - s3 * t9 - t15 * t25;
-  const double t29 = -0.025375 * t15;
-  const double t30 = 0.025375 * t17 - 0.89133 * t16;
-  const double t31 = -0.89133 * t15;
-  const double t32 = 0.0068208 * t17 + 0.3251198455 * t16;
-  const double t33 = 0.0047376 * t17 - 0.3576198455 * t15;
-  const double t34 = 0.0068208 * t16 - 0.001030225 * t17 - 0.0047376 * t15;
+  const double t17 = qd[1] + qd[2];
+  const double t18 = c3 * t1 + s3 * t2;
+  const double t19 = c3 * t2 - s3 * t1;
+  const double t20 = qd[2] * t2 + t4;
+  const double t21 = t5 - qd[2] * t1;
+  const double t22 = qdd[1] + qdd[2];
+  const double t23 = c3 * t20 + s3 * t21;
+  const double t24 = c3 * t21 - s3 * t20;
+  const double t25 = t19 * t19;
+  const double t26 = t17 * t17;
+  const double t27 = t18 * t18;
+  const double t28 = t25 + t26 + t27;
+  const double t29 = t27 - t28;
+  const double t30 = -t17 * t18;
+  const double t31 = t24 + t30;
+  const double t32 = t18 * t19;
+  const double t33 = t22 + t32;
+  const double t34 = -t17 * t19;
+  const double t35 = 0.0203 * t29 + 0.15005 * (t24 - t30) + c3 * t12 + s3 * t13;
+  const double t36 = 0.0203 * t31 - 0.15005 * (t26 - t28) - t11;
+  const double t37 = 0.0203 * t33 + c3 * t13 - 0.15005 * (t23 + t34) - s3 * t12;
+  const double t38 = 0.0068208 * t19 + 0.3251198455 * t18;
+  const double t39 = 0.0047376 * t19 - 0.3576198455 * t17;
+  const double t40 = 0.0068208 * t18 - 0.001030225 * t19 - 0.0047376 * t17;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t35 = qd[3] + t17;
-  const double t36 = c4 * t16 - s4 * t15;
-  const double t37 = c4 * t15 + s4 * t16;
-  const double t38 = t21 - qd[3] * t15;
-  const double t39 = -(qd[3] * t16 + t20);
-  const double t40 = qdd[3] + t22;
-  const double t41 = c4 * t38 + s4 * t39;
-  const double t42 = s4 * t38 - c4 * t39;
-  const double t43 = 0.4318 * t36;
-  const double t44 = 0.4318 * t37;
-  const double t45 = 3e-04 * t36;
-  const double t46 = 0.0016 * t35;
+  const double t41 = qd[3] + t19;
+  const double t42 = c4 * t18 - s4 * t17;
+  const double t43 = c4 * t17 + s4 * t18;
+  const double t44 = t23 - qd[3] * t17;
+  const double t45 = -(qd[3] * t18 + t22);
+  const double t46 = qdd[3] + t24;
+  const double t47 = c4 * t44 + s4 * t45;
+  const double t48 = s4 * t44 - c4 * t45;
+  const double t49 = 3e-04 * t42;
+  const double t50 = 0.0016 * t41;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t47 = qd[4] + t37;
-  const double t48 = c5 * t36 + s5 * t35;
-  const double t49 = c5 * t35 - s5 * t36;
-  const double t50 = qd[4] * t35 + t41;
-  const double t51 = t40 - qd[4] * t36;
-  const double t52 = qdd[4] + t42;
-  const double t53 = c5 * t50 + s5 * t51;
-  const double t54 = 0.00288 * t48;
-  const double t55 = -0.00288 * t47;
-  const double t56 = t47 * t55 - t48 * t54;
-  const double t57 = t49 * t54 - 0.00288 * t52;
-  const double t58 = t49 * t55 - 0.00288 * t53;
-  const double t59 = 0.00024216 * t48;
-  const double t60 = -0.00064216 * t47;
+  const double t51 = qd[4] + t43;
+  const double t52 = c5 * t42 + s5 * t41;
+  const double t53 = c5 * t41 - s5 * t42;
+  const double t54 = qd[4] * t41 + t47;
+  const double t55 = t46 - qd[4] * t42;
+  const double t56 = qdd[4] + t48;
+  const double t57 = c5 * t54 + s5 * t55;
+  const double t58 = 0.00288 * (t52 * t53 - t56);
+  const double t59 = -(0.00288 * (t51 * t53 + t57));
+  const double t60 = -(0.00288 * (t51 * t51 + t52 * t52));
+  const double t61 = 0.00024216 * t52;
+  const double t62 = -0.00064216 * t51;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t61 = 4e-05 * (qd[5] + t49);
-  const double t62 = 4e-05 * (c5 * t51 + qdd[5] - s5 * t50);
+  const double t63 = 4e-05 * (qd[5] + t53);
+  const double t64 = 4e-05 * (c5 * t55 + qdd[5] - s5 * t54);
   // ---- link 5, backward, V.9-V.11 ----
-  const double t63 = 0.00024216 * t53 + 0.001243584 * t41 - 0.00288 * (c4 * t27 - s4 * t26 - t35 * t44) - t47 * t61 - t49 * t60;
-  const double t64 = t49 * t59 - 0.00064216 * t52 - 0.00288 * ((0.4318 * t42 - c4 * t26 - s4 * t27 - t35 * t43) * c5 - (t28 - t36 * t43 - t37 * t44) * s5) - t48 * t61;
-  const double t65 = t47 * t59 + t48 * t60 + t62;
+  const double t65 = 0.00024216 * t57 + 0.001243584 * (t41 * t43 + t47) - 0.00288 * (c4 * t36 - s4 * t35) - t51 * t63 - t53 * t62;
+  const double t66 = 0.001243584 * (2.3158869847151458 * t37 - t42 * t42 - t43 * t43) * s5 + 0.00288 * (0.4318 * (t41 * t42 - t48) + c4 * t35 + s4 * t36) * c5 + t53 * t61 - 0.00064216 * t56 - t52 * t63;
+  const double t67 = t51 * t61 + t52 * t62 + t64;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t66 = c5 * t57 - s5 * t56;
-  const double t67 = 3e-04 * t41 + c5 * t63 - 0.4318 * t58 - s5 * t65 - t37 * t46;
-  const double t68 = 0.0016 * t40 + c5 * t65 + s5 * t63 + t37 * t45;
-  const double t69 = t36 * t46 - 0.4318 * t66 - t35 * t45 - t64;
+  const double t68 = c5 * t58 - s5 * t60;
+  const double t69 = 3e-04 * t47 + c5 * t65 - 0.4318 * t59 - s5 * t67 - t43 * t50;
+  const double t70 = 0.0016 * t46 + c5 * t67 + s5 * t65 + t43 * t49;
+  const double t71 = t42 * t50 - 0.4318 * t68 - t41 * t49 - t66;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t70 = c4 * t66 + t15 * t29 - 0.89133 * t20 - s4 * t58 - t17 * t30;
-  const double t71 = 0.025375 * t22 + c4 * t58 + s4 * t66 + t16 * t29 + t17 * t31 - 0.89133 * t21;
-  const double t72 = 0.025375 * t20 + c5 * t56 + s5 * t57 + t15 * t31 + t16 * t30;
-  const double t73 = 0.0068208 * t22 + 0.3251198455 * t21 + c4 * t67 + s4 * t69 - 0.15005 * t72 - 0.89133 * t27 - t15 * t34 - t17 * t33;
-  const double t74 = 0.0047376 * t22 + 0.89133 * t26 + s4 * t67 + t17 * t32 - 0.0203 * t72 - 0.025375 * t28 - 0.3576198455 * t20 - c4 * t69 - t16 * t34;
-  const double t75 = 0.0068208 * t21 + 0.0203 * t71 + 0.025375 * t27 + 0.15005 * t70 + t15 * t32 + t16 * t33 + t68 - 0.001030225 * t22 - 0.0047376 * t20;
-  tau[0] = (0.03798072 * t5 + 0.1044 * t8 + c3 * t73 + t14 * t2 - 0.6903913435 * qdd[1] - 1.601861202 * t4 - qd[1] * t13 - s3 * t75) * s2 + 3.937572254267 * qdd[0] + 5.8018217679508 * qd[0] + fc1 - (0.0070992 * t4 + 0.023751 * qdd[1] + 0.4318 * (t11 * t2 - t71) + 1.638935762 * (qd[1] * t1 + t5) + 3.79559 * t8 + t1 * t14 - c3 * t75 - qd[1] * t12 - s3 * t73) * c2;
-  tau[1] = 0.4318 * (c3 * t72 + s3 * t70 - qd[1] * t11) + 2.433993085 * qdd[1] + 3.79559 * t10 + 9.496868641825 * qd[1] + fc2 + t1 * t13 - 0.023751 * t5 - 0.1044 * t9 - 0.6903913435 * t4 - 1.638935762 * (0.027505605189180073 * t1 - t2) * t1 - t12 * t2 - t74;
-  tau[2] = 0.576873331938 * qdd[2] + 3.9804259903722 * qd[2] + fc3 - t74;
-  tau[3] = 0.19079062612368 * qdd[3] + 0.411645229697152 * qd[3] + fc4 + t68;
-  tau[4] = 0.170706291657 * qdd[4] + 0.4272830209354 * qd[4] + fc5 - t64;
-  tau[5] = 0.194064505668 * qdd[5] + 0.2158232532732 * qd[5] + fc6 + t62;
+  const double t72 = 0.025375 * t29 + c4 * t68 - 0.89133 * (t22 - t32) - s4 * t59;
+  const double t73 = 0.025375 * t31 + c4 * t59 + s4 * t68 - 0.89133 * (t23 - t34);
+  const double t74 = 0.025375 * t33 + 0.89133 * (t25 - t28) + c5 * t60 + s5 * t58;
+  const double t75 = 0.0068208 * t24 + 0.3251198455 * t23 + c4 * t69 + s4 * t71 - 0.15005 * t74 - 0.89133 * t36 - t17 * t40 - t19 * t39;
+  const double t76 = 0.0047376 * t24 + 0.89133 * t35 + s4 * t69 + t19 * t38 - 0.0203 * t74 - 0.025375 * t37 - 0.3576198455 * t22 - c4 * t71 - t18 * t40;
+  const double t77 = 0.0068208 * t23 + 0.0203 * t73 + 0.025375 * t36 + 0.15005 * t72 + t17 * t38 + t18 * t39 + t70 - 0.001030225 * t24 - 0.0047376 * t22;
+  tau[0] = (0.03798072 * t5 + 0.1044 * t11 + c3 * t75 + t16 * t2 - 0.6903913435 * qdd[1] - 1.601861202 * t4 - qd[1] * t15 - s3 * t77) * s2 + 3.937572254267 * qdd[0] + 5.8018217679508 * qd[0] + fc1 - (0.0070992 * t4 + 0.023751 * qdd[1] + 0.04507992 * qd[1] * t2 + 1.638935762 * t10 + 3.277871524 * t5 + 3.79559 * t11 + t1 * t16 - 0.4318 * t73 - c3 * t77 - qd[1] * t14 - s3 * t75) * c2;
+  tau[1] = 0.04507992 * (t6 - t8) + 0.4318 * (c3 * t74 + s3 * t72) + 0.795057323 * qdd[1] + 1.638935762 * t9 + 3.79559 * t13 + 9.496868641825 * qd[1] + fc2 + t1 * t15 - 0.023751 * t5 - 0.1044 * t12 - 0.6903913435 * t4 - t14 * t2 - t76;
+  tau[2] = 0.576873331938 * qdd[2] + 3.9804259903722 * qd[2] + fc3 - t76;
+  tau[3] = 0.19079062612368 * qdd[3] + 0.411645229697152 * qd[3] + fc4 + t70;
+  tau[4] = 0.170706291657 * qdd[4] + 0.4272830209354 * qd[4] + fc5 - t66;
+  tau[5] = 0.194064505668 * qdd[5] + 0.2158232532732 * qd[5] + fc6 + t64;
 }
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 225 mul, 171 add, 0 div, 0 sin, 0 cos
+// ops: 212 mul, 174 add, 0 div, 0 sin, 0 cos
 extern "C" void puma560_improved_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)s;
   (void)c;
@@ -369,89 +484,91 @@ extern "C" void puma560_improved_newton_euler_tau_sc_f(const float s[6], const f
   const float t3 = qd[0] * qd[1];
   const float t4 = c2 * t3 + qdd[0] * s2;
   const float t5 = c2 * qdd[0] - s2 * t3;
-  const float t6 = 0.4318f * t2;
-  const float t7 = 0.4318f * qd[1];
-  const float t8 = t1 * t7 - 0.4318f * t5;
-  const float t9 = 9.81f * s2 - qd[1] * t7 - t2 * t6;
-  const float t10 = 0.4318f * qdd[1] + 9.81f * c2 + t1 * t6;
-  const float t11 = 0.1044f * qd[1];
-  const float t12 = 0.03798072f * t2 - 0.69039136f * qd[1] - 1.6018612f * t1;
-  const float t13 = 0.03798072f * t1 - 0.023751f * qd[1] - 3.2778716f * t2;
-  const float t14 = -(0.023751f * t2 + 0.69039136f * t1 + 1.5297575f * qd[1]);
+  const float t6 = t2 * t2;
+  const float t7 = t1 * t1;
+  const float t8 = qd[1] * qd[1] + t6 + t7;
+  const float t9 = qdd[1] + t1 * t2;
+  const float t10 = qd[1] * t1 - t5;
+  const float t11 = 0.4318f * t10;
+  const float t12 = 0.4318f * (t7 - t8) + 9.81f * s2;
+  const float t13 = 0.4318f * t9 + 9.81f * c2;
+  const float t14 = 0.03798072f * t2 - 0.69039136f * qd[1] - 1.6018612f * t1;
+  const float t15 = 0.03798072f * t1 - 0.023751f * qd[1] - 3.2778716f * t2;
+  const float t16 = -(0.023751f * t2 + 0.69039136f * t1 + 1.5297575f * qd[1]);
   // ---- link 3, forward, V.1-V.8 ----
-  const float t15 = qd[1] + qd[2];
-  const float t16 = c3 * t1 + s3 * t2;
-  const float t17 = c3 * t2 - s3 * t1;
-  const float t18 = qd[2] * t2 + t4;
-  const float t19 = t5 - qd[2] * t1;
-  const float t20 = qdd[1] + qdd[2];
-  const float t21 = c3 * t18 + s3 * t19;
-  const float t22 = c3 * t19 - s3 * t18;
-  const float t23 = 0.0203f * t15 - 0.15005f * t16;
-  const float t24 = 0.0203f * t17;
-  const float t25 = -0.15005f * t17;
-  const float t26 = 0.15005f * t22 + c3 * t9 + s3 * t10 - t15 * t23 - t17 * t24;
-  const float t27 = 0.0203f * t22 - t16 * t23 - t17 * t25 - t8;
-  const float t28 = 0.0203f * t20 + c3 * t10 + t16 * t24 - 0.15005f * t21 - s3 * t9 - t15 * t25;
-  const float t29 = -0.025375f * t15;
-  const float t30 = 0.025375f * t17 - 0.89133f * t16;
-  const float t31 = -0.89133f * t15;
-  const float t32 = 0.0068208f * t17 + 0.32511985f * t16;
-  const float t33 = 0.0047376f * t17 - 0.35761985f * t15;
-  const float t34 = 0.0068208f * t16 - 0.001030225f * t17 - 0.0047376f * t15;
+  const float t17 = qd[1] + qd[2];
+  const float t18 = c3 * t1 + s3 * t2;
+  const float t19 = c3 * t2 - s3 * t1;
+  const float t20 = qd[2] * t2 + t4;
+  const float t21 = t5 - qd[2] * t1;
+  const float t22 = qdd[1] + qdd[2];
+  const float t23 = c3 * t20 + s3 * t21;
+  const float t24 = c3 * t21 - s3 * t20;
+  const float t25 = t19 * t19;
+  const float t26 = t17 * t17;
+  const float t27 = t18 * t18;
+  const float t28 = t25 + t26 + t27;
+  const float t29 = t27 - t28;
+  const float t30 = -t17 * t18;
+  const float t31 = t24 + t30;
+  const float t32 = t18 * t19;
+  const float t33 = t22 + t32;
+  const float t34 = -t17 * t19;
+  const float t35 = 0.0203f * t29 + 0.15005f * (t24 - t30) + c3 * t12 + s3 * t13;
+  const float t36 = 0.0203f * t31 - 0.15005f * (t26 - t28) - t11;
+  const float t37 = 0.0203f * t33 + c3 * t13 - 0.15005f * (t23 + t34) - s3 * t12;
+  const float t38 = 0.0068208f * t19 + 0.32511985f * t18;
+  const float t39 = 0.0047376f * t19 - 0.35761985f * t17;
+  const float t40 = 0.0068208f * t18 - 0.001030225f * t19 - 0.0047376f * t17;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t35 = qd[3] + t17;
-  const float t36 = c4 * t16 - s4 * t15;
-  const float t37 = c4 * t15 + s4 * t16;
-  const float t38 = t21 - qd[3] * t15;
-  const float t39 = -(qd[3] * t16 + t20);
-  const float t40 = qdd[3] + t22;
-  const float t41 = c4 * t38 + s4 * t39;
-  const float t42 = s4 * t38 - c4 * t39;
-  const float t43 = 0.4318f * t36;
-  const float t44 = 0.4318f * t37;
-  const float t45 = 3e-04f * t36;
-  const float t46 = 0.0016f * t35;
+  const float t41 = qd[3] + t19;
+  const float t42 = c4 * t18 - s4 * t17;
+  const float t43 = c4 * t17 + s4 * t18;
+  const float t44 = t23 - qd[3] * t17;
+  const float t45 = -(qd[3] * t18 + t22);
+  const float t46 = qdd[3] + t24;
+  const float t47 = c4 * t44 + s4 * t45;
+  const float t48 = s4 * t44 - c4 * t45;
+  const float t49 = 3e-04f * t42;
+  const float t50 = 0.0016f * t41;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t47 = qd[4] + t37;
-  const float t48 = c5 * t36 + s5 * t35;
-  const float t49 = c5 * t35 - s5 * t36;
-  const float t50 = qd[4] * t35 + t41;
-  const float t51 = t40 - qd[4] * t36;
-  const float t52 = qdd[4] + t42;
-  const float t53 = c5 * t50 + s5 * t51;
-  const float t54 = 0.00288f * t48;
-  const float t55 = -0.00288f * t47;
-  const float t56 = t47 * t55 - t48 * t54;
-  const float t57 = t49 * t54 - 0.00288f * t52;
-  const float t58 = t49 * t55 - 0.00288f * t53;
-  const float t59 = 0.00024216f * t48;
-  const float t60 = -0.00064216f * t47;
+  const float t51 = qd[4] + t43;
+  const float t52 = c5 * t42 + s5 * t41;
+  const float t53 = c5 * t41 - s5 * t42;
+  const float t54 = qd[4] * t41 + t47;
+  const float t55 = t46 - qd[4] * t42;
+  const float t56 = qdd[4] + t48;
+  const float t57 = c5 * t54 + s5 * t55;
+  const float t58 = 0.00288f * (t52 * t53 - t56);
+  const float t59 = -(0.00288f * (t51 * t53 + t57));
+  const float t60 = -(0.00288f * (t51 * t51 + t52 * t52));
+  const float t61 = 0.00024216f * t52;
+  const float t62 = -0.00064216f * t51;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t61 = 4e-05f * (qd[5] + t49);
-  const float t62 = 4e-05f * (c5 * t51 + qdd[5] - s5 * t50);
+  const float t63 = 4e-05f * (qd[5] + t53);
+  const float t64 = 4e-05f * (c5 * t55 + qdd[5] - s5 * t54);
   // ---- link 5, backward, V.9-V.11 ----
-  const float t63 = 0.00024216f * t53 + 0.001243584f * t41 - 0.00288f * (c4 * t27 - s4 * t26 - t35 * t44) - t47 * t61 - t49 * t60;
-  const float t64 = t49 * t59 - 0.00064216f * t52 - 0.00288f * ((0.4318f * t42 - c4 * t26 - s4 * t27 - t35 * t43) * c5 - (t28 - t36 * t43 - t37 * t44) * s5) - t48 * t61;
-  const float t65 = t47 * t59 + t48 * t60 + t62;
+  const float t65 = 0.00024216f * t57 + 0.001243584f * (t41 * t43 + t47) - 0.00288f * (c4 * t36 - s4 * t35) - t51 * t63 - t53 * t62;
+  const float t66 = 0.001243584f * (2.315887f * t37 - t42 * t42 - t43 * t43) * s5 + 0.00288f * (0.4318f * (t41 * t42 - t48) + c4 * t35 + s4 * t36) * c5 + t53 * t61 - 0.00064216f * t56 - t52 * t63;
+  const float t67 = t51 * t61 + t52 * t62 + t64;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t66 = c5 * t57 - s5 * t56;
-  const float t67 = 3e-04f * t41 + c5 * t63 - 0.4318f * t58 - s5 * t65 - t37 * t46;
-  const float t68 = 0.0016f * t40 + c5 * t65 + s5 * t63 + t37 * t45;
-  const float t69 = t36 * t46 - 0.4318f * t66 - t35 * t45 - t64;
+  const float t68 = c5 * t58 - s5 * t60;
+  const float t69 = 3e-04f * t47 + c5 * t65 - 0.4318f * t59 - s5 * t67 - t43 * t50;
+  const float t70 = 0.0016f * t46 + c5 * t67 + s5 * t65 + t43 * t49;
+  const float t71 = t42 * t50 - 0.4318f * t68 - t41 * t49 - t66;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t70 = c4 * t66 + t15 * t29 - 0.89133f * t20 - s4 * t58 - t17 * t30;
-  const float t71 = 0.025375f * t22 + c4 * t58 + s4 * t66 + t16 * t29 + t17 * t31 - 0.89133f * t21;
-  const float t72 = 0.025375f * t20 + c5 * t56 + s5 * t57 + t15 * t31 + t16 * t30;
-  const float t73 = 0.0068208f * t22 + 0.32511985f * t21 + c4 * t67 + s4 * t69 - 0.15005f * t72 - 0.89133f * t27 - t15 * t34 - t17 * t33;
-  const float t74 = 0.0047376f * t22 + 0.89133f * t26 + s4 * t67 + t17 * t32 - 0.0203f * t72 - 0.025375f * t28 - 0.35761985f * t20 - c4 * t69 - t16 * t34;
-  const float t75 = 0.0068208f * t21 + 0.0203f * t71 + 0.025375f * t27 + 0.15005f * t70 + t15 * t32 + t16 * t33 + t68 - 0.001030225f * t22 - 0.0047376f * t20;
-  tau[0] = (0.03798072f * t5 + 0.1044f * t8 + c3 * t73 + t14 * t2 - 0.69039136f * qdd[1] - 1.6018612f * t4 - qd[1] * t13 - s3 * t75) * s2 + 3.9375722f * qdd[0] + 5.8018217f * qd[0] + fc1 - (0.0070992f * t4 + 0.023751f * qdd[1] + 0.4318f * (t11 * t2 - t71) + 1.6389358f * (qd[1] * t1 + t5) + 3.79559f * t8 + t1 * t14 - c3 * t75 - qd[1] * t12 - s3 * t73) * c2;
-  tau[1] = 0.4318f * (c3 * t72 + s3 * t70 - qd[1] * t11) + 2.433993f * qdd[1] + 3.79559f * t10 + 9.496869f * qd[1] + fc2 + t1 * t13 - 0.023751f * t5 - 0.1044f * t9 - 0.69039136f * t4 - 1.6389358f * (0.027505605f * t1 - t2) * t1 - t12 * t2 - t74;
-  tau[2] = 0.5768733f * qdd[2] + 3.980426f * qd[2] + fc3 - t74;
-  tau[3] = 0.19079062f * qdd[3] + 0.41164523f * qd[3] + fc4 + t68;
-  tau[4] = 0.17070629f * qdd[4] + 0.42728302f * qd[4] + fc5 - t64;
-  tau[5] = 0.19406451f * qdd[5] + 0.21582325f * qd[5] + fc6 + t62;
+  const float t72 = 0.025375f * t29 + c4 * t68 - 0.89133f * (t22 - t32) - s4 * t59;
+  const float t73 = 0.025375f * t31 + c4 * t59 + s4 * t68 - 0.89133f * (t23 - t34);
+  const float t74 = 0.025375f * t33 + 0.89133f * (t25 - t28) + c5 * t60 + s5 * t58;
+  const float t75 = 0.0068208f * t24 + 0.32511985f * t23 + c4 * t69 + s4 * t71 - 0.15005f * t74 - 0.89133f * t36 - t17 * t40 - t19 * t39;
+  const float t76 = 0.0047376f * t24 + 0.89133f * t35 + s4 * t69 + t19 * t38 - 0.0203f * t74 - 0.025375f * t37 - 0.35761985f * t22 - c4 * t71 - t18 * t40;
+  const float t77 = 0.0068208f * t23 + 0.0203f * t73 + 0.025375f * t36 + 0.15005f * t72 + t17 * t38 + t18 * t39 + t70 - 0.001030225f * t24 - 0.0047376f * t22;
+  tau[0] = (0.03798072f * t5 + 0.1044f * t11 + c3 * t75 + t16 * t2 - 0.69039136f * qdd[1] - 1.6018612f * t4 - qd[1] * t15 - s3 * t77) * s2 + 3.9375722f * qdd[0] + 5.8018217f * qd[0] + fc1 - (0.0070992f * t4 + 0.023751f * qdd[1] + 0.04507992f * qd[1] * t2 + 1.6389358f * t10 + 3.2778716f * t5 + 3.79559f * t11 + t1 * t16 - 0.4318f * t73 - c3 * t77 - qd[1] * t14 - s3 * t75) * c2;
+  tau[1] = 0.04507992f * (t6 - t8) + 0.4318f * (c3 * t74 + s3 * t72) + 0.7950573f * qdd[1] + 1.6389358f * t9 + 3.79559f * t13 + 9.496869f * qd[1] + fc2 + t1 * t15 - 0.023751f * t5 - 0.1044f * t12 - 0.69039136f * t4 - t14 * t2 - t76;
+  tau[2] = 0.5768733f * qdd[2] + 3.980426f * qd[2] + fc3 - t76;
+  tau[3] = 0.19079062f * qdd[3] + 0.41164523f * qd[3] + fc4 + t70;
+  tau[4] = 0.17070629f * qdd[4] + 0.42728302f * qd[4] + fc5 - t66;
+  tau[5] = 0.19406451f * qdd[5] + 0.21582325f * qd[5] + fc6 + t64;
 }
 
 

@@ -2,120 +2,231 @@
 // source       robots/puma560_mdh.toml  sha256 c79cdb619295bcb23f7e1db2f4e7faa9af6bb996b23f8dec155f4dce02c4f45f
 // formulation  h(q, qd), g(q), C(q, qd): runtime/include/dyngen/bias_forces.hpp, inverse_dynamics_derivatives.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          214 mul, 146 add, 0 div, 4 sin, 4 cos
+// ops          201 mul, 151 add, 0 div, 4 sin, 4 cos
 // regenerate   dyngen generate robots/puma560_mdh.toml
 #include "puma560_mdh_dynamics.h"
 
 #include <cmath>
 
+// The joint trigonometry of --trig builtin, as in dyngen 0.1.0's runtime/include/dyngen/sincos.hpp.
+namespace {
+
+// ---- dyngen sincos kernel begin ----
+// sin and cos of q[0..N-1] (dyngen: runtime/include/dyngen/sincos.hpp). For each angle:
+// k = nearest integer to q * 2/pi; r = q - k pi/2 as an unevaluated sum hi + lo (Cody & Waite:
+// pi/2 in parts whose products with k are exact, each subtraction's rounding error kept
+// exactly by a two-sum); minimax polynomials for sin and cos on [-pi/4, pi/4]; the quadrant
+// k mod 4 swaps and negates them by selects, not branches.
+// Polynomials: double, fdlibm's __kernel_sin and __kernel_cos (k_sin.c, k_cos.c; Copyright
+// (C) 1993 by Sun Microsystems, Inc. All rights reserved. Developed at SunPro, a Sun
+// Microsystems, Inc. business. Permission to use, copy, modify, and distribute this software
+// is freely granted, provided that this notice is preserved); float, Cephes' sinf and cosf
+// (S. L. Moshier), evaluated in float, since a Cortex-M4F has no double unit.
+template <class T> struct dyngen_sincos_constants;
+
+template <> struct dyngen_sincos_constants<double> {
+  static constexpr double limit = 1e6;  // |k| < 2^20: k times a 33-bit part is exact
+  static constexpr double two_over_pi = 0x1.45f306dc9c883p-1;
+  static constexpr double shifter = 0x1.8p52;  // (v + shifter) - shifter rounds v, |v| < 2^51
+  static constexpr int parts = 3;              // pio2[0..2]: 33 bits each; pio2[3]: the rest, to 2^-160
+  static constexpr int exact = 1;              // q - k pio2[0] is exact; the next parts need two-sums
+  static constexpr double pio2[4] = {0x1.921fb544p+0, 0x1.0b4611a6p-34, 0x1.3198a2ep-69,
+                                     0x1.b839a252049c1p-104};
+  static constexpr int sin_terms = 6, cos_terms = 6;
+  static constexpr double sin_poly[6] = {-1.66666666666666324348e-01, 8.33333333332248946124e-03,
+                                         -1.98412698298579493134e-04, 2.75573137070700676789e-06,
+                                         -2.50507602534068634195e-08, 1.58969099521155010221e-10};
+  static constexpr double cos_poly[6] = {4.16666666666666019037e-02,  -1.38888888888741095749e-03,
+                                         2.48015872894767294178e-05,  -2.75573143513906633035e-07,
+                                         2.08757232129817482790e-09,  -1.13596475577881948265e-11};
+};
+
+template <> struct dyngen_sincos_constants<float> {
+  static constexpr float limit = 1.25e4f;  // |k| < 2^13: k times an 11-bit part is exact
+  static constexpr float two_over_pi = 0x1.45f306p-1f;
+  static constexpr float shifter = 0x1.8p23f;  // rounds v, |v| < 2^22
+  // pio2[0..3]: 11 bits each; pio2[4]: the rest, to 2^-78. The closest a float up to the limit
+  // comes to a multiple of pi/2 is 2^-27.8 (at 252.898209; found by trying every float), so
+  // k times the error, under 2^-65, stays far below an ulp of the reduced argument.
+  static constexpr int parts = 4;
+  // q - k pio2[0] - k pio2[1] is exact: every term is a multiple of 2^-22 or of ulp(q), and the
+  // result, below 1, has room for them all (Cody & Waite); the next parts need two-sums.
+  static constexpr int exact = 2;
+  static constexpr float pio2[5] = {0x1.92p+0f, 0x1.fb4p-12f, 0x1.444p-24f, 0x1.68cp-39f, 0x1.1a6264p-54f};
+  static constexpr int sin_terms = 3, cos_terms = 3;
+  static constexpr float sin_poly[3] = {-1.6666654611e-1f, 8.3321608736e-3f, -1.9515295891e-4f};
+  static constexpr float cos_poly[3] = {4.166664568298827e-2f, -1.388731625493765e-3f, 2.443315711809948e-5f};
+};
+
+template <class T, int N>
+inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
+  using K = dyngen_sincos_constants<T>;
+  const T zero = static_cast<T>(0), half = static_cast<T>(0.5), one = static_cast<T>(1);
+  // Each stage is a loop over the angles, on local arrays: GCC -O2 vectorizes such a loop when
+  // it has no inner loop left (a loop over the parts inside would stay a loop and stop it) and
+  // when it knows that nothing overlaps (its cheap cost model adds no run-time check).
+  T k[N], hi[N], lo[N];
+  for (int i = 0; i < N; ++i) {
+    k[i] = (q[i] * K::two_over_pi + K::shifter) - K::shifter;
+    hi[i] = q[i];
+    for (int p = 0; p < K::exact; ++p) hi[i] -= k[i] * K::pio2[p];  // exact; the first by Sterbenz
+    lo[i] = zero;
+  }
+  // r = q - k pi/2 = hi + lo: each further part's subtraction with its rounding error, by a two-sum.
+  for (int p = K::exact; p < K::parts; ++p)
+    for (int i = 0; i < N; ++i) {
+      const T t = k[i] * K::pio2[p];
+      const T u = hi[i] - t, v = u - hi[i];
+      lo[i] += (hi[i] - (u - v)) - (t + v);
+      hi[i] = u;
+    }
+  T ss[N], cs[N];
+  for (int i = 0; i < N; ++i) {
+    const T l = lo[i] - k[i] * K::pio2[K::parts];
+    const T r = hi[i] + l, e = l - (r - hi[i]);  // renormalized: |e| is below half an ulp of r
+    const T z = r * r;
+    T ps = K::sin_poly[K::sin_terms - 1], pc = K::cos_poly[K::cos_terms - 1];
+    for (int j = K::sin_terms - 2; j >= 0; --j) ps = ps * z + K::sin_poly[j];
+    for (int j = K::cos_terms - 2; j >= 0; --j) pc = pc * z + K::cos_poly[j];
+    // sin(r + e) = r + r^3 P(r^2) + e (1 - r^2/2); cos(r + e) = 1 - r^2/2 + r^4 Q(r^2) - r e,
+    // with the rounding error of 1 - r^2/2 put back (fdlibm's __kernel_cos).
+    const T sr = r + (r * z * ps + (e - half * z * e));
+    const T hz = half * z, w = one - hz;
+    const T cr = w + (((one - w) - hz) + (z * z * pc - r * e));
+    // k mod 4 as m in {-2, ..., 2}: k/4 rounded the same way as k was.
+    const T m = k[i] - 4 * ((k[i] * static_cast<T>(0.25) + K::shifter) - K::shifter);
+    // Selects, not branches: `|`, not `||`, since GCC does not if-convert a comparison that
+    // runs only sometimes (it could trap), and then does not vectorize the loop.
+    const bool odd = std::fabs(m) == one;
+    const T sv = odd ? cr : sr, cv = odd ? sr : cr;
+    const T sq = ((m < zero) | (m > static_cast<T>(1.5))) ? -sv : sv;  // k mod 4 = 2 or 3
+    cs[i] = ((m > half) | (m < static_cast<T>(-1.5))) ? -cv : cv;     // k mod 4 = 1 or 2
+    ss[i] = q[i] == zero ? q[i] : sq;  // sin(-0) = -0, where hi + lo gives +0
+  }
+  for (int i = 0; i < N; ++i) s[i] = ss[i], c[i] = cs[i];
+  // Beyond the reduction's range (and inf, NaN): libm, for that angle only.
+  for (int i = 0; i < N; ++i)
+    if (!(std::fabs(q[i]) <= K::limit)) {
+      s[i] = std::sin(q[i]);
+      c[i] = std::cos(q[i]);
+    }
+}
+
+}  // namespace
+
 // h(q, qd): Coriolis and centrifugal torques of the rigid bodies (no gravity, no friction), by the improved Newton-Euler at qdd = 0
-// ops: 214 mul, 146 add, 0 div, 4 sin, 4 cos
+// ops: 201 mul, 151 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_mdh_coriolis_centrifugal(const double q[6], const double qd[6], double h[6]) {
   (void)q;
   (void)qd;
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
+  const double trig_q[4] = {q[1], q[2], q[3], q[4]};
+  double trig_s[4], trig_c[4];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const double s2 = trig_s[0];
+  const double c2 = trig_c[0];
+  const double s3 = trig_s[1];
+  const double c3 = trig_c[1];
+  const double s4 = trig_s[2];
+  const double c4 = trig_c[2];
+  const double s5 = trig_s[3];
+  const double c5 = trig_c[3];
   // ---- link 2, forward, V.1-V.8 ----
   const double t1 = -qd[0] * s2;
   const double t2 = -c2 * qd[0];
   const double t3 = -qd[0] * qd[1];
   const double t4 = c2 * t3;
   const double t5 = -s2 * t3;
-  const double t6 = 0.4318 * t2;
-  const double t7 = 0.4318 * qd[1] - 0.2435 * t1;
-  const double t8 = 0.2435 * t2;
-  const double t9 = 0.2435 * t5 - qd[1] * t7 - t2 * t6;
-  const double t10 = qd[1] * t8 + t1 * t6 - 0.2435 * t4;
-  const double t11 = t1 * t7 - 0.4318 * t5 - t2 * t8;
-  const double t12 = 0.1044 * t1 - 3.79559 * t2;
-  const double t13 = 3.79559 * qd[1];
-  const double t14 = 0.1044 * qd[1];
-  const double t15 = 0.03798072 * t2 + 0.233911466 * qd[1] - 1.601861202 * t1;
-  const double t16 = 0.0016704 * qd[1] + 0.03798072 * t1 - 3.277871524 * t2;
-  const double t17 = 0.0016704 * t2 + 0.233911466 * t1 - 1.529757522 * qd[1];
+  const double t6 = qd[1] * qd[1];
+  const double t7 = t2 * t2;
+  const double t8 = t1 * t1;
+  const double t9 = t6 + t7 + t8;
+  const double t10 = t8 - t9;
+  const double t11 = t1 * t2;
+  const double t12 = qd[1] * t1;
+  const double t13 = t12 - t5;
+  const double t14 = qd[1] * t2;
+  const double t15 = 0.2435 * (t12 + t5) + 0.4318 * t10;
+  const double t16 = 0.2435 * (t14 - t4) + 0.4318 * t11;
+  const double t17 = 0.2435 * (t6 - t9) + 0.4318 * t13;
+  const double t18 = 0.03798072 * t2 + 0.233911466 * qd[1] - 1.601861202 * t1;
+  const double t19 = 0.0016704 * qd[1] + 0.03798072 * t1 - 3.277871524 * t2;
+  const double t20 = 0.0016704 * t2 + 0.233911466 * t1 - 1.529757522 * qd[1];
   // ---- link 3, forward, V.1-V.8 ----
-  const double t18 = qd[1] + qd[2];
-  const double t19 = c3 * t1 + s3 * t2;
-  const double t20 = s3 * t1 - c3 * t2;
-  const double t21 = qd[2] * t2 + t4;
-  const double t22 = t5 - qd[2] * t1;
-  const double t23 = c3 * t21 + s3 * t22;
-  const double t24 = s3 * t21 - c3 * t22;
-  const double t25 = 0.0203 * t18 - 0.0934 * t19;
-  const double t26 = -0.0203 * t20;
-  const double t27 = -0.0934 * t20;
-  const double t28 = 0.0934 * t24 + c3 * t9 + s3 * t10 + t18 * t25 - t20 * t26;
-  const double t29 = t11 - 0.0203 * t24 - t19 * t25 - t20 * t27;
-  const double t30 = s3 * t9 + t18 * t27 + t19 * t26 - 0.0934 * t23 - c3 * t10;
-  const double t31 = -0.025375 * t18;
-  const double t32 = -(0.025375 * t20 + 0.861795 * t19);
-  const double t33 = 0.861795 * t18;
-  const double t34 = 0.299575024 * t19 - 0.0068208 * t20;
-  const double t35 = 0.312075024 * t18 - 0.004704 * t20;
-  const double t36 = -(0.001030225 * t20 + 0.004704 * t18 + 0.0068208 * t19);
+  const double t21 = qd[1] + qd[2];
+  const double t22 = c3 * t1 + s3 * t2;
+  const double t23 = s3 * t1 - c3 * t2;
+  const double t24 = qd[2] * t2 + t4;
+  const double t25 = t5 - qd[2] * t1;
+  const double t26 = c3 * t24 + s3 * t25;
+  const double t27 = s3 * t24 - c3 * t25;
+  const double t28 = t23 * t23;
+  const double t29 = t21 * t21;
+  const double t30 = t22 * t22;
+  const double t31 = t28 + t29 + t30;
+  const double t32 = t30 - t31;
+  const double t33 = t21 * t22;
+  const double t34 = t27 + t33;
+  const double t35 = t22 * t23;
+  const double t36 = t21 * t23;
+  const double t37 = 0.0934 * (t27 - t33) + c3 * t15 + s3 * t16 - 0.0203 * t32;
+  const double t38 = t17 - 0.0203 * t34 - 0.0934 * (t29 - t31);
+  const double t39 = s3 * t15 - 0.0203 * t35 - 0.0934 * (t26 + t36) - c3 * t16;
+  const double t40 = 0.299575024 * t22 - 0.0068208 * t23;
+  const double t41 = 0.312075024 * t21 - 0.004704 * t23;
+  const double t42 = -(0.001030225 * t23 + 0.004704 * t21 + 0.0068208 * t22);
   // ---- link 4, forward, V.1-V.8 ----
-  const double t37 = qd[3] + t20;
-  const double t38 = c4 * t19 + s4 * t18;
-  const double t39 = c4 * t18 - s4 * t19;
-  const double t40 = qd[3] * t19;
-  const double t41 = qd[3] * t18 + t23;
-  const double t42 = c4 * t41 - s4 * t40;
-  const double t43 = -(c4 * t40 + s4 * t41);
-  const double t44 = -0.4331 * t38;
-  const double t45 = -0.4331 * t39;
-  const double t46 = 3e-04 * t38;
-  const double t47 = -0.0016 * t37;
+  const double t43 = qd[3] + t23;
+  const double t44 = c4 * t22 + s4 * t21;
+  const double t45 = c4 * t21 - s4 * t22;
+  const double t46 = qd[3] * t22;
+  const double t47 = qd[3] * t21 + t26;
+  const double t48 = c4 * t47 - s4 * t46;
+  const double t49 = -(c4 * t46 + s4 * t47);
+  const double t50 = 3e-04 * t44;
+  const double t51 = -0.0016 * t43;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t48 = qd[4] + t39;
-  const double t49 = c5 * t38 - s5 * t37;
-  const double t50 = c5 * t37 + s5 * t38;
-  const double t51 = t42 - qd[4] * t37;
-  const double t52 = -(qd[4] * t38 + t24);
-  const double t53 = c5 * t51 + s5 * t52;
-  const double t54 = 0.00288 * t49;
-  const double t55 = 0.00288 * t48;
-  const double t56 = -(t48 * t55 + t49 * t54);
-  const double t57 = 0.00288 * t43 + t50 * t54;
-  const double t58 = t50 * t55 - 0.00288 * t53;
-  const double t59 = 0.00024216 * t49;
-  const double t60 = 0.00064216 * t48;
+  const double t52 = qd[4] + t45;
+  const double t53 = c5 * t44 - s5 * t43;
+  const double t54 = c5 * t43 + s5 * t44;
+  const double t55 = t48 - qd[4] * t43;
+  const double t56 = -(qd[4] * t44 + t27);
+  const double t57 = c5 * t55 + s5 * t56;
+  const double t58 = 0.00288 * (t49 + t53 * t54);
+  const double t59 = 0.00288 * (t52 * t54 - t57);
+  const double t60 = -(0.00288 * (t52 * t52 + t53 * t53));
+  const double t61 = 0.00024216 * t53;
+  const double t62 = 0.00064216 * t52;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t61 = 4e-05 * (qd[5] + t50);
-  const double t62 = -(4e-05 * (c5 * t52 - s5 * t51));
+  const double t63 = 4e-05 * (qd[5] + t54);
+  const double t64 = -(4e-05 * (c5 * t56 - s5 * t55));
   // ---- link 5, backward, V.9-V.11 ----
-  const double t63 = 0.00024216 * t53 + 0.001247328 * t42 + t48 * t61 - 0.00288 * (c4 * t29 - s4 * t28 - t37 * t45) - t50 * t60;
-  const double t64 = 0.00064216 * t43 + 0.00288 * ((0.4331 * t43 + c4 * t28 + s4 * t29 - t37 * t44) * c5 - (t30 + t38 * t44 + t39 * t45) * s5) + t50 * t59 - t49 * t61;
-  const double t65 = t49 * t60 + t62 - t48 * t59;
+  const double t65 = 0.00024216 * t57 + t52 * t63 - 0.001247328 * (t43 * t45 - t48) - 0.00288 * (c4 * t38 - s4 * t37) - t54 * t62;
+  const double t66 = 0.00064216 * t49 + 0.00288 * (0.4331 * (t43 * t44 + t49) + c4 * t37 + s4 * t38) * c5 + t54 * t61 - 0.001247328 * (2.3089355806972987 * t39 - t44 * t44 - t45 * t45) * s5 - t53 * t63;
+  const double t67 = t53 * t62 + t64 - t52 * t61;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t66 = c5 * t57 + s5 * t56;
-  const double t67 = 3e-04 * t42 + c5 * t63 + s5 * t65 - 0.4331 * t58 - t39 * t47;
-  const double t68 = s5 * t63 + t39 * t46 - 0.0016 * t24 - c5 * t65;
-  const double t69 = 0.4331 * t66 + t37 * t46 + t38 * t47 + t64;
+  const double t68 = c5 * t58 + s5 * t60;
+  const double t69 = 3e-04 * t48 + c5 * t65 + s5 * t67 - 0.4331 * t59 - t45 * t51;
+  const double t70 = s5 * t65 + t45 * t50 - 0.0016 * t27 - c5 * t67;
+  const double t71 = 0.4331 * t68 + t43 * t50 + t44 * t51 + t66;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t70 = c4 * t66 - s4 * t58 - t18 * t31 - t20 * t32;
-  const double t71 = c4 * t58 + s4 * t66 + t19 * t31 + t20 * t33 - 0.025375 * t24 - 0.861795 * t23;
-  const double t72 = c5 * t56 + t19 * t32 - s5 * t57 - t18 * t33;
-  const double t73 = 0.299575024 * t23 + c4 * t67 + t18 * t36 - 0.0068208 * t24 - 0.0934 * t72 - 0.861795 * t29 - s4 * t69 - t20 * t35;
-  const double t74 = 0.0203 * t72 + 0.025375 * t30 + 0.861795 * t28 + c4 * t69 + s4 * t67 + t20 * t34 - 0.004704 * t24 - t19 * t36;
-  const double t75 = 0.0934 * t70 + t19 * t35 - 0.001030225 * t24 - 0.0068208 * t23 - 0.0203 * t71 - 0.025375 * t29 - t18 * t34 - t68;
+  const double t72 = 0.861795 * t35 + c4 * t68 - 0.025375 * t32 - s4 * t59;
+  const double t73 = c4 * t59 + s4 * t68 - 0.025375 * t34 - 0.861795 * (t26 - t36);
+  const double t74 = 0.861795 * (t28 - t31) + c5 * t60 - 0.025375 * t35 - s5 * t58;
+  const double t75 = 0.299575024 * t26 + c4 * t69 + t21 * t42 - 0.0068208 * t27 - 0.0934 * t74 - 0.861795 * t38 - s4 * t71 - t23 * t41;
+  const double t76 = 0.0203 * t74 + 0.025375 * t39 + 0.861795 * t37 + c4 * t71 + s4 * t69 + t23 * t40 - 0.004704 * t27 - t22 * t42;
+  const double t77 = 0.0934 * t72 + t22 * t41 - 0.001030225 * t27 - 0.0068208 * t26 - 0.0203 * t73 - 0.025375 * t38 - t21 * t40 - t70;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t76 = s3 * t70 - c3 * t72 - qd[1] * t14 - t1 * t12;
-  h[0] = (0.0070992 * t4 + 0.4318 * (t1 * t13 + t14 * t2 + t71) + 1.638935762 * t5 + 3.79559 * t11 + c3 * t75 + t1 * t17 - 0.2435 * (c3 * t70 + s3 * t72 + t12 * t2 - qd[1] * t13) - qd[1] * t15 - s3 * t73) * c2 - (0.03798072 * t5 + 0.1044 * t11 + c3 * t73 + s3 * t75 + t17 * t2 - 0.2435 * t76 - 1.601861202 * t4 - qd[1] * t16) * s2;
-  h[1] = 0.0016704 * t5 + 0.233911466 * t4 + 0.4318 * t76 + 3.79559 * t10 + t1 * t16 + t74 - 0.1044 * t9 - t15 * t2;
-  h[2] = t74;
-  h[3] = -t68;
-  h[4] = t64;
-  h[5] = t62;
+  const double t78 = 0.1044 * (t7 - t9) + 3.79559 * t11 + s3 * t72 - c3 * t74;
+  h[0] = (0.0070992 * t4 + 0.04507992 * t14 + 0.4318 * t73 + 1.638935762 * t13 + 3.277871524 * t5 + 3.79559 * t17 + c3 * t77 + t1 * t20 - 0.0254214 * t11 - 0.2435 * (c3 * t72 + s3 * t74) - 0.924226165 * t10 - qd[1] * t18 - s3 * t75) * c2 - (0.03798072 * t5 + 0.1044 * t17 + c3 * t75 + s3 * t77 + t2 * t20 - 0.2435 * t78 - 1.601861202 * t4 - qd[1] * t19) * s2;
+  h[1] = 0.0016704 * t5 + 0.233911466 * t4 + 0.4318 * t78 + 3.79559 * t16 + t1 * t19 + t76 - 0.1044 * t15 - t18 * t2;
+  h[2] = t76;
+  h[3] = -t70;
+  h[4] = t66;
+  h[5] = t64;
 }
 
 // h(q, qd): Coriolis and centrifugal torques of the rigid bodies (no gravity, no friction), by the improved Newton-Euler at qdd = 0
-// ops: 214 mul, 146 add, 0 div, 4 sin, 4 cos
+// ops: 201 mul, 151 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_mdh_coriolis_centrifugal_f(const float q[6], const float qd[6], float h[6]) {
   (void)q;
   (void)qd;
@@ -133,105 +244,110 @@ extern "C" void puma560_mdh_coriolis_centrifugal_f(const float q[6], const float
   const float t3 = -qd[0] * qd[1];
   const float t4 = c2 * t3;
   const float t5 = -s2 * t3;
-  const float t6 = 0.4318f * t2;
-  const float t7 = 0.4318f * qd[1] - 0.2435f * t1;
-  const float t8 = 0.2435f * t2;
-  const float t9 = 0.2435f * t5 - qd[1] * t7 - t2 * t6;
-  const float t10 = qd[1] * t8 + t1 * t6 - 0.2435f * t4;
-  const float t11 = t1 * t7 - 0.4318f * t5 - t2 * t8;
-  const float t12 = 0.1044f * t1 - 3.79559f * t2;
-  const float t13 = 3.79559f * qd[1];
-  const float t14 = 0.1044f * qd[1];
-  const float t15 = 0.03798072f * t2 + 0.23391147f * qd[1] - 1.6018612f * t1;
-  const float t16 = 0.0016704f * qd[1] + 0.03798072f * t1 - 3.2778716f * t2;
-  const float t17 = 0.0016704f * t2 + 0.23391147f * t1 - 1.5297575f * qd[1];
+  const float t6 = qd[1] * qd[1];
+  const float t7 = t2 * t2;
+  const float t8 = t1 * t1;
+  const float t9 = t6 + t7 + t8;
+  const float t10 = t8 - t9;
+  const float t11 = t1 * t2;
+  const float t12 = qd[1] * t1;
+  const float t13 = t12 - t5;
+  const float t14 = qd[1] * t2;
+  const float t15 = 0.2435f * (t12 + t5) + 0.4318f * t10;
+  const float t16 = 0.2435f * (t14 - t4) + 0.4318f * t11;
+  const float t17 = 0.2435f * (t6 - t9) + 0.4318f * t13;
+  const float t18 = 0.03798072f * t2 + 0.23391147f * qd[1] - 1.6018612f * t1;
+  const float t19 = 0.0016704f * qd[1] + 0.03798072f * t1 - 3.2778716f * t2;
+  const float t20 = 0.0016704f * t2 + 0.23391147f * t1 - 1.5297575f * qd[1];
   // ---- link 3, forward, V.1-V.8 ----
-  const float t18 = qd[1] + qd[2];
-  const float t19 = c3 * t1 + s3 * t2;
-  const float t20 = s3 * t1 - c3 * t2;
-  const float t21 = qd[2] * t2 + t4;
-  const float t22 = t5 - qd[2] * t1;
-  const float t23 = c3 * t21 + s3 * t22;
-  const float t24 = s3 * t21 - c3 * t22;
-  const float t25 = 0.0203f * t18 - 0.0934f * t19;
-  const float t26 = -0.0203f * t20;
-  const float t27 = -0.0934f * t20;
-  const float t28 = 0.0934f * t24 + c3 * t9 + s3 * t10 + t18 * t25 - t20 * t26;
-  const float t29 = t11 - 0.0203f * t24 - t19 * t25 - t20 * t27;
-  const float t30 = s3 * t9 + t18 * t27 + t19 * t26 - 0.0934f * t23 - c3 * t10;
-  const float t31 = -0.025375f * t18;
-  const float t32 = -(0.025375f * t20 + 0.861795f * t19);
-  const float t33 = 0.861795f * t18;
-  const float t34 = 0.29957503f * t19 - 0.0068208f * t20;
-  const float t35 = 0.31207502f * t18 - 0.004704f * t20;
-  const float t36 = -(0.001030225f * t20 + 0.004704f * t18 + 0.0068208f * t19);
+  const float t21 = qd[1] + qd[2];
+  const float t22 = c3 * t1 + s3 * t2;
+  const float t23 = s3 * t1 - c3 * t2;
+  const float t24 = qd[2] * t2 + t4;
+  const float t25 = t5 - qd[2] * t1;
+  const float t26 = c3 * t24 + s3 * t25;
+  const float t27 = s3 * t24 - c3 * t25;
+  const float t28 = t23 * t23;
+  const float t29 = t21 * t21;
+  const float t30 = t22 * t22;
+  const float t31 = t28 + t29 + t30;
+  const float t32 = t30 - t31;
+  const float t33 = t21 * t22;
+  const float t34 = t27 + t33;
+  const float t35 = t22 * t23;
+  const float t36 = t21 * t23;
+  const float t37 = 0.0934f * (t27 - t33) + c3 * t15 + s3 * t16 - 0.0203f * t32;
+  const float t38 = t17 - 0.0203f * t34 - 0.0934f * (t29 - t31);
+  const float t39 = s3 * t15 - 0.0203f * t35 - 0.0934f * (t26 + t36) - c3 * t16;
+  const float t40 = 0.29957503f * t22 - 0.0068208f * t23;
+  const float t41 = 0.31207502f * t21 - 0.004704f * t23;
+  const float t42 = -(0.001030225f * t23 + 0.004704f * t21 + 0.0068208f * t22);
   // ---- link 4, forward, V.1-V.8 ----
-  const float t37 = qd[3] + t20;
-  const float t38 = c4 * t19 + s4 * t18;
-  const float t39 = c4 * t18 - s4 * t19;
-  const float t40 = qd[3] * t19;
-  const float t41 = qd[3] * t18 + t23;
-  const float t42 = c4 * t41 - s4 * t40;
-  const float t43 = -(c4 * t40 + s4 * t41);
-  const float t44 = -0.4331f * t38;
-  const float t45 = -0.4331f * t39;
-  const float t46 = 3e-04f * t38;
-  const float t47 = -0.0016f * t37;
+  const float t43 = qd[3] + t23;
+  const float t44 = c4 * t22 + s4 * t21;
+  const float t45 = c4 * t21 - s4 * t22;
+  const float t46 = qd[3] * t22;
+  const float t47 = qd[3] * t21 + t26;
+  const float t48 = c4 * t47 - s4 * t46;
+  const float t49 = -(c4 * t46 + s4 * t47);
+  const float t50 = 3e-04f * t44;
+  const float t51 = -0.0016f * t43;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t48 = qd[4] + t39;
-  const float t49 = c5 * t38 - s5 * t37;
-  const float t50 = c5 * t37 + s5 * t38;
-  const float t51 = t42 - qd[4] * t37;
-  const float t52 = -(qd[4] * t38 + t24);
-  const float t53 = c5 * t51 + s5 * t52;
-  const float t54 = 0.00288f * t49;
-  const float t55 = 0.00288f * t48;
-  const float t56 = -(t48 * t55 + t49 * t54);
-  const float t57 = 0.00288f * t43 + t50 * t54;
-  const float t58 = t50 * t55 - 0.00288f * t53;
-  const float t59 = 0.00024216f * t49;
-  const float t60 = 0.00064216f * t48;
+  const float t52 = qd[4] + t45;
+  const float t53 = c5 * t44 - s5 * t43;
+  const float t54 = c5 * t43 + s5 * t44;
+  const float t55 = t48 - qd[4] * t43;
+  const float t56 = -(qd[4] * t44 + t27);
+  const float t57 = c5 * t55 + s5 * t56;
+  const float t58 = 0.00288f * (t49 + t53 * t54);
+  const float t59 = 0.00288f * (t52 * t54 - t57);
+  const float t60 = -(0.00288f * (t52 * t52 + t53 * t53));
+  const float t61 = 0.00024216f * t53;
+  const float t62 = 0.00064216f * t52;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t61 = 4e-05f * (qd[5] + t50);
-  const float t62 = -(4e-05f * (c5 * t52 - s5 * t51));
+  const float t63 = 4e-05f * (qd[5] + t54);
+  const float t64 = -(4e-05f * (c5 * t56 - s5 * t55));
   // ---- link 5, backward, V.9-V.11 ----
-  const float t63 = 0.00024216f * t53 + 0.001247328f * t42 + t48 * t61 - 0.00288f * (c4 * t29 - s4 * t28 - t37 * t45) - t50 * t60;
-  const float t64 = 0.00064216f * t43 + 0.00288f * ((0.4331f * t43 + c4 * t28 + s4 * t29 - t37 * t44) * c5 - (t30 + t38 * t44 + t39 * t45) * s5) + t50 * t59 - t49 * t61;
-  const float t65 = t49 * t60 + t62 - t48 * t59;
+  const float t65 = 0.00024216f * t57 + t52 * t63 - 0.001247328f * (t43 * t45 - t48) - 0.00288f * (c4 * t38 - s4 * t37) - t54 * t62;
+  const float t66 = 0.00064216f * t49 + 0.00288f * (0.4331f * (t43 * t44 + t49) + c4 * t37 + s4 * t38) * c5 + t54 * t61 - 0.001247328f * (2.3089356f * t39 - t44 * t44 - t45 * t45) * s5 - t53 * t63;
+  const float t67 = t53 * t62 + t64 - t52 * t61;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t66 = c5 * t57 + s5 * t56;
-  const float t67 = 3e-04f * t42 + c5 * t63 + s5 * t65 - 0.4331f * t58 - t39 * t47;
-  const float t68 = s5 * t63 + t39 * t46 - 0.0016f * t24 - c5 * t65;
-  const float t69 = 0.4331f * t66 + t37 * t46 + t38 * t47 + t64;
+  const float t68 = c5 * t58 + s5 * t60;
+  const float t69 = 3e-04f * t48 + c5 * t65 + s5 * t67 - 0.4331f * t59 - t45 * t51;
+  const float t70 = s5 * t65 + t45 * t50 - 0.0016f * t27 - c5 * t67;
+  const float t71 = 0.4331f * t68 + t43 * t50 + t44 * t51 + t66;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t70 = c4 * t66 - s4 * t58 - t18 * t31 - t20 * t32;
-  const float t71 = c4 * t58 + s4 * t66 + t19 * t31 + t20 * t33 - 0.025375f * t24 - 0.861795f * t23;
-  const float t72 = c5 * t56 + t19 * t32 - s5 * t57 - t18 * t33;
-  const float t73 = 0.29957503f * t23 + c4 * t67 + t18 * t36 - 0.0068208f * t24 - 0.0934f * t72 - 0.861795f * t29 - s4 * t69 - t20 * t35;
-  const float t74 = 0.0203f * t72 + 0.025375f * t30 + 0.861795f * t28 + c4 * t69 + s4 * t67 + t20 * t34 - 0.004704f * t24 - t19 * t36;
-  const float t75 = 0.0934f * t70 + t19 * t35 - 0.001030225f * t24 - 0.0068208f * t23 - 0.0203f * t71 - 0.025375f * t29 - t18 * t34 - t68;
+  const float t72 = 0.861795f * t35 + c4 * t68 - 0.025375f * t32 - s4 * t59;
+  const float t73 = c4 * t59 + s4 * t68 - 0.025375f * t34 - 0.861795f * (t26 - t36);
+  const float t74 = 0.861795f * (t28 - t31) + c5 * t60 - 0.025375f * t35 - s5 * t58;
+  const float t75 = 0.29957503f * t26 + c4 * t69 + t21 * t42 - 0.0068208f * t27 - 0.0934f * t74 - 0.861795f * t38 - s4 * t71 - t23 * t41;
+  const float t76 = 0.0203f * t74 + 0.025375f * t39 + 0.861795f * t37 + c4 * t71 + s4 * t69 + t23 * t40 - 0.004704f * t27 - t22 * t42;
+  const float t77 = 0.0934f * t72 + t22 * t41 - 0.001030225f * t27 - 0.0068208f * t26 - 0.0203f * t73 - 0.025375f * t38 - t21 * t40 - t70;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t76 = s3 * t70 - c3 * t72 - qd[1] * t14 - t1 * t12;
-  h[0] = (0.0070992f * t4 + 0.4318f * (t1 * t13 + t14 * t2 + t71) + 1.6389358f * t5 + 3.79559f * t11 + c3 * t75 + t1 * t17 - 0.2435f * (c3 * t70 + s3 * t72 + t12 * t2 - qd[1] * t13) - qd[1] * t15 - s3 * t73) * c2 - (0.03798072f * t5 + 0.1044f * t11 + c3 * t73 + s3 * t75 + t17 * t2 - 0.2435f * t76 - 1.6018612f * t4 - qd[1] * t16) * s2;
-  h[1] = 0.0016704f * t5 + 0.23391147f * t4 + 0.4318f * t76 + 3.79559f * t10 + t1 * t16 + t74 - 0.1044f * t9 - t15 * t2;
-  h[2] = t74;
-  h[3] = -t68;
-  h[4] = t64;
-  h[5] = t62;
+  const float t78 = 0.1044f * (t7 - t9) + 3.79559f * t11 + s3 * t72 - c3 * t74;
+  h[0] = (0.0070992f * t4 + 0.04507992f * t14 + 0.4318f * t73 + 1.6389358f * t13 + 3.2778716f * t5 + 3.79559f * t17 + c3 * t77 + t1 * t20 - 0.0254214f * t11 - 0.2435f * (c3 * t72 + s3 * t74) - 0.92422616f * t10 - qd[1] * t18 - s3 * t75) * c2 - (0.03798072f * t5 + 0.1044f * t17 + c3 * t75 + s3 * t77 + t2 * t20 - 0.2435f * t78 - 1.6018612f * t4 - qd[1] * t19) * s2;
+  h[1] = 0.0016704f * t5 + 0.23391147f * t4 + 0.4318f * t78 + 3.79559f * t16 + t1 * t19 + t76 - 0.1044f * t15 - t18 * t2;
+  h[2] = t76;
+  h[3] = -t70;
+  h[4] = t66;
+  h[5] = t64;
 }
 
 // g(q): the torques that hold the arm at rest, by the improved Newton-Euler
 // ops: 28 mul, 11 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_mdh_gravity(const double q[6], double g[6]) {
   (void)q;
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
+  const double trig_q[4] = {q[1], q[2], q[3], q[4]};
+  double trig_s[4], trig_c[4];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const double s2 = trig_s[0];
+  const double c2 = trig_c[0];
+  const double s3 = trig_s[1];
+  const double c3 = trig_c[1];
+  const double s4 = trig_s[2];
+  const double c4 = trig_c[2];
+  const double s5 = trig_s[3];
+  const double c5 = trig_c[3];
   // ---- angle sums of parallel axes 2 and 3 ----
   const double s23 = c2 * s3 + c3 * s2;
   const double c23 = c2 * c3 - s2 * s3;
@@ -277,223 +393,314 @@ extern "C" void puma560_mdh_gravity_f(const float q[6], float g[6]) {
 }
 
 // C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the improved Newton-Euler on dual numbers
-// ops: 616 mul, 337 add, 0 div, 5 sin, 5 cos
+// ops: 537 mul, 377 add, 0 div, 5 sin, 5 cos
 extern "C" void puma560_mdh_coriolis_matrix(const double q[6], const double qd[6], double C[36]) {
   (void)q;
   (void)qd;
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
+  const double trig_q[8] = {q[1], q[2], q[3], q[4], q[5], 0.0, 0.0, 0.0};
+  double trig_s[8], trig_c[8];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const double s2 = trig_s[0];
+  const double c2 = trig_c[0];
+  const double s3 = trig_s[1];
+  const double c3 = trig_c[1];
+  const double s4 = trig_s[2];
+  const double c4 = trig_c[2];
+  const double s5 = trig_s[3];
+  const double c5 = trig_c[3];
+  const double s6 = trig_s[4];
+  const double c6 = trig_c[4];
   // ---- link 2, forward, V.1-V.8 ----
-  const double t1 = 0.2435 * qd[0] * s2 + 0.4318 * qd[1];
-  const double t2 = -0.8636 * c2 * c2 * qd[0];
-  const double t3 = 0.8636 * c2 * qd[0] * s2;
+  const double t1 = -qd[0] * s2;
+  const double t2 = -c2 * qd[0];
+  const double t3 = -c2 * qd[1];
+  const double t4 = qd[1] * s2;
+  const double t5 = -2.0 * c2 * t2;
+  const double t6 = -2.0 * s2 * t1;
+  const double t7 = t5 + t6;
+  const double t8 = t6 - t7;
+  const double t9 = -(c2 * t1 + s2 * t2);
+  const double t10 = -2.0 * t4;
+  const double t11 = 0.4318 * t8;
+  const double t12 = 0.4318 * t9;
+  const double t13 = 0.4318 * t10 - 0.2435 * t7;
+  const double t14 = 0.116955733 * qd[1];
+  const double t15 = 0.01899036 * t2;
+  const double t16 = t14 + t15 - 0.800930601 * t1;
+  const double t17 = 0.800930601 * s2 - 0.01899036 * c2;
+  const double t18 = 0.0008352 * qd[1];
+  const double t19 = 0.01899036 * t1;
+  const double t20 = t18 + t19 - 1.638935762 * t2;
+  const double t21 = 1.638935762 * c2 - 0.01899036 * s2;
+  const double t22 = 0.0008352 * t2 + 0.116955733 * t1 - 0.764878761 * qd[1];
+  const double t23 = -(0.0008352 * c2 + 0.116955733 * s2);
   // ---- link 3, forward, V.1-V.8 ----
-  const double t4 = qd[1] + qd[2];
-  const double t5 = -(c2 * qd[0] * s3 + c3 * qd[0] * s2);
-  const double t6 = -(c2 * s3 + c3 * s2);
-  const double t7 = c2 * c3 * qd[0] - qd[0] * s2 * s3;
-  const double t8 = c2 * c3 - s2 * s3;
-  const double t9 = -(c2 * qd[1] + c2 * qd[2]);
-  const double t10 = qd[1] * s2 + qd[2] * s2;
-  const double t11 = c3 * t9 + s3 * t10;
-  const double t12 = s3 * t9 - c3 * t10;
-  const double t13 = 0.0203 * t4 - 0.0934 * t5;
-  const double t14 = 0.0406 * t7 * t8 + 0.0934 * (t12 - t4 * t6) + c3 * t2 + s3 * t3;
-  const double t15 = 0.0934 * t5 * t6 + 0.1868 * t7 * t8 - 0.0203 * t12 - 0.487 * qd[0] - 0.8636 * qd[1] * s2 - t13 * t6;
-  const double t16 = s3 * t2 - 0.0203 * (t5 * t8 + t6 * t7) - 0.0934 * (t11 + t4 * t8) - c3 * t3;
-  const double t17 = -(0.0126875 * t7 + 0.4308975 * t5);
-  const double t18 = -(0.0126875 * t8 + 0.4308975 * t6);
-  const double t19 = 0.149787512 * t5 - 0.0034104 * t7;
-  const double t20 = 0.149787512 * t6 - 0.0034104 * t8;
-  const double t21 = 0.156037512 * t4 - 0.002352 * t7;
-  const double t22 = -(0.0005151125 * t7 + 0.002352 * t4 + 0.0034104 * t5);
-  const double t23 = -(0.0005151125 * t8 + 0.0034104 * t6);
+  const double t24 = qd[1] + qd[2];
+  const double t25 = c3 * t1 + s3 * t2;
+  const double t26 = -(c2 * s3 + c3 * s2);
+  const double t27 = s3 * t1 - c3 * t2;
+  const double t28 = c2 * c3 - s2 * s3;
+  const double t29 = t3 - c2 * qd[2];
+  const double t30 = qd[2] * s2 + t4;
+  const double t31 = c3 * t29 + s3 * t30;
+  const double t32 = s3 * t29 - c3 * t30;
+  const double t33 = 2.0 * t27 * t28;
+  const double t34 = 2.0 * t25 * t26;
+  const double t35 = t33 + t34;
+  const double t36 = t34 - t35;
+  const double t37 = t24 * t26;
+  const double t38 = t32 + t37;
+  const double t39 = t25 * t28 + t26 * t27;
+  const double t40 = t24 * t28;
+  const double t41 = 0.0934 * (t32 - t37) + c3 * t11 + s3 * t12 - 0.0203 * t36;
+  const double t42 = 0.0934 * t35 + t13 - 0.0203 * t38;
+  const double t43 = s3 * t11 - 0.0203 * t39 - 0.0934 * (t31 + t40) - c3 * t12;
+  const double t44 = -0.0034104 * t27;
+  const double t45 = 0.149787512 * t25 + t44;
+  const double t46 = 0.149787512 * t26 - 0.0034104 * t28;
+  const double t47 = -0.002352 * t28;
+  const double t48 = 0.156037512 * t24 - 0.002352 * t27;
+  const double t49 = -0.002352 * t24;
+  const double t50 = -0.0034104 * t25;
+  const double t51 = t49 + t50 - 0.0005151125 * t27;
+  const double t52 = -(0.0005151125 * t28 + 0.0034104 * t26);
   // ---- link 4, forward, V.1-V.8 ----
-  const double t24 = qd[3] + t7;
-  const double t25 = c4 * t5 + s4 * t4;
-  const double t26 = c4 * t4 - s4 * t5;
-  const double t27 = c4 * t11 - qd[3] * s4 * t6;
-  const double t28 = -(c4 * qd[3] * t6 + s4 * t11);
+  const double t53 = qd[3] + t27;
+  const double t54 = c4 * t26;
+  const double t55 = c4 * t25 + s4 * t24;
+  const double t56 = -s4 * t26;
+  const double t57 = c4 * t24 - s4 * t25;
+  const double t58 = qd[3] * t26;
+  const double t59 = c4 * t31 - s4 * t58;
+  const double t60 = -(c4 * t58 + s4 * t31);
+  const double t61 = 0.00015 * t55;
+  const double t62 = 0.00015 * t54;
+  const double t63 = -8e-04 * t53;
+  const double t64 = -8e-04 * t28;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t29 = qd[4] + t26;
-  const double t30 = c5 * t25 - s5 * t24;
-  const double t31 = c4 * c5 * t6 - s5 * t8;
-  const double t32 = c5 * t24 + s5 * t25;
-  const double t33 = c4 * s5 * t6 + c5 * t8;
-  const double t34 = t27 - qd[4] * t8;
-  const double t35 = -(c4 * qd[4] * t6 + t12);
-  const double t36 = c5 * t34 + s5 * t35;
-  const double t37 = s5 * t34 - c5 * t35;
-  const double t38 = 0.00288 * (s4 * t29 * t6 - t30 * t31);
-  const double t39 = 0.00144 * (t28 + t30 * t33 + t31 * t32);
-  const double t40 = -(0.00144 * (s4 * t32 * t6 + t36 - t29 * t33));
+  const double t65 = qd[4] + t57;
+  const double t66 = c5 * t55 - s5 * t53;
+  const double t67 = c5 * t54 - s5 * t28;
+  const double t68 = c5 * t53 + s5 * t55;
+  const double t69 = c5 * t28 + s5 * t54;
+  const double t70 = t59 - qd[4] * t28;
+  const double t71 = -(qd[4] * t54 + t32);
+  const double t72 = c5 * t70 + s5 * t71;
+  const double t73 = 0.00144 * (t60 + t66 * t69 + t67 * t68);
+  const double t74 = 0.00144 * (t56 * t68 + t65 * t69 - t72);
+  const double t75 = -(0.00288 * (t56 * t65 + t66 * t67));
+  const double t76 = 0.00012108 * t66;
+  const double t77 = 0.00012108 * t67;
+  const double t78 = 0.00032108 * t65;
+  const double t79 = 0.00032108 * t56;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t41 = qd[5] + t32;
-  const double t42 = c6 * t30 + s6 * t29;
-  const double t43 = c6 * t29 - s6 * t30;
+  const double t80 = c6 * t66 + s6 * t65;
+  const double t81 = c6 * t65 - s6 * t66;
+  const double t82 = 2e-05 * (qd[5] + t68);
+  const double t83 = 2e-05 * t69;
+  const double t84 = -(2e-05 * (c5 * t71 - s5 * t70));
   // ---- link 5, backward, V.9-V.11 ----
-  const double t44 = 0.00012108 * t36 + 0.00032108 * (s4 * t32 * t6 - t29 * t33) + 0.000623664 * (s4 * t24 * t6 + t27 - t26 * t8) + 2e-05 * (c6 * t33 * t43 + s6 * t33 * t42 - s4 * t41 * t6) - 0.00144 * (c4 * t15 - s4 * t14);
-  const double t45 = 0.00012108 * (t30 * t33 + t31 * t32) + 0.00032108 * t28 + 0.000623664 * (2.3089355806972987 * (c4 * t14 + s4 * t15) + c4 * t24 * t6 + t25 * t8 + t28) * c5 - 0.001247328 * (1.1544677903486493 * t16 + s4 * t26 * t6 - c4 * t25 * t6) * s5 - 2e-05 * (c6 * t33 * t42 + t31 * t41 - s6 * t33 * t43);
-  const double t46 = 2e-05 * t37 - 2e-04 * (s4 * t30 * t6 - t29 * t31);
+  const double t85 = 0.00012108 * t72 + c6 * t81 * t83 + s6 * t80 * t83 + t56 * t82 - 0.000623664 * (t28 * t57 + t53 * t56 - t59) - 0.00144 * (c4 * t42 - s4 * t41) - t68 * t79 - t69 * t78;
+  const double t86 = 0.00032108 * t60 + 0.000623664 * (2.3089355806972987 * (c4 * t41 + s4 * t42) + t28 * t55 + t53 * t54 + t60) * c5 + s6 * t81 * t83 + t68 * t77 + t69 * t76 - 0.001247328 * (1.1544677903486493 * t43 - t54 * t55 - t56 * t57) * s5 - c6 * t80 * t83 - t67 * t82;
+  const double t87 = t66 * t79 + t67 * t78 + t84 - t56 * t76 - t65 * t77;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t47 = c5 * t39 + s5 * t38;
-  const double t48 = 0.00015 * t27 + c5 * t44 + s5 * t46 - 0.4331 * t40 - 8e-04 * (s4 * t24 * t6 - t26 * t8);
-  const double t49 = 0.00015 * (c4 * t26 * t6 - s4 * t25 * t6) + s5 * t44 - 8e-04 * t12 - c5 * t46;
-  const double t50 = 0.4331 * t47 + t45 - 0.00065 * (c4 * t24 * t6 + t25 * t8);
+  const double t88 = c5 * t73 + s5 * t75;
+  const double t89 = 0.00015 * t59 + c5 * t85 + s5 * t87 - 0.4331 * t74 - t56 * t63 - t57 * t64;
+  const double t90 = s5 * t85 + t56 * t61 + t57 * t62 - 8e-04 * t32 - c5 * t87;
+  const double t91 = 0.4331 * t88 + t28 * t61 + t53 * t62 + t54 * t63 + t55 * t64 + t86;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t51 = c4 * t47 - s4 * t40 - t17 * t8 - t18 * t7;
-  const double t52 = c4 * t40 + s4 * t47 - 0.0126875 * (t12 + t4 * t6) - 0.4308975 * (t11 - t4 * t8);
-  const double t53 = c5 * t38 + t17 * t6 + t18 * t5 - s5 * t39;
-  const double t54 = 0.002352 * t7 * t8 + 0.149787512 * t11 + c4 * t48 + t23 * t4 - 0.0034104 * t12 - 0.0934 * t53 - 0.4308975 * t15 - s4 * t50 - t21 * t8;
-  const double t55 = 0.0126875 * t16 + 0.0203 * t53 + 0.4308975 * t14 + c4 * t50 + s4 * t48 + t19 * t8 + t20 * t7 - 0.002352 * t12 - t22 * t6 - t23 * t5;
-  const double t56 = 0.0934 * t51 + t21 * t6 - 0.0005151125 * t12 - 0.002352 * t5 * t8 - 0.0034104 * t11 - 0.0126875 * t15 - 0.0203 * t52 - t20 * t4 - t49;
+  const double t92 = 0.4308975 * t39 + c4 * t88 - 0.0126875 * t36 - s4 * t74;
+  const double t93 = c4 * t74 + s4 * t88 - 0.0126875 * t38 - 0.4308975 * (t31 - t40);
+  const double t94 = 0.4308975 * (t33 - t35) + c5 * t75 - 0.0126875 * t39 - s5 * t73;
+  const double t95 = 0.149787512 * t31 + c4 * t89 + t24 * t52 - 0.0034104 * t32 - 0.0934 * t94 - 0.4308975 * t42 - s4 * t91 - t27 * t47 - t28 * t48;
+  const double t96 = 0.0126875 * t43 + 0.0203 * t94 + 0.4308975 * t41 + c4 * t91 + s4 * t89 + t27 * t46 + t28 * t45 - 0.002352 * t32 - t25 * t52 - t26 * t51;
+  const double t97 = 0.0934 * t92 + t25 * t47 + t26 * t48 - 0.0005151125 * t32 - 0.0034104 * t31 - 0.0126875 * t42 - 0.0203 * t93 - t24 * t46 - t90;
+  // ---- link 2, backward, V.9-V.11 ----
+  const double t98 = 0.0522 * (t5 - t7) + 1.897795 * t9 + s3 * t92 - c3 * t94;
   // ---- link 2, forward, V.1-V.8 ----
-  const double t57 = 0.2435 * qd[0] * s2 - 0.4318 * qd[1] - t1;
+  const double t99 = 2.0 * qd[1];
+  const double t100 = 2.0 * t1;
+  const double t101 = -0.4318 * t99;
+  const double t102 = 0.4318 * t100;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t58 = 0.0203 * t4 + 0.0934 * t5 + t13;
-  const double t59 = c3 * t57 + t58;
-  const double t60 = -(0.0406 * t5 + 0.8636 * qd[0] * s2);
-  const double t61 = t22 - 0.002352 * t4 - 0.0034104 * t5 - 0.305825024 * t7;
-  const double t62 = 0.0034104 * t7 + 0.1555223995 * t5 - t19;
+  const double t103 = 2.0 * t24;
+  const double t104 = 2.0 * t25;
+  const double t105 = 0.0203 * t103;
+  const double t106 = -0.0203 * t104;
+  const double t107 = c3 * t101 + t105;
+  const double t108 = t102 + t106;
+  const double t109 = s3 * t101;
+  const double t110 = t49 + t50 + t51 - 0.305825024 * t27;
+  const double t111 = 0.1555223995 * t25 - t44 - t45;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t63 = qd[3] - t7;
-  const double t64 = 0.8662 * (c4 * t26 + s4 * t25);
-  const double t65 = 0.4331 * (s4 * t24 - s4 * t63);
-  const double t66 = 0.4331 * (c4 * t24 - c4 * t63);
-  const double t67 = 0.00015 * c4 * t63 + 8e-04 * c4 * t24;
-  const double t68 = 0.00015 * (c4 * t25 + s4 * t26) - 8e-04 * t5;
+  const double t112 = qd[3] - t27;
+  const double t113 = c4 * t112;
+  const double t114 = -s4 * t112;
+  const double t115 = 0.4331 * (s4 * t53 + t114);
+  const double t116 = 0.8662 * (c4 * t57 + s4 * t55);
+  const double t117 = 0.4331 * (c4 * t53 - t113);
+  const double t118 = 0.00015 * s4;
+  const double t119 = s4 * t63 + t118 * t53;
+  const double t120 = 0.00015 * t113 - c4 * t63;
+  const double t121 = c4 * t61 + t118 * t57 - 8e-04 * t25;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t69 = -(qd[4] * s4 + t5);
-  const double t70 = c4 * c5 * t63 + s5 * t69;
-  const double t71 = c4 * s5 * t63 - c5 * t69;
-  const double t72 = -(0.00288 * (c4 * t29 + c5 * s4 * t30));
-  const double t73 = 0.00144 * (c5 * s4 * t32 + s4 * s5 * t30 - s4 * t63);
-  const double t74 = 0.00144 * (c4 * t32 + s4 * s5 * t29 - t70);
-  const double t75 = 0.00012108 * t70 - 0.00032108 * (c4 * t32 + s4 * s5 * t29);
-  const double t76 = 0.00012108 * (c5 * s4 * t32 + s4 * s5 * t30) - 0.00032108 * s4 * t63;
+  const double t122 = c5 * s4;
+  const double t123 = s4 * s5;
+  const double t124 = -(qd[4] * s4 + t25);
+  const double t125 = c5 * t113 + s5 * t124;
+  const double t126 = 0.00144 * (t114 + t122 * t68 + t123 * t66);
+  const double t127 = 0.00144 * (c4 * t68 + t123 * t65 - t125);
+  const double t128 = -(0.00288 * (c4 * t65 + t122 * t66));
+  const double t129 = 0.00012108 * t122;
+  const double t130 = 0.00032108 * c4;
+  const double t131 = 0.00012108 * t125 - t123 * t78 - t130 * t68;
+  const double t132 = 0.00032108 * t114 + t123 * t76 + t129 * t68;
+  // ---- link 6, forward, V.1-V.8 ----
+  const double t133 = 2e-05 * t123;
+  const double t134 = -(2e-05 * (c5 * t124 - s5 * t113));
   // ---- link 5, backward, V.9-V.11 ----
-  const double t77 = 2e-05 * (c4 * t41 + c6 * s4 * s5 * t43 + s4 * s5 * s6 * t42);
-  const double t78 = -(2e-05 * (c5 * s4 * t41 + c6 * s4 * s5 * t42 - s4 * s5 * s6 * t43));
-  const double t79 = t75 + t77 - 0.00144 * (c4 * t60 + t66 - s4 * t59);
-  const double t80 = 0.00144 * ((c4 * t59 + s4 * t60 + t65) * c5 - (s3 * t57 - t64) * s5) + t76 + t78;
-  const double t81 = 2e-04 * (c4 * t30 + c5 * s4 * t29) + 2e-05 * t71;
+  const double t135 = c4 * t82 + c6 * t133 * t81 + s6 * t133 * t80;
+  const double t136 = s6 * t133 * t81 - c6 * t133 * t80 - t122 * t82;
+  const double t137 = t131 + t135 - 0.00144 * (c4 * t108 + t117 - s4 * t107);
+  const double t138 = 0.00144 * ((c4 * t107 + s4 * t108 + t115) * c5 - (t109 - t116) * s5) + t132 + t136;
+  const double t139 = t122 * t78 + t130 * t66 + t134 - c4 * t76 - t129 * t65;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t82 = c5 * t73 + s5 * t72;
-  const double t83 = c5 * t79 + s5 * t81 + t67 - 0.4331 * t74;
-  const double t84 = s5 * t79 + t68 - c5 * t81;
-  const double t85 = 0.4331 * t82 + t80 - 0.00065 * s4 * t24;
+  const double t140 = c5 * t126 + s5 * t128;
+  const double t141 = -0.4331 * t140;
+  const double t142 = -0.4331 * t127;
+  const double t143 = s5 * t139;
+  const double t144 = -c5 * t139;
+  const double t145 = c5 * t137 + t120 + t142 + t143;
+  const double t146 = s5 * t137 + t121 + t144;
+  const double t147 = t119 + t138 - t141;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t86 = 0.025375 * t4 + c4 * t82 - s4 * t74;
-  const double t87 = 0.861795 * t7 + c4 * t74 + s4 * t82 - 0.025375 * t5;
-  const double t88 = c5 * t72 - 0.861795 * t4 - s5 * t73;
-  const double t89 = 0.0934 * t86 - 0.0203 * t87;
-  const double t90 = c4 * t83 + t61 - 0.0934 * t88 - 0.4308975 * t60 - s4 * t85;
-  const double t91 = 0.0126875 * s3 * t57 + 0.0203 * t88 + 0.4308975 * t59 + c4 * t85 + s4 * t83;
-  const double t92 = t62 + t89 - 0.0126875 * t60 - t84;
+  const double t148 = 0.0126875 * t103 + c4 * t140 - s4 * t127;
+  const double t149 = 0.861795 * t27 + c4 * t127 + s4 * t140 - 0.0126875 * t104;
+  const double t150 = c5 * t128 - 0.4308975 * t103 - s5 * t126;
+  const double t151 = 0.0934 * t148 - 0.0203 * t149;
+  const double t152 = -0.0203 * t150;
+  const double t153 = -0.0934 * t150;
+  const double t154 = c4 * t145 + t110 + t153 - 0.4308975 * t108 - s4 * t147;
+  const double t155 = 0.0126875 * t109 + 0.4308975 * t107 + c4 * t147 + s4 * t145 - t152;
+  const double t156 = t111 + t151 - 0.0126875 * t108 - t146;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t93 = c3 * t86 + s3 * t88;
-  const double t94 = s3 * t86 - c3 * t88;
-  const double t95 = t94 - 0.1044 * qd[1];
+  const double t157 = c3 * t148 + s3 * t150;
+  const double t158 = s3 * t148 - c3 * t150;
+  const double t159 = t158 - 0.0522 * t99;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t96 = 0.00144 * (s4 * t58 - t66) + 5.8464e-05 * c4 * t5 + t75 + t77;
-  const double t97 = t76 + t78 - 0.00144 * ((0.0406 * s4 * t5 - c4 * t58 - t65) * c5 - s5 * t64);
+  const double t160 = t131 + t135 - 0.00144 * (c4 * t106 + t117 - s4 * t105);
+  const double t161 = 0.00144 * ((c4 * t105 + s4 * t106 + t115) * c5 + s5 * t116) + t132 + t136;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t98 = c5 * t96 + s5 * t81 + t67 - 0.4331 * t74;
-  const double t99 = s5 * t96 + t68 - c5 * t81;
-  const double t100 = 0.4331 * t82 + t97 - 0.00065 * s4 * t24;
+  const double t162 = c5 * t160 + t120 + t142 + t143;
+  const double t163 = s5 * t160 + t121 + t144;
+  const double t164 = t119 + t161 - t141;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t101 = 0.0174944385 * t5 + c4 * t98 + t61 - 0.0934 * t88 - s4 * t100;
-  const double t102 = 0.0203 * t88 + 0.4308975 * t58 + c4 * t100 + s4 * t98;
-  const double t103 = 0.0005151125 * t5 + t62 + t89 - t99;
+  const double t165 = c4 * t162 + t110 + t153 - 0.4308975 * t106 - s4 * t164;
+  const double t166 = 0.4308975 * t105 + c4 * t164 + s4 * t162 - t152;
+  const double t167 = t111 + t151 - 0.0126875 * t106 - t163;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t104 = t26 - qd[4];
-  const double t105 = 0.00144 * (c5 * t30 - s5 * t32 - t25);
-  const double t106 = -(0.00144 * (c5 * t104 - c5 * t29));
+  const double t168 = t57 - qd[4];
+  const double t169 = c5 * t168;
+  const double t170 = 0.00144 * (c5 * t66 - s5 * t68 - t55);
+  const double t171 = 0.00144 * (c5 * t65 - t169);
+  const double t172 = 0.00288 * s5 * t66;
+  const double t173 = -0.00012108 * s5;
+  // ---- link 6, forward, V.1-V.8 ----
+  const double t174 = 2e-05 * c5;
+  const double t175 = 2e-05 * s5 * t168;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t107 = 0.00012108 * c5 * t104 + 2e-05 * (c5 * c6 * t43 + c5 * s6 * t42) - 0.00032108 * c5 * t29;
-  const double t108 = 0.00012108 * (c5 * t30 - s5 * t32) - 0.00032108 * t25 - 2e-05 * (c5 * c6 * t42 - c5 * s6 * t43 - s5 * t41);
-  const double t109 = 2e-05 * s5 * t104 - 2e-04 * s5 * t29;
+  const double t176 = 0.00012108 * t169 + c6 * t174 * t81 + s6 * t174 * t80 - c5 * t78;
+  const double t177 = c5 * t76 + s5 * t82 + s6 * t174 * t81 + t173 * t68 - 0.00032108 * t55 - c6 * t174 * t80;
+  const double t178 = t175 - s5 * t78 - t173 * t65;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t110 = 0.00288 * s5 * s5 * t30 + c5 * t105;
-  const double t111 = s5 * t105 - 0.00288 * c5 * s5 * t30;
-  const double t112 = s5 * t107 - c5 * t109;
-  const double t113 = 0.00095 * t26 + c5 * t107 + s5 * t109 - 0.4331 * t106;
-  const double t114 = 0.4331 * t110 + t108 - 0.00065 * t25;
+  const double t179 = c5 * t170 + s5 * t172;
+  const double t180 = s5 * t170 - c5 * t172;
+  const double t181 = s5 * t176 - c5 * t178;
+  const double t182 = 0.00095 * t57 + c5 * t176 + s5 * t178 - 0.4331 * t171;
+  const double t183 = 0.4331 * t179 + t177 + t61 - 8e-04 * t55;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t115 = c4 * t110 - s4 * t106;
-  const double t116 = c4 * t106 + s4 * t110;
-  const double t117 = 0.0934 * t111 + c4 * t113 - s4 * t114;
-  const double t118 = c4 * t114 + s4 * t113 - 0.0203 * t111;
-  const double t119 = 0.0934 * t115 - 0.0203 * t116 - t112;
+  const double t184 = c4 * t179 - s4 * t171;
+  const double t185 = c4 * t171 + s4 * t179;
+  const double t186 = 0.0934 * t180 + c4 * t182 - s4 * t183;
+  const double t187 = c4 * t183 + s4 * t182 - 0.0203 * t180;
+  const double t188 = 0.0934 * t184 - 0.0203 * t185 - t181;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t120 = c3 * t111 + s3 * t115;
+  const double t189 = c3 * t180 + s3 * t184;
+  // ---- link 5, forward, V.1-V.8 ----
+  const double t190 = 0.00288 * t68;
+  const double t191 = -0.00288 * t65;
+  // ---- link 6, forward, V.1-V.8 ----
+  const double t192 = 2e-05 * t66;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t121 = 2e-05 * t41 - 0.00044216 * t32;
+  const double t193 = 0.0;
+  const double t194 = t82 - 0.00044216 * t68;
+  const double t195 = 0.00032108 * t66 + t192 - t76;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t122 = s5 * t121 - 0.00022 * c5 * t30;
-  const double t123 = 0.00022 * s5 * t30 + c5 * t121 - 0.001247328 * t32;
+  const double t196 = s5 * t191;
+  const double t197 = -c5 * t191;
+  const double t198 = s5 * t194 - c5 * t195;
+  const double t199 = c5 * t194 + s5 * t195 - 0.4331 * t190;
+  const double t200 = 0.4331 * t196 + t193;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t124 = -(0.00288 * (c4 * s5 * t29 + s4 * t32));
-  const double t125 = 0.00288 * (c4 * t32 - s4 * s5 * t29);
-  const double t126 = 0.000268992 * c5 * t29 + 0.001247328 * s4 * s5 * t29 + c4 * t123;
-  const double t127 = s4 * t123 - 0.001247328 * c4 * s5 * t29 - 5.8464e-05 * c5 * t29;
-  const double t128 = 0.0934 * t124 - 0.0203 * t125 - t122;
+  const double t201 = c4 * t196 - s4 * t190;
+  const double t202 = c4 * t190 + s4 * t196;
+  const double t203 = 0.0934 * t197 + c4 * t199 - s4 * t200;
+  const double t204 = c4 * t200 + s4 * t199 - 0.0203 * t197;
+  const double t205 = 0.0934 * t201 - 0.0203 * t202 - t198;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t129 = 0.00288 * c3 * c5 * t29 + s3 * t124;
+  const double t206 = c3 * t197 + s3 * t201;
+  // ---- link 6, forward, V.1-V.8 ----
+  const double t207 = 2e-05 * t80;
+  const double t208 = 2e-05 * t81;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t130 = 2e-05 * t29;
-  const double t131 = -2e-05 * t30;
+  const double t209 = c6 * t208 + s6 * t207;
+  const double t210 = s6 * t208 - c6 * t207;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t211 = c5 * t209;
+  const double t212 = s5 * t209;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t132 = c4 * c5 * t130 - s4 * t131;
-  const double t133 = c4 * t131 + c5 * s4 * t130;
-  C[0] = 0.0522 * s2 * s2 * t1 + 0.4318 * c2 * t52 + 0.4621130825 * c2 * qd[0] * s2 * s2 + c2 * c3 * t56 - 0.0070992 * qd[1] - 0.00834156 * qd[1] * s2 * s2 - 0.0127107 * qd[0] * s2 * s2 * s2 - 0.2435 * (c2 * c3 * t51 + c2 * s3 * t53 + c3 * s2 * t53 - s2 * s3 * t51) - 0.782393321 * c2 * qd[1] * s2 - 1.897795 * c2 * s2 * t1 - c2 * s3 * t54 - c3 * s2 * t54 - s2 * s3 * t56;
-  C[1] = 0.0016704 * qd[1] * s2 + 0.0141984 * qd[0] * s2 * s2 + 0.4318 * c2 * t87 + 0.690314699 * c2 * qd[1] + c2 * c3 * t92 - 0.0070992 * qd[0] - 0.2435 * (c2 * t93 - s2 * t95) - 1.601861202 * c2 * qd[0] * s2 - c2 * s3 * t90 - c3 * s2 * t90 - s2 * s3 * t92;
-  C[2] = (0.2435 * t94 - c3 * t101 - s3 * t103) * s2 - (0.2435 * t93 + s3 * t101 - 0.4318 * t87 - c3 * t103) * c2;
-  C[3] = (0.2435 * t120 - c3 * t117 - s3 * t119) * s2 - (0.2435 * (c3 * t115 - s3 * t111) + s3 * t117 - 0.4318 * t116 - c3 * t119) * c2;
-  C[4] = (0.00070128 * c5 * s3 * t29 + 0.4318 * t125 + c3 * t128 - 0.2435 * c3 * t124 - s3 * t126) * c2 + (0.2435 * t129 - c3 * t126 - s3 * t128) * s2;
-  C[5] = -((c3 * s5 * t130 + s3 * t132) * c2 + (c3 * t132 - s3 * s5 * t130) * s2);
-  C[6] = 0.03088152 * qd[0] * s2 * s2 + 1.897795 * t3 + t55 - 0.03707456 * c2 * qd[0] * s2 - 0.03798072 * qd[0] - 0.0522 * t2 - 0.4318 * (c3 * t53 - s3 * t51);
-  C[7] = 0.4318 * t95 + t91 - 0.0522 * t57;
-  C[8] = 0.4318 * t94 + t102;
-  C[9] = 0.4318 * t120 + t118;
-  C[10] = 0.4318 * t129 + t127;
-  C[11] = t133;
-  C[12] = t55;
-  C[13] = t91;
-  C[14] = t102;
-  C[15] = t118;
-  C[16] = t127;
-  C[17] = t133;
-  C[18] = -t49;
-  C[19] = -t84;
-  C[20] = -t99;
-  C[21] = -t112;
-  C[22] = -t122;
-  C[23] = -s5 * t130;
-  C[24] = t45;
-  C[25] = t80;
-  C[26] = t97;
-  C[27] = t108;
-  C[28] = 0.0;
-  C[29] = t131;
-  C[30] = 2e-05 * t37;
-  C[31] = 2e-05 * t71;
-  C[32] = 2e-05 * t71;
-  C[33] = 2e-05 * s5 * t104;
-  C[34] = 2e-05 * t30;
+  const double t213 = c4 * t211 - s4 * t210;
+  const double t214 = c4 * t210 + s4 * t211;
+  C[0] = -((0.0127107 * t9 + 0.2435 * (c3 * t92 + s3 * t94) + 0.4621130825 * t8 + qd[1] * t17 + s2 * t22 + s3 * t95 - 0.02608956 * t3 - 0.4318 * t93 - 0.819467881 * t10 - 1.638935762 * t4 - 1.897795 * t13 - c3 * t97 - t1 * t23) * c2 + (0.01899036 * t4 + 0.0522 * t13 + c3 * t95 + s3 * t97 + t2 * t23 - 0.2435 * t98 - 0.800930601 * t3 - c2 * t22 - qd[1] * t21) * s2);
+  C[1] = (0.04507992 * t2 + 0.4318 * t149 + 0.4621130825 * t99 + 0.819467881 * t100 + 1.897795 * t102 + c3 * t156 - 0.2435 * t157 - 2.403814523 * t1 - s3 * t154 - t14 - t15 - t16) * c2 - (0.0522 * t102 + c3 * t154 + s3 * t156 - 0.2435 * t159 - 1.565809362 * t2 - t18 - t19 - t20) * s2;
+  C[2] = (0.2435 * t158 - c3 * t165 - s3 * t167) * s2 - (0.2435 * t157 + s3 * t165 - 0.4318 * t149 - c3 * t167) * c2;
+  C[3] = (0.2435 * t189 - c3 * t186 - s3 * t188) * s2 - (0.2435 * (c3 * t184 - s3 * t180) + s3 * t186 - 0.4318 * t185 - c3 * t188) * c2;
+  C[4] = (0.2435 * t206 - c3 * t203 - s3 * t205) * s2 - (0.2435 * (c3 * t201 - s3 * t197) + s3 * t203 - 0.4318 * t202 - c3 * t205) * c2;
+  C[5] = -((c3 * t212 + s3 * t213) * c2 + (c3 * t213 - s3 * t212) * s2);
+  C[6] = 0.0008352 * t4 + 0.116955733 * t3 + 0.4318 * t98 + 1.897795 * t12 + c2 * t16 + t1 * t21 + t96 - 0.0522 * t11 - s2 * t20 - t17 * t2;
+  C[7] = 0.4318 * t159 + t155 - 0.0522 * t101;
+  C[8] = 0.4318 * t158 + t166;
+  C[9] = 0.4318 * t189 + t187;
+  C[10] = 0.4318 * t206 + t204;
+  C[11] = t214;
+  C[12] = t96;
+  C[13] = t155;
+  C[14] = t166;
+  C[15] = t187;
+  C[16] = t204;
+  C[17] = t214;
+  C[18] = -t90;
+  C[19] = -t146;
+  C[20] = -t163;
+  C[21] = -t181;
+  C[22] = -t198;
+  C[23] = -t212;
+  C[24] = t86;
+  C[25] = t138;
+  C[26] = t161;
+  C[27] = t177;
+  C[28] = t193;
+  C[29] = t210;
+  C[30] = t84;
+  C[31] = t134;
+  C[32] = t134;
+  C[33] = t175;
+  C[34] = t192;
   C[35] = 0.0;
 }
 
 // C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the improved Newton-Euler on dual numbers
-// ops: 616 mul, 337 add, 0 div, 5 sin, 5 cos
+// ops: 537 mul, 377 add, 0 div, 5 sin, 5 cos
 extern "C" void puma560_mdh_coriolis_matrix_f(const float q[6], const float qd[6], float C[36]) {
   (void)q;
   (void)qd;
@@ -508,203 +715,291 @@ extern "C" void puma560_mdh_coriolis_matrix_f(const float q[6], const float qd[6
   const float s6 = std::sin(q[5]);
   const float c6 = std::cos(q[5]);
   // ---- link 2, forward, V.1-V.8 ----
-  const float t1 = 0.2435f * qd[0] * s2 + 0.4318f * qd[1];
-  const float t2 = -0.8636f * c2 * c2 * qd[0];
-  const float t3 = 0.8636f * c2 * qd[0] * s2;
+  const float t1 = -qd[0] * s2;
+  const float t2 = -c2 * qd[0];
+  const float t3 = -c2 * qd[1];
+  const float t4 = qd[1] * s2;
+  const float t5 = -2.0f * c2 * t2;
+  const float t6 = -2.0f * s2 * t1;
+  const float t7 = t5 + t6;
+  const float t8 = t6 - t7;
+  const float t9 = -(c2 * t1 + s2 * t2);
+  const float t10 = -2.0f * t4;
+  const float t11 = 0.4318f * t8;
+  const float t12 = 0.4318f * t9;
+  const float t13 = 0.4318f * t10 - 0.2435f * t7;
+  const float t14 = 0.116955735f * qd[1];
+  const float t15 = 0.01899036f * t2;
+  const float t16 = t14 + t15 - 0.8009306f * t1;
+  const float t17 = 0.8009306f * s2 - 0.01899036f * c2;
+  const float t18 = 0.0008352f * qd[1];
+  const float t19 = 0.01899036f * t1;
+  const float t20 = t18 + t19 - 1.6389358f * t2;
+  const float t21 = 1.6389358f * c2 - 0.01899036f * s2;
+  const float t22 = 0.0008352f * t2 + 0.116955735f * t1 - 0.76487875f * qd[1];
+  const float t23 = -(0.0008352f * c2 + 0.116955735f * s2);
   // ---- link 3, forward, V.1-V.8 ----
-  const float t4 = qd[1] + qd[2];
-  const float t5 = -(c2 * qd[0] * s3 + c3 * qd[0] * s2);
-  const float t6 = -(c2 * s3 + c3 * s2);
-  const float t7 = c2 * c3 * qd[0] - qd[0] * s2 * s3;
-  const float t8 = c2 * c3 - s2 * s3;
-  const float t9 = -(c2 * qd[1] + c2 * qd[2]);
-  const float t10 = qd[1] * s2 + qd[2] * s2;
-  const float t11 = c3 * t9 + s3 * t10;
-  const float t12 = s3 * t9 - c3 * t10;
-  const float t13 = 0.0203f * t4 - 0.0934f * t5;
-  const float t14 = 0.0406f * t7 * t8 + 0.0934f * (t12 - t4 * t6) + c3 * t2 + s3 * t3;
-  const float t15 = 0.0934f * t5 * t6 + 0.1868f * t7 * t8 - 0.0203f * t12 - 0.487f * qd[0] - 0.8636f * qd[1] * s2 - t13 * t6;
-  const float t16 = s3 * t2 - 0.0203f * (t5 * t8 + t6 * t7) - 0.0934f * (t11 + t4 * t8) - c3 * t3;
-  const float t17 = -(0.0126875f * t7 + 0.4308975f * t5);
-  const float t18 = -(0.0126875f * t8 + 0.4308975f * t6);
-  const float t19 = 0.14978752f * t5 - 0.0034104f * t7;
-  const float t20 = 0.14978752f * t6 - 0.0034104f * t8;
-  const float t21 = 0.15603751f * t4 - 0.002352f * t7;
-  const float t22 = -(0.0005151125f * t7 + 0.002352f * t4 + 0.0034104f * t5);
-  const float t23 = -(0.0005151125f * t8 + 0.0034104f * t6);
+  const float t24 = qd[1] + qd[2];
+  const float t25 = c3 * t1 + s3 * t2;
+  const float t26 = -(c2 * s3 + c3 * s2);
+  const float t27 = s3 * t1 - c3 * t2;
+  const float t28 = c2 * c3 - s2 * s3;
+  const float t29 = t3 - c2 * qd[2];
+  const float t30 = qd[2] * s2 + t4;
+  const float t31 = c3 * t29 + s3 * t30;
+  const float t32 = s3 * t29 - c3 * t30;
+  const float t33 = 2.0f * t27 * t28;
+  const float t34 = 2.0f * t25 * t26;
+  const float t35 = t33 + t34;
+  const float t36 = t34 - t35;
+  const float t37 = t24 * t26;
+  const float t38 = t32 + t37;
+  const float t39 = t25 * t28 + t26 * t27;
+  const float t40 = t24 * t28;
+  const float t41 = 0.0934f * (t32 - t37) + c3 * t11 + s3 * t12 - 0.0203f * t36;
+  const float t42 = 0.0934f * t35 + t13 - 0.0203f * t38;
+  const float t43 = s3 * t11 - 0.0203f * t39 - 0.0934f * (t31 + t40) - c3 * t12;
+  const float t44 = -0.0034104f * t27;
+  const float t45 = 0.14978752f * t25 + t44;
+  const float t46 = 0.14978752f * t26 - 0.0034104f * t28;
+  const float t47 = -0.002352f * t28;
+  const float t48 = 0.15603751f * t24 - 0.002352f * t27;
+  const float t49 = -0.002352f * t24;
+  const float t50 = -0.0034104f * t25;
+  const float t51 = t49 + t50 - 0.0005151125f * t27;
+  const float t52 = -(0.0005151125f * t28 + 0.0034104f * t26);
   // ---- link 4, forward, V.1-V.8 ----
-  const float t24 = qd[3] + t7;
-  const float t25 = c4 * t5 + s4 * t4;
-  const float t26 = c4 * t4 - s4 * t5;
-  const float t27 = c4 * t11 - qd[3] * s4 * t6;
-  const float t28 = -(c4 * qd[3] * t6 + s4 * t11);
+  const float t53 = qd[3] + t27;
+  const float t54 = c4 * t26;
+  const float t55 = c4 * t25 + s4 * t24;
+  const float t56 = -s4 * t26;
+  const float t57 = c4 * t24 - s4 * t25;
+  const float t58 = qd[3] * t26;
+  const float t59 = c4 * t31 - s4 * t58;
+  const float t60 = -(c4 * t58 + s4 * t31);
+  const float t61 = 0.00015f * t55;
+  const float t62 = 0.00015f * t54;
+  const float t63 = -8e-04f * t53;
+  const float t64 = -8e-04f * t28;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t29 = qd[4] + t26;
-  const float t30 = c5 * t25 - s5 * t24;
-  const float t31 = c4 * c5 * t6 - s5 * t8;
-  const float t32 = c5 * t24 + s5 * t25;
-  const float t33 = c4 * s5 * t6 + c5 * t8;
-  const float t34 = t27 - qd[4] * t8;
-  const float t35 = -(c4 * qd[4] * t6 + t12);
-  const float t36 = c5 * t34 + s5 * t35;
-  const float t37 = s5 * t34 - c5 * t35;
-  const float t38 = 0.00288f * (s4 * t29 * t6 - t30 * t31);
-  const float t39 = 0.00144f * (t28 + t30 * t33 + t31 * t32);
-  const float t40 = -(0.00144f * (s4 * t32 * t6 + t36 - t29 * t33));
+  const float t65 = qd[4] + t57;
+  const float t66 = c5 * t55 - s5 * t53;
+  const float t67 = c5 * t54 - s5 * t28;
+  const float t68 = c5 * t53 + s5 * t55;
+  const float t69 = c5 * t28 + s5 * t54;
+  const float t70 = t59 - qd[4] * t28;
+  const float t71 = -(qd[4] * t54 + t32);
+  const float t72 = c5 * t70 + s5 * t71;
+  const float t73 = 0.00144f * (t60 + t66 * t69 + t67 * t68);
+  const float t74 = 0.00144f * (t56 * t68 + t65 * t69 - t72);
+  const float t75 = -(0.00288f * (t56 * t65 + t66 * t67));
+  const float t76 = 0.00012108f * t66;
+  const float t77 = 0.00012108f * t67;
+  const float t78 = 0.00032108f * t65;
+  const float t79 = 0.00032108f * t56;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t41 = qd[5] + t32;
-  const float t42 = c6 * t30 + s6 * t29;
-  const float t43 = c6 * t29 - s6 * t30;
+  const float t80 = c6 * t66 + s6 * t65;
+  const float t81 = c6 * t65 - s6 * t66;
+  const float t82 = 2e-05f * (qd[5] + t68);
+  const float t83 = 2e-05f * t69;
+  const float t84 = -(2e-05f * (c5 * t71 - s5 * t70));
   // ---- link 5, backward, V.9-V.11 ----
-  const float t44 = 0.00012108f * t36 + 0.00032108f * (s4 * t32 * t6 - t29 * t33) + 0.000623664f * (s4 * t24 * t6 + t27 - t26 * t8) + 2e-05f * (c6 * t33 * t43 + s6 * t33 * t42 - s4 * t41 * t6) - 0.00144f * (c4 * t15 - s4 * t14);
-  const float t45 = 0.00012108f * (t30 * t33 + t31 * t32) + 0.00032108f * t28 + 0.000623664f * (2.3089356f * (c4 * t14 + s4 * t15) + c4 * t24 * t6 + t25 * t8 + t28) * c5 - 0.001247328f * (1.1544678f * t16 + s4 * t26 * t6 - c4 * t25 * t6) * s5 - 2e-05f * (c6 * t33 * t42 + t31 * t41 - s6 * t33 * t43);
-  const float t46 = 2e-05f * t37 - 2e-04f * (s4 * t30 * t6 - t29 * t31);
+  const float t85 = 0.00012108f * t72 + c6 * t81 * t83 + s6 * t80 * t83 + t56 * t82 - 0.000623664f * (t28 * t57 + t53 * t56 - t59) - 0.00144f * (c4 * t42 - s4 * t41) - t68 * t79 - t69 * t78;
+  const float t86 = 0.00032108f * t60 + 0.000623664f * (2.3089356f * (c4 * t41 + s4 * t42) + t28 * t55 + t53 * t54 + t60) * c5 + s6 * t81 * t83 + t68 * t77 + t69 * t76 - 0.001247328f * (1.1544678f * t43 - t54 * t55 - t56 * t57) * s5 - c6 * t80 * t83 - t67 * t82;
+  const float t87 = t66 * t79 + t67 * t78 + t84 - t56 * t76 - t65 * t77;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t47 = c5 * t39 + s5 * t38;
-  const float t48 = 0.00015f * t27 + c5 * t44 + s5 * t46 - 0.4331f * t40 - 8e-04f * (s4 * t24 * t6 - t26 * t8);
-  const float t49 = 0.00015f * (c4 * t26 * t6 - s4 * t25 * t6) + s5 * t44 - 8e-04f * t12 - c5 * t46;
-  const float t50 = 0.4331f * t47 + t45 - 0.00065f * (c4 * t24 * t6 + t25 * t8);
+  const float t88 = c5 * t73 + s5 * t75;
+  const float t89 = 0.00015f * t59 + c5 * t85 + s5 * t87 - 0.4331f * t74 - t56 * t63 - t57 * t64;
+  const float t90 = s5 * t85 + t56 * t61 + t57 * t62 - 8e-04f * t32 - c5 * t87;
+  const float t91 = 0.4331f * t88 + t28 * t61 + t53 * t62 + t54 * t63 + t55 * t64 + t86;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t51 = c4 * t47 - s4 * t40 - t17 * t8 - t18 * t7;
-  const float t52 = c4 * t40 + s4 * t47 - 0.0126875f * (t12 + t4 * t6) - 0.4308975f * (t11 - t4 * t8);
-  const float t53 = c5 * t38 + t17 * t6 + t18 * t5 - s5 * t39;
-  const float t54 = 0.002352f * t7 * t8 + 0.14978752f * t11 + c4 * t48 + t23 * t4 - 0.0034104f * t12 - 0.0934f * t53 - 0.4308975f * t15 - s4 * t50 - t21 * t8;
-  const float t55 = 0.0126875f * t16 + 0.0203f * t53 + 0.4308975f * t14 + c4 * t50 + s4 * t48 + t19 * t8 + t20 * t7 - 0.002352f * t12 - t22 * t6 - t23 * t5;
-  const float t56 = 0.0934f * t51 + t21 * t6 - 0.0005151125f * t12 - 0.002352f * t5 * t8 - 0.0034104f * t11 - 0.0126875f * t15 - 0.0203f * t52 - t20 * t4 - t49;
+  const float t92 = 0.4308975f * t39 + c4 * t88 - 0.0126875f * t36 - s4 * t74;
+  const float t93 = c4 * t74 + s4 * t88 - 0.0126875f * t38 - 0.4308975f * (t31 - t40);
+  const float t94 = 0.4308975f * (t33 - t35) + c5 * t75 - 0.0126875f * t39 - s5 * t73;
+  const float t95 = 0.14978752f * t31 + c4 * t89 + t24 * t52 - 0.0034104f * t32 - 0.0934f * t94 - 0.4308975f * t42 - s4 * t91 - t27 * t47 - t28 * t48;
+  const float t96 = 0.0126875f * t43 + 0.0203f * t94 + 0.4308975f * t41 + c4 * t91 + s4 * t89 + t27 * t46 + t28 * t45 - 0.002352f * t32 - t25 * t52 - t26 * t51;
+  const float t97 = 0.0934f * t92 + t25 * t47 + t26 * t48 - 0.0005151125f * t32 - 0.0034104f * t31 - 0.0126875f * t42 - 0.0203f * t93 - t24 * t46 - t90;
+  // ---- link 2, backward, V.9-V.11 ----
+  const float t98 = 0.0522f * (t5 - t7) + 1.897795f * t9 + s3 * t92 - c3 * t94;
   // ---- link 2, forward, V.1-V.8 ----
-  const float t57 = 0.2435f * qd[0] * s2 - 0.4318f * qd[1] - t1;
+  const float t99 = 2.0f * qd[1];
+  const float t100 = 2.0f * t1;
+  const float t101 = -0.4318f * t99;
+  const float t102 = 0.4318f * t100;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t58 = 0.0203f * t4 + 0.0934f * t5 + t13;
-  const float t59 = c3 * t57 + t58;
-  const float t60 = -(0.0406f * t5 + 0.8636f * qd[0] * s2);
-  const float t61 = t22 - 0.002352f * t4 - 0.0034104f * t5 - 0.30582502f * t7;
-  const float t62 = 0.0034104f * t7 + 0.1555224f * t5 - t19;
+  const float t103 = 2.0f * t24;
+  const float t104 = 2.0f * t25;
+  const float t105 = 0.0203f * t103;
+  const float t106 = -0.0203f * t104;
+  const float t107 = c3 * t101 + t105;
+  const float t108 = t102 + t106;
+  const float t109 = s3 * t101;
+  const float t110 = t49 + t50 + t51 - 0.30582502f * t27;
+  const float t111 = 0.1555224f * t25 - t44 - t45;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t63 = qd[3] - t7;
-  const float t64 = 0.8662f * (c4 * t26 + s4 * t25);
-  const float t65 = 0.4331f * (s4 * t24 - s4 * t63);
-  const float t66 = 0.4331f * (c4 * t24 - c4 * t63);
-  const float t67 = 0.00015f * c4 * t63 + 8e-04f * c4 * t24;
-  const float t68 = 0.00015f * (c4 * t25 + s4 * t26) - 8e-04f * t5;
+  const float t112 = qd[3] - t27;
+  const float t113 = c4 * t112;
+  const float t114 = -s4 * t112;
+  const float t115 = 0.4331f * (s4 * t53 + t114);
+  const float t116 = 0.8662f * (c4 * t57 + s4 * t55);
+  const float t117 = 0.4331f * (c4 * t53 - t113);
+  const float t118 = 0.00015f * s4;
+  const float t119 = s4 * t63 + t118 * t53;
+  const float t120 = 0.00015f * t113 - c4 * t63;
+  const float t121 = c4 * t61 + t118 * t57 - 8e-04f * t25;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t69 = -(qd[4] * s4 + t5);
-  const float t70 = c4 * c5 * t63 + s5 * t69;
-  const float t71 = c4 * s5 * t63 - c5 * t69;
-  const float t72 = -(0.00288f * (c4 * t29 + c5 * s4 * t30));
-  const float t73 = 0.00144f * (c5 * s4 * t32 + s4 * s5 * t30 - s4 * t63);
-  const float t74 = 0.00144f * (c4 * t32 + s4 * s5 * t29 - t70);
-  const float t75 = 0.00012108f * t70 - 0.00032108f * (c4 * t32 + s4 * s5 * t29);
-  const float t76 = 0.00012108f * (c5 * s4 * t32 + s4 * s5 * t30) - 0.00032108f * s4 * t63;
+  const float t122 = c5 * s4;
+  const float t123 = s4 * s5;
+  const float t124 = -(qd[4] * s4 + t25);
+  const float t125 = c5 * t113 + s5 * t124;
+  const float t126 = 0.00144f * (t114 + t122 * t68 + t123 * t66);
+  const float t127 = 0.00144f * (c4 * t68 + t123 * t65 - t125);
+  const float t128 = -(0.00288f * (c4 * t65 + t122 * t66));
+  const float t129 = 0.00012108f * t122;
+  const float t130 = 0.00032108f * c4;
+  const float t131 = 0.00012108f * t125 - t123 * t78 - t130 * t68;
+  const float t132 = 0.00032108f * t114 + t123 * t76 + t129 * t68;
+  // ---- link 6, forward, V.1-V.8 ----
+  const float t133 = 2e-05f * t123;
+  const float t134 = -(2e-05f * (c5 * t124 - s5 * t113));
   // ---- link 5, backward, V.9-V.11 ----
-  const float t77 = 2e-05f * (c4 * t41 + c6 * s4 * s5 * t43 + s4 * s5 * s6 * t42);
-  const float t78 = -(2e-05f * (c5 * s4 * t41 + c6 * s4 * s5 * t42 - s4 * s5 * s6 * t43));
-  const float t79 = t75 + t77 - 0.00144f * (c4 * t60 + t66 - s4 * t59);
-  const float t80 = 0.00144f * ((c4 * t59 + s4 * t60 + t65) * c5 - (s3 * t57 - t64) * s5) + t76 + t78;
-  const float t81 = 2e-04f * (c4 * t30 + c5 * s4 * t29) + 2e-05f * t71;
+  const float t135 = c4 * t82 + c6 * t133 * t81 + s6 * t133 * t80;
+  const float t136 = s6 * t133 * t81 - c6 * t133 * t80 - t122 * t82;
+  const float t137 = t131 + t135 - 0.00144f * (c4 * t108 + t117 - s4 * t107);
+  const float t138 = 0.00144f * ((c4 * t107 + s4 * t108 + t115) * c5 - (t109 - t116) * s5) + t132 + t136;
+  const float t139 = t122 * t78 + t130 * t66 + t134 - c4 * t76 - t129 * t65;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t82 = c5 * t73 + s5 * t72;
-  const float t83 = c5 * t79 + s5 * t81 + t67 - 0.4331f * t74;
-  const float t84 = s5 * t79 + t68 - c5 * t81;
-  const float t85 = 0.4331f * t82 + t80 - 0.00065f * s4 * t24;
+  const float t140 = c5 * t126 + s5 * t128;
+  const float t141 = -0.4331f * t140;
+  const float t142 = -0.4331f * t127;
+  const float t143 = s5 * t139;
+  const float t144 = -c5 * t139;
+  const float t145 = c5 * t137 + t120 + t142 + t143;
+  const float t146 = s5 * t137 + t121 + t144;
+  const float t147 = t119 + t138 - t141;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t86 = 0.025375f * t4 + c4 * t82 - s4 * t74;
-  const float t87 = 0.861795f * t7 + c4 * t74 + s4 * t82 - 0.025375f * t5;
-  const float t88 = c5 * t72 - 0.861795f * t4 - s5 * t73;
-  const float t89 = 0.0934f * t86 - 0.0203f * t87;
-  const float t90 = c4 * t83 + t61 - 0.0934f * t88 - 0.4308975f * t60 - s4 * t85;
-  const float t91 = 0.0126875f * s3 * t57 + 0.0203f * t88 + 0.4308975f * t59 + c4 * t85 + s4 * t83;
-  const float t92 = t62 + t89 - 0.0126875f * t60 - t84;
+  const float t148 = 0.0126875f * t103 + c4 * t140 - s4 * t127;
+  const float t149 = 0.861795f * t27 + c4 * t127 + s4 * t140 - 0.0126875f * t104;
+  const float t150 = c5 * t128 - 0.4308975f * t103 - s5 * t126;
+  const float t151 = 0.0934f * t148 - 0.0203f * t149;
+  const float t152 = -0.0203f * t150;
+  const float t153 = -0.0934f * t150;
+  const float t154 = c4 * t145 + t110 + t153 - 0.4308975f * t108 - s4 * t147;
+  const float t155 = 0.0126875f * t109 + 0.4308975f * t107 + c4 * t147 + s4 * t145 - t152;
+  const float t156 = t111 + t151 - 0.0126875f * t108 - t146;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t93 = c3 * t86 + s3 * t88;
-  const float t94 = s3 * t86 - c3 * t88;
-  const float t95 = t94 - 0.1044f * qd[1];
+  const float t157 = c3 * t148 + s3 * t150;
+  const float t158 = s3 * t148 - c3 * t150;
+  const float t159 = t158 - 0.0522f * t99;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t96 = 0.00144f * (s4 * t58 - t66) + 5.8464e-05f * c4 * t5 + t75 + t77;
-  const float t97 = t76 + t78 - 0.00144f * ((0.0406f * s4 * t5 - c4 * t58 - t65) * c5 - s5 * t64);
+  const float t160 = t131 + t135 - 0.00144f * (c4 * t106 + t117 - s4 * t105);
+  const float t161 = 0.00144f * ((c4 * t105 + s4 * t106 + t115) * c5 + s5 * t116) + t132 + t136;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t98 = c5 * t96 + s5 * t81 + t67 - 0.4331f * t74;
-  const float t99 = s5 * t96 + t68 - c5 * t81;
-  const float t100 = 0.4331f * t82 + t97 - 0.00065f * s4 * t24;
+  const float t162 = c5 * t160 + t120 + t142 + t143;
+  const float t163 = s5 * t160 + t121 + t144;
+  const float t164 = t119 + t161 - t141;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t101 = 0.017494438f * t5 + c4 * t98 + t61 - 0.0934f * t88 - s4 * t100;
-  const float t102 = 0.0203f * t88 + 0.4308975f * t58 + c4 * t100 + s4 * t98;
-  const float t103 = 0.0005151125f * t5 + t62 + t89 - t99;
+  const float t165 = c4 * t162 + t110 + t153 - 0.4308975f * t106 - s4 * t164;
+  const float t166 = 0.4308975f * t105 + c4 * t164 + s4 * t162 - t152;
+  const float t167 = t111 + t151 - 0.0126875f * t106 - t163;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t104 = t26 - qd[4];
-  const float t105 = 0.00144f * (c5 * t30 - s5 * t32 - t25);
-  const float t106 = -(0.00144f * (c5 * t104 - c5 * t29));
+  const float t168 = t57 - qd[4];
+  const float t169 = c5 * t168;
+  const float t170 = 0.00144f * (c5 * t66 - s5 * t68 - t55);
+  const float t171 = 0.00144f * (c5 * t65 - t169);
+  const float t172 = 0.00288f * s5 * t66;
+  const float t173 = -0.00012108f * s5;
+  // ---- link 6, forward, V.1-V.8 ----
+  const float t174 = 2e-05f * c5;
+  const float t175 = 2e-05f * s5 * t168;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t107 = 0.00012108f * c5 * t104 + 2e-05f * (c5 * c6 * t43 + c5 * s6 * t42) - 0.00032108f * c5 * t29;
-  const float t108 = 0.00012108f * (c5 * t30 - s5 * t32) - 0.00032108f * t25 - 2e-05f * (c5 * c6 * t42 - c5 * s6 * t43 - s5 * t41);
-  const float t109 = 2e-05f * s5 * t104 - 2e-04f * s5 * t29;
+  const float t176 = 0.00012108f * t169 + c6 * t174 * t81 + s6 * t174 * t80 - c5 * t78;
+  const float t177 = c5 * t76 + s5 * t82 + s6 * t174 * t81 + t173 * t68 - 0.00032108f * t55 - c6 * t174 * t80;
+  const float t178 = t175 - s5 * t78 - t173 * t65;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t110 = 0.00288f * s5 * s5 * t30 + c5 * t105;
-  const float t111 = s5 * t105 - 0.00288f * c5 * s5 * t30;
-  const float t112 = s5 * t107 - c5 * t109;
-  const float t113 = 0.00095f * t26 + c5 * t107 + s5 * t109 - 0.4331f * t106;
-  const float t114 = 0.4331f * t110 + t108 - 0.00065f * t25;
+  const float t179 = c5 * t170 + s5 * t172;
+  const float t180 = s5 * t170 - c5 * t172;
+  const float t181 = s5 * t176 - c5 * t178;
+  const float t182 = 0.00095f * t57 + c5 * t176 + s5 * t178 - 0.4331f * t171;
+  const float t183 = 0.4331f * t179 + t177 + t61 - 8e-04f * t55;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t115 = c4 * t110 - s4 * t106;
-  const float t116 = c4 * t106 + s4 * t110;
-  const float t117 = 0.0934f * t111 + c4 * t113 - s4 * t114;
-  const float t118 = c4 * t114 + s4 * t113 - 0.0203f * t111;
-  const float t119 = 0.0934f * t115 - 0.0203f * t116 - t112;
+  const float t184 = c4 * t179 - s4 * t171;
+  const float t185 = c4 * t171 + s4 * t179;
+  const float t186 = 0.0934f * t180 + c4 * t182 - s4 * t183;
+  const float t187 = c4 * t183 + s4 * t182 - 0.0203f * t180;
+  const float t188 = 0.0934f * t184 - 0.0203f * t185 - t181;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t120 = c3 * t111 + s3 * t115;
+  const float t189 = c3 * t180 + s3 * t184;
+  // ---- link 5, forward, V.1-V.8 ----
+  const float t190 = 0.00288f * t68;
+  const float t191 = -0.00288f * t65;
+  // ---- link 6, forward, V.1-V.8 ----
+  const float t192 = 2e-05f * t66;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t121 = 2e-05f * t41 - 0.00044216f * t32;
+  const float t193 = 0.0f;
+  const float t194 = t82 - 0.00044216f * t68;
+  const float t195 = 0.00032108f * t66 + t192 - t76;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t122 = s5 * t121 - 0.00022f * c5 * t30;
-  const float t123 = 0.00022f * s5 * t30 + c5 * t121 - 0.001247328f * t32;
+  const float t196 = s5 * t191;
+  const float t197 = -c5 * t191;
+  const float t198 = s5 * t194 - c5 * t195;
+  const float t199 = c5 * t194 + s5 * t195 - 0.4331f * t190;
+  const float t200 = 0.4331f * t196 + t193;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t124 = -(0.00288f * (c4 * s5 * t29 + s4 * t32));
-  const float t125 = 0.00288f * (c4 * t32 - s4 * s5 * t29);
-  const float t126 = 0.000268992f * c5 * t29 + 0.001247328f * s4 * s5 * t29 + c4 * t123;
-  const float t127 = s4 * t123 - 0.001247328f * c4 * s5 * t29 - 5.8464e-05f * c5 * t29;
-  const float t128 = 0.0934f * t124 - 0.0203f * t125 - t122;
+  const float t201 = c4 * t196 - s4 * t190;
+  const float t202 = c4 * t190 + s4 * t196;
+  const float t203 = 0.0934f * t197 + c4 * t199 - s4 * t200;
+  const float t204 = c4 * t200 + s4 * t199 - 0.0203f * t197;
+  const float t205 = 0.0934f * t201 - 0.0203f * t202 - t198;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t129 = 0.00288f * c3 * c5 * t29 + s3 * t124;
+  const float t206 = c3 * t197 + s3 * t201;
+  // ---- link 6, forward, V.1-V.8 ----
+  const float t207 = 2e-05f * t80;
+  const float t208 = 2e-05f * t81;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t130 = 2e-05f * t29;
-  const float t131 = -2e-05f * t30;
+  const float t209 = c6 * t208 + s6 * t207;
+  const float t210 = s6 * t208 - c6 * t207;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t211 = c5 * t209;
+  const float t212 = s5 * t209;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t132 = c4 * c5 * t130 - s4 * t131;
-  const float t133 = c4 * t131 + c5 * s4 * t130;
-  C[0] = 0.0522f * s2 * s2 * t1 + 0.4318f * c2 * t52 + 0.46211308f * c2 * qd[0] * s2 * s2 + c2 * c3 * t56 - 0.0070992f * qd[1] - 0.00834156f * qd[1] * s2 * s2 - 0.0127107f * qd[0] * s2 * s2 * s2 - 0.2435f * (c2 * c3 * t51 + c2 * s3 * t53 + c3 * s2 * t53 - s2 * s3 * t51) - 0.78239334f * c2 * qd[1] * s2 - 1.897795f * c2 * s2 * t1 - c2 * s3 * t54 - c3 * s2 * t54 - s2 * s3 * t56;
-  C[1] = 0.0016704f * qd[1] * s2 + 0.0141984f * qd[0] * s2 * s2 + 0.4318f * c2 * t87 + 0.6903147f * c2 * qd[1] + c2 * c3 * t92 - 0.0070992f * qd[0] - 0.2435f * (c2 * t93 - s2 * t95) - 1.6018612f * c2 * qd[0] * s2 - c2 * s3 * t90 - c3 * s2 * t90 - s2 * s3 * t92;
-  C[2] = (0.2435f * t94 - c3 * t101 - s3 * t103) * s2 - (0.2435f * t93 + s3 * t101 - 0.4318f * t87 - c3 * t103) * c2;
-  C[3] = (0.2435f * t120 - c3 * t117 - s3 * t119) * s2 - (0.2435f * (c3 * t115 - s3 * t111) + s3 * t117 - 0.4318f * t116 - c3 * t119) * c2;
-  C[4] = (0.00070128f * c5 * s3 * t29 + 0.4318f * t125 + c3 * t128 - 0.2435f * c3 * t124 - s3 * t126) * c2 + (0.2435f * t129 - c3 * t126 - s3 * t128) * s2;
-  C[5] = -((c3 * s5 * t130 + s3 * t132) * c2 + (c3 * t132 - s3 * s5 * t130) * s2);
-  C[6] = 0.03088152f * qd[0] * s2 * s2 + 1.897795f * t3 + t55 - 0.03707456f * c2 * qd[0] * s2 - 0.03798072f * qd[0] - 0.0522f * t2 - 0.4318f * (c3 * t53 - s3 * t51);
-  C[7] = 0.4318f * t95 + t91 - 0.0522f * t57;
-  C[8] = 0.4318f * t94 + t102;
-  C[9] = 0.4318f * t120 + t118;
-  C[10] = 0.4318f * t129 + t127;
-  C[11] = t133;
-  C[12] = t55;
-  C[13] = t91;
-  C[14] = t102;
-  C[15] = t118;
-  C[16] = t127;
-  C[17] = t133;
-  C[18] = -t49;
-  C[19] = -t84;
-  C[20] = -t99;
-  C[21] = -t112;
-  C[22] = -t122;
-  C[23] = -s5 * t130;
-  C[24] = t45;
-  C[25] = t80;
-  C[26] = t97;
-  C[27] = t108;
-  C[28] = 0.0f;
-  C[29] = t131;
-  C[30] = 2e-05f * t37;
-  C[31] = 2e-05f * t71;
-  C[32] = 2e-05f * t71;
-  C[33] = 2e-05f * s5 * t104;
-  C[34] = 2e-05f * t30;
+  const float t213 = c4 * t211 - s4 * t210;
+  const float t214 = c4 * t210 + s4 * t211;
+  C[0] = -((0.0127107f * t9 + 0.2435f * (c3 * t92 + s3 * t94) + 0.46211308f * t8 + qd[1] * t17 + s2 * t22 + s3 * t95 - 0.02608956f * t3 - 0.4318f * t93 - 0.8194679f * t10 - 1.6389358f * t4 - 1.897795f * t13 - c3 * t97 - t1 * t23) * c2 + (0.01899036f * t4 + 0.0522f * t13 + c3 * t95 + s3 * t97 + t2 * t23 - 0.2435f * t98 - 0.8009306f * t3 - c2 * t22 - qd[1] * t21) * s2);
+  C[1] = (0.04507992f * t2 + 0.4318f * t149 + 0.46211308f * t99 + 0.8194679f * t100 + 1.897795f * t102 + c3 * t156 - 0.2435f * t157 - 2.4038146f * t1 - s3 * t154 - t14 - t15 - t16) * c2 - (0.0522f * t102 + c3 * t154 + s3 * t156 - 0.2435f * t159 - 1.5658094f * t2 - t18 - t19 - t20) * s2;
+  C[2] = (0.2435f * t158 - c3 * t165 - s3 * t167) * s2 - (0.2435f * t157 + s3 * t165 - 0.4318f * t149 - c3 * t167) * c2;
+  C[3] = (0.2435f * t189 - c3 * t186 - s3 * t188) * s2 - (0.2435f * (c3 * t184 - s3 * t180) + s3 * t186 - 0.4318f * t185 - c3 * t188) * c2;
+  C[4] = (0.2435f * t206 - c3 * t203 - s3 * t205) * s2 - (0.2435f * (c3 * t201 - s3 * t197) + s3 * t203 - 0.4318f * t202 - c3 * t205) * c2;
+  C[5] = -((c3 * t212 + s3 * t213) * c2 + (c3 * t213 - s3 * t212) * s2);
+  C[6] = 0.0008352f * t4 + 0.116955735f * t3 + 0.4318f * t98 + 1.897795f * t12 + c2 * t16 + t1 * t21 + t96 - 0.0522f * t11 - s2 * t20 - t17 * t2;
+  C[7] = 0.4318f * t159 + t155 - 0.0522f * t101;
+  C[8] = 0.4318f * t158 + t166;
+  C[9] = 0.4318f * t189 + t187;
+  C[10] = 0.4318f * t206 + t204;
+  C[11] = t214;
+  C[12] = t96;
+  C[13] = t155;
+  C[14] = t166;
+  C[15] = t187;
+  C[16] = t204;
+  C[17] = t214;
+  C[18] = -t90;
+  C[19] = -t146;
+  C[20] = -t163;
+  C[21] = -t181;
+  C[22] = -t198;
+  C[23] = -t212;
+  C[24] = t86;
+  C[25] = t138;
+  C[26] = t161;
+  C[27] = t177;
+  C[28] = t193;
+  C[29] = t210;
+  C[30] = t84;
+  C[31] = t134;
+  C[32] = t134;
+  C[33] = t175;
+  C[34] = t192;
   C[35] = 0.0f;
 }
 

@@ -2,235 +2,346 @@
 // source       robots/puma560_mdh.toml  sha256 c79cdb619295bcb23f7e1db2f4e7faa9af6bb996b23f8dec155f4dce02c4f45f
 // formulation  forward dynamics: runtime/include/dyngen/forward_dynamics.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          429 mul, 301 add, 6 div, 4 sin, 4 cos
+// ops          416 mul, 306 add, 6 div, 4 sin, 4 cos
 // regenerate   dyngen generate robots/puma560_mdh.toml
 #include "puma560_mdh_dynamics.h"
 
 #include <cmath>
 
+// The joint trigonometry of --trig builtin, as in dyngen 0.1.0's runtime/include/dyngen/sincos.hpp.
+namespace {
+
+// ---- dyngen sincos kernel begin ----
+// sin and cos of q[0..N-1] (dyngen: runtime/include/dyngen/sincos.hpp). For each angle:
+// k = nearest integer to q * 2/pi; r = q - k pi/2 as an unevaluated sum hi + lo (Cody & Waite:
+// pi/2 in parts whose products with k are exact, each subtraction's rounding error kept
+// exactly by a two-sum); minimax polynomials for sin and cos on [-pi/4, pi/4]; the quadrant
+// k mod 4 swaps and negates them by selects, not branches.
+// Polynomials: double, fdlibm's __kernel_sin and __kernel_cos (k_sin.c, k_cos.c; Copyright
+// (C) 1993 by Sun Microsystems, Inc. All rights reserved. Developed at SunPro, a Sun
+// Microsystems, Inc. business. Permission to use, copy, modify, and distribute this software
+// is freely granted, provided that this notice is preserved); float, Cephes' sinf and cosf
+// (S. L. Moshier), evaluated in float, since a Cortex-M4F has no double unit.
+template <class T> struct dyngen_sincos_constants;
+
+template <> struct dyngen_sincos_constants<double> {
+  static constexpr double limit = 1e6;  // |k| < 2^20: k times a 33-bit part is exact
+  static constexpr double two_over_pi = 0x1.45f306dc9c883p-1;
+  static constexpr double shifter = 0x1.8p52;  // (v + shifter) - shifter rounds v, |v| < 2^51
+  static constexpr int parts = 3;              // pio2[0..2]: 33 bits each; pio2[3]: the rest, to 2^-160
+  static constexpr int exact = 1;              // q - k pio2[0] is exact; the next parts need two-sums
+  static constexpr double pio2[4] = {0x1.921fb544p+0, 0x1.0b4611a6p-34, 0x1.3198a2ep-69,
+                                     0x1.b839a252049c1p-104};
+  static constexpr int sin_terms = 6, cos_terms = 6;
+  static constexpr double sin_poly[6] = {-1.66666666666666324348e-01, 8.33333333332248946124e-03,
+                                         -1.98412698298579493134e-04, 2.75573137070700676789e-06,
+                                         -2.50507602534068634195e-08, 1.58969099521155010221e-10};
+  static constexpr double cos_poly[6] = {4.16666666666666019037e-02,  -1.38888888888741095749e-03,
+                                         2.48015872894767294178e-05,  -2.75573143513906633035e-07,
+                                         2.08757232129817482790e-09,  -1.13596475577881948265e-11};
+};
+
+template <> struct dyngen_sincos_constants<float> {
+  static constexpr float limit = 1.25e4f;  // |k| < 2^13: k times an 11-bit part is exact
+  static constexpr float two_over_pi = 0x1.45f306p-1f;
+  static constexpr float shifter = 0x1.8p23f;  // rounds v, |v| < 2^22
+  // pio2[0..3]: 11 bits each; pio2[4]: the rest, to 2^-78. The closest a float up to the limit
+  // comes to a multiple of pi/2 is 2^-27.8 (at 252.898209; found by trying every float), so
+  // k times the error, under 2^-65, stays far below an ulp of the reduced argument.
+  static constexpr int parts = 4;
+  // q - k pio2[0] - k pio2[1] is exact: every term is a multiple of 2^-22 or of ulp(q), and the
+  // result, below 1, has room for them all (Cody & Waite); the next parts need two-sums.
+  static constexpr int exact = 2;
+  static constexpr float pio2[5] = {0x1.92p+0f, 0x1.fb4p-12f, 0x1.444p-24f, 0x1.68cp-39f, 0x1.1a6264p-54f};
+  static constexpr int sin_terms = 3, cos_terms = 3;
+  static constexpr float sin_poly[3] = {-1.6666654611e-1f, 8.3321608736e-3f, -1.9515295891e-4f};
+  static constexpr float cos_poly[3] = {4.166664568298827e-2f, -1.388731625493765e-3f, 2.443315711809948e-5f};
+};
+
+template <class T, int N>
+inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
+  using K = dyngen_sincos_constants<T>;
+  const T zero = static_cast<T>(0), half = static_cast<T>(0.5), one = static_cast<T>(1);
+  // Each stage is a loop over the angles, on local arrays: GCC -O2 vectorizes such a loop when
+  // it has no inner loop left (a loop over the parts inside would stay a loop and stop it) and
+  // when it knows that nothing overlaps (its cheap cost model adds no run-time check).
+  T k[N], hi[N], lo[N];
+  for (int i = 0; i < N; ++i) {
+    k[i] = (q[i] * K::two_over_pi + K::shifter) - K::shifter;
+    hi[i] = q[i];
+    for (int p = 0; p < K::exact; ++p) hi[i] -= k[i] * K::pio2[p];  // exact; the first by Sterbenz
+    lo[i] = zero;
+  }
+  // r = q - k pi/2 = hi + lo: each further part's subtraction with its rounding error, by a two-sum.
+  for (int p = K::exact; p < K::parts; ++p)
+    for (int i = 0; i < N; ++i) {
+      const T t = k[i] * K::pio2[p];
+      const T u = hi[i] - t, v = u - hi[i];
+      lo[i] += (hi[i] - (u - v)) - (t + v);
+      hi[i] = u;
+    }
+  T ss[N], cs[N];
+  for (int i = 0; i < N; ++i) {
+    const T l = lo[i] - k[i] * K::pio2[K::parts];
+    const T r = hi[i] + l, e = l - (r - hi[i]);  // renormalized: |e| is below half an ulp of r
+    const T z = r * r;
+    T ps = K::sin_poly[K::sin_terms - 1], pc = K::cos_poly[K::cos_terms - 1];
+    for (int j = K::sin_terms - 2; j >= 0; --j) ps = ps * z + K::sin_poly[j];
+    for (int j = K::cos_terms - 2; j >= 0; --j) pc = pc * z + K::cos_poly[j];
+    // sin(r + e) = r + r^3 P(r^2) + e (1 - r^2/2); cos(r + e) = 1 - r^2/2 + r^4 Q(r^2) - r e,
+    // with the rounding error of 1 - r^2/2 put back (fdlibm's __kernel_cos).
+    const T sr = r + (r * z * ps + (e - half * z * e));
+    const T hz = half * z, w = one - hz;
+    const T cr = w + (((one - w) - hz) + (z * z * pc - r * e));
+    // k mod 4 as m in {-2, ..., 2}: k/4 rounded the same way as k was.
+    const T m = k[i] - 4 * ((k[i] * static_cast<T>(0.25) + K::shifter) - K::shifter);
+    // Selects, not branches: `|`, not `||`, since GCC does not if-convert a comparison that
+    // runs only sometimes (it could trap), and then does not vectorize the loop.
+    const bool odd = std::fabs(m) == one;
+    const T sv = odd ? cr : sr, cv = odd ? sr : cr;
+    const T sq = ((m < zero) | (m > static_cast<T>(1.5))) ? -sv : sv;  // k mod 4 = 2 or 3
+    cs[i] = ((m > half) | (m < static_cast<T>(-1.5))) ? -cv : cv;     // k mod 4 = 1 or 2
+    ss[i] = q[i] == zero ? q[i] : sq;  // sin(-0) = -0, where hi + lo gives +0
+  }
+  for (int i = 0; i < N; ++i) s[i] = ss[i], c[i] = cs[i];
+  // Beyond the reduction's range (and inf, NaN): libm, for that angle only.
+  for (int i = 0; i < N; ++i)
+    if (!(std::fabs(q[i]) <= K::limit)) {
+      s[i] = std::sin(q[i]);
+      c[i] = std::cos(q[i]);
+    }
+}
+
+}  // namespace
+
 // qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3)
-// ops: 429 mul, 301 add, 6 div, 4 sin, 4 cos
+// ops: 416 mul, 306 add, 6 div, 4 sin, 4 cos
 extern "C" int puma560_mdh_forward_dynamics(const double q[6], const double qd[6], const double tau[6], double qdd[6]) {
   (void)q;
   (void)qd;
   (void)tau;
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
+  const double trig_q[4] = {q[1], q[2], q[3], q[4]};
+  double trig_s[4], trig_c[4];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const double s2 = trig_s[0];
+  const double c2 = trig_c[0];
+  const double s3 = trig_s[1];
+  const double c3 = trig_c[1];
+  const double s4 = trig_s[2];
+  const double c4 = trig_c[2];
+  const double s5 = trig_s[3];
+  const double c5 = trig_c[3];
   // ---- link 2, forward, V.1-V.8 ----
   const double t1 = -qd[0] * s2;
   const double t2 = -c2 * qd[0];
   const double t3 = -qd[0] * qd[1];
   const double t4 = c2 * t3;
   const double t5 = -s2 * t3;
-  const double t6 = 0.4318 * t2;
-  const double t7 = 0.4318 * qd[1] - 0.2435 * t1;
-  const double t8 = 0.2435 * t2;
-  const double t9 = t1 * t7 - 0.4318 * t5 - t2 * t8;
-  const double t10 = 0.2435 * t5 - 9.80665 * s2 - qd[1] * t7 - t2 * t6;
-  const double t11 = qd[1] * t8 + t1 * t6 - 0.2435 * t4 - 9.80665 * c2;
-  const double t12 = 0.1044 * t1 - 3.79559 * t2;
-  const double t13 = 3.79559 * qd[1];
-  const double t14 = 0.1044 * qd[1];
-  const double t15 = 0.03798072 * t2 + 0.233911466 * qd[1] - 1.601861202 * t1;
-  const double t16 = 0.0016704 * qd[1] + 0.03798072 * t1 - 3.277871524 * t2;
-  const double t17 = 0.0016704 * t2 + 0.233911466 * t1 - 1.529757522 * qd[1];
+  const double t6 = qd[1] * qd[1];
+  const double t7 = t2 * t2;
+  const double t8 = t1 * t1;
+  const double t9 = t6 + t7 + t8;
+  const double t10 = t8 - t9;
+  const double t11 = t1 * t2;
+  const double t12 = qd[1] * t1;
+  const double t13 = t12 - t5;
+  const double t14 = qd[1] * t2;
+  const double t15 = 0.2435 * (t6 - t9) + 0.4318 * t13;
+  const double t16 = 0.2435 * (t12 + t5) + 0.4318 * t10 - 9.80665 * s2;
+  const double t17 = 0.2435 * (t14 - t4) + 0.4318 * t11 - 9.80665 * c2;
+  const double t18 = 0.03798072 * t2 + 0.233911466 * qd[1] - 1.601861202 * t1;
+  const double t19 = 0.0016704 * qd[1] + 0.03798072 * t1 - 3.277871524 * t2;
+  const double t20 = 0.0016704 * t2 + 0.233911466 * t1 - 1.529757522 * qd[1];
   // ---- link 3, forward, V.1-V.8 ----
-  const double t18 = qd[1] + qd[2];
-  const double t19 = c3 * t1 + s3 * t2;
-  const double t20 = s3 * t1 - c3 * t2;
-  const double t21 = qd[2] * t2 + t4;
-  const double t22 = t5 - qd[2] * t1;
-  const double t23 = c3 * t21 + s3 * t22;
-  const double t24 = s3 * t21 - c3 * t22;
-  const double t25 = 0.0203 * t18 - 0.0934 * t19;
-  const double t26 = -0.0203 * t20;
-  const double t27 = -0.0934 * t20;
-  const double t28 = 0.0934 * t24 + c3 * t10 + s3 * t11 + t18 * t25 - t20 * t26;
-  const double t29 = t9 - 0.0203 * t24 - t19 * t25 - t20 * t27;
-  const double t30 = s3 * t10 + t18 * t27 + t19 * t26 - 0.0934 * t23 - c3 * t11;
-  const double t31 = -0.025375 * t18;
-  const double t32 = -(0.025375 * t20 + 0.861795 * t19);
-  const double t33 = 0.861795 * t18;
-  const double t34 = 0.299575024 * t19 - 0.0068208 * t20;
-  const double t35 = 0.312075024 * t18 - 0.004704 * t20;
-  const double t36 = -(0.001030225 * t20 + 0.004704 * t18 + 0.0068208 * t19);
+  const double t21 = qd[1] + qd[2];
+  const double t22 = c3 * t1 + s3 * t2;
+  const double t23 = s3 * t1 - c3 * t2;
+  const double t24 = qd[2] * t2 + t4;
+  const double t25 = t5 - qd[2] * t1;
+  const double t26 = c3 * t24 + s3 * t25;
+  const double t27 = s3 * t24 - c3 * t25;
+  const double t28 = t23 * t23;
+  const double t29 = t21 * t21;
+  const double t30 = t22 * t22;
+  const double t31 = t28 + t29 + t30;
+  const double t32 = t30 - t31;
+  const double t33 = t21 * t22;
+  const double t34 = t27 + t33;
+  const double t35 = t22 * t23;
+  const double t36 = t21 * t23;
+  const double t37 = 0.0934 * (t27 - t33) + c3 * t16 + s3 * t17 - 0.0203 * t32;
+  const double t38 = t15 - 0.0203 * t34 - 0.0934 * (t29 - t31);
+  const double t39 = s3 * t16 - 0.0203 * t35 - 0.0934 * (t26 + t36) - c3 * t17;
+  const double t40 = 0.299575024 * t22 - 0.0068208 * t23;
+  const double t41 = 0.312075024 * t21 - 0.004704 * t23;
+  const double t42 = -(0.001030225 * t23 + 0.004704 * t21 + 0.0068208 * t22);
   // ---- link 4, forward, V.1-V.8 ----
-  const double t37 = qd[3] + t20;
-  const double t38 = c4 * t19 + s4 * t18;
-  const double t39 = c4 * t18 - s4 * t19;
-  const double t40 = qd[3] * t19;
-  const double t41 = qd[3] * t18 + t23;
-  const double t42 = c4 * t41 - s4 * t40;
-  const double t43 = -(c4 * t40 + s4 * t41);
-  const double t44 = -0.4331 * t38;
-  const double t45 = -0.4331 * t39;
-  const double t46 = 3e-04 * t38;
-  const double t47 = -0.0016 * t37;
+  const double t43 = qd[3] + t23;
+  const double t44 = c4 * t22 + s4 * t21;
+  const double t45 = c4 * t21 - s4 * t22;
+  const double t46 = qd[3] * t22;
+  const double t47 = qd[3] * t21 + t26;
+  const double t48 = c4 * t47 - s4 * t46;
+  const double t49 = -(c4 * t46 + s4 * t47);
+  const double t50 = 3e-04 * t44;
+  const double t51 = -0.0016 * t43;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t48 = qd[4] + t39;
-  const double t49 = c5 * t38 - s5 * t37;
-  const double t50 = c5 * t37 + s5 * t38;
-  const double t51 = t42 - qd[4] * t37;
-  const double t52 = -(qd[4] * t38 + t24);
-  const double t53 = c5 * t51 + s5 * t52;
-  const double t54 = 0.00288 * t49;
-  const double t55 = 0.00288 * t48;
-  const double t56 = -(t48 * t55 + t49 * t54);
-  const double t57 = 0.00288 * t43 + t50 * t54;
-  const double t58 = t50 * t55 - 0.00288 * t53;
-  const double t59 = 0.00024216 * t49;
-  const double t60 = 0.00064216 * t48;
+  const double t52 = qd[4] + t45;
+  const double t53 = c5 * t44 - s5 * t43;
+  const double t54 = c5 * t43 + s5 * t44;
+  const double t55 = t48 - qd[4] * t43;
+  const double t56 = -(qd[4] * t44 + t27);
+  const double t57 = c5 * t55 + s5 * t56;
+  const double t58 = 0.00288 * (t49 + t53 * t54);
+  const double t59 = 0.00288 * (t52 * t54 - t57);
+  const double t60 = -(0.00288 * (t52 * t52 + t53 * t53));
+  const double t61 = 0.00024216 * t53;
+  const double t62 = 0.00064216 * t52;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t61 = 4e-05 * (qd[5] + t50);
-  const double t62 = -(4e-05 * (c5 * t52 - s5 * t51));
+  const double t63 = 4e-05 * (qd[5] + t54);
+  const double t64 = -(4e-05 * (c5 * t56 - s5 * t55));
   // ---- link 5, backward, V.9-V.11 ----
-  const double t63 = 0.00024216 * t53 + 0.001247328 * t42 + t48 * t61 - 0.00288 * (c4 * t29 - s4 * t28 - t37 * t45) - t50 * t60;
-  const double t64 = 0.00064216 * t43 + 0.00288 * ((0.4331 * t43 + c4 * t28 + s4 * t29 - t37 * t44) * c5 - (t30 + t38 * t44 + t39 * t45) * s5) + t50 * t59 - t49 * t61;
-  const double t65 = t49 * t60 + t62 - t48 * t59;
+  const double t65 = 0.00024216 * t57 + t52 * t63 - 0.001247328 * (t43 * t45 - t48) - 0.00288 * (c4 * t38 - s4 * t37) - t54 * t62;
+  const double t66 = 0.00064216 * t49 + 0.00288 * (0.4331 * (t43 * t44 + t49) + c4 * t37 + s4 * t38) * c5 + t54 * t61 - 0.001247328 * (2.3089355806972987 * t39 - t44 * t44 - t45 * t45) * s5 - t53 * t63;
+  const double t67 = t53 * t62 + t64 - t52 * t61;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t66 = c5 * t57 + s5 * t56;
-  const double t67 = 3e-04 * t42 + c5 * t63 + s5 * t65 - 0.4331 * t58 - t39 * t47;
-  const double t68 = s5 * t63 + t39 * t46 - 0.0016 * t24 - c5 * t65;
-  const double t69 = 0.4331 * t66 + t37 * t46 + t38 * t47 + t64;
+  const double t68 = c5 * t58 + s5 * t60;
+  const double t69 = 3e-04 * t48 + c5 * t65 + s5 * t67 - 0.4331 * t59 - t45 * t51;
+  const double t70 = s5 * t65 + t45 * t50 - 0.0016 * t27 - c5 * t67;
+  const double t71 = 0.4331 * t68 + t43 * t50 + t44 * t51 + t66;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t70 = c4 * t66 - s4 * t58 - t18 * t31 - t20 * t32;
-  const double t71 = c4 * t58 + s4 * t66 + t19 * t31 + t20 * t33 - 0.025375 * t24 - 0.861795 * t23;
-  const double t72 = c5 * t56 + t19 * t32 - s5 * t57 - t18 * t33;
-  const double t73 = 0.299575024 * t23 + c4 * t67 + t18 * t36 - 0.0068208 * t24 - 0.0934 * t72 - 0.861795 * t29 - s4 * t69 - t20 * t35;
-  const double t74 = 0.0203 * t72 + 0.025375 * t30 + 0.861795 * t28 + c4 * t69 + s4 * t67 + t20 * t34 - 0.004704 * t24 - t19 * t36;
-  const double t75 = 0.0934 * t70 + t19 * t35 - 0.001030225 * t24 - 0.0068208 * t23 - 0.0203 * t71 - 0.025375 * t29 - t18 * t34 - t68;
+  const double t72 = 0.861795 * t35 + c4 * t68 - 0.025375 * t32 - s4 * t59;
+  const double t73 = c4 * t59 + s4 * t68 - 0.025375 * t34 - 0.861795 * (t26 - t36);
+  const double t74 = 0.861795 * (t28 - t31) + c5 * t60 - 0.025375 * t35 - s5 * t58;
+  const double t75 = 0.299575024 * t26 + c4 * t69 + t21 * t42 - 0.0068208 * t27 - 0.0934 * t74 - 0.861795 * t38 - s4 * t71 - t23 * t41;
+  const double t76 = 0.0203 * t74 + 0.025375 * t39 + 0.861795 * t37 + c4 * t71 + s4 * t69 + t23 * t40 - 0.004704 * t27 - t22 * t42;
+  const double t77 = 0.0934 * t72 + t22 * t41 - 0.001030225 * t27 - 0.0068208 * t26 - 0.0203 * t73 - 0.025375 * t38 - t21 * t40 - t70;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t76 = s3 * t70 - c3 * t72 - qd[1] * t14 - t1 * t12;
+  const double t78 = 0.1044 * (t7 - t9) + 3.79559 * t11 + s3 * t72 - c3 * t74;
   // ---- link 6, composite body, column of D ----
-  const double t77 = 4e-05 * s5;
-  const double t78 = -4e-05 * c5;
-  const double t79 = c4 * t77;
-  const double t80 = s4 * t77;
-  const double t81 = (c3 * t78 + s3 * t79) * c2 + (c3 * t79 - s3 * t78) * s2;
+  const double t79 = 4e-05 * s5;
+  const double t80 = -4e-05 * c5;
+  const double t81 = c4 * t79;
+  const double t82 = s4 * t79;
+  const double t83 = (c3 * t80 + s3 * t81) * c2 + (c3 * t81 - s3 * t80) * s2;
   // ---- link 5, composite body, column of D ----
-  const double t82 = 0.00288 * s5;
-  const double t83 = -0.00288 * c5;
-  const double t84 = 0.4331 * t83;
-  const double t85 = 0.00064216 - t84;
-  const double t86 = -c4 * t83;
-  const double t87 = -s4 * t83;
-  const double t88 = 0.0934 * t86 - 0.0203 * t87;
-  const double t89 = 0.0934 * t82 - s4 * t85;
-  const double t90 = c4 * t85 - 0.0203 * t82;
-  const double t91 = c3 * t82 + s3 * t86;
-  const double t92 = (0.2435 * (c3 * t86 - s3 * t82) + s3 * t89 - 0.4318 * t87 - c3 * t88) * c2 - (0.2435 * t91 - c3 * t89 - s3 * t88) * s2;
+  const double t84 = 0.00288 * s5;
+  const double t85 = -0.00288 * c5;
+  const double t86 = 0.4331 * t85;
+  const double t87 = 0.00064216 - t86;
+  const double t88 = -c4 * t85;
+  const double t89 = -s4 * t85;
+  const double t90 = 0.0934 * t88 - 0.0203 * t89;
+  const double t91 = 0.0934 * t84 - s4 * t87;
+  const double t92 = c4 * t87 - 0.0203 * t84;
+  const double t93 = c3 * t84 + s3 * t88;
+  const double t94 = (0.2435 * (c3 * t88 - s3 * t84) + s3 * t91 - 0.4318 * t89 - c3 * t90) * c2 - (0.2435 * t93 - c3 * t91 - s3 * t90) * s2;
   // ---- link 4, composite body, column of D ----
-  const double t93 = 0.00020216 * s5 * s5 + 0.00164;
-  const double t94 = 0.00020216 * c5 * s5 + 0.4331 * t82;
-  const double t95 = 0.00054216 - 0.00020216 * s5 * s5 - 2.0 * t84;
-  const double t96 = t85 - t84;
-  const double t97 = c4 * t82;
-  const double t98 = s4 * t82;
-  const double t99 = c4 * t95;
-  const double t100 = c4 * t94;
-  const double t101 = s4 * t94;
-  const double t102 = -s4 * t96;
-  const double t103 = 0.0934 * t98;
-  const double t104 = t93 - 0.0203 * t97 - t103;
-  const double t105 = -s3 * t98;
-  const double t106 = -((0.2435 * c3 * t98 + 0.4318 * t97 + c3 * t104 + s3 * t100) * c2 + (0.2435 * t105 + c3 * t100 - s3 * t104) * s2);
+  const double t95 = 0.00020216 * s5 * s5 + 0.00164;
+  const double t96 = 0.00020216 * c5 * s5 + 0.4331 * t84;
+  const double t97 = 0.00054216 - 0.00020216 * s5 * s5 - 2.0 * t86;
+  const double t98 = t87 - t86;
+  const double t99 = c4 * t84;
+  const double t100 = s4 * t84;
+  const double t101 = c4 * t97;
+  const double t102 = c4 * t96;
+  const double t103 = s4 * t96;
+  const double t104 = -s4 * t98;
+  const double t105 = 0.0934 * t100;
+  const double t106 = t95 - 0.0203 * t99 - t105;
+  const double t107 = -s3 * t100;
+  const double t108 = -((0.2435 * c3 * t100 + 0.4318 * t99 + c3 * t106 + s3 * t102) * c2 + (0.2435 * t107 + c3 * t102 - s3 * t106) * s2);
   // ---- link 3, composite body, column of D ----
-  const double t107 = t97 - 0.025375;
-  const double t108 = 0.861795 - t83;
-  const double t109 = 0.0203 * t108 - 0.0068208 - t100;
-  const double t110 = 0.0203 * t107;
-  const double t111 = 0.0934 * t108 - 0.004704 - t101;
-  const double t112 = 0.299575024 + c4 * t99 - 2.0 * t103 - s4 * t102;
-  const double t113 = 0.0203 * t98 + 0.0934 * t107 + c4 * t102 + s4 * t99;
-  const double t114 = 0.312075024 + c4 * c4 * t96 + s4 * s4 * t95 - 2.0 * t110;
-  const double t115 = t93 - 0.001030225 - 2.0 * (t103 + t110);
-  const double t116 = c3 * t107 + s3 * t108;
-  const double t117 = s3 * t107 - c3 * t108;
-  const double t118 = s3 * t109;
-  const double t119 = c3 * t112 + t118;
-  const double t120 = -c3 * t109;
-  const double t121 = c3 * t113 + s3 * t111;
-  const double t122 = s3 * t113 - c3 * t111;
-  const double t123 = s3 * t115 - t120;
-  const double t124 = -((0.2435 * t116 - t121) * s2 + (0.2435 * t117 - t122) * c2);
+  const double t109 = t99 - 0.025375;
+  const double t110 = 0.861795 - t85;
+  const double t111 = 0.0203 * t110 - 0.0068208 - t102;
+  const double t112 = 0.0203 * t109;
+  const double t113 = 0.0934 * t110 - 0.004704 - t103;
+  const double t114 = 0.299575024 + c4 * t101 - 2.0 * t105 - s4 * t104;
+  const double t115 = 0.0203 * t100 + 0.0934 * t109 + c4 * t104 + s4 * t101;
+  const double t116 = 0.312075024 + c4 * c4 * t98 + s4 * s4 * t97 - 2.0 * t112;
+  const double t117 = t95 - 0.001030225 - 2.0 * (t105 + t112);
+  const double t118 = c3 * t109 + s3 * t110;
+  const double t119 = s3 * t109 - c3 * t110;
+  const double t120 = s3 * t111;
+  const double t121 = c3 * t114 + t120;
+  const double t122 = -c3 * t111;
+  const double t123 = c3 * t115 + s3 * t113;
+  const double t124 = s3 * t115 - c3 * t113;
+  const double t125 = s3 * t117 - t122;
+  const double t126 = -((0.2435 * t118 - t123) * s2 + (0.2435 * t119 - t124) * c2);
   // ---- link 2, composite body, column of D ----
-  const double t125 = 3.79559 + t116;
-  const double t126 = 0.1044 + t117;
-  const double t127 = -0.2435 * t98;
-  const double t128 = 0.03798072 + s3 * t119 - 0.4318 * t126 - c3 * t123;
-  const double t129 = -0.4318 * t125;
-  const double t130 = t114 - 1.529757522 - 2.0 * t129;
-  const double t131 = (0.0016704 + t122 - 0.2435 * t126) * c2 + (0.233911466 + t121 - 0.2435 * t125 - 0.4318 * t98) * s2;
+  const double t127 = 3.79559 + t118;
+  const double t128 = 0.1044 + t119;
+  const double t129 = -0.2435 * t100;
+  const double t130 = 0.03798072 + s3 * t121 - 0.4318 * t128 - c3 * t125;
+  const double t131 = -0.4318 * t127;
+  const double t132 = t116 - 1.529757522 - 2.0 * t131;
+  const double t133 = (0.0016704 + t124 - 0.2435 * t128) * c2 + (0.233911466 + t123 - 0.2435 * t127 - 0.4318 * t100) * s2;
   // ---- link 1, composite body, column of D ----
-  const double t132 = (2.0 * (0.5 * ((c3 * t115 - t118) * c3 + (s3 * t112 + t120) * s3) - 1.638935762 - t127 - t129) * c2 + s2 * t128) * c2 + 3.153482265 - ((1.601861202 + 2.0 * t127 - c3 * t119 - s3 * t123) * s2 - c2 * t128) * s2;
-  const double t133 = 1.0 / t132;
-  const double t134 = -t131 * t133;
-  const double t135 = -t124 * t133;
-  const double t136 = -t106 * t133;
-  const double t137 = -t133 * t92;
-  const double t138 = -t133 * t81;
-  const double t139 = t130 + t131 * t134;
-  const double t140 = 1.0 / t139;
-  const double t141 = 0.4318 * t116 + t114 + t131 * t135;
-  const double t142 = t140 * t141;
-  const double t143 = 0.4318 * t105 + t131 * t136 - t101;
-  const double t144 = t140 * t143;
-  const double t145 = 0.4318 * t91 + t131 * t137 + t90;
-  const double t146 = t140 * t145;
-  const double t147 = t131 * t138 + t80;
-  const double t148 = t140 * t147;
-  const double t149 = t114 + t124 * t135 - t141 * t142;
-  const double t150 = 1.0 / t149;
-  const double t151 = t124 * t136 - t101 - t141 * t144;
-  const double t152 = t150 * t151;
-  const double t153 = t124 * t137 + t90 - t141 * t146;
-  const double t154 = t150 * t153;
-  const double t155 = t124 * t138 + t80 - t141 * t148;
-  const double t156 = t150 * t155;
-  const double t157 = t106 * t136 + t93 - t143 * t144 - t151 * t152;
-  const double t158 = 1.0 / t157;
-  const double t159 = t106 * t137 - t143 * t146 - t151 * t154;
-  const double t160 = t158 * t159;
-  const double t161 = t106 * t138 - t143 * t148 - t151 * t156 - t78;
-  const double t162 = t158 * t161;
-  const double t163 = 0.00064216 + t137 * t92 - t145 * t146 - t153 * t154 - t159 * t160;
-  const double t164 = 1.0 / t163;
-  const double t165 = t138 * t92 - t145 * t148 - t153 * t156 - t159 * t162;
-  const double t166 = t164 * t165;
-  const double t167 = 4e-05 + t138 * t81 - t147 * t148 - t155 * t156 - t161 * t162 - t165 * t166;
-  const double t168 = (0.03798072 * t5 + 0.1044 * t9 + c3 * t73 + s3 * t75 + t17 * t2 - 0.2435 * t76 - 1.601861202 * t4 - qd[1] * t16) * s2 + tau[0] - (0.0070992 * t4 + 0.4318 * (t1 * t13 + t14 * t2 + t71) + 1.638935762 * t5 + 3.79559 * t9 + c3 * t75 + t1 * t17 - 0.2435 * (c3 * t70 + s3 * t72 + t12 * t2 - qd[1] * t13) - qd[1] * t15 - s3 * t73) * c2;
-  const double t169 = 0.1044 * t10 + t15 * t2 + tau[1] - 0.0016704 * t5 - 0.233911466 * t4 - 0.4318 * t76 - 3.79559 * t11 - t1 * t16 - t134 * t168 - t74;
-  const double t170 = tau[2] - t135 * t168 - t142 * t169 - t74;
-  const double t171 = t68 + tau[3] - t136 * t168 - t144 * t169 - t152 * t170;
-  const double t172 = tau[4] - t137 * t168 - t146 * t169 - t154 * t170 - t160 * t171 - t64;
-  const double t173 = -(t138 * t168 + t148 * t169 + t156 * t170 + t162 * t171 + t166 * t172 + t62 - tau[5]) / t167;
-  const double t174 = t164 * t172 - t166 * t173;
-  const double t175 = t158 * t171 - t160 * t174 - t162 * t173;
-  const double t176 = t150 * t170 - t152 * t175 - t154 * t174 - t156 * t173;
-  const double t177 = t140 * t169 - t142 * t176 - t144 * t175 - t146 * t174 - t148 * t173;
-  qdd[0] = t133 * t168 - t134 * t177 - t135 * t176 - t136 * t175 - t137 * t174 - t138 * t173;
-  qdd[1] = t177;
-  qdd[2] = t176;
-  qdd[3] = t175;
-  qdd[4] = t174;
-  qdd[5] = t173;
-  const double pivot1 = t132;
-  const double scale1 = t132;
-  const double pivot2 = t139;
-  const double scale2 = t130;
-  const double pivot3 = t149;
-  const double scale3 = t114;
-  const double pivot4 = t157;
-  const double scale4 = t93;
-  const double pivot5 = t163;
+  const double t134 = (2.0 * (0.5 * ((c3 * t117 - t120) * c3 + (s3 * t114 + t122) * s3) - 1.638935762 - t129 - t131) * c2 + s2 * t130) * c2 + 3.153482265 - ((1.601861202 + 2.0 * t129 - c3 * t121 - s3 * t125) * s2 - c2 * t130) * s2;
+  const double t135 = 1.0 / t134;
+  const double t136 = -t133 * t135;
+  const double t137 = -t126 * t135;
+  const double t138 = -t108 * t135;
+  const double t139 = -t135 * t94;
+  const double t140 = -t135 * t83;
+  const double t141 = t132 + t133 * t136;
+  const double t142 = 1.0 / t141;
+  const double t143 = 0.4318 * t118 + t116 + t133 * t137;
+  const double t144 = t142 * t143;
+  const double t145 = 0.4318 * t107 + t133 * t138 - t103;
+  const double t146 = t142 * t145;
+  const double t147 = 0.4318 * t93 + t133 * t139 + t92;
+  const double t148 = t142 * t147;
+  const double t149 = t133 * t140 + t82;
+  const double t150 = t142 * t149;
+  const double t151 = t116 + t126 * t137 - t143 * t144;
+  const double t152 = 1.0 / t151;
+  const double t153 = t126 * t138 - t103 - t143 * t146;
+  const double t154 = t152 * t153;
+  const double t155 = t126 * t139 + t92 - t143 * t148;
+  const double t156 = t152 * t155;
+  const double t157 = t126 * t140 + t82 - t143 * t150;
+  const double t158 = t152 * t157;
+  const double t159 = t108 * t138 + t95 - t145 * t146 - t153 * t154;
+  const double t160 = 1.0 / t159;
+  const double t161 = t108 * t139 - t145 * t148 - t153 * t156;
+  const double t162 = t160 * t161;
+  const double t163 = t108 * t140 - t145 * t150 - t153 * t158 - t80;
+  const double t164 = t160 * t163;
+  const double t165 = 0.00064216 + t139 * t94 - t147 * t148 - t155 * t156 - t161 * t162;
+  const double t166 = 1.0 / t165;
+  const double t167 = t140 * t94 - t147 * t150 - t155 * t158 - t161 * t164;
+  const double t168 = t166 * t167;
+  const double t169 = 4e-05 + t140 * t83 - t149 * t150 - t157 * t158 - t163 * t164 - t167 * t168;
+  const double t170 = (0.03798072 * t5 + 0.1044 * t15 + c3 * t75 + s3 * t77 + t2 * t20 - 0.2435 * t78 - 1.601861202 * t4 - qd[1] * t19) * s2 + tau[0] - (0.0070992 * t4 + 0.04507992 * t14 + 0.4318 * t73 + 1.638935762 * t13 + 3.277871524 * t5 + 3.79559 * t15 + c3 * t77 + t1 * t20 - 0.0254214 * t11 - 0.2435 * (c3 * t72 + s3 * t74) - 0.924226165 * t10 - qd[1] * t18 - s3 * t75) * c2;
+  const double t171 = 0.1044 * t16 + t18 * t2 + tau[1] - 0.0016704 * t5 - 0.233911466 * t4 - 0.4318 * t78 - 3.79559 * t17 - t1 * t19 - t136 * t170 - t76;
+  const double t172 = tau[2] - t137 * t170 - t144 * t171 - t76;
+  const double t173 = t70 + tau[3] - t138 * t170 - t146 * t171 - t154 * t172;
+  const double t174 = tau[4] - t139 * t170 - t148 * t171 - t156 * t172 - t162 * t173 - t66;
+  const double t175 = -(t140 * t170 + t150 * t171 + t158 * t172 + t164 * t173 + t168 * t174 + t64 - tau[5]) / t169;
+  const double t176 = t166 * t174 - t168 * t175;
+  const double t177 = t160 * t173 - t162 * t176 - t164 * t175;
+  const double t178 = t152 * t172 - t154 * t177 - t156 * t176 - t158 * t175;
+  const double t179 = t142 * t171 - t144 * t178 - t146 * t177 - t148 * t176 - t150 * t175;
+  qdd[0] = t135 * t170 - t136 * t179 - t137 * t178 - t138 * t177 - t139 * t176 - t140 * t175;
+  qdd[1] = t179;
+  qdd[2] = t178;
+  qdd[3] = t177;
+  qdd[4] = t176;
+  qdd[5] = t175;
+  const double pivot1 = t134;
+  const double scale1 = t134;
+  const double pivot2 = t141;
+  const double scale2 = t132;
+  const double pivot3 = t151;
+  const double scale3 = t116;
+  const double pivot4 = t159;
+  const double scale4 = t95;
+  const double pivot5 = t165;
   const double scale5 = 0.00064216;
-  const double pivot6 = t167;
+  const double pivot6 = t169;
   const double scale6 = 4e-05;
   if (!(pivot1 > 1e-12 * scale1 && pivot1 < HUGE_VAL)) return 1;
   if (!(pivot2 > 1e-12 * scale2 && pivot2 < HUGE_VAL)) return 2;
@@ -242,7 +353,7 @@ extern "C" int puma560_mdh_forward_dynamics(const double q[6], const double qd[6
 }
 
 // qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3)
-// ops: 429 mul, 301 add, 6 div, 4 sin, 4 cos
+// ops: 416 mul, 306 add, 6 div, 4 sin, 4 cos
 extern "C" int puma560_mdh_forward_dynamics_f(const float q[6], const float qd[6], const float tau[6], float qdd[6]) {
   (void)q;
   (void)qd;
@@ -261,209 +372,211 @@ extern "C" int puma560_mdh_forward_dynamics_f(const float q[6], const float qd[6
   const float t3 = -qd[0] * qd[1];
   const float t4 = c2 * t3;
   const float t5 = -s2 * t3;
-  const float t6 = 0.4318f * t2;
-  const float t7 = 0.4318f * qd[1] - 0.2435f * t1;
-  const float t8 = 0.2435f * t2;
-  const float t9 = t1 * t7 - 0.4318f * t5 - t2 * t8;
-  const float t10 = 0.2435f * t5 - 9.80665f * s2 - qd[1] * t7 - t2 * t6;
-  const float t11 = qd[1] * t8 + t1 * t6 - 0.2435f * t4 - 9.80665f * c2;
-  const float t12 = 0.1044f * t1 - 3.79559f * t2;
-  const float t13 = 3.79559f * qd[1];
-  const float t14 = 0.1044f * qd[1];
-  const float t15 = 0.03798072f * t2 + 0.23391147f * qd[1] - 1.6018612f * t1;
-  const float t16 = 0.0016704f * qd[1] + 0.03798072f * t1 - 3.2778716f * t2;
-  const float t17 = 0.0016704f * t2 + 0.23391147f * t1 - 1.5297575f * qd[1];
+  const float t6 = qd[1] * qd[1];
+  const float t7 = t2 * t2;
+  const float t8 = t1 * t1;
+  const float t9 = t6 + t7 + t8;
+  const float t10 = t8 - t9;
+  const float t11 = t1 * t2;
+  const float t12 = qd[1] * t1;
+  const float t13 = t12 - t5;
+  const float t14 = qd[1] * t2;
+  const float t15 = 0.2435f * (t6 - t9) + 0.4318f * t13;
+  const float t16 = 0.2435f * (t12 + t5) + 0.4318f * t10 - 9.80665f * s2;
+  const float t17 = 0.2435f * (t14 - t4) + 0.4318f * t11 - 9.80665f * c2;
+  const float t18 = 0.03798072f * t2 + 0.23391147f * qd[1] - 1.6018612f * t1;
+  const float t19 = 0.0016704f * qd[1] + 0.03798072f * t1 - 3.2778716f * t2;
+  const float t20 = 0.0016704f * t2 + 0.23391147f * t1 - 1.5297575f * qd[1];
   // ---- link 3, forward, V.1-V.8 ----
-  const float t18 = qd[1] + qd[2];
-  const float t19 = c3 * t1 + s3 * t2;
-  const float t20 = s3 * t1 - c3 * t2;
-  const float t21 = qd[2] * t2 + t4;
-  const float t22 = t5 - qd[2] * t1;
-  const float t23 = c3 * t21 + s3 * t22;
-  const float t24 = s3 * t21 - c3 * t22;
-  const float t25 = 0.0203f * t18 - 0.0934f * t19;
-  const float t26 = -0.0203f * t20;
-  const float t27 = -0.0934f * t20;
-  const float t28 = 0.0934f * t24 + c3 * t10 + s3 * t11 + t18 * t25 - t20 * t26;
-  const float t29 = t9 - 0.0203f * t24 - t19 * t25 - t20 * t27;
-  const float t30 = s3 * t10 + t18 * t27 + t19 * t26 - 0.0934f * t23 - c3 * t11;
-  const float t31 = -0.025375f * t18;
-  const float t32 = -(0.025375f * t20 + 0.861795f * t19);
-  const float t33 = 0.861795f * t18;
-  const float t34 = 0.29957503f * t19 - 0.0068208f * t20;
-  const float t35 = 0.31207502f * t18 - 0.004704f * t20;
-  const float t36 = -(0.001030225f * t20 + 0.004704f * t18 + 0.0068208f * t19);
+  const float t21 = qd[1] + qd[2];
+  const float t22 = c3 * t1 + s3 * t2;
+  const float t23 = s3 * t1 - c3 * t2;
+  const float t24 = qd[2] * t2 + t4;
+  const float t25 = t5 - qd[2] * t1;
+  const float t26 = c3 * t24 + s3 * t25;
+  const float t27 = s3 * t24 - c3 * t25;
+  const float t28 = t23 * t23;
+  const float t29 = t21 * t21;
+  const float t30 = t22 * t22;
+  const float t31 = t28 + t29 + t30;
+  const float t32 = t30 - t31;
+  const float t33 = t21 * t22;
+  const float t34 = t27 + t33;
+  const float t35 = t22 * t23;
+  const float t36 = t21 * t23;
+  const float t37 = 0.0934f * (t27 - t33) + c3 * t16 + s3 * t17 - 0.0203f * t32;
+  const float t38 = t15 - 0.0203f * t34 - 0.0934f * (t29 - t31);
+  const float t39 = s3 * t16 - 0.0203f * t35 - 0.0934f * (t26 + t36) - c3 * t17;
+  const float t40 = 0.29957503f * t22 - 0.0068208f * t23;
+  const float t41 = 0.31207502f * t21 - 0.004704f * t23;
+  const float t42 = -(0.001030225f * t23 + 0.004704f * t21 + 0.0068208f * t22);
   // ---- link 4, forward, V.1-V.8 ----
-  const float t37 = qd[3] + t20;
-  const float t38 = c4 * t19 + s4 * t18;
-  const float t39 = c4 * t18 - s4 * t19;
-  const float t40 = qd[3] * t19;
-  const float t41 = qd[3] * t18 + t23;
-  const float t42 = c4 * t41 - s4 * t40;
-  const float t43 = -(c4 * t40 + s4 * t41);
-  const float t44 = -0.4331f * t38;
-  const float t45 = -0.4331f * t39;
-  const float t46 = 3e-04f * t38;
-  const float t47 = -0.0016f * t37;
+  const float t43 = qd[3] + t23;
+  const float t44 = c4 * t22 + s4 * t21;
+  const float t45 = c4 * t21 - s4 * t22;
+  const float t46 = qd[3] * t22;
+  const float t47 = qd[3] * t21 + t26;
+  const float t48 = c4 * t47 - s4 * t46;
+  const float t49 = -(c4 * t46 + s4 * t47);
+  const float t50 = 3e-04f * t44;
+  const float t51 = -0.0016f * t43;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t48 = qd[4] + t39;
-  const float t49 = c5 * t38 - s5 * t37;
-  const float t50 = c5 * t37 + s5 * t38;
-  const float t51 = t42 - qd[4] * t37;
-  const float t52 = -(qd[4] * t38 + t24);
-  const float t53 = c5 * t51 + s5 * t52;
-  const float t54 = 0.00288f * t49;
-  const float t55 = 0.00288f * t48;
-  const float t56 = -(t48 * t55 + t49 * t54);
-  const float t57 = 0.00288f * t43 + t50 * t54;
-  const float t58 = t50 * t55 - 0.00288f * t53;
-  const float t59 = 0.00024216f * t49;
-  const float t60 = 0.00064216f * t48;
+  const float t52 = qd[4] + t45;
+  const float t53 = c5 * t44 - s5 * t43;
+  const float t54 = c5 * t43 + s5 * t44;
+  const float t55 = t48 - qd[4] * t43;
+  const float t56 = -(qd[4] * t44 + t27);
+  const float t57 = c5 * t55 + s5 * t56;
+  const float t58 = 0.00288f * (t49 + t53 * t54);
+  const float t59 = 0.00288f * (t52 * t54 - t57);
+  const float t60 = -(0.00288f * (t52 * t52 + t53 * t53));
+  const float t61 = 0.00024216f * t53;
+  const float t62 = 0.00064216f * t52;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t61 = 4e-05f * (qd[5] + t50);
-  const float t62 = -(4e-05f * (c5 * t52 - s5 * t51));
+  const float t63 = 4e-05f * (qd[5] + t54);
+  const float t64 = -(4e-05f * (c5 * t56 - s5 * t55));
   // ---- link 5, backward, V.9-V.11 ----
-  const float t63 = 0.00024216f * t53 + 0.001247328f * t42 + t48 * t61 - 0.00288f * (c4 * t29 - s4 * t28 - t37 * t45) - t50 * t60;
-  const float t64 = 0.00064216f * t43 + 0.00288f * ((0.4331f * t43 + c4 * t28 + s4 * t29 - t37 * t44) * c5 - (t30 + t38 * t44 + t39 * t45) * s5) + t50 * t59 - t49 * t61;
-  const float t65 = t49 * t60 + t62 - t48 * t59;
+  const float t65 = 0.00024216f * t57 + t52 * t63 - 0.001247328f * (t43 * t45 - t48) - 0.00288f * (c4 * t38 - s4 * t37) - t54 * t62;
+  const float t66 = 0.00064216f * t49 + 0.00288f * (0.4331f * (t43 * t44 + t49) + c4 * t37 + s4 * t38) * c5 + t54 * t61 - 0.001247328f * (2.3089356f * t39 - t44 * t44 - t45 * t45) * s5 - t53 * t63;
+  const float t67 = t53 * t62 + t64 - t52 * t61;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t66 = c5 * t57 + s5 * t56;
-  const float t67 = 3e-04f * t42 + c5 * t63 + s5 * t65 - 0.4331f * t58 - t39 * t47;
-  const float t68 = s5 * t63 + t39 * t46 - 0.0016f * t24 - c5 * t65;
-  const float t69 = 0.4331f * t66 + t37 * t46 + t38 * t47 + t64;
+  const float t68 = c5 * t58 + s5 * t60;
+  const float t69 = 3e-04f * t48 + c5 * t65 + s5 * t67 - 0.4331f * t59 - t45 * t51;
+  const float t70 = s5 * t65 + t45 * t50 - 0.0016f * t27 - c5 * t67;
+  const float t71 = 0.4331f * t68 + t43 * t50 + t44 * t51 + t66;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t70 = c4 * t66 - s4 * t58 - t18 * t31 - t20 * t32;
-  const float t71 = c4 * t58 + s4 * t66 + t19 * t31 + t20 * t33 - 0.025375f * t24 - 0.861795f * t23;
-  const float t72 = c5 * t56 + t19 * t32 - s5 * t57 - t18 * t33;
-  const float t73 = 0.29957503f * t23 + c4 * t67 + t18 * t36 - 0.0068208f * t24 - 0.0934f * t72 - 0.861795f * t29 - s4 * t69 - t20 * t35;
-  const float t74 = 0.0203f * t72 + 0.025375f * t30 + 0.861795f * t28 + c4 * t69 + s4 * t67 + t20 * t34 - 0.004704f * t24 - t19 * t36;
-  const float t75 = 0.0934f * t70 + t19 * t35 - 0.001030225f * t24 - 0.0068208f * t23 - 0.0203f * t71 - 0.025375f * t29 - t18 * t34 - t68;
+  const float t72 = 0.861795f * t35 + c4 * t68 - 0.025375f * t32 - s4 * t59;
+  const float t73 = c4 * t59 + s4 * t68 - 0.025375f * t34 - 0.861795f * (t26 - t36);
+  const float t74 = 0.861795f * (t28 - t31) + c5 * t60 - 0.025375f * t35 - s5 * t58;
+  const float t75 = 0.29957503f * t26 + c4 * t69 + t21 * t42 - 0.0068208f * t27 - 0.0934f * t74 - 0.861795f * t38 - s4 * t71 - t23 * t41;
+  const float t76 = 0.0203f * t74 + 0.025375f * t39 + 0.861795f * t37 + c4 * t71 + s4 * t69 + t23 * t40 - 0.004704f * t27 - t22 * t42;
+  const float t77 = 0.0934f * t72 + t22 * t41 - 0.001030225f * t27 - 0.0068208f * t26 - 0.0203f * t73 - 0.025375f * t38 - t21 * t40 - t70;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t76 = s3 * t70 - c3 * t72 - qd[1] * t14 - t1 * t12;
+  const float t78 = 0.1044f * (t7 - t9) + 3.79559f * t11 + s3 * t72 - c3 * t74;
   // ---- link 6, composite body, column of D ----
-  const float t77 = 4e-05f * s5;
-  const float t78 = -4e-05f * c5;
-  const float t79 = c4 * t77;
-  const float t80 = s4 * t77;
-  const float t81 = (c3 * t78 + s3 * t79) * c2 + (c3 * t79 - s3 * t78) * s2;
+  const float t79 = 4e-05f * s5;
+  const float t80 = -4e-05f * c5;
+  const float t81 = c4 * t79;
+  const float t82 = s4 * t79;
+  const float t83 = (c3 * t80 + s3 * t81) * c2 + (c3 * t81 - s3 * t80) * s2;
   // ---- link 5, composite body, column of D ----
-  const float t82 = 0.00288f * s5;
-  const float t83 = -0.00288f * c5;
-  const float t84 = 0.4331f * t83;
-  const float t85 = 0.00064216f - t84;
-  const float t86 = -c4 * t83;
-  const float t87 = -s4 * t83;
-  const float t88 = 0.0934f * t86 - 0.0203f * t87;
-  const float t89 = 0.0934f * t82 - s4 * t85;
-  const float t90 = c4 * t85 - 0.0203f * t82;
-  const float t91 = c3 * t82 + s3 * t86;
-  const float t92 = (0.2435f * (c3 * t86 - s3 * t82) + s3 * t89 - 0.4318f * t87 - c3 * t88) * c2 - (0.2435f * t91 - c3 * t89 - s3 * t88) * s2;
+  const float t84 = 0.00288f * s5;
+  const float t85 = -0.00288f * c5;
+  const float t86 = 0.4331f * t85;
+  const float t87 = 0.00064216f - t86;
+  const float t88 = -c4 * t85;
+  const float t89 = -s4 * t85;
+  const float t90 = 0.0934f * t88 - 0.0203f * t89;
+  const float t91 = 0.0934f * t84 - s4 * t87;
+  const float t92 = c4 * t87 - 0.0203f * t84;
+  const float t93 = c3 * t84 + s3 * t88;
+  const float t94 = (0.2435f * (c3 * t88 - s3 * t84) + s3 * t91 - 0.4318f * t89 - c3 * t90) * c2 - (0.2435f * t93 - c3 * t91 - s3 * t90) * s2;
   // ---- link 4, composite body, column of D ----
-  const float t93 = 0.00020216f * s5 * s5 + 0.00164f;
-  const float t94 = 0.00020216f * c5 * s5 + 0.4331f * t82;
-  const float t95 = 0.00054216f - 0.00020216f * s5 * s5 - 2.0f * t84;
-  const float t96 = t85 - t84;
-  const float t97 = c4 * t82;
-  const float t98 = s4 * t82;
-  const float t99 = c4 * t95;
-  const float t100 = c4 * t94;
-  const float t101 = s4 * t94;
-  const float t102 = -s4 * t96;
-  const float t103 = 0.0934f * t98;
-  const float t104 = t93 - 0.0203f * t97 - t103;
-  const float t105 = -s3 * t98;
-  const float t106 = -((0.2435f * c3 * t98 + 0.4318f * t97 + c3 * t104 + s3 * t100) * c2 + (0.2435f * t105 + c3 * t100 - s3 * t104) * s2);
+  const float t95 = 0.00020216f * s5 * s5 + 0.00164f;
+  const float t96 = 0.00020216f * c5 * s5 + 0.4331f * t84;
+  const float t97 = 0.00054216f - 0.00020216f * s5 * s5 - 2.0f * t86;
+  const float t98 = t87 - t86;
+  const float t99 = c4 * t84;
+  const float t100 = s4 * t84;
+  const float t101 = c4 * t97;
+  const float t102 = c4 * t96;
+  const float t103 = s4 * t96;
+  const float t104 = -s4 * t98;
+  const float t105 = 0.0934f * t100;
+  const float t106 = t95 - 0.0203f * t99 - t105;
+  const float t107 = -s3 * t100;
+  const float t108 = -((0.2435f * c3 * t100 + 0.4318f * t99 + c3 * t106 + s3 * t102) * c2 + (0.2435f * t107 + c3 * t102 - s3 * t106) * s2);
   // ---- link 3, composite body, column of D ----
-  const float t107 = t97 - 0.025375f;
-  const float t108 = 0.861795f - t83;
-  const float t109 = 0.0203f * t108 - 0.0068208f - t100;
-  const float t110 = 0.0203f * t107;
-  const float t111 = 0.0934f * t108 - 0.004704f - t101;
-  const float t112 = 0.29957503f + c4 * t99 - 2.0f * t103 - s4 * t102;
-  const float t113 = 0.0203f * t98 + 0.0934f * t107 + c4 * t102 + s4 * t99;
-  const float t114 = 0.31207502f + c4 * c4 * t96 + s4 * s4 * t95 - 2.0f * t110;
-  const float t115 = t93 - 0.001030225f - 2.0f * (t103 + t110);
-  const float t116 = c3 * t107 + s3 * t108;
-  const float t117 = s3 * t107 - c3 * t108;
-  const float t118 = s3 * t109;
-  const float t119 = c3 * t112 + t118;
-  const float t120 = -c3 * t109;
-  const float t121 = c3 * t113 + s3 * t111;
-  const float t122 = s3 * t113 - c3 * t111;
-  const float t123 = s3 * t115 - t120;
-  const float t124 = -((0.2435f * t116 - t121) * s2 + (0.2435f * t117 - t122) * c2);
+  const float t109 = t99 - 0.025375f;
+  const float t110 = 0.861795f - t85;
+  const float t111 = 0.0203f * t110 - 0.0068208f - t102;
+  const float t112 = 0.0203f * t109;
+  const float t113 = 0.0934f * t110 - 0.004704f - t103;
+  const float t114 = 0.29957503f + c4 * t101 - 2.0f * t105 - s4 * t104;
+  const float t115 = 0.0203f * t100 + 0.0934f * t109 + c4 * t104 + s4 * t101;
+  const float t116 = 0.31207502f + c4 * c4 * t98 + s4 * s4 * t97 - 2.0f * t112;
+  const float t117 = t95 - 0.001030225f - 2.0f * (t105 + t112);
+  const float t118 = c3 * t109 + s3 * t110;
+  const float t119 = s3 * t109 - c3 * t110;
+  const float t120 = s3 * t111;
+  const float t121 = c3 * t114 + t120;
+  const float t122 = -c3 * t111;
+  const float t123 = c3 * t115 + s3 * t113;
+  const float t124 = s3 * t115 - c3 * t113;
+  const float t125 = s3 * t117 - t122;
+  const float t126 = -((0.2435f * t118 - t123) * s2 + (0.2435f * t119 - t124) * c2);
   // ---- link 2, composite body, column of D ----
-  const float t125 = 3.79559f + t116;
-  const float t126 = 0.1044f + t117;
-  const float t127 = -0.2435f * t98;
-  const float t128 = 0.03798072f + s3 * t119 - 0.4318f * t126 - c3 * t123;
-  const float t129 = -0.4318f * t125;
-  const float t130 = t114 - 1.5297575f - 2.0f * t129;
-  const float t131 = (0.0016704f + t122 - 0.2435f * t126) * c2 + (0.23391147f + t121 - 0.2435f * t125 - 0.4318f * t98) * s2;
+  const float t127 = 3.79559f + t118;
+  const float t128 = 0.1044f + t119;
+  const float t129 = -0.2435f * t100;
+  const float t130 = 0.03798072f + s3 * t121 - 0.4318f * t128 - c3 * t125;
+  const float t131 = -0.4318f * t127;
+  const float t132 = t116 - 1.5297575f - 2.0f * t131;
+  const float t133 = (0.0016704f + t124 - 0.2435f * t128) * c2 + (0.23391147f + t123 - 0.2435f * t127 - 0.4318f * t100) * s2;
   // ---- link 1, composite body, column of D ----
-  const float t132 = (2.0f * (0.5f * ((c3 * t115 - t118) * c3 + (s3 * t112 + t120) * s3) - 1.6389358f - t127 - t129) * c2 + s2 * t128) * c2 + 3.1534822f - ((1.6018612f + 2.0f * t127 - c3 * t119 - s3 * t123) * s2 - c2 * t128) * s2;
-  const float t133 = 1.0f / t132;
-  const float t134 = -t131 * t133;
-  const float t135 = -t124 * t133;
-  const float t136 = -t106 * t133;
-  const float t137 = -t133 * t92;
-  const float t138 = -t133 * t81;
-  const float t139 = t130 + t131 * t134;
-  const float t140 = 1.0f / t139;
-  const float t141 = 0.4318f * t116 + t114 + t131 * t135;
-  const float t142 = t140 * t141;
-  const float t143 = 0.4318f * t105 + t131 * t136 - t101;
-  const float t144 = t140 * t143;
-  const float t145 = 0.4318f * t91 + t131 * t137 + t90;
-  const float t146 = t140 * t145;
-  const float t147 = t131 * t138 + t80;
-  const float t148 = t140 * t147;
-  const float t149 = t114 + t124 * t135 - t141 * t142;
-  const float t150 = 1.0f / t149;
-  const float t151 = t124 * t136 - t101 - t141 * t144;
-  const float t152 = t150 * t151;
-  const float t153 = t124 * t137 + t90 - t141 * t146;
-  const float t154 = t150 * t153;
-  const float t155 = t124 * t138 + t80 - t141 * t148;
-  const float t156 = t150 * t155;
-  const float t157 = t106 * t136 + t93 - t143 * t144 - t151 * t152;
-  const float t158 = 1.0f / t157;
-  const float t159 = t106 * t137 - t143 * t146 - t151 * t154;
-  const float t160 = t158 * t159;
-  const float t161 = t106 * t138 - t143 * t148 - t151 * t156 - t78;
-  const float t162 = t158 * t161;
-  const float t163 = 0.00064216f + t137 * t92 - t145 * t146 - t153 * t154 - t159 * t160;
-  const float t164 = 1.0f / t163;
-  const float t165 = t138 * t92 - t145 * t148 - t153 * t156 - t159 * t162;
-  const float t166 = t164 * t165;
-  const float t167 = 4e-05f + t138 * t81 - t147 * t148 - t155 * t156 - t161 * t162 - t165 * t166;
-  const float t168 = (0.03798072f * t5 + 0.1044f * t9 + c3 * t73 + s3 * t75 + t17 * t2 - 0.2435f * t76 - 1.6018612f * t4 - qd[1] * t16) * s2 + tau[0] - (0.0070992f * t4 + 0.4318f * (t1 * t13 + t14 * t2 + t71) + 1.6389358f * t5 + 3.79559f * t9 + c3 * t75 + t1 * t17 - 0.2435f * (c3 * t70 + s3 * t72 + t12 * t2 - qd[1] * t13) - qd[1] * t15 - s3 * t73) * c2;
-  const float t169 = 0.1044f * t10 + t15 * t2 + tau[1] - 0.0016704f * t5 - 0.23391147f * t4 - 0.4318f * t76 - 3.79559f * t11 - t1 * t16 - t134 * t168 - t74;
-  const float t170 = tau[2] - t135 * t168 - t142 * t169 - t74;
-  const float t171 = t68 + tau[3] - t136 * t168 - t144 * t169 - t152 * t170;
-  const float t172 = tau[4] - t137 * t168 - t146 * t169 - t154 * t170 - t160 * t171 - t64;
-  const float t173 = -(t138 * t168 + t148 * t169 + t156 * t170 + t162 * t171 + t166 * t172 + t62 - tau[5]) / t167;
-  const float t174 = t164 * t172 - t166 * t173;
-  const float t175 = t158 * t171 - t160 * t174 - t162 * t173;
-  const float t176 = t150 * t170 - t152 * t175 - t154 * t174 - t156 * t173;
-  const float t177 = t140 * t169 - t142 * t176 - t144 * t175 - t146 * t174 - t148 * t173;
-  qdd[0] = t133 * t168 - t134 * t177 - t135 * t176 - t136 * t175 - t137 * t174 - t138 * t173;
-  qdd[1] = t177;
-  qdd[2] = t176;
-  qdd[3] = t175;
-  qdd[4] = t174;
-  qdd[5] = t173;
-  const float pivot1 = t132;
-  const float scale1 = t132;
-  const float pivot2 = t139;
-  const float scale2 = t130;
-  const float pivot3 = t149;
-  const float scale3 = t114;
-  const float pivot4 = t157;
-  const float scale4 = t93;
-  const float pivot5 = t163;
+  const float t134 = (2.0f * (0.5f * ((c3 * t117 - t120) * c3 + (s3 * t114 + t122) * s3) - 1.6389358f - t129 - t131) * c2 + s2 * t130) * c2 + 3.1534822f - ((1.6018612f + 2.0f * t129 - c3 * t121 - s3 * t125) * s2 - c2 * t130) * s2;
+  const float t135 = 1.0f / t134;
+  const float t136 = -t133 * t135;
+  const float t137 = -t126 * t135;
+  const float t138 = -t108 * t135;
+  const float t139 = -t135 * t94;
+  const float t140 = -t135 * t83;
+  const float t141 = t132 + t133 * t136;
+  const float t142 = 1.0f / t141;
+  const float t143 = 0.4318f * t118 + t116 + t133 * t137;
+  const float t144 = t142 * t143;
+  const float t145 = 0.4318f * t107 + t133 * t138 - t103;
+  const float t146 = t142 * t145;
+  const float t147 = 0.4318f * t93 + t133 * t139 + t92;
+  const float t148 = t142 * t147;
+  const float t149 = t133 * t140 + t82;
+  const float t150 = t142 * t149;
+  const float t151 = t116 + t126 * t137 - t143 * t144;
+  const float t152 = 1.0f / t151;
+  const float t153 = t126 * t138 - t103 - t143 * t146;
+  const float t154 = t152 * t153;
+  const float t155 = t126 * t139 + t92 - t143 * t148;
+  const float t156 = t152 * t155;
+  const float t157 = t126 * t140 + t82 - t143 * t150;
+  const float t158 = t152 * t157;
+  const float t159 = t108 * t138 + t95 - t145 * t146 - t153 * t154;
+  const float t160 = 1.0f / t159;
+  const float t161 = t108 * t139 - t145 * t148 - t153 * t156;
+  const float t162 = t160 * t161;
+  const float t163 = t108 * t140 - t145 * t150 - t153 * t158 - t80;
+  const float t164 = t160 * t163;
+  const float t165 = 0.00064216f + t139 * t94 - t147 * t148 - t155 * t156 - t161 * t162;
+  const float t166 = 1.0f / t165;
+  const float t167 = t140 * t94 - t147 * t150 - t155 * t158 - t161 * t164;
+  const float t168 = t166 * t167;
+  const float t169 = 4e-05f + t140 * t83 - t149 * t150 - t157 * t158 - t163 * t164 - t167 * t168;
+  const float t170 = (0.03798072f * t5 + 0.1044f * t15 + c3 * t75 + s3 * t77 + t2 * t20 - 0.2435f * t78 - 1.6018612f * t4 - qd[1] * t19) * s2 + tau[0] - (0.0070992f * t4 + 0.04507992f * t14 + 0.4318f * t73 + 1.6389358f * t13 + 3.2778716f * t5 + 3.79559f * t15 + c3 * t77 + t1 * t20 - 0.0254214f * t11 - 0.2435f * (c3 * t72 + s3 * t74) - 0.92422616f * t10 - qd[1] * t18 - s3 * t75) * c2;
+  const float t171 = 0.1044f * t16 + t18 * t2 + tau[1] - 0.0016704f * t5 - 0.23391147f * t4 - 0.4318f * t78 - 3.79559f * t17 - t1 * t19 - t136 * t170 - t76;
+  const float t172 = tau[2] - t137 * t170 - t144 * t171 - t76;
+  const float t173 = t70 + tau[3] - t138 * t170 - t146 * t171 - t154 * t172;
+  const float t174 = tau[4] - t139 * t170 - t148 * t171 - t156 * t172 - t162 * t173 - t66;
+  const float t175 = -(t140 * t170 + t150 * t171 + t158 * t172 + t164 * t173 + t168 * t174 + t64 - tau[5]) / t169;
+  const float t176 = t166 * t174 - t168 * t175;
+  const float t177 = t160 * t173 - t162 * t176 - t164 * t175;
+  const float t178 = t152 * t172 - t154 * t177 - t156 * t176 - t158 * t175;
+  const float t179 = t142 * t171 - t144 * t178 - t146 * t177 - t148 * t176 - t150 * t175;
+  qdd[0] = t135 * t170 - t136 * t179 - t137 * t178 - t138 * t177 - t139 * t176 - t140 * t175;
+  qdd[1] = t179;
+  qdd[2] = t178;
+  qdd[3] = t177;
+  qdd[4] = t176;
+  qdd[5] = t175;
+  const float pivot1 = t134;
+  const float scale1 = t134;
+  const float pivot2 = t141;
+  const float scale2 = t132;
+  const float pivot3 = t151;
+  const float scale3 = t116;
+  const float pivot4 = t159;
+  const float scale4 = t95;
+  const float pivot5 = t165;
   const float scale5 = 0.00064216f;
-  const float pivot6 = t167;
+  const float pivot6 = t169;
   const float scale6 = 4e-05f;
   if (!(pivot1 > 1e-06f * scale1 && pivot1 < HUGE_VALF)) return 1;
   if (!(pivot2 > 1e-06f * scale2 && pivot2 < HUGE_VALF)) return 2;

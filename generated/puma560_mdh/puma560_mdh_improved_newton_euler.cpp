@@ -2,124 +2,237 @@
 // source       robots/puma560_mdh.toml  sha256 c79cdb619295bcb23f7e1db2f4e7faa9af6bb996b23f8dec155f4dce02c4f45f
 // formulation  improved Newton-Euler, link frames (paper section V): runtime/include/dyngen/improved_newton_euler.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          229 mul, 166 add, 0 div, 4 sin, 4 cos
+// ops          211 mul, 169 add, 0 div, 4 sin, 4 cos
 // regenerate   dyngen generate robots/puma560_mdh.toml
 #include "puma560_mdh_dynamics.h"
 
 #include <cmath>
 
+// The joint trigonometry of --trig builtin, as in dyngen 0.1.0's runtime/include/dyngen/sincos.hpp.
+namespace {
+
+// ---- dyngen sincos kernel begin ----
+// sin and cos of q[0..N-1] (dyngen: runtime/include/dyngen/sincos.hpp). For each angle:
+// k = nearest integer to q * 2/pi; r = q - k pi/2 as an unevaluated sum hi + lo (Cody & Waite:
+// pi/2 in parts whose products with k are exact, each subtraction's rounding error kept
+// exactly by a two-sum); minimax polynomials for sin and cos on [-pi/4, pi/4]; the quadrant
+// k mod 4 swaps and negates them by selects, not branches.
+// Polynomials: double, fdlibm's __kernel_sin and __kernel_cos (k_sin.c, k_cos.c; Copyright
+// (C) 1993 by Sun Microsystems, Inc. All rights reserved. Developed at SunPro, a Sun
+// Microsystems, Inc. business. Permission to use, copy, modify, and distribute this software
+// is freely granted, provided that this notice is preserved); float, Cephes' sinf and cosf
+// (S. L. Moshier), evaluated in float, since a Cortex-M4F has no double unit.
+template <class T> struct dyngen_sincos_constants;
+
+template <> struct dyngen_sincos_constants<double> {
+  static constexpr double limit = 1e6;  // |k| < 2^20: k times a 33-bit part is exact
+  static constexpr double two_over_pi = 0x1.45f306dc9c883p-1;
+  static constexpr double shifter = 0x1.8p52;  // (v + shifter) - shifter rounds v, |v| < 2^51
+  static constexpr int parts = 3;              // pio2[0..2]: 33 bits each; pio2[3]: the rest, to 2^-160
+  static constexpr int exact = 1;              // q - k pio2[0] is exact; the next parts need two-sums
+  static constexpr double pio2[4] = {0x1.921fb544p+0, 0x1.0b4611a6p-34, 0x1.3198a2ep-69,
+                                     0x1.b839a252049c1p-104};
+  static constexpr int sin_terms = 6, cos_terms = 6;
+  static constexpr double sin_poly[6] = {-1.66666666666666324348e-01, 8.33333333332248946124e-03,
+                                         -1.98412698298579493134e-04, 2.75573137070700676789e-06,
+                                         -2.50507602534068634195e-08, 1.58969099521155010221e-10};
+  static constexpr double cos_poly[6] = {4.16666666666666019037e-02,  -1.38888888888741095749e-03,
+                                         2.48015872894767294178e-05,  -2.75573143513906633035e-07,
+                                         2.08757232129817482790e-09,  -1.13596475577881948265e-11};
+};
+
+template <> struct dyngen_sincos_constants<float> {
+  static constexpr float limit = 1.25e4f;  // |k| < 2^13: k times an 11-bit part is exact
+  static constexpr float two_over_pi = 0x1.45f306p-1f;
+  static constexpr float shifter = 0x1.8p23f;  // rounds v, |v| < 2^22
+  // pio2[0..3]: 11 bits each; pio2[4]: the rest, to 2^-78. The closest a float up to the limit
+  // comes to a multiple of pi/2 is 2^-27.8 (at 252.898209; found by trying every float), so
+  // k times the error, under 2^-65, stays far below an ulp of the reduced argument.
+  static constexpr int parts = 4;
+  // q - k pio2[0] - k pio2[1] is exact: every term is a multiple of 2^-22 or of ulp(q), and the
+  // result, below 1, has room for them all (Cody & Waite); the next parts need two-sums.
+  static constexpr int exact = 2;
+  static constexpr float pio2[5] = {0x1.92p+0f, 0x1.fb4p-12f, 0x1.444p-24f, 0x1.68cp-39f, 0x1.1a6264p-54f};
+  static constexpr int sin_terms = 3, cos_terms = 3;
+  static constexpr float sin_poly[3] = {-1.6666654611e-1f, 8.3321608736e-3f, -1.9515295891e-4f};
+  static constexpr float cos_poly[3] = {4.166664568298827e-2f, -1.388731625493765e-3f, 2.443315711809948e-5f};
+};
+
+template <class T, int N>
+inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
+  using K = dyngen_sincos_constants<T>;
+  const T zero = static_cast<T>(0), half = static_cast<T>(0.5), one = static_cast<T>(1);
+  // Each stage is a loop over the angles, on local arrays: GCC -O2 vectorizes such a loop when
+  // it has no inner loop left (a loop over the parts inside would stay a loop and stop it) and
+  // when it knows that nothing overlaps (its cheap cost model adds no run-time check).
+  T k[N], hi[N], lo[N];
+  for (int i = 0; i < N; ++i) {
+    k[i] = (q[i] * K::two_over_pi + K::shifter) - K::shifter;
+    hi[i] = q[i];
+    for (int p = 0; p < K::exact; ++p) hi[i] -= k[i] * K::pio2[p];  // exact; the first by Sterbenz
+    lo[i] = zero;
+  }
+  // r = q - k pi/2 = hi + lo: each further part's subtraction with its rounding error, by a two-sum.
+  for (int p = K::exact; p < K::parts; ++p)
+    for (int i = 0; i < N; ++i) {
+      const T t = k[i] * K::pio2[p];
+      const T u = hi[i] - t, v = u - hi[i];
+      lo[i] += (hi[i] - (u - v)) - (t + v);
+      hi[i] = u;
+    }
+  T ss[N], cs[N];
+  for (int i = 0; i < N; ++i) {
+    const T l = lo[i] - k[i] * K::pio2[K::parts];
+    const T r = hi[i] + l, e = l - (r - hi[i]);  // renormalized: |e| is below half an ulp of r
+    const T z = r * r;
+    T ps = K::sin_poly[K::sin_terms - 1], pc = K::cos_poly[K::cos_terms - 1];
+    for (int j = K::sin_terms - 2; j >= 0; --j) ps = ps * z + K::sin_poly[j];
+    for (int j = K::cos_terms - 2; j >= 0; --j) pc = pc * z + K::cos_poly[j];
+    // sin(r + e) = r + r^3 P(r^2) + e (1 - r^2/2); cos(r + e) = 1 - r^2/2 + r^4 Q(r^2) - r e,
+    // with the rounding error of 1 - r^2/2 put back (fdlibm's __kernel_cos).
+    const T sr = r + (r * z * ps + (e - half * z * e));
+    const T hz = half * z, w = one - hz;
+    const T cr = w + (((one - w) - hz) + (z * z * pc - r * e));
+    // k mod 4 as m in {-2, ..., 2}: k/4 rounded the same way as k was.
+    const T m = k[i] - 4 * ((k[i] * static_cast<T>(0.25) + K::shifter) - K::shifter);
+    // Selects, not branches: `|`, not `||`, since GCC does not if-convert a comparison that
+    // runs only sometimes (it could trap), and then does not vectorize the loop.
+    const bool odd = std::fabs(m) == one;
+    const T sv = odd ? cr : sr, cv = odd ? sr : cr;
+    const T sq = ((m < zero) | (m > static_cast<T>(1.5))) ? -sv : sv;  // k mod 4 = 2 or 3
+    cs[i] = ((m > half) | (m < static_cast<T>(-1.5))) ? -cv : cv;     // k mod 4 = 1 or 2
+    ss[i] = q[i] == zero ? q[i] : sq;  // sin(-0) = -0, where hi + lo gives +0
+  }
+  for (int i = 0; i < N; ++i) s[i] = ss[i], c[i] = cs[i];
+  // Beyond the reduction's range (and inf, NaN): libm, for that angle only.
+  for (int i = 0; i < N; ++i)
+    if (!(std::fabs(q[i]) <= K::limit)) {
+      s[i] = std::sin(q[i]);
+      c[i] = std::cos(q[i]);
+    }
+}
+
+}  // namespace
+
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 229 mul, 166 add, 0 div, 4 sin, 4 cos
+// ops: 211 mul, 169 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_mdh_improved_newton_euler_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)q;
   (void)qd;
   (void)qdd;
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
+  const double trig_q[4] = {q[1], q[2], q[3], q[4]};
+  double trig_s[4], trig_c[4];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const double s2 = trig_s[0];
+  const double c2 = trig_c[0];
+  const double s3 = trig_s[1];
+  const double c3 = trig_c[1];
+  const double s4 = trig_s[2];
+  const double c4 = trig_c[2];
+  const double s5 = trig_s[3];
+  const double c5 = trig_c[3];
   // ---- link 2, forward, V.1-V.8 ----
   const double t1 = -qd[0] * s2;
   const double t2 = -c2 * qd[0];
   const double t3 = -qd[0] * qd[1];
   const double t4 = c2 * t3 - qdd[0] * s2;
   const double t5 = -(c2 * qdd[0] + s2 * t3);
-  const double t6 = 0.4318 * t2;
-  const double t7 = 0.4318 * qd[1] - 0.2435 * t1;
-  const double t8 = 0.2435 * t2;
-  const double t9 = t1 * t7 - 0.4318 * t5 - t2 * t8;
-  const double t10 = 0.2435 * t5 - 9.80665 * s2 - qd[1] * t7 - t2 * t6;
-  const double t11 = 0.4318 * qdd[1] + qd[1] * t8 + t1 * t6 - 0.2435 * t4 - 9.80665 * c2;
-  const double t12 = 0.1044 * t1 - 3.79559 * t2;
-  const double t13 = 3.79559 * qd[1];
-  const double t14 = 0.1044 * qd[1];
-  const double t15 = 0.03798072 * t2 + 0.233911466 * qd[1] - 1.601861202 * t1;
-  const double t16 = 0.0016704 * qd[1] + 0.03798072 * t1 - 3.277871524 * t2;
-  const double t17 = 0.0016704 * t2 + 0.233911466 * t1 - 1.529757522 * qd[1];
+  const double t6 = qd[1] * qd[1];
+  const double t7 = t2 * t2;
+  const double t8 = t1 * t1;
+  const double t9 = t6 + t7 + t8;
+  const double t10 = t8 - t9;
+  const double t11 = t1 * t2;
+  const double t12 = qdd[1] + t11;
+  const double t13 = qd[1] * t1;
+  const double t14 = t13 - t5;
+  const double t15 = qd[1] * t2;
+  const double t16 = 0.2435 * (t6 - t9) + 0.4318 * t14;
+  const double t17 = 0.2435 * (t13 + t5) + 0.4318 * t10 - 9.80665 * s2;
+  const double t18 = 0.2435 * (t15 - t4) + 0.4318 * t12 - 9.80665 * c2;
+  const double t19 = 0.03798072 * t2 + 0.233911466 * qd[1] - 1.601861202 * t1;
+  const double t20 = 0.0016704 * qd[1] + 0.03798072 * t1 - 3.277871524 * t2;
+  const double t21 = 0.0016704 * t2 + 0.233911466 * t1 - 1.529757522 * qd[1];
   // ---- link 3, forward, V.1-V.8 ----
-  const double t18 = qd[1] + qd[2];
-  const double t19 = c3 * t1 + s3 * t2;
-  const double t20 = s3 * t1 - c3 * t2;
-  const double t21 = qd[2] * t2 + t4;
-  const double t22 = t5 - qd[2] * t1;
-  const double t23 = qdd[1] + qdd[2];
-  const double t24 = c3 * t21 + s3 * t22;
-  const double t25 = s3 * t21 - c3 * t22;
-  const double t26 = 0.0203 * t18 - 0.0934 * t19;
-  const double t27 = -0.0203 * t20;
-  const double t28 = -0.0934 * t20;
-  const double t29 = 0.0934 * t25 + c3 * t10 + s3 * t11 + t18 * t26 - t20 * t27;
-  const double t30 = t9 - 0.0203 * t25 - t19 * t26 - t20 * t28;
-  const double t31 = 0.0203 * t23 + s3 * t10 + t18 * t28 + t19 * t27 - 0.0934 * t24 - c3 * t11;
-  const double t32 = -0.025375 * t18;
-  const double t33 = -(0.025375 * t20 + 0.861795 * t19);
-  const double t34 = 0.861795 * t18;
-  const double t35 = 0.299575024 * t19 - 0.0068208 * t20;
-  const double t36 = 0.312075024 * t18 - 0.004704 * t20;
-  const double t37 = -(0.001030225 * t20 + 0.004704 * t18 + 0.0068208 * t19);
+  const double t22 = qd[1] + qd[2];
+  const double t23 = c3 * t1 + s3 * t2;
+  const double t24 = s3 * t1 - c3 * t2;
+  const double t25 = qd[2] * t2 + t4;
+  const double t26 = t5 - qd[2] * t1;
+  const double t27 = qdd[1] + qdd[2];
+  const double t28 = c3 * t25 + s3 * t26;
+  const double t29 = s3 * t25 - c3 * t26;
+  const double t30 = t24 * t24;
+  const double t31 = t22 * t22;
+  const double t32 = t23 * t23;
+  const double t33 = t30 + t31 + t32;
+  const double t34 = t32 - t33;
+  const double t35 = t22 * t23;
+  const double t36 = t29 + t35;
+  const double t37 = t23 * t24;
+  const double t38 = t37 - t27;
+  const double t39 = t22 * t24;
+  const double t40 = 0.0934 * (t29 - t35) + c3 * t17 + s3 * t18 - 0.0203 * t34;
+  const double t41 = t16 - 0.0203 * t36 - 0.0934 * (t31 - t33);
+  const double t42 = s3 * t17 - 0.0203 * t38 - 0.0934 * (t28 + t39) - c3 * t18;
+  const double t43 = 0.299575024 * t23 - 0.0068208 * t24;
+  const double t44 = 0.312075024 * t22 - 0.004704 * t24;
+  const double t45 = -(0.001030225 * t24 + 0.004704 * t22 + 0.0068208 * t23);
   // ---- link 4, forward, V.1-V.8 ----
-  const double t38 = qd[3] + t20;
-  const double t39 = c4 * t19 + s4 * t18;
-  const double t40 = c4 * t18 - s4 * t19;
-  const double t41 = qd[3] * t18 + t24;
-  const double t42 = t23 - qd[3] * t19;
-  const double t43 = qdd[3] + t25;
-  const double t44 = c4 * t41 + s4 * t42;
-  const double t45 = c4 * t42 - s4 * t41;
-  const double t46 = -0.4331 * t39;
-  const double t47 = -0.4331 * t40;
-  const double t48 = 3e-04 * t39;
-  const double t49 = -0.0016 * t38;
+  const double t46 = qd[3] + t24;
+  const double t47 = c4 * t23 + s4 * t22;
+  const double t48 = c4 * t22 - s4 * t23;
+  const double t49 = qd[3] * t22 + t28;
+  const double t50 = t27 - qd[3] * t23;
+  const double t51 = qdd[3] + t29;
+  const double t52 = c4 * t49 + s4 * t50;
+  const double t53 = c4 * t50 - s4 * t49;
+  const double t54 = 3e-04 * t47;
+  const double t55 = -0.0016 * t46;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t50 = qd[4] + t40;
-  const double t51 = c5 * t39 - s5 * t38;
-  const double t52 = c5 * t38 + s5 * t39;
-  const double t53 = t44 - qd[4] * t38;
-  const double t54 = -(qd[4] * t39 + t43);
-  const double t55 = qdd[4] + t45;
-  const double t56 = c5 * t53 + s5 * t54;
-  const double t57 = 0.00288 * t51;
-  const double t58 = 0.00288 * t50;
-  const double t59 = -(t50 * t58 + t51 * t57);
-  const double t60 = 0.00288 * t55 + t52 * t57;
-  const double t61 = t52 * t58 - 0.00288 * t56;
-  const double t62 = 0.00024216 * t51;
-  const double t63 = 0.00064216 * t50;
+  const double t56 = qd[4] + t48;
+  const double t57 = c5 * t47 - s5 * t46;
+  const double t58 = c5 * t46 + s5 * t47;
+  const double t59 = t52 - qd[4] * t46;
+  const double t60 = -(qd[4] * t47 + t51);
+  const double t61 = qdd[4] + t53;
+  const double t62 = c5 * t59 + s5 * t60;
+  const double t63 = 0.00288 * (t57 * t58 + t61);
+  const double t64 = 0.00288 * (t56 * t58 - t62);
+  const double t65 = -(0.00288 * (t56 * t56 + t57 * t57));
+  const double t66 = 0.00024216 * t57;
+  const double t67 = 0.00064216 * t56;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t64 = 4e-05 * (qd[5] + t52);
-  const double t65 = -(4e-05 * (c5 * t54 - qdd[5] - s5 * t53));
+  const double t68 = 4e-05 * (qd[5] + t58);
+  const double t69 = -(4e-05 * (c5 * t60 - qdd[5] - s5 * t59));
   // ---- link 5, backward, V.9-V.11 ----
-  const double t66 = 0.00024216 * t56 + 0.001247328 * t44 + t50 * t64 - 0.00288 * (c4 * t30 - s4 * t29 - t38 * t47) - t52 * t63;
-  const double t67 = 0.00064216 * t55 + 0.00288 * ((0.4331 * t45 + c4 * t29 + s4 * t30 - t38 * t46) * c5 - (t31 + t39 * t46 + t40 * t47) * s5) + t52 * t62 - t51 * t64;
-  const double t68 = t51 * t63 + t65 - t50 * t62;
+  const double t70 = 0.00024216 * t62 + t56 * t68 - 0.001247328 * (t46 * t48 - t52) - 0.00288 * (c4 * t41 - s4 * t40) - t58 * t67;
+  const double t71 = 0.00064216 * t61 + 0.00288 * (0.4331 * (t46 * t47 + t53) + c4 * t40 + s4 * t41) * c5 + t58 * t66 - 0.001247328 * (2.3089355806972987 * t42 - t47 * t47 - t48 * t48) * s5 - t57 * t68;
+  const double t72 = t57 * t67 + t69 - t56 * t66;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t69 = c5 * t60 + s5 * t59;
-  const double t70 = 3e-04 * t44 + c5 * t66 + s5 * t68 - 0.4331 * t61 - t40 * t49;
-  const double t71 = s5 * t66 + t40 * t48 - 0.0016 * t43 - c5 * t68;
-  const double t72 = 0.4331 * t69 + t38 * t48 + t39 * t49 + t67;
+  const double t73 = c5 * t63 + s5 * t65;
+  const double t74 = 3e-04 * t52 + c5 * t70 + s5 * t72 - 0.4331 * t64 - t48 * t55;
+  const double t75 = s5 * t70 + t48 * t54 - 0.0016 * t51 - c5 * t72;
+  const double t76 = 0.4331 * t73 + t46 * t54 + t47 * t55 + t71;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t73 = 0.861795 * t23 + c4 * t69 - s4 * t61 - t18 * t32 - t20 * t33;
-  const double t74 = c4 * t61 + s4 * t69 + t19 * t32 + t20 * t34 - 0.025375 * t25 - 0.861795 * t24;
-  const double t75 = 0.025375 * t23 + c5 * t59 + t19 * t33 - s5 * t60 - t18 * t34;
-  const double t76 = 0.299575024 * t24 + c4 * t70 + t18 * t37 - 0.0068208 * t25 - 0.0934 * t75 - 0.861795 * t30 - s4 * t72 - t20 * t36;
-  const double t77 = 0.0203 * t75 + 0.025375 * t31 + 0.312075024 * t23 + 0.861795 * t29 + c4 * t72 + s4 * t70 + t20 * t35 - 0.004704 * t25 - t19 * t37;
-  const double t78 = 0.0934 * t73 + t19 * t36 - 0.001030225 * t25 - 0.004704 * t23 - 0.0068208 * t24 - 0.0203 * t74 - 0.025375 * t30 - t18 * t35 - t71;
+  const double t77 = 0.861795 * (t27 + t37) + c4 * t73 - 0.025375 * t34 - s4 * t64;
+  const double t78 = c4 * t64 + s4 * t73 - 0.025375 * t36 - 0.861795 * (t28 - t39);
+  const double t79 = 0.861795 * (t30 - t33) + c5 * t65 - 0.025375 * t38 - s5 * t63;
+  const double t80 = 0.299575024 * t28 + c4 * t74 + t22 * t45 - 0.0068208 * t29 - 0.0934 * t79 - 0.861795 * t41 - s4 * t76 - t24 * t44;
+  const double t81 = 0.0203 * t79 + 0.025375 * t42 + 0.312075024 * t27 + 0.861795 * t40 + c4 * t76 + s4 * t74 + t24 * t43 - 0.004704 * t29 - t23 * t45;
+  const double t82 = 0.0934 * t77 + t23 * t44 - 0.001030225 * t29 - 0.004704 * t27 - 0.0068208 * t28 - 0.0203 * t78 - 0.025375 * t41 - t22 * t43 - t75;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t79 = 3.79559 * qdd[1] + s3 * t73 - c3 * t75 - qd[1] * t14 - t1 * t12;
-  tau[0] = (0.0070992 * t4 + 0.023751 * qdd[1] + 0.4318 * (t1 * t13 + t14 * t2 + t74) + 1.638935762 * t5 + 3.79559 * t9 + c3 * t78 + t1 * t17 - 0.2435 * (c3 * t73 + s3 * t75 + t12 * t2 - qd[1] * t13) - qd[1] * t15 - s3 * t76) * c2 + 3.153482265 * qdd[0] - (0.03798072 * t5 + 0.1044 * t9 + 0.233911466 * qdd[1] + c3 * t76 + s3 * t78 + t17 * t2 - 0.2435 * t79 - 1.601861202 * t4 - qd[1] * t16) * s2;
-  tau[1] = 0.0016704 * t5 + 0.233911466 * t4 + 0.4318 * t79 + 3.79559 * t11 + t1 * t16 + t77 - 0.1044 * t10 - 1.529757522 * qdd[1] - t15 * t2;
-  tau[2] = t77;
-  tau[3] = -t71;
-  tau[4] = t67;
-  tau[5] = t65;
+  const double t83 = 0.1044 * (t7 - t9) + 3.79559 * t12 + s3 * t77 - c3 * t79;
+  tau[0] = (0.0070992 * t4 + 0.023751 * qdd[1] + 0.04507992 * t15 + 0.4318 * t78 + 1.638935762 * t14 + 3.277871524 * t5 + 3.79559 * t16 + c3 * t82 + t1 * t21 - 0.0254214 * t11 - 0.2435 * (c3 * t77 + s3 * t79) - 0.924226165 * t10 - qd[1] * t19 - s3 * t80) * c2 + 3.153482265 * qdd[0] - (0.03798072 * t5 + 0.1044 * t16 + 0.233911466 * qdd[1] + c3 * t80 + s3 * t82 + t2 * t21 - 0.2435 * t83 - 1.601861202 * t4 - qd[1] * t20) * s2;
+  tau[1] = 0.0016704 * t5 + 0.233911466 * t4 + 0.4318 * t83 + 3.79559 * t18 + t1 * t20 + t81 - 0.1044 * t17 - 1.529757522 * qdd[1] - t19 * t2;
+  tau[2] = t81;
+  tau[3] = -t75;
+  tau[4] = t71;
+  tau[5] = t69;
 }
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 229 mul, 166 add, 0 div, 4 sin, 4 cos
+// ops: 211 mul, 169 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_mdh_improved_newton_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)q;
   (void)qd;
@@ -138,98 +251,102 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_f(const float q[6], const 
   const float t3 = -qd[0] * qd[1];
   const float t4 = c2 * t3 - qdd[0] * s2;
   const float t5 = -(c2 * qdd[0] + s2 * t3);
-  const float t6 = 0.4318f * t2;
-  const float t7 = 0.4318f * qd[1] - 0.2435f * t1;
-  const float t8 = 0.2435f * t2;
-  const float t9 = t1 * t7 - 0.4318f * t5 - t2 * t8;
-  const float t10 = 0.2435f * t5 - 9.80665f * s2 - qd[1] * t7 - t2 * t6;
-  const float t11 = 0.4318f * qdd[1] + qd[1] * t8 + t1 * t6 - 0.2435f * t4 - 9.80665f * c2;
-  const float t12 = 0.1044f * t1 - 3.79559f * t2;
-  const float t13 = 3.79559f * qd[1];
-  const float t14 = 0.1044f * qd[1];
-  const float t15 = 0.03798072f * t2 + 0.23391147f * qd[1] - 1.6018612f * t1;
-  const float t16 = 0.0016704f * qd[1] + 0.03798072f * t1 - 3.2778716f * t2;
-  const float t17 = 0.0016704f * t2 + 0.23391147f * t1 - 1.5297575f * qd[1];
+  const float t6 = qd[1] * qd[1];
+  const float t7 = t2 * t2;
+  const float t8 = t1 * t1;
+  const float t9 = t6 + t7 + t8;
+  const float t10 = t8 - t9;
+  const float t11 = t1 * t2;
+  const float t12 = qdd[1] + t11;
+  const float t13 = qd[1] * t1;
+  const float t14 = t13 - t5;
+  const float t15 = qd[1] * t2;
+  const float t16 = 0.2435f * (t6 - t9) + 0.4318f * t14;
+  const float t17 = 0.2435f * (t13 + t5) + 0.4318f * t10 - 9.80665f * s2;
+  const float t18 = 0.2435f * (t15 - t4) + 0.4318f * t12 - 9.80665f * c2;
+  const float t19 = 0.03798072f * t2 + 0.23391147f * qd[1] - 1.6018612f * t1;
+  const float t20 = 0.0016704f * qd[1] + 0.03798072f * t1 - 3.2778716f * t2;
+  const float t21 = 0.0016704f * t2 + 0.23391147f * t1 - 1.5297575f * qd[1];
   // ---- link 3, forward, V.1-V.8 ----
-  const float t18 = qd[1] + qd[2];
-  const float t19 = c3 * t1 + s3 * t2;
-  const float t20 = s3 * t1 - c3 * t2;
-  const float t21 = qd[2] * t2 + t4;
-  const float t22 = t5 - qd[2] * t1;
-  const float t23 = qdd[1] + qdd[2];
-  const float t24 = c3 * t21 + s3 * t22;
-  const float t25 = s3 * t21 - c3 * t22;
-  const float t26 = 0.0203f * t18 - 0.0934f * t19;
-  const float t27 = -0.0203f * t20;
-  const float t28 = -0.0934f * t20;
-  const float t29 = 0.0934f * t25 + c3 * t10 + s3 * t11 + t18 * t26 - t20 * t27;
-  const float t30 = t9 - 0.0203f * t25 - t19 * t26 - t20 * t28;
-  const float t31 = 0.0203f * t23 + s3 * t10 + t18 * t28 + t19 * t27 - 0.0934f * t24 - c3 * t11;
-  const float t32 = -0.025375f * t18;
-  const float t33 = -(0.025375f * t20 + 0.861795f * t19);
-  const float t34 = 0.861795f * t18;
-  const float t35 = 0.29957503f * t19 - 0.0068208f * t20;
-  const float t36 = 0.31207502f * t18 - 0.004704f * t20;
-  const float t37 = -(0.001030225f * t20 + 0.004704f * t18 + 0.0068208f * t19);
+  const float t22 = qd[1] + qd[2];
+  const float t23 = c3 * t1 + s3 * t2;
+  const float t24 = s3 * t1 - c3 * t2;
+  const float t25 = qd[2] * t2 + t4;
+  const float t26 = t5 - qd[2] * t1;
+  const float t27 = qdd[1] + qdd[2];
+  const float t28 = c3 * t25 + s3 * t26;
+  const float t29 = s3 * t25 - c3 * t26;
+  const float t30 = t24 * t24;
+  const float t31 = t22 * t22;
+  const float t32 = t23 * t23;
+  const float t33 = t30 + t31 + t32;
+  const float t34 = t32 - t33;
+  const float t35 = t22 * t23;
+  const float t36 = t29 + t35;
+  const float t37 = t23 * t24;
+  const float t38 = t37 - t27;
+  const float t39 = t22 * t24;
+  const float t40 = 0.0934f * (t29 - t35) + c3 * t17 + s3 * t18 - 0.0203f * t34;
+  const float t41 = t16 - 0.0203f * t36 - 0.0934f * (t31 - t33);
+  const float t42 = s3 * t17 - 0.0203f * t38 - 0.0934f * (t28 + t39) - c3 * t18;
+  const float t43 = 0.29957503f * t23 - 0.0068208f * t24;
+  const float t44 = 0.31207502f * t22 - 0.004704f * t24;
+  const float t45 = -(0.001030225f * t24 + 0.004704f * t22 + 0.0068208f * t23);
   // ---- link 4, forward, V.1-V.8 ----
-  const float t38 = qd[3] + t20;
-  const float t39 = c4 * t19 + s4 * t18;
-  const float t40 = c4 * t18 - s4 * t19;
-  const float t41 = qd[3] * t18 + t24;
-  const float t42 = t23 - qd[3] * t19;
-  const float t43 = qdd[3] + t25;
-  const float t44 = c4 * t41 + s4 * t42;
-  const float t45 = c4 * t42 - s4 * t41;
-  const float t46 = -0.4331f * t39;
-  const float t47 = -0.4331f * t40;
-  const float t48 = 3e-04f * t39;
-  const float t49 = -0.0016f * t38;
+  const float t46 = qd[3] + t24;
+  const float t47 = c4 * t23 + s4 * t22;
+  const float t48 = c4 * t22 - s4 * t23;
+  const float t49 = qd[3] * t22 + t28;
+  const float t50 = t27 - qd[3] * t23;
+  const float t51 = qdd[3] + t29;
+  const float t52 = c4 * t49 + s4 * t50;
+  const float t53 = c4 * t50 - s4 * t49;
+  const float t54 = 3e-04f * t47;
+  const float t55 = -0.0016f * t46;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t50 = qd[4] + t40;
-  const float t51 = c5 * t39 - s5 * t38;
-  const float t52 = c5 * t38 + s5 * t39;
-  const float t53 = t44 - qd[4] * t38;
-  const float t54 = -(qd[4] * t39 + t43);
-  const float t55 = qdd[4] + t45;
-  const float t56 = c5 * t53 + s5 * t54;
-  const float t57 = 0.00288f * t51;
-  const float t58 = 0.00288f * t50;
-  const float t59 = -(t50 * t58 + t51 * t57);
-  const float t60 = 0.00288f * t55 + t52 * t57;
-  const float t61 = t52 * t58 - 0.00288f * t56;
-  const float t62 = 0.00024216f * t51;
-  const float t63 = 0.00064216f * t50;
+  const float t56 = qd[4] + t48;
+  const float t57 = c5 * t47 - s5 * t46;
+  const float t58 = c5 * t46 + s5 * t47;
+  const float t59 = t52 - qd[4] * t46;
+  const float t60 = -(qd[4] * t47 + t51);
+  const float t61 = qdd[4] + t53;
+  const float t62 = c5 * t59 + s5 * t60;
+  const float t63 = 0.00288f * (t57 * t58 + t61);
+  const float t64 = 0.00288f * (t56 * t58 - t62);
+  const float t65 = -(0.00288f * (t56 * t56 + t57 * t57));
+  const float t66 = 0.00024216f * t57;
+  const float t67 = 0.00064216f * t56;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t64 = 4e-05f * (qd[5] + t52);
-  const float t65 = -(4e-05f * (c5 * t54 - qdd[5] - s5 * t53));
+  const float t68 = 4e-05f * (qd[5] + t58);
+  const float t69 = -(4e-05f * (c5 * t60 - qdd[5] - s5 * t59));
   // ---- link 5, backward, V.9-V.11 ----
-  const float t66 = 0.00024216f * t56 + 0.001247328f * t44 + t50 * t64 - 0.00288f * (c4 * t30 - s4 * t29 - t38 * t47) - t52 * t63;
-  const float t67 = 0.00064216f * t55 + 0.00288f * ((0.4331f * t45 + c4 * t29 + s4 * t30 - t38 * t46) * c5 - (t31 + t39 * t46 + t40 * t47) * s5) + t52 * t62 - t51 * t64;
-  const float t68 = t51 * t63 + t65 - t50 * t62;
+  const float t70 = 0.00024216f * t62 + t56 * t68 - 0.001247328f * (t46 * t48 - t52) - 0.00288f * (c4 * t41 - s4 * t40) - t58 * t67;
+  const float t71 = 0.00064216f * t61 + 0.00288f * (0.4331f * (t46 * t47 + t53) + c4 * t40 + s4 * t41) * c5 + t58 * t66 - 0.001247328f * (2.3089356f * t42 - t47 * t47 - t48 * t48) * s5 - t57 * t68;
+  const float t72 = t57 * t67 + t69 - t56 * t66;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t69 = c5 * t60 + s5 * t59;
-  const float t70 = 3e-04f * t44 + c5 * t66 + s5 * t68 - 0.4331f * t61 - t40 * t49;
-  const float t71 = s5 * t66 + t40 * t48 - 0.0016f * t43 - c5 * t68;
-  const float t72 = 0.4331f * t69 + t38 * t48 + t39 * t49 + t67;
+  const float t73 = c5 * t63 + s5 * t65;
+  const float t74 = 3e-04f * t52 + c5 * t70 + s5 * t72 - 0.4331f * t64 - t48 * t55;
+  const float t75 = s5 * t70 + t48 * t54 - 0.0016f * t51 - c5 * t72;
+  const float t76 = 0.4331f * t73 + t46 * t54 + t47 * t55 + t71;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t73 = 0.861795f * t23 + c4 * t69 - s4 * t61 - t18 * t32 - t20 * t33;
-  const float t74 = c4 * t61 + s4 * t69 + t19 * t32 + t20 * t34 - 0.025375f * t25 - 0.861795f * t24;
-  const float t75 = 0.025375f * t23 + c5 * t59 + t19 * t33 - s5 * t60 - t18 * t34;
-  const float t76 = 0.29957503f * t24 + c4 * t70 + t18 * t37 - 0.0068208f * t25 - 0.0934f * t75 - 0.861795f * t30 - s4 * t72 - t20 * t36;
-  const float t77 = 0.0203f * t75 + 0.025375f * t31 + 0.31207502f * t23 + 0.861795f * t29 + c4 * t72 + s4 * t70 + t20 * t35 - 0.004704f * t25 - t19 * t37;
-  const float t78 = 0.0934f * t73 + t19 * t36 - 0.001030225f * t25 - 0.004704f * t23 - 0.0068208f * t24 - 0.0203f * t74 - 0.025375f * t30 - t18 * t35 - t71;
+  const float t77 = 0.861795f * (t27 + t37) + c4 * t73 - 0.025375f * t34 - s4 * t64;
+  const float t78 = c4 * t64 + s4 * t73 - 0.025375f * t36 - 0.861795f * (t28 - t39);
+  const float t79 = 0.861795f * (t30 - t33) + c5 * t65 - 0.025375f * t38 - s5 * t63;
+  const float t80 = 0.29957503f * t28 + c4 * t74 + t22 * t45 - 0.0068208f * t29 - 0.0934f * t79 - 0.861795f * t41 - s4 * t76 - t24 * t44;
+  const float t81 = 0.0203f * t79 + 0.025375f * t42 + 0.31207502f * t27 + 0.861795f * t40 + c4 * t76 + s4 * t74 + t24 * t43 - 0.004704f * t29 - t23 * t45;
+  const float t82 = 0.0934f * t77 + t23 * t44 - 0.001030225f * t29 - 0.004704f * t27 - 0.0068208f * t28 - 0.0203f * t78 - 0.025375f * t41 - t22 * t43 - t75;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t79 = 3.79559f * qdd[1] + s3 * t73 - c3 * t75 - qd[1] * t14 - t1 * t12;
-  tau[0] = (0.0070992f * t4 + 0.023751f * qdd[1] + 0.4318f * (t1 * t13 + t14 * t2 + t74) + 1.6389358f * t5 + 3.79559f * t9 + c3 * t78 + t1 * t17 - 0.2435f * (c3 * t73 + s3 * t75 + t12 * t2 - qd[1] * t13) - qd[1] * t15 - s3 * t76) * c2 + 3.1534822f * qdd[0] - (0.03798072f * t5 + 0.1044f * t9 + 0.23391147f * qdd[1] + c3 * t76 + s3 * t78 + t17 * t2 - 0.2435f * t79 - 1.6018612f * t4 - qd[1] * t16) * s2;
-  tau[1] = 0.0016704f * t5 + 0.23391147f * t4 + 0.4318f * t79 + 3.79559f * t11 + t1 * t16 + t77 - 0.1044f * t10 - 1.5297575f * qdd[1] - t15 * t2;
-  tau[2] = t77;
-  tau[3] = -t71;
-  tau[4] = t67;
-  tau[5] = t65;
+  const float t83 = 0.1044f * (t7 - t9) + 3.79559f * t12 + s3 * t77 - c3 * t79;
+  tau[0] = (0.0070992f * t4 + 0.023751f * qdd[1] + 0.04507992f * t15 + 0.4318f * t78 + 1.6389358f * t14 + 3.2778716f * t5 + 3.79559f * t16 + c3 * t82 + t1 * t21 - 0.0254214f * t11 - 0.2435f * (c3 * t77 + s3 * t79) - 0.92422616f * t10 - qd[1] * t19 - s3 * t80) * c2 + 3.1534822f * qdd[0] - (0.03798072f * t5 + 0.1044f * t16 + 0.23391147f * qdd[1] + c3 * t80 + s3 * t82 + t2 * t21 - 0.2435f * t83 - 1.6018612f * t4 - qd[1] * t20) * s2;
+  tau[1] = 0.0016704f * t5 + 0.23391147f * t4 + 0.4318f * t83 + 3.79559f * t18 + t1 * t20 + t81 - 0.1044f * t17 - 1.5297575f * qdd[1] - t19 * t2;
+  tau[2] = t81;
+  tau[3] = -t75;
+  tau[4] = t71;
+  tau[5] = t69;
 }
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 229 mul, 166 add, 0 div, 0 sin, 0 cos
+// ops: 211 mul, 169 add, 0 div, 0 sin, 0 cos
 extern "C" void puma560_mdh_improved_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)s;
   (void)c;
@@ -249,98 +366,102 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_sc(const double s[6], cons
   const double t3 = -qd[0] * qd[1];
   const double t4 = c2 * t3 - qdd[0] * s2;
   const double t5 = -(c2 * qdd[0] + s2 * t3);
-  const double t6 = 0.4318 * t2;
-  const double t7 = 0.4318 * qd[1] - 0.2435 * t1;
-  const double t8 = 0.2435 * t2;
-  const double t9 = t1 * t7 - 0.4318 * t5 - t2 * t8;
-  const double t10 = 0.2435 * t5 - 9.80665 * s2 - qd[1] * t7 - t2 * t6;
-  const double t11 = 0.4318 * qdd[1] + qd[1] * t8 + t1 * t6 - 0.2435 * t4 - 9.80665 * c2;
-  const double t12 = 0.1044 * t1 - 3.79559 * t2;
-  const double t13 = 3.79559 * qd[1];
-  const double t14 = 0.1044 * qd[1];
-  const double t15 = 0.03798072 * t2 + 0.233911466 * qd[1] - 1.601861202 * t1;
-  const double t16 = 0.0016704 * qd[1] + 0.03798072 * t1 - 3.277871524 * t2;
-  const double t17 = 0.0016704 * t2 + 0.233911466 * t1 - 1.529757522 * qd[1];
+  const double t6 = qd[1] * qd[1];
+  const double t7 = t2 * t2;
+  const double t8 = t1 * t1;
+  const double t9 = t6 + t7 + t8;
+  const double t10 = t8 - t9;
+  const double t11 = t1 * t2;
+  const double t12 = qdd[1] + t11;
+  const double t13 = qd[1] * t1;
+  const double t14 = t13 - t5;
+  const double t15 = qd[1] * t2;
+  const double t16 = 0.2435 * (t6 - t9) + 0.4318 * t14;
+  const double t17 = 0.2435 * (t13 + t5) + 0.4318 * t10 - 9.80665 * s2;
+  const double t18 = 0.2435 * (t15 - t4) + 0.4318 * t12 - 9.80665 * c2;
+  const double t19 = 0.03798072 * t2 + 0.233911466 * qd[1] - 1.601861202 * t1;
+  const double t20 = 0.0016704 * qd[1] + 0.03798072 * t1 - 3.277871524 * t2;
+  const double t21 = 0.0016704 * t2 + 0.233911466 * t1 - 1.529757522 * qd[1];
   // ---- link 3, forward, V.1-V.8 ----
-  const double t18 = qd[1] + qd[2];
-  const double t19 = c3 * t1 + s3 * t2;
-  const double t20 = s3 * t1 - c3 * t2;
-  const double t21 = qd[2] * t2 + t4;
-  const double t22 = t5 - qd[2] * t1;
-  const double t23 = qdd[1] + qdd[2];
-  const double t24 = c3 * t21 + s3 * t22;
-  const double t25 = s3 * t21 - c3 * t22;
-  const double t26 = 0.0203 * t18 - 0.0934 * t19;
-  const double t27 = -0.0203 * t20;
-  const double t28 = -0.0934 * t20;
-  const double t29 = 0.0934 * t25 + c3 * t10 + s3 * t11 + t18 * t26 - t20 * t27;
-  const double t30 = t9 - 0.0203 * t25 - t19 * t26 - t20 * t28;
-  const double t31 = 0.0203 * t23 + s3 * t10 + t18 * t28 + t19 * t27 - 0.0934 * t24 - c3 * t11;
-  const double t32 = -0.025375 * t18;
-  const double t33 = -(0.025375 * t20 + 0.861795 * t19);
-  const double t34 = 0.861795 * t18;
-  const double t35 = 0.299575024 * t19 - 0.0068208 * t20;
-  const double t36 = 0.312075024 * t18 - 0.004704 * t20;
-  const double t37 = -(0.001030225 * t20 + 0.004704 * t18 + 0.0068208 * t19);
+  const double t22 = qd[1] + qd[2];
+  const double t23 = c3 * t1 + s3 * t2;
+  const double t24 = s3 * t1 - c3 * t2;
+  const double t25 = qd[2] * t2 + t4;
+  const double t26 = t5 - qd[2] * t1;
+  const double t27 = qdd[1] + qdd[2];
+  const double t28 = c3 * t25 + s3 * t26;
+  const double t29 = s3 * t25 - c3 * t26;
+  const double t30 = t24 * t24;
+  const double t31 = t22 * t22;
+  const double t32 = t23 * t23;
+  const double t33 = t30 + t31 + t32;
+  const double t34 = t32 - t33;
+  const double t35 = t22 * t23;
+  const double t36 = t29 + t35;
+  const double t37 = t23 * t24;
+  const double t38 = t37 - t27;
+  const double t39 = t22 * t24;
+  const double t40 = 0.0934 * (t29 - t35) + c3 * t17 + s3 * t18 - 0.0203 * t34;
+  const double t41 = t16 - 0.0203 * t36 - 0.0934 * (t31 - t33);
+  const double t42 = s3 * t17 - 0.0203 * t38 - 0.0934 * (t28 + t39) - c3 * t18;
+  const double t43 = 0.299575024 * t23 - 0.0068208 * t24;
+  const double t44 = 0.312075024 * t22 - 0.004704 * t24;
+  const double t45 = -(0.001030225 * t24 + 0.004704 * t22 + 0.0068208 * t23);
   // ---- link 4, forward, V.1-V.8 ----
-  const double t38 = qd[3] + t20;
-  const double t39 = c4 * t19 + s4 * t18;
-  const double t40 = c4 * t18 - s4 * t19;
-  const double t41 = qd[3] * t18 + t24;
-  const double t42 = t23 - qd[3] * t19;
-  const double t43 = qdd[3] + t25;
-  const double t44 = c4 * t41 + s4 * t42;
-  const double t45 = c4 * t42 - s4 * t41;
-  const double t46 = -0.4331 * t39;
-  const double t47 = -0.4331 * t40;
-  const double t48 = 3e-04 * t39;
-  const double t49 = -0.0016 * t38;
+  const double t46 = qd[3] + t24;
+  const double t47 = c4 * t23 + s4 * t22;
+  const double t48 = c4 * t22 - s4 * t23;
+  const double t49 = qd[3] * t22 + t28;
+  const double t50 = t27 - qd[3] * t23;
+  const double t51 = qdd[3] + t29;
+  const double t52 = c4 * t49 + s4 * t50;
+  const double t53 = c4 * t50 - s4 * t49;
+  const double t54 = 3e-04 * t47;
+  const double t55 = -0.0016 * t46;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t50 = qd[4] + t40;
-  const double t51 = c5 * t39 - s5 * t38;
-  const double t52 = c5 * t38 + s5 * t39;
-  const double t53 = t44 - qd[4] * t38;
-  const double t54 = -(qd[4] * t39 + t43);
-  const double t55 = qdd[4] + t45;
-  const double t56 = c5 * t53 + s5 * t54;
-  const double t57 = 0.00288 * t51;
-  const double t58 = 0.00288 * t50;
-  const double t59 = -(t50 * t58 + t51 * t57);
-  const double t60 = 0.00288 * t55 + t52 * t57;
-  const double t61 = t52 * t58 - 0.00288 * t56;
-  const double t62 = 0.00024216 * t51;
-  const double t63 = 0.00064216 * t50;
+  const double t56 = qd[4] + t48;
+  const double t57 = c5 * t47 - s5 * t46;
+  const double t58 = c5 * t46 + s5 * t47;
+  const double t59 = t52 - qd[4] * t46;
+  const double t60 = -(qd[4] * t47 + t51);
+  const double t61 = qdd[4] + t53;
+  const double t62 = c5 * t59 + s5 * t60;
+  const double t63 = 0.00288 * (t57 * t58 + t61);
+  const double t64 = 0.00288 * (t56 * t58 - t62);
+  const double t65 = -(0.00288 * (t56 * t56 + t57 * t57));
+  const double t66 = 0.00024216 * t57;
+  const double t67 = 0.00064216 * t56;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t64 = 4e-05 * (qd[5] + t52);
-  const double t65 = -(4e-05 * (c5 * t54 - qdd[5] - s5 * t53));
+  const double t68 = 4e-05 * (qd[5] + t58);
+  const double t69 = -(4e-05 * (c5 * t60 - qdd[5] - s5 * t59));
   // ---- link 5, backward, V.9-V.11 ----
-  const double t66 = 0.00024216 * t56 + 0.001247328 * t44 + t50 * t64 - 0.00288 * (c4 * t30 - s4 * t29 - t38 * t47) - t52 * t63;
-  const double t67 = 0.00064216 * t55 + 0.00288 * ((0.4331 * t45 + c4 * t29 + s4 * t30 - t38 * t46) * c5 - (t31 + t39 * t46 + t40 * t47) * s5) + t52 * t62 - t51 * t64;
-  const double t68 = t51 * t63 + t65 - t50 * t62;
+  const double t70 = 0.00024216 * t62 + t56 * t68 - 0.001247328 * (t46 * t48 - t52) - 0.00288 * (c4 * t41 - s4 * t40) - t58 * t67;
+  const double t71 = 0.00064216 * t61 + 0.00288 * (0.4331 * (t46 * t47 + t53) + c4 * t40 + s4 * t41) * c5 + t58 * t66 - 0.001247328 * (2.3089355806972987 * t42 - t47 * t47 - t48 * t48) * s5 - t57 * t68;
+  const double t72 = t57 * t67 + t69 - t56 * t66;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t69 = c5 * t60 + s5 * t59;
-  const double t70 = 3e-04 * t44 + c5 * t66 + s5 * t68 - 0.4331 * t61 - t40 * t49;
-  const double t71 = s5 * t66 + t40 * t48 - 0.0016 * t43 - c5 * t68;
-  const double t72 = 0.4331 * t69 + t38 * t48 + t39 * t49 + t67;
+  const double t73 = c5 * t63 + s5 * t65;
+  const double t74 = 3e-04 * t52 + c5 * t70 + s5 * t72 - 0.4331 * t64 - t48 * t55;
+  const double t75 = s5 * t70 + t48 * t54 - 0.0016 * t51 - c5 * t72;
+  const double t76 = 0.4331 * t73 + t46 * t54 + t47 * t55 + t71;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t73 = 0.861795 * t23 + c4 * t69 - s4 * t61 - t18 * t32 - t20 * t33;
-  const double t74 = c4 * t61 + s4 * t69 + t19 * t32 + t20 * t34 - 0.025375 * t25 - 0.861795 * t24;
-  const double t75 = 0.025375 * t23 + c5 * t59 + t19 * t33 - s5 * t60 - t18 * t34;
-  const double t76 = 0.299575024 * t24 + c4 * t70 + t18 * t37 - 0.0068208 * t25 - 0.0934 * t75 - 0.861795 * t30 - s4 * t72 - t20 * t36;
-  const double t77 = 0.0203 * t75 + 0.025375 * t31 + 0.312075024 * t23 + 0.861795 * t29 + c4 * t72 + s4 * t70 + t20 * t35 - 0.004704 * t25 - t19 * t37;
-  const double t78 = 0.0934 * t73 + t19 * t36 - 0.001030225 * t25 - 0.004704 * t23 - 0.0068208 * t24 - 0.0203 * t74 - 0.025375 * t30 - t18 * t35 - t71;
+  const double t77 = 0.861795 * (t27 + t37) + c4 * t73 - 0.025375 * t34 - s4 * t64;
+  const double t78 = c4 * t64 + s4 * t73 - 0.025375 * t36 - 0.861795 * (t28 - t39);
+  const double t79 = 0.861795 * (t30 - t33) + c5 * t65 - 0.025375 * t38 - s5 * t63;
+  const double t80 = 0.299575024 * t28 + c4 * t74 + t22 * t45 - 0.0068208 * t29 - 0.0934 * t79 - 0.861795 * t41 - s4 * t76 - t24 * t44;
+  const double t81 = 0.0203 * t79 + 0.025375 * t42 + 0.312075024 * t27 + 0.861795 * t40 + c4 * t76 + s4 * t74 + t24 * t43 - 0.004704 * t29 - t23 * t45;
+  const double t82 = 0.0934 * t77 + t23 * t44 - 0.001030225 * t29 - 0.004704 * t27 - 0.0068208 * t28 - 0.0203 * t78 - 0.025375 * t41 - t22 * t43 - t75;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t79 = 3.79559 * qdd[1] + s3 * t73 - c3 * t75 - qd[1] * t14 - t1 * t12;
-  tau[0] = (0.0070992 * t4 + 0.023751 * qdd[1] + 0.4318 * (t1 * t13 + t14 * t2 + t74) + 1.638935762 * t5 + 3.79559 * t9 + c3 * t78 + t1 * t17 - 0.2435 * (c3 * t73 + s3 * t75 + t12 * t2 - qd[1] * t13) - qd[1] * t15 - s3 * t76) * c2 + 3.153482265 * qdd[0] - (0.03798072 * t5 + 0.1044 * t9 + 0.233911466 * qdd[1] + c3 * t76 + s3 * t78 + t17 * t2 - 0.2435 * t79 - 1.601861202 * t4 - qd[1] * t16) * s2;
-  tau[1] = 0.0016704 * t5 + 0.233911466 * t4 + 0.4318 * t79 + 3.79559 * t11 + t1 * t16 + t77 - 0.1044 * t10 - 1.529757522 * qdd[1] - t15 * t2;
-  tau[2] = t77;
-  tau[3] = -t71;
-  tau[4] = t67;
-  tau[5] = t65;
+  const double t83 = 0.1044 * (t7 - t9) + 3.79559 * t12 + s3 * t77 - c3 * t79;
+  tau[0] = (0.0070992 * t4 + 0.023751 * qdd[1] + 0.04507992 * t15 + 0.4318 * t78 + 1.638935762 * t14 + 3.277871524 * t5 + 3.79559 * t16 + c3 * t82 + t1 * t21 - 0.0254214 * t11 - 0.2435 * (c3 * t77 + s3 * t79) - 0.924226165 * t10 - qd[1] * t19 - s3 * t80) * c2 + 3.153482265 * qdd[0] - (0.03798072 * t5 + 0.1044 * t16 + 0.233911466 * qdd[1] + c3 * t80 + s3 * t82 + t2 * t21 - 0.2435 * t83 - 1.601861202 * t4 - qd[1] * t20) * s2;
+  tau[1] = 0.0016704 * t5 + 0.233911466 * t4 + 0.4318 * t83 + 3.79559 * t18 + t1 * t20 + t81 - 0.1044 * t17 - 1.529757522 * qdd[1] - t19 * t2;
+  tau[2] = t81;
+  tau[3] = -t75;
+  tau[4] = t71;
+  tau[5] = t69;
 }
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 229 mul, 166 add, 0 div, 0 sin, 0 cos
+// ops: 211 mul, 169 add, 0 div, 0 sin, 0 cos
 extern "C" void puma560_mdh_improved_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)s;
   (void)c;
@@ -360,94 +481,98 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_sc_f(const float s[6], con
   const float t3 = -qd[0] * qd[1];
   const float t4 = c2 * t3 - qdd[0] * s2;
   const float t5 = -(c2 * qdd[0] + s2 * t3);
-  const float t6 = 0.4318f * t2;
-  const float t7 = 0.4318f * qd[1] - 0.2435f * t1;
-  const float t8 = 0.2435f * t2;
-  const float t9 = t1 * t7 - 0.4318f * t5 - t2 * t8;
-  const float t10 = 0.2435f * t5 - 9.80665f * s2 - qd[1] * t7 - t2 * t6;
-  const float t11 = 0.4318f * qdd[1] + qd[1] * t8 + t1 * t6 - 0.2435f * t4 - 9.80665f * c2;
-  const float t12 = 0.1044f * t1 - 3.79559f * t2;
-  const float t13 = 3.79559f * qd[1];
-  const float t14 = 0.1044f * qd[1];
-  const float t15 = 0.03798072f * t2 + 0.23391147f * qd[1] - 1.6018612f * t1;
-  const float t16 = 0.0016704f * qd[1] + 0.03798072f * t1 - 3.2778716f * t2;
-  const float t17 = 0.0016704f * t2 + 0.23391147f * t1 - 1.5297575f * qd[1];
+  const float t6 = qd[1] * qd[1];
+  const float t7 = t2 * t2;
+  const float t8 = t1 * t1;
+  const float t9 = t6 + t7 + t8;
+  const float t10 = t8 - t9;
+  const float t11 = t1 * t2;
+  const float t12 = qdd[1] + t11;
+  const float t13 = qd[1] * t1;
+  const float t14 = t13 - t5;
+  const float t15 = qd[1] * t2;
+  const float t16 = 0.2435f * (t6 - t9) + 0.4318f * t14;
+  const float t17 = 0.2435f * (t13 + t5) + 0.4318f * t10 - 9.80665f * s2;
+  const float t18 = 0.2435f * (t15 - t4) + 0.4318f * t12 - 9.80665f * c2;
+  const float t19 = 0.03798072f * t2 + 0.23391147f * qd[1] - 1.6018612f * t1;
+  const float t20 = 0.0016704f * qd[1] + 0.03798072f * t1 - 3.2778716f * t2;
+  const float t21 = 0.0016704f * t2 + 0.23391147f * t1 - 1.5297575f * qd[1];
   // ---- link 3, forward, V.1-V.8 ----
-  const float t18 = qd[1] + qd[2];
-  const float t19 = c3 * t1 + s3 * t2;
-  const float t20 = s3 * t1 - c3 * t2;
-  const float t21 = qd[2] * t2 + t4;
-  const float t22 = t5 - qd[2] * t1;
-  const float t23 = qdd[1] + qdd[2];
-  const float t24 = c3 * t21 + s3 * t22;
-  const float t25 = s3 * t21 - c3 * t22;
-  const float t26 = 0.0203f * t18 - 0.0934f * t19;
-  const float t27 = -0.0203f * t20;
-  const float t28 = -0.0934f * t20;
-  const float t29 = 0.0934f * t25 + c3 * t10 + s3 * t11 + t18 * t26 - t20 * t27;
-  const float t30 = t9 - 0.0203f * t25 - t19 * t26 - t20 * t28;
-  const float t31 = 0.0203f * t23 + s3 * t10 + t18 * t28 + t19 * t27 - 0.0934f * t24 - c3 * t11;
-  const float t32 = -0.025375f * t18;
-  const float t33 = -(0.025375f * t20 + 0.861795f * t19);
-  const float t34 = 0.861795f * t18;
-  const float t35 = 0.29957503f * t19 - 0.0068208f * t20;
-  const float t36 = 0.31207502f * t18 - 0.004704f * t20;
-  const float t37 = -(0.001030225f * t20 + 0.004704f * t18 + 0.0068208f * t19);
+  const float t22 = qd[1] + qd[2];
+  const float t23 = c3 * t1 + s3 * t2;
+  const float t24 = s3 * t1 - c3 * t2;
+  const float t25 = qd[2] * t2 + t4;
+  const float t26 = t5 - qd[2] * t1;
+  const float t27 = qdd[1] + qdd[2];
+  const float t28 = c3 * t25 + s3 * t26;
+  const float t29 = s3 * t25 - c3 * t26;
+  const float t30 = t24 * t24;
+  const float t31 = t22 * t22;
+  const float t32 = t23 * t23;
+  const float t33 = t30 + t31 + t32;
+  const float t34 = t32 - t33;
+  const float t35 = t22 * t23;
+  const float t36 = t29 + t35;
+  const float t37 = t23 * t24;
+  const float t38 = t37 - t27;
+  const float t39 = t22 * t24;
+  const float t40 = 0.0934f * (t29 - t35) + c3 * t17 + s3 * t18 - 0.0203f * t34;
+  const float t41 = t16 - 0.0203f * t36 - 0.0934f * (t31 - t33);
+  const float t42 = s3 * t17 - 0.0203f * t38 - 0.0934f * (t28 + t39) - c3 * t18;
+  const float t43 = 0.29957503f * t23 - 0.0068208f * t24;
+  const float t44 = 0.31207502f * t22 - 0.004704f * t24;
+  const float t45 = -(0.001030225f * t24 + 0.004704f * t22 + 0.0068208f * t23);
   // ---- link 4, forward, V.1-V.8 ----
-  const float t38 = qd[3] + t20;
-  const float t39 = c4 * t19 + s4 * t18;
-  const float t40 = c4 * t18 - s4 * t19;
-  const float t41 = qd[3] * t18 + t24;
-  const float t42 = t23 - qd[3] * t19;
-  const float t43 = qdd[3] + t25;
-  const float t44 = c4 * t41 + s4 * t42;
-  const float t45 = c4 * t42 - s4 * t41;
-  const float t46 = -0.4331f * t39;
-  const float t47 = -0.4331f * t40;
-  const float t48 = 3e-04f * t39;
-  const float t49 = -0.0016f * t38;
+  const float t46 = qd[3] + t24;
+  const float t47 = c4 * t23 + s4 * t22;
+  const float t48 = c4 * t22 - s4 * t23;
+  const float t49 = qd[3] * t22 + t28;
+  const float t50 = t27 - qd[3] * t23;
+  const float t51 = qdd[3] + t29;
+  const float t52 = c4 * t49 + s4 * t50;
+  const float t53 = c4 * t50 - s4 * t49;
+  const float t54 = 3e-04f * t47;
+  const float t55 = -0.0016f * t46;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t50 = qd[4] + t40;
-  const float t51 = c5 * t39 - s5 * t38;
-  const float t52 = c5 * t38 + s5 * t39;
-  const float t53 = t44 - qd[4] * t38;
-  const float t54 = -(qd[4] * t39 + t43);
-  const float t55 = qdd[4] + t45;
-  const float t56 = c5 * t53 + s5 * t54;
-  const float t57 = 0.00288f * t51;
-  const float t58 = 0.00288f * t50;
-  const float t59 = -(t50 * t58 + t51 * t57);
-  const float t60 = 0.00288f * t55 + t52 * t57;
-  const float t61 = t52 * t58 - 0.00288f * t56;
-  const float t62 = 0.00024216f * t51;
-  const float t63 = 0.00064216f * t50;
+  const float t56 = qd[4] + t48;
+  const float t57 = c5 * t47 - s5 * t46;
+  const float t58 = c5 * t46 + s5 * t47;
+  const float t59 = t52 - qd[4] * t46;
+  const float t60 = -(qd[4] * t47 + t51);
+  const float t61 = qdd[4] + t53;
+  const float t62 = c5 * t59 + s5 * t60;
+  const float t63 = 0.00288f * (t57 * t58 + t61);
+  const float t64 = 0.00288f * (t56 * t58 - t62);
+  const float t65 = -(0.00288f * (t56 * t56 + t57 * t57));
+  const float t66 = 0.00024216f * t57;
+  const float t67 = 0.00064216f * t56;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t64 = 4e-05f * (qd[5] + t52);
-  const float t65 = -(4e-05f * (c5 * t54 - qdd[5] - s5 * t53));
+  const float t68 = 4e-05f * (qd[5] + t58);
+  const float t69 = -(4e-05f * (c5 * t60 - qdd[5] - s5 * t59));
   // ---- link 5, backward, V.9-V.11 ----
-  const float t66 = 0.00024216f * t56 + 0.001247328f * t44 + t50 * t64 - 0.00288f * (c4 * t30 - s4 * t29 - t38 * t47) - t52 * t63;
-  const float t67 = 0.00064216f * t55 + 0.00288f * ((0.4331f * t45 + c4 * t29 + s4 * t30 - t38 * t46) * c5 - (t31 + t39 * t46 + t40 * t47) * s5) + t52 * t62 - t51 * t64;
-  const float t68 = t51 * t63 + t65 - t50 * t62;
+  const float t70 = 0.00024216f * t62 + t56 * t68 - 0.001247328f * (t46 * t48 - t52) - 0.00288f * (c4 * t41 - s4 * t40) - t58 * t67;
+  const float t71 = 0.00064216f * t61 + 0.00288f * (0.4331f * (t46 * t47 + t53) + c4 * t40 + s4 * t41) * c5 + t58 * t66 - 0.001247328f * (2.3089356f * t42 - t47 * t47 - t48 * t48) * s5 - t57 * t68;
+  const float t72 = t57 * t67 + t69 - t56 * t66;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t69 = c5 * t60 + s5 * t59;
-  const float t70 = 3e-04f * t44 + c5 * t66 + s5 * t68 - 0.4331f * t61 - t40 * t49;
-  const float t71 = s5 * t66 + t40 * t48 - 0.0016f * t43 - c5 * t68;
-  const float t72 = 0.4331f * t69 + t38 * t48 + t39 * t49 + t67;
+  const float t73 = c5 * t63 + s5 * t65;
+  const float t74 = 3e-04f * t52 + c5 * t70 + s5 * t72 - 0.4331f * t64 - t48 * t55;
+  const float t75 = s5 * t70 + t48 * t54 - 0.0016f * t51 - c5 * t72;
+  const float t76 = 0.4331f * t73 + t46 * t54 + t47 * t55 + t71;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t73 = 0.861795f * t23 + c4 * t69 - s4 * t61 - t18 * t32 - t20 * t33;
-  const float t74 = c4 * t61 + s4 * t69 + t19 * t32 + t20 * t34 - 0.025375f * t25 - 0.861795f * t24;
-  const float t75 = 0.025375f * t23 + c5 * t59 + t19 * t33 - s5 * t60 - t18 * t34;
-  const float t76 = 0.29957503f * t24 + c4 * t70 + t18 * t37 - 0.0068208f * t25 - 0.0934f * t75 - 0.861795f * t30 - s4 * t72 - t20 * t36;
-  const float t77 = 0.0203f * t75 + 0.025375f * t31 + 0.31207502f * t23 + 0.861795f * t29 + c4 * t72 + s4 * t70 + t20 * t35 - 0.004704f * t25 - t19 * t37;
-  const float t78 = 0.0934f * t73 + t19 * t36 - 0.001030225f * t25 - 0.004704f * t23 - 0.0068208f * t24 - 0.0203f * t74 - 0.025375f * t30 - t18 * t35 - t71;
+  const float t77 = 0.861795f * (t27 + t37) + c4 * t73 - 0.025375f * t34 - s4 * t64;
+  const float t78 = c4 * t64 + s4 * t73 - 0.025375f * t36 - 0.861795f * (t28 - t39);
+  const float t79 = 0.861795f * (t30 - t33) + c5 * t65 - 0.025375f * t38 - s5 * t63;
+  const float t80 = 0.29957503f * t28 + c4 * t74 + t22 * t45 - 0.0068208f * t29 - 0.0934f * t79 - 0.861795f * t41 - s4 * t76 - t24 * t44;
+  const float t81 = 0.0203f * t79 + 0.025375f * t42 + 0.31207502f * t27 + 0.861795f * t40 + c4 * t76 + s4 * t74 + t24 * t43 - 0.004704f * t29 - t23 * t45;
+  const float t82 = 0.0934f * t77 + t23 * t44 - 0.001030225f * t29 - 0.004704f * t27 - 0.0068208f * t28 - 0.0203f * t78 - 0.025375f * t41 - t22 * t43 - t75;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t79 = 3.79559f * qdd[1] + s3 * t73 - c3 * t75 - qd[1] * t14 - t1 * t12;
-  tau[0] = (0.0070992f * t4 + 0.023751f * qdd[1] + 0.4318f * (t1 * t13 + t14 * t2 + t74) + 1.6389358f * t5 + 3.79559f * t9 + c3 * t78 + t1 * t17 - 0.2435f * (c3 * t73 + s3 * t75 + t12 * t2 - qd[1] * t13) - qd[1] * t15 - s3 * t76) * c2 + 3.1534822f * qdd[0] - (0.03798072f * t5 + 0.1044f * t9 + 0.23391147f * qdd[1] + c3 * t76 + s3 * t78 + t17 * t2 - 0.2435f * t79 - 1.6018612f * t4 - qd[1] * t16) * s2;
-  tau[1] = 0.0016704f * t5 + 0.23391147f * t4 + 0.4318f * t79 + 3.79559f * t11 + t1 * t16 + t77 - 0.1044f * t10 - 1.5297575f * qdd[1] - t15 * t2;
-  tau[2] = t77;
-  tau[3] = -t71;
-  tau[4] = t67;
-  tau[5] = t65;
+  const float t83 = 0.1044f * (t7 - t9) + 3.79559f * t12 + s3 * t77 - c3 * t79;
+  tau[0] = (0.0070992f * t4 + 0.023751f * qdd[1] + 0.04507992f * t15 + 0.4318f * t78 + 1.6389358f * t14 + 3.2778716f * t5 + 3.79559f * t16 + c3 * t82 + t1 * t21 - 0.0254214f * t11 - 0.2435f * (c3 * t77 + s3 * t79) - 0.92422616f * t10 - qd[1] * t19 - s3 * t80) * c2 + 3.1534822f * qdd[0] - (0.03798072f * t5 + 0.1044f * t16 + 0.23391147f * qdd[1] + c3 * t80 + s3 * t82 + t2 * t21 - 0.2435f * t83 - 1.6018612f * t4 - qd[1] * t20) * s2;
+  tau[1] = 0.0016704f * t5 + 0.23391147f * t4 + 0.4318f * t83 + 3.79559f * t18 + t1 * t20 + t81 - 0.1044f * t17 - 1.5297575f * qdd[1] - t19 * t2;
+  tau[2] = t81;
+  tau[3] = -t75;
+  tau[4] = t71;
+  tau[5] = t69;
 }
 
 

@@ -8,24 +8,133 @@
 
 #include <cmath>
 
+// The joint trigonometry of --trig builtin, as in dyngen 0.1.0's runtime/include/dyngen/sincos.hpp.
+namespace {
+
+// ---- dyngen sincos kernel begin ----
+// sin and cos of q[0..N-1] (dyngen: runtime/include/dyngen/sincos.hpp). For each angle:
+// k = nearest integer to q * 2/pi; r = q - k pi/2 as an unevaluated sum hi + lo (Cody & Waite:
+// pi/2 in parts whose products with k are exact, each subtraction's rounding error kept
+// exactly by a two-sum); minimax polynomials for sin and cos on [-pi/4, pi/4]; the quadrant
+// k mod 4 swaps and negates them by selects, not branches.
+// Polynomials: double, fdlibm's __kernel_sin and __kernel_cos (k_sin.c, k_cos.c; Copyright
+// (C) 1993 by Sun Microsystems, Inc. All rights reserved. Developed at SunPro, a Sun
+// Microsystems, Inc. business. Permission to use, copy, modify, and distribute this software
+// is freely granted, provided that this notice is preserved); float, Cephes' sinf and cosf
+// (S. L. Moshier), evaluated in float, since a Cortex-M4F has no double unit.
+template <class T> struct dyngen_sincos_constants;
+
+template <> struct dyngen_sincos_constants<double> {
+  static constexpr double limit = 1e6;  // |k| < 2^20: k times a 33-bit part is exact
+  static constexpr double two_over_pi = 0x1.45f306dc9c883p-1;
+  static constexpr double shifter = 0x1.8p52;  // (v + shifter) - shifter rounds v, |v| < 2^51
+  static constexpr int parts = 3;              // pio2[0..2]: 33 bits each; pio2[3]: the rest, to 2^-160
+  static constexpr int exact = 1;              // q - k pio2[0] is exact; the next parts need two-sums
+  static constexpr double pio2[4] = {0x1.921fb544p+0, 0x1.0b4611a6p-34, 0x1.3198a2ep-69,
+                                     0x1.b839a252049c1p-104};
+  static constexpr int sin_terms = 6, cos_terms = 6;
+  static constexpr double sin_poly[6] = {-1.66666666666666324348e-01, 8.33333333332248946124e-03,
+                                         -1.98412698298579493134e-04, 2.75573137070700676789e-06,
+                                         -2.50507602534068634195e-08, 1.58969099521155010221e-10};
+  static constexpr double cos_poly[6] = {4.16666666666666019037e-02,  -1.38888888888741095749e-03,
+                                         2.48015872894767294178e-05,  -2.75573143513906633035e-07,
+                                         2.08757232129817482790e-09,  -1.13596475577881948265e-11};
+};
+
+template <> struct dyngen_sincos_constants<float> {
+  static constexpr float limit = 1.25e4f;  // |k| < 2^13: k times an 11-bit part is exact
+  static constexpr float two_over_pi = 0x1.45f306p-1f;
+  static constexpr float shifter = 0x1.8p23f;  // rounds v, |v| < 2^22
+  // pio2[0..3]: 11 bits each; pio2[4]: the rest, to 2^-78. The closest a float up to the limit
+  // comes to a multiple of pi/2 is 2^-27.8 (at 252.898209; found by trying every float), so
+  // k times the error, under 2^-65, stays far below an ulp of the reduced argument.
+  static constexpr int parts = 4;
+  // q - k pio2[0] - k pio2[1] is exact: every term is a multiple of 2^-22 or of ulp(q), and the
+  // result, below 1, has room for them all (Cody & Waite); the next parts need two-sums.
+  static constexpr int exact = 2;
+  static constexpr float pio2[5] = {0x1.92p+0f, 0x1.fb4p-12f, 0x1.444p-24f, 0x1.68cp-39f, 0x1.1a6264p-54f};
+  static constexpr int sin_terms = 3, cos_terms = 3;
+  static constexpr float sin_poly[3] = {-1.6666654611e-1f, 8.3321608736e-3f, -1.9515295891e-4f};
+  static constexpr float cos_poly[3] = {4.166664568298827e-2f, -1.388731625493765e-3f, 2.443315711809948e-5f};
+};
+
+template <class T, int N>
+inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
+  using K = dyngen_sincos_constants<T>;
+  const T zero = static_cast<T>(0), half = static_cast<T>(0.5), one = static_cast<T>(1);
+  // Each stage is a loop over the angles, on local arrays: GCC -O2 vectorizes such a loop when
+  // it has no inner loop left (a loop over the parts inside would stay a loop and stop it) and
+  // when it knows that nothing overlaps (its cheap cost model adds no run-time check).
+  T k[N], hi[N], lo[N];
+  for (int i = 0; i < N; ++i) {
+    k[i] = (q[i] * K::two_over_pi + K::shifter) - K::shifter;
+    hi[i] = q[i];
+    for (int p = 0; p < K::exact; ++p) hi[i] -= k[i] * K::pio2[p];  // exact; the first by Sterbenz
+    lo[i] = zero;
+  }
+  // r = q - k pi/2 = hi + lo: each further part's subtraction with its rounding error, by a two-sum.
+  for (int p = K::exact; p < K::parts; ++p)
+    for (int i = 0; i < N; ++i) {
+      const T t = k[i] * K::pio2[p];
+      const T u = hi[i] - t, v = u - hi[i];
+      lo[i] += (hi[i] - (u - v)) - (t + v);
+      hi[i] = u;
+    }
+  T ss[N], cs[N];
+  for (int i = 0; i < N; ++i) {
+    const T l = lo[i] - k[i] * K::pio2[K::parts];
+    const T r = hi[i] + l, e = l - (r - hi[i]);  // renormalized: |e| is below half an ulp of r
+    const T z = r * r;
+    T ps = K::sin_poly[K::sin_terms - 1], pc = K::cos_poly[K::cos_terms - 1];
+    for (int j = K::sin_terms - 2; j >= 0; --j) ps = ps * z + K::sin_poly[j];
+    for (int j = K::cos_terms - 2; j >= 0; --j) pc = pc * z + K::cos_poly[j];
+    // sin(r + e) = r + r^3 P(r^2) + e (1 - r^2/2); cos(r + e) = 1 - r^2/2 + r^4 Q(r^2) - r e,
+    // with the rounding error of 1 - r^2/2 put back (fdlibm's __kernel_cos).
+    const T sr = r + (r * z * ps + (e - half * z * e));
+    const T hz = half * z, w = one - hz;
+    const T cr = w + (((one - w) - hz) + (z * z * pc - r * e));
+    // k mod 4 as m in {-2, ..., 2}: k/4 rounded the same way as k was.
+    const T m = k[i] - 4 * ((k[i] * static_cast<T>(0.25) + K::shifter) - K::shifter);
+    // Selects, not branches: `|`, not `||`, since GCC does not if-convert a comparison that
+    // runs only sometimes (it could trap), and then does not vectorize the loop.
+    const bool odd = std::fabs(m) == one;
+    const T sv = odd ? cr : sr, cv = odd ? sr : cr;
+    const T sq = ((m < zero) | (m > static_cast<T>(1.5))) ? -sv : sv;  // k mod 4 = 2 or 3
+    cs[i] = ((m > half) | (m < static_cast<T>(-1.5))) ? -cv : cv;     // k mod 4 = 1 or 2
+    ss[i] = q[i] == zero ? q[i] : sq;  // sin(-0) = -0, where hi + lo gives +0
+  }
+  for (int i = 0; i < N; ++i) s[i] = ss[i], c[i] = cs[i];
+  // Beyond the reduction's range (and inf, NaN): libm, for that angle only.
+  for (int i = 0; i < N; ++i)
+    if (!(std::fabs(q[i]) <= K::limit)) {
+      s[i] = std::sin(q[i]);
+      c[i] = std::cos(q[i]);
+    }
+}
+
+}  // namespace
+
 // tau = inverse dynamics by lagrange_euler (friction and rotor inertia included)
 // ops: 3245 mul, 2560 add, 0 div, 6 sin, 6 cos
 extern "C" void puma560_mdh_lagrange_euler_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)q;
   (void)qd;
   (void)qdd;
-  const double s1 = std::sin(q[0]);
-  const double c1 = std::cos(q[0]);
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
+  const double trig_q[8] = {q[0], q[1], q[2], q[3], q[4], q[5], 0.0, 0.0};
+  double trig_s[8], trig_c[8];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const double s1 = trig_s[0];
+  const double c1 = trig_c[0];
+  const double s2 = trig_s[1];
+  const double c2 = trig_c[1];
+  const double s3 = trig_s[2];
+  const double c3 = trig_c[2];
+  const double s4 = trig_s[3];
+  const double c4 = trig_c[3];
+  const double s5 = trig_s[4];
+  const double c5 = trig_c[4];
+  const double s6 = trig_s[5];
+  const double c6 = trig_c[5];
   const double t1 = 0.4318 * c2;
   const double t2 = 0.4318 * s2;
   const double t3 = c1 * c2;
@@ -3402,18 +3511,21 @@ extern "C" void puma560_mdh_lagrange_euler_tau_sc_f(const float s[6], const floa
 // ops: 852 mul, 407 add, 0 div, 6 sin, 6 cos
 extern "C" void puma560_mdh_lagrange_euler_inertia_matrix(const double q[6], double D[36]) {
   (void)q;
-  const double s1 = std::sin(q[0]);
-  const double c1 = std::cos(q[0]);
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
+  const double trig_q[8] = {q[0], q[1], q[2], q[3], q[4], q[5], 0.0, 0.0};
+  double trig_s[8], trig_c[8];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const double s1 = trig_s[0];
+  const double c1 = trig_c[0];
+  const double s2 = trig_s[1];
+  const double c2 = trig_c[1];
+  const double s3 = trig_s[2];
+  const double c3 = trig_c[2];
+  const double s4 = trig_s[3];
+  const double c4 = trig_c[3];
+  const double s5 = trig_s[4];
+  const double c5 = trig_c[4];
+  const double s6 = trig_s[5];
+  const double c6 = trig_c[5];
   // ---- angle sums of parallel axes 2 and 3 ----
   const double s23 = c2 * s3 + c3 * s2;
   const double c23 = c2 * c3 - s2 * s3;
@@ -3763,18 +3875,21 @@ extern "C" void puma560_mdh_lagrange_euler_inertia_matrix_f(const float q[6], fl
 extern "C" void puma560_mdh_lagrange_euler_coriolis_centrifugal(const double q[6], const double qd[6], double h[6]) {
   (void)q;
   (void)qd;
-  const double s1 = std::sin(q[0]);
-  const double c1 = std::cos(q[0]);
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
+  const double trig_q[8] = {q[0], q[1], q[2], q[3], q[4], q[5], 0.0, 0.0};
+  double trig_s[8], trig_c[8];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const double s1 = trig_s[0];
+  const double c1 = trig_c[0];
+  const double s2 = trig_s[1];
+  const double c2 = trig_c[1];
+  const double s3 = trig_s[2];
+  const double c3 = trig_c[2];
+  const double s4 = trig_s[3];
+  const double c4 = trig_c[3];
+  const double s5 = trig_s[4];
+  const double c5 = trig_c[4];
+  const double s6 = trig_s[5];
+  const double c6 = trig_c[5];
   const double t1 = 0.4318 * c2;
   const double t2 = 0.4318 * s2;
   const double t3 = c1 * c2;
@@ -5349,18 +5464,21 @@ extern "C" void puma560_mdh_lagrange_euler_coriolis_centrifugal_f(const float q[
 extern "C" void puma560_mdh_lagrange_euler_coriolis_matrix(const double q[6], const double qd[6], double C[36]) {
   (void)q;
   (void)qd;
-  const double s1 = std::sin(q[0]);
-  const double c1 = std::cos(q[0]);
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
+  const double trig_q[8] = {q[0], q[1], q[2], q[3], q[4], q[5], 0.0, 0.0};
+  double trig_s[8], trig_c[8];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const double s1 = trig_s[0];
+  const double c1 = trig_c[0];
+  const double s2 = trig_s[1];
+  const double c2 = trig_c[1];
+  const double s3 = trig_s[2];
+  const double c3 = trig_c[2];
+  const double s4 = trig_s[3];
+  const double c4 = trig_c[3];
+  const double s5 = trig_s[4];
+  const double c5 = trig_c[4];
+  const double s6 = trig_s[5];
+  const double c6 = trig_c[5];
   const double t1 = 0.4318 * c2;
   const double t2 = 0.4318 * s2;
   const double t3 = c1 * c2;
@@ -7174,14 +7292,17 @@ extern "C" void puma560_mdh_lagrange_euler_coriolis_matrix_f(const float q[6], c
 // ops: 28 mul, 12 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_mdh_lagrange_euler_gravity(const double q[6], double g[6]) {
   (void)q;
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
+  const double trig_q[4] = {q[1], q[2], q[3], q[4]};
+  double trig_s[4], trig_c[4];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const double s2 = trig_s[0];
+  const double c2 = trig_c[0];
+  const double s3 = trig_s[1];
+  const double c3 = trig_c[1];
+  const double s4 = trig_s[2];
+  const double c4 = trig_c[2];
+  const double s5 = trig_s[3];
+  const double c5 = trig_c[3];
   const double t1 = -(c2 * s3 + c3 * s2);
   const double t2 = c2 * c3 - s2 * s3;
   const double t3 = -(0.24884374375 * t2 + 8.45132193675 * t1);

@@ -2,28 +2,137 @@
 // source       robots/puma560_mdh.toml  sha256 c79cdb619295bcb23f7e1db2f4e7faa9af6bb996b23f8dec155f4dce02c4f45f
 // formulation  regressor Y and base parameters: runtime/include/dyngen/regressor.hpp, base_parameters.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          879 mul, 582 add, 0 div, 5 sin, 5 cos
+// ops          847 mul, 579 add, 0 div, 5 sin, 5 cos
 // regenerate   dyngen generate robots/puma560_mdh.toml
 #include "puma560_mdh_dynamics.h"
 
 #include <cmath>
 
+// The joint trigonometry of --trig builtin, as in dyngen 0.1.0's runtime/include/dyngen/sincos.hpp.
+namespace {
+
+// ---- dyngen sincos kernel begin ----
+// sin and cos of q[0..N-1] (dyngen: runtime/include/dyngen/sincos.hpp). For each angle:
+// k = nearest integer to q * 2/pi; r = q - k pi/2 as an unevaluated sum hi + lo (Cody & Waite:
+// pi/2 in parts whose products with k are exact, each subtraction's rounding error kept
+// exactly by a two-sum); minimax polynomials for sin and cos on [-pi/4, pi/4]; the quadrant
+// k mod 4 swaps and negates them by selects, not branches.
+// Polynomials: double, fdlibm's __kernel_sin and __kernel_cos (k_sin.c, k_cos.c; Copyright
+// (C) 1993 by Sun Microsystems, Inc. All rights reserved. Developed at SunPro, a Sun
+// Microsystems, Inc. business. Permission to use, copy, modify, and distribute this software
+// is freely granted, provided that this notice is preserved); float, Cephes' sinf and cosf
+// (S. L. Moshier), evaluated in float, since a Cortex-M4F has no double unit.
+template <class T> struct dyngen_sincos_constants;
+
+template <> struct dyngen_sincos_constants<double> {
+  static constexpr double limit = 1e6;  // |k| < 2^20: k times a 33-bit part is exact
+  static constexpr double two_over_pi = 0x1.45f306dc9c883p-1;
+  static constexpr double shifter = 0x1.8p52;  // (v + shifter) - shifter rounds v, |v| < 2^51
+  static constexpr int parts = 3;              // pio2[0..2]: 33 bits each; pio2[3]: the rest, to 2^-160
+  static constexpr int exact = 1;              // q - k pio2[0] is exact; the next parts need two-sums
+  static constexpr double pio2[4] = {0x1.921fb544p+0, 0x1.0b4611a6p-34, 0x1.3198a2ep-69,
+                                     0x1.b839a252049c1p-104};
+  static constexpr int sin_terms = 6, cos_terms = 6;
+  static constexpr double sin_poly[6] = {-1.66666666666666324348e-01, 8.33333333332248946124e-03,
+                                         -1.98412698298579493134e-04, 2.75573137070700676789e-06,
+                                         -2.50507602534068634195e-08, 1.58969099521155010221e-10};
+  static constexpr double cos_poly[6] = {4.16666666666666019037e-02,  -1.38888888888741095749e-03,
+                                         2.48015872894767294178e-05,  -2.75573143513906633035e-07,
+                                         2.08757232129817482790e-09,  -1.13596475577881948265e-11};
+};
+
+template <> struct dyngen_sincos_constants<float> {
+  static constexpr float limit = 1.25e4f;  // |k| < 2^13: k times an 11-bit part is exact
+  static constexpr float two_over_pi = 0x1.45f306p-1f;
+  static constexpr float shifter = 0x1.8p23f;  // rounds v, |v| < 2^22
+  // pio2[0..3]: 11 bits each; pio2[4]: the rest, to 2^-78. The closest a float up to the limit
+  // comes to a multiple of pi/2 is 2^-27.8 (at 252.898209; found by trying every float), so
+  // k times the error, under 2^-65, stays far below an ulp of the reduced argument.
+  static constexpr int parts = 4;
+  // q - k pio2[0] - k pio2[1] is exact: every term is a multiple of 2^-22 or of ulp(q), and the
+  // result, below 1, has room for them all (Cody & Waite); the next parts need two-sums.
+  static constexpr int exact = 2;
+  static constexpr float pio2[5] = {0x1.92p+0f, 0x1.fb4p-12f, 0x1.444p-24f, 0x1.68cp-39f, 0x1.1a6264p-54f};
+  static constexpr int sin_terms = 3, cos_terms = 3;
+  static constexpr float sin_poly[3] = {-1.6666654611e-1f, 8.3321608736e-3f, -1.9515295891e-4f};
+  static constexpr float cos_poly[3] = {4.166664568298827e-2f, -1.388731625493765e-3f, 2.443315711809948e-5f};
+};
+
+template <class T, int N>
+inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
+  using K = dyngen_sincos_constants<T>;
+  const T zero = static_cast<T>(0), half = static_cast<T>(0.5), one = static_cast<T>(1);
+  // Each stage is a loop over the angles, on local arrays: GCC -O2 vectorizes such a loop when
+  // it has no inner loop left (a loop over the parts inside would stay a loop and stop it) and
+  // when it knows that nothing overlaps (its cheap cost model adds no run-time check).
+  T k[N], hi[N], lo[N];
+  for (int i = 0; i < N; ++i) {
+    k[i] = (q[i] * K::two_over_pi + K::shifter) - K::shifter;
+    hi[i] = q[i];
+    for (int p = 0; p < K::exact; ++p) hi[i] -= k[i] * K::pio2[p];  // exact; the first by Sterbenz
+    lo[i] = zero;
+  }
+  // r = q - k pi/2 = hi + lo: each further part's subtraction with its rounding error, by a two-sum.
+  for (int p = K::exact; p < K::parts; ++p)
+    for (int i = 0; i < N; ++i) {
+      const T t = k[i] * K::pio2[p];
+      const T u = hi[i] - t, v = u - hi[i];
+      lo[i] += (hi[i] - (u - v)) - (t + v);
+      hi[i] = u;
+    }
+  T ss[N], cs[N];
+  for (int i = 0; i < N; ++i) {
+    const T l = lo[i] - k[i] * K::pio2[K::parts];
+    const T r = hi[i] + l, e = l - (r - hi[i]);  // renormalized: |e| is below half an ulp of r
+    const T z = r * r;
+    T ps = K::sin_poly[K::sin_terms - 1], pc = K::cos_poly[K::cos_terms - 1];
+    for (int j = K::sin_terms - 2; j >= 0; --j) ps = ps * z + K::sin_poly[j];
+    for (int j = K::cos_terms - 2; j >= 0; --j) pc = pc * z + K::cos_poly[j];
+    // sin(r + e) = r + r^3 P(r^2) + e (1 - r^2/2); cos(r + e) = 1 - r^2/2 + r^4 Q(r^2) - r e,
+    // with the rounding error of 1 - r^2/2 put back (fdlibm's __kernel_cos).
+    const T sr = r + (r * z * ps + (e - half * z * e));
+    const T hz = half * z, w = one - hz;
+    const T cr = w + (((one - w) - hz) + (z * z * pc - r * e));
+    // k mod 4 as m in {-2, ..., 2}: k/4 rounded the same way as k was.
+    const T m = k[i] - 4 * ((k[i] * static_cast<T>(0.25) + K::shifter) - K::shifter);
+    // Selects, not branches: `|`, not `||`, since GCC does not if-convert a comparison that
+    // runs only sometimes (it could trap), and then does not vectorize the loop.
+    const bool odd = std::fabs(m) == one;
+    const T sv = odd ? cr : sr, cv = odd ? sr : cr;
+    const T sq = ((m < zero) | (m > static_cast<T>(1.5))) ? -sv : sv;  // k mod 4 = 2 or 3
+    cs[i] = ((m > half) | (m < static_cast<T>(-1.5))) ? -cv : cv;     // k mod 4 = 1 or 2
+    ss[i] = q[i] == zero ? q[i] : sq;  // sin(-0) = -0, where hi + lo gives +0
+  }
+  for (int i = 0; i < N; ++i) s[i] = ss[i], c[i] = cs[i];
+  // Beyond the reduction's range (and inf, NaN): libm, for that angle only.
+  for (int i = 0; i < N; ++i)
+    if (!(std::fabs(q[i]) <= K::limit)) {
+      s[i] = std::sin(q[i]);
+      c[i] = std::cos(q[i]);
+    }
+}
+
+}  // namespace
+
 // Y(q, qd, qdd), 6 x 84 row-major: tau = Y pi, pi as puma560_mdh_parameters orders it
-// ops: 879 mul, 582 add, 0 div, 5 sin, 5 cos
+// ops: 847 mul, 579 add, 0 div, 5 sin, 5 cos
 extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], const double qdd[6], double Y[504]) {
   (void)q;
   (void)qd;
   (void)qdd;
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
+  const double trig_q[8] = {q[1], q[2], q[3], q[4], q[5], 0.0, 0.0, 0.0};
+  double trig_s[8], trig_c[8];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const double s2 = trig_s[0];
+  const double c2 = trig_c[0];
+  const double s3 = trig_s[1];
+  const double c3 = trig_c[1];
+  const double s4 = trig_s[2];
+  const double c4 = trig_c[2];
+  const double s5 = trig_s[3];
+  const double c5 = trig_c[3];
+  const double s6 = trig_s[4];
+  const double c6 = trig_c[4];
   const double up1 = qd[0] > 0.0 ? 1.0 : 0.0;
   const double down1 = qd[0] < 0.0 ? 1.0 : 0.0;
   const double up2 = qd[1] > 0.0 ? 1.0 : 0.0;
@@ -42,524 +151,518 @@ extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], con
   const double t3 = -qd[0] * qd[1];
   const double t4 = c2 * t3 - qdd[0] * s2;
   const double t5 = -(c2 * qdd[0] + s2 * t3);
-  const double t6 = 0.4318 * t2;
-  const double t7 = 0.4318 * qd[1] - 0.2435 * t1;
-  const double t8 = 0.2435 * t2;
-  const double t9 = t1 * t7 - 0.4318 * t5 - t2 * t8;
-  const double t10 = 0.2435 * t5 - 9.80665 * s2 - qd[1] * t7 - t2 * t6;
-  const double t11 = 0.4318 * qdd[1] + qd[1] * t8 + t1 * t6 - 0.2435 * t4 - 9.80665 * c2;
+  const double t6 = qd[1] * qd[1];
+  const double t7 = t2 * t2;
+  const double t8 = t1 * t1;
+  const double t9 = t6 + t7 + t8;
+  const double t10 = t8 - t9;
+  const double t11 = t1 * t2;
+  const double t12 = qdd[1] + t11;
+  const double t13 = qd[1] * t1;
+  const double t14 = t13 - t5;
+  const double t15 = t11 - qdd[1];
+  const double t16 = t7 - t9;
+  const double t17 = qd[1] * t2;
+  const double t18 = t17 + t4;
+  const double t19 = t13 + t5;
+  const double t20 = t17 - t4;
+  const double t21 = t6 - t9;
+  const double t22 = 0.2435 * t19;
+  const double t23 = 0.2435 * t20;
+  const double t24 = 0.4318 * t12;
+  const double t25 = 0.4318 * t14;
+  const double t26 = 0.2435 * t21 + t25;
+  const double t27 = 0.4318 * t10 + t22 - 9.80665 * s2;
+  const double t28 = t23 + t24 - 9.80665 * c2;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t12 = qd[1] + qd[2];
-  const double t13 = c3 * t1 + s3 * t2;
-  const double t14 = s3 * t1 - c3 * t2;
-  const double t15 = qd[2] * t2 + t4;
-  const double t16 = t5 - qd[2] * t1;
-  const double t17 = qdd[1] + qdd[2];
-  const double t18 = c3 * t15 + s3 * t16;
-  const double t19 = s3 * t15 - c3 * t16;
-  const double t20 = 0.0203 * t12 - 0.0934 * t13;
-  const double t21 = -0.0203 * t14;
-  const double t22 = -0.0934 * t14;
-  const double t23 = 0.0934 * t19 + c3 * t10 + s3 * t11 + t12 * t20 - t14 * t21;
-  const double t24 = t9 - 0.0203 * t19 - t13 * t20 - t14 * t22;
-  const double t25 = 0.0203 * t17 + s3 * t10 + t12 * t22 + t13 * t21 - 0.0934 * t18 - c3 * t11;
+  const double t29 = qd[1] + qd[2];
+  const double t30 = c3 * t1 + s3 * t2;
+  const double t31 = s3 * t1 - c3 * t2;
+  const double t32 = qd[2] * t2 + t4;
+  const double t33 = t5 - qd[2] * t1;
+  const double t34 = qdd[1] + qdd[2];
+  const double t35 = c3 * t32 + s3 * t33;
+  const double t36 = s3 * t32 - c3 * t33;
+  const double t37 = t31 * t31;
+  const double t38 = t29 * t29;
+  const double t39 = t30 * t30;
+  const double t40 = t37 + t38 + t39;
+  const double t41 = t39 - t40;
+  const double t42 = t29 * t30;
+  const double t43 = t36 + t42;
+  const double t44 = t30 * t31;
+  const double t45 = t44 - t34;
+  const double t46 = t42 - t36;
+  const double t47 = t38 - t40;
+  const double t48 = t29 * t31;
+  const double t49 = t35 + t48;
+  const double t50 = t34 + t44;
+  const double t51 = t48 - t35;
+  const double t52 = t37 - t40;
+  const double t53 = -0.0934 * t46;
+  const double t54 = -0.0203 * t43;
+  const double t55 = -0.0934 * t49;
+  const double t56 = -0.0203 * t45;
+  const double t57 = c3 * t27 + s3 * t28 + t53 - 0.0203 * t41;
+  const double t58 = t26 + t54 - 0.0934 * t47;
+  const double t59 = s3 * t27 + t55 + t56 - c3 * t28;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t26 = qd[3] + t14;
-  const double t27 = c4 * t13 + s4 * t12;
-  const double t28 = c4 * t12 - s4 * t13;
-  const double t29 = qd[3] * t12 + t18;
-  const double t30 = t17 - qd[3] * t13;
-  const double t31 = qdd[3] + t19;
-  const double t32 = c4 * t29 + s4 * t30;
-  const double t33 = c4 * t30 - s4 * t29;
-  const double t34 = -0.4331 * t27;
-  const double t35 = -0.4331 * t28;
-  const double t36 = 0.4331 * t33 + c4 * t23 + s4 * t24 - t26 * t34;
-  const double t37 = -(t25 + t27 * t34 + t28 * t35);
-  const double t38 = c4 * t24 - 0.4331 * t32 - s4 * t23 - t26 * t35;
+  const double t60 = qd[3] + t31;
+  const double t61 = c4 * t30 + s4 * t29;
+  const double t62 = c4 * t29 - s4 * t30;
+  const double t63 = qd[3] * t29 + t35;
+  const double t64 = t34 - qd[3] * t30;
+  const double t65 = qdd[3] + t36;
+  const double t66 = c4 * t63 + s4 * t64;
+  const double t67 = c4 * t64 - s4 * t63;
+  const double t68 = t62 * t62;
+  const double t69 = t60 * t60;
+  const double t70 = t61 * t61;
+  const double t71 = t68 + t69 + t70;
+  const double t72 = t70 - t71;
+  const double t73 = -t60 * t61;
+  const double t74 = t67 + t73;
+  const double t75 = t61 * t62;
+  const double t76 = t65 + t75;
+  const double t77 = t73 - t67;
+  const double t78 = t69 - t71;
+  const double t79 = -t60 * t62;
+  const double t80 = t66 + t79;
+  const double t81 = t75 - t65;
+  const double t82 = t79 - t66;
+  const double t83 = t68 - t71;
+  const double t84 = -0.4331 * t77;
+  const double t85 = -0.4331 * t80;
+  const double t86 = c4 * t57 + s4 * t58 + t84;
+  const double t87 = -(0.4331 * t78 + t59);
+  const double t88 = c4 * t58 + t85 - s4 * t57;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t39 = qd[4] + t28;
-  const double t40 = c5 * t27 - s5 * t26;
-  const double t41 = c5 * t26 + s5 * t27;
-  const double t42 = t32 - qd[4] * t26;
-  const double t43 = -(qd[4] * t27 + t31);
-  const double t44 = qdd[4] + t33;
-  const double t45 = c5 * t42 + s5 * t43;
-  const double t46 = s5 * t42 - c5 * t43;
-  const double t47 = c5 * t36 + s5 * t37;
-  const double t48 = s5 * t36 - c5 * t37;
+  const double t89 = qd[4] + t62;
+  const double t90 = c5 * t61 - s5 * t60;
+  const double t91 = c5 * t60 + s5 * t61;
+  const double t92 = t66 - qd[4] * t60;
+  const double t93 = -(qd[4] * t61 + t65);
+  const double t94 = qdd[4] + t67;
+  const double t95 = c5 * t92 + s5 * t93;
+  const double t96 = s5 * t92 - c5 * t93;
+  const double t97 = t91 * t91;
+  const double t98 = t89 * t89;
+  const double t99 = t90 * t90;
+  const double t100 = t97 + t98 + t99;
+  const double t101 = t99 - t100;
+  const double t102 = t89 * t90;
+  const double t103 = t102 + t96;
+  const double t104 = t90 * t91;
+  const double t105 = t104 - t94;
+  const double t106 = t102 - t96;
+  const double t107 = t98 - t100;
+  const double t108 = t89 * t91;
+  const double t109 = t108 + t95;
+  const double t110 = t104 + t94;
+  const double t111 = t108 - t95;
+  const double t112 = t97 - t100;
+  const double t113 = c5 * t86 + s5 * t87;
+  const double t114 = s5 * t86 - c5 * t87;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t49 = qd[5] + t41;
-  const double t50 = c6 * t40 + s6 * t39;
-  const double t51 = c6 * t39 - s6 * t40;
-  const double t52 = qd[5] * t39 + t45;
-  const double t53 = t44 - qd[5] * t40;
-  const double t54 = qdd[5] + t46;
-  const double t55 = c6 * t52 + s6 * t53;
-  const double t56 = c6 * t53 - s6 * t52;
-  const double t57 = c6 * t47 + s6 * t38;
-  const double t58 = c6 * t38 - s6 * t47;
-  // ---- link 2, forward, V.1-V.8 ----
-  const double t59 = qd[1] * t1;
-  const double t60 = -t1 * t2;
-  const double t61 = qd[1] * qd[1];
-  const double t62 = -t2 * t2;
-  const double t63 = qdd[1] - t60;
-  const double t64 = t59 - t5;
-  // ---- link 2, forward, V.1-V.8 ----
-  const double t65 = -qd[1] * t2;
-  const double t66 = t1 * t1;
-  const double t67 = -(t61 + t66);
-  const double t68 = -(qdd[1] + t60);
-  const double t69 = t4 - t65;
-  // ---- link 2, forward, V.1-V.8 ----
-  const double t70 = t5 + t59;
-  const double t71 = -(t4 + t65);
+  const double t115 = qd[5] + t91;
+  const double t116 = c6 * t90 + s6 * t89;
+  const double t117 = c6 * t89 - s6 * t90;
+  const double t118 = qd[5] * t89 + t95;
+  const double t119 = t94 - qd[5] * t90;
+  const double t120 = qdd[5] + t96;
+  const double t121 = c6 * t118 + s6 * t119;
+  const double t122 = c6 * t119 - s6 * t118;
+  const double t123 = t115 * t115;
+  const double t124 = t117 * t117;
+  const double t125 = t116 * t116;
+  const double t126 = t123 + t124 + t125;
+  const double t127 = t125 - t126;
+  const double t128 = t116 * t117;
+  const double t129 = t120 + t128;
+  const double t130 = t115 * t116;
+  const double t131 = t130 - t122;
+  const double t132 = t128 - t120;
+  const double t133 = t124 - t126;
+  const double t134 = t115 * t117;
+  const double t135 = t121 + t134;
+  const double t136 = t122 + t130;
+  const double t137 = t134 - t121;
+  const double t138 = t123 - t126;
+  const double t139 = c6 * t113 + s6 * t88;
+  const double t140 = c6 * t88 - s6 * t113;
   // ---- link 1, backward, V.9-V.11 ----
-  const double t72 = c2 * t59;
+  const double t141 = c2 * t13;
   // ---- link 1, backward, V.9-V.11 ----
-  const double t73 = s2 * t65;
+  const double t142 = -s2 * t17;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t74 = 0.0934 * t23 - 0.0203 * t24;
-  const double t75 = -0.0203 * t25;
-  const double t76 = -0.0934 * t25;
+  const double t143 = 0.0934 * t57 - 0.0203 * t58;
+  const double t144 = -0.0203 * t59;
+  const double t145 = -0.0934 * t59;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t77 = s3 * t23 - c3 * t25;
+  const double t146 = s3 * t57 - c3 * t59;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t147 = -0.0934 * t45;
+  const double t148 = -(t56 + t59);
+  const double t149 = 0.0934 * t41 + t54 + t58;
+  // ---- link 2, backward, V.9-V.11 ----
+  const double t150 = s3 * t45;
+  const double t151 = -c3 * t45;
+  const double t152 = s3 * t41 + t151;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t153 = -0.0203 * t49;
+  const double t154 = t55 + t59;
+  const double t155 = -(0.0203 * t47 + t53 + t57);
+  // ---- link 2, backward, V.9-V.11 ----
+  const double t156 = s3 * t46 - c3 * t49;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t157 = 0.0934 * t50 - 0.0203 * t51;
+  const double t158 = -(0.0934 * t52 + t58);
+  const double t159 = 0.0203 * t52 + t57;
+  // ---- link 2, backward, V.9-V.11 ----
+  const double t160 = c3 * t50;
+  const double t161 = s3 * t50;
+  const double t162 = t161 - c3 * t52;
+  // ---- link 2, backward, V.9-V.11 ----
+  const double t163 = -s3 * t42;
+  const double t164 = c3 * t42;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t78 = t13 * t14;
-  const double t79 = -t12 * t13;
-  const double t80 = t14 * t14;
-  const double t81 = -t12 * t12;
-  const double t82 = t81 - t80;
-  const double t83 = t19 - t79;
-  const double t84 = t78 - t17;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t85 = -0.0934 * t84;
-  const double t86 = 0.0203 * t84 - t25;
-  const double t87 = 0.0934 * t82 + t24 - 0.0203 * t83;
-  // ---- link 2, backward, V.9-V.11 ----
-  const double t88 = s3 * t84;
-  const double t89 = -c3 * t84;
-  const double t90 = s3 * t82 + t89;
+  const double t165 = t39 - t38;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t91 = -t12 * t14;
-  const double t92 = t13 * t13;
-  const double t93 = -(t80 + t92);
-  const double t94 = -(t19 + t79);
-  const double t95 = t18 - t91;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t96 = -0.0203 * t95;
-  const double t97 = t25 - 0.0934 * t95;
-  const double t98 = 0.0934 * t94 - 0.0203 * t93 - t23;
+  const double t166 = t37 - t39;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t99 = s3 * t94 - c3 * t95;
+  const double t167 = -c3 * t48;
+  const double t168 = -s3 * t48;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t100 = t81 - t92;
-  const double t101 = t17 + t78;
-  const double t102 = -(t18 + t91);
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t103 = 0.0934 * t101 - 0.0203 * t102;
-  const double t104 = -(0.0934 * t100 + t24);
-  const double t105 = 0.0203 * t100 + t23;
-  // ---- link 2, backward, V.9-V.11 ----
-  const double t106 = c3 * t101;
-  const double t107 = s3 * t101;
-  const double t108 = t107 - c3 * t100;
-  // ---- link 2, backward, V.9-V.11 ----
-  const double t109 = s3 * t79;
-  const double t110 = -c3 * t79;
-  // ---- link 3, forward, V.1-V.8 ----
-  const double t111 = t81 + t92;
-  // ---- link 3, forward, V.1-V.8 ----
-  const double t112 = t80 - t92;
-  // ---- link 2, backward, V.9-V.11 ----
-  const double t113 = c3 * t91;
-  const double t114 = s3 * t91;
-  // ---- link 3, forward, V.1-V.8 ----
-  const double t115 = -(t80 + t81);
+  const double t169 = t38 - t37;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t116 = -0.4331 * t36;
-  const double t117 = -0.4331 * t38;
+  const double t170 = -0.4331 * t86;
+  const double t171 = -0.4331 * t88;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t118 = -s4 * t38;
-  const double t119 = c4 * t36 + t118;
-  const double t120 = c4 * t38;
-  const double t121 = s4 * t36 + t120;
-  const double t122 = 0.0934 * t119 - 0.0203 * t121;
-  const double t123 = c4 * t117;
-  const double t124 = s4 * t117;
-  const double t125 = 0.0934 * t37 + s4 * t116 + t123;
-  const double t126 = t124 - 0.0203 * t37 - c4 * t116;
+  const double t172 = -s4 * t88;
+  const double t173 = c4 * t86 + t172;
+  const double t174 = c4 * t88;
+  const double t175 = s4 * t86 + t174;
+  const double t176 = 0.0934 * t173 - 0.0203 * t175;
+  const double t177 = c4 * t171;
+  const double t178 = s4 * t171;
+  const double t179 = 0.0934 * t87 + s4 * t170 + t177;
+  const double t180 = t178 - 0.0203 * t87 - c4 * t170;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t127 = c3 * t37 + s3 * t119;
+  const double t181 = c3 * t87 + s3 * t173;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t182 = -0.4331 * t76;
+  const double t183 = 0.4331 * t72 + t87;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t184 = -s4 * t76;
+  const double t185 = c4 * t72 + t184;
+  const double t186 = c4 * t76;
+  const double t187 = s4 * t72 + t186;
+  const double t188 = 0.0934 * t74 + c4 * t182 - s4 * t183;
+  const double t189 = c4 * t183 + s4 * t182 - 0.0203 * t74;
+  const double t190 = 0.0934 * t185 + t88 - 0.0203 * t187;
+  // ---- link 2, backward, V.9-V.11 ----
+  const double t191 = c3 * t74 + s3 * t185;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t192 = t85 + t88;
+  const double t193 = -(t84 + t86);
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t194 = c4 * t77 - s4 * t80;
+  const double t195 = c4 * t80 + s4 * t77;
+  const double t196 = 0.0934 * t194 - 0.0203 * t195;
+  const double t197 = 0.0934 * t78 + c4 * t192 - s4 * t193;
+  const double t198 = c4 * t193 + s4 * t192 - 0.0203 * t78;
+  // ---- link 2, backward, V.9-V.11 ----
+  const double t199 = c3 * t78 + s3 * t194;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t200 = -0.4331 * t81;
+  const double t201 = -(0.4331 * t83 + t87);
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t202 = c4 * t81;
+  const double t203 = t202 - s4 * t83;
+  const double t204 = s4 * t81;
+  const double t205 = c4 * t83 + t204;
+  const double t206 = 0.0934 * t82 + c4 * t201 + s4 * t200;
+  const double t207 = s4 * t201 - 0.0203 * t82 - c4 * t200;
+  const double t208 = 0.0934 * t203 - 0.0203 * t205 - t86;
+  // ---- link 2, backward, V.9-V.11 ----
+  const double t209 = c3 * t82 + s3 * t203;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t210 = s4 * t73;
+  const double t211 = c4 * t66 + t210;
+  const double t212 = -c4 * t73;
+  const double t213 = s4 * t66 + t212;
+  // ---- link 2, backward, V.9-V.11 ----
+  const double t214 = -s3 * t75;
+  const double t215 = c3 * t75;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t128 = t27 * t28;
-  const double t129 = t26 * t27;
-  const double t130 = t28 * t28;
-  const double t131 = -t26 * t26;
-  const double t132 = t131 - t130;
-  const double t133 = t33 - t129;
-  const double t134 = t128 + t31;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t135 = -0.4331 * t134;
-  const double t136 = 0.4331 * t132 + t37;
+  const double t216 = t70 - t69;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t137 = -s4 * t134;
-  const double t138 = c4 * t132 + t137;
-  const double t139 = c4 * t134;
-  const double t140 = s4 * t132 + t139;
-  const double t141 = 0.0934 * t133 + c4 * t135 - s4 * t136;
-  const double t142 = c4 * t136 + s4 * t135 - 0.0203 * t133;
-  const double t143 = 0.0934 * t138 + t38 - 0.0203 * t140;
-  // ---- link 2, backward, V.9-V.11 ----
-  const double t144 = c3 * t133 + s3 * t138;
+  const double t217 = -(s4 * t216 + t186);
+  const double t218 = c4 * t216 + t184;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t145 = t26 * t28;
-  const double t146 = t27 * t27;
-  const double t147 = -(t130 + t146);
-  const double t148 = -(t129 + t33);
-  const double t149 = t32 - t145;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t150 = t38 - 0.4331 * t149;
-  const double t151 = 0.4331 * t148 - t36;
+  const double t219 = t68 - t70;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t152 = c4 * t148 - s4 * t149;
-  const double t153 = c4 * t149 + s4 * t148;
-  const double t154 = 0.0934 * t152 - 0.0203 * t153;
-  const double t155 = 0.0934 * t147 + c4 * t150 - s4 * t151;
-  const double t156 = c4 * t151 + s4 * t150 - 0.0203 * t147;
-  // ---- link 2, backward, V.9-V.11 ----
-  const double t157 = c3 * t147 + s3 * t152;
+  const double t220 = c4 * t74 + s4 * t82;
+  const double t221 = s4 * t74 - c4 * t82;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t222 = -c4 * t79;
+  const double t223 = t222 - t210;
+  const double t224 = -s4 * t79;
+  const double t225 = t224 - t212;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t158 = t131 - t146;
-  const double t159 = t128 - t31;
-  const double t160 = -(t145 + t32);
+  const double t226 = t69 - t68;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t227 = c4 * t226 - t204;
+  const double t228 = s4 * t226 + t202;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t229 = -(s4 * t67 + t222);
+  const double t230 = c4 * t67 - t224;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t161 = -0.4331 * t159;
-  const double t162 = -(0.4331 * t158 + t37);
+  const double t231 = s5 * t114;
+  const double t232 = c5 * t113 + t231;
+  const double t233 = -c5 * t114;
+  const double t234 = s5 * t113 + t233;
+  const double t235 = -0.4331 * t232;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t163 = c4 * t159;
-  const double t164 = t163 - s4 * t158;
-  const double t165 = s4 * t159;
-  const double t166 = c4 * t158 + t165;
-  const double t167 = 0.0934 * t160 + c4 * t162 + s4 * t161;
-  const double t168 = s4 * t162 - 0.0203 * t160 - c4 * t161;
-  const double t169 = 0.0934 * t164 - 0.0203 * t166 - t36;
+  const double t236 = c4 * t232 + t172;
+  const double t237 = s4 * t232 + t174;
+  const double t238 = 0.0934 * t236 - 0.0203 * t237;
+  const double t239 = 0.0934 * t234 + s4 * t235 + t177;
+  const double t240 = t178 - 0.0203 * t234 - c4 * t235;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t170 = c3 * t160 + s3 * t164;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t171 = -s4 * t129;
-  const double t172 = c4 * t32 + t171;
-  const double t173 = c4 * t129;
-  const double t174 = s4 * t32 + t173;
-  // ---- link 2, backward, V.9-V.11 ----
-  const double t175 = -s3 * t128;
-  const double t176 = c3 * t128;
-  // ---- link 4, forward, V.1-V.8 ----
-  const double t177 = t131 + t146;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t178 = -(s4 * t177 + t139);
-  const double t179 = c4 * t177 + t137;
-  // ---- link 4, forward, V.1-V.8 ----
-  const double t180 = t130 - t146;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t181 = c4 * t133 + s4 * t160;
-  const double t182 = s4 * t133 - c4 * t160;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t183 = c4 * t145;
-  const double t184 = t183 - t171;
-  const double t185 = s4 * t145;
-  const double t186 = t185 - t173;
-  // ---- link 4, forward, V.1-V.8 ----
-  const double t187 = -(t130 + t131);
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t188 = c4 * t187 - t165;
-  const double t189 = s4 * t187 + t163;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t190 = -(s4 * t33 + t183);
-  const double t191 = c4 * t33 - t185;
+  const double t241 = c3 * t234 + s3 * t236;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t192 = s5 * t48;
-  const double t193 = c5 * t47 + t192;
-  const double t194 = -c5 * t48;
-  const double t195 = s5 * t47 + t194;
-  const double t196 = -0.4331 * t193;
+  const double t242 = s5 * t105;
+  const double t243 = c5 * t101 + t242;
+  const double t244 = -c5 * t105;
+  const double t245 = s5 * t101 + t244;
+  const double t246 = s5 * t88;
+  const double t247 = -c5 * t88;
+  const double t248 = t246 - 0.4331 * t103;
+  const double t249 = 0.4331 * t243 - t114;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t197 = c4 * t193 + t118;
-  const double t198 = s4 * t193 + t120;
-  const double t199 = 0.0934 * t197 - 0.0203 * t198;
-  const double t200 = 0.0934 * t195 + s4 * t196 + t123;
-  const double t201 = t124 - 0.0203 * t195 - c4 * t196;
+  const double t250 = c4 * t243 - s4 * t103;
+  const double t251 = c4 * t103 + s4 * t243;
+  const double t252 = 0.0934 * t245 + c4 * t248 - s4 * t249;
+  const double t253 = c4 * t249 + s4 * t248 - 0.0203 * t245;
+  const double t254 = 0.0934 * t250 - 0.0203 * t251 - t247;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t202 = c3 * t195 + s3 * t197;
+  const double t255 = c3 * t245 + s3 * t250;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t256 = c5 * t106 + s5 * t109;
+  const double t257 = s5 * t106 - c5 * t109;
+  const double t258 = -0.4331 * t256;
+  const double t259 = -(0.4331 * t107 + t234);
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t260 = c4 * t256 - s4 * t107;
+  const double t261 = c4 * t107 + s4 * t256;
+  const double t262 = 0.0934 * t257 + c4 * t259 + s4 * t258;
+  const double t263 = s4 * t259 - 0.0203 * t257 - c4 * t258;
+  const double t264 = 0.0934 * t260 - 0.0203 * t261 - t232;
+  // ---- link 2, backward, V.9-V.11 ----
+  const double t265 = c3 * t257 + s3 * t260;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t266 = c5 * t110;
+  const double t267 = s5 * t112 + t266;
+  const double t268 = s5 * t110;
+  const double t269 = t268 - c5 * t112;
+  const double t270 = t247 - 0.4331 * t111;
+  const double t271 = 0.4331 * t267 + t113;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t272 = c4 * t267 - s4 * t111;
+  const double t273 = c4 * t111 + s4 * t267;
+  const double t274 = 0.0934 * t269 + c4 * t270 - s4 * t271;
+  const double t275 = c4 * t271 + s4 * t270 - 0.0203 * t269;
+  const double t276 = 0.0934 * t272 + t246 - 0.0203 * t273;
+  // ---- link 2, backward, V.9-V.11 ----
+  const double t277 = c3 * t269 + s3 * t272;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t278 = -s5 * t102;
+  const double t279 = c5 * t95 + t278;
+  const double t280 = c5 * t102;
+  const double t281 = s5 * t95 + t280;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t282 = -s4 * t104;
+  const double t283 = c4 * t279 + t282;
+  const double t284 = c4 * t104;
+  const double t285 = s4 * t279 + t284;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t203 = t40 * t41;
-  const double t204 = -t39 * t40;
-  const double t205 = t41 * t41;
-  const double t206 = -t39 * t39;
-  const double t207 = t206 - t205;
-  const double t208 = t46 - t204;
-  const double t209 = t203 - t44;
+  const double t286 = t99 - t98;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t210 = s5 * t209;
-  const double t211 = c5 * t207 + t210;
-  const double t212 = -c5 * t209;
-  const double t213 = s5 * t207 + t212;
-  const double t214 = s5 * t38;
-  const double t215 = -c5 * t38;
-  const double t216 = t214 - 0.4331 * t208;
-  const double t217 = 0.4331 * t211 - t48;
+  const double t287 = s5 * t286 + t244;
+  const double t288 = -(c5 * t286 + t242);
   // ---- link 3, backward, V.9-V.11 ----
-  const double t218 = c4 * t211 - s4 * t208;
-  const double t219 = c4 * t208 + s4 * t211;
-  const double t220 = 0.0934 * t213 + c4 * t216 - s4 * t217;
-  const double t221 = c4 * t217 + s4 * t216 - 0.0203 * t213;
-  const double t222 = 0.0934 * t218 - 0.0203 * t219 - t215;
-  // ---- link 2, backward, V.9-V.11 ----
-  const double t223 = c3 * t213 + s3 * t218;
+  const double t289 = c4 * t287 - s4 * t109;
+  const double t290 = c4 * t109 + s4 * t287;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t224 = -t39 * t41;
-  const double t225 = t40 * t40;
-  const double t226 = -(t205 + t225);
-  const double t227 = -(t204 + t46);
-  const double t228 = t45 - t224;
+  const double t291 = t97 - t99;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t229 = c5 * t227 + s5 * t228;
-  const double t230 = s5 * t227 - c5 * t228;
-  const double t231 = -0.4331 * t229;
-  const double t232 = -(0.4331 * t226 + t195);
+  const double t292 = c5 * t103 - s5 * t111;
+  const double t293 = c5 * t111 + s5 * t103;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t233 = c4 * t229 - s4 * t226;
-  const double t234 = c4 * t226 + s4 * t229;
-  const double t235 = 0.0934 * t230 + c4 * t232 + s4 * t231;
-  const double t236 = s4 * t232 - 0.0203 * t230 - c4 * t231;
-  const double t237 = 0.0934 * t233 - 0.0203 * t234 - t193;
-  // ---- link 2, backward, V.9-V.11 ----
-  const double t238 = c3 * t230 + s3 * t233;
+  const double t294 = c4 * t292 - s4 * t291;
+  const double t295 = c4 * t291 + s4 * t292;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t296 = -c5 * t108;
+  const double t297 = t296 - t278;
+  const double t298 = -s5 * t108;
+  const double t299 = t298 - t280;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t300 = c4 * t297 - s4 * t94;
+  const double t301 = c4 * t94 + s4 * t297;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t239 = t206 - t225;
-  const double t240 = t203 + t44;
-  const double t241 = -(t224 + t45);
+  const double t302 = t98 - t97;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t242 = c5 * t240;
-  const double t243 = s5 * t239 + t242;
-  const double t244 = s5 * t240;
-  const double t245 = t244 - c5 * t239;
-  const double t246 = t215 - 0.4331 * t241;
-  const double t247 = 0.4331 * t243 + t47;
+  const double t303 = c5 * t302 + t268;
+  const double t304 = s5 * t302 - t266;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t248 = c4 * t243 - s4 * t241;
-  const double t249 = c4 * t241 + s4 * t243;
-  const double t250 = 0.0934 * t245 + c4 * t246 - s4 * t247;
-  const double t251 = c4 * t247 + s4 * t246 - 0.0203 * t245;
-  const double t252 = 0.0934 * t248 + t214 - 0.0203 * t249;
+  const double t305 = c4 * t303 + s4 * t106;
+  const double t306 = s4 * t303 - c4 * t106;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t307 = s5 * t96 - t296;
+  const double t308 = -(c5 * t96 + t298);
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t309 = c4 * t307 - t282;
+  const double t310 = s4 * t307 - t284;
+  // ---- link 5, backward, V.9-V.11 ----
+  const double t311 = c6 * t139 - s6 * t140;
+  const double t312 = c6 * t140 + s6 * t139;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t313 = c5 * t311 + t231;
+  const double t314 = s5 * t311 + t233;
+  const double t315 = -0.4331 * t313;
+  const double t316 = -0.4331 * t312;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t317 = c4 * t313 - s4 * t312;
+  const double t318 = c4 * t312 + s4 * t313;
+  const double t319 = 0.0934 * t317 - 0.0203 * t318;
+  const double t320 = 0.0934 * t314 + c4 * t316 + s4 * t315;
+  const double t321 = s4 * t316 - 0.0203 * t314 - c4 * t315;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t253 = c3 * t245 + s3 * t248;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t254 = s5 * t204;
-  const double t255 = c5 * t45 + t254;
-  const double t256 = -c5 * t204;
-  const double t257 = s5 * t45 + t256;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t258 = -s4 * t203;
-  const double t259 = c4 * t255 + t258;
-  const double t260 = c4 * t203;
-  const double t261 = s4 * t255 + t260;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t262 = t206 + t225;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t263 = s5 * t262 + t212;
-  const double t264 = -(c5 * t262 + t210);
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t265 = c4 * t263 - s4 * t228;
-  const double t266 = c4 * t228 + s4 * t263;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t267 = t205 - t225;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t268 = c5 * t208 - s5 * t241;
-  const double t269 = c5 * t241 + s5 * t208;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t270 = c4 * t268 - s4 * t267;
-  const double t271 = c4 * t267 + s4 * t268;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t272 = c5 * t224;
-  const double t273 = t272 - t254;
-  const double t274 = s5 * t224;
-  const double t275 = t274 - t256;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t276 = c4 * t273 - s4 * t44;
-  const double t277 = c4 * t44 + s4 * t273;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t278 = -(t205 + t206);
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t279 = c5 * t278 + t244;
-  const double t280 = s5 * t278 - t242;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t281 = c4 * t279 + s4 * t227;
-  const double t282 = s4 * t279 - c4 * t227;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t283 = s5 * t46 - t272;
-  const double t284 = -(c5 * t46 + t274);
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t285 = c4 * t283 - t258;
-  const double t286 = s4 * t283 - t260;
+  const double t322 = c3 * t314 + s3 * t317;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t287 = c6 * t57 - s6 * t58;
-  const double t288 = c6 * t58 + s6 * t57;
+  const double t323 = -s6 * t129;
+  const double t324 = c6 * t127 + t323;
+  const double t325 = c6 * t129;
+  const double t326 = s6 * t127 + t325;
+  const double t327 = s6 * t114;
+  const double t328 = -c6 * t114;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t289 = c5 * t287 + t192;
-  const double t290 = s5 * t287 + t194;
-  const double t291 = -0.4331 * t289;
-  const double t292 = -0.4331 * t288;
+  const double t329 = c5 * t324 + s5 * t131;
+  const double t330 = s5 * t324 - c5 * t131;
+  const double t331 = s5 * t327 - c5 * t140;
+  const double t332 = c5 * t327 + s5 * t140 - 0.4331 * t326;
+  const double t333 = 0.4331 * t329 + t328;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t293 = c4 * t289 - s4 * t288;
-  const double t294 = c4 * t288 + s4 * t289;
-  const double t295 = 0.0934 * t293 - 0.0203 * t294;
-  const double t296 = 0.0934 * t290 + c4 * t292 + s4 * t291;
-  const double t297 = s4 * t292 - 0.0203 * t290 - c4 * t291;
+  const double t334 = c4 * t329 - s4 * t326;
+  const double t335 = c4 * t326 + s4 * t329;
+  const double t336 = 0.0934 * t330 + c4 * t332 - s4 * t333;
+  const double t337 = c4 * t333 + s4 * t332 - 0.0203 * t330;
+  const double t338 = 0.0934 * t334 - 0.0203 * t335 - t331;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t298 = c3 * t290 + s3 * t293;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t299 = t49 * t50;
-  const double t300 = -t50 * t51;
-  const double t301 = t49 * t49;
-  const double t302 = -t51 * t51;
-  const double t303 = t302 - t301;
-  const double t304 = t54 - t300;
-  const double t305 = t299 - t56;
+  const double t339 = c3 * t330 + s3 * t334;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t306 = -s6 * t304;
-  const double t307 = c6 * t303 + t306;
-  const double t308 = c6 * t304;
-  const double t309 = s6 * t303 + t308;
-  const double t310 = s6 * t48;
-  const double t311 = -c6 * t48;
+  const double t340 = c6 * t132;
+  const double t341 = t340 - s6 * t133;
+  const double t342 = s6 * t132;
+  const double t343 = c6 * t133 + t342;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t312 = c5 * t307 + s5 * t305;
-  const double t313 = s5 * t307 - c5 * t305;
-  const double t314 = s5 * t310 - c5 * t58;
-  const double t315 = c5 * t310 + s5 * t58 - 0.4331 * t309;
-  const double t316 = 0.4331 * t312 + t311;
+  const double t344 = c5 * t341 + s5 * t135;
+  const double t345 = s5 * t341 - c5 * t135;
+  const double t346 = c5 * t139 - s5 * t328;
+  const double t347 = -(0.4331 * t343 + c5 * t328 + s5 * t139);
+  const double t348 = 0.4331 * t344 + t327;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t317 = c4 * t312 - s4 * t309;
-  const double t318 = c4 * t309 + s4 * t312;
-  const double t319 = 0.0934 * t313 + c4 * t315 - s4 * t316;
-  const double t320 = c4 * t316 + s4 * t315 - 0.0203 * t313;
-  const double t321 = 0.0934 * t317 - 0.0203 * t318 - t314;
+  const double t349 = c4 * t344 - s4 * t343;
+  const double t350 = c4 * t343 + s4 * t344;
+  const double t351 = 0.0934 * t345 + c4 * t347 - s4 * t348;
+  const double t352 = c4 * t348 + s4 * t347 - 0.0203 * t345;
+  const double t353 = 0.0934 * t349 - 0.0203 * t350 - t346;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t322 = c3 * t313 + s3 * t317;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t323 = -t49 * t51;
-  const double t324 = t50 * t50;
-  const double t325 = -(t301 + t324);
-  const double t326 = -(t300 + t54);
-  const double t327 = t55 - t323;
+  const double t354 = c3 * t345 + s3 * t349;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t328 = c6 * t326;
-  const double t329 = t328 - s6 * t325;
-  const double t330 = s6 * t326;
-  const double t331 = c6 * t325 + t330;
+  const double t355 = c6 * t136 - s6 * t137;
+  const double t356 = c6 * t137 + s6 * t136;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t332 = c5 * t329 + s5 * t327;
-  const double t333 = s5 * t329 - c5 * t327;
-  const double t334 = c5 * t57 - s5 * t311;
-  const double t335 = -(0.4331 * t331 + c5 * t311 + s5 * t57);
-  const double t336 = 0.4331 * t332 + t310;
+  const double t357 = c5 * t355 + s5 * t138;
+  const double t358 = s5 * t355 - c5 * t138;
+  const double t359 = -s5 * t312;
+  const double t360 = -(0.4331 * t356 + c5 * t312);
+  const double t361 = 0.4331 * t357 + t311;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t337 = c4 * t332 - s4 * t331;
-  const double t338 = c4 * t331 + s4 * t332;
-  const double t339 = 0.0934 * t333 + c4 * t335 - s4 * t336;
-  const double t340 = c4 * t336 + s4 * t335 - 0.0203 * t333;
-  const double t341 = 0.0934 * t337 - 0.0203 * t338 - t334;
+  const double t362 = c4 * t357 - s4 * t356;
+  const double t363 = c4 * t356 + s4 * t357;
+  const double t364 = 0.0934 * t358 + c4 * t360 - s4 * t361;
+  const double t365 = c4 * t361 + s4 * t360 - 0.0203 * t358;
+  const double t366 = 0.0934 * t362 - 0.0203 * t363 - t359;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t342 = c3 * t333 + s3 * t337;
+  const double t367 = c3 * t358 + s3 * t362;
+  // ---- link 5, backward, V.9-V.11 ----
+  const double t368 = -s6 * t130;
+  const double t369 = c6 * t121 + t368;
+  const double t370 = c6 * t130;
+  const double t371 = s6 * t121 + t370;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t372 = -s5 * t128;
+  const double t373 = c5 * t369 + t372;
+  const double t374 = c5 * t128;
+  const double t375 = s5 * t369 + t374;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t376 = c4 * t373 - s4 * t371;
+  const double t377 = c4 * t371 + s4 * t373;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t343 = t302 - t324;
-  const double t344 = t299 + t56;
-  const double t345 = -(t323 + t55);
+  const double t378 = t125 - t124;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t346 = c6 * t344 - s6 * t345;
-  const double t347 = c6 * t345 + s6 * t344;
+  const double t379 = -(c6 * t131 + s6 * t135);
+  const double t380 = c6 * t135 - s6 * t131;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t348 = c5 * t346 + s5 * t343;
-  const double t349 = s5 * t346 - c5 * t343;
-  const double t350 = -s5 * t288;
-  const double t351 = -(0.4331 * t347 + c5 * t288);
-  const double t352 = 0.4331 * t348 + t287;
+  const double t381 = c5 * t379 + s5 * t378;
+  const double t382 = s5 * t379 - c5 * t378;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t353 = c4 * t348 - s4 * t347;
-  const double t354 = c4 * t347 + s4 * t348;
-  const double t355 = 0.0934 * t349 + c4 * t351 - s4 * t352;
-  const double t356 = c4 * t352 + s4 * t351 - 0.0203 * t349;
-  const double t357 = 0.0934 * t353 - 0.0203 * t354 - t350;
-  // ---- link 2, backward, V.9-V.11 ----
-  const double t358 = c3 * t349 + s3 * t353;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t359 = -s6 * t299;
-  const double t360 = c6 * t55 + t359;
-  const double t361 = c6 * t299;
-  const double t362 = s6 * t55 + t361;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t363 = s5 * t300;
-  const double t364 = c5 * t360 + t363;
-  const double t365 = -c5 * t300;
-  const double t366 = s5 * t360 + t365;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t367 = c4 * t364 - s4 * t362;
-  const double t368 = c4 * t362 + s4 * t364;
+  const double t383 = c4 * t381 - s4 * t380;
+  const double t384 = c4 * t380 + s4 * t381;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t369 = t302 + t324;
+  const double t385 = t123 - t125;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t370 = -(c6 * t305 + s6 * t327);
-  const double t371 = c6 * t327 - s6 * t305;
+  const double t386 = t325 - s6 * t385;
+  const double t387 = c6 * t385 - t323;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t372 = c5 * t370 + s5 * t369;
-  const double t373 = s5 * t370 - c5 * t369;
+  const double t388 = c5 * t386 - s5 * t137;
+  const double t389 = c5 * t137 + s5 * t386;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t374 = c4 * t372 - s4 * t371;
-  const double t375 = c4 * t371 + s4 * t372;
+  const double t390 = c4 * t388 - s4 * t387;
+  const double t391 = c4 * t387 + s4 * t388;
+  // ---- link 5, backward, V.9-V.11 ----
+  const double t392 = -c6 * t134;
+  const double t393 = t392 - s6 * t122;
+  const double t394 = -s6 * t134;
+  const double t395 = c6 * t122 + t394;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t396 = c5 * t393 - t372;
+  const double t397 = s5 * t393 - t374;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t398 = c4 * t396 - s4 * t395;
+  const double t399 = c4 * t395 + s4 * t396;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t376 = t301 - t324;
+  const double t400 = t124 - t123;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t377 = t308 - s6 * t376;
-  const double t378 = c6 * t376 - t306;
+  const double t401 = c6 * t400 + t342;
+  const double t402 = s6 * t400 - t340;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t379 = c5 * t377 - s5 * t345;
-  const double t380 = c5 * t345 + s5 * t377;
+  const double t403 = c5 * t401 + s5 * t136;
+  const double t404 = s5 * t401 - c5 * t136;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t381 = c4 * t379 - s4 * t378;
-  const double t382 = c4 * t378 + s4 * t379;
+  const double t405 = c4 * t403 - s4 * t402;
+  const double t406 = c4 * t402 + s4 * t403;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t383 = c6 * t323;
-  const double t384 = t383 - s6 * t56;
-  const double t385 = s6 * t323;
-  const double t386 = c6 * t56 + t385;
+  const double t407 = -(t368 + t392);
+  const double t408 = -(t370 + t394);
   // ---- link 4, backward, V.9-V.11 ----
-  const double t387 = c5 * t384 - t363;
-  const double t388 = s5 * t384 - t365;
+  const double t409 = c5 * t407 + s5 * t120;
+  const double t410 = s5 * t407 - c5 * t120;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t389 = c4 * t387 - s4 * t386;
-  const double t390 = c4 * t386 + s4 * t387;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t391 = -(t301 + t302);
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t392 = c6 * t391 + t330;
-  const double t393 = s6 * t391 - t328;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t394 = c5 * t392 + s5 * t344;
-  const double t395 = s5 * t392 - c5 * t344;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t396 = c4 * t394 - s4 * t393;
-  const double t397 = c4 * t393 + s4 * t394;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t398 = -(t359 + t383);
-  const double t399 = -(t361 + t385);
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t400 = c5 * t398 + s5 * t54;
-  const double t401 = s5 * t398 - c5 * t54;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t402 = c4 * t400 - s4 * t399;
-  const double t403 = c4 * t399 + s4 * t400;
+  const double t411 = c4 * t409 - s4 * t408;
+  const double t412 = c4 * t408 + s4 * t409;
   Y[0] = 0.0;
   Y[1] = 0.0;
   Y[2] = 0.0;
@@ -574,72 +677,72 @@ extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], con
   Y[11] = up1;
   Y[12] = down1;
   Y[13] = qdd[0];
-  Y[14] = 0.2435 * s2 * t11 - 0.4318 * (0.563918480778138 * t10 - t9) * c2;
-  Y[15] = 0.2435 * ((1.773305954825462 * t64 + 4.1067761806981515 * t9 + t61 - t62) * c2 + s2 * t63);
-  Y[16] = (0.2435 * t67 - t9) * s2 - 0.4318 * (0.563918480778138 * t68 - t69) * c2;
-  Y[17] = (0.2435 * t71 + t11) * s2 - 0.4318 * (0.563918480778138 * t70 + 2.3158869847151458 * t10 + t66 - t62) * c2;
-  Y[18] = -(s2 * t4 + t72);
-  Y[19] = s2 * t64 - c2 * t69;
-  Y[20] = -((t61 - t66) * c2 + s2 * t63);
-  Y[21] = -(c2 * t5 + t73);
-  Y[22] = (t61 + t62) * s2 + c2 * t68;
-  Y[23] = t72 + t73;
+  Y[14] = 0.2435 * s2 * t28 - 0.4318 * (0.563918480778138 * t27 - t26) * c2;
+  Y[15] = 0.2435 * s2 * t12 - (0.2435 * t10 - t25 - t26) * c2;
+  Y[16] = (0.2435 * t16 - t26) * s2 - 0.4318 * (0.563918480778138 * t15 - t18) * c2;
+  Y[17] = (0.4318 * t21 - t22 - t27) * c2 + (t23 + t28) * s2;
+  Y[18] = -(s2 * t4 + t141);
+  Y[19] = s2 * t14 - c2 * t18;
+  Y[20] = -((t6 - t8) * c2 + s2 * t12);
+  Y[21] = -(c2 * t5 + t142);
+  Y[22] = (t6 - t7) * s2 + c2 * t15;
+  Y[23] = t141 + t142;
   Y[24] = 0.0;
   Y[25] = 0.0;
   Y[26] = 0.0;
   Y[27] = 0.0;
-  Y[28] = (0.2435 * t77 - c3 * t76 - s3 * t74) * s2 - (0.2435 * (c3 * t23 + s3 * t25) + s3 * t76 - 0.4318 * t24 - c3 * t74) * c2;
-  Y[29] = (0.2435 * t90 - c3 * t85 - s3 * t87) * s2 - (0.2435 * (c3 * t82 + t88) + s3 * t85 - 0.4318 * t83 - c3 * t87) * c2;
-  Y[30] = (0.2435 * t99 - c3 * t97 - s3 * t98) * s2 - (0.2435 * (c3 * t94 + s3 * t95) + s3 * t97 - 0.4318 * t93 - c3 * t98) * c2;
-  Y[31] = (0.2435 * t108 - c3 * t104 - s3 * t103) * s2 - (0.2435 * (s3 * t100 + t106) + s3 * t104 - 0.4318 * t102 - c3 * t103) * c2;
-  Y[32] = -((c3 * t18 + t109) * s2 + (s3 * t18 + t110) * c2);
-  Y[33] = (c3 * t111 + t88) * c2 - (s3 * t111 + t89) * s2;
-  Y[34] = -((c3 * t102 + s3 * t83) * c2 + (c3 * t83 - s3 * t102) * s2);
-  Y[35] = (t109 - t113) * s2 + (t110 - t114) * c2;
-  Y[36] = -((c3 * t115 + t107) * s2 + (s3 * t115 - t106) * c2);
-  Y[37] = (c3 * t19 + t114) * c2 - (s3 * t19 - t113) * s2;
+  Y[28] = (0.2435 * t146 - c3 * t145 - s3 * t143) * s2 - (0.2435 * (c3 * t57 + s3 * t59) + s3 * t145 - 0.4318 * t58 - c3 * t143) * c2;
+  Y[29] = (0.2435 * t152 - c3 * t147 - s3 * t149) * s2 - (0.2435 * (c3 * t41 + t150) + s3 * t147 - 0.4318 * t43 - c3 * t149) * c2;
+  Y[30] = (0.2435 * t156 - c3 * t154 - s3 * t155) * s2 - (0.2435 * (c3 * t46 + s3 * t49) + s3 * t154 - 0.4318 * t47 - c3 * t155) * c2;
+  Y[31] = (0.2435 * t162 - c3 * t158 - s3 * t157) * s2 - (0.2435 * (s3 * t52 + t160) + s3 * t158 - 0.4318 * t51 - c3 * t157) * c2;
+  Y[32] = -((c3 * t35 + t163) * s2 + (s3 * t35 + t164) * c2);
+  Y[33] = (c3 * t165 + t150) * c2 - (s3 * t165 + t151) * s2;
+  Y[34] = -((c3 * t43 - s3 * t51) * s2 + (c3 * t51 + s3 * t43) * c2);
+  Y[35] = (t163 - t167) * s2 + (t164 - t168) * c2;
+  Y[36] = -((c3 * t169 + t161) * s2 + (s3 * t169 - t160) * c2);
+  Y[37] = (c3 * t36 + t168) * c2 - (s3 * t36 - t167) * s2;
   Y[38] = 0.0;
   Y[39] = 0.0;
   Y[40] = 0.0;
   Y[41] = 0.0;
-  Y[42] = (0.2435 * t127 - c3 * t125 - s3 * t122) * s2 - (0.2435 * (c3 * t119 - s3 * t37) + s3 * t125 - 0.4318 * t121 - c3 * t122) * c2;
-  Y[43] = (0.2435 * t144 - c3 * t141 - s3 * t143) * s2 - (0.2435 * (c3 * t138 - s3 * t133) + s3 * t141 - 0.4318 * t140 - c3 * t143) * c2;
-  Y[44] = (0.2435 * t157 - c3 * t155 - s3 * t154) * s2 - (0.2435 * (c3 * t152 - s3 * t147) + s3 * t155 - 0.4318 * t153 - c3 * t154) * c2;
-  Y[45] = (0.2435 * t170 - c3 * t167 - s3 * t169) * s2 - (0.2435 * (c3 * t164 - s3 * t160) + s3 * t167 - 0.4318 * t166 - c3 * t169) * c2;
-  Y[46] = -((c3 * t172 + t175) * s2 + (s3 * t172 + t176) * c2);
-  Y[47] = -((c3 * t149 + s3 * t178) * c2 + (c3 * t178 - s3 * t149) * s2);
-  Y[48] = -((c3 * t180 + s3 * t181) * c2 + (c3 * t181 - s3 * t180) * s2);
-  Y[49] = (c3 * t31 - s3 * t184) * c2 - (c3 * t184 + s3 * t31) * s2;
-  Y[50] = (c3 * t148 - s3 * t188) * c2 - (c3 * t188 + s3 * t148) * s2;
-  Y[51] = -((c3 * t190 - t175) * s2 + (s3 * t190 - t176) * c2);
+  Y[42] = (0.2435 * t181 - c3 * t179 - s3 * t176) * s2 - (0.2435 * (c3 * t173 - s3 * t87) + s3 * t179 - 0.4318 * t175 - c3 * t176) * c2;
+  Y[43] = (0.2435 * t191 - c3 * t188 - s3 * t190) * s2 - (0.2435 * (c3 * t185 - s3 * t74) + s3 * t188 - 0.4318 * t187 - c3 * t190) * c2;
+  Y[44] = (0.2435 * t199 - c3 * t197 - s3 * t196) * s2 - (0.2435 * (c3 * t194 - s3 * t78) + s3 * t197 - 0.4318 * t195 - c3 * t196) * c2;
+  Y[45] = (0.2435 * t209 - c3 * t206 - s3 * t208) * s2 - (0.2435 * (c3 * t203 - s3 * t82) + s3 * t206 - 0.4318 * t205 - c3 * t208) * c2;
+  Y[46] = -((c3 * t211 + t214) * s2 + (s3 * t211 + t215) * c2);
+  Y[47] = -((c3 * t217 - s3 * t80) * s2 + (c3 * t80 + s3 * t217) * c2);
+  Y[48] = -((c3 * t219 + s3 * t220) * c2 + (c3 * t220 - s3 * t219) * s2);
+  Y[49] = (c3 * t65 - s3 * t223) * c2 - (c3 * t223 + s3 * t65) * s2;
+  Y[50] = (c3 * t77 - s3 * t227) * c2 - (c3 * t227 + s3 * t77) * s2;
+  Y[51] = -((c3 * t229 - t214) * s2 + (s3 * t229 - t215) * c2);
   Y[52] = 0.0;
   Y[53] = 0.0;
   Y[54] = 0.0;
   Y[55] = 0.0;
-  Y[56] = (0.2435 * t202 - c3 * t200 - s3 * t199) * s2 - (0.2435 * (c3 * t197 - s3 * t195) + s3 * t200 - 0.4318 * t198 - c3 * t199) * c2;
-  Y[57] = (0.2435 * t223 - c3 * t220 - s3 * t222) * s2 - (0.2435 * (c3 * t218 - s3 * t213) + s3 * t220 - 0.4318 * t219 - c3 * t222) * c2;
-  Y[58] = (0.2435 * t238 - c3 * t235 - s3 * t237) * s2 - (0.2435 * (c3 * t233 - s3 * t230) + s3 * t235 - 0.4318 * t234 - c3 * t237) * c2;
-  Y[59] = (0.2435 * t253 - c3 * t250 - s3 * t252) * s2 - (0.2435 * (c3 * t248 - s3 * t245) + s3 * t250 - 0.4318 * t249 - c3 * t252) * c2;
-  Y[60] = -((c3 * t257 + s3 * t259) * c2 + (c3 * t259 - s3 * t257) * s2);
-  Y[61] = -((c3 * t264 + s3 * t265) * c2 + (c3 * t265 - s3 * t264) * s2);
-  Y[62] = -((c3 * t269 + s3 * t270) * c2 + (c3 * t270 - s3 * t269) * s2);
-  Y[63] = -((c3 * t275 + s3 * t276) * c2 + (c3 * t276 - s3 * t275) * s2);
-  Y[64] = -((c3 * t280 + s3 * t281) * c2 + (c3 * t281 - s3 * t280) * s2);
-  Y[65] = -((c3 * t284 + s3 * t285) * c2 + (c3 * t285 - s3 * t284) * s2);
+  Y[56] = (0.2435 * t241 - c3 * t239 - s3 * t238) * s2 - (0.2435 * (c3 * t236 - s3 * t234) + s3 * t239 - 0.4318 * t237 - c3 * t238) * c2;
+  Y[57] = (0.2435 * t255 - c3 * t252 - s3 * t254) * s2 - (0.2435 * (c3 * t250 - s3 * t245) + s3 * t252 - 0.4318 * t251 - c3 * t254) * c2;
+  Y[58] = (0.2435 * t265 - c3 * t262 - s3 * t264) * s2 - (0.2435 * (c3 * t260 - s3 * t257) + s3 * t262 - 0.4318 * t261 - c3 * t264) * c2;
+  Y[59] = (0.2435 * t277 - c3 * t274 - s3 * t276) * s2 - (0.2435 * (c3 * t272 - s3 * t269) + s3 * t274 - 0.4318 * t273 - c3 * t276) * c2;
+  Y[60] = -((c3 * t281 + s3 * t283) * c2 + (c3 * t283 - s3 * t281) * s2);
+  Y[61] = -((c3 * t288 + s3 * t289) * c2 + (c3 * t289 - s3 * t288) * s2);
+  Y[62] = -((c3 * t293 + s3 * t294) * c2 + (c3 * t294 - s3 * t293) * s2);
+  Y[63] = -((c3 * t299 + s3 * t300) * c2 + (c3 * t300 - s3 * t299) * s2);
+  Y[64] = -((c3 * t304 + s3 * t305) * c2 + (c3 * t305 - s3 * t304) * s2);
+  Y[65] = -((c3 * t308 + s3 * t309) * c2 + (c3 * t309 - s3 * t308) * s2);
   Y[66] = 0.0;
   Y[67] = 0.0;
   Y[68] = 0.0;
   Y[69] = 0.0;
-  Y[70] = (0.2435 * t298 - c3 * t296 - s3 * t295) * s2 - (0.2435 * (c3 * t293 - s3 * t290) + s3 * t296 - 0.4318 * t294 - c3 * t295) * c2;
-  Y[71] = (0.2435 * t322 - c3 * t319 - s3 * t321) * s2 - (0.2435 * (c3 * t317 - s3 * t313) + s3 * t319 - 0.4318 * t318 - c3 * t321) * c2;
-  Y[72] = (0.2435 * t342 - c3 * t339 - s3 * t341) * s2 - (0.2435 * (c3 * t337 - s3 * t333) + s3 * t339 - 0.4318 * t338 - c3 * t341) * c2;
-  Y[73] = (0.2435 * t358 - c3 * t355 - s3 * t357) * s2 - (0.2435 * (c3 * t353 - s3 * t349) + s3 * t355 - 0.4318 * t354 - c3 * t357) * c2;
-  Y[74] = -((c3 * t366 + s3 * t367) * c2 + (c3 * t367 - s3 * t366) * s2);
-  Y[75] = -((c3 * t373 + s3 * t374) * c2 + (c3 * t374 - s3 * t373) * s2);
-  Y[76] = -((c3 * t380 + s3 * t381) * c2 + (c3 * t381 - s3 * t380) * s2);
-  Y[77] = -((c3 * t388 + s3 * t389) * c2 + (c3 * t389 - s3 * t388) * s2);
-  Y[78] = -((c3 * t395 + s3 * t396) * c2 + (c3 * t396 - s3 * t395) * s2);
-  Y[79] = -((c3 * t401 + s3 * t402) * c2 + (c3 * t402 - s3 * t401) * s2);
+  Y[70] = (0.2435 * t322 - c3 * t320 - s3 * t319) * s2 - (0.2435 * (c3 * t317 - s3 * t314) + s3 * t320 - 0.4318 * t318 - c3 * t319) * c2;
+  Y[71] = (0.2435 * t339 - c3 * t336 - s3 * t338) * s2 - (0.2435 * (c3 * t334 - s3 * t330) + s3 * t336 - 0.4318 * t335 - c3 * t338) * c2;
+  Y[72] = (0.2435 * t354 - c3 * t351 - s3 * t353) * s2 - (0.2435 * (c3 * t349 - s3 * t345) + s3 * t351 - 0.4318 * t350 - c3 * t353) * c2;
+  Y[73] = (0.2435 * t367 - c3 * t364 - s3 * t366) * s2 - (0.2435 * (c3 * t362 - s3 * t358) + s3 * t364 - 0.4318 * t363 - c3 * t366) * c2;
+  Y[74] = -((c3 * t375 + s3 * t376) * c2 + (c3 * t376 - s3 * t375) * s2);
+  Y[75] = -((c3 * t382 + s3 * t383) * c2 + (c3 * t383 - s3 * t382) * s2);
+  Y[76] = -((c3 * t389 + s3 * t390) * c2 + (c3 * t390 - s3 * t389) * s2);
+  Y[77] = -((c3 * t397 + s3 * t398) * c2 + (c3 * t398 - s3 * t397) * s2);
+  Y[78] = -((c3 * t404 + s3 * t405) * c2 + (c3 * t405 - s3 * t404) * s2);
+  Y[79] = -((c3 * t410 + s3 * t411) * c2 + (c3 * t411 - s3 * t410) * s2);
   Y[80] = 0.0;
   Y[81] = 0.0;
   Y[82] = 0.0;
@@ -658,72 +761,72 @@ extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], con
   Y[95] = 0.0;
   Y[96] = 0.0;
   Y[97] = 0.0;
-  Y[98] = 0.4318 * t11;
-  Y[99] = 0.4318 * t63 + t11;
-  Y[100] = 0.4318 * t67 - t10;
-  Y[101] = 0.4318 * t71;
-  Y[102] = t60;
-  Y[103] = t62 + t66;
-  Y[104] = -t71;
-  Y[105] = -t60;
-  Y[106] = t70;
+  Y[98] = 0.4318 * t28;
+  Y[99] = t24 + t28;
+  Y[100] = 0.4318 * t16 - t27;
+  Y[101] = 0.4318 * t20;
+  Y[102] = -t11;
+  Y[103] = t8 - t7;
+  Y[104] = -t20;
+  Y[105] = t11;
+  Y[106] = t19;
   Y[107] = qdd[1];
   Y[108] = qd[1];
   Y[109] = up2;
   Y[110] = down2;
   Y[111] = qdd[1];
-  Y[112] = 0.4318 * t77 - t75;
-  Y[113] = 0.4318 * t90 + t86;
-  Y[114] = 0.4318 * t99 - t96;
-  Y[115] = 0.4318 * t108 + t105;
-  Y[116] = t78;
-  Y[117] = t95;
-  Y[118] = t112;
-  Y[119] = t17;
-  Y[120] = -t94;
-  Y[121] = -t78;
+  Y[112] = 0.4318 * t146 - t144;
+  Y[113] = 0.4318 * t152 + t148;
+  Y[114] = 0.4318 * t156 - t153;
+  Y[115] = 0.4318 * t162 + t159;
+  Y[116] = t44;
+  Y[117] = t49;
+  Y[118] = t166;
+  Y[119] = t34;
+  Y[120] = -t46;
+  Y[121] = -t44;
   Y[122] = 0.0;
   Y[123] = 0.0;
   Y[124] = 0.0;
   Y[125] = 0.0;
-  Y[126] = 0.4318 * t127 + t126;
-  Y[127] = 0.4318 * t144 + t142;
-  Y[128] = 0.4318 * t157 + t156;
-  Y[129] = 0.4318 * t170 + t168;
-  Y[130] = t174;
-  Y[131] = t179;
-  Y[132] = t182;
-  Y[133] = t186;
-  Y[134] = t189;
-  Y[135] = t191;
+  Y[126] = 0.4318 * t181 + t180;
+  Y[127] = 0.4318 * t191 + t189;
+  Y[128] = 0.4318 * t199 + t198;
+  Y[129] = 0.4318 * t209 + t207;
+  Y[130] = t213;
+  Y[131] = t218;
+  Y[132] = t221;
+  Y[133] = t225;
+  Y[134] = t228;
+  Y[135] = t230;
   Y[136] = 0.0;
   Y[137] = 0.0;
   Y[138] = 0.0;
   Y[139] = 0.0;
-  Y[140] = 0.4318 * t202 + t201;
-  Y[141] = 0.4318 * t223 + t221;
-  Y[142] = 0.4318 * t238 + t236;
-  Y[143] = 0.4318 * t253 + t251;
-  Y[144] = t261;
-  Y[145] = t266;
-  Y[146] = t271;
-  Y[147] = t277;
-  Y[148] = t282;
-  Y[149] = t286;
+  Y[140] = 0.4318 * t241 + t240;
+  Y[141] = 0.4318 * t255 + t253;
+  Y[142] = 0.4318 * t265 + t263;
+  Y[143] = 0.4318 * t277 + t275;
+  Y[144] = t285;
+  Y[145] = t290;
+  Y[146] = t295;
+  Y[147] = t301;
+  Y[148] = t306;
+  Y[149] = t310;
   Y[150] = 0.0;
   Y[151] = 0.0;
   Y[152] = 0.0;
   Y[153] = 0.0;
-  Y[154] = 0.4318 * t298 + t297;
-  Y[155] = 0.4318 * t322 + t320;
-  Y[156] = 0.4318 * t342 + t340;
-  Y[157] = 0.4318 * t358 + t356;
-  Y[158] = t368;
-  Y[159] = t375;
-  Y[160] = t382;
-  Y[161] = t390;
-  Y[162] = t397;
-  Y[163] = t403;
+  Y[154] = 0.4318 * t322 + t321;
+  Y[155] = 0.4318 * t339 + t337;
+  Y[156] = 0.4318 * t354 + t352;
+  Y[157] = 0.4318 * t367 + t365;
+  Y[158] = t377;
+  Y[159] = t384;
+  Y[160] = t391;
+  Y[161] = t399;
+  Y[162] = t406;
+  Y[163] = t412;
   Y[164] = 0.0;
   Y[165] = 0.0;
   Y[166] = 0.0;
@@ -756,58 +859,58 @@ extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], con
   Y[193] = 0.0;
   Y[194] = 0.0;
   Y[195] = 0.0;
-  Y[196] = -t75;
-  Y[197] = t86;
-  Y[198] = -t96;
-  Y[199] = t105;
-  Y[200] = t78;
-  Y[201] = t95;
-  Y[202] = t112;
-  Y[203] = t17;
-  Y[204] = -t94;
-  Y[205] = -t78;
+  Y[196] = -t144;
+  Y[197] = t148;
+  Y[198] = -t153;
+  Y[199] = t159;
+  Y[200] = t44;
+  Y[201] = t49;
+  Y[202] = t166;
+  Y[203] = t34;
+  Y[204] = -t46;
+  Y[205] = -t44;
   Y[206] = qd[2];
   Y[207] = up3;
   Y[208] = down3;
   Y[209] = qdd[2];
-  Y[210] = t126;
-  Y[211] = t142;
-  Y[212] = t156;
-  Y[213] = t168;
-  Y[214] = t174;
-  Y[215] = t179;
-  Y[216] = t182;
-  Y[217] = t186;
-  Y[218] = t189;
-  Y[219] = t191;
+  Y[210] = t180;
+  Y[211] = t189;
+  Y[212] = t198;
+  Y[213] = t207;
+  Y[214] = t213;
+  Y[215] = t218;
+  Y[216] = t221;
+  Y[217] = t225;
+  Y[218] = t228;
+  Y[219] = t230;
   Y[220] = 0.0;
   Y[221] = 0.0;
   Y[222] = 0.0;
   Y[223] = 0.0;
-  Y[224] = t201;
-  Y[225] = t221;
-  Y[226] = t236;
-  Y[227] = t251;
-  Y[228] = t261;
-  Y[229] = t266;
-  Y[230] = t271;
-  Y[231] = t277;
-  Y[232] = t282;
-  Y[233] = t286;
+  Y[224] = t240;
+  Y[225] = t253;
+  Y[226] = t263;
+  Y[227] = t275;
+  Y[228] = t285;
+  Y[229] = t290;
+  Y[230] = t295;
+  Y[231] = t301;
+  Y[232] = t306;
+  Y[233] = t310;
   Y[234] = 0.0;
   Y[235] = 0.0;
   Y[236] = 0.0;
   Y[237] = 0.0;
-  Y[238] = t297;
-  Y[239] = t320;
-  Y[240] = t340;
-  Y[241] = t356;
-  Y[242] = t368;
-  Y[243] = t375;
-  Y[244] = t382;
-  Y[245] = t390;
-  Y[246] = t397;
-  Y[247] = t403;
+  Y[238] = t321;
+  Y[239] = t337;
+  Y[240] = t352;
+  Y[241] = t365;
+  Y[242] = t377;
+  Y[243] = t384;
+  Y[244] = t391;
+  Y[245] = t399;
+  Y[246] = t406;
+  Y[247] = t412;
   Y[248] = 0.0;
   Y[249] = 0.0;
   Y[250] = 0.0;
@@ -855,43 +958,43 @@ extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], con
   Y[292] = 0.0;
   Y[293] = 0.0;
   Y[294] = 0.0;
-  Y[295] = t38;
+  Y[295] = t88;
   Y[296] = 0.0;
-  Y[297] = -t36;
-  Y[298] = -t128;
-  Y[299] = -t149;
-  Y[300] = -t180;
-  Y[301] = t31;
-  Y[302] = t148;
-  Y[303] = t128;
+  Y[297] = -t86;
+  Y[298] = -t75;
+  Y[299] = -t80;
+  Y[300] = -t219;
+  Y[301] = t65;
+  Y[302] = t77;
+  Y[303] = t75;
   Y[304] = qd[3];
   Y[305] = up4;
   Y[306] = down4;
   Y[307] = qdd[3];
   Y[308] = 0.0;
-  Y[309] = -t215;
-  Y[310] = -t193;
-  Y[311] = t214;
-  Y[312] = -t257;
-  Y[313] = -t264;
-  Y[314] = -t269;
-  Y[315] = -t275;
-  Y[316] = -t280;
-  Y[317] = -t284;
+  Y[309] = -t247;
+  Y[310] = -t232;
+  Y[311] = t246;
+  Y[312] = -t281;
+  Y[313] = -t288;
+  Y[314] = -t293;
+  Y[315] = -t299;
+  Y[316] = -t304;
+  Y[317] = -t308;
   Y[318] = 0.0;
   Y[319] = 0.0;
   Y[320] = 0.0;
   Y[321] = 0.0;
   Y[322] = 0.0;
-  Y[323] = -t314;
-  Y[324] = -t334;
-  Y[325] = -t350;
-  Y[326] = -t366;
-  Y[327] = -t373;
-  Y[328] = -t380;
-  Y[329] = -t388;
-  Y[330] = -t395;
-  Y[331] = -t401;
+  Y[323] = -t331;
+  Y[324] = -t346;
+  Y[325] = -t359;
+  Y[326] = -t375;
+  Y[327] = -t382;
+  Y[328] = -t389;
+  Y[329] = -t397;
+  Y[330] = -t404;
+  Y[331] = -t410;
   Y[332] = 0.0;
   Y[333] = 0.0;
   Y[334] = 0.0;
@@ -953,29 +1056,29 @@ extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], con
   Y[390] = 0.0;
   Y[391] = 0.0;
   Y[392] = 0.0;
-  Y[393] = -t48;
+  Y[393] = -t114;
   Y[394] = 0.0;
-  Y[395] = t47;
-  Y[396] = t203;
-  Y[397] = t228;
-  Y[398] = t267;
-  Y[399] = t44;
-  Y[400] = -t227;
-  Y[401] = -t203;
+  Y[395] = t113;
+  Y[396] = t104;
+  Y[397] = t109;
+  Y[398] = t291;
+  Y[399] = t94;
+  Y[400] = -t106;
+  Y[401] = -t104;
   Y[402] = qd[4];
   Y[403] = up5;
   Y[404] = down5;
   Y[405] = qdd[4];
   Y[406] = 0.0;
-  Y[407] = t311;
-  Y[408] = t310;
-  Y[409] = t287;
-  Y[410] = t362;
-  Y[411] = t371;
-  Y[412] = t378;
-  Y[413] = t386;
-  Y[414] = t393;
-  Y[415] = t399;
+  Y[407] = t328;
+  Y[408] = t327;
+  Y[409] = t311;
+  Y[410] = t371;
+  Y[411] = t380;
+  Y[412] = t387;
+  Y[413] = t395;
+  Y[414] = t402;
+  Y[415] = t408;
   Y[416] = 0.0;
   Y[417] = 0.0;
   Y[418] = 0.0;
@@ -1051,15 +1154,15 @@ extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], con
   Y[488] = 0.0;
   Y[489] = 0.0;
   Y[490] = 0.0;
-  Y[491] = t58;
-  Y[492] = -t57;
+  Y[491] = t140;
+  Y[492] = -t139;
   Y[493] = 0.0;
-  Y[494] = t300;
-  Y[495] = t369;
-  Y[496] = -t345;
-  Y[497] = -t300;
-  Y[498] = t344;
-  Y[499] = t54;
+  Y[494] = -t128;
+  Y[495] = t378;
+  Y[496] = -t137;
+  Y[497] = t128;
+  Y[498] = t136;
+  Y[499] = t120;
   Y[500] = qd[5];
   Y[501] = up6;
   Y[502] = down6;
@@ -1067,7 +1170,7 @@ extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], con
 }
 
 // Y(q, qd, qdd), 6 x 84 row-major: tau = Y pi, pi as puma560_mdh_parameters orders it
-// ops: 879 mul, 582 add, 0 div, 5 sin, 5 cos
+// ops: 847 mul, 579 add, 0 div, 5 sin, 5 cos
 extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], const float qdd[6], float Y[504]) {
   (void)q;
   (void)qd;
@@ -1100,524 +1203,518 @@ extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], con
   const float t3 = -qd[0] * qd[1];
   const float t4 = c2 * t3 - qdd[0] * s2;
   const float t5 = -(c2 * qdd[0] + s2 * t3);
-  const float t6 = 0.4318f * t2;
-  const float t7 = 0.4318f * qd[1] - 0.2435f * t1;
-  const float t8 = 0.2435f * t2;
-  const float t9 = t1 * t7 - 0.4318f * t5 - t2 * t8;
-  const float t10 = 0.2435f * t5 - 9.80665f * s2 - qd[1] * t7 - t2 * t6;
-  const float t11 = 0.4318f * qdd[1] + qd[1] * t8 + t1 * t6 - 0.2435f * t4 - 9.80665f * c2;
+  const float t6 = qd[1] * qd[1];
+  const float t7 = t2 * t2;
+  const float t8 = t1 * t1;
+  const float t9 = t6 + t7 + t8;
+  const float t10 = t8 - t9;
+  const float t11 = t1 * t2;
+  const float t12 = qdd[1] + t11;
+  const float t13 = qd[1] * t1;
+  const float t14 = t13 - t5;
+  const float t15 = t11 - qdd[1];
+  const float t16 = t7 - t9;
+  const float t17 = qd[1] * t2;
+  const float t18 = t17 + t4;
+  const float t19 = t13 + t5;
+  const float t20 = t17 - t4;
+  const float t21 = t6 - t9;
+  const float t22 = 0.2435f * t19;
+  const float t23 = 0.2435f * t20;
+  const float t24 = 0.4318f * t12;
+  const float t25 = 0.4318f * t14;
+  const float t26 = 0.2435f * t21 + t25;
+  const float t27 = 0.4318f * t10 + t22 - 9.80665f * s2;
+  const float t28 = t23 + t24 - 9.80665f * c2;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t12 = qd[1] + qd[2];
-  const float t13 = c3 * t1 + s3 * t2;
-  const float t14 = s3 * t1 - c3 * t2;
-  const float t15 = qd[2] * t2 + t4;
-  const float t16 = t5 - qd[2] * t1;
-  const float t17 = qdd[1] + qdd[2];
-  const float t18 = c3 * t15 + s3 * t16;
-  const float t19 = s3 * t15 - c3 * t16;
-  const float t20 = 0.0203f * t12 - 0.0934f * t13;
-  const float t21 = -0.0203f * t14;
-  const float t22 = -0.0934f * t14;
-  const float t23 = 0.0934f * t19 + c3 * t10 + s3 * t11 + t12 * t20 - t14 * t21;
-  const float t24 = t9 - 0.0203f * t19 - t13 * t20 - t14 * t22;
-  const float t25 = 0.0203f * t17 + s3 * t10 + t12 * t22 + t13 * t21 - 0.0934f * t18 - c3 * t11;
+  const float t29 = qd[1] + qd[2];
+  const float t30 = c3 * t1 + s3 * t2;
+  const float t31 = s3 * t1 - c3 * t2;
+  const float t32 = qd[2] * t2 + t4;
+  const float t33 = t5 - qd[2] * t1;
+  const float t34 = qdd[1] + qdd[2];
+  const float t35 = c3 * t32 + s3 * t33;
+  const float t36 = s3 * t32 - c3 * t33;
+  const float t37 = t31 * t31;
+  const float t38 = t29 * t29;
+  const float t39 = t30 * t30;
+  const float t40 = t37 + t38 + t39;
+  const float t41 = t39 - t40;
+  const float t42 = t29 * t30;
+  const float t43 = t36 + t42;
+  const float t44 = t30 * t31;
+  const float t45 = t44 - t34;
+  const float t46 = t42 - t36;
+  const float t47 = t38 - t40;
+  const float t48 = t29 * t31;
+  const float t49 = t35 + t48;
+  const float t50 = t34 + t44;
+  const float t51 = t48 - t35;
+  const float t52 = t37 - t40;
+  const float t53 = -0.0934f * t46;
+  const float t54 = -0.0203f * t43;
+  const float t55 = -0.0934f * t49;
+  const float t56 = -0.0203f * t45;
+  const float t57 = c3 * t27 + s3 * t28 + t53 - 0.0203f * t41;
+  const float t58 = t26 + t54 - 0.0934f * t47;
+  const float t59 = s3 * t27 + t55 + t56 - c3 * t28;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t26 = qd[3] + t14;
-  const float t27 = c4 * t13 + s4 * t12;
-  const float t28 = c4 * t12 - s4 * t13;
-  const float t29 = qd[3] * t12 + t18;
-  const float t30 = t17 - qd[3] * t13;
-  const float t31 = qdd[3] + t19;
-  const float t32 = c4 * t29 + s4 * t30;
-  const float t33 = c4 * t30 - s4 * t29;
-  const float t34 = -0.4331f * t27;
-  const float t35 = -0.4331f * t28;
-  const float t36 = 0.4331f * t33 + c4 * t23 + s4 * t24 - t26 * t34;
-  const float t37 = -(t25 + t27 * t34 + t28 * t35);
-  const float t38 = c4 * t24 - 0.4331f * t32 - s4 * t23 - t26 * t35;
+  const float t60 = qd[3] + t31;
+  const float t61 = c4 * t30 + s4 * t29;
+  const float t62 = c4 * t29 - s4 * t30;
+  const float t63 = qd[3] * t29 + t35;
+  const float t64 = t34 - qd[3] * t30;
+  const float t65 = qdd[3] + t36;
+  const float t66 = c4 * t63 + s4 * t64;
+  const float t67 = c4 * t64 - s4 * t63;
+  const float t68 = t62 * t62;
+  const float t69 = t60 * t60;
+  const float t70 = t61 * t61;
+  const float t71 = t68 + t69 + t70;
+  const float t72 = t70 - t71;
+  const float t73 = -t60 * t61;
+  const float t74 = t67 + t73;
+  const float t75 = t61 * t62;
+  const float t76 = t65 + t75;
+  const float t77 = t73 - t67;
+  const float t78 = t69 - t71;
+  const float t79 = -t60 * t62;
+  const float t80 = t66 + t79;
+  const float t81 = t75 - t65;
+  const float t82 = t79 - t66;
+  const float t83 = t68 - t71;
+  const float t84 = -0.4331f * t77;
+  const float t85 = -0.4331f * t80;
+  const float t86 = c4 * t57 + s4 * t58 + t84;
+  const float t87 = -(0.4331f * t78 + t59);
+  const float t88 = c4 * t58 + t85 - s4 * t57;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t39 = qd[4] + t28;
-  const float t40 = c5 * t27 - s5 * t26;
-  const float t41 = c5 * t26 + s5 * t27;
-  const float t42 = t32 - qd[4] * t26;
-  const float t43 = -(qd[4] * t27 + t31);
-  const float t44 = qdd[4] + t33;
-  const float t45 = c5 * t42 + s5 * t43;
-  const float t46 = s5 * t42 - c5 * t43;
-  const float t47 = c5 * t36 + s5 * t37;
-  const float t48 = s5 * t36 - c5 * t37;
+  const float t89 = qd[4] + t62;
+  const float t90 = c5 * t61 - s5 * t60;
+  const float t91 = c5 * t60 + s5 * t61;
+  const float t92 = t66 - qd[4] * t60;
+  const float t93 = -(qd[4] * t61 + t65);
+  const float t94 = qdd[4] + t67;
+  const float t95 = c5 * t92 + s5 * t93;
+  const float t96 = s5 * t92 - c5 * t93;
+  const float t97 = t91 * t91;
+  const float t98 = t89 * t89;
+  const float t99 = t90 * t90;
+  const float t100 = t97 + t98 + t99;
+  const float t101 = t99 - t100;
+  const float t102 = t89 * t90;
+  const float t103 = t102 + t96;
+  const float t104 = t90 * t91;
+  const float t105 = t104 - t94;
+  const float t106 = t102 - t96;
+  const float t107 = t98 - t100;
+  const float t108 = t89 * t91;
+  const float t109 = t108 + t95;
+  const float t110 = t104 + t94;
+  const float t111 = t108 - t95;
+  const float t112 = t97 - t100;
+  const float t113 = c5 * t86 + s5 * t87;
+  const float t114 = s5 * t86 - c5 * t87;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t49 = qd[5] + t41;
-  const float t50 = c6 * t40 + s6 * t39;
-  const float t51 = c6 * t39 - s6 * t40;
-  const float t52 = qd[5] * t39 + t45;
-  const float t53 = t44 - qd[5] * t40;
-  const float t54 = qdd[5] + t46;
-  const float t55 = c6 * t52 + s6 * t53;
-  const float t56 = c6 * t53 - s6 * t52;
-  const float t57 = c6 * t47 + s6 * t38;
-  const float t58 = c6 * t38 - s6 * t47;
-  // ---- link 2, forward, V.1-V.8 ----
-  const float t59 = qd[1] * t1;
-  const float t60 = -t1 * t2;
-  const float t61 = qd[1] * qd[1];
-  const float t62 = -t2 * t2;
-  const float t63 = qdd[1] - t60;
-  const float t64 = t59 - t5;
-  // ---- link 2, forward, V.1-V.8 ----
-  const float t65 = -qd[1] * t2;
-  const float t66 = t1 * t1;
-  const float t67 = -(t61 + t66);
-  const float t68 = -(qdd[1] + t60);
-  const float t69 = t4 - t65;
-  // ---- link 2, forward, V.1-V.8 ----
-  const float t70 = t5 + t59;
-  const float t71 = -(t4 + t65);
+  const float t115 = qd[5] + t91;
+  const float t116 = c6 * t90 + s6 * t89;
+  const float t117 = c6 * t89 - s6 * t90;
+  const float t118 = qd[5] * t89 + t95;
+  const float t119 = t94 - qd[5] * t90;
+  const float t120 = qdd[5] + t96;
+  const float t121 = c6 * t118 + s6 * t119;
+  const float t122 = c6 * t119 - s6 * t118;
+  const float t123 = t115 * t115;
+  const float t124 = t117 * t117;
+  const float t125 = t116 * t116;
+  const float t126 = t123 + t124 + t125;
+  const float t127 = t125 - t126;
+  const float t128 = t116 * t117;
+  const float t129 = t120 + t128;
+  const float t130 = t115 * t116;
+  const float t131 = t130 - t122;
+  const float t132 = t128 - t120;
+  const float t133 = t124 - t126;
+  const float t134 = t115 * t117;
+  const float t135 = t121 + t134;
+  const float t136 = t122 + t130;
+  const float t137 = t134 - t121;
+  const float t138 = t123 - t126;
+  const float t139 = c6 * t113 + s6 * t88;
+  const float t140 = c6 * t88 - s6 * t113;
   // ---- link 1, backward, V.9-V.11 ----
-  const float t72 = c2 * t59;
+  const float t141 = c2 * t13;
   // ---- link 1, backward, V.9-V.11 ----
-  const float t73 = s2 * t65;
+  const float t142 = -s2 * t17;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t74 = 0.0934f * t23 - 0.0203f * t24;
-  const float t75 = -0.0203f * t25;
-  const float t76 = -0.0934f * t25;
+  const float t143 = 0.0934f * t57 - 0.0203f * t58;
+  const float t144 = -0.0203f * t59;
+  const float t145 = -0.0934f * t59;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t77 = s3 * t23 - c3 * t25;
+  const float t146 = s3 * t57 - c3 * t59;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t147 = -0.0934f * t45;
+  const float t148 = -(t56 + t59);
+  const float t149 = 0.0934f * t41 + t54 + t58;
+  // ---- link 2, backward, V.9-V.11 ----
+  const float t150 = s3 * t45;
+  const float t151 = -c3 * t45;
+  const float t152 = s3 * t41 + t151;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t153 = -0.0203f * t49;
+  const float t154 = t55 + t59;
+  const float t155 = -(0.0203f * t47 + t53 + t57);
+  // ---- link 2, backward, V.9-V.11 ----
+  const float t156 = s3 * t46 - c3 * t49;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t157 = 0.0934f * t50 - 0.0203f * t51;
+  const float t158 = -(0.0934f * t52 + t58);
+  const float t159 = 0.0203f * t52 + t57;
+  // ---- link 2, backward, V.9-V.11 ----
+  const float t160 = c3 * t50;
+  const float t161 = s3 * t50;
+  const float t162 = t161 - c3 * t52;
+  // ---- link 2, backward, V.9-V.11 ----
+  const float t163 = -s3 * t42;
+  const float t164 = c3 * t42;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t78 = t13 * t14;
-  const float t79 = -t12 * t13;
-  const float t80 = t14 * t14;
-  const float t81 = -t12 * t12;
-  const float t82 = t81 - t80;
-  const float t83 = t19 - t79;
-  const float t84 = t78 - t17;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t85 = -0.0934f * t84;
-  const float t86 = 0.0203f * t84 - t25;
-  const float t87 = 0.0934f * t82 + t24 - 0.0203f * t83;
-  // ---- link 2, backward, V.9-V.11 ----
-  const float t88 = s3 * t84;
-  const float t89 = -c3 * t84;
-  const float t90 = s3 * t82 + t89;
+  const float t165 = t39 - t38;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t91 = -t12 * t14;
-  const float t92 = t13 * t13;
-  const float t93 = -(t80 + t92);
-  const float t94 = -(t19 + t79);
-  const float t95 = t18 - t91;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t96 = -0.0203f * t95;
-  const float t97 = t25 - 0.0934f * t95;
-  const float t98 = 0.0934f * t94 - 0.0203f * t93 - t23;
+  const float t166 = t37 - t39;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t99 = s3 * t94 - c3 * t95;
+  const float t167 = -c3 * t48;
+  const float t168 = -s3 * t48;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t100 = t81 - t92;
-  const float t101 = t17 + t78;
-  const float t102 = -(t18 + t91);
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t103 = 0.0934f * t101 - 0.0203f * t102;
-  const float t104 = -(0.0934f * t100 + t24);
-  const float t105 = 0.0203f * t100 + t23;
-  // ---- link 2, backward, V.9-V.11 ----
-  const float t106 = c3 * t101;
-  const float t107 = s3 * t101;
-  const float t108 = t107 - c3 * t100;
-  // ---- link 2, backward, V.9-V.11 ----
-  const float t109 = s3 * t79;
-  const float t110 = -c3 * t79;
-  // ---- link 3, forward, V.1-V.8 ----
-  const float t111 = t81 + t92;
-  // ---- link 3, forward, V.1-V.8 ----
-  const float t112 = t80 - t92;
-  // ---- link 2, backward, V.9-V.11 ----
-  const float t113 = c3 * t91;
-  const float t114 = s3 * t91;
-  // ---- link 3, forward, V.1-V.8 ----
-  const float t115 = -(t80 + t81);
+  const float t169 = t38 - t37;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t116 = -0.4331f * t36;
-  const float t117 = -0.4331f * t38;
+  const float t170 = -0.4331f * t86;
+  const float t171 = -0.4331f * t88;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t118 = -s4 * t38;
-  const float t119 = c4 * t36 + t118;
-  const float t120 = c4 * t38;
-  const float t121 = s4 * t36 + t120;
-  const float t122 = 0.0934f * t119 - 0.0203f * t121;
-  const float t123 = c4 * t117;
-  const float t124 = s4 * t117;
-  const float t125 = 0.0934f * t37 + s4 * t116 + t123;
-  const float t126 = t124 - 0.0203f * t37 - c4 * t116;
+  const float t172 = -s4 * t88;
+  const float t173 = c4 * t86 + t172;
+  const float t174 = c4 * t88;
+  const float t175 = s4 * t86 + t174;
+  const float t176 = 0.0934f * t173 - 0.0203f * t175;
+  const float t177 = c4 * t171;
+  const float t178 = s4 * t171;
+  const float t179 = 0.0934f * t87 + s4 * t170 + t177;
+  const float t180 = t178 - 0.0203f * t87 - c4 * t170;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t127 = c3 * t37 + s3 * t119;
+  const float t181 = c3 * t87 + s3 * t173;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t182 = -0.4331f * t76;
+  const float t183 = 0.4331f * t72 + t87;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t184 = -s4 * t76;
+  const float t185 = c4 * t72 + t184;
+  const float t186 = c4 * t76;
+  const float t187 = s4 * t72 + t186;
+  const float t188 = 0.0934f * t74 + c4 * t182 - s4 * t183;
+  const float t189 = c4 * t183 + s4 * t182 - 0.0203f * t74;
+  const float t190 = 0.0934f * t185 + t88 - 0.0203f * t187;
+  // ---- link 2, backward, V.9-V.11 ----
+  const float t191 = c3 * t74 + s3 * t185;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t192 = t85 + t88;
+  const float t193 = -(t84 + t86);
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t194 = c4 * t77 - s4 * t80;
+  const float t195 = c4 * t80 + s4 * t77;
+  const float t196 = 0.0934f * t194 - 0.0203f * t195;
+  const float t197 = 0.0934f * t78 + c4 * t192 - s4 * t193;
+  const float t198 = c4 * t193 + s4 * t192 - 0.0203f * t78;
+  // ---- link 2, backward, V.9-V.11 ----
+  const float t199 = c3 * t78 + s3 * t194;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t200 = -0.4331f * t81;
+  const float t201 = -(0.4331f * t83 + t87);
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t202 = c4 * t81;
+  const float t203 = t202 - s4 * t83;
+  const float t204 = s4 * t81;
+  const float t205 = c4 * t83 + t204;
+  const float t206 = 0.0934f * t82 + c4 * t201 + s4 * t200;
+  const float t207 = s4 * t201 - 0.0203f * t82 - c4 * t200;
+  const float t208 = 0.0934f * t203 - 0.0203f * t205 - t86;
+  // ---- link 2, backward, V.9-V.11 ----
+  const float t209 = c3 * t82 + s3 * t203;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t210 = s4 * t73;
+  const float t211 = c4 * t66 + t210;
+  const float t212 = -c4 * t73;
+  const float t213 = s4 * t66 + t212;
+  // ---- link 2, backward, V.9-V.11 ----
+  const float t214 = -s3 * t75;
+  const float t215 = c3 * t75;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t128 = t27 * t28;
-  const float t129 = t26 * t27;
-  const float t130 = t28 * t28;
-  const float t131 = -t26 * t26;
-  const float t132 = t131 - t130;
-  const float t133 = t33 - t129;
-  const float t134 = t128 + t31;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t135 = -0.4331f * t134;
-  const float t136 = 0.4331f * t132 + t37;
+  const float t216 = t70 - t69;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t137 = -s4 * t134;
-  const float t138 = c4 * t132 + t137;
-  const float t139 = c4 * t134;
-  const float t140 = s4 * t132 + t139;
-  const float t141 = 0.0934f * t133 + c4 * t135 - s4 * t136;
-  const float t142 = c4 * t136 + s4 * t135 - 0.0203f * t133;
-  const float t143 = 0.0934f * t138 + t38 - 0.0203f * t140;
-  // ---- link 2, backward, V.9-V.11 ----
-  const float t144 = c3 * t133 + s3 * t138;
+  const float t217 = -(s4 * t216 + t186);
+  const float t218 = c4 * t216 + t184;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t145 = t26 * t28;
-  const float t146 = t27 * t27;
-  const float t147 = -(t130 + t146);
-  const float t148 = -(t129 + t33);
-  const float t149 = t32 - t145;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t150 = t38 - 0.4331f * t149;
-  const float t151 = 0.4331f * t148 - t36;
+  const float t219 = t68 - t70;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t152 = c4 * t148 - s4 * t149;
-  const float t153 = c4 * t149 + s4 * t148;
-  const float t154 = 0.0934f * t152 - 0.0203f * t153;
-  const float t155 = 0.0934f * t147 + c4 * t150 - s4 * t151;
-  const float t156 = c4 * t151 + s4 * t150 - 0.0203f * t147;
-  // ---- link 2, backward, V.9-V.11 ----
-  const float t157 = c3 * t147 + s3 * t152;
+  const float t220 = c4 * t74 + s4 * t82;
+  const float t221 = s4 * t74 - c4 * t82;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t222 = -c4 * t79;
+  const float t223 = t222 - t210;
+  const float t224 = -s4 * t79;
+  const float t225 = t224 - t212;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t158 = t131 - t146;
-  const float t159 = t128 - t31;
-  const float t160 = -(t145 + t32);
+  const float t226 = t69 - t68;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t227 = c4 * t226 - t204;
+  const float t228 = s4 * t226 + t202;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t229 = -(s4 * t67 + t222);
+  const float t230 = c4 * t67 - t224;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t161 = -0.4331f * t159;
-  const float t162 = -(0.4331f * t158 + t37);
+  const float t231 = s5 * t114;
+  const float t232 = c5 * t113 + t231;
+  const float t233 = -c5 * t114;
+  const float t234 = s5 * t113 + t233;
+  const float t235 = -0.4331f * t232;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t163 = c4 * t159;
-  const float t164 = t163 - s4 * t158;
-  const float t165 = s4 * t159;
-  const float t166 = c4 * t158 + t165;
-  const float t167 = 0.0934f * t160 + c4 * t162 + s4 * t161;
-  const float t168 = s4 * t162 - 0.0203f * t160 - c4 * t161;
-  const float t169 = 0.0934f * t164 - 0.0203f * t166 - t36;
+  const float t236 = c4 * t232 + t172;
+  const float t237 = s4 * t232 + t174;
+  const float t238 = 0.0934f * t236 - 0.0203f * t237;
+  const float t239 = 0.0934f * t234 + s4 * t235 + t177;
+  const float t240 = t178 - 0.0203f * t234 - c4 * t235;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t170 = c3 * t160 + s3 * t164;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t171 = -s4 * t129;
-  const float t172 = c4 * t32 + t171;
-  const float t173 = c4 * t129;
-  const float t174 = s4 * t32 + t173;
-  // ---- link 2, backward, V.9-V.11 ----
-  const float t175 = -s3 * t128;
-  const float t176 = c3 * t128;
-  // ---- link 4, forward, V.1-V.8 ----
-  const float t177 = t131 + t146;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t178 = -(s4 * t177 + t139);
-  const float t179 = c4 * t177 + t137;
-  // ---- link 4, forward, V.1-V.8 ----
-  const float t180 = t130 - t146;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t181 = c4 * t133 + s4 * t160;
-  const float t182 = s4 * t133 - c4 * t160;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t183 = c4 * t145;
-  const float t184 = t183 - t171;
-  const float t185 = s4 * t145;
-  const float t186 = t185 - t173;
-  // ---- link 4, forward, V.1-V.8 ----
-  const float t187 = -(t130 + t131);
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t188 = c4 * t187 - t165;
-  const float t189 = s4 * t187 + t163;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t190 = -(s4 * t33 + t183);
-  const float t191 = c4 * t33 - t185;
+  const float t241 = c3 * t234 + s3 * t236;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t192 = s5 * t48;
-  const float t193 = c5 * t47 + t192;
-  const float t194 = -c5 * t48;
-  const float t195 = s5 * t47 + t194;
-  const float t196 = -0.4331f * t193;
+  const float t242 = s5 * t105;
+  const float t243 = c5 * t101 + t242;
+  const float t244 = -c5 * t105;
+  const float t245 = s5 * t101 + t244;
+  const float t246 = s5 * t88;
+  const float t247 = -c5 * t88;
+  const float t248 = t246 - 0.4331f * t103;
+  const float t249 = 0.4331f * t243 - t114;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t197 = c4 * t193 + t118;
-  const float t198 = s4 * t193 + t120;
-  const float t199 = 0.0934f * t197 - 0.0203f * t198;
-  const float t200 = 0.0934f * t195 + s4 * t196 + t123;
-  const float t201 = t124 - 0.0203f * t195 - c4 * t196;
+  const float t250 = c4 * t243 - s4 * t103;
+  const float t251 = c4 * t103 + s4 * t243;
+  const float t252 = 0.0934f * t245 + c4 * t248 - s4 * t249;
+  const float t253 = c4 * t249 + s4 * t248 - 0.0203f * t245;
+  const float t254 = 0.0934f * t250 - 0.0203f * t251 - t247;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t202 = c3 * t195 + s3 * t197;
+  const float t255 = c3 * t245 + s3 * t250;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t256 = c5 * t106 + s5 * t109;
+  const float t257 = s5 * t106 - c5 * t109;
+  const float t258 = -0.4331f * t256;
+  const float t259 = -(0.4331f * t107 + t234);
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t260 = c4 * t256 - s4 * t107;
+  const float t261 = c4 * t107 + s4 * t256;
+  const float t262 = 0.0934f * t257 + c4 * t259 + s4 * t258;
+  const float t263 = s4 * t259 - 0.0203f * t257 - c4 * t258;
+  const float t264 = 0.0934f * t260 - 0.0203f * t261 - t232;
+  // ---- link 2, backward, V.9-V.11 ----
+  const float t265 = c3 * t257 + s3 * t260;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t266 = c5 * t110;
+  const float t267 = s5 * t112 + t266;
+  const float t268 = s5 * t110;
+  const float t269 = t268 - c5 * t112;
+  const float t270 = t247 - 0.4331f * t111;
+  const float t271 = 0.4331f * t267 + t113;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t272 = c4 * t267 - s4 * t111;
+  const float t273 = c4 * t111 + s4 * t267;
+  const float t274 = 0.0934f * t269 + c4 * t270 - s4 * t271;
+  const float t275 = c4 * t271 + s4 * t270 - 0.0203f * t269;
+  const float t276 = 0.0934f * t272 + t246 - 0.0203f * t273;
+  // ---- link 2, backward, V.9-V.11 ----
+  const float t277 = c3 * t269 + s3 * t272;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t278 = -s5 * t102;
+  const float t279 = c5 * t95 + t278;
+  const float t280 = c5 * t102;
+  const float t281 = s5 * t95 + t280;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t282 = -s4 * t104;
+  const float t283 = c4 * t279 + t282;
+  const float t284 = c4 * t104;
+  const float t285 = s4 * t279 + t284;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t203 = t40 * t41;
-  const float t204 = -t39 * t40;
-  const float t205 = t41 * t41;
-  const float t206 = -t39 * t39;
-  const float t207 = t206 - t205;
-  const float t208 = t46 - t204;
-  const float t209 = t203 - t44;
+  const float t286 = t99 - t98;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t210 = s5 * t209;
-  const float t211 = c5 * t207 + t210;
-  const float t212 = -c5 * t209;
-  const float t213 = s5 * t207 + t212;
-  const float t214 = s5 * t38;
-  const float t215 = -c5 * t38;
-  const float t216 = t214 - 0.4331f * t208;
-  const float t217 = 0.4331f * t211 - t48;
+  const float t287 = s5 * t286 + t244;
+  const float t288 = -(c5 * t286 + t242);
   // ---- link 3, backward, V.9-V.11 ----
-  const float t218 = c4 * t211 - s4 * t208;
-  const float t219 = c4 * t208 + s4 * t211;
-  const float t220 = 0.0934f * t213 + c4 * t216 - s4 * t217;
-  const float t221 = c4 * t217 + s4 * t216 - 0.0203f * t213;
-  const float t222 = 0.0934f * t218 - 0.0203f * t219 - t215;
-  // ---- link 2, backward, V.9-V.11 ----
-  const float t223 = c3 * t213 + s3 * t218;
+  const float t289 = c4 * t287 - s4 * t109;
+  const float t290 = c4 * t109 + s4 * t287;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t224 = -t39 * t41;
-  const float t225 = t40 * t40;
-  const float t226 = -(t205 + t225);
-  const float t227 = -(t204 + t46);
-  const float t228 = t45 - t224;
+  const float t291 = t97 - t99;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t229 = c5 * t227 + s5 * t228;
-  const float t230 = s5 * t227 - c5 * t228;
-  const float t231 = -0.4331f * t229;
-  const float t232 = -(0.4331f * t226 + t195);
+  const float t292 = c5 * t103 - s5 * t111;
+  const float t293 = c5 * t111 + s5 * t103;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t233 = c4 * t229 - s4 * t226;
-  const float t234 = c4 * t226 + s4 * t229;
-  const float t235 = 0.0934f * t230 + c4 * t232 + s4 * t231;
-  const float t236 = s4 * t232 - 0.0203f * t230 - c4 * t231;
-  const float t237 = 0.0934f * t233 - 0.0203f * t234 - t193;
-  // ---- link 2, backward, V.9-V.11 ----
-  const float t238 = c3 * t230 + s3 * t233;
+  const float t294 = c4 * t292 - s4 * t291;
+  const float t295 = c4 * t291 + s4 * t292;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t296 = -c5 * t108;
+  const float t297 = t296 - t278;
+  const float t298 = -s5 * t108;
+  const float t299 = t298 - t280;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t300 = c4 * t297 - s4 * t94;
+  const float t301 = c4 * t94 + s4 * t297;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t239 = t206 - t225;
-  const float t240 = t203 + t44;
-  const float t241 = -(t224 + t45);
+  const float t302 = t98 - t97;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t242 = c5 * t240;
-  const float t243 = s5 * t239 + t242;
-  const float t244 = s5 * t240;
-  const float t245 = t244 - c5 * t239;
-  const float t246 = t215 - 0.4331f * t241;
-  const float t247 = 0.4331f * t243 + t47;
+  const float t303 = c5 * t302 + t268;
+  const float t304 = s5 * t302 - t266;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t248 = c4 * t243 - s4 * t241;
-  const float t249 = c4 * t241 + s4 * t243;
-  const float t250 = 0.0934f * t245 + c4 * t246 - s4 * t247;
-  const float t251 = c4 * t247 + s4 * t246 - 0.0203f * t245;
-  const float t252 = 0.0934f * t248 + t214 - 0.0203f * t249;
+  const float t305 = c4 * t303 + s4 * t106;
+  const float t306 = s4 * t303 - c4 * t106;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t307 = s5 * t96 - t296;
+  const float t308 = -(c5 * t96 + t298);
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t309 = c4 * t307 - t282;
+  const float t310 = s4 * t307 - t284;
+  // ---- link 5, backward, V.9-V.11 ----
+  const float t311 = c6 * t139 - s6 * t140;
+  const float t312 = c6 * t140 + s6 * t139;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t313 = c5 * t311 + t231;
+  const float t314 = s5 * t311 + t233;
+  const float t315 = -0.4331f * t313;
+  const float t316 = -0.4331f * t312;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t317 = c4 * t313 - s4 * t312;
+  const float t318 = c4 * t312 + s4 * t313;
+  const float t319 = 0.0934f * t317 - 0.0203f * t318;
+  const float t320 = 0.0934f * t314 + c4 * t316 + s4 * t315;
+  const float t321 = s4 * t316 - 0.0203f * t314 - c4 * t315;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t253 = c3 * t245 + s3 * t248;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t254 = s5 * t204;
-  const float t255 = c5 * t45 + t254;
-  const float t256 = -c5 * t204;
-  const float t257 = s5 * t45 + t256;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t258 = -s4 * t203;
-  const float t259 = c4 * t255 + t258;
-  const float t260 = c4 * t203;
-  const float t261 = s4 * t255 + t260;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t262 = t206 + t225;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t263 = s5 * t262 + t212;
-  const float t264 = -(c5 * t262 + t210);
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t265 = c4 * t263 - s4 * t228;
-  const float t266 = c4 * t228 + s4 * t263;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t267 = t205 - t225;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t268 = c5 * t208 - s5 * t241;
-  const float t269 = c5 * t241 + s5 * t208;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t270 = c4 * t268 - s4 * t267;
-  const float t271 = c4 * t267 + s4 * t268;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t272 = c5 * t224;
-  const float t273 = t272 - t254;
-  const float t274 = s5 * t224;
-  const float t275 = t274 - t256;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t276 = c4 * t273 - s4 * t44;
-  const float t277 = c4 * t44 + s4 * t273;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t278 = -(t205 + t206);
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t279 = c5 * t278 + t244;
-  const float t280 = s5 * t278 - t242;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t281 = c4 * t279 + s4 * t227;
-  const float t282 = s4 * t279 - c4 * t227;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t283 = s5 * t46 - t272;
-  const float t284 = -(c5 * t46 + t274);
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t285 = c4 * t283 - t258;
-  const float t286 = s4 * t283 - t260;
+  const float t322 = c3 * t314 + s3 * t317;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t287 = c6 * t57 - s6 * t58;
-  const float t288 = c6 * t58 + s6 * t57;
+  const float t323 = -s6 * t129;
+  const float t324 = c6 * t127 + t323;
+  const float t325 = c6 * t129;
+  const float t326 = s6 * t127 + t325;
+  const float t327 = s6 * t114;
+  const float t328 = -c6 * t114;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t289 = c5 * t287 + t192;
-  const float t290 = s5 * t287 + t194;
-  const float t291 = -0.4331f * t289;
-  const float t292 = -0.4331f * t288;
+  const float t329 = c5 * t324 + s5 * t131;
+  const float t330 = s5 * t324 - c5 * t131;
+  const float t331 = s5 * t327 - c5 * t140;
+  const float t332 = c5 * t327 + s5 * t140 - 0.4331f * t326;
+  const float t333 = 0.4331f * t329 + t328;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t293 = c4 * t289 - s4 * t288;
-  const float t294 = c4 * t288 + s4 * t289;
-  const float t295 = 0.0934f * t293 - 0.0203f * t294;
-  const float t296 = 0.0934f * t290 + c4 * t292 + s4 * t291;
-  const float t297 = s4 * t292 - 0.0203f * t290 - c4 * t291;
+  const float t334 = c4 * t329 - s4 * t326;
+  const float t335 = c4 * t326 + s4 * t329;
+  const float t336 = 0.0934f * t330 + c4 * t332 - s4 * t333;
+  const float t337 = c4 * t333 + s4 * t332 - 0.0203f * t330;
+  const float t338 = 0.0934f * t334 - 0.0203f * t335 - t331;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t298 = c3 * t290 + s3 * t293;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t299 = t49 * t50;
-  const float t300 = -t50 * t51;
-  const float t301 = t49 * t49;
-  const float t302 = -t51 * t51;
-  const float t303 = t302 - t301;
-  const float t304 = t54 - t300;
-  const float t305 = t299 - t56;
+  const float t339 = c3 * t330 + s3 * t334;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t306 = -s6 * t304;
-  const float t307 = c6 * t303 + t306;
-  const float t308 = c6 * t304;
-  const float t309 = s6 * t303 + t308;
-  const float t310 = s6 * t48;
-  const float t311 = -c6 * t48;
+  const float t340 = c6 * t132;
+  const float t341 = t340 - s6 * t133;
+  const float t342 = s6 * t132;
+  const float t343 = c6 * t133 + t342;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t312 = c5 * t307 + s5 * t305;
-  const float t313 = s5 * t307 - c5 * t305;
-  const float t314 = s5 * t310 - c5 * t58;
-  const float t315 = c5 * t310 + s5 * t58 - 0.4331f * t309;
-  const float t316 = 0.4331f * t312 + t311;
+  const float t344 = c5 * t341 + s5 * t135;
+  const float t345 = s5 * t341 - c5 * t135;
+  const float t346 = c5 * t139 - s5 * t328;
+  const float t347 = -(0.4331f * t343 + c5 * t328 + s5 * t139);
+  const float t348 = 0.4331f * t344 + t327;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t317 = c4 * t312 - s4 * t309;
-  const float t318 = c4 * t309 + s4 * t312;
-  const float t319 = 0.0934f * t313 + c4 * t315 - s4 * t316;
-  const float t320 = c4 * t316 + s4 * t315 - 0.0203f * t313;
-  const float t321 = 0.0934f * t317 - 0.0203f * t318 - t314;
+  const float t349 = c4 * t344 - s4 * t343;
+  const float t350 = c4 * t343 + s4 * t344;
+  const float t351 = 0.0934f * t345 + c4 * t347 - s4 * t348;
+  const float t352 = c4 * t348 + s4 * t347 - 0.0203f * t345;
+  const float t353 = 0.0934f * t349 - 0.0203f * t350 - t346;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t322 = c3 * t313 + s3 * t317;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t323 = -t49 * t51;
-  const float t324 = t50 * t50;
-  const float t325 = -(t301 + t324);
-  const float t326 = -(t300 + t54);
-  const float t327 = t55 - t323;
+  const float t354 = c3 * t345 + s3 * t349;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t328 = c6 * t326;
-  const float t329 = t328 - s6 * t325;
-  const float t330 = s6 * t326;
-  const float t331 = c6 * t325 + t330;
+  const float t355 = c6 * t136 - s6 * t137;
+  const float t356 = c6 * t137 + s6 * t136;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t332 = c5 * t329 + s5 * t327;
-  const float t333 = s5 * t329 - c5 * t327;
-  const float t334 = c5 * t57 - s5 * t311;
-  const float t335 = -(0.4331f * t331 + c5 * t311 + s5 * t57);
-  const float t336 = 0.4331f * t332 + t310;
+  const float t357 = c5 * t355 + s5 * t138;
+  const float t358 = s5 * t355 - c5 * t138;
+  const float t359 = -s5 * t312;
+  const float t360 = -(0.4331f * t356 + c5 * t312);
+  const float t361 = 0.4331f * t357 + t311;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t337 = c4 * t332 - s4 * t331;
-  const float t338 = c4 * t331 + s4 * t332;
-  const float t339 = 0.0934f * t333 + c4 * t335 - s4 * t336;
-  const float t340 = c4 * t336 + s4 * t335 - 0.0203f * t333;
-  const float t341 = 0.0934f * t337 - 0.0203f * t338 - t334;
+  const float t362 = c4 * t357 - s4 * t356;
+  const float t363 = c4 * t356 + s4 * t357;
+  const float t364 = 0.0934f * t358 + c4 * t360 - s4 * t361;
+  const float t365 = c4 * t361 + s4 * t360 - 0.0203f * t358;
+  const float t366 = 0.0934f * t362 - 0.0203f * t363 - t359;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t342 = c3 * t333 + s3 * t337;
+  const float t367 = c3 * t358 + s3 * t362;
+  // ---- link 5, backward, V.9-V.11 ----
+  const float t368 = -s6 * t130;
+  const float t369 = c6 * t121 + t368;
+  const float t370 = c6 * t130;
+  const float t371 = s6 * t121 + t370;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t372 = -s5 * t128;
+  const float t373 = c5 * t369 + t372;
+  const float t374 = c5 * t128;
+  const float t375 = s5 * t369 + t374;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t376 = c4 * t373 - s4 * t371;
+  const float t377 = c4 * t371 + s4 * t373;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t343 = t302 - t324;
-  const float t344 = t299 + t56;
-  const float t345 = -(t323 + t55);
+  const float t378 = t125 - t124;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t346 = c6 * t344 - s6 * t345;
-  const float t347 = c6 * t345 + s6 * t344;
+  const float t379 = -(c6 * t131 + s6 * t135);
+  const float t380 = c6 * t135 - s6 * t131;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t348 = c5 * t346 + s5 * t343;
-  const float t349 = s5 * t346 - c5 * t343;
-  const float t350 = -s5 * t288;
-  const float t351 = -(0.4331f * t347 + c5 * t288);
-  const float t352 = 0.4331f * t348 + t287;
+  const float t381 = c5 * t379 + s5 * t378;
+  const float t382 = s5 * t379 - c5 * t378;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t353 = c4 * t348 - s4 * t347;
-  const float t354 = c4 * t347 + s4 * t348;
-  const float t355 = 0.0934f * t349 + c4 * t351 - s4 * t352;
-  const float t356 = c4 * t352 + s4 * t351 - 0.0203f * t349;
-  const float t357 = 0.0934f * t353 - 0.0203f * t354 - t350;
-  // ---- link 2, backward, V.9-V.11 ----
-  const float t358 = c3 * t349 + s3 * t353;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t359 = -s6 * t299;
-  const float t360 = c6 * t55 + t359;
-  const float t361 = c6 * t299;
-  const float t362 = s6 * t55 + t361;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t363 = s5 * t300;
-  const float t364 = c5 * t360 + t363;
-  const float t365 = -c5 * t300;
-  const float t366 = s5 * t360 + t365;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t367 = c4 * t364 - s4 * t362;
-  const float t368 = c4 * t362 + s4 * t364;
+  const float t383 = c4 * t381 - s4 * t380;
+  const float t384 = c4 * t380 + s4 * t381;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t369 = t302 + t324;
+  const float t385 = t123 - t125;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t370 = -(c6 * t305 + s6 * t327);
-  const float t371 = c6 * t327 - s6 * t305;
+  const float t386 = t325 - s6 * t385;
+  const float t387 = c6 * t385 - t323;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t372 = c5 * t370 + s5 * t369;
-  const float t373 = s5 * t370 - c5 * t369;
+  const float t388 = c5 * t386 - s5 * t137;
+  const float t389 = c5 * t137 + s5 * t386;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t374 = c4 * t372 - s4 * t371;
-  const float t375 = c4 * t371 + s4 * t372;
+  const float t390 = c4 * t388 - s4 * t387;
+  const float t391 = c4 * t387 + s4 * t388;
+  // ---- link 5, backward, V.9-V.11 ----
+  const float t392 = -c6 * t134;
+  const float t393 = t392 - s6 * t122;
+  const float t394 = -s6 * t134;
+  const float t395 = c6 * t122 + t394;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t396 = c5 * t393 - t372;
+  const float t397 = s5 * t393 - t374;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t398 = c4 * t396 - s4 * t395;
+  const float t399 = c4 * t395 + s4 * t396;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t376 = t301 - t324;
+  const float t400 = t124 - t123;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t377 = t308 - s6 * t376;
-  const float t378 = c6 * t376 - t306;
+  const float t401 = c6 * t400 + t342;
+  const float t402 = s6 * t400 - t340;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t379 = c5 * t377 - s5 * t345;
-  const float t380 = c5 * t345 + s5 * t377;
+  const float t403 = c5 * t401 + s5 * t136;
+  const float t404 = s5 * t401 - c5 * t136;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t381 = c4 * t379 - s4 * t378;
-  const float t382 = c4 * t378 + s4 * t379;
+  const float t405 = c4 * t403 - s4 * t402;
+  const float t406 = c4 * t402 + s4 * t403;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t383 = c6 * t323;
-  const float t384 = t383 - s6 * t56;
-  const float t385 = s6 * t323;
-  const float t386 = c6 * t56 + t385;
+  const float t407 = -(t368 + t392);
+  const float t408 = -(t370 + t394);
   // ---- link 4, backward, V.9-V.11 ----
-  const float t387 = c5 * t384 - t363;
-  const float t388 = s5 * t384 - t365;
+  const float t409 = c5 * t407 + s5 * t120;
+  const float t410 = s5 * t407 - c5 * t120;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t389 = c4 * t387 - s4 * t386;
-  const float t390 = c4 * t386 + s4 * t387;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t391 = -(t301 + t302);
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t392 = c6 * t391 + t330;
-  const float t393 = s6 * t391 - t328;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t394 = c5 * t392 + s5 * t344;
-  const float t395 = s5 * t392 - c5 * t344;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t396 = c4 * t394 - s4 * t393;
-  const float t397 = c4 * t393 + s4 * t394;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t398 = -(t359 + t383);
-  const float t399 = -(t361 + t385);
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t400 = c5 * t398 + s5 * t54;
-  const float t401 = s5 * t398 - c5 * t54;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t402 = c4 * t400 - s4 * t399;
-  const float t403 = c4 * t399 + s4 * t400;
+  const float t411 = c4 * t409 - s4 * t408;
+  const float t412 = c4 * t408 + s4 * t409;
   Y[0] = 0.0f;
   Y[1] = 0.0f;
   Y[2] = 0.0f;
@@ -1632,72 +1729,72 @@ extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], con
   Y[11] = up1;
   Y[12] = down1;
   Y[13] = qdd[0];
-  Y[14] = 0.2435f * s2 * t11 - 0.4318f * (0.5639185f * t10 - t9) * c2;
-  Y[15] = 0.2435f * ((1.773306f * t64 + 4.106776f * t9 + t61 - t62) * c2 + s2 * t63);
-  Y[16] = (0.2435f * t67 - t9) * s2 - 0.4318f * (0.5639185f * t68 - t69) * c2;
-  Y[17] = (0.2435f * t71 + t11) * s2 - 0.4318f * (0.5639185f * t70 + 2.315887f * t10 + t66 - t62) * c2;
-  Y[18] = -(s2 * t4 + t72);
-  Y[19] = s2 * t64 - c2 * t69;
-  Y[20] = -((t61 - t66) * c2 + s2 * t63);
-  Y[21] = -(c2 * t5 + t73);
-  Y[22] = (t61 + t62) * s2 + c2 * t68;
-  Y[23] = t72 + t73;
+  Y[14] = 0.2435f * s2 * t28 - 0.4318f * (0.5639185f * t27 - t26) * c2;
+  Y[15] = 0.2435f * s2 * t12 - (0.2435f * t10 - t25 - t26) * c2;
+  Y[16] = (0.2435f * t16 - t26) * s2 - 0.4318f * (0.5639185f * t15 - t18) * c2;
+  Y[17] = (0.4318f * t21 - t22 - t27) * c2 + (t23 + t28) * s2;
+  Y[18] = -(s2 * t4 + t141);
+  Y[19] = s2 * t14 - c2 * t18;
+  Y[20] = -((t6 - t8) * c2 + s2 * t12);
+  Y[21] = -(c2 * t5 + t142);
+  Y[22] = (t6 - t7) * s2 + c2 * t15;
+  Y[23] = t141 + t142;
   Y[24] = 0.0f;
   Y[25] = 0.0f;
   Y[26] = 0.0f;
   Y[27] = 0.0f;
-  Y[28] = (0.2435f * t77 - c3 * t76 - s3 * t74) * s2 - (0.2435f * (c3 * t23 + s3 * t25) + s3 * t76 - 0.4318f * t24 - c3 * t74) * c2;
-  Y[29] = (0.2435f * t90 - c3 * t85 - s3 * t87) * s2 - (0.2435f * (c3 * t82 + t88) + s3 * t85 - 0.4318f * t83 - c3 * t87) * c2;
-  Y[30] = (0.2435f * t99 - c3 * t97 - s3 * t98) * s2 - (0.2435f * (c3 * t94 + s3 * t95) + s3 * t97 - 0.4318f * t93 - c3 * t98) * c2;
-  Y[31] = (0.2435f * t108 - c3 * t104 - s3 * t103) * s2 - (0.2435f * (s3 * t100 + t106) + s3 * t104 - 0.4318f * t102 - c3 * t103) * c2;
-  Y[32] = -((c3 * t18 + t109) * s2 + (s3 * t18 + t110) * c2);
-  Y[33] = (c3 * t111 + t88) * c2 - (s3 * t111 + t89) * s2;
-  Y[34] = -((c3 * t102 + s3 * t83) * c2 + (c3 * t83 - s3 * t102) * s2);
-  Y[35] = (t109 - t113) * s2 + (t110 - t114) * c2;
-  Y[36] = -((c3 * t115 + t107) * s2 + (s3 * t115 - t106) * c2);
-  Y[37] = (c3 * t19 + t114) * c2 - (s3 * t19 - t113) * s2;
+  Y[28] = (0.2435f * t146 - c3 * t145 - s3 * t143) * s2 - (0.2435f * (c3 * t57 + s3 * t59) + s3 * t145 - 0.4318f * t58 - c3 * t143) * c2;
+  Y[29] = (0.2435f * t152 - c3 * t147 - s3 * t149) * s2 - (0.2435f * (c3 * t41 + t150) + s3 * t147 - 0.4318f * t43 - c3 * t149) * c2;
+  Y[30] = (0.2435f * t156 - c3 * t154 - s3 * t155) * s2 - (0.2435f * (c3 * t46 + s3 * t49) + s3 * t154 - 0.4318f * t47 - c3 * t155) * c2;
+  Y[31] = (0.2435f * t162 - c3 * t158 - s3 * t157) * s2 - (0.2435f * (s3 * t52 + t160) + s3 * t158 - 0.4318f * t51 - c3 * t157) * c2;
+  Y[32] = -((c3 * t35 + t163) * s2 + (s3 * t35 + t164) * c2);
+  Y[33] = (c3 * t165 + t150) * c2 - (s3 * t165 + t151) * s2;
+  Y[34] = -((c3 * t43 - s3 * t51) * s2 + (c3 * t51 + s3 * t43) * c2);
+  Y[35] = (t163 - t167) * s2 + (t164 - t168) * c2;
+  Y[36] = -((c3 * t169 + t161) * s2 + (s3 * t169 - t160) * c2);
+  Y[37] = (c3 * t36 + t168) * c2 - (s3 * t36 - t167) * s2;
   Y[38] = 0.0f;
   Y[39] = 0.0f;
   Y[40] = 0.0f;
   Y[41] = 0.0f;
-  Y[42] = (0.2435f * t127 - c3 * t125 - s3 * t122) * s2 - (0.2435f * (c3 * t119 - s3 * t37) + s3 * t125 - 0.4318f * t121 - c3 * t122) * c2;
-  Y[43] = (0.2435f * t144 - c3 * t141 - s3 * t143) * s2 - (0.2435f * (c3 * t138 - s3 * t133) + s3 * t141 - 0.4318f * t140 - c3 * t143) * c2;
-  Y[44] = (0.2435f * t157 - c3 * t155 - s3 * t154) * s2 - (0.2435f * (c3 * t152 - s3 * t147) + s3 * t155 - 0.4318f * t153 - c3 * t154) * c2;
-  Y[45] = (0.2435f * t170 - c3 * t167 - s3 * t169) * s2 - (0.2435f * (c3 * t164 - s3 * t160) + s3 * t167 - 0.4318f * t166 - c3 * t169) * c2;
-  Y[46] = -((c3 * t172 + t175) * s2 + (s3 * t172 + t176) * c2);
-  Y[47] = -((c3 * t149 + s3 * t178) * c2 + (c3 * t178 - s3 * t149) * s2);
-  Y[48] = -((c3 * t180 + s3 * t181) * c2 + (c3 * t181 - s3 * t180) * s2);
-  Y[49] = (c3 * t31 - s3 * t184) * c2 - (c3 * t184 + s3 * t31) * s2;
-  Y[50] = (c3 * t148 - s3 * t188) * c2 - (c3 * t188 + s3 * t148) * s2;
-  Y[51] = -((c3 * t190 - t175) * s2 + (s3 * t190 - t176) * c2);
+  Y[42] = (0.2435f * t181 - c3 * t179 - s3 * t176) * s2 - (0.2435f * (c3 * t173 - s3 * t87) + s3 * t179 - 0.4318f * t175 - c3 * t176) * c2;
+  Y[43] = (0.2435f * t191 - c3 * t188 - s3 * t190) * s2 - (0.2435f * (c3 * t185 - s3 * t74) + s3 * t188 - 0.4318f * t187 - c3 * t190) * c2;
+  Y[44] = (0.2435f * t199 - c3 * t197 - s3 * t196) * s2 - (0.2435f * (c3 * t194 - s3 * t78) + s3 * t197 - 0.4318f * t195 - c3 * t196) * c2;
+  Y[45] = (0.2435f * t209 - c3 * t206 - s3 * t208) * s2 - (0.2435f * (c3 * t203 - s3 * t82) + s3 * t206 - 0.4318f * t205 - c3 * t208) * c2;
+  Y[46] = -((c3 * t211 + t214) * s2 + (s3 * t211 + t215) * c2);
+  Y[47] = -((c3 * t217 - s3 * t80) * s2 + (c3 * t80 + s3 * t217) * c2);
+  Y[48] = -((c3 * t219 + s3 * t220) * c2 + (c3 * t220 - s3 * t219) * s2);
+  Y[49] = (c3 * t65 - s3 * t223) * c2 - (c3 * t223 + s3 * t65) * s2;
+  Y[50] = (c3 * t77 - s3 * t227) * c2 - (c3 * t227 + s3 * t77) * s2;
+  Y[51] = -((c3 * t229 - t214) * s2 + (s3 * t229 - t215) * c2);
   Y[52] = 0.0f;
   Y[53] = 0.0f;
   Y[54] = 0.0f;
   Y[55] = 0.0f;
-  Y[56] = (0.2435f * t202 - c3 * t200 - s3 * t199) * s2 - (0.2435f * (c3 * t197 - s3 * t195) + s3 * t200 - 0.4318f * t198 - c3 * t199) * c2;
-  Y[57] = (0.2435f * t223 - c3 * t220 - s3 * t222) * s2 - (0.2435f * (c3 * t218 - s3 * t213) + s3 * t220 - 0.4318f * t219 - c3 * t222) * c2;
-  Y[58] = (0.2435f * t238 - c3 * t235 - s3 * t237) * s2 - (0.2435f * (c3 * t233 - s3 * t230) + s3 * t235 - 0.4318f * t234 - c3 * t237) * c2;
-  Y[59] = (0.2435f * t253 - c3 * t250 - s3 * t252) * s2 - (0.2435f * (c3 * t248 - s3 * t245) + s3 * t250 - 0.4318f * t249 - c3 * t252) * c2;
-  Y[60] = -((c3 * t257 + s3 * t259) * c2 + (c3 * t259 - s3 * t257) * s2);
-  Y[61] = -((c3 * t264 + s3 * t265) * c2 + (c3 * t265 - s3 * t264) * s2);
-  Y[62] = -((c3 * t269 + s3 * t270) * c2 + (c3 * t270 - s3 * t269) * s2);
-  Y[63] = -((c3 * t275 + s3 * t276) * c2 + (c3 * t276 - s3 * t275) * s2);
-  Y[64] = -((c3 * t280 + s3 * t281) * c2 + (c3 * t281 - s3 * t280) * s2);
-  Y[65] = -((c3 * t284 + s3 * t285) * c2 + (c3 * t285 - s3 * t284) * s2);
+  Y[56] = (0.2435f * t241 - c3 * t239 - s3 * t238) * s2 - (0.2435f * (c3 * t236 - s3 * t234) + s3 * t239 - 0.4318f * t237 - c3 * t238) * c2;
+  Y[57] = (0.2435f * t255 - c3 * t252 - s3 * t254) * s2 - (0.2435f * (c3 * t250 - s3 * t245) + s3 * t252 - 0.4318f * t251 - c3 * t254) * c2;
+  Y[58] = (0.2435f * t265 - c3 * t262 - s3 * t264) * s2 - (0.2435f * (c3 * t260 - s3 * t257) + s3 * t262 - 0.4318f * t261 - c3 * t264) * c2;
+  Y[59] = (0.2435f * t277 - c3 * t274 - s3 * t276) * s2 - (0.2435f * (c3 * t272 - s3 * t269) + s3 * t274 - 0.4318f * t273 - c3 * t276) * c2;
+  Y[60] = -((c3 * t281 + s3 * t283) * c2 + (c3 * t283 - s3 * t281) * s2);
+  Y[61] = -((c3 * t288 + s3 * t289) * c2 + (c3 * t289 - s3 * t288) * s2);
+  Y[62] = -((c3 * t293 + s3 * t294) * c2 + (c3 * t294 - s3 * t293) * s2);
+  Y[63] = -((c3 * t299 + s3 * t300) * c2 + (c3 * t300 - s3 * t299) * s2);
+  Y[64] = -((c3 * t304 + s3 * t305) * c2 + (c3 * t305 - s3 * t304) * s2);
+  Y[65] = -((c3 * t308 + s3 * t309) * c2 + (c3 * t309 - s3 * t308) * s2);
   Y[66] = 0.0f;
   Y[67] = 0.0f;
   Y[68] = 0.0f;
   Y[69] = 0.0f;
-  Y[70] = (0.2435f * t298 - c3 * t296 - s3 * t295) * s2 - (0.2435f * (c3 * t293 - s3 * t290) + s3 * t296 - 0.4318f * t294 - c3 * t295) * c2;
-  Y[71] = (0.2435f * t322 - c3 * t319 - s3 * t321) * s2 - (0.2435f * (c3 * t317 - s3 * t313) + s3 * t319 - 0.4318f * t318 - c3 * t321) * c2;
-  Y[72] = (0.2435f * t342 - c3 * t339 - s3 * t341) * s2 - (0.2435f * (c3 * t337 - s3 * t333) + s3 * t339 - 0.4318f * t338 - c3 * t341) * c2;
-  Y[73] = (0.2435f * t358 - c3 * t355 - s3 * t357) * s2 - (0.2435f * (c3 * t353 - s3 * t349) + s3 * t355 - 0.4318f * t354 - c3 * t357) * c2;
-  Y[74] = -((c3 * t366 + s3 * t367) * c2 + (c3 * t367 - s3 * t366) * s2);
-  Y[75] = -((c3 * t373 + s3 * t374) * c2 + (c3 * t374 - s3 * t373) * s2);
-  Y[76] = -((c3 * t380 + s3 * t381) * c2 + (c3 * t381 - s3 * t380) * s2);
-  Y[77] = -((c3 * t388 + s3 * t389) * c2 + (c3 * t389 - s3 * t388) * s2);
-  Y[78] = -((c3 * t395 + s3 * t396) * c2 + (c3 * t396 - s3 * t395) * s2);
-  Y[79] = -((c3 * t401 + s3 * t402) * c2 + (c3 * t402 - s3 * t401) * s2);
+  Y[70] = (0.2435f * t322 - c3 * t320 - s3 * t319) * s2 - (0.2435f * (c3 * t317 - s3 * t314) + s3 * t320 - 0.4318f * t318 - c3 * t319) * c2;
+  Y[71] = (0.2435f * t339 - c3 * t336 - s3 * t338) * s2 - (0.2435f * (c3 * t334 - s3 * t330) + s3 * t336 - 0.4318f * t335 - c3 * t338) * c2;
+  Y[72] = (0.2435f * t354 - c3 * t351 - s3 * t353) * s2 - (0.2435f * (c3 * t349 - s3 * t345) + s3 * t351 - 0.4318f * t350 - c3 * t353) * c2;
+  Y[73] = (0.2435f * t367 - c3 * t364 - s3 * t366) * s2 - (0.2435f * (c3 * t362 - s3 * t358) + s3 * t364 - 0.4318f * t363 - c3 * t366) * c2;
+  Y[74] = -((c3 * t375 + s3 * t376) * c2 + (c3 * t376 - s3 * t375) * s2);
+  Y[75] = -((c3 * t382 + s3 * t383) * c2 + (c3 * t383 - s3 * t382) * s2);
+  Y[76] = -((c3 * t389 + s3 * t390) * c2 + (c3 * t390 - s3 * t389) * s2);
+  Y[77] = -((c3 * t397 + s3 * t398) * c2 + (c3 * t398 - s3 * t397) * s2);
+  Y[78] = -((c3 * t404 + s3 * t405) * c2 + (c3 * t405 - s3 * t404) * s2);
+  Y[79] = -((c3 * t410 + s3 * t411) * c2 + (c3 * t411 - s3 * t410) * s2);
   Y[80] = 0.0f;
   Y[81] = 0.0f;
   Y[82] = 0.0f;
@@ -1716,72 +1813,72 @@ extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], con
   Y[95] = 0.0f;
   Y[96] = 0.0f;
   Y[97] = 0.0f;
-  Y[98] = 0.4318f * t11;
-  Y[99] = 0.4318f * t63 + t11;
-  Y[100] = 0.4318f * t67 - t10;
-  Y[101] = 0.4318f * t71;
-  Y[102] = t60;
-  Y[103] = t62 + t66;
-  Y[104] = -t71;
-  Y[105] = -t60;
-  Y[106] = t70;
+  Y[98] = 0.4318f * t28;
+  Y[99] = t24 + t28;
+  Y[100] = 0.4318f * t16 - t27;
+  Y[101] = 0.4318f * t20;
+  Y[102] = -t11;
+  Y[103] = t8 - t7;
+  Y[104] = -t20;
+  Y[105] = t11;
+  Y[106] = t19;
   Y[107] = qdd[1];
   Y[108] = qd[1];
   Y[109] = up2;
   Y[110] = down2;
   Y[111] = qdd[1];
-  Y[112] = 0.4318f * t77 - t75;
-  Y[113] = 0.4318f * t90 + t86;
-  Y[114] = 0.4318f * t99 - t96;
-  Y[115] = 0.4318f * t108 + t105;
-  Y[116] = t78;
-  Y[117] = t95;
-  Y[118] = t112;
-  Y[119] = t17;
-  Y[120] = -t94;
-  Y[121] = -t78;
+  Y[112] = 0.4318f * t146 - t144;
+  Y[113] = 0.4318f * t152 + t148;
+  Y[114] = 0.4318f * t156 - t153;
+  Y[115] = 0.4318f * t162 + t159;
+  Y[116] = t44;
+  Y[117] = t49;
+  Y[118] = t166;
+  Y[119] = t34;
+  Y[120] = -t46;
+  Y[121] = -t44;
   Y[122] = 0.0f;
   Y[123] = 0.0f;
   Y[124] = 0.0f;
   Y[125] = 0.0f;
-  Y[126] = 0.4318f * t127 + t126;
-  Y[127] = 0.4318f * t144 + t142;
-  Y[128] = 0.4318f * t157 + t156;
-  Y[129] = 0.4318f * t170 + t168;
-  Y[130] = t174;
-  Y[131] = t179;
-  Y[132] = t182;
-  Y[133] = t186;
-  Y[134] = t189;
-  Y[135] = t191;
+  Y[126] = 0.4318f * t181 + t180;
+  Y[127] = 0.4318f * t191 + t189;
+  Y[128] = 0.4318f * t199 + t198;
+  Y[129] = 0.4318f * t209 + t207;
+  Y[130] = t213;
+  Y[131] = t218;
+  Y[132] = t221;
+  Y[133] = t225;
+  Y[134] = t228;
+  Y[135] = t230;
   Y[136] = 0.0f;
   Y[137] = 0.0f;
   Y[138] = 0.0f;
   Y[139] = 0.0f;
-  Y[140] = 0.4318f * t202 + t201;
-  Y[141] = 0.4318f * t223 + t221;
-  Y[142] = 0.4318f * t238 + t236;
-  Y[143] = 0.4318f * t253 + t251;
-  Y[144] = t261;
-  Y[145] = t266;
-  Y[146] = t271;
-  Y[147] = t277;
-  Y[148] = t282;
-  Y[149] = t286;
+  Y[140] = 0.4318f * t241 + t240;
+  Y[141] = 0.4318f * t255 + t253;
+  Y[142] = 0.4318f * t265 + t263;
+  Y[143] = 0.4318f * t277 + t275;
+  Y[144] = t285;
+  Y[145] = t290;
+  Y[146] = t295;
+  Y[147] = t301;
+  Y[148] = t306;
+  Y[149] = t310;
   Y[150] = 0.0f;
   Y[151] = 0.0f;
   Y[152] = 0.0f;
   Y[153] = 0.0f;
-  Y[154] = 0.4318f * t298 + t297;
-  Y[155] = 0.4318f * t322 + t320;
-  Y[156] = 0.4318f * t342 + t340;
-  Y[157] = 0.4318f * t358 + t356;
-  Y[158] = t368;
-  Y[159] = t375;
-  Y[160] = t382;
-  Y[161] = t390;
-  Y[162] = t397;
-  Y[163] = t403;
+  Y[154] = 0.4318f * t322 + t321;
+  Y[155] = 0.4318f * t339 + t337;
+  Y[156] = 0.4318f * t354 + t352;
+  Y[157] = 0.4318f * t367 + t365;
+  Y[158] = t377;
+  Y[159] = t384;
+  Y[160] = t391;
+  Y[161] = t399;
+  Y[162] = t406;
+  Y[163] = t412;
   Y[164] = 0.0f;
   Y[165] = 0.0f;
   Y[166] = 0.0f;
@@ -1814,58 +1911,58 @@ extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], con
   Y[193] = 0.0f;
   Y[194] = 0.0f;
   Y[195] = 0.0f;
-  Y[196] = -t75;
-  Y[197] = t86;
-  Y[198] = -t96;
-  Y[199] = t105;
-  Y[200] = t78;
-  Y[201] = t95;
-  Y[202] = t112;
-  Y[203] = t17;
-  Y[204] = -t94;
-  Y[205] = -t78;
+  Y[196] = -t144;
+  Y[197] = t148;
+  Y[198] = -t153;
+  Y[199] = t159;
+  Y[200] = t44;
+  Y[201] = t49;
+  Y[202] = t166;
+  Y[203] = t34;
+  Y[204] = -t46;
+  Y[205] = -t44;
   Y[206] = qd[2];
   Y[207] = up3;
   Y[208] = down3;
   Y[209] = qdd[2];
-  Y[210] = t126;
-  Y[211] = t142;
-  Y[212] = t156;
-  Y[213] = t168;
-  Y[214] = t174;
-  Y[215] = t179;
-  Y[216] = t182;
-  Y[217] = t186;
-  Y[218] = t189;
-  Y[219] = t191;
+  Y[210] = t180;
+  Y[211] = t189;
+  Y[212] = t198;
+  Y[213] = t207;
+  Y[214] = t213;
+  Y[215] = t218;
+  Y[216] = t221;
+  Y[217] = t225;
+  Y[218] = t228;
+  Y[219] = t230;
   Y[220] = 0.0f;
   Y[221] = 0.0f;
   Y[222] = 0.0f;
   Y[223] = 0.0f;
-  Y[224] = t201;
-  Y[225] = t221;
-  Y[226] = t236;
-  Y[227] = t251;
-  Y[228] = t261;
-  Y[229] = t266;
-  Y[230] = t271;
-  Y[231] = t277;
-  Y[232] = t282;
-  Y[233] = t286;
+  Y[224] = t240;
+  Y[225] = t253;
+  Y[226] = t263;
+  Y[227] = t275;
+  Y[228] = t285;
+  Y[229] = t290;
+  Y[230] = t295;
+  Y[231] = t301;
+  Y[232] = t306;
+  Y[233] = t310;
   Y[234] = 0.0f;
   Y[235] = 0.0f;
   Y[236] = 0.0f;
   Y[237] = 0.0f;
-  Y[238] = t297;
-  Y[239] = t320;
-  Y[240] = t340;
-  Y[241] = t356;
-  Y[242] = t368;
-  Y[243] = t375;
-  Y[244] = t382;
-  Y[245] = t390;
-  Y[246] = t397;
-  Y[247] = t403;
+  Y[238] = t321;
+  Y[239] = t337;
+  Y[240] = t352;
+  Y[241] = t365;
+  Y[242] = t377;
+  Y[243] = t384;
+  Y[244] = t391;
+  Y[245] = t399;
+  Y[246] = t406;
+  Y[247] = t412;
   Y[248] = 0.0f;
   Y[249] = 0.0f;
   Y[250] = 0.0f;
@@ -1913,43 +2010,43 @@ extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], con
   Y[292] = 0.0f;
   Y[293] = 0.0f;
   Y[294] = 0.0f;
-  Y[295] = t38;
+  Y[295] = t88;
   Y[296] = 0.0f;
-  Y[297] = -t36;
-  Y[298] = -t128;
-  Y[299] = -t149;
-  Y[300] = -t180;
-  Y[301] = t31;
-  Y[302] = t148;
-  Y[303] = t128;
+  Y[297] = -t86;
+  Y[298] = -t75;
+  Y[299] = -t80;
+  Y[300] = -t219;
+  Y[301] = t65;
+  Y[302] = t77;
+  Y[303] = t75;
   Y[304] = qd[3];
   Y[305] = up4;
   Y[306] = down4;
   Y[307] = qdd[3];
   Y[308] = 0.0f;
-  Y[309] = -t215;
-  Y[310] = -t193;
-  Y[311] = t214;
-  Y[312] = -t257;
-  Y[313] = -t264;
-  Y[314] = -t269;
-  Y[315] = -t275;
-  Y[316] = -t280;
-  Y[317] = -t284;
+  Y[309] = -t247;
+  Y[310] = -t232;
+  Y[311] = t246;
+  Y[312] = -t281;
+  Y[313] = -t288;
+  Y[314] = -t293;
+  Y[315] = -t299;
+  Y[316] = -t304;
+  Y[317] = -t308;
   Y[318] = 0.0f;
   Y[319] = 0.0f;
   Y[320] = 0.0f;
   Y[321] = 0.0f;
   Y[322] = 0.0f;
-  Y[323] = -t314;
-  Y[324] = -t334;
-  Y[325] = -t350;
-  Y[326] = -t366;
-  Y[327] = -t373;
-  Y[328] = -t380;
-  Y[329] = -t388;
-  Y[330] = -t395;
-  Y[331] = -t401;
+  Y[323] = -t331;
+  Y[324] = -t346;
+  Y[325] = -t359;
+  Y[326] = -t375;
+  Y[327] = -t382;
+  Y[328] = -t389;
+  Y[329] = -t397;
+  Y[330] = -t404;
+  Y[331] = -t410;
   Y[332] = 0.0f;
   Y[333] = 0.0f;
   Y[334] = 0.0f;
@@ -2011,29 +2108,29 @@ extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], con
   Y[390] = 0.0f;
   Y[391] = 0.0f;
   Y[392] = 0.0f;
-  Y[393] = -t48;
+  Y[393] = -t114;
   Y[394] = 0.0f;
-  Y[395] = t47;
-  Y[396] = t203;
-  Y[397] = t228;
-  Y[398] = t267;
-  Y[399] = t44;
-  Y[400] = -t227;
-  Y[401] = -t203;
+  Y[395] = t113;
+  Y[396] = t104;
+  Y[397] = t109;
+  Y[398] = t291;
+  Y[399] = t94;
+  Y[400] = -t106;
+  Y[401] = -t104;
   Y[402] = qd[4];
   Y[403] = up5;
   Y[404] = down5;
   Y[405] = qdd[4];
   Y[406] = 0.0f;
-  Y[407] = t311;
-  Y[408] = t310;
-  Y[409] = t287;
-  Y[410] = t362;
-  Y[411] = t371;
-  Y[412] = t378;
-  Y[413] = t386;
-  Y[414] = t393;
-  Y[415] = t399;
+  Y[407] = t328;
+  Y[408] = t327;
+  Y[409] = t311;
+  Y[410] = t371;
+  Y[411] = t380;
+  Y[412] = t387;
+  Y[413] = t395;
+  Y[414] = t402;
+  Y[415] = t408;
   Y[416] = 0.0f;
   Y[417] = 0.0f;
   Y[418] = 0.0f;
@@ -2109,15 +2206,15 @@ extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], con
   Y[488] = 0.0f;
   Y[489] = 0.0f;
   Y[490] = 0.0f;
-  Y[491] = t58;
-  Y[492] = -t57;
+  Y[491] = t140;
+  Y[492] = -t139;
   Y[493] = 0.0f;
-  Y[494] = t300;
-  Y[495] = t369;
-  Y[496] = -t345;
-  Y[497] = -t300;
-  Y[498] = t344;
-  Y[499] = t54;
+  Y[494] = -t128;
+  Y[495] = t378;
+  Y[496] = -t137;
+  Y[497] = t128;
+  Y[498] = t136;
+  Y[499] = t120;
   Y[500] = qd[5];
   Y[501] = up6;
   Y[502] = down6;
@@ -2125,21 +2222,24 @@ extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], con
 }
 
 // Y_B(q, qd, qdd), 6 x 58 row-major: tau = Y_B pi_B, the columns of Y kept as base
-// ops: 608 mul, 409 add, 0 div, 5 sin, 5 cos
+// ops: 583 mul, 409 add, 0 div, 5 sin, 5 cos
 extern "C" void puma560_mdh_base_regressor(const double q[6], const double qd[6], const double qdd[6], double YB[348]) {
   (void)q;
   (void)qd;
   (void)qdd;
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
+  const double trig_q[8] = {q[1], q[2], q[3], q[4], q[5], 0.0, 0.0, 0.0};
+  double trig_s[8], trig_c[8];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const double s2 = trig_s[0];
+  const double c2 = trig_c[0];
+  const double s3 = trig_s[1];
+  const double c3 = trig_c[1];
+  const double s4 = trig_s[2];
+  const double c4 = trig_c[2];
+  const double s5 = trig_s[3];
+  const double c5 = trig_c[3];
+  const double s6 = trig_s[4];
+  const double c6 = trig_c[4];
   const double up1 = qd[0] > 0.0 ? 1.0 : 0.0;
   const double down1 = qd[0] < 0.0 ? 1.0 : 0.0;
   const double up2 = qd[1] > 0.0 ? 1.0 : 0.0;
@@ -2158,437 +2258,427 @@ extern "C" void puma560_mdh_base_regressor(const double q[6], const double qd[6]
   const double t3 = -qd[0] * qd[1];
   const double t4 = c2 * t3 - qdd[0] * s2;
   const double t5 = -(c2 * qdd[0] + s2 * t3);
-  const double t6 = 0.4318 * t2;
-  const double t7 = 0.4318 * qd[1] - 0.2435 * t1;
-  const double t8 = 0.2435 * t2;
-  const double t9 = t1 * t7 - 0.4318 * t5 - t2 * t8;
-  const double t10 = 0.2435 * t5 - 9.80665 * s2 - qd[1] * t7 - t2 * t6;
-  const double t11 = 0.4318 * qdd[1] + qd[1] * t8 + t1 * t6 - 0.2435 * t4 - 9.80665 * c2;
+  const double t6 = qd[1] * qd[1];
+  const double t7 = t2 * t2;
+  const double t8 = t1 * t1;
+  const double t9 = t6 + t7 + t8;
+  const double t10 = t8 - t9;
+  const double t11 = t1 * t2;
+  const double t12 = qdd[1] + t11;
+  const double t13 = qd[1] * t1;
+  const double t14 = t13 - t5;
+  const double t15 = t11 - qdd[1];
+  const double t16 = t7 - t9;
+  const double t17 = qd[1] * t2;
+  const double t18 = t17 + t4;
+  const double t19 = t13 + t5;
+  const double t20 = t17 - t4;
+  const double t21 = 0.4318 * t12;
+  const double t22 = 0.4318 * t14;
+  const double t23 = 0.2435 * (t6 - t9) + t22;
+  const double t24 = 0.2435 * t19 + 0.4318 * t10 - 9.80665 * s2;
+  const double t25 = 0.2435 * t20 + t21 - 9.80665 * c2;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t12 = qd[1] + qd[2];
-  const double t13 = c3 * t1 + s3 * t2;
-  const double t14 = s3 * t1 - c3 * t2;
-  const double t15 = qd[2] * t2 + t4;
-  const double t16 = t5 - qd[2] * t1;
-  const double t17 = qdd[1] + qdd[2];
-  const double t18 = c3 * t15 + s3 * t16;
-  const double t19 = s3 * t15 - c3 * t16;
-  const double t20 = 0.0203 * t12 - 0.0934 * t13;
-  const double t21 = -0.0203 * t14;
-  const double t22 = -0.0934 * t14;
-  const double t23 = 0.0934 * t19 + c3 * t10 + s3 * t11 + t12 * t20 - t14 * t21;
-  const double t24 = t9 - 0.0203 * t19 - t13 * t20 - t14 * t22;
-  const double t25 = 0.0203 * t17 + s3 * t10 + t12 * t22 + t13 * t21 - 0.0934 * t18 - c3 * t11;
+  const double t26 = qd[1] + qd[2];
+  const double t27 = c3 * t1 + s3 * t2;
+  const double t28 = s3 * t1 - c3 * t2;
+  const double t29 = qd[2] * t2 + t4;
+  const double t30 = t5 - qd[2] * t1;
+  const double t31 = qdd[1] + qdd[2];
+  const double t32 = c3 * t29 + s3 * t30;
+  const double t33 = s3 * t29 - c3 * t30;
+  const double t34 = t28 * t28;
+  const double t35 = t26 * t26;
+  const double t36 = t27 * t27;
+  const double t37 = t34 + t35 + t36;
+  const double t38 = t36 - t37;
+  const double t39 = t26 * t27;
+  const double t40 = t33 + t39;
+  const double t41 = t27 * t28;
+  const double t42 = t41 - t31;
+  const double t43 = t39 - t33;
+  const double t44 = t26 * t28;
+  const double t45 = t32 + t44;
+  const double t46 = t31 + t41;
+  const double t47 = t44 - t32;
+  const double t48 = t34 - t37;
+  const double t49 = -0.0203 * t40;
+  const double t50 = -0.0203 * t42;
+  const double t51 = c3 * t24 + s3 * t25 - 0.0203 * t38 - 0.0934 * t43;
+  const double t52 = t23 + t49 - 0.0934 * (t35 - t37);
+  const double t53 = s3 * t24 + t50 - 0.0934 * t45 - c3 * t25;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t26 = qd[3] + t14;
-  const double t27 = c4 * t13 + s4 * t12;
-  const double t28 = c4 * t12 - s4 * t13;
-  const double t29 = qd[3] * t12 + t18;
-  const double t30 = t17 - qd[3] * t13;
-  const double t31 = qdd[3] + t19;
-  const double t32 = c4 * t29 + s4 * t30;
-  const double t33 = c4 * t30 - s4 * t29;
-  const double t34 = -0.4331 * t27;
-  const double t35 = -0.4331 * t28;
-  const double t36 = 0.4331 * t33 + c4 * t23 + s4 * t24 - t26 * t34;
-  const double t37 = -(t25 + t27 * t34 + t28 * t35);
-  const double t38 = c4 * t24 - 0.4331 * t32 - s4 * t23 - t26 * t35;
+  const double t54 = qd[3] + t28;
+  const double t55 = c4 * t27 + s4 * t26;
+  const double t56 = c4 * t26 - s4 * t27;
+  const double t57 = qd[3] * t26 + t32;
+  const double t58 = t31 - qd[3] * t27;
+  const double t59 = qdd[3] + t33;
+  const double t60 = c4 * t57 + s4 * t58;
+  const double t61 = c4 * t58 - s4 * t57;
+  const double t62 = t56 * t56;
+  const double t63 = t54 * t54;
+  const double t64 = t55 * t55;
+  const double t65 = t62 + t63 + t64;
+  const double t66 = t64 - t65;
+  const double t67 = -t54 * t55;
+  const double t68 = t61 + t67;
+  const double t69 = t55 * t56;
+  const double t70 = t59 + t69;
+  const double t71 = t67 - t61;
+  const double t72 = -t54 * t56;
+  const double t73 = t60 + t72;
+  const double t74 = t69 - t59;
+  const double t75 = t72 - t60;
+  const double t76 = t62 - t65;
+  const double t77 = c4 * t51 + s4 * t52 - 0.4331 * t71;
+  const double t78 = -(0.4331 * (t63 - t65) + t53);
+  const double t79 = c4 * t52 - 0.4331 * t73 - s4 * t51;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t39 = qd[4] + t28;
-  const double t40 = c5 * t27 - s5 * t26;
-  const double t41 = c5 * t26 + s5 * t27;
-  const double t42 = t32 - qd[4] * t26;
-  const double t43 = -(qd[4] * t27 + t31);
-  const double t44 = qdd[4] + t33;
-  const double t45 = c5 * t42 + s5 * t43;
-  const double t46 = s5 * t42 - c5 * t43;
-  const double t47 = c5 * t36 + s5 * t37;
-  const double t48 = s5 * t36 - c5 * t37;
+  const double t80 = qd[4] + t56;
+  const double t81 = c5 * t55 - s5 * t54;
+  const double t82 = c5 * t54 + s5 * t55;
+  const double t83 = t60 - qd[4] * t54;
+  const double t84 = -(qd[4] * t55 + t59);
+  const double t85 = qdd[4] + t61;
+  const double t86 = c5 * t83 + s5 * t84;
+  const double t87 = s5 * t83 - c5 * t84;
+  const double t88 = t82 * t82;
+  const double t89 = t80 * t80;
+  const double t90 = t81 * t81;
+  const double t91 = t88 + t89 + t90;
+  const double t92 = t90 - t91;
+  const double t93 = t80 * t81;
+  const double t94 = t87 + t93;
+  const double t95 = t81 * t82;
+  const double t96 = t95 - t85;
+  const double t97 = t93 - t87;
+  const double t98 = t80 * t82;
+  const double t99 = t86 + t98;
+  const double t100 = t85 + t95;
+  const double t101 = t98 - t86;
+  const double t102 = t88 - t91;
+  const double t103 = c5 * t77 + s5 * t78;
+  const double t104 = s5 * t77 - c5 * t78;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t49 = qd[5] + t41;
-  const double t50 = c6 * t40 + s6 * t39;
-  const double t51 = c6 * t39 - s6 * t40;
-  const double t52 = qd[5] * t39 + t45;
-  const double t53 = t44 - qd[5] * t40;
-  const double t54 = qdd[5] + t46;
-  const double t55 = c6 * t52 + s6 * t53;
-  const double t56 = c6 * t53 - s6 * t52;
-  const double t57 = c6 * t47 + s6 * t38;
-  const double t58 = c6 * t38 - s6 * t47;
-  // ---- link 2, forward, V.1-V.8 ----
-  const double t59 = qd[1] * t1;
-  const double t60 = -t1 * t2;
-  const double t61 = qd[1] * qd[1];
-  const double t62 = -t2 * t2;
-  const double t63 = qdd[1] - t60;
-  const double t64 = t59 - t5;
-  // ---- link 2, forward, V.1-V.8 ----
-  const double t65 = -qd[1] * t2;
-  const double t66 = t1 * t1;
-  const double t67 = -(t61 + t66);
-  const double t68 = -(qdd[1] + t60);
-  const double t69 = t4 - t65;
+  const double t105 = qd[5] + t82;
+  const double t106 = c6 * t81 + s6 * t80;
+  const double t107 = c6 * t80 - s6 * t81;
+  const double t108 = qd[5] * t80 + t86;
+  const double t109 = t85 - qd[5] * t81;
+  const double t110 = qdd[5] + t87;
+  const double t111 = c6 * t108 + s6 * t109;
+  const double t112 = c6 * t109 - s6 * t108;
+  const double t113 = t105 * t105;
+  const double t114 = t107 * t107;
+  const double t115 = t106 * t106;
+  const double t116 = t113 + t114 + t115;
+  const double t117 = t115 - t116;
+  const double t118 = t106 * t107;
+  const double t119 = t110 + t118;
+  const double t120 = t105 * t106;
+  const double t121 = t120 - t112;
+  const double t122 = t118 - t110;
+  const double t123 = t114 - t116;
+  const double t124 = t105 * t107;
+  const double t125 = t111 + t124;
+  const double t126 = t112 + t120;
+  const double t127 = t124 - t111;
+  const double t128 = c6 * t103 + s6 * t79;
+  const double t129 = c6 * t79 - s6 * t103;
   // ---- link 1, backward, V.9-V.11 ----
-  const double t70 = c2 * t59;
+  const double t130 = c2 * t13;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t131 = -0.0934 * t42;
+  const double t132 = -(t50 + t53);
+  const double t133 = 0.0934 * t38 + t49 + t52;
+  // ---- link 2, backward, V.9-V.11 ----
+  const double t134 = s3 * t42;
+  const double t135 = -c3 * t42;
+  const double t136 = s3 * t38 + t135;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t137 = 0.0934 * t46 - 0.0203 * t47;
+  const double t138 = -(0.0934 * t48 + t52);
+  const double t139 = 0.0203 * t48 + t51;
+  // ---- link 2, backward, V.9-V.11 ----
+  const double t140 = c3 * t46;
+  const double t141 = s3 * t46;
+  const double t142 = t141 - c3 * t48;
+  // ---- link 2, backward, V.9-V.11 ----
+  const double t143 = -s3 * t39;
+  const double t144 = c3 * t39;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t71 = t13 * t14;
-  const double t72 = -t12 * t13;
-  const double t73 = t14 * t14;
-  const double t74 = -t12 * t12;
-  const double t75 = t74 - t73;
-  const double t76 = t19 - t72;
-  const double t77 = t71 - t17;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t78 = -0.0934 * t77;
-  const double t79 = 0.0203 * t77 - t25;
-  const double t80 = 0.0934 * t75 + t24 - 0.0203 * t76;
-  // ---- link 2, backward, V.9-V.11 ----
-  const double t81 = s3 * t77;
-  const double t82 = -c3 * t77;
-  const double t83 = s3 * t75 + t82;
+  const double t145 = t36 - t35;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t84 = -t12 * t14;
-  const double t85 = t13 * t13;
-  const double t86 = -(t19 + t72);
-  const double t87 = t18 - t84;
+  const double t146 = t34 - t36;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t88 = t74 - t85;
-  const double t89 = t17 + t71;
-  const double t90 = -(t18 + t84);
+  const double t147 = t35 - t34;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t148 = -0.4331 * t70;
+  const double t149 = 0.4331 * t66 + t78;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t91 = 0.0934 * t89 - 0.0203 * t90;
-  const double t92 = -(0.0934 * t88 + t24);
-  const double t93 = 0.0203 * t88 + t23;
+  const double t150 = -s4 * t70;
+  const double t151 = c4 * t66 + t150;
+  const double t152 = c4 * t70;
+  const double t153 = s4 * t66 + t152;
+  const double t154 = 0.0934 * t68 + c4 * t148 - s4 * t149;
+  const double t155 = c4 * t149 + s4 * t148 - 0.0203 * t68;
+  const double t156 = 0.0934 * t151 + t79 - 0.0203 * t153;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t94 = c3 * t89;
-  const double t95 = s3 * t89;
-  const double t96 = t95 - c3 * t88;
+  const double t157 = c3 * t68 + s3 * t151;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t158 = -0.4331 * t74;
+  const double t159 = -(0.4331 * t76 + t78);
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t160 = c4 * t74;
+  const double t161 = t160 - s4 * t76;
+  const double t162 = s4 * t74;
+  const double t163 = c4 * t76 + t162;
+  const double t164 = 0.0934 * t75 + c4 * t159 + s4 * t158;
+  const double t165 = s4 * t159 - 0.0203 * t75 - c4 * t158;
+  const double t166 = 0.0934 * t161 - 0.0203 * t163 - t77;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t97 = s3 * t72;
-  const double t98 = -c3 * t72;
-  // ---- link 3, forward, V.1-V.8 ----
-  const double t99 = t74 + t85;
-  // ---- link 3, forward, V.1-V.8 ----
-  const double t100 = t73 - t85;
-  // ---- link 3, forward, V.1-V.8 ----
-  const double t101 = -(t73 + t74);
+  const double t167 = c3 * t75 + s3 * t161;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t168 = s4 * t67;
+  const double t169 = c4 * t60 + t168;
+  const double t170 = -c4 * t67;
+  const double t171 = s4 * t60 + t170;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t102 = t27 * t28;
-  const double t103 = t26 * t27;
-  const double t104 = t28 * t28;
-  const double t105 = -t26 * t26;
-  const double t106 = t105 - t104;
-  const double t107 = t33 - t103;
-  const double t108 = t102 + t31;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t109 = -0.4331 * t108;
-  const double t110 = 0.4331 * t106 + t37;
+  const double t172 = t64 - t63;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t111 = -s4 * t108;
-  const double t112 = c4 * t106 + t111;
-  const double t113 = c4 * t108;
-  const double t114 = s4 * t106 + t113;
-  const double t115 = 0.0934 * t107 + c4 * t109 - s4 * t110;
-  const double t116 = c4 * t110 + s4 * t109 - 0.0203 * t107;
-  const double t117 = 0.0934 * t112 + t38 - 0.0203 * t114;
-  // ---- link 2, backward, V.9-V.11 ----
-  const double t118 = c3 * t107 + s3 * t112;
+  const double t173 = -(s4 * t172 + t152);
+  const double t174 = c4 * t172 + t150;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t119 = t26 * t28;
-  const double t120 = t27 * t27;
-  const double t121 = -(t103 + t33);
-  const double t122 = t32 - t119;
+  const double t175 = t62 - t64;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t176 = c4 * t68 + s4 * t75;
+  const double t177 = s4 * t68 - c4 * t75;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t178 = -(c4 * t72 + t168);
+  const double t179 = -(s4 * t72 + t170);
   // ---- link 4, forward, V.1-V.8 ----
-  const double t123 = t105 - t120;
-  const double t124 = t102 - t31;
-  const double t125 = -(t119 + t32);
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t126 = -0.4331 * t124;
-  const double t127 = -(0.4331 * t123 + t37);
+  const double t180 = t63 - t62;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t128 = c4 * t124;
-  const double t129 = t128 - s4 * t123;
-  const double t130 = s4 * t124;
-  const double t131 = c4 * t123 + t130;
-  const double t132 = 0.0934 * t125 + c4 * t127 + s4 * t126;
-  const double t133 = s4 * t127 - 0.0203 * t125 - c4 * t126;
-  const double t134 = 0.0934 * t129 - 0.0203 * t131 - t36;
+  const double t181 = c4 * t180 - t162;
+  const double t182 = s4 * t180 + t160;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t183 = s5 * t96;
+  const double t184 = c5 * t92 + t183;
+  const double t185 = -c5 * t96;
+  const double t186 = s5 * t92 + t185;
+  const double t187 = s5 * t79;
+  const double t188 = -c5 * t79;
+  const double t189 = t187 - 0.4331 * t94;
+  const double t190 = 0.4331 * t184 - t104;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t191 = c4 * t184 - s4 * t94;
+  const double t192 = c4 * t94 + s4 * t184;
+  const double t193 = 0.0934 * t186 + c4 * t189 - s4 * t190;
+  const double t194 = c4 * t190 + s4 * t189 - 0.0203 * t186;
+  const double t195 = 0.0934 * t191 - 0.0203 * t192 - t188;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t135 = c3 * t125 + s3 * t129;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t136 = -s4 * t103;
-  const double t137 = c4 * t32 + t136;
-  const double t138 = c4 * t103;
-  const double t139 = s4 * t32 + t138;
-  // ---- link 4, forward, V.1-V.8 ----
-  const double t140 = t105 + t120;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t141 = -(s4 * t140 + t113);
-  const double t142 = c4 * t140 + t111;
-  // ---- link 4, forward, V.1-V.8 ----
-  const double t143 = t104 - t120;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t144 = c4 * t107 + s4 * t125;
-  const double t145 = s4 * t107 - c4 * t125;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t146 = c4 * t119 - t136;
-  const double t147 = s4 * t119 - t138;
-  // ---- link 4, forward, V.1-V.8 ----
-  const double t148 = -(t104 + t105);
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t149 = c4 * t148 - t130;
-  const double t150 = s4 * t148 + t128;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t151 = t40 * t41;
-  const double t152 = -t39 * t40;
-  const double t153 = t41 * t41;
-  const double t154 = -t39 * t39;
-  const double t155 = t154 - t153;
-  const double t156 = t46 - t152;
-  const double t157 = t151 - t44;
+  const double t196 = c3 * t186 + s3 * t191;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t158 = s5 * t157;
-  const double t159 = c5 * t155 + t158;
-  const double t160 = -c5 * t157;
-  const double t161 = s5 * t155 + t160;
-  const double t162 = s5 * t38;
-  const double t163 = -c5 * t38;
-  const double t164 = t162 - 0.4331 * t156;
-  const double t165 = 0.4331 * t159 - t48;
+  const double t197 = c5 * t100;
+  const double t198 = s5 * t102 + t197;
+  const double t199 = s5 * t100;
+  const double t200 = t199 - c5 * t102;
+  const double t201 = t188 - 0.4331 * t101;
+  const double t202 = 0.4331 * t198 + t103;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t166 = c4 * t159 - s4 * t156;
-  const double t167 = c4 * t156 + s4 * t159;
-  const double t168 = 0.0934 * t161 + c4 * t164 - s4 * t165;
-  const double t169 = c4 * t165 + s4 * t164 - 0.0203 * t161;
-  const double t170 = 0.0934 * t166 - 0.0203 * t167 - t163;
+  const double t203 = c4 * t198 - s4 * t101;
+  const double t204 = c4 * t101 + s4 * t198;
+  const double t205 = 0.0934 * t200 + c4 * t201 - s4 * t202;
+  const double t206 = c4 * t202 + s4 * t201 - 0.0203 * t200;
+  const double t207 = 0.0934 * t203 + t187 - 0.0203 * t204;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t171 = c3 * t161 + s3 * t166;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t172 = -t39 * t41;
-  const double t173 = t40 * t40;
-  const double t174 = -(t152 + t46);
-  const double t175 = t45 - t172;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t176 = t154 - t173;
-  const double t177 = t151 + t44;
-  const double t178 = -(t172 + t45);
+  const double t208 = c3 * t200 + s3 * t203;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t179 = c5 * t177;
-  const double t180 = s5 * t176 + t179;
-  const double t181 = s5 * t177;
-  const double t182 = t181 - c5 * t176;
-  const double t183 = t163 - 0.4331 * t178;
-  const double t184 = 0.4331 * t180 + t47;
+  const double t209 = -s5 * t93;
+  const double t210 = c5 * t86 + t209;
+  const double t211 = c5 * t93;
+  const double t212 = s5 * t86 + t211;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t185 = c4 * t180 - s4 * t178;
-  const double t186 = c4 * t178 + s4 * t180;
-  const double t187 = 0.0934 * t182 + c4 * t183 - s4 * t184;
-  const double t188 = c4 * t184 + s4 * t183 - 0.0203 * t182;
-  const double t189 = 0.0934 * t185 + t162 - 0.0203 * t186;
+  const double t213 = c4 * t210 - s4 * t95;
+  const double t214 = c4 * t95 + s4 * t210;
+  // ---- link 5, forward, V.1-V.8 ----
+  const double t215 = t90 - t89;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t216 = s5 * t215 + t185;
+  const double t217 = -(c5 * t215 + t183);
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t218 = c4 * t216 - s4 * t99;
+  const double t219 = c4 * t99 + s4 * t216;
+  // ---- link 5, forward, V.1-V.8 ----
+  const double t220 = t88 - t90;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t221 = c5 * t94 - s5 * t101;
+  const double t222 = c5 * t101 + s5 * t94;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t223 = c4 * t221 - s4 * t220;
+  const double t224 = c4 * t220 + s4 * t221;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t225 = -(c5 * t98 + t209);
+  const double t226 = -(s5 * t98 + t211);
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t227 = c4 * t225 - s4 * t85;
+  const double t228 = c4 * t85 + s4 * t225;
+  // ---- link 5, forward, V.1-V.8 ----
+  const double t229 = t89 - t88;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t230 = c5 * t229 + t199;
+  const double t231 = s5 * t229 - t197;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t232 = c4 * t230 + s4 * t97;
+  const double t233 = s4 * t230 - c4 * t97;
+  // ---- link 5, backward, V.9-V.11 ----
+  const double t234 = -s6 * t119;
+  const double t235 = c6 * t117 + t234;
+  const double t236 = c6 * t119;
+  const double t237 = s6 * t117 + t236;
+  const double t238 = s6 * t104;
+  const double t239 = -c6 * t104;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t240 = c5 * t235 + s5 * t121;
+  const double t241 = s5 * t235 - c5 * t121;
+  const double t242 = s5 * t238 - c5 * t129;
+  const double t243 = c5 * t238 + s5 * t129 - 0.4331 * t237;
+  const double t244 = 0.4331 * t240 + t239;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t245 = c4 * t240 - s4 * t237;
+  const double t246 = c4 * t237 + s4 * t240;
+  const double t247 = 0.0934 * t241 + c4 * t243 - s4 * t244;
+  const double t248 = c4 * t244 + s4 * t243 - 0.0203 * t241;
+  const double t249 = 0.0934 * t245 - 0.0203 * t246 - t242;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t190 = c3 * t182 + s3 * t185;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t191 = s5 * t152;
-  const double t192 = c5 * t45 + t191;
-  const double t193 = -c5 * t152;
-  const double t194 = s5 * t45 + t193;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t195 = c4 * t192 - s4 * t151;
-  const double t196 = c4 * t151 + s4 * t192;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t197 = t154 + t173;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t198 = s5 * t197 + t160;
-  const double t199 = -(c5 * t197 + t158);
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t200 = c4 * t198 - s4 * t175;
-  const double t201 = c4 * t175 + s4 * t198;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t202 = t153 - t173;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t203 = c5 * t156 - s5 * t178;
-  const double t204 = c5 * t178 + s5 * t156;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t205 = c4 * t203 - s4 * t202;
-  const double t206 = c4 * t202 + s4 * t203;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t207 = c5 * t172 - t191;
-  const double t208 = s5 * t172 - t193;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t209 = c4 * t207 - s4 * t44;
-  const double t210 = c4 * t44 + s4 * t207;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t211 = -(t153 + t154);
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t212 = c5 * t211 + t181;
-  const double t213 = s5 * t211 - t179;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t214 = c4 * t212 + s4 * t174;
-  const double t215 = s4 * t212 - c4 * t174;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t216 = t49 * t50;
-  const double t217 = -t50 * t51;
-  const double t218 = t49 * t49;
-  const double t219 = -t51 * t51;
-  const double t220 = t219 - t218;
-  const double t221 = t54 - t217;
-  const double t222 = t216 - t56;
+  const double t250 = c3 * t241 + s3 * t245;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t223 = -s6 * t221;
-  const double t224 = c6 * t220 + t223;
-  const double t225 = c6 * t221;
-  const double t226 = s6 * t220 + t225;
-  const double t227 = s6 * t48;
-  const double t228 = -c6 * t48;
+  const double t251 = c6 * t122;
+  const double t252 = t251 - s6 * t123;
+  const double t253 = s6 * t122;
+  const double t254 = c6 * t123 + t253;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t229 = c5 * t224 + s5 * t222;
-  const double t230 = s5 * t224 - c5 * t222;
-  const double t231 = s5 * t227 - c5 * t58;
-  const double t232 = c5 * t227 + s5 * t58 - 0.4331 * t226;
-  const double t233 = 0.4331 * t229 + t228;
+  const double t255 = c5 * t252 + s5 * t125;
+  const double t256 = s5 * t252 - c5 * t125;
+  const double t257 = c5 * t128 - s5 * t239;
+  const double t258 = -(0.4331 * t254 + c5 * t239 + s5 * t128);
+  const double t259 = 0.4331 * t255 + t238;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t234 = c4 * t229 - s4 * t226;
-  const double t235 = c4 * t226 + s4 * t229;
-  const double t236 = 0.0934 * t230 + c4 * t232 - s4 * t233;
-  const double t237 = c4 * t233 + s4 * t232 - 0.0203 * t230;
-  const double t238 = 0.0934 * t234 - 0.0203 * t235 - t231;
+  const double t260 = c4 * t255 - s4 * t254;
+  const double t261 = c4 * t254 + s4 * t255;
+  const double t262 = 0.0934 * t256 + c4 * t258 - s4 * t259;
+  const double t263 = c4 * t259 + s4 * t258 - 0.0203 * t256;
+  const double t264 = 0.0934 * t260 - 0.0203 * t261 - t257;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t239 = c3 * t230 + s3 * t234;
+  const double t265 = c3 * t256 + s3 * t260;
+  // ---- link 5, backward, V.9-V.11 ----
+  const double t266 = -s6 * t120;
+  const double t267 = c6 * t111 + t266;
+  const double t268 = c6 * t120;
+  const double t269 = s6 * t111 + t268;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t270 = c5 * t267 - s5 * t118;
+  const double t271 = c5 * t118 + s5 * t267;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t272 = c4 * t270 - s4 * t269;
+  const double t273 = c4 * t269 + s4 * t270;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t240 = -t49 * t51;
-  const double t241 = t50 * t50;
-  const double t242 = -(t218 + t241);
-  const double t243 = -(t217 + t54);
-  const double t244 = t55 - t240;
+  const double t274 = t115 - t114;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t245 = c6 * t243;
-  const double t246 = t245 - s6 * t242;
-  const double t247 = s6 * t243;
-  const double t248 = c6 * t242 + t247;
+  const double t275 = -(c6 * t121 + s6 * t125);
+  const double t276 = c6 * t125 - s6 * t121;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t249 = c5 * t246 + s5 * t244;
-  const double t250 = s5 * t246 - c5 * t244;
-  const double t251 = c5 * t57 - s5 * t228;
-  const double t252 = -(0.4331 * t248 + c5 * t228 + s5 * t57);
-  const double t253 = 0.4331 * t249 + t227;
+  const double t277 = c5 * t275 + s5 * t274;
+  const double t278 = s5 * t275 - c5 * t274;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t254 = c4 * t249 - s4 * t248;
-  const double t255 = c4 * t248 + s4 * t249;
-  const double t256 = 0.0934 * t250 + c4 * t252 - s4 * t253;
-  const double t257 = c4 * t253 + s4 * t252 - 0.0203 * t250;
-  const double t258 = 0.0934 * t254 - 0.0203 * t255 - t251;
-  // ---- link 2, backward, V.9-V.11 ----
-  const double t259 = c3 * t250 + s3 * t254;
+  const double t279 = c4 * t277 - s4 * t276;
+  const double t280 = c4 * t276 + s4 * t277;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t260 = t216 + t56;
-  const double t261 = -(t240 + t55);
+  const double t281 = t113 - t115;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t262 = -s6 * t216;
-  const double t263 = c6 * t55 + t262;
-  const double t264 = c6 * t216;
-  const double t265 = s6 * t55 + t264;
+  const double t282 = t236 - s6 * t281;
+  const double t283 = c6 * t281 - t234;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t266 = c5 * t263 + s5 * t217;
-  const double t267 = s5 * t263 - c5 * t217;
+  const double t284 = c5 * t282 - s5 * t127;
+  const double t285 = c5 * t127 + s5 * t282;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t268 = c4 * t266 - s4 * t265;
-  const double t269 = c4 * t265 + s4 * t266;
+  const double t286 = c4 * t284 - s4 * t283;
+  const double t287 = c4 * t283 + s4 * t284;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t270 = t219 + t241;
+  const double t288 = t114 - t113;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t271 = -(c6 * t222 + s6 * t244);
-  const double t272 = c6 * t244 - s6 * t222;
+  const double t289 = c6 * t288 + t253;
+  const double t290 = s6 * t288 - t251;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t273 = c5 * t271 + s5 * t270;
-  const double t274 = s5 * t271 - c5 * t270;
+  const double t291 = c5 * t289 + s5 * t126;
+  const double t292 = s5 * t289 - c5 * t126;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t275 = c4 * t273 - s4 * t272;
-  const double t276 = c4 * t272 + s4 * t273;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t277 = t218 - t241;
+  const double t293 = c4 * t291 - s4 * t290;
+  const double t294 = c4 * t290 + s4 * t291;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t278 = t225 - s6 * t277;
-  const double t279 = c6 * t277 - t223;
+  const double t295 = c6 * t124 - t266;
+  const double t296 = s6 * t124 - t268;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t280 = c5 * t278 - s5 * t261;
-  const double t281 = c5 * t261 + s5 * t278;
+  const double t297 = c5 * t295 + s5 * t110;
+  const double t298 = s5 * t295 - c5 * t110;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t282 = c4 * t280 - s4 * t279;
-  const double t283 = c4 * t279 + s4 * t280;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t284 = -(t218 + t219);
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t285 = c6 * t284 + t247;
-  const double t286 = s6 * t284 - t245;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t287 = c5 * t285 + s5 * t260;
-  const double t288 = s5 * t285 - c5 * t260;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t289 = c4 * t287 - s4 * t286;
-  const double t290 = c4 * t286 + s4 * t287;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t291 = -(c6 * t240 + t262);
-  const double t292 = -(s6 * t240 + t264);
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t293 = c5 * t291 + s5 * t54;
-  const double t294 = s5 * t291 - c5 * t54;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t295 = c4 * t293 - s4 * t292;
-  const double t296 = c4 * t292 + s4 * t293;
+  const double t299 = c4 * t297 - s4 * t296;
+  const double t300 = c4 * t296 + s4 * t297;
   YB[0] = qdd[0];
   YB[1] = qd[0];
   YB[2] = up1;
   YB[3] = down1;
-  YB[4] = 0.2435 * ((1.773305954825462 * t64 + 4.1067761806981515 * t9 + t61 - t62) * c2 + s2 * t63);
-  YB[5] = (0.2435 * t67 - t9) * s2 - 0.4318 * (0.563918480778138 * t68 - t69) * c2;
-  YB[6] = -(s2 * t4 + t70);
-  YB[7] = s2 * t64 - c2 * t69;
-  YB[8] = -((t61 - t66) * c2 + s2 * t63);
-  YB[9] = (t61 + t62) * s2 + c2 * t68;
-  YB[10] = s2 * t65 + t70;
+  YB[4] = 0.2435 * s2 * t12 - (0.2435 * t10 - t22 - t23) * c2;
+  YB[5] = (0.2435 * t16 - t23) * s2 - 0.4318 * (0.563918480778138 * t15 - t18) * c2;
+  YB[6] = -(s2 * t4 + t130);
+  YB[7] = s2 * t14 - c2 * t18;
+  YB[8] = -((t6 - t8) * c2 + s2 * t12);
+  YB[9] = (t6 - t7) * s2 + c2 * t15;
+  YB[10] = t130 - s2 * t17;
   YB[11] = 0.0;
   YB[12] = 0.0;
   YB[13] = 0.0;
-  YB[14] = (0.2435 * t83 - c3 * t78 - s3 * t80) * s2 - (0.2435 * (c3 * t75 + t81) + s3 * t78 - 0.4318 * t76 - c3 * t80) * c2;
-  YB[15] = (0.2435 * t96 - c3 * t92 - s3 * t91) * s2 - (0.2435 * (s3 * t88 + t94) + s3 * t92 - 0.4318 * t90 - c3 * t91) * c2;
-  YB[16] = -((c3 * t18 + t97) * s2 + (s3 * t18 + t98) * c2);
-  YB[17] = (c3 * t99 + t81) * c2 - (s3 * t99 + t82) * s2;
-  YB[18] = -((c3 * t76 - s3 * t90) * s2 + (c3 * t90 + s3 * t76) * c2);
-  YB[19] = -((c3 * t84 - t97) * s2 + (s3 * t84 - t98) * c2);
-  YB[20] = -((c3 * t101 + t95) * s2 + (s3 * t101 - t94) * c2);
+  YB[14] = (0.2435 * t136 - c3 * t131 - s3 * t133) * s2 - (0.2435 * (c3 * t38 + t134) + s3 * t131 - 0.4318 * t40 - c3 * t133) * c2;
+  YB[15] = (0.2435 * t142 - c3 * t138 - s3 * t137) * s2 - (0.2435 * (s3 * t48 + t140) + s3 * t138 - 0.4318 * t47 - c3 * t137) * c2;
+  YB[16] = -((c3 * t32 + t143) * s2 + (s3 * t32 + t144) * c2);
+  YB[17] = (c3 * t145 + t134) * c2 - (s3 * t145 + t135) * s2;
+  YB[18] = -((c3 * t40 - s3 * t47) * s2 + (c3 * t47 + s3 * t40) * c2);
+  YB[19] = (c3 * t44 + t143) * s2 + (s3 * t44 + t144) * c2;
+  YB[20] = -((c3 * t147 + t141) * s2 + (s3 * t147 - t140) * c2);
   YB[21] = 0.0;
   YB[22] = 0.0;
   YB[23] = 0.0;
   YB[24] = 0.0;
-  YB[25] = (0.2435 * t118 - c3 * t115 - s3 * t117) * s2 - (0.2435 * (c3 * t112 - s3 * t107) + s3 * t115 - 0.4318 * t114 - c3 * t117) * c2;
-  YB[26] = (0.2435 * t135 - c3 * t132 - s3 * t134) * s2 - (0.2435 * (c3 * t129 - s3 * t125) + s3 * t132 - 0.4318 * t131 - c3 * t134) * c2;
-  YB[27] = -((c3 * t102 + s3 * t137) * c2 + (c3 * t137 - s3 * t102) * s2);
-  YB[28] = -((c3 * t122 + s3 * t141) * c2 + (c3 * t141 - s3 * t122) * s2);
-  YB[29] = -((c3 * t143 + s3 * t144) * c2 + (c3 * t144 - s3 * t143) * s2);
-  YB[30] = (c3 * t31 - s3 * t146) * c2 - (c3 * t146 + s3 * t31) * s2;
-  YB[31] = (c3 * t121 - s3 * t149) * c2 - (c3 * t149 + s3 * t121) * s2;
+  YB[25] = (0.2435 * t157 - c3 * t154 - s3 * t156) * s2 - (0.2435 * (c3 * t151 - s3 * t68) + s3 * t154 - 0.4318 * t153 - c3 * t156) * c2;
+  YB[26] = (0.2435 * t167 - c3 * t164 - s3 * t166) * s2 - (0.2435 * (c3 * t161 - s3 * t75) + s3 * t164 - 0.4318 * t163 - c3 * t166) * c2;
+  YB[27] = -((c3 * t169 - s3 * t69) * s2 + (c3 * t69 + s3 * t169) * c2);
+  YB[28] = -((c3 * t173 - s3 * t73) * s2 + (c3 * t73 + s3 * t173) * c2);
+  YB[29] = -((c3 * t175 + s3 * t176) * c2 + (c3 * t176 - s3 * t175) * s2);
+  YB[30] = (c3 * t59 - s3 * t178) * c2 - (c3 * t178 + s3 * t59) * s2;
+  YB[31] = (c3 * t71 - s3 * t181) * c2 - (c3 * t181 + s3 * t71) * s2;
   YB[32] = 0.0;
   YB[33] = 0.0;
   YB[34] = 0.0;
   YB[35] = 0.0;
-  YB[36] = (0.2435 * t171 - c3 * t168 - s3 * t170) * s2 - (0.2435 * (c3 * t166 - s3 * t161) + s3 * t168 - 0.4318 * t167 - c3 * t170) * c2;
-  YB[37] = (0.2435 * t190 - c3 * t187 - s3 * t189) * s2 - (0.2435 * (c3 * t185 - s3 * t182) + s3 * t187 - 0.4318 * t186 - c3 * t189) * c2;
-  YB[38] = -((c3 * t194 + s3 * t195) * c2 + (c3 * t195 - s3 * t194) * s2);
-  YB[39] = -((c3 * t199 + s3 * t200) * c2 + (c3 * t200 - s3 * t199) * s2);
-  YB[40] = -((c3 * t204 + s3 * t205) * c2 + (c3 * t205 - s3 * t204) * s2);
-  YB[41] = -((c3 * t208 + s3 * t209) * c2 + (c3 * t209 - s3 * t208) * s2);
-  YB[42] = -((c3 * t213 + s3 * t214) * c2 + (c3 * t214 - s3 * t213) * s2);
+  YB[36] = (0.2435 * t196 - c3 * t193 - s3 * t195) * s2 - (0.2435 * (c3 * t191 - s3 * t186) + s3 * t193 - 0.4318 * t192 - c3 * t195) * c2;
+  YB[37] = (0.2435 * t208 - c3 * t205 - s3 * t207) * s2 - (0.2435 * (c3 * t203 - s3 * t200) + s3 * t205 - 0.4318 * t204 - c3 * t207) * c2;
+  YB[38] = -((c3 * t212 + s3 * t213) * c2 + (c3 * t213 - s3 * t212) * s2);
+  YB[39] = -((c3 * t217 + s3 * t218) * c2 + (c3 * t218 - s3 * t217) * s2);
+  YB[40] = -((c3 * t222 + s3 * t223) * c2 + (c3 * t223 - s3 * t222) * s2);
+  YB[41] = -((c3 * t226 + s3 * t227) * c2 + (c3 * t227 - s3 * t226) * s2);
+  YB[42] = -((c3 * t231 + s3 * t232) * c2 + (c3 * t232 - s3 * t231) * s2);
   YB[43] = 0.0;
   YB[44] = 0.0;
   YB[45] = 0.0;
   YB[46] = 0.0;
-  YB[47] = (0.2435 * t239 - c3 * t236 - s3 * t238) * s2 - (0.2435 * (c3 * t234 - s3 * t230) + s3 * t236 - 0.4318 * t235 - c3 * t238) * c2;
-  YB[48] = (0.2435 * t259 - c3 * t256 - s3 * t258) * s2 - (0.2435 * (c3 * t254 - s3 * t250) + s3 * t256 - 0.4318 * t255 - c3 * t258) * c2;
-  YB[49] = -((c3 * t267 + s3 * t268) * c2 + (c3 * t268 - s3 * t267) * s2);
-  YB[50] = -((c3 * t274 + s3 * t275) * c2 + (c3 * t275 - s3 * t274) * s2);
-  YB[51] = -((c3 * t281 + s3 * t282) * c2 + (c3 * t282 - s3 * t281) * s2);
-  YB[52] = -((c3 * t288 + s3 * t289) * c2 + (c3 * t289 - s3 * t288) * s2);
-  YB[53] = -((c3 * t294 + s3 * t295) * c2 + (c3 * t295 - s3 * t294) * s2);
+  YB[47] = (0.2435 * t250 - c3 * t247 - s3 * t249) * s2 - (0.2435 * (c3 * t245 - s3 * t241) + s3 * t247 - 0.4318 * t246 - c3 * t249) * c2;
+  YB[48] = (0.2435 * t265 - c3 * t262 - s3 * t264) * s2 - (0.2435 * (c3 * t260 - s3 * t256) + s3 * t262 - 0.4318 * t261 - c3 * t264) * c2;
+  YB[49] = -((c3 * t271 + s3 * t272) * c2 + (c3 * t272 - s3 * t271) * s2);
+  YB[50] = -((c3 * t278 + s3 * t279) * c2 + (c3 * t279 - s3 * t278) * s2);
+  YB[51] = -((c3 * t285 + s3 * t286) * c2 + (c3 * t286 - s3 * t285) * s2);
+  YB[52] = -((c3 * t292 + s3 * t293) * c2 + (c3 * t293 - s3 * t292) * s2);
+  YB[53] = -((c3 * t298 + s3 * t299) * c2 + (c3 * t299 - s3 * t298) * s2);
   YB[54] = 0.0;
   YB[55] = 0.0;
   YB[56] = 0.0;
@@ -2597,56 +2687,56 @@ extern "C" void puma560_mdh_base_regressor(const double q[6], const double qd[6]
   YB[59] = 0.0;
   YB[60] = 0.0;
   YB[61] = 0.0;
-  YB[62] = 0.4318 * t63 + t11;
-  YB[63] = 0.4318 * t67 - t10;
-  YB[64] = t60;
-  YB[65] = t62 + t66;
-  YB[66] = t4 + t65;
-  YB[67] = t5 + t59;
+  YB[62] = t21 + t25;
+  YB[63] = 0.4318 * t16 - t24;
+  YB[64] = -t11;
+  YB[65] = t8 - t7;
+  YB[66] = -t20;
+  YB[67] = t19;
   YB[68] = qdd[1];
   YB[69] = qd[1];
   YB[70] = up2;
   YB[71] = down2;
-  YB[72] = 0.4318 * t83 + t79;
-  YB[73] = 0.4318 * t96 + t93;
-  YB[74] = t71;
-  YB[75] = t87;
-  YB[76] = t100;
-  YB[77] = t17;
-  YB[78] = -t86;
+  YB[72] = 0.4318 * t136 + t132;
+  YB[73] = 0.4318 * t142 + t139;
+  YB[74] = t41;
+  YB[75] = t45;
+  YB[76] = t146;
+  YB[77] = t31;
+  YB[78] = -t43;
   YB[79] = 0.0;
   YB[80] = 0.0;
   YB[81] = 0.0;
   YB[82] = 0.0;
-  YB[83] = 0.4318 * t118 + t116;
-  YB[84] = 0.4318 * t135 + t133;
-  YB[85] = t139;
-  YB[86] = t142;
-  YB[87] = t145;
-  YB[88] = t147;
-  YB[89] = t150;
+  YB[83] = 0.4318 * t157 + t155;
+  YB[84] = 0.4318 * t167 + t165;
+  YB[85] = t171;
+  YB[86] = t174;
+  YB[87] = t177;
+  YB[88] = t179;
+  YB[89] = t182;
   YB[90] = 0.0;
   YB[91] = 0.0;
   YB[92] = 0.0;
   YB[93] = 0.0;
-  YB[94] = 0.4318 * t171 + t169;
-  YB[95] = 0.4318 * t190 + t188;
-  YB[96] = t196;
-  YB[97] = t201;
-  YB[98] = t206;
-  YB[99] = t210;
-  YB[100] = t215;
+  YB[94] = 0.4318 * t196 + t194;
+  YB[95] = 0.4318 * t208 + t206;
+  YB[96] = t214;
+  YB[97] = t219;
+  YB[98] = t224;
+  YB[99] = t228;
+  YB[100] = t233;
   YB[101] = 0.0;
   YB[102] = 0.0;
   YB[103] = 0.0;
   YB[104] = 0.0;
-  YB[105] = 0.4318 * t239 + t237;
-  YB[106] = 0.4318 * t259 + t257;
-  YB[107] = t269;
-  YB[108] = t276;
-  YB[109] = t283;
-  YB[110] = t290;
-  YB[111] = t296;
+  YB[105] = 0.4318 * t250 + t248;
+  YB[106] = 0.4318 * t265 + t263;
+  YB[107] = t273;
+  YB[108] = t280;
+  YB[109] = t287;
+  YB[110] = t294;
+  YB[111] = t300;
   YB[112] = 0.0;
   YB[113] = 0.0;
   YB[114] = 0.0;
@@ -2665,46 +2755,46 @@ extern "C" void puma560_mdh_base_regressor(const double q[6], const double qd[6]
   YB[127] = 0.0;
   YB[128] = 0.0;
   YB[129] = 0.0;
-  YB[130] = t79;
-  YB[131] = t93;
-  YB[132] = t71;
-  YB[133] = t87;
-  YB[134] = t100;
-  YB[135] = t17;
-  YB[136] = -t86;
+  YB[130] = t132;
+  YB[131] = t139;
+  YB[132] = t41;
+  YB[133] = t45;
+  YB[134] = t146;
+  YB[135] = t31;
+  YB[136] = -t43;
   YB[137] = qd[2];
   YB[138] = up3;
   YB[139] = down3;
   YB[140] = qdd[2];
-  YB[141] = t116;
-  YB[142] = t133;
-  YB[143] = t139;
-  YB[144] = t142;
-  YB[145] = t145;
-  YB[146] = t147;
-  YB[147] = t150;
+  YB[141] = t155;
+  YB[142] = t165;
+  YB[143] = t171;
+  YB[144] = t174;
+  YB[145] = t177;
+  YB[146] = t179;
+  YB[147] = t182;
   YB[148] = 0.0;
   YB[149] = 0.0;
   YB[150] = 0.0;
   YB[151] = 0.0;
-  YB[152] = t169;
-  YB[153] = t188;
-  YB[154] = t196;
-  YB[155] = t201;
-  YB[156] = t206;
-  YB[157] = t210;
-  YB[158] = t215;
+  YB[152] = t194;
+  YB[153] = t206;
+  YB[154] = t214;
+  YB[155] = t219;
+  YB[156] = t224;
+  YB[157] = t228;
+  YB[158] = t233;
   YB[159] = 0.0;
   YB[160] = 0.0;
   YB[161] = 0.0;
   YB[162] = 0.0;
-  YB[163] = t237;
-  YB[164] = t257;
-  YB[165] = t269;
-  YB[166] = t276;
-  YB[167] = t283;
-  YB[168] = t290;
-  YB[169] = t296;
+  YB[163] = t248;
+  YB[164] = t263;
+  YB[165] = t273;
+  YB[166] = t280;
+  YB[167] = t287;
+  YB[168] = t294;
+  YB[169] = t300;
   YB[170] = 0.0;
   YB[171] = 0.0;
   YB[172] = 0.0;
@@ -2734,35 +2824,35 @@ extern "C" void puma560_mdh_base_regressor(const double q[6], const double qd[6]
   YB[196] = 0.0;
   YB[197] = 0.0;
   YB[198] = 0.0;
-  YB[199] = t38;
-  YB[200] = -t36;
-  YB[201] = -t102;
-  YB[202] = -t122;
-  YB[203] = -t143;
-  YB[204] = t31;
-  YB[205] = t121;
+  YB[199] = t79;
+  YB[200] = -t77;
+  YB[201] = -t69;
+  YB[202] = -t73;
+  YB[203] = -t175;
+  YB[204] = t59;
+  YB[205] = t71;
   YB[206] = qd[3];
   YB[207] = up4;
   YB[208] = down4;
   YB[209] = qdd[3];
-  YB[210] = -t163;
-  YB[211] = t162;
-  YB[212] = -t194;
-  YB[213] = -t199;
-  YB[214] = -t204;
-  YB[215] = -t208;
-  YB[216] = -t213;
+  YB[210] = -t188;
+  YB[211] = t187;
+  YB[212] = -t212;
+  YB[213] = -t217;
+  YB[214] = -t222;
+  YB[215] = -t226;
+  YB[216] = -t231;
   YB[217] = 0.0;
   YB[218] = 0.0;
   YB[219] = 0.0;
   YB[220] = 0.0;
-  YB[221] = -t231;
-  YB[222] = -t251;
-  YB[223] = -t267;
-  YB[224] = -t274;
-  YB[225] = -t281;
-  YB[226] = -t288;
-  YB[227] = -t294;
+  YB[221] = -t242;
+  YB[222] = -t257;
+  YB[223] = -t271;
+  YB[224] = -t278;
+  YB[225] = -t285;
+  YB[226] = -t292;
+  YB[227] = -t298;
   YB[228] = 0.0;
   YB[229] = 0.0;
   YB[230] = 0.0;
@@ -2803,24 +2893,24 @@ extern "C" void puma560_mdh_base_regressor(const double q[6], const double qd[6]
   YB[265] = 0.0;
   YB[266] = 0.0;
   YB[267] = 0.0;
-  YB[268] = -t48;
-  YB[269] = t47;
-  YB[270] = t151;
-  YB[271] = t175;
-  YB[272] = t202;
-  YB[273] = t44;
-  YB[274] = -t174;
+  YB[268] = -t104;
+  YB[269] = t103;
+  YB[270] = t95;
+  YB[271] = t99;
+  YB[272] = t220;
+  YB[273] = t85;
+  YB[274] = -t97;
   YB[275] = qd[4];
   YB[276] = up5;
   YB[277] = down5;
   YB[278] = qdd[4];
-  YB[279] = t228;
-  YB[280] = t227;
-  YB[281] = t265;
-  YB[282] = t272;
-  YB[283] = t279;
-  YB[284] = t286;
-  YB[285] = t292;
+  YB[279] = t239;
+  YB[280] = t238;
+  YB[281] = t269;
+  YB[282] = t276;
+  YB[283] = t283;
+  YB[284] = t290;
+  YB[285] = t296;
   YB[286] = 0.0;
   YB[287] = 0.0;
   YB[288] = 0.0;
@@ -2872,13 +2962,13 @@ extern "C" void puma560_mdh_base_regressor(const double q[6], const double qd[6]
   YB[334] = 0.0;
   YB[335] = 0.0;
   YB[336] = 0.0;
-  YB[337] = t58;
-  YB[338] = -t57;
-  YB[339] = t217;
-  YB[340] = t270;
-  YB[341] = -t261;
-  YB[342] = t260;
-  YB[343] = t54;
+  YB[337] = t129;
+  YB[338] = -t128;
+  YB[339] = -t118;
+  YB[340] = t274;
+  YB[341] = -t127;
+  YB[342] = t126;
+  YB[343] = t110;
   YB[344] = qd[5];
   YB[345] = up6;
   YB[346] = down6;
@@ -2886,7 +2976,7 @@ extern "C" void puma560_mdh_base_regressor(const double q[6], const double qd[6]
 }
 
 // Y_B(q, qd, qdd), 6 x 58 row-major: tau = Y_B pi_B, the columns of Y kept as base
-// ops: 608 mul, 409 add, 0 div, 5 sin, 5 cos
+// ops: 583 mul, 409 add, 0 div, 5 sin, 5 cos
 extern "C" void puma560_mdh_base_regressor_f(const float q[6], const float qd[6], const float qdd[6], float YB[348]) {
   (void)q;
   (void)qd;
@@ -2919,437 +3009,427 @@ extern "C" void puma560_mdh_base_regressor_f(const float q[6], const float qd[6]
   const float t3 = -qd[0] * qd[1];
   const float t4 = c2 * t3 - qdd[0] * s2;
   const float t5 = -(c2 * qdd[0] + s2 * t3);
-  const float t6 = 0.4318f * t2;
-  const float t7 = 0.4318f * qd[1] - 0.2435f * t1;
-  const float t8 = 0.2435f * t2;
-  const float t9 = t1 * t7 - 0.4318f * t5 - t2 * t8;
-  const float t10 = 0.2435f * t5 - 9.80665f * s2 - qd[1] * t7 - t2 * t6;
-  const float t11 = 0.4318f * qdd[1] + qd[1] * t8 + t1 * t6 - 0.2435f * t4 - 9.80665f * c2;
+  const float t6 = qd[1] * qd[1];
+  const float t7 = t2 * t2;
+  const float t8 = t1 * t1;
+  const float t9 = t6 + t7 + t8;
+  const float t10 = t8 - t9;
+  const float t11 = t1 * t2;
+  const float t12 = qdd[1] + t11;
+  const float t13 = qd[1] * t1;
+  const float t14 = t13 - t5;
+  const float t15 = t11 - qdd[1];
+  const float t16 = t7 - t9;
+  const float t17 = qd[1] * t2;
+  const float t18 = t17 + t4;
+  const float t19 = t13 + t5;
+  const float t20 = t17 - t4;
+  const float t21 = 0.4318f * t12;
+  const float t22 = 0.4318f * t14;
+  const float t23 = 0.2435f * (t6 - t9) + t22;
+  const float t24 = 0.2435f * t19 + 0.4318f * t10 - 9.80665f * s2;
+  const float t25 = 0.2435f * t20 + t21 - 9.80665f * c2;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t12 = qd[1] + qd[2];
-  const float t13 = c3 * t1 + s3 * t2;
-  const float t14 = s3 * t1 - c3 * t2;
-  const float t15 = qd[2] * t2 + t4;
-  const float t16 = t5 - qd[2] * t1;
-  const float t17 = qdd[1] + qdd[2];
-  const float t18 = c3 * t15 + s3 * t16;
-  const float t19 = s3 * t15 - c3 * t16;
-  const float t20 = 0.0203f * t12 - 0.0934f * t13;
-  const float t21 = -0.0203f * t14;
-  const float t22 = -0.0934f * t14;
-  const float t23 = 0.0934f * t19 + c3 * t10 + s3 * t11 + t12 * t20 - t14 * t21;
-  const float t24 = t9 - 0.0203f * t19 - t13 * t20 - t14 * t22;
-  const float t25 = 0.0203f * t17 + s3 * t10 + t12 * t22 + t13 * t21 - 0.0934f * t18 - c3 * t11;
+  const float t26 = qd[1] + qd[2];
+  const float t27 = c3 * t1 + s3 * t2;
+  const float t28 = s3 * t1 - c3 * t2;
+  const float t29 = qd[2] * t2 + t4;
+  const float t30 = t5 - qd[2] * t1;
+  const float t31 = qdd[1] + qdd[2];
+  const float t32 = c3 * t29 + s3 * t30;
+  const float t33 = s3 * t29 - c3 * t30;
+  const float t34 = t28 * t28;
+  const float t35 = t26 * t26;
+  const float t36 = t27 * t27;
+  const float t37 = t34 + t35 + t36;
+  const float t38 = t36 - t37;
+  const float t39 = t26 * t27;
+  const float t40 = t33 + t39;
+  const float t41 = t27 * t28;
+  const float t42 = t41 - t31;
+  const float t43 = t39 - t33;
+  const float t44 = t26 * t28;
+  const float t45 = t32 + t44;
+  const float t46 = t31 + t41;
+  const float t47 = t44 - t32;
+  const float t48 = t34 - t37;
+  const float t49 = -0.0203f * t40;
+  const float t50 = -0.0203f * t42;
+  const float t51 = c3 * t24 + s3 * t25 - 0.0203f * t38 - 0.0934f * t43;
+  const float t52 = t23 + t49 - 0.0934f * (t35 - t37);
+  const float t53 = s3 * t24 + t50 - 0.0934f * t45 - c3 * t25;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t26 = qd[3] + t14;
-  const float t27 = c4 * t13 + s4 * t12;
-  const float t28 = c4 * t12 - s4 * t13;
-  const float t29 = qd[3] * t12 + t18;
-  const float t30 = t17 - qd[3] * t13;
-  const float t31 = qdd[3] + t19;
-  const float t32 = c4 * t29 + s4 * t30;
-  const float t33 = c4 * t30 - s4 * t29;
-  const float t34 = -0.4331f * t27;
-  const float t35 = -0.4331f * t28;
-  const float t36 = 0.4331f * t33 + c4 * t23 + s4 * t24 - t26 * t34;
-  const float t37 = -(t25 + t27 * t34 + t28 * t35);
-  const float t38 = c4 * t24 - 0.4331f * t32 - s4 * t23 - t26 * t35;
+  const float t54 = qd[3] + t28;
+  const float t55 = c4 * t27 + s4 * t26;
+  const float t56 = c4 * t26 - s4 * t27;
+  const float t57 = qd[3] * t26 + t32;
+  const float t58 = t31 - qd[3] * t27;
+  const float t59 = qdd[3] + t33;
+  const float t60 = c4 * t57 + s4 * t58;
+  const float t61 = c4 * t58 - s4 * t57;
+  const float t62 = t56 * t56;
+  const float t63 = t54 * t54;
+  const float t64 = t55 * t55;
+  const float t65 = t62 + t63 + t64;
+  const float t66 = t64 - t65;
+  const float t67 = -t54 * t55;
+  const float t68 = t61 + t67;
+  const float t69 = t55 * t56;
+  const float t70 = t59 + t69;
+  const float t71 = t67 - t61;
+  const float t72 = -t54 * t56;
+  const float t73 = t60 + t72;
+  const float t74 = t69 - t59;
+  const float t75 = t72 - t60;
+  const float t76 = t62 - t65;
+  const float t77 = c4 * t51 + s4 * t52 - 0.4331f * t71;
+  const float t78 = -(0.4331f * (t63 - t65) + t53);
+  const float t79 = c4 * t52 - 0.4331f * t73 - s4 * t51;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t39 = qd[4] + t28;
-  const float t40 = c5 * t27 - s5 * t26;
-  const float t41 = c5 * t26 + s5 * t27;
-  const float t42 = t32 - qd[4] * t26;
-  const float t43 = -(qd[4] * t27 + t31);
-  const float t44 = qdd[4] + t33;
-  const float t45 = c5 * t42 + s5 * t43;
-  const float t46 = s5 * t42 - c5 * t43;
-  const float t47 = c5 * t36 + s5 * t37;
-  const float t48 = s5 * t36 - c5 * t37;
+  const float t80 = qd[4] + t56;
+  const float t81 = c5 * t55 - s5 * t54;
+  const float t82 = c5 * t54 + s5 * t55;
+  const float t83 = t60 - qd[4] * t54;
+  const float t84 = -(qd[4] * t55 + t59);
+  const float t85 = qdd[4] + t61;
+  const float t86 = c5 * t83 + s5 * t84;
+  const float t87 = s5 * t83 - c5 * t84;
+  const float t88 = t82 * t82;
+  const float t89 = t80 * t80;
+  const float t90 = t81 * t81;
+  const float t91 = t88 + t89 + t90;
+  const float t92 = t90 - t91;
+  const float t93 = t80 * t81;
+  const float t94 = t87 + t93;
+  const float t95 = t81 * t82;
+  const float t96 = t95 - t85;
+  const float t97 = t93 - t87;
+  const float t98 = t80 * t82;
+  const float t99 = t86 + t98;
+  const float t100 = t85 + t95;
+  const float t101 = t98 - t86;
+  const float t102 = t88 - t91;
+  const float t103 = c5 * t77 + s5 * t78;
+  const float t104 = s5 * t77 - c5 * t78;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t49 = qd[5] + t41;
-  const float t50 = c6 * t40 + s6 * t39;
-  const float t51 = c6 * t39 - s6 * t40;
-  const float t52 = qd[5] * t39 + t45;
-  const float t53 = t44 - qd[5] * t40;
-  const float t54 = qdd[5] + t46;
-  const float t55 = c6 * t52 + s6 * t53;
-  const float t56 = c6 * t53 - s6 * t52;
-  const float t57 = c6 * t47 + s6 * t38;
-  const float t58 = c6 * t38 - s6 * t47;
-  // ---- link 2, forward, V.1-V.8 ----
-  const float t59 = qd[1] * t1;
-  const float t60 = -t1 * t2;
-  const float t61 = qd[1] * qd[1];
-  const float t62 = -t2 * t2;
-  const float t63 = qdd[1] - t60;
-  const float t64 = t59 - t5;
-  // ---- link 2, forward, V.1-V.8 ----
-  const float t65 = -qd[1] * t2;
-  const float t66 = t1 * t1;
-  const float t67 = -(t61 + t66);
-  const float t68 = -(qdd[1] + t60);
-  const float t69 = t4 - t65;
+  const float t105 = qd[5] + t82;
+  const float t106 = c6 * t81 + s6 * t80;
+  const float t107 = c6 * t80 - s6 * t81;
+  const float t108 = qd[5] * t80 + t86;
+  const float t109 = t85 - qd[5] * t81;
+  const float t110 = qdd[5] + t87;
+  const float t111 = c6 * t108 + s6 * t109;
+  const float t112 = c6 * t109 - s6 * t108;
+  const float t113 = t105 * t105;
+  const float t114 = t107 * t107;
+  const float t115 = t106 * t106;
+  const float t116 = t113 + t114 + t115;
+  const float t117 = t115 - t116;
+  const float t118 = t106 * t107;
+  const float t119 = t110 + t118;
+  const float t120 = t105 * t106;
+  const float t121 = t120 - t112;
+  const float t122 = t118 - t110;
+  const float t123 = t114 - t116;
+  const float t124 = t105 * t107;
+  const float t125 = t111 + t124;
+  const float t126 = t112 + t120;
+  const float t127 = t124 - t111;
+  const float t128 = c6 * t103 + s6 * t79;
+  const float t129 = c6 * t79 - s6 * t103;
   // ---- link 1, backward, V.9-V.11 ----
-  const float t70 = c2 * t59;
+  const float t130 = c2 * t13;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t131 = -0.0934f * t42;
+  const float t132 = -(t50 + t53);
+  const float t133 = 0.0934f * t38 + t49 + t52;
+  // ---- link 2, backward, V.9-V.11 ----
+  const float t134 = s3 * t42;
+  const float t135 = -c3 * t42;
+  const float t136 = s3 * t38 + t135;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t137 = 0.0934f * t46 - 0.0203f * t47;
+  const float t138 = -(0.0934f * t48 + t52);
+  const float t139 = 0.0203f * t48 + t51;
+  // ---- link 2, backward, V.9-V.11 ----
+  const float t140 = c3 * t46;
+  const float t141 = s3 * t46;
+  const float t142 = t141 - c3 * t48;
+  // ---- link 2, backward, V.9-V.11 ----
+  const float t143 = -s3 * t39;
+  const float t144 = c3 * t39;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t71 = t13 * t14;
-  const float t72 = -t12 * t13;
-  const float t73 = t14 * t14;
-  const float t74 = -t12 * t12;
-  const float t75 = t74 - t73;
-  const float t76 = t19 - t72;
-  const float t77 = t71 - t17;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t78 = -0.0934f * t77;
-  const float t79 = 0.0203f * t77 - t25;
-  const float t80 = 0.0934f * t75 + t24 - 0.0203f * t76;
-  // ---- link 2, backward, V.9-V.11 ----
-  const float t81 = s3 * t77;
-  const float t82 = -c3 * t77;
-  const float t83 = s3 * t75 + t82;
+  const float t145 = t36 - t35;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t84 = -t12 * t14;
-  const float t85 = t13 * t13;
-  const float t86 = -(t19 + t72);
-  const float t87 = t18 - t84;
+  const float t146 = t34 - t36;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t88 = t74 - t85;
-  const float t89 = t17 + t71;
-  const float t90 = -(t18 + t84);
+  const float t147 = t35 - t34;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t148 = -0.4331f * t70;
+  const float t149 = 0.4331f * t66 + t78;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t91 = 0.0934f * t89 - 0.0203f * t90;
-  const float t92 = -(0.0934f * t88 + t24);
-  const float t93 = 0.0203f * t88 + t23;
+  const float t150 = -s4 * t70;
+  const float t151 = c4 * t66 + t150;
+  const float t152 = c4 * t70;
+  const float t153 = s4 * t66 + t152;
+  const float t154 = 0.0934f * t68 + c4 * t148 - s4 * t149;
+  const float t155 = c4 * t149 + s4 * t148 - 0.0203f * t68;
+  const float t156 = 0.0934f * t151 + t79 - 0.0203f * t153;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t94 = c3 * t89;
-  const float t95 = s3 * t89;
-  const float t96 = t95 - c3 * t88;
+  const float t157 = c3 * t68 + s3 * t151;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t158 = -0.4331f * t74;
+  const float t159 = -(0.4331f * t76 + t78);
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t160 = c4 * t74;
+  const float t161 = t160 - s4 * t76;
+  const float t162 = s4 * t74;
+  const float t163 = c4 * t76 + t162;
+  const float t164 = 0.0934f * t75 + c4 * t159 + s4 * t158;
+  const float t165 = s4 * t159 - 0.0203f * t75 - c4 * t158;
+  const float t166 = 0.0934f * t161 - 0.0203f * t163 - t77;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t97 = s3 * t72;
-  const float t98 = -c3 * t72;
-  // ---- link 3, forward, V.1-V.8 ----
-  const float t99 = t74 + t85;
-  // ---- link 3, forward, V.1-V.8 ----
-  const float t100 = t73 - t85;
-  // ---- link 3, forward, V.1-V.8 ----
-  const float t101 = -(t73 + t74);
+  const float t167 = c3 * t75 + s3 * t161;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t168 = s4 * t67;
+  const float t169 = c4 * t60 + t168;
+  const float t170 = -c4 * t67;
+  const float t171 = s4 * t60 + t170;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t102 = t27 * t28;
-  const float t103 = t26 * t27;
-  const float t104 = t28 * t28;
-  const float t105 = -t26 * t26;
-  const float t106 = t105 - t104;
-  const float t107 = t33 - t103;
-  const float t108 = t102 + t31;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t109 = -0.4331f * t108;
-  const float t110 = 0.4331f * t106 + t37;
+  const float t172 = t64 - t63;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t111 = -s4 * t108;
-  const float t112 = c4 * t106 + t111;
-  const float t113 = c4 * t108;
-  const float t114 = s4 * t106 + t113;
-  const float t115 = 0.0934f * t107 + c4 * t109 - s4 * t110;
-  const float t116 = c4 * t110 + s4 * t109 - 0.0203f * t107;
-  const float t117 = 0.0934f * t112 + t38 - 0.0203f * t114;
-  // ---- link 2, backward, V.9-V.11 ----
-  const float t118 = c3 * t107 + s3 * t112;
+  const float t173 = -(s4 * t172 + t152);
+  const float t174 = c4 * t172 + t150;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t119 = t26 * t28;
-  const float t120 = t27 * t27;
-  const float t121 = -(t103 + t33);
-  const float t122 = t32 - t119;
+  const float t175 = t62 - t64;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t176 = c4 * t68 + s4 * t75;
+  const float t177 = s4 * t68 - c4 * t75;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t178 = -(c4 * t72 + t168);
+  const float t179 = -(s4 * t72 + t170);
   // ---- link 4, forward, V.1-V.8 ----
-  const float t123 = t105 - t120;
-  const float t124 = t102 - t31;
-  const float t125 = -(t119 + t32);
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t126 = -0.4331f * t124;
-  const float t127 = -(0.4331f * t123 + t37);
+  const float t180 = t63 - t62;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t128 = c4 * t124;
-  const float t129 = t128 - s4 * t123;
-  const float t130 = s4 * t124;
-  const float t131 = c4 * t123 + t130;
-  const float t132 = 0.0934f * t125 + c4 * t127 + s4 * t126;
-  const float t133 = s4 * t127 - 0.0203f * t125 - c4 * t126;
-  const float t134 = 0.0934f * t129 - 0.0203f * t131 - t36;
+  const float t181 = c4 * t180 - t162;
+  const float t182 = s4 * t180 + t160;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t183 = s5 * t96;
+  const float t184 = c5 * t92 + t183;
+  const float t185 = -c5 * t96;
+  const float t186 = s5 * t92 + t185;
+  const float t187 = s5 * t79;
+  const float t188 = -c5 * t79;
+  const float t189 = t187 - 0.4331f * t94;
+  const float t190 = 0.4331f * t184 - t104;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t191 = c4 * t184 - s4 * t94;
+  const float t192 = c4 * t94 + s4 * t184;
+  const float t193 = 0.0934f * t186 + c4 * t189 - s4 * t190;
+  const float t194 = c4 * t190 + s4 * t189 - 0.0203f * t186;
+  const float t195 = 0.0934f * t191 - 0.0203f * t192 - t188;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t135 = c3 * t125 + s3 * t129;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t136 = -s4 * t103;
-  const float t137 = c4 * t32 + t136;
-  const float t138 = c4 * t103;
-  const float t139 = s4 * t32 + t138;
-  // ---- link 4, forward, V.1-V.8 ----
-  const float t140 = t105 + t120;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t141 = -(s4 * t140 + t113);
-  const float t142 = c4 * t140 + t111;
-  // ---- link 4, forward, V.1-V.8 ----
-  const float t143 = t104 - t120;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t144 = c4 * t107 + s4 * t125;
-  const float t145 = s4 * t107 - c4 * t125;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t146 = c4 * t119 - t136;
-  const float t147 = s4 * t119 - t138;
-  // ---- link 4, forward, V.1-V.8 ----
-  const float t148 = -(t104 + t105);
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t149 = c4 * t148 - t130;
-  const float t150 = s4 * t148 + t128;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t151 = t40 * t41;
-  const float t152 = -t39 * t40;
-  const float t153 = t41 * t41;
-  const float t154 = -t39 * t39;
-  const float t155 = t154 - t153;
-  const float t156 = t46 - t152;
-  const float t157 = t151 - t44;
+  const float t196 = c3 * t186 + s3 * t191;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t158 = s5 * t157;
-  const float t159 = c5 * t155 + t158;
-  const float t160 = -c5 * t157;
-  const float t161 = s5 * t155 + t160;
-  const float t162 = s5 * t38;
-  const float t163 = -c5 * t38;
-  const float t164 = t162 - 0.4331f * t156;
-  const float t165 = 0.4331f * t159 - t48;
+  const float t197 = c5 * t100;
+  const float t198 = s5 * t102 + t197;
+  const float t199 = s5 * t100;
+  const float t200 = t199 - c5 * t102;
+  const float t201 = t188 - 0.4331f * t101;
+  const float t202 = 0.4331f * t198 + t103;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t166 = c4 * t159 - s4 * t156;
-  const float t167 = c4 * t156 + s4 * t159;
-  const float t168 = 0.0934f * t161 + c4 * t164 - s4 * t165;
-  const float t169 = c4 * t165 + s4 * t164 - 0.0203f * t161;
-  const float t170 = 0.0934f * t166 - 0.0203f * t167 - t163;
+  const float t203 = c4 * t198 - s4 * t101;
+  const float t204 = c4 * t101 + s4 * t198;
+  const float t205 = 0.0934f * t200 + c4 * t201 - s4 * t202;
+  const float t206 = c4 * t202 + s4 * t201 - 0.0203f * t200;
+  const float t207 = 0.0934f * t203 + t187 - 0.0203f * t204;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t171 = c3 * t161 + s3 * t166;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t172 = -t39 * t41;
-  const float t173 = t40 * t40;
-  const float t174 = -(t152 + t46);
-  const float t175 = t45 - t172;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t176 = t154 - t173;
-  const float t177 = t151 + t44;
-  const float t178 = -(t172 + t45);
+  const float t208 = c3 * t200 + s3 * t203;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t179 = c5 * t177;
-  const float t180 = s5 * t176 + t179;
-  const float t181 = s5 * t177;
-  const float t182 = t181 - c5 * t176;
-  const float t183 = t163 - 0.4331f * t178;
-  const float t184 = 0.4331f * t180 + t47;
+  const float t209 = -s5 * t93;
+  const float t210 = c5 * t86 + t209;
+  const float t211 = c5 * t93;
+  const float t212 = s5 * t86 + t211;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t185 = c4 * t180 - s4 * t178;
-  const float t186 = c4 * t178 + s4 * t180;
-  const float t187 = 0.0934f * t182 + c4 * t183 - s4 * t184;
-  const float t188 = c4 * t184 + s4 * t183 - 0.0203f * t182;
-  const float t189 = 0.0934f * t185 + t162 - 0.0203f * t186;
+  const float t213 = c4 * t210 - s4 * t95;
+  const float t214 = c4 * t95 + s4 * t210;
+  // ---- link 5, forward, V.1-V.8 ----
+  const float t215 = t90 - t89;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t216 = s5 * t215 + t185;
+  const float t217 = -(c5 * t215 + t183);
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t218 = c4 * t216 - s4 * t99;
+  const float t219 = c4 * t99 + s4 * t216;
+  // ---- link 5, forward, V.1-V.8 ----
+  const float t220 = t88 - t90;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t221 = c5 * t94 - s5 * t101;
+  const float t222 = c5 * t101 + s5 * t94;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t223 = c4 * t221 - s4 * t220;
+  const float t224 = c4 * t220 + s4 * t221;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t225 = -(c5 * t98 + t209);
+  const float t226 = -(s5 * t98 + t211);
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t227 = c4 * t225 - s4 * t85;
+  const float t228 = c4 * t85 + s4 * t225;
+  // ---- link 5, forward, V.1-V.8 ----
+  const float t229 = t89 - t88;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t230 = c5 * t229 + t199;
+  const float t231 = s5 * t229 - t197;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t232 = c4 * t230 + s4 * t97;
+  const float t233 = s4 * t230 - c4 * t97;
+  // ---- link 5, backward, V.9-V.11 ----
+  const float t234 = -s6 * t119;
+  const float t235 = c6 * t117 + t234;
+  const float t236 = c6 * t119;
+  const float t237 = s6 * t117 + t236;
+  const float t238 = s6 * t104;
+  const float t239 = -c6 * t104;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t240 = c5 * t235 + s5 * t121;
+  const float t241 = s5 * t235 - c5 * t121;
+  const float t242 = s5 * t238 - c5 * t129;
+  const float t243 = c5 * t238 + s5 * t129 - 0.4331f * t237;
+  const float t244 = 0.4331f * t240 + t239;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t245 = c4 * t240 - s4 * t237;
+  const float t246 = c4 * t237 + s4 * t240;
+  const float t247 = 0.0934f * t241 + c4 * t243 - s4 * t244;
+  const float t248 = c4 * t244 + s4 * t243 - 0.0203f * t241;
+  const float t249 = 0.0934f * t245 - 0.0203f * t246 - t242;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t190 = c3 * t182 + s3 * t185;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t191 = s5 * t152;
-  const float t192 = c5 * t45 + t191;
-  const float t193 = -c5 * t152;
-  const float t194 = s5 * t45 + t193;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t195 = c4 * t192 - s4 * t151;
-  const float t196 = c4 * t151 + s4 * t192;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t197 = t154 + t173;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t198 = s5 * t197 + t160;
-  const float t199 = -(c5 * t197 + t158);
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t200 = c4 * t198 - s4 * t175;
-  const float t201 = c4 * t175 + s4 * t198;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t202 = t153 - t173;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t203 = c5 * t156 - s5 * t178;
-  const float t204 = c5 * t178 + s5 * t156;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t205 = c4 * t203 - s4 * t202;
-  const float t206 = c4 * t202 + s4 * t203;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t207 = c5 * t172 - t191;
-  const float t208 = s5 * t172 - t193;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t209 = c4 * t207 - s4 * t44;
-  const float t210 = c4 * t44 + s4 * t207;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t211 = -(t153 + t154);
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t212 = c5 * t211 + t181;
-  const float t213 = s5 * t211 - t179;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t214 = c4 * t212 + s4 * t174;
-  const float t215 = s4 * t212 - c4 * t174;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t216 = t49 * t50;
-  const float t217 = -t50 * t51;
-  const float t218 = t49 * t49;
-  const float t219 = -t51 * t51;
-  const float t220 = t219 - t218;
-  const float t221 = t54 - t217;
-  const float t222 = t216 - t56;
+  const float t250 = c3 * t241 + s3 * t245;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t223 = -s6 * t221;
-  const float t224 = c6 * t220 + t223;
-  const float t225 = c6 * t221;
-  const float t226 = s6 * t220 + t225;
-  const float t227 = s6 * t48;
-  const float t228 = -c6 * t48;
+  const float t251 = c6 * t122;
+  const float t252 = t251 - s6 * t123;
+  const float t253 = s6 * t122;
+  const float t254 = c6 * t123 + t253;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t229 = c5 * t224 + s5 * t222;
-  const float t230 = s5 * t224 - c5 * t222;
-  const float t231 = s5 * t227 - c5 * t58;
-  const float t232 = c5 * t227 + s5 * t58 - 0.4331f * t226;
-  const float t233 = 0.4331f * t229 + t228;
+  const float t255 = c5 * t252 + s5 * t125;
+  const float t256 = s5 * t252 - c5 * t125;
+  const float t257 = c5 * t128 - s5 * t239;
+  const float t258 = -(0.4331f * t254 + c5 * t239 + s5 * t128);
+  const float t259 = 0.4331f * t255 + t238;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t234 = c4 * t229 - s4 * t226;
-  const float t235 = c4 * t226 + s4 * t229;
-  const float t236 = 0.0934f * t230 + c4 * t232 - s4 * t233;
-  const float t237 = c4 * t233 + s4 * t232 - 0.0203f * t230;
-  const float t238 = 0.0934f * t234 - 0.0203f * t235 - t231;
+  const float t260 = c4 * t255 - s4 * t254;
+  const float t261 = c4 * t254 + s4 * t255;
+  const float t262 = 0.0934f * t256 + c4 * t258 - s4 * t259;
+  const float t263 = c4 * t259 + s4 * t258 - 0.0203f * t256;
+  const float t264 = 0.0934f * t260 - 0.0203f * t261 - t257;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t239 = c3 * t230 + s3 * t234;
+  const float t265 = c3 * t256 + s3 * t260;
+  // ---- link 5, backward, V.9-V.11 ----
+  const float t266 = -s6 * t120;
+  const float t267 = c6 * t111 + t266;
+  const float t268 = c6 * t120;
+  const float t269 = s6 * t111 + t268;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t270 = c5 * t267 - s5 * t118;
+  const float t271 = c5 * t118 + s5 * t267;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t272 = c4 * t270 - s4 * t269;
+  const float t273 = c4 * t269 + s4 * t270;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t240 = -t49 * t51;
-  const float t241 = t50 * t50;
-  const float t242 = -(t218 + t241);
-  const float t243 = -(t217 + t54);
-  const float t244 = t55 - t240;
+  const float t274 = t115 - t114;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t245 = c6 * t243;
-  const float t246 = t245 - s6 * t242;
-  const float t247 = s6 * t243;
-  const float t248 = c6 * t242 + t247;
+  const float t275 = -(c6 * t121 + s6 * t125);
+  const float t276 = c6 * t125 - s6 * t121;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t249 = c5 * t246 + s5 * t244;
-  const float t250 = s5 * t246 - c5 * t244;
-  const float t251 = c5 * t57 - s5 * t228;
-  const float t252 = -(0.4331f * t248 + c5 * t228 + s5 * t57);
-  const float t253 = 0.4331f * t249 + t227;
+  const float t277 = c5 * t275 + s5 * t274;
+  const float t278 = s5 * t275 - c5 * t274;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t254 = c4 * t249 - s4 * t248;
-  const float t255 = c4 * t248 + s4 * t249;
-  const float t256 = 0.0934f * t250 + c4 * t252 - s4 * t253;
-  const float t257 = c4 * t253 + s4 * t252 - 0.0203f * t250;
-  const float t258 = 0.0934f * t254 - 0.0203f * t255 - t251;
-  // ---- link 2, backward, V.9-V.11 ----
-  const float t259 = c3 * t250 + s3 * t254;
+  const float t279 = c4 * t277 - s4 * t276;
+  const float t280 = c4 * t276 + s4 * t277;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t260 = t216 + t56;
-  const float t261 = -(t240 + t55);
+  const float t281 = t113 - t115;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t262 = -s6 * t216;
-  const float t263 = c6 * t55 + t262;
-  const float t264 = c6 * t216;
-  const float t265 = s6 * t55 + t264;
+  const float t282 = t236 - s6 * t281;
+  const float t283 = c6 * t281 - t234;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t266 = c5 * t263 + s5 * t217;
-  const float t267 = s5 * t263 - c5 * t217;
+  const float t284 = c5 * t282 - s5 * t127;
+  const float t285 = c5 * t127 + s5 * t282;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t268 = c4 * t266 - s4 * t265;
-  const float t269 = c4 * t265 + s4 * t266;
+  const float t286 = c4 * t284 - s4 * t283;
+  const float t287 = c4 * t283 + s4 * t284;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t270 = t219 + t241;
+  const float t288 = t114 - t113;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t271 = -(c6 * t222 + s6 * t244);
-  const float t272 = c6 * t244 - s6 * t222;
+  const float t289 = c6 * t288 + t253;
+  const float t290 = s6 * t288 - t251;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t273 = c5 * t271 + s5 * t270;
-  const float t274 = s5 * t271 - c5 * t270;
+  const float t291 = c5 * t289 + s5 * t126;
+  const float t292 = s5 * t289 - c5 * t126;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t275 = c4 * t273 - s4 * t272;
-  const float t276 = c4 * t272 + s4 * t273;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t277 = t218 - t241;
+  const float t293 = c4 * t291 - s4 * t290;
+  const float t294 = c4 * t290 + s4 * t291;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t278 = t225 - s6 * t277;
-  const float t279 = c6 * t277 - t223;
+  const float t295 = c6 * t124 - t266;
+  const float t296 = s6 * t124 - t268;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t280 = c5 * t278 - s5 * t261;
-  const float t281 = c5 * t261 + s5 * t278;
+  const float t297 = c5 * t295 + s5 * t110;
+  const float t298 = s5 * t295 - c5 * t110;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t282 = c4 * t280 - s4 * t279;
-  const float t283 = c4 * t279 + s4 * t280;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t284 = -(t218 + t219);
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t285 = c6 * t284 + t247;
-  const float t286 = s6 * t284 - t245;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t287 = c5 * t285 + s5 * t260;
-  const float t288 = s5 * t285 - c5 * t260;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t289 = c4 * t287 - s4 * t286;
-  const float t290 = c4 * t286 + s4 * t287;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t291 = -(c6 * t240 + t262);
-  const float t292 = -(s6 * t240 + t264);
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t293 = c5 * t291 + s5 * t54;
-  const float t294 = s5 * t291 - c5 * t54;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t295 = c4 * t293 - s4 * t292;
-  const float t296 = c4 * t292 + s4 * t293;
+  const float t299 = c4 * t297 - s4 * t296;
+  const float t300 = c4 * t296 + s4 * t297;
   YB[0] = qdd[0];
   YB[1] = qd[0];
   YB[2] = up1;
   YB[3] = down1;
-  YB[4] = 0.2435f * ((1.773306f * t64 + 4.106776f * t9 + t61 - t62) * c2 + s2 * t63);
-  YB[5] = (0.2435f * t67 - t9) * s2 - 0.4318f * (0.5639185f * t68 - t69) * c2;
-  YB[6] = -(s2 * t4 + t70);
-  YB[7] = s2 * t64 - c2 * t69;
-  YB[8] = -((t61 - t66) * c2 + s2 * t63);
-  YB[9] = (t61 + t62) * s2 + c2 * t68;
-  YB[10] = s2 * t65 + t70;
+  YB[4] = 0.2435f * s2 * t12 - (0.2435f * t10 - t22 - t23) * c2;
+  YB[5] = (0.2435f * t16 - t23) * s2 - 0.4318f * (0.5639185f * t15 - t18) * c2;
+  YB[6] = -(s2 * t4 + t130);
+  YB[7] = s2 * t14 - c2 * t18;
+  YB[8] = -((t6 - t8) * c2 + s2 * t12);
+  YB[9] = (t6 - t7) * s2 + c2 * t15;
+  YB[10] = t130 - s2 * t17;
   YB[11] = 0.0f;
   YB[12] = 0.0f;
   YB[13] = 0.0f;
-  YB[14] = (0.2435f * t83 - c3 * t78 - s3 * t80) * s2 - (0.2435f * (c3 * t75 + t81) + s3 * t78 - 0.4318f * t76 - c3 * t80) * c2;
-  YB[15] = (0.2435f * t96 - c3 * t92 - s3 * t91) * s2 - (0.2435f * (s3 * t88 + t94) + s3 * t92 - 0.4318f * t90 - c3 * t91) * c2;
-  YB[16] = -((c3 * t18 + t97) * s2 + (s3 * t18 + t98) * c2);
-  YB[17] = (c3 * t99 + t81) * c2 - (s3 * t99 + t82) * s2;
-  YB[18] = -((c3 * t76 - s3 * t90) * s2 + (c3 * t90 + s3 * t76) * c2);
-  YB[19] = -((c3 * t84 - t97) * s2 + (s3 * t84 - t98) * c2);
-  YB[20] = -((c3 * t101 + t95) * s2 + (s3 * t101 - t94) * c2);
+  YB[14] = (0.2435f * t136 - c3 * t131 - s3 * t133) * s2 - (0.2435f * (c3 * t38 + t134) + s3 * t131 - 0.4318f * t40 - c3 * t133) * c2;
+  YB[15] = (0.2435f * t142 - c3 * t138 - s3 * t137) * s2 - (0.2435f * (s3 * t48 + t140) + s3 * t138 - 0.4318f * t47 - c3 * t137) * c2;
+  YB[16] = -((c3 * t32 + t143) * s2 + (s3 * t32 + t144) * c2);
+  YB[17] = (c3 * t145 + t134) * c2 - (s3 * t145 + t135) * s2;
+  YB[18] = -((c3 * t40 - s3 * t47) * s2 + (c3 * t47 + s3 * t40) * c2);
+  YB[19] = (c3 * t44 + t143) * s2 + (s3 * t44 + t144) * c2;
+  YB[20] = -((c3 * t147 + t141) * s2 + (s3 * t147 - t140) * c2);
   YB[21] = 0.0f;
   YB[22] = 0.0f;
   YB[23] = 0.0f;
   YB[24] = 0.0f;
-  YB[25] = (0.2435f * t118 - c3 * t115 - s3 * t117) * s2 - (0.2435f * (c3 * t112 - s3 * t107) + s3 * t115 - 0.4318f * t114 - c3 * t117) * c2;
-  YB[26] = (0.2435f * t135 - c3 * t132 - s3 * t134) * s2 - (0.2435f * (c3 * t129 - s3 * t125) + s3 * t132 - 0.4318f * t131 - c3 * t134) * c2;
-  YB[27] = -((c3 * t102 + s3 * t137) * c2 + (c3 * t137 - s3 * t102) * s2);
-  YB[28] = -((c3 * t122 + s3 * t141) * c2 + (c3 * t141 - s3 * t122) * s2);
-  YB[29] = -((c3 * t143 + s3 * t144) * c2 + (c3 * t144 - s3 * t143) * s2);
-  YB[30] = (c3 * t31 - s3 * t146) * c2 - (c3 * t146 + s3 * t31) * s2;
-  YB[31] = (c3 * t121 - s3 * t149) * c2 - (c3 * t149 + s3 * t121) * s2;
+  YB[25] = (0.2435f * t157 - c3 * t154 - s3 * t156) * s2 - (0.2435f * (c3 * t151 - s3 * t68) + s3 * t154 - 0.4318f * t153 - c3 * t156) * c2;
+  YB[26] = (0.2435f * t167 - c3 * t164 - s3 * t166) * s2 - (0.2435f * (c3 * t161 - s3 * t75) + s3 * t164 - 0.4318f * t163 - c3 * t166) * c2;
+  YB[27] = -((c3 * t169 - s3 * t69) * s2 + (c3 * t69 + s3 * t169) * c2);
+  YB[28] = -((c3 * t173 - s3 * t73) * s2 + (c3 * t73 + s3 * t173) * c2);
+  YB[29] = -((c3 * t175 + s3 * t176) * c2 + (c3 * t176 - s3 * t175) * s2);
+  YB[30] = (c3 * t59 - s3 * t178) * c2 - (c3 * t178 + s3 * t59) * s2;
+  YB[31] = (c3 * t71 - s3 * t181) * c2 - (c3 * t181 + s3 * t71) * s2;
   YB[32] = 0.0f;
   YB[33] = 0.0f;
   YB[34] = 0.0f;
   YB[35] = 0.0f;
-  YB[36] = (0.2435f * t171 - c3 * t168 - s3 * t170) * s2 - (0.2435f * (c3 * t166 - s3 * t161) + s3 * t168 - 0.4318f * t167 - c3 * t170) * c2;
-  YB[37] = (0.2435f * t190 - c3 * t187 - s3 * t189) * s2 - (0.2435f * (c3 * t185 - s3 * t182) + s3 * t187 - 0.4318f * t186 - c3 * t189) * c2;
-  YB[38] = -((c3 * t194 + s3 * t195) * c2 + (c3 * t195 - s3 * t194) * s2);
-  YB[39] = -((c3 * t199 + s3 * t200) * c2 + (c3 * t200 - s3 * t199) * s2);
-  YB[40] = -((c3 * t204 + s3 * t205) * c2 + (c3 * t205 - s3 * t204) * s2);
-  YB[41] = -((c3 * t208 + s3 * t209) * c2 + (c3 * t209 - s3 * t208) * s2);
-  YB[42] = -((c3 * t213 + s3 * t214) * c2 + (c3 * t214 - s3 * t213) * s2);
+  YB[36] = (0.2435f * t196 - c3 * t193 - s3 * t195) * s2 - (0.2435f * (c3 * t191 - s3 * t186) + s3 * t193 - 0.4318f * t192 - c3 * t195) * c2;
+  YB[37] = (0.2435f * t208 - c3 * t205 - s3 * t207) * s2 - (0.2435f * (c3 * t203 - s3 * t200) + s3 * t205 - 0.4318f * t204 - c3 * t207) * c2;
+  YB[38] = -((c3 * t212 + s3 * t213) * c2 + (c3 * t213 - s3 * t212) * s2);
+  YB[39] = -((c3 * t217 + s3 * t218) * c2 + (c3 * t218 - s3 * t217) * s2);
+  YB[40] = -((c3 * t222 + s3 * t223) * c2 + (c3 * t223 - s3 * t222) * s2);
+  YB[41] = -((c3 * t226 + s3 * t227) * c2 + (c3 * t227 - s3 * t226) * s2);
+  YB[42] = -((c3 * t231 + s3 * t232) * c2 + (c3 * t232 - s3 * t231) * s2);
   YB[43] = 0.0f;
   YB[44] = 0.0f;
   YB[45] = 0.0f;
   YB[46] = 0.0f;
-  YB[47] = (0.2435f * t239 - c3 * t236 - s3 * t238) * s2 - (0.2435f * (c3 * t234 - s3 * t230) + s3 * t236 - 0.4318f * t235 - c3 * t238) * c2;
-  YB[48] = (0.2435f * t259 - c3 * t256 - s3 * t258) * s2 - (0.2435f * (c3 * t254 - s3 * t250) + s3 * t256 - 0.4318f * t255 - c3 * t258) * c2;
-  YB[49] = -((c3 * t267 + s3 * t268) * c2 + (c3 * t268 - s3 * t267) * s2);
-  YB[50] = -((c3 * t274 + s3 * t275) * c2 + (c3 * t275 - s3 * t274) * s2);
-  YB[51] = -((c3 * t281 + s3 * t282) * c2 + (c3 * t282 - s3 * t281) * s2);
-  YB[52] = -((c3 * t288 + s3 * t289) * c2 + (c3 * t289 - s3 * t288) * s2);
-  YB[53] = -((c3 * t294 + s3 * t295) * c2 + (c3 * t295 - s3 * t294) * s2);
+  YB[47] = (0.2435f * t250 - c3 * t247 - s3 * t249) * s2 - (0.2435f * (c3 * t245 - s3 * t241) + s3 * t247 - 0.4318f * t246 - c3 * t249) * c2;
+  YB[48] = (0.2435f * t265 - c3 * t262 - s3 * t264) * s2 - (0.2435f * (c3 * t260 - s3 * t256) + s3 * t262 - 0.4318f * t261 - c3 * t264) * c2;
+  YB[49] = -((c3 * t271 + s3 * t272) * c2 + (c3 * t272 - s3 * t271) * s2);
+  YB[50] = -((c3 * t278 + s3 * t279) * c2 + (c3 * t279 - s3 * t278) * s2);
+  YB[51] = -((c3 * t285 + s3 * t286) * c2 + (c3 * t286 - s3 * t285) * s2);
+  YB[52] = -((c3 * t292 + s3 * t293) * c2 + (c3 * t293 - s3 * t292) * s2);
+  YB[53] = -((c3 * t298 + s3 * t299) * c2 + (c3 * t299 - s3 * t298) * s2);
   YB[54] = 0.0f;
   YB[55] = 0.0f;
   YB[56] = 0.0f;
@@ -3358,56 +3438,56 @@ extern "C" void puma560_mdh_base_regressor_f(const float q[6], const float qd[6]
   YB[59] = 0.0f;
   YB[60] = 0.0f;
   YB[61] = 0.0f;
-  YB[62] = 0.4318f * t63 + t11;
-  YB[63] = 0.4318f * t67 - t10;
-  YB[64] = t60;
-  YB[65] = t62 + t66;
-  YB[66] = t4 + t65;
-  YB[67] = t5 + t59;
+  YB[62] = t21 + t25;
+  YB[63] = 0.4318f * t16 - t24;
+  YB[64] = -t11;
+  YB[65] = t8 - t7;
+  YB[66] = -t20;
+  YB[67] = t19;
   YB[68] = qdd[1];
   YB[69] = qd[1];
   YB[70] = up2;
   YB[71] = down2;
-  YB[72] = 0.4318f * t83 + t79;
-  YB[73] = 0.4318f * t96 + t93;
-  YB[74] = t71;
-  YB[75] = t87;
-  YB[76] = t100;
-  YB[77] = t17;
-  YB[78] = -t86;
+  YB[72] = 0.4318f * t136 + t132;
+  YB[73] = 0.4318f * t142 + t139;
+  YB[74] = t41;
+  YB[75] = t45;
+  YB[76] = t146;
+  YB[77] = t31;
+  YB[78] = -t43;
   YB[79] = 0.0f;
   YB[80] = 0.0f;
   YB[81] = 0.0f;
   YB[82] = 0.0f;
-  YB[83] = 0.4318f * t118 + t116;
-  YB[84] = 0.4318f * t135 + t133;
-  YB[85] = t139;
-  YB[86] = t142;
-  YB[87] = t145;
-  YB[88] = t147;
-  YB[89] = t150;
+  YB[83] = 0.4318f * t157 + t155;
+  YB[84] = 0.4318f * t167 + t165;
+  YB[85] = t171;
+  YB[86] = t174;
+  YB[87] = t177;
+  YB[88] = t179;
+  YB[89] = t182;
   YB[90] = 0.0f;
   YB[91] = 0.0f;
   YB[92] = 0.0f;
   YB[93] = 0.0f;
-  YB[94] = 0.4318f * t171 + t169;
-  YB[95] = 0.4318f * t190 + t188;
-  YB[96] = t196;
-  YB[97] = t201;
-  YB[98] = t206;
-  YB[99] = t210;
-  YB[100] = t215;
+  YB[94] = 0.4318f * t196 + t194;
+  YB[95] = 0.4318f * t208 + t206;
+  YB[96] = t214;
+  YB[97] = t219;
+  YB[98] = t224;
+  YB[99] = t228;
+  YB[100] = t233;
   YB[101] = 0.0f;
   YB[102] = 0.0f;
   YB[103] = 0.0f;
   YB[104] = 0.0f;
-  YB[105] = 0.4318f * t239 + t237;
-  YB[106] = 0.4318f * t259 + t257;
-  YB[107] = t269;
-  YB[108] = t276;
-  YB[109] = t283;
-  YB[110] = t290;
-  YB[111] = t296;
+  YB[105] = 0.4318f * t250 + t248;
+  YB[106] = 0.4318f * t265 + t263;
+  YB[107] = t273;
+  YB[108] = t280;
+  YB[109] = t287;
+  YB[110] = t294;
+  YB[111] = t300;
   YB[112] = 0.0f;
   YB[113] = 0.0f;
   YB[114] = 0.0f;
@@ -3426,46 +3506,46 @@ extern "C" void puma560_mdh_base_regressor_f(const float q[6], const float qd[6]
   YB[127] = 0.0f;
   YB[128] = 0.0f;
   YB[129] = 0.0f;
-  YB[130] = t79;
-  YB[131] = t93;
-  YB[132] = t71;
-  YB[133] = t87;
-  YB[134] = t100;
-  YB[135] = t17;
-  YB[136] = -t86;
+  YB[130] = t132;
+  YB[131] = t139;
+  YB[132] = t41;
+  YB[133] = t45;
+  YB[134] = t146;
+  YB[135] = t31;
+  YB[136] = -t43;
   YB[137] = qd[2];
   YB[138] = up3;
   YB[139] = down3;
   YB[140] = qdd[2];
-  YB[141] = t116;
-  YB[142] = t133;
-  YB[143] = t139;
-  YB[144] = t142;
-  YB[145] = t145;
-  YB[146] = t147;
-  YB[147] = t150;
+  YB[141] = t155;
+  YB[142] = t165;
+  YB[143] = t171;
+  YB[144] = t174;
+  YB[145] = t177;
+  YB[146] = t179;
+  YB[147] = t182;
   YB[148] = 0.0f;
   YB[149] = 0.0f;
   YB[150] = 0.0f;
   YB[151] = 0.0f;
-  YB[152] = t169;
-  YB[153] = t188;
-  YB[154] = t196;
-  YB[155] = t201;
-  YB[156] = t206;
-  YB[157] = t210;
-  YB[158] = t215;
+  YB[152] = t194;
+  YB[153] = t206;
+  YB[154] = t214;
+  YB[155] = t219;
+  YB[156] = t224;
+  YB[157] = t228;
+  YB[158] = t233;
   YB[159] = 0.0f;
   YB[160] = 0.0f;
   YB[161] = 0.0f;
   YB[162] = 0.0f;
-  YB[163] = t237;
-  YB[164] = t257;
-  YB[165] = t269;
-  YB[166] = t276;
-  YB[167] = t283;
-  YB[168] = t290;
-  YB[169] = t296;
+  YB[163] = t248;
+  YB[164] = t263;
+  YB[165] = t273;
+  YB[166] = t280;
+  YB[167] = t287;
+  YB[168] = t294;
+  YB[169] = t300;
   YB[170] = 0.0f;
   YB[171] = 0.0f;
   YB[172] = 0.0f;
@@ -3495,35 +3575,35 @@ extern "C" void puma560_mdh_base_regressor_f(const float q[6], const float qd[6]
   YB[196] = 0.0f;
   YB[197] = 0.0f;
   YB[198] = 0.0f;
-  YB[199] = t38;
-  YB[200] = -t36;
-  YB[201] = -t102;
-  YB[202] = -t122;
-  YB[203] = -t143;
-  YB[204] = t31;
-  YB[205] = t121;
+  YB[199] = t79;
+  YB[200] = -t77;
+  YB[201] = -t69;
+  YB[202] = -t73;
+  YB[203] = -t175;
+  YB[204] = t59;
+  YB[205] = t71;
   YB[206] = qd[3];
   YB[207] = up4;
   YB[208] = down4;
   YB[209] = qdd[3];
-  YB[210] = -t163;
-  YB[211] = t162;
-  YB[212] = -t194;
-  YB[213] = -t199;
-  YB[214] = -t204;
-  YB[215] = -t208;
-  YB[216] = -t213;
+  YB[210] = -t188;
+  YB[211] = t187;
+  YB[212] = -t212;
+  YB[213] = -t217;
+  YB[214] = -t222;
+  YB[215] = -t226;
+  YB[216] = -t231;
   YB[217] = 0.0f;
   YB[218] = 0.0f;
   YB[219] = 0.0f;
   YB[220] = 0.0f;
-  YB[221] = -t231;
-  YB[222] = -t251;
-  YB[223] = -t267;
-  YB[224] = -t274;
-  YB[225] = -t281;
-  YB[226] = -t288;
-  YB[227] = -t294;
+  YB[221] = -t242;
+  YB[222] = -t257;
+  YB[223] = -t271;
+  YB[224] = -t278;
+  YB[225] = -t285;
+  YB[226] = -t292;
+  YB[227] = -t298;
   YB[228] = 0.0f;
   YB[229] = 0.0f;
   YB[230] = 0.0f;
@@ -3564,24 +3644,24 @@ extern "C" void puma560_mdh_base_regressor_f(const float q[6], const float qd[6]
   YB[265] = 0.0f;
   YB[266] = 0.0f;
   YB[267] = 0.0f;
-  YB[268] = -t48;
-  YB[269] = t47;
-  YB[270] = t151;
-  YB[271] = t175;
-  YB[272] = t202;
-  YB[273] = t44;
-  YB[274] = -t174;
+  YB[268] = -t104;
+  YB[269] = t103;
+  YB[270] = t95;
+  YB[271] = t99;
+  YB[272] = t220;
+  YB[273] = t85;
+  YB[274] = -t97;
   YB[275] = qd[4];
   YB[276] = up5;
   YB[277] = down5;
   YB[278] = qdd[4];
-  YB[279] = t228;
-  YB[280] = t227;
-  YB[281] = t265;
-  YB[282] = t272;
-  YB[283] = t279;
-  YB[284] = t286;
-  YB[285] = t292;
+  YB[279] = t239;
+  YB[280] = t238;
+  YB[281] = t269;
+  YB[282] = t276;
+  YB[283] = t283;
+  YB[284] = t290;
+  YB[285] = t296;
   YB[286] = 0.0f;
   YB[287] = 0.0f;
   YB[288] = 0.0f;
@@ -3633,13 +3713,13 @@ extern "C" void puma560_mdh_base_regressor_f(const float q[6], const float qd[6]
   YB[334] = 0.0f;
   YB[335] = 0.0f;
   YB[336] = 0.0f;
-  YB[337] = t58;
-  YB[338] = -t57;
-  YB[339] = t217;
-  YB[340] = t270;
-  YB[341] = -t261;
-  YB[342] = t260;
-  YB[343] = t54;
+  YB[337] = t129;
+  YB[338] = -t128;
+  YB[339] = -t118;
+  YB[340] = t274;
+  YB[341] = -t127;
+  YB[342] = t126;
+  YB[343] = t110;
   YB[344] = qd[5];
   YB[345] = up6;
   YB[346] = down6;

@@ -2,90 +2,225 @@
 // source       robots/puma600.toml  sha256 b36c7fb497f8a738051cf411e9bbdfea5b9c0a95126731aa5814a2b03cb6ca86
 // formulation  h(q, qd), g(q), C(q, qd): runtime/include/dyngen/bias_forces.hpp, inverse_dynamics_derivatives.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          218 mul, 120 add, 0 div, 4 sin, 4 cos
+// ops          195 mul, 143 add, 0 div, 4 sin, 4 cos
 // regenerate   dyngen generate robots/puma600.toml
 #include "puma600_dynamics.h"
 
 #include <cmath>
 
+// The joint trigonometry of --trig builtin, as in dyngen 0.1.0's runtime/include/dyngen/sincos.hpp.
+namespace {
+
+// ---- dyngen sincos kernel begin ----
+// sin and cos of q[0..N-1] (dyngen: runtime/include/dyngen/sincos.hpp). For each angle:
+// k = nearest integer to q * 2/pi; r = q - k pi/2 as an unevaluated sum hi + lo (Cody & Waite:
+// pi/2 in parts whose products with k are exact, each subtraction's rounding error kept
+// exactly by a two-sum); minimax polynomials for sin and cos on [-pi/4, pi/4]; the quadrant
+// k mod 4 swaps and negates them by selects, not branches.
+// Polynomials: double, fdlibm's __kernel_sin and __kernel_cos (k_sin.c, k_cos.c; Copyright
+// (C) 1993 by Sun Microsystems, Inc. All rights reserved. Developed at SunPro, a Sun
+// Microsystems, Inc. business. Permission to use, copy, modify, and distribute this software
+// is freely granted, provided that this notice is preserved); float, Cephes' sinf and cosf
+// (S. L. Moshier), evaluated in float, since a Cortex-M4F has no double unit.
+template <class T> struct dyngen_sincos_constants;
+
+template <> struct dyngen_sincos_constants<double> {
+  static constexpr double limit = 1e6;  // |k| < 2^20: k times a 33-bit part is exact
+  static constexpr double two_over_pi = 0x1.45f306dc9c883p-1;
+  static constexpr double shifter = 0x1.8p52;  // (v + shifter) - shifter rounds v, |v| < 2^51
+  static constexpr int parts = 3;              // pio2[0..2]: 33 bits each; pio2[3]: the rest, to 2^-160
+  static constexpr int exact = 1;              // q - k pio2[0] is exact; the next parts need two-sums
+  static constexpr double pio2[4] = {0x1.921fb544p+0, 0x1.0b4611a6p-34, 0x1.3198a2ep-69,
+                                     0x1.b839a252049c1p-104};
+  static constexpr int sin_terms = 6, cos_terms = 6;
+  static constexpr double sin_poly[6] = {-1.66666666666666324348e-01, 8.33333333332248946124e-03,
+                                         -1.98412698298579493134e-04, 2.75573137070700676789e-06,
+                                         -2.50507602534068634195e-08, 1.58969099521155010221e-10};
+  static constexpr double cos_poly[6] = {4.16666666666666019037e-02,  -1.38888888888741095749e-03,
+                                         2.48015872894767294178e-05,  -2.75573143513906633035e-07,
+                                         2.08757232129817482790e-09,  -1.13596475577881948265e-11};
+};
+
+template <> struct dyngen_sincos_constants<float> {
+  static constexpr float limit = 1.25e4f;  // |k| < 2^13: k times an 11-bit part is exact
+  static constexpr float two_over_pi = 0x1.45f306p-1f;
+  static constexpr float shifter = 0x1.8p23f;  // rounds v, |v| < 2^22
+  // pio2[0..3]: 11 bits each; pio2[4]: the rest, to 2^-78. The closest a float up to the limit
+  // comes to a multiple of pi/2 is 2^-27.8 (at 252.898209; found by trying every float), so
+  // k times the error, under 2^-65, stays far below an ulp of the reduced argument.
+  static constexpr int parts = 4;
+  // q - k pio2[0] - k pio2[1] is exact: every term is a multiple of 2^-22 or of ulp(q), and the
+  // result, below 1, has room for them all (Cody & Waite); the next parts need two-sums.
+  static constexpr int exact = 2;
+  static constexpr float pio2[5] = {0x1.92p+0f, 0x1.fb4p-12f, 0x1.444p-24f, 0x1.68cp-39f, 0x1.1a6264p-54f};
+  static constexpr int sin_terms = 3, cos_terms = 3;
+  static constexpr float sin_poly[3] = {-1.6666654611e-1f, 8.3321608736e-3f, -1.9515295891e-4f};
+  static constexpr float cos_poly[3] = {4.166664568298827e-2f, -1.388731625493765e-3f, 2.443315711809948e-5f};
+};
+
+template <class T, int N>
+inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
+  using K = dyngen_sincos_constants<T>;
+  const T zero = static_cast<T>(0), half = static_cast<T>(0.5), one = static_cast<T>(1);
+  // Each stage is a loop over the angles, on local arrays: GCC -O2 vectorizes such a loop when
+  // it has no inner loop left (a loop over the parts inside would stay a loop and stop it) and
+  // when it knows that nothing overlaps (its cheap cost model adds no run-time check).
+  T k[N], hi[N], lo[N];
+  for (int i = 0; i < N; ++i) {
+    k[i] = (q[i] * K::two_over_pi + K::shifter) - K::shifter;
+    hi[i] = q[i];
+    for (int p = 0; p < K::exact; ++p) hi[i] -= k[i] * K::pio2[p];  // exact; the first by Sterbenz
+    lo[i] = zero;
+  }
+  // r = q - k pi/2 = hi + lo: each further part's subtraction with its rounding error, by a two-sum.
+  for (int p = K::exact; p < K::parts; ++p)
+    for (int i = 0; i < N; ++i) {
+      const T t = k[i] * K::pio2[p];
+      const T u = hi[i] - t, v = u - hi[i];
+      lo[i] += (hi[i] - (u - v)) - (t + v);
+      hi[i] = u;
+    }
+  T ss[N], cs[N];
+  for (int i = 0; i < N; ++i) {
+    const T l = lo[i] - k[i] * K::pio2[K::parts];
+    const T r = hi[i] + l, e = l - (r - hi[i]);  // renormalized: |e| is below half an ulp of r
+    const T z = r * r;
+    T ps = K::sin_poly[K::sin_terms - 1], pc = K::cos_poly[K::cos_terms - 1];
+    for (int j = K::sin_terms - 2; j >= 0; --j) ps = ps * z + K::sin_poly[j];
+    for (int j = K::cos_terms - 2; j >= 0; --j) pc = pc * z + K::cos_poly[j];
+    // sin(r + e) = r + r^3 P(r^2) + e (1 - r^2/2); cos(r + e) = 1 - r^2/2 + r^4 Q(r^2) - r e,
+    // with the rounding error of 1 - r^2/2 put back (fdlibm's __kernel_cos).
+    const T sr = r + (r * z * ps + (e - half * z * e));
+    const T hz = half * z, w = one - hz;
+    const T cr = w + (((one - w) - hz) + (z * z * pc - r * e));
+    // k mod 4 as m in {-2, ..., 2}: k/4 rounded the same way as k was.
+    const T m = k[i] - 4 * ((k[i] * static_cast<T>(0.25) + K::shifter) - K::shifter);
+    // Selects, not branches: `|`, not `||`, since GCC does not if-convert a comparison that
+    // runs only sometimes (it could trap), and then does not vectorize the loop.
+    const bool odd = std::fabs(m) == one;
+    const T sv = odd ? cr : sr, cv = odd ? sr : cr;
+    const T sq = ((m < zero) | (m > static_cast<T>(1.5))) ? -sv : sv;  // k mod 4 = 2 or 3
+    cs[i] = ((m > half) | (m < static_cast<T>(-1.5))) ? -cv : cv;     // k mod 4 = 1 or 2
+    ss[i] = q[i] == zero ? q[i] : sq;  // sin(-0) = -0, where hi + lo gives +0
+  }
+  for (int i = 0; i < N; ++i) s[i] = ss[i], c[i] = cs[i];
+  // Beyond the reduction's range (and inf, NaN): libm, for that angle only.
+  for (int i = 0; i < N; ++i)
+    if (!(std::fabs(q[i]) <= K::limit)) {
+      s[i] = std::sin(q[i]);
+      c[i] = std::cos(q[i]);
+    }
+}
+
+}  // namespace
+
 // h(q, qd): Coriolis and centrifugal torques of the rigid bodies (no gravity, no friction), by the improved Newton-Euler at qdd = 0
-// ops: 218 mul, 120 add, 0 div, 4 sin, 4 cos
+// ops: 195 mul, 143 add, 0 div, 4 sin, 4 cos
 extern "C" void puma600_coriolis_centrifugal(const double q[6], const double qd[6], double h[6]) {
   (void)q;
   (void)qd;
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
+  const double trig_q[4] = {q[1], q[2], q[3], q[4]};
+  double trig_s[4], trig_c[4];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const double s2 = trig_s[0];
+  const double c2 = trig_c[0];
+  const double s3 = trig_s[1];
+  const double c3 = trig_c[1];
+  const double s4 = trig_s[2];
+  const double c4 = trig_c[2];
+  const double s5 = trig_s[3];
+  const double c5 = trig_c[3];
   // ---- link 2, forward, V.1-V.8 ----
-  const double t1 = -0.4318 * c2 * qd[0] * qd[0] * s2;
-  const double t2 = -(0.4318 * (c2 * c2 * qd[0] * qd[0] + qd[1] * qd[1]));
+  const double t1 = -qd[0] * s2;
+  const double t2 = -c2 * qd[0];
+  const double t3 = -qd[0] * qd[1];
+  const double t4 = c2 * t3;
+  const double t5 = -s2 * t3;
+  const double t6 = t2 * t2;
+  const double t7 = t1 * t1;
+  const double t8 = qd[1] * qd[1] + t6 + t7;
+  const double t9 = t1 * t2;
+  const double t10 = qd[1] * t1 - t5;
+  const double t11 = 0.4318 * (t7 - t8);
+  const double t12 = 0.4318 * t9;
+  const double t13 = 0.4318 * t10;
+  const double t14 = 0.03798072 * t2 - 0.567546959522 * qd[1] - 1.601861202 * t1;
+  const double t15 = 0.03798072 * t1 - 0.023751 * qd[1] - 3.277871524 * t2;
+  const double t16 = -(0.023751 * t2 + 0.567546959522 * t1 + 1.529757522 * qd[1]);
   // ---- link 3, forward, V.1-V.8 ----
-  const double t3 = qd[1] + qd[2];
-  const double t4 = -(c2 * qd[0] * s3 + c3 * qd[0] * s2);
-  const double t5 = c2 * c3 * qd[0] - qd[0] * s2 * s3;
-  const double t6 = -(c2 * qd[0] * qd[1] + c2 * qd[0] * qd[2]);
-  const double t7 = qd[0] * qd[1] * s2 + qd[0] * qd[2] * s2;
-  const double t8 = c3 * t6 + s3 * t7;
-  const double t9 = s3 * t6 - c3 * t7;
-  const double t10 = 0.1253998 * t4 - 0.01905 * t3;
-  const double t11 = c3 * t2 + t10 * t3 - 0.01905 * t5 * t5 - 0.1253998 * t9 - s3 * t1;
-  const double t12 = 0.01905 * t9 - 0.1253998 * t5 * t5 - 0.8636 * qd[0] * qd[1] * s2 - t10 * t4;
-  const double t13 = 0.01905 * t4 * t5 + 0.1253998 * (t3 * t5 + t8) + c3 * t1 + s3 * t2;
-  const double t14 = 0.0178125 * t5 - 0.86017 * t4;
-  const double t15 = 0.0068208 * t5 + 0.298264053875 * t4 - 8.46e-05 * t3;
-  const double t16 = 0.0047376 * t5 + 0.331007653875 * t3 - 8.46e-05 * t4;
-  const double t17 = 0.0047376 * t3 + 0.0068208 * t4 - 0.00067865625 * t5;
+  const double t17 = qd[1] + qd[2];
+  const double t18 = c3 * t1 + s3 * t2;
+  const double t19 = s3 * t1 - c3 * t2;
+  const double t20 = qd[2] * t2 + t4;
+  const double t21 = t5 - qd[2] * t1;
+  const double t22 = c3 * t20 + s3 * t21;
+  const double t23 = s3 * t20 - c3 * t21;
+  const double t24 = t19 * t19;
+  const double t25 = t17 * t17;
+  const double t26 = t18 * t18;
+  const double t27 = t24 + t25 + t26;
+  const double t28 = t26 - t27;
+  const double t29 = t17 * t18;
+  const double t30 = t23 + t29;
+  const double t31 = t18 * t19;
+  const double t32 = t17 * t19;
+  const double t33 = 0.01905 * t28 + c3 * t11 + s3 * t12 - 0.1253998 * (t23 - t29);
+  const double t34 = 0.01905 * t30 + 0.1253998 * (t25 - t27) + t13;
+  const double t35 = 0.01905 * t31 + 0.1253998 * (t22 + t32) + s3 * t11 - c3 * t12;
+  const double t36 = 0.0068208 * t19 + 0.298264053875 * t18 - 8.46e-05 * t17;
+  const double t37 = 0.0047376 * t19 + 0.331007653875 * t17 - 8.46e-05 * t18;
+  const double t38 = 0.0047376 * t17 + 0.0068208 * t18 - 0.00067865625 * t19;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t18 = qd[3] + t5;
-  const double t19 = c4 * t4 + s4 * t3;
-  const double t20 = c4 * t3 - s4 * t4;
-  const double t21 = qd[3] * t3 + t8;
-  const double t22 = c4 * t21 - qd[3] * s4 * t4;
-  const double t23 = -(c4 * qd[3] * t4 + s4 * t21);
+  const double t39 = qd[3] + t19;
+  const double t40 = c4 * t18 + s4 * t17;
+  const double t41 = c4 * t17 - s4 * t18;
+  const double t42 = qd[3] * t18;
+  const double t43 = qd[3] * t17 + t22;
+  const double t44 = c4 * t43 - s4 * t42;
+  const double t45 = -(c4 * t42 + s4 * t43);
+  const double t46 = 3e-04 * t40;
+  const double t47 = -0.0016 * t39;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t24 = qd[4] + t20;
-  const double t25 = c5 * t19 - s5 * t18;
-  const double t26 = c5 * t18 + s5 * t19;
-  const double t27 = t22 - qd[4] * t18;
-  const double t28 = -(qd[4] * t19 + t9);
-  const double t29 = c5 * t27 + s5 * t28;
-  const double t30 = s5 * t27 - c5 * t28;
-  const double t31 = -(0.00288 * (t24 * t24 + t25 * t25));
-  const double t32 = 0.00288 * (t23 + t25 * t26);
-  const double t33 = 0.00288 * (t24 * t26 - t29);
+  const double t48 = qd[4] + t41;
+  const double t49 = c5 * t40 - s5 * t39;
+  const double t50 = c5 * t39 + s5 * t40;
+  const double t51 = t44 - qd[4] * t39;
+  const double t52 = -(qd[4] * t40 + t23);
+  const double t53 = c5 * t51 + s5 * t52;
+  const double t54 = 0.00288 * (t45 + t49 * t50);
+  const double t55 = 0.00288 * (t48 * t50 - t53);
+  const double t56 = -(0.00288 * (t48 * t48 + t49 * t49));
+  const double t57 = 0.00024216 * t49;
+  const double t58 = 0.00064216 * t48;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t34 = qd[5] + t26;
+  const double t59 = 4e-05 * (qd[5] + t50);
+  const double t60 = -(4e-05 * (c5 * t52 - s5 * t51));
   // ---- link 5, backward, V.9-V.11 ----
-  const double t35 = 0.00024216 * t29 + 4e-05 * t24 * t34 - 0.00064216 * t24 * t26 - 0.001243584 * (t18 * t20 - t22) - 0.00288 * (c4 * t12 - s4 * t11);
-  const double t36 = 0.00024216 * t25 * t26 + 0.00064216 * t23 + 0.00288 * (0.4318 * (t18 * t19 + t23) + c4 * t11 + s4 * t12) * c5 - 0.001243584 * (2.3158869847151458 * t13 - t19 * t19 - t20 * t20) * s5 - 4e-05 * t25 * t34;
-  const double t37 = 4e-04 * t24 * t25 + 4e-05 * t30;
+  const double t61 = 0.00024216 * t53 + t48 * t59 - 0.001243584 * (t39 * t41 - t44) - 0.00288 * (c4 * t34 - s4 * t33) - t50 * t58;
+  const double t62 = 0.00064216 * t45 + 0.00288 * (0.4318 * (t39 * t40 + t45) + c4 * t33 + s4 * t34) * c5 + t50 * t57 - 0.001243584 * (2.3158869847151458 * t35 - t40 * t40 - t41 * t41) * s5 - t49 * t59;
+  const double t63 = t49 * t58 + t60 - t48 * t57;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t38 = c5 * t32 + s5 * t31;
-  const double t39 = 0.0016 * t18 * t20 + 3e-04 * t22 + c5 * t35 + s5 * t37 - 0.4318 * t33;
-  const double t40 = 3e-04 * t19 * t20 + s5 * t35 - 0.0016 * t9 - c5 * t37;
-  const double t41 = 0.4318 * t38 + t36 - 0.0013 * t18 * t19;
+  const double t64 = c5 * t54 + s5 * t56;
+  const double t65 = 3e-04 * t44 + c5 * t61 + s5 * t63 - 0.4318 * t55 - t41 * t47;
+  const double t66 = s5 * t61 + t41 * t46 - 0.0016 * t23 - c5 * t63;
+  const double t67 = 0.4318 * t64 + t39 * t46 + t40 * t47 + t62;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t42 = c4 * t38 - 0.0178125 * t3 * t3 - s4 * t33 - t14 * t5;
-  const double t43 = 0.0178125 * (t3 * t4 + t9) + 0.86017 * (t3 * t5 - t8) + c4 * t33 + s4 * t38;
-  const double t44 = c5 * t31 + t14 * t4 - 0.86017 * t3 * t3 - s5 * t32;
-  const double t45 = 0.0068208 * t9 + 0.1253998 * t44 + 0.298264053875 * t8 + c4 * t39 + t17 * t3 - 0.86017 * t12 - s4 * t41 - t16 * t5;
-  const double t46 = 0.0047376 * t9 + 0.86017 * t11 + c4 * t41 + s4 * t39 + t15 * t5 - 0.0178125 * t13 - 0.01905 * t44 - 8.46e-05 * t8 - t17 * t4;
-  const double t47 = 0.0068208 * t8 + 0.0178125 * t12 + 0.01905 * t43 + t16 * t4 - 0.00067865625 * t9 - 0.1253998 * t42 - t15 * t3 - t40;
-  h[0] = 0.0283968 * qd[0] * qd[1] * s2 * s2 + 0.4318 * c2 * t43 + 0.567546959522 * c2 * qd[1] * qd[1] + c2 * c3 * t47 - 0.0141984 * qd[0] * qd[1] - 0.023751 * qd[1] * qd[1] * s2 - 3.203722404 * c2 * qd[0] * qd[1] * s2 - c2 * s3 * t45 - c3 * s2 * t45 - s2 * s3 * t47;
-  h[1] = 0.03088152 * qd[0] * qd[0] * s2 * s2 + t46 - 0.03707456 * c2 * qd[0] * qd[0] * s2 - 0.03798072 * qd[0] * qd[0] - 0.04507992 * qd[1] * qd[1] - 0.1044 * t2 - 0.4318 * (c3 * t44 - s3 * t42) - 3.79559 * t1;
-  h[2] = t46;
-  h[3] = -t40;
-  h[4] = t36;
-  h[5] = 4e-05 * t30;
+  const double t68 = 0.0178125 * t28 + 0.86017 * t31 + c4 * t64 - s4 * t55;
+  const double t69 = 0.0178125 * t30 + c4 * t55 + s4 * t64 - 0.86017 * (t22 - t32);
+  const double t70 = 0.0178125 * t31 + 0.86017 * (t24 - t27) + c5 * t56 - s5 * t54;
+  const double t71 = 0.0068208 * t23 + 0.1253998 * t70 + 0.298264053875 * t22 + c4 * t65 + t17 * t38 - 0.86017 * t34 - s4 * t67 - t19 * t37;
+  const double t72 = 0.0047376 * t23 + 0.86017 * t33 + c4 * t67 + s4 * t65 + t19 * t36 - 0.0178125 * t35 - 0.01905 * t70 - 8.46e-05 * t22 - t18 * t38;
+  const double t73 = 0.0068208 * t22 + 0.0178125 * t34 + 0.01905 * t69 + t18 * t37 - 0.00067865625 * t23 - 0.1253998 * t68 - t17 * t36 - t66;
+  h[0] = (0.0070992 * t4 + 0.04507992 * qd[1] * t2 + 0.4318 * t69 + 1.638935762 * t10 + 3.277871524 * t5 + 3.79559 * t13 + c3 * t73 + t1 * t16 - qd[1] * t14 - s3 * t71) * c2 - (0.03798072 * t5 + 0.1044 * t13 + c3 * t71 + s3 * t73 + t16 * t2 - 1.601861202 * t4 - qd[1] * t15) * s2;
+  h[1] = 0.04507992 * (t6 - t8) + 1.638935762 * t9 + 3.79559 * t12 + t1 * t15 + t72 - 0.023751 * t5 - 0.1044 * t11 - 0.4318 * (c3 * t70 - s3 * t68) - 0.567546959522 * t4 - t14 * t2;
+  h[2] = t72;
+  h[3] = -t66;
+  h[4] = t62;
+  h[5] = t60;
 }
 
 // h(q, qd): Coriolis and centrifugal torques of the rigid bodies (no gravity, no friction), by the improved Newton-Euler at qdd = 0
-// ops: 218 mul, 120 add, 0 div, 4 sin, 4 cos
+// ops: 195 mul, 143 add, 0 div, 4 sin, 4 cos
 extern "C" void puma600_coriolis_centrifugal_f(const float q[6], const float qd[6], float h[6]) {
   (void)q;
   (void)qd;
@@ -98,80 +233,109 @@ extern "C" void puma600_coriolis_centrifugal_f(const float q[6], const float qd[
   const float s5 = std::sin(q[4]);
   const float c5 = std::cos(q[4]);
   // ---- link 2, forward, V.1-V.8 ----
-  const float t1 = -0.4318f * c2 * qd[0] * qd[0] * s2;
-  const float t2 = -(0.4318f * (c2 * c2 * qd[0] * qd[0] + qd[1] * qd[1]));
+  const float t1 = -qd[0] * s2;
+  const float t2 = -c2 * qd[0];
+  const float t3 = -qd[0] * qd[1];
+  const float t4 = c2 * t3;
+  const float t5 = -s2 * t3;
+  const float t6 = t2 * t2;
+  const float t7 = t1 * t1;
+  const float t8 = qd[1] * qd[1] + t6 + t7;
+  const float t9 = t1 * t2;
+  const float t10 = qd[1] * t1 - t5;
+  const float t11 = 0.4318f * (t7 - t8);
+  const float t12 = 0.4318f * t9;
+  const float t13 = 0.4318f * t10;
+  const float t14 = 0.03798072f * t2 - 0.56754696f * qd[1] - 1.6018612f * t1;
+  const float t15 = 0.03798072f * t1 - 0.023751f * qd[1] - 3.2778716f * t2;
+  const float t16 = -(0.023751f * t2 + 0.56754696f * t1 + 1.5297575f * qd[1]);
   // ---- link 3, forward, V.1-V.8 ----
-  const float t3 = qd[1] + qd[2];
-  const float t4 = -(c2 * qd[0] * s3 + c3 * qd[0] * s2);
-  const float t5 = c2 * c3 * qd[0] - qd[0] * s2 * s3;
-  const float t6 = -(c2 * qd[0] * qd[1] + c2 * qd[0] * qd[2]);
-  const float t7 = qd[0] * qd[1] * s2 + qd[0] * qd[2] * s2;
-  const float t8 = c3 * t6 + s3 * t7;
-  const float t9 = s3 * t6 - c3 * t7;
-  const float t10 = 0.1253998f * t4 - 0.01905f * t3;
-  const float t11 = c3 * t2 + t10 * t3 - 0.01905f * t5 * t5 - 0.1253998f * t9 - s3 * t1;
-  const float t12 = 0.01905f * t9 - 0.1253998f * t5 * t5 - 0.8636f * qd[0] * qd[1] * s2 - t10 * t4;
-  const float t13 = 0.01905f * t4 * t5 + 0.1253998f * (t3 * t5 + t8) + c3 * t1 + s3 * t2;
-  const float t14 = 0.0178125f * t5 - 0.86017f * t4;
-  const float t15 = 0.0068208f * t5 + 0.29826406f * t4 - 8.46e-05f * t3;
-  const float t16 = 0.0047376f * t5 + 0.33100766f * t3 - 8.46e-05f * t4;
-  const float t17 = 0.0047376f * t3 + 0.0068208f * t4 - 0.0006786563f * t5;
+  const float t17 = qd[1] + qd[2];
+  const float t18 = c3 * t1 + s3 * t2;
+  const float t19 = s3 * t1 - c3 * t2;
+  const float t20 = qd[2] * t2 + t4;
+  const float t21 = t5 - qd[2] * t1;
+  const float t22 = c3 * t20 + s3 * t21;
+  const float t23 = s3 * t20 - c3 * t21;
+  const float t24 = t19 * t19;
+  const float t25 = t17 * t17;
+  const float t26 = t18 * t18;
+  const float t27 = t24 + t25 + t26;
+  const float t28 = t26 - t27;
+  const float t29 = t17 * t18;
+  const float t30 = t23 + t29;
+  const float t31 = t18 * t19;
+  const float t32 = t17 * t19;
+  const float t33 = 0.01905f * t28 + c3 * t11 + s3 * t12 - 0.1253998f * (t23 - t29);
+  const float t34 = 0.01905f * t30 + 0.1253998f * (t25 - t27) + t13;
+  const float t35 = 0.01905f * t31 + 0.1253998f * (t22 + t32) + s3 * t11 - c3 * t12;
+  const float t36 = 0.0068208f * t19 + 0.29826406f * t18 - 8.46e-05f * t17;
+  const float t37 = 0.0047376f * t19 + 0.33100766f * t17 - 8.46e-05f * t18;
+  const float t38 = 0.0047376f * t17 + 0.0068208f * t18 - 0.0006786563f * t19;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t18 = qd[3] + t5;
-  const float t19 = c4 * t4 + s4 * t3;
-  const float t20 = c4 * t3 - s4 * t4;
-  const float t21 = qd[3] * t3 + t8;
-  const float t22 = c4 * t21 - qd[3] * s4 * t4;
-  const float t23 = -(c4 * qd[3] * t4 + s4 * t21);
+  const float t39 = qd[3] + t19;
+  const float t40 = c4 * t18 + s4 * t17;
+  const float t41 = c4 * t17 - s4 * t18;
+  const float t42 = qd[3] * t18;
+  const float t43 = qd[3] * t17 + t22;
+  const float t44 = c4 * t43 - s4 * t42;
+  const float t45 = -(c4 * t42 + s4 * t43);
+  const float t46 = 3e-04f * t40;
+  const float t47 = -0.0016f * t39;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t24 = qd[4] + t20;
-  const float t25 = c5 * t19 - s5 * t18;
-  const float t26 = c5 * t18 + s5 * t19;
-  const float t27 = t22 - qd[4] * t18;
-  const float t28 = -(qd[4] * t19 + t9);
-  const float t29 = c5 * t27 + s5 * t28;
-  const float t30 = s5 * t27 - c5 * t28;
-  const float t31 = -(0.00288f * (t24 * t24 + t25 * t25));
-  const float t32 = 0.00288f * (t23 + t25 * t26);
-  const float t33 = 0.00288f * (t24 * t26 - t29);
+  const float t48 = qd[4] + t41;
+  const float t49 = c5 * t40 - s5 * t39;
+  const float t50 = c5 * t39 + s5 * t40;
+  const float t51 = t44 - qd[4] * t39;
+  const float t52 = -(qd[4] * t40 + t23);
+  const float t53 = c5 * t51 + s5 * t52;
+  const float t54 = 0.00288f * (t45 + t49 * t50);
+  const float t55 = 0.00288f * (t48 * t50 - t53);
+  const float t56 = -(0.00288f * (t48 * t48 + t49 * t49));
+  const float t57 = 0.00024216f * t49;
+  const float t58 = 0.00064216f * t48;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t34 = qd[5] + t26;
+  const float t59 = 4e-05f * (qd[5] + t50);
+  const float t60 = -(4e-05f * (c5 * t52 - s5 * t51));
   // ---- link 5, backward, V.9-V.11 ----
-  const float t35 = 0.00024216f * t29 + 4e-05f * t24 * t34 - 0.00064216f * t24 * t26 - 0.001243584f * (t18 * t20 - t22) - 0.00288f * (c4 * t12 - s4 * t11);
-  const float t36 = 0.00024216f * t25 * t26 + 0.00064216f * t23 + 0.00288f * (0.4318f * (t18 * t19 + t23) + c4 * t11 + s4 * t12) * c5 - 0.001243584f * (2.315887f * t13 - t19 * t19 - t20 * t20) * s5 - 4e-05f * t25 * t34;
-  const float t37 = 4e-04f * t24 * t25 + 4e-05f * t30;
+  const float t61 = 0.00024216f * t53 + t48 * t59 - 0.001243584f * (t39 * t41 - t44) - 0.00288f * (c4 * t34 - s4 * t33) - t50 * t58;
+  const float t62 = 0.00064216f * t45 + 0.00288f * (0.4318f * (t39 * t40 + t45) + c4 * t33 + s4 * t34) * c5 + t50 * t57 - 0.001243584f * (2.315887f * t35 - t40 * t40 - t41 * t41) * s5 - t49 * t59;
+  const float t63 = t49 * t58 + t60 - t48 * t57;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t38 = c5 * t32 + s5 * t31;
-  const float t39 = 0.0016f * t18 * t20 + 3e-04f * t22 + c5 * t35 + s5 * t37 - 0.4318f * t33;
-  const float t40 = 3e-04f * t19 * t20 + s5 * t35 - 0.0016f * t9 - c5 * t37;
-  const float t41 = 0.4318f * t38 + t36 - 0.0013f * t18 * t19;
+  const float t64 = c5 * t54 + s5 * t56;
+  const float t65 = 3e-04f * t44 + c5 * t61 + s5 * t63 - 0.4318f * t55 - t41 * t47;
+  const float t66 = s5 * t61 + t41 * t46 - 0.0016f * t23 - c5 * t63;
+  const float t67 = 0.4318f * t64 + t39 * t46 + t40 * t47 + t62;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t42 = c4 * t38 - 0.0178125f * t3 * t3 - s4 * t33 - t14 * t5;
-  const float t43 = 0.0178125f * (t3 * t4 + t9) + 0.86017f * (t3 * t5 - t8) + c4 * t33 + s4 * t38;
-  const float t44 = c5 * t31 + t14 * t4 - 0.86017f * t3 * t3 - s5 * t32;
-  const float t45 = 0.0068208f * t9 + 0.1253998f * t44 + 0.29826406f * t8 + c4 * t39 + t17 * t3 - 0.86017f * t12 - s4 * t41 - t16 * t5;
-  const float t46 = 0.0047376f * t9 + 0.86017f * t11 + c4 * t41 + s4 * t39 + t15 * t5 - 0.0178125f * t13 - 0.01905f * t44 - 8.46e-05f * t8 - t17 * t4;
-  const float t47 = 0.0068208f * t8 + 0.0178125f * t12 + 0.01905f * t43 + t16 * t4 - 0.0006786563f * t9 - 0.1253998f * t42 - t15 * t3 - t40;
-  h[0] = 0.0283968f * qd[0] * qd[1] * s2 * s2 + 0.4318f * c2 * t43 + 0.56754696f * c2 * qd[1] * qd[1] + c2 * c3 * t47 - 0.0141984f * qd[0] * qd[1] - 0.023751f * qd[1] * qd[1] * s2 - 3.2037225f * c2 * qd[0] * qd[1] * s2 - c2 * s3 * t45 - c3 * s2 * t45 - s2 * s3 * t47;
-  h[1] = 0.03088152f * qd[0] * qd[0] * s2 * s2 + t46 - 0.03707456f * c2 * qd[0] * qd[0] * s2 - 0.03798072f * qd[0] * qd[0] - 0.04507992f * qd[1] * qd[1] - 0.1044f * t2 - 0.4318f * (c3 * t44 - s3 * t42) - 3.79559f * t1;
-  h[2] = t46;
-  h[3] = -t40;
-  h[4] = t36;
-  h[5] = 4e-05f * t30;
+  const float t68 = 0.0178125f * t28 + 0.86017f * t31 + c4 * t64 - s4 * t55;
+  const float t69 = 0.0178125f * t30 + c4 * t55 + s4 * t64 - 0.86017f * (t22 - t32);
+  const float t70 = 0.0178125f * t31 + 0.86017f * (t24 - t27) + c5 * t56 - s5 * t54;
+  const float t71 = 0.0068208f * t23 + 0.1253998f * t70 + 0.29826406f * t22 + c4 * t65 + t17 * t38 - 0.86017f * t34 - s4 * t67 - t19 * t37;
+  const float t72 = 0.0047376f * t23 + 0.86017f * t33 + c4 * t67 + s4 * t65 + t19 * t36 - 0.0178125f * t35 - 0.01905f * t70 - 8.46e-05f * t22 - t18 * t38;
+  const float t73 = 0.0068208f * t22 + 0.0178125f * t34 + 0.01905f * t69 + t18 * t37 - 0.0006786563f * t23 - 0.1253998f * t68 - t17 * t36 - t66;
+  h[0] = (0.0070992f * t4 + 0.04507992f * qd[1] * t2 + 0.4318f * t69 + 1.6389358f * t10 + 3.2778716f * t5 + 3.79559f * t13 + c3 * t73 + t1 * t16 - qd[1] * t14 - s3 * t71) * c2 - (0.03798072f * t5 + 0.1044f * t13 + c3 * t71 + s3 * t73 + t16 * t2 - 1.6018612f * t4 - qd[1] * t15) * s2;
+  h[1] = 0.04507992f * (t6 - t8) + 1.6389358f * t9 + 3.79559f * t12 + t1 * t15 + t72 - 0.023751f * t5 - 0.1044f * t11 - 0.4318f * (c3 * t70 - s3 * t68) - 0.56754696f * t4 - t14 * t2;
+  h[2] = t72;
+  h[3] = -t66;
+  h[4] = t62;
+  h[5] = t60;
 }
 
 // g(q): the torques that hold the arm at rest, by the improved Newton-Euler
 // ops: 28 mul, 11 add, 0 div, 4 sin, 4 cos
 extern "C" void puma600_gravity(const double q[6], double g[6]) {
   (void)q;
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
+  const double trig_q[4] = {q[1], q[2], q[3], q[4]};
+  double trig_s[4], trig_c[4];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const double s2 = trig_s[0];
+  const double c2 = trig_c[0];
+  const double s3 = trig_s[1];
+  const double c3 = trig_c[1];
+  const double s4 = trig_s[2];
+  const double c4 = trig_c[2];
+  const double s5 = trig_s[3];
+  const double c5 = trig_c[3];
   // ---- angle sums of parallel axes 2 and 3 ----
   const double s23 = c2 * s3 + c3 * s2;
   const double c23 = c2 * c3 - s2 * s3;
@@ -217,215 +381,306 @@ extern "C" void puma600_gravity_f(const float q[6], float g[6]) {
 }
 
 // C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the improved Newton-Euler on dual numbers
-// ops: 575 mul, 317 add, 0 div, 5 sin, 5 cos
+// ops: 519 mul, 364 add, 0 div, 5 sin, 5 cos
 extern "C" void puma600_coriolis_matrix(const double q[6], const double qd[6], double C[36]) {
   (void)q;
   (void)qd;
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
+  const double trig_q[8] = {q[1], q[2], q[3], q[4], q[5], 0.0, 0.0, 0.0};
+  double trig_s[8], trig_c[8];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const double s2 = trig_s[0];
+  const double c2 = trig_c[0];
+  const double s3 = trig_s[1];
+  const double c3 = trig_c[1];
+  const double s4 = trig_s[2];
+  const double c4 = trig_c[2];
+  const double s5 = trig_s[3];
+  const double c5 = trig_c[3];
+  const double s6 = trig_s[4];
+  const double c6 = trig_c[4];
   // ---- link 2, forward, V.1-V.8 ----
-  const double t1 = -0.4318 * c2 * qd[0] * s2;
-  const double t2 = -0.4318 * c2 * c2 * qd[0];
+  const double t1 = -qd[0] * s2;
+  const double t2 = -c2 * qd[0];
+  const double t3 = -c2 * qd[1];
+  const double t4 = qd[1] * s2;
+  const double t5 = -2.0 * c2 * t2;
+  const double t6 = -2.0 * s2 * t1;
+  const double t7 = t5 + t6;
+  const double t8 = -(c2 * t1 + s2 * t2);
+  const double t9 = -2.0 * t4;
+  const double t10 = 0.4318 * (t6 - t7);
+  const double t11 = 0.4318 * t8;
+  const double t12 = 0.4318 * t9;
+  const double t13 = -0.283773479761 * qd[1];
+  const double t14 = 0.01899036 * t2;
+  const double t15 = t13 + t14 - 0.800930601 * t1;
+  const double t16 = 0.800930601 * s2 - 0.01899036 * c2;
+  const double t17 = -0.0118755 * qd[1];
+  const double t18 = 0.01899036 * t1;
+  const double t19 = t17 + t18 - 1.638935762 * t2;
+  const double t20 = 1.638935762 * c2 - 0.01899036 * s2;
+  const double t21 = -(0.0118755 * t2 + 0.283773479761 * t1 + 0.764878761 * qd[1]);
+  const double t22 = 0.0118755 * c2 + 0.283773479761 * s2;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t3 = qd[1] + qd[2];
-  const double t4 = -(c2 * qd[0] * s3 + c3 * qd[0] * s2);
-  const double t5 = -(c2 * s3 + c3 * s2);
-  const double t6 = c2 * c3 * qd[0] - qd[0] * s2 * s3;
-  const double t7 = c2 * c3 - s2 * s3;
-  const double t8 = -(c2 * qd[1] + c2 * qd[2]);
-  const double t9 = qd[1] * s2 + qd[2] * s2;
-  const double t10 = c3 * t8 + s3 * t9;
-  const double t11 = s3 * t8 - c3 * t9;
-  const double t12 = 0.1253998 * t4 - 0.01905 * t3;
-  const double t13 = 2.0 * (c3 * t2 - s3 * t1) - 0.0381 * t6 * t7 - 0.1253998 * (t11 - t3 * t5);
-  const double t14 = 0.01905 * t11 - 0.1253998 * t4 * t5 - 0.2507996 * t6 * t7 - 0.8636 * qd[1] * s2 - t12 * t5;
-  const double t15 = 0.01905 * (t4 * t7 + t5 * t6) + 0.1253998 * (t10 + t3 * t7) + 2.0 * (c3 * t1 + s3 * t2);
-  const double t16 = 0.00890625 * t6 - 0.430085 * t4;
-  const double t17 = 0.00890625 * t7 - 0.430085 * t5;
-  const double t18 = 0.0034104 * t6 + 0.1491320269375 * t4 - 4.23e-05 * t3;
-  const double t19 = 0.0034104 * t7 + 0.1491320269375 * t5;
-  const double t20 = 0.0023688 * t6 + 0.1655038269375 * t3 - 4.23e-05 * t4;
-  const double t21 = 0.0023688 * t7 - 4.23e-05 * t5;
-  const double t22 = 0.0023688 * t3 + 0.0034104 * t4 - 0.000339328125 * t6;
-  const double t23 = 0.0034104 * t5 - 0.000339328125 * t7;
+  const double t23 = qd[1] + qd[2];
+  const double t24 = c3 * t1 + s3 * t2;
+  const double t25 = -(c2 * s3 + c3 * s2);
+  const double t26 = s3 * t1 - c3 * t2;
+  const double t27 = c2 * c3 - s2 * s3;
+  const double t28 = t3 - c2 * qd[2];
+  const double t29 = qd[2] * s2 + t4;
+  const double t30 = c3 * t28 + s3 * t29;
+  const double t31 = s3 * t28 - c3 * t29;
+  const double t32 = 2.0 * t26 * t27;
+  const double t33 = 2.0 * t24 * t25;
+  const double t34 = t32 + t33;
+  const double t35 = t33 - t34;
+  const double t36 = t23 * t25;
+  const double t37 = t31 + t36;
+  const double t38 = t24 * t27 + t25 * t26;
+  const double t39 = t23 * t27;
+  const double t40 = 0.01905 * t35 + c3 * t10 + s3 * t11 - 0.1253998 * (t31 - t36);
+  const double t41 = 0.01905 * t37 + t12 - 0.1253998 * t34;
+  const double t42 = 0.01905 * t38 + 0.1253998 * (t30 + t39) + s3 * t10 - c3 * t11;
+  const double t43 = 0.0034104 * t26;
+  const double t44 = -4.23e-05 * t23;
+  const double t45 = 0.1491320269375 * t24 + t43 + t44;
+  const double t46 = 0.0034104 * t27 + 0.1491320269375 * t25;
+  const double t47 = 0.0023688 * t26 + 0.1655038269375 * t23 - 4.23e-05 * t24;
+  const double t48 = 0.0023688 * t27 - 4.23e-05 * t25;
+  const double t49 = 0.0023688 * t23;
+  const double t50 = 0.0034104 * t24;
+  const double t51 = t49 + t50 - 0.000339328125 * t26;
+  const double t52 = 0.0034104 * t25 - 0.000339328125 * t27;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t24 = qd[3] + t6;
-  const double t25 = c4 * t4 + s4 * t3;
-  const double t26 = c4 * t3 - s4 * t4;
-  const double t27 = c4 * t10 - qd[3] * s4 * t5;
-  const double t28 = -(c4 * qd[3] * t5 + s4 * t10);
+  const double t53 = qd[3] + t26;
+  const double t54 = c4 * t25;
+  const double t55 = c4 * t24 + s4 * t23;
+  const double t56 = -s4 * t25;
+  const double t57 = c4 * t23 - s4 * t24;
+  const double t58 = qd[3] * t25;
+  const double t59 = c4 * t30 - s4 * t58;
+  const double t60 = -(c4 * t58 + s4 * t30);
+  const double t61 = 0.00015 * t55;
+  const double t62 = 0.00015 * t54;
+  const double t63 = -8e-04 * t53;
+  const double t64 = -8e-04 * t27;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t29 = qd[4] + t26;
-  const double t30 = c5 * t25 - s5 * t24;
-  const double t31 = c4 * c5 * t5 - s5 * t7;
-  const double t32 = c5 * t24 + s5 * t25;
-  const double t33 = c4 * s5 * t5 + c5 * t7;
-  const double t34 = t27 - qd[4] * t7;
-  const double t35 = -(c4 * qd[4] * t5 + t11);
-  const double t36 = c5 * t34 + s5 * t35;
-  const double t37 = s5 * t34 - c5 * t35;
-  const double t38 = 0.00288 * (s4 * t29 * t5 - t30 * t31);
-  const double t39 = 0.00144 * (t28 + t30 * t33 + t31 * t32);
-  const double t40 = -(0.00144 * (s4 * t32 * t5 + t36 - t29 * t33));
+  const double t65 = qd[4] + t57;
+  const double t66 = c5 * t55 - s5 * t53;
+  const double t67 = c5 * t54 - s5 * t27;
+  const double t68 = c5 * t53 + s5 * t55;
+  const double t69 = c5 * t27 + s5 * t54;
+  const double t70 = t59 - qd[4] * t27;
+  const double t71 = -(qd[4] * t54 + t31);
+  const double t72 = c5 * t70 + s5 * t71;
+  const double t73 = 0.00144 * (t60 + t66 * t69 + t67 * t68);
+  const double t74 = 0.00144 * (t56 * t68 + t65 * t69 - t72);
+  const double t75 = -(0.00288 * (t56 * t65 + t66 * t67));
+  const double t76 = 0.00012108 * t66;
+  const double t77 = 0.00012108 * t67;
+  const double t78 = 0.00032108 * t65;
+  const double t79 = 0.00032108 * t56;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t41 = qd[5] + t32;
-  const double t42 = c6 * t30 + s6 * t29;
-  const double t43 = c6 * t29 - s6 * t30;
+  const double t80 = c6 * t66 + s6 * t65;
+  const double t81 = c6 * t65 - s6 * t66;
+  const double t82 = 2e-05 * (qd[5] + t68);
+  const double t83 = 2e-05 * t69;
+  const double t84 = -(2e-05 * (c5 * t71 - s5 * t70));
   // ---- link 5, backward, V.9-V.11 ----
-  const double t44 = 0.00012108 * t36 + 0.00032108 * (s4 * t32 * t5 - t29 * t33) + 0.000621792 * (s4 * t24 * t5 + t27 - t26 * t7) + 2e-05 * (c6 * t33 * t43 + s6 * t33 * t42 - s4 * t41 * t5) - 0.00144 * (c4 * t14 - s4 * t13);
-  const double t45 = 0.00012108 * (t30 * t33 + t31 * t32) + 0.00032108 * t28 + 0.000621792 * (2.3158869847151458 * (c4 * t13 + s4 * t14) + c4 * t24 * t5 + t25 * t7 + t28) * c5 - 0.001243584 * (1.1579434923575729 * t15 + s4 * t26 * t5 - c4 * t25 * t5) * s5 - 2e-05 * (c6 * t33 * t42 + t31 * t41 - s6 * t33 * t43);
-  const double t46 = 2e-05 * t37 - 2e-04 * (s4 * t30 * t5 - t29 * t31);
+  const double t85 = 0.00012108 * t72 + c6 * t81 * t83 + s6 * t80 * t83 + t56 * t82 - 0.000621792 * (t27 * t57 + t53 * t56 - t59) - 0.00144 * (c4 * t41 - s4 * t40) - t68 * t79 - t69 * t78;
+  const double t86 = 0.00032108 * t60 + 0.000621792 * (2.3158869847151458 * (c4 * t40 + s4 * t41) + t27 * t55 + t53 * t54 + t60) * c5 + s6 * t81 * t83 + t68 * t77 + t69 * t76 - 0.001243584 * (1.1579434923575729 * t42 - t54 * t55 - t56 * t57) * s5 - c6 * t80 * t83 - t67 * t82;
+  const double t87 = t66 * t79 + t67 * t78 + t84 - t56 * t76 - t65 * t77;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t47 = c5 * t39 + s5 * t38;
-  const double t48 = 0.00015 * t27 + c5 * t44 + s5 * t46 - 0.4318 * t40 - 8e-04 * (s4 * t24 * t5 - t26 * t7);
-  const double t49 = 0.00015 * (c4 * t26 * t5 - s4 * t25 * t5) + s5 * t44 - 8e-04 * t11 - c5 * t46;
-  const double t50 = 0.4318 * t47 + t45 - 0.00065 * (c4 * t24 * t5 + t25 * t7);
+  const double t88 = c5 * t73 + s5 * t75;
+  const double t89 = 0.00015 * t59 + c5 * t85 + s5 * t87 - 0.4318 * t74 - t56 * t63 - t57 * t64;
+  const double t90 = s5 * t85 + t56 * t61 + t57 * t62 - 8e-04 * t31 - c5 * t87;
+  const double t91 = 0.4318 * t88 + t27 * t61 + t53 * t62 + t54 * t63 + t55 * t64 + t86;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t51 = c4 * t47 - s4 * t40 - t16 * t7 - t17 * t6;
-  const double t52 = 0.00890625 * (t11 + t3 * t5) + c4 * t40 + s4 * t47 - 0.430085 * (t10 - t3 * t7);
-  const double t53 = c5 * t38 + t16 * t5 + t17 * t4 - s5 * t39;
-  const double t54 = 0.0034104 * t11 + 0.1253998 * t53 + 0.1491320269375 * t10 + c4 * t48 + t23 * t3 - 0.430085 * t14 - s4 * t50 - t20 * t7 - t21 * t6;
-  const double t55 = 0.0023688 * t11 + 0.430085 * t13 + c4 * t50 + s4 * t48 + t18 * t7 + t19 * t6 - 0.00890625 * t15 - 0.01905 * t53 - 4.23e-05 * t10 - t22 * t5 - t23 * t4;
-  const double t56 = 0.0034104 * t10 + 0.00890625 * t14 + 0.01905 * t52 + t20 * t5 + t21 * t4 - 0.000339328125 * t11 - 0.1253998 * t51 - t19 * t3 - t49;
+  const double t92 = 0.00890625 * t35 + 0.430085 * t38 + c4 * t88 - s4 * t74;
+  const double t93 = 0.00890625 * t37 + c4 * t74 + s4 * t88 - 0.430085 * (t30 - t39);
+  const double t94 = 0.00890625 * t38 + 0.430085 * (t32 - t34) + c5 * t75 - s5 * t73;
+  const double t95 = 0.0034104 * t31 + 0.1253998 * t94 + 0.1491320269375 * t30 + c4 * t89 + t23 * t52 - 0.430085 * t41 - s4 * t91 - t26 * t48 - t27 * t47;
+  const double t96 = 0.0023688 * t31 + 0.430085 * t40 + c4 * t91 + s4 * t89 + t26 * t46 + t27 * t45 - 0.00890625 * t42 - 0.01905 * t94 - 4.23e-05 * t30 - t24 * t52 - t25 * t51;
+  const double t97 = 0.0034104 * t30 + 0.00890625 * t41 + 0.01905 * t93 + t24 * t48 + t25 * t47 - 0.000339328125 * t31 - 0.1253998 * t92 - t23 * t46 - t90;
+  // ---- link 2, forward, V.1-V.8 ----
+  const double t98 = 2.0 * qd[1];
+  const double t99 = 2.0 * t1;
+  const double t100 = -0.4318 * t98;
+  const double t101 = 0.4318 * t99;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t57 = t12 - 0.01905 * t3 - 0.1253998 * t4;
-  const double t58 = t57 - 0.8636 * c3 * qd[1];
-  const double t59 = 0.0381 * t4 - 0.8636 * qd[0] * s2;
-  const double t60 = 0.0023688 * t3 + 0.0034104 * t4 + t22 - 0.314635853875 * t6;
-  const double t61 = 0.1651644988125 * t4 + 4.23e-05 * t3 - 0.0034104 * t6 - t18;
+  const double t102 = 2.0 * t23;
+  const double t103 = 2.0 * t24;
+  const double t104 = -0.01905 * t102;
+  const double t105 = 0.01905 * t103;
+  const double t106 = c3 * t100 + t104;
+  const double t107 = t101 + t105;
+  const double t108 = s3 * t100;
+  const double t109 = t49 + t50 + t51 - 0.314635853875 * t26;
+  const double t110 = 0.1651644988125 * t24 - t43 - t44 - t45;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t62 = qd[3] - t6;
-  const double t63 = 0.8636 * (c4 * t26 + s4 * t25);
-  const double t64 = 0.4318 * (s4 * t24 - s4 * t62);
-  const double t65 = 0.4318 * (c4 * t24 - c4 * t62);
-  const double t66 = 0.00015 * c4 * t62 + 8e-04 * c4 * t24;
-  const double t67 = 0.00015 * (c4 * t25 + s4 * t26) - 8e-04 * t4;
+  const double t111 = qd[3] - t26;
+  const double t112 = c4 * t111;
+  const double t113 = -s4 * t111;
+  const double t114 = 0.4318 * (s4 * t53 + t113);
+  const double t115 = 0.8636 * (c4 * t57 + s4 * t55);
+  const double t116 = 0.4318 * (c4 * t53 - t112);
+  const double t117 = 0.00015 * s4;
+  const double t118 = s4 * t63 + t117 * t53;
+  const double t119 = 0.00015 * t112 - c4 * t63;
+  const double t120 = c4 * t61 + t117 * t57 - 8e-04 * t24;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t68 = -(qd[4] * s4 + t4);
-  const double t69 = c4 * c5 * t62 + s5 * t68;
-  const double t70 = c4 * s5 * t62 - c5 * t68;
-  const double t71 = -(0.00288 * (c4 * t29 + c5 * s4 * t30));
-  const double t72 = 0.00144 * (c5 * s4 * t32 + s4 * s5 * t30 - s4 * t62);
-  const double t73 = 0.00144 * (c4 * t32 + s4 * s5 * t29 - t69);
-  const double t74 = 0.00012108 * t69 - 0.00032108 * (c4 * t32 + s4 * s5 * t29);
-  const double t75 = 0.00012108 * (c5 * s4 * t32 + s4 * s5 * t30) - 0.00032108 * s4 * t62;
+  const double t121 = c5 * s4;
+  const double t122 = s4 * s5;
+  const double t123 = -(qd[4] * s4 + t24);
+  const double t124 = c5 * t112 + s5 * t123;
+  const double t125 = 0.00144 * (t113 + t121 * t68 + t122 * t66);
+  const double t126 = 0.00144 * (c4 * t68 + t122 * t65 - t124);
+  const double t127 = -(0.00288 * (c4 * t65 + t121 * t66));
+  const double t128 = 0.00012108 * t121;
+  const double t129 = 0.00032108 * c4;
+  const double t130 = 0.00012108 * t124 - t122 * t78 - t129 * t68;
+  const double t131 = 0.00032108 * t113 + t122 * t76 + t128 * t68;
+  // ---- link 6, forward, V.1-V.8 ----
+  const double t132 = 2e-05 * t122;
+  const double t133 = -(2e-05 * (c5 * t123 - s5 * t112));
   // ---- link 5, backward, V.9-V.11 ----
-  const double t76 = 2e-05 * (c4 * t41 + c6 * s4 * s5 * t43 + s4 * s5 * s6 * t42);
-  const double t77 = -(2e-05 * (c5 * s4 * t41 + c6 * s4 * s5 * t42 - s4 * s5 * s6 * t43));
-  const double t78 = t74 + t76 - 0.00144 * (c4 * t59 + t65 - s4 * t58);
-  const double t79 = 0.00144 * ((0.8636 * qd[1] * s3 + t63) * s5 + (c4 * t58 + s4 * t59 + t64) * c5) + t75 + t77;
-  const double t80 = 2e-04 * (c4 * t30 + c5 * s4 * t29) + 2e-05 * t70;
+  const double t134 = c4 * t82 + c6 * t132 * t81 + s6 * t132 * t80;
+  const double t135 = s6 * t132 * t81 - c6 * t132 * t80 - t121 * t82;
+  const double t136 = t130 + t134 - 0.00144 * (c4 * t107 + t116 - s4 * t106);
+  const double t137 = 0.00144 * ((c4 * t106 + s4 * t107 + t114) * c5 - (t108 - t115) * s5) + t131 + t135;
+  const double t138 = t121 * t78 + t129 * t66 + t133 - c4 * t76 - t128 * t65;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t81 = c5 * t72 + s5 * t71;
-  const double t82 = c5 * t78 + s5 * t80 + t66 - 0.4318 * t73;
-  const double t83 = s5 * t78 + t67 - c5 * t80;
-  const double t84 = 0.4318 * t81 + t79 - 0.00065 * s4 * t24;
+  const double t139 = c5 * t125 + s5 * t127;
+  const double t140 = -0.4318 * t139;
+  const double t141 = -0.4318 * t126;
+  const double t142 = s5 * t138;
+  const double t143 = -c5 * t138;
+  const double t144 = c5 * t136 + t119 + t141 + t142;
+  const double t145 = s5 * t136 + t120 + t143;
+  const double t146 = t118 + t137 - t140;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t85 = c4 * t81 - 0.0178125 * t3 - s4 * t73;
-  const double t86 = 0.0178125 * t4 + 0.86017 * t6 + c4 * t73 + s4 * t81;
-  const double t87 = c5 * t71 - 0.86017 * t3 - s5 * t72;
-  const double t88 = 0.01905 * t86 - 0.1253998 * t85;
-  const double t89 = 0.1253998 * t87 + c4 * t82 + t60 - 0.430085 * t59 - s4 * t84;
-  const double t90 = 0.0076914375 * qd[1] * s3 + 0.430085 * t58 + c4 * t84 + s4 * t82 - 0.01905 * t87;
-  const double t91 = 0.00890625 * t59 + t61 + t88 - t83;
+  const double t147 = c4 * t139 - 0.00890625 * t102 - s4 * t126;
+  const double t148 = 0.00890625 * t103 + 0.86017 * t26 + c4 * t126 + s4 * t139;
+  const double t149 = c5 * t127 - 0.430085 * t102 - s5 * t125;
+  const double t150 = 0.01905 * t148 - 0.1253998 * t147;
+  const double t151 = 0.01905 * t149;
+  const double t152 = 0.1253998 * t149;
+  const double t153 = c4 * t144 + t109 + t152 - 0.430085 * t107 - s4 * t146;
+  const double t154 = 0.430085 * t106 + c4 * t146 + s4 * t144 - 0.00890625 * t108 - t151;
+  const double t155 = 0.00890625 * t107 + t110 + t150 - t145;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t92 = s3 * t85 - c3 * t87;
+  const double t156 = s3 * t147 - c3 * t149;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t93 = 0.00144 * (s4 * t57 - t65) + t74 + t76 - 5.4864e-05 * c4 * t4;
-  const double t94 = 0.00144 * ((0.0381 * s4 * t4 + c4 * t57 + t64) * c5 + s5 * t63) + t75 + t77;
+  const double t157 = t130 + t134 - 0.00144 * (c4 * t105 + t116 - s4 * t104);
+  const double t158 = 0.00144 * ((c4 * t104 + s4 * t105 + t114) * c5 + s5 * t115) + t131 + t135;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t95 = c5 * t93 + s5 * t80 + t66 - 0.4318 * t73;
-  const double t96 = s5 * t93 + t67 - c5 * t80;
-  const double t97 = 0.4318 * t81 + t94 - 0.00065 * s4 * t24;
+  const double t159 = c5 * t157 + t119 + t141 + t142;
+  const double t160 = s5 * t157 + t120 + t143;
+  const double t161 = t118 + t158 - t140;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t98 = 0.1253998 * t87 + c4 * t95 + t60 - 0.0163862385 * t4 - s4 * t97;
-  const double t99 = 0.430085 * t57 + c4 * t97 + s4 * t95 - 0.01905 * t87;
-  const double t100 = 0.000339328125 * t4 + t61 + t88 - t96;
+  const double t162 = c4 * t159 + t109 + t152 - 0.430085 * t105 - s4 * t161;
+  const double t163 = 0.430085 * t104 + c4 * t161 + s4 * t159 - t151;
+  const double t164 = 0.00890625 * t105 + t110 + t150 - t160;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t101 = t26 - qd[4];
-  const double t102 = 0.00144 * (c5 * t30 - s5 * t32 - t25);
-  const double t103 = -(0.00144 * (c5 * t101 - c5 * t29));
+  const double t165 = t57 - qd[4];
+  const double t166 = c5 * t165;
+  const double t167 = 0.00144 * (c5 * t66 - s5 * t68 - t55);
+  const double t168 = 0.00144 * (c5 * t65 - t166);
+  const double t169 = 0.00288 * s5 * t66;
+  const double t170 = -0.00012108 * s5;
+  // ---- link 6, forward, V.1-V.8 ----
+  const double t171 = 2e-05 * c5;
+  const double t172 = 2e-05 * s5 * t165;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t104 = 0.00012108 * c5 * t101 + 2e-05 * (c5 * c6 * t43 + c5 * s6 * t42) - 0.00032108 * c5 * t29;
-  const double t105 = 0.00012108 * (c5 * t30 - s5 * t32) - 0.00032108 * t25 - 2e-05 * (c5 * c6 * t42 - c5 * s6 * t43 - s5 * t41);
-  const double t106 = 2e-05 * s5 * t101 - 2e-04 * s5 * t29;
+  const double t173 = 0.00012108 * t166 + c6 * t171 * t81 + s6 * t171 * t80 - c5 * t78;
+  const double t174 = c5 * t76 + s5 * t82 + s6 * t171 * t81 + t170 * t68 - 0.00032108 * t55 - c6 * t171 * t80;
+  const double t175 = t172 - s5 * t78 - t170 * t65;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t107 = 0.00288 * s5 * s5 * t30 + c5 * t102;
-  const double t108 = s5 * t102 - 0.00288 * c5 * s5 * t30;
-  const double t109 = s5 * t104 - c5 * t106;
-  const double t110 = 0.00095 * t26 + c5 * t104 + s5 * t106 - 0.4318 * t103;
-  const double t111 = 0.4318 * t107 + t105 - 0.00065 * t25;
+  const double t176 = c5 * t167 + s5 * t169;
+  const double t177 = s5 * t167 - c5 * t169;
+  const double t178 = s5 * t173 - c5 * t175;
+  const double t179 = 0.00095 * t57 + c5 * t173 + s5 * t175 - 0.4318 * t168;
+  const double t180 = 0.4318 * t176 + t174 + t61 - 8e-04 * t55;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t112 = c4 * t107 - s4 * t103;
-  const double t113 = c4 * t103 + s4 * t107;
-  const double t114 = c4 * t110 - 0.1253998 * t108 - s4 * t111;
-  const double t115 = 0.01905 * t108 + c4 * t111 + s4 * t110;
-  const double t116 = 0.01905 * t113 - 0.1253998 * t112 - t109;
+  const double t181 = c4 * t176 - s4 * t168;
+  const double t182 = c4 * t168 + s4 * t176;
+  const double t183 = c4 * t179 - 0.1253998 * t177 - s4 * t180;
+  const double t184 = 0.01905 * t177 + c4 * t180 + s4 * t179;
+  const double t185 = 0.01905 * t182 - 0.1253998 * t181 - t178;
+  // ---- link 5, forward, V.1-V.8 ----
+  const double t186 = 0.00288 * t68;
+  const double t187 = -0.00288 * t65;
+  // ---- link 6, forward, V.1-V.8 ----
+  const double t188 = 2e-05 * t66;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t117 = 2e-05 * t41 - 0.00044216 * t32;
+  const double t189 = 0.0;
+  const double t190 = t82 - 0.00044216 * t68;
+  const double t191 = 0.00032108 * t66 + t188 - t76;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t118 = s5 * t117 - 0.00022 * c5 * t30;
-  const double t119 = 0.00022 * s5 * t30 + c5 * t117 - 0.001243584 * t32;
+  const double t192 = s5 * t187;
+  const double t193 = -c5 * t187;
+  const double t194 = s5 * t190 - c5 * t191;
+  const double t195 = c5 * t190 + s5 * t191 - 0.4318 * t186;
+  const double t196 = 0.4318 * t192 + t189;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t120 = -(0.00288 * (c4 * s5 * t29 + s4 * t32));
-  const double t121 = 0.00288 * (c4 * t32 - s4 * s5 * t29);
-  const double t122 = 0.001243584 * s4 * s5 * t29 + c4 * t119 - 0.000361151424 * c5 * t29;
-  const double t123 = 5.4864e-05 * c5 * t29 + s4 * t119 - 0.001243584 * c4 * s5 * t29;
-  const double t124 = 0.01905 * t121 - 0.1253998 * t120 - t118;
+  const double t197 = c4 * t192 - s4 * t186;
+  const double t198 = c4 * t186 + s4 * t192;
+  const double t199 = c4 * t195 - 0.1253998 * t193 - s4 * t196;
+  const double t200 = 0.01905 * t193 + c4 * t196 + s4 * t195;
+  const double t201 = 0.01905 * t198 - 0.1253998 * t197 - t194;
+  // ---- link 6, forward, V.1-V.8 ----
+  const double t202 = 2e-05 * t80;
+  const double t203 = 2e-05 * t81;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t125 = 2e-05 * t29;
-  const double t126 = -2e-05 * t30;
+  const double t204 = c6 * t203 + s6 * t202;
+  const double t205 = s6 * t203 - c6 * t202;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t206 = c5 * t204;
+  const double t207 = s5 * t204;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t127 = c4 * c5 * t125 - s4 * t126;
-  const double t128 = c4 * t126 + c5 * s4 * t125;
-  C[0] = 0.0141984 * qd[1] * s2 * s2 + 0.4318 * c2 * t52 + c2 * c3 * t56 - 0.0070992 * qd[1] - 1.601861202 * c2 * qd[1] * s2 - c2 * s3 * t54 - c3 * s2 * t54 - s2 * s3 * t56;
-  C[1] = 0.0141984 * qd[0] * s2 * s2 + 0.4318 * c2 * t86 + 0.567546959522 * c2 * qd[1] + c2 * c3 * t91 - 0.0070992 * qd[0] - 0.023751 * qd[1] * s2 - 1.601861202 * c2 * qd[0] * s2 - c2 * s3 * t89 - c3 * s2 * t89 - s2 * s3 * t91;
-  C[2] = (0.4318 * t86 + c3 * t100 - s3 * t98) * c2 - (c3 * t98 + s3 * t100) * s2;
-  C[3] = (0.4318 * t113 + c3 * t116 - s3 * t114) * c2 - (c3 * t114 + s3 * t116) * s2;
-  C[4] = (0.4318 * t121 + c3 * t124 - s3 * t122) * c2 - (c3 * t122 + s3 * t124) * s2;
-  C[5] = -((c3 * s5 * t125 + s3 * t127) * c2 + (c3 * t127 - s3 * s5 * t125) * s2);
-  C[6] = 0.03088152 * qd[0] * s2 * s2 + t55 - 0.03707456 * c2 * qd[0] * s2 - 0.03798072 * qd[0] - 0.1044 * t2 - 0.4318 * (c3 * t53 - s3 * t51) - 3.79559 * t1;
-  C[7] = 0.4318 * t92 + t90;
-  C[8] = 0.4318 * t92 + t99;
-  C[9] = 0.4318 * (c3 * t108 + s3 * t112) + t115;
-  C[10] = 0.001243584 * c3 * c5 * t29 + 0.4318 * s3 * t120 + t123;
-  C[11] = t128;
-  C[12] = t55;
-  C[13] = t90;
-  C[14] = t99;
-  C[15] = t115;
-  C[16] = t123;
-  C[17] = t128;
-  C[18] = -t49;
-  C[19] = -t83;
-  C[20] = -t96;
-  C[21] = -t109;
-  C[22] = -t118;
-  C[23] = -s5 * t125;
-  C[24] = t45;
-  C[25] = t79;
-  C[26] = t94;
-  C[27] = t105;
-  C[28] = 0.0;
-  C[29] = t126;
-  C[30] = 2e-05 * t37;
-  C[31] = 2e-05 * t70;
-  C[32] = 2e-05 * t70;
-  C[33] = 2e-05 * s5 * t101;
-  C[34] = 2e-05 * t30;
+  const double t208 = c4 * t206 - s4 * t205;
+  const double t209 = c4 * t205 + s4 * t206;
+  C[0] = (0.02608956 * t3 + 0.4318 * t93 + 0.819467881 * t9 + 1.638935762 * t4 + 1.897795 * t12 + c3 * t97 + t1 * t22 - qd[1] * t16 - s2 * t21 - s3 * t95) * c2 - (0.01899036 * t4 + 0.0522 * t12 + c3 * t95 + s3 * t97 + t2 * t22 - 0.800930601 * t3 - c2 * t21 - qd[1] * t20) * s2;
+  C[1] = (0.04507992 * t2 + 0.4318 * t148 + 0.819467881 * t99 + 1.897795 * t101 + c3 * t155 - 2.403814523 * t1 - s3 * t153 - t13 - t14 - t15) * c2 - (0.0522 * t101 + c3 * t153 + s3 * t155 - 1.565809362 * t2 - t17 - t18 - t19) * s2;
+  C[2] = (0.4318 * t148 + c3 * t164 - s3 * t162) * c2 - (c3 * t162 + s3 * t164) * s2;
+  C[3] = (0.4318 * t182 + c3 * t185 - s3 * t183) * c2 - (c3 * t183 + s3 * t185) * s2;
+  C[4] = (0.4318 * t198 + c3 * t201 - s3 * t199) * c2 - (c3 * t199 + s3 * t201) * s2;
+  C[5] = -((c3 * t207 + s3 * t208) * c2 + (c3 * t208 - s3 * t207) * s2);
+  C[6] = 0.02253996 * (t5 - t7) + 0.819467881 * t8 + 1.897795 * t11 + c2 * t15 + t1 * t20 + t96 - 0.0118755 * t4 - 0.0522 * t10 - 0.283773479761 * t3 - 0.4318 * (c3 * t94 - s3 * t92) - s2 * t19 - t16 * t2;
+  C[7] = 0.4318 * t156 + t154 - 0.02253996 * t98 - 0.0522 * t100;
+  C[8] = 0.4318 * t156 + t163;
+  C[9] = 0.4318 * (c3 * t177 + s3 * t181) + t184;
+  C[10] = 0.4318 * (c3 * t193 + s3 * t197) + t200;
+  C[11] = t209;
+  C[12] = t96;
+  C[13] = t154;
+  C[14] = t163;
+  C[15] = t184;
+  C[16] = t200;
+  C[17] = t209;
+  C[18] = -t90;
+  C[19] = -t145;
+  C[20] = -t160;
+  C[21] = -t178;
+  C[22] = -t194;
+  C[23] = -t207;
+  C[24] = t86;
+  C[25] = t137;
+  C[26] = t158;
+  C[27] = t174;
+  C[28] = t189;
+  C[29] = t205;
+  C[30] = t84;
+  C[31] = t133;
+  C[32] = t133;
+  C[33] = t172;
+  C[34] = t188;
   C[35] = 0.0;
 }
 
 // C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the improved Newton-Euler on dual numbers
-// ops: 575 mul, 317 add, 0 div, 5 sin, 5 cos
+// ops: 519 mul, 364 add, 0 div, 5 sin, 5 cos
 extern "C" void puma600_coriolis_matrix_f(const float q[6], const float qd[6], float C[36]) {
   (void)q;
   (void)qd;
@@ -440,195 +695,283 @@ extern "C" void puma600_coriolis_matrix_f(const float q[6], const float qd[6], f
   const float s6 = std::sin(q[5]);
   const float c6 = std::cos(q[5]);
   // ---- link 2, forward, V.1-V.8 ----
-  const float t1 = -0.4318f * c2 * qd[0] * s2;
-  const float t2 = -0.4318f * c2 * c2 * qd[0];
+  const float t1 = -qd[0] * s2;
+  const float t2 = -c2 * qd[0];
+  const float t3 = -c2 * qd[1];
+  const float t4 = qd[1] * s2;
+  const float t5 = -2.0f * c2 * t2;
+  const float t6 = -2.0f * s2 * t1;
+  const float t7 = t5 + t6;
+  const float t8 = -(c2 * t1 + s2 * t2);
+  const float t9 = -2.0f * t4;
+  const float t10 = 0.4318f * (t6 - t7);
+  const float t11 = 0.4318f * t8;
+  const float t12 = 0.4318f * t9;
+  const float t13 = -0.28377348f * qd[1];
+  const float t14 = 0.01899036f * t2;
+  const float t15 = t13 + t14 - 0.8009306f * t1;
+  const float t16 = 0.8009306f * s2 - 0.01899036f * c2;
+  const float t17 = -0.0118755f * qd[1];
+  const float t18 = 0.01899036f * t1;
+  const float t19 = t17 + t18 - 1.6389358f * t2;
+  const float t20 = 1.6389358f * c2 - 0.01899036f * s2;
+  const float t21 = -(0.0118755f * t2 + 0.28377348f * t1 + 0.76487875f * qd[1]);
+  const float t22 = 0.0118755f * c2 + 0.28377348f * s2;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t3 = qd[1] + qd[2];
-  const float t4 = -(c2 * qd[0] * s3 + c3 * qd[0] * s2);
-  const float t5 = -(c2 * s3 + c3 * s2);
-  const float t6 = c2 * c3 * qd[0] - qd[0] * s2 * s3;
-  const float t7 = c2 * c3 - s2 * s3;
-  const float t8 = -(c2 * qd[1] + c2 * qd[2]);
-  const float t9 = qd[1] * s2 + qd[2] * s2;
-  const float t10 = c3 * t8 + s3 * t9;
-  const float t11 = s3 * t8 - c3 * t9;
-  const float t12 = 0.1253998f * t4 - 0.01905f * t3;
-  const float t13 = 2.0f * (c3 * t2 - s3 * t1) - 0.0381f * t6 * t7 - 0.1253998f * (t11 - t3 * t5);
-  const float t14 = 0.01905f * t11 - 0.1253998f * t4 * t5 - 0.2507996f * t6 * t7 - 0.8636f * qd[1] * s2 - t12 * t5;
-  const float t15 = 0.01905f * (t4 * t7 + t5 * t6) + 0.1253998f * (t10 + t3 * t7) + 2.0f * (c3 * t1 + s3 * t2);
-  const float t16 = 0.00890625f * t6 - 0.430085f * t4;
-  const float t17 = 0.00890625f * t7 - 0.430085f * t5;
-  const float t18 = 0.0034104f * t6 + 0.14913203f * t4 - 4.23e-05f * t3;
-  const float t19 = 0.0034104f * t7 + 0.14913203f * t5;
-  const float t20 = 0.0023688f * t6 + 0.16550383f * t3 - 4.23e-05f * t4;
-  const float t21 = 0.0023688f * t7 - 4.23e-05f * t5;
-  const float t22 = 0.0023688f * t3 + 0.0034104f * t4 - 0.00033932814f * t6;
-  const float t23 = 0.0034104f * t5 - 0.00033932814f * t7;
+  const float t23 = qd[1] + qd[2];
+  const float t24 = c3 * t1 + s3 * t2;
+  const float t25 = -(c2 * s3 + c3 * s2);
+  const float t26 = s3 * t1 - c3 * t2;
+  const float t27 = c2 * c3 - s2 * s3;
+  const float t28 = t3 - c2 * qd[2];
+  const float t29 = qd[2] * s2 + t4;
+  const float t30 = c3 * t28 + s3 * t29;
+  const float t31 = s3 * t28 - c3 * t29;
+  const float t32 = 2.0f * t26 * t27;
+  const float t33 = 2.0f * t24 * t25;
+  const float t34 = t32 + t33;
+  const float t35 = t33 - t34;
+  const float t36 = t23 * t25;
+  const float t37 = t31 + t36;
+  const float t38 = t24 * t27 + t25 * t26;
+  const float t39 = t23 * t27;
+  const float t40 = 0.01905f * t35 + c3 * t10 + s3 * t11 - 0.1253998f * (t31 - t36);
+  const float t41 = 0.01905f * t37 + t12 - 0.1253998f * t34;
+  const float t42 = 0.01905f * t38 + 0.1253998f * (t30 + t39) + s3 * t10 - c3 * t11;
+  const float t43 = 0.0034104f * t26;
+  const float t44 = -4.23e-05f * t23;
+  const float t45 = 0.14913203f * t24 + t43 + t44;
+  const float t46 = 0.0034104f * t27 + 0.14913203f * t25;
+  const float t47 = 0.0023688f * t26 + 0.16550383f * t23 - 4.23e-05f * t24;
+  const float t48 = 0.0023688f * t27 - 4.23e-05f * t25;
+  const float t49 = 0.0023688f * t23;
+  const float t50 = 0.0034104f * t24;
+  const float t51 = t49 + t50 - 0.00033932814f * t26;
+  const float t52 = 0.0034104f * t25 - 0.00033932814f * t27;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t24 = qd[3] + t6;
-  const float t25 = c4 * t4 + s4 * t3;
-  const float t26 = c4 * t3 - s4 * t4;
-  const float t27 = c4 * t10 - qd[3] * s4 * t5;
-  const float t28 = -(c4 * qd[3] * t5 + s4 * t10);
+  const float t53 = qd[3] + t26;
+  const float t54 = c4 * t25;
+  const float t55 = c4 * t24 + s4 * t23;
+  const float t56 = -s4 * t25;
+  const float t57 = c4 * t23 - s4 * t24;
+  const float t58 = qd[3] * t25;
+  const float t59 = c4 * t30 - s4 * t58;
+  const float t60 = -(c4 * t58 + s4 * t30);
+  const float t61 = 0.00015f * t55;
+  const float t62 = 0.00015f * t54;
+  const float t63 = -8e-04f * t53;
+  const float t64 = -8e-04f * t27;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t29 = qd[4] + t26;
-  const float t30 = c5 * t25 - s5 * t24;
-  const float t31 = c4 * c5 * t5 - s5 * t7;
-  const float t32 = c5 * t24 + s5 * t25;
-  const float t33 = c4 * s5 * t5 + c5 * t7;
-  const float t34 = t27 - qd[4] * t7;
-  const float t35 = -(c4 * qd[4] * t5 + t11);
-  const float t36 = c5 * t34 + s5 * t35;
-  const float t37 = s5 * t34 - c5 * t35;
-  const float t38 = 0.00288f * (s4 * t29 * t5 - t30 * t31);
-  const float t39 = 0.00144f * (t28 + t30 * t33 + t31 * t32);
-  const float t40 = -(0.00144f * (s4 * t32 * t5 + t36 - t29 * t33));
+  const float t65 = qd[4] + t57;
+  const float t66 = c5 * t55 - s5 * t53;
+  const float t67 = c5 * t54 - s5 * t27;
+  const float t68 = c5 * t53 + s5 * t55;
+  const float t69 = c5 * t27 + s5 * t54;
+  const float t70 = t59 - qd[4] * t27;
+  const float t71 = -(qd[4] * t54 + t31);
+  const float t72 = c5 * t70 + s5 * t71;
+  const float t73 = 0.00144f * (t60 + t66 * t69 + t67 * t68);
+  const float t74 = 0.00144f * (t56 * t68 + t65 * t69 - t72);
+  const float t75 = -(0.00288f * (t56 * t65 + t66 * t67));
+  const float t76 = 0.00012108f * t66;
+  const float t77 = 0.00012108f * t67;
+  const float t78 = 0.00032108f * t65;
+  const float t79 = 0.00032108f * t56;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t41 = qd[5] + t32;
-  const float t42 = c6 * t30 + s6 * t29;
-  const float t43 = c6 * t29 - s6 * t30;
+  const float t80 = c6 * t66 + s6 * t65;
+  const float t81 = c6 * t65 - s6 * t66;
+  const float t82 = 2e-05f * (qd[5] + t68);
+  const float t83 = 2e-05f * t69;
+  const float t84 = -(2e-05f * (c5 * t71 - s5 * t70));
   // ---- link 5, backward, V.9-V.11 ----
-  const float t44 = 0.00012108f * t36 + 0.00032108f * (s4 * t32 * t5 - t29 * t33) + 0.000621792f * (s4 * t24 * t5 + t27 - t26 * t7) + 2e-05f * (c6 * t33 * t43 + s6 * t33 * t42 - s4 * t41 * t5) - 0.00144f * (c4 * t14 - s4 * t13);
-  const float t45 = 0.00012108f * (t30 * t33 + t31 * t32) + 0.00032108f * t28 + 0.000621792f * (2.315887f * (c4 * t13 + s4 * t14) + c4 * t24 * t5 + t25 * t7 + t28) * c5 - 0.001243584f * (1.1579435f * t15 + s4 * t26 * t5 - c4 * t25 * t5) * s5 - 2e-05f * (c6 * t33 * t42 + t31 * t41 - s6 * t33 * t43);
-  const float t46 = 2e-05f * t37 - 2e-04f * (s4 * t30 * t5 - t29 * t31);
+  const float t85 = 0.00012108f * t72 + c6 * t81 * t83 + s6 * t80 * t83 + t56 * t82 - 0.000621792f * (t27 * t57 + t53 * t56 - t59) - 0.00144f * (c4 * t41 - s4 * t40) - t68 * t79 - t69 * t78;
+  const float t86 = 0.00032108f * t60 + 0.000621792f * (2.315887f * (c4 * t40 + s4 * t41) + t27 * t55 + t53 * t54 + t60) * c5 + s6 * t81 * t83 + t68 * t77 + t69 * t76 - 0.001243584f * (1.1579435f * t42 - t54 * t55 - t56 * t57) * s5 - c6 * t80 * t83 - t67 * t82;
+  const float t87 = t66 * t79 + t67 * t78 + t84 - t56 * t76 - t65 * t77;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t47 = c5 * t39 + s5 * t38;
-  const float t48 = 0.00015f * t27 + c5 * t44 + s5 * t46 - 0.4318f * t40 - 8e-04f * (s4 * t24 * t5 - t26 * t7);
-  const float t49 = 0.00015f * (c4 * t26 * t5 - s4 * t25 * t5) + s5 * t44 - 8e-04f * t11 - c5 * t46;
-  const float t50 = 0.4318f * t47 + t45 - 0.00065f * (c4 * t24 * t5 + t25 * t7);
+  const float t88 = c5 * t73 + s5 * t75;
+  const float t89 = 0.00015f * t59 + c5 * t85 + s5 * t87 - 0.4318f * t74 - t56 * t63 - t57 * t64;
+  const float t90 = s5 * t85 + t56 * t61 + t57 * t62 - 8e-04f * t31 - c5 * t87;
+  const float t91 = 0.4318f * t88 + t27 * t61 + t53 * t62 + t54 * t63 + t55 * t64 + t86;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t51 = c4 * t47 - s4 * t40 - t16 * t7 - t17 * t6;
-  const float t52 = 0.00890625f * (t11 + t3 * t5) + c4 * t40 + s4 * t47 - 0.430085f * (t10 - t3 * t7);
-  const float t53 = c5 * t38 + t16 * t5 + t17 * t4 - s5 * t39;
-  const float t54 = 0.0034104f * t11 + 0.1253998f * t53 + 0.14913203f * t10 + c4 * t48 + t23 * t3 - 0.430085f * t14 - s4 * t50 - t20 * t7 - t21 * t6;
-  const float t55 = 0.0023688f * t11 + 0.430085f * t13 + c4 * t50 + s4 * t48 + t18 * t7 + t19 * t6 - 0.00890625f * t15 - 0.01905f * t53 - 4.23e-05f * t10 - t22 * t5 - t23 * t4;
-  const float t56 = 0.0034104f * t10 + 0.00890625f * t14 + 0.01905f * t52 + t20 * t5 + t21 * t4 - 0.00033932814f * t11 - 0.1253998f * t51 - t19 * t3 - t49;
+  const float t92 = 0.00890625f * t35 + 0.430085f * t38 + c4 * t88 - s4 * t74;
+  const float t93 = 0.00890625f * t37 + c4 * t74 + s4 * t88 - 0.430085f * (t30 - t39);
+  const float t94 = 0.00890625f * t38 + 0.430085f * (t32 - t34) + c5 * t75 - s5 * t73;
+  const float t95 = 0.0034104f * t31 + 0.1253998f * t94 + 0.14913203f * t30 + c4 * t89 + t23 * t52 - 0.430085f * t41 - s4 * t91 - t26 * t48 - t27 * t47;
+  const float t96 = 0.0023688f * t31 + 0.430085f * t40 + c4 * t91 + s4 * t89 + t26 * t46 + t27 * t45 - 0.00890625f * t42 - 0.01905f * t94 - 4.23e-05f * t30 - t24 * t52 - t25 * t51;
+  const float t97 = 0.0034104f * t30 + 0.00890625f * t41 + 0.01905f * t93 + t24 * t48 + t25 * t47 - 0.00033932814f * t31 - 0.1253998f * t92 - t23 * t46 - t90;
+  // ---- link 2, forward, V.1-V.8 ----
+  const float t98 = 2.0f * qd[1];
+  const float t99 = 2.0f * t1;
+  const float t100 = -0.4318f * t98;
+  const float t101 = 0.4318f * t99;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t57 = t12 - 0.01905f * t3 - 0.1253998f * t4;
-  const float t58 = t57 - 0.8636f * c3 * qd[1];
-  const float t59 = 0.0381f * t4 - 0.8636f * qd[0] * s2;
-  const float t60 = 0.0023688f * t3 + 0.0034104f * t4 + t22 - 0.31463584f * t6;
-  const float t61 = 0.1651645f * t4 + 4.23e-05f * t3 - 0.0034104f * t6 - t18;
+  const float t102 = 2.0f * t23;
+  const float t103 = 2.0f * t24;
+  const float t104 = -0.01905f * t102;
+  const float t105 = 0.01905f * t103;
+  const float t106 = c3 * t100 + t104;
+  const float t107 = t101 + t105;
+  const float t108 = s3 * t100;
+  const float t109 = t49 + t50 + t51 - 0.31463584f * t26;
+  const float t110 = 0.1651645f * t24 - t43 - t44 - t45;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t62 = qd[3] - t6;
-  const float t63 = 0.8636f * (c4 * t26 + s4 * t25);
-  const float t64 = 0.4318f * (s4 * t24 - s4 * t62);
-  const float t65 = 0.4318f * (c4 * t24 - c4 * t62);
-  const float t66 = 0.00015f * c4 * t62 + 8e-04f * c4 * t24;
-  const float t67 = 0.00015f * (c4 * t25 + s4 * t26) - 8e-04f * t4;
+  const float t111 = qd[3] - t26;
+  const float t112 = c4 * t111;
+  const float t113 = -s4 * t111;
+  const float t114 = 0.4318f * (s4 * t53 + t113);
+  const float t115 = 0.8636f * (c4 * t57 + s4 * t55);
+  const float t116 = 0.4318f * (c4 * t53 - t112);
+  const float t117 = 0.00015f * s4;
+  const float t118 = s4 * t63 + t117 * t53;
+  const float t119 = 0.00015f * t112 - c4 * t63;
+  const float t120 = c4 * t61 + t117 * t57 - 8e-04f * t24;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t68 = -(qd[4] * s4 + t4);
-  const float t69 = c4 * c5 * t62 + s5 * t68;
-  const float t70 = c4 * s5 * t62 - c5 * t68;
-  const float t71 = -(0.00288f * (c4 * t29 + c5 * s4 * t30));
-  const float t72 = 0.00144f * (c5 * s4 * t32 + s4 * s5 * t30 - s4 * t62);
-  const float t73 = 0.00144f * (c4 * t32 + s4 * s5 * t29 - t69);
-  const float t74 = 0.00012108f * t69 - 0.00032108f * (c4 * t32 + s4 * s5 * t29);
-  const float t75 = 0.00012108f * (c5 * s4 * t32 + s4 * s5 * t30) - 0.00032108f * s4 * t62;
+  const float t121 = c5 * s4;
+  const float t122 = s4 * s5;
+  const float t123 = -(qd[4] * s4 + t24);
+  const float t124 = c5 * t112 + s5 * t123;
+  const float t125 = 0.00144f * (t113 + t121 * t68 + t122 * t66);
+  const float t126 = 0.00144f * (c4 * t68 + t122 * t65 - t124);
+  const float t127 = -(0.00288f * (c4 * t65 + t121 * t66));
+  const float t128 = 0.00012108f * t121;
+  const float t129 = 0.00032108f * c4;
+  const float t130 = 0.00012108f * t124 - t122 * t78 - t129 * t68;
+  const float t131 = 0.00032108f * t113 + t122 * t76 + t128 * t68;
+  // ---- link 6, forward, V.1-V.8 ----
+  const float t132 = 2e-05f * t122;
+  const float t133 = -(2e-05f * (c5 * t123 - s5 * t112));
   // ---- link 5, backward, V.9-V.11 ----
-  const float t76 = 2e-05f * (c4 * t41 + c6 * s4 * s5 * t43 + s4 * s5 * s6 * t42);
-  const float t77 = -(2e-05f * (c5 * s4 * t41 + c6 * s4 * s5 * t42 - s4 * s5 * s6 * t43));
-  const float t78 = t74 + t76 - 0.00144f * (c4 * t59 + t65 - s4 * t58);
-  const float t79 = 0.00144f * ((0.8636f * qd[1] * s3 + t63) * s5 + (c4 * t58 + s4 * t59 + t64) * c5) + t75 + t77;
-  const float t80 = 2e-04f * (c4 * t30 + c5 * s4 * t29) + 2e-05f * t70;
+  const float t134 = c4 * t82 + c6 * t132 * t81 + s6 * t132 * t80;
+  const float t135 = s6 * t132 * t81 - c6 * t132 * t80 - t121 * t82;
+  const float t136 = t130 + t134 - 0.00144f * (c4 * t107 + t116 - s4 * t106);
+  const float t137 = 0.00144f * ((c4 * t106 + s4 * t107 + t114) * c5 - (t108 - t115) * s5) + t131 + t135;
+  const float t138 = t121 * t78 + t129 * t66 + t133 - c4 * t76 - t128 * t65;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t81 = c5 * t72 + s5 * t71;
-  const float t82 = c5 * t78 + s5 * t80 + t66 - 0.4318f * t73;
-  const float t83 = s5 * t78 + t67 - c5 * t80;
-  const float t84 = 0.4318f * t81 + t79 - 0.00065f * s4 * t24;
+  const float t139 = c5 * t125 + s5 * t127;
+  const float t140 = -0.4318f * t139;
+  const float t141 = -0.4318f * t126;
+  const float t142 = s5 * t138;
+  const float t143 = -c5 * t138;
+  const float t144 = c5 * t136 + t119 + t141 + t142;
+  const float t145 = s5 * t136 + t120 + t143;
+  const float t146 = t118 + t137 - t140;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t85 = c4 * t81 - 0.0178125f * t3 - s4 * t73;
-  const float t86 = 0.0178125f * t4 + 0.86017f * t6 + c4 * t73 + s4 * t81;
-  const float t87 = c5 * t71 - 0.86017f * t3 - s5 * t72;
-  const float t88 = 0.01905f * t86 - 0.1253998f * t85;
-  const float t89 = 0.1253998f * t87 + c4 * t82 + t60 - 0.430085f * t59 - s4 * t84;
-  const float t90 = 0.0076914374f * qd[1] * s3 + 0.430085f * t58 + c4 * t84 + s4 * t82 - 0.01905f * t87;
-  const float t91 = 0.00890625f * t59 + t61 + t88 - t83;
+  const float t147 = c4 * t139 - 0.00890625f * t102 - s4 * t126;
+  const float t148 = 0.00890625f * t103 + 0.86017f * t26 + c4 * t126 + s4 * t139;
+  const float t149 = c5 * t127 - 0.430085f * t102 - s5 * t125;
+  const float t150 = 0.01905f * t148 - 0.1253998f * t147;
+  const float t151 = 0.01905f * t149;
+  const float t152 = 0.1253998f * t149;
+  const float t153 = c4 * t144 + t109 + t152 - 0.430085f * t107 - s4 * t146;
+  const float t154 = 0.430085f * t106 + c4 * t146 + s4 * t144 - 0.00890625f * t108 - t151;
+  const float t155 = 0.00890625f * t107 + t110 + t150 - t145;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t92 = s3 * t85 - c3 * t87;
+  const float t156 = s3 * t147 - c3 * t149;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t93 = 0.00144f * (s4 * t57 - t65) + t74 + t76 - 5.4864e-05f * c4 * t4;
-  const float t94 = 0.00144f * ((0.0381f * s4 * t4 + c4 * t57 + t64) * c5 + s5 * t63) + t75 + t77;
+  const float t157 = t130 + t134 - 0.00144f * (c4 * t105 + t116 - s4 * t104);
+  const float t158 = 0.00144f * ((c4 * t104 + s4 * t105 + t114) * c5 + s5 * t115) + t131 + t135;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t95 = c5 * t93 + s5 * t80 + t66 - 0.4318f * t73;
-  const float t96 = s5 * t93 + t67 - c5 * t80;
-  const float t97 = 0.4318f * t81 + t94 - 0.00065f * s4 * t24;
+  const float t159 = c5 * t157 + t119 + t141 + t142;
+  const float t160 = s5 * t157 + t120 + t143;
+  const float t161 = t118 + t158 - t140;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t98 = 0.1253998f * t87 + c4 * t95 + t60 - 0.016386239f * t4 - s4 * t97;
-  const float t99 = 0.430085f * t57 + c4 * t97 + s4 * t95 - 0.01905f * t87;
-  const float t100 = 0.00033932814f * t4 + t61 + t88 - t96;
+  const float t162 = c4 * t159 + t109 + t152 - 0.430085f * t105 - s4 * t161;
+  const float t163 = 0.430085f * t104 + c4 * t161 + s4 * t159 - t151;
+  const float t164 = 0.00890625f * t105 + t110 + t150 - t160;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t101 = t26 - qd[4];
-  const float t102 = 0.00144f * (c5 * t30 - s5 * t32 - t25);
-  const float t103 = -(0.00144f * (c5 * t101 - c5 * t29));
+  const float t165 = t57 - qd[4];
+  const float t166 = c5 * t165;
+  const float t167 = 0.00144f * (c5 * t66 - s5 * t68 - t55);
+  const float t168 = 0.00144f * (c5 * t65 - t166);
+  const float t169 = 0.00288f * s5 * t66;
+  const float t170 = -0.00012108f * s5;
+  // ---- link 6, forward, V.1-V.8 ----
+  const float t171 = 2e-05f * c5;
+  const float t172 = 2e-05f * s5 * t165;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t104 = 0.00012108f * c5 * t101 + 2e-05f * (c5 * c6 * t43 + c5 * s6 * t42) - 0.00032108f * c5 * t29;
-  const float t105 = 0.00012108f * (c5 * t30 - s5 * t32) - 0.00032108f * t25 - 2e-05f * (c5 * c6 * t42 - c5 * s6 * t43 - s5 * t41);
-  const float t106 = 2e-05f * s5 * t101 - 2e-04f * s5 * t29;
+  const float t173 = 0.00012108f * t166 + c6 * t171 * t81 + s6 * t171 * t80 - c5 * t78;
+  const float t174 = c5 * t76 + s5 * t82 + s6 * t171 * t81 + t170 * t68 - 0.00032108f * t55 - c6 * t171 * t80;
+  const float t175 = t172 - s5 * t78 - t170 * t65;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t107 = 0.00288f * s5 * s5 * t30 + c5 * t102;
-  const float t108 = s5 * t102 - 0.00288f * c5 * s5 * t30;
-  const float t109 = s5 * t104 - c5 * t106;
-  const float t110 = 0.00095f * t26 + c5 * t104 + s5 * t106 - 0.4318f * t103;
-  const float t111 = 0.4318f * t107 + t105 - 0.00065f * t25;
+  const float t176 = c5 * t167 + s5 * t169;
+  const float t177 = s5 * t167 - c5 * t169;
+  const float t178 = s5 * t173 - c5 * t175;
+  const float t179 = 0.00095f * t57 + c5 * t173 + s5 * t175 - 0.4318f * t168;
+  const float t180 = 0.4318f * t176 + t174 + t61 - 8e-04f * t55;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t112 = c4 * t107 - s4 * t103;
-  const float t113 = c4 * t103 + s4 * t107;
-  const float t114 = c4 * t110 - 0.1253998f * t108 - s4 * t111;
-  const float t115 = 0.01905f * t108 + c4 * t111 + s4 * t110;
-  const float t116 = 0.01905f * t113 - 0.1253998f * t112 - t109;
+  const float t181 = c4 * t176 - s4 * t168;
+  const float t182 = c4 * t168 + s4 * t176;
+  const float t183 = c4 * t179 - 0.1253998f * t177 - s4 * t180;
+  const float t184 = 0.01905f * t177 + c4 * t180 + s4 * t179;
+  const float t185 = 0.01905f * t182 - 0.1253998f * t181 - t178;
+  // ---- link 5, forward, V.1-V.8 ----
+  const float t186 = 0.00288f * t68;
+  const float t187 = -0.00288f * t65;
+  // ---- link 6, forward, V.1-V.8 ----
+  const float t188 = 2e-05f * t66;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t117 = 2e-05f * t41 - 0.00044216f * t32;
+  const float t189 = 0.0f;
+  const float t190 = t82 - 0.00044216f * t68;
+  const float t191 = 0.00032108f * t66 + t188 - t76;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t118 = s5 * t117 - 0.00022f * c5 * t30;
-  const float t119 = 0.00022f * s5 * t30 + c5 * t117 - 0.001243584f * t32;
+  const float t192 = s5 * t187;
+  const float t193 = -c5 * t187;
+  const float t194 = s5 * t190 - c5 * t191;
+  const float t195 = c5 * t190 + s5 * t191 - 0.4318f * t186;
+  const float t196 = 0.4318f * t192 + t189;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t120 = -(0.00288f * (c4 * s5 * t29 + s4 * t32));
-  const float t121 = 0.00288f * (c4 * t32 - s4 * s5 * t29);
-  const float t122 = 0.001243584f * s4 * s5 * t29 + c4 * t119 - 0.0003611514f * c5 * t29;
-  const float t123 = 5.4864e-05f * c5 * t29 + s4 * t119 - 0.001243584f * c4 * s5 * t29;
-  const float t124 = 0.01905f * t121 - 0.1253998f * t120 - t118;
+  const float t197 = c4 * t192 - s4 * t186;
+  const float t198 = c4 * t186 + s4 * t192;
+  const float t199 = c4 * t195 - 0.1253998f * t193 - s4 * t196;
+  const float t200 = 0.01905f * t193 + c4 * t196 + s4 * t195;
+  const float t201 = 0.01905f * t198 - 0.1253998f * t197 - t194;
+  // ---- link 6, forward, V.1-V.8 ----
+  const float t202 = 2e-05f * t80;
+  const float t203 = 2e-05f * t81;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t125 = 2e-05f * t29;
-  const float t126 = -2e-05f * t30;
+  const float t204 = c6 * t203 + s6 * t202;
+  const float t205 = s6 * t203 - c6 * t202;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t206 = c5 * t204;
+  const float t207 = s5 * t204;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t127 = c4 * c5 * t125 - s4 * t126;
-  const float t128 = c4 * t126 + c5 * s4 * t125;
-  C[0] = 0.0141984f * qd[1] * s2 * s2 + 0.4318f * c2 * t52 + c2 * c3 * t56 - 0.0070992f * qd[1] - 1.6018612f * c2 * qd[1] * s2 - c2 * s3 * t54 - c3 * s2 * t54 - s2 * s3 * t56;
-  C[1] = 0.0141984f * qd[0] * s2 * s2 + 0.4318f * c2 * t86 + 0.56754696f * c2 * qd[1] + c2 * c3 * t91 - 0.0070992f * qd[0] - 0.023751f * qd[1] * s2 - 1.6018612f * c2 * qd[0] * s2 - c2 * s3 * t89 - c3 * s2 * t89 - s2 * s3 * t91;
-  C[2] = (0.4318f * t86 + c3 * t100 - s3 * t98) * c2 - (c3 * t98 + s3 * t100) * s2;
-  C[3] = (0.4318f * t113 + c3 * t116 - s3 * t114) * c2 - (c3 * t114 + s3 * t116) * s2;
-  C[4] = (0.4318f * t121 + c3 * t124 - s3 * t122) * c2 - (c3 * t122 + s3 * t124) * s2;
-  C[5] = -((c3 * s5 * t125 + s3 * t127) * c2 + (c3 * t127 - s3 * s5 * t125) * s2);
-  C[6] = 0.03088152f * qd[0] * s2 * s2 + t55 - 0.03707456f * c2 * qd[0] * s2 - 0.03798072f * qd[0] - 0.1044f * t2 - 0.4318f * (c3 * t53 - s3 * t51) - 3.79559f * t1;
-  C[7] = 0.4318f * t92 + t90;
-  C[8] = 0.4318f * t92 + t99;
-  C[9] = 0.4318f * (c3 * t108 + s3 * t112) + t115;
-  C[10] = 0.001243584f * c3 * c5 * t29 + 0.4318f * s3 * t120 + t123;
-  C[11] = t128;
-  C[12] = t55;
-  C[13] = t90;
-  C[14] = t99;
-  C[15] = t115;
-  C[16] = t123;
-  C[17] = t128;
-  C[18] = -t49;
-  C[19] = -t83;
-  C[20] = -t96;
-  C[21] = -t109;
-  C[22] = -t118;
-  C[23] = -s5 * t125;
-  C[24] = t45;
-  C[25] = t79;
-  C[26] = t94;
-  C[27] = t105;
-  C[28] = 0.0f;
-  C[29] = t126;
-  C[30] = 2e-05f * t37;
-  C[31] = 2e-05f * t70;
-  C[32] = 2e-05f * t70;
-  C[33] = 2e-05f * s5 * t101;
-  C[34] = 2e-05f * t30;
+  const float t208 = c4 * t206 - s4 * t205;
+  const float t209 = c4 * t205 + s4 * t206;
+  C[0] = (0.02608956f * t3 + 0.4318f * t93 + 0.8194679f * t9 + 1.6389358f * t4 + 1.897795f * t12 + c3 * t97 + t1 * t22 - qd[1] * t16 - s2 * t21 - s3 * t95) * c2 - (0.01899036f * t4 + 0.0522f * t12 + c3 * t95 + s3 * t97 + t2 * t22 - 0.8009306f * t3 - c2 * t21 - qd[1] * t20) * s2;
+  C[1] = (0.04507992f * t2 + 0.4318f * t148 + 0.8194679f * t99 + 1.897795f * t101 + c3 * t155 - 2.4038146f * t1 - s3 * t153 - t13 - t14 - t15) * c2 - (0.0522f * t101 + c3 * t153 + s3 * t155 - 1.5658094f * t2 - t17 - t18 - t19) * s2;
+  C[2] = (0.4318f * t148 + c3 * t164 - s3 * t162) * c2 - (c3 * t162 + s3 * t164) * s2;
+  C[3] = (0.4318f * t182 + c3 * t185 - s3 * t183) * c2 - (c3 * t183 + s3 * t185) * s2;
+  C[4] = (0.4318f * t198 + c3 * t201 - s3 * t199) * c2 - (c3 * t199 + s3 * t201) * s2;
+  C[5] = -((c3 * t207 + s3 * t208) * c2 + (c3 * t208 - s3 * t207) * s2);
+  C[6] = 0.02253996f * (t5 - t7) + 0.8194679f * t8 + 1.897795f * t11 + c2 * t15 + t1 * t20 + t96 - 0.0118755f * t4 - 0.0522f * t10 - 0.28377348f * t3 - 0.4318f * (c3 * t94 - s3 * t92) - s2 * t19 - t16 * t2;
+  C[7] = 0.4318f * t156 + t154 - 0.02253996f * t98 - 0.0522f * t100;
+  C[8] = 0.4318f * t156 + t163;
+  C[9] = 0.4318f * (c3 * t177 + s3 * t181) + t184;
+  C[10] = 0.4318f * (c3 * t193 + s3 * t197) + t200;
+  C[11] = t209;
+  C[12] = t96;
+  C[13] = t154;
+  C[14] = t163;
+  C[15] = t184;
+  C[16] = t200;
+  C[17] = t209;
+  C[18] = -t90;
+  C[19] = -t145;
+  C[20] = -t160;
+  C[21] = -t178;
+  C[22] = -t194;
+  C[23] = -t207;
+  C[24] = t86;
+  C[25] = t137;
+  C[26] = t158;
+  C[27] = t174;
+  C[28] = t189;
+  C[29] = t205;
+  C[30] = t84;
+  C[31] = t133;
+  C[32] = t133;
+  C[33] = t172;
+  C[34] = t188;
   C[35] = 0.0f;
 }
 

@@ -2,119 +2,230 @@
 // source       robots/puma600.toml  sha256 b36c7fb497f8a738051cf411e9bbdfea5b9c0a95126731aa5814a2b03cb6ca86
 // formulation  improved Newton-Euler, link frames (paper section V): runtime/include/dyngen/improved_newton_euler.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          219 mul, 159 add, 0 div, 4 sin, 4 cos
+// ops          206 mul, 162 add, 0 div, 4 sin, 4 cos
 // regenerate   dyngen generate robots/puma600.toml
 #include "puma600_dynamics.h"
 
 #include <cmath>
 
+// The joint trigonometry of --trig builtin, as in dyngen 0.1.0's runtime/include/dyngen/sincos.hpp.
+namespace {
+
+// ---- dyngen sincos kernel begin ----
+// sin and cos of q[0..N-1] (dyngen: runtime/include/dyngen/sincos.hpp). For each angle:
+// k = nearest integer to q * 2/pi; r = q - k pi/2 as an unevaluated sum hi + lo (Cody & Waite:
+// pi/2 in parts whose products with k are exact, each subtraction's rounding error kept
+// exactly by a two-sum); minimax polynomials for sin and cos on [-pi/4, pi/4]; the quadrant
+// k mod 4 swaps and negates them by selects, not branches.
+// Polynomials: double, fdlibm's __kernel_sin and __kernel_cos (k_sin.c, k_cos.c; Copyright
+// (C) 1993 by Sun Microsystems, Inc. All rights reserved. Developed at SunPro, a Sun
+// Microsystems, Inc. business. Permission to use, copy, modify, and distribute this software
+// is freely granted, provided that this notice is preserved); float, Cephes' sinf and cosf
+// (S. L. Moshier), evaluated in float, since a Cortex-M4F has no double unit.
+template <class T> struct dyngen_sincos_constants;
+
+template <> struct dyngen_sincos_constants<double> {
+  static constexpr double limit = 1e6;  // |k| < 2^20: k times a 33-bit part is exact
+  static constexpr double two_over_pi = 0x1.45f306dc9c883p-1;
+  static constexpr double shifter = 0x1.8p52;  // (v + shifter) - shifter rounds v, |v| < 2^51
+  static constexpr int parts = 3;              // pio2[0..2]: 33 bits each; pio2[3]: the rest, to 2^-160
+  static constexpr int exact = 1;              // q - k pio2[0] is exact; the next parts need two-sums
+  static constexpr double pio2[4] = {0x1.921fb544p+0, 0x1.0b4611a6p-34, 0x1.3198a2ep-69,
+                                     0x1.b839a252049c1p-104};
+  static constexpr int sin_terms = 6, cos_terms = 6;
+  static constexpr double sin_poly[6] = {-1.66666666666666324348e-01, 8.33333333332248946124e-03,
+                                         -1.98412698298579493134e-04, 2.75573137070700676789e-06,
+                                         -2.50507602534068634195e-08, 1.58969099521155010221e-10};
+  static constexpr double cos_poly[6] = {4.16666666666666019037e-02,  -1.38888888888741095749e-03,
+                                         2.48015872894767294178e-05,  -2.75573143513906633035e-07,
+                                         2.08757232129817482790e-09,  -1.13596475577881948265e-11};
+};
+
+template <> struct dyngen_sincos_constants<float> {
+  static constexpr float limit = 1.25e4f;  // |k| < 2^13: k times an 11-bit part is exact
+  static constexpr float two_over_pi = 0x1.45f306p-1f;
+  static constexpr float shifter = 0x1.8p23f;  // rounds v, |v| < 2^22
+  // pio2[0..3]: 11 bits each; pio2[4]: the rest, to 2^-78. The closest a float up to the limit
+  // comes to a multiple of pi/2 is 2^-27.8 (at 252.898209; found by trying every float), so
+  // k times the error, under 2^-65, stays far below an ulp of the reduced argument.
+  static constexpr int parts = 4;
+  // q - k pio2[0] - k pio2[1] is exact: every term is a multiple of 2^-22 or of ulp(q), and the
+  // result, below 1, has room for them all (Cody & Waite); the next parts need two-sums.
+  static constexpr int exact = 2;
+  static constexpr float pio2[5] = {0x1.92p+0f, 0x1.fb4p-12f, 0x1.444p-24f, 0x1.68cp-39f, 0x1.1a6264p-54f};
+  static constexpr int sin_terms = 3, cos_terms = 3;
+  static constexpr float sin_poly[3] = {-1.6666654611e-1f, 8.3321608736e-3f, -1.9515295891e-4f};
+  static constexpr float cos_poly[3] = {4.166664568298827e-2f, -1.388731625493765e-3f, 2.443315711809948e-5f};
+};
+
+template <class T, int N>
+inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
+  using K = dyngen_sincos_constants<T>;
+  const T zero = static_cast<T>(0), half = static_cast<T>(0.5), one = static_cast<T>(1);
+  // Each stage is a loop over the angles, on local arrays: GCC -O2 vectorizes such a loop when
+  // it has no inner loop left (a loop over the parts inside would stay a loop and stop it) and
+  // when it knows that nothing overlaps (its cheap cost model adds no run-time check).
+  T k[N], hi[N], lo[N];
+  for (int i = 0; i < N; ++i) {
+    k[i] = (q[i] * K::two_over_pi + K::shifter) - K::shifter;
+    hi[i] = q[i];
+    for (int p = 0; p < K::exact; ++p) hi[i] -= k[i] * K::pio2[p];  // exact; the first by Sterbenz
+    lo[i] = zero;
+  }
+  // r = q - k pi/2 = hi + lo: each further part's subtraction with its rounding error, by a two-sum.
+  for (int p = K::exact; p < K::parts; ++p)
+    for (int i = 0; i < N; ++i) {
+      const T t = k[i] * K::pio2[p];
+      const T u = hi[i] - t, v = u - hi[i];
+      lo[i] += (hi[i] - (u - v)) - (t + v);
+      hi[i] = u;
+    }
+  T ss[N], cs[N];
+  for (int i = 0; i < N; ++i) {
+    const T l = lo[i] - k[i] * K::pio2[K::parts];
+    const T r = hi[i] + l, e = l - (r - hi[i]);  // renormalized: |e| is below half an ulp of r
+    const T z = r * r;
+    T ps = K::sin_poly[K::sin_terms - 1], pc = K::cos_poly[K::cos_terms - 1];
+    for (int j = K::sin_terms - 2; j >= 0; --j) ps = ps * z + K::sin_poly[j];
+    for (int j = K::cos_terms - 2; j >= 0; --j) pc = pc * z + K::cos_poly[j];
+    // sin(r + e) = r + r^3 P(r^2) + e (1 - r^2/2); cos(r + e) = 1 - r^2/2 + r^4 Q(r^2) - r e,
+    // with the rounding error of 1 - r^2/2 put back (fdlibm's __kernel_cos).
+    const T sr = r + (r * z * ps + (e - half * z * e));
+    const T hz = half * z, w = one - hz;
+    const T cr = w + (((one - w) - hz) + (z * z * pc - r * e));
+    // k mod 4 as m in {-2, ..., 2}: k/4 rounded the same way as k was.
+    const T m = k[i] - 4 * ((k[i] * static_cast<T>(0.25) + K::shifter) - K::shifter);
+    // Selects, not branches: `|`, not `||`, since GCC does not if-convert a comparison that
+    // runs only sometimes (it could trap), and then does not vectorize the loop.
+    const bool odd = std::fabs(m) == one;
+    const T sv = odd ? cr : sr, cv = odd ? sr : cr;
+    const T sq = ((m < zero) | (m > static_cast<T>(1.5))) ? -sv : sv;  // k mod 4 = 2 or 3
+    cs[i] = ((m > half) | (m < static_cast<T>(-1.5))) ? -cv : cv;     // k mod 4 = 1 or 2
+    ss[i] = q[i] == zero ? q[i] : sq;  // sin(-0) = -0, where hi + lo gives +0
+  }
+  for (int i = 0; i < N; ++i) s[i] = ss[i], c[i] = cs[i];
+  // Beyond the reduction's range (and inf, NaN): libm, for that angle only.
+  for (int i = 0; i < N; ++i)
+    if (!(std::fabs(q[i]) <= K::limit)) {
+      s[i] = std::sin(q[i]);
+      c[i] = std::cos(q[i]);
+    }
+}
+
+}  // namespace
+
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 219 mul, 159 add, 0 div, 4 sin, 4 cos
+// ops: 206 mul, 162 add, 0 div, 4 sin, 4 cos
 extern "C" void puma600_improved_newton_euler_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)q;
   (void)qd;
   (void)qdd;
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
+  const double trig_q[4] = {q[1], q[2], q[3], q[4]};
+  double trig_s[4], trig_c[4];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const double s2 = trig_s[0];
+  const double c2 = trig_c[0];
+  const double s3 = trig_s[1];
+  const double c3 = trig_c[1];
+  const double s4 = trig_s[2];
+  const double c4 = trig_c[2];
+  const double s5 = trig_s[3];
+  const double c5 = trig_c[3];
   // ---- link 2, forward, V.1-V.8 ----
   const double t1 = -qd[0] * s2;
   const double t2 = -c2 * qd[0];
   const double t3 = -qd[0] * qd[1];
   const double t4 = c2 * t3 - qdd[0] * s2;
   const double t5 = -(c2 * qdd[0] + s2 * t3);
-  const double t6 = 0.4318 * t2;
-  const double t7 = 0.4318 * qd[1];
-  const double t8 = t1 * t7 - 0.4318 * t5;
-  const double t9 = -(9.80665 * s2 + qd[1] * t7 + t2 * t6);
-  const double t10 = 0.4318 * qdd[1] + t1 * t6 - 9.80665 * c2;
-  const double t11 = 0.1044 * qd[1];
-  const double t12 = 0.03798072 * t2 - 0.567546959522 * qd[1] - 1.601861202 * t1;
-  const double t13 = 0.03798072 * t1 - 0.023751 * qd[1] - 3.277871524 * t2;
-  const double t14 = -(0.023751 * t2 + 0.567546959522 * t1 + 1.529757522 * qd[1]);
+  const double t6 = t2 * t2;
+  const double t7 = t1 * t1;
+  const double t8 = qd[1] * qd[1] + t6 + t7;
+  const double t9 = qdd[1] + t1 * t2;
+  const double t10 = qd[1] * t1 - t5;
+  const double t11 = 0.4318 * t10;
+  const double t12 = 0.4318 * (t7 - t8) - 9.80665 * s2;
+  const double t13 = 0.4318 * t9 - 9.80665 * c2;
+  const double t14 = 0.03798072 * t2 - 0.567546959522 * qd[1] - 1.601861202 * t1;
+  const double t15 = 0.03798072 * t1 - 0.023751 * qd[1] - 3.277871524 * t2;
+  const double t16 = -(0.023751 * t2 + 0.567546959522 * t1 + 1.529757522 * qd[1]);
   // ---- link 3, forward, V.1-V.8 ----
-  const double t15 = qd[1] + qd[2];
-  const double t16 = c3 * t1 + s3 * t2;
-  const double t17 = s3 * t1 - c3 * t2;
-  const double t18 = qd[2] * t2 + t4;
-  const double t19 = t5 - qd[2] * t1;
-  const double t20 = qdd[1] + qdd[2];
-  const double t21 = c3 * t18 + s3 * t19;
-  const double t22 = s3 * t18 - c3 * t19;
-  const double t23 = 0.1253998 * t16 - 0.01905 * t15;
-  const double t24 = 0.01905 * t17;
-  const double t25 = 0.1253998 * t17;
-  const double t26 = c3 * t9 + s3 * t10 + t15 * t23 - 0.1253998 * t22 - t17 * t24;
-  const double t27 = 0.01905 * t22 + t8 - t16 * t23 - t17 * t25;
-  const double t28 = 0.1253998 * t21 + s3 * t9 + t15 * t25 + t16 * t24 - 0.01905 * t20 - c3 * t10;
-  const double t29 = 0.0178125 * t15;
-  const double t30 = 0.0178125 * t17 - 0.86017 * t16;
-  const double t31 = 0.86017 * t15;
-  const double t32 = 0.0068208 * t17 + 0.298264053875 * t16 - 8.46e-05 * t15;
-  const double t33 = 0.0047376 * t17 + 0.331007653875 * t15 - 8.46e-05 * t16;
-  const double t34 = 0.0047376 * t15 + 0.0068208 * t16 - 0.00067865625 * t17;
+  const double t17 = qd[1] + qd[2];
+  const double t18 = c3 * t1 + s3 * t2;
+  const double t19 = s3 * t1 - c3 * t2;
+  const double t20 = qd[2] * t2 + t4;
+  const double t21 = t5 - qd[2] * t1;
+  const double t22 = qdd[1] + qdd[2];
+  const double t23 = c3 * t20 + s3 * t21;
+  const double t24 = s3 * t20 - c3 * t21;
+  const double t25 = t19 * t19;
+  const double t26 = t17 * t17;
+  const double t27 = t18 * t18;
+  const double t28 = t25 + t26 + t27;
+  const double t29 = t27 - t28;
+  const double t30 = t17 * t18;
+  const double t31 = t24 + t30;
+  const double t32 = t18 * t19;
+  const double t33 = t32 - t22;
+  const double t34 = t17 * t19;
+  const double t35 = 0.01905 * t29 + c3 * t12 + s3 * t13 - 0.1253998 * (t24 - t30);
+  const double t36 = 0.01905 * t31 + 0.1253998 * (t26 - t28) + t11;
+  const double t37 = 0.01905 * t33 + 0.1253998 * (t23 + t34) + s3 * t12 - c3 * t13;
+  const double t38 = 0.0068208 * t19 + 0.298264053875 * t18 - 8.46e-05 * t17;
+  const double t39 = 0.0047376 * t19 + 0.331007653875 * t17 - 8.46e-05 * t18;
+  const double t40 = 0.0047376 * t17 + 0.0068208 * t18 - 0.00067865625 * t19;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t35 = qd[3] + t17;
-  const double t36 = c4 * t16 + s4 * t15;
-  const double t37 = c4 * t15 - s4 * t16;
-  const double t38 = qd[3] * t15 + t21;
-  const double t39 = t20 - qd[3] * t16;
-  const double t40 = qdd[3] + t22;
-  const double t41 = c4 * t38 + s4 * t39;
-  const double t42 = c4 * t39 - s4 * t38;
-  const double t43 = -0.4318 * t36;
-  const double t44 = -0.4318 * t37;
-  const double t45 = 3e-04 * t36;
-  const double t46 = -0.0016 * t35;
+  const double t41 = qd[3] + t19;
+  const double t42 = c4 * t18 + s4 * t17;
+  const double t43 = c4 * t17 - s4 * t18;
+  const double t44 = qd[3] * t17 + t23;
+  const double t45 = t22 - qd[3] * t18;
+  const double t46 = qdd[3] + t24;
+  const double t47 = c4 * t44 + s4 * t45;
+  const double t48 = c4 * t45 - s4 * t44;
+  const double t49 = 3e-04 * t42;
+  const double t50 = -0.0016 * t41;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t47 = qd[4] + t37;
-  const double t48 = c5 * t36 - s5 * t35;
-  const double t49 = c5 * t35 + s5 * t36;
-  const double t50 = t41 - qd[4] * t35;
-  const double t51 = -(qd[4] * t36 + t40);
-  const double t52 = qdd[4] + t42;
-  const double t53 = c5 * t50 + s5 * t51;
-  const double t54 = 0.00288 * t48;
-  const double t55 = 0.00288 * t47;
-  const double t56 = -(t47 * t55 + t48 * t54);
-  const double t57 = 0.00288 * t52 + t49 * t54;
-  const double t58 = t49 * t55 - 0.00288 * t53;
-  const double t59 = 0.00024216 * t48;
-  const double t60 = 0.00064216 * t47;
+  const double t51 = qd[4] + t43;
+  const double t52 = c5 * t42 - s5 * t41;
+  const double t53 = c5 * t41 + s5 * t42;
+  const double t54 = t47 - qd[4] * t41;
+  const double t55 = -(qd[4] * t42 + t46);
+  const double t56 = qdd[4] + t48;
+  const double t57 = c5 * t54 + s5 * t55;
+  const double t58 = 0.00288 * (t52 * t53 + t56);
+  const double t59 = 0.00288 * (t51 * t53 - t57);
+  const double t60 = -(0.00288 * (t51 * t51 + t52 * t52));
+  const double t61 = 0.00024216 * t52;
+  const double t62 = 0.00064216 * t51;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t61 = 4e-05 * (qd[5] + t49);
-  const double t62 = -(4e-05 * (c5 * t51 - qdd[5] - s5 * t50));
+  const double t63 = 4e-05 * (qd[5] + t53);
+  const double t64 = -(4e-05 * (c5 * t55 - qdd[5] - s5 * t54));
   // ---- link 5, backward, V.9-V.11 ----
-  const double t63 = 0.00024216 * t53 + 0.001243584 * t41 + t47 * t61 - 0.00288 * (c4 * t27 - s4 * t26 - t35 * t44) - t49 * t60;
-  const double t64 = 0.00064216 * t52 + 0.00288 * ((0.4318 * t42 + c4 * t26 + s4 * t27 - t35 * t43) * c5 - (t28 + t36 * t43 + t37 * t44) * s5) + t49 * t59 - t48 * t61;
-  const double t65 = t48 * t60 + t62 - t47 * t59;
+  const double t65 = 0.00024216 * t57 + t51 * t63 - 0.001243584 * (t41 * t43 - t47) - 0.00288 * (c4 * t36 - s4 * t35) - t53 * t62;
+  const double t66 = 0.00064216 * t56 + 0.00288 * (0.4318 * (t41 * t42 + t48) + c4 * t35 + s4 * t36) * c5 + t53 * t61 - 0.001243584 * (2.3158869847151458 * t37 - t42 * t42 - t43 * t43) * s5 - t52 * t63;
+  const double t67 = t52 * t62 + t64 - t51 * t61;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t66 = c5 * t57 + s5 * t56;
-  const double t67 = 3e-04 * t41 + c5 * t63 + s5 * t65 - 0.4318 * t58 - t37 * t46;
-  const double t68 = s5 * t63 + t37 * t45 - 0.0016 * t40 - c5 * t65;
-  const double t69 = 0.4318 * t66 + t35 * t45 + t36 * t46 + t64;
+  const double t68 = c5 * t58 + s5 * t60;
+  const double t69 = 3e-04 * t47 + c5 * t65 + s5 * t67 - 0.4318 * t59 - t43 * t50;
+  const double t70 = s5 * t65 + t43 * t49 - 0.0016 * t46 - c5 * t67;
+  const double t71 = 0.4318 * t68 + t41 * t49 + t42 * t50 + t66;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t70 = 0.86017 * t20 + c4 * t66 - s4 * t58 - t15 * t29 - t17 * t30;
-  const double t71 = 0.0178125 * t22 + c4 * t58 + s4 * t66 + t16 * t29 + t17 * t31 - 0.86017 * t21;
-  const double t72 = c5 * t56 + t16 * t30 - 0.0178125 * t20 - s5 * t57 - t15 * t31;
-  const double t73 = 0.0068208 * t22 + 0.1253998 * t72 + 0.298264053875 * t21 + c4 * t67 + t15 * t34 - 0.86017 * t27 - 8.46e-05 * t20 - s4 * t69 - t17 * t33;
-  const double t74 = 0.0047376 * t22 + 0.331007653875 * t20 + 0.86017 * t26 + c4 * t69 + s4 * t67 + t17 * t32 - 0.0178125 * t28 - 0.01905 * t72 - 8.46e-05 * t21 - t16 * t34;
-  const double t75 = 0.0047376 * t20 + 0.0068208 * t21 + 0.0178125 * t27 + 0.01905 * t71 + t16 * t33 - 0.00067865625 * t22 - 0.1253998 * t70 - t15 * t32 - t68;
-  tau[0] = (0.0070992 * t4 + 0.023751 * qdd[1] + 0.4318 * (t11 * t2 + t71) + 1.638935762 * (qd[1] * t1 + t5) + 3.79559 * t8 + c3 * t75 + t1 * t14 - qd[1] * t12 - s3 * t73) * c2 + 3.075124565729242 * qdd[0] - (0.03798072 * t5 + 0.1044 * t8 + c3 * t73 + s3 * t75 + t14 * t2 - 0.567546959522 * qdd[1] - 1.601861202 * t4 - qd[1] * t13) * s2;
-  tau[1] = 0.10917824 * qdd[1] + 3.79559 * t10 + t1 * t13 + t74 - 0.023751 * t5 - 0.1044 * t9 - 0.4318 * (c3 * t72 + qd[1] * t11 - s3 * t70) - 0.567546959522 * t4 - 1.638935762 * (0.027505605189180073 * t1 - t2) * t1 - t12 * t2;
-  tau[2] = t74;
-  tau[3] = -t68;
-  tau[4] = t64;
-  tau[5] = t62;
+  const double t72 = 0.0178125 * t29 + 0.86017 * (t22 + t32) + c4 * t68 - s4 * t59;
+  const double t73 = 0.0178125 * t31 + c4 * t59 + s4 * t68 - 0.86017 * (t23 - t34);
+  const double t74 = 0.0178125 * t33 + 0.86017 * (t25 - t28) + c5 * t60 - s5 * t58;
+  const double t75 = 0.0068208 * t24 + 0.1253998 * t74 + 0.298264053875 * t23 + c4 * t69 + t17 * t40 - 0.86017 * t36 - 8.46e-05 * t22 - s4 * t71 - t19 * t39;
+  const double t76 = 0.0047376 * t24 + 0.331007653875 * t22 + 0.86017 * t35 + c4 * t71 + s4 * t69 + t19 * t38 - 0.0178125 * t37 - 0.01905 * t74 - 8.46e-05 * t23 - t18 * t40;
+  const double t77 = 0.0047376 * t22 + 0.0068208 * t23 + 0.0178125 * t36 + 0.01905 * t73 + t18 * t39 - 0.00067865625 * t24 - 0.1253998 * t72 - t17 * t38 - t70;
+  tau[0] = (0.0070992 * t4 + 0.023751 * qdd[1] + 0.04507992 * qd[1] * t2 + 0.4318 * t73 + 1.638935762 * t10 + 3.277871524 * t5 + 3.79559 * t11 + c3 * t77 + t1 * t16 - qd[1] * t14 - s3 * t75) * c2 + 3.075124565729242 * qdd[0] - (0.03798072 * t5 + 0.1044 * t11 + c3 * t75 + s3 * t77 + t16 * t2 - 0.567546959522 * qdd[1] - 1.601861202 * t4 - qd[1] * t15) * s2;
+  tau[1] = 0.04507992 * (t6 - t8) + 1.638935762 * t9 + 3.79559 * t13 + t1 * t15 + t76 - 0.023751 * t5 - 0.1044 * t12 - 0.4318 * (c3 * t74 - s3 * t72) - 0.567546959522 * t4 - 1.529757522 * qdd[1] - t14 * t2;
+  tau[2] = t76;
+  tau[3] = -t70;
+  tau[4] = t66;
+  tau[5] = t64;
 }
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 219 mul, 159 add, 0 div, 4 sin, 4 cos
+// ops: 206 mul, 162 add, 0 div, 4 sin, 4 cos
 extern "C" void puma600_improved_newton_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)q;
   (void)qd;
@@ -133,93 +244,95 @@ extern "C" void puma600_improved_newton_euler_tau_f(const float q[6], const floa
   const float t3 = -qd[0] * qd[1];
   const float t4 = c2 * t3 - qdd[0] * s2;
   const float t5 = -(c2 * qdd[0] + s2 * t3);
-  const float t6 = 0.4318f * t2;
-  const float t7 = 0.4318f * qd[1];
-  const float t8 = t1 * t7 - 0.4318f * t5;
-  const float t9 = -(9.80665f * s2 + qd[1] * t7 + t2 * t6);
-  const float t10 = 0.4318f * qdd[1] + t1 * t6 - 9.80665f * c2;
-  const float t11 = 0.1044f * qd[1];
-  const float t12 = 0.03798072f * t2 - 0.56754696f * qd[1] - 1.6018612f * t1;
-  const float t13 = 0.03798072f * t1 - 0.023751f * qd[1] - 3.2778716f * t2;
-  const float t14 = -(0.023751f * t2 + 0.56754696f * t1 + 1.5297575f * qd[1]);
+  const float t6 = t2 * t2;
+  const float t7 = t1 * t1;
+  const float t8 = qd[1] * qd[1] + t6 + t7;
+  const float t9 = qdd[1] + t1 * t2;
+  const float t10 = qd[1] * t1 - t5;
+  const float t11 = 0.4318f * t10;
+  const float t12 = 0.4318f * (t7 - t8) - 9.80665f * s2;
+  const float t13 = 0.4318f * t9 - 9.80665f * c2;
+  const float t14 = 0.03798072f * t2 - 0.56754696f * qd[1] - 1.6018612f * t1;
+  const float t15 = 0.03798072f * t1 - 0.023751f * qd[1] - 3.2778716f * t2;
+  const float t16 = -(0.023751f * t2 + 0.56754696f * t1 + 1.5297575f * qd[1]);
   // ---- link 3, forward, V.1-V.8 ----
-  const float t15 = qd[1] + qd[2];
-  const float t16 = c3 * t1 + s3 * t2;
-  const float t17 = s3 * t1 - c3 * t2;
-  const float t18 = qd[2] * t2 + t4;
-  const float t19 = t5 - qd[2] * t1;
-  const float t20 = qdd[1] + qdd[2];
-  const float t21 = c3 * t18 + s3 * t19;
-  const float t22 = s3 * t18 - c3 * t19;
-  const float t23 = 0.1253998f * t16 - 0.01905f * t15;
-  const float t24 = 0.01905f * t17;
-  const float t25 = 0.1253998f * t17;
-  const float t26 = c3 * t9 + s3 * t10 + t15 * t23 - 0.1253998f * t22 - t17 * t24;
-  const float t27 = 0.01905f * t22 + t8 - t16 * t23 - t17 * t25;
-  const float t28 = 0.1253998f * t21 + s3 * t9 + t15 * t25 + t16 * t24 - 0.01905f * t20 - c3 * t10;
-  const float t29 = 0.0178125f * t15;
-  const float t30 = 0.0178125f * t17 - 0.86017f * t16;
-  const float t31 = 0.86017f * t15;
-  const float t32 = 0.0068208f * t17 + 0.29826406f * t16 - 8.46e-05f * t15;
-  const float t33 = 0.0047376f * t17 + 0.33100766f * t15 - 8.46e-05f * t16;
-  const float t34 = 0.0047376f * t15 + 0.0068208f * t16 - 0.0006786563f * t17;
+  const float t17 = qd[1] + qd[2];
+  const float t18 = c3 * t1 + s3 * t2;
+  const float t19 = s3 * t1 - c3 * t2;
+  const float t20 = qd[2] * t2 + t4;
+  const float t21 = t5 - qd[2] * t1;
+  const float t22 = qdd[1] + qdd[2];
+  const float t23 = c3 * t20 + s3 * t21;
+  const float t24 = s3 * t20 - c3 * t21;
+  const float t25 = t19 * t19;
+  const float t26 = t17 * t17;
+  const float t27 = t18 * t18;
+  const float t28 = t25 + t26 + t27;
+  const float t29 = t27 - t28;
+  const float t30 = t17 * t18;
+  const float t31 = t24 + t30;
+  const float t32 = t18 * t19;
+  const float t33 = t32 - t22;
+  const float t34 = t17 * t19;
+  const float t35 = 0.01905f * t29 + c3 * t12 + s3 * t13 - 0.1253998f * (t24 - t30);
+  const float t36 = 0.01905f * t31 + 0.1253998f * (t26 - t28) + t11;
+  const float t37 = 0.01905f * t33 + 0.1253998f * (t23 + t34) + s3 * t12 - c3 * t13;
+  const float t38 = 0.0068208f * t19 + 0.29826406f * t18 - 8.46e-05f * t17;
+  const float t39 = 0.0047376f * t19 + 0.33100766f * t17 - 8.46e-05f * t18;
+  const float t40 = 0.0047376f * t17 + 0.0068208f * t18 - 0.0006786563f * t19;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t35 = qd[3] + t17;
-  const float t36 = c4 * t16 + s4 * t15;
-  const float t37 = c4 * t15 - s4 * t16;
-  const float t38 = qd[3] * t15 + t21;
-  const float t39 = t20 - qd[3] * t16;
-  const float t40 = qdd[3] + t22;
-  const float t41 = c4 * t38 + s4 * t39;
-  const float t42 = c4 * t39 - s4 * t38;
-  const float t43 = -0.4318f * t36;
-  const float t44 = -0.4318f * t37;
-  const float t45 = 3e-04f * t36;
-  const float t46 = -0.0016f * t35;
+  const float t41 = qd[3] + t19;
+  const float t42 = c4 * t18 + s4 * t17;
+  const float t43 = c4 * t17 - s4 * t18;
+  const float t44 = qd[3] * t17 + t23;
+  const float t45 = t22 - qd[3] * t18;
+  const float t46 = qdd[3] + t24;
+  const float t47 = c4 * t44 + s4 * t45;
+  const float t48 = c4 * t45 - s4 * t44;
+  const float t49 = 3e-04f * t42;
+  const float t50 = -0.0016f * t41;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t47 = qd[4] + t37;
-  const float t48 = c5 * t36 - s5 * t35;
-  const float t49 = c5 * t35 + s5 * t36;
-  const float t50 = t41 - qd[4] * t35;
-  const float t51 = -(qd[4] * t36 + t40);
-  const float t52 = qdd[4] + t42;
-  const float t53 = c5 * t50 + s5 * t51;
-  const float t54 = 0.00288f * t48;
-  const float t55 = 0.00288f * t47;
-  const float t56 = -(t47 * t55 + t48 * t54);
-  const float t57 = 0.00288f * t52 + t49 * t54;
-  const float t58 = t49 * t55 - 0.00288f * t53;
-  const float t59 = 0.00024216f * t48;
-  const float t60 = 0.00064216f * t47;
+  const float t51 = qd[4] + t43;
+  const float t52 = c5 * t42 - s5 * t41;
+  const float t53 = c5 * t41 + s5 * t42;
+  const float t54 = t47 - qd[4] * t41;
+  const float t55 = -(qd[4] * t42 + t46);
+  const float t56 = qdd[4] + t48;
+  const float t57 = c5 * t54 + s5 * t55;
+  const float t58 = 0.00288f * (t52 * t53 + t56);
+  const float t59 = 0.00288f * (t51 * t53 - t57);
+  const float t60 = -(0.00288f * (t51 * t51 + t52 * t52));
+  const float t61 = 0.00024216f * t52;
+  const float t62 = 0.00064216f * t51;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t61 = 4e-05f * (qd[5] + t49);
-  const float t62 = -(4e-05f * (c5 * t51 - qdd[5] - s5 * t50));
+  const float t63 = 4e-05f * (qd[5] + t53);
+  const float t64 = -(4e-05f * (c5 * t55 - qdd[5] - s5 * t54));
   // ---- link 5, backward, V.9-V.11 ----
-  const float t63 = 0.00024216f * t53 + 0.001243584f * t41 + t47 * t61 - 0.00288f * (c4 * t27 - s4 * t26 - t35 * t44) - t49 * t60;
-  const float t64 = 0.00064216f * t52 + 0.00288f * ((0.4318f * t42 + c4 * t26 + s4 * t27 - t35 * t43) * c5 - (t28 + t36 * t43 + t37 * t44) * s5) + t49 * t59 - t48 * t61;
-  const float t65 = t48 * t60 + t62 - t47 * t59;
+  const float t65 = 0.00024216f * t57 + t51 * t63 - 0.001243584f * (t41 * t43 - t47) - 0.00288f * (c4 * t36 - s4 * t35) - t53 * t62;
+  const float t66 = 0.00064216f * t56 + 0.00288f * (0.4318f * (t41 * t42 + t48) + c4 * t35 + s4 * t36) * c5 + t53 * t61 - 0.001243584f * (2.315887f * t37 - t42 * t42 - t43 * t43) * s5 - t52 * t63;
+  const float t67 = t52 * t62 + t64 - t51 * t61;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t66 = c5 * t57 + s5 * t56;
-  const float t67 = 3e-04f * t41 + c5 * t63 + s5 * t65 - 0.4318f * t58 - t37 * t46;
-  const float t68 = s5 * t63 + t37 * t45 - 0.0016f * t40 - c5 * t65;
-  const float t69 = 0.4318f * t66 + t35 * t45 + t36 * t46 + t64;
+  const float t68 = c5 * t58 + s5 * t60;
+  const float t69 = 3e-04f * t47 + c5 * t65 + s5 * t67 - 0.4318f * t59 - t43 * t50;
+  const float t70 = s5 * t65 + t43 * t49 - 0.0016f * t46 - c5 * t67;
+  const float t71 = 0.4318f * t68 + t41 * t49 + t42 * t50 + t66;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t70 = 0.86017f * t20 + c4 * t66 - s4 * t58 - t15 * t29 - t17 * t30;
-  const float t71 = 0.0178125f * t22 + c4 * t58 + s4 * t66 + t16 * t29 + t17 * t31 - 0.86017f * t21;
-  const float t72 = c5 * t56 + t16 * t30 - 0.0178125f * t20 - s5 * t57 - t15 * t31;
-  const float t73 = 0.0068208f * t22 + 0.1253998f * t72 + 0.29826406f * t21 + c4 * t67 + t15 * t34 - 0.86017f * t27 - 8.46e-05f * t20 - s4 * t69 - t17 * t33;
-  const float t74 = 0.0047376f * t22 + 0.33100766f * t20 + 0.86017f * t26 + c4 * t69 + s4 * t67 + t17 * t32 - 0.0178125f * t28 - 0.01905f * t72 - 8.46e-05f * t21 - t16 * t34;
-  const float t75 = 0.0047376f * t20 + 0.0068208f * t21 + 0.0178125f * t27 + 0.01905f * t71 + t16 * t33 - 0.0006786563f * t22 - 0.1253998f * t70 - t15 * t32 - t68;
-  tau[0] = (0.0070992f * t4 + 0.023751f * qdd[1] + 0.4318f * (t11 * t2 + t71) + 1.6389358f * (qd[1] * t1 + t5) + 3.79559f * t8 + c3 * t75 + t1 * t14 - qd[1] * t12 - s3 * t73) * c2 + 3.0751245f * qdd[0] - (0.03798072f * t5 + 0.1044f * t8 + c3 * t73 + s3 * t75 + t14 * t2 - 0.56754696f * qdd[1] - 1.6018612f * t4 - qd[1] * t13) * s2;
-  tau[1] = 0.10917824f * qdd[1] + 3.79559f * t10 + t1 * t13 + t74 - 0.023751f * t5 - 0.1044f * t9 - 0.4318f * (c3 * t72 + qd[1] * t11 - s3 * t70) - 0.56754696f * t4 - 1.6389358f * (0.027505605f * t1 - t2) * t1 - t12 * t2;
-  tau[2] = t74;
-  tau[3] = -t68;
-  tau[4] = t64;
-  tau[5] = t62;
+  const float t72 = 0.0178125f * t29 + 0.86017f * (t22 + t32) + c4 * t68 - s4 * t59;
+  const float t73 = 0.0178125f * t31 + c4 * t59 + s4 * t68 - 0.86017f * (t23 - t34);
+  const float t74 = 0.0178125f * t33 + 0.86017f * (t25 - t28) + c5 * t60 - s5 * t58;
+  const float t75 = 0.0068208f * t24 + 0.1253998f * t74 + 0.29826406f * t23 + c4 * t69 + t17 * t40 - 0.86017f * t36 - 8.46e-05f * t22 - s4 * t71 - t19 * t39;
+  const float t76 = 0.0047376f * t24 + 0.33100766f * t22 + 0.86017f * t35 + c4 * t71 + s4 * t69 + t19 * t38 - 0.0178125f * t37 - 0.01905f * t74 - 8.46e-05f * t23 - t18 * t40;
+  const float t77 = 0.0047376f * t22 + 0.0068208f * t23 + 0.0178125f * t36 + 0.01905f * t73 + t18 * t39 - 0.0006786563f * t24 - 0.1253998f * t72 - t17 * t38 - t70;
+  tau[0] = (0.0070992f * t4 + 0.023751f * qdd[1] + 0.04507992f * qd[1] * t2 + 0.4318f * t73 + 1.6389358f * t10 + 3.2778716f * t5 + 3.79559f * t11 + c3 * t77 + t1 * t16 - qd[1] * t14 - s3 * t75) * c2 + 3.0751245f * qdd[0] - (0.03798072f * t5 + 0.1044f * t11 + c3 * t75 + s3 * t77 + t16 * t2 - 0.56754696f * qdd[1] - 1.6018612f * t4 - qd[1] * t15) * s2;
+  tau[1] = 0.04507992f * (t6 - t8) + 1.6389358f * t9 + 3.79559f * t13 + t1 * t15 + t76 - 0.023751f * t5 - 0.1044f * t12 - 0.4318f * (c3 * t74 - s3 * t72) - 0.56754696f * t4 - 1.5297575f * qdd[1] - t14 * t2;
+  tau[2] = t76;
+  tau[3] = -t70;
+  tau[4] = t66;
+  tau[5] = t64;
 }
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 219 mul, 159 add, 0 div, 0 sin, 0 cos
+// ops: 206 mul, 162 add, 0 div, 0 sin, 0 cos
 extern "C" void puma600_improved_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
   (void)s;
   (void)c;
@@ -239,93 +352,95 @@ extern "C" void puma600_improved_newton_euler_tau_sc(const double s[6], const do
   const double t3 = -qd[0] * qd[1];
   const double t4 = c2 * t3 - qdd[0] * s2;
   const double t5 = -(c2 * qdd[0] + s2 * t3);
-  const double t6 = 0.4318 * t2;
-  const double t7 = 0.4318 * qd[1];
-  const double t8 = t1 * t7 - 0.4318 * t5;
-  const double t9 = -(9.80665 * s2 + qd[1] * t7 + t2 * t6);
-  const double t10 = 0.4318 * qdd[1] + t1 * t6 - 9.80665 * c2;
-  const double t11 = 0.1044 * qd[1];
-  const double t12 = 0.03798072 * t2 - 0.567546959522 * qd[1] - 1.601861202 * t1;
-  const double t13 = 0.03798072 * t1 - 0.023751 * qd[1] - 3.277871524 * t2;
-  const double t14 = -(0.023751 * t2 + 0.567546959522 * t1 + 1.529757522 * qd[1]);
+  const double t6 = t2 * t2;
+  const double t7 = t1 * t1;
+  const double t8 = qd[1] * qd[1] + t6 + t7;
+  const double t9 = qdd[1] + t1 * t2;
+  const double t10 = qd[1] * t1 - t5;
+  const double t11 = 0.4318 * t10;
+  const double t12 = 0.4318 * (t7 - t8) - 9.80665 * s2;
+  const double t13 = 0.4318 * t9 - 9.80665 * c2;
+  const double t14 = 0.03798072 * t2 - 0.567546959522 * qd[1] - 1.601861202 * t1;
+  const double t15 = 0.03798072 * t1 - 0.023751 * qd[1] - 3.277871524 * t2;
+  const double t16 = -(0.023751 * t2 + 0.567546959522 * t1 + 1.529757522 * qd[1]);
   // ---- link 3, forward, V.1-V.8 ----
-  const double t15 = qd[1] + qd[2];
-  const double t16 = c3 * t1 + s3 * t2;
-  const double t17 = s3 * t1 - c3 * t2;
-  const double t18 = qd[2] * t2 + t4;
-  const double t19 = t5 - qd[2] * t1;
-  const double t20 = qdd[1] + qdd[2];
-  const double t21 = c3 * t18 + s3 * t19;
-  const double t22 = s3 * t18 - c3 * t19;
-  const double t23 = 0.1253998 * t16 - 0.01905 * t15;
-  const double t24 = 0.01905 * t17;
-  const double t25 = 0.1253998 * t17;
-  const double t26 = c3 * t9 + s3 * t10 + t15 * t23 - 0.1253998 * t22 - t17 * t24;
-  const double t27 = 0.01905 * t22 + t8 - t16 * t23 - t17 * t25;
-  const double t28 = 0.1253998 * t21 + s3 * t9 + t15 * t25 + t16 * t24 - 0.01905 * t20 - c3 * t10;
-  const double t29 = 0.0178125 * t15;
-  const double t30 = 0.0178125 * t17 - 0.86017 * t16;
-  const double t31 = 0.86017 * t15;
-  const double t32 = 0.0068208 * t17 + 0.298264053875 * t16 - 8.46e-05 * t15;
-  const double t33 = 0.0047376 * t17 + 0.331007653875 * t15 - 8.46e-05 * t16;
-  const double t34 = 0.0047376 * t15 + 0.0068208 * t16 - 0.00067865625 * t17;
+  const double t17 = qd[1] + qd[2];
+  const double t18 = c3 * t1 + s3 * t2;
+  const double t19 = s3 * t1 - c3 * t2;
+  const double t20 = qd[2] * t2 + t4;
+  const double t21 = t5 - qd[2] * t1;
+  const double t22 = qdd[1] + qdd[2];
+  const double t23 = c3 * t20 + s3 * t21;
+  const double t24 = s3 * t20 - c3 * t21;
+  const double t25 = t19 * t19;
+  const double t26 = t17 * t17;
+  const double t27 = t18 * t18;
+  const double t28 = t25 + t26 + t27;
+  const double t29 = t27 - t28;
+  const double t30 = t17 * t18;
+  const double t31 = t24 + t30;
+  const double t32 = t18 * t19;
+  const double t33 = t32 - t22;
+  const double t34 = t17 * t19;
+  const double t35 = 0.01905 * t29 + c3 * t12 + s3 * t13 - 0.1253998 * (t24 - t30);
+  const double t36 = 0.01905 * t31 + 0.1253998 * (t26 - t28) + t11;
+  const double t37 = 0.01905 * t33 + 0.1253998 * (t23 + t34) + s3 * t12 - c3 * t13;
+  const double t38 = 0.0068208 * t19 + 0.298264053875 * t18 - 8.46e-05 * t17;
+  const double t39 = 0.0047376 * t19 + 0.331007653875 * t17 - 8.46e-05 * t18;
+  const double t40 = 0.0047376 * t17 + 0.0068208 * t18 - 0.00067865625 * t19;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t35 = qd[3] + t17;
-  const double t36 = c4 * t16 + s4 * t15;
-  const double t37 = c4 * t15 - s4 * t16;
-  const double t38 = qd[3] * t15 + t21;
-  const double t39 = t20 - qd[3] * t16;
-  const double t40 = qdd[3] + t22;
-  const double t41 = c4 * t38 + s4 * t39;
-  const double t42 = c4 * t39 - s4 * t38;
-  const double t43 = -0.4318 * t36;
-  const double t44 = -0.4318 * t37;
-  const double t45 = 3e-04 * t36;
-  const double t46 = -0.0016 * t35;
+  const double t41 = qd[3] + t19;
+  const double t42 = c4 * t18 + s4 * t17;
+  const double t43 = c4 * t17 - s4 * t18;
+  const double t44 = qd[3] * t17 + t23;
+  const double t45 = t22 - qd[3] * t18;
+  const double t46 = qdd[3] + t24;
+  const double t47 = c4 * t44 + s4 * t45;
+  const double t48 = c4 * t45 - s4 * t44;
+  const double t49 = 3e-04 * t42;
+  const double t50 = -0.0016 * t41;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t47 = qd[4] + t37;
-  const double t48 = c5 * t36 - s5 * t35;
-  const double t49 = c5 * t35 + s5 * t36;
-  const double t50 = t41 - qd[4] * t35;
-  const double t51 = -(qd[4] * t36 + t40);
-  const double t52 = qdd[4] + t42;
-  const double t53 = c5 * t50 + s5 * t51;
-  const double t54 = 0.00288 * t48;
-  const double t55 = 0.00288 * t47;
-  const double t56 = -(t47 * t55 + t48 * t54);
-  const double t57 = 0.00288 * t52 + t49 * t54;
-  const double t58 = t49 * t55 - 0.00288 * t53;
-  const double t59 = 0.00024216 * t48;
-  const double t60 = 0.00064216 * t47;
+  const double t51 = qd[4] + t43;
+  const double t52 = c5 * t42 - s5 * t41;
+  const double t53 = c5 * t41 + s5 * t42;
+  const double t54 = t47 - qd[4] * t41;
+  const double t55 = -(qd[4] * t42 + t46);
+  const double t56 = qdd[4] + t48;
+  const double t57 = c5 * t54 + s5 * t55;
+  const double t58 = 0.00288 * (t52 * t53 + t56);
+  const double t59 = 0.00288 * (t51 * t53 - t57);
+  const double t60 = -(0.00288 * (t51 * t51 + t52 * t52));
+  const double t61 = 0.00024216 * t52;
+  const double t62 = 0.00064216 * t51;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t61 = 4e-05 * (qd[5] + t49);
-  const double t62 = -(4e-05 * (c5 * t51 - qdd[5] - s5 * t50));
+  const double t63 = 4e-05 * (qd[5] + t53);
+  const double t64 = -(4e-05 * (c5 * t55 - qdd[5] - s5 * t54));
   // ---- link 5, backward, V.9-V.11 ----
-  const double t63 = 0.00024216 * t53 + 0.001243584 * t41 + t47 * t61 - 0.00288 * (c4 * t27 - s4 * t26 - t35 * t44) - t49 * t60;
-  const double t64 = 0.00064216 * t52 + 0.00288 * ((0.4318 * t42 + c4 * t26 + s4 * t27 - t35 * t43) * c5 - (t28 + t36 * t43 + t37 * t44) * s5) + t49 * t59 - t48 * t61;
-  const double t65 = t48 * t60 + t62 - t47 * t59;
+  const double t65 = 0.00024216 * t57 + t51 * t63 - 0.001243584 * (t41 * t43 - t47) - 0.00288 * (c4 * t36 - s4 * t35) - t53 * t62;
+  const double t66 = 0.00064216 * t56 + 0.00288 * (0.4318 * (t41 * t42 + t48) + c4 * t35 + s4 * t36) * c5 + t53 * t61 - 0.001243584 * (2.3158869847151458 * t37 - t42 * t42 - t43 * t43) * s5 - t52 * t63;
+  const double t67 = t52 * t62 + t64 - t51 * t61;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t66 = c5 * t57 + s5 * t56;
-  const double t67 = 3e-04 * t41 + c5 * t63 + s5 * t65 - 0.4318 * t58 - t37 * t46;
-  const double t68 = s5 * t63 + t37 * t45 - 0.0016 * t40 - c5 * t65;
-  const double t69 = 0.4318 * t66 + t35 * t45 + t36 * t46 + t64;
+  const double t68 = c5 * t58 + s5 * t60;
+  const double t69 = 3e-04 * t47 + c5 * t65 + s5 * t67 - 0.4318 * t59 - t43 * t50;
+  const double t70 = s5 * t65 + t43 * t49 - 0.0016 * t46 - c5 * t67;
+  const double t71 = 0.4318 * t68 + t41 * t49 + t42 * t50 + t66;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t70 = 0.86017 * t20 + c4 * t66 - s4 * t58 - t15 * t29 - t17 * t30;
-  const double t71 = 0.0178125 * t22 + c4 * t58 + s4 * t66 + t16 * t29 + t17 * t31 - 0.86017 * t21;
-  const double t72 = c5 * t56 + t16 * t30 - 0.0178125 * t20 - s5 * t57 - t15 * t31;
-  const double t73 = 0.0068208 * t22 + 0.1253998 * t72 + 0.298264053875 * t21 + c4 * t67 + t15 * t34 - 0.86017 * t27 - 8.46e-05 * t20 - s4 * t69 - t17 * t33;
-  const double t74 = 0.0047376 * t22 + 0.331007653875 * t20 + 0.86017 * t26 + c4 * t69 + s4 * t67 + t17 * t32 - 0.0178125 * t28 - 0.01905 * t72 - 8.46e-05 * t21 - t16 * t34;
-  const double t75 = 0.0047376 * t20 + 0.0068208 * t21 + 0.0178125 * t27 + 0.01905 * t71 + t16 * t33 - 0.00067865625 * t22 - 0.1253998 * t70 - t15 * t32 - t68;
-  tau[0] = (0.0070992 * t4 + 0.023751 * qdd[1] + 0.4318 * (t11 * t2 + t71) + 1.638935762 * (qd[1] * t1 + t5) + 3.79559 * t8 + c3 * t75 + t1 * t14 - qd[1] * t12 - s3 * t73) * c2 + 3.075124565729242 * qdd[0] - (0.03798072 * t5 + 0.1044 * t8 + c3 * t73 + s3 * t75 + t14 * t2 - 0.567546959522 * qdd[1] - 1.601861202 * t4 - qd[1] * t13) * s2;
-  tau[1] = 0.10917824 * qdd[1] + 3.79559 * t10 + t1 * t13 + t74 - 0.023751 * t5 - 0.1044 * t9 - 0.4318 * (c3 * t72 + qd[1] * t11 - s3 * t70) - 0.567546959522 * t4 - 1.638935762 * (0.027505605189180073 * t1 - t2) * t1 - t12 * t2;
-  tau[2] = t74;
-  tau[3] = -t68;
-  tau[4] = t64;
-  tau[5] = t62;
+  const double t72 = 0.0178125 * t29 + 0.86017 * (t22 + t32) + c4 * t68 - s4 * t59;
+  const double t73 = 0.0178125 * t31 + c4 * t59 + s4 * t68 - 0.86017 * (t23 - t34);
+  const double t74 = 0.0178125 * t33 + 0.86017 * (t25 - t28) + c5 * t60 - s5 * t58;
+  const double t75 = 0.0068208 * t24 + 0.1253998 * t74 + 0.298264053875 * t23 + c4 * t69 + t17 * t40 - 0.86017 * t36 - 8.46e-05 * t22 - s4 * t71 - t19 * t39;
+  const double t76 = 0.0047376 * t24 + 0.331007653875 * t22 + 0.86017 * t35 + c4 * t71 + s4 * t69 + t19 * t38 - 0.0178125 * t37 - 0.01905 * t74 - 8.46e-05 * t23 - t18 * t40;
+  const double t77 = 0.0047376 * t22 + 0.0068208 * t23 + 0.0178125 * t36 + 0.01905 * t73 + t18 * t39 - 0.00067865625 * t24 - 0.1253998 * t72 - t17 * t38 - t70;
+  tau[0] = (0.0070992 * t4 + 0.023751 * qdd[1] + 0.04507992 * qd[1] * t2 + 0.4318 * t73 + 1.638935762 * t10 + 3.277871524 * t5 + 3.79559 * t11 + c3 * t77 + t1 * t16 - qd[1] * t14 - s3 * t75) * c2 + 3.075124565729242 * qdd[0] - (0.03798072 * t5 + 0.1044 * t11 + c3 * t75 + s3 * t77 + t16 * t2 - 0.567546959522 * qdd[1] - 1.601861202 * t4 - qd[1] * t15) * s2;
+  tau[1] = 0.04507992 * (t6 - t8) + 1.638935762 * t9 + 3.79559 * t13 + t1 * t15 + t76 - 0.023751 * t5 - 0.1044 * t12 - 0.4318 * (c3 * t74 - s3 * t72) - 0.567546959522 * t4 - 1.529757522 * qdd[1] - t14 * t2;
+  tau[2] = t76;
+  tau[3] = -t70;
+  tau[4] = t66;
+  tau[5] = t64;
 }
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 219 mul, 159 add, 0 div, 0 sin, 0 cos
+// ops: 206 mul, 162 add, 0 div, 0 sin, 0 cos
 extern "C" void puma600_improved_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
   (void)s;
   (void)c;
@@ -345,89 +460,91 @@ extern "C" void puma600_improved_newton_euler_tau_sc_f(const float s[6], const f
   const float t3 = -qd[0] * qd[1];
   const float t4 = c2 * t3 - qdd[0] * s2;
   const float t5 = -(c2 * qdd[0] + s2 * t3);
-  const float t6 = 0.4318f * t2;
-  const float t7 = 0.4318f * qd[1];
-  const float t8 = t1 * t7 - 0.4318f * t5;
-  const float t9 = -(9.80665f * s2 + qd[1] * t7 + t2 * t6);
-  const float t10 = 0.4318f * qdd[1] + t1 * t6 - 9.80665f * c2;
-  const float t11 = 0.1044f * qd[1];
-  const float t12 = 0.03798072f * t2 - 0.56754696f * qd[1] - 1.6018612f * t1;
-  const float t13 = 0.03798072f * t1 - 0.023751f * qd[1] - 3.2778716f * t2;
-  const float t14 = -(0.023751f * t2 + 0.56754696f * t1 + 1.5297575f * qd[1]);
+  const float t6 = t2 * t2;
+  const float t7 = t1 * t1;
+  const float t8 = qd[1] * qd[1] + t6 + t7;
+  const float t9 = qdd[1] + t1 * t2;
+  const float t10 = qd[1] * t1 - t5;
+  const float t11 = 0.4318f * t10;
+  const float t12 = 0.4318f * (t7 - t8) - 9.80665f * s2;
+  const float t13 = 0.4318f * t9 - 9.80665f * c2;
+  const float t14 = 0.03798072f * t2 - 0.56754696f * qd[1] - 1.6018612f * t1;
+  const float t15 = 0.03798072f * t1 - 0.023751f * qd[1] - 3.2778716f * t2;
+  const float t16 = -(0.023751f * t2 + 0.56754696f * t1 + 1.5297575f * qd[1]);
   // ---- link 3, forward, V.1-V.8 ----
-  const float t15 = qd[1] + qd[2];
-  const float t16 = c3 * t1 + s3 * t2;
-  const float t17 = s3 * t1 - c3 * t2;
-  const float t18 = qd[2] * t2 + t4;
-  const float t19 = t5 - qd[2] * t1;
-  const float t20 = qdd[1] + qdd[2];
-  const float t21 = c3 * t18 + s3 * t19;
-  const float t22 = s3 * t18 - c3 * t19;
-  const float t23 = 0.1253998f * t16 - 0.01905f * t15;
-  const float t24 = 0.01905f * t17;
-  const float t25 = 0.1253998f * t17;
-  const float t26 = c3 * t9 + s3 * t10 + t15 * t23 - 0.1253998f * t22 - t17 * t24;
-  const float t27 = 0.01905f * t22 + t8 - t16 * t23 - t17 * t25;
-  const float t28 = 0.1253998f * t21 + s3 * t9 + t15 * t25 + t16 * t24 - 0.01905f * t20 - c3 * t10;
-  const float t29 = 0.0178125f * t15;
-  const float t30 = 0.0178125f * t17 - 0.86017f * t16;
-  const float t31 = 0.86017f * t15;
-  const float t32 = 0.0068208f * t17 + 0.29826406f * t16 - 8.46e-05f * t15;
-  const float t33 = 0.0047376f * t17 + 0.33100766f * t15 - 8.46e-05f * t16;
-  const float t34 = 0.0047376f * t15 + 0.0068208f * t16 - 0.0006786563f * t17;
+  const float t17 = qd[1] + qd[2];
+  const float t18 = c3 * t1 + s3 * t2;
+  const float t19 = s3 * t1 - c3 * t2;
+  const float t20 = qd[2] * t2 + t4;
+  const float t21 = t5 - qd[2] * t1;
+  const float t22 = qdd[1] + qdd[2];
+  const float t23 = c3 * t20 + s3 * t21;
+  const float t24 = s3 * t20 - c3 * t21;
+  const float t25 = t19 * t19;
+  const float t26 = t17 * t17;
+  const float t27 = t18 * t18;
+  const float t28 = t25 + t26 + t27;
+  const float t29 = t27 - t28;
+  const float t30 = t17 * t18;
+  const float t31 = t24 + t30;
+  const float t32 = t18 * t19;
+  const float t33 = t32 - t22;
+  const float t34 = t17 * t19;
+  const float t35 = 0.01905f * t29 + c3 * t12 + s3 * t13 - 0.1253998f * (t24 - t30);
+  const float t36 = 0.01905f * t31 + 0.1253998f * (t26 - t28) + t11;
+  const float t37 = 0.01905f * t33 + 0.1253998f * (t23 + t34) + s3 * t12 - c3 * t13;
+  const float t38 = 0.0068208f * t19 + 0.29826406f * t18 - 8.46e-05f * t17;
+  const float t39 = 0.0047376f * t19 + 0.33100766f * t17 - 8.46e-05f * t18;
+  const float t40 = 0.0047376f * t17 + 0.0068208f * t18 - 0.0006786563f * t19;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t35 = qd[3] + t17;
-  const float t36 = c4 * t16 + s4 * t15;
-  const float t37 = c4 * t15 - s4 * t16;
-  const float t38 = qd[3] * t15 + t21;
-  const float t39 = t20 - qd[3] * t16;
-  const float t40 = qdd[3] + t22;
-  const float t41 = c4 * t38 + s4 * t39;
-  const float t42 = c4 * t39 - s4 * t38;
-  const float t43 = -0.4318f * t36;
-  const float t44 = -0.4318f * t37;
-  const float t45 = 3e-04f * t36;
-  const float t46 = -0.0016f * t35;
+  const float t41 = qd[3] + t19;
+  const float t42 = c4 * t18 + s4 * t17;
+  const float t43 = c4 * t17 - s4 * t18;
+  const float t44 = qd[3] * t17 + t23;
+  const float t45 = t22 - qd[3] * t18;
+  const float t46 = qdd[3] + t24;
+  const float t47 = c4 * t44 + s4 * t45;
+  const float t48 = c4 * t45 - s4 * t44;
+  const float t49 = 3e-04f * t42;
+  const float t50 = -0.0016f * t41;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t47 = qd[4] + t37;
-  const float t48 = c5 * t36 - s5 * t35;
-  const float t49 = c5 * t35 + s5 * t36;
-  const float t50 = t41 - qd[4] * t35;
-  const float t51 = -(qd[4] * t36 + t40);
-  const float t52 = qdd[4] + t42;
-  const float t53 = c5 * t50 + s5 * t51;
-  const float t54 = 0.00288f * t48;
-  const float t55 = 0.00288f * t47;
-  const float t56 = -(t47 * t55 + t48 * t54);
-  const float t57 = 0.00288f * t52 + t49 * t54;
-  const float t58 = t49 * t55 - 0.00288f * t53;
-  const float t59 = 0.00024216f * t48;
-  const float t60 = 0.00064216f * t47;
+  const float t51 = qd[4] + t43;
+  const float t52 = c5 * t42 - s5 * t41;
+  const float t53 = c5 * t41 + s5 * t42;
+  const float t54 = t47 - qd[4] * t41;
+  const float t55 = -(qd[4] * t42 + t46);
+  const float t56 = qdd[4] + t48;
+  const float t57 = c5 * t54 + s5 * t55;
+  const float t58 = 0.00288f * (t52 * t53 + t56);
+  const float t59 = 0.00288f * (t51 * t53 - t57);
+  const float t60 = -(0.00288f * (t51 * t51 + t52 * t52));
+  const float t61 = 0.00024216f * t52;
+  const float t62 = 0.00064216f * t51;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t61 = 4e-05f * (qd[5] + t49);
-  const float t62 = -(4e-05f * (c5 * t51 - qdd[5] - s5 * t50));
+  const float t63 = 4e-05f * (qd[5] + t53);
+  const float t64 = -(4e-05f * (c5 * t55 - qdd[5] - s5 * t54));
   // ---- link 5, backward, V.9-V.11 ----
-  const float t63 = 0.00024216f * t53 + 0.001243584f * t41 + t47 * t61 - 0.00288f * (c4 * t27 - s4 * t26 - t35 * t44) - t49 * t60;
-  const float t64 = 0.00064216f * t52 + 0.00288f * ((0.4318f * t42 + c4 * t26 + s4 * t27 - t35 * t43) * c5 - (t28 + t36 * t43 + t37 * t44) * s5) + t49 * t59 - t48 * t61;
-  const float t65 = t48 * t60 + t62 - t47 * t59;
+  const float t65 = 0.00024216f * t57 + t51 * t63 - 0.001243584f * (t41 * t43 - t47) - 0.00288f * (c4 * t36 - s4 * t35) - t53 * t62;
+  const float t66 = 0.00064216f * t56 + 0.00288f * (0.4318f * (t41 * t42 + t48) + c4 * t35 + s4 * t36) * c5 + t53 * t61 - 0.001243584f * (2.315887f * t37 - t42 * t42 - t43 * t43) * s5 - t52 * t63;
+  const float t67 = t52 * t62 + t64 - t51 * t61;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t66 = c5 * t57 + s5 * t56;
-  const float t67 = 3e-04f * t41 + c5 * t63 + s5 * t65 - 0.4318f * t58 - t37 * t46;
-  const float t68 = s5 * t63 + t37 * t45 - 0.0016f * t40 - c5 * t65;
-  const float t69 = 0.4318f * t66 + t35 * t45 + t36 * t46 + t64;
+  const float t68 = c5 * t58 + s5 * t60;
+  const float t69 = 3e-04f * t47 + c5 * t65 + s5 * t67 - 0.4318f * t59 - t43 * t50;
+  const float t70 = s5 * t65 + t43 * t49 - 0.0016f * t46 - c5 * t67;
+  const float t71 = 0.4318f * t68 + t41 * t49 + t42 * t50 + t66;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t70 = 0.86017f * t20 + c4 * t66 - s4 * t58 - t15 * t29 - t17 * t30;
-  const float t71 = 0.0178125f * t22 + c4 * t58 + s4 * t66 + t16 * t29 + t17 * t31 - 0.86017f * t21;
-  const float t72 = c5 * t56 + t16 * t30 - 0.0178125f * t20 - s5 * t57 - t15 * t31;
-  const float t73 = 0.0068208f * t22 + 0.1253998f * t72 + 0.29826406f * t21 + c4 * t67 + t15 * t34 - 0.86017f * t27 - 8.46e-05f * t20 - s4 * t69 - t17 * t33;
-  const float t74 = 0.0047376f * t22 + 0.33100766f * t20 + 0.86017f * t26 + c4 * t69 + s4 * t67 + t17 * t32 - 0.0178125f * t28 - 0.01905f * t72 - 8.46e-05f * t21 - t16 * t34;
-  const float t75 = 0.0047376f * t20 + 0.0068208f * t21 + 0.0178125f * t27 + 0.01905f * t71 + t16 * t33 - 0.0006786563f * t22 - 0.1253998f * t70 - t15 * t32 - t68;
-  tau[0] = (0.0070992f * t4 + 0.023751f * qdd[1] + 0.4318f * (t11 * t2 + t71) + 1.6389358f * (qd[1] * t1 + t5) + 3.79559f * t8 + c3 * t75 + t1 * t14 - qd[1] * t12 - s3 * t73) * c2 + 3.0751245f * qdd[0] - (0.03798072f * t5 + 0.1044f * t8 + c3 * t73 + s3 * t75 + t14 * t2 - 0.56754696f * qdd[1] - 1.6018612f * t4 - qd[1] * t13) * s2;
-  tau[1] = 0.10917824f * qdd[1] + 3.79559f * t10 + t1 * t13 + t74 - 0.023751f * t5 - 0.1044f * t9 - 0.4318f * (c3 * t72 + qd[1] * t11 - s3 * t70) - 0.56754696f * t4 - 1.6389358f * (0.027505605f * t1 - t2) * t1 - t12 * t2;
-  tau[2] = t74;
-  tau[3] = -t68;
-  tau[4] = t64;
-  tau[5] = t62;
+  const float t72 = 0.0178125f * t29 + 0.86017f * (t22 + t32) + c4 * t68 - s4 * t59;
+  const float t73 = 0.0178125f * t31 + c4 * t59 + s4 * t68 - 0.86017f * (t23 - t34);
+  const float t74 = 0.0178125f * t33 + 0.86017f * (t25 - t28) + c5 * t60 - s5 * t58;
+  const float t75 = 0.0068208f * t24 + 0.1253998f * t74 + 0.29826406f * t23 + c4 * t69 + t17 * t40 - 0.86017f * t36 - 8.46e-05f * t22 - s4 * t71 - t19 * t39;
+  const float t76 = 0.0047376f * t24 + 0.33100766f * t22 + 0.86017f * t35 + c4 * t71 + s4 * t69 + t19 * t38 - 0.0178125f * t37 - 0.01905f * t74 - 8.46e-05f * t23 - t18 * t40;
+  const float t77 = 0.0047376f * t22 + 0.0068208f * t23 + 0.0178125f * t36 + 0.01905f * t73 + t18 * t39 - 0.0006786563f * t24 - 0.1253998f * t72 - t17 * t38 - t70;
+  tau[0] = (0.0070992f * t4 + 0.023751f * qdd[1] + 0.04507992f * qd[1] * t2 + 0.4318f * t73 + 1.6389358f * t10 + 3.2778716f * t5 + 3.79559f * t11 + c3 * t77 + t1 * t16 - qd[1] * t14 - s3 * t75) * c2 + 3.0751245f * qdd[0] - (0.03798072f * t5 + 0.1044f * t11 + c3 * t75 + s3 * t77 + t16 * t2 - 0.56754696f * qdd[1] - 1.6018612f * t4 - qd[1] * t15) * s2;
+  tau[1] = 0.04507992f * (t6 - t8) + 1.6389358f * t9 + 3.79559f * t13 + t1 * t15 + t76 - 0.023751f * t5 - 0.1044f * t12 - 0.4318f * (c3 * t74 - s3 * t72) - 0.56754696f * t4 - 1.5297575f * qdd[1] - t14 * t2;
+  tau[2] = t76;
+  tau[3] = -t70;
+  tau[4] = t66;
+  tau[5] = t64;
 }
 
 

@@ -2,28 +2,137 @@
 // source       robots/puma600.toml  sha256 b36c7fb497f8a738051cf411e9bbdfea5b9c0a95126731aa5814a2b03cb6ca86
 // formulation  regressor Y and base parameters: runtime/include/dyngen/regressor.hpp, base_parameters.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          801 mul, 520 add, 0 div, 5 sin, 5 cos
+// ops          776 mul, 519 add, 0 div, 5 sin, 5 cos
 // regenerate   dyngen generate robots/puma600.toml
 #include "puma600_dynamics.h"
 
 #include <cmath>
 
+// The joint trigonometry of --trig builtin, as in dyngen 0.1.0's runtime/include/dyngen/sincos.hpp.
+namespace {
+
+// ---- dyngen sincos kernel begin ----
+// sin and cos of q[0..N-1] (dyngen: runtime/include/dyngen/sincos.hpp). For each angle:
+// k = nearest integer to q * 2/pi; r = q - k pi/2 as an unevaluated sum hi + lo (Cody & Waite:
+// pi/2 in parts whose products with k are exact, each subtraction's rounding error kept
+// exactly by a two-sum); minimax polynomials for sin and cos on [-pi/4, pi/4]; the quadrant
+// k mod 4 swaps and negates them by selects, not branches.
+// Polynomials: double, fdlibm's __kernel_sin and __kernel_cos (k_sin.c, k_cos.c; Copyright
+// (C) 1993 by Sun Microsystems, Inc. All rights reserved. Developed at SunPro, a Sun
+// Microsystems, Inc. business. Permission to use, copy, modify, and distribute this software
+// is freely granted, provided that this notice is preserved); float, Cephes' sinf and cosf
+// (S. L. Moshier), evaluated in float, since a Cortex-M4F has no double unit.
+template <class T> struct dyngen_sincos_constants;
+
+template <> struct dyngen_sincos_constants<double> {
+  static constexpr double limit = 1e6;  // |k| < 2^20: k times a 33-bit part is exact
+  static constexpr double two_over_pi = 0x1.45f306dc9c883p-1;
+  static constexpr double shifter = 0x1.8p52;  // (v + shifter) - shifter rounds v, |v| < 2^51
+  static constexpr int parts = 3;              // pio2[0..2]: 33 bits each; pio2[3]: the rest, to 2^-160
+  static constexpr int exact = 1;              // q - k pio2[0] is exact; the next parts need two-sums
+  static constexpr double pio2[4] = {0x1.921fb544p+0, 0x1.0b4611a6p-34, 0x1.3198a2ep-69,
+                                     0x1.b839a252049c1p-104};
+  static constexpr int sin_terms = 6, cos_terms = 6;
+  static constexpr double sin_poly[6] = {-1.66666666666666324348e-01, 8.33333333332248946124e-03,
+                                         -1.98412698298579493134e-04, 2.75573137070700676789e-06,
+                                         -2.50507602534068634195e-08, 1.58969099521155010221e-10};
+  static constexpr double cos_poly[6] = {4.16666666666666019037e-02,  -1.38888888888741095749e-03,
+                                         2.48015872894767294178e-05,  -2.75573143513906633035e-07,
+                                         2.08757232129817482790e-09,  -1.13596475577881948265e-11};
+};
+
+template <> struct dyngen_sincos_constants<float> {
+  static constexpr float limit = 1.25e4f;  // |k| < 2^13: k times an 11-bit part is exact
+  static constexpr float two_over_pi = 0x1.45f306p-1f;
+  static constexpr float shifter = 0x1.8p23f;  // rounds v, |v| < 2^22
+  // pio2[0..3]: 11 bits each; pio2[4]: the rest, to 2^-78. The closest a float up to the limit
+  // comes to a multiple of pi/2 is 2^-27.8 (at 252.898209; found by trying every float), so
+  // k times the error, under 2^-65, stays far below an ulp of the reduced argument.
+  static constexpr int parts = 4;
+  // q - k pio2[0] - k pio2[1] is exact: every term is a multiple of 2^-22 or of ulp(q), and the
+  // result, below 1, has room for them all (Cody & Waite); the next parts need two-sums.
+  static constexpr int exact = 2;
+  static constexpr float pio2[5] = {0x1.92p+0f, 0x1.fb4p-12f, 0x1.444p-24f, 0x1.68cp-39f, 0x1.1a6264p-54f};
+  static constexpr int sin_terms = 3, cos_terms = 3;
+  static constexpr float sin_poly[3] = {-1.6666654611e-1f, 8.3321608736e-3f, -1.9515295891e-4f};
+  static constexpr float cos_poly[3] = {4.166664568298827e-2f, -1.388731625493765e-3f, 2.443315711809948e-5f};
+};
+
+template <class T, int N>
+inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
+  using K = dyngen_sincos_constants<T>;
+  const T zero = static_cast<T>(0), half = static_cast<T>(0.5), one = static_cast<T>(1);
+  // Each stage is a loop over the angles, on local arrays: GCC -O2 vectorizes such a loop when
+  // it has no inner loop left (a loop over the parts inside would stay a loop and stop it) and
+  // when it knows that nothing overlaps (its cheap cost model adds no run-time check).
+  T k[N], hi[N], lo[N];
+  for (int i = 0; i < N; ++i) {
+    k[i] = (q[i] * K::two_over_pi + K::shifter) - K::shifter;
+    hi[i] = q[i];
+    for (int p = 0; p < K::exact; ++p) hi[i] -= k[i] * K::pio2[p];  // exact; the first by Sterbenz
+    lo[i] = zero;
+  }
+  // r = q - k pi/2 = hi + lo: each further part's subtraction with its rounding error, by a two-sum.
+  for (int p = K::exact; p < K::parts; ++p)
+    for (int i = 0; i < N; ++i) {
+      const T t = k[i] * K::pio2[p];
+      const T u = hi[i] - t, v = u - hi[i];
+      lo[i] += (hi[i] - (u - v)) - (t + v);
+      hi[i] = u;
+    }
+  T ss[N], cs[N];
+  for (int i = 0; i < N; ++i) {
+    const T l = lo[i] - k[i] * K::pio2[K::parts];
+    const T r = hi[i] + l, e = l - (r - hi[i]);  // renormalized: |e| is below half an ulp of r
+    const T z = r * r;
+    T ps = K::sin_poly[K::sin_terms - 1], pc = K::cos_poly[K::cos_terms - 1];
+    for (int j = K::sin_terms - 2; j >= 0; --j) ps = ps * z + K::sin_poly[j];
+    for (int j = K::cos_terms - 2; j >= 0; --j) pc = pc * z + K::cos_poly[j];
+    // sin(r + e) = r + r^3 P(r^2) + e (1 - r^2/2); cos(r + e) = 1 - r^2/2 + r^4 Q(r^2) - r e,
+    // with the rounding error of 1 - r^2/2 put back (fdlibm's __kernel_cos).
+    const T sr = r + (r * z * ps + (e - half * z * e));
+    const T hz = half * z, w = one - hz;
+    const T cr = w + (((one - w) - hz) + (z * z * pc - r * e));
+    // k mod 4 as m in {-2, ..., 2}: k/4 rounded the same way as k was.
+    const T m = k[i] - 4 * ((k[i] * static_cast<T>(0.25) + K::shifter) - K::shifter);
+    // Selects, not branches: `|`, not `||`, since GCC does not if-convert a comparison that
+    // runs only sometimes (it could trap), and then does not vectorize the loop.
+    const bool odd = std::fabs(m) == one;
+    const T sv = odd ? cr : sr, cv = odd ? sr : cr;
+    const T sq = ((m < zero) | (m > static_cast<T>(1.5))) ? -sv : sv;  // k mod 4 = 2 or 3
+    cs[i] = ((m > half) | (m < static_cast<T>(-1.5))) ? -cv : cv;     // k mod 4 = 1 or 2
+    ss[i] = q[i] == zero ? q[i] : sq;  // sin(-0) = -0, where hi + lo gives +0
+  }
+  for (int i = 0; i < N; ++i) s[i] = ss[i], c[i] = cs[i];
+  // Beyond the reduction's range (and inf, NaN): libm, for that angle only.
+  for (int i = 0; i < N; ++i)
+    if (!(std::fabs(q[i]) <= K::limit)) {
+      s[i] = std::sin(q[i]);
+      c[i] = std::cos(q[i]);
+    }
+}
+
+}  // namespace
+
 // Y(q, qd, qdd), 6 x 84 row-major: tau = Y pi, pi as puma600_parameters orders it
-// ops: 801 mul, 520 add, 0 div, 5 sin, 5 cos
+// ops: 776 mul, 519 add, 0 div, 5 sin, 5 cos
 extern "C" void puma600_regressor(const double q[6], const double qd[6], const double qdd[6], double Y[504]) {
   (void)q;
   (void)qd;
   (void)qdd;
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
+  const double trig_q[8] = {q[1], q[2], q[3], q[4], q[5], 0.0, 0.0, 0.0};
+  double trig_s[8], trig_c[8];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const double s2 = trig_s[0];
+  const double c2 = trig_c[0];
+  const double s3 = trig_s[1];
+  const double c3 = trig_c[1];
+  const double s4 = trig_s[2];
+  const double c4 = trig_c[2];
+  const double s5 = trig_s[3];
+  const double c5 = trig_c[3];
+  const double s6 = trig_s[4];
+  const double c6 = trig_c[4];
   const double up1 = qd[0] > 0.0 ? 1.0 : 0.0;
   const double down1 = qd[0] < 0.0 ? 1.0 : 0.0;
   const double up2 = qd[1] > 0.0 ? 1.0 : 0.0;
@@ -42,488 +151,478 @@ extern "C" void puma600_regressor(const double q[6], const double qd[6], const d
   const double t3 = -qd[0] * qd[1];
   const double t4 = c2 * t3 - qdd[0] * s2;
   const double t5 = -(c2 * qdd[0] + s2 * t3);
-  const double t6 = 0.4318 * t2;
-  const double t7 = 0.4318 * qd[1];
-  const double t8 = t1 * t7 - 0.4318 * t5;
-  const double t9 = -(9.80665 * s2 + qd[1] * t7 + t2 * t6);
-  const double t10 = 0.4318 * qdd[1] + t1 * t6 - 9.80665 * c2;
+  const double t6 = qd[1] * qd[1];
+  const double t7 = t2 * t2;
+  const double t8 = t1 * t1;
+  const double t9 = t6 + t7 + t8;
+  const double t10 = t1 * t2;
+  const double t11 = qdd[1] + t10;
+  const double t12 = qd[1] * t1;
+  const double t13 = t12 - t5;
+  const double t14 = qd[1] * t2;
+  const double t15 = t14 + t4;
+  const double t16 = t14 - t4;
+  const double t17 = 0.4318 * t11;
+  const double t18 = 0.4318 * t13;
+  const double t19 = 0.4318 * (t8 - t9) - 9.80665 * s2;
+  const double t20 = t17 - 9.80665 * c2;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t11 = qd[1] + qd[2];
-  const double t12 = c3 * t1 + s3 * t2;
-  const double t13 = s3 * t1 - c3 * t2;
-  const double t14 = qd[2] * t2 + t4;
-  const double t15 = t5 - qd[2] * t1;
-  const double t16 = qdd[1] + qdd[2];
-  const double t17 = c3 * t14 + s3 * t15;
-  const double t18 = s3 * t14 - c3 * t15;
-  const double t19 = 0.1253998 * t12 - 0.01905 * t11;
-  const double t20 = 0.01905 * t13;
-  const double t21 = 0.1253998 * t13;
-  const double t22 = c3 * t9 + s3 * t10 + t11 * t19 - 0.1253998 * t18 - t13 * t20;
-  const double t23 = 0.01905 * t18 + t8 - t12 * t19 - t13 * t21;
-  const double t24 = 0.1253998 * t17 + s3 * t9 + t11 * t21 + t12 * t20 - 0.01905 * t16 - c3 * t10;
+  const double t21 = qd[1] + qd[2];
+  const double t22 = c3 * t1 + s3 * t2;
+  const double t23 = s3 * t1 - c3 * t2;
+  const double t24 = qd[2] * t2 + t4;
+  const double t25 = t5 - qd[2] * t1;
+  const double t26 = qdd[1] + qdd[2];
+  const double t27 = c3 * t24 + s3 * t25;
+  const double t28 = s3 * t24 - c3 * t25;
+  const double t29 = t23 * t23;
+  const double t30 = t21 * t21;
+  const double t31 = t22 * t22;
+  const double t32 = t29 + t30 + t31;
+  const double t33 = t31 - t32;
+  const double t34 = t21 * t22;
+  const double t35 = t28 + t34;
+  const double t36 = t22 * t23;
+  const double t37 = t36 - t26;
+  const double t38 = t34 - t28;
+  const double t39 = t30 - t32;
+  const double t40 = t21 * t23;
+  const double t41 = t27 + t40;
+  const double t42 = t26 + t36;
+  const double t43 = t40 - t27;
+  const double t44 = t29 - t32;
+  const double t45 = 0.1253998 * t38;
+  const double t46 = 0.01905 * t35;
+  const double t47 = 0.1253998 * t41;
+  const double t48 = 0.01905 * t37;
+  const double t49 = 0.01905 * t33 + c3 * t19 + s3 * t20 + t45;
+  const double t50 = 0.1253998 * t39 + t18 + t46;
+  const double t51 = s3 * t19 + t47 + t48 - c3 * t20;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t25 = qd[3] + t13;
-  const double t26 = c4 * t12 + s4 * t11;
-  const double t27 = c4 * t11 - s4 * t12;
-  const double t28 = qd[3] * t11 + t17;
-  const double t29 = t16 - qd[3] * t12;
-  const double t30 = qdd[3] + t18;
-  const double t31 = c4 * t28 + s4 * t29;
-  const double t32 = c4 * t29 - s4 * t28;
-  const double t33 = -0.4318 * t26;
-  const double t34 = -0.4318 * t27;
-  const double t35 = 0.4318 * t32 + c4 * t22 + s4 * t23 - t25 * t33;
-  const double t36 = -(t24 + t26 * t33 + t27 * t34);
-  const double t37 = c4 * t23 - 0.4318 * t31 - s4 * t22 - t25 * t34;
+  const double t52 = qd[3] + t23;
+  const double t53 = c4 * t22 + s4 * t21;
+  const double t54 = c4 * t21 - s4 * t22;
+  const double t55 = qd[3] * t21 + t27;
+  const double t56 = t26 - qd[3] * t22;
+  const double t57 = qdd[3] + t28;
+  const double t58 = c4 * t55 + s4 * t56;
+  const double t59 = c4 * t56 - s4 * t55;
+  const double t60 = t54 * t54;
+  const double t61 = t52 * t52;
+  const double t62 = t53 * t53;
+  const double t63 = t60 + t61 + t62;
+  const double t64 = t62 - t63;
+  const double t65 = -t52 * t53;
+  const double t66 = t59 + t65;
+  const double t67 = t53 * t54;
+  const double t68 = t57 + t67;
+  const double t69 = t65 - t59;
+  const double t70 = t61 - t63;
+  const double t71 = -t52 * t54;
+  const double t72 = t58 + t71;
+  const double t73 = t67 - t57;
+  const double t74 = t71 - t58;
+  const double t75 = t60 - t63;
+  const double t76 = -0.4318 * t69;
+  const double t77 = -0.4318 * t72;
+  const double t78 = c4 * t49 + s4 * t50 + t76;
+  const double t79 = -(0.4318 * t70 + t51);
+  const double t80 = c4 * t50 + t77 - s4 * t49;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t38 = qd[4] + t27;
-  const double t39 = c5 * t26 - s5 * t25;
-  const double t40 = c5 * t25 + s5 * t26;
-  const double t41 = t31 - qd[4] * t25;
-  const double t42 = -(qd[4] * t26 + t30);
-  const double t43 = qdd[4] + t32;
-  const double t44 = c5 * t41 + s5 * t42;
-  const double t45 = s5 * t41 - c5 * t42;
-  const double t46 = c5 * t35 + s5 * t36;
-  const double t47 = s5 * t35 - c5 * t36;
+  const double t81 = qd[4] + t54;
+  const double t82 = c5 * t53 - s5 * t52;
+  const double t83 = c5 * t52 + s5 * t53;
+  const double t84 = t58 - qd[4] * t52;
+  const double t85 = -(qd[4] * t53 + t57);
+  const double t86 = qdd[4] + t59;
+  const double t87 = c5 * t84 + s5 * t85;
+  const double t88 = s5 * t84 - c5 * t85;
+  const double t89 = t83 * t83;
+  const double t90 = t81 * t81;
+  const double t91 = t82 * t82;
+  const double t92 = t89 + t90 + t91;
+  const double t93 = t91 - t92;
+  const double t94 = t81 * t82;
+  const double t95 = t88 + t94;
+  const double t96 = t82 * t83;
+  const double t97 = t96 - t86;
+  const double t98 = t94 - t88;
+  const double t99 = t90 - t92;
+  const double t100 = t81 * t83;
+  const double t101 = t100 + t87;
+  const double t102 = t86 + t96;
+  const double t103 = t100 - t87;
+  const double t104 = t89 - t92;
+  const double t105 = c5 * t78 + s5 * t79;
+  const double t106 = s5 * t78 - c5 * t79;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t48 = qd[5] + t40;
-  const double t49 = c6 * t39 + s6 * t38;
-  const double t50 = c6 * t38 - s6 * t39;
-  const double t51 = qd[5] * t38 + t44;
-  const double t52 = t43 - qd[5] * t39;
-  const double t53 = qdd[5] + t45;
-  const double t54 = c6 * t51 + s6 * t52;
-  const double t55 = c6 * t52 - s6 * t51;
-  const double t56 = c6 * t46 + s6 * t37;
-  const double t57 = c6 * t37 - s6 * t46;
-  // ---- link 2, forward, V.1-V.8 ----
-  const double t58 = qd[1] * t1;
-  const double t59 = -t1 * t2;
-  const double t60 = qd[1] * qd[1];
-  const double t61 = -t2 * t2;
-  const double t62 = qdd[1] - t59;
-  const double t63 = t58 - t5;
-  // ---- link 2, forward, V.1-V.8 ----
-  const double t64 = -qd[1] * t2;
-  const double t65 = t1 * t1;
-  const double t66 = t4 - t64;
-  // ---- link 2, forward, V.1-V.8 ----
-  const double t67 = -(t4 + t64);
+  const double t107 = qd[5] + t83;
+  const double t108 = c6 * t82 + s6 * t81;
+  const double t109 = c6 * t81 - s6 * t82;
+  const double t110 = qd[5] * t81 + t87;
+  const double t111 = t86 - qd[5] * t82;
+  const double t112 = qdd[5] + t88;
+  const double t113 = c6 * t110 + s6 * t111;
+  const double t114 = c6 * t111 - s6 * t110;
+  const double t115 = t107 * t107;
+  const double t116 = t109 * t109;
+  const double t117 = t108 * t108;
+  const double t118 = t115 + t116 + t117;
+  const double t119 = t117 - t118;
+  const double t120 = t108 * t109;
+  const double t121 = t112 + t120;
+  const double t122 = t107 * t108;
+  const double t123 = t122 - t114;
+  const double t124 = t120 - t112;
+  const double t125 = t116 - t118;
+  const double t126 = t107 * t109;
+  const double t127 = t113 + t126;
+  const double t128 = t114 + t122;
+  const double t129 = t126 - t113;
+  const double t130 = t115 - t118;
+  const double t131 = c6 * t105 + s6 * t80;
+  const double t132 = c6 * t80 - s6 * t105;
   // ---- link 1, backward, V.9-V.11 ----
-  const double t68 = c2 * t58;
+  const double t133 = c2 * t12;
   // ---- link 1, backward, V.9-V.11 ----
-  const double t69 = s2 * t64;
+  const double t134 = -s2 * t14;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t70 = 0.01905 * t23 - 0.1253998 * t22;
-  const double t71 = 0.01905 * t24;
-  const double t72 = 0.1253998 * t24;
-  // ---- link 3, forward, V.1-V.8 ----
-  const double t73 = t12 * t13;
-  const double t74 = -t11 * t12;
-  const double t75 = t13 * t13;
-  const double t76 = -t11 * t11;
-  const double t77 = t76 - t75;
-  const double t78 = t18 - t74;
-  const double t79 = t73 - t16;
+  const double t135 = 0.01905 * t50 - 0.1253998 * t49;
+  const double t136 = 0.01905 * t51;
+  const double t137 = 0.1253998 * t51;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t80 = 0.1253998 * t79;
-  const double t81 = -(0.01905 * t79 + t24);
-  const double t82 = 0.01905 * t78 + t23 - 0.1253998 * t77;
+  const double t138 = 0.1253998 * t37;
+  const double t139 = -(t48 + t51);
+  const double t140 = t46 + t50 - 0.1253998 * t33;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t83 = -c3 * t79;
-  // ---- link 3, forward, V.1-V.8 ----
-  const double t84 = -t11 * t13;
-  const double t85 = t12 * t12;
-  const double t86 = -(t75 + t85);
-  const double t87 = -(t18 + t74);
-  const double t88 = t17 - t84;
+  const double t141 = -c3 * t37;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t89 = 0.01905 * t88;
-  const double t90 = 0.1253998 * t88 + t24;
-  const double t91 = 0.01905 * t86 - 0.1253998 * t87 - t22;
-  // ---- link 3, forward, V.1-V.8 ----
-  const double t92 = t76 - t85;
-  const double t93 = t16 + t73;
-  const double t94 = -(t17 + t84);
+  const double t142 = 0.01905 * t41;
+  const double t143 = t47 + t51;
+  const double t144 = 0.01905 * t39 - t45 - t49;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t95 = 0.01905 * t94 - 0.1253998 * t93;
-  const double t96 = 0.1253998 * t92 - t23;
-  const double t97 = t22 - 0.01905 * t92;
+  const double t145 = 0.01905 * t43 - 0.1253998 * t42;
+  const double t146 = 0.1253998 * t44 - t50;
+  const double t147 = t49 - 0.01905 * t44;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t98 = s3 * t93;
+  const double t148 = s3 * t42;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t99 = s3 * t74;
-  const double t100 = -c3 * t74;
+  const double t149 = -s3 * t34;
+  const double t150 = c3 * t34;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t101 = t76 + t85;
+  const double t151 = t31 - t30;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t102 = t75 - t85;
+  const double t152 = t29 - t31;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t103 = c3 * t84;
-  const double t104 = s3 * t84;
+  const double t153 = -c3 * t40;
+  const double t154 = -s3 * t40;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t105 = -(t75 + t76);
+  const double t155 = t30 - t29;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t106 = -0.4318 * t35;
-  const double t107 = -0.4318 * t37;
+  const double t156 = -0.4318 * t78;
+  const double t157 = -0.4318 * t80;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t108 = -s4 * t37;
-  const double t109 = c4 * t35 + t108;
-  const double t110 = c4 * t37;
-  const double t111 = s4 * t35 + t110;
-  const double t112 = 0.01905 * t111 - 0.1253998 * t109;
-  const double t113 = c4 * t107;
-  const double t114 = s4 * t107;
-  const double t115 = s4 * t106 + t113 - 0.1253998 * t36;
-  const double t116 = 0.01905 * t36 + t114 - c4 * t106;
-  // ---- link 4, forward, V.1-V.8 ----
-  const double t117 = t26 * t27;
-  const double t118 = t25 * t26;
-  const double t119 = t27 * t27;
-  const double t120 = -t25 * t25;
-  const double t121 = t120 - t119;
-  const double t122 = t32 - t118;
-  const double t123 = t117 + t30;
+  const double t158 = -s4 * t80;
+  const double t159 = c4 * t78 + t158;
+  const double t160 = c4 * t80;
+  const double t161 = s4 * t78 + t160;
+  const double t162 = 0.01905 * t161 - 0.1253998 * t159;
+  const double t163 = c4 * t157;
+  const double t164 = s4 * t157;
+  const double t165 = s4 * t156 + t163 - 0.1253998 * t79;
+  const double t166 = 0.01905 * t79 + t164 - c4 * t156;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t124 = -0.4318 * t123;
-  const double t125 = 0.4318 * t121 + t36;
+  const double t167 = -0.4318 * t68;
+  const double t168 = 0.4318 * t64 + t79;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t126 = -s4 * t123;
-  const double t127 = c4 * t121 + t126;
-  const double t128 = c4 * t123;
-  const double t129 = s4 * t121 + t128;
-  const double t130 = c4 * t124 - 0.1253998 * t122 - s4 * t125;
-  const double t131 = 0.01905 * t122 + c4 * t125 + s4 * t124;
-  const double t132 = 0.01905 * t129 + t37 - 0.1253998 * t127;
-  // ---- link 4, forward, V.1-V.8 ----
-  const double t133 = t25 * t27;
-  const double t134 = t26 * t26;
-  const double t135 = -(t119 + t134);
-  const double t136 = -(t118 + t32);
-  const double t137 = t31 - t133;
+  const double t169 = -s4 * t68;
+  const double t170 = c4 * t64 + t169;
+  const double t171 = c4 * t68;
+  const double t172 = s4 * t64 + t171;
+  const double t173 = c4 * t167 - 0.1253998 * t66 - s4 * t168;
+  const double t174 = 0.01905 * t66 + c4 * t168 + s4 * t167;
+  const double t175 = 0.01905 * t172 + t80 - 0.1253998 * t170;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t138 = t37 - 0.4318 * t137;
-  const double t139 = 0.4318 * t136 - t35;
+  const double t176 = t77 + t80;
+  const double t177 = -(t76 + t78);
   // ---- link 3, backward, V.9-V.11 ----
-  const double t140 = c4 * t136 - s4 * t137;
-  const double t141 = c4 * t137 + s4 * t136;
-  const double t142 = 0.01905 * t141 - 0.1253998 * t140;
-  const double t143 = c4 * t138 - 0.1253998 * t135 - s4 * t139;
-  const double t144 = 0.01905 * t135 + c4 * t139 + s4 * t138;
-  // ---- link 4, forward, V.1-V.8 ----
-  const double t145 = t120 - t134;
-  const double t146 = t117 - t30;
-  const double t147 = -(t133 + t31);
+  const double t178 = c4 * t69 - s4 * t72;
+  const double t179 = c4 * t72 + s4 * t69;
+  const double t180 = 0.01905 * t179 - 0.1253998 * t178;
+  const double t181 = c4 * t176 - 0.1253998 * t70 - s4 * t177;
+  const double t182 = 0.01905 * t70 + c4 * t177 + s4 * t176;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t148 = -0.4318 * t146;
-  const double t149 = -(0.4318 * t145 + t36);
+  const double t183 = -0.4318 * t73;
+  const double t184 = -(0.4318 * t75 + t79);
   // ---- link 3, backward, V.9-V.11 ----
-  const double t150 = c4 * t146;
-  const double t151 = t150 - s4 * t145;
-  const double t152 = s4 * t146;
-  const double t153 = c4 * t145 + t152;
-  const double t154 = c4 * t149 + s4 * t148 - 0.1253998 * t147;
-  const double t155 = 0.01905 * t147 + s4 * t149 - c4 * t148;
-  const double t156 = 0.01905 * t153 - 0.1253998 * t151 - t35;
+  const double t185 = c4 * t73;
+  const double t186 = t185 - s4 * t75;
+  const double t187 = s4 * t73;
+  const double t188 = c4 * t75 + t187;
+  const double t189 = c4 * t184 + s4 * t183 - 0.1253998 * t74;
+  const double t190 = 0.01905 * t74 + s4 * t184 - c4 * t183;
+  const double t191 = 0.01905 * t188 - 0.1253998 * t186 - t78;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t157 = -s4 * t118;
-  const double t158 = c4 * t31 + t157;
-  const double t159 = c4 * t118;
-  const double t160 = s4 * t31 + t159;
+  const double t192 = s4 * t65;
+  const double t193 = c4 * t58 + t192;
+  const double t194 = -c4 * t65;
+  const double t195 = s4 * t58 + t194;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t161 = -s3 * t117;
-  const double t162 = c3 * t117;
+  const double t196 = -s3 * t67;
+  const double t197 = c3 * t67;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t163 = t120 + t134;
+  const double t198 = t62 - t61;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t164 = -(s4 * t163 + t128);
-  const double t165 = c4 * t163 + t126;
+  const double t199 = -(s4 * t198 + t171);
+  const double t200 = c4 * t198 + t169;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t166 = t119 - t134;
+  const double t201 = t60 - t62;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t167 = c4 * t122 + s4 * t147;
-  const double t168 = s4 * t122 - c4 * t147;
+  const double t202 = c4 * t66 + s4 * t74;
+  const double t203 = s4 * t66 - c4 * t74;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t169 = c4 * t133;
-  const double t170 = t169 - t157;
-  const double t171 = s4 * t133;
-  const double t172 = t171 - t159;
+  const double t204 = -c4 * t71;
+  const double t205 = t204 - t192;
+  const double t206 = -s4 * t71;
+  const double t207 = t206 - t194;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t173 = -(t119 + t120);
+  const double t208 = t61 - t60;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t174 = c4 * t173 - t152;
-  const double t175 = s4 * t173 + t150;
+  const double t209 = c4 * t208 - t187;
+  const double t210 = s4 * t208 + t185;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t176 = -(s4 * t32 + t169);
-  const double t177 = c4 * t32 - t171;
+  const double t211 = -(s4 * t59 + t204);
+  const double t212 = c4 * t59 - t206;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t178 = s5 * t47;
-  const double t179 = c5 * t46 + t178;
-  const double t180 = -c5 * t47;
-  const double t181 = s5 * t46 + t180;
-  const double t182 = -0.4318 * t179;
+  const double t213 = s5 * t106;
+  const double t214 = c5 * t105 + t213;
+  const double t215 = -c5 * t106;
+  const double t216 = s5 * t105 + t215;
+  const double t217 = -0.4318 * t214;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t183 = c4 * t179 + t108;
-  const double t184 = s4 * t179 + t110;
-  const double t185 = 0.01905 * t184 - 0.1253998 * t183;
-  const double t186 = s4 * t182 + t113 - 0.1253998 * t181;
-  const double t187 = 0.01905 * t181 + t114 - c4 * t182;
+  const double t218 = c4 * t214 + t158;
+  const double t219 = s4 * t214 + t160;
+  const double t220 = 0.01905 * t219 - 0.1253998 * t218;
+  const double t221 = s4 * t217 + t163 - 0.1253998 * t216;
+  const double t222 = 0.01905 * t216 + t164 - c4 * t217;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t223 = s5 * t97;
+  const double t224 = c5 * t93 + t223;
+  const double t225 = -c5 * t97;
+  const double t226 = s5 * t93 + t225;
+  const double t227 = s5 * t80;
+  const double t228 = -c5 * t80;
+  const double t229 = t227 - 0.4318 * t95;
+  const double t230 = 0.4318 * t224 - t106;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t231 = c4 * t224 - s4 * t95;
+  const double t232 = c4 * t95 + s4 * t224;
+  const double t233 = c4 * t229 - 0.1253998 * t226 - s4 * t230;
+  const double t234 = 0.01905 * t226 + c4 * t230 + s4 * t229;
+  const double t235 = 0.01905 * t232 - 0.1253998 * t231 - t228;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t236 = c5 * t98 + s5 * t101;
+  const double t237 = s5 * t98 - c5 * t101;
+  const double t238 = -0.4318 * t236;
+  const double t239 = -(0.4318 * t99 + t216);
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t240 = c4 * t236 - s4 * t99;
+  const double t241 = c4 * t99 + s4 * t236;
+  const double t242 = c4 * t239 + s4 * t238 - 0.1253998 * t237;
+  const double t243 = 0.01905 * t237 + s4 * t239 - c4 * t238;
+  const double t244 = 0.01905 * t241 - 0.1253998 * t240 - t214;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t245 = c5 * t102;
+  const double t246 = s5 * t104 + t245;
+  const double t247 = s5 * t102;
+  const double t248 = t247 - c5 * t104;
+  const double t249 = t228 - 0.4318 * t103;
+  const double t250 = 0.4318 * t246 + t105;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t251 = c4 * t246 - s4 * t103;
+  const double t252 = c4 * t103 + s4 * t246;
+  const double t253 = c4 * t249 - 0.1253998 * t248 - s4 * t250;
+  const double t254 = 0.01905 * t248 + c4 * t250 + s4 * t249;
+  const double t255 = 0.01905 * t252 + t227 - 0.1253998 * t251;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t256 = -s5 * t94;
+  const double t257 = c5 * t87 + t256;
+  const double t258 = c5 * t94;
+  const double t259 = s5 * t87 + t258;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t260 = -s4 * t96;
+  const double t261 = c4 * t257 + t260;
+  const double t262 = c4 * t96;
+  const double t263 = s4 * t257 + t262;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t188 = t39 * t40;
-  const double t189 = -t38 * t39;
-  const double t190 = t40 * t40;
-  const double t191 = -t38 * t38;
-  const double t192 = t191 - t190;
-  const double t193 = t45 - t189;
-  const double t194 = t188 - t43;
+  const double t264 = t91 - t90;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t195 = s5 * t194;
-  const double t196 = c5 * t192 + t195;
-  const double t197 = -c5 * t194;
-  const double t198 = s5 * t192 + t197;
-  const double t199 = s5 * t37;
-  const double t200 = -c5 * t37;
-  const double t201 = t199 - 0.4318 * t193;
-  const double t202 = 0.4318 * t196 - t47;
+  const double t265 = s5 * t264 + t225;
+  const double t266 = -(c5 * t264 + t223);
   // ---- link 3, backward, V.9-V.11 ----
-  const double t203 = c4 * t196 - s4 * t193;
-  const double t204 = c4 * t193 + s4 * t196;
-  const double t205 = c4 * t201 - 0.1253998 * t198 - s4 * t202;
-  const double t206 = 0.01905 * t198 + c4 * t202 + s4 * t201;
-  const double t207 = 0.01905 * t204 - 0.1253998 * t203 - t200;
+  const double t267 = c4 * t265 - s4 * t101;
+  const double t268 = c4 * t101 + s4 * t265;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t208 = -t38 * t40;
-  const double t209 = t39 * t39;
-  const double t210 = -(t190 + t209);
-  const double t211 = -(t189 + t45);
-  const double t212 = t44 - t208;
+  const double t269 = t89 - t91;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t213 = c5 * t211 + s5 * t212;
-  const double t214 = s5 * t211 - c5 * t212;
-  const double t215 = -0.4318 * t213;
-  const double t216 = -(0.4318 * t210 + t181);
+  const double t270 = c5 * t95 - s5 * t103;
+  const double t271 = c5 * t103 + s5 * t95;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t217 = c4 * t213 - s4 * t210;
-  const double t218 = c4 * t210 + s4 * t213;
-  const double t219 = c4 * t216 + s4 * t215 - 0.1253998 * t214;
-  const double t220 = 0.01905 * t214 + s4 * t216 - c4 * t215;
-  const double t221 = 0.01905 * t218 - 0.1253998 * t217 - t179;
+  const double t272 = c4 * t270 - s4 * t269;
+  const double t273 = c4 * t269 + s4 * t270;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t274 = -c5 * t100;
+  const double t275 = t274 - t256;
+  const double t276 = -s5 * t100;
+  const double t277 = t276 - t258;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t278 = c4 * t275 - s4 * t86;
+  const double t279 = c4 * t86 + s4 * t275;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t222 = t191 - t209;
-  const double t223 = t188 + t43;
-  const double t224 = -(t208 + t44);
+  const double t280 = t90 - t89;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t225 = c5 * t223;
-  const double t226 = s5 * t222 + t225;
-  const double t227 = s5 * t223;
-  const double t228 = t227 - c5 * t222;
-  const double t229 = t200 - 0.4318 * t224;
-  const double t230 = 0.4318 * t226 + t46;
+  const double t281 = c5 * t280 + t247;
+  const double t282 = s5 * t280 - t245;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t231 = c4 * t226 - s4 * t224;
-  const double t232 = c4 * t224 + s4 * t226;
-  const double t233 = c4 * t229 - 0.1253998 * t228 - s4 * t230;
-  const double t234 = 0.01905 * t228 + c4 * t230 + s4 * t229;
-  const double t235 = 0.01905 * t232 + t199 - 0.1253998 * t231;
+  const double t283 = c4 * t281 + s4 * t98;
+  const double t284 = s4 * t281 - c4 * t98;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t236 = s5 * t189;
-  const double t237 = c5 * t44 + t236;
-  const double t238 = -c5 * t189;
-  const double t239 = s5 * t44 + t238;
+  const double t285 = s5 * t88 - t274;
+  const double t286 = -(c5 * t88 + t276);
   // ---- link 3, backward, V.9-V.11 ----
-  const double t240 = -s4 * t188;
-  const double t241 = c4 * t237 + t240;
-  const double t242 = c4 * t188;
-  const double t243 = s4 * t237 + t242;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t244 = t191 + t209;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t245 = s5 * t244 + t197;
-  const double t246 = -(c5 * t244 + t195);
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t247 = c4 * t245 - s4 * t212;
-  const double t248 = c4 * t212 + s4 * t245;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t249 = t190 - t209;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t250 = c5 * t193 - s5 * t224;
-  const double t251 = c5 * t224 + s5 * t193;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t252 = c4 * t250 - s4 * t249;
-  const double t253 = c4 * t249 + s4 * t250;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t254 = c5 * t208;
-  const double t255 = t254 - t236;
-  const double t256 = s5 * t208;
-  const double t257 = t256 - t238;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t258 = c4 * t255 - s4 * t43;
-  const double t259 = c4 * t43 + s4 * t255;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t260 = -(t190 + t191);
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t261 = c5 * t260 + t227;
-  const double t262 = s5 * t260 - t225;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t263 = c4 * t261 + s4 * t211;
-  const double t264 = s4 * t261 - c4 * t211;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t265 = s5 * t45 - t254;
-  const double t266 = -(c5 * t45 + t256);
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t267 = c4 * t265 - t240;
-  const double t268 = s4 * t265 - t242;
+  const double t287 = c4 * t285 - t260;
+  const double t288 = s4 * t285 - t262;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t269 = c6 * t56 - s6 * t57;
-  const double t270 = c6 * t57 + s6 * t56;
+  const double t289 = c6 * t131 - s6 * t132;
+  const double t290 = c6 * t132 + s6 * t131;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t271 = c5 * t269 + t178;
-  const double t272 = s5 * t269 + t180;
-  const double t273 = -0.4318 * t271;
-  const double t274 = -0.4318 * t270;
+  const double t291 = c5 * t289 + t213;
+  const double t292 = s5 * t289 + t215;
+  const double t293 = -0.4318 * t291;
+  const double t294 = -0.4318 * t290;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t275 = c4 * t271 - s4 * t270;
-  const double t276 = c4 * t270 + s4 * t271;
-  const double t277 = 0.01905 * t276 - 0.1253998 * t275;
-  const double t278 = c4 * t274 + s4 * t273 - 0.1253998 * t272;
-  const double t279 = 0.01905 * t272 + s4 * t274 - c4 * t273;
+  const double t295 = c4 * t291 - s4 * t290;
+  const double t296 = c4 * t290 + s4 * t291;
+  const double t297 = 0.01905 * t296 - 0.1253998 * t295;
+  const double t298 = c4 * t294 + s4 * t293 - 0.1253998 * t292;
+  const double t299 = 0.01905 * t292 + s4 * t294 - c4 * t293;
+  // ---- link 5, backward, V.9-V.11 ----
+  const double t300 = -s6 * t121;
+  const double t301 = c6 * t119 + t300;
+  const double t302 = c6 * t121;
+  const double t303 = s6 * t119 + t302;
+  const double t304 = s6 * t106;
+  const double t305 = -c6 * t106;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t306 = c5 * t301 + s5 * t123;
+  const double t307 = s5 * t301 - c5 * t123;
+  const double t308 = s5 * t304 - c5 * t132;
+  const double t309 = c5 * t304 + s5 * t132 - 0.4318 * t303;
+  const double t310 = 0.4318 * t306 + t305;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t311 = c4 * t306 - s4 * t303;
+  const double t312 = c4 * t303 + s4 * t306;
+  const double t313 = c4 * t309 - 0.1253998 * t307 - s4 * t310;
+  const double t314 = 0.01905 * t307 + c4 * t310 + s4 * t309;
+  const double t315 = 0.01905 * t312 - 0.1253998 * t311 - t308;
+  // ---- link 5, backward, V.9-V.11 ----
+  const double t316 = c6 * t124;
+  const double t317 = t316 - s6 * t125;
+  const double t318 = s6 * t124;
+  const double t319 = c6 * t125 + t318;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t320 = c5 * t317 + s5 * t127;
+  const double t321 = s5 * t317 - c5 * t127;
+  const double t322 = c5 * t131 - s5 * t305;
+  const double t323 = -(0.4318 * t319 + c5 * t305 + s5 * t131);
+  const double t324 = 0.4318 * t320 + t304;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t325 = c4 * t320 - s4 * t319;
+  const double t326 = c4 * t319 + s4 * t320;
+  const double t327 = c4 * t323 - 0.1253998 * t321 - s4 * t324;
+  const double t328 = 0.01905 * t321 + c4 * t324 + s4 * t323;
+  const double t329 = 0.01905 * t326 - 0.1253998 * t325 - t322;
+  // ---- link 5, backward, V.9-V.11 ----
+  const double t330 = c6 * t128 - s6 * t129;
+  const double t331 = c6 * t129 + s6 * t128;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t332 = c5 * t330 + s5 * t130;
+  const double t333 = s5 * t330 - c5 * t130;
+  const double t334 = -s5 * t290;
+  const double t335 = -(0.4318 * t331 + c5 * t290);
+  const double t336 = 0.4318 * t332 + t289;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t337 = c4 * t332 - s4 * t331;
+  const double t338 = c4 * t331 + s4 * t332;
+  const double t339 = c4 * t335 - 0.1253998 * t333 - s4 * t336;
+  const double t340 = 0.01905 * t333 + c4 * t336 + s4 * t335;
+  const double t341 = 0.01905 * t338 - 0.1253998 * t337 - t334;
+  // ---- link 5, backward, V.9-V.11 ----
+  const double t342 = -s6 * t122;
+  const double t343 = c6 * t113 + t342;
+  const double t344 = c6 * t122;
+  const double t345 = s6 * t113 + t344;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t346 = -s5 * t120;
+  const double t347 = c5 * t343 + t346;
+  const double t348 = c5 * t120;
+  const double t349 = s5 * t343 + t348;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t350 = c4 * t347 - s4 * t345;
+  const double t351 = c4 * t345 + s4 * t347;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t280 = t48 * t49;
-  const double t281 = -t49 * t50;
-  const double t282 = t48 * t48;
-  const double t283 = -t50 * t50;
-  const double t284 = t283 - t282;
-  const double t285 = t53 - t281;
-  const double t286 = t280 - t55;
+  const double t352 = t117 - t116;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t287 = -s6 * t285;
-  const double t288 = c6 * t284 + t287;
-  const double t289 = c6 * t285;
-  const double t290 = s6 * t284 + t289;
-  const double t291 = s6 * t47;
-  const double t292 = -c6 * t47;
+  const double t353 = -(c6 * t123 + s6 * t127);
+  const double t354 = c6 * t127 - s6 * t123;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t293 = c5 * t288 + s5 * t286;
-  const double t294 = s5 * t288 - c5 * t286;
-  const double t295 = s5 * t291 - c5 * t57;
-  const double t296 = c5 * t291 + s5 * t57 - 0.4318 * t290;
-  const double t297 = 0.4318 * t293 + t292;
+  const double t355 = c5 * t353 + s5 * t352;
+  const double t356 = s5 * t353 - c5 * t352;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t298 = c4 * t293 - s4 * t290;
-  const double t299 = c4 * t290 + s4 * t293;
-  const double t300 = c4 * t296 - 0.1253998 * t294 - s4 * t297;
-  const double t301 = 0.01905 * t294 + c4 * t297 + s4 * t296;
-  const double t302 = 0.01905 * t299 - 0.1253998 * t298 - t295;
+  const double t357 = c4 * t355 - s4 * t354;
+  const double t358 = c4 * t354 + s4 * t355;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t303 = -t48 * t50;
-  const double t304 = t49 * t49;
-  const double t305 = -(t282 + t304);
-  const double t306 = -(t281 + t53);
-  const double t307 = t54 - t303;
+  const double t359 = t115 - t117;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t308 = c6 * t306;
-  const double t309 = t308 - s6 * t305;
-  const double t310 = s6 * t306;
-  const double t311 = c6 * t305 + t310;
+  const double t360 = t302 - s6 * t359;
+  const double t361 = c6 * t359 - t300;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t312 = c5 * t309 + s5 * t307;
-  const double t313 = s5 * t309 - c5 * t307;
-  const double t314 = c5 * t56 - s5 * t292;
-  const double t315 = -(0.4318 * t311 + c5 * t292 + s5 * t56);
-  const double t316 = 0.4318 * t312 + t291;
+  const double t362 = c5 * t360 - s5 * t129;
+  const double t363 = c5 * t129 + s5 * t360;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t317 = c4 * t312 - s4 * t311;
-  const double t318 = c4 * t311 + s4 * t312;
-  const double t319 = c4 * t315 - 0.1253998 * t313 - s4 * t316;
-  const double t320 = 0.01905 * t313 + c4 * t316 + s4 * t315;
-  const double t321 = 0.01905 * t318 - 0.1253998 * t317 - t314;
+  const double t364 = c4 * t362 - s4 * t361;
+  const double t365 = c4 * t361 + s4 * t362;
+  // ---- link 5, backward, V.9-V.11 ----
+  const double t366 = -c6 * t126;
+  const double t367 = t366 - s6 * t114;
+  const double t368 = -s6 * t126;
+  const double t369 = c6 * t114 + t368;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t370 = c5 * t367 - t346;
+  const double t371 = s5 * t367 - t348;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t372 = c4 * t370 - s4 * t369;
+  const double t373 = c4 * t369 + s4 * t370;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t322 = t283 - t304;
-  const double t323 = t280 + t55;
-  const double t324 = -(t303 + t54);
+  const double t374 = t116 - t115;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t325 = c6 * t323 - s6 * t324;
-  const double t326 = c6 * t324 + s6 * t323;
+  const double t375 = c6 * t374 + t318;
+  const double t376 = s6 * t374 - t316;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t327 = c5 * t325 + s5 * t322;
-  const double t328 = s5 * t325 - c5 * t322;
-  const double t329 = -s5 * t270;
-  const double t330 = -(0.4318 * t326 + c5 * t270);
-  const double t331 = 0.4318 * t327 + t269;
+  const double t377 = c5 * t375 + s5 * t128;
+  const double t378 = s5 * t375 - c5 * t128;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t332 = c4 * t327 - s4 * t326;
-  const double t333 = c4 * t326 + s4 * t327;
-  const double t334 = c4 * t330 - 0.1253998 * t328 - s4 * t331;
-  const double t335 = 0.01905 * t328 + c4 * t331 + s4 * t330;
-  const double t336 = 0.01905 * t333 - 0.1253998 * t332 - t329;
+  const double t379 = c4 * t377 - s4 * t376;
+  const double t380 = c4 * t376 + s4 * t377;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t337 = -s6 * t280;
-  const double t338 = c6 * t54 + t337;
-  const double t339 = c6 * t280;
-  const double t340 = s6 * t54 + t339;
+  const double t381 = -(t342 + t366);
+  const double t382 = -(t344 + t368);
   // ---- link 4, backward, V.9-V.11 ----
-  const double t341 = s5 * t281;
-  const double t342 = c5 * t338 + t341;
-  const double t343 = -c5 * t281;
-  const double t344 = s5 * t338 + t343;
+  const double t383 = c5 * t381 + s5 * t112;
+  const double t384 = s5 * t381 - c5 * t112;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t345 = c4 * t342 - s4 * t340;
-  const double t346 = c4 * t340 + s4 * t342;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t347 = t283 + t304;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t348 = -(c6 * t286 + s6 * t307);
-  const double t349 = c6 * t307 - s6 * t286;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t350 = c5 * t348 + s5 * t347;
-  const double t351 = s5 * t348 - c5 * t347;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t352 = c4 * t350 - s4 * t349;
-  const double t353 = c4 * t349 + s4 * t350;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t354 = t282 - t304;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t355 = t289 - s6 * t354;
-  const double t356 = c6 * t354 - t287;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t357 = c5 * t355 - s5 * t324;
-  const double t358 = c5 * t324 + s5 * t355;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t359 = c4 * t357 - s4 * t356;
-  const double t360 = c4 * t356 + s4 * t357;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t361 = c6 * t303;
-  const double t362 = t361 - s6 * t55;
-  const double t363 = s6 * t303;
-  const double t364 = c6 * t55 + t363;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t365 = c5 * t362 - t341;
-  const double t366 = s5 * t362 - t343;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t367 = c4 * t365 - s4 * t364;
-  const double t368 = c4 * t364 + s4 * t365;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t369 = -(t282 + t283);
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t370 = c6 * t369 + t310;
-  const double t371 = s6 * t369 - t308;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t372 = c5 * t370 + s5 * t323;
-  const double t373 = s5 * t370 - c5 * t323;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t374 = c4 * t372 - s4 * t371;
-  const double t375 = c4 * t371 + s4 * t372;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t376 = -(t337 + t361);
-  const double t377 = -(t339 + t363);
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t378 = c5 * t376 + s5 * t53;
-  const double t379 = s5 * t376 - c5 * t53;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t380 = c4 * t378 - s4 * t377;
-  const double t381 = c4 * t377 + s4 * t378;
+  const double t385 = c4 * t383 - s4 * t382;
+  const double t386 = c4 * t382 + s4 * t383;
   Y[0] = 0.0;
   Y[1] = 0.0;
   Y[2] = 0.0;
@@ -538,72 +637,72 @@ extern "C" void puma600_regressor(const double q[6], const double qd[6], const d
   Y[11] = up1;
   Y[12] = down1;
   Y[13] = qdd[0];
-  Y[14] = 0.4318 * c2 * t8;
-  Y[15] = (0.4318 * t63 + t8) * c2;
-  Y[16] = 0.4318 * c2 * t66 - s2 * t8;
-  Y[17] = s2 * t10 - 0.4318 * (2.3158869847151458 * t9 + t65 - t61) * c2;
-  Y[18] = -(s2 * t4 + t68);
-  Y[19] = s2 * t63 - c2 * t66;
-  Y[20] = -((t60 - t65) * c2 + s2 * t62);
-  Y[21] = -(c2 * t5 + t69);
-  Y[22] = (t60 + t61) * s2 - (qdd[1] + t59) * c2;
-  Y[23] = t68 + t69;
+  Y[14] = 0.4318 * c2 * t18;
+  Y[15] = 2.0 * c2 * t18;
+  Y[16] = 0.4318 * c2 * t15 - s2 * t18;
+  Y[17] = s2 * t20 - 0.4318 * (2.3158869847151458 * t19 + t9 - t6) * c2;
+  Y[18] = -(s2 * t4 + t133);
+  Y[19] = s2 * t13 - c2 * t15;
+  Y[20] = -((t6 - t8) * c2 + s2 * t11);
+  Y[21] = -(c2 * t5 + t134);
+  Y[22] = (t6 - t7) * s2 - (qdd[1] - t10) * c2;
+  Y[23] = t133 + t134;
   Y[24] = 0.0;
   Y[25] = 0.0;
   Y[26] = 0.0;
   Y[27] = 0.0;
-  Y[28] = (0.4318 * t23 + c3 * t70 - s3 * t72) * c2 - (c3 * t72 + s3 * t70) * s2;
-  Y[29] = (0.4318 * t78 + c3 * t82 - s3 * t80) * c2 - (c3 * t80 + s3 * t82) * s2;
-  Y[30] = (0.4318 * t86 + c3 * t91 - s3 * t90) * c2 - (c3 * t90 + s3 * t91) * s2;
-  Y[31] = (0.4318 * t94 + c3 * t95 - s3 * t96) * c2 - (c3 * t96 + s3 * t95) * s2;
-  Y[32] = -((c3 * t17 + t99) * s2 + (s3 * t17 + t100) * c2);
-  Y[33] = (c3 * t101 + s3 * t79) * c2 - (s3 * t101 + t83) * s2;
-  Y[34] = -((c3 * t78 - s3 * t94) * s2 + (c3 * t94 + s3 * t78) * c2);
-  Y[35] = (t100 - t104) * c2 - (t103 - t99) * s2;
-  Y[36] = (c3 * t93 - s3 * t105) * c2 - (c3 * t105 + t98) * s2;
-  Y[37] = (c3 * t18 + t104) * c2 - (s3 * t18 - t103) * s2;
+  Y[28] = (0.4318 * t50 + c3 * t135 - s3 * t137) * c2 - (c3 * t137 + s3 * t135) * s2;
+  Y[29] = (0.4318 * t35 + c3 * t140 - s3 * t138) * c2 - (c3 * t138 + s3 * t140) * s2;
+  Y[30] = (0.4318 * t39 + c3 * t144 - s3 * t143) * c2 - (c3 * t143 + s3 * t144) * s2;
+  Y[31] = (0.4318 * t43 + c3 * t145 - s3 * t146) * c2 - (c3 * t146 + s3 * t145) * s2;
+  Y[32] = -((c3 * t27 + t149) * s2 + (s3 * t27 + t150) * c2);
+  Y[33] = (c3 * t151 + s3 * t37) * c2 - (s3 * t151 + t141) * s2;
+  Y[34] = -((c3 * t35 - s3 * t43) * s2 + (c3 * t43 + s3 * t35) * c2);
+  Y[35] = (t149 - t153) * s2 + (t150 - t154) * c2;
+  Y[36] = (c3 * t42 - s3 * t155) * c2 - (c3 * t155 + t148) * s2;
+  Y[37] = (c3 * t28 + t154) * c2 - (s3 * t28 - t153) * s2;
   Y[38] = 0.0;
   Y[39] = 0.0;
   Y[40] = 0.0;
   Y[41] = 0.0;
-  Y[42] = (0.4318 * t111 + c3 * t112 - s3 * t115) * c2 - (c3 * t115 + s3 * t112) * s2;
-  Y[43] = (0.4318 * t129 + c3 * t132 - s3 * t130) * c2 - (c3 * t130 + s3 * t132) * s2;
-  Y[44] = (0.4318 * t141 + c3 * t142 - s3 * t143) * c2 - (c3 * t143 + s3 * t142) * s2;
-  Y[45] = (0.4318 * t153 + c3 * t156 - s3 * t154) * c2 - (c3 * t154 + s3 * t156) * s2;
-  Y[46] = -((c3 * t158 + t161) * s2 + (s3 * t158 + t162) * c2);
-  Y[47] = -((c3 * t137 + s3 * t164) * c2 + (c3 * t164 - s3 * t137) * s2);
-  Y[48] = -((c3 * t166 + s3 * t167) * c2 + (c3 * t167 - s3 * t166) * s2);
-  Y[49] = (c3 * t30 - s3 * t170) * c2 - (c3 * t170 + s3 * t30) * s2;
-  Y[50] = (c3 * t136 - s3 * t174) * c2 - (c3 * t174 + s3 * t136) * s2;
-  Y[51] = -((c3 * t176 - t161) * s2 + (s3 * t176 - t162) * c2);
+  Y[42] = (0.4318 * t161 + c3 * t162 - s3 * t165) * c2 - (c3 * t165 + s3 * t162) * s2;
+  Y[43] = (0.4318 * t172 + c3 * t175 - s3 * t173) * c2 - (c3 * t173 + s3 * t175) * s2;
+  Y[44] = (0.4318 * t179 + c3 * t180 - s3 * t181) * c2 - (c3 * t181 + s3 * t180) * s2;
+  Y[45] = (0.4318 * t188 + c3 * t191 - s3 * t189) * c2 - (c3 * t189 + s3 * t191) * s2;
+  Y[46] = -((c3 * t193 + t196) * s2 + (s3 * t193 + t197) * c2);
+  Y[47] = -((c3 * t199 - s3 * t72) * s2 + (c3 * t72 + s3 * t199) * c2);
+  Y[48] = -((c3 * t201 + s3 * t202) * c2 + (c3 * t202 - s3 * t201) * s2);
+  Y[49] = (c3 * t57 - s3 * t205) * c2 - (c3 * t205 + s3 * t57) * s2;
+  Y[50] = (c3 * t69 - s3 * t209) * c2 - (c3 * t209 + s3 * t69) * s2;
+  Y[51] = -((c3 * t211 - t196) * s2 + (s3 * t211 - t197) * c2);
   Y[52] = 0.0;
   Y[53] = 0.0;
   Y[54] = 0.0;
   Y[55] = 0.0;
-  Y[56] = (0.4318 * t184 + c3 * t185 - s3 * t186) * c2 - (c3 * t186 + s3 * t185) * s2;
-  Y[57] = (0.4318 * t204 + c3 * t207 - s3 * t205) * c2 - (c3 * t205 + s3 * t207) * s2;
-  Y[58] = (0.4318 * t218 + c3 * t221 - s3 * t219) * c2 - (c3 * t219 + s3 * t221) * s2;
-  Y[59] = (0.4318 * t232 + c3 * t235 - s3 * t233) * c2 - (c3 * t233 + s3 * t235) * s2;
-  Y[60] = -((c3 * t239 + s3 * t241) * c2 + (c3 * t241 - s3 * t239) * s2);
-  Y[61] = -((c3 * t246 + s3 * t247) * c2 + (c3 * t247 - s3 * t246) * s2);
-  Y[62] = -((c3 * t251 + s3 * t252) * c2 + (c3 * t252 - s3 * t251) * s2);
-  Y[63] = -((c3 * t257 + s3 * t258) * c2 + (c3 * t258 - s3 * t257) * s2);
-  Y[64] = -((c3 * t262 + s3 * t263) * c2 + (c3 * t263 - s3 * t262) * s2);
-  Y[65] = -((c3 * t266 + s3 * t267) * c2 + (c3 * t267 - s3 * t266) * s2);
+  Y[56] = (0.4318 * t219 + c3 * t220 - s3 * t221) * c2 - (c3 * t221 + s3 * t220) * s2;
+  Y[57] = (0.4318 * t232 + c3 * t235 - s3 * t233) * c2 - (c3 * t233 + s3 * t235) * s2;
+  Y[58] = (0.4318 * t241 + c3 * t244 - s3 * t242) * c2 - (c3 * t242 + s3 * t244) * s2;
+  Y[59] = (0.4318 * t252 + c3 * t255 - s3 * t253) * c2 - (c3 * t253 + s3 * t255) * s2;
+  Y[60] = -((c3 * t259 + s3 * t261) * c2 + (c3 * t261 - s3 * t259) * s2);
+  Y[61] = -((c3 * t266 + s3 * t267) * c2 + (c3 * t267 - s3 * t266) * s2);
+  Y[62] = -((c3 * t271 + s3 * t272) * c2 + (c3 * t272 - s3 * t271) * s2);
+  Y[63] = -((c3 * t277 + s3 * t278) * c2 + (c3 * t278 - s3 * t277) * s2);
+  Y[64] = -((c3 * t282 + s3 * t283) * c2 + (c3 * t283 - s3 * t282) * s2);
+  Y[65] = -((c3 * t286 + s3 * t287) * c2 + (c3 * t287 - s3 * t286) * s2);
   Y[66] = 0.0;
   Y[67] = 0.0;
   Y[68] = 0.0;
   Y[69] = 0.0;
-  Y[70] = (0.4318 * t276 + c3 * t277 - s3 * t278) * c2 - (c3 * t278 + s3 * t277) * s2;
-  Y[71] = (0.4318 * t299 + c3 * t302 - s3 * t300) * c2 - (c3 * t300 + s3 * t302) * s2;
-  Y[72] = (0.4318 * t318 + c3 * t321 - s3 * t319) * c2 - (c3 * t319 + s3 * t321) * s2;
-  Y[73] = (0.4318 * t333 + c3 * t336 - s3 * t334) * c2 - (c3 * t334 + s3 * t336) * s2;
-  Y[74] = -((c3 * t344 + s3 * t345) * c2 + (c3 * t345 - s3 * t344) * s2);
-  Y[75] = -((c3 * t351 + s3 * t352) * c2 + (c3 * t352 - s3 * t351) * s2);
-  Y[76] = -((c3 * t358 + s3 * t359) * c2 + (c3 * t359 - s3 * t358) * s2);
-  Y[77] = -((c3 * t366 + s3 * t367) * c2 + (c3 * t367 - s3 * t366) * s2);
-  Y[78] = -((c3 * t373 + s3 * t374) * c2 + (c3 * t374 - s3 * t373) * s2);
-  Y[79] = -((c3 * t379 + s3 * t380) * c2 + (c3 * t380 - s3 * t379) * s2);
+  Y[70] = (0.4318 * t296 + c3 * t297 - s3 * t298) * c2 - (c3 * t298 + s3 * t297) * s2;
+  Y[71] = (0.4318 * t312 + c3 * t315 - s3 * t313) * c2 - (c3 * t313 + s3 * t315) * s2;
+  Y[72] = (0.4318 * t326 + c3 * t329 - s3 * t327) * c2 - (c3 * t327 + s3 * t329) * s2;
+  Y[73] = (0.4318 * t338 + c3 * t341 - s3 * t339) * c2 - (c3 * t339 + s3 * t341) * s2;
+  Y[74] = -((c3 * t349 + s3 * t350) * c2 + (c3 * t350 - s3 * t349) * s2);
+  Y[75] = -((c3 * t356 + s3 * t357) * c2 + (c3 * t357 - s3 * t356) * s2);
+  Y[76] = -((c3 * t363 + s3 * t364) * c2 + (c3 * t364 - s3 * t363) * s2);
+  Y[77] = -((c3 * t371 + s3 * t372) * c2 + (c3 * t372 - s3 * t371) * s2);
+  Y[78] = -((c3 * t378 + s3 * t379) * c2 + (c3 * t379 - s3 * t378) * s2);
+  Y[79] = -((c3 * t384 + s3 * t385) * c2 + (c3 * t385 - s3 * t384) * s2);
   Y[80] = 0.0;
   Y[81] = 0.0;
   Y[82] = 0.0;
@@ -622,72 +721,72 @@ extern "C" void puma600_regressor(const double q[6], const double qd[6], const d
   Y[95] = 0.0;
   Y[96] = 0.0;
   Y[97] = 0.0;
-  Y[98] = 0.4318 * t10;
-  Y[99] = 0.4318 * t62 + t10;
-  Y[100] = -(0.4318 * (t60 + t65) + t9);
-  Y[101] = 0.4318 * t67;
-  Y[102] = t59;
-  Y[103] = t61 + t65;
-  Y[104] = -t67;
-  Y[105] = -t59;
-  Y[106] = t5 + t58;
+  Y[98] = 0.4318 * t20;
+  Y[99] = t17 + t20;
+  Y[100] = 0.4318 * (t7 - t9) - t19;
+  Y[101] = 0.4318 * t16;
+  Y[102] = -t10;
+  Y[103] = t8 - t7;
+  Y[104] = -t16;
+  Y[105] = t10;
+  Y[106] = t12 + t5;
   Y[107] = qdd[1];
   Y[108] = qd[1];
   Y[109] = up2;
   Y[110] = down2;
   Y[111] = qdd[1];
-  Y[112] = -(0.4318 * (c3 * t24 - s3 * t22) + t71);
-  Y[113] = 0.4318 * (s3 * t77 + t83) + t81;
-  Y[114] = -(0.4318 * (c3 * t88 - s3 * t87) + t89);
-  Y[115] = t97 - 0.4318 * (c3 * t92 - t98);
-  Y[116] = t73;
-  Y[117] = t88;
-  Y[118] = t102;
-  Y[119] = t16;
-  Y[120] = -t87;
-  Y[121] = -t73;
+  Y[112] = -(0.4318 * (c3 * t51 - s3 * t49) + t136);
+  Y[113] = 0.4318 * (s3 * t33 + t141) + t139;
+  Y[114] = -(0.4318 * (c3 * t41 - s3 * t38) + t142);
+  Y[115] = t147 - 0.4318 * (c3 * t44 - t148);
+  Y[116] = t36;
+  Y[117] = t41;
+  Y[118] = t152;
+  Y[119] = t26;
+  Y[120] = -t38;
+  Y[121] = -t36;
   Y[122] = 0.0;
   Y[123] = 0.0;
   Y[124] = 0.0;
   Y[125] = 0.0;
-  Y[126] = 0.4318 * (c3 * t36 + s3 * t109) + t116;
-  Y[127] = 0.4318 * (c3 * t122 + s3 * t127) + t131;
-  Y[128] = 0.4318 * (c3 * t135 + s3 * t140) + t144;
-  Y[129] = 0.4318 * (c3 * t147 + s3 * t151) + t155;
-  Y[130] = t160;
-  Y[131] = t165;
-  Y[132] = t168;
-  Y[133] = t172;
-  Y[134] = t175;
-  Y[135] = t177;
+  Y[126] = 0.4318 * (c3 * t79 + s3 * t159) + t166;
+  Y[127] = 0.4318 * (c3 * t66 + s3 * t170) + t174;
+  Y[128] = 0.4318 * (c3 * t70 + s3 * t178) + t182;
+  Y[129] = 0.4318 * (c3 * t74 + s3 * t186) + t190;
+  Y[130] = t195;
+  Y[131] = t200;
+  Y[132] = t203;
+  Y[133] = t207;
+  Y[134] = t210;
+  Y[135] = t212;
   Y[136] = 0.0;
   Y[137] = 0.0;
   Y[138] = 0.0;
   Y[139] = 0.0;
-  Y[140] = 0.4318 * (c3 * t181 + s3 * t183) + t187;
-  Y[141] = 0.4318 * (c3 * t198 + s3 * t203) + t206;
-  Y[142] = 0.4318 * (c3 * t214 + s3 * t217) + t220;
-  Y[143] = 0.4318 * (c3 * t228 + s3 * t231) + t234;
-  Y[144] = t243;
-  Y[145] = t248;
-  Y[146] = t253;
-  Y[147] = t259;
-  Y[148] = t264;
-  Y[149] = t268;
+  Y[140] = 0.4318 * (c3 * t216 + s3 * t218) + t222;
+  Y[141] = 0.4318 * (c3 * t226 + s3 * t231) + t234;
+  Y[142] = 0.4318 * (c3 * t237 + s3 * t240) + t243;
+  Y[143] = 0.4318 * (c3 * t248 + s3 * t251) + t254;
+  Y[144] = t263;
+  Y[145] = t268;
+  Y[146] = t273;
+  Y[147] = t279;
+  Y[148] = t284;
+  Y[149] = t288;
   Y[150] = 0.0;
   Y[151] = 0.0;
   Y[152] = 0.0;
   Y[153] = 0.0;
-  Y[154] = 0.4318 * (c3 * t272 + s3 * t275) + t279;
-  Y[155] = 0.4318 * (c3 * t294 + s3 * t298) + t301;
-  Y[156] = 0.4318 * (c3 * t313 + s3 * t317) + t320;
-  Y[157] = 0.4318 * (c3 * t328 + s3 * t332) + t335;
-  Y[158] = t346;
-  Y[159] = t353;
-  Y[160] = t360;
-  Y[161] = t368;
-  Y[162] = t375;
-  Y[163] = t381;
+  Y[154] = 0.4318 * (c3 * t292 + s3 * t295) + t299;
+  Y[155] = 0.4318 * (c3 * t307 + s3 * t311) + t314;
+  Y[156] = 0.4318 * (c3 * t321 + s3 * t325) + t328;
+  Y[157] = 0.4318 * (c3 * t333 + s3 * t337) + t340;
+  Y[158] = t351;
+  Y[159] = t358;
+  Y[160] = t365;
+  Y[161] = t373;
+  Y[162] = t380;
+  Y[163] = t386;
   Y[164] = 0.0;
   Y[165] = 0.0;
   Y[166] = 0.0;
@@ -720,58 +819,58 @@ extern "C" void puma600_regressor(const double q[6], const double qd[6], const d
   Y[193] = 0.0;
   Y[194] = 0.0;
   Y[195] = 0.0;
-  Y[196] = -t71;
-  Y[197] = t81;
-  Y[198] = -t89;
-  Y[199] = t97;
-  Y[200] = t73;
-  Y[201] = t88;
-  Y[202] = t102;
-  Y[203] = t16;
-  Y[204] = -t87;
-  Y[205] = -t73;
+  Y[196] = -t136;
+  Y[197] = t139;
+  Y[198] = -t142;
+  Y[199] = t147;
+  Y[200] = t36;
+  Y[201] = t41;
+  Y[202] = t152;
+  Y[203] = t26;
+  Y[204] = -t38;
+  Y[205] = -t36;
   Y[206] = qd[2];
   Y[207] = up3;
   Y[208] = down3;
   Y[209] = qdd[2];
-  Y[210] = t116;
-  Y[211] = t131;
-  Y[212] = t144;
-  Y[213] = t155;
-  Y[214] = t160;
-  Y[215] = t165;
-  Y[216] = t168;
-  Y[217] = t172;
-  Y[218] = t175;
-  Y[219] = t177;
+  Y[210] = t166;
+  Y[211] = t174;
+  Y[212] = t182;
+  Y[213] = t190;
+  Y[214] = t195;
+  Y[215] = t200;
+  Y[216] = t203;
+  Y[217] = t207;
+  Y[218] = t210;
+  Y[219] = t212;
   Y[220] = 0.0;
   Y[221] = 0.0;
   Y[222] = 0.0;
   Y[223] = 0.0;
-  Y[224] = t187;
-  Y[225] = t206;
-  Y[226] = t220;
-  Y[227] = t234;
-  Y[228] = t243;
-  Y[229] = t248;
-  Y[230] = t253;
-  Y[231] = t259;
-  Y[232] = t264;
-  Y[233] = t268;
+  Y[224] = t222;
+  Y[225] = t234;
+  Y[226] = t243;
+  Y[227] = t254;
+  Y[228] = t263;
+  Y[229] = t268;
+  Y[230] = t273;
+  Y[231] = t279;
+  Y[232] = t284;
+  Y[233] = t288;
   Y[234] = 0.0;
   Y[235] = 0.0;
   Y[236] = 0.0;
   Y[237] = 0.0;
-  Y[238] = t279;
-  Y[239] = t301;
-  Y[240] = t320;
-  Y[241] = t335;
-  Y[242] = t346;
-  Y[243] = t353;
-  Y[244] = t360;
-  Y[245] = t368;
-  Y[246] = t375;
-  Y[247] = t381;
+  Y[238] = t299;
+  Y[239] = t314;
+  Y[240] = t328;
+  Y[241] = t340;
+  Y[242] = t351;
+  Y[243] = t358;
+  Y[244] = t365;
+  Y[245] = t373;
+  Y[246] = t380;
+  Y[247] = t386;
   Y[248] = 0.0;
   Y[249] = 0.0;
   Y[250] = 0.0;
@@ -819,43 +918,43 @@ extern "C" void puma600_regressor(const double q[6], const double qd[6], const d
   Y[292] = 0.0;
   Y[293] = 0.0;
   Y[294] = 0.0;
-  Y[295] = t37;
+  Y[295] = t80;
   Y[296] = 0.0;
-  Y[297] = -t35;
-  Y[298] = -t117;
-  Y[299] = -t137;
-  Y[300] = -t166;
-  Y[301] = t30;
-  Y[302] = t136;
-  Y[303] = t117;
+  Y[297] = -t78;
+  Y[298] = -t67;
+  Y[299] = -t72;
+  Y[300] = -t201;
+  Y[301] = t57;
+  Y[302] = t69;
+  Y[303] = t67;
   Y[304] = qd[3];
   Y[305] = up4;
   Y[306] = down4;
   Y[307] = qdd[3];
   Y[308] = 0.0;
-  Y[309] = -t200;
-  Y[310] = -t179;
-  Y[311] = t199;
-  Y[312] = -t239;
-  Y[313] = -t246;
-  Y[314] = -t251;
-  Y[315] = -t257;
-  Y[316] = -t262;
-  Y[317] = -t266;
+  Y[309] = -t228;
+  Y[310] = -t214;
+  Y[311] = t227;
+  Y[312] = -t259;
+  Y[313] = -t266;
+  Y[314] = -t271;
+  Y[315] = -t277;
+  Y[316] = -t282;
+  Y[317] = -t286;
   Y[318] = 0.0;
   Y[319] = 0.0;
   Y[320] = 0.0;
   Y[321] = 0.0;
   Y[322] = 0.0;
-  Y[323] = -t295;
-  Y[324] = -t314;
-  Y[325] = -t329;
-  Y[326] = -t344;
-  Y[327] = -t351;
-  Y[328] = -t358;
-  Y[329] = -t366;
-  Y[330] = -t373;
-  Y[331] = -t379;
+  Y[323] = -t308;
+  Y[324] = -t322;
+  Y[325] = -t334;
+  Y[326] = -t349;
+  Y[327] = -t356;
+  Y[328] = -t363;
+  Y[329] = -t371;
+  Y[330] = -t378;
+  Y[331] = -t384;
   Y[332] = 0.0;
   Y[333] = 0.0;
   Y[334] = 0.0;
@@ -917,29 +1016,29 @@ extern "C" void puma600_regressor(const double q[6], const double qd[6], const d
   Y[390] = 0.0;
   Y[391] = 0.0;
   Y[392] = 0.0;
-  Y[393] = -t47;
+  Y[393] = -t106;
   Y[394] = 0.0;
-  Y[395] = t46;
-  Y[396] = t188;
-  Y[397] = t212;
-  Y[398] = t249;
-  Y[399] = t43;
-  Y[400] = -t211;
-  Y[401] = -t188;
+  Y[395] = t105;
+  Y[396] = t96;
+  Y[397] = t101;
+  Y[398] = t269;
+  Y[399] = t86;
+  Y[400] = -t98;
+  Y[401] = -t96;
   Y[402] = qd[4];
   Y[403] = up5;
   Y[404] = down5;
   Y[405] = qdd[4];
   Y[406] = 0.0;
-  Y[407] = t292;
-  Y[408] = t291;
-  Y[409] = t269;
-  Y[410] = t340;
-  Y[411] = t349;
-  Y[412] = t356;
-  Y[413] = t364;
-  Y[414] = t371;
-  Y[415] = t377;
+  Y[407] = t305;
+  Y[408] = t304;
+  Y[409] = t289;
+  Y[410] = t345;
+  Y[411] = t354;
+  Y[412] = t361;
+  Y[413] = t369;
+  Y[414] = t376;
+  Y[415] = t382;
   Y[416] = 0.0;
   Y[417] = 0.0;
   Y[418] = 0.0;
@@ -1015,15 +1114,15 @@ extern "C" void puma600_regressor(const double q[6], const double qd[6], const d
   Y[488] = 0.0;
   Y[489] = 0.0;
   Y[490] = 0.0;
-  Y[491] = t57;
-  Y[492] = -t56;
+  Y[491] = t132;
+  Y[492] = -t131;
   Y[493] = 0.0;
-  Y[494] = t281;
-  Y[495] = t347;
-  Y[496] = -t324;
-  Y[497] = -t281;
-  Y[498] = t323;
-  Y[499] = t53;
+  Y[494] = -t120;
+  Y[495] = t352;
+  Y[496] = -t129;
+  Y[497] = t120;
+  Y[498] = t128;
+  Y[499] = t112;
   Y[500] = qd[5];
   Y[501] = up6;
   Y[502] = down6;
@@ -1031,7 +1130,7 @@ extern "C" void puma600_regressor(const double q[6], const double qd[6], const d
 }
 
 // Y(q, qd, qdd), 6 x 84 row-major: tau = Y pi, pi as puma600_parameters orders it
-// ops: 801 mul, 520 add, 0 div, 5 sin, 5 cos
+// ops: 776 mul, 519 add, 0 div, 5 sin, 5 cos
 extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const float qdd[6], float Y[504]) {
   (void)q;
   (void)qd;
@@ -1064,488 +1163,478 @@ extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const f
   const float t3 = -qd[0] * qd[1];
   const float t4 = c2 * t3 - qdd[0] * s2;
   const float t5 = -(c2 * qdd[0] + s2 * t3);
-  const float t6 = 0.4318f * t2;
-  const float t7 = 0.4318f * qd[1];
-  const float t8 = t1 * t7 - 0.4318f * t5;
-  const float t9 = -(9.80665f * s2 + qd[1] * t7 + t2 * t6);
-  const float t10 = 0.4318f * qdd[1] + t1 * t6 - 9.80665f * c2;
+  const float t6 = qd[1] * qd[1];
+  const float t7 = t2 * t2;
+  const float t8 = t1 * t1;
+  const float t9 = t6 + t7 + t8;
+  const float t10 = t1 * t2;
+  const float t11 = qdd[1] + t10;
+  const float t12 = qd[1] * t1;
+  const float t13 = t12 - t5;
+  const float t14 = qd[1] * t2;
+  const float t15 = t14 + t4;
+  const float t16 = t14 - t4;
+  const float t17 = 0.4318f * t11;
+  const float t18 = 0.4318f * t13;
+  const float t19 = 0.4318f * (t8 - t9) - 9.80665f * s2;
+  const float t20 = t17 - 9.80665f * c2;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t11 = qd[1] + qd[2];
-  const float t12 = c3 * t1 + s3 * t2;
-  const float t13 = s3 * t1 - c3 * t2;
-  const float t14 = qd[2] * t2 + t4;
-  const float t15 = t5 - qd[2] * t1;
-  const float t16 = qdd[1] + qdd[2];
-  const float t17 = c3 * t14 + s3 * t15;
-  const float t18 = s3 * t14 - c3 * t15;
-  const float t19 = 0.1253998f * t12 - 0.01905f * t11;
-  const float t20 = 0.01905f * t13;
-  const float t21 = 0.1253998f * t13;
-  const float t22 = c3 * t9 + s3 * t10 + t11 * t19 - 0.1253998f * t18 - t13 * t20;
-  const float t23 = 0.01905f * t18 + t8 - t12 * t19 - t13 * t21;
-  const float t24 = 0.1253998f * t17 + s3 * t9 + t11 * t21 + t12 * t20 - 0.01905f * t16 - c3 * t10;
+  const float t21 = qd[1] + qd[2];
+  const float t22 = c3 * t1 + s3 * t2;
+  const float t23 = s3 * t1 - c3 * t2;
+  const float t24 = qd[2] * t2 + t4;
+  const float t25 = t5 - qd[2] * t1;
+  const float t26 = qdd[1] + qdd[2];
+  const float t27 = c3 * t24 + s3 * t25;
+  const float t28 = s3 * t24 - c3 * t25;
+  const float t29 = t23 * t23;
+  const float t30 = t21 * t21;
+  const float t31 = t22 * t22;
+  const float t32 = t29 + t30 + t31;
+  const float t33 = t31 - t32;
+  const float t34 = t21 * t22;
+  const float t35 = t28 + t34;
+  const float t36 = t22 * t23;
+  const float t37 = t36 - t26;
+  const float t38 = t34 - t28;
+  const float t39 = t30 - t32;
+  const float t40 = t21 * t23;
+  const float t41 = t27 + t40;
+  const float t42 = t26 + t36;
+  const float t43 = t40 - t27;
+  const float t44 = t29 - t32;
+  const float t45 = 0.1253998f * t38;
+  const float t46 = 0.01905f * t35;
+  const float t47 = 0.1253998f * t41;
+  const float t48 = 0.01905f * t37;
+  const float t49 = 0.01905f * t33 + c3 * t19 + s3 * t20 + t45;
+  const float t50 = 0.1253998f * t39 + t18 + t46;
+  const float t51 = s3 * t19 + t47 + t48 - c3 * t20;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t25 = qd[3] + t13;
-  const float t26 = c4 * t12 + s4 * t11;
-  const float t27 = c4 * t11 - s4 * t12;
-  const float t28 = qd[3] * t11 + t17;
-  const float t29 = t16 - qd[3] * t12;
-  const float t30 = qdd[3] + t18;
-  const float t31 = c4 * t28 + s4 * t29;
-  const float t32 = c4 * t29 - s4 * t28;
-  const float t33 = -0.4318f * t26;
-  const float t34 = -0.4318f * t27;
-  const float t35 = 0.4318f * t32 + c4 * t22 + s4 * t23 - t25 * t33;
-  const float t36 = -(t24 + t26 * t33 + t27 * t34);
-  const float t37 = c4 * t23 - 0.4318f * t31 - s4 * t22 - t25 * t34;
+  const float t52 = qd[3] + t23;
+  const float t53 = c4 * t22 + s4 * t21;
+  const float t54 = c4 * t21 - s4 * t22;
+  const float t55 = qd[3] * t21 + t27;
+  const float t56 = t26 - qd[3] * t22;
+  const float t57 = qdd[3] + t28;
+  const float t58 = c4 * t55 + s4 * t56;
+  const float t59 = c4 * t56 - s4 * t55;
+  const float t60 = t54 * t54;
+  const float t61 = t52 * t52;
+  const float t62 = t53 * t53;
+  const float t63 = t60 + t61 + t62;
+  const float t64 = t62 - t63;
+  const float t65 = -t52 * t53;
+  const float t66 = t59 + t65;
+  const float t67 = t53 * t54;
+  const float t68 = t57 + t67;
+  const float t69 = t65 - t59;
+  const float t70 = t61 - t63;
+  const float t71 = -t52 * t54;
+  const float t72 = t58 + t71;
+  const float t73 = t67 - t57;
+  const float t74 = t71 - t58;
+  const float t75 = t60 - t63;
+  const float t76 = -0.4318f * t69;
+  const float t77 = -0.4318f * t72;
+  const float t78 = c4 * t49 + s4 * t50 + t76;
+  const float t79 = -(0.4318f * t70 + t51);
+  const float t80 = c4 * t50 + t77 - s4 * t49;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t38 = qd[4] + t27;
-  const float t39 = c5 * t26 - s5 * t25;
-  const float t40 = c5 * t25 + s5 * t26;
-  const float t41 = t31 - qd[4] * t25;
-  const float t42 = -(qd[4] * t26 + t30);
-  const float t43 = qdd[4] + t32;
-  const float t44 = c5 * t41 + s5 * t42;
-  const float t45 = s5 * t41 - c5 * t42;
-  const float t46 = c5 * t35 + s5 * t36;
-  const float t47 = s5 * t35 - c5 * t36;
+  const float t81 = qd[4] + t54;
+  const float t82 = c5 * t53 - s5 * t52;
+  const float t83 = c5 * t52 + s5 * t53;
+  const float t84 = t58 - qd[4] * t52;
+  const float t85 = -(qd[4] * t53 + t57);
+  const float t86 = qdd[4] + t59;
+  const float t87 = c5 * t84 + s5 * t85;
+  const float t88 = s5 * t84 - c5 * t85;
+  const float t89 = t83 * t83;
+  const float t90 = t81 * t81;
+  const float t91 = t82 * t82;
+  const float t92 = t89 + t90 + t91;
+  const float t93 = t91 - t92;
+  const float t94 = t81 * t82;
+  const float t95 = t88 + t94;
+  const float t96 = t82 * t83;
+  const float t97 = t96 - t86;
+  const float t98 = t94 - t88;
+  const float t99 = t90 - t92;
+  const float t100 = t81 * t83;
+  const float t101 = t100 + t87;
+  const float t102 = t86 + t96;
+  const float t103 = t100 - t87;
+  const float t104 = t89 - t92;
+  const float t105 = c5 * t78 + s5 * t79;
+  const float t106 = s5 * t78 - c5 * t79;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t48 = qd[5] + t40;
-  const float t49 = c6 * t39 + s6 * t38;
-  const float t50 = c6 * t38 - s6 * t39;
-  const float t51 = qd[5] * t38 + t44;
-  const float t52 = t43 - qd[5] * t39;
-  const float t53 = qdd[5] + t45;
-  const float t54 = c6 * t51 + s6 * t52;
-  const float t55 = c6 * t52 - s6 * t51;
-  const float t56 = c6 * t46 + s6 * t37;
-  const float t57 = c6 * t37 - s6 * t46;
-  // ---- link 2, forward, V.1-V.8 ----
-  const float t58 = qd[1] * t1;
-  const float t59 = -t1 * t2;
-  const float t60 = qd[1] * qd[1];
-  const float t61 = -t2 * t2;
-  const float t62 = qdd[1] - t59;
-  const float t63 = t58 - t5;
-  // ---- link 2, forward, V.1-V.8 ----
-  const float t64 = -qd[1] * t2;
-  const float t65 = t1 * t1;
-  const float t66 = t4 - t64;
-  // ---- link 2, forward, V.1-V.8 ----
-  const float t67 = -(t4 + t64);
+  const float t107 = qd[5] + t83;
+  const float t108 = c6 * t82 + s6 * t81;
+  const float t109 = c6 * t81 - s6 * t82;
+  const float t110 = qd[5] * t81 + t87;
+  const float t111 = t86 - qd[5] * t82;
+  const float t112 = qdd[5] + t88;
+  const float t113 = c6 * t110 + s6 * t111;
+  const float t114 = c6 * t111 - s6 * t110;
+  const float t115 = t107 * t107;
+  const float t116 = t109 * t109;
+  const float t117 = t108 * t108;
+  const float t118 = t115 + t116 + t117;
+  const float t119 = t117 - t118;
+  const float t120 = t108 * t109;
+  const float t121 = t112 + t120;
+  const float t122 = t107 * t108;
+  const float t123 = t122 - t114;
+  const float t124 = t120 - t112;
+  const float t125 = t116 - t118;
+  const float t126 = t107 * t109;
+  const float t127 = t113 + t126;
+  const float t128 = t114 + t122;
+  const float t129 = t126 - t113;
+  const float t130 = t115 - t118;
+  const float t131 = c6 * t105 + s6 * t80;
+  const float t132 = c6 * t80 - s6 * t105;
   // ---- link 1, backward, V.9-V.11 ----
-  const float t68 = c2 * t58;
+  const float t133 = c2 * t12;
   // ---- link 1, backward, V.9-V.11 ----
-  const float t69 = s2 * t64;
+  const float t134 = -s2 * t14;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t70 = 0.01905f * t23 - 0.1253998f * t22;
-  const float t71 = 0.01905f * t24;
-  const float t72 = 0.1253998f * t24;
-  // ---- link 3, forward, V.1-V.8 ----
-  const float t73 = t12 * t13;
-  const float t74 = -t11 * t12;
-  const float t75 = t13 * t13;
-  const float t76 = -t11 * t11;
-  const float t77 = t76 - t75;
-  const float t78 = t18 - t74;
-  const float t79 = t73 - t16;
+  const float t135 = 0.01905f * t50 - 0.1253998f * t49;
+  const float t136 = 0.01905f * t51;
+  const float t137 = 0.1253998f * t51;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t80 = 0.1253998f * t79;
-  const float t81 = -(0.01905f * t79 + t24);
-  const float t82 = 0.01905f * t78 + t23 - 0.1253998f * t77;
+  const float t138 = 0.1253998f * t37;
+  const float t139 = -(t48 + t51);
+  const float t140 = t46 + t50 - 0.1253998f * t33;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t83 = -c3 * t79;
-  // ---- link 3, forward, V.1-V.8 ----
-  const float t84 = -t11 * t13;
-  const float t85 = t12 * t12;
-  const float t86 = -(t75 + t85);
-  const float t87 = -(t18 + t74);
-  const float t88 = t17 - t84;
+  const float t141 = -c3 * t37;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t89 = 0.01905f * t88;
-  const float t90 = 0.1253998f * t88 + t24;
-  const float t91 = 0.01905f * t86 - 0.1253998f * t87 - t22;
-  // ---- link 3, forward, V.1-V.8 ----
-  const float t92 = t76 - t85;
-  const float t93 = t16 + t73;
-  const float t94 = -(t17 + t84);
+  const float t142 = 0.01905f * t41;
+  const float t143 = t47 + t51;
+  const float t144 = 0.01905f * t39 - t45 - t49;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t95 = 0.01905f * t94 - 0.1253998f * t93;
-  const float t96 = 0.1253998f * t92 - t23;
-  const float t97 = t22 - 0.01905f * t92;
+  const float t145 = 0.01905f * t43 - 0.1253998f * t42;
+  const float t146 = 0.1253998f * t44 - t50;
+  const float t147 = t49 - 0.01905f * t44;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t98 = s3 * t93;
+  const float t148 = s3 * t42;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t99 = s3 * t74;
-  const float t100 = -c3 * t74;
+  const float t149 = -s3 * t34;
+  const float t150 = c3 * t34;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t101 = t76 + t85;
+  const float t151 = t31 - t30;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t102 = t75 - t85;
+  const float t152 = t29 - t31;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t103 = c3 * t84;
-  const float t104 = s3 * t84;
+  const float t153 = -c3 * t40;
+  const float t154 = -s3 * t40;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t105 = -(t75 + t76);
+  const float t155 = t30 - t29;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t106 = -0.4318f * t35;
-  const float t107 = -0.4318f * t37;
+  const float t156 = -0.4318f * t78;
+  const float t157 = -0.4318f * t80;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t108 = -s4 * t37;
-  const float t109 = c4 * t35 + t108;
-  const float t110 = c4 * t37;
-  const float t111 = s4 * t35 + t110;
-  const float t112 = 0.01905f * t111 - 0.1253998f * t109;
-  const float t113 = c4 * t107;
-  const float t114 = s4 * t107;
-  const float t115 = s4 * t106 + t113 - 0.1253998f * t36;
-  const float t116 = 0.01905f * t36 + t114 - c4 * t106;
-  // ---- link 4, forward, V.1-V.8 ----
-  const float t117 = t26 * t27;
-  const float t118 = t25 * t26;
-  const float t119 = t27 * t27;
-  const float t120 = -t25 * t25;
-  const float t121 = t120 - t119;
-  const float t122 = t32 - t118;
-  const float t123 = t117 + t30;
+  const float t158 = -s4 * t80;
+  const float t159 = c4 * t78 + t158;
+  const float t160 = c4 * t80;
+  const float t161 = s4 * t78 + t160;
+  const float t162 = 0.01905f * t161 - 0.1253998f * t159;
+  const float t163 = c4 * t157;
+  const float t164 = s4 * t157;
+  const float t165 = s4 * t156 + t163 - 0.1253998f * t79;
+  const float t166 = 0.01905f * t79 + t164 - c4 * t156;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t124 = -0.4318f * t123;
-  const float t125 = 0.4318f * t121 + t36;
+  const float t167 = -0.4318f * t68;
+  const float t168 = 0.4318f * t64 + t79;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t126 = -s4 * t123;
-  const float t127 = c4 * t121 + t126;
-  const float t128 = c4 * t123;
-  const float t129 = s4 * t121 + t128;
-  const float t130 = c4 * t124 - 0.1253998f * t122 - s4 * t125;
-  const float t131 = 0.01905f * t122 + c4 * t125 + s4 * t124;
-  const float t132 = 0.01905f * t129 + t37 - 0.1253998f * t127;
-  // ---- link 4, forward, V.1-V.8 ----
-  const float t133 = t25 * t27;
-  const float t134 = t26 * t26;
-  const float t135 = -(t119 + t134);
-  const float t136 = -(t118 + t32);
-  const float t137 = t31 - t133;
+  const float t169 = -s4 * t68;
+  const float t170 = c4 * t64 + t169;
+  const float t171 = c4 * t68;
+  const float t172 = s4 * t64 + t171;
+  const float t173 = c4 * t167 - 0.1253998f * t66 - s4 * t168;
+  const float t174 = 0.01905f * t66 + c4 * t168 + s4 * t167;
+  const float t175 = 0.01905f * t172 + t80 - 0.1253998f * t170;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t138 = t37 - 0.4318f * t137;
-  const float t139 = 0.4318f * t136 - t35;
+  const float t176 = t77 + t80;
+  const float t177 = -(t76 + t78);
   // ---- link 3, backward, V.9-V.11 ----
-  const float t140 = c4 * t136 - s4 * t137;
-  const float t141 = c4 * t137 + s4 * t136;
-  const float t142 = 0.01905f * t141 - 0.1253998f * t140;
-  const float t143 = c4 * t138 - 0.1253998f * t135 - s4 * t139;
-  const float t144 = 0.01905f * t135 + c4 * t139 + s4 * t138;
-  // ---- link 4, forward, V.1-V.8 ----
-  const float t145 = t120 - t134;
-  const float t146 = t117 - t30;
-  const float t147 = -(t133 + t31);
+  const float t178 = c4 * t69 - s4 * t72;
+  const float t179 = c4 * t72 + s4 * t69;
+  const float t180 = 0.01905f * t179 - 0.1253998f * t178;
+  const float t181 = c4 * t176 - 0.1253998f * t70 - s4 * t177;
+  const float t182 = 0.01905f * t70 + c4 * t177 + s4 * t176;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t148 = -0.4318f * t146;
-  const float t149 = -(0.4318f * t145 + t36);
+  const float t183 = -0.4318f * t73;
+  const float t184 = -(0.4318f * t75 + t79);
   // ---- link 3, backward, V.9-V.11 ----
-  const float t150 = c4 * t146;
-  const float t151 = t150 - s4 * t145;
-  const float t152 = s4 * t146;
-  const float t153 = c4 * t145 + t152;
-  const float t154 = c4 * t149 + s4 * t148 - 0.1253998f * t147;
-  const float t155 = 0.01905f * t147 + s4 * t149 - c4 * t148;
-  const float t156 = 0.01905f * t153 - 0.1253998f * t151 - t35;
+  const float t185 = c4 * t73;
+  const float t186 = t185 - s4 * t75;
+  const float t187 = s4 * t73;
+  const float t188 = c4 * t75 + t187;
+  const float t189 = c4 * t184 + s4 * t183 - 0.1253998f * t74;
+  const float t190 = 0.01905f * t74 + s4 * t184 - c4 * t183;
+  const float t191 = 0.01905f * t188 - 0.1253998f * t186 - t78;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t157 = -s4 * t118;
-  const float t158 = c4 * t31 + t157;
-  const float t159 = c4 * t118;
-  const float t160 = s4 * t31 + t159;
+  const float t192 = s4 * t65;
+  const float t193 = c4 * t58 + t192;
+  const float t194 = -c4 * t65;
+  const float t195 = s4 * t58 + t194;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t161 = -s3 * t117;
-  const float t162 = c3 * t117;
+  const float t196 = -s3 * t67;
+  const float t197 = c3 * t67;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t163 = t120 + t134;
+  const float t198 = t62 - t61;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t164 = -(s4 * t163 + t128);
-  const float t165 = c4 * t163 + t126;
+  const float t199 = -(s4 * t198 + t171);
+  const float t200 = c4 * t198 + t169;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t166 = t119 - t134;
+  const float t201 = t60 - t62;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t167 = c4 * t122 + s4 * t147;
-  const float t168 = s4 * t122 - c4 * t147;
+  const float t202 = c4 * t66 + s4 * t74;
+  const float t203 = s4 * t66 - c4 * t74;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t169 = c4 * t133;
-  const float t170 = t169 - t157;
-  const float t171 = s4 * t133;
-  const float t172 = t171 - t159;
+  const float t204 = -c4 * t71;
+  const float t205 = t204 - t192;
+  const float t206 = -s4 * t71;
+  const float t207 = t206 - t194;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t173 = -(t119 + t120);
+  const float t208 = t61 - t60;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t174 = c4 * t173 - t152;
-  const float t175 = s4 * t173 + t150;
+  const float t209 = c4 * t208 - t187;
+  const float t210 = s4 * t208 + t185;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t176 = -(s4 * t32 + t169);
-  const float t177 = c4 * t32 - t171;
+  const float t211 = -(s4 * t59 + t204);
+  const float t212 = c4 * t59 - t206;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t178 = s5 * t47;
-  const float t179 = c5 * t46 + t178;
-  const float t180 = -c5 * t47;
-  const float t181 = s5 * t46 + t180;
-  const float t182 = -0.4318f * t179;
+  const float t213 = s5 * t106;
+  const float t214 = c5 * t105 + t213;
+  const float t215 = -c5 * t106;
+  const float t216 = s5 * t105 + t215;
+  const float t217 = -0.4318f * t214;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t183 = c4 * t179 + t108;
-  const float t184 = s4 * t179 + t110;
-  const float t185 = 0.01905f * t184 - 0.1253998f * t183;
-  const float t186 = s4 * t182 + t113 - 0.1253998f * t181;
-  const float t187 = 0.01905f * t181 + t114 - c4 * t182;
+  const float t218 = c4 * t214 + t158;
+  const float t219 = s4 * t214 + t160;
+  const float t220 = 0.01905f * t219 - 0.1253998f * t218;
+  const float t221 = s4 * t217 + t163 - 0.1253998f * t216;
+  const float t222 = 0.01905f * t216 + t164 - c4 * t217;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t223 = s5 * t97;
+  const float t224 = c5 * t93 + t223;
+  const float t225 = -c5 * t97;
+  const float t226 = s5 * t93 + t225;
+  const float t227 = s5 * t80;
+  const float t228 = -c5 * t80;
+  const float t229 = t227 - 0.4318f * t95;
+  const float t230 = 0.4318f * t224 - t106;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t231 = c4 * t224 - s4 * t95;
+  const float t232 = c4 * t95 + s4 * t224;
+  const float t233 = c4 * t229 - 0.1253998f * t226 - s4 * t230;
+  const float t234 = 0.01905f * t226 + c4 * t230 + s4 * t229;
+  const float t235 = 0.01905f * t232 - 0.1253998f * t231 - t228;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t236 = c5 * t98 + s5 * t101;
+  const float t237 = s5 * t98 - c5 * t101;
+  const float t238 = -0.4318f * t236;
+  const float t239 = -(0.4318f * t99 + t216);
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t240 = c4 * t236 - s4 * t99;
+  const float t241 = c4 * t99 + s4 * t236;
+  const float t242 = c4 * t239 + s4 * t238 - 0.1253998f * t237;
+  const float t243 = 0.01905f * t237 + s4 * t239 - c4 * t238;
+  const float t244 = 0.01905f * t241 - 0.1253998f * t240 - t214;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t245 = c5 * t102;
+  const float t246 = s5 * t104 + t245;
+  const float t247 = s5 * t102;
+  const float t248 = t247 - c5 * t104;
+  const float t249 = t228 - 0.4318f * t103;
+  const float t250 = 0.4318f * t246 + t105;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t251 = c4 * t246 - s4 * t103;
+  const float t252 = c4 * t103 + s4 * t246;
+  const float t253 = c4 * t249 - 0.1253998f * t248 - s4 * t250;
+  const float t254 = 0.01905f * t248 + c4 * t250 + s4 * t249;
+  const float t255 = 0.01905f * t252 + t227 - 0.1253998f * t251;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t256 = -s5 * t94;
+  const float t257 = c5 * t87 + t256;
+  const float t258 = c5 * t94;
+  const float t259 = s5 * t87 + t258;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t260 = -s4 * t96;
+  const float t261 = c4 * t257 + t260;
+  const float t262 = c4 * t96;
+  const float t263 = s4 * t257 + t262;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t188 = t39 * t40;
-  const float t189 = -t38 * t39;
-  const float t190 = t40 * t40;
-  const float t191 = -t38 * t38;
-  const float t192 = t191 - t190;
-  const float t193 = t45 - t189;
-  const float t194 = t188 - t43;
+  const float t264 = t91 - t90;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t195 = s5 * t194;
-  const float t196 = c5 * t192 + t195;
-  const float t197 = -c5 * t194;
-  const float t198 = s5 * t192 + t197;
-  const float t199 = s5 * t37;
-  const float t200 = -c5 * t37;
-  const float t201 = t199 - 0.4318f * t193;
-  const float t202 = 0.4318f * t196 - t47;
+  const float t265 = s5 * t264 + t225;
+  const float t266 = -(c5 * t264 + t223);
   // ---- link 3, backward, V.9-V.11 ----
-  const float t203 = c4 * t196 - s4 * t193;
-  const float t204 = c4 * t193 + s4 * t196;
-  const float t205 = c4 * t201 - 0.1253998f * t198 - s4 * t202;
-  const float t206 = 0.01905f * t198 + c4 * t202 + s4 * t201;
-  const float t207 = 0.01905f * t204 - 0.1253998f * t203 - t200;
+  const float t267 = c4 * t265 - s4 * t101;
+  const float t268 = c4 * t101 + s4 * t265;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t208 = -t38 * t40;
-  const float t209 = t39 * t39;
-  const float t210 = -(t190 + t209);
-  const float t211 = -(t189 + t45);
-  const float t212 = t44 - t208;
+  const float t269 = t89 - t91;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t213 = c5 * t211 + s5 * t212;
-  const float t214 = s5 * t211 - c5 * t212;
-  const float t215 = -0.4318f * t213;
-  const float t216 = -(0.4318f * t210 + t181);
+  const float t270 = c5 * t95 - s5 * t103;
+  const float t271 = c5 * t103 + s5 * t95;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t217 = c4 * t213 - s4 * t210;
-  const float t218 = c4 * t210 + s4 * t213;
-  const float t219 = c4 * t216 + s4 * t215 - 0.1253998f * t214;
-  const float t220 = 0.01905f * t214 + s4 * t216 - c4 * t215;
-  const float t221 = 0.01905f * t218 - 0.1253998f * t217 - t179;
+  const float t272 = c4 * t270 - s4 * t269;
+  const float t273 = c4 * t269 + s4 * t270;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t274 = -c5 * t100;
+  const float t275 = t274 - t256;
+  const float t276 = -s5 * t100;
+  const float t277 = t276 - t258;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t278 = c4 * t275 - s4 * t86;
+  const float t279 = c4 * t86 + s4 * t275;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t222 = t191 - t209;
-  const float t223 = t188 + t43;
-  const float t224 = -(t208 + t44);
+  const float t280 = t90 - t89;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t225 = c5 * t223;
-  const float t226 = s5 * t222 + t225;
-  const float t227 = s5 * t223;
-  const float t228 = t227 - c5 * t222;
-  const float t229 = t200 - 0.4318f * t224;
-  const float t230 = 0.4318f * t226 + t46;
+  const float t281 = c5 * t280 + t247;
+  const float t282 = s5 * t280 - t245;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t231 = c4 * t226 - s4 * t224;
-  const float t232 = c4 * t224 + s4 * t226;
-  const float t233 = c4 * t229 - 0.1253998f * t228 - s4 * t230;
-  const float t234 = 0.01905f * t228 + c4 * t230 + s4 * t229;
-  const float t235 = 0.01905f * t232 + t199 - 0.1253998f * t231;
+  const float t283 = c4 * t281 + s4 * t98;
+  const float t284 = s4 * t281 - c4 * t98;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t236 = s5 * t189;
-  const float t237 = c5 * t44 + t236;
-  const float t238 = -c5 * t189;
-  const float t239 = s5 * t44 + t238;
+  const float t285 = s5 * t88 - t274;
+  const float t286 = -(c5 * t88 + t276);
   // ---- link 3, backward, V.9-V.11 ----
-  const float t240 = -s4 * t188;
-  const float t241 = c4 * t237 + t240;
-  const float t242 = c4 * t188;
-  const float t243 = s4 * t237 + t242;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t244 = t191 + t209;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t245 = s5 * t244 + t197;
-  const float t246 = -(c5 * t244 + t195);
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t247 = c4 * t245 - s4 * t212;
-  const float t248 = c4 * t212 + s4 * t245;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t249 = t190 - t209;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t250 = c5 * t193 - s5 * t224;
-  const float t251 = c5 * t224 + s5 * t193;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t252 = c4 * t250 - s4 * t249;
-  const float t253 = c4 * t249 + s4 * t250;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t254 = c5 * t208;
-  const float t255 = t254 - t236;
-  const float t256 = s5 * t208;
-  const float t257 = t256 - t238;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t258 = c4 * t255 - s4 * t43;
-  const float t259 = c4 * t43 + s4 * t255;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t260 = -(t190 + t191);
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t261 = c5 * t260 + t227;
-  const float t262 = s5 * t260 - t225;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t263 = c4 * t261 + s4 * t211;
-  const float t264 = s4 * t261 - c4 * t211;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t265 = s5 * t45 - t254;
-  const float t266 = -(c5 * t45 + t256);
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t267 = c4 * t265 - t240;
-  const float t268 = s4 * t265 - t242;
+  const float t287 = c4 * t285 - t260;
+  const float t288 = s4 * t285 - t262;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t269 = c6 * t56 - s6 * t57;
-  const float t270 = c6 * t57 + s6 * t56;
+  const float t289 = c6 * t131 - s6 * t132;
+  const float t290 = c6 * t132 + s6 * t131;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t271 = c5 * t269 + t178;
-  const float t272 = s5 * t269 + t180;
-  const float t273 = -0.4318f * t271;
-  const float t274 = -0.4318f * t270;
+  const float t291 = c5 * t289 + t213;
+  const float t292 = s5 * t289 + t215;
+  const float t293 = -0.4318f * t291;
+  const float t294 = -0.4318f * t290;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t275 = c4 * t271 - s4 * t270;
-  const float t276 = c4 * t270 + s4 * t271;
-  const float t277 = 0.01905f * t276 - 0.1253998f * t275;
-  const float t278 = c4 * t274 + s4 * t273 - 0.1253998f * t272;
-  const float t279 = 0.01905f * t272 + s4 * t274 - c4 * t273;
+  const float t295 = c4 * t291 - s4 * t290;
+  const float t296 = c4 * t290 + s4 * t291;
+  const float t297 = 0.01905f * t296 - 0.1253998f * t295;
+  const float t298 = c4 * t294 + s4 * t293 - 0.1253998f * t292;
+  const float t299 = 0.01905f * t292 + s4 * t294 - c4 * t293;
+  // ---- link 5, backward, V.9-V.11 ----
+  const float t300 = -s6 * t121;
+  const float t301 = c6 * t119 + t300;
+  const float t302 = c6 * t121;
+  const float t303 = s6 * t119 + t302;
+  const float t304 = s6 * t106;
+  const float t305 = -c6 * t106;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t306 = c5 * t301 + s5 * t123;
+  const float t307 = s5 * t301 - c5 * t123;
+  const float t308 = s5 * t304 - c5 * t132;
+  const float t309 = c5 * t304 + s5 * t132 - 0.4318f * t303;
+  const float t310 = 0.4318f * t306 + t305;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t311 = c4 * t306 - s4 * t303;
+  const float t312 = c4 * t303 + s4 * t306;
+  const float t313 = c4 * t309 - 0.1253998f * t307 - s4 * t310;
+  const float t314 = 0.01905f * t307 + c4 * t310 + s4 * t309;
+  const float t315 = 0.01905f * t312 - 0.1253998f * t311 - t308;
+  // ---- link 5, backward, V.9-V.11 ----
+  const float t316 = c6 * t124;
+  const float t317 = t316 - s6 * t125;
+  const float t318 = s6 * t124;
+  const float t319 = c6 * t125 + t318;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t320 = c5 * t317 + s5 * t127;
+  const float t321 = s5 * t317 - c5 * t127;
+  const float t322 = c5 * t131 - s5 * t305;
+  const float t323 = -(0.4318f * t319 + c5 * t305 + s5 * t131);
+  const float t324 = 0.4318f * t320 + t304;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t325 = c4 * t320 - s4 * t319;
+  const float t326 = c4 * t319 + s4 * t320;
+  const float t327 = c4 * t323 - 0.1253998f * t321 - s4 * t324;
+  const float t328 = 0.01905f * t321 + c4 * t324 + s4 * t323;
+  const float t329 = 0.01905f * t326 - 0.1253998f * t325 - t322;
+  // ---- link 5, backward, V.9-V.11 ----
+  const float t330 = c6 * t128 - s6 * t129;
+  const float t331 = c6 * t129 + s6 * t128;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t332 = c5 * t330 + s5 * t130;
+  const float t333 = s5 * t330 - c5 * t130;
+  const float t334 = -s5 * t290;
+  const float t335 = -(0.4318f * t331 + c5 * t290);
+  const float t336 = 0.4318f * t332 + t289;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t337 = c4 * t332 - s4 * t331;
+  const float t338 = c4 * t331 + s4 * t332;
+  const float t339 = c4 * t335 - 0.1253998f * t333 - s4 * t336;
+  const float t340 = 0.01905f * t333 + c4 * t336 + s4 * t335;
+  const float t341 = 0.01905f * t338 - 0.1253998f * t337 - t334;
+  // ---- link 5, backward, V.9-V.11 ----
+  const float t342 = -s6 * t122;
+  const float t343 = c6 * t113 + t342;
+  const float t344 = c6 * t122;
+  const float t345 = s6 * t113 + t344;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t346 = -s5 * t120;
+  const float t347 = c5 * t343 + t346;
+  const float t348 = c5 * t120;
+  const float t349 = s5 * t343 + t348;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t350 = c4 * t347 - s4 * t345;
+  const float t351 = c4 * t345 + s4 * t347;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t280 = t48 * t49;
-  const float t281 = -t49 * t50;
-  const float t282 = t48 * t48;
-  const float t283 = -t50 * t50;
-  const float t284 = t283 - t282;
-  const float t285 = t53 - t281;
-  const float t286 = t280 - t55;
+  const float t352 = t117 - t116;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t287 = -s6 * t285;
-  const float t288 = c6 * t284 + t287;
-  const float t289 = c6 * t285;
-  const float t290 = s6 * t284 + t289;
-  const float t291 = s6 * t47;
-  const float t292 = -c6 * t47;
+  const float t353 = -(c6 * t123 + s6 * t127);
+  const float t354 = c6 * t127 - s6 * t123;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t293 = c5 * t288 + s5 * t286;
-  const float t294 = s5 * t288 - c5 * t286;
-  const float t295 = s5 * t291 - c5 * t57;
-  const float t296 = c5 * t291 + s5 * t57 - 0.4318f * t290;
-  const float t297 = 0.4318f * t293 + t292;
+  const float t355 = c5 * t353 + s5 * t352;
+  const float t356 = s5 * t353 - c5 * t352;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t298 = c4 * t293 - s4 * t290;
-  const float t299 = c4 * t290 + s4 * t293;
-  const float t300 = c4 * t296 - 0.1253998f * t294 - s4 * t297;
-  const float t301 = 0.01905f * t294 + c4 * t297 + s4 * t296;
-  const float t302 = 0.01905f * t299 - 0.1253998f * t298 - t295;
+  const float t357 = c4 * t355 - s4 * t354;
+  const float t358 = c4 * t354 + s4 * t355;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t303 = -t48 * t50;
-  const float t304 = t49 * t49;
-  const float t305 = -(t282 + t304);
-  const float t306 = -(t281 + t53);
-  const float t307 = t54 - t303;
+  const float t359 = t115 - t117;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t308 = c6 * t306;
-  const float t309 = t308 - s6 * t305;
-  const float t310 = s6 * t306;
-  const float t311 = c6 * t305 + t310;
+  const float t360 = t302 - s6 * t359;
+  const float t361 = c6 * t359 - t300;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t312 = c5 * t309 + s5 * t307;
-  const float t313 = s5 * t309 - c5 * t307;
-  const float t314 = c5 * t56 - s5 * t292;
-  const float t315 = -(0.4318f * t311 + c5 * t292 + s5 * t56);
-  const float t316 = 0.4318f * t312 + t291;
+  const float t362 = c5 * t360 - s5 * t129;
+  const float t363 = c5 * t129 + s5 * t360;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t317 = c4 * t312 - s4 * t311;
-  const float t318 = c4 * t311 + s4 * t312;
-  const float t319 = c4 * t315 - 0.1253998f * t313 - s4 * t316;
-  const float t320 = 0.01905f * t313 + c4 * t316 + s4 * t315;
-  const float t321 = 0.01905f * t318 - 0.1253998f * t317 - t314;
+  const float t364 = c4 * t362 - s4 * t361;
+  const float t365 = c4 * t361 + s4 * t362;
+  // ---- link 5, backward, V.9-V.11 ----
+  const float t366 = -c6 * t126;
+  const float t367 = t366 - s6 * t114;
+  const float t368 = -s6 * t126;
+  const float t369 = c6 * t114 + t368;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t370 = c5 * t367 - t346;
+  const float t371 = s5 * t367 - t348;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t372 = c4 * t370 - s4 * t369;
+  const float t373 = c4 * t369 + s4 * t370;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t322 = t283 - t304;
-  const float t323 = t280 + t55;
-  const float t324 = -(t303 + t54);
+  const float t374 = t116 - t115;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t325 = c6 * t323 - s6 * t324;
-  const float t326 = c6 * t324 + s6 * t323;
+  const float t375 = c6 * t374 + t318;
+  const float t376 = s6 * t374 - t316;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t327 = c5 * t325 + s5 * t322;
-  const float t328 = s5 * t325 - c5 * t322;
-  const float t329 = -s5 * t270;
-  const float t330 = -(0.4318f * t326 + c5 * t270);
-  const float t331 = 0.4318f * t327 + t269;
+  const float t377 = c5 * t375 + s5 * t128;
+  const float t378 = s5 * t375 - c5 * t128;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t332 = c4 * t327 - s4 * t326;
-  const float t333 = c4 * t326 + s4 * t327;
-  const float t334 = c4 * t330 - 0.1253998f * t328 - s4 * t331;
-  const float t335 = 0.01905f * t328 + c4 * t331 + s4 * t330;
-  const float t336 = 0.01905f * t333 - 0.1253998f * t332 - t329;
+  const float t379 = c4 * t377 - s4 * t376;
+  const float t380 = c4 * t376 + s4 * t377;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t337 = -s6 * t280;
-  const float t338 = c6 * t54 + t337;
-  const float t339 = c6 * t280;
-  const float t340 = s6 * t54 + t339;
+  const float t381 = -(t342 + t366);
+  const float t382 = -(t344 + t368);
   // ---- link 4, backward, V.9-V.11 ----
-  const float t341 = s5 * t281;
-  const float t342 = c5 * t338 + t341;
-  const float t343 = -c5 * t281;
-  const float t344 = s5 * t338 + t343;
+  const float t383 = c5 * t381 + s5 * t112;
+  const float t384 = s5 * t381 - c5 * t112;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t345 = c4 * t342 - s4 * t340;
-  const float t346 = c4 * t340 + s4 * t342;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t347 = t283 + t304;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t348 = -(c6 * t286 + s6 * t307);
-  const float t349 = c6 * t307 - s6 * t286;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t350 = c5 * t348 + s5 * t347;
-  const float t351 = s5 * t348 - c5 * t347;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t352 = c4 * t350 - s4 * t349;
-  const float t353 = c4 * t349 + s4 * t350;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t354 = t282 - t304;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t355 = t289 - s6 * t354;
-  const float t356 = c6 * t354 - t287;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t357 = c5 * t355 - s5 * t324;
-  const float t358 = c5 * t324 + s5 * t355;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t359 = c4 * t357 - s4 * t356;
-  const float t360 = c4 * t356 + s4 * t357;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t361 = c6 * t303;
-  const float t362 = t361 - s6 * t55;
-  const float t363 = s6 * t303;
-  const float t364 = c6 * t55 + t363;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t365 = c5 * t362 - t341;
-  const float t366 = s5 * t362 - t343;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t367 = c4 * t365 - s4 * t364;
-  const float t368 = c4 * t364 + s4 * t365;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t369 = -(t282 + t283);
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t370 = c6 * t369 + t310;
-  const float t371 = s6 * t369 - t308;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t372 = c5 * t370 + s5 * t323;
-  const float t373 = s5 * t370 - c5 * t323;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t374 = c4 * t372 - s4 * t371;
-  const float t375 = c4 * t371 + s4 * t372;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t376 = -(t337 + t361);
-  const float t377 = -(t339 + t363);
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t378 = c5 * t376 + s5 * t53;
-  const float t379 = s5 * t376 - c5 * t53;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t380 = c4 * t378 - s4 * t377;
-  const float t381 = c4 * t377 + s4 * t378;
+  const float t385 = c4 * t383 - s4 * t382;
+  const float t386 = c4 * t382 + s4 * t383;
   Y[0] = 0.0f;
   Y[1] = 0.0f;
   Y[2] = 0.0f;
@@ -1560,72 +1649,72 @@ extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const f
   Y[11] = up1;
   Y[12] = down1;
   Y[13] = qdd[0];
-  Y[14] = 0.4318f * c2 * t8;
-  Y[15] = (0.4318f * t63 + t8) * c2;
-  Y[16] = 0.4318f * c2 * t66 - s2 * t8;
-  Y[17] = s2 * t10 - 0.4318f * (2.315887f * t9 + t65 - t61) * c2;
-  Y[18] = -(s2 * t4 + t68);
-  Y[19] = s2 * t63 - c2 * t66;
-  Y[20] = -((t60 - t65) * c2 + s2 * t62);
-  Y[21] = -(c2 * t5 + t69);
-  Y[22] = (t60 + t61) * s2 - (qdd[1] + t59) * c2;
-  Y[23] = t68 + t69;
+  Y[14] = 0.4318f * c2 * t18;
+  Y[15] = 2.0f * c2 * t18;
+  Y[16] = 0.4318f * c2 * t15 - s2 * t18;
+  Y[17] = s2 * t20 - 0.4318f * (2.315887f * t19 + t9 - t6) * c2;
+  Y[18] = -(s2 * t4 + t133);
+  Y[19] = s2 * t13 - c2 * t15;
+  Y[20] = -((t6 - t8) * c2 + s2 * t11);
+  Y[21] = -(c2 * t5 + t134);
+  Y[22] = (t6 - t7) * s2 - (qdd[1] - t10) * c2;
+  Y[23] = t133 + t134;
   Y[24] = 0.0f;
   Y[25] = 0.0f;
   Y[26] = 0.0f;
   Y[27] = 0.0f;
-  Y[28] = (0.4318f * t23 + c3 * t70 - s3 * t72) * c2 - (c3 * t72 + s3 * t70) * s2;
-  Y[29] = (0.4318f * t78 + c3 * t82 - s3 * t80) * c2 - (c3 * t80 + s3 * t82) * s2;
-  Y[30] = (0.4318f * t86 + c3 * t91 - s3 * t90) * c2 - (c3 * t90 + s3 * t91) * s2;
-  Y[31] = (0.4318f * t94 + c3 * t95 - s3 * t96) * c2 - (c3 * t96 + s3 * t95) * s2;
-  Y[32] = -((c3 * t17 + t99) * s2 + (s3 * t17 + t100) * c2);
-  Y[33] = (c3 * t101 + s3 * t79) * c2 - (s3 * t101 + t83) * s2;
-  Y[34] = -((c3 * t78 - s3 * t94) * s2 + (c3 * t94 + s3 * t78) * c2);
-  Y[35] = (t100 - t104) * c2 - (t103 - t99) * s2;
-  Y[36] = (c3 * t93 - s3 * t105) * c2 - (c3 * t105 + t98) * s2;
-  Y[37] = (c3 * t18 + t104) * c2 - (s3 * t18 - t103) * s2;
+  Y[28] = (0.4318f * t50 + c3 * t135 - s3 * t137) * c2 - (c3 * t137 + s3 * t135) * s2;
+  Y[29] = (0.4318f * t35 + c3 * t140 - s3 * t138) * c2 - (c3 * t138 + s3 * t140) * s2;
+  Y[30] = (0.4318f * t39 + c3 * t144 - s3 * t143) * c2 - (c3 * t143 + s3 * t144) * s2;
+  Y[31] = (0.4318f * t43 + c3 * t145 - s3 * t146) * c2 - (c3 * t146 + s3 * t145) * s2;
+  Y[32] = -((c3 * t27 + t149) * s2 + (s3 * t27 + t150) * c2);
+  Y[33] = (c3 * t151 + s3 * t37) * c2 - (s3 * t151 + t141) * s2;
+  Y[34] = -((c3 * t35 - s3 * t43) * s2 + (c3 * t43 + s3 * t35) * c2);
+  Y[35] = (t149 - t153) * s2 + (t150 - t154) * c2;
+  Y[36] = (c3 * t42 - s3 * t155) * c2 - (c3 * t155 + t148) * s2;
+  Y[37] = (c3 * t28 + t154) * c2 - (s3 * t28 - t153) * s2;
   Y[38] = 0.0f;
   Y[39] = 0.0f;
   Y[40] = 0.0f;
   Y[41] = 0.0f;
-  Y[42] = (0.4318f * t111 + c3 * t112 - s3 * t115) * c2 - (c3 * t115 + s3 * t112) * s2;
-  Y[43] = (0.4318f * t129 + c3 * t132 - s3 * t130) * c2 - (c3 * t130 + s3 * t132) * s2;
-  Y[44] = (0.4318f * t141 + c3 * t142 - s3 * t143) * c2 - (c3 * t143 + s3 * t142) * s2;
-  Y[45] = (0.4318f * t153 + c3 * t156 - s3 * t154) * c2 - (c3 * t154 + s3 * t156) * s2;
-  Y[46] = -((c3 * t158 + t161) * s2 + (s3 * t158 + t162) * c2);
-  Y[47] = -((c3 * t137 + s3 * t164) * c2 + (c3 * t164 - s3 * t137) * s2);
-  Y[48] = -((c3 * t166 + s3 * t167) * c2 + (c3 * t167 - s3 * t166) * s2);
-  Y[49] = (c3 * t30 - s3 * t170) * c2 - (c3 * t170 + s3 * t30) * s2;
-  Y[50] = (c3 * t136 - s3 * t174) * c2 - (c3 * t174 + s3 * t136) * s2;
-  Y[51] = -((c3 * t176 - t161) * s2 + (s3 * t176 - t162) * c2);
+  Y[42] = (0.4318f * t161 + c3 * t162 - s3 * t165) * c2 - (c3 * t165 + s3 * t162) * s2;
+  Y[43] = (0.4318f * t172 + c3 * t175 - s3 * t173) * c2 - (c3 * t173 + s3 * t175) * s2;
+  Y[44] = (0.4318f * t179 + c3 * t180 - s3 * t181) * c2 - (c3 * t181 + s3 * t180) * s2;
+  Y[45] = (0.4318f * t188 + c3 * t191 - s3 * t189) * c2 - (c3 * t189 + s3 * t191) * s2;
+  Y[46] = -((c3 * t193 + t196) * s2 + (s3 * t193 + t197) * c2);
+  Y[47] = -((c3 * t199 - s3 * t72) * s2 + (c3 * t72 + s3 * t199) * c2);
+  Y[48] = -((c3 * t201 + s3 * t202) * c2 + (c3 * t202 - s3 * t201) * s2);
+  Y[49] = (c3 * t57 - s3 * t205) * c2 - (c3 * t205 + s3 * t57) * s2;
+  Y[50] = (c3 * t69 - s3 * t209) * c2 - (c3 * t209 + s3 * t69) * s2;
+  Y[51] = -((c3 * t211 - t196) * s2 + (s3 * t211 - t197) * c2);
   Y[52] = 0.0f;
   Y[53] = 0.0f;
   Y[54] = 0.0f;
   Y[55] = 0.0f;
-  Y[56] = (0.4318f * t184 + c3 * t185 - s3 * t186) * c2 - (c3 * t186 + s3 * t185) * s2;
-  Y[57] = (0.4318f * t204 + c3 * t207 - s3 * t205) * c2 - (c3 * t205 + s3 * t207) * s2;
-  Y[58] = (0.4318f * t218 + c3 * t221 - s3 * t219) * c2 - (c3 * t219 + s3 * t221) * s2;
-  Y[59] = (0.4318f * t232 + c3 * t235 - s3 * t233) * c2 - (c3 * t233 + s3 * t235) * s2;
-  Y[60] = -((c3 * t239 + s3 * t241) * c2 + (c3 * t241 - s3 * t239) * s2);
-  Y[61] = -((c3 * t246 + s3 * t247) * c2 + (c3 * t247 - s3 * t246) * s2);
-  Y[62] = -((c3 * t251 + s3 * t252) * c2 + (c3 * t252 - s3 * t251) * s2);
-  Y[63] = -((c3 * t257 + s3 * t258) * c2 + (c3 * t258 - s3 * t257) * s2);
-  Y[64] = -((c3 * t262 + s3 * t263) * c2 + (c3 * t263 - s3 * t262) * s2);
-  Y[65] = -((c3 * t266 + s3 * t267) * c2 + (c3 * t267 - s3 * t266) * s2);
+  Y[56] = (0.4318f * t219 + c3 * t220 - s3 * t221) * c2 - (c3 * t221 + s3 * t220) * s2;
+  Y[57] = (0.4318f * t232 + c3 * t235 - s3 * t233) * c2 - (c3 * t233 + s3 * t235) * s2;
+  Y[58] = (0.4318f * t241 + c3 * t244 - s3 * t242) * c2 - (c3 * t242 + s3 * t244) * s2;
+  Y[59] = (0.4318f * t252 + c3 * t255 - s3 * t253) * c2 - (c3 * t253 + s3 * t255) * s2;
+  Y[60] = -((c3 * t259 + s3 * t261) * c2 + (c3 * t261 - s3 * t259) * s2);
+  Y[61] = -((c3 * t266 + s3 * t267) * c2 + (c3 * t267 - s3 * t266) * s2);
+  Y[62] = -((c3 * t271 + s3 * t272) * c2 + (c3 * t272 - s3 * t271) * s2);
+  Y[63] = -((c3 * t277 + s3 * t278) * c2 + (c3 * t278 - s3 * t277) * s2);
+  Y[64] = -((c3 * t282 + s3 * t283) * c2 + (c3 * t283 - s3 * t282) * s2);
+  Y[65] = -((c3 * t286 + s3 * t287) * c2 + (c3 * t287 - s3 * t286) * s2);
   Y[66] = 0.0f;
   Y[67] = 0.0f;
   Y[68] = 0.0f;
   Y[69] = 0.0f;
-  Y[70] = (0.4318f * t276 + c3 * t277 - s3 * t278) * c2 - (c3 * t278 + s3 * t277) * s2;
-  Y[71] = (0.4318f * t299 + c3 * t302 - s3 * t300) * c2 - (c3 * t300 + s3 * t302) * s2;
-  Y[72] = (0.4318f * t318 + c3 * t321 - s3 * t319) * c2 - (c3 * t319 + s3 * t321) * s2;
-  Y[73] = (0.4318f * t333 + c3 * t336 - s3 * t334) * c2 - (c3 * t334 + s3 * t336) * s2;
-  Y[74] = -((c3 * t344 + s3 * t345) * c2 + (c3 * t345 - s3 * t344) * s2);
-  Y[75] = -((c3 * t351 + s3 * t352) * c2 + (c3 * t352 - s3 * t351) * s2);
-  Y[76] = -((c3 * t358 + s3 * t359) * c2 + (c3 * t359 - s3 * t358) * s2);
-  Y[77] = -((c3 * t366 + s3 * t367) * c2 + (c3 * t367 - s3 * t366) * s2);
-  Y[78] = -((c3 * t373 + s3 * t374) * c2 + (c3 * t374 - s3 * t373) * s2);
-  Y[79] = -((c3 * t379 + s3 * t380) * c2 + (c3 * t380 - s3 * t379) * s2);
+  Y[70] = (0.4318f * t296 + c3 * t297 - s3 * t298) * c2 - (c3 * t298 + s3 * t297) * s2;
+  Y[71] = (0.4318f * t312 + c3 * t315 - s3 * t313) * c2 - (c3 * t313 + s3 * t315) * s2;
+  Y[72] = (0.4318f * t326 + c3 * t329 - s3 * t327) * c2 - (c3 * t327 + s3 * t329) * s2;
+  Y[73] = (0.4318f * t338 + c3 * t341 - s3 * t339) * c2 - (c3 * t339 + s3 * t341) * s2;
+  Y[74] = -((c3 * t349 + s3 * t350) * c2 + (c3 * t350 - s3 * t349) * s2);
+  Y[75] = -((c3 * t356 + s3 * t357) * c2 + (c3 * t357 - s3 * t356) * s2);
+  Y[76] = -((c3 * t363 + s3 * t364) * c2 + (c3 * t364 - s3 * t363) * s2);
+  Y[77] = -((c3 * t371 + s3 * t372) * c2 + (c3 * t372 - s3 * t371) * s2);
+  Y[78] = -((c3 * t378 + s3 * t379) * c2 + (c3 * t379 - s3 * t378) * s2);
+  Y[79] = -((c3 * t384 + s3 * t385) * c2 + (c3 * t385 - s3 * t384) * s2);
   Y[80] = 0.0f;
   Y[81] = 0.0f;
   Y[82] = 0.0f;
@@ -1644,72 +1733,72 @@ extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const f
   Y[95] = 0.0f;
   Y[96] = 0.0f;
   Y[97] = 0.0f;
-  Y[98] = 0.4318f * t10;
-  Y[99] = 0.4318f * t62 + t10;
-  Y[100] = -(0.4318f * (t60 + t65) + t9);
-  Y[101] = 0.4318f * t67;
-  Y[102] = t59;
-  Y[103] = t61 + t65;
-  Y[104] = -t67;
-  Y[105] = -t59;
-  Y[106] = t5 + t58;
+  Y[98] = 0.4318f * t20;
+  Y[99] = t17 + t20;
+  Y[100] = 0.4318f * (t7 - t9) - t19;
+  Y[101] = 0.4318f * t16;
+  Y[102] = -t10;
+  Y[103] = t8 - t7;
+  Y[104] = -t16;
+  Y[105] = t10;
+  Y[106] = t12 + t5;
   Y[107] = qdd[1];
   Y[108] = qd[1];
   Y[109] = up2;
   Y[110] = down2;
   Y[111] = qdd[1];
-  Y[112] = -(0.4318f * (c3 * t24 - s3 * t22) + t71);
-  Y[113] = 0.4318f * (s3 * t77 + t83) + t81;
-  Y[114] = -(0.4318f * (c3 * t88 - s3 * t87) + t89);
-  Y[115] = t97 - 0.4318f * (c3 * t92 - t98);
-  Y[116] = t73;
-  Y[117] = t88;
-  Y[118] = t102;
-  Y[119] = t16;
-  Y[120] = -t87;
-  Y[121] = -t73;
+  Y[112] = -(0.4318f * (c3 * t51 - s3 * t49) + t136);
+  Y[113] = 0.4318f * (s3 * t33 + t141) + t139;
+  Y[114] = -(0.4318f * (c3 * t41 - s3 * t38) + t142);
+  Y[115] = t147 - 0.4318f * (c3 * t44 - t148);
+  Y[116] = t36;
+  Y[117] = t41;
+  Y[118] = t152;
+  Y[119] = t26;
+  Y[120] = -t38;
+  Y[121] = -t36;
   Y[122] = 0.0f;
   Y[123] = 0.0f;
   Y[124] = 0.0f;
   Y[125] = 0.0f;
-  Y[126] = 0.4318f * (c3 * t36 + s3 * t109) + t116;
-  Y[127] = 0.4318f * (c3 * t122 + s3 * t127) + t131;
-  Y[128] = 0.4318f * (c3 * t135 + s3 * t140) + t144;
-  Y[129] = 0.4318f * (c3 * t147 + s3 * t151) + t155;
-  Y[130] = t160;
-  Y[131] = t165;
-  Y[132] = t168;
-  Y[133] = t172;
-  Y[134] = t175;
-  Y[135] = t177;
+  Y[126] = 0.4318f * (c3 * t79 + s3 * t159) + t166;
+  Y[127] = 0.4318f * (c3 * t66 + s3 * t170) + t174;
+  Y[128] = 0.4318f * (c3 * t70 + s3 * t178) + t182;
+  Y[129] = 0.4318f * (c3 * t74 + s3 * t186) + t190;
+  Y[130] = t195;
+  Y[131] = t200;
+  Y[132] = t203;
+  Y[133] = t207;
+  Y[134] = t210;
+  Y[135] = t212;
   Y[136] = 0.0f;
   Y[137] = 0.0f;
   Y[138] = 0.0f;
   Y[139] = 0.0f;
-  Y[140] = 0.4318f * (c3 * t181 + s3 * t183) + t187;
-  Y[141] = 0.4318f * (c3 * t198 + s3 * t203) + t206;
-  Y[142] = 0.4318f * (c3 * t214 + s3 * t217) + t220;
-  Y[143] = 0.4318f * (c3 * t228 + s3 * t231) + t234;
-  Y[144] = t243;
-  Y[145] = t248;
-  Y[146] = t253;
-  Y[147] = t259;
-  Y[148] = t264;
-  Y[149] = t268;
+  Y[140] = 0.4318f * (c3 * t216 + s3 * t218) + t222;
+  Y[141] = 0.4318f * (c3 * t226 + s3 * t231) + t234;
+  Y[142] = 0.4318f * (c3 * t237 + s3 * t240) + t243;
+  Y[143] = 0.4318f * (c3 * t248 + s3 * t251) + t254;
+  Y[144] = t263;
+  Y[145] = t268;
+  Y[146] = t273;
+  Y[147] = t279;
+  Y[148] = t284;
+  Y[149] = t288;
   Y[150] = 0.0f;
   Y[151] = 0.0f;
   Y[152] = 0.0f;
   Y[153] = 0.0f;
-  Y[154] = 0.4318f * (c3 * t272 + s3 * t275) + t279;
-  Y[155] = 0.4318f * (c3 * t294 + s3 * t298) + t301;
-  Y[156] = 0.4318f * (c3 * t313 + s3 * t317) + t320;
-  Y[157] = 0.4318f * (c3 * t328 + s3 * t332) + t335;
-  Y[158] = t346;
-  Y[159] = t353;
-  Y[160] = t360;
-  Y[161] = t368;
-  Y[162] = t375;
-  Y[163] = t381;
+  Y[154] = 0.4318f * (c3 * t292 + s3 * t295) + t299;
+  Y[155] = 0.4318f * (c3 * t307 + s3 * t311) + t314;
+  Y[156] = 0.4318f * (c3 * t321 + s3 * t325) + t328;
+  Y[157] = 0.4318f * (c3 * t333 + s3 * t337) + t340;
+  Y[158] = t351;
+  Y[159] = t358;
+  Y[160] = t365;
+  Y[161] = t373;
+  Y[162] = t380;
+  Y[163] = t386;
   Y[164] = 0.0f;
   Y[165] = 0.0f;
   Y[166] = 0.0f;
@@ -1742,58 +1831,58 @@ extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const f
   Y[193] = 0.0f;
   Y[194] = 0.0f;
   Y[195] = 0.0f;
-  Y[196] = -t71;
-  Y[197] = t81;
-  Y[198] = -t89;
-  Y[199] = t97;
-  Y[200] = t73;
-  Y[201] = t88;
-  Y[202] = t102;
-  Y[203] = t16;
-  Y[204] = -t87;
-  Y[205] = -t73;
+  Y[196] = -t136;
+  Y[197] = t139;
+  Y[198] = -t142;
+  Y[199] = t147;
+  Y[200] = t36;
+  Y[201] = t41;
+  Y[202] = t152;
+  Y[203] = t26;
+  Y[204] = -t38;
+  Y[205] = -t36;
   Y[206] = qd[2];
   Y[207] = up3;
   Y[208] = down3;
   Y[209] = qdd[2];
-  Y[210] = t116;
-  Y[211] = t131;
-  Y[212] = t144;
-  Y[213] = t155;
-  Y[214] = t160;
-  Y[215] = t165;
-  Y[216] = t168;
-  Y[217] = t172;
-  Y[218] = t175;
-  Y[219] = t177;
+  Y[210] = t166;
+  Y[211] = t174;
+  Y[212] = t182;
+  Y[213] = t190;
+  Y[214] = t195;
+  Y[215] = t200;
+  Y[216] = t203;
+  Y[217] = t207;
+  Y[218] = t210;
+  Y[219] = t212;
   Y[220] = 0.0f;
   Y[221] = 0.0f;
   Y[222] = 0.0f;
   Y[223] = 0.0f;
-  Y[224] = t187;
-  Y[225] = t206;
-  Y[226] = t220;
-  Y[227] = t234;
-  Y[228] = t243;
-  Y[229] = t248;
-  Y[230] = t253;
-  Y[231] = t259;
-  Y[232] = t264;
-  Y[233] = t268;
+  Y[224] = t222;
+  Y[225] = t234;
+  Y[226] = t243;
+  Y[227] = t254;
+  Y[228] = t263;
+  Y[229] = t268;
+  Y[230] = t273;
+  Y[231] = t279;
+  Y[232] = t284;
+  Y[233] = t288;
   Y[234] = 0.0f;
   Y[235] = 0.0f;
   Y[236] = 0.0f;
   Y[237] = 0.0f;
-  Y[238] = t279;
-  Y[239] = t301;
-  Y[240] = t320;
-  Y[241] = t335;
-  Y[242] = t346;
-  Y[243] = t353;
-  Y[244] = t360;
-  Y[245] = t368;
-  Y[246] = t375;
-  Y[247] = t381;
+  Y[238] = t299;
+  Y[239] = t314;
+  Y[240] = t328;
+  Y[241] = t340;
+  Y[242] = t351;
+  Y[243] = t358;
+  Y[244] = t365;
+  Y[245] = t373;
+  Y[246] = t380;
+  Y[247] = t386;
   Y[248] = 0.0f;
   Y[249] = 0.0f;
   Y[250] = 0.0f;
@@ -1841,43 +1930,43 @@ extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const f
   Y[292] = 0.0f;
   Y[293] = 0.0f;
   Y[294] = 0.0f;
-  Y[295] = t37;
+  Y[295] = t80;
   Y[296] = 0.0f;
-  Y[297] = -t35;
-  Y[298] = -t117;
-  Y[299] = -t137;
-  Y[300] = -t166;
-  Y[301] = t30;
-  Y[302] = t136;
-  Y[303] = t117;
+  Y[297] = -t78;
+  Y[298] = -t67;
+  Y[299] = -t72;
+  Y[300] = -t201;
+  Y[301] = t57;
+  Y[302] = t69;
+  Y[303] = t67;
   Y[304] = qd[3];
   Y[305] = up4;
   Y[306] = down4;
   Y[307] = qdd[3];
   Y[308] = 0.0f;
-  Y[309] = -t200;
-  Y[310] = -t179;
-  Y[311] = t199;
-  Y[312] = -t239;
-  Y[313] = -t246;
-  Y[314] = -t251;
-  Y[315] = -t257;
-  Y[316] = -t262;
-  Y[317] = -t266;
+  Y[309] = -t228;
+  Y[310] = -t214;
+  Y[311] = t227;
+  Y[312] = -t259;
+  Y[313] = -t266;
+  Y[314] = -t271;
+  Y[315] = -t277;
+  Y[316] = -t282;
+  Y[317] = -t286;
   Y[318] = 0.0f;
   Y[319] = 0.0f;
   Y[320] = 0.0f;
   Y[321] = 0.0f;
   Y[322] = 0.0f;
-  Y[323] = -t295;
-  Y[324] = -t314;
-  Y[325] = -t329;
-  Y[326] = -t344;
-  Y[327] = -t351;
-  Y[328] = -t358;
-  Y[329] = -t366;
-  Y[330] = -t373;
-  Y[331] = -t379;
+  Y[323] = -t308;
+  Y[324] = -t322;
+  Y[325] = -t334;
+  Y[326] = -t349;
+  Y[327] = -t356;
+  Y[328] = -t363;
+  Y[329] = -t371;
+  Y[330] = -t378;
+  Y[331] = -t384;
   Y[332] = 0.0f;
   Y[333] = 0.0f;
   Y[334] = 0.0f;
@@ -1939,29 +2028,29 @@ extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const f
   Y[390] = 0.0f;
   Y[391] = 0.0f;
   Y[392] = 0.0f;
-  Y[393] = -t47;
+  Y[393] = -t106;
   Y[394] = 0.0f;
-  Y[395] = t46;
-  Y[396] = t188;
-  Y[397] = t212;
-  Y[398] = t249;
-  Y[399] = t43;
-  Y[400] = -t211;
-  Y[401] = -t188;
+  Y[395] = t105;
+  Y[396] = t96;
+  Y[397] = t101;
+  Y[398] = t269;
+  Y[399] = t86;
+  Y[400] = -t98;
+  Y[401] = -t96;
   Y[402] = qd[4];
   Y[403] = up5;
   Y[404] = down5;
   Y[405] = qdd[4];
   Y[406] = 0.0f;
-  Y[407] = t292;
-  Y[408] = t291;
-  Y[409] = t269;
-  Y[410] = t340;
-  Y[411] = t349;
-  Y[412] = t356;
-  Y[413] = t364;
-  Y[414] = t371;
-  Y[415] = t377;
+  Y[407] = t305;
+  Y[408] = t304;
+  Y[409] = t289;
+  Y[410] = t345;
+  Y[411] = t354;
+  Y[412] = t361;
+  Y[413] = t369;
+  Y[414] = t376;
+  Y[415] = t382;
   Y[416] = 0.0f;
   Y[417] = 0.0f;
   Y[418] = 0.0f;
@@ -2037,15 +2126,15 @@ extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const f
   Y[488] = 0.0f;
   Y[489] = 0.0f;
   Y[490] = 0.0f;
-  Y[491] = t57;
-  Y[492] = -t56;
+  Y[491] = t132;
+  Y[492] = -t131;
   Y[493] = 0.0f;
-  Y[494] = t281;
-  Y[495] = t347;
-  Y[496] = -t324;
-  Y[497] = -t281;
-  Y[498] = t323;
-  Y[499] = t53;
+  Y[494] = -t120;
+  Y[495] = t352;
+  Y[496] = -t129;
+  Y[497] = t120;
+  Y[498] = t128;
+  Y[499] = t112;
   Y[500] = qd[5];
   Y[501] = up6;
   Y[502] = down6;
@@ -2053,21 +2142,24 @@ extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const f
 }
 
 // Y_B(q, qd, qdd), 6 x 58 row-major: tau = Y_B pi_B, the columns of Y kept as base
-// ops: 567 mul, 375 add, 0 div, 5 sin, 5 cos
+// ops: 546 mul, 376 add, 0 div, 5 sin, 5 cos
 extern "C" void puma600_base_regressor(const double q[6], const double qd[6], const double qdd[6], double YB[348]) {
   (void)q;
   (void)qd;
   (void)qdd;
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
+  const double trig_q[8] = {q[1], q[2], q[3], q[4], q[5], 0.0, 0.0, 0.0};
+  double trig_s[8], trig_c[8];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const double s2 = trig_s[0];
+  const double c2 = trig_c[0];
+  const double s3 = trig_s[1];
+  const double c3 = trig_c[1];
+  const double s4 = trig_s[2];
+  const double c4 = trig_c[2];
+  const double s5 = trig_s[3];
+  const double c5 = trig_c[3];
+  const double s6 = trig_s[4];
+  const double c6 = trig_c[4];
   const double up1 = qd[0] > 0.0 ? 1.0 : 0.0;
   const double down1 = qd[0] < 0.0 ? 1.0 : 0.0;
   const double up2 = qd[1] > 0.0 ? 1.0 : 0.0;
@@ -2086,418 +2178,405 @@ extern "C" void puma600_base_regressor(const double q[6], const double qd[6], co
   const double t3 = -qd[0] * qd[1];
   const double t4 = c2 * t3 - qdd[0] * s2;
   const double t5 = -(c2 * qdd[0] + s2 * t3);
-  const double t6 = 0.4318 * t2;
-  const double t7 = 0.4318 * qd[1];
-  const double t8 = t1 * t7 - 0.4318 * t5;
-  const double t9 = -(9.80665 * s2 + qd[1] * t7 + t2 * t6);
-  const double t10 = 0.4318 * qdd[1] + t1 * t6 - 9.80665 * c2;
+  const double t6 = qd[1] * qd[1];
+  const double t7 = t2 * t2;
+  const double t8 = t1 * t1;
+  const double t9 = t6 + t7 + t8;
+  const double t10 = t1 * t2;
+  const double t11 = qdd[1] + t10;
+  const double t12 = qd[1] * t1;
+  const double t13 = t12 - t5;
+  const double t14 = qd[1] * t2;
+  const double t15 = t14 + t4;
+  const double t16 = 0.4318 * t11;
+  const double t17 = 0.4318 * t13;
+  const double t18 = 0.4318 * (t8 - t9) - 9.80665 * s2;
+  const double t19 = t16 - 9.80665 * c2;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t11 = qd[1] + qd[2];
-  const double t12 = c3 * t1 + s3 * t2;
-  const double t13 = s3 * t1 - c3 * t2;
-  const double t14 = qd[2] * t2 + t4;
-  const double t15 = t5 - qd[2] * t1;
-  const double t16 = qdd[1] + qdd[2];
-  const double t17 = c3 * t14 + s3 * t15;
-  const double t18 = s3 * t14 - c3 * t15;
-  const double t19 = 0.1253998 * t12 - 0.01905 * t11;
-  const double t20 = 0.01905 * t13;
-  const double t21 = 0.1253998 * t13;
-  const double t22 = c3 * t9 + s3 * t10 + t11 * t19 - 0.1253998 * t18 - t13 * t20;
-  const double t23 = 0.01905 * t18 + t8 - t12 * t19 - t13 * t21;
-  const double t24 = 0.1253998 * t17 + s3 * t9 + t11 * t21 + t12 * t20 - 0.01905 * t16 - c3 * t10;
+  const double t20 = qd[1] + qd[2];
+  const double t21 = c3 * t1 + s3 * t2;
+  const double t22 = s3 * t1 - c3 * t2;
+  const double t23 = qd[2] * t2 + t4;
+  const double t24 = t5 - qd[2] * t1;
+  const double t25 = qdd[1] + qdd[2];
+  const double t26 = c3 * t23 + s3 * t24;
+  const double t27 = s3 * t23 - c3 * t24;
+  const double t28 = t22 * t22;
+  const double t29 = t20 * t20;
+  const double t30 = t21 * t21;
+  const double t31 = t28 + t29 + t30;
+  const double t32 = t30 - t31;
+  const double t33 = t20 * t21;
+  const double t34 = t27 + t33;
+  const double t35 = t21 * t22;
+  const double t36 = t35 - t25;
+  const double t37 = t33 - t27;
+  const double t38 = t20 * t22;
+  const double t39 = t26 + t38;
+  const double t40 = t25 + t35;
+  const double t41 = t38 - t26;
+  const double t42 = t28 - t31;
+  const double t43 = 0.01905 * t34;
+  const double t44 = 0.01905 * t36;
+  const double t45 = 0.01905 * t32 + 0.1253998 * t37 + c3 * t18 + s3 * t19;
+  const double t46 = 0.1253998 * (t29 - t31) + t17 + t43;
+  const double t47 = 0.1253998 * t39 + s3 * t18 + t44 - c3 * t19;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t25 = qd[3] + t13;
-  const double t26 = c4 * t12 + s4 * t11;
-  const double t27 = c4 * t11 - s4 * t12;
-  const double t28 = qd[3] * t11 + t17;
-  const double t29 = t16 - qd[3] * t12;
-  const double t30 = qdd[3] + t18;
-  const double t31 = c4 * t28 + s4 * t29;
-  const double t32 = c4 * t29 - s4 * t28;
-  const double t33 = -0.4318 * t26;
-  const double t34 = -0.4318 * t27;
-  const double t35 = 0.4318 * t32 + c4 * t22 + s4 * t23 - t25 * t33;
-  const double t36 = -(t24 + t26 * t33 + t27 * t34);
-  const double t37 = c4 * t23 - 0.4318 * t31 - s4 * t22 - t25 * t34;
+  const double t48 = qd[3] + t22;
+  const double t49 = c4 * t21 + s4 * t20;
+  const double t50 = c4 * t20 - s4 * t21;
+  const double t51 = qd[3] * t20 + t26;
+  const double t52 = t25 - qd[3] * t21;
+  const double t53 = qdd[3] + t27;
+  const double t54 = c4 * t51 + s4 * t52;
+  const double t55 = c4 * t52 - s4 * t51;
+  const double t56 = t50 * t50;
+  const double t57 = t48 * t48;
+  const double t58 = t49 * t49;
+  const double t59 = t56 + t57 + t58;
+  const double t60 = t58 - t59;
+  const double t61 = -t48 * t49;
+  const double t62 = t55 + t61;
+  const double t63 = t49 * t50;
+  const double t64 = t53 + t63;
+  const double t65 = t61 - t55;
+  const double t66 = -t48 * t50;
+  const double t67 = t54 + t66;
+  const double t68 = t63 - t53;
+  const double t69 = t66 - t54;
+  const double t70 = t56 - t59;
+  const double t71 = c4 * t45 + s4 * t46 - 0.4318 * t65;
+  const double t72 = -(0.4318 * (t57 - t59) + t47);
+  const double t73 = c4 * t46 - 0.4318 * t67 - s4 * t45;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t38 = qd[4] + t27;
-  const double t39 = c5 * t26 - s5 * t25;
-  const double t40 = c5 * t25 + s5 * t26;
-  const double t41 = t31 - qd[4] * t25;
-  const double t42 = -(qd[4] * t26 + t30);
-  const double t43 = qdd[4] + t32;
-  const double t44 = c5 * t41 + s5 * t42;
-  const double t45 = s5 * t41 - c5 * t42;
-  const double t46 = c5 * t35 + s5 * t36;
-  const double t47 = s5 * t35 - c5 * t36;
+  const double t74 = qd[4] + t50;
+  const double t75 = c5 * t49 - s5 * t48;
+  const double t76 = c5 * t48 + s5 * t49;
+  const double t77 = t54 - qd[4] * t48;
+  const double t78 = -(qd[4] * t49 + t53);
+  const double t79 = qdd[4] + t55;
+  const double t80 = c5 * t77 + s5 * t78;
+  const double t81 = s5 * t77 - c5 * t78;
+  const double t82 = t76 * t76;
+  const double t83 = t74 * t74;
+  const double t84 = t75 * t75;
+  const double t85 = t82 + t83 + t84;
+  const double t86 = t84 - t85;
+  const double t87 = t74 * t75;
+  const double t88 = t81 + t87;
+  const double t89 = t75 * t76;
+  const double t90 = t89 - t79;
+  const double t91 = t87 - t81;
+  const double t92 = t74 * t76;
+  const double t93 = t80 + t92;
+  const double t94 = t79 + t89;
+  const double t95 = t92 - t80;
+  const double t96 = t82 - t85;
+  const double t97 = c5 * t71 + s5 * t72;
+  const double t98 = s5 * t71 - c5 * t72;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t48 = qd[5] + t40;
-  const double t49 = c6 * t39 + s6 * t38;
-  const double t50 = c6 * t38 - s6 * t39;
-  const double t51 = qd[5] * t38 + t44;
-  const double t52 = t43 - qd[5] * t39;
-  const double t53 = qdd[5] + t45;
-  const double t54 = c6 * t51 + s6 * t52;
-  const double t55 = c6 * t52 - s6 * t51;
-  const double t56 = c6 * t46 + s6 * t37;
-  const double t57 = c6 * t37 - s6 * t46;
-  // ---- link 2, forward, V.1-V.8 ----
-  const double t58 = qd[1] * t1;
-  const double t59 = -t1 * t2;
-  const double t60 = qd[1] * qd[1];
-  const double t61 = -t2 * t2;
-  const double t62 = qdd[1] - t59;
-  const double t63 = t58 - t5;
-  // ---- link 2, forward, V.1-V.8 ----
-  const double t64 = -qd[1] * t2;
-  const double t65 = t1 * t1;
-  const double t66 = t4 - t64;
+  const double t99 = qd[5] + t76;
+  const double t100 = c6 * t75 + s6 * t74;
+  const double t101 = c6 * t74 - s6 * t75;
+  const double t102 = qd[5] * t74 + t80;
+  const double t103 = t79 - qd[5] * t75;
+  const double t104 = qdd[5] + t81;
+  const double t105 = c6 * t102 + s6 * t103;
+  const double t106 = c6 * t103 - s6 * t102;
+  const double t107 = t99 * t99;
+  const double t108 = t101 * t101;
+  const double t109 = t100 * t100;
+  const double t110 = t107 + t108 + t109;
+  const double t111 = t109 - t110;
+  const double t112 = t100 * t101;
+  const double t113 = t104 + t112;
+  const double t114 = t100 * t99;
+  const double t115 = t114 - t106;
+  const double t116 = t112 - t104;
+  const double t117 = t108 - t110;
+  const double t118 = t101 * t99;
+  const double t119 = t105 + t118;
+  const double t120 = t106 + t114;
+  const double t121 = t118 - t105;
+  const double t122 = c6 * t97 + s6 * t73;
+  const double t123 = c6 * t73 - s6 * t97;
   // ---- link 1, backward, V.9-V.11 ----
-  const double t67 = c2 * t58;
-  // ---- link 3, forward, V.1-V.8 ----
-  const double t68 = t12 * t13;
-  const double t69 = -t11 * t12;
-  const double t70 = t13 * t13;
-  const double t71 = -t11 * t11;
-  const double t72 = t71 - t70;
-  const double t73 = t18 - t69;
-  const double t74 = t68 - t16;
+  const double t124 = c2 * t12;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t75 = 0.1253998 * t74;
-  const double t76 = -(0.01905 * t74 + t24);
-  const double t77 = 0.01905 * t73 + t23 - 0.1253998 * t72;
+  const double t125 = 0.1253998 * t36;
+  const double t126 = -(t44 + t47);
+  const double t127 = t43 + t46 - 0.1253998 * t32;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t78 = -c3 * t74;
-  // ---- link 3, forward, V.1-V.8 ----
-  const double t79 = -t11 * t13;
-  const double t80 = t12 * t12;
-  const double t81 = -(t18 + t69);
-  const double t82 = t17 - t79;
-  // ---- link 3, forward, V.1-V.8 ----
-  const double t83 = t71 - t80;
-  const double t84 = t16 + t68;
-  const double t85 = -(t17 + t79);
+  const double t128 = -c3 * t36;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t86 = 0.01905 * t85 - 0.1253998 * t84;
-  const double t87 = 0.1253998 * t83 - t23;
-  const double t88 = t22 - 0.01905 * t83;
+  const double t129 = 0.01905 * t41 - 0.1253998 * t40;
+  const double t130 = 0.1253998 * t42 - t46;
+  const double t131 = t45 - 0.01905 * t42;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t89 = s3 * t84;
+  const double t132 = s3 * t40;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t90 = s3 * t69;
-  const double t91 = -c3 * t69;
+  const double t133 = -s3 * t33;
+  const double t134 = c3 * t33;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t92 = t71 + t80;
+  const double t135 = t30 - t29;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t93 = t70 - t80;
+  const double t136 = t28 - t30;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t94 = -(t70 + t71);
+  const double t137 = t29 - t28;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t138 = -0.4318 * t64;
+  const double t139 = 0.4318 * t60 + t72;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t140 = -s4 * t64;
+  const double t141 = c4 * t60 + t140;
+  const double t142 = c4 * t64;
+  const double t143 = s4 * t60 + t142;
+  const double t144 = c4 * t138 - 0.1253998 * t62 - s4 * t139;
+  const double t145 = 0.01905 * t62 + c4 * t139 + s4 * t138;
+  const double t146 = 0.01905 * t143 + t73 - 0.1253998 * t141;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t147 = -0.4318 * t68;
+  const double t148 = -(0.4318 * t70 + t72);
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t149 = c4 * t68;
+  const double t150 = t149 - s4 * t70;
+  const double t151 = s4 * t68;
+  const double t152 = c4 * t70 + t151;
+  const double t153 = c4 * t148 + s4 * t147 - 0.1253998 * t69;
+  const double t154 = 0.01905 * t69 + s4 * t148 - c4 * t147;
+  const double t155 = 0.01905 * t152 - 0.1253998 * t150 - t71;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t156 = s4 * t61;
+  const double t157 = c4 * t54 + t156;
+  const double t158 = -c4 * t61;
+  const double t159 = s4 * t54 + t158;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t95 = t26 * t27;
-  const double t96 = t25 * t26;
-  const double t97 = t27 * t27;
-  const double t98 = -t25 * t25;
-  const double t99 = t98 - t97;
-  const double t100 = t32 - t96;
-  const double t101 = t30 + t95;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t102 = -0.4318 * t101;
-  const double t103 = 0.4318 * t99 + t36;
+  const double t160 = t58 - t57;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t104 = -s4 * t101;
-  const double t105 = c4 * t99 + t104;
-  const double t106 = c4 * t101;
-  const double t107 = s4 * t99 + t106;
-  const double t108 = c4 * t102 - 0.1253998 * t100 - s4 * t103;
-  const double t109 = 0.01905 * t100 + c4 * t103 + s4 * t102;
-  const double t110 = 0.01905 * t107 + t37 - 0.1253998 * t105;
+  const double t161 = -(s4 * t160 + t142);
+  const double t162 = c4 * t160 + t140;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t111 = t25 * t27;
-  const double t112 = t26 * t26;
-  const double t113 = -(t32 + t96);
-  const double t114 = t31 - t111;
+  const double t163 = t56 - t58;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t164 = c4 * t62 + s4 * t69;
+  const double t165 = s4 * t62 - c4 * t69;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t166 = -(c4 * t66 + t156);
+  const double t167 = -(s4 * t66 + t158);
   // ---- link 4, forward, V.1-V.8 ----
-  const double t115 = t98 - t112;
-  const double t116 = t95 - t30;
-  const double t117 = -(t111 + t31);
+  const double t168 = t57 - t56;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t169 = c4 * t168 - t151;
+  const double t170 = s4 * t168 + t149;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t118 = -0.4318 * t116;
-  const double t119 = -(0.4318 * t115 + t36);
+  const double t171 = s5 * t90;
+  const double t172 = c5 * t86 + t171;
+  const double t173 = -c5 * t90;
+  const double t174 = s5 * t86 + t173;
+  const double t175 = s5 * t73;
+  const double t176 = -c5 * t73;
+  const double t177 = t175 - 0.4318 * t88;
+  const double t178 = 0.4318 * t172 - t98;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t120 = c4 * t116;
-  const double t121 = t120 - s4 * t115;
-  const double t122 = s4 * t116;
-  const double t123 = c4 * t115 + t122;
-  const double t124 = c4 * t119 + s4 * t118 - 0.1253998 * t117;
-  const double t125 = 0.01905 * t117 + s4 * t119 - c4 * t118;
-  const double t126 = 0.01905 * t123 - 0.1253998 * t121 - t35;
+  const double t179 = c4 * t172 - s4 * t88;
+  const double t180 = c4 * t88 + s4 * t172;
+  const double t181 = c4 * t177 - 0.1253998 * t174 - s4 * t178;
+  const double t182 = 0.01905 * t174 + c4 * t178 + s4 * t177;
+  const double t183 = 0.01905 * t180 - 0.1253998 * t179 - t176;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t184 = c5 * t94;
+  const double t185 = s5 * t96 + t184;
+  const double t186 = s5 * t94;
+  const double t187 = t186 - c5 * t96;
+  const double t188 = t176 - 0.4318 * t95;
+  const double t189 = 0.4318 * t185 + t97;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t127 = -s4 * t96;
-  const double t128 = c4 * t31 + t127;
-  const double t129 = c4 * t96;
-  const double t130 = s4 * t31 + t129;
-  // ---- link 4, forward, V.1-V.8 ----
-  const double t131 = t112 + t98;
+  const double t190 = c4 * t185 - s4 * t95;
+  const double t191 = c4 * t95 + s4 * t185;
+  const double t192 = c4 * t188 - 0.1253998 * t187 - s4 * t189;
+  const double t193 = 0.01905 * t187 + c4 * t189 + s4 * t188;
+  const double t194 = 0.01905 * t191 + t175 - 0.1253998 * t190;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t195 = -s5 * t87;
+  const double t196 = c5 * t80 + t195;
+  const double t197 = c5 * t87;
+  const double t198 = s5 * t80 + t197;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t132 = -(s4 * t131 + t106);
-  const double t133 = c4 * t131 + t104;
-  // ---- link 4, forward, V.1-V.8 ----
-  const double t134 = t97 - t112;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t135 = c4 * t100 + s4 * t117;
-  const double t136 = s4 * t100 - c4 * t117;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t137 = c4 * t111 - t127;
-  const double t138 = s4 * t111 - t129;
-  // ---- link 4, forward, V.1-V.8 ----
-  const double t139 = -(t97 + t98);
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t140 = c4 * t139 - t122;
-  const double t141 = s4 * t139 + t120;
+  const double t199 = c4 * t196 - s4 * t89;
+  const double t200 = c4 * t89 + s4 * t196;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t142 = t39 * t40;
-  const double t143 = -t38 * t39;
-  const double t144 = t40 * t40;
-  const double t145 = -t38 * t38;
-  const double t146 = t145 - t144;
-  const double t147 = t45 - t143;
-  const double t148 = t142 - t43;
+  const double t201 = t84 - t83;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t149 = s5 * t148;
-  const double t150 = c5 * t146 + t149;
-  const double t151 = -c5 * t148;
-  const double t152 = s5 * t146 + t151;
-  const double t153 = s5 * t37;
-  const double t154 = -c5 * t37;
-  const double t155 = t153 - 0.4318 * t147;
-  const double t156 = 0.4318 * t150 - t47;
+  const double t202 = s5 * t201 + t173;
+  const double t203 = -(c5 * t201 + t171);
   // ---- link 3, backward, V.9-V.11 ----
-  const double t157 = c4 * t150 - s4 * t147;
-  const double t158 = c4 * t147 + s4 * t150;
-  const double t159 = c4 * t155 - 0.1253998 * t152 - s4 * t156;
-  const double t160 = 0.01905 * t152 + c4 * t156 + s4 * t155;
-  const double t161 = 0.01905 * t158 - 0.1253998 * t157 - t154;
+  const double t204 = c4 * t202 - s4 * t93;
+  const double t205 = c4 * t93 + s4 * t202;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t162 = -t38 * t40;
-  const double t163 = t39 * t39;
-  const double t164 = -(t143 + t45);
-  const double t165 = t44 - t162;
+  const double t206 = t82 - t84;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t207 = c5 * t88 - s5 * t95;
+  const double t208 = c5 * t95 + s5 * t88;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t209 = c4 * t207 - s4 * t206;
+  const double t210 = c4 * t206 + s4 * t207;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t211 = -(c5 * t92 + t195);
+  const double t212 = -(s5 * t92 + t197);
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t213 = c4 * t211 - s4 * t79;
+  const double t214 = c4 * t79 + s4 * t211;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t166 = t145 - t163;
-  const double t167 = t142 + t43;
-  const double t168 = -(t162 + t44);
+  const double t215 = t83 - t82;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t169 = c5 * t167;
-  const double t170 = s5 * t166 + t169;
-  const double t171 = s5 * t167;
-  const double t172 = t171 - c5 * t166;
-  const double t173 = t154 - 0.4318 * t168;
-  const double t174 = 0.4318 * t170 + t46;
+  const double t216 = c5 * t215 + t186;
+  const double t217 = s5 * t215 - t184;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t175 = c4 * t170 - s4 * t168;
-  const double t176 = c4 * t168 + s4 * t170;
-  const double t177 = c4 * t173 - 0.1253998 * t172 - s4 * t174;
-  const double t178 = 0.01905 * t172 + c4 * t174 + s4 * t173;
-  const double t179 = 0.01905 * t176 + t153 - 0.1253998 * t175;
+  const double t218 = c4 * t216 + s4 * t91;
+  const double t219 = s4 * t216 - c4 * t91;
+  // ---- link 5, backward, V.9-V.11 ----
+  const double t220 = -s6 * t113;
+  const double t221 = c6 * t111 + t220;
+  const double t222 = c6 * t113;
+  const double t223 = s6 * t111 + t222;
+  const double t224 = s6 * t98;
+  const double t225 = -c6 * t98;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t180 = s5 * t143;
-  const double t181 = c5 * t44 + t180;
-  const double t182 = -c5 * t143;
-  const double t183 = s5 * t44 + t182;
+  const double t226 = c5 * t221 + s5 * t115;
+  const double t227 = s5 * t221 - c5 * t115;
+  const double t228 = s5 * t224 - c5 * t123;
+  const double t229 = c5 * t224 + s5 * t123 - 0.4318 * t223;
+  const double t230 = 0.4318 * t226 + t225;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t184 = c4 * t181 - s4 * t142;
-  const double t185 = c4 * t142 + s4 * t181;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t186 = t145 + t163;
+  const double t231 = c4 * t226 - s4 * t223;
+  const double t232 = c4 * t223 + s4 * t226;
+  const double t233 = c4 * t229 - 0.1253998 * t227 - s4 * t230;
+  const double t234 = 0.01905 * t227 + c4 * t230 + s4 * t229;
+  const double t235 = 0.01905 * t232 - 0.1253998 * t231 - t228;
+  // ---- link 5, backward, V.9-V.11 ----
+  const double t236 = c6 * t116;
+  const double t237 = t236 - s6 * t117;
+  const double t238 = s6 * t116;
+  const double t239 = c6 * t117 + t238;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t187 = s5 * t186 + t151;
-  const double t188 = -(c5 * t186 + t149);
+  const double t240 = c5 * t237 + s5 * t119;
+  const double t241 = s5 * t237 - c5 * t119;
+  const double t242 = c5 * t122 - s5 * t225;
+  const double t243 = -(0.4318 * t239 + c5 * t225 + s5 * t122);
+  const double t244 = 0.4318 * t240 + t224;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t189 = c4 * t187 - s4 * t165;
-  const double t190 = c4 * t165 + s4 * t187;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t191 = t144 - t163;
+  const double t245 = c4 * t240 - s4 * t239;
+  const double t246 = c4 * t239 + s4 * t240;
+  const double t247 = c4 * t243 - 0.1253998 * t241 - s4 * t244;
+  const double t248 = 0.01905 * t241 + c4 * t244 + s4 * t243;
+  const double t249 = 0.01905 * t246 - 0.1253998 * t245 - t242;
+  // ---- link 5, backward, V.9-V.11 ----
+  const double t250 = -s6 * t114;
+  const double t251 = c6 * t105 + t250;
+  const double t252 = c6 * t114;
+  const double t253 = s6 * t105 + t252;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t192 = c5 * t147 - s5 * t168;
-  const double t193 = c5 * t168 + s5 * t147;
+  const double t254 = c5 * t251 - s5 * t112;
+  const double t255 = c5 * t112 + s5 * t251;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t194 = c4 * t192 - s4 * t191;
-  const double t195 = c4 * t191 + s4 * t192;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t196 = c5 * t162 - t180;
-  const double t197 = s5 * t162 - t182;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t198 = c4 * t196 - s4 * t43;
-  const double t199 = c4 * t43 + s4 * t196;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t200 = -(t144 + t145);
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t201 = c5 * t200 + t171;
-  const double t202 = s5 * t200 - t169;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t203 = c4 * t201 + s4 * t164;
-  const double t204 = s4 * t201 - c4 * t164;
+  const double t256 = c4 * t254 - s4 * t253;
+  const double t257 = c4 * t253 + s4 * t254;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t205 = t48 * t49;
-  const double t206 = -t49 * t50;
-  const double t207 = t48 * t48;
-  const double t208 = -t50 * t50;
-  const double t209 = t208 - t207;
-  const double t210 = t53 - t206;
-  const double t211 = t205 - t55;
+  const double t258 = t109 - t108;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t212 = -s6 * t210;
-  const double t213 = c6 * t209 + t212;
-  const double t214 = c6 * t210;
-  const double t215 = s6 * t209 + t214;
-  const double t216 = s6 * t47;
-  const double t217 = -c6 * t47;
+  const double t259 = -(c6 * t115 + s6 * t119);
+  const double t260 = c6 * t119 - s6 * t115;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t218 = c5 * t213 + s5 * t211;
-  const double t219 = s5 * t213 - c5 * t211;
-  const double t220 = s5 * t216 - c5 * t57;
-  const double t221 = c5 * t216 + s5 * t57 - 0.4318 * t215;
-  const double t222 = 0.4318 * t218 + t217;
+  const double t261 = c5 * t259 + s5 * t258;
+  const double t262 = s5 * t259 - c5 * t258;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t223 = c4 * t218 - s4 * t215;
-  const double t224 = c4 * t215 + s4 * t218;
-  const double t225 = c4 * t221 - 0.1253998 * t219 - s4 * t222;
-  const double t226 = 0.01905 * t219 + c4 * t222 + s4 * t221;
-  const double t227 = 0.01905 * t224 - 0.1253998 * t223 - t220;
+  const double t263 = c4 * t261 - s4 * t260;
+  const double t264 = c4 * t260 + s4 * t261;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t228 = -t48 * t50;
-  const double t229 = t49 * t49;
-  const double t230 = -(t207 + t229);
-  const double t231 = -(t206 + t53);
-  const double t232 = t54 - t228;
+  const double t265 = t107 - t109;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t233 = c6 * t231;
-  const double t234 = t233 - s6 * t230;
-  const double t235 = s6 * t231;
-  const double t236 = c6 * t230 + t235;
+  const double t266 = t222 - s6 * t265;
+  const double t267 = c6 * t265 - t220;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t237 = c5 * t234 + s5 * t232;
-  const double t238 = s5 * t234 - c5 * t232;
-  const double t239 = c5 * t56 - s5 * t217;
-  const double t240 = -(0.4318 * t236 + c5 * t217 + s5 * t56);
-  const double t241 = 0.4318 * t237 + t216;
+  const double t268 = c5 * t266 - s5 * t121;
+  const double t269 = c5 * t121 + s5 * t266;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t242 = c4 * t237 - s4 * t236;
-  const double t243 = c4 * t236 + s4 * t237;
-  const double t244 = c4 * t240 - 0.1253998 * t238 - s4 * t241;
-  const double t245 = 0.01905 * t238 + c4 * t241 + s4 * t240;
-  const double t246 = 0.01905 * t243 - 0.1253998 * t242 - t239;
+  const double t270 = c4 * t268 - s4 * t267;
+  const double t271 = c4 * t267 + s4 * t268;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t247 = t205 + t55;
-  const double t248 = -(t228 + t54);
+  const double t272 = t108 - t107;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t249 = -s6 * t205;
-  const double t250 = c6 * t54 + t249;
-  const double t251 = c6 * t205;
-  const double t252 = s6 * t54 + t251;
+  const double t273 = c6 * t272 + t238;
+  const double t274 = s6 * t272 - t236;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t253 = c5 * t250 + s5 * t206;
-  const double t254 = s5 * t250 - c5 * t206;
+  const double t275 = c5 * t273 + s5 * t120;
+  const double t276 = s5 * t273 - c5 * t120;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t255 = c4 * t253 - s4 * t252;
-  const double t256 = c4 * t252 + s4 * t253;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t257 = t208 + t229;
+  const double t277 = c4 * t275 - s4 * t274;
+  const double t278 = c4 * t274 + s4 * t275;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t258 = -(c6 * t211 + s6 * t232);
-  const double t259 = c6 * t232 - s6 * t211;
+  const double t279 = c6 * t118 - t250;
+  const double t280 = s6 * t118 - t252;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t260 = c5 * t258 + s5 * t257;
-  const double t261 = s5 * t258 - c5 * t257;
+  const double t281 = c5 * t279 + s5 * t104;
+  const double t282 = s5 * t279 - c5 * t104;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t262 = c4 * t260 - s4 * t259;
-  const double t263 = c4 * t259 + s4 * t260;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t264 = t207 - t229;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t265 = t214 - s6 * t264;
-  const double t266 = c6 * t264 - t212;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t267 = c5 * t265 - s5 * t248;
-  const double t268 = c5 * t248 + s5 * t265;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t269 = c4 * t267 - s4 * t266;
-  const double t270 = c4 * t266 + s4 * t267;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t271 = -(t207 + t208);
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t272 = c6 * t271 + t235;
-  const double t273 = s6 * t271 - t233;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t274 = c5 * t272 + s5 * t247;
-  const double t275 = s5 * t272 - c5 * t247;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t276 = c4 * t274 - s4 * t273;
-  const double t277 = c4 * t273 + s4 * t274;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t278 = -(c6 * t228 + t249);
-  const double t279 = -(s6 * t228 + t251);
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t280 = c5 * t278 + s5 * t53;
-  const double t281 = s5 * t278 - c5 * t53;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t282 = c4 * t280 - s4 * t279;
-  const double t283 = c4 * t279 + s4 * t280;
+  const double t283 = c4 * t281 - s4 * t280;
+  const double t284 = c4 * t280 + s4 * t281;
   YB[0] = qdd[0];
   YB[1] = qd[0];
   YB[2] = up1;
   YB[3] = down1;
-  YB[4] = (0.4318 * t63 + t8) * c2;
-  YB[5] = 0.4318 * c2 * t66 - s2 * t8;
-  YB[6] = -(s2 * t4 + t67);
-  YB[7] = s2 * t63 - c2 * t66;
-  YB[8] = -((t60 - t65) * c2 + s2 * t62);
-  YB[9] = (t60 + t61) * s2 - (qdd[1] + t59) * c2;
-  YB[10] = s2 * t64 + t67;
+  YB[4] = 2.0 * c2 * t17;
+  YB[5] = 0.4318 * c2 * t15 - s2 * t17;
+  YB[6] = -(s2 * t4 + t124);
+  YB[7] = s2 * t13 - c2 * t15;
+  YB[8] = -((t6 - t8) * c2 + s2 * t11);
+  YB[9] = (t6 - t7) * s2 - (qdd[1] - t10) * c2;
+  YB[10] = t124 - s2 * t14;
   YB[11] = 0.0;
   YB[12] = 0.0;
   YB[13] = 0.0;
-  YB[14] = (0.4318 * t73 + c3 * t77 - s3 * t75) * c2 - (c3 * t75 + s3 * t77) * s2;
-  YB[15] = (0.4318 * t85 + c3 * t86 - s3 * t87) * c2 - (c3 * t87 + s3 * t86) * s2;
-  YB[16] = -((c3 * t17 + t90) * s2 + (s3 * t17 + t91) * c2);
-  YB[17] = (c3 * t92 + s3 * t74) * c2 - (s3 * t92 + t78) * s2;
-  YB[18] = -((c3 * t73 - s3 * t85) * s2 + (c3 * t85 + s3 * t73) * c2);
-  YB[19] = -((c3 * t79 - t90) * s2 + (s3 * t79 - t91) * c2);
-  YB[20] = (c3 * t84 - s3 * t94) * c2 - (c3 * t94 + t89) * s2;
+  YB[14] = (0.4318 * t34 + c3 * t127 - s3 * t125) * c2 - (c3 * t125 + s3 * t127) * s2;
+  YB[15] = (0.4318 * t41 + c3 * t129 - s3 * t130) * c2 - (c3 * t130 + s3 * t129) * s2;
+  YB[16] = -((c3 * t26 + t133) * s2 + (s3 * t26 + t134) * c2);
+  YB[17] = (c3 * t135 + s3 * t36) * c2 - (s3 * t135 + t128) * s2;
+  YB[18] = -((c3 * t34 - s3 * t41) * s2 + (c3 * t41 + s3 * t34) * c2);
+  YB[19] = (c3 * t38 + t133) * s2 + (s3 * t38 + t134) * c2;
+  YB[20] = (c3 * t40 - s3 * t137) * c2 - (c3 * t137 + t132) * s2;
   YB[21] = 0.0;
   YB[22] = 0.0;
   YB[23] = 0.0;
   YB[24] = 0.0;
-  YB[25] = (0.4318 * t107 + c3 * t110 - s3 * t108) * c2 - (c3 * t108 + s3 * t110) * s2;
-  YB[26] = (0.4318 * t123 + c3 * t126 - s3 * t124) * c2 - (c3 * t124 + s3 * t126) * s2;
-  YB[27] = -((c3 * t128 - s3 * t95) * s2 + (c3 * t95 + s3 * t128) * c2);
-  YB[28] = -((c3 * t114 + s3 * t132) * c2 + (c3 * t132 - s3 * t114) * s2);
-  YB[29] = -((c3 * t134 + s3 * t135) * c2 + (c3 * t135 - s3 * t134) * s2);
-  YB[30] = (c3 * t30 - s3 * t137) * c2 - (c3 * t137 + s3 * t30) * s2;
-  YB[31] = (c3 * t113 - s3 * t140) * c2 - (c3 * t140 + s3 * t113) * s2;
+  YB[25] = (0.4318 * t143 + c3 * t146 - s3 * t144) * c2 - (c3 * t144 + s3 * t146) * s2;
+  YB[26] = (0.4318 * t152 + c3 * t155 - s3 * t153) * c2 - (c3 * t153 + s3 * t155) * s2;
+  YB[27] = -((c3 * t157 - s3 * t63) * s2 + (c3 * t63 + s3 * t157) * c2);
+  YB[28] = -((c3 * t161 - s3 * t67) * s2 + (c3 * t67 + s3 * t161) * c2);
+  YB[29] = -((c3 * t163 + s3 * t164) * c2 + (c3 * t164 - s3 * t163) * s2);
+  YB[30] = (c3 * t53 - s3 * t166) * c2 - (c3 * t166 + s3 * t53) * s2;
+  YB[31] = (c3 * t65 - s3 * t169) * c2 - (c3 * t169 + s3 * t65) * s2;
   YB[32] = 0.0;
   YB[33] = 0.0;
   YB[34] = 0.0;
   YB[35] = 0.0;
-  YB[36] = (0.4318 * t158 + c3 * t161 - s3 * t159) * c2 - (c3 * t159 + s3 * t161) * s2;
-  YB[37] = (0.4318 * t176 + c3 * t179 - s3 * t177) * c2 - (c3 * t177 + s3 * t179) * s2;
-  YB[38] = -((c3 * t183 + s3 * t184) * c2 + (c3 * t184 - s3 * t183) * s2);
-  YB[39] = -((c3 * t188 + s3 * t189) * c2 + (c3 * t189 - s3 * t188) * s2);
-  YB[40] = -((c3 * t193 + s3 * t194) * c2 + (c3 * t194 - s3 * t193) * s2);
-  YB[41] = -((c3 * t197 + s3 * t198) * c2 + (c3 * t198 - s3 * t197) * s2);
-  YB[42] = -((c3 * t202 + s3 * t203) * c2 + (c3 * t203 - s3 * t202) * s2);
+  YB[36] = (0.4318 * t180 + c3 * t183 - s3 * t181) * c2 - (c3 * t181 + s3 * t183) * s2;
+  YB[37] = (0.4318 * t191 + c3 * t194 - s3 * t192) * c2 - (c3 * t192 + s3 * t194) * s2;
+  YB[38] = -((c3 * t198 + s3 * t199) * c2 + (c3 * t199 - s3 * t198) * s2);
+  YB[39] = -((c3 * t203 + s3 * t204) * c2 + (c3 * t204 - s3 * t203) * s2);
+  YB[40] = -((c3 * t208 + s3 * t209) * c2 + (c3 * t209 - s3 * t208) * s2);
+  YB[41] = -((c3 * t212 + s3 * t213) * c2 + (c3 * t213 - s3 * t212) * s2);
+  YB[42] = -((c3 * t217 + s3 * t218) * c2 + (c3 * t218 - s3 * t217) * s2);
   YB[43] = 0.0;
   YB[44] = 0.0;
   YB[45] = 0.0;
   YB[46] = 0.0;
-  YB[47] = (0.4318 * t224 + c3 * t227 - s3 * t225) * c2 - (c3 * t225 + s3 * t227) * s2;
-  YB[48] = (0.4318 * t243 + c3 * t246 - s3 * t244) * c2 - (c3 * t244 + s3 * t246) * s2;
-  YB[49] = -((c3 * t254 + s3 * t255) * c2 + (c3 * t255 - s3 * t254) * s2);
-  YB[50] = -((c3 * t261 + s3 * t262) * c2 + (c3 * t262 - s3 * t261) * s2);
-  YB[51] = -((c3 * t268 + s3 * t269) * c2 + (c3 * t269 - s3 * t268) * s2);
-  YB[52] = -((c3 * t275 + s3 * t276) * c2 + (c3 * t276 - s3 * t275) * s2);
-  YB[53] = -((c3 * t281 + s3 * t282) * c2 + (c3 * t282 - s3 * t281) * s2);
+  YB[47] = (0.4318 * t232 + c3 * t235 - s3 * t233) * c2 - (c3 * t233 + s3 * t235) * s2;
+  YB[48] = (0.4318 * t246 + c3 * t249 - s3 * t247) * c2 - (c3 * t247 + s3 * t249) * s2;
+  YB[49] = -((c3 * t255 + s3 * t256) * c2 + (c3 * t256 - s3 * t255) * s2);
+  YB[50] = -((c3 * t262 + s3 * t263) * c2 + (c3 * t263 - s3 * t262) * s2);
+  YB[51] = -((c3 * t269 + s3 * t270) * c2 + (c3 * t270 - s3 * t269) * s2);
+  YB[52] = -((c3 * t276 + s3 * t277) * c2 + (c3 * t277 - s3 * t276) * s2);
+  YB[53] = -((c3 * t282 + s3 * t283) * c2 + (c3 * t283 - s3 * t282) * s2);
   YB[54] = 0.0;
   YB[55] = 0.0;
   YB[56] = 0.0;
@@ -2506,56 +2585,56 @@ extern "C" void puma600_base_regressor(const double q[6], const double qd[6], co
   YB[59] = 0.0;
   YB[60] = 0.0;
   YB[61] = 0.0;
-  YB[62] = 0.4318 * t62 + t10;
-  YB[63] = -(0.4318 * (t60 + t65) + t9);
-  YB[64] = t59;
-  YB[65] = t61 + t65;
-  YB[66] = t4 + t64;
-  YB[67] = t5 + t58;
+  YB[62] = t16 + t19;
+  YB[63] = 0.4318 * (t7 - t9) - t18;
+  YB[64] = -t10;
+  YB[65] = t8 - t7;
+  YB[66] = t4 - t14;
+  YB[67] = t12 + t5;
   YB[68] = qdd[1];
   YB[69] = qd[1];
   YB[70] = up2;
   YB[71] = down2;
-  YB[72] = 0.4318 * (s3 * t72 + t78) + t76;
-  YB[73] = t88 - 0.4318 * (c3 * t83 - t89);
-  YB[74] = t68;
-  YB[75] = t82;
-  YB[76] = t93;
-  YB[77] = t16;
-  YB[78] = -t81;
+  YB[72] = 0.4318 * (s3 * t32 + t128) + t126;
+  YB[73] = t131 - 0.4318 * (c3 * t42 - t132);
+  YB[74] = t35;
+  YB[75] = t39;
+  YB[76] = t136;
+  YB[77] = t25;
+  YB[78] = -t37;
   YB[79] = 0.0;
   YB[80] = 0.0;
   YB[81] = 0.0;
   YB[82] = 0.0;
-  YB[83] = 0.4318 * (c3 * t100 + s3 * t105) + t109;
-  YB[84] = 0.4318 * (c3 * t117 + s3 * t121) + t125;
-  YB[85] = t130;
-  YB[86] = t133;
-  YB[87] = t136;
-  YB[88] = t138;
-  YB[89] = t141;
+  YB[83] = 0.4318 * (c3 * t62 + s3 * t141) + t145;
+  YB[84] = 0.4318 * (c3 * t69 + s3 * t150) + t154;
+  YB[85] = t159;
+  YB[86] = t162;
+  YB[87] = t165;
+  YB[88] = t167;
+  YB[89] = t170;
   YB[90] = 0.0;
   YB[91] = 0.0;
   YB[92] = 0.0;
   YB[93] = 0.0;
-  YB[94] = 0.4318 * (c3 * t152 + s3 * t157) + t160;
-  YB[95] = 0.4318 * (c3 * t172 + s3 * t175) + t178;
-  YB[96] = t185;
-  YB[97] = t190;
-  YB[98] = t195;
-  YB[99] = t199;
-  YB[100] = t204;
+  YB[94] = 0.4318 * (c3 * t174 + s3 * t179) + t182;
+  YB[95] = 0.4318 * (c3 * t187 + s3 * t190) + t193;
+  YB[96] = t200;
+  YB[97] = t205;
+  YB[98] = t210;
+  YB[99] = t214;
+  YB[100] = t219;
   YB[101] = 0.0;
   YB[102] = 0.0;
   YB[103] = 0.0;
   YB[104] = 0.0;
-  YB[105] = 0.4318 * (c3 * t219 + s3 * t223) + t226;
-  YB[106] = 0.4318 * (c3 * t238 + s3 * t242) + t245;
-  YB[107] = t256;
-  YB[108] = t263;
-  YB[109] = t270;
-  YB[110] = t277;
-  YB[111] = t283;
+  YB[105] = 0.4318 * (c3 * t227 + s3 * t231) + t234;
+  YB[106] = 0.4318 * (c3 * t241 + s3 * t245) + t248;
+  YB[107] = t257;
+  YB[108] = t264;
+  YB[109] = t271;
+  YB[110] = t278;
+  YB[111] = t284;
   YB[112] = 0.0;
   YB[113] = 0.0;
   YB[114] = 0.0;
@@ -2574,46 +2653,46 @@ extern "C" void puma600_base_regressor(const double q[6], const double qd[6], co
   YB[127] = 0.0;
   YB[128] = 0.0;
   YB[129] = 0.0;
-  YB[130] = t76;
-  YB[131] = t88;
-  YB[132] = t68;
-  YB[133] = t82;
-  YB[134] = t93;
-  YB[135] = t16;
-  YB[136] = -t81;
+  YB[130] = t126;
+  YB[131] = t131;
+  YB[132] = t35;
+  YB[133] = t39;
+  YB[134] = t136;
+  YB[135] = t25;
+  YB[136] = -t37;
   YB[137] = qd[2];
   YB[138] = up3;
   YB[139] = down3;
   YB[140] = qdd[2];
-  YB[141] = t109;
-  YB[142] = t125;
-  YB[143] = t130;
-  YB[144] = t133;
-  YB[145] = t136;
-  YB[146] = t138;
-  YB[147] = t141;
+  YB[141] = t145;
+  YB[142] = t154;
+  YB[143] = t159;
+  YB[144] = t162;
+  YB[145] = t165;
+  YB[146] = t167;
+  YB[147] = t170;
   YB[148] = 0.0;
   YB[149] = 0.0;
   YB[150] = 0.0;
   YB[151] = 0.0;
-  YB[152] = t160;
-  YB[153] = t178;
-  YB[154] = t185;
-  YB[155] = t190;
-  YB[156] = t195;
-  YB[157] = t199;
-  YB[158] = t204;
+  YB[152] = t182;
+  YB[153] = t193;
+  YB[154] = t200;
+  YB[155] = t205;
+  YB[156] = t210;
+  YB[157] = t214;
+  YB[158] = t219;
   YB[159] = 0.0;
   YB[160] = 0.0;
   YB[161] = 0.0;
   YB[162] = 0.0;
-  YB[163] = t226;
-  YB[164] = t245;
-  YB[165] = t256;
-  YB[166] = t263;
-  YB[167] = t270;
-  YB[168] = t277;
-  YB[169] = t283;
+  YB[163] = t234;
+  YB[164] = t248;
+  YB[165] = t257;
+  YB[166] = t264;
+  YB[167] = t271;
+  YB[168] = t278;
+  YB[169] = t284;
   YB[170] = 0.0;
   YB[171] = 0.0;
   YB[172] = 0.0;
@@ -2643,35 +2722,35 @@ extern "C" void puma600_base_regressor(const double q[6], const double qd[6], co
   YB[196] = 0.0;
   YB[197] = 0.0;
   YB[198] = 0.0;
-  YB[199] = t37;
-  YB[200] = -t35;
-  YB[201] = -t95;
-  YB[202] = -t114;
-  YB[203] = -t134;
-  YB[204] = t30;
-  YB[205] = t113;
+  YB[199] = t73;
+  YB[200] = -t71;
+  YB[201] = -t63;
+  YB[202] = -t67;
+  YB[203] = -t163;
+  YB[204] = t53;
+  YB[205] = t65;
   YB[206] = qd[3];
   YB[207] = up4;
   YB[208] = down4;
   YB[209] = qdd[3];
-  YB[210] = -t154;
-  YB[211] = t153;
-  YB[212] = -t183;
-  YB[213] = -t188;
-  YB[214] = -t193;
-  YB[215] = -t197;
-  YB[216] = -t202;
+  YB[210] = -t176;
+  YB[211] = t175;
+  YB[212] = -t198;
+  YB[213] = -t203;
+  YB[214] = -t208;
+  YB[215] = -t212;
+  YB[216] = -t217;
   YB[217] = 0.0;
   YB[218] = 0.0;
   YB[219] = 0.0;
   YB[220] = 0.0;
-  YB[221] = -t220;
-  YB[222] = -t239;
-  YB[223] = -t254;
-  YB[224] = -t261;
-  YB[225] = -t268;
-  YB[226] = -t275;
-  YB[227] = -t281;
+  YB[221] = -t228;
+  YB[222] = -t242;
+  YB[223] = -t255;
+  YB[224] = -t262;
+  YB[225] = -t269;
+  YB[226] = -t276;
+  YB[227] = -t282;
   YB[228] = 0.0;
   YB[229] = 0.0;
   YB[230] = 0.0;
@@ -2712,24 +2791,24 @@ extern "C" void puma600_base_regressor(const double q[6], const double qd[6], co
   YB[265] = 0.0;
   YB[266] = 0.0;
   YB[267] = 0.0;
-  YB[268] = -t47;
-  YB[269] = t46;
-  YB[270] = t142;
-  YB[271] = t165;
-  YB[272] = t191;
-  YB[273] = t43;
-  YB[274] = -t164;
+  YB[268] = -t98;
+  YB[269] = t97;
+  YB[270] = t89;
+  YB[271] = t93;
+  YB[272] = t206;
+  YB[273] = t79;
+  YB[274] = -t91;
   YB[275] = qd[4];
   YB[276] = up5;
   YB[277] = down5;
   YB[278] = qdd[4];
-  YB[279] = t217;
-  YB[280] = t216;
-  YB[281] = t252;
-  YB[282] = t259;
-  YB[283] = t266;
-  YB[284] = t273;
-  YB[285] = t279;
+  YB[279] = t225;
+  YB[280] = t224;
+  YB[281] = t253;
+  YB[282] = t260;
+  YB[283] = t267;
+  YB[284] = t274;
+  YB[285] = t280;
   YB[286] = 0.0;
   YB[287] = 0.0;
   YB[288] = 0.0;
@@ -2781,13 +2860,13 @@ extern "C" void puma600_base_regressor(const double q[6], const double qd[6], co
   YB[334] = 0.0;
   YB[335] = 0.0;
   YB[336] = 0.0;
-  YB[337] = t57;
-  YB[338] = -t56;
-  YB[339] = t206;
-  YB[340] = t257;
-  YB[341] = -t248;
-  YB[342] = t247;
-  YB[343] = t53;
+  YB[337] = t123;
+  YB[338] = -t122;
+  YB[339] = -t112;
+  YB[340] = t258;
+  YB[341] = -t121;
+  YB[342] = t120;
+  YB[343] = t104;
   YB[344] = qd[5];
   YB[345] = up6;
   YB[346] = down6;
@@ -2795,7 +2874,7 @@ extern "C" void puma600_base_regressor(const double q[6], const double qd[6], co
 }
 
 // Y_B(q, qd, qdd), 6 x 58 row-major: tau = Y_B pi_B, the columns of Y kept as base
-// ops: 567 mul, 375 add, 0 div, 5 sin, 5 cos
+// ops: 546 mul, 376 add, 0 div, 5 sin, 5 cos
 extern "C" void puma600_base_regressor_f(const float q[6], const float qd[6], const float qdd[6], float YB[348]) {
   (void)q;
   (void)qd;
@@ -2828,418 +2907,405 @@ extern "C" void puma600_base_regressor_f(const float q[6], const float qd[6], co
   const float t3 = -qd[0] * qd[1];
   const float t4 = c2 * t3 - qdd[0] * s2;
   const float t5 = -(c2 * qdd[0] + s2 * t3);
-  const float t6 = 0.4318f * t2;
-  const float t7 = 0.4318f * qd[1];
-  const float t8 = t1 * t7 - 0.4318f * t5;
-  const float t9 = -(9.80665f * s2 + qd[1] * t7 + t2 * t6);
-  const float t10 = 0.4318f * qdd[1] + t1 * t6 - 9.80665f * c2;
+  const float t6 = qd[1] * qd[1];
+  const float t7 = t2 * t2;
+  const float t8 = t1 * t1;
+  const float t9 = t6 + t7 + t8;
+  const float t10 = t1 * t2;
+  const float t11 = qdd[1] + t10;
+  const float t12 = qd[1] * t1;
+  const float t13 = t12 - t5;
+  const float t14 = qd[1] * t2;
+  const float t15 = t14 + t4;
+  const float t16 = 0.4318f * t11;
+  const float t17 = 0.4318f * t13;
+  const float t18 = 0.4318f * (t8 - t9) - 9.80665f * s2;
+  const float t19 = t16 - 9.80665f * c2;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t11 = qd[1] + qd[2];
-  const float t12 = c3 * t1 + s3 * t2;
-  const float t13 = s3 * t1 - c3 * t2;
-  const float t14 = qd[2] * t2 + t4;
-  const float t15 = t5 - qd[2] * t1;
-  const float t16 = qdd[1] + qdd[2];
-  const float t17 = c3 * t14 + s3 * t15;
-  const float t18 = s3 * t14 - c3 * t15;
-  const float t19 = 0.1253998f * t12 - 0.01905f * t11;
-  const float t20 = 0.01905f * t13;
-  const float t21 = 0.1253998f * t13;
-  const float t22 = c3 * t9 + s3 * t10 + t11 * t19 - 0.1253998f * t18 - t13 * t20;
-  const float t23 = 0.01905f * t18 + t8 - t12 * t19 - t13 * t21;
-  const float t24 = 0.1253998f * t17 + s3 * t9 + t11 * t21 + t12 * t20 - 0.01905f * t16 - c3 * t10;
+  const float t20 = qd[1] + qd[2];
+  const float t21 = c3 * t1 + s3 * t2;
+  const float t22 = s3 * t1 - c3 * t2;
+  const float t23 = qd[2] * t2 + t4;
+  const float t24 = t5 - qd[2] * t1;
+  const float t25 = qdd[1] + qdd[2];
+  const float t26 = c3 * t23 + s3 * t24;
+  const float t27 = s3 * t23 - c3 * t24;
+  const float t28 = t22 * t22;
+  const float t29 = t20 * t20;
+  const float t30 = t21 * t21;
+  const float t31 = t28 + t29 + t30;
+  const float t32 = t30 - t31;
+  const float t33 = t20 * t21;
+  const float t34 = t27 + t33;
+  const float t35 = t21 * t22;
+  const float t36 = t35 - t25;
+  const float t37 = t33 - t27;
+  const float t38 = t20 * t22;
+  const float t39 = t26 + t38;
+  const float t40 = t25 + t35;
+  const float t41 = t38 - t26;
+  const float t42 = t28 - t31;
+  const float t43 = 0.01905f * t34;
+  const float t44 = 0.01905f * t36;
+  const float t45 = 0.01905f * t32 + 0.1253998f * t37 + c3 * t18 + s3 * t19;
+  const float t46 = 0.1253998f * (t29 - t31) + t17 + t43;
+  const float t47 = 0.1253998f * t39 + s3 * t18 + t44 - c3 * t19;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t25 = qd[3] + t13;
-  const float t26 = c4 * t12 + s4 * t11;
-  const float t27 = c4 * t11 - s4 * t12;
-  const float t28 = qd[3] * t11 + t17;
-  const float t29 = t16 - qd[3] * t12;
-  const float t30 = qdd[3] + t18;
-  const float t31 = c4 * t28 + s4 * t29;
-  const float t32 = c4 * t29 - s4 * t28;
-  const float t33 = -0.4318f * t26;
-  const float t34 = -0.4318f * t27;
-  const float t35 = 0.4318f * t32 + c4 * t22 + s4 * t23 - t25 * t33;
-  const float t36 = -(t24 + t26 * t33 + t27 * t34);
-  const float t37 = c4 * t23 - 0.4318f * t31 - s4 * t22 - t25 * t34;
+  const float t48 = qd[3] + t22;
+  const float t49 = c4 * t21 + s4 * t20;
+  const float t50 = c4 * t20 - s4 * t21;
+  const float t51 = qd[3] * t20 + t26;
+  const float t52 = t25 - qd[3] * t21;
+  const float t53 = qdd[3] + t27;
+  const float t54 = c4 * t51 + s4 * t52;
+  const float t55 = c4 * t52 - s4 * t51;
+  const float t56 = t50 * t50;
+  const float t57 = t48 * t48;
+  const float t58 = t49 * t49;
+  const float t59 = t56 + t57 + t58;
+  const float t60 = t58 - t59;
+  const float t61 = -t48 * t49;
+  const float t62 = t55 + t61;
+  const float t63 = t49 * t50;
+  const float t64 = t53 + t63;
+  const float t65 = t61 - t55;
+  const float t66 = -t48 * t50;
+  const float t67 = t54 + t66;
+  const float t68 = t63 - t53;
+  const float t69 = t66 - t54;
+  const float t70 = t56 - t59;
+  const float t71 = c4 * t45 + s4 * t46 - 0.4318f * t65;
+  const float t72 = -(0.4318f * (t57 - t59) + t47);
+  const float t73 = c4 * t46 - 0.4318f * t67 - s4 * t45;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t38 = qd[4] + t27;
-  const float t39 = c5 * t26 - s5 * t25;
-  const float t40 = c5 * t25 + s5 * t26;
-  const float t41 = t31 - qd[4] * t25;
-  const float t42 = -(qd[4] * t26 + t30);
-  const float t43 = qdd[4] + t32;
-  const float t44 = c5 * t41 + s5 * t42;
-  const float t45 = s5 * t41 - c5 * t42;
-  const float t46 = c5 * t35 + s5 * t36;
-  const float t47 = s5 * t35 - c5 * t36;
+  const float t74 = qd[4] + t50;
+  const float t75 = c5 * t49 - s5 * t48;
+  const float t76 = c5 * t48 + s5 * t49;
+  const float t77 = t54 - qd[4] * t48;
+  const float t78 = -(qd[4] * t49 + t53);
+  const float t79 = qdd[4] + t55;
+  const float t80 = c5 * t77 + s5 * t78;
+  const float t81 = s5 * t77 - c5 * t78;
+  const float t82 = t76 * t76;
+  const float t83 = t74 * t74;
+  const float t84 = t75 * t75;
+  const float t85 = t82 + t83 + t84;
+  const float t86 = t84 - t85;
+  const float t87 = t74 * t75;
+  const float t88 = t81 + t87;
+  const float t89 = t75 * t76;
+  const float t90 = t89 - t79;
+  const float t91 = t87 - t81;
+  const float t92 = t74 * t76;
+  const float t93 = t80 + t92;
+  const float t94 = t79 + t89;
+  const float t95 = t92 - t80;
+  const float t96 = t82 - t85;
+  const float t97 = c5 * t71 + s5 * t72;
+  const float t98 = s5 * t71 - c5 * t72;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t48 = qd[5] + t40;
-  const float t49 = c6 * t39 + s6 * t38;
-  const float t50 = c6 * t38 - s6 * t39;
-  const float t51 = qd[5] * t38 + t44;
-  const float t52 = t43 - qd[5] * t39;
-  const float t53 = qdd[5] + t45;
-  const float t54 = c6 * t51 + s6 * t52;
-  const float t55 = c6 * t52 - s6 * t51;
-  const float t56 = c6 * t46 + s6 * t37;
-  const float t57 = c6 * t37 - s6 * t46;
-  // ---- link 2, forward, V.1-V.8 ----
-  const float t58 = qd[1] * t1;
-  const float t59 = -t1 * t2;
-  const float t60 = qd[1] * qd[1];
-  const float t61 = -t2 * t2;
-  const float t62 = qdd[1] - t59;
-  const float t63 = t58 - t5;
-  // ---- link 2, forward, V.1-V.8 ----
-  const float t64 = -qd[1] * t2;
-  const float t65 = t1 * t1;
-  const float t66 = t4 - t64;
+  const float t99 = qd[5] + t76;
+  const float t100 = c6 * t75 + s6 * t74;
+  const float t101 = c6 * t74 - s6 * t75;
+  const float t102 = qd[5] * t74 + t80;
+  const float t103 = t79 - qd[5] * t75;
+  const float t104 = qdd[5] + t81;
+  const float t105 = c6 * t102 + s6 * t103;
+  const float t106 = c6 * t103 - s6 * t102;
+  const float t107 = t99 * t99;
+  const float t108 = t101 * t101;
+  const float t109 = t100 * t100;
+  const float t110 = t107 + t108 + t109;
+  const float t111 = t109 - t110;
+  const float t112 = t100 * t101;
+  const float t113 = t104 + t112;
+  const float t114 = t100 * t99;
+  const float t115 = t114 - t106;
+  const float t116 = t112 - t104;
+  const float t117 = t108 - t110;
+  const float t118 = t101 * t99;
+  const float t119 = t105 + t118;
+  const float t120 = t106 + t114;
+  const float t121 = t118 - t105;
+  const float t122 = c6 * t97 + s6 * t73;
+  const float t123 = c6 * t73 - s6 * t97;
   // ---- link 1, backward, V.9-V.11 ----
-  const float t67 = c2 * t58;
-  // ---- link 3, forward, V.1-V.8 ----
-  const float t68 = t12 * t13;
-  const float t69 = -t11 * t12;
-  const float t70 = t13 * t13;
-  const float t71 = -t11 * t11;
-  const float t72 = t71 - t70;
-  const float t73 = t18 - t69;
-  const float t74 = t68 - t16;
+  const float t124 = c2 * t12;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t75 = 0.1253998f * t74;
-  const float t76 = -(0.01905f * t74 + t24);
-  const float t77 = 0.01905f * t73 + t23 - 0.1253998f * t72;
+  const float t125 = 0.1253998f * t36;
+  const float t126 = -(t44 + t47);
+  const float t127 = t43 + t46 - 0.1253998f * t32;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t78 = -c3 * t74;
-  // ---- link 3, forward, V.1-V.8 ----
-  const float t79 = -t11 * t13;
-  const float t80 = t12 * t12;
-  const float t81 = -(t18 + t69);
-  const float t82 = t17 - t79;
-  // ---- link 3, forward, V.1-V.8 ----
-  const float t83 = t71 - t80;
-  const float t84 = t16 + t68;
-  const float t85 = -(t17 + t79);
+  const float t128 = -c3 * t36;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t86 = 0.01905f * t85 - 0.1253998f * t84;
-  const float t87 = 0.1253998f * t83 - t23;
-  const float t88 = t22 - 0.01905f * t83;
+  const float t129 = 0.01905f * t41 - 0.1253998f * t40;
+  const float t130 = 0.1253998f * t42 - t46;
+  const float t131 = t45 - 0.01905f * t42;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t89 = s3 * t84;
+  const float t132 = s3 * t40;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t90 = s3 * t69;
-  const float t91 = -c3 * t69;
+  const float t133 = -s3 * t33;
+  const float t134 = c3 * t33;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t92 = t71 + t80;
+  const float t135 = t30 - t29;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t93 = t70 - t80;
+  const float t136 = t28 - t30;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t94 = -(t70 + t71);
+  const float t137 = t29 - t28;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t138 = -0.4318f * t64;
+  const float t139 = 0.4318f * t60 + t72;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t140 = -s4 * t64;
+  const float t141 = c4 * t60 + t140;
+  const float t142 = c4 * t64;
+  const float t143 = s4 * t60 + t142;
+  const float t144 = c4 * t138 - 0.1253998f * t62 - s4 * t139;
+  const float t145 = 0.01905f * t62 + c4 * t139 + s4 * t138;
+  const float t146 = 0.01905f * t143 + t73 - 0.1253998f * t141;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t147 = -0.4318f * t68;
+  const float t148 = -(0.4318f * t70 + t72);
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t149 = c4 * t68;
+  const float t150 = t149 - s4 * t70;
+  const float t151 = s4 * t68;
+  const float t152 = c4 * t70 + t151;
+  const float t153 = c4 * t148 + s4 * t147 - 0.1253998f * t69;
+  const float t154 = 0.01905f * t69 + s4 * t148 - c4 * t147;
+  const float t155 = 0.01905f * t152 - 0.1253998f * t150 - t71;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t156 = s4 * t61;
+  const float t157 = c4 * t54 + t156;
+  const float t158 = -c4 * t61;
+  const float t159 = s4 * t54 + t158;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t95 = t26 * t27;
-  const float t96 = t25 * t26;
-  const float t97 = t27 * t27;
-  const float t98 = -t25 * t25;
-  const float t99 = t98 - t97;
-  const float t100 = t32 - t96;
-  const float t101 = t30 + t95;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t102 = -0.4318f * t101;
-  const float t103 = 0.4318f * t99 + t36;
+  const float t160 = t58 - t57;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t104 = -s4 * t101;
-  const float t105 = c4 * t99 + t104;
-  const float t106 = c4 * t101;
-  const float t107 = s4 * t99 + t106;
-  const float t108 = c4 * t102 - 0.1253998f * t100 - s4 * t103;
-  const float t109 = 0.01905f * t100 + c4 * t103 + s4 * t102;
-  const float t110 = 0.01905f * t107 + t37 - 0.1253998f * t105;
+  const float t161 = -(s4 * t160 + t142);
+  const float t162 = c4 * t160 + t140;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t111 = t25 * t27;
-  const float t112 = t26 * t26;
-  const float t113 = -(t32 + t96);
-  const float t114 = t31 - t111;
+  const float t163 = t56 - t58;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t164 = c4 * t62 + s4 * t69;
+  const float t165 = s4 * t62 - c4 * t69;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t166 = -(c4 * t66 + t156);
+  const float t167 = -(s4 * t66 + t158);
   // ---- link 4, forward, V.1-V.8 ----
-  const float t115 = t98 - t112;
-  const float t116 = t95 - t30;
-  const float t117 = -(t111 + t31);
+  const float t168 = t57 - t56;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t169 = c4 * t168 - t151;
+  const float t170 = s4 * t168 + t149;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t118 = -0.4318f * t116;
-  const float t119 = -(0.4318f * t115 + t36);
+  const float t171 = s5 * t90;
+  const float t172 = c5 * t86 + t171;
+  const float t173 = -c5 * t90;
+  const float t174 = s5 * t86 + t173;
+  const float t175 = s5 * t73;
+  const float t176 = -c5 * t73;
+  const float t177 = t175 - 0.4318f * t88;
+  const float t178 = 0.4318f * t172 - t98;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t120 = c4 * t116;
-  const float t121 = t120 - s4 * t115;
-  const float t122 = s4 * t116;
-  const float t123 = c4 * t115 + t122;
-  const float t124 = c4 * t119 + s4 * t118 - 0.1253998f * t117;
-  const float t125 = 0.01905f * t117 + s4 * t119 - c4 * t118;
-  const float t126 = 0.01905f * t123 - 0.1253998f * t121 - t35;
+  const float t179 = c4 * t172 - s4 * t88;
+  const float t180 = c4 * t88 + s4 * t172;
+  const float t181 = c4 * t177 - 0.1253998f * t174 - s4 * t178;
+  const float t182 = 0.01905f * t174 + c4 * t178 + s4 * t177;
+  const float t183 = 0.01905f * t180 - 0.1253998f * t179 - t176;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t184 = c5 * t94;
+  const float t185 = s5 * t96 + t184;
+  const float t186 = s5 * t94;
+  const float t187 = t186 - c5 * t96;
+  const float t188 = t176 - 0.4318f * t95;
+  const float t189 = 0.4318f * t185 + t97;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t127 = -s4 * t96;
-  const float t128 = c4 * t31 + t127;
-  const float t129 = c4 * t96;
-  const float t130 = s4 * t31 + t129;
-  // ---- link 4, forward, V.1-V.8 ----
-  const float t131 = t112 + t98;
+  const float t190 = c4 * t185 - s4 * t95;
+  const float t191 = c4 * t95 + s4 * t185;
+  const float t192 = c4 * t188 - 0.1253998f * t187 - s4 * t189;
+  const float t193 = 0.01905f * t187 + c4 * t189 + s4 * t188;
+  const float t194 = 0.01905f * t191 + t175 - 0.1253998f * t190;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t195 = -s5 * t87;
+  const float t196 = c5 * t80 + t195;
+  const float t197 = c5 * t87;
+  const float t198 = s5 * t80 + t197;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t132 = -(s4 * t131 + t106);
-  const float t133 = c4 * t131 + t104;
-  // ---- link 4, forward, V.1-V.8 ----
-  const float t134 = t97 - t112;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t135 = c4 * t100 + s4 * t117;
-  const float t136 = s4 * t100 - c4 * t117;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t137 = c4 * t111 - t127;
-  const float t138 = s4 * t111 - t129;
-  // ---- link 4, forward, V.1-V.8 ----
-  const float t139 = -(t97 + t98);
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t140 = c4 * t139 - t122;
-  const float t141 = s4 * t139 + t120;
+  const float t199 = c4 * t196 - s4 * t89;
+  const float t200 = c4 * t89 + s4 * t196;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t142 = t39 * t40;
-  const float t143 = -t38 * t39;
-  const float t144 = t40 * t40;
-  const float t145 = -t38 * t38;
-  const float t146 = t145 - t144;
-  const float t147 = t45 - t143;
-  const float t148 = t142 - t43;
+  const float t201 = t84 - t83;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t149 = s5 * t148;
-  const float t150 = c5 * t146 + t149;
-  const float t151 = -c5 * t148;
-  const float t152 = s5 * t146 + t151;
-  const float t153 = s5 * t37;
-  const float t154 = -c5 * t37;
-  const float t155 = t153 - 0.4318f * t147;
-  const float t156 = 0.4318f * t150 - t47;
+  const float t202 = s5 * t201 + t173;
+  const float t203 = -(c5 * t201 + t171);
   // ---- link 3, backward, V.9-V.11 ----
-  const float t157 = c4 * t150 - s4 * t147;
-  const float t158 = c4 * t147 + s4 * t150;
-  const float t159 = c4 * t155 - 0.1253998f * t152 - s4 * t156;
-  const float t160 = 0.01905f * t152 + c4 * t156 + s4 * t155;
-  const float t161 = 0.01905f * t158 - 0.1253998f * t157 - t154;
+  const float t204 = c4 * t202 - s4 * t93;
+  const float t205 = c4 * t93 + s4 * t202;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t162 = -t38 * t40;
-  const float t163 = t39 * t39;
-  const float t164 = -(t143 + t45);
-  const float t165 = t44 - t162;
+  const float t206 = t82 - t84;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t207 = c5 * t88 - s5 * t95;
+  const float t208 = c5 * t95 + s5 * t88;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t209 = c4 * t207 - s4 * t206;
+  const float t210 = c4 * t206 + s4 * t207;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t211 = -(c5 * t92 + t195);
+  const float t212 = -(s5 * t92 + t197);
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t213 = c4 * t211 - s4 * t79;
+  const float t214 = c4 * t79 + s4 * t211;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t166 = t145 - t163;
-  const float t167 = t142 + t43;
-  const float t168 = -(t162 + t44);
+  const float t215 = t83 - t82;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t169 = c5 * t167;
-  const float t170 = s5 * t166 + t169;
-  const float t171 = s5 * t167;
-  const float t172 = t171 - c5 * t166;
-  const float t173 = t154 - 0.4318f * t168;
-  const float t174 = 0.4318f * t170 + t46;
+  const float t216 = c5 * t215 + t186;
+  const float t217 = s5 * t215 - t184;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t175 = c4 * t170 - s4 * t168;
-  const float t176 = c4 * t168 + s4 * t170;
-  const float t177 = c4 * t173 - 0.1253998f * t172 - s4 * t174;
-  const float t178 = 0.01905f * t172 + c4 * t174 + s4 * t173;
-  const float t179 = 0.01905f * t176 + t153 - 0.1253998f * t175;
+  const float t218 = c4 * t216 + s4 * t91;
+  const float t219 = s4 * t216 - c4 * t91;
+  // ---- link 5, backward, V.9-V.11 ----
+  const float t220 = -s6 * t113;
+  const float t221 = c6 * t111 + t220;
+  const float t222 = c6 * t113;
+  const float t223 = s6 * t111 + t222;
+  const float t224 = s6 * t98;
+  const float t225 = -c6 * t98;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t180 = s5 * t143;
-  const float t181 = c5 * t44 + t180;
-  const float t182 = -c5 * t143;
-  const float t183 = s5 * t44 + t182;
+  const float t226 = c5 * t221 + s5 * t115;
+  const float t227 = s5 * t221 - c5 * t115;
+  const float t228 = s5 * t224 - c5 * t123;
+  const float t229 = c5 * t224 + s5 * t123 - 0.4318f * t223;
+  const float t230 = 0.4318f * t226 + t225;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t184 = c4 * t181 - s4 * t142;
-  const float t185 = c4 * t142 + s4 * t181;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t186 = t145 + t163;
+  const float t231 = c4 * t226 - s4 * t223;
+  const float t232 = c4 * t223 + s4 * t226;
+  const float t233 = c4 * t229 - 0.1253998f * t227 - s4 * t230;
+  const float t234 = 0.01905f * t227 + c4 * t230 + s4 * t229;
+  const float t235 = 0.01905f * t232 - 0.1253998f * t231 - t228;
+  // ---- link 5, backward, V.9-V.11 ----
+  const float t236 = c6 * t116;
+  const float t237 = t236 - s6 * t117;
+  const float t238 = s6 * t116;
+  const float t239 = c6 * t117 + t238;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t187 = s5 * t186 + t151;
-  const float t188 = -(c5 * t186 + t149);
+  const float t240 = c5 * t237 + s5 * t119;
+  const float t241 = s5 * t237 - c5 * t119;
+  const float t242 = c5 * t122 - s5 * t225;
+  const float t243 = -(0.4318f * t239 + c5 * t225 + s5 * t122);
+  const float t244 = 0.4318f * t240 + t224;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t189 = c4 * t187 - s4 * t165;
-  const float t190 = c4 * t165 + s4 * t187;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t191 = t144 - t163;
+  const float t245 = c4 * t240 - s4 * t239;
+  const float t246 = c4 * t239 + s4 * t240;
+  const float t247 = c4 * t243 - 0.1253998f * t241 - s4 * t244;
+  const float t248 = 0.01905f * t241 + c4 * t244 + s4 * t243;
+  const float t249 = 0.01905f * t246 - 0.1253998f * t245 - t242;
+  // ---- link 5, backward, V.9-V.11 ----
+  const float t250 = -s6 * t114;
+  const float t251 = c6 * t105 + t250;
+  const float t252 = c6 * t114;
+  const float t253 = s6 * t105 + t252;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t192 = c5 * t147 - s5 * t168;
-  const float t193 = c5 * t168 + s5 * t147;
+  const float t254 = c5 * t251 - s5 * t112;
+  const float t255 = c5 * t112 + s5 * t251;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t194 = c4 * t192 - s4 * t191;
-  const float t195 = c4 * t191 + s4 * t192;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t196 = c5 * t162 - t180;
-  const float t197 = s5 * t162 - t182;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t198 = c4 * t196 - s4 * t43;
-  const float t199 = c4 * t43 + s4 * t196;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t200 = -(t144 + t145);
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t201 = c5 * t200 + t171;
-  const float t202 = s5 * t200 - t169;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t203 = c4 * t201 + s4 * t164;
-  const float t204 = s4 * t201 - c4 * t164;
+  const float t256 = c4 * t254 - s4 * t253;
+  const float t257 = c4 * t253 + s4 * t254;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t205 = t48 * t49;
-  const float t206 = -t49 * t50;
-  const float t207 = t48 * t48;
-  const float t208 = -t50 * t50;
-  const float t209 = t208 - t207;
-  const float t210 = t53 - t206;
-  const float t211 = t205 - t55;
+  const float t258 = t109 - t108;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t212 = -s6 * t210;
-  const float t213 = c6 * t209 + t212;
-  const float t214 = c6 * t210;
-  const float t215 = s6 * t209 + t214;
-  const float t216 = s6 * t47;
-  const float t217 = -c6 * t47;
+  const float t259 = -(c6 * t115 + s6 * t119);
+  const float t260 = c6 * t119 - s6 * t115;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t218 = c5 * t213 + s5 * t211;
-  const float t219 = s5 * t213 - c5 * t211;
-  const float t220 = s5 * t216 - c5 * t57;
-  const float t221 = c5 * t216 + s5 * t57 - 0.4318f * t215;
-  const float t222 = 0.4318f * t218 + t217;
+  const float t261 = c5 * t259 + s5 * t258;
+  const float t262 = s5 * t259 - c5 * t258;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t223 = c4 * t218 - s4 * t215;
-  const float t224 = c4 * t215 + s4 * t218;
-  const float t225 = c4 * t221 - 0.1253998f * t219 - s4 * t222;
-  const float t226 = 0.01905f * t219 + c4 * t222 + s4 * t221;
-  const float t227 = 0.01905f * t224 - 0.1253998f * t223 - t220;
+  const float t263 = c4 * t261 - s4 * t260;
+  const float t264 = c4 * t260 + s4 * t261;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t228 = -t48 * t50;
-  const float t229 = t49 * t49;
-  const float t230 = -(t207 + t229);
-  const float t231 = -(t206 + t53);
-  const float t232 = t54 - t228;
+  const float t265 = t107 - t109;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t233 = c6 * t231;
-  const float t234 = t233 - s6 * t230;
-  const float t235 = s6 * t231;
-  const float t236 = c6 * t230 + t235;
+  const float t266 = t222 - s6 * t265;
+  const float t267 = c6 * t265 - t220;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t237 = c5 * t234 + s5 * t232;
-  const float t238 = s5 * t234 - c5 * t232;
-  const float t239 = c5 * t56 - s5 * t217;
-  const float t240 = -(0.4318f * t236 + c5 * t217 + s5 * t56);
-  const float t241 = 0.4318f * t237 + t216;
+  const float t268 = c5 * t266 - s5 * t121;
+  const float t269 = c5 * t121 + s5 * t266;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t242 = c4 * t237 - s4 * t236;
-  const float t243 = c4 * t236 + s4 * t237;
-  const float t244 = c4 * t240 - 0.1253998f * t238 - s4 * t241;
-  const float t245 = 0.01905f * t238 + c4 * t241 + s4 * t240;
-  const float t246 = 0.01905f * t243 - 0.1253998f * t242 - t239;
+  const float t270 = c4 * t268 - s4 * t267;
+  const float t271 = c4 * t267 + s4 * t268;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t247 = t205 + t55;
-  const float t248 = -(t228 + t54);
+  const float t272 = t108 - t107;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t249 = -s6 * t205;
-  const float t250 = c6 * t54 + t249;
-  const float t251 = c6 * t205;
-  const float t252 = s6 * t54 + t251;
+  const float t273 = c6 * t272 + t238;
+  const float t274 = s6 * t272 - t236;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t253 = c5 * t250 + s5 * t206;
-  const float t254 = s5 * t250 - c5 * t206;
+  const float t275 = c5 * t273 + s5 * t120;
+  const float t276 = s5 * t273 - c5 * t120;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t255 = c4 * t253 - s4 * t252;
-  const float t256 = c4 * t252 + s4 * t253;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t257 = t208 + t229;
+  const float t277 = c4 * t275 - s4 * t274;
+  const float t278 = c4 * t274 + s4 * t275;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t258 = -(c6 * t211 + s6 * t232);
-  const float t259 = c6 * t232 - s6 * t211;
+  const float t279 = c6 * t118 - t250;
+  const float t280 = s6 * t118 - t252;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t260 = c5 * t258 + s5 * t257;
-  const float t261 = s5 * t258 - c5 * t257;
+  const float t281 = c5 * t279 + s5 * t104;
+  const float t282 = s5 * t279 - c5 * t104;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t262 = c4 * t260 - s4 * t259;
-  const float t263 = c4 * t259 + s4 * t260;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t264 = t207 - t229;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t265 = t214 - s6 * t264;
-  const float t266 = c6 * t264 - t212;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t267 = c5 * t265 - s5 * t248;
-  const float t268 = c5 * t248 + s5 * t265;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t269 = c4 * t267 - s4 * t266;
-  const float t270 = c4 * t266 + s4 * t267;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t271 = -(t207 + t208);
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t272 = c6 * t271 + t235;
-  const float t273 = s6 * t271 - t233;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t274 = c5 * t272 + s5 * t247;
-  const float t275 = s5 * t272 - c5 * t247;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t276 = c4 * t274 - s4 * t273;
-  const float t277 = c4 * t273 + s4 * t274;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t278 = -(c6 * t228 + t249);
-  const float t279 = -(s6 * t228 + t251);
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t280 = c5 * t278 + s5 * t53;
-  const float t281 = s5 * t278 - c5 * t53;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t282 = c4 * t280 - s4 * t279;
-  const float t283 = c4 * t279 + s4 * t280;
+  const float t283 = c4 * t281 - s4 * t280;
+  const float t284 = c4 * t280 + s4 * t281;
   YB[0] = qdd[0];
   YB[1] = qd[0];
   YB[2] = up1;
   YB[3] = down1;
-  YB[4] = (0.4318f * t63 + t8) * c2;
-  YB[5] = 0.4318f * c2 * t66 - s2 * t8;
-  YB[6] = -(s2 * t4 + t67);
-  YB[7] = s2 * t63 - c2 * t66;
-  YB[8] = -((t60 - t65) * c2 + s2 * t62);
-  YB[9] = (t60 + t61) * s2 - (qdd[1] + t59) * c2;
-  YB[10] = s2 * t64 + t67;
+  YB[4] = 2.0f * c2 * t17;
+  YB[5] = 0.4318f * c2 * t15 - s2 * t17;
+  YB[6] = -(s2 * t4 + t124);
+  YB[7] = s2 * t13 - c2 * t15;
+  YB[8] = -((t6 - t8) * c2 + s2 * t11);
+  YB[9] = (t6 - t7) * s2 - (qdd[1] - t10) * c2;
+  YB[10] = t124 - s2 * t14;
   YB[11] = 0.0f;
   YB[12] = 0.0f;
   YB[13] = 0.0f;
-  YB[14] = (0.4318f * t73 + c3 * t77 - s3 * t75) * c2 - (c3 * t75 + s3 * t77) * s2;
-  YB[15] = (0.4318f * t85 + c3 * t86 - s3 * t87) * c2 - (c3 * t87 + s3 * t86) * s2;
-  YB[16] = -((c3 * t17 + t90) * s2 + (s3 * t17 + t91) * c2);
-  YB[17] = (c3 * t92 + s3 * t74) * c2 - (s3 * t92 + t78) * s2;
-  YB[18] = -((c3 * t73 - s3 * t85) * s2 + (c3 * t85 + s3 * t73) * c2);
-  YB[19] = -((c3 * t79 - t90) * s2 + (s3 * t79 - t91) * c2);
-  YB[20] = (c3 * t84 - s3 * t94) * c2 - (c3 * t94 + t89) * s2;
+  YB[14] = (0.4318f * t34 + c3 * t127 - s3 * t125) * c2 - (c3 * t125 + s3 * t127) * s2;
+  YB[15] = (0.4318f * t41 + c3 * t129 - s3 * t130) * c2 - (c3 * t130 + s3 * t129) * s2;
+  YB[16] = -((c3 * t26 + t133) * s2 + (s3 * t26 + t134) * c2);
+  YB[17] = (c3 * t135 + s3 * t36) * c2 - (s3 * t135 + t128) * s2;
+  YB[18] = -((c3 * t34 - s3 * t41) * s2 + (c3 * t41 + s3 * t34) * c2);
+  YB[19] = (c3 * t38 + t133) * s2 + (s3 * t38 + t134) * c2;
+  YB[20] = (c3 * t40 - s3 * t137) * c2 - (c3 * t137 + t132) * s2;
   YB[21] = 0.0f;
   YB[22] = 0.0f;
   YB[23] = 0.0f;
   YB[24] = 0.0f;
-  YB[25] = (0.4318f * t107 + c3 * t110 - s3 * t108) * c2 - (c3 * t108 + s3 * t110) * s2;
-  YB[26] = (0.4318f * t123 + c3 * t126 - s3 * t124) * c2 - (c3 * t124 + s3 * t126) * s2;
-  YB[27] = -((c3 * t128 - s3 * t95) * s2 + (c3 * t95 + s3 * t128) * c2);
-  YB[28] = -((c3 * t114 + s3 * t132) * c2 + (c3 * t132 - s3 * t114) * s2);
-  YB[29] = -((c3 * t134 + s3 * t135) * c2 + (c3 * t135 - s3 * t134) * s2);
-  YB[30] = (c3 * t30 - s3 * t137) * c2 - (c3 * t137 + s3 * t30) * s2;
-  YB[31] = (c3 * t113 - s3 * t140) * c2 - (c3 * t140 + s3 * t113) * s2;
+  YB[25] = (0.4318f * t143 + c3 * t146 - s3 * t144) * c2 - (c3 * t144 + s3 * t146) * s2;
+  YB[26] = (0.4318f * t152 + c3 * t155 - s3 * t153) * c2 - (c3 * t153 + s3 * t155) * s2;
+  YB[27] = -((c3 * t157 - s3 * t63) * s2 + (c3 * t63 + s3 * t157) * c2);
+  YB[28] = -((c3 * t161 - s3 * t67) * s2 + (c3 * t67 + s3 * t161) * c2);
+  YB[29] = -((c3 * t163 + s3 * t164) * c2 + (c3 * t164 - s3 * t163) * s2);
+  YB[30] = (c3 * t53 - s3 * t166) * c2 - (c3 * t166 + s3 * t53) * s2;
+  YB[31] = (c3 * t65 - s3 * t169) * c2 - (c3 * t169 + s3 * t65) * s2;
   YB[32] = 0.0f;
   YB[33] = 0.0f;
   YB[34] = 0.0f;
   YB[35] = 0.0f;
-  YB[36] = (0.4318f * t158 + c3 * t161 - s3 * t159) * c2 - (c3 * t159 + s3 * t161) * s2;
-  YB[37] = (0.4318f * t176 + c3 * t179 - s3 * t177) * c2 - (c3 * t177 + s3 * t179) * s2;
-  YB[38] = -((c3 * t183 + s3 * t184) * c2 + (c3 * t184 - s3 * t183) * s2);
-  YB[39] = -((c3 * t188 + s3 * t189) * c2 + (c3 * t189 - s3 * t188) * s2);
-  YB[40] = -((c3 * t193 + s3 * t194) * c2 + (c3 * t194 - s3 * t193) * s2);
-  YB[41] = -((c3 * t197 + s3 * t198) * c2 + (c3 * t198 - s3 * t197) * s2);
-  YB[42] = -((c3 * t202 + s3 * t203) * c2 + (c3 * t203 - s3 * t202) * s2);
+  YB[36] = (0.4318f * t180 + c3 * t183 - s3 * t181) * c2 - (c3 * t181 + s3 * t183) * s2;
+  YB[37] = (0.4318f * t191 + c3 * t194 - s3 * t192) * c2 - (c3 * t192 + s3 * t194) * s2;
+  YB[38] = -((c3 * t198 + s3 * t199) * c2 + (c3 * t199 - s3 * t198) * s2);
+  YB[39] = -((c3 * t203 + s3 * t204) * c2 + (c3 * t204 - s3 * t203) * s2);
+  YB[40] = -((c3 * t208 + s3 * t209) * c2 + (c3 * t209 - s3 * t208) * s2);
+  YB[41] = -((c3 * t212 + s3 * t213) * c2 + (c3 * t213 - s3 * t212) * s2);
+  YB[42] = -((c3 * t217 + s3 * t218) * c2 + (c3 * t218 - s3 * t217) * s2);
   YB[43] = 0.0f;
   YB[44] = 0.0f;
   YB[45] = 0.0f;
   YB[46] = 0.0f;
-  YB[47] = (0.4318f * t224 + c3 * t227 - s3 * t225) * c2 - (c3 * t225 + s3 * t227) * s2;
-  YB[48] = (0.4318f * t243 + c3 * t246 - s3 * t244) * c2 - (c3 * t244 + s3 * t246) * s2;
-  YB[49] = -((c3 * t254 + s3 * t255) * c2 + (c3 * t255 - s3 * t254) * s2);
-  YB[50] = -((c3 * t261 + s3 * t262) * c2 + (c3 * t262 - s3 * t261) * s2);
-  YB[51] = -((c3 * t268 + s3 * t269) * c2 + (c3 * t269 - s3 * t268) * s2);
-  YB[52] = -((c3 * t275 + s3 * t276) * c2 + (c3 * t276 - s3 * t275) * s2);
-  YB[53] = -((c3 * t281 + s3 * t282) * c2 + (c3 * t282 - s3 * t281) * s2);
+  YB[47] = (0.4318f * t232 + c3 * t235 - s3 * t233) * c2 - (c3 * t233 + s3 * t235) * s2;
+  YB[48] = (0.4318f * t246 + c3 * t249 - s3 * t247) * c2 - (c3 * t247 + s3 * t249) * s2;
+  YB[49] = -((c3 * t255 + s3 * t256) * c2 + (c3 * t256 - s3 * t255) * s2);
+  YB[50] = -((c3 * t262 + s3 * t263) * c2 + (c3 * t263 - s3 * t262) * s2);
+  YB[51] = -((c3 * t269 + s3 * t270) * c2 + (c3 * t270 - s3 * t269) * s2);
+  YB[52] = -((c3 * t276 + s3 * t277) * c2 + (c3 * t277 - s3 * t276) * s2);
+  YB[53] = -((c3 * t282 + s3 * t283) * c2 + (c3 * t283 - s3 * t282) * s2);
   YB[54] = 0.0f;
   YB[55] = 0.0f;
   YB[56] = 0.0f;
@@ -3248,56 +3314,56 @@ extern "C" void puma600_base_regressor_f(const float q[6], const float qd[6], co
   YB[59] = 0.0f;
   YB[60] = 0.0f;
   YB[61] = 0.0f;
-  YB[62] = 0.4318f * t62 + t10;
-  YB[63] = -(0.4318f * (t60 + t65) + t9);
-  YB[64] = t59;
-  YB[65] = t61 + t65;
-  YB[66] = t4 + t64;
-  YB[67] = t5 + t58;
+  YB[62] = t16 + t19;
+  YB[63] = 0.4318f * (t7 - t9) - t18;
+  YB[64] = -t10;
+  YB[65] = t8 - t7;
+  YB[66] = t4 - t14;
+  YB[67] = t12 + t5;
   YB[68] = qdd[1];
   YB[69] = qd[1];
   YB[70] = up2;
   YB[71] = down2;
-  YB[72] = 0.4318f * (s3 * t72 + t78) + t76;
-  YB[73] = t88 - 0.4318f * (c3 * t83 - t89);
-  YB[74] = t68;
-  YB[75] = t82;
-  YB[76] = t93;
-  YB[77] = t16;
-  YB[78] = -t81;
+  YB[72] = 0.4318f * (s3 * t32 + t128) + t126;
+  YB[73] = t131 - 0.4318f * (c3 * t42 - t132);
+  YB[74] = t35;
+  YB[75] = t39;
+  YB[76] = t136;
+  YB[77] = t25;
+  YB[78] = -t37;
   YB[79] = 0.0f;
   YB[80] = 0.0f;
   YB[81] = 0.0f;
   YB[82] = 0.0f;
-  YB[83] = 0.4318f * (c3 * t100 + s3 * t105) + t109;
-  YB[84] = 0.4318f * (c3 * t117 + s3 * t121) + t125;
-  YB[85] = t130;
-  YB[86] = t133;
-  YB[87] = t136;
-  YB[88] = t138;
-  YB[89] = t141;
+  YB[83] = 0.4318f * (c3 * t62 + s3 * t141) + t145;
+  YB[84] = 0.4318f * (c3 * t69 + s3 * t150) + t154;
+  YB[85] = t159;
+  YB[86] = t162;
+  YB[87] = t165;
+  YB[88] = t167;
+  YB[89] = t170;
   YB[90] = 0.0f;
   YB[91] = 0.0f;
   YB[92] = 0.0f;
   YB[93] = 0.0f;
-  YB[94] = 0.4318f * (c3 * t152 + s3 * t157) + t160;
-  YB[95] = 0.4318f * (c3 * t172 + s3 * t175) + t178;
-  YB[96] = t185;
-  YB[97] = t190;
-  YB[98] = t195;
-  YB[99] = t199;
-  YB[100] = t204;
+  YB[94] = 0.4318f * (c3 * t174 + s3 * t179) + t182;
+  YB[95] = 0.4318f * (c3 * t187 + s3 * t190) + t193;
+  YB[96] = t200;
+  YB[97] = t205;
+  YB[98] = t210;
+  YB[99] = t214;
+  YB[100] = t219;
   YB[101] = 0.0f;
   YB[102] = 0.0f;
   YB[103] = 0.0f;
   YB[104] = 0.0f;
-  YB[105] = 0.4318f * (c3 * t219 + s3 * t223) + t226;
-  YB[106] = 0.4318f * (c3 * t238 + s3 * t242) + t245;
-  YB[107] = t256;
-  YB[108] = t263;
-  YB[109] = t270;
-  YB[110] = t277;
-  YB[111] = t283;
+  YB[105] = 0.4318f * (c3 * t227 + s3 * t231) + t234;
+  YB[106] = 0.4318f * (c3 * t241 + s3 * t245) + t248;
+  YB[107] = t257;
+  YB[108] = t264;
+  YB[109] = t271;
+  YB[110] = t278;
+  YB[111] = t284;
   YB[112] = 0.0f;
   YB[113] = 0.0f;
   YB[114] = 0.0f;
@@ -3316,46 +3382,46 @@ extern "C" void puma600_base_regressor_f(const float q[6], const float qd[6], co
   YB[127] = 0.0f;
   YB[128] = 0.0f;
   YB[129] = 0.0f;
-  YB[130] = t76;
-  YB[131] = t88;
-  YB[132] = t68;
-  YB[133] = t82;
-  YB[134] = t93;
-  YB[135] = t16;
-  YB[136] = -t81;
+  YB[130] = t126;
+  YB[131] = t131;
+  YB[132] = t35;
+  YB[133] = t39;
+  YB[134] = t136;
+  YB[135] = t25;
+  YB[136] = -t37;
   YB[137] = qd[2];
   YB[138] = up3;
   YB[139] = down3;
   YB[140] = qdd[2];
-  YB[141] = t109;
-  YB[142] = t125;
-  YB[143] = t130;
-  YB[144] = t133;
-  YB[145] = t136;
-  YB[146] = t138;
-  YB[147] = t141;
+  YB[141] = t145;
+  YB[142] = t154;
+  YB[143] = t159;
+  YB[144] = t162;
+  YB[145] = t165;
+  YB[146] = t167;
+  YB[147] = t170;
   YB[148] = 0.0f;
   YB[149] = 0.0f;
   YB[150] = 0.0f;
   YB[151] = 0.0f;
-  YB[152] = t160;
-  YB[153] = t178;
-  YB[154] = t185;
-  YB[155] = t190;
-  YB[156] = t195;
-  YB[157] = t199;
-  YB[158] = t204;
+  YB[152] = t182;
+  YB[153] = t193;
+  YB[154] = t200;
+  YB[155] = t205;
+  YB[156] = t210;
+  YB[157] = t214;
+  YB[158] = t219;
   YB[159] = 0.0f;
   YB[160] = 0.0f;
   YB[161] = 0.0f;
   YB[162] = 0.0f;
-  YB[163] = t226;
-  YB[164] = t245;
-  YB[165] = t256;
-  YB[166] = t263;
-  YB[167] = t270;
-  YB[168] = t277;
-  YB[169] = t283;
+  YB[163] = t234;
+  YB[164] = t248;
+  YB[165] = t257;
+  YB[166] = t264;
+  YB[167] = t271;
+  YB[168] = t278;
+  YB[169] = t284;
   YB[170] = 0.0f;
   YB[171] = 0.0f;
   YB[172] = 0.0f;
@@ -3385,35 +3451,35 @@ extern "C" void puma600_base_regressor_f(const float q[6], const float qd[6], co
   YB[196] = 0.0f;
   YB[197] = 0.0f;
   YB[198] = 0.0f;
-  YB[199] = t37;
-  YB[200] = -t35;
-  YB[201] = -t95;
-  YB[202] = -t114;
-  YB[203] = -t134;
-  YB[204] = t30;
-  YB[205] = t113;
+  YB[199] = t73;
+  YB[200] = -t71;
+  YB[201] = -t63;
+  YB[202] = -t67;
+  YB[203] = -t163;
+  YB[204] = t53;
+  YB[205] = t65;
   YB[206] = qd[3];
   YB[207] = up4;
   YB[208] = down4;
   YB[209] = qdd[3];
-  YB[210] = -t154;
-  YB[211] = t153;
-  YB[212] = -t183;
-  YB[213] = -t188;
-  YB[214] = -t193;
-  YB[215] = -t197;
-  YB[216] = -t202;
+  YB[210] = -t176;
+  YB[211] = t175;
+  YB[212] = -t198;
+  YB[213] = -t203;
+  YB[214] = -t208;
+  YB[215] = -t212;
+  YB[216] = -t217;
   YB[217] = 0.0f;
   YB[218] = 0.0f;
   YB[219] = 0.0f;
   YB[220] = 0.0f;
-  YB[221] = -t220;
-  YB[222] = -t239;
-  YB[223] = -t254;
-  YB[224] = -t261;
-  YB[225] = -t268;
-  YB[226] = -t275;
-  YB[227] = -t281;
+  YB[221] = -t228;
+  YB[222] = -t242;
+  YB[223] = -t255;
+  YB[224] = -t262;
+  YB[225] = -t269;
+  YB[226] = -t276;
+  YB[227] = -t282;
   YB[228] = 0.0f;
   YB[229] = 0.0f;
   YB[230] = 0.0f;
@@ -3454,24 +3520,24 @@ extern "C" void puma600_base_regressor_f(const float q[6], const float qd[6], co
   YB[265] = 0.0f;
   YB[266] = 0.0f;
   YB[267] = 0.0f;
-  YB[268] = -t47;
-  YB[269] = t46;
-  YB[270] = t142;
-  YB[271] = t165;
-  YB[272] = t191;
-  YB[273] = t43;
-  YB[274] = -t164;
+  YB[268] = -t98;
+  YB[269] = t97;
+  YB[270] = t89;
+  YB[271] = t93;
+  YB[272] = t206;
+  YB[273] = t79;
+  YB[274] = -t91;
   YB[275] = qd[4];
   YB[276] = up5;
   YB[277] = down5;
   YB[278] = qdd[4];
-  YB[279] = t217;
-  YB[280] = t216;
-  YB[281] = t252;
-  YB[282] = t259;
-  YB[283] = t266;
-  YB[284] = t273;
-  YB[285] = t279;
+  YB[279] = t225;
+  YB[280] = t224;
+  YB[281] = t253;
+  YB[282] = t260;
+  YB[283] = t267;
+  YB[284] = t274;
+  YB[285] = t280;
   YB[286] = 0.0f;
   YB[287] = 0.0f;
   YB[288] = 0.0f;
@@ -3523,13 +3589,13 @@ extern "C" void puma600_base_regressor_f(const float q[6], const float qd[6], co
   YB[334] = 0.0f;
   YB[335] = 0.0f;
   YB[336] = 0.0f;
-  YB[337] = t57;
-  YB[338] = -t56;
-  YB[339] = t206;
-  YB[340] = t257;
-  YB[341] = -t248;
-  YB[342] = t247;
-  YB[343] = t53;
+  YB[337] = t123;
+  YB[338] = -t122;
+  YB[339] = -t112;
+  YB[340] = t258;
+  YB[341] = -t121;
+  YB[342] = t120;
+  YB[343] = t104;
   YB[344] = qd[5];
   YB[345] = up6;
   YB[346] = down6;

@@ -2,198 +2,304 @@
 // source       robots/stanford.toml  sha256 21dd47eedd6fed81b4864cfe284a9a7a6e0505a7349b9a09ef2d610cf4bd8b71
 // formulation  forward dynamics: runtime/include/dyngen/forward_dynamics.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          327 mul, 233 add, 6 div, 3 sin, 3 cos
+// ops          315 mul, 232 add, 6 div, 3 sin, 3 cos
 // regenerate   dyngen generate robots/stanford.toml
 #include "stanford_dynamics.h"
 
 #include <cmath>
 
+// The joint trigonometry of --trig builtin, as in dyngen 0.1.0's runtime/include/dyngen/sincos.hpp.
+namespace {
+
+// ---- dyngen sincos kernel begin ----
+// sin and cos of q[0..N-1] (dyngen: runtime/include/dyngen/sincos.hpp). For each angle:
+// k = nearest integer to q * 2/pi; r = q - k pi/2 as an unevaluated sum hi + lo (Cody & Waite:
+// pi/2 in parts whose products with k are exact, each subtraction's rounding error kept
+// exactly by a two-sum); minimax polynomials for sin and cos on [-pi/4, pi/4]; the quadrant
+// k mod 4 swaps and negates them by selects, not branches.
+// Polynomials: double, fdlibm's __kernel_sin and __kernel_cos (k_sin.c, k_cos.c; Copyright
+// (C) 1993 by Sun Microsystems, Inc. All rights reserved. Developed at SunPro, a Sun
+// Microsystems, Inc. business. Permission to use, copy, modify, and distribute this software
+// is freely granted, provided that this notice is preserved); float, Cephes' sinf and cosf
+// (S. L. Moshier), evaluated in float, since a Cortex-M4F has no double unit.
+template <class T> struct dyngen_sincos_constants;
+
+template <> struct dyngen_sincos_constants<double> {
+  static constexpr double limit = 1e6;  // |k| < 2^20: k times a 33-bit part is exact
+  static constexpr double two_over_pi = 0x1.45f306dc9c883p-1;
+  static constexpr double shifter = 0x1.8p52;  // (v + shifter) - shifter rounds v, |v| < 2^51
+  static constexpr int parts = 3;              // pio2[0..2]: 33 bits each; pio2[3]: the rest, to 2^-160
+  static constexpr int exact = 1;              // q - k pio2[0] is exact; the next parts need two-sums
+  static constexpr double pio2[4] = {0x1.921fb544p+0, 0x1.0b4611a6p-34, 0x1.3198a2ep-69,
+                                     0x1.b839a252049c1p-104};
+  static constexpr int sin_terms = 6, cos_terms = 6;
+  static constexpr double sin_poly[6] = {-1.66666666666666324348e-01, 8.33333333332248946124e-03,
+                                         -1.98412698298579493134e-04, 2.75573137070700676789e-06,
+                                         -2.50507602534068634195e-08, 1.58969099521155010221e-10};
+  static constexpr double cos_poly[6] = {4.16666666666666019037e-02,  -1.38888888888741095749e-03,
+                                         2.48015872894767294178e-05,  -2.75573143513906633035e-07,
+                                         2.08757232129817482790e-09,  -1.13596475577881948265e-11};
+};
+
+template <> struct dyngen_sincos_constants<float> {
+  static constexpr float limit = 1.25e4f;  // |k| < 2^13: k times an 11-bit part is exact
+  static constexpr float two_over_pi = 0x1.45f306p-1f;
+  static constexpr float shifter = 0x1.8p23f;  // rounds v, |v| < 2^22
+  // pio2[0..3]: 11 bits each; pio2[4]: the rest, to 2^-78. The closest a float up to the limit
+  // comes to a multiple of pi/2 is 2^-27.8 (at 252.898209; found by trying every float), so
+  // k times the error, under 2^-65, stays far below an ulp of the reduced argument.
+  static constexpr int parts = 4;
+  // q - k pio2[0] - k pio2[1] is exact: every term is a multiple of 2^-22 or of ulp(q), and the
+  // result, below 1, has room for them all (Cody & Waite); the next parts need two-sums.
+  static constexpr int exact = 2;
+  static constexpr float pio2[5] = {0x1.92p+0f, 0x1.fb4p-12f, 0x1.444p-24f, 0x1.68cp-39f, 0x1.1a6264p-54f};
+  static constexpr int sin_terms = 3, cos_terms = 3;
+  static constexpr float sin_poly[3] = {-1.6666654611e-1f, 8.3321608736e-3f, -1.9515295891e-4f};
+  static constexpr float cos_poly[3] = {4.166664568298827e-2f, -1.388731625493765e-3f, 2.443315711809948e-5f};
+};
+
+template <class T, int N>
+inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
+  using K = dyngen_sincos_constants<T>;
+  const T zero = static_cast<T>(0), half = static_cast<T>(0.5), one = static_cast<T>(1);
+  // Each stage is a loop over the angles, on local arrays: GCC -O2 vectorizes such a loop when
+  // it has no inner loop left (a loop over the parts inside would stay a loop and stop it) and
+  // when it knows that nothing overlaps (its cheap cost model adds no run-time check).
+  T k[N], hi[N], lo[N];
+  for (int i = 0; i < N; ++i) {
+    k[i] = (q[i] * K::two_over_pi + K::shifter) - K::shifter;
+    hi[i] = q[i];
+    for (int p = 0; p < K::exact; ++p) hi[i] -= k[i] * K::pio2[p];  // exact; the first by Sterbenz
+    lo[i] = zero;
+  }
+  // r = q - k pi/2 = hi + lo: each further part's subtraction with its rounding error, by a two-sum.
+  for (int p = K::exact; p < K::parts; ++p)
+    for (int i = 0; i < N; ++i) {
+      const T t = k[i] * K::pio2[p];
+      const T u = hi[i] - t, v = u - hi[i];
+      lo[i] += (hi[i] - (u - v)) - (t + v);
+      hi[i] = u;
+    }
+  T ss[N], cs[N];
+  for (int i = 0; i < N; ++i) {
+    const T l = lo[i] - k[i] * K::pio2[K::parts];
+    const T r = hi[i] + l, e = l - (r - hi[i]);  // renormalized: |e| is below half an ulp of r
+    const T z = r * r;
+    T ps = K::sin_poly[K::sin_terms - 1], pc = K::cos_poly[K::cos_terms - 1];
+    for (int j = K::sin_terms - 2; j >= 0; --j) ps = ps * z + K::sin_poly[j];
+    for (int j = K::cos_terms - 2; j >= 0; --j) pc = pc * z + K::cos_poly[j];
+    // sin(r + e) = r + r^3 P(r^2) + e (1 - r^2/2); cos(r + e) = 1 - r^2/2 + r^4 Q(r^2) - r e,
+    // with the rounding error of 1 - r^2/2 put back (fdlibm's __kernel_cos).
+    const T sr = r + (r * z * ps + (e - half * z * e));
+    const T hz = half * z, w = one - hz;
+    const T cr = w + (((one - w) - hz) + (z * z * pc - r * e));
+    // k mod 4 as m in {-2, ..., 2}: k/4 rounded the same way as k was.
+    const T m = k[i] - 4 * ((k[i] * static_cast<T>(0.25) + K::shifter) - K::shifter);
+    // Selects, not branches: `|`, not `||`, since GCC does not if-convert a comparison that
+    // runs only sometimes (it could trap), and then does not vectorize the loop.
+    const bool odd = std::fabs(m) == one;
+    const T sv = odd ? cr : sr, cv = odd ? sr : cr;
+    const T sq = ((m < zero) | (m > static_cast<T>(1.5))) ? -sv : sv;  // k mod 4 = 2 or 3
+    cs[i] = ((m > half) | (m < static_cast<T>(-1.5))) ? -cv : cv;     // k mod 4 = 1 or 2
+    ss[i] = q[i] == zero ? q[i] : sq;  // sin(-0) = -0, where hi + lo gives +0
+  }
+  for (int i = 0; i < N; ++i) s[i] = ss[i], c[i] = cs[i];
+  // Beyond the reduction's range (and inf, NaN): libm, for that angle only.
+  for (int i = 0; i < N; ++i)
+    if (!(std::fabs(q[i]) <= K::limit)) {
+      s[i] = std::sin(q[i]);
+      c[i] = std::cos(q[i]);
+    }
+}
+
+}  // namespace
+
 // qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3)
-// ops: 327 mul, 233 add, 6 div, 3 sin, 3 cos
+// ops: 315 mul, 232 add, 6 div, 3 sin, 3 cos
 extern "C" int stanford_forward_dynamics(const double q[6], const double qd[6], const double tau[6], double qdd[6]) {
   (void)q;
   (void)qd;
   (void)tau;
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
+  const double trig_q[4] = {q[1], q[3], q[4], 0.0};
+  double trig_s[4], trig_c[4];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const double s2 = trig_s[0];
+  const double c2 = trig_c[0];
+  const double s4 = trig_s[1];
+  const double c4 = trig_c[1];
+  const double s5 = trig_s[2];
+  const double c5 = trig_c[2];
   // ---- link 2, forward, V.1-V.8 ----
   const double t1 = -qd[0] * s2;
   const double t2 = c2 * qd[0];
   const double t3 = -qd[0] * qd[1];
   const double t4 = c2 * t3;
   const double t5 = s2 * t3;
-  const double t6 = 0.154 * t1;
-  const double t7 = 0.154 * t2;
-  const double t8 = 4.2887030025 * t1;
-  const double t9 = -0.0576385005 * t2;
-  const double t10 = 4.3047030025 * qd[1] + t9;
-  const double t11 = -0.0576385005 * qd[1];
+  const double t6 = t2 * t2;
+  const double t7 = qd[1] * qd[1];
+  const double t8 = t1 * t1;
+  const double t9 = t1 * t2;
+  const double t10 = qd[1] * t2;
+  const double t11 = t10 - t4;
+  const double t12 = 4.2887030025 * t1;
+  const double t13 = -0.0576385005 * t2;
+  const double t14 = 4.3047030025 * qd[1] + t13;
+  const double t15 = -0.0576385005 * qd[1];
   // ---- link 3, forward, V.1-V.8 ----
-  const double t12 = 0.0203 * t1;
-  const double t13 = 0.0203 * t2 + q[2] * qd[1];
-  const double t14 = q[2] * t1;
-  const double t15 = 2.0 * qd[2] * t1 + q[2] * t4 + t1 * t6 + t2 * t7 - t1 * t12 - t13 * t2;
-  const double t16 = 2.0 * qd[1] * qd[2] + qd[1] * t6 + t14 * t2 - 0.1337 * t5 - 9.80665 * s2 - qd[1] * t12;
-  const double t17 = 0.1337 * t4 + 9.80665 * c2 + qd[1] * t7 - qd[1] * t13 - t1 * t14;
-  const double t18 = 2.839335 * qd[1];
-  const double t19 = -2.839335 * t1;
-  const double t20 = -0.0026662223 * t1;
-  const double t21 = -(0.0026662223 * t2 + t11);
+  const double t16 = t6 + t7 + t8;
+  const double t17 = t6 - t16;
+  const double t18 = 0.154 * (t6 + t8) + 2.0 * qd[2] * t1 - 0.0203 * (t16 - t7) - q[2] * t11;
+  const double t19 = 0.1337 * (qd[1] * t1 - t5) + 2.0 * qd[1] * qd[2] + q[2] * t9 - 9.80665 * s2;
+  const double t20 = 0.1337 * (t10 + t4) + 9.80665 * c2 + q[2] * t17;
+  const double t21 = -0.0026662223 * t1;
+  const double t22 = -(0.0026662223 * t2 + t15);
   // ---- link 4, forward, V.1-V.8 ----
-  const double t22 = qd[3] + t2;
-  const double t23 = s4 * t1 - c4 * qd[1];
-  const double t24 = c4 * t1 + qd[1] * s4;
-  const double t25 = qd[3] * t1;
-  const double t26 = qd[1] * qd[3] + t4;
-  const double t27 = c4 * t25 + s4 * t26;
-  const double t28 = c4 * t26 - s4 * t25;
-  const double t29 = c4 * t15 + s4 * t16;
-  const double t30 = -0.022662 * t23;
-  const double t31 = 0.022662 * t22;
-  const double t32 = 0.0088675228 * t23;
-  const double t33 = 0.00536544 * t24 - 0.0091675228 * t22;
-  const double t34 = -0.00536544 * t22;
+  const double t23 = qd[3] + t2;
+  const double t24 = s4 * t1 - c4 * qd[1];
+  const double t25 = c4 * t1 + qd[1] * s4;
+  const double t26 = qd[3] * t1;
+  const double t27 = qd[1] * qd[3] + t4;
+  const double t28 = c4 * t26 + s4 * t27;
+  const double t29 = c4 * t27 - s4 * t26;
+  const double t30 = c4 * t18 + s4 * t19;
+  const double t31 = 0.0088675228 * t24;
+  const double t32 = 0.00536544 * t25 - 0.0091675228 * t23;
+  const double t33 = -0.00536544 * t23;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t35 = qd[4] + t24;
-  const double t36 = c5 * t23 - s5 * t22;
-  const double t37 = c5 * t22 + s5 * t23;
-  const double t38 = t27 - qd[4] * t22;
-  const double t39 = -(qd[4] * t23 + t5);
-  const double t40 = c5 * t38 + s5 * t39;
-  const double t41 = s5 * t38 - c5 * t39;
-  const double t42 = 0.215274 * t36;
-  const double t43 = 0.215274 * t35;
-  const double t44 = -(t35 * t43 + t36 * t42);
-  const double t45 = 0.215274 * t28 + t37 * t42;
-  const double t46 = 0.1024855356 * t36;
-  const double t47 = 0.1026855356 * t35 - 0.000106974 * t37;
-  const double t48 = -0.000106974 * t35;
+  const double t34 = qd[4] + t25;
+  const double t35 = c5 * t24 - s5 * t23;
+  const double t36 = c5 * t23 + s5 * t24;
+  const double t37 = t28 - qd[4] * t23;
+  const double t38 = -(qd[4] * t24 + t5);
+  const double t39 = c5 * t37 + s5 * t38;
+  const double t40 = s5 * t37 - c5 * t38;
+  const double t41 = 0.215274 * (t29 + t35 * t36);
+  const double t42 = -(0.215274 * (t34 * t34 + t35 * t35));
+  const double t43 = 0.1024855356 * t35;
+  const double t44 = 0.1026855356 * t34 - 0.000106974 * t36;
+  const double t45 = -0.000106974 * t34;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t49 = 3e-04 * (qd[5] + t37);
-  const double t50 = 3e-04 * t41;
+  const double t46 = 3e-04 * (qd[5] + t36);
+  const double t47 = 3e-04 * t40;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t51 = 0.1024855356 * t40 + t35 * t48 + t35 * t49 - 0.215274 * (c4 * t16 - s4 * t15) - t37 * t47;
-  const double t52 = 0.1026855356 * t28 + 0.215274 * (c5 * t29 - s5 * t17) + t37 * t46 - 0.000106974 * t41 - t36 * t48 - t36 * t49;
-  const double t53 = t36 * t47 + t50 - 0.000106974 * t28 - t35 * t46;
+  const double t48 = 0.1024855356 * t39 + t34 * t45 + t34 * t46 - 0.215274 * (c4 * t19 - s4 * t18) - t36 * t44;
+  const double t49 = 0.1026855356 * t29 + 0.215274 * (c5 * t30 - s5 * t20) + t36 * t43 - 0.000106974 * t40 - t35 * t45 - t35 * t46;
+  const double t50 = t35 * t44 + t47 - 0.000106974 * t29 - t34 * t43;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t54 = 0.022662 * t5 + c5 * t45 + s5 * t44 + t24 * t30;
-  const double t55 = t22 * t31 + t37 * t43 - 0.215274 * t40 - t23 * t30;
-  const double t56 = 0.0088675228 * t27 + c5 * t51 + s5 * t53 - 0.022662 * t17 - t22 * t34 - t24 * t33;
-  const double t57 = 0.00536544 * t28 + s5 * t51 + t24 * t32 - 0.0091675228 * t5 - 0.022662 * t29 - c5 * t53 - t23 * t34;
-  const double t58 = t22 * t32 + t23 * t33 + t52 - 0.00536544 * t5;
+  const double t51 = c5 * t41 + s5 * t42 - 0.022662 * (t24 * t25 - t5);
+  const double t52 = 0.022662 * (t23 * t23 + t24 * t24) + 0.215274 * (t34 * t36 - t39);
+  const double t53 = 0.0088675228 * t28 + c5 * t48 + s5 * t50 - 0.022662 * t20 - t23 * t33 - t25 * t32;
+  const double t54 = 0.00536544 * t29 + s5 * t48 + t25 * t31 - 0.0091675228 * t5 - 0.022662 * t30 - c5 * t50 - t24 * t33;
+  const double t55 = t23 * t31 + t24 * t32 + t49 - 0.00536544 * t5;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t59 = 6.47 * t16 + c4 * t55 + s4 * t54 + t19 * t2;
-  const double t60 = 6.47 * t17 + c5 * t44 + qd[1] * t18 - 0.022662 * t27 - s5 * t45 - t1 * t19 - t24 * t31;
+  const double t56 = 6.47 * t19 + c4 * t52 + s4 * t51 - 2.839335 * t9;
+  const double t57 = 6.47 * t20 + c5 * t42 - 0.022662 * (t23 * t25 + t28) - 2.839335 * t17 - s5 * t41;
   // ---- link 6, composite body, column of D ----
-  const double t61 = 3e-04 * s5;
-  const double t62 = -3e-04 * c5;
-  const double t63 = c2 * t62 + s2 * s4 * t61;
+  const double t58 = 3e-04 * s5;
+  const double t59 = -3e-04 * c5;
+  const double t60 = c2 * t59 + s2 * s4 * t58;
   // ---- link 5, composite body, column of D ----
-  const double t64 = 0.215274 * s5;
-  const double t65 = -0.215274 * c5;
-  const double t66 = -0.000106974 * s5;
-  const double t67 = 0.000106974 * c5;
-  const double t68 = 0.1021855356 * c5 * s5;
-  const double t69 = c4 * t66;
-  const double t70 = t69 - 0.1026855356 * s4;
-  const double t71 = s4 * t66;
-  const double t72 = 0.1026855356 * c4 + t71;
-  const double t73 = -s4 * t65;
-  const double t74 = (0.1337 * t73 + t67) * c2 - (0.1337 * t64 + c4 * q[2] * t65 - t72) * s2;
+  const double t61 = 0.215274 * s5;
+  const double t62 = -0.215274 * c5;
+  const double t63 = -0.000106974 * s5;
+  const double t64 = 0.000106974 * c5;
+  const double t65 = 0.1021855356 * c5 * s5;
+  const double t66 = c4 * t63;
+  const double t67 = t66 - 0.1026855356 * s4;
+  const double t68 = s4 * t63;
+  const double t69 = 0.1026855356 * c4 + t68;
+  const double t70 = -s4 * t62;
+  const double t71 = (0.1337 * t70 + t64) * c2 - (0.1337 * t61 + c4 * q[2] * t62 - t69) * s2;
   // ---- link 4, composite body, column of D ----
-  const double t75 = 0.1113530584 - 0.1021855356 * s5 * s5;
-  const double t76 = 0.0094675228 + 0.1021855356 * s5 * s5;
-  const double t77 = 0.00536544 + t67;
-  const double t78 = 0.022662 * s4 + c4 * t64;
-  const double t79 = s4 * t64 - 0.022662 * c4;
-  const double t80 = c4 * t75 - t71;
-  const double t81 = c4 * t68 - s4 * t77;
-  const double t82 = 0.0203 * t78;
-  const double t83 = -(c4 * t77 + q[2] * t79 + s4 * t68);
-  const double t84 = s2 * t83;
-  const double t85 = (0.154 * t78 - t76 - t82) * c2 + t84;
+  const double t72 = 0.1113530584 - 0.1021855356 * s5 * s5;
+  const double t73 = 0.0094675228 + 0.1021855356 * s5 * s5;
+  const double t74 = 0.00536544 + t64;
+  const double t75 = 0.022662 * s4 + c4 * t61;
+  const double t76 = s4 * t61 - 0.022662 * c4;
+  const double t77 = c4 * t72 - t68;
+  const double t78 = c4 * t65 - s4 * t74;
+  const double t79 = 0.0203 * t75;
+  const double t80 = -(c4 * t74 + q[2] * t76 + s4 * t65);
+  const double t81 = s2 * t80;
+  const double t82 = (0.154 * t75 - t73 - t79) * c2 + t81;
   // ---- link 3, composite body, column of D ----
-  const double t86 = -(2.839335 + t65);
-  const double t87 = 0.131341 + t78;
-  const double t88 = 6.47 * q[2] + t86;
-  const double t89 = -q[2] * t88;
-  const double t90 = -0.0203 * t87;
-  const double t91 = -q[2] * t86;
-  const double t92 = 0.99638 - t87;
-  const double t93 = s2 * t92;
+  const double t83 = -(2.839335 + t62);
+  const double t84 = 0.131341 + t75;
+  const double t85 = 6.47 * q[2] + t83;
+  const double t86 = -q[2] * t85;
+  const double t87 = -0.0203 * t84;
+  const double t88 = -q[2] * t83;
+  const double t89 = 0.99638 - t84;
+  const double t90 = s2 * t89;
   // ---- link 2, composite body, column of D ----
-  const double t94 = 4.3047030025 + c4 * t80 - s4 * t70 - t89 - t91;
-  const double t95 = -0.154 * t92;
-  const double t96 = 0.154 * t87;
-  const double t97 = -((0.0203 * t86 + q[2] * t87 + t81 - 0.154 * t88) * c2 + (0.1337 * t79 + c4 * t70 + s4 * t80) * s2);
+  const double t91 = 4.3047030025 + c4 * t77 - s4 * t67 - t86 - t88;
+  const double t92 = -0.154 * t89;
+  const double t93 = 0.154 * t84;
+  const double t94 = -((0.0203 * t83 + q[2] * t84 + t78 - 0.154 * t85) * c2 + (0.1337 * t76 + c4 * t67 + s4 * t77) * s2);
   // ---- link 1, composite body, column of D ----
-  const double t98 = (((s4 * t75 + t69) * s4 + 4.2860367802 + c4 * t72 + t82 - t89 - t90 - t91 - t95 - t96) * s2 - c2 * t83) * s2 + 0.4889328644 - ((0.0026662223 + t90 + t95 + t96 - t76 - t82) * c2 + t84) * c2;
-  const double t99 = 1.0 / t98;
-  const double t100 = -t97 * t99;
-  const double t101 = -t93 * t99;
-  const double t102 = -t85 * t99;
-  const double t103 = -t74 * t99;
-  const double t104 = -t63 * t99;
-  const double t105 = t100 * t97 + t94;
-  const double t106 = 1.0 / t105;
-  const double t107 = t101 * t97 - t79;
-  const double t108 = t106 * t107;
-  const double t109 = q[2] * t78 + t102 * t97 + t81;
-  const double t110 = t106 * t109;
-  const double t111 = q[2] * t73 + t103 * t97 - t70;
-  const double t112 = t106 * t111;
-  const double t113 = t104 * t97 - c4 * t61;
-  const double t114 = t106 * t113;
-  const double t115 = 6.47 + t101 * t93 - t107 * t108;
-  const double t116 = 1.0 / t115;
-  const double t117 = t102 * t93 - t107 * t110;
-  const double t118 = t116 * t117;
-  const double t119 = t103 * t93 - t107 * t112 - t64;
-  const double t120 = t116 * t119;
-  const double t121 = t104 * t93 - t107 * t114;
-  const double t122 = t116 * t121;
-  const double t123 = t102 * t85 + t76 - t109 * t110 - t117 * t118;
-  const double t124 = 1.0 / t123;
-  const double t125 = t103 * t85 - t109 * t112 - t117 * t120 - t67;
-  const double t126 = t124 * t125;
-  const double t127 = t104 * t85 - t109 * t114 - t117 * t122 - t62;
-  const double t128 = t124 * t127;
-  const double t129 = 0.1026855356 + t103 * t74 - t111 * t112 - t119 * t120 - t125 * t126;
-  const double t130 = 1.0 / t129;
-  const double t131 = t104 * t74 - t111 * t114 - t119 * t122 - t125 * t128;
-  const double t132 = t130 * t131;
-  const double t133 = 3e-04 + t104 * t63 - t113 * t114 - t121 * t122 - t127 * t128 - t131 * t132;
-  const double t134 = (0.0026662223 * t5 + 0.1337 * t59 + qd[1] * t20 + qd[1] * t8 + t1 * t9 + t57 - t1 * t10) * c2 + tau[0] - ((2.839335 * t4 + s4 * t55 - 6.47 * t15 - c4 * t54 - t18 * t2) * q[2] + 2.839335 * t15 + t10 * t2 - 0.1337 * t60 - 4.2860367802 * t4 - c4 * t58 - qd[1] * t11 - qd[1] * t21 - s4 * t56 - t2 * t9) * s2 - 0.5 * qd[0];
-  const double t135 = 2.839335 * t16 + c4 * t56 + t1 * t11 + t1 * t21 + tau[1] - 0.5 * qd[1] - q[2] * t59 - s4 * t58 - t100 * t134 - t2 * t20 - t2 * t8;
-  const double t136 = tau[2] - 2.0 * qd[2] - t101 * t134 - t108 * t135 - t60;
-  const double t137 = t57 + tau[3] - 0.1 * qd[3] - t102 * t134 - t110 * t135 - t118 * t136;
-  const double t138 = tau[4] - 0.1 * qd[4] - t103 * t134 - t112 * t135 - t120 * t136 - t126 * t137 - t52;
-  const double t139 = -(0.05 * qd[5] + t104 * t134 + t114 * t135 + t122 * t136 + t128 * t137 + t132 * t138 + t50 - tau[5]) / t133;
-  const double t140 = t130 * t138 - t132 * t139;
-  const double t141 = t124 * t137 - t126 * t140 - t128 * t139;
-  const double t142 = t116 * t136 - t118 * t141 - t120 * t140 - t122 * t139;
-  const double t143 = t106 * t135 - t108 * t142 - t110 * t141 - t112 * t140 - t114 * t139;
-  qdd[0] = t134 * t99 - t100 * t143 - t101 * t142 - t102 * t141 - t103 * t140 - t104 * t139;
-  qdd[1] = t143;
-  qdd[2] = t142;
-  qdd[3] = t141;
-  qdd[4] = t140;
-  qdd[5] = t139;
-  const double pivot1 = t98;
-  const double scale1 = t98;
-  const double pivot2 = t105;
-  const double scale2 = t94;
-  const double pivot3 = t115;
+  const double t95 = (((s4 * t72 + t66) * s4 + 4.2860367802 + c4 * t69 + t79 - t86 - t87 - t88 - t92 - t93) * s2 - c2 * t80) * s2 + 0.4889328644 - ((0.0026662223 + t87 + t92 + t93 - t73 - t79) * c2 + t81) * c2;
+  const double t96 = 1.0 / t95;
+  const double t97 = -t94 * t96;
+  const double t98 = -t90 * t96;
+  const double t99 = -t82 * t96;
+  const double t100 = -t71 * t96;
+  const double t101 = -t60 * t96;
+  const double t102 = t91 + t94 * t97;
+  const double t103 = 1.0 / t102;
+  const double t104 = t94 * t98 - t76;
+  const double t105 = t103 * t104;
+  const double t106 = q[2] * t75 + t78 + t94 * t99;
+  const double t107 = t103 * t106;
+  const double t108 = q[2] * t70 + t100 * t94 - t67;
+  const double t109 = t103 * t108;
+  const double t110 = t101 * t94 - c4 * t58;
+  const double t111 = t103 * t110;
+  const double t112 = 6.47 + t90 * t98 - t104 * t105;
+  const double t113 = 1.0 / t112;
+  const double t114 = t90 * t99 - t104 * t107;
+  const double t115 = t113 * t114;
+  const double t116 = t100 * t90 - t104 * t109 - t61;
+  const double t117 = t113 * t116;
+  const double t118 = t101 * t90 - t104 * t111;
+  const double t119 = t113 * t118;
+  const double t120 = t73 + t82 * t99 - t106 * t107 - t114 * t115;
+  const double t121 = 1.0 / t120;
+  const double t122 = t100 * t82 - t106 * t109 - t114 * t117 - t64;
+  const double t123 = t121 * t122;
+  const double t124 = t101 * t82 - t106 * t111 - t114 * t119 - t59;
+  const double t125 = t121 * t124;
+  const double t126 = 0.1026855356 + t100 * t71 - t108 * t109 - t116 * t117 - t122 * t123;
+  const double t127 = 1.0 / t126;
+  const double t128 = t101 * t71 - t108 * t111 - t116 * t119 - t122 * t125;
+  const double t129 = t127 * t128;
+  const double t130 = 3e-04 + t101 * t60 - t110 * t111 - t118 * t119 - t124 * t125 - t128 * t129;
+  const double t131 = ((2.839335 * t11 + 6.47 * t18 + c4 * t51 - s4 * t52) * q[2] + 0.1337 * t57 + 4.2860367802 * t4 + c4 * t55 + qd[1] * t15 + qd[1] * t22 + s4 * t53 + t13 * t2 - 2.839335 * t18 - t14 * t2) * s2 + (0.0026662223 * t5 + 0.1337 * t56 + qd[1] * t12 + qd[1] * t21 + t1 * t13 + t54 - t1 * t14) * c2 + tau[0] - 0.5 * qd[0];
+  const double t132 = 2.839335 * t19 + c4 * t53 + t1 * t15 + t1 * t22 + tau[1] - 0.5 * qd[1] - q[2] * t56 - s4 * t55 - t12 * t2 - t131 * t97 - t2 * t21;
+  const double t133 = tau[2] - 2.0 * qd[2] - t105 * t132 - t131 * t98 - t57;
+  const double t134 = t54 + tau[3] - 0.1 * qd[3] - t107 * t132 - t115 * t133 - t131 * t99;
+  const double t135 = tau[4] - 0.1 * qd[4] - t100 * t131 - t109 * t132 - t117 * t133 - t123 * t134 - t49;
+  const double t136 = -(0.05 * qd[5] + t101 * t131 + t111 * t132 + t119 * t133 + t125 * t134 + t129 * t135 + t47 - tau[5]) / t130;
+  const double t137 = t127 * t135 - t129 * t136;
+  const double t138 = t121 * t134 - t123 * t137 - t125 * t136;
+  const double t139 = t113 * t133 - t115 * t138 - t117 * t137 - t119 * t136;
+  const double t140 = t103 * t132 - t105 * t139 - t107 * t138 - t109 * t137 - t111 * t136;
+  qdd[0] = t131 * t96 - t100 * t137 - t101 * t136 - t138 * t99 - t139 * t98 - t140 * t97;
+  qdd[1] = t140;
+  qdd[2] = t139;
+  qdd[3] = t138;
+  qdd[4] = t137;
+  qdd[5] = t136;
+  const double pivot1 = t95;
+  const double scale1 = t95;
+  const double pivot2 = t102;
+  const double scale2 = t91;
+  const double pivot3 = t112;
   const double scale3 = 6.47;
-  const double pivot4 = t123;
-  const double scale4 = t76;
-  const double pivot5 = t129;
+  const double pivot4 = t120;
+  const double scale4 = t73;
+  const double pivot5 = t126;
   const double scale5 = 0.1026855356;
-  const double pivot6 = t133;
+  const double pivot6 = t130;
   const double scale6 = 3e-04;
   if (!(pivot1 > 1e-12 * scale1 && pivot1 < HUGE_VAL)) return 1;
   if (!(pivot2 > 1e-12 * scale2 && pivot2 < HUGE_VAL)) return 2;
@@ -205,7 +311,7 @@ extern "C" int stanford_forward_dynamics(const double q[6], const double qd[6], 
 }
 
 // qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3)
-// ops: 327 mul, 233 add, 6 div, 3 sin, 3 cos
+// ops: 315 mul, 232 add, 6 div, 3 sin, 3 cos
 extern "C" int stanford_forward_dynamics_f(const float q[6], const float qd[6], const float tau[6], float qdd[6]) {
   (void)q;
   (void)qd;
@@ -222,174 +328,171 @@ extern "C" int stanford_forward_dynamics_f(const float q[6], const float qd[6], 
   const float t3 = -qd[0] * qd[1];
   const float t4 = c2 * t3;
   const float t5 = s2 * t3;
-  const float t6 = 0.154f * t1;
-  const float t7 = 0.154f * t2;
-  const float t8 = 4.288703f * t1;
-  const float t9 = -0.0576385f * t2;
-  const float t10 = 4.304703f * qd[1] + t9;
-  const float t11 = -0.0576385f * qd[1];
+  const float t6 = t2 * t2;
+  const float t7 = qd[1] * qd[1];
+  const float t8 = t1 * t1;
+  const float t9 = t1 * t2;
+  const float t10 = qd[1] * t2;
+  const float t11 = t10 - t4;
+  const float t12 = 4.288703f * t1;
+  const float t13 = -0.0576385f * t2;
+  const float t14 = 4.304703f * qd[1] + t13;
+  const float t15 = -0.0576385f * qd[1];
   // ---- link 3, forward, V.1-V.8 ----
-  const float t12 = 0.0203f * t1;
-  const float t13 = 0.0203f * t2 + q[2] * qd[1];
-  const float t14 = q[2] * t1;
-  const float t15 = 2.0f * qd[2] * t1 + q[2] * t4 + t1 * t6 + t2 * t7 - t1 * t12 - t13 * t2;
-  const float t16 = 2.0f * qd[1] * qd[2] + qd[1] * t6 + t14 * t2 - 0.1337f * t5 - 9.80665f * s2 - qd[1] * t12;
-  const float t17 = 0.1337f * t4 + 9.80665f * c2 + qd[1] * t7 - qd[1] * t13 - t1 * t14;
-  const float t18 = 2.839335f * qd[1];
-  const float t19 = -2.839335f * t1;
-  const float t20 = -0.0026662224f * t1;
-  const float t21 = -(0.0026662224f * t2 + t11);
+  const float t16 = t6 + t7 + t8;
+  const float t17 = t6 - t16;
+  const float t18 = 0.154f * (t6 + t8) + 2.0f * qd[2] * t1 - 0.0203f * (t16 - t7) - q[2] * t11;
+  const float t19 = 0.1337f * (qd[1] * t1 - t5) + 2.0f * qd[1] * qd[2] + q[2] * t9 - 9.80665f * s2;
+  const float t20 = 0.1337f * (t10 + t4) + 9.80665f * c2 + q[2] * t17;
+  const float t21 = -0.0026662224f * t1;
+  const float t22 = -(0.0026662224f * t2 + t15);
   // ---- link 4, forward, V.1-V.8 ----
-  const float t22 = qd[3] + t2;
-  const float t23 = s4 * t1 - c4 * qd[1];
-  const float t24 = c4 * t1 + qd[1] * s4;
-  const float t25 = qd[3] * t1;
-  const float t26 = qd[1] * qd[3] + t4;
-  const float t27 = c4 * t25 + s4 * t26;
-  const float t28 = c4 * t26 - s4 * t25;
-  const float t29 = c4 * t15 + s4 * t16;
-  const float t30 = -0.022662f * t23;
-  const float t31 = 0.022662f * t22;
-  const float t32 = 0.008867523f * t23;
-  const float t33 = 0.00536544f * t24 - 0.009167523f * t22;
-  const float t34 = -0.00536544f * t22;
+  const float t23 = qd[3] + t2;
+  const float t24 = s4 * t1 - c4 * qd[1];
+  const float t25 = c4 * t1 + qd[1] * s4;
+  const float t26 = qd[3] * t1;
+  const float t27 = qd[1] * qd[3] + t4;
+  const float t28 = c4 * t26 + s4 * t27;
+  const float t29 = c4 * t27 - s4 * t26;
+  const float t30 = c4 * t18 + s4 * t19;
+  const float t31 = 0.008867523f * t24;
+  const float t32 = 0.00536544f * t25 - 0.009167523f * t23;
+  const float t33 = -0.00536544f * t23;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t35 = qd[4] + t24;
-  const float t36 = c5 * t23 - s5 * t22;
-  const float t37 = c5 * t22 + s5 * t23;
-  const float t38 = t27 - qd[4] * t22;
-  const float t39 = -(qd[4] * t23 + t5);
-  const float t40 = c5 * t38 + s5 * t39;
-  const float t41 = s5 * t38 - c5 * t39;
-  const float t42 = 0.215274f * t36;
-  const float t43 = 0.215274f * t35;
-  const float t44 = -(t35 * t43 + t36 * t42);
-  const float t45 = 0.215274f * t28 + t37 * t42;
-  const float t46 = 0.10248554f * t36;
-  const float t47 = 0.10268553f * t35 - 0.000106974f * t37;
-  const float t48 = -0.000106974f * t35;
+  const float t34 = qd[4] + t25;
+  const float t35 = c5 * t24 - s5 * t23;
+  const float t36 = c5 * t23 + s5 * t24;
+  const float t37 = t28 - qd[4] * t23;
+  const float t38 = -(qd[4] * t24 + t5);
+  const float t39 = c5 * t37 + s5 * t38;
+  const float t40 = s5 * t37 - c5 * t38;
+  const float t41 = 0.215274f * (t29 + t35 * t36);
+  const float t42 = -(0.215274f * (t34 * t34 + t35 * t35));
+  const float t43 = 0.10248554f * t35;
+  const float t44 = 0.10268553f * t34 - 0.000106974f * t36;
+  const float t45 = -0.000106974f * t34;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t49 = 3e-04f * (qd[5] + t37);
-  const float t50 = 3e-04f * t41;
+  const float t46 = 3e-04f * (qd[5] + t36);
+  const float t47 = 3e-04f * t40;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t51 = 0.10248554f * t40 + t35 * t48 + t35 * t49 - 0.215274f * (c4 * t16 - s4 * t15) - t37 * t47;
-  const float t52 = 0.10268553f * t28 + 0.215274f * (c5 * t29 - s5 * t17) + t37 * t46 - 0.000106974f * t41 - t36 * t48 - t36 * t49;
-  const float t53 = t36 * t47 + t50 - 0.000106974f * t28 - t35 * t46;
+  const float t48 = 0.10248554f * t39 + t34 * t45 + t34 * t46 - 0.215274f * (c4 * t19 - s4 * t18) - t36 * t44;
+  const float t49 = 0.10268553f * t29 + 0.215274f * (c5 * t30 - s5 * t20) + t36 * t43 - 0.000106974f * t40 - t35 * t45 - t35 * t46;
+  const float t50 = t35 * t44 + t47 - 0.000106974f * t29 - t34 * t43;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t54 = 0.022662f * t5 + c5 * t45 + s5 * t44 + t24 * t30;
-  const float t55 = t22 * t31 + t37 * t43 - 0.215274f * t40 - t23 * t30;
-  const float t56 = 0.008867523f * t27 + c5 * t51 + s5 * t53 - 0.022662f * t17 - t22 * t34 - t24 * t33;
-  const float t57 = 0.00536544f * t28 + s5 * t51 + t24 * t32 - 0.009167523f * t5 - 0.022662f * t29 - c5 * t53 - t23 * t34;
-  const float t58 = t22 * t32 + t23 * t33 + t52 - 0.00536544f * t5;
+  const float t51 = c5 * t41 + s5 * t42 - 0.022662f * (t24 * t25 - t5);
+  const float t52 = 0.022662f * (t23 * t23 + t24 * t24) + 0.215274f * (t34 * t36 - t39);
+  const float t53 = 0.008867523f * t28 + c5 * t48 + s5 * t50 - 0.022662f * t20 - t23 * t33 - t25 * t32;
+  const float t54 = 0.00536544f * t29 + s5 * t48 + t25 * t31 - 0.009167523f * t5 - 0.022662f * t30 - c5 * t50 - t24 * t33;
+  const float t55 = t23 * t31 + t24 * t32 + t49 - 0.00536544f * t5;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t59 = 6.47f * t16 + c4 * t55 + s4 * t54 + t19 * t2;
-  const float t60 = 6.47f * t17 + c5 * t44 + qd[1] * t18 - 0.022662f * t27 - s5 * t45 - t1 * t19 - t24 * t31;
+  const float t56 = 6.47f * t19 + c4 * t52 + s4 * t51 - 2.839335f * t9;
+  const float t57 = 6.47f * t20 + c5 * t42 - 0.022662f * (t23 * t25 + t28) - 2.839335f * t17 - s5 * t41;
   // ---- link 6, composite body, column of D ----
-  const float t61 = 3e-04f * s5;
-  const float t62 = -3e-04f * c5;
-  const float t63 = c2 * t62 + s2 * s4 * t61;
+  const float t58 = 3e-04f * s5;
+  const float t59 = -3e-04f * c5;
+  const float t60 = c2 * t59 + s2 * s4 * t58;
   // ---- link 5, composite body, column of D ----
-  const float t64 = 0.215274f * s5;
-  const float t65 = -0.215274f * c5;
-  const float t66 = -0.000106974f * s5;
-  const float t67 = 0.000106974f * c5;
-  const float t68 = 0.10218553f * c5 * s5;
-  const float t69 = c4 * t66;
-  const float t70 = t69 - 0.10268553f * s4;
-  const float t71 = s4 * t66;
-  const float t72 = 0.10268553f * c4 + t71;
-  const float t73 = -s4 * t65;
-  const float t74 = (0.1337f * t73 + t67) * c2 - (0.1337f * t64 + c4 * q[2] * t65 - t72) * s2;
+  const float t61 = 0.215274f * s5;
+  const float t62 = -0.215274f * c5;
+  const float t63 = -0.000106974f * s5;
+  const float t64 = 0.000106974f * c5;
+  const float t65 = 0.10218553f * c5 * s5;
+  const float t66 = c4 * t63;
+  const float t67 = t66 - 0.10268553f * s4;
+  const float t68 = s4 * t63;
+  const float t69 = 0.10268553f * c4 + t68;
+  const float t70 = -s4 * t62;
+  const float t71 = (0.1337f * t70 + t64) * c2 - (0.1337f * t61 + c4 * q[2] * t62 - t69) * s2;
   // ---- link 4, composite body, column of D ----
-  const float t75 = 0.11135306f - 0.10218553f * s5 * s5;
-  const float t76 = 0.009467523f + 0.10218553f * s5 * s5;
-  const float t77 = 0.00536544f + t67;
-  const float t78 = 0.022662f * s4 + c4 * t64;
-  const float t79 = s4 * t64 - 0.022662f * c4;
-  const float t80 = c4 * t75 - t71;
-  const float t81 = c4 * t68 - s4 * t77;
-  const float t82 = 0.0203f * t78;
-  const float t83 = -(c4 * t77 + q[2] * t79 + s4 * t68);
-  const float t84 = s2 * t83;
-  const float t85 = (0.154f * t78 - t76 - t82) * c2 + t84;
+  const float t72 = 0.11135306f - 0.10218553f * s5 * s5;
+  const float t73 = 0.009467523f + 0.10218553f * s5 * s5;
+  const float t74 = 0.00536544f + t64;
+  const float t75 = 0.022662f * s4 + c4 * t61;
+  const float t76 = s4 * t61 - 0.022662f * c4;
+  const float t77 = c4 * t72 - t68;
+  const float t78 = c4 * t65 - s4 * t74;
+  const float t79 = 0.0203f * t75;
+  const float t80 = -(c4 * t74 + q[2] * t76 + s4 * t65);
+  const float t81 = s2 * t80;
+  const float t82 = (0.154f * t75 - t73 - t79) * c2 + t81;
   // ---- link 3, composite body, column of D ----
-  const float t86 = -(2.839335f + t65);
-  const float t87 = 0.131341f + t78;
-  const float t88 = 6.47f * q[2] + t86;
-  const float t89 = -q[2] * t88;
-  const float t90 = -0.0203f * t87;
-  const float t91 = -q[2] * t86;
-  const float t92 = 0.99638f - t87;
-  const float t93 = s2 * t92;
+  const float t83 = -(2.839335f + t62);
+  const float t84 = 0.131341f + t75;
+  const float t85 = 6.47f * q[2] + t83;
+  const float t86 = -q[2] * t85;
+  const float t87 = -0.0203f * t84;
+  const float t88 = -q[2] * t83;
+  const float t89 = 0.99638f - t84;
+  const float t90 = s2 * t89;
   // ---- link 2, composite body, column of D ----
-  const float t94 = 4.304703f + c4 * t80 - s4 * t70 - t89 - t91;
-  const float t95 = -0.154f * t92;
-  const float t96 = 0.154f * t87;
-  const float t97 = -((0.0203f * t86 + q[2] * t87 + t81 - 0.154f * t88) * c2 + (0.1337f * t79 + c4 * t70 + s4 * t80) * s2);
+  const float t91 = 4.304703f + c4 * t77 - s4 * t67 - t86 - t88;
+  const float t92 = -0.154f * t89;
+  const float t93 = 0.154f * t84;
+  const float t94 = -((0.0203f * t83 + q[2] * t84 + t78 - 0.154f * t85) * c2 + (0.1337f * t76 + c4 * t67 + s4 * t77) * s2);
   // ---- link 1, composite body, column of D ----
-  const float t98 = (((s4 * t75 + t69) * s4 + 4.286037f + c4 * t72 + t82 - t89 - t90 - t91 - t95 - t96) * s2 - c2 * t83) * s2 + 0.48893288f - ((0.0026662224f + t90 + t95 + t96 - t76 - t82) * c2 + t84) * c2;
-  const float t99 = 1.0f / t98;
-  const float t100 = -t97 * t99;
-  const float t101 = -t93 * t99;
-  const float t102 = -t85 * t99;
-  const float t103 = -t74 * t99;
-  const float t104 = -t63 * t99;
-  const float t105 = t100 * t97 + t94;
-  const float t106 = 1.0f / t105;
-  const float t107 = t101 * t97 - t79;
-  const float t108 = t106 * t107;
-  const float t109 = q[2] * t78 + t102 * t97 + t81;
-  const float t110 = t106 * t109;
-  const float t111 = q[2] * t73 + t103 * t97 - t70;
-  const float t112 = t106 * t111;
-  const float t113 = t104 * t97 - c4 * t61;
-  const float t114 = t106 * t113;
-  const float t115 = 6.47f + t101 * t93 - t107 * t108;
-  const float t116 = 1.0f / t115;
-  const float t117 = t102 * t93 - t107 * t110;
-  const float t118 = t116 * t117;
-  const float t119 = t103 * t93 - t107 * t112 - t64;
-  const float t120 = t116 * t119;
-  const float t121 = t104 * t93 - t107 * t114;
-  const float t122 = t116 * t121;
-  const float t123 = t102 * t85 + t76 - t109 * t110 - t117 * t118;
-  const float t124 = 1.0f / t123;
-  const float t125 = t103 * t85 - t109 * t112 - t117 * t120 - t67;
-  const float t126 = t124 * t125;
-  const float t127 = t104 * t85 - t109 * t114 - t117 * t122 - t62;
-  const float t128 = t124 * t127;
-  const float t129 = 0.10268553f + t103 * t74 - t111 * t112 - t119 * t120 - t125 * t126;
-  const float t130 = 1.0f / t129;
-  const float t131 = t104 * t74 - t111 * t114 - t119 * t122 - t125 * t128;
-  const float t132 = t130 * t131;
-  const float t133 = 3e-04f + t104 * t63 - t113 * t114 - t121 * t122 - t127 * t128 - t131 * t132;
-  const float t134 = (0.0026662224f * t5 + 0.1337f * t59 + qd[1] * t20 + qd[1] * t8 + t1 * t9 + t57 - t1 * t10) * c2 + tau[0] - ((2.839335f * t4 + s4 * t55 - 6.47f * t15 - c4 * t54 - t18 * t2) * q[2] + 2.839335f * t15 + t10 * t2 - 0.1337f * t60 - 4.286037f * t4 - c4 * t58 - qd[1] * t11 - qd[1] * t21 - s4 * t56 - t2 * t9) * s2 - 0.5f * qd[0];
-  const float t135 = 2.839335f * t16 + c4 * t56 + t1 * t11 + t1 * t21 + tau[1] - 0.5f * qd[1] - q[2] * t59 - s4 * t58 - t100 * t134 - t2 * t20 - t2 * t8;
-  const float t136 = tau[2] - 2.0f * qd[2] - t101 * t134 - t108 * t135 - t60;
-  const float t137 = t57 + tau[3] - 0.1f * qd[3] - t102 * t134 - t110 * t135 - t118 * t136;
-  const float t138 = tau[4] - 0.1f * qd[4] - t103 * t134 - t112 * t135 - t120 * t136 - t126 * t137 - t52;
-  const float t139 = -(0.05f * qd[5] + t104 * t134 + t114 * t135 + t122 * t136 + t128 * t137 + t132 * t138 + t50 - tau[5]) / t133;
-  const float t140 = t130 * t138 - t132 * t139;
-  const float t141 = t124 * t137 - t126 * t140 - t128 * t139;
-  const float t142 = t116 * t136 - t118 * t141 - t120 * t140 - t122 * t139;
-  const float t143 = t106 * t135 - t108 * t142 - t110 * t141 - t112 * t140 - t114 * t139;
-  qdd[0] = t134 * t99 - t100 * t143 - t101 * t142 - t102 * t141 - t103 * t140 - t104 * t139;
-  qdd[1] = t143;
-  qdd[2] = t142;
-  qdd[3] = t141;
-  qdd[4] = t140;
-  qdd[5] = t139;
-  const float pivot1 = t98;
-  const float scale1 = t98;
-  const float pivot2 = t105;
-  const float scale2 = t94;
-  const float pivot3 = t115;
+  const float t95 = (((s4 * t72 + t66) * s4 + 4.286037f + c4 * t69 + t79 - t86 - t87 - t88 - t92 - t93) * s2 - c2 * t80) * s2 + 0.48893288f - ((0.0026662224f + t87 + t92 + t93 - t73 - t79) * c2 + t81) * c2;
+  const float t96 = 1.0f / t95;
+  const float t97 = -t94 * t96;
+  const float t98 = -t90 * t96;
+  const float t99 = -t82 * t96;
+  const float t100 = -t71 * t96;
+  const float t101 = -t60 * t96;
+  const float t102 = t91 + t94 * t97;
+  const float t103 = 1.0f / t102;
+  const float t104 = t94 * t98 - t76;
+  const float t105 = t103 * t104;
+  const float t106 = q[2] * t75 + t78 + t94 * t99;
+  const float t107 = t103 * t106;
+  const float t108 = q[2] * t70 + t100 * t94 - t67;
+  const float t109 = t103 * t108;
+  const float t110 = t101 * t94 - c4 * t58;
+  const float t111 = t103 * t110;
+  const float t112 = 6.47f + t90 * t98 - t104 * t105;
+  const float t113 = 1.0f / t112;
+  const float t114 = t90 * t99 - t104 * t107;
+  const float t115 = t113 * t114;
+  const float t116 = t100 * t90 - t104 * t109 - t61;
+  const float t117 = t113 * t116;
+  const float t118 = t101 * t90 - t104 * t111;
+  const float t119 = t113 * t118;
+  const float t120 = t73 + t82 * t99 - t106 * t107 - t114 * t115;
+  const float t121 = 1.0f / t120;
+  const float t122 = t100 * t82 - t106 * t109 - t114 * t117 - t64;
+  const float t123 = t121 * t122;
+  const float t124 = t101 * t82 - t106 * t111 - t114 * t119 - t59;
+  const float t125 = t121 * t124;
+  const float t126 = 0.10268553f + t100 * t71 - t108 * t109 - t116 * t117 - t122 * t123;
+  const float t127 = 1.0f / t126;
+  const float t128 = t101 * t71 - t108 * t111 - t116 * t119 - t122 * t125;
+  const float t129 = t127 * t128;
+  const float t130 = 3e-04f + t101 * t60 - t110 * t111 - t118 * t119 - t124 * t125 - t128 * t129;
+  const float t131 = ((2.839335f * t11 + 6.47f * t18 + c4 * t51 - s4 * t52) * q[2] + 0.1337f * t57 + 4.286037f * t4 + c4 * t55 + qd[1] * t15 + qd[1] * t22 + s4 * t53 + t13 * t2 - 2.839335f * t18 - t14 * t2) * s2 + (0.0026662224f * t5 + 0.1337f * t56 + qd[1] * t12 + qd[1] * t21 + t1 * t13 + t54 - t1 * t14) * c2 + tau[0] - 0.5f * qd[0];
+  const float t132 = 2.839335f * t19 + c4 * t53 + t1 * t15 + t1 * t22 + tau[1] - 0.5f * qd[1] - q[2] * t56 - s4 * t55 - t12 * t2 - t131 * t97 - t2 * t21;
+  const float t133 = tau[2] - 2.0f * qd[2] - t105 * t132 - t131 * t98 - t57;
+  const float t134 = t54 + tau[3] - 0.1f * qd[3] - t107 * t132 - t115 * t133 - t131 * t99;
+  const float t135 = tau[4] - 0.1f * qd[4] - t100 * t131 - t109 * t132 - t117 * t133 - t123 * t134 - t49;
+  const float t136 = -(0.05f * qd[5] + t101 * t131 + t111 * t132 + t119 * t133 + t125 * t134 + t129 * t135 + t47 - tau[5]) / t130;
+  const float t137 = t127 * t135 - t129 * t136;
+  const float t138 = t121 * t134 - t123 * t137 - t125 * t136;
+  const float t139 = t113 * t133 - t115 * t138 - t117 * t137 - t119 * t136;
+  const float t140 = t103 * t132 - t105 * t139 - t107 * t138 - t109 * t137 - t111 * t136;
+  qdd[0] = t131 * t96 - t100 * t137 - t101 * t136 - t138 * t99 - t139 * t98 - t140 * t97;
+  qdd[1] = t140;
+  qdd[2] = t139;
+  qdd[3] = t138;
+  qdd[4] = t137;
+  qdd[5] = t136;
+  const float pivot1 = t95;
+  const float scale1 = t95;
+  const float pivot2 = t102;
+  const float scale2 = t91;
+  const float pivot3 = t112;
   const float scale3 = 6.47f;
-  const float pivot4 = t123;
-  const float scale4 = t76;
-  const float pivot5 = t129;
+  const float pivot4 = t120;
+  const float scale4 = t73;
+  const float pivot5 = t126;
   const float scale5 = 0.10268553f;
-  const float pivot6 = t133;
+  const float pivot6 = t130;
   const float scale6 = 3e-04f;
   if (!(pivot1 > 1e-06f * scale1 && pivot1 < HUGE_VALF)) return 1;
   if (!(pivot2 > 1e-06f * scale2 && pivot2 < HUGE_VALF)) return 2;

@@ -2,7 +2,7 @@
 // source       robots/stanford.toml  sha256 21dd47eedd6fed81b4864cfe284a9a7a6e0505a7349b9a09ef2d610cf4bd8b71
 // formulation  regressor Y and base parameters: runtime/include/dyngen/regressor.hpp, base_parameters.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          515 mul, 360 add, 0 div, 4 sin, 4 cos
+// ops          517 mul, 360 add, 0 div, 4 sin, 4 cos
 // regenerate   dyngen generate robots/stanford.toml
 #include "stanford_dynamics.h"
 
@@ -115,7 +115,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 }  // namespace
 
 // Y(q, qd, qdd), 6 x 84 row-major: tau = Y pi, pi as stanford_parameters orders it
-// ops: 515 mul, 360 add, 0 div, 4 sin, 4 cos
+// ops: 517 mul, 360 add, 0 div, 4 sin, 4 cos
 extern "C" void stanford_regressor(const double q[6], const double qd[6], const double qdd[6], double Y[504]) {
   (void)q;
   (void)qd;
@@ -502,9 +502,9 @@ extern "C" void stanford_regressor(const double q[6], const double qd[6], const 
   Y[12] = down1;
   Y[13] = qdd[0];
   Y[14] = -(0.154 * (c2 * t22 + s2 * t23));
-  Y[15] = -((0.154 * (t8 - t9) - t20) * c2 + s2 * t116);
+  Y[15] = 0.154 * (6.4935064935064934 * t20 + t9 - t8) * c2 - s2 * t116;
   Y[16] = -((t19 + t22) * c2 + (t21 + t23) * s2);
-  Y[17] = -((0.154 * (t6 - t9) - t20) * s2 + c2 * t117);
+  Y[17] = 0.154 * (6.4935064935064934 * t20 + t9 - t6) * s2 - c2 * t117;
   Y[18] = -t119;
   Y[19] = -t120;
   Y[20] = -t122;
@@ -994,7 +994,7 @@ extern "C" void stanford_regressor(const double q[6], const double qd[6], const 
 }
 
 // Y(q, qd, qdd), 6 x 84 row-major: tau = Y pi, pi as stanford_parameters orders it
-// ops: 515 mul, 360 add, 0 div, 4 sin, 4 cos
+// ops: 517 mul, 360 add, 0 div, 4 sin, 4 cos
 extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const float qdd[6], float Y[504]) {
   (void)q;
   (void)qd;
@@ -1378,9 +1378,9 @@ extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const 
   Y[12] = down1;
   Y[13] = qdd[0];
   Y[14] = -(0.154f * (c2 * t22 + s2 * t23));
-  Y[15] = -((0.154f * (t8 - t9) - t20) * c2 + s2 * t116);
+  Y[15] = 0.154f * (6.4935064f * t20 + t9 - t8) * c2 - s2 * t116;
   Y[16] = -((t19 + t22) * c2 + (t21 + t23) * s2);
-  Y[17] = -((0.154f * (t6 - t9) - t20) * s2 + c2 * t117);
+  Y[17] = 0.154f * (6.4935064f * t20 + t9 - t6) * s2 - c2 * t117;
   Y[18] = -t119;
   Y[19] = -t120;
   Y[20] = -t122;
@@ -1870,7 +1870,7 @@ extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const 
 }
 
 // Y_B(q, qd, qdd), 6 x 55 row-major: tau = Y_B pi_B, the columns of Y kept as base
-// ops: 384 mul, 279 add, 0 div, 4 sin, 4 cos
+// ops: 386 mul, 279 add, 0 div, 4 sin, 4 cos
 extern "C" void stanford_base_regressor(const double q[6], const double qd[6], const double qdd[6], double YB[330]) {
   (void)q;
   (void)qd;
@@ -2153,8 +2153,8 @@ extern "C" void stanford_base_regressor(const double q[6], const double qd[6], c
   YB[1] = qd[0];
   YB[2] = up1;
   YB[3] = down1;
-  YB[4] = -((0.154 * (t8 - t9) - t20) * c2 + s2 * t111);
-  YB[5] = -((0.154 * (t6 - t9) - t20) * s2 + c2 * t112);
+  YB[4] = 0.154 * (6.4935064935064934 * t20 + t9 - t8) * c2 - s2 * t111;
+  YB[5] = 0.154 * (6.4935064935064934 * t20 + t9 - t6) * s2 - c2 * t112;
   YB[6] = -(s2 * t4 + t113);
   YB[7] = s2 * t13 - (t7 - t8) * c2;
   YB[8] = -(c2 * t18 + s2 * t11);
@@ -2482,7 +2482,7 @@ extern "C" void stanford_base_regressor(const double q[6], const double qd[6], c
 }
 
 // Y_B(q, qd, qdd), 6 x 55 row-major: tau = Y_B pi_B, the columns of Y kept as base
-// ops: 384 mul, 279 add, 0 div, 4 sin, 4 cos
+// ops: 386 mul, 279 add, 0 div, 4 sin, 4 cos
 extern "C" void stanford_base_regressor_f(const float q[6], const float qd[6], const float qdd[6], float YB[330]) {
   (void)q;
   (void)qd;
@@ -2762,8 +2762,8 @@ extern "C" void stanford_base_regressor_f(const float q[6], const float qd[6], c
   YB[1] = qd[0];
   YB[2] = up1;
   YB[3] = down1;
-  YB[4] = -((0.154f * (t8 - t9) - t20) * c2 + s2 * t111);
-  YB[5] = -((0.154f * (t6 - t9) - t20) * s2 + c2 * t112);
+  YB[4] = 0.154f * (6.4935064f * t20 + t9 - t8) * c2 - s2 * t111;
+  YB[5] = 0.154f * (6.4935064f * t20 + t9 - t6) * s2 - c2 * t112;
   YB[6] = -(s2 * t4 + t113);
   YB[7] = s2 * t13 - (t7 - t8) * c2;
   YB[8] = -(c2 * t18 + s2 * t11);
