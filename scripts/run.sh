@@ -7,7 +7,13 @@
 # firmware's (docs/firmware-puma600.md, from the firmware test, which this job does not run).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/setup.sh build
+# Only what this job needs: no test framework, no cross toolchain or QEMU (scripts/test.sh adds
+# them), and only dyngen and dyngen-bench built.
+packages=(build-essential cmake pkg-config libginac-dev libeigen3-dev libfmt-dev libtomlplusplus-dev
+          libcli11-dev libssl-dev liborocos-kdl-dev libbenchmark-dev nlohmann-json3-dev liburdfdom-dev)
+bash scripts/install_missing.sh "${packages[@]}"
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DDYNGEN_BUILD_TESTS=OFF -DDYNGEN_BUILD_BENCH=ON
+cmake --build build -j "$(nproc)" --target dyngen dyngen-bench
 dyngen=build/generator/dyngen
 robot=robots/puma600.toml
 

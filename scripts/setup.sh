@@ -11,5 +11,5 @@ packages=(build-essential cmake pkg-config libginac-dev libeigen3-dev libfmt-dev
           qemu-system-arm)
 bash scripts/install_missing.sh "${packages[@]}"
 
-cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DDYNGEN_BUILD_TESTS=ON -DDYNGEN_BUILD_BENCH=ON
 cmake --build "$build_dir" -j "$(nproc)"
