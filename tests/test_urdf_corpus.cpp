@@ -57,7 +57,9 @@ TEST_P(CorpusArmTest, GeneratedTorquesMatchAKdlTreeOfTheFile) {
   for (int i = 0; i < a.dof; ++i) EXPECT_EQ(robot.links[static_cast<std::size_t>(i)].joint_name, a.joint_names[static_cast<std::size_t>(i)]);
   EXPECT_EQ(a.base_link, robot.urdf_base);
   EXPECT_EQ(a.tip_link, robot.urdf_tip);
-  if (!a.tip.empty()) EXPECT_EQ(a.tip_link, a.tip);
+  if (!a.tip.empty()) {
+    EXPECT_EQ(a.tip_link, a.tip);
+  }
   dyngen_test::Oracle oracle(a.file, a.locks, robot, a.friction, robot.urdf_base);
   std::mt19937 rng(20261217);
   std::uniform_real_distribution<double> angle(-3.14159, 3.14159), rate(-2, 2), accel(-5, 5);
