@@ -58,10 +58,9 @@ ExactBaseParameters exact_base_parameters(const Program& Y, const SymbolTable& s
   }
   // Columns in find_base_parameters' priority order; Gauss-Jordan keeps a column iff it is not
   // in the span of those before it, and leaves each other column's coefficients in the pivot rows.
-  static const int priority[kParametersPerLink] = {4, 5, 6, 8, 9, 1, 2, 7, 3, 0, 13, 10, 11, 12};
   std::vector<int> order;
   for (int j = 0; j < n; ++j)
-    for (int c : priority) order.push_back(kParametersPerLink * j + c);
+    for (int c : kBaseParameterPriority) order.push_back(kParametersPerLink * j + c);
   std::vector<int> pivot_row(static_cast<std::size_t>(p), -1);
   std::size_t next = 0;
   for (int k : order) {

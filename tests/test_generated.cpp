@@ -315,7 +315,9 @@ TEST_P(Generated, RuntimeParametersGiveTheBakedTorquesAndFollowNewParameters) {
   const std::size_t last = static_cast<std::size_t>(dyngen::kParametersPerLink * (n - 1));
   payload[last] += m;
   for (std::size_t c = 0; c < 3; ++c) payload[last + 1 + c] += m * r[c];
-  const std::size_t inertia[3][3] = {{4, 5, 6}, {5, 7, 8}, {6, 8, 9}};  // Ixx Ixy Ixz Iyy Iyz Izz
+  const std::size_t inertia[3][3] = {{dyngen::kIxx, dyngen::kIxy, dyngen::kIxz},
+                                   {dyngen::kIxy, dyngen::kIyy, dyngen::kIyz},
+                                   {dyngen::kIxz, dyngen::kIyz, dyngen::kIzz}};
   for (std::size_t i = 0; i < 3; ++i)
     for (std::size_t j = i; j < 3; ++j) payload[last + inertia[i][j]] += m * ((i == j ? rr : 0) - r[i] * r[j]);
   dyngen::ParameterVector<double> payload_v(p);

@@ -226,7 +226,9 @@ TEST(GeneratedRuntimeFamily, FollowsTheParametersItIsGiven) {
     dyngen::ParameterVector<double> pi1 = 1.2 * pi0;
     const int last = dyngen::kParametersPerLink * (n - 1);
     const double m = 2, r[3] = {0.03, -0.02, 0.05}, rr = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
-    const int inertia[3][3] = {{4, 5, 6}, {5, 7, 8}, {6, 8, 9}};  // Ixx Ixy Ixz Iyy Iyz Izz
+    const int inertia[3][3] = {{dyngen::kIxx, dyngen::kIxy, dyngen::kIxz},
+                                   {dyngen::kIxy, dyngen::kIyy, dyngen::kIyz},
+                                   {dyngen::kIxz, dyngen::kIyz, dyngen::kIzz}};
     pi1[last] += m;
     for (int c = 0; c < 3; ++c) pi1[last + 1 + c] += m * r[c];
     for (int i = 0; i < 3; ++i)

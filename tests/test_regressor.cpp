@@ -22,8 +22,8 @@ using Pi = dyngen::ParameterVector<double>;
 using Y = dyngen::RegressorMatrix<double>;
 
 constexpr double kAgreement = 1e-9;  // relative to max(1, |tau|)
-// pi's order (parameters.hpp).
-enum : int { kM, kMx, kMy, kMz, kIxx, kIxy, kIxz, kIyy, kIyz, kIzz, kFv, kFcPos, kFcNeg, kIa };
+// pi's order as documented (parameters.hpp, the README): written out here, not taken from the library.
+enum : int { kM, kMx, kMy, kMz, kIxx, kIxy, kIyy, kIxz, kIyz, kIzz, kFv, kFcPos, kFcNeg, kIa };
 int column(int link, int parameter) { return kParametersPerLink * (link - 1) + parameter; }
 
 RobotDescription load(const std::string& file) {

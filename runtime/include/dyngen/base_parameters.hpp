@@ -111,12 +111,10 @@ inline BaseParameters find_base_parameters(const Model<double>& arm, unsigned se
   const Eigen::VectorXd norms = W.colwise().norm().transpose();
   const double largest = norms.maxCoeff();
 
-  // pi's order is m, mx, my, mz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz, fv, fc+, fc-, Ia.
-  static const int priority[kParametersPerLink] = {4, 5, 6, 8, 9, 1, 2, 7, 3, 0, 13, 10, 11, 12};
   BaseParameters b;
   std::vector<Eigen::VectorXd> basis;  // orthonormal basis of the kept (scaled) columns
   for (int j = 0; j < n; ++j)
-    for (int c : priority) {
+    for (int c : kBaseParameterPriority) {
       const int k = kParametersPerLink * j + c;
       if (!(norms[k] > 1e-10 * largest)) continue;  // a zero column
       Eigen::VectorXd v = W.col(k) / norms[k];
