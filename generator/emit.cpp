@@ -190,8 +190,11 @@ std::vector<Argument> inputs(const FunctionSpec& f, Trig trig) {
 std::string parameters(const FunctionSpec& f, ScalarType type, Trig trig) {
   std::string s;
   for (const Argument& a : inputs(f, trig)) s += fmt::format("const {} {}[{}], ", type_name(type), a.name, a.size);
+  // Outputs never alias each other or an input (header.h.in defines DYNGEN_RESTRICT): restrict
+  // needs the pointer form, since C++ has no qualifier inside an array parameter's brackets.
   for (std::size_t k = 0; k < f.outputs.size(); ++k)
-    s += fmt::format("{}{} {}[{}]", k ? ", " : "", type_name(type), f.outputs[k].name, f.outputs[k].size);
+    s += fmt::format("{}{}* DYNGEN_RESTRICT {} /* [{}] */", k ? ", " : "", type_name(type), f.outputs[k].name,
+                     f.outputs[k].size);
   return s;
 }
 
@@ -213,7 +216,8 @@ OpCount function_ops(const FunctionSpec& f, const SymbolTable& symbols, Trig tri
 }
 
 std::string emit_declaration(const FunctionSpec& f, ScalarType type, Trig trig) {
-  return fmt::format("{} {}({});", f.pivots ? "int" : "void", c_name(f, type, trig), parameters(f, type, trig));
+  return fmt::format("{} {}({}) DYNGEN_NOEXCEPT;", f.pivots ? "int" : "void", c_name(f, type, trig),
+                     parameters(f, type, trig));
 }
 
 const char* name(TrigMethod m) { return m == TrigMethod::builtin ? "builtin" : "libm"; }
@@ -345,7 +349,7 @@ std::string emit_function(const FunctionSpec& f, const SymbolTable& symbols, Sca
   if (f.pivots) body += "  return 0;\n";
   return fmt::format(fmt::runtime(templates::function), fmt::arg("description", f.description),
                      fmt::arg("ops", function_ops(f, symbols, trig).str()), fmt::arg("declaration",
-                     fmt::format("{} {}({})", f.pivots ? "int" : "void", c_name(f, type, trig),
+                     fmt::format("{} {}({}) DYNGEN_NOEXCEPT", f.pivots ? "int" : "void", c_name(f, type, trig),
                                  parameters(f, type, trig))), fmt::arg("body", body));
 }
 

@@ -379,7 +379,7 @@ std::vector<FunctionSpec> record_extra(const RobotDescription& robot, const Symb
                                r),
                    {{"pi", p}}, {{"piB", r}}, std::move(map)});
   specs.push_back({robot.name + "_parameters",
-                   "pi of the robot file: per link m, m r-bar (3), I about the link origin (Ixx Ixy Ixz Iyy Iyz Izz), "
+                   "pi of the robot file: per link m, m r-bar (3), I about the link origin (Ixx Ixy Iyy Ixz Iyz Izz, Pinocchio's order; Ixy = -sum m x y), "
                    "fv, fc+, fc-, Ia",
                    {}, {{"pi", p}}, std::move(own)});
   return specs;
@@ -647,7 +647,7 @@ GenerateResult generate(const RobotDescription& robot, const GenerateOptions& op
   std::string what = formulation_list(options.formulations);
   if (options.parameters == Parameters::runtime)
     what += fmt::format(",\n * with the dynamic parameters an argument pi[{}_PARAMETERS] (suffix _p): per link, link 1\n"
-                        " * first, m, m*rbar (3), inertia about the link origin (Ixx Ixy Ixz Iyy Iyz Izz), viscous,\n"
+                        " * first, m, m*rbar (3), inertia about the link origin (Ixx Ixy Iyy Ixz Iyz Izz, Pinocchio's order; Ixy = -sum m x y), viscous,\n"
                         " * Coulomb for qd > 0, for qd < 0, rotor inertia (runtime/include/dyngen/parameters.hpp);\n"
                         " * {}_parameters() of the baked regressor file gives the robot file's pi", macro, robot.name);
   result.files.insert(result.files.begin(),
