@@ -10,6 +10,7 @@
 #include "cli.hpp"
 #include "dyngen/robot_file.hpp"
 #include "generate.hpp"
+#include "provenance.hpp"
 
 namespace dyngen::cli {
 

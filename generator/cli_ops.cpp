@@ -32,6 +32,8 @@ struct Published {
 
 struct Row {
   std::string function;  // tau of a formulation, or an L-E term
+  gen::UnitKind kind;    // the file it is in: a formulation's, the dynamics family's, the regressor's
+  std::string unit;
   Count interpreted;
   Count generated;
   std::vector<std::pair<std::string, Count>> without;  // generated with one step off
@@ -120,6 +122,8 @@ std::vector<Row> measure(const RobotDescription& robot) {
       Row row;
       const std::string& fn = result.functions[k].name;
       row.function = fn.substr(robot.name.size() + 1);  // drop "<robot>_"
+      row.kind = result.functions[k].unit_kind;
+      row.unit = result.functions[k].unit;
       row.generated = from(result.functions[k].ops);
       for (const auto& [algorithm, ops] : result.functions[k].algorithms) row.algorithms.emplace_back(algorithm, from(ops));
       for (std::size_t s = 0; s < steps.size(); ++s) row.without.emplace_back(steps[s].first, from(without[s].functions[k].ops));
@@ -143,15 +147,9 @@ void print_json(const RobotDescription& robot, const std::vector<Row>& rows) {
   fmt::print("{{\"robot\": \"{}\", \"dof\": {}, \"functions\": [\n", robot.name, robot.dof());
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const Row& r = rows[k];
-    std::string formulation = r.function;  // what the function belongs to
-    if (formulation.ends_with("_p")) formulation.resize(formulation.size() - 2);
-    if (formulation.ends_with("_tau")) formulation.resize(formulation.size() - 4);
-    else if (formulation.find("regressor") != std::string::npos || formulation.find("parameters") != std::string::npos)
-      formulation = "regressor";
-    else if (formulation.starts_with("lagrange_euler"))
-      formulation = "lagrange_euler";
-    else
-      formulation = "dynamics_family";
+    // What the function belongs to: its formulation (Lagrange-Euler's D, h, C, G included), the
+    // regressor, or the dynamics family (whichever of its files).
+    const std::string formulation = r.kind == gen::UnitKind::family ? "dynamics_family" : r.unit;
     fmt::print("  {{\"function\": \"{}\", \"formulation\": \"{}\", \"interpreted\": {}, \"generated\": {}, "
                "\"generated_without\": {{",
                r.function, formulation, json_count(r.interpreted), json_count(r.generated));

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 
 #include "cli.hpp"
 #include "dyngen/simulate.hpp"
@@ -27,21 +26,6 @@ JointVector<double> joint_values(const std::string& text, const std::string& opt
   if (one_for_all && text.find(',') == std::string::npos)
     return JointVector<double>::Constant(dof, parse_vector(text, option)[0]);
   return joint_vector(text, option, dof);
-}
-
-void write_atomically(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream s(tmp, std::ios::binary);
-    s << text;
-    if (!s) throw gen::OutputError(fmt::format("{}: cannot write", tmp.string()));
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw gen::OutputError(fmt::format("{}: cannot write", path.string()));
-  }
 }
 
 std::string csv(const std::vector<SimulationSample>& run, int n) {
@@ -137,8 +121,8 @@ void add_simulate_command(CLI::App& app) {
     const std::filesystem::path csv_path = a->out.empty() ? r.robot.name + "_simulation.csv" : a->out;
     std::filesystem::path svg_path = csv_path;
     svg_path.replace_extension(".svg");
-    write_atomically(csv_path, csv(run, n));
-    write_atomically(svg_path, plot(run, n, fmt::format("{}: {:g} s, dt {:g} s, tau = ({})", r.robot.name, a->duration,
+    gen::write_file(csv_path, csv(run, n));
+    gen::write_file(svg_path, plot(run, n, fmt::format("{}: {:g} s, dt {:g} s, tau = ({})", r.robot.name, a->duration,
                                                          a->dt, a->tau)));
     const double e0 = run.front().energy, e1 = run.back().energy;
     fmt::print("{}: {} steps of {:g} s, {} samples; energy {:.9g} J -> {:.9g} J (change {:.3g})\nwrote {} and {}\n",

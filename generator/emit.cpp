@@ -162,15 +162,11 @@ class Printer {
 void trig_used(const FunctionSpec& f, const SymbolTable& symbols, std::vector<bool>& s, std::vector<bool>& c) {
   s.assign(static_cast<std::size_t>(symbols.dof), false);
   c = s;
-  auto scan = [&](const ex& e) {
-    for (int i = 0; i < symbols.dof; ++i) {
-      const auto k = static_cast<std::size_t>(i);
-      if (e.has(symbols.s[k])) s[k] = true;
-      if (e.has(symbols.c[k])) c[k] = true;
-    }
-  };
-  for (const Temp& t : f.program.temps) scan(t.definition);
-  for (const ex& o : f.program.outputs) scan(o);
+  const auto used = f.program.symbols();
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    s[k] = used.count(symbols.s[k]) > 0;
+    c[k] = used.count(symbols.c[k]) > 0;
+  }
 }
 
 // The inputs as the entry point takes them: with Trig::given, q becomes s and c.
@@ -296,13 +292,8 @@ std::string emit_function(const FunctionSpec& f, const SymbolTable& symbols, Sca
     body += computed_trig(s, c, type, method);
   }
   // Coulomb friction by the sign of the joint velocity, zero at rest (no stiction model).
-  auto used = [&](const ex& symbol) {
-    for (const Temp& t : f.program.temps)
-      if (t.definition.has(symbol)) return true;
-    for (const ex& o : f.program.outputs)
-      if (o.has(symbol)) return true;
-    return false;
-  };
+  const auto read = f.program.symbols();
+  auto used = [&read](const ex& symbol) { return read.count(symbol) > 0; };
   auto value = [&](const ex& v) {  // a number as a literal, in parentheses if negative; or pi[k]
     if (!is_a<GiNaC::numeric>(v)) return printer.print(v);
     const double x = GiNaC::ex_to<GiNaC::numeric>(v).to_double();

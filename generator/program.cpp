@@ -17,6 +17,17 @@ OpCount Program::ops() const {
   return n;
 }
 
+std::set<ex, ex_is_less> Program::symbols() const {
+  std::set<ex, ex_is_less> out;
+  auto scan = [&out](const ex& e) {
+    for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it)
+      if (GiNaC::is_a<GiNaC::symbol>(*it)) out.insert(*it);
+  };
+  for (const Temp& t : temps) scan(t.definition);
+  for (const ex& o : outputs) scan(o);
+  return out;
+}
+
 namespace {
 
 using Index = std::map<ex, std::size_t, ex_is_less>;  // temp symbol -> position; lookups only

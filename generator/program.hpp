@@ -3,6 +3,7 @@
 #pragma once
 #include <ginac/ginac.h>
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,9 @@ struct Program {
   std::vector<std::pair<GiNaC::symbol, double>> parameters;  // robot constants left unfolded
   bool factor = true;              // SimplifyOptions::factor, for counting and printing
   OpCount ops() const;             // arithmetic of all temps and outputs (no trig)
+  // Every symbol the temps' definitions and the outputs read (inputs, sines and cosines, friction
+  // signs, parameters, temps): the one scan of what a program uses.
+  std::set<GiNaC::ex, GiNaC::ex_is_less> symbols() const;
 };
 
 /// Drops every temp that no output depends on.
