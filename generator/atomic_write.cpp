@@ -10,17 +10,43 @@ namespace dyngen::gen {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// Creates out and its missing parents; returns those it created, outermost first, for undoing.
+std::vector<fs::path> make_directories(const fs::path& out, const std::string& dir) {
+  std::vector<fs::path> missing;
+  std::error_code ec;
+  for (fs::path d = out; !d.empty(); d = d.parent_path()) {
+    const fs::file_status st = fs::status(d, ec);
+    if (fs::exists(st)) {
+      if (!fs::is_directory(st))
+        throw OutputError(fmt::format("{}: cannot create the output directory: {} is not a directory", dir, d.string()));
+      break;
+    }
+    missing.insert(missing.begin(), d);
+    if (d == d.parent_path()) break;  // a root that does not exist
+  }
+  std::vector<fs::path> made;
+  for (const fs::path& d : missing) {
+    fs::create_directory(d, ec);
+    if (ec) {
+      for (auto it = made.rbegin(); it != made.rend(); ++it) fs::remove(*it, ec);
+      throw OutputError(fmt::format("{}: cannot create the output directory {}: {}", dir, d.string(), ec.message()));
+    }
+    made.push_back(d);
+  }
+  return made;
+}
+
+}  // namespace
+
 void write_files(const std::string& dir, const std::vector<GeneratedFile>& files,
                  const std::vector<std::string>& owned) {
   fs::path out = fs::path(dir).lexically_normal();
   if (out.filename().empty()) out = out.parent_path();  // "a/b/" is the directory a/b
   if (out.empty()) out = ".";
-  const fs::path parent = out.has_parent_path() ? out.parent_path() : fs::path(".");
-  if (!fs::is_directory(parent))
-    throw OutputError(fmt::format("{}: the output directory's parent {} does not exist", dir, parent.string()));
+  const std::vector<fs::path> created = make_directories(out, dir);
   std::error_code ec;
-  const bool created = fs::create_directory(out, ec);
-  if (!fs::is_directory(out)) throw OutputError(fmt::format("{}: cannot create the output directory", dir));
   // Three steps, each undone on failure: write temporaries; move the old files aside; move the
   // new ones in. Only then are the old files, and outputs of an earlier run that this one no
   // longer makes, removed.
@@ -32,7 +58,7 @@ void write_files(const std::string& dir, const std::vector<GeneratedFile>& files
       fs::rename(old, out / name.substr(1, name.size() - 5), ec);
     }
     for (const fs::path& t : temporaries) fs::remove(t, ec);
-    if (created) fs::remove(out, ec);  // only if empty
+    for (auto it = created.rbegin(); it != created.rend(); ++it) fs::remove(*it, ec);  // only if empty
   };
   try {
     for (const GeneratedFile& f : files) {

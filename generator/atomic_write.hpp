@@ -13,18 +13,18 @@ struct GeneratedFile {
   std::string text;
 };
 
-/// The output cannot be written (missing parent, not writable).
+/// The output cannot be written (a path under a regular file, not writable).
 struct OutputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Writes every file into dir (created if its parent exists) through temporaries renamed at the
-/// end; a failure restores what was there and removes the directory if it created it. Files
+/// Writes every file into dir, creating dir and its missing parents, through temporaries renamed
+/// at the end; a failure restores what was there and removes the directories it created. Files
 /// in `owned` that this run did not write (a formulation generated before, not now) are removed.
 /// Throws OutputError, naming the path.
 void write_files(const std::string& dir, const std::vector<GeneratedFile>& files,
                  const std::vector<std::string>& owned = {});
-/// One file, the same way.
+/// One file, the same way (its directory created if missing).
 void write_file(const std::string& path, const std::string& text);
 
 }  // namespace dyngen::gen

@@ -34,8 +34,8 @@ void add_generate_command(CLI::App& app) {
   auto a = std::make_shared<Args>();
   add_robot_options(cmd, a->robot);
   cmd->add_option("--out", a->out,
-                  "Output directory (default generated/<name>, with --parameters runtime generated/runtime/<name>; "
-                  "its parent must exist)");
+                  "Output directory, created with its parents if missing (default generated/<name> under the "
+                  "working directory, with --parameters runtime generated/runtime/<name>)");
   cmd->add_option("--formulation", a->formulations, "Formulation to generate (repeatable; default all)");
   cmd->add_option("--extra", a->extras,
                   "What to generate beside the formulations: inertia (D, D^-1), bias (h, g, C), forward_dynamics, "
@@ -130,7 +130,7 @@ void add_generate_command(CLI::App& app) {
     o.source_sha256 = gen::sha256_hex(read_bytes(a->robot.path));
     o.regenerate = fmt::format("dyngen generate {}{}", source, extra);
     // Runtime-parameter code defaults to a directory of its own: generated/<name>/ is then exactly
-    // what the plain command makes.
+    // what the plain command makes. Relative to the working directory, as every relative path.
     const std::string out = !a->out.empty() ? a->out
                             : o.parameters == gen::Parameters::runtime ? "generated/runtime/" + r.robot.name
                                                                        : "generated/" + r.robot.name;

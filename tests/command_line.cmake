@@ -61,10 +61,25 @@ run(check_strict fail "puma600.toml:[0-9]+: links[[]1[]].inertia: .*triangle" ch
 run(check_bad_file fail "negative_mass.toml:[0-9]+: links[[]2[]].mass" check tests/data/bad/negative_mass.toml)
 run(check_missing_file fail "no_such.toml" check robots/no_such.toml)
 
+# --out: created with its missing parents; by default generated/<name> under the working directory.
+set(cheap --formulation improved_newton_euler --extra none --quiet)
+run(generate_missing_parent ok "" generate robots/puma600.toml --out "${WORK}/no/such/dir" ${cheap})
+if(NOT EXISTS "${WORK}/no/such/dir/puma600_dynamics.h" OR NOT EXISTS "${WORK}/no/such/dir/puma600_improved_newton_euler.cpp")
+  list(APPEND failures "generate_missing_parent: no files in ${WORK}/no/such/dir")
+endif()
+file(MAKE_DIRECTORY "${WORK}/elsewhere")
+execute_process(COMMAND "${DYNGEN}" generate "${SOURCE}/robots/puma600.toml" ${cheap} WORKING_DIRECTORY "${WORK}/elsewhere"
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT EXISTS "${WORK}/elsewhere/generated/puma600/puma600_dynamics.h")
+  list(APPEND failures "generate_default_out: exit ${rc}, no generated/puma600 under the working directory: ${err}")
+endif()
 # generate: errors leave nothing behind.
-run(generate_missing_parent fail "does not exist" generate robots/puma600.toml --out "${WORK}/no/such/dir" --quiet)
-if(EXISTS "${WORK}/no")
-  list(APPEND failures "generate_missing_parent: created ${WORK}/no")
+file(WRITE "${WORK}/plain_file" "not a directory\n")
+run(generate_under_file fail "plain_file/sub/dir: cannot create the output directory: .*plain_file is not a directory"
+    generate robots/puma600.toml --out "${WORK}/plain_file/sub/dir" ${cheap})
+file(READ "${WORK}/plain_file" plain)
+if(IS_DIRECTORY "${WORK}/plain_file" OR NOT plain STREQUAL "not a directory\n")
+  list(APPEND failures "generate_under_file: ${WORK}/plain_file changed")
 endif()
 run(generate_bad_robot fail "negative_mass.toml:[0-9]+" generate tests/data/bad/negative_mass.toml --out "${WORK}/bad" --quiet)
 if(EXISTS "${WORK}/bad")
