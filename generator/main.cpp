@@ -9,6 +9,7 @@
 #include "cli.hpp"
 #include "dyngen/robot_file.hpp"
 #include "generate.hpp"
+#include "provenance.hpp"
 
 namespace {
 // "--q -1.2,0.8" would read -1.2,0.8 as an option name: glue such values to their option.
@@ -33,6 +34,10 @@ std::vector<std::string> glue_negative_values(int argc, char** argv) {
 int main(int argc, char** argv) {
   CLI::App app{"dyngen: symbolic inverse dynamics for serial robot arms"};
   app.require_subcommand(1);
+  // The GiNaC version too: generated/ depends on it (README, "What generated/ depends on").
+  std::string version = dyngen::gen::version_text();
+  version.pop_back();  // CLI11 ends the text with a newline itself
+  app.set_version_flag("--version", version, "Print dyngen's version and the GiNaC version it was built with");
   dyngen::cli::add_base_parameters_command(app);
   dyngen::cli::add_check_command(app);
   dyngen::cli::add_eval_command(app);

@@ -254,6 +254,7 @@ add_test(NAME generated_matches_committed_and_is_deterministic
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/drift -P ${CMAKE_CURRENT_SOURCE_DIR}/drift.cmake)
 add_test(NAME command_line
   COMMAND ${CMAKE_COMMAND} -DDYNGEN=$<TARGET_FILE:dyngen> -DSOURCE=${PROJECT_SOURCE_DIR} -DCXX=${CMAKE_CXX_COMPILER}
+          -DVERSION=${PROJECT_VERSION} -DGINAC_VERSION=${GINAC_VERSION}
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli -P ${CMAKE_CURRENT_SOURCE_DIR}/command_line.cmake)
 add_test(NAME command_line_urdf
   COMMAND ${CMAKE_COMMAND} -DDYNGEN=$<TARGET_FILE:dyngen> -DSOURCE=${PROJECT_SOURCE_DIR}

@@ -1,4 +1,6 @@
-# The dyngen command line as a user meets it. Usage: cmake -DDYNGEN=... -DSOURCE=... -DWORK=... -P command_line.cmake
+# The dyngen command line as a user meets it.
+# Usage: cmake -DDYNGEN=... -DSOURCE=... -DWORK=... -DVERSION=<project version> -DGINAC_VERSION=<pkg-config's>
+#              -P command_line.cmake
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 set(failures "")
@@ -60,6 +62,12 @@ endif()
 run(check_strict fail "puma600.toml:[0-9]+: links[[]1[]].inertia: .*triangle" check --strict robots/puma600.toml)
 run(check_bad_file fail "negative_mass.toml:[0-9]+: links[[]2[]].mass" check tests/data/bad/negative_mass.toml)
 run(check_missing_file fail "no_such.toml" check robots/no_such.toml)
+
+# --version: CMakeLists.txt's project version and the GiNaC that generated/ depends on.
+run(version ok "" --version)
+if(NOT out STREQUAL "dyngen ${VERSION}\nGiNaC ${GINAC_VERSION}\n")
+  list(APPEND failures "version: printed '${out}', expected 'dyngen ${VERSION}', 'GiNaC ${GINAC_VERSION}'")
+endif()
 
 # --out: created with its missing parents; by default generated/<name> under the working directory.
 set(cheap --formulation improved_newton_euler --extra none --quiet)
