@@ -8,6 +8,14 @@
 # forward_dynamics derivatives: D, D^-1, h, g, C, forward dynamics and their derivatives; add
 # regressor, or give none), SCALAR to both; OPTIONS are passed verbatim to `dyngen generate`
 # (e.g. URDF's --base, --tip).
+#
+# Provenance: dyngen runs in the calling project's PROJECT_SOURCE_DIR and is given the robot
+# file relative to it, so the banner's `source` and `regenerate` lines name no absolute path and
+# two checkouts of the project generate byte-identical files (the regenerate line is then to be
+# run in that directory). PROJECT_SOURCE_DIR rather than CMAKE_SOURCE_DIR: the project that calls
+# dyngen_add_robot() gives the same text whether it is built alone or inside a super-project.
+# A robot file outside that directory is named with "../"; paths inside OPTIONS reach the banner
+# as given.
 include_guard(GLOBAL)
 
 function(dyngen_add_robot)
@@ -73,9 +81,11 @@ function(dyngen_add_robot)
     file(REMOVE ${stale})
   endif()
   file(MAKE_DIRECTORY "${out}")
+  file(RELATIVE_PATH source "${PROJECT_SOURCE_DIR}" "${robot}")  # for the banner (above)
   add_custom_command(
     OUTPUT ${outputs}
-    COMMAND dyngen::dyngen generate "${robot}" --out "${out}" ${args} --quiet
+    COMMAND dyngen::dyngen generate "${source}" --out "${out}" ${args} --quiet
+    WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
     DEPENDS "${robot}" dyngen::dyngen
     COMMENT "dyngen: generating ${arg_TARGET} from ${robot}"
     VERBATIM)

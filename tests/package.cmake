@@ -1,7 +1,8 @@
 # The installed package as a user sees it: cmake --install a dyngen build into a scratch prefix,
 # build examples/controller against it with the firmware flags and run it; then check that the
 # generated sources follow the robot file and the generator, that an unchanged tree rebuilds
-# nothing, and that dyngen_add_robot's argument errors read well.
+# nothing, that two copies of a project in different directories generate identical files, and
+# that dyngen_add_robot's argument errors read well.
 # Usage: cmake -DDYNGEN_BUILD=<dyngen build tree> -DSOURCE=<repo> -DWORK=<scratch dir>
 #              [-DGENERATOR=<cmake generator>] [-DCXX=<C++ compiler>] -P package.cmake
 cmake_minimum_required(VERSION 3.25)  # policies: quoted if() arguments are not variables
@@ -100,6 +101,42 @@ foreach(step IN ITEMS "robot file" "nothing" "generator")
 endforeach()
 run("running the rebuilt controller" "${program}")
 
+# ---- provenance: two checkouts of one project, at different depths, generate the same bytes ----
+set(copies "${WORK}/checkout1/arm" "${WORK}/checkout2/deeper/arm")
+set(generator_options "")
+if(GENERATOR)
+  list(APPEND generator_options -G "${GENERATOR}")
+endif()
+if(CXX)
+  list(APPEND generator_options -DCMAKE_CXX_COMPILER=${CXX})
+endif()
+foreach(copy IN LISTS copies)
+  file(MAKE_DIRECTORY "${copy}/robots")
+  file(COPY_FILE "${SOURCE}/tests/data/arms/one_joint.toml" "${copy}/robots/one_joint.toml")
+  file(WRITE "${copy}/CMakeLists.txt"
+       "cmake_minimum_required(VERSION 3.16)\nproject(arm LANGUAGES CXX)\nfind_package(dyngen REQUIRED)\n"
+       "dyngen_add_robot(TARGET arm ROBOT robots/one_joint.toml FORMULATIONS improved_newton_euler EXTRAS none "
+       "SCALAR double)\n")
+  run("configuring ${copy}" "${CMAKE_COMMAND}" -S "${copy}" -B "${copy}/build" -DCMAKE_PREFIX_PATH=${prefix}
+      ${generator_options})
+  run("building ${copy}" "${CMAKE_COMMAND}" --build "${copy}/build")
+endforeach()
+list(GET copies 0 first)
+list(GET copies 1 second)
+file(GLOB generated RELATIVE "${first}/build/arm_generated" "${first}/build/arm_generated/*")
+if(NOT generated STREQUAL "one_joint_dynamics.h;one_joint_improved_newton_euler.cpp")
+  message(FATAL_ERROR "dyngen_add_robot(arm) generated [${generated}]")
+endif()
+foreach(name IN LISTS generated)
+  file(READ "${first}/build/arm_generated/${name}" text1)
+  file(READ "${second}/build/arm_generated/${name}" text2)
+  string(FIND "${text1}" "${WORK}" absolute)
+  if(NOT text1 STREQUAL text2 OR NOT absolute EQUAL -1 OR NOT text1 MATCHES "source +robots/one_joint.toml ")
+    message(FATAL_ERROR "${name} differs between ${first} and ${second}, or names an absolute path, or not "
+                        "robots/one_joint.toml as its source:\n${text1}")
+  endif()
+endforeach()
+
 # ---- dyngen_add_robot's argument errors ----
 set(cases
   "TARGET x SCALAR double|ROBOT <robot file> is required"
@@ -128,4 +165,5 @@ foreach(case IN LISTS cases)
   endif()
 endforeach()
 message(STATUS "installed package: example built with the firmware flags and run; regenerated on "
-               "robot file and generator changes, nothing on a no-op rebuild; ${i} argument errors checked")
+               "robot file and generator changes, nothing on a no-op rebuild; two checkouts generate the same "
+               "bytes; ${i} argument errors checked")
