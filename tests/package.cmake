@@ -56,14 +56,15 @@ if(NOT installed_names STREQUAL expected)
 endif()
 
 # ---- the example, as a user builds it ----
-set(configure_options -DCMAKE_PREFIX_PATH=${prefix} -DPUMA600_ROBOT_FILE=${robot}
-    "-DCMAKE_CXX_FLAGS=-Wall -Wextra -Werror -fno-exceptions -fno-rtti")
+set(toolchain_options "")  # this build's generator and compiler, for every project configured here
 if(GENERATOR)
-  list(APPEND configure_options -G "${GENERATOR}")
+  list(APPEND toolchain_options -G "${GENERATOR}")
 endif()
 if(CXX)
-  list(APPEND configure_options -DCMAKE_CXX_COMPILER=${CXX})
+  list(APPEND toolchain_options -DCMAKE_CXX_COMPILER=${CXX})
 endif()
+set(configure_options -DCMAKE_PREFIX_PATH=${prefix} -DPUMA600_ROBOT_FILE=${robot}
+    "-DCMAKE_CXX_FLAGS=-Wall -Wextra -Werror -fno-exceptions -fno-rtti" ${toolchain_options})
 run("configuring examples/controller"
     "${CMAKE_COMMAND}" -S "${SOURCE}/examples/controller" -B "${build}" ${configure_options})
 file(STRINGS "${build}/CMakeCache.txt" found REGEX "^dyngen_DIR:")
@@ -103,13 +104,6 @@ run("running the rebuilt controller" "${program}")
 
 # ---- provenance: two checkouts of one project, at different depths, generate the same bytes ----
 set(copies "${WORK}/checkout1/arm" "${WORK}/checkout2/deeper/arm")
-set(generator_options "")
-if(GENERATOR)
-  list(APPEND generator_options -G "${GENERATOR}")
-endif()
-if(CXX)
-  list(APPEND generator_options -DCMAKE_CXX_COMPILER=${CXX})
-endif()
 foreach(copy IN LISTS copies)
   file(MAKE_DIRECTORY "${copy}/robots")
   file(COPY_FILE "${SOURCE}/tests/data/arms/one_joint.toml" "${copy}/robots/one_joint.toml")
@@ -118,7 +112,7 @@ foreach(copy IN LISTS copies)
        "dyngen_add_robot(TARGET arm ROBOT robots/one_joint.toml FORMULATIONS improved_newton_euler EXTRAS none "
        "SCALAR double)\n")
   run("configuring ${copy}" "${CMAKE_COMMAND}" -S "${copy}" -B "${copy}/build" -DCMAKE_PREFIX_PATH=${prefix}
-      ${generator_options})
+      ${toolchain_options})
   run("building ${copy}" "${CMAKE_COMMAND}" --build "${copy}/build")
 endforeach()
 list(GET copies 0 first)
