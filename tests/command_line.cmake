@@ -93,9 +93,9 @@ run(generate_bad_robot fail "negative_mass.toml:[0-9]+" generate tests/data/bad/
 if(EXISTS "${WORK}/bad")
   list(APPEND failures "generate_bad_robot: wrote ${WORK}/bad")
 endif()
-run(generate_one ok "" generate robots/puma600.toml --out "${WORK}/ine" --formulation improved_newton_euler --scalar float --quiet)
+run(generate_one ok "" generate tests/data/arms/prismatic_first.toml --out "${WORK}/ine" --formulation improved_newton_euler --scalar float --quiet)
 file(GLOB written RELATIVE "${WORK}/ine" "${WORK}/ine/*")
-if(NOT written STREQUAL "puma600_bias.cpp;puma600_derivatives.cpp;puma600_dynamics.h;puma600_forward_dynamics.cpp;puma600_improved_newton_euler.cpp;puma600_inertia.cpp;puma600_regressor.cpp")
+if(NOT written STREQUAL "prismatic_first_bias.cpp;prismatic_first_derivatives.cpp;prismatic_first_dynamics.h;prismatic_first_forward_dynamics.cpp;prismatic_first_improved_newton_euler.cpp;prismatic_first_inertia.cpp;prismatic_first_regressor.cpp")
   list(APPEND failures "generate_one: wrote [${written}]")
 endif()
 run(generate_no_extra ok "" generate robots/puma600.toml --out "${WORK}/bare" --formulation improved_newton_euler --extra none --quiet)
@@ -116,7 +116,7 @@ run(generate_list_runtime ok "" generate robots/puma600.toml --parameters runtim
 if(NOT out STREQUAL "puma600_dynamics_p.h\npuma600_improved_newton_euler_p.cpp\npuma600_inertia_p.cpp\npuma600_bias_p.cpp\npuma600_forward_dynamics_p.cpp\npuma600_derivatives_p.cpp\n")
   list(APPEND failures "generate_list_runtime: '${out}'")
 endif()
-run(generate_progress ok "expand.*simplify.*emit.*puma600_improved_newton_euler_tau" generate robots/puma600.toml --out "${WORK}/all")
+run(generate_progress ok "expand.*simplify.*emit.*prismatic_first_improved_newton_euler_tau" generate tests/data/arms/prismatic_first.toml --out "${WORK}/all")
 
 # Every simplification switch and the float-only output still give firmware-clean code.
 foreach(flags "--no-fold" "--no-trig" "--no-cse" "--no-factor" "--no-group" "--scalar;float" "--parameters;runtime"
@@ -144,16 +144,16 @@ endif()
 # A repeated formulation is a usage error; regenerating fewer formulations removes the others.
 run(generate_twice fail "given twice" generate robots/puma600.toml --out "${WORK}/twice" --formulation improved_newton_euler
     --formulation newton_euler --formulation newton_euler --quiet)
-run(generate_fewer ok "" generate robots/puma600.toml --out "${WORK}/all" --formulation newton_euler --quiet)
+run(generate_fewer ok "" generate tests/data/arms/prismatic_first.toml --out "${WORK}/all" --formulation newton_euler --quiet)
 file(GLOB left RELATIVE "${WORK}/all" "${WORK}/all/*")
-if(NOT left STREQUAL "puma600_bias.cpp;puma600_derivatives.cpp;puma600_dynamics.h;puma600_forward_dynamics.cpp;puma600_inertia.cpp;puma600_newton_euler.cpp;puma600_regressor.cpp")
+if(NOT left STREQUAL "prismatic_first_bias.cpp;prismatic_first_derivatives.cpp;prismatic_first_dynamics.h;prismatic_first_forward_dynamics.cpp;prismatic_first_inertia.cpp;prismatic_first_newton_euler.cpp;prismatic_first_regressor.cpp")
   list(APPEND failures "generate_fewer: ${WORK}/all holds [${left}]")
 endif()
 # Runtime-parameter files live beside the baked ones; each kind removes only its own.
-run(generate_runtime ok "" generate robots/puma600.toml --out "${WORK}/all" --parameters runtime
+run(generate_runtime ok "" generate tests/data/arms/prismatic_first.toml --out "${WORK}/all" --parameters runtime
     --formulation improved_newton_euler --extra forward_dynamics --quiet)
 file(GLOB left RELATIVE "${WORK}/all" "${WORK}/all/*")
-if(NOT left STREQUAL "puma600_bias.cpp;puma600_derivatives.cpp;puma600_dynamics.h;puma600_dynamics_p.h;puma600_forward_dynamics.cpp;puma600_forward_dynamics_p.cpp;puma600_improved_newton_euler_p.cpp;puma600_inertia.cpp;puma600_newton_euler.cpp;puma600_regressor.cpp")
+if(NOT left STREQUAL "prismatic_first_bias.cpp;prismatic_first_derivatives.cpp;prismatic_first_dynamics.h;prismatic_first_dynamics_p.h;prismatic_first_forward_dynamics.cpp;prismatic_first_forward_dynamics_p.cpp;prismatic_first_improved_newton_euler_p.cpp;prismatic_first_inertia.cpp;prismatic_first_newton_euler.cpp;prismatic_first_regressor.cpp")
   list(APPEND failures "generate_runtime: ${WORK}/all holds [${left}]")
 endif()
 
