@@ -1,11 +1,16 @@
-# Builds the float torque functions for a Cortex-M4F, runs them under QEMU (mps2-an386, with
-# semihosting), and compares what they print with the host's double results; reports each
-# function's .text size and op counts.
+# Builds every float function of the PUMA-600 for a Cortex-M4F, runs them under QEMU
+# (mps2-an386, with semihosting, -icount shift=0), and compares what they print with the host's
+# double results; reports each function's .text size, op counts, largest error and
+# instructions per call (with libm trigonometry and, when DYNGEN is given, with --trig builtin).
 #
 #   cmake [-DARM_GXX=<arm-none-eabi-g++>] [-DQEMU=<qemu-system-arm>] [-DHOST_CXX=<c++>]
-#         [-DGENERATED=<dir with puma600_*.cpp>] [-DWORK=<scratch dir>] [-DTOLERANCE=1e-3]
+#         [-DGENERATED=<dir with puma600_*.cpp>] [-DRUNTIME_GENERATED=<dir with puma600_*_p.cpp>]
+#         [-DDYNGEN=<dyngen executable>] [-DWORK=<scratch dir>] [-DTOLERANCE_SCALE=1]
 #         [-DQEMU_TIMEOUT=<s>] -P firmware/run_firmware_test.cmake
-# GENERATED defaults to the committed generated/puma600, WORK to ./build-firmware.
+# GENERATED defaults to the committed generated/puma600, RUNTIME_GENERATED to GENERATED when
+# that holds puma600_dynamics_p.h (the build tree's does), else to ../runtime/puma600 beside it
+# (the committed generated/runtime/puma600), WORK to ./build-firmware. Without DYNGEN the
+# --trig builtin build is left out and its columns say so.
 #
 # Without the cross compiler or QEMU it prints "dyngen firmware test SKIPPED: ..." and succeeds,
 # which ctest reports as skipped (SKIP_REGULAR_EXPRESSION); with DYNGEN_REQUIRE_FIRMWARE=1 in
@@ -20,8 +25,16 @@ get_filename_component(GENERATED "${GENERATED}" ABSOLUTE)
 if(NOT WORK)
   set(WORK "${CMAKE_CURRENT_BINARY_DIR}/build-firmware")  # run from the repository root: build*/ is ignored
 endif()
-if(NOT TOLERANCE)
-  set(TOLERANCE 1e-3)
+if(NOT RUNTIME_GENERATED)
+  if(EXISTS "${GENERATED}/puma600_dynamics_p.h")
+    set(RUNTIME_GENERATED "${GENERATED}")
+  else()
+    set(RUNTIME_GENERATED "${GENERATED}/../runtime/puma600")
+  endif()
+endif()
+get_filename_component(RUNTIME_GENERATED "${RUNTIME_GENERATED}" ABSOLUTE)
+if(NOT TOLERANCE_SCALE)
+  set(TOLERANCE_SCALE 1)  # multiplies compare.cpp's per-row tolerances
 endif()
 if(NOT QEMU_TIMEOUT)
   set(QEMU_TIMEOUT 60)  # the run itself takes well under a second
@@ -63,9 +76,9 @@ if(NOT IS_ABSOLUTE "${rdimon}")
   message(FATAL_ERROR "dyngen firmware test: ${ARM_GXX} has no newlib (librdimon.a); "
                       "install libnewlib-arm-none-eabi and libstdc++-arm-none-eabi-newlib")
 endif()
-foreach(f puma600_dynamics.h puma600_lagrange_euler.cpp)
-  if(NOT EXISTS "${GENERATED}/${f}")
-    message(FATAL_ERROR "dyngen firmware test: ${GENERATED}/${f} does not exist")
+foreach(f ${GENERATED}/puma600_dynamics.h ${GENERATED}/puma600_lagrange_euler.cpp ${RUNTIME_GENERATED}/puma600_dynamics_p.h)
+  if(NOT EXISTS "${f}")
+    message(FATAL_ERROR "dyngen firmware test: ${f} does not exist")
   endif()
 endforeach()
 
@@ -82,6 +95,41 @@ function(run what)
     message(FATAL_ERROR "dyngen firmware test: ${what} failed (${rc}):\n${out}")
   endif()
 endfunction()
+# Every core: the ARM build is one long file (Lagrange-Euler, first in the list) beside many
+# short ones, so two jobs take about as long as that file alone.
+cmake_host_system_information(RESULT jobs QUERY NUMBER_OF_LOGICAL_CORES)
+
+# ---- the arm once more with --trig builtin, renamed puma600_builtin so that both link into
+# one image: only what computes trigonometry (the improved N-E and the family), float only.
+# Regenerated when dyngen or the robot file changes (a stamp of both); dyngen's output is
+# deterministic, so a regeneration that changes nothing recompiles nothing (copy_if_different).
+set(builtin_dir "")
+if(DYNGEN)
+  set(builtin_dir "${WORK}/builtin")
+  file(READ "${FIRMWARE_DIR}/../robots/puma600.toml" toml)
+  string(REPLACE "name = \"puma600\"" "name = \"puma600_builtin\"" renamed "${toml}")
+  file(SHA256 "${DYNGEN}" dyngen_hash)
+  string(SHA256 stamp "${dyngen_hash}${renamed}")
+  set(stamp_file "${builtin_dir}/stamp")
+  set(old_stamp "")
+  if(EXISTS "${stamp_file}")
+    file(READ "${stamp_file}" old_stamp)
+  endif()
+  if(NOT old_stamp STREQUAL stamp)
+    file(MAKE_DIRECTORY "${builtin_dir}/new")
+    file(WRITE "${builtin_dir}/puma600_builtin.toml" "${renamed}")
+    run("dyngen generate --trig builtin" "${DYNGEN}" generate "${builtin_dir}/puma600_builtin.toml"
+        --formulation improved_newton_euler --extra inertia --extra bias --extra forward_dynamics --extra derivatives
+        --trig builtin --scalar float --out "${builtin_dir}/new" --quiet)
+    file(GLOB made "${builtin_dir}/new/*")
+    foreach(f ${made})
+      get_filename_component(name "${f}" NAME)
+      file(COPY_FILE "${f}" "${builtin_dir}/${name}" ONLY_IF_DIFFERENT)
+    endforeach()
+    file(REMOVE_RECURSE "${builtin_dir}/new")
+    file(WRITE "${stamp_file}" "${stamp}")
+  endif()
+endif()
 
 # ---- host: the double reference and the comparison ----
 set(host_options "")
@@ -89,23 +137,25 @@ if(HOST_CXX)
   list(APPEND host_options "-DCMAKE_CXX_COMPILER=${HOST_CXX}")
 endif()
 run("configuring the host build" "${CMAKE_COMMAND}" -S "${FIRMWARE_DIR}" -B "${WORK}/host"
-    "-DDYNGEN_GENERATED_DIR=${GENERATED}" ${host_options})
-run("building the host reference" "${CMAKE_COMMAND}" --build "${WORK}/host")
+    "-DDYNGEN_GENERATED_DIR=${GENERATED}" "-DDYNGEN_RUNTIME_DIR=${RUNTIME_GENERATED}" ${host_options})
+run("building the host reference" "${CMAKE_COMMAND}" --build "${WORK}/host" --parallel ${jobs})
 string(TIMESTAMP t1 "%s")
 
 # ---- the Cortex-M4F image ----
 run("configuring the firmware build" "${CMAKE_COMMAND}" -S "${FIRMWARE_DIR}" -B "${WORK}/arm"
     "-DCMAKE_TOOLCHAIN_FILE=${FIRMWARE_DIR}/cortex-m4f.cmake" "-DDYNGEN_ARM_PREFIX=${ARM_PREFIX}"
-    "-DDYNGEN_GENERATED_DIR=${GENERATED}")
-run("building the firmware" "${CMAKE_COMMAND}" --build "${WORK}/arm")
+    "-DDYNGEN_GENERATED_DIR=${GENERATED}" "-DDYNGEN_RUNTIME_DIR=${RUNTIME_GENERATED}"
+    "-DDYNGEN_BUILTIN_DIR=${builtin_dir}")
+run("building the firmware" "${CMAKE_COMMAND}" --build "${WORK}/arm" --parallel ${jobs})
 set(elf "${WORK}/arm/puma600_firmware.elf")
 string(TIMESTAMP t2 "%s")
 
 # ---- run both, compare ----
 # QEMU resets the core, which loads its stack pointer and reset vector from the image's vector
 # table at 0; the image writes through semihosting and ends QEMU with SYS_EXIT, whose status is
-# main's. The timeout only guards against a hang.
-execute_process(COMMAND "${QEMU}" -machine mps2-an386 -nographic -semihosting -kernel "${elf}"
+# main's. The timeout only guards against a hang. -icount shift=0: virtual time advances 1 ns
+# per instruction, which makes SysTick an instruction counter (firmware/instructions.hpp).
+execute_process(COMMAND "${QEMU}" -machine mps2-an386 -nographic -semihosting -icount shift=0 -kernel "${elf}"
                 INPUT_FILE /dev/null OUTPUT_FILE "${WORK}/firmware.txt" ERROR_VARIABLE err
                 RESULT_VARIABLE rc TIMEOUT ${QEMU_TIMEOUT})
 if(NOT rc EQUAL 0)
@@ -118,50 +168,54 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "dyngen firmware test: puma600_host_reference failed (${rc})")
 endif()
 string(TIMESTAMP t3 "%s")
-execute_process(COMMAND "${WORK}/host/compare_torques" "${WORK}/host.txt" "${WORK}/firmware.txt" ${TOLERANCE}
+execute_process(COMMAND "${WORK}/host/compare_torques" "${WORK}/host.txt" "${WORK}/firmware.txt" ${TOLERANCE_SCALE}
                 RESULT_VARIABLE compared OUTPUT_VARIABLE compare_out ERROR_VARIABLE compare_out)
+if(NOT compared EQUAL 0 AND NOT compared EQUAL 1)
+  message(FATAL_ERROR "dyngen firmware test: compare_torques ${WORK}/host.txt ${WORK}/firmware.txt: ${compared}\n${compare_out}")
+endif()
+string(REGEX REPLACE "(^|\n)# error [^\n]*" "" compare_summary "${compare_out}")
+string(REGEX REPLACE "^\n+" "" compare_summary "${compare_summary}")
 
-# ---- .text size of each function in the image, beside its op counts ----
+# ---- each float function: .text size, op counts, calls, largest error, instructions per call ----
 # nm -S gives a function's size, literal pool included; the image holds only what main calls.
-# The calls of each float function come from its disassembly: sinf and cosf are expected, a
-# double routine (__aeabi_d*, sin, cos) would mean a float twin computing in software double.
+# The calls of each float function come from its disassembly: sinf and cosf are expected with
+# libm trigonometry, a double routine (__aeabi_d*, sin, cos) would mean a float twin computing
+# in software double, with libm or with --trig builtin trigonometry.
 execute_process(COMMAND "${ARM_PREFIX}nm" -S "${elf}" OUTPUT_VARIABLE symbols RESULT_VARIABLE rc)
 execute_process(COMMAND "${ARM_PREFIX}size" "${elf}" OUTPUT_VARIABLE image_size)
 string(REGEX REPLACE "\n$" "" image_size "${image_size}")
-set(rows
-  "lagrange_euler_tau_f|lagrange_euler|Lagrange-Euler"
-  "recursive_lagrange_tau_f|recursive_lagrange|recursive L-E 4x4"
-  "recursive_lagrange_3x3_tau_f|recursive_lagrange_3x3|recursive L-E 3x3"
-  "newton_euler_tau_f|newton_euler|N-E, base coordinates"
-  "improved_newton_euler_tau_f|improved_newton_euler|improved N-E"
-  "lagrange_euler_inertia_matrix_f|lagrange_euler|D(q), from L-E"
-  "lagrange_euler_coriolis_centrifugal_f|lagrange_euler|h(q, qd), from L-E"
-  "lagrange_euler_gravity_f|lagrange_euler|G(q), from L-E"
-  "inertia_matrix_f|inertia|D(q), composite rigid body"
-  "inverse_inertia_matrix_f|inertia|D(q)^-1"
-  "coriolis_centrifugal_f|bias|h(q, qd), N-E"
-  "gravity_f|bias|g(q), N-E"
-  "coriolis_matrix_f|bias|C(q, qd), N-E on dual numbers"
-  "forward_dynamics_f|forward_dynamics|forward dynamics"
-  "inverse_dynamics_derivatives_f|derivatives|d tau / d(q, qd)"
-  "forward_dynamics_derivatives_f|derivatives|d qdd / d(q, qd, tau)")
-set(table "| function | | .text bytes | mul | add | div | sin | cos | calls |\n|---|---|--:|--:|--:|--:|--:|--:|---|\n")
-set(bad_calls "")
-foreach(row ${rows})
-  string(REPLACE "|" ";" row "${row}")
-  list(GET row 0 fn)
-  list(GET row 1 source)
-  list(GET row 2 label)
-  set(symbol "puma600_${fn}")
+file(READ "${WORK}/firmware.txt" firmware_out)
+# The counter's rate (instructions.hpp): a loop of 2,000,000 instructions must take 50,000 ticks
+# of 40 instructions, to within the two counter reads; anything else means QEMU's -icount did not
+# give one instruction per ns, and the counts below would be host time.
+if(NOT firmware_out MATCHES "# calibration ([0-9]+) instructions in ([0-9]+) ticks: ([0-9]+) per tick")
+  message(FATAL_ERROR "dyngen firmware test: no calibration line in ${WORK}/firmware.txt")
+endif()
+math(EXPR calibration_off "${CMAKE_MATCH_2} * 40 - ${CMAKE_MATCH_1}")
+if(NOT CMAKE_MATCH_3 EQUAL 40 OR calibration_off GREATER 80 OR calibration_off LESS -80)
+  message(FATAL_ERROR "dyngen firmware test: SysTick counted ${CMAKE_MATCH_2} ticks for ${CMAKE_MATCH_1} "
+                      "instructions (${CMAKE_MATCH_3} per tick), not 1 per 40 instructions: is -icount shift=0 in effect?")
+endif()
+set(calibration "${CMAKE_MATCH_1} instructions in ${CMAKE_MATCH_2} ticks")
+function(instructions out symbol)
+  if(NOT firmware_out MATCHES "# instructions ${symbol} (-?[0-9]+)\n")
+    message(FATAL_ERROR "dyngen firmware test: no instruction count of ${symbol} in ${WORK}/firmware.txt")
+  endif()
+  set(${out} "${CMAKE_MATCH_1}" PARENT_SCOPE)
+endfunction()
+function(largest_error out row)
+  if(NOT compare_out MATCHES "# error ${row} ([0-9.e+-]+) ([0-9.e+-]+)\n")
+    message(FATAL_ERROR "dyngen firmware test: compare_torques printed no error for ${row}")
+  endif()
+  set(${out} "${CMAKE_MATCH_1}" PARENT_SCOPE)
+  set(${out}_tolerance "${CMAKE_MATCH_2}" PARENT_SCOPE)
+endfunction()
+# .text bytes and sorted callees of symbol; a callee in `forbidden` (a regex) is a failure.
+function(inspect bytes_out calls_out symbol forbidden)
   if(NOT symbols MATCHES "([0-9a-f]+) ([0-9a-f]+) [Tt] ${symbol}\n")
     message(FATAL_ERROR "dyngen firmware test: ${symbol} is not in ${elf}")
   endif()
   math(EXPR bytes "0x${CMAKE_MATCH_2}")
-  file(READ "${GENERATED}/puma600_${source}.cpp" text)
-  if(NOT text MATCHES "// ops: ([0-9]+) mul, ([0-9]+) add, ([0-9]+) div, ([0-9]+) sin, ([0-9]+) cos\nextern \"C\" (void|int) ${symbol}\\(")
-    message(FATAL_ERROR "dyngen firmware test: no // ops: line above ${symbol} in puma600_${source}.cpp")
-  endif()
-  set(ops "${CMAKE_MATCH_1} | ${CMAKE_MATCH_2} | ${CMAKE_MATCH_3} | ${CMAKE_MATCH_4} | ${CMAKE_MATCH_5}")
   execute_process(COMMAND "${ARM_PREFIX}objdump" -d --no-show-raw-insn "--disassemble=${symbol}" "${elf}"
                   OUTPUT_VARIABLE asm)
   string(REGEX MATCHALL "\tb[a-z.]*\t+[0-9a-f]+ <[A-Za-z_][A-Za-z0-9_]*>" branches "${asm}")
@@ -175,27 +229,118 @@ foreach(row ${rows})
   list(REMOVE_DUPLICATES calls)
   list(SORT calls)
   foreach(callee ${calls})
-    if(callee MATCHES "^__aeabi_d|^(sin|cos)$")
-      list(APPEND bad_calls "${symbol} calls ${callee}")
+    if(callee MATCHES "${forbidden}")
+      set_property(GLOBAL APPEND PROPERTY bad_calls "${symbol} calls ${callee}")
     endif()
   endforeach()
   list(JOIN calls ", " calls)
-  string(APPEND table "| `${symbol}` | ${label} | ${bytes} | ${ops} | ${calls} |\n")
+  set(${bytes_out} "${bytes}" PARENT_SCOPE)
+  set(${calls_out} "${calls}" PARENT_SCOPE)
+endfunction()
+# function (without puma600_) | generated file it is in | label; "*" after the file: also in the
+# --trig builtin build.
+set(rows
+  "lagrange_euler_tau_f|lagrange_euler|Lagrange-Euler"
+  "recursive_lagrange_tau_f|recursive_lagrange|recursive L-E 4x4"
+  "recursive_lagrange_3x3_tau_f|recursive_lagrange_3x3|recursive L-E 3x3"
+  "newton_euler_tau_f|newton_euler|N-E, base coordinates"
+  "improved_newton_euler_tau_f|improved_newton_euler*|improved N-E"
+  "lagrange_euler_tau_sc_f|lagrange_euler|Lagrange-Euler, sin/cos given"
+  "recursive_lagrange_tau_sc_f|recursive_lagrange|recursive L-E 4x4, sin/cos given"
+  "recursive_lagrange_3x3_tau_sc_f|recursive_lagrange_3x3|recursive L-E 3x3, sin/cos given"
+  "newton_euler_tau_sc_f|newton_euler|N-E, base coordinates, sin/cos given"
+  "improved_newton_euler_tau_sc_f|improved_newton_euler|improved N-E, sin/cos given"
+  "lagrange_euler_inertia_matrix_f|lagrange_euler|D(q), from L-E"
+  "lagrange_euler_coriolis_centrifugal_f|lagrange_euler|h(q, qd), from L-E"
+  "lagrange_euler_coriolis_matrix_f|lagrange_euler|C(q, qd), from L-E"
+  "lagrange_euler_gravity_f|lagrange_euler|G(q), from L-E"
+  "inertia_matrix_f|inertia*|D(q), composite rigid body"
+  "inverse_inertia_matrix_f|inertia*|D(q)^-1"
+  "coriolis_centrifugal_f|bias*|h(q, qd), N-E"
+  "gravity_f|bias*|g(q), N-E"
+  "coriolis_matrix_f|bias*|C(q, qd), N-E on dual numbers"
+  "forward_dynamics_f|forward_dynamics*|forward dynamics"
+  "inverse_dynamics_derivatives_f|derivatives*|d tau / d(q, qd)"
+  "forward_dynamics_derivatives_f|derivatives*|d qdd / d(q, qd, tau)"
+  "regressor_f|regressor|Y(q, qd, qdd), 6 x 84"
+  "base_regressor_f|regressor|Y_B(q, qd, qdd), 6 x 58"
+  "base_parameters_f|regressor|pi_B = K pi"
+  "improved_newton_euler_tau_p_f|improved_newton_euler_p|improved N-E, pi given"
+  "improved_newton_euler_tau_p_sc_f|improved_newton_euler_p|improved N-E, pi, sin/cos given"
+  "forward_dynamics_p_f|forward_dynamics_p|forward dynamics, pi given")
+set(table "| function | | .text bytes | mul | add | div | sin | cos | instructions per call | builtin trig: .text bytes | builtin trig: instructions per call | largest error (tolerance) | calls |\n|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|---|\n")
+set_property(GLOBAL PROPERTY bad_calls "")
+foreach(row ${rows})
+  string(REPLACE "|" ";" row "${row}")
+  list(GET row 0 fn)
+  list(GET row 1 source)
+  list(GET row 2 label)
+  set(in_builtin OFF)
+  if(source MATCHES "[*]$")
+    string(REGEX REPLACE "[*]$" "" source "${source}")
+    set(in_builtin ON)
+  endif()
+  set(symbol "puma600_${fn}")
+  inspect(bytes calls "${symbol}" "^__aeabi_d|^(sin|cos)$")
+  set(dir "${GENERATED}")
+  if(source MATCHES "_p$")
+    set(dir "${RUNTIME_GENERATED}")
+  endif()
+  file(READ "${dir}/puma600_${source}.cpp" text)
+  if(NOT text MATCHES "// ops: ([0-9]+) mul, ([0-9]+) add, ([0-9]+) div, ([0-9]+) sin, ([0-9]+) cos\nextern \"C\" (void|int) ${symbol}\\(")
+    message(FATAL_ERROR "dyngen firmware test: no // ops: line above ${symbol} in puma600_${source}.cpp")
+  endif()
+  set(ops "${CMAKE_MATCH_1} | ${CMAKE_MATCH_2} | ${CMAKE_MATCH_3} | ${CMAKE_MATCH_4} | ${CMAKE_MATCH_5}")
+  instructions(count "${symbol}")
+  string(REGEX REPLACE "_f$" "" error_row "${fn}")
+  largest_error(error "${error_row}")
+  set(error_text "${error} (${error_tolerance})")
+  set(builtin_bytes "–")
+  set(builtin_count "–")
+  if(in_builtin AND builtin_dir)
+    # No double either (issue #14). sinf and cosf stay as calls: the kernel's fallback beyond
+    # |q| > 1.25e4 rad, inf and NaN (runtime/include/dyngen/sincos.hpp), which no state here takes.
+    inspect(builtin_bytes builtin_calls "puma600_builtin_${fn}" "^__aeabi_d|^(sin|cos)$")
+    instructions(builtin_count "puma600_builtin_${fn}")
+    largest_error(builtin_error "builtin:${error_row}")
+    set(error_text "${error} (${error_tolerance}); builtin ${builtin_error}")
+    if(fn STREQUAL "improved_newton_euler_tau_f")
+      math(EXPR builtin_percent "(100 * ${builtin_count} + ${count} / 2) / ${count}")
+      set(builtin_ratio "`puma600_improved_newton_euler_tau_f` with builtin trig takes ${builtin_count} instructions per call, ${builtin_percent} % of the ${count} with libm's sinf and cosf (issue #14's target: at most 50 %).")
+    endif()
+  endif()
+  string(APPEND table "| `${symbol}` | ${label} | ${bytes} | ${ops} | ${count} | ${builtin_bytes} | ${builtin_count} | ${error_text} | ${calls} |\n")
 endforeach()
+get_property(bad_calls GLOBAL PROPERTY bad_calls)
+if(NOT builtin_dir)
+  set(builtin_ratio "The --trig builtin build was left out (no -DDYNGEN=<dyngen>).")
+endif()
 math(EXPR host_s "${t1} - ${t0}")
 math(EXPR arm_s "${t2} - ${t1}")
 math(EXPR run_s "${t3} - ${t2}")
 execute_process(COMMAND "${ARM_GXX}" --version OUTPUT_VARIABLE gcc_version)
 string(REGEX REPLACE "\n.*" "" gcc_version "${gcc_version}")
-string(CONCAT report "# puma600 float torque functions on a Cortex-M4F\n\n"
+# Paths in the report relative to the repository, so that it does not depend on the checkout.
+get_filename_component(source_root "${FIRMWARE_DIR}/.." ABSOLUTE)
+file(RELATIVE_PATH generated_shown "${source_root}" "${GENERATED}")
+file(RELATIVE_PATH runtime_shown "${source_root}" "${RUNTIME_GENERATED}")
+string(REPLACE "${elf}" "puma600_firmware.elf" image_size "${image_size}")
+string(CONCAT report "# puma600 float functions on a Cortex-M4F\n\n"
   "${gcc_version}; `-mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16 -O2`, with "
   "`-std=c++17 -Wall -Wextra -Wpedantic -Wconversion -Werror -fno-exceptions -fno-rtti`; "
   "sizes from `arm-none-eabi-nm -S` of the linked image (literal pools included); op counts from "
-  "the `// ops:` comment of each function in ${GENERATED}.\n\n${table}\n"
+  "the `// ops:` comment of each function in ${generated_shown} and ${runtime_shown}. "
+  "Instructions per call: executed under QEMU 7.2 `-icount shift=0`, counted by SysTick "
+  "(calibrated: ${calibration}), averaged over 96 calls (states 2-7 of `firmware/main.cpp`, 16 times), "
+  "minus the same loop around an empty call; instructions, not cycles (`firmware/README.md`). "
+  "Builtin trig: the same arm generated with `--trig builtin` (improved N-E and the dynamics family). "
+  "Largest error: |float - double| relative to the output's full scale over the states, the worst "
+  "of the function's outputs and states (`firmware/compare.cpp`), with the tolerance the test "
+  "allows.\n\n${table}\n${builtin_ratio}\n\n"
   "Whole image (with newlib's printf and libm):\n\n```\n${image_size}\n```\n\n"
-  "Under QEMU mps2-an386, compared with the host's double results: ${compare_out}")
+  "Under QEMU mps2-an386, compared with the host's double results: ${compare_summary}")
 file(WRITE "${WORK}/firmware_sizes.md" "${report}")
-message("${table}\n${image_size}\n\n${compare_out}"
+message("${table}\n${builtin_ratio}\n${image_size}\n\n${compare_out}"
         "host build ${host_s} s, firmware build ${arm_s} s, QEMU and host runs ${run_s} s; "
         "outputs in ${WORK}: firmware.txt, host.txt, firmware_sizes.md")
 

@@ -274,9 +274,12 @@ set_tests_properties(package PROPERTIES TIMEOUT 600)
 # compared with the double results; firmware/. Skipped when the cross tools are absent. ----
 find_program(ARM_GXX arm-none-eabi-g++)
 find_program(QEMU_ARM qemu-system-arm)
+# DYNGEN: the test generates the arm once more with --trig builtin (only the functions that compute
+# trigonometry) to count their instructions beside libm's.
 add_test(NAME firmware_cortex_m4f
   COMMAND ${CMAKE_COMMAND} -DARM_GXX=${ARM_GXX} -DQEMU=${QEMU_ARM} -DHOST_CXX=${CMAKE_CXX_COMPILER}
           -DGENERATED=${CMAKE_CURRENT_BINARY_DIR}/generated/puma600 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/firmware
+          -DDYNGEN=$<TARGET_FILE:dyngen>
           -P ${PROJECT_SOURCE_DIR}/firmware/run_firmware_test.cmake)
 # The script prints this line, and succeeds, only when a tool is missing.
 set_tests_properties(firmware_cortex_m4f PROPERTIES SKIP_REGULAR_EXPRESSION "dyngen firmware test SKIPPED"
