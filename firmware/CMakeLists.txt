@@ -44,8 +44,10 @@ if(CMAKE_CROSSCOMPILING)
   target_compile_definitions(puma600_firmware.elf PRIVATE DYNGEN_FIRMWARE)
   # Compile time only: GCC 12 spends most of the ARM build in the RTL combine pass of the float
   # Lagrange-Euler's three long functions (-ftime-report); combining at most 2 instructions
-  # instead of 4 cuts that file from ~240 s to ~90 s of CPU, and its object code is the same
+  # instead of 4 cuts that file from over 3 min to ~90 s of CPU, and its object code is the same
   # byte for byte (checked: firmware/README.md), so what the test measures is what -O2 gives.
+  # (If a GCC upgrade made it differ, the test would still pass but measure other code: compare
+  # the objects again then.)
   set_property(SOURCE "${DYNGEN_GENERATED_DIR}/puma600_lagrange_euler.cpp" APPEND PROPERTY COMPILE_OPTIONS
                --param=max-combine-insns=2)
   if(DYNGEN_BUILTIN_DIR)

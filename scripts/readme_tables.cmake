@@ -10,7 +10,7 @@
 # prose and is left alone. Sources (all written by a run, then committed):
 #   docs/bench-puma600.json   dyngen-bench --out (median ns, ratios, op counts per benchmark)
 #   docs/ops-puma600.json     dyngen ops robots/puma600.toml --json
-#   docs/firmware-puma600.md  firmware_sizes.md of the firmware test (.text sizes, worst error)
+#   docs/firmware-puma600.md  firmware_sizes.md of the firmware test (.text sizes, instructions, worst error)
 # CMake, not Python, so that the check runs wherever the project configures (CI needs no more).
 # string(JSON) needs CMake 3.19; this project requires 3.25.
 cmake_minimum_required(VERSION 3.25)
@@ -158,12 +158,20 @@ function(load_firmware)
   file(READ "${firmware_file}" text)
   string(REGEX MATCHALL "\n[|] `puma600_[a-z0-9_]+` [|][^\n]*" rows "${text}")
   foreach(row ${rows})
-    # | `puma600_fn` | label | bytes | mul | add | div | sin | cos | calls |
-    if(row MATCHES "`puma600_([a-z0-9_]+)` [|][^|]*[|] ([0-9]+) [|] ([0-9]+) [|] ([0-9]+) [|] ([0-9]+) [|] ([0-9]+) [|] ([0-9]+) [|]")
-      set("fw_${CMAKE_MATCH_1}" "${CMAKE_MATCH_3} / ${CMAKE_MATCH_4} / ${CMAKE_MATCH_5}|${CMAKE_MATCH_6}+${CMAKE_MATCH_7}|${CMAKE_MATCH_2}"
+    # | `puma600_fn` | label | bytes | mul | add | div | sin | cos | instructions | builtin bytes |
+    #   builtin instructions | largest error | calls |   ("–" in the builtin columns when not built)
+    if(row MATCHES "`puma600_([a-z0-9_]+)` [|][^|]*[|] ([0-9]+) [|] ([0-9]+) [|] ([0-9]+) [|] ([0-9]+) [|] ([0-9]+) [|] ([0-9]+) [|] ([0-9]+) [|] [0-9–]+ [|] ([0-9–]+) [|]")
+      set("fw_${CMAKE_MATCH_1}"
+          "${CMAKE_MATCH_3} / ${CMAKE_MATCH_4} / ${CMAKE_MATCH_5}|${CMAKE_MATCH_6}+${CMAKE_MATCH_7}|${CMAKE_MATCH_2}|${CMAKE_MATCH_8}|${CMAKE_MATCH_9}"
           PARENT_SCOPE)
     endif()
   endforeach()
+  # The sentence on issue #14's target, as the test wrote it.
+  if(text MATCHES "\n(`puma600_improved_newton_euler_tau_f` with builtin trig [^\n]*)")
+    set(fw_builtin_ratio "${CMAKE_MATCH_1}" PARENT_SCOPE)
+  else()
+    set(fw_builtin_ratio "" PARENT_SCOPE)
+  endif()
   if(NOT text MATCHES "largest error ([0-9.e+-]+) \\(([^)]*)\\), tolerance ([0-9.e+-]+): ok")
     message(FATAL_ERROR "readme_tables: ${firmware_file} has no passing compare_torques line")
   endif()

@@ -87,30 +87,37 @@ endfunction()
 
 # README: the float twins on the Cortex-M4F, from the firmware test's own table.
 function(block_firmware-sizes out)
-  set(t "| function | mul / add / div | sin+cos | Cortex-M4F `.text`, bytes |\n|---|--:|--:|--:|\n")
+  set(t "| function | mul / add / div | sin+cos | Cortex-M4F `.text`, bytes | instructions per call, libm trig | … builtin trig |\n|---|--:|--:|--:|--:|--:|\n")
   foreach(row
       "Lagrange–Euler|lagrange_euler_tau_f" "recursive L-E 4×4|recursive_lagrange_tau_f"
       "recursive L-E 3×3|recursive_lagrange_3x3_tau_f" "N-E, base coordinates|newton_euler_tau_f"
-      "improved N-E|improved_newton_euler_tau_f" "D(q), composite rigid body,|inertia_matrix_f"
+      "improved N-E|improved_newton_euler_tau_f" "improved N-E, sin/cos given,|improved_newton_euler_tau_sc_f"
+      "improved N-E, π given,|improved_newton_euler_tau_p_f" "D(q), composite rigid body,|inertia_matrix_f"
       "D(q)⁻¹|inverse_inertia_matrix_f" "h(q, q̇)|coriolis_centrifugal_f" "g(q)|gravity_f"
       "C(q, q̇)|coriolis_matrix_f" "forward dynamics|forward_dynamics_f"
+      "forward dynamics, π given,|forward_dynamics_p_f"
       "∂τ/∂(q, q̇)|inverse_dynamics_derivatives_f" "∂q̈/∂(q, q̇, τ)|forward_dynamics_derivatives_f"
+      "regressor Y, 6×84,|regressor_f" "base regressor Y_B, 6×58,|base_regressor_f"
       "D(q) from L-E,|lagrange_euler_inertia_matrix_f" "h(q, q̇) from L-E,|lagrange_euler_coriolis_centrifugal_f"
-      "G(q) from L-E,|lagrange_euler_gravity_f")
+      "C(q, q̇) from L-E,|lagrange_euler_coriolis_matrix_f" "G(q) from L-E,|lagrange_euler_gravity_f")
     string(REPLACE "|" ";" row "${row}")
     list(GET row 0 label)
     list(GET row 1 fn)
     firmware_row(line "${label}" "${fn}")
     string(APPEND t "${line}")
   endforeach()
+  if(fw_builtin_ratio)
+    string(APPEND t "\n${fw_builtin_ratio}\n")
+  endif()
   set(${out} "${t}" PARENT_SCOPE)
 endfunction()
 
 # README: one sentence, the worst float-vs-double error the firmware test printed.
 function(block_firmware-accuracy out)
   set(${out} "Measured by the firmware test (`docs/firmware-puma600.md`): the largest error over all \
-outputs and states is ${fw_worst} (${fw_worst_at}), relative as `firmware/compare.cpp` defines it; the \
-test allows ${fw_tolerance}.\n" PARENT_SCOPE)
+outputs and states is ${fw_worst} (${fw_worst_at}), relative to that output's full scale over the \
+states as `firmware/compare.cpp` defines it; the test allows ${fw_tolerance} there (each function's \
+error and tolerance: `docs/firmware-puma600.md`).\n" PARENT_SCOPE)
 endfunction()
 
 # generator/README.md: each simplification step switched off in turn.
