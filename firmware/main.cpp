@@ -191,8 +191,6 @@ int main() {
     // The dynamics family (issue #11), under the prefix p ("" here, "builtin:" for the
     // --trig builtin build).
 #define FAMILY(arm, p)                                                                           \
-  DYNGEN_FN(arm##_improved_newton_euler_tau)(s.q, s.qd, s.qdd, tau);                             \
-  if (*p) print(p "improved_newton_euler_tau", k, tau, kDof);                                   \
   DYNGEN_FN(arm##_inertia_matrix)(s.q, D);                                                       \
   print(p "inertia_matrix", k, D, kMat);                                                         \
   DYNGEN_FN(arm##_inverse_inertia_matrix)(s.q, M);                                               \
@@ -215,6 +213,8 @@ int main() {
   print(p "forward_dynamics_derivatives.dqdd_dtau", k, M3, kMat);
     FAMILY(puma600, "")
 #ifdef DYNGEN_BUILTIN
+    puma600_builtin_improved_newton_euler_tau_f(s.q, s.qd, s.qdd, tau);
+    print("builtin:improved_newton_euler_tau", k, tau, kDof);
     FAMILY(puma600_builtin, "builtin:")
 #endif
 #undef FAMILY
