@@ -2,6 +2,7 @@
 // simplification step switched off in turn) and published.
 #include <fmt/core.h>
 
+#include <iterator>
 #include <optional>
 
 #include "cli.hpp"
@@ -143,33 +144,36 @@ std::string json_count(const Count& c) {
                      c.cos);
 }
 
-void print_json(const RobotDescription& robot, const std::vector<Row>& rows) {
-  fmt::print("{{\"robot\": \"{}\", \"dof\": {}, \"functions\": [\n", robot.name, robot.dof());
+std::string json_text(const RobotDescription& robot, const std::vector<Row>& rows) {
+  std::string out;
+  auto put = std::back_inserter(out);
+  fmt::format_to(put, "{{\"robot\": \"{}\", \"dof\": {}, \"functions\": [\n", robot.name, robot.dof());
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const Row& r = rows[k];
     // What the function belongs to: its formulation (Lagrange-Euler's D, h, C, G included), the
     // regressor, or the dynamics family (whichever of its files).
     const std::string formulation = r.kind == gen::UnitKind::family ? "dynamics_family" : r.unit;
-    fmt::print("  {{\"function\": \"{}\", \"formulation\": \"{}\", \"interpreted\": {}, \"generated\": {}, "
+    fmt::format_to(put, "  {{\"function\": \"{}\", \"formulation\": \"{}\", \"interpreted\": {}, \"generated\": {}, "
                "\"generated_without\": {{",
                r.function, formulation, json_count(r.interpreted), json_count(r.generated));
     for (std::size_t s = 0; s < r.without.size(); ++s)
-      fmt::print("{}\"{}\": {}", s ? ", " : "", r.without[s].first, json_count(r.without[s].second));
-    fmt::print("}}");
+      fmt::format_to(put, "{}\"{}\": {}", s ? ", " : "", r.without[s].first, json_count(r.without[s].second));
+    fmt::format_to(put, "}}");
     if (r.published)
-      fmt::print(", \"published\": {{\"mul\": {}, \"add\": {}, \"source\": \"{}\"}}", r.published->mul, r.published->add,
+      fmt::format_to(put, ", \"published\": {{\"mul\": {}, \"add\": {}, \"source\": \"{}\"}}", r.published->mul, r.published->add,
                  r.published->source);
     if (!r.algorithms.empty()) {
-      fmt::print(", \"algorithms\": [");
+      fmt::format_to(put, ", \"algorithms\": [");
       for (std::size_t a = 0; a < r.algorithms.size(); ++a)
-        fmt::print("{}{{\"algorithm\": \"{}\", \"generated\": {}}}", a ? ", " : "", r.algorithms[a].first,
+        fmt::format_to(put, "{}{{\"algorithm\": \"{}\", \"generated\": {}}}", a ? ", " : "", r.algorithms[a].first,
                    json_count(r.algorithms[a].second));
-      fmt::print("]");
+      fmt::format_to(put, "]");
     }
-    fmt::print("}}{}\n", k + 1 < rows.size() ? "," : "");
+    fmt::format_to(put, "}}{}\n", k + 1 < rows.size() ? "," : "");
   }
-  fmt::print("], \"customized_puma\": [{{\"mul\": 224, \"add\": 174, \"source\": \"Murray & Neuman, ARM\"}}, "
+  fmt::format_to(put, "], \"customized_puma\": [{{\"mul\": 224, \"add\": 174, \"source\": \"Murray & Neuman, ARM\"}}, "
              "{{\"mul\": 739, \"add\": 426, \"source\": \"Armstrong, Khatib & Burdick 1986, explicit model\"}}]}}\n");
+  return out;
 }
 
 void print_table(const RobotDescription& robot, const std::vector<Row>& rows) {
@@ -226,13 +230,17 @@ void add_ops_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("ops", "Operation counts: interpreted, generated (each step off in turn), published");
   auto robot = std::make_shared<RobotArgs>();
   auto json = std::make_shared<bool>(false);
+  auto json_out = std::make_shared<std::string>();
   add_robot_options(cmd, *robot);
   cmd->add_flag("--json", *json, "Machine-readable output");
+  cmd->add_option("--json-out", *json_out,
+                  "Also write the JSON to this file (written whole or not at all), e.g. beside the table");
   cmd->callback([=] {
     const LoadResult r = load_robot(*robot);
     const std::vector<Row> rows = measure(r.robot);
+    if (!json_out->empty()) gen::write_file(*json_out, json_text(r.robot, rows));
     if (*json)
-      print_json(r.robot, rows);
+      fmt::print("{}", json_text(r.robot, rows));
     else
       print_table(r.robot, rows);
   });

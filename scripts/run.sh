@@ -27,11 +27,9 @@ echo "== dyngen eval: the five formulations at one state"
 $dyngen eval "$robot" --formulation all --q 0.1,0.2,0.3,0.4,0.5,0.6 --qd 0.7,-0.5,0.3,-0.2,0.9,-1.1 \
   --qdd 1,-2,0.5,3,-1.5,2.5
 echo
-echo "== dyngen ops $robot"
-$dyngen ops "$robot"
+echo "== dyngen ops $robot   (and docs/ops-puma600.json from the same measurement)"
 # Each file is written beside its target and renamed, so an interrupted run leaves docs/ whole.
-$dyngen ops "$robot" --json > docs/ops-puma600.json.tmp 2>/dev/null
-mv docs/ops-puma600.json.tmp docs/ops-puma600.json
+$dyngen ops "$robot" --json-out docs/ops-puma600.json
 echo
 echo "== dyngen base-parameters $robot   (the combinations of parameters the torques depend on)"
 $dyngen base-parameters "$robot"
