@@ -70,5 +70,11 @@ TEST(Agreement, OneJointArmsOfEitherKind) {
   }
 }
 
+// Issue #13: 8, 9 and 10 joints, both conventions, every formulation against the improved N-E.
+TEST(Agreement, RandomArmsOf8To10Joints) {
+  Seeded seeded(1005);
+  for (const RobotDescription& r : long_random_arms(seeded.rng)) expect_formulations_agree(r, seeded.rng, 50);
+}
+
 }  // namespace
 }  // namespace dyngen_test

@@ -686,5 +686,63 @@ TEST(DynamicsFamily, PumaWithMasslessWristLinksIsRegularAwayFromQ5Zero) {
   EXPECT_EQ(first_bad_pivot_tip_first(aba, diagonal, 1e-9), 0) << format_vector(aba);
 }
 
+// ---------------------------------------------------------------------------------------------
+// Issue #13: the family on arms of 8, 9 and 10 joints in both conventions (long_random_arms), by
+// the same checks as above: KDL's D, C qd, h, g; tau = D qdd + h + g + f, D D^-1 = I, forward
+// dynamics of tau(qdd) = qdd; C qd = h and C + C^T = dD/dt; the derivatives. D symmetric
+// positive-definite: exactly symmetric as computed, and every LDL^T pivot positive.
+
+std::vector<Arm> long_arms(std::mt19937& rng) {
+  std::vector<Arm> arms;
+  for (const RobotDescription& r : long_random_arms(rng)) arms.push_back(make_arm(r));
+  return arms;
+}
+
+TEST(DynamicsFamily, RandomArmsOf8To10JointsCoverBothConventionsAndJointTypes) {
+  Seeded seeded(7010u);
+  const std::vector<Arm> arms = long_arms(seeded.rng);
+  std::vector<int> dofs;
+  for (const Arm& a : arms) {
+    dofs.push_back(a.robot.dof());
+    int revolute = 0;
+    for (const LinkDescription& l : a.robot.links) revolute += l.joint == JointType::revolute;
+    EXPECT_GT(revolute, 0) << a.robot.name;
+    EXPECT_LT(revolute, a.robot.dof()) << a.robot.name;
+  }
+  EXPECT_EQ(dofs, (std::vector<int>{8, 9, 10, 8, 9, 10}));
+  EXPECT_EQ(arms[0].robot.convention, Convention::standard);
+  EXPECT_EQ(arms[3].robot.convention, Convention::modified);
+}
+
+TEST(DynamicsFamily, RandomArmsOf8To10Joints) {
+  Seeded seeded(7010u);
+  const std::vector<Arm> arms = long_arms(seeded.rng);
+  Worst kdl;
+  WorstAlgebra algebra;
+  WorstDerivatives derivatives;
+  double worst_h = 0, worst_skew = 0;
+  int i = 0;
+  for (const Arm& a : arms) {
+    SCOPED_TRACE(a.robot.name);
+    for (int k = 0; k < 20; ++k) {
+      const State s = random_state(a.robot, seeded.rng);
+      const Mat D = dyngen::composite_rigid_body_inertia(a.model, s.q);
+      ASSERT_EQ(D, D.transpose()) << "D symmetric, " << describe(a.robot, s, k);
+      const Vec pivots = dyngen::ldlt(D).d;
+      for (int j = 0; j < a.robot.dof(); ++j) ASSERT_GT(pivots[j], 0.0) << "LDL^T pivot " << j + 1 << ", " << describe(a.robot, s, k);
+    }
+    expect_matches_kdl(a, seeded.rng, 50, kdl, i++);
+    expect_algebra(a, seeded.rng, 50, algebra);
+    expect_christoffel(a, seeded.rng, 10, worst_h, worst_skew);
+    expect_derivatives(a, seeded.rng, 2, derivatives);
+    if (HasFailure()) return;
+  }
+  report("KDL, 8-10 joints", kdl);
+  report("8-10 joints", algebra);
+  report("8-10 joints: C qd = h", worst_h, kRel);
+  report("8-10 joints: C + C^T = dD/dt", worst_skew, kRel);
+  report("8-10 joints", derivatives);
+}
+
 }  // namespace
 }  // namespace dyngen_test

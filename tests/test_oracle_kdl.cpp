@@ -242,5 +242,16 @@ TEST(KdlOracle, EveryRobotFileMatchesKdl) {
   }
 }
 
+// Issue #13: arms of 8, 9 and 10 joints (the default random range stops at 7), both conventions,
+// every formulation's tau against KDL's RNE.
+TEST(KdlOracle, RandomArmsOf8To10JointsMatchKdl) {
+  Seeded seeded(4444u);
+  int a = 0;
+  for (const RobotDescription& r : long_random_arms(seeded.rng)) {
+    expect_matches_kdl(r, seeded.rng, 50, a++ % 2 ? CraigBuild::transformed_inertia : CraigBuild::fixed_segments);
+    if (HasFailure()) return;
+  }
+}
+
 }  // namespace
 }  // namespace dyngen_test

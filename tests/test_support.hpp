@@ -138,11 +138,13 @@ inline Eigen::Matrix3d random_rotation(std::mt19937& rng) {
   return q.toRotationMatrix();
 }
 
-/// A random arm of 2..7 joints: random DH parameters (twists often exact multiples of 90 deg,
+/// A random arm of min_dof..max_dof joints (default 2..7; 8..kMaxDof for the long-arm tests of
+/// issue #13, which the default range never reaches): random DH parameters (twists often exact multiples of 90 deg,
 /// lengths and offsets often exactly zero), random mix of revolute and prismatic joints, random
 /// masses, centres of mass and physically realizable (positive-definite, triangle-inequality)
 /// inertias with random principal axes, random viscous friction and sometimes a tilted gravity.
-inline RobotDescription random_arm(std::mt19937& rng, Convention convention, int index) {
+inline RobotDescription random_arm(std::mt19937& rng, Convention convention, int index, int min_dof = 2,
+                                   int max_dof = 7) {
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   auto uni = [&](double lo, double hi) { return lo + (hi - lo) * u01(rng); };
   auto chance = [&](double p) { return u01(rng) < p; };
@@ -155,7 +157,7 @@ inline RobotDescription random_arm(std::mt19937& rng, Convention convention, int
 
   RobotDescription r;
   r.convention = convention;
-  const int n = std::uniform_int_distribution<int>(2, 7)(rng);
+  const int n = std::uniform_int_distribution<int>(min_dof, max_dof)(rng);
   r.name = std::string("random-") + (convention == Convention::standard ? "standard-" : "modified-") +
            std::to_string(index) + "-n" + std::to_string(n);
   if (chance(0.5)) {
@@ -185,6 +187,26 @@ inline RobotDescription random_arm(std::mt19937& rng, Convention convention, int
     r.links.push_back(l);
   }
   return r;
+}
+
+/// Arms of exactly 8, 9 and 10 (= kMaxDof) joints in each convention, in that order: the lengths
+/// the default random_arm range leaves out.
+inline std::vector<RobotDescription> long_random_arms(std::mt19937& rng) {
+  std::vector<RobotDescription> arms;
+  for (Convention c : {Convention::standard, Convention::modified})
+    for (int n = 8; n <= dyngen::kMaxDof; ++n) {
+      RobotDescription r = random_arm(rng, c, n, n, n);
+      // Mixed joint types whatever the seed: one joint flipped when the draw gave only one kind
+      // (0.65^8 = 3% of draws are all revolute).
+      const auto revolute = std::count_if(r.links.begin(), r.links.end(),
+                                          [](const LinkDescription& l) { return l.joint == JointType::revolute; });
+      if (revolute == 0 || revolute == n) {
+        LinkDescription& l = r.links[static_cast<std::size_t>(n / 2)];
+        l.joint = l.joint == JointType::revolute ? JointType::prismatic : JointType::revolute;
+      }
+      arms.push_back(r);
+    }
+  return arms;
 }
 
 inline RobotDescription without_friction_and_armature(RobotDescription r) {
