@@ -284,9 +284,14 @@ set_tests_properties(firmware_cortex_m4f PROPERTIES SKIP_REGULAR_EXPRESSION "dyn
 include(${CMAKE_CURRENT_SOURCE_DIR}/urdf_corpus.cmake)
 
 # ---- issue #13: dyngen ops, text and JSON, against the generated code of the same arms ----
-add_test(NAME command_line_ops
-  COMMAND ${CMAKE_COMMAND} -DDYNGEN=$<TARGET_FILE:dyngen> -DSOURCE=${PROJECT_SOURCE_DIR}
-          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_ops -P ${CMAKE_CURRENT_SOURCE_DIR}/command_line_ops.cmake)
+# 20 s of CPU in the plain build, most of it `dyngen ops` generating every formulation twelve
+# times; not under scripts/sanitize.sh (build type Sanitize), where ASan multiplies that and the
+# generator's passes run in the other tests.
+if(NOT CMAKE_BUILD_TYPE STREQUAL "Sanitize")
+  add_test(NAME command_line_ops
+    COMMAND ${CMAKE_COMMAND} -DDYNGEN=$<TARGET_FILE:dyngen> -DSOURCE=${PROJECT_SOURCE_DIR}
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_ops -P ${CMAKE_CURRENT_SOURCE_DIR}/command_line_ops.cmake)
+endif()
 
 # ---- issue #13: generated code for random arms, generated at test time (DYNGEN_TEST_SEED) ----
 add_executable(random_arm_generated random_arm_generated.cpp)
