@@ -310,3 +310,34 @@ if(NOT CMAKE_BUILD_TYPE STREQUAL "Sanitize")
   set_tests_properties(random_arm_generated PROPERTIES TIMEOUT 600)
 endif()
 
+# ---- issue #13: NaN, +-inf and singular configurations (test_nonfinite.cpp): the generated code
+# of the PUMA-600 and of skew_arm (built above), and of the PUMA-600 with massless wrist links,
+# generated here (the improved N-E and the family only: its D is singular at q5 = 0). Built when
+# both registered arms are (scripts/sanitize.sh keeps them). ----
+if(TARGET generated_puma600 AND TARGET generated_skew_arm)
+  set(wrist_file ${CMAKE_CURRENT_SOURCE_DIR}/data/singular/puma600_massless_wrist.toml)
+  set(wrist_out ${CMAKE_CURRENT_BINARY_DIR}/generated/puma600_massless_wrist)
+  set(wrist_sources "")
+  foreach(f improved_newton_euler inertia bias forward_dynamics derivatives)
+    list(APPEND wrist_sources ${wrist_out}/puma600_massless_wrist_${f}.cpp)
+  endforeach()
+  add_custom_command(
+    OUTPUT ${wrist_sources} ${wrist_out}/puma600_massless_wrist_dynamics.h
+    COMMAND dyngen generate ${wrist_file} --formulation improved_newton_euler
+            --extra inertia bias forward_dynamics derivatives --out ${wrist_out} --quiet
+    DEPENDS dyngen ${wrist_file}
+    COMMENT "Generating puma600_massless_wrist"
+    VERBATIM)
+  add_library(generated_puma600_massless_wrist STATIC ${wrist_sources})
+  set_target_properties(generated_puma600_massless_wrist PROPERTIES CXX_STANDARD 17 CXX_EXTENSIONS OFF)
+  target_compile_options(generated_puma600_massless_wrist PRIVATE ${strict_flags})
+  target_include_directories(generated_puma600_massless_wrist PUBLIC ${wrist_out})
+  add_executable(dyngen_nonfinite_tests test_nonfinite.cpp)
+  target_compile_options(dyngen_nonfinite_tests PRIVATE -Wall -Wextra)
+  target_compile_definitions(dyngen_nonfinite_tests PRIVATE DYNGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    DYNGEN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  target_include_directories(dyngen_nonfinite_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(dyngen_nonfinite_tests PRIVATE dyngen::runtime dyngen::urdf generated_puma600 generated_skew_arm
+    generated_puma600_massless_wrist GTest::gtest_main)
+  gtest_discover_tests(dyngen_nonfinite_tests DISCOVERY_TIMEOUT 60)
+endif()
