@@ -15,6 +15,7 @@ add_executable(dyngen_tests
   test_regressor.cpp
   test_articulated_body.cpp
   test_dynamics_family.cpp
+  test_rnea_derivatives.cpp
   test_urdf_chain.cpp
   test_sincos.cpp
 )
