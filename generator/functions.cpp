@@ -9,6 +9,7 @@
 #include "dyngen/forward_dynamics.hpp"
 #include "dyngen/forward_dynamics_derivatives.hpp"
 #include "dyngen/inverse_dynamics_derivatives.hpp"
+#include "derivative_algorithms.hpp"
 #include "dyngen/inverse_inertia_matrix.hpp"
 #include "model_checks.hpp"
 #include "regressor_functions.hpp"
@@ -124,10 +125,10 @@ std::vector<FunctionSpec> record_extra(const RobotDescription& robot, const Symb
                      })});
     specs.push_back({name + "_coriolis_matrix",
                      "C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h "
-                     "in qd, by the improved Newton-Euler on dual numbers",
+                     "in qd, by " + kDerivativeAlgorithms[static_cast<std::size_t>(algorithm)],
                      {q, qd}, {{"C", n * n}},
-                     record(robot, symbols, options, [](const auto& m, const auto& q_, const auto& qd_, const auto&) {
-                       return row_major(coriolis_matrix_newton_euler(m, q_, qd_));
+                     record(robot, symbols, options, [algorithm](const auto& m, const auto& q_, const auto& qd_, const auto&) {
+                       return row_major(coriolis_matrix_by(algorithm, m, q_, qd_));
                      })});
   } else if (e == Extra::forward_dynamics) {
     specs.push_back({name + "_forward_dynamics",
@@ -159,10 +160,10 @@ std::vector<FunctionSpec> record_extra(const RobotDescription& robot, const Symb
   } else if (e == Extra::derivatives) {
     specs.push_back({name + "_inverse_dynamics_derivatives",
                      "d tau / dq and d tau / dqd, row-major, (i, j) = d tau_i / d x_j, friction included (viscous on "
-                     "the diagonal, Coulomb 0 away from qd = 0): the improved Newton-Euler on dual numbers",
+                     "the diagonal, Coulomb 0 away from qd = 0): " + kDerivativeAlgorithms[static_cast<std::size_t>(algorithm)],
                      {q, qd, qdd}, {{"dtau_dq", n * n}, {"dtau_dqd", n * n}},
-                     record(robot, symbols, options, [](const auto& m, const auto& q_, const auto& qd_, const auto& qdd_) {
-                       const InverseDynamicsDerivatives<Sym> d = inverse_dynamics_derivatives(m, q_, qd_, qdd_);
+                     record(robot, symbols, options, [algorithm](const auto& m, const auto& q_, const auto& qd_, const auto& qdd_) {
+                       const InverseDynamicsDerivatives<Sym> d = inverse_dynamics_derivatives_by(algorithm, m, q_, qd_, qdd_);
                        std::vector<Sym> out = row_major(d.dtau_dq);
                        for (const Sym& x : row_major(d.dtau_dqd)) out.push_back(x);
                        return out;
@@ -173,7 +174,8 @@ std::vector<FunctionSpec> record_extra(const RobotDescription& robot, const Symb
                        "or the 1-based index of the first pivot of D that is not positive and finite",
                        {q, qd, {"tau", n}}, {{"dqdd_dq", n * n}, {"dqdd_dqd", n * n}, {"dqdd_dtau", n * n}},
                        record(robot, symbols, options, [&](const auto& m, const auto& q_, const auto& qd_, const auto&) {
-                         const ForwardDynamicsDerivatives<Sym> d = forward_dynamics_derivatives(m, q_, qd_, tau_symbols());
+                         const ForwardDynamicsDerivatives<Sym> d =
+                             forward_dynamics_derivatives_by(algorithm, m, q_, qd_, tau_symbols());
                          std::vector<Sym> out = row_major(d.dqdd_dq);
                          for (const Sym& x : row_major(d.dqdd_dqd)) out.push_back(x);
                          for (const Sym& x : row_major(d.dqdd_dtau)) out.push_back(x);
@@ -182,6 +184,7 @@ std::vector<FunctionSpec> record_extra(const RobotDescription& robot, const Symb
                          return out;
                        })});
       specs.back().pivots = n;
+      if (algorithm == 1) specs.back().description += "; d tau by " + kDerivativeAlgorithms[1];
     }
   }
   if (e == Extra::regressor) return record_regressor(robot, symbols, options);

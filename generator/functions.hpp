@@ -27,7 +27,8 @@ inline constexpr std::array<Extra, 4> kFamily = {Extra::inertia, Extra::bias, Ex
 std::vector<FunctionSpec> record_formulation(const RobotDescription& robot, const SymbolTable& symbols,
                                              Formulation f, const SimplifyOptions& options);
 /// The functions of an extra (the dynamics family; the regressor, base regressor and parameter
-/// maps). Where a function has two algorithms, `algorithm` indexes kForwardDynamicsAlgorithms.
+/// maps). Where a function has two algorithms, `algorithm` indexes kForwardDynamicsAlgorithms
+/// (forward dynamics) or kDerivativeAlgorithms (derivative_algorithms.hpp; derivatives, and C of bias).
 std::vector<FunctionSpec> record_extra(const RobotDescription& robot, const SymbolTable& symbols, Extra e,
                                        const SimplifyOptions& options, int algorithm = 0);
 /// The forward dynamics' algorithms: generate() records both and keeps the cheaper for the arm.

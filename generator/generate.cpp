@@ -61,7 +61,11 @@ GenerateResult generate(const RobotDescription& robot, const GenerateOptions& op
     for (std::size_t k = 0; k < specs.size(); ++k) {
       const FunctionSpec& s = specs[k];
       result.functions.push_back({s.name, unit.kind, unit.stem, function_ops(s, table), {}});
-      if (unit.algorithms.size() > 1)
+      // Listed where the algorithms differ for this function (the bias unit's h and g have one).
+      const bool differ = std::any_of(search.best[k].begin(), search.best[k].end(), [&](const OpCount& c) {
+        return c.arithmetic() > 0 && c.str() != search.best[k][0].str();
+      });
+      if (unit.algorithms.size() > 1 && differ)
         for (std::size_t a = 0; a < unit.algorithms.size(); ++a)
           if (search.best[k][a].arithmetic() > 0)  // tried
             result.functions.back().algorithms.emplace_back(unit.algorithms[a], search.best[k][a]);

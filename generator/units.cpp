@@ -1,7 +1,10 @@
 #include "units.hpp"
 
+#include "derivative_algorithms.hpp"
+
 #include <fmt/core.h>
 
+#include "derivative_algorithms.hpp"
 #include "model_checks.hpp"
 
 namespace dyngen::gen {
@@ -67,7 +70,7 @@ std::vector<Unit> units(const RobotDescription& robot, const GenerateOptions& op
       case Extra::forward_dynamics: t = "forward dynamics: runtime/include/dyngen/forward_dynamics.hpp"; break;
       case Extra::derivatives:
         t = "derivatives of the inverse and forward dynamics: runtime/include/dyngen/inverse_dynamics_derivatives.hpp, "
-            "forward_dynamics_derivatives.hpp";
+            "forward_dynamics_derivatives.hpp, rnea_derivatives.hpp";
         break;
     }
     const UnitKind kind = e == Extra::regressor ? UnitKind::regressor : UnitKind::family;
@@ -79,6 +82,7 @@ std::vector<Unit> units(const RobotDescription& robot, const GenerateOptions& op
       out.back().algorithms = kForwardDynamicsAlgorithms;
       out.back().only_algorithm = options.forward_dynamics_algorithm;
     }
+    if (e == Extra::derivatives || e == Extra::bias) out.back().algorithms = kDerivativeAlgorithms;  // C for bias
   }
   return out;
 }

@@ -15,15 +15,19 @@ template <class S> struct ForwardDynamicsDerivatives {
   JointVector<S> scales;  // D_jj, what pivot j is compared with
 };
 
-template <class S>
+/// With id_derivatives(arm, q, qd, qdd) the inverse-dynamics derivatives: forward mode on dual
+/// numbers (inverse_dynamics_derivatives.hpp, the overload below) or analytical
+/// (rnea_derivatives.hpp); the generator records both and keeps the cheaper.
+template <class S, class InverseDerivatives>
 ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Model<S>& arm, const JointVector<S>& q,
-                                                           const JointVector<S>& qd, const JointVector<S>& tau) {
+                                                           const JointVector<S>& qd, const JointVector<S>& tau,
+                                                           const InverseDerivatives& id_derivatives) {
   const int n = arm.n;
   const JointVector<S> bias = improved_newton_euler(arm, q, qd, JointVector<S>(JointVector<S>::Zero(n)));
   const JointMatrix<S> D = composite_rigid_body_inertia(arm, q);
   const Ldlt<S> F = ldlt(D);
   const JointVector<S> qdd = ldlt_solve(F, JointVector<S>(tau - bias));
-  const InverseDynamicsDerivatives<S> id = inverse_dynamics_derivatives(arm, q, qd, qdd);
+  const InverseDynamicsDerivatives<S> id = id_derivatives(arm, q, qd, qdd);
   ForwardDynamicsDerivatives<S> out{JointMatrix<S>(n, n), JointMatrix<S>(n, n), ldlt_inverse(F), F.d, D.diagonal()};
   // By D^-1, which is an output anyway: on the PUMA-600 this is cheaper than solving through the
   // factors column by column (1788 against 1807 generated multiplications).
@@ -39,6 +43,12 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Model<S>& arm, 
       out.dqdd_dqd(i, j) = b;
     }
   return out;
+}
+
+template <class S>
+ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Model<S>& arm, const JointVector<S>& q,
+                                                           const JointVector<S>& qd, const JointVector<S>& tau) {
+  return forward_dynamics_derivatives(arm, q, qd, tau, [](const auto&... x) { return inverse_dynamics_derivatives(x...); });
 }
 
 }  // namespace dyngen

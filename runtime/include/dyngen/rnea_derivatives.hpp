@@ -35,11 +35,10 @@
 
 namespace dyngen {
 
-/// With position = false only d tau / dqd is computed (d tau / dq is left zero). With transport =
-/// false the wrench tangents are carried link by link down to the base, (V.9)-(V.10) as written.
+/// With position = false only d tau / dqd is computed (d tau / dq is left zero).
 template <class S>
 InverseDynamicsDerivatives<S> rnea_derivatives(const Model<S>& arm, const JointVector<S>& q, const JointVector<S>& qd,
-                                               const JointVector<S>& qdd, bool position = true, bool transport = true) {
+                                               const JointVector<S>& qdd, bool position = true) {
   const int n = arm.n;
   const Vec3<S> z0(S(0), S(0), S(1));
   using Vectors = std::array<Vec3<S>, kMaxDof + 2>;
@@ -92,15 +91,14 @@ InverseDynamicsDerivatives<S> rnea_derivatives(const Model<S>& arm, const JointV
   // costs two dot products per (i, k) and kind, where carrying the wrench costs two rotations and
   // a cross product.
   std::array<Vectors, kMaxDof + 2> axis, moment;
-  if (transport)
-    for (int i = 1; i + 1 < n; ++i) {
-      axis[i][i] = z[i];
-      moment[i][i] = Vec3<S>::Zero();
-      for (int j = i; j + 2 <= n; ++j) {  // up to frame n-1, the last k-1 a tangent starts from
-        axis[i][j + 1] = Rt[j + 1] * axis[i][j];
-        moment[i][j + 1] = Rt[j + 1] * (moment[i][j] - p_star[j].cross(axis[i][j]));
-      }
+  for (int i = 1; i + 1 < n; ++i) {
+    axis[i][i] = z[i];
+    moment[i][i] = Vec3<S>::Zero();
+    for (int j = i; j + 2 <= n; ++j) {  // up to frame n-1, the last k-1 a tangent starts from
+      axis[i][j + 1] = Rt[j + 1] * axis[i][j];
+      moment[i][j + 1] = Rt[j + 1] * (moment[i][j] - p_star[j].cross(axis[i][j]));
     }
+  }
 
   InverseDynamicsDerivatives<S> out{JointMatrix<S>::Zero(n, n), JointMatrix<S>(n, n)};
   // One tangent: in q_k (by_q) or in qd_k. d_* are the tangents of the primal vectors above.
@@ -154,7 +152,7 @@ InverseDynamicsDerivatives<S> rnea_derivatives(const Model<S>& arm, const JointV
     // Backward, (V.9)-(V.11) differentiated: links i >= k add their forces' tangents, the rest
     // only carry the wrench; at k-1, {k-1}R_k itself turns with a revolute q_k.
     Vec3<S> d_f = Vec3<S>::Zero(), d_n = Vec3<S>::Zero();
-    const int last = transport ? std::max(k - 1, 1) : 1;  // below it, by the axes' lines (above)
+    const int last = std::max(k - 1, 1);  // below it, by the axes' lines (above)
     for (int i = n; i >= last; --i) {
       begin_link<S>(i, by_q ? "d / dq_k, backward" : "d / dqd_k, backward");
       const Link<S>& L = arm.link(i);
