@@ -190,9 +190,9 @@ function(block_ops-family out)
       "D⁻¹(q)|the same D, L diag(d) Lᵀ, L⁻ᵀ diag(1/d) L⁻¹ (`inverse_inertia_matrix.hpp`, `ldlt.hpp`)|inverse_inertia_matrix|400|"
       "h(q, q̇)|improved N-E at q̈ = 0, no gravity (`bias_forces.hpp`)|coriolis_centrifugal|200|lagrange_euler_coriolis_centrifugal"
       "g(q)|improved N-E at rest (`bias_forces.hpp`)|gravity||lagrange_euler_gravity"
-      "C(q, q̇)|½ ∂h/∂q̇: the improved N-E of the arm at half its inertial parameters, on dual numbers (`inverse_dynamics_derivatives.hpp`, `dual.hpp`)|coriolis_matrix|500|lagrange_euler_coriolis_matrix"
+      "C(q, q̇)|½ ∂h/∂q̇ of the improved N-E of the arm at half its inertial parameters, the cheaper of dual numbers and the analytical derivatives (`inverse_dynamics_derivatives.hpp`, `rnea_derivatives.hpp`)|coriolis_matrix|500|lagrange_euler_coriolis_matrix"
       "forward dynamics|cheaper of CRBA + LDLᵀ (${fd0}) and the articulated-body algorithm (${fd1}) (`forward_dynamics.hpp`, `articulated_body.hpp`)|forward_dynamics|500|"
-      "∂τ/∂q, ∂τ/∂q̇|the improved N-E on dual numbers, once per joint and direction (`inverse_dynamics_derivatives.hpp`)|inverse_dynamics_derivatives|1200|"
+      "∂τ/∂q, ∂τ/∂q̇|cheaper of the improved N-E on dual numbers, once per joint and direction, and its analytical derivatives in link frames, Carpentier & Mansard 2018 (`inverse_dynamics_derivatives.hpp`, `rnea_derivatives.hpp`; `dyngen ops` prints both)|inverse_dynamics_derivatives|1200|"
       "∂q̈/∂(q, q̇, τ)|−D⁻¹ ∂τ/∂(q, q̇) at q̈ = FD, and D⁻¹ (`forward_dynamics_derivatives.hpp`)|forward_dynamics_derivatives|1700|")
     string(REPLACE "|" ";" row "${row}")
     list(GET row 0 label)
