@@ -192,7 +192,7 @@ function(block_ops-family out)
       "g(q)|improved N-E at rest (`bias_forces.hpp`)|gravity||lagrange_euler_gravity"
       "C(q, q̇)|½ ∂h/∂q̇ of the improved N-E of the arm at half its inertial parameters, the cheaper of dual numbers and the analytical derivatives (`inverse_dynamics_derivatives.hpp`, `rnea_derivatives.hpp`)|coriolis_matrix|500|lagrange_euler_coriolis_matrix"
       "forward dynamics|cheaper of CRBA + LDLᵀ (${fd0}) and the articulated-body algorithm (${fd1}) (`forward_dynamics.hpp`, `articulated_body.hpp`)|forward_dynamics|500|"
-      "∂τ/∂q, ∂τ/∂q̇|cheaper of the improved N-E on dual numbers, once per joint and direction, and its analytical derivatives in link frames, Carpentier & Mansard 2018 (`inverse_dynamics_derivatives.hpp`, `rnea_derivatives.hpp`; `dyngen ops` prints both)|inverse_dynamics_derivatives|1200|"
+      "∂τ/∂q, ∂τ/∂q̇|cheaper of the improved N-E on dual numbers, once per joint and direction, and its analytical derivatives in link frames, Carpentier & Mansard 2018 (`inverse_dynamics_derivatives.hpp`, `rnea_derivatives.hpp`, `dyngen ops` prints both)|inverse_dynamics_derivatives|1200|"
       "∂q̈/∂(q, q̇, τ)|−D⁻¹ ∂τ/∂(q, q̇) at q̈ = FD, and D⁻¹ (`forward_dynamics_derivatives.hpp`)|forward_dynamics_derivatives|1700|")
     string(REPLACE "|" ";" row "${row}")
     list(GET row 0 label)
