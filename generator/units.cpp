@@ -1,7 +1,5 @@
 #include "units.hpp"
 
-#include "derivative_algorithms.hpp"
-
 #include <fmt/core.h>
 
 #include "derivative_algorithms.hpp"
