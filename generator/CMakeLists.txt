@@ -14,7 +14,7 @@ add_custom_command(
   COMMENT "Embedding templates/"
   VERBATIM)
 
-add_library(dyngen_symbolic STATIC symbolic.cpp normal_form.cpp ops.cpp program.cpp renormalize.cpp emit.cpp exact_base_parameters.cpp generate.cpp
+add_library(dyngen_symbolic STATIC symbolic.cpp normal_form.cpp ops.cpp program.cpp renormalize.cpp emit.cpp emit_batch.cpp exact_base_parameters.cpp generate.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/templates.hpp)
 target_include_directories(dyngen_symbolic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_compile_options(dyngen_symbolic PRIVATE -Wall -Wextra -Wpedantic)

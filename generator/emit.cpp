@@ -158,6 +158,8 @@ class Printer {
   std::map<ex, std::string, GiNaC::ex_is_less> names_;
 };
 
+}  // namespace
+
 // Which joints' sines and cosines the program reads.
 void trig_used(const FunctionSpec& f, const SymbolTable& symbols, std::vector<bool>& s, std::vector<bool>& c) {
   s.assign(static_cast<std::size_t>(symbols.dof), false);
@@ -172,6 +174,8 @@ void trig_used(const FunctionSpec& f, const SymbolTable& symbols, std::vector<bo
   for (const Temp& t : f.program.temps) scan(t.definition);
   for (const ex& o : f.program.outputs) scan(o);
 }
+
+namespace {
 
 // The inputs as the entry point takes them: with Trig::given, q becomes s and c.
 std::vector<Argument> inputs(const FunctionSpec& f, Trig trig) {
@@ -270,8 +274,8 @@ std::string computed_trig(const std::vector<bool>& s, const std::vector<bool>& c
 }
 }  // namespace
 
-std::string emit_function(const FunctionSpec& f, const SymbolTable& symbols, ScalarType type, Trig trig,
-                          TrigMethod method) {
+std::string function_body(const FunctionSpec& f, const SymbolTable& symbols, ScalarType type, Trig trig,
+                          TrigMethod method, bool pivot_status) {
   const Printer printer(symbols, f.program, type, trig);
   const char* T = type_name(type);
   // Which function and which line a constant out of the type's range is in: the user's error.
@@ -339,10 +343,23 @@ std::string emit_function(const FunctionSpec& f, const SymbolTable& symbols, Sca
     body += fmt::format("  const {} scale{} = {};\n", T, j + 1,
                         print(f.program.outputs[k + static_cast<std::size_t>(f.pivots)], fmt::format("scale{}", j + 1)));
   }
+  if (pivot_status) {  // the same test as a select (no branch, for emit_batch.cpp's lane loops), last first
+    if (f.pivots) body += fmt::format("  {} status = {};\n", T, zero);
+    for (int j = f.pivots; j >= 1; --j)
+      body += fmt::format("  status = (pivot{} > {} * scale{}) & (pivot{} < {}) ? status : {};\n", j, tolerance, j, j,
+                          huge, literal(static_cast<double>(f.pivots_tip_first ? f.pivots + 1 - j : j), type));
+    return body;
+  }
   for (int j = 1; j <= f.pivots; ++j)
     body += fmt::format("  if (!(pivot{} > {} * scale{} && pivot{} < {})) return {};\n", j, tolerance, j, j, huge,
                         f.pivots_tip_first ? f.pivots + 1 - j : j);
   if (f.pivots) body += "  return 0;\n";
+  return body;
+}
+
+std::string emit_function(const FunctionSpec& f, const SymbolTable& symbols, ScalarType type, Trig trig,
+                          TrigMethod method) {
+  const std::string body = function_body(f, symbols, type, trig, method, false);
   return fmt::format(fmt::runtime(templates::function), fmt::arg("description", f.description),
                      fmt::arg("ops", function_ops(f, symbols, trig).str()), fmt::arg("declaration",
                      fmt::format("{} {}({})", f.pivots ? "int" : "void", c_name(f, type, trig),

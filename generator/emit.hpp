@@ -48,6 +48,9 @@ struct FunctionSpec {
   // threshold of D_jj) and finite, else the 1-based index of the first that is not.
   int pivots = 0;
   bool pivots_tip_first = false;  // the pivots are joint n's first (articulated body): the index returned is the joint's
+  // Also emitted as a batch over many states (<name>_batch, generator/emit_batch.cpp): set where
+  // the function is recorded, for tau, forward dynamics and the inverse-dynamics derivatives.
+  bool batch = false;
   int output_size() const {
     int k = 0;
     for (const Argument& a : outputs) k += a.size;
@@ -64,6 +67,13 @@ struct UnprintableConstant : std::runtime_error {
 /// The text of one function (double or float twin). Throws UnprintableConstant.
 std::string emit_function(const FunctionSpec& f, const SymbolTable& symbols, ScalarType type, Trig trig,
                           TrigMethod method);
+/// The statements of the function's body. With pivot_status, the pivot tests end it as selects
+/// into a local `status` of the scalar type (0, or the index the function would return),
+/// instead of returns: the body of one lane of a batch (emit_batch.hpp).
+std::string function_body(const FunctionSpec& f, const SymbolTable& symbols, ScalarType type, Trig trig,
+                          TrigMethod method, bool pivot_status);
+/// Which joints' sines (s[k]) and cosines (c[k]) the function's program reads.
+void trig_used(const FunctionSpec& f, const SymbolTable& symbols, std::vector<bool>& s, std::vector<bool>& c);
 /// Whether the function's text calls the builtin kernel (it computes some joint's sin or cos).
 bool uses_kernel(const FunctionSpec& f, const SymbolTable& symbols, Trig trig, TrigMethod method);
 /// The kernel as a generated file holds it, once, before its functions.

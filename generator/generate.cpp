@@ -10,6 +10,7 @@
 #include <fstream>
 #include <map>
 
+#include "emit_batch.hpp"
 #include "dyngen/articulated_body.hpp"
 #include "dyngen/base_parameters.hpp"
 #include "dyngen/bias_forces.hpp"
@@ -171,6 +172,7 @@ std::vector<FunctionSpec> record_formulation(const RobotDescription& robot, cons
                    record(robot, symbols, options, [f](const auto& m, const auto& q_, const auto& qd_, const auto& qdd_) {
                      return as_vector(inverse_dynamics(f, m, q_, qd_, qdd_));
                    })});
+  specs.back().batch = true;
   if (f == Formulation::lagrange_euler) {
     // The paper's section II-4 terms, by-products of Lagrange-Euler; the dynamics family
     // (record_extra) computes the same at Newton-Euler cost.
@@ -304,6 +306,7 @@ std::vector<FunctionSpec> record_extra(const RobotDescription& robot, const Symb
     specs.back().description += "; by the " + kForwardDynamicsAlgorithms[static_cast<std::size_t>(algorithm)];
     specs.back().pivots = n;
     specs.back().pivots_tip_first = algorithm == 1;
+    specs.back().batch = true;
   } else if (e == Extra::derivatives) {
     specs.push_back({name + "_inverse_dynamics_derivatives",
                      "d tau / dq and d tau / dqd, row-major, (i, j) = d tau_i / d x_j, friction included (viscous on "
@@ -315,6 +318,7 @@ std::vector<FunctionSpec> record_extra(const RobotDescription& robot, const Symb
                        for (const Sym& x : row_major(d.dtau_dqd)) out.push_back(x);
                        return out;
                      })});
+    specs.back().batch = true;
     if (invertible) {
       specs.push_back({name + "_forward_dynamics_derivatives",
                        "d qdd / dq, d qdd / dqd, d qdd / dtau = D^-1, row-major, at qdd = FD(q, qd, tau); returns 0, "
@@ -620,6 +624,18 @@ GenerateResult generate(const RobotDescription& robot, const GenerateOptions& op
           }
           kernel = kernel || uses_kernel(s, table, trig, method);
           declarations += emit_declaration(s, t, trig) + "\n";
+        }
+      if (s.batch)  // emit_batch.hpp: count states per call, vectorized across them
+        for (ScalarType t : types) {
+          const TrigMethod method = options.trig_method.value_or(default_trig_method(t));
+          try {
+            functions += emit_batch_function(s, table, t, method) + "\n";
+          } catch (const UnprintableConstant& e) {
+            if (t == ScalarType::double_) throw;
+            continue;  // the single function's error has said it
+          }
+          kernel = kernel || uses_kernel(s, table, Trig::computed, method);
+          declarations += emit_batch_declaration(s, t) + "\n";
         }
     }
     const std::string file = fmt::format("{}_{}{}.cpp", robot.name, unit.stem, suffix(options.parameters));
