@@ -275,7 +275,7 @@ std::string computed_trig(const std::vector<bool>& s, const std::vector<bool>& c
 }  // namespace
 
 std::string function_body(const FunctionSpec& f, const SymbolTable& symbols, ScalarType type, Trig trig,
-                          TrigMethod method, bool pivot_status) {
+                          TrigMethod method, bool lane) {
   const Printer printer(symbols, f.program, type, trig);
   const char* T = type_name(type);
   // Which function and which line a constant out of the type's range is in: the user's error.
@@ -296,7 +296,7 @@ std::string function_body(const FunctionSpec& f, const SymbolTable& symbols, Sca
       if (s[k]) body += fmt::format("  const {} s{} = s[{}];\n", T, i + 1, i);
       if (c[k]) body += fmt::format("  const {} c{} = c[{}];\n", T, i + 1, i);
     }
-  } else {
+  } else if (!lane) {  // a lane of a batch: the caller has declared s<i> and c<i>
     body += computed_trig(s, c, type, method);
   }
   // Coulomb friction by the sign of the joint velocity, zero at rest (no stiction model).
@@ -343,7 +343,7 @@ std::string function_body(const FunctionSpec& f, const SymbolTable& symbols, Sca
     body += fmt::format("  const {} scale{} = {};\n", T, j + 1,
                         print(f.program.outputs[k + static_cast<std::size_t>(f.pivots)], fmt::format("scale{}", j + 1)));
   }
-  if (pivot_status) {  // the same test as a select (no branch, for emit_batch.cpp's lane loops), last first
+  if (lane) {  // the same test as a select (no branch, for emit_batch.cpp's lane loops), last first
     if (f.pivots) body += fmt::format("  {} status = {};\n", T, zero);
     for (int j = f.pivots; j >= 1; --j)
       body += fmt::format("  status = (pivot{} > {} * scale{}) & (pivot{} < {}) ? status : {};\n", j, tolerance, j, j,

@@ -67,11 +67,13 @@ struct UnprintableConstant : std::runtime_error {
 /// The text of one function (double or float twin). Throws UnprintableConstant.
 std::string emit_function(const FunctionSpec& f, const SymbolTable& symbols, ScalarType type, Trig trig,
                           TrigMethod method);
-/// The statements of the function's body. With pivot_status, the pivot tests end it as selects
-/// into a local `status` of the scalar type (0, or the index the function would return),
-/// instead of returns: the body of one lane of a batch (emit_batch.hpp).
+/// The statements of the function's body. With lane, the body of one lane of a batch
+/// (emit_batch.hpp): with Trig::computed, the joints' sines and cosines are not computed (the
+/// caller declares s<i> and c<i>, 1-based, as the function would), and the pivot tests end it as
+/// selects into a local `status` of the scalar type (0, or the index the function would
+/// return) instead of returns.
 std::string function_body(const FunctionSpec& f, const SymbolTable& symbols, ScalarType type, Trig trig,
-                          TrigMethod method, bool pivot_status);
+                          TrigMethod method, bool lane);
 /// Which joints' sines (s[k]) and cosines (c[k]) the function's program reads.
 void trig_used(const FunctionSpec& f, const SymbolTable& symbols, std::vector<bool>& s, std::vector<bool>& c);
 /// Whether the function's text calls the builtin kernel (it computes some joint's sin or cos).

@@ -10,8 +10,9 @@
 //      kernel over the A * W angles (it is elementwise, so each value is the single call's);
 //      libm, std::sin and std::cos in a scalar loop (glibc's have no vector variant without
 //      -ffast-math, so only this step stays scalar);
-//   3. one loop over the W lanes whose body is the function's _sc body (emit.cpp's
-//      function_body with Trig::given) on lane-local copies of the inputs: every temp is a
+//   3. one loop over the W lanes whose body is the function's own body (emit.cpp's
+//      function_body, without its trigonometry) on lane-local copies of the inputs, the
+//      sines and cosines taken from step 2's arrays: every temp is a
 //      scalar of that loop, which GCC vectorizes W / VF iterations at a time (VF = 4 doubles
 //      with AVX2, 8 with AVX-512); the results go to local out_x[size][W];
 //   4. scatter: the first min(W, count - b) lanes to the output rows.
@@ -48,14 +49,6 @@ std::string parameters(const FunctionSpec& f, ScalarType type) {
   return s;
 }
 
-bool uses(const FunctionSpec& f, const GiNaC::ex& symbol) {
-  for (const Temp& t : f.program.temps)
-    if (t.definition.has(symbol)) return true;
-  for (const GiNaC::ex& o : f.program.outputs)
-    if (o.has(symbol)) return true;
-  return false;
-}
-
 }  // namespace
 
 std::string emit_batch_declaration(const FunctionSpec& f, ScalarType type) {
@@ -65,22 +58,16 @@ std::string emit_batch_declaration(const FunctionSpec& f, ScalarType type) {
 std::string emit_batch_function(const FunctionSpec& f, const SymbolTable& symbols, ScalarType type, TrigMethod method) {
   const char* T = type_name(type);
   const int W = kBatchLanes;
-  const std::string zero = literal(0.0, type);
   std::string text;
   auto line = [&text](int indent, const std::string& s) { text += std::string(static_cast<std::size_t>(indent), ' ') + s + "\n"; };
 
-  // Which joints' sin and cos the body reads (s[i], c[i] with Trig::given), and which joints
-  // enter as q itself (prismatic: s[i] then carries q_i, as for the _sc functions).
+  // Which joints' sin and cos the body reads.
   std::vector<bool> s, c;
   trig_used(f, symbols, s, c);
   std::vector<int> angles;  // joints whose sin or cos is computed, in order
-  std::vector<bool> linear(s.size(), false);
-  for (std::size_t k = 0; k < s.size(); ++k) {
+  for (std::size_t k = 0; k < s.size(); ++k)
     if (s[k] || c[k]) angles.push_back(static_cast<int>(k));
-    linear[k] = uses(f, symbols.q[k]);
-  }
   const std::size_t A = angles.size();
-  const int n = symbols.dof;
 
   line(2, fmt::format("const size_t W = {};", W));
   if (f.pivots) line(2, "size_t failed = 0;");
@@ -114,35 +101,22 @@ std::string emit_batch_function(const FunctionSpec& f, const SymbolTable& symbol
   for (const Argument& a : f.outputs) line(4, fmt::format("{} out_{}[{}][{}];", T, a.name, a.size, W));
   if (f.pivots) line(4, fmt::format("{} out_status[{}];", T, W));
   line(4, "for (size_t l = 0; l < W; ++l) {");
-  bool has_q = false;
+  // The inputs under their own names, then s<i>, c<i> as the function declares them: the body
+  // is then the function's text exactly (its terms are sorted by their text, so other names
+  // could change the order of the additions, and the rounding).
   for (const Argument& a : f.inputs) {
     if (!per_state(a)) continue;
-    if (a.name == "q") {
-      has_q = true;
-      continue;
-    }
     std::string list;
     for (int i = 0; i < a.size; ++i) list += fmt::format("{}in_{}[{}][l]", i ? ", " : "", a.name, i);
     line(6, fmt::format("const {} {}[{}] = {{{}}};", T, a.name, a.size, list));
   }
-  if (has_q) {
-    std::string ls, lc;
-    for (int i = 0; i < n; ++i) {
-      const auto k = static_cast<std::size_t>(i);
-      std::size_t j = 0;
-      while (j < A && angles[j] != i) ++j;
-      const std::string sv = s[k] ? fmt::format("trig_s[{} + l]", j * W)
-                                  : linear[k] ? fmt::format("in_q[{}][l]", i) : zero;
-      const std::string cv = c[k] ? fmt::format("trig_c[{} + l]", j * W) : zero;
-      ls += (i ? ", " : "") + sv;
-      lc += (i ? ", " : "") + cv;
-    }
-    line(6, fmt::format("const {} s[{}] = {{{}}};", T, n, ls));
-    line(6, fmt::format("const {} c[{}] = {{{}}};", T, n, lc));
+  for (std::size_t j = 0; j < A; ++j) {
+    const auto k = static_cast<std::size_t>(angles[j]);
+    if (s[k]) line(6, fmt::format("const {} s{} = trig_s[{} + l];", T, angles[j] + 1, j * W));
+    if (c[k]) line(6, fmt::format("const {} c{} = trig_c[{} + l];", T, angles[j] + 1, j * W));
   }
   for (const Argument& a : f.outputs) line(6, fmt::format("{} {}[{}];", T, a.name, a.size));
-  // The _sc body, indented into the lane loop.
-  const std::string body = function_body(f, symbols, type, has_q ? Trig::given : Trig::computed, method, true);
+  const std::string body = function_body(f, symbols, type, Trig::computed, method, true);
   std::size_t from = 0;
   while (from < body.size()) {
     const std::size_t to = body.find('\n', from);
