@@ -170,7 +170,9 @@ foreach(arm ${arms})
       "        ${robot}_coriolis_matrix${t}, ${robot}_gravity${t}, ${robot}_forward_dynamics${t},\n"
       "        ${robot}_inverse_dynamics_derivatives${t}, ${robot}_forward_dynamics_derivatives${t},\n"
       "        ${robot}_regressor${t}, ${robot}_base_regressor${t}, ${robot}_base_parameters${t},\n"
-      "        ${robot}_parameters${t}, {${dp}}, ${robot}_forward_dynamics_p${t}}")
+      "        ${robot}_parameters${t}, {${dp}}, ${robot}_forward_dynamics_p${t},\n"
+      "        ${robot}_improved_newton_euler_tau_batch${t}, ${robot}_forward_dynamics_batch${t},\n"
+      "        ${robot}_inverse_dynamics_derivatives_batch${t}}")
     set(d "${fl}")
     set(dsc "${flsc}")
     set(dp "${flp}")
@@ -232,7 +234,7 @@ endforeach()
 
 find_package(urdfdom REQUIRED)
 add_executable(dyngen_generated_tests test_generated.cpp test_generated_family.cpp test_emitted_ops.cpp test_urdf.cpp test_corke_puma560.cpp
-  test_generated_trig.cpp
+  test_generated_trig.cpp test_generated_batch.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated_registry.cpp
   $<TARGET_OBJECTS:c99_headers>)
 target_compile_options(dyngen_generated_tests PRIVATE -Wall -Wextra)

@@ -1,6 +1,7 @@
 // The generated functions of every arm in robots/, compiled in the build tree (tests/CMakeLists.txt).
 #pragma once
 #include <array>
+#include <cstddef>
 #include <string>
 #include <utility>
 #include <vector>
@@ -17,6 +18,10 @@ template <class T> using MapFunction = void (*)(const T*, T*);                  
 template <class T> using ParametersFunction = void (*)(T*);                             // (pi)
 template <class T> using TauPFunction = void (*)(const T*, const T*, const T*, const T*, T*);  // (pi, q, qd, qdd, tau)
 template <class T> using ForwardPFunction = int (*)(const T*, const T*, const T*, const T*, T*);
+// The _batch twins (generator/emit_batch.hpp): count states, each argument a row per state.
+template <class T> using TauBatchFunction = void (*)(std::size_t, const T*, const T*, const T*, T*);
+template <class T> using ForwardBatchFunction = std::size_t (*)(std::size_t, const T*, const T*, const T*, T*, int*);
+template <class T> using InverseDerivativesBatchFunction = void (*)(std::size_t, const T*, const T*, const T*, T*, T*);
 
 template <class T> struct GeneratedFunctions {
   std::array<TauFunction<T>, 5> tau;  // in the order of dyngen::kFormulations
@@ -41,6 +46,9 @@ template <class T> struct GeneratedFunctions {
   ParametersFunction<T> parameters;
   std::array<TauPFunction<T>, 5> tau_p;  // --parameters runtime; nullptr for Lagrange-Euler (not built)
   ForwardPFunction<T> forward_dynamics_p;
+  TauBatchFunction<T> improved_newton_euler_tau_batch;
+  ForwardBatchFunction<T> forward_dynamics_batch;
+  InverseDerivativesBatchFunction<T> inverse_dynamics_derivatives_batch;
 };
 
 struct GeneratedArm {

@@ -1,0 +1,132 @@
+// Issue #14, item 2: the _batch twins (generator/emit_batch.cpp) against the single-state
+// functions they are made from, for every arm of the registry (tests/CMakeLists.txt), double and
+// float: the improved N-E tau, the forward dynamics (and its status) and the inverse-dynamics
+// derivatives. The batch runs the same statements on the same values, lane by lane, so its
+// results must be the single call's bit for bit: the generated code here is built with the
+// strict flags at the build type's -O level for baseline x86-64, with no FMA for the compiler to
+// contract differently in its vector and scalar code. (With -march=native, dyngen-bench reports
+// the largest difference in ulp: runtime/bench/batch.cpp.)
+//
+// Counts 0, 1, W - 1, W, W + 1 and 256 (W = 8 states per block), the arrays one element past
+// a 64-byte boundary (so that no row of a block is vector-aligned), and, in the 256, a state
+// whose q is all NaN: the forward dynamics must report it (status[k] the single call's return)
+// and it must not reach the other states of its block.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "generated_registry.hpp"
+
+namespace {
+
+constexpr std::size_t kLanes = 8;  // generator/emit_batch.hpp's kBatchLanes
+const std::size_t kCounts[] = {0, 1, kLanes - 1, kLanes, kLanes + 1, 256};
+constexpr std::size_t kNanState = 100;  // in the batch of 256
+
+// Arrays of count x size values starting one element past a 64-byte boundary; the rest of the
+// allocation is filled with a sentinel that a write past the end would change.
+template <class T> struct Rows {
+  Rows(std::size_t count, int size) : n(count * static_cast<std::size_t>(size)), storage(n + 16 + 8, sentinel()) {
+    auto address = reinterpret_cast<std::uintptr_t>(storage.data());
+    const std::size_t skip = (64 - address % 64) % 64 / sizeof(T) + 1;
+    data = storage.data() + skip;
+  }
+  static T sentinel() { return static_cast<T>(-1234.5); }
+  bool tail_intact() const {
+    for (const T* p = data + n; p < storage.data() + storage.size(); ++p)
+      if (std::memcmp(p, &storage.back(), sizeof(T)) != 0) return false;
+    return true;
+  }
+  std::size_t n;
+  std::vector<T> storage;
+  T* data;
+};
+
+template <class T> Rows<T> random_rows(std::size_t count, int size, double range, std::mt19937& rng) {
+  Rows<T> r(count, size);
+  std::uniform_real_distribution<double> u(-range, range);
+  for (std::size_t i = 0; i < r.n; ++i) r.data[i] = static_cast<T>(u(rng));
+  return r;
+}
+
+// Bit for bit, NaN equal to NaN (its payload is not part of the contract).
+template <class T> bool same(T a, T b) { return (std::isnan(a) && std::isnan(b)) || std::memcmp(&a, &b, sizeof(T)) == 0; }
+
+template <class T> int mismatches(const T* single, const T* batch, std::size_t n) {
+  int bad = 0;
+  for (std::size_t i = 0; i < n; ++i) bad += !same(single[i], batch[i]);
+  return bad;
+}
+
+template <class T> void check_arm(const GeneratedArm& arm, const GeneratedFunctions<T>& g, const char* type) {
+  const int n = arm.parameters / 14;  // p = 14 n
+  const auto un = static_cast<std::size_t>(n);
+  std::mt19937 rng(14);
+  for (std::size_t count : kCounts) {
+    SCOPED_TRACE(arm.name + " " + type + " count " + std::to_string(count));
+    Rows<T> q = random_rows<T>(count, n, 3.14159, rng), qd = random_rows<T>(count, n, 2, rng),
+            qdd = random_rows<T>(count, n, 5, rng), tau = random_rows<T>(count, n, 20, rng);
+    if (count > kNanState)
+      for (std::size_t i = 0; i < un; ++i) q.data[kNanState * un + i] = static_cast<T>(NAN);
+    std::vector<T> one(un * un * 2);
+    {
+      Rows<T> out(count, n);
+      g.improved_newton_euler_tau_batch(count, q.data, qd.data, qdd.data, out.data);
+      int bad = 0;
+      for (std::size_t k = 0; k < count; ++k) {
+        g.tau[4](q.data + k * un, qd.data + k * un, qdd.data + k * un, one.data());  // dyngen::kFormulations' last
+        bad += mismatches(one.data(), out.data + k * un, un);
+      }
+      EXPECT_EQ(bad, 0) << "improved N-E tau";
+      EXPECT_TRUE(out.tail_intact()) << "improved N-E tau wrote past its rows";
+    }
+    {
+      Rows<T> qdd_out(count, n);
+      std::vector<int> status(count + 1, -7);
+      const std::size_t failed = g.forward_dynamics_batch(count, q.data, qd.data, tau.data, qdd_out.data, status.data());
+      std::size_t expected_failed = 0;
+      int bad = 0, bad_status = 0;
+      for (std::size_t k = 0; k < count; ++k) {
+        const int r = g.forward_dynamics(q.data + k * un, qd.data + k * un, tau.data + k * un, one.data());
+        expected_failed += r != 0;
+        bad_status += status[k] != r;
+        bad += mismatches(one.data(), qdd_out.data + k * un, un);
+        if (k == kNanState) EXPECT_NE(r, 0) << "the NaN state";
+      }
+      EXPECT_EQ(bad, 0) << "forward dynamics";
+      EXPECT_EQ(bad_status, 0) << "forward dynamics status";
+      EXPECT_EQ(failed, expected_failed);
+      EXPECT_EQ(status[count], -7) << "status written past count";
+      EXPECT_TRUE(qdd_out.tail_intact());
+      // status may be NULL.
+      EXPECT_EQ(g.forward_dynamics_batch(count, q.data, qd.data, tau.data, qdd_out.data, nullptr), expected_failed);
+    }
+    {
+      Rows<T> dq(count, n * n), dqd(count, n * n);
+      g.inverse_dynamics_derivatives_batch(count, q.data, qd.data, qdd.data, dq.data, dqd.data);
+      int bad = 0;
+      const std::size_t nn = un * un;
+      for (std::size_t k = 0; k < count; ++k) {
+        g.inverse_dynamics_derivatives(q.data + k * un, qd.data + k * un, qdd.data + k * un, one.data(), one.data() + nn);
+        bad += mismatches(one.data(), dq.data + k * nn, nn) + mismatches(one.data() + nn, dqd.data + k * nn, nn);
+      }
+      EXPECT_EQ(bad, 0) << "inverse-dynamics derivatives";
+      EXPECT_TRUE(dq.tail_intact() && dqd.tail_intact());
+    }
+  }
+}
+
+TEST(GeneratedBatch, EqualsTheSingleCallsBitForBit) {
+  ASSERT_FALSE(generated_arms().empty());
+  for (const GeneratedArm& arm : generated_arms()) {
+    check_arm(arm, arm.d, "double");
+    check_arm(arm, arm.f, "float");
+  }
+}
+
+}  // namespace
