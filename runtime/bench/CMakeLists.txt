@@ -28,8 +28,10 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
 file(READ ${PROJECT_SOURCE_DIR}/robots/puma600.toml puma600_toml)
 set(trig_sources "")
 set(trig_includes "")
-foreach(trig libm builtin)
-  set(arm puma600_${trig})
+set(native_sources "")
+foreach(variant libm builtin native_libm native_builtin)  # native_*: the same, built -O3 -march=native
+  string(REPLACE "native_" "" trig ${variant})
+  set(arm puma600_${variant})
   string(REPLACE "name = \"puma600\"" "name = \"${arm}\"" toml "${puma600_toml}")
   file(WRITE ${trig_dir}/${arm}.toml.new "${toml}")
   configure_file(${trig_dir}/${arm}.toml.new ${trig_dir}/${arm}.toml COPYONLY)  # touched only when it changes
@@ -40,7 +42,11 @@ foreach(trig libm builtin)
     DEPENDS dyngen ${trig_dir}/${arm}.toml
     COMMENT "Generating the PUMA-600 improved N-E with --trig ${trig}"
     VERBATIM)
-  list(APPEND trig_sources ${trig_dir}/${arm}/${arm}_improved_newton_euler.cpp)
+  if(variant MATCHES "^native_")
+    list(APPEND native_sources ${trig_dir}/${arm}/${arm}_improved_newton_euler.cpp)
+  else()
+    list(APPEND trig_sources ${trig_dir}/${arm}/${arm}_improved_newton_euler.cpp)
+  endif()
   list(APPEND trig_includes ${trig_dir}/${arm})
 endforeach()
 add_library(dyngen_generated_trig STATIC ${trig_sources})
@@ -48,8 +54,14 @@ set_target_properties(dyngen_generated_trig PROPERTIES CXX_STANDARD 17 CXX_STAND
 target_compile_options(dyngen_generated_trig PRIVATE
   -O2 -Wall -Wextra -Wpedantic -Wconversion -Werror -fno-exceptions -fno-rtti)
 target_include_directories(dyngen_generated_trig PUBLIC ${trig_includes})
+# The batches' target (issue #14): -O3 -march=native as well as -O2, for the -O3 rows of batch.cpp.
+add_library(dyngen_generated_native STATIC ${native_sources})
+set_target_properties(dyngen_generated_native PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+target_compile_options(dyngen_generated_native PRIVATE
+  -O3 -march=native -Wall -Wextra -Wpedantic -Wconversion -Werror -fno-exceptions -fno-rtti)
+target_include_directories(dyngen_generated_native PUBLIC ${trig_includes})
 
-add_executable(dyngen-bench bench_main.cpp family.cpp trig.cpp summary.cpp ops.cpp alloc_count.cpp)
+add_executable(dyngen-bench bench_main.cpp family.cpp trig.cpp batch.cpp summary.cpp ops.cpp alloc_count.cpp)
 # -O2 for the interpreted templates too (instantiated in bench_main.cpp and family.cpp); NDEBUG keeps Eigen's
 # range checks out of the timed code whatever the build type.
 target_compile_options(dyngen-bench PRIVATE -O2 -Wall -Wextra)
@@ -64,4 +76,4 @@ target_compile_definitions(dyngen-bench PRIVATE
 # tests/kdl_chain.hpp: the KDL chain of the oracle test, shared rather than duplicated.
 target_include_directories(dyngen-bench PRIVATE ${PROJECT_SOURCE_DIR}/tests ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(dyngen-bench PRIVATE
-  dyngen::runtime dyngen_generated_puma600 dyngen_generated_trig benchmark::benchmark fmt::fmt nlohmann_json::nlohmann_json ${orocos_kdl_LIBRARIES})
+  dyngen::runtime dyngen_generated_puma600 dyngen_generated_trig dyngen_generated_native benchmark::benchmark fmt::fmt nlohmann_json::nlohmann_json ${orocos_kdl_LIBRARIES})

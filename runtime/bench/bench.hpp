@@ -105,4 +105,11 @@ void add_trig_kernel(const Add& add);  // trig/builtin_sincos_6, the kernel alon
 /// Both against the interpreted improved N-E at every state; the failures.
 int trig_disagreements(const Bench& b);
 
+// batch.cpp (issue #14 item 2): the _batch twins of the improved N-E, -O2 and -O3 -march=native.
+void add_batch(const Add& add);  // trig_*_batch/..., native_*/..., native_*_batch/...
+/// Prints each batch's largest difference in ulp from the single call; the -O2 ones not 0.
+int batch_disagreements(const Bench& b);
+/// Single / batch per state, from the medians of one run.
+std::string batch_summary(const Report& report);
+
 }  // namespace dyngen_bench

@@ -244,7 +244,7 @@ bool agree(const Bench& b) {
     if (puma600_forward_dynamics_p(b.pi.data(), s.q[k].data(), s.qd[k].data(), ref_v.data(), qdd_back.data()) != 0) ++bad;
     expect("runtime-parameter forward dynamics of", Formulation::improved_newton_euler, k, ref, qdd_back, 1e-8);
   }
-  return bad + family_disagreements(b) + trig_disagreements(b) == 0;
+  return bad + family_disagreements(b) + trig_disagreements(b) + batch_disagreements(b) == 0;
 }
 
 /// Collects every run for the summary; shows the aggregates (or the single run) on the console.
@@ -258,7 +258,10 @@ class Collector : public benchmark::ConsoleReporter {
     std::vector<Run> shown;
     for (const Run& run : runs) {
       const std::string& name = run.run_name.function_name;
-      const double t = run.GetAdjustedCPUTime() * 1e9 / benchmark::GetTimeUnitMultiplier(run.time_unit);
+      double t = run.GetAdjustedCPUTime() * 1e9 / benchmark::GetTimeUnitMultiplier(run.time_unit);
+      // A batch row (batch.cpp) times one call over several states: its rows show ns per state.
+      if (auto it = run.counters.find("states/call"); it != run.counters.end() && it->second.value > 0)
+        t /= it->second.value;
       if (run.error_occurred) {
         shown.push_back(run);
       } else if (run.run_type == Run::RT_Iteration) {
@@ -383,6 +386,7 @@ int main(int argc, char** argv) {
     add("float/" + f, Kind::generated_float, f, p + f + "_tau_f", r.bm_f);
   }
   add_trig(add);
+  add_batch(add);
   for (const Row& r : kRows) {
     const std::string f(dyngen::name(r.f));
     add("interpreted/" + f, Kind::interpreted, f, "", r.bm_interpreted);
@@ -414,7 +418,7 @@ int main(int argc, char** argv) {
                              std::to_string(EIGEN_MINOR_VERSION);
   auto gen_ops = generated_ops(DYNGEN_GENERATED_DIR);
   gen_ops.merge(generated_ops(DYNGEN_GENERATED_RUNTIME_DIR));
-  for (const char* arm : {"/puma600_libm", "/puma600_builtin"}) gen_ops.merge(generated_ops(DYNGEN_GENERATED_TRIG_DIR + std::string(arm)));
+  for (const char* arm : {"/puma600_libm", "/puma600_builtin", "/puma600_native_libm", "/puma600_native_builtin"}) gen_ops.merge(generated_ops(DYNGEN_GENERATED_TRIG_DIR + std::string(arm)));
   if (gen_ops.empty()) std::fprintf(stderr, "dyngen-bench: no // ops: comments in %s\n", DYNGEN_GENERATED_DIR);
   std::map<std::string, Ops> interp_ops;
   if (!ops_file.empty()) {
@@ -436,7 +440,7 @@ int main(int argc, char** argv) {
   }
   if (collector.ns.empty() && collector.median_aggregate.empty()) return 0;  // e.g. --benchmark_list_tests
   const std::string md = markdown(report);
-  std::cout << "\n" << md << std::flush;
+  std::cout << "\n" << md << batch_summary(report) << std::flush;
   if (!out_dir.empty()) {
     try {
       std::filesystem::create_directories(out_dir);
