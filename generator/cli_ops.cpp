@@ -2,6 +2,7 @@
 // simplification step switched off in turn) and published.
 #include <fmt/core.h>
 
+#include <iterator>
 #include <optional>
 
 #include "cli.hpp"
@@ -32,6 +33,8 @@ struct Published {
 
 struct Row {
   std::string function;  // tau of a formulation, or an L-E term
+  gen::UnitKind kind;    // the file it is in: a formulation's, the dynamics family's, the regressor's
+  std::string unit;
   Count interpreted;
   Count generated;
   std::vector<std::pair<std::string, Count>> without;  // generated with one step off
@@ -120,6 +123,8 @@ std::vector<Row> measure(const RobotDescription& robot) {
       Row row;
       const std::string& fn = result.functions[k].name;
       row.function = fn.substr(robot.name.size() + 1);  // drop "<robot>_"
+      row.kind = result.functions[k].unit_kind;
+      row.unit = result.functions[k].unit;
       row.generated = from(result.functions[k].ops);
       for (const auto& [algorithm, ops] : result.functions[k].algorithms) row.algorithms.emplace_back(algorithm, from(ops));
       for (std::size_t s = 0; s < steps.size(); ++s) row.without.emplace_back(steps[s].first, from(without[s].functions[k].ops));
@@ -139,39 +144,36 @@ std::string json_count(const Count& c) {
                      c.cos);
 }
 
-void print_json(const RobotDescription& robot, const std::vector<Row>& rows) {
-  fmt::print("{{\"robot\": \"{}\", \"dof\": {}, \"functions\": [\n", robot.name, robot.dof());
+std::string json_text(const RobotDescription& robot, const std::vector<Row>& rows) {
+  std::string out;
+  auto put = std::back_inserter(out);
+  fmt::format_to(put, "{{\"robot\": \"{}\", \"dof\": {}, \"functions\": [\n", robot.name, robot.dof());
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const Row& r = rows[k];
-    std::string formulation = r.function;  // what the function belongs to
-    if (formulation.ends_with("_p")) formulation.resize(formulation.size() - 2);
-    if (formulation.ends_with("_tau")) formulation.resize(formulation.size() - 4);
-    else if (formulation.find("regressor") != std::string::npos || formulation.find("parameters") != std::string::npos)
-      formulation = "regressor";
-    else if (formulation.starts_with("lagrange_euler"))
-      formulation = "lagrange_euler";
-    else
-      formulation = "dynamics_family";
-    fmt::print("  {{\"function\": \"{}\", \"formulation\": \"{}\", \"interpreted\": {}, \"generated\": {}, "
+    // What the function belongs to: its formulation (Lagrange-Euler's D, h, C, G included), the
+    // regressor, or the dynamics family (whichever of its files).
+    const std::string formulation = r.kind == gen::UnitKind::family ? "dynamics_family" : r.unit;
+    fmt::format_to(put, "  {{\"function\": \"{}\", \"formulation\": \"{}\", \"interpreted\": {}, \"generated\": {}, "
                "\"generated_without\": {{",
                r.function, formulation, json_count(r.interpreted), json_count(r.generated));
     for (std::size_t s = 0; s < r.without.size(); ++s)
-      fmt::print("{}\"{}\": {}", s ? ", " : "", r.without[s].first, json_count(r.without[s].second));
-    fmt::print("}}");
+      fmt::format_to(put, "{}\"{}\": {}", s ? ", " : "", r.without[s].first, json_count(r.without[s].second));
+    fmt::format_to(put, "}}");
     if (r.published)
-      fmt::print(", \"published\": {{\"mul\": {}, \"add\": {}, \"source\": \"{}\"}}", r.published->mul, r.published->add,
+      fmt::format_to(put, ", \"published\": {{\"mul\": {}, \"add\": {}, \"source\": \"{}\"}}", r.published->mul, r.published->add,
                  r.published->source);
     if (!r.algorithms.empty()) {
-      fmt::print(", \"algorithms\": [");
+      fmt::format_to(put, ", \"algorithms\": [");
       for (std::size_t a = 0; a < r.algorithms.size(); ++a)
-        fmt::print("{}{{\"algorithm\": \"{}\", \"generated\": {}}}", a ? ", " : "", r.algorithms[a].first,
+        fmt::format_to(put, "{}{{\"algorithm\": \"{}\", \"generated\": {}}}", a ? ", " : "", r.algorithms[a].first,
                    json_count(r.algorithms[a].second));
-      fmt::print("]");
+      fmt::format_to(put, "]");
     }
-    fmt::print("}}{}\n", k + 1 < rows.size() ? "," : "");
+    fmt::format_to(put, "}}{}\n", k + 1 < rows.size() ? "," : "");
   }
-  fmt::print("], \"customized_puma\": [{{\"mul\": 224, \"add\": 174, \"source\": \"Murray & Neuman, ARM\"}}, "
+  fmt::format_to(put, "], \"customized_puma\": [{{\"mul\": 224, \"add\": 174, \"source\": \"Murray & Neuman, ARM\"}}, "
              "{{\"mul\": 739, \"add\": 426, \"source\": \"Armstrong, Khatib & Burdick 1986, explicit model\"}}]}}\n");
+  return out;
 }
 
 void print_table(const RobotDescription& robot, const std::vector<Row>& rows) {
@@ -228,13 +230,17 @@ void add_ops_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("ops", "Operation counts: interpreted, generated (each step off in turn), published");
   auto robot = std::make_shared<RobotArgs>();
   auto json = std::make_shared<bool>(false);
+  auto json_out = std::make_shared<std::string>();
   add_robot_options(cmd, *robot);
   cmd->add_flag("--json", *json, "Machine-readable output");
+  cmd->add_option("--json-out", *json_out,
+                  "Also write the JSON to this file (written whole or not at all), e.g. beside the table");
   cmd->callback([=] {
     const LoadResult r = load_robot(*robot);
     const std::vector<Row> rows = measure(r.robot);
+    if (!json_out->empty()) gen::write_file(*json_out, json_text(r.robot, rows));
     if (*json)
-      print_json(r.robot, rows);
+      fmt::print("{}", json_text(r.robot, rows));
     else
       print_table(r.robot, rows);
   });

@@ -164,15 +164,11 @@ class Printer {
 void trig_used(const FunctionSpec& f, const SymbolTable& symbols, std::vector<bool>& s, std::vector<bool>& c) {
   s.assign(static_cast<std::size_t>(symbols.dof), false);
   c = s;
-  auto scan = [&](const ex& e) {
-    for (int i = 0; i < symbols.dof; ++i) {
-      const auto k = static_cast<std::size_t>(i);
-      if (e.has(symbols.s[k])) s[k] = true;
-      if (e.has(symbols.c[k])) c[k] = true;
-    }
-  };
-  for (const Temp& t : f.program.temps) scan(t.definition);
-  for (const ex& o : f.program.outputs) scan(o);
+  const auto used = f.program.symbols();
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    s[k] = used.count(symbols.s[k]) > 0;
+    c[k] = used.count(symbols.c[k]) > 0;
+  }
 }
 
 namespace {
@@ -194,8 +190,11 @@ std::vector<Argument> inputs(const FunctionSpec& f, Trig trig) {
 std::string parameters(const FunctionSpec& f, ScalarType type, Trig trig) {
   std::string s;
   for (const Argument& a : inputs(f, trig)) s += fmt::format("const {} {}[{}], ", type_name(type), a.name, a.size);
+  // Outputs never alias each other or an input (header.h.in defines DYNGEN_RESTRICT): restrict
+  // needs the pointer form, since C++ has no qualifier inside an array parameter's brackets.
   for (std::size_t k = 0; k < f.outputs.size(); ++k)
-    s += fmt::format("{}{} {}[{}]", k ? ", " : "", type_name(type), f.outputs[k].name, f.outputs[k].size);
+    s += fmt::format("{}{}* DYNGEN_RESTRICT {} /* [{}] */", k ? ", " : "", type_name(type), f.outputs[k].name,
+                     f.outputs[k].size);
   return s;
 }
 
@@ -217,7 +216,8 @@ OpCount function_ops(const FunctionSpec& f, const SymbolTable& symbols, Trig tri
 }
 
 std::string emit_declaration(const FunctionSpec& f, ScalarType type, Trig trig) {
-  return fmt::format("{} {}({});", f.pivots ? "int" : "void", c_name(f, type, trig), parameters(f, type, trig));
+  return fmt::format("{} {}({}) DYNGEN_NOEXCEPT;", f.pivots ? "int" : "void", c_name(f, type, trig),
+                     parameters(f, type, trig));
 }
 
 const char* name(TrigMethod m) { return m == TrigMethod::builtin ? "builtin" : "libm"; }
@@ -300,13 +300,8 @@ std::string function_body(const FunctionSpec& f, const SymbolTable& symbols, Sca
     body += computed_trig(s, c, type, method);
   }
   // Coulomb friction by the sign of the joint velocity, zero at rest (no stiction model).
-  auto used = [&](const ex& symbol) {
-    for (const Temp& t : f.program.temps)
-      if (t.definition.has(symbol)) return true;
-    for (const ex& o : f.program.outputs)
-      if (o.has(symbol)) return true;
-    return false;
-  };
+  const auto read = f.program.symbols();
+  auto used = [&read](const ex& symbol) { return read.count(symbol) > 0; };
   auto value = [&](const ex& v) {  // a number as a literal, in parentheses if negative; or pi[k]
     if (!is_a<GiNaC::numeric>(v)) return printer.print(v);
     const double x = GiNaC::ex_to<GiNaC::numeric>(v).to_double();
@@ -362,7 +357,7 @@ std::string emit_function(const FunctionSpec& f, const SymbolTable& symbols, Sca
   const std::string body = function_body(f, symbols, type, trig, method, false);
   return fmt::format(fmt::runtime(templates::function), fmt::arg("description", f.description),
                      fmt::arg("ops", function_ops(f, symbols, trig).str()), fmt::arg("declaration",
-                     fmt::format("{} {}({})", f.pivots ? "int" : "void", c_name(f, type, trig),
+                     fmt::format("{} {}({}) DYNGEN_NOEXCEPT", f.pivots ? "int" : "void", c_name(f, type, trig),
                                  parameters(f, type, trig))), fmt::arg("body", body));
 }
 

@@ -44,7 +44,8 @@ std::string parameters(const FunctionSpec& f, ScalarType type) {
   std::string s = "size_t count";
   for (const Argument& a : f.inputs)
     s += per_state(a) ? fmt::format(", const {}* {}", T, a.name) : fmt::format(", const {} {}[{}]", T, a.name, a.size);
-  for (const Argument& a : f.outputs) s += fmt::format(", {}* {}", T, a.name);
+  // Outputs never alias each other or an input (header.h.in's DYNGEN_RESTRICT), as for the single calls.
+  for (const Argument& a : f.outputs) s += fmt::format(", {}* DYNGEN_RESTRICT {}", T, a.name);
   if (f.pivots) s += ", int* status";
   return s;
 }
@@ -52,7 +53,7 @@ std::string parameters(const FunctionSpec& f, ScalarType type) {
 }  // namespace
 
 std::string emit_batch_declaration(const FunctionSpec& f, ScalarType type) {
-  return fmt::format("{} {}({});", f.pivots ? "size_t" : "void", batch_name(f, type), parameters(f, type));
+  return fmt::format("{} {}({}) DYNGEN_NOEXCEPT;", f.pivots ? "size_t" : "void", batch_name(f, type), parameters(f, type));
 }
 
 std::string emit_batch_function(const FunctionSpec& f, const SymbolTable& symbols, ScalarType type, TrigMethod method) {
@@ -149,7 +150,7 @@ std::string emit_batch_function(const FunctionSpec& f, const SymbolTable& symbol
                            : "");
   return fmt::format(fmt::runtime(templates::function), fmt::arg("description", description),
                      fmt::arg("ops", fmt::format("per state those of {}", f.name)),
-                     fmt::arg("declaration", fmt::format("{} {}({})", f.pivots ? "size_t" : "void", batch_name(f, type),
+                     fmt::arg("declaration", fmt::format("{} {}({}) DYNGEN_NOEXCEPT", f.pivots ? "size_t" : "void", batch_name(f, type),
                                                          parameters(f, type))),
                      fmt::arg("body", text));
 }

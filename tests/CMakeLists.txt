@@ -256,6 +256,7 @@ add_test(NAME generated_matches_committed_and_is_deterministic
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/drift -P ${CMAKE_CURRENT_SOURCE_DIR}/drift.cmake)
 add_test(NAME command_line
   COMMAND ${CMAKE_COMMAND} -DDYNGEN=$<TARGET_FILE:dyngen> -DSOURCE=${PROJECT_SOURCE_DIR} -DCXX=${CMAKE_CXX_COMPILER}
+          -DVERSION=${PROJECT_VERSION} -DGINAC_VERSION=${GINAC_VERSION}
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli -P ${CMAKE_CURRENT_SOURCE_DIR}/command_line.cmake)
 add_test(NAME command_line_urdf
   COMMAND ${CMAKE_COMMAND} -DDYNGEN=$<TARGET_FILE:dyngen> -DSOURCE=${PROJECT_SOURCE_DIR}
@@ -276,11 +277,73 @@ set_tests_properties(package PROPERTIES TIMEOUT 600)
 # compared with the double results; firmware/. Skipped when the cross tools are absent. ----
 find_program(ARM_GXX arm-none-eabi-g++)
 find_program(QEMU_ARM qemu-system-arm)
+# DYNGEN: the test generates the arm once more with --trig builtin (only the functions that compute
+# trigonometry) to count their instructions beside libm's.
 add_test(NAME firmware_cortex_m4f
   COMMAND ${CMAKE_COMMAND} -DARM_GXX=${ARM_GXX} -DQEMU=${QEMU_ARM} -DHOST_CXX=${CMAKE_CXX_COMPILER}
           -DGENERATED=${CMAKE_CURRENT_BINARY_DIR}/generated/puma600 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/firmware
+          -DDYNGEN=$<TARGET_FILE:dyngen>
           -P ${PROJECT_SOURCE_DIR}/firmware/run_firmware_test.cmake)
 # The script prints this line, and succeeds, only when a tool is missing.
 set_tests_properties(firmware_cortex_m4f PROPERTIES SKIP_REGULAR_EXPRESSION "dyngen firmware test SKIPPED"
                      TIMEOUT 1800)
 include(${CMAKE_CURRENT_SOURCE_DIR}/urdf_corpus.cmake)
+
+# ---- issue #13: dyngen ops, text and JSON, against the generated code of the same arms ----
+# 20 s of CPU in the plain build, most of it `dyngen ops` generating every formulation twelve
+# times; not under scripts/sanitize.sh (build type Sanitize), where ASan multiplies that and the
+# generator's passes run in the other tests.
+if(NOT CMAKE_BUILD_TYPE STREQUAL "Sanitize")
+  add_test(NAME command_line_ops
+    COMMAND ${CMAKE_COMMAND} -DDYNGEN=$<TARGET_FILE:dyngen> -DSOURCE=${PROJECT_SOURCE_DIR}
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_ops -P ${CMAKE_CURRENT_SOURCE_DIR}/command_line_ops.cmake)
+endif()
+
+# ---- issue #13: generated code for random arms, generated at test time (DYNGEN_TEST_SEED) ----
+add_executable(random_arm_generated random_arm_generated.cpp)
+target_compile_options(random_arm_generated PRIVATE -Wall -Wextra)
+target_compile_definitions(random_arm_generated PRIVATE DYNGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(random_arm_generated PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(random_arm_generated PRIVATE dyngen::runtime dyngen::urdf GTest::gtest ${CMAKE_DL_LIBS})
+# Not under scripts/sanitize.sh (its build type Sanitize): there dyngen runs under ASan, which
+# makes generating the 10-joint arm's derivatives several minutes; the generator's code paths run
+# there in the registered arms, and the checker's comparisons are those of test_generated_family.
+if(NOT CMAKE_BUILD_TYPE STREQUAL "Sanitize")
+  add_test(NAME random_arm_generated
+    COMMAND ${CMAKE_COMMAND} -DDYNGEN=$<TARGET_FILE:dyngen> -DCHECKER=$<TARGET_FILE:random_arm_generated>
+            -DCXX=${CMAKE_CXX_COMPILER} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/random_arms
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/random_arm_generated.cmake)
+  set_tests_properties(random_arm_generated PROPERTIES TIMEOUT 600)
+endif()
+
+# ---- issue #13: NaN, +-inf and singular configurations (test_nonfinite.cpp): the generated code
+# of the PUMA-600 and of skew_arm (built above), and of the PUMA-600 with massless wrist links,
+# generated here (the improved N-E and the family only: its D is singular at q5 = 0). Built when
+# both registered arms are (scripts/sanitize.sh keeps them). ----
+if(TARGET generated_puma600 AND TARGET generated_skew_arm)
+  set(wrist_file ${CMAKE_CURRENT_SOURCE_DIR}/data/singular/puma600_massless_wrist.toml)
+  set(wrist_out ${CMAKE_CURRENT_BINARY_DIR}/generated/puma600_massless_wrist)
+  set(wrist_sources "")
+  foreach(f improved_newton_euler inertia bias forward_dynamics derivatives)
+    list(APPEND wrist_sources ${wrist_out}/puma600_massless_wrist_${f}.cpp)
+  endforeach()
+  add_custom_command(
+    OUTPUT ${wrist_sources} ${wrist_out}/puma600_massless_wrist_dynamics.h
+    COMMAND dyngen generate ${wrist_file} --formulation improved_newton_euler
+            --extra inertia bias forward_dynamics derivatives --out ${wrist_out} --quiet
+    DEPENDS dyngen ${wrist_file}
+    COMMENT "Generating puma600_massless_wrist"
+    VERBATIM)
+  add_library(generated_puma600_massless_wrist STATIC ${wrist_sources})
+  set_target_properties(generated_puma600_massless_wrist PROPERTIES CXX_STANDARD 17 CXX_EXTENSIONS OFF)
+  target_compile_options(generated_puma600_massless_wrist PRIVATE ${strict_flags})
+  target_include_directories(generated_puma600_massless_wrist PUBLIC ${wrist_out})
+  add_executable(dyngen_nonfinite_tests test_nonfinite.cpp)
+  target_compile_options(dyngen_nonfinite_tests PRIVATE -Wall -Wextra)
+  target_compile_definitions(dyngen_nonfinite_tests PRIVATE DYNGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    DYNGEN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  target_include_directories(dyngen_nonfinite_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(dyngen_nonfinite_tests PRIVATE dyngen::runtime dyngen::urdf generated_puma600 generated_skew_arm
+    generated_puma600_massless_wrist GTest::gtest_main)
+  gtest_discover_tests(dyngen_nonfinite_tests DISCOVERY_TIMEOUT 60)
+endif()
