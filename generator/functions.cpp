@@ -52,6 +52,10 @@ std::vector<FunctionSpec> record_formulation(const RobotDescription& robot, cons
                    record(robot, symbols, options, [f](const auto& m, const auto& q_, const auto& qd_, const auto& qdd_) {
                      return as_vector(inverse_dynamics(f, m, q_, qd_, qdd_));
                    })});
+  // A batch twin only for the improved N-E, the fastest: batches of every formulation's tau add
+  // 37% to the compile time of an arm's code (the PUMA-600's: 24.3 s -> 33.2 s of CPU at -O3,
+  // Lagrange-Euler alone +5.5 s), which the test build, compiling every arm, cannot afford.
+  specs.back().batch = f == Formulation::improved_newton_euler;
   if (f == Formulation::lagrange_euler) {
     // The paper's section II-4 terms, by-products of Lagrange-Euler; the dynamics family
     // (record_extra) computes the same at Newton-Euler cost.
@@ -157,6 +161,7 @@ std::vector<FunctionSpec> record_extra(const RobotDescription& robot, const Symb
     specs.back().description += "; by the " + kForwardDynamicsAlgorithms[static_cast<std::size_t>(algorithm)];
     specs.back().pivots = n;
     specs.back().pivots_tip_first = algorithm == 1;
+    specs.back().batch = true;
   } else if (e == Extra::derivatives) {
     specs.push_back({name + "_inverse_dynamics_derivatives",
                      "d tau / dq and d tau / dqd, row-major, (i, j) = d tau_i / d x_j, friction included (viscous on "
@@ -168,6 +173,7 @@ std::vector<FunctionSpec> record_extra(const RobotDescription& robot, const Symb
                        for (const Sym& x : row_major(d.dtau_dqd)) out.push_back(x);
                        return out;
                      })});
+    specs.back().batch = true;
     if (invertible) {
       specs.push_back({name + "_forward_dynamics_derivatives",
                        "d qdd / dq, d qdd / dqd, d qdd / dtau = D^-1, row-major, at qdd = FD(q, qd, tau); returns 0, "

@@ -6,6 +6,7 @@
 #include <chrono>
 
 #include "dyngen/parameters.hpp"
+#include "emit_batch.hpp"
 #include "policy_search.hpp"
 #include "provenance.hpp"
 #include "units.hpp"
@@ -85,6 +86,18 @@ GenerateResult generate(const RobotDescription& robot, const GenerateOptions& op
           }
           kernel = kernel || uses_kernel(s, table, trig, method);
           declarations += emit_declaration(s, t, trig) + "\n";
+        }
+      if (s.batch)  // emit_batch.hpp: count states per call, vectorized across them
+        for (ScalarType t : types) {
+          const TrigMethod method = options.trig_method.value_or(default_trig_method(t));
+          try {
+            functions += emit_batch_function(s, table, t, method) + "\n";
+          } catch (const UnprintableConstant& e) {
+            if (t == ScalarType::double_) throw;
+            continue;  // the single function's error has said it
+          }
+          kernel = kernel || uses_kernel(s, table, Trig::computed, method);
+          declarations += emit_batch_declaration(s, t) + "\n";
         }
     }
     const std::string file = fmt::format("{}_{}{}.cpp", robot.name, unit.stem, suffix(options.parameters));
