@@ -116,7 +116,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 
 // h(q, qd): Coriolis and centrifugal torques of the rigid bodies (no gravity, no friction), by the improved Newton-Euler at qdd = 0
 // ops: 351 mul, 284 add, 0 div, 6 sin, 6 cos
-extern "C" void panda_mdh_coriolis_centrifugal(const double q[7], const double qd[7], double h[7]) {
+extern "C" void panda_mdh_coriolis_centrifugal(const double q[7], const double qd[7], double* DYNGEN_RESTRICT h /* [7] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   const double trig_q[8] = {q[1], q[2], q[3], q[4], q[5], q[6], 0.0, 0.0};
@@ -285,7 +285,7 @@ extern "C" void panda_mdh_coriolis_centrifugal(const double q[7], const double q
 
 // h(q, qd): Coriolis and centrifugal torques of the rigid bodies (no gravity, no friction), by the improved Newton-Euler at qdd = 0
 // ops: 351 mul, 284 add, 0 div, 6 sin, 6 cos
-extern "C" void panda_mdh_coriolis_centrifugal_f(const float q[7], const float qd[7], float h[7]) {
+extern "C" void panda_mdh_coriolis_centrifugal_f(const float q[7], const float qd[7], float* DYNGEN_RESTRICT h /* [7] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   const float s2 = std::sin(q[1]);
@@ -451,7 +451,7 @@ extern "C" void panda_mdh_coriolis_centrifugal_f(const float q[7], const float q
 
 // g(q): the torques that hold the arm at rest, by the improved Newton-Euler
 // ops: 64 mul, 38 add, 0 div, 6 sin, 6 cos
-extern "C" void panda_mdh_gravity(const double q[7], double g[7]) {
+extern "C" void panda_mdh_gravity(const double q[7], double* DYNGEN_RESTRICT g /* [7] */) DYNGEN_NOEXCEPT {
   (void)q;
   const double trig_q[8] = {q[1], q[2], q[3], q[4], q[5], q[6], 0.0, 0.0};
   double trig_s[8], trig_c[8];
@@ -514,7 +514,7 @@ extern "C" void panda_mdh_gravity(const double q[7], double g[7]) {
 
 // g(q): the torques that hold the arm at rest, by the improved Newton-Euler
 // ops: 64 mul, 38 add, 0 div, 6 sin, 6 cos
-extern "C" void panda_mdh_gravity_f(const float q[7], float g[7]) {
+extern "C" void panda_mdh_gravity_f(const float q[7], float* DYNGEN_RESTRICT g /* [7] */) DYNGEN_NOEXCEPT {
   (void)q;
   const float s2 = std::sin(q[1]);
   const float c2 = std::cos(q[1]);
@@ -574,7 +574,7 @@ extern "C" void panda_mdh_gravity_f(const float q[7], float g[7]) {
 
 // C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the improved Newton-Euler on dual numbers
 // ops: 1716 mul, 1363 add, 0 div, 6 sin, 6 cos
-extern "C" void panda_mdh_coriolis_matrix(const double q[7], const double qd[7], double C[49]) {
+extern "C" void panda_mdh_coriolis_matrix(const double q[7], const double qd[7], double* DYNGEN_RESTRICT C /* [49] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   const double trig_q[8] = {q[1], q[2], q[3], q[4], q[5], q[6], 0.0, 0.0};
@@ -1284,7 +1284,7 @@ extern "C" void panda_mdh_coriolis_matrix(const double q[7], const double qd[7],
 
 // C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the improved Newton-Euler on dual numbers
 // ops: 1716 mul, 1363 add, 0 div, 6 sin, 6 cos
-extern "C" void panda_mdh_coriolis_matrix_f(const float q[7], const float qd[7], float C[49]) {
+extern "C" void panda_mdh_coriolis_matrix_f(const float q[7], const float qd[7], float* DYNGEN_RESTRICT C /* [49] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   const float s2 = std::sin(q[1]);

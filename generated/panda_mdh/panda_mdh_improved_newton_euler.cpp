@@ -116,7 +116,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
 // ops: 361 mul, 305 add, 0 div, 6 sin, 6 cos
-extern "C" void panda_mdh_improved_newton_euler_tau(const double q[7], const double qd[7], const double qdd[7], double tau[7]) {
+extern "C" void panda_mdh_improved_newton_euler_tau(const double q[7], const double qd[7], const double qdd[7], double* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)qdd;
@@ -294,7 +294,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau(const double q[7], const dou
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
 // ops: 361 mul, 305 add, 0 div, 6 sin, 6 cos
-extern "C" void panda_mdh_improved_newton_euler_tau_f(const float q[7], const float qd[7], const float qdd[7], float tau[7]) {
+extern "C" void panda_mdh_improved_newton_euler_tau_f(const float q[7], const float qd[7], const float qdd[7], float* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)qdd;
@@ -469,7 +469,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_f(const float q[7], const fl
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
 // ops: 361 mul, 305 add, 0 div, 0 sin, 0 cos
-extern "C" void panda_mdh_improved_newton_euler_tau_sc(const double s[7], const double c[7], const double qd[7], const double qdd[7], double tau[7]) {
+extern "C" void panda_mdh_improved_newton_euler_tau_sc(const double s[7], const double c[7], const double qd[7], const double qdd[7], double* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT {
   (void)s;
   (void)c;
   (void)qd;
@@ -645,7 +645,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_sc(const double s[7], const 
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
 // ops: 361 mul, 305 add, 0 div, 0 sin, 0 cos
-extern "C" void panda_mdh_improved_newton_euler_tau_sc_f(const float s[7], const float c[7], const float qd[7], const float qdd[7], float tau[7]) {
+extern "C" void panda_mdh_improved_newton_euler_tau_sc_f(const float s[7], const float c[7], const float qd[7], const float qdd[7], float* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT {
   (void)s;
   (void)c;
   (void)qd;
@@ -817,6 +817,439 @@ extern "C" void panda_mdh_improved_newton_euler_tau_sc_f(const float s[7], const
   tau[4] = t127;
   tau[5] = t122;
   tau[6] = t117;
+}
+
+// count states, rows one after the other: panda_mdh_improved_newton_euler_tau for state k at x + k * size
+// ops: per state those of panda_mdh_improved_newton_euler_tau
+extern "C" void panda_mdh_improved_newton_euler_tau_batch(size_t count, const double* q, const double* qd, const double* qdd, double* DYNGEN_RESTRICT tau) DYNGEN_NOEXCEPT {
+  const size_t W = 8;
+  for (size_t b = 0; b < count; b += W) {
+    const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
+    double in_q[7][8];
+    double in_qd[7][8];
+    double in_qdd[7][8];
+    for (size_t l = 0; l < W; ++l) {
+      const size_t k = b + (l < m ? l : m - 1);
+      for (size_t i = 0; i < 7; ++i) in_q[i][l] = q[k * 7 + i];
+      for (size_t i = 0; i < 7; ++i) in_qd[i][l] = qd[k * 7 + i];
+      for (size_t i = 0; i < 7; ++i) in_qdd[i][l] = qdd[k * 7 + i];
+    }
+    double trig_q[48], trig_s[48], trig_c[48];
+    for (size_t l = 0; l < W; ++l) {
+      trig_q[0 + l] = in_q[1][l];
+      trig_q[8 + l] = in_q[2][l];
+      trig_q[16 + l] = in_q[3][l];
+      trig_q[24 + l] = in_q[4][l];
+      trig_q[32 + l] = in_q[5][l];
+      trig_q[40 + l] = in_q[6][l];
+    }
+    dyngen_sincos(trig_q, trig_s, trig_c);
+    double out_tau[7][8];
+    for (size_t l = 0; l < W; ++l) {
+      const double q[7] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l], in_q[6][l]};
+      const double qd[7] = {in_qd[0][l], in_qd[1][l], in_qd[2][l], in_qd[3][l], in_qd[4][l], in_qd[5][l], in_qd[6][l]};
+      const double qdd[7] = {in_qdd[0][l], in_qdd[1][l], in_qdd[2][l], in_qdd[3][l], in_qdd[4][l], in_qdd[5][l], in_qdd[6][l]};
+      const double s2 = trig_s[0 + l];
+      const double c2 = trig_c[0 + l];
+      const double s3 = trig_s[8 + l];
+      const double c3 = trig_c[8 + l];
+      const double s4 = trig_s[16 + l];
+      const double c4 = trig_c[16 + l];
+      const double s5 = trig_s[24 + l];
+      const double c5 = trig_c[24 + l];
+      const double s6 = trig_s[32 + l];
+      const double c6 = trig_c[32 + l];
+      const double s7 = trig_s[40 + l];
+      const double c7 = trig_c[40 + l];
+      double tau[7];
+      (void)q;
+      (void)qd;
+      (void)qdd;
+      // ---- link 2, forward, V.1-V.8 ----
+      const double t1 = -qd[0] * s2;
+      const double t2 = c2 * qd[0];
+      const double t3 = -qd[0] * qd[1];
+      const double t4 = c2 * t3 - qdd[0] * s2;
+      const double t5 = c2 * qdd[0] + s2 * t3;
+      const double t6 = -9.80665 * s2;
+      const double t7 = 9.80665 * c2;
+      const double t8 = 0.00398335888393552 * t2 + 0.01026110182100817 * qd[1] + 0.9896232897634767 * t1;
+      const double t9 = 0.01026110182100817 * t1 + 1.0357790547533403 * qd[1] - 0.0007689361029464 * t2;
+      const double t10 = 0.00398335888393552 * t1 - 0.0007689361029464 * qd[1];
+      // ---- link 3, forward, V.1-V.8 ----
+      const double t11 = qd[2] + t2;
+      const double t12 = c3 * t1 + qd[1] * s3;
+      const double t13 = s3 * t1 - c3 * qd[1];
+      const double t14 = qd[1] * qd[2] + t4;
+      const double t15 = qdd[1] - qd[2] * t1;
+      const double t16 = qdd[2] + t5;
+      const double t17 = c3 * t14 + s3 * t15;
+      const double t18 = s3 * t14 - c3 * t15;
+      const double t19 = t13 * t13;
+      const double t20 = t11 * t11;
+      const double t21 = t12 * t12;
+      const double t22 = t19 + t20 + t21;
+      const double t23 = t21 - t22;
+      const double t24 = t11 * t12;
+      const double t25 = t18 + t24;
+      const double t26 = t12 * t13;
+      const double t27 = t26 - t16;
+      const double t28 = t11 * t13;
+      const double t29 = 0.0825 * t23 + c3 * t6 - 0.316 * (t18 - t24);
+      const double t30 = 0.0825 * t25 + 0.316 * (t20 - t22) + t7;
+      const double t31 = 0.0825 * t27 + 0.316 * (t17 + t28) + s3 * t6;
+      const double t32 = 0.01159586409516604 * t12 - 0.002206822906484256 * t13 - 0.005487648106562256 * t11;
+      const double t33 = 0.004377257121839584 * t13 + 0.011569142769341432 * t11 - 0.005487648106562256 * t12;
+      const double t34 = 0.004377257121839584 * t11 - 0.002206822906484256 * t12 - 0.11288606337888 * t13;
+      // ---- link 4, forward, V.1-V.8 ----
+      const double t35 = qd[3] + t13;
+      const double t36 = c4 * t12 + s4 * t11;
+      const double t37 = c4 * t11 - s4 * t12;
+      const double t38 = qd[3] * t11 + t17;
+      const double t39 = t16 - qd[3] * t12;
+      const double t40 = qdd[3] + t18;
+      const double t41 = c4 * t38 + s4 * t39;
+      const double t42 = c4 * t39 - s4 * t38;
+      const double t43 = t37 * t37;
+      const double t44 = t36 * t36;
+      const double t45 = t35 * t35 + t43 + t44;
+      const double t46 = t44 - t45;
+      const double t47 = t42 - t35 * t36;
+      const double t48 = t36 * t37;
+      const double t49 = t40 + t48;
+      const double t50 = c4 * t29 + s4 * t30 - 0.0825 * t46;
+      const double t51 = -(0.0825 * t47 + t31);
+      const double t52 = c4 * t30 - 0.0825 * t49 - s4 * t29;
+      const double t53 = 0.0039053550262761 * t35 + 0.540829284939183 * t36 - 0.00319232048678665 * t37;
+      const double t54 = 0.00164448757736927 * t37 - 0.0039053550262761 * t36 - 0.5516608119355639 * t35;
+      const double t55 = -(0.00164448757736927 * t35 + 0.00319232048678665 * t36 + 0.08086324531725 * t37);
+      // ---- link 5, forward, V.1-V.8 ----
+      const double t56 = qd[4] + t37;
+      const double t57 = c5 * t36 - s5 * t35;
+      const double t58 = c5 * t35 + s5 * t36;
+      const double t59 = t41 - qd[4] * t35;
+      const double t60 = -(qd[4] * t36 + t40);
+      const double t61 = qdd[4] + t42;
+      const double t62 = c5 * t59 + s5 * t60;
+      const double t63 = s5 * t59 - c5 * t60;
+      const double t64 = t58 * t58;
+      const double t65 = t56 * t56;
+      const double t66 = t57 * t57;
+      const double t67 = t64 + t65 + t66;
+      const double t68 = t56 * t57;
+      const double t69 = t57 * t58;
+      const double t70 = t56 * t58;
+      const double t71 = c5 * t50 + s5 * t51 - 0.384 * (t63 - t68);
+      const double t72 = 0.384 * (t65 - t67) + t52;
+      const double t73 = 0.384 * (t62 + t70) + s5 * t50 - c5 * t51;
+      const double t74 = 0.00151524447332703 * t58 + 0.024230847133882086 * t57 - 0.004600245517563106 * t56;
+      const double t75 = 0.027133159263935513 * t56 - 0.00216405205209813 * t58 - 0.004600245517563106 * t57;
+      const double t76 = 0.00151524447332703 * t57 - 0.00216405205209813 * t56;
+      // ---- link 6, forward, V.1-V.8 ----
+      const double t77 = qd[5] + t58;
+      const double t78 = c6 * t57 + s6 * t56;
+      const double t79 = s6 * t57 - c6 * t56;
+      const double t80 = qd[5] * t56 + t62;
+      const double t81 = t61 - qd[5] * t57;
+      const double t82 = qdd[5] + t63;
+      const double t83 = c6 * t80 + s6 * t81;
+      const double t84 = s6 * t80 - c6 * t81;
+      const double t85 = t79 * t79;
+      const double t86 = t78 * t78;
+      const double t87 = t77 * t77 + t85 + t86;
+      const double t88 = t86 - t87;
+      const double t89 = t77 * t78 + t84;
+      const double t90 = t78 * t79;
+      const double t91 = t90 - t82;
+      const double t92 = 0.088 * t88 + c6 * t71 + s6 * t72;
+      const double t93 = 0.088 * t89 + t73;
+      const double t94 = 0.088 * t91 + s6 * t71 - c6 * t72;
+      const double t95 = 0.000546243707396685 * t79 - 0.000103758917218685 * t77 - 0.000884123530507804 * t78;
+      const double t96 = 0.001355217936347306 * t77 - 0.000103758917218685 * t78 - 9.3569097314605e-05 * t79;
+      const double t97 = 0.000546243707396685 * t78 - 0.02903428927432 * t79 - 9.3569097314605e-05 * t77;
+      // ---- link 7, forward, V.1-V.8 ----
+      const double t98 = qd[6] + t79;
+      const double t99 = c7 * t78 + s7 * t77;
+      const double t100 = c7 * t77 - s7 * t78;
+      const double t101 = qd[6] * t77 + t83;
+      const double t102 = t82 - qd[6] * t78;
+      const double t103 = qdd[6] + t84;
+      const double t104 = c7 * t101 + s7 * t102;
+      const double t105 = c7 * t102 - s7 * t101;
+      const double t106 = t100 * t100;
+      const double t107 = t99 * t99;
+      const double t108 = t106 + t107 + t98 * t98;
+      const double t109 = t100 * t99;
+      const double t110 = 0.003127439544 * (t103 - t109) + 0.007735484874 * (t107 - t108);
+      const double t111 = 0.007735484874 * (t103 + t109) - 0.003127439544 * (t106 - t108);
+      const double t112 = 0.00242094377852123 * t99 - 0.000395108718315752 * t100 - 0.001672482661783778 * t98;
+      const double t113 = -(0.000395108718315752 * t99 + 0.000548359106408232 * t98);
+      const double t114 = 0.004909651967360946 * t98 - 0.000548359106408232 * t100 - 0.001672482661783778 * t99;
+      const double t115 = 0.00242094377852123 * t104 + t100 * t114 - 0.000395108718315752 * t105 - 0.001672482661783778 * t103 - 0.003127439544 * t94 - t113 * t98;
+      const double t116 = t112 * t98 - 0.000395108718315752 * t104 - 0.000548359106408232 * t103 - 0.007735484874 * t94 - t114 * t99;
+      const double t117 = 0.003127439544 * (c7 * t92 + s7 * t93) + 0.004909651967360946 * t103 + 0.007735484874 * (c7 * t93 - s7 * t92) + t113 * t99 - 0.000548359106408232 * t105 - 0.001672482661783778 * t104 - t100 * t112;
+      // ---- link 6, backward, V.9-V.11 ----
+      const double t118 = 0.068832705569 * (t82 + t90) + 0.164967552695 * t88 + c7 * t110 - s7 * t111;
+      const double t119 = 0.068832705569 * (t77 * t79 - t83) + 0.164967552695 * t89 + c7 * t111 + s7 * t110;
+      const double t120 = 0.068832705569 * (t85 - t87) + 0.164967552695 * t91 - 0.003127439544 * (t100 * t98 + t104) - 0.007735484874 * (t105 - t98 * t99);
+      const double t121 = 0.000546243707396685 * t84 + c7 * t115 + t77 * t97 - 0.000103758917218685 * t82 - 0.000884123530507804 * t83 - 0.068832705569 * t93 - s7 * t116 - t79 * t96;
+      const double t122 = 0.001355217936347306 * t82 + 0.068832705569 * t92 + c7 * t116 + s7 * t115 + t79 * t95 - 0.000103758917218685 * t83 - 0.088 * t120 - 0.164967552695 * t94 - 9.3569097314605e-05 * t84 - t78 * t97;
+      const double t123 = 0.000546243707396685 * t83 + 0.088 * t119 + 0.164967552695 * t93 + t117 + t78 * t96 - 0.02903428927432 * t84 - 9.3569097314605e-05 * t82 - t77 * t95;
+      // ---- link 5, backward, V.9-V.11 ----
+      const double t124 = c6 * t118 + s6 * t120 - 0.014653732538 * (t66 - t67) - 0.067870631425 * (t61 + t69);
+      const double t125 = 0.014653732538 * (t61 - t69) + t119 - 0.067870631425 * (t64 - t67);
+      const double t126 = 0.00151524447332703 * t63 + 0.024230847133882086 * t62 + 0.067870631425 * t72 + 0.384 * t125 + c6 * t121 + s6 * t123 + t56 * t76 - 0.004600245517563106 * t61 - t58 * t75;
+      const double t127 = 0.014653732538 * t73 + 0.027133159263935513 * t61 + s6 * t121 + t58 * t74 - 0.00216405205209813 * t63 - 0.004600245517563106 * t62 - 0.067870631425 * t71 - c6 * t123 - t57 * t76;
+      const double t128 = 0.00151524447332703 * t62 + t122 + t57 * t75 - 0.00216405205209813 * t61 - 0.014653732538 * t72 - 0.384 * t124 - t56 * t74;
+      // ---- link 4, backward, V.9-V.11 ----
+      const double t129 = c5 * t124 + s5 * t125 - 0.49008027465 * t46 - 1.720683553603 * (t40 - t48);
+      const double t130 = s5 * t124 - 0.49008027465 * t47 - 1.720683553603 * (t35 * t37 + t41) - c5 * t125;
+      const double t131 = 0.067870631425 * (t62 - t70) + 1.720683553603 * (t43 - t45) + s6 * t118 - 0.014653732538 * (t63 + t68) - 0.49008027465 * t49 - c6 * t120;
+      const double t132 = 0.0039053550262761 * t40 + 0.540829284939183 * t41 + c5 * t126 + s5 * t128 - 0.00319232048678665 * t42 - 1.720683553603 * t51 - t35 * t55 - t37 * t54;
+      const double t133 = 0.00164448757736927 * t42 + 0.0825 * t131 + 0.49008027465 * t52 + 1.720683553603 * t50 + s5 * t126 + t37 * t53 - 0.0039053550262761 * t41 - 0.5516608119355639 * t40 - c5 * t128 - t36 * t55;
+      const double t134 = t127 + t35 * t53 + t36 * t54 - 0.00164448757736927 * t40 - 0.00319232048678665 * t41 - 0.08086324531725 * t42 - 0.0825 * t130 - 0.49008027465 * t51;
+      // ---- link 3, backward, V.9-V.11 ----
+      const double t135 = 0.684157959872 * t27 - 0.028227094878 * (t19 - t22) - t130;
+      const double t136 = 0.01159586409516604 * t17 + 0.028227094878 * t30 + 0.316 * t135 + c4 * t132 + t11 * t34 - 0.002206822906484256 * t18 - 0.005487648106562256 * t16 - s4 * t134 - t13 * t33;
+      const double t137 = 0.004377257121839584 * t18 + 0.011569142769341432 * t16 + c4 * t134 + s4 * t132 + t13 * t32 - 0.005487648106562256 * t17 - 0.028227094878 * t29 - 0.0825 * t135 - 0.684157959872 * t31 - t12 * t34;
+      const double t138 = 0.000121912420950744 * t17 + 0.008919761981448 * t26 + 0.013297019103287584 * t16 + 0.05644303168944 * t25 + 0.0825 * (c4 * t131 + s4 * t129) + 0.684157959872 * t30 + t12 * t33 - 0.002328735327435 * t28 - 0.11288606337888 * t18 - 0.216193915319552 * t23 - 0.316 * (c4 * t129 - s4 * t131) - t11 * t32 - t133;
+      tau[0] = 0.03733744848940618 * qdd[0] - (0.0007689361029464 * qdd[1] + qd[1] * t8 - 0.00398335888393552 * t4 - t1 * t9 - t137) * c2 - (0.00398335888393552 * t5 + 0.01026110182100817 * qdd[1] + 0.9896232897634767 * t4 + c3 * t136 + qd[1] * t10 + s3 * t138 - t2 * t9) * s2;
+      tau[1] = 0.002031994566 * t7 + 0.01026110182100817 * t4 + 1.0357790547533403 * qdd[1] + 3.104340043512 * t6 + s3 * t136 + t2 * t8 - 0.0007689361029464 * t5 - c3 * t138 - t1 * t10;
+      tau[2] = t137;
+      tau[3] = -t133;
+      tau[4] = t127;
+      tau[5] = t122;
+      tau[6] = t117;
+      out_tau[0][l] = tau[0];
+      out_tau[1][l] = tau[1];
+      out_tau[2][l] = tau[2];
+      out_tau[3][l] = tau[3];
+      out_tau[4][l] = tau[4];
+      out_tau[5][l] = tau[5];
+      out_tau[6][l] = tau[6];
+    }
+    for (size_t l = 0; l < m; ++l) {
+      for (size_t i = 0; i < 7; ++i) tau[(b + l) * 7 + i] = out_tau[i][l];
+    }
+  }
+}
+
+// count states, rows one after the other: panda_mdh_improved_newton_euler_tau for state k at x + k * size
+// ops: per state those of panda_mdh_improved_newton_euler_tau
+extern "C" void panda_mdh_improved_newton_euler_tau_batch_f(size_t count, const float* q, const float* qd, const float* qdd, float* DYNGEN_RESTRICT tau) DYNGEN_NOEXCEPT {
+  const size_t W = 8;
+  for (size_t b = 0; b < count; b += W) {
+    const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
+    float in_q[7][8];
+    float in_qd[7][8];
+    float in_qdd[7][8];
+    for (size_t l = 0; l < W; ++l) {
+      const size_t k = b + (l < m ? l : m - 1);
+      for (size_t i = 0; i < 7; ++i) in_q[i][l] = q[k * 7 + i];
+      for (size_t i = 0; i < 7; ++i) in_qd[i][l] = qd[k * 7 + i];
+      for (size_t i = 0; i < 7; ++i) in_qdd[i][l] = qdd[k * 7 + i];
+    }
+    float trig_q[48], trig_s[48], trig_c[48];
+    for (size_t l = 0; l < W; ++l) {
+      trig_q[0 + l] = in_q[1][l];
+      trig_q[8 + l] = in_q[2][l];
+      trig_q[16 + l] = in_q[3][l];
+      trig_q[24 + l] = in_q[4][l];
+      trig_q[32 + l] = in_q[5][l];
+      trig_q[40 + l] = in_q[6][l];
+    }
+    for (size_t i = 0; i < 48; ++i) {
+      trig_s[i] = std::sin(trig_q[i]);
+      trig_c[i] = std::cos(trig_q[i]);
+    }
+    float out_tau[7][8];
+    for (size_t l = 0; l < W; ++l) {
+      const float q[7] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l], in_q[6][l]};
+      const float qd[7] = {in_qd[0][l], in_qd[1][l], in_qd[2][l], in_qd[3][l], in_qd[4][l], in_qd[5][l], in_qd[6][l]};
+      const float qdd[7] = {in_qdd[0][l], in_qdd[1][l], in_qdd[2][l], in_qdd[3][l], in_qdd[4][l], in_qdd[5][l], in_qdd[6][l]};
+      const float s2 = trig_s[0 + l];
+      const float c2 = trig_c[0 + l];
+      const float s3 = trig_s[8 + l];
+      const float c3 = trig_c[8 + l];
+      const float s4 = trig_s[16 + l];
+      const float c4 = trig_c[16 + l];
+      const float s5 = trig_s[24 + l];
+      const float c5 = trig_c[24 + l];
+      const float s6 = trig_s[32 + l];
+      const float c6 = trig_c[32 + l];
+      const float s7 = trig_s[40 + l];
+      const float c7 = trig_c[40 + l];
+      float tau[7];
+      (void)q;
+      (void)qd;
+      (void)qdd;
+      // ---- link 2, forward, V.1-V.8 ----
+      const float t1 = -qd[0] * s2;
+      const float t2 = c2 * qd[0];
+      const float t3 = -qd[0] * qd[1];
+      const float t4 = c2 * t3 - qdd[0] * s2;
+      const float t5 = c2 * qdd[0] + s2 * t3;
+      const float t6 = -9.80665f * s2;
+      const float t7 = 9.80665f * c2;
+      const float t8 = 0.003983359f * t2 + 0.010261102f * qd[1] + 0.9896233f * t1;
+      const float t9 = 0.010261102f * t1 + 1.035779f * qd[1] - 0.0007689361f * t2;
+      const float t10 = 0.003983359f * t1 - 0.0007689361f * qd[1];
+      // ---- link 3, forward, V.1-V.8 ----
+      const float t11 = qd[2] + t2;
+      const float t12 = c3 * t1 + qd[1] * s3;
+      const float t13 = s3 * t1 - c3 * qd[1];
+      const float t14 = qd[1] * qd[2] + t4;
+      const float t15 = qdd[1] - qd[2] * t1;
+      const float t16 = qdd[2] + t5;
+      const float t17 = c3 * t14 + s3 * t15;
+      const float t18 = s3 * t14 - c3 * t15;
+      const float t19 = t13 * t13;
+      const float t20 = t11 * t11;
+      const float t21 = t12 * t12;
+      const float t22 = t19 + t20 + t21;
+      const float t23 = t21 - t22;
+      const float t24 = t11 * t12;
+      const float t25 = t18 + t24;
+      const float t26 = t12 * t13;
+      const float t27 = t26 - t16;
+      const float t28 = t11 * t13;
+      const float t29 = 0.0825f * t23 + c3 * t6 - 0.316f * (t18 - t24);
+      const float t30 = 0.0825f * t25 + 0.316f * (t20 - t22) + t7;
+      const float t31 = 0.0825f * t27 + 0.316f * (t17 + t28) + s3 * t6;
+      const float t32 = 0.011595864f * t12 - 0.0022068229f * t13 - 0.0054876483f * t11;
+      const float t33 = 0.004377257f * t13 + 0.011569142f * t11 - 0.0054876483f * t12;
+      const float t34 = 0.004377257f * t11 - 0.0022068229f * t12 - 0.112886064f * t13;
+      // ---- link 4, forward, V.1-V.8 ----
+      const float t35 = qd[3] + t13;
+      const float t36 = c4 * t12 + s4 * t11;
+      const float t37 = c4 * t11 - s4 * t12;
+      const float t38 = qd[3] * t11 + t17;
+      const float t39 = t16 - qd[3] * t12;
+      const float t40 = qdd[3] + t18;
+      const float t41 = c4 * t38 + s4 * t39;
+      const float t42 = c4 * t39 - s4 * t38;
+      const float t43 = t37 * t37;
+      const float t44 = t36 * t36;
+      const float t45 = t35 * t35 + t43 + t44;
+      const float t46 = t44 - t45;
+      const float t47 = t42 - t35 * t36;
+      const float t48 = t36 * t37;
+      const float t49 = t40 + t48;
+      const float t50 = c4 * t29 + s4 * t30 - 0.0825f * t46;
+      const float t51 = -(0.0825f * t47 + t31);
+      const float t52 = c4 * t30 - 0.0825f * t49 - s4 * t29;
+      const float t53 = 0.003905355f * t35 + 0.5408293f * t36 - 0.0031923205f * t37;
+      const float t54 = 0.0016444876f * t37 - 0.003905355f * t36 - 0.55166084f * t35;
+      const float t55 = -(0.0016444876f * t35 + 0.0031923205f * t36 + 0.080863245f * t37);
+      // ---- link 5, forward, V.1-V.8 ----
+      const float t56 = qd[4] + t37;
+      const float t57 = c5 * t36 - s5 * t35;
+      const float t58 = c5 * t35 + s5 * t36;
+      const float t59 = t41 - qd[4] * t35;
+      const float t60 = -(qd[4] * t36 + t40);
+      const float t61 = qdd[4] + t42;
+      const float t62 = c5 * t59 + s5 * t60;
+      const float t63 = s5 * t59 - c5 * t60;
+      const float t64 = t58 * t58;
+      const float t65 = t56 * t56;
+      const float t66 = t57 * t57;
+      const float t67 = t64 + t65 + t66;
+      const float t68 = t56 * t57;
+      const float t69 = t57 * t58;
+      const float t70 = t56 * t58;
+      const float t71 = c5 * t50 + s5 * t51 - 0.384f * (t63 - t68);
+      const float t72 = 0.384f * (t65 - t67) + t52;
+      const float t73 = 0.384f * (t62 + t70) + s5 * t50 - c5 * t51;
+      const float t74 = 0.0015152445f * t58 + 0.024230847f * t57 - 0.0046002455f * t56;
+      const float t75 = 0.02713316f * t56 - 0.002164052f * t58 - 0.0046002455f * t57;
+      const float t76 = 0.0015152445f * t57 - 0.002164052f * t56;
+      // ---- link 6, forward, V.1-V.8 ----
+      const float t77 = qd[5] + t58;
+      const float t78 = c6 * t57 + s6 * t56;
+      const float t79 = s6 * t57 - c6 * t56;
+      const float t80 = qd[5] * t56 + t62;
+      const float t81 = t61 - qd[5] * t57;
+      const float t82 = qdd[5] + t63;
+      const float t83 = c6 * t80 + s6 * t81;
+      const float t84 = s6 * t80 - c6 * t81;
+      const float t85 = t79 * t79;
+      const float t86 = t78 * t78;
+      const float t87 = t77 * t77 + t85 + t86;
+      const float t88 = t86 - t87;
+      const float t89 = t77 * t78 + t84;
+      const float t90 = t78 * t79;
+      const float t91 = t90 - t82;
+      const float t92 = 0.088f * t88 + c6 * t71 + s6 * t72;
+      const float t93 = 0.088f * t89 + t73;
+      const float t94 = 0.088f * t91 + s6 * t71 - c6 * t72;
+      const float t95 = 0.0005462437f * t79 - 0.00010375892f * t77 - 0.00088412355f * t78;
+      const float t96 = 0.0013552179f * t77 - 0.00010375892f * t78 - 9.35691e-05f * t79;
+      const float t97 = 0.0005462437f * t78 - 0.029034289f * t79 - 9.35691e-05f * t77;
+      // ---- link 7, forward, V.1-V.8 ----
+      const float t98 = qd[6] + t79;
+      const float t99 = c7 * t78 + s7 * t77;
+      const float t100 = c7 * t77 - s7 * t78;
+      const float t101 = qd[6] * t77 + t83;
+      const float t102 = t82 - qd[6] * t78;
+      const float t103 = qdd[6] + t84;
+      const float t104 = c7 * t101 + s7 * t102;
+      const float t105 = c7 * t102 - s7 * t101;
+      const float t106 = t100 * t100;
+      const float t107 = t99 * t99;
+      const float t108 = t106 + t107 + t98 * t98;
+      const float t109 = t100 * t99;
+      const float t110 = 0.0031274396f * (t103 - t109) + 0.0077354847f * (t107 - t108);
+      const float t111 = 0.0077354847f * (t103 + t109) - 0.0031274396f * (t106 - t108);
+      const float t112 = 0.0024209437f * t99 - 0.0003951087f * t100 - 0.0016724827f * t98;
+      const float t113 = -(0.0003951087f * t99 + 0.0005483591f * t98);
+      const float t114 = 0.004909652f * t98 - 0.0005483591f * t100 - 0.0016724827f * t99;
+      const float t115 = 0.0024209437f * t104 + t100 * t114 - 0.0003951087f * t105 - 0.0016724827f * t103 - 0.0031274396f * t94 - t113 * t98;
+      const float t116 = t112 * t98 - 0.0003951087f * t104 - 0.0005483591f * t103 - 0.0077354847f * t94 - t114 * t99;
+      const float t117 = 0.0031274396f * (c7 * t92 + s7 * t93) + 0.004909652f * t103 + 0.0077354847f * (c7 * t93 - s7 * t92) + t113 * t99 - 0.0005483591f * t105 - 0.0016724827f * t104 - t100 * t112;
+      // ---- link 6, backward, V.9-V.11 ----
+      const float t118 = 0.0688327f * (t82 + t90) + 0.16496755f * t88 + c7 * t110 - s7 * t111;
+      const float t119 = 0.0688327f * (t77 * t79 - t83) + 0.16496755f * t89 + c7 * t111 + s7 * t110;
+      const float t120 = 0.0688327f * (t85 - t87) + 0.16496755f * t91 - 0.0031274396f * (t100 * t98 + t104) - 0.0077354847f * (t105 - t98 * t99);
+      const float t121 = 0.0005462437f * t84 + c7 * t115 + t77 * t97 - 0.00010375892f * t82 - 0.00088412355f * t83 - 0.0688327f * t93 - s7 * t116 - t79 * t96;
+      const float t122 = 0.0013552179f * t82 + 0.0688327f * t92 + c7 * t116 + s7 * t115 + t79 * t95 - 0.00010375892f * t83 - 0.088f * t120 - 0.16496755f * t94 - 9.35691e-05f * t84 - t78 * t97;
+      const float t123 = 0.0005462437f * t83 + 0.088f * t119 + 0.16496755f * t93 + t117 + t78 * t96 - 0.029034289f * t84 - 9.35691e-05f * t82 - t77 * t95;
+      // ---- link 5, backward, V.9-V.11 ----
+      const float t124 = c6 * t118 + s6 * t120 - 0.014653733f * (t66 - t67) - 0.06787063f * (t61 + t69);
+      const float t125 = 0.014653733f * (t61 - t69) + t119 - 0.06787063f * (t64 - t67);
+      const float t126 = 0.0015152445f * t63 + 0.024230847f * t62 + 0.06787063f * t72 + 0.384f * t125 + c6 * t121 + s6 * t123 + t56 * t76 - 0.0046002455f * t61 - t58 * t75;
+      const float t127 = 0.014653733f * t73 + 0.02713316f * t61 + s6 * t121 + t58 * t74 - 0.002164052f * t63 - 0.0046002455f * t62 - 0.06787063f * t71 - c6 * t123 - t57 * t76;
+      const float t128 = 0.0015152445f * t62 + t122 + t57 * t75 - 0.002164052f * t61 - 0.014653733f * t72 - 0.384f * t124 - t56 * t74;
+      // ---- link 4, backward, V.9-V.11 ----
+      const float t129 = c5 * t124 + s5 * t125 - 0.49008027f * t46 - 1.7206836f * (t40 - t48);
+      const float t130 = s5 * t124 - 0.49008027f * t47 - 1.7206836f * (t35 * t37 + t41) - c5 * t125;
+      const float t131 = 0.06787063f * (t62 - t70) + 1.7206836f * (t43 - t45) + s6 * t118 - 0.014653733f * (t63 + t68) - 0.49008027f * t49 - c6 * t120;
+      const float t132 = 0.003905355f * t40 + 0.5408293f * t41 + c5 * t126 + s5 * t128 - 0.0031923205f * t42 - 1.7206836f * t51 - t35 * t55 - t37 * t54;
+      const float t133 = 0.0016444876f * t42 + 0.0825f * t131 + 0.49008027f * t52 + 1.7206836f * t50 + s5 * t126 + t37 * t53 - 0.003905355f * t41 - 0.55166084f * t40 - c5 * t128 - t36 * t55;
+      const float t134 = t127 + t35 * t53 + t36 * t54 - 0.0016444876f * t40 - 0.0031923205f * t41 - 0.080863245f * t42 - 0.0825f * t130 - 0.49008027f * t51;
+      // ---- link 3, backward, V.9-V.11 ----
+      const float t135 = 0.68415797f * t27 - 0.028227095f * (t19 - t22) - t130;
+      const float t136 = 0.011595864f * t17 + 0.028227095f * t30 + 0.316f * t135 + c4 * t132 + t11 * t34 - 0.0022068229f * t18 - 0.0054876483f * t16 - s4 * t134 - t13 * t33;
+      const float t137 = 0.004377257f * t18 + 0.011569142f * t16 + c4 * t134 + s4 * t132 + t13 * t32 - 0.0054876483f * t17 - 0.028227095f * t29 - 0.0825f * t135 - 0.68415797f * t31 - t12 * t34;
+      const float t138 = 0.000121912424f * t17 + 0.0089197615f * t26 + 0.0132970195f * t16 + 0.056443032f * t25 + 0.0825f * (c4 * t131 + s4 * t129) + 0.68415797f * t30 + t12 * t33 - 0.0023287353f * t28 - 0.112886064f * t18 - 0.21619391f * t23 - 0.316f * (c4 * t129 - s4 * t131) - t11 * t32 - t133;
+      tau[0] = 0.03733745f * qdd[0] - (0.0007689361f * qdd[1] + qd[1] * t8 - 0.003983359f * t4 - t1 * t9 - t137) * c2 - (0.003983359f * t5 + 0.010261102f * qdd[1] + 0.9896233f * t4 + c3 * t136 + qd[1] * t10 + s3 * t138 - t2 * t9) * s2;
+      tau[1] = 0.0020319945f * t7 + 0.010261102f * t4 + 1.035779f * qdd[1] + 3.10434f * t6 + s3 * t136 + t2 * t8 - 0.0007689361f * t5 - c3 * t138 - t1 * t10;
+      tau[2] = t137;
+      tau[3] = -t133;
+      tau[4] = t127;
+      tau[5] = t122;
+      tau[6] = t117;
+      out_tau[0][l] = tau[0];
+      out_tau[1][l] = tau[1];
+      out_tau[2][l] = tau[2];
+      out_tau[3][l] = tau[3];
+      out_tau[4][l] = tau[4];
+      out_tau[5][l] = tau[5];
+      out_tau[6][l] = tau[6];
+    }
+    for (size_t l = 0; l < m; ++l) {
+      for (size_t i = 0; i < 7; ++i) tau[(b + l) * 7 + i] = out_tau[i][l];
+    }
+  }
 }
 
 

@@ -116,7 +116,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 
 // D(q), row-major, rotor inertias on the diagonal: the composite-rigid-body algorithm (Walker & Orin 1982, method 3) in link frames
 // ops: 209 mul, 163 add, 0 div, 6 sin, 6 cos
-extern "C" void panda_mdh_inertia_matrix(const double q[7], double D[49]) {
+extern "C" void panda_mdh_inertia_matrix(const double q[7], double* DYNGEN_RESTRICT D /* [49] */) DYNGEN_NOEXCEPT {
   (void)q;
   const double trig_q[8] = {q[1], q[2], q[3], q[4], q[5], q[6], 0.0, 0.0};
   double trig_s[8], trig_c[8];
@@ -308,7 +308,7 @@ extern "C" void panda_mdh_inertia_matrix(const double q[7], double D[49]) {
 
 // D(q), row-major, rotor inertias on the diagonal: the composite-rigid-body algorithm (Walker & Orin 1982, method 3) in link frames
 // ops: 209 mul, 163 add, 0 div, 6 sin, 6 cos
-extern "C" void panda_mdh_inertia_matrix_f(const float q[7], float D[49]) {
+extern "C" void panda_mdh_inertia_matrix_f(const float q[7], float* DYNGEN_RESTRICT D /* [49] */) DYNGEN_NOEXCEPT {
   (void)q;
   const float s2 = std::sin(q[1]);
   const float c2 = std::cos(q[1]);
@@ -497,7 +497,7 @@ extern "C" void panda_mdh_inertia_matrix_f(const float q[7], float D[49]) {
 
 // D(q)^-1, row-major: the composite-rigid-body D, D = L diag(d) L^T, L^-T diag(1/d) L^-1
 // ops: 454 mul, 310 add, 7 div, 6 sin, 6 cos
-extern "C" void panda_mdh_inverse_inertia_matrix(const double q[7], double Dinv[49]) {
+extern "C" void panda_mdh_inverse_inertia_matrix(const double q[7], double* DYNGEN_RESTRICT Dinv /* [49] */) DYNGEN_NOEXCEPT {
   (void)q;
   const double trig_q[8] = {q[1], q[2], q[3], q[4], q[5], q[6], 0.0, 0.0};
   double trig_s[8], trig_c[8];
@@ -772,7 +772,7 @@ extern "C" void panda_mdh_inverse_inertia_matrix(const double q[7], double Dinv[
 
 // D(q)^-1, row-major: the composite-rigid-body D, D = L diag(d) L^T, L^-T diag(1/d) L^-1
 // ops: 454 mul, 310 add, 7 div, 6 sin, 6 cos
-extern "C" void panda_mdh_inverse_inertia_matrix_f(const float q[7], float Dinv[49]) {
+extern "C" void panda_mdh_inverse_inertia_matrix_f(const float q[7], float* DYNGEN_RESTRICT Dinv /* [49] */) DYNGEN_NOEXCEPT {
   (void)q;
   const float s2 = std::sin(q[1]);
   const float c2 = std::cos(q[1]);

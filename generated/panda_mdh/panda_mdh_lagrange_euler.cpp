@@ -116,7 +116,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 
 // tau = inverse dynamics by lagrange_euler (friction and rotor inertia included)
 // ops: 8963 mul, 7377 add, 0 div, 7 sin, 7 cos
-extern "C" void panda_mdh_lagrange_euler_tau(const double q[7], const double qd[7], const double qdd[7], double tau[7]) {
+extern "C" void panda_mdh_lagrange_euler_tau(const double q[7], const double qd[7], const double qdd[7], double* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)qdd;
@@ -1948,7 +1948,7 @@ extern "C" void panda_mdh_lagrange_euler_tau(const double q[7], const double qd[
 
 // tau = inverse dynamics by lagrange_euler (friction and rotor inertia included)
 // ops: 8963 mul, 7377 add, 0 div, 7 sin, 7 cos
-extern "C" void panda_mdh_lagrange_euler_tau_f(const float q[7], const float qd[7], const float qdd[7], float tau[7]) {
+extern "C" void panda_mdh_lagrange_euler_tau_f(const float q[7], const float qd[7], const float qdd[7], float* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)qdd;
@@ -3777,7 +3777,7 @@ extern "C" void panda_mdh_lagrange_euler_tau_f(const float q[7], const float qd[
 
 // tau = inverse dynamics by lagrange_euler (friction and rotor inertia included)
 // ops: 8963 mul, 7377 add, 0 div, 0 sin, 0 cos
-extern "C" void panda_mdh_lagrange_euler_tau_sc(const double s[7], const double c[7], const double qd[7], const double qdd[7], double tau[7]) {
+extern "C" void panda_mdh_lagrange_euler_tau_sc(const double s[7], const double c[7], const double qd[7], const double qdd[7], double* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT {
   (void)s;
   (void)c;
   (void)qd;
@@ -5607,7 +5607,7 @@ extern "C" void panda_mdh_lagrange_euler_tau_sc(const double s[7], const double 
 
 // tau = inverse dynamics by lagrange_euler (friction and rotor inertia included)
 // ops: 8963 mul, 7377 add, 0 div, 0 sin, 0 cos
-extern "C" void panda_mdh_lagrange_euler_tau_sc_f(const float s[7], const float c[7], const float qd[7], const float qdd[7], float tau[7]) {
+extern "C" void panda_mdh_lagrange_euler_tau_sc_f(const float s[7], const float c[7], const float qd[7], const float qdd[7], float* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT {
   (void)s;
   (void)c;
   (void)qd;
@@ -7437,7 +7437,7 @@ extern "C" void panda_mdh_lagrange_euler_tau_sc_f(const float s[7], const float 
 
 // D(q), the inertia matrix of section II-4, row-major
 // ops: 1924 mul, 1445 add, 0 div, 7 sin, 7 cos
-extern "C" void panda_mdh_lagrange_euler_inertia_matrix(const double q[7], double D[49]) {
+extern "C" void panda_mdh_lagrange_euler_inertia_matrix(const double q[7], double* DYNGEN_RESTRICT D /* [49] */) DYNGEN_NOEXCEPT {
   (void)q;
   const double trig_q[8] = {q[0], q[1], q[2], q[3], q[4], q[5], q[6], 0.0};
   double trig_s[8], trig_c[8];
@@ -7990,7 +7990,7 @@ extern "C" void panda_mdh_lagrange_euler_inertia_matrix(const double q[7], doubl
 
 // D(q), the inertia matrix of section II-4, row-major
 // ops: 1924 mul, 1445 add, 0 div, 7 sin, 7 cos
-extern "C" void panda_mdh_lagrange_euler_inertia_matrix_f(const float q[7], float D[49]) {
+extern "C" void panda_mdh_lagrange_euler_inertia_matrix_f(const float q[7], float* DYNGEN_RESTRICT D /* [49] */) DYNGEN_NOEXCEPT {
   (void)q;
   const float s1 = std::sin(q[0]);
   const float c1 = std::cos(q[0]);
@@ -8540,7 +8540,7 @@ extern "C" void panda_mdh_lagrange_euler_inertia_matrix_f(const float q[7], floa
 
 // h(q, qd), the Coriolis and centrifugal vector of section II-4
 // ops: 7931 mul, 6400 add, 0 div, 7 sin, 7 cos
-extern "C" void panda_mdh_lagrange_euler_coriolis_centrifugal(const double q[7], const double qd[7], double h[7]) {
+extern "C" void panda_mdh_lagrange_euler_coriolis_centrifugal(const double q[7], const double qd[7], double* DYNGEN_RESTRICT h /* [7] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   const double trig_q[8] = {q[0], q[1], q[2], q[3], q[4], q[5], q[6], 0.0};
@@ -10254,7 +10254,7 @@ extern "C" void panda_mdh_lagrange_euler_coriolis_centrifugal(const double q[7],
 
 // h(q, qd), the Coriolis and centrifugal vector of section II-4
 // ops: 7931 mul, 6400 add, 0 div, 7 sin, 7 cos
-extern "C" void panda_mdh_lagrange_euler_coriolis_centrifugal_f(const float q[7], const float qd[7], float h[7]) {
+extern "C" void panda_mdh_lagrange_euler_coriolis_centrifugal_f(const float q[7], const float qd[7], float* DYNGEN_RESTRICT h /* [7] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   const float s1 = std::sin(q[0]);
@@ -11965,7 +11965,7 @@ extern "C" void panda_mdh_lagrange_euler_coriolis_centrifugal_f(const float q[7]
 
 // C(q, qd), row-major, from the Christoffel symbols of D: C qd = h, dD/dt - 2C skew-symmetric
 // ops: 7875 mul, 6505 add, 0 div, 7 sin, 7 cos
-extern "C" void panda_mdh_lagrange_euler_coriolis_matrix(const double q[7], const double qd[7], double C[49]) {
+extern "C" void panda_mdh_lagrange_euler_coriolis_matrix(const double q[7], const double qd[7], double* DYNGEN_RESTRICT C /* [49] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   const double trig_q[8] = {q[0], q[1], q[2], q[3], q[4], q[5], q[6], 0.0};
@@ -13868,7 +13868,7 @@ extern "C" void panda_mdh_lagrange_euler_coriolis_matrix(const double q[7], cons
 
 // C(q, qd), row-major, from the Christoffel symbols of D: C qd = h, dD/dt - 2C skew-symmetric
 // ops: 7875 mul, 6505 add, 0 div, 7 sin, 7 cos
-extern "C" void panda_mdh_lagrange_euler_coriolis_matrix_f(const float q[7], const float qd[7], float C[49]) {
+extern "C" void panda_mdh_lagrange_euler_coriolis_matrix_f(const float q[7], const float qd[7], float* DYNGEN_RESTRICT C /* [49] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   const float s1 = std::sin(q[0]);
@@ -15768,7 +15768,7 @@ extern "C" void panda_mdh_lagrange_euler_coriolis_matrix_f(const float q[7], con
 
 // G(q), the gravity loading vector of section II-4
 // ops: 160 mul, 82 add, 0 div, 6 sin, 6 cos
-extern "C" void panda_mdh_lagrange_euler_gravity(const double q[7], double g[7]) {
+extern "C" void panda_mdh_lagrange_euler_gravity(const double q[7], double* DYNGEN_RESTRICT g /* [7] */) DYNGEN_NOEXCEPT {
   (void)q;
   const double trig_q[8] = {q[1], q[2], q[3], q[4], q[5], q[6], 0.0, 0.0};
   double trig_s[8], trig_c[8];
@@ -15823,7 +15823,7 @@ extern "C" void panda_mdh_lagrange_euler_gravity(const double q[7], double g[7])
 
 // G(q), the gravity loading vector of section II-4
 // ops: 160 mul, 82 add, 0 div, 6 sin, 6 cos
-extern "C" void panda_mdh_lagrange_euler_gravity_f(const float q[7], float g[7]) {
+extern "C" void panda_mdh_lagrange_euler_gravity_f(const float q[7], float* DYNGEN_RESTRICT g /* [7] */) DYNGEN_NOEXCEPT {
   (void)q;
   const float s2 = std::sin(q[1]);
   const float c2 = std::cos(q[1]);

@@ -116,7 +116,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 
 // tau = inverse dynamics by newton_euler (friction and rotor inertia included)
 // ops: 864 mul, 632 add, 0 div, 7 sin, 7 cos
-extern "C" void panda_mdh_newton_euler_tau(const double q[7], const double qd[7], const double qdd[7], double tau[7]) {
+extern "C" void panda_mdh_newton_euler_tau(const double q[7], const double qd[7], const double qdd[7], double* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)qdd;
@@ -460,7 +460,7 @@ extern "C" void panda_mdh_newton_euler_tau(const double q[7], const double qd[7]
 
 // tau = inverse dynamics by newton_euler (friction and rotor inertia included)
 // ops: 864 mul, 632 add, 0 div, 7 sin, 7 cos
-extern "C" void panda_mdh_newton_euler_tau_f(const float q[7], const float qd[7], const float qdd[7], float tau[7]) {
+extern "C" void panda_mdh_newton_euler_tau_f(const float q[7], const float qd[7], const float qdd[7], float* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)qdd;
@@ -801,7 +801,7 @@ extern "C" void panda_mdh_newton_euler_tau_f(const float q[7], const float qd[7]
 
 // tau = inverse dynamics by newton_euler (friction and rotor inertia included)
 // ops: 864 mul, 632 add, 0 div, 0 sin, 0 cos
-extern "C" void panda_mdh_newton_euler_tau_sc(const double s[7], const double c[7], const double qd[7], const double qdd[7], double tau[7]) {
+extern "C" void panda_mdh_newton_euler_tau_sc(const double s[7], const double c[7], const double qd[7], const double qdd[7], double* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT {
   (void)s;
   (void)c;
   (void)qd;
@@ -1143,7 +1143,7 @@ extern "C" void panda_mdh_newton_euler_tau_sc(const double s[7], const double c[
 
 // tau = inverse dynamics by newton_euler (friction and rotor inertia included)
 // ops: 864 mul, 632 add, 0 div, 0 sin, 0 cos
-extern "C" void panda_mdh_newton_euler_tau_sc_f(const float s[7], const float c[7], const float qd[7], const float qdd[7], float tau[7]) {
+extern "C" void panda_mdh_newton_euler_tau_sc_f(const float s[7], const float c[7], const float qd[7], const float qdd[7], float* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT {
   (void)s;
   (void)c;
   (void)qd;

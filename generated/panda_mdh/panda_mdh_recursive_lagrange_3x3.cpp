@@ -116,7 +116,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 
 // tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included)
 // ops: 893 mul, 626 add, 0 div, 7 sin, 7 cos
-extern "C" void panda_mdh_recursive_lagrange_3x3_tau(const double q[7], const double qd[7], const double qdd[7], double tau[7]) {
+extern "C" void panda_mdh_recursive_lagrange_3x3_tau(const double q[7], const double qd[7], const double qdd[7], double* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)qdd;
@@ -378,7 +378,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau(const double q[7], const do
 
 // tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included)
 // ops: 893 mul, 626 add, 0 div, 7 sin, 7 cos
-extern "C" void panda_mdh_recursive_lagrange_3x3_tau_f(const float q[7], const float qd[7], const float qdd[7], float tau[7]) {
+extern "C" void panda_mdh_recursive_lagrange_3x3_tau_f(const float q[7], const float qd[7], const float qdd[7], float* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)qdd;
@@ -637,7 +637,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_f(const float q[7], const f
 
 // tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included)
 // ops: 893 mul, 626 add, 0 div, 0 sin, 0 cos
-extern "C" void panda_mdh_recursive_lagrange_3x3_tau_sc(const double s[7], const double c[7], const double qd[7], const double qdd[7], double tau[7]) {
+extern "C" void panda_mdh_recursive_lagrange_3x3_tau_sc(const double s[7], const double c[7], const double qd[7], const double qdd[7], double* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT {
   (void)s;
   (void)c;
   (void)qd;
@@ -897,7 +897,7 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_sc(const double s[7], const
 
 // tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included)
 // ops: 893 mul, 626 add, 0 div, 0 sin, 0 cos
-extern "C" void panda_mdh_recursive_lagrange_3x3_tau_sc_f(const float s[7], const float c[7], const float qd[7], const float qdd[7], float tau[7]) {
+extern "C" void panda_mdh_recursive_lagrange_3x3_tau_sc_f(const float s[7], const float c[7], const float qd[7], const float qdd[7], float* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT {
   (void)s;
   (void)c;
   (void)qd;

@@ -116,7 +116,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 
 // Y(q, qd, qdd), 7 x 98 row-major: tau = Y pi, pi as panda_mdh_parameters orders it
 // ops: 1050 mul, 692 add, 0 div, 6 sin, 6 cos
-extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const double qdd[7], double Y[686]) {
+extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const double qdd[7], double* DYNGEN_RESTRICT Y /* [686] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)qdd;
@@ -339,11 +339,11 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   const double t174 = -c2 * t29;
   // ---- link 3, forward, V.1-V.8 ----
   const double t175 = t24 - t23;
-  // ---- link 3, forward, V.1-V.8 ----
-  const double t176 = t22 - t24;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t177 = -c3 * t33;
-  const double t178 = -s3 * t33;
+  const double t176 = -c3 * t33;
+  const double t177 = -s3 * t33;
+  // ---- link 3, forward, V.1-V.8 ----
+  const double t178 = t22 - t24;
   // ---- link 3, forward, V.1-V.8 ----
   const double t179 = t23 - t22;
   // ---- link 4, backward, V.9-V.11 ----
@@ -394,24 +394,24 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   // ---- link 3, backward, V.9-V.11 ----
   const double t214 = -(s4 * t213 + t190);
   const double t215 = c4 * t213 + t189;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t216 = -c4 * t64;
+  const double t217 = t216 - t207;
+  const double t218 = -s4 * t64;
+  const double t219 = t218 - t209;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t216 = t53 - t55;
+  const double t220 = t53 - t55;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t217 = c4 * t59 + s4 * t67;
-  const double t218 = s4 * t59 - c4 * t67;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t219 = -c4 * t64;
-  const double t220 = t219 - t207;
-  const double t221 = -s4 * t64;
-  const double t222 = t221 - t209;
+  const double t221 = c4 * t59 + s4 * t67;
+  const double t222 = s4 * t59 - c4 * t67;
   // ---- link 4, forward, V.1-V.8 ----
   const double t223 = t54 - t53;
   // ---- link 3, backward, V.9-V.11 ----
   const double t224 = c4 * t223 - t203;
   const double t225 = s4 * t223 + t202;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t226 = -(s4 * t52 + t219);
-  const double t227 = c4 * t52 - t221;
+  const double t226 = -(s4 * t52 + t216);
+  const double t227 = c4 * t52 - t218;
   // ---- link 5, backward, V.9-V.11 ----
   const double t228 = 0.384 * t100;
   const double t229 = 0.384 * t102;
@@ -488,22 +488,22 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   // ---- link 3, backward, V.9-V.11 ----
   const double t285 = c4 * t283 - s4 * t94;
   const double t286 = c4 * t94 + s4 * t283;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t287 = -c5 * t93;
+  const double t288 = t287 - t274;
+  const double t289 = -s5 * t93;
+  const double t290 = t289 - t276;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t291 = c4 * t288 - s4 * t79;
+  const double t292 = c4 * t79 + s4 * t288;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t287 = t82 - t84;
+  const double t293 = t82 - t84;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t288 = c5 * t88 - s5 * t96;
-  const double t289 = c5 * t96 + s5 * t88;
+  const double t294 = c5 * t88 - s5 * t96;
+  const double t295 = c5 * t96 + s5 * t88;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t290 = c4 * t288 - s4 * t287;
-  const double t291 = c4 * t287 + s4 * t288;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t292 = -c5 * t93;
-  const double t293 = t292 - t274;
-  const double t294 = -s5 * t93;
-  const double t295 = t294 - t276;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t296 = c4 * t293 - s4 * t79;
-  const double t297 = c4 * t79 + s4 * t293;
+  const double t296 = c4 * t294 - s4 * t293;
+  const double t297 = c4 * t293 + s4 * t294;
   // ---- link 5, forward, V.1-V.8 ----
   const double t298 = t83 - t82;
   // ---- link 4, backward, V.9-V.11 ----
@@ -513,8 +513,8 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   const double t301 = c4 * t299 + s4 * t91;
   const double t302 = s4 * t299 - c4 * t91;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t303 = s5 * t81 - t292;
-  const double t304 = -(c5 * t81 + t294);
+  const double t303 = s5 * t81 - t287;
+  const double t304 = -(c5 * t81 + t289);
   // ---- link 3, backward, V.9-V.11 ----
   const double t305 = c4 * t303 - t278;
   const double t306 = s4 * t303 - t280;
@@ -628,25 +628,25 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   // ---- link 3, backward, V.9-V.11 ----
   const double t392 = c4 * t390 - s4 * t389;
   const double t393 = c4 * t389 + s4 * t390;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t394 = t111 - t113;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t395 = c6 * t117 - s6 * t125;
-  const double t396 = c6 * t125 + s6 * t117;
+  const double t394 = -c6 * t122;
+  const double t395 = t394 - t377;
+  const double t396 = -s6 * t122;
+  const double t397 = t396 - t379;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t397 = c5 * t395 + s5 * t394;
-  const double t398 = s5 * t395 - c5 * t394;
+  const double t398 = c5 * t395 + s5 * t108;
+  const double t399 = s5 * t395 - c5 * t108;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t399 = c4 * t397 - s4 * t396;
-  const double t400 = c4 * t396 + s4 * t397;
+  const double t400 = c4 * t398 - s4 * t397;
+  const double t401 = c4 * t397 + s4 * t398;
+  // ---- link 6, forward, V.1-V.8 ----
+  const double t402 = t111 - t113;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t401 = -c6 * t122;
-  const double t402 = t401 - t377;
-  const double t403 = -s6 * t122;
-  const double t404 = t403 - t379;
+  const double t403 = c6 * t117 - s6 * t125;
+  const double t404 = c6 * t125 + s6 * t117;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t405 = c5 * t402 + s5 * t108;
-  const double t406 = s5 * t402 - c5 * t108;
+  const double t405 = c5 * t403 + s5 * t402;
+  const double t406 = s5 * t403 - c5 * t402;
   // ---- link 3, backward, V.9-V.11 ----
   const double t407 = c4 * t405 - s4 * t404;
   const double t408 = c4 * t404 + s4 * t405;
@@ -662,8 +662,8 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   const double t414 = c4 * t412 - s4 * t411;
   const double t415 = c4 * t411 + s4 * t412;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t416 = s6 * t110 - t401;
-  const double t417 = -(c6 * t110 + t403);
+  const double t416 = s6 * t110 - t394;
+  const double t417 = -(c6 * t110 + t396);
   // ---- link 4, backward, V.9-V.11 ----
   const double t418 = c5 * t416 - t381;
   const double t419 = s5 * t416 - t383;
@@ -793,28 +793,28 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   // ---- link 3, backward, V.9-V.11 ----
   const double t518 = c4 * t516 - s4 * t515;
   const double t519 = c4 * t515 + s4 * t516;
-  // ---- link 7, forward, V.1-V.8 ----
-  const double t520 = t140 - t142;
   // ---- link 6, backward, V.9-V.11 ----
-  const double t521 = t441 - s7 * t520;
-  const double t522 = c7 * t520 - t439;
+  const double t520 = -c7 * t151;
+  const double t521 = t520 - s7 * t139;
+  const double t522 = -s7 * t151;
+  const double t523 = c7 * t139 + t522;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t523 = c6 * t521 - s6 * t154;
-  const double t524 = c6 * t154 + s6 * t521;
+  const double t524 = c6 * t521 - t503;
+  const double t525 = s6 * t521 - t505;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t525 = c5 * t523 + s5 * t522;
-  const double t526 = s5 * t523 - c5 * t522;
+  const double t526 = c5 * t524 + s5 * t523;
+  const double t527 = s5 * t524 - c5 * t523;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t527 = c4 * t525 - s4 * t524;
-  const double t528 = c4 * t524 + s4 * t525;
+  const double t528 = c4 * t526 - s4 * t525;
+  const double t529 = c4 * t525 + s4 * t526;
+  // ---- link 7, forward, V.1-V.8 ----
+  const double t530 = t140 - t142;
   // ---- link 6, backward, V.9-V.11 ----
-  const double t529 = -c7 * t151;
-  const double t530 = t529 - s7 * t139;
-  const double t531 = -s7 * t151;
-  const double t532 = c7 * t139 + t531;
+  const double t531 = t441 - s7 * t530;
+  const double t532 = c7 * t530 - t439;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t533 = c6 * t530 - t503;
-  const double t534 = s6 * t530 - t505;
+  const double t533 = c6 * t531 - s6 * t154;
+  const double t534 = c6 * t154 + s6 * t531;
   // ---- link 4, backward, V.9-V.11 ----
   const double t535 = c5 * t533 + s5 * t532;
   const double t536 = s5 * t533 - c5 * t532;
@@ -836,8 +836,8 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   const double t546 = c4 * t544 - s4 * t543;
   const double t547 = c4 * t543 + s4 * t544;
   // ---- link 6, backward, V.9-V.11 ----
-  const double t548 = -(t499 + t529);
-  const double t549 = -(t501 + t531);
+  const double t548 = -(t499 + t520);
+  const double t549 = -(t501 + t522);
   // ---- link 5, backward, V.9-V.11 ----
   const double t550 = c6 * t548 + s6 * t137;
   const double t551 = s6 * t548 - c6 * t137;
@@ -853,8 +853,8 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   Y[3] = 0.0;
   Y[4] = 0.0;
   Y[5] = 0.0;
-  Y[6] = 0.0;
-  Y[7] = qdd[0];
+  Y[6] = qdd[0];
+  Y[7] = 0.0;
   Y[8] = 0.0;
   Y[9] = 0.0;
   Y[10] = qd[0];
@@ -867,8 +867,8 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   Y[17] = 0.0;
   Y[18] = -(s2 * t4 + t158);
   Y[19] = -((qdd[1] - t10) * s2 + (t7 - t8) * c2);
-  Y[20] = -((t11 - t4) * c2 + (t5 + t9) * s2);
-  Y[21] = t158 - t159;
+  Y[20] = t158 - t159;
+  Y[21] = -((t11 - t4) * c2 + (t5 + t9) * s2);
   Y[22] = (qdd[1] + t10) * c2 + (t6 - t7) * s2;
   Y[23] = c2 * t5 + t159;
   Y[24] = 0.0;
@@ -881,10 +881,10 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   Y[31] = c2 * t171 - (c3 * t170 + s3 * t169) * s2;
   Y[32] = -((c3 * t20 + t172) * s2 + t174);
   Y[33] = (c3 * t30 - s3 * t175) * s2 + c2 * t34;
-  Y[34] = c2 * t176 - (c3 * t28 - s3 * t36) * s2;
-  Y[35] = (t172 - t177) * s2 + c2 * t19;
+  Y[34] = (t172 - t176) * s2 + c2 * t19;
+  Y[35] = c2 * t178 - (c3 * t28 - s3 * t36) * s2;
   Y[36] = -((c3 * t179 + s3 * t35) * s2 + c2 * t31);
-  Y[37] = t174 - (s3 * t21 - t177) * s2;
+  Y[37] = t174 - (s3 * t21 - t176) * s2;
   Y[38] = 0.0;
   Y[39] = 0.0;
   Y[40] = 0.0;
@@ -895,8 +895,8 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   Y[45] = c2 * t205 - (c3 * t204 + s3 * t206) * s2;
   Y[46] = c2 * t210 - (c3 * t208 + t211) * s2;
   Y[47] = c2 * t215 - (c3 * t214 - s3 * t65) * s2;
-  Y[48] = c2 * t218 - (c3 * t217 - s3 * t216) * s2;
-  Y[49] = c2 * t222 - (c3 * t220 + s3 * t50) * s2;
+  Y[48] = c2 * t219 - (c3 * t217 + s3 * t50) * s2;
+  Y[49] = c2 * t222 - (c3 * t221 - s3 * t220) * s2;
   Y[50] = c2 * t225 - (c3 * t224 + s3 * t62) * s2;
   Y[51] = c2 * t227 - (c3 * t226 - t211) * s2;
   Y[52] = 0.0;
@@ -909,7 +909,7 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   Y[59] = c2 * t272 - (c3 * t271 + s3 * t273) * s2;
   Y[60] = c2 * t281 - (c3 * t279 - s3 * t277) * s2;
   Y[61] = c2 * t286 - (c3 * t285 - s3 * t284) * s2;
-  Y[62] = c2 * t291 - (c3 * t290 - s3 * t289) * s2;
+  Y[62] = c2 * t292 - (c3 * t291 - s3 * t290) * s2;
   Y[63] = c2 * t297 - (c3 * t296 - s3 * t295) * s2;
   Y[64] = c2 * t302 - (c3 * t301 - s3 * t300) * s2;
   Y[65] = c2 * t306 - (c3 * t305 - s3 * t304) * s2;
@@ -923,7 +923,7 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   Y[73] = c2 * t375 - (c3 * t374 + s3 * t376) * s2;
   Y[74] = c2 * t386 - (c3 * t385 - s3 * t384) * s2;
   Y[75] = c2 * t393 - (c3 * t392 - s3 * t391) * s2;
-  Y[76] = c2 * t400 - (c3 * t399 - s3 * t398) * s2;
+  Y[76] = c2 * t401 - (c3 * t400 - s3 * t399) * s2;
   Y[77] = c2 * t408 - (c3 * t407 - s3 * t406) * s2;
   Y[78] = c2 * t415 - (c3 * t414 - s3 * t413) * s2;
   Y[79] = c2 * t421 - (c3 * t420 - s3 * t419) * s2;
@@ -937,7 +937,7 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   Y[87] = c2 * t497 - (c3 * t496 + s3 * t498) * s2;
   Y[88] = c2 * t510 - (c3 * t509 - s3 * t508) * s2;
   Y[89] = c2 * t519 - (c3 * t518 - s3 * t517) * s2;
-  Y[90] = c2 * t528 - (c3 * t527 - s3 * t526) * s2;
+  Y[90] = c2 * t529 - (c3 * t528 - s3 * t527) * s2;
   Y[91] = c2 * t538 - (c3 * t537 - s3 * t536) * s2;
   Y[92] = c2 * t547 - (c3 * t546 - s3 * t545) * s2;
   Y[93] = c2 * t555 - (c3 * t554 - s3 * t553) * s2;
@@ -965,8 +965,8 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   Y[115] = t12;
   Y[116] = t10;
   Y[117] = t11 + t4;
-  Y[118] = t6 - t8;
-  Y[119] = qdd[1];
+  Y[118] = qdd[1];
+  Y[119] = t6 - t8;
   Y[120] = t5 - t9;
   Y[121] = -t10;
   Y[122] = qd[1];
@@ -979,10 +979,10 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   Y[129] = s3 * t170 - c3 * t169;
   Y[130] = s3 * t20 + t173;
   Y[131] = -(c3 * t175 + s3 * t30);
-  Y[132] = c3 * t36 + s3 * t28;
-  Y[133] = t178 - t173;
+  Y[132] = t177 - t173;
+  Y[133] = c3 * t36 + s3 * t28;
   Y[134] = s3 * t179 - c3 * t35;
-  Y[135] = -(c3 * t21 + t178);
+  Y[135] = -(c3 * t21 + t177);
   Y[136] = 0.0;
   Y[137] = 0.0;
   Y[138] = 0.0;
@@ -993,8 +993,8 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   Y[143] = s3 * t204 - c3 * t206;
   Y[144] = s3 * t208 + t212;
   Y[145] = c3 * t65 + s3 * t214;
-  Y[146] = c3 * t216 + s3 * t217;
-  Y[147] = s3 * t220 - c3 * t50;
+  Y[146] = s3 * t217 - c3 * t50;
+  Y[147] = c3 * t220 + s3 * t221;
   Y[148] = s3 * t224 - c3 * t62;
   Y[149] = s3 * t226 - t212;
   Y[150] = 0.0;
@@ -1007,7 +1007,7 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   Y[157] = s3 * t271 - c3 * t273;
   Y[158] = c3 * t277 + s3 * t279;
   Y[159] = c3 * t284 + s3 * t285;
-  Y[160] = c3 * t289 + s3 * t290;
+  Y[160] = c3 * t290 + s3 * t291;
   Y[161] = c3 * t295 + s3 * t296;
   Y[162] = c3 * t300 + s3 * t301;
   Y[163] = c3 * t304 + s3 * t305;
@@ -1021,7 +1021,7 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   Y[171] = s3 * t374 - c3 * t376;
   Y[172] = c3 * t384 + s3 * t385;
   Y[173] = c3 * t391 + s3 * t392;
-  Y[174] = c3 * t398 + s3 * t399;
+  Y[174] = c3 * t399 + s3 * t400;
   Y[175] = c3 * t406 + s3 * t407;
   Y[176] = c3 * t413 + s3 * t414;
   Y[177] = c3 * t419 + s3 * t420;
@@ -1035,7 +1035,7 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   Y[185] = s3 * t496 - c3 * t498;
   Y[186] = c3 * t508 + s3 * t509;
   Y[187] = c3 * t517 + s3 * t518;
-  Y[188] = c3 * t526 + s3 * t527;
+  Y[188] = c3 * t527 + s3 * t528;
   Y[189] = c3 * t536 + s3 * t537;
   Y[190] = c3 * t545 + s3 * t546;
   Y[191] = c3 * t553 + s3 * t554;
@@ -1077,8 +1077,8 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   Y[227] = t171;
   Y[228] = t29;
   Y[229] = t34;
-  Y[230] = t176;
-  Y[231] = t19;
+  Y[230] = t19;
+  Y[231] = t178;
   Y[232] = -t31;
   Y[233] = -t29;
   Y[234] = qd[2];
@@ -1091,7 +1091,7 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   Y[241] = t205;
   Y[242] = t210;
   Y[243] = t215;
-  Y[244] = t218;
+  Y[244] = t219;
   Y[245] = t222;
   Y[246] = t225;
   Y[247] = t227;
@@ -1105,7 +1105,7 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   Y[255] = t272;
   Y[256] = t281;
   Y[257] = t286;
-  Y[258] = t291;
+  Y[258] = t292;
   Y[259] = t297;
   Y[260] = t302;
   Y[261] = t306;
@@ -1119,7 +1119,7 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   Y[269] = t375;
   Y[270] = t386;
   Y[271] = t393;
-  Y[272] = t400;
+  Y[272] = t401;
   Y[273] = t408;
   Y[274] = t415;
   Y[275] = t421;
@@ -1133,7 +1133,7 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   Y[283] = t497;
   Y[284] = t510;
   Y[285] = t519;
-  Y[286] = t528;
+  Y[286] = t529;
   Y[287] = t538;
   Y[288] = t547;
   Y[289] = t555;
@@ -1189,8 +1189,8 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   Y[339] = -t201;
   Y[340] = -t60;
   Y[341] = -t65;
-  Y[342] = -t216;
-  Y[343] = t50;
+  Y[342] = t50;
+  Y[343] = -t220;
   Y[344] = t62;
   Y[345] = t60;
   Y[346] = qd[3];
@@ -1203,7 +1203,7 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   Y[353] = -t269;
   Y[354] = -t277;
   Y[355] = -t284;
-  Y[356] = -t289;
+  Y[356] = -t290;
   Y[357] = -t295;
   Y[358] = -t300;
   Y[359] = -t304;
@@ -1217,7 +1217,7 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   Y[367] = -t372;
   Y[368] = -t384;
   Y[369] = -t391;
-  Y[370] = -t398;
+  Y[370] = -t399;
   Y[371] = -t406;
   Y[372] = -t413;
   Y[373] = -t419;
@@ -1231,7 +1231,7 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   Y[381] = -t494;
   Y[382] = -t508;
   Y[383] = -t517;
-  Y[384] = -t526;
+  Y[384] = -t527;
   Y[385] = -t536;
   Y[386] = -t545;
   Y[387] = -t553;
@@ -1301,8 +1301,8 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   Y[451] = t100;
   Y[452] = t89;
   Y[453] = t94;
-  Y[454] = t287;
-  Y[455] = t79;
+  Y[454] = t79;
+  Y[455] = t293;
   Y[456] = -t91;
   Y[457] = -t89;
   Y[458] = qd[4];
@@ -1315,7 +1315,7 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   Y[465] = t365;
   Y[466] = t380;
   Y[467] = t389;
-  Y[468] = t396;
+  Y[468] = t397;
   Y[469] = t404;
   Y[470] = t411;
   Y[471] = t417;
@@ -1329,7 +1329,7 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   Y[479] = t487;
   Y[480] = t506;
   Y[481] = t515;
-  Y[482] = t524;
+  Y[482] = t525;
   Y[483] = t534;
   Y[484] = t543;
   Y[485] = t551;
@@ -1413,8 +1413,8 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   Y[563] = t360;
   Y[564] = t118;
   Y[565] = t123;
-  Y[566] = t394;
-  Y[567] = t108;
+  Y[566] = t108;
+  Y[567] = t402;
   Y[568] = -t120;
   Y[569] = -t118;
   Y[570] = qd[5];
@@ -1427,7 +1427,7 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   Y[577] = t484;
   Y[578] = t502;
   Y[579] = t513;
-  Y[580] = t522;
+  Y[580] = t523;
   Y[581] = t532;
   Y[582] = t541;
   Y[583] = t549;
@@ -1525,8 +1525,8 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   Y[675] = 0.0;
   Y[676] = -t145;
   Y[677] = t511;
-  Y[678] = -t154;
-  Y[679] = t145;
+  Y[678] = t145;
+  Y[679] = -t154;
   Y[680] = t153;
   Y[681] = t137;
   Y[682] = qd[6];
@@ -1537,7 +1537,7 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
 
 // Y(q, qd, qdd), 7 x 98 row-major: tau = Y pi, pi as panda_mdh_parameters orders it
 // ops: 1050 mul, 692 add, 0 div, 6 sin, 6 cos
-extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const float qdd[7], float Y[686]) {
+extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const float qdd[7], float* DYNGEN_RESTRICT Y /* [686] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)qdd;
@@ -1757,11 +1757,11 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   const float t174 = -c2 * t29;
   // ---- link 3, forward, V.1-V.8 ----
   const float t175 = t24 - t23;
-  // ---- link 3, forward, V.1-V.8 ----
-  const float t176 = t22 - t24;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t177 = -c3 * t33;
-  const float t178 = -s3 * t33;
+  const float t176 = -c3 * t33;
+  const float t177 = -s3 * t33;
+  // ---- link 3, forward, V.1-V.8 ----
+  const float t178 = t22 - t24;
   // ---- link 3, forward, V.1-V.8 ----
   const float t179 = t23 - t22;
   // ---- link 4, backward, V.9-V.11 ----
@@ -1812,24 +1812,24 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   // ---- link 3, backward, V.9-V.11 ----
   const float t214 = -(s4 * t213 + t190);
   const float t215 = c4 * t213 + t189;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t216 = -c4 * t64;
+  const float t217 = t216 - t207;
+  const float t218 = -s4 * t64;
+  const float t219 = t218 - t209;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t216 = t53 - t55;
+  const float t220 = t53 - t55;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t217 = c4 * t59 + s4 * t67;
-  const float t218 = s4 * t59 - c4 * t67;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t219 = -c4 * t64;
-  const float t220 = t219 - t207;
-  const float t221 = -s4 * t64;
-  const float t222 = t221 - t209;
+  const float t221 = c4 * t59 + s4 * t67;
+  const float t222 = s4 * t59 - c4 * t67;
   // ---- link 4, forward, V.1-V.8 ----
   const float t223 = t54 - t53;
   // ---- link 3, backward, V.9-V.11 ----
   const float t224 = c4 * t223 - t203;
   const float t225 = s4 * t223 + t202;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t226 = -(s4 * t52 + t219);
-  const float t227 = c4 * t52 - t221;
+  const float t226 = -(s4 * t52 + t216);
+  const float t227 = c4 * t52 - t218;
   // ---- link 5, backward, V.9-V.11 ----
   const float t228 = 0.384f * t100;
   const float t229 = 0.384f * t102;
@@ -1906,22 +1906,22 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   // ---- link 3, backward, V.9-V.11 ----
   const float t285 = c4 * t283 - s4 * t94;
   const float t286 = c4 * t94 + s4 * t283;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t287 = -c5 * t93;
+  const float t288 = t287 - t274;
+  const float t289 = -s5 * t93;
+  const float t290 = t289 - t276;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t291 = c4 * t288 - s4 * t79;
+  const float t292 = c4 * t79 + s4 * t288;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t287 = t82 - t84;
+  const float t293 = t82 - t84;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t288 = c5 * t88 - s5 * t96;
-  const float t289 = c5 * t96 + s5 * t88;
+  const float t294 = c5 * t88 - s5 * t96;
+  const float t295 = c5 * t96 + s5 * t88;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t290 = c4 * t288 - s4 * t287;
-  const float t291 = c4 * t287 + s4 * t288;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t292 = -c5 * t93;
-  const float t293 = t292 - t274;
-  const float t294 = -s5 * t93;
-  const float t295 = t294 - t276;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t296 = c4 * t293 - s4 * t79;
-  const float t297 = c4 * t79 + s4 * t293;
+  const float t296 = c4 * t294 - s4 * t293;
+  const float t297 = c4 * t293 + s4 * t294;
   // ---- link 5, forward, V.1-V.8 ----
   const float t298 = t83 - t82;
   // ---- link 4, backward, V.9-V.11 ----
@@ -1931,8 +1931,8 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   const float t301 = c4 * t299 + s4 * t91;
   const float t302 = s4 * t299 - c4 * t91;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t303 = s5 * t81 - t292;
-  const float t304 = -(c5 * t81 + t294);
+  const float t303 = s5 * t81 - t287;
+  const float t304 = -(c5 * t81 + t289);
   // ---- link 3, backward, V.9-V.11 ----
   const float t305 = c4 * t303 - t278;
   const float t306 = s4 * t303 - t280;
@@ -2046,25 +2046,25 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   // ---- link 3, backward, V.9-V.11 ----
   const float t392 = c4 * t390 - s4 * t389;
   const float t393 = c4 * t389 + s4 * t390;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t394 = t111 - t113;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t395 = c6 * t117 - s6 * t125;
-  const float t396 = c6 * t125 + s6 * t117;
+  const float t394 = -c6 * t122;
+  const float t395 = t394 - t377;
+  const float t396 = -s6 * t122;
+  const float t397 = t396 - t379;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t397 = c5 * t395 + s5 * t394;
-  const float t398 = s5 * t395 - c5 * t394;
+  const float t398 = c5 * t395 + s5 * t108;
+  const float t399 = s5 * t395 - c5 * t108;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t399 = c4 * t397 - s4 * t396;
-  const float t400 = c4 * t396 + s4 * t397;
+  const float t400 = c4 * t398 - s4 * t397;
+  const float t401 = c4 * t397 + s4 * t398;
+  // ---- link 6, forward, V.1-V.8 ----
+  const float t402 = t111 - t113;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t401 = -c6 * t122;
-  const float t402 = t401 - t377;
-  const float t403 = -s6 * t122;
-  const float t404 = t403 - t379;
+  const float t403 = c6 * t117 - s6 * t125;
+  const float t404 = c6 * t125 + s6 * t117;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t405 = c5 * t402 + s5 * t108;
-  const float t406 = s5 * t402 - c5 * t108;
+  const float t405 = c5 * t403 + s5 * t402;
+  const float t406 = s5 * t403 - c5 * t402;
   // ---- link 3, backward, V.9-V.11 ----
   const float t407 = c4 * t405 - s4 * t404;
   const float t408 = c4 * t404 + s4 * t405;
@@ -2080,8 +2080,8 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   const float t414 = c4 * t412 - s4 * t411;
   const float t415 = c4 * t411 + s4 * t412;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t416 = s6 * t110 - t401;
-  const float t417 = -(c6 * t110 + t403);
+  const float t416 = s6 * t110 - t394;
+  const float t417 = -(c6 * t110 + t396);
   // ---- link 4, backward, V.9-V.11 ----
   const float t418 = c5 * t416 - t381;
   const float t419 = s5 * t416 - t383;
@@ -2211,28 +2211,28 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   // ---- link 3, backward, V.9-V.11 ----
   const float t518 = c4 * t516 - s4 * t515;
   const float t519 = c4 * t515 + s4 * t516;
-  // ---- link 7, forward, V.1-V.8 ----
-  const float t520 = t140 - t142;
   // ---- link 6, backward, V.9-V.11 ----
-  const float t521 = t441 - s7 * t520;
-  const float t522 = c7 * t520 - t439;
+  const float t520 = -c7 * t151;
+  const float t521 = t520 - s7 * t139;
+  const float t522 = -s7 * t151;
+  const float t523 = c7 * t139 + t522;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t523 = c6 * t521 - s6 * t154;
-  const float t524 = c6 * t154 + s6 * t521;
+  const float t524 = c6 * t521 - t503;
+  const float t525 = s6 * t521 - t505;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t525 = c5 * t523 + s5 * t522;
-  const float t526 = s5 * t523 - c5 * t522;
+  const float t526 = c5 * t524 + s5 * t523;
+  const float t527 = s5 * t524 - c5 * t523;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t527 = c4 * t525 - s4 * t524;
-  const float t528 = c4 * t524 + s4 * t525;
+  const float t528 = c4 * t526 - s4 * t525;
+  const float t529 = c4 * t525 + s4 * t526;
+  // ---- link 7, forward, V.1-V.8 ----
+  const float t530 = t140 - t142;
   // ---- link 6, backward, V.9-V.11 ----
-  const float t529 = -c7 * t151;
-  const float t530 = t529 - s7 * t139;
-  const float t531 = -s7 * t151;
-  const float t532 = c7 * t139 + t531;
+  const float t531 = t441 - s7 * t530;
+  const float t532 = c7 * t530 - t439;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t533 = c6 * t530 - t503;
-  const float t534 = s6 * t530 - t505;
+  const float t533 = c6 * t531 - s6 * t154;
+  const float t534 = c6 * t154 + s6 * t531;
   // ---- link 4, backward, V.9-V.11 ----
   const float t535 = c5 * t533 + s5 * t532;
   const float t536 = s5 * t533 - c5 * t532;
@@ -2254,8 +2254,8 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   const float t546 = c4 * t544 - s4 * t543;
   const float t547 = c4 * t543 + s4 * t544;
   // ---- link 6, backward, V.9-V.11 ----
-  const float t548 = -(t499 + t529);
-  const float t549 = -(t501 + t531);
+  const float t548 = -(t499 + t520);
+  const float t549 = -(t501 + t522);
   // ---- link 5, backward, V.9-V.11 ----
   const float t550 = c6 * t548 + s6 * t137;
   const float t551 = s6 * t548 - c6 * t137;
@@ -2271,8 +2271,8 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   Y[3] = 0.0f;
   Y[4] = 0.0f;
   Y[5] = 0.0f;
-  Y[6] = 0.0f;
-  Y[7] = qdd[0];
+  Y[6] = qdd[0];
+  Y[7] = 0.0f;
   Y[8] = 0.0f;
   Y[9] = 0.0f;
   Y[10] = qd[0];
@@ -2285,8 +2285,8 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   Y[17] = 0.0f;
   Y[18] = -(s2 * t4 + t158);
   Y[19] = -((qdd[1] - t10) * s2 + (t7 - t8) * c2);
-  Y[20] = -((t11 - t4) * c2 + (t5 + t9) * s2);
-  Y[21] = t158 - t159;
+  Y[20] = t158 - t159;
+  Y[21] = -((t11 - t4) * c2 + (t5 + t9) * s2);
   Y[22] = (qdd[1] + t10) * c2 + (t6 - t7) * s2;
   Y[23] = c2 * t5 + t159;
   Y[24] = 0.0f;
@@ -2299,10 +2299,10 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   Y[31] = c2 * t171 - (c3 * t170 + s3 * t169) * s2;
   Y[32] = -((c3 * t20 + t172) * s2 + t174);
   Y[33] = (c3 * t30 - s3 * t175) * s2 + c2 * t34;
-  Y[34] = c2 * t176 - (c3 * t28 - s3 * t36) * s2;
-  Y[35] = (t172 - t177) * s2 + c2 * t19;
+  Y[34] = (t172 - t176) * s2 + c2 * t19;
+  Y[35] = c2 * t178 - (c3 * t28 - s3 * t36) * s2;
   Y[36] = -((c3 * t179 + s3 * t35) * s2 + c2 * t31);
-  Y[37] = t174 - (s3 * t21 - t177) * s2;
+  Y[37] = t174 - (s3 * t21 - t176) * s2;
   Y[38] = 0.0f;
   Y[39] = 0.0f;
   Y[40] = 0.0f;
@@ -2313,8 +2313,8 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   Y[45] = c2 * t205 - (c3 * t204 + s3 * t206) * s2;
   Y[46] = c2 * t210 - (c3 * t208 + t211) * s2;
   Y[47] = c2 * t215 - (c3 * t214 - s3 * t65) * s2;
-  Y[48] = c2 * t218 - (c3 * t217 - s3 * t216) * s2;
-  Y[49] = c2 * t222 - (c3 * t220 + s3 * t50) * s2;
+  Y[48] = c2 * t219 - (c3 * t217 + s3 * t50) * s2;
+  Y[49] = c2 * t222 - (c3 * t221 - s3 * t220) * s2;
   Y[50] = c2 * t225 - (c3 * t224 + s3 * t62) * s2;
   Y[51] = c2 * t227 - (c3 * t226 - t211) * s2;
   Y[52] = 0.0f;
@@ -2327,7 +2327,7 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   Y[59] = c2 * t272 - (c3 * t271 + s3 * t273) * s2;
   Y[60] = c2 * t281 - (c3 * t279 - s3 * t277) * s2;
   Y[61] = c2 * t286 - (c3 * t285 - s3 * t284) * s2;
-  Y[62] = c2 * t291 - (c3 * t290 - s3 * t289) * s2;
+  Y[62] = c2 * t292 - (c3 * t291 - s3 * t290) * s2;
   Y[63] = c2 * t297 - (c3 * t296 - s3 * t295) * s2;
   Y[64] = c2 * t302 - (c3 * t301 - s3 * t300) * s2;
   Y[65] = c2 * t306 - (c3 * t305 - s3 * t304) * s2;
@@ -2341,7 +2341,7 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   Y[73] = c2 * t375 - (c3 * t374 + s3 * t376) * s2;
   Y[74] = c2 * t386 - (c3 * t385 - s3 * t384) * s2;
   Y[75] = c2 * t393 - (c3 * t392 - s3 * t391) * s2;
-  Y[76] = c2 * t400 - (c3 * t399 - s3 * t398) * s2;
+  Y[76] = c2 * t401 - (c3 * t400 - s3 * t399) * s2;
   Y[77] = c2 * t408 - (c3 * t407 - s3 * t406) * s2;
   Y[78] = c2 * t415 - (c3 * t414 - s3 * t413) * s2;
   Y[79] = c2 * t421 - (c3 * t420 - s3 * t419) * s2;
@@ -2355,7 +2355,7 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   Y[87] = c2 * t497 - (c3 * t496 + s3 * t498) * s2;
   Y[88] = c2 * t510 - (c3 * t509 - s3 * t508) * s2;
   Y[89] = c2 * t519 - (c3 * t518 - s3 * t517) * s2;
-  Y[90] = c2 * t528 - (c3 * t527 - s3 * t526) * s2;
+  Y[90] = c2 * t529 - (c3 * t528 - s3 * t527) * s2;
   Y[91] = c2 * t538 - (c3 * t537 - s3 * t536) * s2;
   Y[92] = c2 * t547 - (c3 * t546 - s3 * t545) * s2;
   Y[93] = c2 * t555 - (c3 * t554 - s3 * t553) * s2;
@@ -2383,8 +2383,8 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   Y[115] = t12;
   Y[116] = t10;
   Y[117] = t11 + t4;
-  Y[118] = t6 - t8;
-  Y[119] = qdd[1];
+  Y[118] = qdd[1];
+  Y[119] = t6 - t8;
   Y[120] = t5 - t9;
   Y[121] = -t10;
   Y[122] = qd[1];
@@ -2397,10 +2397,10 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   Y[129] = s3 * t170 - c3 * t169;
   Y[130] = s3 * t20 + t173;
   Y[131] = -(c3 * t175 + s3 * t30);
-  Y[132] = c3 * t36 + s3 * t28;
-  Y[133] = t178 - t173;
+  Y[132] = t177 - t173;
+  Y[133] = c3 * t36 + s3 * t28;
   Y[134] = s3 * t179 - c3 * t35;
-  Y[135] = -(c3 * t21 + t178);
+  Y[135] = -(c3 * t21 + t177);
   Y[136] = 0.0f;
   Y[137] = 0.0f;
   Y[138] = 0.0f;
@@ -2411,8 +2411,8 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   Y[143] = s3 * t204 - c3 * t206;
   Y[144] = s3 * t208 + t212;
   Y[145] = c3 * t65 + s3 * t214;
-  Y[146] = c3 * t216 + s3 * t217;
-  Y[147] = s3 * t220 - c3 * t50;
+  Y[146] = s3 * t217 - c3 * t50;
+  Y[147] = c3 * t220 + s3 * t221;
   Y[148] = s3 * t224 - c3 * t62;
   Y[149] = s3 * t226 - t212;
   Y[150] = 0.0f;
@@ -2425,7 +2425,7 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   Y[157] = s3 * t271 - c3 * t273;
   Y[158] = c3 * t277 + s3 * t279;
   Y[159] = c3 * t284 + s3 * t285;
-  Y[160] = c3 * t289 + s3 * t290;
+  Y[160] = c3 * t290 + s3 * t291;
   Y[161] = c3 * t295 + s3 * t296;
   Y[162] = c3 * t300 + s3 * t301;
   Y[163] = c3 * t304 + s3 * t305;
@@ -2439,7 +2439,7 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   Y[171] = s3 * t374 - c3 * t376;
   Y[172] = c3 * t384 + s3 * t385;
   Y[173] = c3 * t391 + s3 * t392;
-  Y[174] = c3 * t398 + s3 * t399;
+  Y[174] = c3 * t399 + s3 * t400;
   Y[175] = c3 * t406 + s3 * t407;
   Y[176] = c3 * t413 + s3 * t414;
   Y[177] = c3 * t419 + s3 * t420;
@@ -2453,7 +2453,7 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   Y[185] = s3 * t496 - c3 * t498;
   Y[186] = c3 * t508 + s3 * t509;
   Y[187] = c3 * t517 + s3 * t518;
-  Y[188] = c3 * t526 + s3 * t527;
+  Y[188] = c3 * t527 + s3 * t528;
   Y[189] = c3 * t536 + s3 * t537;
   Y[190] = c3 * t545 + s3 * t546;
   Y[191] = c3 * t553 + s3 * t554;
@@ -2495,8 +2495,8 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   Y[227] = t171;
   Y[228] = t29;
   Y[229] = t34;
-  Y[230] = t176;
-  Y[231] = t19;
+  Y[230] = t19;
+  Y[231] = t178;
   Y[232] = -t31;
   Y[233] = -t29;
   Y[234] = qd[2];
@@ -2509,7 +2509,7 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   Y[241] = t205;
   Y[242] = t210;
   Y[243] = t215;
-  Y[244] = t218;
+  Y[244] = t219;
   Y[245] = t222;
   Y[246] = t225;
   Y[247] = t227;
@@ -2523,7 +2523,7 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   Y[255] = t272;
   Y[256] = t281;
   Y[257] = t286;
-  Y[258] = t291;
+  Y[258] = t292;
   Y[259] = t297;
   Y[260] = t302;
   Y[261] = t306;
@@ -2537,7 +2537,7 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   Y[269] = t375;
   Y[270] = t386;
   Y[271] = t393;
-  Y[272] = t400;
+  Y[272] = t401;
   Y[273] = t408;
   Y[274] = t415;
   Y[275] = t421;
@@ -2551,7 +2551,7 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   Y[283] = t497;
   Y[284] = t510;
   Y[285] = t519;
-  Y[286] = t528;
+  Y[286] = t529;
   Y[287] = t538;
   Y[288] = t547;
   Y[289] = t555;
@@ -2607,8 +2607,8 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   Y[339] = -t201;
   Y[340] = -t60;
   Y[341] = -t65;
-  Y[342] = -t216;
-  Y[343] = t50;
+  Y[342] = t50;
+  Y[343] = -t220;
   Y[344] = t62;
   Y[345] = t60;
   Y[346] = qd[3];
@@ -2621,7 +2621,7 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   Y[353] = -t269;
   Y[354] = -t277;
   Y[355] = -t284;
-  Y[356] = -t289;
+  Y[356] = -t290;
   Y[357] = -t295;
   Y[358] = -t300;
   Y[359] = -t304;
@@ -2635,7 +2635,7 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   Y[367] = -t372;
   Y[368] = -t384;
   Y[369] = -t391;
-  Y[370] = -t398;
+  Y[370] = -t399;
   Y[371] = -t406;
   Y[372] = -t413;
   Y[373] = -t419;
@@ -2649,7 +2649,7 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   Y[381] = -t494;
   Y[382] = -t508;
   Y[383] = -t517;
-  Y[384] = -t526;
+  Y[384] = -t527;
   Y[385] = -t536;
   Y[386] = -t545;
   Y[387] = -t553;
@@ -2719,8 +2719,8 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   Y[451] = t100;
   Y[452] = t89;
   Y[453] = t94;
-  Y[454] = t287;
-  Y[455] = t79;
+  Y[454] = t79;
+  Y[455] = t293;
   Y[456] = -t91;
   Y[457] = -t89;
   Y[458] = qd[4];
@@ -2733,7 +2733,7 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   Y[465] = t365;
   Y[466] = t380;
   Y[467] = t389;
-  Y[468] = t396;
+  Y[468] = t397;
   Y[469] = t404;
   Y[470] = t411;
   Y[471] = t417;
@@ -2747,7 +2747,7 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   Y[479] = t487;
   Y[480] = t506;
   Y[481] = t515;
-  Y[482] = t524;
+  Y[482] = t525;
   Y[483] = t534;
   Y[484] = t543;
   Y[485] = t551;
@@ -2831,8 +2831,8 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   Y[563] = t360;
   Y[564] = t118;
   Y[565] = t123;
-  Y[566] = t394;
-  Y[567] = t108;
+  Y[566] = t108;
+  Y[567] = t402;
   Y[568] = -t120;
   Y[569] = -t118;
   Y[570] = qd[5];
@@ -2845,7 +2845,7 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   Y[577] = t484;
   Y[578] = t502;
   Y[579] = t513;
-  Y[580] = t522;
+  Y[580] = t523;
   Y[581] = t532;
   Y[582] = t541;
   Y[583] = t549;
@@ -2943,8 +2943,8 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   Y[675] = 0.0f;
   Y[676] = -t145;
   Y[677] = t511;
-  Y[678] = -t154;
-  Y[679] = t145;
+  Y[678] = t145;
+  Y[679] = -t154;
   Y[680] = t153;
   Y[681] = t137;
   Y[682] = qd[6];
@@ -2955,7 +2955,7 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
 
 // Y_B(q, qd, qdd), 7 x 69 row-major: tau = Y_B pi_B, the columns of Y kept as base
 // ops: 733 mul, 493 add, 0 div, 6 sin, 6 cos
-extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], const double qdd[7], double YB[483]) {
+extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], const double qdd[7], double* DYNGEN_RESTRICT YB /* [483] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)qdd;
@@ -3189,14 +3189,14 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
   // ---- link 3, backward, V.9-V.11 ----
   const double t180 = -(s4 * t179 + t164);
   const double t181 = c4 * t179 + t163;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t182 = -(c4 * t60 + t175);
+  const double t183 = -(s4 * t60 + t177);
   // ---- link 4, forward, V.1-V.8 ----
-  const double t182 = t50 - t52;
+  const double t184 = t50 - t52;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t183 = c4 * t56 + s4 * t63;
-  const double t184 = s4 * t56 - c4 * t63;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t185 = -(c4 * t60 + t175);
-  const double t186 = -(s4 * t60 + t177);
+  const double t185 = c4 * t56 + s4 * t63;
+  const double t186 = s4 * t56 - c4 * t63;
   // ---- link 4, forward, V.1-V.8 ----
   const double t187 = t51 - t50;
   // ---- link 3, backward, V.9-V.11 ----
@@ -3250,20 +3250,20 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
   // ---- link 3, backward, V.9-V.11 ----
   const double t225 = c4 * t223 - s4 * t89;
   const double t226 = c4 * t89 + s4 * t223;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t227 = -(c5 * t88 + t216);
+  const double t228 = -(s5 * t88 + t218);
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t229 = c4 * t227 - s4 * t75;
+  const double t230 = c4 * t75 + s4 * t227;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t227 = t78 - t80;
+  const double t231 = t78 - t80;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t228 = c5 * t84 - s5 * t91;
-  const double t229 = c5 * t91 + s5 * t84;
+  const double t232 = c5 * t84 - s5 * t91;
+  const double t233 = c5 * t91 + s5 * t84;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t230 = c4 * t228 - s4 * t227;
-  const double t231 = c4 * t227 + s4 * t228;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t232 = -(c5 * t88 + t216);
-  const double t233 = -(s5 * t88 + t218);
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t234 = c4 * t232 - s4 * t75;
-  const double t235 = c4 * t75 + s4 * t232;
+  const double t234 = c4 * t232 - s4 * t231;
+  const double t235 = c4 * t231 + s4 * t232;
   // ---- link 5, forward, V.1-V.8 ----
   const double t236 = t79 - t78;
   // ---- link 4, backward, V.9-V.11 ----
@@ -3338,23 +3338,23 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
   // ---- link 3, backward, V.9-V.11 ----
   const double t290 = c4 * t288 - s4 * t287;
   const double t291 = c4 * t287 + s4 * t288;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t292 = t104 - t106;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t293 = c6 * t110 - s6 * t117;
-  const double t294 = c6 * t117 + s6 * t110;
+  const double t292 = -(c6 * t114 + t277);
+  const double t293 = -(s6 * t114 + t279);
   // ---- link 4, backward, V.9-V.11 ----
-  const double t295 = c5 * t293 + s5 * t292;
-  const double t296 = s5 * t293 - c5 * t292;
+  const double t294 = c5 * t292 + s5 * t101;
+  const double t295 = s5 * t292 - c5 * t101;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t297 = c4 * t295 - s4 * t294;
-  const double t298 = c4 * t294 + s4 * t295;
+  const double t296 = c4 * t294 - s4 * t293;
+  const double t297 = c4 * t293 + s4 * t294;
+  // ---- link 6, forward, V.1-V.8 ----
+  const double t298 = t104 - t106;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t299 = -(c6 * t114 + t277);
-  const double t300 = -(s6 * t114 + t279);
+  const double t299 = c6 * t110 - s6 * t117;
+  const double t300 = c6 * t117 + s6 * t110;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t301 = c5 * t299 + s5 * t101;
-  const double t302 = s5 * t299 - c5 * t101;
+  const double t301 = c5 * t299 + s5 * t298;
+  const double t302 = s5 * t299 - c5 * t298;
   // ---- link 3, backward, V.9-V.11 ----
   const double t303 = c4 * t301 - s4 * t300;
   const double t304 = c4 * t300 + s4 * t301;
@@ -3495,8 +3495,8 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
   YB[5] = 0.0;
   YB[6] = -(s2 * t4 + t149);
   YB[7] = -((qdd[1] - t10) * s2 + (t7 - t8) * c2);
-  YB[8] = -((t11 - t4) * c2 + (t5 + t9) * s2);
-  YB[9] = s2 * t11 + t149;
+  YB[8] = s2 * t11 + t149;
+  YB[9] = -((t11 - t4) * c2 + (t5 + t9) * s2);
   YB[10] = (qdd[1] + t10) * c2 + (t6 - t7) * s2;
   YB[11] = 0.0;
   YB[12] = 0.0;
@@ -3505,8 +3505,8 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
   YB[15] = c2 * t155 - (c3 * t154 + s3 * t153) * s2;
   YB[16] = c2 * t29 - (c3 * t20 + t156) * s2;
   YB[17] = (c3 * t30 - s3 * t158) * s2 + c2 * t33;
-  YB[18] = c2 * t159 - (c3 * t28 - s3 * t35) * s2;
-  YB[19] = (c3 * t32 + t156) * s2 + c2 * t19;
+  YB[18] = (c3 * t32 + t156) * s2 + c2 * t19;
+  YB[19] = c2 * t159 - (c3 * t28 - s3 * t35) * s2;
   YB[20] = -((c3 * t160 + s3 * t34) * s2 + c2 * t31);
   YB[21] = 0.0;
   YB[22] = 0.0;
@@ -3516,8 +3516,8 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
   YB[26] = c2 * t173 - (c3 * t172 + s3 * t174) * s2;
   YB[27] = c2 * t178 - (c3 * t176 - s3 * t57) * s2;
   YB[28] = c2 * t181 - (c3 * t180 - s3 * t61) * s2;
-  YB[29] = c2 * t184 - (c3 * t183 - s3 * t182) * s2;
-  YB[30] = c2 * t186 - (c3 * t185 + s3 * t47) * s2;
+  YB[29] = c2 * t183 - (c3 * t182 + s3 * t47) * s2;
+  YB[30] = c2 * t186 - (c3 * t185 - s3 * t184) * s2;
   YB[31] = c2 * t189 - (c3 * t188 + s3 * t59) * s2;
   YB[32] = 0.0;
   YB[33] = 0.0;
@@ -3527,7 +3527,7 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
   YB[37] = c2 * t214 - (c3 * t213 + s3 * t215) * s2;
   YB[38] = c2 * t221 - (c3 * t220 - s3 * t219) * s2;
   YB[39] = c2 * t226 - (c3 * t225 - s3 * t224) * s2;
-  YB[40] = c2 * t231 - (c3 * t230 - s3 * t229) * s2;
+  YB[40] = c2 * t230 - (c3 * t229 - s3 * t228) * s2;
   YB[41] = c2 * t235 - (c3 * t234 - s3 * t233) * s2;
   YB[42] = c2 * t240 - (c3 * t239 - s3 * t238) * s2;
   YB[43] = 0.0;
@@ -3538,7 +3538,7 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
   YB[48] = c2 * t275 - (c3 * t274 + s3 * t276) * s2;
   YB[49] = c2 * t284 - (c3 * t283 - s3 * t282) * s2;
   YB[50] = c2 * t291 - (c3 * t290 - s3 * t289) * s2;
-  YB[51] = c2 * t298 - (c3 * t297 - s3 * t296) * s2;
+  YB[51] = c2 * t297 - (c3 * t296 - s3 * t295) * s2;
   YB[52] = c2 * t304 - (c3 * t303 - s3 * t302) * s2;
   YB[53] = c2 * t311 - (c3 * t310 - s3 * t309) * s2;
   YB[54] = 0.0;
@@ -3564,8 +3564,8 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
   YB[74] = t12;
   YB[75] = t10;
   YB[76] = t11 + t4;
-  YB[77] = t6 - t8;
-  YB[78] = qdd[1];
+  YB[77] = qdd[1];
+  YB[78] = t6 - t8;
   YB[79] = t5 - t9;
   YB[80] = qd[1];
   YB[81] = up2;
@@ -3574,8 +3574,8 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
   YB[84] = s3 * t154 - c3 * t153;
   YB[85] = s3 * t20 + t157;
   YB[86] = -(c3 * t158 + s3 * t30);
-  YB[87] = c3 * t35 + s3 * t28;
-  YB[88] = -(s3 * t32 + t157);
+  YB[87] = -(s3 * t32 + t157);
+  YB[88] = c3 * t35 + s3 * t28;
   YB[89] = s3 * t160 - c3 * t34;
   YB[90] = 0.0;
   YB[91] = 0.0;
@@ -3585,8 +3585,8 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
   YB[95] = s3 * t172 - c3 * t174;
   YB[96] = c3 * t57 + s3 * t176;
   YB[97] = c3 * t61 + s3 * t180;
-  YB[98] = c3 * t182 + s3 * t183;
-  YB[99] = s3 * t185 - c3 * t47;
+  YB[98] = s3 * t182 - c3 * t47;
+  YB[99] = c3 * t184 + s3 * t185;
   YB[100] = s3 * t188 - c3 * t59;
   YB[101] = 0.0;
   YB[102] = 0.0;
@@ -3596,7 +3596,7 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
   YB[106] = s3 * t213 - c3 * t215;
   YB[107] = c3 * t219 + s3 * t220;
   YB[108] = c3 * t224 + s3 * t225;
-  YB[109] = c3 * t229 + s3 * t230;
+  YB[109] = c3 * t228 + s3 * t229;
   YB[110] = c3 * t233 + s3 * t234;
   YB[111] = c3 * t238 + s3 * t239;
   YB[112] = 0.0;
@@ -3607,7 +3607,7 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
   YB[117] = s3 * t274 - c3 * t276;
   YB[118] = c3 * t282 + s3 * t283;
   YB[119] = c3 * t289 + s3 * t290;
-  YB[120] = c3 * t296 + s3 * t297;
+  YB[120] = c3 * t295 + s3 * t296;
   YB[121] = c3 * t302 + s3 * t303;
   YB[122] = c3 * t309 + s3 * t310;
   YB[123] = 0.0;
@@ -3643,8 +3643,8 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
   YB[153] = t155;
   YB[154] = t29;
   YB[155] = t33;
-  YB[156] = t159;
-  YB[157] = t19;
+  YB[156] = t19;
+  YB[157] = t159;
   YB[158] = -t31;
   YB[159] = qd[2];
   YB[160] = up3;
@@ -3654,7 +3654,7 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
   YB[164] = t173;
   YB[165] = t178;
   YB[166] = t181;
-  YB[167] = t184;
+  YB[167] = t183;
   YB[168] = t186;
   YB[169] = t189;
   YB[170] = 0.0;
@@ -3665,7 +3665,7 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
   YB[175] = t214;
   YB[176] = t221;
   YB[177] = t226;
-  YB[178] = t231;
+  YB[178] = t230;
   YB[179] = t235;
   YB[180] = t240;
   YB[181] = 0.0;
@@ -3676,7 +3676,7 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
   YB[186] = t275;
   YB[187] = t284;
   YB[188] = t291;
-  YB[189] = t298;
+  YB[189] = t297;
   YB[190] = t304;
   YB[191] = t311;
   YB[192] = 0.0;
@@ -3723,8 +3723,8 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
   YB[233] = -t169;
   YB[234] = -t57;
   YB[235] = -t61;
-  YB[236] = -t182;
-  YB[237] = t47;
+  YB[236] = t47;
+  YB[237] = -t184;
   YB[238] = t59;
   YB[239] = qd[3];
   YB[240] = up4;
@@ -3734,7 +3734,7 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
   YB[244] = -t211;
   YB[245] = -t219;
   YB[246] = -t224;
-  YB[247] = -t229;
+  YB[247] = -t228;
   YB[248] = -t233;
   YB[249] = -t238;
   YB[250] = 0.0;
@@ -3745,7 +3745,7 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
   YB[255] = -t272;
   YB[256] = -t282;
   YB[257] = -t289;
-  YB[258] = -t296;
+  YB[258] = -t295;
   YB[259] = -t302;
   YB[260] = -t309;
   YB[261] = 0.0;
@@ -3803,8 +3803,8 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
   YB[313] = t93;
   YB[314] = t85;
   YB[315] = t89;
-  YB[316] = t227;
-  YB[317] = t75;
+  YB[316] = t75;
+  YB[317] = t231;
   YB[318] = -t87;
   YB[319] = qd[4];
   YB[320] = up5;
@@ -3814,7 +3814,7 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
   YB[324] = t265;
   YB[325] = t280;
   YB[326] = t287;
-  YB[327] = t294;
+  YB[327] = t293;
   YB[328] = t300;
   YB[329] = t307;
   YB[330] = 0.0;
@@ -3883,8 +3883,8 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
   YB[393] = t260;
   YB[394] = t111;
   YB[395] = t115;
-  YB[396] = t292;
-  YB[397] = t101;
+  YB[396] = t101;
+  YB[397] = t298;
   YB[398] = -t113;
   YB[399] = qd[5];
   YB[400] = up6;
@@ -3974,7 +3974,7 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
 
 // Y_B(q, qd, qdd), 7 x 69 row-major: tau = Y_B pi_B, the columns of Y kept as base
 // ops: 733 mul, 493 add, 0 div, 6 sin, 6 cos
-extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], const float qdd[7], float YB[483]) {
+extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], const float qdd[7], float* DYNGEN_RESTRICT YB /* [483] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)qdd;
@@ -4205,14 +4205,14 @@ extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], 
   // ---- link 3, backward, V.9-V.11 ----
   const float t180 = -(s4 * t179 + t164);
   const float t181 = c4 * t179 + t163;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t182 = -(c4 * t60 + t175);
+  const float t183 = -(s4 * t60 + t177);
   // ---- link 4, forward, V.1-V.8 ----
-  const float t182 = t50 - t52;
+  const float t184 = t50 - t52;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t183 = c4 * t56 + s4 * t63;
-  const float t184 = s4 * t56 - c4 * t63;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t185 = -(c4 * t60 + t175);
-  const float t186 = -(s4 * t60 + t177);
+  const float t185 = c4 * t56 + s4 * t63;
+  const float t186 = s4 * t56 - c4 * t63;
   // ---- link 4, forward, V.1-V.8 ----
   const float t187 = t51 - t50;
   // ---- link 3, backward, V.9-V.11 ----
@@ -4266,20 +4266,20 @@ extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], 
   // ---- link 3, backward, V.9-V.11 ----
   const float t225 = c4 * t223 - s4 * t89;
   const float t226 = c4 * t89 + s4 * t223;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t227 = -(c5 * t88 + t216);
+  const float t228 = -(s5 * t88 + t218);
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t229 = c4 * t227 - s4 * t75;
+  const float t230 = c4 * t75 + s4 * t227;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t227 = t78 - t80;
+  const float t231 = t78 - t80;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t228 = c5 * t84 - s5 * t91;
-  const float t229 = c5 * t91 + s5 * t84;
+  const float t232 = c5 * t84 - s5 * t91;
+  const float t233 = c5 * t91 + s5 * t84;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t230 = c4 * t228 - s4 * t227;
-  const float t231 = c4 * t227 + s4 * t228;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t232 = -(c5 * t88 + t216);
-  const float t233 = -(s5 * t88 + t218);
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t234 = c4 * t232 - s4 * t75;
-  const float t235 = c4 * t75 + s4 * t232;
+  const float t234 = c4 * t232 - s4 * t231;
+  const float t235 = c4 * t231 + s4 * t232;
   // ---- link 5, forward, V.1-V.8 ----
   const float t236 = t79 - t78;
   // ---- link 4, backward, V.9-V.11 ----
@@ -4354,23 +4354,23 @@ extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], 
   // ---- link 3, backward, V.9-V.11 ----
   const float t290 = c4 * t288 - s4 * t287;
   const float t291 = c4 * t287 + s4 * t288;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t292 = t104 - t106;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t293 = c6 * t110 - s6 * t117;
-  const float t294 = c6 * t117 + s6 * t110;
+  const float t292 = -(c6 * t114 + t277);
+  const float t293 = -(s6 * t114 + t279);
   // ---- link 4, backward, V.9-V.11 ----
-  const float t295 = c5 * t293 + s5 * t292;
-  const float t296 = s5 * t293 - c5 * t292;
+  const float t294 = c5 * t292 + s5 * t101;
+  const float t295 = s5 * t292 - c5 * t101;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t297 = c4 * t295 - s4 * t294;
-  const float t298 = c4 * t294 + s4 * t295;
+  const float t296 = c4 * t294 - s4 * t293;
+  const float t297 = c4 * t293 + s4 * t294;
+  // ---- link 6, forward, V.1-V.8 ----
+  const float t298 = t104 - t106;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t299 = -(c6 * t114 + t277);
-  const float t300 = -(s6 * t114 + t279);
+  const float t299 = c6 * t110 - s6 * t117;
+  const float t300 = c6 * t117 + s6 * t110;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t301 = c5 * t299 + s5 * t101;
-  const float t302 = s5 * t299 - c5 * t101;
+  const float t301 = c5 * t299 + s5 * t298;
+  const float t302 = s5 * t299 - c5 * t298;
   // ---- link 3, backward, V.9-V.11 ----
   const float t303 = c4 * t301 - s4 * t300;
   const float t304 = c4 * t300 + s4 * t301;
@@ -4511,8 +4511,8 @@ extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], 
   YB[5] = 0.0f;
   YB[6] = -(s2 * t4 + t149);
   YB[7] = -((qdd[1] - t10) * s2 + (t7 - t8) * c2);
-  YB[8] = -((t11 - t4) * c2 + (t5 + t9) * s2);
-  YB[9] = s2 * t11 + t149;
+  YB[8] = s2 * t11 + t149;
+  YB[9] = -((t11 - t4) * c2 + (t5 + t9) * s2);
   YB[10] = (qdd[1] + t10) * c2 + (t6 - t7) * s2;
   YB[11] = 0.0f;
   YB[12] = 0.0f;
@@ -4521,8 +4521,8 @@ extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], 
   YB[15] = c2 * t155 - (c3 * t154 + s3 * t153) * s2;
   YB[16] = c2 * t29 - (c3 * t20 + t156) * s2;
   YB[17] = (c3 * t30 - s3 * t158) * s2 + c2 * t33;
-  YB[18] = c2 * t159 - (c3 * t28 - s3 * t35) * s2;
-  YB[19] = (c3 * t32 + t156) * s2 + c2 * t19;
+  YB[18] = (c3 * t32 + t156) * s2 + c2 * t19;
+  YB[19] = c2 * t159 - (c3 * t28 - s3 * t35) * s2;
   YB[20] = -((c3 * t160 + s3 * t34) * s2 + c2 * t31);
   YB[21] = 0.0f;
   YB[22] = 0.0f;
@@ -4532,8 +4532,8 @@ extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], 
   YB[26] = c2 * t173 - (c3 * t172 + s3 * t174) * s2;
   YB[27] = c2 * t178 - (c3 * t176 - s3 * t57) * s2;
   YB[28] = c2 * t181 - (c3 * t180 - s3 * t61) * s2;
-  YB[29] = c2 * t184 - (c3 * t183 - s3 * t182) * s2;
-  YB[30] = c2 * t186 - (c3 * t185 + s3 * t47) * s2;
+  YB[29] = c2 * t183 - (c3 * t182 + s3 * t47) * s2;
+  YB[30] = c2 * t186 - (c3 * t185 - s3 * t184) * s2;
   YB[31] = c2 * t189 - (c3 * t188 + s3 * t59) * s2;
   YB[32] = 0.0f;
   YB[33] = 0.0f;
@@ -4543,7 +4543,7 @@ extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], 
   YB[37] = c2 * t214 - (c3 * t213 + s3 * t215) * s2;
   YB[38] = c2 * t221 - (c3 * t220 - s3 * t219) * s2;
   YB[39] = c2 * t226 - (c3 * t225 - s3 * t224) * s2;
-  YB[40] = c2 * t231 - (c3 * t230 - s3 * t229) * s2;
+  YB[40] = c2 * t230 - (c3 * t229 - s3 * t228) * s2;
   YB[41] = c2 * t235 - (c3 * t234 - s3 * t233) * s2;
   YB[42] = c2 * t240 - (c3 * t239 - s3 * t238) * s2;
   YB[43] = 0.0f;
@@ -4554,7 +4554,7 @@ extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], 
   YB[48] = c2 * t275 - (c3 * t274 + s3 * t276) * s2;
   YB[49] = c2 * t284 - (c3 * t283 - s3 * t282) * s2;
   YB[50] = c2 * t291 - (c3 * t290 - s3 * t289) * s2;
-  YB[51] = c2 * t298 - (c3 * t297 - s3 * t296) * s2;
+  YB[51] = c2 * t297 - (c3 * t296 - s3 * t295) * s2;
   YB[52] = c2 * t304 - (c3 * t303 - s3 * t302) * s2;
   YB[53] = c2 * t311 - (c3 * t310 - s3 * t309) * s2;
   YB[54] = 0.0f;
@@ -4580,8 +4580,8 @@ extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], 
   YB[74] = t12;
   YB[75] = t10;
   YB[76] = t11 + t4;
-  YB[77] = t6 - t8;
-  YB[78] = qdd[1];
+  YB[77] = qdd[1];
+  YB[78] = t6 - t8;
   YB[79] = t5 - t9;
   YB[80] = qd[1];
   YB[81] = up2;
@@ -4590,8 +4590,8 @@ extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], 
   YB[84] = s3 * t154 - c3 * t153;
   YB[85] = s3 * t20 + t157;
   YB[86] = -(c3 * t158 + s3 * t30);
-  YB[87] = c3 * t35 + s3 * t28;
-  YB[88] = -(s3 * t32 + t157);
+  YB[87] = -(s3 * t32 + t157);
+  YB[88] = c3 * t35 + s3 * t28;
   YB[89] = s3 * t160 - c3 * t34;
   YB[90] = 0.0f;
   YB[91] = 0.0f;
@@ -4601,8 +4601,8 @@ extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], 
   YB[95] = s3 * t172 - c3 * t174;
   YB[96] = c3 * t57 + s3 * t176;
   YB[97] = c3 * t61 + s3 * t180;
-  YB[98] = c3 * t182 + s3 * t183;
-  YB[99] = s3 * t185 - c3 * t47;
+  YB[98] = s3 * t182 - c3 * t47;
+  YB[99] = c3 * t184 + s3 * t185;
   YB[100] = s3 * t188 - c3 * t59;
   YB[101] = 0.0f;
   YB[102] = 0.0f;
@@ -4612,7 +4612,7 @@ extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], 
   YB[106] = s3 * t213 - c3 * t215;
   YB[107] = c3 * t219 + s3 * t220;
   YB[108] = c3 * t224 + s3 * t225;
-  YB[109] = c3 * t229 + s3 * t230;
+  YB[109] = c3 * t228 + s3 * t229;
   YB[110] = c3 * t233 + s3 * t234;
   YB[111] = c3 * t238 + s3 * t239;
   YB[112] = 0.0f;
@@ -4623,7 +4623,7 @@ extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], 
   YB[117] = s3 * t274 - c3 * t276;
   YB[118] = c3 * t282 + s3 * t283;
   YB[119] = c3 * t289 + s3 * t290;
-  YB[120] = c3 * t296 + s3 * t297;
+  YB[120] = c3 * t295 + s3 * t296;
   YB[121] = c3 * t302 + s3 * t303;
   YB[122] = c3 * t309 + s3 * t310;
   YB[123] = 0.0f;
@@ -4659,8 +4659,8 @@ extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], 
   YB[153] = t155;
   YB[154] = t29;
   YB[155] = t33;
-  YB[156] = t159;
-  YB[157] = t19;
+  YB[156] = t19;
+  YB[157] = t159;
   YB[158] = -t31;
   YB[159] = qd[2];
   YB[160] = up3;
@@ -4670,7 +4670,7 @@ extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], 
   YB[164] = t173;
   YB[165] = t178;
   YB[166] = t181;
-  YB[167] = t184;
+  YB[167] = t183;
   YB[168] = t186;
   YB[169] = t189;
   YB[170] = 0.0f;
@@ -4681,7 +4681,7 @@ extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], 
   YB[175] = t214;
   YB[176] = t221;
   YB[177] = t226;
-  YB[178] = t231;
+  YB[178] = t230;
   YB[179] = t235;
   YB[180] = t240;
   YB[181] = 0.0f;
@@ -4692,7 +4692,7 @@ extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], 
   YB[186] = t275;
   YB[187] = t284;
   YB[188] = t291;
-  YB[189] = t298;
+  YB[189] = t297;
   YB[190] = t304;
   YB[191] = t311;
   YB[192] = 0.0f;
@@ -4739,8 +4739,8 @@ extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], 
   YB[233] = -t169;
   YB[234] = -t57;
   YB[235] = -t61;
-  YB[236] = -t182;
-  YB[237] = t47;
+  YB[236] = t47;
+  YB[237] = -t184;
   YB[238] = t59;
   YB[239] = qd[3];
   YB[240] = up4;
@@ -4750,7 +4750,7 @@ extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], 
   YB[244] = -t211;
   YB[245] = -t219;
   YB[246] = -t224;
-  YB[247] = -t229;
+  YB[247] = -t228;
   YB[248] = -t233;
   YB[249] = -t238;
   YB[250] = 0.0f;
@@ -4761,7 +4761,7 @@ extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], 
   YB[255] = -t272;
   YB[256] = -t282;
   YB[257] = -t289;
-  YB[258] = -t296;
+  YB[258] = -t295;
   YB[259] = -t302;
   YB[260] = -t309;
   YB[261] = 0.0f;
@@ -4819,8 +4819,8 @@ extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], 
   YB[313] = t93;
   YB[314] = t85;
   YB[315] = t89;
-  YB[316] = t227;
-  YB[317] = t75;
+  YB[316] = t75;
+  YB[317] = t231;
   YB[318] = -t87;
   YB[319] = qd[4];
   YB[320] = up5;
@@ -4830,7 +4830,7 @@ extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], 
   YB[324] = t265;
   YB[325] = t280;
   YB[326] = t287;
-  YB[327] = t294;
+  YB[327] = t293;
   YB[328] = t300;
   YB[329] = t307;
   YB[330] = 0.0f;
@@ -4899,8 +4899,8 @@ extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], 
   YB[393] = t260;
   YB[394] = t111;
   YB[395] = t115;
-  YB[396] = t292;
-  YB[397] = t101;
+  YB[396] = t101;
+  YB[397] = t298;
   YB[398] = -t113;
   YB[399] = qd[5];
   YB[400] = up6;
@@ -4990,9 +4990,9 @@ extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], 
 
 // pi_B = K pi: the 69 base parameters, the combinations of pi that the torques depend on
 // ops: 25 mul, 82 add, 0 div, 0 sin, 0 cos
-extern "C" void panda_mdh_base_parameters(const double pi[98], double piB[69]) {
+extern "C" void panda_mdh_base_parameters(const double pi[98], double* DYNGEN_RESTRICT piB /* [69] */) DYNGEN_NOEXCEPT {
   (void)pi;
-  piB[0] = pi[13] + pi[23] + pi[7];
+  piB[0] = pi[13] + pi[23] + pi[6];
   piB[1] = pi[10];
   piB[2] = pi[11];
   piB[3] = pi[12];
@@ -5000,8 +5000,8 @@ extern "C" void panda_mdh_base_parameters(const double pi[98], double piB[69]) {
   piB[5] = 0.316 * (pi[28] + pi[42] + pi[56] + pi[70] + pi[84]) + pi[17] + pi[30];
   piB[6] = 0.09304975 * (pi[28] + pi[42] + pi[56] + pi[70] + pi[84]) + 0.632 * pi[30] + pi[18] + pi[37] - pi[23];
   piB[7] = pi[19];
-  piB[8] = pi[20];
-  piB[9] = 0.09304975 * (pi[28] + pi[42] + pi[56] + pi[70] + pi[84]) + 0.632 * pi[30] + pi[21] + pi[27] + pi[37];
+  piB[8] = 0.09304975 * (pi[28] + pi[42] + pi[56] + pi[70] + pi[84]) + 0.632 * pi[30] + pi[20] + pi[27] + pi[37];
+  piB[9] = pi[21];
   piB[10] = pi[22];
   piB[11] = pi[24];
   piB[12] = pi[25];
@@ -5010,8 +5010,8 @@ extern "C" void panda_mdh_base_parameters(const double pi[98], double piB[69]) {
   piB[15] = pi[31] - pi[44];
   piB[16] = 0.00680625 * pi[28] + pi[32] + pi[51] - pi[37];
   piB[17] = pi[33] - 0.0825 * pi[30];
-  piB[18] = pi[34];
-  piB[19] = pi[35] + pi[51] - 0.00680625 * pi[28] - 0.0136125 * (pi[42] + pi[56] + pi[70] + pi[84]);
+  piB[18] = pi[34] + pi[51] - 0.00680625 * pi[28] - 0.0136125 * (pi[42] + pi[56] + pi[70] + pi[84]);
+  piB[19] = pi[35];
   piB[20] = pi[36];
   piB[21] = pi[38];
   piB[22] = pi[39];
@@ -5021,8 +5021,8 @@ extern "C" void panda_mdh_base_parameters(const double pi[98], double piB[69]) {
   piB[26] = 0.384 * (pi[56] + pi[70] + pi[84]) + pi[45] + pi[58];
   piB[27] = 0.00680625 * pi[42] + 0.15426225 * (pi[56] + pi[70] + pi[84]) + 0.768 * pi[58] + pi[46] + pi[65] - pi[51];
   piB[28] = 0.0825 * pi[44] + pi[47];
-  piB[29] = pi[48];
-  piB[30] = 0.14064975 * (pi[56] + pi[70] + pi[84]) + 0.768 * pi[58] + pi[49] + pi[65] - 0.00680625 * pi[42];
+  piB[29] = 0.14064975 * (pi[56] + pi[70] + pi[84]) + 0.768 * pi[58] + pi[48] + pi[65] - 0.00680625 * pi[42];
+  piB[30] = pi[49];
   piB[31] = pi[50];
   piB[32] = pi[52];
   piB[33] = pi[53];
@@ -5032,8 +5032,8 @@ extern "C" void panda_mdh_base_parameters(const double pi[98], double piB[69]) {
   piB[37] = pi[59] + pi[72];
   piB[38] = pi[60] + pi[79] - 0.007744 * (pi[70] + pi[84]) - pi[65];
   piB[39] = pi[61];
-  piB[40] = pi[62];
-  piB[41] = pi[63] + pi[79] - 0.007744 * (pi[70] + pi[84]);
+  piB[40] = pi[62] + pi[79] - 0.007744 * (pi[70] + pi[84]);
+  piB[41] = pi[63];
   piB[42] = pi[64];
   piB[43] = pi[66];
   piB[44] = pi[67];
@@ -5041,10 +5041,10 @@ extern "C" void panda_mdh_base_parameters(const double pi[98], double piB[69]) {
   piB[46] = pi[69];
   piB[47] = 0.088 * (pi[70] + pi[84]) + pi[71];
   piB[48] = pi[73] + pi[87];
-  piB[49] = 0.007744 * (pi[70] + pi[84]) + pi[74] + pi[91] - pi[79];
+  piB[49] = 0.007744 * (pi[70] + pi[84]) + pi[74] + pi[90] - pi[79];
   piB[50] = pi[75] - 0.088 * pi[72];
-  piB[51] = pi[76];
-  piB[52] = pi[77] + pi[91] - 0.007744 * (pi[70] + pi[84]);
+  piB[51] = pi[76] + pi[90] - 0.007744 * (pi[70] + pi[84]);
+  piB[52] = pi[77];
   piB[53] = pi[78];
   piB[54] = pi[80];
   piB[55] = pi[81];
@@ -5052,9 +5052,9 @@ extern "C" void panda_mdh_base_parameters(const double pi[98], double piB[69]) {
   piB[57] = pi[83];
   piB[58] = pi[85];
   piB[59] = pi[86];
-  piB[60] = pi[88] - pi[91];
+  piB[60] = pi[88] - pi[90];
   piB[61] = pi[89];
-  piB[62] = pi[90];
+  piB[62] = pi[91];
   piB[63] = pi[92];
   piB[64] = pi[93];
   piB[65] = pi[94];
@@ -5065,9 +5065,9 @@ extern "C" void panda_mdh_base_parameters(const double pi[98], double piB[69]) {
 
 // pi_B = K pi: the 69 base parameters, the combinations of pi that the torques depend on
 // ops: 25 mul, 82 add, 0 div, 0 sin, 0 cos
-extern "C" void panda_mdh_base_parameters_f(const float pi[98], float piB[69]) {
+extern "C" void panda_mdh_base_parameters_f(const float pi[98], float* DYNGEN_RESTRICT piB /* [69] */) DYNGEN_NOEXCEPT {
   (void)pi;
-  piB[0] = pi[13] + pi[23] + pi[7];
+  piB[0] = pi[13] + pi[23] + pi[6];
   piB[1] = pi[10];
   piB[2] = pi[11];
   piB[3] = pi[12];
@@ -5075,8 +5075,8 @@ extern "C" void panda_mdh_base_parameters_f(const float pi[98], float piB[69]) {
   piB[5] = 0.316f * (pi[28] + pi[42] + pi[56] + pi[70] + pi[84]) + pi[17] + pi[30];
   piB[6] = 0.09304975f * (pi[28] + pi[42] + pi[56] + pi[70] + pi[84]) + 0.632f * pi[30] + pi[18] + pi[37] - pi[23];
   piB[7] = pi[19];
-  piB[8] = pi[20];
-  piB[9] = 0.09304975f * (pi[28] + pi[42] + pi[56] + pi[70] + pi[84]) + 0.632f * pi[30] + pi[21] + pi[27] + pi[37];
+  piB[8] = 0.09304975f * (pi[28] + pi[42] + pi[56] + pi[70] + pi[84]) + 0.632f * pi[30] + pi[20] + pi[27] + pi[37];
+  piB[9] = pi[21];
   piB[10] = pi[22];
   piB[11] = pi[24];
   piB[12] = pi[25];
@@ -5085,8 +5085,8 @@ extern "C" void panda_mdh_base_parameters_f(const float pi[98], float piB[69]) {
   piB[15] = pi[31] - pi[44];
   piB[16] = 0.00680625f * pi[28] + pi[32] + pi[51] - pi[37];
   piB[17] = pi[33] - 0.0825f * pi[30];
-  piB[18] = pi[34];
-  piB[19] = pi[35] + pi[51] - 0.00680625f * pi[28] - 0.0136125f * (pi[42] + pi[56] + pi[70] + pi[84]);
+  piB[18] = pi[34] + pi[51] - 0.00680625f * pi[28] - 0.0136125f * (pi[42] + pi[56] + pi[70] + pi[84]);
+  piB[19] = pi[35];
   piB[20] = pi[36];
   piB[21] = pi[38];
   piB[22] = pi[39];
@@ -5096,8 +5096,8 @@ extern "C" void panda_mdh_base_parameters_f(const float pi[98], float piB[69]) {
   piB[26] = 0.384f * (pi[56] + pi[70] + pi[84]) + pi[45] + pi[58];
   piB[27] = 0.00680625f * pi[42] + 0.15426224f * (pi[56] + pi[70] + pi[84]) + 0.768f * pi[58] + pi[46] + pi[65] - pi[51];
   piB[28] = 0.0825f * pi[44] + pi[47];
-  piB[29] = pi[48];
-  piB[30] = 0.14064975f * (pi[56] + pi[70] + pi[84]) + 0.768f * pi[58] + pi[49] + pi[65] - 0.00680625f * pi[42];
+  piB[29] = 0.14064975f * (pi[56] + pi[70] + pi[84]) + 0.768f * pi[58] + pi[48] + pi[65] - 0.00680625f * pi[42];
+  piB[30] = pi[49];
   piB[31] = pi[50];
   piB[32] = pi[52];
   piB[33] = pi[53];
@@ -5107,8 +5107,8 @@ extern "C" void panda_mdh_base_parameters_f(const float pi[98], float piB[69]) {
   piB[37] = pi[59] + pi[72];
   piB[38] = pi[60] + pi[79] - 0.007744f * (pi[70] + pi[84]) - pi[65];
   piB[39] = pi[61];
-  piB[40] = pi[62];
-  piB[41] = pi[63] + pi[79] - 0.007744f * (pi[70] + pi[84]);
+  piB[40] = pi[62] + pi[79] - 0.007744f * (pi[70] + pi[84]);
+  piB[41] = pi[63];
   piB[42] = pi[64];
   piB[43] = pi[66];
   piB[44] = pi[67];
@@ -5116,10 +5116,10 @@ extern "C" void panda_mdh_base_parameters_f(const float pi[98], float piB[69]) {
   piB[46] = pi[69];
   piB[47] = 0.088f * (pi[70] + pi[84]) + pi[71];
   piB[48] = pi[73] + pi[87];
-  piB[49] = 0.007744f * (pi[70] + pi[84]) + pi[74] + pi[91] - pi[79];
+  piB[49] = 0.007744f * (pi[70] + pi[84]) + pi[74] + pi[90] - pi[79];
   piB[50] = pi[75] - 0.088f * pi[72];
-  piB[51] = pi[76];
-  piB[52] = pi[77] + pi[91] - 0.007744f * (pi[70] + pi[84]);
+  piB[51] = pi[76] + pi[90] - 0.007744f * (pi[70] + pi[84]);
+  piB[52] = pi[77];
   piB[53] = pi[78];
   piB[54] = pi[80];
   piB[55] = pi[81];
@@ -5127,9 +5127,9 @@ extern "C" void panda_mdh_base_parameters_f(const float pi[98], float piB[69]) {
   piB[57] = pi[83];
   piB[58] = pi[85];
   piB[59] = pi[86];
-  piB[60] = pi[88] - pi[91];
+  piB[60] = pi[88] - pi[90];
   piB[61] = pi[89];
-  piB[62] = pi[90];
+  piB[62] = pi[91];
   piB[63] = pi[92];
   piB[64] = pi[93];
   piB[65] = pi[94];
@@ -5138,17 +5138,17 @@ extern "C" void panda_mdh_base_parameters_f(const float pi[98], float piB[69]) {
   piB[68] = pi[97];
 }
 
-// pi of the robot file: per link m, m r-bar (3), I about the link origin (Ixx Ixy Ixz Iyy Iyz Izz), fv, fc+, fc-, Ia
+// pi of the robot file: per link m, m r-bar (3), I about the link origin (Ixx Ixy Iyy Ixz Iyz Izz, Pinocchio's order; Ixy = -sum m x y), fv, fc+, fc-, Ia
 // ops: 0 mul, 0 add, 0 div, 0 sin, 0 cos
-extern "C" void panda_mdh_parameters(double pi[98]) {
+extern "C" void panda_mdh_parameters(double* DYNGEN_RESTRICT pi /* [98] */) DYNGEN_NOEXCEPT {
   pi[0] = 4.970684;
   pi[1] = 0.0192614005;
   pi[2] = 0.23670397208000002;
   pi[3] = 0.010343993404000001;
   pi[4] = 0.7146633690007234;
   pi[5] = -0.007689227891810001;
-  pi[6] = -0.00017908297444049997;
-  pi[7] = 0.009213163777211222;
+  pi[6] = 0.009213163777211222;
+  pi[7] = -0.00017908297444049997;
   pi[8] = -0.019661580965898477;
   pi[9] = 0.7179564810773871;
   pi[10] = 0.0;
@@ -5161,8 +5161,8 @@ extern "C" void panda_mdh_parameters(double pi[98]) {
   pi[17] = 0.018579714719999998;
   pi[18] = 0.00850351162402155;
   pi[19] = 0.01026110182100817;
-  pi[20] = 0.00398335888393552;
-  pi[21] = 0.026534991901690206;
+  pi[20] = 0.026534991901690206;
+  pi[21] = 0.00398335888393552;
   pi[22] = -0.0007689361029464;
   pi[23] = 0.028124284712194955;
   pi[24] = 0.0;
@@ -5175,8 +5175,8 @@ extern "C" void panda_mdh_parameters(double pi[98]) {
   pi[31] = -0.126729164208;
   pi[32] = 0.056494926014070836;
   pi[33] = -0.023201109521222257;
-  pi[34] = -0.0022068229064842564;
-  pi[35] = 0.025564508663640115;
+  pi[34] = 0.025564508663640115;
+  pi[35] = -0.0022068229064842564;
   pi[36] = 0.004377257121839584;
   pi[37] = 0.06019368837072612;
   pi[38] = 0.0;
@@ -5189,8 +5189,8 @@ extern "C" void panda_mdh_parameters(double pi[98]) {
   pi[45] = 0.374644408005;
   pi[46] = 0.06767727025085991;
   pi[47] = 0.0042210656934489;
-  pi[48] = -0.0031923204867866503;
-  pi[49] = 0.0705294771665396;
+  pi[48] = 0.0705294771665396;
+  pi[49] = -0.0031923204867866503;
   pi[50] = 0.0016444875773692705;
   pi[51] = 0.02534275853845132;
   pi[52] = 0.0;
@@ -5203,8 +5203,8 @@ extern "C" void panda_mdh_parameters(double pi[98]) {
   pi[59] = -0.05034347249;
   pi[60] = 0.03942757095803552;
   pi[61] = -0.004600245517563105;
-  pi[62] = 0.0015152444733270301;
-  pi[63] = 0.010869510762828563;
+  pi[62] = 0.010869510762828563;
+  pi[63] = 0.0015152444733270301;
   pi[64] = -0.0021640520520981297;
   pi[65] = 0.03146037232526039;
   pi[66] = 0.0;
@@ -5217,8 +5217,8 @@ extern "C" void panda_mdh_parameters(double pi[98]) {
   pi[73] = 0.023526756935;
   pi[74] = 0.0024804603581707898;
   pi[75] = -0.0016461489034986848;
-  pi[76] = 0.0005462437073966848;
-  pi[77] = 0.0070578376119189495;
+  pi[76] = 0.0070578376119189495;
+  pi[77] = 0.0005462437073966848;
   pi[78] = -9.3569097314605e-05;
   pi[79] = 0.005831043514786949;
   pi[80] = 0.0;
@@ -5231,8 +5231,8 @@ extern "C" void panda_mdh_parameters(double pi[98]) {
   pi[87] = 0.045305948634;
   pi[88] = 0.015320008390949585;
   pi[89] = -0.000395108718315752;
-  pi[90] = -0.001672482661783778;
-  pi[91] = 0.012899064612428356;
+  pi[90] = 0.012899064612428356;
+  pi[91] = -0.001672482661783778;
   pi[92] = -0.000548359106408232;
   pi[93] = 0.004909651967360946;
   pi[94] = 0.0;
@@ -5241,17 +5241,17 @@ extern "C" void panda_mdh_parameters(double pi[98]) {
   pi[97] = 0.0;
 }
 
-// pi of the robot file: per link m, m r-bar (3), I about the link origin (Ixx Ixy Ixz Iyy Iyz Izz), fv, fc+, fc-, Ia
+// pi of the robot file: per link m, m r-bar (3), I about the link origin (Ixx Ixy Iyy Ixz Iyz Izz, Pinocchio's order; Ixy = -sum m x y), fv, fc+, fc-, Ia
 // ops: 0 mul, 0 add, 0 div, 0 sin, 0 cos
-extern "C" void panda_mdh_parameters_f(float pi[98]) {
+extern "C" void panda_mdh_parameters_f(float* DYNGEN_RESTRICT pi /* [98] */) DYNGEN_NOEXCEPT {
   pi[0] = 4.970684f;
   pi[1] = 0.019261401f;
   pi[2] = 0.23670398f;
   pi[3] = 0.010343993f;
   pi[4] = 0.7146634f;
   pi[5] = -0.007689228f;
-  pi[6] = -0.00017908297f;
-  pi[7] = 0.0092131635f;
+  pi[6] = 0.0092131635f;
+  pi[7] = -0.00017908297f;
   pi[8] = -0.019661581f;
   pi[9] = 0.7179565f;
   pi[10] = 0.0f;
@@ -5264,8 +5264,8 @@ extern "C" void panda_mdh_parameters_f(float pi[98]) {
   pi[17] = 0.018579714f;
   pi[18] = 0.008503512f;
   pi[19] = 0.010261102f;
-  pi[20] = 0.003983359f;
-  pi[21] = 0.026534991f;
+  pi[20] = 0.026534991f;
+  pi[21] = 0.003983359f;
   pi[22] = -0.0007689361f;
   pi[23] = 0.028124284f;
   pi[24] = 0.0f;
@@ -5278,8 +5278,8 @@ extern "C" void panda_mdh_parameters_f(float pi[98]) {
   pi[31] = -0.12672916f;
   pi[32] = 0.056494925f;
   pi[33] = -0.02320111f;
-  pi[34] = -0.0022068229f;
-  pi[35] = 0.025564509f;
+  pi[34] = 0.025564509f;
+  pi[35] = -0.0022068229f;
   pi[36] = 0.004377257f;
   pi[37] = 0.060193688f;
   pi[38] = 0.0f;
@@ -5292,8 +5292,8 @@ extern "C" void panda_mdh_parameters_f(float pi[98]) {
   pi[45] = 0.3746444f;
   pi[46] = 0.06767727f;
   pi[47] = 0.004221066f;
-  pi[48] = -0.0031923205f;
-  pi[49] = 0.070529476f;
+  pi[48] = 0.070529476f;
+  pi[49] = -0.0031923205f;
   pi[50] = 0.0016444876f;
   pi[51] = 0.025342759f;
   pi[52] = 0.0f;
@@ -5306,8 +5306,8 @@ extern "C" void panda_mdh_parameters_f(float pi[98]) {
   pi[59] = -0.050343473f;
   pi[60] = 0.03942757f;
   pi[61] = -0.0046002455f;
-  pi[62] = 0.0015152445f;
-  pi[63] = 0.0108695105f;
+  pi[62] = 0.0108695105f;
+  pi[63] = 0.0015152445f;
   pi[64] = -0.002164052f;
   pi[65] = 0.03146037f;
   pi[66] = 0.0f;
@@ -5320,8 +5320,8 @@ extern "C" void panda_mdh_parameters_f(float pi[98]) {
   pi[73] = 0.023526756f;
   pi[74] = 0.0024804603f;
   pi[75] = -0.0016461489f;
-  pi[76] = 0.0005462437f;
-  pi[77] = 0.0070578377f;
+  pi[76] = 0.0070578377f;
+  pi[77] = 0.0005462437f;
   pi[78] = -9.35691e-05f;
   pi[79] = 0.0058310437f;
   pi[80] = 0.0f;
@@ -5334,8 +5334,8 @@ extern "C" void panda_mdh_parameters_f(float pi[98]) {
   pi[87] = 0.04530595f;
   pi[88] = 0.015320009f;
   pi[89] = -0.0003951087f;
-  pi[90] = -0.0016724827f;
-  pi[91] = 0.012899064f;
+  pi[90] = 0.012899064f;
+  pi[91] = -0.0016724827f;
   pi[92] = -0.0005483591f;
   pi[93] = 0.004909652f;
   pi[94] = 0.0f;

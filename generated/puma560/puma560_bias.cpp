@@ -116,7 +116,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 
 // h(q, qd): Coriolis and centrifugal torques of the rigid bodies (no gravity, no friction), by the improved Newton-Euler at qdd = 0
 // ops: 192 mul, 140 add, 0 div, 4 sin, 4 cos
-extern "C" void puma560_coriolis_centrifugal(const double q[6], const double qd[6], double h[6]) {
+extern "C" void puma560_coriolis_centrifugal(const double q[6], const double qd[6], double* DYNGEN_RESTRICT h /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   const double trig_q[4] = {q[1], q[2], q[3], q[4]};
@@ -221,7 +221,7 @@ extern "C" void puma560_coriolis_centrifugal(const double q[6], const double qd[
 
 // h(q, qd): Coriolis and centrifugal torques of the rigid bodies (no gravity, no friction), by the improved Newton-Euler at qdd = 0
 // ops: 192 mul, 140 add, 0 div, 4 sin, 4 cos
-extern "C" void puma560_coriolis_centrifugal_f(const float q[6], const float qd[6], float h[6]) {
+extern "C" void puma560_coriolis_centrifugal_f(const float q[6], const float qd[6], float* DYNGEN_RESTRICT h /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   const float s2 = std::sin(q[1]);
@@ -323,7 +323,7 @@ extern "C" void puma560_coriolis_centrifugal_f(const float q[6], const float qd[
 
 // g(q): the torques that hold the arm at rest, by the improved Newton-Euler
 // ops: 28 mul, 11 add, 0 div, 4 sin, 4 cos
-extern "C" void puma560_gravity(const double q[6], double g[6]) {
+extern "C" void puma560_gravity(const double q[6], double* DYNGEN_RESTRICT g /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   const double trig_q[4] = {q[1], q[2], q[3], q[4]};
   double trig_s[4], trig_c[4];
@@ -354,7 +354,7 @@ extern "C" void puma560_gravity(const double q[6], double g[6]) {
 
 // g(q): the torques that hold the arm at rest, by the improved Newton-Euler
 // ops: 28 mul, 11 add, 0 div, 4 sin, 4 cos
-extern "C" void puma560_gravity_f(const float q[6], float g[6]) {
+extern "C" void puma560_gravity_f(const float q[6], float* DYNGEN_RESTRICT g /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   const float s2 = std::sin(q[1]);
   const float c2 = std::cos(q[1]);
@@ -380,9 +380,9 @@ extern "C" void puma560_gravity_f(const float q[6], float g[6]) {
   g[5] = 0.0f;
 }
 
-// C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the improved Newton-Euler on dual numbers
-// ops: 515 mul, 359 add, 0 div, 5 sin, 5 cos
-extern "C" void puma560_coriolis_matrix(const double q[6], const double qd[6], double C[36]) {
+// C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the analytical derivatives of the improved Newton-Euler in link frames (Carpentier & Mansard 2018)
+// ops: 507 mul, 354 add, 0 div, 5 sin, 5 cos
+extern "C" void puma560_coriolis_matrix(const double q[6], const double qd[6], double* DYNGEN_RESTRICT C /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   const double trig_q[8] = {q[1], q[2], q[3], q[4], q[5], 0.0, 0.0, 0.0};
@@ -401,286 +401,285 @@ extern "C" void puma560_coriolis_matrix(const double q[6], const double qd[6], d
   // ---- link 2, forward, V.1-V.8 ----
   const double t1 = qd[0] * s2;
   const double t2 = c2 * qd[0];
-  const double t3 = c2 * qd[1];
-  const double t4 = -qd[1] * s2;
-  const double t5 = 2.0 * c2 * t2;
-  const double t6 = 2.0 * s2 * t1;
-  const double t7 = t5 + t6;
-  const double t8 = c2 * t1 + s2 * t2;
-  const double t9 = -2.0 * t4;
-  const double t10 = 0.4318 * (t6 - t7);
-  const double t11 = 0.4318 * t8;
-  const double t12 = 0.4318 * t9;
-  const double t13 = -0.34519567175 * qd[1];
-  const double t14 = 0.01899036 * t2;
-  const double t15 = t13 + t14 - 0.800930601 * t1;
-  const double t16 = 0.01899036 * c2 - 0.800930601 * s2;
-  const double t17 = -0.0118755 * qd[1];
-  const double t18 = 0.01899036 * t1;
-  const double t19 = t17 + t18 - 1.638935762 * t2;
-  const double t20 = 0.01899036 * s2 - 1.638935762 * c2;
-  const double t21 = -(0.0118755 * t2 + 0.34519567175 * t1 + 0.764878761 * qd[1]);
-  const double t22 = -(0.0118755 * c2 + 0.34519567175 * s2);
+  const double t3 = -0.34519567175 * qd[1];
+  const double t4 = 0.01899036 * t2;
+  const double t5 = t3 + t4 - 0.800930601 * t1;
+  const double t6 = -0.0118755 * qd[1];
+  const double t7 = 0.01899036 * t1;
+  const double t8 = t6 + t7 - 1.638935762 * t2;
+  const double t9 = -(0.0118755 * t2 + 0.34519567175 * t1 + 0.764878761 * qd[1]);
   // ---- link 3, forward, V.1-V.8 ----
-  const double t23 = qd[1] + qd[2];
-  const double t24 = c3 * t1 + s3 * t2;
-  const double t25 = c2 * s3 + c3 * s2;
-  const double t26 = c3 * t2 - s3 * t1;
-  const double t27 = c2 * c3 - s2 * s3;
-  const double t28 = c2 * qd[2] + t3;
-  const double t29 = t4 - qd[2] * s2;
-  const double t30 = c3 * t28 + s3 * t29;
-  const double t31 = c3 * t29 - s3 * t28;
-  const double t32 = 2.0 * t26 * t27;
-  const double t33 = 2.0 * t24 * t25;
-  const double t34 = t32 + t33;
-  const double t35 = t33 - t34;
-  const double t36 = -t23 * t25;
-  const double t37 = t31 + t36;
-  const double t38 = t24 * t27 + t25 * t26;
-  const double t39 = -t23 * t27;
-  const double t40 = 0.0203 * t35 + 0.15005 * (t31 - t36) + c3 * t10 + s3 * t11;
-  const double t41 = 0.0203 * t37 + 0.15005 * t34 - t12;
-  const double t42 = 0.0203 * t38 + c3 * t11 - 0.15005 * (t30 + t39) - s3 * t10;
-  const double t43 = 0.0034104 * t26;
-  const double t44 = 0.16255992275 * t24 + t43;
-  const double t45 = 0.0034104 * t27 + 0.16255992275 * t25;
-  const double t46 = 0.0023688 * t27;
-  const double t47 = 0.0023688 * t26 - 0.17880992275 * t23;
-  const double t48 = -0.0023688 * t23;
-  const double t49 = 0.0034104 * t24;
-  const double t50 = t48 + t49 - 0.0005151125 * t26;
-  const double t51 = 0.0034104 * t25 - 0.0005151125 * t27;
+  const double t10 = qd[1] + qd[2];
+  const double t11 = c3 * t1 + s3 * t2;
+  const double t12 = c3 * t2 - s3 * t1;
+  const double t13 = 0.0034104 * t12;
+  const double t14 = 0.16255992275 * t11 + t13;
+  const double t15 = 0.0023688 * t12 - 0.17880992275 * t10;
+  const double t16 = -0.0023688 * t10;
+  const double t17 = 0.0034104 * t11;
+  const double t18 = t16 + t17 - 0.0005151125 * t12;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t52 = qd[3] + t26;
-  const double t53 = c4 * t25;
-  const double t54 = c4 * t24 - s4 * t23;
-  const double t55 = s4 * t25;
-  const double t56 = c4 * t23 + s4 * t24;
-  const double t57 = qd[3] * t25;
-  const double t58 = c4 * t30 - s4 * t57;
-  const double t59 = c4 * t57 + s4 * t30;
-  const double t60 = 0.00015 * t54;
-  const double t61 = 0.00015 * t53;
-  const double t62 = 8e-04 * t52;
-  const double t63 = 8e-04 * t27;
+  const double t19 = qd[3] + t12;
+  const double t20 = c4 * t11 - s4 * t10;
+  const double t21 = c4 * t10 + s4 * t11;
+  const double t22 = 0.00015 * t20;
+  const double t23 = 8e-04 * t19;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t64 = qd[4] + t56;
-  const double t65 = c5 * t54 + s5 * t52;
-  const double t66 = c5 * t53 + s5 * t27;
-  const double t67 = c5 * t52 - s5 * t54;
-  const double t68 = c5 * t27 - s5 * t53;
-  const double t69 = qd[4] * t27 + t58;
-  const double t70 = t31 - qd[4] * t53;
-  const double t71 = c5 * t69 + s5 * t70;
-  const double t72 = -(0.00144 * (t59 - t65 * t68 - t66 * t67));
-  const double t73 = -(0.00144 * (t55 * t67 + t64 * t68 + t71));
-  const double t74 = -(0.00288 * (t55 * t64 + t65 * t66));
-  const double t75 = 0.00012108 * t65;
-  const double t76 = 0.00012108 * t66;
-  const double t77 = -0.00032108 * t64;
-  const double t78 = -0.00032108 * t55;
+  const double t24 = qd[4] + t21;
+  const double t25 = c5 * t20 + s5 * t19;
+  const double t26 = c5 * t19 - s5 * t20;
+  const double t27 = 0.00012108 * t25;
+  const double t28 = -0.00032108 * t24;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t79 = c6 * t65 - s6 * t64;
-  const double t80 = -(c6 * t64 + s6 * t65);
-  const double t81 = 2e-05 * (qd[5] + t67);
-  const double t82 = 2e-05 * t68;
-  const double t83 = 2e-05 * (c5 * t70 - s5 * t69);
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t84 = 0.00012108 * t71 + 0.000621792 * (t27 * t56 + t52 * t55 + t58) + c6 * t80 * t82 + s6 * t79 * t82 - 0.00144 * (c4 * t41 - s4 * t40) - t55 * t81 - t67 * t78 - t68 * t77;
-  const double t85 = 0.000621792 * (2.3158869847151458 * (c4 * t40 + s4 * t41) + t27 * t54 + t52 * t53 - t59) * c5 + 0.001243584 * (1.1579434923575729 * t42 - t53 * t54 - t55 * t56) * s5 + s6 * t80 * t82 + t67 * t76 + t68 * t75 - 0.00032108 * t59 - c6 * t79 * t82 - t66 * t81;
-  const double t86 = t55 * t75 + t64 * t76 + t65 * t78 + t66 * t77 + t83;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t87 = c5 * t72 - s5 * t74;
-  const double t88 = 0.00015 * t58 + c5 * t84 - 0.4318 * t73 - s5 * t86 - t55 * t62 - t56 * t63;
-  const double t89 = 8e-04 * t31 + c5 * t86 + s5 * t84 + t55 * t60 + t56 * t61;
-  const double t90 = t53 * t62 + t54 * t63 - 0.4318 * t87 - t27 * t60 - t52 * t61 - t85;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t91 = 0.0126875 * t35 + 0.445665 * t38 + c4 * t87 - s4 * t73;
-  const double t92 = 0.0126875 * t37 + c4 * t73 + s4 * t87 - 0.445665 * (t30 - t39);
-  const double t93 = 0.0126875 * t38 + 0.445665 * (t32 - t34) + c5 * t74 + s5 * t72;
-  const double t94 = 0.0034104 * t31 + 0.16255992275 * t30 + c4 * t88 + s4 * t90 - 0.15005 * t93 - 0.445665 * t41 - t23 * t51 - t26 * t46 - t27 * t47;
-  const double t95 = 0.0023688 * t31 + 0.445665 * t40 + s4 * t88 + t26 * t45 + t27 * t44 - 0.0126875 * t42 - 0.0203 * t93 - c4 * t90 - t24 * t51 - t25 * t50;
-  const double t96 = 0.0034104 * t30 + 0.0126875 * t41 + 0.0203 * t92 + 0.15005 * t91 + t23 * t45 + t24 * t46 + t25 * t47 + t89 - 0.0005151125 * t31;
-  // ---- link 2, forward, V.1-V.8 ----
-  const double t97 = 2.0 * qd[1];
-  const double t98 = 2.0 * t1;
-  const double t99 = -0.4318 * t97;
-  const double t100 = 0.4318 * t98;
-  // ---- link 3, forward, V.1-V.8 ----
-  const double t101 = 2.0 * t23;
-  const double t102 = -2.0 * t24;
-  const double t103 = -0.0203 * t101;
-  const double t104 = 0.0203 * t102;
-  const double t105 = c3 * t99 + t103;
-  const double t106 = t104 - t100;
-  const double t107 = -s3 * t99;
-  const double t108 = 0.3413698455 * t26 - t48 - t49 - t50;
-  const double t109 = t43 + t44 - 0.17829481025 * t24;
-  // ---- link 4, forward, V.1-V.8 ----
-  const double t110 = t26 - qd[3];
-  const double t111 = c4 * t110;
-  const double t112 = s4 * t110;
-  const double t113 = -(0.4318 * (s4 * t52 + t112));
-  const double t114 = -(0.8636 * (c4 * t56 - s4 * t54));
-  const double t115 = 0.4318 * (c4 * t52 + t111);
-  const double t116 = -0.00015 * s4;
-  const double t117 = -(s4 * t62 + t116 * t52);
-  const double t118 = 0.00015 * t111 - c4 * t62;
-  const double t119 = c4 * t60 + t116 * t56 - 8e-04 * t24;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t120 = -c5 * s4;
-  const double t121 = s4 * s5;
-  const double t122 = qd[4] * s4 - t24;
-  const double t123 = c5 * t111 + s5 * t122;
-  const double t124 = -(0.00144 * (t112 - t120 * t67 - t121 * t65));
-  const double t125 = -(0.00144 * (c4 * t67 + t121 * t64 + t123));
-  const double t126 = -(0.00288 * (c4 * t64 + t120 * t65));
-  const double t127 = 0.00012108 * t120;
-  const double t128 = -0.00032108 * c4;
-  const double t129 = 0.00012108 * t123 - t121 * t77 - t128 * t67;
-  const double t130 = t121 * t75 + t127 * t67 - 0.00032108 * t112;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t131 = 2e-05 * t121;
-  const double t132 = 2e-05 * (c5 * t122 - s5 * t111);
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t133 = c6 * t131 * t80 + s6 * t131 * t79 - c4 * t81;
-  const double t134 = s6 * t131 * t80 - c6 * t131 * t79 - t120 * t81;
-  const double t135 = t129 + t133 - 0.00144 * (c4 * t106 - s4 * t105 - t115);
-  const double t136 = 0.00144 * ((c4 * t105 + s4 * t106 + t113) * c5 + (t107 + t114) * s5) + t130 + t134;
-  const double t137 = c4 * t75 + t120 * t77 + t127 * t64 + t128 * t65 + t132;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t138 = c5 * t124 - s5 * t126;
-  const double t139 = 0.4318 * t138;
-  const double t140 = -0.4318 * t125;
-  const double t141 = -s5 * t137;
-  const double t142 = c5 * t137;
-  const double t143 = c5 * t135 + t118 + t140 + t141;
-  const double t144 = s5 * t135 + t119 + t142;
-  const double t145 = t117 - t136 - t139;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t146 = c4 * t138 - 0.0126875 * t101 - s4 * t125;
-  const double t147 = 0.0126875 * t102 + c4 * t125 + s4 * t138 - 0.89133 * t26;
-  const double t148 = c5 * t126 + s5 * t124 - 0.445665 * t101;
-  const double t149 = 0.0203 * t147 + 0.15005 * t146;
-  const double t150 = 0.0203 * t148;
-  const double t151 = -0.15005 * t148;
-  const double t152 = c4 * t143 + s4 * t145 + t108 + t151 - 0.445665 * t106;
-  const double t153 = 0.445665 * t105 + s4 * t143 - 0.0126875 * t107 - c4 * t145 - t150;
-  const double t154 = 0.0126875 * t106 + t109 + t144 + t149;
-  // ---- link 2, backward, V.9-V.11 ----
-  const double t155 = c3 * t148 + s3 * t146;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t156 = t129 + t133 - 0.00144 * (c4 * t104 - s4 * t103 - t115);
-  const double t157 = 0.00144 * ((c4 * t103 + s4 * t104 + t113) * c5 + s5 * t114) + t130 + t134;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t158 = c5 * t156 + t118 + t140 + t141;
-  const double t159 = s5 * t156 + t119 + t142;
-  const double t160 = t117 - t139 - t157;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t161 = c4 * t158 + s4 * t160 + t108 + t151 - 0.445665 * t104;
-  const double t162 = 0.445665 * t103 + s4 * t158 - c4 * t160 - t150;
-  const double t163 = 0.0126875 * t104 + t109 + t149 + t159;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t164 = qd[4] - t56;
-  const double t165 = c5 * t164;
-  const double t166 = 0.00144 * (c5 * t65 + s5 * t67 - t54);
-  const double t167 = -(0.00144 * (c5 * t64 + t165));
-  const double t168 = -0.00288 * s5 * t65;
-  const double t169 = 0.00012108 * s5;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t170 = 2e-05 * c5;
-  const double t171 = -2e-05 * s5 * t164;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t172 = 0.00012108 * t165 + c6 * t170 * t80 + s6 * t170 * t79 - c5 * t77;
-  const double t173 = c5 * t75 + s6 * t170 * t80 + t169 * t67 - 0.00032108 * t54 - c6 * t170 * t79 - s5 * t81;
-  const double t174 = s5 * t77 + t169 * t64 + t171;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t175 = c5 * t166 - s5 * t168;
-  const double t176 = c5 * t168 + s5 * t166;
-  const double t177 = c5 * t174 + s5 * t172;
-  const double t178 = c5 * t172 - 0.00095 * t56 - 0.4318 * t167 - s5 * t174;
-  const double t179 = 8e-04 * t54 - 0.4318 * t175 - t173 - t60;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t180 = c4 * t175 - s4 * t167;
-  const double t181 = c4 * t167 + s4 * t175;
-  const double t182 = c4 * t178 + s4 * t179 - 0.15005 * t176;
-  const double t183 = s4 * t178 - 0.0203 * t176 - c4 * t179;
-  const double t184 = 0.0203 * t181 + 0.15005 * t180 + t177;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t185 = -0.00288 * t67;
-  const double t186 = -0.00288 * t64;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t187 = -2e-05 * t65;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t188 = 0.0;
-  const double t189 = 0.00044216 * t67 - t81;
-  const double t190 = t187 + t75 - 0.00032108 * t65;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t191 = -s5 * t186;
-  const double t192 = c5 * t186;
-  const double t193 = c5 * t190 + s5 * t189;
-  const double t194 = c5 * t189 - 0.4318 * t185 - s5 * t190;
-  const double t195 = -(0.4318 * t191 + t188);
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t196 = c4 * t191 - s4 * t185;
-  const double t197 = c4 * t185 + s4 * t191;
-  const double t198 = c4 * t194 + s4 * t195 - 0.15005 * t192;
-  const double t199 = s4 * t194 - 0.0203 * t192 - c4 * t195;
-  const double t200 = 0.0203 * t197 + 0.15005 * t196 + t193;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t201 = 2e-05 * t79;
-  const double t202 = 2e-05 * t80;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t203 = c6 * t202 + s6 * t201;
-  const double t204 = s6 * t202 - c6 * t201;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t205 = c5 * t203;
-  const double t206 = s5 * t203;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t207 = c4 * t205 - s4 * t204;
-  const double t208 = c4 * t204 + s4 * t205;
-  C[0] = (0.01899036 * t4 + 0.0522 * t12 + c2 * t21 + c3 * t94 + t2 * t22 - 0.800930601 * t3 - qd[1] * t20 - s3 * t96) * s2 - (0.02608956 * t3 + 0.819467881 * t9 + 1.638935762 * t4 + 1.897795 * t12 + s2 * t21 + t1 * t22 - 0.4318 * t92 - c3 * t96 - qd[1] * t16 - s3 * t94) * c2;
-  C[1] = (0.0522 * t100 + c3 * t152 - 1.565809362 * t2 - s3 * t154 - t17 - t18 - t19) * s2 - (0.04507992 * t2 + 0.819467881 * t98 + 1.897795 * t100 - 0.4318 * t147 - 2.403814523 * t1 - c3 * t154 - s3 * t152 - t13 - t14 - t15) * c2;
-  C[2] = (0.4318 * t147 + c3 * t163 + s3 * t161) * c2 + (c3 * t161 - s3 * t163) * s2;
-  C[3] = (0.4318 * t181 + c3 * t184 + s3 * t182) * c2 + (c3 * t182 - s3 * t184) * s2;
-  C[4] = (0.4318 * t197 + c3 * t200 + s3 * t198) * c2 + (c3 * t198 - s3 * t200) * s2;
-  C[5] = (c3 * t206 + s3 * t207) * c2 + (c3 * t207 - s3 * t206) * s2;
-  C[6] = 0.02253996 * (t5 - t7) + 0.4318 * (c3 * t93 + s3 * t91) + 0.819467881 * t8 + 1.897795 * t11 + s2 * t19 + t1 * t20 - 0.0118755 * t4 - 0.0522 * t10 - 0.34519567175 * t3 - c2 * t15 - t16 * t2 - t95;
-  C[7] = 0.4318 * t155 - 0.02253996 * t97 - 0.0522 * t99 - t153;
-  C[8] = 0.4318 * t155 - t162;
-  C[9] = 0.4318 * (c3 * t176 + s3 * t180) - t183;
-  C[10] = 0.4318 * (c3 * t192 + s3 * t196) - t199;
-  C[11] = -t208;
-  C[12] = -t95;
-  C[13] = -t153;
-  C[14] = -t162;
-  C[15] = -t183;
-  C[16] = -t199;
-  C[17] = -t208;
-  C[18] = t89;
-  C[19] = t144;
-  C[20] = t159;
-  C[21] = t177;
-  C[22] = t193;
-  C[23] = t206;
-  C[24] = -t85;
-  C[25] = -t136;
-  C[26] = -t157;
-  C[27] = -t173;
-  C[28] = -t188;
-  C[29] = -t204;
-  C[30] = t83;
-  C[31] = t132;
-  C[32] = t132;
-  C[33] = t171;
-  C[34] = t187;
+  const double t29 = c6 * t25 - s6 * t24;
+  const double t30 = -(c6 * t24 + s6 * t25);
+  const double t31 = 2e-05 * (qd[5] + t26);
+  // ---- link 1, backward, V.9-V.10 ----
+  const double t32 = c2 * s3 + c3 * s2;
+  const double t33 = c2 * c3 - s2 * s3;
+  const double t34 = 0.4318 * c2;
+  const double t35 = c4 * t32;
+  const double t36 = s4 * t32;
+  const double t37 = -0.15005 * t33;
+  const double t38 = 0.0203 * t33 + t34;
+  const double t39 = c5 * t35 + s5 * t33;
+  const double t40 = c5 * t33 - s5 * t35;
+  const double t41 = 0.4318 * s3;
+  const double t42 = 0.4318 * c3;
+  const double t43 = -c5 * s4;
+  const double t44 = s4 * s5;
+  // ---- link 2, d / dqd_k, forward ----
+  const double t45 = c2 * qd[1];
+  const double t46 = -qd[1] * s2;
+  const double t47 = c2 * t2;
+  const double t48 = s2 * t1;
+  const double t49 = 2.0 * (t47 + t48);
+  const double t50 = c2 * t1 + s2 * t2;
+  const double t51 = -2.0 * t46;
+  const double t52 = 0.8636 * t48 - 0.4318 * t49;
+  const double t53 = 0.4318 * t50;
+  const double t54 = 0.4318 * t51;
+  const double t55 = 0.01899036 * c2 - 0.800930601 * s2;
+  const double t56 = 0.01899036 * s2 - 1.638935762 * c2;
+  const double t57 = -(0.0118755 * c2 + 0.34519567175 * s2);
+  // ---- link 3, d / dqd_k, forward ----
+  const double t58 = c2 * qd[2] + t45;
+  const double t59 = t46 - qd[2] * s2;
+  const double t60 = c3 * t58 + s3 * t59;
+  const double t61 = c3 * t59 - s3 * t58;
+  const double t62 = t12 * t33;
+  const double t63 = t11 * t32;
+  const double t64 = 2.0 * (t62 + t63);
+  const double t65 = 2.0 * t63 - t64;
+  const double t66 = -t10 * t32;
+  const double t67 = t61 + t66;
+  const double t68 = t11 * t33 + t12 * t32;
+  const double t69 = -t10 * t33;
+  const double t70 = 0.0203 * t65 + 0.15005 * (t61 - t66) + c3 * t52 + s3 * t53;
+  const double t71 = 0.0203 * t67 + 0.15005 * t64 - t54;
+  const double t72 = 0.0203 * t68 + c3 * t53 - 0.15005 * (t60 + t69) - s3 * t52;
+  const double t73 = 0.0034104 * t33 + 0.16255992275 * t32;
+  const double t74 = 0.0023688 * t33;
+  const double t75 = 0.0034104 * t32 - 0.0005151125 * t33;
+  // ---- link 4, d / dqd_k, forward ----
+  const double t76 = qd[3] * t32;
+  const double t77 = c4 * t60 - s4 * t76;
+  const double t78 = c4 * t76 + s4 * t60;
+  const double t79 = 0.00015 * t35;
+  const double t80 = 8e-04 * t33;
+  // ---- link 5, d / dqd_k, forward ----
+  const double t81 = qd[4] * t33 + t77;
+  const double t82 = t61 - qd[4] * t35;
+  const double t83 = c5 * t81 + s5 * t82;
+  const double t84 = 0.00144 * (t25 * t40 + t26 * t39 - t78);
+  const double t85 = -(0.00144 * (t24 * t40 + t26 * t36 + t83));
+  const double t86 = -(0.00288 * (t24 * t36 + t25 * t39));
+  const double t87 = 0.00012108 * t39;
+  const double t88 = -0.00032108 * t36;
+  // ---- link 6, d / dqd_k, forward ----
+  const double t89 = 2e-05 * t40;
+  const double t90 = 2e-05 * (c5 * t82 - s5 * t81);
+  // ---- link 5, d / dqd_k, backward ----
+  const double t91 = 0.00012108 * t83 + 0.000621792 * (t19 * t36 + t21 * t33 + t77) + c6 * t30 * t89 + s6 * t29 * t89 - 0.00144 * (c4 * t71 - s4 * t70) - t26 * t88 - t28 * t40 - t31 * t36;
+  const double t92 = 0.000621792 * (2.3158869847151458 * (c4 * t70 + s4 * t71) + t19 * t35 + t20 * t33 - t78) * c5 + 0.001243584 * (1.1579434923575729 * t72 - t20 * t35 - t21 * t36) * s5 + s6 * t30 * t89 + t26 * t87 + t27 * t40 - 0.00032108 * t78 - c6 * t29 * t89 - t31 * t39;
+  const double t93 = t24 * t87 + t25 * t88 + t27 * t36 + t28 * t39 + t90;
+  // ---- link 4, d / dqd_k, backward ----
+  const double t94 = c5 * t84 - s5 * t86;
+  const double t95 = 0.00015 * t77 + c5 * t91 - 0.4318 * t85 - s5 * t93 - t21 * t80 - t23 * t36;
+  const double t96 = 8e-04 * t61 + c5 * t93 + s5 * t91 + t21 * t79 + t22 * t36;
+  const double t97 = t20 * t80 + t23 * t35 - 0.4318 * t94 - t19 * t79 - t22 * t33 - t92;
+  // ---- link 3, d / dqd_k, backward ----
+  const double t98 = 0.0126875 * t65 + 0.445665 * t68 + c4 * t94 - s4 * t85;
+  const double t99 = 0.0126875 * t67 + c4 * t85 + s4 * t94 - 0.445665 * (t60 - t69);
+  const double t100 = 0.0126875 * t68 + 0.89133 * t62 + c5 * t86 + s5 * t84 - 0.445665 * t64;
+  const double t101 = 0.0034104 * t61 + 0.16255992275 * t60 + c4 * t95 + s4 * t97 - 0.15005 * t100 - 0.445665 * t71 - t10 * t75 - t12 * t74 - t15 * t33;
+  const double t102 = 0.0023688 * t61 + 0.445665 * t70 + s4 * t95 + t12 * t73 + t14 * t33 - 0.0126875 * t72 - 0.0203 * t100 - c4 * t97 - t11 * t75 - t18 * t32;
+  const double t103 = 0.0034104 * t60 + 0.0126875 * t71 + 0.0203 * t99 + 0.15005 * t98 + t10 * t73 + t11 * t74 + t15 * t32 + t96 - 0.0005151125 * t61;
+  // ---- link 2, d / dqd_k, forward ----
+  const double t104 = 2.0 * qd[1];
+  const double t105 = 2.0 * t1;
+  const double t106 = -0.4318 * t104;
+  const double t107 = 0.4318 * t105;
+  // ---- link 3, d / dqd_k, forward ----
+  const double t108 = 2.0 * t10;
+  const double t109 = -2.0 * t11;
+  const double t110 = -0.0203 * t108;
+  const double t111 = 0.0203 * t109;
+  const double t112 = c3 * t106 + t110;
+  const double t113 = t111 - t107;
+  const double t114 = -s3 * t106;
+  const double t115 = 0.3413698455 * t12 - t16 - t17 - t18;
+  const double t116 = t13 + t14 - 0.17829481025 * t11;
+  // ---- link 4, d / dqd_k, forward ----
+  const double t117 = t12 - qd[3];
+  const double t118 = c4 * t117;
+  const double t119 = s4 * t117;
+  const double t120 = -(0.4318 * (s4 * t19 + t119));
+  const double t121 = -(0.8636 * (c4 * t21 - s4 * t20));
+  const double t122 = 0.4318 * (c4 * t19 + t118);
+  const double t123 = -0.00015 * s4;
+  const double t124 = 0.00015 * t118 - c4 * t23;
+  const double t125 = c4 * t22 + t123 * t21 - 8e-04 * t11;
+  const double t126 = -(s4 * t23 + t123 * t19);
+  // ---- link 5, d / dqd_k, forward ----
+  const double t127 = qd[4] * s4 - t11;
+  const double t128 = c5 * t118 + s5 * t127;
+  const double t129 = -(0.00144 * (t119 - t25 * t44 - t26 * t43));
+  const double t130 = -(0.00144 * (c4 * t26 + t128 + t24 * t44));
+  const double t131 = -(0.00288 * (c4 * t24 + t25 * t43));
+  const double t132 = 0.00012108 * t43;
+  const double t133 = -0.00032108 * c4;
+  const double t134 = 0.00012108 * t128 - t133 * t26 - t28 * t44;
+  const double t135 = t132 * t26 + t27 * t44 - 0.00032108 * t119;
+  // ---- link 6, d / dqd_k, forward ----
+  const double t136 = 2e-05 * t44;
+  const double t137 = 2e-05 * (c5 * t127 - s5 * t118);
+  // ---- link 5, d / dqd_k, backward ----
+  const double t138 = c6 * t136 * t30 + s6 * t136 * t29 - c4 * t31;
+  const double t139 = s6 * t136 * t30 - c6 * t136 * t29 - t31 * t43;
+  const double t140 = t134 + t138 - 0.00144 * (c4 * t113 - s4 * t112 - t122);
+  const double t141 = 0.00144 * ((c4 * t112 + s4 * t113 + t120) * c5 + (t114 + t121) * s5) + t135 + t139;
+  const double t142 = c4 * t27 + t132 * t24 + t133 * t25 + t137 + t28 * t43;
+  // ---- link 4, d / dqd_k, backward ----
+  const double t143 = c5 * t129 - s5 * t131;
+  const double t144 = -s5 * t142;
+  const double t145 = c5 * t142;
+  const double t146 = 0.4318 * t143;
+  const double t147 = -0.4318 * t130;
+  const double t148 = c5 * t140 + t124 + t144 + t147;
+  const double t149 = s5 * t140 + t125 + t145;
+  const double t150 = t126 - t141 - t146;
+  // ---- link 3, d / dqd_k, backward ----
+  const double t151 = c4 * t143 - 0.0126875 * t108 - s4 * t130;
+  const double t152 = 0.0126875 * t109 + c4 * t130 + s4 * t143 - 0.89133 * t12;
+  const double t153 = c5 * t131 + s5 * t129 - 0.445665 * t108;
+  const double t154 = 0.0203 * t152 + 0.15005 * t151;
+  const double t155 = 0.0203 * t153;
+  const double t156 = -0.15005 * t153;
+  const double t157 = c4 * t148 + s4 * t150 + t115 + t156 - 0.445665 * t113;
+  const double t158 = 0.445665 * t112 + s4 * t148 - 0.0126875 * t114 - c4 * t150 - t155;
+  const double t159 = 0.0126875 * t113 + t116 + t149 + t154;
+  // ---- link 2, d / dqd_k, backward ----
+  const double t160 = c3 * t153 + s3 * t151;
+  // ---- link 5, d / dqd_k, backward ----
+  const double t161 = t134 + t138 - 0.00144 * (c4 * t111 - s4 * t110 - t122);
+  const double t162 = 0.00144 * ((c4 * t110 + s4 * t111 + t120) * c5 + s5 * t121) + t135 + t139;
+  // ---- link 4, d / dqd_k, backward ----
+  const double t163 = c5 * t161 + t124 + t144 + t147;
+  const double t164 = s5 * t161 + t125 + t145;
+  const double t165 = t126 - t146 - t162;
+  // ---- link 3, d / dqd_k, backward ----
+  const double t166 = c4 * t163 + s4 * t165 + t115 + t156 - 0.445665 * t111;
+  const double t167 = 0.445665 * t110 + s4 * t163 - c4 * t165 - t155;
+  const double t168 = 0.0126875 * t111 + t116 + t154 + t164;
+  // ---- link 5, d / dqd_k, forward ----
+  const double t169 = qd[4] - t21;
+  const double t170 = c5 * t169;
+  const double t171 = 0.00144 * (c5 * t25 + s5 * t26 - t20);
+  const double t172 = -(0.00144 * (c5 * t24 + t170));
+  const double t173 = -0.00288 * s5 * t25;
+  const double t174 = 0.00012108 * s5;
+  // ---- link 6, d / dqd_k, forward ----
+  const double t175 = 2e-05 * c5;
+  const double t176 = -2e-05 * s5 * t169;
+  // ---- link 5, d / dqd_k, backward ----
+  const double t177 = 0.00012108 * t170 + c6 * t175 * t30 + s6 * t175 * t29 - c5 * t28;
+  const double t178 = c5 * t27 + s6 * t175 * t30 + t174 * t26 - 0.00032108 * t20 - c6 * t175 * t29 - s5 * t31;
+  const double t179 = s5 * t28 + t174 * t24 + t176;
+  // ---- link 4, d / dqd_k, backward ----
+  const double t180 = c5 * t171 - s5 * t173;
+  const double t181 = c5 * t173 + s5 * t171;
+  const double t182 = c5 * t179 + s5 * t177;
+  const double t183 = c5 * t177 - 0.00095 * t21 - 0.4318 * t172 - s5 * t179;
+  const double t184 = 8e-04 * t20 - 0.4318 * t180 - t178 - t22;
+  // ---- link 3, d / dqd_k, backward ----
+  const double t185 = c4 * t180 - s4 * t172;
+  const double t186 = c4 * t172 + s4 * t180;
+  const double t187 = s4 * t183 - 0.0203 * t181 - c4 * t184;
+  // ---- link 5, d / dqd_k, forward ----
+  const double t188 = -0.00288 * t26;
+  const double t189 = -0.00288 * t24;
+  // ---- link 6, d / dqd_k, forward ----
+  const double t190 = -2e-05 * t25;
+  // ---- link 5, d / dqd_k, backward ----
+  const double t191 = 0.0;
+  const double t192 = 0.00044216 * t26 - t31;
+  const double t193 = t190 + t27 - 0.00032108 * t25;
+  // ---- link 4, d / dqd_k, backward ----
+  const double t194 = -s5 * t189;
+  const double t195 = c5 * t189;
+  const double t196 = c5 * t193 + s5 * t192;
+  const double t197 = c5 * t192 - 0.4318 * t188 - s5 * t193;
+  const double t198 = -(0.4318 * t194 + t191);
+  const double t199 = c4 * t198 - s4 * t197;
+  // ---- link 6, d / dqd_k, forward ----
+  const double t200 = 2e-05 * t29;
+  const double t201 = 2e-05 * t30;
+  // ---- link 5, d / dqd_k, backward ----
+  const double t202 = c6 * t201 + s6 * t200;
+  const double t203 = s6 * t201 - c6 * t200;
+  const double t204 = t202 * t43 - c4 * t203;
+  C[0] = (0.01899036 * t46 + 0.0522 * t54 + c2 * t9 + c3 * t101 + t2 * t57 - 0.800930601 * t45 - qd[1] * t56 - s3 * t103) * s2 - (0.02608956 * t45 + 0.819467881 * t51 + 1.638935762 * t46 + 1.897795 * t54 + s2 * t9 + t1 * t57 - 0.4318 * t99 - c3 * t103 - qd[1] * t55 - s3 * t101) * c2;
+  C[1] = (0.0522 * t107 + c3 * t157 - 1.565809362 * t2 - s3 * t159 - t6 - t7 - t8) * s2 - (0.04507992 * t2 + 0.819467881 * t105 + 1.897795 * t107 - 0.4318 * t152 - 2.403814523 * t1 - c3 * t159 - s3 * t157 - t3 - t4 - t5) * c2;
+  C[2] = (0.4318 * t152 + c3 * t168 + s3 * t166) * c2 + (c3 * t166 - s3 * t168) * s2;
+  C[3] = (0.0203 * t186 + 0.15005 * t185 + t182) * t33 + t186 * t34 - (0.15005 * t181 - c4 * t183 - s4 * t184) * t32;
+  C[4] = (c4 * t38 + s4 * t37) * t188 + t196 * t33 + t197 * t35 + t198 * t36 - (c4 * t37 - s4 * t38) * t194 - 0.15005 * t195 * t32;
+  C[5] = t202 * t39 - t203 * t36;
+  C[6] = 0.04507992 * t47 + 0.4318 * (c3 * t100 + s3 * t98) + 0.819467881 * t50 + 1.897795 * t53 + s2 * t8 + t1 * t56 - 0.0118755 * t46 - 0.02253996 * t49 - 0.0522 * t52 - 0.34519567175 * t45 - c2 * t5 - t102 - t2 * t55;
+  C[7] = 0.4318 * t160 - 0.02253996 * t104 - 0.0522 * t106 - t158;
+  C[8] = 0.4318 * t160 - t167;
+  C[9] = t181 * t42 + t185 * t41 - t187;
+  C[10] = (0.0203 + t42) * t195 + c4 * t194 * t41 + t199 - s4 * t188 * t41;
+  C[11] = t204;
+  C[12] = -t102;
+  C[13] = -t158;
+  C[14] = -t167;
+  C[15] = -t187;
+  C[16] = 0.0203 * t195 + t199;
+  C[17] = t204;
+  C[18] = t96;
+  C[19] = t149;
+  C[20] = t164;
+  C[21] = t182;
+  C[22] = t196;
+  C[23] = s5 * t202;
+  C[24] = -t92;
+  C[25] = -t141;
+  C[26] = -t162;
+  C[27] = -t178;
+  C[28] = -t191;
+  C[29] = -t203;
+  C[30] = t90;
+  C[31] = t137;
+  C[32] = t137;
+  C[33] = t176;
+  C[34] = t190;
   C[35] = 0.0;
 }
 
-// C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the improved Newton-Euler on dual numbers
-// ops: 515 mul, 359 add, 0 div, 5 sin, 5 cos
-extern "C" void puma560_coriolis_matrix_f(const float q[6], const float qd[6], float C[36]) {
+// C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the analytical derivatives of the improved Newton-Euler in link frames (Carpentier & Mansard 2018)
+// ops: 507 mul, 354 add, 0 div, 5 sin, 5 cos
+extern "C" void puma560_coriolis_matrix_f(const float q[6], const float qd[6], float* DYNGEN_RESTRICT C /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   const float s2 = std::sin(q[1]);
@@ -696,280 +695,279 @@ extern "C" void puma560_coriolis_matrix_f(const float q[6], const float qd[6], f
   // ---- link 2, forward, V.1-V.8 ----
   const float t1 = qd[0] * s2;
   const float t2 = c2 * qd[0];
-  const float t3 = c2 * qd[1];
-  const float t4 = -qd[1] * s2;
-  const float t5 = 2.0f * c2 * t2;
-  const float t6 = 2.0f * s2 * t1;
-  const float t7 = t5 + t6;
-  const float t8 = c2 * t1 + s2 * t2;
-  const float t9 = -2.0f * t4;
-  const float t10 = 0.4318f * (t6 - t7);
-  const float t11 = 0.4318f * t8;
-  const float t12 = 0.4318f * t9;
-  const float t13 = -0.34519568f * qd[1];
-  const float t14 = 0.01899036f * t2;
-  const float t15 = t13 + t14 - 0.8009306f * t1;
-  const float t16 = 0.01899036f * c2 - 0.8009306f * s2;
-  const float t17 = -0.0118755f * qd[1];
-  const float t18 = 0.01899036f * t1;
-  const float t19 = t17 + t18 - 1.6389358f * t2;
-  const float t20 = 0.01899036f * s2 - 1.6389358f * c2;
-  const float t21 = -(0.0118755f * t2 + 0.34519568f * t1 + 0.76487875f * qd[1]);
-  const float t22 = -(0.0118755f * c2 + 0.34519568f * s2);
+  const float t3 = -0.34519568f * qd[1];
+  const float t4 = 0.01899036f * t2;
+  const float t5 = t3 + t4 - 0.8009306f * t1;
+  const float t6 = -0.0118755f * qd[1];
+  const float t7 = 0.01899036f * t1;
+  const float t8 = t6 + t7 - 1.6389358f * t2;
+  const float t9 = -(0.0118755f * t2 + 0.34519568f * t1 + 0.76487875f * qd[1]);
   // ---- link 3, forward, V.1-V.8 ----
-  const float t23 = qd[1] + qd[2];
-  const float t24 = c3 * t1 + s3 * t2;
-  const float t25 = c2 * s3 + c3 * s2;
-  const float t26 = c3 * t2 - s3 * t1;
-  const float t27 = c2 * c3 - s2 * s3;
-  const float t28 = c2 * qd[2] + t3;
-  const float t29 = t4 - qd[2] * s2;
-  const float t30 = c3 * t28 + s3 * t29;
-  const float t31 = c3 * t29 - s3 * t28;
-  const float t32 = 2.0f * t26 * t27;
-  const float t33 = 2.0f * t24 * t25;
-  const float t34 = t32 + t33;
-  const float t35 = t33 - t34;
-  const float t36 = -t23 * t25;
-  const float t37 = t31 + t36;
-  const float t38 = t24 * t27 + t25 * t26;
-  const float t39 = -t23 * t27;
-  const float t40 = 0.0203f * t35 + 0.15005f * (t31 - t36) + c3 * t10 + s3 * t11;
-  const float t41 = 0.0203f * t37 + 0.15005f * t34 - t12;
-  const float t42 = 0.0203f * t38 + c3 * t11 - 0.15005f * (t30 + t39) - s3 * t10;
-  const float t43 = 0.0034104f * t26;
-  const float t44 = 0.16255993f * t24 + t43;
-  const float t45 = 0.0034104f * t27 + 0.16255993f * t25;
-  const float t46 = 0.0023688f * t27;
-  const float t47 = 0.0023688f * t26 - 0.17880993f * t23;
-  const float t48 = -0.0023688f * t23;
-  const float t49 = 0.0034104f * t24;
-  const float t50 = t48 + t49 - 0.0005151125f * t26;
-  const float t51 = 0.0034104f * t25 - 0.0005151125f * t27;
+  const float t10 = qd[1] + qd[2];
+  const float t11 = c3 * t1 + s3 * t2;
+  const float t12 = c3 * t2 - s3 * t1;
+  const float t13 = 0.0034104f * t12;
+  const float t14 = 0.16255993f * t11 + t13;
+  const float t15 = 0.0023688f * t12 - 0.17880993f * t10;
+  const float t16 = -0.0023688f * t10;
+  const float t17 = 0.0034104f * t11;
+  const float t18 = t16 + t17 - 0.0005151125f * t12;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t52 = qd[3] + t26;
-  const float t53 = c4 * t25;
-  const float t54 = c4 * t24 - s4 * t23;
-  const float t55 = s4 * t25;
-  const float t56 = c4 * t23 + s4 * t24;
-  const float t57 = qd[3] * t25;
-  const float t58 = c4 * t30 - s4 * t57;
-  const float t59 = c4 * t57 + s4 * t30;
-  const float t60 = 0.00015f * t54;
-  const float t61 = 0.00015f * t53;
-  const float t62 = 8e-04f * t52;
-  const float t63 = 8e-04f * t27;
+  const float t19 = qd[3] + t12;
+  const float t20 = c4 * t11 - s4 * t10;
+  const float t21 = c4 * t10 + s4 * t11;
+  const float t22 = 0.00015f * t20;
+  const float t23 = 8e-04f * t19;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t64 = qd[4] + t56;
-  const float t65 = c5 * t54 + s5 * t52;
-  const float t66 = c5 * t53 + s5 * t27;
-  const float t67 = c5 * t52 - s5 * t54;
-  const float t68 = c5 * t27 - s5 * t53;
-  const float t69 = qd[4] * t27 + t58;
-  const float t70 = t31 - qd[4] * t53;
-  const float t71 = c5 * t69 + s5 * t70;
-  const float t72 = -(0.00144f * (t59 - t65 * t68 - t66 * t67));
-  const float t73 = -(0.00144f * (t55 * t67 + t64 * t68 + t71));
-  const float t74 = -(0.00288f * (t55 * t64 + t65 * t66));
-  const float t75 = 0.00012108f * t65;
-  const float t76 = 0.00012108f * t66;
-  const float t77 = -0.00032108f * t64;
-  const float t78 = -0.00032108f * t55;
+  const float t24 = qd[4] + t21;
+  const float t25 = c5 * t20 + s5 * t19;
+  const float t26 = c5 * t19 - s5 * t20;
+  const float t27 = 0.00012108f * t25;
+  const float t28 = -0.00032108f * t24;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t79 = c6 * t65 - s6 * t64;
-  const float t80 = -(c6 * t64 + s6 * t65);
-  const float t81 = 2e-05f * (qd[5] + t67);
-  const float t82 = 2e-05f * t68;
-  const float t83 = 2e-05f * (c5 * t70 - s5 * t69);
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t84 = 0.00012108f * t71 + 0.000621792f * (t27 * t56 + t52 * t55 + t58) + c6 * t80 * t82 + s6 * t79 * t82 - 0.00144f * (c4 * t41 - s4 * t40) - t55 * t81 - t67 * t78 - t68 * t77;
-  const float t85 = 0.000621792f * (2.315887f * (c4 * t40 + s4 * t41) + t27 * t54 + t52 * t53 - t59) * c5 + 0.001243584f * (1.1579435f * t42 - t53 * t54 - t55 * t56) * s5 + s6 * t80 * t82 + t67 * t76 + t68 * t75 - 0.00032108f * t59 - c6 * t79 * t82 - t66 * t81;
-  const float t86 = t55 * t75 + t64 * t76 + t65 * t78 + t66 * t77 + t83;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t87 = c5 * t72 - s5 * t74;
-  const float t88 = 0.00015f * t58 + c5 * t84 - 0.4318f * t73 - s5 * t86 - t55 * t62 - t56 * t63;
-  const float t89 = 8e-04f * t31 + c5 * t86 + s5 * t84 + t55 * t60 + t56 * t61;
-  const float t90 = t53 * t62 + t54 * t63 - 0.4318f * t87 - t27 * t60 - t52 * t61 - t85;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t91 = 0.0126875f * t35 + 0.445665f * t38 + c4 * t87 - s4 * t73;
-  const float t92 = 0.0126875f * t37 + c4 * t73 + s4 * t87 - 0.445665f * (t30 - t39);
-  const float t93 = 0.0126875f * t38 + 0.445665f * (t32 - t34) + c5 * t74 + s5 * t72;
-  const float t94 = 0.0034104f * t31 + 0.16255993f * t30 + c4 * t88 + s4 * t90 - 0.15005f * t93 - 0.445665f * t41 - t23 * t51 - t26 * t46 - t27 * t47;
-  const float t95 = 0.0023688f * t31 + 0.445665f * t40 + s4 * t88 + t26 * t45 + t27 * t44 - 0.0126875f * t42 - 0.0203f * t93 - c4 * t90 - t24 * t51 - t25 * t50;
-  const float t96 = 0.0034104f * t30 + 0.0126875f * t41 + 0.0203f * t92 + 0.15005f * t91 + t23 * t45 + t24 * t46 + t25 * t47 + t89 - 0.0005151125f * t31;
-  // ---- link 2, forward, V.1-V.8 ----
-  const float t97 = 2.0f * qd[1];
-  const float t98 = 2.0f * t1;
-  const float t99 = -0.4318f * t97;
-  const float t100 = 0.4318f * t98;
-  // ---- link 3, forward, V.1-V.8 ----
-  const float t101 = 2.0f * t23;
-  const float t102 = -2.0f * t24;
-  const float t103 = -0.0203f * t101;
-  const float t104 = 0.0203f * t102;
-  const float t105 = c3 * t99 + t103;
-  const float t106 = t104 - t100;
-  const float t107 = -s3 * t99;
-  const float t108 = 0.34136984f * t26 - t48 - t49 - t50;
-  const float t109 = t43 + t44 - 0.17829481f * t24;
-  // ---- link 4, forward, V.1-V.8 ----
-  const float t110 = t26 - qd[3];
-  const float t111 = c4 * t110;
-  const float t112 = s4 * t110;
-  const float t113 = -(0.4318f * (s4 * t52 + t112));
-  const float t114 = -(0.8636f * (c4 * t56 - s4 * t54));
-  const float t115 = 0.4318f * (c4 * t52 + t111);
-  const float t116 = -0.00015f * s4;
-  const float t117 = -(s4 * t62 + t116 * t52);
-  const float t118 = 0.00015f * t111 - c4 * t62;
-  const float t119 = c4 * t60 + t116 * t56 - 8e-04f * t24;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t120 = -c5 * s4;
-  const float t121 = s4 * s5;
-  const float t122 = qd[4] * s4 - t24;
-  const float t123 = c5 * t111 + s5 * t122;
-  const float t124 = -(0.00144f * (t112 - t120 * t67 - t121 * t65));
-  const float t125 = -(0.00144f * (c4 * t67 + t121 * t64 + t123));
-  const float t126 = -(0.00288f * (c4 * t64 + t120 * t65));
-  const float t127 = 0.00012108f * t120;
-  const float t128 = -0.00032108f * c4;
-  const float t129 = 0.00012108f * t123 - t121 * t77 - t128 * t67;
-  const float t130 = t121 * t75 + t127 * t67 - 0.00032108f * t112;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t131 = 2e-05f * t121;
-  const float t132 = 2e-05f * (c5 * t122 - s5 * t111);
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t133 = c6 * t131 * t80 + s6 * t131 * t79 - c4 * t81;
-  const float t134 = s6 * t131 * t80 - c6 * t131 * t79 - t120 * t81;
-  const float t135 = t129 + t133 - 0.00144f * (c4 * t106 - s4 * t105 - t115);
-  const float t136 = 0.00144f * ((c4 * t105 + s4 * t106 + t113) * c5 + (t107 + t114) * s5) + t130 + t134;
-  const float t137 = c4 * t75 + t120 * t77 + t127 * t64 + t128 * t65 + t132;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t138 = c5 * t124 - s5 * t126;
-  const float t139 = 0.4318f * t138;
-  const float t140 = -0.4318f * t125;
-  const float t141 = -s5 * t137;
-  const float t142 = c5 * t137;
-  const float t143 = c5 * t135 + t118 + t140 + t141;
-  const float t144 = s5 * t135 + t119 + t142;
-  const float t145 = t117 - t136 - t139;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t146 = c4 * t138 - 0.0126875f * t101 - s4 * t125;
-  const float t147 = 0.0126875f * t102 + c4 * t125 + s4 * t138 - 0.89133f * t26;
-  const float t148 = c5 * t126 + s5 * t124 - 0.445665f * t101;
-  const float t149 = 0.0203f * t147 + 0.15005f * t146;
-  const float t150 = 0.0203f * t148;
-  const float t151 = -0.15005f * t148;
-  const float t152 = c4 * t143 + s4 * t145 + t108 + t151 - 0.445665f * t106;
-  const float t153 = 0.445665f * t105 + s4 * t143 - 0.0126875f * t107 - c4 * t145 - t150;
-  const float t154 = 0.0126875f * t106 + t109 + t144 + t149;
-  // ---- link 2, backward, V.9-V.11 ----
-  const float t155 = c3 * t148 + s3 * t146;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t156 = t129 + t133 - 0.00144f * (c4 * t104 - s4 * t103 - t115);
-  const float t157 = 0.00144f * ((c4 * t103 + s4 * t104 + t113) * c5 + s5 * t114) + t130 + t134;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t158 = c5 * t156 + t118 + t140 + t141;
-  const float t159 = s5 * t156 + t119 + t142;
-  const float t160 = t117 - t139 - t157;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t161 = c4 * t158 + s4 * t160 + t108 + t151 - 0.445665f * t104;
-  const float t162 = 0.445665f * t103 + s4 * t158 - c4 * t160 - t150;
-  const float t163 = 0.0126875f * t104 + t109 + t149 + t159;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t164 = qd[4] - t56;
-  const float t165 = c5 * t164;
-  const float t166 = 0.00144f * (c5 * t65 + s5 * t67 - t54);
-  const float t167 = -(0.00144f * (c5 * t64 + t165));
-  const float t168 = -0.00288f * s5 * t65;
-  const float t169 = 0.00012108f * s5;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t170 = 2e-05f * c5;
-  const float t171 = -2e-05f * s5 * t164;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t172 = 0.00012108f * t165 + c6 * t170 * t80 + s6 * t170 * t79 - c5 * t77;
-  const float t173 = c5 * t75 + s6 * t170 * t80 + t169 * t67 - 0.00032108f * t54 - c6 * t170 * t79 - s5 * t81;
-  const float t174 = s5 * t77 + t169 * t64 + t171;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t175 = c5 * t166 - s5 * t168;
-  const float t176 = c5 * t168 + s5 * t166;
-  const float t177 = c5 * t174 + s5 * t172;
-  const float t178 = c5 * t172 - 0.00095f * t56 - 0.4318f * t167 - s5 * t174;
-  const float t179 = 8e-04f * t54 - 0.4318f * t175 - t173 - t60;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t180 = c4 * t175 - s4 * t167;
-  const float t181 = c4 * t167 + s4 * t175;
-  const float t182 = c4 * t178 + s4 * t179 - 0.15005f * t176;
-  const float t183 = s4 * t178 - 0.0203f * t176 - c4 * t179;
-  const float t184 = 0.0203f * t181 + 0.15005f * t180 + t177;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t185 = -0.00288f * t67;
-  const float t186 = -0.00288f * t64;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t187 = -2e-05f * t65;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t188 = 0.0f;
-  const float t189 = 0.00044216f * t67 - t81;
-  const float t190 = t187 + t75 - 0.00032108f * t65;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t191 = -s5 * t186;
-  const float t192 = c5 * t186;
-  const float t193 = c5 * t190 + s5 * t189;
-  const float t194 = c5 * t189 - 0.4318f * t185 - s5 * t190;
-  const float t195 = -(0.4318f * t191 + t188);
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t196 = c4 * t191 - s4 * t185;
-  const float t197 = c4 * t185 + s4 * t191;
-  const float t198 = c4 * t194 + s4 * t195 - 0.15005f * t192;
-  const float t199 = s4 * t194 - 0.0203f * t192 - c4 * t195;
-  const float t200 = 0.0203f * t197 + 0.15005f * t196 + t193;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t201 = 2e-05f * t79;
-  const float t202 = 2e-05f * t80;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t203 = c6 * t202 + s6 * t201;
-  const float t204 = s6 * t202 - c6 * t201;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t205 = c5 * t203;
-  const float t206 = s5 * t203;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t207 = c4 * t205 - s4 * t204;
-  const float t208 = c4 * t204 + s4 * t205;
-  C[0] = (0.01899036f * t4 + 0.0522f * t12 + c2 * t21 + c3 * t94 + t2 * t22 - 0.8009306f * t3 - qd[1] * t20 - s3 * t96) * s2 - (0.02608956f * t3 + 0.8194679f * t9 + 1.6389358f * t4 + 1.897795f * t12 + s2 * t21 + t1 * t22 - 0.4318f * t92 - c3 * t96 - qd[1] * t16 - s3 * t94) * c2;
-  C[1] = (0.0522f * t100 + c3 * t152 - 1.5658094f * t2 - s3 * t154 - t17 - t18 - t19) * s2 - (0.04507992f * t2 + 0.8194679f * t98 + 1.897795f * t100 - 0.4318f * t147 - 2.4038146f * t1 - c3 * t154 - s3 * t152 - t13 - t14 - t15) * c2;
-  C[2] = (0.4318f * t147 + c3 * t163 + s3 * t161) * c2 + (c3 * t161 - s3 * t163) * s2;
-  C[3] = (0.4318f * t181 + c3 * t184 + s3 * t182) * c2 + (c3 * t182 - s3 * t184) * s2;
-  C[4] = (0.4318f * t197 + c3 * t200 + s3 * t198) * c2 + (c3 * t198 - s3 * t200) * s2;
-  C[5] = (c3 * t206 + s3 * t207) * c2 + (c3 * t207 - s3 * t206) * s2;
-  C[6] = 0.02253996f * (t5 - t7) + 0.4318f * (c3 * t93 + s3 * t91) + 0.8194679f * t8 + 1.897795f * t11 + s2 * t19 + t1 * t20 - 0.0118755f * t4 - 0.0522f * t10 - 0.34519568f * t3 - c2 * t15 - t16 * t2 - t95;
-  C[7] = 0.4318f * t155 - 0.02253996f * t97 - 0.0522f * t99 - t153;
-  C[8] = 0.4318f * t155 - t162;
-  C[9] = 0.4318f * (c3 * t176 + s3 * t180) - t183;
-  C[10] = 0.4318f * (c3 * t192 + s3 * t196) - t199;
-  C[11] = -t208;
-  C[12] = -t95;
-  C[13] = -t153;
-  C[14] = -t162;
-  C[15] = -t183;
-  C[16] = -t199;
-  C[17] = -t208;
-  C[18] = t89;
-  C[19] = t144;
-  C[20] = t159;
-  C[21] = t177;
-  C[22] = t193;
-  C[23] = t206;
-  C[24] = -t85;
-  C[25] = -t136;
-  C[26] = -t157;
-  C[27] = -t173;
-  C[28] = -t188;
-  C[29] = -t204;
-  C[30] = t83;
-  C[31] = t132;
-  C[32] = t132;
-  C[33] = t171;
-  C[34] = t187;
+  const float t29 = c6 * t25 - s6 * t24;
+  const float t30 = -(c6 * t24 + s6 * t25);
+  const float t31 = 2e-05f * (qd[5] + t26);
+  // ---- link 1, backward, V.9-V.10 ----
+  const float t32 = c2 * s3 + c3 * s2;
+  const float t33 = c2 * c3 - s2 * s3;
+  const float t34 = 0.4318f * c2;
+  const float t35 = c4 * t32;
+  const float t36 = s4 * t32;
+  const float t37 = -0.15005f * t33;
+  const float t38 = 0.0203f * t33 + t34;
+  const float t39 = c5 * t35 + s5 * t33;
+  const float t40 = c5 * t33 - s5 * t35;
+  const float t41 = 0.4318f * s3;
+  const float t42 = 0.4318f * c3;
+  const float t43 = -c5 * s4;
+  const float t44 = s4 * s5;
+  // ---- link 2, d / dqd_k, forward ----
+  const float t45 = c2 * qd[1];
+  const float t46 = -qd[1] * s2;
+  const float t47 = c2 * t2;
+  const float t48 = s2 * t1;
+  const float t49 = 2.0f * (t47 + t48);
+  const float t50 = c2 * t1 + s2 * t2;
+  const float t51 = -2.0f * t46;
+  const float t52 = 0.8636f * t48 - 0.4318f * t49;
+  const float t53 = 0.4318f * t50;
+  const float t54 = 0.4318f * t51;
+  const float t55 = 0.01899036f * c2 - 0.8009306f * s2;
+  const float t56 = 0.01899036f * s2 - 1.6389358f * c2;
+  const float t57 = -(0.0118755f * c2 + 0.34519568f * s2);
+  // ---- link 3, d / dqd_k, forward ----
+  const float t58 = c2 * qd[2] + t45;
+  const float t59 = t46 - qd[2] * s2;
+  const float t60 = c3 * t58 + s3 * t59;
+  const float t61 = c3 * t59 - s3 * t58;
+  const float t62 = t12 * t33;
+  const float t63 = t11 * t32;
+  const float t64 = 2.0f * (t62 + t63);
+  const float t65 = 2.0f * t63 - t64;
+  const float t66 = -t10 * t32;
+  const float t67 = t61 + t66;
+  const float t68 = t11 * t33 + t12 * t32;
+  const float t69 = -t10 * t33;
+  const float t70 = 0.0203f * t65 + 0.15005f * (t61 - t66) + c3 * t52 + s3 * t53;
+  const float t71 = 0.0203f * t67 + 0.15005f * t64 - t54;
+  const float t72 = 0.0203f * t68 + c3 * t53 - 0.15005f * (t60 + t69) - s3 * t52;
+  const float t73 = 0.0034104f * t33 + 0.16255993f * t32;
+  const float t74 = 0.0023688f * t33;
+  const float t75 = 0.0034104f * t32 - 0.0005151125f * t33;
+  // ---- link 4, d / dqd_k, forward ----
+  const float t76 = qd[3] * t32;
+  const float t77 = c4 * t60 - s4 * t76;
+  const float t78 = c4 * t76 + s4 * t60;
+  const float t79 = 0.00015f * t35;
+  const float t80 = 8e-04f * t33;
+  // ---- link 5, d / dqd_k, forward ----
+  const float t81 = qd[4] * t33 + t77;
+  const float t82 = t61 - qd[4] * t35;
+  const float t83 = c5 * t81 + s5 * t82;
+  const float t84 = 0.00144f * (t25 * t40 + t26 * t39 - t78);
+  const float t85 = -(0.00144f * (t24 * t40 + t26 * t36 + t83));
+  const float t86 = -(0.00288f * (t24 * t36 + t25 * t39));
+  const float t87 = 0.00012108f * t39;
+  const float t88 = -0.00032108f * t36;
+  // ---- link 6, d / dqd_k, forward ----
+  const float t89 = 2e-05f * t40;
+  const float t90 = 2e-05f * (c5 * t82 - s5 * t81);
+  // ---- link 5, d / dqd_k, backward ----
+  const float t91 = 0.00012108f * t83 + 0.000621792f * (t19 * t36 + t21 * t33 + t77) + c6 * t30 * t89 + s6 * t29 * t89 - 0.00144f * (c4 * t71 - s4 * t70) - t26 * t88 - t28 * t40 - t31 * t36;
+  const float t92 = 0.000621792f * (2.315887f * (c4 * t70 + s4 * t71) + t19 * t35 + t20 * t33 - t78) * c5 + 0.001243584f * (1.1579435f * t72 - t20 * t35 - t21 * t36) * s5 + s6 * t30 * t89 + t26 * t87 + t27 * t40 - 0.00032108f * t78 - c6 * t29 * t89 - t31 * t39;
+  const float t93 = t24 * t87 + t25 * t88 + t27 * t36 + t28 * t39 + t90;
+  // ---- link 4, d / dqd_k, backward ----
+  const float t94 = c5 * t84 - s5 * t86;
+  const float t95 = 0.00015f * t77 + c5 * t91 - 0.4318f * t85 - s5 * t93 - t21 * t80 - t23 * t36;
+  const float t96 = 8e-04f * t61 + c5 * t93 + s5 * t91 + t21 * t79 + t22 * t36;
+  const float t97 = t20 * t80 + t23 * t35 - 0.4318f * t94 - t19 * t79 - t22 * t33 - t92;
+  // ---- link 3, d / dqd_k, backward ----
+  const float t98 = 0.0126875f * t65 + 0.445665f * t68 + c4 * t94 - s4 * t85;
+  const float t99 = 0.0126875f * t67 + c4 * t85 + s4 * t94 - 0.445665f * (t60 - t69);
+  const float t100 = 0.0126875f * t68 + 0.89133f * t62 + c5 * t86 + s5 * t84 - 0.445665f * t64;
+  const float t101 = 0.0034104f * t61 + 0.16255993f * t60 + c4 * t95 + s4 * t97 - 0.15005f * t100 - 0.445665f * t71 - t10 * t75 - t12 * t74 - t15 * t33;
+  const float t102 = 0.0023688f * t61 + 0.445665f * t70 + s4 * t95 + t12 * t73 + t14 * t33 - 0.0126875f * t72 - 0.0203f * t100 - c4 * t97 - t11 * t75 - t18 * t32;
+  const float t103 = 0.0034104f * t60 + 0.0126875f * t71 + 0.0203f * t99 + 0.15005f * t98 + t10 * t73 + t11 * t74 + t15 * t32 + t96 - 0.0005151125f * t61;
+  // ---- link 2, d / dqd_k, forward ----
+  const float t104 = 2.0f * qd[1];
+  const float t105 = 2.0f * t1;
+  const float t106 = -0.4318f * t104;
+  const float t107 = 0.4318f * t105;
+  // ---- link 3, d / dqd_k, forward ----
+  const float t108 = 2.0f * t10;
+  const float t109 = -2.0f * t11;
+  const float t110 = -0.0203f * t108;
+  const float t111 = 0.0203f * t109;
+  const float t112 = c3 * t106 + t110;
+  const float t113 = t111 - t107;
+  const float t114 = -s3 * t106;
+  const float t115 = 0.34136984f * t12 - t16 - t17 - t18;
+  const float t116 = t13 + t14 - 0.17829481f * t11;
+  // ---- link 4, d / dqd_k, forward ----
+  const float t117 = t12 - qd[3];
+  const float t118 = c4 * t117;
+  const float t119 = s4 * t117;
+  const float t120 = -(0.4318f * (s4 * t19 + t119));
+  const float t121 = -(0.8636f * (c4 * t21 - s4 * t20));
+  const float t122 = 0.4318f * (c4 * t19 + t118);
+  const float t123 = -0.00015f * s4;
+  const float t124 = 0.00015f * t118 - c4 * t23;
+  const float t125 = c4 * t22 + t123 * t21 - 8e-04f * t11;
+  const float t126 = -(s4 * t23 + t123 * t19);
+  // ---- link 5, d / dqd_k, forward ----
+  const float t127 = qd[4] * s4 - t11;
+  const float t128 = c5 * t118 + s5 * t127;
+  const float t129 = -(0.00144f * (t119 - t25 * t44 - t26 * t43));
+  const float t130 = -(0.00144f * (c4 * t26 + t128 + t24 * t44));
+  const float t131 = -(0.00288f * (c4 * t24 + t25 * t43));
+  const float t132 = 0.00012108f * t43;
+  const float t133 = -0.00032108f * c4;
+  const float t134 = 0.00012108f * t128 - t133 * t26 - t28 * t44;
+  const float t135 = t132 * t26 + t27 * t44 - 0.00032108f * t119;
+  // ---- link 6, d / dqd_k, forward ----
+  const float t136 = 2e-05f * t44;
+  const float t137 = 2e-05f * (c5 * t127 - s5 * t118);
+  // ---- link 5, d / dqd_k, backward ----
+  const float t138 = c6 * t136 * t30 + s6 * t136 * t29 - c4 * t31;
+  const float t139 = s6 * t136 * t30 - c6 * t136 * t29 - t31 * t43;
+  const float t140 = t134 + t138 - 0.00144f * (c4 * t113 - s4 * t112 - t122);
+  const float t141 = 0.00144f * ((c4 * t112 + s4 * t113 + t120) * c5 + (t114 + t121) * s5) + t135 + t139;
+  const float t142 = c4 * t27 + t132 * t24 + t133 * t25 + t137 + t28 * t43;
+  // ---- link 4, d / dqd_k, backward ----
+  const float t143 = c5 * t129 - s5 * t131;
+  const float t144 = -s5 * t142;
+  const float t145 = c5 * t142;
+  const float t146 = 0.4318f * t143;
+  const float t147 = -0.4318f * t130;
+  const float t148 = c5 * t140 + t124 + t144 + t147;
+  const float t149 = s5 * t140 + t125 + t145;
+  const float t150 = t126 - t141 - t146;
+  // ---- link 3, d / dqd_k, backward ----
+  const float t151 = c4 * t143 - 0.0126875f * t108 - s4 * t130;
+  const float t152 = 0.0126875f * t109 + c4 * t130 + s4 * t143 - 0.89133f * t12;
+  const float t153 = c5 * t131 + s5 * t129 - 0.445665f * t108;
+  const float t154 = 0.0203f * t152 + 0.15005f * t151;
+  const float t155 = 0.0203f * t153;
+  const float t156 = -0.15005f * t153;
+  const float t157 = c4 * t148 + s4 * t150 + t115 + t156 - 0.445665f * t113;
+  const float t158 = 0.445665f * t112 + s4 * t148 - 0.0126875f * t114 - c4 * t150 - t155;
+  const float t159 = 0.0126875f * t113 + t116 + t149 + t154;
+  // ---- link 2, d / dqd_k, backward ----
+  const float t160 = c3 * t153 + s3 * t151;
+  // ---- link 5, d / dqd_k, backward ----
+  const float t161 = t134 + t138 - 0.00144f * (c4 * t111 - s4 * t110 - t122);
+  const float t162 = 0.00144f * ((c4 * t110 + s4 * t111 + t120) * c5 + s5 * t121) + t135 + t139;
+  // ---- link 4, d / dqd_k, backward ----
+  const float t163 = c5 * t161 + t124 + t144 + t147;
+  const float t164 = s5 * t161 + t125 + t145;
+  const float t165 = t126 - t146 - t162;
+  // ---- link 3, d / dqd_k, backward ----
+  const float t166 = c4 * t163 + s4 * t165 + t115 + t156 - 0.445665f * t111;
+  const float t167 = 0.445665f * t110 + s4 * t163 - c4 * t165 - t155;
+  const float t168 = 0.0126875f * t111 + t116 + t154 + t164;
+  // ---- link 5, d / dqd_k, forward ----
+  const float t169 = qd[4] - t21;
+  const float t170 = c5 * t169;
+  const float t171 = 0.00144f * (c5 * t25 + s5 * t26 - t20);
+  const float t172 = -(0.00144f * (c5 * t24 + t170));
+  const float t173 = -0.00288f * s5 * t25;
+  const float t174 = 0.00012108f * s5;
+  // ---- link 6, d / dqd_k, forward ----
+  const float t175 = 2e-05f * c5;
+  const float t176 = -2e-05f * s5 * t169;
+  // ---- link 5, d / dqd_k, backward ----
+  const float t177 = 0.00012108f * t170 + c6 * t175 * t30 + s6 * t175 * t29 - c5 * t28;
+  const float t178 = c5 * t27 + s6 * t175 * t30 + t174 * t26 - 0.00032108f * t20 - c6 * t175 * t29 - s5 * t31;
+  const float t179 = s5 * t28 + t174 * t24 + t176;
+  // ---- link 4, d / dqd_k, backward ----
+  const float t180 = c5 * t171 - s5 * t173;
+  const float t181 = c5 * t173 + s5 * t171;
+  const float t182 = c5 * t179 + s5 * t177;
+  const float t183 = c5 * t177 - 0.00095f * t21 - 0.4318f * t172 - s5 * t179;
+  const float t184 = 8e-04f * t20 - 0.4318f * t180 - t178 - t22;
+  // ---- link 3, d / dqd_k, backward ----
+  const float t185 = c4 * t180 - s4 * t172;
+  const float t186 = c4 * t172 + s4 * t180;
+  const float t187 = s4 * t183 - 0.0203f * t181 - c4 * t184;
+  // ---- link 5, d / dqd_k, forward ----
+  const float t188 = -0.00288f * t26;
+  const float t189 = -0.00288f * t24;
+  // ---- link 6, d / dqd_k, forward ----
+  const float t190 = -2e-05f * t25;
+  // ---- link 5, d / dqd_k, backward ----
+  const float t191 = 0.0f;
+  const float t192 = 0.00044216f * t26 - t31;
+  const float t193 = t190 + t27 - 0.00032108f * t25;
+  // ---- link 4, d / dqd_k, backward ----
+  const float t194 = -s5 * t189;
+  const float t195 = c5 * t189;
+  const float t196 = c5 * t193 + s5 * t192;
+  const float t197 = c5 * t192 - 0.4318f * t188 - s5 * t193;
+  const float t198 = -(0.4318f * t194 + t191);
+  const float t199 = c4 * t198 - s4 * t197;
+  // ---- link 6, d / dqd_k, forward ----
+  const float t200 = 2e-05f * t29;
+  const float t201 = 2e-05f * t30;
+  // ---- link 5, d / dqd_k, backward ----
+  const float t202 = c6 * t201 + s6 * t200;
+  const float t203 = s6 * t201 - c6 * t200;
+  const float t204 = t202 * t43 - c4 * t203;
+  C[0] = (0.01899036f * t46 + 0.0522f * t54 + c2 * t9 + c3 * t101 + t2 * t57 - 0.8009306f * t45 - qd[1] * t56 - s3 * t103) * s2 - (0.02608956f * t45 + 0.8194679f * t51 + 1.6389358f * t46 + 1.897795f * t54 + s2 * t9 + t1 * t57 - 0.4318f * t99 - c3 * t103 - qd[1] * t55 - s3 * t101) * c2;
+  C[1] = (0.0522f * t107 + c3 * t157 - 1.5658094f * t2 - s3 * t159 - t6 - t7 - t8) * s2 - (0.04507992f * t2 + 0.8194679f * t105 + 1.897795f * t107 - 0.4318f * t152 - 2.4038146f * t1 - c3 * t159 - s3 * t157 - t3 - t4 - t5) * c2;
+  C[2] = (0.4318f * t152 + c3 * t168 + s3 * t166) * c2 + (c3 * t166 - s3 * t168) * s2;
+  C[3] = (0.0203f * t186 + 0.15005f * t185 + t182) * t33 + t186 * t34 - (0.15005f * t181 - c4 * t183 - s4 * t184) * t32;
+  C[4] = (c4 * t38 + s4 * t37) * t188 + t196 * t33 + t197 * t35 + t198 * t36 - (c4 * t37 - s4 * t38) * t194 - 0.15005f * t195 * t32;
+  C[5] = t202 * t39 - t203 * t36;
+  C[6] = 0.04507992f * t47 + 0.4318f * (c3 * t100 + s3 * t98) + 0.8194679f * t50 + 1.897795f * t53 + s2 * t8 + t1 * t56 - 0.0118755f * t46 - 0.02253996f * t49 - 0.0522f * t52 - 0.34519568f * t45 - c2 * t5 - t102 - t2 * t55;
+  C[7] = 0.4318f * t160 - 0.02253996f * t104 - 0.0522f * t106 - t158;
+  C[8] = 0.4318f * t160 - t167;
+  C[9] = t181 * t42 + t185 * t41 - t187;
+  C[10] = (0.0203f + t42) * t195 + c4 * t194 * t41 + t199 - s4 * t188 * t41;
+  C[11] = t204;
+  C[12] = -t102;
+  C[13] = -t158;
+  C[14] = -t167;
+  C[15] = -t187;
+  C[16] = 0.0203f * t195 + t199;
+  C[17] = t204;
+  C[18] = t96;
+  C[19] = t149;
+  C[20] = t164;
+  C[21] = t182;
+  C[22] = t196;
+  C[23] = s5 * t202;
+  C[24] = -t92;
+  C[25] = -t141;
+  C[26] = -t162;
+  C[27] = -t178;
+  C[28] = -t191;
+  C[29] = -t203;
+  C[30] = t90;
+  C[31] = t137;
+  C[32] = t137;
+  C[33] = t176;
+  C[34] = t190;
   C[35] = 0.0f;
 }
 

@@ -7,10 +7,36 @@
  * Arrays hold one value per joint, joint 1 first; D is row-major. Every function has a float twin with the suffix _f.
  * The _tau_sc variants take s[i] = sin q_i and c[i] = cos q_i instead of q, for controllers
  * that have them already; for a prismatic joint i, s[i] carries q_i and c[i] is unused.
+ * The _batch functions take count states, each input and output a row per state one after the
+ * other (state k's q at q + k * DOF; an n x n output at k * DOF * DOF), and are vectorized across
+ * states (8 per block), each lane running the single call's statements. The forward dynamics'
+ * batch writes status[k], state k's return value of the single call, unless status is NULL, and
+ * returns the number of states whose status is not 0.
  * C-callable, no allocation.
  */
 #ifndef PUMA560_DYNAMICS_H
 #define PUMA560_DYNAMICS_H
+
+#include <stddef.h> /* size_t, of the _batch functions */
+
+/* Outputs are restrict pointers (they must not alias an input or each other); in C++ the
+ * functions are noexcept. The same definitions in every dyngen header. */
+#ifndef DYNGEN_RESTRICT
+#if defined(__cplusplus)
+#define DYNGEN_RESTRICT __restrict
+#elif defined(__STDC_VERSION__) && __STDC_VERSION__ >= 199901L
+#define DYNGEN_RESTRICT restrict
+#else
+#define DYNGEN_RESTRICT
+#endif
+#endif
+#ifndef DYNGEN_NOEXCEPT
+#if defined(__cplusplus) && __cplusplus >= 201103L
+#define DYNGEN_NOEXCEPT noexcept
+#else
+#define DYNGEN_NOEXCEPT
+#endif
+#endif
 
 #ifdef __cplusplus
 extern "C" {
@@ -20,79 +46,85 @@ extern "C" {
 
 #define PUMA560_PARAMETERS 84 /* entries of pi[] */
 /* tau = inverse dynamics by lagrange_euler (friction and rotor inertia included) */
-void puma560_lagrange_euler_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]);
-void puma560_lagrange_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]);
-void puma560_lagrange_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]);
-void puma560_lagrange_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]);
+void puma560_lagrange_euler_tau(const double q[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT;
+void puma560_lagrange_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT;
+void puma560_lagrange_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT;
+void puma560_lagrange_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT;
 /* D(q), the inertia matrix of section II-4, row-major */
-void puma560_lagrange_euler_inertia_matrix(const double q[6], double D[36]);
-void puma560_lagrange_euler_inertia_matrix_f(const float q[6], float D[36]);
+void puma560_lagrange_euler_inertia_matrix(const double q[6], double* DYNGEN_RESTRICT D /* [36] */) DYNGEN_NOEXCEPT;
+void puma560_lagrange_euler_inertia_matrix_f(const float q[6], float* DYNGEN_RESTRICT D /* [36] */) DYNGEN_NOEXCEPT;
 /* h(q, qd), the Coriolis and centrifugal vector of section II-4 */
-void puma560_lagrange_euler_coriolis_centrifugal(const double q[6], const double qd[6], double h[6]);
-void puma560_lagrange_euler_coriolis_centrifugal_f(const float q[6], const float qd[6], float h[6]);
+void puma560_lagrange_euler_coriolis_centrifugal(const double q[6], const double qd[6], double* DYNGEN_RESTRICT h /* [6] */) DYNGEN_NOEXCEPT;
+void puma560_lagrange_euler_coriolis_centrifugal_f(const float q[6], const float qd[6], float* DYNGEN_RESTRICT h /* [6] */) DYNGEN_NOEXCEPT;
 /* C(q, qd), row-major, from the Christoffel symbols of D: C qd = h, dD/dt - 2C skew-symmetric */
-void puma560_lagrange_euler_coriolis_matrix(const double q[6], const double qd[6], double C[36]);
-void puma560_lagrange_euler_coriolis_matrix_f(const float q[6], const float qd[6], float C[36]);
+void puma560_lagrange_euler_coriolis_matrix(const double q[6], const double qd[6], double* DYNGEN_RESTRICT C /* [36] */) DYNGEN_NOEXCEPT;
+void puma560_lagrange_euler_coriolis_matrix_f(const float q[6], const float qd[6], float* DYNGEN_RESTRICT C /* [36] */) DYNGEN_NOEXCEPT;
 /* G(q), the gravity loading vector of section II-4 */
-void puma560_lagrange_euler_gravity(const double q[6], double g[6]);
-void puma560_lagrange_euler_gravity_f(const float q[6], float g[6]);
+void puma560_lagrange_euler_gravity(const double q[6], double* DYNGEN_RESTRICT g /* [6] */) DYNGEN_NOEXCEPT;
+void puma560_lagrange_euler_gravity_f(const float q[6], float* DYNGEN_RESTRICT g /* [6] */) DYNGEN_NOEXCEPT;
 /* tau = inverse dynamics by recursive_lagrange (friction and rotor inertia included) */
-void puma560_recursive_lagrange_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]);
-void puma560_recursive_lagrange_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]);
-void puma560_recursive_lagrange_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]);
-void puma560_recursive_lagrange_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]);
+void puma560_recursive_lagrange_tau(const double q[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT;
+void puma560_recursive_lagrange_tau_f(const float q[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT;
+void puma560_recursive_lagrange_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT;
+void puma560_recursive_lagrange_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT;
 /* tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included) */
-void puma560_recursive_lagrange_3x3_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]);
-void puma560_recursive_lagrange_3x3_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]);
-void puma560_recursive_lagrange_3x3_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]);
-void puma560_recursive_lagrange_3x3_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]);
+void puma560_recursive_lagrange_3x3_tau(const double q[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT;
+void puma560_recursive_lagrange_3x3_tau_f(const float q[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT;
+void puma560_recursive_lagrange_3x3_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT;
+void puma560_recursive_lagrange_3x3_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT;
 /* tau = inverse dynamics by newton_euler (friction and rotor inertia included) */
-void puma560_newton_euler_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]);
-void puma560_newton_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]);
-void puma560_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]);
-void puma560_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]);
+void puma560_newton_euler_tau(const double q[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT;
+void puma560_newton_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT;
+void puma560_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT;
+void puma560_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT;
 /* tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included) */
-void puma560_improved_newton_euler_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]);
-void puma560_improved_newton_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]);
-void puma560_improved_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]);
-void puma560_improved_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]);
+void puma560_improved_newton_euler_tau(const double q[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT;
+void puma560_improved_newton_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT;
+void puma560_improved_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT;
+void puma560_improved_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT;
+void puma560_improved_newton_euler_tau_batch(size_t count, const double* q, const double* qd, const double* qdd, double* DYNGEN_RESTRICT tau) DYNGEN_NOEXCEPT;
+void puma560_improved_newton_euler_tau_batch_f(size_t count, const float* q, const float* qd, const float* qdd, float* DYNGEN_RESTRICT tau) DYNGEN_NOEXCEPT;
 #define PUMA560_BASE_PARAMETERS 58 /* entries of piB[] */
 /* Y(q, qd, qdd), 6 x 84 row-major: tau = Y pi, pi as puma560_parameters orders it */
-void puma560_regressor(const double q[6], const double qd[6], const double qdd[6], double Y[504]);
-void puma560_regressor_f(const float q[6], const float qd[6], const float qdd[6], float Y[504]);
+void puma560_regressor(const double q[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT Y /* [504] */) DYNGEN_NOEXCEPT;
+void puma560_regressor_f(const float q[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT Y /* [504] */) DYNGEN_NOEXCEPT;
 /* Y_B(q, qd, qdd), 6 x 58 row-major: tau = Y_B pi_B, the columns of Y kept as base */
-void puma560_base_regressor(const double q[6], const double qd[6], const double qdd[6], double YB[348]);
-void puma560_base_regressor_f(const float q[6], const float qd[6], const float qdd[6], float YB[348]);
+void puma560_base_regressor(const double q[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT YB /* [348] */) DYNGEN_NOEXCEPT;
+void puma560_base_regressor_f(const float q[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT YB /* [348] */) DYNGEN_NOEXCEPT;
 /* pi_B = K pi: the 58 base parameters, the combinations of pi that the torques depend on */
-void puma560_base_parameters(const double pi[84], double piB[58]);
-void puma560_base_parameters_f(const float pi[84], float piB[58]);
-/* pi of the robot file: per link m, m r-bar (3), I about the link origin (Ixx Ixy Ixz Iyy Iyz Izz), fv, fc+, fc-, Ia */
-void puma560_parameters(double pi[84]);
-void puma560_parameters_f(float pi[84]);
+void puma560_base_parameters(const double pi[84], double* DYNGEN_RESTRICT piB /* [58] */) DYNGEN_NOEXCEPT;
+void puma560_base_parameters_f(const float pi[84], float* DYNGEN_RESTRICT piB /* [58] */) DYNGEN_NOEXCEPT;
+/* pi of the robot file: per link m, m r-bar (3), I about the link origin (Ixx Ixy Iyy Ixz Iyz Izz, Pinocchio's order; Ixy = -sum m x y), fv, fc+, fc-, Ia */
+void puma560_parameters(double* DYNGEN_RESTRICT pi /* [84] */) DYNGEN_NOEXCEPT;
+void puma560_parameters_f(float* DYNGEN_RESTRICT pi /* [84] */) DYNGEN_NOEXCEPT;
 /* D(q), row-major, rotor inertias on the diagonal: the composite-rigid-body algorithm (Walker & Orin 1982, method 3) in link frames */
-void puma560_inertia_matrix(const double q[6], double D[36]);
-void puma560_inertia_matrix_f(const float q[6], float D[36]);
+void puma560_inertia_matrix(const double q[6], double* DYNGEN_RESTRICT D /* [36] */) DYNGEN_NOEXCEPT;
+void puma560_inertia_matrix_f(const float q[6], float* DYNGEN_RESTRICT D /* [36] */) DYNGEN_NOEXCEPT;
 /* D(q)^-1, row-major: the composite-rigid-body D, D = L diag(d) L^T, L^-T diag(1/d) L^-1 */
-void puma560_inverse_inertia_matrix(const double q[6], double Dinv[36]);
-void puma560_inverse_inertia_matrix_f(const float q[6], float Dinv[36]);
+void puma560_inverse_inertia_matrix(const double q[6], double* DYNGEN_RESTRICT Dinv /* [36] */) DYNGEN_NOEXCEPT;
+void puma560_inverse_inertia_matrix_f(const float q[6], float* DYNGEN_RESTRICT Dinv /* [36] */) DYNGEN_NOEXCEPT;
 /* h(q, qd): Coriolis and centrifugal torques of the rigid bodies (no gravity, no friction), by the improved Newton-Euler at qdd = 0 */
-void puma560_coriolis_centrifugal(const double q[6], const double qd[6], double h[6]);
-void puma560_coriolis_centrifugal_f(const float q[6], const float qd[6], float h[6]);
+void puma560_coriolis_centrifugal(const double q[6], const double qd[6], double* DYNGEN_RESTRICT h /* [6] */) DYNGEN_NOEXCEPT;
+void puma560_coriolis_centrifugal_f(const float q[6], const float qd[6], float* DYNGEN_RESTRICT h /* [6] */) DYNGEN_NOEXCEPT;
 /* g(q): the torques that hold the arm at rest, by the improved Newton-Euler */
-void puma560_gravity(const double q[6], double g[6]);
-void puma560_gravity_f(const float q[6], float g[6]);
-/* C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the improved Newton-Euler on dual numbers */
-void puma560_coriolis_matrix(const double q[6], const double qd[6], double C[36]);
-void puma560_coriolis_matrix_f(const float q[6], const float qd[6], float C[36]);
+void puma560_gravity(const double q[6], double* DYNGEN_RESTRICT g /* [6] */) DYNGEN_NOEXCEPT;
+void puma560_gravity_f(const float q[6], float* DYNGEN_RESTRICT g /* [6] */) DYNGEN_NOEXCEPT;
+/* C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the analytical derivatives of the improved Newton-Euler in link frames (Carpentier & Mansard 2018) */
+void puma560_coriolis_matrix(const double q[6], const double qd[6], double* DYNGEN_RESTRICT C /* [36] */) DYNGEN_NOEXCEPT;
+void puma560_coriolis_matrix_f(const float q[6], const float qd[6], float* DYNGEN_RESTRICT C /* [36] */) DYNGEN_NOEXCEPT;
 /* qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3) */
-int puma560_forward_dynamics(const double q[6], const double qd[6], const double tau[6], double qdd[6]);
-int puma560_forward_dynamics_f(const float q[6], const float qd[6], const float tau[6], float qdd[6]);
-/* d tau / dq and d tau / dqd, row-major, (i, j) = d tau_i / d x_j, friction included (viscous on the diagonal, Coulomb 0 away from qd = 0): the improved Newton-Euler on dual numbers */
-void puma560_inverse_dynamics_derivatives(const double q[6], const double qd[6], const double qdd[6], double dtau_dq[36], double dtau_dqd[36]);
-void puma560_inverse_dynamics_derivatives_f(const float q[6], const float qd[6], const float qdd[6], float dtau_dq[36], float dtau_dqd[36]);
-/* d qdd / dq, d qdd / dqd, d qdd / dtau = D^-1, row-major, at qdd = FD(q, qd, tau); returns 0, or the 1-based index of the first pivot of D that is not positive and finite */
-int puma560_forward_dynamics_derivatives(const double q[6], const double qd[6], const double tau[6], double dqdd_dq[36], double dqdd_dqd[36], double dqdd_dtau[36]);
-int puma560_forward_dynamics_derivatives_f(const float q[6], const float qd[6], const float tau[6], float dqdd_dq[36], float dqdd_dqd[36], float dqdd_dtau[36]);
+int puma560_forward_dynamics(const double q[6], const double qd[6], const double tau[6], double* DYNGEN_RESTRICT qdd /* [6] */) DYNGEN_NOEXCEPT;
+int puma560_forward_dynamics_f(const float q[6], const float qd[6], const float tau[6], float* DYNGEN_RESTRICT qdd /* [6] */) DYNGEN_NOEXCEPT;
+size_t puma560_forward_dynamics_batch(size_t count, const double* q, const double* qd, const double* tau, double* DYNGEN_RESTRICT qdd, int* status) DYNGEN_NOEXCEPT;
+size_t puma560_forward_dynamics_batch_f(size_t count, const float* q, const float* qd, const float* tau, float* DYNGEN_RESTRICT qdd, int* status) DYNGEN_NOEXCEPT;
+/* d tau / dq and d tau / dqd, row-major, (i, j) = d tau_i / d x_j, friction included (viscous on the diagonal, Coulomb 0 away from qd = 0): the analytical derivatives of the improved Newton-Euler in link frames (Carpentier & Mansard 2018) */
+void puma560_inverse_dynamics_derivatives(const double q[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT dtau_dq /* [36] */, double* DYNGEN_RESTRICT dtau_dqd /* [36] */) DYNGEN_NOEXCEPT;
+void puma560_inverse_dynamics_derivatives_f(const float q[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT dtau_dq /* [36] */, float* DYNGEN_RESTRICT dtau_dqd /* [36] */) DYNGEN_NOEXCEPT;
+void puma560_inverse_dynamics_derivatives_batch(size_t count, const double* q, const double* qd, const double* qdd, double* DYNGEN_RESTRICT dtau_dq, double* DYNGEN_RESTRICT dtau_dqd) DYNGEN_NOEXCEPT;
+void puma560_inverse_dynamics_derivatives_batch_f(size_t count, const float* q, const float* qd, const float* qdd, float* DYNGEN_RESTRICT dtau_dq, float* DYNGEN_RESTRICT dtau_dqd) DYNGEN_NOEXCEPT;
+/* d qdd / dq, d qdd / dqd, d qdd / dtau = D^-1, row-major, at qdd = FD(q, qd, tau); returns 0, or the 1-based index of the first pivot of D that is not positive and finite; d tau by the analytical derivatives of the improved Newton-Euler in link frames (Carpentier & Mansard 2018) */
+int puma560_forward_dynamics_derivatives(const double q[6], const double qd[6], const double tau[6], double* DYNGEN_RESTRICT dqdd_dq /* [36] */, double* DYNGEN_RESTRICT dqdd_dqd /* [36] */, double* DYNGEN_RESTRICT dqdd_dtau /* [36] */) DYNGEN_NOEXCEPT;
+int puma560_forward_dynamics_derivatives_f(const float q[6], const float qd[6], const float tau[6], float* DYNGEN_RESTRICT dqdd_dq /* [36] */, float* DYNGEN_RESTRICT dqdd_dqd /* [36] */, float* DYNGEN_RESTRICT dqdd_dtau /* [36] */) DYNGEN_NOEXCEPT;
 
 #ifdef __cplusplus
 }

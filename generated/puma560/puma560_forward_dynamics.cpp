@@ -116,7 +116,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 
 // qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3)
 // ops: 399 mul, 297 add, 6 div, 4 sin, 4 cos
-extern "C" int puma560_forward_dynamics(const double q[6], const double qd[6], const double tau[6], double qdd[6]) {
+extern "C" int puma560_forward_dynamics(const double q[6], const double qd[6], const double tau[6], double* DYNGEN_RESTRICT qdd /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)tau;
@@ -350,7 +350,7 @@ extern "C" int puma560_forward_dynamics(const double q[6], const double qd[6], c
 
 // qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3)
 // ops: 399 mul, 297 add, 6 div, 4 sin, 4 cos
-extern "C" int puma560_forward_dynamics_f(const float q[6], const float qd[6], const float tau[6], float qdd[6]) {
+extern "C" int puma560_forward_dynamics_f(const float q[6], const float qd[6], const float tau[6], float* DYNGEN_RESTRICT qdd /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)tau;
@@ -577,6 +577,559 @@ extern "C" int puma560_forward_dynamics_f(const float q[6], const float qd[6], c
   if (!(pivot5 > 1e-06f * scale5 && pivot5 < HUGE_VALF)) return 5;
   if (!(pivot6 > 1e-06f * scale6 && pivot6 < HUGE_VALF)) return 6;
   return 0;
+}
+
+// count states, rows one after the other: puma560_forward_dynamics for state k at x + k * size; status[k] (if status is not NULL) as its return value; returns the number of states whose status is not 0
+// ops: per state those of puma560_forward_dynamics
+extern "C" size_t puma560_forward_dynamics_batch(size_t count, const double* q, const double* qd, const double* tau, double* DYNGEN_RESTRICT qdd, int* status) DYNGEN_NOEXCEPT {
+  const size_t W = 8;
+  size_t failed = 0;
+  for (size_t b = 0; b < count; b += W) {
+    const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
+    double in_q[6][8];
+    double in_qd[6][8];
+    double in_tau[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const size_t k = b + (l < m ? l : m - 1);
+      for (size_t i = 0; i < 6; ++i) in_q[i][l] = q[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qd[i][l] = qd[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_tau[i][l] = tau[k * 6 + i];
+    }
+    double trig_q[32], trig_s[32], trig_c[32];
+    for (size_t l = 0; l < W; ++l) {
+      trig_q[0 + l] = in_q[1][l];
+      trig_q[8 + l] = in_q[2][l];
+      trig_q[16 + l] = in_q[3][l];
+      trig_q[24 + l] = in_q[4][l];
+    }
+    dyngen_sincos(trig_q, trig_s, trig_c);
+    double out_qdd[6][8];
+    double out_status[8];
+    for (size_t l = 0; l < W; ++l) {
+      const double q[6] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l]};
+      const double qd[6] = {in_qd[0][l], in_qd[1][l], in_qd[2][l], in_qd[3][l], in_qd[4][l], in_qd[5][l]};
+      const double tau[6] = {in_tau[0][l], in_tau[1][l], in_tau[2][l], in_tau[3][l], in_tau[4][l], in_tau[5][l]};
+      const double s2 = trig_s[0 + l];
+      const double c2 = trig_c[0 + l];
+      const double s3 = trig_s[8 + l];
+      const double c3 = trig_c[8 + l];
+      const double s4 = trig_s[16 + l];
+      const double c4 = trig_c[16 + l];
+      const double s5 = trig_s[24 + l];
+      const double c5 = trig_c[24 + l];
+      double qdd[6];
+      (void)q;
+      (void)qd;
+      (void)tau;
+      const double fc1 = qd[0] > 0.0 ? 24.7313845 : (qd[0] < 0.0 ? (-27.2358285) : 0.0);
+      const double fc2 = qd[1] > 0.0 ? 13.58469 : (qd[1] < 0.0 ? (-7.654865) : 0.0);
+      const double fc3 = qd[2] > 0.0 ? 7.0892316 : (qd[2] < 0.0 ? (-5.6391615) : 0.0);
+      const double fc4 = qd[3] > 0.0 ? 0.85160768 : (qd[3] < 0.0 ? (-1.28501516) : 0.0);
+      const double fc5 = qd[4] > 0.0 ? 0.66600698 : (qd[4] < 0.0 ? (-1.0428835) : 0.0);
+      const double fc6 = qd[5] > 0.0 ? 0.30367656 : (qd[5] < 0.0 ? (-0.805203) : 0.0);
+      // ---- link 2, forward, V.1-V.8 ----
+      const double t1 = qd[0] * s2;
+      const double t2 = c2 * qd[0];
+      const double t3 = qd[0] * qd[1];
+      const double t4 = c2 * t3;
+      const double t5 = -s2 * t3;
+      const double t6 = t2 * t2;
+      const double t7 = t1 * t1;
+      const double t8 = qd[1] * qd[1] + t6 + t7;
+      const double t9 = t1 * t2;
+      const double t10 = qd[1] * t1 - t5;
+      const double t11 = 0.4318 * t10;
+      const double t12 = 0.4318 * (t7 - t8) + 9.81 * s2;
+      const double t13 = 0.4318 * t9 + 9.81 * c2;
+      const double t14 = 0.03798072 * t2 - 0.6903913435 * qd[1] - 1.601861202 * t1;
+      const double t15 = 0.03798072 * t1 - 0.023751 * qd[1] - 3.277871524 * t2;
+      const double t16 = -(0.023751 * t2 + 0.6903913435 * t1 + 1.529757522 * qd[1]);
+      // ---- link 3, forward, V.1-V.8 ----
+      const double t17 = qd[1] + qd[2];
+      const double t18 = c3 * t1 + s3 * t2;
+      const double t19 = c3 * t2 - s3 * t1;
+      const double t20 = qd[2] * t2 + t4;
+      const double t21 = t5 - qd[2] * t1;
+      const double t22 = c3 * t20 + s3 * t21;
+      const double t23 = c3 * t21 - s3 * t20;
+      const double t24 = t19 * t19;
+      const double t25 = t17 * t17;
+      const double t26 = t18 * t18;
+      const double t27 = t24 + t25 + t26;
+      const double t28 = t26 - t27;
+      const double t29 = -t17 * t18;
+      const double t30 = t23 + t29;
+      const double t31 = t18 * t19;
+      const double t32 = -t17 * t19;
+      const double t33 = 0.0203 * t28 + 0.15005 * (t23 - t29) + c3 * t12 + s3 * t13;
+      const double t34 = 0.0203 * t30 - 0.15005 * (t25 - t27) - t11;
+      const double t35 = 0.0203 * t31 + c3 * t13 - 0.15005 * (t22 + t32) - s3 * t12;
+      const double t36 = 0.0068208 * t19 + 0.3251198455 * t18;
+      const double t37 = 0.0047376 * t19 - 0.3576198455 * t17;
+      const double t38 = 0.0068208 * t18 - 0.001030225 * t19 - 0.0047376 * t17;
+      // ---- link 4, forward, V.1-V.8 ----
+      const double t39 = qd[3] + t19;
+      const double t40 = c4 * t18 - s4 * t17;
+      const double t41 = c4 * t17 + s4 * t18;
+      const double t42 = qd[3] * t18;
+      const double t43 = t22 - qd[3] * t17;
+      const double t44 = c4 * t43 - s4 * t42;
+      const double t45 = c4 * t42 + s4 * t43;
+      const double t46 = 3e-04 * t40;
+      const double t47 = 0.0016 * t39;
+      // ---- link 5, forward, V.1-V.8 ----
+      const double t48 = qd[4] + t41;
+      const double t49 = c5 * t40 + s5 * t39;
+      const double t50 = c5 * t39 - s5 * t40;
+      const double t51 = qd[4] * t39 + t44;
+      const double t52 = t23 - qd[4] * t40;
+      const double t53 = c5 * t51 + s5 * t52;
+      const double t54 = -(0.00288 * (t45 - t49 * t50));
+      const double t55 = -(0.00288 * (t48 * t50 + t53));
+      const double t56 = -(0.00288 * (t48 * t48 + t49 * t49));
+      const double t57 = 0.00024216 * t49;
+      const double t58 = -0.00064216 * t48;
+      // ---- link 6, forward, V.1-V.8 ----
+      const double t59 = 4e-05 * (qd[5] + t50);
+      const double t60 = 4e-05 * (c5 * t52 - s5 * t51);
+      // ---- link 5, backward, V.9-V.11 ----
+      const double t61 = 0.00024216 * t53 + 0.001243584 * (t39 * t41 + t44) - 0.00288 * (c4 * t34 - s4 * t33) - t48 * t59 - t50 * t58;
+      const double t62 = 0.001243584 * (2.3158869847151458 * t35 - t40 * t40 - t41 * t41) * s5 + 0.00288 * (0.4318 * (t39 * t40 - t45) + c4 * t33 + s4 * t34) * c5 + t50 * t57 - 0.00064216 * t45 - t49 * t59;
+      const double t63 = t48 * t57 + t49 * t58 + t60;
+      // ---- link 4, backward, V.9-V.11 ----
+      const double t64 = c5 * t54 - s5 * t56;
+      const double t65 = 3e-04 * t44 + c5 * t61 - 0.4318 * t55 - s5 * t63 - t41 * t47;
+      const double t66 = 0.0016 * t23 + c5 * t63 + s5 * t61 + t41 * t46;
+      const double t67 = t40 * t47 - 0.4318 * t64 - t39 * t46 - t62;
+      // ---- link 3, backward, V.9-V.11 ----
+      const double t68 = 0.025375 * t28 + 0.89133 * t31 + c4 * t64 - s4 * t55;
+      const double t69 = 0.025375 * t30 + c4 * t55 + s4 * t64 - 0.89133 * (t22 - t32);
+      const double t70 = 0.025375 * t31 + 0.89133 * (t24 - t27) + c5 * t56 + s5 * t54;
+      const double t71 = 0.0068208 * t23 + 0.3251198455 * t22 + c4 * t65 + s4 * t67 - 0.15005 * t70 - 0.89133 * t34 - t17 * t38 - t19 * t37;
+      const double t72 = 0.0047376 * t23 + 0.89133 * t33 + s4 * t65 + t19 * t36 - 0.0203 * t70 - 0.025375 * t35 - c4 * t67 - t18 * t38;
+      const double t73 = 0.0068208 * t22 + 0.0203 * t69 + 0.025375 * t34 + 0.15005 * t68 + t17 * t36 + t18 * t37 + t66 - 0.001030225 * t23;
+      // ---- link 6, composite body, column of D ----
+      const double t74 = -4e-05 * s5;
+      const double t75 = 4e-05 * c5;
+      const double t76 = c4 * t74;
+      const double t77 = s4 * t74;
+      const double t78 = (c3 * t75 + s3 * t76) * c2 + (c3 * t76 - s3 * t75) * s2;
+      // ---- link 5, composite body, column of D ----
+      const double t79 = -0.00288 * s5;
+      const double t80 = 0.00288 * c5;
+      const double t81 = -0.4318 * t80;
+      const double t82 = 0.00064216 - t81;
+      const double t83 = -c4 * t80;
+      const double t84 = -s4 * t80;
+      const double t85 = 0.0203 * t84 + 0.15005 * t83;
+      const double t86 = s4 * t82 - 0.15005 * t79;
+      const double t87 = -(0.0203 * t79 + c4 * t82);
+      const double t88 = (0.4318 * t84 + c3 * t85 + s3 * t86) * c2 + (c3 * t86 - s3 * t85) * s2;
+      // ---- link 4, composite body, column of D ----
+      const double t89 = 0.00020216 * s5 * s5 + 0.00164;
+      const double t90 = 0.00020216 * c5 * s5 - 0.4318 * t79;
+      const double t91 = 0.00054216 - 0.00020216 * s5 * s5 - 2.0 * t81;
+      const double t92 = t82 - t81;
+      const double t93 = c4 * t79;
+      const double t94 = s4 * t79;
+      const double t95 = c4 * t91;
+      const double t96 = c4 * t90;
+      const double t97 = s4 * t90;
+      const double t98 = s4 * t92;
+      const double t99 = 0.19079062612368 + t89;
+      const double t100 = 0.15005 * t94;
+      const double t101 = 0.0203 * t93 + t89 - t100;
+      const double t102 = (0.4318 * t93 + c3 * t101 + s3 * t96) * c2 + (c3 * t96 - s3 * t101) * s2;
+      // ---- link 3, composite body, column of D ----
+      const double t103 = 0.025375 + t93;
+      const double t104 = 0.89133 + t80;
+      const double t105 = 0.0068208 + t96 - 0.0203 * t104;
+      const double t106 = -0.0203 * t103;
+      const double t107 = 0.0047376 + 0.15005 * t104 + t97;
+      const double t108 = 0.3251198455 + c4 * t95 + s4 * t98 - 2.0 * t100;
+      const double t109 = 0.15005 * t103 + s4 * t95 - 0.0203 * t94 - c4 * t98;
+      const double t110 = 0.3576198455 + c4 * c4 * t92 + s4 * s4 * t91 - 2.0 * t106;
+      const double t111 = t89 - 0.001030225 - 2.0 * (t100 + t106);
+      const double t112 = c3 * t103 - s3 * t104;
+      const double t113 = -s3 * t105;
+      const double t114 = c3 * t108 + t113;
+      const double t115 = c3 * t105;
+      const double t116 = c3 * t109 - s3 * t107;
+      const double t117 = c3 * t107 + s3 * t109;
+      const double t118 = t115 - s3 * t111;
+      const double t119 = 0.576873331938 + t110;
+      const double t120 = -(c2 * t117 + s2 * t116);
+      // ---- link 2, composite body, column of D ----
+      const double t121 = c3 * t118 + s3 * t114 - 0.0070992 - 0.4318 * (c3 * t104 + s3 * t103);
+      const double t122 = -(0.4318 * t112 + 1.638935762);
+      const double t123 = (0.4318 * t94 - 0.6903913435 - t116) * s2 - (0.023751 + t117) * c2;
+      const double t124 = 0.795057323 + t110 - 2.0 * t122;
+      // ---- link 1, composite body, column of D ----
+      const double t125 = (((c3 * t111 - t113) * c3 + (s3 * t108 + t115) * s3 - 2.0 * t122 - 3.277871524) * c2 + s2 * t121) * c2 + 3.937572254267 - ((1.601861202 + s3 * t118 - c3 * t114) * s2 - c2 * t121) * s2;
+      const double t126 = 1.0 / t125;
+      const double t127 = t123 * t126;
+      const double t128 = t120 * t126;
+      const double t129 = t102 * t126;
+      const double t130 = t126 * t88;
+      const double t131 = t126 * t78;
+      const double t132 = t124 - t123 * t127;
+      const double t133 = 1.0 / t132;
+      const double t134 = 0.4318 * t112 + t110 - t123 * t128;
+      const double t135 = t133 * t134;
+      const double t136 = -(0.4318 * s3 * t94 + t123 * t129 + t97);
+      const double t137 = t133 * t136;
+      const double t138 = 0.4318 * (c3 * t79 + s3 * t83) - t123 * t130 - t87;
+      const double t139 = t133 * t138;
+      const double t140 = -(t123 * t131 + t77);
+      const double t141 = t133 * t140;
+      const double t142 = t119 - t120 * t128 - t134 * t135;
+      const double t143 = 1.0 / t142;
+      const double t144 = -(t120 * t129 + t134 * t137 + t97);
+      const double t145 = t143 * t144;
+      const double t146 = -(t120 * t130 + t134 * t139 + t87);
+      const double t147 = t143 * t146;
+      const double t148 = -(t120 * t131 + t134 * t141 + t77);
+      const double t149 = t143 * t148;
+      const double t150 = t99 - t102 * t129 - t136 * t137 - t144 * t145;
+      const double t151 = 1.0 / t150;
+      const double t152 = -(t102 * t130 + t136 * t139 + t144 * t147);
+      const double t153 = t151 * t152;
+      const double t154 = t75 - t102 * t131 - t136 * t141 - t144 * t149;
+      const double t155 = t151 * t154;
+      const double t156 = 0.171348451657 - t130 * t88 - t138 * t139 - t146 * t147 - t152 * t153;
+      const double t157 = 1.0 / t156;
+      const double t158 = -(t131 * t88 + t138 * t141 + t146 * t149 + t152 * t155);
+      const double t159 = t157 * t158;
+      const double t160 = 0.194104505668 - t131 * t78 - t140 * t141 - t148 * t149 - t154 * t155 - t158 * t159;
+      const double t161 = (0.0070992 * t4 + 0.04507992 * qd[1] * t2 + 1.638935762 * t10 + 3.277871524 * t5 + 3.79559 * t11 + t1 * t16 - 0.4318 * t69 - c3 * t73 - qd[1] * t14 - s3 * t71) * c2 + tau[0] - (0.03798072 * t5 + 0.1044 * t11 + c3 * t71 + t16 * t2 - 1.601861202 * t4 - qd[1] * t15 - s3 * t73) * s2 - 5.8018217679508 * qd[0] - fc1;
+      const double t162 = 0.023751 * t5 + 0.1044 * t12 + 0.6903913435 * t4 + t14 * t2 + t72 + tau[1] - 0.04507992 * (t6 - t8) - 0.4318 * (c3 * t70 + s3 * t68) - 1.638935762 * t9 - 3.79559 * t13 - 9.496868641825 * qd[1] - fc2 - t1 * t15 - t127 * t161;
+      const double t163 = t72 + tau[2] - 3.9804259903722 * qd[2] - fc3 - t128 * t161 - t135 * t162;
+      const double t164 = tau[3] - 0.411645229697152 * qd[3] - fc4 - t129 * t161 - t137 * t162 - t145 * t163 - t66;
+      const double t165 = t62 + tau[4] - 0.4272830209354 * qd[4] - fc5 - t130 * t161 - t139 * t162 - t147 * t163 - t153 * t164;
+      const double t166 = -(0.2158232532732 * qd[5] + fc6 + t131 * t161 + t141 * t162 + t149 * t163 + t155 * t164 + t159 * t165 + t60 - tau[5]) / t160;
+      const double t167 = t157 * t165 - t159 * t166;
+      const double t168 = t151 * t164 - t153 * t167 - t155 * t166;
+      const double t169 = t143 * t163 - t145 * t168 - t147 * t167 - t149 * t166;
+      const double t170 = t133 * t162 - t135 * t169 - t137 * t168 - t139 * t167 - t141 * t166;
+      qdd[0] = t126 * t161 - t127 * t170 - t128 * t169 - t129 * t168 - t130 * t167 - t131 * t166;
+      qdd[1] = t170;
+      qdd[2] = t169;
+      qdd[3] = t168;
+      qdd[4] = t167;
+      qdd[5] = t166;
+      const double pivot1 = t125;
+      const double scale1 = t125;
+      const double pivot2 = t132;
+      const double scale2 = t124;
+      const double pivot3 = t142;
+      const double scale3 = t119;
+      const double pivot4 = t150;
+      const double scale4 = t99;
+      const double pivot5 = t156;
+      const double scale5 = 0.171348451657;
+      const double pivot6 = t160;
+      const double scale6 = 0.194104505668;
+      double status = 0.0;
+      status = (pivot6 > 1e-12 * scale6) & (pivot6 < HUGE_VAL) ? status : 6.0;
+      status = (pivot5 > 1e-12 * scale5) & (pivot5 < HUGE_VAL) ? status : 5.0;
+      status = (pivot4 > 1e-12 * scale4) & (pivot4 < HUGE_VAL) ? status : 4.0;
+      status = (pivot3 > 1e-12 * scale3) & (pivot3 < HUGE_VAL) ? status : 3.0;
+      status = (pivot2 > 1e-12 * scale2) & (pivot2 < HUGE_VAL) ? status : 2.0;
+      status = (pivot1 > 1e-12 * scale1) & (pivot1 < HUGE_VAL) ? status : 1.0;
+      out_qdd[0][l] = qdd[0];
+      out_qdd[1][l] = qdd[1];
+      out_qdd[2][l] = qdd[2];
+      out_qdd[3][l] = qdd[3];
+      out_qdd[4][l] = qdd[4];
+      out_qdd[5][l] = qdd[5];
+      out_status[l] = status;
+    }
+    for (size_t l = 0; l < m; ++l) {
+      for (size_t i = 0; i < 6; ++i) qdd[(b + l) * 6 + i] = out_qdd[i][l];
+      const int st = static_cast<int>(out_status[l]);
+      if (status) status[b + l] = st;
+      failed += st != 0;
+    }
+  }
+  return failed;
+}
+
+// count states, rows one after the other: puma560_forward_dynamics for state k at x + k * size; status[k] (if status is not NULL) as its return value; returns the number of states whose status is not 0
+// ops: per state those of puma560_forward_dynamics
+extern "C" size_t puma560_forward_dynamics_batch_f(size_t count, const float* q, const float* qd, const float* tau, float* DYNGEN_RESTRICT qdd, int* status) DYNGEN_NOEXCEPT {
+  const size_t W = 8;
+  size_t failed = 0;
+  for (size_t b = 0; b < count; b += W) {
+    const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
+    float in_q[6][8];
+    float in_qd[6][8];
+    float in_tau[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const size_t k = b + (l < m ? l : m - 1);
+      for (size_t i = 0; i < 6; ++i) in_q[i][l] = q[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qd[i][l] = qd[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_tau[i][l] = tau[k * 6 + i];
+    }
+    float trig_q[32], trig_s[32], trig_c[32];
+    for (size_t l = 0; l < W; ++l) {
+      trig_q[0 + l] = in_q[1][l];
+      trig_q[8 + l] = in_q[2][l];
+      trig_q[16 + l] = in_q[3][l];
+      trig_q[24 + l] = in_q[4][l];
+    }
+    for (size_t i = 0; i < 32; ++i) {
+      trig_s[i] = std::sin(trig_q[i]);
+      trig_c[i] = std::cos(trig_q[i]);
+    }
+    float out_qdd[6][8];
+    float out_status[8];
+    for (size_t l = 0; l < W; ++l) {
+      const float q[6] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l]};
+      const float qd[6] = {in_qd[0][l], in_qd[1][l], in_qd[2][l], in_qd[3][l], in_qd[4][l], in_qd[5][l]};
+      const float tau[6] = {in_tau[0][l], in_tau[1][l], in_tau[2][l], in_tau[3][l], in_tau[4][l], in_tau[5][l]};
+      const float s2 = trig_s[0 + l];
+      const float c2 = trig_c[0 + l];
+      const float s3 = trig_s[8 + l];
+      const float c3 = trig_c[8 + l];
+      const float s4 = trig_s[16 + l];
+      const float c4 = trig_c[16 + l];
+      const float s5 = trig_s[24 + l];
+      const float c5 = trig_c[24 + l];
+      float qdd[6];
+      (void)q;
+      (void)qd;
+      (void)tau;
+      const float fc1 = qd[0] > 0.0f ? 24.731384f : (qd[0] < 0.0f ? (-27.235828f) : 0.0f);
+      const float fc2 = qd[1] > 0.0f ? 13.58469f : (qd[1] < 0.0f ? (-7.654865f) : 0.0f);
+      const float fc3 = qd[2] > 0.0f ? 7.0892315f : (qd[2] < 0.0f ? (-5.6391616f) : 0.0f);
+      const float fc4 = qd[3] > 0.0f ? 0.8516077f : (qd[3] < 0.0f ? (-1.2850151f) : 0.0f);
+      const float fc5 = qd[4] > 0.0f ? 0.666007f : (qd[4] < 0.0f ? (-1.0428835f) : 0.0f);
+      const float fc6 = qd[5] > 0.0f ? 0.30367655f : (qd[5] < 0.0f ? (-0.805203f) : 0.0f);
+      // ---- link 2, forward, V.1-V.8 ----
+      const float t1 = qd[0] * s2;
+      const float t2 = c2 * qd[0];
+      const float t3 = qd[0] * qd[1];
+      const float t4 = c2 * t3;
+      const float t5 = -s2 * t3;
+      const float t6 = t2 * t2;
+      const float t7 = t1 * t1;
+      const float t8 = qd[1] * qd[1] + t6 + t7;
+      const float t9 = t1 * t2;
+      const float t10 = qd[1] * t1 - t5;
+      const float t11 = 0.4318f * t10;
+      const float t12 = 0.4318f * (t7 - t8) + 9.81f * s2;
+      const float t13 = 0.4318f * t9 + 9.81f * c2;
+      const float t14 = 0.03798072f * t2 - 0.69039136f * qd[1] - 1.6018612f * t1;
+      const float t15 = 0.03798072f * t1 - 0.023751f * qd[1] - 3.2778716f * t2;
+      const float t16 = -(0.023751f * t2 + 0.69039136f * t1 + 1.5297575f * qd[1]);
+      // ---- link 3, forward, V.1-V.8 ----
+      const float t17 = qd[1] + qd[2];
+      const float t18 = c3 * t1 + s3 * t2;
+      const float t19 = c3 * t2 - s3 * t1;
+      const float t20 = qd[2] * t2 + t4;
+      const float t21 = t5 - qd[2] * t1;
+      const float t22 = c3 * t20 + s3 * t21;
+      const float t23 = c3 * t21 - s3 * t20;
+      const float t24 = t19 * t19;
+      const float t25 = t17 * t17;
+      const float t26 = t18 * t18;
+      const float t27 = t24 + t25 + t26;
+      const float t28 = t26 - t27;
+      const float t29 = -t17 * t18;
+      const float t30 = t23 + t29;
+      const float t31 = t18 * t19;
+      const float t32 = -t17 * t19;
+      const float t33 = 0.0203f * t28 + 0.15005f * (t23 - t29) + c3 * t12 + s3 * t13;
+      const float t34 = 0.0203f * t30 - 0.15005f * (t25 - t27) - t11;
+      const float t35 = 0.0203f * t31 + c3 * t13 - 0.15005f * (t22 + t32) - s3 * t12;
+      const float t36 = 0.0068208f * t19 + 0.32511985f * t18;
+      const float t37 = 0.0047376f * t19 - 0.35761985f * t17;
+      const float t38 = 0.0068208f * t18 - 0.001030225f * t19 - 0.0047376f * t17;
+      // ---- link 4, forward, V.1-V.8 ----
+      const float t39 = qd[3] + t19;
+      const float t40 = c4 * t18 - s4 * t17;
+      const float t41 = c4 * t17 + s4 * t18;
+      const float t42 = qd[3] * t18;
+      const float t43 = t22 - qd[3] * t17;
+      const float t44 = c4 * t43 - s4 * t42;
+      const float t45 = c4 * t42 + s4 * t43;
+      const float t46 = 3e-04f * t40;
+      const float t47 = 0.0016f * t39;
+      // ---- link 5, forward, V.1-V.8 ----
+      const float t48 = qd[4] + t41;
+      const float t49 = c5 * t40 + s5 * t39;
+      const float t50 = c5 * t39 - s5 * t40;
+      const float t51 = qd[4] * t39 + t44;
+      const float t52 = t23 - qd[4] * t40;
+      const float t53 = c5 * t51 + s5 * t52;
+      const float t54 = -(0.00288f * (t45 - t49 * t50));
+      const float t55 = -(0.00288f * (t48 * t50 + t53));
+      const float t56 = -(0.00288f * (t48 * t48 + t49 * t49));
+      const float t57 = 0.00024216f * t49;
+      const float t58 = -0.00064216f * t48;
+      // ---- link 6, forward, V.1-V.8 ----
+      const float t59 = 4e-05f * (qd[5] + t50);
+      const float t60 = 4e-05f * (c5 * t52 - s5 * t51);
+      // ---- link 5, backward, V.9-V.11 ----
+      const float t61 = 0.00024216f * t53 + 0.001243584f * (t39 * t41 + t44) - 0.00288f * (c4 * t34 - s4 * t33) - t48 * t59 - t50 * t58;
+      const float t62 = 0.001243584f * (2.315887f * t35 - t40 * t40 - t41 * t41) * s5 + 0.00288f * (0.4318f * (t39 * t40 - t45) + c4 * t33 + s4 * t34) * c5 + t50 * t57 - 0.00064216f * t45 - t49 * t59;
+      const float t63 = t48 * t57 + t49 * t58 + t60;
+      // ---- link 4, backward, V.9-V.11 ----
+      const float t64 = c5 * t54 - s5 * t56;
+      const float t65 = 3e-04f * t44 + c5 * t61 - 0.4318f * t55 - s5 * t63 - t41 * t47;
+      const float t66 = 0.0016f * t23 + c5 * t63 + s5 * t61 + t41 * t46;
+      const float t67 = t40 * t47 - 0.4318f * t64 - t39 * t46 - t62;
+      // ---- link 3, backward, V.9-V.11 ----
+      const float t68 = 0.025375f * t28 + 0.89133f * t31 + c4 * t64 - s4 * t55;
+      const float t69 = 0.025375f * t30 + c4 * t55 + s4 * t64 - 0.89133f * (t22 - t32);
+      const float t70 = 0.025375f * t31 + 0.89133f * (t24 - t27) + c5 * t56 + s5 * t54;
+      const float t71 = 0.0068208f * t23 + 0.32511985f * t22 + c4 * t65 + s4 * t67 - 0.15005f * t70 - 0.89133f * t34 - t17 * t38 - t19 * t37;
+      const float t72 = 0.0047376f * t23 + 0.89133f * t33 + s4 * t65 + t19 * t36 - 0.0203f * t70 - 0.025375f * t35 - c4 * t67 - t18 * t38;
+      const float t73 = 0.0068208f * t22 + 0.0203f * t69 + 0.025375f * t34 + 0.15005f * t68 + t17 * t36 + t18 * t37 + t66 - 0.001030225f * t23;
+      // ---- link 6, composite body, column of D ----
+      const float t74 = -4e-05f * s5;
+      const float t75 = 4e-05f * c5;
+      const float t76 = c4 * t74;
+      const float t77 = s4 * t74;
+      const float t78 = (c3 * t75 + s3 * t76) * c2 + (c3 * t76 - s3 * t75) * s2;
+      // ---- link 5, composite body, column of D ----
+      const float t79 = -0.00288f * s5;
+      const float t80 = 0.00288f * c5;
+      const float t81 = -0.4318f * t80;
+      const float t82 = 0.00064216f - t81;
+      const float t83 = -c4 * t80;
+      const float t84 = -s4 * t80;
+      const float t85 = 0.0203f * t84 + 0.15005f * t83;
+      const float t86 = s4 * t82 - 0.15005f * t79;
+      const float t87 = -(0.0203f * t79 + c4 * t82);
+      const float t88 = (0.4318f * t84 + c3 * t85 + s3 * t86) * c2 + (c3 * t86 - s3 * t85) * s2;
+      // ---- link 4, composite body, column of D ----
+      const float t89 = 0.00020216f * s5 * s5 + 0.00164f;
+      const float t90 = 0.00020216f * c5 * s5 - 0.4318f * t79;
+      const float t91 = 0.00054216f - 0.00020216f * s5 * s5 - 2.0f * t81;
+      const float t92 = t82 - t81;
+      const float t93 = c4 * t79;
+      const float t94 = s4 * t79;
+      const float t95 = c4 * t91;
+      const float t96 = c4 * t90;
+      const float t97 = s4 * t90;
+      const float t98 = s4 * t92;
+      const float t99 = 0.19079062f + t89;
+      const float t100 = 0.15005f * t94;
+      const float t101 = 0.0203f * t93 + t89 - t100;
+      const float t102 = (0.4318f * t93 + c3 * t101 + s3 * t96) * c2 + (c3 * t96 - s3 * t101) * s2;
+      // ---- link 3, composite body, column of D ----
+      const float t103 = 0.025375f + t93;
+      const float t104 = 0.89133f + t80;
+      const float t105 = 0.0068208f + t96 - 0.0203f * t104;
+      const float t106 = -0.0203f * t103;
+      const float t107 = 0.0047376f + 0.15005f * t104 + t97;
+      const float t108 = 0.32511985f + c4 * t95 + s4 * t98 - 2.0f * t100;
+      const float t109 = 0.15005f * t103 + s4 * t95 - 0.0203f * t94 - c4 * t98;
+      const float t110 = 0.35761985f + c4 * c4 * t92 + s4 * s4 * t91 - 2.0f * t106;
+      const float t111 = t89 - 0.001030225f - 2.0f * (t100 + t106);
+      const float t112 = c3 * t103 - s3 * t104;
+      const float t113 = -s3 * t105;
+      const float t114 = c3 * t108 + t113;
+      const float t115 = c3 * t105;
+      const float t116 = c3 * t109 - s3 * t107;
+      const float t117 = c3 * t107 + s3 * t109;
+      const float t118 = t115 - s3 * t111;
+      const float t119 = 0.5768733f + t110;
+      const float t120 = -(c2 * t117 + s2 * t116);
+      // ---- link 2, composite body, column of D ----
+      const float t121 = c3 * t118 + s3 * t114 - 0.0070992f - 0.4318f * (c3 * t104 + s3 * t103);
+      const float t122 = -(0.4318f * t112 + 1.6389358f);
+      const float t123 = (0.4318f * t94 - 0.69039136f - t116) * s2 - (0.023751f + t117) * c2;
+      const float t124 = 0.7950573f + t110 - 2.0f * t122;
+      // ---- link 1, composite body, column of D ----
+      const float t125 = (((c3 * t111 - t113) * c3 + (s3 * t108 + t115) * s3 - 2.0f * t122 - 3.2778716f) * c2 + s2 * t121) * c2 + 3.9375722f - ((1.6018612f + s3 * t118 - c3 * t114) * s2 - c2 * t121) * s2;
+      const float t126 = 1.0f / t125;
+      const float t127 = t123 * t126;
+      const float t128 = t120 * t126;
+      const float t129 = t102 * t126;
+      const float t130 = t126 * t88;
+      const float t131 = t126 * t78;
+      const float t132 = t124 - t123 * t127;
+      const float t133 = 1.0f / t132;
+      const float t134 = 0.4318f * t112 + t110 - t123 * t128;
+      const float t135 = t133 * t134;
+      const float t136 = -(0.4318f * s3 * t94 + t123 * t129 + t97);
+      const float t137 = t133 * t136;
+      const float t138 = 0.4318f * (c3 * t79 + s3 * t83) - t123 * t130 - t87;
+      const float t139 = t133 * t138;
+      const float t140 = -(t123 * t131 + t77);
+      const float t141 = t133 * t140;
+      const float t142 = t119 - t120 * t128 - t134 * t135;
+      const float t143 = 1.0f / t142;
+      const float t144 = -(t120 * t129 + t134 * t137 + t97);
+      const float t145 = t143 * t144;
+      const float t146 = -(t120 * t130 + t134 * t139 + t87);
+      const float t147 = t143 * t146;
+      const float t148 = -(t120 * t131 + t134 * t141 + t77);
+      const float t149 = t143 * t148;
+      const float t150 = t99 - t102 * t129 - t136 * t137 - t144 * t145;
+      const float t151 = 1.0f / t150;
+      const float t152 = -(t102 * t130 + t136 * t139 + t144 * t147);
+      const float t153 = t151 * t152;
+      const float t154 = t75 - t102 * t131 - t136 * t141 - t144 * t149;
+      const float t155 = t151 * t154;
+      const float t156 = 0.17134845f - t130 * t88 - t138 * t139 - t146 * t147 - t152 * t153;
+      const float t157 = 1.0f / t156;
+      const float t158 = -(t131 * t88 + t138 * t141 + t146 * t149 + t152 * t155);
+      const float t159 = t157 * t158;
+      const float t160 = 0.19410451f - t131 * t78 - t140 * t141 - t148 * t149 - t154 * t155 - t158 * t159;
+      const float t161 = (0.0070992f * t4 + 0.04507992f * qd[1] * t2 + 1.6389358f * t10 + 3.2778716f * t5 + 3.79559f * t11 + t1 * t16 - 0.4318f * t69 - c3 * t73 - qd[1] * t14 - s3 * t71) * c2 + tau[0] - (0.03798072f * t5 + 0.1044f * t11 + c3 * t71 + t16 * t2 - 1.6018612f * t4 - qd[1] * t15 - s3 * t73) * s2 - 5.8018217f * qd[0] - fc1;
+      const float t162 = 0.023751f * t5 + 0.1044f * t12 + 0.69039136f * t4 + t14 * t2 + t72 + tau[1] - 0.04507992f * (t6 - t8) - 0.4318f * (c3 * t70 + s3 * t68) - 1.6389358f * t9 - 3.79559f * t13 - 9.496869f * qd[1] - fc2 - t1 * t15 - t127 * t161;
+      const float t163 = t72 + tau[2] - 3.980426f * qd[2] - fc3 - t128 * t161 - t135 * t162;
+      const float t164 = tau[3] - 0.41164523f * qd[3] - fc4 - t129 * t161 - t137 * t162 - t145 * t163 - t66;
+      const float t165 = t62 + tau[4] - 0.42728302f * qd[4] - fc5 - t130 * t161 - t139 * t162 - t147 * t163 - t153 * t164;
+      const float t166 = -(0.21582325f * qd[5] + fc6 + t131 * t161 + t141 * t162 + t149 * t163 + t155 * t164 + t159 * t165 + t60 - tau[5]) / t160;
+      const float t167 = t157 * t165 - t159 * t166;
+      const float t168 = t151 * t164 - t153 * t167 - t155 * t166;
+      const float t169 = t143 * t163 - t145 * t168 - t147 * t167 - t149 * t166;
+      const float t170 = t133 * t162 - t135 * t169 - t137 * t168 - t139 * t167 - t141 * t166;
+      qdd[0] = t126 * t161 - t127 * t170 - t128 * t169 - t129 * t168 - t130 * t167 - t131 * t166;
+      qdd[1] = t170;
+      qdd[2] = t169;
+      qdd[3] = t168;
+      qdd[4] = t167;
+      qdd[5] = t166;
+      const float pivot1 = t125;
+      const float scale1 = t125;
+      const float pivot2 = t132;
+      const float scale2 = t124;
+      const float pivot3 = t142;
+      const float scale3 = t119;
+      const float pivot4 = t150;
+      const float scale4 = t99;
+      const float pivot5 = t156;
+      const float scale5 = 0.17134845f;
+      const float pivot6 = t160;
+      const float scale6 = 0.19410451f;
+      float status = 0.0f;
+      status = (pivot6 > 1e-06f * scale6) & (pivot6 < HUGE_VALF) ? status : 6.0f;
+      status = (pivot5 > 1e-06f * scale5) & (pivot5 < HUGE_VALF) ? status : 5.0f;
+      status = (pivot4 > 1e-06f * scale4) & (pivot4 < HUGE_VALF) ? status : 4.0f;
+      status = (pivot3 > 1e-06f * scale3) & (pivot3 < HUGE_VALF) ? status : 3.0f;
+      status = (pivot2 > 1e-06f * scale2) & (pivot2 < HUGE_VALF) ? status : 2.0f;
+      status = (pivot1 > 1e-06f * scale1) & (pivot1 < HUGE_VALF) ? status : 1.0f;
+      out_qdd[0][l] = qdd[0];
+      out_qdd[1][l] = qdd[1];
+      out_qdd[2][l] = qdd[2];
+      out_qdd[3][l] = qdd[3];
+      out_qdd[4][l] = qdd[4];
+      out_qdd[5][l] = qdd[5];
+      out_status[l] = status;
+    }
+    for (size_t l = 0; l < m; ++l) {
+      for (size_t i = 0; i < 6; ++i) qdd[(b + l) * 6 + i] = out_qdd[i][l];
+      const int st = static_cast<int>(out_status[l]);
+      if (status) status[b + l] = st;
+      failed += st != 0;
+    }
+  }
+  return failed;
 }
 
 

@@ -116,7 +116,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
 // ops: 212 mul, 174 add, 0 div, 4 sin, 4 cos
-extern "C" void puma560_improved_newton_euler_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]) {
+extern "C" void puma560_improved_newton_euler_tau(const double q[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)qdd;
@@ -232,7 +232,7 @@ extern "C" void puma560_improved_newton_euler_tau(const double q[6], const doubl
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
 // ops: 212 mul, 174 add, 0 div, 4 sin, 4 cos
-extern "C" void puma560_improved_newton_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]) {
+extern "C" void puma560_improved_newton_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)qdd;
@@ -345,7 +345,7 @@ extern "C" void puma560_improved_newton_euler_tau_f(const float q[6], const floa
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
 // ops: 212 mul, 174 add, 0 div, 0 sin, 0 cos
-extern "C" void puma560_improved_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
+extern "C" void puma560_improved_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)s;
   (void)c;
   (void)qd;
@@ -459,7 +459,7 @@ extern "C" void puma560_improved_newton_euler_tau_sc(const double s[6], const do
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
 // ops: 212 mul, 174 add, 0 div, 0 sin, 0 cos
-extern "C" void puma560_improved_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
+extern "C" void puma560_improved_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)s;
   (void)c;
   (void)qd;
@@ -569,6 +569,309 @@ extern "C" void puma560_improved_newton_euler_tau_sc_f(const float s[6], const f
   tau[3] = 0.19079062f * qdd[3] + 0.41164523f * qd[3] + fc4 + t70;
   tau[4] = 0.17070629f * qdd[4] + 0.42728302f * qd[4] + fc5 - t66;
   tau[5] = 0.19406451f * qdd[5] + 0.21582325f * qd[5] + fc6 + t64;
+}
+
+// count states, rows one after the other: puma560_improved_newton_euler_tau for state k at x + k * size
+// ops: per state those of puma560_improved_newton_euler_tau
+extern "C" void puma560_improved_newton_euler_tau_batch(size_t count, const double* q, const double* qd, const double* qdd, double* DYNGEN_RESTRICT tau) DYNGEN_NOEXCEPT {
+  const size_t W = 8;
+  for (size_t b = 0; b < count; b += W) {
+    const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
+    double in_q[6][8];
+    double in_qd[6][8];
+    double in_qdd[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const size_t k = b + (l < m ? l : m - 1);
+      for (size_t i = 0; i < 6; ++i) in_q[i][l] = q[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qd[i][l] = qd[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qdd[i][l] = qdd[k * 6 + i];
+    }
+    double trig_q[32], trig_s[32], trig_c[32];
+    for (size_t l = 0; l < W; ++l) {
+      trig_q[0 + l] = in_q[1][l];
+      trig_q[8 + l] = in_q[2][l];
+      trig_q[16 + l] = in_q[3][l];
+      trig_q[24 + l] = in_q[4][l];
+    }
+    dyngen_sincos(trig_q, trig_s, trig_c);
+    double out_tau[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const double q[6] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l]};
+      const double qd[6] = {in_qd[0][l], in_qd[1][l], in_qd[2][l], in_qd[3][l], in_qd[4][l], in_qd[5][l]};
+      const double qdd[6] = {in_qdd[0][l], in_qdd[1][l], in_qdd[2][l], in_qdd[3][l], in_qdd[4][l], in_qdd[5][l]};
+      const double s2 = trig_s[0 + l];
+      const double c2 = trig_c[0 + l];
+      const double s3 = trig_s[8 + l];
+      const double c3 = trig_c[8 + l];
+      const double s4 = trig_s[16 + l];
+      const double c4 = trig_c[16 + l];
+      const double s5 = trig_s[24 + l];
+      const double c5 = trig_c[24 + l];
+      double tau[6];
+      (void)q;
+      (void)qd;
+      (void)qdd;
+      const double fc1 = qd[0] > 0.0 ? 24.7313845 : (qd[0] < 0.0 ? (-27.2358285) : 0.0);
+      const double fc2 = qd[1] > 0.0 ? 13.58469 : (qd[1] < 0.0 ? (-7.654865) : 0.0);
+      const double fc3 = qd[2] > 0.0 ? 7.0892316 : (qd[2] < 0.0 ? (-5.6391615) : 0.0);
+      const double fc4 = qd[3] > 0.0 ? 0.85160768 : (qd[3] < 0.0 ? (-1.28501516) : 0.0);
+      const double fc5 = qd[4] > 0.0 ? 0.66600698 : (qd[4] < 0.0 ? (-1.0428835) : 0.0);
+      const double fc6 = qd[5] > 0.0 ? 0.30367656 : (qd[5] < 0.0 ? (-0.805203) : 0.0);
+      // ---- link 2, forward, V.1-V.8 ----
+      const double t1 = qd[0] * s2;
+      const double t2 = c2 * qd[0];
+      const double t3 = qd[0] * qd[1];
+      const double t4 = c2 * t3 + qdd[0] * s2;
+      const double t5 = c2 * qdd[0] - s2 * t3;
+      const double t6 = t2 * t2;
+      const double t7 = t1 * t1;
+      const double t8 = qd[1] * qd[1] + t6 + t7;
+      const double t9 = qdd[1] + t1 * t2;
+      const double t10 = qd[1] * t1 - t5;
+      const double t11 = 0.4318 * t10;
+      const double t12 = 0.4318 * (t7 - t8) + 9.81 * s2;
+      const double t13 = 0.4318 * t9 + 9.81 * c2;
+      const double t14 = 0.03798072 * t2 - 0.6903913435 * qd[1] - 1.601861202 * t1;
+      const double t15 = 0.03798072 * t1 - 0.023751 * qd[1] - 3.277871524 * t2;
+      const double t16 = -(0.023751 * t2 + 0.6903913435 * t1 + 1.529757522 * qd[1]);
+      // ---- link 3, forward, V.1-V.8 ----
+      const double t17 = qd[1] + qd[2];
+      const double t18 = c3 * t1 + s3 * t2;
+      const double t19 = c3 * t2 - s3 * t1;
+      const double t20 = qd[2] * t2 + t4;
+      const double t21 = t5 - qd[2] * t1;
+      const double t22 = qdd[1] + qdd[2];
+      const double t23 = c3 * t20 + s3 * t21;
+      const double t24 = c3 * t21 - s3 * t20;
+      const double t25 = t19 * t19;
+      const double t26 = t17 * t17;
+      const double t27 = t18 * t18;
+      const double t28 = t25 + t26 + t27;
+      const double t29 = t27 - t28;
+      const double t30 = -t17 * t18;
+      const double t31 = t24 + t30;
+      const double t32 = t18 * t19;
+      const double t33 = t22 + t32;
+      const double t34 = -t17 * t19;
+      const double t35 = 0.0203 * t29 + 0.15005 * (t24 - t30) + c3 * t12 + s3 * t13;
+      const double t36 = 0.0203 * t31 - 0.15005 * (t26 - t28) - t11;
+      const double t37 = 0.0203 * t33 + c3 * t13 - 0.15005 * (t23 + t34) - s3 * t12;
+      const double t38 = 0.0068208 * t19 + 0.3251198455 * t18;
+      const double t39 = 0.0047376 * t19 - 0.3576198455 * t17;
+      const double t40 = 0.0068208 * t18 - 0.001030225 * t19 - 0.0047376 * t17;
+      // ---- link 4, forward, V.1-V.8 ----
+      const double t41 = qd[3] + t19;
+      const double t42 = c4 * t18 - s4 * t17;
+      const double t43 = c4 * t17 + s4 * t18;
+      const double t44 = t23 - qd[3] * t17;
+      const double t45 = -(qd[3] * t18 + t22);
+      const double t46 = qdd[3] + t24;
+      const double t47 = c4 * t44 + s4 * t45;
+      const double t48 = s4 * t44 - c4 * t45;
+      const double t49 = 3e-04 * t42;
+      const double t50 = 0.0016 * t41;
+      // ---- link 5, forward, V.1-V.8 ----
+      const double t51 = qd[4] + t43;
+      const double t52 = c5 * t42 + s5 * t41;
+      const double t53 = c5 * t41 - s5 * t42;
+      const double t54 = qd[4] * t41 + t47;
+      const double t55 = t46 - qd[4] * t42;
+      const double t56 = qdd[4] + t48;
+      const double t57 = c5 * t54 + s5 * t55;
+      const double t58 = 0.00288 * (t52 * t53 - t56);
+      const double t59 = -(0.00288 * (t51 * t53 + t57));
+      const double t60 = -(0.00288 * (t51 * t51 + t52 * t52));
+      const double t61 = 0.00024216 * t52;
+      const double t62 = -0.00064216 * t51;
+      // ---- link 6, forward, V.1-V.8 ----
+      const double t63 = 4e-05 * (qd[5] + t53);
+      const double t64 = 4e-05 * (c5 * t55 + qdd[5] - s5 * t54);
+      // ---- link 5, backward, V.9-V.11 ----
+      const double t65 = 0.00024216 * t57 + 0.001243584 * (t41 * t43 + t47) - 0.00288 * (c4 * t36 - s4 * t35) - t51 * t63 - t53 * t62;
+      const double t66 = 0.001243584 * (2.3158869847151458 * t37 - t42 * t42 - t43 * t43) * s5 + 0.00288 * (0.4318 * (t41 * t42 - t48) + c4 * t35 + s4 * t36) * c5 + t53 * t61 - 0.00064216 * t56 - t52 * t63;
+      const double t67 = t51 * t61 + t52 * t62 + t64;
+      // ---- link 4, backward, V.9-V.11 ----
+      const double t68 = c5 * t58 - s5 * t60;
+      const double t69 = 3e-04 * t47 + c5 * t65 - 0.4318 * t59 - s5 * t67 - t43 * t50;
+      const double t70 = 0.0016 * t46 + c5 * t67 + s5 * t65 + t43 * t49;
+      const double t71 = t42 * t50 - 0.4318 * t68 - t41 * t49 - t66;
+      // ---- link 3, backward, V.9-V.11 ----
+      const double t72 = 0.025375 * t29 + c4 * t68 - 0.89133 * (t22 - t32) - s4 * t59;
+      const double t73 = 0.025375 * t31 + c4 * t59 + s4 * t68 - 0.89133 * (t23 - t34);
+      const double t74 = 0.025375 * t33 + 0.89133 * (t25 - t28) + c5 * t60 + s5 * t58;
+      const double t75 = 0.0068208 * t24 + 0.3251198455 * t23 + c4 * t69 + s4 * t71 - 0.15005 * t74 - 0.89133 * t36 - t17 * t40 - t19 * t39;
+      const double t76 = 0.0047376 * t24 + 0.89133 * t35 + s4 * t69 + t19 * t38 - 0.0203 * t74 - 0.025375 * t37 - 0.3576198455 * t22 - c4 * t71 - t18 * t40;
+      const double t77 = 0.0068208 * t23 + 0.0203 * t73 + 0.025375 * t36 + 0.15005 * t72 + t17 * t38 + t18 * t39 + t70 - 0.001030225 * t24 - 0.0047376 * t22;
+      tau[0] = (0.03798072 * t5 + 0.1044 * t11 + c3 * t75 + t16 * t2 - 0.6903913435 * qdd[1] - 1.601861202 * t4 - qd[1] * t15 - s3 * t77) * s2 + 3.937572254267 * qdd[0] + 5.8018217679508 * qd[0] + fc1 - (0.0070992 * t4 + 0.023751 * qdd[1] + 0.04507992 * qd[1] * t2 + 1.638935762 * t10 + 3.277871524 * t5 + 3.79559 * t11 + t1 * t16 - 0.4318 * t73 - c3 * t77 - qd[1] * t14 - s3 * t75) * c2;
+      tau[1] = 0.04507992 * (t6 - t8) + 0.4318 * (c3 * t74 + s3 * t72) + 0.795057323 * qdd[1] + 1.638935762 * t9 + 3.79559 * t13 + 9.496868641825 * qd[1] + fc2 + t1 * t15 - 0.023751 * t5 - 0.1044 * t12 - 0.6903913435 * t4 - t14 * t2 - t76;
+      tau[2] = 0.576873331938 * qdd[2] + 3.9804259903722 * qd[2] + fc3 - t76;
+      tau[3] = 0.19079062612368 * qdd[3] + 0.411645229697152 * qd[3] + fc4 + t70;
+      tau[4] = 0.170706291657 * qdd[4] + 0.4272830209354 * qd[4] + fc5 - t66;
+      tau[5] = 0.194064505668 * qdd[5] + 0.2158232532732 * qd[5] + fc6 + t64;
+      out_tau[0][l] = tau[0];
+      out_tau[1][l] = tau[1];
+      out_tau[2][l] = tau[2];
+      out_tau[3][l] = tau[3];
+      out_tau[4][l] = tau[4];
+      out_tau[5][l] = tau[5];
+    }
+    for (size_t l = 0; l < m; ++l) {
+      for (size_t i = 0; i < 6; ++i) tau[(b + l) * 6 + i] = out_tau[i][l];
+    }
+  }
+}
+
+// count states, rows one after the other: puma560_improved_newton_euler_tau for state k at x + k * size
+// ops: per state those of puma560_improved_newton_euler_tau
+extern "C" void puma560_improved_newton_euler_tau_batch_f(size_t count, const float* q, const float* qd, const float* qdd, float* DYNGEN_RESTRICT tau) DYNGEN_NOEXCEPT {
+  const size_t W = 8;
+  for (size_t b = 0; b < count; b += W) {
+    const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
+    float in_q[6][8];
+    float in_qd[6][8];
+    float in_qdd[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const size_t k = b + (l < m ? l : m - 1);
+      for (size_t i = 0; i < 6; ++i) in_q[i][l] = q[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qd[i][l] = qd[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qdd[i][l] = qdd[k * 6 + i];
+    }
+    float trig_q[32], trig_s[32], trig_c[32];
+    for (size_t l = 0; l < W; ++l) {
+      trig_q[0 + l] = in_q[1][l];
+      trig_q[8 + l] = in_q[2][l];
+      trig_q[16 + l] = in_q[3][l];
+      trig_q[24 + l] = in_q[4][l];
+    }
+    for (size_t i = 0; i < 32; ++i) {
+      trig_s[i] = std::sin(trig_q[i]);
+      trig_c[i] = std::cos(trig_q[i]);
+    }
+    float out_tau[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const float q[6] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l]};
+      const float qd[6] = {in_qd[0][l], in_qd[1][l], in_qd[2][l], in_qd[3][l], in_qd[4][l], in_qd[5][l]};
+      const float qdd[6] = {in_qdd[0][l], in_qdd[1][l], in_qdd[2][l], in_qdd[3][l], in_qdd[4][l], in_qdd[5][l]};
+      const float s2 = trig_s[0 + l];
+      const float c2 = trig_c[0 + l];
+      const float s3 = trig_s[8 + l];
+      const float c3 = trig_c[8 + l];
+      const float s4 = trig_s[16 + l];
+      const float c4 = trig_c[16 + l];
+      const float s5 = trig_s[24 + l];
+      const float c5 = trig_c[24 + l];
+      float tau[6];
+      (void)q;
+      (void)qd;
+      (void)qdd;
+      const float fc1 = qd[0] > 0.0f ? 24.731384f : (qd[0] < 0.0f ? (-27.235828f) : 0.0f);
+      const float fc2 = qd[1] > 0.0f ? 13.58469f : (qd[1] < 0.0f ? (-7.654865f) : 0.0f);
+      const float fc3 = qd[2] > 0.0f ? 7.0892315f : (qd[2] < 0.0f ? (-5.6391616f) : 0.0f);
+      const float fc4 = qd[3] > 0.0f ? 0.8516077f : (qd[3] < 0.0f ? (-1.2850151f) : 0.0f);
+      const float fc5 = qd[4] > 0.0f ? 0.666007f : (qd[4] < 0.0f ? (-1.0428835f) : 0.0f);
+      const float fc6 = qd[5] > 0.0f ? 0.30367655f : (qd[5] < 0.0f ? (-0.805203f) : 0.0f);
+      // ---- link 2, forward, V.1-V.8 ----
+      const float t1 = qd[0] * s2;
+      const float t2 = c2 * qd[0];
+      const float t3 = qd[0] * qd[1];
+      const float t4 = c2 * t3 + qdd[0] * s2;
+      const float t5 = c2 * qdd[0] - s2 * t3;
+      const float t6 = t2 * t2;
+      const float t7 = t1 * t1;
+      const float t8 = qd[1] * qd[1] + t6 + t7;
+      const float t9 = qdd[1] + t1 * t2;
+      const float t10 = qd[1] * t1 - t5;
+      const float t11 = 0.4318f * t10;
+      const float t12 = 0.4318f * (t7 - t8) + 9.81f * s2;
+      const float t13 = 0.4318f * t9 + 9.81f * c2;
+      const float t14 = 0.03798072f * t2 - 0.69039136f * qd[1] - 1.6018612f * t1;
+      const float t15 = 0.03798072f * t1 - 0.023751f * qd[1] - 3.2778716f * t2;
+      const float t16 = -(0.023751f * t2 + 0.69039136f * t1 + 1.5297575f * qd[1]);
+      // ---- link 3, forward, V.1-V.8 ----
+      const float t17 = qd[1] + qd[2];
+      const float t18 = c3 * t1 + s3 * t2;
+      const float t19 = c3 * t2 - s3 * t1;
+      const float t20 = qd[2] * t2 + t4;
+      const float t21 = t5 - qd[2] * t1;
+      const float t22 = qdd[1] + qdd[2];
+      const float t23 = c3 * t20 + s3 * t21;
+      const float t24 = c3 * t21 - s3 * t20;
+      const float t25 = t19 * t19;
+      const float t26 = t17 * t17;
+      const float t27 = t18 * t18;
+      const float t28 = t25 + t26 + t27;
+      const float t29 = t27 - t28;
+      const float t30 = -t17 * t18;
+      const float t31 = t24 + t30;
+      const float t32 = t18 * t19;
+      const float t33 = t22 + t32;
+      const float t34 = -t17 * t19;
+      const float t35 = 0.0203f * t29 + 0.15005f * (t24 - t30) + c3 * t12 + s3 * t13;
+      const float t36 = 0.0203f * t31 - 0.15005f * (t26 - t28) - t11;
+      const float t37 = 0.0203f * t33 + c3 * t13 - 0.15005f * (t23 + t34) - s3 * t12;
+      const float t38 = 0.0068208f * t19 + 0.32511985f * t18;
+      const float t39 = 0.0047376f * t19 - 0.35761985f * t17;
+      const float t40 = 0.0068208f * t18 - 0.001030225f * t19 - 0.0047376f * t17;
+      // ---- link 4, forward, V.1-V.8 ----
+      const float t41 = qd[3] + t19;
+      const float t42 = c4 * t18 - s4 * t17;
+      const float t43 = c4 * t17 + s4 * t18;
+      const float t44 = t23 - qd[3] * t17;
+      const float t45 = -(qd[3] * t18 + t22);
+      const float t46 = qdd[3] + t24;
+      const float t47 = c4 * t44 + s4 * t45;
+      const float t48 = s4 * t44 - c4 * t45;
+      const float t49 = 3e-04f * t42;
+      const float t50 = 0.0016f * t41;
+      // ---- link 5, forward, V.1-V.8 ----
+      const float t51 = qd[4] + t43;
+      const float t52 = c5 * t42 + s5 * t41;
+      const float t53 = c5 * t41 - s5 * t42;
+      const float t54 = qd[4] * t41 + t47;
+      const float t55 = t46 - qd[4] * t42;
+      const float t56 = qdd[4] + t48;
+      const float t57 = c5 * t54 + s5 * t55;
+      const float t58 = 0.00288f * (t52 * t53 - t56);
+      const float t59 = -(0.00288f * (t51 * t53 + t57));
+      const float t60 = -(0.00288f * (t51 * t51 + t52 * t52));
+      const float t61 = 0.00024216f * t52;
+      const float t62 = -0.00064216f * t51;
+      // ---- link 6, forward, V.1-V.8 ----
+      const float t63 = 4e-05f * (qd[5] + t53);
+      const float t64 = 4e-05f * (c5 * t55 + qdd[5] - s5 * t54);
+      // ---- link 5, backward, V.9-V.11 ----
+      const float t65 = 0.00024216f * t57 + 0.001243584f * (t41 * t43 + t47) - 0.00288f * (c4 * t36 - s4 * t35) - t51 * t63 - t53 * t62;
+      const float t66 = 0.001243584f * (2.315887f * t37 - t42 * t42 - t43 * t43) * s5 + 0.00288f * (0.4318f * (t41 * t42 - t48) + c4 * t35 + s4 * t36) * c5 + t53 * t61 - 0.00064216f * t56 - t52 * t63;
+      const float t67 = t51 * t61 + t52 * t62 + t64;
+      // ---- link 4, backward, V.9-V.11 ----
+      const float t68 = c5 * t58 - s5 * t60;
+      const float t69 = 3e-04f * t47 + c5 * t65 - 0.4318f * t59 - s5 * t67 - t43 * t50;
+      const float t70 = 0.0016f * t46 + c5 * t67 + s5 * t65 + t43 * t49;
+      const float t71 = t42 * t50 - 0.4318f * t68 - t41 * t49 - t66;
+      // ---- link 3, backward, V.9-V.11 ----
+      const float t72 = 0.025375f * t29 + c4 * t68 - 0.89133f * (t22 - t32) - s4 * t59;
+      const float t73 = 0.025375f * t31 + c4 * t59 + s4 * t68 - 0.89133f * (t23 - t34);
+      const float t74 = 0.025375f * t33 + 0.89133f * (t25 - t28) + c5 * t60 + s5 * t58;
+      const float t75 = 0.0068208f * t24 + 0.32511985f * t23 + c4 * t69 + s4 * t71 - 0.15005f * t74 - 0.89133f * t36 - t17 * t40 - t19 * t39;
+      const float t76 = 0.0047376f * t24 + 0.89133f * t35 + s4 * t69 + t19 * t38 - 0.0203f * t74 - 0.025375f * t37 - 0.35761985f * t22 - c4 * t71 - t18 * t40;
+      const float t77 = 0.0068208f * t23 + 0.0203f * t73 + 0.025375f * t36 + 0.15005f * t72 + t17 * t38 + t18 * t39 + t70 - 0.001030225f * t24 - 0.0047376f * t22;
+      tau[0] = (0.03798072f * t5 + 0.1044f * t11 + c3 * t75 + t16 * t2 - 0.69039136f * qdd[1] - 1.6018612f * t4 - qd[1] * t15 - s3 * t77) * s2 + 3.9375722f * qdd[0] + 5.8018217f * qd[0] + fc1 - (0.0070992f * t4 + 0.023751f * qdd[1] + 0.04507992f * qd[1] * t2 + 1.6389358f * t10 + 3.2778716f * t5 + 3.79559f * t11 + t1 * t16 - 0.4318f * t73 - c3 * t77 - qd[1] * t14 - s3 * t75) * c2;
+      tau[1] = 0.04507992f * (t6 - t8) + 0.4318f * (c3 * t74 + s3 * t72) + 0.7950573f * qdd[1] + 1.6389358f * t9 + 3.79559f * t13 + 9.496869f * qd[1] + fc2 + t1 * t15 - 0.023751f * t5 - 0.1044f * t12 - 0.69039136f * t4 - t14 * t2 - t76;
+      tau[2] = 0.5768733f * qdd[2] + 3.980426f * qd[2] + fc3 - t76;
+      tau[3] = 0.19079062f * qdd[3] + 0.41164523f * qd[3] + fc4 + t70;
+      tau[4] = 0.17070629f * qdd[4] + 0.42728302f * qd[4] + fc5 - t66;
+      tau[5] = 0.19406451f * qdd[5] + 0.21582325f * qd[5] + fc6 + t64;
+      out_tau[0][l] = tau[0];
+      out_tau[1][l] = tau[1];
+      out_tau[2][l] = tau[2];
+      out_tau[3][l] = tau[3];
+      out_tau[4][l] = tau[4];
+      out_tau[5][l] = tau[5];
+    }
+    for (size_t l = 0; l < m; ++l) {
+      for (size_t i = 0; i < 6; ++i) tau[(b + l) * 6 + i] = out_tau[i][l];
+    }
+  }
 }
 
 

@@ -116,7 +116,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 
 // h(q, qd): Coriolis and centrifugal torques of the rigid bodies (no gravity, no friction), by the improved Newton-Euler at qdd = 0
 // ops: 201 mul, 151 add, 0 div, 4 sin, 4 cos
-extern "C" void puma560_mdh_coriolis_centrifugal(const double q[6], const double qd[6], double h[6]) {
+extern "C" void puma560_mdh_coriolis_centrifugal(const double q[6], const double qd[6], double* DYNGEN_RESTRICT h /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   const double trig_q[4] = {q[1], q[2], q[3], q[4]};
@@ -227,7 +227,7 @@ extern "C" void puma560_mdh_coriolis_centrifugal(const double q[6], const double
 
 // h(q, qd): Coriolis and centrifugal torques of the rigid bodies (no gravity, no friction), by the improved Newton-Euler at qdd = 0
 // ops: 201 mul, 151 add, 0 div, 4 sin, 4 cos
-extern "C" void puma560_mdh_coriolis_centrifugal_f(const float q[6], const float qd[6], float h[6]) {
+extern "C" void puma560_mdh_coriolis_centrifugal_f(const float q[6], const float qd[6], float* DYNGEN_RESTRICT h /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   const float s2 = std::sin(q[1]);
@@ -335,7 +335,7 @@ extern "C" void puma560_mdh_coriolis_centrifugal_f(const float q[6], const float
 
 // g(q): the torques that hold the arm at rest, by the improved Newton-Euler
 // ops: 28 mul, 11 add, 0 div, 4 sin, 4 cos
-extern "C" void puma560_mdh_gravity(const double q[6], double g[6]) {
+extern "C" void puma560_mdh_gravity(const double q[6], double* DYNGEN_RESTRICT g /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   const double trig_q[4] = {q[1], q[2], q[3], q[4]};
   double trig_s[4], trig_c[4];
@@ -366,7 +366,7 @@ extern "C" void puma560_mdh_gravity(const double q[6], double g[6]) {
 
 // g(q): the torques that hold the arm at rest, by the improved Newton-Euler
 // ops: 28 mul, 11 add, 0 div, 4 sin, 4 cos
-extern "C" void puma560_mdh_gravity_f(const float q[6], float g[6]) {
+extern "C" void puma560_mdh_gravity_f(const float q[6], float* DYNGEN_RESTRICT g /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   const float s2 = std::sin(q[1]);
   const float c2 = std::cos(q[1]);
@@ -392,9 +392,9 @@ extern "C" void puma560_mdh_gravity_f(const float q[6], float g[6]) {
   g[5] = 0.0f;
 }
 
-// C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the improved Newton-Euler on dual numbers
-// ops: 537 mul, 377 add, 0 div, 5 sin, 5 cos
-extern "C" void puma560_mdh_coriolis_matrix(const double q[6], const double qd[6], double C[36]) {
+// C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the analytical derivatives of the improved Newton-Euler in link frames (Carpentier & Mansard 2018)
+// ops: 529 mul, 372 add, 0 div, 5 sin, 5 cos
+extern "C" void puma560_mdh_coriolis_matrix(const double q[6], const double qd[6], double* DYNGEN_RESTRICT C /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   const double trig_q[8] = {q[1], q[2], q[3], q[4], q[5], 0.0, 0.0, 0.0};
@@ -413,295 +413,294 @@ extern "C" void puma560_mdh_coriolis_matrix(const double q[6], const double qd[6
   // ---- link 2, forward, V.1-V.8 ----
   const double t1 = -qd[0] * s2;
   const double t2 = -c2 * qd[0];
-  const double t3 = -c2 * qd[1];
-  const double t4 = qd[1] * s2;
-  const double t5 = -2.0 * c2 * t2;
-  const double t6 = -2.0 * s2 * t1;
-  const double t7 = t5 + t6;
-  const double t8 = t6 - t7;
-  const double t9 = -(c2 * t1 + s2 * t2);
-  const double t10 = -2.0 * t4;
-  const double t11 = 0.4318 * t8;
-  const double t12 = 0.4318 * t9;
-  const double t13 = 0.4318 * t10 - 0.2435 * t7;
-  const double t14 = 0.116955733 * qd[1];
-  const double t15 = 0.01899036 * t2;
-  const double t16 = t14 + t15 - 0.800930601 * t1;
-  const double t17 = 0.800930601 * s2 - 0.01899036 * c2;
-  const double t18 = 0.0008352 * qd[1];
-  const double t19 = 0.01899036 * t1;
-  const double t20 = t18 + t19 - 1.638935762 * t2;
-  const double t21 = 1.638935762 * c2 - 0.01899036 * s2;
-  const double t22 = 0.0008352 * t2 + 0.116955733 * t1 - 0.764878761 * qd[1];
-  const double t23 = -(0.0008352 * c2 + 0.116955733 * s2);
+  const double t3 = 0.116955733 * qd[1];
+  const double t4 = 0.01899036 * t2;
+  const double t5 = t3 + t4 - 0.800930601 * t1;
+  const double t6 = 0.0008352 * qd[1];
+  const double t7 = 0.01899036 * t1;
+  const double t8 = t6 + t7 - 1.638935762 * t2;
+  const double t9 = 0.0008352 * t2 + 0.116955733 * t1 - 0.764878761 * qd[1];
   // ---- link 3, forward, V.1-V.8 ----
-  const double t24 = qd[1] + qd[2];
-  const double t25 = c3 * t1 + s3 * t2;
-  const double t26 = -(c2 * s3 + c3 * s2);
-  const double t27 = s3 * t1 - c3 * t2;
-  const double t28 = c2 * c3 - s2 * s3;
-  const double t29 = t3 - c2 * qd[2];
-  const double t30 = qd[2] * s2 + t4;
-  const double t31 = c3 * t29 + s3 * t30;
-  const double t32 = s3 * t29 - c3 * t30;
-  const double t33 = 2.0 * t27 * t28;
-  const double t34 = 2.0 * t25 * t26;
-  const double t35 = t33 + t34;
-  const double t36 = t34 - t35;
-  const double t37 = t24 * t26;
-  const double t38 = t32 + t37;
-  const double t39 = t25 * t28 + t26 * t27;
-  const double t40 = t24 * t28;
-  const double t41 = 0.0934 * (t32 - t37) + c3 * t11 + s3 * t12 - 0.0203 * t36;
-  const double t42 = 0.0934 * t35 + t13 - 0.0203 * t38;
-  const double t43 = s3 * t11 - 0.0203 * t39 - 0.0934 * (t31 + t40) - c3 * t12;
-  const double t44 = -0.0034104 * t27;
-  const double t45 = 0.149787512 * t25 + t44;
-  const double t46 = 0.149787512 * t26 - 0.0034104 * t28;
-  const double t47 = -0.002352 * t28;
-  const double t48 = 0.156037512 * t24 - 0.002352 * t27;
-  const double t49 = -0.002352 * t24;
-  const double t50 = -0.0034104 * t25;
-  const double t51 = t49 + t50 - 0.0005151125 * t27;
-  const double t52 = -(0.0005151125 * t28 + 0.0034104 * t26);
+  const double t10 = qd[1] + qd[2];
+  const double t11 = c3 * t1 + s3 * t2;
+  const double t12 = s3 * t1 - c3 * t2;
+  const double t13 = -0.0034104 * t12;
+  const double t14 = 0.149787512 * t11 + t13;
+  const double t15 = 0.156037512 * t10 - 0.002352 * t12;
+  const double t16 = -0.002352 * t10;
+  const double t17 = -0.0034104 * t11;
+  const double t18 = t16 + t17 - 0.0005151125 * t12;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t53 = qd[3] + t27;
-  const double t54 = c4 * t26;
-  const double t55 = c4 * t25 + s4 * t24;
-  const double t56 = -s4 * t26;
-  const double t57 = c4 * t24 - s4 * t25;
-  const double t58 = qd[3] * t26;
-  const double t59 = c4 * t31 - s4 * t58;
-  const double t60 = -(c4 * t58 + s4 * t31);
-  const double t61 = 0.00015 * t55;
-  const double t62 = 0.00015 * t54;
-  const double t63 = -8e-04 * t53;
-  const double t64 = -8e-04 * t28;
+  const double t19 = qd[3] + t12;
+  const double t20 = c4 * t11 + s4 * t10;
+  const double t21 = c4 * t10 - s4 * t11;
+  const double t22 = 0.00015 * t20;
+  const double t23 = -8e-04 * t19;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t65 = qd[4] + t57;
-  const double t66 = c5 * t55 - s5 * t53;
-  const double t67 = c5 * t54 - s5 * t28;
-  const double t68 = c5 * t53 + s5 * t55;
-  const double t69 = c5 * t28 + s5 * t54;
-  const double t70 = t59 - qd[4] * t28;
-  const double t71 = -(qd[4] * t54 + t32);
-  const double t72 = c5 * t70 + s5 * t71;
-  const double t73 = 0.00144 * (t60 + t66 * t69 + t67 * t68);
-  const double t74 = 0.00144 * (t56 * t68 + t65 * t69 - t72);
-  const double t75 = -(0.00288 * (t56 * t65 + t66 * t67));
-  const double t76 = 0.00012108 * t66;
-  const double t77 = 0.00012108 * t67;
-  const double t78 = 0.00032108 * t65;
-  const double t79 = 0.00032108 * t56;
+  const double t24 = qd[4] + t21;
+  const double t25 = c5 * t20 - s5 * t19;
+  const double t26 = c5 * t19 + s5 * t20;
+  const double t27 = 0.00012108 * t25;
+  const double t28 = 0.00032108 * t24;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t80 = c6 * t66 + s6 * t65;
-  const double t81 = c6 * t65 - s6 * t66;
-  const double t82 = 2e-05 * (qd[5] + t68);
-  const double t83 = 2e-05 * t69;
-  const double t84 = -(2e-05 * (c5 * t71 - s5 * t70));
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t85 = 0.00012108 * t72 + c6 * t81 * t83 + s6 * t80 * t83 + t56 * t82 - 0.000623664 * (t28 * t57 + t53 * t56 - t59) - 0.00144 * (c4 * t42 - s4 * t41) - t68 * t79 - t69 * t78;
-  const double t86 = 0.00032108 * t60 + 0.000623664 * (2.3089355806972987 * (c4 * t41 + s4 * t42) + t28 * t55 + t53 * t54 + t60) * c5 + s6 * t81 * t83 + t68 * t77 + t69 * t76 - 0.001247328 * (1.1544677903486493 * t43 - t54 * t55 - t56 * t57) * s5 - c6 * t80 * t83 - t67 * t82;
-  const double t87 = t66 * t79 + t67 * t78 + t84 - t56 * t76 - t65 * t77;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t88 = c5 * t73 + s5 * t75;
-  const double t89 = 0.00015 * t59 + c5 * t85 + s5 * t87 - 0.4331 * t74 - t56 * t63 - t57 * t64;
-  const double t90 = s5 * t85 + t56 * t61 + t57 * t62 - 8e-04 * t32 - c5 * t87;
-  const double t91 = 0.4331 * t88 + t28 * t61 + t53 * t62 + t54 * t63 + t55 * t64 + t86;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t92 = 0.4308975 * t39 + c4 * t88 - 0.0126875 * t36 - s4 * t74;
-  const double t93 = c4 * t74 + s4 * t88 - 0.0126875 * t38 - 0.4308975 * (t31 - t40);
-  const double t94 = 0.4308975 * (t33 - t35) + c5 * t75 - 0.0126875 * t39 - s5 * t73;
-  const double t95 = 0.149787512 * t31 + c4 * t89 + t24 * t52 - 0.0034104 * t32 - 0.0934 * t94 - 0.4308975 * t42 - s4 * t91 - t27 * t47 - t28 * t48;
-  const double t96 = 0.0126875 * t43 + 0.0203 * t94 + 0.4308975 * t41 + c4 * t91 + s4 * t89 + t27 * t46 + t28 * t45 - 0.002352 * t32 - t25 * t52 - t26 * t51;
-  const double t97 = 0.0934 * t92 + t25 * t47 + t26 * t48 - 0.0005151125 * t32 - 0.0034104 * t31 - 0.0126875 * t42 - 0.0203 * t93 - t24 * t46 - t90;
-  // ---- link 2, backward, V.9-V.11 ----
-  const double t98 = 0.0522 * (t5 - t7) + 1.897795 * t9 + s3 * t92 - c3 * t94;
-  // ---- link 2, forward, V.1-V.8 ----
-  const double t99 = 2.0 * qd[1];
-  const double t100 = 2.0 * t1;
-  const double t101 = -0.4318 * t99;
-  const double t102 = 0.4318 * t100;
-  // ---- link 3, forward, V.1-V.8 ----
-  const double t103 = 2.0 * t24;
-  const double t104 = 2.0 * t25;
-  const double t105 = 0.0203 * t103;
-  const double t106 = -0.0203 * t104;
-  const double t107 = c3 * t101 + t105;
-  const double t108 = t102 + t106;
-  const double t109 = s3 * t101;
-  const double t110 = t49 + t50 + t51 - 0.305825024 * t27;
-  const double t111 = 0.1555223995 * t25 - t44 - t45;
-  // ---- link 4, forward, V.1-V.8 ----
-  const double t112 = qd[3] - t27;
-  const double t113 = c4 * t112;
-  const double t114 = -s4 * t112;
-  const double t115 = 0.4331 * (s4 * t53 + t114);
-  const double t116 = 0.8662 * (c4 * t57 + s4 * t55);
-  const double t117 = 0.4331 * (c4 * t53 - t113);
-  const double t118 = 0.00015 * s4;
-  const double t119 = s4 * t63 + t118 * t53;
-  const double t120 = 0.00015 * t113 - c4 * t63;
-  const double t121 = c4 * t61 + t118 * t57 - 8e-04 * t25;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t122 = c5 * s4;
-  const double t123 = s4 * s5;
-  const double t124 = -(qd[4] * s4 + t25);
-  const double t125 = c5 * t113 + s5 * t124;
-  const double t126 = 0.00144 * (t114 + t122 * t68 + t123 * t66);
-  const double t127 = 0.00144 * (c4 * t68 + t123 * t65 - t125);
-  const double t128 = -(0.00288 * (c4 * t65 + t122 * t66));
-  const double t129 = 0.00012108 * t122;
-  const double t130 = 0.00032108 * c4;
-  const double t131 = 0.00012108 * t125 - t123 * t78 - t130 * t68;
-  const double t132 = 0.00032108 * t114 + t123 * t76 + t129 * t68;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t133 = 2e-05 * t123;
-  const double t134 = -(2e-05 * (c5 * t124 - s5 * t113));
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t135 = c4 * t82 + c6 * t133 * t81 + s6 * t133 * t80;
-  const double t136 = s6 * t133 * t81 - c6 * t133 * t80 - t122 * t82;
-  const double t137 = t131 + t135 - 0.00144 * (c4 * t108 + t117 - s4 * t107);
-  const double t138 = 0.00144 * ((c4 * t107 + s4 * t108 + t115) * c5 - (t109 - t116) * s5) + t132 + t136;
-  const double t139 = t122 * t78 + t130 * t66 + t134 - c4 * t76 - t129 * t65;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t140 = c5 * t126 + s5 * t128;
-  const double t141 = -0.4331 * t140;
-  const double t142 = -0.4331 * t127;
-  const double t143 = s5 * t139;
-  const double t144 = -c5 * t139;
-  const double t145 = c5 * t137 + t120 + t142 + t143;
-  const double t146 = s5 * t137 + t121 + t144;
-  const double t147 = t119 + t138 - t141;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t148 = 0.0126875 * t103 + c4 * t140 - s4 * t127;
-  const double t149 = 0.861795 * t27 + c4 * t127 + s4 * t140 - 0.0126875 * t104;
-  const double t150 = c5 * t128 - 0.4308975 * t103 - s5 * t126;
-  const double t151 = 0.0934 * t148 - 0.0203 * t149;
-  const double t152 = -0.0203 * t150;
-  const double t153 = -0.0934 * t150;
-  const double t154 = c4 * t145 + t110 + t153 - 0.4308975 * t108 - s4 * t147;
-  const double t155 = 0.0126875 * t109 + 0.4308975 * t107 + c4 * t147 + s4 * t145 - t152;
-  const double t156 = t111 + t151 - 0.0126875 * t108 - t146;
-  // ---- link 2, backward, V.9-V.11 ----
-  const double t157 = c3 * t148 + s3 * t150;
-  const double t158 = s3 * t148 - c3 * t150;
-  const double t159 = t158 - 0.0522 * t99;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t160 = t131 + t135 - 0.00144 * (c4 * t106 + t117 - s4 * t105);
-  const double t161 = 0.00144 * ((c4 * t105 + s4 * t106 + t115) * c5 + s5 * t116) + t132 + t136;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t162 = c5 * t160 + t120 + t142 + t143;
-  const double t163 = s5 * t160 + t121 + t144;
-  const double t164 = t119 + t161 - t141;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t165 = c4 * t162 + t110 + t153 - 0.4308975 * t106 - s4 * t164;
-  const double t166 = 0.4308975 * t105 + c4 * t164 + s4 * t162 - t152;
-  const double t167 = t111 + t151 - 0.0126875 * t106 - t163;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t168 = t57 - qd[4];
-  const double t169 = c5 * t168;
-  const double t170 = 0.00144 * (c5 * t66 - s5 * t68 - t55);
-  const double t171 = 0.00144 * (c5 * t65 - t169);
-  const double t172 = 0.00288 * s5 * t66;
-  const double t173 = -0.00012108 * s5;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t174 = 2e-05 * c5;
-  const double t175 = 2e-05 * s5 * t168;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t176 = 0.00012108 * t169 + c6 * t174 * t81 + s6 * t174 * t80 - c5 * t78;
-  const double t177 = c5 * t76 + s5 * t82 + s6 * t174 * t81 + t173 * t68 - 0.00032108 * t55 - c6 * t174 * t80;
-  const double t178 = t175 - s5 * t78 - t173 * t65;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t179 = c5 * t170 + s5 * t172;
-  const double t180 = s5 * t170 - c5 * t172;
-  const double t181 = s5 * t176 - c5 * t178;
-  const double t182 = 0.00095 * t57 + c5 * t176 + s5 * t178 - 0.4331 * t171;
-  const double t183 = 0.4331 * t179 + t177 + t61 - 8e-04 * t55;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t184 = c4 * t179 - s4 * t171;
-  const double t185 = c4 * t171 + s4 * t179;
-  const double t186 = 0.0934 * t180 + c4 * t182 - s4 * t183;
-  const double t187 = c4 * t183 + s4 * t182 - 0.0203 * t180;
-  const double t188 = 0.0934 * t184 - 0.0203 * t185 - t181;
-  // ---- link 2, backward, V.9-V.11 ----
-  const double t189 = c3 * t180 + s3 * t184;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t190 = 0.00288 * t68;
-  const double t191 = -0.00288 * t65;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t192 = 2e-05 * t66;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t193 = 0.0;
-  const double t194 = t82 - 0.00044216 * t68;
-  const double t195 = 0.00032108 * t66 + t192 - t76;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t196 = s5 * t191;
-  const double t197 = -c5 * t191;
-  const double t198 = s5 * t194 - c5 * t195;
-  const double t199 = c5 * t194 + s5 * t195 - 0.4331 * t190;
-  const double t200 = 0.4331 * t196 + t193;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t201 = c4 * t196 - s4 * t190;
-  const double t202 = c4 * t190 + s4 * t196;
-  const double t203 = 0.0934 * t197 + c4 * t199 - s4 * t200;
-  const double t204 = c4 * t200 + s4 * t199 - 0.0203 * t197;
-  const double t205 = 0.0934 * t201 - 0.0203 * t202 - t198;
-  // ---- link 2, backward, V.9-V.11 ----
-  const double t206 = c3 * t197 + s3 * t201;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t207 = 2e-05 * t80;
-  const double t208 = 2e-05 * t81;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t209 = c6 * t208 + s6 * t207;
-  const double t210 = s6 * t208 - c6 * t207;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t211 = c5 * t209;
-  const double t212 = s5 * t209;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t213 = c4 * t211 - s4 * t210;
-  const double t214 = c4 * t210 + s4 * t211;
-  C[0] = -((0.0127107 * t9 + 0.2435 * (c3 * t92 + s3 * t94) + 0.4621130825 * t8 + qd[1] * t17 + s2 * t22 + s3 * t95 - 0.02608956 * t3 - 0.4318 * t93 - 0.819467881 * t10 - 1.638935762 * t4 - 1.897795 * t13 - c3 * t97 - t1 * t23) * c2 + (0.01899036 * t4 + 0.0522 * t13 + c3 * t95 + s3 * t97 + t2 * t23 - 0.2435 * t98 - 0.800930601 * t3 - c2 * t22 - qd[1] * t21) * s2);
-  C[1] = (0.04507992 * t2 + 0.4318 * t149 + 0.4621130825 * t99 + 0.819467881 * t100 + 1.897795 * t102 + c3 * t156 - 0.2435 * t157 - 2.403814523 * t1 - s3 * t154 - t14 - t15 - t16) * c2 - (0.0522 * t102 + c3 * t154 + s3 * t156 - 0.2435 * t159 - 1.565809362 * t2 - t18 - t19 - t20) * s2;
-  C[2] = (0.2435 * t158 - c3 * t165 - s3 * t167) * s2 - (0.2435 * t157 + s3 * t165 - 0.4318 * t149 - c3 * t167) * c2;
-  C[3] = (0.2435 * t189 - c3 * t186 - s3 * t188) * s2 - (0.2435 * (c3 * t184 - s3 * t180) + s3 * t186 - 0.4318 * t185 - c3 * t188) * c2;
-  C[4] = (0.2435 * t206 - c3 * t203 - s3 * t205) * s2 - (0.2435 * (c3 * t201 - s3 * t197) + s3 * t203 - 0.4318 * t202 - c3 * t205) * c2;
-  C[5] = -((c3 * t212 + s3 * t213) * c2 + (c3 * t213 - s3 * t212) * s2);
-  C[6] = 0.0008352 * t4 + 0.116955733 * t3 + 0.4318 * t98 + 1.897795 * t12 + c2 * t16 + t1 * t21 + t96 - 0.0522 * t11 - s2 * t20 - t17 * t2;
-  C[7] = 0.4318 * t159 + t155 - 0.0522 * t101;
-  C[8] = 0.4318 * t158 + t166;
-  C[9] = 0.4318 * t189 + t187;
-  C[10] = 0.4318 * t206 + t204;
-  C[11] = t214;
-  C[12] = t96;
-  C[13] = t155;
-  C[14] = t166;
-  C[15] = t187;
-  C[16] = t204;
-  C[17] = t214;
-  C[18] = -t90;
-  C[19] = -t146;
-  C[20] = -t163;
-  C[21] = -t181;
-  C[22] = -t198;
-  C[23] = -t212;
-  C[24] = t86;
-  C[25] = t138;
-  C[26] = t161;
-  C[27] = t177;
-  C[28] = t193;
-  C[29] = t210;
-  C[30] = t84;
-  C[31] = t134;
-  C[32] = t134;
-  C[33] = t175;
-  C[34] = t192;
+  const double t29 = c6 * t25 + s6 * t24;
+  const double t30 = c6 * t24 - s6 * t25;
+  const double t31 = 2e-05 * (qd[5] + t26);
+  // ---- link 1, backward, V.9-V.10 ----
+  const double t32 = -(c2 * s3 + c3 * s2);
+  const double t33 = c2 * c3 - s2 * s3;
+  const double t34 = -0.4318 * c2;
+  const double t35 = -0.2435 * s2;
+  const double t36 = -0.2435 * c2;
+  const double t37 = c3 * t36 - s3 * t35;
+  const double t38 = c3 * t35 + s3 * t36;
+  const double t39 = c4 * t32;
+  const double t40 = -s4 * t32;
+  const double t41 = 0.0934 * t33 + t37;
+  const double t42 = -(0.0203 * t33 + t34);
+  const double t43 = c5 * t39 - s5 * t33;
+  const double t44 = c5 * t33 + s5 * t39;
+  const double t45 = 0.4318 * s3;
+  const double t46 = -0.4318 * c3;
+  const double t47 = c5 * s4;
+  const double t48 = s4 * s5;
+  // ---- link 2, d / dqd_k, forward ----
+  const double t49 = -c2 * qd[1];
+  const double t50 = qd[1] * s2;
+  const double t51 = -c2 * t2;
+  const double t52 = -s2 * t1;
+  const double t53 = 2.0 * (t51 + t52);
+  const double t54 = 2.0 * t52 - t53;
+  const double t55 = -(c2 * t1 + s2 * t2);
+  const double t56 = -2.0 * t50;
+  const double t57 = 0.4318 * t54;
+  const double t58 = 0.4318 * t55;
+  const double t59 = 0.4318 * t56 - 0.2435 * t53;
+  const double t60 = 0.800930601 * s2 - 0.01899036 * c2;
+  const double t61 = 1.638935762 * c2 - 0.01899036 * s2;
+  const double t62 = -(0.0008352 * c2 + 0.116955733 * s2);
+  // ---- link 3, d / dqd_k, forward ----
+  const double t63 = t49 - c2 * qd[2];
+  const double t64 = qd[2] * s2 + t50;
+  const double t65 = c3 * t63 + s3 * t64;
+  const double t66 = s3 * t63 - c3 * t64;
+  const double t67 = t12 * t33;
+  const double t68 = t11 * t32;
+  const double t69 = 2.0 * (t67 + t68);
+  const double t70 = 2.0 * t68 - t69;
+  const double t71 = t10 * t32;
+  const double t72 = t66 + t71;
+  const double t73 = t11 * t33 + t12 * t32;
+  const double t74 = t10 * t33;
+  const double t75 = 0.0934 * (t66 - t71) + c3 * t57 + s3 * t58 - 0.0203 * t70;
+  const double t76 = 0.0934 * t69 + t59 - 0.0203 * t72;
+  const double t77 = s3 * t57 - 0.0203 * t73 - 0.0934 * (t65 + t74) - c3 * t58;
+  const double t78 = 0.149787512 * t32 - 0.0034104 * t33;
+  const double t79 = -0.002352 * t33;
+  const double t80 = -(0.0005151125 * t33 + 0.0034104 * t32);
+  // ---- link 4, d / dqd_k, forward ----
+  const double t81 = qd[3] * t32;
+  const double t82 = c4 * t65 - s4 * t81;
+  const double t83 = -(c4 * t81 + s4 * t65);
+  const double t84 = 0.00015 * t39;
+  const double t85 = -8e-04 * t33;
+  // ---- link 5, d / dqd_k, forward ----
+  const double t86 = t82 - qd[4] * t33;
+  const double t87 = -(qd[4] * t39 + t66);
+  const double t88 = c5 * t86 + s5 * t87;
+  const double t89 = 0.00144 * (t25 * t44 + t26 * t43 + t83);
+  const double t90 = 0.00144 * (t24 * t44 + t26 * t40 - t88);
+  const double t91 = -(0.00288 * (t24 * t40 + t25 * t43));
+  const double t92 = 0.00012108 * t43;
+  const double t93 = 0.00032108 * t40;
+  // ---- link 6, d / dqd_k, forward ----
+  const double t94 = 2e-05 * t44;
+  const double t95 = -(2e-05 * (c5 * t87 - s5 * t86));
+  // ---- link 5, d / dqd_k, backward ----
+  const double t96 = 0.00012108 * t88 + c6 * t30 * t94 + s6 * t29 * t94 + t31 * t40 - 0.000623664 * (t19 * t40 + t21 * t33 - t82) - 0.00144 * (c4 * t76 - s4 * t75) - t26 * t93 - t28 * t44;
+  const double t97 = 0.00032108 * t83 + 0.000623664 * (2.3089355806972987 * (c4 * t75 + s4 * t76) + t19 * t39 + t20 * t33 + t83) * c5 + s6 * t30 * t94 + t26 * t92 + t27 * t44 - 0.001247328 * (1.1544677903486493 * t77 - t20 * t39 - t21 * t40) * s5 - c6 * t29 * t94 - t31 * t43;
+  const double t98 = t25 * t93 + t28 * t43 + t95 - t24 * t92 - t27 * t40;
+  // ---- link 4, d / dqd_k, backward ----
+  const double t99 = c5 * t89 + s5 * t91;
+  const double t100 = 0.00015 * t82 + c5 * t96 + s5 * t98 - 0.4331 * t90 - t21 * t85 - t23 * t40;
+  const double t101 = s5 * t96 + t21 * t84 + t22 * t40 - 8e-04 * t66 - c5 * t98;
+  const double t102 = 0.4331 * t99 + t19 * t84 + t20 * t85 + t22 * t33 + t23 * t39 + t97;
+  // ---- link 3, d / dqd_k, backward ----
+  const double t103 = 0.4308975 * t73 + c4 * t99 - 0.0126875 * t70 - s4 * t90;
+  const double t104 = c4 * t90 + s4 * t99 - 0.0126875 * t72 - 0.4308975 * (t65 - t74);
+  const double t105 = 0.861795 * t67 + c5 * t91 - 0.0126875 * t73 - 0.4308975 * t69 - s5 * t89;
+  const double t106 = 0.149787512 * t65 + c4 * t100 + t10 * t80 - 0.0034104 * t66 - 0.0934 * t105 - 0.4308975 * t76 - s4 * t102 - t12 * t79 - t15 * t33;
+  const double t107 = 0.0126875 * t77 + 0.0203 * t105 + 0.4308975 * t75 + c4 * t102 + s4 * t100 + t12 * t78 + t14 * t33 - 0.002352 * t66 - t11 * t80 - t18 * t32;
+  const double t108 = 0.0934 * t103 + t11 * t79 + t15 * t32 - 0.0005151125 * t66 - 0.0034104 * t65 - 0.0126875 * t76 - 0.0203 * t104 - t10 * t78 - t101;
+  // ---- link 2, d / dqd_k, backward ----
+  const double t109 = 0.1044 * t51 + 1.897795 * t55 + s3 * t103 - 0.0522 * t53 - c3 * t105;
+  // ---- link 2, d / dqd_k, forward ----
+  const double t110 = 2.0 * qd[1];
+  const double t111 = 2.0 * t1;
+  const double t112 = -0.4318 * t110;
+  const double t113 = 0.4318 * t111;
+  // ---- link 3, d / dqd_k, forward ----
+  const double t114 = 2.0 * t10;
+  const double t115 = 2.0 * t11;
+  const double t116 = 0.0203 * t114;
+  const double t117 = -0.0203 * t115;
+  const double t118 = c3 * t112 + t116;
+  const double t119 = t113 + t117;
+  const double t120 = s3 * t112;
+  const double t121 = t16 + t17 + t18 - 0.305825024 * t12;
+  const double t122 = 0.1555223995 * t11 - t13 - t14;
+  // ---- link 4, d / dqd_k, forward ----
+  const double t123 = qd[3] - t12;
+  const double t124 = c4 * t123;
+  const double t125 = -s4 * t123;
+  const double t126 = 0.4331 * (s4 * t19 + t125);
+  const double t127 = 0.8662 * (c4 * t21 + s4 * t20);
+  const double t128 = 0.4331 * (c4 * t19 - t124);
+  const double t129 = 0.00015 * s4;
+  const double t130 = 0.00015 * t124 - c4 * t23;
+  const double t131 = c4 * t22 + t129 * t21 - 8e-04 * t11;
+  const double t132 = s4 * t23 + t129 * t19;
+  // ---- link 5, d / dqd_k, forward ----
+  const double t133 = -(qd[4] * s4 + t11);
+  const double t134 = c5 * t124 + s5 * t133;
+  const double t135 = 0.00144 * (t125 + t25 * t48 + t26 * t47);
+  const double t136 = 0.00144 * (c4 * t26 + t24 * t48 - t134);
+  const double t137 = -(0.00288 * (c4 * t24 + t25 * t47));
+  const double t138 = 0.00012108 * t47;
+  const double t139 = 0.00032108 * c4;
+  const double t140 = 0.00012108 * t134 - t139 * t26 - t28 * t48;
+  const double t141 = 0.00032108 * t125 + t138 * t26 + t27 * t48;
+  // ---- link 6, d / dqd_k, forward ----
+  const double t142 = 2e-05 * t48;
+  const double t143 = -(2e-05 * (c5 * t133 - s5 * t124));
+  // ---- link 5, d / dqd_k, backward ----
+  const double t144 = c4 * t31 + c6 * t142 * t30 + s6 * t142 * t29;
+  const double t145 = s6 * t142 * t30 - c6 * t142 * t29 - t31 * t47;
+  const double t146 = t140 + t144 - 0.00144 * (c4 * t119 + t128 - s4 * t118);
+  const double t147 = 0.00144 * ((c4 * t118 + s4 * t119 + t126) * c5 - (t120 - t127) * s5) + t141 + t145;
+  const double t148 = t139 * t25 + t143 + t28 * t47 - c4 * t27 - t138 * t24;
+  // ---- link 4, d / dqd_k, backward ----
+  const double t149 = c5 * t135 + s5 * t137;
+  const double t150 = s5 * t148;
+  const double t151 = -c5 * t148;
+  const double t152 = -0.4331 * t149;
+  const double t153 = -0.4331 * t136;
+  const double t154 = c5 * t146 + t130 + t150 + t153;
+  const double t155 = s5 * t146 + t131 + t151;
+  const double t156 = t132 + t147 - t152;
+  // ---- link 3, d / dqd_k, backward ----
+  const double t157 = 0.0126875 * t114 + c4 * t149 - s4 * t136;
+  const double t158 = 0.861795 * t12 + c4 * t136 + s4 * t149 - 0.0126875 * t115;
+  const double t159 = c5 * t137 - 0.4308975 * t114 - s5 * t135;
+  const double t160 = 0.0934 * t157 - 0.0203 * t158;
+  const double t161 = -0.0203 * t159;
+  const double t162 = -0.0934 * t159;
+  const double t163 = c4 * t154 + t121 + t162 - 0.4308975 * t119 - s4 * t156;
+  const double t164 = 0.0126875 * t120 + 0.4308975 * t118 + c4 * t156 + s4 * t154 - t161;
+  const double t165 = t122 + t160 - 0.0126875 * t119 - t155;
+  // ---- link 2, d / dqd_k, backward ----
+  const double t166 = c3 * t157 + s3 * t159;
+  const double t167 = s3 * t157 - c3 * t159;
+  const double t168 = t167 - 0.0522 * t110;
+  // ---- link 5, d / dqd_k, backward ----
+  const double t169 = t140 + t144 - 0.00144 * (c4 * t117 + t128 - s4 * t116);
+  const double t170 = 0.00144 * ((c4 * t116 + s4 * t117 + t126) * c5 + s5 * t127) + t141 + t145;
+  // ---- link 4, d / dqd_k, backward ----
+  const double t171 = c5 * t169 + t130 + t150 + t153;
+  const double t172 = s5 * t169 + t131 + t151;
+  const double t173 = t132 + t170 - t152;
+  // ---- link 3, d / dqd_k, backward ----
+  const double t174 = c4 * t171 + t121 + t162 - 0.4308975 * t117 - s4 * t173;
+  const double t175 = 0.4308975 * t116 + c4 * t173 + s4 * t171 - t161;
+  const double t176 = t122 + t160 - 0.0126875 * t117 - t172;
+  // ---- link 5, d / dqd_k, forward ----
+  const double t177 = t21 - qd[4];
+  const double t178 = c5 * t177;
+  const double t179 = 0.00144 * (c5 * t25 - s5 * t26 - t20);
+  const double t180 = 0.00144 * (c5 * t24 - t178);
+  const double t181 = 0.00288 * s5 * t25;
+  const double t182 = -0.00012108 * s5;
+  // ---- link 6, d / dqd_k, forward ----
+  const double t183 = 2e-05 * c5;
+  const double t184 = 2e-05 * s5 * t177;
+  // ---- link 5, d / dqd_k, backward ----
+  const double t185 = 0.00012108 * t178 + c6 * t183 * t30 + s6 * t183 * t29 - c5 * t28;
+  const double t186 = c5 * t27 + s5 * t31 + s6 * t183 * t30 + t182 * t26 - 0.00032108 * t20 - c6 * t183 * t29;
+  const double t187 = t184 - s5 * t28 - t182 * t24;
+  // ---- link 4, d / dqd_k, backward ----
+  const double t188 = c5 * t179 + s5 * t181;
+  const double t189 = s5 * t179 - c5 * t181;
+  const double t190 = s5 * t185 - c5 * t187;
+  const double t191 = 0.00095 * t21 + c5 * t185 + s5 * t187 - 0.4331 * t180;
+  const double t192 = 0.4331 * t188 + t186 + t22 - 8e-04 * t20;
+  // ---- link 3, d / dqd_k, backward ----
+  const double t193 = c4 * t188 - s4 * t180;
+  const double t194 = c4 * t180 + s4 * t188;
+  const double t195 = c4 * t192 + s4 * t191 - 0.0203 * t189;
+  // ---- link 5, d / dqd_k, forward ----
+  const double t196 = 0.00288 * t26;
+  const double t197 = -0.00288 * t24;
+  // ---- link 6, d / dqd_k, forward ----
+  const double t198 = 2e-05 * t25;
+  // ---- link 5, d / dqd_k, backward ----
+  const double t199 = 0.0;
+  const double t200 = t31 - 0.00044216 * t26;
+  const double t201 = 0.00032108 * t25 + t198 - t27;
+  // ---- link 4, d / dqd_k, backward ----
+  const double t202 = s5 * t197;
+  const double t203 = -c5 * t197;
+  const double t204 = s5 * t200 - c5 * t201;
+  const double t205 = c5 * t200 + s5 * t201 - 0.4331 * t196;
+  const double t206 = 0.4331 * t202 + t199;
+  const double t207 = c4 * t206 + s4 * t205;
+  // ---- link 6, d / dqd_k, forward ----
+  const double t208 = 2e-05 * t29;
+  const double t209 = 2e-05 * t30;
+  // ---- link 5, d / dqd_k, backward ----
+  const double t210 = c6 * t209 + s6 * t208;
+  const double t211 = s6 * t209 - c6 * t208;
+  const double t212 = c4 * t211 + t210 * t47;
+  C[0] = -((0.0127107 * t55 + 0.2435 * (c3 * t103 + s3 * t105) + 0.4621130825 * t54 + qd[1] * t60 + s2 * t9 + s3 * t106 - 0.02608956 * t49 - 0.4318 * t104 - 0.819467881 * t56 - 1.638935762 * t50 - 1.897795 * t59 - c3 * t108 - t1 * t62) * c2 + (0.01899036 * t50 + 0.0522 * t59 + c3 * t106 + s3 * t108 + t2 * t62 - 0.2435 * t109 - 0.800930601 * t49 - c2 * t9 - qd[1] * t61) * s2);
+  C[1] = (0.04507992 * t2 + 0.4318 * t158 + 0.4621130825 * t110 + 0.819467881 * t111 + 1.897795 * t113 + c3 * t165 - 0.2435 * t166 - 2.403814523 * t1 - s3 * t163 - t3 - t4 - t5) * c2 - (0.0522 * t113 + c3 * t163 + s3 * t165 - 0.2435 * t168 - 1.565809362 * t2 - t6 - t7 - t8) * s2;
+  C[2] = (0.2435 * t167 - c3 * t174 - s3 * t176) * s2 - (0.2435 * t166 + s3 * t174 - 0.4318 * t158 - c3 * t176) * c2;
+  C[3] = (0.0934 * t189 + c4 * t191 - s4 * t192) * t32 + t193 * t37 - (0.0203 * t194 + t190 - 0.0934 * t193) * t33 - t189 * t38 - t194 * t34;
+  C[4] = (0.0934 * t32 - t38) * t203 + (c4 * t41 + s4 * t42) * t202 + (c4 * t42 - s4 * t41) * t196 + t205 * t39 + t206 * t40 - t204 * t33;
+  C[5] = t210 * t43 + t211 * t40;
+  C[6] = 0.0008352 * t50 + 0.116955733 * t49 + 0.4318 * t109 + 1.897795 * t58 + c2 * t5 + t1 * t61 + t107 - 0.0522 * t57 - s2 * t8 - t2 * t60;
+  C[7] = 0.4318 * t168 + t164 - 0.0522 * t112;
+  C[8] = 0.4318 * t167 + t175;
+  C[9] = t193 * t45 + t195 - t189 * t46;
+  C[10] = c4 * t202 * t45 + t207 - (0.0203 + t46) * t203 - s4 * t196 * t45;
+  C[11] = t212;
+  C[12] = t107;
+  C[13] = t164;
+  C[14] = t175;
+  C[15] = t195;
+  C[16] = t207 - 0.0203 * t203;
+  C[17] = t212;
+  C[18] = -t101;
+  C[19] = -t155;
+  C[20] = -t172;
+  C[21] = -t190;
+  C[22] = -t204;
+  C[23] = -s5 * t210;
+  C[24] = t97;
+  C[25] = t147;
+  C[26] = t170;
+  C[27] = t186;
+  C[28] = t199;
+  C[29] = t211;
+  C[30] = t95;
+  C[31] = t143;
+  C[32] = t143;
+  C[33] = t184;
+  C[34] = t198;
   C[35] = 0.0;
 }
 
-// C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the improved Newton-Euler on dual numbers
-// ops: 537 mul, 377 add, 0 div, 5 sin, 5 cos
-extern "C" void puma560_mdh_coriolis_matrix_f(const float q[6], const float qd[6], float C[36]) {
+// C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the analytical derivatives of the improved Newton-Euler in link frames (Carpentier & Mansard 2018)
+// ops: 529 mul, 372 add, 0 div, 5 sin, 5 cos
+extern "C" void puma560_mdh_coriolis_matrix_f(const float q[6], const float qd[6], float* DYNGEN_RESTRICT C /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   const float s2 = std::sin(q[1]);
@@ -717,289 +716,288 @@ extern "C" void puma560_mdh_coriolis_matrix_f(const float q[6], const float qd[6
   // ---- link 2, forward, V.1-V.8 ----
   const float t1 = -qd[0] * s2;
   const float t2 = -c2 * qd[0];
-  const float t3 = -c2 * qd[1];
-  const float t4 = qd[1] * s2;
-  const float t5 = -2.0f * c2 * t2;
-  const float t6 = -2.0f * s2 * t1;
-  const float t7 = t5 + t6;
-  const float t8 = t6 - t7;
-  const float t9 = -(c2 * t1 + s2 * t2);
-  const float t10 = -2.0f * t4;
-  const float t11 = 0.4318f * t8;
-  const float t12 = 0.4318f * t9;
-  const float t13 = 0.4318f * t10 - 0.2435f * t7;
-  const float t14 = 0.116955735f * qd[1];
-  const float t15 = 0.01899036f * t2;
-  const float t16 = t14 + t15 - 0.8009306f * t1;
-  const float t17 = 0.8009306f * s2 - 0.01899036f * c2;
-  const float t18 = 0.0008352f * qd[1];
-  const float t19 = 0.01899036f * t1;
-  const float t20 = t18 + t19 - 1.6389358f * t2;
-  const float t21 = 1.6389358f * c2 - 0.01899036f * s2;
-  const float t22 = 0.0008352f * t2 + 0.116955735f * t1 - 0.76487875f * qd[1];
-  const float t23 = -(0.0008352f * c2 + 0.116955735f * s2);
+  const float t3 = 0.116955735f * qd[1];
+  const float t4 = 0.01899036f * t2;
+  const float t5 = t3 + t4 - 0.8009306f * t1;
+  const float t6 = 0.0008352f * qd[1];
+  const float t7 = 0.01899036f * t1;
+  const float t8 = t6 + t7 - 1.6389358f * t2;
+  const float t9 = 0.0008352f * t2 + 0.116955735f * t1 - 0.76487875f * qd[1];
   // ---- link 3, forward, V.1-V.8 ----
-  const float t24 = qd[1] + qd[2];
-  const float t25 = c3 * t1 + s3 * t2;
-  const float t26 = -(c2 * s3 + c3 * s2);
-  const float t27 = s3 * t1 - c3 * t2;
-  const float t28 = c2 * c3 - s2 * s3;
-  const float t29 = t3 - c2 * qd[2];
-  const float t30 = qd[2] * s2 + t4;
-  const float t31 = c3 * t29 + s3 * t30;
-  const float t32 = s3 * t29 - c3 * t30;
-  const float t33 = 2.0f * t27 * t28;
-  const float t34 = 2.0f * t25 * t26;
-  const float t35 = t33 + t34;
-  const float t36 = t34 - t35;
-  const float t37 = t24 * t26;
-  const float t38 = t32 + t37;
-  const float t39 = t25 * t28 + t26 * t27;
-  const float t40 = t24 * t28;
-  const float t41 = 0.0934f * (t32 - t37) + c3 * t11 + s3 * t12 - 0.0203f * t36;
-  const float t42 = 0.0934f * t35 + t13 - 0.0203f * t38;
-  const float t43 = s3 * t11 - 0.0203f * t39 - 0.0934f * (t31 + t40) - c3 * t12;
-  const float t44 = -0.0034104f * t27;
-  const float t45 = 0.14978752f * t25 + t44;
-  const float t46 = 0.14978752f * t26 - 0.0034104f * t28;
-  const float t47 = -0.002352f * t28;
-  const float t48 = 0.15603751f * t24 - 0.002352f * t27;
-  const float t49 = -0.002352f * t24;
-  const float t50 = -0.0034104f * t25;
-  const float t51 = t49 + t50 - 0.0005151125f * t27;
-  const float t52 = -(0.0005151125f * t28 + 0.0034104f * t26);
+  const float t10 = qd[1] + qd[2];
+  const float t11 = c3 * t1 + s3 * t2;
+  const float t12 = s3 * t1 - c3 * t2;
+  const float t13 = -0.0034104f * t12;
+  const float t14 = 0.14978752f * t11 + t13;
+  const float t15 = 0.15603751f * t10 - 0.002352f * t12;
+  const float t16 = -0.002352f * t10;
+  const float t17 = -0.0034104f * t11;
+  const float t18 = t16 + t17 - 0.0005151125f * t12;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t53 = qd[3] + t27;
-  const float t54 = c4 * t26;
-  const float t55 = c4 * t25 + s4 * t24;
-  const float t56 = -s4 * t26;
-  const float t57 = c4 * t24 - s4 * t25;
-  const float t58 = qd[3] * t26;
-  const float t59 = c4 * t31 - s4 * t58;
-  const float t60 = -(c4 * t58 + s4 * t31);
-  const float t61 = 0.00015f * t55;
-  const float t62 = 0.00015f * t54;
-  const float t63 = -8e-04f * t53;
-  const float t64 = -8e-04f * t28;
+  const float t19 = qd[3] + t12;
+  const float t20 = c4 * t11 + s4 * t10;
+  const float t21 = c4 * t10 - s4 * t11;
+  const float t22 = 0.00015f * t20;
+  const float t23 = -8e-04f * t19;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t65 = qd[4] + t57;
-  const float t66 = c5 * t55 - s5 * t53;
-  const float t67 = c5 * t54 - s5 * t28;
-  const float t68 = c5 * t53 + s5 * t55;
-  const float t69 = c5 * t28 + s5 * t54;
-  const float t70 = t59 - qd[4] * t28;
-  const float t71 = -(qd[4] * t54 + t32);
-  const float t72 = c5 * t70 + s5 * t71;
-  const float t73 = 0.00144f * (t60 + t66 * t69 + t67 * t68);
-  const float t74 = 0.00144f * (t56 * t68 + t65 * t69 - t72);
-  const float t75 = -(0.00288f * (t56 * t65 + t66 * t67));
-  const float t76 = 0.00012108f * t66;
-  const float t77 = 0.00012108f * t67;
-  const float t78 = 0.00032108f * t65;
-  const float t79 = 0.00032108f * t56;
+  const float t24 = qd[4] + t21;
+  const float t25 = c5 * t20 - s5 * t19;
+  const float t26 = c5 * t19 + s5 * t20;
+  const float t27 = 0.00012108f * t25;
+  const float t28 = 0.00032108f * t24;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t80 = c6 * t66 + s6 * t65;
-  const float t81 = c6 * t65 - s6 * t66;
-  const float t82 = 2e-05f * (qd[5] + t68);
-  const float t83 = 2e-05f * t69;
-  const float t84 = -(2e-05f * (c5 * t71 - s5 * t70));
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t85 = 0.00012108f * t72 + c6 * t81 * t83 + s6 * t80 * t83 + t56 * t82 - 0.000623664f * (t28 * t57 + t53 * t56 - t59) - 0.00144f * (c4 * t42 - s4 * t41) - t68 * t79 - t69 * t78;
-  const float t86 = 0.00032108f * t60 + 0.000623664f * (2.3089356f * (c4 * t41 + s4 * t42) + t28 * t55 + t53 * t54 + t60) * c5 + s6 * t81 * t83 + t68 * t77 + t69 * t76 - 0.001247328f * (1.1544678f * t43 - t54 * t55 - t56 * t57) * s5 - c6 * t80 * t83 - t67 * t82;
-  const float t87 = t66 * t79 + t67 * t78 + t84 - t56 * t76 - t65 * t77;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t88 = c5 * t73 + s5 * t75;
-  const float t89 = 0.00015f * t59 + c5 * t85 + s5 * t87 - 0.4331f * t74 - t56 * t63 - t57 * t64;
-  const float t90 = s5 * t85 + t56 * t61 + t57 * t62 - 8e-04f * t32 - c5 * t87;
-  const float t91 = 0.4331f * t88 + t28 * t61 + t53 * t62 + t54 * t63 + t55 * t64 + t86;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t92 = 0.4308975f * t39 + c4 * t88 - 0.0126875f * t36 - s4 * t74;
-  const float t93 = c4 * t74 + s4 * t88 - 0.0126875f * t38 - 0.4308975f * (t31 - t40);
-  const float t94 = 0.4308975f * (t33 - t35) + c5 * t75 - 0.0126875f * t39 - s5 * t73;
-  const float t95 = 0.14978752f * t31 + c4 * t89 + t24 * t52 - 0.0034104f * t32 - 0.0934f * t94 - 0.4308975f * t42 - s4 * t91 - t27 * t47 - t28 * t48;
-  const float t96 = 0.0126875f * t43 + 0.0203f * t94 + 0.4308975f * t41 + c4 * t91 + s4 * t89 + t27 * t46 + t28 * t45 - 0.002352f * t32 - t25 * t52 - t26 * t51;
-  const float t97 = 0.0934f * t92 + t25 * t47 + t26 * t48 - 0.0005151125f * t32 - 0.0034104f * t31 - 0.0126875f * t42 - 0.0203f * t93 - t24 * t46 - t90;
-  // ---- link 2, backward, V.9-V.11 ----
-  const float t98 = 0.0522f * (t5 - t7) + 1.897795f * t9 + s3 * t92 - c3 * t94;
-  // ---- link 2, forward, V.1-V.8 ----
-  const float t99 = 2.0f * qd[1];
-  const float t100 = 2.0f * t1;
-  const float t101 = -0.4318f * t99;
-  const float t102 = 0.4318f * t100;
-  // ---- link 3, forward, V.1-V.8 ----
-  const float t103 = 2.0f * t24;
-  const float t104 = 2.0f * t25;
-  const float t105 = 0.0203f * t103;
-  const float t106 = -0.0203f * t104;
-  const float t107 = c3 * t101 + t105;
-  const float t108 = t102 + t106;
-  const float t109 = s3 * t101;
-  const float t110 = t49 + t50 + t51 - 0.30582502f * t27;
-  const float t111 = 0.1555224f * t25 - t44 - t45;
-  // ---- link 4, forward, V.1-V.8 ----
-  const float t112 = qd[3] - t27;
-  const float t113 = c4 * t112;
-  const float t114 = -s4 * t112;
-  const float t115 = 0.4331f * (s4 * t53 + t114);
-  const float t116 = 0.8662f * (c4 * t57 + s4 * t55);
-  const float t117 = 0.4331f * (c4 * t53 - t113);
-  const float t118 = 0.00015f * s4;
-  const float t119 = s4 * t63 + t118 * t53;
-  const float t120 = 0.00015f * t113 - c4 * t63;
-  const float t121 = c4 * t61 + t118 * t57 - 8e-04f * t25;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t122 = c5 * s4;
-  const float t123 = s4 * s5;
-  const float t124 = -(qd[4] * s4 + t25);
-  const float t125 = c5 * t113 + s5 * t124;
-  const float t126 = 0.00144f * (t114 + t122 * t68 + t123 * t66);
-  const float t127 = 0.00144f * (c4 * t68 + t123 * t65 - t125);
-  const float t128 = -(0.00288f * (c4 * t65 + t122 * t66));
-  const float t129 = 0.00012108f * t122;
-  const float t130 = 0.00032108f * c4;
-  const float t131 = 0.00012108f * t125 - t123 * t78 - t130 * t68;
-  const float t132 = 0.00032108f * t114 + t123 * t76 + t129 * t68;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t133 = 2e-05f * t123;
-  const float t134 = -(2e-05f * (c5 * t124 - s5 * t113));
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t135 = c4 * t82 + c6 * t133 * t81 + s6 * t133 * t80;
-  const float t136 = s6 * t133 * t81 - c6 * t133 * t80 - t122 * t82;
-  const float t137 = t131 + t135 - 0.00144f * (c4 * t108 + t117 - s4 * t107);
-  const float t138 = 0.00144f * ((c4 * t107 + s4 * t108 + t115) * c5 - (t109 - t116) * s5) + t132 + t136;
-  const float t139 = t122 * t78 + t130 * t66 + t134 - c4 * t76 - t129 * t65;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t140 = c5 * t126 + s5 * t128;
-  const float t141 = -0.4331f * t140;
-  const float t142 = -0.4331f * t127;
-  const float t143 = s5 * t139;
-  const float t144 = -c5 * t139;
-  const float t145 = c5 * t137 + t120 + t142 + t143;
-  const float t146 = s5 * t137 + t121 + t144;
-  const float t147 = t119 + t138 - t141;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t148 = 0.0126875f * t103 + c4 * t140 - s4 * t127;
-  const float t149 = 0.861795f * t27 + c4 * t127 + s4 * t140 - 0.0126875f * t104;
-  const float t150 = c5 * t128 - 0.4308975f * t103 - s5 * t126;
-  const float t151 = 0.0934f * t148 - 0.0203f * t149;
-  const float t152 = -0.0203f * t150;
-  const float t153 = -0.0934f * t150;
-  const float t154 = c4 * t145 + t110 + t153 - 0.4308975f * t108 - s4 * t147;
-  const float t155 = 0.0126875f * t109 + 0.4308975f * t107 + c4 * t147 + s4 * t145 - t152;
-  const float t156 = t111 + t151 - 0.0126875f * t108 - t146;
-  // ---- link 2, backward, V.9-V.11 ----
-  const float t157 = c3 * t148 + s3 * t150;
-  const float t158 = s3 * t148 - c3 * t150;
-  const float t159 = t158 - 0.0522f * t99;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t160 = t131 + t135 - 0.00144f * (c4 * t106 + t117 - s4 * t105);
-  const float t161 = 0.00144f * ((c4 * t105 + s4 * t106 + t115) * c5 + s5 * t116) + t132 + t136;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t162 = c5 * t160 + t120 + t142 + t143;
-  const float t163 = s5 * t160 + t121 + t144;
-  const float t164 = t119 + t161 - t141;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t165 = c4 * t162 + t110 + t153 - 0.4308975f * t106 - s4 * t164;
-  const float t166 = 0.4308975f * t105 + c4 * t164 + s4 * t162 - t152;
-  const float t167 = t111 + t151 - 0.0126875f * t106 - t163;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t168 = t57 - qd[4];
-  const float t169 = c5 * t168;
-  const float t170 = 0.00144f * (c5 * t66 - s5 * t68 - t55);
-  const float t171 = 0.00144f * (c5 * t65 - t169);
-  const float t172 = 0.00288f * s5 * t66;
-  const float t173 = -0.00012108f * s5;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t174 = 2e-05f * c5;
-  const float t175 = 2e-05f * s5 * t168;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t176 = 0.00012108f * t169 + c6 * t174 * t81 + s6 * t174 * t80 - c5 * t78;
-  const float t177 = c5 * t76 + s5 * t82 + s6 * t174 * t81 + t173 * t68 - 0.00032108f * t55 - c6 * t174 * t80;
-  const float t178 = t175 - s5 * t78 - t173 * t65;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t179 = c5 * t170 + s5 * t172;
-  const float t180 = s5 * t170 - c5 * t172;
-  const float t181 = s5 * t176 - c5 * t178;
-  const float t182 = 0.00095f * t57 + c5 * t176 + s5 * t178 - 0.4331f * t171;
-  const float t183 = 0.4331f * t179 + t177 + t61 - 8e-04f * t55;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t184 = c4 * t179 - s4 * t171;
-  const float t185 = c4 * t171 + s4 * t179;
-  const float t186 = 0.0934f * t180 + c4 * t182 - s4 * t183;
-  const float t187 = c4 * t183 + s4 * t182 - 0.0203f * t180;
-  const float t188 = 0.0934f * t184 - 0.0203f * t185 - t181;
-  // ---- link 2, backward, V.9-V.11 ----
-  const float t189 = c3 * t180 + s3 * t184;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t190 = 0.00288f * t68;
-  const float t191 = -0.00288f * t65;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t192 = 2e-05f * t66;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t193 = 0.0f;
-  const float t194 = t82 - 0.00044216f * t68;
-  const float t195 = 0.00032108f * t66 + t192 - t76;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t196 = s5 * t191;
-  const float t197 = -c5 * t191;
-  const float t198 = s5 * t194 - c5 * t195;
-  const float t199 = c5 * t194 + s5 * t195 - 0.4331f * t190;
-  const float t200 = 0.4331f * t196 + t193;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t201 = c4 * t196 - s4 * t190;
-  const float t202 = c4 * t190 + s4 * t196;
-  const float t203 = 0.0934f * t197 + c4 * t199 - s4 * t200;
-  const float t204 = c4 * t200 + s4 * t199 - 0.0203f * t197;
-  const float t205 = 0.0934f * t201 - 0.0203f * t202 - t198;
-  // ---- link 2, backward, V.9-V.11 ----
-  const float t206 = c3 * t197 + s3 * t201;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t207 = 2e-05f * t80;
-  const float t208 = 2e-05f * t81;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t209 = c6 * t208 + s6 * t207;
-  const float t210 = s6 * t208 - c6 * t207;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t211 = c5 * t209;
-  const float t212 = s5 * t209;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t213 = c4 * t211 - s4 * t210;
-  const float t214 = c4 * t210 + s4 * t211;
-  C[0] = -((0.0127107f * t9 + 0.2435f * (c3 * t92 + s3 * t94) + 0.46211308f * t8 + qd[1] * t17 + s2 * t22 + s3 * t95 - 0.02608956f * t3 - 0.4318f * t93 - 0.8194679f * t10 - 1.6389358f * t4 - 1.897795f * t13 - c3 * t97 - t1 * t23) * c2 + (0.01899036f * t4 + 0.0522f * t13 + c3 * t95 + s3 * t97 + t2 * t23 - 0.2435f * t98 - 0.8009306f * t3 - c2 * t22 - qd[1] * t21) * s2);
-  C[1] = (0.04507992f * t2 + 0.4318f * t149 + 0.46211308f * t99 + 0.8194679f * t100 + 1.897795f * t102 + c3 * t156 - 0.2435f * t157 - 2.4038146f * t1 - s3 * t154 - t14 - t15 - t16) * c2 - (0.0522f * t102 + c3 * t154 + s3 * t156 - 0.2435f * t159 - 1.5658094f * t2 - t18 - t19 - t20) * s2;
-  C[2] = (0.2435f * t158 - c3 * t165 - s3 * t167) * s2 - (0.2435f * t157 + s3 * t165 - 0.4318f * t149 - c3 * t167) * c2;
-  C[3] = (0.2435f * t189 - c3 * t186 - s3 * t188) * s2 - (0.2435f * (c3 * t184 - s3 * t180) + s3 * t186 - 0.4318f * t185 - c3 * t188) * c2;
-  C[4] = (0.2435f * t206 - c3 * t203 - s3 * t205) * s2 - (0.2435f * (c3 * t201 - s3 * t197) + s3 * t203 - 0.4318f * t202 - c3 * t205) * c2;
-  C[5] = -((c3 * t212 + s3 * t213) * c2 + (c3 * t213 - s3 * t212) * s2);
-  C[6] = 0.0008352f * t4 + 0.116955735f * t3 + 0.4318f * t98 + 1.897795f * t12 + c2 * t16 + t1 * t21 + t96 - 0.0522f * t11 - s2 * t20 - t17 * t2;
-  C[7] = 0.4318f * t159 + t155 - 0.0522f * t101;
-  C[8] = 0.4318f * t158 + t166;
-  C[9] = 0.4318f * t189 + t187;
-  C[10] = 0.4318f * t206 + t204;
-  C[11] = t214;
-  C[12] = t96;
-  C[13] = t155;
-  C[14] = t166;
-  C[15] = t187;
-  C[16] = t204;
-  C[17] = t214;
-  C[18] = -t90;
-  C[19] = -t146;
-  C[20] = -t163;
-  C[21] = -t181;
-  C[22] = -t198;
-  C[23] = -t212;
-  C[24] = t86;
-  C[25] = t138;
-  C[26] = t161;
-  C[27] = t177;
-  C[28] = t193;
-  C[29] = t210;
-  C[30] = t84;
-  C[31] = t134;
-  C[32] = t134;
-  C[33] = t175;
-  C[34] = t192;
+  const float t29 = c6 * t25 + s6 * t24;
+  const float t30 = c6 * t24 - s6 * t25;
+  const float t31 = 2e-05f * (qd[5] + t26);
+  // ---- link 1, backward, V.9-V.10 ----
+  const float t32 = -(c2 * s3 + c3 * s2);
+  const float t33 = c2 * c3 - s2 * s3;
+  const float t34 = -0.4318f * c2;
+  const float t35 = -0.2435f * s2;
+  const float t36 = -0.2435f * c2;
+  const float t37 = c3 * t36 - s3 * t35;
+  const float t38 = c3 * t35 + s3 * t36;
+  const float t39 = c4 * t32;
+  const float t40 = -s4 * t32;
+  const float t41 = 0.0934f * t33 + t37;
+  const float t42 = -(0.0203f * t33 + t34);
+  const float t43 = c5 * t39 - s5 * t33;
+  const float t44 = c5 * t33 + s5 * t39;
+  const float t45 = 0.4318f * s3;
+  const float t46 = -0.4318f * c3;
+  const float t47 = c5 * s4;
+  const float t48 = s4 * s5;
+  // ---- link 2, d / dqd_k, forward ----
+  const float t49 = -c2 * qd[1];
+  const float t50 = qd[1] * s2;
+  const float t51 = -c2 * t2;
+  const float t52 = -s2 * t1;
+  const float t53 = 2.0f * (t51 + t52);
+  const float t54 = 2.0f * t52 - t53;
+  const float t55 = -(c2 * t1 + s2 * t2);
+  const float t56 = -2.0f * t50;
+  const float t57 = 0.4318f * t54;
+  const float t58 = 0.4318f * t55;
+  const float t59 = 0.4318f * t56 - 0.2435f * t53;
+  const float t60 = 0.8009306f * s2 - 0.01899036f * c2;
+  const float t61 = 1.6389358f * c2 - 0.01899036f * s2;
+  const float t62 = -(0.0008352f * c2 + 0.116955735f * s2);
+  // ---- link 3, d / dqd_k, forward ----
+  const float t63 = t49 - c2 * qd[2];
+  const float t64 = qd[2] * s2 + t50;
+  const float t65 = c3 * t63 + s3 * t64;
+  const float t66 = s3 * t63 - c3 * t64;
+  const float t67 = t12 * t33;
+  const float t68 = t11 * t32;
+  const float t69 = 2.0f * (t67 + t68);
+  const float t70 = 2.0f * t68 - t69;
+  const float t71 = t10 * t32;
+  const float t72 = t66 + t71;
+  const float t73 = t11 * t33 + t12 * t32;
+  const float t74 = t10 * t33;
+  const float t75 = 0.0934f * (t66 - t71) + c3 * t57 + s3 * t58 - 0.0203f * t70;
+  const float t76 = 0.0934f * t69 + t59 - 0.0203f * t72;
+  const float t77 = s3 * t57 - 0.0203f * t73 - 0.0934f * (t65 + t74) - c3 * t58;
+  const float t78 = 0.14978752f * t32 - 0.0034104f * t33;
+  const float t79 = -0.002352f * t33;
+  const float t80 = -(0.0005151125f * t33 + 0.0034104f * t32);
+  // ---- link 4, d / dqd_k, forward ----
+  const float t81 = qd[3] * t32;
+  const float t82 = c4 * t65 - s4 * t81;
+  const float t83 = -(c4 * t81 + s4 * t65);
+  const float t84 = 0.00015f * t39;
+  const float t85 = -8e-04f * t33;
+  // ---- link 5, d / dqd_k, forward ----
+  const float t86 = t82 - qd[4] * t33;
+  const float t87 = -(qd[4] * t39 + t66);
+  const float t88 = c5 * t86 + s5 * t87;
+  const float t89 = 0.00144f * (t25 * t44 + t26 * t43 + t83);
+  const float t90 = 0.00144f * (t24 * t44 + t26 * t40 - t88);
+  const float t91 = -(0.00288f * (t24 * t40 + t25 * t43));
+  const float t92 = 0.00012108f * t43;
+  const float t93 = 0.00032108f * t40;
+  // ---- link 6, d / dqd_k, forward ----
+  const float t94 = 2e-05f * t44;
+  const float t95 = -(2e-05f * (c5 * t87 - s5 * t86));
+  // ---- link 5, d / dqd_k, backward ----
+  const float t96 = 0.00012108f * t88 + c6 * t30 * t94 + s6 * t29 * t94 + t31 * t40 - 0.000623664f * (t19 * t40 + t21 * t33 - t82) - 0.00144f * (c4 * t76 - s4 * t75) - t26 * t93 - t28 * t44;
+  const float t97 = 0.00032108f * t83 + 0.000623664f * (2.3089356f * (c4 * t75 + s4 * t76) + t19 * t39 + t20 * t33 + t83) * c5 + s6 * t30 * t94 + t26 * t92 + t27 * t44 - 0.001247328f * (1.1544678f * t77 - t20 * t39 - t21 * t40) * s5 - c6 * t29 * t94 - t31 * t43;
+  const float t98 = t25 * t93 + t28 * t43 + t95 - t24 * t92 - t27 * t40;
+  // ---- link 4, d / dqd_k, backward ----
+  const float t99 = c5 * t89 + s5 * t91;
+  const float t100 = 0.00015f * t82 + c5 * t96 + s5 * t98 - 0.4331f * t90 - t21 * t85 - t23 * t40;
+  const float t101 = s5 * t96 + t21 * t84 + t22 * t40 - 8e-04f * t66 - c5 * t98;
+  const float t102 = 0.4331f * t99 + t19 * t84 + t20 * t85 + t22 * t33 + t23 * t39 + t97;
+  // ---- link 3, d / dqd_k, backward ----
+  const float t103 = 0.4308975f * t73 + c4 * t99 - 0.0126875f * t70 - s4 * t90;
+  const float t104 = c4 * t90 + s4 * t99 - 0.0126875f * t72 - 0.4308975f * (t65 - t74);
+  const float t105 = 0.861795f * t67 + c5 * t91 - 0.0126875f * t73 - 0.4308975f * t69 - s5 * t89;
+  const float t106 = 0.14978752f * t65 + c4 * t100 + t10 * t80 - 0.0034104f * t66 - 0.0934f * t105 - 0.4308975f * t76 - s4 * t102 - t12 * t79 - t15 * t33;
+  const float t107 = 0.0126875f * t77 + 0.0203f * t105 + 0.4308975f * t75 + c4 * t102 + s4 * t100 + t12 * t78 + t14 * t33 - 0.002352f * t66 - t11 * t80 - t18 * t32;
+  const float t108 = 0.0934f * t103 + t11 * t79 + t15 * t32 - 0.0005151125f * t66 - 0.0034104f * t65 - 0.0126875f * t76 - 0.0203f * t104 - t10 * t78 - t101;
+  // ---- link 2, d / dqd_k, backward ----
+  const float t109 = 0.1044f * t51 + 1.897795f * t55 + s3 * t103 - 0.0522f * t53 - c3 * t105;
+  // ---- link 2, d / dqd_k, forward ----
+  const float t110 = 2.0f * qd[1];
+  const float t111 = 2.0f * t1;
+  const float t112 = -0.4318f * t110;
+  const float t113 = 0.4318f * t111;
+  // ---- link 3, d / dqd_k, forward ----
+  const float t114 = 2.0f * t10;
+  const float t115 = 2.0f * t11;
+  const float t116 = 0.0203f * t114;
+  const float t117 = -0.0203f * t115;
+  const float t118 = c3 * t112 + t116;
+  const float t119 = t113 + t117;
+  const float t120 = s3 * t112;
+  const float t121 = t16 + t17 + t18 - 0.30582502f * t12;
+  const float t122 = 0.1555224f * t11 - t13 - t14;
+  // ---- link 4, d / dqd_k, forward ----
+  const float t123 = qd[3] - t12;
+  const float t124 = c4 * t123;
+  const float t125 = -s4 * t123;
+  const float t126 = 0.4331f * (s4 * t19 + t125);
+  const float t127 = 0.8662f * (c4 * t21 + s4 * t20);
+  const float t128 = 0.4331f * (c4 * t19 - t124);
+  const float t129 = 0.00015f * s4;
+  const float t130 = 0.00015f * t124 - c4 * t23;
+  const float t131 = c4 * t22 + t129 * t21 - 8e-04f * t11;
+  const float t132 = s4 * t23 + t129 * t19;
+  // ---- link 5, d / dqd_k, forward ----
+  const float t133 = -(qd[4] * s4 + t11);
+  const float t134 = c5 * t124 + s5 * t133;
+  const float t135 = 0.00144f * (t125 + t25 * t48 + t26 * t47);
+  const float t136 = 0.00144f * (c4 * t26 + t24 * t48 - t134);
+  const float t137 = -(0.00288f * (c4 * t24 + t25 * t47));
+  const float t138 = 0.00012108f * t47;
+  const float t139 = 0.00032108f * c4;
+  const float t140 = 0.00012108f * t134 - t139 * t26 - t28 * t48;
+  const float t141 = 0.00032108f * t125 + t138 * t26 + t27 * t48;
+  // ---- link 6, d / dqd_k, forward ----
+  const float t142 = 2e-05f * t48;
+  const float t143 = -(2e-05f * (c5 * t133 - s5 * t124));
+  // ---- link 5, d / dqd_k, backward ----
+  const float t144 = c4 * t31 + c6 * t142 * t30 + s6 * t142 * t29;
+  const float t145 = s6 * t142 * t30 - c6 * t142 * t29 - t31 * t47;
+  const float t146 = t140 + t144 - 0.00144f * (c4 * t119 + t128 - s4 * t118);
+  const float t147 = 0.00144f * ((c4 * t118 + s4 * t119 + t126) * c5 - (t120 - t127) * s5) + t141 + t145;
+  const float t148 = t139 * t25 + t143 + t28 * t47 - c4 * t27 - t138 * t24;
+  // ---- link 4, d / dqd_k, backward ----
+  const float t149 = c5 * t135 + s5 * t137;
+  const float t150 = s5 * t148;
+  const float t151 = -c5 * t148;
+  const float t152 = -0.4331f * t149;
+  const float t153 = -0.4331f * t136;
+  const float t154 = c5 * t146 + t130 + t150 + t153;
+  const float t155 = s5 * t146 + t131 + t151;
+  const float t156 = t132 + t147 - t152;
+  // ---- link 3, d / dqd_k, backward ----
+  const float t157 = 0.0126875f * t114 + c4 * t149 - s4 * t136;
+  const float t158 = 0.861795f * t12 + c4 * t136 + s4 * t149 - 0.0126875f * t115;
+  const float t159 = c5 * t137 - 0.4308975f * t114 - s5 * t135;
+  const float t160 = 0.0934f * t157 - 0.0203f * t158;
+  const float t161 = -0.0203f * t159;
+  const float t162 = -0.0934f * t159;
+  const float t163 = c4 * t154 + t121 + t162 - 0.4308975f * t119 - s4 * t156;
+  const float t164 = 0.0126875f * t120 + 0.4308975f * t118 + c4 * t156 + s4 * t154 - t161;
+  const float t165 = t122 + t160 - 0.0126875f * t119 - t155;
+  // ---- link 2, d / dqd_k, backward ----
+  const float t166 = c3 * t157 + s3 * t159;
+  const float t167 = s3 * t157 - c3 * t159;
+  const float t168 = t167 - 0.0522f * t110;
+  // ---- link 5, d / dqd_k, backward ----
+  const float t169 = t140 + t144 - 0.00144f * (c4 * t117 + t128 - s4 * t116);
+  const float t170 = 0.00144f * ((c4 * t116 + s4 * t117 + t126) * c5 + s5 * t127) + t141 + t145;
+  // ---- link 4, d / dqd_k, backward ----
+  const float t171 = c5 * t169 + t130 + t150 + t153;
+  const float t172 = s5 * t169 + t131 + t151;
+  const float t173 = t132 + t170 - t152;
+  // ---- link 3, d / dqd_k, backward ----
+  const float t174 = c4 * t171 + t121 + t162 - 0.4308975f * t117 - s4 * t173;
+  const float t175 = 0.4308975f * t116 + c4 * t173 + s4 * t171 - t161;
+  const float t176 = t122 + t160 - 0.0126875f * t117 - t172;
+  // ---- link 5, d / dqd_k, forward ----
+  const float t177 = t21 - qd[4];
+  const float t178 = c5 * t177;
+  const float t179 = 0.00144f * (c5 * t25 - s5 * t26 - t20);
+  const float t180 = 0.00144f * (c5 * t24 - t178);
+  const float t181 = 0.00288f * s5 * t25;
+  const float t182 = -0.00012108f * s5;
+  // ---- link 6, d / dqd_k, forward ----
+  const float t183 = 2e-05f * c5;
+  const float t184 = 2e-05f * s5 * t177;
+  // ---- link 5, d / dqd_k, backward ----
+  const float t185 = 0.00012108f * t178 + c6 * t183 * t30 + s6 * t183 * t29 - c5 * t28;
+  const float t186 = c5 * t27 + s5 * t31 + s6 * t183 * t30 + t182 * t26 - 0.00032108f * t20 - c6 * t183 * t29;
+  const float t187 = t184 - s5 * t28 - t182 * t24;
+  // ---- link 4, d / dqd_k, backward ----
+  const float t188 = c5 * t179 + s5 * t181;
+  const float t189 = s5 * t179 - c5 * t181;
+  const float t190 = s5 * t185 - c5 * t187;
+  const float t191 = 0.00095f * t21 + c5 * t185 + s5 * t187 - 0.4331f * t180;
+  const float t192 = 0.4331f * t188 + t186 + t22 - 8e-04f * t20;
+  // ---- link 3, d / dqd_k, backward ----
+  const float t193 = c4 * t188 - s4 * t180;
+  const float t194 = c4 * t180 + s4 * t188;
+  const float t195 = c4 * t192 + s4 * t191 - 0.0203f * t189;
+  // ---- link 5, d / dqd_k, forward ----
+  const float t196 = 0.00288f * t26;
+  const float t197 = -0.00288f * t24;
+  // ---- link 6, d / dqd_k, forward ----
+  const float t198 = 2e-05f * t25;
+  // ---- link 5, d / dqd_k, backward ----
+  const float t199 = 0.0f;
+  const float t200 = t31 - 0.00044216f * t26;
+  const float t201 = 0.00032108f * t25 + t198 - t27;
+  // ---- link 4, d / dqd_k, backward ----
+  const float t202 = s5 * t197;
+  const float t203 = -c5 * t197;
+  const float t204 = s5 * t200 - c5 * t201;
+  const float t205 = c5 * t200 + s5 * t201 - 0.4331f * t196;
+  const float t206 = 0.4331f * t202 + t199;
+  const float t207 = c4 * t206 + s4 * t205;
+  // ---- link 6, d / dqd_k, forward ----
+  const float t208 = 2e-05f * t29;
+  const float t209 = 2e-05f * t30;
+  // ---- link 5, d / dqd_k, backward ----
+  const float t210 = c6 * t209 + s6 * t208;
+  const float t211 = s6 * t209 - c6 * t208;
+  const float t212 = c4 * t211 + t210 * t47;
+  C[0] = -((0.0127107f * t55 + 0.2435f * (c3 * t103 + s3 * t105) + 0.46211308f * t54 + qd[1] * t60 + s2 * t9 + s3 * t106 - 0.02608956f * t49 - 0.4318f * t104 - 0.8194679f * t56 - 1.6389358f * t50 - 1.897795f * t59 - c3 * t108 - t1 * t62) * c2 + (0.01899036f * t50 + 0.0522f * t59 + c3 * t106 + s3 * t108 + t2 * t62 - 0.2435f * t109 - 0.8009306f * t49 - c2 * t9 - qd[1] * t61) * s2);
+  C[1] = (0.04507992f * t2 + 0.4318f * t158 + 0.46211308f * t110 + 0.8194679f * t111 + 1.897795f * t113 + c3 * t165 - 0.2435f * t166 - 2.4038146f * t1 - s3 * t163 - t3 - t4 - t5) * c2 - (0.0522f * t113 + c3 * t163 + s3 * t165 - 0.2435f * t168 - 1.5658094f * t2 - t6 - t7 - t8) * s2;
+  C[2] = (0.2435f * t167 - c3 * t174 - s3 * t176) * s2 - (0.2435f * t166 + s3 * t174 - 0.4318f * t158 - c3 * t176) * c2;
+  C[3] = (0.0934f * t189 + c4 * t191 - s4 * t192) * t32 + t193 * t37 - (0.0203f * t194 + t190 - 0.0934f * t193) * t33 - t189 * t38 - t194 * t34;
+  C[4] = (0.0934f * t32 - t38) * t203 + (c4 * t41 + s4 * t42) * t202 + (c4 * t42 - s4 * t41) * t196 + t205 * t39 + t206 * t40 - t204 * t33;
+  C[5] = t210 * t43 + t211 * t40;
+  C[6] = 0.0008352f * t50 + 0.116955735f * t49 + 0.4318f * t109 + 1.897795f * t58 + c2 * t5 + t1 * t61 + t107 - 0.0522f * t57 - s2 * t8 - t2 * t60;
+  C[7] = 0.4318f * t168 + t164 - 0.0522f * t112;
+  C[8] = 0.4318f * t167 + t175;
+  C[9] = t193 * t45 + t195 - t189 * t46;
+  C[10] = c4 * t202 * t45 + t207 - (0.0203f + t46) * t203 - s4 * t196 * t45;
+  C[11] = t212;
+  C[12] = t107;
+  C[13] = t164;
+  C[14] = t175;
+  C[15] = t195;
+  C[16] = t207 - 0.0203f * t203;
+  C[17] = t212;
+  C[18] = -t101;
+  C[19] = -t155;
+  C[20] = -t172;
+  C[21] = -t190;
+  C[22] = -t204;
+  C[23] = -s5 * t210;
+  C[24] = t97;
+  C[25] = t147;
+  C[26] = t170;
+  C[27] = t186;
+  C[28] = t199;
+  C[29] = t211;
+  C[30] = t95;
+  C[31] = t143;
+  C[32] = t143;
+  C[33] = t184;
+  C[34] = t198;
   C[35] = 0.0f;
 }
 

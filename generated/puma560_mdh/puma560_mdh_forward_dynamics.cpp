@@ -116,7 +116,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 
 // qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3)
 // ops: 416 mul, 306 add, 6 div, 4 sin, 4 cos
-extern "C" int puma560_mdh_forward_dynamics(const double q[6], const double qd[6], const double tau[6], double qdd[6]) {
+extern "C" int puma560_mdh_forward_dynamics(const double q[6], const double qd[6], const double tau[6], double* DYNGEN_RESTRICT qdd /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)tau;
@@ -354,7 +354,7 @@ extern "C" int puma560_mdh_forward_dynamics(const double q[6], const double qd[6
 
 // qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3)
 // ops: 416 mul, 306 add, 6 div, 4 sin, 4 cos
-extern "C" int puma560_mdh_forward_dynamics_f(const float q[6], const float qd[6], const float tau[6], float qdd[6]) {
+extern "C" int puma560_mdh_forward_dynamics_f(const float q[6], const float qd[6], const float tau[6], float* DYNGEN_RESTRICT qdd /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)tau;
@@ -585,6 +585,567 @@ extern "C" int puma560_mdh_forward_dynamics_f(const float q[6], const float qd[6
   if (!(pivot5 > 1e-06f * scale5 && pivot5 < HUGE_VALF)) return 5;
   if (!(pivot6 > 1e-06f * scale6 && pivot6 < HUGE_VALF)) return 6;
   return 0;
+}
+
+// count states, rows one after the other: puma560_mdh_forward_dynamics for state k at x + k * size; status[k] (if status is not NULL) as its return value; returns the number of states whose status is not 0
+// ops: per state those of puma560_mdh_forward_dynamics
+extern "C" size_t puma560_mdh_forward_dynamics_batch(size_t count, const double* q, const double* qd, const double* tau, double* DYNGEN_RESTRICT qdd, int* status) DYNGEN_NOEXCEPT {
+  const size_t W = 8;
+  size_t failed = 0;
+  for (size_t b = 0; b < count; b += W) {
+    const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
+    double in_q[6][8];
+    double in_qd[6][8];
+    double in_tau[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const size_t k = b + (l < m ? l : m - 1);
+      for (size_t i = 0; i < 6; ++i) in_q[i][l] = q[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qd[i][l] = qd[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_tau[i][l] = tau[k * 6 + i];
+    }
+    double trig_q[32], trig_s[32], trig_c[32];
+    for (size_t l = 0; l < W; ++l) {
+      trig_q[0 + l] = in_q[1][l];
+      trig_q[8 + l] = in_q[2][l];
+      trig_q[16 + l] = in_q[3][l];
+      trig_q[24 + l] = in_q[4][l];
+    }
+    dyngen_sincos(trig_q, trig_s, trig_c);
+    double out_qdd[6][8];
+    double out_status[8];
+    for (size_t l = 0; l < W; ++l) {
+      const double q[6] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l]};
+      const double qd[6] = {in_qd[0][l], in_qd[1][l], in_qd[2][l], in_qd[3][l], in_qd[4][l], in_qd[5][l]};
+      const double tau[6] = {in_tau[0][l], in_tau[1][l], in_tau[2][l], in_tau[3][l], in_tau[4][l], in_tau[5][l]};
+      const double s2 = trig_s[0 + l];
+      const double c2 = trig_c[0 + l];
+      const double s3 = trig_s[8 + l];
+      const double c3 = trig_c[8 + l];
+      const double s4 = trig_s[16 + l];
+      const double c4 = trig_c[16 + l];
+      const double s5 = trig_s[24 + l];
+      const double c5 = trig_c[24 + l];
+      double qdd[6];
+      (void)q;
+      (void)qd;
+      (void)tau;
+      // ---- link 2, forward, V.1-V.8 ----
+      const double t1 = -qd[0] * s2;
+      const double t2 = -c2 * qd[0];
+      const double t3 = -qd[0] * qd[1];
+      const double t4 = c2 * t3;
+      const double t5 = -s2 * t3;
+      const double t6 = qd[1] * qd[1];
+      const double t7 = t2 * t2;
+      const double t8 = t1 * t1;
+      const double t9 = t6 + t7 + t8;
+      const double t10 = t8 - t9;
+      const double t11 = t1 * t2;
+      const double t12 = qd[1] * t1;
+      const double t13 = t12 - t5;
+      const double t14 = qd[1] * t2;
+      const double t15 = 0.2435 * (t6 - t9) + 0.4318 * t13;
+      const double t16 = 0.2435 * (t12 + t5) + 0.4318 * t10 - 9.80665 * s2;
+      const double t17 = 0.2435 * (t14 - t4) + 0.4318 * t11 - 9.80665 * c2;
+      const double t18 = 0.03798072 * t2 + 0.233911466 * qd[1] - 1.601861202 * t1;
+      const double t19 = 0.0016704 * qd[1] + 0.03798072 * t1 - 3.277871524 * t2;
+      const double t20 = 0.0016704 * t2 + 0.233911466 * t1 - 1.529757522 * qd[1];
+      // ---- link 3, forward, V.1-V.8 ----
+      const double t21 = qd[1] + qd[2];
+      const double t22 = c3 * t1 + s3 * t2;
+      const double t23 = s3 * t1 - c3 * t2;
+      const double t24 = qd[2] * t2 + t4;
+      const double t25 = t5 - qd[2] * t1;
+      const double t26 = c3 * t24 + s3 * t25;
+      const double t27 = s3 * t24 - c3 * t25;
+      const double t28 = t23 * t23;
+      const double t29 = t21 * t21;
+      const double t30 = t22 * t22;
+      const double t31 = t28 + t29 + t30;
+      const double t32 = t30 - t31;
+      const double t33 = t21 * t22;
+      const double t34 = t27 + t33;
+      const double t35 = t22 * t23;
+      const double t36 = t21 * t23;
+      const double t37 = 0.0934 * (t27 - t33) + c3 * t16 + s3 * t17 - 0.0203 * t32;
+      const double t38 = t15 - 0.0203 * t34 - 0.0934 * (t29 - t31);
+      const double t39 = s3 * t16 - 0.0203 * t35 - 0.0934 * (t26 + t36) - c3 * t17;
+      const double t40 = 0.299575024 * t22 - 0.0068208 * t23;
+      const double t41 = 0.312075024 * t21 - 0.004704 * t23;
+      const double t42 = -(0.001030225 * t23 + 0.004704 * t21 + 0.0068208 * t22);
+      // ---- link 4, forward, V.1-V.8 ----
+      const double t43 = qd[3] + t23;
+      const double t44 = c4 * t22 + s4 * t21;
+      const double t45 = c4 * t21 - s4 * t22;
+      const double t46 = qd[3] * t22;
+      const double t47 = qd[3] * t21 + t26;
+      const double t48 = c4 * t47 - s4 * t46;
+      const double t49 = -(c4 * t46 + s4 * t47);
+      const double t50 = 3e-04 * t44;
+      const double t51 = -0.0016 * t43;
+      // ---- link 5, forward, V.1-V.8 ----
+      const double t52 = qd[4] + t45;
+      const double t53 = c5 * t44 - s5 * t43;
+      const double t54 = c5 * t43 + s5 * t44;
+      const double t55 = t48 - qd[4] * t43;
+      const double t56 = -(qd[4] * t44 + t27);
+      const double t57 = c5 * t55 + s5 * t56;
+      const double t58 = 0.00288 * (t49 + t53 * t54);
+      const double t59 = 0.00288 * (t52 * t54 - t57);
+      const double t60 = -(0.00288 * (t52 * t52 + t53 * t53));
+      const double t61 = 0.00024216 * t53;
+      const double t62 = 0.00064216 * t52;
+      // ---- link 6, forward, V.1-V.8 ----
+      const double t63 = 4e-05 * (qd[5] + t54);
+      const double t64 = -(4e-05 * (c5 * t56 - s5 * t55));
+      // ---- link 5, backward, V.9-V.11 ----
+      const double t65 = 0.00024216 * t57 + t52 * t63 - 0.001247328 * (t43 * t45 - t48) - 0.00288 * (c4 * t38 - s4 * t37) - t54 * t62;
+      const double t66 = 0.00064216 * t49 + 0.00288 * (0.4331 * (t43 * t44 + t49) + c4 * t37 + s4 * t38) * c5 + t54 * t61 - 0.001247328 * (2.3089355806972987 * t39 - t44 * t44 - t45 * t45) * s5 - t53 * t63;
+      const double t67 = t53 * t62 + t64 - t52 * t61;
+      // ---- link 4, backward, V.9-V.11 ----
+      const double t68 = c5 * t58 + s5 * t60;
+      const double t69 = 3e-04 * t48 + c5 * t65 + s5 * t67 - 0.4331 * t59 - t45 * t51;
+      const double t70 = s5 * t65 + t45 * t50 - 0.0016 * t27 - c5 * t67;
+      const double t71 = 0.4331 * t68 + t43 * t50 + t44 * t51 + t66;
+      // ---- link 3, backward, V.9-V.11 ----
+      const double t72 = 0.861795 * t35 + c4 * t68 - 0.025375 * t32 - s4 * t59;
+      const double t73 = c4 * t59 + s4 * t68 - 0.025375 * t34 - 0.861795 * (t26 - t36);
+      const double t74 = 0.861795 * (t28 - t31) + c5 * t60 - 0.025375 * t35 - s5 * t58;
+      const double t75 = 0.299575024 * t26 + c4 * t69 + t21 * t42 - 0.0068208 * t27 - 0.0934 * t74 - 0.861795 * t38 - s4 * t71 - t23 * t41;
+      const double t76 = 0.0203 * t74 + 0.025375 * t39 + 0.861795 * t37 + c4 * t71 + s4 * t69 + t23 * t40 - 0.004704 * t27 - t22 * t42;
+      const double t77 = 0.0934 * t72 + t22 * t41 - 0.001030225 * t27 - 0.0068208 * t26 - 0.0203 * t73 - 0.025375 * t38 - t21 * t40 - t70;
+      // ---- link 2, backward, V.9-V.11 ----
+      const double t78 = 0.1044 * (t7 - t9) + 3.79559 * t11 + s3 * t72 - c3 * t74;
+      // ---- link 6, composite body, column of D ----
+      const double t79 = 4e-05 * s5;
+      const double t80 = -4e-05 * c5;
+      const double t81 = c4 * t79;
+      const double t82 = s4 * t79;
+      const double t83 = (c3 * t80 + s3 * t81) * c2 + (c3 * t81 - s3 * t80) * s2;
+      // ---- link 5, composite body, column of D ----
+      const double t84 = 0.00288 * s5;
+      const double t85 = -0.00288 * c5;
+      const double t86 = 0.4331 * t85;
+      const double t87 = 0.00064216 - t86;
+      const double t88 = -c4 * t85;
+      const double t89 = -s4 * t85;
+      const double t90 = 0.0934 * t88 - 0.0203 * t89;
+      const double t91 = 0.0934 * t84 - s4 * t87;
+      const double t92 = c4 * t87 - 0.0203 * t84;
+      const double t93 = c3 * t84 + s3 * t88;
+      const double t94 = (0.2435 * (c3 * t88 - s3 * t84) + s3 * t91 - 0.4318 * t89 - c3 * t90) * c2 - (0.2435 * t93 - c3 * t91 - s3 * t90) * s2;
+      // ---- link 4, composite body, column of D ----
+      const double t95 = 0.00020216 * s5 * s5 + 0.00164;
+      const double t96 = 0.00020216 * c5 * s5 + 0.4331 * t84;
+      const double t97 = 0.00054216 - 0.00020216 * s5 * s5 - 2.0 * t86;
+      const double t98 = t87 - t86;
+      const double t99 = c4 * t84;
+      const double t100 = s4 * t84;
+      const double t101 = c4 * t97;
+      const double t102 = c4 * t96;
+      const double t103 = s4 * t96;
+      const double t104 = -s4 * t98;
+      const double t105 = 0.0934 * t100;
+      const double t106 = t95 - 0.0203 * t99 - t105;
+      const double t107 = -s3 * t100;
+      const double t108 = -((0.2435 * c3 * t100 + 0.4318 * t99 + c3 * t106 + s3 * t102) * c2 + (0.2435 * t107 + c3 * t102 - s3 * t106) * s2);
+      // ---- link 3, composite body, column of D ----
+      const double t109 = t99 - 0.025375;
+      const double t110 = 0.861795 - t85;
+      const double t111 = 0.0203 * t110 - 0.0068208 - t102;
+      const double t112 = 0.0203 * t109;
+      const double t113 = 0.0934 * t110 - 0.004704 - t103;
+      const double t114 = 0.299575024 + c4 * t101 - 2.0 * t105 - s4 * t104;
+      const double t115 = 0.0203 * t100 + 0.0934 * t109 + c4 * t104 + s4 * t101;
+      const double t116 = 0.312075024 + c4 * c4 * t98 + s4 * s4 * t97 - 2.0 * t112;
+      const double t117 = t95 - 0.001030225 - 2.0 * (t105 + t112);
+      const double t118 = c3 * t109 + s3 * t110;
+      const double t119 = s3 * t109 - c3 * t110;
+      const double t120 = s3 * t111;
+      const double t121 = c3 * t114 + t120;
+      const double t122 = -c3 * t111;
+      const double t123 = c3 * t115 + s3 * t113;
+      const double t124 = s3 * t115 - c3 * t113;
+      const double t125 = s3 * t117 - t122;
+      const double t126 = -((0.2435 * t118 - t123) * s2 + (0.2435 * t119 - t124) * c2);
+      // ---- link 2, composite body, column of D ----
+      const double t127 = 3.79559 + t118;
+      const double t128 = 0.1044 + t119;
+      const double t129 = -0.2435 * t100;
+      const double t130 = 0.03798072 + s3 * t121 - 0.4318 * t128 - c3 * t125;
+      const double t131 = -0.4318 * t127;
+      const double t132 = t116 - 1.529757522 - 2.0 * t131;
+      const double t133 = (0.0016704 + t124 - 0.2435 * t128) * c2 + (0.233911466 + t123 - 0.2435 * t127 - 0.4318 * t100) * s2;
+      // ---- link 1, composite body, column of D ----
+      const double t134 = (2.0 * (0.5 * ((c3 * t117 - t120) * c3 + (s3 * t114 + t122) * s3) - 1.638935762 - t129 - t131) * c2 + s2 * t130) * c2 + 3.153482265 - ((1.601861202 + 2.0 * t129 - c3 * t121 - s3 * t125) * s2 - c2 * t130) * s2;
+      const double t135 = 1.0 / t134;
+      const double t136 = -t133 * t135;
+      const double t137 = -t126 * t135;
+      const double t138 = -t108 * t135;
+      const double t139 = -t135 * t94;
+      const double t140 = -t135 * t83;
+      const double t141 = t132 + t133 * t136;
+      const double t142 = 1.0 / t141;
+      const double t143 = 0.4318 * t118 + t116 + t133 * t137;
+      const double t144 = t142 * t143;
+      const double t145 = 0.4318 * t107 + t133 * t138 - t103;
+      const double t146 = t142 * t145;
+      const double t147 = 0.4318 * t93 + t133 * t139 + t92;
+      const double t148 = t142 * t147;
+      const double t149 = t133 * t140 + t82;
+      const double t150 = t142 * t149;
+      const double t151 = t116 + t126 * t137 - t143 * t144;
+      const double t152 = 1.0 / t151;
+      const double t153 = t126 * t138 - t103 - t143 * t146;
+      const double t154 = t152 * t153;
+      const double t155 = t126 * t139 + t92 - t143 * t148;
+      const double t156 = t152 * t155;
+      const double t157 = t126 * t140 + t82 - t143 * t150;
+      const double t158 = t152 * t157;
+      const double t159 = t108 * t138 + t95 - t145 * t146 - t153 * t154;
+      const double t160 = 1.0 / t159;
+      const double t161 = t108 * t139 - t145 * t148 - t153 * t156;
+      const double t162 = t160 * t161;
+      const double t163 = t108 * t140 - t145 * t150 - t153 * t158 - t80;
+      const double t164 = t160 * t163;
+      const double t165 = 0.00064216 + t139 * t94 - t147 * t148 - t155 * t156 - t161 * t162;
+      const double t166 = 1.0 / t165;
+      const double t167 = t140 * t94 - t147 * t150 - t155 * t158 - t161 * t164;
+      const double t168 = t166 * t167;
+      const double t169 = 4e-05 + t140 * t83 - t149 * t150 - t157 * t158 - t163 * t164 - t167 * t168;
+      const double t170 = (0.03798072 * t5 + 0.1044 * t15 + c3 * t75 + s3 * t77 + t2 * t20 - 0.2435 * t78 - 1.601861202 * t4 - qd[1] * t19) * s2 + tau[0] - (0.0070992 * t4 + 0.04507992 * t14 + 0.4318 * t73 + 1.638935762 * t13 + 3.277871524 * t5 + 3.79559 * t15 + c3 * t77 + t1 * t20 - 0.0254214 * t11 - 0.2435 * (c3 * t72 + s3 * t74) - 0.924226165 * t10 - qd[1] * t18 - s3 * t75) * c2;
+      const double t171 = 0.1044 * t16 + t18 * t2 + tau[1] - 0.0016704 * t5 - 0.233911466 * t4 - 0.4318 * t78 - 3.79559 * t17 - t1 * t19 - t136 * t170 - t76;
+      const double t172 = tau[2] - t137 * t170 - t144 * t171 - t76;
+      const double t173 = t70 + tau[3] - t138 * t170 - t146 * t171 - t154 * t172;
+      const double t174 = tau[4] - t139 * t170 - t148 * t171 - t156 * t172 - t162 * t173 - t66;
+      const double t175 = -(t140 * t170 + t150 * t171 + t158 * t172 + t164 * t173 + t168 * t174 + t64 - tau[5]) / t169;
+      const double t176 = t166 * t174 - t168 * t175;
+      const double t177 = t160 * t173 - t162 * t176 - t164 * t175;
+      const double t178 = t152 * t172 - t154 * t177 - t156 * t176 - t158 * t175;
+      const double t179 = t142 * t171 - t144 * t178 - t146 * t177 - t148 * t176 - t150 * t175;
+      qdd[0] = t135 * t170 - t136 * t179 - t137 * t178 - t138 * t177 - t139 * t176 - t140 * t175;
+      qdd[1] = t179;
+      qdd[2] = t178;
+      qdd[3] = t177;
+      qdd[4] = t176;
+      qdd[5] = t175;
+      const double pivot1 = t134;
+      const double scale1 = t134;
+      const double pivot2 = t141;
+      const double scale2 = t132;
+      const double pivot3 = t151;
+      const double scale3 = t116;
+      const double pivot4 = t159;
+      const double scale4 = t95;
+      const double pivot5 = t165;
+      const double scale5 = 0.00064216;
+      const double pivot6 = t169;
+      const double scale6 = 4e-05;
+      double status = 0.0;
+      status = (pivot6 > 1e-12 * scale6) & (pivot6 < HUGE_VAL) ? status : 6.0;
+      status = (pivot5 > 1e-12 * scale5) & (pivot5 < HUGE_VAL) ? status : 5.0;
+      status = (pivot4 > 1e-12 * scale4) & (pivot4 < HUGE_VAL) ? status : 4.0;
+      status = (pivot3 > 1e-12 * scale3) & (pivot3 < HUGE_VAL) ? status : 3.0;
+      status = (pivot2 > 1e-12 * scale2) & (pivot2 < HUGE_VAL) ? status : 2.0;
+      status = (pivot1 > 1e-12 * scale1) & (pivot1 < HUGE_VAL) ? status : 1.0;
+      out_qdd[0][l] = qdd[0];
+      out_qdd[1][l] = qdd[1];
+      out_qdd[2][l] = qdd[2];
+      out_qdd[3][l] = qdd[3];
+      out_qdd[4][l] = qdd[4];
+      out_qdd[5][l] = qdd[5];
+      out_status[l] = status;
+    }
+    for (size_t l = 0; l < m; ++l) {
+      for (size_t i = 0; i < 6; ++i) qdd[(b + l) * 6 + i] = out_qdd[i][l];
+      const int st = static_cast<int>(out_status[l]);
+      if (status) status[b + l] = st;
+      failed += st != 0;
+    }
+  }
+  return failed;
+}
+
+// count states, rows one after the other: puma560_mdh_forward_dynamics for state k at x + k * size; status[k] (if status is not NULL) as its return value; returns the number of states whose status is not 0
+// ops: per state those of puma560_mdh_forward_dynamics
+extern "C" size_t puma560_mdh_forward_dynamics_batch_f(size_t count, const float* q, const float* qd, const float* tau, float* DYNGEN_RESTRICT qdd, int* status) DYNGEN_NOEXCEPT {
+  const size_t W = 8;
+  size_t failed = 0;
+  for (size_t b = 0; b < count; b += W) {
+    const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
+    float in_q[6][8];
+    float in_qd[6][8];
+    float in_tau[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const size_t k = b + (l < m ? l : m - 1);
+      for (size_t i = 0; i < 6; ++i) in_q[i][l] = q[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qd[i][l] = qd[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_tau[i][l] = tau[k * 6 + i];
+    }
+    float trig_q[32], trig_s[32], trig_c[32];
+    for (size_t l = 0; l < W; ++l) {
+      trig_q[0 + l] = in_q[1][l];
+      trig_q[8 + l] = in_q[2][l];
+      trig_q[16 + l] = in_q[3][l];
+      trig_q[24 + l] = in_q[4][l];
+    }
+    for (size_t i = 0; i < 32; ++i) {
+      trig_s[i] = std::sin(trig_q[i]);
+      trig_c[i] = std::cos(trig_q[i]);
+    }
+    float out_qdd[6][8];
+    float out_status[8];
+    for (size_t l = 0; l < W; ++l) {
+      const float q[6] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l]};
+      const float qd[6] = {in_qd[0][l], in_qd[1][l], in_qd[2][l], in_qd[3][l], in_qd[4][l], in_qd[5][l]};
+      const float tau[6] = {in_tau[0][l], in_tau[1][l], in_tau[2][l], in_tau[3][l], in_tau[4][l], in_tau[5][l]};
+      const float s2 = trig_s[0 + l];
+      const float c2 = trig_c[0 + l];
+      const float s3 = trig_s[8 + l];
+      const float c3 = trig_c[8 + l];
+      const float s4 = trig_s[16 + l];
+      const float c4 = trig_c[16 + l];
+      const float s5 = trig_s[24 + l];
+      const float c5 = trig_c[24 + l];
+      float qdd[6];
+      (void)q;
+      (void)qd;
+      (void)tau;
+      // ---- link 2, forward, V.1-V.8 ----
+      const float t1 = -qd[0] * s2;
+      const float t2 = -c2 * qd[0];
+      const float t3 = -qd[0] * qd[1];
+      const float t4 = c2 * t3;
+      const float t5 = -s2 * t3;
+      const float t6 = qd[1] * qd[1];
+      const float t7 = t2 * t2;
+      const float t8 = t1 * t1;
+      const float t9 = t6 + t7 + t8;
+      const float t10 = t8 - t9;
+      const float t11 = t1 * t2;
+      const float t12 = qd[1] * t1;
+      const float t13 = t12 - t5;
+      const float t14 = qd[1] * t2;
+      const float t15 = 0.2435f * (t6 - t9) + 0.4318f * t13;
+      const float t16 = 0.2435f * (t12 + t5) + 0.4318f * t10 - 9.80665f * s2;
+      const float t17 = 0.2435f * (t14 - t4) + 0.4318f * t11 - 9.80665f * c2;
+      const float t18 = 0.03798072f * t2 + 0.23391147f * qd[1] - 1.6018612f * t1;
+      const float t19 = 0.0016704f * qd[1] + 0.03798072f * t1 - 3.2778716f * t2;
+      const float t20 = 0.0016704f * t2 + 0.23391147f * t1 - 1.5297575f * qd[1];
+      // ---- link 3, forward, V.1-V.8 ----
+      const float t21 = qd[1] + qd[2];
+      const float t22 = c3 * t1 + s3 * t2;
+      const float t23 = s3 * t1 - c3 * t2;
+      const float t24 = qd[2] * t2 + t4;
+      const float t25 = t5 - qd[2] * t1;
+      const float t26 = c3 * t24 + s3 * t25;
+      const float t27 = s3 * t24 - c3 * t25;
+      const float t28 = t23 * t23;
+      const float t29 = t21 * t21;
+      const float t30 = t22 * t22;
+      const float t31 = t28 + t29 + t30;
+      const float t32 = t30 - t31;
+      const float t33 = t21 * t22;
+      const float t34 = t27 + t33;
+      const float t35 = t22 * t23;
+      const float t36 = t21 * t23;
+      const float t37 = 0.0934f * (t27 - t33) + c3 * t16 + s3 * t17 - 0.0203f * t32;
+      const float t38 = t15 - 0.0203f * t34 - 0.0934f * (t29 - t31);
+      const float t39 = s3 * t16 - 0.0203f * t35 - 0.0934f * (t26 + t36) - c3 * t17;
+      const float t40 = 0.29957503f * t22 - 0.0068208f * t23;
+      const float t41 = 0.31207502f * t21 - 0.004704f * t23;
+      const float t42 = -(0.001030225f * t23 + 0.004704f * t21 + 0.0068208f * t22);
+      // ---- link 4, forward, V.1-V.8 ----
+      const float t43 = qd[3] + t23;
+      const float t44 = c4 * t22 + s4 * t21;
+      const float t45 = c4 * t21 - s4 * t22;
+      const float t46 = qd[3] * t22;
+      const float t47 = qd[3] * t21 + t26;
+      const float t48 = c4 * t47 - s4 * t46;
+      const float t49 = -(c4 * t46 + s4 * t47);
+      const float t50 = 3e-04f * t44;
+      const float t51 = -0.0016f * t43;
+      // ---- link 5, forward, V.1-V.8 ----
+      const float t52 = qd[4] + t45;
+      const float t53 = c5 * t44 - s5 * t43;
+      const float t54 = c5 * t43 + s5 * t44;
+      const float t55 = t48 - qd[4] * t43;
+      const float t56 = -(qd[4] * t44 + t27);
+      const float t57 = c5 * t55 + s5 * t56;
+      const float t58 = 0.00288f * (t49 + t53 * t54);
+      const float t59 = 0.00288f * (t52 * t54 - t57);
+      const float t60 = -(0.00288f * (t52 * t52 + t53 * t53));
+      const float t61 = 0.00024216f * t53;
+      const float t62 = 0.00064216f * t52;
+      // ---- link 6, forward, V.1-V.8 ----
+      const float t63 = 4e-05f * (qd[5] + t54);
+      const float t64 = -(4e-05f * (c5 * t56 - s5 * t55));
+      // ---- link 5, backward, V.9-V.11 ----
+      const float t65 = 0.00024216f * t57 + t52 * t63 - 0.001247328f * (t43 * t45 - t48) - 0.00288f * (c4 * t38 - s4 * t37) - t54 * t62;
+      const float t66 = 0.00064216f * t49 + 0.00288f * (0.4331f * (t43 * t44 + t49) + c4 * t37 + s4 * t38) * c5 + t54 * t61 - 0.001247328f * (2.3089356f * t39 - t44 * t44 - t45 * t45) * s5 - t53 * t63;
+      const float t67 = t53 * t62 + t64 - t52 * t61;
+      // ---- link 4, backward, V.9-V.11 ----
+      const float t68 = c5 * t58 + s5 * t60;
+      const float t69 = 3e-04f * t48 + c5 * t65 + s5 * t67 - 0.4331f * t59 - t45 * t51;
+      const float t70 = s5 * t65 + t45 * t50 - 0.0016f * t27 - c5 * t67;
+      const float t71 = 0.4331f * t68 + t43 * t50 + t44 * t51 + t66;
+      // ---- link 3, backward, V.9-V.11 ----
+      const float t72 = 0.861795f * t35 + c4 * t68 - 0.025375f * t32 - s4 * t59;
+      const float t73 = c4 * t59 + s4 * t68 - 0.025375f * t34 - 0.861795f * (t26 - t36);
+      const float t74 = 0.861795f * (t28 - t31) + c5 * t60 - 0.025375f * t35 - s5 * t58;
+      const float t75 = 0.29957503f * t26 + c4 * t69 + t21 * t42 - 0.0068208f * t27 - 0.0934f * t74 - 0.861795f * t38 - s4 * t71 - t23 * t41;
+      const float t76 = 0.0203f * t74 + 0.025375f * t39 + 0.861795f * t37 + c4 * t71 + s4 * t69 + t23 * t40 - 0.004704f * t27 - t22 * t42;
+      const float t77 = 0.0934f * t72 + t22 * t41 - 0.001030225f * t27 - 0.0068208f * t26 - 0.0203f * t73 - 0.025375f * t38 - t21 * t40 - t70;
+      // ---- link 2, backward, V.9-V.11 ----
+      const float t78 = 0.1044f * (t7 - t9) + 3.79559f * t11 + s3 * t72 - c3 * t74;
+      // ---- link 6, composite body, column of D ----
+      const float t79 = 4e-05f * s5;
+      const float t80 = -4e-05f * c5;
+      const float t81 = c4 * t79;
+      const float t82 = s4 * t79;
+      const float t83 = (c3 * t80 + s3 * t81) * c2 + (c3 * t81 - s3 * t80) * s2;
+      // ---- link 5, composite body, column of D ----
+      const float t84 = 0.00288f * s5;
+      const float t85 = -0.00288f * c5;
+      const float t86 = 0.4331f * t85;
+      const float t87 = 0.00064216f - t86;
+      const float t88 = -c4 * t85;
+      const float t89 = -s4 * t85;
+      const float t90 = 0.0934f * t88 - 0.0203f * t89;
+      const float t91 = 0.0934f * t84 - s4 * t87;
+      const float t92 = c4 * t87 - 0.0203f * t84;
+      const float t93 = c3 * t84 + s3 * t88;
+      const float t94 = (0.2435f * (c3 * t88 - s3 * t84) + s3 * t91 - 0.4318f * t89 - c3 * t90) * c2 - (0.2435f * t93 - c3 * t91 - s3 * t90) * s2;
+      // ---- link 4, composite body, column of D ----
+      const float t95 = 0.00020216f * s5 * s5 + 0.00164f;
+      const float t96 = 0.00020216f * c5 * s5 + 0.4331f * t84;
+      const float t97 = 0.00054216f - 0.00020216f * s5 * s5 - 2.0f * t86;
+      const float t98 = t87 - t86;
+      const float t99 = c4 * t84;
+      const float t100 = s4 * t84;
+      const float t101 = c4 * t97;
+      const float t102 = c4 * t96;
+      const float t103 = s4 * t96;
+      const float t104 = -s4 * t98;
+      const float t105 = 0.0934f * t100;
+      const float t106 = t95 - 0.0203f * t99 - t105;
+      const float t107 = -s3 * t100;
+      const float t108 = -((0.2435f * c3 * t100 + 0.4318f * t99 + c3 * t106 + s3 * t102) * c2 + (0.2435f * t107 + c3 * t102 - s3 * t106) * s2);
+      // ---- link 3, composite body, column of D ----
+      const float t109 = t99 - 0.025375f;
+      const float t110 = 0.861795f - t85;
+      const float t111 = 0.0203f * t110 - 0.0068208f - t102;
+      const float t112 = 0.0203f * t109;
+      const float t113 = 0.0934f * t110 - 0.004704f - t103;
+      const float t114 = 0.29957503f + c4 * t101 - 2.0f * t105 - s4 * t104;
+      const float t115 = 0.0203f * t100 + 0.0934f * t109 + c4 * t104 + s4 * t101;
+      const float t116 = 0.31207502f + c4 * c4 * t98 + s4 * s4 * t97 - 2.0f * t112;
+      const float t117 = t95 - 0.001030225f - 2.0f * (t105 + t112);
+      const float t118 = c3 * t109 + s3 * t110;
+      const float t119 = s3 * t109 - c3 * t110;
+      const float t120 = s3 * t111;
+      const float t121 = c3 * t114 + t120;
+      const float t122 = -c3 * t111;
+      const float t123 = c3 * t115 + s3 * t113;
+      const float t124 = s3 * t115 - c3 * t113;
+      const float t125 = s3 * t117 - t122;
+      const float t126 = -((0.2435f * t118 - t123) * s2 + (0.2435f * t119 - t124) * c2);
+      // ---- link 2, composite body, column of D ----
+      const float t127 = 3.79559f + t118;
+      const float t128 = 0.1044f + t119;
+      const float t129 = -0.2435f * t100;
+      const float t130 = 0.03798072f + s3 * t121 - 0.4318f * t128 - c3 * t125;
+      const float t131 = -0.4318f * t127;
+      const float t132 = t116 - 1.5297575f - 2.0f * t131;
+      const float t133 = (0.0016704f + t124 - 0.2435f * t128) * c2 + (0.23391147f + t123 - 0.2435f * t127 - 0.4318f * t100) * s2;
+      // ---- link 1, composite body, column of D ----
+      const float t134 = (2.0f * (0.5f * ((c3 * t117 - t120) * c3 + (s3 * t114 + t122) * s3) - 1.6389358f - t129 - t131) * c2 + s2 * t130) * c2 + 3.1534822f - ((1.6018612f + 2.0f * t129 - c3 * t121 - s3 * t125) * s2 - c2 * t130) * s2;
+      const float t135 = 1.0f / t134;
+      const float t136 = -t133 * t135;
+      const float t137 = -t126 * t135;
+      const float t138 = -t108 * t135;
+      const float t139 = -t135 * t94;
+      const float t140 = -t135 * t83;
+      const float t141 = t132 + t133 * t136;
+      const float t142 = 1.0f / t141;
+      const float t143 = 0.4318f * t118 + t116 + t133 * t137;
+      const float t144 = t142 * t143;
+      const float t145 = 0.4318f * t107 + t133 * t138 - t103;
+      const float t146 = t142 * t145;
+      const float t147 = 0.4318f * t93 + t133 * t139 + t92;
+      const float t148 = t142 * t147;
+      const float t149 = t133 * t140 + t82;
+      const float t150 = t142 * t149;
+      const float t151 = t116 + t126 * t137 - t143 * t144;
+      const float t152 = 1.0f / t151;
+      const float t153 = t126 * t138 - t103 - t143 * t146;
+      const float t154 = t152 * t153;
+      const float t155 = t126 * t139 + t92 - t143 * t148;
+      const float t156 = t152 * t155;
+      const float t157 = t126 * t140 + t82 - t143 * t150;
+      const float t158 = t152 * t157;
+      const float t159 = t108 * t138 + t95 - t145 * t146 - t153 * t154;
+      const float t160 = 1.0f / t159;
+      const float t161 = t108 * t139 - t145 * t148 - t153 * t156;
+      const float t162 = t160 * t161;
+      const float t163 = t108 * t140 - t145 * t150 - t153 * t158 - t80;
+      const float t164 = t160 * t163;
+      const float t165 = 0.00064216f + t139 * t94 - t147 * t148 - t155 * t156 - t161 * t162;
+      const float t166 = 1.0f / t165;
+      const float t167 = t140 * t94 - t147 * t150 - t155 * t158 - t161 * t164;
+      const float t168 = t166 * t167;
+      const float t169 = 4e-05f + t140 * t83 - t149 * t150 - t157 * t158 - t163 * t164 - t167 * t168;
+      const float t170 = (0.03798072f * t5 + 0.1044f * t15 + c3 * t75 + s3 * t77 + t2 * t20 - 0.2435f * t78 - 1.6018612f * t4 - qd[1] * t19) * s2 + tau[0] - (0.0070992f * t4 + 0.04507992f * t14 + 0.4318f * t73 + 1.6389358f * t13 + 3.2778716f * t5 + 3.79559f * t15 + c3 * t77 + t1 * t20 - 0.0254214f * t11 - 0.2435f * (c3 * t72 + s3 * t74) - 0.92422616f * t10 - qd[1] * t18 - s3 * t75) * c2;
+      const float t171 = 0.1044f * t16 + t18 * t2 + tau[1] - 0.0016704f * t5 - 0.23391147f * t4 - 0.4318f * t78 - 3.79559f * t17 - t1 * t19 - t136 * t170 - t76;
+      const float t172 = tau[2] - t137 * t170 - t144 * t171 - t76;
+      const float t173 = t70 + tau[3] - t138 * t170 - t146 * t171 - t154 * t172;
+      const float t174 = tau[4] - t139 * t170 - t148 * t171 - t156 * t172 - t162 * t173 - t66;
+      const float t175 = -(t140 * t170 + t150 * t171 + t158 * t172 + t164 * t173 + t168 * t174 + t64 - tau[5]) / t169;
+      const float t176 = t166 * t174 - t168 * t175;
+      const float t177 = t160 * t173 - t162 * t176 - t164 * t175;
+      const float t178 = t152 * t172 - t154 * t177 - t156 * t176 - t158 * t175;
+      const float t179 = t142 * t171 - t144 * t178 - t146 * t177 - t148 * t176 - t150 * t175;
+      qdd[0] = t135 * t170 - t136 * t179 - t137 * t178 - t138 * t177 - t139 * t176 - t140 * t175;
+      qdd[1] = t179;
+      qdd[2] = t178;
+      qdd[3] = t177;
+      qdd[4] = t176;
+      qdd[5] = t175;
+      const float pivot1 = t134;
+      const float scale1 = t134;
+      const float pivot2 = t141;
+      const float scale2 = t132;
+      const float pivot3 = t151;
+      const float scale3 = t116;
+      const float pivot4 = t159;
+      const float scale4 = t95;
+      const float pivot5 = t165;
+      const float scale5 = 0.00064216f;
+      const float pivot6 = t169;
+      const float scale6 = 4e-05f;
+      float status = 0.0f;
+      status = (pivot6 > 1e-06f * scale6) & (pivot6 < HUGE_VALF) ? status : 6.0f;
+      status = (pivot5 > 1e-06f * scale5) & (pivot5 < HUGE_VALF) ? status : 5.0f;
+      status = (pivot4 > 1e-06f * scale4) & (pivot4 < HUGE_VALF) ? status : 4.0f;
+      status = (pivot3 > 1e-06f * scale3) & (pivot3 < HUGE_VALF) ? status : 3.0f;
+      status = (pivot2 > 1e-06f * scale2) & (pivot2 < HUGE_VALF) ? status : 2.0f;
+      status = (pivot1 > 1e-06f * scale1) & (pivot1 < HUGE_VALF) ? status : 1.0f;
+      out_qdd[0][l] = qdd[0];
+      out_qdd[1][l] = qdd[1];
+      out_qdd[2][l] = qdd[2];
+      out_qdd[3][l] = qdd[3];
+      out_qdd[4][l] = qdd[4];
+      out_qdd[5][l] = qdd[5];
+      out_status[l] = status;
+    }
+    for (size_t l = 0; l < m; ++l) {
+      for (size_t i = 0; i < 6; ++i) qdd[(b + l) * 6 + i] = out_qdd[i][l];
+      const int st = static_cast<int>(out_status[l]);
+      if (status) status[b + l] = st;
+      failed += st != 0;
+    }
+  }
+  return failed;
 }
 
 

@@ -116,7 +116,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
 // ops: 211 mul, 169 add, 0 div, 4 sin, 4 cos
-extern "C" void puma560_mdh_improved_newton_euler_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]) {
+extern "C" void puma560_mdh_improved_newton_euler_tau(const double q[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)qdd;
@@ -233,7 +233,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau(const double q[6], const d
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
 // ops: 211 mul, 169 add, 0 div, 4 sin, 4 cos
-extern "C" void puma560_mdh_improved_newton_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]) {
+extern "C" void puma560_mdh_improved_newton_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)qdd;
@@ -347,7 +347,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_f(const float q[6], const 
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
 // ops: 211 mul, 169 add, 0 div, 0 sin, 0 cos
-extern "C" void puma560_mdh_improved_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
+extern "C" void puma560_mdh_improved_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)s;
   (void)c;
   (void)qd;
@@ -462,7 +462,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_sc(const double s[6], cons
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
 // ops: 211 mul, 169 add, 0 div, 0 sin, 0 cos
-extern "C" void puma560_mdh_improved_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
+extern "C" void puma560_mdh_improved_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)s;
   (void)c;
   (void)qd;
@@ -573,6 +573,311 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_sc_f(const float s[6], con
   tau[3] = -t75;
   tau[4] = t71;
   tau[5] = t69;
+}
+
+// count states, rows one after the other: puma560_mdh_improved_newton_euler_tau for state k at x + k * size
+// ops: per state those of puma560_mdh_improved_newton_euler_tau
+extern "C" void puma560_mdh_improved_newton_euler_tau_batch(size_t count, const double* q, const double* qd, const double* qdd, double* DYNGEN_RESTRICT tau) DYNGEN_NOEXCEPT {
+  const size_t W = 8;
+  for (size_t b = 0; b < count; b += W) {
+    const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
+    double in_q[6][8];
+    double in_qd[6][8];
+    double in_qdd[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const size_t k = b + (l < m ? l : m - 1);
+      for (size_t i = 0; i < 6; ++i) in_q[i][l] = q[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qd[i][l] = qd[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qdd[i][l] = qdd[k * 6 + i];
+    }
+    double trig_q[32], trig_s[32], trig_c[32];
+    for (size_t l = 0; l < W; ++l) {
+      trig_q[0 + l] = in_q[1][l];
+      trig_q[8 + l] = in_q[2][l];
+      trig_q[16 + l] = in_q[3][l];
+      trig_q[24 + l] = in_q[4][l];
+    }
+    dyngen_sincos(trig_q, trig_s, trig_c);
+    double out_tau[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const double q[6] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l]};
+      const double qd[6] = {in_qd[0][l], in_qd[1][l], in_qd[2][l], in_qd[3][l], in_qd[4][l], in_qd[5][l]};
+      const double qdd[6] = {in_qdd[0][l], in_qdd[1][l], in_qdd[2][l], in_qdd[3][l], in_qdd[4][l], in_qdd[5][l]};
+      const double s2 = trig_s[0 + l];
+      const double c2 = trig_c[0 + l];
+      const double s3 = trig_s[8 + l];
+      const double c3 = trig_c[8 + l];
+      const double s4 = trig_s[16 + l];
+      const double c4 = trig_c[16 + l];
+      const double s5 = trig_s[24 + l];
+      const double c5 = trig_c[24 + l];
+      double tau[6];
+      (void)q;
+      (void)qd;
+      (void)qdd;
+      // ---- link 2, forward, V.1-V.8 ----
+      const double t1 = -qd[0] * s2;
+      const double t2 = -c2 * qd[0];
+      const double t3 = -qd[0] * qd[1];
+      const double t4 = c2 * t3 - qdd[0] * s2;
+      const double t5 = -(c2 * qdd[0] + s2 * t3);
+      const double t6 = qd[1] * qd[1];
+      const double t7 = t2 * t2;
+      const double t8 = t1 * t1;
+      const double t9 = t6 + t7 + t8;
+      const double t10 = t8 - t9;
+      const double t11 = t1 * t2;
+      const double t12 = qdd[1] + t11;
+      const double t13 = qd[1] * t1;
+      const double t14 = t13 - t5;
+      const double t15 = qd[1] * t2;
+      const double t16 = 0.2435 * (t6 - t9) + 0.4318 * t14;
+      const double t17 = 0.2435 * (t13 + t5) + 0.4318 * t10 - 9.80665 * s2;
+      const double t18 = 0.2435 * (t15 - t4) + 0.4318 * t12 - 9.80665 * c2;
+      const double t19 = 0.03798072 * t2 + 0.233911466 * qd[1] - 1.601861202 * t1;
+      const double t20 = 0.0016704 * qd[1] + 0.03798072 * t1 - 3.277871524 * t2;
+      const double t21 = 0.0016704 * t2 + 0.233911466 * t1 - 1.529757522 * qd[1];
+      // ---- link 3, forward, V.1-V.8 ----
+      const double t22 = qd[1] + qd[2];
+      const double t23 = c3 * t1 + s3 * t2;
+      const double t24 = s3 * t1 - c3 * t2;
+      const double t25 = qd[2] * t2 + t4;
+      const double t26 = t5 - qd[2] * t1;
+      const double t27 = qdd[1] + qdd[2];
+      const double t28 = c3 * t25 + s3 * t26;
+      const double t29 = s3 * t25 - c3 * t26;
+      const double t30 = t24 * t24;
+      const double t31 = t22 * t22;
+      const double t32 = t23 * t23;
+      const double t33 = t30 + t31 + t32;
+      const double t34 = t32 - t33;
+      const double t35 = t22 * t23;
+      const double t36 = t29 + t35;
+      const double t37 = t23 * t24;
+      const double t38 = t37 - t27;
+      const double t39 = t22 * t24;
+      const double t40 = 0.0934 * (t29 - t35) + c3 * t17 + s3 * t18 - 0.0203 * t34;
+      const double t41 = t16 - 0.0203 * t36 - 0.0934 * (t31 - t33);
+      const double t42 = s3 * t17 - 0.0203 * t38 - 0.0934 * (t28 + t39) - c3 * t18;
+      const double t43 = 0.299575024 * t23 - 0.0068208 * t24;
+      const double t44 = 0.312075024 * t22 - 0.004704 * t24;
+      const double t45 = -(0.001030225 * t24 + 0.004704 * t22 + 0.0068208 * t23);
+      // ---- link 4, forward, V.1-V.8 ----
+      const double t46 = qd[3] + t24;
+      const double t47 = c4 * t23 + s4 * t22;
+      const double t48 = c4 * t22 - s4 * t23;
+      const double t49 = qd[3] * t22 + t28;
+      const double t50 = t27 - qd[3] * t23;
+      const double t51 = qdd[3] + t29;
+      const double t52 = c4 * t49 + s4 * t50;
+      const double t53 = c4 * t50 - s4 * t49;
+      const double t54 = 3e-04 * t47;
+      const double t55 = -0.0016 * t46;
+      // ---- link 5, forward, V.1-V.8 ----
+      const double t56 = qd[4] + t48;
+      const double t57 = c5 * t47 - s5 * t46;
+      const double t58 = c5 * t46 + s5 * t47;
+      const double t59 = t52 - qd[4] * t46;
+      const double t60 = -(qd[4] * t47 + t51);
+      const double t61 = qdd[4] + t53;
+      const double t62 = c5 * t59 + s5 * t60;
+      const double t63 = 0.00288 * (t57 * t58 + t61);
+      const double t64 = 0.00288 * (t56 * t58 - t62);
+      const double t65 = -(0.00288 * (t56 * t56 + t57 * t57));
+      const double t66 = 0.00024216 * t57;
+      const double t67 = 0.00064216 * t56;
+      // ---- link 6, forward, V.1-V.8 ----
+      const double t68 = 4e-05 * (qd[5] + t58);
+      const double t69 = -(4e-05 * (c5 * t60 - qdd[5] - s5 * t59));
+      // ---- link 5, backward, V.9-V.11 ----
+      const double t70 = 0.00024216 * t62 + t56 * t68 - 0.001247328 * (t46 * t48 - t52) - 0.00288 * (c4 * t41 - s4 * t40) - t58 * t67;
+      const double t71 = 0.00064216 * t61 + 0.00288 * (0.4331 * (t46 * t47 + t53) + c4 * t40 + s4 * t41) * c5 + t58 * t66 - 0.001247328 * (2.3089355806972987 * t42 - t47 * t47 - t48 * t48) * s5 - t57 * t68;
+      const double t72 = t57 * t67 + t69 - t56 * t66;
+      // ---- link 4, backward, V.9-V.11 ----
+      const double t73 = c5 * t63 + s5 * t65;
+      const double t74 = 3e-04 * t52 + c5 * t70 + s5 * t72 - 0.4331 * t64 - t48 * t55;
+      const double t75 = s5 * t70 + t48 * t54 - 0.0016 * t51 - c5 * t72;
+      const double t76 = 0.4331 * t73 + t46 * t54 + t47 * t55 + t71;
+      // ---- link 3, backward, V.9-V.11 ----
+      const double t77 = 0.861795 * (t27 + t37) + c4 * t73 - 0.025375 * t34 - s4 * t64;
+      const double t78 = c4 * t64 + s4 * t73 - 0.025375 * t36 - 0.861795 * (t28 - t39);
+      const double t79 = 0.861795 * (t30 - t33) + c5 * t65 - 0.025375 * t38 - s5 * t63;
+      const double t80 = 0.299575024 * t28 + c4 * t74 + t22 * t45 - 0.0068208 * t29 - 0.0934 * t79 - 0.861795 * t41 - s4 * t76 - t24 * t44;
+      const double t81 = 0.0203 * t79 + 0.025375 * t42 + 0.312075024 * t27 + 0.861795 * t40 + c4 * t76 + s4 * t74 + t24 * t43 - 0.004704 * t29 - t23 * t45;
+      const double t82 = 0.0934 * t77 + t23 * t44 - 0.001030225 * t29 - 0.004704 * t27 - 0.0068208 * t28 - 0.0203 * t78 - 0.025375 * t41 - t22 * t43 - t75;
+      // ---- link 2, backward, V.9-V.11 ----
+      const double t83 = 0.1044 * (t7 - t9) + 3.79559 * t12 + s3 * t77 - c3 * t79;
+      tau[0] = (0.0070992 * t4 + 0.023751 * qdd[1] + 0.04507992 * t15 + 0.4318 * t78 + 1.638935762 * t14 + 3.277871524 * t5 + 3.79559 * t16 + c3 * t82 + t1 * t21 - 0.0254214 * t11 - 0.2435 * (c3 * t77 + s3 * t79) - 0.924226165 * t10 - qd[1] * t19 - s3 * t80) * c2 + 3.153482265 * qdd[0] - (0.03798072 * t5 + 0.1044 * t16 + 0.233911466 * qdd[1] + c3 * t80 + s3 * t82 + t2 * t21 - 0.2435 * t83 - 1.601861202 * t4 - qd[1] * t20) * s2;
+      tau[1] = 0.0016704 * t5 + 0.233911466 * t4 + 0.4318 * t83 + 3.79559 * t18 + t1 * t20 + t81 - 0.1044 * t17 - 1.529757522 * qdd[1] - t19 * t2;
+      tau[2] = t81;
+      tau[3] = -t75;
+      tau[4] = t71;
+      tau[5] = t69;
+      out_tau[0][l] = tau[0];
+      out_tau[1][l] = tau[1];
+      out_tau[2][l] = tau[2];
+      out_tau[3][l] = tau[3];
+      out_tau[4][l] = tau[4];
+      out_tau[5][l] = tau[5];
+    }
+    for (size_t l = 0; l < m; ++l) {
+      for (size_t i = 0; i < 6; ++i) tau[(b + l) * 6 + i] = out_tau[i][l];
+    }
+  }
+}
+
+// count states, rows one after the other: puma560_mdh_improved_newton_euler_tau for state k at x + k * size
+// ops: per state those of puma560_mdh_improved_newton_euler_tau
+extern "C" void puma560_mdh_improved_newton_euler_tau_batch_f(size_t count, const float* q, const float* qd, const float* qdd, float* DYNGEN_RESTRICT tau) DYNGEN_NOEXCEPT {
+  const size_t W = 8;
+  for (size_t b = 0; b < count; b += W) {
+    const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
+    float in_q[6][8];
+    float in_qd[6][8];
+    float in_qdd[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const size_t k = b + (l < m ? l : m - 1);
+      for (size_t i = 0; i < 6; ++i) in_q[i][l] = q[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qd[i][l] = qd[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qdd[i][l] = qdd[k * 6 + i];
+    }
+    float trig_q[32], trig_s[32], trig_c[32];
+    for (size_t l = 0; l < W; ++l) {
+      trig_q[0 + l] = in_q[1][l];
+      trig_q[8 + l] = in_q[2][l];
+      trig_q[16 + l] = in_q[3][l];
+      trig_q[24 + l] = in_q[4][l];
+    }
+    for (size_t i = 0; i < 32; ++i) {
+      trig_s[i] = std::sin(trig_q[i]);
+      trig_c[i] = std::cos(trig_q[i]);
+    }
+    float out_tau[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const float q[6] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l]};
+      const float qd[6] = {in_qd[0][l], in_qd[1][l], in_qd[2][l], in_qd[3][l], in_qd[4][l], in_qd[5][l]};
+      const float qdd[6] = {in_qdd[0][l], in_qdd[1][l], in_qdd[2][l], in_qdd[3][l], in_qdd[4][l], in_qdd[5][l]};
+      const float s2 = trig_s[0 + l];
+      const float c2 = trig_c[0 + l];
+      const float s3 = trig_s[8 + l];
+      const float c3 = trig_c[8 + l];
+      const float s4 = trig_s[16 + l];
+      const float c4 = trig_c[16 + l];
+      const float s5 = trig_s[24 + l];
+      const float c5 = trig_c[24 + l];
+      float tau[6];
+      (void)q;
+      (void)qd;
+      (void)qdd;
+      // ---- link 2, forward, V.1-V.8 ----
+      const float t1 = -qd[0] * s2;
+      const float t2 = -c2 * qd[0];
+      const float t3 = -qd[0] * qd[1];
+      const float t4 = c2 * t3 - qdd[0] * s2;
+      const float t5 = -(c2 * qdd[0] + s2 * t3);
+      const float t6 = qd[1] * qd[1];
+      const float t7 = t2 * t2;
+      const float t8 = t1 * t1;
+      const float t9 = t6 + t7 + t8;
+      const float t10 = t8 - t9;
+      const float t11 = t1 * t2;
+      const float t12 = qdd[1] + t11;
+      const float t13 = qd[1] * t1;
+      const float t14 = t13 - t5;
+      const float t15 = qd[1] * t2;
+      const float t16 = 0.2435f * (t6 - t9) + 0.4318f * t14;
+      const float t17 = 0.2435f * (t13 + t5) + 0.4318f * t10 - 9.80665f * s2;
+      const float t18 = 0.2435f * (t15 - t4) + 0.4318f * t12 - 9.80665f * c2;
+      const float t19 = 0.03798072f * t2 + 0.23391147f * qd[1] - 1.6018612f * t1;
+      const float t20 = 0.0016704f * qd[1] + 0.03798072f * t1 - 3.2778716f * t2;
+      const float t21 = 0.0016704f * t2 + 0.23391147f * t1 - 1.5297575f * qd[1];
+      // ---- link 3, forward, V.1-V.8 ----
+      const float t22 = qd[1] + qd[2];
+      const float t23 = c3 * t1 + s3 * t2;
+      const float t24 = s3 * t1 - c3 * t2;
+      const float t25 = qd[2] * t2 + t4;
+      const float t26 = t5 - qd[2] * t1;
+      const float t27 = qdd[1] + qdd[2];
+      const float t28 = c3 * t25 + s3 * t26;
+      const float t29 = s3 * t25 - c3 * t26;
+      const float t30 = t24 * t24;
+      const float t31 = t22 * t22;
+      const float t32 = t23 * t23;
+      const float t33 = t30 + t31 + t32;
+      const float t34 = t32 - t33;
+      const float t35 = t22 * t23;
+      const float t36 = t29 + t35;
+      const float t37 = t23 * t24;
+      const float t38 = t37 - t27;
+      const float t39 = t22 * t24;
+      const float t40 = 0.0934f * (t29 - t35) + c3 * t17 + s3 * t18 - 0.0203f * t34;
+      const float t41 = t16 - 0.0203f * t36 - 0.0934f * (t31 - t33);
+      const float t42 = s3 * t17 - 0.0203f * t38 - 0.0934f * (t28 + t39) - c3 * t18;
+      const float t43 = 0.29957503f * t23 - 0.0068208f * t24;
+      const float t44 = 0.31207502f * t22 - 0.004704f * t24;
+      const float t45 = -(0.001030225f * t24 + 0.004704f * t22 + 0.0068208f * t23);
+      // ---- link 4, forward, V.1-V.8 ----
+      const float t46 = qd[3] + t24;
+      const float t47 = c4 * t23 + s4 * t22;
+      const float t48 = c4 * t22 - s4 * t23;
+      const float t49 = qd[3] * t22 + t28;
+      const float t50 = t27 - qd[3] * t23;
+      const float t51 = qdd[3] + t29;
+      const float t52 = c4 * t49 + s4 * t50;
+      const float t53 = c4 * t50 - s4 * t49;
+      const float t54 = 3e-04f * t47;
+      const float t55 = -0.0016f * t46;
+      // ---- link 5, forward, V.1-V.8 ----
+      const float t56 = qd[4] + t48;
+      const float t57 = c5 * t47 - s5 * t46;
+      const float t58 = c5 * t46 + s5 * t47;
+      const float t59 = t52 - qd[4] * t46;
+      const float t60 = -(qd[4] * t47 + t51);
+      const float t61 = qdd[4] + t53;
+      const float t62 = c5 * t59 + s5 * t60;
+      const float t63 = 0.00288f * (t57 * t58 + t61);
+      const float t64 = 0.00288f * (t56 * t58 - t62);
+      const float t65 = -(0.00288f * (t56 * t56 + t57 * t57));
+      const float t66 = 0.00024216f * t57;
+      const float t67 = 0.00064216f * t56;
+      // ---- link 6, forward, V.1-V.8 ----
+      const float t68 = 4e-05f * (qd[5] + t58);
+      const float t69 = -(4e-05f * (c5 * t60 - qdd[5] - s5 * t59));
+      // ---- link 5, backward, V.9-V.11 ----
+      const float t70 = 0.00024216f * t62 + t56 * t68 - 0.001247328f * (t46 * t48 - t52) - 0.00288f * (c4 * t41 - s4 * t40) - t58 * t67;
+      const float t71 = 0.00064216f * t61 + 0.00288f * (0.4331f * (t46 * t47 + t53) + c4 * t40 + s4 * t41) * c5 + t58 * t66 - 0.001247328f * (2.3089356f * t42 - t47 * t47 - t48 * t48) * s5 - t57 * t68;
+      const float t72 = t57 * t67 + t69 - t56 * t66;
+      // ---- link 4, backward, V.9-V.11 ----
+      const float t73 = c5 * t63 + s5 * t65;
+      const float t74 = 3e-04f * t52 + c5 * t70 + s5 * t72 - 0.4331f * t64 - t48 * t55;
+      const float t75 = s5 * t70 + t48 * t54 - 0.0016f * t51 - c5 * t72;
+      const float t76 = 0.4331f * t73 + t46 * t54 + t47 * t55 + t71;
+      // ---- link 3, backward, V.9-V.11 ----
+      const float t77 = 0.861795f * (t27 + t37) + c4 * t73 - 0.025375f * t34 - s4 * t64;
+      const float t78 = c4 * t64 + s4 * t73 - 0.025375f * t36 - 0.861795f * (t28 - t39);
+      const float t79 = 0.861795f * (t30 - t33) + c5 * t65 - 0.025375f * t38 - s5 * t63;
+      const float t80 = 0.29957503f * t28 + c4 * t74 + t22 * t45 - 0.0068208f * t29 - 0.0934f * t79 - 0.861795f * t41 - s4 * t76 - t24 * t44;
+      const float t81 = 0.0203f * t79 + 0.025375f * t42 + 0.31207502f * t27 + 0.861795f * t40 + c4 * t76 + s4 * t74 + t24 * t43 - 0.004704f * t29 - t23 * t45;
+      const float t82 = 0.0934f * t77 + t23 * t44 - 0.001030225f * t29 - 0.004704f * t27 - 0.0068208f * t28 - 0.0203f * t78 - 0.025375f * t41 - t22 * t43 - t75;
+      // ---- link 2, backward, V.9-V.11 ----
+      const float t83 = 0.1044f * (t7 - t9) + 3.79559f * t12 + s3 * t77 - c3 * t79;
+      tau[0] = (0.0070992f * t4 + 0.023751f * qdd[1] + 0.04507992f * t15 + 0.4318f * t78 + 1.6389358f * t14 + 3.2778716f * t5 + 3.79559f * t16 + c3 * t82 + t1 * t21 - 0.0254214f * t11 - 0.2435f * (c3 * t77 + s3 * t79) - 0.92422616f * t10 - qd[1] * t19 - s3 * t80) * c2 + 3.1534822f * qdd[0] - (0.03798072f * t5 + 0.1044f * t16 + 0.23391147f * qdd[1] + c3 * t80 + s3 * t82 + t2 * t21 - 0.2435f * t83 - 1.6018612f * t4 - qd[1] * t20) * s2;
+      tau[1] = 0.0016704f * t5 + 0.23391147f * t4 + 0.4318f * t83 + 3.79559f * t18 + t1 * t20 + t81 - 0.1044f * t17 - 1.5297575f * qdd[1] - t19 * t2;
+      tau[2] = t81;
+      tau[3] = -t75;
+      tau[4] = t71;
+      tau[5] = t69;
+      out_tau[0][l] = tau[0];
+      out_tau[1][l] = tau[1];
+      out_tau[2][l] = tau[2];
+      out_tau[3][l] = tau[3];
+      out_tau[4][l] = tau[4];
+      out_tau[5][l] = tau[5];
+    }
+    for (size_t l = 0; l < m; ++l) {
+      for (size_t i = 0; i < 6; ++i) tau[(b + l) * 6 + i] = out_tau[i][l];
+    }
+  }
 }
 
 

@@ -116,7 +116,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 
 // Y(q, qd, qdd), 6 x 84 row-major: tau = Y pi, pi as puma560_mdh_parameters orders it
 // ops: 847 mul, 579 add, 0 div, 5 sin, 5 cos
-extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], const double qdd[6], double Y[504]) {
+extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT Y /* [504] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)qdd;
@@ -327,11 +327,11 @@ extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], con
   const double t164 = c3 * t42;
   // ---- link 3, forward, V.1-V.8 ----
   const double t165 = t39 - t38;
-  // ---- link 3, forward, V.1-V.8 ----
-  const double t166 = t37 - t39;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t167 = -c3 * t48;
-  const double t168 = -s3 * t48;
+  const double t166 = -c3 * t48;
+  const double t167 = -s3 * t48;
+  // ---- link 3, forward, V.1-V.8 ----
+  const double t168 = t37 - t39;
   // ---- link 3, forward, V.1-V.8 ----
   const double t169 = t38 - t37;
   // ---- link 4, backward, V.9-V.11 ----
@@ -399,24 +399,24 @@ extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], con
   // ---- link 3, backward, V.9-V.11 ----
   const double t217 = -(s4 * t216 + t186);
   const double t218 = c4 * t216 + t184;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t219 = -c4 * t79;
+  const double t220 = t219 - t210;
+  const double t221 = -s4 * t79;
+  const double t222 = t221 - t212;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t219 = t68 - t70;
+  const double t223 = t68 - t70;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t220 = c4 * t74 + s4 * t82;
-  const double t221 = s4 * t74 - c4 * t82;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t222 = -c4 * t79;
-  const double t223 = t222 - t210;
-  const double t224 = -s4 * t79;
-  const double t225 = t224 - t212;
+  const double t224 = c4 * t74 + s4 * t82;
+  const double t225 = s4 * t74 - c4 * t82;
   // ---- link 4, forward, V.1-V.8 ----
   const double t226 = t69 - t68;
   // ---- link 3, backward, V.9-V.11 ----
   const double t227 = c4 * t226 - t204;
   const double t228 = s4 * t226 + t202;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t229 = -(s4 * t67 + t222);
-  const double t230 = c4 * t67 - t224;
+  const double t229 = -(s4 * t67 + t219);
+  const double t230 = c4 * t67 - t221;
   // ---- link 4, backward, V.9-V.11 ----
   const double t231 = s5 * t114;
   const double t232 = c5 * t113 + t231;
@@ -494,22 +494,22 @@ extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], con
   // ---- link 3, backward, V.9-V.11 ----
   const double t289 = c4 * t287 - s4 * t109;
   const double t290 = c4 * t109 + s4 * t287;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t291 = -c5 * t108;
+  const double t292 = t291 - t278;
+  const double t293 = -s5 * t108;
+  const double t294 = t293 - t280;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t295 = c4 * t292 - s4 * t94;
+  const double t296 = c4 * t94 + s4 * t292;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t291 = t97 - t99;
+  const double t297 = t97 - t99;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t292 = c5 * t103 - s5 * t111;
-  const double t293 = c5 * t111 + s5 * t103;
+  const double t298 = c5 * t103 - s5 * t111;
+  const double t299 = c5 * t111 + s5 * t103;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t294 = c4 * t292 - s4 * t291;
-  const double t295 = c4 * t291 + s4 * t292;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t296 = -c5 * t108;
-  const double t297 = t296 - t278;
-  const double t298 = -s5 * t108;
-  const double t299 = t298 - t280;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t300 = c4 * t297 - s4 * t94;
-  const double t301 = c4 * t94 + s4 * t297;
+  const double t300 = c4 * t298 - s4 * t297;
+  const double t301 = c4 * t297 + s4 * t298;
   // ---- link 5, forward, V.1-V.8 ----
   const double t302 = t98 - t97;
   // ---- link 4, backward, V.9-V.11 ----
@@ -519,8 +519,8 @@ extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], con
   const double t305 = c4 * t303 + s4 * t106;
   const double t306 = s4 * t303 - c4 * t106;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t307 = s5 * t96 - t296;
-  const double t308 = -(c5 * t96 + t298);
+  const double t307 = s5 * t96 - t291;
+  const double t308 = -(c5 * t96 + t293);
   // ---- link 3, backward, V.9-V.11 ----
   const double t309 = c4 * t307 - t282;
   const double t310 = s4 * t307 - t284;
@@ -621,25 +621,25 @@ extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], con
   // ---- link 3, backward, V.9-V.11 ----
   const double t383 = c4 * t381 - s4 * t380;
   const double t384 = c4 * t380 + s4 * t381;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t385 = t123 - t125;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t386 = t325 - s6 * t385;
-  const double t387 = c6 * t385 - t323;
+  const double t385 = -c6 * t134;
+  const double t386 = t385 - s6 * t122;
+  const double t387 = -s6 * t134;
+  const double t388 = c6 * t122 + t387;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t388 = c5 * t386 - s5 * t137;
-  const double t389 = c5 * t137 + s5 * t386;
+  const double t389 = c5 * t386 - t372;
+  const double t390 = s5 * t386 - t374;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t390 = c4 * t388 - s4 * t387;
-  const double t391 = c4 * t387 + s4 * t388;
+  const double t391 = c4 * t389 - s4 * t388;
+  const double t392 = c4 * t388 + s4 * t389;
+  // ---- link 6, forward, V.1-V.8 ----
+  const double t393 = t123 - t125;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t392 = -c6 * t134;
-  const double t393 = t392 - s6 * t122;
-  const double t394 = -s6 * t134;
-  const double t395 = c6 * t122 + t394;
+  const double t394 = t325 - s6 * t393;
+  const double t395 = c6 * t393 - t323;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t396 = c5 * t393 - t372;
-  const double t397 = s5 * t393 - t374;
+  const double t396 = c5 * t394 - s5 * t137;
+  const double t397 = c5 * t137 + s5 * t394;
   // ---- link 3, backward, V.9-V.11 ----
   const double t398 = c4 * t396 - s4 * t395;
   const double t399 = c4 * t395 + s4 * t396;
@@ -655,8 +655,8 @@ extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], con
   const double t405 = c4 * t403 - s4 * t402;
   const double t406 = c4 * t402 + s4 * t403;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t407 = -(t368 + t392);
-  const double t408 = -(t370 + t394);
+  const double t407 = -(t368 + t385);
+  const double t408 = -(t370 + t387);
   // ---- link 4, backward, V.9-V.11 ----
   const double t409 = c5 * t407 + s5 * t120;
   const double t410 = s5 * t407 - c5 * t120;
@@ -669,8 +669,8 @@ extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], con
   Y[3] = 0.0;
   Y[4] = 0.0;
   Y[5] = 0.0;
-  Y[6] = 0.0;
-  Y[7] = qdd[0];
+  Y[6] = qdd[0];
+  Y[7] = 0.0;
   Y[8] = 0.0;
   Y[9] = 0.0;
   Y[10] = qd[0];
@@ -683,8 +683,8 @@ extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], con
   Y[17] = (0.4318 * t21 - t22 - t27) * c2 + (t23 + t28) * s2;
   Y[18] = -(s2 * t4 + t141);
   Y[19] = s2 * t14 - c2 * t18;
-  Y[20] = -((t6 - t8) * c2 + s2 * t12);
-  Y[21] = -(c2 * t5 + t142);
+  Y[20] = -(c2 * t5 + t142);
+  Y[21] = -((t6 - t8) * c2 + s2 * t12);
   Y[22] = (t6 - t7) * s2 + c2 * t15;
   Y[23] = t141 + t142;
   Y[24] = 0.0;
@@ -697,10 +697,10 @@ extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], con
   Y[31] = (0.2435 * t162 - c3 * t158 - s3 * t157) * s2 - (0.2435 * (s3 * t52 + t160) + s3 * t158 - 0.4318 * t51 - c3 * t157) * c2;
   Y[32] = -((c3 * t35 + t163) * s2 + (s3 * t35 + t164) * c2);
   Y[33] = (c3 * t165 + t150) * c2 - (s3 * t165 + t151) * s2;
-  Y[34] = -((c3 * t43 - s3 * t51) * s2 + (c3 * t51 + s3 * t43) * c2);
-  Y[35] = (t163 - t167) * s2 + (t164 - t168) * c2;
+  Y[34] = (t163 - t166) * s2 + (t164 - t167) * c2;
+  Y[35] = -((c3 * t43 - s3 * t51) * s2 + (c3 * t51 + s3 * t43) * c2);
   Y[36] = -((c3 * t169 + t161) * s2 + (s3 * t169 - t160) * c2);
-  Y[37] = (c3 * t36 + t168) * c2 - (s3 * t36 - t167) * s2;
+  Y[37] = (c3 * t36 + t167) * c2 - (s3 * t36 - t166) * s2;
   Y[38] = 0.0;
   Y[39] = 0.0;
   Y[40] = 0.0;
@@ -711,8 +711,8 @@ extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], con
   Y[45] = (0.2435 * t209 - c3 * t206 - s3 * t208) * s2 - (0.2435 * (c3 * t203 - s3 * t82) + s3 * t206 - 0.4318 * t205 - c3 * t208) * c2;
   Y[46] = -((c3 * t211 + t214) * s2 + (s3 * t211 + t215) * c2);
   Y[47] = -((c3 * t217 - s3 * t80) * s2 + (c3 * t80 + s3 * t217) * c2);
-  Y[48] = -((c3 * t219 + s3 * t220) * c2 + (c3 * t220 - s3 * t219) * s2);
-  Y[49] = (c3 * t65 - s3 * t223) * c2 - (c3 * t223 + s3 * t65) * s2;
+  Y[48] = (c3 * t65 - s3 * t220) * c2 - (c3 * t220 + s3 * t65) * s2;
+  Y[49] = -((c3 * t223 + s3 * t224) * c2 + (c3 * t224 - s3 * t223) * s2);
   Y[50] = (c3 * t77 - s3 * t227) * c2 - (c3 * t227 + s3 * t77) * s2;
   Y[51] = -((c3 * t229 - t214) * s2 + (s3 * t229 - t215) * c2);
   Y[52] = 0.0;
@@ -725,7 +725,7 @@ extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], con
   Y[59] = (0.2435 * t277 - c3 * t274 - s3 * t276) * s2 - (0.2435 * (c3 * t272 - s3 * t269) + s3 * t274 - 0.4318 * t273 - c3 * t276) * c2;
   Y[60] = -((c3 * t281 + s3 * t283) * c2 + (c3 * t283 - s3 * t281) * s2);
   Y[61] = -((c3 * t288 + s3 * t289) * c2 + (c3 * t289 - s3 * t288) * s2);
-  Y[62] = -((c3 * t293 + s3 * t294) * c2 + (c3 * t294 - s3 * t293) * s2);
+  Y[62] = -((c3 * t294 + s3 * t295) * c2 + (c3 * t295 - s3 * t294) * s2);
   Y[63] = -((c3 * t299 + s3 * t300) * c2 + (c3 * t300 - s3 * t299) * s2);
   Y[64] = -((c3 * t304 + s3 * t305) * c2 + (c3 * t305 - s3 * t304) * s2);
   Y[65] = -((c3 * t308 + s3 * t309) * c2 + (c3 * t309 - s3 * t308) * s2);
@@ -739,7 +739,7 @@ extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], con
   Y[73] = (0.2435 * t367 - c3 * t364 - s3 * t366) * s2 - (0.2435 * (c3 * t362 - s3 * t358) + s3 * t364 - 0.4318 * t363 - c3 * t366) * c2;
   Y[74] = -((c3 * t375 + s3 * t376) * c2 + (c3 * t376 - s3 * t375) * s2);
   Y[75] = -((c3 * t382 + s3 * t383) * c2 + (c3 * t383 - s3 * t382) * s2);
-  Y[76] = -((c3 * t389 + s3 * t390) * c2 + (c3 * t390 - s3 * t389) * s2);
+  Y[76] = -((c3 * t390 + s3 * t391) * c2 + (c3 * t391 - s3 * t390) * s2);
   Y[77] = -((c3 * t397 + s3 * t398) * c2 + (c3 * t398 - s3 * t397) * s2);
   Y[78] = -((c3 * t404 + s3 * t405) * c2 + (c3 * t405 - s3 * t404) * s2);
   Y[79] = -((c3 * t410 + s3 * t411) * c2 + (c3 * t411 - s3 * t410) * s2);
@@ -767,8 +767,8 @@ extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], con
   Y[101] = 0.4318 * t20;
   Y[102] = -t11;
   Y[103] = t8 - t7;
-  Y[104] = -t20;
-  Y[105] = t11;
+  Y[104] = t11;
+  Y[105] = -t20;
   Y[106] = t19;
   Y[107] = qdd[1];
   Y[108] = qd[1];
@@ -781,8 +781,8 @@ extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], con
   Y[115] = 0.4318 * t162 + t159;
   Y[116] = t44;
   Y[117] = t49;
-  Y[118] = t166;
-  Y[119] = t34;
+  Y[118] = t34;
+  Y[119] = t168;
   Y[120] = -t46;
   Y[121] = -t44;
   Y[122] = 0.0;
@@ -795,7 +795,7 @@ extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], con
   Y[129] = 0.4318 * t209 + t207;
   Y[130] = t213;
   Y[131] = t218;
-  Y[132] = t221;
+  Y[132] = t222;
   Y[133] = t225;
   Y[134] = t228;
   Y[135] = t230;
@@ -809,7 +809,7 @@ extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], con
   Y[143] = 0.4318 * t277 + t275;
   Y[144] = t285;
   Y[145] = t290;
-  Y[146] = t295;
+  Y[146] = t296;
   Y[147] = t301;
   Y[148] = t306;
   Y[149] = t310;
@@ -823,7 +823,7 @@ extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], con
   Y[157] = 0.4318 * t367 + t365;
   Y[158] = t377;
   Y[159] = t384;
-  Y[160] = t391;
+  Y[160] = t392;
   Y[161] = t399;
   Y[162] = t406;
   Y[163] = t412;
@@ -865,8 +865,8 @@ extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], con
   Y[199] = t159;
   Y[200] = t44;
   Y[201] = t49;
-  Y[202] = t166;
-  Y[203] = t34;
+  Y[202] = t34;
+  Y[203] = t168;
   Y[204] = -t46;
   Y[205] = -t44;
   Y[206] = qd[2];
@@ -879,7 +879,7 @@ extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], con
   Y[213] = t207;
   Y[214] = t213;
   Y[215] = t218;
-  Y[216] = t221;
+  Y[216] = t222;
   Y[217] = t225;
   Y[218] = t228;
   Y[219] = t230;
@@ -893,7 +893,7 @@ extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], con
   Y[227] = t275;
   Y[228] = t285;
   Y[229] = t290;
-  Y[230] = t295;
+  Y[230] = t296;
   Y[231] = t301;
   Y[232] = t306;
   Y[233] = t310;
@@ -907,7 +907,7 @@ extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], con
   Y[241] = t365;
   Y[242] = t377;
   Y[243] = t384;
-  Y[244] = t391;
+  Y[244] = t392;
   Y[245] = t399;
   Y[246] = t406;
   Y[247] = t412;
@@ -963,8 +963,8 @@ extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], con
   Y[297] = -t86;
   Y[298] = -t75;
   Y[299] = -t80;
-  Y[300] = -t219;
-  Y[301] = t65;
+  Y[300] = t65;
+  Y[301] = -t223;
   Y[302] = t77;
   Y[303] = t75;
   Y[304] = qd[3];
@@ -977,7 +977,7 @@ extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], con
   Y[311] = t246;
   Y[312] = -t281;
   Y[313] = -t288;
-  Y[314] = -t293;
+  Y[314] = -t294;
   Y[315] = -t299;
   Y[316] = -t304;
   Y[317] = -t308;
@@ -991,7 +991,7 @@ extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], con
   Y[325] = -t359;
   Y[326] = -t375;
   Y[327] = -t382;
-  Y[328] = -t389;
+  Y[328] = -t390;
   Y[329] = -t397;
   Y[330] = -t404;
   Y[331] = -t410;
@@ -1061,8 +1061,8 @@ extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], con
   Y[395] = t113;
   Y[396] = t104;
   Y[397] = t109;
-  Y[398] = t291;
-  Y[399] = t94;
+  Y[398] = t94;
+  Y[399] = t297;
   Y[400] = -t106;
   Y[401] = -t104;
   Y[402] = qd[4];
@@ -1075,7 +1075,7 @@ extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], con
   Y[409] = t311;
   Y[410] = t371;
   Y[411] = t380;
-  Y[412] = t387;
+  Y[412] = t388;
   Y[413] = t395;
   Y[414] = t402;
   Y[415] = t408;
@@ -1159,8 +1159,8 @@ extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], con
   Y[493] = 0.0;
   Y[494] = -t128;
   Y[495] = t378;
-  Y[496] = -t137;
-  Y[497] = t128;
+  Y[496] = t128;
+  Y[497] = -t137;
   Y[498] = t136;
   Y[499] = t120;
   Y[500] = qd[5];
@@ -1171,7 +1171,7 @@ extern "C" void puma560_mdh_regressor(const double q[6], const double qd[6], con
 
 // Y(q, qd, qdd), 6 x 84 row-major: tau = Y pi, pi as puma560_mdh_parameters orders it
 // ops: 847 mul, 579 add, 0 div, 5 sin, 5 cos
-extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], const float qdd[6], float Y[504]) {
+extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT Y /* [504] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)qdd;
@@ -1379,11 +1379,11 @@ extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], con
   const float t164 = c3 * t42;
   // ---- link 3, forward, V.1-V.8 ----
   const float t165 = t39 - t38;
-  // ---- link 3, forward, V.1-V.8 ----
-  const float t166 = t37 - t39;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t167 = -c3 * t48;
-  const float t168 = -s3 * t48;
+  const float t166 = -c3 * t48;
+  const float t167 = -s3 * t48;
+  // ---- link 3, forward, V.1-V.8 ----
+  const float t168 = t37 - t39;
   // ---- link 3, forward, V.1-V.8 ----
   const float t169 = t38 - t37;
   // ---- link 4, backward, V.9-V.11 ----
@@ -1451,24 +1451,24 @@ extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], con
   // ---- link 3, backward, V.9-V.11 ----
   const float t217 = -(s4 * t216 + t186);
   const float t218 = c4 * t216 + t184;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t219 = -c4 * t79;
+  const float t220 = t219 - t210;
+  const float t221 = -s4 * t79;
+  const float t222 = t221 - t212;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t219 = t68 - t70;
+  const float t223 = t68 - t70;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t220 = c4 * t74 + s4 * t82;
-  const float t221 = s4 * t74 - c4 * t82;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t222 = -c4 * t79;
-  const float t223 = t222 - t210;
-  const float t224 = -s4 * t79;
-  const float t225 = t224 - t212;
+  const float t224 = c4 * t74 + s4 * t82;
+  const float t225 = s4 * t74 - c4 * t82;
   // ---- link 4, forward, V.1-V.8 ----
   const float t226 = t69 - t68;
   // ---- link 3, backward, V.9-V.11 ----
   const float t227 = c4 * t226 - t204;
   const float t228 = s4 * t226 + t202;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t229 = -(s4 * t67 + t222);
-  const float t230 = c4 * t67 - t224;
+  const float t229 = -(s4 * t67 + t219);
+  const float t230 = c4 * t67 - t221;
   // ---- link 4, backward, V.9-V.11 ----
   const float t231 = s5 * t114;
   const float t232 = c5 * t113 + t231;
@@ -1546,22 +1546,22 @@ extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], con
   // ---- link 3, backward, V.9-V.11 ----
   const float t289 = c4 * t287 - s4 * t109;
   const float t290 = c4 * t109 + s4 * t287;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t291 = -c5 * t108;
+  const float t292 = t291 - t278;
+  const float t293 = -s5 * t108;
+  const float t294 = t293 - t280;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t295 = c4 * t292 - s4 * t94;
+  const float t296 = c4 * t94 + s4 * t292;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t291 = t97 - t99;
+  const float t297 = t97 - t99;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t292 = c5 * t103 - s5 * t111;
-  const float t293 = c5 * t111 + s5 * t103;
+  const float t298 = c5 * t103 - s5 * t111;
+  const float t299 = c5 * t111 + s5 * t103;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t294 = c4 * t292 - s4 * t291;
-  const float t295 = c4 * t291 + s4 * t292;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t296 = -c5 * t108;
-  const float t297 = t296 - t278;
-  const float t298 = -s5 * t108;
-  const float t299 = t298 - t280;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t300 = c4 * t297 - s4 * t94;
-  const float t301 = c4 * t94 + s4 * t297;
+  const float t300 = c4 * t298 - s4 * t297;
+  const float t301 = c4 * t297 + s4 * t298;
   // ---- link 5, forward, V.1-V.8 ----
   const float t302 = t98 - t97;
   // ---- link 4, backward, V.9-V.11 ----
@@ -1571,8 +1571,8 @@ extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], con
   const float t305 = c4 * t303 + s4 * t106;
   const float t306 = s4 * t303 - c4 * t106;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t307 = s5 * t96 - t296;
-  const float t308 = -(c5 * t96 + t298);
+  const float t307 = s5 * t96 - t291;
+  const float t308 = -(c5 * t96 + t293);
   // ---- link 3, backward, V.9-V.11 ----
   const float t309 = c4 * t307 - t282;
   const float t310 = s4 * t307 - t284;
@@ -1673,25 +1673,25 @@ extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], con
   // ---- link 3, backward, V.9-V.11 ----
   const float t383 = c4 * t381 - s4 * t380;
   const float t384 = c4 * t380 + s4 * t381;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t385 = t123 - t125;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t386 = t325 - s6 * t385;
-  const float t387 = c6 * t385 - t323;
+  const float t385 = -c6 * t134;
+  const float t386 = t385 - s6 * t122;
+  const float t387 = -s6 * t134;
+  const float t388 = c6 * t122 + t387;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t388 = c5 * t386 - s5 * t137;
-  const float t389 = c5 * t137 + s5 * t386;
+  const float t389 = c5 * t386 - t372;
+  const float t390 = s5 * t386 - t374;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t390 = c4 * t388 - s4 * t387;
-  const float t391 = c4 * t387 + s4 * t388;
+  const float t391 = c4 * t389 - s4 * t388;
+  const float t392 = c4 * t388 + s4 * t389;
+  // ---- link 6, forward, V.1-V.8 ----
+  const float t393 = t123 - t125;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t392 = -c6 * t134;
-  const float t393 = t392 - s6 * t122;
-  const float t394 = -s6 * t134;
-  const float t395 = c6 * t122 + t394;
+  const float t394 = t325 - s6 * t393;
+  const float t395 = c6 * t393 - t323;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t396 = c5 * t393 - t372;
-  const float t397 = s5 * t393 - t374;
+  const float t396 = c5 * t394 - s5 * t137;
+  const float t397 = c5 * t137 + s5 * t394;
   // ---- link 3, backward, V.9-V.11 ----
   const float t398 = c4 * t396 - s4 * t395;
   const float t399 = c4 * t395 + s4 * t396;
@@ -1707,8 +1707,8 @@ extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], con
   const float t405 = c4 * t403 - s4 * t402;
   const float t406 = c4 * t402 + s4 * t403;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t407 = -(t368 + t392);
-  const float t408 = -(t370 + t394);
+  const float t407 = -(t368 + t385);
+  const float t408 = -(t370 + t387);
   // ---- link 4, backward, V.9-V.11 ----
   const float t409 = c5 * t407 + s5 * t120;
   const float t410 = s5 * t407 - c5 * t120;
@@ -1721,8 +1721,8 @@ extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], con
   Y[3] = 0.0f;
   Y[4] = 0.0f;
   Y[5] = 0.0f;
-  Y[6] = 0.0f;
-  Y[7] = qdd[0];
+  Y[6] = qdd[0];
+  Y[7] = 0.0f;
   Y[8] = 0.0f;
   Y[9] = 0.0f;
   Y[10] = qd[0];
@@ -1735,8 +1735,8 @@ extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], con
   Y[17] = (0.4318f * t21 - t22 - t27) * c2 + (t23 + t28) * s2;
   Y[18] = -(s2 * t4 + t141);
   Y[19] = s2 * t14 - c2 * t18;
-  Y[20] = -((t6 - t8) * c2 + s2 * t12);
-  Y[21] = -(c2 * t5 + t142);
+  Y[20] = -(c2 * t5 + t142);
+  Y[21] = -((t6 - t8) * c2 + s2 * t12);
   Y[22] = (t6 - t7) * s2 + c2 * t15;
   Y[23] = t141 + t142;
   Y[24] = 0.0f;
@@ -1749,10 +1749,10 @@ extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], con
   Y[31] = (0.2435f * t162 - c3 * t158 - s3 * t157) * s2 - (0.2435f * (s3 * t52 + t160) + s3 * t158 - 0.4318f * t51 - c3 * t157) * c2;
   Y[32] = -((c3 * t35 + t163) * s2 + (s3 * t35 + t164) * c2);
   Y[33] = (c3 * t165 + t150) * c2 - (s3 * t165 + t151) * s2;
-  Y[34] = -((c3 * t43 - s3 * t51) * s2 + (c3 * t51 + s3 * t43) * c2);
-  Y[35] = (t163 - t167) * s2 + (t164 - t168) * c2;
+  Y[34] = (t163 - t166) * s2 + (t164 - t167) * c2;
+  Y[35] = -((c3 * t43 - s3 * t51) * s2 + (c3 * t51 + s3 * t43) * c2);
   Y[36] = -((c3 * t169 + t161) * s2 + (s3 * t169 - t160) * c2);
-  Y[37] = (c3 * t36 + t168) * c2 - (s3 * t36 - t167) * s2;
+  Y[37] = (c3 * t36 + t167) * c2 - (s3 * t36 - t166) * s2;
   Y[38] = 0.0f;
   Y[39] = 0.0f;
   Y[40] = 0.0f;
@@ -1763,8 +1763,8 @@ extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], con
   Y[45] = (0.2435f * t209 - c3 * t206 - s3 * t208) * s2 - (0.2435f * (c3 * t203 - s3 * t82) + s3 * t206 - 0.4318f * t205 - c3 * t208) * c2;
   Y[46] = -((c3 * t211 + t214) * s2 + (s3 * t211 + t215) * c2);
   Y[47] = -((c3 * t217 - s3 * t80) * s2 + (c3 * t80 + s3 * t217) * c2);
-  Y[48] = -((c3 * t219 + s3 * t220) * c2 + (c3 * t220 - s3 * t219) * s2);
-  Y[49] = (c3 * t65 - s3 * t223) * c2 - (c3 * t223 + s3 * t65) * s2;
+  Y[48] = (c3 * t65 - s3 * t220) * c2 - (c3 * t220 + s3 * t65) * s2;
+  Y[49] = -((c3 * t223 + s3 * t224) * c2 + (c3 * t224 - s3 * t223) * s2);
   Y[50] = (c3 * t77 - s3 * t227) * c2 - (c3 * t227 + s3 * t77) * s2;
   Y[51] = -((c3 * t229 - t214) * s2 + (s3 * t229 - t215) * c2);
   Y[52] = 0.0f;
@@ -1777,7 +1777,7 @@ extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], con
   Y[59] = (0.2435f * t277 - c3 * t274 - s3 * t276) * s2 - (0.2435f * (c3 * t272 - s3 * t269) + s3 * t274 - 0.4318f * t273 - c3 * t276) * c2;
   Y[60] = -((c3 * t281 + s3 * t283) * c2 + (c3 * t283 - s3 * t281) * s2);
   Y[61] = -((c3 * t288 + s3 * t289) * c2 + (c3 * t289 - s3 * t288) * s2);
-  Y[62] = -((c3 * t293 + s3 * t294) * c2 + (c3 * t294 - s3 * t293) * s2);
+  Y[62] = -((c3 * t294 + s3 * t295) * c2 + (c3 * t295 - s3 * t294) * s2);
   Y[63] = -((c3 * t299 + s3 * t300) * c2 + (c3 * t300 - s3 * t299) * s2);
   Y[64] = -((c3 * t304 + s3 * t305) * c2 + (c3 * t305 - s3 * t304) * s2);
   Y[65] = -((c3 * t308 + s3 * t309) * c2 + (c3 * t309 - s3 * t308) * s2);
@@ -1791,7 +1791,7 @@ extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], con
   Y[73] = (0.2435f * t367 - c3 * t364 - s3 * t366) * s2 - (0.2435f * (c3 * t362 - s3 * t358) + s3 * t364 - 0.4318f * t363 - c3 * t366) * c2;
   Y[74] = -((c3 * t375 + s3 * t376) * c2 + (c3 * t376 - s3 * t375) * s2);
   Y[75] = -((c3 * t382 + s3 * t383) * c2 + (c3 * t383 - s3 * t382) * s2);
-  Y[76] = -((c3 * t389 + s3 * t390) * c2 + (c3 * t390 - s3 * t389) * s2);
+  Y[76] = -((c3 * t390 + s3 * t391) * c2 + (c3 * t391 - s3 * t390) * s2);
   Y[77] = -((c3 * t397 + s3 * t398) * c2 + (c3 * t398 - s3 * t397) * s2);
   Y[78] = -((c3 * t404 + s3 * t405) * c2 + (c3 * t405 - s3 * t404) * s2);
   Y[79] = -((c3 * t410 + s3 * t411) * c2 + (c3 * t411 - s3 * t410) * s2);
@@ -1819,8 +1819,8 @@ extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], con
   Y[101] = 0.4318f * t20;
   Y[102] = -t11;
   Y[103] = t8 - t7;
-  Y[104] = -t20;
-  Y[105] = t11;
+  Y[104] = t11;
+  Y[105] = -t20;
   Y[106] = t19;
   Y[107] = qdd[1];
   Y[108] = qd[1];
@@ -1833,8 +1833,8 @@ extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], con
   Y[115] = 0.4318f * t162 + t159;
   Y[116] = t44;
   Y[117] = t49;
-  Y[118] = t166;
-  Y[119] = t34;
+  Y[118] = t34;
+  Y[119] = t168;
   Y[120] = -t46;
   Y[121] = -t44;
   Y[122] = 0.0f;
@@ -1847,7 +1847,7 @@ extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], con
   Y[129] = 0.4318f * t209 + t207;
   Y[130] = t213;
   Y[131] = t218;
-  Y[132] = t221;
+  Y[132] = t222;
   Y[133] = t225;
   Y[134] = t228;
   Y[135] = t230;
@@ -1861,7 +1861,7 @@ extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], con
   Y[143] = 0.4318f * t277 + t275;
   Y[144] = t285;
   Y[145] = t290;
-  Y[146] = t295;
+  Y[146] = t296;
   Y[147] = t301;
   Y[148] = t306;
   Y[149] = t310;
@@ -1875,7 +1875,7 @@ extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], con
   Y[157] = 0.4318f * t367 + t365;
   Y[158] = t377;
   Y[159] = t384;
-  Y[160] = t391;
+  Y[160] = t392;
   Y[161] = t399;
   Y[162] = t406;
   Y[163] = t412;
@@ -1917,8 +1917,8 @@ extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], con
   Y[199] = t159;
   Y[200] = t44;
   Y[201] = t49;
-  Y[202] = t166;
-  Y[203] = t34;
+  Y[202] = t34;
+  Y[203] = t168;
   Y[204] = -t46;
   Y[205] = -t44;
   Y[206] = qd[2];
@@ -1931,7 +1931,7 @@ extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], con
   Y[213] = t207;
   Y[214] = t213;
   Y[215] = t218;
-  Y[216] = t221;
+  Y[216] = t222;
   Y[217] = t225;
   Y[218] = t228;
   Y[219] = t230;
@@ -1945,7 +1945,7 @@ extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], con
   Y[227] = t275;
   Y[228] = t285;
   Y[229] = t290;
-  Y[230] = t295;
+  Y[230] = t296;
   Y[231] = t301;
   Y[232] = t306;
   Y[233] = t310;
@@ -1959,7 +1959,7 @@ extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], con
   Y[241] = t365;
   Y[242] = t377;
   Y[243] = t384;
-  Y[244] = t391;
+  Y[244] = t392;
   Y[245] = t399;
   Y[246] = t406;
   Y[247] = t412;
@@ -2015,8 +2015,8 @@ extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], con
   Y[297] = -t86;
   Y[298] = -t75;
   Y[299] = -t80;
-  Y[300] = -t219;
-  Y[301] = t65;
+  Y[300] = t65;
+  Y[301] = -t223;
   Y[302] = t77;
   Y[303] = t75;
   Y[304] = qd[3];
@@ -2029,7 +2029,7 @@ extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], con
   Y[311] = t246;
   Y[312] = -t281;
   Y[313] = -t288;
-  Y[314] = -t293;
+  Y[314] = -t294;
   Y[315] = -t299;
   Y[316] = -t304;
   Y[317] = -t308;
@@ -2043,7 +2043,7 @@ extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], con
   Y[325] = -t359;
   Y[326] = -t375;
   Y[327] = -t382;
-  Y[328] = -t389;
+  Y[328] = -t390;
   Y[329] = -t397;
   Y[330] = -t404;
   Y[331] = -t410;
@@ -2113,8 +2113,8 @@ extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], con
   Y[395] = t113;
   Y[396] = t104;
   Y[397] = t109;
-  Y[398] = t291;
-  Y[399] = t94;
+  Y[398] = t94;
+  Y[399] = t297;
   Y[400] = -t106;
   Y[401] = -t104;
   Y[402] = qd[4];
@@ -2127,7 +2127,7 @@ extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], con
   Y[409] = t311;
   Y[410] = t371;
   Y[411] = t380;
-  Y[412] = t387;
+  Y[412] = t388;
   Y[413] = t395;
   Y[414] = t402;
   Y[415] = t408;
@@ -2211,8 +2211,8 @@ extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], con
   Y[493] = 0.0f;
   Y[494] = -t128;
   Y[495] = t378;
-  Y[496] = -t137;
-  Y[497] = t128;
+  Y[496] = t128;
+  Y[497] = -t137;
   Y[498] = t136;
   Y[499] = t120;
   Y[500] = qd[5];
@@ -2223,7 +2223,7 @@ extern "C" void puma560_mdh_regressor_f(const float q[6], const float qd[6], con
 
 // Y_B(q, qd, qdd), 6 x 58 row-major: tau = Y_B pi_B, the columns of Y kept as base
 // ops: 583 mul, 409 add, 0 div, 5 sin, 5 cos
-extern "C" void puma560_mdh_base_regressor(const double q[6], const double qd[6], const double qdd[6], double YB[348]) {
+extern "C" void puma560_mdh_base_regressor(const double q[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT YB /* [348] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)qdd;
@@ -2449,14 +2449,14 @@ extern "C" void puma560_mdh_base_regressor(const double q[6], const double qd[6]
   // ---- link 3, backward, V.9-V.11 ----
   const double t173 = -(s4 * t172 + t152);
   const double t174 = c4 * t172 + t150;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t175 = -(c4 * t72 + t168);
+  const double t176 = -(s4 * t72 + t170);
   // ---- link 4, forward, V.1-V.8 ----
-  const double t175 = t62 - t64;
+  const double t177 = t62 - t64;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t176 = c4 * t68 + s4 * t75;
-  const double t177 = s4 * t68 - c4 * t75;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t178 = -(c4 * t72 + t168);
-  const double t179 = -(s4 * t72 + t170);
+  const double t178 = c4 * t68 + s4 * t75;
+  const double t179 = s4 * t68 - c4 * t75;
   // ---- link 4, forward, V.1-V.8 ----
   const double t180 = t63 - t62;
   // ---- link 3, backward, V.9-V.11 ----
@@ -2510,20 +2510,20 @@ extern "C" void puma560_mdh_base_regressor(const double q[6], const double qd[6]
   // ---- link 3, backward, V.9-V.11 ----
   const double t218 = c4 * t216 - s4 * t99;
   const double t219 = c4 * t99 + s4 * t216;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t220 = -(c5 * t98 + t209);
+  const double t221 = -(s5 * t98 + t211);
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t222 = c4 * t220 - s4 * t85;
+  const double t223 = c4 * t85 + s4 * t220;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t220 = t88 - t90;
+  const double t224 = t88 - t90;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t221 = c5 * t94 - s5 * t101;
-  const double t222 = c5 * t101 + s5 * t94;
+  const double t225 = c5 * t94 - s5 * t101;
+  const double t226 = c5 * t101 + s5 * t94;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t223 = c4 * t221 - s4 * t220;
-  const double t224 = c4 * t220 + s4 * t221;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t225 = -(c5 * t98 + t209);
-  const double t226 = -(s5 * t98 + t211);
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t227 = c4 * t225 - s4 * t85;
-  const double t228 = c4 * t85 + s4 * t225;
+  const double t227 = c4 * t225 - s4 * t224;
+  const double t228 = c4 * t224 + s4 * t225;
   // ---- link 5, forward, V.1-V.8 ----
   const double t229 = t89 - t88;
   // ---- link 4, backward, V.9-V.11 ----
@@ -2643,8 +2643,8 @@ extern "C" void puma560_mdh_base_regressor(const double q[6], const double qd[6]
   YB[15] = (0.2435 * t142 - c3 * t138 - s3 * t137) * s2 - (0.2435 * (s3 * t48 + t140) + s3 * t138 - 0.4318 * t47 - c3 * t137) * c2;
   YB[16] = -((c3 * t32 + t143) * s2 + (s3 * t32 + t144) * c2);
   YB[17] = (c3 * t145 + t134) * c2 - (s3 * t145 + t135) * s2;
-  YB[18] = -((c3 * t40 - s3 * t47) * s2 + (c3 * t47 + s3 * t40) * c2);
-  YB[19] = (c3 * t44 + t143) * s2 + (s3 * t44 + t144) * c2;
+  YB[18] = (c3 * t44 + t143) * s2 + (s3 * t44 + t144) * c2;
+  YB[19] = -((c3 * t40 - s3 * t47) * s2 + (c3 * t47 + s3 * t40) * c2);
   YB[20] = -((c3 * t147 + t141) * s2 + (s3 * t147 - t140) * c2);
   YB[21] = 0.0;
   YB[22] = 0.0;
@@ -2654,8 +2654,8 @@ extern "C" void puma560_mdh_base_regressor(const double q[6], const double qd[6]
   YB[26] = (0.2435 * t167 - c3 * t164 - s3 * t166) * s2 - (0.2435 * (c3 * t161 - s3 * t75) + s3 * t164 - 0.4318 * t163 - c3 * t166) * c2;
   YB[27] = -((c3 * t169 - s3 * t69) * s2 + (c3 * t69 + s3 * t169) * c2);
   YB[28] = -((c3 * t173 - s3 * t73) * s2 + (c3 * t73 + s3 * t173) * c2);
-  YB[29] = -((c3 * t175 + s3 * t176) * c2 + (c3 * t176 - s3 * t175) * s2);
-  YB[30] = (c3 * t59 - s3 * t178) * c2 - (c3 * t178 + s3 * t59) * s2;
+  YB[29] = (c3 * t59 - s3 * t175) * c2 - (c3 * t175 + s3 * t59) * s2;
+  YB[30] = -((c3 * t177 + s3 * t178) * c2 + (c3 * t178 - s3 * t177) * s2);
   YB[31] = (c3 * t71 - s3 * t181) * c2 - (c3 * t181 + s3 * t71) * s2;
   YB[32] = 0.0;
   YB[33] = 0.0;
@@ -2665,7 +2665,7 @@ extern "C" void puma560_mdh_base_regressor(const double q[6], const double qd[6]
   YB[37] = (0.2435 * t208 - c3 * t205 - s3 * t207) * s2 - (0.2435 * (c3 * t203 - s3 * t200) + s3 * t205 - 0.4318 * t204 - c3 * t207) * c2;
   YB[38] = -((c3 * t212 + s3 * t213) * c2 + (c3 * t213 - s3 * t212) * s2);
   YB[39] = -((c3 * t217 + s3 * t218) * c2 + (c3 * t218 - s3 * t217) * s2);
-  YB[40] = -((c3 * t222 + s3 * t223) * c2 + (c3 * t223 - s3 * t222) * s2);
+  YB[40] = -((c3 * t221 + s3 * t222) * c2 + (c3 * t222 - s3 * t221) * s2);
   YB[41] = -((c3 * t226 + s3 * t227) * c2 + (c3 * t227 - s3 * t226) * s2);
   YB[42] = -((c3 * t231 + s3 * t232) * c2 + (c3 * t232 - s3 * t231) * s2);
   YB[43] = 0.0;
@@ -2701,8 +2701,8 @@ extern "C" void puma560_mdh_base_regressor(const double q[6], const double qd[6]
   YB[73] = 0.4318 * t142 + t139;
   YB[74] = t41;
   YB[75] = t45;
-  YB[76] = t146;
-  YB[77] = t31;
+  YB[76] = t31;
+  YB[77] = t146;
   YB[78] = -t43;
   YB[79] = 0.0;
   YB[80] = 0.0;
@@ -2712,7 +2712,7 @@ extern "C" void puma560_mdh_base_regressor(const double q[6], const double qd[6]
   YB[84] = 0.4318 * t167 + t165;
   YB[85] = t171;
   YB[86] = t174;
-  YB[87] = t177;
+  YB[87] = t176;
   YB[88] = t179;
   YB[89] = t182;
   YB[90] = 0.0;
@@ -2723,7 +2723,7 @@ extern "C" void puma560_mdh_base_regressor(const double q[6], const double qd[6]
   YB[95] = 0.4318 * t208 + t206;
   YB[96] = t214;
   YB[97] = t219;
-  YB[98] = t224;
+  YB[98] = t223;
   YB[99] = t228;
   YB[100] = t233;
   YB[101] = 0.0;
@@ -2759,8 +2759,8 @@ extern "C" void puma560_mdh_base_regressor(const double q[6], const double qd[6]
   YB[131] = t139;
   YB[132] = t41;
   YB[133] = t45;
-  YB[134] = t146;
-  YB[135] = t31;
+  YB[134] = t31;
+  YB[135] = t146;
   YB[136] = -t43;
   YB[137] = qd[2];
   YB[138] = up3;
@@ -2770,7 +2770,7 @@ extern "C" void puma560_mdh_base_regressor(const double q[6], const double qd[6]
   YB[142] = t165;
   YB[143] = t171;
   YB[144] = t174;
-  YB[145] = t177;
+  YB[145] = t176;
   YB[146] = t179;
   YB[147] = t182;
   YB[148] = 0.0;
@@ -2781,7 +2781,7 @@ extern "C" void puma560_mdh_base_regressor(const double q[6], const double qd[6]
   YB[153] = t206;
   YB[154] = t214;
   YB[155] = t219;
-  YB[156] = t224;
+  YB[156] = t223;
   YB[157] = t228;
   YB[158] = t233;
   YB[159] = 0.0;
@@ -2828,8 +2828,8 @@ extern "C" void puma560_mdh_base_regressor(const double q[6], const double qd[6]
   YB[200] = -t77;
   YB[201] = -t69;
   YB[202] = -t73;
-  YB[203] = -t175;
-  YB[204] = t59;
+  YB[203] = t59;
+  YB[204] = -t177;
   YB[205] = t71;
   YB[206] = qd[3];
   YB[207] = up4;
@@ -2839,7 +2839,7 @@ extern "C" void puma560_mdh_base_regressor(const double q[6], const double qd[6]
   YB[211] = t187;
   YB[212] = -t212;
   YB[213] = -t217;
-  YB[214] = -t222;
+  YB[214] = -t221;
   YB[215] = -t226;
   YB[216] = -t231;
   YB[217] = 0.0;
@@ -2897,8 +2897,8 @@ extern "C" void puma560_mdh_base_regressor(const double q[6], const double qd[6]
   YB[269] = t103;
   YB[270] = t95;
   YB[271] = t99;
-  YB[272] = t220;
-  YB[273] = t85;
+  YB[272] = t85;
+  YB[273] = t224;
   YB[274] = -t97;
   YB[275] = qd[4];
   YB[276] = up5;
@@ -2977,7 +2977,7 @@ extern "C" void puma560_mdh_base_regressor(const double q[6], const double qd[6]
 
 // Y_B(q, qd, qdd), 6 x 58 row-major: tau = Y_B pi_B, the columns of Y kept as base
 // ops: 583 mul, 409 add, 0 div, 5 sin, 5 cos
-extern "C" void puma560_mdh_base_regressor_f(const float q[6], const float qd[6], const float qdd[6], float YB[348]) {
+extern "C" void puma560_mdh_base_regressor_f(const float q[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT YB /* [348] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)qdd;
@@ -3200,14 +3200,14 @@ extern "C" void puma560_mdh_base_regressor_f(const float q[6], const float qd[6]
   // ---- link 3, backward, V.9-V.11 ----
   const float t173 = -(s4 * t172 + t152);
   const float t174 = c4 * t172 + t150;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t175 = -(c4 * t72 + t168);
+  const float t176 = -(s4 * t72 + t170);
   // ---- link 4, forward, V.1-V.8 ----
-  const float t175 = t62 - t64;
+  const float t177 = t62 - t64;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t176 = c4 * t68 + s4 * t75;
-  const float t177 = s4 * t68 - c4 * t75;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t178 = -(c4 * t72 + t168);
-  const float t179 = -(s4 * t72 + t170);
+  const float t178 = c4 * t68 + s4 * t75;
+  const float t179 = s4 * t68 - c4 * t75;
   // ---- link 4, forward, V.1-V.8 ----
   const float t180 = t63 - t62;
   // ---- link 3, backward, V.9-V.11 ----
@@ -3261,20 +3261,20 @@ extern "C" void puma560_mdh_base_regressor_f(const float q[6], const float qd[6]
   // ---- link 3, backward, V.9-V.11 ----
   const float t218 = c4 * t216 - s4 * t99;
   const float t219 = c4 * t99 + s4 * t216;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t220 = -(c5 * t98 + t209);
+  const float t221 = -(s5 * t98 + t211);
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t222 = c4 * t220 - s4 * t85;
+  const float t223 = c4 * t85 + s4 * t220;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t220 = t88 - t90;
+  const float t224 = t88 - t90;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t221 = c5 * t94 - s5 * t101;
-  const float t222 = c5 * t101 + s5 * t94;
+  const float t225 = c5 * t94 - s5 * t101;
+  const float t226 = c5 * t101 + s5 * t94;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t223 = c4 * t221 - s4 * t220;
-  const float t224 = c4 * t220 + s4 * t221;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t225 = -(c5 * t98 + t209);
-  const float t226 = -(s5 * t98 + t211);
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t227 = c4 * t225 - s4 * t85;
-  const float t228 = c4 * t85 + s4 * t225;
+  const float t227 = c4 * t225 - s4 * t224;
+  const float t228 = c4 * t224 + s4 * t225;
   // ---- link 5, forward, V.1-V.8 ----
   const float t229 = t89 - t88;
   // ---- link 4, backward, V.9-V.11 ----
@@ -3394,8 +3394,8 @@ extern "C" void puma560_mdh_base_regressor_f(const float q[6], const float qd[6]
   YB[15] = (0.2435f * t142 - c3 * t138 - s3 * t137) * s2 - (0.2435f * (s3 * t48 + t140) + s3 * t138 - 0.4318f * t47 - c3 * t137) * c2;
   YB[16] = -((c3 * t32 + t143) * s2 + (s3 * t32 + t144) * c2);
   YB[17] = (c3 * t145 + t134) * c2 - (s3 * t145 + t135) * s2;
-  YB[18] = -((c3 * t40 - s3 * t47) * s2 + (c3 * t47 + s3 * t40) * c2);
-  YB[19] = (c3 * t44 + t143) * s2 + (s3 * t44 + t144) * c2;
+  YB[18] = (c3 * t44 + t143) * s2 + (s3 * t44 + t144) * c2;
+  YB[19] = -((c3 * t40 - s3 * t47) * s2 + (c3 * t47 + s3 * t40) * c2);
   YB[20] = -((c3 * t147 + t141) * s2 + (s3 * t147 - t140) * c2);
   YB[21] = 0.0f;
   YB[22] = 0.0f;
@@ -3405,8 +3405,8 @@ extern "C" void puma560_mdh_base_regressor_f(const float q[6], const float qd[6]
   YB[26] = (0.2435f * t167 - c3 * t164 - s3 * t166) * s2 - (0.2435f * (c3 * t161 - s3 * t75) + s3 * t164 - 0.4318f * t163 - c3 * t166) * c2;
   YB[27] = -((c3 * t169 - s3 * t69) * s2 + (c3 * t69 + s3 * t169) * c2);
   YB[28] = -((c3 * t173 - s3 * t73) * s2 + (c3 * t73 + s3 * t173) * c2);
-  YB[29] = -((c3 * t175 + s3 * t176) * c2 + (c3 * t176 - s3 * t175) * s2);
-  YB[30] = (c3 * t59 - s3 * t178) * c2 - (c3 * t178 + s3 * t59) * s2;
+  YB[29] = (c3 * t59 - s3 * t175) * c2 - (c3 * t175 + s3 * t59) * s2;
+  YB[30] = -((c3 * t177 + s3 * t178) * c2 + (c3 * t178 - s3 * t177) * s2);
   YB[31] = (c3 * t71 - s3 * t181) * c2 - (c3 * t181 + s3 * t71) * s2;
   YB[32] = 0.0f;
   YB[33] = 0.0f;
@@ -3416,7 +3416,7 @@ extern "C" void puma560_mdh_base_regressor_f(const float q[6], const float qd[6]
   YB[37] = (0.2435f * t208 - c3 * t205 - s3 * t207) * s2 - (0.2435f * (c3 * t203 - s3 * t200) + s3 * t205 - 0.4318f * t204 - c3 * t207) * c2;
   YB[38] = -((c3 * t212 + s3 * t213) * c2 + (c3 * t213 - s3 * t212) * s2);
   YB[39] = -((c3 * t217 + s3 * t218) * c2 + (c3 * t218 - s3 * t217) * s2);
-  YB[40] = -((c3 * t222 + s3 * t223) * c2 + (c3 * t223 - s3 * t222) * s2);
+  YB[40] = -((c3 * t221 + s3 * t222) * c2 + (c3 * t222 - s3 * t221) * s2);
   YB[41] = -((c3 * t226 + s3 * t227) * c2 + (c3 * t227 - s3 * t226) * s2);
   YB[42] = -((c3 * t231 + s3 * t232) * c2 + (c3 * t232 - s3 * t231) * s2);
   YB[43] = 0.0f;
@@ -3452,8 +3452,8 @@ extern "C" void puma560_mdh_base_regressor_f(const float q[6], const float qd[6]
   YB[73] = 0.4318f * t142 + t139;
   YB[74] = t41;
   YB[75] = t45;
-  YB[76] = t146;
-  YB[77] = t31;
+  YB[76] = t31;
+  YB[77] = t146;
   YB[78] = -t43;
   YB[79] = 0.0f;
   YB[80] = 0.0f;
@@ -3463,7 +3463,7 @@ extern "C" void puma560_mdh_base_regressor_f(const float q[6], const float qd[6]
   YB[84] = 0.4318f * t167 + t165;
   YB[85] = t171;
   YB[86] = t174;
-  YB[87] = t177;
+  YB[87] = t176;
   YB[88] = t179;
   YB[89] = t182;
   YB[90] = 0.0f;
@@ -3474,7 +3474,7 @@ extern "C" void puma560_mdh_base_regressor_f(const float q[6], const float qd[6]
   YB[95] = 0.4318f * t208 + t206;
   YB[96] = t214;
   YB[97] = t219;
-  YB[98] = t224;
+  YB[98] = t223;
   YB[99] = t228;
   YB[100] = t233;
   YB[101] = 0.0f;
@@ -3510,8 +3510,8 @@ extern "C" void puma560_mdh_base_regressor_f(const float q[6], const float qd[6]
   YB[131] = t139;
   YB[132] = t41;
   YB[133] = t45;
-  YB[134] = t146;
-  YB[135] = t31;
+  YB[134] = t31;
+  YB[135] = t146;
   YB[136] = -t43;
   YB[137] = qd[2];
   YB[138] = up3;
@@ -3521,7 +3521,7 @@ extern "C" void puma560_mdh_base_regressor_f(const float q[6], const float qd[6]
   YB[142] = t165;
   YB[143] = t171;
   YB[144] = t174;
-  YB[145] = t177;
+  YB[145] = t176;
   YB[146] = t179;
   YB[147] = t182;
   YB[148] = 0.0f;
@@ -3532,7 +3532,7 @@ extern "C" void puma560_mdh_base_regressor_f(const float q[6], const float qd[6]
   YB[153] = t206;
   YB[154] = t214;
   YB[155] = t219;
-  YB[156] = t224;
+  YB[156] = t223;
   YB[157] = t228;
   YB[158] = t233;
   YB[159] = 0.0f;
@@ -3579,8 +3579,8 @@ extern "C" void puma560_mdh_base_regressor_f(const float q[6], const float qd[6]
   YB[200] = -t77;
   YB[201] = -t69;
   YB[202] = -t73;
-  YB[203] = -t175;
-  YB[204] = t59;
+  YB[203] = t59;
+  YB[204] = -t177;
   YB[205] = t71;
   YB[206] = qd[3];
   YB[207] = up4;
@@ -3590,7 +3590,7 @@ extern "C" void puma560_mdh_base_regressor_f(const float q[6], const float qd[6]
   YB[211] = t187;
   YB[212] = -t212;
   YB[213] = -t217;
-  YB[214] = -t222;
+  YB[214] = -t221;
   YB[215] = -t226;
   YB[216] = -t231;
   YB[217] = 0.0f;
@@ -3648,8 +3648,8 @@ extern "C" void puma560_mdh_base_regressor_f(const float q[6], const float qd[6]
   YB[269] = t103;
   YB[270] = t95;
   YB[271] = t99;
-  YB[272] = t220;
-  YB[273] = t85;
+  YB[272] = t85;
+  YB[273] = t224;
   YB[274] = -t97;
   YB[275] = qd[4];
   YB[276] = up5;
@@ -3728,17 +3728,17 @@ extern "C" void puma560_mdh_base_regressor_f(const float q[6], const float qd[6]
 
 // pi_B = K pi: the 58 base parameters, the combinations of pi that the torques depend on
 // ops: 18 mul, 64 add, 0 div, 0 sin, 0 cos
-extern "C" void puma560_mdh_base_parameters(const double pi[84], double piB[58]) {
+extern "C" void puma560_mdh_base_parameters(const double pi[84], double* DYNGEN_RESTRICT piB /* [58] */) DYNGEN_NOEXCEPT {
   (void)pi;
-  piB[0] = 0.3002 * pi[30] + 0.487 * pi[17] + pi[13] + pi[21] + pi[37] + pi[7] - 0.12715899 * pi[14] - 0.16433332 * (pi[28] + pi[42] + pi[56] + pi[70]);
+  piB[0] = 0.3002 * pi[30] + 0.487 * pi[17] + pi[13] + pi[20] + pi[37] + pi[6] - 0.12715899 * pi[14] - 0.16433332 * (pi[28] + pi[42] + pi[56] + pi[70]);
   piB[1] = pi[10];
   piB[2] = pi[11];
   piB[3] = pi[12];
   piB[4] = 0.4318 * (pi[14] + pi[28] + pi[42] + pi[56] + pi[70]) + pi[15];
   piB[5] = pi[16];
-  piB[6] = 0.18645124 * (pi[14] + pi[28] + pi[42] + pi[56] + pi[70]) + pi[18] - pi[21];
+  piB[6] = 0.18645124 * (pi[14] + pi[28] + pi[42] + pi[56] + pi[70]) + pi[18] - pi[20];
   piB[7] = pi[19];
-  piB[8] = 0.04033012 * (pi[28] + pi[42] + pi[56] + pi[70]) + pi[20] - 0.4318 * (pi[17] + pi[30]);
+  piB[8] = 0.04033012 * (pi[28] + pi[42] + pi[56] + pi[70]) + pi[21] - 0.4318 * (pi[17] + pi[30]);
   piB[9] = pi[22];
   piB[10] = pi[23] + pi[27] - 0.18645124 * (pi[14] + pi[28] + pi[42] + pi[56] + pi[70]);
   piB[11] = pi[24];
@@ -3748,8 +3748,8 @@ extern "C" void puma560_mdh_base_parameters(const double pi[84], double piB[58])
   piB[15] = 0.4331 * (pi[42] + pi[56] + pi[70]) + pi[31] - pi[44];
   piB[16] = 0.00041209 * pi[28] + 0.1879877 * (pi[42] + pi[56] + pi[70]) + pi[32] + pi[51] - 0.8662 * pi[44] - pi[37];
   piB[17] = 0.0203 * pi[30] + pi[33];
-  piB[18] = pi[34];
-  piB[19] = 0.18716352 * (pi[42] + pi[56] + pi[70]) + pi[35] + pi[51] - 0.00041209 * pi[28] - 0.8662 * pi[44];
+  piB[18] = 0.18716352 * (pi[42] + pi[56] + pi[70]) + pi[34] + pi[51] - 0.00041209 * pi[28] - 0.8662 * pi[44];
+  piB[19] = pi[35];
   piB[20] = pi[36];
   piB[21] = pi[38];
   piB[22] = pi[39];
@@ -3759,8 +3759,8 @@ extern "C" void puma560_mdh_base_parameters(const double pi[84], double piB[58])
   piB[26] = pi[45] + pi[58];
   piB[27] = pi[46] + pi[65] - pi[51];
   piB[28] = pi[47];
-  piB[29] = pi[48];
-  piB[30] = pi[49] + pi[65];
+  piB[29] = pi[48] + pi[65];
+  piB[30] = pi[49];
   piB[31] = pi[50];
   piB[32] = pi[52];
   piB[33] = pi[53];
@@ -3768,10 +3768,10 @@ extern "C" void puma560_mdh_base_parameters(const double pi[84], double piB[58])
   piB[35] = pi[55];
   piB[36] = pi[57];
   piB[37] = pi[59] + pi[73];
-  piB[38] = pi[60] + pi[77] - pi[65];
+  piB[38] = pi[60] + pi[76] - pi[65];
   piB[39] = pi[61];
-  piB[40] = pi[62];
-  piB[41] = pi[63] + pi[77];
+  piB[40] = pi[62] + pi[76];
+  piB[41] = pi[63];
   piB[42] = pi[64];
   piB[43] = pi[66];
   piB[44] = pi[67];
@@ -3779,9 +3779,9 @@ extern "C" void puma560_mdh_base_parameters(const double pi[84], double piB[58])
   piB[46] = pi[69];
   piB[47] = pi[71];
   piB[48] = pi[72];
-  piB[49] = pi[74] - pi[77];
+  piB[49] = pi[74] - pi[76];
   piB[50] = pi[75];
-  piB[51] = pi[76];
+  piB[51] = pi[77];
   piB[52] = pi[78];
   piB[53] = pi[79];
   piB[54] = pi[80];
@@ -3792,17 +3792,17 @@ extern "C" void puma560_mdh_base_parameters(const double pi[84], double piB[58])
 
 // pi_B = K pi: the 58 base parameters, the combinations of pi that the torques depend on
 // ops: 18 mul, 64 add, 0 div, 0 sin, 0 cos
-extern "C" void puma560_mdh_base_parameters_f(const float pi[84], float piB[58]) {
+extern "C" void puma560_mdh_base_parameters_f(const float pi[84], float* DYNGEN_RESTRICT piB /* [58] */) DYNGEN_NOEXCEPT {
   (void)pi;
-  piB[0] = 0.3002f * pi[30] + 0.487f * pi[17] + pi[13] + pi[21] + pi[37] + pi[7] - 0.12715898f * pi[14] - 0.16433331f * (pi[28] + pi[42] + pi[56] + pi[70]);
+  piB[0] = 0.3002f * pi[30] + 0.487f * pi[17] + pi[13] + pi[20] + pi[37] + pi[6] - 0.12715898f * pi[14] - 0.16433331f * (pi[28] + pi[42] + pi[56] + pi[70]);
   piB[1] = pi[10];
   piB[2] = pi[11];
   piB[3] = pi[12];
   piB[4] = 0.4318f * (pi[14] + pi[28] + pi[42] + pi[56] + pi[70]) + pi[15];
   piB[5] = pi[16];
-  piB[6] = 0.18645124f * (pi[14] + pi[28] + pi[42] + pi[56] + pi[70]) + pi[18] - pi[21];
+  piB[6] = 0.18645124f * (pi[14] + pi[28] + pi[42] + pi[56] + pi[70]) + pi[18] - pi[20];
   piB[7] = pi[19];
-  piB[8] = 0.04033012f * (pi[28] + pi[42] + pi[56] + pi[70]) + pi[20] - 0.4318f * (pi[17] + pi[30]);
+  piB[8] = 0.04033012f * (pi[28] + pi[42] + pi[56] + pi[70]) + pi[21] - 0.4318f * (pi[17] + pi[30]);
   piB[9] = pi[22];
   piB[10] = pi[23] + pi[27] - 0.18645124f * (pi[14] + pi[28] + pi[42] + pi[56] + pi[70]);
   piB[11] = pi[24];
@@ -3812,8 +3812,8 @@ extern "C" void puma560_mdh_base_parameters_f(const float pi[84], float piB[58])
   piB[15] = 0.4331f * (pi[42] + pi[56] + pi[70]) + pi[31] - pi[44];
   piB[16] = 0.00041209f * pi[28] + 0.1879877f * (pi[42] + pi[56] + pi[70]) + pi[32] + pi[51] - 0.8662f * pi[44] - pi[37];
   piB[17] = 0.0203f * pi[30] + pi[33];
-  piB[18] = pi[34];
-  piB[19] = 0.18716352f * (pi[42] + pi[56] + pi[70]) + pi[35] + pi[51] - 0.00041209f * pi[28] - 0.8662f * pi[44];
+  piB[18] = 0.18716352f * (pi[42] + pi[56] + pi[70]) + pi[34] + pi[51] - 0.00041209f * pi[28] - 0.8662f * pi[44];
+  piB[19] = pi[35];
   piB[20] = pi[36];
   piB[21] = pi[38];
   piB[22] = pi[39];
@@ -3823,8 +3823,8 @@ extern "C" void puma560_mdh_base_parameters_f(const float pi[84], float piB[58])
   piB[26] = pi[45] + pi[58];
   piB[27] = pi[46] + pi[65] - pi[51];
   piB[28] = pi[47];
-  piB[29] = pi[48];
-  piB[30] = pi[49] + pi[65];
+  piB[29] = pi[48] + pi[65];
+  piB[30] = pi[49];
   piB[31] = pi[50];
   piB[32] = pi[52];
   piB[33] = pi[53];
@@ -3832,10 +3832,10 @@ extern "C" void puma560_mdh_base_parameters_f(const float pi[84], float piB[58])
   piB[35] = pi[55];
   piB[36] = pi[57];
   piB[37] = pi[59] + pi[73];
-  piB[38] = pi[60] + pi[77] - pi[65];
+  piB[38] = pi[60] + pi[76] - pi[65];
   piB[39] = pi[61];
-  piB[40] = pi[62];
-  piB[41] = pi[63] + pi[77];
+  piB[40] = pi[62] + pi[76];
+  piB[41] = pi[63];
   piB[42] = pi[64];
   piB[43] = pi[66];
   piB[44] = pi[67];
@@ -3843,9 +3843,9 @@ extern "C" void puma560_mdh_base_parameters_f(const float pi[84], float piB[58])
   piB[46] = pi[69];
   piB[47] = pi[71];
   piB[48] = pi[72];
-  piB[49] = pi[74] - pi[77];
+  piB[49] = pi[74] - pi[76];
   piB[50] = pi[75];
-  piB[51] = pi[76];
+  piB[51] = pi[77];
   piB[52] = pi[78];
   piB[53] = pi[79];
   piB[54] = pi[80];
@@ -3854,17 +3854,17 @@ extern "C" void puma560_mdh_base_parameters_f(const float pi[84], float piB[58])
   piB[57] = pi[83];
 }
 
-// pi of the robot file: per link m, m r-bar (3), I about the link origin (Ixx Ixy Ixz Iyy Iyz Izz), fv, fc+, fc-, Ia
+// pi of the robot file: per link m, m r-bar (3), I about the link origin (Ixx Ixy Iyy Ixz Iyz Izz, Pinocchio's order; Ixy = -sum m x y), fv, fc+, fc-, Ia
 // ops: 0 mul, 0 add, 0 div, 0 sin, 0 cos
-extern "C" void puma560_mdh_parameters(double pi[84]) {
+extern "C" void puma560_mdh_parameters(double* DYNGEN_RESTRICT pi /* [84] */) DYNGEN_NOEXCEPT {
   pi[0] = 0.0;
   pi[1] = 0.0;
   pi[2] = 0.0;
   pi[3] = 0.0;
   pi[4] = 0.0;
   pi[5] = 0.0;
-  pi[6] = 0.0;
-  pi[7] = 0.35;
+  pi[6] = 0.35;
+  pi[7] = 0.0;
   pi[8] = 0.0;
   pi[9] = 0.0;
   pi[10] = 0.0;
@@ -3877,8 +3877,8 @@ extern "C" void puma560_mdh_parameters(double pi[84]) {
   pi[17] = -0.2784;
   pi[18] = 0.13508080000000025;
   pi[19] = 0.037980719999999996;
-  pi[20] = -0.10128192;
-  pi[21] = 2.831352056;
+  pi[20] = 2.831352056;
+  pi[21] = -0.10128192;
   pi[22] = 0.0016703999999999998;
   pi[23] = 2.8425240560000002;
   pi[24] = 0.0;
@@ -3891,8 +3891,8 @@ extern "C" void puma560_mdh_parameters(double pi[84]) {
   pi[31] = 0.336;
   pi[32] = 0.09046080000000001;
   pi[33] = -0.00136416;
-  pi[34] = -0.006820799999999999;
-  pi[35] = 0.091498032;
+  pi[34] = 0.091498032;
+  pi[35] = -0.006820799999999999;
   pi[36] = -0.004704000000000001;
   pi[37] = 0.015418831999999999;
   pi[38] = 0.0;
@@ -3905,8 +3905,8 @@ extern "C" void puma560_mdh_parameters(double pi[84]) {
   pi[45] = 0.0;
   pi[46] = 0.00209602;
   pi[47] = 0.0;
-  pi[48] = 0.0;
-  pi[49] = 0.0013;
+  pi[48] = 0.0013;
+  pi[49] = 0.0;
   pi[50] = 0.0;
   pi[51] = 0.00209602;
   pi[52] = 0.0;
@@ -3919,8 +3919,8 @@ extern "C" void puma560_mdh_parameters(double pi[84]) {
   pi[59] = 0.0;
   pi[60] = 3e-04;
   pi[61] = 0.0;
-  pi[62] = 0.0;
-  pi[63] = 4e-04;
+  pi[62] = 4e-04;
+  pi[63] = 0.0;
   pi[64] = 0.0;
   pi[65] = 3e-04;
   pi[66] = 0.0;
@@ -3933,8 +3933,8 @@ extern "C" void puma560_mdh_parameters(double pi[84]) {
   pi[73] = 0.0028799999999999997;
   pi[74] = 0.00024216;
   pi[75] = 0.0;
-  pi[76] = 0.0;
-  pi[77] = 0.00024216;
+  pi[76] = 0.00024216;
+  pi[77] = 0.0;
   pi[78] = 0.0;
   pi[79] = 4e-05;
   pi[80] = 0.0;
@@ -3943,17 +3943,17 @@ extern "C" void puma560_mdh_parameters(double pi[84]) {
   pi[83] = 0.0;
 }
 
-// pi of the robot file: per link m, m r-bar (3), I about the link origin (Ixx Ixy Ixz Iyy Iyz Izz), fv, fc+, fc-, Ia
+// pi of the robot file: per link m, m r-bar (3), I about the link origin (Ixx Ixy Iyy Ixz Iyz Izz, Pinocchio's order; Ixy = -sum m x y), fv, fc+, fc-, Ia
 // ops: 0 mul, 0 add, 0 div, 0 sin, 0 cos
-extern "C" void puma560_mdh_parameters_f(float pi[84]) {
+extern "C" void puma560_mdh_parameters_f(float* DYNGEN_RESTRICT pi /* [84] */) DYNGEN_NOEXCEPT {
   pi[0] = 0.0f;
   pi[1] = 0.0f;
   pi[2] = 0.0f;
   pi[3] = 0.0f;
   pi[4] = 0.0f;
   pi[5] = 0.0f;
-  pi[6] = 0.0f;
-  pi[7] = 0.35f;
+  pi[6] = 0.35f;
+  pi[7] = 0.0f;
   pi[8] = 0.0f;
   pi[9] = 0.0f;
   pi[10] = 0.0f;
@@ -3966,8 +3966,8 @@ extern "C" void puma560_mdh_parameters_f(float pi[84]) {
   pi[17] = -0.2784f;
   pi[18] = 0.1350808f;
   pi[19] = 0.03798072f;
-  pi[20] = -0.10128192f;
-  pi[21] = 2.831352f;
+  pi[20] = 2.831352f;
+  pi[21] = -0.10128192f;
   pi[22] = 0.0016704f;
   pi[23] = 2.842524f;
   pi[24] = 0.0f;
@@ -3980,8 +3980,8 @@ extern "C" void puma560_mdh_parameters_f(float pi[84]) {
   pi[31] = 0.336f;
   pi[32] = 0.0904608f;
   pi[33] = -0.00136416f;
-  pi[34] = -0.0068208f;
-  pi[35] = 0.09149803f;
+  pi[34] = 0.09149803f;
+  pi[35] = -0.0068208f;
   pi[36] = -0.004704f;
   pi[37] = 0.015418832f;
   pi[38] = 0.0f;
@@ -3994,8 +3994,8 @@ extern "C" void puma560_mdh_parameters_f(float pi[84]) {
   pi[45] = 0.0f;
   pi[46] = 0.00209602f;
   pi[47] = 0.0f;
-  pi[48] = 0.0f;
-  pi[49] = 0.0013f;
+  pi[48] = 0.0013f;
+  pi[49] = 0.0f;
   pi[50] = 0.0f;
   pi[51] = 0.00209602f;
   pi[52] = 0.0f;
@@ -4008,8 +4008,8 @@ extern "C" void puma560_mdh_parameters_f(float pi[84]) {
   pi[59] = 0.0f;
   pi[60] = 3e-04f;
   pi[61] = 0.0f;
-  pi[62] = 0.0f;
-  pi[63] = 4e-04f;
+  pi[62] = 4e-04f;
+  pi[63] = 0.0f;
   pi[64] = 0.0f;
   pi[65] = 3e-04f;
   pi[66] = 0.0f;
@@ -4022,8 +4022,8 @@ extern "C" void puma560_mdh_parameters_f(float pi[84]) {
   pi[73] = 0.00288f;
   pi[74] = 0.00024216f;
   pi[75] = 0.0f;
-  pi[76] = 0.0f;
-  pi[77] = 0.00024216f;
+  pi[76] = 0.00024216f;
+  pi[77] = 0.0f;
   pi[78] = 0.0f;
   pi[79] = 4e-05f;
   pi[80] = 0.0f;

@@ -116,7 +116,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 
 // h(q, qd): Coriolis and centrifugal torques of the rigid bodies (no gravity, no friction), by the improved Newton-Euler at qdd = 0
 // ops: 195 mul, 143 add, 0 div, 4 sin, 4 cos
-extern "C" void puma600_coriolis_centrifugal(const double q[6], const double qd[6], double h[6]) {
+extern "C" void puma600_coriolis_centrifugal(const double q[6], const double qd[6], double* DYNGEN_RESTRICT h /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   const double trig_q[4] = {q[1], q[2], q[3], q[4]};
@@ -221,7 +221,7 @@ extern "C" void puma600_coriolis_centrifugal(const double q[6], const double qd[
 
 // h(q, qd): Coriolis and centrifugal torques of the rigid bodies (no gravity, no friction), by the improved Newton-Euler at qdd = 0
 // ops: 195 mul, 143 add, 0 div, 4 sin, 4 cos
-extern "C" void puma600_coriolis_centrifugal_f(const float q[6], const float qd[6], float h[6]) {
+extern "C" void puma600_coriolis_centrifugal_f(const float q[6], const float qd[6], float* DYNGEN_RESTRICT h /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   const float s2 = std::sin(q[1]);
@@ -323,7 +323,7 @@ extern "C" void puma600_coriolis_centrifugal_f(const float q[6], const float qd[
 
 // g(q): the torques that hold the arm at rest, by the improved Newton-Euler
 // ops: 28 mul, 11 add, 0 div, 4 sin, 4 cos
-extern "C" void puma600_gravity(const double q[6], double g[6]) {
+extern "C" void puma600_gravity(const double q[6], double* DYNGEN_RESTRICT g /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   const double trig_q[4] = {q[1], q[2], q[3], q[4]};
   double trig_s[4], trig_c[4];
@@ -354,7 +354,7 @@ extern "C" void puma600_gravity(const double q[6], double g[6]) {
 
 // g(q): the torques that hold the arm at rest, by the improved Newton-Euler
 // ops: 28 mul, 11 add, 0 div, 4 sin, 4 cos
-extern "C" void puma600_gravity_f(const float q[6], float g[6]) {
+extern "C" void puma600_gravity_f(const float q[6], float* DYNGEN_RESTRICT g /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   const float s2 = std::sin(q[1]);
   const float c2 = std::cos(q[1]);
@@ -380,9 +380,9 @@ extern "C" void puma600_gravity_f(const float q[6], float g[6]) {
   g[5] = 0.0f;
 }
 
-// C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the improved Newton-Euler on dual numbers
-// ops: 519 mul, 364 add, 0 div, 5 sin, 5 cos
-extern "C" void puma600_coriolis_matrix(const double q[6], const double qd[6], double C[36]) {
+// C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the analytical derivatives of the improved Newton-Euler in link frames (Carpentier & Mansard 2018)
+// ops: 511 mul, 359 add, 0 div, 5 sin, 5 cos
+extern "C" void puma600_coriolis_matrix(const double q[6], const double qd[6], double* DYNGEN_RESTRICT C /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   const double trig_q[8] = {q[1], q[2], q[3], q[4], q[5], 0.0, 0.0, 0.0};
@@ -401,287 +401,286 @@ extern "C" void puma600_coriolis_matrix(const double q[6], const double qd[6], d
   // ---- link 2, forward, V.1-V.8 ----
   const double t1 = -qd[0] * s2;
   const double t2 = -c2 * qd[0];
-  const double t3 = -c2 * qd[1];
-  const double t4 = qd[1] * s2;
-  const double t5 = -2.0 * c2 * t2;
-  const double t6 = -2.0 * s2 * t1;
-  const double t7 = t5 + t6;
-  const double t8 = -(c2 * t1 + s2 * t2);
-  const double t9 = -2.0 * t4;
-  const double t10 = 0.4318 * (t6 - t7);
-  const double t11 = 0.4318 * t8;
-  const double t12 = 0.4318 * t9;
-  const double t13 = -0.283773479761 * qd[1];
-  const double t14 = 0.01899036 * t2;
-  const double t15 = t13 + t14 - 0.800930601 * t1;
-  const double t16 = 0.800930601 * s2 - 0.01899036 * c2;
-  const double t17 = -0.0118755 * qd[1];
-  const double t18 = 0.01899036 * t1;
-  const double t19 = t17 + t18 - 1.638935762 * t2;
-  const double t20 = 1.638935762 * c2 - 0.01899036 * s2;
-  const double t21 = -(0.0118755 * t2 + 0.283773479761 * t1 + 0.764878761 * qd[1]);
-  const double t22 = 0.0118755 * c2 + 0.283773479761 * s2;
+  const double t3 = -0.283773479761 * qd[1];
+  const double t4 = 0.01899036 * t2;
+  const double t5 = t3 + t4 - 0.800930601 * t1;
+  const double t6 = -0.0118755 * qd[1];
+  const double t7 = 0.01899036 * t1;
+  const double t8 = t6 + t7 - 1.638935762 * t2;
+  const double t9 = -(0.0118755 * t2 + 0.283773479761 * t1 + 0.764878761 * qd[1]);
   // ---- link 3, forward, V.1-V.8 ----
-  const double t23 = qd[1] + qd[2];
-  const double t24 = c3 * t1 + s3 * t2;
-  const double t25 = -(c2 * s3 + c3 * s2);
-  const double t26 = s3 * t1 - c3 * t2;
-  const double t27 = c2 * c3 - s2 * s3;
-  const double t28 = t3 - c2 * qd[2];
-  const double t29 = qd[2] * s2 + t4;
-  const double t30 = c3 * t28 + s3 * t29;
-  const double t31 = s3 * t28 - c3 * t29;
-  const double t32 = 2.0 * t26 * t27;
-  const double t33 = 2.0 * t24 * t25;
-  const double t34 = t32 + t33;
-  const double t35 = t33 - t34;
-  const double t36 = t23 * t25;
-  const double t37 = t31 + t36;
-  const double t38 = t24 * t27 + t25 * t26;
-  const double t39 = t23 * t27;
-  const double t40 = 0.01905 * t35 + c3 * t10 + s3 * t11 - 0.1253998 * (t31 - t36);
-  const double t41 = 0.01905 * t37 + t12 - 0.1253998 * t34;
-  const double t42 = 0.01905 * t38 + 0.1253998 * (t30 + t39) + s3 * t10 - c3 * t11;
-  const double t43 = 0.0034104 * t26;
-  const double t44 = -4.23e-05 * t23;
-  const double t45 = 0.1491320269375 * t24 + t43 + t44;
-  const double t46 = 0.0034104 * t27 + 0.1491320269375 * t25;
-  const double t47 = 0.0023688 * t26 + 0.1655038269375 * t23 - 4.23e-05 * t24;
-  const double t48 = 0.0023688 * t27 - 4.23e-05 * t25;
-  const double t49 = 0.0023688 * t23;
-  const double t50 = 0.0034104 * t24;
-  const double t51 = t49 + t50 - 0.000339328125 * t26;
-  const double t52 = 0.0034104 * t25 - 0.000339328125 * t27;
+  const double t10 = qd[1] + qd[2];
+  const double t11 = c3 * t1 + s3 * t2;
+  const double t12 = s3 * t1 - c3 * t2;
+  const double t13 = 0.0034104 * t12;
+  const double t14 = -4.23e-05 * t10;
+  const double t15 = 0.1491320269375 * t11 + t13 + t14;
+  const double t16 = 0.0023688 * t12 + 0.1655038269375 * t10 - 4.23e-05 * t11;
+  const double t17 = 0.0023688 * t10;
+  const double t18 = 0.0034104 * t11;
+  const double t19 = t17 + t18 - 0.000339328125 * t12;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t53 = qd[3] + t26;
-  const double t54 = c4 * t25;
-  const double t55 = c4 * t24 + s4 * t23;
-  const double t56 = -s4 * t25;
-  const double t57 = c4 * t23 - s4 * t24;
-  const double t58 = qd[3] * t25;
-  const double t59 = c4 * t30 - s4 * t58;
-  const double t60 = -(c4 * t58 + s4 * t30);
-  const double t61 = 0.00015 * t55;
-  const double t62 = 0.00015 * t54;
-  const double t63 = -8e-04 * t53;
-  const double t64 = -8e-04 * t27;
+  const double t20 = qd[3] + t12;
+  const double t21 = c4 * t11 + s4 * t10;
+  const double t22 = c4 * t10 - s4 * t11;
+  const double t23 = 0.00015 * t21;
+  const double t24 = -8e-04 * t20;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t65 = qd[4] + t57;
-  const double t66 = c5 * t55 - s5 * t53;
-  const double t67 = c5 * t54 - s5 * t27;
-  const double t68 = c5 * t53 + s5 * t55;
-  const double t69 = c5 * t27 + s5 * t54;
-  const double t70 = t59 - qd[4] * t27;
-  const double t71 = -(qd[4] * t54 + t31);
-  const double t72 = c5 * t70 + s5 * t71;
-  const double t73 = 0.00144 * (t60 + t66 * t69 + t67 * t68);
-  const double t74 = 0.00144 * (t56 * t68 + t65 * t69 - t72);
-  const double t75 = -(0.00288 * (t56 * t65 + t66 * t67));
-  const double t76 = 0.00012108 * t66;
-  const double t77 = 0.00012108 * t67;
-  const double t78 = 0.00032108 * t65;
-  const double t79 = 0.00032108 * t56;
+  const double t25 = qd[4] + t22;
+  const double t26 = c5 * t21 - s5 * t20;
+  const double t27 = c5 * t20 + s5 * t21;
+  const double t28 = 0.00012108 * t26;
+  const double t29 = 0.00032108 * t25;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t80 = c6 * t66 + s6 * t65;
-  const double t81 = c6 * t65 - s6 * t66;
-  const double t82 = 2e-05 * (qd[5] + t68);
-  const double t83 = 2e-05 * t69;
-  const double t84 = -(2e-05 * (c5 * t71 - s5 * t70));
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t85 = 0.00012108 * t72 + c6 * t81 * t83 + s6 * t80 * t83 + t56 * t82 - 0.000621792 * (t27 * t57 + t53 * t56 - t59) - 0.00144 * (c4 * t41 - s4 * t40) - t68 * t79 - t69 * t78;
-  const double t86 = 0.00032108 * t60 + 0.000621792 * (2.3158869847151458 * (c4 * t40 + s4 * t41) + t27 * t55 + t53 * t54 + t60) * c5 + s6 * t81 * t83 + t68 * t77 + t69 * t76 - 0.001243584 * (1.1579434923575729 * t42 - t54 * t55 - t56 * t57) * s5 - c6 * t80 * t83 - t67 * t82;
-  const double t87 = t66 * t79 + t67 * t78 + t84 - t56 * t76 - t65 * t77;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t88 = c5 * t73 + s5 * t75;
-  const double t89 = 0.00015 * t59 + c5 * t85 + s5 * t87 - 0.4318 * t74 - t56 * t63 - t57 * t64;
-  const double t90 = s5 * t85 + t56 * t61 + t57 * t62 - 8e-04 * t31 - c5 * t87;
-  const double t91 = 0.4318 * t88 + t27 * t61 + t53 * t62 + t54 * t63 + t55 * t64 + t86;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t92 = 0.00890625 * t35 + 0.430085 * t38 + c4 * t88 - s4 * t74;
-  const double t93 = 0.00890625 * t37 + c4 * t74 + s4 * t88 - 0.430085 * (t30 - t39);
-  const double t94 = 0.00890625 * t38 + 0.430085 * (t32 - t34) + c5 * t75 - s5 * t73;
-  const double t95 = 0.0034104 * t31 + 0.1253998 * t94 + 0.1491320269375 * t30 + c4 * t89 + t23 * t52 - 0.430085 * t41 - s4 * t91 - t26 * t48 - t27 * t47;
-  const double t96 = 0.0023688 * t31 + 0.430085 * t40 + c4 * t91 + s4 * t89 + t26 * t46 + t27 * t45 - 0.00890625 * t42 - 0.01905 * t94 - 4.23e-05 * t30 - t24 * t52 - t25 * t51;
-  const double t97 = 0.0034104 * t30 + 0.00890625 * t41 + 0.01905 * t93 + t24 * t48 + t25 * t47 - 0.000339328125 * t31 - 0.1253998 * t92 - t23 * t46 - t90;
-  // ---- link 2, forward, V.1-V.8 ----
-  const double t98 = 2.0 * qd[1];
-  const double t99 = 2.0 * t1;
-  const double t100 = -0.4318 * t98;
-  const double t101 = 0.4318 * t99;
-  // ---- link 3, forward, V.1-V.8 ----
-  const double t102 = 2.0 * t23;
-  const double t103 = 2.0 * t24;
-  const double t104 = -0.01905 * t102;
-  const double t105 = 0.01905 * t103;
-  const double t106 = c3 * t100 + t104;
-  const double t107 = t101 + t105;
-  const double t108 = s3 * t100;
-  const double t109 = t49 + t50 + t51 - 0.314635853875 * t26;
-  const double t110 = 0.1651644988125 * t24 - t43 - t44 - t45;
-  // ---- link 4, forward, V.1-V.8 ----
-  const double t111 = qd[3] - t26;
-  const double t112 = c4 * t111;
-  const double t113 = -s4 * t111;
-  const double t114 = 0.4318 * (s4 * t53 + t113);
-  const double t115 = 0.8636 * (c4 * t57 + s4 * t55);
-  const double t116 = 0.4318 * (c4 * t53 - t112);
-  const double t117 = 0.00015 * s4;
-  const double t118 = s4 * t63 + t117 * t53;
-  const double t119 = 0.00015 * t112 - c4 * t63;
-  const double t120 = c4 * t61 + t117 * t57 - 8e-04 * t24;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t121 = c5 * s4;
-  const double t122 = s4 * s5;
-  const double t123 = -(qd[4] * s4 + t24);
-  const double t124 = c5 * t112 + s5 * t123;
-  const double t125 = 0.00144 * (t113 + t121 * t68 + t122 * t66);
-  const double t126 = 0.00144 * (c4 * t68 + t122 * t65 - t124);
-  const double t127 = -(0.00288 * (c4 * t65 + t121 * t66));
-  const double t128 = 0.00012108 * t121;
-  const double t129 = 0.00032108 * c4;
-  const double t130 = 0.00012108 * t124 - t122 * t78 - t129 * t68;
-  const double t131 = 0.00032108 * t113 + t122 * t76 + t128 * t68;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t132 = 2e-05 * t122;
-  const double t133 = -(2e-05 * (c5 * t123 - s5 * t112));
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t134 = c4 * t82 + c6 * t132 * t81 + s6 * t132 * t80;
-  const double t135 = s6 * t132 * t81 - c6 * t132 * t80 - t121 * t82;
-  const double t136 = t130 + t134 - 0.00144 * (c4 * t107 + t116 - s4 * t106);
-  const double t137 = 0.00144 * ((c4 * t106 + s4 * t107 + t114) * c5 - (t108 - t115) * s5) + t131 + t135;
-  const double t138 = t121 * t78 + t129 * t66 + t133 - c4 * t76 - t128 * t65;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t139 = c5 * t125 + s5 * t127;
-  const double t140 = -0.4318 * t139;
-  const double t141 = -0.4318 * t126;
-  const double t142 = s5 * t138;
-  const double t143 = -c5 * t138;
-  const double t144 = c5 * t136 + t119 + t141 + t142;
-  const double t145 = s5 * t136 + t120 + t143;
-  const double t146 = t118 + t137 - t140;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t147 = c4 * t139 - 0.00890625 * t102 - s4 * t126;
-  const double t148 = 0.00890625 * t103 + 0.86017 * t26 + c4 * t126 + s4 * t139;
-  const double t149 = c5 * t127 - 0.430085 * t102 - s5 * t125;
-  const double t150 = 0.01905 * t148 - 0.1253998 * t147;
-  const double t151 = 0.01905 * t149;
-  const double t152 = 0.1253998 * t149;
-  const double t153 = c4 * t144 + t109 + t152 - 0.430085 * t107 - s4 * t146;
-  const double t154 = 0.430085 * t106 + c4 * t146 + s4 * t144 - 0.00890625 * t108 - t151;
-  const double t155 = 0.00890625 * t107 + t110 + t150 - t145;
-  // ---- link 2, backward, V.9-V.11 ----
-  const double t156 = s3 * t147 - c3 * t149;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t157 = t130 + t134 - 0.00144 * (c4 * t105 + t116 - s4 * t104);
-  const double t158 = 0.00144 * ((c4 * t104 + s4 * t105 + t114) * c5 + s5 * t115) + t131 + t135;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t159 = c5 * t157 + t119 + t141 + t142;
-  const double t160 = s5 * t157 + t120 + t143;
-  const double t161 = t118 + t158 - t140;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t162 = c4 * t159 + t109 + t152 - 0.430085 * t105 - s4 * t161;
-  const double t163 = 0.430085 * t104 + c4 * t161 + s4 * t159 - t151;
-  const double t164 = 0.00890625 * t105 + t110 + t150 - t160;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t165 = t57 - qd[4];
-  const double t166 = c5 * t165;
-  const double t167 = 0.00144 * (c5 * t66 - s5 * t68 - t55);
-  const double t168 = 0.00144 * (c5 * t65 - t166);
-  const double t169 = 0.00288 * s5 * t66;
-  const double t170 = -0.00012108 * s5;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t171 = 2e-05 * c5;
-  const double t172 = 2e-05 * s5 * t165;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t173 = 0.00012108 * t166 + c6 * t171 * t81 + s6 * t171 * t80 - c5 * t78;
-  const double t174 = c5 * t76 + s5 * t82 + s6 * t171 * t81 + t170 * t68 - 0.00032108 * t55 - c6 * t171 * t80;
-  const double t175 = t172 - s5 * t78 - t170 * t65;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t176 = c5 * t167 + s5 * t169;
-  const double t177 = s5 * t167 - c5 * t169;
-  const double t178 = s5 * t173 - c5 * t175;
-  const double t179 = 0.00095 * t57 + c5 * t173 + s5 * t175 - 0.4318 * t168;
-  const double t180 = 0.4318 * t176 + t174 + t61 - 8e-04 * t55;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t181 = c4 * t176 - s4 * t168;
-  const double t182 = c4 * t168 + s4 * t176;
-  const double t183 = c4 * t179 - 0.1253998 * t177 - s4 * t180;
-  const double t184 = 0.01905 * t177 + c4 * t180 + s4 * t179;
-  const double t185 = 0.01905 * t182 - 0.1253998 * t181 - t178;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t186 = 0.00288 * t68;
-  const double t187 = -0.00288 * t65;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t188 = 2e-05 * t66;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t189 = 0.0;
-  const double t190 = t82 - 0.00044216 * t68;
-  const double t191 = 0.00032108 * t66 + t188 - t76;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t192 = s5 * t187;
-  const double t193 = -c5 * t187;
-  const double t194 = s5 * t190 - c5 * t191;
-  const double t195 = c5 * t190 + s5 * t191 - 0.4318 * t186;
-  const double t196 = 0.4318 * t192 + t189;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t197 = c4 * t192 - s4 * t186;
-  const double t198 = c4 * t186 + s4 * t192;
-  const double t199 = c4 * t195 - 0.1253998 * t193 - s4 * t196;
-  const double t200 = 0.01905 * t193 + c4 * t196 + s4 * t195;
-  const double t201 = 0.01905 * t198 - 0.1253998 * t197 - t194;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t202 = 2e-05 * t80;
-  const double t203 = 2e-05 * t81;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t204 = c6 * t203 + s6 * t202;
-  const double t205 = s6 * t203 - c6 * t202;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t206 = c5 * t204;
-  const double t207 = s5 * t204;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t208 = c4 * t206 - s4 * t205;
-  const double t209 = c4 * t205 + s4 * t206;
-  C[0] = (0.02608956 * t3 + 0.4318 * t93 + 0.819467881 * t9 + 1.638935762 * t4 + 1.897795 * t12 + c3 * t97 + t1 * t22 - qd[1] * t16 - s2 * t21 - s3 * t95) * c2 - (0.01899036 * t4 + 0.0522 * t12 + c3 * t95 + s3 * t97 + t2 * t22 - 0.800930601 * t3 - c2 * t21 - qd[1] * t20) * s2;
-  C[1] = (0.04507992 * t2 + 0.4318 * t148 + 0.819467881 * t99 + 1.897795 * t101 + c3 * t155 - 2.403814523 * t1 - s3 * t153 - t13 - t14 - t15) * c2 - (0.0522 * t101 + c3 * t153 + s3 * t155 - 1.565809362 * t2 - t17 - t18 - t19) * s2;
-  C[2] = (0.4318 * t148 + c3 * t164 - s3 * t162) * c2 - (c3 * t162 + s3 * t164) * s2;
-  C[3] = (0.4318 * t182 + c3 * t185 - s3 * t183) * c2 - (c3 * t183 + s3 * t185) * s2;
-  C[4] = (0.4318 * t198 + c3 * t201 - s3 * t199) * c2 - (c3 * t199 + s3 * t201) * s2;
-  C[5] = -((c3 * t207 + s3 * t208) * c2 + (c3 * t208 - s3 * t207) * s2);
-  C[6] = 0.02253996 * (t5 - t7) + 0.819467881 * t8 + 1.897795 * t11 + c2 * t15 + t1 * t20 + t96 - 0.0118755 * t4 - 0.0522 * t10 - 0.283773479761 * t3 - 0.4318 * (c3 * t94 - s3 * t92) - s2 * t19 - t16 * t2;
-  C[7] = 0.4318 * t156 + t154 - 0.02253996 * t98 - 0.0522 * t100;
-  C[8] = 0.4318 * t156 + t163;
-  C[9] = 0.4318 * (c3 * t177 + s3 * t181) + t184;
-  C[10] = 0.4318 * (c3 * t193 + s3 * t197) + t200;
-  C[11] = t209;
-  C[12] = t96;
-  C[13] = t154;
-  C[14] = t163;
-  C[15] = t184;
-  C[16] = t200;
-  C[17] = t209;
-  C[18] = -t90;
-  C[19] = -t145;
-  C[20] = -t160;
-  C[21] = -t178;
-  C[22] = -t194;
-  C[23] = -t207;
-  C[24] = t86;
-  C[25] = t137;
-  C[26] = t158;
-  C[27] = t174;
-  C[28] = t189;
-  C[29] = t205;
-  C[30] = t84;
-  C[31] = t133;
-  C[32] = t133;
-  C[33] = t172;
-  C[34] = t188;
+  const double t30 = c6 * t26 + s6 * t25;
+  const double t31 = c6 * t25 - s6 * t26;
+  const double t32 = 2e-05 * (qd[5] + t27);
+  // ---- link 1, backward, V.9-V.10 ----
+  const double t33 = -(c2 * s3 + c3 * s2);
+  const double t34 = c2 * c3 - s2 * s3;
+  const double t35 = -0.4318 * c2;
+  const double t36 = c4 * t33;
+  const double t37 = -s4 * t33;
+  const double t38 = 0.1253998 * t34;
+  const double t39 = 0.01905 * t34 - t35;
+  const double t40 = c5 * t36 - s5 * t34;
+  const double t41 = c5 * t34 + s5 * t36;
+  const double t42 = 0.4318 * s3;
+  const double t43 = -0.4318 * c3;
+  const double t44 = c5 * s4;
+  const double t45 = s4 * s5;
+  // ---- link 2, d / dqd_k, forward ----
+  const double t46 = -c2 * qd[1];
+  const double t47 = qd[1] * s2;
+  const double t48 = -c2 * t2;
+  const double t49 = -s2 * t1;
+  const double t50 = 2.0 * (t48 + t49);
+  const double t51 = -(c2 * t1 + s2 * t2);
+  const double t52 = -2.0 * t47;
+  const double t53 = 0.8636 * t49 - 0.4318 * t50;
+  const double t54 = 0.4318 * t51;
+  const double t55 = 0.4318 * t52;
+  const double t56 = 0.800930601 * s2 - 0.01899036 * c2;
+  const double t57 = 1.638935762 * c2 - 0.01899036 * s2;
+  const double t58 = 0.0118755 * c2 + 0.283773479761 * s2;
+  // ---- link 3, d / dqd_k, forward ----
+  const double t59 = t46 - c2 * qd[2];
+  const double t60 = qd[2] * s2 + t47;
+  const double t61 = c3 * t59 + s3 * t60;
+  const double t62 = s3 * t59 - c3 * t60;
+  const double t63 = t12 * t34;
+  const double t64 = t11 * t33;
+  const double t65 = 2.0 * (t63 + t64);
+  const double t66 = 2.0 * t64 - t65;
+  const double t67 = t10 * t33;
+  const double t68 = t62 + t67;
+  const double t69 = t11 * t34 + t12 * t33;
+  const double t70 = t10 * t34;
+  const double t71 = 0.01905 * t66 + c3 * t53 + s3 * t54 - 0.1253998 * (t62 - t67);
+  const double t72 = 0.01905 * t68 + t55 - 0.1253998 * t65;
+  const double t73 = 0.01905 * t69 + 0.1253998 * (t61 + t70) + s3 * t53 - c3 * t54;
+  const double t74 = 0.0034104 * t34 + 0.1491320269375 * t33;
+  const double t75 = 0.0023688 * t34 - 4.23e-05 * t33;
+  const double t76 = 0.0034104 * t33 - 0.000339328125 * t34;
+  // ---- link 4, d / dqd_k, forward ----
+  const double t77 = qd[3] * t33;
+  const double t78 = c4 * t61 - s4 * t77;
+  const double t79 = -(c4 * t77 + s4 * t61);
+  const double t80 = 0.00015 * t36;
+  const double t81 = -8e-04 * t34;
+  // ---- link 5, d / dqd_k, forward ----
+  const double t82 = t78 - qd[4] * t34;
+  const double t83 = -(qd[4] * t36 + t62);
+  const double t84 = c5 * t82 + s5 * t83;
+  const double t85 = 0.00144 * (t26 * t41 + t27 * t40 + t79);
+  const double t86 = 0.00144 * (t25 * t41 + t27 * t37 - t84);
+  const double t87 = -(0.00288 * (t25 * t37 + t26 * t40));
+  const double t88 = 0.00012108 * t40;
+  const double t89 = 0.00032108 * t37;
+  // ---- link 6, d / dqd_k, forward ----
+  const double t90 = 2e-05 * t41;
+  const double t91 = -(2e-05 * (c5 * t83 - s5 * t82));
+  // ---- link 5, d / dqd_k, backward ----
+  const double t92 = 0.00012108 * t84 + c6 * t31 * t90 + s6 * t30 * t90 + t32 * t37 - 0.000621792 * (t20 * t37 + t22 * t34 - t78) - 0.00144 * (c4 * t72 - s4 * t71) - t27 * t89 - t29 * t41;
+  const double t93 = 0.00032108 * t79 + 0.000621792 * (2.3158869847151458 * (c4 * t71 + s4 * t72) + t20 * t36 + t21 * t34 + t79) * c5 + s6 * t31 * t90 + t27 * t88 + t28 * t41 - 0.001243584 * (1.1579434923575729 * t73 - t21 * t36 - t22 * t37) * s5 - c6 * t30 * t90 - t32 * t40;
+  const double t94 = t26 * t89 + t29 * t40 + t91 - t25 * t88 - t28 * t37;
+  // ---- link 4, d / dqd_k, backward ----
+  const double t95 = c5 * t85 + s5 * t87;
+  const double t96 = 0.00015 * t78 + c5 * t92 + s5 * t94 - 0.4318 * t86 - t22 * t81 - t24 * t37;
+  const double t97 = s5 * t92 + t22 * t80 + t23 * t37 - 8e-04 * t62 - c5 * t94;
+  const double t98 = 0.4318 * t95 + t20 * t80 + t21 * t81 + t23 * t34 + t24 * t36 + t93;
+  // ---- link 3, d / dqd_k, backward ----
+  const double t99 = 0.00890625 * t66 + 0.430085 * t69 + c4 * t95 - s4 * t86;
+  const double t100 = 0.00890625 * t68 + c4 * t86 + s4 * t95 - 0.430085 * (t61 - t70);
+  const double t101 = 0.00890625 * t69 + 0.86017 * t63 + c5 * t87 - 0.430085 * t65 - s5 * t85;
+  const double t102 = 0.0034104 * t62 + 0.1253998 * t101 + 0.1491320269375 * t61 + c4 * t96 + t10 * t76 - 0.430085 * t72 - s4 * t98 - t12 * t75 - t16 * t34;
+  const double t103 = 0.0023688 * t62 + 0.430085 * t71 + c4 * t98 + s4 * t96 + t12 * t74 + t15 * t34 - 0.00890625 * t73 - 0.01905 * t101 - 4.23e-05 * t61 - t11 * t76 - t19 * t33;
+  const double t104 = 0.0034104 * t61 + 0.00890625 * t72 + 0.01905 * t100 + t11 * t75 + t16 * t33 - 0.000339328125 * t62 - 0.1253998 * t99 - t10 * t74 - t97;
+  // ---- link 2, d / dqd_k, forward ----
+  const double t105 = 2.0 * qd[1];
+  const double t106 = 2.0 * t1;
+  const double t107 = -0.4318 * t105;
+  const double t108 = 0.4318 * t106;
+  // ---- link 3, d / dqd_k, forward ----
+  const double t109 = 2.0 * t10;
+  const double t110 = 2.0 * t11;
+  const double t111 = -0.01905 * t109;
+  const double t112 = 0.01905 * t110;
+  const double t113 = c3 * t107 + t111;
+  const double t114 = t108 + t112;
+  const double t115 = s3 * t107;
+  const double t116 = t17 + t18 + t19 - 0.314635853875 * t12;
+  const double t117 = 0.1651644988125 * t11 - t13 - t14 - t15;
+  // ---- link 4, d / dqd_k, forward ----
+  const double t118 = qd[3] - t12;
+  const double t119 = c4 * t118;
+  const double t120 = -s4 * t118;
+  const double t121 = 0.4318 * (s4 * t20 + t120);
+  const double t122 = 0.8636 * (c4 * t22 + s4 * t21);
+  const double t123 = 0.4318 * (c4 * t20 - t119);
+  const double t124 = 0.00015 * s4;
+  const double t125 = 0.00015 * t119 - c4 * t24;
+  const double t126 = c4 * t23 + t124 * t22 - 8e-04 * t11;
+  const double t127 = s4 * t24 + t124 * t20;
+  // ---- link 5, d / dqd_k, forward ----
+  const double t128 = -(qd[4] * s4 + t11);
+  const double t129 = c5 * t119 + s5 * t128;
+  const double t130 = 0.00144 * (t120 + t26 * t45 + t27 * t44);
+  const double t131 = 0.00144 * (c4 * t27 + t25 * t45 - t129);
+  const double t132 = -(0.00288 * (c4 * t25 + t26 * t44));
+  const double t133 = 0.00012108 * t44;
+  const double t134 = 0.00032108 * c4;
+  const double t135 = 0.00012108 * t129 - t134 * t27 - t29 * t45;
+  const double t136 = 0.00032108 * t120 + t133 * t27 + t28 * t45;
+  // ---- link 6, d / dqd_k, forward ----
+  const double t137 = 2e-05 * t45;
+  const double t138 = -(2e-05 * (c5 * t128 - s5 * t119));
+  // ---- link 5, d / dqd_k, backward ----
+  const double t139 = c4 * t32 + c6 * t137 * t31 + s6 * t137 * t30;
+  const double t140 = s6 * t137 * t31 - c6 * t137 * t30 - t32 * t44;
+  const double t141 = t135 + t139 - 0.00144 * (c4 * t114 + t123 - s4 * t113);
+  const double t142 = 0.00144 * ((c4 * t113 + s4 * t114 + t121) * c5 - (t115 - t122) * s5) + t136 + t140;
+  const double t143 = t134 * t26 + t138 + t29 * t44 - c4 * t28 - t133 * t25;
+  // ---- link 4, d / dqd_k, backward ----
+  const double t144 = c5 * t130 + s5 * t132;
+  const double t145 = s5 * t143;
+  const double t146 = -c5 * t143;
+  const double t147 = -0.4318 * t144;
+  const double t148 = -0.4318 * t131;
+  const double t149 = c5 * t141 + t125 + t145 + t148;
+  const double t150 = s5 * t141 + t126 + t146;
+  const double t151 = t127 + t142 - t147;
+  // ---- link 3, d / dqd_k, backward ----
+  const double t152 = c4 * t144 - 0.00890625 * t109 - s4 * t131;
+  const double t153 = 0.00890625 * t110 + 0.86017 * t12 + c4 * t131 + s4 * t144;
+  const double t154 = c5 * t132 - 0.430085 * t109 - s5 * t130;
+  const double t155 = 0.01905 * t153 - 0.1253998 * t152;
+  const double t156 = 0.01905 * t154;
+  const double t157 = 0.1253998 * t154;
+  const double t158 = c4 * t149 + t116 + t157 - 0.430085 * t114 - s4 * t151;
+  const double t159 = 0.430085 * t113 + c4 * t151 + s4 * t149 - 0.00890625 * t115 - t156;
+  const double t160 = 0.00890625 * t114 + t117 + t155 - t150;
+  // ---- link 2, d / dqd_k, backward ----
+  const double t161 = s3 * t152 - c3 * t154;
+  // ---- link 5, d / dqd_k, backward ----
+  const double t162 = t135 + t139 - 0.00144 * (c4 * t112 + t123 - s4 * t111);
+  const double t163 = 0.00144 * ((c4 * t111 + s4 * t112 + t121) * c5 + s5 * t122) + t136 + t140;
+  // ---- link 4, d / dqd_k, backward ----
+  const double t164 = c5 * t162 + t125 + t145 + t148;
+  const double t165 = s5 * t162 + t126 + t146;
+  const double t166 = t127 + t163 - t147;
+  // ---- link 3, d / dqd_k, backward ----
+  const double t167 = c4 * t164 + t116 + t157 - 0.430085 * t112 - s4 * t166;
+  const double t168 = 0.430085 * t111 + c4 * t166 + s4 * t164 - t156;
+  const double t169 = 0.00890625 * t112 + t117 + t155 - t165;
+  // ---- link 5, d / dqd_k, forward ----
+  const double t170 = t22 - qd[4];
+  const double t171 = c5 * t170;
+  const double t172 = 0.00144 * (c5 * t26 - s5 * t27 - t21);
+  const double t173 = 0.00144 * (c5 * t25 - t171);
+  const double t174 = 0.00288 * s5 * t26;
+  const double t175 = -0.00012108 * s5;
+  // ---- link 6, d / dqd_k, forward ----
+  const double t176 = 2e-05 * c5;
+  const double t177 = 2e-05 * s5 * t170;
+  // ---- link 5, d / dqd_k, backward ----
+  const double t178 = 0.00012108 * t171 + c6 * t176 * t31 + s6 * t176 * t30 - c5 * t29;
+  const double t179 = c5 * t28 + s5 * t32 + s6 * t176 * t31 + t175 * t27 - 0.00032108 * t21 - c6 * t176 * t30;
+  const double t180 = t177 - s5 * t29 - t175 * t25;
+  // ---- link 4, d / dqd_k, backward ----
+  const double t181 = c5 * t172 + s5 * t174;
+  const double t182 = s5 * t172 - c5 * t174;
+  const double t183 = s5 * t178 - c5 * t180;
+  const double t184 = 0.00095 * t22 + c5 * t178 + s5 * t180 - 0.4318 * t173;
+  const double t185 = 0.4318 * t181 + t179 + t23 - 8e-04 * t21;
+  // ---- link 3, d / dqd_k, backward ----
+  const double t186 = c4 * t181 - s4 * t173;
+  const double t187 = c4 * t173 + s4 * t181;
+  const double t188 = 0.01905 * t182 + c4 * t185 + s4 * t184;
+  // ---- link 5, d / dqd_k, forward ----
+  const double t189 = 0.00288 * t27;
+  const double t190 = -0.00288 * t25;
+  // ---- link 6, d / dqd_k, forward ----
+  const double t191 = 2e-05 * t26;
+  // ---- link 5, d / dqd_k, backward ----
+  const double t192 = 0.0;
+  const double t193 = t32 - 0.00044216 * t27;
+  const double t194 = 0.00032108 * t26 + t191 - t28;
+  // ---- link 4, d / dqd_k, backward ----
+  const double t195 = s5 * t190;
+  const double t196 = -c5 * t190;
+  const double t197 = s5 * t193 - c5 * t194;
+  const double t198 = c5 * t193 + s5 * t194 - 0.4318 * t189;
+  const double t199 = 0.4318 * t195 + t192;
+  const double t200 = c4 * t199 + s4 * t198;
+  // ---- link 6, d / dqd_k, forward ----
+  const double t201 = 2e-05 * t30;
+  const double t202 = 2e-05 * t31;
+  // ---- link 5, d / dqd_k, backward ----
+  const double t203 = c6 * t202 + s6 * t201;
+  const double t204 = s6 * t202 - c6 * t201;
+  const double t205 = c4 * t204 + t203 * t44;
+  C[0] = (0.02608956 * t46 + 0.4318 * t100 + 0.819467881 * t52 + 1.638935762 * t47 + 1.897795 * t55 + c3 * t104 + t1 * t58 - qd[1] * t56 - s2 * t9 - s3 * t102) * c2 - (0.01899036 * t47 + 0.0522 * t55 + c3 * t102 + s3 * t104 + t2 * t58 - 0.800930601 * t46 - c2 * t9 - qd[1] * t57) * s2;
+  C[1] = (0.04507992 * t2 + 0.4318 * t153 + 0.819467881 * t106 + 1.897795 * t108 + c3 * t160 - 2.403814523 * t1 - s3 * t158 - t3 - t4 - t5) * c2 - (0.0522 * t108 + c3 * t158 + s3 * t160 - 1.565809362 * t2 - t6 - t7 - t8) * s2;
+  C[2] = (0.4318 * t153 + c3 * t169 - s3 * t167) * c2 - (c3 * t167 + s3 * t169) * s2;
+  C[3] = (0.01905 * t187 - 0.1253998 * t186 - t183) * t34 - (0.1253998 * t182 + s4 * t185 - c4 * t184) * t33 - t187 * t35;
+  C[4] = (c4 * t39 + s4 * t38) * t189 + t198 * t36 + t199 * t37 - (c4 * t38 - s4 * t39) * t195 - 0.1253998 * t196 * t33 - t197 * t34;
+  C[5] = t203 * t40 + t204 * t37;
+  C[6] = 0.04507992 * t48 + 0.819467881 * t51 + 1.897795 * t54 + c2 * t5 + t1 * t57 + t103 - 0.0118755 * t47 - 0.02253996 * t50 - 0.0522 * t53 - 0.283773479761 * t46 - 0.4318 * (c3 * t101 - s3 * t99) - s2 * t8 - t2 * t56;
+  C[7] = 0.4318 * t161 + t159 - 0.02253996 * t105 - 0.0522 * t107;
+  C[8] = 0.4318 * t161 + t168;
+  C[9] = t186 * t42 + t188 - t182 * t43;
+  C[10] = (0.01905 - t43) * t196 + c4 * t195 * t42 + t200 - s4 * t189 * t42;
+  C[11] = t205;
+  C[12] = t103;
+  C[13] = t159;
+  C[14] = t168;
+  C[15] = t188;
+  C[16] = 0.01905 * t196 + t200;
+  C[17] = t205;
+  C[18] = -t97;
+  C[19] = -t150;
+  C[20] = -t165;
+  C[21] = -t183;
+  C[22] = -t197;
+  C[23] = -s5 * t203;
+  C[24] = t93;
+  C[25] = t142;
+  C[26] = t163;
+  C[27] = t179;
+  C[28] = t192;
+  C[29] = t204;
+  C[30] = t91;
+  C[31] = t138;
+  C[32] = t138;
+  C[33] = t177;
+  C[34] = t191;
   C[35] = 0.0;
 }
 
-// C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the improved Newton-Euler on dual numbers
-// ops: 519 mul, 364 add, 0 div, 5 sin, 5 cos
-extern "C" void puma600_coriolis_matrix_f(const float q[6], const float qd[6], float C[36]) {
+// C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the analytical derivatives of the improved Newton-Euler in link frames (Carpentier & Mansard 2018)
+// ops: 511 mul, 359 add, 0 div, 5 sin, 5 cos
+extern "C" void puma600_coriolis_matrix_f(const float q[6], const float qd[6], float* DYNGEN_RESTRICT C /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   const float s2 = std::sin(q[1]);
@@ -697,281 +696,280 @@ extern "C" void puma600_coriolis_matrix_f(const float q[6], const float qd[6], f
   // ---- link 2, forward, V.1-V.8 ----
   const float t1 = -qd[0] * s2;
   const float t2 = -c2 * qd[0];
-  const float t3 = -c2 * qd[1];
-  const float t4 = qd[1] * s2;
-  const float t5 = -2.0f * c2 * t2;
-  const float t6 = -2.0f * s2 * t1;
-  const float t7 = t5 + t6;
-  const float t8 = -(c2 * t1 + s2 * t2);
-  const float t9 = -2.0f * t4;
-  const float t10 = 0.4318f * (t6 - t7);
-  const float t11 = 0.4318f * t8;
-  const float t12 = 0.4318f * t9;
-  const float t13 = -0.28377348f * qd[1];
-  const float t14 = 0.01899036f * t2;
-  const float t15 = t13 + t14 - 0.8009306f * t1;
-  const float t16 = 0.8009306f * s2 - 0.01899036f * c2;
-  const float t17 = -0.0118755f * qd[1];
-  const float t18 = 0.01899036f * t1;
-  const float t19 = t17 + t18 - 1.6389358f * t2;
-  const float t20 = 1.6389358f * c2 - 0.01899036f * s2;
-  const float t21 = -(0.0118755f * t2 + 0.28377348f * t1 + 0.76487875f * qd[1]);
-  const float t22 = 0.0118755f * c2 + 0.28377348f * s2;
+  const float t3 = -0.28377348f * qd[1];
+  const float t4 = 0.01899036f * t2;
+  const float t5 = t3 + t4 - 0.8009306f * t1;
+  const float t6 = -0.0118755f * qd[1];
+  const float t7 = 0.01899036f * t1;
+  const float t8 = t6 + t7 - 1.6389358f * t2;
+  const float t9 = -(0.0118755f * t2 + 0.28377348f * t1 + 0.76487875f * qd[1]);
   // ---- link 3, forward, V.1-V.8 ----
-  const float t23 = qd[1] + qd[2];
-  const float t24 = c3 * t1 + s3 * t2;
-  const float t25 = -(c2 * s3 + c3 * s2);
-  const float t26 = s3 * t1 - c3 * t2;
-  const float t27 = c2 * c3 - s2 * s3;
-  const float t28 = t3 - c2 * qd[2];
-  const float t29 = qd[2] * s2 + t4;
-  const float t30 = c3 * t28 + s3 * t29;
-  const float t31 = s3 * t28 - c3 * t29;
-  const float t32 = 2.0f * t26 * t27;
-  const float t33 = 2.0f * t24 * t25;
-  const float t34 = t32 + t33;
-  const float t35 = t33 - t34;
-  const float t36 = t23 * t25;
-  const float t37 = t31 + t36;
-  const float t38 = t24 * t27 + t25 * t26;
-  const float t39 = t23 * t27;
-  const float t40 = 0.01905f * t35 + c3 * t10 + s3 * t11 - 0.1253998f * (t31 - t36);
-  const float t41 = 0.01905f * t37 + t12 - 0.1253998f * t34;
-  const float t42 = 0.01905f * t38 + 0.1253998f * (t30 + t39) + s3 * t10 - c3 * t11;
-  const float t43 = 0.0034104f * t26;
-  const float t44 = -4.23e-05f * t23;
-  const float t45 = 0.14913203f * t24 + t43 + t44;
-  const float t46 = 0.0034104f * t27 + 0.14913203f * t25;
-  const float t47 = 0.0023688f * t26 + 0.16550383f * t23 - 4.23e-05f * t24;
-  const float t48 = 0.0023688f * t27 - 4.23e-05f * t25;
-  const float t49 = 0.0023688f * t23;
-  const float t50 = 0.0034104f * t24;
-  const float t51 = t49 + t50 - 0.00033932814f * t26;
-  const float t52 = 0.0034104f * t25 - 0.00033932814f * t27;
+  const float t10 = qd[1] + qd[2];
+  const float t11 = c3 * t1 + s3 * t2;
+  const float t12 = s3 * t1 - c3 * t2;
+  const float t13 = 0.0034104f * t12;
+  const float t14 = -4.23e-05f * t10;
+  const float t15 = 0.14913203f * t11 + t13 + t14;
+  const float t16 = 0.0023688f * t12 + 0.16550383f * t10 - 4.23e-05f * t11;
+  const float t17 = 0.0023688f * t10;
+  const float t18 = 0.0034104f * t11;
+  const float t19 = t17 + t18 - 0.00033932814f * t12;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t53 = qd[3] + t26;
-  const float t54 = c4 * t25;
-  const float t55 = c4 * t24 + s4 * t23;
-  const float t56 = -s4 * t25;
-  const float t57 = c4 * t23 - s4 * t24;
-  const float t58 = qd[3] * t25;
-  const float t59 = c4 * t30 - s4 * t58;
-  const float t60 = -(c4 * t58 + s4 * t30);
-  const float t61 = 0.00015f * t55;
-  const float t62 = 0.00015f * t54;
-  const float t63 = -8e-04f * t53;
-  const float t64 = -8e-04f * t27;
+  const float t20 = qd[3] + t12;
+  const float t21 = c4 * t11 + s4 * t10;
+  const float t22 = c4 * t10 - s4 * t11;
+  const float t23 = 0.00015f * t21;
+  const float t24 = -8e-04f * t20;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t65 = qd[4] + t57;
-  const float t66 = c5 * t55 - s5 * t53;
-  const float t67 = c5 * t54 - s5 * t27;
-  const float t68 = c5 * t53 + s5 * t55;
-  const float t69 = c5 * t27 + s5 * t54;
-  const float t70 = t59 - qd[4] * t27;
-  const float t71 = -(qd[4] * t54 + t31);
-  const float t72 = c5 * t70 + s5 * t71;
-  const float t73 = 0.00144f * (t60 + t66 * t69 + t67 * t68);
-  const float t74 = 0.00144f * (t56 * t68 + t65 * t69 - t72);
-  const float t75 = -(0.00288f * (t56 * t65 + t66 * t67));
-  const float t76 = 0.00012108f * t66;
-  const float t77 = 0.00012108f * t67;
-  const float t78 = 0.00032108f * t65;
-  const float t79 = 0.00032108f * t56;
+  const float t25 = qd[4] + t22;
+  const float t26 = c5 * t21 - s5 * t20;
+  const float t27 = c5 * t20 + s5 * t21;
+  const float t28 = 0.00012108f * t26;
+  const float t29 = 0.00032108f * t25;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t80 = c6 * t66 + s6 * t65;
-  const float t81 = c6 * t65 - s6 * t66;
-  const float t82 = 2e-05f * (qd[5] + t68);
-  const float t83 = 2e-05f * t69;
-  const float t84 = -(2e-05f * (c5 * t71 - s5 * t70));
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t85 = 0.00012108f * t72 + c6 * t81 * t83 + s6 * t80 * t83 + t56 * t82 - 0.000621792f * (t27 * t57 + t53 * t56 - t59) - 0.00144f * (c4 * t41 - s4 * t40) - t68 * t79 - t69 * t78;
-  const float t86 = 0.00032108f * t60 + 0.000621792f * (2.315887f * (c4 * t40 + s4 * t41) + t27 * t55 + t53 * t54 + t60) * c5 + s6 * t81 * t83 + t68 * t77 + t69 * t76 - 0.001243584f * (1.1579435f * t42 - t54 * t55 - t56 * t57) * s5 - c6 * t80 * t83 - t67 * t82;
-  const float t87 = t66 * t79 + t67 * t78 + t84 - t56 * t76 - t65 * t77;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t88 = c5 * t73 + s5 * t75;
-  const float t89 = 0.00015f * t59 + c5 * t85 + s5 * t87 - 0.4318f * t74 - t56 * t63 - t57 * t64;
-  const float t90 = s5 * t85 + t56 * t61 + t57 * t62 - 8e-04f * t31 - c5 * t87;
-  const float t91 = 0.4318f * t88 + t27 * t61 + t53 * t62 + t54 * t63 + t55 * t64 + t86;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t92 = 0.00890625f * t35 + 0.430085f * t38 + c4 * t88 - s4 * t74;
-  const float t93 = 0.00890625f * t37 + c4 * t74 + s4 * t88 - 0.430085f * (t30 - t39);
-  const float t94 = 0.00890625f * t38 + 0.430085f * (t32 - t34) + c5 * t75 - s5 * t73;
-  const float t95 = 0.0034104f * t31 + 0.1253998f * t94 + 0.14913203f * t30 + c4 * t89 + t23 * t52 - 0.430085f * t41 - s4 * t91 - t26 * t48 - t27 * t47;
-  const float t96 = 0.0023688f * t31 + 0.430085f * t40 + c4 * t91 + s4 * t89 + t26 * t46 + t27 * t45 - 0.00890625f * t42 - 0.01905f * t94 - 4.23e-05f * t30 - t24 * t52 - t25 * t51;
-  const float t97 = 0.0034104f * t30 + 0.00890625f * t41 + 0.01905f * t93 + t24 * t48 + t25 * t47 - 0.00033932814f * t31 - 0.1253998f * t92 - t23 * t46 - t90;
-  // ---- link 2, forward, V.1-V.8 ----
-  const float t98 = 2.0f * qd[1];
-  const float t99 = 2.0f * t1;
-  const float t100 = -0.4318f * t98;
-  const float t101 = 0.4318f * t99;
-  // ---- link 3, forward, V.1-V.8 ----
-  const float t102 = 2.0f * t23;
-  const float t103 = 2.0f * t24;
-  const float t104 = -0.01905f * t102;
-  const float t105 = 0.01905f * t103;
-  const float t106 = c3 * t100 + t104;
-  const float t107 = t101 + t105;
-  const float t108 = s3 * t100;
-  const float t109 = t49 + t50 + t51 - 0.31463584f * t26;
-  const float t110 = 0.1651645f * t24 - t43 - t44 - t45;
-  // ---- link 4, forward, V.1-V.8 ----
-  const float t111 = qd[3] - t26;
-  const float t112 = c4 * t111;
-  const float t113 = -s4 * t111;
-  const float t114 = 0.4318f * (s4 * t53 + t113);
-  const float t115 = 0.8636f * (c4 * t57 + s4 * t55);
-  const float t116 = 0.4318f * (c4 * t53 - t112);
-  const float t117 = 0.00015f * s4;
-  const float t118 = s4 * t63 + t117 * t53;
-  const float t119 = 0.00015f * t112 - c4 * t63;
-  const float t120 = c4 * t61 + t117 * t57 - 8e-04f * t24;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t121 = c5 * s4;
-  const float t122 = s4 * s5;
-  const float t123 = -(qd[4] * s4 + t24);
-  const float t124 = c5 * t112 + s5 * t123;
-  const float t125 = 0.00144f * (t113 + t121 * t68 + t122 * t66);
-  const float t126 = 0.00144f * (c4 * t68 + t122 * t65 - t124);
-  const float t127 = -(0.00288f * (c4 * t65 + t121 * t66));
-  const float t128 = 0.00012108f * t121;
-  const float t129 = 0.00032108f * c4;
-  const float t130 = 0.00012108f * t124 - t122 * t78 - t129 * t68;
-  const float t131 = 0.00032108f * t113 + t122 * t76 + t128 * t68;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t132 = 2e-05f * t122;
-  const float t133 = -(2e-05f * (c5 * t123 - s5 * t112));
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t134 = c4 * t82 + c6 * t132 * t81 + s6 * t132 * t80;
-  const float t135 = s6 * t132 * t81 - c6 * t132 * t80 - t121 * t82;
-  const float t136 = t130 + t134 - 0.00144f * (c4 * t107 + t116 - s4 * t106);
-  const float t137 = 0.00144f * ((c4 * t106 + s4 * t107 + t114) * c5 - (t108 - t115) * s5) + t131 + t135;
-  const float t138 = t121 * t78 + t129 * t66 + t133 - c4 * t76 - t128 * t65;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t139 = c5 * t125 + s5 * t127;
-  const float t140 = -0.4318f * t139;
-  const float t141 = -0.4318f * t126;
-  const float t142 = s5 * t138;
-  const float t143 = -c5 * t138;
-  const float t144 = c5 * t136 + t119 + t141 + t142;
-  const float t145 = s5 * t136 + t120 + t143;
-  const float t146 = t118 + t137 - t140;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t147 = c4 * t139 - 0.00890625f * t102 - s4 * t126;
-  const float t148 = 0.00890625f * t103 + 0.86017f * t26 + c4 * t126 + s4 * t139;
-  const float t149 = c5 * t127 - 0.430085f * t102 - s5 * t125;
-  const float t150 = 0.01905f * t148 - 0.1253998f * t147;
-  const float t151 = 0.01905f * t149;
-  const float t152 = 0.1253998f * t149;
-  const float t153 = c4 * t144 + t109 + t152 - 0.430085f * t107 - s4 * t146;
-  const float t154 = 0.430085f * t106 + c4 * t146 + s4 * t144 - 0.00890625f * t108 - t151;
-  const float t155 = 0.00890625f * t107 + t110 + t150 - t145;
-  // ---- link 2, backward, V.9-V.11 ----
-  const float t156 = s3 * t147 - c3 * t149;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t157 = t130 + t134 - 0.00144f * (c4 * t105 + t116 - s4 * t104);
-  const float t158 = 0.00144f * ((c4 * t104 + s4 * t105 + t114) * c5 + s5 * t115) + t131 + t135;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t159 = c5 * t157 + t119 + t141 + t142;
-  const float t160 = s5 * t157 + t120 + t143;
-  const float t161 = t118 + t158 - t140;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t162 = c4 * t159 + t109 + t152 - 0.430085f * t105 - s4 * t161;
-  const float t163 = 0.430085f * t104 + c4 * t161 + s4 * t159 - t151;
-  const float t164 = 0.00890625f * t105 + t110 + t150 - t160;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t165 = t57 - qd[4];
-  const float t166 = c5 * t165;
-  const float t167 = 0.00144f * (c5 * t66 - s5 * t68 - t55);
-  const float t168 = 0.00144f * (c5 * t65 - t166);
-  const float t169 = 0.00288f * s5 * t66;
-  const float t170 = -0.00012108f * s5;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t171 = 2e-05f * c5;
-  const float t172 = 2e-05f * s5 * t165;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t173 = 0.00012108f * t166 + c6 * t171 * t81 + s6 * t171 * t80 - c5 * t78;
-  const float t174 = c5 * t76 + s5 * t82 + s6 * t171 * t81 + t170 * t68 - 0.00032108f * t55 - c6 * t171 * t80;
-  const float t175 = t172 - s5 * t78 - t170 * t65;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t176 = c5 * t167 + s5 * t169;
-  const float t177 = s5 * t167 - c5 * t169;
-  const float t178 = s5 * t173 - c5 * t175;
-  const float t179 = 0.00095f * t57 + c5 * t173 + s5 * t175 - 0.4318f * t168;
-  const float t180 = 0.4318f * t176 + t174 + t61 - 8e-04f * t55;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t181 = c4 * t176 - s4 * t168;
-  const float t182 = c4 * t168 + s4 * t176;
-  const float t183 = c4 * t179 - 0.1253998f * t177 - s4 * t180;
-  const float t184 = 0.01905f * t177 + c4 * t180 + s4 * t179;
-  const float t185 = 0.01905f * t182 - 0.1253998f * t181 - t178;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t186 = 0.00288f * t68;
-  const float t187 = -0.00288f * t65;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t188 = 2e-05f * t66;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t189 = 0.0f;
-  const float t190 = t82 - 0.00044216f * t68;
-  const float t191 = 0.00032108f * t66 + t188 - t76;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t192 = s5 * t187;
-  const float t193 = -c5 * t187;
-  const float t194 = s5 * t190 - c5 * t191;
-  const float t195 = c5 * t190 + s5 * t191 - 0.4318f * t186;
-  const float t196 = 0.4318f * t192 + t189;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t197 = c4 * t192 - s4 * t186;
-  const float t198 = c4 * t186 + s4 * t192;
-  const float t199 = c4 * t195 - 0.1253998f * t193 - s4 * t196;
-  const float t200 = 0.01905f * t193 + c4 * t196 + s4 * t195;
-  const float t201 = 0.01905f * t198 - 0.1253998f * t197 - t194;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t202 = 2e-05f * t80;
-  const float t203 = 2e-05f * t81;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t204 = c6 * t203 + s6 * t202;
-  const float t205 = s6 * t203 - c6 * t202;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t206 = c5 * t204;
-  const float t207 = s5 * t204;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t208 = c4 * t206 - s4 * t205;
-  const float t209 = c4 * t205 + s4 * t206;
-  C[0] = (0.02608956f * t3 + 0.4318f * t93 + 0.8194679f * t9 + 1.6389358f * t4 + 1.897795f * t12 + c3 * t97 + t1 * t22 - qd[1] * t16 - s2 * t21 - s3 * t95) * c2 - (0.01899036f * t4 + 0.0522f * t12 + c3 * t95 + s3 * t97 + t2 * t22 - 0.8009306f * t3 - c2 * t21 - qd[1] * t20) * s2;
-  C[1] = (0.04507992f * t2 + 0.4318f * t148 + 0.8194679f * t99 + 1.897795f * t101 + c3 * t155 - 2.4038146f * t1 - s3 * t153 - t13 - t14 - t15) * c2 - (0.0522f * t101 + c3 * t153 + s3 * t155 - 1.5658094f * t2 - t17 - t18 - t19) * s2;
-  C[2] = (0.4318f * t148 + c3 * t164 - s3 * t162) * c2 - (c3 * t162 + s3 * t164) * s2;
-  C[3] = (0.4318f * t182 + c3 * t185 - s3 * t183) * c2 - (c3 * t183 + s3 * t185) * s2;
-  C[4] = (0.4318f * t198 + c3 * t201 - s3 * t199) * c2 - (c3 * t199 + s3 * t201) * s2;
-  C[5] = -((c3 * t207 + s3 * t208) * c2 + (c3 * t208 - s3 * t207) * s2);
-  C[6] = 0.02253996f * (t5 - t7) + 0.8194679f * t8 + 1.897795f * t11 + c2 * t15 + t1 * t20 + t96 - 0.0118755f * t4 - 0.0522f * t10 - 0.28377348f * t3 - 0.4318f * (c3 * t94 - s3 * t92) - s2 * t19 - t16 * t2;
-  C[7] = 0.4318f * t156 + t154 - 0.02253996f * t98 - 0.0522f * t100;
-  C[8] = 0.4318f * t156 + t163;
-  C[9] = 0.4318f * (c3 * t177 + s3 * t181) + t184;
-  C[10] = 0.4318f * (c3 * t193 + s3 * t197) + t200;
-  C[11] = t209;
-  C[12] = t96;
-  C[13] = t154;
-  C[14] = t163;
-  C[15] = t184;
-  C[16] = t200;
-  C[17] = t209;
-  C[18] = -t90;
-  C[19] = -t145;
-  C[20] = -t160;
-  C[21] = -t178;
-  C[22] = -t194;
-  C[23] = -t207;
-  C[24] = t86;
-  C[25] = t137;
-  C[26] = t158;
-  C[27] = t174;
-  C[28] = t189;
-  C[29] = t205;
-  C[30] = t84;
-  C[31] = t133;
-  C[32] = t133;
-  C[33] = t172;
-  C[34] = t188;
+  const float t30 = c6 * t26 + s6 * t25;
+  const float t31 = c6 * t25 - s6 * t26;
+  const float t32 = 2e-05f * (qd[5] + t27);
+  // ---- link 1, backward, V.9-V.10 ----
+  const float t33 = -(c2 * s3 + c3 * s2);
+  const float t34 = c2 * c3 - s2 * s3;
+  const float t35 = -0.4318f * c2;
+  const float t36 = c4 * t33;
+  const float t37 = -s4 * t33;
+  const float t38 = 0.1253998f * t34;
+  const float t39 = 0.01905f * t34 - t35;
+  const float t40 = c5 * t36 - s5 * t34;
+  const float t41 = c5 * t34 + s5 * t36;
+  const float t42 = 0.4318f * s3;
+  const float t43 = -0.4318f * c3;
+  const float t44 = c5 * s4;
+  const float t45 = s4 * s5;
+  // ---- link 2, d / dqd_k, forward ----
+  const float t46 = -c2 * qd[1];
+  const float t47 = qd[1] * s2;
+  const float t48 = -c2 * t2;
+  const float t49 = -s2 * t1;
+  const float t50 = 2.0f * (t48 + t49);
+  const float t51 = -(c2 * t1 + s2 * t2);
+  const float t52 = -2.0f * t47;
+  const float t53 = 0.8636f * t49 - 0.4318f * t50;
+  const float t54 = 0.4318f * t51;
+  const float t55 = 0.4318f * t52;
+  const float t56 = 0.8009306f * s2 - 0.01899036f * c2;
+  const float t57 = 1.6389358f * c2 - 0.01899036f * s2;
+  const float t58 = 0.0118755f * c2 + 0.28377348f * s2;
+  // ---- link 3, d / dqd_k, forward ----
+  const float t59 = t46 - c2 * qd[2];
+  const float t60 = qd[2] * s2 + t47;
+  const float t61 = c3 * t59 + s3 * t60;
+  const float t62 = s3 * t59 - c3 * t60;
+  const float t63 = t12 * t34;
+  const float t64 = t11 * t33;
+  const float t65 = 2.0f * (t63 + t64);
+  const float t66 = 2.0f * t64 - t65;
+  const float t67 = t10 * t33;
+  const float t68 = t62 + t67;
+  const float t69 = t11 * t34 + t12 * t33;
+  const float t70 = t10 * t34;
+  const float t71 = 0.01905f * t66 + c3 * t53 + s3 * t54 - 0.1253998f * (t62 - t67);
+  const float t72 = 0.01905f * t68 + t55 - 0.1253998f * t65;
+  const float t73 = 0.01905f * t69 + 0.1253998f * (t61 + t70) + s3 * t53 - c3 * t54;
+  const float t74 = 0.0034104f * t34 + 0.14913203f * t33;
+  const float t75 = 0.0023688f * t34 - 4.23e-05f * t33;
+  const float t76 = 0.0034104f * t33 - 0.00033932814f * t34;
+  // ---- link 4, d / dqd_k, forward ----
+  const float t77 = qd[3] * t33;
+  const float t78 = c4 * t61 - s4 * t77;
+  const float t79 = -(c4 * t77 + s4 * t61);
+  const float t80 = 0.00015f * t36;
+  const float t81 = -8e-04f * t34;
+  // ---- link 5, d / dqd_k, forward ----
+  const float t82 = t78 - qd[4] * t34;
+  const float t83 = -(qd[4] * t36 + t62);
+  const float t84 = c5 * t82 + s5 * t83;
+  const float t85 = 0.00144f * (t26 * t41 + t27 * t40 + t79);
+  const float t86 = 0.00144f * (t25 * t41 + t27 * t37 - t84);
+  const float t87 = -(0.00288f * (t25 * t37 + t26 * t40));
+  const float t88 = 0.00012108f * t40;
+  const float t89 = 0.00032108f * t37;
+  // ---- link 6, d / dqd_k, forward ----
+  const float t90 = 2e-05f * t41;
+  const float t91 = -(2e-05f * (c5 * t83 - s5 * t82));
+  // ---- link 5, d / dqd_k, backward ----
+  const float t92 = 0.00012108f * t84 + c6 * t31 * t90 + s6 * t30 * t90 + t32 * t37 - 0.000621792f * (t20 * t37 + t22 * t34 - t78) - 0.00144f * (c4 * t72 - s4 * t71) - t27 * t89 - t29 * t41;
+  const float t93 = 0.00032108f * t79 + 0.000621792f * (2.315887f * (c4 * t71 + s4 * t72) + t20 * t36 + t21 * t34 + t79) * c5 + s6 * t31 * t90 + t27 * t88 + t28 * t41 - 0.001243584f * (1.1579435f * t73 - t21 * t36 - t22 * t37) * s5 - c6 * t30 * t90 - t32 * t40;
+  const float t94 = t26 * t89 + t29 * t40 + t91 - t25 * t88 - t28 * t37;
+  // ---- link 4, d / dqd_k, backward ----
+  const float t95 = c5 * t85 + s5 * t87;
+  const float t96 = 0.00015f * t78 + c5 * t92 + s5 * t94 - 0.4318f * t86 - t22 * t81 - t24 * t37;
+  const float t97 = s5 * t92 + t22 * t80 + t23 * t37 - 8e-04f * t62 - c5 * t94;
+  const float t98 = 0.4318f * t95 + t20 * t80 + t21 * t81 + t23 * t34 + t24 * t36 + t93;
+  // ---- link 3, d / dqd_k, backward ----
+  const float t99 = 0.00890625f * t66 + 0.430085f * t69 + c4 * t95 - s4 * t86;
+  const float t100 = 0.00890625f * t68 + c4 * t86 + s4 * t95 - 0.430085f * (t61 - t70);
+  const float t101 = 0.00890625f * t69 + 0.86017f * t63 + c5 * t87 - 0.430085f * t65 - s5 * t85;
+  const float t102 = 0.0034104f * t62 + 0.1253998f * t101 + 0.14913203f * t61 + c4 * t96 + t10 * t76 - 0.430085f * t72 - s4 * t98 - t12 * t75 - t16 * t34;
+  const float t103 = 0.0023688f * t62 + 0.430085f * t71 + c4 * t98 + s4 * t96 + t12 * t74 + t15 * t34 - 0.00890625f * t73 - 0.01905f * t101 - 4.23e-05f * t61 - t11 * t76 - t19 * t33;
+  const float t104 = 0.0034104f * t61 + 0.00890625f * t72 + 0.01905f * t100 + t11 * t75 + t16 * t33 - 0.00033932814f * t62 - 0.1253998f * t99 - t10 * t74 - t97;
+  // ---- link 2, d / dqd_k, forward ----
+  const float t105 = 2.0f * qd[1];
+  const float t106 = 2.0f * t1;
+  const float t107 = -0.4318f * t105;
+  const float t108 = 0.4318f * t106;
+  // ---- link 3, d / dqd_k, forward ----
+  const float t109 = 2.0f * t10;
+  const float t110 = 2.0f * t11;
+  const float t111 = -0.01905f * t109;
+  const float t112 = 0.01905f * t110;
+  const float t113 = c3 * t107 + t111;
+  const float t114 = t108 + t112;
+  const float t115 = s3 * t107;
+  const float t116 = t17 + t18 + t19 - 0.31463584f * t12;
+  const float t117 = 0.1651645f * t11 - t13 - t14 - t15;
+  // ---- link 4, d / dqd_k, forward ----
+  const float t118 = qd[3] - t12;
+  const float t119 = c4 * t118;
+  const float t120 = -s4 * t118;
+  const float t121 = 0.4318f * (s4 * t20 + t120);
+  const float t122 = 0.8636f * (c4 * t22 + s4 * t21);
+  const float t123 = 0.4318f * (c4 * t20 - t119);
+  const float t124 = 0.00015f * s4;
+  const float t125 = 0.00015f * t119 - c4 * t24;
+  const float t126 = c4 * t23 + t124 * t22 - 8e-04f * t11;
+  const float t127 = s4 * t24 + t124 * t20;
+  // ---- link 5, d / dqd_k, forward ----
+  const float t128 = -(qd[4] * s4 + t11);
+  const float t129 = c5 * t119 + s5 * t128;
+  const float t130 = 0.00144f * (t120 + t26 * t45 + t27 * t44);
+  const float t131 = 0.00144f * (c4 * t27 + t25 * t45 - t129);
+  const float t132 = -(0.00288f * (c4 * t25 + t26 * t44));
+  const float t133 = 0.00012108f * t44;
+  const float t134 = 0.00032108f * c4;
+  const float t135 = 0.00012108f * t129 - t134 * t27 - t29 * t45;
+  const float t136 = 0.00032108f * t120 + t133 * t27 + t28 * t45;
+  // ---- link 6, d / dqd_k, forward ----
+  const float t137 = 2e-05f * t45;
+  const float t138 = -(2e-05f * (c5 * t128 - s5 * t119));
+  // ---- link 5, d / dqd_k, backward ----
+  const float t139 = c4 * t32 + c6 * t137 * t31 + s6 * t137 * t30;
+  const float t140 = s6 * t137 * t31 - c6 * t137 * t30 - t32 * t44;
+  const float t141 = t135 + t139 - 0.00144f * (c4 * t114 + t123 - s4 * t113);
+  const float t142 = 0.00144f * ((c4 * t113 + s4 * t114 + t121) * c5 - (t115 - t122) * s5) + t136 + t140;
+  const float t143 = t134 * t26 + t138 + t29 * t44 - c4 * t28 - t133 * t25;
+  // ---- link 4, d / dqd_k, backward ----
+  const float t144 = c5 * t130 + s5 * t132;
+  const float t145 = s5 * t143;
+  const float t146 = -c5 * t143;
+  const float t147 = -0.4318f * t144;
+  const float t148 = -0.4318f * t131;
+  const float t149 = c5 * t141 + t125 + t145 + t148;
+  const float t150 = s5 * t141 + t126 + t146;
+  const float t151 = t127 + t142 - t147;
+  // ---- link 3, d / dqd_k, backward ----
+  const float t152 = c4 * t144 - 0.00890625f * t109 - s4 * t131;
+  const float t153 = 0.00890625f * t110 + 0.86017f * t12 + c4 * t131 + s4 * t144;
+  const float t154 = c5 * t132 - 0.430085f * t109 - s5 * t130;
+  const float t155 = 0.01905f * t153 - 0.1253998f * t152;
+  const float t156 = 0.01905f * t154;
+  const float t157 = 0.1253998f * t154;
+  const float t158 = c4 * t149 + t116 + t157 - 0.430085f * t114 - s4 * t151;
+  const float t159 = 0.430085f * t113 + c4 * t151 + s4 * t149 - 0.00890625f * t115 - t156;
+  const float t160 = 0.00890625f * t114 + t117 + t155 - t150;
+  // ---- link 2, d / dqd_k, backward ----
+  const float t161 = s3 * t152 - c3 * t154;
+  // ---- link 5, d / dqd_k, backward ----
+  const float t162 = t135 + t139 - 0.00144f * (c4 * t112 + t123 - s4 * t111);
+  const float t163 = 0.00144f * ((c4 * t111 + s4 * t112 + t121) * c5 + s5 * t122) + t136 + t140;
+  // ---- link 4, d / dqd_k, backward ----
+  const float t164 = c5 * t162 + t125 + t145 + t148;
+  const float t165 = s5 * t162 + t126 + t146;
+  const float t166 = t127 + t163 - t147;
+  // ---- link 3, d / dqd_k, backward ----
+  const float t167 = c4 * t164 + t116 + t157 - 0.430085f * t112 - s4 * t166;
+  const float t168 = 0.430085f * t111 + c4 * t166 + s4 * t164 - t156;
+  const float t169 = 0.00890625f * t112 + t117 + t155 - t165;
+  // ---- link 5, d / dqd_k, forward ----
+  const float t170 = t22 - qd[4];
+  const float t171 = c5 * t170;
+  const float t172 = 0.00144f * (c5 * t26 - s5 * t27 - t21);
+  const float t173 = 0.00144f * (c5 * t25 - t171);
+  const float t174 = 0.00288f * s5 * t26;
+  const float t175 = -0.00012108f * s5;
+  // ---- link 6, d / dqd_k, forward ----
+  const float t176 = 2e-05f * c5;
+  const float t177 = 2e-05f * s5 * t170;
+  // ---- link 5, d / dqd_k, backward ----
+  const float t178 = 0.00012108f * t171 + c6 * t176 * t31 + s6 * t176 * t30 - c5 * t29;
+  const float t179 = c5 * t28 + s5 * t32 + s6 * t176 * t31 + t175 * t27 - 0.00032108f * t21 - c6 * t176 * t30;
+  const float t180 = t177 - s5 * t29 - t175 * t25;
+  // ---- link 4, d / dqd_k, backward ----
+  const float t181 = c5 * t172 + s5 * t174;
+  const float t182 = s5 * t172 - c5 * t174;
+  const float t183 = s5 * t178 - c5 * t180;
+  const float t184 = 0.00095f * t22 + c5 * t178 + s5 * t180 - 0.4318f * t173;
+  const float t185 = 0.4318f * t181 + t179 + t23 - 8e-04f * t21;
+  // ---- link 3, d / dqd_k, backward ----
+  const float t186 = c4 * t181 - s4 * t173;
+  const float t187 = c4 * t173 + s4 * t181;
+  const float t188 = 0.01905f * t182 + c4 * t185 + s4 * t184;
+  // ---- link 5, d / dqd_k, forward ----
+  const float t189 = 0.00288f * t27;
+  const float t190 = -0.00288f * t25;
+  // ---- link 6, d / dqd_k, forward ----
+  const float t191 = 2e-05f * t26;
+  // ---- link 5, d / dqd_k, backward ----
+  const float t192 = 0.0f;
+  const float t193 = t32 - 0.00044216f * t27;
+  const float t194 = 0.00032108f * t26 + t191 - t28;
+  // ---- link 4, d / dqd_k, backward ----
+  const float t195 = s5 * t190;
+  const float t196 = -c5 * t190;
+  const float t197 = s5 * t193 - c5 * t194;
+  const float t198 = c5 * t193 + s5 * t194 - 0.4318f * t189;
+  const float t199 = 0.4318f * t195 + t192;
+  const float t200 = c4 * t199 + s4 * t198;
+  // ---- link 6, d / dqd_k, forward ----
+  const float t201 = 2e-05f * t30;
+  const float t202 = 2e-05f * t31;
+  // ---- link 5, d / dqd_k, backward ----
+  const float t203 = c6 * t202 + s6 * t201;
+  const float t204 = s6 * t202 - c6 * t201;
+  const float t205 = c4 * t204 + t203 * t44;
+  C[0] = (0.02608956f * t46 + 0.4318f * t100 + 0.8194679f * t52 + 1.6389358f * t47 + 1.897795f * t55 + c3 * t104 + t1 * t58 - qd[1] * t56 - s2 * t9 - s3 * t102) * c2 - (0.01899036f * t47 + 0.0522f * t55 + c3 * t102 + s3 * t104 + t2 * t58 - 0.8009306f * t46 - c2 * t9 - qd[1] * t57) * s2;
+  C[1] = (0.04507992f * t2 + 0.4318f * t153 + 0.8194679f * t106 + 1.897795f * t108 + c3 * t160 - 2.4038146f * t1 - s3 * t158 - t3 - t4 - t5) * c2 - (0.0522f * t108 + c3 * t158 + s3 * t160 - 1.5658094f * t2 - t6 - t7 - t8) * s2;
+  C[2] = (0.4318f * t153 + c3 * t169 - s3 * t167) * c2 - (c3 * t167 + s3 * t169) * s2;
+  C[3] = (0.01905f * t187 - 0.1253998f * t186 - t183) * t34 - (0.1253998f * t182 + s4 * t185 - c4 * t184) * t33 - t187 * t35;
+  C[4] = (c4 * t39 + s4 * t38) * t189 + t198 * t36 + t199 * t37 - (c4 * t38 - s4 * t39) * t195 - 0.1253998f * t196 * t33 - t197 * t34;
+  C[5] = t203 * t40 + t204 * t37;
+  C[6] = 0.04507992f * t48 + 0.8194679f * t51 + 1.897795f * t54 + c2 * t5 + t1 * t57 + t103 - 0.0118755f * t47 - 0.02253996f * t50 - 0.0522f * t53 - 0.28377348f * t46 - 0.4318f * (c3 * t101 - s3 * t99) - s2 * t8 - t2 * t56;
+  C[7] = 0.4318f * t161 + t159 - 0.02253996f * t105 - 0.0522f * t107;
+  C[8] = 0.4318f * t161 + t168;
+  C[9] = t186 * t42 + t188 - t182 * t43;
+  C[10] = (0.01905f - t43) * t196 + c4 * t195 * t42 + t200 - s4 * t189 * t42;
+  C[11] = t205;
+  C[12] = t103;
+  C[13] = t159;
+  C[14] = t168;
+  C[15] = t188;
+  C[16] = 0.01905f * t196 + t200;
+  C[17] = t205;
+  C[18] = -t97;
+  C[19] = -t150;
+  C[20] = -t165;
+  C[21] = -t183;
+  C[22] = -t197;
+  C[23] = -s5 * t203;
+  C[24] = t93;
+  C[25] = t142;
+  C[26] = t163;
+  C[27] = t179;
+  C[28] = t192;
+  C[29] = t204;
+  C[30] = t91;
+  C[31] = t138;
+  C[32] = t138;
+  C[33] = t177;
+  C[34] = t191;
   C[35] = 0.0f;
 }
 

@@ -116,7 +116,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 
 // D(q), row-major, rotor inertias on the diagonal: the composite-rigid-body algorithm (Walker & Orin 1982, method 3) in link frames
 // ops: 108 mul, 73 add, 0 div, 4 sin, 4 cos
-extern "C" void puma600_inertia_matrix(const double q[6], double D[36]) {
+extern "C" void puma600_inertia_matrix(const double q[6], double* DYNGEN_RESTRICT D /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   const double trig_q[4] = {q[1], q[2], q[3], q[4]};
   double trig_s[4], trig_c[4];
@@ -225,7 +225,7 @@ extern "C" void puma600_inertia_matrix(const double q[6], double D[36]) {
 
 // D(q), row-major, rotor inertias on the diagonal: the composite-rigid-body algorithm (Walker & Orin 1982, method 3) in link frames
 // ops: 108 mul, 73 add, 0 div, 4 sin, 4 cos
-extern "C" void puma600_inertia_matrix_f(const float q[6], float D[36]) {
+extern "C" void puma600_inertia_matrix_f(const float q[6], float* DYNGEN_RESTRICT D /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   const float s2 = std::sin(q[1]);
   const float c2 = std::cos(q[1]);
@@ -331,7 +331,7 @@ extern "C" void puma600_inertia_matrix_f(const float q[6], float D[36]) {
 
 // D(q)^-1, row-major: the composite-rigid-body D, D = L diag(d) L^T, L^-T diag(1/d) L^-1
 // ops: 263 mul, 161 add, 6 div, 4 sin, 4 cos
-extern "C" void puma600_inverse_inertia_matrix(const double q[6], double Dinv[36]) {
+extern "C" void puma600_inverse_inertia_matrix(const double q[6], double* DYNGEN_RESTRICT Dinv /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   const double trig_q[4] = {q[1], q[2], q[3], q[4]};
   double trig_s[4], trig_c[4];
@@ -500,7 +500,7 @@ extern "C" void puma600_inverse_inertia_matrix(const double q[6], double Dinv[36
 
 // D(q)^-1, row-major: the composite-rigid-body D, D = L diag(d) L^T, L^-T diag(1/d) L^-1
 // ops: 263 mul, 161 add, 6 div, 4 sin, 4 cos
-extern "C" void puma600_inverse_inertia_matrix_f(const float q[6], float Dinv[36]) {
+extern "C" void puma600_inverse_inertia_matrix_f(const float q[6], float* DYNGEN_RESTRICT Dinv /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   const float s2 = std::sin(q[1]);
   const float c2 = std::cos(q[1]);

@@ -116,7 +116,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 
 // tau = inverse dynamics by lagrange_euler (friction and rotor inertia included)
 // ops: 3249 mul, 2570 add, 0 div, 6 sin, 6 cos
-extern "C" void puma600_lagrange_euler_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]) {
+extern "C" void puma600_lagrange_euler_tau(const double q[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)qdd;
@@ -970,7 +970,7 @@ extern "C" void puma600_lagrange_euler_tau(const double q[6], const double qd[6]
 
 // tau = inverse dynamics by lagrange_euler (friction and rotor inertia included)
 // ops: 3249 mul, 2570 add, 0 div, 6 sin, 6 cos
-extern "C" void puma600_lagrange_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]) {
+extern "C" void puma600_lagrange_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)qdd;
@@ -1821,7 +1821,7 @@ extern "C" void puma600_lagrange_euler_tau_f(const float q[6], const float qd[6]
 
 // tau = inverse dynamics by lagrange_euler (friction and rotor inertia included)
 // ops: 3249 mul, 2570 add, 0 div, 0 sin, 0 cos
-extern "C" void puma600_lagrange_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
+extern "C" void puma600_lagrange_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)s;
   (void)c;
   (void)qd;
@@ -2673,7 +2673,7 @@ extern "C" void puma600_lagrange_euler_tau_sc(const double s[6], const double c[
 
 // tau = inverse dynamics by lagrange_euler (friction and rotor inertia included)
 // ops: 3249 mul, 2570 add, 0 div, 0 sin, 0 cos
-extern "C" void puma600_lagrange_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
+extern "C" void puma600_lagrange_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)s;
   (void)c;
   (void)qd;
@@ -3525,7 +3525,7 @@ extern "C" void puma600_lagrange_euler_tau_sc_f(const float s[6], const float c[
 
 // D(q), the inertia matrix of section II-4, row-major
 // ops: 841 mul, 402 add, 0 div, 6 sin, 6 cos
-extern "C" void puma600_lagrange_euler_inertia_matrix(const double q[6], double D[36]) {
+extern "C" void puma600_lagrange_euler_inertia_matrix(const double q[6], double* DYNGEN_RESTRICT D /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   const double trig_q[8] = {q[0], q[1], q[2], q[3], q[4], q[5], 0.0, 0.0};
   double trig_s[8], trig_c[8];
@@ -3706,7 +3706,7 @@ extern "C" void puma600_lagrange_euler_inertia_matrix(const double q[6], double 
 
 // D(q), the inertia matrix of section II-4, row-major
 // ops: 841 mul, 402 add, 0 div, 6 sin, 6 cos
-extern "C" void puma600_lagrange_euler_inertia_matrix_f(const float q[6], float D[36]) {
+extern "C" void puma600_lagrange_euler_inertia_matrix_f(const float q[6], float* DYNGEN_RESTRICT D /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   const float s1 = std::sin(q[0]);
   const float c1 = std::cos(q[0]);
@@ -3884,7 +3884,7 @@ extern "C" void puma600_lagrange_euler_inertia_matrix_f(const float q[6], float 
 
 // h(q, qd), the Coriolis and centrifugal vector of section II-4
 // ops: 2760 mul, 2118 add, 0 div, 6 sin, 6 cos
-extern "C" void puma600_lagrange_euler_coriolis_centrifugal(const double q[6], const double qd[6], double h[6]) {
+extern "C" void puma600_lagrange_euler_coriolis_centrifugal(const double q[6], const double qd[6], double* DYNGEN_RESTRICT h /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   const double trig_q[8] = {q[0], q[1], q[2], q[3], q[4], q[5], 0.0, 0.0};
@@ -4684,7 +4684,7 @@ extern "C" void puma600_lagrange_euler_coriolis_centrifugal(const double q[6], c
 
 // h(q, qd), the Coriolis and centrifugal vector of section II-4
 // ops: 2760 mul, 2118 add, 0 div, 6 sin, 6 cos
-extern "C" void puma600_lagrange_euler_coriolis_centrifugal_f(const float q[6], const float qd[6], float h[6]) {
+extern "C" void puma600_lagrange_euler_coriolis_centrifugal_f(const float q[6], const float qd[6], float* DYNGEN_RESTRICT h /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   const float s1 = std::sin(q[0]);
@@ -5481,7 +5481,7 @@ extern "C" void puma600_lagrange_euler_coriolis_centrifugal_f(const float q[6], 
 
 // C(q, qd), row-major, from the Christoffel symbols of D: C qd = h, dD/dt - 2C skew-symmetric
 // ops: 2718 mul, 2178 add, 0 div, 6 sin, 6 cos
-extern "C" void puma600_lagrange_euler_coriolis_matrix(const double q[6], const double qd[6], double C[36]) {
+extern "C" void puma600_lagrange_euler_coriolis_matrix(const double q[6], const double qd[6], double* DYNGEN_RESTRICT C /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   const double trig_q[8] = {q[0], q[1], q[2], q[3], q[4], q[5], 0.0, 0.0};
@@ -6401,7 +6401,7 @@ extern "C" void puma600_lagrange_euler_coriolis_matrix(const double q[6], const 
 
 // C(q, qd), row-major, from the Christoffel symbols of D: C qd = h, dD/dt - 2C skew-symmetric
 // ops: 2718 mul, 2178 add, 0 div, 6 sin, 6 cos
-extern "C" void puma600_lagrange_euler_coriolis_matrix_f(const float q[6], const float qd[6], float C[36]) {
+extern "C" void puma600_lagrange_euler_coriolis_matrix_f(const float q[6], const float qd[6], float* DYNGEN_RESTRICT C /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   const float s1 = std::sin(q[0]);
@@ -7318,7 +7318,7 @@ extern "C" void puma600_lagrange_euler_coriolis_matrix_f(const float q[6], const
 
 // G(q), the gravity loading vector of section II-4
 // ops: 28 mul, 12 add, 0 div, 4 sin, 4 cos
-extern "C" void puma600_lagrange_euler_gravity(const double q[6], double g[6]) {
+extern "C" void puma600_lagrange_euler_gravity(const double q[6], double* DYNGEN_RESTRICT g /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   const double trig_q[4] = {q[1], q[2], q[3], q[4]};
   double trig_s[4], trig_c[4];
@@ -7344,7 +7344,7 @@ extern "C" void puma600_lagrange_euler_gravity(const double q[6], double g[6]) {
 
 // G(q), the gravity loading vector of section II-4
 // ops: 28 mul, 12 add, 0 div, 4 sin, 4 cos
-extern "C" void puma600_lagrange_euler_gravity_f(const float q[6], float g[6]) {
+extern "C" void puma600_lagrange_euler_gravity_f(const float q[6], float* DYNGEN_RESTRICT g /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   const float s2 = std::sin(q[1]);
   const float c2 = std::cos(q[1]);

@@ -116,7 +116,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 
 // Y(q, qd, qdd), 6 x 84 row-major: tau = Y pi, pi as puma600_parameters orders it
 // ops: 776 mul, 519 add, 0 div, 5 sin, 5 cos
-extern "C" void puma600_regressor(const double q[6], const double qd[6], const double qdd[6], double Y[504]) {
+extern "C" void puma600_regressor(const double q[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT Y /* [504] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)qdd;
@@ -311,11 +311,11 @@ extern "C" void puma600_regressor(const double q[6], const double qd[6], const d
   const double t150 = c3 * t34;
   // ---- link 3, forward, V.1-V.8 ----
   const double t151 = t31 - t30;
-  // ---- link 3, forward, V.1-V.8 ----
-  const double t152 = t29 - t31;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t153 = -c3 * t40;
-  const double t154 = -s3 * t40;
+  const double t152 = -c3 * t40;
+  const double t153 = -s3 * t40;
+  // ---- link 3, forward, V.1-V.8 ----
+  const double t154 = t29 - t31;
   // ---- link 3, forward, V.1-V.8 ----
   const double t155 = t30 - t29;
   // ---- link 4, backward, V.9-V.11 ----
@@ -375,24 +375,24 @@ extern "C" void puma600_regressor(const double q[6], const double qd[6], const d
   // ---- link 3, backward, V.9-V.11 ----
   const double t199 = -(s4 * t198 + t171);
   const double t200 = c4 * t198 + t169;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t201 = -c4 * t71;
+  const double t202 = t201 - t192;
+  const double t203 = -s4 * t71;
+  const double t204 = t203 - t194;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t201 = t60 - t62;
+  const double t205 = t60 - t62;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t202 = c4 * t66 + s4 * t74;
-  const double t203 = s4 * t66 - c4 * t74;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t204 = -c4 * t71;
-  const double t205 = t204 - t192;
-  const double t206 = -s4 * t71;
-  const double t207 = t206 - t194;
+  const double t206 = c4 * t66 + s4 * t74;
+  const double t207 = s4 * t66 - c4 * t74;
   // ---- link 4, forward, V.1-V.8 ----
   const double t208 = t61 - t60;
   // ---- link 3, backward, V.9-V.11 ----
   const double t209 = c4 * t208 - t187;
   const double t210 = s4 * t208 + t185;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t211 = -(s4 * t59 + t204);
-  const double t212 = c4 * t59 - t206;
+  const double t211 = -(s4 * t59 + t201);
+  const double t212 = c4 * t59 - t203;
   // ---- link 4, backward, V.9-V.11 ----
   const double t213 = s5 * t106;
   const double t214 = c5 * t105 + t213;
@@ -462,22 +462,22 @@ extern "C" void puma600_regressor(const double q[6], const double qd[6], const d
   // ---- link 3, backward, V.9-V.11 ----
   const double t267 = c4 * t265 - s4 * t101;
   const double t268 = c4 * t101 + s4 * t265;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t269 = -c5 * t100;
+  const double t270 = t269 - t256;
+  const double t271 = -s5 * t100;
+  const double t272 = t271 - t258;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t273 = c4 * t270 - s4 * t86;
+  const double t274 = c4 * t86 + s4 * t270;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t269 = t89 - t91;
+  const double t275 = t89 - t91;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t270 = c5 * t95 - s5 * t103;
-  const double t271 = c5 * t103 + s5 * t95;
+  const double t276 = c5 * t95 - s5 * t103;
+  const double t277 = c5 * t103 + s5 * t95;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t272 = c4 * t270 - s4 * t269;
-  const double t273 = c4 * t269 + s4 * t270;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t274 = -c5 * t100;
-  const double t275 = t274 - t256;
-  const double t276 = -s5 * t100;
-  const double t277 = t276 - t258;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t278 = c4 * t275 - s4 * t86;
-  const double t279 = c4 * t86 + s4 * t275;
+  const double t278 = c4 * t276 - s4 * t275;
+  const double t279 = c4 * t275 + s4 * t276;
   // ---- link 5, forward, V.1-V.8 ----
   const double t280 = t90 - t89;
   // ---- link 4, backward, V.9-V.11 ----
@@ -487,8 +487,8 @@ extern "C" void puma600_regressor(const double q[6], const double qd[6], const d
   const double t283 = c4 * t281 + s4 * t98;
   const double t284 = s4 * t281 - c4 * t98;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t285 = s5 * t88 - t274;
-  const double t286 = -(c5 * t88 + t276);
+  const double t285 = s5 * t88 - t269;
+  const double t286 = -(c5 * t88 + t271);
   // ---- link 3, backward, V.9-V.11 ----
   const double t287 = c4 * t285 - t260;
   const double t288 = s4 * t285 - t262;
@@ -581,25 +581,25 @@ extern "C" void puma600_regressor(const double q[6], const double qd[6], const d
   // ---- link 3, backward, V.9-V.11 ----
   const double t357 = c4 * t355 - s4 * t354;
   const double t358 = c4 * t354 + s4 * t355;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t359 = t115 - t117;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t360 = t302 - s6 * t359;
-  const double t361 = c6 * t359 - t300;
+  const double t359 = -c6 * t126;
+  const double t360 = t359 - s6 * t114;
+  const double t361 = -s6 * t126;
+  const double t362 = c6 * t114 + t361;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t362 = c5 * t360 - s5 * t129;
-  const double t363 = c5 * t129 + s5 * t360;
+  const double t363 = c5 * t360 - t346;
+  const double t364 = s5 * t360 - t348;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t364 = c4 * t362 - s4 * t361;
-  const double t365 = c4 * t361 + s4 * t362;
+  const double t365 = c4 * t363 - s4 * t362;
+  const double t366 = c4 * t362 + s4 * t363;
+  // ---- link 6, forward, V.1-V.8 ----
+  const double t367 = t115 - t117;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t366 = -c6 * t126;
-  const double t367 = t366 - s6 * t114;
-  const double t368 = -s6 * t126;
-  const double t369 = c6 * t114 + t368;
+  const double t368 = t302 - s6 * t367;
+  const double t369 = c6 * t367 - t300;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t370 = c5 * t367 - t346;
-  const double t371 = s5 * t367 - t348;
+  const double t370 = c5 * t368 - s5 * t129;
+  const double t371 = c5 * t129 + s5 * t368;
   // ---- link 3, backward, V.9-V.11 ----
   const double t372 = c4 * t370 - s4 * t369;
   const double t373 = c4 * t369 + s4 * t370;
@@ -615,8 +615,8 @@ extern "C" void puma600_regressor(const double q[6], const double qd[6], const d
   const double t379 = c4 * t377 - s4 * t376;
   const double t380 = c4 * t376 + s4 * t377;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t381 = -(t342 + t366);
-  const double t382 = -(t344 + t368);
+  const double t381 = -(t342 + t359);
+  const double t382 = -(t344 + t361);
   // ---- link 4, backward, V.9-V.11 ----
   const double t383 = c5 * t381 + s5 * t112;
   const double t384 = s5 * t381 - c5 * t112;
@@ -629,8 +629,8 @@ extern "C" void puma600_regressor(const double q[6], const double qd[6], const d
   Y[3] = 0.0;
   Y[4] = 0.0;
   Y[5] = 0.0;
-  Y[6] = 0.0;
-  Y[7] = qdd[0];
+  Y[6] = qdd[0];
+  Y[7] = 0.0;
   Y[8] = 0.0;
   Y[9] = 0.0;
   Y[10] = qd[0];
@@ -643,8 +643,8 @@ extern "C" void puma600_regressor(const double q[6], const double qd[6], const d
   Y[17] = s2 * t20 - 0.4318 * (2.3158869847151458 * t19 + t9 - t6) * c2;
   Y[18] = -(s2 * t4 + t133);
   Y[19] = s2 * t13 - c2 * t15;
-  Y[20] = -((t6 - t8) * c2 + s2 * t11);
-  Y[21] = -(c2 * t5 + t134);
+  Y[20] = -(c2 * t5 + t134);
+  Y[21] = -((t6 - t8) * c2 + s2 * t11);
   Y[22] = (t6 - t7) * s2 - (qdd[1] - t10) * c2;
   Y[23] = t133 + t134;
   Y[24] = 0.0;
@@ -657,10 +657,10 @@ extern "C" void puma600_regressor(const double q[6], const double qd[6], const d
   Y[31] = (0.4318 * t43 + c3 * t145 - s3 * t146) * c2 - (c3 * t146 + s3 * t145) * s2;
   Y[32] = -((c3 * t27 + t149) * s2 + (s3 * t27 + t150) * c2);
   Y[33] = (c3 * t151 + s3 * t37) * c2 - (s3 * t151 + t141) * s2;
-  Y[34] = -((c3 * t35 - s3 * t43) * s2 + (c3 * t43 + s3 * t35) * c2);
-  Y[35] = (t149 - t153) * s2 + (t150 - t154) * c2;
+  Y[34] = (t149 - t152) * s2 + (t150 - t153) * c2;
+  Y[35] = -((c3 * t35 - s3 * t43) * s2 + (c3 * t43 + s3 * t35) * c2);
   Y[36] = (c3 * t42 - s3 * t155) * c2 - (c3 * t155 + t148) * s2;
-  Y[37] = (c3 * t28 + t154) * c2 - (s3 * t28 - t153) * s2;
+  Y[37] = (c3 * t28 + t153) * c2 - (s3 * t28 - t152) * s2;
   Y[38] = 0.0;
   Y[39] = 0.0;
   Y[40] = 0.0;
@@ -671,8 +671,8 @@ extern "C" void puma600_regressor(const double q[6], const double qd[6], const d
   Y[45] = (0.4318 * t188 + c3 * t191 - s3 * t189) * c2 - (c3 * t189 + s3 * t191) * s2;
   Y[46] = -((c3 * t193 + t196) * s2 + (s3 * t193 + t197) * c2);
   Y[47] = -((c3 * t199 - s3 * t72) * s2 + (c3 * t72 + s3 * t199) * c2);
-  Y[48] = -((c3 * t201 + s3 * t202) * c2 + (c3 * t202 - s3 * t201) * s2);
-  Y[49] = (c3 * t57 - s3 * t205) * c2 - (c3 * t205 + s3 * t57) * s2;
+  Y[48] = (c3 * t57 - s3 * t202) * c2 - (c3 * t202 + s3 * t57) * s2;
+  Y[49] = -((c3 * t205 + s3 * t206) * c2 + (c3 * t206 - s3 * t205) * s2);
   Y[50] = (c3 * t69 - s3 * t209) * c2 - (c3 * t209 + s3 * t69) * s2;
   Y[51] = -((c3 * t211 - t196) * s2 + (s3 * t211 - t197) * c2);
   Y[52] = 0.0;
@@ -685,7 +685,7 @@ extern "C" void puma600_regressor(const double q[6], const double qd[6], const d
   Y[59] = (0.4318 * t252 + c3 * t255 - s3 * t253) * c2 - (c3 * t253 + s3 * t255) * s2;
   Y[60] = -((c3 * t259 + s3 * t261) * c2 + (c3 * t261 - s3 * t259) * s2);
   Y[61] = -((c3 * t266 + s3 * t267) * c2 + (c3 * t267 - s3 * t266) * s2);
-  Y[62] = -((c3 * t271 + s3 * t272) * c2 + (c3 * t272 - s3 * t271) * s2);
+  Y[62] = -((c3 * t272 + s3 * t273) * c2 + (c3 * t273 - s3 * t272) * s2);
   Y[63] = -((c3 * t277 + s3 * t278) * c2 + (c3 * t278 - s3 * t277) * s2);
   Y[64] = -((c3 * t282 + s3 * t283) * c2 + (c3 * t283 - s3 * t282) * s2);
   Y[65] = -((c3 * t286 + s3 * t287) * c2 + (c3 * t287 - s3 * t286) * s2);
@@ -699,7 +699,7 @@ extern "C" void puma600_regressor(const double q[6], const double qd[6], const d
   Y[73] = (0.4318 * t338 + c3 * t341 - s3 * t339) * c2 - (c3 * t339 + s3 * t341) * s2;
   Y[74] = -((c3 * t349 + s3 * t350) * c2 + (c3 * t350 - s3 * t349) * s2);
   Y[75] = -((c3 * t356 + s3 * t357) * c2 + (c3 * t357 - s3 * t356) * s2);
-  Y[76] = -((c3 * t363 + s3 * t364) * c2 + (c3 * t364 - s3 * t363) * s2);
+  Y[76] = -((c3 * t364 + s3 * t365) * c2 + (c3 * t365 - s3 * t364) * s2);
   Y[77] = -((c3 * t371 + s3 * t372) * c2 + (c3 * t372 - s3 * t371) * s2);
   Y[78] = -((c3 * t378 + s3 * t379) * c2 + (c3 * t379 - s3 * t378) * s2);
   Y[79] = -((c3 * t384 + s3 * t385) * c2 + (c3 * t385 - s3 * t384) * s2);
@@ -727,8 +727,8 @@ extern "C" void puma600_regressor(const double q[6], const double qd[6], const d
   Y[101] = 0.4318 * t16;
   Y[102] = -t10;
   Y[103] = t8 - t7;
-  Y[104] = -t16;
-  Y[105] = t10;
+  Y[104] = t10;
+  Y[105] = -t16;
   Y[106] = t12 + t5;
   Y[107] = qdd[1];
   Y[108] = qd[1];
@@ -741,8 +741,8 @@ extern "C" void puma600_regressor(const double q[6], const double qd[6], const d
   Y[115] = t147 - 0.4318 * (c3 * t44 - t148);
   Y[116] = t36;
   Y[117] = t41;
-  Y[118] = t152;
-  Y[119] = t26;
+  Y[118] = t26;
+  Y[119] = t154;
   Y[120] = -t38;
   Y[121] = -t36;
   Y[122] = 0.0;
@@ -755,7 +755,7 @@ extern "C" void puma600_regressor(const double q[6], const double qd[6], const d
   Y[129] = 0.4318 * (c3 * t74 + s3 * t186) + t190;
   Y[130] = t195;
   Y[131] = t200;
-  Y[132] = t203;
+  Y[132] = t204;
   Y[133] = t207;
   Y[134] = t210;
   Y[135] = t212;
@@ -769,7 +769,7 @@ extern "C" void puma600_regressor(const double q[6], const double qd[6], const d
   Y[143] = 0.4318 * (c3 * t248 + s3 * t251) + t254;
   Y[144] = t263;
   Y[145] = t268;
-  Y[146] = t273;
+  Y[146] = t274;
   Y[147] = t279;
   Y[148] = t284;
   Y[149] = t288;
@@ -783,7 +783,7 @@ extern "C" void puma600_regressor(const double q[6], const double qd[6], const d
   Y[157] = 0.4318 * (c3 * t333 + s3 * t337) + t340;
   Y[158] = t351;
   Y[159] = t358;
-  Y[160] = t365;
+  Y[160] = t366;
   Y[161] = t373;
   Y[162] = t380;
   Y[163] = t386;
@@ -825,8 +825,8 @@ extern "C" void puma600_regressor(const double q[6], const double qd[6], const d
   Y[199] = t147;
   Y[200] = t36;
   Y[201] = t41;
-  Y[202] = t152;
-  Y[203] = t26;
+  Y[202] = t26;
+  Y[203] = t154;
   Y[204] = -t38;
   Y[205] = -t36;
   Y[206] = qd[2];
@@ -839,7 +839,7 @@ extern "C" void puma600_regressor(const double q[6], const double qd[6], const d
   Y[213] = t190;
   Y[214] = t195;
   Y[215] = t200;
-  Y[216] = t203;
+  Y[216] = t204;
   Y[217] = t207;
   Y[218] = t210;
   Y[219] = t212;
@@ -853,7 +853,7 @@ extern "C" void puma600_regressor(const double q[6], const double qd[6], const d
   Y[227] = t254;
   Y[228] = t263;
   Y[229] = t268;
-  Y[230] = t273;
+  Y[230] = t274;
   Y[231] = t279;
   Y[232] = t284;
   Y[233] = t288;
@@ -867,7 +867,7 @@ extern "C" void puma600_regressor(const double q[6], const double qd[6], const d
   Y[241] = t340;
   Y[242] = t351;
   Y[243] = t358;
-  Y[244] = t365;
+  Y[244] = t366;
   Y[245] = t373;
   Y[246] = t380;
   Y[247] = t386;
@@ -923,8 +923,8 @@ extern "C" void puma600_regressor(const double q[6], const double qd[6], const d
   Y[297] = -t78;
   Y[298] = -t67;
   Y[299] = -t72;
-  Y[300] = -t201;
-  Y[301] = t57;
+  Y[300] = t57;
+  Y[301] = -t205;
   Y[302] = t69;
   Y[303] = t67;
   Y[304] = qd[3];
@@ -937,7 +937,7 @@ extern "C" void puma600_regressor(const double q[6], const double qd[6], const d
   Y[311] = t227;
   Y[312] = -t259;
   Y[313] = -t266;
-  Y[314] = -t271;
+  Y[314] = -t272;
   Y[315] = -t277;
   Y[316] = -t282;
   Y[317] = -t286;
@@ -951,7 +951,7 @@ extern "C" void puma600_regressor(const double q[6], const double qd[6], const d
   Y[325] = -t334;
   Y[326] = -t349;
   Y[327] = -t356;
-  Y[328] = -t363;
+  Y[328] = -t364;
   Y[329] = -t371;
   Y[330] = -t378;
   Y[331] = -t384;
@@ -1021,8 +1021,8 @@ extern "C" void puma600_regressor(const double q[6], const double qd[6], const d
   Y[395] = t105;
   Y[396] = t96;
   Y[397] = t101;
-  Y[398] = t269;
-  Y[399] = t86;
+  Y[398] = t86;
+  Y[399] = t275;
   Y[400] = -t98;
   Y[401] = -t96;
   Y[402] = qd[4];
@@ -1035,7 +1035,7 @@ extern "C" void puma600_regressor(const double q[6], const double qd[6], const d
   Y[409] = t289;
   Y[410] = t345;
   Y[411] = t354;
-  Y[412] = t361;
+  Y[412] = t362;
   Y[413] = t369;
   Y[414] = t376;
   Y[415] = t382;
@@ -1119,8 +1119,8 @@ extern "C" void puma600_regressor(const double q[6], const double qd[6], const d
   Y[493] = 0.0;
   Y[494] = -t120;
   Y[495] = t352;
-  Y[496] = -t129;
-  Y[497] = t120;
+  Y[496] = t120;
+  Y[497] = -t129;
   Y[498] = t128;
   Y[499] = t112;
   Y[500] = qd[5];
@@ -1131,7 +1131,7 @@ extern "C" void puma600_regressor(const double q[6], const double qd[6], const d
 
 // Y(q, qd, qdd), 6 x 84 row-major: tau = Y pi, pi as puma600_parameters orders it
 // ops: 776 mul, 519 add, 0 div, 5 sin, 5 cos
-extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const float qdd[6], float Y[504]) {
+extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT Y /* [504] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)qdd;
@@ -1323,11 +1323,11 @@ extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const f
   const float t150 = c3 * t34;
   // ---- link 3, forward, V.1-V.8 ----
   const float t151 = t31 - t30;
-  // ---- link 3, forward, V.1-V.8 ----
-  const float t152 = t29 - t31;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t153 = -c3 * t40;
-  const float t154 = -s3 * t40;
+  const float t152 = -c3 * t40;
+  const float t153 = -s3 * t40;
+  // ---- link 3, forward, V.1-V.8 ----
+  const float t154 = t29 - t31;
   // ---- link 3, forward, V.1-V.8 ----
   const float t155 = t30 - t29;
   // ---- link 4, backward, V.9-V.11 ----
@@ -1387,24 +1387,24 @@ extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const f
   // ---- link 3, backward, V.9-V.11 ----
   const float t199 = -(s4 * t198 + t171);
   const float t200 = c4 * t198 + t169;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t201 = -c4 * t71;
+  const float t202 = t201 - t192;
+  const float t203 = -s4 * t71;
+  const float t204 = t203 - t194;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t201 = t60 - t62;
+  const float t205 = t60 - t62;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t202 = c4 * t66 + s4 * t74;
-  const float t203 = s4 * t66 - c4 * t74;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t204 = -c4 * t71;
-  const float t205 = t204 - t192;
-  const float t206 = -s4 * t71;
-  const float t207 = t206 - t194;
+  const float t206 = c4 * t66 + s4 * t74;
+  const float t207 = s4 * t66 - c4 * t74;
   // ---- link 4, forward, V.1-V.8 ----
   const float t208 = t61 - t60;
   // ---- link 3, backward, V.9-V.11 ----
   const float t209 = c4 * t208 - t187;
   const float t210 = s4 * t208 + t185;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t211 = -(s4 * t59 + t204);
-  const float t212 = c4 * t59 - t206;
+  const float t211 = -(s4 * t59 + t201);
+  const float t212 = c4 * t59 - t203;
   // ---- link 4, backward, V.9-V.11 ----
   const float t213 = s5 * t106;
   const float t214 = c5 * t105 + t213;
@@ -1474,22 +1474,22 @@ extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const f
   // ---- link 3, backward, V.9-V.11 ----
   const float t267 = c4 * t265 - s4 * t101;
   const float t268 = c4 * t101 + s4 * t265;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t269 = -c5 * t100;
+  const float t270 = t269 - t256;
+  const float t271 = -s5 * t100;
+  const float t272 = t271 - t258;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t273 = c4 * t270 - s4 * t86;
+  const float t274 = c4 * t86 + s4 * t270;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t269 = t89 - t91;
+  const float t275 = t89 - t91;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t270 = c5 * t95 - s5 * t103;
-  const float t271 = c5 * t103 + s5 * t95;
+  const float t276 = c5 * t95 - s5 * t103;
+  const float t277 = c5 * t103 + s5 * t95;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t272 = c4 * t270 - s4 * t269;
-  const float t273 = c4 * t269 + s4 * t270;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t274 = -c5 * t100;
-  const float t275 = t274 - t256;
-  const float t276 = -s5 * t100;
-  const float t277 = t276 - t258;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t278 = c4 * t275 - s4 * t86;
-  const float t279 = c4 * t86 + s4 * t275;
+  const float t278 = c4 * t276 - s4 * t275;
+  const float t279 = c4 * t275 + s4 * t276;
   // ---- link 5, forward, V.1-V.8 ----
   const float t280 = t90 - t89;
   // ---- link 4, backward, V.9-V.11 ----
@@ -1499,8 +1499,8 @@ extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const f
   const float t283 = c4 * t281 + s4 * t98;
   const float t284 = s4 * t281 - c4 * t98;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t285 = s5 * t88 - t274;
-  const float t286 = -(c5 * t88 + t276);
+  const float t285 = s5 * t88 - t269;
+  const float t286 = -(c5 * t88 + t271);
   // ---- link 3, backward, V.9-V.11 ----
   const float t287 = c4 * t285 - t260;
   const float t288 = s4 * t285 - t262;
@@ -1593,25 +1593,25 @@ extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const f
   // ---- link 3, backward, V.9-V.11 ----
   const float t357 = c4 * t355 - s4 * t354;
   const float t358 = c4 * t354 + s4 * t355;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t359 = t115 - t117;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t360 = t302 - s6 * t359;
-  const float t361 = c6 * t359 - t300;
+  const float t359 = -c6 * t126;
+  const float t360 = t359 - s6 * t114;
+  const float t361 = -s6 * t126;
+  const float t362 = c6 * t114 + t361;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t362 = c5 * t360 - s5 * t129;
-  const float t363 = c5 * t129 + s5 * t360;
+  const float t363 = c5 * t360 - t346;
+  const float t364 = s5 * t360 - t348;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t364 = c4 * t362 - s4 * t361;
-  const float t365 = c4 * t361 + s4 * t362;
+  const float t365 = c4 * t363 - s4 * t362;
+  const float t366 = c4 * t362 + s4 * t363;
+  // ---- link 6, forward, V.1-V.8 ----
+  const float t367 = t115 - t117;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t366 = -c6 * t126;
-  const float t367 = t366 - s6 * t114;
-  const float t368 = -s6 * t126;
-  const float t369 = c6 * t114 + t368;
+  const float t368 = t302 - s6 * t367;
+  const float t369 = c6 * t367 - t300;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t370 = c5 * t367 - t346;
-  const float t371 = s5 * t367 - t348;
+  const float t370 = c5 * t368 - s5 * t129;
+  const float t371 = c5 * t129 + s5 * t368;
   // ---- link 3, backward, V.9-V.11 ----
   const float t372 = c4 * t370 - s4 * t369;
   const float t373 = c4 * t369 + s4 * t370;
@@ -1627,8 +1627,8 @@ extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const f
   const float t379 = c4 * t377 - s4 * t376;
   const float t380 = c4 * t376 + s4 * t377;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t381 = -(t342 + t366);
-  const float t382 = -(t344 + t368);
+  const float t381 = -(t342 + t359);
+  const float t382 = -(t344 + t361);
   // ---- link 4, backward, V.9-V.11 ----
   const float t383 = c5 * t381 + s5 * t112;
   const float t384 = s5 * t381 - c5 * t112;
@@ -1641,8 +1641,8 @@ extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const f
   Y[3] = 0.0f;
   Y[4] = 0.0f;
   Y[5] = 0.0f;
-  Y[6] = 0.0f;
-  Y[7] = qdd[0];
+  Y[6] = qdd[0];
+  Y[7] = 0.0f;
   Y[8] = 0.0f;
   Y[9] = 0.0f;
   Y[10] = qd[0];
@@ -1655,8 +1655,8 @@ extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const f
   Y[17] = s2 * t20 - 0.4318f * (2.315887f * t19 + t9 - t6) * c2;
   Y[18] = -(s2 * t4 + t133);
   Y[19] = s2 * t13 - c2 * t15;
-  Y[20] = -((t6 - t8) * c2 + s2 * t11);
-  Y[21] = -(c2 * t5 + t134);
+  Y[20] = -(c2 * t5 + t134);
+  Y[21] = -((t6 - t8) * c2 + s2 * t11);
   Y[22] = (t6 - t7) * s2 - (qdd[1] - t10) * c2;
   Y[23] = t133 + t134;
   Y[24] = 0.0f;
@@ -1669,10 +1669,10 @@ extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const f
   Y[31] = (0.4318f * t43 + c3 * t145 - s3 * t146) * c2 - (c3 * t146 + s3 * t145) * s2;
   Y[32] = -((c3 * t27 + t149) * s2 + (s3 * t27 + t150) * c2);
   Y[33] = (c3 * t151 + s3 * t37) * c2 - (s3 * t151 + t141) * s2;
-  Y[34] = -((c3 * t35 - s3 * t43) * s2 + (c3 * t43 + s3 * t35) * c2);
-  Y[35] = (t149 - t153) * s2 + (t150 - t154) * c2;
+  Y[34] = (t149 - t152) * s2 + (t150 - t153) * c2;
+  Y[35] = -((c3 * t35 - s3 * t43) * s2 + (c3 * t43 + s3 * t35) * c2);
   Y[36] = (c3 * t42 - s3 * t155) * c2 - (c3 * t155 + t148) * s2;
-  Y[37] = (c3 * t28 + t154) * c2 - (s3 * t28 - t153) * s2;
+  Y[37] = (c3 * t28 + t153) * c2 - (s3 * t28 - t152) * s2;
   Y[38] = 0.0f;
   Y[39] = 0.0f;
   Y[40] = 0.0f;
@@ -1683,8 +1683,8 @@ extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const f
   Y[45] = (0.4318f * t188 + c3 * t191 - s3 * t189) * c2 - (c3 * t189 + s3 * t191) * s2;
   Y[46] = -((c3 * t193 + t196) * s2 + (s3 * t193 + t197) * c2);
   Y[47] = -((c3 * t199 - s3 * t72) * s2 + (c3 * t72 + s3 * t199) * c2);
-  Y[48] = -((c3 * t201 + s3 * t202) * c2 + (c3 * t202 - s3 * t201) * s2);
-  Y[49] = (c3 * t57 - s3 * t205) * c2 - (c3 * t205 + s3 * t57) * s2;
+  Y[48] = (c3 * t57 - s3 * t202) * c2 - (c3 * t202 + s3 * t57) * s2;
+  Y[49] = -((c3 * t205 + s3 * t206) * c2 + (c3 * t206 - s3 * t205) * s2);
   Y[50] = (c3 * t69 - s3 * t209) * c2 - (c3 * t209 + s3 * t69) * s2;
   Y[51] = -((c3 * t211 - t196) * s2 + (s3 * t211 - t197) * c2);
   Y[52] = 0.0f;
@@ -1697,7 +1697,7 @@ extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const f
   Y[59] = (0.4318f * t252 + c3 * t255 - s3 * t253) * c2 - (c3 * t253 + s3 * t255) * s2;
   Y[60] = -((c3 * t259 + s3 * t261) * c2 + (c3 * t261 - s3 * t259) * s2);
   Y[61] = -((c3 * t266 + s3 * t267) * c2 + (c3 * t267 - s3 * t266) * s2);
-  Y[62] = -((c3 * t271 + s3 * t272) * c2 + (c3 * t272 - s3 * t271) * s2);
+  Y[62] = -((c3 * t272 + s3 * t273) * c2 + (c3 * t273 - s3 * t272) * s2);
   Y[63] = -((c3 * t277 + s3 * t278) * c2 + (c3 * t278 - s3 * t277) * s2);
   Y[64] = -((c3 * t282 + s3 * t283) * c2 + (c3 * t283 - s3 * t282) * s2);
   Y[65] = -((c3 * t286 + s3 * t287) * c2 + (c3 * t287 - s3 * t286) * s2);
@@ -1711,7 +1711,7 @@ extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const f
   Y[73] = (0.4318f * t338 + c3 * t341 - s3 * t339) * c2 - (c3 * t339 + s3 * t341) * s2;
   Y[74] = -((c3 * t349 + s3 * t350) * c2 + (c3 * t350 - s3 * t349) * s2);
   Y[75] = -((c3 * t356 + s3 * t357) * c2 + (c3 * t357 - s3 * t356) * s2);
-  Y[76] = -((c3 * t363 + s3 * t364) * c2 + (c3 * t364 - s3 * t363) * s2);
+  Y[76] = -((c3 * t364 + s3 * t365) * c2 + (c3 * t365 - s3 * t364) * s2);
   Y[77] = -((c3 * t371 + s3 * t372) * c2 + (c3 * t372 - s3 * t371) * s2);
   Y[78] = -((c3 * t378 + s3 * t379) * c2 + (c3 * t379 - s3 * t378) * s2);
   Y[79] = -((c3 * t384 + s3 * t385) * c2 + (c3 * t385 - s3 * t384) * s2);
@@ -1739,8 +1739,8 @@ extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const f
   Y[101] = 0.4318f * t16;
   Y[102] = -t10;
   Y[103] = t8 - t7;
-  Y[104] = -t16;
-  Y[105] = t10;
+  Y[104] = t10;
+  Y[105] = -t16;
   Y[106] = t12 + t5;
   Y[107] = qdd[1];
   Y[108] = qd[1];
@@ -1753,8 +1753,8 @@ extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const f
   Y[115] = t147 - 0.4318f * (c3 * t44 - t148);
   Y[116] = t36;
   Y[117] = t41;
-  Y[118] = t152;
-  Y[119] = t26;
+  Y[118] = t26;
+  Y[119] = t154;
   Y[120] = -t38;
   Y[121] = -t36;
   Y[122] = 0.0f;
@@ -1767,7 +1767,7 @@ extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const f
   Y[129] = 0.4318f * (c3 * t74 + s3 * t186) + t190;
   Y[130] = t195;
   Y[131] = t200;
-  Y[132] = t203;
+  Y[132] = t204;
   Y[133] = t207;
   Y[134] = t210;
   Y[135] = t212;
@@ -1781,7 +1781,7 @@ extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const f
   Y[143] = 0.4318f * (c3 * t248 + s3 * t251) + t254;
   Y[144] = t263;
   Y[145] = t268;
-  Y[146] = t273;
+  Y[146] = t274;
   Y[147] = t279;
   Y[148] = t284;
   Y[149] = t288;
@@ -1795,7 +1795,7 @@ extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const f
   Y[157] = 0.4318f * (c3 * t333 + s3 * t337) + t340;
   Y[158] = t351;
   Y[159] = t358;
-  Y[160] = t365;
+  Y[160] = t366;
   Y[161] = t373;
   Y[162] = t380;
   Y[163] = t386;
@@ -1837,8 +1837,8 @@ extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const f
   Y[199] = t147;
   Y[200] = t36;
   Y[201] = t41;
-  Y[202] = t152;
-  Y[203] = t26;
+  Y[202] = t26;
+  Y[203] = t154;
   Y[204] = -t38;
   Y[205] = -t36;
   Y[206] = qd[2];
@@ -1851,7 +1851,7 @@ extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const f
   Y[213] = t190;
   Y[214] = t195;
   Y[215] = t200;
-  Y[216] = t203;
+  Y[216] = t204;
   Y[217] = t207;
   Y[218] = t210;
   Y[219] = t212;
@@ -1865,7 +1865,7 @@ extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const f
   Y[227] = t254;
   Y[228] = t263;
   Y[229] = t268;
-  Y[230] = t273;
+  Y[230] = t274;
   Y[231] = t279;
   Y[232] = t284;
   Y[233] = t288;
@@ -1879,7 +1879,7 @@ extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const f
   Y[241] = t340;
   Y[242] = t351;
   Y[243] = t358;
-  Y[244] = t365;
+  Y[244] = t366;
   Y[245] = t373;
   Y[246] = t380;
   Y[247] = t386;
@@ -1935,8 +1935,8 @@ extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const f
   Y[297] = -t78;
   Y[298] = -t67;
   Y[299] = -t72;
-  Y[300] = -t201;
-  Y[301] = t57;
+  Y[300] = t57;
+  Y[301] = -t205;
   Y[302] = t69;
   Y[303] = t67;
   Y[304] = qd[3];
@@ -1949,7 +1949,7 @@ extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const f
   Y[311] = t227;
   Y[312] = -t259;
   Y[313] = -t266;
-  Y[314] = -t271;
+  Y[314] = -t272;
   Y[315] = -t277;
   Y[316] = -t282;
   Y[317] = -t286;
@@ -1963,7 +1963,7 @@ extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const f
   Y[325] = -t334;
   Y[326] = -t349;
   Y[327] = -t356;
-  Y[328] = -t363;
+  Y[328] = -t364;
   Y[329] = -t371;
   Y[330] = -t378;
   Y[331] = -t384;
@@ -2033,8 +2033,8 @@ extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const f
   Y[395] = t105;
   Y[396] = t96;
   Y[397] = t101;
-  Y[398] = t269;
-  Y[399] = t86;
+  Y[398] = t86;
+  Y[399] = t275;
   Y[400] = -t98;
   Y[401] = -t96;
   Y[402] = qd[4];
@@ -2047,7 +2047,7 @@ extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const f
   Y[409] = t289;
   Y[410] = t345;
   Y[411] = t354;
-  Y[412] = t361;
+  Y[412] = t362;
   Y[413] = t369;
   Y[414] = t376;
   Y[415] = t382;
@@ -2131,8 +2131,8 @@ extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const f
   Y[493] = 0.0f;
   Y[494] = -t120;
   Y[495] = t352;
-  Y[496] = -t129;
-  Y[497] = t120;
+  Y[496] = t120;
+  Y[497] = -t129;
   Y[498] = t128;
   Y[499] = t112;
   Y[500] = qd[5];
@@ -2143,7 +2143,7 @@ extern "C" void puma600_regressor_f(const float q[6], const float qd[6], const f
 
 // Y_B(q, qd, qdd), 6 x 58 row-major: tau = Y_B pi_B, the columns of Y kept as base
 // ops: 546 mul, 376 add, 0 div, 5 sin, 5 cos
-extern "C" void puma600_base_regressor(const double q[6], const double qd[6], const double qdd[6], double YB[348]) {
+extern "C" void puma600_base_regressor(const double q[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT YB /* [348] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)qdd;
@@ -2355,14 +2355,14 @@ extern "C" void puma600_base_regressor(const double q[6], const double qd[6], co
   // ---- link 3, backward, V.9-V.11 ----
   const double t161 = -(s4 * t160 + t142);
   const double t162 = c4 * t160 + t140;
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t163 = -(c4 * t66 + t156);
+  const double t164 = -(s4 * t66 + t158);
   // ---- link 4, forward, V.1-V.8 ----
-  const double t163 = t56 - t58;
+  const double t165 = t56 - t58;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t164 = c4 * t62 + s4 * t69;
-  const double t165 = s4 * t62 - c4 * t69;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t166 = -(c4 * t66 + t156);
-  const double t167 = -(s4 * t66 + t158);
+  const double t166 = c4 * t62 + s4 * t69;
+  const double t167 = s4 * t62 - c4 * t69;
   // ---- link 4, forward, V.1-V.8 ----
   const double t168 = t57 - t56;
   // ---- link 3, backward, V.9-V.11 ----
@@ -2412,20 +2412,20 @@ extern "C" void puma600_base_regressor(const double q[6], const double qd[6], co
   // ---- link 3, backward, V.9-V.11 ----
   const double t204 = c4 * t202 - s4 * t93;
   const double t205 = c4 * t93 + s4 * t202;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t206 = -(c5 * t92 + t195);
+  const double t207 = -(s5 * t92 + t197);
+  // ---- link 3, backward, V.9-V.11 ----
+  const double t208 = c4 * t206 - s4 * t79;
+  const double t209 = c4 * t79 + s4 * t206;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t206 = t82 - t84;
+  const double t210 = t82 - t84;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t207 = c5 * t88 - s5 * t95;
-  const double t208 = c5 * t95 + s5 * t88;
+  const double t211 = c5 * t88 - s5 * t95;
+  const double t212 = c5 * t95 + s5 * t88;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t209 = c4 * t207 - s4 * t206;
-  const double t210 = c4 * t206 + s4 * t207;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t211 = -(c5 * t92 + t195);
-  const double t212 = -(s5 * t92 + t197);
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t213 = c4 * t211 - s4 * t79;
-  const double t214 = c4 * t79 + s4 * t211;
+  const double t213 = c4 * t211 - s4 * t210;
+  const double t214 = c4 * t210 + s4 * t211;
   // ---- link 5, forward, V.1-V.8 ----
   const double t215 = t83 - t82;
   // ---- link 4, backward, V.9-V.11 ----
@@ -2541,8 +2541,8 @@ extern "C" void puma600_base_regressor(const double q[6], const double qd[6], co
   YB[15] = (0.4318 * t41 + c3 * t129 - s3 * t130) * c2 - (c3 * t130 + s3 * t129) * s2;
   YB[16] = -((c3 * t26 + t133) * s2 + (s3 * t26 + t134) * c2);
   YB[17] = (c3 * t135 + s3 * t36) * c2 - (s3 * t135 + t128) * s2;
-  YB[18] = -((c3 * t34 - s3 * t41) * s2 + (c3 * t41 + s3 * t34) * c2);
-  YB[19] = (c3 * t38 + t133) * s2 + (s3 * t38 + t134) * c2;
+  YB[18] = (c3 * t38 + t133) * s2 + (s3 * t38 + t134) * c2;
+  YB[19] = -((c3 * t34 - s3 * t41) * s2 + (c3 * t41 + s3 * t34) * c2);
   YB[20] = (c3 * t40 - s3 * t137) * c2 - (c3 * t137 + t132) * s2;
   YB[21] = 0.0;
   YB[22] = 0.0;
@@ -2552,8 +2552,8 @@ extern "C" void puma600_base_regressor(const double q[6], const double qd[6], co
   YB[26] = (0.4318 * t152 + c3 * t155 - s3 * t153) * c2 - (c3 * t153 + s3 * t155) * s2;
   YB[27] = -((c3 * t157 - s3 * t63) * s2 + (c3 * t63 + s3 * t157) * c2);
   YB[28] = -((c3 * t161 - s3 * t67) * s2 + (c3 * t67 + s3 * t161) * c2);
-  YB[29] = -((c3 * t163 + s3 * t164) * c2 + (c3 * t164 - s3 * t163) * s2);
-  YB[30] = (c3 * t53 - s3 * t166) * c2 - (c3 * t166 + s3 * t53) * s2;
+  YB[29] = (c3 * t53 - s3 * t163) * c2 - (c3 * t163 + s3 * t53) * s2;
+  YB[30] = -((c3 * t165 + s3 * t166) * c2 + (c3 * t166 - s3 * t165) * s2);
   YB[31] = (c3 * t65 - s3 * t169) * c2 - (c3 * t169 + s3 * t65) * s2;
   YB[32] = 0.0;
   YB[33] = 0.0;
@@ -2563,7 +2563,7 @@ extern "C" void puma600_base_regressor(const double q[6], const double qd[6], co
   YB[37] = (0.4318 * t191 + c3 * t194 - s3 * t192) * c2 - (c3 * t192 + s3 * t194) * s2;
   YB[38] = -((c3 * t198 + s3 * t199) * c2 + (c3 * t199 - s3 * t198) * s2);
   YB[39] = -((c3 * t203 + s3 * t204) * c2 + (c3 * t204 - s3 * t203) * s2);
-  YB[40] = -((c3 * t208 + s3 * t209) * c2 + (c3 * t209 - s3 * t208) * s2);
+  YB[40] = -((c3 * t207 + s3 * t208) * c2 + (c3 * t208 - s3 * t207) * s2);
   YB[41] = -((c3 * t212 + s3 * t213) * c2 + (c3 * t213 - s3 * t212) * s2);
   YB[42] = -((c3 * t217 + s3 * t218) * c2 + (c3 * t218 - s3 * t217) * s2);
   YB[43] = 0.0;
@@ -2599,8 +2599,8 @@ extern "C" void puma600_base_regressor(const double q[6], const double qd[6], co
   YB[73] = t131 - 0.4318 * (c3 * t42 - t132);
   YB[74] = t35;
   YB[75] = t39;
-  YB[76] = t136;
-  YB[77] = t25;
+  YB[76] = t25;
+  YB[77] = t136;
   YB[78] = -t37;
   YB[79] = 0.0;
   YB[80] = 0.0;
@@ -2610,7 +2610,7 @@ extern "C" void puma600_base_regressor(const double q[6], const double qd[6], co
   YB[84] = 0.4318 * (c3 * t69 + s3 * t150) + t154;
   YB[85] = t159;
   YB[86] = t162;
-  YB[87] = t165;
+  YB[87] = t164;
   YB[88] = t167;
   YB[89] = t170;
   YB[90] = 0.0;
@@ -2621,7 +2621,7 @@ extern "C" void puma600_base_regressor(const double q[6], const double qd[6], co
   YB[95] = 0.4318 * (c3 * t187 + s3 * t190) + t193;
   YB[96] = t200;
   YB[97] = t205;
-  YB[98] = t210;
+  YB[98] = t209;
   YB[99] = t214;
   YB[100] = t219;
   YB[101] = 0.0;
@@ -2657,8 +2657,8 @@ extern "C" void puma600_base_regressor(const double q[6], const double qd[6], co
   YB[131] = t131;
   YB[132] = t35;
   YB[133] = t39;
-  YB[134] = t136;
-  YB[135] = t25;
+  YB[134] = t25;
+  YB[135] = t136;
   YB[136] = -t37;
   YB[137] = qd[2];
   YB[138] = up3;
@@ -2668,7 +2668,7 @@ extern "C" void puma600_base_regressor(const double q[6], const double qd[6], co
   YB[142] = t154;
   YB[143] = t159;
   YB[144] = t162;
-  YB[145] = t165;
+  YB[145] = t164;
   YB[146] = t167;
   YB[147] = t170;
   YB[148] = 0.0;
@@ -2679,7 +2679,7 @@ extern "C" void puma600_base_regressor(const double q[6], const double qd[6], co
   YB[153] = t193;
   YB[154] = t200;
   YB[155] = t205;
-  YB[156] = t210;
+  YB[156] = t209;
   YB[157] = t214;
   YB[158] = t219;
   YB[159] = 0.0;
@@ -2726,8 +2726,8 @@ extern "C" void puma600_base_regressor(const double q[6], const double qd[6], co
   YB[200] = -t71;
   YB[201] = -t63;
   YB[202] = -t67;
-  YB[203] = -t163;
-  YB[204] = t53;
+  YB[203] = t53;
+  YB[204] = -t165;
   YB[205] = t65;
   YB[206] = qd[3];
   YB[207] = up4;
@@ -2737,7 +2737,7 @@ extern "C" void puma600_base_regressor(const double q[6], const double qd[6], co
   YB[211] = t175;
   YB[212] = -t198;
   YB[213] = -t203;
-  YB[214] = -t208;
+  YB[214] = -t207;
   YB[215] = -t212;
   YB[216] = -t217;
   YB[217] = 0.0;
@@ -2795,8 +2795,8 @@ extern "C" void puma600_base_regressor(const double q[6], const double qd[6], co
   YB[269] = t97;
   YB[270] = t89;
   YB[271] = t93;
-  YB[272] = t206;
-  YB[273] = t79;
+  YB[272] = t79;
+  YB[273] = t210;
   YB[274] = -t91;
   YB[275] = qd[4];
   YB[276] = up5;
@@ -2875,7 +2875,7 @@ extern "C" void puma600_base_regressor(const double q[6], const double qd[6], co
 
 // Y_B(q, qd, qdd), 6 x 58 row-major: tau = Y_B pi_B, the columns of Y kept as base
 // ops: 546 mul, 376 add, 0 div, 5 sin, 5 cos
-extern "C" void puma600_base_regressor_f(const float q[6], const float qd[6], const float qdd[6], float YB[348]) {
+extern "C" void puma600_base_regressor_f(const float q[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT YB /* [348] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)qdd;
@@ -3084,14 +3084,14 @@ extern "C" void puma600_base_regressor_f(const float q[6], const float qd[6], co
   // ---- link 3, backward, V.9-V.11 ----
   const float t161 = -(s4 * t160 + t142);
   const float t162 = c4 * t160 + t140;
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t163 = -(c4 * t66 + t156);
+  const float t164 = -(s4 * t66 + t158);
   // ---- link 4, forward, V.1-V.8 ----
-  const float t163 = t56 - t58;
+  const float t165 = t56 - t58;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t164 = c4 * t62 + s4 * t69;
-  const float t165 = s4 * t62 - c4 * t69;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t166 = -(c4 * t66 + t156);
-  const float t167 = -(s4 * t66 + t158);
+  const float t166 = c4 * t62 + s4 * t69;
+  const float t167 = s4 * t62 - c4 * t69;
   // ---- link 4, forward, V.1-V.8 ----
   const float t168 = t57 - t56;
   // ---- link 3, backward, V.9-V.11 ----
@@ -3141,20 +3141,20 @@ extern "C" void puma600_base_regressor_f(const float q[6], const float qd[6], co
   // ---- link 3, backward, V.9-V.11 ----
   const float t204 = c4 * t202 - s4 * t93;
   const float t205 = c4 * t93 + s4 * t202;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t206 = -(c5 * t92 + t195);
+  const float t207 = -(s5 * t92 + t197);
+  // ---- link 3, backward, V.9-V.11 ----
+  const float t208 = c4 * t206 - s4 * t79;
+  const float t209 = c4 * t79 + s4 * t206;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t206 = t82 - t84;
+  const float t210 = t82 - t84;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t207 = c5 * t88 - s5 * t95;
-  const float t208 = c5 * t95 + s5 * t88;
+  const float t211 = c5 * t88 - s5 * t95;
+  const float t212 = c5 * t95 + s5 * t88;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t209 = c4 * t207 - s4 * t206;
-  const float t210 = c4 * t206 + s4 * t207;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t211 = -(c5 * t92 + t195);
-  const float t212 = -(s5 * t92 + t197);
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t213 = c4 * t211 - s4 * t79;
-  const float t214 = c4 * t79 + s4 * t211;
+  const float t213 = c4 * t211 - s4 * t210;
+  const float t214 = c4 * t210 + s4 * t211;
   // ---- link 5, forward, V.1-V.8 ----
   const float t215 = t83 - t82;
   // ---- link 4, backward, V.9-V.11 ----
@@ -3270,8 +3270,8 @@ extern "C" void puma600_base_regressor_f(const float q[6], const float qd[6], co
   YB[15] = (0.4318f * t41 + c3 * t129 - s3 * t130) * c2 - (c3 * t130 + s3 * t129) * s2;
   YB[16] = -((c3 * t26 + t133) * s2 + (s3 * t26 + t134) * c2);
   YB[17] = (c3 * t135 + s3 * t36) * c2 - (s3 * t135 + t128) * s2;
-  YB[18] = -((c3 * t34 - s3 * t41) * s2 + (c3 * t41 + s3 * t34) * c2);
-  YB[19] = (c3 * t38 + t133) * s2 + (s3 * t38 + t134) * c2;
+  YB[18] = (c3 * t38 + t133) * s2 + (s3 * t38 + t134) * c2;
+  YB[19] = -((c3 * t34 - s3 * t41) * s2 + (c3 * t41 + s3 * t34) * c2);
   YB[20] = (c3 * t40 - s3 * t137) * c2 - (c3 * t137 + t132) * s2;
   YB[21] = 0.0f;
   YB[22] = 0.0f;
@@ -3281,8 +3281,8 @@ extern "C" void puma600_base_regressor_f(const float q[6], const float qd[6], co
   YB[26] = (0.4318f * t152 + c3 * t155 - s3 * t153) * c2 - (c3 * t153 + s3 * t155) * s2;
   YB[27] = -((c3 * t157 - s3 * t63) * s2 + (c3 * t63 + s3 * t157) * c2);
   YB[28] = -((c3 * t161 - s3 * t67) * s2 + (c3 * t67 + s3 * t161) * c2);
-  YB[29] = -((c3 * t163 + s3 * t164) * c2 + (c3 * t164 - s3 * t163) * s2);
-  YB[30] = (c3 * t53 - s3 * t166) * c2 - (c3 * t166 + s3 * t53) * s2;
+  YB[29] = (c3 * t53 - s3 * t163) * c2 - (c3 * t163 + s3 * t53) * s2;
+  YB[30] = -((c3 * t165 + s3 * t166) * c2 + (c3 * t166 - s3 * t165) * s2);
   YB[31] = (c3 * t65 - s3 * t169) * c2 - (c3 * t169 + s3 * t65) * s2;
   YB[32] = 0.0f;
   YB[33] = 0.0f;
@@ -3292,7 +3292,7 @@ extern "C" void puma600_base_regressor_f(const float q[6], const float qd[6], co
   YB[37] = (0.4318f * t191 + c3 * t194 - s3 * t192) * c2 - (c3 * t192 + s3 * t194) * s2;
   YB[38] = -((c3 * t198 + s3 * t199) * c2 + (c3 * t199 - s3 * t198) * s2);
   YB[39] = -((c3 * t203 + s3 * t204) * c2 + (c3 * t204 - s3 * t203) * s2);
-  YB[40] = -((c3 * t208 + s3 * t209) * c2 + (c3 * t209 - s3 * t208) * s2);
+  YB[40] = -((c3 * t207 + s3 * t208) * c2 + (c3 * t208 - s3 * t207) * s2);
   YB[41] = -((c3 * t212 + s3 * t213) * c2 + (c3 * t213 - s3 * t212) * s2);
   YB[42] = -((c3 * t217 + s3 * t218) * c2 + (c3 * t218 - s3 * t217) * s2);
   YB[43] = 0.0f;
@@ -3328,8 +3328,8 @@ extern "C" void puma600_base_regressor_f(const float q[6], const float qd[6], co
   YB[73] = t131 - 0.4318f * (c3 * t42 - t132);
   YB[74] = t35;
   YB[75] = t39;
-  YB[76] = t136;
-  YB[77] = t25;
+  YB[76] = t25;
+  YB[77] = t136;
   YB[78] = -t37;
   YB[79] = 0.0f;
   YB[80] = 0.0f;
@@ -3339,7 +3339,7 @@ extern "C" void puma600_base_regressor_f(const float q[6], const float qd[6], co
   YB[84] = 0.4318f * (c3 * t69 + s3 * t150) + t154;
   YB[85] = t159;
   YB[86] = t162;
-  YB[87] = t165;
+  YB[87] = t164;
   YB[88] = t167;
   YB[89] = t170;
   YB[90] = 0.0f;
@@ -3350,7 +3350,7 @@ extern "C" void puma600_base_regressor_f(const float q[6], const float qd[6], co
   YB[95] = 0.4318f * (c3 * t187 + s3 * t190) + t193;
   YB[96] = t200;
   YB[97] = t205;
-  YB[98] = t210;
+  YB[98] = t209;
   YB[99] = t214;
   YB[100] = t219;
   YB[101] = 0.0f;
@@ -3386,8 +3386,8 @@ extern "C" void puma600_base_regressor_f(const float q[6], const float qd[6], co
   YB[131] = t131;
   YB[132] = t35;
   YB[133] = t39;
-  YB[134] = t136;
-  YB[135] = t25;
+  YB[134] = t25;
+  YB[135] = t136;
   YB[136] = -t37;
   YB[137] = qd[2];
   YB[138] = up3;
@@ -3397,7 +3397,7 @@ extern "C" void puma600_base_regressor_f(const float q[6], const float qd[6], co
   YB[142] = t154;
   YB[143] = t159;
   YB[144] = t162;
-  YB[145] = t165;
+  YB[145] = t164;
   YB[146] = t167;
   YB[147] = t170;
   YB[148] = 0.0f;
@@ -3408,7 +3408,7 @@ extern "C" void puma600_base_regressor_f(const float q[6], const float qd[6], co
   YB[153] = t193;
   YB[154] = t200;
   YB[155] = t205;
-  YB[156] = t210;
+  YB[156] = t209;
   YB[157] = t214;
   YB[158] = t219;
   YB[159] = 0.0f;
@@ -3455,8 +3455,8 @@ extern "C" void puma600_base_regressor_f(const float q[6], const float qd[6], co
   YB[200] = -t71;
   YB[201] = -t63;
   YB[202] = -t67;
-  YB[203] = -t163;
-  YB[204] = t53;
+  YB[203] = t53;
+  YB[204] = -t165;
   YB[205] = t65;
   YB[206] = qd[3];
   YB[207] = up4;
@@ -3466,7 +3466,7 @@ extern "C" void puma600_base_regressor_f(const float q[6], const float qd[6], co
   YB[211] = t175;
   YB[212] = -t198;
   YB[213] = -t203;
-  YB[214] = -t208;
+  YB[214] = -t207;
   YB[215] = -t212;
   YB[216] = -t217;
   YB[217] = 0.0f;
@@ -3524,8 +3524,8 @@ extern "C" void puma600_base_regressor_f(const float q[6], const float qd[6], co
   YB[269] = t97;
   YB[270] = t89;
   YB[271] = t93;
-  YB[272] = t206;
-  YB[273] = t79;
+  YB[272] = t79;
+  YB[273] = t210;
   YB[274] = -t91;
   YB[275] = qd[4];
   YB[276] = up5;
@@ -3604,17 +3604,17 @@ extern "C" void puma600_base_regressor_f(const float q[6], const float qd[6], co
 
 // pi_B = K pi: the 58 base parameters, the combinations of pi that the torques depend on
 // ops: 17 mul, 63 add, 0 div, 0 sin, 0 cos
-extern "C" void puma600_base_parameters(const double pi[84], double piB[58]) {
+extern "C" void puma600_base_parameters(const double pi[84], double* DYNGEN_RESTRICT piB /* [58] */) DYNGEN_NOEXCEPT {
   (void)pi;
-  piB[0] = 0.2507996 * pi[30] + pi[13] + pi[21] + pi[37] + pi[7] - 0.17108903265996 * (pi[28] + pi[42] + pi[56] + pi[70]) - 0.18645124 * pi[14];
+  piB[0] = 0.2507996 * pi[30] + pi[13] + pi[20] + pi[37] + pi[6] - 0.17108903265996 * (pi[28] + pi[42] + pi[56] + pi[70]) - 0.18645124 * pi[14];
   piB[1] = pi[10];
   piB[2] = pi[11];
   piB[3] = pi[12];
   piB[4] = 0.4318 * (pi[14] + pi[28] + pi[42] + pi[56] + pi[70]) + pi[15];
   piB[5] = pi[16];
-  piB[6] = 0.18645124 * (pi[14] + pi[28] + pi[42] + pi[56] + pi[70]) + pi[18] - pi[21];
+  piB[6] = 0.18645124 * (pi[14] + pi[28] + pi[42] + pi[56] + pi[70]) + pi[18] - pi[20];
   piB[7] = pi[19];
-  piB[8] = pi[20] - 0.05414763364 * (pi[28] + pi[42] + pi[56] + pi[70]) - 0.4318 * (pi[17] + pi[30]);
+  piB[8] = pi[21] - 0.05414763364 * (pi[28] + pi[42] + pi[56] + pi[70]) - 0.4318 * (pi[17] + pi[30]);
   piB[9] = pi[22];
   piB[10] = pi[23] + pi[27] - 0.18645124 * (pi[14] + pi[28] + pi[42] + pi[56] + pi[70]);
   piB[11] = pi[24];
@@ -3624,8 +3624,8 @@ extern "C" void puma600_base_parameters(const double pi[84], double piB[58]) {
   piB[15] = 0.4318 * (pi[42] + pi[56] + pi[70]) + pi[31] - pi[44];
   piB[16] = 0.0003629025 * pi[28] + 0.1868141425 * (pi[42] + pi[56] + pi[70]) + pi[32] + pi[51] - 0.8636 * pi[44] - pi[37];
   piB[17] = pi[33] - 0.01905 * pi[30];
-  piB[18] = pi[34];
-  piB[19] = 0.1860883375 * (pi[42] + pi[56] + pi[70]) + pi[35] + pi[51] - 0.0003629025 * pi[28] - 0.8636 * pi[44];
+  piB[18] = 0.1860883375 * (pi[42] + pi[56] + pi[70]) + pi[34] + pi[51] - 0.0003629025 * pi[28] - 0.8636 * pi[44];
+  piB[19] = pi[35];
   piB[20] = pi[36];
   piB[21] = pi[38];
   piB[22] = pi[39];
@@ -3635,8 +3635,8 @@ extern "C" void puma600_base_parameters(const double pi[84], double piB[58]) {
   piB[26] = pi[45] + pi[58];
   piB[27] = pi[46] + pi[65] - pi[51];
   piB[28] = pi[47];
-  piB[29] = pi[48];
-  piB[30] = pi[49] + pi[65];
+  piB[29] = pi[48] + pi[65];
+  piB[30] = pi[49];
   piB[31] = pi[50];
   piB[32] = pi[52];
   piB[33] = pi[53];
@@ -3644,10 +3644,10 @@ extern "C" void puma600_base_parameters(const double pi[84], double piB[58]) {
   piB[35] = pi[55];
   piB[36] = pi[57];
   piB[37] = pi[59] + pi[73];
-  piB[38] = pi[60] + pi[77] - pi[65];
+  piB[38] = pi[60] + pi[76] - pi[65];
   piB[39] = pi[61];
-  piB[40] = pi[62];
-  piB[41] = pi[63] + pi[77];
+  piB[40] = pi[62] + pi[76];
+  piB[41] = pi[63];
   piB[42] = pi[64];
   piB[43] = pi[66];
   piB[44] = pi[67];
@@ -3655,9 +3655,9 @@ extern "C" void puma600_base_parameters(const double pi[84], double piB[58]) {
   piB[46] = pi[69];
   piB[47] = pi[71];
   piB[48] = pi[72];
-  piB[49] = pi[74] - pi[77];
+  piB[49] = pi[74] - pi[76];
   piB[50] = pi[75];
-  piB[51] = pi[76];
+  piB[51] = pi[77];
   piB[52] = pi[78];
   piB[53] = pi[79];
   piB[54] = pi[80];
@@ -3668,17 +3668,17 @@ extern "C" void puma600_base_parameters(const double pi[84], double piB[58]) {
 
 // pi_B = K pi: the 58 base parameters, the combinations of pi that the torques depend on
 // ops: 17 mul, 63 add, 0 div, 0 sin, 0 cos
-extern "C" void puma600_base_parameters_f(const float pi[84], float piB[58]) {
+extern "C" void puma600_base_parameters_f(const float pi[84], float* DYNGEN_RESTRICT piB /* [58] */) DYNGEN_NOEXCEPT {
   (void)pi;
-  piB[0] = 0.2507996f * pi[30] + pi[13] + pi[21] + pi[37] + pi[7] - 0.17108904f * (pi[28] + pi[42] + pi[56] + pi[70]) - 0.18645124f * pi[14];
+  piB[0] = 0.2507996f * pi[30] + pi[13] + pi[20] + pi[37] + pi[6] - 0.17108904f * (pi[28] + pi[42] + pi[56] + pi[70]) - 0.18645124f * pi[14];
   piB[1] = pi[10];
   piB[2] = pi[11];
   piB[3] = pi[12];
   piB[4] = 0.4318f * (pi[14] + pi[28] + pi[42] + pi[56] + pi[70]) + pi[15];
   piB[5] = pi[16];
-  piB[6] = 0.18645124f * (pi[14] + pi[28] + pi[42] + pi[56] + pi[70]) + pi[18] - pi[21];
+  piB[6] = 0.18645124f * (pi[14] + pi[28] + pi[42] + pi[56] + pi[70]) + pi[18] - pi[20];
   piB[7] = pi[19];
-  piB[8] = pi[20] - 0.054147635f * (pi[28] + pi[42] + pi[56] + pi[70]) - 0.4318f * (pi[17] + pi[30]);
+  piB[8] = pi[21] - 0.054147635f * (pi[28] + pi[42] + pi[56] + pi[70]) - 0.4318f * (pi[17] + pi[30]);
   piB[9] = pi[22];
   piB[10] = pi[23] + pi[27] - 0.18645124f * (pi[14] + pi[28] + pi[42] + pi[56] + pi[70]);
   piB[11] = pi[24];
@@ -3688,8 +3688,8 @@ extern "C" void puma600_base_parameters_f(const float pi[84], float piB[58]) {
   piB[15] = 0.4318f * (pi[42] + pi[56] + pi[70]) + pi[31] - pi[44];
   piB[16] = 0.0003629025f * pi[28] + 0.18681414f * (pi[42] + pi[56] + pi[70]) + pi[32] + pi[51] - 0.8636f * pi[44] - pi[37];
   piB[17] = pi[33] - 0.01905f * pi[30];
-  piB[18] = pi[34];
-  piB[19] = 0.18608834f * (pi[42] + pi[56] + pi[70]) + pi[35] + pi[51] - 0.0003629025f * pi[28] - 0.8636f * pi[44];
+  piB[18] = 0.18608834f * (pi[42] + pi[56] + pi[70]) + pi[34] + pi[51] - 0.0003629025f * pi[28] - 0.8636f * pi[44];
+  piB[19] = pi[35];
   piB[20] = pi[36];
   piB[21] = pi[38];
   piB[22] = pi[39];
@@ -3699,8 +3699,8 @@ extern "C" void puma600_base_parameters_f(const float pi[84], float piB[58]) {
   piB[26] = pi[45] + pi[58];
   piB[27] = pi[46] + pi[65] - pi[51];
   piB[28] = pi[47];
-  piB[29] = pi[48];
-  piB[30] = pi[49] + pi[65];
+  piB[29] = pi[48] + pi[65];
+  piB[30] = pi[49];
   piB[31] = pi[50];
   piB[32] = pi[52];
   piB[33] = pi[53];
@@ -3708,10 +3708,10 @@ extern "C" void puma600_base_parameters_f(const float pi[84], float piB[58]) {
   piB[35] = pi[55];
   piB[36] = pi[57];
   piB[37] = pi[59] + pi[73];
-  piB[38] = pi[60] + pi[77] - pi[65];
+  piB[38] = pi[60] + pi[76] - pi[65];
   piB[39] = pi[61];
-  piB[40] = pi[62];
-  piB[41] = pi[63] + pi[77];
+  piB[40] = pi[62] + pi[76];
+  piB[41] = pi[63];
   piB[42] = pi[64];
   piB[43] = pi[66];
   piB[44] = pi[67];
@@ -3719,9 +3719,9 @@ extern "C" void puma600_base_parameters_f(const float pi[84], float piB[58]) {
   piB[46] = pi[69];
   piB[47] = pi[71];
   piB[48] = pi[72];
-  piB[49] = pi[74] - pi[77];
+  piB[49] = pi[74] - pi[76];
   piB[50] = pi[75];
-  piB[51] = pi[76];
+  piB[51] = pi[77];
   piB[52] = pi[78];
   piB[53] = pi[79];
   piB[54] = pi[80];
@@ -3730,17 +3730,17 @@ extern "C" void puma600_base_parameters_f(const float pi[84], float piB[58]) {
   piB[57] = pi[83];
 }
 
-// pi of the robot file: per link m, m r-bar (3), I about the link origin (Ixx Ixy Ixz Iyy Iyz Izz), fv, fc+, fc-, Ia
+// pi of the robot file: per link m, m r-bar (3), I about the link origin (Ixx Ixy Iyy Ixz Iyz Izz, Pinocchio's order; Ixy = -sum m x y), fv, fc+, fc-, Ia
 // ops: 0 mul, 0 add, 0 div, 0 sin, 0 cos
-extern "C" void puma600_parameters(double pi[84]) {
+extern "C" void puma600_parameters(double* DYNGEN_RESTRICT pi /* [84] */) DYNGEN_NOEXCEPT {
   pi[0] = 0.0;
   pi[1] = 0.0;
   pi[2] = 0.0;
   pi[3] = 0.0;
   pi[4] = 0.0;
   pi[5] = 0.0;
-  pi[6] = 0.0;
-  pi[7] = 0.35;
+  pi[6] = 0.35;
+  pi[7] = 0.0;
   pi[8] = 0.0;
   pi[9] = 0.0;
   pi[10] = 0.0;
@@ -3753,8 +3753,8 @@ extern "C" void puma600_parameters(double pi[84]) {
   pi[17] = 3.9585;
   pi[18] = 1.0311851500000002;
   pi[19] = 0.037980719999999996;
-  pi[20] = 1.4401023;
-  pi[21] = 3.727456406;
+  pi[20] = 3.727456406;
+  pi[21] = 1.4401023;
   pi[22] = -0.023751;
   pi[23] = 2.8425240560000002;
   pi[24] = 0.0;
@@ -3767,8 +3767,8 @@ extern "C" void puma600_parameters(double pi[84]) {
   pi[31] = 0.336;
   pi[32] = 0.090474288;
   pi[33] = -0.0013739039999999998;
-  pi[34] = 0.006820799999999999;
-  pi[35] = 0.111498032;
+  pi[34] = 0.111498032;
+  pi[35] = 0.006820799999999999;
   pi[36] = 0.0047376;
   pi[37] = 0.015432320000000001;
   pi[38] = 0.0;
@@ -3781,8 +3781,8 @@ extern "C" void puma600_parameters(double pi[84]) {
   pi[45] = 0.0;
   pi[46] = 0.00209602;
   pi[47] = 0.0;
-  pi[48] = 0.0;
-  pi[49] = 0.0013;
+  pi[48] = 0.0013;
+  pi[49] = 0.0;
   pi[50] = 0.0;
   pi[51] = 0.00209602;
   pi[52] = 0.0;
@@ -3795,8 +3795,8 @@ extern "C" void puma600_parameters(double pi[84]) {
   pi[59] = 0.0;
   pi[60] = 3e-04;
   pi[61] = 0.0;
-  pi[62] = 0.0;
-  pi[63] = 4e-04;
+  pi[62] = 4e-04;
+  pi[63] = 0.0;
   pi[64] = 0.0;
   pi[65] = 3e-04;
   pi[66] = 0.0;
@@ -3809,8 +3809,8 @@ extern "C" void puma600_parameters(double pi[84]) {
   pi[73] = 0.0028799999999999997;
   pi[74] = 0.00024216;
   pi[75] = 0.0;
-  pi[76] = 0.0;
-  pi[77] = 0.00024216;
+  pi[76] = 0.00024216;
+  pi[77] = 0.0;
   pi[78] = 0.0;
   pi[79] = 4e-05;
   pi[80] = 0.0;
@@ -3819,17 +3819,17 @@ extern "C" void puma600_parameters(double pi[84]) {
   pi[83] = 0.0;
 }
 
-// pi of the robot file: per link m, m r-bar (3), I about the link origin (Ixx Ixy Ixz Iyy Iyz Izz), fv, fc+, fc-, Ia
+// pi of the robot file: per link m, m r-bar (3), I about the link origin (Ixx Ixy Iyy Ixz Iyz Izz, Pinocchio's order; Ixy = -sum m x y), fv, fc+, fc-, Ia
 // ops: 0 mul, 0 add, 0 div, 0 sin, 0 cos
-extern "C" void puma600_parameters_f(float pi[84]) {
+extern "C" void puma600_parameters_f(float* DYNGEN_RESTRICT pi /* [84] */) DYNGEN_NOEXCEPT {
   pi[0] = 0.0f;
   pi[1] = 0.0f;
   pi[2] = 0.0f;
   pi[3] = 0.0f;
   pi[4] = 0.0f;
   pi[5] = 0.0f;
-  pi[6] = 0.0f;
-  pi[7] = 0.35f;
+  pi[6] = 0.35f;
+  pi[7] = 0.0f;
   pi[8] = 0.0f;
   pi[9] = 0.0f;
   pi[10] = 0.0f;
@@ -3842,8 +3842,8 @@ extern "C" void puma600_parameters_f(float pi[84]) {
   pi[17] = 3.9585f;
   pi[18] = 1.0311852f;
   pi[19] = 0.03798072f;
-  pi[20] = 1.4401023f;
-  pi[21] = 3.7274563f;
+  pi[20] = 3.7274563f;
+  pi[21] = 1.4401023f;
   pi[22] = -0.023751f;
   pi[23] = 2.842524f;
   pi[24] = 0.0f;
@@ -3856,8 +3856,8 @@ extern "C" void puma600_parameters_f(float pi[84]) {
   pi[31] = 0.336f;
   pi[32] = 0.090474285f;
   pi[33] = -0.001373904f;
-  pi[34] = 0.0068208f;
-  pi[35] = 0.111498035f;
+  pi[34] = 0.111498035f;
+  pi[35] = 0.0068208f;
   pi[36] = 0.0047376f;
   pi[37] = 0.01543232f;
   pi[38] = 0.0f;
@@ -3870,8 +3870,8 @@ extern "C" void puma600_parameters_f(float pi[84]) {
   pi[45] = 0.0f;
   pi[46] = 0.00209602f;
   pi[47] = 0.0f;
-  pi[48] = 0.0f;
-  pi[49] = 0.0013f;
+  pi[48] = 0.0013f;
+  pi[49] = 0.0f;
   pi[50] = 0.0f;
   pi[51] = 0.00209602f;
   pi[52] = 0.0f;
@@ -3884,8 +3884,8 @@ extern "C" void puma600_parameters_f(float pi[84]) {
   pi[59] = 0.0f;
   pi[60] = 3e-04f;
   pi[61] = 0.0f;
-  pi[62] = 0.0f;
-  pi[63] = 4e-04f;
+  pi[62] = 4e-04f;
+  pi[63] = 0.0f;
   pi[64] = 0.0f;
   pi[65] = 3e-04f;
   pi[66] = 0.0f;
@@ -3898,8 +3898,8 @@ extern "C" void puma600_parameters_f(float pi[84]) {
   pi[73] = 0.00288f;
   pi[74] = 0.00024216f;
   pi[75] = 0.0f;
-  pi[76] = 0.0f;
-  pi[77] = 0.00024216f;
+  pi[76] = 0.00024216f;
+  pi[77] = 0.0f;
   pi[78] = 0.0f;
   pi[79] = 4e-05f;
   pi[80] = 0.0f;

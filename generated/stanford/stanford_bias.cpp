@@ -116,7 +116,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 
 // h(q, qd): Coriolis and centrifugal torques of the rigid bodies (no gravity, no friction), by the improved Newton-Euler at qdd = 0
 // ops: 148 mul, 103 add, 0 div, 3 sin, 3 cos
-extern "C" void stanford_coriolis_centrifugal(const double q[6], const double qd[6], double h[6]) {
+extern "C" void stanford_coriolis_centrifugal(const double q[6], const double qd[6], double* DYNGEN_RESTRICT h /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   const double trig_q[4] = {q[1], q[3], q[4], 0.0};
@@ -203,7 +203,7 @@ extern "C" void stanford_coriolis_centrifugal(const double q[6], const double qd
 
 // h(q, qd): Coriolis and centrifugal torques of the rigid bodies (no gravity, no friction), by the improved Newton-Euler at qdd = 0
 // ops: 148 mul, 103 add, 0 div, 3 sin, 3 cos
-extern "C" void stanford_coriolis_centrifugal_f(const float q[6], const float qd[6], float h[6]) {
+extern "C" void stanford_coriolis_centrifugal_f(const float q[6], const float qd[6], float* DYNGEN_RESTRICT h /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   const float s2 = std::sin(q[1]);
@@ -287,7 +287,7 @@ extern "C" void stanford_coriolis_centrifugal_f(const float q[6], const float qd
 
 // g(q): the torques that hold the arm at rest, by the improved Newton-Euler
 // ops: 19 mul, 6 add, 0 div, 3 sin, 3 cos
-extern "C" void stanford_gravity(const double q[6], double g[6]) {
+extern "C" void stanford_gravity(const double q[6], double* DYNGEN_RESTRICT g /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   const double trig_q[4] = {q[1], q[3], q[4], 0.0};
   double trig_s[4], trig_c[4];
@@ -308,7 +308,7 @@ extern "C" void stanford_gravity(const double q[6], double g[6]) {
 
 // g(q): the torques that hold the arm at rest, by the improved Newton-Euler
 // ops: 19 mul, 6 add, 0 div, 3 sin, 3 cos
-extern "C" void stanford_gravity_f(const float q[6], float g[6]) {
+extern "C" void stanford_gravity_f(const float q[6], float* DYNGEN_RESTRICT g /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   const float s2 = std::sin(q[1]);
   const float c2 = std::cos(q[1]);
@@ -326,7 +326,7 @@ extern "C" void stanford_gravity_f(const float q[6], float g[6]) {
 
 // C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the improved Newton-Euler on dual numbers
 // ops: 431 mul, 271 add, 0 div, 4 sin, 4 cos
-extern "C" void stanford_coriolis_matrix(const double q[6], const double qd[6], double C[36]) {
+extern "C" void stanford_coriolis_matrix(const double q[6], const double qd[6], double* DYNGEN_RESTRICT C /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   const double trig_q[4] = {q[1], q[3], q[4], q[5]};
@@ -558,7 +558,7 @@ extern "C" void stanford_coriolis_matrix(const double q[6], const double qd[6], 
 
 // C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the improved Newton-Euler on dual numbers
 // ops: 431 mul, 271 add, 0 div, 4 sin, 4 cos
-extern "C" void stanford_coriolis_matrix_f(const float q[6], const float qd[6], float C[36]) {
+extern "C" void stanford_coriolis_matrix_f(const float q[6], const float qd[6], float* DYNGEN_RESTRICT C /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   const float s2 = std::sin(q[1]);

@@ -116,7 +116,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 
 // qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3)
 // ops: 315 mul, 232 add, 6 div, 3 sin, 3 cos
-extern "C" int stanford_forward_dynamics(const double q[6], const double qd[6], const double tau[6], double qdd[6]) {
+extern "C" int stanford_forward_dynamics(const double q[6], const double qd[6], const double tau[6], double* DYNGEN_RESTRICT qdd /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)tau;
@@ -312,7 +312,7 @@ extern "C" int stanford_forward_dynamics(const double q[6], const double qd[6], 
 
 // qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3)
 // ops: 315 mul, 232 add, 6 div, 3 sin, 3 cos
-extern "C" int stanford_forward_dynamics_f(const float q[6], const float qd[6], const float tau[6], float qdd[6]) {
+extern "C" int stanford_forward_dynamics_f(const float q[6], const float qd[6], const float tau[6], float* DYNGEN_RESTRICT qdd /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)tau;
@@ -501,6 +501,481 @@ extern "C" int stanford_forward_dynamics_f(const float q[6], const float qd[6], 
   if (!(pivot5 > 1e-06f * scale5 && pivot5 < HUGE_VALF)) return 5;
   if (!(pivot6 > 1e-06f * scale6 && pivot6 < HUGE_VALF)) return 6;
   return 0;
+}
+
+// count states, rows one after the other: stanford_forward_dynamics for state k at x + k * size; status[k] (if status is not NULL) as its return value; returns the number of states whose status is not 0
+// ops: per state those of stanford_forward_dynamics
+extern "C" size_t stanford_forward_dynamics_batch(size_t count, const double* q, const double* qd, const double* tau, double* DYNGEN_RESTRICT qdd, int* status) DYNGEN_NOEXCEPT {
+  const size_t W = 8;
+  size_t failed = 0;
+  for (size_t b = 0; b < count; b += W) {
+    const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
+    double in_q[6][8];
+    double in_qd[6][8];
+    double in_tau[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const size_t k = b + (l < m ? l : m - 1);
+      for (size_t i = 0; i < 6; ++i) in_q[i][l] = q[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qd[i][l] = qd[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_tau[i][l] = tau[k * 6 + i];
+    }
+    double trig_q[24], trig_s[24], trig_c[24];
+    for (size_t l = 0; l < W; ++l) {
+      trig_q[0 + l] = in_q[1][l];
+      trig_q[8 + l] = in_q[3][l];
+      trig_q[16 + l] = in_q[4][l];
+    }
+    dyngen_sincos(trig_q, trig_s, trig_c);
+    double out_qdd[6][8];
+    double out_status[8];
+    for (size_t l = 0; l < W; ++l) {
+      const double q[6] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l]};
+      const double qd[6] = {in_qd[0][l], in_qd[1][l], in_qd[2][l], in_qd[3][l], in_qd[4][l], in_qd[5][l]};
+      const double tau[6] = {in_tau[0][l], in_tau[1][l], in_tau[2][l], in_tau[3][l], in_tau[4][l], in_tau[5][l]};
+      const double s2 = trig_s[0 + l];
+      const double c2 = trig_c[0 + l];
+      const double s4 = trig_s[8 + l];
+      const double c4 = trig_c[8 + l];
+      const double s5 = trig_s[16 + l];
+      const double c5 = trig_c[16 + l];
+      double qdd[6];
+      (void)q;
+      (void)qd;
+      (void)tau;
+      // ---- link 2, forward, V.1-V.8 ----
+      const double t1 = -qd[0] * s2;
+      const double t2 = c2 * qd[0];
+      const double t3 = -qd[0] * qd[1];
+      const double t4 = c2 * t3;
+      const double t5 = s2 * t3;
+      const double t6 = t2 * t2;
+      const double t7 = qd[1] * qd[1];
+      const double t8 = t1 * t1;
+      const double t9 = t1 * t2;
+      const double t10 = qd[1] * t2;
+      const double t11 = t10 - t4;
+      const double t12 = 4.2887030025 * t1;
+      const double t13 = -0.0576385005 * t2;
+      const double t14 = 4.3047030025 * qd[1] + t13;
+      const double t15 = -0.0576385005 * qd[1];
+      // ---- link 3, forward, V.1-V.8 ----
+      const double t16 = t6 + t7 + t8;
+      const double t17 = t6 - t16;
+      const double t18 = 0.154 * (t6 + t8) + 2.0 * qd[2] * t1 - 0.0203 * (t16 - t7) - q[2] * t11;
+      const double t19 = 0.1337 * (qd[1] * t1 - t5) + 2.0 * qd[1] * qd[2] + q[2] * t9 - 9.80665 * s2;
+      const double t20 = 0.1337 * (t10 + t4) + 9.80665 * c2 + q[2] * t17;
+      const double t21 = -0.0026662223 * t1;
+      const double t22 = -(0.0026662223 * t2 + t15);
+      // ---- link 4, forward, V.1-V.8 ----
+      const double t23 = qd[3] + t2;
+      const double t24 = s4 * t1 - c4 * qd[1];
+      const double t25 = c4 * t1 + qd[1] * s4;
+      const double t26 = qd[3] * t1;
+      const double t27 = qd[1] * qd[3] + t4;
+      const double t28 = c4 * t26 + s4 * t27;
+      const double t29 = c4 * t27 - s4 * t26;
+      const double t30 = c4 * t18 + s4 * t19;
+      const double t31 = 0.0088675228 * t24;
+      const double t32 = 0.00536544 * t25 - 0.0091675228 * t23;
+      const double t33 = -0.00536544 * t23;
+      // ---- link 5, forward, V.1-V.8 ----
+      const double t34 = qd[4] + t25;
+      const double t35 = c5 * t24 - s5 * t23;
+      const double t36 = c5 * t23 + s5 * t24;
+      const double t37 = t28 - qd[4] * t23;
+      const double t38 = -(qd[4] * t24 + t5);
+      const double t39 = c5 * t37 + s5 * t38;
+      const double t40 = s5 * t37 - c5 * t38;
+      const double t41 = 0.215274 * (t29 + t35 * t36);
+      const double t42 = -(0.215274 * (t34 * t34 + t35 * t35));
+      const double t43 = 0.1024855356 * t35;
+      const double t44 = 0.1026855356 * t34 - 0.000106974 * t36;
+      const double t45 = -0.000106974 * t34;
+      // ---- link 6, forward, V.1-V.8 ----
+      const double t46 = 3e-04 * (qd[5] + t36);
+      const double t47 = 3e-04 * t40;
+      // ---- link 5, backward, V.9-V.11 ----
+      const double t48 = 0.1024855356 * t39 + t34 * t45 + t34 * t46 - 0.215274 * (c4 * t19 - s4 * t18) - t36 * t44;
+      const double t49 = 0.1026855356 * t29 + 0.215274 * (c5 * t30 - s5 * t20) + t36 * t43 - 0.000106974 * t40 - t35 * t45 - t35 * t46;
+      const double t50 = t35 * t44 + t47 - 0.000106974 * t29 - t34 * t43;
+      // ---- link 4, backward, V.9-V.11 ----
+      const double t51 = c5 * t41 + s5 * t42 - 0.022662 * (t24 * t25 - t5);
+      const double t52 = 0.022662 * (t23 * t23 + t24 * t24) + 0.215274 * (t34 * t36 - t39);
+      const double t53 = 0.0088675228 * t28 + c5 * t48 + s5 * t50 - 0.022662 * t20 - t23 * t33 - t25 * t32;
+      const double t54 = 0.00536544 * t29 + s5 * t48 + t25 * t31 - 0.0091675228 * t5 - 0.022662 * t30 - c5 * t50 - t24 * t33;
+      const double t55 = t23 * t31 + t24 * t32 + t49 - 0.00536544 * t5;
+      // ---- link 3, backward, V.9-V.11 ----
+      const double t56 = 6.47 * t19 + c4 * t52 + s4 * t51 - 2.839335 * t9;
+      const double t57 = 6.47 * t20 + c5 * t42 - 0.022662 * (t23 * t25 + t28) - 2.839335 * t17 - s5 * t41;
+      // ---- link 6, composite body, column of D ----
+      const double t58 = 3e-04 * s5;
+      const double t59 = -3e-04 * c5;
+      const double t60 = c2 * t59 + s2 * s4 * t58;
+      // ---- link 5, composite body, column of D ----
+      const double t61 = 0.215274 * s5;
+      const double t62 = -0.215274 * c5;
+      const double t63 = -0.000106974 * s5;
+      const double t64 = 0.000106974 * c5;
+      const double t65 = 0.1021855356 * c5 * s5;
+      const double t66 = c4 * t63;
+      const double t67 = t66 - 0.1026855356 * s4;
+      const double t68 = s4 * t63;
+      const double t69 = 0.1026855356 * c4 + t68;
+      const double t70 = -s4 * t62;
+      const double t71 = (0.1337 * t70 + t64) * c2 - (0.1337 * t61 + c4 * q[2] * t62 - t69) * s2;
+      // ---- link 4, composite body, column of D ----
+      const double t72 = 0.1113530584 - 0.1021855356 * s5 * s5;
+      const double t73 = 0.0094675228 + 0.1021855356 * s5 * s5;
+      const double t74 = 0.00536544 + t64;
+      const double t75 = 0.022662 * s4 + c4 * t61;
+      const double t76 = s4 * t61 - 0.022662 * c4;
+      const double t77 = c4 * t72 - t68;
+      const double t78 = c4 * t65 - s4 * t74;
+      const double t79 = 0.0203 * t75;
+      const double t80 = -(c4 * t74 + q[2] * t76 + s4 * t65);
+      const double t81 = s2 * t80;
+      const double t82 = (0.154 * t75 - t73 - t79) * c2 + t81;
+      // ---- link 3, composite body, column of D ----
+      const double t83 = -(2.839335 + t62);
+      const double t84 = 0.131341 + t75;
+      const double t85 = 6.47 * q[2] + t83;
+      const double t86 = -q[2] * t85;
+      const double t87 = -0.0203 * t84;
+      const double t88 = -q[2] * t83;
+      const double t89 = 0.99638 - t84;
+      const double t90 = s2 * t89;
+      // ---- link 2, composite body, column of D ----
+      const double t91 = 4.3047030025 + c4 * t77 - s4 * t67 - t86 - t88;
+      const double t92 = -0.154 * t89;
+      const double t93 = 0.154 * t84;
+      const double t94 = -((0.0203 * t83 + q[2] * t84 + t78 - 0.154 * t85) * c2 + (0.1337 * t76 + c4 * t67 + s4 * t77) * s2);
+      // ---- link 1, composite body, column of D ----
+      const double t95 = (((s4 * t72 + t66) * s4 + 4.2860367802 + c4 * t69 + t79 - t86 - t87 - t88 - t92 - t93) * s2 - c2 * t80) * s2 + 0.4889328644 - ((0.0026662223 + t87 + t92 + t93 - t73 - t79) * c2 + t81) * c2;
+      const double t96 = 1.0 / t95;
+      const double t97 = -t94 * t96;
+      const double t98 = -t90 * t96;
+      const double t99 = -t82 * t96;
+      const double t100 = -t71 * t96;
+      const double t101 = -t60 * t96;
+      const double t102 = t91 + t94 * t97;
+      const double t103 = 1.0 / t102;
+      const double t104 = t94 * t98 - t76;
+      const double t105 = t103 * t104;
+      const double t106 = q[2] * t75 + t78 + t94 * t99;
+      const double t107 = t103 * t106;
+      const double t108 = q[2] * t70 + t100 * t94 - t67;
+      const double t109 = t103 * t108;
+      const double t110 = t101 * t94 - c4 * t58;
+      const double t111 = t103 * t110;
+      const double t112 = 6.47 + t90 * t98 - t104 * t105;
+      const double t113 = 1.0 / t112;
+      const double t114 = t90 * t99 - t104 * t107;
+      const double t115 = t113 * t114;
+      const double t116 = t100 * t90 - t104 * t109 - t61;
+      const double t117 = t113 * t116;
+      const double t118 = t101 * t90 - t104 * t111;
+      const double t119 = t113 * t118;
+      const double t120 = t73 + t82 * t99 - t106 * t107 - t114 * t115;
+      const double t121 = 1.0 / t120;
+      const double t122 = t100 * t82 - t106 * t109 - t114 * t117 - t64;
+      const double t123 = t121 * t122;
+      const double t124 = t101 * t82 - t106 * t111 - t114 * t119 - t59;
+      const double t125 = t121 * t124;
+      const double t126 = 0.1026855356 + t100 * t71 - t108 * t109 - t116 * t117 - t122 * t123;
+      const double t127 = 1.0 / t126;
+      const double t128 = t101 * t71 - t108 * t111 - t116 * t119 - t122 * t125;
+      const double t129 = t127 * t128;
+      const double t130 = 3e-04 + t101 * t60 - t110 * t111 - t118 * t119 - t124 * t125 - t128 * t129;
+      const double t131 = ((2.839335 * t11 + 6.47 * t18 + c4 * t51 - s4 * t52) * q[2] + 0.1337 * t57 + 4.2860367802 * t4 + c4 * t55 + qd[1] * t15 + qd[1] * t22 + s4 * t53 + t13 * t2 - 2.839335 * t18 - t14 * t2) * s2 + (0.0026662223 * t5 + 0.1337 * t56 + qd[1] * t12 + qd[1] * t21 + t1 * t13 + t54 - t1 * t14) * c2 + tau[0] - 0.5 * qd[0];
+      const double t132 = 2.839335 * t19 + c4 * t53 + t1 * t15 + t1 * t22 + tau[1] - 0.5 * qd[1] - q[2] * t56 - s4 * t55 - t12 * t2 - t131 * t97 - t2 * t21;
+      const double t133 = tau[2] - 2.0 * qd[2] - t105 * t132 - t131 * t98 - t57;
+      const double t134 = t54 + tau[3] - 0.1 * qd[3] - t107 * t132 - t115 * t133 - t131 * t99;
+      const double t135 = tau[4] - 0.1 * qd[4] - t100 * t131 - t109 * t132 - t117 * t133 - t123 * t134 - t49;
+      const double t136 = -(0.05 * qd[5] + t101 * t131 + t111 * t132 + t119 * t133 + t125 * t134 + t129 * t135 + t47 - tau[5]) / t130;
+      const double t137 = t127 * t135 - t129 * t136;
+      const double t138 = t121 * t134 - t123 * t137 - t125 * t136;
+      const double t139 = t113 * t133 - t115 * t138 - t117 * t137 - t119 * t136;
+      const double t140 = t103 * t132 - t105 * t139 - t107 * t138 - t109 * t137 - t111 * t136;
+      qdd[0] = t131 * t96 - t100 * t137 - t101 * t136 - t138 * t99 - t139 * t98 - t140 * t97;
+      qdd[1] = t140;
+      qdd[2] = t139;
+      qdd[3] = t138;
+      qdd[4] = t137;
+      qdd[5] = t136;
+      const double pivot1 = t95;
+      const double scale1 = t95;
+      const double pivot2 = t102;
+      const double scale2 = t91;
+      const double pivot3 = t112;
+      const double scale3 = 6.47;
+      const double pivot4 = t120;
+      const double scale4 = t73;
+      const double pivot5 = t126;
+      const double scale5 = 0.1026855356;
+      const double pivot6 = t130;
+      const double scale6 = 3e-04;
+      double status = 0.0;
+      status = (pivot6 > 1e-12 * scale6) & (pivot6 < HUGE_VAL) ? status : 6.0;
+      status = (pivot5 > 1e-12 * scale5) & (pivot5 < HUGE_VAL) ? status : 5.0;
+      status = (pivot4 > 1e-12 * scale4) & (pivot4 < HUGE_VAL) ? status : 4.0;
+      status = (pivot3 > 1e-12 * scale3) & (pivot3 < HUGE_VAL) ? status : 3.0;
+      status = (pivot2 > 1e-12 * scale2) & (pivot2 < HUGE_VAL) ? status : 2.0;
+      status = (pivot1 > 1e-12 * scale1) & (pivot1 < HUGE_VAL) ? status : 1.0;
+      out_qdd[0][l] = qdd[0];
+      out_qdd[1][l] = qdd[1];
+      out_qdd[2][l] = qdd[2];
+      out_qdd[3][l] = qdd[3];
+      out_qdd[4][l] = qdd[4];
+      out_qdd[5][l] = qdd[5];
+      out_status[l] = status;
+    }
+    for (size_t l = 0; l < m; ++l) {
+      for (size_t i = 0; i < 6; ++i) qdd[(b + l) * 6 + i] = out_qdd[i][l];
+      const int st = static_cast<int>(out_status[l]);
+      if (status) status[b + l] = st;
+      failed += st != 0;
+    }
+  }
+  return failed;
+}
+
+// count states, rows one after the other: stanford_forward_dynamics for state k at x + k * size; status[k] (if status is not NULL) as its return value; returns the number of states whose status is not 0
+// ops: per state those of stanford_forward_dynamics
+extern "C" size_t stanford_forward_dynamics_batch_f(size_t count, const float* q, const float* qd, const float* tau, float* DYNGEN_RESTRICT qdd, int* status) DYNGEN_NOEXCEPT {
+  const size_t W = 8;
+  size_t failed = 0;
+  for (size_t b = 0; b < count; b += W) {
+    const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
+    float in_q[6][8];
+    float in_qd[6][8];
+    float in_tau[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const size_t k = b + (l < m ? l : m - 1);
+      for (size_t i = 0; i < 6; ++i) in_q[i][l] = q[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qd[i][l] = qd[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_tau[i][l] = tau[k * 6 + i];
+    }
+    float trig_q[24], trig_s[24], trig_c[24];
+    for (size_t l = 0; l < W; ++l) {
+      trig_q[0 + l] = in_q[1][l];
+      trig_q[8 + l] = in_q[3][l];
+      trig_q[16 + l] = in_q[4][l];
+    }
+    for (size_t i = 0; i < 24; ++i) {
+      trig_s[i] = std::sin(trig_q[i]);
+      trig_c[i] = std::cos(trig_q[i]);
+    }
+    float out_qdd[6][8];
+    float out_status[8];
+    for (size_t l = 0; l < W; ++l) {
+      const float q[6] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l]};
+      const float qd[6] = {in_qd[0][l], in_qd[1][l], in_qd[2][l], in_qd[3][l], in_qd[4][l], in_qd[5][l]};
+      const float tau[6] = {in_tau[0][l], in_tau[1][l], in_tau[2][l], in_tau[3][l], in_tau[4][l], in_tau[5][l]};
+      const float s2 = trig_s[0 + l];
+      const float c2 = trig_c[0 + l];
+      const float s4 = trig_s[8 + l];
+      const float c4 = trig_c[8 + l];
+      const float s5 = trig_s[16 + l];
+      const float c5 = trig_c[16 + l];
+      float qdd[6];
+      (void)q;
+      (void)qd;
+      (void)tau;
+      // ---- link 2, forward, V.1-V.8 ----
+      const float t1 = -qd[0] * s2;
+      const float t2 = c2 * qd[0];
+      const float t3 = -qd[0] * qd[1];
+      const float t4 = c2 * t3;
+      const float t5 = s2 * t3;
+      const float t6 = t2 * t2;
+      const float t7 = qd[1] * qd[1];
+      const float t8 = t1 * t1;
+      const float t9 = t1 * t2;
+      const float t10 = qd[1] * t2;
+      const float t11 = t10 - t4;
+      const float t12 = 4.288703f * t1;
+      const float t13 = -0.0576385f * t2;
+      const float t14 = 4.304703f * qd[1] + t13;
+      const float t15 = -0.0576385f * qd[1];
+      // ---- link 3, forward, V.1-V.8 ----
+      const float t16 = t6 + t7 + t8;
+      const float t17 = t6 - t16;
+      const float t18 = 0.154f * (t6 + t8) + 2.0f * qd[2] * t1 - 0.0203f * (t16 - t7) - q[2] * t11;
+      const float t19 = 0.1337f * (qd[1] * t1 - t5) + 2.0f * qd[1] * qd[2] + q[2] * t9 - 9.80665f * s2;
+      const float t20 = 0.1337f * (t10 + t4) + 9.80665f * c2 + q[2] * t17;
+      const float t21 = -0.0026662224f * t1;
+      const float t22 = -(0.0026662224f * t2 + t15);
+      // ---- link 4, forward, V.1-V.8 ----
+      const float t23 = qd[3] + t2;
+      const float t24 = s4 * t1 - c4 * qd[1];
+      const float t25 = c4 * t1 + qd[1] * s4;
+      const float t26 = qd[3] * t1;
+      const float t27 = qd[1] * qd[3] + t4;
+      const float t28 = c4 * t26 + s4 * t27;
+      const float t29 = c4 * t27 - s4 * t26;
+      const float t30 = c4 * t18 + s4 * t19;
+      const float t31 = 0.008867523f * t24;
+      const float t32 = 0.00536544f * t25 - 0.009167523f * t23;
+      const float t33 = -0.00536544f * t23;
+      // ---- link 5, forward, V.1-V.8 ----
+      const float t34 = qd[4] + t25;
+      const float t35 = c5 * t24 - s5 * t23;
+      const float t36 = c5 * t23 + s5 * t24;
+      const float t37 = t28 - qd[4] * t23;
+      const float t38 = -(qd[4] * t24 + t5);
+      const float t39 = c5 * t37 + s5 * t38;
+      const float t40 = s5 * t37 - c5 * t38;
+      const float t41 = 0.215274f * (t29 + t35 * t36);
+      const float t42 = -(0.215274f * (t34 * t34 + t35 * t35));
+      const float t43 = 0.10248554f * t35;
+      const float t44 = 0.10268553f * t34 - 0.000106974f * t36;
+      const float t45 = -0.000106974f * t34;
+      // ---- link 6, forward, V.1-V.8 ----
+      const float t46 = 3e-04f * (qd[5] + t36);
+      const float t47 = 3e-04f * t40;
+      // ---- link 5, backward, V.9-V.11 ----
+      const float t48 = 0.10248554f * t39 + t34 * t45 + t34 * t46 - 0.215274f * (c4 * t19 - s4 * t18) - t36 * t44;
+      const float t49 = 0.10268553f * t29 + 0.215274f * (c5 * t30 - s5 * t20) + t36 * t43 - 0.000106974f * t40 - t35 * t45 - t35 * t46;
+      const float t50 = t35 * t44 + t47 - 0.000106974f * t29 - t34 * t43;
+      // ---- link 4, backward, V.9-V.11 ----
+      const float t51 = c5 * t41 + s5 * t42 - 0.022662f * (t24 * t25 - t5);
+      const float t52 = 0.022662f * (t23 * t23 + t24 * t24) + 0.215274f * (t34 * t36 - t39);
+      const float t53 = 0.008867523f * t28 + c5 * t48 + s5 * t50 - 0.022662f * t20 - t23 * t33 - t25 * t32;
+      const float t54 = 0.00536544f * t29 + s5 * t48 + t25 * t31 - 0.009167523f * t5 - 0.022662f * t30 - c5 * t50 - t24 * t33;
+      const float t55 = t23 * t31 + t24 * t32 + t49 - 0.00536544f * t5;
+      // ---- link 3, backward, V.9-V.11 ----
+      const float t56 = 6.47f * t19 + c4 * t52 + s4 * t51 - 2.839335f * t9;
+      const float t57 = 6.47f * t20 + c5 * t42 - 0.022662f * (t23 * t25 + t28) - 2.839335f * t17 - s5 * t41;
+      // ---- link 6, composite body, column of D ----
+      const float t58 = 3e-04f * s5;
+      const float t59 = -3e-04f * c5;
+      const float t60 = c2 * t59 + s2 * s4 * t58;
+      // ---- link 5, composite body, column of D ----
+      const float t61 = 0.215274f * s5;
+      const float t62 = -0.215274f * c5;
+      const float t63 = -0.000106974f * s5;
+      const float t64 = 0.000106974f * c5;
+      const float t65 = 0.10218553f * c5 * s5;
+      const float t66 = c4 * t63;
+      const float t67 = t66 - 0.10268553f * s4;
+      const float t68 = s4 * t63;
+      const float t69 = 0.10268553f * c4 + t68;
+      const float t70 = -s4 * t62;
+      const float t71 = (0.1337f * t70 + t64) * c2 - (0.1337f * t61 + c4 * q[2] * t62 - t69) * s2;
+      // ---- link 4, composite body, column of D ----
+      const float t72 = 0.11135306f - 0.10218553f * s5 * s5;
+      const float t73 = 0.009467523f + 0.10218553f * s5 * s5;
+      const float t74 = 0.00536544f + t64;
+      const float t75 = 0.022662f * s4 + c4 * t61;
+      const float t76 = s4 * t61 - 0.022662f * c4;
+      const float t77 = c4 * t72 - t68;
+      const float t78 = c4 * t65 - s4 * t74;
+      const float t79 = 0.0203f * t75;
+      const float t80 = -(c4 * t74 + q[2] * t76 + s4 * t65);
+      const float t81 = s2 * t80;
+      const float t82 = (0.154f * t75 - t73 - t79) * c2 + t81;
+      // ---- link 3, composite body, column of D ----
+      const float t83 = -(2.839335f + t62);
+      const float t84 = 0.131341f + t75;
+      const float t85 = 6.47f * q[2] + t83;
+      const float t86 = -q[2] * t85;
+      const float t87 = -0.0203f * t84;
+      const float t88 = -q[2] * t83;
+      const float t89 = 0.99638f - t84;
+      const float t90 = s2 * t89;
+      // ---- link 2, composite body, column of D ----
+      const float t91 = 4.304703f + c4 * t77 - s4 * t67 - t86 - t88;
+      const float t92 = -0.154f * t89;
+      const float t93 = 0.154f * t84;
+      const float t94 = -((0.0203f * t83 + q[2] * t84 + t78 - 0.154f * t85) * c2 + (0.1337f * t76 + c4 * t67 + s4 * t77) * s2);
+      // ---- link 1, composite body, column of D ----
+      const float t95 = (((s4 * t72 + t66) * s4 + 4.286037f + c4 * t69 + t79 - t86 - t87 - t88 - t92 - t93) * s2 - c2 * t80) * s2 + 0.48893288f - ((0.0026662224f + t87 + t92 + t93 - t73 - t79) * c2 + t81) * c2;
+      const float t96 = 1.0f / t95;
+      const float t97 = -t94 * t96;
+      const float t98 = -t90 * t96;
+      const float t99 = -t82 * t96;
+      const float t100 = -t71 * t96;
+      const float t101 = -t60 * t96;
+      const float t102 = t91 + t94 * t97;
+      const float t103 = 1.0f / t102;
+      const float t104 = t94 * t98 - t76;
+      const float t105 = t103 * t104;
+      const float t106 = q[2] * t75 + t78 + t94 * t99;
+      const float t107 = t103 * t106;
+      const float t108 = q[2] * t70 + t100 * t94 - t67;
+      const float t109 = t103 * t108;
+      const float t110 = t101 * t94 - c4 * t58;
+      const float t111 = t103 * t110;
+      const float t112 = 6.47f + t90 * t98 - t104 * t105;
+      const float t113 = 1.0f / t112;
+      const float t114 = t90 * t99 - t104 * t107;
+      const float t115 = t113 * t114;
+      const float t116 = t100 * t90 - t104 * t109 - t61;
+      const float t117 = t113 * t116;
+      const float t118 = t101 * t90 - t104 * t111;
+      const float t119 = t113 * t118;
+      const float t120 = t73 + t82 * t99 - t106 * t107 - t114 * t115;
+      const float t121 = 1.0f / t120;
+      const float t122 = t100 * t82 - t106 * t109 - t114 * t117 - t64;
+      const float t123 = t121 * t122;
+      const float t124 = t101 * t82 - t106 * t111 - t114 * t119 - t59;
+      const float t125 = t121 * t124;
+      const float t126 = 0.10268553f + t100 * t71 - t108 * t109 - t116 * t117 - t122 * t123;
+      const float t127 = 1.0f / t126;
+      const float t128 = t101 * t71 - t108 * t111 - t116 * t119 - t122 * t125;
+      const float t129 = t127 * t128;
+      const float t130 = 3e-04f + t101 * t60 - t110 * t111 - t118 * t119 - t124 * t125 - t128 * t129;
+      const float t131 = ((2.839335f * t11 + 6.47f * t18 + c4 * t51 - s4 * t52) * q[2] + 0.1337f * t57 + 4.286037f * t4 + c4 * t55 + qd[1] * t15 + qd[1] * t22 + s4 * t53 + t13 * t2 - 2.839335f * t18 - t14 * t2) * s2 + (0.0026662224f * t5 + 0.1337f * t56 + qd[1] * t12 + qd[1] * t21 + t1 * t13 + t54 - t1 * t14) * c2 + tau[0] - 0.5f * qd[0];
+      const float t132 = 2.839335f * t19 + c4 * t53 + t1 * t15 + t1 * t22 + tau[1] - 0.5f * qd[1] - q[2] * t56 - s4 * t55 - t12 * t2 - t131 * t97 - t2 * t21;
+      const float t133 = tau[2] - 2.0f * qd[2] - t105 * t132 - t131 * t98 - t57;
+      const float t134 = t54 + tau[3] - 0.1f * qd[3] - t107 * t132 - t115 * t133 - t131 * t99;
+      const float t135 = tau[4] - 0.1f * qd[4] - t100 * t131 - t109 * t132 - t117 * t133 - t123 * t134 - t49;
+      const float t136 = -(0.05f * qd[5] + t101 * t131 + t111 * t132 + t119 * t133 + t125 * t134 + t129 * t135 + t47 - tau[5]) / t130;
+      const float t137 = t127 * t135 - t129 * t136;
+      const float t138 = t121 * t134 - t123 * t137 - t125 * t136;
+      const float t139 = t113 * t133 - t115 * t138 - t117 * t137 - t119 * t136;
+      const float t140 = t103 * t132 - t105 * t139 - t107 * t138 - t109 * t137 - t111 * t136;
+      qdd[0] = t131 * t96 - t100 * t137 - t101 * t136 - t138 * t99 - t139 * t98 - t140 * t97;
+      qdd[1] = t140;
+      qdd[2] = t139;
+      qdd[3] = t138;
+      qdd[4] = t137;
+      qdd[5] = t136;
+      const float pivot1 = t95;
+      const float scale1 = t95;
+      const float pivot2 = t102;
+      const float scale2 = t91;
+      const float pivot3 = t112;
+      const float scale3 = 6.47f;
+      const float pivot4 = t120;
+      const float scale4 = t73;
+      const float pivot5 = t126;
+      const float scale5 = 0.10268553f;
+      const float pivot6 = t130;
+      const float scale6 = 3e-04f;
+      float status = 0.0f;
+      status = (pivot6 > 1e-06f * scale6) & (pivot6 < HUGE_VALF) ? status : 6.0f;
+      status = (pivot5 > 1e-06f * scale5) & (pivot5 < HUGE_VALF) ? status : 5.0f;
+      status = (pivot4 > 1e-06f * scale4) & (pivot4 < HUGE_VALF) ? status : 4.0f;
+      status = (pivot3 > 1e-06f * scale3) & (pivot3 < HUGE_VALF) ? status : 3.0f;
+      status = (pivot2 > 1e-06f * scale2) & (pivot2 < HUGE_VALF) ? status : 2.0f;
+      status = (pivot1 > 1e-06f * scale1) & (pivot1 < HUGE_VALF) ? status : 1.0f;
+      out_qdd[0][l] = qdd[0];
+      out_qdd[1][l] = qdd[1];
+      out_qdd[2][l] = qdd[2];
+      out_qdd[3][l] = qdd[3];
+      out_qdd[4][l] = qdd[4];
+      out_qdd[5][l] = qdd[5];
+      out_status[l] = status;
+    }
+    for (size_t l = 0; l < m; ++l) {
+      for (size_t i = 0; i < 6; ++i) qdd[(b + l) * 6 + i] = out_qdd[i][l];
+      const int st = static_cast<int>(out_status[l]);
+      if (status) status[b + l] = st;
+      failed += st != 0;
+    }
+  }
+  return failed;
 }
 
 

@@ -116,7 +116,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
 // ops: 160 mul, 121 add, 0 div, 3 sin, 3 cos
-extern "C" void stanford_improved_newton_euler_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]) {
+extern "C" void stanford_improved_newton_euler_tau(const double q[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)qdd;
@@ -206,7 +206,7 @@ extern "C" void stanford_improved_newton_euler_tau(const double q[6], const doub
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
 // ops: 160 mul, 121 add, 0 div, 3 sin, 3 cos
-extern "C" void stanford_improved_newton_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]) {
+extern "C" void stanford_improved_newton_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)qdd;
@@ -293,7 +293,7 @@ extern "C" void stanford_improved_newton_euler_tau_f(const float q[6], const flo
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
 // ops: 160 mul, 121 add, 0 div, 0 sin, 0 cos
-extern "C" void stanford_improved_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
+extern "C" void stanford_improved_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)s;
   (void)c;
   (void)qd;
@@ -381,7 +381,7 @@ extern "C" void stanford_improved_newton_euler_tau_sc(const double s[6], const d
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
 // ops: 160 mul, 121 add, 0 div, 0 sin, 0 cos
-extern "C" void stanford_improved_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
+extern "C" void stanford_improved_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)s;
   (void)c;
   (void)qd;
@@ -465,6 +465,255 @@ extern "C" void stanford_improved_newton_euler_tau_sc_f(const float s[6], const 
   tau[3] = 0.1f * qd[3] - t56;
   tau[4] = 0.1f * qd[4] + t51;
   tau[5] = 0.05f * qd[5] + t49;
+}
+
+// count states, rows one after the other: stanford_improved_newton_euler_tau for state k at x + k * size
+// ops: per state those of stanford_improved_newton_euler_tau
+extern "C" void stanford_improved_newton_euler_tau_batch(size_t count, const double* q, const double* qd, const double* qdd, double* DYNGEN_RESTRICT tau) DYNGEN_NOEXCEPT {
+  const size_t W = 8;
+  for (size_t b = 0; b < count; b += W) {
+    const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
+    double in_q[6][8];
+    double in_qd[6][8];
+    double in_qdd[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const size_t k = b + (l < m ? l : m - 1);
+      for (size_t i = 0; i < 6; ++i) in_q[i][l] = q[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qd[i][l] = qd[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qdd[i][l] = qdd[k * 6 + i];
+    }
+    double trig_q[24], trig_s[24], trig_c[24];
+    for (size_t l = 0; l < W; ++l) {
+      trig_q[0 + l] = in_q[1][l];
+      trig_q[8 + l] = in_q[3][l];
+      trig_q[16 + l] = in_q[4][l];
+    }
+    dyngen_sincos(trig_q, trig_s, trig_c);
+    double out_tau[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const double q[6] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l]};
+      const double qd[6] = {in_qd[0][l], in_qd[1][l], in_qd[2][l], in_qd[3][l], in_qd[4][l], in_qd[5][l]};
+      const double qdd[6] = {in_qdd[0][l], in_qdd[1][l], in_qdd[2][l], in_qdd[3][l], in_qdd[4][l], in_qdd[5][l]};
+      const double s2 = trig_s[0 + l];
+      const double c2 = trig_c[0 + l];
+      const double s4 = trig_s[8 + l];
+      const double c4 = trig_c[8 + l];
+      const double s5 = trig_s[16 + l];
+      const double c5 = trig_c[16 + l];
+      double tau[6];
+      (void)q;
+      (void)qd;
+      (void)qdd;
+      // ---- link 2, forward, V.1-V.8 ----
+      const double t1 = -qd[0] * s2;
+      const double t2 = c2 * qd[0];
+      const double t3 = -qd[0] * qd[1];
+      const double t4 = c2 * t3 - qdd[0] * s2;
+      const double t5 = c2 * qdd[0] + s2 * t3;
+      const double t6 = t2 * t2;
+      const double t7 = qd[1] * qd[1];
+      const double t8 = t1 * t1;
+      const double t9 = qd[1] * t2;
+      const double t10 = qdd[1] + t1 * t2;
+      const double t11 = t9 - t4;
+      const double t12 = 4.2887030025 * t1;
+      const double t13 = -0.0576385005 * t2;
+      const double t14 = 4.3047030025 * qd[1] + t13;
+      const double t15 = -0.0576385005 * qd[1];
+      // ---- link 3, forward, V.1-V.8 ----
+      const double t16 = t6 + t7 + t8;
+      const double t17 = t6 - t16;
+      const double t18 = 0.154 * (t6 + t8) + 2.0 * qd[2] * t1 - 0.0203 * (t16 - t7) - q[2] * t11;
+      const double t19 = 0.1337 * (qd[1] * t1 - t5) + 2.0 * qd[1] * qd[2] + q[2] * t10 - 9.80665 * s2;
+      const double t20 = 0.1337 * (t4 + t9) + 9.80665 * c2 + q[2] * t17 + qdd[2];
+      const double t21 = -0.0026662223 * t1;
+      const double t22 = -(0.0026662223 * t2 + t15);
+      // ---- link 4, forward, V.1-V.8 ----
+      const double t23 = qd[3] + t2;
+      const double t24 = s4 * t1 - c4 * qd[1];
+      const double t25 = c4 * t1 + qd[1] * s4;
+      const double t26 = qd[3] * t1 - qdd[1];
+      const double t27 = qd[1] * qd[3] + t4;
+      const double t28 = qdd[3] + t5;
+      const double t29 = c4 * t26 + s4 * t27;
+      const double t30 = c4 * t27 - s4 * t26;
+      const double t31 = c4 * t18 + s4 * t19;
+      const double t32 = 0.0088675228 * t24;
+      const double t33 = 0.00536544 * t25 - 0.0091675228 * t23;
+      const double t34 = -0.00536544 * t23;
+      // ---- link 5, forward, V.1-V.8 ----
+      const double t35 = qd[4] + t25;
+      const double t36 = c5 * t24 - s5 * t23;
+      const double t37 = c5 * t23 + s5 * t24;
+      const double t38 = t29 - qd[4] * t23;
+      const double t39 = -(qd[4] * t24 + t28);
+      const double t40 = qdd[4] + t30;
+      const double t41 = c5 * t38 + s5 * t39;
+      const double t42 = s5 * t38 - c5 * t39;
+      const double t43 = 0.215274 * (t36 * t37 + t40);
+      const double t44 = -(0.215274 * (t35 * t35 + t36 * t36));
+      const double t45 = 0.1024855356 * t36;
+      const double t46 = 0.1026855356 * t35 - 0.000106974 * t37;
+      const double t47 = -0.000106974 * t35;
+      // ---- link 6, forward, V.1-V.8 ----
+      const double t48 = 3e-04 * (qd[5] + t37);
+      const double t49 = 3e-04 * (qdd[5] + t42);
+      // ---- link 5, backward, V.9-V.11 ----
+      const double t50 = 0.1024855356 * t41 + t35 * t47 + t35 * t48 - 0.215274 * (c4 * t19 - s4 * t18) - t37 * t46;
+      const double t51 = 0.1026855356 * t40 + 0.215274 * (c5 * t31 - s5 * t20) + t37 * t45 - 0.000106974 * t42 - t36 * t47 - t36 * t48;
+      const double t52 = t36 * t46 + t49 - 0.000106974 * t40 - t35 * t45;
+      // ---- link 4, backward, V.9-V.11 ----
+      const double t53 = c5 * t43 + s5 * t44 - 0.022662 * (t24 * t25 - t28);
+      const double t54 = 0.022662 * (t23 * t23 + t24 * t24) + 0.215274 * (t35 * t37 - t41);
+      const double t55 = 0.0088675228 * t29 + c5 * t50 + s5 * t52 - 0.022662 * t20 - t23 * t34 - t25 * t33;
+      const double t56 = 0.00536544 * t30 + s5 * t50 + t25 * t32 - 0.0091675228 * t28 - 0.022662 * t31 - c5 * t52 - t24 * t34;
+      const double t57 = t23 * t32 + t24 * t33 + t51 - 0.00536544 * t28;
+      // ---- link 3, backward, V.9-V.11 ----
+      const double t58 = 6.47 * t19 + c4 * t54 + s4 * t53 - 2.839335 * t10;
+      const double t59 = 6.47 * t20 + c5 * t44 - 0.022662 * (t23 * t25 + t29) - 2.839335 * t17 - s5 * t43;
+      tau[0] = 0.4889328644 * qdd[0] + 0.5 * qd[0] - ((2.839335 * t11 + 6.47 * t18 + c4 * t53 - s4 * t54) * q[2] + 0.1337 * t59 + 4.2860367802 * t4 + c4 * t57 + qd[1] * t15 + qd[1] * t22 + s4 * t55 + t13 * t2 - 2.839335 * t18 - t14 * t2) * s2 - (0.0026662223 * t5 + 0.1337 * t58 + qd[1] * t12 + qd[1] * t21 + t1 * t13 + t56 - t1 * t14) * c2;
+      tau[1] = 0.5 * qd[1] + 4.3047030025 * qdd[1] + q[2] * t58 + s4 * t57 + t12 * t2 + t2 * t21 - 2.839335 * t19 - c4 * t55 - t1 * t15 - t1 * t22;
+      tau[2] = 2.0 * qd[2] + t59;
+      tau[3] = 0.1 * qd[3] - t56;
+      tau[4] = 0.1 * qd[4] + t51;
+      tau[5] = 0.05 * qd[5] + t49;
+      out_tau[0][l] = tau[0];
+      out_tau[1][l] = tau[1];
+      out_tau[2][l] = tau[2];
+      out_tau[3][l] = tau[3];
+      out_tau[4][l] = tau[4];
+      out_tau[5][l] = tau[5];
+    }
+    for (size_t l = 0; l < m; ++l) {
+      for (size_t i = 0; i < 6; ++i) tau[(b + l) * 6 + i] = out_tau[i][l];
+    }
+  }
+}
+
+// count states, rows one after the other: stanford_improved_newton_euler_tau for state k at x + k * size
+// ops: per state those of stanford_improved_newton_euler_tau
+extern "C" void stanford_improved_newton_euler_tau_batch_f(size_t count, const float* q, const float* qd, const float* qdd, float* DYNGEN_RESTRICT tau) DYNGEN_NOEXCEPT {
+  const size_t W = 8;
+  for (size_t b = 0; b < count; b += W) {
+    const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
+    float in_q[6][8];
+    float in_qd[6][8];
+    float in_qdd[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const size_t k = b + (l < m ? l : m - 1);
+      for (size_t i = 0; i < 6; ++i) in_q[i][l] = q[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qd[i][l] = qd[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qdd[i][l] = qdd[k * 6 + i];
+    }
+    float trig_q[24], trig_s[24], trig_c[24];
+    for (size_t l = 0; l < W; ++l) {
+      trig_q[0 + l] = in_q[1][l];
+      trig_q[8 + l] = in_q[3][l];
+      trig_q[16 + l] = in_q[4][l];
+    }
+    for (size_t i = 0; i < 24; ++i) {
+      trig_s[i] = std::sin(trig_q[i]);
+      trig_c[i] = std::cos(trig_q[i]);
+    }
+    float out_tau[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const float q[6] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l]};
+      const float qd[6] = {in_qd[0][l], in_qd[1][l], in_qd[2][l], in_qd[3][l], in_qd[4][l], in_qd[5][l]};
+      const float qdd[6] = {in_qdd[0][l], in_qdd[1][l], in_qdd[2][l], in_qdd[3][l], in_qdd[4][l], in_qdd[5][l]};
+      const float s2 = trig_s[0 + l];
+      const float c2 = trig_c[0 + l];
+      const float s4 = trig_s[8 + l];
+      const float c4 = trig_c[8 + l];
+      const float s5 = trig_s[16 + l];
+      const float c5 = trig_c[16 + l];
+      float tau[6];
+      (void)q;
+      (void)qd;
+      (void)qdd;
+      // ---- link 2, forward, V.1-V.8 ----
+      const float t1 = -qd[0] * s2;
+      const float t2 = c2 * qd[0];
+      const float t3 = -qd[0] * qd[1];
+      const float t4 = c2 * t3 - qdd[0] * s2;
+      const float t5 = c2 * qdd[0] + s2 * t3;
+      const float t6 = t2 * t2;
+      const float t7 = qd[1] * qd[1];
+      const float t8 = t1 * t1;
+      const float t9 = qd[1] * t2;
+      const float t10 = qdd[1] + t1 * t2;
+      const float t11 = t9 - t4;
+      const float t12 = 4.288703f * t1;
+      const float t13 = -0.0576385f * t2;
+      const float t14 = 4.304703f * qd[1] + t13;
+      const float t15 = -0.0576385f * qd[1];
+      // ---- link 3, forward, V.1-V.8 ----
+      const float t16 = t6 + t7 + t8;
+      const float t17 = t6 - t16;
+      const float t18 = 0.154f * (t6 + t8) + 2.0f * qd[2] * t1 - 0.0203f * (t16 - t7) - q[2] * t11;
+      const float t19 = 0.1337f * (qd[1] * t1 - t5) + 2.0f * qd[1] * qd[2] + q[2] * t10 - 9.80665f * s2;
+      const float t20 = 0.1337f * (t4 + t9) + 9.80665f * c2 + q[2] * t17 + qdd[2];
+      const float t21 = -0.0026662224f * t1;
+      const float t22 = -(0.0026662224f * t2 + t15);
+      // ---- link 4, forward, V.1-V.8 ----
+      const float t23 = qd[3] + t2;
+      const float t24 = s4 * t1 - c4 * qd[1];
+      const float t25 = c4 * t1 + qd[1] * s4;
+      const float t26 = qd[3] * t1 - qdd[1];
+      const float t27 = qd[1] * qd[3] + t4;
+      const float t28 = qdd[3] + t5;
+      const float t29 = c4 * t26 + s4 * t27;
+      const float t30 = c4 * t27 - s4 * t26;
+      const float t31 = c4 * t18 + s4 * t19;
+      const float t32 = 0.008867523f * t24;
+      const float t33 = 0.00536544f * t25 - 0.009167523f * t23;
+      const float t34 = -0.00536544f * t23;
+      // ---- link 5, forward, V.1-V.8 ----
+      const float t35 = qd[4] + t25;
+      const float t36 = c5 * t24 - s5 * t23;
+      const float t37 = c5 * t23 + s5 * t24;
+      const float t38 = t29 - qd[4] * t23;
+      const float t39 = -(qd[4] * t24 + t28);
+      const float t40 = qdd[4] + t30;
+      const float t41 = c5 * t38 + s5 * t39;
+      const float t42 = s5 * t38 - c5 * t39;
+      const float t43 = 0.215274f * (t36 * t37 + t40);
+      const float t44 = -(0.215274f * (t35 * t35 + t36 * t36));
+      const float t45 = 0.10248554f * t36;
+      const float t46 = 0.10268553f * t35 - 0.000106974f * t37;
+      const float t47 = -0.000106974f * t35;
+      // ---- link 6, forward, V.1-V.8 ----
+      const float t48 = 3e-04f * (qd[5] + t37);
+      const float t49 = 3e-04f * (qdd[5] + t42);
+      // ---- link 5, backward, V.9-V.11 ----
+      const float t50 = 0.10248554f * t41 + t35 * t47 + t35 * t48 - 0.215274f * (c4 * t19 - s4 * t18) - t37 * t46;
+      const float t51 = 0.10268553f * t40 + 0.215274f * (c5 * t31 - s5 * t20) + t37 * t45 - 0.000106974f * t42 - t36 * t47 - t36 * t48;
+      const float t52 = t36 * t46 + t49 - 0.000106974f * t40 - t35 * t45;
+      // ---- link 4, backward, V.9-V.11 ----
+      const float t53 = c5 * t43 + s5 * t44 - 0.022662f * (t24 * t25 - t28);
+      const float t54 = 0.022662f * (t23 * t23 + t24 * t24) + 0.215274f * (t35 * t37 - t41);
+      const float t55 = 0.008867523f * t29 + c5 * t50 + s5 * t52 - 0.022662f * t20 - t23 * t34 - t25 * t33;
+      const float t56 = 0.00536544f * t30 + s5 * t50 + t25 * t32 - 0.009167523f * t28 - 0.022662f * t31 - c5 * t52 - t24 * t34;
+      const float t57 = t23 * t32 + t24 * t33 + t51 - 0.00536544f * t28;
+      // ---- link 3, backward, V.9-V.11 ----
+      const float t58 = 6.47f * t19 + c4 * t54 + s4 * t53 - 2.839335f * t10;
+      const float t59 = 6.47f * t20 + c5 * t44 - 0.022662f * (t23 * t25 + t29) - 2.839335f * t17 - s5 * t43;
+      tau[0] = 0.48893288f * qdd[0] + 0.5f * qd[0] - ((2.839335f * t11 + 6.47f * t18 + c4 * t53 - s4 * t54) * q[2] + 0.1337f * t59 + 4.286037f * t4 + c4 * t57 + qd[1] * t15 + qd[1] * t22 + s4 * t55 + t13 * t2 - 2.839335f * t18 - t14 * t2) * s2 - (0.0026662224f * t5 + 0.1337f * t58 + qd[1] * t12 + qd[1] * t21 + t1 * t13 + t56 - t1 * t14) * c2;
+      tau[1] = 0.5f * qd[1] + 4.304703f * qdd[1] + q[2] * t58 + s4 * t57 + t12 * t2 + t2 * t21 - 2.839335f * t19 - c4 * t55 - t1 * t15 - t1 * t22;
+      tau[2] = 2.0f * qd[2] + t59;
+      tau[3] = 0.1f * qd[3] - t56;
+      tau[4] = 0.1f * qd[4] + t51;
+      tau[5] = 0.05f * qd[5] + t49;
+      out_tau[0][l] = tau[0];
+      out_tau[1][l] = tau[1];
+      out_tau[2][l] = tau[2];
+      out_tau[3][l] = tau[3];
+      out_tau[4][l] = tau[4];
+      out_tau[5][l] = tau[5];
+    }
+    for (size_t l = 0; l < m; ++l) {
+      for (size_t i = 0; i < 6; ++i) tau[(b + l) * 6 + i] = out_tau[i][l];
+    }
+  }
 }
 
 

@@ -116,7 +116,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 
 // D(q), row-major, rotor inertias on the diagonal: the composite-rigid-body algorithm (Walker & Orin 1982, method 3) in link frames
 // ops: 68 mul, 53 add, 0 div, 3 sin, 3 cos
-extern "C" void stanford_inertia_matrix(const double q[6], double D[36]) {
+extern "C" void stanford_inertia_matrix(const double q[6], double* DYNGEN_RESTRICT D /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   const double trig_q[4] = {q[1], q[3], q[4], 0.0};
   double trig_s[4], trig_c[4];
@@ -211,7 +211,7 @@ extern "C" void stanford_inertia_matrix(const double q[6], double D[36]) {
 
 // D(q), row-major, rotor inertias on the diagonal: the composite-rigid-body algorithm (Walker & Orin 1982, method 3) in link frames
 // ops: 68 mul, 53 add, 0 div, 3 sin, 3 cos
-extern "C" void stanford_inertia_matrix_f(const float q[6], float D[36]) {
+extern "C" void stanford_inertia_matrix_f(const float q[6], float* DYNGEN_RESTRICT D /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   const float s2 = std::sin(q[1]);
   const float c2 = std::cos(q[1]);
@@ -303,7 +303,7 @@ extern "C" void stanford_inertia_matrix_f(const float q[6], float D[36]) {
 
 // D(q)^-1, row-major: the composite-rigid-body D, D = L diag(d) L^T, L^-T diag(1/d) L^-1
 // ops: 223 mul, 140 add, 6 div, 3 sin, 3 cos
-extern "C" void stanford_inverse_inertia_matrix(const double q[6], double Dinv[36]) {
+extern "C" void stanford_inverse_inertia_matrix(const double q[6], double* DYNGEN_RESTRICT Dinv /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   const double trig_q[4] = {q[1], q[3], q[4], 0.0};
   double trig_s[4], trig_c[4];
@@ -458,7 +458,7 @@ extern "C" void stanford_inverse_inertia_matrix(const double q[6], double Dinv[3
 
 // D(q)^-1, row-major: the composite-rigid-body D, D = L diag(d) L^T, L^-T diag(1/d) L^-1
 // ops: 223 mul, 140 add, 6 div, 3 sin, 3 cos
-extern "C" void stanford_inverse_inertia_matrix_f(const float q[6], float Dinv[36]) {
+extern "C" void stanford_inverse_inertia_matrix_f(const float q[6], float* DYNGEN_RESTRICT Dinv /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   const float s2 = std::sin(q[1]);
   const float c2 = std::cos(q[1]);

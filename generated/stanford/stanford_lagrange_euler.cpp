@@ -116,7 +116,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 
 // tau = inverse dynamics by lagrange_euler (friction and rotor inertia included)
 // ops: 2054 mul, 1520 add, 0 div, 5 sin, 5 cos
-extern "C" void stanford_lagrange_euler_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]) {
+extern "C" void stanford_lagrange_euler_tau(const double q[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)qdd;
@@ -651,7 +651,7 @@ extern "C" void stanford_lagrange_euler_tau(const double q[6], const double qd[6
 
 // tau = inverse dynamics by lagrange_euler (friction and rotor inertia included)
 // ops: 2054 mul, 1520 add, 0 div, 5 sin, 5 cos
-extern "C" void stanford_lagrange_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]) {
+extern "C" void stanford_lagrange_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)qdd;
@@ -1183,7 +1183,7 @@ extern "C" void stanford_lagrange_euler_tau_f(const float q[6], const float qd[6
 
 // tau = inverse dynamics by lagrange_euler (friction and rotor inertia included)
 // ops: 2054 mul, 1520 add, 0 div, 0 sin, 0 cos
-extern "C" void stanford_lagrange_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
+extern "C" void stanford_lagrange_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)s;
   (void)c;
   (void)qd;
@@ -1716,7 +1716,7 @@ extern "C" void stanford_lagrange_euler_tau_sc(const double s[6], const double c
 
 // tau = inverse dynamics by lagrange_euler (friction and rotor inertia included)
 // ops: 2054 mul, 1520 add, 0 div, 0 sin, 0 cos
-extern "C" void stanford_lagrange_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
+extern "C" void stanford_lagrange_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)s;
   (void)c;
   (void)qd;
@@ -2249,7 +2249,7 @@ extern "C" void stanford_lagrange_euler_tau_sc_f(const float s[6], const float c
 
 // D(q), the inertia matrix of section II-4, row-major
 // ops: 579 mul, 252 add, 0 div, 5 sin, 5 cos
-extern "C" void stanford_lagrange_euler_inertia_matrix(const double q[6], double D[36]) {
+extern "C" void stanford_lagrange_euler_inertia_matrix(const double q[6], double* DYNGEN_RESTRICT D /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   const double trig_q[8] = {q[0], q[1], q[3], q[4], q[5], 0.0, 0.0, 0.0};
   double trig_s[8], trig_c[8];
@@ -2369,7 +2369,7 @@ extern "C" void stanford_lagrange_euler_inertia_matrix(const double q[6], double
 
 // D(q), the inertia matrix of section II-4, row-major
 // ops: 579 mul, 252 add, 0 div, 5 sin, 5 cos
-extern "C" void stanford_lagrange_euler_inertia_matrix_f(const float q[6], float D[36]) {
+extern "C" void stanford_lagrange_euler_inertia_matrix_f(const float q[6], float* DYNGEN_RESTRICT D /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   const float s1 = std::sin(q[0]);
   const float c1 = std::cos(q[0]);
@@ -2486,7 +2486,7 @@ extern "C" void stanford_lagrange_euler_inertia_matrix_f(const float q[6], float
 
 // h(q, qd), the Coriolis and centrifugal vector of section II-4
 // ops: 1692 mul, 1198 add, 0 div, 5 sin, 5 cos
-extern "C" void stanford_lagrange_euler_coriolis_centrifugal(const double q[6], const double qd[6], double h[6]) {
+extern "C" void stanford_lagrange_euler_coriolis_centrifugal(const double q[6], const double qd[6], double* DYNGEN_RESTRICT h /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   const double trig_q[8] = {q[0], q[1], q[3], q[4], q[5], 0.0, 0.0, 0.0};
@@ -2981,7 +2981,7 @@ extern "C" void stanford_lagrange_euler_coriolis_centrifugal(const double q[6], 
 
 // h(q, qd), the Coriolis and centrifugal vector of section II-4
 // ops: 1692 mul, 1198 add, 0 div, 5 sin, 5 cos
-extern "C" void stanford_lagrange_euler_coriolis_centrifugal_f(const float q[6], const float qd[6], float h[6]) {
+extern "C" void stanford_lagrange_euler_coriolis_centrifugal_f(const float q[6], const float qd[6], float* DYNGEN_RESTRICT h /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   const float s1 = std::sin(q[0]);
@@ -3473,7 +3473,7 @@ extern "C" void stanford_lagrange_euler_coriolis_centrifugal_f(const float q[6],
 
 // C(q, qd), row-major, from the Christoffel symbols of D: C qd = h, dD/dt - 2C skew-symmetric
 // ops: 1657 mul, 1236 add, 0 div, 5 sin, 5 cos
-extern "C" void stanford_lagrange_euler_coriolis_matrix(const double q[6], const double qd[6], double C[36]) {
+extern "C" void stanford_lagrange_euler_coriolis_matrix(const double q[6], const double qd[6], double* DYNGEN_RESTRICT C /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   const double trig_q[8] = {q[0], q[1], q[3], q[4], q[5], 0.0, 0.0, 0.0};
@@ -4064,7 +4064,7 @@ extern "C" void stanford_lagrange_euler_coriolis_matrix(const double q[6], const
 
 // C(q, qd), row-major, from the Christoffel symbols of D: C qd = h, dD/dt - 2C skew-symmetric
 // ops: 1657 mul, 1236 add, 0 div, 5 sin, 5 cos
-extern "C" void stanford_lagrange_euler_coriolis_matrix_f(const float q[6], const float qd[6], float C[36]) {
+extern "C" void stanford_lagrange_euler_coriolis_matrix_f(const float q[6], const float qd[6], float* DYNGEN_RESTRICT C /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   const float s1 = std::sin(q[0]);
@@ -4652,7 +4652,7 @@ extern "C" void stanford_lagrange_euler_coriolis_matrix_f(const float q[6], cons
 
 // G(q), the gravity loading vector of section II-4
 // ops: 18 mul, 6 add, 0 div, 3 sin, 3 cos
-extern "C" void stanford_lagrange_euler_gravity(const double q[6], double g[6]) {
+extern "C" void stanford_lagrange_euler_gravity(const double q[6], double* DYNGEN_RESTRICT g /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   const double trig_q[4] = {q[1], q[3], q[4], 0.0};
   double trig_s[4], trig_c[4];
@@ -4674,7 +4674,7 @@ extern "C" void stanford_lagrange_euler_gravity(const double q[6], double g[6]) 
 
 // G(q), the gravity loading vector of section II-4
 // ops: 18 mul, 6 add, 0 div, 3 sin, 3 cos
-extern "C" void stanford_lagrange_euler_gravity_f(const float q[6], float g[6]) {
+extern "C" void stanford_lagrange_euler_gravity_f(const float q[6], float* DYNGEN_RESTRICT g /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   const float s2 = std::sin(q[1]);
   const float c2 = std::cos(q[1]);

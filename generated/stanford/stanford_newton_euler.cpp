@@ -116,7 +116,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 
 // tau = inverse dynamics by newton_euler (friction and rotor inertia included)
 // ops: 506 mul, 347 add, 0 div, 4 sin, 4 cos
-extern "C" void stanford_newton_euler_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]) {
+extern "C" void stanford_newton_euler_tau(const double q[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)qdd;
@@ -342,7 +342,7 @@ extern "C" void stanford_newton_euler_tau(const double q[6], const double qd[6],
 
 // tau = inverse dynamics by newton_euler (friction and rotor inertia included)
 // ops: 506 mul, 347 add, 0 div, 4 sin, 4 cos
-extern "C" void stanford_newton_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]) {
+extern "C" void stanford_newton_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)qdd;
@@ -565,7 +565,7 @@ extern "C" void stanford_newton_euler_tau_f(const float q[6], const float qd[6],
 
 // tau = inverse dynamics by newton_euler (friction and rotor inertia included)
 // ops: 506 mul, 347 add, 0 div, 0 sin, 0 cos
-extern "C" void stanford_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
+extern "C" void stanford_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)s;
   (void)c;
   (void)qd;
@@ -789,7 +789,7 @@ extern "C" void stanford_newton_euler_tau_sc(const double s[6], const double c[6
 
 // tau = inverse dynamics by newton_euler (friction and rotor inertia included)
 // ops: 506 mul, 347 add, 0 div, 0 sin, 0 cos
-extern "C" void stanford_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
+extern "C" void stanford_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)s;
   (void)c;
   (void)qd;

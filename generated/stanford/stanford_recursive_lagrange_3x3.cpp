@@ -116,7 +116,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 
 // tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included)
 // ops: 418 mul, 261 add, 0 div, 5 sin, 5 cos
-extern "C" void stanford_recursive_lagrange_3x3_tau(const double q[6], const double qd[6], const double qdd[6], double tau[6]) {
+extern "C" void stanford_recursive_lagrange_3x3_tau(const double q[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)qdd;
@@ -261,7 +261,7 @@ extern "C" void stanford_recursive_lagrange_3x3_tau(const double q[6], const dou
 
 // tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included)
 // ops: 418 mul, 261 add, 0 div, 5 sin, 5 cos
-extern "C" void stanford_recursive_lagrange_3x3_tau_f(const float q[6], const float qd[6], const float qdd[6], float tau[6]) {
+extern "C" void stanford_recursive_lagrange_3x3_tau_f(const float q[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)qdd;
@@ -403,7 +403,7 @@ extern "C" void stanford_recursive_lagrange_3x3_tau_f(const float q[6], const fl
 
 // tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included)
 // ops: 418 mul, 261 add, 0 div, 0 sin, 0 cos
-extern "C" void stanford_recursive_lagrange_3x3_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
+extern "C" void stanford_recursive_lagrange_3x3_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)s;
   (void)c;
   (void)qd;
@@ -546,7 +546,7 @@ extern "C" void stanford_recursive_lagrange_3x3_tau_sc(const double s[6], const 
 
 // tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included)
 // ops: 418 mul, 261 add, 0 div, 0 sin, 0 cos
-extern "C" void stanford_recursive_lagrange_3x3_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
+extern "C" void stanford_recursive_lagrange_3x3_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)s;
   (void)c;
   (void)qd;

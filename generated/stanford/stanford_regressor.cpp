@@ -116,7 +116,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 
 // Y(q, qd, qdd), 6 x 84 row-major: tau = Y pi, pi as stanford_parameters orders it
 // ops: 517 mul, 360 add, 0 div, 4 sin, 4 cos
-extern "C" void stanford_regressor(const double q[6], const double qd[6], const double qdd[6], double Y[504]) {
+extern "C" void stanford_regressor(const double q[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT Y /* [504] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)qdd;
@@ -272,17 +272,17 @@ extern "C" void stanford_regressor(const double q[6], const double qd[6], const 
   const double t119 = s2 * t4 + t118;
   // ---- link 1, backward, V.9-V.11 ----
   const double t120 = (t7 - t8) * c2 - s2 * t13;
+  // ---- link 1, backward, V.9-V.11 ----
+  const double t121 = -s2 * t15;
+  const double t122 = t121 - t118;
   // ---- link 2, forward, V.1-V.8 ----
-  const double t121 = t6 - t8;
+  const double t123 = t6 - t8;
   // ---- link 1, backward, V.9-V.11 ----
-  const double t122 = c2 * t18 + s2 * t11;
-  // ---- link 1, backward, V.9-V.11 ----
-  const double t123 = -s2 * t15;
-  const double t124 = t123 - t118;
+  const double t124 = c2 * t18 + s2 * t11;
   // ---- link 1, backward, V.9-V.11 ----
   const double t125 = -((t6 - t7) * s2 + c2 * t17);
   // ---- link 1, backward, V.9-V.11 ----
-  const double t126 = -(c2 * t5 + t123);
+  const double t126 = -(c2 * t5 + t121);
   // ---- link 3, backward, V.9-V.11 ----
   const double t127 = 0.0203 * t34;
   // ---- link 2, backward, V.9-V.11 ----
@@ -311,11 +311,11 @@ extern "C" void stanford_regressor(const double q[6], const double qd[6], const 
   const double t144 = c2 * t50;
   // ---- link 4, forward, V.1-V.8 ----
   const double t145 = t45 - t44;
-  // ---- link 4, forward, V.1-V.8 ----
-  const double t146 = t43 - t45;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t147 = -c4 * t54;
-  const double t148 = -s4 * t54;
+  const double t146 = -c4 * t54;
+  const double t147 = -s4 * t54;
+  // ---- link 4, forward, V.1-V.8 ----
+  const double t148 = t43 - t45;
   // ---- link 4, forward, V.1-V.8 ----
   const double t149 = t44 - t43;
   // ---- link 4, backward, V.9-V.11 ----
@@ -357,24 +357,24 @@ extern "C" void stanford_regressor(const double q[6], const double qd[6], const 
   // ---- link 4, backward, V.9-V.11 ----
   const double t175 = s5 * t174 + t155;
   const double t176 = -(c5 * t174 + t153);
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t177 = -c5 * t80;
+  const double t178 = t177 - t168;
+  const double t179 = -s5 * t80;
+  const double t180 = t179 - t170;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t177 = t69 - t71;
+  const double t181 = t69 - t71;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t178 = c5 * t75 - s5 * t83;
-  const double t179 = c5 * t83 + s5 * t75;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t180 = -c5 * t80;
-  const double t181 = t180 - t168;
-  const double t182 = -s5 * t80;
-  const double t183 = t182 - t170;
+  const double t182 = c5 * t75 - s5 * t83;
+  const double t183 = c5 * t83 + s5 * t75;
   // ---- link 5, forward, V.1-V.8 ----
   const double t184 = t70 - t69;
   // ---- link 4, backward, V.9-V.11 ----
   const double t185 = c5 * t184 + t165;
   const double t186 = s5 * t184 - t163;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t187 = s5 * t68 - t180;
-  const double t188 = -(c5 * t68 + t182);
+  const double t187 = s5 * t68 - t177;
+  const double t188 = -(c5 * t68 + t179);
   // ---- link 6, backward, V.9-V.11 ----
   const double t189 = 0.263 * t113;
   const double t190 = 0.263 * t114;
@@ -457,22 +457,22 @@ extern "C" void stanford_regressor(const double q[6], const double qd[6], const 
   // ---- link 4, backward, V.9-V.11 ----
   const double t248 = c5 * t246 + s5 * t245;
   const double t249 = s5 * t246 - c5 * t245;
+  // ---- link 5, backward, V.9-V.11 ----
+  const double t250 = -c6 * t106;
+  const double t251 = t250 - s6 * t94;
+  const double t252 = -s6 * t106;
+  const double t253 = c6 * t94 + t252;
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t254 = c5 * t251 - t241;
+  const double t255 = s5 * t251 - t243;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t250 = t95 - t97;
+  const double t256 = t95 - t97;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t251 = t204 - s6 * t250;
-  const double t252 = c6 * t250 - t202;
+  const double t257 = t204 - s6 * t256;
+  const double t258 = c6 * t256 - t202;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t253 = c5 * t251 - s5 * t109;
-  const double t254 = c5 * t109 + s5 * t251;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t255 = -c6 * t106;
-  const double t256 = t255 - s6 * t94;
-  const double t257 = -s6 * t106;
-  const double t258 = c6 * t94 + t257;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t259 = c5 * t256 - t241;
-  const double t260 = s5 * t256 - t243;
+  const double t259 = c5 * t257 - s5 * t109;
+  const double t260 = c5 * t109 + s5 * t257;
   // ---- link 6, forward, V.1-V.8 ----
   const double t261 = t96 - t95;
   // ---- link 5, backward, V.9-V.11 ----
@@ -482,8 +482,8 @@ extern "C" void stanford_regressor(const double q[6], const double qd[6], const 
   const double t264 = c5 * t262 + s5 * t108;
   const double t265 = s5 * t262 - c5 * t108;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t266 = -(t237 + t255);
-  const double t267 = -(t239 + t257);
+  const double t266 = -(t237 + t250);
+  const double t267 = -(t239 + t252);
   // ---- link 4, backward, V.9-V.11 ----
   const double t268 = c5 * t266 + s5 * t92;
   const double t269 = s5 * t266 - c5 * t92;
@@ -493,8 +493,8 @@ extern "C" void stanford_regressor(const double q[6], const double qd[6], const 
   Y[3] = 0.0;
   Y[4] = 0.0;
   Y[5] = 0.0;
-  Y[6] = 0.0;
-  Y[7] = qdd[0];
+  Y[6] = qdd[0];
+  Y[7] = 0.0;
   Y[8] = 0.0;
   Y[9] = 0.0;
   Y[10] = qd[0];
@@ -519,11 +519,11 @@ extern "C" void stanford_regressor(const double q[6], const double qd[6], const 
   Y[29] = (t19 + t30 + t33) * c2 - (q[2] * t25 - t21 - t31 - t34) * s2;
   Y[30] = (0.0203 * t13 + q[2] * t11 - t116) * s2 - (0.1337 * t26 + t32) * c2;
   Y[31] = (0.0203 * t17 - t117) * c2 - (0.1337 * t27 + t28 + t32) * s2;
-  Y[32] = -t124;
+  Y[32] = -t122;
   Y[33] = t120;
-  Y[34] = t125;
-  Y[35] = -t119;
-  Y[36] = -t122;
+  Y[34] = -t119;
+  Y[35] = t125;
+  Y[36] = -t124;
   Y[37] = -t126;
   Y[38] = 0.0;
   Y[39] = 0.0;
@@ -535,10 +535,10 @@ extern "C" void stanford_regressor(const double q[6], const double qd[6], const 
   Y[45] = ((s4 * t58 - t139) * q[2] + 0.1337 * t57 - t136) * s2 - (0.1337 * t141 + t59) * c2;
   Y[46] = -((s4 * t41 + t143) * s2 + t144);
   Y[47] = -((c4 * t145 + t133) * s2 + c2 * t55);
-  Y[48] = (c4 * t57 - s4 * t49) * s2 - c2 * t146;
-  Y[49] = (t143 - t148) * s2 + c2 * t40;
+  Y[48] = (t143 - t147) * s2 + c2 * t40;
+  Y[49] = (c4 * t57 - s4 * t49) * s2 - c2 * t148;
   Y[50] = c2 * t52 - (s4 * t149 + t139) * s2;
-  Y[51] = t144 - (c4 * t42 - t148) * s2;
+  Y[51] = t144 - (c4 * t42 - t147) * s2;
   Y[52] = 0.0;
   Y[53] = 0.0;
   Y[54] = 0.0;
@@ -549,8 +549,8 @@ extern "C" void stanford_regressor(const double q[6], const double qd[6], const 
   Y[59] = -(((c4 * t164 - s4 * t83) * q[2] + c4 * t85 + s4 * t158 - 0.1337 * t166) * s2 + (0.1337 * t167 - t157) * c2);
   Y[60] = -((s4 * t169 + t173) * s2 + c2 * t171);
   Y[61] = -((c4 * t81 + s4 * t175) * s2 + c2 * t176);
-  Y[62] = -((c4 * t177 + s4 * t178) * s2 + c2 * t179);
-  Y[63] = -((c4 * t66 + s4 * t181) * s2 + c2 * t183);
+  Y[62] = -((c4 * t66 + s4 * t178) * s2 + c2 * t180);
+  Y[63] = -((c4 * t181 + s4 * t182) * s2 + c2 * t183);
   Y[64] = (c4 * t78 - s4 * t185) * s2 - c2 * t186;
   Y[65] = -((s4 * t187 - t173) * s2 + c2 * t188);
   Y[66] = 0.0;
@@ -563,7 +563,7 @@ extern "C" void stanford_regressor(const double q[6], const double qd[6], const 
   Y[73] = -(((c4 * t232 - s4 * t229) * q[2] + c4 * t231 + s4 * t234 - 0.1337 * t233) * s2 + (0.1337 * t236 + t235) * c2);
   Y[74] = -((c4 * t240 + s4 * t242) * s2 + c2 * t244);
   Y[75] = -((c4 * t247 + s4 * t248) * s2 + c2 * t249);
-  Y[76] = -((c4 * t252 + s4 * t253) * s2 + c2 * t254);
+  Y[76] = -((c4 * t253 + s4 * t254) * s2 + c2 * t255);
   Y[77] = -((c4 * t258 + s4 * t259) * s2 + c2 * t260);
   Y[78] = -((c4 * t263 + s4 * t264) * s2 + c2 * t265);
   Y[79] = -((c4 * t267 + s4 * t268) * s2 + c2 * t269);
@@ -591,8 +591,8 @@ extern "C" void stanford_regressor(const double q[6], const double qd[6], const 
   Y[101] = t22;
   Y[102] = t12;
   Y[103] = t16;
-  Y[104] = t121;
-  Y[105] = qdd[1];
+  Y[104] = qdd[1];
+  Y[105] = t123;
   Y[106] = -t14;
   Y[107] = -t12;
   Y[108] = qd[1];
@@ -605,9 +605,9 @@ extern "C" void stanford_regressor(const double q[6], const double qd[6], const 
   Y[115] = t29 + t33;
   Y[116] = qdd[1];
   Y[117] = -t16;
-  Y[118] = t14;
-  Y[119] = t12;
-  Y[120] = t121;
+  Y[118] = t12;
+  Y[119] = t14;
+  Y[120] = t123;
   Y[121] = -t12;
   Y[122] = 0.0;
   Y[123] = 0.0;
@@ -619,10 +619,10 @@ extern "C" void stanford_regressor(const double q[6], const double qd[6], const 
   Y[129] = q[2] * t141 + t137;
   Y[130] = -(c4 * t41 + t142);
   Y[131] = s4 * t145 + t134;
-  Y[132] = -(c4 * t49 + s4 * t57);
-  Y[133] = t142 - t147;
+  Y[132] = t142 - t146;
+  Y[133] = -(c4 * t49 + s4 * t57);
   Y[134] = t140 - c4 * t149;
-  Y[135] = s4 * t42 + t147;
+  Y[135] = s4 * t42 + t146;
   Y[136] = 0.0;
   Y[137] = 0.0;
   Y[138] = 0.0;
@@ -633,8 +633,8 @@ extern "C" void stanford_regressor(const double q[6], const double qd[6], const 
   Y[143] = q[2] * t167 + s4 * t85 - c4 * t158;
   Y[144] = -(c4 * t169 + t172);
   Y[145] = s4 * t81 - c4 * t175;
-  Y[146] = s4 * t177 - c4 * t178;
-  Y[147] = s4 * t66 - c4 * t181;
+  Y[146] = s4 * t66 - c4 * t178;
+  Y[147] = s4 * t181 - c4 * t182;
   Y[148] = -(c4 * t185 + s4 * t78);
   Y[149] = t172 - c4 * t187;
   Y[150] = 0.0;
@@ -647,7 +647,7 @@ extern "C" void stanford_regressor(const double q[6], const double qd[6], const 
   Y[157] = q[2] * t236 + s4 * t231 - c4 * t234;
   Y[158] = s4 * t240 - c4 * t242;
   Y[159] = s4 * t247 - c4 * t248;
-  Y[160] = s4 * t252 - c4 * t253;
+  Y[160] = s4 * t253 - c4 * t254;
   Y[161] = s4 * t258 - c4 * t259;
   Y[162] = s4 * t263 - c4 * t264;
   Y[163] = s4 * t267 - c4 * t268;
@@ -787,8 +787,8 @@ extern "C" void stanford_regressor(const double q[6], const double qd[6], const 
   Y[297] = -t59;
   Y[298] = -t50;
   Y[299] = -t55;
-  Y[300] = -t146;
-  Y[301] = t40;
+  Y[300] = t40;
+  Y[301] = -t148;
   Y[302] = t52;
   Y[303] = t50;
   Y[304] = qd[3];
@@ -801,7 +801,7 @@ extern "C" void stanford_regressor(const double q[6], const double qd[6], const 
   Y[311] = t157;
   Y[312] = -t171;
   Y[313] = -t176;
-  Y[314] = -t179;
+  Y[314] = -t180;
   Y[315] = -t183;
   Y[316] = -t186;
   Y[317] = -t188;
@@ -815,7 +815,7 @@ extern "C" void stanford_regressor(const double q[6], const double qd[6], const 
   Y[325] = -t235;
   Y[326] = -t244;
   Y[327] = -t249;
-  Y[328] = -t254;
+  Y[328] = -t255;
   Y[329] = -t260;
   Y[330] = -t265;
   Y[331] = -t269;
@@ -885,8 +885,8 @@ extern "C" void stanford_regressor(const double q[6], const double qd[6], const 
   Y[395] = t85;
   Y[396] = t76;
   Y[397] = t81;
-  Y[398] = t177;
-  Y[399] = t66;
+  Y[398] = t66;
+  Y[399] = t181;
   Y[400] = -t78;
   Y[401] = -t76;
   Y[402] = qd[4];
@@ -899,7 +899,7 @@ extern "C" void stanford_regressor(const double q[6], const double qd[6], const 
   Y[409] = t231;
   Y[410] = t240;
   Y[411] = t247;
-  Y[412] = t252;
+  Y[412] = t253;
   Y[413] = t258;
   Y[414] = t263;
   Y[415] = t267;
@@ -983,8 +983,8 @@ extern "C" void stanford_regressor(const double q[6], const double qd[6], const 
   Y[493] = 0.0;
   Y[494] = -t100;
   Y[495] = t245;
-  Y[496] = -t109;
-  Y[497] = t100;
+  Y[496] = t100;
+  Y[497] = -t109;
   Y[498] = t108;
   Y[499] = t92;
   Y[500] = qd[5];
@@ -995,7 +995,7 @@ extern "C" void stanford_regressor(const double q[6], const double qd[6], const 
 
 // Y(q, qd, qdd), 6 x 84 row-major: tau = Y pi, pi as stanford_parameters orders it
 // ops: 517 mul, 360 add, 0 div, 4 sin, 4 cos
-extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const float qdd[6], float Y[504]) {
+extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT Y /* [504] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)qdd;
@@ -1148,17 +1148,17 @@ extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const 
   const float t119 = s2 * t4 + t118;
   // ---- link 1, backward, V.9-V.11 ----
   const float t120 = (t7 - t8) * c2 - s2 * t13;
+  // ---- link 1, backward, V.9-V.11 ----
+  const float t121 = -s2 * t15;
+  const float t122 = t121 - t118;
   // ---- link 2, forward, V.1-V.8 ----
-  const float t121 = t6 - t8;
+  const float t123 = t6 - t8;
   // ---- link 1, backward, V.9-V.11 ----
-  const float t122 = c2 * t18 + s2 * t11;
-  // ---- link 1, backward, V.9-V.11 ----
-  const float t123 = -s2 * t15;
-  const float t124 = t123 - t118;
+  const float t124 = c2 * t18 + s2 * t11;
   // ---- link 1, backward, V.9-V.11 ----
   const float t125 = -((t6 - t7) * s2 + c2 * t17);
   // ---- link 1, backward, V.9-V.11 ----
-  const float t126 = -(c2 * t5 + t123);
+  const float t126 = -(c2 * t5 + t121);
   // ---- link 3, backward, V.9-V.11 ----
   const float t127 = 0.0203f * t34;
   // ---- link 2, backward, V.9-V.11 ----
@@ -1187,11 +1187,11 @@ extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const 
   const float t144 = c2 * t50;
   // ---- link 4, forward, V.1-V.8 ----
   const float t145 = t45 - t44;
-  // ---- link 4, forward, V.1-V.8 ----
-  const float t146 = t43 - t45;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t147 = -c4 * t54;
-  const float t148 = -s4 * t54;
+  const float t146 = -c4 * t54;
+  const float t147 = -s4 * t54;
+  // ---- link 4, forward, V.1-V.8 ----
+  const float t148 = t43 - t45;
   // ---- link 4, forward, V.1-V.8 ----
   const float t149 = t44 - t43;
   // ---- link 4, backward, V.9-V.11 ----
@@ -1233,24 +1233,24 @@ extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const 
   // ---- link 4, backward, V.9-V.11 ----
   const float t175 = s5 * t174 + t155;
   const float t176 = -(c5 * t174 + t153);
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t177 = -c5 * t80;
+  const float t178 = t177 - t168;
+  const float t179 = -s5 * t80;
+  const float t180 = t179 - t170;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t177 = t69 - t71;
+  const float t181 = t69 - t71;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t178 = c5 * t75 - s5 * t83;
-  const float t179 = c5 * t83 + s5 * t75;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t180 = -c5 * t80;
-  const float t181 = t180 - t168;
-  const float t182 = -s5 * t80;
-  const float t183 = t182 - t170;
+  const float t182 = c5 * t75 - s5 * t83;
+  const float t183 = c5 * t83 + s5 * t75;
   // ---- link 5, forward, V.1-V.8 ----
   const float t184 = t70 - t69;
   // ---- link 4, backward, V.9-V.11 ----
   const float t185 = c5 * t184 + t165;
   const float t186 = s5 * t184 - t163;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t187 = s5 * t68 - t180;
-  const float t188 = -(c5 * t68 + t182);
+  const float t187 = s5 * t68 - t177;
+  const float t188 = -(c5 * t68 + t179);
   // ---- link 6, backward, V.9-V.11 ----
   const float t189 = 0.263f * t113;
   const float t190 = 0.263f * t114;
@@ -1333,22 +1333,22 @@ extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const 
   // ---- link 4, backward, V.9-V.11 ----
   const float t248 = c5 * t246 + s5 * t245;
   const float t249 = s5 * t246 - c5 * t245;
+  // ---- link 5, backward, V.9-V.11 ----
+  const float t250 = -c6 * t106;
+  const float t251 = t250 - s6 * t94;
+  const float t252 = -s6 * t106;
+  const float t253 = c6 * t94 + t252;
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t254 = c5 * t251 - t241;
+  const float t255 = s5 * t251 - t243;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t250 = t95 - t97;
+  const float t256 = t95 - t97;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t251 = t204 - s6 * t250;
-  const float t252 = c6 * t250 - t202;
+  const float t257 = t204 - s6 * t256;
+  const float t258 = c6 * t256 - t202;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t253 = c5 * t251 - s5 * t109;
-  const float t254 = c5 * t109 + s5 * t251;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t255 = -c6 * t106;
-  const float t256 = t255 - s6 * t94;
-  const float t257 = -s6 * t106;
-  const float t258 = c6 * t94 + t257;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t259 = c5 * t256 - t241;
-  const float t260 = s5 * t256 - t243;
+  const float t259 = c5 * t257 - s5 * t109;
+  const float t260 = c5 * t109 + s5 * t257;
   // ---- link 6, forward, V.1-V.8 ----
   const float t261 = t96 - t95;
   // ---- link 5, backward, V.9-V.11 ----
@@ -1358,8 +1358,8 @@ extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const 
   const float t264 = c5 * t262 + s5 * t108;
   const float t265 = s5 * t262 - c5 * t108;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t266 = -(t237 + t255);
-  const float t267 = -(t239 + t257);
+  const float t266 = -(t237 + t250);
+  const float t267 = -(t239 + t252);
   // ---- link 4, backward, V.9-V.11 ----
   const float t268 = c5 * t266 + s5 * t92;
   const float t269 = s5 * t266 - c5 * t92;
@@ -1369,8 +1369,8 @@ extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const 
   Y[3] = 0.0f;
   Y[4] = 0.0f;
   Y[5] = 0.0f;
-  Y[6] = 0.0f;
-  Y[7] = qdd[0];
+  Y[6] = qdd[0];
+  Y[7] = 0.0f;
   Y[8] = 0.0f;
   Y[9] = 0.0f;
   Y[10] = qd[0];
@@ -1395,11 +1395,11 @@ extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const 
   Y[29] = (t19 + t30 + t33) * c2 - (q[2] * t25 - t21 - t31 - t34) * s2;
   Y[30] = (0.0203f * t13 + q[2] * t11 - t116) * s2 - (0.1337f * t26 + t32) * c2;
   Y[31] = (0.0203f * t17 - t117) * c2 - (0.1337f * t27 + t28 + t32) * s2;
-  Y[32] = -t124;
+  Y[32] = -t122;
   Y[33] = t120;
-  Y[34] = t125;
-  Y[35] = -t119;
-  Y[36] = -t122;
+  Y[34] = -t119;
+  Y[35] = t125;
+  Y[36] = -t124;
   Y[37] = -t126;
   Y[38] = 0.0f;
   Y[39] = 0.0f;
@@ -1411,10 +1411,10 @@ extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const 
   Y[45] = ((s4 * t58 - t139) * q[2] + 0.1337f * t57 - t136) * s2 - (0.1337f * t141 + t59) * c2;
   Y[46] = -((s4 * t41 + t143) * s2 + t144);
   Y[47] = -((c4 * t145 + t133) * s2 + c2 * t55);
-  Y[48] = (c4 * t57 - s4 * t49) * s2 - c2 * t146;
-  Y[49] = (t143 - t148) * s2 + c2 * t40;
+  Y[48] = (t143 - t147) * s2 + c2 * t40;
+  Y[49] = (c4 * t57 - s4 * t49) * s2 - c2 * t148;
   Y[50] = c2 * t52 - (s4 * t149 + t139) * s2;
-  Y[51] = t144 - (c4 * t42 - t148) * s2;
+  Y[51] = t144 - (c4 * t42 - t147) * s2;
   Y[52] = 0.0f;
   Y[53] = 0.0f;
   Y[54] = 0.0f;
@@ -1425,8 +1425,8 @@ extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const 
   Y[59] = -(((c4 * t164 - s4 * t83) * q[2] + c4 * t85 + s4 * t158 - 0.1337f * t166) * s2 + (0.1337f * t167 - t157) * c2);
   Y[60] = -((s4 * t169 + t173) * s2 + c2 * t171);
   Y[61] = -((c4 * t81 + s4 * t175) * s2 + c2 * t176);
-  Y[62] = -((c4 * t177 + s4 * t178) * s2 + c2 * t179);
-  Y[63] = -((c4 * t66 + s4 * t181) * s2 + c2 * t183);
+  Y[62] = -((c4 * t66 + s4 * t178) * s2 + c2 * t180);
+  Y[63] = -((c4 * t181 + s4 * t182) * s2 + c2 * t183);
   Y[64] = (c4 * t78 - s4 * t185) * s2 - c2 * t186;
   Y[65] = -((s4 * t187 - t173) * s2 + c2 * t188);
   Y[66] = 0.0f;
@@ -1439,7 +1439,7 @@ extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const 
   Y[73] = -(((c4 * t232 - s4 * t229) * q[2] + c4 * t231 + s4 * t234 - 0.1337f * t233) * s2 + (0.1337f * t236 + t235) * c2);
   Y[74] = -((c4 * t240 + s4 * t242) * s2 + c2 * t244);
   Y[75] = -((c4 * t247 + s4 * t248) * s2 + c2 * t249);
-  Y[76] = -((c4 * t252 + s4 * t253) * s2 + c2 * t254);
+  Y[76] = -((c4 * t253 + s4 * t254) * s2 + c2 * t255);
   Y[77] = -((c4 * t258 + s4 * t259) * s2 + c2 * t260);
   Y[78] = -((c4 * t263 + s4 * t264) * s2 + c2 * t265);
   Y[79] = -((c4 * t267 + s4 * t268) * s2 + c2 * t269);
@@ -1467,8 +1467,8 @@ extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const 
   Y[101] = t22;
   Y[102] = t12;
   Y[103] = t16;
-  Y[104] = t121;
-  Y[105] = qdd[1];
+  Y[104] = qdd[1];
+  Y[105] = t123;
   Y[106] = -t14;
   Y[107] = -t12;
   Y[108] = qd[1];
@@ -1481,9 +1481,9 @@ extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const 
   Y[115] = t29 + t33;
   Y[116] = qdd[1];
   Y[117] = -t16;
-  Y[118] = t14;
-  Y[119] = t12;
-  Y[120] = t121;
+  Y[118] = t12;
+  Y[119] = t14;
+  Y[120] = t123;
   Y[121] = -t12;
   Y[122] = 0.0f;
   Y[123] = 0.0f;
@@ -1495,10 +1495,10 @@ extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const 
   Y[129] = q[2] * t141 + t137;
   Y[130] = -(c4 * t41 + t142);
   Y[131] = s4 * t145 + t134;
-  Y[132] = -(c4 * t49 + s4 * t57);
-  Y[133] = t142 - t147;
+  Y[132] = t142 - t146;
+  Y[133] = -(c4 * t49 + s4 * t57);
   Y[134] = t140 - c4 * t149;
-  Y[135] = s4 * t42 + t147;
+  Y[135] = s4 * t42 + t146;
   Y[136] = 0.0f;
   Y[137] = 0.0f;
   Y[138] = 0.0f;
@@ -1509,8 +1509,8 @@ extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const 
   Y[143] = q[2] * t167 + s4 * t85 - c4 * t158;
   Y[144] = -(c4 * t169 + t172);
   Y[145] = s4 * t81 - c4 * t175;
-  Y[146] = s4 * t177 - c4 * t178;
-  Y[147] = s4 * t66 - c4 * t181;
+  Y[146] = s4 * t66 - c4 * t178;
+  Y[147] = s4 * t181 - c4 * t182;
   Y[148] = -(c4 * t185 + s4 * t78);
   Y[149] = t172 - c4 * t187;
   Y[150] = 0.0f;
@@ -1523,7 +1523,7 @@ extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const 
   Y[157] = q[2] * t236 + s4 * t231 - c4 * t234;
   Y[158] = s4 * t240 - c4 * t242;
   Y[159] = s4 * t247 - c4 * t248;
-  Y[160] = s4 * t252 - c4 * t253;
+  Y[160] = s4 * t253 - c4 * t254;
   Y[161] = s4 * t258 - c4 * t259;
   Y[162] = s4 * t263 - c4 * t264;
   Y[163] = s4 * t267 - c4 * t268;
@@ -1663,8 +1663,8 @@ extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const 
   Y[297] = -t59;
   Y[298] = -t50;
   Y[299] = -t55;
-  Y[300] = -t146;
-  Y[301] = t40;
+  Y[300] = t40;
+  Y[301] = -t148;
   Y[302] = t52;
   Y[303] = t50;
   Y[304] = qd[3];
@@ -1677,7 +1677,7 @@ extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const 
   Y[311] = t157;
   Y[312] = -t171;
   Y[313] = -t176;
-  Y[314] = -t179;
+  Y[314] = -t180;
   Y[315] = -t183;
   Y[316] = -t186;
   Y[317] = -t188;
@@ -1691,7 +1691,7 @@ extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const 
   Y[325] = -t235;
   Y[326] = -t244;
   Y[327] = -t249;
-  Y[328] = -t254;
+  Y[328] = -t255;
   Y[329] = -t260;
   Y[330] = -t265;
   Y[331] = -t269;
@@ -1761,8 +1761,8 @@ extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const 
   Y[395] = t85;
   Y[396] = t76;
   Y[397] = t81;
-  Y[398] = t177;
-  Y[399] = t66;
+  Y[398] = t66;
+  Y[399] = t181;
   Y[400] = -t78;
   Y[401] = -t76;
   Y[402] = qd[4];
@@ -1775,7 +1775,7 @@ extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const 
   Y[409] = t231;
   Y[410] = t240;
   Y[411] = t247;
-  Y[412] = t252;
+  Y[412] = t253;
   Y[413] = t258;
   Y[414] = t263;
   Y[415] = t267;
@@ -1859,8 +1859,8 @@ extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const 
   Y[493] = 0.0f;
   Y[494] = -t100;
   Y[495] = t245;
-  Y[496] = -t109;
-  Y[497] = t100;
+  Y[496] = t100;
+  Y[497] = -t109;
   Y[498] = t108;
   Y[499] = t92;
   Y[500] = qd[5];
@@ -1871,7 +1871,7 @@ extern "C" void stanford_regressor_f(const float q[6], const float qd[6], const 
 
 // Y_B(q, qd, qdd), 6 x 55 row-major: tau = Y_B pi_B, the columns of Y kept as base
 // ops: 386 mul, 279 add, 0 div, 4 sin, 4 cos
-extern "C" void stanford_base_regressor(const double q[6], const double qd[6], const double qdd[6], double YB[330]) {
+extern "C" void stanford_base_regressor(const double q[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT YB /* [330] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)qdd;
@@ -2064,14 +2064,14 @@ extern "C" void stanford_base_regressor(const double q[6], const double qd[6], c
   // ---- link 4, backward, V.9-V.11 ----
   const double t144 = s5 * t143 + t129;
   const double t145 = -(c5 * t143 + t127);
+  // ---- link 4, backward, V.9-V.11 ----
+  const double t146 = -(c5 * t78 + t139);
+  const double t147 = -(s5 * t78 + t141);
   // ---- link 5, forward, V.1-V.8 ----
-  const double t146 = t68 - t70;
+  const double t148 = t68 - t70;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t147 = c5 * t74 - s5 * t81;
-  const double t148 = c5 * t81 + s5 * t74;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t149 = -(c5 * t78 + t139);
-  const double t150 = -(s5 * t78 + t141);
+  const double t149 = c5 * t74 - s5 * t81;
+  const double t150 = c5 * t81 + s5 * t74;
   // ---- link 5, forward, V.1-V.8 ----
   const double t151 = t69 - t68;
   // ---- link 4, backward, V.9-V.11 ----
@@ -2157,8 +2157,8 @@ extern "C" void stanford_base_regressor(const double q[6], const double qd[6], c
   YB[5] = 0.154 * (6.4935064935064934 * t20 + t9 - t6) * s2 - c2 * t112;
   YB[6] = -(s2 * t4 + t113);
   YB[7] = s2 * t13 - (t7 - t8) * c2;
-  YB[8] = -(c2 * t18 + s2 * t11);
-  YB[9] = s2 * t15 + t113;
+  YB[8] = s2 * t15 + t113;
+  YB[9] = -(c2 * t18 + s2 * t11);
   YB[10] = (t6 - t7) * s2 + c2 * t17;
   YB[11] = 0.0;
   YB[12] = 0.0;
@@ -2175,8 +2175,8 @@ extern "C" void stanford_base_regressor(const double q[6], const double qd[6], c
   YB[23] = ((s4 * t57 - t119) * q[2] + 0.1337 * t56 - t117) * s2 - (0.1337 * t121 + t58) * c2;
   YB[24] = -((s4 * t41 + t123) * s2 + c2 * t50);
   YB[25] = -((c4 * t124 + t114) * s2 + c2 * t54);
-  YB[26] = (c4 * t56 - s4 * t49) * s2 - c2 * t125;
-  YB[27] = (s4 * t53 + t123) * s2 + c2 * t40;
+  YB[26] = (s4 * t53 + t123) * s2 + c2 * t40;
+  YB[27] = (c4 * t56 - s4 * t49) * s2 - c2 * t125;
   YB[28] = c2 * t52 - (s4 * t126 + t119) * s2;
   YB[29] = 0.0;
   YB[30] = 0.0;
@@ -2186,8 +2186,8 @@ extern "C" void stanford_base_regressor(const double q[6], const double qd[6], c
   YB[34] = -(((c4 * t135 - s4 * t81) * q[2] + c4 * t83 + s4 * t132 - 0.1337 * t137) * s2 + (0.1337 * t138 - t131) * c2);
   YB[35] = -((c4 * t75 + s4 * t140) * s2 + c2 * t142);
   YB[36] = -((c4 * t79 + s4 * t144) * s2 + c2 * t145);
-  YB[37] = -((c4 * t146 + s4 * t147) * s2 + c2 * t148);
-  YB[38] = -((c4 * t65 + s4 * t149) * s2 + c2 * t150);
+  YB[37] = -((c4 * t65 + s4 * t146) * s2 + c2 * t147);
+  YB[38] = -((c4 * t148 + s4 * t149) * s2 + c2 * t150);
   YB[39] = (c4 * t77 - s4 * t152) * s2 - c2 * t153;
   YB[40] = 0.0;
   YB[41] = 0.0;
@@ -2212,8 +2212,8 @@ extern "C" void stanford_base_regressor(const double q[6], const double qd[6], c
   YB[60] = t22;
   YB[61] = t12;
   YB[62] = t16;
-  YB[63] = t6 - t8;
-  YB[64] = qdd[1];
+  YB[63] = qdd[1];
+  YB[64] = t6 - t8;
   YB[65] = -t14;
   YB[66] = qd[1];
   YB[67] = up2;
@@ -2230,8 +2230,8 @@ extern "C" void stanford_base_regressor(const double q[6], const double qd[6], c
   YB[78] = q[2] * t121 + t118;
   YB[79] = -(c4 * t41 + t122);
   YB[80] = s4 * t124 + t115;
-  YB[81] = -(c4 * t49 + s4 * t56);
-  YB[82] = c4 * t53 + t122;
+  YB[81] = c4 * t53 + t122;
+  YB[82] = -(c4 * t49 + s4 * t56);
   YB[83] = t120 - c4 * t126;
   YB[84] = 0.0;
   YB[85] = 0.0;
@@ -2241,8 +2241,8 @@ extern "C" void stanford_base_regressor(const double q[6], const double qd[6], c
   YB[89] = q[2] * t138 + s4 * t83 - c4 * t132;
   YB[90] = s4 * t75 - c4 * t140;
   YB[91] = s4 * t79 - c4 * t144;
-  YB[92] = s4 * t146 - c4 * t147;
-  YB[93] = s4 * t65 - c4 * t149;
+  YB[92] = s4 * t65 - c4 * t146;
+  YB[93] = s4 * t148 - c4 * t149;
   YB[94] = -(c4 * t152 + s4 * t77);
   YB[95] = 0.0;
   YB[96] = 0.0;
@@ -2340,8 +2340,8 @@ extern "C" void stanford_base_regressor(const double q[6], const double qd[6], c
   YB[188] = -t58;
   YB[189] = -t50;
   YB[190] = -t54;
-  YB[191] = -t125;
-  YB[192] = t40;
+  YB[191] = t40;
+  YB[192] = -t125;
   YB[193] = t52;
   YB[194] = qd[3];
   YB[195] = up4;
@@ -2351,7 +2351,7 @@ extern "C" void stanford_base_regressor(const double q[6], const double qd[6], c
   YB[199] = t131;
   YB[200] = -t142;
   YB[201] = -t145;
-  YB[202] = -t148;
+  YB[202] = -t147;
   YB[203] = -t150;
   YB[204] = -t153;
   YB[205] = 0.0;
@@ -2406,8 +2406,8 @@ extern "C" void stanford_base_regressor(const double q[6], const double qd[6], c
   YB[254] = t83;
   YB[255] = t75;
   YB[256] = t79;
-  YB[257] = t146;
-  YB[258] = t65;
+  YB[257] = t65;
+  YB[258] = t148;
   YB[259] = -t77;
   YB[260] = qd[4];
   YB[261] = up5;
@@ -2483,7 +2483,7 @@ extern "C" void stanford_base_regressor(const double q[6], const double qd[6], c
 
 // Y_B(q, qd, qdd), 6 x 55 row-major: tau = Y_B pi_B, the columns of Y kept as base
 // ops: 386 mul, 279 add, 0 div, 4 sin, 4 cos
-extern "C" void stanford_base_regressor_f(const float q[6], const float qd[6], const float qdd[6], float YB[330]) {
+extern "C" void stanford_base_regressor_f(const float q[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT YB /* [330] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
   (void)qdd;
@@ -2673,14 +2673,14 @@ extern "C" void stanford_base_regressor_f(const float q[6], const float qd[6], c
   // ---- link 4, backward, V.9-V.11 ----
   const float t144 = s5 * t143 + t129;
   const float t145 = -(c5 * t143 + t127);
+  // ---- link 4, backward, V.9-V.11 ----
+  const float t146 = -(c5 * t78 + t139);
+  const float t147 = -(s5 * t78 + t141);
   // ---- link 5, forward, V.1-V.8 ----
-  const float t146 = t68 - t70;
+  const float t148 = t68 - t70;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t147 = c5 * t74 - s5 * t81;
-  const float t148 = c5 * t81 + s5 * t74;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t149 = -(c5 * t78 + t139);
-  const float t150 = -(s5 * t78 + t141);
+  const float t149 = c5 * t74 - s5 * t81;
+  const float t150 = c5 * t81 + s5 * t74;
   // ---- link 5, forward, V.1-V.8 ----
   const float t151 = t69 - t68;
   // ---- link 4, backward, V.9-V.11 ----
@@ -2766,8 +2766,8 @@ extern "C" void stanford_base_regressor_f(const float q[6], const float qd[6], c
   YB[5] = 0.154f * (6.4935064f * t20 + t9 - t6) * s2 - c2 * t112;
   YB[6] = -(s2 * t4 + t113);
   YB[7] = s2 * t13 - (t7 - t8) * c2;
-  YB[8] = -(c2 * t18 + s2 * t11);
-  YB[9] = s2 * t15 + t113;
+  YB[8] = s2 * t15 + t113;
+  YB[9] = -(c2 * t18 + s2 * t11);
   YB[10] = (t6 - t7) * s2 + c2 * t17;
   YB[11] = 0.0f;
   YB[12] = 0.0f;
@@ -2784,8 +2784,8 @@ extern "C" void stanford_base_regressor_f(const float q[6], const float qd[6], c
   YB[23] = ((s4 * t57 - t119) * q[2] + 0.1337f * t56 - t117) * s2 - (0.1337f * t121 + t58) * c2;
   YB[24] = -((s4 * t41 + t123) * s2 + c2 * t50);
   YB[25] = -((c4 * t124 + t114) * s2 + c2 * t54);
-  YB[26] = (c4 * t56 - s4 * t49) * s2 - c2 * t125;
-  YB[27] = (s4 * t53 + t123) * s2 + c2 * t40;
+  YB[26] = (s4 * t53 + t123) * s2 + c2 * t40;
+  YB[27] = (c4 * t56 - s4 * t49) * s2 - c2 * t125;
   YB[28] = c2 * t52 - (s4 * t126 + t119) * s2;
   YB[29] = 0.0f;
   YB[30] = 0.0f;
@@ -2795,8 +2795,8 @@ extern "C" void stanford_base_regressor_f(const float q[6], const float qd[6], c
   YB[34] = -(((c4 * t135 - s4 * t81) * q[2] + c4 * t83 + s4 * t132 - 0.1337f * t137) * s2 + (0.1337f * t138 - t131) * c2);
   YB[35] = -((c4 * t75 + s4 * t140) * s2 + c2 * t142);
   YB[36] = -((c4 * t79 + s4 * t144) * s2 + c2 * t145);
-  YB[37] = -((c4 * t146 + s4 * t147) * s2 + c2 * t148);
-  YB[38] = -((c4 * t65 + s4 * t149) * s2 + c2 * t150);
+  YB[37] = -((c4 * t65 + s4 * t146) * s2 + c2 * t147);
+  YB[38] = -((c4 * t148 + s4 * t149) * s2 + c2 * t150);
   YB[39] = (c4 * t77 - s4 * t152) * s2 - c2 * t153;
   YB[40] = 0.0f;
   YB[41] = 0.0f;
@@ -2821,8 +2821,8 @@ extern "C" void stanford_base_regressor_f(const float q[6], const float qd[6], c
   YB[60] = t22;
   YB[61] = t12;
   YB[62] = t16;
-  YB[63] = t6 - t8;
-  YB[64] = qdd[1];
+  YB[63] = qdd[1];
+  YB[64] = t6 - t8;
   YB[65] = -t14;
   YB[66] = qd[1];
   YB[67] = up2;
@@ -2839,8 +2839,8 @@ extern "C" void stanford_base_regressor_f(const float q[6], const float qd[6], c
   YB[78] = q[2] * t121 + t118;
   YB[79] = -(c4 * t41 + t122);
   YB[80] = s4 * t124 + t115;
-  YB[81] = -(c4 * t49 + s4 * t56);
-  YB[82] = c4 * t53 + t122;
+  YB[81] = c4 * t53 + t122;
+  YB[82] = -(c4 * t49 + s4 * t56);
   YB[83] = t120 - c4 * t126;
   YB[84] = 0.0f;
   YB[85] = 0.0f;
@@ -2850,8 +2850,8 @@ extern "C" void stanford_base_regressor_f(const float q[6], const float qd[6], c
   YB[89] = q[2] * t138 + s4 * t83 - c4 * t132;
   YB[90] = s4 * t75 - c4 * t140;
   YB[91] = s4 * t79 - c4 * t144;
-  YB[92] = s4 * t146 - c4 * t147;
-  YB[93] = s4 * t65 - c4 * t149;
+  YB[92] = s4 * t65 - c4 * t146;
+  YB[93] = s4 * t148 - c4 * t149;
   YB[94] = -(c4 * t152 + s4 * t77);
   YB[95] = 0.0f;
   YB[96] = 0.0f;
@@ -2949,8 +2949,8 @@ extern "C" void stanford_base_regressor_f(const float q[6], const float qd[6], c
   YB[188] = -t58;
   YB[189] = -t50;
   YB[190] = -t54;
-  YB[191] = -t125;
-  YB[192] = t40;
+  YB[191] = t40;
+  YB[192] = -t125;
   YB[193] = t52;
   YB[194] = qd[3];
   YB[195] = up4;
@@ -2960,7 +2960,7 @@ extern "C" void stanford_base_regressor_f(const float q[6], const float qd[6], c
   YB[199] = t131;
   YB[200] = -t142;
   YB[201] = -t145;
-  YB[202] = -t148;
+  YB[202] = -t147;
   YB[203] = -t150;
   YB[204] = -t153;
   YB[205] = 0.0f;
@@ -3015,8 +3015,8 @@ extern "C" void stanford_base_regressor_f(const float q[6], const float qd[6], c
   YB[254] = t83;
   YB[255] = t75;
   YB[256] = t79;
-  YB[257] = t146;
-  YB[258] = t65;
+  YB[257] = t65;
+  YB[258] = t148;
   YB[259] = -t77;
   YB[260] = qd[4];
   YB[261] = up5;
@@ -3092,19 +3092,19 @@ extern "C" void stanford_base_regressor_f(const float q[6], const float qd[6], c
 
 // pi_B = K pi: the 55 base parameters, the combinations of pi that the torques depend on
 // ops: 7 mul, 33 add, 0 div, 0 sin, 0 cos
-extern "C" void stanford_base_parameters(const double pi[84], double piB[55]) {
+extern "C" void stanford_base_parameters(const double pi[84], double* DYNGEN_RESTRICT piB /* [55] */) DYNGEN_NOEXCEPT {
   (void)pi;
-  piB[0] = 0.023716 * pi[14] + 0.308 * pi[16] + pi[13] + pi[23] + pi[37] + pi[7];
+  piB[0] = 0.023716 * pi[14] + 0.308 * pi[16] + pi[13] + pi[23] + pi[37] + pi[6];
   piB[1] = pi[10];
   piB[2] = pi[11];
   piB[3] = pi[12];
   piB[4] = pi[15];
   piB[5] = pi[17];
-  piB[6] = pi[18] + pi[35] + pi[51] - pi[23] - pi[37];
+  piB[6] = pi[18] + pi[34] + pi[51] - pi[23] - pi[37];
   piB[7] = pi[19] - pi[33];
-  piB[8] = pi[20] + pi[36];
-  piB[9] = pi[21] + pi[27] + pi[32] + pi[51];
-  piB[10] = pi[22] - pi[34];
+  piB[8] = pi[20] + pi[27] + pi[32] + pi[51];
+  piB[9] = pi[21] + pi[36];
+  piB[10] = pi[22] - pi[35];
   piB[11] = pi[24];
   piB[12] = pi[25];
   piB[13] = pi[26];
@@ -3120,8 +3120,8 @@ extern "C" void stanford_base_parameters(const double pi[84], double piB[55]) {
   piB[23] = pi[45] + pi[58];
   piB[24] = pi[46] + pi[65] - pi[51];
   piB[25] = pi[47];
-  piB[26] = pi[48];
-  piB[27] = pi[49] + pi[65];
+  piB[26] = pi[48] + pi[65];
+  piB[27] = pi[49];
   piB[28] = pi[50];
   piB[29] = pi[52];
   piB[30] = pi[53];
@@ -3129,10 +3129,10 @@ extern "C" void stanford_base_parameters(const double pi[84], double piB[55]) {
   piB[32] = pi[55];
   piB[33] = pi[57];
   piB[34] = 0.263 * pi[70] + pi[59] + pi[73];
-  piB[35] = 0.069169 * pi[70] + 0.526 * pi[73] + pi[60] + pi[77] - pi[65];
+  piB[35] = 0.069169 * pi[70] + 0.526 * pi[73] + pi[60] + pi[76] - pi[65];
   piB[36] = pi[61];
-  piB[37] = pi[62];
-  piB[38] = 0.069169 * pi[70] + 0.526 * pi[73] + pi[63] + pi[77];
+  piB[37] = 0.069169 * pi[70] + 0.526 * pi[73] + pi[62] + pi[76];
+  piB[38] = pi[63];
   piB[39] = pi[64];
   piB[40] = pi[66];
   piB[41] = pi[67];
@@ -3140,9 +3140,9 @@ extern "C" void stanford_base_parameters(const double pi[84], double piB[55]) {
   piB[43] = pi[69];
   piB[44] = pi[71];
   piB[45] = pi[72];
-  piB[46] = pi[74] - pi[77];
+  piB[46] = pi[74] - pi[76];
   piB[47] = pi[75];
-  piB[48] = pi[76];
+  piB[48] = pi[77];
   piB[49] = pi[78];
   piB[50] = pi[79];
   piB[51] = pi[80];
@@ -3153,19 +3153,19 @@ extern "C" void stanford_base_parameters(const double pi[84], double piB[55]) {
 
 // pi_B = K pi: the 55 base parameters, the combinations of pi that the torques depend on
 // ops: 7 mul, 33 add, 0 div, 0 sin, 0 cos
-extern "C" void stanford_base_parameters_f(const float pi[84], float piB[55]) {
+extern "C" void stanford_base_parameters_f(const float pi[84], float* DYNGEN_RESTRICT piB /* [55] */) DYNGEN_NOEXCEPT {
   (void)pi;
-  piB[0] = 0.023716f * pi[14] + 0.308f * pi[16] + pi[13] + pi[23] + pi[37] + pi[7];
+  piB[0] = 0.023716f * pi[14] + 0.308f * pi[16] + pi[13] + pi[23] + pi[37] + pi[6];
   piB[1] = pi[10];
   piB[2] = pi[11];
   piB[3] = pi[12];
   piB[4] = pi[15];
   piB[5] = pi[17];
-  piB[6] = pi[18] + pi[35] + pi[51] - pi[23] - pi[37];
+  piB[6] = pi[18] + pi[34] + pi[51] - pi[23] - pi[37];
   piB[7] = pi[19] - pi[33];
-  piB[8] = pi[20] + pi[36];
-  piB[9] = pi[21] + pi[27] + pi[32] + pi[51];
-  piB[10] = pi[22] - pi[34];
+  piB[8] = pi[20] + pi[27] + pi[32] + pi[51];
+  piB[9] = pi[21] + pi[36];
+  piB[10] = pi[22] - pi[35];
   piB[11] = pi[24];
   piB[12] = pi[25];
   piB[13] = pi[26];
@@ -3181,8 +3181,8 @@ extern "C" void stanford_base_parameters_f(const float pi[84], float piB[55]) {
   piB[23] = pi[45] + pi[58];
   piB[24] = pi[46] + pi[65] - pi[51];
   piB[25] = pi[47];
-  piB[26] = pi[48];
-  piB[27] = pi[49] + pi[65];
+  piB[26] = pi[48] + pi[65];
+  piB[27] = pi[49];
   piB[28] = pi[50];
   piB[29] = pi[52];
   piB[30] = pi[53];
@@ -3190,10 +3190,10 @@ extern "C" void stanford_base_parameters_f(const float pi[84], float piB[55]) {
   piB[32] = pi[55];
   piB[33] = pi[57];
   piB[34] = 0.263f * pi[70] + pi[59] + pi[73];
-  piB[35] = 0.069169f * pi[70] + 0.526f * pi[73] + pi[60] + pi[77] - pi[65];
+  piB[35] = 0.069169f * pi[70] + 0.526f * pi[73] + pi[60] + pi[76] - pi[65];
   piB[36] = pi[61];
-  piB[37] = pi[62];
-  piB[38] = 0.069169f * pi[70] + 0.526f * pi[73] + pi[63] + pi[77];
+  piB[37] = 0.069169f * pi[70] + 0.526f * pi[73] + pi[62] + pi[76];
+  piB[38] = pi[63];
   piB[39] = pi[64];
   piB[40] = pi[66];
   piB[41] = pi[67];
@@ -3201,9 +3201,9 @@ extern "C" void stanford_base_parameters_f(const float pi[84], float piB[55]) {
   piB[43] = pi[69];
   piB[44] = pi[71];
   piB[45] = pi[72];
-  piB[46] = pi[74] - pi[77];
+  piB[46] = pi[74] - pi[76];
   piB[47] = pi[75];
-  piB[48] = pi[76];
+  piB[48] = pi[77];
   piB[49] = pi[78];
   piB[50] = pi[79];
   piB[51] = pi[80];
@@ -3212,17 +3212,17 @@ extern "C" void stanford_base_parameters_f(const float pi[84], float piB[55]) {
   piB[54] = pi[83];
 }
 
-// pi of the robot file: per link m, m r-bar (3), I about the link origin (Ixx Ixy Ixz Iyy Iyz Izz), fv, fc+, fc-, Ia
+// pi of the robot file: per link m, m r-bar (3), I about the link origin (Ixx Ixy Iyy Ixz Iyz Izz, Pinocchio's order; Ixy = -sum m x y), fv, fc+, fc-, Ia
 // ops: 0 mul, 0 add, 0 div, 0 sin, 0 cos
-extern "C" void stanford_parameters(double pi[84]) {
+extern "C" void stanford_parameters(double* DYNGEN_RESTRICT pi /* [84] */) DYNGEN_NOEXCEPT {
   pi[0] = 9.29;
   pi[1] = 0.0;
   pi[2] = 0.162575;
   pi[3] = -1.0265449999999998;
   pi[4] = 0.392278285;
   pi[5] = 0.0;
-  pi[6] = 0.0;
-  pi[7] = 0.3684332225;
+  pi[6] = 0.3684332225;
+  pi[7] = 0.0;
   pi[8] = 0.0179645375;
   pi[9] = 0.07384506249999999;
   pi[10] = 0.5;
@@ -3235,8 +3235,8 @@ extern "C" void stanford_parameters(double pi[84]) {
   pi[17] = 0.0;
   pi[18] = 0.1636568916;
   pi[19] = 0.0;
-  pi[20] = 0.0;
-  pi[21] = 0.018;
+  pi[20] = 0.018;
+  pi[21] = 0.0;
   pi[22] = 0.0;
   pi[23] = 0.15565689159999999;
   pi[24] = 0.5;
@@ -3249,8 +3249,8 @@ extern "C" void stanford_parameters(double pi[84]) {
   pi[31] = -2.7399750000000003;
   pi[32] = 4.2764618825;
   pi[33] = 0.0;
-  pi[34] = 0.0;
-  pi[35] = 4.2764618825;
+  pi[34] = 4.2764618825;
+  pi[35] = 0.0;
   pi[36] = 0.0;
   pi[37] = 0.006;
   pi[38] = 2.0;
@@ -3263,8 +3263,8 @@ extern "C" void stanford_parameters(double pi[84]) {
   pi[45] = -0.058320000000000004;
   pi[46] = 0.0142904;
   pi[47] = 0.0;
-  pi[48] = 0.0;
-  pi[49] = 0.0043492800000000005;
+  pi[48] = 0.0043492800000000005;
+  pi[49] = 0.0;
   pi[50] = 0.005365440000000001;
   pi[51] = 0.01024112;
   pi[52] = 0.1;
@@ -3277,8 +3277,8 @@ extern "C" void stanford_parameters(double pi[84]) {
   pi[59] = 0.00189;
   pi[60] = 0.0050239128000000004;
   pi[61] = 0.0;
-  pi[62] = 0.0;
-  pi[63] = 0.00040566999999999996;
+  pi[62] = 0.00040566999999999996;
+  pi[63] = 0.0;
   pi[64] = -0.00010697400000000001;
   pi[65] = 0.0048182428;
   pi[66] = 0.1;
@@ -3291,8 +3291,8 @@ extern "C" void stanford_parameters(double pi[84]) {
   pi[73] = 0.079254;
   pi[74] = 0.025316071600000004;
   pi[75] = 0.0;
-  pi[76] = 0.0;
-  pi[77] = 0.025316071600000004;
+  pi[76] = 0.025316071600000004;
+  pi[77] = 0.0;
   pi[78] = 0.0;
   pi[79] = 3e-04;
   pi[80] = 0.05;
@@ -3301,17 +3301,17 @@ extern "C" void stanford_parameters(double pi[84]) {
   pi[83] = 0.0;
 }
 
-// pi of the robot file: per link m, m r-bar (3), I about the link origin (Ixx Ixy Ixz Iyy Iyz Izz), fv, fc+, fc-, Ia
+// pi of the robot file: per link m, m r-bar (3), I about the link origin (Ixx Ixy Iyy Ixz Iyz Izz, Pinocchio's order; Ixy = -sum m x y), fv, fc+, fc-, Ia
 // ops: 0 mul, 0 add, 0 div, 0 sin, 0 cos
-extern "C" void stanford_parameters_f(float pi[84]) {
+extern "C" void stanford_parameters_f(float* DYNGEN_RESTRICT pi /* [84] */) DYNGEN_NOEXCEPT {
   pi[0] = 9.29f;
   pi[1] = 0.0f;
   pi[2] = 0.162575f;
   pi[3] = -1.026545f;
   pi[4] = 0.39227828f;
   pi[5] = 0.0f;
-  pi[6] = 0.0f;
-  pi[7] = 0.36843324f;
+  pi[6] = 0.36843324f;
+  pi[7] = 0.0f;
   pi[8] = 0.017964538f;
   pi[9] = 0.073845066f;
   pi[10] = 0.5f;
@@ -3324,8 +3324,8 @@ extern "C" void stanford_parameters_f(float pi[84]) {
   pi[17] = 0.0f;
   pi[18] = 0.16365689f;
   pi[19] = 0.0f;
-  pi[20] = 0.0f;
-  pi[21] = 0.018f;
+  pi[20] = 0.018f;
+  pi[21] = 0.0f;
   pi[22] = 0.0f;
   pi[23] = 0.15565689f;
   pi[24] = 0.5f;
@@ -3338,8 +3338,8 @@ extern "C" void stanford_parameters_f(float pi[84]) {
   pi[31] = -2.739975f;
   pi[32] = 4.276462f;
   pi[33] = 0.0f;
-  pi[34] = 0.0f;
-  pi[35] = 4.276462f;
+  pi[34] = 4.276462f;
+  pi[35] = 0.0f;
   pi[36] = 0.0f;
   pi[37] = 0.006f;
   pi[38] = 2.0f;
@@ -3352,8 +3352,8 @@ extern "C" void stanford_parameters_f(float pi[84]) {
   pi[45] = -0.05832f;
   pi[46] = 0.0142904f;
   pi[47] = 0.0f;
-  pi[48] = 0.0f;
-  pi[49] = 0.00434928f;
+  pi[48] = 0.00434928f;
+  pi[49] = 0.0f;
   pi[50] = 0.00536544f;
   pi[51] = 0.01024112f;
   pi[52] = 0.1f;
@@ -3366,8 +3366,8 @@ extern "C" void stanford_parameters_f(float pi[84]) {
   pi[59] = 0.00189f;
   pi[60] = 0.005023913f;
   pi[61] = 0.0f;
-  pi[62] = 0.0f;
-  pi[63] = 0.00040567f;
+  pi[62] = 0.00040567f;
+  pi[63] = 0.0f;
   pi[64] = -0.000106974f;
   pi[65] = 0.004818243f;
   pi[66] = 0.1f;
@@ -3380,8 +3380,8 @@ extern "C" void stanford_parameters_f(float pi[84]) {
   pi[73] = 0.079254f;
   pi[74] = 0.02531607f;
   pi[75] = 0.0f;
-  pi[76] = 0.0f;
-  pi[77] = 0.02531607f;
+  pi[76] = 0.02531607f;
+  pi[77] = 0.0f;
   pi[78] = 0.0f;
   pi[79] = 3e-04f;
   pi[80] = 0.05f;

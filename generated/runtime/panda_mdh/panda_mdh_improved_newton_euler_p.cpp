@@ -116,7 +116,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included); parameters pi[] at run time
 // ops: 412 mul, 392 add, 0 div, 6 sin, 6 cos
-extern "C" void panda_mdh_improved_newton_euler_tau_p(const double pi[98], const double q[7], const double qd[7], const double qdd[7], double tau[7]) {
+extern "C" void panda_mdh_improved_newton_euler_tau_p(const double pi[98], const double q[7], const double qd[7], const double qdd[7], double* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT {
   (void)pi;
   (void)q;
   (void)qd;
@@ -143,7 +143,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p(const double pi[98], const
   const double fc5 = qd[4] > 0.0 ? pi[67] : (qd[4] < 0.0 ? pi[68] : 0.0);
   const double fc6 = qd[5] > 0.0 ? pi[81] : (qd[5] < 0.0 ? pi[82] : 0.0);
   const double fc7 = qd[6] > 0.0 ? pi[95] : (qd[6] < 0.0 ? pi[96] : 0.0);
-  const double t1 = pi[88] - pi[91];
+  const double t1 = pi[88] - pi[90];
   const double t2 = pi[70] + pi[84];
   const double t3 = pi[73] + pi[87];
   const double t4 = 0.088 * t2;
@@ -152,14 +152,14 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p(const double pi[98], const
   const double t7 = -0.088 * t4;
   const double t8 = pi[75] - 0.088 * pi[72];
   const double t9 = pi[79] - 2.0 * t6 - t7;
-  const double t10 = pi[74] + pi[91] - t9;
+  const double t10 = pi[74] + pi[90] - t9;
   const double t11 = 0.088 * t5;
-  const double t12 = pi[76];
-  const double t13 = pi[77] + pi[91] - 2.0 * (t11 + t6) - t7;
+  const double t12 = pi[77];
+  const double t13 = pi[76] + pi[90] - 2.0 * (t11 + t6) - t7;
   const double t14 = -2.0 * t11;
   const double t15 = pi[56] + t2;
   const double t16 = pi[59] + pi[72];
-  const double t17 = pi[63] + t9;
+  const double t17 = pi[62] + t9;
   const double t18 = 0.384 * t15;
   const double t19 = -0.384 * pi[58];
   const double t20 = -0.384 * t18;
@@ -177,8 +177,8 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p(const double pi[98], const
   const double t32 = pi[51] - 2.0 * t29 - t30;
   const double t33 = pi[46] + t21 - t32;
   const double t34 = -0.0825 * t28;
-  const double t35 = pi[48];
-  const double t36 = pi[49] + t21 - 2.0 * (t29 + t34) - t30;
+  const double t35 = pi[49];
+  const double t36 = pi[48] + t21 - 2.0 * (t29 + t34) - t30;
   const double t37 = -2.0 * t34;
   const double t38 = pi[28] + t25;
   const double t39 = pi[31] - pi[44];
@@ -196,12 +196,12 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p(const double pi[98], const
   const double t51 = -0.316 * t41;
   const double t52 = 0.0825 * t41;
   const double t53 = pi[33] - 0.316 * t40 - t44 - t46 - t51;
-  const double t54 = pi[34];
+  const double t54 = pi[35];
   const double t55 = pi[33] - 0.0825 * t42 - t44 - t46 - t51;
-  const double t56 = pi[35] + t32 - 2.0 * (t45 + t52) - t48;
+  const double t56 = pi[34] + t32 - 2.0 * (t45 + t52) - t48;
   const double t57 = pi[36];
   const double t58 = -2.0 * t52;
-  const double t59 = pi[21] + t49;
+  const double t59 = pi[20] + t49;
   const double t60 = pi[18] + t49 - pi[23];
   // ---- link 2, forward, V.1-V.8 ----
   const double t61 = -qd[0] * s2;
@@ -211,9 +211,9 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p(const double pi[98], const
   const double t65 = c2 * qdd[0] + s2 * t63;
   const double t66 = -9.80665 * s2;
   const double t67 = 9.80665 * c2;
-  const double t68 = pi[19] * qd[1] + pi[20] * t62 + t60 * t61;
+  const double t68 = pi[19] * qd[1] + pi[21] * t62 + t60 * t61;
   const double t69 = pi[19] * t61 + pi[22] * t62 + qd[1] * t59;
-  const double t70 = pi[20] * t61 + pi[22] * qd[1];
+  const double t70 = pi[21] * t61 + pi[22] * qd[1];
   // ---- link 3, forward, V.1-V.8 ----
   const double t71 = qd[2] + t62;
   const double t72 = c3 * t61 + qd[1] * s3;
@@ -280,9 +280,9 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p(const double pi[98], const
   const double t131 = c5 * t110 + s5 * t111 - 0.384 * (t123 - t128);
   const double t132 = 0.384 * (t125 - t127) + t112;
   const double t133 = 0.384 * (t122 + t130) + s5 * t110 - c5 * t111;
-  const double t134 = pi[62] * t118 + t116 * t23 + t117 * t22;
+  const double t134 = pi[63] * t118 + t116 * t23 + t117 * t22;
   const double t135 = t116 * t17 + t117 * t23 + t118 * t24;
-  const double t136 = pi[62] * t117 + t116 * t24;
+  const double t136 = pi[63] * t117 + t116 * t24;
   // ---- link 6, forward, V.1-V.8 ----
   const double t137 = qd[5] + t118;
   const double t138 = c6 * t117 + s6 * t116;
@@ -320,12 +320,12 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p(const double pi[98], const
   const double t169 = t159 * t160;
   const double t170 = (t167 - t168) * pi[85] - (t163 - t169) * pi[86];
   const double t171 = (t163 + t169) * pi[85] + (t166 - t168) * pi[86];
-  const double t172 = pi[89] * t160 + pi[90] * t158 + t1 * t159;
+  const double t172 = pi[89] * t160 + pi[91] * t158 + t1 * t159;
   const double t173 = pi[89] * t159 + pi[92] * t158;
-  const double t174 = pi[90] * t159 + pi[92] * t160 + pi[93] * t158;
-  const double t175 = pi[86] * t154 + pi[89] * t165 + pi[90] * t163 + t1 * t164 + t160 * t174 - t158 * t173;
+  const double t174 = pi[91] * t159 + pi[92] * t160 + pi[93] * t158;
+  const double t175 = pi[86] * t154 + pi[89] * t165 + pi[91] * t163 + t1 * t164 + t160 * t174 - t158 * t173;
   const double t176 = pi[89] * t164 + pi[92] * t163 + t158 * t172 - pi[85] * t154 - t159 * t174;
-  const double t177 = (c7 * t153 - s7 * t152) * pi[85] + pi[90] * t164 + pi[92] * t165 + pi[93] * t163 + t159 * t173 - (c7 * t152 + s7 * t153) * pi[86] - t160 * t172;
+  const double t177 = (c7 * t153 - s7 * t152) * pi[85] + pi[91] * t164 + pi[92] * t165 + pi[93] * t163 + t159 * t173 - (c7 * t152 + s7 * t153) * pi[86] - t160 * t172;
   // ---- link 6, backward, V.9-V.11 ----
   const double t178 = (t142 + t150) * t3 + c7 * t170 + t148 * t5 - s7 * t171;
   const double t179 = (t137 * t139 - t143) * t3 + c7 * t171 + s7 * t170 + t149 * t5;
@@ -336,9 +336,9 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p(const double pi[98], const
   // ---- link 5, backward, V.9-V.11 ----
   const double t184 = (t121 + t129) * t16 + (t126 - t127) * pi[57] + c6 * t178 + s6 * t180;
   const double t185 = (t124 - t127) * t16 + t179 - (t121 - t129) * pi[57];
-  const double t186 = 0.384 * t185 + c6 * t181 + pi[62] * t123 + s6 * t183 + t116 * t136 + t121 * t23 + t122 * t22 - t118 * t135 - t132 * t16;
+  const double t186 = 0.384 * t185 + c6 * t181 + pi[63] * t123 + s6 * t183 + t116 * t136 + t121 * t23 + t122 * t22 - t118 * t135 - t132 * t16;
   const double t187 = s6 * t181 + t118 * t134 + t121 * t17 + t122 * t23 + t123 * t24 + t131 * t16 - c6 * t183 - pi[57] * t133 - t117 * t136;
-  const double t188 = pi[57] * t132 + pi[62] * t122 + t117 * t135 + t121 * t24 + t182 - 0.384 * t184 - t116 * t134;
+  const double t188 = pi[57] * t132 + pi[63] * t122 + t117 * t135 + t121 * t24 + t182 - 0.384 * t184 - t116 * t134;
   // ---- link 4, backward, V.9-V.11 ----
   const double t189 = c5 * t184 + s5 * t185 + t106 * t28 - (t100 - t108) * t26;
   const double t190 = s5 * t184 + t107 * t28 - (t101 + t95 * t97) * t26 - c5 * t185;
@@ -351,7 +351,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p(const double pi[98], const
   const double t196 = 0.316 * t195 + c4 * t192 + t50 * t77 + t54 * t78 + t55 * t76 + t71 * t94 - s4 * t194 - t39 * t90 - t73 * t93;
   const double t197 = c4 * t194 + s4 * t192 + t39 * t89 + t53 * t77 + t56 * t76 + t57 * t78 + t73 * t92 - 0.0825 * t195 - t41 * t91 - t72 * t94;
   const double t198 = t41 * t90 + t54 * t77 + t57 * t76 + t58 * t78 + t72 * t93 - 0.0825 * ((t77 - t88) * t39 - c4 * t191 - s4 * t189 - t41 * t85) - 0.316 * ((t76 + t86) * t39 + c4 * t189 + t41 * t83 - s4 * t191) - t193 - t71 * t92;
-  tau[0] = (pi[20] * t64 + pi[22] * qdd[1] + t197 + t61 * t69 - qd[1] * t68) * c2 + (pi[23] + pi[7]) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0] - (c3 * t196 + pi[19] * qdd[1] + pi[20] * t65 + qd[1] * t70 + s3 * t198 + t60 * t64 - t62 * t69) * s2;
+  tau[0] = (pi[21] * t64 + pi[22] * qdd[1] + t197 + t61 * t69 - qd[1] * t68) * c2 + (pi[23] + pi[6]) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0] - (c3 * t196 + pi[19] * qdd[1] + pi[21] * t65 + qd[1] * t70 + s3 * t198 + t60 * t64 - t62 * t69) * s2;
   tau[1] = (pi[17] + pi[30] + t42) * t66 + fc2 + pi[19] * t64 + pi[22] * t65 + pi[24] * qd[1] + pi[27] * qdd[1] + qdd[1] * t59 + s3 * t196 + t62 * t68 - c3 * t198 - pi[15] * t67 - t61 * t70;
   tau[2] = fc3 + pi[38] * qd[2] + pi[41] * qdd[2] + t197;
   tau[3] = fc4 + pi[52] * qd[3] + pi[55] * qdd[3] - t193;
@@ -362,7 +362,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p(const double pi[98], const
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included); parameters pi[] at run time
 // ops: 412 mul, 392 add, 0 div, 6 sin, 6 cos
-extern "C" void panda_mdh_improved_newton_euler_tau_p_f(const float pi[98], const float q[7], const float qd[7], const float qdd[7], float tau[7]) {
+extern "C" void panda_mdh_improved_newton_euler_tau_p_f(const float pi[98], const float q[7], const float qd[7], const float qdd[7], float* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT {
   (void)pi;
   (void)q;
   (void)qd;
@@ -386,7 +386,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p_f(const float pi[98], cons
   const float fc5 = qd[4] > 0.0f ? pi[67] : (qd[4] < 0.0f ? pi[68] : 0.0f);
   const float fc6 = qd[5] > 0.0f ? pi[81] : (qd[5] < 0.0f ? pi[82] : 0.0f);
   const float fc7 = qd[6] > 0.0f ? pi[95] : (qd[6] < 0.0f ? pi[96] : 0.0f);
-  const float t1 = pi[88] - pi[91];
+  const float t1 = pi[88] - pi[90];
   const float t2 = pi[70] + pi[84];
   const float t3 = pi[73] + pi[87];
   const float t4 = 0.088f * t2;
@@ -395,14 +395,14 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p_f(const float pi[98], cons
   const float t7 = -0.088f * t4;
   const float t8 = pi[75] - 0.088f * pi[72];
   const float t9 = pi[79] - 2.0f * t6 - t7;
-  const float t10 = pi[74] + pi[91] - t9;
+  const float t10 = pi[74] + pi[90] - t9;
   const float t11 = 0.088f * t5;
-  const float t12 = pi[76];
-  const float t13 = pi[77] + pi[91] - 2.0f * (t11 + t6) - t7;
+  const float t12 = pi[77];
+  const float t13 = pi[76] + pi[90] - 2.0f * (t11 + t6) - t7;
   const float t14 = -2.0f * t11;
   const float t15 = pi[56] + t2;
   const float t16 = pi[59] + pi[72];
-  const float t17 = pi[63] + t9;
+  const float t17 = pi[62] + t9;
   const float t18 = 0.384f * t15;
   const float t19 = -0.384f * pi[58];
   const float t20 = -0.384f * t18;
@@ -420,8 +420,8 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p_f(const float pi[98], cons
   const float t32 = pi[51] - 2.0f * t29 - t30;
   const float t33 = pi[46] + t21 - t32;
   const float t34 = -0.0825f * t28;
-  const float t35 = pi[48];
-  const float t36 = pi[49] + t21 - 2.0f * (t29 + t34) - t30;
+  const float t35 = pi[49];
+  const float t36 = pi[48] + t21 - 2.0f * (t29 + t34) - t30;
   const float t37 = -2.0f * t34;
   const float t38 = pi[28] + t25;
   const float t39 = pi[31] - pi[44];
@@ -439,12 +439,12 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p_f(const float pi[98], cons
   const float t51 = -0.316f * t41;
   const float t52 = 0.0825f * t41;
   const float t53 = pi[33] - 0.316f * t40 - t44 - t46 - t51;
-  const float t54 = pi[34];
+  const float t54 = pi[35];
   const float t55 = pi[33] - 0.0825f * t42 - t44 - t46 - t51;
-  const float t56 = pi[35] + t32 - 2.0f * (t45 + t52) - t48;
+  const float t56 = pi[34] + t32 - 2.0f * (t45 + t52) - t48;
   const float t57 = pi[36];
   const float t58 = -2.0f * t52;
-  const float t59 = pi[21] + t49;
+  const float t59 = pi[20] + t49;
   const float t60 = pi[18] + t49 - pi[23];
   // ---- link 2, forward, V.1-V.8 ----
   const float t61 = -qd[0] * s2;
@@ -454,9 +454,9 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p_f(const float pi[98], cons
   const float t65 = c2 * qdd[0] + s2 * t63;
   const float t66 = -9.80665f * s2;
   const float t67 = 9.80665f * c2;
-  const float t68 = pi[19] * qd[1] + pi[20] * t62 + t60 * t61;
+  const float t68 = pi[19] * qd[1] + pi[21] * t62 + t60 * t61;
   const float t69 = pi[19] * t61 + pi[22] * t62 + qd[1] * t59;
-  const float t70 = pi[20] * t61 + pi[22] * qd[1];
+  const float t70 = pi[21] * t61 + pi[22] * qd[1];
   // ---- link 3, forward, V.1-V.8 ----
   const float t71 = qd[2] + t62;
   const float t72 = c3 * t61 + qd[1] * s3;
@@ -523,9 +523,9 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p_f(const float pi[98], cons
   const float t131 = c5 * t110 + s5 * t111 - 0.384f * (t123 - t128);
   const float t132 = 0.384f * (t125 - t127) + t112;
   const float t133 = 0.384f * (t122 + t130) + s5 * t110 - c5 * t111;
-  const float t134 = pi[62] * t118 + t116 * t23 + t117 * t22;
+  const float t134 = pi[63] * t118 + t116 * t23 + t117 * t22;
   const float t135 = t116 * t17 + t117 * t23 + t118 * t24;
-  const float t136 = pi[62] * t117 + t116 * t24;
+  const float t136 = pi[63] * t117 + t116 * t24;
   // ---- link 6, forward, V.1-V.8 ----
   const float t137 = qd[5] + t118;
   const float t138 = c6 * t117 + s6 * t116;
@@ -563,12 +563,12 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p_f(const float pi[98], cons
   const float t169 = t159 * t160;
   const float t170 = (t167 - t168) * pi[85] - (t163 - t169) * pi[86];
   const float t171 = (t163 + t169) * pi[85] + (t166 - t168) * pi[86];
-  const float t172 = pi[89] * t160 + pi[90] * t158 + t1 * t159;
+  const float t172 = pi[89] * t160 + pi[91] * t158 + t1 * t159;
   const float t173 = pi[89] * t159 + pi[92] * t158;
-  const float t174 = pi[90] * t159 + pi[92] * t160 + pi[93] * t158;
-  const float t175 = pi[86] * t154 + pi[89] * t165 + pi[90] * t163 + t1 * t164 + t160 * t174 - t158 * t173;
+  const float t174 = pi[91] * t159 + pi[92] * t160 + pi[93] * t158;
+  const float t175 = pi[86] * t154 + pi[89] * t165 + pi[91] * t163 + t1 * t164 + t160 * t174 - t158 * t173;
   const float t176 = pi[89] * t164 + pi[92] * t163 + t158 * t172 - pi[85] * t154 - t159 * t174;
-  const float t177 = (c7 * t153 - s7 * t152) * pi[85] + pi[90] * t164 + pi[92] * t165 + pi[93] * t163 + t159 * t173 - (c7 * t152 + s7 * t153) * pi[86] - t160 * t172;
+  const float t177 = (c7 * t153 - s7 * t152) * pi[85] + pi[91] * t164 + pi[92] * t165 + pi[93] * t163 + t159 * t173 - (c7 * t152 + s7 * t153) * pi[86] - t160 * t172;
   // ---- link 6, backward, V.9-V.11 ----
   const float t178 = (t142 + t150) * t3 + c7 * t170 + t148 * t5 - s7 * t171;
   const float t179 = (t137 * t139 - t143) * t3 + c7 * t171 + s7 * t170 + t149 * t5;
@@ -579,9 +579,9 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p_f(const float pi[98], cons
   // ---- link 5, backward, V.9-V.11 ----
   const float t184 = (t121 + t129) * t16 + (t126 - t127) * pi[57] + c6 * t178 + s6 * t180;
   const float t185 = (t124 - t127) * t16 + t179 - (t121 - t129) * pi[57];
-  const float t186 = 0.384f * t185 + c6 * t181 + pi[62] * t123 + s6 * t183 + t116 * t136 + t121 * t23 + t122 * t22 - t118 * t135 - t132 * t16;
+  const float t186 = 0.384f * t185 + c6 * t181 + pi[63] * t123 + s6 * t183 + t116 * t136 + t121 * t23 + t122 * t22 - t118 * t135 - t132 * t16;
   const float t187 = s6 * t181 + t118 * t134 + t121 * t17 + t122 * t23 + t123 * t24 + t131 * t16 - c6 * t183 - pi[57] * t133 - t117 * t136;
-  const float t188 = pi[57] * t132 + pi[62] * t122 + t117 * t135 + t121 * t24 + t182 - 0.384f * t184 - t116 * t134;
+  const float t188 = pi[57] * t132 + pi[63] * t122 + t117 * t135 + t121 * t24 + t182 - 0.384f * t184 - t116 * t134;
   // ---- link 4, backward, V.9-V.11 ----
   const float t189 = c5 * t184 + s5 * t185 + t106 * t28 - (t100 - t108) * t26;
   const float t190 = s5 * t184 + t107 * t28 - (t101 + t95 * t97) * t26 - c5 * t185;
@@ -594,7 +594,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p_f(const float pi[98], cons
   const float t196 = 0.316f * t195 + c4 * t192 + t50 * t77 + t54 * t78 + t55 * t76 + t71 * t94 - s4 * t194 - t39 * t90 - t73 * t93;
   const float t197 = c4 * t194 + s4 * t192 + t39 * t89 + t53 * t77 + t56 * t76 + t57 * t78 + t73 * t92 - 0.0825f * t195 - t41 * t91 - t72 * t94;
   const float t198 = t41 * t90 + t54 * t77 + t57 * t76 + t58 * t78 + t72 * t93 - 0.0825f * ((t77 - t88) * t39 - c4 * t191 - s4 * t189 - t41 * t85) - 0.316f * ((t76 + t86) * t39 + c4 * t189 + t41 * t83 - s4 * t191) - t193 - t71 * t92;
-  tau[0] = (pi[20] * t64 + pi[22] * qdd[1] + t197 + t61 * t69 - qd[1] * t68) * c2 + (pi[23] + pi[7]) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0] - (c3 * t196 + pi[19] * qdd[1] + pi[20] * t65 + qd[1] * t70 + s3 * t198 + t60 * t64 - t62 * t69) * s2;
+  tau[0] = (pi[21] * t64 + pi[22] * qdd[1] + t197 + t61 * t69 - qd[1] * t68) * c2 + (pi[23] + pi[6]) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0] - (c3 * t196 + pi[19] * qdd[1] + pi[21] * t65 + qd[1] * t70 + s3 * t198 + t60 * t64 - t62 * t69) * s2;
   tau[1] = (pi[17] + pi[30] + t42) * t66 + fc2 + pi[19] * t64 + pi[22] * t65 + pi[24] * qd[1] + pi[27] * qdd[1] + qdd[1] * t59 + s3 * t196 + t62 * t68 - c3 * t198 - pi[15] * t67 - t61 * t70;
   tau[2] = fc3 + pi[38] * qd[2] + pi[41] * qdd[2] + t197;
   tau[3] = fc4 + pi[52] * qd[3] + pi[55] * qdd[3] - t193;
@@ -605,7 +605,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p_f(const float pi[98], cons
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included); parameters pi[] at run time
 // ops: 412 mul, 392 add, 0 div, 0 sin, 0 cos
-extern "C" void panda_mdh_improved_newton_euler_tau_p_sc(const double pi[98], const double s[7], const double c[7], const double qd[7], const double qdd[7], double tau[7]) {
+extern "C" void panda_mdh_improved_newton_euler_tau_p_sc(const double pi[98], const double s[7], const double c[7], const double qd[7], const double qdd[7], double* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT {
   (void)pi;
   (void)s;
   (void)c;
@@ -630,7 +630,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p_sc(const double pi[98], co
   const double fc5 = qd[4] > 0.0 ? pi[67] : (qd[4] < 0.0 ? pi[68] : 0.0);
   const double fc6 = qd[5] > 0.0 ? pi[81] : (qd[5] < 0.0 ? pi[82] : 0.0);
   const double fc7 = qd[6] > 0.0 ? pi[95] : (qd[6] < 0.0 ? pi[96] : 0.0);
-  const double t1 = pi[88] - pi[91];
+  const double t1 = pi[88] - pi[90];
   const double t2 = pi[70] + pi[84];
   const double t3 = pi[73] + pi[87];
   const double t4 = 0.088 * t2;
@@ -639,14 +639,14 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p_sc(const double pi[98], co
   const double t7 = -0.088 * t4;
   const double t8 = pi[75] - 0.088 * pi[72];
   const double t9 = pi[79] - 2.0 * t6 - t7;
-  const double t10 = pi[74] + pi[91] - t9;
+  const double t10 = pi[74] + pi[90] - t9;
   const double t11 = 0.088 * t5;
-  const double t12 = pi[76];
-  const double t13 = pi[77] + pi[91] - 2.0 * (t11 + t6) - t7;
+  const double t12 = pi[77];
+  const double t13 = pi[76] + pi[90] - 2.0 * (t11 + t6) - t7;
   const double t14 = -2.0 * t11;
   const double t15 = pi[56] + t2;
   const double t16 = pi[59] + pi[72];
-  const double t17 = pi[63] + t9;
+  const double t17 = pi[62] + t9;
   const double t18 = 0.384 * t15;
   const double t19 = -0.384 * pi[58];
   const double t20 = -0.384 * t18;
@@ -664,8 +664,8 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p_sc(const double pi[98], co
   const double t32 = pi[51] - 2.0 * t29 - t30;
   const double t33 = pi[46] + t21 - t32;
   const double t34 = -0.0825 * t28;
-  const double t35 = pi[48];
-  const double t36 = pi[49] + t21 - 2.0 * (t29 + t34) - t30;
+  const double t35 = pi[49];
+  const double t36 = pi[48] + t21 - 2.0 * (t29 + t34) - t30;
   const double t37 = -2.0 * t34;
   const double t38 = pi[28] + t25;
   const double t39 = pi[31] - pi[44];
@@ -683,12 +683,12 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p_sc(const double pi[98], co
   const double t51 = -0.316 * t41;
   const double t52 = 0.0825 * t41;
   const double t53 = pi[33] - 0.316 * t40 - t44 - t46 - t51;
-  const double t54 = pi[34];
+  const double t54 = pi[35];
   const double t55 = pi[33] - 0.0825 * t42 - t44 - t46 - t51;
-  const double t56 = pi[35] + t32 - 2.0 * (t45 + t52) - t48;
+  const double t56 = pi[34] + t32 - 2.0 * (t45 + t52) - t48;
   const double t57 = pi[36];
   const double t58 = -2.0 * t52;
-  const double t59 = pi[21] + t49;
+  const double t59 = pi[20] + t49;
   const double t60 = pi[18] + t49 - pi[23];
   // ---- link 2, forward, V.1-V.8 ----
   const double t61 = -qd[0] * s2;
@@ -698,9 +698,9 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p_sc(const double pi[98], co
   const double t65 = c2 * qdd[0] + s2 * t63;
   const double t66 = -9.80665 * s2;
   const double t67 = 9.80665 * c2;
-  const double t68 = pi[19] * qd[1] + pi[20] * t62 + t60 * t61;
+  const double t68 = pi[19] * qd[1] + pi[21] * t62 + t60 * t61;
   const double t69 = pi[19] * t61 + pi[22] * t62 + qd[1] * t59;
-  const double t70 = pi[20] * t61 + pi[22] * qd[1];
+  const double t70 = pi[21] * t61 + pi[22] * qd[1];
   // ---- link 3, forward, V.1-V.8 ----
   const double t71 = qd[2] + t62;
   const double t72 = c3 * t61 + qd[1] * s3;
@@ -767,9 +767,9 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p_sc(const double pi[98], co
   const double t131 = c5 * t110 + s5 * t111 - 0.384 * (t123 - t128);
   const double t132 = 0.384 * (t125 - t127) + t112;
   const double t133 = 0.384 * (t122 + t130) + s5 * t110 - c5 * t111;
-  const double t134 = pi[62] * t118 + t116 * t23 + t117 * t22;
+  const double t134 = pi[63] * t118 + t116 * t23 + t117 * t22;
   const double t135 = t116 * t17 + t117 * t23 + t118 * t24;
-  const double t136 = pi[62] * t117 + t116 * t24;
+  const double t136 = pi[63] * t117 + t116 * t24;
   // ---- link 6, forward, V.1-V.8 ----
   const double t137 = qd[5] + t118;
   const double t138 = c6 * t117 + s6 * t116;
@@ -807,12 +807,12 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p_sc(const double pi[98], co
   const double t169 = t159 * t160;
   const double t170 = (t167 - t168) * pi[85] - (t163 - t169) * pi[86];
   const double t171 = (t163 + t169) * pi[85] + (t166 - t168) * pi[86];
-  const double t172 = pi[89] * t160 + pi[90] * t158 + t1 * t159;
+  const double t172 = pi[89] * t160 + pi[91] * t158 + t1 * t159;
   const double t173 = pi[89] * t159 + pi[92] * t158;
-  const double t174 = pi[90] * t159 + pi[92] * t160 + pi[93] * t158;
-  const double t175 = pi[86] * t154 + pi[89] * t165 + pi[90] * t163 + t1 * t164 + t160 * t174 - t158 * t173;
+  const double t174 = pi[91] * t159 + pi[92] * t160 + pi[93] * t158;
+  const double t175 = pi[86] * t154 + pi[89] * t165 + pi[91] * t163 + t1 * t164 + t160 * t174 - t158 * t173;
   const double t176 = pi[89] * t164 + pi[92] * t163 + t158 * t172 - pi[85] * t154 - t159 * t174;
-  const double t177 = (c7 * t153 - s7 * t152) * pi[85] + pi[90] * t164 + pi[92] * t165 + pi[93] * t163 + t159 * t173 - (c7 * t152 + s7 * t153) * pi[86] - t160 * t172;
+  const double t177 = (c7 * t153 - s7 * t152) * pi[85] + pi[91] * t164 + pi[92] * t165 + pi[93] * t163 + t159 * t173 - (c7 * t152 + s7 * t153) * pi[86] - t160 * t172;
   // ---- link 6, backward, V.9-V.11 ----
   const double t178 = (t142 + t150) * t3 + c7 * t170 + t148 * t5 - s7 * t171;
   const double t179 = (t137 * t139 - t143) * t3 + c7 * t171 + s7 * t170 + t149 * t5;
@@ -823,9 +823,9 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p_sc(const double pi[98], co
   // ---- link 5, backward, V.9-V.11 ----
   const double t184 = (t121 + t129) * t16 + (t126 - t127) * pi[57] + c6 * t178 + s6 * t180;
   const double t185 = (t124 - t127) * t16 + t179 - (t121 - t129) * pi[57];
-  const double t186 = 0.384 * t185 + c6 * t181 + pi[62] * t123 + s6 * t183 + t116 * t136 + t121 * t23 + t122 * t22 - t118 * t135 - t132 * t16;
+  const double t186 = 0.384 * t185 + c6 * t181 + pi[63] * t123 + s6 * t183 + t116 * t136 + t121 * t23 + t122 * t22 - t118 * t135 - t132 * t16;
   const double t187 = s6 * t181 + t118 * t134 + t121 * t17 + t122 * t23 + t123 * t24 + t131 * t16 - c6 * t183 - pi[57] * t133 - t117 * t136;
-  const double t188 = pi[57] * t132 + pi[62] * t122 + t117 * t135 + t121 * t24 + t182 - 0.384 * t184 - t116 * t134;
+  const double t188 = pi[57] * t132 + pi[63] * t122 + t117 * t135 + t121 * t24 + t182 - 0.384 * t184 - t116 * t134;
   // ---- link 4, backward, V.9-V.11 ----
   const double t189 = c5 * t184 + s5 * t185 + t106 * t28 - (t100 - t108) * t26;
   const double t190 = s5 * t184 + t107 * t28 - (t101 + t95 * t97) * t26 - c5 * t185;
@@ -838,7 +838,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p_sc(const double pi[98], co
   const double t196 = 0.316 * t195 + c4 * t192 + t50 * t77 + t54 * t78 + t55 * t76 + t71 * t94 - s4 * t194 - t39 * t90 - t73 * t93;
   const double t197 = c4 * t194 + s4 * t192 + t39 * t89 + t53 * t77 + t56 * t76 + t57 * t78 + t73 * t92 - 0.0825 * t195 - t41 * t91 - t72 * t94;
   const double t198 = t41 * t90 + t54 * t77 + t57 * t76 + t58 * t78 + t72 * t93 - 0.0825 * ((t77 - t88) * t39 - c4 * t191 - s4 * t189 - t41 * t85) - 0.316 * ((t76 + t86) * t39 + c4 * t189 + t41 * t83 - s4 * t191) - t193 - t71 * t92;
-  tau[0] = (pi[20] * t64 + pi[22] * qdd[1] + t197 + t61 * t69 - qd[1] * t68) * c2 + (pi[23] + pi[7]) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0] - (c3 * t196 + pi[19] * qdd[1] + pi[20] * t65 + qd[1] * t70 + s3 * t198 + t60 * t64 - t62 * t69) * s2;
+  tau[0] = (pi[21] * t64 + pi[22] * qdd[1] + t197 + t61 * t69 - qd[1] * t68) * c2 + (pi[23] + pi[6]) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0] - (c3 * t196 + pi[19] * qdd[1] + pi[21] * t65 + qd[1] * t70 + s3 * t198 + t60 * t64 - t62 * t69) * s2;
   tau[1] = (pi[17] + pi[30] + t42) * t66 + fc2 + pi[19] * t64 + pi[22] * t65 + pi[24] * qd[1] + pi[27] * qdd[1] + qdd[1] * t59 + s3 * t196 + t62 * t68 - c3 * t198 - pi[15] * t67 - t61 * t70;
   tau[2] = fc3 + pi[38] * qd[2] + pi[41] * qdd[2] + t197;
   tau[3] = fc4 + pi[52] * qd[3] + pi[55] * qdd[3] - t193;
@@ -849,7 +849,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p_sc(const double pi[98], co
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included); parameters pi[] at run time
 // ops: 412 mul, 392 add, 0 div, 0 sin, 0 cos
-extern "C" void panda_mdh_improved_newton_euler_tau_p_sc_f(const float pi[98], const float s[7], const float c[7], const float qd[7], const float qdd[7], float tau[7]) {
+extern "C" void panda_mdh_improved_newton_euler_tau_p_sc_f(const float pi[98], const float s[7], const float c[7], const float qd[7], const float qdd[7], float* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT {
   (void)pi;
   (void)s;
   (void)c;
@@ -874,7 +874,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p_sc_f(const float pi[98], c
   const float fc5 = qd[4] > 0.0f ? pi[67] : (qd[4] < 0.0f ? pi[68] : 0.0f);
   const float fc6 = qd[5] > 0.0f ? pi[81] : (qd[5] < 0.0f ? pi[82] : 0.0f);
   const float fc7 = qd[6] > 0.0f ? pi[95] : (qd[6] < 0.0f ? pi[96] : 0.0f);
-  const float t1 = pi[88] - pi[91];
+  const float t1 = pi[88] - pi[90];
   const float t2 = pi[70] + pi[84];
   const float t3 = pi[73] + pi[87];
   const float t4 = 0.088f * t2;
@@ -883,14 +883,14 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p_sc_f(const float pi[98], c
   const float t7 = -0.088f * t4;
   const float t8 = pi[75] - 0.088f * pi[72];
   const float t9 = pi[79] - 2.0f * t6 - t7;
-  const float t10 = pi[74] + pi[91] - t9;
+  const float t10 = pi[74] + pi[90] - t9;
   const float t11 = 0.088f * t5;
-  const float t12 = pi[76];
-  const float t13 = pi[77] + pi[91] - 2.0f * (t11 + t6) - t7;
+  const float t12 = pi[77];
+  const float t13 = pi[76] + pi[90] - 2.0f * (t11 + t6) - t7;
   const float t14 = -2.0f * t11;
   const float t15 = pi[56] + t2;
   const float t16 = pi[59] + pi[72];
-  const float t17 = pi[63] + t9;
+  const float t17 = pi[62] + t9;
   const float t18 = 0.384f * t15;
   const float t19 = -0.384f * pi[58];
   const float t20 = -0.384f * t18;
@@ -908,8 +908,8 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p_sc_f(const float pi[98], c
   const float t32 = pi[51] - 2.0f * t29 - t30;
   const float t33 = pi[46] + t21 - t32;
   const float t34 = -0.0825f * t28;
-  const float t35 = pi[48];
-  const float t36 = pi[49] + t21 - 2.0f * (t29 + t34) - t30;
+  const float t35 = pi[49];
+  const float t36 = pi[48] + t21 - 2.0f * (t29 + t34) - t30;
   const float t37 = -2.0f * t34;
   const float t38 = pi[28] + t25;
   const float t39 = pi[31] - pi[44];
@@ -927,12 +927,12 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p_sc_f(const float pi[98], c
   const float t51 = -0.316f * t41;
   const float t52 = 0.0825f * t41;
   const float t53 = pi[33] - 0.316f * t40 - t44 - t46 - t51;
-  const float t54 = pi[34];
+  const float t54 = pi[35];
   const float t55 = pi[33] - 0.0825f * t42 - t44 - t46 - t51;
-  const float t56 = pi[35] + t32 - 2.0f * (t45 + t52) - t48;
+  const float t56 = pi[34] + t32 - 2.0f * (t45 + t52) - t48;
   const float t57 = pi[36];
   const float t58 = -2.0f * t52;
-  const float t59 = pi[21] + t49;
+  const float t59 = pi[20] + t49;
   const float t60 = pi[18] + t49 - pi[23];
   // ---- link 2, forward, V.1-V.8 ----
   const float t61 = -qd[0] * s2;
@@ -942,9 +942,9 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p_sc_f(const float pi[98], c
   const float t65 = c2 * qdd[0] + s2 * t63;
   const float t66 = -9.80665f * s2;
   const float t67 = 9.80665f * c2;
-  const float t68 = pi[19] * qd[1] + pi[20] * t62 + t60 * t61;
+  const float t68 = pi[19] * qd[1] + pi[21] * t62 + t60 * t61;
   const float t69 = pi[19] * t61 + pi[22] * t62 + qd[1] * t59;
-  const float t70 = pi[20] * t61 + pi[22] * qd[1];
+  const float t70 = pi[21] * t61 + pi[22] * qd[1];
   // ---- link 3, forward, V.1-V.8 ----
   const float t71 = qd[2] + t62;
   const float t72 = c3 * t61 + qd[1] * s3;
@@ -1011,9 +1011,9 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p_sc_f(const float pi[98], c
   const float t131 = c5 * t110 + s5 * t111 - 0.384f * (t123 - t128);
   const float t132 = 0.384f * (t125 - t127) + t112;
   const float t133 = 0.384f * (t122 + t130) + s5 * t110 - c5 * t111;
-  const float t134 = pi[62] * t118 + t116 * t23 + t117 * t22;
+  const float t134 = pi[63] * t118 + t116 * t23 + t117 * t22;
   const float t135 = t116 * t17 + t117 * t23 + t118 * t24;
-  const float t136 = pi[62] * t117 + t116 * t24;
+  const float t136 = pi[63] * t117 + t116 * t24;
   // ---- link 6, forward, V.1-V.8 ----
   const float t137 = qd[5] + t118;
   const float t138 = c6 * t117 + s6 * t116;
@@ -1051,12 +1051,12 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p_sc_f(const float pi[98], c
   const float t169 = t159 * t160;
   const float t170 = (t167 - t168) * pi[85] - (t163 - t169) * pi[86];
   const float t171 = (t163 + t169) * pi[85] + (t166 - t168) * pi[86];
-  const float t172 = pi[89] * t160 + pi[90] * t158 + t1 * t159;
+  const float t172 = pi[89] * t160 + pi[91] * t158 + t1 * t159;
   const float t173 = pi[89] * t159 + pi[92] * t158;
-  const float t174 = pi[90] * t159 + pi[92] * t160 + pi[93] * t158;
-  const float t175 = pi[86] * t154 + pi[89] * t165 + pi[90] * t163 + t1 * t164 + t160 * t174 - t158 * t173;
+  const float t174 = pi[91] * t159 + pi[92] * t160 + pi[93] * t158;
+  const float t175 = pi[86] * t154 + pi[89] * t165 + pi[91] * t163 + t1 * t164 + t160 * t174 - t158 * t173;
   const float t176 = pi[89] * t164 + pi[92] * t163 + t158 * t172 - pi[85] * t154 - t159 * t174;
-  const float t177 = (c7 * t153 - s7 * t152) * pi[85] + pi[90] * t164 + pi[92] * t165 + pi[93] * t163 + t159 * t173 - (c7 * t152 + s7 * t153) * pi[86] - t160 * t172;
+  const float t177 = (c7 * t153 - s7 * t152) * pi[85] + pi[91] * t164 + pi[92] * t165 + pi[93] * t163 + t159 * t173 - (c7 * t152 + s7 * t153) * pi[86] - t160 * t172;
   // ---- link 6, backward, V.9-V.11 ----
   const float t178 = (t142 + t150) * t3 + c7 * t170 + t148 * t5 - s7 * t171;
   const float t179 = (t137 * t139 - t143) * t3 + c7 * t171 + s7 * t170 + t149 * t5;
@@ -1067,9 +1067,9 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p_sc_f(const float pi[98], c
   // ---- link 5, backward, V.9-V.11 ----
   const float t184 = (t121 + t129) * t16 + (t126 - t127) * pi[57] + c6 * t178 + s6 * t180;
   const float t185 = (t124 - t127) * t16 + t179 - (t121 - t129) * pi[57];
-  const float t186 = 0.384f * t185 + c6 * t181 + pi[62] * t123 + s6 * t183 + t116 * t136 + t121 * t23 + t122 * t22 - t118 * t135 - t132 * t16;
+  const float t186 = 0.384f * t185 + c6 * t181 + pi[63] * t123 + s6 * t183 + t116 * t136 + t121 * t23 + t122 * t22 - t118 * t135 - t132 * t16;
   const float t187 = s6 * t181 + t118 * t134 + t121 * t17 + t122 * t23 + t123 * t24 + t131 * t16 - c6 * t183 - pi[57] * t133 - t117 * t136;
-  const float t188 = pi[57] * t132 + pi[62] * t122 + t117 * t135 + t121 * t24 + t182 - 0.384f * t184 - t116 * t134;
+  const float t188 = pi[57] * t132 + pi[63] * t122 + t117 * t135 + t121 * t24 + t182 - 0.384f * t184 - t116 * t134;
   // ---- link 4, backward, V.9-V.11 ----
   const float t189 = c5 * t184 + s5 * t185 + t106 * t28 - (t100 - t108) * t26;
   const float t190 = s5 * t184 + t107 * t28 - (t101 + t95 * t97) * t26 - c5 * t185;
@@ -1082,13 +1082,582 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p_sc_f(const float pi[98], c
   const float t196 = 0.316f * t195 + c4 * t192 + t50 * t77 + t54 * t78 + t55 * t76 + t71 * t94 - s4 * t194 - t39 * t90 - t73 * t93;
   const float t197 = c4 * t194 + s4 * t192 + t39 * t89 + t53 * t77 + t56 * t76 + t57 * t78 + t73 * t92 - 0.0825f * t195 - t41 * t91 - t72 * t94;
   const float t198 = t41 * t90 + t54 * t77 + t57 * t76 + t58 * t78 + t72 * t93 - 0.0825f * ((t77 - t88) * t39 - c4 * t191 - s4 * t189 - t41 * t85) - 0.316f * ((t76 + t86) * t39 + c4 * t189 + t41 * t83 - s4 * t191) - t193 - t71 * t92;
-  tau[0] = (pi[20] * t64 + pi[22] * qdd[1] + t197 + t61 * t69 - qd[1] * t68) * c2 + (pi[23] + pi[7]) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0] - (c3 * t196 + pi[19] * qdd[1] + pi[20] * t65 + qd[1] * t70 + s3 * t198 + t60 * t64 - t62 * t69) * s2;
+  tau[0] = (pi[21] * t64 + pi[22] * qdd[1] + t197 + t61 * t69 - qd[1] * t68) * c2 + (pi[23] + pi[6]) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0] - (c3 * t196 + pi[19] * qdd[1] + pi[21] * t65 + qd[1] * t70 + s3 * t198 + t60 * t64 - t62 * t69) * s2;
   tau[1] = (pi[17] + pi[30] + t42) * t66 + fc2 + pi[19] * t64 + pi[22] * t65 + pi[24] * qd[1] + pi[27] * qdd[1] + qdd[1] * t59 + s3 * t196 + t62 * t68 - c3 * t198 - pi[15] * t67 - t61 * t70;
   tau[2] = fc3 + pi[38] * qd[2] + pi[41] * qdd[2] + t197;
   tau[3] = fc4 + pi[52] * qd[3] + pi[55] * qdd[3] - t193;
   tau[4] = fc5 + pi[66] * qd[4] + pi[69] * qdd[4] + t187;
   tau[5] = fc6 + pi[80] * qd[5] + pi[83] * qdd[5] + t182;
   tau[6] = fc7 + pi[94] * qd[6] + pi[97] * qdd[6] + t177;
+}
+
+// count states, rows one after the other: panda_mdh_improved_newton_euler_tau_p for state k at x + k * size
+// ops: per state those of panda_mdh_improved_newton_euler_tau_p
+extern "C" void panda_mdh_improved_newton_euler_tau_p_batch(size_t count, const double pi[98], const double* q, const double* qd, const double* qdd, double* DYNGEN_RESTRICT tau) DYNGEN_NOEXCEPT {
+  const size_t W = 8;
+  for (size_t b = 0; b < count; b += W) {
+    const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
+    double in_q[7][8];
+    double in_qd[7][8];
+    double in_qdd[7][8];
+    for (size_t l = 0; l < W; ++l) {
+      const size_t k = b + (l < m ? l : m - 1);
+      for (size_t i = 0; i < 7; ++i) in_q[i][l] = q[k * 7 + i];
+      for (size_t i = 0; i < 7; ++i) in_qd[i][l] = qd[k * 7 + i];
+      for (size_t i = 0; i < 7; ++i) in_qdd[i][l] = qdd[k * 7 + i];
+    }
+    double trig_q[48], trig_s[48], trig_c[48];
+    for (size_t l = 0; l < W; ++l) {
+      trig_q[0 + l] = in_q[1][l];
+      trig_q[8 + l] = in_q[2][l];
+      trig_q[16 + l] = in_q[3][l];
+      trig_q[24 + l] = in_q[4][l];
+      trig_q[32 + l] = in_q[5][l];
+      trig_q[40 + l] = in_q[6][l];
+    }
+    dyngen_sincos(trig_q, trig_s, trig_c);
+    double out_tau[7][8];
+    for (size_t l = 0; l < W; ++l) {
+      const double q[7] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l], in_q[6][l]};
+      const double qd[7] = {in_qd[0][l], in_qd[1][l], in_qd[2][l], in_qd[3][l], in_qd[4][l], in_qd[5][l], in_qd[6][l]};
+      const double qdd[7] = {in_qdd[0][l], in_qdd[1][l], in_qdd[2][l], in_qdd[3][l], in_qdd[4][l], in_qdd[5][l], in_qdd[6][l]};
+      const double s2 = trig_s[0 + l];
+      const double c2 = trig_c[0 + l];
+      const double s3 = trig_s[8 + l];
+      const double c3 = trig_c[8 + l];
+      const double s4 = trig_s[16 + l];
+      const double c4 = trig_c[16 + l];
+      const double s5 = trig_s[24 + l];
+      const double c5 = trig_c[24 + l];
+      const double s6 = trig_s[32 + l];
+      const double c6 = trig_c[32 + l];
+      const double s7 = trig_s[40 + l];
+      const double c7 = trig_c[40 + l];
+      double tau[7];
+      (void)pi;
+      (void)q;
+      (void)qd;
+      (void)qdd;
+      const double fc1 = qd[0] > 0.0 ? pi[11] : (qd[0] < 0.0 ? pi[12] : 0.0);
+      const double fc2 = qd[1] > 0.0 ? pi[25] : (qd[1] < 0.0 ? pi[26] : 0.0);
+      const double fc3 = qd[2] > 0.0 ? pi[39] : (qd[2] < 0.0 ? pi[40] : 0.0);
+      const double fc4 = qd[3] > 0.0 ? pi[53] : (qd[3] < 0.0 ? pi[54] : 0.0);
+      const double fc5 = qd[4] > 0.0 ? pi[67] : (qd[4] < 0.0 ? pi[68] : 0.0);
+      const double fc6 = qd[5] > 0.0 ? pi[81] : (qd[5] < 0.0 ? pi[82] : 0.0);
+      const double fc7 = qd[6] > 0.0 ? pi[95] : (qd[6] < 0.0 ? pi[96] : 0.0);
+      const double t1 = pi[88] - pi[90];
+      const double t2 = pi[70] + pi[84];
+      const double t3 = pi[73] + pi[87];
+      const double t4 = 0.088 * t2;
+      const double t5 = pi[71] + t4;
+      const double t6 = -0.088 * pi[71];
+      const double t7 = -0.088 * t4;
+      const double t8 = pi[75] - 0.088 * pi[72];
+      const double t9 = pi[79] - 2.0 * t6 - t7;
+      const double t10 = pi[74] + pi[90] - t9;
+      const double t11 = 0.088 * t5;
+      const double t12 = pi[77];
+      const double t13 = pi[76] + pi[90] - 2.0 * (t11 + t6) - t7;
+      const double t14 = -2.0 * t11;
+      const double t15 = pi[56] + t2;
+      const double t16 = pi[59] + pi[72];
+      const double t17 = pi[62] + t9;
+      const double t18 = 0.384 * t15;
+      const double t19 = -0.384 * pi[58];
+      const double t20 = -0.384 * t18;
+      const double t21 = pi[65] - 2.0 * t19 - t20;
+      const double t22 = pi[60] + t9 - 2.0 * t19 - t20 - t21;
+      const double t23 = pi[61];
+      const double t24 = pi[64];
+      const double t25 = pi[42] + t15;
+      const double t26 = pi[45] + pi[58] + t18;
+      const double t27 = -0.0825 * t25;
+      const double t28 = pi[43] + t27;
+      const double t29 = 0.0825 * pi[43];
+      const double t30 = 0.0825 * t27;
+      const double t31 = -(0.0825 * pi[44] + pi[47]);
+      const double t32 = pi[51] - 2.0 * t29 - t30;
+      const double t33 = pi[46] + t21 - t32;
+      const double t34 = -0.0825 * t28;
+      const double t35 = pi[49];
+      const double t36 = pi[48] + t21 - 2.0 * (t29 + t34) - t30;
+      const double t37 = -2.0 * t34;
+      const double t38 = pi[28] + t25;
+      const double t39 = pi[31] - pi[44];
+      const double t40 = 0.0825 * t38;
+      const double t41 = pi[29] + t40;
+      const double t42 = 0.316 * t38;
+      const double t43 = -0.316 * pi[30];
+      const double t44 = 0.316 * pi[29];
+      const double t45 = -0.0825 * pi[29];
+      const double t46 = 0.0825 * pi[30];
+      const double t47 = -0.316 * t42;
+      const double t48 = -0.0825 * t40;
+      const double t49 = pi[37] - 2.0 * (t43 + t45) - t47 - t48;
+      const double t50 = pi[32] + t32 - 2.0 * t43 - t47 - t49;
+      const double t51 = -0.316 * t41;
+      const double t52 = 0.0825 * t41;
+      const double t53 = pi[33] - 0.316 * t40 - t44 - t46 - t51;
+      const double t54 = pi[35];
+      const double t55 = pi[33] - 0.0825 * t42 - t44 - t46 - t51;
+      const double t56 = pi[34] + t32 - 2.0 * (t45 + t52) - t48;
+      const double t57 = pi[36];
+      const double t58 = -2.0 * t52;
+      const double t59 = pi[20] + t49;
+      const double t60 = pi[18] + t49 - pi[23];
+      // ---- link 2, forward, V.1-V.8 ----
+      const double t61 = -qd[0] * s2;
+      const double t62 = c2 * qd[0];
+      const double t63 = -qd[0] * qd[1];
+      const double t64 = c2 * t63 - qdd[0] * s2;
+      const double t65 = c2 * qdd[0] + s2 * t63;
+      const double t66 = -9.80665 * s2;
+      const double t67 = 9.80665 * c2;
+      const double t68 = pi[19] * qd[1] + pi[21] * t62 + t60 * t61;
+      const double t69 = pi[19] * t61 + pi[22] * t62 + qd[1] * t59;
+      const double t70 = pi[21] * t61 + pi[22] * qd[1];
+      // ---- link 3, forward, V.1-V.8 ----
+      const double t71 = qd[2] + t62;
+      const double t72 = c3 * t61 + qd[1] * s3;
+      const double t73 = s3 * t61 - c3 * qd[1];
+      const double t74 = qd[1] * qd[2] + t64;
+      const double t75 = qdd[1] - qd[2] * t61;
+      const double t76 = qdd[2] + t65;
+      const double t77 = c3 * t74 + s3 * t75;
+      const double t78 = s3 * t74 - c3 * t75;
+      const double t79 = t73 * t73;
+      const double t80 = t71 * t71;
+      const double t81 = t72 * t72;
+      const double t82 = t79 + t80 + t81;
+      const double t83 = t81 - t82;
+      const double t84 = t71 * t72;
+      const double t85 = t78 + t84;
+      const double t86 = t72 * t73;
+      const double t87 = t86 - t76;
+      const double t88 = t71 * t73;
+      const double t89 = 0.0825 * t83 + c3 * t66 - 0.316 * (t78 - t84);
+      const double t90 = 0.0825 * t85 + 0.316 * (t80 - t82) + t67;
+      const double t91 = 0.0825 * t87 + 0.316 * (t77 + t88) + s3 * t66;
+      const double t92 = t50 * t72 + t54 * t73 + t55 * t71;
+      const double t93 = t53 * t72 + t56 * t71 + t57 * t73;
+      const double t94 = t54 * t72 + t57 * t71 + t58 * t73;
+      // ---- link 4, forward, V.1-V.8 ----
+      const double t95 = qd[3] + t73;
+      const double t96 = c4 * t72 + s4 * t71;
+      const double t97 = c4 * t71 - s4 * t72;
+      const double t98 = qd[3] * t71 + t77;
+      const double t99 = t76 - qd[3] * t72;
+      const double t100 = qdd[3] + t78;
+      const double t101 = c4 * t98 + s4 * t99;
+      const double t102 = c4 * t99 - s4 * t98;
+      const double t103 = t97 * t97;
+      const double t104 = t96 * t96;
+      const double t105 = t103 + t104 + t95 * t95;
+      const double t106 = t104 - t105;
+      const double t107 = t102 - t95 * t96;
+      const double t108 = t96 * t97;
+      const double t109 = t100 + t108;
+      const double t110 = c4 * t89 + s4 * t90 - 0.0825 * t106;
+      const double t111 = -(0.0825 * t107 + t91);
+      const double t112 = c4 * t90 - 0.0825 * t109 - s4 * t89;
+      const double t113 = t31 * t95 + t33 * t96 + t35 * t97;
+      const double t114 = pi[50] * t97 - t31 * t96 - t36 * t95;
+      const double t115 = t35 * t96 + t37 * t97 - pi[50] * t95;
+      // ---- link 5, forward, V.1-V.8 ----
+      const double t116 = qd[4] + t97;
+      const double t117 = c5 * t96 - s5 * t95;
+      const double t118 = c5 * t95 + s5 * t96;
+      const double t119 = t101 - qd[4] * t95;
+      const double t120 = -(qd[4] * t96 + t100);
+      const double t121 = qdd[4] + t102;
+      const double t122 = c5 * t119 + s5 * t120;
+      const double t123 = s5 * t119 - c5 * t120;
+      const double t124 = t118 * t118;
+      const double t125 = t116 * t116;
+      const double t126 = t117 * t117;
+      const double t127 = t124 + t125 + t126;
+      const double t128 = t116 * t117;
+      const double t129 = t117 * t118;
+      const double t130 = t116 * t118;
+      const double t131 = c5 * t110 + s5 * t111 - 0.384 * (t123 - t128);
+      const double t132 = 0.384 * (t125 - t127) + t112;
+      const double t133 = 0.384 * (t122 + t130) + s5 * t110 - c5 * t111;
+      const double t134 = pi[63] * t118 + t116 * t23 + t117 * t22;
+      const double t135 = t116 * t17 + t117 * t23 + t118 * t24;
+      const double t136 = pi[63] * t117 + t116 * t24;
+      // ---- link 6, forward, V.1-V.8 ----
+      const double t137 = qd[5] + t118;
+      const double t138 = c6 * t117 + s6 * t116;
+      const double t139 = s6 * t117 - c6 * t116;
+      const double t140 = qd[5] * t116 + t122;
+      const double t141 = t121 - qd[5] * t117;
+      const double t142 = qdd[5] + t123;
+      const double t143 = c6 * t140 + s6 * t141;
+      const double t144 = s6 * t140 - c6 * t141;
+      const double t145 = t139 * t139;
+      const double t146 = t138 * t138;
+      const double t147 = t137 * t137 + t145 + t146;
+      const double t148 = t146 - t147;
+      const double t149 = t137 * t138 + t144;
+      const double t150 = t138 * t139;
+      const double t151 = t150 - t142;
+      const double t152 = 0.088 * t148 + c6 * t131 + s6 * t132;
+      const double t153 = 0.088 * t149 + t133;
+      const double t154 = 0.088 * t151 + s6 * t131 - c6 * t132;
+      const double t155 = t10 * t138 + t12 * t139 + t137 * t8;
+      const double t156 = pi[78] * t139 + t13 * t137 + t138 * t8;
+      const double t157 = pi[78] * t137 + t12 * t138 + t139 * t14;
+      // ---- link 7, forward, V.1-V.8 ----
+      const double t158 = qd[6] + t139;
+      const double t159 = c7 * t138 + s7 * t137;
+      const double t160 = c7 * t137 - s7 * t138;
+      const double t161 = qd[6] * t137 + t143;
+      const double t162 = t142 - qd[6] * t138;
+      const double t163 = qdd[6] + t144;
+      const double t164 = c7 * t161 + s7 * t162;
+      const double t165 = c7 * t162 - s7 * t161;
+      const double t166 = t160 * t160;
+      const double t167 = t159 * t159;
+      const double t168 = t158 * t158 + t166 + t167;
+      const double t169 = t159 * t160;
+      const double t170 = (t167 - t168) * pi[85] - (t163 - t169) * pi[86];
+      const double t171 = (t163 + t169) * pi[85] + (t166 - t168) * pi[86];
+      const double t172 = pi[89] * t160 + pi[91] * t158 + t1 * t159;
+      const double t173 = pi[89] * t159 + pi[92] * t158;
+      const double t174 = pi[91] * t159 + pi[92] * t160 + pi[93] * t158;
+      const double t175 = pi[86] * t154 + pi[89] * t165 + pi[91] * t163 + t1 * t164 + t160 * t174 - t158 * t173;
+      const double t176 = pi[89] * t164 + pi[92] * t163 + t158 * t172 - pi[85] * t154 - t159 * t174;
+      const double t177 = (c7 * t153 - s7 * t152) * pi[85] + pi[91] * t164 + pi[92] * t165 + pi[93] * t163 + t159 * t173 - (c7 * t152 + s7 * t153) * pi[86] - t160 * t172;
+      // ---- link 6, backward, V.9-V.11 ----
+      const double t178 = (t142 + t150) * t3 + c7 * t170 + t148 * t5 - s7 * t171;
+      const double t179 = (t137 * t139 - t143) * t3 + c7 * t171 + s7 * t170 + t149 * t5;
+      const double t180 = (t145 - t147) * t3 + (t158 * t159 - t165) * pi[85] + (t158 * t160 + t164) * pi[86] + t151 * t5;
+      const double t181 = c7 * t175 + t10 * t143 + t12 * t144 + t137 * t157 + t142 * t8 - s7 * t176 - t139 * t156 - t153 * t3;
+      const double t182 = c7 * t176 + pi[78] * t144 + s7 * t175 + t13 * t142 + t139 * t155 + t143 * t8 + t152 * t3 - 0.088 * t180 - t138 * t157 - t154 * t5;
+      const double t183 = 0.088 * t179 + pi[78] * t142 + t12 * t143 + t138 * t156 + t14 * t144 + t153 * t5 + t177 - t137 * t155;
+      // ---- link 5, backward, V.9-V.11 ----
+      const double t184 = (t121 + t129) * t16 + (t126 - t127) * pi[57] + c6 * t178 + s6 * t180;
+      const double t185 = (t124 - t127) * t16 + t179 - (t121 - t129) * pi[57];
+      const double t186 = 0.384 * t185 + c6 * t181 + pi[63] * t123 + s6 * t183 + t116 * t136 + t121 * t23 + t122 * t22 - t118 * t135 - t132 * t16;
+      const double t187 = s6 * t181 + t118 * t134 + t121 * t17 + t122 * t23 + t123 * t24 + t131 * t16 - c6 * t183 - pi[57] * t133 - t117 * t136;
+      const double t188 = pi[57] * t132 + pi[63] * t122 + t117 * t135 + t121 * t24 + t182 - 0.384 * t184 - t116 * t134;
+      // ---- link 4, backward, V.9-V.11 ----
+      const double t189 = c5 * t184 + s5 * t185 + t106 * t28 - (t100 - t108) * t26;
+      const double t190 = s5 * t184 + t107 * t28 - (t101 + t95 * t97) * t26 - c5 * t185;
+      const double t191 = (t103 - t105) * t26 + (t123 + t128) * pi[57] + s6 * t178 + t109 * t28 - (t122 - t130) * t16 - c6 * t180;
+      const double t192 = c5 * t186 + s5 * t188 + t100 * t31 + t101 * t33 + t102 * t35 - t111 * t26 - t114 * t97 - t115 * t95;
+      const double t193 = 0.0825 * t191 + pi[50] * t102 + s5 * t186 + t110 * t26 + t113 * t97 - c5 * t188 - t100 * t36 - t101 * t31 - t112 * t28 - t115 * t96;
+      const double t194 = t101 * t35 + t102 * t37 + t111 * t28 + t113 * t95 + t114 * t96 + t187 - 0.0825 * t190 - pi[50] * t100;
+      // ---- link 3, backward, V.9-V.11 ----
+      const double t195 = (t79 - t82) * t39 + t41 * t87 - t190;
+      const double t196 = 0.316 * t195 + c4 * t192 + t50 * t77 + t54 * t78 + t55 * t76 + t71 * t94 - s4 * t194 - t39 * t90 - t73 * t93;
+      const double t197 = c4 * t194 + s4 * t192 + t39 * t89 + t53 * t77 + t56 * t76 + t57 * t78 + t73 * t92 - 0.0825 * t195 - t41 * t91 - t72 * t94;
+      const double t198 = t41 * t90 + t54 * t77 + t57 * t76 + t58 * t78 + t72 * t93 - 0.0825 * ((t77 - t88) * t39 - c4 * t191 - s4 * t189 - t41 * t85) - 0.316 * ((t76 + t86) * t39 + c4 * t189 + t41 * t83 - s4 * t191) - t193 - t71 * t92;
+      tau[0] = (pi[21] * t64 + pi[22] * qdd[1] + t197 + t61 * t69 - qd[1] * t68) * c2 + (pi[23] + pi[6]) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0] - (c3 * t196 + pi[19] * qdd[1] + pi[21] * t65 + qd[1] * t70 + s3 * t198 + t60 * t64 - t62 * t69) * s2;
+      tau[1] = (pi[17] + pi[30] + t42) * t66 + fc2 + pi[19] * t64 + pi[22] * t65 + pi[24] * qd[1] + pi[27] * qdd[1] + qdd[1] * t59 + s3 * t196 + t62 * t68 - c3 * t198 - pi[15] * t67 - t61 * t70;
+      tau[2] = fc3 + pi[38] * qd[2] + pi[41] * qdd[2] + t197;
+      tau[3] = fc4 + pi[52] * qd[3] + pi[55] * qdd[3] - t193;
+      tau[4] = fc5 + pi[66] * qd[4] + pi[69] * qdd[4] + t187;
+      tau[5] = fc6 + pi[80] * qd[5] + pi[83] * qdd[5] + t182;
+      tau[6] = fc7 + pi[94] * qd[6] + pi[97] * qdd[6] + t177;
+      out_tau[0][l] = tau[0];
+      out_tau[1][l] = tau[1];
+      out_tau[2][l] = tau[2];
+      out_tau[3][l] = tau[3];
+      out_tau[4][l] = tau[4];
+      out_tau[5][l] = tau[5];
+      out_tau[6][l] = tau[6];
+    }
+    for (size_t l = 0; l < m; ++l) {
+      for (size_t i = 0; i < 7; ++i) tau[(b + l) * 7 + i] = out_tau[i][l];
+    }
+  }
+}
+
+// count states, rows one after the other: panda_mdh_improved_newton_euler_tau_p for state k at x + k * size
+// ops: per state those of panda_mdh_improved_newton_euler_tau_p
+extern "C" void panda_mdh_improved_newton_euler_tau_p_batch_f(size_t count, const float pi[98], const float* q, const float* qd, const float* qdd, float* DYNGEN_RESTRICT tau) DYNGEN_NOEXCEPT {
+  const size_t W = 8;
+  for (size_t b = 0; b < count; b += W) {
+    const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
+    float in_q[7][8];
+    float in_qd[7][8];
+    float in_qdd[7][8];
+    for (size_t l = 0; l < W; ++l) {
+      const size_t k = b + (l < m ? l : m - 1);
+      for (size_t i = 0; i < 7; ++i) in_q[i][l] = q[k * 7 + i];
+      for (size_t i = 0; i < 7; ++i) in_qd[i][l] = qd[k * 7 + i];
+      for (size_t i = 0; i < 7; ++i) in_qdd[i][l] = qdd[k * 7 + i];
+    }
+    float trig_q[48], trig_s[48], trig_c[48];
+    for (size_t l = 0; l < W; ++l) {
+      trig_q[0 + l] = in_q[1][l];
+      trig_q[8 + l] = in_q[2][l];
+      trig_q[16 + l] = in_q[3][l];
+      trig_q[24 + l] = in_q[4][l];
+      trig_q[32 + l] = in_q[5][l];
+      trig_q[40 + l] = in_q[6][l];
+    }
+    for (size_t i = 0; i < 48; ++i) {
+      trig_s[i] = std::sin(trig_q[i]);
+      trig_c[i] = std::cos(trig_q[i]);
+    }
+    float out_tau[7][8];
+    for (size_t l = 0; l < W; ++l) {
+      const float q[7] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l], in_q[6][l]};
+      const float qd[7] = {in_qd[0][l], in_qd[1][l], in_qd[2][l], in_qd[3][l], in_qd[4][l], in_qd[5][l], in_qd[6][l]};
+      const float qdd[7] = {in_qdd[0][l], in_qdd[1][l], in_qdd[2][l], in_qdd[3][l], in_qdd[4][l], in_qdd[5][l], in_qdd[6][l]};
+      const float s2 = trig_s[0 + l];
+      const float c2 = trig_c[0 + l];
+      const float s3 = trig_s[8 + l];
+      const float c3 = trig_c[8 + l];
+      const float s4 = trig_s[16 + l];
+      const float c4 = trig_c[16 + l];
+      const float s5 = trig_s[24 + l];
+      const float c5 = trig_c[24 + l];
+      const float s6 = trig_s[32 + l];
+      const float c6 = trig_c[32 + l];
+      const float s7 = trig_s[40 + l];
+      const float c7 = trig_c[40 + l];
+      float tau[7];
+      (void)pi;
+      (void)q;
+      (void)qd;
+      (void)qdd;
+      const float fc1 = qd[0] > 0.0f ? pi[11] : (qd[0] < 0.0f ? pi[12] : 0.0f);
+      const float fc2 = qd[1] > 0.0f ? pi[25] : (qd[1] < 0.0f ? pi[26] : 0.0f);
+      const float fc3 = qd[2] > 0.0f ? pi[39] : (qd[2] < 0.0f ? pi[40] : 0.0f);
+      const float fc4 = qd[3] > 0.0f ? pi[53] : (qd[3] < 0.0f ? pi[54] : 0.0f);
+      const float fc5 = qd[4] > 0.0f ? pi[67] : (qd[4] < 0.0f ? pi[68] : 0.0f);
+      const float fc6 = qd[5] > 0.0f ? pi[81] : (qd[5] < 0.0f ? pi[82] : 0.0f);
+      const float fc7 = qd[6] > 0.0f ? pi[95] : (qd[6] < 0.0f ? pi[96] : 0.0f);
+      const float t1 = pi[88] - pi[90];
+      const float t2 = pi[70] + pi[84];
+      const float t3 = pi[73] + pi[87];
+      const float t4 = 0.088f * t2;
+      const float t5 = pi[71] + t4;
+      const float t6 = -0.088f * pi[71];
+      const float t7 = -0.088f * t4;
+      const float t8 = pi[75] - 0.088f * pi[72];
+      const float t9 = pi[79] - 2.0f * t6 - t7;
+      const float t10 = pi[74] + pi[90] - t9;
+      const float t11 = 0.088f * t5;
+      const float t12 = pi[77];
+      const float t13 = pi[76] + pi[90] - 2.0f * (t11 + t6) - t7;
+      const float t14 = -2.0f * t11;
+      const float t15 = pi[56] + t2;
+      const float t16 = pi[59] + pi[72];
+      const float t17 = pi[62] + t9;
+      const float t18 = 0.384f * t15;
+      const float t19 = -0.384f * pi[58];
+      const float t20 = -0.384f * t18;
+      const float t21 = pi[65] - 2.0f * t19 - t20;
+      const float t22 = pi[60] + t9 - 2.0f * t19 - t20 - t21;
+      const float t23 = pi[61];
+      const float t24 = pi[64];
+      const float t25 = pi[42] + t15;
+      const float t26 = pi[45] + pi[58] + t18;
+      const float t27 = -0.0825f * t25;
+      const float t28 = pi[43] + t27;
+      const float t29 = 0.0825f * pi[43];
+      const float t30 = 0.0825f * t27;
+      const float t31 = -(0.0825f * pi[44] + pi[47]);
+      const float t32 = pi[51] - 2.0f * t29 - t30;
+      const float t33 = pi[46] + t21 - t32;
+      const float t34 = -0.0825f * t28;
+      const float t35 = pi[49];
+      const float t36 = pi[48] + t21 - 2.0f * (t29 + t34) - t30;
+      const float t37 = -2.0f * t34;
+      const float t38 = pi[28] + t25;
+      const float t39 = pi[31] - pi[44];
+      const float t40 = 0.0825f * t38;
+      const float t41 = pi[29] + t40;
+      const float t42 = 0.316f * t38;
+      const float t43 = -0.316f * pi[30];
+      const float t44 = 0.316f * pi[29];
+      const float t45 = -0.0825f * pi[29];
+      const float t46 = 0.0825f * pi[30];
+      const float t47 = -0.316f * t42;
+      const float t48 = -0.0825f * t40;
+      const float t49 = pi[37] - 2.0f * (t43 + t45) - t47 - t48;
+      const float t50 = pi[32] + t32 - 2.0f * t43 - t47 - t49;
+      const float t51 = -0.316f * t41;
+      const float t52 = 0.0825f * t41;
+      const float t53 = pi[33] - 0.316f * t40 - t44 - t46 - t51;
+      const float t54 = pi[35];
+      const float t55 = pi[33] - 0.0825f * t42 - t44 - t46 - t51;
+      const float t56 = pi[34] + t32 - 2.0f * (t45 + t52) - t48;
+      const float t57 = pi[36];
+      const float t58 = -2.0f * t52;
+      const float t59 = pi[20] + t49;
+      const float t60 = pi[18] + t49 - pi[23];
+      // ---- link 2, forward, V.1-V.8 ----
+      const float t61 = -qd[0] * s2;
+      const float t62 = c2 * qd[0];
+      const float t63 = -qd[0] * qd[1];
+      const float t64 = c2 * t63 - qdd[0] * s2;
+      const float t65 = c2 * qdd[0] + s2 * t63;
+      const float t66 = -9.80665f * s2;
+      const float t67 = 9.80665f * c2;
+      const float t68 = pi[19] * qd[1] + pi[21] * t62 + t60 * t61;
+      const float t69 = pi[19] * t61 + pi[22] * t62 + qd[1] * t59;
+      const float t70 = pi[21] * t61 + pi[22] * qd[1];
+      // ---- link 3, forward, V.1-V.8 ----
+      const float t71 = qd[2] + t62;
+      const float t72 = c3 * t61 + qd[1] * s3;
+      const float t73 = s3 * t61 - c3 * qd[1];
+      const float t74 = qd[1] * qd[2] + t64;
+      const float t75 = qdd[1] - qd[2] * t61;
+      const float t76 = qdd[2] + t65;
+      const float t77 = c3 * t74 + s3 * t75;
+      const float t78 = s3 * t74 - c3 * t75;
+      const float t79 = t73 * t73;
+      const float t80 = t71 * t71;
+      const float t81 = t72 * t72;
+      const float t82 = t79 + t80 + t81;
+      const float t83 = t81 - t82;
+      const float t84 = t71 * t72;
+      const float t85 = t78 + t84;
+      const float t86 = t72 * t73;
+      const float t87 = t86 - t76;
+      const float t88 = t71 * t73;
+      const float t89 = 0.0825f * t83 + c3 * t66 - 0.316f * (t78 - t84);
+      const float t90 = 0.0825f * t85 + 0.316f * (t80 - t82) + t67;
+      const float t91 = 0.0825f * t87 + 0.316f * (t77 + t88) + s3 * t66;
+      const float t92 = t50 * t72 + t54 * t73 + t55 * t71;
+      const float t93 = t53 * t72 + t56 * t71 + t57 * t73;
+      const float t94 = t54 * t72 + t57 * t71 + t58 * t73;
+      // ---- link 4, forward, V.1-V.8 ----
+      const float t95 = qd[3] + t73;
+      const float t96 = c4 * t72 + s4 * t71;
+      const float t97 = c4 * t71 - s4 * t72;
+      const float t98 = qd[3] * t71 + t77;
+      const float t99 = t76 - qd[3] * t72;
+      const float t100 = qdd[3] + t78;
+      const float t101 = c4 * t98 + s4 * t99;
+      const float t102 = c4 * t99 - s4 * t98;
+      const float t103 = t97 * t97;
+      const float t104 = t96 * t96;
+      const float t105 = t103 + t104 + t95 * t95;
+      const float t106 = t104 - t105;
+      const float t107 = t102 - t95 * t96;
+      const float t108 = t96 * t97;
+      const float t109 = t100 + t108;
+      const float t110 = c4 * t89 + s4 * t90 - 0.0825f * t106;
+      const float t111 = -(0.0825f * t107 + t91);
+      const float t112 = c4 * t90 - 0.0825f * t109 - s4 * t89;
+      const float t113 = t31 * t95 + t33 * t96 + t35 * t97;
+      const float t114 = pi[50] * t97 - t31 * t96 - t36 * t95;
+      const float t115 = t35 * t96 + t37 * t97 - pi[50] * t95;
+      // ---- link 5, forward, V.1-V.8 ----
+      const float t116 = qd[4] + t97;
+      const float t117 = c5 * t96 - s5 * t95;
+      const float t118 = c5 * t95 + s5 * t96;
+      const float t119 = t101 - qd[4] * t95;
+      const float t120 = -(qd[4] * t96 + t100);
+      const float t121 = qdd[4] + t102;
+      const float t122 = c5 * t119 + s5 * t120;
+      const float t123 = s5 * t119 - c5 * t120;
+      const float t124 = t118 * t118;
+      const float t125 = t116 * t116;
+      const float t126 = t117 * t117;
+      const float t127 = t124 + t125 + t126;
+      const float t128 = t116 * t117;
+      const float t129 = t117 * t118;
+      const float t130 = t116 * t118;
+      const float t131 = c5 * t110 + s5 * t111 - 0.384f * (t123 - t128);
+      const float t132 = 0.384f * (t125 - t127) + t112;
+      const float t133 = 0.384f * (t122 + t130) + s5 * t110 - c5 * t111;
+      const float t134 = pi[63] * t118 + t116 * t23 + t117 * t22;
+      const float t135 = t116 * t17 + t117 * t23 + t118 * t24;
+      const float t136 = pi[63] * t117 + t116 * t24;
+      // ---- link 6, forward, V.1-V.8 ----
+      const float t137 = qd[5] + t118;
+      const float t138 = c6 * t117 + s6 * t116;
+      const float t139 = s6 * t117 - c6 * t116;
+      const float t140 = qd[5] * t116 + t122;
+      const float t141 = t121 - qd[5] * t117;
+      const float t142 = qdd[5] + t123;
+      const float t143 = c6 * t140 + s6 * t141;
+      const float t144 = s6 * t140 - c6 * t141;
+      const float t145 = t139 * t139;
+      const float t146 = t138 * t138;
+      const float t147 = t137 * t137 + t145 + t146;
+      const float t148 = t146 - t147;
+      const float t149 = t137 * t138 + t144;
+      const float t150 = t138 * t139;
+      const float t151 = t150 - t142;
+      const float t152 = 0.088f * t148 + c6 * t131 + s6 * t132;
+      const float t153 = 0.088f * t149 + t133;
+      const float t154 = 0.088f * t151 + s6 * t131 - c6 * t132;
+      const float t155 = t10 * t138 + t12 * t139 + t137 * t8;
+      const float t156 = pi[78] * t139 + t13 * t137 + t138 * t8;
+      const float t157 = pi[78] * t137 + t12 * t138 + t139 * t14;
+      // ---- link 7, forward, V.1-V.8 ----
+      const float t158 = qd[6] + t139;
+      const float t159 = c7 * t138 + s7 * t137;
+      const float t160 = c7 * t137 - s7 * t138;
+      const float t161 = qd[6] * t137 + t143;
+      const float t162 = t142 - qd[6] * t138;
+      const float t163 = qdd[6] + t144;
+      const float t164 = c7 * t161 + s7 * t162;
+      const float t165 = c7 * t162 - s7 * t161;
+      const float t166 = t160 * t160;
+      const float t167 = t159 * t159;
+      const float t168 = t158 * t158 + t166 + t167;
+      const float t169 = t159 * t160;
+      const float t170 = (t167 - t168) * pi[85] - (t163 - t169) * pi[86];
+      const float t171 = (t163 + t169) * pi[85] + (t166 - t168) * pi[86];
+      const float t172 = pi[89] * t160 + pi[91] * t158 + t1 * t159;
+      const float t173 = pi[89] * t159 + pi[92] * t158;
+      const float t174 = pi[91] * t159 + pi[92] * t160 + pi[93] * t158;
+      const float t175 = pi[86] * t154 + pi[89] * t165 + pi[91] * t163 + t1 * t164 + t160 * t174 - t158 * t173;
+      const float t176 = pi[89] * t164 + pi[92] * t163 + t158 * t172 - pi[85] * t154 - t159 * t174;
+      const float t177 = (c7 * t153 - s7 * t152) * pi[85] + pi[91] * t164 + pi[92] * t165 + pi[93] * t163 + t159 * t173 - (c7 * t152 + s7 * t153) * pi[86] - t160 * t172;
+      // ---- link 6, backward, V.9-V.11 ----
+      const float t178 = (t142 + t150) * t3 + c7 * t170 + t148 * t5 - s7 * t171;
+      const float t179 = (t137 * t139 - t143) * t3 + c7 * t171 + s7 * t170 + t149 * t5;
+      const float t180 = (t145 - t147) * t3 + (t158 * t159 - t165) * pi[85] + (t158 * t160 + t164) * pi[86] + t151 * t5;
+      const float t181 = c7 * t175 + t10 * t143 + t12 * t144 + t137 * t157 + t142 * t8 - s7 * t176 - t139 * t156 - t153 * t3;
+      const float t182 = c7 * t176 + pi[78] * t144 + s7 * t175 + t13 * t142 + t139 * t155 + t143 * t8 + t152 * t3 - 0.088f * t180 - t138 * t157 - t154 * t5;
+      const float t183 = 0.088f * t179 + pi[78] * t142 + t12 * t143 + t138 * t156 + t14 * t144 + t153 * t5 + t177 - t137 * t155;
+      // ---- link 5, backward, V.9-V.11 ----
+      const float t184 = (t121 + t129) * t16 + (t126 - t127) * pi[57] + c6 * t178 + s6 * t180;
+      const float t185 = (t124 - t127) * t16 + t179 - (t121 - t129) * pi[57];
+      const float t186 = 0.384f * t185 + c6 * t181 + pi[63] * t123 + s6 * t183 + t116 * t136 + t121 * t23 + t122 * t22 - t118 * t135 - t132 * t16;
+      const float t187 = s6 * t181 + t118 * t134 + t121 * t17 + t122 * t23 + t123 * t24 + t131 * t16 - c6 * t183 - pi[57] * t133 - t117 * t136;
+      const float t188 = pi[57] * t132 + pi[63] * t122 + t117 * t135 + t121 * t24 + t182 - 0.384f * t184 - t116 * t134;
+      // ---- link 4, backward, V.9-V.11 ----
+      const float t189 = c5 * t184 + s5 * t185 + t106 * t28 - (t100 - t108) * t26;
+      const float t190 = s5 * t184 + t107 * t28 - (t101 + t95 * t97) * t26 - c5 * t185;
+      const float t191 = (t103 - t105) * t26 + (t123 + t128) * pi[57] + s6 * t178 + t109 * t28 - (t122 - t130) * t16 - c6 * t180;
+      const float t192 = c5 * t186 + s5 * t188 + t100 * t31 + t101 * t33 + t102 * t35 - t111 * t26 - t114 * t97 - t115 * t95;
+      const float t193 = 0.0825f * t191 + pi[50] * t102 + s5 * t186 + t110 * t26 + t113 * t97 - c5 * t188 - t100 * t36 - t101 * t31 - t112 * t28 - t115 * t96;
+      const float t194 = t101 * t35 + t102 * t37 + t111 * t28 + t113 * t95 + t114 * t96 + t187 - 0.0825f * t190 - pi[50] * t100;
+      // ---- link 3, backward, V.9-V.11 ----
+      const float t195 = (t79 - t82) * t39 + t41 * t87 - t190;
+      const float t196 = 0.316f * t195 + c4 * t192 + t50 * t77 + t54 * t78 + t55 * t76 + t71 * t94 - s4 * t194 - t39 * t90 - t73 * t93;
+      const float t197 = c4 * t194 + s4 * t192 + t39 * t89 + t53 * t77 + t56 * t76 + t57 * t78 + t73 * t92 - 0.0825f * t195 - t41 * t91 - t72 * t94;
+      const float t198 = t41 * t90 + t54 * t77 + t57 * t76 + t58 * t78 + t72 * t93 - 0.0825f * ((t77 - t88) * t39 - c4 * t191 - s4 * t189 - t41 * t85) - 0.316f * ((t76 + t86) * t39 + c4 * t189 + t41 * t83 - s4 * t191) - t193 - t71 * t92;
+      tau[0] = (pi[21] * t64 + pi[22] * qdd[1] + t197 + t61 * t69 - qd[1] * t68) * c2 + (pi[23] + pi[6]) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0] - (c3 * t196 + pi[19] * qdd[1] + pi[21] * t65 + qd[1] * t70 + s3 * t198 + t60 * t64 - t62 * t69) * s2;
+      tau[1] = (pi[17] + pi[30] + t42) * t66 + fc2 + pi[19] * t64 + pi[22] * t65 + pi[24] * qd[1] + pi[27] * qdd[1] + qdd[1] * t59 + s3 * t196 + t62 * t68 - c3 * t198 - pi[15] * t67 - t61 * t70;
+      tau[2] = fc3 + pi[38] * qd[2] + pi[41] * qdd[2] + t197;
+      tau[3] = fc4 + pi[52] * qd[3] + pi[55] * qdd[3] - t193;
+      tau[4] = fc5 + pi[66] * qd[4] + pi[69] * qdd[4] + t187;
+      tau[5] = fc6 + pi[80] * qd[5] + pi[83] * qdd[5] + t182;
+      tau[6] = fc7 + pi[94] * qd[6] + pi[97] * qdd[6] + t177;
+      out_tau[0][l] = tau[0];
+      out_tau[1][l] = tau[1];
+      out_tau[2][l] = tau[2];
+      out_tau[3][l] = tau[3];
+      out_tau[4][l] = tau[4];
+      out_tau[5][l] = tau[5];
+      out_tau[6][l] = tau[6];
+    }
+    for (size_t l = 0; l < m; ++l) {
+      for (size_t i = 0; i < 7; ++i) tau[(b + l) * 7 + i] = out_tau[i][l];
+    }
+  }
 }
 
 

@@ -116,7 +116,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 
 // qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3); parameters pi[] at run time
 // ops: 592 mul, 521 add, 6 div, 5 sin, 5 cos
-extern "C" int puma560_forward_dynamics_p(const double pi[84], const double q[6], const double qd[6], const double tau[6], double qdd[6]) {
+extern "C" int puma560_forward_dynamics_p(const double pi[84], const double q[6], const double qd[6], const double tau[6], double* DYNGEN_RESTRICT qdd /* [6] */) DYNGEN_NOEXCEPT {
   (void)pi;
   (void)q;
   (void)qd;
@@ -140,13 +140,13 @@ extern "C" int puma560_forward_dynamics_p(const double pi[84], const double q[6]
   const double fc4 = qd[3] > 0.0 ? pi[53] : (qd[3] < 0.0 ? pi[54] : 0.0);
   const double fc5 = qd[4] > 0.0 ? pi[67] : (qd[4] < 0.0 ? pi[68] : 0.0);
   const double fc6 = qd[5] > 0.0 ? pi[81] : (qd[5] < 0.0 ? pi[82] : 0.0);
-  const double t1 = pi[74] - pi[77];
+  const double t1 = pi[74] - pi[76];
   const double t2 = pi[59] + pi[73];
-  const double t3 = pi[63] + pi[77];
-  const double t4 = pi[60] + pi[77] - pi[65];
+  const double t3 = pi[62] + pi[76];
+  const double t4 = pi[60] + pi[76] - pi[65];
   const double t5 = pi[42] + pi[56] + pi[70];
   const double t6 = pi[45] - pi[58];
-  const double t7 = pi[49] + pi[65];
+  const double t7 = pi[48] + pi[65];
   const double t8 = 0.4318 * t5;
   const double t9 = -0.4318 * pi[44];
   const double t10 = -0.4318 * t8;
@@ -170,17 +170,17 @@ extern "C" int puma560_forward_dynamics_p(const double pi[84], const double q[6]
   const double t28 = 0.15005 * t18;
   const double t29 = 0.0203 * t18;
   const double t30 = 0.15005 * t17 + pi[33] + t21 + t23 - t28;
-  const double t31 = pi[34];
+  const double t31 = pi[35];
   const double t32 = 0.0203 * t19 + pi[33] + t21 + t23 - t28;
-  const double t33 = pi[35] + t11 - 2.0 * (t22 + t29) - t25;
+  const double t33 = pi[34] + t11 - 2.0 * (t22 + t29) - t25;
   const double t34 = pi[36];
   const double t35 = -2.0 * t29;
   const double t36 = 0.4318 * (pi[14] + t15);
   const double t37 = pi[15] + t36;
   const double t38 = -0.4318 * pi[15];
   const double t39 = -0.4318 * t36;
-  const double t40 = pi[20] - 0.4318 * (pi[17] + t19 - pi[30]);
-  const double t41 = pi[21] + t26 - 2.0 * t38 - t39;
+  const double t40 = pi[21] - 0.4318 * (pi[17] + t19 - pi[30]);
+  const double t41 = pi[20] + t26 - 2.0 * t38 - t39;
   const double t42 = pi[18] + t26 - t41;
   const double t43 = 0.4318 * t37;
   const double t44 = pi[19];
@@ -244,9 +244,9 @@ extern "C" int puma560_forward_dynamics_p(const double pi[84], const double q[6]
   const double t99 = c4 * t79 + s4 * t80 - 0.4318 * (t91 - t96);
   const double t100 = 0.4318 * (t93 - t95) + t81;
   const double t101 = 0.4318 * (t90 + t98) + s4 * t79 - c4 * t80;
-  const double t102 = pi[48] * t87 + t12 * t86 + t13 * t85;
+  const double t102 = pi[49] * t87 + t12 * t86 + t13 * t85;
   const double t103 = t13 * t86 + t14 * t87 + t7 * t85;
-  const double t104 = pi[48] * t86 + t14 * t85;
+  const double t104 = pi[49] * t86 + t14 * t85;
   // ---- link 5, forward, V.1-V.8 ----
   const double t105 = qd[4] + t87;
   const double t106 = c5 * t86 + s5 * t85;
@@ -261,9 +261,9 @@ extern "C" int puma560_forward_dynamics_p(const double pi[84], const double q[6]
   const double t115 = t106 * t107;
   const double t116 = c5 * t99 + s5 * t100;
   const double t117 = c5 * t100 - s5 * t99;
-  const double t118 = pi[62] * t107 + t106 * t4 - pi[61] * t105;
+  const double t118 = pi[63] * t107 + t106 * t4 - pi[61] * t105;
   const double t119 = pi[61] * t106 + pi[64] * t107 - t105 * t3;
-  const double t120 = pi[62] * t106 - pi[64] * t105;
+  const double t120 = pi[63] * t106 - pi[64] * t105;
   // ---- link 6, forward, V.1-V.8 ----
   const double t121 = qd[5] + t107;
   const double t122 = c6 * t106 - s6 * t105;
@@ -278,24 +278,24 @@ extern "C" int puma560_forward_dynamics_p(const double pi[84], const double q[6]
   const double t131 = t122 * t123;
   const double t132 = (t129 - t130) * pi[71] - (t111 - t131) * pi[72];
   const double t133 = (t111 + t131) * pi[71] + (t128 - t130) * pi[72];
-  const double t134 = pi[75] * t123 + pi[76] * t121 + t1 * t122;
+  const double t134 = pi[75] * t123 + pi[77] * t121 + t1 * t122;
   const double t135 = pi[75] * t122 + pi[78] * t121;
-  const double t136 = pi[76] * t122 + pi[78] * t123 + pi[79] * t121;
-  const double t137 = pi[72] * t117 + pi[75] * t127 + pi[76] * t111 + t1 * t126 + t123 * t136 - t121 * t135;
+  const double t136 = pi[77] * t122 + pi[78] * t123 + pi[79] * t121;
+  const double t137 = pi[72] * t117 + pi[75] * t127 + pi[77] * t111 + t1 * t126 + t123 * t136 - t121 * t135;
   const double t138 = pi[75] * t126 + pi[78] * t111 + t121 * t134 - pi[71] * t117 - t122 * t136;
-  const double t139 = pi[76] * t126 + pi[78] * t127 + pi[79] * t111 + t122 * t135 - (c6 * t101 + s6 * t116) * pi[71] - (c6 * t116 - s6 * t101) * pi[72] - t123 * t134;
+  const double t139 = pi[77] * t126 + pi[78] * t127 + pi[79] * t111 + t122 * t135 - (c6 * t101 + s6 * t116) * pi[71] - (c6 * t116 - s6 * t101) * pi[72] - t123 * t134;
   // ---- link 5, backward, V.9-V.11 ----
   const double t140 = (t113 - t114) * pi[57] + (t115 - t91) * t2 + c6 * t132 - s6 * t133;
   const double t141 = (t112 - t114) * t2 + (t115 + t91) * pi[57] + (t121 * t122 - t127) * pi[71] + (t121 * t123 + t126) * pi[72];
-  const double t142 = c6 * t137 + pi[62] * t111 + t101 * t2 + t110 * t4 - pi[61] * t91 - s6 * t138 - t105 * t120 - t107 * t119;
+  const double t142 = c6 * t137 + pi[63] * t111 + t101 * t2 + t110 * t4 - pi[61] * t91 - s6 * t138 - t105 * t120 - t107 * t119;
   const double t143 = c6 * t138 + pi[61] * t110 + pi[64] * t111 + s6 * t137 + t107 * t118 + t116 * t2 - pi[57] * t117 - t106 * t120 - t3 * t91;
-  const double t144 = pi[62] * t110 + t105 * t118 + t106 * t119 + t139 - pi[57] * t101 - pi[64] * t91;
+  const double t144 = pi[63] * t110 + t105 * t118 + t106 * t119 + t139 - pi[57] * t101 - pi[64] * t91;
   // ---- link 4, backward, V.9-V.11 ----
   const double t145 = (t69 + t97) * t6 + (t94 - t95) * pi[43] + c5 * t140 - s5 * t141;
   const double t146 = (t105 * t106 - t111) * pi[57] + (t105 * t107 + t110) * t2 + (t92 - t95) * t6 - (t69 - t97) * pi[43] - c6 * t133 - s6 * t132;
-  const double t147 = 0.4318 * t146 + c5 * t142 + pi[48] * t91 + t104 * t85 + t12 * t90 + t13 * t69 - s5 * t144 - t100 * t6 - t103 * t87;
+  const double t147 = 0.4318 * t146 + c5 * t142 + pi[49] * t91 + t104 * t85 + t12 * t90 + t13 * t69 - s5 * t144 - t100 * t6 - t103 * t87;
   const double t148 = c5 * t144 + s5 * t142 + t102 * t87 + t13 * t90 + t14 * t91 + t6 * t99 + t69 * t7 - pi[43] * t101 - t104 * t86;
-  const double t149 = pi[43] * t100 + pi[48] * t90 + t103 * t86 + t14 * t69 - 0.4318 * t145 - t102 * t85 - t143;
+  const double t149 = pi[43] * t100 + pi[49] * t90 + t103 * t86 + t14 * t69 - 0.4318 * t145 - t102 * t85 - t143;
   // ---- link 3, backward, V.9-V.11 ----
   const double t150 = c4 * t145 + s4 * t146 + t16 * t77 + t18 * t74;
   const double t151 = s4 * t145 + t18 * t76 - (t68 - t78) * t16 - c4 * t146;
@@ -309,8 +309,8 @@ extern "C" int puma560_forward_dynamics_p(const double pi[84], const double q[6]
   const double t158 = -pi[75] * s6;
   const double t159 = c6 * t1 + t158;
   const double t160 = c6 * pi[75];
-  const double t161 = c6 * pi[76] - pi[78] * s6;
-  const double t162 = c6 * pi[78] + pi[76] * s6;
+  const double t161 = c6 * pi[77] - pi[78] * s6;
+  const double t162 = c6 * pi[78] + pi[77] * s6;
   const double t163 = pi[79] + pi[83];
   const double t164 = -pi[79] * s5;
   const double t165 = c5 * pi[79];
@@ -329,7 +329,7 @@ extern "C" int puma560_forward_dynamics_p(const double pi[84], const double q[6]
   const double t177 = pi[57] + t156;
   const double t178 = c6 * t159 + t4 - s6 * t160;
   const double t179 = c6 * t160 + pi[61] + s6 * t159;
-  const double t180 = pi[62] + t161;
+  const double t180 = pi[63] + t161;
   const double t181 = (s6 * t1 + t160) * s6 + t3 - c6 * t158;
   const double t182 = pi[64] + t162;
   const double t183 = c5 * t177 - s5 * t2;
@@ -352,7 +352,7 @@ extern "C" int puma560_forward_dynamics_p(const double pi[84], const double q[6]
   // ---- link 4, composite body, column of D ----
   const double t200 = pi[43] + t183;
   const double t201 = t6 - t157;
-  const double t202 = pi[48] - t188;
+  const double t202 = pi[49] - t188;
   const double t203 = (s5 * t178 + t187) * s5 + (t165 - t185) * c5 + t7;
   const double t204 = c5 * t190 + s5 * t186 + t13 - 0.4318 * t200;
   const double t205 = t14 - 0.4318 * t201 - t189;
@@ -395,7 +395,7 @@ extern "C" int puma560_forward_dynamics_p(const double pi[84], const double q[6]
   const double t240 = (0.4318 * t209 + t40 - t233) * s2 + (pi[22] - t234) * c2;
   const double t241 = pi[27] + t227 + t46 - 2.0 * t239;
   // ---- link 1, composite body, column of D ----
-  const double t242 = (((c3 * t228 - t230) * c3 + (s3 * t225 + t232) * s3 + t45 - 2.0 * t239) * c2 + s2 * t238) * c2 + ((c3 * t231 + t42 - s3 * t235) * s2 + c2 * t238) * s2 + pi[13] + pi[7] + t41;
+  const double t242 = (((c3 * t228 - t230) * c3 + (s3 * t225 + t232) * s3 + t45 - 2.0 * t239) * c2 + s2 * t238) * c2 + ((c3 * t231 + t42 - s3 * t235) * s2 + c2 * t238) * s2 + pi[13] + pi[6] + t41;
   const double t243 = 1.0 / t242;
   const double t244 = t240 * t243;
   const double t245 = t237 * t243;
@@ -470,7 +470,7 @@ extern "C" int puma560_forward_dynamics_p(const double pi[84], const double q[6]
 
 // qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3); parameters pi[] at run time
 // ops: 592 mul, 521 add, 6 div, 5 sin, 5 cos
-extern "C" int puma560_forward_dynamics_p_f(const float pi[84], const float q[6], const float qd[6], const float tau[6], float qdd[6]) {
+extern "C" int puma560_forward_dynamics_p_f(const float pi[84], const float q[6], const float qd[6], const float tau[6], float* DYNGEN_RESTRICT qdd /* [6] */) DYNGEN_NOEXCEPT {
   (void)pi;
   (void)q;
   (void)qd;
@@ -491,13 +491,13 @@ extern "C" int puma560_forward_dynamics_p_f(const float pi[84], const float q[6]
   const float fc4 = qd[3] > 0.0f ? pi[53] : (qd[3] < 0.0f ? pi[54] : 0.0f);
   const float fc5 = qd[4] > 0.0f ? pi[67] : (qd[4] < 0.0f ? pi[68] : 0.0f);
   const float fc6 = qd[5] > 0.0f ? pi[81] : (qd[5] < 0.0f ? pi[82] : 0.0f);
-  const float t1 = pi[74] - pi[77];
+  const float t1 = pi[74] - pi[76];
   const float t2 = pi[59] + pi[73];
-  const float t3 = pi[63] + pi[77];
-  const float t4 = pi[60] + pi[77] - pi[65];
+  const float t3 = pi[62] + pi[76];
+  const float t4 = pi[60] + pi[76] - pi[65];
   const float t5 = pi[42] + pi[56] + pi[70];
   const float t6 = pi[45] - pi[58];
-  const float t7 = pi[49] + pi[65];
+  const float t7 = pi[48] + pi[65];
   const float t8 = 0.4318f * t5;
   const float t9 = -0.4318f * pi[44];
   const float t10 = -0.4318f * t8;
@@ -521,17 +521,17 @@ extern "C" int puma560_forward_dynamics_p_f(const float pi[84], const float q[6]
   const float t28 = 0.15005f * t18;
   const float t29 = 0.0203f * t18;
   const float t30 = 0.15005f * t17 + pi[33] + t21 + t23 - t28;
-  const float t31 = pi[34];
+  const float t31 = pi[35];
   const float t32 = 0.0203f * t19 + pi[33] + t21 + t23 - t28;
-  const float t33 = pi[35] + t11 - 2.0f * (t22 + t29) - t25;
+  const float t33 = pi[34] + t11 - 2.0f * (t22 + t29) - t25;
   const float t34 = pi[36];
   const float t35 = -2.0f * t29;
   const float t36 = 0.4318f * (pi[14] + t15);
   const float t37 = pi[15] + t36;
   const float t38 = -0.4318f * pi[15];
   const float t39 = -0.4318f * t36;
-  const float t40 = pi[20] - 0.4318f * (pi[17] + t19 - pi[30]);
-  const float t41 = pi[21] + t26 - 2.0f * t38 - t39;
+  const float t40 = pi[21] - 0.4318f * (pi[17] + t19 - pi[30]);
+  const float t41 = pi[20] + t26 - 2.0f * t38 - t39;
   const float t42 = pi[18] + t26 - t41;
   const float t43 = 0.4318f * t37;
   const float t44 = pi[19];
@@ -595,9 +595,9 @@ extern "C" int puma560_forward_dynamics_p_f(const float pi[84], const float q[6]
   const float t99 = c4 * t79 + s4 * t80 - 0.4318f * (t91 - t96);
   const float t100 = 0.4318f * (t93 - t95) + t81;
   const float t101 = 0.4318f * (t90 + t98) + s4 * t79 - c4 * t80;
-  const float t102 = pi[48] * t87 + t12 * t86 + t13 * t85;
+  const float t102 = pi[49] * t87 + t12 * t86 + t13 * t85;
   const float t103 = t13 * t86 + t14 * t87 + t7 * t85;
-  const float t104 = pi[48] * t86 + t14 * t85;
+  const float t104 = pi[49] * t86 + t14 * t85;
   // ---- link 5, forward, V.1-V.8 ----
   const float t105 = qd[4] + t87;
   const float t106 = c5 * t86 + s5 * t85;
@@ -612,9 +612,9 @@ extern "C" int puma560_forward_dynamics_p_f(const float pi[84], const float q[6]
   const float t115 = t106 * t107;
   const float t116 = c5 * t99 + s5 * t100;
   const float t117 = c5 * t100 - s5 * t99;
-  const float t118 = pi[62] * t107 + t106 * t4 - pi[61] * t105;
+  const float t118 = pi[63] * t107 + t106 * t4 - pi[61] * t105;
   const float t119 = pi[61] * t106 + pi[64] * t107 - t105 * t3;
-  const float t120 = pi[62] * t106 - pi[64] * t105;
+  const float t120 = pi[63] * t106 - pi[64] * t105;
   // ---- link 6, forward, V.1-V.8 ----
   const float t121 = qd[5] + t107;
   const float t122 = c6 * t106 - s6 * t105;
@@ -629,24 +629,24 @@ extern "C" int puma560_forward_dynamics_p_f(const float pi[84], const float q[6]
   const float t131 = t122 * t123;
   const float t132 = (t129 - t130) * pi[71] - (t111 - t131) * pi[72];
   const float t133 = (t111 + t131) * pi[71] + (t128 - t130) * pi[72];
-  const float t134 = pi[75] * t123 + pi[76] * t121 + t1 * t122;
+  const float t134 = pi[75] * t123 + pi[77] * t121 + t1 * t122;
   const float t135 = pi[75] * t122 + pi[78] * t121;
-  const float t136 = pi[76] * t122 + pi[78] * t123 + pi[79] * t121;
-  const float t137 = pi[72] * t117 + pi[75] * t127 + pi[76] * t111 + t1 * t126 + t123 * t136 - t121 * t135;
+  const float t136 = pi[77] * t122 + pi[78] * t123 + pi[79] * t121;
+  const float t137 = pi[72] * t117 + pi[75] * t127 + pi[77] * t111 + t1 * t126 + t123 * t136 - t121 * t135;
   const float t138 = pi[75] * t126 + pi[78] * t111 + t121 * t134 - pi[71] * t117 - t122 * t136;
-  const float t139 = pi[76] * t126 + pi[78] * t127 + pi[79] * t111 + t122 * t135 - (c6 * t101 + s6 * t116) * pi[71] - (c6 * t116 - s6 * t101) * pi[72] - t123 * t134;
+  const float t139 = pi[77] * t126 + pi[78] * t127 + pi[79] * t111 + t122 * t135 - (c6 * t101 + s6 * t116) * pi[71] - (c6 * t116 - s6 * t101) * pi[72] - t123 * t134;
   // ---- link 5, backward, V.9-V.11 ----
   const float t140 = (t113 - t114) * pi[57] + (t115 - t91) * t2 + c6 * t132 - s6 * t133;
   const float t141 = (t112 - t114) * t2 + (t115 + t91) * pi[57] + (t121 * t122 - t127) * pi[71] + (t121 * t123 + t126) * pi[72];
-  const float t142 = c6 * t137 + pi[62] * t111 + t101 * t2 + t110 * t4 - pi[61] * t91 - s6 * t138 - t105 * t120 - t107 * t119;
+  const float t142 = c6 * t137 + pi[63] * t111 + t101 * t2 + t110 * t4 - pi[61] * t91 - s6 * t138 - t105 * t120 - t107 * t119;
   const float t143 = c6 * t138 + pi[61] * t110 + pi[64] * t111 + s6 * t137 + t107 * t118 + t116 * t2 - pi[57] * t117 - t106 * t120 - t3 * t91;
-  const float t144 = pi[62] * t110 + t105 * t118 + t106 * t119 + t139 - pi[57] * t101 - pi[64] * t91;
+  const float t144 = pi[63] * t110 + t105 * t118 + t106 * t119 + t139 - pi[57] * t101 - pi[64] * t91;
   // ---- link 4, backward, V.9-V.11 ----
   const float t145 = (t69 + t97) * t6 + (t94 - t95) * pi[43] + c5 * t140 - s5 * t141;
   const float t146 = (t105 * t106 - t111) * pi[57] + (t105 * t107 + t110) * t2 + (t92 - t95) * t6 - (t69 - t97) * pi[43] - c6 * t133 - s6 * t132;
-  const float t147 = 0.4318f * t146 + c5 * t142 + pi[48] * t91 + t104 * t85 + t12 * t90 + t13 * t69 - s5 * t144 - t100 * t6 - t103 * t87;
+  const float t147 = 0.4318f * t146 + c5 * t142 + pi[49] * t91 + t104 * t85 + t12 * t90 + t13 * t69 - s5 * t144 - t100 * t6 - t103 * t87;
   const float t148 = c5 * t144 + s5 * t142 + t102 * t87 + t13 * t90 + t14 * t91 + t6 * t99 + t69 * t7 - pi[43] * t101 - t104 * t86;
-  const float t149 = pi[43] * t100 + pi[48] * t90 + t103 * t86 + t14 * t69 - 0.4318f * t145 - t102 * t85 - t143;
+  const float t149 = pi[43] * t100 + pi[49] * t90 + t103 * t86 + t14 * t69 - 0.4318f * t145 - t102 * t85 - t143;
   // ---- link 3, backward, V.9-V.11 ----
   const float t150 = c4 * t145 + s4 * t146 + t16 * t77 + t18 * t74;
   const float t151 = s4 * t145 + t18 * t76 - (t68 - t78) * t16 - c4 * t146;
@@ -660,8 +660,8 @@ extern "C" int puma560_forward_dynamics_p_f(const float pi[84], const float q[6]
   const float t158 = -pi[75] * s6;
   const float t159 = c6 * t1 + t158;
   const float t160 = c6 * pi[75];
-  const float t161 = c6 * pi[76] - pi[78] * s6;
-  const float t162 = c6 * pi[78] + pi[76] * s6;
+  const float t161 = c6 * pi[77] - pi[78] * s6;
+  const float t162 = c6 * pi[78] + pi[77] * s6;
   const float t163 = pi[79] + pi[83];
   const float t164 = -pi[79] * s5;
   const float t165 = c5 * pi[79];
@@ -680,7 +680,7 @@ extern "C" int puma560_forward_dynamics_p_f(const float pi[84], const float q[6]
   const float t177 = pi[57] + t156;
   const float t178 = c6 * t159 + t4 - s6 * t160;
   const float t179 = c6 * t160 + pi[61] + s6 * t159;
-  const float t180 = pi[62] + t161;
+  const float t180 = pi[63] + t161;
   const float t181 = (s6 * t1 + t160) * s6 + t3 - c6 * t158;
   const float t182 = pi[64] + t162;
   const float t183 = c5 * t177 - s5 * t2;
@@ -703,7 +703,7 @@ extern "C" int puma560_forward_dynamics_p_f(const float pi[84], const float q[6]
   // ---- link 4, composite body, column of D ----
   const float t200 = pi[43] + t183;
   const float t201 = t6 - t157;
-  const float t202 = pi[48] - t188;
+  const float t202 = pi[49] - t188;
   const float t203 = (s5 * t178 + t187) * s5 + (t165 - t185) * c5 + t7;
   const float t204 = c5 * t190 + s5 * t186 + t13 - 0.4318f * t200;
   const float t205 = t14 - 0.4318f * t201 - t189;
@@ -746,7 +746,7 @@ extern "C" int puma560_forward_dynamics_p_f(const float pi[84], const float q[6]
   const float t240 = (0.4318f * t209 + t40 - t233) * s2 + (pi[22] - t234) * c2;
   const float t241 = pi[27] + t227 + t46 - 2.0f * t239;
   // ---- link 1, composite body, column of D ----
-  const float t242 = (((c3 * t228 - t230) * c3 + (s3 * t225 + t232) * s3 + t45 - 2.0f * t239) * c2 + s2 * t238) * c2 + ((c3 * t231 + t42 - s3 * t235) * s2 + c2 * t238) * s2 + pi[13] + pi[7] + t41;
+  const float t242 = (((c3 * t228 - t230) * c3 + (s3 * t225 + t232) * s3 + t45 - 2.0f * t239) * c2 + s2 * t238) * c2 + ((c3 * t231 + t42 - s3 * t235) * s2 + c2 * t238) * s2 + pi[13] + pi[6] + t41;
   const float t243 = 1.0f / t242;
   const float t244 = t240 * t243;
   const float t245 = t237 * t243;
@@ -817,6 +817,801 @@ extern "C" int puma560_forward_dynamics_p_f(const float pi[84], const float q[6]
   if (!(pivot5 > 1e-06f * scale5 && pivot5 < HUGE_VALF)) return 5;
   if (!(pivot6 > 1e-06f * scale6 && pivot6 < HUGE_VALF)) return 6;
   return 0;
+}
+
+// count states, rows one after the other: puma560_forward_dynamics_p for state k at x + k * size; status[k] (if status is not NULL) as its return value; returns the number of states whose status is not 0
+// ops: per state those of puma560_forward_dynamics_p
+extern "C" size_t puma560_forward_dynamics_p_batch(size_t count, const double pi[84], const double* q, const double* qd, const double* tau, double* DYNGEN_RESTRICT qdd, int* status) DYNGEN_NOEXCEPT {
+  const size_t W = 8;
+  size_t failed = 0;
+  for (size_t b = 0; b < count; b += W) {
+    const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
+    double in_q[6][8];
+    double in_qd[6][8];
+    double in_tau[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const size_t k = b + (l < m ? l : m - 1);
+      for (size_t i = 0; i < 6; ++i) in_q[i][l] = q[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qd[i][l] = qd[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_tau[i][l] = tau[k * 6 + i];
+    }
+    double trig_q[40], trig_s[40], trig_c[40];
+    for (size_t l = 0; l < W; ++l) {
+      trig_q[0 + l] = in_q[1][l];
+      trig_q[8 + l] = in_q[2][l];
+      trig_q[16 + l] = in_q[3][l];
+      trig_q[24 + l] = in_q[4][l];
+      trig_q[32 + l] = in_q[5][l];
+    }
+    dyngen_sincos(trig_q, trig_s, trig_c);
+    double out_qdd[6][8];
+    double out_status[8];
+    for (size_t l = 0; l < W; ++l) {
+      const double q[6] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l]};
+      const double qd[6] = {in_qd[0][l], in_qd[1][l], in_qd[2][l], in_qd[3][l], in_qd[4][l], in_qd[5][l]};
+      const double tau[6] = {in_tau[0][l], in_tau[1][l], in_tau[2][l], in_tau[3][l], in_tau[4][l], in_tau[5][l]};
+      const double s2 = trig_s[0 + l];
+      const double c2 = trig_c[0 + l];
+      const double s3 = trig_s[8 + l];
+      const double c3 = trig_c[8 + l];
+      const double s4 = trig_s[16 + l];
+      const double c4 = trig_c[16 + l];
+      const double s5 = trig_s[24 + l];
+      const double c5 = trig_c[24 + l];
+      const double s6 = trig_s[32 + l];
+      const double c6 = trig_c[32 + l];
+      double qdd[6];
+      (void)pi;
+      (void)q;
+      (void)qd;
+      (void)tau;
+      const double fc1 = qd[0] > 0.0 ? pi[11] : (qd[0] < 0.0 ? pi[12] : 0.0);
+      const double fc2 = qd[1] > 0.0 ? pi[25] : (qd[1] < 0.0 ? pi[26] : 0.0);
+      const double fc3 = qd[2] > 0.0 ? pi[39] : (qd[2] < 0.0 ? pi[40] : 0.0);
+      const double fc4 = qd[3] > 0.0 ? pi[53] : (qd[3] < 0.0 ? pi[54] : 0.0);
+      const double fc5 = qd[4] > 0.0 ? pi[67] : (qd[4] < 0.0 ? pi[68] : 0.0);
+      const double fc6 = qd[5] > 0.0 ? pi[81] : (qd[5] < 0.0 ? pi[82] : 0.0);
+      const double t1 = pi[74] - pi[76];
+      const double t2 = pi[59] + pi[73];
+      const double t3 = pi[62] + pi[76];
+      const double t4 = pi[60] + pi[76] - pi[65];
+      const double t5 = pi[42] + pi[56] + pi[70];
+      const double t6 = pi[45] - pi[58];
+      const double t7 = pi[48] + pi[65];
+      const double t8 = 0.4318 * t5;
+      const double t9 = -0.4318 * pi[44];
+      const double t10 = -0.4318 * t8;
+      const double t11 = pi[51] - 2.0 * t9 - t10;
+      const double t12 = pi[46] + pi[65] - 2.0 * t9 - t10 - t11;
+      const double t13 = pi[47];
+      const double t14 = pi[50];
+      const double t15 = pi[28] + t5;
+      const double t16 = pi[31] + pi[44] + t8;
+      const double t17 = 0.0203 * t15;
+      const double t18 = pi[29] + t17;
+      const double t19 = 0.15005 * t15;
+      const double t20 = 0.15005 * pi[30];
+      const double t21 = 0.15005 * pi[29];
+      const double t22 = -0.0203 * pi[29];
+      const double t23 = -0.0203 * pi[30];
+      const double t24 = -0.15005 * t19;
+      const double t25 = -0.0203 * t17;
+      const double t26 = pi[37] - 2.0 * (t20 + t22) - t24 - t25;
+      const double t27 = pi[32] + t11 - 2.0 * t20 - t24 - t26;
+      const double t28 = 0.15005 * t18;
+      const double t29 = 0.0203 * t18;
+      const double t30 = 0.15005 * t17 + pi[33] + t21 + t23 - t28;
+      const double t31 = pi[35];
+      const double t32 = 0.0203 * t19 + pi[33] + t21 + t23 - t28;
+      const double t33 = pi[34] + t11 - 2.0 * (t22 + t29) - t25;
+      const double t34 = pi[36];
+      const double t35 = -2.0 * t29;
+      const double t36 = 0.4318 * (pi[14] + t15);
+      const double t37 = pi[15] + t36;
+      const double t38 = -0.4318 * pi[15];
+      const double t39 = -0.4318 * t36;
+      const double t40 = pi[21] - 0.4318 * (pi[17] + t19 - pi[30]);
+      const double t41 = pi[20] + t26 - 2.0 * t38 - t39;
+      const double t42 = pi[18] + t26 - t41;
+      const double t43 = 0.4318 * t37;
+      const double t44 = pi[19];
+      const double t45 = -2.0 * t43;
+      const double t46 = pi[23] - 2.0 * (t38 + t43) - t39;
+      // ---- link 2, forward, V.1-V.8 ----
+      const double t47 = qd[0] * s2;
+      const double t48 = c2 * qd[0];
+      const double t49 = qd[0] * qd[1];
+      const double t50 = c2 * t49;
+      const double t51 = -s2 * t49;
+      const double t52 = t48 * t48;
+      const double t53 = t47 * t47;
+      const double t54 = qd[1] * qd[1] + t52 + t53;
+      const double t55 = t47 * t48;
+      const double t56 = qd[1] * t47 - t51;
+      const double t57 = 0.4318 * t56;
+      const double t58 = 0.4318 * (t53 - t54) + 9.81 * s2;
+      const double t59 = 0.4318 * t55 + 9.81 * c2;
+      const double t60 = qd[1] * t40 + t42 * t47 + t44 * t48;
+      const double t61 = pi[22] * qd[1] + t44 * t47 + t45 * t48;
+      const double t62 = pi[22] * t48 + qd[1] * t46 + t40 * t47;
+      // ---- link 3, forward, V.1-V.8 ----
+      const double t63 = qd[1] + qd[2];
+      const double t64 = c3 * t47 + s3 * t48;
+      const double t65 = c3 * t48 - s3 * t47;
+      const double t66 = qd[2] * t48 + t50;
+      const double t67 = t51 - qd[2] * t47;
+      const double t68 = c3 * t66 + s3 * t67;
+      const double t69 = c3 * t67 - s3 * t66;
+      const double t70 = t65 * t65;
+      const double t71 = t63 * t63;
+      const double t72 = t64 * t64;
+      const double t73 = t70 + t71 + t72;
+      const double t74 = t72 - t73;
+      const double t75 = -t63 * t64;
+      const double t76 = t69 + t75;
+      const double t77 = t64 * t65;
+      const double t78 = -t63 * t65;
+      const double t79 = 0.0203 * t74 + 0.15005 * (t69 - t75) + c3 * t58 + s3 * t59;
+      const double t80 = 0.0203 * t76 - 0.15005 * (t71 - t73) - t57;
+      const double t81 = 0.0203 * t77 + c3 * t59 - 0.15005 * (t68 + t78) - s3 * t58;
+      const double t82 = t27 * t64 + t31 * t65 - t32 * t63;
+      const double t83 = t30 * t64 + t34 * t65 - t33 * t63;
+      const double t84 = t31 * t64 + t35 * t65 - t34 * t63;
+      // ---- link 4, forward, V.1-V.8 ----
+      const double t85 = qd[3] + t65;
+      const double t86 = c4 * t64 - s4 * t63;
+      const double t87 = c4 * t63 + s4 * t64;
+      const double t88 = qd[3] * t64;
+      const double t89 = t68 - qd[3] * t63;
+      const double t90 = c4 * t89 - s4 * t88;
+      const double t91 = c4 * t88 + s4 * t89;
+      const double t92 = t87 * t87;
+      const double t93 = t85 * t85;
+      const double t94 = t86 * t86;
+      const double t95 = t92 + t93 + t94;
+      const double t96 = t85 * t86;
+      const double t97 = t86 * t87;
+      const double t98 = t85 * t87;
+      const double t99 = c4 * t79 + s4 * t80 - 0.4318 * (t91 - t96);
+      const double t100 = 0.4318 * (t93 - t95) + t81;
+      const double t101 = 0.4318 * (t90 + t98) + s4 * t79 - c4 * t80;
+      const double t102 = pi[49] * t87 + t12 * t86 + t13 * t85;
+      const double t103 = t13 * t86 + t14 * t87 + t7 * t85;
+      const double t104 = pi[49] * t86 + t14 * t85;
+      // ---- link 5, forward, V.1-V.8 ----
+      const double t105 = qd[4] + t87;
+      const double t106 = c5 * t86 + s5 * t85;
+      const double t107 = c5 * t85 - s5 * t86;
+      const double t108 = qd[4] * t85 + t90;
+      const double t109 = t69 - qd[4] * t86;
+      const double t110 = c5 * t108 + s5 * t109;
+      const double t111 = c5 * t109 - s5 * t108;
+      const double t112 = t107 * t107;
+      const double t113 = t106 * t106;
+      const double t114 = t105 * t105 + t112 + t113;
+      const double t115 = t106 * t107;
+      const double t116 = c5 * t99 + s5 * t100;
+      const double t117 = c5 * t100 - s5 * t99;
+      const double t118 = pi[63] * t107 + t106 * t4 - pi[61] * t105;
+      const double t119 = pi[61] * t106 + pi[64] * t107 - t105 * t3;
+      const double t120 = pi[63] * t106 - pi[64] * t105;
+      // ---- link 6, forward, V.1-V.8 ----
+      const double t121 = qd[5] + t107;
+      const double t122 = c6 * t106 - s6 * t105;
+      const double t123 = -(c6 * t105 + s6 * t106);
+      const double t124 = t110 - qd[5] * t105;
+      const double t125 = -(qd[5] * t106 + t91);
+      const double t126 = c6 * t124 + s6 * t125;
+      const double t127 = c6 * t125 - s6 * t124;
+      const double t128 = t123 * t123;
+      const double t129 = t122 * t122;
+      const double t130 = t121 * t121 + t128 + t129;
+      const double t131 = t122 * t123;
+      const double t132 = (t129 - t130) * pi[71] - (t111 - t131) * pi[72];
+      const double t133 = (t111 + t131) * pi[71] + (t128 - t130) * pi[72];
+      const double t134 = pi[75] * t123 + pi[77] * t121 + t1 * t122;
+      const double t135 = pi[75] * t122 + pi[78] * t121;
+      const double t136 = pi[77] * t122 + pi[78] * t123 + pi[79] * t121;
+      const double t137 = pi[72] * t117 + pi[75] * t127 + pi[77] * t111 + t1 * t126 + t123 * t136 - t121 * t135;
+      const double t138 = pi[75] * t126 + pi[78] * t111 + t121 * t134 - pi[71] * t117 - t122 * t136;
+      const double t139 = pi[77] * t126 + pi[78] * t127 + pi[79] * t111 + t122 * t135 - (c6 * t101 + s6 * t116) * pi[71] - (c6 * t116 - s6 * t101) * pi[72] - t123 * t134;
+      // ---- link 5, backward, V.9-V.11 ----
+      const double t140 = (t113 - t114) * pi[57] + (t115 - t91) * t2 + c6 * t132 - s6 * t133;
+      const double t141 = (t112 - t114) * t2 + (t115 + t91) * pi[57] + (t121 * t122 - t127) * pi[71] + (t121 * t123 + t126) * pi[72];
+      const double t142 = c6 * t137 + pi[63] * t111 + t101 * t2 + t110 * t4 - pi[61] * t91 - s6 * t138 - t105 * t120 - t107 * t119;
+      const double t143 = c6 * t138 + pi[61] * t110 + pi[64] * t111 + s6 * t137 + t107 * t118 + t116 * t2 - pi[57] * t117 - t106 * t120 - t3 * t91;
+      const double t144 = pi[63] * t110 + t105 * t118 + t106 * t119 + t139 - pi[57] * t101 - pi[64] * t91;
+      // ---- link 4, backward, V.9-V.11 ----
+      const double t145 = (t69 + t97) * t6 + (t94 - t95) * pi[43] + c5 * t140 - s5 * t141;
+      const double t146 = (t105 * t106 - t111) * pi[57] + (t105 * t107 + t110) * t2 + (t92 - t95) * t6 - (t69 - t97) * pi[43] - c6 * t133 - s6 * t132;
+      const double t147 = 0.4318 * t146 + c5 * t142 + pi[49] * t91 + t104 * t85 + t12 * t90 + t13 * t69 - s5 * t144 - t100 * t6 - t103 * t87;
+      const double t148 = c5 * t144 + s5 * t142 + t102 * t87 + t13 * t90 + t14 * t91 + t6 * t99 + t69 * t7 - pi[43] * t101 - t104 * t86;
+      const double t149 = pi[43] * t100 + pi[49] * t90 + t103 * t86 + t14 * t69 - 0.4318 * t145 - t102 * t85 - t143;
+      // ---- link 3, backward, V.9-V.11 ----
+      const double t150 = c4 * t145 + s4 * t146 + t16 * t77 + t18 * t74;
+      const double t151 = s4 * t145 + t18 * t76 - (t68 - t78) * t16 - c4 * t146;
+      const double t152 = (t70 - t73) * t16 + (t91 + t96) * pi[43] + c5 * t141 + s5 * t140 + t18 * t77 - (t90 - t98) * t6;
+      const double t153 = c4 * t147 + s4 * t149 + t27 * t68 + t31 * t69 - 0.15005 * t152 - t16 * t80 - t63 * t84 - t65 * t83;
+      const double t154 = s4 * t147 + t16 * t79 + t30 * t68 + t34 * t69 + t65 * t82 - 0.0203 * t152 - c4 * t149 - t18 * t81 - t64 * t84;
+      const double t155 = 0.0203 * t151 + 0.15005 * t150 + t148 + t18 * t80 + t31 * t68 + t35 * t69 + t63 * t82 + t64 * t83;
+      // ---- link 6, composite body, column of D ----
+      const double t156 = c6 * pi[71] - pi[72] * s6;
+      const double t157 = c6 * pi[72] + pi[71] * s6;
+      const double t158 = -pi[75] * s6;
+      const double t159 = c6 * t1 + t158;
+      const double t160 = c6 * pi[75];
+      const double t161 = c6 * pi[77] - pi[78] * s6;
+      const double t162 = c6 * pi[78] + pi[77] * s6;
+      const double t163 = pi[79] + pi[83];
+      const double t164 = -pi[79] * s5;
+      const double t165 = c5 * pi[79];
+      const double t166 = s5 * t161 + t165;
+      const double t167 = -c5 * t157;
+      const double t168 = -s5 * t157;
+      const double t169 = c5 * t161 + t164 - 0.4318 * t156;
+      const double t170 = -(0.4318 * t167 + t162);
+      const double t171 = c4 * t167 - s4 * t156;
+      const double t172 = c4 * t156 + s4 * t167;
+      const double t173 = c4 * t169 + s4 * t170 - 0.15005 * t168;
+      const double t174 = s4 * t169 - 0.0203 * t168 - c4 * t170;
+      const double t175 = 0.0203 * t172 + 0.15005 * t171 + t166;
+      const double t176 = (0.4318 * t172 + c3 * t175 + s3 * t173) * c2 + (c3 * t173 - s3 * t175) * s2;
+      // ---- link 5, composite body, column of D ----
+      const double t177 = pi[57] + t156;
+      const double t178 = c6 * t159 + t4 - s6 * t160;
+      const double t179 = c6 * t160 + pi[61] + s6 * t159;
+      const double t180 = pi[63] + t161;
+      const double t181 = (s6 * t1 + t160) * s6 + t3 - c6 * t158;
+      const double t182 = pi[64] + t162;
+      const double t183 = c5 * t177 - s5 * t2;
+      const double t184 = c5 * t2 + s5 * t177;
+      const double t185 = -s5 * t180;
+      const double t186 = c5 * t178 + t185;
+      const double t187 = c5 * t180;
+      const double t188 = c5 * t179 - s5 * t182;
+      const double t189 = c5 * t182 + s5 * t179;
+      const double t190 = t164 + t187;
+      const double t191 = pi[69] + t181;
+      const double t192 = -0.4318 * t184;
+      const double t193 = t181 - t192;
+      const double t194 = -c4 * t184;
+      const double t195 = -s4 * t184;
+      const double t196 = s4 * t193 - 0.15005 * t183 - c4 * t188;
+      const double t197 = -(0.0203 * t183 + c4 * t193 + s4 * t188);
+      const double t198 = 0.0203 * t195 + 0.15005 * t194 - t189;
+      const double t199 = (0.4318 * t195 + c3 * t198 + s3 * t196) * c2 + (c3 * t196 - s3 * t198) * s2;
+      // ---- link 4, composite body, column of D ----
+      const double t200 = pi[43] + t183;
+      const double t201 = t6 - t157;
+      const double t202 = pi[49] - t188;
+      const double t203 = (s5 * t178 + t187) * s5 + (t165 - t185) * c5 + t7;
+      const double t204 = c5 * t190 + s5 * t186 + t13 - 0.4318 * t200;
+      const double t205 = t14 - 0.4318 * t201 - t189;
+      const double t206 = c5 * t186 + t12 - 2.0 * t192 - s5 * t190;
+      const double t207 = t193 - t192;
+      const double t208 = c4 * t200 + s4 * t201;
+      const double t209 = s4 * t200 - c4 * t201;
+      const double t210 = s4 * t202;
+      const double t211 = c4 * t206 + t210;
+      const double t212 = -c4 * t202;
+      const double t213 = c4 * t204 + s4 * t205;
+      const double t214 = s4 * t204 - c4 * t205;
+      const double t215 = s4 * t207 - t212;
+      const double t216 = pi[55] + t203;
+      const double t217 = 0.15005 * t209;
+      const double t218 = 0.0203 * t208 + t203 - t217;
+      const double t219 = (0.4318 * t208 + c3 * t218 + s3 * t213) * c2 + (c3 * t213 - s3 * t218) * s2;
+      // ---- link 3, composite body, column of D ----
+      const double t220 = t18 + t208;
+      const double t221 = t16 + t184;
+      const double t222 = t213 + t31 - 0.0203 * t221;
+      const double t223 = -0.0203 * t220;
+      const double t224 = 0.15005 * t221 + t214 + t34;
+      const double t225 = c4 * t211 + s4 * t215 + t27 - 2.0 * t217;
+      const double t226 = 0.15005 * t220 + s4 * t211 + t32 - 0.0203 * t209 - c4 * t215;
+      const double t227 = (c4 * t207 - t210) * c4 + (s4 * t206 + t212) * s4 + t33 - 2.0 * t223;
+      const double t228 = t203 + t35 - 2.0 * (t217 + t223);
+      const double t229 = c3 * t220 - s3 * t221;
+      const double t230 = -s3 * t222;
+      const double t231 = c3 * t225 + t230;
+      const double t232 = c3 * t222;
+      const double t233 = c3 * t226 - s3 * t224;
+      const double t234 = c3 * t224 + s3 * t226;
+      const double t235 = t232 - s3 * t228;
+      const double t236 = pi[41] + t227;
+      const double t237 = -(c2 * t234 + s2 * t233);
+      // ---- link 2, composite body, column of D ----
+      const double t238 = c3 * t235 + s3 * t231 + t44 - 0.4318 * (c3 * t221 + pi[16] + s3 * t220);
+      const double t239 = -(0.4318 * (t229 + t37));
+      const double t240 = (0.4318 * t209 + t40 - t233) * s2 + (pi[22] - t234) * c2;
+      const double t241 = pi[27] + t227 + t46 - 2.0 * t239;
+      // ---- link 1, composite body, column of D ----
+      const double t242 = (((c3 * t228 - t230) * c3 + (s3 * t225 + t232) * s3 + t45 - 2.0 * t239) * c2 + s2 * t238) * c2 + ((c3 * t231 + t42 - s3 * t235) * s2 + c2 * t238) * s2 + pi[13] + pi[6] + t41;
+      const double t243 = 1.0 / t242;
+      const double t244 = t240 * t243;
+      const double t245 = t237 * t243;
+      const double t246 = t219 * t243;
+      const double t247 = t199 * t243;
+      const double t248 = t176 * t243;
+      const double t249 = t241 - t240 * t244;
+      const double t250 = 1.0 / t249;
+      const double t251 = 0.4318 * t229 + t227 - t240 * t245;
+      const double t252 = t250 * t251;
+      const double t253 = -(0.4318 * s3 * t209 + t214 + t240 * t246);
+      const double t254 = t250 * t253;
+      const double t255 = 0.4318 * (c3 * t183 + s3 * t194) - t197 - t240 * t247;
+      const double t256 = t250 * t255;
+      const double t257 = 0.4318 * (c3 * t168 + s3 * t171) - t174 - t240 * t248;
+      const double t258 = t250 * t257;
+      const double t259 = t236 - t237 * t245 - t251 * t252;
+      const double t260 = 1.0 / t259;
+      const double t261 = -(t214 + t237 * t246 + t251 * t254);
+      const double t262 = t260 * t261;
+      const double t263 = -(t197 + t237 * t247 + t251 * t256);
+      const double t264 = t260 * t263;
+      const double t265 = -(t174 + t237 * t248 + t251 * t258);
+      const double t266 = t260 * t265;
+      const double t267 = t216 - t219 * t246 - t253 * t254 - t261 * t262;
+      const double t268 = 1.0 / t267;
+      const double t269 = -(t189 + t219 * t247 + t253 * t256 + t261 * t264);
+      const double t270 = t268 * t269;
+      const double t271 = t166 - t219 * t248 - t253 * t258 - t261 * t266;
+      const double t272 = t268 * t271;
+      const double t273 = t191 - t199 * t247 - t255 * t256 - t263 * t264 - t269 * t270;
+      const double t274 = 1.0 / t273;
+      const double t275 = -(t162 + t199 * t248 + t255 * t258 + t263 * t266 + t269 * t272);
+      const double t276 = t274 * t275;
+      const double t277 = t163 - t176 * t248 - t257 * t258 - t265 * t266 - t271 * t272 - t275 * t276;
+      const double t278 = (0.4318 * ((qd[1] * t48 + t50) * pi[16] + t37 * t56 - t151) + t37 * t57 + t47 * t62 - c3 * t155 - qd[1] * t60 - s3 * t153 - t44 * t50 - t45 * t51) * c2 + tau[0] - (c3 * t153 + pi[16] * t57 + t42 * t50 + t44 * t51 + t48 * t62 - qd[1] * t61 - s3 * t155) * s2 - fc1 - pi[10] * qd[0];
+      const double t279 = pi[16] * t58 + t154 + t48 * t60 + tau[1] - 0.4318 * ((t52 - t54) * pi[16] + c3 * t152 + s3 * t150 + t37 * t55) - fc2 - pi[22] * t51 - pi[24] * qd[1] - t244 * t278 - t37 * t59 - t40 * t50 - t47 * t61;
+      const double t280 = t154 + tau[2] - fc3 - pi[38] * qd[2] - t245 * t278 - t252 * t279;
+      const double t281 = tau[3] - fc4 - pi[52] * qd[3] - t148 - t246 * t278 - t254 * t279 - t262 * t280;
+      const double t282 = t143 + tau[4] - fc5 - pi[66] * qd[4] - t247 * t278 - t256 * t279 - t264 * t280 - t270 * t281;
+      const double t283 = -(fc6 + pi[80] * qd[5] + t139 + t248 * t278 + t258 * t279 + t266 * t280 + t272 * t281 + t276 * t282 - tau[5]) / t277;
+      const double t284 = t274 * t282 - t276 * t283;
+      const double t285 = t268 * t281 - t270 * t284 - t272 * t283;
+      const double t286 = t260 * t280 - t262 * t285 - t264 * t284 - t266 * t283;
+      const double t287 = t250 * t279 - t252 * t286 - t254 * t285 - t256 * t284 - t258 * t283;
+      qdd[0] = t243 * t278 - t244 * t287 - t245 * t286 - t246 * t285 - t247 * t284 - t248 * t283;
+      qdd[1] = t287;
+      qdd[2] = t286;
+      qdd[3] = t285;
+      qdd[4] = t284;
+      qdd[5] = t283;
+      const double pivot1 = t242;
+      const double scale1 = t242;
+      const double pivot2 = t249;
+      const double scale2 = t241;
+      const double pivot3 = t259;
+      const double scale3 = t236;
+      const double pivot4 = t267;
+      const double scale4 = t216;
+      const double pivot5 = t273;
+      const double scale5 = t191;
+      const double pivot6 = t277;
+      const double scale6 = t163;
+      double status = 0.0;
+      status = (pivot6 > 1e-12 * scale6) & (pivot6 < HUGE_VAL) ? status : 6.0;
+      status = (pivot5 > 1e-12 * scale5) & (pivot5 < HUGE_VAL) ? status : 5.0;
+      status = (pivot4 > 1e-12 * scale4) & (pivot4 < HUGE_VAL) ? status : 4.0;
+      status = (pivot3 > 1e-12 * scale3) & (pivot3 < HUGE_VAL) ? status : 3.0;
+      status = (pivot2 > 1e-12 * scale2) & (pivot2 < HUGE_VAL) ? status : 2.0;
+      status = (pivot1 > 1e-12 * scale1) & (pivot1 < HUGE_VAL) ? status : 1.0;
+      out_qdd[0][l] = qdd[0];
+      out_qdd[1][l] = qdd[1];
+      out_qdd[2][l] = qdd[2];
+      out_qdd[3][l] = qdd[3];
+      out_qdd[4][l] = qdd[4];
+      out_qdd[5][l] = qdd[5];
+      out_status[l] = status;
+    }
+    for (size_t l = 0; l < m; ++l) {
+      for (size_t i = 0; i < 6; ++i) qdd[(b + l) * 6 + i] = out_qdd[i][l];
+      const int st = static_cast<int>(out_status[l]);
+      if (status) status[b + l] = st;
+      failed += st != 0;
+    }
+  }
+  return failed;
+}
+
+// count states, rows one after the other: puma560_forward_dynamics_p for state k at x + k * size; status[k] (if status is not NULL) as its return value; returns the number of states whose status is not 0
+// ops: per state those of puma560_forward_dynamics_p
+extern "C" size_t puma560_forward_dynamics_p_batch_f(size_t count, const float pi[84], const float* q, const float* qd, const float* tau, float* DYNGEN_RESTRICT qdd, int* status) DYNGEN_NOEXCEPT {
+  const size_t W = 8;
+  size_t failed = 0;
+  for (size_t b = 0; b < count; b += W) {
+    const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
+    float in_q[6][8];
+    float in_qd[6][8];
+    float in_tau[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const size_t k = b + (l < m ? l : m - 1);
+      for (size_t i = 0; i < 6; ++i) in_q[i][l] = q[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qd[i][l] = qd[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_tau[i][l] = tau[k * 6 + i];
+    }
+    float trig_q[40], trig_s[40], trig_c[40];
+    for (size_t l = 0; l < W; ++l) {
+      trig_q[0 + l] = in_q[1][l];
+      trig_q[8 + l] = in_q[2][l];
+      trig_q[16 + l] = in_q[3][l];
+      trig_q[24 + l] = in_q[4][l];
+      trig_q[32 + l] = in_q[5][l];
+    }
+    for (size_t i = 0; i < 40; ++i) {
+      trig_s[i] = std::sin(trig_q[i]);
+      trig_c[i] = std::cos(trig_q[i]);
+    }
+    float out_qdd[6][8];
+    float out_status[8];
+    for (size_t l = 0; l < W; ++l) {
+      const float q[6] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l]};
+      const float qd[6] = {in_qd[0][l], in_qd[1][l], in_qd[2][l], in_qd[3][l], in_qd[4][l], in_qd[5][l]};
+      const float tau[6] = {in_tau[0][l], in_tau[1][l], in_tau[2][l], in_tau[3][l], in_tau[4][l], in_tau[5][l]};
+      const float s2 = trig_s[0 + l];
+      const float c2 = trig_c[0 + l];
+      const float s3 = trig_s[8 + l];
+      const float c3 = trig_c[8 + l];
+      const float s4 = trig_s[16 + l];
+      const float c4 = trig_c[16 + l];
+      const float s5 = trig_s[24 + l];
+      const float c5 = trig_c[24 + l];
+      const float s6 = trig_s[32 + l];
+      const float c6 = trig_c[32 + l];
+      float qdd[6];
+      (void)pi;
+      (void)q;
+      (void)qd;
+      (void)tau;
+      const float fc1 = qd[0] > 0.0f ? pi[11] : (qd[0] < 0.0f ? pi[12] : 0.0f);
+      const float fc2 = qd[1] > 0.0f ? pi[25] : (qd[1] < 0.0f ? pi[26] : 0.0f);
+      const float fc3 = qd[2] > 0.0f ? pi[39] : (qd[2] < 0.0f ? pi[40] : 0.0f);
+      const float fc4 = qd[3] > 0.0f ? pi[53] : (qd[3] < 0.0f ? pi[54] : 0.0f);
+      const float fc5 = qd[4] > 0.0f ? pi[67] : (qd[4] < 0.0f ? pi[68] : 0.0f);
+      const float fc6 = qd[5] > 0.0f ? pi[81] : (qd[5] < 0.0f ? pi[82] : 0.0f);
+      const float t1 = pi[74] - pi[76];
+      const float t2 = pi[59] + pi[73];
+      const float t3 = pi[62] + pi[76];
+      const float t4 = pi[60] + pi[76] - pi[65];
+      const float t5 = pi[42] + pi[56] + pi[70];
+      const float t6 = pi[45] - pi[58];
+      const float t7 = pi[48] + pi[65];
+      const float t8 = 0.4318f * t5;
+      const float t9 = -0.4318f * pi[44];
+      const float t10 = -0.4318f * t8;
+      const float t11 = pi[51] - 2.0f * t9 - t10;
+      const float t12 = pi[46] + pi[65] - 2.0f * t9 - t10 - t11;
+      const float t13 = pi[47];
+      const float t14 = pi[50];
+      const float t15 = pi[28] + t5;
+      const float t16 = pi[31] + pi[44] + t8;
+      const float t17 = 0.0203f * t15;
+      const float t18 = pi[29] + t17;
+      const float t19 = 0.15005f * t15;
+      const float t20 = 0.15005f * pi[30];
+      const float t21 = 0.15005f * pi[29];
+      const float t22 = -0.0203f * pi[29];
+      const float t23 = -0.0203f * pi[30];
+      const float t24 = -0.15005f * t19;
+      const float t25 = -0.0203f * t17;
+      const float t26 = pi[37] - 2.0f * (t20 + t22) - t24 - t25;
+      const float t27 = pi[32] + t11 - 2.0f * t20 - t24 - t26;
+      const float t28 = 0.15005f * t18;
+      const float t29 = 0.0203f * t18;
+      const float t30 = 0.15005f * t17 + pi[33] + t21 + t23 - t28;
+      const float t31 = pi[35];
+      const float t32 = 0.0203f * t19 + pi[33] + t21 + t23 - t28;
+      const float t33 = pi[34] + t11 - 2.0f * (t22 + t29) - t25;
+      const float t34 = pi[36];
+      const float t35 = -2.0f * t29;
+      const float t36 = 0.4318f * (pi[14] + t15);
+      const float t37 = pi[15] + t36;
+      const float t38 = -0.4318f * pi[15];
+      const float t39 = -0.4318f * t36;
+      const float t40 = pi[21] - 0.4318f * (pi[17] + t19 - pi[30]);
+      const float t41 = pi[20] + t26 - 2.0f * t38 - t39;
+      const float t42 = pi[18] + t26 - t41;
+      const float t43 = 0.4318f * t37;
+      const float t44 = pi[19];
+      const float t45 = -2.0f * t43;
+      const float t46 = pi[23] - 2.0f * (t38 + t43) - t39;
+      // ---- link 2, forward, V.1-V.8 ----
+      const float t47 = qd[0] * s2;
+      const float t48 = c2 * qd[0];
+      const float t49 = qd[0] * qd[1];
+      const float t50 = c2 * t49;
+      const float t51 = -s2 * t49;
+      const float t52 = t48 * t48;
+      const float t53 = t47 * t47;
+      const float t54 = qd[1] * qd[1] + t52 + t53;
+      const float t55 = t47 * t48;
+      const float t56 = qd[1] * t47 - t51;
+      const float t57 = 0.4318f * t56;
+      const float t58 = 0.4318f * (t53 - t54) + 9.81f * s2;
+      const float t59 = 0.4318f * t55 + 9.81f * c2;
+      const float t60 = qd[1] * t40 + t42 * t47 + t44 * t48;
+      const float t61 = pi[22] * qd[1] + t44 * t47 + t45 * t48;
+      const float t62 = pi[22] * t48 + qd[1] * t46 + t40 * t47;
+      // ---- link 3, forward, V.1-V.8 ----
+      const float t63 = qd[1] + qd[2];
+      const float t64 = c3 * t47 + s3 * t48;
+      const float t65 = c3 * t48 - s3 * t47;
+      const float t66 = qd[2] * t48 + t50;
+      const float t67 = t51 - qd[2] * t47;
+      const float t68 = c3 * t66 + s3 * t67;
+      const float t69 = c3 * t67 - s3 * t66;
+      const float t70 = t65 * t65;
+      const float t71 = t63 * t63;
+      const float t72 = t64 * t64;
+      const float t73 = t70 + t71 + t72;
+      const float t74 = t72 - t73;
+      const float t75 = -t63 * t64;
+      const float t76 = t69 + t75;
+      const float t77 = t64 * t65;
+      const float t78 = -t63 * t65;
+      const float t79 = 0.0203f * t74 + 0.15005f * (t69 - t75) + c3 * t58 + s3 * t59;
+      const float t80 = 0.0203f * t76 - 0.15005f * (t71 - t73) - t57;
+      const float t81 = 0.0203f * t77 + c3 * t59 - 0.15005f * (t68 + t78) - s3 * t58;
+      const float t82 = t27 * t64 + t31 * t65 - t32 * t63;
+      const float t83 = t30 * t64 + t34 * t65 - t33 * t63;
+      const float t84 = t31 * t64 + t35 * t65 - t34 * t63;
+      // ---- link 4, forward, V.1-V.8 ----
+      const float t85 = qd[3] + t65;
+      const float t86 = c4 * t64 - s4 * t63;
+      const float t87 = c4 * t63 + s4 * t64;
+      const float t88 = qd[3] * t64;
+      const float t89 = t68 - qd[3] * t63;
+      const float t90 = c4 * t89 - s4 * t88;
+      const float t91 = c4 * t88 + s4 * t89;
+      const float t92 = t87 * t87;
+      const float t93 = t85 * t85;
+      const float t94 = t86 * t86;
+      const float t95 = t92 + t93 + t94;
+      const float t96 = t85 * t86;
+      const float t97 = t86 * t87;
+      const float t98 = t85 * t87;
+      const float t99 = c4 * t79 + s4 * t80 - 0.4318f * (t91 - t96);
+      const float t100 = 0.4318f * (t93 - t95) + t81;
+      const float t101 = 0.4318f * (t90 + t98) + s4 * t79 - c4 * t80;
+      const float t102 = pi[49] * t87 + t12 * t86 + t13 * t85;
+      const float t103 = t13 * t86 + t14 * t87 + t7 * t85;
+      const float t104 = pi[49] * t86 + t14 * t85;
+      // ---- link 5, forward, V.1-V.8 ----
+      const float t105 = qd[4] + t87;
+      const float t106 = c5 * t86 + s5 * t85;
+      const float t107 = c5 * t85 - s5 * t86;
+      const float t108 = qd[4] * t85 + t90;
+      const float t109 = t69 - qd[4] * t86;
+      const float t110 = c5 * t108 + s5 * t109;
+      const float t111 = c5 * t109 - s5 * t108;
+      const float t112 = t107 * t107;
+      const float t113 = t106 * t106;
+      const float t114 = t105 * t105 + t112 + t113;
+      const float t115 = t106 * t107;
+      const float t116 = c5 * t99 + s5 * t100;
+      const float t117 = c5 * t100 - s5 * t99;
+      const float t118 = pi[63] * t107 + t106 * t4 - pi[61] * t105;
+      const float t119 = pi[61] * t106 + pi[64] * t107 - t105 * t3;
+      const float t120 = pi[63] * t106 - pi[64] * t105;
+      // ---- link 6, forward, V.1-V.8 ----
+      const float t121 = qd[5] + t107;
+      const float t122 = c6 * t106 - s6 * t105;
+      const float t123 = -(c6 * t105 + s6 * t106);
+      const float t124 = t110 - qd[5] * t105;
+      const float t125 = -(qd[5] * t106 + t91);
+      const float t126 = c6 * t124 + s6 * t125;
+      const float t127 = c6 * t125 - s6 * t124;
+      const float t128 = t123 * t123;
+      const float t129 = t122 * t122;
+      const float t130 = t121 * t121 + t128 + t129;
+      const float t131 = t122 * t123;
+      const float t132 = (t129 - t130) * pi[71] - (t111 - t131) * pi[72];
+      const float t133 = (t111 + t131) * pi[71] + (t128 - t130) * pi[72];
+      const float t134 = pi[75] * t123 + pi[77] * t121 + t1 * t122;
+      const float t135 = pi[75] * t122 + pi[78] * t121;
+      const float t136 = pi[77] * t122 + pi[78] * t123 + pi[79] * t121;
+      const float t137 = pi[72] * t117 + pi[75] * t127 + pi[77] * t111 + t1 * t126 + t123 * t136 - t121 * t135;
+      const float t138 = pi[75] * t126 + pi[78] * t111 + t121 * t134 - pi[71] * t117 - t122 * t136;
+      const float t139 = pi[77] * t126 + pi[78] * t127 + pi[79] * t111 + t122 * t135 - (c6 * t101 + s6 * t116) * pi[71] - (c6 * t116 - s6 * t101) * pi[72] - t123 * t134;
+      // ---- link 5, backward, V.9-V.11 ----
+      const float t140 = (t113 - t114) * pi[57] + (t115 - t91) * t2 + c6 * t132 - s6 * t133;
+      const float t141 = (t112 - t114) * t2 + (t115 + t91) * pi[57] + (t121 * t122 - t127) * pi[71] + (t121 * t123 + t126) * pi[72];
+      const float t142 = c6 * t137 + pi[63] * t111 + t101 * t2 + t110 * t4 - pi[61] * t91 - s6 * t138 - t105 * t120 - t107 * t119;
+      const float t143 = c6 * t138 + pi[61] * t110 + pi[64] * t111 + s6 * t137 + t107 * t118 + t116 * t2 - pi[57] * t117 - t106 * t120 - t3 * t91;
+      const float t144 = pi[63] * t110 + t105 * t118 + t106 * t119 + t139 - pi[57] * t101 - pi[64] * t91;
+      // ---- link 4, backward, V.9-V.11 ----
+      const float t145 = (t69 + t97) * t6 + (t94 - t95) * pi[43] + c5 * t140 - s5 * t141;
+      const float t146 = (t105 * t106 - t111) * pi[57] + (t105 * t107 + t110) * t2 + (t92 - t95) * t6 - (t69 - t97) * pi[43] - c6 * t133 - s6 * t132;
+      const float t147 = 0.4318f * t146 + c5 * t142 + pi[49] * t91 + t104 * t85 + t12 * t90 + t13 * t69 - s5 * t144 - t100 * t6 - t103 * t87;
+      const float t148 = c5 * t144 + s5 * t142 + t102 * t87 + t13 * t90 + t14 * t91 + t6 * t99 + t69 * t7 - pi[43] * t101 - t104 * t86;
+      const float t149 = pi[43] * t100 + pi[49] * t90 + t103 * t86 + t14 * t69 - 0.4318f * t145 - t102 * t85 - t143;
+      // ---- link 3, backward, V.9-V.11 ----
+      const float t150 = c4 * t145 + s4 * t146 + t16 * t77 + t18 * t74;
+      const float t151 = s4 * t145 + t18 * t76 - (t68 - t78) * t16 - c4 * t146;
+      const float t152 = (t70 - t73) * t16 + (t91 + t96) * pi[43] + c5 * t141 + s5 * t140 + t18 * t77 - (t90 - t98) * t6;
+      const float t153 = c4 * t147 + s4 * t149 + t27 * t68 + t31 * t69 - 0.15005f * t152 - t16 * t80 - t63 * t84 - t65 * t83;
+      const float t154 = s4 * t147 + t16 * t79 + t30 * t68 + t34 * t69 + t65 * t82 - 0.0203f * t152 - c4 * t149 - t18 * t81 - t64 * t84;
+      const float t155 = 0.0203f * t151 + 0.15005f * t150 + t148 + t18 * t80 + t31 * t68 + t35 * t69 + t63 * t82 + t64 * t83;
+      // ---- link 6, composite body, column of D ----
+      const float t156 = c6 * pi[71] - pi[72] * s6;
+      const float t157 = c6 * pi[72] + pi[71] * s6;
+      const float t158 = -pi[75] * s6;
+      const float t159 = c6 * t1 + t158;
+      const float t160 = c6 * pi[75];
+      const float t161 = c6 * pi[77] - pi[78] * s6;
+      const float t162 = c6 * pi[78] + pi[77] * s6;
+      const float t163 = pi[79] + pi[83];
+      const float t164 = -pi[79] * s5;
+      const float t165 = c5 * pi[79];
+      const float t166 = s5 * t161 + t165;
+      const float t167 = -c5 * t157;
+      const float t168 = -s5 * t157;
+      const float t169 = c5 * t161 + t164 - 0.4318f * t156;
+      const float t170 = -(0.4318f * t167 + t162);
+      const float t171 = c4 * t167 - s4 * t156;
+      const float t172 = c4 * t156 + s4 * t167;
+      const float t173 = c4 * t169 + s4 * t170 - 0.15005f * t168;
+      const float t174 = s4 * t169 - 0.0203f * t168 - c4 * t170;
+      const float t175 = 0.0203f * t172 + 0.15005f * t171 + t166;
+      const float t176 = (0.4318f * t172 + c3 * t175 + s3 * t173) * c2 + (c3 * t173 - s3 * t175) * s2;
+      // ---- link 5, composite body, column of D ----
+      const float t177 = pi[57] + t156;
+      const float t178 = c6 * t159 + t4 - s6 * t160;
+      const float t179 = c6 * t160 + pi[61] + s6 * t159;
+      const float t180 = pi[63] + t161;
+      const float t181 = (s6 * t1 + t160) * s6 + t3 - c6 * t158;
+      const float t182 = pi[64] + t162;
+      const float t183 = c5 * t177 - s5 * t2;
+      const float t184 = c5 * t2 + s5 * t177;
+      const float t185 = -s5 * t180;
+      const float t186 = c5 * t178 + t185;
+      const float t187 = c5 * t180;
+      const float t188 = c5 * t179 - s5 * t182;
+      const float t189 = c5 * t182 + s5 * t179;
+      const float t190 = t164 + t187;
+      const float t191 = pi[69] + t181;
+      const float t192 = -0.4318f * t184;
+      const float t193 = t181 - t192;
+      const float t194 = -c4 * t184;
+      const float t195 = -s4 * t184;
+      const float t196 = s4 * t193 - 0.15005f * t183 - c4 * t188;
+      const float t197 = -(0.0203f * t183 + c4 * t193 + s4 * t188);
+      const float t198 = 0.0203f * t195 + 0.15005f * t194 - t189;
+      const float t199 = (0.4318f * t195 + c3 * t198 + s3 * t196) * c2 + (c3 * t196 - s3 * t198) * s2;
+      // ---- link 4, composite body, column of D ----
+      const float t200 = pi[43] + t183;
+      const float t201 = t6 - t157;
+      const float t202 = pi[49] - t188;
+      const float t203 = (s5 * t178 + t187) * s5 + (t165 - t185) * c5 + t7;
+      const float t204 = c5 * t190 + s5 * t186 + t13 - 0.4318f * t200;
+      const float t205 = t14 - 0.4318f * t201 - t189;
+      const float t206 = c5 * t186 + t12 - 2.0f * t192 - s5 * t190;
+      const float t207 = t193 - t192;
+      const float t208 = c4 * t200 + s4 * t201;
+      const float t209 = s4 * t200 - c4 * t201;
+      const float t210 = s4 * t202;
+      const float t211 = c4 * t206 + t210;
+      const float t212 = -c4 * t202;
+      const float t213 = c4 * t204 + s4 * t205;
+      const float t214 = s4 * t204 - c4 * t205;
+      const float t215 = s4 * t207 - t212;
+      const float t216 = pi[55] + t203;
+      const float t217 = 0.15005f * t209;
+      const float t218 = 0.0203f * t208 + t203 - t217;
+      const float t219 = (0.4318f * t208 + c3 * t218 + s3 * t213) * c2 + (c3 * t213 - s3 * t218) * s2;
+      // ---- link 3, composite body, column of D ----
+      const float t220 = t18 + t208;
+      const float t221 = t16 + t184;
+      const float t222 = t213 + t31 - 0.0203f * t221;
+      const float t223 = -0.0203f * t220;
+      const float t224 = 0.15005f * t221 + t214 + t34;
+      const float t225 = c4 * t211 + s4 * t215 + t27 - 2.0f * t217;
+      const float t226 = 0.15005f * t220 + s4 * t211 + t32 - 0.0203f * t209 - c4 * t215;
+      const float t227 = (c4 * t207 - t210) * c4 + (s4 * t206 + t212) * s4 + t33 - 2.0f * t223;
+      const float t228 = t203 + t35 - 2.0f * (t217 + t223);
+      const float t229 = c3 * t220 - s3 * t221;
+      const float t230 = -s3 * t222;
+      const float t231 = c3 * t225 + t230;
+      const float t232 = c3 * t222;
+      const float t233 = c3 * t226 - s3 * t224;
+      const float t234 = c3 * t224 + s3 * t226;
+      const float t235 = t232 - s3 * t228;
+      const float t236 = pi[41] + t227;
+      const float t237 = -(c2 * t234 + s2 * t233);
+      // ---- link 2, composite body, column of D ----
+      const float t238 = c3 * t235 + s3 * t231 + t44 - 0.4318f * (c3 * t221 + pi[16] + s3 * t220);
+      const float t239 = -(0.4318f * (t229 + t37));
+      const float t240 = (0.4318f * t209 + t40 - t233) * s2 + (pi[22] - t234) * c2;
+      const float t241 = pi[27] + t227 + t46 - 2.0f * t239;
+      // ---- link 1, composite body, column of D ----
+      const float t242 = (((c3 * t228 - t230) * c3 + (s3 * t225 + t232) * s3 + t45 - 2.0f * t239) * c2 + s2 * t238) * c2 + ((c3 * t231 + t42 - s3 * t235) * s2 + c2 * t238) * s2 + pi[13] + pi[6] + t41;
+      const float t243 = 1.0f / t242;
+      const float t244 = t240 * t243;
+      const float t245 = t237 * t243;
+      const float t246 = t219 * t243;
+      const float t247 = t199 * t243;
+      const float t248 = t176 * t243;
+      const float t249 = t241 - t240 * t244;
+      const float t250 = 1.0f / t249;
+      const float t251 = 0.4318f * t229 + t227 - t240 * t245;
+      const float t252 = t250 * t251;
+      const float t253 = -(0.4318f * s3 * t209 + t214 + t240 * t246);
+      const float t254 = t250 * t253;
+      const float t255 = 0.4318f * (c3 * t183 + s3 * t194) - t197 - t240 * t247;
+      const float t256 = t250 * t255;
+      const float t257 = 0.4318f * (c3 * t168 + s3 * t171) - t174 - t240 * t248;
+      const float t258 = t250 * t257;
+      const float t259 = t236 - t237 * t245 - t251 * t252;
+      const float t260 = 1.0f / t259;
+      const float t261 = -(t214 + t237 * t246 + t251 * t254);
+      const float t262 = t260 * t261;
+      const float t263 = -(t197 + t237 * t247 + t251 * t256);
+      const float t264 = t260 * t263;
+      const float t265 = -(t174 + t237 * t248 + t251 * t258);
+      const float t266 = t260 * t265;
+      const float t267 = t216 - t219 * t246 - t253 * t254 - t261 * t262;
+      const float t268 = 1.0f / t267;
+      const float t269 = -(t189 + t219 * t247 + t253 * t256 + t261 * t264);
+      const float t270 = t268 * t269;
+      const float t271 = t166 - t219 * t248 - t253 * t258 - t261 * t266;
+      const float t272 = t268 * t271;
+      const float t273 = t191 - t199 * t247 - t255 * t256 - t263 * t264 - t269 * t270;
+      const float t274 = 1.0f / t273;
+      const float t275 = -(t162 + t199 * t248 + t255 * t258 + t263 * t266 + t269 * t272);
+      const float t276 = t274 * t275;
+      const float t277 = t163 - t176 * t248 - t257 * t258 - t265 * t266 - t271 * t272 - t275 * t276;
+      const float t278 = (0.4318f * ((qd[1] * t48 + t50) * pi[16] + t37 * t56 - t151) + t37 * t57 + t47 * t62 - c3 * t155 - qd[1] * t60 - s3 * t153 - t44 * t50 - t45 * t51) * c2 + tau[0] - (c3 * t153 + pi[16] * t57 + t42 * t50 + t44 * t51 + t48 * t62 - qd[1] * t61 - s3 * t155) * s2 - fc1 - pi[10] * qd[0];
+      const float t279 = pi[16] * t58 + t154 + t48 * t60 + tau[1] - 0.4318f * ((t52 - t54) * pi[16] + c3 * t152 + s3 * t150 + t37 * t55) - fc2 - pi[22] * t51 - pi[24] * qd[1] - t244 * t278 - t37 * t59 - t40 * t50 - t47 * t61;
+      const float t280 = t154 + tau[2] - fc3 - pi[38] * qd[2] - t245 * t278 - t252 * t279;
+      const float t281 = tau[3] - fc4 - pi[52] * qd[3] - t148 - t246 * t278 - t254 * t279 - t262 * t280;
+      const float t282 = t143 + tau[4] - fc5 - pi[66] * qd[4] - t247 * t278 - t256 * t279 - t264 * t280 - t270 * t281;
+      const float t283 = -(fc6 + pi[80] * qd[5] + t139 + t248 * t278 + t258 * t279 + t266 * t280 + t272 * t281 + t276 * t282 - tau[5]) / t277;
+      const float t284 = t274 * t282 - t276 * t283;
+      const float t285 = t268 * t281 - t270 * t284 - t272 * t283;
+      const float t286 = t260 * t280 - t262 * t285 - t264 * t284 - t266 * t283;
+      const float t287 = t250 * t279 - t252 * t286 - t254 * t285 - t256 * t284 - t258 * t283;
+      qdd[0] = t243 * t278 - t244 * t287 - t245 * t286 - t246 * t285 - t247 * t284 - t248 * t283;
+      qdd[1] = t287;
+      qdd[2] = t286;
+      qdd[3] = t285;
+      qdd[4] = t284;
+      qdd[5] = t283;
+      const float pivot1 = t242;
+      const float scale1 = t242;
+      const float pivot2 = t249;
+      const float scale2 = t241;
+      const float pivot3 = t259;
+      const float scale3 = t236;
+      const float pivot4 = t267;
+      const float scale4 = t216;
+      const float pivot5 = t273;
+      const float scale5 = t191;
+      const float pivot6 = t277;
+      const float scale6 = t163;
+      float status = 0.0f;
+      status = (pivot6 > 1e-06f * scale6) & (pivot6 < HUGE_VALF) ? status : 6.0f;
+      status = (pivot5 > 1e-06f * scale5) & (pivot5 < HUGE_VALF) ? status : 5.0f;
+      status = (pivot4 > 1e-06f * scale4) & (pivot4 < HUGE_VALF) ? status : 4.0f;
+      status = (pivot3 > 1e-06f * scale3) & (pivot3 < HUGE_VALF) ? status : 3.0f;
+      status = (pivot2 > 1e-06f * scale2) & (pivot2 < HUGE_VALF) ? status : 2.0f;
+      status = (pivot1 > 1e-06f * scale1) & (pivot1 < HUGE_VALF) ? status : 1.0f;
+      out_qdd[0][l] = qdd[0];
+      out_qdd[1][l] = qdd[1];
+      out_qdd[2][l] = qdd[2];
+      out_qdd[3][l] = qdd[3];
+      out_qdd[4][l] = qdd[4];
+      out_qdd[5][l] = qdd[5];
+      out_status[l] = status;
+    }
+    for (size_t l = 0; l < m; ++l) {
+      for (size_t i = 0; i < 6; ++i) qdd[(b + l) * 6 + i] = out_qdd[i][l];
+      const int st = static_cast<int>(out_status[l]);
+      if (status) status[b + l] = st;
+      failed += st != 0;
+    }
+  }
+  return failed;
 }
 
 

@@ -116,7 +116,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included); parameters pi[] at run time
 // ops: 351 mul, 335 add, 0 div, 5 sin, 5 cos
-extern "C" void puma560_improved_newton_euler_tau_p(const double pi[84], const double q[6], const double qd[6], const double qdd[6], double tau[6]) {
+extern "C" void puma560_improved_newton_euler_tau_p(const double pi[84], const double q[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)pi;
   (void)q;
   (void)qd;
@@ -140,13 +140,13 @@ extern "C" void puma560_improved_newton_euler_tau_p(const double pi[84], const d
   const double fc4 = qd[3] > 0.0 ? pi[53] : (qd[3] < 0.0 ? pi[54] : 0.0);
   const double fc5 = qd[4] > 0.0 ? pi[67] : (qd[4] < 0.0 ? pi[68] : 0.0);
   const double fc6 = qd[5] > 0.0 ? pi[81] : (qd[5] < 0.0 ? pi[82] : 0.0);
-  const double t1 = pi[74] - pi[77];
+  const double t1 = pi[74] - pi[76];
   const double t2 = pi[59] + pi[73];
-  const double t3 = pi[63] + pi[77];
-  const double t4 = pi[60] + pi[77] - pi[65];
+  const double t3 = pi[62] + pi[76];
+  const double t4 = pi[60] + pi[76] - pi[65];
   const double t5 = pi[42] + pi[56] + pi[70];
   const double t6 = pi[45] - pi[58];
-  const double t7 = pi[49] + pi[65];
+  const double t7 = pi[48] + pi[65];
   const double t8 = 0.4318 * t5;
   const double t9 = -0.4318 * pi[44];
   const double t10 = -0.4318 * t8;
@@ -170,17 +170,17 @@ extern "C" void puma560_improved_newton_euler_tau_p(const double pi[84], const d
   const double t28 = 0.15005 * t18;
   const double t29 = 0.0203 * t18;
   const double t30 = 0.15005 * t17 + pi[33] + t21 + t23 - t28;
-  const double t31 = pi[34];
+  const double t31 = pi[35];
   const double t32 = 0.0203 * t19 + pi[33] + t21 + t23 - t28;
-  const double t33 = pi[35] + t11 - 2.0 * (t22 + t29) - t25;
+  const double t33 = pi[34] + t11 - 2.0 * (t22 + t29) - t25;
   const double t34 = pi[36];
   const double t35 = -2.0 * t29;
   const double t36 = 0.4318 * (pi[14] + t15);
   const double t37 = pi[15] + t36;
   const double t38 = -0.4318 * pi[15];
   const double t39 = -0.4318 * t36;
-  const double t40 = pi[20] - 0.4318 * (pi[17] + t19 - pi[30]);
-  const double t41 = pi[21] + t26 - 2.0 * t38 - t39;
+  const double t40 = pi[21] - 0.4318 * (pi[17] + t19 - pi[30]);
+  const double t41 = pi[20] + t26 - 2.0 * t38 - t39;
   const double t42 = pi[18] + t26 - t41;
   const double t43 = 0.4318 * t37;
   const double t44 = pi[19];
@@ -247,9 +247,9 @@ extern "C" void puma560_improved_newton_euler_tau_p(const double pi[84], const d
   const double t102 = c4 * t81 + s4 * t82 - 0.4318 * (t94 - t99);
   const double t103 = 0.4318 * (t96 - t98) + t83;
   const double t104 = 0.4318 * (t101 + t93) + s4 * t81 - c4 * t82;
-  const double t105 = pi[48] * t89 + t12 * t88 + t13 * t87;
+  const double t105 = pi[49] * t89 + t12 * t88 + t13 * t87;
   const double t106 = t13 * t88 + t14 * t89 + t7 * t87;
-  const double t107 = pi[48] * t88 + t14 * t87;
+  const double t107 = pi[49] * t88 + t14 * t87;
   // ---- link 5, forward, V.1-V.8 ----
   const double t108 = qd[4] + t89;
   const double t109 = c5 * t88 + s5 * t87;
@@ -265,9 +265,9 @@ extern "C" void puma560_improved_newton_euler_tau_p(const double pi[84], const d
   const double t119 = t109 * t110;
   const double t120 = c5 * t102 + s5 * t103;
   const double t121 = c5 * t103 - s5 * t102;
-  const double t122 = pi[62] * t110 + t109 * t4 - pi[61] * t108;
+  const double t122 = pi[63] * t110 + t109 * t4 - pi[61] * t108;
   const double t123 = pi[61] * t109 + pi[64] * t110 - t108 * t3;
-  const double t124 = pi[62] * t109 - pi[64] * t108;
+  const double t124 = pi[63] * t109 - pi[64] * t108;
   // ---- link 6, forward, V.1-V.8 ----
   const double t125 = qd[5] + t110;
   const double t126 = c6 * t109 - s6 * t108;
@@ -283,24 +283,24 @@ extern "C" void puma560_improved_newton_euler_tau_p(const double pi[84], const d
   const double t136 = t126 * t127;
   const double t137 = (t134 - t135) * pi[71] - (t130 - t136) * pi[72];
   const double t138 = (t130 + t136) * pi[71] + (t133 - t135) * pi[72];
-  const double t139 = pi[75] * t127 + pi[76] * t125 + t1 * t126;
+  const double t139 = pi[75] * t127 + pi[77] * t125 + t1 * t126;
   const double t140 = pi[75] * t126 + pi[78] * t125;
-  const double t141 = pi[76] * t126 + pi[78] * t127 + pi[79] * t125;
-  const double t142 = pi[72] * t121 + pi[75] * t132 + pi[76] * t130 + t1 * t131 + t127 * t141 - t125 * t140;
+  const double t141 = pi[77] * t126 + pi[78] * t127 + pi[79] * t125;
+  const double t142 = pi[72] * t121 + pi[75] * t132 + pi[77] * t130 + t1 * t131 + t127 * t141 - t125 * t140;
   const double t143 = pi[75] * t131 + pi[78] * t130 + t125 * t139 - pi[71] * t121 - t126 * t141;
-  const double t144 = pi[76] * t131 + pi[78] * t132 + pi[79] * t130 + t126 * t140 - (c6 * t104 + s6 * t120) * pi[71] - (c6 * t120 - s6 * t104) * pi[72] - t127 * t139;
+  const double t144 = pi[77] * t131 + pi[78] * t132 + pi[79] * t130 + t126 * t140 - (c6 * t104 + s6 * t120) * pi[71] - (c6 * t120 - s6 * t104) * pi[72] - t127 * t139;
   // ---- link 5, backward, V.9-V.11 ----
   const double t145 = (t117 - t118) * pi[57] + c6 * t137 - (t113 - t119) * t2 - s6 * t138;
   const double t146 = (t113 + t119) * pi[57] + (t116 - t118) * t2 + (t125 * t126 - t132) * pi[71] + (t125 * t127 + t131) * pi[72];
-  const double t147 = c6 * t142 + pi[62] * t115 + t104 * t2 + t114 * t4 - pi[61] * t113 - s6 * t143 - t108 * t124 - t110 * t123;
+  const double t147 = c6 * t142 + pi[63] * t115 + t104 * t2 + t114 * t4 - pi[61] * t113 - s6 * t143 - t108 * t124 - t110 * t123;
   const double t148 = c6 * t143 + pi[61] * t114 + pi[64] * t115 + s6 * t142 + t110 * t122 + t120 * t2 - pi[57] * t121 - t109 * t124 - t113 * t3;
-  const double t149 = pi[62] * t114 + t108 * t122 + t109 * t123 + t144 - pi[57] * t104 - pi[64] * t113;
+  const double t149 = pi[63] * t114 + t108 * t122 + t109 * t123 + t144 - pi[57] * t104 - pi[64] * t113;
   // ---- link 4, backward, V.9-V.11 ----
   const double t150 = (t100 + t92) * t6 + (t97 - t98) * pi[43] + c5 * t145 - s5 * t146;
   const double t151 = (t100 - t92) * pi[43] + (t108 * t109 - t115) * pi[57] + (t108 * t110 + t114) * t2 + (t95 - t98) * t6 - c6 * t138 - s6 * t137;
-  const double t152 = 0.4318 * t151 + c5 * t147 + pi[48] * t94 + t107 * t87 + t12 * t93 + t13 * t92 - s5 * t149 - t103 * t6 - t106 * t89;
+  const double t152 = 0.4318 * t151 + c5 * t147 + pi[49] * t94 + t107 * t87 + t12 * t93 + t13 * t92 - s5 * t149 - t103 * t6 - t106 * t89;
   const double t153 = c5 * t149 + s5 * t147 + t102 * t6 + t105 * t89 + t13 * t93 + t14 * t94 + t7 * t92 - pi[43] * t104 - t107 * t88;
-  const double t154 = pi[43] * t103 + pi[48] * t93 + t106 * t88 + t14 * t92 - 0.4318 * t150 - t105 * t87 - t148;
+  const double t154 = pi[43] * t103 + pi[49] * t93 + t106 * t88 + t14 * t92 - 0.4318 * t150 - t105 * t87 - t148;
   // ---- link 3, backward, V.9-V.11 ----
   const double t155 = c4 * t150 + s4 * t151 + t18 * t75 - (t68 - t78) * t16;
   const double t156 = s4 * t150 + t18 * t77 - (t69 - t80) * t16 - c4 * t151;
@@ -308,7 +308,7 @@ extern "C" void puma560_improved_newton_euler_tau_p(const double pi[84], const d
   const double t158 = c4 * t152 + s4 * t154 + t27 * t69 + t31 * t70 - 0.15005 * t157 - t16 * t82 - t32 * t68 - t63 * t86 - t65 * t85;
   const double t159 = s4 * t152 + t16 * t81 + t30 * t69 + t34 * t70 + t65 * t84 - 0.0203 * t157 - c4 * t154 - t18 * t83 - t33 * t68 - t64 * t86;
   const double t160 = 0.0203 * t156 + 0.15005 * t155 + t153 + t18 * t82 + t31 * t69 + t35 * t70 + t63 * t84 + t64 * t85 - t34 * t68;
-  tau[0] = (c3 * t158 + pi[16] * t57 + qdd[1] * t40 + t42 * t50 + t44 * t51 + t48 * t62 - qd[1] * t61 - s3 * t160) * s2 + (pi[7] + t41) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0] - (0.4318 * ((qd[1] * t48 + t50) * pi[16] + t37 * t56 - t156) + t37 * t57 + t47 * t62 - c3 * t160 - pi[22] * qdd[1] - qd[1] * t60 - s3 * t158 - t44 * t50 - t45 * t51) * c2;
+  tau[0] = (c3 * t158 + pi[16] * t57 + qdd[1] * t40 + t42 * t50 + t44 * t51 + t48 * t62 - qd[1] * t61 - s3 * t160) * s2 + (pi[6] + t41) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0] - (0.4318 * ((qd[1] * t48 + t50) * pi[16] + t37 * t56 - t156) + t37 * t57 + t47 * t62 - c3 * t160 - pi[22] * qdd[1] - qd[1] * t60 - s3 * t158 - t44 * t50 - t45 * t51) * c2;
   tau[1] = 0.4318 * ((t52 - t54) * pi[16] + c3 * t157 + s3 * t155 + t37 * t55) + fc2 + pi[22] * t51 + pi[24] * qd[1] + pi[27] * qdd[1] + qdd[1] * t46 + t37 * t59 + t40 * t50 + t47 * t61 - pi[16] * t58 - t159 - t48 * t60;
   tau[2] = fc3 + pi[38] * qd[2] + pi[41] * qdd[2] - t159;
   tau[3] = fc4 + pi[52] * qd[3] + pi[55] * qdd[3] + t153;
@@ -318,7 +318,7 @@ extern "C" void puma560_improved_newton_euler_tau_p(const double pi[84], const d
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included); parameters pi[] at run time
 // ops: 351 mul, 335 add, 0 div, 5 sin, 5 cos
-extern "C" void puma560_improved_newton_euler_tau_p_f(const float pi[84], const float q[6], const float qd[6], const float qdd[6], float tau[6]) {
+extern "C" void puma560_improved_newton_euler_tau_p_f(const float pi[84], const float q[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)pi;
   (void)q;
   (void)qd;
@@ -339,13 +339,13 @@ extern "C" void puma560_improved_newton_euler_tau_p_f(const float pi[84], const 
   const float fc4 = qd[3] > 0.0f ? pi[53] : (qd[3] < 0.0f ? pi[54] : 0.0f);
   const float fc5 = qd[4] > 0.0f ? pi[67] : (qd[4] < 0.0f ? pi[68] : 0.0f);
   const float fc6 = qd[5] > 0.0f ? pi[81] : (qd[5] < 0.0f ? pi[82] : 0.0f);
-  const float t1 = pi[74] - pi[77];
+  const float t1 = pi[74] - pi[76];
   const float t2 = pi[59] + pi[73];
-  const float t3 = pi[63] + pi[77];
-  const float t4 = pi[60] + pi[77] - pi[65];
+  const float t3 = pi[62] + pi[76];
+  const float t4 = pi[60] + pi[76] - pi[65];
   const float t5 = pi[42] + pi[56] + pi[70];
   const float t6 = pi[45] - pi[58];
-  const float t7 = pi[49] + pi[65];
+  const float t7 = pi[48] + pi[65];
   const float t8 = 0.4318f * t5;
   const float t9 = -0.4318f * pi[44];
   const float t10 = -0.4318f * t8;
@@ -369,17 +369,17 @@ extern "C" void puma560_improved_newton_euler_tau_p_f(const float pi[84], const 
   const float t28 = 0.15005f * t18;
   const float t29 = 0.0203f * t18;
   const float t30 = 0.15005f * t17 + pi[33] + t21 + t23 - t28;
-  const float t31 = pi[34];
+  const float t31 = pi[35];
   const float t32 = 0.0203f * t19 + pi[33] + t21 + t23 - t28;
-  const float t33 = pi[35] + t11 - 2.0f * (t22 + t29) - t25;
+  const float t33 = pi[34] + t11 - 2.0f * (t22 + t29) - t25;
   const float t34 = pi[36];
   const float t35 = -2.0f * t29;
   const float t36 = 0.4318f * (pi[14] + t15);
   const float t37 = pi[15] + t36;
   const float t38 = -0.4318f * pi[15];
   const float t39 = -0.4318f * t36;
-  const float t40 = pi[20] - 0.4318f * (pi[17] + t19 - pi[30]);
-  const float t41 = pi[21] + t26 - 2.0f * t38 - t39;
+  const float t40 = pi[21] - 0.4318f * (pi[17] + t19 - pi[30]);
+  const float t41 = pi[20] + t26 - 2.0f * t38 - t39;
   const float t42 = pi[18] + t26 - t41;
   const float t43 = 0.4318f * t37;
   const float t44 = pi[19];
@@ -446,9 +446,9 @@ extern "C" void puma560_improved_newton_euler_tau_p_f(const float pi[84], const 
   const float t102 = c4 * t81 + s4 * t82 - 0.4318f * (t94 - t99);
   const float t103 = 0.4318f * (t96 - t98) + t83;
   const float t104 = 0.4318f * (t101 + t93) + s4 * t81 - c4 * t82;
-  const float t105 = pi[48] * t89 + t12 * t88 + t13 * t87;
+  const float t105 = pi[49] * t89 + t12 * t88 + t13 * t87;
   const float t106 = t13 * t88 + t14 * t89 + t7 * t87;
-  const float t107 = pi[48] * t88 + t14 * t87;
+  const float t107 = pi[49] * t88 + t14 * t87;
   // ---- link 5, forward, V.1-V.8 ----
   const float t108 = qd[4] + t89;
   const float t109 = c5 * t88 + s5 * t87;
@@ -464,9 +464,9 @@ extern "C" void puma560_improved_newton_euler_tau_p_f(const float pi[84], const 
   const float t119 = t109 * t110;
   const float t120 = c5 * t102 + s5 * t103;
   const float t121 = c5 * t103 - s5 * t102;
-  const float t122 = pi[62] * t110 + t109 * t4 - pi[61] * t108;
+  const float t122 = pi[63] * t110 + t109 * t4 - pi[61] * t108;
   const float t123 = pi[61] * t109 + pi[64] * t110 - t108 * t3;
-  const float t124 = pi[62] * t109 - pi[64] * t108;
+  const float t124 = pi[63] * t109 - pi[64] * t108;
   // ---- link 6, forward, V.1-V.8 ----
   const float t125 = qd[5] + t110;
   const float t126 = c6 * t109 - s6 * t108;
@@ -482,24 +482,24 @@ extern "C" void puma560_improved_newton_euler_tau_p_f(const float pi[84], const 
   const float t136 = t126 * t127;
   const float t137 = (t134 - t135) * pi[71] - (t130 - t136) * pi[72];
   const float t138 = (t130 + t136) * pi[71] + (t133 - t135) * pi[72];
-  const float t139 = pi[75] * t127 + pi[76] * t125 + t1 * t126;
+  const float t139 = pi[75] * t127 + pi[77] * t125 + t1 * t126;
   const float t140 = pi[75] * t126 + pi[78] * t125;
-  const float t141 = pi[76] * t126 + pi[78] * t127 + pi[79] * t125;
-  const float t142 = pi[72] * t121 + pi[75] * t132 + pi[76] * t130 + t1 * t131 + t127 * t141 - t125 * t140;
+  const float t141 = pi[77] * t126 + pi[78] * t127 + pi[79] * t125;
+  const float t142 = pi[72] * t121 + pi[75] * t132 + pi[77] * t130 + t1 * t131 + t127 * t141 - t125 * t140;
   const float t143 = pi[75] * t131 + pi[78] * t130 + t125 * t139 - pi[71] * t121 - t126 * t141;
-  const float t144 = pi[76] * t131 + pi[78] * t132 + pi[79] * t130 + t126 * t140 - (c6 * t104 + s6 * t120) * pi[71] - (c6 * t120 - s6 * t104) * pi[72] - t127 * t139;
+  const float t144 = pi[77] * t131 + pi[78] * t132 + pi[79] * t130 + t126 * t140 - (c6 * t104 + s6 * t120) * pi[71] - (c6 * t120 - s6 * t104) * pi[72] - t127 * t139;
   // ---- link 5, backward, V.9-V.11 ----
   const float t145 = (t117 - t118) * pi[57] + c6 * t137 - (t113 - t119) * t2 - s6 * t138;
   const float t146 = (t113 + t119) * pi[57] + (t116 - t118) * t2 + (t125 * t126 - t132) * pi[71] + (t125 * t127 + t131) * pi[72];
-  const float t147 = c6 * t142 + pi[62] * t115 + t104 * t2 + t114 * t4 - pi[61] * t113 - s6 * t143 - t108 * t124 - t110 * t123;
+  const float t147 = c6 * t142 + pi[63] * t115 + t104 * t2 + t114 * t4 - pi[61] * t113 - s6 * t143 - t108 * t124 - t110 * t123;
   const float t148 = c6 * t143 + pi[61] * t114 + pi[64] * t115 + s6 * t142 + t110 * t122 + t120 * t2 - pi[57] * t121 - t109 * t124 - t113 * t3;
-  const float t149 = pi[62] * t114 + t108 * t122 + t109 * t123 + t144 - pi[57] * t104 - pi[64] * t113;
+  const float t149 = pi[63] * t114 + t108 * t122 + t109 * t123 + t144 - pi[57] * t104 - pi[64] * t113;
   // ---- link 4, backward, V.9-V.11 ----
   const float t150 = (t100 + t92) * t6 + (t97 - t98) * pi[43] + c5 * t145 - s5 * t146;
   const float t151 = (t100 - t92) * pi[43] + (t108 * t109 - t115) * pi[57] + (t108 * t110 + t114) * t2 + (t95 - t98) * t6 - c6 * t138 - s6 * t137;
-  const float t152 = 0.4318f * t151 + c5 * t147 + pi[48] * t94 + t107 * t87 + t12 * t93 + t13 * t92 - s5 * t149 - t103 * t6 - t106 * t89;
+  const float t152 = 0.4318f * t151 + c5 * t147 + pi[49] * t94 + t107 * t87 + t12 * t93 + t13 * t92 - s5 * t149 - t103 * t6 - t106 * t89;
   const float t153 = c5 * t149 + s5 * t147 + t102 * t6 + t105 * t89 + t13 * t93 + t14 * t94 + t7 * t92 - pi[43] * t104 - t107 * t88;
-  const float t154 = pi[43] * t103 + pi[48] * t93 + t106 * t88 + t14 * t92 - 0.4318f * t150 - t105 * t87 - t148;
+  const float t154 = pi[43] * t103 + pi[49] * t93 + t106 * t88 + t14 * t92 - 0.4318f * t150 - t105 * t87 - t148;
   // ---- link 3, backward, V.9-V.11 ----
   const float t155 = c4 * t150 + s4 * t151 + t18 * t75 - (t68 - t78) * t16;
   const float t156 = s4 * t150 + t18 * t77 - (t69 - t80) * t16 - c4 * t151;
@@ -507,7 +507,7 @@ extern "C" void puma560_improved_newton_euler_tau_p_f(const float pi[84], const 
   const float t158 = c4 * t152 + s4 * t154 + t27 * t69 + t31 * t70 - 0.15005f * t157 - t16 * t82 - t32 * t68 - t63 * t86 - t65 * t85;
   const float t159 = s4 * t152 + t16 * t81 + t30 * t69 + t34 * t70 + t65 * t84 - 0.0203f * t157 - c4 * t154 - t18 * t83 - t33 * t68 - t64 * t86;
   const float t160 = 0.0203f * t156 + 0.15005f * t155 + t153 + t18 * t82 + t31 * t69 + t35 * t70 + t63 * t84 + t64 * t85 - t34 * t68;
-  tau[0] = (c3 * t158 + pi[16] * t57 + qdd[1] * t40 + t42 * t50 + t44 * t51 + t48 * t62 - qd[1] * t61 - s3 * t160) * s2 + (pi[7] + t41) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0] - (0.4318f * ((qd[1] * t48 + t50) * pi[16] + t37 * t56 - t156) + t37 * t57 + t47 * t62 - c3 * t160 - pi[22] * qdd[1] - qd[1] * t60 - s3 * t158 - t44 * t50 - t45 * t51) * c2;
+  tau[0] = (c3 * t158 + pi[16] * t57 + qdd[1] * t40 + t42 * t50 + t44 * t51 + t48 * t62 - qd[1] * t61 - s3 * t160) * s2 + (pi[6] + t41) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0] - (0.4318f * ((qd[1] * t48 + t50) * pi[16] + t37 * t56 - t156) + t37 * t57 + t47 * t62 - c3 * t160 - pi[22] * qdd[1] - qd[1] * t60 - s3 * t158 - t44 * t50 - t45 * t51) * c2;
   tau[1] = 0.4318f * ((t52 - t54) * pi[16] + c3 * t157 + s3 * t155 + t37 * t55) + fc2 + pi[22] * t51 + pi[24] * qd[1] + pi[27] * qdd[1] + qdd[1] * t46 + t37 * t59 + t40 * t50 + t47 * t61 - pi[16] * t58 - t159 - t48 * t60;
   tau[2] = fc3 + pi[38] * qd[2] + pi[41] * qdd[2] - t159;
   tau[3] = fc4 + pi[52] * qd[3] + pi[55] * qdd[3] + t153;
@@ -517,7 +517,7 @@ extern "C" void puma560_improved_newton_euler_tau_p_f(const float pi[84], const 
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included); parameters pi[] at run time
 // ops: 351 mul, 335 add, 0 div, 0 sin, 0 cos
-extern "C" void puma560_improved_newton_euler_tau_p_sc(const double pi[84], const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
+extern "C" void puma560_improved_newton_euler_tau_p_sc(const double pi[84], const double s[6], const double c[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)pi;
   (void)s;
   (void)c;
@@ -539,13 +539,13 @@ extern "C" void puma560_improved_newton_euler_tau_p_sc(const double pi[84], cons
   const double fc4 = qd[3] > 0.0 ? pi[53] : (qd[3] < 0.0 ? pi[54] : 0.0);
   const double fc5 = qd[4] > 0.0 ? pi[67] : (qd[4] < 0.0 ? pi[68] : 0.0);
   const double fc6 = qd[5] > 0.0 ? pi[81] : (qd[5] < 0.0 ? pi[82] : 0.0);
-  const double t1 = pi[74] - pi[77];
+  const double t1 = pi[74] - pi[76];
   const double t2 = pi[59] + pi[73];
-  const double t3 = pi[63] + pi[77];
-  const double t4 = pi[60] + pi[77] - pi[65];
+  const double t3 = pi[62] + pi[76];
+  const double t4 = pi[60] + pi[76] - pi[65];
   const double t5 = pi[42] + pi[56] + pi[70];
   const double t6 = pi[45] - pi[58];
-  const double t7 = pi[49] + pi[65];
+  const double t7 = pi[48] + pi[65];
   const double t8 = 0.4318 * t5;
   const double t9 = -0.4318 * pi[44];
   const double t10 = -0.4318 * t8;
@@ -569,17 +569,17 @@ extern "C" void puma560_improved_newton_euler_tau_p_sc(const double pi[84], cons
   const double t28 = 0.15005 * t18;
   const double t29 = 0.0203 * t18;
   const double t30 = 0.15005 * t17 + pi[33] + t21 + t23 - t28;
-  const double t31 = pi[34];
+  const double t31 = pi[35];
   const double t32 = 0.0203 * t19 + pi[33] + t21 + t23 - t28;
-  const double t33 = pi[35] + t11 - 2.0 * (t22 + t29) - t25;
+  const double t33 = pi[34] + t11 - 2.0 * (t22 + t29) - t25;
   const double t34 = pi[36];
   const double t35 = -2.0 * t29;
   const double t36 = 0.4318 * (pi[14] + t15);
   const double t37 = pi[15] + t36;
   const double t38 = -0.4318 * pi[15];
   const double t39 = -0.4318 * t36;
-  const double t40 = pi[20] - 0.4318 * (pi[17] + t19 - pi[30]);
-  const double t41 = pi[21] + t26 - 2.0 * t38 - t39;
+  const double t40 = pi[21] - 0.4318 * (pi[17] + t19 - pi[30]);
+  const double t41 = pi[20] + t26 - 2.0 * t38 - t39;
   const double t42 = pi[18] + t26 - t41;
   const double t43 = 0.4318 * t37;
   const double t44 = pi[19];
@@ -646,9 +646,9 @@ extern "C" void puma560_improved_newton_euler_tau_p_sc(const double pi[84], cons
   const double t102 = c4 * t81 + s4 * t82 - 0.4318 * (t94 - t99);
   const double t103 = 0.4318 * (t96 - t98) + t83;
   const double t104 = 0.4318 * (t101 + t93) + s4 * t81 - c4 * t82;
-  const double t105 = pi[48] * t89 + t12 * t88 + t13 * t87;
+  const double t105 = pi[49] * t89 + t12 * t88 + t13 * t87;
   const double t106 = t13 * t88 + t14 * t89 + t7 * t87;
-  const double t107 = pi[48] * t88 + t14 * t87;
+  const double t107 = pi[49] * t88 + t14 * t87;
   // ---- link 5, forward, V.1-V.8 ----
   const double t108 = qd[4] + t89;
   const double t109 = c5 * t88 + s5 * t87;
@@ -664,9 +664,9 @@ extern "C" void puma560_improved_newton_euler_tau_p_sc(const double pi[84], cons
   const double t119 = t109 * t110;
   const double t120 = c5 * t102 + s5 * t103;
   const double t121 = c5 * t103 - s5 * t102;
-  const double t122 = pi[62] * t110 + t109 * t4 - pi[61] * t108;
+  const double t122 = pi[63] * t110 + t109 * t4 - pi[61] * t108;
   const double t123 = pi[61] * t109 + pi[64] * t110 - t108 * t3;
-  const double t124 = pi[62] * t109 - pi[64] * t108;
+  const double t124 = pi[63] * t109 - pi[64] * t108;
   // ---- link 6, forward, V.1-V.8 ----
   const double t125 = qd[5] + t110;
   const double t126 = c6 * t109 - s6 * t108;
@@ -682,24 +682,24 @@ extern "C" void puma560_improved_newton_euler_tau_p_sc(const double pi[84], cons
   const double t136 = t126 * t127;
   const double t137 = (t134 - t135) * pi[71] - (t130 - t136) * pi[72];
   const double t138 = (t130 + t136) * pi[71] + (t133 - t135) * pi[72];
-  const double t139 = pi[75] * t127 + pi[76] * t125 + t1 * t126;
+  const double t139 = pi[75] * t127 + pi[77] * t125 + t1 * t126;
   const double t140 = pi[75] * t126 + pi[78] * t125;
-  const double t141 = pi[76] * t126 + pi[78] * t127 + pi[79] * t125;
-  const double t142 = pi[72] * t121 + pi[75] * t132 + pi[76] * t130 + t1 * t131 + t127 * t141 - t125 * t140;
+  const double t141 = pi[77] * t126 + pi[78] * t127 + pi[79] * t125;
+  const double t142 = pi[72] * t121 + pi[75] * t132 + pi[77] * t130 + t1 * t131 + t127 * t141 - t125 * t140;
   const double t143 = pi[75] * t131 + pi[78] * t130 + t125 * t139 - pi[71] * t121 - t126 * t141;
-  const double t144 = pi[76] * t131 + pi[78] * t132 + pi[79] * t130 + t126 * t140 - (c6 * t104 + s6 * t120) * pi[71] - (c6 * t120 - s6 * t104) * pi[72] - t127 * t139;
+  const double t144 = pi[77] * t131 + pi[78] * t132 + pi[79] * t130 + t126 * t140 - (c6 * t104 + s6 * t120) * pi[71] - (c6 * t120 - s6 * t104) * pi[72] - t127 * t139;
   // ---- link 5, backward, V.9-V.11 ----
   const double t145 = (t117 - t118) * pi[57] + c6 * t137 - (t113 - t119) * t2 - s6 * t138;
   const double t146 = (t113 + t119) * pi[57] + (t116 - t118) * t2 + (t125 * t126 - t132) * pi[71] + (t125 * t127 + t131) * pi[72];
-  const double t147 = c6 * t142 + pi[62] * t115 + t104 * t2 + t114 * t4 - pi[61] * t113 - s6 * t143 - t108 * t124 - t110 * t123;
+  const double t147 = c6 * t142 + pi[63] * t115 + t104 * t2 + t114 * t4 - pi[61] * t113 - s6 * t143 - t108 * t124 - t110 * t123;
   const double t148 = c6 * t143 + pi[61] * t114 + pi[64] * t115 + s6 * t142 + t110 * t122 + t120 * t2 - pi[57] * t121 - t109 * t124 - t113 * t3;
-  const double t149 = pi[62] * t114 + t108 * t122 + t109 * t123 + t144 - pi[57] * t104 - pi[64] * t113;
+  const double t149 = pi[63] * t114 + t108 * t122 + t109 * t123 + t144 - pi[57] * t104 - pi[64] * t113;
   // ---- link 4, backward, V.9-V.11 ----
   const double t150 = (t100 + t92) * t6 + (t97 - t98) * pi[43] + c5 * t145 - s5 * t146;
   const double t151 = (t100 - t92) * pi[43] + (t108 * t109 - t115) * pi[57] + (t108 * t110 + t114) * t2 + (t95 - t98) * t6 - c6 * t138 - s6 * t137;
-  const double t152 = 0.4318 * t151 + c5 * t147 + pi[48] * t94 + t107 * t87 + t12 * t93 + t13 * t92 - s5 * t149 - t103 * t6 - t106 * t89;
+  const double t152 = 0.4318 * t151 + c5 * t147 + pi[49] * t94 + t107 * t87 + t12 * t93 + t13 * t92 - s5 * t149 - t103 * t6 - t106 * t89;
   const double t153 = c5 * t149 + s5 * t147 + t102 * t6 + t105 * t89 + t13 * t93 + t14 * t94 + t7 * t92 - pi[43] * t104 - t107 * t88;
-  const double t154 = pi[43] * t103 + pi[48] * t93 + t106 * t88 + t14 * t92 - 0.4318 * t150 - t105 * t87 - t148;
+  const double t154 = pi[43] * t103 + pi[49] * t93 + t106 * t88 + t14 * t92 - 0.4318 * t150 - t105 * t87 - t148;
   // ---- link 3, backward, V.9-V.11 ----
   const double t155 = c4 * t150 + s4 * t151 + t18 * t75 - (t68 - t78) * t16;
   const double t156 = s4 * t150 + t18 * t77 - (t69 - t80) * t16 - c4 * t151;
@@ -707,7 +707,7 @@ extern "C" void puma560_improved_newton_euler_tau_p_sc(const double pi[84], cons
   const double t158 = c4 * t152 + s4 * t154 + t27 * t69 + t31 * t70 - 0.15005 * t157 - t16 * t82 - t32 * t68 - t63 * t86 - t65 * t85;
   const double t159 = s4 * t152 + t16 * t81 + t30 * t69 + t34 * t70 + t65 * t84 - 0.0203 * t157 - c4 * t154 - t18 * t83 - t33 * t68 - t64 * t86;
   const double t160 = 0.0203 * t156 + 0.15005 * t155 + t153 + t18 * t82 + t31 * t69 + t35 * t70 + t63 * t84 + t64 * t85 - t34 * t68;
-  tau[0] = (c3 * t158 + pi[16] * t57 + qdd[1] * t40 + t42 * t50 + t44 * t51 + t48 * t62 - qd[1] * t61 - s3 * t160) * s2 + (pi[7] + t41) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0] - (0.4318 * ((qd[1] * t48 + t50) * pi[16] + t37 * t56 - t156) + t37 * t57 + t47 * t62 - c3 * t160 - pi[22] * qdd[1] - qd[1] * t60 - s3 * t158 - t44 * t50 - t45 * t51) * c2;
+  tau[0] = (c3 * t158 + pi[16] * t57 + qdd[1] * t40 + t42 * t50 + t44 * t51 + t48 * t62 - qd[1] * t61 - s3 * t160) * s2 + (pi[6] + t41) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0] - (0.4318 * ((qd[1] * t48 + t50) * pi[16] + t37 * t56 - t156) + t37 * t57 + t47 * t62 - c3 * t160 - pi[22] * qdd[1] - qd[1] * t60 - s3 * t158 - t44 * t50 - t45 * t51) * c2;
   tau[1] = 0.4318 * ((t52 - t54) * pi[16] + c3 * t157 + s3 * t155 + t37 * t55) + fc2 + pi[22] * t51 + pi[24] * qd[1] + pi[27] * qdd[1] + qdd[1] * t46 + t37 * t59 + t40 * t50 + t47 * t61 - pi[16] * t58 - t159 - t48 * t60;
   tau[2] = fc3 + pi[38] * qd[2] + pi[41] * qdd[2] - t159;
   tau[3] = fc4 + pi[52] * qd[3] + pi[55] * qdd[3] + t153;
@@ -717,7 +717,7 @@ extern "C" void puma560_improved_newton_euler_tau_p_sc(const double pi[84], cons
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included); parameters pi[] at run time
 // ops: 351 mul, 335 add, 0 div, 0 sin, 0 cos
-extern "C" void puma560_improved_newton_euler_tau_p_sc_f(const float pi[84], const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
+extern "C" void puma560_improved_newton_euler_tau_p_sc_f(const float pi[84], const float s[6], const float c[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)pi;
   (void)s;
   (void)c;
@@ -739,13 +739,13 @@ extern "C" void puma560_improved_newton_euler_tau_p_sc_f(const float pi[84], con
   const float fc4 = qd[3] > 0.0f ? pi[53] : (qd[3] < 0.0f ? pi[54] : 0.0f);
   const float fc5 = qd[4] > 0.0f ? pi[67] : (qd[4] < 0.0f ? pi[68] : 0.0f);
   const float fc6 = qd[5] > 0.0f ? pi[81] : (qd[5] < 0.0f ? pi[82] : 0.0f);
-  const float t1 = pi[74] - pi[77];
+  const float t1 = pi[74] - pi[76];
   const float t2 = pi[59] + pi[73];
-  const float t3 = pi[63] + pi[77];
-  const float t4 = pi[60] + pi[77] - pi[65];
+  const float t3 = pi[62] + pi[76];
+  const float t4 = pi[60] + pi[76] - pi[65];
   const float t5 = pi[42] + pi[56] + pi[70];
   const float t6 = pi[45] - pi[58];
-  const float t7 = pi[49] + pi[65];
+  const float t7 = pi[48] + pi[65];
   const float t8 = 0.4318f * t5;
   const float t9 = -0.4318f * pi[44];
   const float t10 = -0.4318f * t8;
@@ -769,17 +769,17 @@ extern "C" void puma560_improved_newton_euler_tau_p_sc_f(const float pi[84], con
   const float t28 = 0.15005f * t18;
   const float t29 = 0.0203f * t18;
   const float t30 = 0.15005f * t17 + pi[33] + t21 + t23 - t28;
-  const float t31 = pi[34];
+  const float t31 = pi[35];
   const float t32 = 0.0203f * t19 + pi[33] + t21 + t23 - t28;
-  const float t33 = pi[35] + t11 - 2.0f * (t22 + t29) - t25;
+  const float t33 = pi[34] + t11 - 2.0f * (t22 + t29) - t25;
   const float t34 = pi[36];
   const float t35 = -2.0f * t29;
   const float t36 = 0.4318f * (pi[14] + t15);
   const float t37 = pi[15] + t36;
   const float t38 = -0.4318f * pi[15];
   const float t39 = -0.4318f * t36;
-  const float t40 = pi[20] - 0.4318f * (pi[17] + t19 - pi[30]);
-  const float t41 = pi[21] + t26 - 2.0f * t38 - t39;
+  const float t40 = pi[21] - 0.4318f * (pi[17] + t19 - pi[30]);
+  const float t41 = pi[20] + t26 - 2.0f * t38 - t39;
   const float t42 = pi[18] + t26 - t41;
   const float t43 = 0.4318f * t37;
   const float t44 = pi[19];
@@ -846,9 +846,9 @@ extern "C" void puma560_improved_newton_euler_tau_p_sc_f(const float pi[84], con
   const float t102 = c4 * t81 + s4 * t82 - 0.4318f * (t94 - t99);
   const float t103 = 0.4318f * (t96 - t98) + t83;
   const float t104 = 0.4318f * (t101 + t93) + s4 * t81 - c4 * t82;
-  const float t105 = pi[48] * t89 + t12 * t88 + t13 * t87;
+  const float t105 = pi[49] * t89 + t12 * t88 + t13 * t87;
   const float t106 = t13 * t88 + t14 * t89 + t7 * t87;
-  const float t107 = pi[48] * t88 + t14 * t87;
+  const float t107 = pi[49] * t88 + t14 * t87;
   // ---- link 5, forward, V.1-V.8 ----
   const float t108 = qd[4] + t89;
   const float t109 = c5 * t88 + s5 * t87;
@@ -864,9 +864,9 @@ extern "C" void puma560_improved_newton_euler_tau_p_sc_f(const float pi[84], con
   const float t119 = t109 * t110;
   const float t120 = c5 * t102 + s5 * t103;
   const float t121 = c5 * t103 - s5 * t102;
-  const float t122 = pi[62] * t110 + t109 * t4 - pi[61] * t108;
+  const float t122 = pi[63] * t110 + t109 * t4 - pi[61] * t108;
   const float t123 = pi[61] * t109 + pi[64] * t110 - t108 * t3;
-  const float t124 = pi[62] * t109 - pi[64] * t108;
+  const float t124 = pi[63] * t109 - pi[64] * t108;
   // ---- link 6, forward, V.1-V.8 ----
   const float t125 = qd[5] + t110;
   const float t126 = c6 * t109 - s6 * t108;
@@ -882,24 +882,24 @@ extern "C" void puma560_improved_newton_euler_tau_p_sc_f(const float pi[84], con
   const float t136 = t126 * t127;
   const float t137 = (t134 - t135) * pi[71] - (t130 - t136) * pi[72];
   const float t138 = (t130 + t136) * pi[71] + (t133 - t135) * pi[72];
-  const float t139 = pi[75] * t127 + pi[76] * t125 + t1 * t126;
+  const float t139 = pi[75] * t127 + pi[77] * t125 + t1 * t126;
   const float t140 = pi[75] * t126 + pi[78] * t125;
-  const float t141 = pi[76] * t126 + pi[78] * t127 + pi[79] * t125;
-  const float t142 = pi[72] * t121 + pi[75] * t132 + pi[76] * t130 + t1 * t131 + t127 * t141 - t125 * t140;
+  const float t141 = pi[77] * t126 + pi[78] * t127 + pi[79] * t125;
+  const float t142 = pi[72] * t121 + pi[75] * t132 + pi[77] * t130 + t1 * t131 + t127 * t141 - t125 * t140;
   const float t143 = pi[75] * t131 + pi[78] * t130 + t125 * t139 - pi[71] * t121 - t126 * t141;
-  const float t144 = pi[76] * t131 + pi[78] * t132 + pi[79] * t130 + t126 * t140 - (c6 * t104 + s6 * t120) * pi[71] - (c6 * t120 - s6 * t104) * pi[72] - t127 * t139;
+  const float t144 = pi[77] * t131 + pi[78] * t132 + pi[79] * t130 + t126 * t140 - (c6 * t104 + s6 * t120) * pi[71] - (c6 * t120 - s6 * t104) * pi[72] - t127 * t139;
   // ---- link 5, backward, V.9-V.11 ----
   const float t145 = (t117 - t118) * pi[57] + c6 * t137 - (t113 - t119) * t2 - s6 * t138;
   const float t146 = (t113 + t119) * pi[57] + (t116 - t118) * t2 + (t125 * t126 - t132) * pi[71] + (t125 * t127 + t131) * pi[72];
-  const float t147 = c6 * t142 + pi[62] * t115 + t104 * t2 + t114 * t4 - pi[61] * t113 - s6 * t143 - t108 * t124 - t110 * t123;
+  const float t147 = c6 * t142 + pi[63] * t115 + t104 * t2 + t114 * t4 - pi[61] * t113 - s6 * t143 - t108 * t124 - t110 * t123;
   const float t148 = c6 * t143 + pi[61] * t114 + pi[64] * t115 + s6 * t142 + t110 * t122 + t120 * t2 - pi[57] * t121 - t109 * t124 - t113 * t3;
-  const float t149 = pi[62] * t114 + t108 * t122 + t109 * t123 + t144 - pi[57] * t104 - pi[64] * t113;
+  const float t149 = pi[63] * t114 + t108 * t122 + t109 * t123 + t144 - pi[57] * t104 - pi[64] * t113;
   // ---- link 4, backward, V.9-V.11 ----
   const float t150 = (t100 + t92) * t6 + (t97 - t98) * pi[43] + c5 * t145 - s5 * t146;
   const float t151 = (t100 - t92) * pi[43] + (t108 * t109 - t115) * pi[57] + (t108 * t110 + t114) * t2 + (t95 - t98) * t6 - c6 * t138 - s6 * t137;
-  const float t152 = 0.4318f * t151 + c5 * t147 + pi[48] * t94 + t107 * t87 + t12 * t93 + t13 * t92 - s5 * t149 - t103 * t6 - t106 * t89;
+  const float t152 = 0.4318f * t151 + c5 * t147 + pi[49] * t94 + t107 * t87 + t12 * t93 + t13 * t92 - s5 * t149 - t103 * t6 - t106 * t89;
   const float t153 = c5 * t149 + s5 * t147 + t102 * t6 + t105 * t89 + t13 * t93 + t14 * t94 + t7 * t92 - pi[43] * t104 - t107 * t88;
-  const float t154 = pi[43] * t103 + pi[48] * t93 + t106 * t88 + t14 * t92 - 0.4318f * t150 - t105 * t87 - t148;
+  const float t154 = pi[43] * t103 + pi[49] * t93 + t106 * t88 + t14 * t92 - 0.4318f * t150 - t105 * t87 - t148;
   // ---- link 3, backward, V.9-V.11 ----
   const float t155 = c4 * t150 + s4 * t151 + t18 * t75 - (t68 - t78) * t16;
   const float t156 = s4 * t150 + t18 * t77 - (t69 - t80) * t16 - c4 * t151;
@@ -907,12 +907,489 @@ extern "C" void puma560_improved_newton_euler_tau_p_sc_f(const float pi[84], con
   const float t158 = c4 * t152 + s4 * t154 + t27 * t69 + t31 * t70 - 0.15005f * t157 - t16 * t82 - t32 * t68 - t63 * t86 - t65 * t85;
   const float t159 = s4 * t152 + t16 * t81 + t30 * t69 + t34 * t70 + t65 * t84 - 0.0203f * t157 - c4 * t154 - t18 * t83 - t33 * t68 - t64 * t86;
   const float t160 = 0.0203f * t156 + 0.15005f * t155 + t153 + t18 * t82 + t31 * t69 + t35 * t70 + t63 * t84 + t64 * t85 - t34 * t68;
-  tau[0] = (c3 * t158 + pi[16] * t57 + qdd[1] * t40 + t42 * t50 + t44 * t51 + t48 * t62 - qd[1] * t61 - s3 * t160) * s2 + (pi[7] + t41) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0] - (0.4318f * ((qd[1] * t48 + t50) * pi[16] + t37 * t56 - t156) + t37 * t57 + t47 * t62 - c3 * t160 - pi[22] * qdd[1] - qd[1] * t60 - s3 * t158 - t44 * t50 - t45 * t51) * c2;
+  tau[0] = (c3 * t158 + pi[16] * t57 + qdd[1] * t40 + t42 * t50 + t44 * t51 + t48 * t62 - qd[1] * t61 - s3 * t160) * s2 + (pi[6] + t41) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0] - (0.4318f * ((qd[1] * t48 + t50) * pi[16] + t37 * t56 - t156) + t37 * t57 + t47 * t62 - c3 * t160 - pi[22] * qdd[1] - qd[1] * t60 - s3 * t158 - t44 * t50 - t45 * t51) * c2;
   tau[1] = 0.4318f * ((t52 - t54) * pi[16] + c3 * t157 + s3 * t155 + t37 * t55) + fc2 + pi[22] * t51 + pi[24] * qd[1] + pi[27] * qdd[1] + qdd[1] * t46 + t37 * t59 + t40 * t50 + t47 * t61 - pi[16] * t58 - t159 - t48 * t60;
   tau[2] = fc3 + pi[38] * qd[2] + pi[41] * qdd[2] - t159;
   tau[3] = fc4 + pi[52] * qd[3] + pi[55] * qdd[3] + t153;
   tau[4] = fc5 + pi[66] * qd[4] + pi[69] * qdd[4] - t148;
   tau[5] = fc6 + pi[80] * qd[5] + pi[83] * qdd[5] + t144;
+}
+
+// count states, rows one after the other: puma560_improved_newton_euler_tau_p for state k at x + k * size
+// ops: per state those of puma560_improved_newton_euler_tau_p
+extern "C" void puma560_improved_newton_euler_tau_p_batch(size_t count, const double pi[84], const double* q, const double* qd, const double* qdd, double* DYNGEN_RESTRICT tau) DYNGEN_NOEXCEPT {
+  const size_t W = 8;
+  for (size_t b = 0; b < count; b += W) {
+    const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
+    double in_q[6][8];
+    double in_qd[6][8];
+    double in_qdd[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const size_t k = b + (l < m ? l : m - 1);
+      for (size_t i = 0; i < 6; ++i) in_q[i][l] = q[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qd[i][l] = qd[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qdd[i][l] = qdd[k * 6 + i];
+    }
+    double trig_q[40], trig_s[40], trig_c[40];
+    for (size_t l = 0; l < W; ++l) {
+      trig_q[0 + l] = in_q[1][l];
+      trig_q[8 + l] = in_q[2][l];
+      trig_q[16 + l] = in_q[3][l];
+      trig_q[24 + l] = in_q[4][l];
+      trig_q[32 + l] = in_q[5][l];
+    }
+    dyngen_sincos(trig_q, trig_s, trig_c);
+    double out_tau[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const double q[6] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l]};
+      const double qd[6] = {in_qd[0][l], in_qd[1][l], in_qd[2][l], in_qd[3][l], in_qd[4][l], in_qd[5][l]};
+      const double qdd[6] = {in_qdd[0][l], in_qdd[1][l], in_qdd[2][l], in_qdd[3][l], in_qdd[4][l], in_qdd[5][l]};
+      const double s2 = trig_s[0 + l];
+      const double c2 = trig_c[0 + l];
+      const double s3 = trig_s[8 + l];
+      const double c3 = trig_c[8 + l];
+      const double s4 = trig_s[16 + l];
+      const double c4 = trig_c[16 + l];
+      const double s5 = trig_s[24 + l];
+      const double c5 = trig_c[24 + l];
+      const double s6 = trig_s[32 + l];
+      const double c6 = trig_c[32 + l];
+      double tau[6];
+      (void)pi;
+      (void)q;
+      (void)qd;
+      (void)qdd;
+      const double fc1 = qd[0] > 0.0 ? pi[11] : (qd[0] < 0.0 ? pi[12] : 0.0);
+      const double fc2 = qd[1] > 0.0 ? pi[25] : (qd[1] < 0.0 ? pi[26] : 0.0);
+      const double fc3 = qd[2] > 0.0 ? pi[39] : (qd[2] < 0.0 ? pi[40] : 0.0);
+      const double fc4 = qd[3] > 0.0 ? pi[53] : (qd[3] < 0.0 ? pi[54] : 0.0);
+      const double fc5 = qd[4] > 0.0 ? pi[67] : (qd[4] < 0.0 ? pi[68] : 0.0);
+      const double fc6 = qd[5] > 0.0 ? pi[81] : (qd[5] < 0.0 ? pi[82] : 0.0);
+      const double t1 = pi[74] - pi[76];
+      const double t2 = pi[59] + pi[73];
+      const double t3 = pi[62] + pi[76];
+      const double t4 = pi[60] + pi[76] - pi[65];
+      const double t5 = pi[42] + pi[56] + pi[70];
+      const double t6 = pi[45] - pi[58];
+      const double t7 = pi[48] + pi[65];
+      const double t8 = 0.4318 * t5;
+      const double t9 = -0.4318 * pi[44];
+      const double t10 = -0.4318 * t8;
+      const double t11 = pi[51] - 2.0 * t9 - t10;
+      const double t12 = pi[46] + pi[65] - 2.0 * t9 - t10 - t11;
+      const double t13 = pi[47];
+      const double t14 = pi[50];
+      const double t15 = pi[28] + t5;
+      const double t16 = pi[31] + pi[44] + t8;
+      const double t17 = 0.0203 * t15;
+      const double t18 = pi[29] + t17;
+      const double t19 = 0.15005 * t15;
+      const double t20 = 0.15005 * pi[30];
+      const double t21 = 0.15005 * pi[29];
+      const double t22 = -0.0203 * pi[29];
+      const double t23 = -0.0203 * pi[30];
+      const double t24 = -0.15005 * t19;
+      const double t25 = -0.0203 * t17;
+      const double t26 = pi[37] - 2.0 * (t20 + t22) - t24 - t25;
+      const double t27 = pi[32] + t11 - 2.0 * t20 - t24 - t26;
+      const double t28 = 0.15005 * t18;
+      const double t29 = 0.0203 * t18;
+      const double t30 = 0.15005 * t17 + pi[33] + t21 + t23 - t28;
+      const double t31 = pi[35];
+      const double t32 = 0.0203 * t19 + pi[33] + t21 + t23 - t28;
+      const double t33 = pi[34] + t11 - 2.0 * (t22 + t29) - t25;
+      const double t34 = pi[36];
+      const double t35 = -2.0 * t29;
+      const double t36 = 0.4318 * (pi[14] + t15);
+      const double t37 = pi[15] + t36;
+      const double t38 = -0.4318 * pi[15];
+      const double t39 = -0.4318 * t36;
+      const double t40 = pi[21] - 0.4318 * (pi[17] + t19 - pi[30]);
+      const double t41 = pi[20] + t26 - 2.0 * t38 - t39;
+      const double t42 = pi[18] + t26 - t41;
+      const double t43 = 0.4318 * t37;
+      const double t44 = pi[19];
+      const double t45 = -2.0 * t43;
+      const double t46 = pi[23] - 2.0 * (t38 + t43) - t39;
+      // ---- link 2, forward, V.1-V.8 ----
+      const double t47 = qd[0] * s2;
+      const double t48 = c2 * qd[0];
+      const double t49 = qd[0] * qd[1];
+      const double t50 = c2 * t49 + qdd[0] * s2;
+      const double t51 = c2 * qdd[0] - s2 * t49;
+      const double t52 = t48 * t48;
+      const double t53 = t47 * t47;
+      const double t54 = qd[1] * qd[1] + t52 + t53;
+      const double t55 = qdd[1] + t47 * t48;
+      const double t56 = qd[1] * t47 - t51;
+      const double t57 = 0.4318 * t56;
+      const double t58 = 0.4318 * (t53 - t54) + 9.81 * s2;
+      const double t59 = 0.4318 * t55 + 9.81 * c2;
+      const double t60 = qd[1] * t40 + t42 * t47 + t44 * t48;
+      const double t61 = pi[22] * qd[1] + t44 * t47 + t45 * t48;
+      const double t62 = pi[22] * t48 + qd[1] * t46 + t40 * t47;
+      // ---- link 3, forward, V.1-V.8 ----
+      const double t63 = qd[1] + qd[2];
+      const double t64 = c3 * t47 + s3 * t48;
+      const double t65 = c3 * t48 - s3 * t47;
+      const double t66 = qd[2] * t48 + t50;
+      const double t67 = t51 - qd[2] * t47;
+      const double t68 = qdd[1] + qdd[2];
+      const double t69 = c3 * t66 + s3 * t67;
+      const double t70 = c3 * t67 - s3 * t66;
+      const double t71 = t65 * t65;
+      const double t72 = t63 * t63;
+      const double t73 = t64 * t64;
+      const double t74 = t71 + t72 + t73;
+      const double t75 = t73 - t74;
+      const double t76 = -t63 * t64;
+      const double t77 = t70 + t76;
+      const double t78 = t64 * t65;
+      const double t79 = t68 + t78;
+      const double t80 = -t63 * t65;
+      const double t81 = 0.0203 * t75 + 0.15005 * (t70 - t76) + c3 * t58 + s3 * t59;
+      const double t82 = 0.0203 * t77 - 0.15005 * (t72 - t74) - t57;
+      const double t83 = 0.0203 * t79 + c3 * t59 - 0.15005 * (t69 + t80) - s3 * t58;
+      const double t84 = t27 * t64 + t31 * t65 - t32 * t63;
+      const double t85 = t30 * t64 + t34 * t65 - t33 * t63;
+      const double t86 = t31 * t64 + t35 * t65 - t34 * t63;
+      // ---- link 4, forward, V.1-V.8 ----
+      const double t87 = qd[3] + t65;
+      const double t88 = c4 * t64 - s4 * t63;
+      const double t89 = c4 * t63 + s4 * t64;
+      const double t90 = t69 - qd[3] * t63;
+      const double t91 = -(qd[3] * t64 + t68);
+      const double t92 = qdd[3] + t70;
+      const double t93 = c4 * t90 + s4 * t91;
+      const double t94 = s4 * t90 - c4 * t91;
+      const double t95 = t89 * t89;
+      const double t96 = t87 * t87;
+      const double t97 = t88 * t88;
+      const double t98 = t95 + t96 + t97;
+      const double t99 = t87 * t88;
+      const double t100 = t88 * t89;
+      const double t101 = t87 * t89;
+      const double t102 = c4 * t81 + s4 * t82 - 0.4318 * (t94 - t99);
+      const double t103 = 0.4318 * (t96 - t98) + t83;
+      const double t104 = 0.4318 * (t101 + t93) + s4 * t81 - c4 * t82;
+      const double t105 = pi[49] * t89 + t12 * t88 + t13 * t87;
+      const double t106 = t13 * t88 + t14 * t89 + t7 * t87;
+      const double t107 = pi[49] * t88 + t14 * t87;
+      // ---- link 5, forward, V.1-V.8 ----
+      const double t108 = qd[4] + t89;
+      const double t109 = c5 * t88 + s5 * t87;
+      const double t110 = c5 * t87 - s5 * t88;
+      const double t111 = qd[4] * t87 + t93;
+      const double t112 = t92 - qd[4] * t88;
+      const double t113 = qdd[4] + t94;
+      const double t114 = c5 * t111 + s5 * t112;
+      const double t115 = c5 * t112 - s5 * t111;
+      const double t116 = t110 * t110;
+      const double t117 = t109 * t109;
+      const double t118 = t108 * t108 + t116 + t117;
+      const double t119 = t109 * t110;
+      const double t120 = c5 * t102 + s5 * t103;
+      const double t121 = c5 * t103 - s5 * t102;
+      const double t122 = pi[63] * t110 + t109 * t4 - pi[61] * t108;
+      const double t123 = pi[61] * t109 + pi[64] * t110 - t108 * t3;
+      const double t124 = pi[63] * t109 - pi[64] * t108;
+      // ---- link 6, forward, V.1-V.8 ----
+      const double t125 = qd[5] + t110;
+      const double t126 = c6 * t109 - s6 * t108;
+      const double t127 = -(c6 * t108 + s6 * t109);
+      const double t128 = t114 - qd[5] * t108;
+      const double t129 = -(qd[5] * t109 + t113);
+      const double t130 = qdd[5] + t115;
+      const double t131 = c6 * t128 + s6 * t129;
+      const double t132 = c6 * t129 - s6 * t128;
+      const double t133 = t127 * t127;
+      const double t134 = t126 * t126;
+      const double t135 = t125 * t125 + t133 + t134;
+      const double t136 = t126 * t127;
+      const double t137 = (t134 - t135) * pi[71] - (t130 - t136) * pi[72];
+      const double t138 = (t130 + t136) * pi[71] + (t133 - t135) * pi[72];
+      const double t139 = pi[75] * t127 + pi[77] * t125 + t1 * t126;
+      const double t140 = pi[75] * t126 + pi[78] * t125;
+      const double t141 = pi[77] * t126 + pi[78] * t127 + pi[79] * t125;
+      const double t142 = pi[72] * t121 + pi[75] * t132 + pi[77] * t130 + t1 * t131 + t127 * t141 - t125 * t140;
+      const double t143 = pi[75] * t131 + pi[78] * t130 + t125 * t139 - pi[71] * t121 - t126 * t141;
+      const double t144 = pi[77] * t131 + pi[78] * t132 + pi[79] * t130 + t126 * t140 - (c6 * t104 + s6 * t120) * pi[71] - (c6 * t120 - s6 * t104) * pi[72] - t127 * t139;
+      // ---- link 5, backward, V.9-V.11 ----
+      const double t145 = (t117 - t118) * pi[57] + c6 * t137 - (t113 - t119) * t2 - s6 * t138;
+      const double t146 = (t113 + t119) * pi[57] + (t116 - t118) * t2 + (t125 * t126 - t132) * pi[71] + (t125 * t127 + t131) * pi[72];
+      const double t147 = c6 * t142 + pi[63] * t115 + t104 * t2 + t114 * t4 - pi[61] * t113 - s6 * t143 - t108 * t124 - t110 * t123;
+      const double t148 = c6 * t143 + pi[61] * t114 + pi[64] * t115 + s6 * t142 + t110 * t122 + t120 * t2 - pi[57] * t121 - t109 * t124 - t113 * t3;
+      const double t149 = pi[63] * t114 + t108 * t122 + t109 * t123 + t144 - pi[57] * t104 - pi[64] * t113;
+      // ---- link 4, backward, V.9-V.11 ----
+      const double t150 = (t100 + t92) * t6 + (t97 - t98) * pi[43] + c5 * t145 - s5 * t146;
+      const double t151 = (t100 - t92) * pi[43] + (t108 * t109 - t115) * pi[57] + (t108 * t110 + t114) * t2 + (t95 - t98) * t6 - c6 * t138 - s6 * t137;
+      const double t152 = 0.4318 * t151 + c5 * t147 + pi[49] * t94 + t107 * t87 + t12 * t93 + t13 * t92 - s5 * t149 - t103 * t6 - t106 * t89;
+      const double t153 = c5 * t149 + s5 * t147 + t102 * t6 + t105 * t89 + t13 * t93 + t14 * t94 + t7 * t92 - pi[43] * t104 - t107 * t88;
+      const double t154 = pi[43] * t103 + pi[49] * t93 + t106 * t88 + t14 * t92 - 0.4318 * t150 - t105 * t87 - t148;
+      // ---- link 3, backward, V.9-V.11 ----
+      const double t155 = c4 * t150 + s4 * t151 + t18 * t75 - (t68 - t78) * t16;
+      const double t156 = s4 * t150 + t18 * t77 - (t69 - t80) * t16 - c4 * t151;
+      const double t157 = (t101 - t93) * t6 + (t71 - t74) * t16 + (t94 + t99) * pi[43] + c5 * t146 + s5 * t145 + t18 * t79;
+      const double t158 = c4 * t152 + s4 * t154 + t27 * t69 + t31 * t70 - 0.15005 * t157 - t16 * t82 - t32 * t68 - t63 * t86 - t65 * t85;
+      const double t159 = s4 * t152 + t16 * t81 + t30 * t69 + t34 * t70 + t65 * t84 - 0.0203 * t157 - c4 * t154 - t18 * t83 - t33 * t68 - t64 * t86;
+      const double t160 = 0.0203 * t156 + 0.15005 * t155 + t153 + t18 * t82 + t31 * t69 + t35 * t70 + t63 * t84 + t64 * t85 - t34 * t68;
+      tau[0] = (c3 * t158 + pi[16] * t57 + qdd[1] * t40 + t42 * t50 + t44 * t51 + t48 * t62 - qd[1] * t61 - s3 * t160) * s2 + (pi[6] + t41) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0] - (0.4318 * ((qd[1] * t48 + t50) * pi[16] + t37 * t56 - t156) + t37 * t57 + t47 * t62 - c3 * t160 - pi[22] * qdd[1] - qd[1] * t60 - s3 * t158 - t44 * t50 - t45 * t51) * c2;
+      tau[1] = 0.4318 * ((t52 - t54) * pi[16] + c3 * t157 + s3 * t155 + t37 * t55) + fc2 + pi[22] * t51 + pi[24] * qd[1] + pi[27] * qdd[1] + qdd[1] * t46 + t37 * t59 + t40 * t50 + t47 * t61 - pi[16] * t58 - t159 - t48 * t60;
+      tau[2] = fc3 + pi[38] * qd[2] + pi[41] * qdd[2] - t159;
+      tau[3] = fc4 + pi[52] * qd[3] + pi[55] * qdd[3] + t153;
+      tau[4] = fc5 + pi[66] * qd[4] + pi[69] * qdd[4] - t148;
+      tau[5] = fc6 + pi[80] * qd[5] + pi[83] * qdd[5] + t144;
+      out_tau[0][l] = tau[0];
+      out_tau[1][l] = tau[1];
+      out_tau[2][l] = tau[2];
+      out_tau[3][l] = tau[3];
+      out_tau[4][l] = tau[4];
+      out_tau[5][l] = tau[5];
+    }
+    for (size_t l = 0; l < m; ++l) {
+      for (size_t i = 0; i < 6; ++i) tau[(b + l) * 6 + i] = out_tau[i][l];
+    }
+  }
+}
+
+// count states, rows one after the other: puma560_improved_newton_euler_tau_p for state k at x + k * size
+// ops: per state those of puma560_improved_newton_euler_tau_p
+extern "C" void puma560_improved_newton_euler_tau_p_batch_f(size_t count, const float pi[84], const float* q, const float* qd, const float* qdd, float* DYNGEN_RESTRICT tau) DYNGEN_NOEXCEPT {
+  const size_t W = 8;
+  for (size_t b = 0; b < count; b += W) {
+    const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
+    float in_q[6][8];
+    float in_qd[6][8];
+    float in_qdd[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const size_t k = b + (l < m ? l : m - 1);
+      for (size_t i = 0; i < 6; ++i) in_q[i][l] = q[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qd[i][l] = qd[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qdd[i][l] = qdd[k * 6 + i];
+    }
+    float trig_q[40], trig_s[40], trig_c[40];
+    for (size_t l = 0; l < W; ++l) {
+      trig_q[0 + l] = in_q[1][l];
+      trig_q[8 + l] = in_q[2][l];
+      trig_q[16 + l] = in_q[3][l];
+      trig_q[24 + l] = in_q[4][l];
+      trig_q[32 + l] = in_q[5][l];
+    }
+    for (size_t i = 0; i < 40; ++i) {
+      trig_s[i] = std::sin(trig_q[i]);
+      trig_c[i] = std::cos(trig_q[i]);
+    }
+    float out_tau[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const float q[6] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l]};
+      const float qd[6] = {in_qd[0][l], in_qd[1][l], in_qd[2][l], in_qd[3][l], in_qd[4][l], in_qd[5][l]};
+      const float qdd[6] = {in_qdd[0][l], in_qdd[1][l], in_qdd[2][l], in_qdd[3][l], in_qdd[4][l], in_qdd[5][l]};
+      const float s2 = trig_s[0 + l];
+      const float c2 = trig_c[0 + l];
+      const float s3 = trig_s[8 + l];
+      const float c3 = trig_c[8 + l];
+      const float s4 = trig_s[16 + l];
+      const float c4 = trig_c[16 + l];
+      const float s5 = trig_s[24 + l];
+      const float c5 = trig_c[24 + l];
+      const float s6 = trig_s[32 + l];
+      const float c6 = trig_c[32 + l];
+      float tau[6];
+      (void)pi;
+      (void)q;
+      (void)qd;
+      (void)qdd;
+      const float fc1 = qd[0] > 0.0f ? pi[11] : (qd[0] < 0.0f ? pi[12] : 0.0f);
+      const float fc2 = qd[1] > 0.0f ? pi[25] : (qd[1] < 0.0f ? pi[26] : 0.0f);
+      const float fc3 = qd[2] > 0.0f ? pi[39] : (qd[2] < 0.0f ? pi[40] : 0.0f);
+      const float fc4 = qd[3] > 0.0f ? pi[53] : (qd[3] < 0.0f ? pi[54] : 0.0f);
+      const float fc5 = qd[4] > 0.0f ? pi[67] : (qd[4] < 0.0f ? pi[68] : 0.0f);
+      const float fc6 = qd[5] > 0.0f ? pi[81] : (qd[5] < 0.0f ? pi[82] : 0.0f);
+      const float t1 = pi[74] - pi[76];
+      const float t2 = pi[59] + pi[73];
+      const float t3 = pi[62] + pi[76];
+      const float t4 = pi[60] + pi[76] - pi[65];
+      const float t5 = pi[42] + pi[56] + pi[70];
+      const float t6 = pi[45] - pi[58];
+      const float t7 = pi[48] + pi[65];
+      const float t8 = 0.4318f * t5;
+      const float t9 = -0.4318f * pi[44];
+      const float t10 = -0.4318f * t8;
+      const float t11 = pi[51] - 2.0f * t9 - t10;
+      const float t12 = pi[46] + pi[65] - 2.0f * t9 - t10 - t11;
+      const float t13 = pi[47];
+      const float t14 = pi[50];
+      const float t15 = pi[28] + t5;
+      const float t16 = pi[31] + pi[44] + t8;
+      const float t17 = 0.0203f * t15;
+      const float t18 = pi[29] + t17;
+      const float t19 = 0.15005f * t15;
+      const float t20 = 0.15005f * pi[30];
+      const float t21 = 0.15005f * pi[29];
+      const float t22 = -0.0203f * pi[29];
+      const float t23 = -0.0203f * pi[30];
+      const float t24 = -0.15005f * t19;
+      const float t25 = -0.0203f * t17;
+      const float t26 = pi[37] - 2.0f * (t20 + t22) - t24 - t25;
+      const float t27 = pi[32] + t11 - 2.0f * t20 - t24 - t26;
+      const float t28 = 0.15005f * t18;
+      const float t29 = 0.0203f * t18;
+      const float t30 = 0.15005f * t17 + pi[33] + t21 + t23 - t28;
+      const float t31 = pi[35];
+      const float t32 = 0.0203f * t19 + pi[33] + t21 + t23 - t28;
+      const float t33 = pi[34] + t11 - 2.0f * (t22 + t29) - t25;
+      const float t34 = pi[36];
+      const float t35 = -2.0f * t29;
+      const float t36 = 0.4318f * (pi[14] + t15);
+      const float t37 = pi[15] + t36;
+      const float t38 = -0.4318f * pi[15];
+      const float t39 = -0.4318f * t36;
+      const float t40 = pi[21] - 0.4318f * (pi[17] + t19 - pi[30]);
+      const float t41 = pi[20] + t26 - 2.0f * t38 - t39;
+      const float t42 = pi[18] + t26 - t41;
+      const float t43 = 0.4318f * t37;
+      const float t44 = pi[19];
+      const float t45 = -2.0f * t43;
+      const float t46 = pi[23] - 2.0f * (t38 + t43) - t39;
+      // ---- link 2, forward, V.1-V.8 ----
+      const float t47 = qd[0] * s2;
+      const float t48 = c2 * qd[0];
+      const float t49 = qd[0] * qd[1];
+      const float t50 = c2 * t49 + qdd[0] * s2;
+      const float t51 = c2 * qdd[0] - s2 * t49;
+      const float t52 = t48 * t48;
+      const float t53 = t47 * t47;
+      const float t54 = qd[1] * qd[1] + t52 + t53;
+      const float t55 = qdd[1] + t47 * t48;
+      const float t56 = qd[1] * t47 - t51;
+      const float t57 = 0.4318f * t56;
+      const float t58 = 0.4318f * (t53 - t54) + 9.81f * s2;
+      const float t59 = 0.4318f * t55 + 9.81f * c2;
+      const float t60 = qd[1] * t40 + t42 * t47 + t44 * t48;
+      const float t61 = pi[22] * qd[1] + t44 * t47 + t45 * t48;
+      const float t62 = pi[22] * t48 + qd[1] * t46 + t40 * t47;
+      // ---- link 3, forward, V.1-V.8 ----
+      const float t63 = qd[1] + qd[2];
+      const float t64 = c3 * t47 + s3 * t48;
+      const float t65 = c3 * t48 - s3 * t47;
+      const float t66 = qd[2] * t48 + t50;
+      const float t67 = t51 - qd[2] * t47;
+      const float t68 = qdd[1] + qdd[2];
+      const float t69 = c3 * t66 + s3 * t67;
+      const float t70 = c3 * t67 - s3 * t66;
+      const float t71 = t65 * t65;
+      const float t72 = t63 * t63;
+      const float t73 = t64 * t64;
+      const float t74 = t71 + t72 + t73;
+      const float t75 = t73 - t74;
+      const float t76 = -t63 * t64;
+      const float t77 = t70 + t76;
+      const float t78 = t64 * t65;
+      const float t79 = t68 + t78;
+      const float t80 = -t63 * t65;
+      const float t81 = 0.0203f * t75 + 0.15005f * (t70 - t76) + c3 * t58 + s3 * t59;
+      const float t82 = 0.0203f * t77 - 0.15005f * (t72 - t74) - t57;
+      const float t83 = 0.0203f * t79 + c3 * t59 - 0.15005f * (t69 + t80) - s3 * t58;
+      const float t84 = t27 * t64 + t31 * t65 - t32 * t63;
+      const float t85 = t30 * t64 + t34 * t65 - t33 * t63;
+      const float t86 = t31 * t64 + t35 * t65 - t34 * t63;
+      // ---- link 4, forward, V.1-V.8 ----
+      const float t87 = qd[3] + t65;
+      const float t88 = c4 * t64 - s4 * t63;
+      const float t89 = c4 * t63 + s4 * t64;
+      const float t90 = t69 - qd[3] * t63;
+      const float t91 = -(qd[3] * t64 + t68);
+      const float t92 = qdd[3] + t70;
+      const float t93 = c4 * t90 + s4 * t91;
+      const float t94 = s4 * t90 - c4 * t91;
+      const float t95 = t89 * t89;
+      const float t96 = t87 * t87;
+      const float t97 = t88 * t88;
+      const float t98 = t95 + t96 + t97;
+      const float t99 = t87 * t88;
+      const float t100 = t88 * t89;
+      const float t101 = t87 * t89;
+      const float t102 = c4 * t81 + s4 * t82 - 0.4318f * (t94 - t99);
+      const float t103 = 0.4318f * (t96 - t98) + t83;
+      const float t104 = 0.4318f * (t101 + t93) + s4 * t81 - c4 * t82;
+      const float t105 = pi[49] * t89 + t12 * t88 + t13 * t87;
+      const float t106 = t13 * t88 + t14 * t89 + t7 * t87;
+      const float t107 = pi[49] * t88 + t14 * t87;
+      // ---- link 5, forward, V.1-V.8 ----
+      const float t108 = qd[4] + t89;
+      const float t109 = c5 * t88 + s5 * t87;
+      const float t110 = c5 * t87 - s5 * t88;
+      const float t111 = qd[4] * t87 + t93;
+      const float t112 = t92 - qd[4] * t88;
+      const float t113 = qdd[4] + t94;
+      const float t114 = c5 * t111 + s5 * t112;
+      const float t115 = c5 * t112 - s5 * t111;
+      const float t116 = t110 * t110;
+      const float t117 = t109 * t109;
+      const float t118 = t108 * t108 + t116 + t117;
+      const float t119 = t109 * t110;
+      const float t120 = c5 * t102 + s5 * t103;
+      const float t121 = c5 * t103 - s5 * t102;
+      const float t122 = pi[63] * t110 + t109 * t4 - pi[61] * t108;
+      const float t123 = pi[61] * t109 + pi[64] * t110 - t108 * t3;
+      const float t124 = pi[63] * t109 - pi[64] * t108;
+      // ---- link 6, forward, V.1-V.8 ----
+      const float t125 = qd[5] + t110;
+      const float t126 = c6 * t109 - s6 * t108;
+      const float t127 = -(c6 * t108 + s6 * t109);
+      const float t128 = t114 - qd[5] * t108;
+      const float t129 = -(qd[5] * t109 + t113);
+      const float t130 = qdd[5] + t115;
+      const float t131 = c6 * t128 + s6 * t129;
+      const float t132 = c6 * t129 - s6 * t128;
+      const float t133 = t127 * t127;
+      const float t134 = t126 * t126;
+      const float t135 = t125 * t125 + t133 + t134;
+      const float t136 = t126 * t127;
+      const float t137 = (t134 - t135) * pi[71] - (t130 - t136) * pi[72];
+      const float t138 = (t130 + t136) * pi[71] + (t133 - t135) * pi[72];
+      const float t139 = pi[75] * t127 + pi[77] * t125 + t1 * t126;
+      const float t140 = pi[75] * t126 + pi[78] * t125;
+      const float t141 = pi[77] * t126 + pi[78] * t127 + pi[79] * t125;
+      const float t142 = pi[72] * t121 + pi[75] * t132 + pi[77] * t130 + t1 * t131 + t127 * t141 - t125 * t140;
+      const float t143 = pi[75] * t131 + pi[78] * t130 + t125 * t139 - pi[71] * t121 - t126 * t141;
+      const float t144 = pi[77] * t131 + pi[78] * t132 + pi[79] * t130 + t126 * t140 - (c6 * t104 + s6 * t120) * pi[71] - (c6 * t120 - s6 * t104) * pi[72] - t127 * t139;
+      // ---- link 5, backward, V.9-V.11 ----
+      const float t145 = (t117 - t118) * pi[57] + c6 * t137 - (t113 - t119) * t2 - s6 * t138;
+      const float t146 = (t113 + t119) * pi[57] + (t116 - t118) * t2 + (t125 * t126 - t132) * pi[71] + (t125 * t127 + t131) * pi[72];
+      const float t147 = c6 * t142 + pi[63] * t115 + t104 * t2 + t114 * t4 - pi[61] * t113 - s6 * t143 - t108 * t124 - t110 * t123;
+      const float t148 = c6 * t143 + pi[61] * t114 + pi[64] * t115 + s6 * t142 + t110 * t122 + t120 * t2 - pi[57] * t121 - t109 * t124 - t113 * t3;
+      const float t149 = pi[63] * t114 + t108 * t122 + t109 * t123 + t144 - pi[57] * t104 - pi[64] * t113;
+      // ---- link 4, backward, V.9-V.11 ----
+      const float t150 = (t100 + t92) * t6 + (t97 - t98) * pi[43] + c5 * t145 - s5 * t146;
+      const float t151 = (t100 - t92) * pi[43] + (t108 * t109 - t115) * pi[57] + (t108 * t110 + t114) * t2 + (t95 - t98) * t6 - c6 * t138 - s6 * t137;
+      const float t152 = 0.4318f * t151 + c5 * t147 + pi[49] * t94 + t107 * t87 + t12 * t93 + t13 * t92 - s5 * t149 - t103 * t6 - t106 * t89;
+      const float t153 = c5 * t149 + s5 * t147 + t102 * t6 + t105 * t89 + t13 * t93 + t14 * t94 + t7 * t92 - pi[43] * t104 - t107 * t88;
+      const float t154 = pi[43] * t103 + pi[49] * t93 + t106 * t88 + t14 * t92 - 0.4318f * t150 - t105 * t87 - t148;
+      // ---- link 3, backward, V.9-V.11 ----
+      const float t155 = c4 * t150 + s4 * t151 + t18 * t75 - (t68 - t78) * t16;
+      const float t156 = s4 * t150 + t18 * t77 - (t69 - t80) * t16 - c4 * t151;
+      const float t157 = (t101 - t93) * t6 + (t71 - t74) * t16 + (t94 + t99) * pi[43] + c5 * t146 + s5 * t145 + t18 * t79;
+      const float t158 = c4 * t152 + s4 * t154 + t27 * t69 + t31 * t70 - 0.15005f * t157 - t16 * t82 - t32 * t68 - t63 * t86 - t65 * t85;
+      const float t159 = s4 * t152 + t16 * t81 + t30 * t69 + t34 * t70 + t65 * t84 - 0.0203f * t157 - c4 * t154 - t18 * t83 - t33 * t68 - t64 * t86;
+      const float t160 = 0.0203f * t156 + 0.15005f * t155 + t153 + t18 * t82 + t31 * t69 + t35 * t70 + t63 * t84 + t64 * t85 - t34 * t68;
+      tau[0] = (c3 * t158 + pi[16] * t57 + qdd[1] * t40 + t42 * t50 + t44 * t51 + t48 * t62 - qd[1] * t61 - s3 * t160) * s2 + (pi[6] + t41) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0] - (0.4318f * ((qd[1] * t48 + t50) * pi[16] + t37 * t56 - t156) + t37 * t57 + t47 * t62 - c3 * t160 - pi[22] * qdd[1] - qd[1] * t60 - s3 * t158 - t44 * t50 - t45 * t51) * c2;
+      tau[1] = 0.4318f * ((t52 - t54) * pi[16] + c3 * t157 + s3 * t155 + t37 * t55) + fc2 + pi[22] * t51 + pi[24] * qd[1] + pi[27] * qdd[1] + qdd[1] * t46 + t37 * t59 + t40 * t50 + t47 * t61 - pi[16] * t58 - t159 - t48 * t60;
+      tau[2] = fc3 + pi[38] * qd[2] + pi[41] * qdd[2] - t159;
+      tau[3] = fc4 + pi[52] * qd[3] + pi[55] * qdd[3] + t153;
+      tau[4] = fc5 + pi[66] * qd[4] + pi[69] * qdd[4] - t148;
+      tau[5] = fc6 + pi[80] * qd[5] + pi[83] * qdd[5] + t144;
+      out_tau[0][l] = tau[0];
+      out_tau[1][l] = tau[1];
+      out_tau[2][l] = tau[2];
+      out_tau[3][l] = tau[3];
+      out_tau[4][l] = tau[4];
+      out_tau[5][l] = tau[5];
+    }
+    for (size_t l = 0; l < m; ++l) {
+      for (size_t i = 0; i < 6; ++i) tau[(b + l) * 6 + i] = out_tau[i][l];
+    }
+  }
 }
 
 

@@ -116,7 +116,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 
 // qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3); parameters pi[] at run time
 // ops: 626 mul, 557 add, 6 div, 5 sin, 5 cos
-extern "C" int puma560_mdh_forward_dynamics_p(const double pi[84], const double q[6], const double qd[6], const double tau[6], double qdd[6]) {
+extern "C" int puma560_mdh_forward_dynamics_p(const double pi[84], const double q[6], const double qd[6], const double tau[6], double* DYNGEN_RESTRICT qdd /* [6] */) DYNGEN_NOEXCEPT {
   (void)pi;
   (void)q;
   (void)qd;
@@ -140,13 +140,13 @@ extern "C" int puma560_mdh_forward_dynamics_p(const double pi[84], const double 
   const double fc4 = qd[3] > 0.0 ? pi[53] : (qd[3] < 0.0 ? pi[54] : 0.0);
   const double fc5 = qd[4] > 0.0 ? pi[67] : (qd[4] < 0.0 ? pi[68] : 0.0);
   const double fc6 = qd[5] > 0.0 ? pi[81] : (qd[5] < 0.0 ? pi[82] : 0.0);
-  const double t1 = pi[74] - pi[77];
+  const double t1 = pi[74] - pi[76];
   const double t2 = pi[59] + pi[73];
-  const double t3 = pi[63] + pi[77];
-  const double t4 = pi[60] + pi[77] - pi[65];
+  const double t3 = pi[62] + pi[76];
+  const double t4 = pi[60] + pi[76] - pi[65];
   const double t5 = pi[42] + pi[56] + pi[70];
   const double t6 = pi[45] + pi[58];
-  const double t7 = pi[49] + pi[65];
+  const double t7 = pi[48] + pi[65];
   const double t8 = 0.4331 * t5;
   const double t9 = 0.4331 * pi[44];
   const double t10 = -0.4331 * t8;
@@ -170,9 +170,9 @@ extern "C" int puma560_mdh_forward_dynamics_p(const double pi[84], const double 
   const double t28 = 0.0934 * t18;
   const double t29 = -0.0203 * t18;
   const double t30 = 0.0934 * t17 + pi[33] - t21 - t23 - t28;
-  const double t31 = pi[34];
+  const double t31 = pi[35];
   const double t32 = 0.0203 * t19 + pi[33] - t21 - t23 - t28;
-  const double t33 = pi[35] + t11 - 2.0 * (t22 + t29) - t25;
+  const double t33 = pi[34] + t11 - 2.0 * (t22 + t29) - t25;
   const double t34 = pi[36];
   const double t35 = -2.0 * t29;
   const double t36 = pi[14] + t15;
@@ -186,15 +186,15 @@ extern "C" int puma560_mdh_forward_dynamics_p(const double pi[84], const double 
   const double t44 = 0.4318 * t37;
   const double t45 = -0.2435 * t40;
   const double t46 = -0.4318 * t38;
-  const double t47 = pi[21] + t26 - 2.0 * (t41 + t43) - t45 - t46;
+  const double t47 = pi[20] + t26 - 2.0 * (t41 + t43) - t45 - t46;
   const double t48 = pi[18] + t26 - 2.0 * t41 - t45 - t47;
   const double t49 = -0.2435 * t39;
   const double t50 = 0.4318 * t39;
   const double t51 = pi[19];
-  const double t52 = pi[20] - 0.2435 * t38 - t42 - t44 - t49;
+  const double t52 = pi[21] - 0.2435 * t38 - t42 - t44 - t49;
   const double t53 = -2.0 * t50;
   const double t54 = pi[22];
-  const double t55 = pi[20] - 0.4318 * t40 - t42 - t44 - t49;
+  const double t55 = pi[21] - 0.4318 * t40 - t42 - t44 - t49;
   const double t56 = pi[23] - 2.0 * (t43 + t50) - t46;
   // ---- link 2, forward, V.1-V.8 ----
   const double t57 = -qd[0] * s2;
@@ -258,9 +258,9 @@ extern "C" int puma560_mdh_forward_dynamics_p(const double pi[84], const double 
   const double t113 = 0.4331 * (t105 - t110) + c4 * t93 + s4 * t94;
   const double t114 = -(0.4331 * (t107 - t109) + t95);
   const double t115 = c4 * t94 - 0.4331 * (t104 + t112) - s4 * t93;
-  const double t116 = pi[48] * t101 + t100 * t12 - t13 * t99;
+  const double t116 = pi[49] * t101 + t100 * t12 - t13 * t99;
   const double t117 = t100 * t13 + t101 * t14 - t7 * t99;
-  const double t118 = pi[48] * t100 - t14 * t99;
+  const double t118 = pi[49] * t100 - t14 * t99;
   // ---- link 5, forward, V.1-V.8 ----
   const double t119 = qd[4] + t101;
   const double t120 = c5 * t100 - s5 * t99;
@@ -275,9 +275,9 @@ extern "C" int puma560_mdh_forward_dynamics_p(const double pi[84], const double 
   const double t129 = t120 * t121;
   const double t130 = c5 * t113 + s5 * t114;
   const double t131 = s5 * t113 - c5 * t114;
-  const double t132 = pi[61] * t119 + pi[62] * t121 + t120 * t4;
+  const double t132 = pi[61] * t119 + pi[63] * t121 + t120 * t4;
   const double t133 = pi[61] * t120 + pi[64] * t121 + t119 * t3;
-  const double t134 = pi[62] * t120 + pi[64] * t119;
+  const double t134 = pi[63] * t120 + pi[64] * t119;
   // ---- link 6, forward, V.1-V.8 ----
   const double t135 = qd[5] + t121;
   const double t136 = c6 * t120 + s6 * t119;
@@ -292,24 +292,24 @@ extern "C" int puma560_mdh_forward_dynamics_p(const double pi[84], const double 
   const double t145 = t136 * t137;
   const double t146 = (t143 - t144) * pi[71] - (t125 - t145) * pi[72];
   const double t147 = (t125 + t145) * pi[71] + (t142 - t144) * pi[72];
-  const double t148 = pi[75] * t137 + pi[76] * t135 + t1 * t136;
+  const double t148 = pi[75] * t137 + pi[77] * t135 + t1 * t136;
   const double t149 = pi[75] * t136 + pi[78] * t135;
-  const double t150 = pi[76] * t136 + pi[78] * t137 + pi[79] * t135;
-  const double t151 = pi[72] * t131 + pi[75] * t141 + pi[76] * t125 + t1 * t140 + t137 * t150 - t135 * t149;
+  const double t150 = pi[77] * t136 + pi[78] * t137 + pi[79] * t135;
+  const double t151 = pi[72] * t131 + pi[75] * t141 + pi[77] * t125 + t1 * t140 + t137 * t150 - t135 * t149;
   const double t152 = pi[75] * t140 + pi[78] * t125 + t135 * t148 - pi[71] * t131 - t136 * t150;
-  const double t153 = (c6 * t115 - s6 * t130) * pi[71] + pi[76] * t140 + pi[78] * t141 + pi[79] * t125 + t136 * t149 - (c6 * t130 + s6 * t115) * pi[72] - t137 * t148;
+  const double t153 = (c6 * t115 - s6 * t130) * pi[71] + pi[77] * t140 + pi[78] * t141 + pi[79] * t125 + t136 * t149 - (c6 * t130 + s6 * t115) * pi[72] - t137 * t148;
   // ---- link 5, backward, V.9-V.11 ----
   const double t154 = (t105 + t129) * t2 + (t127 - t128) * pi[57] + c6 * t146 - s6 * t147;
   const double t155 = (t126 - t128) * t2 + (t135 * t136 - t141) * pi[71] + (t135 * t137 + t140) * pi[72] - (t105 - t129) * pi[57];
-  const double t156 = c6 * t151 + pi[61] * t105 + pi[62] * t125 + t119 * t134 + t124 * t4 - s6 * t152 - t115 * t2 - t121 * t133;
+  const double t156 = c6 * t151 + pi[61] * t105 + pi[63] * t125 + t119 * t134 + t124 * t4 - s6 * t152 - t115 * t2 - t121 * t133;
   const double t157 = c6 * t152 + pi[61] * t124 + pi[64] * t125 + s6 * t151 + t105 * t3 + t121 * t132 + t130 * t2 - pi[57] * t131 - t120 * t134;
-  const double t158 = pi[57] * t115 + pi[62] * t124 + pi[64] * t105 + t120 * t133 + t153 - t119 * t132;
+  const double t158 = pi[57] * t115 + pi[63] * t124 + pi[64] * t105 + t120 * t133 + t153 - t119 * t132;
   // ---- link 4, backward, V.9-V.11 ----
   const double t159 = (t108 - t109) * pi[43] + (t111 - t83) * t6 + c5 * t154 + s5 * t155;
   const double t160 = (t106 - t109) * t6 + (t111 + t83) * pi[43] + (t119 * t120 + t125) * pi[57] + (t119 * t121 - t124) * t2 + c6 * t147 + s6 * t146;
-  const double t161 = c5 * t156 + pi[48] * t105 + s5 * t158 + t104 * t12 - 0.4331 * t160 - t101 * t117 - t114 * t6 - t118 * t99 - t13 * t83;
+  const double t161 = c5 * t156 + pi[49] * t105 + s5 * t158 + t104 * t12 - 0.4331 * t160 - t101 * t117 - t114 * t6 - t118 * t99 - t13 * t83;
   const double t162 = s5 * t156 + t101 * t116 + t104 * t13 + t105 * t14 + t113 * t6 - c5 * t158 - pi[43] * t115 - t100 * t118 - t7 * t83;
-  const double t163 = 0.4331 * t159 + pi[43] * t114 + pi[48] * t104 + t100 * t117 + t116 * t99 + t157 - t14 * t83;
+  const double t163 = 0.4331 * t159 + pi[43] * t114 + pi[49] * t104 + t100 * t117 + t116 * t99 + t157 - t14 * t83;
   // ---- link 3, backward, V.9-V.11 ----
   const double t164 = c4 * t159 + t16 * t91 + t18 * t88 - s4 * t160;
   const double t165 = c4 * t160 + s4 * t159 + t18 * t90 - (t82 - t92) * t16;
@@ -325,8 +325,8 @@ extern "C" int puma560_mdh_forward_dynamics_p(const double pi[84], const double 
   const double t173 = -pi[75] * s6;
   const double t174 = c6 * t1 + t173;
   const double t175 = c6 * pi[75];
-  const double t176 = c6 * pi[76] - pi[78] * s6;
-  const double t177 = c6 * pi[78] + pi[76] * s6;
+  const double t176 = c6 * pi[77] - pi[78] * s6;
+  const double t177 = c6 * pi[78] + pi[77] * s6;
   const double t178 = pi[79] + pi[83];
   const double t179 = pi[79] * s5;
   const double t180 = -c5 * pi[79];
@@ -346,7 +346,7 @@ extern "C" int puma560_mdh_forward_dynamics_p(const double pi[84], const double 
   const double t193 = pi[57] + t171;
   const double t194 = c6 * t174 + t4 - s6 * t175;
   const double t195 = c6 * t175 + pi[61] + s6 * t174;
-  const double t196 = pi[62] + t176;
+  const double t196 = pi[63] + t176;
   const double t197 = (s6 * t1 + t175) * s6 + t3 - c6 * t173;
   const double t198 = pi[64] + t177;
   const double t199 = c5 * t193 + s5 * t2;
@@ -370,7 +370,7 @@ extern "C" int puma560_mdh_forward_dynamics_p(const double pi[84], const double 
   // ---- link 4, composite body, column of D ----
   const double t217 = pi[43] + t199;
   const double t218 = t172 + t6;
-  const double t219 = pi[48] + t204;
+  const double t219 = pi[49] + t204;
   const double t220 = (s5 * t194 + t203) * s5 + t7 - (t180 + t201) * c5;
   const double t221 = 0.4331 * t217 + s5 * t202 + t13 - c5 * t206;
   const double t222 = 0.4331 * t218 + t14 + t205;
@@ -418,7 +418,7 @@ extern "C" int puma560_mdh_forward_dynamics_p(const double pi[84], const double 
   const double t262 = -((0.2435 * t257 + 0.4318 * t226 - t252 - t55) * s2 + (0.2435 * t258 - t253 - t54) * c2);
   const double t263 = pi[27] + t245 + t56 - 2.0 * t261;
   // ---- link 1, composite body, column of D ----
-  const double t264 = (((c3 * t246 - t249) * c3 + (s3 * t243 + t251) * s3 + t53 - 2.0 * (t259 + t261)) * c2 + s2 * t260) * c2 + pi[13] + pi[7] + t47 - ((2.0 * t259 - c3 * t250 - s3 * t254 - t48) * s2 - c2 * t260) * s2;
+  const double t264 = (((c3 * t246 - t249) * c3 + (s3 * t243 + t251) * s3 + t53 - 2.0 * (t259 + t261)) * c2 + s2 * t260) * c2 + pi[13] + pi[6] + t47 - ((2.0 * t259 - c3 * t250 - s3 * t254 - t48) * s2 - c2 * t260) * s2;
   const double t265 = 1.0 / t264;
   const double t266 = -t262 * t265;
   const double t267 = -t256 * t265;
@@ -493,7 +493,7 @@ extern "C" int puma560_mdh_forward_dynamics_p(const double pi[84], const double 
 
 // qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3); parameters pi[] at run time
 // ops: 626 mul, 557 add, 6 div, 5 sin, 5 cos
-extern "C" int puma560_mdh_forward_dynamics_p_f(const float pi[84], const float q[6], const float qd[6], const float tau[6], float qdd[6]) {
+extern "C" int puma560_mdh_forward_dynamics_p_f(const float pi[84], const float q[6], const float qd[6], const float tau[6], float* DYNGEN_RESTRICT qdd /* [6] */) DYNGEN_NOEXCEPT {
   (void)pi;
   (void)q;
   (void)qd;
@@ -514,13 +514,13 @@ extern "C" int puma560_mdh_forward_dynamics_p_f(const float pi[84], const float 
   const float fc4 = qd[3] > 0.0f ? pi[53] : (qd[3] < 0.0f ? pi[54] : 0.0f);
   const float fc5 = qd[4] > 0.0f ? pi[67] : (qd[4] < 0.0f ? pi[68] : 0.0f);
   const float fc6 = qd[5] > 0.0f ? pi[81] : (qd[5] < 0.0f ? pi[82] : 0.0f);
-  const float t1 = pi[74] - pi[77];
+  const float t1 = pi[74] - pi[76];
   const float t2 = pi[59] + pi[73];
-  const float t3 = pi[63] + pi[77];
-  const float t4 = pi[60] + pi[77] - pi[65];
+  const float t3 = pi[62] + pi[76];
+  const float t4 = pi[60] + pi[76] - pi[65];
   const float t5 = pi[42] + pi[56] + pi[70];
   const float t6 = pi[45] + pi[58];
-  const float t7 = pi[49] + pi[65];
+  const float t7 = pi[48] + pi[65];
   const float t8 = 0.4331f * t5;
   const float t9 = 0.4331f * pi[44];
   const float t10 = -0.4331f * t8;
@@ -544,9 +544,9 @@ extern "C" int puma560_mdh_forward_dynamics_p_f(const float pi[84], const float 
   const float t28 = 0.0934f * t18;
   const float t29 = -0.0203f * t18;
   const float t30 = 0.0934f * t17 + pi[33] - t21 - t23 - t28;
-  const float t31 = pi[34];
+  const float t31 = pi[35];
   const float t32 = 0.0203f * t19 + pi[33] - t21 - t23 - t28;
-  const float t33 = pi[35] + t11 - 2.0f * (t22 + t29) - t25;
+  const float t33 = pi[34] + t11 - 2.0f * (t22 + t29) - t25;
   const float t34 = pi[36];
   const float t35 = -2.0f * t29;
   const float t36 = pi[14] + t15;
@@ -560,15 +560,15 @@ extern "C" int puma560_mdh_forward_dynamics_p_f(const float pi[84], const float 
   const float t44 = 0.4318f * t37;
   const float t45 = -0.2435f * t40;
   const float t46 = -0.4318f * t38;
-  const float t47 = pi[21] + t26 - 2.0f * (t41 + t43) - t45 - t46;
+  const float t47 = pi[20] + t26 - 2.0f * (t41 + t43) - t45 - t46;
   const float t48 = pi[18] + t26 - 2.0f * t41 - t45 - t47;
   const float t49 = -0.2435f * t39;
   const float t50 = 0.4318f * t39;
   const float t51 = pi[19];
-  const float t52 = pi[20] - 0.2435f * t38 - t42 - t44 - t49;
+  const float t52 = pi[21] - 0.2435f * t38 - t42 - t44 - t49;
   const float t53 = -2.0f * t50;
   const float t54 = pi[22];
-  const float t55 = pi[20] - 0.4318f * t40 - t42 - t44 - t49;
+  const float t55 = pi[21] - 0.4318f * t40 - t42 - t44 - t49;
   const float t56 = pi[23] - 2.0f * (t43 + t50) - t46;
   // ---- link 2, forward, V.1-V.8 ----
   const float t57 = -qd[0] * s2;
@@ -632,9 +632,9 @@ extern "C" int puma560_mdh_forward_dynamics_p_f(const float pi[84], const float 
   const float t113 = 0.4331f * (t105 - t110) + c4 * t93 + s4 * t94;
   const float t114 = -(0.4331f * (t107 - t109) + t95);
   const float t115 = c4 * t94 - 0.4331f * (t104 + t112) - s4 * t93;
-  const float t116 = pi[48] * t101 + t100 * t12 - t13 * t99;
+  const float t116 = pi[49] * t101 + t100 * t12 - t13 * t99;
   const float t117 = t100 * t13 + t101 * t14 - t7 * t99;
-  const float t118 = pi[48] * t100 - t14 * t99;
+  const float t118 = pi[49] * t100 - t14 * t99;
   // ---- link 5, forward, V.1-V.8 ----
   const float t119 = qd[4] + t101;
   const float t120 = c5 * t100 - s5 * t99;
@@ -649,9 +649,9 @@ extern "C" int puma560_mdh_forward_dynamics_p_f(const float pi[84], const float 
   const float t129 = t120 * t121;
   const float t130 = c5 * t113 + s5 * t114;
   const float t131 = s5 * t113 - c5 * t114;
-  const float t132 = pi[61] * t119 + pi[62] * t121 + t120 * t4;
+  const float t132 = pi[61] * t119 + pi[63] * t121 + t120 * t4;
   const float t133 = pi[61] * t120 + pi[64] * t121 + t119 * t3;
-  const float t134 = pi[62] * t120 + pi[64] * t119;
+  const float t134 = pi[63] * t120 + pi[64] * t119;
   // ---- link 6, forward, V.1-V.8 ----
   const float t135 = qd[5] + t121;
   const float t136 = c6 * t120 + s6 * t119;
@@ -666,24 +666,24 @@ extern "C" int puma560_mdh_forward_dynamics_p_f(const float pi[84], const float 
   const float t145 = t136 * t137;
   const float t146 = (t143 - t144) * pi[71] - (t125 - t145) * pi[72];
   const float t147 = (t125 + t145) * pi[71] + (t142 - t144) * pi[72];
-  const float t148 = pi[75] * t137 + pi[76] * t135 + t1 * t136;
+  const float t148 = pi[75] * t137 + pi[77] * t135 + t1 * t136;
   const float t149 = pi[75] * t136 + pi[78] * t135;
-  const float t150 = pi[76] * t136 + pi[78] * t137 + pi[79] * t135;
-  const float t151 = pi[72] * t131 + pi[75] * t141 + pi[76] * t125 + t1 * t140 + t137 * t150 - t135 * t149;
+  const float t150 = pi[77] * t136 + pi[78] * t137 + pi[79] * t135;
+  const float t151 = pi[72] * t131 + pi[75] * t141 + pi[77] * t125 + t1 * t140 + t137 * t150 - t135 * t149;
   const float t152 = pi[75] * t140 + pi[78] * t125 + t135 * t148 - pi[71] * t131 - t136 * t150;
-  const float t153 = (c6 * t115 - s6 * t130) * pi[71] + pi[76] * t140 + pi[78] * t141 + pi[79] * t125 + t136 * t149 - (c6 * t130 + s6 * t115) * pi[72] - t137 * t148;
+  const float t153 = (c6 * t115 - s6 * t130) * pi[71] + pi[77] * t140 + pi[78] * t141 + pi[79] * t125 + t136 * t149 - (c6 * t130 + s6 * t115) * pi[72] - t137 * t148;
   // ---- link 5, backward, V.9-V.11 ----
   const float t154 = (t105 + t129) * t2 + (t127 - t128) * pi[57] + c6 * t146 - s6 * t147;
   const float t155 = (t126 - t128) * t2 + (t135 * t136 - t141) * pi[71] + (t135 * t137 + t140) * pi[72] - (t105 - t129) * pi[57];
-  const float t156 = c6 * t151 + pi[61] * t105 + pi[62] * t125 + t119 * t134 + t124 * t4 - s6 * t152 - t115 * t2 - t121 * t133;
+  const float t156 = c6 * t151 + pi[61] * t105 + pi[63] * t125 + t119 * t134 + t124 * t4 - s6 * t152 - t115 * t2 - t121 * t133;
   const float t157 = c6 * t152 + pi[61] * t124 + pi[64] * t125 + s6 * t151 + t105 * t3 + t121 * t132 + t130 * t2 - pi[57] * t131 - t120 * t134;
-  const float t158 = pi[57] * t115 + pi[62] * t124 + pi[64] * t105 + t120 * t133 + t153 - t119 * t132;
+  const float t158 = pi[57] * t115 + pi[63] * t124 + pi[64] * t105 + t120 * t133 + t153 - t119 * t132;
   // ---- link 4, backward, V.9-V.11 ----
   const float t159 = (t108 - t109) * pi[43] + (t111 - t83) * t6 + c5 * t154 + s5 * t155;
   const float t160 = (t106 - t109) * t6 + (t111 + t83) * pi[43] + (t119 * t120 + t125) * pi[57] + (t119 * t121 - t124) * t2 + c6 * t147 + s6 * t146;
-  const float t161 = c5 * t156 + pi[48] * t105 + s5 * t158 + t104 * t12 - 0.4331f * t160 - t101 * t117 - t114 * t6 - t118 * t99 - t13 * t83;
+  const float t161 = c5 * t156 + pi[49] * t105 + s5 * t158 + t104 * t12 - 0.4331f * t160 - t101 * t117 - t114 * t6 - t118 * t99 - t13 * t83;
   const float t162 = s5 * t156 + t101 * t116 + t104 * t13 + t105 * t14 + t113 * t6 - c5 * t158 - pi[43] * t115 - t100 * t118 - t7 * t83;
-  const float t163 = 0.4331f * t159 + pi[43] * t114 + pi[48] * t104 + t100 * t117 + t116 * t99 + t157 - t14 * t83;
+  const float t163 = 0.4331f * t159 + pi[43] * t114 + pi[49] * t104 + t100 * t117 + t116 * t99 + t157 - t14 * t83;
   // ---- link 3, backward, V.9-V.11 ----
   const float t164 = c4 * t159 + t16 * t91 + t18 * t88 - s4 * t160;
   const float t165 = c4 * t160 + s4 * t159 + t18 * t90 - (t82 - t92) * t16;
@@ -699,8 +699,8 @@ extern "C" int puma560_mdh_forward_dynamics_p_f(const float pi[84], const float 
   const float t173 = -pi[75] * s6;
   const float t174 = c6 * t1 + t173;
   const float t175 = c6 * pi[75];
-  const float t176 = c6 * pi[76] - pi[78] * s6;
-  const float t177 = c6 * pi[78] + pi[76] * s6;
+  const float t176 = c6 * pi[77] - pi[78] * s6;
+  const float t177 = c6 * pi[78] + pi[77] * s6;
   const float t178 = pi[79] + pi[83];
   const float t179 = pi[79] * s5;
   const float t180 = -c5 * pi[79];
@@ -720,7 +720,7 @@ extern "C" int puma560_mdh_forward_dynamics_p_f(const float pi[84], const float 
   const float t193 = pi[57] + t171;
   const float t194 = c6 * t174 + t4 - s6 * t175;
   const float t195 = c6 * t175 + pi[61] + s6 * t174;
-  const float t196 = pi[62] + t176;
+  const float t196 = pi[63] + t176;
   const float t197 = (s6 * t1 + t175) * s6 + t3 - c6 * t173;
   const float t198 = pi[64] + t177;
   const float t199 = c5 * t193 + s5 * t2;
@@ -744,7 +744,7 @@ extern "C" int puma560_mdh_forward_dynamics_p_f(const float pi[84], const float 
   // ---- link 4, composite body, column of D ----
   const float t217 = pi[43] + t199;
   const float t218 = t172 + t6;
-  const float t219 = pi[48] + t204;
+  const float t219 = pi[49] + t204;
   const float t220 = (s5 * t194 + t203) * s5 + t7 - (t180 + t201) * c5;
   const float t221 = 0.4331f * t217 + s5 * t202 + t13 - c5 * t206;
   const float t222 = 0.4331f * t218 + t14 + t205;
@@ -792,7 +792,7 @@ extern "C" int puma560_mdh_forward_dynamics_p_f(const float pi[84], const float 
   const float t262 = -((0.2435f * t257 + 0.4318f * t226 - t252 - t55) * s2 + (0.2435f * t258 - t253 - t54) * c2);
   const float t263 = pi[27] + t245 + t56 - 2.0f * t261;
   // ---- link 1, composite body, column of D ----
-  const float t264 = (((c3 * t246 - t249) * c3 + (s3 * t243 + t251) * s3 + t53 - 2.0f * (t259 + t261)) * c2 + s2 * t260) * c2 + pi[13] + pi[7] + t47 - ((2.0f * t259 - c3 * t250 - s3 * t254 - t48) * s2 - c2 * t260) * s2;
+  const float t264 = (((c3 * t246 - t249) * c3 + (s3 * t243 + t251) * s3 + t53 - 2.0f * (t259 + t261)) * c2 + s2 * t260) * c2 + pi[13] + pi[6] + t47 - ((2.0f * t259 - c3 * t250 - s3 * t254 - t48) * s2 - c2 * t260) * s2;
   const float t265 = 1.0f / t264;
   const float t266 = -t262 * t265;
   const float t267 = -t256 * t265;
@@ -863,6 +863,847 @@ extern "C" int puma560_mdh_forward_dynamics_p_f(const float pi[84], const float 
   if (!(pivot5 > 1e-06f * scale5 && pivot5 < HUGE_VALF)) return 5;
   if (!(pivot6 > 1e-06f * scale6 && pivot6 < HUGE_VALF)) return 6;
   return 0;
+}
+
+// count states, rows one after the other: puma560_mdh_forward_dynamics_p for state k at x + k * size; status[k] (if status is not NULL) as its return value; returns the number of states whose status is not 0
+// ops: per state those of puma560_mdh_forward_dynamics_p
+extern "C" size_t puma560_mdh_forward_dynamics_p_batch(size_t count, const double pi[84], const double* q, const double* qd, const double* tau, double* DYNGEN_RESTRICT qdd, int* status) DYNGEN_NOEXCEPT {
+  const size_t W = 8;
+  size_t failed = 0;
+  for (size_t b = 0; b < count; b += W) {
+    const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
+    double in_q[6][8];
+    double in_qd[6][8];
+    double in_tau[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const size_t k = b + (l < m ? l : m - 1);
+      for (size_t i = 0; i < 6; ++i) in_q[i][l] = q[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qd[i][l] = qd[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_tau[i][l] = tau[k * 6 + i];
+    }
+    double trig_q[40], trig_s[40], trig_c[40];
+    for (size_t l = 0; l < W; ++l) {
+      trig_q[0 + l] = in_q[1][l];
+      trig_q[8 + l] = in_q[2][l];
+      trig_q[16 + l] = in_q[3][l];
+      trig_q[24 + l] = in_q[4][l];
+      trig_q[32 + l] = in_q[5][l];
+    }
+    dyngen_sincos(trig_q, trig_s, trig_c);
+    double out_qdd[6][8];
+    double out_status[8];
+    for (size_t l = 0; l < W; ++l) {
+      const double q[6] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l]};
+      const double qd[6] = {in_qd[0][l], in_qd[1][l], in_qd[2][l], in_qd[3][l], in_qd[4][l], in_qd[5][l]};
+      const double tau[6] = {in_tau[0][l], in_tau[1][l], in_tau[2][l], in_tau[3][l], in_tau[4][l], in_tau[5][l]};
+      const double s2 = trig_s[0 + l];
+      const double c2 = trig_c[0 + l];
+      const double s3 = trig_s[8 + l];
+      const double c3 = trig_c[8 + l];
+      const double s4 = trig_s[16 + l];
+      const double c4 = trig_c[16 + l];
+      const double s5 = trig_s[24 + l];
+      const double c5 = trig_c[24 + l];
+      const double s6 = trig_s[32 + l];
+      const double c6 = trig_c[32 + l];
+      double qdd[6];
+      (void)pi;
+      (void)q;
+      (void)qd;
+      (void)tau;
+      const double fc1 = qd[0] > 0.0 ? pi[11] : (qd[0] < 0.0 ? pi[12] : 0.0);
+      const double fc2 = qd[1] > 0.0 ? pi[25] : (qd[1] < 0.0 ? pi[26] : 0.0);
+      const double fc3 = qd[2] > 0.0 ? pi[39] : (qd[2] < 0.0 ? pi[40] : 0.0);
+      const double fc4 = qd[3] > 0.0 ? pi[53] : (qd[3] < 0.0 ? pi[54] : 0.0);
+      const double fc5 = qd[4] > 0.0 ? pi[67] : (qd[4] < 0.0 ? pi[68] : 0.0);
+      const double fc6 = qd[5] > 0.0 ? pi[81] : (qd[5] < 0.0 ? pi[82] : 0.0);
+      const double t1 = pi[74] - pi[76];
+      const double t2 = pi[59] + pi[73];
+      const double t3 = pi[62] + pi[76];
+      const double t4 = pi[60] + pi[76] - pi[65];
+      const double t5 = pi[42] + pi[56] + pi[70];
+      const double t6 = pi[45] + pi[58];
+      const double t7 = pi[48] + pi[65];
+      const double t8 = 0.4331 * t5;
+      const double t9 = 0.4331 * pi[44];
+      const double t10 = -0.4331 * t8;
+      const double t11 = pi[51] - 2.0 * t9 - t10;
+      const double t12 = pi[46] + pi[65] - 2.0 * t9 - t10 - t11;
+      const double t13 = pi[47];
+      const double t14 = pi[50];
+      const double t15 = pi[28] + t5;
+      const double t16 = pi[31] + t8 - pi[44];
+      const double t17 = -0.0203 * t15;
+      const double t18 = pi[29] + t17;
+      const double t19 = -0.0934 * t15;
+      const double t20 = 0.0934 * pi[30];
+      const double t21 = -0.0934 * pi[29];
+      const double t22 = 0.0203 * pi[29];
+      const double t23 = -0.0203 * pi[30];
+      const double t24 = 0.0934 * t19;
+      const double t25 = 0.0203 * t17;
+      const double t26 = pi[37] - 2.0 * (t20 + t22) - t24 - t25;
+      const double t27 = pi[32] + t11 - 2.0 * t20 - t24 - t26;
+      const double t28 = 0.0934 * t18;
+      const double t29 = -0.0203 * t18;
+      const double t30 = 0.0934 * t17 + pi[33] - t21 - t23 - t28;
+      const double t31 = pi[35];
+      const double t32 = 0.0203 * t19 + pi[33] - t21 - t23 - t28;
+      const double t33 = pi[34] + t11 - 2.0 * (t22 + t29) - t25;
+      const double t34 = pi[36];
+      const double t35 = -2.0 * t29;
+      const double t36 = pi[14] + t15;
+      const double t37 = pi[17] + pi[30] + t19;
+      const double t38 = 0.4318 * t36;
+      const double t39 = pi[15] + t38;
+      const double t40 = 0.2435 * t36;
+      const double t41 = -0.2435 * t37;
+      const double t42 = 0.2435 * pi[15];
+      const double t43 = -0.4318 * pi[15];
+      const double t44 = 0.4318 * t37;
+      const double t45 = -0.2435 * t40;
+      const double t46 = -0.4318 * t38;
+      const double t47 = pi[20] + t26 - 2.0 * (t41 + t43) - t45 - t46;
+      const double t48 = pi[18] + t26 - 2.0 * t41 - t45 - t47;
+      const double t49 = -0.2435 * t39;
+      const double t50 = 0.4318 * t39;
+      const double t51 = pi[19];
+      const double t52 = pi[21] - 0.2435 * t38 - t42 - t44 - t49;
+      const double t53 = -2.0 * t50;
+      const double t54 = pi[22];
+      const double t55 = pi[21] - 0.4318 * t40 - t42 - t44 - t49;
+      const double t56 = pi[23] - 2.0 * (t43 + t50) - t46;
+      // ---- link 2, forward, V.1-V.8 ----
+      const double t57 = -qd[0] * s2;
+      const double t58 = -c2 * qd[0];
+      const double t59 = -qd[0] * qd[1];
+      const double t60 = c2 * t59;
+      const double t61 = -s2 * t59;
+      const double t62 = qd[1] * qd[1];
+      const double t63 = t58 * t58;
+      const double t64 = t57 * t57;
+      const double t65 = t62 + t63 + t64;
+      const double t66 = t64 - t65;
+      const double t67 = t57 * t58;
+      const double t68 = qd[1] * t57;
+      const double t69 = t68 - t61;
+      const double t70 = qd[1] * t58;
+      const double t71 = 0.2435 * (t62 - t65) + 0.4318 * t69;
+      const double t72 = 0.2435 * (t61 + t68) + 0.4318 * t66 - 9.80665 * s2;
+      const double t73 = 0.4318 * t67 - 0.2435 * (t60 - t70) - 9.80665 * c2;
+      const double t74 = qd[1] * t55 + t48 * t57 + t51 * t58;
+      const double t75 = qd[1] * t54 + t51 * t57 + t53 * t58;
+      const double t76 = qd[1] * t56 + t52 * t57 + t54 * t58;
+      // ---- link 3, forward, V.1-V.8 ----
+      const double t77 = qd[1] + qd[2];
+      const double t78 = c3 * t57 + s3 * t58;
+      const double t79 = s3 * t57 - c3 * t58;
+      const double t80 = qd[2] * t58 + t60;
+      const double t81 = t61 - qd[2] * t57;
+      const double t82 = c3 * t80 + s3 * t81;
+      const double t83 = s3 * t80 - c3 * t81;
+      const double t84 = t79 * t79;
+      const double t85 = t77 * t77;
+      const double t86 = t78 * t78;
+      const double t87 = t84 + t85 + t86;
+      const double t88 = t86 - t87;
+      const double t89 = t77 * t78;
+      const double t90 = t83 + t89;
+      const double t91 = t78 * t79;
+      const double t92 = t77 * t79;
+      const double t93 = 0.0934 * (t83 - t89) + c3 * t72 + s3 * t73 - 0.0203 * t88;
+      const double t94 = t71 - 0.0203 * t90 - 0.0934 * (t85 - t87);
+      const double t95 = s3 * t72 - 0.0203 * t91 - 0.0934 * (t82 + t92) - c3 * t73;
+      const double t96 = t27 * t78 + t31 * t79 + t32 * t77;
+      const double t97 = t30 * t78 + t33 * t77 + t34 * t79;
+      const double t98 = t31 * t78 + t34 * t77 + t35 * t79;
+      // ---- link 4, forward, V.1-V.8 ----
+      const double t99 = qd[3] + t79;
+      const double t100 = c4 * t78 + s4 * t77;
+      const double t101 = c4 * t77 - s4 * t78;
+      const double t102 = qd[3] * t78;
+      const double t103 = qd[3] * t77 + t82;
+      const double t104 = c4 * t103 - s4 * t102;
+      const double t105 = -(c4 * t102 + s4 * t103);
+      const double t106 = t101 * t101;
+      const double t107 = t99 * t99;
+      const double t108 = t100 * t100;
+      const double t109 = t106 + t107 + t108;
+      const double t110 = -t100 * t99;
+      const double t111 = t100 * t101;
+      const double t112 = -t101 * t99;
+      const double t113 = 0.4331 * (t105 - t110) + c4 * t93 + s4 * t94;
+      const double t114 = -(0.4331 * (t107 - t109) + t95);
+      const double t115 = c4 * t94 - 0.4331 * (t104 + t112) - s4 * t93;
+      const double t116 = pi[49] * t101 + t100 * t12 - t13 * t99;
+      const double t117 = t100 * t13 + t101 * t14 - t7 * t99;
+      const double t118 = pi[49] * t100 - t14 * t99;
+      // ---- link 5, forward, V.1-V.8 ----
+      const double t119 = qd[4] + t101;
+      const double t120 = c5 * t100 - s5 * t99;
+      const double t121 = c5 * t99 + s5 * t100;
+      const double t122 = t104 - qd[4] * t99;
+      const double t123 = -(qd[4] * t100 + t83);
+      const double t124 = c5 * t122 + s5 * t123;
+      const double t125 = s5 * t122 - c5 * t123;
+      const double t126 = t121 * t121;
+      const double t127 = t120 * t120;
+      const double t128 = t119 * t119 + t126 + t127;
+      const double t129 = t120 * t121;
+      const double t130 = c5 * t113 + s5 * t114;
+      const double t131 = s5 * t113 - c5 * t114;
+      const double t132 = pi[61] * t119 + pi[63] * t121 + t120 * t4;
+      const double t133 = pi[61] * t120 + pi[64] * t121 + t119 * t3;
+      const double t134 = pi[63] * t120 + pi[64] * t119;
+      // ---- link 6, forward, V.1-V.8 ----
+      const double t135 = qd[5] + t121;
+      const double t136 = c6 * t120 + s6 * t119;
+      const double t137 = c6 * t119 - s6 * t120;
+      const double t138 = qd[5] * t119 + t124;
+      const double t139 = t105 - qd[5] * t120;
+      const double t140 = c6 * t138 + s6 * t139;
+      const double t141 = c6 * t139 - s6 * t138;
+      const double t142 = t137 * t137;
+      const double t143 = t136 * t136;
+      const double t144 = t135 * t135 + t142 + t143;
+      const double t145 = t136 * t137;
+      const double t146 = (t143 - t144) * pi[71] - (t125 - t145) * pi[72];
+      const double t147 = (t125 + t145) * pi[71] + (t142 - t144) * pi[72];
+      const double t148 = pi[75] * t137 + pi[77] * t135 + t1 * t136;
+      const double t149 = pi[75] * t136 + pi[78] * t135;
+      const double t150 = pi[77] * t136 + pi[78] * t137 + pi[79] * t135;
+      const double t151 = pi[72] * t131 + pi[75] * t141 + pi[77] * t125 + t1 * t140 + t137 * t150 - t135 * t149;
+      const double t152 = pi[75] * t140 + pi[78] * t125 + t135 * t148 - pi[71] * t131 - t136 * t150;
+      const double t153 = (c6 * t115 - s6 * t130) * pi[71] + pi[77] * t140 + pi[78] * t141 + pi[79] * t125 + t136 * t149 - (c6 * t130 + s6 * t115) * pi[72] - t137 * t148;
+      // ---- link 5, backward, V.9-V.11 ----
+      const double t154 = (t105 + t129) * t2 + (t127 - t128) * pi[57] + c6 * t146 - s6 * t147;
+      const double t155 = (t126 - t128) * t2 + (t135 * t136 - t141) * pi[71] + (t135 * t137 + t140) * pi[72] - (t105 - t129) * pi[57];
+      const double t156 = c6 * t151 + pi[61] * t105 + pi[63] * t125 + t119 * t134 + t124 * t4 - s6 * t152 - t115 * t2 - t121 * t133;
+      const double t157 = c6 * t152 + pi[61] * t124 + pi[64] * t125 + s6 * t151 + t105 * t3 + t121 * t132 + t130 * t2 - pi[57] * t131 - t120 * t134;
+      const double t158 = pi[57] * t115 + pi[63] * t124 + pi[64] * t105 + t120 * t133 + t153 - t119 * t132;
+      // ---- link 4, backward, V.9-V.11 ----
+      const double t159 = (t108 - t109) * pi[43] + (t111 - t83) * t6 + c5 * t154 + s5 * t155;
+      const double t160 = (t106 - t109) * t6 + (t111 + t83) * pi[43] + (t119 * t120 + t125) * pi[57] + (t119 * t121 - t124) * t2 + c6 * t147 + s6 * t146;
+      const double t161 = c5 * t156 + pi[49] * t105 + s5 * t158 + t104 * t12 - 0.4331 * t160 - t101 * t117 - t114 * t6 - t118 * t99 - t13 * t83;
+      const double t162 = s5 * t156 + t101 * t116 + t104 * t13 + t105 * t14 + t113 * t6 - c5 * t158 - pi[43] * t115 - t100 * t118 - t7 * t83;
+      const double t163 = 0.4331 * t159 + pi[43] * t114 + pi[49] * t104 + t100 * t117 + t116 * t99 + t157 - t14 * t83;
+      // ---- link 3, backward, V.9-V.11 ----
+      const double t164 = c4 * t159 + t16 * t91 + t18 * t88 - s4 * t160;
+      const double t165 = c4 * t160 + s4 * t159 + t18 * t90 - (t82 - t92) * t16;
+      const double t166 = (t104 - t112) * t6 + (t84 - t87) * t16 + c5 * t155 + t18 * t91 - (t105 + t110) * pi[43] - s5 * t154;
+      const double t167 = c4 * t161 + t27 * t82 + t31 * t83 + t77 * t98 - 0.0934 * t166 - s4 * t163 - t16 * t94 - t79 * t97;
+      const double t168 = 0.0203 * t166 + c4 * t163 + s4 * t161 + t16 * t93 + t30 * t82 + t34 * t83 + t79 * t96 - t18 * t95 - t78 * t98;
+      const double t169 = 0.0934 * t164 + t18 * t94 + t31 * t82 + t35 * t83 + t78 * t97 - 0.0203 * t165 - t162 - t77 * t96;
+      // ---- link 2, backward, V.9-V.11 ----
+      const double t170 = (t63 - t65) * pi[16] + s3 * t164 + t39 * t67 - c3 * t166;
+      // ---- link 6, composite body, column of D ----
+      const double t171 = c6 * pi[71] - pi[72] * s6;
+      const double t172 = c6 * pi[72] + pi[71] * s6;
+      const double t173 = -pi[75] * s6;
+      const double t174 = c6 * t1 + t173;
+      const double t175 = c6 * pi[75];
+      const double t176 = c6 * pi[77] - pi[78] * s6;
+      const double t177 = c6 * pi[78] + pi[77] * s6;
+      const double t178 = pi[79] + pi[83];
+      const double t179 = pi[79] * s5;
+      const double t180 = -c5 * pi[79];
+      const double t181 = s5 * t176 + t180;
+      const double t182 = -c5 * t172;
+      const double t183 = -s5 * t172;
+      const double t184 = c5 * t176 + t179 - 0.4331 * t171;
+      const double t185 = 0.4331 * t182 + t177;
+      const double t186 = c4 * t182 - s4 * t171;
+      const double t187 = c4 * t171 + s4 * t182;
+      const double t188 = 0.0934 * t183 + c4 * t184 - s4 * t185;
+      const double t189 = c4 * t185 + s4 * t184 - 0.0203 * t183;
+      const double t190 = 0.0934 * t186 - 0.0203 * t187 - t181;
+      const double t191 = c3 * t183 + s3 * t186;
+      const double t192 = (0.2435 * (c3 * t186 - s3 * t183) + s3 * t188 - 0.4318 * t187 - c3 * t190) * c2 - (0.2435 * t191 - c3 * t188 - s3 * t190) * s2;
+      // ---- link 5, composite body, column of D ----
+      const double t193 = pi[57] + t171;
+      const double t194 = c6 * t174 + t4 - s6 * t175;
+      const double t195 = c6 * t175 + pi[61] + s6 * t174;
+      const double t196 = pi[63] + t176;
+      const double t197 = (s6 * t1 + t175) * s6 + t3 - c6 * t173;
+      const double t198 = pi[64] + t177;
+      const double t199 = c5 * t193 + s5 * t2;
+      const double t200 = s5 * t193 - c5 * t2;
+      const double t201 = s5 * t196;
+      const double t202 = c5 * t194 + t201;
+      const double t203 = -c5 * t196;
+      const double t204 = c5 * t195 + s5 * t198;
+      const double t205 = s5 * t195 - c5 * t198;
+      const double t206 = t179 - t203;
+      const double t207 = pi[69] + t197;
+      const double t208 = 0.4331 * t200;
+      const double t209 = t197 - t208;
+      const double t210 = -c4 * t200;
+      const double t211 = -s4 * t200;
+      const double t212 = 0.0934 * t199 + c4 * t204 - s4 * t209;
+      const double t213 = c4 * t209 + s4 * t204 - 0.0203 * t199;
+      const double t214 = 0.0934 * t210 - 0.0203 * t211 - t205;
+      const double t215 = c3 * t199 + s3 * t210;
+      const double t216 = (0.2435 * (c3 * t210 - s3 * t199) + s3 * t212 - 0.4318 * t211 - c3 * t214) * c2 - (0.2435 * t215 - c3 * t212 - s3 * t214) * s2;
+      // ---- link 4, composite body, column of D ----
+      const double t217 = pi[43] + t199;
+      const double t218 = t172 + t6;
+      const double t219 = pi[49] + t204;
+      const double t220 = (s5 * t194 + t203) * s5 + t7 - (t180 + t201) * c5;
+      const double t221 = 0.4331 * t217 + s5 * t202 + t13 - c5 * t206;
+      const double t222 = 0.4331 * t218 + t14 + t205;
+      const double t223 = c5 * t202 + s5 * t206 + t12 - 2.0 * t208;
+      const double t224 = t209 - t208;
+      const double t225 = c4 * t217 - s4 * t218;
+      const double t226 = c4 * t218 + s4 * t217;
+      const double t227 = -s4 * t219;
+      const double t228 = c4 * t223 + t227;
+      const double t229 = c4 * t219;
+      const double t230 = c4 * t221 - s4 * t222;
+      const double t231 = c4 * t222 + s4 * t221;
+      const double t232 = t229 - s4 * t224;
+      const double t233 = pi[55] + t220;
+      const double t234 = 0.0934 * t226;
+      const double t235 = t220 - 0.0203 * t225 - t234;
+      const double t236 = -s3 * t226;
+      const double t237 = -((0.2435 * c3 * t226 + 0.4318 * t225 + c3 * t235 + s3 * t230) * c2 + (0.2435 * t236 + c3 * t230 - s3 * t235) * s2);
+      // ---- link 3, composite body, column of D ----
+      const double t238 = t18 + t225;
+      const double t239 = t16 - t200;
+      const double t240 = 0.0203 * t239 + t31 - t230;
+      const double t241 = 0.0203 * t238;
+      const double t242 = 0.0934 * t239 + t34 - t231;
+      const double t243 = c4 * t228 + t27 - 2.0 * t234 - s4 * t232;
+      const double t244 = 0.0203 * t226 + 0.0934 * t238 + c4 * t232 + s4 * t228 + t32;
+      const double t245 = (c4 * t224 - t227) * c4 + (s4 * t223 + t229) * s4 + t33 - 2.0 * t241;
+      const double t246 = t220 + t35 - 2.0 * (t234 + t241);
+      const double t247 = c3 * t238 + s3 * t239;
+      const double t248 = s3 * t238 - c3 * t239;
+      const double t249 = s3 * t240;
+      const double t250 = c3 * t243 + t249;
+      const double t251 = -c3 * t240;
+      const double t252 = c3 * t244 + s3 * t242;
+      const double t253 = s3 * t244 - c3 * t242;
+      const double t254 = s3 * t246 - t251;
+      const double t255 = pi[41] + t245;
+      const double t256 = -((0.2435 * t247 - t252) * s2 + (0.2435 * t248 - t253) * c2);
+      // ---- link 2, composite body, column of D ----
+      const double t257 = t247 + t39;
+      const double t258 = pi[16] + t248;
+      const double t259 = -0.2435 * t226;
+      const double t260 = s3 * t250 + t51 - 0.4318 * t258 - c3 * t254;
+      const double t261 = -0.4318 * t257;
+      const double t262 = -((0.2435 * t257 + 0.4318 * t226 - t252 - t55) * s2 + (0.2435 * t258 - t253 - t54) * c2);
+      const double t263 = pi[27] + t245 + t56 - 2.0 * t261;
+      // ---- link 1, composite body, column of D ----
+      const double t264 = (((c3 * t246 - t249) * c3 + (s3 * t243 + t251) * s3 + t53 - 2.0 * (t259 + t261)) * c2 + s2 * t260) * c2 + pi[13] + pi[6] + t47 - ((2.0 * t259 - c3 * t250 - s3 * t254 - t48) * s2 - c2 * t260) * s2;
+      const double t265 = 1.0 / t264;
+      const double t266 = -t262 * t265;
+      const double t267 = -t256 * t265;
+      const double t268 = -t237 * t265;
+      const double t269 = -t216 * t265;
+      const double t270 = -t192 * t265;
+      const double t271 = t262 * t266 + t263;
+      const double t272 = 1.0 / t271;
+      const double t273 = 0.4318 * t247 + t245 + t262 * t267;
+      const double t274 = t272 * t273;
+      const double t275 = 0.4318 * t236 + t262 * t268 - t231;
+      const double t276 = t272 * t275;
+      const double t277 = 0.4318 * t215 + t213 + t262 * t269;
+      const double t278 = t272 * t277;
+      const double t279 = 0.4318 * t191 + t189 + t262 * t270;
+      const double t280 = t272 * t279;
+      const double t281 = t255 + t256 * t267 - t273 * t274;
+      const double t282 = 1.0 / t281;
+      const double t283 = t256 * t268 - t231 - t273 * t276;
+      const double t284 = t282 * t283;
+      const double t285 = t213 + t256 * t269 - t273 * t278;
+      const double t286 = t282 * t285;
+      const double t287 = t189 + t256 * t270 - t273 * t280;
+      const double t288 = t282 * t287;
+      const double t289 = t233 + t237 * t268 - t275 * t276 - t283 * t284;
+      const double t290 = 1.0 / t289;
+      const double t291 = t237 * t269 - t205 - t275 * t278 - t283 * t286;
+      const double t292 = t290 * t291;
+      const double t293 = t237 * t270 - t181 - t275 * t280 - t283 * t288;
+      const double t294 = t290 * t293;
+      const double t295 = t207 + t216 * t269 - t277 * t278 - t285 * t286 - t291 * t292;
+      const double t296 = 1.0 / t295;
+      const double t297 = t177 + t216 * t270 - t277 * t280 - t285 * t288 - t291 * t294;
+      const double t298 = t296 * t297;
+      const double t299 = t178 + t192 * t270 - t279 * t280 - t287 * t288 - t293 * t294 - t297 * t298;
+      const double t300 = (0.2435 * (c3 * t164 + pi[16] * t67 + s3 * t166 + t39 * t66) + qd[1] * t74 + s3 * t167 + t51 * t60 + t53 * t61 - 0.4318 * ((t60 + t70) * pi[16] + t165 + t39 * t69) - c3 * t169 - t39 * t71 - t57 * t76) * c2 + tau[0] - (0.2435 * t170 + qd[1] * t75 - c3 * t167 - pi[16] * t71 - s3 * t169 - t48 * t60 - t51 * t61 - t58 * t76) * s2 - fc1 - pi[10] * qd[0];
+      const double t301 = pi[16] * t72 + t58 * t74 + tau[1] - 0.4318 * t170 - fc2 - pi[24] * qd[1] - t168 - t266 * t300 - t39 * t73 - t52 * t60 - t54 * t61 - t57 * t75;
+      const double t302 = tau[2] - fc3 - pi[38] * qd[2] - t168 - t267 * t300 - t274 * t301;
+      const double t303 = t162 + tau[3] - fc4 - pi[52] * qd[3] - t268 * t300 - t276 * t301 - t284 * t302;
+      const double t304 = tau[4] - fc5 - pi[66] * qd[4] - t157 - t269 * t300 - t278 * t301 - t286 * t302 - t292 * t303;
+      const double t305 = -(fc6 + pi[80] * qd[5] + t153 + t270 * t300 + t280 * t301 + t288 * t302 + t294 * t303 + t298 * t304 - tau[5]) / t299;
+      const double t306 = t296 * t304 - t298 * t305;
+      const double t307 = t290 * t303 - t292 * t306 - t294 * t305;
+      const double t308 = t282 * t302 - t284 * t307 - t286 * t306 - t288 * t305;
+      const double t309 = t272 * t301 - t274 * t308 - t276 * t307 - t278 * t306 - t280 * t305;
+      qdd[0] = t265 * t300 - t266 * t309 - t267 * t308 - t268 * t307 - t269 * t306 - t270 * t305;
+      qdd[1] = t309;
+      qdd[2] = t308;
+      qdd[3] = t307;
+      qdd[4] = t306;
+      qdd[5] = t305;
+      const double pivot1 = t264;
+      const double scale1 = t264;
+      const double pivot2 = t271;
+      const double scale2 = t263;
+      const double pivot3 = t281;
+      const double scale3 = t255;
+      const double pivot4 = t289;
+      const double scale4 = t233;
+      const double pivot5 = t295;
+      const double scale5 = t207;
+      const double pivot6 = t299;
+      const double scale6 = t178;
+      double status = 0.0;
+      status = (pivot6 > 1e-12 * scale6) & (pivot6 < HUGE_VAL) ? status : 6.0;
+      status = (pivot5 > 1e-12 * scale5) & (pivot5 < HUGE_VAL) ? status : 5.0;
+      status = (pivot4 > 1e-12 * scale4) & (pivot4 < HUGE_VAL) ? status : 4.0;
+      status = (pivot3 > 1e-12 * scale3) & (pivot3 < HUGE_VAL) ? status : 3.0;
+      status = (pivot2 > 1e-12 * scale2) & (pivot2 < HUGE_VAL) ? status : 2.0;
+      status = (pivot1 > 1e-12 * scale1) & (pivot1 < HUGE_VAL) ? status : 1.0;
+      out_qdd[0][l] = qdd[0];
+      out_qdd[1][l] = qdd[1];
+      out_qdd[2][l] = qdd[2];
+      out_qdd[3][l] = qdd[3];
+      out_qdd[4][l] = qdd[4];
+      out_qdd[5][l] = qdd[5];
+      out_status[l] = status;
+    }
+    for (size_t l = 0; l < m; ++l) {
+      for (size_t i = 0; i < 6; ++i) qdd[(b + l) * 6 + i] = out_qdd[i][l];
+      const int st = static_cast<int>(out_status[l]);
+      if (status) status[b + l] = st;
+      failed += st != 0;
+    }
+  }
+  return failed;
+}
+
+// count states, rows one after the other: puma560_mdh_forward_dynamics_p for state k at x + k * size; status[k] (if status is not NULL) as its return value; returns the number of states whose status is not 0
+// ops: per state those of puma560_mdh_forward_dynamics_p
+extern "C" size_t puma560_mdh_forward_dynamics_p_batch_f(size_t count, const float pi[84], const float* q, const float* qd, const float* tau, float* DYNGEN_RESTRICT qdd, int* status) DYNGEN_NOEXCEPT {
+  const size_t W = 8;
+  size_t failed = 0;
+  for (size_t b = 0; b < count; b += W) {
+    const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
+    float in_q[6][8];
+    float in_qd[6][8];
+    float in_tau[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const size_t k = b + (l < m ? l : m - 1);
+      for (size_t i = 0; i < 6; ++i) in_q[i][l] = q[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qd[i][l] = qd[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_tau[i][l] = tau[k * 6 + i];
+    }
+    float trig_q[40], trig_s[40], trig_c[40];
+    for (size_t l = 0; l < W; ++l) {
+      trig_q[0 + l] = in_q[1][l];
+      trig_q[8 + l] = in_q[2][l];
+      trig_q[16 + l] = in_q[3][l];
+      trig_q[24 + l] = in_q[4][l];
+      trig_q[32 + l] = in_q[5][l];
+    }
+    for (size_t i = 0; i < 40; ++i) {
+      trig_s[i] = std::sin(trig_q[i]);
+      trig_c[i] = std::cos(trig_q[i]);
+    }
+    float out_qdd[6][8];
+    float out_status[8];
+    for (size_t l = 0; l < W; ++l) {
+      const float q[6] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l]};
+      const float qd[6] = {in_qd[0][l], in_qd[1][l], in_qd[2][l], in_qd[3][l], in_qd[4][l], in_qd[5][l]};
+      const float tau[6] = {in_tau[0][l], in_tau[1][l], in_tau[2][l], in_tau[3][l], in_tau[4][l], in_tau[5][l]};
+      const float s2 = trig_s[0 + l];
+      const float c2 = trig_c[0 + l];
+      const float s3 = trig_s[8 + l];
+      const float c3 = trig_c[8 + l];
+      const float s4 = trig_s[16 + l];
+      const float c4 = trig_c[16 + l];
+      const float s5 = trig_s[24 + l];
+      const float c5 = trig_c[24 + l];
+      const float s6 = trig_s[32 + l];
+      const float c6 = trig_c[32 + l];
+      float qdd[6];
+      (void)pi;
+      (void)q;
+      (void)qd;
+      (void)tau;
+      const float fc1 = qd[0] > 0.0f ? pi[11] : (qd[0] < 0.0f ? pi[12] : 0.0f);
+      const float fc2 = qd[1] > 0.0f ? pi[25] : (qd[1] < 0.0f ? pi[26] : 0.0f);
+      const float fc3 = qd[2] > 0.0f ? pi[39] : (qd[2] < 0.0f ? pi[40] : 0.0f);
+      const float fc4 = qd[3] > 0.0f ? pi[53] : (qd[3] < 0.0f ? pi[54] : 0.0f);
+      const float fc5 = qd[4] > 0.0f ? pi[67] : (qd[4] < 0.0f ? pi[68] : 0.0f);
+      const float fc6 = qd[5] > 0.0f ? pi[81] : (qd[5] < 0.0f ? pi[82] : 0.0f);
+      const float t1 = pi[74] - pi[76];
+      const float t2 = pi[59] + pi[73];
+      const float t3 = pi[62] + pi[76];
+      const float t4 = pi[60] + pi[76] - pi[65];
+      const float t5 = pi[42] + pi[56] + pi[70];
+      const float t6 = pi[45] + pi[58];
+      const float t7 = pi[48] + pi[65];
+      const float t8 = 0.4331f * t5;
+      const float t9 = 0.4331f * pi[44];
+      const float t10 = -0.4331f * t8;
+      const float t11 = pi[51] - 2.0f * t9 - t10;
+      const float t12 = pi[46] + pi[65] - 2.0f * t9 - t10 - t11;
+      const float t13 = pi[47];
+      const float t14 = pi[50];
+      const float t15 = pi[28] + t5;
+      const float t16 = pi[31] + t8 - pi[44];
+      const float t17 = -0.0203f * t15;
+      const float t18 = pi[29] + t17;
+      const float t19 = -0.0934f * t15;
+      const float t20 = 0.0934f * pi[30];
+      const float t21 = -0.0934f * pi[29];
+      const float t22 = 0.0203f * pi[29];
+      const float t23 = -0.0203f * pi[30];
+      const float t24 = 0.0934f * t19;
+      const float t25 = 0.0203f * t17;
+      const float t26 = pi[37] - 2.0f * (t20 + t22) - t24 - t25;
+      const float t27 = pi[32] + t11 - 2.0f * t20 - t24 - t26;
+      const float t28 = 0.0934f * t18;
+      const float t29 = -0.0203f * t18;
+      const float t30 = 0.0934f * t17 + pi[33] - t21 - t23 - t28;
+      const float t31 = pi[35];
+      const float t32 = 0.0203f * t19 + pi[33] - t21 - t23 - t28;
+      const float t33 = pi[34] + t11 - 2.0f * (t22 + t29) - t25;
+      const float t34 = pi[36];
+      const float t35 = -2.0f * t29;
+      const float t36 = pi[14] + t15;
+      const float t37 = pi[17] + pi[30] + t19;
+      const float t38 = 0.4318f * t36;
+      const float t39 = pi[15] + t38;
+      const float t40 = 0.2435f * t36;
+      const float t41 = -0.2435f * t37;
+      const float t42 = 0.2435f * pi[15];
+      const float t43 = -0.4318f * pi[15];
+      const float t44 = 0.4318f * t37;
+      const float t45 = -0.2435f * t40;
+      const float t46 = -0.4318f * t38;
+      const float t47 = pi[20] + t26 - 2.0f * (t41 + t43) - t45 - t46;
+      const float t48 = pi[18] + t26 - 2.0f * t41 - t45 - t47;
+      const float t49 = -0.2435f * t39;
+      const float t50 = 0.4318f * t39;
+      const float t51 = pi[19];
+      const float t52 = pi[21] - 0.2435f * t38 - t42 - t44 - t49;
+      const float t53 = -2.0f * t50;
+      const float t54 = pi[22];
+      const float t55 = pi[21] - 0.4318f * t40 - t42 - t44 - t49;
+      const float t56 = pi[23] - 2.0f * (t43 + t50) - t46;
+      // ---- link 2, forward, V.1-V.8 ----
+      const float t57 = -qd[0] * s2;
+      const float t58 = -c2 * qd[0];
+      const float t59 = -qd[0] * qd[1];
+      const float t60 = c2 * t59;
+      const float t61 = -s2 * t59;
+      const float t62 = qd[1] * qd[1];
+      const float t63 = t58 * t58;
+      const float t64 = t57 * t57;
+      const float t65 = t62 + t63 + t64;
+      const float t66 = t64 - t65;
+      const float t67 = t57 * t58;
+      const float t68 = qd[1] * t57;
+      const float t69 = t68 - t61;
+      const float t70 = qd[1] * t58;
+      const float t71 = 0.2435f * (t62 - t65) + 0.4318f * t69;
+      const float t72 = 0.2435f * (t61 + t68) + 0.4318f * t66 - 9.80665f * s2;
+      const float t73 = 0.4318f * t67 - 0.2435f * (t60 - t70) - 9.80665f * c2;
+      const float t74 = qd[1] * t55 + t48 * t57 + t51 * t58;
+      const float t75 = qd[1] * t54 + t51 * t57 + t53 * t58;
+      const float t76 = qd[1] * t56 + t52 * t57 + t54 * t58;
+      // ---- link 3, forward, V.1-V.8 ----
+      const float t77 = qd[1] + qd[2];
+      const float t78 = c3 * t57 + s3 * t58;
+      const float t79 = s3 * t57 - c3 * t58;
+      const float t80 = qd[2] * t58 + t60;
+      const float t81 = t61 - qd[2] * t57;
+      const float t82 = c3 * t80 + s3 * t81;
+      const float t83 = s3 * t80 - c3 * t81;
+      const float t84 = t79 * t79;
+      const float t85 = t77 * t77;
+      const float t86 = t78 * t78;
+      const float t87 = t84 + t85 + t86;
+      const float t88 = t86 - t87;
+      const float t89 = t77 * t78;
+      const float t90 = t83 + t89;
+      const float t91 = t78 * t79;
+      const float t92 = t77 * t79;
+      const float t93 = 0.0934f * (t83 - t89) + c3 * t72 + s3 * t73 - 0.0203f * t88;
+      const float t94 = t71 - 0.0203f * t90 - 0.0934f * (t85 - t87);
+      const float t95 = s3 * t72 - 0.0203f * t91 - 0.0934f * (t82 + t92) - c3 * t73;
+      const float t96 = t27 * t78 + t31 * t79 + t32 * t77;
+      const float t97 = t30 * t78 + t33 * t77 + t34 * t79;
+      const float t98 = t31 * t78 + t34 * t77 + t35 * t79;
+      // ---- link 4, forward, V.1-V.8 ----
+      const float t99 = qd[3] + t79;
+      const float t100 = c4 * t78 + s4 * t77;
+      const float t101 = c4 * t77 - s4 * t78;
+      const float t102 = qd[3] * t78;
+      const float t103 = qd[3] * t77 + t82;
+      const float t104 = c4 * t103 - s4 * t102;
+      const float t105 = -(c4 * t102 + s4 * t103);
+      const float t106 = t101 * t101;
+      const float t107 = t99 * t99;
+      const float t108 = t100 * t100;
+      const float t109 = t106 + t107 + t108;
+      const float t110 = -t100 * t99;
+      const float t111 = t100 * t101;
+      const float t112 = -t101 * t99;
+      const float t113 = 0.4331f * (t105 - t110) + c4 * t93 + s4 * t94;
+      const float t114 = -(0.4331f * (t107 - t109) + t95);
+      const float t115 = c4 * t94 - 0.4331f * (t104 + t112) - s4 * t93;
+      const float t116 = pi[49] * t101 + t100 * t12 - t13 * t99;
+      const float t117 = t100 * t13 + t101 * t14 - t7 * t99;
+      const float t118 = pi[49] * t100 - t14 * t99;
+      // ---- link 5, forward, V.1-V.8 ----
+      const float t119 = qd[4] + t101;
+      const float t120 = c5 * t100 - s5 * t99;
+      const float t121 = c5 * t99 + s5 * t100;
+      const float t122 = t104 - qd[4] * t99;
+      const float t123 = -(qd[4] * t100 + t83);
+      const float t124 = c5 * t122 + s5 * t123;
+      const float t125 = s5 * t122 - c5 * t123;
+      const float t126 = t121 * t121;
+      const float t127 = t120 * t120;
+      const float t128 = t119 * t119 + t126 + t127;
+      const float t129 = t120 * t121;
+      const float t130 = c5 * t113 + s5 * t114;
+      const float t131 = s5 * t113 - c5 * t114;
+      const float t132 = pi[61] * t119 + pi[63] * t121 + t120 * t4;
+      const float t133 = pi[61] * t120 + pi[64] * t121 + t119 * t3;
+      const float t134 = pi[63] * t120 + pi[64] * t119;
+      // ---- link 6, forward, V.1-V.8 ----
+      const float t135 = qd[5] + t121;
+      const float t136 = c6 * t120 + s6 * t119;
+      const float t137 = c6 * t119 - s6 * t120;
+      const float t138 = qd[5] * t119 + t124;
+      const float t139 = t105 - qd[5] * t120;
+      const float t140 = c6 * t138 + s6 * t139;
+      const float t141 = c6 * t139 - s6 * t138;
+      const float t142 = t137 * t137;
+      const float t143 = t136 * t136;
+      const float t144 = t135 * t135 + t142 + t143;
+      const float t145 = t136 * t137;
+      const float t146 = (t143 - t144) * pi[71] - (t125 - t145) * pi[72];
+      const float t147 = (t125 + t145) * pi[71] + (t142 - t144) * pi[72];
+      const float t148 = pi[75] * t137 + pi[77] * t135 + t1 * t136;
+      const float t149 = pi[75] * t136 + pi[78] * t135;
+      const float t150 = pi[77] * t136 + pi[78] * t137 + pi[79] * t135;
+      const float t151 = pi[72] * t131 + pi[75] * t141 + pi[77] * t125 + t1 * t140 + t137 * t150 - t135 * t149;
+      const float t152 = pi[75] * t140 + pi[78] * t125 + t135 * t148 - pi[71] * t131 - t136 * t150;
+      const float t153 = (c6 * t115 - s6 * t130) * pi[71] + pi[77] * t140 + pi[78] * t141 + pi[79] * t125 + t136 * t149 - (c6 * t130 + s6 * t115) * pi[72] - t137 * t148;
+      // ---- link 5, backward, V.9-V.11 ----
+      const float t154 = (t105 + t129) * t2 + (t127 - t128) * pi[57] + c6 * t146 - s6 * t147;
+      const float t155 = (t126 - t128) * t2 + (t135 * t136 - t141) * pi[71] + (t135 * t137 + t140) * pi[72] - (t105 - t129) * pi[57];
+      const float t156 = c6 * t151 + pi[61] * t105 + pi[63] * t125 + t119 * t134 + t124 * t4 - s6 * t152 - t115 * t2 - t121 * t133;
+      const float t157 = c6 * t152 + pi[61] * t124 + pi[64] * t125 + s6 * t151 + t105 * t3 + t121 * t132 + t130 * t2 - pi[57] * t131 - t120 * t134;
+      const float t158 = pi[57] * t115 + pi[63] * t124 + pi[64] * t105 + t120 * t133 + t153 - t119 * t132;
+      // ---- link 4, backward, V.9-V.11 ----
+      const float t159 = (t108 - t109) * pi[43] + (t111 - t83) * t6 + c5 * t154 + s5 * t155;
+      const float t160 = (t106 - t109) * t6 + (t111 + t83) * pi[43] + (t119 * t120 + t125) * pi[57] + (t119 * t121 - t124) * t2 + c6 * t147 + s6 * t146;
+      const float t161 = c5 * t156 + pi[49] * t105 + s5 * t158 + t104 * t12 - 0.4331f * t160 - t101 * t117 - t114 * t6 - t118 * t99 - t13 * t83;
+      const float t162 = s5 * t156 + t101 * t116 + t104 * t13 + t105 * t14 + t113 * t6 - c5 * t158 - pi[43] * t115 - t100 * t118 - t7 * t83;
+      const float t163 = 0.4331f * t159 + pi[43] * t114 + pi[49] * t104 + t100 * t117 + t116 * t99 + t157 - t14 * t83;
+      // ---- link 3, backward, V.9-V.11 ----
+      const float t164 = c4 * t159 + t16 * t91 + t18 * t88 - s4 * t160;
+      const float t165 = c4 * t160 + s4 * t159 + t18 * t90 - (t82 - t92) * t16;
+      const float t166 = (t104 - t112) * t6 + (t84 - t87) * t16 + c5 * t155 + t18 * t91 - (t105 + t110) * pi[43] - s5 * t154;
+      const float t167 = c4 * t161 + t27 * t82 + t31 * t83 + t77 * t98 - 0.0934f * t166 - s4 * t163 - t16 * t94 - t79 * t97;
+      const float t168 = 0.0203f * t166 + c4 * t163 + s4 * t161 + t16 * t93 + t30 * t82 + t34 * t83 + t79 * t96 - t18 * t95 - t78 * t98;
+      const float t169 = 0.0934f * t164 + t18 * t94 + t31 * t82 + t35 * t83 + t78 * t97 - 0.0203f * t165 - t162 - t77 * t96;
+      // ---- link 2, backward, V.9-V.11 ----
+      const float t170 = (t63 - t65) * pi[16] + s3 * t164 + t39 * t67 - c3 * t166;
+      // ---- link 6, composite body, column of D ----
+      const float t171 = c6 * pi[71] - pi[72] * s6;
+      const float t172 = c6 * pi[72] + pi[71] * s6;
+      const float t173 = -pi[75] * s6;
+      const float t174 = c6 * t1 + t173;
+      const float t175 = c6 * pi[75];
+      const float t176 = c6 * pi[77] - pi[78] * s6;
+      const float t177 = c6 * pi[78] + pi[77] * s6;
+      const float t178 = pi[79] + pi[83];
+      const float t179 = pi[79] * s5;
+      const float t180 = -c5 * pi[79];
+      const float t181 = s5 * t176 + t180;
+      const float t182 = -c5 * t172;
+      const float t183 = -s5 * t172;
+      const float t184 = c5 * t176 + t179 - 0.4331f * t171;
+      const float t185 = 0.4331f * t182 + t177;
+      const float t186 = c4 * t182 - s4 * t171;
+      const float t187 = c4 * t171 + s4 * t182;
+      const float t188 = 0.0934f * t183 + c4 * t184 - s4 * t185;
+      const float t189 = c4 * t185 + s4 * t184 - 0.0203f * t183;
+      const float t190 = 0.0934f * t186 - 0.0203f * t187 - t181;
+      const float t191 = c3 * t183 + s3 * t186;
+      const float t192 = (0.2435f * (c3 * t186 - s3 * t183) + s3 * t188 - 0.4318f * t187 - c3 * t190) * c2 - (0.2435f * t191 - c3 * t188 - s3 * t190) * s2;
+      // ---- link 5, composite body, column of D ----
+      const float t193 = pi[57] + t171;
+      const float t194 = c6 * t174 + t4 - s6 * t175;
+      const float t195 = c6 * t175 + pi[61] + s6 * t174;
+      const float t196 = pi[63] + t176;
+      const float t197 = (s6 * t1 + t175) * s6 + t3 - c6 * t173;
+      const float t198 = pi[64] + t177;
+      const float t199 = c5 * t193 + s5 * t2;
+      const float t200 = s5 * t193 - c5 * t2;
+      const float t201 = s5 * t196;
+      const float t202 = c5 * t194 + t201;
+      const float t203 = -c5 * t196;
+      const float t204 = c5 * t195 + s5 * t198;
+      const float t205 = s5 * t195 - c5 * t198;
+      const float t206 = t179 - t203;
+      const float t207 = pi[69] + t197;
+      const float t208 = 0.4331f * t200;
+      const float t209 = t197 - t208;
+      const float t210 = -c4 * t200;
+      const float t211 = -s4 * t200;
+      const float t212 = 0.0934f * t199 + c4 * t204 - s4 * t209;
+      const float t213 = c4 * t209 + s4 * t204 - 0.0203f * t199;
+      const float t214 = 0.0934f * t210 - 0.0203f * t211 - t205;
+      const float t215 = c3 * t199 + s3 * t210;
+      const float t216 = (0.2435f * (c3 * t210 - s3 * t199) + s3 * t212 - 0.4318f * t211 - c3 * t214) * c2 - (0.2435f * t215 - c3 * t212 - s3 * t214) * s2;
+      // ---- link 4, composite body, column of D ----
+      const float t217 = pi[43] + t199;
+      const float t218 = t172 + t6;
+      const float t219 = pi[49] + t204;
+      const float t220 = (s5 * t194 + t203) * s5 + t7 - (t180 + t201) * c5;
+      const float t221 = 0.4331f * t217 + s5 * t202 + t13 - c5 * t206;
+      const float t222 = 0.4331f * t218 + t14 + t205;
+      const float t223 = c5 * t202 + s5 * t206 + t12 - 2.0f * t208;
+      const float t224 = t209 - t208;
+      const float t225 = c4 * t217 - s4 * t218;
+      const float t226 = c4 * t218 + s4 * t217;
+      const float t227 = -s4 * t219;
+      const float t228 = c4 * t223 + t227;
+      const float t229 = c4 * t219;
+      const float t230 = c4 * t221 - s4 * t222;
+      const float t231 = c4 * t222 + s4 * t221;
+      const float t232 = t229 - s4 * t224;
+      const float t233 = pi[55] + t220;
+      const float t234 = 0.0934f * t226;
+      const float t235 = t220 - 0.0203f * t225 - t234;
+      const float t236 = -s3 * t226;
+      const float t237 = -((0.2435f * c3 * t226 + 0.4318f * t225 + c3 * t235 + s3 * t230) * c2 + (0.2435f * t236 + c3 * t230 - s3 * t235) * s2);
+      // ---- link 3, composite body, column of D ----
+      const float t238 = t18 + t225;
+      const float t239 = t16 - t200;
+      const float t240 = 0.0203f * t239 + t31 - t230;
+      const float t241 = 0.0203f * t238;
+      const float t242 = 0.0934f * t239 + t34 - t231;
+      const float t243 = c4 * t228 + t27 - 2.0f * t234 - s4 * t232;
+      const float t244 = 0.0203f * t226 + 0.0934f * t238 + c4 * t232 + s4 * t228 + t32;
+      const float t245 = (c4 * t224 - t227) * c4 + (s4 * t223 + t229) * s4 + t33 - 2.0f * t241;
+      const float t246 = t220 + t35 - 2.0f * (t234 + t241);
+      const float t247 = c3 * t238 + s3 * t239;
+      const float t248 = s3 * t238 - c3 * t239;
+      const float t249 = s3 * t240;
+      const float t250 = c3 * t243 + t249;
+      const float t251 = -c3 * t240;
+      const float t252 = c3 * t244 + s3 * t242;
+      const float t253 = s3 * t244 - c3 * t242;
+      const float t254 = s3 * t246 - t251;
+      const float t255 = pi[41] + t245;
+      const float t256 = -((0.2435f * t247 - t252) * s2 + (0.2435f * t248 - t253) * c2);
+      // ---- link 2, composite body, column of D ----
+      const float t257 = t247 + t39;
+      const float t258 = pi[16] + t248;
+      const float t259 = -0.2435f * t226;
+      const float t260 = s3 * t250 + t51 - 0.4318f * t258 - c3 * t254;
+      const float t261 = -0.4318f * t257;
+      const float t262 = -((0.2435f * t257 + 0.4318f * t226 - t252 - t55) * s2 + (0.2435f * t258 - t253 - t54) * c2);
+      const float t263 = pi[27] + t245 + t56 - 2.0f * t261;
+      // ---- link 1, composite body, column of D ----
+      const float t264 = (((c3 * t246 - t249) * c3 + (s3 * t243 + t251) * s3 + t53 - 2.0f * (t259 + t261)) * c2 + s2 * t260) * c2 + pi[13] + pi[6] + t47 - ((2.0f * t259 - c3 * t250 - s3 * t254 - t48) * s2 - c2 * t260) * s2;
+      const float t265 = 1.0f / t264;
+      const float t266 = -t262 * t265;
+      const float t267 = -t256 * t265;
+      const float t268 = -t237 * t265;
+      const float t269 = -t216 * t265;
+      const float t270 = -t192 * t265;
+      const float t271 = t262 * t266 + t263;
+      const float t272 = 1.0f / t271;
+      const float t273 = 0.4318f * t247 + t245 + t262 * t267;
+      const float t274 = t272 * t273;
+      const float t275 = 0.4318f * t236 + t262 * t268 - t231;
+      const float t276 = t272 * t275;
+      const float t277 = 0.4318f * t215 + t213 + t262 * t269;
+      const float t278 = t272 * t277;
+      const float t279 = 0.4318f * t191 + t189 + t262 * t270;
+      const float t280 = t272 * t279;
+      const float t281 = t255 + t256 * t267 - t273 * t274;
+      const float t282 = 1.0f / t281;
+      const float t283 = t256 * t268 - t231 - t273 * t276;
+      const float t284 = t282 * t283;
+      const float t285 = t213 + t256 * t269 - t273 * t278;
+      const float t286 = t282 * t285;
+      const float t287 = t189 + t256 * t270 - t273 * t280;
+      const float t288 = t282 * t287;
+      const float t289 = t233 + t237 * t268 - t275 * t276 - t283 * t284;
+      const float t290 = 1.0f / t289;
+      const float t291 = t237 * t269 - t205 - t275 * t278 - t283 * t286;
+      const float t292 = t290 * t291;
+      const float t293 = t237 * t270 - t181 - t275 * t280 - t283 * t288;
+      const float t294 = t290 * t293;
+      const float t295 = t207 + t216 * t269 - t277 * t278 - t285 * t286 - t291 * t292;
+      const float t296 = 1.0f / t295;
+      const float t297 = t177 + t216 * t270 - t277 * t280 - t285 * t288 - t291 * t294;
+      const float t298 = t296 * t297;
+      const float t299 = t178 + t192 * t270 - t279 * t280 - t287 * t288 - t293 * t294 - t297 * t298;
+      const float t300 = (0.2435f * (c3 * t164 + pi[16] * t67 + s3 * t166 + t39 * t66) + qd[1] * t74 + s3 * t167 + t51 * t60 + t53 * t61 - 0.4318f * ((t60 + t70) * pi[16] + t165 + t39 * t69) - c3 * t169 - t39 * t71 - t57 * t76) * c2 + tau[0] - (0.2435f * t170 + qd[1] * t75 - c3 * t167 - pi[16] * t71 - s3 * t169 - t48 * t60 - t51 * t61 - t58 * t76) * s2 - fc1 - pi[10] * qd[0];
+      const float t301 = pi[16] * t72 + t58 * t74 + tau[1] - 0.4318f * t170 - fc2 - pi[24] * qd[1] - t168 - t266 * t300 - t39 * t73 - t52 * t60 - t54 * t61 - t57 * t75;
+      const float t302 = tau[2] - fc3 - pi[38] * qd[2] - t168 - t267 * t300 - t274 * t301;
+      const float t303 = t162 + tau[3] - fc4 - pi[52] * qd[3] - t268 * t300 - t276 * t301 - t284 * t302;
+      const float t304 = tau[4] - fc5 - pi[66] * qd[4] - t157 - t269 * t300 - t278 * t301 - t286 * t302 - t292 * t303;
+      const float t305 = -(fc6 + pi[80] * qd[5] + t153 + t270 * t300 + t280 * t301 + t288 * t302 + t294 * t303 + t298 * t304 - tau[5]) / t299;
+      const float t306 = t296 * t304 - t298 * t305;
+      const float t307 = t290 * t303 - t292 * t306 - t294 * t305;
+      const float t308 = t282 * t302 - t284 * t307 - t286 * t306 - t288 * t305;
+      const float t309 = t272 * t301 - t274 * t308 - t276 * t307 - t278 * t306 - t280 * t305;
+      qdd[0] = t265 * t300 - t266 * t309 - t267 * t308 - t268 * t307 - t269 * t306 - t270 * t305;
+      qdd[1] = t309;
+      qdd[2] = t308;
+      qdd[3] = t307;
+      qdd[4] = t306;
+      qdd[5] = t305;
+      const float pivot1 = t264;
+      const float scale1 = t264;
+      const float pivot2 = t271;
+      const float scale2 = t263;
+      const float pivot3 = t281;
+      const float scale3 = t255;
+      const float pivot4 = t289;
+      const float scale4 = t233;
+      const float pivot5 = t295;
+      const float scale5 = t207;
+      const float pivot6 = t299;
+      const float scale6 = t178;
+      float status = 0.0f;
+      status = (pivot6 > 1e-06f * scale6) & (pivot6 < HUGE_VALF) ? status : 6.0f;
+      status = (pivot5 > 1e-06f * scale5) & (pivot5 < HUGE_VALF) ? status : 5.0f;
+      status = (pivot4 > 1e-06f * scale4) & (pivot4 < HUGE_VALF) ? status : 4.0f;
+      status = (pivot3 > 1e-06f * scale3) & (pivot3 < HUGE_VALF) ? status : 3.0f;
+      status = (pivot2 > 1e-06f * scale2) & (pivot2 < HUGE_VALF) ? status : 2.0f;
+      status = (pivot1 > 1e-06f * scale1) & (pivot1 < HUGE_VALF) ? status : 1.0f;
+      out_qdd[0][l] = qdd[0];
+      out_qdd[1][l] = qdd[1];
+      out_qdd[2][l] = qdd[2];
+      out_qdd[3][l] = qdd[3];
+      out_qdd[4][l] = qdd[4];
+      out_qdd[5][l] = qdd[5];
+      out_status[l] = status;
+    }
+    for (size_t l = 0; l < m; ++l) {
+      for (size_t i = 0; i < 6; ++i) qdd[(b + l) * 6 + i] = out_qdd[i][l];
+      const int st = static_cast<int>(out_status[l]);
+      if (status) status[b + l] = st;
+      failed += st != 0;
+    }
+  }
+  return failed;
 }
 
 

@@ -116,7 +116,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included); parameters pi[] at run time
 // ops: 368 mul, 358 add, 0 div, 5 sin, 5 cos
-extern "C" void puma560_mdh_improved_newton_euler_tau_p(const double pi[84], const double q[6], const double qd[6], const double qdd[6], double tau[6]) {
+extern "C" void puma560_mdh_improved_newton_euler_tau_p(const double pi[84], const double q[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)pi;
   (void)q;
   (void)qd;
@@ -140,13 +140,13 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_p(const double pi[84], con
   const double fc4 = qd[3] > 0.0 ? pi[53] : (qd[3] < 0.0 ? pi[54] : 0.0);
   const double fc5 = qd[4] > 0.0 ? pi[67] : (qd[4] < 0.0 ? pi[68] : 0.0);
   const double fc6 = qd[5] > 0.0 ? pi[81] : (qd[5] < 0.0 ? pi[82] : 0.0);
-  const double t1 = pi[74] - pi[77];
+  const double t1 = pi[74] - pi[76];
   const double t2 = pi[59] + pi[73];
-  const double t3 = pi[63] + pi[77];
-  const double t4 = pi[60] + pi[77] - pi[65];
+  const double t3 = pi[62] + pi[76];
+  const double t4 = pi[60] + pi[76] - pi[65];
   const double t5 = pi[42] + pi[56] + pi[70];
   const double t6 = pi[45] + pi[58];
-  const double t7 = pi[49] + pi[65];
+  const double t7 = pi[48] + pi[65];
   const double t8 = 0.4331 * t5;
   const double t9 = 0.4331 * pi[44];
   const double t10 = -0.4331 * t8;
@@ -170,9 +170,9 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_p(const double pi[84], con
   const double t28 = 0.0934 * t18;
   const double t29 = -0.0203 * t18;
   const double t30 = 0.0934 * t17 + pi[33] - t21 - t23 - t28;
-  const double t31 = pi[34];
+  const double t31 = pi[35];
   const double t32 = 0.0203 * t19 + pi[33] - t21 - t23 - t28;
-  const double t33 = pi[35] + t11 - 2.0 * (t22 + t29) - t25;
+  const double t33 = pi[34] + t11 - 2.0 * (t22 + t29) - t25;
   const double t34 = pi[36];
   const double t35 = -2.0 * t29;
   const double t36 = pi[14] + t15;
@@ -186,15 +186,15 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_p(const double pi[84], con
   const double t44 = 0.4318 * t37;
   const double t45 = -0.2435 * t40;
   const double t46 = -0.4318 * t38;
-  const double t47 = pi[21] + t26 - 2.0 * (t41 + t43) - t45 - t46;
+  const double t47 = pi[20] + t26 - 2.0 * (t41 + t43) - t45 - t46;
   const double t48 = pi[18] + t26 - 2.0 * t41 - t45 - t47;
   const double t49 = -0.2435 * t39;
   const double t50 = 0.4318 * t39;
   const double t51 = pi[19];
-  const double t52 = pi[20] - 0.2435 * t38 - t42 - t44 - t49;
+  const double t52 = pi[21] - 0.2435 * t38 - t42 - t44 - t49;
   const double t53 = -2.0 * t50;
   const double t54 = pi[22];
-  const double t55 = pi[20] - 0.4318 * t40 - t42 - t44 - t49;
+  const double t55 = pi[21] - 0.4318 * t40 - t42 - t44 - t49;
   const double t56 = pi[23] - 2.0 * (t43 + t50) - t46;
   // ---- link 2, forward, V.1-V.8 ----
   const double t57 = -qd[0] * s2;
@@ -262,9 +262,9 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_p(const double pi[84], con
   const double t117 = 0.4331 * (t109 - t114) + c4 * t96 + s4 * t97;
   const double t118 = -(0.4331 * (t111 - t113) + t98);
   const double t119 = c4 * t97 - 0.4331 * (t108 + t116) - s4 * t96;
-  const double t120 = pi[48] * t104 + t103 * t12 - t102 * t13;
+  const double t120 = pi[49] * t104 + t103 * t12 - t102 * t13;
   const double t121 = t103 * t13 + t104 * t14 - t102 * t7;
-  const double t122 = pi[48] * t103 - t102 * t14;
+  const double t122 = pi[49] * t103 - t102 * t14;
   // ---- link 5, forward, V.1-V.8 ----
   const double t123 = qd[4] + t104;
   const double t124 = c5 * t103 - s5 * t102;
@@ -280,9 +280,9 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_p(const double pi[84], con
   const double t134 = t124 * t125;
   const double t135 = c5 * t117 + s5 * t118;
   const double t136 = s5 * t117 - c5 * t118;
-  const double t137 = pi[61] * t123 + pi[62] * t125 + t124 * t4;
+  const double t137 = pi[61] * t123 + pi[63] * t125 + t124 * t4;
   const double t138 = pi[61] * t124 + pi[64] * t125 + t123 * t3;
-  const double t139 = pi[62] * t124 + pi[64] * t123;
+  const double t139 = pi[63] * t124 + pi[64] * t123;
   // ---- link 6, forward, V.1-V.8 ----
   const double t140 = qd[5] + t125;
   const double t141 = c6 * t124 + s6 * t123;
@@ -298,24 +298,24 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_p(const double pi[84], con
   const double t151 = t141 * t142;
   const double t152 = (t149 - t150) * pi[71] - (t145 - t151) * pi[72];
   const double t153 = (t145 + t151) * pi[71] + (t148 - t150) * pi[72];
-  const double t154 = pi[75] * t142 + pi[76] * t140 + t1 * t141;
+  const double t154 = pi[75] * t142 + pi[77] * t140 + t1 * t141;
   const double t155 = pi[75] * t141 + pi[78] * t140;
-  const double t156 = pi[76] * t141 + pi[78] * t142 + pi[79] * t140;
-  const double t157 = pi[72] * t136 + pi[75] * t147 + pi[76] * t145 + t1 * t146 + t142 * t156 - t140 * t155;
+  const double t156 = pi[77] * t141 + pi[78] * t142 + pi[79] * t140;
+  const double t157 = pi[72] * t136 + pi[75] * t147 + pi[77] * t145 + t1 * t146 + t142 * t156 - t140 * t155;
   const double t158 = pi[75] * t146 + pi[78] * t145 + t140 * t154 - pi[71] * t136 - t141 * t156;
-  const double t159 = (c6 * t119 - s6 * t135) * pi[71] + pi[76] * t146 + pi[78] * t147 + pi[79] * t145 + t141 * t155 - (c6 * t135 + s6 * t119) * pi[72] - t142 * t154;
+  const double t159 = (c6 * t119 - s6 * t135) * pi[71] + pi[77] * t146 + pi[78] * t147 + pi[79] * t145 + t141 * t155 - (c6 * t135 + s6 * t119) * pi[72] - t142 * t154;
   // ---- link 5, backward, V.9-V.11 ----
   const double t160 = (t128 + t134) * t2 + (t132 - t133) * pi[57] + c6 * t152 - s6 * t153;
   const double t161 = (t131 - t133) * t2 + (t140 * t141 - t147) * pi[71] + (t140 * t142 + t146) * pi[72] - (t128 - t134) * pi[57];
-  const double t162 = c6 * t157 + pi[61] * t128 + pi[62] * t130 + t123 * t139 + t129 * t4 - s6 * t158 - t119 * t2 - t125 * t138;
+  const double t162 = c6 * t157 + pi[61] * t128 + pi[63] * t130 + t123 * t139 + t129 * t4 - s6 * t158 - t119 * t2 - t125 * t138;
   const double t163 = c6 * t158 + pi[61] * t129 + pi[64] * t130 + s6 * t157 + t125 * t137 + t128 * t3 + t135 * t2 - pi[57] * t136 - t124 * t139;
-  const double t164 = pi[57] * t119 + pi[62] * t129 + pi[64] * t128 + t124 * t138 + t159 - t123 * t137;
+  const double t164 = pi[57] * t119 + pi[63] * t129 + pi[64] * t128 + t124 * t138 + t159 - t123 * t137;
   // ---- link 4, backward, V.9-V.11 ----
   const double t165 = (t112 - t113) * pi[43] + c5 * t160 + s5 * t161 - (t107 - t115) * t6;
   const double t166 = (t107 + t115) * pi[43] + (t110 - t113) * t6 + (t123 * t124 + t130) * pi[57] + (t123 * t125 - t129) * t2 + c6 * t153 + s6 * t152;
-  const double t167 = c5 * t162 + pi[48] * t109 + s5 * t164 + t108 * t12 - 0.4331 * t166 - t102 * t122 - t104 * t121 - t107 * t13 - t118 * t6;
+  const double t167 = c5 * t162 + pi[49] * t109 + s5 * t164 + t108 * t12 - 0.4331 * t166 - t102 * t122 - t104 * t121 - t107 * t13 - t118 * t6;
   const double t168 = s5 * t162 + t104 * t120 + t108 * t13 + t109 * t14 + t117 * t6 - c5 * t164 - pi[43] * t119 - t103 * t122 - t107 * t7;
-  const double t169 = 0.4331 * t165 + pi[43] * t118 + pi[48] * t108 + t102 * t120 + t103 * t121 + t163 - t107 * t14;
+  const double t169 = 0.4331 * t165 + pi[43] * t118 + pi[49] * t108 + t102 * t120 + t103 * t121 + t163 - t107 * t14;
   // ---- link 3, backward, V.9-V.11 ----
   const double t170 = (t83 + t93) * t16 + c4 * t165 + t18 * t90 - s4 * t166;
   const double t171 = c4 * t166 + s4 * t165 + t18 * t92 - (t84 - t95) * t16;
@@ -325,7 +325,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_p(const double pi[84], con
   const double t175 = 0.0934 * t170 + t100 * t79 + t18 * t97 + t31 * t84 + t34 * t83 + t35 * t85 - 0.0203 * t171 - t168 - t78 * t99;
   // ---- link 2, backward, V.9-V.11 ----
   const double t176 = (t63 - t65) * pi[16] + s3 * t170 + t39 * t68 - c3 * t172;
-  tau[0] = (0.2435 * ((qdd[1] - t67) * pi[16] - c3 * t170 - s3 * t172 - t39 * t66) + 0.4318 * ((t60 + t71) * pi[16] + t171 + t39 * t70) + c3 * t175 + t39 * t72 + t57 * t77 - qd[1] * t75 - qdd[1] * t54 - s3 * t173 - t51 * t60 - t53 * t61) * c2 + (0.2435 * t176 + qd[1] * t76 - c3 * t173 - pi[16] * t72 - qdd[1] * t55 - s3 * t175 - t48 * t60 - t51 * t61 - t58 * t77) * s2 + (pi[7] + t47) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0];
+  tau[0] = (0.2435 * ((qdd[1] - t67) * pi[16] - c3 * t170 - s3 * t172 - t39 * t66) + 0.4318 * ((t60 + t71) * pi[16] + t171 + t39 * t70) + c3 * t175 + t39 * t72 + t57 * t77 - qd[1] * t75 - qdd[1] * t54 - s3 * t173 - t51 * t60 - t53 * t61) * c2 + (0.2435 * t176 + qd[1] * t76 - c3 * t173 - pi[16] * t72 - qdd[1] * t55 - s3 * t175 - t48 * t60 - t51 * t61 - t58 * t77) * s2 + (pi[6] + t47) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0];
   tau[1] = 0.4318 * t176 + fc2 + pi[24] * qd[1] + pi[27] * qdd[1] + qdd[1] * t56 + t174 + t39 * t74 + t52 * t60 + t54 * t61 + t57 * t76 - pi[16] * t73 - t58 * t75;
   tau[2] = fc3 + pi[38] * qd[2] + pi[41] * qdd[2] + t174;
   tau[3] = fc4 + pi[52] * qd[3] + pi[55] * qdd[3] - t168;
@@ -335,7 +335,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_p(const double pi[84], con
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included); parameters pi[] at run time
 // ops: 368 mul, 358 add, 0 div, 5 sin, 5 cos
-extern "C" void puma560_mdh_improved_newton_euler_tau_p_f(const float pi[84], const float q[6], const float qd[6], const float qdd[6], float tau[6]) {
+extern "C" void puma560_mdh_improved_newton_euler_tau_p_f(const float pi[84], const float q[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)pi;
   (void)q;
   (void)qd;
@@ -356,13 +356,13 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_p_f(const float pi[84], co
   const float fc4 = qd[3] > 0.0f ? pi[53] : (qd[3] < 0.0f ? pi[54] : 0.0f);
   const float fc5 = qd[4] > 0.0f ? pi[67] : (qd[4] < 0.0f ? pi[68] : 0.0f);
   const float fc6 = qd[5] > 0.0f ? pi[81] : (qd[5] < 0.0f ? pi[82] : 0.0f);
-  const float t1 = pi[74] - pi[77];
+  const float t1 = pi[74] - pi[76];
   const float t2 = pi[59] + pi[73];
-  const float t3 = pi[63] + pi[77];
-  const float t4 = pi[60] + pi[77] - pi[65];
+  const float t3 = pi[62] + pi[76];
+  const float t4 = pi[60] + pi[76] - pi[65];
   const float t5 = pi[42] + pi[56] + pi[70];
   const float t6 = pi[45] + pi[58];
-  const float t7 = pi[49] + pi[65];
+  const float t7 = pi[48] + pi[65];
   const float t8 = 0.4331f * t5;
   const float t9 = 0.4331f * pi[44];
   const float t10 = -0.4331f * t8;
@@ -386,9 +386,9 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_p_f(const float pi[84], co
   const float t28 = 0.0934f * t18;
   const float t29 = -0.0203f * t18;
   const float t30 = 0.0934f * t17 + pi[33] - t21 - t23 - t28;
-  const float t31 = pi[34];
+  const float t31 = pi[35];
   const float t32 = 0.0203f * t19 + pi[33] - t21 - t23 - t28;
-  const float t33 = pi[35] + t11 - 2.0f * (t22 + t29) - t25;
+  const float t33 = pi[34] + t11 - 2.0f * (t22 + t29) - t25;
   const float t34 = pi[36];
   const float t35 = -2.0f * t29;
   const float t36 = pi[14] + t15;
@@ -402,15 +402,15 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_p_f(const float pi[84], co
   const float t44 = 0.4318f * t37;
   const float t45 = -0.2435f * t40;
   const float t46 = -0.4318f * t38;
-  const float t47 = pi[21] + t26 - 2.0f * (t41 + t43) - t45 - t46;
+  const float t47 = pi[20] + t26 - 2.0f * (t41 + t43) - t45 - t46;
   const float t48 = pi[18] + t26 - 2.0f * t41 - t45 - t47;
   const float t49 = -0.2435f * t39;
   const float t50 = 0.4318f * t39;
   const float t51 = pi[19];
-  const float t52 = pi[20] - 0.2435f * t38 - t42 - t44 - t49;
+  const float t52 = pi[21] - 0.2435f * t38 - t42 - t44 - t49;
   const float t53 = -2.0f * t50;
   const float t54 = pi[22];
-  const float t55 = pi[20] - 0.4318f * t40 - t42 - t44 - t49;
+  const float t55 = pi[21] - 0.4318f * t40 - t42 - t44 - t49;
   const float t56 = pi[23] - 2.0f * (t43 + t50) - t46;
   // ---- link 2, forward, V.1-V.8 ----
   const float t57 = -qd[0] * s2;
@@ -478,9 +478,9 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_p_f(const float pi[84], co
   const float t117 = 0.4331f * (t109 - t114) + c4 * t96 + s4 * t97;
   const float t118 = -(0.4331f * (t111 - t113) + t98);
   const float t119 = c4 * t97 - 0.4331f * (t108 + t116) - s4 * t96;
-  const float t120 = pi[48] * t104 + t103 * t12 - t102 * t13;
+  const float t120 = pi[49] * t104 + t103 * t12 - t102 * t13;
   const float t121 = t103 * t13 + t104 * t14 - t102 * t7;
-  const float t122 = pi[48] * t103 - t102 * t14;
+  const float t122 = pi[49] * t103 - t102 * t14;
   // ---- link 5, forward, V.1-V.8 ----
   const float t123 = qd[4] + t104;
   const float t124 = c5 * t103 - s5 * t102;
@@ -496,9 +496,9 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_p_f(const float pi[84], co
   const float t134 = t124 * t125;
   const float t135 = c5 * t117 + s5 * t118;
   const float t136 = s5 * t117 - c5 * t118;
-  const float t137 = pi[61] * t123 + pi[62] * t125 + t124 * t4;
+  const float t137 = pi[61] * t123 + pi[63] * t125 + t124 * t4;
   const float t138 = pi[61] * t124 + pi[64] * t125 + t123 * t3;
-  const float t139 = pi[62] * t124 + pi[64] * t123;
+  const float t139 = pi[63] * t124 + pi[64] * t123;
   // ---- link 6, forward, V.1-V.8 ----
   const float t140 = qd[5] + t125;
   const float t141 = c6 * t124 + s6 * t123;
@@ -514,24 +514,24 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_p_f(const float pi[84], co
   const float t151 = t141 * t142;
   const float t152 = (t149 - t150) * pi[71] - (t145 - t151) * pi[72];
   const float t153 = (t145 + t151) * pi[71] + (t148 - t150) * pi[72];
-  const float t154 = pi[75] * t142 + pi[76] * t140 + t1 * t141;
+  const float t154 = pi[75] * t142 + pi[77] * t140 + t1 * t141;
   const float t155 = pi[75] * t141 + pi[78] * t140;
-  const float t156 = pi[76] * t141 + pi[78] * t142 + pi[79] * t140;
-  const float t157 = pi[72] * t136 + pi[75] * t147 + pi[76] * t145 + t1 * t146 + t142 * t156 - t140 * t155;
+  const float t156 = pi[77] * t141 + pi[78] * t142 + pi[79] * t140;
+  const float t157 = pi[72] * t136 + pi[75] * t147 + pi[77] * t145 + t1 * t146 + t142 * t156 - t140 * t155;
   const float t158 = pi[75] * t146 + pi[78] * t145 + t140 * t154 - pi[71] * t136 - t141 * t156;
-  const float t159 = (c6 * t119 - s6 * t135) * pi[71] + pi[76] * t146 + pi[78] * t147 + pi[79] * t145 + t141 * t155 - (c6 * t135 + s6 * t119) * pi[72] - t142 * t154;
+  const float t159 = (c6 * t119 - s6 * t135) * pi[71] + pi[77] * t146 + pi[78] * t147 + pi[79] * t145 + t141 * t155 - (c6 * t135 + s6 * t119) * pi[72] - t142 * t154;
   // ---- link 5, backward, V.9-V.11 ----
   const float t160 = (t128 + t134) * t2 + (t132 - t133) * pi[57] + c6 * t152 - s6 * t153;
   const float t161 = (t131 - t133) * t2 + (t140 * t141 - t147) * pi[71] + (t140 * t142 + t146) * pi[72] - (t128 - t134) * pi[57];
-  const float t162 = c6 * t157 + pi[61] * t128 + pi[62] * t130 + t123 * t139 + t129 * t4 - s6 * t158 - t119 * t2 - t125 * t138;
+  const float t162 = c6 * t157 + pi[61] * t128 + pi[63] * t130 + t123 * t139 + t129 * t4 - s6 * t158 - t119 * t2 - t125 * t138;
   const float t163 = c6 * t158 + pi[61] * t129 + pi[64] * t130 + s6 * t157 + t125 * t137 + t128 * t3 + t135 * t2 - pi[57] * t136 - t124 * t139;
-  const float t164 = pi[57] * t119 + pi[62] * t129 + pi[64] * t128 + t124 * t138 + t159 - t123 * t137;
+  const float t164 = pi[57] * t119 + pi[63] * t129 + pi[64] * t128 + t124 * t138 + t159 - t123 * t137;
   // ---- link 4, backward, V.9-V.11 ----
   const float t165 = (t112 - t113) * pi[43] + c5 * t160 + s5 * t161 - (t107 - t115) * t6;
   const float t166 = (t107 + t115) * pi[43] + (t110 - t113) * t6 + (t123 * t124 + t130) * pi[57] + (t123 * t125 - t129) * t2 + c6 * t153 + s6 * t152;
-  const float t167 = c5 * t162 + pi[48] * t109 + s5 * t164 + t108 * t12 - 0.4331f * t166 - t102 * t122 - t104 * t121 - t107 * t13 - t118 * t6;
+  const float t167 = c5 * t162 + pi[49] * t109 + s5 * t164 + t108 * t12 - 0.4331f * t166 - t102 * t122 - t104 * t121 - t107 * t13 - t118 * t6;
   const float t168 = s5 * t162 + t104 * t120 + t108 * t13 + t109 * t14 + t117 * t6 - c5 * t164 - pi[43] * t119 - t103 * t122 - t107 * t7;
-  const float t169 = 0.4331f * t165 + pi[43] * t118 + pi[48] * t108 + t102 * t120 + t103 * t121 + t163 - t107 * t14;
+  const float t169 = 0.4331f * t165 + pi[43] * t118 + pi[49] * t108 + t102 * t120 + t103 * t121 + t163 - t107 * t14;
   // ---- link 3, backward, V.9-V.11 ----
   const float t170 = (t83 + t93) * t16 + c4 * t165 + t18 * t90 - s4 * t166;
   const float t171 = c4 * t166 + s4 * t165 + t18 * t92 - (t84 - t95) * t16;
@@ -541,7 +541,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_p_f(const float pi[84], co
   const float t175 = 0.0934f * t170 + t100 * t79 + t18 * t97 + t31 * t84 + t34 * t83 + t35 * t85 - 0.0203f * t171 - t168 - t78 * t99;
   // ---- link 2, backward, V.9-V.11 ----
   const float t176 = (t63 - t65) * pi[16] + s3 * t170 + t39 * t68 - c3 * t172;
-  tau[0] = (0.2435f * ((qdd[1] - t67) * pi[16] - c3 * t170 - s3 * t172 - t39 * t66) + 0.4318f * ((t60 + t71) * pi[16] + t171 + t39 * t70) + c3 * t175 + t39 * t72 + t57 * t77 - qd[1] * t75 - qdd[1] * t54 - s3 * t173 - t51 * t60 - t53 * t61) * c2 + (0.2435f * t176 + qd[1] * t76 - c3 * t173 - pi[16] * t72 - qdd[1] * t55 - s3 * t175 - t48 * t60 - t51 * t61 - t58 * t77) * s2 + (pi[7] + t47) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0];
+  tau[0] = (0.2435f * ((qdd[1] - t67) * pi[16] - c3 * t170 - s3 * t172 - t39 * t66) + 0.4318f * ((t60 + t71) * pi[16] + t171 + t39 * t70) + c3 * t175 + t39 * t72 + t57 * t77 - qd[1] * t75 - qdd[1] * t54 - s3 * t173 - t51 * t60 - t53 * t61) * c2 + (0.2435f * t176 + qd[1] * t76 - c3 * t173 - pi[16] * t72 - qdd[1] * t55 - s3 * t175 - t48 * t60 - t51 * t61 - t58 * t77) * s2 + (pi[6] + t47) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0];
   tau[1] = 0.4318f * t176 + fc2 + pi[24] * qd[1] + pi[27] * qdd[1] + qdd[1] * t56 + t174 + t39 * t74 + t52 * t60 + t54 * t61 + t57 * t76 - pi[16] * t73 - t58 * t75;
   tau[2] = fc3 + pi[38] * qd[2] + pi[41] * qdd[2] + t174;
   tau[3] = fc4 + pi[52] * qd[3] + pi[55] * qdd[3] - t168;
@@ -551,7 +551,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_p_f(const float pi[84], co
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included); parameters pi[] at run time
 // ops: 368 mul, 358 add, 0 div, 0 sin, 0 cos
-extern "C" void puma560_mdh_improved_newton_euler_tau_p_sc(const double pi[84], const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
+extern "C" void puma560_mdh_improved_newton_euler_tau_p_sc(const double pi[84], const double s[6], const double c[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)pi;
   (void)s;
   (void)c;
@@ -573,13 +573,13 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_p_sc(const double pi[84], 
   const double fc4 = qd[3] > 0.0 ? pi[53] : (qd[3] < 0.0 ? pi[54] : 0.0);
   const double fc5 = qd[4] > 0.0 ? pi[67] : (qd[4] < 0.0 ? pi[68] : 0.0);
   const double fc6 = qd[5] > 0.0 ? pi[81] : (qd[5] < 0.0 ? pi[82] : 0.0);
-  const double t1 = pi[74] - pi[77];
+  const double t1 = pi[74] - pi[76];
   const double t2 = pi[59] + pi[73];
-  const double t3 = pi[63] + pi[77];
-  const double t4 = pi[60] + pi[77] - pi[65];
+  const double t3 = pi[62] + pi[76];
+  const double t4 = pi[60] + pi[76] - pi[65];
   const double t5 = pi[42] + pi[56] + pi[70];
   const double t6 = pi[45] + pi[58];
-  const double t7 = pi[49] + pi[65];
+  const double t7 = pi[48] + pi[65];
   const double t8 = 0.4331 * t5;
   const double t9 = 0.4331 * pi[44];
   const double t10 = -0.4331 * t8;
@@ -603,9 +603,9 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_p_sc(const double pi[84], 
   const double t28 = 0.0934 * t18;
   const double t29 = -0.0203 * t18;
   const double t30 = 0.0934 * t17 + pi[33] - t21 - t23 - t28;
-  const double t31 = pi[34];
+  const double t31 = pi[35];
   const double t32 = 0.0203 * t19 + pi[33] - t21 - t23 - t28;
-  const double t33 = pi[35] + t11 - 2.0 * (t22 + t29) - t25;
+  const double t33 = pi[34] + t11 - 2.0 * (t22 + t29) - t25;
   const double t34 = pi[36];
   const double t35 = -2.0 * t29;
   const double t36 = pi[14] + t15;
@@ -619,15 +619,15 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_p_sc(const double pi[84], 
   const double t44 = 0.4318 * t37;
   const double t45 = -0.2435 * t40;
   const double t46 = -0.4318 * t38;
-  const double t47 = pi[21] + t26 - 2.0 * (t41 + t43) - t45 - t46;
+  const double t47 = pi[20] + t26 - 2.0 * (t41 + t43) - t45 - t46;
   const double t48 = pi[18] + t26 - 2.0 * t41 - t45 - t47;
   const double t49 = -0.2435 * t39;
   const double t50 = 0.4318 * t39;
   const double t51 = pi[19];
-  const double t52 = pi[20] - 0.2435 * t38 - t42 - t44 - t49;
+  const double t52 = pi[21] - 0.2435 * t38 - t42 - t44 - t49;
   const double t53 = -2.0 * t50;
   const double t54 = pi[22];
-  const double t55 = pi[20] - 0.4318 * t40 - t42 - t44 - t49;
+  const double t55 = pi[21] - 0.4318 * t40 - t42 - t44 - t49;
   const double t56 = pi[23] - 2.0 * (t43 + t50) - t46;
   // ---- link 2, forward, V.1-V.8 ----
   const double t57 = -qd[0] * s2;
@@ -695,9 +695,9 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_p_sc(const double pi[84], 
   const double t117 = 0.4331 * (t109 - t114) + c4 * t96 + s4 * t97;
   const double t118 = -(0.4331 * (t111 - t113) + t98);
   const double t119 = c4 * t97 - 0.4331 * (t108 + t116) - s4 * t96;
-  const double t120 = pi[48] * t104 + t103 * t12 - t102 * t13;
+  const double t120 = pi[49] * t104 + t103 * t12 - t102 * t13;
   const double t121 = t103 * t13 + t104 * t14 - t102 * t7;
-  const double t122 = pi[48] * t103 - t102 * t14;
+  const double t122 = pi[49] * t103 - t102 * t14;
   // ---- link 5, forward, V.1-V.8 ----
   const double t123 = qd[4] + t104;
   const double t124 = c5 * t103 - s5 * t102;
@@ -713,9 +713,9 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_p_sc(const double pi[84], 
   const double t134 = t124 * t125;
   const double t135 = c5 * t117 + s5 * t118;
   const double t136 = s5 * t117 - c5 * t118;
-  const double t137 = pi[61] * t123 + pi[62] * t125 + t124 * t4;
+  const double t137 = pi[61] * t123 + pi[63] * t125 + t124 * t4;
   const double t138 = pi[61] * t124 + pi[64] * t125 + t123 * t3;
-  const double t139 = pi[62] * t124 + pi[64] * t123;
+  const double t139 = pi[63] * t124 + pi[64] * t123;
   // ---- link 6, forward, V.1-V.8 ----
   const double t140 = qd[5] + t125;
   const double t141 = c6 * t124 + s6 * t123;
@@ -731,24 +731,24 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_p_sc(const double pi[84], 
   const double t151 = t141 * t142;
   const double t152 = (t149 - t150) * pi[71] - (t145 - t151) * pi[72];
   const double t153 = (t145 + t151) * pi[71] + (t148 - t150) * pi[72];
-  const double t154 = pi[75] * t142 + pi[76] * t140 + t1 * t141;
+  const double t154 = pi[75] * t142 + pi[77] * t140 + t1 * t141;
   const double t155 = pi[75] * t141 + pi[78] * t140;
-  const double t156 = pi[76] * t141 + pi[78] * t142 + pi[79] * t140;
-  const double t157 = pi[72] * t136 + pi[75] * t147 + pi[76] * t145 + t1 * t146 + t142 * t156 - t140 * t155;
+  const double t156 = pi[77] * t141 + pi[78] * t142 + pi[79] * t140;
+  const double t157 = pi[72] * t136 + pi[75] * t147 + pi[77] * t145 + t1 * t146 + t142 * t156 - t140 * t155;
   const double t158 = pi[75] * t146 + pi[78] * t145 + t140 * t154 - pi[71] * t136 - t141 * t156;
-  const double t159 = (c6 * t119 - s6 * t135) * pi[71] + pi[76] * t146 + pi[78] * t147 + pi[79] * t145 + t141 * t155 - (c6 * t135 + s6 * t119) * pi[72] - t142 * t154;
+  const double t159 = (c6 * t119 - s6 * t135) * pi[71] + pi[77] * t146 + pi[78] * t147 + pi[79] * t145 + t141 * t155 - (c6 * t135 + s6 * t119) * pi[72] - t142 * t154;
   // ---- link 5, backward, V.9-V.11 ----
   const double t160 = (t128 + t134) * t2 + (t132 - t133) * pi[57] + c6 * t152 - s6 * t153;
   const double t161 = (t131 - t133) * t2 + (t140 * t141 - t147) * pi[71] + (t140 * t142 + t146) * pi[72] - (t128 - t134) * pi[57];
-  const double t162 = c6 * t157 + pi[61] * t128 + pi[62] * t130 + t123 * t139 + t129 * t4 - s6 * t158 - t119 * t2 - t125 * t138;
+  const double t162 = c6 * t157 + pi[61] * t128 + pi[63] * t130 + t123 * t139 + t129 * t4 - s6 * t158 - t119 * t2 - t125 * t138;
   const double t163 = c6 * t158 + pi[61] * t129 + pi[64] * t130 + s6 * t157 + t125 * t137 + t128 * t3 + t135 * t2 - pi[57] * t136 - t124 * t139;
-  const double t164 = pi[57] * t119 + pi[62] * t129 + pi[64] * t128 + t124 * t138 + t159 - t123 * t137;
+  const double t164 = pi[57] * t119 + pi[63] * t129 + pi[64] * t128 + t124 * t138 + t159 - t123 * t137;
   // ---- link 4, backward, V.9-V.11 ----
   const double t165 = (t112 - t113) * pi[43] + c5 * t160 + s5 * t161 - (t107 - t115) * t6;
   const double t166 = (t107 + t115) * pi[43] + (t110 - t113) * t6 + (t123 * t124 + t130) * pi[57] + (t123 * t125 - t129) * t2 + c6 * t153 + s6 * t152;
-  const double t167 = c5 * t162 + pi[48] * t109 + s5 * t164 + t108 * t12 - 0.4331 * t166 - t102 * t122 - t104 * t121 - t107 * t13 - t118 * t6;
+  const double t167 = c5 * t162 + pi[49] * t109 + s5 * t164 + t108 * t12 - 0.4331 * t166 - t102 * t122 - t104 * t121 - t107 * t13 - t118 * t6;
   const double t168 = s5 * t162 + t104 * t120 + t108 * t13 + t109 * t14 + t117 * t6 - c5 * t164 - pi[43] * t119 - t103 * t122 - t107 * t7;
-  const double t169 = 0.4331 * t165 + pi[43] * t118 + pi[48] * t108 + t102 * t120 + t103 * t121 + t163 - t107 * t14;
+  const double t169 = 0.4331 * t165 + pi[43] * t118 + pi[49] * t108 + t102 * t120 + t103 * t121 + t163 - t107 * t14;
   // ---- link 3, backward, V.9-V.11 ----
   const double t170 = (t83 + t93) * t16 + c4 * t165 + t18 * t90 - s4 * t166;
   const double t171 = c4 * t166 + s4 * t165 + t18 * t92 - (t84 - t95) * t16;
@@ -758,7 +758,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_p_sc(const double pi[84], 
   const double t175 = 0.0934 * t170 + t100 * t79 + t18 * t97 + t31 * t84 + t34 * t83 + t35 * t85 - 0.0203 * t171 - t168 - t78 * t99;
   // ---- link 2, backward, V.9-V.11 ----
   const double t176 = (t63 - t65) * pi[16] + s3 * t170 + t39 * t68 - c3 * t172;
-  tau[0] = (0.2435 * ((qdd[1] - t67) * pi[16] - c3 * t170 - s3 * t172 - t39 * t66) + 0.4318 * ((t60 + t71) * pi[16] + t171 + t39 * t70) + c3 * t175 + t39 * t72 + t57 * t77 - qd[1] * t75 - qdd[1] * t54 - s3 * t173 - t51 * t60 - t53 * t61) * c2 + (0.2435 * t176 + qd[1] * t76 - c3 * t173 - pi[16] * t72 - qdd[1] * t55 - s3 * t175 - t48 * t60 - t51 * t61 - t58 * t77) * s2 + (pi[7] + t47) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0];
+  tau[0] = (0.2435 * ((qdd[1] - t67) * pi[16] - c3 * t170 - s3 * t172 - t39 * t66) + 0.4318 * ((t60 + t71) * pi[16] + t171 + t39 * t70) + c3 * t175 + t39 * t72 + t57 * t77 - qd[1] * t75 - qdd[1] * t54 - s3 * t173 - t51 * t60 - t53 * t61) * c2 + (0.2435 * t176 + qd[1] * t76 - c3 * t173 - pi[16] * t72 - qdd[1] * t55 - s3 * t175 - t48 * t60 - t51 * t61 - t58 * t77) * s2 + (pi[6] + t47) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0];
   tau[1] = 0.4318 * t176 + fc2 + pi[24] * qd[1] + pi[27] * qdd[1] + qdd[1] * t56 + t174 + t39 * t74 + t52 * t60 + t54 * t61 + t57 * t76 - pi[16] * t73 - t58 * t75;
   tau[2] = fc3 + pi[38] * qd[2] + pi[41] * qdd[2] + t174;
   tau[3] = fc4 + pi[52] * qd[3] + pi[55] * qdd[3] - t168;
@@ -768,7 +768,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_p_sc(const double pi[84], 
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included); parameters pi[] at run time
 // ops: 368 mul, 358 add, 0 div, 0 sin, 0 cos
-extern "C" void puma560_mdh_improved_newton_euler_tau_p_sc_f(const float pi[84], const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
+extern "C" void puma560_mdh_improved_newton_euler_tau_p_sc_f(const float pi[84], const float s[6], const float c[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)pi;
   (void)s;
   (void)c;
@@ -790,13 +790,13 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_p_sc_f(const float pi[84],
   const float fc4 = qd[3] > 0.0f ? pi[53] : (qd[3] < 0.0f ? pi[54] : 0.0f);
   const float fc5 = qd[4] > 0.0f ? pi[67] : (qd[4] < 0.0f ? pi[68] : 0.0f);
   const float fc6 = qd[5] > 0.0f ? pi[81] : (qd[5] < 0.0f ? pi[82] : 0.0f);
-  const float t1 = pi[74] - pi[77];
+  const float t1 = pi[74] - pi[76];
   const float t2 = pi[59] + pi[73];
-  const float t3 = pi[63] + pi[77];
-  const float t4 = pi[60] + pi[77] - pi[65];
+  const float t3 = pi[62] + pi[76];
+  const float t4 = pi[60] + pi[76] - pi[65];
   const float t5 = pi[42] + pi[56] + pi[70];
   const float t6 = pi[45] + pi[58];
-  const float t7 = pi[49] + pi[65];
+  const float t7 = pi[48] + pi[65];
   const float t8 = 0.4331f * t5;
   const float t9 = 0.4331f * pi[44];
   const float t10 = -0.4331f * t8;
@@ -820,9 +820,9 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_p_sc_f(const float pi[84],
   const float t28 = 0.0934f * t18;
   const float t29 = -0.0203f * t18;
   const float t30 = 0.0934f * t17 + pi[33] - t21 - t23 - t28;
-  const float t31 = pi[34];
+  const float t31 = pi[35];
   const float t32 = 0.0203f * t19 + pi[33] - t21 - t23 - t28;
-  const float t33 = pi[35] + t11 - 2.0f * (t22 + t29) - t25;
+  const float t33 = pi[34] + t11 - 2.0f * (t22 + t29) - t25;
   const float t34 = pi[36];
   const float t35 = -2.0f * t29;
   const float t36 = pi[14] + t15;
@@ -836,15 +836,15 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_p_sc_f(const float pi[84],
   const float t44 = 0.4318f * t37;
   const float t45 = -0.2435f * t40;
   const float t46 = -0.4318f * t38;
-  const float t47 = pi[21] + t26 - 2.0f * (t41 + t43) - t45 - t46;
+  const float t47 = pi[20] + t26 - 2.0f * (t41 + t43) - t45 - t46;
   const float t48 = pi[18] + t26 - 2.0f * t41 - t45 - t47;
   const float t49 = -0.2435f * t39;
   const float t50 = 0.4318f * t39;
   const float t51 = pi[19];
-  const float t52 = pi[20] - 0.2435f * t38 - t42 - t44 - t49;
+  const float t52 = pi[21] - 0.2435f * t38 - t42 - t44 - t49;
   const float t53 = -2.0f * t50;
   const float t54 = pi[22];
-  const float t55 = pi[20] - 0.4318f * t40 - t42 - t44 - t49;
+  const float t55 = pi[21] - 0.4318f * t40 - t42 - t44 - t49;
   const float t56 = pi[23] - 2.0f * (t43 + t50) - t46;
   // ---- link 2, forward, V.1-V.8 ----
   const float t57 = -qd[0] * s2;
@@ -912,9 +912,9 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_p_sc_f(const float pi[84],
   const float t117 = 0.4331f * (t109 - t114) + c4 * t96 + s4 * t97;
   const float t118 = -(0.4331f * (t111 - t113) + t98);
   const float t119 = c4 * t97 - 0.4331f * (t108 + t116) - s4 * t96;
-  const float t120 = pi[48] * t104 + t103 * t12 - t102 * t13;
+  const float t120 = pi[49] * t104 + t103 * t12 - t102 * t13;
   const float t121 = t103 * t13 + t104 * t14 - t102 * t7;
-  const float t122 = pi[48] * t103 - t102 * t14;
+  const float t122 = pi[49] * t103 - t102 * t14;
   // ---- link 5, forward, V.1-V.8 ----
   const float t123 = qd[4] + t104;
   const float t124 = c5 * t103 - s5 * t102;
@@ -930,9 +930,9 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_p_sc_f(const float pi[84],
   const float t134 = t124 * t125;
   const float t135 = c5 * t117 + s5 * t118;
   const float t136 = s5 * t117 - c5 * t118;
-  const float t137 = pi[61] * t123 + pi[62] * t125 + t124 * t4;
+  const float t137 = pi[61] * t123 + pi[63] * t125 + t124 * t4;
   const float t138 = pi[61] * t124 + pi[64] * t125 + t123 * t3;
-  const float t139 = pi[62] * t124 + pi[64] * t123;
+  const float t139 = pi[63] * t124 + pi[64] * t123;
   // ---- link 6, forward, V.1-V.8 ----
   const float t140 = qd[5] + t125;
   const float t141 = c6 * t124 + s6 * t123;
@@ -948,24 +948,24 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_p_sc_f(const float pi[84],
   const float t151 = t141 * t142;
   const float t152 = (t149 - t150) * pi[71] - (t145 - t151) * pi[72];
   const float t153 = (t145 + t151) * pi[71] + (t148 - t150) * pi[72];
-  const float t154 = pi[75] * t142 + pi[76] * t140 + t1 * t141;
+  const float t154 = pi[75] * t142 + pi[77] * t140 + t1 * t141;
   const float t155 = pi[75] * t141 + pi[78] * t140;
-  const float t156 = pi[76] * t141 + pi[78] * t142 + pi[79] * t140;
-  const float t157 = pi[72] * t136 + pi[75] * t147 + pi[76] * t145 + t1 * t146 + t142 * t156 - t140 * t155;
+  const float t156 = pi[77] * t141 + pi[78] * t142 + pi[79] * t140;
+  const float t157 = pi[72] * t136 + pi[75] * t147 + pi[77] * t145 + t1 * t146 + t142 * t156 - t140 * t155;
   const float t158 = pi[75] * t146 + pi[78] * t145 + t140 * t154 - pi[71] * t136 - t141 * t156;
-  const float t159 = (c6 * t119 - s6 * t135) * pi[71] + pi[76] * t146 + pi[78] * t147 + pi[79] * t145 + t141 * t155 - (c6 * t135 + s6 * t119) * pi[72] - t142 * t154;
+  const float t159 = (c6 * t119 - s6 * t135) * pi[71] + pi[77] * t146 + pi[78] * t147 + pi[79] * t145 + t141 * t155 - (c6 * t135 + s6 * t119) * pi[72] - t142 * t154;
   // ---- link 5, backward, V.9-V.11 ----
   const float t160 = (t128 + t134) * t2 + (t132 - t133) * pi[57] + c6 * t152 - s6 * t153;
   const float t161 = (t131 - t133) * t2 + (t140 * t141 - t147) * pi[71] + (t140 * t142 + t146) * pi[72] - (t128 - t134) * pi[57];
-  const float t162 = c6 * t157 + pi[61] * t128 + pi[62] * t130 + t123 * t139 + t129 * t4 - s6 * t158 - t119 * t2 - t125 * t138;
+  const float t162 = c6 * t157 + pi[61] * t128 + pi[63] * t130 + t123 * t139 + t129 * t4 - s6 * t158 - t119 * t2 - t125 * t138;
   const float t163 = c6 * t158 + pi[61] * t129 + pi[64] * t130 + s6 * t157 + t125 * t137 + t128 * t3 + t135 * t2 - pi[57] * t136 - t124 * t139;
-  const float t164 = pi[57] * t119 + pi[62] * t129 + pi[64] * t128 + t124 * t138 + t159 - t123 * t137;
+  const float t164 = pi[57] * t119 + pi[63] * t129 + pi[64] * t128 + t124 * t138 + t159 - t123 * t137;
   // ---- link 4, backward, V.9-V.11 ----
   const float t165 = (t112 - t113) * pi[43] + c5 * t160 + s5 * t161 - (t107 - t115) * t6;
   const float t166 = (t107 + t115) * pi[43] + (t110 - t113) * t6 + (t123 * t124 + t130) * pi[57] + (t123 * t125 - t129) * t2 + c6 * t153 + s6 * t152;
-  const float t167 = c5 * t162 + pi[48] * t109 + s5 * t164 + t108 * t12 - 0.4331f * t166 - t102 * t122 - t104 * t121 - t107 * t13 - t118 * t6;
+  const float t167 = c5 * t162 + pi[49] * t109 + s5 * t164 + t108 * t12 - 0.4331f * t166 - t102 * t122 - t104 * t121 - t107 * t13 - t118 * t6;
   const float t168 = s5 * t162 + t104 * t120 + t108 * t13 + t109 * t14 + t117 * t6 - c5 * t164 - pi[43] * t119 - t103 * t122 - t107 * t7;
-  const float t169 = 0.4331f * t165 + pi[43] * t118 + pi[48] * t108 + t102 * t120 + t103 * t121 + t163 - t107 * t14;
+  const float t169 = 0.4331f * t165 + pi[43] * t118 + pi[49] * t108 + t102 * t120 + t103 * t121 + t163 - t107 * t14;
   // ---- link 3, backward, V.9-V.11 ----
   const float t170 = (t83 + t93) * t16 + c4 * t165 + t18 * t90 - s4 * t166;
   const float t171 = c4 * t166 + s4 * t165 + t18 * t92 - (t84 - t95) * t16;
@@ -975,12 +975,523 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_p_sc_f(const float pi[84],
   const float t175 = 0.0934f * t170 + t100 * t79 + t18 * t97 + t31 * t84 + t34 * t83 + t35 * t85 - 0.0203f * t171 - t168 - t78 * t99;
   // ---- link 2, backward, V.9-V.11 ----
   const float t176 = (t63 - t65) * pi[16] + s3 * t170 + t39 * t68 - c3 * t172;
-  tau[0] = (0.2435f * ((qdd[1] - t67) * pi[16] - c3 * t170 - s3 * t172 - t39 * t66) + 0.4318f * ((t60 + t71) * pi[16] + t171 + t39 * t70) + c3 * t175 + t39 * t72 + t57 * t77 - qd[1] * t75 - qdd[1] * t54 - s3 * t173 - t51 * t60 - t53 * t61) * c2 + (0.2435f * t176 + qd[1] * t76 - c3 * t173 - pi[16] * t72 - qdd[1] * t55 - s3 * t175 - t48 * t60 - t51 * t61 - t58 * t77) * s2 + (pi[7] + t47) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0];
+  tau[0] = (0.2435f * ((qdd[1] - t67) * pi[16] - c3 * t170 - s3 * t172 - t39 * t66) + 0.4318f * ((t60 + t71) * pi[16] + t171 + t39 * t70) + c3 * t175 + t39 * t72 + t57 * t77 - qd[1] * t75 - qdd[1] * t54 - s3 * t173 - t51 * t60 - t53 * t61) * c2 + (0.2435f * t176 + qd[1] * t76 - c3 * t173 - pi[16] * t72 - qdd[1] * t55 - s3 * t175 - t48 * t60 - t51 * t61 - t58 * t77) * s2 + (pi[6] + t47) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0];
   tau[1] = 0.4318f * t176 + fc2 + pi[24] * qd[1] + pi[27] * qdd[1] + qdd[1] * t56 + t174 + t39 * t74 + t52 * t60 + t54 * t61 + t57 * t76 - pi[16] * t73 - t58 * t75;
   tau[2] = fc3 + pi[38] * qd[2] + pi[41] * qdd[2] + t174;
   tau[3] = fc4 + pi[52] * qd[3] + pi[55] * qdd[3] - t168;
   tau[4] = fc5 + pi[66] * qd[4] + pi[69] * qdd[4] + t163;
   tau[5] = fc6 + pi[80] * qd[5] + pi[83] * qdd[5] + t159;
+}
+
+// count states, rows one after the other: puma560_mdh_improved_newton_euler_tau_p for state k at x + k * size
+// ops: per state those of puma560_mdh_improved_newton_euler_tau_p
+extern "C" void puma560_mdh_improved_newton_euler_tau_p_batch(size_t count, const double pi[84], const double* q, const double* qd, const double* qdd, double* DYNGEN_RESTRICT tau) DYNGEN_NOEXCEPT {
+  const size_t W = 8;
+  for (size_t b = 0; b < count; b += W) {
+    const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
+    double in_q[6][8];
+    double in_qd[6][8];
+    double in_qdd[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const size_t k = b + (l < m ? l : m - 1);
+      for (size_t i = 0; i < 6; ++i) in_q[i][l] = q[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qd[i][l] = qd[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qdd[i][l] = qdd[k * 6 + i];
+    }
+    double trig_q[40], trig_s[40], trig_c[40];
+    for (size_t l = 0; l < W; ++l) {
+      trig_q[0 + l] = in_q[1][l];
+      trig_q[8 + l] = in_q[2][l];
+      trig_q[16 + l] = in_q[3][l];
+      trig_q[24 + l] = in_q[4][l];
+      trig_q[32 + l] = in_q[5][l];
+    }
+    dyngen_sincos(trig_q, trig_s, trig_c);
+    double out_tau[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const double q[6] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l]};
+      const double qd[6] = {in_qd[0][l], in_qd[1][l], in_qd[2][l], in_qd[3][l], in_qd[4][l], in_qd[5][l]};
+      const double qdd[6] = {in_qdd[0][l], in_qdd[1][l], in_qdd[2][l], in_qdd[3][l], in_qdd[4][l], in_qdd[5][l]};
+      const double s2 = trig_s[0 + l];
+      const double c2 = trig_c[0 + l];
+      const double s3 = trig_s[8 + l];
+      const double c3 = trig_c[8 + l];
+      const double s4 = trig_s[16 + l];
+      const double c4 = trig_c[16 + l];
+      const double s5 = trig_s[24 + l];
+      const double c5 = trig_c[24 + l];
+      const double s6 = trig_s[32 + l];
+      const double c6 = trig_c[32 + l];
+      double tau[6];
+      (void)pi;
+      (void)q;
+      (void)qd;
+      (void)qdd;
+      const double fc1 = qd[0] > 0.0 ? pi[11] : (qd[0] < 0.0 ? pi[12] : 0.0);
+      const double fc2 = qd[1] > 0.0 ? pi[25] : (qd[1] < 0.0 ? pi[26] : 0.0);
+      const double fc3 = qd[2] > 0.0 ? pi[39] : (qd[2] < 0.0 ? pi[40] : 0.0);
+      const double fc4 = qd[3] > 0.0 ? pi[53] : (qd[3] < 0.0 ? pi[54] : 0.0);
+      const double fc5 = qd[4] > 0.0 ? pi[67] : (qd[4] < 0.0 ? pi[68] : 0.0);
+      const double fc6 = qd[5] > 0.0 ? pi[81] : (qd[5] < 0.0 ? pi[82] : 0.0);
+      const double t1 = pi[74] - pi[76];
+      const double t2 = pi[59] + pi[73];
+      const double t3 = pi[62] + pi[76];
+      const double t4 = pi[60] + pi[76] - pi[65];
+      const double t5 = pi[42] + pi[56] + pi[70];
+      const double t6 = pi[45] + pi[58];
+      const double t7 = pi[48] + pi[65];
+      const double t8 = 0.4331 * t5;
+      const double t9 = 0.4331 * pi[44];
+      const double t10 = -0.4331 * t8;
+      const double t11 = pi[51] - 2.0 * t9 - t10;
+      const double t12 = pi[46] + pi[65] - 2.0 * t9 - t10 - t11;
+      const double t13 = pi[47];
+      const double t14 = pi[50];
+      const double t15 = pi[28] + t5;
+      const double t16 = pi[31] + t8 - pi[44];
+      const double t17 = -0.0203 * t15;
+      const double t18 = pi[29] + t17;
+      const double t19 = -0.0934 * t15;
+      const double t20 = 0.0934 * pi[30];
+      const double t21 = -0.0934 * pi[29];
+      const double t22 = 0.0203 * pi[29];
+      const double t23 = -0.0203 * pi[30];
+      const double t24 = 0.0934 * t19;
+      const double t25 = 0.0203 * t17;
+      const double t26 = pi[37] - 2.0 * (t20 + t22) - t24 - t25;
+      const double t27 = pi[32] + t11 - 2.0 * t20 - t24 - t26;
+      const double t28 = 0.0934 * t18;
+      const double t29 = -0.0203 * t18;
+      const double t30 = 0.0934 * t17 + pi[33] - t21 - t23 - t28;
+      const double t31 = pi[35];
+      const double t32 = 0.0203 * t19 + pi[33] - t21 - t23 - t28;
+      const double t33 = pi[34] + t11 - 2.0 * (t22 + t29) - t25;
+      const double t34 = pi[36];
+      const double t35 = -2.0 * t29;
+      const double t36 = pi[14] + t15;
+      const double t37 = pi[17] + pi[30] + t19;
+      const double t38 = 0.4318 * t36;
+      const double t39 = pi[15] + t38;
+      const double t40 = 0.2435 * t36;
+      const double t41 = -0.2435 * t37;
+      const double t42 = 0.2435 * pi[15];
+      const double t43 = -0.4318 * pi[15];
+      const double t44 = 0.4318 * t37;
+      const double t45 = -0.2435 * t40;
+      const double t46 = -0.4318 * t38;
+      const double t47 = pi[20] + t26 - 2.0 * (t41 + t43) - t45 - t46;
+      const double t48 = pi[18] + t26 - 2.0 * t41 - t45 - t47;
+      const double t49 = -0.2435 * t39;
+      const double t50 = 0.4318 * t39;
+      const double t51 = pi[19];
+      const double t52 = pi[21] - 0.2435 * t38 - t42 - t44 - t49;
+      const double t53 = -2.0 * t50;
+      const double t54 = pi[22];
+      const double t55 = pi[21] - 0.4318 * t40 - t42 - t44 - t49;
+      const double t56 = pi[23] - 2.0 * (t43 + t50) - t46;
+      // ---- link 2, forward, V.1-V.8 ----
+      const double t57 = -qd[0] * s2;
+      const double t58 = -c2 * qd[0];
+      const double t59 = -qd[0] * qd[1];
+      const double t60 = c2 * t59 - qdd[0] * s2;
+      const double t61 = -(c2 * qdd[0] + s2 * t59);
+      const double t62 = qd[1] * qd[1];
+      const double t63 = t58 * t58;
+      const double t64 = t57 * t57;
+      const double t65 = t62 + t63 + t64;
+      const double t66 = t64 - t65;
+      const double t67 = t57 * t58;
+      const double t68 = qdd[1] + t67;
+      const double t69 = qd[1] * t57;
+      const double t70 = t69 - t61;
+      const double t71 = qd[1] * t58;
+      const double t72 = 0.2435 * (t62 - t65) + 0.4318 * t70;
+      const double t73 = 0.2435 * (t61 + t69) + 0.4318 * t66 - 9.80665 * s2;
+      const double t74 = 0.4318 * t68 - 0.2435 * (t60 - t71) - 9.80665 * c2;
+      const double t75 = qd[1] * t55 + t48 * t57 + t51 * t58;
+      const double t76 = qd[1] * t54 + t51 * t57 + t53 * t58;
+      const double t77 = qd[1] * t56 + t52 * t57 + t54 * t58;
+      // ---- link 3, forward, V.1-V.8 ----
+      const double t78 = qd[1] + qd[2];
+      const double t79 = c3 * t57 + s3 * t58;
+      const double t80 = s3 * t57 - c3 * t58;
+      const double t81 = qd[2] * t58 + t60;
+      const double t82 = t61 - qd[2] * t57;
+      const double t83 = qdd[1] + qdd[2];
+      const double t84 = c3 * t81 + s3 * t82;
+      const double t85 = s3 * t81 - c3 * t82;
+      const double t86 = t80 * t80;
+      const double t87 = t78 * t78;
+      const double t88 = t79 * t79;
+      const double t89 = t86 + t87 + t88;
+      const double t90 = t88 - t89;
+      const double t91 = t78 * t79;
+      const double t92 = t85 + t91;
+      const double t93 = t79 * t80;
+      const double t94 = t93 - t83;
+      const double t95 = t78 * t80;
+      const double t96 = 0.0934 * (t85 - t91) + c3 * t73 + s3 * t74 - 0.0203 * t90;
+      const double t97 = t72 - 0.0203 * t92 - 0.0934 * (t87 - t89);
+      const double t98 = s3 * t73 - 0.0203 * t94 - 0.0934 * (t84 + t95) - c3 * t74;
+      const double t99 = t27 * t79 + t31 * t80 + t32 * t78;
+      const double t100 = t30 * t79 + t33 * t78 + t34 * t80;
+      const double t101 = t31 * t79 + t34 * t78 + t35 * t80;
+      // ---- link 4, forward, V.1-V.8 ----
+      const double t102 = qd[3] + t80;
+      const double t103 = c4 * t79 + s4 * t78;
+      const double t104 = c4 * t78 - s4 * t79;
+      const double t105 = qd[3] * t78 + t84;
+      const double t106 = t83 - qd[3] * t79;
+      const double t107 = qdd[3] + t85;
+      const double t108 = c4 * t105 + s4 * t106;
+      const double t109 = c4 * t106 - s4 * t105;
+      const double t110 = t104 * t104;
+      const double t111 = t102 * t102;
+      const double t112 = t103 * t103;
+      const double t113 = t110 + t111 + t112;
+      const double t114 = -t102 * t103;
+      const double t115 = t103 * t104;
+      const double t116 = -t102 * t104;
+      const double t117 = 0.4331 * (t109 - t114) + c4 * t96 + s4 * t97;
+      const double t118 = -(0.4331 * (t111 - t113) + t98);
+      const double t119 = c4 * t97 - 0.4331 * (t108 + t116) - s4 * t96;
+      const double t120 = pi[49] * t104 + t103 * t12 - t102 * t13;
+      const double t121 = t103 * t13 + t104 * t14 - t102 * t7;
+      const double t122 = pi[49] * t103 - t102 * t14;
+      // ---- link 5, forward, V.1-V.8 ----
+      const double t123 = qd[4] + t104;
+      const double t124 = c5 * t103 - s5 * t102;
+      const double t125 = c5 * t102 + s5 * t103;
+      const double t126 = t108 - qd[4] * t102;
+      const double t127 = -(qd[4] * t103 + t107);
+      const double t128 = qdd[4] + t109;
+      const double t129 = c5 * t126 + s5 * t127;
+      const double t130 = s5 * t126 - c5 * t127;
+      const double t131 = t125 * t125;
+      const double t132 = t124 * t124;
+      const double t133 = t123 * t123 + t131 + t132;
+      const double t134 = t124 * t125;
+      const double t135 = c5 * t117 + s5 * t118;
+      const double t136 = s5 * t117 - c5 * t118;
+      const double t137 = pi[61] * t123 + pi[63] * t125 + t124 * t4;
+      const double t138 = pi[61] * t124 + pi[64] * t125 + t123 * t3;
+      const double t139 = pi[63] * t124 + pi[64] * t123;
+      // ---- link 6, forward, V.1-V.8 ----
+      const double t140 = qd[5] + t125;
+      const double t141 = c6 * t124 + s6 * t123;
+      const double t142 = c6 * t123 - s6 * t124;
+      const double t143 = qd[5] * t123 + t129;
+      const double t144 = t128 - qd[5] * t124;
+      const double t145 = qdd[5] + t130;
+      const double t146 = c6 * t143 + s6 * t144;
+      const double t147 = c6 * t144 - s6 * t143;
+      const double t148 = t142 * t142;
+      const double t149 = t141 * t141;
+      const double t150 = t140 * t140 + t148 + t149;
+      const double t151 = t141 * t142;
+      const double t152 = (t149 - t150) * pi[71] - (t145 - t151) * pi[72];
+      const double t153 = (t145 + t151) * pi[71] + (t148 - t150) * pi[72];
+      const double t154 = pi[75] * t142 + pi[77] * t140 + t1 * t141;
+      const double t155 = pi[75] * t141 + pi[78] * t140;
+      const double t156 = pi[77] * t141 + pi[78] * t142 + pi[79] * t140;
+      const double t157 = pi[72] * t136 + pi[75] * t147 + pi[77] * t145 + t1 * t146 + t142 * t156 - t140 * t155;
+      const double t158 = pi[75] * t146 + pi[78] * t145 + t140 * t154 - pi[71] * t136 - t141 * t156;
+      const double t159 = (c6 * t119 - s6 * t135) * pi[71] + pi[77] * t146 + pi[78] * t147 + pi[79] * t145 + t141 * t155 - (c6 * t135 + s6 * t119) * pi[72] - t142 * t154;
+      // ---- link 5, backward, V.9-V.11 ----
+      const double t160 = (t128 + t134) * t2 + (t132 - t133) * pi[57] + c6 * t152 - s6 * t153;
+      const double t161 = (t131 - t133) * t2 + (t140 * t141 - t147) * pi[71] + (t140 * t142 + t146) * pi[72] - (t128 - t134) * pi[57];
+      const double t162 = c6 * t157 + pi[61] * t128 + pi[63] * t130 + t123 * t139 + t129 * t4 - s6 * t158 - t119 * t2 - t125 * t138;
+      const double t163 = c6 * t158 + pi[61] * t129 + pi[64] * t130 + s6 * t157 + t125 * t137 + t128 * t3 + t135 * t2 - pi[57] * t136 - t124 * t139;
+      const double t164 = pi[57] * t119 + pi[63] * t129 + pi[64] * t128 + t124 * t138 + t159 - t123 * t137;
+      // ---- link 4, backward, V.9-V.11 ----
+      const double t165 = (t112 - t113) * pi[43] + c5 * t160 + s5 * t161 - (t107 - t115) * t6;
+      const double t166 = (t107 + t115) * pi[43] + (t110 - t113) * t6 + (t123 * t124 + t130) * pi[57] + (t123 * t125 - t129) * t2 + c6 * t153 + s6 * t152;
+      const double t167 = c5 * t162 + pi[49] * t109 + s5 * t164 + t108 * t12 - 0.4331 * t166 - t102 * t122 - t104 * t121 - t107 * t13 - t118 * t6;
+      const double t168 = s5 * t162 + t104 * t120 + t108 * t13 + t109 * t14 + t117 * t6 - c5 * t164 - pi[43] * t119 - t103 * t122 - t107 * t7;
+      const double t169 = 0.4331 * t165 + pi[43] * t118 + pi[49] * t108 + t102 * t120 + t103 * t121 + t163 - t107 * t14;
+      // ---- link 3, backward, V.9-V.11 ----
+      const double t170 = (t83 + t93) * t16 + c4 * t165 + t18 * t90 - s4 * t166;
+      const double t171 = c4 * t166 + s4 * t165 + t18 * t92 - (t84 - t95) * t16;
+      const double t172 = (t108 - t116) * t6 + (t86 - t89) * t16 + c5 * t161 + t18 * t94 - (t109 + t114) * pi[43] - s5 * t160;
+      const double t173 = c4 * t167 + t101 * t78 + t27 * t84 + t31 * t85 + t32 * t83 - 0.0934 * t172 - s4 * t169 - t100 * t80 - t16 * t97;
+      const double t174 = 0.0203 * t172 + c4 * t169 + s4 * t167 + t16 * t96 + t30 * t84 + t33 * t83 + t34 * t85 + t80 * t99 - t101 * t79 - t18 * t98;
+      const double t175 = 0.0934 * t170 + t100 * t79 + t18 * t97 + t31 * t84 + t34 * t83 + t35 * t85 - 0.0203 * t171 - t168 - t78 * t99;
+      // ---- link 2, backward, V.9-V.11 ----
+      const double t176 = (t63 - t65) * pi[16] + s3 * t170 + t39 * t68 - c3 * t172;
+      tau[0] = (0.2435 * ((qdd[1] - t67) * pi[16] - c3 * t170 - s3 * t172 - t39 * t66) + 0.4318 * ((t60 + t71) * pi[16] + t171 + t39 * t70) + c3 * t175 + t39 * t72 + t57 * t77 - qd[1] * t75 - qdd[1] * t54 - s3 * t173 - t51 * t60 - t53 * t61) * c2 + (0.2435 * t176 + qd[1] * t76 - c3 * t173 - pi[16] * t72 - qdd[1] * t55 - s3 * t175 - t48 * t60 - t51 * t61 - t58 * t77) * s2 + (pi[6] + t47) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0];
+      tau[1] = 0.4318 * t176 + fc2 + pi[24] * qd[1] + pi[27] * qdd[1] + qdd[1] * t56 + t174 + t39 * t74 + t52 * t60 + t54 * t61 + t57 * t76 - pi[16] * t73 - t58 * t75;
+      tau[2] = fc3 + pi[38] * qd[2] + pi[41] * qdd[2] + t174;
+      tau[3] = fc4 + pi[52] * qd[3] + pi[55] * qdd[3] - t168;
+      tau[4] = fc5 + pi[66] * qd[4] + pi[69] * qdd[4] + t163;
+      tau[5] = fc6 + pi[80] * qd[5] + pi[83] * qdd[5] + t159;
+      out_tau[0][l] = tau[0];
+      out_tau[1][l] = tau[1];
+      out_tau[2][l] = tau[2];
+      out_tau[3][l] = tau[3];
+      out_tau[4][l] = tau[4];
+      out_tau[5][l] = tau[5];
+    }
+    for (size_t l = 0; l < m; ++l) {
+      for (size_t i = 0; i < 6; ++i) tau[(b + l) * 6 + i] = out_tau[i][l];
+    }
+  }
+}
+
+// count states, rows one after the other: puma560_mdh_improved_newton_euler_tau_p for state k at x + k * size
+// ops: per state those of puma560_mdh_improved_newton_euler_tau_p
+extern "C" void puma560_mdh_improved_newton_euler_tau_p_batch_f(size_t count, const float pi[84], const float* q, const float* qd, const float* qdd, float* DYNGEN_RESTRICT tau) DYNGEN_NOEXCEPT {
+  const size_t W = 8;
+  for (size_t b = 0; b < count; b += W) {
+    const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
+    float in_q[6][8];
+    float in_qd[6][8];
+    float in_qdd[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const size_t k = b + (l < m ? l : m - 1);
+      for (size_t i = 0; i < 6; ++i) in_q[i][l] = q[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qd[i][l] = qd[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qdd[i][l] = qdd[k * 6 + i];
+    }
+    float trig_q[40], trig_s[40], trig_c[40];
+    for (size_t l = 0; l < W; ++l) {
+      trig_q[0 + l] = in_q[1][l];
+      trig_q[8 + l] = in_q[2][l];
+      trig_q[16 + l] = in_q[3][l];
+      trig_q[24 + l] = in_q[4][l];
+      trig_q[32 + l] = in_q[5][l];
+    }
+    for (size_t i = 0; i < 40; ++i) {
+      trig_s[i] = std::sin(trig_q[i]);
+      trig_c[i] = std::cos(trig_q[i]);
+    }
+    float out_tau[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const float q[6] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l]};
+      const float qd[6] = {in_qd[0][l], in_qd[1][l], in_qd[2][l], in_qd[3][l], in_qd[4][l], in_qd[5][l]};
+      const float qdd[6] = {in_qdd[0][l], in_qdd[1][l], in_qdd[2][l], in_qdd[3][l], in_qdd[4][l], in_qdd[5][l]};
+      const float s2 = trig_s[0 + l];
+      const float c2 = trig_c[0 + l];
+      const float s3 = trig_s[8 + l];
+      const float c3 = trig_c[8 + l];
+      const float s4 = trig_s[16 + l];
+      const float c4 = trig_c[16 + l];
+      const float s5 = trig_s[24 + l];
+      const float c5 = trig_c[24 + l];
+      const float s6 = trig_s[32 + l];
+      const float c6 = trig_c[32 + l];
+      float tau[6];
+      (void)pi;
+      (void)q;
+      (void)qd;
+      (void)qdd;
+      const float fc1 = qd[0] > 0.0f ? pi[11] : (qd[0] < 0.0f ? pi[12] : 0.0f);
+      const float fc2 = qd[1] > 0.0f ? pi[25] : (qd[1] < 0.0f ? pi[26] : 0.0f);
+      const float fc3 = qd[2] > 0.0f ? pi[39] : (qd[2] < 0.0f ? pi[40] : 0.0f);
+      const float fc4 = qd[3] > 0.0f ? pi[53] : (qd[3] < 0.0f ? pi[54] : 0.0f);
+      const float fc5 = qd[4] > 0.0f ? pi[67] : (qd[4] < 0.0f ? pi[68] : 0.0f);
+      const float fc6 = qd[5] > 0.0f ? pi[81] : (qd[5] < 0.0f ? pi[82] : 0.0f);
+      const float t1 = pi[74] - pi[76];
+      const float t2 = pi[59] + pi[73];
+      const float t3 = pi[62] + pi[76];
+      const float t4 = pi[60] + pi[76] - pi[65];
+      const float t5 = pi[42] + pi[56] + pi[70];
+      const float t6 = pi[45] + pi[58];
+      const float t7 = pi[48] + pi[65];
+      const float t8 = 0.4331f * t5;
+      const float t9 = 0.4331f * pi[44];
+      const float t10 = -0.4331f * t8;
+      const float t11 = pi[51] - 2.0f * t9 - t10;
+      const float t12 = pi[46] + pi[65] - 2.0f * t9 - t10 - t11;
+      const float t13 = pi[47];
+      const float t14 = pi[50];
+      const float t15 = pi[28] + t5;
+      const float t16 = pi[31] + t8 - pi[44];
+      const float t17 = -0.0203f * t15;
+      const float t18 = pi[29] + t17;
+      const float t19 = -0.0934f * t15;
+      const float t20 = 0.0934f * pi[30];
+      const float t21 = -0.0934f * pi[29];
+      const float t22 = 0.0203f * pi[29];
+      const float t23 = -0.0203f * pi[30];
+      const float t24 = 0.0934f * t19;
+      const float t25 = 0.0203f * t17;
+      const float t26 = pi[37] - 2.0f * (t20 + t22) - t24 - t25;
+      const float t27 = pi[32] + t11 - 2.0f * t20 - t24 - t26;
+      const float t28 = 0.0934f * t18;
+      const float t29 = -0.0203f * t18;
+      const float t30 = 0.0934f * t17 + pi[33] - t21 - t23 - t28;
+      const float t31 = pi[35];
+      const float t32 = 0.0203f * t19 + pi[33] - t21 - t23 - t28;
+      const float t33 = pi[34] + t11 - 2.0f * (t22 + t29) - t25;
+      const float t34 = pi[36];
+      const float t35 = -2.0f * t29;
+      const float t36 = pi[14] + t15;
+      const float t37 = pi[17] + pi[30] + t19;
+      const float t38 = 0.4318f * t36;
+      const float t39 = pi[15] + t38;
+      const float t40 = 0.2435f * t36;
+      const float t41 = -0.2435f * t37;
+      const float t42 = 0.2435f * pi[15];
+      const float t43 = -0.4318f * pi[15];
+      const float t44 = 0.4318f * t37;
+      const float t45 = -0.2435f * t40;
+      const float t46 = -0.4318f * t38;
+      const float t47 = pi[20] + t26 - 2.0f * (t41 + t43) - t45 - t46;
+      const float t48 = pi[18] + t26 - 2.0f * t41 - t45 - t47;
+      const float t49 = -0.2435f * t39;
+      const float t50 = 0.4318f * t39;
+      const float t51 = pi[19];
+      const float t52 = pi[21] - 0.2435f * t38 - t42 - t44 - t49;
+      const float t53 = -2.0f * t50;
+      const float t54 = pi[22];
+      const float t55 = pi[21] - 0.4318f * t40 - t42 - t44 - t49;
+      const float t56 = pi[23] - 2.0f * (t43 + t50) - t46;
+      // ---- link 2, forward, V.1-V.8 ----
+      const float t57 = -qd[0] * s2;
+      const float t58 = -c2 * qd[0];
+      const float t59 = -qd[0] * qd[1];
+      const float t60 = c2 * t59 - qdd[0] * s2;
+      const float t61 = -(c2 * qdd[0] + s2 * t59);
+      const float t62 = qd[1] * qd[1];
+      const float t63 = t58 * t58;
+      const float t64 = t57 * t57;
+      const float t65 = t62 + t63 + t64;
+      const float t66 = t64 - t65;
+      const float t67 = t57 * t58;
+      const float t68 = qdd[1] + t67;
+      const float t69 = qd[1] * t57;
+      const float t70 = t69 - t61;
+      const float t71 = qd[1] * t58;
+      const float t72 = 0.2435f * (t62 - t65) + 0.4318f * t70;
+      const float t73 = 0.2435f * (t61 + t69) + 0.4318f * t66 - 9.80665f * s2;
+      const float t74 = 0.4318f * t68 - 0.2435f * (t60 - t71) - 9.80665f * c2;
+      const float t75 = qd[1] * t55 + t48 * t57 + t51 * t58;
+      const float t76 = qd[1] * t54 + t51 * t57 + t53 * t58;
+      const float t77 = qd[1] * t56 + t52 * t57 + t54 * t58;
+      // ---- link 3, forward, V.1-V.8 ----
+      const float t78 = qd[1] + qd[2];
+      const float t79 = c3 * t57 + s3 * t58;
+      const float t80 = s3 * t57 - c3 * t58;
+      const float t81 = qd[2] * t58 + t60;
+      const float t82 = t61 - qd[2] * t57;
+      const float t83 = qdd[1] + qdd[2];
+      const float t84 = c3 * t81 + s3 * t82;
+      const float t85 = s3 * t81 - c3 * t82;
+      const float t86 = t80 * t80;
+      const float t87 = t78 * t78;
+      const float t88 = t79 * t79;
+      const float t89 = t86 + t87 + t88;
+      const float t90 = t88 - t89;
+      const float t91 = t78 * t79;
+      const float t92 = t85 + t91;
+      const float t93 = t79 * t80;
+      const float t94 = t93 - t83;
+      const float t95 = t78 * t80;
+      const float t96 = 0.0934f * (t85 - t91) + c3 * t73 + s3 * t74 - 0.0203f * t90;
+      const float t97 = t72 - 0.0203f * t92 - 0.0934f * (t87 - t89);
+      const float t98 = s3 * t73 - 0.0203f * t94 - 0.0934f * (t84 + t95) - c3 * t74;
+      const float t99 = t27 * t79 + t31 * t80 + t32 * t78;
+      const float t100 = t30 * t79 + t33 * t78 + t34 * t80;
+      const float t101 = t31 * t79 + t34 * t78 + t35 * t80;
+      // ---- link 4, forward, V.1-V.8 ----
+      const float t102 = qd[3] + t80;
+      const float t103 = c4 * t79 + s4 * t78;
+      const float t104 = c4 * t78 - s4 * t79;
+      const float t105 = qd[3] * t78 + t84;
+      const float t106 = t83 - qd[3] * t79;
+      const float t107 = qdd[3] + t85;
+      const float t108 = c4 * t105 + s4 * t106;
+      const float t109 = c4 * t106 - s4 * t105;
+      const float t110 = t104 * t104;
+      const float t111 = t102 * t102;
+      const float t112 = t103 * t103;
+      const float t113 = t110 + t111 + t112;
+      const float t114 = -t102 * t103;
+      const float t115 = t103 * t104;
+      const float t116 = -t102 * t104;
+      const float t117 = 0.4331f * (t109 - t114) + c4 * t96 + s4 * t97;
+      const float t118 = -(0.4331f * (t111 - t113) + t98);
+      const float t119 = c4 * t97 - 0.4331f * (t108 + t116) - s4 * t96;
+      const float t120 = pi[49] * t104 + t103 * t12 - t102 * t13;
+      const float t121 = t103 * t13 + t104 * t14 - t102 * t7;
+      const float t122 = pi[49] * t103 - t102 * t14;
+      // ---- link 5, forward, V.1-V.8 ----
+      const float t123 = qd[4] + t104;
+      const float t124 = c5 * t103 - s5 * t102;
+      const float t125 = c5 * t102 + s5 * t103;
+      const float t126 = t108 - qd[4] * t102;
+      const float t127 = -(qd[4] * t103 + t107);
+      const float t128 = qdd[4] + t109;
+      const float t129 = c5 * t126 + s5 * t127;
+      const float t130 = s5 * t126 - c5 * t127;
+      const float t131 = t125 * t125;
+      const float t132 = t124 * t124;
+      const float t133 = t123 * t123 + t131 + t132;
+      const float t134 = t124 * t125;
+      const float t135 = c5 * t117 + s5 * t118;
+      const float t136 = s5 * t117 - c5 * t118;
+      const float t137 = pi[61] * t123 + pi[63] * t125 + t124 * t4;
+      const float t138 = pi[61] * t124 + pi[64] * t125 + t123 * t3;
+      const float t139 = pi[63] * t124 + pi[64] * t123;
+      // ---- link 6, forward, V.1-V.8 ----
+      const float t140 = qd[5] + t125;
+      const float t141 = c6 * t124 + s6 * t123;
+      const float t142 = c6 * t123 - s6 * t124;
+      const float t143 = qd[5] * t123 + t129;
+      const float t144 = t128 - qd[5] * t124;
+      const float t145 = qdd[5] + t130;
+      const float t146 = c6 * t143 + s6 * t144;
+      const float t147 = c6 * t144 - s6 * t143;
+      const float t148 = t142 * t142;
+      const float t149 = t141 * t141;
+      const float t150 = t140 * t140 + t148 + t149;
+      const float t151 = t141 * t142;
+      const float t152 = (t149 - t150) * pi[71] - (t145 - t151) * pi[72];
+      const float t153 = (t145 + t151) * pi[71] + (t148 - t150) * pi[72];
+      const float t154 = pi[75] * t142 + pi[77] * t140 + t1 * t141;
+      const float t155 = pi[75] * t141 + pi[78] * t140;
+      const float t156 = pi[77] * t141 + pi[78] * t142 + pi[79] * t140;
+      const float t157 = pi[72] * t136 + pi[75] * t147 + pi[77] * t145 + t1 * t146 + t142 * t156 - t140 * t155;
+      const float t158 = pi[75] * t146 + pi[78] * t145 + t140 * t154 - pi[71] * t136 - t141 * t156;
+      const float t159 = (c6 * t119 - s6 * t135) * pi[71] + pi[77] * t146 + pi[78] * t147 + pi[79] * t145 + t141 * t155 - (c6 * t135 + s6 * t119) * pi[72] - t142 * t154;
+      // ---- link 5, backward, V.9-V.11 ----
+      const float t160 = (t128 + t134) * t2 + (t132 - t133) * pi[57] + c6 * t152 - s6 * t153;
+      const float t161 = (t131 - t133) * t2 + (t140 * t141 - t147) * pi[71] + (t140 * t142 + t146) * pi[72] - (t128 - t134) * pi[57];
+      const float t162 = c6 * t157 + pi[61] * t128 + pi[63] * t130 + t123 * t139 + t129 * t4 - s6 * t158 - t119 * t2 - t125 * t138;
+      const float t163 = c6 * t158 + pi[61] * t129 + pi[64] * t130 + s6 * t157 + t125 * t137 + t128 * t3 + t135 * t2 - pi[57] * t136 - t124 * t139;
+      const float t164 = pi[57] * t119 + pi[63] * t129 + pi[64] * t128 + t124 * t138 + t159 - t123 * t137;
+      // ---- link 4, backward, V.9-V.11 ----
+      const float t165 = (t112 - t113) * pi[43] + c5 * t160 + s5 * t161 - (t107 - t115) * t6;
+      const float t166 = (t107 + t115) * pi[43] + (t110 - t113) * t6 + (t123 * t124 + t130) * pi[57] + (t123 * t125 - t129) * t2 + c6 * t153 + s6 * t152;
+      const float t167 = c5 * t162 + pi[49] * t109 + s5 * t164 + t108 * t12 - 0.4331f * t166 - t102 * t122 - t104 * t121 - t107 * t13 - t118 * t6;
+      const float t168 = s5 * t162 + t104 * t120 + t108 * t13 + t109 * t14 + t117 * t6 - c5 * t164 - pi[43] * t119 - t103 * t122 - t107 * t7;
+      const float t169 = 0.4331f * t165 + pi[43] * t118 + pi[49] * t108 + t102 * t120 + t103 * t121 + t163 - t107 * t14;
+      // ---- link 3, backward, V.9-V.11 ----
+      const float t170 = (t83 + t93) * t16 + c4 * t165 + t18 * t90 - s4 * t166;
+      const float t171 = c4 * t166 + s4 * t165 + t18 * t92 - (t84 - t95) * t16;
+      const float t172 = (t108 - t116) * t6 + (t86 - t89) * t16 + c5 * t161 + t18 * t94 - (t109 + t114) * pi[43] - s5 * t160;
+      const float t173 = c4 * t167 + t101 * t78 + t27 * t84 + t31 * t85 + t32 * t83 - 0.0934f * t172 - s4 * t169 - t100 * t80 - t16 * t97;
+      const float t174 = 0.0203f * t172 + c4 * t169 + s4 * t167 + t16 * t96 + t30 * t84 + t33 * t83 + t34 * t85 + t80 * t99 - t101 * t79 - t18 * t98;
+      const float t175 = 0.0934f * t170 + t100 * t79 + t18 * t97 + t31 * t84 + t34 * t83 + t35 * t85 - 0.0203f * t171 - t168 - t78 * t99;
+      // ---- link 2, backward, V.9-V.11 ----
+      const float t176 = (t63 - t65) * pi[16] + s3 * t170 + t39 * t68 - c3 * t172;
+      tau[0] = (0.2435f * ((qdd[1] - t67) * pi[16] - c3 * t170 - s3 * t172 - t39 * t66) + 0.4318f * ((t60 + t71) * pi[16] + t171 + t39 * t70) + c3 * t175 + t39 * t72 + t57 * t77 - qd[1] * t75 - qdd[1] * t54 - s3 * t173 - t51 * t60 - t53 * t61) * c2 + (0.2435f * t176 + qd[1] * t76 - c3 * t173 - pi[16] * t72 - qdd[1] * t55 - s3 * t175 - t48 * t60 - t51 * t61 - t58 * t77) * s2 + (pi[6] + t47) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0];
+      tau[1] = 0.4318f * t176 + fc2 + pi[24] * qd[1] + pi[27] * qdd[1] + qdd[1] * t56 + t174 + t39 * t74 + t52 * t60 + t54 * t61 + t57 * t76 - pi[16] * t73 - t58 * t75;
+      tau[2] = fc3 + pi[38] * qd[2] + pi[41] * qdd[2] + t174;
+      tau[3] = fc4 + pi[52] * qd[3] + pi[55] * qdd[3] - t168;
+      tau[4] = fc5 + pi[66] * qd[4] + pi[69] * qdd[4] + t163;
+      tau[5] = fc6 + pi[80] * qd[5] + pi[83] * qdd[5] + t159;
+      out_tau[0][l] = tau[0];
+      out_tau[1][l] = tau[1];
+      out_tau[2][l] = tau[2];
+      out_tau[3][l] = tau[3];
+      out_tau[4][l] = tau[4];
+      out_tau[5][l] = tau[5];
+    }
+    for (size_t l = 0; l < m; ++l) {
+      for (size_t i = 0; i < 6; ++i) tau[(b + l) * 6 + i] = out_tau[i][l];
+    }
+  }
 }
 
 

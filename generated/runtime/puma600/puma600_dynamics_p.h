@@ -5,16 +5,42 @@
  * Inverse dynamics of the 6-joint arm "puma600": joint torques tau from q, qd, qdd,
  * by improved_newton_euler,
  * with the dynamic parameters an argument pi[PUMA600_PARAMETERS] (suffix _p): per link, link 1
- * first, m, m*rbar (3), inertia about the link origin (Ixx Ixy Ixz Iyy Iyz Izz), viscous,
+ * first, m, m*rbar (3), inertia about the link origin (Ixx Ixy Iyy Ixz Iyz Izz, Pinocchio's order; Ixy = -sum m x y), viscous,
  * Coulomb for qd > 0, for qd < 0, rotor inertia (runtime/include/dyngen/parameters.hpp);
  * puma600_parameters() of the baked regressor file gives the robot file's pi.
  * Arrays hold one value per joint, joint 1 first; D is row-major. Every function has a float twin with the suffix _f.
  * The _tau_sc variants take s[i] = sin q_i and c[i] = cos q_i instead of q, for controllers
  * that have them already; for a prismatic joint i, s[i] carries q_i and c[i] is unused.
+ * The _batch functions take count states, each input and output a row per state one after the
+ * other (state k's q at q + k * DOF; an n x n output at k * DOF * DOF), and are vectorized across
+ * states (8 per block), each lane running the single call's statements. The forward dynamics'
+ * batch writes status[k], state k's return value of the single call, unless status is NULL, and
+ * returns the number of states whose status is not 0.
  * C-callable, no allocation.
  */
 #ifndef PUMA600_DYNAMICS_P_H
 #define PUMA600_DYNAMICS_P_H
+
+#include <stddef.h> /* size_t, of the _batch functions */
+
+/* Outputs are restrict pointers (they must not alias an input or each other); in C++ the
+ * functions are noexcept. The same definitions in every dyngen header. */
+#ifndef DYNGEN_RESTRICT
+#if defined(__cplusplus)
+#define DYNGEN_RESTRICT __restrict
+#elif defined(__STDC_VERSION__) && __STDC_VERSION__ >= 199901L
+#define DYNGEN_RESTRICT restrict
+#else
+#define DYNGEN_RESTRICT
+#endif
+#endif
+#ifndef DYNGEN_NOEXCEPT
+#if defined(__cplusplus) && __cplusplus >= 201103L
+#define DYNGEN_NOEXCEPT noexcept
+#else
+#define DYNGEN_NOEXCEPT
+#endif
+#endif
 
 #ifdef __cplusplus
 extern "C" {
@@ -24,13 +50,17 @@ extern "C" {
 
 #define PUMA600_PARAMETERS 84 /* entries of pi[] */
 /* tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included); parameters pi[] at run time */
-void puma600_improved_newton_euler_tau_p(const double pi[84], const double q[6], const double qd[6], const double qdd[6], double tau[6]);
-void puma600_improved_newton_euler_tau_p_f(const float pi[84], const float q[6], const float qd[6], const float qdd[6], float tau[6]);
-void puma600_improved_newton_euler_tau_p_sc(const double pi[84], const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]);
-void puma600_improved_newton_euler_tau_p_sc_f(const float pi[84], const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]);
+void puma600_improved_newton_euler_tau_p(const double pi[84], const double q[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT;
+void puma600_improved_newton_euler_tau_p_f(const float pi[84], const float q[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT;
+void puma600_improved_newton_euler_tau_p_sc(const double pi[84], const double s[6], const double c[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT;
+void puma600_improved_newton_euler_tau_p_sc_f(const float pi[84], const float s[6], const float c[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT;
+void puma600_improved_newton_euler_tau_p_batch(size_t count, const double pi[84], const double* q, const double* qd, const double* qdd, double* DYNGEN_RESTRICT tau) DYNGEN_NOEXCEPT;
+void puma600_improved_newton_euler_tau_p_batch_f(size_t count, const float pi[84], const float* q, const float* qd, const float* qdd, float* DYNGEN_RESTRICT tau) DYNGEN_NOEXCEPT;
 /* qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3); parameters pi[] at run time */
-int puma600_forward_dynamics_p(const double pi[84], const double q[6], const double qd[6], const double tau[6], double qdd[6]);
-int puma600_forward_dynamics_p_f(const float pi[84], const float q[6], const float qd[6], const float tau[6], float qdd[6]);
+int puma600_forward_dynamics_p(const double pi[84], const double q[6], const double qd[6], const double tau[6], double* DYNGEN_RESTRICT qdd /* [6] */) DYNGEN_NOEXCEPT;
+int puma600_forward_dynamics_p_f(const float pi[84], const float q[6], const float qd[6], const float tau[6], float* DYNGEN_RESTRICT qdd /* [6] */) DYNGEN_NOEXCEPT;
+size_t puma600_forward_dynamics_p_batch(size_t count, const double pi[84], const double* q, const double* qd, const double* tau, double* DYNGEN_RESTRICT qdd, int* status) DYNGEN_NOEXCEPT;
+size_t puma600_forward_dynamics_p_batch_f(size_t count, const float pi[84], const float* q, const float* qd, const float* tau, float* DYNGEN_RESTRICT qdd, int* status) DYNGEN_NOEXCEPT;
 
 #ifdef __cplusplus
 }

@@ -116,7 +116,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 
 // qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3); parameters pi[] at run time
 // ops: 508 mul, 471 add, 6 div, 4 sin, 4 cos
-extern "C" int stanford_forward_dynamics_p(const double pi[84], const double q[6], const double qd[6], const double tau[6], double qdd[6]) {
+extern "C" int stanford_forward_dynamics_p(const double pi[84], const double q[6], const double qd[6], const double tau[6], double* DYNGEN_RESTRICT qdd /* [6] */) DYNGEN_NOEXCEPT {
   (void)pi;
   (void)q;
   (void)qd;
@@ -141,15 +141,15 @@ extern "C" int stanford_forward_dynamics_p(const double pi[84], const double q[6
   const double t1 = 0.263 * pi[70];
   const double t2 = -0.263 * pi[73];
   const double t3 = -0.263 * t1;
-  const double t4 = pi[77] - 2.0 * t2 - t3;
+  const double t4 = pi[76] - 2.0 * t2 - t3;
   const double t5 = pi[74] - 2.0 * t2 - t3 - t4;
-  const double t6 = pi[76];
+  const double t6 = pi[77];
   const double t7 = pi[78];
   const double t8 = pi[59] + pi[73] + t1;
-  const double t9 = pi[63] + t4;
+  const double t9 = pi[62] + t4;
   const double t10 = pi[60] + t4 - pi[65];
   const double t11 = pi[45] + pi[58];
-  const double t12 = pi[49] + pi[65];
+  const double t12 = pi[48] + pi[65];
   const double t13 = pi[46] + pi[65] - pi[51];
   const double t14 = pi[28] + pi[42] + pi[56] + pi[70];
   const double t15 = pi[31] - pi[44];
@@ -161,14 +161,14 @@ extern "C" int stanford_forward_dynamics_p(const double pi[84], const double q[6
   const double t21 = 0.0203 * t16;
   const double t22 = t16 - t17;
   const double t23 = 0.0406 * t17 - t21;
-  const double t24 = pi[20] + pi[36];
-  const double t25 = pi[21] + pi[32] + pi[51];
+  const double t24 = pi[21] + pi[36];
+  const double t25 = pi[20] + pi[32] + pi[51];
   const double t26 = -0.154 * pi[16];
   const double t27 = -0.023716 * pi[14];
   const double t28 = pi[23] + pi[37] - 2.0 * (t18 + t26) - t21 - t27;
-  const double t29 = pi[18] + pi[35] + pi[51] - 2.0 * (t18 + t26) - t21 - t27 - t28;
+  const double t29 = pi[18] + pi[34] + pi[51] - 2.0 * (t18 + t26) - t21 - t27 - t28;
   const double t30 = pi[19] - pi[33] - t19;
-  const double t31 = pi[22] - pi[34] - t20;
+  const double t31 = pi[22] - pi[35] - t20;
   // ---- link 2, forward, V.1-V.8 ----
   const double t32 = -qd[0] * s2;
   const double t33 = c2 * qd[0];
@@ -215,9 +215,9 @@ extern "C" int stanford_forward_dynamics_p(const double pi[84], const double q[6
   const double t72 = t63 * t64;
   const double t73 = c4 * t56 + s4 * t57;
   const double t74 = c4 * t57 - s4 * t56;
-  const double t75 = pi[48] * t64 + t13 * t63 - pi[47] * t62;
+  const double t75 = pi[49] * t64 + t13 * t63 - pi[47] * t62;
   const double t76 = pi[47] * t63 + pi[50] * t64 - t12 * t62;
-  const double t77 = pi[48] * t63 - pi[50] * t62;
+  const double t77 = pi[49] * t63 - pi[50] * t62;
   // ---- link 5, forward, V.1-V.8 ----
   const double t78 = qd[4] + t64;
   const double t79 = c5 * t63 - s5 * t62;
@@ -232,9 +232,9 @@ extern "C" int stanford_forward_dynamics_p(const double pi[84], const double q[6
   const double t88 = t79 * t80;
   const double t89 = c5 * t73 - s5 * t58;
   const double t90 = c5 * t58 + s5 * t73;
-  const double t91 = pi[61] * t78 + pi[62] * t80 + t10 * t79;
+  const double t91 = pi[61] * t78 + pi[63] * t80 + t10 * t79;
   const double t92 = pi[61] * t79 + pi[64] * t80 + t78 * t9;
-  const double t93 = pi[62] * t79 + pi[64] * t78;
+  const double t93 = pi[63] * t79 + pi[64] * t78;
   // ---- link 6, forward, V.1-V.8 ----
   const double t94 = qd[5] + t80;
   const double t95 = c6 * t79 + s6 * t78;
@@ -263,15 +263,15 @@ extern "C" int stanford_forward_dynamics_p(const double pi[84], const double q[6
   // ---- link 5, backward, V.9-V.11 ----
   const double t117 = (t68 + t88) * t8 + (t86 - t87) * pi[57] + c6 * t109 - s6 * t110;
   const double t118 = (t107 + t99) * pi[72] + (t85 - t87) * t8 - (t100 - t106) * pi[71] - (t68 - t88) * pi[57];
-  const double t119 = c6 * t115 + pi[61] * t68 + pi[62] * t84 + t10 * t83 + t78 * t93 - s6 * t116 - t74 * t8 - t80 * t92;
+  const double t119 = c6 * t115 + pi[61] * t68 + pi[63] * t84 + t10 * t83 + t78 * t93 - s6 * t116 - t74 * t8 - t80 * t92;
   const double t120 = c6 * t116 + pi[61] * t83 + pi[64] * t84 + s6 * t115 + t68 * t9 + t8 * t89 + t80 * t91 - pi[57] * t90 - t79 * t93;
-  const double t121 = pi[57] * t74 + pi[62] * t83 + pi[64] * t68 + t114 + t79 * t92 - t78 * t91;
+  const double t121 = pi[57] * t74 + pi[63] * t83 + pi[64] * t68 + t114 + t79 * t92 - t78 * t91;
   // ---- link 4, backward, V.9-V.11 ----
   const double t122 = (t70 - t71) * pi[43] + c5 * t117 + s5 * t118 - (t36 - t72) * t11;
   const double t123 = (t36 + t72) * pi[43] + (t69 - t71) * t11 + (t78 * t79 + t84) * pi[57] + (t78 * t80 - t83) * t8 + c6 * t110 + s6 * t109;
-  const double t124 = c5 * t119 + pi[48] * t68 + s5 * t121 + t11 * t58 + t13 * t67 - pi[47] * t36 - t62 * t77 - t64 * t76;
+  const double t124 = c5 * t119 + pi[49] * t68 + s5 * t121 + t11 * t58 + t13 * t67 - pi[47] * t36 - t62 * t77 - t64 * t76;
   const double t125 = pi[47] * t67 + pi[50] * t68 + s5 * t119 + t11 * t73 + t64 * t75 - c5 * t121 - pi[43] * t74 - t12 * t36 - t63 * t77;
-  const double t126 = pi[48] * t67 + t120 + t62 * t75 + t63 * t76 - pi[43] * t58 - pi[50] * t36;
+  const double t126 = pi[49] * t67 + t120 + t62 * t75 + t63 * t76 - pi[43] * t58 - pi[50] * t36;
   // ---- link 3, backward, V.9-V.11 ----
   const double t127 = (t39 - t53) * pi[30] + c4 * t123 + s4 * t122 + t14 * t57 + t15 * t42 - t22 * t43;
   const double t128 = (t62 * t63 - t68) * pi[43] + (t62 * t64 + t67) * t11 + c5 * t118 + pi[30] * t42 + t14 * t58 + t15 * t55 - s5 * t117 - t22 * t45;
@@ -298,7 +298,7 @@ extern "C" int stanford_forward_dynamics_p(const double pi[84], const double q[6
   const double t147 = pi[57] + t131;
   const double t148 = c6 * t134 + t10 - s6 * t135;
   const double t149 = c6 * t135 + pi[61] + s6 * t134;
-  const double t150 = pi[62] + t136;
+  const double t150 = pi[63] + t136;
   const double t151 = (s6 * t5 + t135) * s6 + t9 - c6 * t133;
   const double t152 = pi[64] + t137;
   const double t153 = c5 * t147 + s5 * t8;
@@ -319,7 +319,7 @@ extern "C" int stanford_forward_dynamics_p(const double pi[84], const double q[6
   const double t167 = t11 + t132;
   const double t168 = c5 * t156 + s5 * t160 + t13;
   const double t169 = pi[47] + s5 * t156 - c5 * t160;
-  const double t170 = pi[48] + t158;
+  const double t170 = pi[49] + t158;
   const double t171 = (s5 * t148 + t157) * s5 + t12 - (t141 + t155) * c5;
   const double t172 = pi[50] + t159;
   const double t173 = c4 * t166 - s4 * t167;
@@ -352,7 +352,7 @@ extern "C" int stanford_forward_dynamics_p(const double pi[84], const double q[6
   const double t198 = -((0.0203 * t185 + q[2] * t186 + t178 + t20 + t31 - 0.154 * (pi[17] + t187)) * c2 + (0.1337 * t184 + 0.154 * pi[15] + c4 * t180 + s4 * t176 - t19 - t30) * s2);
   const double t199 = c4 * t176 + pi[27] + t25 - s4 * t180 - t188 - t190;
   // ---- link 1, composite body, column of D ----
-  const double t200 = (((s4 * t168 + t177) * s4 + (t163 - t175) * c4 + t23 + t29 - t188 - t189 - t190 - t191 - t196 - t197) * s2 - c2 * t195) * s2 + ((t171 + t23 - t189 - t191 - t196 - t197) * c2 - s2 * t195) * c2 + pi[13] + pi[7] + t28;
+  const double t200 = (((s4 * t168 + t177) * s4 + (t163 - t175) * c4 + t23 + t29 - t188 - t189 - t190 - t191 - t196 - t197) * s2 - c2 * t195) * s2 + ((t171 + t23 - t189 - t191 - t196 - t197) * c2 - s2 * t195) * c2 + pi[13] + pi[6] + t28;
   const double t201 = 1.0 / t200;
   const double t202 = -t198 * t201;
   const double t203 = -t194 * t201;
@@ -427,7 +427,7 @@ extern "C" int stanford_forward_dynamics_p(const double pi[84], const double q[6
 
 // qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3); parameters pi[] at run time
 // ops: 508 mul, 471 add, 6 div, 4 sin, 4 cos
-extern "C" int stanford_forward_dynamics_p_f(const float pi[84], const float q[6], const float qd[6], const float tau[6], float qdd[6]) {
+extern "C" int stanford_forward_dynamics_p_f(const float pi[84], const float q[6], const float qd[6], const float tau[6], float* DYNGEN_RESTRICT qdd /* [6] */) DYNGEN_NOEXCEPT {
   (void)pi;
   (void)q;
   (void)qd;
@@ -449,15 +449,15 @@ extern "C" int stanford_forward_dynamics_p_f(const float pi[84], const float q[6
   const float t1 = 0.263f * pi[70];
   const float t2 = -0.263f * pi[73];
   const float t3 = -0.263f * t1;
-  const float t4 = pi[77] - 2.0f * t2 - t3;
+  const float t4 = pi[76] - 2.0f * t2 - t3;
   const float t5 = pi[74] - 2.0f * t2 - t3 - t4;
-  const float t6 = pi[76];
+  const float t6 = pi[77];
   const float t7 = pi[78];
   const float t8 = pi[59] + pi[73] + t1;
-  const float t9 = pi[63] + t4;
+  const float t9 = pi[62] + t4;
   const float t10 = pi[60] + t4 - pi[65];
   const float t11 = pi[45] + pi[58];
-  const float t12 = pi[49] + pi[65];
+  const float t12 = pi[48] + pi[65];
   const float t13 = pi[46] + pi[65] - pi[51];
   const float t14 = pi[28] + pi[42] + pi[56] + pi[70];
   const float t15 = pi[31] - pi[44];
@@ -469,14 +469,14 @@ extern "C" int stanford_forward_dynamics_p_f(const float pi[84], const float q[6
   const float t21 = 0.0203f * t16;
   const float t22 = t16 - t17;
   const float t23 = 0.0406f * t17 - t21;
-  const float t24 = pi[20] + pi[36];
-  const float t25 = pi[21] + pi[32] + pi[51];
+  const float t24 = pi[21] + pi[36];
+  const float t25 = pi[20] + pi[32] + pi[51];
   const float t26 = -0.154f * pi[16];
   const float t27 = -0.023716f * pi[14];
   const float t28 = pi[23] + pi[37] - 2.0f * (t18 + t26) - t21 - t27;
-  const float t29 = pi[18] + pi[35] + pi[51] - 2.0f * (t18 + t26) - t21 - t27 - t28;
+  const float t29 = pi[18] + pi[34] + pi[51] - 2.0f * (t18 + t26) - t21 - t27 - t28;
   const float t30 = pi[19] - pi[33] - t19;
-  const float t31 = pi[22] - pi[34] - t20;
+  const float t31 = pi[22] - pi[35] - t20;
   // ---- link 2, forward, V.1-V.8 ----
   const float t32 = -qd[0] * s2;
   const float t33 = c2 * qd[0];
@@ -523,9 +523,9 @@ extern "C" int stanford_forward_dynamics_p_f(const float pi[84], const float q[6
   const float t72 = t63 * t64;
   const float t73 = c4 * t56 + s4 * t57;
   const float t74 = c4 * t57 - s4 * t56;
-  const float t75 = pi[48] * t64 + t13 * t63 - pi[47] * t62;
+  const float t75 = pi[49] * t64 + t13 * t63 - pi[47] * t62;
   const float t76 = pi[47] * t63 + pi[50] * t64 - t12 * t62;
-  const float t77 = pi[48] * t63 - pi[50] * t62;
+  const float t77 = pi[49] * t63 - pi[50] * t62;
   // ---- link 5, forward, V.1-V.8 ----
   const float t78 = qd[4] + t64;
   const float t79 = c5 * t63 - s5 * t62;
@@ -540,9 +540,9 @@ extern "C" int stanford_forward_dynamics_p_f(const float pi[84], const float q[6
   const float t88 = t79 * t80;
   const float t89 = c5 * t73 - s5 * t58;
   const float t90 = c5 * t58 + s5 * t73;
-  const float t91 = pi[61] * t78 + pi[62] * t80 + t10 * t79;
+  const float t91 = pi[61] * t78 + pi[63] * t80 + t10 * t79;
   const float t92 = pi[61] * t79 + pi[64] * t80 + t78 * t9;
-  const float t93 = pi[62] * t79 + pi[64] * t78;
+  const float t93 = pi[63] * t79 + pi[64] * t78;
   // ---- link 6, forward, V.1-V.8 ----
   const float t94 = qd[5] + t80;
   const float t95 = c6 * t79 + s6 * t78;
@@ -571,15 +571,15 @@ extern "C" int stanford_forward_dynamics_p_f(const float pi[84], const float q[6
   // ---- link 5, backward, V.9-V.11 ----
   const float t117 = (t68 + t88) * t8 + (t86 - t87) * pi[57] + c6 * t109 - s6 * t110;
   const float t118 = (t107 + t99) * pi[72] + (t85 - t87) * t8 - (t100 - t106) * pi[71] - (t68 - t88) * pi[57];
-  const float t119 = c6 * t115 + pi[61] * t68 + pi[62] * t84 + t10 * t83 + t78 * t93 - s6 * t116 - t74 * t8 - t80 * t92;
+  const float t119 = c6 * t115 + pi[61] * t68 + pi[63] * t84 + t10 * t83 + t78 * t93 - s6 * t116 - t74 * t8 - t80 * t92;
   const float t120 = c6 * t116 + pi[61] * t83 + pi[64] * t84 + s6 * t115 + t68 * t9 + t8 * t89 + t80 * t91 - pi[57] * t90 - t79 * t93;
-  const float t121 = pi[57] * t74 + pi[62] * t83 + pi[64] * t68 + t114 + t79 * t92 - t78 * t91;
+  const float t121 = pi[57] * t74 + pi[63] * t83 + pi[64] * t68 + t114 + t79 * t92 - t78 * t91;
   // ---- link 4, backward, V.9-V.11 ----
   const float t122 = (t70 - t71) * pi[43] + c5 * t117 + s5 * t118 - (t36 - t72) * t11;
   const float t123 = (t36 + t72) * pi[43] + (t69 - t71) * t11 + (t78 * t79 + t84) * pi[57] + (t78 * t80 - t83) * t8 + c6 * t110 + s6 * t109;
-  const float t124 = c5 * t119 + pi[48] * t68 + s5 * t121 + t11 * t58 + t13 * t67 - pi[47] * t36 - t62 * t77 - t64 * t76;
+  const float t124 = c5 * t119 + pi[49] * t68 + s5 * t121 + t11 * t58 + t13 * t67 - pi[47] * t36 - t62 * t77 - t64 * t76;
   const float t125 = pi[47] * t67 + pi[50] * t68 + s5 * t119 + t11 * t73 + t64 * t75 - c5 * t121 - pi[43] * t74 - t12 * t36 - t63 * t77;
-  const float t126 = pi[48] * t67 + t120 + t62 * t75 + t63 * t76 - pi[43] * t58 - pi[50] * t36;
+  const float t126 = pi[49] * t67 + t120 + t62 * t75 + t63 * t76 - pi[43] * t58 - pi[50] * t36;
   // ---- link 3, backward, V.9-V.11 ----
   const float t127 = (t39 - t53) * pi[30] + c4 * t123 + s4 * t122 + t14 * t57 + t15 * t42 - t22 * t43;
   const float t128 = (t62 * t63 - t68) * pi[43] + (t62 * t64 + t67) * t11 + c5 * t118 + pi[30] * t42 + t14 * t58 + t15 * t55 - s5 * t117 - t22 * t45;
@@ -606,7 +606,7 @@ extern "C" int stanford_forward_dynamics_p_f(const float pi[84], const float q[6
   const float t147 = pi[57] + t131;
   const float t148 = c6 * t134 + t10 - s6 * t135;
   const float t149 = c6 * t135 + pi[61] + s6 * t134;
-  const float t150 = pi[62] + t136;
+  const float t150 = pi[63] + t136;
   const float t151 = (s6 * t5 + t135) * s6 + t9 - c6 * t133;
   const float t152 = pi[64] + t137;
   const float t153 = c5 * t147 + s5 * t8;
@@ -627,7 +627,7 @@ extern "C" int stanford_forward_dynamics_p_f(const float pi[84], const float q[6
   const float t167 = t11 + t132;
   const float t168 = c5 * t156 + s5 * t160 + t13;
   const float t169 = pi[47] + s5 * t156 - c5 * t160;
-  const float t170 = pi[48] + t158;
+  const float t170 = pi[49] + t158;
   const float t171 = (s5 * t148 + t157) * s5 + t12 - (t141 + t155) * c5;
   const float t172 = pi[50] + t159;
   const float t173 = c4 * t166 - s4 * t167;
@@ -660,7 +660,7 @@ extern "C" int stanford_forward_dynamics_p_f(const float pi[84], const float q[6
   const float t198 = -((0.0203f * t185 + q[2] * t186 + t178 + t20 + t31 - 0.154f * (pi[17] + t187)) * c2 + (0.1337f * t184 + 0.154f * pi[15] + c4 * t180 + s4 * t176 - t19 - t30) * s2);
   const float t199 = c4 * t176 + pi[27] + t25 - s4 * t180 - t188 - t190;
   // ---- link 1, composite body, column of D ----
-  const float t200 = (((s4 * t168 + t177) * s4 + (t163 - t175) * c4 + t23 + t29 - t188 - t189 - t190 - t191 - t196 - t197) * s2 - c2 * t195) * s2 + ((t171 + t23 - t189 - t191 - t196 - t197) * c2 - s2 * t195) * c2 + pi[13] + pi[7] + t28;
+  const float t200 = (((s4 * t168 + t177) * s4 + (t163 - t175) * c4 + t23 + t29 - t188 - t189 - t190 - t191 - t196 - t197) * s2 - c2 * t195) * s2 + ((t171 + t23 - t189 - t191 - t196 - t197) * c2 - s2 * t195) * c2 + pi[13] + pi[6] + t28;
   const float t201 = 1.0f / t200;
   const float t202 = -t198 * t201;
   const float t203 = -t194 * t201;
@@ -731,6 +731,713 @@ extern "C" int stanford_forward_dynamics_p_f(const float pi[84], const float q[6
   if (!(pivot5 > 1e-06f * scale5 && pivot5 < HUGE_VALF)) return 5;
   if (!(pivot6 > 1e-06f * scale6 && pivot6 < HUGE_VALF)) return 6;
   return 0;
+}
+
+// count states, rows one after the other: stanford_forward_dynamics_p for state k at x + k * size; status[k] (if status is not NULL) as its return value; returns the number of states whose status is not 0
+// ops: per state those of stanford_forward_dynamics_p
+extern "C" size_t stanford_forward_dynamics_p_batch(size_t count, const double pi[84], const double* q, const double* qd, const double* tau, double* DYNGEN_RESTRICT qdd, int* status) DYNGEN_NOEXCEPT {
+  const size_t W = 8;
+  size_t failed = 0;
+  for (size_t b = 0; b < count; b += W) {
+    const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
+    double in_q[6][8];
+    double in_qd[6][8];
+    double in_tau[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const size_t k = b + (l < m ? l : m - 1);
+      for (size_t i = 0; i < 6; ++i) in_q[i][l] = q[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qd[i][l] = qd[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_tau[i][l] = tau[k * 6 + i];
+    }
+    double trig_q[32], trig_s[32], trig_c[32];
+    for (size_t l = 0; l < W; ++l) {
+      trig_q[0 + l] = in_q[1][l];
+      trig_q[8 + l] = in_q[3][l];
+      trig_q[16 + l] = in_q[4][l];
+      trig_q[24 + l] = in_q[5][l];
+    }
+    dyngen_sincos(trig_q, trig_s, trig_c);
+    double out_qdd[6][8];
+    double out_status[8];
+    for (size_t l = 0; l < W; ++l) {
+      const double q[6] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l]};
+      const double qd[6] = {in_qd[0][l], in_qd[1][l], in_qd[2][l], in_qd[3][l], in_qd[4][l], in_qd[5][l]};
+      const double tau[6] = {in_tau[0][l], in_tau[1][l], in_tau[2][l], in_tau[3][l], in_tau[4][l], in_tau[5][l]};
+      const double s2 = trig_s[0 + l];
+      const double c2 = trig_c[0 + l];
+      const double s4 = trig_s[8 + l];
+      const double c4 = trig_c[8 + l];
+      const double s5 = trig_s[16 + l];
+      const double c5 = trig_c[16 + l];
+      const double s6 = trig_s[24 + l];
+      const double c6 = trig_c[24 + l];
+      double qdd[6];
+      (void)pi;
+      (void)q;
+      (void)qd;
+      (void)tau;
+      const double fc1 = qd[0] > 0.0 ? pi[11] : (qd[0] < 0.0 ? pi[12] : 0.0);
+      const double fc2 = qd[1] > 0.0 ? pi[25] : (qd[1] < 0.0 ? pi[26] : 0.0);
+      const double fc3 = qd[2] > 0.0 ? pi[39] : (qd[2] < 0.0 ? pi[40] : 0.0);
+      const double fc4 = qd[3] > 0.0 ? pi[53] : (qd[3] < 0.0 ? pi[54] : 0.0);
+      const double fc5 = qd[4] > 0.0 ? pi[67] : (qd[4] < 0.0 ? pi[68] : 0.0);
+      const double fc6 = qd[5] > 0.0 ? pi[81] : (qd[5] < 0.0 ? pi[82] : 0.0);
+      const double t1 = 0.263 * pi[70];
+      const double t2 = -0.263 * pi[73];
+      const double t3 = -0.263 * t1;
+      const double t4 = pi[76] - 2.0 * t2 - t3;
+      const double t5 = pi[74] - 2.0 * t2 - t3 - t4;
+      const double t6 = pi[77];
+      const double t7 = pi[78];
+      const double t8 = pi[59] + pi[73] + t1;
+      const double t9 = pi[62] + t4;
+      const double t10 = pi[60] + t4 - pi[65];
+      const double t11 = pi[45] + pi[58];
+      const double t12 = pi[48] + pi[65];
+      const double t13 = pi[46] + pi[65] - pi[51];
+      const double t14 = pi[28] + pi[42] + pi[56] + pi[70];
+      const double t15 = pi[31] - pi[44];
+      const double t16 = -0.0203 * t14;
+      const double t17 = t16 - pi[29];
+      const double t18 = -0.0203 * pi[29];
+      const double t19 = -0.0203 * pi[30];
+      const double t20 = -0.0203 * t15;
+      const double t21 = 0.0203 * t16;
+      const double t22 = t16 - t17;
+      const double t23 = 0.0406 * t17 - t21;
+      const double t24 = pi[21] + pi[36];
+      const double t25 = pi[20] + pi[32] + pi[51];
+      const double t26 = -0.154 * pi[16];
+      const double t27 = -0.023716 * pi[14];
+      const double t28 = pi[23] + pi[37] - 2.0 * (t18 + t26) - t21 - t27;
+      const double t29 = pi[18] + pi[34] + pi[51] - 2.0 * (t18 + t26) - t21 - t27 - t28;
+      const double t30 = pi[19] - pi[33] - t19;
+      const double t31 = pi[22] - pi[35] - t20;
+      // ---- link 2, forward, V.1-V.8 ----
+      const double t32 = -qd[0] * s2;
+      const double t33 = c2 * qd[0];
+      const double t34 = -qd[0] * qd[1];
+      const double t35 = c2 * t34;
+      const double t36 = s2 * t34;
+      const double t37 = t33 * t33;
+      const double t38 = qd[1] * qd[1];
+      const double t39 = t32 * t32;
+      const double t40 = t37 + t38 + t39;
+      const double t41 = qd[1] * t32;
+      const double t42 = t32 * t33;
+      const double t43 = t41 - t36;
+      const double t44 = qd[1] * t33;
+      const double t45 = t35 + t44;
+      const double t46 = t44 - t35;
+      const double t47 = 0.154 * (t38 - t40);
+      const double t48 = 0.154 * t43 - 9.80665 * s2;
+      const double t49 = 0.154 * t45 + 9.80665 * c2;
+      const double t50 = qd[1] * t30 + t24 * t33 + t29 * t32;
+      const double t51 = qd[1] * t25 + t30 * t32 + t31 * t33;
+      const double t52 = qd[1] * t31 + t24 * t32;
+      // ---- link 3, forward, V.1-V.8 ----
+      const double t53 = t37 + t38 + t39;
+      const double t54 = t38 - t53;
+      const double t55 = t37 - t53;
+      const double t56 = 0.0203 * t54 + 2.0 * qd[2] * t32 - q[2] * t46 - t47;
+      const double t57 = 2.0 * qd[1] * qd[2] + q[2] * t42 + t48 - 0.0203 * t43;
+      const double t58 = q[2] * t55 + t49 - 0.0203 * t45;
+      const double t59 = -(t19 * t32 + t20 * t33);
+      const double t60 = qd[1] * t19 + t23 * t32;
+      const double t61 = qd[1] * t20 + t23 * t33;
+      // ---- link 4, forward, V.1-V.8 ----
+      const double t62 = qd[3] + t33;
+      const double t63 = s4 * t32 - c4 * qd[1];
+      const double t64 = c4 * t32 + qd[1] * s4;
+      const double t65 = qd[3] * t32;
+      const double t66 = qd[1] * qd[3] + t35;
+      const double t67 = c4 * t65 + s4 * t66;
+      const double t68 = c4 * t66 - s4 * t65;
+      const double t69 = t64 * t64;
+      const double t70 = t63 * t63;
+      const double t71 = t62 * t62 + t69 + t70;
+      const double t72 = t63 * t64;
+      const double t73 = c4 * t56 + s4 * t57;
+      const double t74 = c4 * t57 - s4 * t56;
+      const double t75 = pi[49] * t64 + t13 * t63 - pi[47] * t62;
+      const double t76 = pi[47] * t63 + pi[50] * t64 - t12 * t62;
+      const double t77 = pi[49] * t63 - pi[50] * t62;
+      // ---- link 5, forward, V.1-V.8 ----
+      const double t78 = qd[4] + t64;
+      const double t79 = c5 * t63 - s5 * t62;
+      const double t80 = c5 * t62 + s5 * t63;
+      const double t81 = t67 - qd[4] * t62;
+      const double t82 = -(qd[4] * t63 + t36);
+      const double t83 = c5 * t81 + s5 * t82;
+      const double t84 = s5 * t81 - c5 * t82;
+      const double t85 = t80 * t80;
+      const double t86 = t79 * t79;
+      const double t87 = t78 * t78 + t85 + t86;
+      const double t88 = t79 * t80;
+      const double t89 = c5 * t73 - s5 * t58;
+      const double t90 = c5 * t58 + s5 * t73;
+      const double t91 = pi[61] * t78 + pi[63] * t80 + t10 * t79;
+      const double t92 = pi[61] * t79 + pi[64] * t80 + t78 * t9;
+      const double t93 = pi[63] * t79 + pi[64] * t78;
+      // ---- link 6, forward, V.1-V.8 ----
+      const double t94 = qd[5] + t80;
+      const double t95 = c6 * t79 + s6 * t78;
+      const double t96 = c6 * t78 - s6 * t79;
+      const double t97 = qd[5] * t78 + t83;
+      const double t98 = t68 - qd[5] * t79;
+      const double t99 = c6 * t97 + s6 * t98;
+      const double t100 = c6 * t98 - s6 * t97;
+      const double t101 = t94 * t94;
+      const double t102 = t96 * t96;
+      const double t103 = t95 * t95;
+      const double t104 = t101 + t102 + t103;
+      const double t105 = t95 * t96;
+      const double t106 = t94 * t95;
+      const double t107 = t94 * t96;
+      const double t108 = 0.263 * (t101 - t104) + t90;
+      const double t109 = (t103 - t104) * pi[71] + (t105 - t84) * pi[72];
+      const double t110 = (t102 - t104) * pi[72] + (t105 + t84) * pi[71];
+      const double t111 = pi[75] * t96 + t5 * t95 + t6 * t94;
+      const double t112 = pi[75] * t95 + t7 * t94;
+      const double t113 = pi[79] * t94 + t6 * t95 + t7 * t96;
+      const double t114 = (0.263 * (t107 - t99) + c6 * t74 - s6 * t89) * pi[71] + pi[79] * t84 + t100 * t7 + t112 * t95 + t6 * t99 - (0.263 * (t100 + t106) + c6 * t89 + s6 * t74) * pi[72] - t111 * t96;
+      // ---- link 6, backward, V.9-V.11 ----
+      const double t115 = pi[72] * t108 + pi[75] * t100 + t113 * t96 + t5 * t99 + t6 * t84 - 0.263 * t110 - t112 * t94;
+      const double t116 = 0.263 * t109 + pi[75] * t99 + t111 * t94 + t7 * t84 - pi[71] * t108 - t113 * t95;
+      // ---- link 5, backward, V.9-V.11 ----
+      const double t117 = (t68 + t88) * t8 + (t86 - t87) * pi[57] + c6 * t109 - s6 * t110;
+      const double t118 = (t107 + t99) * pi[72] + (t85 - t87) * t8 - (t100 - t106) * pi[71] - (t68 - t88) * pi[57];
+      const double t119 = c6 * t115 + pi[61] * t68 + pi[63] * t84 + t10 * t83 + t78 * t93 - s6 * t116 - t74 * t8 - t80 * t92;
+      const double t120 = c6 * t116 + pi[61] * t83 + pi[64] * t84 + s6 * t115 + t68 * t9 + t8 * t89 + t80 * t91 - pi[57] * t90 - t79 * t93;
+      const double t121 = pi[57] * t74 + pi[63] * t83 + pi[64] * t68 + t114 + t79 * t92 - t78 * t91;
+      // ---- link 4, backward, V.9-V.11 ----
+      const double t122 = (t70 - t71) * pi[43] + c5 * t117 + s5 * t118 - (t36 - t72) * t11;
+      const double t123 = (t36 + t72) * pi[43] + (t69 - t71) * t11 + (t78 * t79 + t84) * pi[57] + (t78 * t80 - t83) * t8 + c6 * t110 + s6 * t109;
+      const double t124 = c5 * t119 + pi[49] * t68 + s5 * t121 + t11 * t58 + t13 * t67 - pi[47] * t36 - t62 * t77 - t64 * t76;
+      const double t125 = pi[47] * t67 + pi[50] * t68 + s5 * t119 + t11 * t73 + t64 * t75 - c5 * t121 - pi[43] * t74 - t12 * t36 - t63 * t77;
+      const double t126 = pi[49] * t67 + t120 + t62 * t75 + t63 * t76 - pi[43] * t58 - pi[50] * t36;
+      // ---- link 3, backward, V.9-V.11 ----
+      const double t127 = (t39 - t53) * pi[30] + c4 * t123 + s4 * t122 + t14 * t57 + t15 * t42 - t22 * t43;
+      const double t128 = (t62 * t63 - t68) * pi[43] + (t62 * t64 + t67) * t11 + c5 * t118 + pi[30] * t42 + t14 * t58 + t15 * t55 - s5 * t117 - t22 * t45;
+      // ---- link 6, composite body, column of D ----
+      const double t129 = t6 - 0.263 * pi[71];
+      const double t130 = t7 - 0.263 * pi[72];
+      const double t131 = c6 * pi[71] - pi[72] * s6;
+      const double t132 = c6 * pi[72] + pi[71] * s6;
+      const double t133 = -pi[75] * s6;
+      const double t134 = c6 * t5 + t133;
+      const double t135 = c6 * pi[75];
+      const double t136 = c6 * t129 - s6 * t130;
+      const double t137 = c6 * t130 + s6 * t129;
+      const double t138 = pi[79] + pi[83];
+      const double t139 = pi[79] * s5;
+      const double t140 = c5 * t136 + t139;
+      const double t141 = -c5 * pi[79];
+      const double t142 = s5 * t136 + t141;
+      const double t143 = -c5 * t132;
+      const double t144 = -s5 * t132;
+      const double t145 = c4 * t131 + s4 * t143;
+      const double t146 = ((c4 * t143 - s4 * t131) * q[2] + c4 * t137 + s4 * t140 - 0.1337 * t144) * s2 + (0.1337 * t145 + t142) * c2;
+      // ---- link 5, composite body, column of D ----
+      const double t147 = pi[57] + t131;
+      const double t148 = c6 * t134 + t10 - s6 * t135;
+      const double t149 = c6 * t135 + pi[61] + s6 * t134;
+      const double t150 = pi[63] + t136;
+      const double t151 = (s6 * t5 + t135) * s6 + t9 - c6 * t133;
+      const double t152 = pi[64] + t137;
+      const double t153 = c5 * t147 + s5 * t8;
+      const double t154 = s5 * t147 - c5 * t8;
+      const double t155 = s5 * t150;
+      const double t156 = c5 * t148 + t155;
+      const double t157 = -c5 * t150;
+      const double t158 = c5 * t149 + s5 * t152;
+      const double t159 = s5 * t149 - c5 * t152;
+      const double t160 = t139 - t157;
+      const double t161 = pi[69] + t151;
+      const double t162 = -s4 * t151;
+      const double t163 = c4 * t151;
+      const double t164 = -s4 * t154;
+      const double t165 = (0.1337 * t164 + t159) * c2 - (0.1337 * t153 + c4 * q[2] * t154 - s4 * t158 - t163) * s2;
+      // ---- link 4, composite body, column of D ----
+      const double t166 = pi[43] + t153;
+      const double t167 = t11 + t132;
+      const double t168 = c5 * t156 + s5 * t160 + t13;
+      const double t169 = pi[47] + s5 * t156 - c5 * t160;
+      const double t170 = pi[49] + t158;
+      const double t171 = (s5 * t148 + t157) * s5 + t12 - (t141 + t155) * c5;
+      const double t172 = pi[50] + t159;
+      const double t173 = c4 * t166 - s4 * t167;
+      const double t174 = c4 * t167 + s4 * t166;
+      const double t175 = -s4 * t170;
+      const double t176 = c4 * t168 + t175;
+      const double t177 = c4 * t170;
+      const double t178 = c4 * t169 - s4 * t172;
+      const double t179 = c4 * t172 + s4 * t169;
+      const double t180 = t162 + t177;
+      const double t181 = pi[55] + t171;
+      const double t182 = (0.1337 * t173 - t171) * c2 - (q[2] * t174 + t179) * s2;
+      // ---- link 3, composite body, column of D ----
+      const double t183 = t173 + t22;
+      const double t184 = pi[30] + t174;
+      const double t185 = t15 - t154;
+      const double t186 = t183 - t16;
+      const double t187 = q[2] * t14 + t185;
+      const double t188 = -q[2] * t187;
+      const double t189 = -0.0203 * t186;
+      const double t190 = -q[2] * t185;
+      const double t191 = -0.0203 * t183;
+      const double t192 = pi[41] + t14;
+      const double t193 = 0.154 * t14 - t186;
+      const double t194 = s2 * t193;
+      // ---- link 2, composite body, column of D ----
+      const double t195 = t24 - q[2] * t184 - t179;
+      const double t196 = -0.154 * t193;
+      const double t197 = 0.154 * t186;
+      const double t198 = -((0.0203 * t185 + q[2] * t186 + t178 + t20 + t31 - 0.154 * (pi[17] + t187)) * c2 + (0.1337 * t184 + 0.154 * pi[15] + c4 * t180 + s4 * t176 - t19 - t30) * s2);
+      const double t199 = c4 * t176 + pi[27] + t25 - s4 * t180 - t188 - t190;
+      // ---- link 1, composite body, column of D ----
+      const double t200 = (((s4 * t168 + t177) * s4 + (t163 - t175) * c4 + t23 + t29 - t188 - t189 - t190 - t191 - t196 - t197) * s2 - c2 * t195) * s2 + ((t171 + t23 - t189 - t191 - t196 - t197) * c2 - s2 * t195) * c2 + pi[13] + pi[6] + t28;
+      const double t201 = 1.0 / t200;
+      const double t202 = -t198 * t201;
+      const double t203 = -t194 * t201;
+      const double t204 = -t182 * t201;
+      const double t205 = -t165 * t201;
+      const double t206 = -t146 * t201;
+      const double t207 = t198 * t202 + t199;
+      const double t208 = 1.0 / t207;
+      const double t209 = t198 * t203 - t184;
+      const double t210 = t208 * t209;
+      const double t211 = q[2] * t173 + t178 + t198 * t204;
+      const double t212 = t208 * t211;
+      const double t213 = q[2] * t164 + t198 * t205 - c4 * t158 - t162;
+      const double t214 = t208 * t213;
+      const double t215 = q[2] * t145 + s4 * t137 + t198 * t206 - c4 * t140;
+      const double t216 = t208 * t215;
+      const double t217 = t192 + t194 * t203 - t209 * t210;
+      const double t218 = 1.0 / t217;
+      const double t219 = t194 * t204 - t209 * t212;
+      const double t220 = t218 * t219;
+      const double t221 = t194 * t205 - t153 - t209 * t214;
+      const double t222 = t218 * t221;
+      const double t223 = t194 * t206 - t144 - t209 * t216;
+      const double t224 = t218 * t223;
+      const double t225 = t181 + t182 * t204 - t211 * t212 - t219 * t220;
+      const double t226 = 1.0 / t225;
+      const double t227 = t182 * t205 - t159 - t211 * t214 - t219 * t222;
+      const double t228 = t226 * t227;
+      const double t229 = t182 * t206 - t142 - t211 * t216 - t219 * t224;
+      const double t230 = t226 * t229;
+      const double t231 = t161 + t165 * t205 - t213 * t214 - t221 * t222 - t227 * t228;
+      const double t232 = 1.0 / t231;
+      const double t233 = t137 + t165 * t206 - t213 * t216 - t221 * t224 - t227 * t230;
+      const double t234 = t232 * t233;
+      const double t235 = t138 + t146 * t206 - t215 * t216 - t223 * t224 - t229 * t230 - t233 * t234;
+      const double t236 = (0.1337 * t127 + 0.154 * ((t39 - t40) * pi[15] + pi[17] * t42) + pi[30] * t56 + qd[1] * t50 + qd[1] * t60 + t125 + t32 * t59 - pi[15] * t47 - t22 * t57 - t23 * t36 - t24 * t35 - t32 * t51) * c2 + tau[0] - (((t36 + t41) * pi[30] + s4 * t123 + t15 * t46 - c4 * t122 - t14 * t56 - t22 * t54) * q[2] + pi[17] * t47 + t22 * t58 + t33 * t51 - 0.1337 * t128 - 0.154 * ((t37 - t40) * pi[17] + pi[15] * t42) - c4 * t126 - qd[1] * t52 - qd[1] * t61 - s4 * t124 - t15 * t56 - t23 * t35 - t24 * t36 - t29 * t35 - t33 * t59) * s2 - fc1 - pi[10] * qd[0];
+      const double t237 = c4 * t124 + pi[15] * t49 + pi[30] * t58 + t32 * t52 + t32 * t61 + tau[1] - fc2 - pi[17] * t48 - pi[24] * qd[1] - q[2] * t127 - s4 * t126 - t15 * t57 - t19 * t35 - t20 * t36 - t202 * t236 - t30 * t35 - t31 * t36 - t33 * t50 - t33 * t60;
+      const double t238 = tau[2] - fc3 - pi[38] * qd[2] - t128 - t203 * t236 - t210 * t237;
+      const double t239 = t125 + tau[3] - fc4 - pi[52] * qd[3] - t204 * t236 - t212 * t237 - t220 * t238;
+      const double t240 = tau[4] - fc5 - pi[66] * qd[4] - t120 - t205 * t236 - t214 * t237 - t222 * t238 - t228 * t239;
+      const double t241 = -(fc6 + pi[80] * qd[5] + t114 + t206 * t236 + t216 * t237 + t224 * t238 + t230 * t239 + t234 * t240 - tau[5]) / t235;
+      const double t242 = t232 * t240 - t234 * t241;
+      const double t243 = t226 * t239 - t228 * t242 - t230 * t241;
+      const double t244 = t218 * t238 - t220 * t243 - t222 * t242 - t224 * t241;
+      const double t245 = t208 * t237 - t210 * t244 - t212 * t243 - t214 * t242 - t216 * t241;
+      qdd[0] = t201 * t236 - t202 * t245 - t203 * t244 - t204 * t243 - t205 * t242 - t206 * t241;
+      qdd[1] = t245;
+      qdd[2] = t244;
+      qdd[3] = t243;
+      qdd[4] = t242;
+      qdd[5] = t241;
+      const double pivot1 = t200;
+      const double scale1 = t200;
+      const double pivot2 = t207;
+      const double scale2 = t199;
+      const double pivot3 = t217;
+      const double scale3 = t192;
+      const double pivot4 = t225;
+      const double scale4 = t181;
+      const double pivot5 = t231;
+      const double scale5 = t161;
+      const double pivot6 = t235;
+      const double scale6 = t138;
+      double status = 0.0;
+      status = (pivot6 > 1e-12 * scale6) & (pivot6 < HUGE_VAL) ? status : 6.0;
+      status = (pivot5 > 1e-12 * scale5) & (pivot5 < HUGE_VAL) ? status : 5.0;
+      status = (pivot4 > 1e-12 * scale4) & (pivot4 < HUGE_VAL) ? status : 4.0;
+      status = (pivot3 > 1e-12 * scale3) & (pivot3 < HUGE_VAL) ? status : 3.0;
+      status = (pivot2 > 1e-12 * scale2) & (pivot2 < HUGE_VAL) ? status : 2.0;
+      status = (pivot1 > 1e-12 * scale1) & (pivot1 < HUGE_VAL) ? status : 1.0;
+      out_qdd[0][l] = qdd[0];
+      out_qdd[1][l] = qdd[1];
+      out_qdd[2][l] = qdd[2];
+      out_qdd[3][l] = qdd[3];
+      out_qdd[4][l] = qdd[4];
+      out_qdd[5][l] = qdd[5];
+      out_status[l] = status;
+    }
+    for (size_t l = 0; l < m; ++l) {
+      for (size_t i = 0; i < 6; ++i) qdd[(b + l) * 6 + i] = out_qdd[i][l];
+      const int st = static_cast<int>(out_status[l]);
+      if (status) status[b + l] = st;
+      failed += st != 0;
+    }
+  }
+  return failed;
+}
+
+// count states, rows one after the other: stanford_forward_dynamics_p for state k at x + k * size; status[k] (if status is not NULL) as its return value; returns the number of states whose status is not 0
+// ops: per state those of stanford_forward_dynamics_p
+extern "C" size_t stanford_forward_dynamics_p_batch_f(size_t count, const float pi[84], const float* q, const float* qd, const float* tau, float* DYNGEN_RESTRICT qdd, int* status) DYNGEN_NOEXCEPT {
+  const size_t W = 8;
+  size_t failed = 0;
+  for (size_t b = 0; b < count; b += W) {
+    const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
+    float in_q[6][8];
+    float in_qd[6][8];
+    float in_tau[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const size_t k = b + (l < m ? l : m - 1);
+      for (size_t i = 0; i < 6; ++i) in_q[i][l] = q[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qd[i][l] = qd[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_tau[i][l] = tau[k * 6 + i];
+    }
+    float trig_q[32], trig_s[32], trig_c[32];
+    for (size_t l = 0; l < W; ++l) {
+      trig_q[0 + l] = in_q[1][l];
+      trig_q[8 + l] = in_q[3][l];
+      trig_q[16 + l] = in_q[4][l];
+      trig_q[24 + l] = in_q[5][l];
+    }
+    for (size_t i = 0; i < 32; ++i) {
+      trig_s[i] = std::sin(trig_q[i]);
+      trig_c[i] = std::cos(trig_q[i]);
+    }
+    float out_qdd[6][8];
+    float out_status[8];
+    for (size_t l = 0; l < W; ++l) {
+      const float q[6] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l]};
+      const float qd[6] = {in_qd[0][l], in_qd[1][l], in_qd[2][l], in_qd[3][l], in_qd[4][l], in_qd[5][l]};
+      const float tau[6] = {in_tau[0][l], in_tau[1][l], in_tau[2][l], in_tau[3][l], in_tau[4][l], in_tau[5][l]};
+      const float s2 = trig_s[0 + l];
+      const float c2 = trig_c[0 + l];
+      const float s4 = trig_s[8 + l];
+      const float c4 = trig_c[8 + l];
+      const float s5 = trig_s[16 + l];
+      const float c5 = trig_c[16 + l];
+      const float s6 = trig_s[24 + l];
+      const float c6 = trig_c[24 + l];
+      float qdd[6];
+      (void)pi;
+      (void)q;
+      (void)qd;
+      (void)tau;
+      const float fc1 = qd[0] > 0.0f ? pi[11] : (qd[0] < 0.0f ? pi[12] : 0.0f);
+      const float fc2 = qd[1] > 0.0f ? pi[25] : (qd[1] < 0.0f ? pi[26] : 0.0f);
+      const float fc3 = qd[2] > 0.0f ? pi[39] : (qd[2] < 0.0f ? pi[40] : 0.0f);
+      const float fc4 = qd[3] > 0.0f ? pi[53] : (qd[3] < 0.0f ? pi[54] : 0.0f);
+      const float fc5 = qd[4] > 0.0f ? pi[67] : (qd[4] < 0.0f ? pi[68] : 0.0f);
+      const float fc6 = qd[5] > 0.0f ? pi[81] : (qd[5] < 0.0f ? pi[82] : 0.0f);
+      const float t1 = 0.263f * pi[70];
+      const float t2 = -0.263f * pi[73];
+      const float t3 = -0.263f * t1;
+      const float t4 = pi[76] - 2.0f * t2 - t3;
+      const float t5 = pi[74] - 2.0f * t2 - t3 - t4;
+      const float t6 = pi[77];
+      const float t7 = pi[78];
+      const float t8 = pi[59] + pi[73] + t1;
+      const float t9 = pi[62] + t4;
+      const float t10 = pi[60] + t4 - pi[65];
+      const float t11 = pi[45] + pi[58];
+      const float t12 = pi[48] + pi[65];
+      const float t13 = pi[46] + pi[65] - pi[51];
+      const float t14 = pi[28] + pi[42] + pi[56] + pi[70];
+      const float t15 = pi[31] - pi[44];
+      const float t16 = -0.0203f * t14;
+      const float t17 = t16 - pi[29];
+      const float t18 = -0.0203f * pi[29];
+      const float t19 = -0.0203f * pi[30];
+      const float t20 = -0.0203f * t15;
+      const float t21 = 0.0203f * t16;
+      const float t22 = t16 - t17;
+      const float t23 = 0.0406f * t17 - t21;
+      const float t24 = pi[21] + pi[36];
+      const float t25 = pi[20] + pi[32] + pi[51];
+      const float t26 = -0.154f * pi[16];
+      const float t27 = -0.023716f * pi[14];
+      const float t28 = pi[23] + pi[37] - 2.0f * (t18 + t26) - t21 - t27;
+      const float t29 = pi[18] + pi[34] + pi[51] - 2.0f * (t18 + t26) - t21 - t27 - t28;
+      const float t30 = pi[19] - pi[33] - t19;
+      const float t31 = pi[22] - pi[35] - t20;
+      // ---- link 2, forward, V.1-V.8 ----
+      const float t32 = -qd[0] * s2;
+      const float t33 = c2 * qd[0];
+      const float t34 = -qd[0] * qd[1];
+      const float t35 = c2 * t34;
+      const float t36 = s2 * t34;
+      const float t37 = t33 * t33;
+      const float t38 = qd[1] * qd[1];
+      const float t39 = t32 * t32;
+      const float t40 = t37 + t38 + t39;
+      const float t41 = qd[1] * t32;
+      const float t42 = t32 * t33;
+      const float t43 = t41 - t36;
+      const float t44 = qd[1] * t33;
+      const float t45 = t35 + t44;
+      const float t46 = t44 - t35;
+      const float t47 = 0.154f * (t38 - t40);
+      const float t48 = 0.154f * t43 - 9.80665f * s2;
+      const float t49 = 0.154f * t45 + 9.80665f * c2;
+      const float t50 = qd[1] * t30 + t24 * t33 + t29 * t32;
+      const float t51 = qd[1] * t25 + t30 * t32 + t31 * t33;
+      const float t52 = qd[1] * t31 + t24 * t32;
+      // ---- link 3, forward, V.1-V.8 ----
+      const float t53 = t37 + t38 + t39;
+      const float t54 = t38 - t53;
+      const float t55 = t37 - t53;
+      const float t56 = 0.0203f * t54 + 2.0f * qd[2] * t32 - q[2] * t46 - t47;
+      const float t57 = 2.0f * qd[1] * qd[2] + q[2] * t42 + t48 - 0.0203f * t43;
+      const float t58 = q[2] * t55 + t49 - 0.0203f * t45;
+      const float t59 = -(t19 * t32 + t20 * t33);
+      const float t60 = qd[1] * t19 + t23 * t32;
+      const float t61 = qd[1] * t20 + t23 * t33;
+      // ---- link 4, forward, V.1-V.8 ----
+      const float t62 = qd[3] + t33;
+      const float t63 = s4 * t32 - c4 * qd[1];
+      const float t64 = c4 * t32 + qd[1] * s4;
+      const float t65 = qd[3] * t32;
+      const float t66 = qd[1] * qd[3] + t35;
+      const float t67 = c4 * t65 + s4 * t66;
+      const float t68 = c4 * t66 - s4 * t65;
+      const float t69 = t64 * t64;
+      const float t70 = t63 * t63;
+      const float t71 = t62 * t62 + t69 + t70;
+      const float t72 = t63 * t64;
+      const float t73 = c4 * t56 + s4 * t57;
+      const float t74 = c4 * t57 - s4 * t56;
+      const float t75 = pi[49] * t64 + t13 * t63 - pi[47] * t62;
+      const float t76 = pi[47] * t63 + pi[50] * t64 - t12 * t62;
+      const float t77 = pi[49] * t63 - pi[50] * t62;
+      // ---- link 5, forward, V.1-V.8 ----
+      const float t78 = qd[4] + t64;
+      const float t79 = c5 * t63 - s5 * t62;
+      const float t80 = c5 * t62 + s5 * t63;
+      const float t81 = t67 - qd[4] * t62;
+      const float t82 = -(qd[4] * t63 + t36);
+      const float t83 = c5 * t81 + s5 * t82;
+      const float t84 = s5 * t81 - c5 * t82;
+      const float t85 = t80 * t80;
+      const float t86 = t79 * t79;
+      const float t87 = t78 * t78 + t85 + t86;
+      const float t88 = t79 * t80;
+      const float t89 = c5 * t73 - s5 * t58;
+      const float t90 = c5 * t58 + s5 * t73;
+      const float t91 = pi[61] * t78 + pi[63] * t80 + t10 * t79;
+      const float t92 = pi[61] * t79 + pi[64] * t80 + t78 * t9;
+      const float t93 = pi[63] * t79 + pi[64] * t78;
+      // ---- link 6, forward, V.1-V.8 ----
+      const float t94 = qd[5] + t80;
+      const float t95 = c6 * t79 + s6 * t78;
+      const float t96 = c6 * t78 - s6 * t79;
+      const float t97 = qd[5] * t78 + t83;
+      const float t98 = t68 - qd[5] * t79;
+      const float t99 = c6 * t97 + s6 * t98;
+      const float t100 = c6 * t98 - s6 * t97;
+      const float t101 = t94 * t94;
+      const float t102 = t96 * t96;
+      const float t103 = t95 * t95;
+      const float t104 = t101 + t102 + t103;
+      const float t105 = t95 * t96;
+      const float t106 = t94 * t95;
+      const float t107 = t94 * t96;
+      const float t108 = 0.263f * (t101 - t104) + t90;
+      const float t109 = (t103 - t104) * pi[71] + (t105 - t84) * pi[72];
+      const float t110 = (t102 - t104) * pi[72] + (t105 + t84) * pi[71];
+      const float t111 = pi[75] * t96 + t5 * t95 + t6 * t94;
+      const float t112 = pi[75] * t95 + t7 * t94;
+      const float t113 = pi[79] * t94 + t6 * t95 + t7 * t96;
+      const float t114 = (0.263f * (t107 - t99) + c6 * t74 - s6 * t89) * pi[71] + pi[79] * t84 + t100 * t7 + t112 * t95 + t6 * t99 - (0.263f * (t100 + t106) + c6 * t89 + s6 * t74) * pi[72] - t111 * t96;
+      // ---- link 6, backward, V.9-V.11 ----
+      const float t115 = pi[72] * t108 + pi[75] * t100 + t113 * t96 + t5 * t99 + t6 * t84 - 0.263f * t110 - t112 * t94;
+      const float t116 = 0.263f * t109 + pi[75] * t99 + t111 * t94 + t7 * t84 - pi[71] * t108 - t113 * t95;
+      // ---- link 5, backward, V.9-V.11 ----
+      const float t117 = (t68 + t88) * t8 + (t86 - t87) * pi[57] + c6 * t109 - s6 * t110;
+      const float t118 = (t107 + t99) * pi[72] + (t85 - t87) * t8 - (t100 - t106) * pi[71] - (t68 - t88) * pi[57];
+      const float t119 = c6 * t115 + pi[61] * t68 + pi[63] * t84 + t10 * t83 + t78 * t93 - s6 * t116 - t74 * t8 - t80 * t92;
+      const float t120 = c6 * t116 + pi[61] * t83 + pi[64] * t84 + s6 * t115 + t68 * t9 + t8 * t89 + t80 * t91 - pi[57] * t90 - t79 * t93;
+      const float t121 = pi[57] * t74 + pi[63] * t83 + pi[64] * t68 + t114 + t79 * t92 - t78 * t91;
+      // ---- link 4, backward, V.9-V.11 ----
+      const float t122 = (t70 - t71) * pi[43] + c5 * t117 + s5 * t118 - (t36 - t72) * t11;
+      const float t123 = (t36 + t72) * pi[43] + (t69 - t71) * t11 + (t78 * t79 + t84) * pi[57] + (t78 * t80 - t83) * t8 + c6 * t110 + s6 * t109;
+      const float t124 = c5 * t119 + pi[49] * t68 + s5 * t121 + t11 * t58 + t13 * t67 - pi[47] * t36 - t62 * t77 - t64 * t76;
+      const float t125 = pi[47] * t67 + pi[50] * t68 + s5 * t119 + t11 * t73 + t64 * t75 - c5 * t121 - pi[43] * t74 - t12 * t36 - t63 * t77;
+      const float t126 = pi[49] * t67 + t120 + t62 * t75 + t63 * t76 - pi[43] * t58 - pi[50] * t36;
+      // ---- link 3, backward, V.9-V.11 ----
+      const float t127 = (t39 - t53) * pi[30] + c4 * t123 + s4 * t122 + t14 * t57 + t15 * t42 - t22 * t43;
+      const float t128 = (t62 * t63 - t68) * pi[43] + (t62 * t64 + t67) * t11 + c5 * t118 + pi[30] * t42 + t14 * t58 + t15 * t55 - s5 * t117 - t22 * t45;
+      // ---- link 6, composite body, column of D ----
+      const float t129 = t6 - 0.263f * pi[71];
+      const float t130 = t7 - 0.263f * pi[72];
+      const float t131 = c6 * pi[71] - pi[72] * s6;
+      const float t132 = c6 * pi[72] + pi[71] * s6;
+      const float t133 = -pi[75] * s6;
+      const float t134 = c6 * t5 + t133;
+      const float t135 = c6 * pi[75];
+      const float t136 = c6 * t129 - s6 * t130;
+      const float t137 = c6 * t130 + s6 * t129;
+      const float t138 = pi[79] + pi[83];
+      const float t139 = pi[79] * s5;
+      const float t140 = c5 * t136 + t139;
+      const float t141 = -c5 * pi[79];
+      const float t142 = s5 * t136 + t141;
+      const float t143 = -c5 * t132;
+      const float t144 = -s5 * t132;
+      const float t145 = c4 * t131 + s4 * t143;
+      const float t146 = ((c4 * t143 - s4 * t131) * q[2] + c4 * t137 + s4 * t140 - 0.1337f * t144) * s2 + (0.1337f * t145 + t142) * c2;
+      // ---- link 5, composite body, column of D ----
+      const float t147 = pi[57] + t131;
+      const float t148 = c6 * t134 + t10 - s6 * t135;
+      const float t149 = c6 * t135 + pi[61] + s6 * t134;
+      const float t150 = pi[63] + t136;
+      const float t151 = (s6 * t5 + t135) * s6 + t9 - c6 * t133;
+      const float t152 = pi[64] + t137;
+      const float t153 = c5 * t147 + s5 * t8;
+      const float t154 = s5 * t147 - c5 * t8;
+      const float t155 = s5 * t150;
+      const float t156 = c5 * t148 + t155;
+      const float t157 = -c5 * t150;
+      const float t158 = c5 * t149 + s5 * t152;
+      const float t159 = s5 * t149 - c5 * t152;
+      const float t160 = t139 - t157;
+      const float t161 = pi[69] + t151;
+      const float t162 = -s4 * t151;
+      const float t163 = c4 * t151;
+      const float t164 = -s4 * t154;
+      const float t165 = (0.1337f * t164 + t159) * c2 - (0.1337f * t153 + c4 * q[2] * t154 - s4 * t158 - t163) * s2;
+      // ---- link 4, composite body, column of D ----
+      const float t166 = pi[43] + t153;
+      const float t167 = t11 + t132;
+      const float t168 = c5 * t156 + s5 * t160 + t13;
+      const float t169 = pi[47] + s5 * t156 - c5 * t160;
+      const float t170 = pi[49] + t158;
+      const float t171 = (s5 * t148 + t157) * s5 + t12 - (t141 + t155) * c5;
+      const float t172 = pi[50] + t159;
+      const float t173 = c4 * t166 - s4 * t167;
+      const float t174 = c4 * t167 + s4 * t166;
+      const float t175 = -s4 * t170;
+      const float t176 = c4 * t168 + t175;
+      const float t177 = c4 * t170;
+      const float t178 = c4 * t169 - s4 * t172;
+      const float t179 = c4 * t172 + s4 * t169;
+      const float t180 = t162 + t177;
+      const float t181 = pi[55] + t171;
+      const float t182 = (0.1337f * t173 - t171) * c2 - (q[2] * t174 + t179) * s2;
+      // ---- link 3, composite body, column of D ----
+      const float t183 = t173 + t22;
+      const float t184 = pi[30] + t174;
+      const float t185 = t15 - t154;
+      const float t186 = t183 - t16;
+      const float t187 = q[2] * t14 + t185;
+      const float t188 = -q[2] * t187;
+      const float t189 = -0.0203f * t186;
+      const float t190 = -q[2] * t185;
+      const float t191 = -0.0203f * t183;
+      const float t192 = pi[41] + t14;
+      const float t193 = 0.154f * t14 - t186;
+      const float t194 = s2 * t193;
+      // ---- link 2, composite body, column of D ----
+      const float t195 = t24 - q[2] * t184 - t179;
+      const float t196 = -0.154f * t193;
+      const float t197 = 0.154f * t186;
+      const float t198 = -((0.0203f * t185 + q[2] * t186 + t178 + t20 + t31 - 0.154f * (pi[17] + t187)) * c2 + (0.1337f * t184 + 0.154f * pi[15] + c4 * t180 + s4 * t176 - t19 - t30) * s2);
+      const float t199 = c4 * t176 + pi[27] + t25 - s4 * t180 - t188 - t190;
+      // ---- link 1, composite body, column of D ----
+      const float t200 = (((s4 * t168 + t177) * s4 + (t163 - t175) * c4 + t23 + t29 - t188 - t189 - t190 - t191 - t196 - t197) * s2 - c2 * t195) * s2 + ((t171 + t23 - t189 - t191 - t196 - t197) * c2 - s2 * t195) * c2 + pi[13] + pi[6] + t28;
+      const float t201 = 1.0f / t200;
+      const float t202 = -t198 * t201;
+      const float t203 = -t194 * t201;
+      const float t204 = -t182 * t201;
+      const float t205 = -t165 * t201;
+      const float t206 = -t146 * t201;
+      const float t207 = t198 * t202 + t199;
+      const float t208 = 1.0f / t207;
+      const float t209 = t198 * t203 - t184;
+      const float t210 = t208 * t209;
+      const float t211 = q[2] * t173 + t178 + t198 * t204;
+      const float t212 = t208 * t211;
+      const float t213 = q[2] * t164 + t198 * t205 - c4 * t158 - t162;
+      const float t214 = t208 * t213;
+      const float t215 = q[2] * t145 + s4 * t137 + t198 * t206 - c4 * t140;
+      const float t216 = t208 * t215;
+      const float t217 = t192 + t194 * t203 - t209 * t210;
+      const float t218 = 1.0f / t217;
+      const float t219 = t194 * t204 - t209 * t212;
+      const float t220 = t218 * t219;
+      const float t221 = t194 * t205 - t153 - t209 * t214;
+      const float t222 = t218 * t221;
+      const float t223 = t194 * t206 - t144 - t209 * t216;
+      const float t224 = t218 * t223;
+      const float t225 = t181 + t182 * t204 - t211 * t212 - t219 * t220;
+      const float t226 = 1.0f / t225;
+      const float t227 = t182 * t205 - t159 - t211 * t214 - t219 * t222;
+      const float t228 = t226 * t227;
+      const float t229 = t182 * t206 - t142 - t211 * t216 - t219 * t224;
+      const float t230 = t226 * t229;
+      const float t231 = t161 + t165 * t205 - t213 * t214 - t221 * t222 - t227 * t228;
+      const float t232 = 1.0f / t231;
+      const float t233 = t137 + t165 * t206 - t213 * t216 - t221 * t224 - t227 * t230;
+      const float t234 = t232 * t233;
+      const float t235 = t138 + t146 * t206 - t215 * t216 - t223 * t224 - t229 * t230 - t233 * t234;
+      const float t236 = (0.1337f * t127 + 0.154f * ((t39 - t40) * pi[15] + pi[17] * t42) + pi[30] * t56 + qd[1] * t50 + qd[1] * t60 + t125 + t32 * t59 - pi[15] * t47 - t22 * t57 - t23 * t36 - t24 * t35 - t32 * t51) * c2 + tau[0] - (((t36 + t41) * pi[30] + s4 * t123 + t15 * t46 - c4 * t122 - t14 * t56 - t22 * t54) * q[2] + pi[17] * t47 + t22 * t58 + t33 * t51 - 0.1337f * t128 - 0.154f * ((t37 - t40) * pi[17] + pi[15] * t42) - c4 * t126 - qd[1] * t52 - qd[1] * t61 - s4 * t124 - t15 * t56 - t23 * t35 - t24 * t36 - t29 * t35 - t33 * t59) * s2 - fc1 - pi[10] * qd[0];
+      const float t237 = c4 * t124 + pi[15] * t49 + pi[30] * t58 + t32 * t52 + t32 * t61 + tau[1] - fc2 - pi[17] * t48 - pi[24] * qd[1] - q[2] * t127 - s4 * t126 - t15 * t57 - t19 * t35 - t20 * t36 - t202 * t236 - t30 * t35 - t31 * t36 - t33 * t50 - t33 * t60;
+      const float t238 = tau[2] - fc3 - pi[38] * qd[2] - t128 - t203 * t236 - t210 * t237;
+      const float t239 = t125 + tau[3] - fc4 - pi[52] * qd[3] - t204 * t236 - t212 * t237 - t220 * t238;
+      const float t240 = tau[4] - fc5 - pi[66] * qd[4] - t120 - t205 * t236 - t214 * t237 - t222 * t238 - t228 * t239;
+      const float t241 = -(fc6 + pi[80] * qd[5] + t114 + t206 * t236 + t216 * t237 + t224 * t238 + t230 * t239 + t234 * t240 - tau[5]) / t235;
+      const float t242 = t232 * t240 - t234 * t241;
+      const float t243 = t226 * t239 - t228 * t242 - t230 * t241;
+      const float t244 = t218 * t238 - t220 * t243 - t222 * t242 - t224 * t241;
+      const float t245 = t208 * t237 - t210 * t244 - t212 * t243 - t214 * t242 - t216 * t241;
+      qdd[0] = t201 * t236 - t202 * t245 - t203 * t244 - t204 * t243 - t205 * t242 - t206 * t241;
+      qdd[1] = t245;
+      qdd[2] = t244;
+      qdd[3] = t243;
+      qdd[4] = t242;
+      qdd[5] = t241;
+      const float pivot1 = t200;
+      const float scale1 = t200;
+      const float pivot2 = t207;
+      const float scale2 = t199;
+      const float pivot3 = t217;
+      const float scale3 = t192;
+      const float pivot4 = t225;
+      const float scale4 = t181;
+      const float pivot5 = t231;
+      const float scale5 = t161;
+      const float pivot6 = t235;
+      const float scale6 = t138;
+      float status = 0.0f;
+      status = (pivot6 > 1e-06f * scale6) & (pivot6 < HUGE_VALF) ? status : 6.0f;
+      status = (pivot5 > 1e-06f * scale5) & (pivot5 < HUGE_VALF) ? status : 5.0f;
+      status = (pivot4 > 1e-06f * scale4) & (pivot4 < HUGE_VALF) ? status : 4.0f;
+      status = (pivot3 > 1e-06f * scale3) & (pivot3 < HUGE_VALF) ? status : 3.0f;
+      status = (pivot2 > 1e-06f * scale2) & (pivot2 < HUGE_VALF) ? status : 2.0f;
+      status = (pivot1 > 1e-06f * scale1) & (pivot1 < HUGE_VALF) ? status : 1.0f;
+      out_qdd[0][l] = qdd[0];
+      out_qdd[1][l] = qdd[1];
+      out_qdd[2][l] = qdd[2];
+      out_qdd[3][l] = qdd[3];
+      out_qdd[4][l] = qdd[4];
+      out_qdd[5][l] = qdd[5];
+      out_status[l] = status;
+    }
+    for (size_t l = 0; l < m; ++l) {
+      for (size_t i = 0; i < 6; ++i) qdd[(b + l) * 6 + i] = out_qdd[i][l];
+      const int st = static_cast<int>(out_status[l]);
+      if (status) status[b + l] = st;
+      failed += st != 0;
+    }
+  }
+  return failed;
 }
 
 

@@ -116,7 +116,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included); parameters pi[] at run time
 // ops: 315 mul, 309 add, 0 div, 4 sin, 4 cos
-extern "C" void stanford_improved_newton_euler_tau_p(const double pi[84], const double q[6], const double qd[6], const double qdd[6], double tau[6]) {
+extern "C" void stanford_improved_newton_euler_tau_p(const double pi[84], const double q[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)pi;
   (void)q;
   (void)qd;
@@ -141,15 +141,15 @@ extern "C" void stanford_improved_newton_euler_tau_p(const double pi[84], const 
   const double t1 = 0.263 * pi[70];
   const double t2 = -0.263 * pi[73];
   const double t3 = -0.263 * t1;
-  const double t4 = pi[77] - 2.0 * t2 - t3;
+  const double t4 = pi[76] - 2.0 * t2 - t3;
   const double t5 = pi[74] - 2.0 * t2 - t3 - t4;
-  const double t6 = pi[76];
+  const double t6 = pi[77];
   const double t7 = pi[78];
   const double t8 = pi[59] + pi[73] + t1;
-  const double t9 = pi[63] + t4;
+  const double t9 = pi[62] + t4;
   const double t10 = pi[60] + t4 - pi[65];
   const double t11 = pi[45] + pi[58];
-  const double t12 = pi[49] + pi[65];
+  const double t12 = pi[48] + pi[65];
   const double t13 = pi[46] + pi[65] - pi[51];
   const double t14 = pi[28] + pi[42] + pi[56] + pi[70];
   const double t15 = pi[31] - pi[44];
@@ -161,14 +161,14 @@ extern "C" void stanford_improved_newton_euler_tau_p(const double pi[84], const 
   const double t21 = 0.0203 * t16;
   const double t22 = t16 - t17;
   const double t23 = 0.0406 * t17 - t21;
-  const double t24 = pi[20] + pi[36];
-  const double t25 = pi[21] + pi[32] + pi[51];
+  const double t24 = pi[21] + pi[36];
+  const double t25 = pi[20] + pi[32] + pi[51];
   const double t26 = -0.154 * pi[16];
   const double t27 = -0.023716 * pi[14];
   const double t28 = pi[23] + pi[37] - 2.0 * (t18 + t26) - t21 - t27;
-  const double t29 = pi[18] + pi[35] + pi[51] - 2.0 * (t18 + t26) - t21 - t27 - t28;
+  const double t29 = pi[18] + pi[34] + pi[51] - 2.0 * (t18 + t26) - t21 - t27 - t28;
   const double t30 = pi[19] - pi[33] - t19;
-  const double t31 = pi[22] - pi[34] - t20;
+  const double t31 = pi[22] - pi[35] - t20;
   // ---- link 2, forward, V.1-V.8 ----
   const double t32 = -qd[0] * s2;
   const double t33 = c2 * qd[0];
@@ -218,9 +218,9 @@ extern "C" void stanford_improved_newton_euler_tau_p(const double pi[84], const 
   const double t75 = t65 * t66;
   const double t76 = c4 * t58 + s4 * t59;
   const double t77 = c4 * t59 - s4 * t58;
-  const double t78 = pi[48] * t66 + t13 * t65 - pi[47] * t64;
+  const double t78 = pi[49] * t66 + t13 * t65 - pi[47] * t64;
   const double t79 = pi[47] * t65 + pi[50] * t66 - t12 * t64;
-  const double t80 = pi[48] * t65 - pi[50] * t64;
+  const double t80 = pi[49] * t65 - pi[50] * t64;
   // ---- link 5, forward, V.1-V.8 ----
   const double t81 = qd[4] + t66;
   const double t82 = c5 * t65 - s5 * t64;
@@ -236,9 +236,9 @@ extern "C" void stanford_improved_newton_euler_tau_p(const double pi[84], const 
   const double t92 = t82 * t83;
   const double t93 = c5 * t76 - s5 * t60;
   const double t94 = c5 * t60 + s5 * t76;
-  const double t95 = pi[61] * t81 + pi[62] * t83 + t10 * t82;
+  const double t95 = pi[61] * t81 + pi[63] * t83 + t10 * t82;
   const double t96 = pi[61] * t82 + pi[64] * t83 + t81 * t9;
-  const double t97 = pi[62] * t82 + pi[64] * t81;
+  const double t97 = pi[63] * t82 + pi[64] * t81;
   // ---- link 6, forward, V.1-V.8 ----
   const double t98 = qd[5] + t83;
   const double t99 = c6 * t82 + s6 * t81;
@@ -268,19 +268,19 @@ extern "C" void stanford_improved_newton_euler_tau_p(const double pi[84], const 
   // ---- link 5, backward, V.9-V.11 ----
   const double t122 = (t86 + t92) * t8 + (t90 - t91) * pi[57] + c6 * t114 - s6 * t115;
   const double t123 = (t104 + t112) * pi[72] + (t89 - t91) * t8 - (t105 - t111) * pi[71] - (t86 - t92) * pi[57];
-  const double t124 = c6 * t120 + pi[61] * t86 + pi[62] * t88 + t10 * t87 + t81 * t97 - s6 * t121 - t77 * t8 - t83 * t96;
+  const double t124 = c6 * t120 + pi[61] * t86 + pi[63] * t88 + t10 * t87 + t81 * t97 - s6 * t121 - t77 * t8 - t83 * t96;
   const double t125 = c6 * t121 + pi[61] * t87 + pi[64] * t88 + s6 * t120 + t8 * t93 + t83 * t95 + t86 * t9 - pi[57] * t94 - t82 * t97;
-  const double t126 = pi[57] * t77 + pi[62] * t87 + pi[64] * t86 + t119 + t82 * t96 - t81 * t95;
+  const double t126 = pi[57] * t77 + pi[63] * t87 + pi[64] * t86 + t119 + t82 * t96 - t81 * t95;
   // ---- link 4, backward, V.9-V.11 ----
   const double t127 = (t73 - t74) * pi[43] + c5 * t122 + s5 * t123 - (t69 - t75) * t11;
   const double t128 = (t69 + t75) * pi[43] + (t72 - t74) * t11 + (t81 * t82 + t88) * pi[57] + (t81 * t83 - t87) * t8 + c6 * t115 + s6 * t114;
-  const double t129 = c5 * t124 + pi[48] * t71 + s5 * t126 + t11 * t60 + t13 * t70 - pi[47] * t69 - t64 * t80 - t66 * t79;
+  const double t129 = c5 * t124 + pi[49] * t71 + s5 * t126 + t11 * t60 + t13 * t70 - pi[47] * t69 - t64 * t80 - t66 * t79;
   const double t130 = pi[47] * t70 + pi[50] * t71 + s5 * t124 + t11 * t76 + t66 * t78 - c5 * t126 - pi[43] * t77 - t12 * t69 - t65 * t80;
-  const double t131 = pi[48] * t70 + t125 + t64 * t78 + t65 * t79 - pi[43] * t60 - pi[50] * t69;
+  const double t131 = pi[49] * t70 + t125 + t64 * t78 + t65 * t79 - pi[43] * t60 - pi[50] * t69;
   // ---- link 3, backward, V.9-V.11 ----
   const double t132 = (t39 - t55) * pi[30] + c4 * t128 + s4 * t127 + t14 * t59 + t15 * t47 - t22 * t44;
   const double t133 = (t64 * t65 - t71) * pi[43] + (t64 * t66 + t70) * t11 + c5 * t123 + pi[30] * t43 + t14 * t60 + t15 * t57 - s5 * t122 - t22 * t46;
-  tau[0] = (((t36 + t41) * pi[30] + s4 * t128 + t15 * t48 - c4 * t127 - t14 * t58 - t22 * t56) * q[2] + pi[17] * t49 + t22 * t60 + t33 * t53 - 0.1337 * t133 - 0.154 * ((t37 - t40) * pi[17] + pi[15] * t43) - c4 * t131 - qd[1] * t54 - qd[1] * t63 - qdd[1] * t19 - qdd[1] * t30 - s4 * t129 - t15 * t58 - t23 * t35 - t24 * t36 - t29 * t35 - t33 * t61) * s2 + (pi[7] + t28) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0] - (0.1337 * t132 + 0.154 * ((t39 - t40) * pi[15] + pi[17] * t47) + pi[30] * t58 + qd[1] * t52 + qd[1] * t62 + t130 + t32 * t61 - pi[15] * t49 - qdd[1] * t20 - qdd[1] * t31 - t22 * t59 - t23 * t36 - t24 * t35 - t32 * t53) * c2;
+  tau[0] = (((t36 + t41) * pi[30] + s4 * t128 + t15 * t48 - c4 * t127 - t14 * t58 - t22 * t56) * q[2] + pi[17] * t49 + t22 * t60 + t33 * t53 - 0.1337 * t133 - 0.154 * ((t37 - t40) * pi[17] + pi[15] * t43) - c4 * t131 - qd[1] * t54 - qd[1] * t63 - qdd[1] * t19 - qdd[1] * t30 - s4 * t129 - t15 * t58 - t23 * t35 - t24 * t36 - t29 * t35 - t33 * t61) * s2 + (pi[6] + t28) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0] - (0.1337 * t132 + 0.154 * ((t39 - t40) * pi[15] + pi[17] * t47) + pi[30] * t58 + qd[1] * t52 + qd[1] * t62 + t130 + t32 * t61 - pi[15] * t49 - qdd[1] * t20 - qdd[1] * t31 - t22 * t59 - t23 * t36 - t24 * t35 - t32 * t53) * c2;
   tau[1] = fc2 + pi[17] * t50 + pi[24] * qd[1] + pi[27] * qdd[1] + q[2] * t132 + qdd[1] * t25 + s4 * t131 + t15 * t59 + t19 * t35 + t20 * t36 + t30 * t35 + t31 * t36 + t33 * t52 + t33 * t62 - c4 * t129 - pi[15] * t51 - pi[30] * t60 - t32 * t54 - t32 * t63;
   tau[2] = fc3 + pi[38] * qd[2] + pi[41] * qdd[2] + t133;
   tau[3] = fc4 + pi[52] * qd[3] + pi[55] * qdd[3] - t130;
@@ -290,7 +290,7 @@ extern "C" void stanford_improved_newton_euler_tau_p(const double pi[84], const 
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included); parameters pi[] at run time
 // ops: 315 mul, 309 add, 0 div, 4 sin, 4 cos
-extern "C" void stanford_improved_newton_euler_tau_p_f(const float pi[84], const float q[6], const float qd[6], const float qdd[6], float tau[6]) {
+extern "C" void stanford_improved_newton_euler_tau_p_f(const float pi[84], const float q[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)pi;
   (void)q;
   (void)qd;
@@ -312,15 +312,15 @@ extern "C" void stanford_improved_newton_euler_tau_p_f(const float pi[84], const
   const float t1 = 0.263f * pi[70];
   const float t2 = -0.263f * pi[73];
   const float t3 = -0.263f * t1;
-  const float t4 = pi[77] - 2.0f * t2 - t3;
+  const float t4 = pi[76] - 2.0f * t2 - t3;
   const float t5 = pi[74] - 2.0f * t2 - t3 - t4;
-  const float t6 = pi[76];
+  const float t6 = pi[77];
   const float t7 = pi[78];
   const float t8 = pi[59] + pi[73] + t1;
-  const float t9 = pi[63] + t4;
+  const float t9 = pi[62] + t4;
   const float t10 = pi[60] + t4 - pi[65];
   const float t11 = pi[45] + pi[58];
-  const float t12 = pi[49] + pi[65];
+  const float t12 = pi[48] + pi[65];
   const float t13 = pi[46] + pi[65] - pi[51];
   const float t14 = pi[28] + pi[42] + pi[56] + pi[70];
   const float t15 = pi[31] - pi[44];
@@ -332,14 +332,14 @@ extern "C" void stanford_improved_newton_euler_tau_p_f(const float pi[84], const
   const float t21 = 0.0203f * t16;
   const float t22 = t16 - t17;
   const float t23 = 0.0406f * t17 - t21;
-  const float t24 = pi[20] + pi[36];
-  const float t25 = pi[21] + pi[32] + pi[51];
+  const float t24 = pi[21] + pi[36];
+  const float t25 = pi[20] + pi[32] + pi[51];
   const float t26 = -0.154f * pi[16];
   const float t27 = -0.023716f * pi[14];
   const float t28 = pi[23] + pi[37] - 2.0f * (t18 + t26) - t21 - t27;
-  const float t29 = pi[18] + pi[35] + pi[51] - 2.0f * (t18 + t26) - t21 - t27 - t28;
+  const float t29 = pi[18] + pi[34] + pi[51] - 2.0f * (t18 + t26) - t21 - t27 - t28;
   const float t30 = pi[19] - pi[33] - t19;
-  const float t31 = pi[22] - pi[34] - t20;
+  const float t31 = pi[22] - pi[35] - t20;
   // ---- link 2, forward, V.1-V.8 ----
   const float t32 = -qd[0] * s2;
   const float t33 = c2 * qd[0];
@@ -389,9 +389,9 @@ extern "C" void stanford_improved_newton_euler_tau_p_f(const float pi[84], const
   const float t75 = t65 * t66;
   const float t76 = c4 * t58 + s4 * t59;
   const float t77 = c4 * t59 - s4 * t58;
-  const float t78 = pi[48] * t66 + t13 * t65 - pi[47] * t64;
+  const float t78 = pi[49] * t66 + t13 * t65 - pi[47] * t64;
   const float t79 = pi[47] * t65 + pi[50] * t66 - t12 * t64;
-  const float t80 = pi[48] * t65 - pi[50] * t64;
+  const float t80 = pi[49] * t65 - pi[50] * t64;
   // ---- link 5, forward, V.1-V.8 ----
   const float t81 = qd[4] + t66;
   const float t82 = c5 * t65 - s5 * t64;
@@ -407,9 +407,9 @@ extern "C" void stanford_improved_newton_euler_tau_p_f(const float pi[84], const
   const float t92 = t82 * t83;
   const float t93 = c5 * t76 - s5 * t60;
   const float t94 = c5 * t60 + s5 * t76;
-  const float t95 = pi[61] * t81 + pi[62] * t83 + t10 * t82;
+  const float t95 = pi[61] * t81 + pi[63] * t83 + t10 * t82;
   const float t96 = pi[61] * t82 + pi[64] * t83 + t81 * t9;
-  const float t97 = pi[62] * t82 + pi[64] * t81;
+  const float t97 = pi[63] * t82 + pi[64] * t81;
   // ---- link 6, forward, V.1-V.8 ----
   const float t98 = qd[5] + t83;
   const float t99 = c6 * t82 + s6 * t81;
@@ -439,19 +439,19 @@ extern "C" void stanford_improved_newton_euler_tau_p_f(const float pi[84], const
   // ---- link 5, backward, V.9-V.11 ----
   const float t122 = (t86 + t92) * t8 + (t90 - t91) * pi[57] + c6 * t114 - s6 * t115;
   const float t123 = (t104 + t112) * pi[72] + (t89 - t91) * t8 - (t105 - t111) * pi[71] - (t86 - t92) * pi[57];
-  const float t124 = c6 * t120 + pi[61] * t86 + pi[62] * t88 + t10 * t87 + t81 * t97 - s6 * t121 - t77 * t8 - t83 * t96;
+  const float t124 = c6 * t120 + pi[61] * t86 + pi[63] * t88 + t10 * t87 + t81 * t97 - s6 * t121 - t77 * t8 - t83 * t96;
   const float t125 = c6 * t121 + pi[61] * t87 + pi[64] * t88 + s6 * t120 + t8 * t93 + t83 * t95 + t86 * t9 - pi[57] * t94 - t82 * t97;
-  const float t126 = pi[57] * t77 + pi[62] * t87 + pi[64] * t86 + t119 + t82 * t96 - t81 * t95;
+  const float t126 = pi[57] * t77 + pi[63] * t87 + pi[64] * t86 + t119 + t82 * t96 - t81 * t95;
   // ---- link 4, backward, V.9-V.11 ----
   const float t127 = (t73 - t74) * pi[43] + c5 * t122 + s5 * t123 - (t69 - t75) * t11;
   const float t128 = (t69 + t75) * pi[43] + (t72 - t74) * t11 + (t81 * t82 + t88) * pi[57] + (t81 * t83 - t87) * t8 + c6 * t115 + s6 * t114;
-  const float t129 = c5 * t124 + pi[48] * t71 + s5 * t126 + t11 * t60 + t13 * t70 - pi[47] * t69 - t64 * t80 - t66 * t79;
+  const float t129 = c5 * t124 + pi[49] * t71 + s5 * t126 + t11 * t60 + t13 * t70 - pi[47] * t69 - t64 * t80 - t66 * t79;
   const float t130 = pi[47] * t70 + pi[50] * t71 + s5 * t124 + t11 * t76 + t66 * t78 - c5 * t126 - pi[43] * t77 - t12 * t69 - t65 * t80;
-  const float t131 = pi[48] * t70 + t125 + t64 * t78 + t65 * t79 - pi[43] * t60 - pi[50] * t69;
+  const float t131 = pi[49] * t70 + t125 + t64 * t78 + t65 * t79 - pi[43] * t60 - pi[50] * t69;
   // ---- link 3, backward, V.9-V.11 ----
   const float t132 = (t39 - t55) * pi[30] + c4 * t128 + s4 * t127 + t14 * t59 + t15 * t47 - t22 * t44;
   const float t133 = (t64 * t65 - t71) * pi[43] + (t64 * t66 + t70) * t11 + c5 * t123 + pi[30] * t43 + t14 * t60 + t15 * t57 - s5 * t122 - t22 * t46;
-  tau[0] = (((t36 + t41) * pi[30] + s4 * t128 + t15 * t48 - c4 * t127 - t14 * t58 - t22 * t56) * q[2] + pi[17] * t49 + t22 * t60 + t33 * t53 - 0.1337f * t133 - 0.154f * ((t37 - t40) * pi[17] + pi[15] * t43) - c4 * t131 - qd[1] * t54 - qd[1] * t63 - qdd[1] * t19 - qdd[1] * t30 - s4 * t129 - t15 * t58 - t23 * t35 - t24 * t36 - t29 * t35 - t33 * t61) * s2 + (pi[7] + t28) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0] - (0.1337f * t132 + 0.154f * ((t39 - t40) * pi[15] + pi[17] * t47) + pi[30] * t58 + qd[1] * t52 + qd[1] * t62 + t130 + t32 * t61 - pi[15] * t49 - qdd[1] * t20 - qdd[1] * t31 - t22 * t59 - t23 * t36 - t24 * t35 - t32 * t53) * c2;
+  tau[0] = (((t36 + t41) * pi[30] + s4 * t128 + t15 * t48 - c4 * t127 - t14 * t58 - t22 * t56) * q[2] + pi[17] * t49 + t22 * t60 + t33 * t53 - 0.1337f * t133 - 0.154f * ((t37 - t40) * pi[17] + pi[15] * t43) - c4 * t131 - qd[1] * t54 - qd[1] * t63 - qdd[1] * t19 - qdd[1] * t30 - s4 * t129 - t15 * t58 - t23 * t35 - t24 * t36 - t29 * t35 - t33 * t61) * s2 + (pi[6] + t28) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0] - (0.1337f * t132 + 0.154f * ((t39 - t40) * pi[15] + pi[17] * t47) + pi[30] * t58 + qd[1] * t52 + qd[1] * t62 + t130 + t32 * t61 - pi[15] * t49 - qdd[1] * t20 - qdd[1] * t31 - t22 * t59 - t23 * t36 - t24 * t35 - t32 * t53) * c2;
   tau[1] = fc2 + pi[17] * t50 + pi[24] * qd[1] + pi[27] * qdd[1] + q[2] * t132 + qdd[1] * t25 + s4 * t131 + t15 * t59 + t19 * t35 + t20 * t36 + t30 * t35 + t31 * t36 + t33 * t52 + t33 * t62 - c4 * t129 - pi[15] * t51 - pi[30] * t60 - t32 * t54 - t32 * t63;
   tau[2] = fc3 + pi[38] * qd[2] + pi[41] * qdd[2] + t133;
   tau[3] = fc4 + pi[52] * qd[3] + pi[55] * qdd[3] - t130;
@@ -461,7 +461,7 @@ extern "C" void stanford_improved_newton_euler_tau_p_f(const float pi[84], const
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included); parameters pi[] at run time
 // ops: 315 mul, 309 add, 0 div, 0 sin, 0 cos
-extern "C" void stanford_improved_newton_euler_tau_p_sc(const double pi[84], const double s[6], const double c[6], const double qd[6], const double qdd[6], double tau[6]) {
+extern "C" void stanford_improved_newton_euler_tau_p_sc(const double pi[84], const double s[6], const double c[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)pi;
   (void)s;
   (void)c;
@@ -484,15 +484,15 @@ extern "C" void stanford_improved_newton_euler_tau_p_sc(const double pi[84], con
   const double t1 = 0.263 * pi[70];
   const double t2 = -0.263 * pi[73];
   const double t3 = -0.263 * t1;
-  const double t4 = pi[77] - 2.0 * t2 - t3;
+  const double t4 = pi[76] - 2.0 * t2 - t3;
   const double t5 = pi[74] - 2.0 * t2 - t3 - t4;
-  const double t6 = pi[76];
+  const double t6 = pi[77];
   const double t7 = pi[78];
   const double t8 = pi[59] + pi[73] + t1;
-  const double t9 = pi[63] + t4;
+  const double t9 = pi[62] + t4;
   const double t10 = pi[60] + t4 - pi[65];
   const double t11 = pi[45] + pi[58];
-  const double t12 = pi[49] + pi[65];
+  const double t12 = pi[48] + pi[65];
   const double t13 = pi[46] + pi[65] - pi[51];
   const double t14 = pi[28] + pi[42] + pi[56] + pi[70];
   const double t15 = pi[31] - pi[44];
@@ -504,14 +504,14 @@ extern "C" void stanford_improved_newton_euler_tau_p_sc(const double pi[84], con
   const double t21 = 0.0203 * t16;
   const double t22 = t16 - t17;
   const double t23 = 0.0406 * t17 - t21;
-  const double t24 = pi[20] + pi[36];
-  const double t25 = pi[21] + pi[32] + pi[51];
+  const double t24 = pi[21] + pi[36];
+  const double t25 = pi[20] + pi[32] + pi[51];
   const double t26 = -0.154 * pi[16];
   const double t27 = -0.023716 * pi[14];
   const double t28 = pi[23] + pi[37] - 2.0 * (t18 + t26) - t21 - t27;
-  const double t29 = pi[18] + pi[35] + pi[51] - 2.0 * (t18 + t26) - t21 - t27 - t28;
+  const double t29 = pi[18] + pi[34] + pi[51] - 2.0 * (t18 + t26) - t21 - t27 - t28;
   const double t30 = pi[19] - pi[33] - t19;
-  const double t31 = pi[22] - pi[34] - t20;
+  const double t31 = pi[22] - pi[35] - t20;
   // ---- link 2, forward, V.1-V.8 ----
   const double t32 = -qd[0] * s2;
   const double t33 = c2 * qd[0];
@@ -561,9 +561,9 @@ extern "C" void stanford_improved_newton_euler_tau_p_sc(const double pi[84], con
   const double t75 = t65 * t66;
   const double t76 = c4 * t58 + s4 * t59;
   const double t77 = c4 * t59 - s4 * t58;
-  const double t78 = pi[48] * t66 + t13 * t65 - pi[47] * t64;
+  const double t78 = pi[49] * t66 + t13 * t65 - pi[47] * t64;
   const double t79 = pi[47] * t65 + pi[50] * t66 - t12 * t64;
-  const double t80 = pi[48] * t65 - pi[50] * t64;
+  const double t80 = pi[49] * t65 - pi[50] * t64;
   // ---- link 5, forward, V.1-V.8 ----
   const double t81 = qd[4] + t66;
   const double t82 = c5 * t65 - s5 * t64;
@@ -579,9 +579,9 @@ extern "C" void stanford_improved_newton_euler_tau_p_sc(const double pi[84], con
   const double t92 = t82 * t83;
   const double t93 = c5 * t76 - s5 * t60;
   const double t94 = c5 * t60 + s5 * t76;
-  const double t95 = pi[61] * t81 + pi[62] * t83 + t10 * t82;
+  const double t95 = pi[61] * t81 + pi[63] * t83 + t10 * t82;
   const double t96 = pi[61] * t82 + pi[64] * t83 + t81 * t9;
-  const double t97 = pi[62] * t82 + pi[64] * t81;
+  const double t97 = pi[63] * t82 + pi[64] * t81;
   // ---- link 6, forward, V.1-V.8 ----
   const double t98 = qd[5] + t83;
   const double t99 = c6 * t82 + s6 * t81;
@@ -611,19 +611,19 @@ extern "C" void stanford_improved_newton_euler_tau_p_sc(const double pi[84], con
   // ---- link 5, backward, V.9-V.11 ----
   const double t122 = (t86 + t92) * t8 + (t90 - t91) * pi[57] + c6 * t114 - s6 * t115;
   const double t123 = (t104 + t112) * pi[72] + (t89 - t91) * t8 - (t105 - t111) * pi[71] - (t86 - t92) * pi[57];
-  const double t124 = c6 * t120 + pi[61] * t86 + pi[62] * t88 + t10 * t87 + t81 * t97 - s6 * t121 - t77 * t8 - t83 * t96;
+  const double t124 = c6 * t120 + pi[61] * t86 + pi[63] * t88 + t10 * t87 + t81 * t97 - s6 * t121 - t77 * t8 - t83 * t96;
   const double t125 = c6 * t121 + pi[61] * t87 + pi[64] * t88 + s6 * t120 + t8 * t93 + t83 * t95 + t86 * t9 - pi[57] * t94 - t82 * t97;
-  const double t126 = pi[57] * t77 + pi[62] * t87 + pi[64] * t86 + t119 + t82 * t96 - t81 * t95;
+  const double t126 = pi[57] * t77 + pi[63] * t87 + pi[64] * t86 + t119 + t82 * t96 - t81 * t95;
   // ---- link 4, backward, V.9-V.11 ----
   const double t127 = (t73 - t74) * pi[43] + c5 * t122 + s5 * t123 - (t69 - t75) * t11;
   const double t128 = (t69 + t75) * pi[43] + (t72 - t74) * t11 + (t81 * t82 + t88) * pi[57] + (t81 * t83 - t87) * t8 + c6 * t115 + s6 * t114;
-  const double t129 = c5 * t124 + pi[48] * t71 + s5 * t126 + t11 * t60 + t13 * t70 - pi[47] * t69 - t64 * t80 - t66 * t79;
+  const double t129 = c5 * t124 + pi[49] * t71 + s5 * t126 + t11 * t60 + t13 * t70 - pi[47] * t69 - t64 * t80 - t66 * t79;
   const double t130 = pi[47] * t70 + pi[50] * t71 + s5 * t124 + t11 * t76 + t66 * t78 - c5 * t126 - pi[43] * t77 - t12 * t69 - t65 * t80;
-  const double t131 = pi[48] * t70 + t125 + t64 * t78 + t65 * t79 - pi[43] * t60 - pi[50] * t69;
+  const double t131 = pi[49] * t70 + t125 + t64 * t78 + t65 * t79 - pi[43] * t60 - pi[50] * t69;
   // ---- link 3, backward, V.9-V.11 ----
   const double t132 = (t39 - t55) * pi[30] + c4 * t128 + s4 * t127 + t14 * t59 + t15 * t47 - t22 * t44;
   const double t133 = (t64 * t65 - t71) * pi[43] + (t64 * t66 + t70) * t11 + c5 * t123 + pi[30] * t43 + t14 * t60 + t15 * t57 - s5 * t122 - t22 * t46;
-  tau[0] = (((t36 + t41) * pi[30] + s4 * t128 + t15 * t48 - c4 * t127 - t14 * t58 - t22 * t56) * s[2] + pi[17] * t49 + t22 * t60 + t33 * t53 - 0.1337 * t133 - 0.154 * ((t37 - t40) * pi[17] + pi[15] * t43) - c4 * t131 - qd[1] * t54 - qd[1] * t63 - qdd[1] * t19 - qdd[1] * t30 - s4 * t129 - t15 * t58 - t23 * t35 - t24 * t36 - t29 * t35 - t33 * t61) * s2 + (pi[7] + t28) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0] - (0.1337 * t132 + 0.154 * ((t39 - t40) * pi[15] + pi[17] * t47) + pi[30] * t58 + qd[1] * t52 + qd[1] * t62 + t130 + t32 * t61 - pi[15] * t49 - qdd[1] * t20 - qdd[1] * t31 - t22 * t59 - t23 * t36 - t24 * t35 - t32 * t53) * c2;
+  tau[0] = (((t36 + t41) * pi[30] + s4 * t128 + t15 * t48 - c4 * t127 - t14 * t58 - t22 * t56) * s[2] + pi[17] * t49 + t22 * t60 + t33 * t53 - 0.1337 * t133 - 0.154 * ((t37 - t40) * pi[17] + pi[15] * t43) - c4 * t131 - qd[1] * t54 - qd[1] * t63 - qdd[1] * t19 - qdd[1] * t30 - s4 * t129 - t15 * t58 - t23 * t35 - t24 * t36 - t29 * t35 - t33 * t61) * s2 + (pi[6] + t28) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0] - (0.1337 * t132 + 0.154 * ((t39 - t40) * pi[15] + pi[17] * t47) + pi[30] * t58 + qd[1] * t52 + qd[1] * t62 + t130 + t32 * t61 - pi[15] * t49 - qdd[1] * t20 - qdd[1] * t31 - t22 * t59 - t23 * t36 - t24 * t35 - t32 * t53) * c2;
   tau[1] = fc2 + pi[17] * t50 + pi[24] * qd[1] + pi[27] * qdd[1] + qdd[1] * t25 + s4 * t131 + s[2] * t132 + t15 * t59 + t19 * t35 + t20 * t36 + t30 * t35 + t31 * t36 + t33 * t52 + t33 * t62 - c4 * t129 - pi[15] * t51 - pi[30] * t60 - t32 * t54 - t32 * t63;
   tau[2] = fc3 + pi[38] * qd[2] + pi[41] * qdd[2] + t133;
   tau[3] = fc4 + pi[52] * qd[3] + pi[55] * qdd[3] - t130;
@@ -633,7 +633,7 @@ extern "C" void stanford_improved_newton_euler_tau_p_sc(const double pi[84], con
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included); parameters pi[] at run time
 // ops: 315 mul, 309 add, 0 div, 0 sin, 0 cos
-extern "C" void stanford_improved_newton_euler_tau_p_sc_f(const float pi[84], const float s[6], const float c[6], const float qd[6], const float qdd[6], float tau[6]) {
+extern "C" void stanford_improved_newton_euler_tau_p_sc_f(const float pi[84], const float s[6], const float c[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)pi;
   (void)s;
   (void)c;
@@ -656,15 +656,15 @@ extern "C" void stanford_improved_newton_euler_tau_p_sc_f(const float pi[84], co
   const float t1 = 0.263f * pi[70];
   const float t2 = -0.263f * pi[73];
   const float t3 = -0.263f * t1;
-  const float t4 = pi[77] - 2.0f * t2 - t3;
+  const float t4 = pi[76] - 2.0f * t2 - t3;
   const float t5 = pi[74] - 2.0f * t2 - t3 - t4;
-  const float t6 = pi[76];
+  const float t6 = pi[77];
   const float t7 = pi[78];
   const float t8 = pi[59] + pi[73] + t1;
-  const float t9 = pi[63] + t4;
+  const float t9 = pi[62] + t4;
   const float t10 = pi[60] + t4 - pi[65];
   const float t11 = pi[45] + pi[58];
-  const float t12 = pi[49] + pi[65];
+  const float t12 = pi[48] + pi[65];
   const float t13 = pi[46] + pi[65] - pi[51];
   const float t14 = pi[28] + pi[42] + pi[56] + pi[70];
   const float t15 = pi[31] - pi[44];
@@ -676,14 +676,14 @@ extern "C" void stanford_improved_newton_euler_tau_p_sc_f(const float pi[84], co
   const float t21 = 0.0203f * t16;
   const float t22 = t16 - t17;
   const float t23 = 0.0406f * t17 - t21;
-  const float t24 = pi[20] + pi[36];
-  const float t25 = pi[21] + pi[32] + pi[51];
+  const float t24 = pi[21] + pi[36];
+  const float t25 = pi[20] + pi[32] + pi[51];
   const float t26 = -0.154f * pi[16];
   const float t27 = -0.023716f * pi[14];
   const float t28 = pi[23] + pi[37] - 2.0f * (t18 + t26) - t21 - t27;
-  const float t29 = pi[18] + pi[35] + pi[51] - 2.0f * (t18 + t26) - t21 - t27 - t28;
+  const float t29 = pi[18] + pi[34] + pi[51] - 2.0f * (t18 + t26) - t21 - t27 - t28;
   const float t30 = pi[19] - pi[33] - t19;
-  const float t31 = pi[22] - pi[34] - t20;
+  const float t31 = pi[22] - pi[35] - t20;
   // ---- link 2, forward, V.1-V.8 ----
   const float t32 = -qd[0] * s2;
   const float t33 = c2 * qd[0];
@@ -733,9 +733,9 @@ extern "C" void stanford_improved_newton_euler_tau_p_sc_f(const float pi[84], co
   const float t75 = t65 * t66;
   const float t76 = c4 * t58 + s4 * t59;
   const float t77 = c4 * t59 - s4 * t58;
-  const float t78 = pi[48] * t66 + t13 * t65 - pi[47] * t64;
+  const float t78 = pi[49] * t66 + t13 * t65 - pi[47] * t64;
   const float t79 = pi[47] * t65 + pi[50] * t66 - t12 * t64;
-  const float t80 = pi[48] * t65 - pi[50] * t64;
+  const float t80 = pi[49] * t65 - pi[50] * t64;
   // ---- link 5, forward, V.1-V.8 ----
   const float t81 = qd[4] + t66;
   const float t82 = c5 * t65 - s5 * t64;
@@ -751,9 +751,9 @@ extern "C" void stanford_improved_newton_euler_tau_p_sc_f(const float pi[84], co
   const float t92 = t82 * t83;
   const float t93 = c5 * t76 - s5 * t60;
   const float t94 = c5 * t60 + s5 * t76;
-  const float t95 = pi[61] * t81 + pi[62] * t83 + t10 * t82;
+  const float t95 = pi[61] * t81 + pi[63] * t83 + t10 * t82;
   const float t96 = pi[61] * t82 + pi[64] * t83 + t81 * t9;
-  const float t97 = pi[62] * t82 + pi[64] * t81;
+  const float t97 = pi[63] * t82 + pi[64] * t81;
   // ---- link 6, forward, V.1-V.8 ----
   const float t98 = qd[5] + t83;
   const float t99 = c6 * t82 + s6 * t81;
@@ -783,24 +783,443 @@ extern "C" void stanford_improved_newton_euler_tau_p_sc_f(const float pi[84], co
   // ---- link 5, backward, V.9-V.11 ----
   const float t122 = (t86 + t92) * t8 + (t90 - t91) * pi[57] + c6 * t114 - s6 * t115;
   const float t123 = (t104 + t112) * pi[72] + (t89 - t91) * t8 - (t105 - t111) * pi[71] - (t86 - t92) * pi[57];
-  const float t124 = c6 * t120 + pi[61] * t86 + pi[62] * t88 + t10 * t87 + t81 * t97 - s6 * t121 - t77 * t8 - t83 * t96;
+  const float t124 = c6 * t120 + pi[61] * t86 + pi[63] * t88 + t10 * t87 + t81 * t97 - s6 * t121 - t77 * t8 - t83 * t96;
   const float t125 = c6 * t121 + pi[61] * t87 + pi[64] * t88 + s6 * t120 + t8 * t93 + t83 * t95 + t86 * t9 - pi[57] * t94 - t82 * t97;
-  const float t126 = pi[57] * t77 + pi[62] * t87 + pi[64] * t86 + t119 + t82 * t96 - t81 * t95;
+  const float t126 = pi[57] * t77 + pi[63] * t87 + pi[64] * t86 + t119 + t82 * t96 - t81 * t95;
   // ---- link 4, backward, V.9-V.11 ----
   const float t127 = (t73 - t74) * pi[43] + c5 * t122 + s5 * t123 - (t69 - t75) * t11;
   const float t128 = (t69 + t75) * pi[43] + (t72 - t74) * t11 + (t81 * t82 + t88) * pi[57] + (t81 * t83 - t87) * t8 + c6 * t115 + s6 * t114;
-  const float t129 = c5 * t124 + pi[48] * t71 + s5 * t126 + t11 * t60 + t13 * t70 - pi[47] * t69 - t64 * t80 - t66 * t79;
+  const float t129 = c5 * t124 + pi[49] * t71 + s5 * t126 + t11 * t60 + t13 * t70 - pi[47] * t69 - t64 * t80 - t66 * t79;
   const float t130 = pi[47] * t70 + pi[50] * t71 + s5 * t124 + t11 * t76 + t66 * t78 - c5 * t126 - pi[43] * t77 - t12 * t69 - t65 * t80;
-  const float t131 = pi[48] * t70 + t125 + t64 * t78 + t65 * t79 - pi[43] * t60 - pi[50] * t69;
+  const float t131 = pi[49] * t70 + t125 + t64 * t78 + t65 * t79 - pi[43] * t60 - pi[50] * t69;
   // ---- link 3, backward, V.9-V.11 ----
   const float t132 = (t39 - t55) * pi[30] + c4 * t128 + s4 * t127 + t14 * t59 + t15 * t47 - t22 * t44;
   const float t133 = (t64 * t65 - t71) * pi[43] + (t64 * t66 + t70) * t11 + c5 * t123 + pi[30] * t43 + t14 * t60 + t15 * t57 - s5 * t122 - t22 * t46;
-  tau[0] = (((t36 + t41) * pi[30] + s4 * t128 + t15 * t48 - c4 * t127 - t14 * t58 - t22 * t56) * s[2] + pi[17] * t49 + t22 * t60 + t33 * t53 - 0.1337f * t133 - 0.154f * ((t37 - t40) * pi[17] + pi[15] * t43) - c4 * t131 - qd[1] * t54 - qd[1] * t63 - qdd[1] * t19 - qdd[1] * t30 - s4 * t129 - t15 * t58 - t23 * t35 - t24 * t36 - t29 * t35 - t33 * t61) * s2 + (pi[7] + t28) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0] - (0.1337f * t132 + 0.154f * ((t39 - t40) * pi[15] + pi[17] * t47) + pi[30] * t58 + qd[1] * t52 + qd[1] * t62 + t130 + t32 * t61 - pi[15] * t49 - qdd[1] * t20 - qdd[1] * t31 - t22 * t59 - t23 * t36 - t24 * t35 - t32 * t53) * c2;
+  tau[0] = (((t36 + t41) * pi[30] + s4 * t128 + t15 * t48 - c4 * t127 - t14 * t58 - t22 * t56) * s[2] + pi[17] * t49 + t22 * t60 + t33 * t53 - 0.1337f * t133 - 0.154f * ((t37 - t40) * pi[17] + pi[15] * t43) - c4 * t131 - qd[1] * t54 - qd[1] * t63 - qdd[1] * t19 - qdd[1] * t30 - s4 * t129 - t15 * t58 - t23 * t35 - t24 * t36 - t29 * t35 - t33 * t61) * s2 + (pi[6] + t28) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0] - (0.1337f * t132 + 0.154f * ((t39 - t40) * pi[15] + pi[17] * t47) + pi[30] * t58 + qd[1] * t52 + qd[1] * t62 + t130 + t32 * t61 - pi[15] * t49 - qdd[1] * t20 - qdd[1] * t31 - t22 * t59 - t23 * t36 - t24 * t35 - t32 * t53) * c2;
   tau[1] = fc2 + pi[17] * t50 + pi[24] * qd[1] + pi[27] * qdd[1] + qdd[1] * t25 + s4 * t131 + s[2] * t132 + t15 * t59 + t19 * t35 + t20 * t36 + t30 * t35 + t31 * t36 + t33 * t52 + t33 * t62 - c4 * t129 - pi[15] * t51 - pi[30] * t60 - t32 * t54 - t32 * t63;
   tau[2] = fc3 + pi[38] * qd[2] + pi[41] * qdd[2] + t133;
   tau[3] = fc4 + pi[52] * qd[3] + pi[55] * qdd[3] - t130;
   tau[4] = fc5 + pi[66] * qd[4] + pi[69] * qdd[4] + t125;
   tau[5] = fc6 + pi[80] * qd[5] + pi[83] * qdd[5] + t119;
+}
+
+// count states, rows one after the other: stanford_improved_newton_euler_tau_p for state k at x + k * size
+// ops: per state those of stanford_improved_newton_euler_tau_p
+extern "C" void stanford_improved_newton_euler_tau_p_batch(size_t count, const double pi[84], const double* q, const double* qd, const double* qdd, double* DYNGEN_RESTRICT tau) DYNGEN_NOEXCEPT {
+  const size_t W = 8;
+  for (size_t b = 0; b < count; b += W) {
+    const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
+    double in_q[6][8];
+    double in_qd[6][8];
+    double in_qdd[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const size_t k = b + (l < m ? l : m - 1);
+      for (size_t i = 0; i < 6; ++i) in_q[i][l] = q[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qd[i][l] = qd[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qdd[i][l] = qdd[k * 6 + i];
+    }
+    double trig_q[32], trig_s[32], trig_c[32];
+    for (size_t l = 0; l < W; ++l) {
+      trig_q[0 + l] = in_q[1][l];
+      trig_q[8 + l] = in_q[3][l];
+      trig_q[16 + l] = in_q[4][l];
+      trig_q[24 + l] = in_q[5][l];
+    }
+    dyngen_sincos(trig_q, trig_s, trig_c);
+    double out_tau[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const double q[6] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l]};
+      const double qd[6] = {in_qd[0][l], in_qd[1][l], in_qd[2][l], in_qd[3][l], in_qd[4][l], in_qd[5][l]};
+      const double qdd[6] = {in_qdd[0][l], in_qdd[1][l], in_qdd[2][l], in_qdd[3][l], in_qdd[4][l], in_qdd[5][l]};
+      const double s2 = trig_s[0 + l];
+      const double c2 = trig_c[0 + l];
+      const double s4 = trig_s[8 + l];
+      const double c4 = trig_c[8 + l];
+      const double s5 = trig_s[16 + l];
+      const double c5 = trig_c[16 + l];
+      const double s6 = trig_s[24 + l];
+      const double c6 = trig_c[24 + l];
+      double tau[6];
+      (void)pi;
+      (void)q;
+      (void)qd;
+      (void)qdd;
+      const double fc1 = qd[0] > 0.0 ? pi[11] : (qd[0] < 0.0 ? pi[12] : 0.0);
+      const double fc2 = qd[1] > 0.0 ? pi[25] : (qd[1] < 0.0 ? pi[26] : 0.0);
+      const double fc3 = qd[2] > 0.0 ? pi[39] : (qd[2] < 0.0 ? pi[40] : 0.0);
+      const double fc4 = qd[3] > 0.0 ? pi[53] : (qd[3] < 0.0 ? pi[54] : 0.0);
+      const double fc5 = qd[4] > 0.0 ? pi[67] : (qd[4] < 0.0 ? pi[68] : 0.0);
+      const double fc6 = qd[5] > 0.0 ? pi[81] : (qd[5] < 0.0 ? pi[82] : 0.0);
+      const double t1 = 0.263 * pi[70];
+      const double t2 = -0.263 * pi[73];
+      const double t3 = -0.263 * t1;
+      const double t4 = pi[76] - 2.0 * t2 - t3;
+      const double t5 = pi[74] - 2.0 * t2 - t3 - t4;
+      const double t6 = pi[77];
+      const double t7 = pi[78];
+      const double t8 = pi[59] + pi[73] + t1;
+      const double t9 = pi[62] + t4;
+      const double t10 = pi[60] + t4 - pi[65];
+      const double t11 = pi[45] + pi[58];
+      const double t12 = pi[48] + pi[65];
+      const double t13 = pi[46] + pi[65] - pi[51];
+      const double t14 = pi[28] + pi[42] + pi[56] + pi[70];
+      const double t15 = pi[31] - pi[44];
+      const double t16 = -0.0203 * t14;
+      const double t17 = t16 - pi[29];
+      const double t18 = -0.0203 * pi[29];
+      const double t19 = -0.0203 * pi[30];
+      const double t20 = -0.0203 * t15;
+      const double t21 = 0.0203 * t16;
+      const double t22 = t16 - t17;
+      const double t23 = 0.0406 * t17 - t21;
+      const double t24 = pi[21] + pi[36];
+      const double t25 = pi[20] + pi[32] + pi[51];
+      const double t26 = -0.154 * pi[16];
+      const double t27 = -0.023716 * pi[14];
+      const double t28 = pi[23] + pi[37] - 2.0 * (t18 + t26) - t21 - t27;
+      const double t29 = pi[18] + pi[34] + pi[51] - 2.0 * (t18 + t26) - t21 - t27 - t28;
+      const double t30 = pi[19] - pi[33] - t19;
+      const double t31 = pi[22] - pi[35] - t20;
+      // ---- link 2, forward, V.1-V.8 ----
+      const double t32 = -qd[0] * s2;
+      const double t33 = c2 * qd[0];
+      const double t34 = -qd[0] * qd[1];
+      const double t35 = c2 * t34 - qdd[0] * s2;
+      const double t36 = c2 * qdd[0] + s2 * t34;
+      const double t37 = t33 * t33;
+      const double t38 = qd[1] * qd[1];
+      const double t39 = t32 * t32;
+      const double t40 = t37 + t38 + t39;
+      const double t41 = qd[1] * t32;
+      const double t42 = t32 * t33;
+      const double t43 = t42 - qdd[1];
+      const double t44 = t41 - t36;
+      const double t45 = qd[1] * t33;
+      const double t46 = t35 + t45;
+      const double t47 = qdd[1] + t42;
+      const double t48 = t45 - t35;
+      const double t49 = 0.154 * (t38 - t40);
+      const double t50 = 0.154 * t44 - 9.80665 * s2;
+      const double t51 = 0.154 * t46 + 9.80665 * c2;
+      const double t52 = qd[1] * t30 + t24 * t33 + t29 * t32;
+      const double t53 = qd[1] * t25 + t30 * t32 + t31 * t33;
+      const double t54 = qd[1] * t31 + t24 * t32;
+      // ---- link 3, forward, V.1-V.8 ----
+      const double t55 = t37 + t38 + t39;
+      const double t56 = t38 - t55;
+      const double t57 = t37 - t55;
+      const double t58 = 0.0203 * t56 + 2.0 * qd[2] * t32 - q[2] * t48 - t49;
+      const double t59 = 2.0 * qd[1] * qd[2] + q[2] * t47 + t50 - 0.0203 * t44;
+      const double t60 = q[2] * t57 + qdd[2] + t51 - 0.0203 * t46;
+      const double t61 = -(t19 * t32 + t20 * t33);
+      const double t62 = qd[1] * t19 + t23 * t32;
+      const double t63 = qd[1] * t20 + t23 * t33;
+      // ---- link 4, forward, V.1-V.8 ----
+      const double t64 = qd[3] + t33;
+      const double t65 = s4 * t32 - c4 * qd[1];
+      const double t66 = c4 * t32 + qd[1] * s4;
+      const double t67 = qd[3] * t32 - qdd[1];
+      const double t68 = qd[1] * qd[3] + t35;
+      const double t69 = qdd[3] + t36;
+      const double t70 = c4 * t67 + s4 * t68;
+      const double t71 = c4 * t68 - s4 * t67;
+      const double t72 = t66 * t66;
+      const double t73 = t65 * t65;
+      const double t74 = t64 * t64 + t72 + t73;
+      const double t75 = t65 * t66;
+      const double t76 = c4 * t58 + s4 * t59;
+      const double t77 = c4 * t59 - s4 * t58;
+      const double t78 = pi[49] * t66 + t13 * t65 - pi[47] * t64;
+      const double t79 = pi[47] * t65 + pi[50] * t66 - t12 * t64;
+      const double t80 = pi[49] * t65 - pi[50] * t64;
+      // ---- link 5, forward, V.1-V.8 ----
+      const double t81 = qd[4] + t66;
+      const double t82 = c5 * t65 - s5 * t64;
+      const double t83 = c5 * t64 + s5 * t65;
+      const double t84 = t70 - qd[4] * t64;
+      const double t85 = -(qd[4] * t65 + t69);
+      const double t86 = qdd[4] + t71;
+      const double t87 = c5 * t84 + s5 * t85;
+      const double t88 = s5 * t84 - c5 * t85;
+      const double t89 = t83 * t83;
+      const double t90 = t82 * t82;
+      const double t91 = t81 * t81 + t89 + t90;
+      const double t92 = t82 * t83;
+      const double t93 = c5 * t76 - s5 * t60;
+      const double t94 = c5 * t60 + s5 * t76;
+      const double t95 = pi[61] * t81 + pi[63] * t83 + t10 * t82;
+      const double t96 = pi[61] * t82 + pi[64] * t83 + t81 * t9;
+      const double t97 = pi[63] * t82 + pi[64] * t81;
+      // ---- link 6, forward, V.1-V.8 ----
+      const double t98 = qd[5] + t83;
+      const double t99 = c6 * t82 + s6 * t81;
+      const double t100 = c6 * t81 - s6 * t82;
+      const double t101 = qd[5] * t81 + t87;
+      const double t102 = t86 - qd[5] * t82;
+      const double t103 = qdd[5] + t88;
+      const double t104 = c6 * t101 + s6 * t102;
+      const double t105 = c6 * t102 - s6 * t101;
+      const double t106 = t98 * t98;
+      const double t107 = t100 * t100;
+      const double t108 = t99 * t99;
+      const double t109 = t106 + t107 + t108;
+      const double t110 = t100 * t99;
+      const double t111 = t98 * t99;
+      const double t112 = t100 * t98;
+      const double t113 = 0.263 * (t106 - t109) + t94;
+      const double t114 = (t108 - t109) * pi[71] - (t103 - t110) * pi[72];
+      const double t115 = (t103 + t110) * pi[71] + (t107 - t109) * pi[72];
+      const double t116 = pi[75] * t100 + t5 * t99 + t6 * t98;
+      const double t117 = pi[75] * t99 + t7 * t98;
+      const double t118 = pi[79] * t98 + t100 * t7 + t6 * t99;
+      const double t119 = pi[79] * t103 + t104 * t6 + t105 * t7 + t117 * t99 - (0.263 * (t104 - t112) + s6 * t93 - c6 * t77) * pi[71] - (0.263 * (t105 + t111) + c6 * t93 + s6 * t77) * pi[72] - t100 * t116;
+      // ---- link 6, backward, V.9-V.11 ----
+      const double t120 = pi[72] * t113 + pi[75] * t105 + t100 * t118 + t103 * t6 + t104 * t5 - 0.263 * t115 - t117 * t98;
+      const double t121 = 0.263 * t114 + pi[75] * t104 + t103 * t7 + t116 * t98 - pi[71] * t113 - t118 * t99;
+      // ---- link 5, backward, V.9-V.11 ----
+      const double t122 = (t86 + t92) * t8 + (t90 - t91) * pi[57] + c6 * t114 - s6 * t115;
+      const double t123 = (t104 + t112) * pi[72] + (t89 - t91) * t8 - (t105 - t111) * pi[71] - (t86 - t92) * pi[57];
+      const double t124 = c6 * t120 + pi[61] * t86 + pi[63] * t88 + t10 * t87 + t81 * t97 - s6 * t121 - t77 * t8 - t83 * t96;
+      const double t125 = c6 * t121 + pi[61] * t87 + pi[64] * t88 + s6 * t120 + t8 * t93 + t83 * t95 + t86 * t9 - pi[57] * t94 - t82 * t97;
+      const double t126 = pi[57] * t77 + pi[63] * t87 + pi[64] * t86 + t119 + t82 * t96 - t81 * t95;
+      // ---- link 4, backward, V.9-V.11 ----
+      const double t127 = (t73 - t74) * pi[43] + c5 * t122 + s5 * t123 - (t69 - t75) * t11;
+      const double t128 = (t69 + t75) * pi[43] + (t72 - t74) * t11 + (t81 * t82 + t88) * pi[57] + (t81 * t83 - t87) * t8 + c6 * t115 + s6 * t114;
+      const double t129 = c5 * t124 + pi[49] * t71 + s5 * t126 + t11 * t60 + t13 * t70 - pi[47] * t69 - t64 * t80 - t66 * t79;
+      const double t130 = pi[47] * t70 + pi[50] * t71 + s5 * t124 + t11 * t76 + t66 * t78 - c5 * t126 - pi[43] * t77 - t12 * t69 - t65 * t80;
+      const double t131 = pi[49] * t70 + t125 + t64 * t78 + t65 * t79 - pi[43] * t60 - pi[50] * t69;
+      // ---- link 3, backward, V.9-V.11 ----
+      const double t132 = (t39 - t55) * pi[30] + c4 * t128 + s4 * t127 + t14 * t59 + t15 * t47 - t22 * t44;
+      const double t133 = (t64 * t65 - t71) * pi[43] + (t64 * t66 + t70) * t11 + c5 * t123 + pi[30] * t43 + t14 * t60 + t15 * t57 - s5 * t122 - t22 * t46;
+      tau[0] = (((t36 + t41) * pi[30] + s4 * t128 + t15 * t48 - c4 * t127 - t14 * t58 - t22 * t56) * q[2] + pi[17] * t49 + t22 * t60 + t33 * t53 - 0.1337 * t133 - 0.154 * ((t37 - t40) * pi[17] + pi[15] * t43) - c4 * t131 - qd[1] * t54 - qd[1] * t63 - qdd[1] * t19 - qdd[1] * t30 - s4 * t129 - t15 * t58 - t23 * t35 - t24 * t36 - t29 * t35 - t33 * t61) * s2 + (pi[6] + t28) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0] - (0.1337 * t132 + 0.154 * ((t39 - t40) * pi[15] + pi[17] * t47) + pi[30] * t58 + qd[1] * t52 + qd[1] * t62 + t130 + t32 * t61 - pi[15] * t49 - qdd[1] * t20 - qdd[1] * t31 - t22 * t59 - t23 * t36 - t24 * t35 - t32 * t53) * c2;
+      tau[1] = fc2 + pi[17] * t50 + pi[24] * qd[1] + pi[27] * qdd[1] + q[2] * t132 + qdd[1] * t25 + s4 * t131 + t15 * t59 + t19 * t35 + t20 * t36 + t30 * t35 + t31 * t36 + t33 * t52 + t33 * t62 - c4 * t129 - pi[15] * t51 - pi[30] * t60 - t32 * t54 - t32 * t63;
+      tau[2] = fc3 + pi[38] * qd[2] + pi[41] * qdd[2] + t133;
+      tau[3] = fc4 + pi[52] * qd[3] + pi[55] * qdd[3] - t130;
+      tau[4] = fc5 + pi[66] * qd[4] + pi[69] * qdd[4] + t125;
+      tau[5] = fc6 + pi[80] * qd[5] + pi[83] * qdd[5] + t119;
+      out_tau[0][l] = tau[0];
+      out_tau[1][l] = tau[1];
+      out_tau[2][l] = tau[2];
+      out_tau[3][l] = tau[3];
+      out_tau[4][l] = tau[4];
+      out_tau[5][l] = tau[5];
+    }
+    for (size_t l = 0; l < m; ++l) {
+      for (size_t i = 0; i < 6; ++i) tau[(b + l) * 6 + i] = out_tau[i][l];
+    }
+  }
+}
+
+// count states, rows one after the other: stanford_improved_newton_euler_tau_p for state k at x + k * size
+// ops: per state those of stanford_improved_newton_euler_tau_p
+extern "C" void stanford_improved_newton_euler_tau_p_batch_f(size_t count, const float pi[84], const float* q, const float* qd, const float* qdd, float* DYNGEN_RESTRICT tau) DYNGEN_NOEXCEPT {
+  const size_t W = 8;
+  for (size_t b = 0; b < count; b += W) {
+    const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
+    float in_q[6][8];
+    float in_qd[6][8];
+    float in_qdd[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const size_t k = b + (l < m ? l : m - 1);
+      for (size_t i = 0; i < 6; ++i) in_q[i][l] = q[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qd[i][l] = qd[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qdd[i][l] = qdd[k * 6 + i];
+    }
+    float trig_q[32], trig_s[32], trig_c[32];
+    for (size_t l = 0; l < W; ++l) {
+      trig_q[0 + l] = in_q[1][l];
+      trig_q[8 + l] = in_q[3][l];
+      trig_q[16 + l] = in_q[4][l];
+      trig_q[24 + l] = in_q[5][l];
+    }
+    for (size_t i = 0; i < 32; ++i) {
+      trig_s[i] = std::sin(trig_q[i]);
+      trig_c[i] = std::cos(trig_q[i]);
+    }
+    float out_tau[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const float q[6] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l]};
+      const float qd[6] = {in_qd[0][l], in_qd[1][l], in_qd[2][l], in_qd[3][l], in_qd[4][l], in_qd[5][l]};
+      const float qdd[6] = {in_qdd[0][l], in_qdd[1][l], in_qdd[2][l], in_qdd[3][l], in_qdd[4][l], in_qdd[5][l]};
+      const float s2 = trig_s[0 + l];
+      const float c2 = trig_c[0 + l];
+      const float s4 = trig_s[8 + l];
+      const float c4 = trig_c[8 + l];
+      const float s5 = trig_s[16 + l];
+      const float c5 = trig_c[16 + l];
+      const float s6 = trig_s[24 + l];
+      const float c6 = trig_c[24 + l];
+      float tau[6];
+      (void)pi;
+      (void)q;
+      (void)qd;
+      (void)qdd;
+      const float fc1 = qd[0] > 0.0f ? pi[11] : (qd[0] < 0.0f ? pi[12] : 0.0f);
+      const float fc2 = qd[1] > 0.0f ? pi[25] : (qd[1] < 0.0f ? pi[26] : 0.0f);
+      const float fc3 = qd[2] > 0.0f ? pi[39] : (qd[2] < 0.0f ? pi[40] : 0.0f);
+      const float fc4 = qd[3] > 0.0f ? pi[53] : (qd[3] < 0.0f ? pi[54] : 0.0f);
+      const float fc5 = qd[4] > 0.0f ? pi[67] : (qd[4] < 0.0f ? pi[68] : 0.0f);
+      const float fc6 = qd[5] > 0.0f ? pi[81] : (qd[5] < 0.0f ? pi[82] : 0.0f);
+      const float t1 = 0.263f * pi[70];
+      const float t2 = -0.263f * pi[73];
+      const float t3 = -0.263f * t1;
+      const float t4 = pi[76] - 2.0f * t2 - t3;
+      const float t5 = pi[74] - 2.0f * t2 - t3 - t4;
+      const float t6 = pi[77];
+      const float t7 = pi[78];
+      const float t8 = pi[59] + pi[73] + t1;
+      const float t9 = pi[62] + t4;
+      const float t10 = pi[60] + t4 - pi[65];
+      const float t11 = pi[45] + pi[58];
+      const float t12 = pi[48] + pi[65];
+      const float t13 = pi[46] + pi[65] - pi[51];
+      const float t14 = pi[28] + pi[42] + pi[56] + pi[70];
+      const float t15 = pi[31] - pi[44];
+      const float t16 = -0.0203f * t14;
+      const float t17 = t16 - pi[29];
+      const float t18 = -0.0203f * pi[29];
+      const float t19 = -0.0203f * pi[30];
+      const float t20 = -0.0203f * t15;
+      const float t21 = 0.0203f * t16;
+      const float t22 = t16 - t17;
+      const float t23 = 0.0406f * t17 - t21;
+      const float t24 = pi[21] + pi[36];
+      const float t25 = pi[20] + pi[32] + pi[51];
+      const float t26 = -0.154f * pi[16];
+      const float t27 = -0.023716f * pi[14];
+      const float t28 = pi[23] + pi[37] - 2.0f * (t18 + t26) - t21 - t27;
+      const float t29 = pi[18] + pi[34] + pi[51] - 2.0f * (t18 + t26) - t21 - t27 - t28;
+      const float t30 = pi[19] - pi[33] - t19;
+      const float t31 = pi[22] - pi[35] - t20;
+      // ---- link 2, forward, V.1-V.8 ----
+      const float t32 = -qd[0] * s2;
+      const float t33 = c2 * qd[0];
+      const float t34 = -qd[0] * qd[1];
+      const float t35 = c2 * t34 - qdd[0] * s2;
+      const float t36 = c2 * qdd[0] + s2 * t34;
+      const float t37 = t33 * t33;
+      const float t38 = qd[1] * qd[1];
+      const float t39 = t32 * t32;
+      const float t40 = t37 + t38 + t39;
+      const float t41 = qd[1] * t32;
+      const float t42 = t32 * t33;
+      const float t43 = t42 - qdd[1];
+      const float t44 = t41 - t36;
+      const float t45 = qd[1] * t33;
+      const float t46 = t35 + t45;
+      const float t47 = qdd[1] + t42;
+      const float t48 = t45 - t35;
+      const float t49 = 0.154f * (t38 - t40);
+      const float t50 = 0.154f * t44 - 9.80665f * s2;
+      const float t51 = 0.154f * t46 + 9.80665f * c2;
+      const float t52 = qd[1] * t30 + t24 * t33 + t29 * t32;
+      const float t53 = qd[1] * t25 + t30 * t32 + t31 * t33;
+      const float t54 = qd[1] * t31 + t24 * t32;
+      // ---- link 3, forward, V.1-V.8 ----
+      const float t55 = t37 + t38 + t39;
+      const float t56 = t38 - t55;
+      const float t57 = t37 - t55;
+      const float t58 = 0.0203f * t56 + 2.0f * qd[2] * t32 - q[2] * t48 - t49;
+      const float t59 = 2.0f * qd[1] * qd[2] + q[2] * t47 + t50 - 0.0203f * t44;
+      const float t60 = q[2] * t57 + qdd[2] + t51 - 0.0203f * t46;
+      const float t61 = -(t19 * t32 + t20 * t33);
+      const float t62 = qd[1] * t19 + t23 * t32;
+      const float t63 = qd[1] * t20 + t23 * t33;
+      // ---- link 4, forward, V.1-V.8 ----
+      const float t64 = qd[3] + t33;
+      const float t65 = s4 * t32 - c4 * qd[1];
+      const float t66 = c4 * t32 + qd[1] * s4;
+      const float t67 = qd[3] * t32 - qdd[1];
+      const float t68 = qd[1] * qd[3] + t35;
+      const float t69 = qdd[3] + t36;
+      const float t70 = c4 * t67 + s4 * t68;
+      const float t71 = c4 * t68 - s4 * t67;
+      const float t72 = t66 * t66;
+      const float t73 = t65 * t65;
+      const float t74 = t64 * t64 + t72 + t73;
+      const float t75 = t65 * t66;
+      const float t76 = c4 * t58 + s4 * t59;
+      const float t77 = c4 * t59 - s4 * t58;
+      const float t78 = pi[49] * t66 + t13 * t65 - pi[47] * t64;
+      const float t79 = pi[47] * t65 + pi[50] * t66 - t12 * t64;
+      const float t80 = pi[49] * t65 - pi[50] * t64;
+      // ---- link 5, forward, V.1-V.8 ----
+      const float t81 = qd[4] + t66;
+      const float t82 = c5 * t65 - s5 * t64;
+      const float t83 = c5 * t64 + s5 * t65;
+      const float t84 = t70 - qd[4] * t64;
+      const float t85 = -(qd[4] * t65 + t69);
+      const float t86 = qdd[4] + t71;
+      const float t87 = c5 * t84 + s5 * t85;
+      const float t88 = s5 * t84 - c5 * t85;
+      const float t89 = t83 * t83;
+      const float t90 = t82 * t82;
+      const float t91 = t81 * t81 + t89 + t90;
+      const float t92 = t82 * t83;
+      const float t93 = c5 * t76 - s5 * t60;
+      const float t94 = c5 * t60 + s5 * t76;
+      const float t95 = pi[61] * t81 + pi[63] * t83 + t10 * t82;
+      const float t96 = pi[61] * t82 + pi[64] * t83 + t81 * t9;
+      const float t97 = pi[63] * t82 + pi[64] * t81;
+      // ---- link 6, forward, V.1-V.8 ----
+      const float t98 = qd[5] + t83;
+      const float t99 = c6 * t82 + s6 * t81;
+      const float t100 = c6 * t81 - s6 * t82;
+      const float t101 = qd[5] * t81 + t87;
+      const float t102 = t86 - qd[5] * t82;
+      const float t103 = qdd[5] + t88;
+      const float t104 = c6 * t101 + s6 * t102;
+      const float t105 = c6 * t102 - s6 * t101;
+      const float t106 = t98 * t98;
+      const float t107 = t100 * t100;
+      const float t108 = t99 * t99;
+      const float t109 = t106 + t107 + t108;
+      const float t110 = t100 * t99;
+      const float t111 = t98 * t99;
+      const float t112 = t100 * t98;
+      const float t113 = 0.263f * (t106 - t109) + t94;
+      const float t114 = (t108 - t109) * pi[71] - (t103 - t110) * pi[72];
+      const float t115 = (t103 + t110) * pi[71] + (t107 - t109) * pi[72];
+      const float t116 = pi[75] * t100 + t5 * t99 + t6 * t98;
+      const float t117 = pi[75] * t99 + t7 * t98;
+      const float t118 = pi[79] * t98 + t100 * t7 + t6 * t99;
+      const float t119 = pi[79] * t103 + t104 * t6 + t105 * t7 + t117 * t99 - (0.263f * (t104 - t112) + s6 * t93 - c6 * t77) * pi[71] - (0.263f * (t105 + t111) + c6 * t93 + s6 * t77) * pi[72] - t100 * t116;
+      // ---- link 6, backward, V.9-V.11 ----
+      const float t120 = pi[72] * t113 + pi[75] * t105 + t100 * t118 + t103 * t6 + t104 * t5 - 0.263f * t115 - t117 * t98;
+      const float t121 = 0.263f * t114 + pi[75] * t104 + t103 * t7 + t116 * t98 - pi[71] * t113 - t118 * t99;
+      // ---- link 5, backward, V.9-V.11 ----
+      const float t122 = (t86 + t92) * t8 + (t90 - t91) * pi[57] + c6 * t114 - s6 * t115;
+      const float t123 = (t104 + t112) * pi[72] + (t89 - t91) * t8 - (t105 - t111) * pi[71] - (t86 - t92) * pi[57];
+      const float t124 = c6 * t120 + pi[61] * t86 + pi[63] * t88 + t10 * t87 + t81 * t97 - s6 * t121 - t77 * t8 - t83 * t96;
+      const float t125 = c6 * t121 + pi[61] * t87 + pi[64] * t88 + s6 * t120 + t8 * t93 + t83 * t95 + t86 * t9 - pi[57] * t94 - t82 * t97;
+      const float t126 = pi[57] * t77 + pi[63] * t87 + pi[64] * t86 + t119 + t82 * t96 - t81 * t95;
+      // ---- link 4, backward, V.9-V.11 ----
+      const float t127 = (t73 - t74) * pi[43] + c5 * t122 + s5 * t123 - (t69 - t75) * t11;
+      const float t128 = (t69 + t75) * pi[43] + (t72 - t74) * t11 + (t81 * t82 + t88) * pi[57] + (t81 * t83 - t87) * t8 + c6 * t115 + s6 * t114;
+      const float t129 = c5 * t124 + pi[49] * t71 + s5 * t126 + t11 * t60 + t13 * t70 - pi[47] * t69 - t64 * t80 - t66 * t79;
+      const float t130 = pi[47] * t70 + pi[50] * t71 + s5 * t124 + t11 * t76 + t66 * t78 - c5 * t126 - pi[43] * t77 - t12 * t69 - t65 * t80;
+      const float t131 = pi[49] * t70 + t125 + t64 * t78 + t65 * t79 - pi[43] * t60 - pi[50] * t69;
+      // ---- link 3, backward, V.9-V.11 ----
+      const float t132 = (t39 - t55) * pi[30] + c4 * t128 + s4 * t127 + t14 * t59 + t15 * t47 - t22 * t44;
+      const float t133 = (t64 * t65 - t71) * pi[43] + (t64 * t66 + t70) * t11 + c5 * t123 + pi[30] * t43 + t14 * t60 + t15 * t57 - s5 * t122 - t22 * t46;
+      tau[0] = (((t36 + t41) * pi[30] + s4 * t128 + t15 * t48 - c4 * t127 - t14 * t58 - t22 * t56) * q[2] + pi[17] * t49 + t22 * t60 + t33 * t53 - 0.1337f * t133 - 0.154f * ((t37 - t40) * pi[17] + pi[15] * t43) - c4 * t131 - qd[1] * t54 - qd[1] * t63 - qdd[1] * t19 - qdd[1] * t30 - s4 * t129 - t15 * t58 - t23 * t35 - t24 * t36 - t29 * t35 - t33 * t61) * s2 + (pi[6] + t28) * qdd[0] + fc1 + pi[10] * qd[0] + pi[13] * qdd[0] - (0.1337f * t132 + 0.154f * ((t39 - t40) * pi[15] + pi[17] * t47) + pi[30] * t58 + qd[1] * t52 + qd[1] * t62 + t130 + t32 * t61 - pi[15] * t49 - qdd[1] * t20 - qdd[1] * t31 - t22 * t59 - t23 * t36 - t24 * t35 - t32 * t53) * c2;
+      tau[1] = fc2 + pi[17] * t50 + pi[24] * qd[1] + pi[27] * qdd[1] + q[2] * t132 + qdd[1] * t25 + s4 * t131 + t15 * t59 + t19 * t35 + t20 * t36 + t30 * t35 + t31 * t36 + t33 * t52 + t33 * t62 - c4 * t129 - pi[15] * t51 - pi[30] * t60 - t32 * t54 - t32 * t63;
+      tau[2] = fc3 + pi[38] * qd[2] + pi[41] * qdd[2] + t133;
+      tau[3] = fc4 + pi[52] * qd[3] + pi[55] * qdd[3] - t130;
+      tau[4] = fc5 + pi[66] * qd[4] + pi[69] * qdd[4] + t125;
+      tau[5] = fc6 + pi[80] * qd[5] + pi[83] * qdd[5] + t119;
+      out_tau[0][l] = tau[0];
+      out_tau[1][l] = tau[1];
+      out_tau[2][l] = tau[2];
+      out_tau[3][l] = tau[3];
+      out_tau[4][l] = tau[4];
+      out_tau[5][l] = tau[5];
+    }
+    for (size_t l = 0; l < m; ++l) {
+      for (size_t i = 0; i < 6; ++i) tau[(b + l) * 6 + i] = out_tau[i][l];
+    }
+  }
 }
 
 
