@@ -98,8 +98,10 @@ function(bench out name field)
   endif()
   if(field STREQUAL "median")
     format_ns(v "${v}")
-  elseif(field MATCHES "ratio|in_kind")  # the paper's ratios stay as printed there
+  elseif(field MATCHES "ratio|in_kind")
     format_ratio(v "${v}")
+  elseif(field STREQUAL "paper")  # as printed there: CMake's JSON reads 1.6 as 1.6000000000000001
+    string(REGEX REPLACE "^([0-9]+[.][0-9]*[1-9])0000+[0-9]$" "\\1" v "${v}")
   endif()
   set(${out} "${v}" PARENT_SCOPE)
 endfunction()
