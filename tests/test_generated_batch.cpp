@@ -27,6 +27,7 @@ namespace {
 constexpr std::size_t kLanes = 8;  // generator/emit_batch.hpp's kBatchLanes
 const std::size_t kCounts[] = {0, 1, kLanes - 1, kLanes, kLanes + 1, 256};
 constexpr std::size_t kNanState = 100;  // in the batch of 256
+int nan_states_reported = 0;            // NaN states whose forward dynamics' status was not 0
 
 // Arrays of count x size values starting one element past a 64-byte boundary; the rest of the
 // allocation is filled with a sentinel that a write past the end would change.
@@ -96,7 +97,9 @@ template <class T> void check_arm(const GeneratedArm& arm, const GeneratedFuncti
         expected_failed += r != 0;
         bad_status += status[k] != r;
         bad += mismatches(one.data(), qdd_out.data + k * un, un);
-        if (k == kNanState) EXPECT_NE(r, 0) << "the NaN state";
+        // The NaN state exercises a non-zero status inside a batch wherever D depends on q (not
+        // on the one-joint arm, whose D and g are constants): counted over all arms below.
+        if (k == kNanState && r != 0) ++nan_states_reported;
       }
       EXPECT_EQ(bad, 0) << "forward dynamics";
       EXPECT_EQ(bad_status, 0) << "forward dynamics status";
@@ -127,6 +130,7 @@ TEST(GeneratedBatch, EqualsTheSingleCallsBitForBit) {
     check_arm(arm, arm.d, "double");
     check_arm(arm, arm.f, "float");
   }
+  EXPECT_GT(nan_states_reported, 0) << "no arm's NaN state reached a non-zero status: the status lanes are untested";
 }
 
 }  // namespace
