@@ -258,7 +258,7 @@ set(rows
   "inverse_inertia_matrix_f|inertia*|D(q)^-1"
   "coriolis_centrifugal_f|bias*|h(q, qd), N-E"
   "gravity_f|bias*|g(q), N-E"
-  "coriolis_matrix_f|bias*|C(q, qd), N-E on dual numbers"
+  "coriolis_matrix_f|bias*|C(q, qd), 1/2 dh/dqd"
   "forward_dynamics_f|forward_dynamics*|forward dynamics"
   "inverse_dynamics_derivatives_f|derivatives*|d tau / d(q, qd)"
   "forward_dynamics_derivatives_f|derivatives*|d qdd / d(q, qd, tau)"
