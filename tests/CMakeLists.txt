@@ -301,15 +301,16 @@ if(NOT CMAKE_BUILD_TYPE STREQUAL "Sanitize")
 endif()
 
 # ---- issue #13: generated code for random arms, generated at test time (DYNGEN_TEST_SEED) ----
-add_executable(random_arm_generated random_arm_generated.cpp)
-target_compile_options(random_arm_generated PRIVATE -Wall -Wextra)
-target_compile_definitions(random_arm_generated PRIVATE DYNGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_include_directories(random_arm_generated PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(random_arm_generated PRIVATE dyngen::runtime dyngen::urdf GTest::gtest ${CMAKE_DL_LIBS})
 # Not under scripts/sanitize.sh (its build type Sanitize): there dyngen runs under ASan, which
 # makes generating the 10-joint arm's derivatives several minutes; the generator's code paths run
 # there in the registered arms, and the checker's comparisons are those of test_generated_family.
+# (Nor is the checker built there: it would compile for a test that does not run.)
 if(NOT CMAKE_BUILD_TYPE STREQUAL "Sanitize")
+  add_executable(random_arm_generated random_arm_generated.cpp)
+  target_compile_options(random_arm_generated PRIVATE -Wall -Wextra)
+  target_compile_definitions(random_arm_generated PRIVATE DYNGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_include_directories(random_arm_generated PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(random_arm_generated PRIVATE dyngen::runtime dyngen::urdf GTest::gtest ${CMAKE_DL_LIBS})
   add_test(NAME random_arm_generated
     COMMAND ${CMAKE_COMMAND} -DDYNGEN=$<TARGET_FILE:dyngen> -DCHECKER=$<TARGET_FILE:random_arm_generated>
             -DCXX=${CMAKE_CXX_COMPILER} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/random_arms
