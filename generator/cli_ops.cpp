@@ -240,9 +240,10 @@ void add_ops_command(CLI::App& app) {
   cmd->callback([=] {
     const LoadResult r = load_robot(*robot);
     const std::vector<Row> rows = measure(r.robot);
-    if (!json_out->empty()) gen::write_file(*json_out, json_text(r.robot, rows));
+    const std::string text = *json || !json_out->empty() ? json_text(r.robot, rows) : std::string();
+    if (!json_out->empty()) gen::write_file(*json_out, text);
     if (*json)
-      fmt::print("{}", json_text(r.robot, rows));
+      fmt::print("{}", text);
     else
       print_table(r.robot, rows);
   });
