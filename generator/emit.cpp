@@ -240,9 +240,8 @@ std::string kernel_text() {
 
 namespace {
 // The joints' sines and cosines, from q. libm: sin and cos of one joint side by side, which
-// compilers fuse into one sincos call. builtin: one kernel call over every angle needed, its
-// arrays padded with zeros to a multiple of 4, so that GCC -O2 vectorizes each of its loops
-// (2 doubles or 4 floats per SSE register) without a scalar remainder.
+// compilers fuse into one sincos call. builtin: one kernel call over every angle needed (the
+// kernel pads them to its vector width where the target has one: sincos.hpp).
 std::string computed_trig(const std::vector<bool>& s, const std::vector<bool>& c, ScalarType type, TrigMethod method) {
   const char* T = type_name(type);
   std::string text;
@@ -257,12 +256,10 @@ std::string computed_trig(const std::vector<bool>& s, const std::vector<bool>& c
     }
     return text;
   }
-  const std::size_t lanes = (angles.size() + 3) / 4 * 4;
   std::string list;
-  for (std::size_t j = 0; j < lanes; ++j)
-    list += (j ? ", " : "") + (j < angles.size() ? fmt::format("q[{}]", angles[j]) : literal(0.0, type));
-  text += fmt::format("  const {} trig_q[{}] = {{{}}};\n", T, lanes, list);
-  text += fmt::format("  {} trig_s[{}], trig_c[{}];\n", T, lanes, lanes);
+  for (std::size_t j = 0; j < angles.size(); ++j) list += (j ? ", " : "") + fmt::format("q[{}]", angles[j]);
+  text += fmt::format("  const {} trig_q[{}] = {{{}}};\n", T, angles.size(), list);
+  text += fmt::format("  {} trig_s[{}], trig_c[{}];\n", T, angles.size(), angles.size());
   text += "  dyngen_sincos(trig_q, trig_s, trig_c);\n";
   for (std::size_t j = 0; j < angles.size(); ++j) {
     const int i = angles[j];

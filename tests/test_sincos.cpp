@@ -1,7 +1,9 @@
 // The builtin joint trigonometry (runtime/include/dyngen/sincos.hpp, the kernel that
 // `dyngen generate --trig builtin` prints into the generated code) against a binary128
 // reference (libquadmath's sincosq): at most 2 ulp in double and in float over |q| <= 1e4 rad,
-// on random angles, edge cases, and the libm fallback beyond the reduction's range.
+// on random angles, edge cases, and the libm fallback beyond the reduction's range; both
+// reductions (exact two-sums, and fused multiply-adds, which the generated code takes where the
+// target has them: std::fma is correctly rounded here too, so these are the target's results).
 // 2e5 random angles per type here; DYNGEN_SINCOS_SAMPLES=10000000 runs the long sweep.
 #include <gtest/gtest.h>
 
@@ -46,14 +48,24 @@ template <class T> struct Worst {
   }
 };
 
+enum class Reduction { exact, fma };
+const char* name(Reduction r) { return r == Reduction::fma ? "fma" : "exact"; }
+
+template <class T, int N> void kernel(Reduction r, const T (&q)[N], T (&s)[N], T (&c)[N]) {
+  if (r == Reduction::fma)
+    dyngen::dyngen_sincos_fma(q, s, c);
+  else
+    dyngen::dyngen_sincos_exact(q, s, c);
+}
+
 // Runs the kernel on the angles kLanes at a time and keeps the largest error of sin and cos.
-template <class T> Worst<T> check(const std::vector<T>& angles) {
+template <class T> Worst<T> check(const std::vector<T>& angles, Reduction reduction) {
   Worst<T> worst;
   for (std::size_t first = 0; first < angles.size(); first += kLanes) {
     T q[kLanes] = {}, s[kLanes], c[kLanes];
     const std::size_t n = std::min<std::size_t>(kLanes, angles.size() - first);
     for (std::size_t i = 0; i < n; ++i) q[i] = angles[first + i];
-    dyngen::dyngen_sincos(q, s, c);
+    kernel(reduction, q, s, c);
     for (std::size_t i = 0; i < n; ++i) {
       __float128 es, ec;
       sincosq(static_cast<__float128>(q[i]), &es, &ec);
@@ -102,62 +114,99 @@ template <class T> void expect_within_bound(const Worst<T>& w, const std::string
   std::printf("%s: max %.3f ulp (%s at %.17g)\n", where.c_str(), w.ulp, w.what, static_cast<double>(w.at));
 }
 
-template <class T> void random_within_bound(const char* type) {
+template <class T> void random_within_bound(const char* type, Reduction reduction) {
   const unsigned seed = dyngen_test::test_seed(14);
-  const Worst<T> w = check(random_angles<T>(samples(), 1e4, seed));
-  expect_within_bound(w, std::string(type) + ", |q| <= 1e4, " + std::to_string(samples()) + " random angles");
+  const Worst<T> w = check(random_angles<T>(samples(), 1e4, seed), reduction);
+  expect_within_bound(w, std::string(type) + ", " + name(reduction) + ", |q| <= 1e4, " + std::to_string(samples()) +
+                             " random angles");
 }
 
-TEST(BuiltinSinCos, DoubleWithinTwoUlpOfBinary128) { random_within_bound<double>("double"); }
-TEST(BuiltinSinCos, FloatWithinTwoUlpOfBinary128) { random_within_bound<float>("float"); }
+TEST(BuiltinSinCos, DoubleWithinTwoUlpOfBinary128) {
+  random_within_bound<double>("double", Reduction::exact);
+  random_within_bound<double>("double", Reduction::fma);
+}
+TEST(BuiltinSinCos, FloatWithinTwoUlpOfBinary128) {
+  random_within_bound<float>("float", Reduction::exact);
+  random_within_bound<float>("float", Reduction::fma);
+}
 
 TEST(BuiltinSinCos, EdgeCasesWithinTwoUlp) {
-  expect_within_bound(check(edge_angles<double>()), "double, edge cases");
-  expect_within_bound(check(edge_angles<float>()), "float, edge cases");
-  // Up to the limit of the reduction, with fewer samples.
-  expect_within_bound(check(random_angles<double>(20000, dyngen::dyngen_sincos_constants<double>::limit, 7)),
-                      "double, |q| <= limit");
-  expect_within_bound(check(random_angles<float>(20000, dyngen::dyngen_sincos_constants<float>::limit, 7)),
-                      "float, |q| <= limit");
+  for (Reduction r : {Reduction::exact, Reduction::fma}) {
+    const std::string how = std::string(", ") + name(r);
+    expect_within_bound(check(edge_angles<double>(), r), "double" + how + ", edge cases");
+    expect_within_bound(check(edge_angles<float>(), r), "float" + how + ", edge cases");
+    // Up to the limit of the reduction, with fewer samples.
+    expect_within_bound(check(random_angles<double>(20000, dyngen::dyngen_sincos_constants<double>::limit, 7), r),
+                        "double" + how + ", |q| <= limit");
+    expect_within_bound(check(random_angles<float>(20000, dyngen::dyngen_sincos_constants<float>::limit, 7), r),
+                        "float" + how + ", |q| <= limit");
+  }
 }
 
-TEST(BuiltinSinCos, SignedZeroAndExactValues) {
+// dyngen_sincos is the FMA reduction exactly where the compiler says the target fuses.
+template <class T> void dispatches_by_the_target() {
+  const std::vector<T> v = random_angles<T>(64, 100, 3);
+  T q[8], s[8], c[8], sr[8], cr[8];
+  for (std::size_t first = 0; first < v.size(); first += 8) {
+    for (int i = 0; i < 8; ++i) q[i] = v[first + static_cast<std::size_t>(i)];
+    dyngen::dyngen_sincos(q, s, c);
+    kernel(dyngen::dyngen_sincos_constants<T>::fast_fma ? Reduction::fma : Reduction::exact, q, sr, cr);
+    for (int i = 0; i < 8; ++i) {
+      EXPECT_EQ(s[i], sr[i]) << q[i];
+      EXPECT_EQ(c[i], cr[i]) << q[i];
+    }
+  }
+}
+
+TEST(BuiltinSinCos, DispatchesByTheTargetsFusedMultiplyAdd) {
+  dispatches_by_the_target<double>();
+  dispatches_by_the_target<float>();
+}
+
+void signed_zero_and_exact_values(Reduction r) {
+  SCOPED_TRACE(name(r));
   double q[4] = {0.0, -0.0, 1e-300, -5e-324}, s[4], c[4];
-  dyngen::dyngen_sincos(q, s, c);
+  kernel(r, q, s, c);
   EXPECT_FALSE(std::signbit(s[0]));
   EXPECT_TRUE(std::signbit(s[1]));
   EXPECT_EQ(s[2], 1e-300);
   EXPECT_EQ(s[3], -5e-324);
   for (double v : c) EXPECT_EQ(v, 1.0);
   float qf[2] = {-0.0f, 0.0f}, sf[2], cf[2];
-  dyngen::dyngen_sincos(qf, sf, cf);
+  kernel(r, qf, sf, cf);
   EXPECT_TRUE(std::signbit(sf[0]));
   EXPECT_FALSE(std::signbit(sf[1]));
   EXPECT_EQ(cf[0], 1.0f);
 }
 
+TEST(BuiltinSinCos, SignedZeroAndExactValues) {
+  signed_zero_and_exact_values(Reduction::exact);
+  signed_zero_and_exact_values(Reduction::fma);
+}
+
 // Beyond the limit, and for inf and NaN, the kernel's answer is libm's, lane by lane; the lanes
 // inside the range keep the kernel's.
-template <class T> void falls_back_to_libm() {
+template <class T> void falls_back_to_libm(Reduction r) {
+  SCOPED_TRACE(name(r));
   const T limit = dyngen::dyngen_sincos_constants<T>::limit;
   const T inside = static_cast<T>(0.5);
   T q[5] = {std::nextafter(limit, 2 * limit), inside, -4 * limit, std::numeric_limits<T>::infinity(),
             std::numeric_limits<T>::quiet_NaN()};
   T s[5], c[5];
-  dyngen::dyngen_sincos(q, s, c);
+  kernel(r, q, s, c);
   for (int i : {0, 2}) {
     EXPECT_EQ(s[i], std::sin(q[i])) << q[i];
     EXPECT_EQ(c[i], std::cos(q[i])) << q[i];
   }
   T one[1] = {inside}, s1[1], c1[1];
-  dyngen::dyngen_sincos(one, s1, c1);
+  kernel(r, one, s1, c1);
   EXPECT_EQ(s[1], s1[0]);
   EXPECT_EQ(c[1], c1[0]);
   EXPECT_TRUE(std::isnan(s[3]) && std::isnan(c[3]));
   EXPECT_TRUE(std::isnan(s[4]) && std::isnan(c[4]));
   // At the limit itself the kernel still answers, within the bound.
   T at[1] = {limit}, sa[1], ca[1];
-  dyngen::dyngen_sincos(at, sa, ca);
+  kernel(r, at, sa, ca);
   __float128 es, ec;
   sincosq(static_cast<__float128>(limit), &es, &ec);
   EXPECT_LE(ulp_error(sa[0], es), kMaxUlp);
@@ -165,8 +214,10 @@ template <class T> void falls_back_to_libm() {
 }
 
 TEST(BuiltinSinCos, FallsBackToLibmBeyondTheLimit) {
-  falls_back_to_libm<double>();
-  falls_back_to_libm<float>();
+  for (Reduction r : {Reduction::exact, Reduction::fma}) {
+    falls_back_to_libm<double>(r);
+    falls_back_to_libm<float>(r);
+  }
 }
 
 // The ulp measure itself can fail: one ulp off is 1, libm's float sin is not 2 ulp off.

@@ -32,6 +32,15 @@ template <> struct dyngen_sincos_constants<double> {
   static constexpr int exact = 1;              // q - k pio2[0] is exact; the next parts need two-sums
   static constexpr double pio2[4] = {0x1.921fb544p+0, 0x1.0b4611a6p-34, 0x1.3198a2ep-69,
                                      0x1.b839a252049c1p-104};
+#if defined(__FP_FAST_FMA)
+  static constexpr bool fast_fma = true;
+#else
+  static constexpr bool fast_fma = false;
+#endif
+  // pi/2 in three doubles for the FMA reduction: q - k fma_pio2[0] is exact (both are
+  // multiples of 2^-52 and the difference is below 1), each next FMA rounds once; the rest,
+  // under 2^-160, times |k| < 2^20, is far below an ulp of the smallest reduced argument.
+  static constexpr double fma_pio2[3] = {0x1.921fb54442d18p+0, 0x1.1a62633145c07p-54, -0x1.f1976b7ed8fcp-110};
   static constexpr int sin_terms = 6, cos_terms = 6;
   static constexpr double sin_poly[6] = {-1.66666666666666324348e-01, 8.33333333332248946124e-03,
                                          -1.98412698298579493134e-04, 2.75573137070700676789e-06,
@@ -53,15 +62,59 @@ template <> struct dyngen_sincos_constants<float> {
   // result, below 1, has room for them all (Cody & Waite); the next parts need two-sums.
   static constexpr int exact = 2;
   static constexpr float pio2[5] = {0x1.92p+0f, 0x1.fb4p-12f, 0x1.444p-24f, 0x1.68cp-39f, 0x1.1a6264p-54f};
+#if defined(__FP_FAST_FMAF)
+  static constexpr bool fast_fma = true;
+#else
+  static constexpr bool fast_fma = false;
+#endif
+  // pi/2 in three floats for the FMA reduction (as for double; the rest is 2^-76, so k times it
+  // is 2^-63, against 2^-27.8 for the smallest reduced argument above).
+  static constexpr float fma_pio2[3] = {0x1.921fb6p+0f, -0x1.777a5cp-25f, -0x1.ee59dap-50f};
   static constexpr int sin_terms = 3, cos_terms = 3;
   static constexpr float sin_poly[3] = {-1.6666654611e-1f, 8.3321608736e-3f, -1.9515295891e-4f};
   static constexpr float cos_poly[3] = {4.166664568298827e-2f, -1.388731625493765e-3f, 2.443315711809948e-5f};
 };
 
-template <class T, int N>
-inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
+// The polynomials and the quadrant, for one angle q = k pi/2 + r + e (|e| below half an ulp of
+// r; with_e = false: e = 0, and the terms in e are not computed, which a compiler may not fold).
+template <bool with_e, class T>
+inline void dyngen_sincos_quadrant(T q, T k, T r, T e, T& s, T& c) {
   using K = dyngen_sincos_constants<T>;
   const T zero = static_cast<T>(0), half = static_cast<T>(0.5), one = static_cast<T>(1);
+  const T z = r * r;
+  T ps = K::sin_poly[K::sin_terms - 1], pc = K::cos_poly[K::cos_terms - 1];
+  for (int j = K::sin_terms - 2; j >= 0; --j) ps = ps * z + K::sin_poly[j];
+  for (int j = K::cos_terms - 2; j >= 0; --j) pc = pc * z + K::cos_poly[j];
+  // sin(r + e) = r + r^3 P(r^2) + e (1 - r^2/2); cos(r + e) = 1 - r^2/2 + r^4 Q(r^2) - r e,
+  // with the rounding error of 1 - r^2/2 put back (fdlibm's __kernel_cos).
+  const T sr = with_e ? r + (r * z * ps + (e - half * z * e)) : r + r * z * ps;
+  const T hz = half * z, w = one - hz;
+  const T cr = with_e ? w + (((one - w) - hz) + (z * z * pc - r * e)) : w + z * z * pc;
+  // The quadrant k mod 4 from the integer k (exact: |k| < 2^21): odd swaps sin and cos, bit 1
+  // negates sin, bit 1 of k + 1 negates cos. Selects, not branches, so that GCC vectorizes the
+  // loop (and a Cortex-M4 predicates them with IT blocks).
+  const int quadrant = static_cast<int>(k);
+  const bool odd = (quadrant & 1) != 0;
+  const T sv = odd ? cr : sr, cv = odd ? sr : cr;
+  const T sq = (quadrant & 2) ? -sv : sv;
+  c = ((quadrant + 1) & 2) ? -cv : cv;
+  s = q == zero ? q : sq;  // sin(-0) = -0, where the reduction gives +0
+}
+
+// Beyond the reduction's range (and inf, NaN): libm, for that angle only.
+template <class T, int N>
+inline void dyngen_sincos_fallback(const T (&q)[N], T (&s)[N], T (&c)[N]) {
+  for (int i = 0; i < N; ++i)
+    if (!(std::fabs(q[i]) <= dyngen_sincos_constants<T>::limit)) {
+      s[i] = std::sin(q[i]);
+      c[i] = std::cos(q[i]);
+    }
+}
+
+// The reduction without a fused multiply-add: Cody & Waite's exact products and two-sums.
+template <class T, int N>
+inline void dyngen_sincos_exact(const T (&q)[N], T (&s)[N], T (&c)[N]) {
+  using K = dyngen_sincos_constants<T>;
   // Each stage is a loop over the angles, on local arrays: GCC -O2 vectorizes such a loop when
   // it has no inner loop left (a loop over the parts inside would stay a loop and stop it) and
   // when it knows that nothing overlaps (its cheap cost model adds no run-time check).
@@ -70,7 +123,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
     k[i] = (q[i] * K::two_over_pi + K::shifter) - K::shifter;
     hi[i] = q[i];
     for (int p = 0; p < K::exact; ++p) hi[i] -= k[i] * K::pio2[p];  // exact; the first by Sterbenz
-    lo[i] = zero;
+    lo[i] = static_cast<T>(0);
   }
   // r = q - k pi/2 = hi + lo: each further part's subtraction with its rounding error, by a two-sum.
   for (int p = K::exact; p < K::parts; ++p)
@@ -84,32 +137,58 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
   for (int i = 0; i < N; ++i) {
     const T l = lo[i] - k[i] * K::pio2[K::parts];
     const T r = hi[i] + l, e = l - (r - hi[i]);  // renormalized: |e| is below half an ulp of r
-    const T z = r * r;
-    T ps = K::sin_poly[K::sin_terms - 1], pc = K::cos_poly[K::cos_terms - 1];
-    for (int j = K::sin_terms - 2; j >= 0; --j) ps = ps * z + K::sin_poly[j];
-    for (int j = K::cos_terms - 2; j >= 0; --j) pc = pc * z + K::cos_poly[j];
-    // sin(r + e) = r + r^3 P(r^2) + e (1 - r^2/2); cos(r + e) = 1 - r^2/2 + r^4 Q(r^2) - r e,
-    // with the rounding error of 1 - r^2/2 put back (fdlibm's __kernel_cos).
-    const T sr = r + (r * z * ps + (e - half * z * e));
-    const T hz = half * z, w = one - hz;
-    const T cr = w + (((one - w) - hz) + (z * z * pc - r * e));
-    // k mod 4 as m in {-2, ..., 2}: k/4 rounded the same way as k was.
-    const T m = k[i] - 4 * ((k[i] * static_cast<T>(0.25) + K::shifter) - K::shifter);
-    // Selects, not branches: `|`, not `||`, since GCC does not if-convert a comparison that
-    // runs only sometimes (it could trap), and then does not vectorize the loop.
-    const bool odd = std::fabs(m) == one;
-    const T sv = odd ? cr : sr, cv = odd ? sr : cr;
-    const T sq = ((m < zero) | (m > static_cast<T>(1.5))) ? -sv : sv;  // k mod 4 = 2 or 3
-    cs[i] = ((m > half) | (m < static_cast<T>(-1.5))) ? -cv : cv;     // k mod 4 = 1 or 2
-    ss[i] = q[i] == zero ? q[i] : sq;  // sin(-0) = -0, where hi + lo gives +0
+    dyngen_sincos_quadrant<true>(q[i], k[i], r, e, ss[i], cs[i]);
   }
   for (int i = 0; i < N; ++i) s[i] = ss[i], c[i] = cs[i];
-  // Beyond the reduction's range (and inf, NaN): libm, for that angle only.
-  for (int i = 0; i < N; ++i)
-    if (!(std::fabs(q[i]) <= K::limit)) {
-      s[i] = std::sin(q[i]);
-      c[i] = std::cos(q[i]);
-    }
+  dyngen_sincos_fallback(q, s, c);
+}
+
+// The reduction by three fused multiply-adds: r = q - k pi/2 rounded once per part, e = 0.
+template <class T, int N>
+inline void dyngen_sincos_fma(const T (&q)[N], T (&s)[N], T (&c)[N]) {
+  using K = dyngen_sincos_constants<T>;
+  T ss[N], cs[N];
+  int outside = 0;  // angles beyond the limit: an OR over the lanes, tested once
+  for (int i = 0; i < N; ++i) {
+    const T k = (q[i] * K::two_over_pi + K::shifter) - K::shifter;
+    T r = std::fma(-k, K::fma_pio2[0], q[i]);
+    r = std::fma(-k, K::fma_pio2[1], r);
+    r = std::fma(-k, K::fma_pio2[2], r);
+    dyngen_sincos_quadrant<false>(q[i], k, r, static_cast<T>(0), ss[i], cs[i]);
+    outside |= !(std::fabs(q[i]) <= K::limit);
+  }
+  for (int i = 0; i < N; ++i) s[i] = ss[i], c[i] = cs[i];
+  if (outside) dyngen_sincos_fallback(q, s, c);
+}
+
+// Lanes a call is padded to: 4 where the target has SIMD registers (x86-64, Arm NEON), so that
+// GCC -O2 vectorizes each loop (2 doubles or 4 floats per SSE register) without a scalar
+// remainder; 1 elsewhere (a Cortex-M4F computes lane by lane, and a padded lane is work).
+#if defined(__SSE2__) || defined(__ARM_NEON) || defined(__ALTIVEC__)
+constexpr int dyngen_sincos_lanes = 4;
+#else
+constexpr int dyngen_sincos_lanes = 1;
+#endif
+
+template <class T, int N>
+inline void dyngen_sincos_unpadded(const T (&q)[N], T (&s)[N], T (&c)[N]) {
+  if (dyngen_sincos_constants<T>::fast_fma)
+    dyngen_sincos_fma(q, s, c);
+  else
+    dyngen_sincos_exact(q, s, c);
+}
+
+template <class T, int N>
+inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
+  constexpr int M = (N + dyngen_sincos_lanes - 1) / dyngen_sincos_lanes * dyngen_sincos_lanes;
+  if (M == N) {
+    dyngen_sincos_unpadded(q, s, c);
+  } else {  // zeros in the padding lanes
+    T qm[M], sm[M], cm[M];
+    for (int i = 0; i < M; ++i) qm[i] = i < N ? q[i] : static_cast<T>(0);
+    dyngen_sincos_unpadded(qm, sm, cm);
+    for (int i = 0; i < N; ++i) s[i] = sm[i], c[i] = cm[i];
+  }
 }
 
 }  // namespace
