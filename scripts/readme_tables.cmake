@@ -169,7 +169,7 @@ function(load_firmware)
     endif()
   endforeach()
   # The sentence on issue #14's target, as the test wrote it.
-  if(text MATCHES "\n(`puma600_improved_newton_euler_tau_f` with builtin trig [^\n]*)")
+  if(text MATCHES "\n(The joint trigonometry of `puma600_improved_newton_euler_tau_f` [^\n]*)")
     set(fw_builtin_ratio "${CMAKE_MATCH_1}" PARENT_SCOPE)
   else()
     set(fw_builtin_ratio "" PARENT_SCOPE)
