@@ -12,6 +12,7 @@
 #include "dyngen/forward_dynamics.hpp"
 #include "dyngen/forward_dynamics_derivatives.hpp"
 #include "dyngen/inverse_dynamics_derivatives.hpp"
+#include "dyngen/rnea_derivatives.hpp"
 #include "dyngen/inverse_inertia_matrix.hpp"
 #include "dyngen/regressor.hpp"
 #include "dyngen/op_counter.hpp"
@@ -83,10 +84,15 @@ OpTally interpreted_term(std::string term, const RobotDescription& robot) {
   if (term == "inertia_matrix") return count_ops([&] { composite_rigid_body_inertia(arm, q); });
   if (term == "inverse_inertia_matrix") return count_ops([&] { inverse_inertia_matrix(arm, q); });
   if (term == "coriolis_centrifugal") return count_ops([&] { coriolis_centrifugal_newton_euler(arm, q, qd); });
-  if (term == "coriolis_matrix") return count_ops([&] { coriolis_matrix_newton_euler(arm, q, qd); });
+  // C and the derivatives by the analytical recursion, which the generated code takes on the arms in
+  // robots/ (the dual numbers cost more there: derivative_algorithms.hpp).
+  if (term == "coriolis_matrix") return count_ops([&] { coriolis_matrix_analytical(arm, q, qd); });
   if (term == "gravity") return count_ops([&] { gravity_newton_euler(arm, q); });
-  if (term == "inverse_dynamics_derivatives") return count_ops([&] { inverse_dynamics_derivatives(arm, q, qd, qdd); });
-  if (term == "forward_dynamics_derivatives") return count_ops([&] { forward_dynamics_derivatives(arm, q, qd, qdd); });
+  if (term == "inverse_dynamics_derivatives") return count_ops([&] { rnea_derivatives(arm, q, qd, qdd); });
+  if (term == "forward_dynamics_derivatives")
+    return count_ops([&] {
+      forward_dynamics_derivatives(arm, q, qd, qdd, [](const auto&... x) { return rnea_derivatives(x...); });
+    });
   throw std::logic_error("dyngen ops: no interpreted twin for " + term);
 }
 
@@ -215,7 +221,7 @@ void print_table(const RobotDescription& robot, const std::vector<Row>& rows) {
       "Beyond the paper: the dynamics family at Newton-Euler cost (D by the composite-rigid-body algorithm,\n"
       "D^-1 through its LDL^T, h and g by the improved N-E, C and the derivatives by the cheaper of the\n"
       "improved N-E on dual numbers and its analytical derivatives (rnea_derivatives.hpp; the interpreted\n"
-      "column counts the dual numbers), forward dynamics by the cheaper of CRBA + LDL^T and the\n"
+      "column counts the analytical ones), forward dynamics by the cheaper of CRBA + LDL^T and the\n"
       "articulated-body algorithm);\n"
       "the lagrange_euler_* rows are the paper's section II-4 terms. The regressor Y (the improved N-E once\n"
       "per parameter) and the base regressor\n"

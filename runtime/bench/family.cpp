@@ -16,6 +16,7 @@
 #include "dyngen/inverse_dynamics_derivatives.hpp"
 #include "dyngen/inverse_inertia_matrix.hpp"
 #include "dyngen/lagrange_euler.hpp"
+#include "dyngen/rnea_derivatives.hpp"
 
 namespace dyngen_bench {
 namespace {
@@ -96,11 +97,14 @@ template <class Call> void bm_interp(benchmark::State& st, const Bench& b, Call&
 DYNGEN_INTERP(bm_i_inertia_matrix, dyngen::composite_rigid_body_inertia(m, q))
 DYNGEN_INTERP(bm_i_inverse_inertia_matrix, dyngen::inverse_inertia_matrix(m, q))
 DYNGEN_INTERP(bm_i_coriolis_centrifugal, dyngen::coriolis_centrifugal_newton_euler(m, q, qd))
-DYNGEN_INTERP(bm_i_coriolis_matrix, dyngen::coriolis_matrix_newton_euler(m, q, qd))
+// C and the derivatives: the analytical recursion (rnea_derivatives.hpp), the algorithm the generator
+// keeps for the PUMA-600 (dyngen ops prints both counts); the dual numbers are the tests' cross-check.
+DYNGEN_INTERP(bm_i_coriolis_matrix, dyngen::coriolis_matrix_analytical(m, q, qd))
 DYNGEN_INTERP(bm_i_gravity, dyngen::gravity_newton_euler(m, q))
 DYNGEN_INTERP(bm_i_forward_dynamics, dyngen::forward_dynamics(m, q, qd, qdd))
-DYNGEN_INTERP(bm_i_inverse_dynamics_derivatives, dyngen::inverse_dynamics_derivatives(m, q, qd, qdd))
-DYNGEN_INTERP(bm_i_forward_dynamics_derivatives, dyngen::forward_dynamics_derivatives(m, q, qd, qdd))
+DYNGEN_INTERP(bm_i_inverse_dynamics_derivatives, dyngen::rnea_derivatives(m, q, qd, qdd))
+DYNGEN_INTERP(bm_i_forward_dynamics_derivatives,
+              dyngen::forward_dynamics_derivatives(m, q, qd, qdd, [](const auto&... x) { return dyngen::rnea_derivatives(x...); }))
 DYNGEN_INTERP(bm_i_le_inertia_matrix, dyngen::inertia_matrix(m, q))
 DYNGEN_INTERP(bm_i_le_coriolis_centrifugal, dyngen::coriolis_centrifugal(m, q, qd))
 DYNGEN_INTERP(bm_i_le_coriolis_matrix, dyngen::coriolis_matrix(m, q, qd))
