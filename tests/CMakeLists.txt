@@ -221,6 +221,34 @@ foreach(entry ${trig_arms})
     list(APPEND trig_libraries generated_trig_${name})
   endforeach()
 endforeach()
+# The same builtin code once more, compiled with -mfma: the kernel then takes its FMA reduction
+# (sincos.hpp, by __FP_FAST_FMA), as it does at -march=native and on the Cortex-M4F. x86-64 only;
+# the test skips on a CPU without FMA.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-mfma DYNGEN_HAVE_MFMA)
+set(trig_fma_definitions "")
+if(DYNGEN_HAVE_MFMA AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  set(name puma600_builtin_fma)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/generated/${name})
+  set(toml_file ${CMAKE_CURRENT_BINARY_DIR}/trig/${name}.toml)
+  file(READ ${PROJECT_SOURCE_DIR}/robots/puma600.toml toml)
+  string(REPLACE "name = \"puma600\"" "name = \"${name}\"" renamed "${toml}")
+  file(WRITE ${toml_file}.new "${renamed}")
+  configure_file(${toml_file}.new ${toml_file} COPYONLY)
+  add_custom_command(
+    OUTPUT ${out}/${name}_improved_newton_euler.cpp ${out}/${name}_forward_dynamics.cpp ${out}/${name}_dynamics.h
+    COMMAND dyngen generate ${toml_file} --formulation improved_newton_euler --extra forward_dynamics --trig builtin
+            --out ${out} --quiet
+    DEPENDS dyngen ${toml_file}
+    COMMENT "Generating puma600 with --trig builtin, for -mfma"
+    VERBATIM)
+  add_library(generated_trig_${name} STATIC ${out}/${name}_improved_newton_euler.cpp ${out}/${name}_forward_dynamics.cpp)
+  set_target_properties(generated_trig_${name} PROPERTIES CXX_STANDARD 17 CXX_EXTENSIONS OFF)
+  target_compile_options(generated_trig_${name} PRIVATE ${strict_flags} -mfma)
+  target_include_directories(generated_trig_${name} PUBLIC ${out})
+  list(APPEND trig_libraries generated_trig_${name})
+  set(trig_fma_definitions DYNGEN_TRIG_FMA)
+endif()
 
 # The generated header must also be valid C99.
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/c99_headers.c.in "${c99_includes}int dyngen_c99_headers_compile;\n")
@@ -243,6 +271,7 @@ if(DYNGEN_TEST_ARMS)  # tests of the arms left out skip; otherwise a missing arm
   target_compile_definitions(dyngen_generated_tests PRIVATE DYNGEN_TEST_ARMS_LIMITED)
 endif()
 target_compile_definitions(dyngen_generated_tests PRIVATE ${runtime_family_definitions})
+target_compile_definitions(dyngen_generated_tests PRIVATE ${trig_fma_definitions})
 target_compile_definitions(dyngen_generated_tests PRIVATE DYNGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   DYNGEN_GENERATED_DIR="${CMAKE_CURRENT_BINARY_DIR}/generated" DYNGEN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_include_directories(dyngen_generated_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${orocos_kdl_INCLUDE_DIRS})

@@ -17,6 +17,9 @@
 #include "mdh_prismatic_libm_dynamics.h"
 #include "puma600_builtin_dynamics.h"
 #include "puma600_libm_dynamics.h"
+#ifdef DYNGEN_TRIG_FMA
+#include "puma600_builtin_fma_dynamics.h"
+#endif
 #include "test_support.hpp"
 
 namespace {
@@ -148,6 +151,44 @@ TEST(GeneratedTrig, BeyondTheKernelsRangeBuiltinIsLibm) {
   a.tau_libm_f(qf.data(), qdf.data(), qddf.data(), f1.data());
   a.tau_builtin_f(qf.data(), qdf.data(), qddf.data(), f2.data());
   EXPECT_LE(relative(std::vector<double>(f1.begin(), f1.end()), f2), 1e-6);
+}
+
+// The kernel's FMA reduction in generated code (the same builtin text compiled with -mfma,
+// tests/CMakeLists.txt): within the tolerances of the exact reduction's code, against libm and
+// the interpreted templates, and not bit-identical to it on every state (else -mfma did not
+// reach the kernel and this test would see the exact reduction twice).
+TEST(GeneratedTrig, TheFusedMultiplyAddReductionAgreesToo) {
+#ifndef DYNGEN_TRIG_FMA
+  GTEST_SKIP() << "not built: the compiler has no -mfma or the target is not x86-64";
+#else
+  if (!__builtin_cpu_supports("fma")) GTEST_SKIP() << "this CPU has no FMA";
+  dyngen_test::Seeded seeded(1415);
+  const dyngen::RobotDescription r = dyngen::load_robot_file(std::string(DYNGEN_SOURCE_DIR) + "/robots/puma600.toml").robot;
+  const dyngen::Model<double> m = dyngen::build_model<double>(r);
+  const std::size_t n = 6;
+  int differing = 0;
+  for (int k = 0; k < 1000; ++k) {
+    const dyngen_test::State s = dyngen_test::random_state(r, seeded.rng);
+    const Vec tau = dyngen::improved_newton_euler(m, s.q, s.qd, s.qdd);
+    std::vector<double> t_exact(n), t_fma(n), t_libm(n), qdd_fma(n);
+    puma600_builtin_improved_newton_euler_tau(s.q.data(), s.qd.data(), s.qdd.data(), t_exact.data());
+    puma600_builtin_fma_improved_newton_euler_tau(s.q.data(), s.qd.data(), s.qdd.data(), t_fma.data());
+    puma600_libm_improved_newton_euler_tau(s.q.data(), s.qd.data(), s.qdd.data(), t_libm.data());
+    EXPECT_EQ(puma600_builtin_fma_forward_dynamics(s.q.data(), s.qd.data(), tau.data(), qdd_fma.data()), 0);
+    const auto qf = as<float>(s.q), qdf = as<float>(s.qd), qddf = as<float>(s.qdd);
+    std::vector<float> f_fma(n), f_libm(n);
+    puma600_builtin_fma_improved_newton_euler_tau_f(qf.data(), qdf.data(), qddf.data(), f_fma.data());
+    puma600_libm_improved_newton_euler_tau_f(qf.data(), qdf.data(), qddf.data(), f_libm.data());
+    const std::string where = "state " + std::to_string(k);
+    EXPECT_LE(relative(as<double>(tau), t_fma), kDouble) << "FMA builtin tau vs interpreted, " << where;
+    EXPECT_LE(relative(t_libm, t_fma), kDouble) << "FMA builtin tau vs libm, " << where;
+    EXPECT_LE(relative(as<double>(s.qdd), qdd_fma), kDouble) << "FMA builtin forward dynamics, " << where;
+    EXPECT_LE(relative(std::vector<double>(f_libm.begin(), f_libm.end()), f_fma), kFloat) << "float, " << where;
+    differing += t_exact != t_fma;
+  }
+  std::printf("FMA reduction: %d of 1000 states not bit-identical to the exact reduction's torques\n", differing);
+  EXPECT_GT(differing, 0);
+#endif
 }
 
 }  // namespace
