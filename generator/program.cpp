@@ -138,7 +138,10 @@ void inline_single_use(Program& p) {
     Substitute substitute(inlined);
     const ex definition = substitute(p.temps[i].definition);
     if (!p.temps[i].banner.empty()) banner = p.temps[i].banner;
-    if (uses[i] == 1 && !divisor[i]) {
+    // A temp that simplified to a number or to another name (t = 0 where terms cancelled, t = t5)
+    // is propagated into all its users, where GiNaC folds it (x + 0, 0 * y).
+    const bool trivial = GiNaC::is_a<GiNaC::numeric>(definition) || GiNaC::is_a<GiNaC::symbol>(definition);
+    if ((uses[i] == 1 || trivial) && !divisor[i]) {
       inlined[p.temps[i].name] = definition;
     } else {
       kept.push_back({p.temps[i].name, definition, std::move(banner), p.temps[i].fixed_name});

@@ -55,6 +55,8 @@ void simplify(Program& p, const SymbolTable& symbols, const SimplifyOptions& opt
   inline_all();
   if (options.trig && cancel_rotations(p, symbols)) inline_all();
   if (renormalize(p, symbols, options)) inline_all();  // what inlining brought together
+  if (options.factor) factor_common_symbols(p);  // last: the passes above expand
+  if (options.cse) share_products(p);     // after it: products it left shared
   renumber(p);
 }
 

@@ -1,6 +1,13 @@
 #include "renormalize.hpp"
 
+#include <fmt/core.h>
+
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
 
 namespace dyngen::gen {
 
@@ -54,6 +61,159 @@ bool renormalize(Program& p, const SymbolTable& symbols, const SimplifyOptions& 
   for (Temp& t : p.temps)
     if (!t.fixed_name) redo(t.definition);
   for (ex& o : p.outputs) redo(o);
+  return changed;
+}
+
+namespace {
+
+std::string name_of(const ex& symbol) { return GiNaC::ex_to<GiNaC::symbol>(symbol).get_name(); }
+
+// The symbols a term of a sum multiplies by (to a positive power).
+std::vector<ex> factors_of(const ex& term) {
+  std::vector<ex> out;
+  auto take = [&out](const ex& f) {
+    if (is_a<GiNaC::symbol>(f)) out.push_back(f);
+    else if (is_a<GiNaC::power>(f) && is_a<GiNaC::symbol>(f.op(0)) && is_a<GiNaC::numeric>(f.op(1)) &&
+             GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_pos_integer())
+      out.push_back(f.op(0));
+  };
+  if (is_a<GiNaC::mul>(term)) {
+    for (const ex& f : term) take(f);
+  } else {
+    take(term);
+  }
+  return out;
+}
+
+// e with sums inside products factored; for a sum, the best of leaving it (its terms factored)
+// and taking out each of its `tries` most frequent shared symbols (inner sums greedily, tries = 1).
+ex factor_symbols(const ex& e, bool factor, int tries) {
+  if (is_a<GiNaC::mul>(e)) {
+    ex r = 1;
+    for (const ex& f : e) r *= is_a<GiNaC::add>(f) ? factor_symbols(f, factor, 1) : f;
+    return r;
+  }
+  if (!is_a<GiNaC::add>(e)) return e;
+  ex best = 0;
+  for (const ex& term : e) best += is_a<GiNaC::mul>(term) ? factor_symbols(term, factor, 1) : term;
+  OpCount best_cost = count_ops(best, factor);
+  // By name, not by GiNaC's order: that compares hashes, which differ from run to run.
+  std::map<std::string, std::pair<ex, int>> frequency;
+  for (const ex& term : e)
+    for (const ex& s : factors_of(term)) {
+      auto& entry = frequency[name_of(s)];
+      entry.first = s;
+      ++entry.second;
+    }
+  std::vector<std::pair<ex, int>> shared;
+  for (const auto& [name, entry] : frequency)
+    if (entry.second >= 2) shared.push_back(entry);
+  std::stable_sort(shared.begin(), shared.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  if (static_cast<int>(shared.size()) > tries) shared.resize(static_cast<std::size_t>(tries));
+  for (const auto& [s, count] : shared) {
+    ex inside = 0, rest = 0;
+    for (const ex& term : e) {
+      const std::vector<ex> f = factors_of(term);
+      if (std::any_of(f.begin(), f.end(), [&s = s](const ex& x) { return x.is_equal(s); })) inside += term / s;
+      else rest += term;
+    }
+    const ex candidate = s * factor_symbols(inside, factor, 1) + factor_symbols(rest, factor, 1);
+    const OpCount cost = count_ops(candidate, factor);
+    if (cheaper(cost, best_cost)) best = candidate, best_cost = cost;
+  }
+  return best;
+}
+
+}  // namespace
+
+bool factor_common_symbols(Program& p) {
+  constexpr int kTries = 3;  // 1 to 8 gave the same PUMA-600 counts
+  bool changed = false;
+  auto redo = [&](ex& e) {
+    if (!is_a<GiNaC::add>(e) && !is_a<GiNaC::mul>(e)) return;
+    const ex r = factor_symbols(e, p.factor, kTries);
+    if (cheaper(count_ops(r, p.factor), count_ops(e, p.factor))) {
+      e = r;
+      changed = true;
+    }
+  };
+  for (Temp& t : p.temps)
+    if (!t.fixed_name) redo(t.definition);
+  for (ex& o : p.outputs) redo(o);
+  return changed;
+}
+
+namespace {
+
+// Two symbols by their names (GiNaC's order compares hashes, which differ from run to run;
+// the names of one program's symbols are distinct).
+using Pair = std::pair<std::string, std::string>;
+struct Counted {
+  ex a, b;
+  int count = 0;
+};
+
+// Every pair of distinct symbols some product in e multiplies by, once per product.
+void count_pairs(const ex& e, std::map<Pair, Counted>& count) {
+  for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+    if (!is_a<GiNaC::mul>(*it)) continue;
+    std::vector<ex> f = factors_of(*it);
+    std::sort(f.begin(), f.end(), [](const ex& x, const ex& y) { return name_of(x) < name_of(y); });
+    for (std::size_t i = 0; i < f.size(); ++i)
+      for (std::size_t j = i + 1; j < f.size(); ++j) {
+        Counted& c = count[{name_of(f[i]), name_of(f[j])}];
+        c.a = f[i];
+        c.b = f[j];
+        ++c.count;
+      }
+  }
+}
+
+}  // namespace
+
+bool share_products(Program& p) {
+  bool changed = false;
+  std::set<Pair> rejected;
+  for (int round = 0; round < 400 && rejected.size() < 40; ++round) {
+    std::map<Pair, Counted> count;
+    for (const Temp& t : p.temps) count_pairs(t.definition, count);
+    for (const ex& o : p.outputs) count_pairs(o, count);
+    const Pair* best = nullptr;
+    int most = 1;
+    for (const auto& [pair, c] : count)
+      if (c.count > most && !rejected.count(pair)) best = &pair, most = c.count;
+    if (!best) break;
+    const Pair pair = *best;
+    const ex a = count[pair].a, b = count[pair].b;
+    // After the definitions of both (inputs, sines and cosines come first).
+    std::size_t at = 0;
+    for (std::size_t i = 0; i < p.temps.size(); ++i)
+      if (p.temps[i].name.is_equal(a) || p.temps[i].name.is_equal(b)) at = i + 1;
+    const GiNaC::symbol name(fmt::format("pair{}", round));
+    OpCount before, after;
+    after.mul = 1;  // the new temp
+    std::vector<std::pair<ex*, ex>> edits;
+    auto rewrite = [&](ex& e) {
+      if (!e.has(a) || !e.has(b)) return;
+      const ex r = e.subs(a * b == name, GiNaC::subs_options::algebraic);
+      if (r.is_equal(e)) return;
+      before += count_ops(e, p.factor);
+      after += count_ops(r, p.factor);
+      edits.emplace_back(&e, r);
+    };
+    for (std::size_t i = at; i < p.temps.size(); ++i)
+      if (!p.temps[i].fixed_name) rewrite(p.temps[i].definition);
+    for (ex& o : p.outputs) rewrite(o);
+    if (!cheaper(after, before)) {
+      rejected.insert(pair);
+      continue;
+    }
+    for (auto& [e, r] : edits) *e = r;
+    const std::string banner = at < p.temps.size() ? std::move(p.temps[at].banner) : std::string();
+    if (at < p.temps.size()) p.temps[at].banner.clear();
+    p.temps.insert(p.temps.begin() + static_cast<std::ptrdiff_t>(at), Temp{name, a * b, banner});
+    changed = true;
+  }
   return changed;
 }
 
