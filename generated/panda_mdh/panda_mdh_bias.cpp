@@ -2,7 +2,7 @@
 // source       robots/panda_mdh.toml  sha256 b9ab0e5e94fa9604b190d462523e87e6cc4cc85f96088352dc973b53bd7d5d00
 // formulation  h(q, qd), g(q), C(q, qd): runtime/include/dyngen/bias_forces.hpp, inverse_dynamics_derivatives.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          351 mul, 284 add, 0 div, 6 sin, 6 cos
+// ops          343 mul, 284 add, 0 div, 6 sin, 6 cos
 // regenerate   dyngen generate robots/panda_mdh.toml
 #include "panda_mdh_dynamics.h"
 
@@ -115,7 +115,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 }  // namespace
 
 // h(q, qd): Coriolis and centrifugal torques of the rigid bodies (no gravity, no friction), by the improved Newton-Euler at qdd = 0
-// ops: 351 mul, 284 add, 0 div, 6 sin, 6 cos
+// ops: 343 mul, 284 add, 0 div, 6 sin, 6 cos
 extern "C" void panda_mdh_coriolis_centrifugal(const double q[7], const double qd[7], double* DYNGEN_RESTRICT h /* [7] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -248,7 +248,7 @@ extern "C" void panda_mdh_coriolis_centrifugal(const double q[7], const double q
   const double t106 = 0.004909651967360946 * t91 - 0.000548359106408232 * t93 - 0.001672482661783778 * t92;
   const double t107 = 0.00242094377852123 * t96 + t106 * t93 - 0.000395108718315752 * t97 - 0.001672482661783778 * t77 - 0.003127439544 * t87 - t105 * t91;
   const double t108 = t104 * t91 - 0.000395108718315752 * t96 - 0.000548359106408232 * t77 - 0.007735484874 * t87 - t106 * t92;
-  const double t109 = 0.003127439544 * (c7 * t85 + s7 * t86) + 0.004909651967360946 * t77 + 0.007735484874 * (c7 * t86 - s7 * t85) + t105 * t92 - 0.000548359106408232 * t97 - 0.001672482661783778 * t96 - t104 * t93;
+  const double t109 = 0.004909651967360946 * t77 + 0.007735484874 * ((0.4042978035561472 * t85 + t86) * c7 + (0.4042978035561472 * t86 - t85) * s7) + t105 * t92 - 0.000548359106408232 * t97 - 0.001672482661783778 * t96 - t104 * t93;
   // ---- link 6, backward, V.9-V.11 ----
   const double t110 = 0.068832705569 * (t57 + t83) + 0.164967552695 * t81 + c7 * t102 - s7 * t103;
   const double t111 = 0.068832705569 * (t71 * t73 - t76) + 0.164967552695 * t82 + c7 * t103 + s7 * t102;
@@ -273,8 +273,8 @@ extern "C" void panda_mdh_coriolis_centrifugal(const double q[7], const double q
   const double t127 = 0.684157959872 * t23 - 0.028227094878 * (t15 - t18) - t122;
   const double t128 = 0.01159586409516604 * t13 + 0.028227094878 * t26 + 0.316 * t127 + c4 * t124 + t30 * t8 - 0.002206822906484256 * t14 - 0.005487648106562256 * t5 - s4 * t126 - t10 * t29;
   const double t129 = 0.004377257121839584 * t14 + 0.011569142769341432 * t5 + c4 * t126 + s4 * t124 + t10 * t28 - 0.005487648106562256 * t13 - 0.028227094878 * t25 - 0.0825 * t127 - 0.684157959872 * t27 - t30 * t9;
-  const double t130 = 0.000121912420950744 * t13 + 0.008919761981448 * t22 + 0.013297019103287584 * t5 + 0.05644303168944 * t21 + 0.0825 * (c4 * t123 + s4 * t121) + 0.684157959872 * t26 + t29 * t9 - 0.002328735327435 * t24 - 0.11288606337888 * t14 - 0.216193915319552 * t19 - 0.316 * (c4 * t121 - s4 * t123) - t125 - t28 * t8;
-  h[0] = 0.00398335888393552 * t3 + c2 * t129 - 0.00796671776787104 * s2 * s2 * t3 - 0.9896232897634767 * c2 * s2 * t3 - c2 * qd[1] * t6 - c3 * s2 * t128 - qd[1] * s2 * t7 - s2 * s3 * t130;
+  const double t130 = 0.000121912420950744 * t13 + 0.008919761981448 * t22 + 0.013297019103287584 * t5 + 0.05644303168944 * t21 + 0.316 * ((0.2610759493670886 * t121 + t123) * s4 + (0.2610759493670886 * t123 - t121) * c4) + 0.684157959872 * t26 + t29 * t9 - 0.002328735327435 * t24 - 0.11288606337888 * t14 - 0.216193915319552 * t19 - t125 - t28 * t8;
+  h[0] = 0.00398335888393552 * t3 - (0.9896232897634767 * (0.008050252909645157 * s2 + c2) * t3 + c3 * t128 + qd[1] * t7 + s3 * t130) * s2 - (qd[1] * t6 - t129) * c2;
   h[1] = 0.01026110182100817 * t4 + s3 * t128 + t2 * t6 - 0.0007689361029464 * t5 - c3 * t130 - t1 * t7;
   h[2] = t129;
   h[3] = -t125;
@@ -284,7 +284,7 @@ extern "C" void panda_mdh_coriolis_centrifugal(const double q[7], const double q
 }
 
 // h(q, qd): Coriolis and centrifugal torques of the rigid bodies (no gravity, no friction), by the improved Newton-Euler at qdd = 0
-// ops: 351 mul, 284 add, 0 div, 6 sin, 6 cos
+// ops: 343 mul, 284 add, 0 div, 6 sin, 6 cos
 extern "C" void panda_mdh_coriolis_centrifugal_f(const float q[7], const float qd[7], float* DYNGEN_RESTRICT h /* [7] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -414,7 +414,7 @@ extern "C" void panda_mdh_coriolis_centrifugal_f(const float q[7], const float q
   const float t106 = 0.004909652f * t91 - 0.0005483591f * t93 - 0.0016724827f * t92;
   const float t107 = 0.0024209437f * t96 + t106 * t93 - 0.0003951087f * t97 - 0.0016724827f * t77 - 0.0031274396f * t87 - t105 * t91;
   const float t108 = t104 * t91 - 0.0003951087f * t96 - 0.0005483591f * t77 - 0.0077354847f * t87 - t106 * t92;
-  const float t109 = 0.0031274396f * (c7 * t85 + s7 * t86) + 0.004909652f * t77 + 0.0077354847f * (c7 * t86 - s7 * t85) + t105 * t92 - 0.0005483591f * t97 - 0.0016724827f * t96 - t104 * t93;
+  const float t109 = 0.004909652f * t77 + 0.0077354847f * ((0.4042978f * t85 + t86) * c7 + (0.4042978f * t86 - t85) * s7) + t105 * t92 - 0.0005483591f * t97 - 0.0016724827f * t96 - t104 * t93;
   // ---- link 6, backward, V.9-V.11 ----
   const float t110 = 0.0688327f * (t57 + t83) + 0.16496755f * t81 + c7 * t102 - s7 * t103;
   const float t111 = 0.0688327f * (t71 * t73 - t76) + 0.16496755f * t82 + c7 * t103 + s7 * t102;
@@ -439,8 +439,8 @@ extern "C" void panda_mdh_coriolis_centrifugal_f(const float q[7], const float q
   const float t127 = 0.68415797f * t23 - 0.028227095f * (t15 - t18) - t122;
   const float t128 = 0.011595864f * t13 + 0.028227095f * t26 + 0.316f * t127 + c4 * t124 + t30 * t8 - 0.0022068229f * t14 - 0.0054876483f * t5 - s4 * t126 - t10 * t29;
   const float t129 = 0.004377257f * t14 + 0.011569142f * t5 + c4 * t126 + s4 * t124 + t10 * t28 - 0.0054876483f * t13 - 0.028227095f * t25 - 0.0825f * t127 - 0.68415797f * t27 - t30 * t9;
-  const float t130 = 0.000121912424f * t13 + 0.0089197615f * t22 + 0.0132970195f * t5 + 0.056443032f * t21 + 0.0825f * (c4 * t123 + s4 * t121) + 0.68415797f * t26 + t29 * t9 - 0.0023287353f * t24 - 0.112886064f * t14 - 0.21619391f * t19 - 0.316f * (c4 * t121 - s4 * t123) - t125 - t28 * t8;
-  h[0] = 0.003983359f * t3 + c2 * t129 - 0.007966718f * s2 * s2 * t3 - 0.9896233f * c2 * s2 * t3 - c2 * qd[1] * t6 - c3 * s2 * t128 - qd[1] * s2 * t7 - s2 * s3 * t130;
+  const float t130 = 0.000121912424f * t13 + 0.0089197615f * t22 + 0.0132970195f * t5 + 0.056443032f * t21 + 0.316f * ((0.26107594f * t121 + t123) * s4 + (0.26107594f * t123 - t121) * c4) + 0.68415797f * t26 + t29 * t9 - 0.0023287353f * t24 - 0.112886064f * t14 - 0.21619391f * t19 - t125 - t28 * t8;
+  h[0] = 0.003983359f * t3 - (0.9896233f * (0.008050253f * s2 + c2) * t3 + c3 * t128 + qd[1] * t7 + s3 * t130) * s2 - (qd[1] * t6 - t129) * c2;
   h[1] = 0.010261102f * t4 + s3 * t128 + t2 * t6 - 0.0007689361f * t5 - c3 * t130 - t1 * t7;
   h[2] = t129;
   h[3] = -t125;
@@ -450,7 +450,7 @@ extern "C" void panda_mdh_coriolis_centrifugal_f(const float q[7], const float q
 }
 
 // g(q): the torques that hold the arm at rest, by the improved Newton-Euler
-// ops: 64 mul, 38 add, 0 div, 6 sin, 6 cos
+// ops: 63 mul, 38 add, 0 div, 6 sin, 6 cos
 extern "C" void panda_mdh_gravity(const double q[7], double* DYNGEN_RESTRICT g /* [7] */) DYNGEN_NOEXCEPT {
   (void)q;
   const double trig_q[8] = {q[1], q[2], q[3], q[4], q[5], q[6], 0.0, 0.0};
@@ -484,7 +484,7 @@ extern "C" void panda_mdh_gravity(const double q[7], double* DYNGEN_RESTRICT g /
   const double t9 = c6 * t7 + s6 * t6;
   const double t10 = s6 * t7 - c6 * t6;
   // ---- link 7, forward, V.1-V.8 ----
-  const double t11 = 0.003127439544 * (c7 * t9 + s7 * t8) + 0.007735484874 * (c7 * t8 - s7 * t9);
+  const double t11 = 0.007735484874 * ((0.4042978035561472 * t8 - t9) * s7 + (0.4042978035561472 * t9 + t8) * c7);
   const double t12 = 0.007735484874 * t10;
   const double t13 = -0.003127439544 * t10;
   // ---- link 6, backward, V.9-V.11 ----
@@ -513,7 +513,7 @@ extern "C" void panda_mdh_gravity(const double q[7], double* DYNGEN_RESTRICT g /
 }
 
 // g(q): the torques that hold the arm at rest, by the improved Newton-Euler
-// ops: 64 mul, 38 add, 0 div, 6 sin, 6 cos
+// ops: 63 mul, 38 add, 0 div, 6 sin, 6 cos
 extern "C" void panda_mdh_gravity_f(const float q[7], float* DYNGEN_RESTRICT g /* [7] */) DYNGEN_NOEXCEPT {
   (void)q;
   const float s2 = std::sin(q[1]);
@@ -544,7 +544,7 @@ extern "C" void panda_mdh_gravity_f(const float q[7], float* DYNGEN_RESTRICT g /
   const float t9 = c6 * t7 + s6 * t6;
   const float t10 = s6 * t7 - c6 * t6;
   // ---- link 7, forward, V.1-V.8 ----
-  const float t11 = 0.0031274396f * (c7 * t9 + s7 * t8) + 0.0077354847f * (c7 * t8 - s7 * t9);
+  const float t11 = 0.0077354847f * ((0.4042978f * t8 - t9) * s7 + (0.4042978f * t9 + t8) * c7);
   const float t12 = 0.0077354847f * t10;
   const float t13 = -0.0031274396f * t10;
   // ---- link 6, backward, V.9-V.11 ----
@@ -573,7 +573,7 @@ extern "C" void panda_mdh_gravity_f(const float q[7], float* DYNGEN_RESTRICT g /
 }
 
 // C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the improved Newton-Euler on dual numbers
-// ops: 1716 mul, 1363 add, 0 div, 6 sin, 6 cos
+// ops: 1702 mul, 1363 add, 0 div, 6 sin, 6 cos
 extern "C" void panda_mdh_coriolis_matrix(const double q[7], const double qd[7], double* DYNGEN_RESTRICT C /* [49] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -757,7 +757,7 @@ extern "C" void panda_mdh_coriolis_matrix(const double q[7], const double qd[7],
   const double t157 = 0.002454825983680473 * t108 - 0.000274179553204116 * t137 - 0.000836241330891889 * t135;
   const double t158 = 0.001210471889260615 * t140 + t136 * t157 + t137 * t156 - 0.000197554359157876 * t141 - 0.000836241330891889 * t112 - 0.001563719772 * t122 - t108 * t154 - t133 * t155;
   const double t159 = t108 * t150 + t133 * t151 - 0.000197554359157876 * t140 - 0.000274179553204116 * t112 - 0.003867742437 * t122 - t134 * t157 - t135 * t156;
-  const double t160 = 0.001563719772 * (c7 * t120 + s7 * t121) + 0.002454825983680473 * t112 + 0.003867742437 * (c7 * t121 - s7 * t120) + t134 * t155 + t135 * t154 - 0.000274179553204116 * t141 - 0.000836241330891889 * t140 - t136 * t151 - t137 * t150;
+  const double t160 = 0.002454825983680473 * t112 + 0.003867742437 * ((0.4042978035561472 * t120 + t121) * c7 + (0.4042978035561472 * t121 - t120) * s7) + t134 * t155 + t135 * t154 - 0.000274179553204116 * t141 - 0.000836241330891889 * t140 - t136 * t151 - t137 * t150;
   // ---- link 6, backward, V.9-V.11 ----
   const double t161 = 0.0344163527845 * (t118 + t83) + 0.0824837763475 * t116 + c7 * t146 - s7 * t147;
   const double t162 = 0.0344163527845 * (t104 * t108 + t107 * t79 - t111) + 0.0824837763475 * t117 + c7 * t147 + s7 * t146;
@@ -782,7 +782,7 @@ extern "C" void panda_mdh_coriolis_matrix(const double q[7], const double qd[7],
   const double t178 = 0.342078979936 * t31 - 0.014113547439 * (t23 - t26) - t173;
   const double t179 = 0.00579793204758302 * t21 + 0.014113547439 * t34 + 0.316 * t178 + c2 * t44 + c4 * t175 + t15 * t45 - 0.001103411453242128 * t22 - 0.002743824053281128 * t4 - s4 * t177 - t18 * t40 - t19 * t41;
   const double t180 = 0.002188628560919792 * t22 + 0.005784571384670716 * t4 + c4 * t177 + s4 * t175 + t18 * t38 + t19 * t39 - 0.002743824053281128 * t21 - 0.014113547439 * t33 - 0.0825 * t178 - 0.342078979936 * t35 - t16 * t44 - t17 * t45;
-  const double t181 = 0.004459880990724 * t30 + 0.006648509551643792 * t4 + 0.02822151584472 * t29 + 0.0825 * (c4 * t174 + s4 * t172) + 0.342078979936 * t34 + 6.0956210475372e-05 * t21 + t16 * t40 + t17 * t41 - 0.0011643676637175 * t32 - 0.05644303168944 * t22 - 0.108096957659776 * t27 - 0.316 * (c4 * t172 - s4 * t174) - c2 * t38 - t15 * t39 - t176;
+  const double t181 = 0.004459880990724 * t30 + 0.006648509551643792 * t4 + 0.02822151584472 * t29 + 0.316 * ((0.2610759493670886 * t172 + t174) * s4 + (0.2610759493670886 * t174 - t172) * c4) + 0.342078979936 * t34 + 6.0956210475372e-05 * t21 + t16 * t40 + t17 * t41 - 0.0011643676637175 * t32 - 0.05644303168944 * t22 - 0.108096957659776 * t27 - c2 * t38 - t15 * t39 - t176;
   // ---- link 3, forward, V.1-V.8 ----
   const double t182 = qd[2] - t2;
   const double t183 = c3 * t182;
@@ -879,7 +879,7 @@ extern "C" void panda_mdh_coriolis_matrix(const double q[7], const double qd[7],
   const double t270 = 0.002454825983680473 * t238 - 0.000274179553204116 * t257 - 0.000836241330891889 * t256;
   const double t271 = 0.001210471889260615 * t260 + t136 * t270 + t156 * t257 - 0.000197554359157876 * t261 - 0.000836241330891889 * t242 - 0.001563719772 * t252 - t133 * t269 - t154 * t238;
   const double t272 = t133 * t268 + t150 * t238 - 0.000197554359157876 * t260 - 0.000274179553204116 * t242 - 0.003867742437 * t252 - t134 * t270 - t156 * t256;
-  const double t273 = 0.001563719772 * (c7 * t250 + s7 * t251) + 0.002454825983680473 * t242 + 0.003867742437 * (c7 * t251 - s7 * t250) + t134 * t269 + t154 * t256 - 0.000274179553204116 * t261 - 0.000836241330891889 * t260 - t136 * t268 - t150 * t257;
+  const double t273 = 0.002454825983680473 * t242 + 0.003867742437 * ((0.4042978035561472 * t250 + t251) * c7 + (0.4042978035561472 * t251 - t250) * s7) + t134 * t269 + t154 * t256 - 0.000274179553204116 * t261 - 0.000836241330891889 * t260 - t136 * t268 - t150 * t257;
   // ---- link 6, backward, V.9-V.11 ----
   const double t274 = 0.0344163527845 * (t223 + t248) + 0.0824837763475 * t246 + c7 * t266 - s7 * t267;
   const double t275 = 0.0344163527845 * (t104 * t238 + t107 * t219 - t241) + 0.0824837763475 * t247 + c7 * t267 + s7 * t266;
@@ -904,7 +904,7 @@ extern "C" void panda_mdh_coriolis_matrix(const double q[7], const double qd[7],
   const double t291 = 0.342078979936 * t192 - 0.014113547439 * (t185 - t187) - t286;
   const double t292 = 0.00579793204758302 * t183 + 0.014113547439 * t195 + 0.316 * t291 + c3 * t40 + c4 * t288 + t15 * t199 - 0.001103411453242128 * t184 - 0.002743824053281128 * t1 - s4 * t290 - t19 * t198;
   const double t293 = 0.002188628560919792 * t184 + 0.005784571384670716 * t1 + c4 * t290 + s4 * t288 + t19 * t197 - 0.002743824053281128 * t183 - 0.014113547439 * t194 - 0.0825 * t291 - 0.342078979936 * t196 - c3 * t38 - s3 * t44 - t17 * t199;
-  const double t294 = 0.004459880990724 * t191 + 0.006648509551643792 * t1 + 0.02822151584472 * t190 + 0.0825 * (c4 * t287 + s4 * t285) + 0.342078979936 * t195 + 6.0956210475372e-05 * t183 + s3 * t40 + t17 * t198 - 0.0011643676637175 * t193 - 0.05644303168944 * t184 - 0.108096957659776 * t188 - 0.316 * (c4 * t285 - s4 * t287) - t15 * t197 - t289;
+  const double t294 = 0.004459880990724 * t191 + 0.006648509551643792 * t1 + 0.02822151584472 * t190 + 0.316 * ((0.2610759493670886 * t285 + t287) * s4 + (0.2610759493670886 * t287 - t285) * c4) + 0.342078979936 * t195 + 6.0956210475372e-05 * t183 + s3 * t40 + t17 * t198 - 0.0011643676637175 * t193 - 0.05644303168944 * t184 - 0.108096957659776 * t188 - t15 * t197 - t289;
   // ---- link 3, forward, V.1-V.8 ----
   const double t295 = 2.0 * t15;
   const double t296 = 2.0 * t17;
@@ -984,7 +984,7 @@ extern "C" void panda_mdh_coriolis_matrix(const double q[7], const double qd[7],
   const double t366 = 0.002454825983680473 * t334 - 0.000274179553204116 * t353 - 0.000836241330891889 * t352;
   const double t367 = 0.001210471889260615 * t356 + t136 * t366 + t156 * t353 - 0.000197554359157876 * t357 - 0.000836241330891889 * t338 - 0.001563719772 * t348 - t133 * t365 - t154 * t334;
   const double t368 = t133 * t364 + t150 * t334 - 0.000197554359157876 * t356 - 0.000274179553204116 * t338 - 0.003867742437 * t348 - t134 * t366 - t156 * t352;
-  const double t369 = 0.001563719772 * (c7 * t346 + s7 * t347) + 0.002454825983680473 * t338 + 0.003867742437 * (c7 * t347 - s7 * t346) + t134 * t365 + t154 * t352 - 0.000274179553204116 * t357 - 0.000836241330891889 * t356 - t136 * t364 - t150 * t353;
+  const double t369 = 0.002454825983680473 * t338 + 0.003867742437 * ((0.4042978035561472 * t346 + t347) * c7 + (0.4042978035561472 * t347 - t346) * s7) + t134 * t365 + t154 * t352 - 0.000274179553204116 * t357 - 0.000836241330891889 * t356 - t136 * t364 - t150 * t353;
   // ---- link 6, backward, V.9-V.11 ----
   const double t370 = 0.0344163527845 * (t319 + t344) + 0.0824837763475 * t342 + c7 * t362 - s7 * t363;
   const double t371 = 0.0344163527845 * (t104 * t334 + t107 * t316 - t337) + 0.0824837763475 * t343 + c7 * t363 + s7 * t362;
@@ -1009,7 +1009,7 @@ extern "C" void panda_mdh_coriolis_matrix(const double q[7], const double qd[7],
   const double t387 = 0.014113547439 * t295 - t382;
   const double t388 = 0.014113547439 * t298 + 0.316 * t387 + c4 * t384 + t42 + t43 + t44 - 0.011582503432253735 * t19 - s4 * t386;
   const double t389 = c4 * t386 + s4 * t384 - 0.014113547439 * t297 - 0.0825 * t387;
-  const double t390 = 0.02822151584472 * t296 + 0.0825 * (c4 * t383 + s4 * t381) + 0.108096957659776 * t295 + 0.342078979936 * t298 - 0.002328735327435 * t19 - 0.05065846030476928 * t17 - 0.316 * (c4 * t381 - s4 * t383) - t36 - t37 - t38 - t385;
+  const double t390 = 0.02822151584472 * t296 + 0.108096957659776 * t295 + 0.316 * ((0.2610759493670886 * t381 + t383) * s4 + (0.2610759493670886 * t383 - t381) * c4) + 0.342078979936 * t298 - 0.002328735327435 * t19 - 0.05065846030476928 * t17 - t36 - t37 - t38 - t385;
   // ---- link 4, forward, V.1-V.8 ----
   const double t391 = 2.0 * t46;
   const double t392 = -2.0 * t47;
@@ -1068,7 +1068,7 @@ extern "C" void panda_mdh_coriolis_matrix(const double q[7], const double qd[7],
   const double t442 = 0.002454825983680473 * t411 - 0.000274179553204116 * t429 - 0.000836241330891889 * t428;
   const double t443 = 0.001210471889260615 * t432 + t136 * t442 + t156 * t429 - 0.000197554359157876 * t433 - 0.000836241330891889 * t414 - 0.001563719772 * t424 - t133 * t441 - t154 * t411;
   const double t444 = t133 * t440 + t150 * t411 - 0.000197554359157876 * t432 - 0.000274179553204116 * t414 - 0.003867742437 * t424 - t134 * t442 - t156 * t428;
-  const double t445 = 0.001563719772 * (c7 * t422 + s7 * t423) + 0.002454825983680473 * t414 + 0.003867742437 * (c7 * t423 - s7 * t422) + t134 * t441 + t154 * t428 - 0.000274179553204116 * t433 - 0.000836241330891889 * t432 - t136 * t440 - t150 * t429;
+  const double t445 = 0.002454825983680473 * t414 + 0.003867742437 * ((0.4042978035561472 * t422 + t423) * c7 + (0.4042978035561472 * t423 - t422) * s7) + t134 * t441 + t154 * t428 - 0.000274179553204116 * t433 - 0.000836241330891889 * t432 - t136 * t440 - t150 * t429;
   // ---- link 6, backward, V.9-V.11 ----
   const double t446 = 0.0344163527845 * (t397 + t420) + 0.0824837763475 * t418 + c7 * t438 - s7 * t439;
   const double t447 = 0.0344163527845 * (c5 * t107 + t104 * t411 - t413) + 0.0824837763475 * t419 + c7 * t439 + s7 * t438;
@@ -1093,7 +1093,7 @@ extern "C" void panda_mdh_coriolis_matrix(const double q[7], const double qd[7],
   // ---- link 3, backward, V.9-V.11 ----
   const double t464 = c4 * t461 - 0.316 * t458 - s4 * t463;
   const double t465 = c4 * t463 + s4 * t461 - t460;
-  const double t466 = 0.0825 * (c4 * t459 + s4 * t457) - 0.316 * (c4 * t457 - s4 * t459) - t462;
+  const double t466 = 0.316 * ((0.2610759493670886 * t457 + t459) * s4 + (0.2610759493670886 * t459 - t457) * c4) - t462;
   // ---- link 5, forward, V.1-V.8 ----
   const double t467 = 2.0 * t75;
   // ---- link 6, forward, V.1-V.8 ----
@@ -1130,7 +1130,7 @@ extern "C" void panda_mdh_coriolis_matrix(const double q[7], const double qd[7],
   const double t497 = -(0.000274179553204116 * t485 + 0.000836241330891889 * t484 + 0.002454825983680473 * c6);
   const double t498 = 0.001210471889260615 * t487 + c6 * t154 + t136 * t497 + t156 * t485 - 0.000197554359157876 * t488 - 0.000836241330891889 * t470 - 0.001563719772 * t480 - t133 * t496;
   const double t499 = t133 * t495 - 0.000197554359157876 * t487 - 0.000274179553204116 * t470 - 0.003867742437 * t480 - c6 * t150 - t134 * t497 - t156 * t484;
-  const double t500 = 0.001563719772 * (c7 * t478 + s7 * t479) + 0.002454825983680473 * t470 + 0.003867742437 * (c7 * t479 - s7 * t478) + t134 * t496 + t154 * t484 - 0.000274179553204116 * t488 - 0.000836241330891889 * t487 - t136 * t495 - t150 * t485;
+  const double t500 = 0.002454825983680473 * t470 + 0.003867742437 * ((0.4042978035561472 * t478 + t479) * c7 + (0.4042978035561472 * t479 - t478) * s7) + t134 * t496 + t154 * t484 - 0.000274179553204116 * t488 - 0.000836241330891889 * t487 - t136 * t495 - t150 * t485;
   // ---- link 6, backward, V.9-V.11 ----
   const double t501 = 0.0344163527845 * (t476 + t76) + 0.0824837763475 * t474 + c7 * t493 - s7 * t494;
   const double t502 = 0.0824837763475 * t475 + c7 * t494 + s7 * t493 - 0.0344163527845 * (c6 * t104 + t469);
@@ -1155,7 +1155,7 @@ extern "C" void panda_mdh_coriolis_matrix(const double q[7], const double qd[7],
   // ---- link 3, backward, V.9-V.11 ----
   const double t519 = c4 * t516 - 0.316 * t514 - s4 * t518;
   const double t520 = c4 * t518 + s4 * t516 - t515;
-  const double t521 = 0.0825 * (c4 * t508 + s4 * t513) - 0.316 * (c4 * t513 - s4 * t508) - t517;
+  const double t521 = 0.316 * ((0.2610759493670886 * t508 - t513) * c4 + (0.2610759493670886 * t513 + t508) * s4) - t517;
   // ---- link 6, forward, V.1-V.8 ----
   const double t522 = 2.0 * t104;
   const double t523 = 2.0 * t105;
@@ -1176,7 +1176,7 @@ extern "C" void panda_mdh_coriolis_matrix(const double q[7], const double qd[7],
   const double t537 = -(0.000274179553204116 * c7 + 0.000836241330891889 * s7);
   const double t538 = 0.001210471889260615 * t527 + c7 * t156 + t136 * t537 - 0.000197554359157876 * t528 - 0.000836241330891889 * t105 - t133 * t536;
   const double t539 = t133 * t535 - 0.000197554359157876 * t527 - 0.000274179553204116 * t105 - s7 * t156 - t134 * t537;
-  const double t540 = 0.001563719772 * (c7 * t524 + s7 * t525) + 0.002454825983680473 * t105 + 0.003867742437 * (c7 * t525 - s7 * t524) + s7 * t154 + t134 * t536 - 0.000274179553204116 * t528 - 0.000836241330891889 * t527 - c7 * t150 - t136 * t535;
+  const double t540 = (0.001563719772 * t524 + 0.003867742437 * t525 - t150) * c7 + (0.001563719772 * t525 + t154 - 0.003867742437 * t524) * s7 + 0.002454825983680473 * t105 + t134 * t536 - 0.000274179553204116 * t528 - 0.000836241330891889 * t527 - t136 * t535;
   // ---- link 6, backward, V.9-V.11 ----
   const double t541 = c7 * t533 - 0.0824837763475 * t522 - s7 * t534;
   const double t542 = 0.068832705569 * t107 + 0.0824837763475 * t523 + c7 * t534 + s7 * t533;
@@ -1200,7 +1200,7 @@ extern "C" void panda_mdh_coriolis_matrix(const double q[7], const double qd[7],
   // ---- link 3, backward, V.9-V.11 ----
   const double t558 = c4 * t555 - 0.316 * t553 - s4 * t557;
   const double t559 = c4 * t557 + s4 * t555 - t554;
-  const double t560 = 0.0825 * (c4 * t548 + s4 * t552) - 0.316 * (c4 * t552 - s4 * t548) - t556;
+  const double t560 = 0.316 * ((0.2610759493670886 * t548 - t552) * c4 + (0.2610759493670886 * t552 + t548) * s4) - t556;
   // ---- link 7, forward, V.1-V.8 ----
   const double t561 = 2.0 * t133;
   const double t562 = -0.003867742437 * t561;
@@ -1230,7 +1230,7 @@ extern "C" void panda_mdh_coriolis_matrix(const double q[7], const double qd[7],
   // ---- link 3, backward, V.9-V.11 ----
   const double t583 = c4 * t580 - 0.316 * t578 - s4 * t582;
   const double t584 = c4 * t582 + s4 * t580 - t579;
-  const double t585 = 0.0825 * (c4 * t573 + s4 * t577) - 0.316 * (c4 * t577 - s4 * t573) - t581;
+  const double t585 = 0.316 * ((0.2610759493670886 * t573 - t577) * c4 + (0.2610759493670886 * t577 + t573) * s4) - t581;
   C[0] = (0.00199167944196776 * t3 + t1 * t10 + t180 - qd[1] * t8 - s2 * t9) * c2 - (0.00199167944196776 * t4 + 0.49481164488173834 * t3 + c3 * t179 + qd[1] * t13 + s3 * t181 - c2 * t9 - t10 * t2) * s2;
   C[1] = (0.5178895273766702 * t1 + t293 - t5 - t6 - t7) * c2 + (1.0127011722584085 * t2 - c3 * t292 - s3 * t294 - t11 - t12 - t14) * s2;
   C[2] = c2 * t389 - (c3 * t388 + s3 * t390) * s2;
@@ -1283,7 +1283,7 @@ extern "C" void panda_mdh_coriolis_matrix(const double q[7], const double qd[7],
 }
 
 // C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the improved Newton-Euler on dual numbers
-// ops: 1716 mul, 1363 add, 0 div, 6 sin, 6 cos
+// ops: 1702 mul, 1363 add, 0 div, 6 sin, 6 cos
 extern "C" void panda_mdh_coriolis_matrix_f(const float q[7], const float qd[7], float* DYNGEN_RESTRICT C /* [49] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -1464,7 +1464,7 @@ extern "C" void panda_mdh_coriolis_matrix_f(const float q[7], const float qd[7],
   const float t157 = 0.002454826f * t108 - 0.00027417956f * t137 - 0.00083624135f * t135;
   const float t158 = 0.0012104718f * t140 + t136 * t157 + t137 * t156 - 0.00019755436f * t141 - 0.00083624135f * t112 - 0.0015637198f * t122 - t108 * t154 - t133 * t155;
   const float t159 = t108 * t150 + t133 * t151 - 0.00019755436f * t140 - 0.00027417956f * t112 - 0.0038677424f * t122 - t134 * t157 - t135 * t156;
-  const float t160 = 0.0015637198f * (c7 * t120 + s7 * t121) + 0.002454826f * t112 + 0.0038677424f * (c7 * t121 - s7 * t120) + t134 * t155 + t135 * t154 - 0.00027417956f * t141 - 0.00083624135f * t140 - t136 * t151 - t137 * t150;
+  const float t160 = 0.002454826f * t112 + 0.0038677424f * ((0.4042978f * t120 + t121) * c7 + (0.4042978f * t121 - t120) * s7) + t134 * t155 + t135 * t154 - 0.00027417956f * t141 - 0.00083624135f * t140 - t136 * t151 - t137 * t150;
   // ---- link 6, backward, V.9-V.11 ----
   const float t161 = 0.03441635f * (t118 + t83) + 0.082483776f * t116 + c7 * t146 - s7 * t147;
   const float t162 = 0.03441635f * (t104 * t108 + t107 * t79 - t111) + 0.082483776f * t117 + c7 * t147 + s7 * t146;
@@ -1489,7 +1489,7 @@ extern "C" void panda_mdh_coriolis_matrix_f(const float q[7], const float qd[7],
   const float t178 = 0.34207898f * t31 - 0.014113547f * (t23 - t26) - t173;
   const float t179 = 0.005797932f * t21 + 0.014113547f * t34 + 0.316f * t178 + c2 * t44 + c4 * t175 + t15 * t45 - 0.0011034114f * t22 - 0.0027438242f * t4 - s4 * t177 - t18 * t40 - t19 * t41;
   const float t180 = 0.0021886285f * t22 + 0.005784571f * t4 + c4 * t177 + s4 * t175 + t18 * t38 + t19 * t39 - 0.0027438242f * t21 - 0.014113547f * t33 - 0.0825f * t178 - 0.34207898f * t35 - t16 * t44 - t17 * t45;
-  const float t181 = 0.0044598808f * t30 + 0.0066485098f * t4 + 0.028221516f * t29 + 0.0825f * (c4 * t174 + s4 * t172) + 0.34207898f * t34 + 6.0956212e-05f * t21 + t16 * t40 + t17 * t41 - 0.0011643677f * t32 - 0.056443032f * t22 - 0.10809696f * t27 - 0.316f * (c4 * t172 - s4 * t174) - c2 * t38 - t15 * t39 - t176;
+  const float t181 = 0.0044598808f * t30 + 0.0066485098f * t4 + 0.028221516f * t29 + 0.316f * ((0.26107594f * t172 + t174) * s4 + (0.26107594f * t174 - t172) * c4) + 0.34207898f * t34 + 6.0956212e-05f * t21 + t16 * t40 + t17 * t41 - 0.0011643677f * t32 - 0.056443032f * t22 - 0.10809696f * t27 - c2 * t38 - t15 * t39 - t176;
   // ---- link 3, forward, V.1-V.8 ----
   const float t182 = qd[2] - t2;
   const float t183 = c3 * t182;
@@ -1586,7 +1586,7 @@ extern "C" void panda_mdh_coriolis_matrix_f(const float q[7], const float qd[7],
   const float t270 = 0.002454826f * t238 - 0.00027417956f * t257 - 0.00083624135f * t256;
   const float t271 = 0.0012104718f * t260 + t136 * t270 + t156 * t257 - 0.00019755436f * t261 - 0.00083624135f * t242 - 0.0015637198f * t252 - t133 * t269 - t154 * t238;
   const float t272 = t133 * t268 + t150 * t238 - 0.00019755436f * t260 - 0.00027417956f * t242 - 0.0038677424f * t252 - t134 * t270 - t156 * t256;
-  const float t273 = 0.0015637198f * (c7 * t250 + s7 * t251) + 0.002454826f * t242 + 0.0038677424f * (c7 * t251 - s7 * t250) + t134 * t269 + t154 * t256 - 0.00027417956f * t261 - 0.00083624135f * t260 - t136 * t268 - t150 * t257;
+  const float t273 = 0.002454826f * t242 + 0.0038677424f * ((0.4042978f * t250 + t251) * c7 + (0.4042978f * t251 - t250) * s7) + t134 * t269 + t154 * t256 - 0.00027417956f * t261 - 0.00083624135f * t260 - t136 * t268 - t150 * t257;
   // ---- link 6, backward, V.9-V.11 ----
   const float t274 = 0.03441635f * (t223 + t248) + 0.082483776f * t246 + c7 * t266 - s7 * t267;
   const float t275 = 0.03441635f * (t104 * t238 + t107 * t219 - t241) + 0.082483776f * t247 + c7 * t267 + s7 * t266;
@@ -1611,7 +1611,7 @@ extern "C" void panda_mdh_coriolis_matrix_f(const float q[7], const float qd[7],
   const float t291 = 0.34207898f * t192 - 0.014113547f * (t185 - t187) - t286;
   const float t292 = 0.005797932f * t183 + 0.014113547f * t195 + 0.316f * t291 + c3 * t40 + c4 * t288 + t15 * t199 - 0.0011034114f * t184 - 0.0027438242f * t1 - s4 * t290 - t19 * t198;
   const float t293 = 0.0021886285f * t184 + 0.005784571f * t1 + c4 * t290 + s4 * t288 + t19 * t197 - 0.0027438242f * t183 - 0.014113547f * t194 - 0.0825f * t291 - 0.34207898f * t196 - c3 * t38 - s3 * t44 - t17 * t199;
-  const float t294 = 0.0044598808f * t191 + 0.0066485098f * t1 + 0.028221516f * t190 + 0.0825f * (c4 * t287 + s4 * t285) + 0.34207898f * t195 + 6.0956212e-05f * t183 + s3 * t40 + t17 * t198 - 0.0011643677f * t193 - 0.056443032f * t184 - 0.10809696f * t188 - 0.316f * (c4 * t285 - s4 * t287) - t15 * t197 - t289;
+  const float t294 = 0.0044598808f * t191 + 0.0066485098f * t1 + 0.028221516f * t190 + 0.316f * ((0.26107594f * t285 + t287) * s4 + (0.26107594f * t287 - t285) * c4) + 0.34207898f * t195 + 6.0956212e-05f * t183 + s3 * t40 + t17 * t198 - 0.0011643677f * t193 - 0.056443032f * t184 - 0.10809696f * t188 - t15 * t197 - t289;
   // ---- link 3, forward, V.1-V.8 ----
   const float t295 = 2.0f * t15;
   const float t296 = 2.0f * t17;
@@ -1691,7 +1691,7 @@ extern "C" void panda_mdh_coriolis_matrix_f(const float q[7], const float qd[7],
   const float t366 = 0.002454826f * t334 - 0.00027417956f * t353 - 0.00083624135f * t352;
   const float t367 = 0.0012104718f * t356 + t136 * t366 + t156 * t353 - 0.00019755436f * t357 - 0.00083624135f * t338 - 0.0015637198f * t348 - t133 * t365 - t154 * t334;
   const float t368 = t133 * t364 + t150 * t334 - 0.00019755436f * t356 - 0.00027417956f * t338 - 0.0038677424f * t348 - t134 * t366 - t156 * t352;
-  const float t369 = 0.0015637198f * (c7 * t346 + s7 * t347) + 0.002454826f * t338 + 0.0038677424f * (c7 * t347 - s7 * t346) + t134 * t365 + t154 * t352 - 0.00027417956f * t357 - 0.00083624135f * t356 - t136 * t364 - t150 * t353;
+  const float t369 = 0.002454826f * t338 + 0.0038677424f * ((0.4042978f * t346 + t347) * c7 + (0.4042978f * t347 - t346) * s7) + t134 * t365 + t154 * t352 - 0.00027417956f * t357 - 0.00083624135f * t356 - t136 * t364 - t150 * t353;
   // ---- link 6, backward, V.9-V.11 ----
   const float t370 = 0.03441635f * (t319 + t344) + 0.082483776f * t342 + c7 * t362 - s7 * t363;
   const float t371 = 0.03441635f * (t104 * t334 + t107 * t316 - t337) + 0.082483776f * t343 + c7 * t363 + s7 * t362;
@@ -1716,7 +1716,7 @@ extern "C" void panda_mdh_coriolis_matrix_f(const float q[7], const float qd[7],
   const float t387 = 0.014113547f * t295 - t382;
   const float t388 = 0.014113547f * t298 + 0.316f * t387 + c4 * t384 + t42 + t43 + t44 - 0.011582503f * t19 - s4 * t386;
   const float t389 = c4 * t386 + s4 * t384 - 0.014113547f * t297 - 0.0825f * t387;
-  const float t390 = 0.028221516f * t296 + 0.0825f * (c4 * t383 + s4 * t381) + 0.10809696f * t295 + 0.34207898f * t298 - 0.0023287353f * t19 - 0.05065846f * t17 - 0.316f * (c4 * t381 - s4 * t383) - t36 - t37 - t38 - t385;
+  const float t390 = 0.028221516f * t296 + 0.10809696f * t295 + 0.316f * ((0.26107594f * t381 + t383) * s4 + (0.26107594f * t383 - t381) * c4) + 0.34207898f * t298 - 0.0023287353f * t19 - 0.05065846f * t17 - t36 - t37 - t38 - t385;
   // ---- link 4, forward, V.1-V.8 ----
   const float t391 = 2.0f * t46;
   const float t392 = -2.0f * t47;
@@ -1775,7 +1775,7 @@ extern "C" void panda_mdh_coriolis_matrix_f(const float q[7], const float qd[7],
   const float t442 = 0.002454826f * t411 - 0.00027417956f * t429 - 0.00083624135f * t428;
   const float t443 = 0.0012104718f * t432 + t136 * t442 + t156 * t429 - 0.00019755436f * t433 - 0.00083624135f * t414 - 0.0015637198f * t424 - t133 * t441 - t154 * t411;
   const float t444 = t133 * t440 + t150 * t411 - 0.00019755436f * t432 - 0.00027417956f * t414 - 0.0038677424f * t424 - t134 * t442 - t156 * t428;
-  const float t445 = 0.0015637198f * (c7 * t422 + s7 * t423) + 0.002454826f * t414 + 0.0038677424f * (c7 * t423 - s7 * t422) + t134 * t441 + t154 * t428 - 0.00027417956f * t433 - 0.00083624135f * t432 - t136 * t440 - t150 * t429;
+  const float t445 = 0.002454826f * t414 + 0.0038677424f * ((0.4042978f * t422 + t423) * c7 + (0.4042978f * t423 - t422) * s7) + t134 * t441 + t154 * t428 - 0.00027417956f * t433 - 0.00083624135f * t432 - t136 * t440 - t150 * t429;
   // ---- link 6, backward, V.9-V.11 ----
   const float t446 = 0.03441635f * (t397 + t420) + 0.082483776f * t418 + c7 * t438 - s7 * t439;
   const float t447 = 0.03441635f * (c5 * t107 + t104 * t411 - t413) + 0.082483776f * t419 + c7 * t439 + s7 * t438;
@@ -1800,7 +1800,7 @@ extern "C" void panda_mdh_coriolis_matrix_f(const float q[7], const float qd[7],
   // ---- link 3, backward, V.9-V.11 ----
   const float t464 = c4 * t461 - 0.316f * t458 - s4 * t463;
   const float t465 = c4 * t463 + s4 * t461 - t460;
-  const float t466 = 0.0825f * (c4 * t459 + s4 * t457) - 0.316f * (c4 * t457 - s4 * t459) - t462;
+  const float t466 = 0.316f * ((0.26107594f * t457 + t459) * s4 + (0.26107594f * t459 - t457) * c4) - t462;
   // ---- link 5, forward, V.1-V.8 ----
   const float t467 = 2.0f * t75;
   // ---- link 6, forward, V.1-V.8 ----
@@ -1837,7 +1837,7 @@ extern "C" void panda_mdh_coriolis_matrix_f(const float q[7], const float qd[7],
   const float t497 = -(0.00027417956f * t485 + 0.00083624135f * t484 + 0.002454826f * c6);
   const float t498 = 0.0012104718f * t487 + c6 * t154 + t136 * t497 + t156 * t485 - 0.00019755436f * t488 - 0.00083624135f * t470 - 0.0015637198f * t480 - t133 * t496;
   const float t499 = t133 * t495 - 0.00019755436f * t487 - 0.00027417956f * t470 - 0.0038677424f * t480 - c6 * t150 - t134 * t497 - t156 * t484;
-  const float t500 = 0.0015637198f * (c7 * t478 + s7 * t479) + 0.002454826f * t470 + 0.0038677424f * (c7 * t479 - s7 * t478) + t134 * t496 + t154 * t484 - 0.00027417956f * t488 - 0.00083624135f * t487 - t136 * t495 - t150 * t485;
+  const float t500 = 0.002454826f * t470 + 0.0038677424f * ((0.4042978f * t478 + t479) * c7 + (0.4042978f * t479 - t478) * s7) + t134 * t496 + t154 * t484 - 0.00027417956f * t488 - 0.00083624135f * t487 - t136 * t495 - t150 * t485;
   // ---- link 6, backward, V.9-V.11 ----
   const float t501 = 0.03441635f * (t476 + t76) + 0.082483776f * t474 + c7 * t493 - s7 * t494;
   const float t502 = 0.082483776f * t475 + c7 * t494 + s7 * t493 - 0.03441635f * (c6 * t104 + t469);
@@ -1862,7 +1862,7 @@ extern "C" void panda_mdh_coriolis_matrix_f(const float q[7], const float qd[7],
   // ---- link 3, backward, V.9-V.11 ----
   const float t519 = c4 * t516 - 0.316f * t514 - s4 * t518;
   const float t520 = c4 * t518 + s4 * t516 - t515;
-  const float t521 = 0.0825f * (c4 * t508 + s4 * t513) - 0.316f * (c4 * t513 - s4 * t508) - t517;
+  const float t521 = 0.316f * ((0.26107594f * t508 - t513) * c4 + (0.26107594f * t513 + t508) * s4) - t517;
   // ---- link 6, forward, V.1-V.8 ----
   const float t522 = 2.0f * t104;
   const float t523 = 2.0f * t105;
@@ -1883,7 +1883,7 @@ extern "C" void panda_mdh_coriolis_matrix_f(const float q[7], const float qd[7],
   const float t537 = -(0.00027417956f * c7 + 0.00083624135f * s7);
   const float t538 = 0.0012104718f * t527 + c7 * t156 + t136 * t537 - 0.00019755436f * t528 - 0.00083624135f * t105 - t133 * t536;
   const float t539 = t133 * t535 - 0.00019755436f * t527 - 0.00027417956f * t105 - s7 * t156 - t134 * t537;
-  const float t540 = 0.0015637198f * (c7 * t524 + s7 * t525) + 0.002454826f * t105 + 0.0038677424f * (c7 * t525 - s7 * t524) + s7 * t154 + t134 * t536 - 0.00027417956f * t528 - 0.00083624135f * t527 - c7 * t150 - t136 * t535;
+  const float t540 = (0.0015637198f * t524 + 0.0038677424f * t525 - t150) * c7 + (0.0015637198f * t525 + t154 - 0.0038677424f * t524) * s7 + 0.002454826f * t105 + t134 * t536 - 0.00027417956f * t528 - 0.00083624135f * t527 - t136 * t535;
   // ---- link 6, backward, V.9-V.11 ----
   const float t541 = c7 * t533 - 0.082483776f * t522 - s7 * t534;
   const float t542 = 0.0688327f * t107 + 0.082483776f * t523 + c7 * t534 + s7 * t533;
@@ -1907,7 +1907,7 @@ extern "C" void panda_mdh_coriolis_matrix_f(const float q[7], const float qd[7],
   // ---- link 3, backward, V.9-V.11 ----
   const float t558 = c4 * t555 - 0.316f * t553 - s4 * t557;
   const float t559 = c4 * t557 + s4 * t555 - t554;
-  const float t560 = 0.0825f * (c4 * t548 + s4 * t552) - 0.316f * (c4 * t552 - s4 * t548) - t556;
+  const float t560 = 0.316f * ((0.26107594f * t548 - t552) * c4 + (0.26107594f * t552 + t548) * s4) - t556;
   // ---- link 7, forward, V.1-V.8 ----
   const float t561 = 2.0f * t133;
   const float t562 = -0.0038677424f * t561;
@@ -1937,7 +1937,7 @@ extern "C" void panda_mdh_coriolis_matrix_f(const float q[7], const float qd[7],
   // ---- link 3, backward, V.9-V.11 ----
   const float t583 = c4 * t580 - 0.316f * t578 - s4 * t582;
   const float t584 = c4 * t582 + s4 * t580 - t579;
-  const float t585 = 0.0825f * (c4 * t573 + s4 * t577) - 0.316f * (c4 * t577 - s4 * t573) - t581;
+  const float t585 = 0.316f * ((0.26107594f * t573 - t577) * c4 + (0.26107594f * t577 + t573) * s4) - t581;
   C[0] = (0.0019916794f * t3 + t1 * t10 + t180 - qd[1] * t8 - s2 * t9) * c2 - (0.0019916794f * t4 + 0.49481165f * t3 + c3 * t179 + qd[1] * t13 + s3 * t181 - c2 * t9 - t10 * t2) * s2;
   C[1] = (0.5178895f * t1 + t293 - t5 - t6 - t7) * c2 + (1.0127012f * t2 - c3 * t292 - s3 * t294 - t11 - t12 - t14) * s2;
   C[2] = c2 * t389 - (c3 * t388 + s3 * t390) * s2;

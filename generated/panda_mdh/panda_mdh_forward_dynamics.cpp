@@ -2,7 +2,7 @@
 // source       robots/panda_mdh.toml  sha256 b9ab0e5e94fa9604b190d462523e87e6cc4cc85f96088352dc973b53bd7d5d00
 // formulation  forward dynamics: runtime/include/dyngen/forward_dynamics.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          696 mul, 561 add, 7 div, 6 sin, 6 cos
+// ops          691 mul, 561 add, 7 div, 6 sin, 6 cos
 // regenerate   dyngen generate robots/panda_mdh.toml
 #include "panda_mdh_dynamics.h"
 
@@ -115,7 +115,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 }  // namespace
 
 // qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3)
-// ops: 696 mul, 561 add, 7 div, 6 sin, 6 cos
+// ops: 691 mul, 561 add, 7 div, 6 sin, 6 cos
 extern "C" int panda_mdh_forward_dynamics(const double q[7], const double qd[7], const double tau[7], double* DYNGEN_RESTRICT qdd /* [7] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -252,7 +252,7 @@ extern "C" int panda_mdh_forward_dynamics(const double q[7], const double qd[7],
   const double t109 = 0.004909651967360946 * t94 - 0.000548359106408232 * t96 - 0.001672482661783778 * t95;
   const double t110 = 0.00242094377852123 * t99 + t109 * t96 - 0.000395108718315752 * t100 - 0.001672482661783778 * t80 - 0.003127439544 * t90 - t108 * t94;
   const double t111 = t107 * t94 - 0.000395108718315752 * t99 - 0.000548359106408232 * t80 - 0.007735484874 * t90 - t109 * t95;
-  const double t112 = 0.003127439544 * (c7 * t88 + s7 * t89) + 0.004909651967360946 * t80 + 0.007735484874 * (c7 * t89 - s7 * t88) + t108 * t95 - 0.000548359106408232 * t100 - 0.001672482661783778 * t99 - t107 * t96;
+  const double t112 = 0.004909651967360946 * t80 + 0.007735484874 * ((0.4042978035561472 * t88 + t89) * c7 + (0.4042978035561472 * t89 - t88) * s7) + t108 * t95 - 0.000548359106408232 * t100 - 0.001672482661783778 * t99 - t107 * t96;
   // ---- link 6, backward, V.9-V.11 ----
   const double t113 = 0.068832705569 * (t60 + t86) + 0.164967552695 * t84 + c7 * t105 - s7 * t106;
   const double t114 = 0.068832705569 * (t74 * t76 - t79) + 0.164967552695 * t85 + c7 * t106 + s7 * t105;
@@ -277,7 +277,7 @@ extern "C" int panda_mdh_forward_dynamics(const double q[7], const double qd[7],
   const double t130 = 0.684157959872 * t26 - 0.028227094878 * (t18 - t21) - t125;
   const double t131 = 0.01159586409516604 * t16 + 0.028227094878 * t29 + 0.316 * t130 + c4 * t127 + t11 * t33 - 0.002206822906484256 * t17 - 0.005487648106562256 * t5 - s4 * t129 - t13 * t32;
   const double t132 = 0.004377257121839584 * t17 + 0.011569142769341432 * t5 + c4 * t129 + s4 * t127 + t13 * t31 - 0.005487648106562256 * t16 - 0.028227094878 * t28 - 0.0825 * t130 - 0.684157959872 * t30 - t12 * t33;
-  const double t133 = 0.000121912420950744 * t16 + 0.008919761981448 * t25 + 0.013297019103287584 * t5 + 0.05644303168944 * t24 + 0.0825 * (c4 * t126 + s4 * t124) + 0.684157959872 * t29 + t12 * t32 - 0.002328735327435 * t27 - 0.11288606337888 * t17 - 0.216193915319552 * t22 - 0.316 * (c4 * t124 - s4 * t126) - t11 * t31 - t128;
+  const double t133 = 0.000121912420950744 * t16 + 0.008919761981448 * t25 + 0.013297019103287584 * t5 + 0.05644303168944 * t24 + 0.316 * ((0.2610759493670886 * t124 + t126) * s4 + (0.2610759493670886 * t126 - t124) * c4) + 0.684157959872 * t29 + t12 * t32 - 0.002328735327435 * t27 - 0.11288606337888 * t17 - 0.216193915319552 * t22 - t11 * t31 - t128;
   // ---- link 7, composite body, column of D ----
   const double t134 = 0.003127439544 * s7 + 0.007735484874 * c7;
   const double t135 = 0.007735484874 * s7 - 0.003127439544 * c7;
@@ -300,7 +300,7 @@ extern "C" int panda_mdh_forward_dynamics(const double q[7], const double qd[7],
   const double t152 = t142 + t150;
   const double t153 = c4 * t147 - 0.316 * t149 - s4 * t152;
   const double t154 = c4 * t152 + s4 * t147 - t150;
-  const double t155 = 0.0825 * (c4 * t144 + s4 * t148) - 0.316 * (c4 * t148 - s4 * t144) - t151;
+  const double t155 = 0.316 * ((0.2610759493670886 * t144 - t148) * c4 + (0.2610759493670886 * t148 + t144) * s4) - t151;
   const double t156 = (c3 * t153 + s3 * t155) * s2 - c2 * t154;
   // ---- link 6, composite body, column of D ----
   const double t157 = 0.164967552695 + t134;
@@ -329,7 +329,7 @@ extern "C" int panda_mdh_forward_dynamics(const double q[7], const double qd[7],
   const double t180 = t171 + t178;
   const double t181 = c4 * t175 - 0.316 * t177 - s4 * t180;
   const double t182 = c4 * t180 + s4 * t175 - t178;
-  const double t183 = 0.0825 * (c4 * t165 + s4 * t176) - 0.316 * (c4 * t176 - s4 * t165) - t179;
+  const double t183 = 0.316 * ((0.2610759493670886 * t165 - t176) * c4 + (0.2610759493670886 * t176 + t165) * s4) - t179;
   const double t184 = (c3 * t181 + s3 * t183) * s2 - c2 * t182;
   // ---- link 5, composite body, column of D ----
   const double t185 = t165 - 0.014653732538;
@@ -352,7 +352,7 @@ extern "C" int panda_mdh_forward_dynamics(const double q[7], const double qd[7],
   const double t202 = t188 + t201;
   const double t203 = c4 * t198 - 0.316 * t193 - s4 * t202;
   const double t204 = c4 * t202 + s4 * t198 - t201;
-  const double t205 = 0.316 * c4 * t194 - 0.0825 * s4 * t194 - t199;
+  const double t205 = -(0.316 * (0.2610759493670886 * s4 - c4) * t194 + t199);
   const double t206 = (c3 * t203 + s3 * t205) * s2 - c2 * t204;
   // ---- link 4, composite body, column of D ----
   const double t207 = t193 - 0.49008027465;
@@ -491,7 +491,7 @@ extern "C" int panda_mdh_forward_dynamics(const double q[7], const double qd[7],
 }
 
 // qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3)
-// ops: 696 mul, 561 add, 7 div, 6 sin, 6 cos
+// ops: 691 mul, 561 add, 7 div, 6 sin, 6 cos
 extern "C" int panda_mdh_forward_dynamics_f(const float q[7], const float qd[7], const float tau[7], float* DYNGEN_RESTRICT qdd /* [7] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -625,7 +625,7 @@ extern "C" int panda_mdh_forward_dynamics_f(const float q[7], const float qd[7],
   const float t109 = 0.004909652f * t94 - 0.0005483591f * t96 - 0.0016724827f * t95;
   const float t110 = 0.0024209437f * t99 + t109 * t96 - 0.0003951087f * t100 - 0.0016724827f * t80 - 0.0031274396f * t90 - t108 * t94;
   const float t111 = t107 * t94 - 0.0003951087f * t99 - 0.0005483591f * t80 - 0.0077354847f * t90 - t109 * t95;
-  const float t112 = 0.0031274396f * (c7 * t88 + s7 * t89) + 0.004909652f * t80 + 0.0077354847f * (c7 * t89 - s7 * t88) + t108 * t95 - 0.0005483591f * t100 - 0.0016724827f * t99 - t107 * t96;
+  const float t112 = 0.004909652f * t80 + 0.0077354847f * ((0.4042978f * t88 + t89) * c7 + (0.4042978f * t89 - t88) * s7) + t108 * t95 - 0.0005483591f * t100 - 0.0016724827f * t99 - t107 * t96;
   // ---- link 6, backward, V.9-V.11 ----
   const float t113 = 0.0688327f * (t60 + t86) + 0.16496755f * t84 + c7 * t105 - s7 * t106;
   const float t114 = 0.0688327f * (t74 * t76 - t79) + 0.16496755f * t85 + c7 * t106 + s7 * t105;
@@ -650,7 +650,7 @@ extern "C" int panda_mdh_forward_dynamics_f(const float q[7], const float qd[7],
   const float t130 = 0.68415797f * t26 - 0.028227095f * (t18 - t21) - t125;
   const float t131 = 0.011595864f * t16 + 0.028227095f * t29 + 0.316f * t130 + c4 * t127 + t11 * t33 - 0.0022068229f * t17 - 0.0054876483f * t5 - s4 * t129 - t13 * t32;
   const float t132 = 0.004377257f * t17 + 0.011569142f * t5 + c4 * t129 + s4 * t127 + t13 * t31 - 0.0054876483f * t16 - 0.028227095f * t28 - 0.0825f * t130 - 0.68415797f * t30 - t12 * t33;
-  const float t133 = 0.000121912424f * t16 + 0.0089197615f * t25 + 0.0132970195f * t5 + 0.056443032f * t24 + 0.0825f * (c4 * t126 + s4 * t124) + 0.68415797f * t29 + t12 * t32 - 0.0023287353f * t27 - 0.112886064f * t17 - 0.21619391f * t22 - 0.316f * (c4 * t124 - s4 * t126) - t11 * t31 - t128;
+  const float t133 = 0.000121912424f * t16 + 0.0089197615f * t25 + 0.0132970195f * t5 + 0.056443032f * t24 + 0.316f * ((0.26107594f * t124 + t126) * s4 + (0.26107594f * t126 - t124) * c4) + 0.68415797f * t29 + t12 * t32 - 0.0023287353f * t27 - 0.112886064f * t17 - 0.21619391f * t22 - t11 * t31 - t128;
   // ---- link 7, composite body, column of D ----
   const float t134 = 0.0031274396f * s7 + 0.0077354847f * c7;
   const float t135 = 0.0077354847f * s7 - 0.0031274396f * c7;
@@ -673,7 +673,7 @@ extern "C" int panda_mdh_forward_dynamics_f(const float q[7], const float qd[7],
   const float t152 = t142 + t150;
   const float t153 = c4 * t147 - 0.316f * t149 - s4 * t152;
   const float t154 = c4 * t152 + s4 * t147 - t150;
-  const float t155 = 0.0825f * (c4 * t144 + s4 * t148) - 0.316f * (c4 * t148 - s4 * t144) - t151;
+  const float t155 = 0.316f * ((0.26107594f * t144 - t148) * c4 + (0.26107594f * t148 + t144) * s4) - t151;
   const float t156 = (c3 * t153 + s3 * t155) * s2 - c2 * t154;
   // ---- link 6, composite body, column of D ----
   const float t157 = 0.16496755f + t134;
@@ -702,7 +702,7 @@ extern "C" int panda_mdh_forward_dynamics_f(const float q[7], const float qd[7],
   const float t180 = t171 + t178;
   const float t181 = c4 * t175 - 0.316f * t177 - s4 * t180;
   const float t182 = c4 * t180 + s4 * t175 - t178;
-  const float t183 = 0.0825f * (c4 * t165 + s4 * t176) - 0.316f * (c4 * t176 - s4 * t165) - t179;
+  const float t183 = 0.316f * ((0.26107594f * t165 - t176) * c4 + (0.26107594f * t176 + t165) * s4) - t179;
   const float t184 = (c3 * t181 + s3 * t183) * s2 - c2 * t182;
   // ---- link 5, composite body, column of D ----
   const float t185 = t165 - 0.014653733f;
@@ -725,7 +725,7 @@ extern "C" int panda_mdh_forward_dynamics_f(const float q[7], const float qd[7],
   const float t202 = t188 + t201;
   const float t203 = c4 * t198 - 0.316f * t193 - s4 * t202;
   const float t204 = c4 * t202 + s4 * t198 - t201;
-  const float t205 = 0.316f * c4 * t194 - 0.0825f * s4 * t194 - t199;
+  const float t205 = -(0.316f * (0.26107594f * s4 - c4) * t194 + t199);
   const float t206 = (c3 * t203 + s3 * t205) * s2 - c2 * t204;
   // ---- link 4, composite body, column of D ----
   const float t207 = t193 - 0.49008027f;
@@ -1028,7 +1028,7 @@ extern "C" size_t panda_mdh_forward_dynamics_batch(size_t count, const double* q
       const double t109 = 0.004909651967360946 * t94 - 0.000548359106408232 * t96 - 0.001672482661783778 * t95;
       const double t110 = 0.00242094377852123 * t99 + t109 * t96 - 0.000395108718315752 * t100 - 0.001672482661783778 * t80 - 0.003127439544 * t90 - t108 * t94;
       const double t111 = t107 * t94 - 0.000395108718315752 * t99 - 0.000548359106408232 * t80 - 0.007735484874 * t90 - t109 * t95;
-      const double t112 = 0.003127439544 * (c7 * t88 + s7 * t89) + 0.004909651967360946 * t80 + 0.007735484874 * (c7 * t89 - s7 * t88) + t108 * t95 - 0.000548359106408232 * t100 - 0.001672482661783778 * t99 - t107 * t96;
+      const double t112 = 0.004909651967360946 * t80 + 0.007735484874 * ((0.4042978035561472 * t88 + t89) * c7 + (0.4042978035561472 * t89 - t88) * s7) + t108 * t95 - 0.000548359106408232 * t100 - 0.001672482661783778 * t99 - t107 * t96;
       // ---- link 6, backward, V.9-V.11 ----
       const double t113 = 0.068832705569 * (t60 + t86) + 0.164967552695 * t84 + c7 * t105 - s7 * t106;
       const double t114 = 0.068832705569 * (t74 * t76 - t79) + 0.164967552695 * t85 + c7 * t106 + s7 * t105;
@@ -1053,7 +1053,7 @@ extern "C" size_t panda_mdh_forward_dynamics_batch(size_t count, const double* q
       const double t130 = 0.684157959872 * t26 - 0.028227094878 * (t18 - t21) - t125;
       const double t131 = 0.01159586409516604 * t16 + 0.028227094878 * t29 + 0.316 * t130 + c4 * t127 + t11 * t33 - 0.002206822906484256 * t17 - 0.005487648106562256 * t5 - s4 * t129 - t13 * t32;
       const double t132 = 0.004377257121839584 * t17 + 0.011569142769341432 * t5 + c4 * t129 + s4 * t127 + t13 * t31 - 0.005487648106562256 * t16 - 0.028227094878 * t28 - 0.0825 * t130 - 0.684157959872 * t30 - t12 * t33;
-      const double t133 = 0.000121912420950744 * t16 + 0.008919761981448 * t25 + 0.013297019103287584 * t5 + 0.05644303168944 * t24 + 0.0825 * (c4 * t126 + s4 * t124) + 0.684157959872 * t29 + t12 * t32 - 0.002328735327435 * t27 - 0.11288606337888 * t17 - 0.216193915319552 * t22 - 0.316 * (c4 * t124 - s4 * t126) - t11 * t31 - t128;
+      const double t133 = 0.000121912420950744 * t16 + 0.008919761981448 * t25 + 0.013297019103287584 * t5 + 0.05644303168944 * t24 + 0.316 * ((0.2610759493670886 * t124 + t126) * s4 + (0.2610759493670886 * t126 - t124) * c4) + 0.684157959872 * t29 + t12 * t32 - 0.002328735327435 * t27 - 0.11288606337888 * t17 - 0.216193915319552 * t22 - t11 * t31 - t128;
       // ---- link 7, composite body, column of D ----
       const double t134 = 0.003127439544 * s7 + 0.007735484874 * c7;
       const double t135 = 0.007735484874 * s7 - 0.003127439544 * c7;
@@ -1076,7 +1076,7 @@ extern "C" size_t panda_mdh_forward_dynamics_batch(size_t count, const double* q
       const double t152 = t142 + t150;
       const double t153 = c4 * t147 - 0.316 * t149 - s4 * t152;
       const double t154 = c4 * t152 + s4 * t147 - t150;
-      const double t155 = 0.0825 * (c4 * t144 + s4 * t148) - 0.316 * (c4 * t148 - s4 * t144) - t151;
+      const double t155 = 0.316 * ((0.2610759493670886 * t144 - t148) * c4 + (0.2610759493670886 * t148 + t144) * s4) - t151;
       const double t156 = (c3 * t153 + s3 * t155) * s2 - c2 * t154;
       // ---- link 6, composite body, column of D ----
       const double t157 = 0.164967552695 + t134;
@@ -1105,7 +1105,7 @@ extern "C" size_t panda_mdh_forward_dynamics_batch(size_t count, const double* q
       const double t180 = t171 + t178;
       const double t181 = c4 * t175 - 0.316 * t177 - s4 * t180;
       const double t182 = c4 * t180 + s4 * t175 - t178;
-      const double t183 = 0.0825 * (c4 * t165 + s4 * t176) - 0.316 * (c4 * t176 - s4 * t165) - t179;
+      const double t183 = 0.316 * ((0.2610759493670886 * t165 - t176) * c4 + (0.2610759493670886 * t176 + t165) * s4) - t179;
       const double t184 = (c3 * t181 + s3 * t183) * s2 - c2 * t182;
       // ---- link 5, composite body, column of D ----
       const double t185 = t165 - 0.014653732538;
@@ -1128,7 +1128,7 @@ extern "C" size_t panda_mdh_forward_dynamics_batch(size_t count, const double* q
       const double t202 = t188 + t201;
       const double t203 = c4 * t198 - 0.316 * t193 - s4 * t202;
       const double t204 = c4 * t202 + s4 * t198 - t201;
-      const double t205 = 0.316 * c4 * t194 - 0.0825 * s4 * t194 - t199;
+      const double t205 = -(0.316 * (0.2610759493670886 * s4 - c4) * t194 + t199);
       const double t206 = (c3 * t203 + s3 * t205) * s2 - c2 * t204;
       // ---- link 4, composite body, column of D ----
       const double t207 = t193 - 0.49008027465;
@@ -1451,7 +1451,7 @@ extern "C" size_t panda_mdh_forward_dynamics_batch_f(size_t count, const float* 
       const float t109 = 0.004909652f * t94 - 0.0005483591f * t96 - 0.0016724827f * t95;
       const float t110 = 0.0024209437f * t99 + t109 * t96 - 0.0003951087f * t100 - 0.0016724827f * t80 - 0.0031274396f * t90 - t108 * t94;
       const float t111 = t107 * t94 - 0.0003951087f * t99 - 0.0005483591f * t80 - 0.0077354847f * t90 - t109 * t95;
-      const float t112 = 0.0031274396f * (c7 * t88 + s7 * t89) + 0.004909652f * t80 + 0.0077354847f * (c7 * t89 - s7 * t88) + t108 * t95 - 0.0005483591f * t100 - 0.0016724827f * t99 - t107 * t96;
+      const float t112 = 0.004909652f * t80 + 0.0077354847f * ((0.4042978f * t88 + t89) * c7 + (0.4042978f * t89 - t88) * s7) + t108 * t95 - 0.0005483591f * t100 - 0.0016724827f * t99 - t107 * t96;
       // ---- link 6, backward, V.9-V.11 ----
       const float t113 = 0.0688327f * (t60 + t86) + 0.16496755f * t84 + c7 * t105 - s7 * t106;
       const float t114 = 0.0688327f * (t74 * t76 - t79) + 0.16496755f * t85 + c7 * t106 + s7 * t105;
@@ -1476,7 +1476,7 @@ extern "C" size_t panda_mdh_forward_dynamics_batch_f(size_t count, const float* 
       const float t130 = 0.68415797f * t26 - 0.028227095f * (t18 - t21) - t125;
       const float t131 = 0.011595864f * t16 + 0.028227095f * t29 + 0.316f * t130 + c4 * t127 + t11 * t33 - 0.0022068229f * t17 - 0.0054876483f * t5 - s4 * t129 - t13 * t32;
       const float t132 = 0.004377257f * t17 + 0.011569142f * t5 + c4 * t129 + s4 * t127 + t13 * t31 - 0.0054876483f * t16 - 0.028227095f * t28 - 0.0825f * t130 - 0.68415797f * t30 - t12 * t33;
-      const float t133 = 0.000121912424f * t16 + 0.0089197615f * t25 + 0.0132970195f * t5 + 0.056443032f * t24 + 0.0825f * (c4 * t126 + s4 * t124) + 0.68415797f * t29 + t12 * t32 - 0.0023287353f * t27 - 0.112886064f * t17 - 0.21619391f * t22 - 0.316f * (c4 * t124 - s4 * t126) - t11 * t31 - t128;
+      const float t133 = 0.000121912424f * t16 + 0.0089197615f * t25 + 0.0132970195f * t5 + 0.056443032f * t24 + 0.316f * ((0.26107594f * t124 + t126) * s4 + (0.26107594f * t126 - t124) * c4) + 0.68415797f * t29 + t12 * t32 - 0.0023287353f * t27 - 0.112886064f * t17 - 0.21619391f * t22 - t11 * t31 - t128;
       // ---- link 7, composite body, column of D ----
       const float t134 = 0.0031274396f * s7 + 0.0077354847f * c7;
       const float t135 = 0.0077354847f * s7 - 0.0031274396f * c7;
@@ -1499,7 +1499,7 @@ extern "C" size_t panda_mdh_forward_dynamics_batch_f(size_t count, const float* 
       const float t152 = t142 + t150;
       const float t153 = c4 * t147 - 0.316f * t149 - s4 * t152;
       const float t154 = c4 * t152 + s4 * t147 - t150;
-      const float t155 = 0.0825f * (c4 * t144 + s4 * t148) - 0.316f * (c4 * t148 - s4 * t144) - t151;
+      const float t155 = 0.316f * ((0.26107594f * t144 - t148) * c4 + (0.26107594f * t148 + t144) * s4) - t151;
       const float t156 = (c3 * t153 + s3 * t155) * s2 - c2 * t154;
       // ---- link 6, composite body, column of D ----
       const float t157 = 0.16496755f + t134;
@@ -1528,7 +1528,7 @@ extern "C" size_t panda_mdh_forward_dynamics_batch_f(size_t count, const float* 
       const float t180 = t171 + t178;
       const float t181 = c4 * t175 - 0.316f * t177 - s4 * t180;
       const float t182 = c4 * t180 + s4 * t175 - t178;
-      const float t183 = 0.0825f * (c4 * t165 + s4 * t176) - 0.316f * (c4 * t176 - s4 * t165) - t179;
+      const float t183 = 0.316f * ((0.26107594f * t165 - t176) * c4 + (0.26107594f * t176 + t165) * s4) - t179;
       const float t184 = (c3 * t181 + s3 * t183) * s2 - c2 * t182;
       // ---- link 5, composite body, column of D ----
       const float t185 = t165 - 0.014653733f;
@@ -1551,7 +1551,7 @@ extern "C" size_t panda_mdh_forward_dynamics_batch_f(size_t count, const float* 
       const float t202 = t188 + t201;
       const float t203 = c4 * t198 - 0.316f * t193 - s4 * t202;
       const float t204 = c4 * t202 + s4 * t198 - t201;
-      const float t205 = 0.316f * c4 * t194 - 0.0825f * s4 * t194 - t199;
+      const float t205 = -(0.316f * (0.26107594f * s4 - c4) * t194 + t199);
       const float t206 = (c3 * t203 + s3 * t205) * s2 - c2 * t204;
       // ---- link 4, composite body, column of D ----
       const float t207 = t193 - 0.49008027f;

@@ -2,7 +2,7 @@
 // source       robots/panda_mdh.toml  sha256 b9ab0e5e94fa9604b190d462523e87e6cc4cc85f96088352dc973b53bd7d5d00
 // formulation  Newton-Euler in base coordinates (paper section IV): runtime/include/dyngen/newton_euler.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          864 mul, 632 add, 0 div, 7 sin, 7 cos
+// ops          863 mul, 632 add, 0 div, 7 sin, 7 cos
 // regenerate   dyngen generate robots/panda_mdh.toml
 #include "panda_mdh_dynamics.h"
 
@@ -115,7 +115,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 }  // namespace
 
 // tau = inverse dynamics by newton_euler (friction and rotor inertia included)
-// ops: 864 mul, 632 add, 0 div, 7 sin, 7 cos
+// ops: 863 mul, 632 add, 0 div, 7 sin, 7 cos
 extern "C" void panda_mdh_newton_euler_tau(const double q[7], const double qd[7], const double qdd[7], double* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -449,7 +449,7 @@ extern "C" void panda_mdh_newton_euler_tau(const double q[7], const double qd[7]
   const double t300 = t294 + t299 * t37 + t40 * t74 + t51 * t66 + t54 * t67 + t57 * t68 + t64 * t80 - t298 * t38 - t41 * t73 - t65 * t79;
   const double t301 = t295 + t297 * t38 + t41 * t72 + t52 * t66 + t55 * t67 + t58 * t68 + t65 * t78 - t299 * t36 - t39 * t74 - t63 * t80;
   const double t302 = t296 + t298 * t36 + t39 * t73 + t53 * t66 + t56 * t67 + t59 * t68 + t63 * t79 - t297 * t37 - t40 * t72 - t64 * t78;
-  tau[0] = 0.03733744848940618 * qdd[0] + qdd[0] * t22 + t16 * t25 + t19 * t26 + t23 * t28 + t302 - t24 * t27;
+  tau[0] = (0.03733744848940618 + t22) * qdd[0] + t16 * t25 + t19 * t26 + t23 * t28 + t302 - t24 * t27;
   tau[1] = (0.0199270595106639 * t1 + qd[0] * t27 + qdd[0] * t21 + t15 * t25 + t18 * t26 + t301 - 30.443176287706954 * t3 - t23 * t29) * c1 + (0.0199270595106639 * t2 + qd[0] * t28 - 30.443176287706954 * t4 - qdd[0] * t20 - t14 * t25 - t17 * t26 - t24 * t29 - t300) * s1;
   tau[2] = c2 * t302 + t3 * t300 + t301 * t4;
   tau[3] = t294 * t33 + t295 * t34 + t296 * t35;
@@ -459,7 +459,7 @@ extern "C" void panda_mdh_newton_euler_tau(const double q[7], const double qd[7]
 }
 
 // tau = inverse dynamics by newton_euler (friction and rotor inertia included)
-// ops: 864 mul, 632 add, 0 div, 7 sin, 7 cos
+// ops: 863 mul, 632 add, 0 div, 7 sin, 7 cos
 extern "C" void panda_mdh_newton_euler_tau_f(const float q[7], const float qd[7], const float qdd[7], float* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -790,7 +790,7 @@ extern "C" void panda_mdh_newton_euler_tau_f(const float q[7], const float qd[7]
   const float t300 = t294 + t299 * t37 + t40 * t74 + t51 * t66 + t54 * t67 + t57 * t68 + t64 * t80 - t298 * t38 - t41 * t73 - t65 * t79;
   const float t301 = t295 + t297 * t38 + t41 * t72 + t52 * t66 + t55 * t67 + t58 * t68 + t65 * t78 - t299 * t36 - t39 * t74 - t63 * t80;
   const float t302 = t296 + t298 * t36 + t39 * t73 + t53 * t66 + t56 * t67 + t59 * t68 + t63 * t79 - t297 * t37 - t40 * t72 - t64 * t78;
-  tau[0] = 0.03733745f * qdd[0] + qdd[0] * t22 + t16 * t25 + t19 * t26 + t23 * t28 + t302 - t24 * t27;
+  tau[0] = (0.03733745f + t22) * qdd[0] + t16 * t25 + t19 * t26 + t23 * t28 + t302 - t24 * t27;
   tau[1] = (0.01992706f * t1 + qd[0] * t27 + qdd[0] * t21 + t15 * t25 + t18 * t26 + t301 - 30.443176f * t3 - t23 * t29) * c1 + (0.01992706f * t2 + qd[0] * t28 - 30.443176f * t4 - qdd[0] * t20 - t14 * t25 - t17 * t26 - t24 * t29 - t300) * s1;
   tau[2] = c2 * t302 + t3 * t300 + t301 * t4;
   tau[3] = t294 * t33 + t295 * t34 + t296 * t35;
@@ -800,7 +800,7 @@ extern "C" void panda_mdh_newton_euler_tau_f(const float q[7], const float qd[7]
 }
 
 // tau = inverse dynamics by newton_euler (friction and rotor inertia included)
-// ops: 864 mul, 632 add, 0 div, 0 sin, 0 cos
+// ops: 863 mul, 632 add, 0 div, 0 sin, 0 cos
 extern "C" void panda_mdh_newton_euler_tau_sc(const double s[7], const double c[7], const double qd[7], const double qdd[7], double* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT {
   (void)s;
   (void)c;
@@ -1132,7 +1132,7 @@ extern "C" void panda_mdh_newton_euler_tau_sc(const double s[7], const double c[
   const double t300 = t294 + t299 * t37 + t40 * t74 + t51 * t66 + t54 * t67 + t57 * t68 + t64 * t80 - t298 * t38 - t41 * t73 - t65 * t79;
   const double t301 = t295 + t297 * t38 + t41 * t72 + t52 * t66 + t55 * t67 + t58 * t68 + t65 * t78 - t299 * t36 - t39 * t74 - t63 * t80;
   const double t302 = t296 + t298 * t36 + t39 * t73 + t53 * t66 + t56 * t67 + t59 * t68 + t63 * t79 - t297 * t37 - t40 * t72 - t64 * t78;
-  tau[0] = 0.03733744848940618 * qdd[0] + qdd[0] * t22 + t16 * t25 + t19 * t26 + t23 * t28 + t302 - t24 * t27;
+  tau[0] = (0.03733744848940618 + t22) * qdd[0] + t16 * t25 + t19 * t26 + t23 * t28 + t302 - t24 * t27;
   tau[1] = (0.0199270595106639 * t1 + qd[0] * t27 + qdd[0] * t21 + t15 * t25 + t18 * t26 + t301 - 30.443176287706954 * t3 - t23 * t29) * c1 + (0.0199270595106639 * t2 + qd[0] * t28 - 30.443176287706954 * t4 - qdd[0] * t20 - t14 * t25 - t17 * t26 - t24 * t29 - t300) * s1;
   tau[2] = c2 * t302 + t3 * t300 + t301 * t4;
   tau[3] = t294 * t33 + t295 * t34 + t296 * t35;
@@ -1142,7 +1142,7 @@ extern "C" void panda_mdh_newton_euler_tau_sc(const double s[7], const double c[
 }
 
 // tau = inverse dynamics by newton_euler (friction and rotor inertia included)
-// ops: 864 mul, 632 add, 0 div, 0 sin, 0 cos
+// ops: 863 mul, 632 add, 0 div, 0 sin, 0 cos
 extern "C" void panda_mdh_newton_euler_tau_sc_f(const float s[7], const float c[7], const float qd[7], const float qdd[7], float* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT {
   (void)s;
   (void)c;
@@ -1474,7 +1474,7 @@ extern "C" void panda_mdh_newton_euler_tau_sc_f(const float s[7], const float c[
   const float t300 = t294 + t299 * t37 + t40 * t74 + t51 * t66 + t54 * t67 + t57 * t68 + t64 * t80 - t298 * t38 - t41 * t73 - t65 * t79;
   const float t301 = t295 + t297 * t38 + t41 * t72 + t52 * t66 + t55 * t67 + t58 * t68 + t65 * t78 - t299 * t36 - t39 * t74 - t63 * t80;
   const float t302 = t296 + t298 * t36 + t39 * t73 + t53 * t66 + t56 * t67 + t59 * t68 + t63 * t79 - t297 * t37 - t40 * t72 - t64 * t78;
-  tau[0] = 0.03733745f * qdd[0] + qdd[0] * t22 + t16 * t25 + t19 * t26 + t23 * t28 + t302 - t24 * t27;
+  tau[0] = (0.03733745f + t22) * qdd[0] + t16 * t25 + t19 * t26 + t23 * t28 + t302 - t24 * t27;
   tau[1] = (0.01992706f * t1 + qd[0] * t27 + qdd[0] * t21 + t15 * t25 + t18 * t26 + t301 - 30.443176f * t3 - t23 * t29) * c1 + (0.01992706f * t2 + qd[0] * t28 - 30.443176f * t4 - qdd[0] * t20 - t14 * t25 - t17 * t26 - t24 * t29 - t300) * s1;
   tau[2] = c2 * t302 + t3 * t300 + t301 * t4;
   tau[3] = t294 * t33 + t295 * t34 + t296 * t35;

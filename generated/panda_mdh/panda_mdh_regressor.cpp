@@ -2,7 +2,7 @@
 // source       robots/panda_mdh.toml  sha256 b9ab0e5e94fa9604b190d462523e87e6cc4cc85f96088352dc973b53bd7d5d00
 // formulation  regressor Y and base parameters: runtime/include/dyngen/regressor.hpp, base_parameters.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          1050 mul, 692 add, 0 div, 6 sin, 6 cos
+// ops          1037 mul, 692 add, 0 div, 6 sin, 6 cos
 // regenerate   dyngen generate robots/panda_mdh.toml
 #include "panda_mdh_dynamics.h"
 
@@ -115,7 +115,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 }  // namespace
 
 // Y(q, qd, qdd), 7 x 98 row-major: tau = Y pi, pi as panda_mdh_parameters orders it
-// ops: 1050 mul, 692 add, 0 div, 6 sin, 6 cos
+// ops: 1037 mul, 692 add, 0 div, 6 sin, 6 cos
 extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const double qdd[7], double* DYNGEN_RESTRICT Y /* [686] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -371,7 +371,7 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   // ---- link 3, backward, V.9-V.11 ----
   const double t197 = t183 - 0.316 * t63 - s4 * t196;
   const double t198 = c4 * t196 - t182 - t194;
-  const double t199 = 0.0825 * (c4 * t65 + s4 * t62) + t195 - 0.316 * (c4 * t62 - s4 * t65);
+  const double t199 = 0.316 * ((0.2610759493670886 * t62 + t65) * s4 + (0.2610759493670886 * t65 - t62) * c4) + t195;
   // ---- link 4, backward, V.9-V.11 ----
   const double t200 = -0.0825 * t67;
   const double t201 = 0.0825 * t68 + t71;
@@ -424,7 +424,7 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   // ---- link 3, backward, V.9-V.11 ----
   const double t235 = c4 * t233 - 0.316 * t231 - s4 * t232;
   const double t236 = c4 * t232 + s4 * t233 - t232;
-  const double t237 = 0.0825 * (c4 * t101 + s4 * t230) - 0.316 * (c4 * t230 - s4 * t101) - t234;
+  const double t237 = 0.316 * ((0.2610759493670886 * t101 - t230) * c4 + (0.2610759493670886 * t230 + t101) * s4) - t234;
   // ---- link 5, backward, V.9-V.11 ----
   const double t238 = 0.384 * t90;
   const double t239 = t101 - 0.384 * t86;
@@ -440,7 +440,7 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   // ---- link 3, backward, V.9-V.11 ----
   const double t248 = c4 * t245 - 0.316 * t243 - s4 * t247;
   const double t249 = c4 * t247 + s4 * t245 - t244;
-  const double t250 = 0.0825 * (c4 * t88 + s4 * t241) - 0.316 * (c4 * t241 - s4 * t88) - t246;
+  const double t250 = 0.316 * ((0.2610759493670886 * t241 + t88) * s4 + (0.2610759493670886 * t88 - t241) * c4) - t246;
   // ---- link 5, backward, V.9-V.11 ----
   const double t251 = t102 + t99;
   const double t252 = -(t100 + t98);
@@ -453,7 +453,7 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   // ---- link 3, backward, V.9-V.11 ----
   const double t258 = c4 * t256 - 0.316 * t254 - s4 * t255;
   const double t259 = c4 * t255 + s4 * t256 - t255;
-  const double t260 = 0.0825 * (c4 * t92 + s4 * t253) - 0.316 * (c4 * t253 - s4 * t92) - t257;
+  const double t260 = 0.316 * ((0.2610759493670886 * t253 + t92) * s4 + (0.2610759493670886 * t92 - t253) * c4) - t257;
   // ---- link 5, backward, V.9-V.11 ----
   const double t261 = 0.384 * t95;
   const double t262 = 0.384 * t97 - t101;
@@ -469,7 +469,7 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   // ---- link 3, backward, V.9-V.11 ----
   const double t271 = c4 * t268 - 0.316 * t266 - s4 * t270;
   const double t272 = c4 * t270 + s4 * t268 - t267;
-  const double t273 = 0.0825 * (c4 * t96 + s4 * t264) - 0.316 * (c4 * t264 - s4 * t96) - t269;
+  const double t273 = 0.316 * ((0.2610759493670886 * t264 + t96) * s4 + (0.2610759493670886 * t96 - t264) * c4) - t269;
   // ---- link 4, backward, V.9-V.11 ----
   const double t274 = -s5 * t87;
   const double t275 = c5 * t80 + t274;
@@ -539,7 +539,7 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   // ---- link 3, backward, V.9-V.11 ----
   const double t322 = c4 * t319 - 0.316 * t317 - s4 * t321;
   const double t323 = c4 * t321 + s4 * t319 - t318;
-  const double t324 = 0.0825 * (c4 * t312 + s4 * t316) - 0.316 * (c4 * t316 - s4 * t312) - t320;
+  const double t324 = 0.316 * ((0.2610759493670886 * t312 - t316) * c4 + (0.2610759493670886 * t316 + t312) * s4) - t320;
   // ---- link 6, backward, V.9-V.11 ----
   const double t325 = -(t128 + t131);
   const double t326 = t127 + t130;
@@ -561,7 +561,7 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   // ---- link 3, backward, V.9-V.11 ----
   const double t340 = c4 * t337 - 0.316 * t335 - s4 * t339;
   const double t341 = c4 * t339 + s4 * t337 - t336;
-  const double t342 = 0.0825 * (c4 * t330 + s4 * t334) - 0.316 * (c4 * t334 - s4 * t330) - t338;
+  const double t342 = 0.316 * ((0.2610759493670886 * t330 - t334) * c4 + (0.2610759493670886 * t334 + t330) * s4) - t338;
   // ---- link 6, backward, V.9-V.11 ----
   const double t343 = 0.088 * t123;
   const double t344 = 0.088 * t121 - t129;
@@ -581,7 +581,7 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   // ---- link 3, backward, V.9-V.11 ----
   const double t356 = c4 * t353 - 0.316 * t351 - s4 * t355;
   const double t357 = c4 * t355 + s4 * t353 - t352;
-  const double t358 = 0.0825 * (c4 * t346 + s4 * t350) - 0.316 * (c4 * t350 - s4 * t346) - t354;
+  const double t358 = 0.316 * ((0.2610759493670886 * t346 - t350) * c4 + (0.2610759493670886 * t350 + t346) * s4) - t354;
   // ---- link 6, backward, V.9-V.11 ----
   const double t359 = 0.088 * t125;
   const double t360 = t129 - 0.088 * t126;
@@ -603,7 +603,7 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   // ---- link 3, backward, V.9-V.11 ----
   const double t374 = c4 * t371 - 0.316 * t369 - s4 * t373;
   const double t375 = c4 * t373 + s4 * t371 - t370;
-  const double t376 = 0.0825 * (c4 * t364 + s4 * t368) - 0.316 * (c4 * t368 - s4 * t364) - t372;
+  const double t376 = 0.316 * ((0.2610759493670886 * t364 - t368) * c4 + (0.2610759493670886 * t368 + t364) * s4) - t372;
   // ---- link 5, backward, V.9-V.11 ----
   const double t377 = -s6 * t116;
   const double t378 = c6 * t109 + t377;
@@ -690,7 +690,7 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   // ---- link 3, backward, V.9-V.11 ----
   const double t436 = c4 * t433 - 0.316 * t431 - s4 * t435;
   const double t437 = c4 * t435 + s4 * t433 - t432;
-  const double t438 = 0.0825 * (c4 * t426 + s4 * t430) - 0.316 * (c4 * t430 - s4 * t426) - t434;
+  const double t438 = 0.316 * ((0.2610759493670886 * t426 - t430) * c4 + (0.2610759493670886 * t430 + t426) * s4) - t434;
   // ---- link 6, backward, V.9-V.11 ----
   const double t439 = -s7 * t146;
   const double t440 = c7 * t144 + t439;
@@ -716,7 +716,7 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   // ---- link 3, backward, V.9-V.11 ----
   const double t458 = c4 * t455 - 0.316 * t453 - s4 * t457;
   const double t459 = c4 * t457 + s4 * t455 - t454;
-  const double t460 = 0.0825 * (c4 * t448 + s4 * t452) - 0.316 * (c4 * t452 - s4 * t448) - t456;
+  const double t460 = 0.316 * ((0.2610759493670886 * t448 - t452) * c4 + (0.2610759493670886 * t452 + t448) * s4) - t456;
   // ---- link 6, backward, V.9-V.11 ----
   const double t461 = c7 * t149;
   const double t462 = t461 - s7 * t150;
@@ -740,7 +740,7 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   // ---- link 3, backward, V.9-V.11 ----
   const double t478 = c4 * t475 - 0.316 * t473 - s4 * t477;
   const double t479 = c4 * t477 + s4 * t475 - t474;
-  const double t480 = 0.0825 * (c4 * t468 + s4 * t472) - 0.316 * (c4 * t472 - s4 * t468) - t476;
+  const double t480 = 0.316 * ((0.2610759493670886 * t468 - t472) * c4 + (0.2610759493670886 * t472 + t468) * s4) - t476;
   // ---- link 6, backward, V.9-V.11 ----
   const double t481 = c7 * t153 - s7 * t154;
   const double t482 = c7 * t154 + s7 * t153;
@@ -762,7 +762,7 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
   // ---- link 3, backward, V.9-V.11 ----
   const double t496 = c4 * t493 - 0.316 * t491 - s4 * t495;
   const double t497 = c4 * t495 + s4 * t493 - t492;
-  const double t498 = 0.0825 * (c4 * t486 + s4 * t490) - 0.316 * (c4 * t490 - s4 * t486) - t494;
+  const double t498 = 0.316 * ((0.2610759493670886 * t486 - t490) * c4 + (0.2610759493670886 * t490 + t486) * s4) - t494;
   // ---- link 6, backward, V.9-V.11 ----
   const double t499 = -s7 * t147;
   const double t500 = c7 * t138 + t499;
@@ -1536,7 +1536,7 @@ extern "C" void panda_mdh_regressor(const double q[7], const double qd[7], const
 }
 
 // Y(q, qd, qdd), 7 x 98 row-major: tau = Y pi, pi as panda_mdh_parameters orders it
-// ops: 1050 mul, 692 add, 0 div, 6 sin, 6 cos
+// ops: 1037 mul, 692 add, 0 div, 6 sin, 6 cos
 extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const float qdd[7], float* DYNGEN_RESTRICT Y /* [686] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -1789,7 +1789,7 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   // ---- link 3, backward, V.9-V.11 ----
   const float t197 = t183 - 0.316f * t63 - s4 * t196;
   const float t198 = c4 * t196 - t182 - t194;
-  const float t199 = 0.0825f * (c4 * t65 + s4 * t62) + t195 - 0.316f * (c4 * t62 - s4 * t65);
+  const float t199 = 0.316f * ((0.26107594f * t62 + t65) * s4 + (0.26107594f * t65 - t62) * c4) + t195;
   // ---- link 4, backward, V.9-V.11 ----
   const float t200 = -0.0825f * t67;
   const float t201 = 0.0825f * t68 + t71;
@@ -1842,7 +1842,7 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   // ---- link 3, backward, V.9-V.11 ----
   const float t235 = c4 * t233 - 0.316f * t231 - s4 * t232;
   const float t236 = c4 * t232 + s4 * t233 - t232;
-  const float t237 = 0.0825f * (c4 * t101 + s4 * t230) - 0.316f * (c4 * t230 - s4 * t101) - t234;
+  const float t237 = 0.316f * ((0.26107594f * t101 - t230) * c4 + (0.26107594f * t230 + t101) * s4) - t234;
   // ---- link 5, backward, V.9-V.11 ----
   const float t238 = 0.384f * t90;
   const float t239 = t101 - 0.384f * t86;
@@ -1858,7 +1858,7 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   // ---- link 3, backward, V.9-V.11 ----
   const float t248 = c4 * t245 - 0.316f * t243 - s4 * t247;
   const float t249 = c4 * t247 + s4 * t245 - t244;
-  const float t250 = 0.0825f * (c4 * t88 + s4 * t241) - 0.316f * (c4 * t241 - s4 * t88) - t246;
+  const float t250 = 0.316f * ((0.26107594f * t241 + t88) * s4 + (0.26107594f * t88 - t241) * c4) - t246;
   // ---- link 5, backward, V.9-V.11 ----
   const float t251 = t102 + t99;
   const float t252 = -(t100 + t98);
@@ -1871,7 +1871,7 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   // ---- link 3, backward, V.9-V.11 ----
   const float t258 = c4 * t256 - 0.316f * t254 - s4 * t255;
   const float t259 = c4 * t255 + s4 * t256 - t255;
-  const float t260 = 0.0825f * (c4 * t92 + s4 * t253) - 0.316f * (c4 * t253 - s4 * t92) - t257;
+  const float t260 = 0.316f * ((0.26107594f * t253 + t92) * s4 + (0.26107594f * t92 - t253) * c4) - t257;
   // ---- link 5, backward, V.9-V.11 ----
   const float t261 = 0.384f * t95;
   const float t262 = 0.384f * t97 - t101;
@@ -1887,7 +1887,7 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   // ---- link 3, backward, V.9-V.11 ----
   const float t271 = c4 * t268 - 0.316f * t266 - s4 * t270;
   const float t272 = c4 * t270 + s4 * t268 - t267;
-  const float t273 = 0.0825f * (c4 * t96 + s4 * t264) - 0.316f * (c4 * t264 - s4 * t96) - t269;
+  const float t273 = 0.316f * ((0.26107594f * t264 + t96) * s4 + (0.26107594f * t96 - t264) * c4) - t269;
   // ---- link 4, backward, V.9-V.11 ----
   const float t274 = -s5 * t87;
   const float t275 = c5 * t80 + t274;
@@ -1957,7 +1957,7 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   // ---- link 3, backward, V.9-V.11 ----
   const float t322 = c4 * t319 - 0.316f * t317 - s4 * t321;
   const float t323 = c4 * t321 + s4 * t319 - t318;
-  const float t324 = 0.0825f * (c4 * t312 + s4 * t316) - 0.316f * (c4 * t316 - s4 * t312) - t320;
+  const float t324 = 0.316f * ((0.26107594f * t312 - t316) * c4 + (0.26107594f * t316 + t312) * s4) - t320;
   // ---- link 6, backward, V.9-V.11 ----
   const float t325 = -(t128 + t131);
   const float t326 = t127 + t130;
@@ -1979,7 +1979,7 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   // ---- link 3, backward, V.9-V.11 ----
   const float t340 = c4 * t337 - 0.316f * t335 - s4 * t339;
   const float t341 = c4 * t339 + s4 * t337 - t336;
-  const float t342 = 0.0825f * (c4 * t330 + s4 * t334) - 0.316f * (c4 * t334 - s4 * t330) - t338;
+  const float t342 = 0.316f * ((0.26107594f * t330 - t334) * c4 + (0.26107594f * t334 + t330) * s4) - t338;
   // ---- link 6, backward, V.9-V.11 ----
   const float t343 = 0.088f * t123;
   const float t344 = 0.088f * t121 - t129;
@@ -1999,7 +1999,7 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   // ---- link 3, backward, V.9-V.11 ----
   const float t356 = c4 * t353 - 0.316f * t351 - s4 * t355;
   const float t357 = c4 * t355 + s4 * t353 - t352;
-  const float t358 = 0.0825f * (c4 * t346 + s4 * t350) - 0.316f * (c4 * t350 - s4 * t346) - t354;
+  const float t358 = 0.316f * ((0.26107594f * t346 - t350) * c4 + (0.26107594f * t350 + t346) * s4) - t354;
   // ---- link 6, backward, V.9-V.11 ----
   const float t359 = 0.088f * t125;
   const float t360 = t129 - 0.088f * t126;
@@ -2021,7 +2021,7 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   // ---- link 3, backward, V.9-V.11 ----
   const float t374 = c4 * t371 - 0.316f * t369 - s4 * t373;
   const float t375 = c4 * t373 + s4 * t371 - t370;
-  const float t376 = 0.0825f * (c4 * t364 + s4 * t368) - 0.316f * (c4 * t368 - s4 * t364) - t372;
+  const float t376 = 0.316f * ((0.26107594f * t364 - t368) * c4 + (0.26107594f * t368 + t364) * s4) - t372;
   // ---- link 5, backward, V.9-V.11 ----
   const float t377 = -s6 * t116;
   const float t378 = c6 * t109 + t377;
@@ -2108,7 +2108,7 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   // ---- link 3, backward, V.9-V.11 ----
   const float t436 = c4 * t433 - 0.316f * t431 - s4 * t435;
   const float t437 = c4 * t435 + s4 * t433 - t432;
-  const float t438 = 0.0825f * (c4 * t426 + s4 * t430) - 0.316f * (c4 * t430 - s4 * t426) - t434;
+  const float t438 = 0.316f * ((0.26107594f * t426 - t430) * c4 + (0.26107594f * t430 + t426) * s4) - t434;
   // ---- link 6, backward, V.9-V.11 ----
   const float t439 = -s7 * t146;
   const float t440 = c7 * t144 + t439;
@@ -2134,7 +2134,7 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   // ---- link 3, backward, V.9-V.11 ----
   const float t458 = c4 * t455 - 0.316f * t453 - s4 * t457;
   const float t459 = c4 * t457 + s4 * t455 - t454;
-  const float t460 = 0.0825f * (c4 * t448 + s4 * t452) - 0.316f * (c4 * t452 - s4 * t448) - t456;
+  const float t460 = 0.316f * ((0.26107594f * t448 - t452) * c4 + (0.26107594f * t452 + t448) * s4) - t456;
   // ---- link 6, backward, V.9-V.11 ----
   const float t461 = c7 * t149;
   const float t462 = t461 - s7 * t150;
@@ -2158,7 +2158,7 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   // ---- link 3, backward, V.9-V.11 ----
   const float t478 = c4 * t475 - 0.316f * t473 - s4 * t477;
   const float t479 = c4 * t477 + s4 * t475 - t474;
-  const float t480 = 0.0825f * (c4 * t468 + s4 * t472) - 0.316f * (c4 * t472 - s4 * t468) - t476;
+  const float t480 = 0.316f * ((0.26107594f * t468 - t472) * c4 + (0.26107594f * t472 + t468) * s4) - t476;
   // ---- link 6, backward, V.9-V.11 ----
   const float t481 = c7 * t153 - s7 * t154;
   const float t482 = c7 * t154 + s7 * t153;
@@ -2180,7 +2180,7 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
   // ---- link 3, backward, V.9-V.11 ----
   const float t496 = c4 * t493 - 0.316f * t491 - s4 * t495;
   const float t497 = c4 * t495 + s4 * t493 - t492;
-  const float t498 = 0.0825f * (c4 * t486 + s4 * t490) - 0.316f * (c4 * t490 - s4 * t486) - t494;
+  const float t498 = 0.316f * ((0.26107594f * t486 - t490) * c4 + (0.26107594f * t490 + t486) * s4) - t494;
   // ---- link 6, backward, V.9-V.11 ----
   const float t499 = -s7 * t147;
   const float t500 = c7 * t138 + t499;
@@ -2954,7 +2954,7 @@ extern "C" void panda_mdh_regressor_f(const float q[7], const float qd[7], const
 }
 
 // Y_B(q, qd, qdd), 7 x 69 row-major: tau = Y_B pi_B, the columns of Y kept as base
-// ops: 733 mul, 493 add, 0 div, 6 sin, 6 cos
+// ops: 727 mul, 493 add, 0 div, 6 sin, 6 cos
 extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], const double qdd[7], double* DYNGEN_RESTRICT YB /* [483] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -3217,7 +3217,7 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
   // ---- link 3, backward, V.9-V.11 ----
   const double t200 = c4 * t197 - 0.316 * t195 - s4 * t199;
   const double t201 = c4 * t199 + s4 * t197 - t196;
-  const double t202 = 0.0825 * (c4 * t84 + s4 * t193) - 0.316 * (c4 * t193 - s4 * t84) - t198;
+  const double t202 = 0.316 * ((0.2610759493670886 * t193 + t84) * s4 + (0.2610759493670886 * t84 - t193) * c4) - t198;
   // ---- link 5, backward, V.9-V.11 ----
   const double t203 = 0.384 * t90;
   const double t204 = 0.384 * t92 - t94;
@@ -3233,7 +3233,7 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
   // ---- link 3, backward, V.9-V.11 ----
   const double t213 = c4 * t210 - 0.316 * t208 - s4 * t212;
   const double t214 = c4 * t212 + s4 * t210 - t209;
-  const double t215 = 0.0825 * (c4 * t91 + s4 * t206) - 0.316 * (c4 * t206 - s4 * t91) - t211;
+  const double t215 = 0.316 * ((0.2610759493670886 * t206 + t91) * s4 + (0.2610759493670886 * t91 - t206) * c4) - t211;
   // ---- link 4, backward, V.9-V.11 ----
   const double t216 = -s5 * t83;
   const double t217 = c5 * t76 + t216;
@@ -3293,7 +3293,7 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
   // ---- link 3, backward, V.9-V.11 ----
   const double t256 = c4 * t253 - 0.316 * t251 - s4 * t255;
   const double t257 = c4 * t255 + s4 * t253 - t252;
-  const double t258 = 0.0825 * (c4 * t246 + s4 * t250) - 0.316 * (c4 * t250 - s4 * t246) - t254;
+  const double t258 = 0.316 * ((0.2610759493670886 * t246 - t250) * c4 + (0.2610759493670886 * t250 + t246) * s4) - t254;
   // ---- link 6, backward, V.9-V.11 ----
   const double t259 = 0.088 * t117;
   const double t260 = t121 - 0.088 * t118;
@@ -3315,7 +3315,7 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
   // ---- link 3, backward, V.9-V.11 ----
   const double t274 = c4 * t271 - 0.316 * t269 - s4 * t273;
   const double t275 = c4 * t273 + s4 * t271 - t270;
-  const double t276 = 0.0825 * (c4 * t264 + s4 * t268) - 0.316 * (c4 * t268 - s4 * t264) - t272;
+  const double t276 = 0.316 * ((0.2610759493670886 * t264 - t268) * c4 + (0.2610759493670886 * t268 + t264) * s4) - t272;
   // ---- link 5, backward, V.9-V.11 ----
   const double t277 = -s6 * t109;
   const double t278 = c6 * t102 + t277;
@@ -3394,7 +3394,7 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
   // ---- link 3, backward, V.9-V.11 ----
   const double t331 = c4 * t328 - 0.316 * t326 - s4 * t330;
   const double t332 = c4 * t330 + s4 * t328 - t327;
-  const double t333 = 0.0825 * (c4 * t321 + s4 * t325) - 0.316 * (c4 * t325 - s4 * t321) - t329;
+  const double t333 = 0.316 * ((0.2610759493670886 * t321 - t325) * c4 + (0.2610759493670886 * t325 + t321) * s4) - t329;
   // ---- link 6, backward, V.9-V.11 ----
   const double t334 = c7 * t141;
   const double t335 = t334 - s7 * t142;
@@ -3418,7 +3418,7 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
   // ---- link 3, backward, V.9-V.11 ----
   const double t351 = c4 * t348 - 0.316 * t346 - s4 * t350;
   const double t352 = c4 * t350 + s4 * t348 - t347;
-  const double t353 = 0.0825 * (c4 * t341 + s4 * t345) - 0.316 * (c4 * t345 - s4 * t341) - t349;
+  const double t353 = 0.316 * ((0.2610759493670886 * t341 - t345) * c4 + (0.2610759493670886 * t345 + t341) * s4) - t349;
   // ---- link 6, backward, V.9-V.11 ----
   const double t354 = -s7 * t139;
   const double t355 = c7 * t130 + t354;
@@ -3973,7 +3973,7 @@ extern "C" void panda_mdh_base_regressor(const double q[7], const double qd[7], 
 }
 
 // Y_B(q, qd, qdd), 7 x 69 row-major: tau = Y_B pi_B, the columns of Y kept as base
-// ops: 733 mul, 493 add, 0 div, 6 sin, 6 cos
+// ops: 727 mul, 493 add, 0 div, 6 sin, 6 cos
 extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], const float qdd[7], float* DYNGEN_RESTRICT YB /* [483] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -4233,7 +4233,7 @@ extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], 
   // ---- link 3, backward, V.9-V.11 ----
   const float t200 = c4 * t197 - 0.316f * t195 - s4 * t199;
   const float t201 = c4 * t199 + s4 * t197 - t196;
-  const float t202 = 0.0825f * (c4 * t84 + s4 * t193) - 0.316f * (c4 * t193 - s4 * t84) - t198;
+  const float t202 = 0.316f * ((0.26107594f * t193 + t84) * s4 + (0.26107594f * t84 - t193) * c4) - t198;
   // ---- link 5, backward, V.9-V.11 ----
   const float t203 = 0.384f * t90;
   const float t204 = 0.384f * t92 - t94;
@@ -4249,7 +4249,7 @@ extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], 
   // ---- link 3, backward, V.9-V.11 ----
   const float t213 = c4 * t210 - 0.316f * t208 - s4 * t212;
   const float t214 = c4 * t212 + s4 * t210 - t209;
-  const float t215 = 0.0825f * (c4 * t91 + s4 * t206) - 0.316f * (c4 * t206 - s4 * t91) - t211;
+  const float t215 = 0.316f * ((0.26107594f * t206 + t91) * s4 + (0.26107594f * t91 - t206) * c4) - t211;
   // ---- link 4, backward, V.9-V.11 ----
   const float t216 = -s5 * t83;
   const float t217 = c5 * t76 + t216;
@@ -4309,7 +4309,7 @@ extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], 
   // ---- link 3, backward, V.9-V.11 ----
   const float t256 = c4 * t253 - 0.316f * t251 - s4 * t255;
   const float t257 = c4 * t255 + s4 * t253 - t252;
-  const float t258 = 0.0825f * (c4 * t246 + s4 * t250) - 0.316f * (c4 * t250 - s4 * t246) - t254;
+  const float t258 = 0.316f * ((0.26107594f * t246 - t250) * c4 + (0.26107594f * t250 + t246) * s4) - t254;
   // ---- link 6, backward, V.9-V.11 ----
   const float t259 = 0.088f * t117;
   const float t260 = t121 - 0.088f * t118;
@@ -4331,7 +4331,7 @@ extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], 
   // ---- link 3, backward, V.9-V.11 ----
   const float t274 = c4 * t271 - 0.316f * t269 - s4 * t273;
   const float t275 = c4 * t273 + s4 * t271 - t270;
-  const float t276 = 0.0825f * (c4 * t264 + s4 * t268) - 0.316f * (c4 * t268 - s4 * t264) - t272;
+  const float t276 = 0.316f * ((0.26107594f * t264 - t268) * c4 + (0.26107594f * t268 + t264) * s4) - t272;
   // ---- link 5, backward, V.9-V.11 ----
   const float t277 = -s6 * t109;
   const float t278 = c6 * t102 + t277;
@@ -4410,7 +4410,7 @@ extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], 
   // ---- link 3, backward, V.9-V.11 ----
   const float t331 = c4 * t328 - 0.316f * t326 - s4 * t330;
   const float t332 = c4 * t330 + s4 * t328 - t327;
-  const float t333 = 0.0825f * (c4 * t321 + s4 * t325) - 0.316f * (c4 * t325 - s4 * t321) - t329;
+  const float t333 = 0.316f * ((0.26107594f * t321 - t325) * c4 + (0.26107594f * t325 + t321) * s4) - t329;
   // ---- link 6, backward, V.9-V.11 ----
   const float t334 = c7 * t141;
   const float t335 = t334 - s7 * t142;
@@ -4434,7 +4434,7 @@ extern "C" void panda_mdh_base_regressor_f(const float q[7], const float qd[7], 
   // ---- link 3, backward, V.9-V.11 ----
   const float t351 = c4 * t348 - 0.316f * t346 - s4 * t350;
   const float t352 = c4 * t350 + s4 * t348 - t347;
-  const float t353 = 0.0825f * (c4 * t341 + s4 * t345) - 0.316f * (c4 * t345 - s4 * t341) - t349;
+  const float t353 = 0.316f * ((0.26107594f * t341 - t345) * c4 + (0.26107594f * t345 + t341) * s4) - t349;
   // ---- link 6, backward, V.9-V.11 ----
   const float t354 = -s7 * t139;
   const float t355 = c7 * t130 + t354;

@@ -2,7 +2,7 @@
 // source       robots/puma560.toml  sha256 666a3639d66545de7728b40633bd81d5542231265d709b15e3ea8589745e492b
 // formulation  h(q, qd), g(q), C(q, qd): runtime/include/dyngen/bias_forces.hpp, inverse_dynamics_derivatives.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          192 mul, 140 add, 0 div, 4 sin, 4 cos
+// ops          178 mul, 122 add, 0 div, 4 sin, 4 cos
 // regenerate   dyngen generate robots/puma560.toml
 #include "puma560_dynamics.h"
 
@@ -115,7 +115,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 }  // namespace
 
 // h(q, qd): Coriolis and centrifugal torques of the rigid bodies (no gravity, no friction), by the improved Newton-Euler at qdd = 0
-// ops: 192 mul, 140 add, 0 div, 4 sin, 4 cos
+// ops: 178 mul, 122 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_coriolis_centrifugal(const double q[6], const double qd[6], double* DYNGEN_RESTRICT h /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -131,96 +131,81 @@ extern "C" void puma560_coriolis_centrifugal(const double q[6], const double qd[
   const double s5 = trig_s[3];
   const double c5 = trig_c[3];
   // ---- link 2, forward, V.1-V.8 ----
-  const double t1 = qd[0] * s2;
-  const double t2 = c2 * qd[0];
-  const double t3 = qd[0] * qd[1];
-  const double t4 = c2 * t3;
-  const double t5 = -s2 * t3;
-  const double t6 = t2 * t2;
-  const double t7 = t1 * t1;
-  const double t8 = qd[1] * qd[1] + t6 + t7;
-  const double t9 = t1 * t2;
-  const double t10 = qd[1] * t1 - t5;
-  const double t11 = 0.4318 * (t7 - t8);
-  const double t12 = 0.4318 * t9;
-  const double t13 = 0.4318 * t10;
-  const double t14 = 0.03798072 * t2 - 0.6903913435 * qd[1] - 1.601861202 * t1;
-  const double t15 = 0.03798072 * t1 - 0.023751 * qd[1] - 3.277871524 * t2;
-  const double t16 = -(0.023751 * t2 + 0.6903913435 * t1 + 1.529757522 * qd[1]);
+  const double t1 = c2 * qd[0];
+  const double t2 = qd[0] * s2;
+  const double t3 = t1 * t1;
+  const double t4 = t2 * t2;
+  const double t5 = qd[1] * qd[1] + t3 + t4;
+  const double t6 = t4 - t5;
+  const double t7 = t1 * t2;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t17 = qd[1] + qd[2];
-  const double t18 = c3 * t1 + s3 * t2;
-  const double t19 = c3 * t2 - s3 * t1;
-  const double t20 = qd[2] * t2 + t4;
-  const double t21 = t5 - qd[2] * t1;
-  const double t22 = c3 * t20 + s3 * t21;
-  const double t23 = c3 * t21 - s3 * t20;
-  const double t24 = t19 * t19;
-  const double t25 = t17 * t17;
-  const double t26 = t18 * t18;
-  const double t27 = t24 + t25 + t26;
-  const double t28 = t26 - t27;
-  const double t29 = -t17 * t18;
-  const double t30 = t23 + t29;
-  const double t31 = t18 * t19;
-  const double t32 = -t17 * t19;
-  const double t33 = 0.0203 * t28 + 0.15005 * (t23 - t29) + c3 * t11 + s3 * t12;
-  const double t34 = 0.0203 * t30 - 0.15005 * (t25 - t27) - t13;
-  const double t35 = 0.0203 * t31 + c3 * t12 - 0.15005 * (t22 + t32) - s3 * t11;
-  const double t36 = 0.0068208 * t19 + 0.3251198455 * t18;
-  const double t37 = 0.0047376 * t19 - 0.3576198455 * t17;
-  const double t38 = 0.0068208 * t18 - 0.001030225 * t19 - 0.0047376 * t17;
+  const double t8 = qd[1] + qd[2];
+  const double t9 = (c2 * s3 + c3 * s2) * qd[0];
+  const double t10 = t8 * t9;
+  const double t11 = s4 * t9;
+  const double t12 = c4 * t9;
+  const double t13 = (c2 * c3 - s2 * s3) * qd[0];
+  const double t14 = (qd[1] + qd[2]) * t1;
+  const double t15 = -(qd[1] + qd[2]) * t2;
+  const double t16 = c3 * t14 + s3 * t15;
+  const double t17 = c3 * t15 - s3 * t14;
+  const double t18 = t13 * t13 + t8 * t8 + t9 * t9;
+  const double t19 = t9 * t9 - t18;
+  const double t20 = t17 - t10;
+  const double t21 = 0.0203 * t19 + 0.15005 * (t10 + t17) + 0.4318 * (c3 * t6 + s3 * t7);
+  const double t22 = 0.0203 * t20 + 0.15005 * (t18 - t8 * t8) - 0.8636 * qd[1] * t2;
+  const double t23 = 0.15005 * ((0.13528823725424857 * t9 + t8) * t13 - t16) + 0.4318 * (c3 * t7 - s3 * t6);
+  const double t24 = 0.0068208 * t13 + 0.3251198455 * t9;
+  const double t25 = 0.0047376 * t13 - 0.3576198455 * t8;
+  const double t26 = 0.0068208 * t9 - 0.001030225 * t13 - 0.0047376 * t8;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t39 = qd[3] + t19;
-  const double t40 = c4 * t18 - s4 * t17;
-  const double t41 = c4 * t17 + s4 * t18;
-  const double t42 = qd[3] * t18;
-  const double t43 = t22 - qd[3] * t17;
-  const double t44 = c4 * t43 - s4 * t42;
-  const double t45 = c4 * t42 + s4 * t43;
-  const double t46 = 3e-04 * t40;
-  const double t47 = 0.0016 * t39;
+  const double t27 = qd[3] + t13;
+  const double t28 = t12 - s4 * t8;
+  const double t29 = t27 * t28;
+  const double t30 = c4 * t8 + t11;
+  const double t31 = t27 * t30;
+  const double t32 = t16 - qd[3] * t8;
+  const double t33 = c4 * t32 - qd[3] * t11;
+  const double t34 = qd[3] * t12 + s4 * t32;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t48 = qd[4] + t41;
-  const double t49 = c5 * t40 + s5 * t39;
-  const double t50 = c5 * t39 - s5 * t40;
-  const double t51 = qd[4] * t39 + t44;
-  const double t52 = t23 - qd[4] * t40;
-  const double t53 = c5 * t51 + s5 * t52;
-  const double t54 = -(0.00288 * (t45 - t49 * t50));
-  const double t55 = -(0.00288 * (t48 * t50 + t53));
-  const double t56 = -(0.00288 * (t48 * t48 + t49 * t49));
-  const double t57 = 0.00024216 * t49;
-  const double t58 = -0.00064216 * t48;
+  const double t35 = qd[4] + t30;
+  const double t36 = c5 * t28 + s5 * t27;
+  const double t37 = c5 * t27 - s5 * t28;
+  const double t38 = qd[4] * t27 + t33;
+  const double t39 = t17 - qd[4] * t28;
+  const double t40 = c5 * t38 + s5 * t39;
+  const double t41 = c5 * t39 - s5 * t38;
+  const double t42 = t36 * t37 - t34;
+  const double t43 = -(t35 * t37 + t40);
+  const double t44 = -(t35 * t35 + t36 * t36);
   // ---- link 6, forward, V.1-V.8 ----
-  const double t59 = 4e-05 * (qd[5] + t50);
-  const double t60 = 4e-05 * (c5 * t52 - s5 * t51);
+  const double t45 = qd[5] + t37;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t61 = 0.00024216 * t53 + 0.001243584 * (t39 * t41 + t44) - 0.00288 * (c4 * t34 - s4 * t33) - t48 * t59 - t50 * t58;
-  const double t62 = 0.001243584 * (2.3158869847151458 * t35 - t40 * t40 - t41 * t41) * s5 + 0.00288 * (0.4318 * (t39 * t40 - t45) + c4 * t33 + s4 * t34) * c5 + t50 * t57 - 0.00064216 * t45 - t49 * t59;
-  const double t63 = t48 * t57 + t49 * t58 + t60;
+  const double t46 = 0.00024216 * t40 + 0.001243584 * (t31 + t33) - 0.00064216 * (0.062289772019434406 * t45 - t37) * t35 - 0.00288 * (c4 * t22 - s4 * t21);
+  const double t47 = 0.001243584 * (2.3158869847151458 * t23 - t28 * t28 - t30 * t30) * s5 + 0.00288 * (0.4318 * (t29 - t34) + c4 * t21 + s4 * t22) * c5 - 0.00024216 * (0.16518004625041294 * t45 - t37) * t36 - 0.00064216 * t34;
+  const double t48 = 4e-05 * t41 - 4e-04 * t35 * t36;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t64 = c5 * t54 - s5 * t56;
-  const double t65 = 3e-04 * t44 + c5 * t61 - 0.4318 * t55 - s5 * t63 - t41 * t47;
-  const double t66 = 0.0016 * t23 + c5 * t63 + s5 * t61 + t41 * t46;
-  const double t67 = t40 * t47 - 0.4318 * t64 - t39 * t46 - t62;
+  const double t49 = 0.00288 * (c5 * t42 - s5 * t44);
+  const double t50 = 3e-04 * t33 + c5 * t46 - 0.001243584 * t43 - 0.0016 * t31 - s5 * t48;
+  const double t51 = 0.0016 * t17 + 3e-04 * t28 * t30 + c5 * t48 + s5 * t46;
+  const double t52 = 0.0013 * t29 - 0.4318 * t49 - t47;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t68 = 0.025375 * t28 + 0.89133 * t31 + c4 * t64 - s4 * t55;
-  const double t69 = 0.025375 * t30 + c4 * t55 + s4 * t64 - 0.89133 * (t22 - t32);
-  const double t70 = 0.025375 * t31 + 0.89133 * (t24 - t27) + c5 * t56 + s5 * t54;
-  const double t71 = 0.0068208 * t23 + 0.3251198455 * t22 + c4 * t65 + s4 * t67 - 0.15005 * t70 - 0.89133 * t34 - t17 * t38 - t19 * t37;
-  const double t72 = 0.0047376 * t23 + 0.89133 * t33 + s4 * t65 + t19 * t36 - 0.0203 * t70 - 0.025375 * t35 - c4 * t67 - t18 * t38;
-  const double t73 = 0.0068208 * t22 + 0.0203 * t69 + 0.025375 * t34 + 0.15005 * t68 + t17 * t36 + t18 * t37 + t66 - 0.001030225 * t23;
-  h[0] = (0.03798072 * t5 + 0.1044 * t13 + c3 * t71 + t16 * t2 - 1.601861202 * t4 - qd[1] * t15 - s3 * t73) * s2 - (0.0070992 * t4 + 0.04507992 * qd[1] * t2 + 1.638935762 * t10 + 3.277871524 * t5 + 3.79559 * t13 + t1 * t16 - 0.4318 * t69 - c3 * t73 - qd[1] * t14 - s3 * t71) * c2;
-  h[1] = 0.04507992 * (t6 - t8) + 0.4318 * (c3 * t70 + s3 * t68) + 1.638935762 * t9 + 3.79559 * t12 + t1 * t15 - 0.023751 * t5 - 0.1044 * t11 - 0.6903913435 * t4 - t14 * t2 - t72;
-  h[2] = -t72;
-  h[3] = t66;
-  h[4] = -t62;
-  h[5] = t60;
+  const double t53 = 0.025375 * t19 + 0.89133 * t13 * t9 + c4 * t49 - 0.00288 * s4 * t43;
+  const double t54 = 0.00288 * c4 * t43 + 0.025375 * t20 + s4 * t49 - 0.89133 * (t13 * t8 + t16);
+  const double t55 = 0.00288 * (c5 * t44 + s5 * t42) + 0.89133 * ((0.028468692852254496 * t9 + t13) * t13 - t18);
+  const double t56 = 0.0068208 * t17 + 0.3251198455 * t16 + c4 * t50 + s4 * t52 - 0.15005 * t55 - 0.89133 * t22 - t13 * t25 - t26 * t8;
+  const double t57 = 0.0047376 * t17 + 0.89133 * t21 + s4 * t50 + t13 * t24 - 0.0203 * t55 - 0.025375 * t23 - c4 * t52 - t26 * t9;
+  const double t58 = 0.0068208 * t16 + 0.0203 * t54 + 0.025375 * t22 + 0.15005 * t53 + t24 * t8 + t25 * t9 + t51 - 0.001030225 * t17;
+  h[0] = (0.4318 * t54 + c3 * t58 + s3 * t56) * c2 + (c3 * t56 - s3 * t58) * s2 + 3.203722404 * (((0.008863689302339443 * s2 - c2) * s2 - 0.004431844651169721) * qd[0] + 0.21549661813333562 * (0.034402227408577 * s2 - c2) * qd[1]) * qd[1];
+  h[1] = 0.04507992 * (t3 - t5 - t6) + 0.4318 * (c3 * t55 + s3 * t53) + 1.676010322 * ((0.04532277576271395 * s2 - c2) * s2 - 0.022661387881356975) * qd[0] * qd[0] + 3.277871524 * t7 - t57;
+  h[2] = -t57;
+  h[3] = t51;
+  h[4] = -t47;
+  h[5] = 4e-05 * t41;
 }
 
 // h(q, qd): Coriolis and centrifugal torques of the rigid bodies (no gravity, no friction), by the improved Newton-Euler at qdd = 0
-// ops: 192 mul, 140 add, 0 div, 4 sin, 4 cos
+// ops: 178 mul, 122 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_coriolis_centrifugal_f(const float q[6], const float qd[6], float* DYNGEN_RESTRICT h /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -233,96 +218,81 @@ extern "C" void puma560_coriolis_centrifugal_f(const float q[6], const float qd[
   const float s5 = std::sin(q[4]);
   const float c5 = std::cos(q[4]);
   // ---- link 2, forward, V.1-V.8 ----
-  const float t1 = qd[0] * s2;
-  const float t2 = c2 * qd[0];
-  const float t3 = qd[0] * qd[1];
-  const float t4 = c2 * t3;
-  const float t5 = -s2 * t3;
-  const float t6 = t2 * t2;
-  const float t7 = t1 * t1;
-  const float t8 = qd[1] * qd[1] + t6 + t7;
-  const float t9 = t1 * t2;
-  const float t10 = qd[1] * t1 - t5;
-  const float t11 = 0.4318f * (t7 - t8);
-  const float t12 = 0.4318f * t9;
-  const float t13 = 0.4318f * t10;
-  const float t14 = 0.03798072f * t2 - 0.69039136f * qd[1] - 1.6018612f * t1;
-  const float t15 = 0.03798072f * t1 - 0.023751f * qd[1] - 3.2778716f * t2;
-  const float t16 = -(0.023751f * t2 + 0.69039136f * t1 + 1.5297575f * qd[1]);
+  const float t1 = c2 * qd[0];
+  const float t2 = qd[0] * s2;
+  const float t3 = t1 * t1;
+  const float t4 = t2 * t2;
+  const float t5 = qd[1] * qd[1] + t3 + t4;
+  const float t6 = t4 - t5;
+  const float t7 = t1 * t2;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t17 = qd[1] + qd[2];
-  const float t18 = c3 * t1 + s3 * t2;
-  const float t19 = c3 * t2 - s3 * t1;
-  const float t20 = qd[2] * t2 + t4;
-  const float t21 = t5 - qd[2] * t1;
-  const float t22 = c3 * t20 + s3 * t21;
-  const float t23 = c3 * t21 - s3 * t20;
-  const float t24 = t19 * t19;
-  const float t25 = t17 * t17;
-  const float t26 = t18 * t18;
-  const float t27 = t24 + t25 + t26;
-  const float t28 = t26 - t27;
-  const float t29 = -t17 * t18;
-  const float t30 = t23 + t29;
-  const float t31 = t18 * t19;
-  const float t32 = -t17 * t19;
-  const float t33 = 0.0203f * t28 + 0.15005f * (t23 - t29) + c3 * t11 + s3 * t12;
-  const float t34 = 0.0203f * t30 - 0.15005f * (t25 - t27) - t13;
-  const float t35 = 0.0203f * t31 + c3 * t12 - 0.15005f * (t22 + t32) - s3 * t11;
-  const float t36 = 0.0068208f * t19 + 0.32511985f * t18;
-  const float t37 = 0.0047376f * t19 - 0.35761985f * t17;
-  const float t38 = 0.0068208f * t18 - 0.001030225f * t19 - 0.0047376f * t17;
+  const float t8 = qd[1] + qd[2];
+  const float t9 = (c2 * s3 + c3 * s2) * qd[0];
+  const float t10 = t8 * t9;
+  const float t11 = s4 * t9;
+  const float t12 = c4 * t9;
+  const float t13 = (c2 * c3 - s2 * s3) * qd[0];
+  const float t14 = (qd[1] + qd[2]) * t1;
+  const float t15 = -(qd[1] + qd[2]) * t2;
+  const float t16 = c3 * t14 + s3 * t15;
+  const float t17 = c3 * t15 - s3 * t14;
+  const float t18 = t13 * t13 + t8 * t8 + t9 * t9;
+  const float t19 = t9 * t9 - t18;
+  const float t20 = t17 - t10;
+  const float t21 = 0.0203f * t19 + 0.15005f * (t10 + t17) + 0.4318f * (c3 * t6 + s3 * t7);
+  const float t22 = 0.0203f * t20 + 0.15005f * (t18 - t8 * t8) - 0.8636f * qd[1] * t2;
+  const float t23 = 0.15005f * ((0.13528824f * t9 + t8) * t13 - t16) + 0.4318f * (c3 * t7 - s3 * t6);
+  const float t24 = 0.0068208f * t13 + 0.32511985f * t9;
+  const float t25 = 0.0047376f * t13 - 0.35761985f * t8;
+  const float t26 = 0.0068208f * t9 - 0.001030225f * t13 - 0.0047376f * t8;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t39 = qd[3] + t19;
-  const float t40 = c4 * t18 - s4 * t17;
-  const float t41 = c4 * t17 + s4 * t18;
-  const float t42 = qd[3] * t18;
-  const float t43 = t22 - qd[3] * t17;
-  const float t44 = c4 * t43 - s4 * t42;
-  const float t45 = c4 * t42 + s4 * t43;
-  const float t46 = 3e-04f * t40;
-  const float t47 = 0.0016f * t39;
+  const float t27 = qd[3] + t13;
+  const float t28 = t12 - s4 * t8;
+  const float t29 = t27 * t28;
+  const float t30 = c4 * t8 + t11;
+  const float t31 = t27 * t30;
+  const float t32 = t16 - qd[3] * t8;
+  const float t33 = c4 * t32 - qd[3] * t11;
+  const float t34 = qd[3] * t12 + s4 * t32;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t48 = qd[4] + t41;
-  const float t49 = c5 * t40 + s5 * t39;
-  const float t50 = c5 * t39 - s5 * t40;
-  const float t51 = qd[4] * t39 + t44;
-  const float t52 = t23 - qd[4] * t40;
-  const float t53 = c5 * t51 + s5 * t52;
-  const float t54 = -(0.00288f * (t45 - t49 * t50));
-  const float t55 = -(0.00288f * (t48 * t50 + t53));
-  const float t56 = -(0.00288f * (t48 * t48 + t49 * t49));
-  const float t57 = 0.00024216f * t49;
-  const float t58 = -0.00064216f * t48;
+  const float t35 = qd[4] + t30;
+  const float t36 = c5 * t28 + s5 * t27;
+  const float t37 = c5 * t27 - s5 * t28;
+  const float t38 = qd[4] * t27 + t33;
+  const float t39 = t17 - qd[4] * t28;
+  const float t40 = c5 * t38 + s5 * t39;
+  const float t41 = c5 * t39 - s5 * t38;
+  const float t42 = t36 * t37 - t34;
+  const float t43 = -(t35 * t37 + t40);
+  const float t44 = -(t35 * t35 + t36 * t36);
   // ---- link 6, forward, V.1-V.8 ----
-  const float t59 = 4e-05f * (qd[5] + t50);
-  const float t60 = 4e-05f * (c5 * t52 - s5 * t51);
+  const float t45 = qd[5] + t37;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t61 = 0.00024216f * t53 + 0.001243584f * (t39 * t41 + t44) - 0.00288f * (c4 * t34 - s4 * t33) - t48 * t59 - t50 * t58;
-  const float t62 = 0.001243584f * (2.315887f * t35 - t40 * t40 - t41 * t41) * s5 + 0.00288f * (0.4318f * (t39 * t40 - t45) + c4 * t33 + s4 * t34) * c5 + t50 * t57 - 0.00064216f * t45 - t49 * t59;
-  const float t63 = t48 * t57 + t49 * t58 + t60;
+  const float t46 = 0.00024216f * t40 + 0.001243584f * (t31 + t33) - 0.00064216f * (0.06228977f * t45 - t37) * t35 - 0.00288f * (c4 * t22 - s4 * t21);
+  const float t47 = 0.001243584f * (2.315887f * t23 - t28 * t28 - t30 * t30) * s5 + 0.00288f * (0.4318f * (t29 - t34) + c4 * t21 + s4 * t22) * c5 - 0.00024216f * (0.16518004f * t45 - t37) * t36 - 0.00064216f * t34;
+  const float t48 = 4e-05f * t41 - 4e-04f * t35 * t36;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t64 = c5 * t54 - s5 * t56;
-  const float t65 = 3e-04f * t44 + c5 * t61 - 0.4318f * t55 - s5 * t63 - t41 * t47;
-  const float t66 = 0.0016f * t23 + c5 * t63 + s5 * t61 + t41 * t46;
-  const float t67 = t40 * t47 - 0.4318f * t64 - t39 * t46 - t62;
+  const float t49 = 0.00288f * (c5 * t42 - s5 * t44);
+  const float t50 = 3e-04f * t33 + c5 * t46 - 0.001243584f * t43 - 0.0016f * t31 - s5 * t48;
+  const float t51 = 0.0016f * t17 + 3e-04f * t28 * t30 + c5 * t48 + s5 * t46;
+  const float t52 = 0.0013f * t29 - 0.4318f * t49 - t47;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t68 = 0.025375f * t28 + 0.89133f * t31 + c4 * t64 - s4 * t55;
-  const float t69 = 0.025375f * t30 + c4 * t55 + s4 * t64 - 0.89133f * (t22 - t32);
-  const float t70 = 0.025375f * t31 + 0.89133f * (t24 - t27) + c5 * t56 + s5 * t54;
-  const float t71 = 0.0068208f * t23 + 0.32511985f * t22 + c4 * t65 + s4 * t67 - 0.15005f * t70 - 0.89133f * t34 - t17 * t38 - t19 * t37;
-  const float t72 = 0.0047376f * t23 + 0.89133f * t33 + s4 * t65 + t19 * t36 - 0.0203f * t70 - 0.025375f * t35 - c4 * t67 - t18 * t38;
-  const float t73 = 0.0068208f * t22 + 0.0203f * t69 + 0.025375f * t34 + 0.15005f * t68 + t17 * t36 + t18 * t37 + t66 - 0.001030225f * t23;
-  h[0] = (0.03798072f * t5 + 0.1044f * t13 + c3 * t71 + t16 * t2 - 1.6018612f * t4 - qd[1] * t15 - s3 * t73) * s2 - (0.0070992f * t4 + 0.04507992f * qd[1] * t2 + 1.6389358f * t10 + 3.2778716f * t5 + 3.79559f * t13 + t1 * t16 - 0.4318f * t69 - c3 * t73 - qd[1] * t14 - s3 * t71) * c2;
-  h[1] = 0.04507992f * (t6 - t8) + 0.4318f * (c3 * t70 + s3 * t68) + 1.6389358f * t9 + 3.79559f * t12 + t1 * t15 - 0.023751f * t5 - 0.1044f * t11 - 0.69039136f * t4 - t14 * t2 - t72;
-  h[2] = -t72;
-  h[3] = t66;
-  h[4] = -t62;
-  h[5] = t60;
+  const float t53 = 0.025375f * t19 + 0.89133f * t13 * t9 + c4 * t49 - 0.00288f * s4 * t43;
+  const float t54 = 0.00288f * c4 * t43 + 0.025375f * t20 + s4 * t49 - 0.89133f * (t13 * t8 + t16);
+  const float t55 = 0.00288f * (c5 * t44 + s5 * t42) + 0.89133f * ((0.028468693f * t9 + t13) * t13 - t18);
+  const float t56 = 0.0068208f * t17 + 0.32511985f * t16 + c4 * t50 + s4 * t52 - 0.15005f * t55 - 0.89133f * t22 - t13 * t25 - t26 * t8;
+  const float t57 = 0.0047376f * t17 + 0.89133f * t21 + s4 * t50 + t13 * t24 - 0.0203f * t55 - 0.025375f * t23 - c4 * t52 - t26 * t9;
+  const float t58 = 0.0068208f * t16 + 0.0203f * t54 + 0.025375f * t22 + 0.15005f * t53 + t24 * t8 + t25 * t9 + t51 - 0.001030225f * t17;
+  h[0] = (0.4318f * t54 + c3 * t58 + s3 * t56) * c2 + (c3 * t56 - s3 * t58) * s2 + 3.2037225f * (((0.008863689f * s2 - c2) * s2 - 0.0044318447f) * qd[0] + 0.21549661f * (0.03440223f * s2 - c2) * qd[1]) * qd[1];
+  h[1] = 0.04507992f * (t3 - t5 - t6) + 0.4318f * (c3 * t55 + s3 * t53) + 1.6760104f * ((0.045322776f * s2 - c2) * s2 - 0.022661388f) * qd[0] * qd[0] + 3.2778716f * t7 - t57;
+  h[2] = -t57;
+  h[3] = t51;
+  h[4] = -t47;
+  h[5] = 4e-05f * t41;
 }
 
 // g(q): the torques that hold the arm at rest, by the improved Newton-Euler
-// ops: 28 mul, 11 add, 0 div, 4 sin, 4 cos
+// ops: 25 mul, 11 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_gravity(const double q[6], double* DYNGEN_RESTRICT g /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   const double trig_q[4] = {q[1], q[2], q[3], q[4]};
@@ -340,20 +310,21 @@ extern "C" void puma560_gravity(const double q[6], double* DYNGEN_RESTRICT g /* 
   const double s23 = c2 * s3 + c3 * s2;
   const double c23 = c2 * c3 - s2 * s3;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t1 = 0.0282528 * s23 * s4 * s5;
+  const double t1 = c23 * s5;
+  const double t2 = 0.0282528 * s23 * s4 * s5;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t2 = -0.0282528 * c23 * s4 * s5;
-  const double t3 = 0.0282528 * (c23 * c4 * s5 + c5 * s23) + 8.7439473 * s23 - 0.24892875 * c23;
-  g[0] = (c3 * t1 + s3 * t2) * c2 + (c3 * t2 - s3 * t1) * s2;
-  g[1] = 37.2347379 * c2 - 1.024164 * s2 - t3;
-  g[2] = -t3;
-  g[3] = t1;
-  g[4] = -(0.0282528 * (c23 * s5 + c4 * c5 * s23));
+  const double t3 = -0.0282528 * s4 * t1;
+  const double t4 = 0.0282528 * ((309.4895833333333 + c5) * s23 - (8.81076388888889 - c4 * s5) * c23);
+  g[0] = (c3 * t2 + s3 * t3) * c2 + (c3 * t3 - s3 * t2) * s2;
+  g[1] = 37.2347379 * c2 - 1.024164 * s2 - t4;
+  g[2] = -t4;
+  g[3] = t2;
+  g[4] = -(0.0282528 * (c4 * c5 * s23 + t1));
   g[5] = 0.0;
 }
 
 // g(q): the torques that hold the arm at rest, by the improved Newton-Euler
-// ops: 28 mul, 11 add, 0 div, 4 sin, 4 cos
+// ops: 25 mul, 11 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_gravity_f(const float q[6], float* DYNGEN_RESTRICT g /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   const float s2 = std::sin(q[1]);
@@ -368,20 +339,21 @@ extern "C" void puma560_gravity_f(const float q[6], float* DYNGEN_RESTRICT g /* 
   const float s23 = c2 * s3 + c3 * s2;
   const float c23 = c2 * c3 - s2 * s3;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t1 = 0.0282528f * s23 * s4 * s5;
+  const float t1 = c23 * s5;
+  const float t2 = 0.0282528f * s23 * s4 * s5;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t2 = -0.0282528f * c23 * s4 * s5;
-  const float t3 = 0.0282528f * (c23 * c4 * s5 + c5 * s23) + 8.743947f * s23 - 0.24892876f * c23;
-  g[0] = (c3 * t1 + s3 * t2) * c2 + (c3 * t2 - s3 * t1) * s2;
-  g[1] = 37.234737f * c2 - 1.024164f * s2 - t3;
-  g[2] = -t3;
-  g[3] = t1;
-  g[4] = -(0.0282528f * (c23 * s5 + c4 * c5 * s23));
+  const float t3 = -0.0282528f * s4 * t1;
+  const float t4 = 0.0282528f * ((309.4896f + c5) * s23 - (8.810764f - c4 * s5) * c23);
+  g[0] = (c3 * t2 + s3 * t3) * c2 + (c3 * t3 - s3 * t2) * s2;
+  g[1] = 37.234737f * c2 - 1.024164f * s2 - t4;
+  g[2] = -t4;
+  g[3] = t2;
+  g[4] = -(0.0282528f * (c4 * c5 * s23 + t1));
   g[5] = 0.0f;
 }
 
 // C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the analytical derivatives of the improved Newton-Euler in link frames (Carpentier & Mansard 2018)
-// ops: 507 mul, 354 add, 0 div, 5 sin, 5 cos
+// ops: 447 mul, 304 add, 0 div, 5 sin, 5 cos
 extern "C" void puma560_coriolis_matrix(const double q[6], const double qd[6], double* DYNGEN_RESTRICT C /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -398,287 +370,238 @@ extern "C" void puma560_coriolis_matrix(const double q[6], const double qd[6], d
   const double c5 = trig_c[3];
   const double s6 = trig_s[4];
   const double c6 = trig_c[4];
-  // ---- link 2, forward, V.1-V.8 ----
-  const double t1 = qd[0] * s2;
-  const double t2 = c2 * qd[0];
-  const double t3 = -0.34519567175 * qd[1];
-  const double t4 = 0.01899036 * t2;
-  const double t5 = t3 + t4 - 0.800930601 * t1;
-  const double t6 = -0.0118755 * qd[1];
-  const double t7 = 0.01899036 * t1;
-  const double t8 = t6 + t7 - 1.638935762 * t2;
-  const double t9 = -(0.0118755 * t2 + 0.34519567175 * t1 + 0.764878761 * qd[1]);
   // ---- link 3, forward, V.1-V.8 ----
-  const double t10 = qd[1] + qd[2];
-  const double t11 = c3 * t1 + s3 * t2;
-  const double t12 = c3 * t2 - s3 * t1;
-  const double t13 = 0.0034104 * t12;
-  const double t14 = 0.16255992275 * t11 + t13;
-  const double t15 = 0.0023688 * t12 - 0.17880992275 * t10;
-  const double t16 = -0.0023688 * t10;
-  const double t17 = 0.0034104 * t11;
-  const double t18 = t16 + t17 - 0.0005151125 * t12;
+  const double t1 = s2 * s3;
+  const double t2 = qd[1] * s3;
+  const double t3 = c3 * s2;
+  const double t4 = c2 * s3;
+  const double t5 = c2 * c3;
+  const double t6 = qd[0] * s2;
+  const double t7 = c5 * s4;
+  const double t8 = qd[1] + qd[2];
+  const double t9 = s4 * t8;
+  const double t10 = c4 * t8;
+  const double t11 = (t3 + t4) * qd[0];
+  const double t12 = s4 * t11;
+  const double t13 = c4 * t11;
+  const double t14 = -(t1 - t5) * qd[0];
+  const double t15 = 0.0034104 * t14 + 0.16255992275 * t11;
+  const double t16 = 0.0023688 * t14 - 0.17880992275 * t8;
+  const double t17 = 0.0034104 * t11 - 0.0005151125 * t14 - 0.0023688 * t8;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t19 = qd[3] + t12;
-  const double t20 = c4 * t11 - s4 * t10;
-  const double t21 = c4 * t10 + s4 * t11;
-  const double t22 = 0.00015 * t20;
-  const double t23 = 8e-04 * t19;
+  const double t18 = qd[3] + t14;
+  const double t19 = s4 * t18;
+  const double t20 = t13 - t9;
+  const double t21 = s4 * t20;
+  const double t22 = c4 * t20;
+  const double t23 = t10 + t12;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t24 = qd[4] + t21;
-  const double t25 = c5 * t20 + s5 * t19;
-  const double t26 = c5 * t19 - s5 * t20;
-  const double t27 = 0.00012108 * t25;
-  const double t28 = -0.00032108 * t24;
+  const double t24 = s4 * t23;
+  const double t25 = c4 * t23;
+  const double t26 = qd[4] + t23;
+  const double t27 = c5 * t26;
+  const double t28 = s5 * t26;
+  const double t29 = s4 * t28;
+  const double t30 = c4 * t28;
+  const double t31 = c5 * t20 + s5 * t18;
+  const double t32 = c5 * t31;
+  const double t33 = s5 * t31;
+  const double t34 = c5 * t18 - s5 * t20;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t29 = c6 * t25 - s6 * t24;
-  const double t30 = -(c6 * t24 + s6 * t25);
-  const double t31 = 2e-05 * (qd[5] + t26);
+  const double t35 = c5 * t34;
+  const double t36 = c4 * t34;
+  const double t37 = qd[5] + t34;
+  const double t38 = c6 * t31 - s6 * t26;
+  const double t39 = s6 * t38;
+  const double t40 = c6 * t38;
+  const double t41 = -(c6 * t26 + s6 * t31);
   // ---- link 1, backward, V.9-V.10 ----
-  const double t32 = c2 * s3 + c3 * s2;
-  const double t33 = c2 * c3 - s2 * s3;
-  const double t34 = 0.4318 * c2;
-  const double t35 = c4 * t32;
-  const double t36 = s4 * t32;
-  const double t37 = -0.15005 * t33;
-  const double t38 = 0.0203 * t33 + t34;
-  const double t39 = c5 * t35 + s5 * t33;
-  const double t40 = c5 * t33 - s5 * t35;
-  const double t41 = 0.4318 * s3;
-  const double t42 = 0.4318 * c3;
-  const double t43 = -c5 * s4;
-  const double t44 = s4 * s5;
+  const double t42 = s6 * t41;
+  const double t43 = c6 * t41;
+  const double t44 = t3 + t4;
+  const double t45 = t11 * t44;
+  const double t46 = t44 * t8;
+  const double t47 = s4 * t44;
+  const double t48 = c4 * t44;
+  const double t49 = t18 * t48;
+  const double t50 = t5 - t1;
+  const double t51 = t23 * t50;
+  const double t52 = t20 * t50;
+  const double t53 = t14 * t50;
+  const double t54 = t11 * t50;
+  const double t55 = t50 * t8;
+  const double t56 = 0.0203 * t50 + 0.4318 * c2;
+  const double t57 = c5 * t48 + s5 * t50;
+  const double t58 = c5 * t50 - s5 * t48;
   // ---- link 2, d / dqd_k, forward ----
-  const double t45 = c2 * qd[1];
-  const double t46 = -qd[1] * s2;
-  const double t47 = c2 * t2;
-  const double t48 = s2 * t1;
-  const double t49 = 2.0 * (t47 + t48);
-  const double t50 = c2 * t1 + s2 * t2;
-  const double t51 = -2.0 * t46;
-  const double t52 = 0.8636 * t48 - 0.4318 * t49;
-  const double t53 = 0.4318 * t50;
-  const double t54 = 0.4318 * t51;
-  const double t55 = 0.01899036 * c2 - 0.800930601 * s2;
-  const double t56 = 0.01899036 * s2 - 1.638935762 * c2;
-  const double t57 = -(0.0118755 * c2 + 0.34519567175 * s2);
+  const double t59 = -(2.0 * (qd[0] - s2 * t6));
+  const double t60 = 2.0 * c2 * t6;
   // ---- link 3, d / dqd_k, forward ----
-  const double t58 = c2 * qd[2] + t45;
-  const double t59 = t46 - qd[2] * s2;
-  const double t60 = c3 * t58 + s3 * t59;
-  const double t61 = c3 * t59 - s3 * t58;
-  const double t62 = t12 * t33;
-  const double t63 = t11 * t32;
-  const double t64 = 2.0 * (t62 + t63);
-  const double t65 = 2.0 * t63 - t64;
-  const double t66 = -t10 * t32;
-  const double t67 = t61 + t66;
-  const double t68 = t11 * t33 + t12 * t32;
-  const double t69 = -t10 * t33;
-  const double t70 = 0.0203 * t65 + 0.15005 * (t61 - t66) + c3 * t52 + s3 * t53;
-  const double t71 = 0.0203 * t67 + 0.15005 * t64 - t54;
-  const double t72 = 0.0203 * t68 + c3 * t53 - 0.15005 * (t60 + t69) - s3 * t52;
-  const double t73 = 0.0034104 * t33 + 0.16255992275 * t32;
-  const double t74 = 0.0023688 * t33;
-  const double t75 = 0.0034104 * t32 - 0.0005151125 * t33;
+  const double t61 = (qd[1] + qd[2]) * c2;
+  const double t62 = -(qd[1] + qd[2]) * s2;
+  const double t63 = c3 * t61 + s3 * t62;
+  const double t64 = c3 * t62 - s3 * t61;
+  const double t65 = t45 + t53;
+  const double t66 = 2.0 * (t45 - t65);
+  const double t67 = t64 - t46;
+  const double t68 = t14 * t44 + t54;
+  const double t69 = 0.0203 * t66 + 0.15005 * (t46 + t64) + 0.4318 * (c3 * t59 + s3 * t60);
+  const double t70 = 0.0203 * t67 + 0.3001 * t65 - 0.8636 * qd[1] * s2;
+  const double t71 = 0.0203 * t68 + 0.15005 * (t55 - t63) + 0.4318 * (c3 * t60 - s3 * t59);
+  const double t72 = 0.0034104 * t50 + 0.16255992275 * t44;
+  const double t73 = 0.0034104 * t44 - 0.0005151125 * t50;
   // ---- link 4, d / dqd_k, forward ----
-  const double t76 = qd[3] * t32;
-  const double t77 = c4 * t60 - s4 * t76;
-  const double t78 = c4 * t76 + s4 * t60;
-  const double t79 = 0.00015 * t35;
-  const double t80 = 8e-04 * t33;
+  const double t74 = c4 * t63 - qd[3] * t47;
+  const double t75 = qd[3] * t48 + s4 * t63;
   // ---- link 5, d / dqd_k, forward ----
-  const double t81 = qd[4] * t33 + t77;
-  const double t82 = t61 - qd[4] * t35;
-  const double t83 = c5 * t81 + s5 * t82;
-  const double t84 = 0.00144 * (t25 * t40 + t26 * t39 - t78);
-  const double t85 = -(0.00144 * (t24 * t40 + t26 * t36 + t83));
-  const double t86 = -(0.00288 * (t24 * t36 + t25 * t39));
-  const double t87 = 0.00012108 * t39;
-  const double t88 = -0.00032108 * t36;
-  // ---- link 6, d / dqd_k, forward ----
-  const double t89 = 2e-05 * t40;
-  const double t90 = 2e-05 * (c5 * t82 - s5 * t81);
+  const double t76 = qd[4] * t50 + t74;
+  const double t77 = t64 - qd[4] * t48;
+  const double t78 = c5 * t76 + s5 * t77;
+  const double t79 = c5 * t77 - s5 * t76;
+  const double t80 = t31 * t58 + t34 * t57 - t75;
+  const double t81 = -(t26 * t58 + t34 * t47 + t78);
+  const double t82 = -(2.0 * (t26 * t47 + t31 * t57));
   // ---- link 5, d / dqd_k, backward ----
-  const double t91 = 0.00012108 * t83 + 0.000621792 * (t19 * t36 + t21 * t33 + t77) + c6 * t30 * t89 + s6 * t29 * t89 - 0.00144 * (c4 * t71 - s4 * t70) - t26 * t88 - t28 * t40 - t31 * t36;
-  const double t92 = 0.000621792 * (2.3158869847151458 * (c4 * t70 + s4 * t71) + t19 * t35 + t20 * t33 - t78) * c5 + 0.001243584 * (1.1579434923575729 * t72 - t20 * t35 - t21 * t36) * s5 + s6 * t30 * t89 + t26 * t87 + t27 * t40 - 0.00032108 * t78 - c6 * t29 * t89 - t31 * t39;
-  const double t93 = t24 * t87 + t25 * t88 + t27 * t36 + t28 * t39 + t90;
+  const double t83 = 0.00012108 * t78 + 0.000621792 * (t51 + t74) + 2e-05 * (16.054 * t26 + t39 + t43) * t58 - 0.00144 * ((0.4318 * (0.03216509700993258 * t37 - 0.5163784673974576 * t34 - t18) * t44 - t69) * s4 + c4 * t70);
+  const double t84 = 0.000621792 * (2.3158869847151458 * (c4 * t69 + s4 * t70) + t49 + t52 - t75) * c5 + 2e-05 * (6.054 * t31 + t42 - t40) * t58 - 0.00012108 * (0.16518004625041294 * t37 - t34) * t57 - 0.00032108 * t75 - 0.00144 * (0.8636 * (t22 + t24) * t44 - t71) * s5;
+  const double t85 = 2e-05 * t79 - 2e-04 * (t26 * t57 + t31 * t47);
   // ---- link 4, d / dqd_k, backward ----
-  const double t94 = c5 * t84 - s5 * t86;
-  const double t95 = 0.00015 * t77 + c5 * t91 - 0.4318 * t85 - s5 * t93 - t21 * t80 - t23 * t36;
-  const double t96 = 8e-04 * t61 + c5 * t93 + s5 * t91 + t21 * t79 + t22 * t36;
-  const double t97 = t20 * t80 + t23 * t35 - 0.4318 * t94 - t19 * t79 - t22 * t33 - t92;
+  const double t86 = 0.00144 * (c5 * t80 - s5 * t82);
+  const double t87 = 0.00015 * t74 + c5 * t83 - 0.000621792 * t81 - 8e-04 * (t18 * t47 + t51) - s5 * t85;
+  const double t88 = 0.00015 * (t21 + t25) * t44 + 8e-04 * t64 + c5 * t85 + s5 * t83;
+  const double t89 = 0.00065 * (t49 + t52) - 0.4318 * t86 - t84;
   // ---- link 3, d / dqd_k, backward ----
-  const double t98 = 0.0126875 * t65 + 0.445665 * t68 + c4 * t94 - s4 * t85;
-  const double t99 = 0.0126875 * t67 + c4 * t85 + s4 * t94 - 0.445665 * (t60 - t69);
-  const double t100 = 0.0126875 * t68 + 0.89133 * t62 + c5 * t86 + s5 * t84 - 0.445665 * t64;
-  const double t101 = 0.0034104 * t61 + 0.16255992275 * t60 + c4 * t95 + s4 * t97 - 0.15005 * t100 - 0.445665 * t71 - t10 * t75 - t12 * t74 - t15 * t33;
-  const double t102 = 0.0023688 * t61 + 0.445665 * t70 + s4 * t95 + t12 * t73 + t14 * t33 - 0.0126875 * t72 - 0.0203 * t100 - c4 * t97 - t11 * t75 - t18 * t32;
-  const double t103 = 0.0034104 * t60 + 0.0126875 * t71 + 0.0203 * t99 + 0.15005 * t98 + t10 * t73 + t11 * t74 + t15 * t32 + t96 - 0.0005151125 * t61;
-  // ---- link 2, d / dqd_k, forward ----
-  const double t104 = 2.0 * qd[1];
-  const double t105 = 2.0 * t1;
-  const double t106 = -0.4318 * t104;
-  const double t107 = 0.4318 * t105;
+  const double t90 = 0.0126875 * t66 + 0.445665 * t68 + c4 * t86 - 0.00144 * s4 * t81;
+  const double t91 = 0.00144 * c4 * t81 + 0.0126875 * t67 + s4 * t86 - 0.445665 * (t55 + t63);
+  const double t92 = 0.00144 * (c5 * t82 + s5 * t80) + 0.0126875 * t68 + 0.89133 * (t53 - t65);
+  const double t93 = 0.0034104 * t64 + 0.16255992275 * t63 + c4 * t87 + s4 * t89 - (0.0023688 * t14 + t16) * t50 - 0.15005 * t92 - 0.445665 * t70 - t73 * t8;
+  const double t94 = 0.0023688 * t64 + 0.445665 * t69 + s4 * t87 + t14 * t72 + t15 * t50 - 0.0126875 * t71 - 0.0203 * t92 - c4 * t89 - t11 * t73 - t17 * t44;
+  const double t95 = 0.0023688 * t54 + 0.0034104 * t63 + 0.0126875 * t70 + 0.0203 * t91 + 0.15005 * t90 + t16 * t44 + t72 * t8 + t88 - 0.0005151125 * t64;
   // ---- link 3, d / dqd_k, forward ----
-  const double t108 = 2.0 * t10;
-  const double t109 = -2.0 * t11;
-  const double t110 = -0.0203 * t108;
-  const double t111 = 0.0203 * t109;
-  const double t112 = c3 * t106 + t110;
-  const double t113 = t111 - t107;
-  const double t114 = -s3 * t106;
-  const double t115 = 0.3413698455 * t12 - t16 - t17 - t18;
-  const double t116 = t13 + t14 - 0.17829481025 * t11;
+  const double t96 = -(0.0406 * t8 + 0.8636 * c3 * qd[1]);
+  const double t97 = -(0.0406 * t11 + 0.8636 * t6);
+  const double t98 = 0.0023688 * t8 + 0.3413698455 * t14 - 0.0034104 * t11 - t17;
+  const double t99 = 0.0034104 * t14 + t15 - 0.17829481025 * t11;
   // ---- link 4, d / dqd_k, forward ----
-  const double t117 = t12 - qd[3];
-  const double t118 = c4 * t117;
-  const double t119 = s4 * t117;
-  const double t120 = -(0.4318 * (s4 * t19 + t119));
-  const double t121 = -(0.8636 * (c4 * t21 - s4 * t20));
-  const double t122 = 0.4318 * (c4 * t19 + t118);
-  const double t123 = -0.00015 * s4;
-  const double t124 = 0.00015 * t118 - c4 * t23;
-  const double t125 = c4 * t22 + t123 * t21 - 8e-04 * t11;
-  const double t126 = -(s4 * t23 + t123 * t19);
+  const double t100 = t14 - qd[3];
+  const double t101 = c4 * t100;
+  const double t102 = t25 - t21;
+  const double t103 = -(t100 + t18) * s4;
+  const double t104 = (t100 + t18) * c4;
+  const double t105 = 8e-04 * (0.1875 * t100 - t18) * c4;
+  const double t106 = 0.00015 * (t22 - t24) - 8e-04 * t11;
   // ---- link 5, d / dqd_k, forward ----
-  const double t127 = qd[4] * s4 - t11;
-  const double t128 = c5 * t118 + s5 * t127;
-  const double t129 = -(0.00144 * (t119 - t25 * t44 - t26 * t43));
-  const double t130 = -(0.00144 * (c4 * t26 + t128 + t24 * t44));
-  const double t131 = -(0.00288 * (c4 * t24 + t25 * t43));
-  const double t132 = 0.00012108 * t43;
-  const double t133 = -0.00032108 * c4;
-  const double t134 = 0.00012108 * t128 - t133 * t26 - t28 * t44;
-  const double t135 = t132 * t26 + t27 * t44 - 0.00032108 * t119;
-  // ---- link 6, d / dqd_k, forward ----
-  const double t136 = 2e-05 * t44;
-  const double t137 = 2e-05 * (c5 * t127 - s5 * t118);
+  const double t107 = qd[4] * s4 - t11;
+  const double t108 = c5 * t101 + s5 * t107;
+  const double t109 = c5 * t107 - s5 * t101;
+  const double t110 = -(t100 + t35 - t33) * s4;
+  const double t111 = -(t108 + t29 + t36);
+  const double t112 = -(2.0 * (c4 * t26 - t31 * t7));
+  const double t113 = 0.00012108 * t108 + 0.00032108 * (t29 + t36);
+  const double t114 = -0.00012108 * (2.6518004625041294 * t100 + t35 - t33) * s4;
   // ---- link 5, d / dqd_k, backward ----
-  const double t138 = c6 * t136 * t30 + s6 * t136 * t29 - c4 * t31;
-  const double t139 = s6 * t136 * t30 - c6 * t136 * t29 - t31 * t43;
-  const double t140 = t134 + t138 - 0.00144 * (c4 * t113 - s4 * t112 - t122);
-  const double t141 = 0.00144 * ((c4 * t112 + s4 * t113 + t120) * c5 + (t114 + t121) * s5) + t135 + t139;
-  const double t142 = c4 * t27 + t132 * t24 + t133 * t25 + t137 + t28 * t43;
+  const double t115 = 2e-05 * ((t39 + t43) * s4 * s5 - c4 * t37);
+  const double t116 = -2e-05 * ((t40 - t42) * s5 - c5 * t37) * s4;
+  const double t117 = 0.000621792 * t104 + t113 + t115 - 0.00144 * (c4 * t97 - s4 * t96);
+  const double t118 = 0.00144 * (0.4318 * t103 + c4 * t96 + s4 * t97) * c5 + t114 + t116 - 0.001243584 * (t102 - t2) * s5;
+  const double t119 = 2e-05 * t109 - 2e-04 * (c4 * t31 - t26 * t7);
   // ---- link 4, d / dqd_k, backward ----
-  const double t143 = c5 * t129 - s5 * t131;
-  const double t144 = -s5 * t142;
-  const double t145 = c5 * t142;
-  const double t146 = 0.4318 * t143;
-  const double t147 = -0.4318 * t130;
-  const double t148 = c5 * t140 + t124 + t144 + t147;
-  const double t149 = s5 * t140 + t125 + t145;
-  const double t150 = t126 - t141 - t146;
+  const double t120 = s5 * t119;
+  const double t121 = c5 * t119;
+  const double t122 = 0.00144 * (c5 * t110 - s5 * t112);
+  const double t123 = c5 * t117 + t105 - 0.000621792 * t111 - t120;
+  const double t124 = s5 * t117 + t106 + t121;
+  const double t125 = -(0.00065 * t19 + 0.4318 * t122 + t118);
   // ---- link 3, d / dqd_k, backward ----
-  const double t151 = c4 * t143 - 0.0126875 * t108 - s4 * t130;
-  const double t152 = 0.0126875 * t109 + c4 * t130 + s4 * t143 - 0.89133 * t12;
-  const double t153 = c5 * t131 + s5 * t129 - 0.445665 * t108;
-  const double t154 = 0.0203 * t152 + 0.15005 * t151;
-  const double t155 = 0.0203 * t153;
-  const double t156 = -0.15005 * t153;
-  const double t157 = c4 * t148 + s4 * t150 + t115 + t156 - 0.445665 * t113;
-  const double t158 = 0.445665 * t112 + s4 * t148 - 0.0126875 * t114 - c4 * t150 - t155;
-  const double t159 = 0.0126875 * t113 + t116 + t149 + t154;
+  const double t126 = c4 * t122 - 0.00144 * s4 * t111 - 0.025375 * t8;
+  const double t127 = 0.00144 * c4 * t111 + s4 * t122 - 0.025375 * t11 - 0.89133 * t14;
+  const double t128 = 0.00144 * (c5 * t112 + s5 * t110) - 0.89133 * t8;
+  const double t129 = 0.0203 * t127 + 0.15005 * t126;
+  const double t130 = c4 * t123 + s4 * t125 + t98 - 0.15005 * t128 - 0.445665 * t97;
+  const double t131 = 0.445665 * t96 + s4 * t123 - 0.010956925 * t2 - 0.0203 * t128 - c4 * t125;
+  const double t132 = 0.0126875 * t97 + t124 + t129 + t99;
   // ---- link 2, d / dqd_k, backward ----
-  const double t160 = c3 * t153 + s3 * t151;
+  const double t133 = c3 * t128 + s3 * t126;
   // ---- link 5, d / dqd_k, backward ----
-  const double t161 = t134 + t138 - 0.00144 * (c4 * t111 - s4 * t110 - t122);
-  const double t162 = 0.00144 * ((c4 * t110 + s4 * t111 + t120) * c5 + s5 * t121) + t135 + t139;
+  const double t134 = 0.000621792 * t104 + 5.8464e-05 * (t13 - t9) + t113 + t115;
+  const double t135 = 5.8464e-05 * (10.635467980295566 * t103 - t10 - t12) * c5 + t114 + t116 - 0.001243584 * s5 * t102;
   // ---- link 4, d / dqd_k, backward ----
-  const double t163 = c5 * t161 + t124 + t144 + t147;
-  const double t164 = s5 * t161 + t125 + t145;
-  const double t165 = t126 - t146 - t162;
+  const double t136 = c5 * t134 + t105 - 0.000621792 * t111 - t120;
+  const double t137 = s5 * t134 + t106 + t121;
+  const double t138 = -(0.00065 * t19 + 0.4318 * t122 + t135);
   // ---- link 3, d / dqd_k, backward ----
-  const double t166 = c4 * t163 + s4 * t165 + t115 + t156 - 0.445665 * t111;
-  const double t167 = 0.445665 * t110 + s4 * t163 - c4 * t165 - t155;
-  const double t168 = 0.0126875 * t111 + t116 + t154 + t164;
+  const double t139 = 0.018093999 * t11 + c4 * t136 + s4 * t138 + t98 - 0.15005 * t128;
+  const double t140 = s4 * t136 - 0.018093999 * t8 - 0.0203 * t128 - c4 * t138;
+  const double t141 = t129 + t137 + t99 - 0.0005151125 * t11;
   // ---- link 5, d / dqd_k, forward ----
-  const double t169 = qd[4] - t21;
-  const double t170 = c5 * t169;
-  const double t171 = 0.00144 * (c5 * t25 + s5 * t26 - t20);
-  const double t172 = -(0.00144 * (c5 * t24 + t170));
-  const double t173 = -0.00288 * s5 * t25;
-  const double t174 = 0.00012108 * s5;
-  // ---- link 6, d / dqd_k, forward ----
-  const double t175 = 2e-05 * c5;
-  const double t176 = -2e-05 * s5 * t169;
+  const double t142 = qd[4] - t23;
+  const double t143 = s5 * t34 + t32 - t20;
+  const double t144 = -(t142 + t26) * c5;
+  const double t145 = -2.0 * t33;
   // ---- link 5, d / dqd_k, backward ----
-  const double t177 = 0.00012108 * t170 + c6 * t175 * t30 + s6 * t175 * t29 - c5 * t28;
-  const double t178 = c5 * t27 + s6 * t175 * t30 + t174 * t26 - 0.00032108 * t20 - c6 * t175 * t29 - s5 * t31;
-  const double t179 = s5 * t28 + t174 * t24 + t176;
+  const double t146 = 2e-05 * (16.054 * t26 + 6.054 * t142 + t39 + t43) * c5;
+  const double t147 = 2e-05 * (6.054 * t31 + t42 - t40) * c5 - 0.00012108 * (0.16518004625041294 * t37 - t34) * s5 - 0.00032108 * t20;
+  const double t148 = -2e-04 * (0.1 * t142 + t26) * s5;
   // ---- link 4, d / dqd_k, backward ----
-  const double t180 = c5 * t171 - s5 * t173;
-  const double t181 = c5 * t173 + s5 * t171;
-  const double t182 = c5 * t179 + s5 * t177;
-  const double t183 = c5 * t177 - 0.00095 * t21 - 0.4318 * t172 - s5 * t179;
-  const double t184 = 8e-04 * t20 - 0.4318 * t180 - t178 - t22;
+  const double t149 = 0.00144 * (c5 * t143 - s5 * t145);
+  const double t150 = 0.00144 * (c5 * t145 + s5 * t143);
+  const double t151 = c5 * t148 + s5 * t146;
+  const double t152 = c5 * t146 - 0.000621792 * t144 - 0.00095 * t23 - s5 * t148;
+  const double t153 = 0.00065 * t20 - 0.4318 * t149 - t147;
   // ---- link 3, d / dqd_k, backward ----
-  const double t185 = c4 * t180 - s4 * t172;
-  const double t186 = c4 * t172 + s4 * t180;
-  const double t187 = s4 * t183 - 0.0203 * t181 - c4 * t184;
-  // ---- link 5, d / dqd_k, forward ----
-  const double t188 = -0.00288 * t26;
-  const double t189 = -0.00288 * t24;
-  // ---- link 6, d / dqd_k, forward ----
-  const double t190 = -2e-05 * t25;
+  const double t154 = c4 * t149 - 0.00144 * s4 * t144;
+  const double t155 = 0.00144 * c4 * t144 + s4 * t149;
+  const double t156 = s4 * t152 - 0.0203 * t150 - c4 * t153;
   // ---- link 5, d / dqd_k, backward ----
-  const double t191 = 0.0;
-  const double t192 = 0.00044216 * t26 - t31;
-  const double t193 = t190 + t27 - 0.00032108 * t25;
+  const double t157 = 0.00044216 * t34 - 2e-05 * t37;
   // ---- link 4, d / dqd_k, backward ----
-  const double t194 = -s5 * t189;
-  const double t195 = c5 * t189;
-  const double t196 = c5 * t193 + s5 * t192;
-  const double t197 = c5 * t192 - 0.4318 * t188 - s5 * t193;
-  const double t198 = -(0.4318 * t194 + t191);
-  const double t199 = c4 * t198 - s4 * t197;
-  // ---- link 6, d / dqd_k, forward ----
-  const double t200 = 2e-05 * t29;
-  const double t201 = 2e-05 * t30;
+  const double t158 = s5 * t157 - 0.00022 * t32;
+  const double t159 = 0.00022 * t33 + 0.001243584 * t34 + c5 * t157;
+  const double t160 = -(0.001243584 * t30 + s4 * t159);
   // ---- link 5, d / dqd_k, backward ----
-  const double t202 = c6 * t201 + s6 * t200;
-  const double t203 = s6 * t201 - c6 * t200;
-  const double t204 = t202 * t43 - c4 * t203;
-  C[0] = (0.01899036 * t46 + 0.0522 * t54 + c2 * t9 + c3 * t101 + t2 * t57 - 0.800930601 * t45 - qd[1] * t56 - s3 * t103) * s2 - (0.02608956 * t45 + 0.819467881 * t51 + 1.638935762 * t46 + 1.897795 * t54 + s2 * t9 + t1 * t57 - 0.4318 * t99 - c3 * t103 - qd[1] * t55 - s3 * t101) * c2;
-  C[1] = (0.0522 * t107 + c3 * t157 - 1.565809362 * t2 - s3 * t159 - t6 - t7 - t8) * s2 - (0.04507992 * t2 + 0.819467881 * t105 + 1.897795 * t107 - 0.4318 * t152 - 2.403814523 * t1 - c3 * t159 - s3 * t157 - t3 - t4 - t5) * c2;
-  C[2] = (0.4318 * t152 + c3 * t168 + s3 * t166) * c2 + (c3 * t166 - s3 * t168) * s2;
-  C[3] = (0.0203 * t186 + 0.15005 * t185 + t182) * t33 + t186 * t34 - (0.15005 * t181 - c4 * t183 - s4 * t184) * t32;
-  C[4] = (c4 * t38 + s4 * t37) * t188 + t196 * t33 + t197 * t35 + t198 * t36 - (c4 * t37 - s4 * t38) * t194 - 0.15005 * t195 * t32;
-  C[5] = t202 * t39 - t203 * t36;
-  C[6] = 0.04507992 * t47 + 0.4318 * (c3 * t100 + s3 * t98) + 0.819467881 * t50 + 1.897795 * t53 + s2 * t8 + t1 * t56 - 0.0118755 * t46 - 0.02253996 * t49 - 0.0522 * t52 - 0.34519567175 * t45 - c2 * t5 - t102 - t2 * t55;
-  C[7] = 0.4318 * t160 - 0.02253996 * t104 - 0.0522 * t106 - t158;
-  C[8] = 0.4318 * t160 - t167;
-  C[9] = t181 * t42 + t185 * t41 - t187;
-  C[10] = (0.0203 + t42) * t195 + c4 * t194 * t41 + t199 - s4 * t188 * t41;
-  C[11] = t204;
-  C[12] = -t102;
-  C[13] = -t158;
-  C[14] = -t167;
-  C[15] = -t187;
-  C[16] = 0.0203 * t195 + t199;
-  C[17] = t204;
-  C[18] = t96;
-  C[19] = t149;
-  C[20] = t164;
-  C[21] = t182;
-  C[22] = t196;
-  C[23] = s5 * t202;
-  C[24] = -t92;
-  C[25] = -t141;
-  C[26] = -t162;
-  C[27] = -t178;
-  C[28] = -t191;
-  C[29] = -t203;
-  C[30] = t90;
-  C[31] = t137;
-  C[32] = t137;
-  C[33] = t176;
-  C[34] = t190;
+  const double t161 = -2e-05 * t26;
+  const double t162 = -2e-05 * t31;
+  const double t163 = -(c4 * t162 + t161 * t7);
+  C[0] = (0.4318 * t91 + c3 * t95 + s3 * t93) * c2 + (1.601861202 * (0.008863689302339443 * s2 - c2) * qd[1] + c3 * t93 - s3 * t95) * s2 - 0.0070992 * qd[1];
+  C[1] = (0.023751 * qd[1] + 1.601861202 * (0.008863689302339443 * s2 - c2) * qd[0] + c3 * t130 - s3 * t132) * s2 + (0.4318 * t127 + c3 * t132 + s3 * t130 - 0.6903913435 * qd[1]) * c2 - 0.0070992 * qd[0];
+  C[2] = (0.4318 * t127 + c3 * t141 + s3 * t139) * c2 + (c3 * t139 - s3 * t141) * s2;
+  C[3] = (0.0203 * t155 + 0.15005 * t154 + t151) * t50 + 0.4318 * c2 * t155 - (0.15005 * t150 - c4 * t152 - s4 * t153) * t44;
+  C[4] = t158 * t50 + t159 * t48 - 0.00288 * ((((0.4318 * t44 - t56) * s4 - 0.15005 * c4 * t50) * s5 - 0.15005 * c5 * t44) * t26 - (0.15005 * s4 * t50 - c4 * t56) * t34);
+  C[5] = t161 * t57 - t162 * t47;
+  C[6] = 0.4318 * (c3 * t92 + s3 * t90) + 1.638935762 * t60 + 1.676010322 * ((0.018425614445589315 * s2 - c2) * s2 - 0.022661387881356975) * qd[0] - 0.02253996 * t59 - t94;
+  C[7] = 0.4318 * t133 - t131;
+  C[8] = 0.4318 * t133 - t140;
+  C[9] = 0.4318 * (c3 * t150 + s3 * t154) - t156;
+  C[10] = t160 - 0.001243584 * ((0.04701250578971746 + c3) * t27 - (s4 * t34 + t30) * s3);
+  C[11] = t163;
+  C[12] = -t94;
+  C[13] = -t131;
+  C[14] = -t140;
+  C[15] = -t156;
+  C[16] = t160 - 5.8464e-05 * t27;
+  C[17] = t163;
+  C[18] = t88;
+  C[19] = t124;
+  C[20] = t137;
+  C[21] = t151;
+  C[22] = t158;
+  C[23] = s5 * t161;
+  C[24] = -t84;
+  C[25] = -t118;
+  C[26] = -t135;
+  C[27] = -t147;
+  C[28] = 0.0;
+  C[29] = -t162;
+  C[30] = 2e-05 * t79;
+  C[31] = 2e-05 * t109;
+  C[32] = 2e-05 * t109;
+  C[33] = -2e-05 * s5 * t142;
+  C[34] = -2e-05 * t31;
   C[35] = 0.0;
 }
 
 // C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the analytical derivatives of the improved Newton-Euler in link frames (Carpentier & Mansard 2018)
-// ops: 507 mul, 354 add, 0 div, 5 sin, 5 cos
+// ops: 447 mul, 304 add, 0 div, 5 sin, 5 cos
 extern "C" void puma560_coriolis_matrix_f(const float q[6], const float qd[6], float* DYNGEN_RESTRICT C /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -692,282 +615,233 @@ extern "C" void puma560_coriolis_matrix_f(const float q[6], const float qd[6], f
   const float c5 = std::cos(q[4]);
   const float s6 = std::sin(q[5]);
   const float c6 = std::cos(q[5]);
-  // ---- link 2, forward, V.1-V.8 ----
-  const float t1 = qd[0] * s2;
-  const float t2 = c2 * qd[0];
-  const float t3 = -0.34519568f * qd[1];
-  const float t4 = 0.01899036f * t2;
-  const float t5 = t3 + t4 - 0.8009306f * t1;
-  const float t6 = -0.0118755f * qd[1];
-  const float t7 = 0.01899036f * t1;
-  const float t8 = t6 + t7 - 1.6389358f * t2;
-  const float t9 = -(0.0118755f * t2 + 0.34519568f * t1 + 0.76487875f * qd[1]);
   // ---- link 3, forward, V.1-V.8 ----
-  const float t10 = qd[1] + qd[2];
-  const float t11 = c3 * t1 + s3 * t2;
-  const float t12 = c3 * t2 - s3 * t1;
-  const float t13 = 0.0034104f * t12;
-  const float t14 = 0.16255993f * t11 + t13;
-  const float t15 = 0.0023688f * t12 - 0.17880993f * t10;
-  const float t16 = -0.0023688f * t10;
-  const float t17 = 0.0034104f * t11;
-  const float t18 = t16 + t17 - 0.0005151125f * t12;
+  const float t1 = s2 * s3;
+  const float t2 = qd[1] * s3;
+  const float t3 = c3 * s2;
+  const float t4 = c2 * s3;
+  const float t5 = c2 * c3;
+  const float t6 = qd[0] * s2;
+  const float t7 = c5 * s4;
+  const float t8 = qd[1] + qd[2];
+  const float t9 = s4 * t8;
+  const float t10 = c4 * t8;
+  const float t11 = (t3 + t4) * qd[0];
+  const float t12 = s4 * t11;
+  const float t13 = c4 * t11;
+  const float t14 = -(t1 - t5) * qd[0];
+  const float t15 = 0.0034104f * t14 + 0.16255993f * t11;
+  const float t16 = 0.0023688f * t14 - 0.17880993f * t8;
+  const float t17 = 0.0034104f * t11 - 0.0005151125f * t14 - 0.0023688f * t8;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t19 = qd[3] + t12;
-  const float t20 = c4 * t11 - s4 * t10;
-  const float t21 = c4 * t10 + s4 * t11;
-  const float t22 = 0.00015f * t20;
-  const float t23 = 8e-04f * t19;
+  const float t18 = qd[3] + t14;
+  const float t19 = s4 * t18;
+  const float t20 = t13 - t9;
+  const float t21 = s4 * t20;
+  const float t22 = c4 * t20;
+  const float t23 = t10 + t12;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t24 = qd[4] + t21;
-  const float t25 = c5 * t20 + s5 * t19;
-  const float t26 = c5 * t19 - s5 * t20;
-  const float t27 = 0.00012108f * t25;
-  const float t28 = -0.00032108f * t24;
+  const float t24 = s4 * t23;
+  const float t25 = c4 * t23;
+  const float t26 = qd[4] + t23;
+  const float t27 = c5 * t26;
+  const float t28 = s5 * t26;
+  const float t29 = s4 * t28;
+  const float t30 = c4 * t28;
+  const float t31 = c5 * t20 + s5 * t18;
+  const float t32 = c5 * t31;
+  const float t33 = s5 * t31;
+  const float t34 = c5 * t18 - s5 * t20;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t29 = c6 * t25 - s6 * t24;
-  const float t30 = -(c6 * t24 + s6 * t25);
-  const float t31 = 2e-05f * (qd[5] + t26);
+  const float t35 = c5 * t34;
+  const float t36 = c4 * t34;
+  const float t37 = qd[5] + t34;
+  const float t38 = c6 * t31 - s6 * t26;
+  const float t39 = s6 * t38;
+  const float t40 = c6 * t38;
+  const float t41 = -(c6 * t26 + s6 * t31);
   // ---- link 1, backward, V.9-V.10 ----
-  const float t32 = c2 * s3 + c3 * s2;
-  const float t33 = c2 * c3 - s2 * s3;
-  const float t34 = 0.4318f * c2;
-  const float t35 = c4 * t32;
-  const float t36 = s4 * t32;
-  const float t37 = -0.15005f * t33;
-  const float t38 = 0.0203f * t33 + t34;
-  const float t39 = c5 * t35 + s5 * t33;
-  const float t40 = c5 * t33 - s5 * t35;
-  const float t41 = 0.4318f * s3;
-  const float t42 = 0.4318f * c3;
-  const float t43 = -c5 * s4;
-  const float t44 = s4 * s5;
+  const float t42 = s6 * t41;
+  const float t43 = c6 * t41;
+  const float t44 = t3 + t4;
+  const float t45 = t11 * t44;
+  const float t46 = t44 * t8;
+  const float t47 = s4 * t44;
+  const float t48 = c4 * t44;
+  const float t49 = t18 * t48;
+  const float t50 = t5 - t1;
+  const float t51 = t23 * t50;
+  const float t52 = t20 * t50;
+  const float t53 = t14 * t50;
+  const float t54 = t11 * t50;
+  const float t55 = t50 * t8;
+  const float t56 = 0.0203f * t50 + 0.4318f * c2;
+  const float t57 = c5 * t48 + s5 * t50;
+  const float t58 = c5 * t50 - s5 * t48;
   // ---- link 2, d / dqd_k, forward ----
-  const float t45 = c2 * qd[1];
-  const float t46 = -qd[1] * s2;
-  const float t47 = c2 * t2;
-  const float t48 = s2 * t1;
-  const float t49 = 2.0f * (t47 + t48);
-  const float t50 = c2 * t1 + s2 * t2;
-  const float t51 = -2.0f * t46;
-  const float t52 = 0.8636f * t48 - 0.4318f * t49;
-  const float t53 = 0.4318f * t50;
-  const float t54 = 0.4318f * t51;
-  const float t55 = 0.01899036f * c2 - 0.8009306f * s2;
-  const float t56 = 0.01899036f * s2 - 1.6389358f * c2;
-  const float t57 = -(0.0118755f * c2 + 0.34519568f * s2);
+  const float t59 = -(2.0f * (qd[0] - s2 * t6));
+  const float t60 = 2.0f * c2 * t6;
   // ---- link 3, d / dqd_k, forward ----
-  const float t58 = c2 * qd[2] + t45;
-  const float t59 = t46 - qd[2] * s2;
-  const float t60 = c3 * t58 + s3 * t59;
-  const float t61 = c3 * t59 - s3 * t58;
-  const float t62 = t12 * t33;
-  const float t63 = t11 * t32;
-  const float t64 = 2.0f * (t62 + t63);
-  const float t65 = 2.0f * t63 - t64;
-  const float t66 = -t10 * t32;
-  const float t67 = t61 + t66;
-  const float t68 = t11 * t33 + t12 * t32;
-  const float t69 = -t10 * t33;
-  const float t70 = 0.0203f * t65 + 0.15005f * (t61 - t66) + c3 * t52 + s3 * t53;
-  const float t71 = 0.0203f * t67 + 0.15005f * t64 - t54;
-  const float t72 = 0.0203f * t68 + c3 * t53 - 0.15005f * (t60 + t69) - s3 * t52;
-  const float t73 = 0.0034104f * t33 + 0.16255993f * t32;
-  const float t74 = 0.0023688f * t33;
-  const float t75 = 0.0034104f * t32 - 0.0005151125f * t33;
+  const float t61 = (qd[1] + qd[2]) * c2;
+  const float t62 = -(qd[1] + qd[2]) * s2;
+  const float t63 = c3 * t61 + s3 * t62;
+  const float t64 = c3 * t62 - s3 * t61;
+  const float t65 = t45 + t53;
+  const float t66 = 2.0f * (t45 - t65);
+  const float t67 = t64 - t46;
+  const float t68 = t14 * t44 + t54;
+  const float t69 = 0.0203f * t66 + 0.15005f * (t46 + t64) + 0.4318f * (c3 * t59 + s3 * t60);
+  const float t70 = 0.0203f * t67 + 0.3001f * t65 - 0.8636f * qd[1] * s2;
+  const float t71 = 0.0203f * t68 + 0.15005f * (t55 - t63) + 0.4318f * (c3 * t60 - s3 * t59);
+  const float t72 = 0.0034104f * t50 + 0.16255993f * t44;
+  const float t73 = 0.0034104f * t44 - 0.0005151125f * t50;
   // ---- link 4, d / dqd_k, forward ----
-  const float t76 = qd[3] * t32;
-  const float t77 = c4 * t60 - s4 * t76;
-  const float t78 = c4 * t76 + s4 * t60;
-  const float t79 = 0.00015f * t35;
-  const float t80 = 8e-04f * t33;
+  const float t74 = c4 * t63 - qd[3] * t47;
+  const float t75 = qd[3] * t48 + s4 * t63;
   // ---- link 5, d / dqd_k, forward ----
-  const float t81 = qd[4] * t33 + t77;
-  const float t82 = t61 - qd[4] * t35;
-  const float t83 = c5 * t81 + s5 * t82;
-  const float t84 = 0.00144f * (t25 * t40 + t26 * t39 - t78);
-  const float t85 = -(0.00144f * (t24 * t40 + t26 * t36 + t83));
-  const float t86 = -(0.00288f * (t24 * t36 + t25 * t39));
-  const float t87 = 0.00012108f * t39;
-  const float t88 = -0.00032108f * t36;
-  // ---- link 6, d / dqd_k, forward ----
-  const float t89 = 2e-05f * t40;
-  const float t90 = 2e-05f * (c5 * t82 - s5 * t81);
+  const float t76 = qd[4] * t50 + t74;
+  const float t77 = t64 - qd[4] * t48;
+  const float t78 = c5 * t76 + s5 * t77;
+  const float t79 = c5 * t77 - s5 * t76;
+  const float t80 = t31 * t58 + t34 * t57 - t75;
+  const float t81 = -(t26 * t58 + t34 * t47 + t78);
+  const float t82 = -(2.0f * (t26 * t47 + t31 * t57));
   // ---- link 5, d / dqd_k, backward ----
-  const float t91 = 0.00012108f * t83 + 0.000621792f * (t19 * t36 + t21 * t33 + t77) + c6 * t30 * t89 + s6 * t29 * t89 - 0.00144f * (c4 * t71 - s4 * t70) - t26 * t88 - t28 * t40 - t31 * t36;
-  const float t92 = 0.000621792f * (2.315887f * (c4 * t70 + s4 * t71) + t19 * t35 + t20 * t33 - t78) * c5 + 0.001243584f * (1.1579435f * t72 - t20 * t35 - t21 * t36) * s5 + s6 * t30 * t89 + t26 * t87 + t27 * t40 - 0.00032108f * t78 - c6 * t29 * t89 - t31 * t39;
-  const float t93 = t24 * t87 + t25 * t88 + t27 * t36 + t28 * t39 + t90;
+  const float t83 = 0.00012108f * t78 + 0.000621792f * (t51 + t74) + 2e-05f * (16.054f * t26 + t39 + t43) * t58 - 0.00144f * ((0.4318f * (0.032165095f * t37 - 0.51637846f * t34 - t18) * t44 - t69) * s4 + c4 * t70);
+  const float t84 = 0.000621792f * (2.315887f * (c4 * t69 + s4 * t70) + t49 + t52 - t75) * c5 + 2e-05f * (6.054f * t31 + t42 - t40) * t58 - 0.00012108f * (0.16518004f * t37 - t34) * t57 - 0.00032108f * t75 - 0.00144f * (0.8636f * (t22 + t24) * t44 - t71) * s5;
+  const float t85 = 2e-05f * t79 - 2e-04f * (t26 * t57 + t31 * t47);
   // ---- link 4, d / dqd_k, backward ----
-  const float t94 = c5 * t84 - s5 * t86;
-  const float t95 = 0.00015f * t77 + c5 * t91 - 0.4318f * t85 - s5 * t93 - t21 * t80 - t23 * t36;
-  const float t96 = 8e-04f * t61 + c5 * t93 + s5 * t91 + t21 * t79 + t22 * t36;
-  const float t97 = t20 * t80 + t23 * t35 - 0.4318f * t94 - t19 * t79 - t22 * t33 - t92;
+  const float t86 = 0.00144f * (c5 * t80 - s5 * t82);
+  const float t87 = 0.00015f * t74 + c5 * t83 - 0.000621792f * t81 - 8e-04f * (t18 * t47 + t51) - s5 * t85;
+  const float t88 = 0.00015f * (t21 + t25) * t44 + 8e-04f * t64 + c5 * t85 + s5 * t83;
+  const float t89 = 0.00065f * (t49 + t52) - 0.4318f * t86 - t84;
   // ---- link 3, d / dqd_k, backward ----
-  const float t98 = 0.0126875f * t65 + 0.445665f * t68 + c4 * t94 - s4 * t85;
-  const float t99 = 0.0126875f * t67 + c4 * t85 + s4 * t94 - 0.445665f * (t60 - t69);
-  const float t100 = 0.0126875f * t68 + 0.89133f * t62 + c5 * t86 + s5 * t84 - 0.445665f * t64;
-  const float t101 = 0.0034104f * t61 + 0.16255993f * t60 + c4 * t95 + s4 * t97 - 0.15005f * t100 - 0.445665f * t71 - t10 * t75 - t12 * t74 - t15 * t33;
-  const float t102 = 0.0023688f * t61 + 0.445665f * t70 + s4 * t95 + t12 * t73 + t14 * t33 - 0.0126875f * t72 - 0.0203f * t100 - c4 * t97 - t11 * t75 - t18 * t32;
-  const float t103 = 0.0034104f * t60 + 0.0126875f * t71 + 0.0203f * t99 + 0.15005f * t98 + t10 * t73 + t11 * t74 + t15 * t32 + t96 - 0.0005151125f * t61;
-  // ---- link 2, d / dqd_k, forward ----
-  const float t104 = 2.0f * qd[1];
-  const float t105 = 2.0f * t1;
-  const float t106 = -0.4318f * t104;
-  const float t107 = 0.4318f * t105;
+  const float t90 = 0.0126875f * t66 + 0.445665f * t68 + c4 * t86 - 0.00144f * s4 * t81;
+  const float t91 = 0.00144f * c4 * t81 + 0.0126875f * t67 + s4 * t86 - 0.445665f * (t55 + t63);
+  const float t92 = 0.00144f * (c5 * t82 + s5 * t80) + 0.0126875f * t68 + 0.89133f * (t53 - t65);
+  const float t93 = 0.0034104f * t64 + 0.16255993f * t63 + c4 * t87 + s4 * t89 - (0.0023688f * t14 + t16) * t50 - 0.15005f * t92 - 0.445665f * t70 - t73 * t8;
+  const float t94 = 0.0023688f * t64 + 0.445665f * t69 + s4 * t87 + t14 * t72 + t15 * t50 - 0.0126875f * t71 - 0.0203f * t92 - c4 * t89 - t11 * t73 - t17 * t44;
+  const float t95 = 0.0023688f * t54 + 0.0034104f * t63 + 0.0126875f * t70 + 0.0203f * t91 + 0.15005f * t90 + t16 * t44 + t72 * t8 + t88 - 0.0005151125f * t64;
   // ---- link 3, d / dqd_k, forward ----
-  const float t108 = 2.0f * t10;
-  const float t109 = -2.0f * t11;
-  const float t110 = -0.0203f * t108;
-  const float t111 = 0.0203f * t109;
-  const float t112 = c3 * t106 + t110;
-  const float t113 = t111 - t107;
-  const float t114 = -s3 * t106;
-  const float t115 = 0.34136984f * t12 - t16 - t17 - t18;
-  const float t116 = t13 + t14 - 0.17829481f * t11;
+  const float t96 = -(0.0406f * t8 + 0.8636f * c3 * qd[1]);
+  const float t97 = -(0.0406f * t11 + 0.8636f * t6);
+  const float t98 = 0.0023688f * t8 + 0.34136984f * t14 - 0.0034104f * t11 - t17;
+  const float t99 = 0.0034104f * t14 + t15 - 0.17829481f * t11;
   // ---- link 4, d / dqd_k, forward ----
-  const float t117 = t12 - qd[3];
-  const float t118 = c4 * t117;
-  const float t119 = s4 * t117;
-  const float t120 = -(0.4318f * (s4 * t19 + t119));
-  const float t121 = -(0.8636f * (c4 * t21 - s4 * t20));
-  const float t122 = 0.4318f * (c4 * t19 + t118);
-  const float t123 = -0.00015f * s4;
-  const float t124 = 0.00015f * t118 - c4 * t23;
-  const float t125 = c4 * t22 + t123 * t21 - 8e-04f * t11;
-  const float t126 = -(s4 * t23 + t123 * t19);
+  const float t100 = t14 - qd[3];
+  const float t101 = c4 * t100;
+  const float t102 = t25 - t21;
+  const float t103 = -(t100 + t18) * s4;
+  const float t104 = (t100 + t18) * c4;
+  const float t105 = 8e-04f * (0.1875f * t100 - t18) * c4;
+  const float t106 = 0.00015f * (t22 - t24) - 8e-04f * t11;
   // ---- link 5, d / dqd_k, forward ----
-  const float t127 = qd[4] * s4 - t11;
-  const float t128 = c5 * t118 + s5 * t127;
-  const float t129 = -(0.00144f * (t119 - t25 * t44 - t26 * t43));
-  const float t130 = -(0.00144f * (c4 * t26 + t128 + t24 * t44));
-  const float t131 = -(0.00288f * (c4 * t24 + t25 * t43));
-  const float t132 = 0.00012108f * t43;
-  const float t133 = -0.00032108f * c4;
-  const float t134 = 0.00012108f * t128 - t133 * t26 - t28 * t44;
-  const float t135 = t132 * t26 + t27 * t44 - 0.00032108f * t119;
-  // ---- link 6, d / dqd_k, forward ----
-  const float t136 = 2e-05f * t44;
-  const float t137 = 2e-05f * (c5 * t127 - s5 * t118);
+  const float t107 = qd[4] * s4 - t11;
+  const float t108 = c5 * t101 + s5 * t107;
+  const float t109 = c5 * t107 - s5 * t101;
+  const float t110 = -(t100 + t35 - t33) * s4;
+  const float t111 = -(t108 + t29 + t36);
+  const float t112 = -(2.0f * (c4 * t26 - t31 * t7));
+  const float t113 = 0.00012108f * t108 + 0.00032108f * (t29 + t36);
+  const float t114 = -0.00012108f * (2.6518004f * t100 + t35 - t33) * s4;
   // ---- link 5, d / dqd_k, backward ----
-  const float t138 = c6 * t136 * t30 + s6 * t136 * t29 - c4 * t31;
-  const float t139 = s6 * t136 * t30 - c6 * t136 * t29 - t31 * t43;
-  const float t140 = t134 + t138 - 0.00144f * (c4 * t113 - s4 * t112 - t122);
-  const float t141 = 0.00144f * ((c4 * t112 + s4 * t113 + t120) * c5 + (t114 + t121) * s5) + t135 + t139;
-  const float t142 = c4 * t27 + t132 * t24 + t133 * t25 + t137 + t28 * t43;
+  const float t115 = 2e-05f * ((t39 + t43) * s4 * s5 - c4 * t37);
+  const float t116 = -2e-05f * ((t40 - t42) * s5 - c5 * t37) * s4;
+  const float t117 = 0.000621792f * t104 + t113 + t115 - 0.00144f * (c4 * t97 - s4 * t96);
+  const float t118 = 0.00144f * (0.4318f * t103 + c4 * t96 + s4 * t97) * c5 + t114 + t116 - 0.001243584f * (t102 - t2) * s5;
+  const float t119 = 2e-05f * t109 - 2e-04f * (c4 * t31 - t26 * t7);
   // ---- link 4, d / dqd_k, backward ----
-  const float t143 = c5 * t129 - s5 * t131;
-  const float t144 = -s5 * t142;
-  const float t145 = c5 * t142;
-  const float t146 = 0.4318f * t143;
-  const float t147 = -0.4318f * t130;
-  const float t148 = c5 * t140 + t124 + t144 + t147;
-  const float t149 = s5 * t140 + t125 + t145;
-  const float t150 = t126 - t141 - t146;
+  const float t120 = s5 * t119;
+  const float t121 = c5 * t119;
+  const float t122 = 0.00144f * (c5 * t110 - s5 * t112);
+  const float t123 = c5 * t117 + t105 - 0.000621792f * t111 - t120;
+  const float t124 = s5 * t117 + t106 + t121;
+  const float t125 = -(0.00065f * t19 + 0.4318f * t122 + t118);
   // ---- link 3, d / dqd_k, backward ----
-  const float t151 = c4 * t143 - 0.0126875f * t108 - s4 * t130;
-  const float t152 = 0.0126875f * t109 + c4 * t130 + s4 * t143 - 0.89133f * t12;
-  const float t153 = c5 * t131 + s5 * t129 - 0.445665f * t108;
-  const float t154 = 0.0203f * t152 + 0.15005f * t151;
-  const float t155 = 0.0203f * t153;
-  const float t156 = -0.15005f * t153;
-  const float t157 = c4 * t148 + s4 * t150 + t115 + t156 - 0.445665f * t113;
-  const float t158 = 0.445665f * t112 + s4 * t148 - 0.0126875f * t114 - c4 * t150 - t155;
-  const float t159 = 0.0126875f * t113 + t116 + t149 + t154;
+  const float t126 = c4 * t122 - 0.00144f * s4 * t111 - 0.025375f * t8;
+  const float t127 = 0.00144f * c4 * t111 + s4 * t122 - 0.025375f * t11 - 0.89133f * t14;
+  const float t128 = 0.00144f * (c5 * t112 + s5 * t110) - 0.89133f * t8;
+  const float t129 = 0.0203f * t127 + 0.15005f * t126;
+  const float t130 = c4 * t123 + s4 * t125 + t98 - 0.15005f * t128 - 0.445665f * t97;
+  const float t131 = 0.445665f * t96 + s4 * t123 - 0.010956925f * t2 - 0.0203f * t128 - c4 * t125;
+  const float t132 = 0.0126875f * t97 + t124 + t129 + t99;
   // ---- link 2, d / dqd_k, backward ----
-  const float t160 = c3 * t153 + s3 * t151;
+  const float t133 = c3 * t128 + s3 * t126;
   // ---- link 5, d / dqd_k, backward ----
-  const float t161 = t134 + t138 - 0.00144f * (c4 * t111 - s4 * t110 - t122);
-  const float t162 = 0.00144f * ((c4 * t110 + s4 * t111 + t120) * c5 + s5 * t121) + t135 + t139;
+  const float t134 = 0.000621792f * t104 + 5.8464e-05f * (t13 - t9) + t113 + t115;
+  const float t135 = 5.8464e-05f * (10.635468f * t103 - t10 - t12) * c5 + t114 + t116 - 0.001243584f * s5 * t102;
   // ---- link 4, d / dqd_k, backward ----
-  const float t163 = c5 * t161 + t124 + t144 + t147;
-  const float t164 = s5 * t161 + t125 + t145;
-  const float t165 = t126 - t146 - t162;
+  const float t136 = c5 * t134 + t105 - 0.000621792f * t111 - t120;
+  const float t137 = s5 * t134 + t106 + t121;
+  const float t138 = -(0.00065f * t19 + 0.4318f * t122 + t135);
   // ---- link 3, d / dqd_k, backward ----
-  const float t166 = c4 * t163 + s4 * t165 + t115 + t156 - 0.445665f * t111;
-  const float t167 = 0.445665f * t110 + s4 * t163 - c4 * t165 - t155;
-  const float t168 = 0.0126875f * t111 + t116 + t154 + t164;
+  const float t139 = 0.018094f * t11 + c4 * t136 + s4 * t138 + t98 - 0.15005f * t128;
+  const float t140 = s4 * t136 - 0.018094f * t8 - 0.0203f * t128 - c4 * t138;
+  const float t141 = t129 + t137 + t99 - 0.0005151125f * t11;
   // ---- link 5, d / dqd_k, forward ----
-  const float t169 = qd[4] - t21;
-  const float t170 = c5 * t169;
-  const float t171 = 0.00144f * (c5 * t25 + s5 * t26 - t20);
-  const float t172 = -(0.00144f * (c5 * t24 + t170));
-  const float t173 = -0.00288f * s5 * t25;
-  const float t174 = 0.00012108f * s5;
-  // ---- link 6, d / dqd_k, forward ----
-  const float t175 = 2e-05f * c5;
-  const float t176 = -2e-05f * s5 * t169;
+  const float t142 = qd[4] - t23;
+  const float t143 = s5 * t34 + t32 - t20;
+  const float t144 = -(t142 + t26) * c5;
+  const float t145 = -2.0f * t33;
   // ---- link 5, d / dqd_k, backward ----
-  const float t177 = 0.00012108f * t170 + c6 * t175 * t30 + s6 * t175 * t29 - c5 * t28;
-  const float t178 = c5 * t27 + s6 * t175 * t30 + t174 * t26 - 0.00032108f * t20 - c6 * t175 * t29 - s5 * t31;
-  const float t179 = s5 * t28 + t174 * t24 + t176;
+  const float t146 = 2e-05f * (16.054f * t26 + 6.054f * t142 + t39 + t43) * c5;
+  const float t147 = 2e-05f * (6.054f * t31 + t42 - t40) * c5 - 0.00012108f * (0.16518004f * t37 - t34) * s5 - 0.00032108f * t20;
+  const float t148 = -2e-04f * (0.1f * t142 + t26) * s5;
   // ---- link 4, d / dqd_k, backward ----
-  const float t180 = c5 * t171 - s5 * t173;
-  const float t181 = c5 * t173 + s5 * t171;
-  const float t182 = c5 * t179 + s5 * t177;
-  const float t183 = c5 * t177 - 0.00095f * t21 - 0.4318f * t172 - s5 * t179;
-  const float t184 = 8e-04f * t20 - 0.4318f * t180 - t178 - t22;
+  const float t149 = 0.00144f * (c5 * t143 - s5 * t145);
+  const float t150 = 0.00144f * (c5 * t145 + s5 * t143);
+  const float t151 = c5 * t148 + s5 * t146;
+  const float t152 = c5 * t146 - 0.000621792f * t144 - 0.00095f * t23 - s5 * t148;
+  const float t153 = 0.00065f * t20 - 0.4318f * t149 - t147;
   // ---- link 3, d / dqd_k, backward ----
-  const float t185 = c4 * t180 - s4 * t172;
-  const float t186 = c4 * t172 + s4 * t180;
-  const float t187 = s4 * t183 - 0.0203f * t181 - c4 * t184;
-  // ---- link 5, d / dqd_k, forward ----
-  const float t188 = -0.00288f * t26;
-  const float t189 = -0.00288f * t24;
-  // ---- link 6, d / dqd_k, forward ----
-  const float t190 = -2e-05f * t25;
+  const float t154 = c4 * t149 - 0.00144f * s4 * t144;
+  const float t155 = 0.00144f * c4 * t144 + s4 * t149;
+  const float t156 = s4 * t152 - 0.0203f * t150 - c4 * t153;
   // ---- link 5, d / dqd_k, backward ----
-  const float t191 = 0.0f;
-  const float t192 = 0.00044216f * t26 - t31;
-  const float t193 = t190 + t27 - 0.00032108f * t25;
+  const float t157 = 0.00044216f * t34 - 2e-05f * t37;
   // ---- link 4, d / dqd_k, backward ----
-  const float t194 = -s5 * t189;
-  const float t195 = c5 * t189;
-  const float t196 = c5 * t193 + s5 * t192;
-  const float t197 = c5 * t192 - 0.4318f * t188 - s5 * t193;
-  const float t198 = -(0.4318f * t194 + t191);
-  const float t199 = c4 * t198 - s4 * t197;
-  // ---- link 6, d / dqd_k, forward ----
-  const float t200 = 2e-05f * t29;
-  const float t201 = 2e-05f * t30;
+  const float t158 = s5 * t157 - 0.00022f * t32;
+  const float t159 = 0.00022f * t33 + 0.001243584f * t34 + c5 * t157;
+  const float t160 = -(0.001243584f * t30 + s4 * t159);
   // ---- link 5, d / dqd_k, backward ----
-  const float t202 = c6 * t201 + s6 * t200;
-  const float t203 = s6 * t201 - c6 * t200;
-  const float t204 = t202 * t43 - c4 * t203;
-  C[0] = (0.01899036f * t46 + 0.0522f * t54 + c2 * t9 + c3 * t101 + t2 * t57 - 0.8009306f * t45 - qd[1] * t56 - s3 * t103) * s2 - (0.02608956f * t45 + 0.8194679f * t51 + 1.6389358f * t46 + 1.897795f * t54 + s2 * t9 + t1 * t57 - 0.4318f * t99 - c3 * t103 - qd[1] * t55 - s3 * t101) * c2;
-  C[1] = (0.0522f * t107 + c3 * t157 - 1.5658094f * t2 - s3 * t159 - t6 - t7 - t8) * s2 - (0.04507992f * t2 + 0.8194679f * t105 + 1.897795f * t107 - 0.4318f * t152 - 2.4038146f * t1 - c3 * t159 - s3 * t157 - t3 - t4 - t5) * c2;
-  C[2] = (0.4318f * t152 + c3 * t168 + s3 * t166) * c2 + (c3 * t166 - s3 * t168) * s2;
-  C[3] = (0.0203f * t186 + 0.15005f * t185 + t182) * t33 + t186 * t34 - (0.15005f * t181 - c4 * t183 - s4 * t184) * t32;
-  C[4] = (c4 * t38 + s4 * t37) * t188 + t196 * t33 + t197 * t35 + t198 * t36 - (c4 * t37 - s4 * t38) * t194 - 0.15005f * t195 * t32;
-  C[5] = t202 * t39 - t203 * t36;
-  C[6] = 0.04507992f * t47 + 0.4318f * (c3 * t100 + s3 * t98) + 0.8194679f * t50 + 1.897795f * t53 + s2 * t8 + t1 * t56 - 0.0118755f * t46 - 0.02253996f * t49 - 0.0522f * t52 - 0.34519568f * t45 - c2 * t5 - t102 - t2 * t55;
-  C[7] = 0.4318f * t160 - 0.02253996f * t104 - 0.0522f * t106 - t158;
-  C[8] = 0.4318f * t160 - t167;
-  C[9] = t181 * t42 + t185 * t41 - t187;
-  C[10] = (0.0203f + t42) * t195 + c4 * t194 * t41 + t199 - s4 * t188 * t41;
-  C[11] = t204;
-  C[12] = -t102;
-  C[13] = -t158;
-  C[14] = -t167;
-  C[15] = -t187;
-  C[16] = 0.0203f * t195 + t199;
-  C[17] = t204;
-  C[18] = t96;
-  C[19] = t149;
-  C[20] = t164;
-  C[21] = t182;
-  C[22] = t196;
-  C[23] = s5 * t202;
-  C[24] = -t92;
-  C[25] = -t141;
-  C[26] = -t162;
-  C[27] = -t178;
-  C[28] = -t191;
-  C[29] = -t203;
-  C[30] = t90;
-  C[31] = t137;
-  C[32] = t137;
-  C[33] = t176;
-  C[34] = t190;
+  const float t161 = -2e-05f * t26;
+  const float t162 = -2e-05f * t31;
+  const float t163 = -(c4 * t162 + t161 * t7);
+  C[0] = (0.4318f * t91 + c3 * t95 + s3 * t93) * c2 + (1.6018612f * (0.008863689f * s2 - c2) * qd[1] + c3 * t93 - s3 * t95) * s2 - 0.0070992f * qd[1];
+  C[1] = (0.023751f * qd[1] + 1.6018612f * (0.008863689f * s2 - c2) * qd[0] + c3 * t130 - s3 * t132) * s2 + (0.4318f * t127 + c3 * t132 + s3 * t130 - 0.69039136f * qd[1]) * c2 - 0.0070992f * qd[0];
+  C[2] = (0.4318f * t127 + c3 * t141 + s3 * t139) * c2 + (c3 * t139 - s3 * t141) * s2;
+  C[3] = (0.0203f * t155 + 0.15005f * t154 + t151) * t50 + 0.4318f * c2 * t155 - (0.15005f * t150 - c4 * t152 - s4 * t153) * t44;
+  C[4] = t158 * t50 + t159 * t48 - 0.00288f * ((((0.4318f * t44 - t56) * s4 - 0.15005f * c4 * t50) * s5 - 0.15005f * c5 * t44) * t26 - (0.15005f * s4 * t50 - c4 * t56) * t34);
+  C[5] = t161 * t57 - t162 * t47;
+  C[6] = 0.4318f * (c3 * t92 + s3 * t90) + 1.6389358f * t60 + 1.6760104f * ((0.018425614f * s2 - c2) * s2 - 0.022661388f) * qd[0] - 0.02253996f * t59 - t94;
+  C[7] = 0.4318f * t133 - t131;
+  C[8] = 0.4318f * t133 - t140;
+  C[9] = 0.4318f * (c3 * t150 + s3 * t154) - t156;
+  C[10] = t160 - 0.001243584f * ((0.047012504f + c3) * t27 - (s4 * t34 + t30) * s3);
+  C[11] = t163;
+  C[12] = -t94;
+  C[13] = -t131;
+  C[14] = -t140;
+  C[15] = -t156;
+  C[16] = t160 - 5.8464e-05f * t27;
+  C[17] = t163;
+  C[18] = t88;
+  C[19] = t124;
+  C[20] = t137;
+  C[21] = t151;
+  C[22] = t158;
+  C[23] = s5 * t161;
+  C[24] = -t84;
+  C[25] = -t118;
+  C[26] = -t135;
+  C[27] = -t147;
+  C[28] = 0.0f;
+  C[29] = -t162;
+  C[30] = 2e-05f * t79;
+  C[31] = 2e-05f * t109;
+  C[32] = 2e-05f * t109;
+  C[33] = -2e-05f * s5 * t142;
+  C[34] = -2e-05f * t31;
   C[35] = 0.0f;
 }
 

@@ -2,7 +2,7 @@
 // source       robots/puma560.toml  sha256 666a3639d66545de7728b40633bd81d5542231265d709b15e3ea8589745e492b
 // formulation  forward dynamics: runtime/include/dyngen/forward_dynamics.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          399 mul, 297 add, 6 div, 4 sin, 4 cos
+// ops          397 mul, 297 add, 6 div, 4 sin, 4 cos
 // regenerate   dyngen generate robots/puma560.toml
 #include "puma560_dynamics.h"
 
@@ -115,7 +115,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 }  // namespace
 
 // qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3)
-// ops: 399 mul, 297 add, 6 div, 4 sin, 4 cos
+// ops: 397 mul, 297 add, 6 div, 4 sin, 4 cos
 extern "C" int puma560_forward_dynamics(const double q[6], const double qd[6], const double tau[6], double* DYNGEN_RESTRICT qdd /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -270,7 +270,7 @@ extern "C" int puma560_forward_dynamics(const double q[6], const double qd[6], c
   const double t119 = 0.576873331938 + t110;
   const double t120 = -(c2 * t117 + s2 * t116);
   // ---- link 2, composite body, column of D ----
-  const double t121 = c3 * t118 + s3 * t114 - 0.0070992 - 0.4318 * (c3 * t104 + s3 * t103);
+  const double t121 = -((0.4318 * t103 - t114) * s3 + (0.4318 * t104 - t118) * c3 + 0.0070992);
   const double t122 = -(0.4318 * t112 + 1.638935762);
   const double t123 = (0.4318 * t94 - 0.6903913435 - t116) * s2 - (0.023751 + t117) * c2;
   const double t124 = 0.795057323 + t110 - 2.0 * t122;
@@ -311,7 +311,7 @@ extern "C" int puma560_forward_dynamics(const double q[6], const double qd[6], c
   const double t158 = -(t131 * t88 + t138 * t141 + t146 * t149 + t152 * t155);
   const double t159 = t157 * t158;
   const double t160 = 0.194104505668 - t131 * t78 - t140 * t141 - t148 * t149 - t154 * t155 - t158 * t159;
-  const double t161 = (0.0070992 * t4 + 0.04507992 * qd[1] * t2 + 1.638935762 * t10 + 3.277871524 * t5 + 3.79559 * t11 + t1 * t16 - 0.4318 * t69 - c3 * t73 - qd[1] * t14 - s3 * t71) * c2 + tau[0] - (0.03798072 * t5 + 0.1044 * t11 + c3 * t71 + t16 * t2 - 1.601861202 * t4 - qd[1] * t15 - s3 * t73) * s2 - 5.8018217679508 * qd[0] - fc1;
+  const double t161 = ((0.04507992 * t2 - t14) * qd[1] + 0.0070992 * t4 + 1.638935762 * t10 + 3.277871524 * t5 + 3.79559 * t11 + t1 * t16 - 0.4318 * t69 - c3 * t73 - s3 * t71) * c2 + tau[0] - (0.03798072 * t5 + 0.1044 * t11 + c3 * t71 + t16 * t2 - 1.601861202 * t4 - qd[1] * t15 - s3 * t73) * s2 - 5.8018217679508 * qd[0] - fc1;
   const double t162 = 0.023751 * t5 + 0.1044 * t12 + 0.6903913435 * t4 + t14 * t2 + t72 + tau[1] - 0.04507992 * (t6 - t8) - 0.4318 * (c3 * t70 + s3 * t68) - 1.638935762 * t9 - 3.79559 * t13 - 9.496868641825 * qd[1] - fc2 - t1 * t15 - t127 * t161;
   const double t163 = t72 + tau[2] - 3.9804259903722 * qd[2] - fc3 - t128 * t161 - t135 * t162;
   const double t164 = tau[3] - 0.411645229697152 * qd[3] - fc4 - t129 * t161 - t137 * t162 - t145 * t163 - t66;
@@ -349,7 +349,7 @@ extern "C" int puma560_forward_dynamics(const double q[6], const double qd[6], c
 }
 
 // qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3)
-// ops: 399 mul, 297 add, 6 div, 4 sin, 4 cos
+// ops: 397 mul, 297 add, 6 div, 4 sin, 4 cos
 extern "C" int puma560_forward_dynamics_f(const float q[6], const float qd[6], const float tau[6], float* DYNGEN_RESTRICT qdd /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -501,7 +501,7 @@ extern "C" int puma560_forward_dynamics_f(const float q[6], const float qd[6], c
   const float t119 = 0.5768733f + t110;
   const float t120 = -(c2 * t117 + s2 * t116);
   // ---- link 2, composite body, column of D ----
-  const float t121 = c3 * t118 + s3 * t114 - 0.0070992f - 0.4318f * (c3 * t104 + s3 * t103);
+  const float t121 = -((0.4318f * t103 - t114) * s3 + (0.4318f * t104 - t118) * c3 + 0.0070992f);
   const float t122 = -(0.4318f * t112 + 1.6389358f);
   const float t123 = (0.4318f * t94 - 0.69039136f - t116) * s2 - (0.023751f + t117) * c2;
   const float t124 = 0.7950573f + t110 - 2.0f * t122;
@@ -542,7 +542,7 @@ extern "C" int puma560_forward_dynamics_f(const float q[6], const float qd[6], c
   const float t158 = -(t131 * t88 + t138 * t141 + t146 * t149 + t152 * t155);
   const float t159 = t157 * t158;
   const float t160 = 0.19410451f - t131 * t78 - t140 * t141 - t148 * t149 - t154 * t155 - t158 * t159;
-  const float t161 = (0.0070992f * t4 + 0.04507992f * qd[1] * t2 + 1.6389358f * t10 + 3.2778716f * t5 + 3.79559f * t11 + t1 * t16 - 0.4318f * t69 - c3 * t73 - qd[1] * t14 - s3 * t71) * c2 + tau[0] - (0.03798072f * t5 + 0.1044f * t11 + c3 * t71 + t16 * t2 - 1.6018612f * t4 - qd[1] * t15 - s3 * t73) * s2 - 5.8018217f * qd[0] - fc1;
+  const float t161 = ((0.04507992f * t2 - t14) * qd[1] + 0.0070992f * t4 + 1.6389358f * t10 + 3.2778716f * t5 + 3.79559f * t11 + t1 * t16 - 0.4318f * t69 - c3 * t73 - s3 * t71) * c2 + tau[0] - (0.03798072f * t5 + 0.1044f * t11 + c3 * t71 + t16 * t2 - 1.6018612f * t4 - qd[1] * t15 - s3 * t73) * s2 - 5.8018217f * qd[0] - fc1;
   const float t162 = 0.023751f * t5 + 0.1044f * t12 + 0.69039136f * t4 + t14 * t2 + t72 + tau[1] - 0.04507992f * (t6 - t8) - 0.4318f * (c3 * t70 + s3 * t68) - 1.6389358f * t9 - 3.79559f * t13 - 9.496869f * qd[1] - fc2 - t1 * t15 - t127 * t161;
   const float t163 = t72 + tau[2] - 3.980426f * qd[2] - fc3 - t128 * t161 - t135 * t162;
   const float t164 = tau[3] - 0.41164523f * qd[3] - fc4 - t129 * t161 - t137 * t162 - t145 * t163 - t66;
@@ -760,7 +760,7 @@ extern "C" size_t puma560_forward_dynamics_batch(size_t count, const double* q, 
       const double t119 = 0.576873331938 + t110;
       const double t120 = -(c2 * t117 + s2 * t116);
       // ---- link 2, composite body, column of D ----
-      const double t121 = c3 * t118 + s3 * t114 - 0.0070992 - 0.4318 * (c3 * t104 + s3 * t103);
+      const double t121 = -((0.4318 * t103 - t114) * s3 + (0.4318 * t104 - t118) * c3 + 0.0070992);
       const double t122 = -(0.4318 * t112 + 1.638935762);
       const double t123 = (0.4318 * t94 - 0.6903913435 - t116) * s2 - (0.023751 + t117) * c2;
       const double t124 = 0.795057323 + t110 - 2.0 * t122;
@@ -801,7 +801,7 @@ extern "C" size_t puma560_forward_dynamics_batch(size_t count, const double* q, 
       const double t158 = -(t131 * t88 + t138 * t141 + t146 * t149 + t152 * t155);
       const double t159 = t157 * t158;
       const double t160 = 0.194104505668 - t131 * t78 - t140 * t141 - t148 * t149 - t154 * t155 - t158 * t159;
-      const double t161 = (0.0070992 * t4 + 0.04507992 * qd[1] * t2 + 1.638935762 * t10 + 3.277871524 * t5 + 3.79559 * t11 + t1 * t16 - 0.4318 * t69 - c3 * t73 - qd[1] * t14 - s3 * t71) * c2 + tau[0] - (0.03798072 * t5 + 0.1044 * t11 + c3 * t71 + t16 * t2 - 1.601861202 * t4 - qd[1] * t15 - s3 * t73) * s2 - 5.8018217679508 * qd[0] - fc1;
+      const double t161 = ((0.04507992 * t2 - t14) * qd[1] + 0.0070992 * t4 + 1.638935762 * t10 + 3.277871524 * t5 + 3.79559 * t11 + t1 * t16 - 0.4318 * t69 - c3 * t73 - s3 * t71) * c2 + tau[0] - (0.03798072 * t5 + 0.1044 * t11 + c3 * t71 + t16 * t2 - 1.601861202 * t4 - qd[1] * t15 - s3 * t73) * s2 - 5.8018217679508 * qd[0] - fc1;
       const double t162 = 0.023751 * t5 + 0.1044 * t12 + 0.6903913435 * t4 + t14 * t2 + t72 + tau[1] - 0.04507992 * (t6 - t8) - 0.4318 * (c3 * t70 + s3 * t68) - 1.638935762 * t9 - 3.79559 * t13 - 9.496868641825 * qd[1] - fc2 - t1 * t15 - t127 * t161;
       const double t163 = t72 + tau[2] - 3.9804259903722 * qd[2] - fc3 - t128 * t161 - t135 * t162;
       const double t164 = tau[3] - 0.411645229697152 * qd[3] - fc4 - t129 * t161 - t137 * t162 - t145 * t163 - t66;
@@ -1038,7 +1038,7 @@ extern "C" size_t puma560_forward_dynamics_batch_f(size_t count, const float* q,
       const float t119 = 0.5768733f + t110;
       const float t120 = -(c2 * t117 + s2 * t116);
       // ---- link 2, composite body, column of D ----
-      const float t121 = c3 * t118 + s3 * t114 - 0.0070992f - 0.4318f * (c3 * t104 + s3 * t103);
+      const float t121 = -((0.4318f * t103 - t114) * s3 + (0.4318f * t104 - t118) * c3 + 0.0070992f);
       const float t122 = -(0.4318f * t112 + 1.6389358f);
       const float t123 = (0.4318f * t94 - 0.69039136f - t116) * s2 - (0.023751f + t117) * c2;
       const float t124 = 0.7950573f + t110 - 2.0f * t122;
@@ -1079,7 +1079,7 @@ extern "C" size_t puma560_forward_dynamics_batch_f(size_t count, const float* q,
       const float t158 = -(t131 * t88 + t138 * t141 + t146 * t149 + t152 * t155);
       const float t159 = t157 * t158;
       const float t160 = 0.19410451f - t131 * t78 - t140 * t141 - t148 * t149 - t154 * t155 - t158 * t159;
-      const float t161 = (0.0070992f * t4 + 0.04507992f * qd[1] * t2 + 1.6389358f * t10 + 3.2778716f * t5 + 3.79559f * t11 + t1 * t16 - 0.4318f * t69 - c3 * t73 - qd[1] * t14 - s3 * t71) * c2 + tau[0] - (0.03798072f * t5 + 0.1044f * t11 + c3 * t71 + t16 * t2 - 1.6018612f * t4 - qd[1] * t15 - s3 * t73) * s2 - 5.8018217f * qd[0] - fc1;
+      const float t161 = ((0.04507992f * t2 - t14) * qd[1] + 0.0070992f * t4 + 1.6389358f * t10 + 3.2778716f * t5 + 3.79559f * t11 + t1 * t16 - 0.4318f * t69 - c3 * t73 - s3 * t71) * c2 + tau[0] - (0.03798072f * t5 + 0.1044f * t11 + c3 * t71 + t16 * t2 - 1.6018612f * t4 - qd[1] * t15 - s3 * t73) * s2 - 5.8018217f * qd[0] - fc1;
       const float t162 = 0.023751f * t5 + 0.1044f * t12 + 0.69039136f * t4 + t14 * t2 + t72 + tau[1] - 0.04507992f * (t6 - t8) - 0.4318f * (c3 * t70 + s3 * t68) - 1.6389358f * t9 - 3.79559f * t13 - 9.496869f * qd[1] - fc2 - t1 * t15 - t127 * t161;
       const float t163 = t72 + tau[2] - 3.980426f * qd[2] - fc3 - t128 * t161 - t135 * t162;
       const float t164 = tau[3] - 0.41164523f * qd[3] - fc4 - t129 * t161 - t137 * t162 - t145 * t163 - t66;

@@ -2,7 +2,7 @@
 // source       robots/puma560.toml  sha256 666a3639d66545de7728b40633bd81d5542231265d709b15e3ea8589745e492b
 // formulation  improved Newton-Euler, link frames (paper section V): runtime/include/dyngen/improved_newton_euler.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          212 mul, 174 add, 0 div, 4 sin, 4 cos
+// ops          211 mul, 174 add, 0 div, 4 sin, 4 cos
 // regenerate   dyngen generate robots/puma560.toml
 #include "puma560_dynamics.h"
 
@@ -115,7 +115,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 }  // namespace
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 212 mul, 174 add, 0 div, 4 sin, 4 cos
+// ops: 211 mul, 174 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_improved_newton_euler_tau(const double q[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -222,7 +222,7 @@ extern "C" void puma560_improved_newton_euler_tau(const double q[6], const doubl
   const double t75 = 0.0068208 * t24 + 0.3251198455 * t23 + c4 * t69 + s4 * t71 - 0.15005 * t74 - 0.89133 * t36 - t17 * t40 - t19 * t39;
   const double t76 = 0.0047376 * t24 + 0.89133 * t35 + s4 * t69 + t19 * t38 - 0.0203 * t74 - 0.025375 * t37 - 0.3576198455 * t22 - c4 * t71 - t18 * t40;
   const double t77 = 0.0068208 * t23 + 0.0203 * t73 + 0.025375 * t36 + 0.15005 * t72 + t17 * t38 + t18 * t39 + t70 - 0.001030225 * t24 - 0.0047376 * t22;
-  tau[0] = (0.03798072 * t5 + 0.1044 * t11 + c3 * t75 + t16 * t2 - 0.6903913435 * qdd[1] - 1.601861202 * t4 - qd[1] * t15 - s3 * t77) * s2 + 3.937572254267 * qdd[0] + 5.8018217679508 * qd[0] + fc1 - (0.0070992 * t4 + 0.023751 * qdd[1] + 0.04507992 * qd[1] * t2 + 1.638935762 * t10 + 3.277871524 * t5 + 3.79559 * t11 + t1 * t16 - 0.4318 * t73 - c3 * t77 - qd[1] * t14 - s3 * t75) * c2;
+  tau[0] = (0.03798072 * t5 + 0.1044 * t11 + c3 * t75 + t16 * t2 - 0.6903913435 * qdd[1] - 1.601861202 * t4 - qd[1] * t15 - s3 * t77) * s2 + 3.937572254267 * qdd[0] + 5.8018217679508 * qd[0] + fc1 - ((0.04507992 * t2 - t14) * qd[1] + 0.0070992 * t4 + 0.023751 * qdd[1] + 1.638935762 * t10 + 3.277871524 * t5 + 3.79559 * t11 + t1 * t16 - 0.4318 * t73 - c3 * t77 - s3 * t75) * c2;
   tau[1] = 0.04507992 * (t6 - t8) + 0.4318 * (c3 * t74 + s3 * t72) + 0.795057323 * qdd[1] + 1.638935762 * t9 + 3.79559 * t13 + 9.496868641825 * qd[1] + fc2 + t1 * t15 - 0.023751 * t5 - 0.1044 * t12 - 0.6903913435 * t4 - t14 * t2 - t76;
   tau[2] = 0.576873331938 * qdd[2] + 3.9804259903722 * qd[2] + fc3 - t76;
   tau[3] = 0.19079062612368 * qdd[3] + 0.411645229697152 * qd[3] + fc4 + t70;
@@ -231,7 +231,7 @@ extern "C" void puma560_improved_newton_euler_tau(const double q[6], const doubl
 }
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 212 mul, 174 add, 0 div, 4 sin, 4 cos
+// ops: 211 mul, 174 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_improved_newton_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -335,7 +335,7 @@ extern "C" void puma560_improved_newton_euler_tau_f(const float q[6], const floa
   const float t75 = 0.0068208f * t24 + 0.32511985f * t23 + c4 * t69 + s4 * t71 - 0.15005f * t74 - 0.89133f * t36 - t17 * t40 - t19 * t39;
   const float t76 = 0.0047376f * t24 + 0.89133f * t35 + s4 * t69 + t19 * t38 - 0.0203f * t74 - 0.025375f * t37 - 0.35761985f * t22 - c4 * t71 - t18 * t40;
   const float t77 = 0.0068208f * t23 + 0.0203f * t73 + 0.025375f * t36 + 0.15005f * t72 + t17 * t38 + t18 * t39 + t70 - 0.001030225f * t24 - 0.0047376f * t22;
-  tau[0] = (0.03798072f * t5 + 0.1044f * t11 + c3 * t75 + t16 * t2 - 0.69039136f * qdd[1] - 1.6018612f * t4 - qd[1] * t15 - s3 * t77) * s2 + 3.9375722f * qdd[0] + 5.8018217f * qd[0] + fc1 - (0.0070992f * t4 + 0.023751f * qdd[1] + 0.04507992f * qd[1] * t2 + 1.6389358f * t10 + 3.2778716f * t5 + 3.79559f * t11 + t1 * t16 - 0.4318f * t73 - c3 * t77 - qd[1] * t14 - s3 * t75) * c2;
+  tau[0] = (0.03798072f * t5 + 0.1044f * t11 + c3 * t75 + t16 * t2 - 0.69039136f * qdd[1] - 1.6018612f * t4 - qd[1] * t15 - s3 * t77) * s2 + 3.9375722f * qdd[0] + 5.8018217f * qd[0] + fc1 - ((0.04507992f * t2 - t14) * qd[1] + 0.0070992f * t4 + 0.023751f * qdd[1] + 1.6389358f * t10 + 3.2778716f * t5 + 3.79559f * t11 + t1 * t16 - 0.4318f * t73 - c3 * t77 - s3 * t75) * c2;
   tau[1] = 0.04507992f * (t6 - t8) + 0.4318f * (c3 * t74 + s3 * t72) + 0.7950573f * qdd[1] + 1.6389358f * t9 + 3.79559f * t13 + 9.496869f * qd[1] + fc2 + t1 * t15 - 0.023751f * t5 - 0.1044f * t12 - 0.69039136f * t4 - t14 * t2 - t76;
   tau[2] = 0.5768733f * qdd[2] + 3.980426f * qd[2] + fc3 - t76;
   tau[3] = 0.19079062f * qdd[3] + 0.41164523f * qd[3] + fc4 + t70;
@@ -344,7 +344,7 @@ extern "C" void puma560_improved_newton_euler_tau_f(const float q[6], const floa
 }
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 212 mul, 174 add, 0 div, 0 sin, 0 cos
+// ops: 211 mul, 174 add, 0 div, 0 sin, 0 cos
 extern "C" void puma560_improved_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)s;
   (void)c;
@@ -449,7 +449,7 @@ extern "C" void puma560_improved_newton_euler_tau_sc(const double s[6], const do
   const double t75 = 0.0068208 * t24 + 0.3251198455 * t23 + c4 * t69 + s4 * t71 - 0.15005 * t74 - 0.89133 * t36 - t17 * t40 - t19 * t39;
   const double t76 = 0.0047376 * t24 + 0.89133 * t35 + s4 * t69 + t19 * t38 - 0.0203 * t74 - 0.025375 * t37 - 0.3576198455 * t22 - c4 * t71 - t18 * t40;
   const double t77 = 0.0068208 * t23 + 0.0203 * t73 + 0.025375 * t36 + 0.15005 * t72 + t17 * t38 + t18 * t39 + t70 - 0.001030225 * t24 - 0.0047376 * t22;
-  tau[0] = (0.03798072 * t5 + 0.1044 * t11 + c3 * t75 + t16 * t2 - 0.6903913435 * qdd[1] - 1.601861202 * t4 - qd[1] * t15 - s3 * t77) * s2 + 3.937572254267 * qdd[0] + 5.8018217679508 * qd[0] + fc1 - (0.0070992 * t4 + 0.023751 * qdd[1] + 0.04507992 * qd[1] * t2 + 1.638935762 * t10 + 3.277871524 * t5 + 3.79559 * t11 + t1 * t16 - 0.4318 * t73 - c3 * t77 - qd[1] * t14 - s3 * t75) * c2;
+  tau[0] = (0.03798072 * t5 + 0.1044 * t11 + c3 * t75 + t16 * t2 - 0.6903913435 * qdd[1] - 1.601861202 * t4 - qd[1] * t15 - s3 * t77) * s2 + 3.937572254267 * qdd[0] + 5.8018217679508 * qd[0] + fc1 - ((0.04507992 * t2 - t14) * qd[1] + 0.0070992 * t4 + 0.023751 * qdd[1] + 1.638935762 * t10 + 3.277871524 * t5 + 3.79559 * t11 + t1 * t16 - 0.4318 * t73 - c3 * t77 - s3 * t75) * c2;
   tau[1] = 0.04507992 * (t6 - t8) + 0.4318 * (c3 * t74 + s3 * t72) + 0.795057323 * qdd[1] + 1.638935762 * t9 + 3.79559 * t13 + 9.496868641825 * qd[1] + fc2 + t1 * t15 - 0.023751 * t5 - 0.1044 * t12 - 0.6903913435 * t4 - t14 * t2 - t76;
   tau[2] = 0.576873331938 * qdd[2] + 3.9804259903722 * qd[2] + fc3 - t76;
   tau[3] = 0.19079062612368 * qdd[3] + 0.411645229697152 * qd[3] + fc4 + t70;
@@ -458,7 +458,7 @@ extern "C" void puma560_improved_newton_euler_tau_sc(const double s[6], const do
 }
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 212 mul, 174 add, 0 div, 0 sin, 0 cos
+// ops: 211 mul, 174 add, 0 div, 0 sin, 0 cos
 extern "C" void puma560_improved_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)s;
   (void)c;
@@ -563,7 +563,7 @@ extern "C" void puma560_improved_newton_euler_tau_sc_f(const float s[6], const f
   const float t75 = 0.0068208f * t24 + 0.32511985f * t23 + c4 * t69 + s4 * t71 - 0.15005f * t74 - 0.89133f * t36 - t17 * t40 - t19 * t39;
   const float t76 = 0.0047376f * t24 + 0.89133f * t35 + s4 * t69 + t19 * t38 - 0.0203f * t74 - 0.025375f * t37 - 0.35761985f * t22 - c4 * t71 - t18 * t40;
   const float t77 = 0.0068208f * t23 + 0.0203f * t73 + 0.025375f * t36 + 0.15005f * t72 + t17 * t38 + t18 * t39 + t70 - 0.001030225f * t24 - 0.0047376f * t22;
-  tau[0] = (0.03798072f * t5 + 0.1044f * t11 + c3 * t75 + t16 * t2 - 0.69039136f * qdd[1] - 1.6018612f * t4 - qd[1] * t15 - s3 * t77) * s2 + 3.9375722f * qdd[0] + 5.8018217f * qd[0] + fc1 - (0.0070992f * t4 + 0.023751f * qdd[1] + 0.04507992f * qd[1] * t2 + 1.6389358f * t10 + 3.2778716f * t5 + 3.79559f * t11 + t1 * t16 - 0.4318f * t73 - c3 * t77 - qd[1] * t14 - s3 * t75) * c2;
+  tau[0] = (0.03798072f * t5 + 0.1044f * t11 + c3 * t75 + t16 * t2 - 0.69039136f * qdd[1] - 1.6018612f * t4 - qd[1] * t15 - s3 * t77) * s2 + 3.9375722f * qdd[0] + 5.8018217f * qd[0] + fc1 - ((0.04507992f * t2 - t14) * qd[1] + 0.0070992f * t4 + 0.023751f * qdd[1] + 1.6389358f * t10 + 3.2778716f * t5 + 3.79559f * t11 + t1 * t16 - 0.4318f * t73 - c3 * t77 - s3 * t75) * c2;
   tau[1] = 0.04507992f * (t6 - t8) + 0.4318f * (c3 * t74 + s3 * t72) + 0.7950573f * qdd[1] + 1.6389358f * t9 + 3.79559f * t13 + 9.496869f * qd[1] + fc2 + t1 * t15 - 0.023751f * t5 - 0.1044f * t12 - 0.69039136f * t4 - t14 * t2 - t76;
   tau[2] = 0.5768733f * qdd[2] + 3.980426f * qd[2] + fc3 - t76;
   tau[3] = 0.19079062f * qdd[3] + 0.41164523f * qd[3] + fc4 + t70;
@@ -702,7 +702,7 @@ extern "C" void puma560_improved_newton_euler_tau_batch(size_t count, const doub
       const double t75 = 0.0068208 * t24 + 0.3251198455 * t23 + c4 * t69 + s4 * t71 - 0.15005 * t74 - 0.89133 * t36 - t17 * t40 - t19 * t39;
       const double t76 = 0.0047376 * t24 + 0.89133 * t35 + s4 * t69 + t19 * t38 - 0.0203 * t74 - 0.025375 * t37 - 0.3576198455 * t22 - c4 * t71 - t18 * t40;
       const double t77 = 0.0068208 * t23 + 0.0203 * t73 + 0.025375 * t36 + 0.15005 * t72 + t17 * t38 + t18 * t39 + t70 - 0.001030225 * t24 - 0.0047376 * t22;
-      tau[0] = (0.03798072 * t5 + 0.1044 * t11 + c3 * t75 + t16 * t2 - 0.6903913435 * qdd[1] - 1.601861202 * t4 - qd[1] * t15 - s3 * t77) * s2 + 3.937572254267 * qdd[0] + 5.8018217679508 * qd[0] + fc1 - (0.0070992 * t4 + 0.023751 * qdd[1] + 0.04507992 * qd[1] * t2 + 1.638935762 * t10 + 3.277871524 * t5 + 3.79559 * t11 + t1 * t16 - 0.4318 * t73 - c3 * t77 - qd[1] * t14 - s3 * t75) * c2;
+      tau[0] = (0.03798072 * t5 + 0.1044 * t11 + c3 * t75 + t16 * t2 - 0.6903913435 * qdd[1] - 1.601861202 * t4 - qd[1] * t15 - s3 * t77) * s2 + 3.937572254267 * qdd[0] + 5.8018217679508 * qd[0] + fc1 - ((0.04507992 * t2 - t14) * qd[1] + 0.0070992 * t4 + 0.023751 * qdd[1] + 1.638935762 * t10 + 3.277871524 * t5 + 3.79559 * t11 + t1 * t16 - 0.4318 * t73 - c3 * t77 - s3 * t75) * c2;
       tau[1] = 0.04507992 * (t6 - t8) + 0.4318 * (c3 * t74 + s3 * t72) + 0.795057323 * qdd[1] + 1.638935762 * t9 + 3.79559 * t13 + 9.496868641825 * qd[1] + fc2 + t1 * t15 - 0.023751 * t5 - 0.1044 * t12 - 0.6903913435 * t4 - t14 * t2 - t76;
       tau[2] = 0.576873331938 * qdd[2] + 3.9804259903722 * qd[2] + fc3 - t76;
       tau[3] = 0.19079062612368 * qdd[3] + 0.411645229697152 * qd[3] + fc4 + t70;
@@ -855,7 +855,7 @@ extern "C" void puma560_improved_newton_euler_tau_batch_f(size_t count, const fl
       const float t75 = 0.0068208f * t24 + 0.32511985f * t23 + c4 * t69 + s4 * t71 - 0.15005f * t74 - 0.89133f * t36 - t17 * t40 - t19 * t39;
       const float t76 = 0.0047376f * t24 + 0.89133f * t35 + s4 * t69 + t19 * t38 - 0.0203f * t74 - 0.025375f * t37 - 0.35761985f * t22 - c4 * t71 - t18 * t40;
       const float t77 = 0.0068208f * t23 + 0.0203f * t73 + 0.025375f * t36 + 0.15005f * t72 + t17 * t38 + t18 * t39 + t70 - 0.001030225f * t24 - 0.0047376f * t22;
-      tau[0] = (0.03798072f * t5 + 0.1044f * t11 + c3 * t75 + t16 * t2 - 0.69039136f * qdd[1] - 1.6018612f * t4 - qd[1] * t15 - s3 * t77) * s2 + 3.9375722f * qdd[0] + 5.8018217f * qd[0] + fc1 - (0.0070992f * t4 + 0.023751f * qdd[1] + 0.04507992f * qd[1] * t2 + 1.6389358f * t10 + 3.2778716f * t5 + 3.79559f * t11 + t1 * t16 - 0.4318f * t73 - c3 * t77 - qd[1] * t14 - s3 * t75) * c2;
+      tau[0] = (0.03798072f * t5 + 0.1044f * t11 + c3 * t75 + t16 * t2 - 0.69039136f * qdd[1] - 1.6018612f * t4 - qd[1] * t15 - s3 * t77) * s2 + 3.9375722f * qdd[0] + 5.8018217f * qd[0] + fc1 - ((0.04507992f * t2 - t14) * qd[1] + 0.0070992f * t4 + 0.023751f * qdd[1] + 1.6389358f * t10 + 3.2778716f * t5 + 3.79559f * t11 + t1 * t16 - 0.4318f * t73 - c3 * t77 - s3 * t75) * c2;
       tau[1] = 0.04507992f * (t6 - t8) + 0.4318f * (c3 * t74 + s3 * t72) + 0.7950573f * qdd[1] + 1.6389358f * t9 + 3.79559f * t13 + 9.496869f * qd[1] + fc2 + t1 * t15 - 0.023751f * t5 - 0.1044f * t12 - 0.69039136f * t4 - t14 * t2 - t76;
       tau[2] = 0.5768733f * qdd[2] + 3.980426f * qd[2] + fc3 - t76;
       tau[3] = 0.19079062f * qdd[3] + 0.41164523f * qd[3] + fc4 + t70;

@@ -2,7 +2,7 @@
 // source       robots/puma560.toml  sha256 666a3639d66545de7728b40633bd81d5542231265d709b15e3ea8589745e492b
 // formulation  Newton-Euler in base coordinates (paper section IV): runtime/include/dyngen/newton_euler.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          554 mul, 392 add, 0 div, 5 sin, 5 cos
+// ops          553 mul, 392 add, 0 div, 5 sin, 5 cos
 // regenerate   dyngen generate robots/puma560.toml
 #include "puma560_dynamics.h"
 
@@ -115,7 +115,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 }  // namespace
 
 // tau = inverse dynamics by newton_euler (friction and rotor inertia included)
-// ops: 554 mul, 392 add, 0 div, 5 sin, 5 cos
+// ops: 553 mul, 392 add, 0 div, 5 sin, 5 cos
 extern "C" void puma560_newton_euler_tau(const double q[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -366,7 +366,7 @@ extern "C" void puma560_newton_euler_tau(const double q[6], const double qd[6], 
   const double t216 = t10 * t32 + t211 + t30 * t39 - qd[0] * t40 - qdd[0] * t9;
   const double t217 = qd[0] * t41 + qdd[0] * t8 + t212 - t10 * t31 - t29 * t39;
   const double t218 = t213 + t29 * t40 + t31 * t9 - t30 * t41 - t32 * t8;
-  tau[0] = 3.937572254267 * qdd[0] + 5.8018217679508 * qd[0] + fc1 + qdd[0] * t28 + t210 + t212 * t51 + t217 * t5 + t22 * t31 + t25 * t32 + t29 * t43 + t37 * t8 + t54 * t86 + t68 * t79 + t71 * t80 + t74 * t81 + t77 * t92 - t211 * t52 - t216 * t6 - t30 * t42 - t36 * t9 - t55 * t85 - t78 * t91;
+  tau[0] = (3.937572254267 + t28) * qdd[0] + 5.8018217679508 * qd[0] + fc1 + t210 + t212 * t51 + t217 * t5 + t22 * t31 + t25 * t32 + t29 * t43 + t37 * t8 + t54 * t86 + t68 * t79 + t71 * t80 + t74 * t81 + t77 * t92 - t211 * t52 - t216 * t6 - t30 * t42 - t36 * t9 - t55 * t85 - t78 * t91;
   tau[1] = 2.324814845 * qdd[1] + 9.496868641825 * qd[1] + fc2 - (qd[0] * t42 + qdd[0] * t27 + t10 * t36 + t21 * t31 + t215 + t216 * t7 + t24 * t32 - t218 * t5 - t29 * t44 - t38 * t8) * c1 - (qd[0] * t43 + t10 * t37 + t217 * t7 - qdd[0] * t26 - t20 * t31 - t214 - t218 * t6 - t23 * t32 - t30 * t44 - t38 * t9) * s1;
   tau[2] = 0.576873331938 * qdd[2] + 3.9804259903722 * qd[2] + fc3 + s1 * t214 - c1 * t215;
   tau[3] = 0.19079062612368 * qdd[3] + 0.411645229697152 * qd[3] + fc4 + t208 * t48 + t209 * t49 + t210 * t50;
@@ -375,7 +375,7 @@ extern "C" void puma560_newton_euler_tau(const double q[6], const double qd[6], 
 }
 
 // tau = inverse dynamics by newton_euler (friction and rotor inertia included)
-// ops: 554 mul, 392 add, 0 div, 5 sin, 5 cos
+// ops: 553 mul, 392 add, 0 div, 5 sin, 5 cos
 extern "C" void puma560_newton_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -623,7 +623,7 @@ extern "C" void puma560_newton_euler_tau_f(const float q[6], const float qd[6], 
   const float t216 = t10 * t32 + t211 + t30 * t39 - qd[0] * t40 - qdd[0] * t9;
   const float t217 = qd[0] * t41 + qdd[0] * t8 + t212 - t10 * t31 - t29 * t39;
   const float t218 = t213 + t29 * t40 + t31 * t9 - t30 * t41 - t32 * t8;
-  tau[0] = 3.9375722f * qdd[0] + 5.8018217f * qd[0] + fc1 + qdd[0] * t28 + t210 + t212 * t51 + t217 * t5 + t22 * t31 + t25 * t32 + t29 * t43 + t37 * t8 + t54 * t86 + t68 * t79 + t71 * t80 + t74 * t81 + t77 * t92 - t211 * t52 - t216 * t6 - t30 * t42 - t36 * t9 - t55 * t85 - t78 * t91;
+  tau[0] = (3.9375722f + t28) * qdd[0] + 5.8018217f * qd[0] + fc1 + t210 + t212 * t51 + t217 * t5 + t22 * t31 + t25 * t32 + t29 * t43 + t37 * t8 + t54 * t86 + t68 * t79 + t71 * t80 + t74 * t81 + t77 * t92 - t211 * t52 - t216 * t6 - t30 * t42 - t36 * t9 - t55 * t85 - t78 * t91;
   tau[1] = 2.3248148f * qdd[1] + 9.496869f * qd[1] + fc2 - (qd[0] * t42 + qdd[0] * t27 + t10 * t36 + t21 * t31 + t215 + t216 * t7 + t24 * t32 - t218 * t5 - t29 * t44 - t38 * t8) * c1 - (qd[0] * t43 + t10 * t37 + t217 * t7 - qdd[0] * t26 - t20 * t31 - t214 - t218 * t6 - t23 * t32 - t30 * t44 - t38 * t9) * s1;
   tau[2] = 0.5768733f * qdd[2] + 3.980426f * qd[2] + fc3 + s1 * t214 - c1 * t215;
   tau[3] = 0.19079062f * qdd[3] + 0.41164523f * qd[3] + fc4 + t208 * t48 + t209 * t49 + t210 * t50;
@@ -632,7 +632,7 @@ extern "C" void puma560_newton_euler_tau_f(const float q[6], const float qd[6], 
 }
 
 // tau = inverse dynamics by newton_euler (friction and rotor inertia included)
-// ops: 554 mul, 392 add, 0 div, 0 sin, 0 cos
+// ops: 553 mul, 392 add, 0 div, 0 sin, 0 cos
 extern "C" void puma560_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)s;
   (void)c;
@@ -881,7 +881,7 @@ extern "C" void puma560_newton_euler_tau_sc(const double s[6], const double c[6]
   const double t216 = t10 * t32 + t211 + t30 * t39 - qd[0] * t40 - qdd[0] * t9;
   const double t217 = qd[0] * t41 + qdd[0] * t8 + t212 - t10 * t31 - t29 * t39;
   const double t218 = t213 + t29 * t40 + t31 * t9 - t30 * t41 - t32 * t8;
-  tau[0] = 3.937572254267 * qdd[0] + 5.8018217679508 * qd[0] + fc1 + qdd[0] * t28 + t210 + t212 * t51 + t217 * t5 + t22 * t31 + t25 * t32 + t29 * t43 + t37 * t8 + t54 * t86 + t68 * t79 + t71 * t80 + t74 * t81 + t77 * t92 - t211 * t52 - t216 * t6 - t30 * t42 - t36 * t9 - t55 * t85 - t78 * t91;
+  tau[0] = (3.937572254267 + t28) * qdd[0] + 5.8018217679508 * qd[0] + fc1 + t210 + t212 * t51 + t217 * t5 + t22 * t31 + t25 * t32 + t29 * t43 + t37 * t8 + t54 * t86 + t68 * t79 + t71 * t80 + t74 * t81 + t77 * t92 - t211 * t52 - t216 * t6 - t30 * t42 - t36 * t9 - t55 * t85 - t78 * t91;
   tau[1] = 2.324814845 * qdd[1] + 9.496868641825 * qd[1] + fc2 - (qd[0] * t42 + qdd[0] * t27 + t10 * t36 + t21 * t31 + t215 + t216 * t7 + t24 * t32 - t218 * t5 - t29 * t44 - t38 * t8) * c1 - (qd[0] * t43 + t10 * t37 + t217 * t7 - qdd[0] * t26 - t20 * t31 - t214 - t218 * t6 - t23 * t32 - t30 * t44 - t38 * t9) * s1;
   tau[2] = 0.576873331938 * qdd[2] + 3.9804259903722 * qd[2] + fc3 + s1 * t214 - c1 * t215;
   tau[3] = 0.19079062612368 * qdd[3] + 0.411645229697152 * qd[3] + fc4 + t208 * t48 + t209 * t49 + t210 * t50;
@@ -890,7 +890,7 @@ extern "C" void puma560_newton_euler_tau_sc(const double s[6], const double c[6]
 }
 
 // tau = inverse dynamics by newton_euler (friction and rotor inertia included)
-// ops: 554 mul, 392 add, 0 div, 0 sin, 0 cos
+// ops: 553 mul, 392 add, 0 div, 0 sin, 0 cos
 extern "C" void puma560_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)s;
   (void)c;
@@ -1139,7 +1139,7 @@ extern "C" void puma560_newton_euler_tau_sc_f(const float s[6], const float c[6]
   const float t216 = t10 * t32 + t211 + t30 * t39 - qd[0] * t40 - qdd[0] * t9;
   const float t217 = qd[0] * t41 + qdd[0] * t8 + t212 - t10 * t31 - t29 * t39;
   const float t218 = t213 + t29 * t40 + t31 * t9 - t30 * t41 - t32 * t8;
-  tau[0] = 3.9375722f * qdd[0] + 5.8018217f * qd[0] + fc1 + qdd[0] * t28 + t210 + t212 * t51 + t217 * t5 + t22 * t31 + t25 * t32 + t29 * t43 + t37 * t8 + t54 * t86 + t68 * t79 + t71 * t80 + t74 * t81 + t77 * t92 - t211 * t52 - t216 * t6 - t30 * t42 - t36 * t9 - t55 * t85 - t78 * t91;
+  tau[0] = (3.9375722f + t28) * qdd[0] + 5.8018217f * qd[0] + fc1 + t210 + t212 * t51 + t217 * t5 + t22 * t31 + t25 * t32 + t29 * t43 + t37 * t8 + t54 * t86 + t68 * t79 + t71 * t80 + t74 * t81 + t77 * t92 - t211 * t52 - t216 * t6 - t30 * t42 - t36 * t9 - t55 * t85 - t78 * t91;
   tau[1] = 2.3248148f * qdd[1] + 9.496869f * qd[1] + fc2 - (qd[0] * t42 + qdd[0] * t27 + t10 * t36 + t21 * t31 + t215 + t216 * t7 + t24 * t32 - t218 * t5 - t29 * t44 - t38 * t8) * c1 - (qd[0] * t43 + t10 * t37 + t217 * t7 - qdd[0] * t26 - t20 * t31 - t214 - t218 * t6 - t23 * t32 - t30 * t44 - t38 * t9) * s1;
   tau[2] = 0.5768733f * qdd[2] + 3.980426f * qd[2] + fc3 + s1 * t214 - c1 * t215;
   tau[3] = 0.19079062f * qdd[3] + 0.41164523f * qd[3] + fc4 + t208 * t48 + t209 * t49 + t210 * t50;

@@ -2,7 +2,7 @@
 // source       robots/puma560_mdh.toml  sha256 c79cdb619295bcb23f7e1db2f4e7faa9af6bb996b23f8dec155f4dce02c4f45f
 // formulation  h(q, qd), g(q), C(q, qd): runtime/include/dyngen/bias_forces.hpp, inverse_dynamics_derivatives.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          201 mul, 151 add, 0 div, 4 sin, 4 cos
+// ops          191 mul, 132 add, 0 div, 4 sin, 4 cos
 // regenerate   dyngen generate robots/puma560_mdh.toml
 #include "puma560_mdh_dynamics.h"
 
@@ -115,7 +115,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 }  // namespace
 
 // h(q, qd): Coriolis and centrifugal torques of the rigid bodies (no gravity, no friction), by the improved Newton-Euler at qdd = 0
-// ops: 201 mul, 151 add, 0 div, 4 sin, 4 cos
+// ops: 191 mul, 132 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_mdh_coriolis_centrifugal(const double q[6], const double qd[6], double* DYNGEN_RESTRICT h /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -131,102 +131,84 @@ extern "C" void puma560_mdh_coriolis_centrifugal(const double q[6], const double
   const double s5 = trig_s[3];
   const double c5 = trig_c[3];
   // ---- link 2, forward, V.1-V.8 ----
-  const double t1 = -qd[0] * s2;
-  const double t2 = -c2 * qd[0];
-  const double t3 = -qd[0] * qd[1];
-  const double t4 = c2 * t3;
-  const double t5 = -s2 * t3;
-  const double t6 = qd[1] * qd[1];
-  const double t7 = t2 * t2;
-  const double t8 = t1 * t1;
-  const double t9 = t6 + t7 + t8;
-  const double t10 = t8 - t9;
-  const double t11 = t1 * t2;
-  const double t12 = qd[1] * t1;
-  const double t13 = t12 - t5;
-  const double t14 = qd[1] * t2;
-  const double t15 = 0.2435 * (t12 + t5) + 0.4318 * t10;
-  const double t16 = 0.2435 * (t14 - t4) + 0.4318 * t11;
-  const double t17 = 0.2435 * (t6 - t9) + 0.4318 * t13;
-  const double t18 = 0.03798072 * t2 + 0.233911466 * qd[1] - 1.601861202 * t1;
-  const double t19 = 0.0016704 * qd[1] + 0.03798072 * t1 - 3.277871524 * t2;
-  const double t20 = 0.0016704 * t2 + 0.233911466 * t1 - 1.529757522 * qd[1];
+  const double t1 = c2 * qd[0];
+  const double t2 = qd[0] * s2;
+  const double t3 = t1 * t1;
+  const double t4 = t2 * t2;
+  const double t5 = qd[1] * qd[1] + t3 + t4;
+  const double t6 = t4 - t5;
+  const double t7 = t1 * t2;
+  const double t8 = 0.2435 * (qd[1] * qd[1] - t5) - 0.8636 * qd[1] * t2;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t21 = qd[1] + qd[2];
-  const double t22 = c3 * t1 + s3 * t2;
-  const double t23 = s3 * t1 - c3 * t2;
-  const double t24 = qd[2] * t2 + t4;
-  const double t25 = t5 - qd[2] * t1;
-  const double t26 = c3 * t24 + s3 * t25;
-  const double t27 = s3 * t24 - c3 * t25;
-  const double t28 = t23 * t23;
-  const double t29 = t21 * t21;
-  const double t30 = t22 * t22;
-  const double t31 = t28 + t29 + t30;
-  const double t32 = t30 - t31;
-  const double t33 = t21 * t22;
-  const double t34 = t27 + t33;
-  const double t35 = t22 * t23;
-  const double t36 = t21 * t23;
-  const double t37 = 0.0934 * (t27 - t33) + c3 * t15 + s3 * t16 - 0.0203 * t32;
-  const double t38 = t17 - 0.0203 * t34 - 0.0934 * (t29 - t31);
-  const double t39 = s3 * t15 - 0.0203 * t35 - 0.0934 * (t26 + t36) - c3 * t16;
-  const double t40 = 0.299575024 * t22 - 0.0068208 * t23;
-  const double t41 = 0.312075024 * t21 - 0.004704 * t23;
-  const double t42 = -(0.001030225 * t23 + 0.004704 * t21 + 0.0068208 * t22);
+  const double t9 = qd[1] + qd[2];
+  const double t10 = -(c2 * s3 + c3 * s2) * qd[0];
+  const double t11 = t10 * t9;
+  const double t12 = s4 * t10;
+  const double t13 = c4 * t10;
+  const double t14 = (c2 * c3 - s2 * s3) * qd[0];
+  const double t15 = -(qd[1] + qd[2]) * t1;
+  const double t16 = (qd[1] + qd[2]) * t2;
+  const double t17 = c3 * t15 + s3 * t16;
+  const double t18 = s3 * t15 - c3 * t16;
+  const double t19 = t10 * t10 + t14 * t14 + t9 * t9;
+  const double t20 = t10 * t10 - t19;
+  const double t21 = t11 + t18;
+  const double t22 = 0.4318 * (c3 * t6 + s3 * t7) - 0.0203 * t20 - 0.0934 * (t11 - t18);
+  const double t23 = 0.0934 * (t19 - t9 * t9) + t8 - 0.0203 * t21;
+  const double t24 = -(0.0934 * ((0.21734475374732334 * t10 + t9) * t14 + t17) + 0.4318 * (c3 * t7 - s3 * t6));
+  const double t25 = 0.299575024 * t10 - 0.0068208 * t14;
+  const double t26 = 0.312075024 * t9 - 0.004704 * t14;
+  const double t27 = -(0.001030225 * t14 + 0.004704 * t9 + 0.0068208 * t10);
   // ---- link 4, forward, V.1-V.8 ----
-  const double t43 = qd[3] + t23;
-  const double t44 = c4 * t22 + s4 * t21;
-  const double t45 = c4 * t21 - s4 * t22;
-  const double t46 = qd[3] * t22;
-  const double t47 = qd[3] * t21 + t26;
-  const double t48 = c4 * t47 - s4 * t46;
-  const double t49 = -(c4 * t46 + s4 * t47);
-  const double t50 = 3e-04 * t44;
-  const double t51 = -0.0016 * t43;
+  const double t28 = qd[3] + t14;
+  const double t29 = s4 * t9 + t13;
+  const double t30 = t28 * t29;
+  const double t31 = c4 * t9 - t12;
+  const double t32 = t28 * t31;
+  const double t33 = qd[3] * t9 + t17;
+  const double t34 = c4 * t33 - qd[3] * t12;
+  const double t35 = -(qd[3] * t13 + s4 * t33);
   // ---- link 5, forward, V.1-V.8 ----
-  const double t52 = qd[4] + t45;
-  const double t53 = c5 * t44 - s5 * t43;
-  const double t54 = c5 * t43 + s5 * t44;
-  const double t55 = t48 - qd[4] * t43;
-  const double t56 = -(qd[4] * t44 + t27);
-  const double t57 = c5 * t55 + s5 * t56;
-  const double t58 = 0.00288 * (t49 + t53 * t54);
-  const double t59 = 0.00288 * (t52 * t54 - t57);
-  const double t60 = -(0.00288 * (t52 * t52 + t53 * t53));
-  const double t61 = 0.00024216 * t53;
-  const double t62 = 0.00064216 * t52;
+  const double t36 = qd[4] + t31;
+  const double t37 = c5 * t29 - s5 * t28;
+  const double t38 = c5 * t28 + s5 * t29;
+  const double t39 = t34 - qd[4] * t28;
+  const double t40 = -(qd[4] * t29 + t18);
+  const double t41 = c5 * t39 + s5 * t40;
+  const double t42 = s5 * t39 - c5 * t40;
+  const double t43 = t35 + t37 * t38;
+  const double t44 = t36 * t38 - t41;
+  const double t45 = -(t36 * t36 + t37 * t37);
   // ---- link 6, forward, V.1-V.8 ----
-  const double t63 = 4e-05 * (qd[5] + t54);
-  const double t64 = -(4e-05 * (c5 * t56 - s5 * t55));
+  const double t46 = qd[5] + t38;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t65 = 0.00024216 * t57 + t52 * t63 - 0.001247328 * (t43 * t45 - t48) - 0.00288 * (c4 * t38 - s4 * t37) - t54 * t62;
-  const double t66 = 0.00064216 * t49 + 0.00288 * (0.4331 * (t43 * t44 + t49) + c4 * t37 + s4 * t38) * c5 + t54 * t61 - 0.001247328 * (2.3089355806972987 * t39 - t44 * t44 - t45 * t45) * s5 - t53 * t63;
-  const double t67 = t53 * t62 + t64 - t52 * t61;
+  const double t47 = 0.00024216 * t41 + 0.00064216 * (0.062289772019434406 * t46 - t38) * t36 - 0.001247328 * (t32 - t34) - 0.00288 * (c4 * t23 - s4 * t22);
+  const double t48 = 0.00064216 * t35 + 0.00288 * (0.4331 * (t30 + t35) + c4 * t22 + s4 * t23) * c5 - 0.00024216 * (0.16518004625041294 * t46 - t38) * t37 - 0.001247328 * (2.3089355806972987 * t24 - t29 * t29 - t31 * t31) * s5;
+  const double t49 = 4e-04 * t36 * t37 + 4e-05 * t42;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t68 = c5 * t58 + s5 * t60;
-  const double t69 = 3e-04 * t48 + c5 * t65 + s5 * t67 - 0.4331 * t59 - t45 * t51;
-  const double t70 = s5 * t65 + t45 * t50 - 0.0016 * t27 - c5 * t67;
-  const double t71 = 0.4331 * t68 + t43 * t50 + t44 * t51 + t66;
+  const double t50 = 0.00288 * (c5 * t43 + s5 * t45);
+  const double t51 = 0.0016 * t32 + 3e-04 * t34 + c5 * t47 + s5 * t49 - 0.001247328 * t44;
+  const double t52 = 3e-04 * t29 * t31 + s5 * t47 - 0.0016 * t18 - c5 * t49;
+  const double t53 = 0.4331 * t50 + t48 - 0.0013 * t30;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t72 = 0.861795 * t35 + c4 * t68 - 0.025375 * t32 - s4 * t59;
-  const double t73 = c4 * t59 + s4 * t68 - 0.025375 * t34 - 0.861795 * (t26 - t36);
-  const double t74 = 0.861795 * (t28 - t31) + c5 * t60 - 0.025375 * t35 - s5 * t58;
-  const double t75 = 0.299575024 * t26 + c4 * t69 + t21 * t42 - 0.0068208 * t27 - 0.0934 * t74 - 0.861795 * t38 - s4 * t71 - t23 * t41;
-  const double t76 = 0.0203 * t74 + 0.025375 * t39 + 0.861795 * t37 + c4 * t71 + s4 * t69 + t23 * t40 - 0.004704 * t27 - t22 * t42;
-  const double t77 = 0.0934 * t72 + t22 * t41 - 0.001030225 * t27 - 0.0068208 * t26 - 0.0203 * t73 - 0.025375 * t38 - t21 * t40 - t70;
+  const double t54 = 0.861795 * t10 * t14 + c4 * t50 - 0.00288 * s4 * t44 - 0.025375 * t20;
+  const double t55 = 0.00288 * c4 * t44 + 0.861795 * (t14 * t9 - t17) + s4 * t50 - 0.025375 * t21;
+  const double t56 = 0.00288 * (c5 * t45 - s5 * t43) - 0.861795 * ((0.029444357416787054 * t10 - t14) * t14 + t19);
+  const double t57 = 0.299575024 * t17 + c4 * t51 + t27 * t9 - 0.0068208 * t18 - 0.0934 * t56 - 0.861795 * t23 - s4 * t53 - t14 * t26;
+  const double t58 = 0.0203 * t56 + 0.025375 * t24 + 0.861795 * t22 + c4 * t53 + s4 * t51 + t14 * t25 - 0.004704 * t18 - t10 * t27;
+  const double t59 = 0.0934 * t54 + t10 * t26 - 0.001030225 * t18 - 0.0068208 * t17 - 0.0203 * t55 - 0.025375 * t23 - t25 * t9 - t52;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t78 = 0.1044 * (t7 - t9) + 3.79559 * t11 + s3 * t72 - c3 * t74;
-  h[0] = (0.0070992 * t4 + 0.04507992 * t14 + 0.4318 * t73 + 1.638935762 * t13 + 3.277871524 * t5 + 3.79559 * t17 + c3 * t77 + t1 * t20 - 0.0254214 * t11 - 0.2435 * (c3 * t72 + s3 * t74) - 0.924226165 * t10 - qd[1] * t18 - s3 * t75) * c2 - (0.03798072 * t5 + 0.1044 * t17 + c3 * t75 + s3 * t77 + t2 * t20 - 0.2435 * t78 - 1.601861202 * t4 - qd[1] * t19) * s2;
-  h[1] = 0.0016704 * t5 + 0.233911466 * t4 + 0.4318 * t78 + 3.79559 * t16 + t1 * t19 + t76 - 0.1044 * t15 - t18 * t2;
-  h[2] = t76;
-  h[3] = -t70;
-  h[4] = t66;
-  h[5] = t64;
+  const double t60 = 0.1044 * (t3 - t5) + 3.79559 * t7 + s3 * t54 - c3 * t56;
+  h[0] = (0.07596144 * (0.02199010445299615 * qd[1] - t2) * qd[1] + 0.2435 * t60 - 0.1044 * t8 - c3 * t57 - s3 * t59) * s2 - ((0.2435 * t54 - t59) * c3 + (0.2435 * t56 + t57) * s3 + 0.07414912 * (0.3428415603583697 * (0.5585215605749486 * qd[1] + t2) * c2 - qd[1] * s2) * qd[0] + 0.233911466 * qd[1] * qd[1] + 0.924226165 * t6 - 0.4318 * t55 - 3.79559 * t8) * c2;
+  h[1] = 0.4318 * t60 + 1.638935762 * t7 + 1.676010322 * ((0.04532277576271395 * s2 - c2) * s2 - 0.022661387881356975) * qd[0] * qd[0] + t58 - 0.04507992 * t6;
+  h[2] = t58;
+  h[3] = -t52;
+  h[4] = t48;
+  h[5] = 4e-05 * t42;
 }
 
 // h(q, qd): Coriolis and centrifugal torques of the rigid bodies (no gravity, no friction), by the improved Newton-Euler at qdd = 0
-// ops: 201 mul, 151 add, 0 div, 4 sin, 4 cos
+// ops: 191 mul, 132 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_mdh_coriolis_centrifugal_f(const float q[6], const float qd[6], float* DYNGEN_RESTRICT h /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -239,102 +221,84 @@ extern "C" void puma560_mdh_coriolis_centrifugal_f(const float q[6], const float
   const float s5 = std::sin(q[4]);
   const float c5 = std::cos(q[4]);
   // ---- link 2, forward, V.1-V.8 ----
-  const float t1 = -qd[0] * s2;
-  const float t2 = -c2 * qd[0];
-  const float t3 = -qd[0] * qd[1];
-  const float t4 = c2 * t3;
-  const float t5 = -s2 * t3;
-  const float t6 = qd[1] * qd[1];
-  const float t7 = t2 * t2;
-  const float t8 = t1 * t1;
-  const float t9 = t6 + t7 + t8;
-  const float t10 = t8 - t9;
-  const float t11 = t1 * t2;
-  const float t12 = qd[1] * t1;
-  const float t13 = t12 - t5;
-  const float t14 = qd[1] * t2;
-  const float t15 = 0.2435f * (t12 + t5) + 0.4318f * t10;
-  const float t16 = 0.2435f * (t14 - t4) + 0.4318f * t11;
-  const float t17 = 0.2435f * (t6 - t9) + 0.4318f * t13;
-  const float t18 = 0.03798072f * t2 + 0.23391147f * qd[1] - 1.6018612f * t1;
-  const float t19 = 0.0016704f * qd[1] + 0.03798072f * t1 - 3.2778716f * t2;
-  const float t20 = 0.0016704f * t2 + 0.23391147f * t1 - 1.5297575f * qd[1];
+  const float t1 = c2 * qd[0];
+  const float t2 = qd[0] * s2;
+  const float t3 = t1 * t1;
+  const float t4 = t2 * t2;
+  const float t5 = qd[1] * qd[1] + t3 + t4;
+  const float t6 = t4 - t5;
+  const float t7 = t1 * t2;
+  const float t8 = 0.2435f * (qd[1] * qd[1] - t5) - 0.8636f * qd[1] * t2;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t21 = qd[1] + qd[2];
-  const float t22 = c3 * t1 + s3 * t2;
-  const float t23 = s3 * t1 - c3 * t2;
-  const float t24 = qd[2] * t2 + t4;
-  const float t25 = t5 - qd[2] * t1;
-  const float t26 = c3 * t24 + s3 * t25;
-  const float t27 = s3 * t24 - c3 * t25;
-  const float t28 = t23 * t23;
-  const float t29 = t21 * t21;
-  const float t30 = t22 * t22;
-  const float t31 = t28 + t29 + t30;
-  const float t32 = t30 - t31;
-  const float t33 = t21 * t22;
-  const float t34 = t27 + t33;
-  const float t35 = t22 * t23;
-  const float t36 = t21 * t23;
-  const float t37 = 0.0934f * (t27 - t33) + c3 * t15 + s3 * t16 - 0.0203f * t32;
-  const float t38 = t17 - 0.0203f * t34 - 0.0934f * (t29 - t31);
-  const float t39 = s3 * t15 - 0.0203f * t35 - 0.0934f * (t26 + t36) - c3 * t16;
-  const float t40 = 0.29957503f * t22 - 0.0068208f * t23;
-  const float t41 = 0.31207502f * t21 - 0.004704f * t23;
-  const float t42 = -(0.001030225f * t23 + 0.004704f * t21 + 0.0068208f * t22);
+  const float t9 = qd[1] + qd[2];
+  const float t10 = -(c2 * s3 + c3 * s2) * qd[0];
+  const float t11 = t10 * t9;
+  const float t12 = s4 * t10;
+  const float t13 = c4 * t10;
+  const float t14 = (c2 * c3 - s2 * s3) * qd[0];
+  const float t15 = -(qd[1] + qd[2]) * t1;
+  const float t16 = (qd[1] + qd[2]) * t2;
+  const float t17 = c3 * t15 + s3 * t16;
+  const float t18 = s3 * t15 - c3 * t16;
+  const float t19 = t10 * t10 + t14 * t14 + t9 * t9;
+  const float t20 = t10 * t10 - t19;
+  const float t21 = t11 + t18;
+  const float t22 = 0.4318f * (c3 * t6 + s3 * t7) - 0.0203f * t20 - 0.0934f * (t11 - t18);
+  const float t23 = 0.0934f * (t19 - t9 * t9) + t8 - 0.0203f * t21;
+  const float t24 = -(0.0934f * ((0.21734476f * t10 + t9) * t14 + t17) + 0.4318f * (c3 * t7 - s3 * t6));
+  const float t25 = 0.29957503f * t10 - 0.0068208f * t14;
+  const float t26 = 0.31207502f * t9 - 0.004704f * t14;
+  const float t27 = -(0.001030225f * t14 + 0.004704f * t9 + 0.0068208f * t10);
   // ---- link 4, forward, V.1-V.8 ----
-  const float t43 = qd[3] + t23;
-  const float t44 = c4 * t22 + s4 * t21;
-  const float t45 = c4 * t21 - s4 * t22;
-  const float t46 = qd[3] * t22;
-  const float t47 = qd[3] * t21 + t26;
-  const float t48 = c4 * t47 - s4 * t46;
-  const float t49 = -(c4 * t46 + s4 * t47);
-  const float t50 = 3e-04f * t44;
-  const float t51 = -0.0016f * t43;
+  const float t28 = qd[3] + t14;
+  const float t29 = s4 * t9 + t13;
+  const float t30 = t28 * t29;
+  const float t31 = c4 * t9 - t12;
+  const float t32 = t28 * t31;
+  const float t33 = qd[3] * t9 + t17;
+  const float t34 = c4 * t33 - qd[3] * t12;
+  const float t35 = -(qd[3] * t13 + s4 * t33);
   // ---- link 5, forward, V.1-V.8 ----
-  const float t52 = qd[4] + t45;
-  const float t53 = c5 * t44 - s5 * t43;
-  const float t54 = c5 * t43 + s5 * t44;
-  const float t55 = t48 - qd[4] * t43;
-  const float t56 = -(qd[4] * t44 + t27);
-  const float t57 = c5 * t55 + s5 * t56;
-  const float t58 = 0.00288f * (t49 + t53 * t54);
-  const float t59 = 0.00288f * (t52 * t54 - t57);
-  const float t60 = -(0.00288f * (t52 * t52 + t53 * t53));
-  const float t61 = 0.00024216f * t53;
-  const float t62 = 0.00064216f * t52;
+  const float t36 = qd[4] + t31;
+  const float t37 = c5 * t29 - s5 * t28;
+  const float t38 = c5 * t28 + s5 * t29;
+  const float t39 = t34 - qd[4] * t28;
+  const float t40 = -(qd[4] * t29 + t18);
+  const float t41 = c5 * t39 + s5 * t40;
+  const float t42 = s5 * t39 - c5 * t40;
+  const float t43 = t35 + t37 * t38;
+  const float t44 = t36 * t38 - t41;
+  const float t45 = -(t36 * t36 + t37 * t37);
   // ---- link 6, forward, V.1-V.8 ----
-  const float t63 = 4e-05f * (qd[5] + t54);
-  const float t64 = -(4e-05f * (c5 * t56 - s5 * t55));
+  const float t46 = qd[5] + t38;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t65 = 0.00024216f * t57 + t52 * t63 - 0.001247328f * (t43 * t45 - t48) - 0.00288f * (c4 * t38 - s4 * t37) - t54 * t62;
-  const float t66 = 0.00064216f * t49 + 0.00288f * (0.4331f * (t43 * t44 + t49) + c4 * t37 + s4 * t38) * c5 + t54 * t61 - 0.001247328f * (2.3089356f * t39 - t44 * t44 - t45 * t45) * s5 - t53 * t63;
-  const float t67 = t53 * t62 + t64 - t52 * t61;
+  const float t47 = 0.00024216f * t41 + 0.00064216f * (0.06228977f * t46 - t38) * t36 - 0.001247328f * (t32 - t34) - 0.00288f * (c4 * t23 - s4 * t22);
+  const float t48 = 0.00064216f * t35 + 0.00288f * (0.4331f * (t30 + t35) + c4 * t22 + s4 * t23) * c5 - 0.00024216f * (0.16518004f * t46 - t38) * t37 - 0.001247328f * (2.3089356f * t24 - t29 * t29 - t31 * t31) * s5;
+  const float t49 = 4e-04f * t36 * t37 + 4e-05f * t42;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t68 = c5 * t58 + s5 * t60;
-  const float t69 = 3e-04f * t48 + c5 * t65 + s5 * t67 - 0.4331f * t59 - t45 * t51;
-  const float t70 = s5 * t65 + t45 * t50 - 0.0016f * t27 - c5 * t67;
-  const float t71 = 0.4331f * t68 + t43 * t50 + t44 * t51 + t66;
+  const float t50 = 0.00288f * (c5 * t43 + s5 * t45);
+  const float t51 = 0.0016f * t32 + 3e-04f * t34 + c5 * t47 + s5 * t49 - 0.001247328f * t44;
+  const float t52 = 3e-04f * t29 * t31 + s5 * t47 - 0.0016f * t18 - c5 * t49;
+  const float t53 = 0.4331f * t50 + t48 - 0.0013f * t30;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t72 = 0.861795f * t35 + c4 * t68 - 0.025375f * t32 - s4 * t59;
-  const float t73 = c4 * t59 + s4 * t68 - 0.025375f * t34 - 0.861795f * (t26 - t36);
-  const float t74 = 0.861795f * (t28 - t31) + c5 * t60 - 0.025375f * t35 - s5 * t58;
-  const float t75 = 0.29957503f * t26 + c4 * t69 + t21 * t42 - 0.0068208f * t27 - 0.0934f * t74 - 0.861795f * t38 - s4 * t71 - t23 * t41;
-  const float t76 = 0.0203f * t74 + 0.025375f * t39 + 0.861795f * t37 + c4 * t71 + s4 * t69 + t23 * t40 - 0.004704f * t27 - t22 * t42;
-  const float t77 = 0.0934f * t72 + t22 * t41 - 0.001030225f * t27 - 0.0068208f * t26 - 0.0203f * t73 - 0.025375f * t38 - t21 * t40 - t70;
+  const float t54 = 0.861795f * t10 * t14 + c4 * t50 - 0.00288f * s4 * t44 - 0.025375f * t20;
+  const float t55 = 0.00288f * c4 * t44 + 0.861795f * (t14 * t9 - t17) + s4 * t50 - 0.025375f * t21;
+  const float t56 = 0.00288f * (c5 * t45 - s5 * t43) - 0.861795f * ((0.029444357f * t10 - t14) * t14 + t19);
+  const float t57 = 0.29957503f * t17 + c4 * t51 + t27 * t9 - 0.0068208f * t18 - 0.0934f * t56 - 0.861795f * t23 - s4 * t53 - t14 * t26;
+  const float t58 = 0.0203f * t56 + 0.025375f * t24 + 0.861795f * t22 + c4 * t53 + s4 * t51 + t14 * t25 - 0.004704f * t18 - t10 * t27;
+  const float t59 = 0.0934f * t54 + t10 * t26 - 0.001030225f * t18 - 0.0068208f * t17 - 0.0203f * t55 - 0.025375f * t23 - t25 * t9 - t52;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t78 = 0.1044f * (t7 - t9) + 3.79559f * t11 + s3 * t72 - c3 * t74;
-  h[0] = (0.0070992f * t4 + 0.04507992f * t14 + 0.4318f * t73 + 1.6389358f * t13 + 3.2778716f * t5 + 3.79559f * t17 + c3 * t77 + t1 * t20 - 0.0254214f * t11 - 0.2435f * (c3 * t72 + s3 * t74) - 0.92422616f * t10 - qd[1] * t18 - s3 * t75) * c2 - (0.03798072f * t5 + 0.1044f * t17 + c3 * t75 + s3 * t77 + t2 * t20 - 0.2435f * t78 - 1.6018612f * t4 - qd[1] * t19) * s2;
-  h[1] = 0.0016704f * t5 + 0.23391147f * t4 + 0.4318f * t78 + 3.79559f * t16 + t1 * t19 + t76 - 0.1044f * t15 - t18 * t2;
-  h[2] = t76;
-  h[3] = -t70;
-  h[4] = t66;
-  h[5] = t64;
+  const float t60 = 0.1044f * (t3 - t5) + 3.79559f * t7 + s3 * t54 - c3 * t56;
+  h[0] = (0.07596144f * (0.021990104f * qd[1] - t2) * qd[1] + 0.2435f * t60 - 0.1044f * t8 - c3 * t57 - s3 * t59) * s2 - ((0.2435f * t54 - t59) * c3 + (0.2435f * t56 + t57) * s3 + 0.07414912f * (0.34284157f * (0.55852157f * qd[1] + t2) * c2 - qd[1] * s2) * qd[0] + 0.23391147f * qd[1] * qd[1] + 0.92422616f * t6 - 0.4318f * t55 - 3.79559f * t8) * c2;
+  h[1] = 0.4318f * t60 + 1.6389358f * t7 + 1.6760104f * ((0.045322776f * s2 - c2) * s2 - 0.022661388f) * qd[0] * qd[0] + t58 - 0.04507992f * t6;
+  h[2] = t58;
+  h[3] = -t52;
+  h[4] = t48;
+  h[5] = 4e-05f * t42;
 }
 
 // g(q): the torques that hold the arm at rest, by the improved Newton-Euler
-// ops: 28 mul, 11 add, 0 div, 4 sin, 4 cos
+// ops: 25 mul, 11 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_mdh_gravity(const double q[6], double* DYNGEN_RESTRICT g /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   const double trig_q[4] = {q[1], q[2], q[3], q[4]};
@@ -352,20 +316,21 @@ extern "C" void puma560_mdh_gravity(const double q[6], double* DYNGEN_RESTRICT g
   const double s23 = c2 * s3 + c3 * s2;
   const double c23 = c2 * c3 - s2 * s3;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t1 = -0.028243152 * s23 * s4 * s5;
+  const double t1 = c23 * s5;
+  const double t2 = -0.028243152 * s23 * s4 * s5;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t2 = 0.028243152 * c23 * s4 * s5;
-  const double t3 = 0.24884374375 * c23 - 0.028243152 * (c23 * c4 * s5 + c5 * s23) - 8.45132193675 * s23;
-  g[0] = -((c3 * t1 + s3 * t2) * c2 + (c3 * t2 - s3 * t1) * s2);
-  g[1] = 1.02381426 * s2 + t3 - 37.2220226735 * c2;
-  g[2] = t3;
-  g[3] = -t1;
-  g[4] = -(0.028243152 * (c23 * s5 + c4 * c5 * s23));
+  const double t3 = 0.028243152 * s4 * t1;
+  const double t4 = -(0.028243152 * ((299.234375 + c5) * s23 - (8.81076388888889 - c4 * s5) * c23));
+  g[0] = -((c3 * t2 + s3 * t3) * c2 + (c3 * t3 - s3 * t2) * s2);
+  g[1] = 1.02381426 * s2 + t4 - 37.2220226735 * c2;
+  g[2] = t4;
+  g[3] = -t2;
+  g[4] = -(0.028243152 * (c4 * c5 * s23 + t1));
   g[5] = 0.0;
 }
 
 // g(q): the torques that hold the arm at rest, by the improved Newton-Euler
-// ops: 28 mul, 11 add, 0 div, 4 sin, 4 cos
+// ops: 25 mul, 11 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_mdh_gravity_f(const float q[6], float* DYNGEN_RESTRICT g /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   const float s2 = std::sin(q[1]);
@@ -380,20 +345,21 @@ extern "C" void puma560_mdh_gravity_f(const float q[6], float* DYNGEN_RESTRICT g
   const float s23 = c2 * s3 + c3 * s2;
   const float c23 = c2 * c3 - s2 * s3;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t1 = -0.028243152f * s23 * s4 * s5;
+  const float t1 = c23 * s5;
+  const float t2 = -0.028243152f * s23 * s4 * s5;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t2 = 0.028243152f * c23 * s4 * s5;
-  const float t3 = 0.24884374f * c23 - 0.028243152f * (c23 * c4 * s5 + c5 * s23) - 8.451322f * s23;
-  g[0] = -((c3 * t1 + s3 * t2) * c2 + (c3 * t2 - s3 * t1) * s2);
-  g[1] = 1.0238142f * s2 + t3 - 37.222023f * c2;
-  g[2] = t3;
-  g[3] = -t1;
-  g[4] = -(0.028243152f * (c23 * s5 + c4 * c5 * s23));
+  const float t3 = 0.028243152f * s4 * t1;
+  const float t4 = -(0.028243152f * ((299.23438f + c5) * s23 - (8.810764f - c4 * s5) * c23));
+  g[0] = -((c3 * t2 + s3 * t3) * c2 + (c3 * t3 - s3 * t2) * s2);
+  g[1] = 1.0238142f * s2 + t4 - 37.222023f * c2;
+  g[2] = t4;
+  g[3] = -t2;
+  g[4] = -(0.028243152f * (c4 * c5 * s23 + t1));
   g[5] = 0.0f;
 }
 
 // C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the analytical derivatives of the improved Newton-Euler in link frames (Carpentier & Mansard 2018)
-// ops: 529 mul, 372 add, 0 div, 5 sin, 5 cos
+// ops: 471 mul, 315 add, 0 div, 5 sin, 5 cos
 extern "C" void puma560_mdh_coriolis_matrix(const double q[6], const double qd[6], double* DYNGEN_RESTRICT C /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -410,296 +376,234 @@ extern "C" void puma560_mdh_coriolis_matrix(const double q[6], const double qd[6
   const double c5 = trig_c[3];
   const double s6 = trig_s[4];
   const double c6 = trig_c[4];
-  // ---- link 2, forward, V.1-V.8 ----
-  const double t1 = -qd[0] * s2;
-  const double t2 = -c2 * qd[0];
-  const double t3 = 0.116955733 * qd[1];
-  const double t4 = 0.01899036 * t2;
-  const double t5 = t3 + t4 - 0.800930601 * t1;
-  const double t6 = 0.0008352 * qd[1];
-  const double t7 = 0.01899036 * t1;
-  const double t8 = t6 + t7 - 1.638935762 * t2;
-  const double t9 = 0.0008352 * t2 + 0.116955733 * t1 - 0.764878761 * qd[1];
+  // ---- angle sums of parallel axes 2 and 3 ----
+  const double t1 = qd[1] * s3;
+  const double t2 = qd[1] * s2;
+  const double t3 = qd[0] * s2;
+  const double s23 = c2 * s3 + c3 * s2;
+  const double t4 = s23 * s4;
+  const double t5 = c4 * s23;
+  const double t6 = qd[0] * s23;
+  const double t7 = s4 * t6;
+  const double t8 = c4 * t6;
+  const double c23 = c2 * c3 - s2 * s3;
   // ---- link 3, forward, V.1-V.8 ----
+  const double t9 = c23 * qd[0];
   const double t10 = qd[1] + qd[2];
-  const double t11 = c3 * t1 + s3 * t2;
-  const double t12 = s3 * t1 - c3 * t2;
-  const double t13 = -0.0034104 * t12;
-  const double t14 = 0.149787512 * t11 + t13;
-  const double t15 = 0.156037512 * t10 - 0.002352 * t12;
-  const double t16 = -0.002352 * t10;
-  const double t17 = -0.0034104 * t11;
-  const double t18 = t16 + t17 - 0.0005151125 * t12;
+  const double t11 = s4 * t10;
+  const double t12 = s23 * t10;
+  const double t13 = c4 * t10;
+  const double t14 = c23 * t10;
+  const double t15 = -0.149787512 * (0.022768253203911952 * c23 + s23) * qd[0];
+  const double t16 = 0.156037512 * t10 - 0.002352 * t9;
+  const double t17 = -(0.002352 * t10 + 0.0034104 * (0.15104166666666666 * c23 - s23) * qd[0]);
   // ---- link 4, forward, V.1-V.8 ----
-  const double t19 = qd[3] + t12;
-  const double t20 = c4 * t11 + s4 * t10;
-  const double t21 = c4 * t10 - s4 * t11;
-  const double t22 = 0.00015 * t20;
-  const double t23 = -8e-04 * t19;
+  const double t18 = qd[3] + t9;
+  const double t19 = s4 * t18;
+  const double t20 = t18 * t5;
+  const double t21 = t11 - t8;
+  const double t22 = s4 * t21;
+  const double t23 = c4 * t21;
+  const double t24 = c23 * t21;
+  const double t25 = t13 + t7;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t24 = qd[4] + t21;
-  const double t25 = c5 * t20 - s5 * t19;
-  const double t26 = c5 * t19 + s5 * t20;
-  const double t27 = 0.00012108 * t25;
-  const double t28 = 0.00032108 * t24;
+  const double t26 = s4 * t25;
+  const double t27 = c4 * t25;
+  const double t28 = c23 * t25;
+  const double t29 = qd[4] + t25;
+  const double t30 = c5 * t29;
+  const double t31 = s5 * t29;
+  const double t32 = s4 * t31;
+  const double t33 = c4 * t31;
+  const double t34 = c5 * t21 - s5 * t18;
+  const double t35 = c5 * t34;
+  const double t36 = s5 * t34;
+  const double t37 = c5 * t18 + s5 * t21;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t29 = c6 * t25 + s6 * t24;
-  const double t30 = c6 * t24 - s6 * t25;
-  const double t31 = 2e-05 * (qd[5] + t26);
+  const double t38 = c5 * t37;
+  const double t39 = c4 * t37;
+  const double t40 = qd[5] + t37;
+  const double t41 = c6 * t34 + s6 * t29;
+  const double t42 = s6 * t41;
+  const double t43 = c6 * t41;
+  const double t44 = c6 * t29 - s6 * t34;
   // ---- link 1, backward, V.9-V.10 ----
-  const double t32 = -(c2 * s3 + c3 * s2);
-  const double t33 = c2 * c3 - s2 * s3;
-  const double t34 = -0.4318 * c2;
-  const double t35 = -0.2435 * s2;
-  const double t36 = -0.2435 * c2;
-  const double t37 = c3 * t36 - s3 * t35;
-  const double t38 = c3 * t35 + s3 * t36;
-  const double t39 = c4 * t32;
-  const double t40 = -s4 * t32;
-  const double t41 = 0.0934 * t33 + t37;
-  const double t42 = -(0.0203 * t33 + t34);
-  const double t43 = c5 * t39 - s5 * t33;
-  const double t44 = c5 * t33 + s5 * t39;
-  const double t45 = 0.4318 * s3;
-  const double t46 = -0.4318 * c3;
-  const double t47 = c5 * s4;
-  const double t48 = s4 * s5;
+  const double t45 = s6 * t44;
+  const double t46 = c6 * t44;
+  const double t47 = 0.4318 * c2 - 0.0203 * c23;
+  const double t48 = -(c23 * s5 + c5 * t5);
+  const double t49 = c23 * c5 - s5 * t5;
   // ---- link 2, d / dqd_k, forward ----
-  const double t49 = -c2 * qd[1];
-  const double t50 = qd[1] * s2;
-  const double t51 = -c2 * t2;
-  const double t52 = -s2 * t1;
-  const double t53 = 2.0 * (t51 + t52);
-  const double t54 = 2.0 * t52 - t53;
-  const double t55 = -(c2 * t1 + s2 * t2);
-  const double t56 = -2.0 * t50;
-  const double t57 = 0.4318 * t54;
-  const double t58 = 0.4318 * t55;
-  const double t59 = 0.4318 * t56 - 0.2435 * t53;
-  const double t60 = 0.800930601 * s2 - 0.01899036 * c2;
-  const double t61 = 1.638935762 * c2 - 0.01899036 * s2;
-  const double t62 = -(0.0008352 * c2 + 0.116955733 * s2);
+  const double t50 = -(2.0 * (qd[0] - s2 * t3));
+  const double t51 = 2.0 * c2 * t3;
   // ---- link 3, d / dqd_k, forward ----
-  const double t63 = t49 - c2 * qd[2];
-  const double t64 = qd[2] * s2 + t50;
-  const double t65 = c3 * t63 + s3 * t64;
-  const double t66 = s3 * t63 - c3 * t64;
-  const double t67 = t12 * t33;
-  const double t68 = t11 * t32;
-  const double t69 = 2.0 * (t67 + t68);
-  const double t70 = 2.0 * t68 - t69;
-  const double t71 = t10 * t32;
-  const double t72 = t66 + t71;
-  const double t73 = t11 * t33 + t12 * t32;
-  const double t74 = t10 * t33;
-  const double t75 = 0.0934 * (t66 - t71) + c3 * t57 + s3 * t58 - 0.0203 * t70;
-  const double t76 = 0.0934 * t69 + t59 - 0.0203 * t72;
-  const double t77 = s3 * t57 - 0.0203 * t73 - 0.0934 * (t65 + t74) - c3 * t58;
-  const double t78 = 0.149787512 * t32 - 0.0034104 * t33;
-  const double t79 = -0.002352 * t33;
-  const double t80 = -(0.0005151125 * t33 + 0.0034104 * t32);
+  const double t52 = -(qd[1] + qd[2]) * c2;
+  const double t53 = (qd[1] + qd[2]) * s2;
+  const double t54 = c3 * t52 + s3 * t53;
+  const double t55 = s3 * t52 - c3 * t53;
+  const double t56 = (c23 * c23 + s23 * s23) * qd[0];
+  const double t57 = 2.0 * (s23 * t6 - t56);
+  const double t58 = t55 - t12;
+  const double t59 = -2.0 * c23 * t6;
+  const double t60 = 0.0934 * (t12 + t55) + 0.4318 * (c3 * t50 + s3 * t51) - 0.0203 * t57;
+  const double t61 = 0.1868 * t56 - 0.0203 * t58 - 0.487 * qd[0] - 0.8636 * t2;
+  const double t62 = -(0.0203 * t59 + 0.0934 * (t14 + t54) + 0.4318 * (c3 * t51 - s3 * t50));
+  const double t63 = -(0.0034104 * c23 + 0.149787512 * s23);
+  const double t64 = 0.0034104 * s23 - 0.0005151125 * c23;
   // ---- link 4, d / dqd_k, forward ----
-  const double t81 = qd[3] * t32;
-  const double t82 = c4 * t65 - s4 * t81;
-  const double t83 = -(c4 * t81 + s4 * t65);
-  const double t84 = 0.00015 * t39;
-  const double t85 = -8e-04 * t33;
+  const double t65 = c4 * t54 + qd[3] * t4;
+  const double t66 = qd[3] * t5 - s4 * t54;
   // ---- link 5, d / dqd_k, forward ----
-  const double t86 = t82 - qd[4] * t33;
-  const double t87 = -(qd[4] * t39 + t66);
-  const double t88 = c5 * t86 + s5 * t87;
-  const double t89 = 0.00144 * (t25 * t44 + t26 * t43 + t83);
-  const double t90 = 0.00144 * (t24 * t44 + t26 * t40 - t88);
-  const double t91 = -(0.00288 * (t24 * t40 + t25 * t43));
-  const double t92 = 0.00012108 * t43;
-  const double t93 = 0.00032108 * t40;
-  // ---- link 6, d / dqd_k, forward ----
-  const double t94 = 2e-05 * t44;
-  const double t95 = -(2e-05 * (c5 * t87 - s5 * t86));
+  const double t67 = t65 - c23 * qd[4];
+  const double t68 = qd[4] * t5 - t55;
+  const double t69 = c5 * t67 + s5 * t68;
+  const double t70 = s5 * t67 - c5 * t68;
+  const double t71 = t34 * t49 + t37 * t48 + t66;
+  const double t72 = t29 * t49 + t37 * t4 - t69;
+  const double t73 = -(2.0 * (t29 * t4 + t34 * t48));
   // ---- link 5, d / dqd_k, backward ----
-  const double t96 = 0.00012108 * t88 + c6 * t30 * t94 + s6 * t29 * t94 + t31 * t40 - 0.000623664 * (t19 * t40 + t21 * t33 - t82) - 0.00144 * (c4 * t76 - s4 * t75) - t26 * t93 - t28 * t44;
-  const double t97 = 0.00032108 * t83 + 0.000623664 * (2.3089355806972987 * (c4 * t75 + s4 * t76) + t19 * t39 + t20 * t33 + t83) * c5 + s6 * t30 * t94 + t26 * t92 + t27 * t44 - 0.001247328 * (1.1544677903486493 * t77 - t20 * t39 - t21 * t40) * s5 - c6 * t29 * t94 - t31 * t43;
-  const double t98 = t25 * t93 + t28 * t43 + t95 - t24 * t92 - t27 * t40;
+  const double t74 = 0.00012108 * t69 + 0.00144 * ((0.4331 * (0.032068549731906926 * t40 - 0.5148284973960338 * t37 - t18) * s23 + t60) * s4 - c4 * t61) - 0.000623664 * (t28 - t65) - 2e-05 * (16.054 * t29 - t42 - t46) * t49;
+  const double t75 = 0.00032108 * t66 + 0.000623664 * (2.3089355806972987 * (c4 * t60 + s4 * t61) + t24 + t66 - t20) * c5 + 2e-05 * (6.054 * t34 + t45 - t43) * t49 - 0.00012108 * (0.16518004625041294 * t40 - t37) * t48 - 0.00144 * (0.8662 * (t23 - t26) * s23 + t62) * s5;
+  const double t76 = 2e-04 * (t29 * t48 + t34 * t4) + 2e-05 * t70;
   // ---- link 4, d / dqd_k, backward ----
-  const double t99 = c5 * t89 + s5 * t91;
-  const double t100 = 0.00015 * t82 + c5 * t96 + s5 * t98 - 0.4331 * t90 - t21 * t85 - t23 * t40;
-  const double t101 = s5 * t96 + t21 * t84 + t22 * t40 - 8e-04 * t66 - c5 * t98;
-  const double t102 = 0.4331 * t99 + t19 * t84 + t20 * t85 + t22 * t33 + t23 * t39 + t97;
+  const double t77 = 0.00144 * (c5 * t71 + s5 * t73);
+  const double t78 = 0.00015 * t65 + 8e-04 * (t18 * t4 + t28) + c5 * t74 + s5 * t76 - 0.000623664 * t72;
+  const double t79 = 0.00015 * (t22 - t27) * s23 + s5 * t74 - 8e-04 * t55 - c5 * t76;
+  const double t80 = 0.00065 * (t20 - t24) + 0.4331 * t77 + t75;
   // ---- link 3, d / dqd_k, backward ----
-  const double t103 = 0.4308975 * t73 + c4 * t99 - 0.0126875 * t70 - s4 * t90;
-  const double t104 = c4 * t90 + s4 * t99 - 0.0126875 * t72 - 0.4308975 * (t65 - t74);
-  const double t105 = 0.861795 * t67 + c5 * t91 - 0.0126875 * t73 - 0.4308975 * t69 - s5 * t89;
-  const double t106 = 0.149787512 * t65 + c4 * t100 + t10 * t80 - 0.0034104 * t66 - 0.0934 * t105 - 0.4308975 * t76 - s4 * t102 - t12 * t79 - t15 * t33;
-  const double t107 = 0.0126875 * t77 + 0.0203 * t105 + 0.4308975 * t75 + c4 * t102 + s4 * t100 + t12 * t78 + t14 * t33 - 0.002352 * t66 - t11 * t80 - t18 * t32;
-  const double t108 = 0.0934 * t103 + t11 * t79 + t15 * t32 - 0.0005151125 * t66 - 0.0034104 * t65 - 0.0126875 * t76 - 0.0203 * t104 - t10 * t78 - t101;
-  // ---- link 2, d / dqd_k, backward ----
-  const double t109 = 0.1044 * t51 + 1.897795 * t55 + s3 * t103 - 0.0522 * t53 - c3 * t105;
-  // ---- link 2, d / dqd_k, forward ----
-  const double t110 = 2.0 * qd[1];
-  const double t111 = 2.0 * t1;
-  const double t112 = -0.4318 * t110;
-  const double t113 = 0.4318 * t111;
+  const double t81 = 0.4308975 * t59 + c4 * t77 - 0.00144 * s4 * t72 - 0.0126875 * t57;
+  const double t82 = 0.00144 * c4 * t72 + 0.4308975 * (t14 - t54) + s4 * t77 - 0.0126875 * t58;
+  const double t83 = 0.00144 * (c5 * t73 - s5 * t71) + 0.861795 * (c23 * t9 - t56) - 0.0126875 * t59;
+  const double t84 = (0.002352 * t9 - t16) * c23 + 0.149787512 * t54 + c4 * t78 + t10 * t64 - 0.0034104 * t55 - 0.0934 * t83 - 0.4308975 * t61 - s4 * t80;
+  const double t85 = (qd[0] * t63 + t15) * c23 + (qd[0] * t64 + t17) * s23 + 0.0126875 * t62 + 0.0203 * t83 + 0.4308975 * t60 + c4 * t80 + s4 * t78 - 0.002352 * t55;
+  const double t86 = (0.002352 * t9 - t16) * s23 + 0.0934 * t81 - 0.0005151125 * t55 - 0.0034104 * t54 - 0.0126875 * t61 - 0.0203 * t82 - t10 * t63 - t79;
   // ---- link 3, d / dqd_k, forward ----
-  const double t114 = 2.0 * t10;
-  const double t115 = 2.0 * t11;
-  const double t116 = 0.0203 * t114;
-  const double t117 = -0.0203 * t115;
-  const double t118 = c3 * t112 + t116;
-  const double t119 = t113 + t117;
-  const double t120 = s3 * t112;
-  const double t121 = t16 + t17 + t18 - 0.305825024 * t12;
-  const double t122 = 0.1555223995 * t11 - t13 - t14;
+  const double t87 = 0.0406 * t10 - 0.8636 * c3 * qd[1];
+  const double t88 = 0.8636 * (0.04701250578971746 * s23 - s2) * qd[0];
+  const double t89 = 0.305825024 * (0.011151474641918119 * s23 - c23) * qd[0] + t17 - 0.002352 * t10;
+  const double t90 = 0.1555223995 * (0.021928674010717023 * c23 - s23) * qd[0] - t15;
   // ---- link 4, d / dqd_k, forward ----
-  const double t123 = qd[3] - t12;
-  const double t124 = c4 * t123;
-  const double t125 = -s4 * t123;
-  const double t126 = 0.4331 * (s4 * t19 + t125);
-  const double t127 = 0.8662 * (c4 * t21 + s4 * t20);
-  const double t128 = 0.4331 * (c4 * t19 - t124);
-  const double t129 = 0.00015 * s4;
-  const double t130 = 0.00015 * t124 - c4 * t23;
-  const double t131 = c4 * t22 + t129 * t21 - 8e-04 * t11;
-  const double t132 = s4 * t23 + t129 * t19;
+  const double t91 = qd[3] - t9;
+  const double t92 = c4 * t91;
+  const double t93 = t22 + t27;
+  const double t94 = -(t18 - t91) * s4;
+  const double t95 = -(t18 - t91) * c4;
+  const double t96 = 8e-04 * (0.1875 * t91 + t18) * c4;
+  const double t97 = 0.00015 * (t23 + t26) + 8e-04 * t6;
   // ---- link 5, d / dqd_k, forward ----
-  const double t133 = -(qd[4] * s4 + t11);
-  const double t134 = c5 * t124 + s5 * t133;
-  const double t135 = 0.00144 * (t125 + t25 * t48 + t26 * t47);
-  const double t136 = 0.00144 * (c4 * t26 + t24 * t48 - t134);
-  const double t137 = -(0.00288 * (c4 * t24 + t25 * t47));
-  const double t138 = 0.00012108 * t47;
-  const double t139 = 0.00032108 * c4;
-  const double t140 = 0.00012108 * t134 - t139 * t26 - t28 * t48;
-  const double t141 = 0.00032108 * t125 + t138 * t26 + t27 * t48;
-  // ---- link 6, d / dqd_k, forward ----
-  const double t142 = 2e-05 * t48;
-  const double t143 = -(2e-05 * (c5 * t133 - s5 * t124));
+  const double t98 = t6 - qd[4] * s4;
+  const double t99 = c5 * t92 + s5 * t98;
+  const double t100 = s5 * t92 - c5 * t98;
+  const double t101 = (t36 + t38 - t91) * s4;
+  const double t102 = t32 + t39 - t99;
+  const double t103 = -(2.0 * (c4 * t29 + s4 * t35));
+  const double t104 = 0.00012108 * t99 - 0.00032108 * (t32 + t39);
+  const double t105 = -0.00012108 * (2.6518004625041294 * t91 - t36 - t38) * s4;
   // ---- link 5, d / dqd_k, backward ----
-  const double t144 = c4 * t31 + c6 * t142 * t30 + s6 * t142 * t29;
-  const double t145 = s6 * t142 * t30 - c6 * t142 * t29 - t31 * t47;
-  const double t146 = t140 + t144 - 0.00144 * (c4 * t119 + t128 - s4 * t118);
-  const double t147 = 0.00144 * ((c4 * t118 + s4 * t119 + t126) * c5 - (t120 - t127) * s5) + t141 + t145;
-  const double t148 = t139 * t25 + t143 + t28 * t47 - c4 * t27 - t138 * t24;
+  const double t106 = 2e-05 * ((t42 + t46) * s4 * s5 + c4 * t40);
+  const double t107 = -2e-05 * ((t43 - t45) * s5 + c5 * t40) * s4;
+  const double t108 = 0.000623664 * t95 + t104 + t106 - 0.00144 * (c4 * t88 - s4 * t87);
+  const double t109 = 0.001247328 * (0.9969983837450935 * t1 + t93) * s5 + t105 + t107 - 0.00144 * (0.4331 * t94 - c4 * t87 - s4 * t88) * c5;
+  const double t110 = 2e-04 * (c4 * t34 + s4 * t30) + 2e-05 * t100;
   // ---- link 4, d / dqd_k, backward ----
-  const double t149 = c5 * t135 + s5 * t137;
-  const double t150 = s5 * t148;
-  const double t151 = -c5 * t148;
-  const double t152 = -0.4331 * t149;
-  const double t153 = -0.4331 * t136;
-  const double t154 = c5 * t146 + t130 + t150 + t153;
-  const double t155 = s5 * t146 + t131 + t151;
-  const double t156 = t132 + t147 - t152;
+  const double t111 = s5 * t110;
+  const double t112 = c5 * t110;
+  const double t113 = 0.00144 * (c5 * t101 + s5 * t103);
+  const double t114 = c5 * t108 + t111 + t96 - 0.000623664 * t102;
+  const double t115 = s5 * t108 + t97 - t112;
+  const double t116 = 0.4331 * t113 + t109 - 0.00065 * t19;
   // ---- link 3, d / dqd_k, backward ----
-  const double t157 = 0.0126875 * t114 + c4 * t149 - s4 * t136;
-  const double t158 = 0.861795 * t12 + c4 * t136 + s4 * t149 - 0.0126875 * t115;
-  const double t159 = c5 * t137 - 0.4308975 * t114 - s5 * t135;
-  const double t160 = 0.0934 * t157 - 0.0203 * t158;
-  const double t161 = -0.0203 * t159;
-  const double t162 = -0.0934 * t159;
-  const double t163 = c4 * t154 + t121 + t162 - 0.4308975 * t119 - s4 * t156;
-  const double t164 = 0.0126875 * t120 + 0.4308975 * t118 + c4 * t156 + s4 * t154 - t161;
-  const double t165 = t122 + t160 - 0.0126875 * t119 - t155;
+  const double t117 = 0.025375 * t10 + c4 * t113 - 0.00144 * s4 * t102;
+  const double t118 = 0.00144 * c4 * t102 + 0.861795 * (0.029444357416787054 * s23 + c23) * qd[0] + s4 * t113;
+  const double t119 = 0.00144 * (c5 * t103 - s5 * t101) - 0.861795 * t10;
+  const double t120 = 0.0934 * t117 - 0.0203 * t118;
+  const double t121 = c4 * t114 + t89 - 0.0934 * t119 - 0.4308975 * t88 - s4 * t116;
+  const double t122 = 0.0203 * t119 + 0.4308975 * t87 + c4 * t116 + s4 * t114 - 0.010956925 * t1;
+  const double t123 = t120 + t90 - 0.0126875 * t88 - t115;
   // ---- link 2, d / dqd_k, backward ----
-  const double t166 = c3 * t157 + s3 * t159;
-  const double t167 = s3 * t157 - c3 * t159;
-  const double t168 = t167 - 0.0522 * t110;
+  const double t124 = c3 * t117 + s3 * t119;
+  const double t125 = s3 * t117 - c3 * t119;
+  const double t126 = t125 - 0.1044 * qd[1];
   // ---- link 5, d / dqd_k, backward ----
-  const double t169 = t140 + t144 - 0.00144 * (c4 * t117 + t128 - s4 * t116);
-  const double t170 = 0.00144 * ((c4 * t116 + s4 * t117 + t126) * c5 + s5 * t127) + t141 + t145;
+  const double t127 = 0.000623664 * t95 + 5.8464e-05 * (t11 - t8) + t104 + t106;
+  const double t128 = 0.001247328 * s5 * t93 + t105 + t107 - 5.8464e-05 * (10.667487684729064 * t94 - t13 - t7) * c5;
   // ---- link 4, d / dqd_k, backward ----
-  const double t171 = c5 * t169 + t130 + t150 + t153;
-  const double t172 = s5 * t169 + t131 + t151;
-  const double t173 = t132 + t170 - t152;
+  const double t129 = c5 * t127 + t111 + t96 - 0.000623664 * t102;
+  const double t130 = s5 * t127 + t97 - t112;
+  const double t131 = 0.4331 * t113 + t128 - 0.00065 * t19;
   // ---- link 3, d / dqd_k, backward ----
-  const double t174 = c4 * t171 + t121 + t162 - 0.4308975 * t117 - s4 * t173;
-  const double t175 = 0.4308975 * t116 + c4 * t173 + s4 * t171 - t161;
-  const double t176 = t122 + t160 - 0.0126875 * t117 - t172;
+  const double t132 = c4 * t129 + t89 - 0.0174944385 * t6 - 0.0934 * t119 - s4 * t131;
+  const double t133 = 0.0174944385 * t10 + 0.0203 * t119 + c4 * t131 + s4 * t129;
+  const double t134 = t120 + t90 - 0.0005151125 * t6 - t130;
   // ---- link 5, d / dqd_k, forward ----
-  const double t177 = t21 - qd[4];
-  const double t178 = c5 * t177;
-  const double t179 = 0.00144 * (c5 * t25 - s5 * t26 - t20);
-  const double t180 = 0.00144 * (c5 * t24 - t178);
-  const double t181 = 0.00288 * s5 * t25;
-  const double t182 = -0.00012108 * s5;
-  // ---- link 6, d / dqd_k, forward ----
-  const double t183 = 2e-05 * c5;
-  const double t184 = 2e-05 * s5 * t177;
+  const double t135 = t25 - qd[4];
+  const double t136 = t35 - s5 * t37 - t21;
+  const double t137 = -(t135 - t29) * c5;
+  const double t138 = 2.0 * t36;
   // ---- link 5, d / dqd_k, backward ----
-  const double t185 = 0.00012108 * t178 + c6 * t183 * t30 + s6 * t183 * t29 - c5 * t28;
-  const double t186 = c5 * t27 + s5 * t31 + s6 * t183 * t30 + t182 * t26 - 0.00032108 * t20 - c6 * t183 * t29;
-  const double t187 = t184 - s5 * t28 - t182 * t24;
+  const double t139 = -2e-05 * (16.054 * t29 - 6.054 * t135 - t42 - t46) * c5;
+  const double t140 = 0.00012108 * (0.16518004625041294 * t40 - t37) * s5 + 2e-05 * (6.054 * t34 + t45 - t43) * c5 - 0.00032108 * t21;
+  const double t141 = 2e-04 * (0.1 * t135 - t29) * s5;
   // ---- link 4, d / dqd_k, backward ----
-  const double t188 = c5 * t179 + s5 * t181;
-  const double t189 = s5 * t179 - c5 * t181;
-  const double t190 = s5 * t185 - c5 * t187;
-  const double t191 = 0.00095 * t21 + c5 * t185 + s5 * t187 - 0.4331 * t180;
-  const double t192 = 0.4331 * t188 + t186 + t22 - 8e-04 * t20;
+  const double t142 = 0.00144 * (c5 * t136 + s5 * t138);
+  const double t143 = -(0.00144 * (c5 * t138 - s5 * t136));
+  const double t144 = s5 * t139 - c5 * t141;
+  const double t145 = 0.00095 * t25 + c5 * t139 + s5 * t141 - 0.000623664 * t137;
+  const double t146 = 0.4331 * t142 + t140 - 0.00065 * t21;
   // ---- link 3, d / dqd_k, backward ----
-  const double t193 = c4 * t188 - s4 * t180;
-  const double t194 = c4 * t180 + s4 * t188;
-  const double t195 = c4 * t192 + s4 * t191 - 0.0203 * t189;
-  // ---- link 5, d / dqd_k, forward ----
-  const double t196 = 0.00288 * t26;
-  const double t197 = -0.00288 * t24;
-  // ---- link 6, d / dqd_k, forward ----
-  const double t198 = 2e-05 * t25;
+  const double t147 = c4 * t142 - 0.00144 * s4 * t137;
+  const double t148 = 0.00144 * c4 * t137 + s4 * t142;
+  const double t149 = c4 * t146 + s4 * t145 - 0.0203 * t143;
   // ---- link 5, d / dqd_k, backward ----
-  const double t199 = 0.0;
-  const double t200 = t31 - 0.00044216 * t26;
-  const double t201 = 0.00032108 * t25 + t198 - t27;
+  const double t150 = 2e-05 * t40 - 0.00044216 * t37;
   // ---- link 4, d / dqd_k, backward ----
-  const double t202 = s5 * t197;
-  const double t203 = -c5 * t197;
-  const double t204 = s5 * t200 - c5 * t201;
-  const double t205 = c5 * t200 + s5 * t201 - 0.4331 * t196;
-  const double t206 = 0.4331 * t202 + t199;
-  const double t207 = c4 * t206 + s4 * t205;
-  // ---- link 6, d / dqd_k, forward ----
-  const double t208 = 2e-05 * t29;
-  const double t209 = 2e-05 * t30;
+  const double t151 = s5 * t150 - 0.00022 * t35;
+  const double t152 = 0.00022 * t36 + c5 * t150 - 0.001247328 * t37;
+  const double t153 = s4 * t152 - 0.001247328 * t33;
   // ---- link 5, d / dqd_k, backward ----
-  const double t210 = c6 * t209 + s6 * t208;
-  const double t211 = s6 * t209 - c6 * t208;
-  const double t212 = c4 * t211 + t210 * t47;
-  C[0] = -((0.0127107 * t55 + 0.2435 * (c3 * t103 + s3 * t105) + 0.4621130825 * t54 + qd[1] * t60 + s2 * t9 + s3 * t106 - 0.02608956 * t49 - 0.4318 * t104 - 0.819467881 * t56 - 1.638935762 * t50 - 1.897795 * t59 - c3 * t108 - t1 * t62) * c2 + (0.01899036 * t50 + 0.0522 * t59 + c3 * t106 + s3 * t108 + t2 * t62 - 0.2435 * t109 - 0.800930601 * t49 - c2 * t9 - qd[1] * t61) * s2);
-  C[1] = (0.04507992 * t2 + 0.4318 * t158 + 0.4621130825 * t110 + 0.819467881 * t111 + 1.897795 * t113 + c3 * t165 - 0.2435 * t166 - 2.403814523 * t1 - s3 * t163 - t3 - t4 - t5) * c2 - (0.0522 * t113 + c3 * t163 + s3 * t165 - 0.2435 * t168 - 1.565809362 * t2 - t6 - t7 - t8) * s2;
-  C[2] = (0.2435 * t167 - c3 * t174 - s3 * t176) * s2 - (0.2435 * t166 + s3 * t174 - 0.4318 * t158 - c3 * t176) * c2;
-  C[3] = (0.0934 * t189 + c4 * t191 - s4 * t192) * t32 + t193 * t37 - (0.0203 * t194 + t190 - 0.0934 * t193) * t33 - t189 * t38 - t194 * t34;
-  C[4] = (0.0934 * t32 - t38) * t203 + (c4 * t41 + s4 * t42) * t202 + (c4 * t42 - s4 * t41) * t196 + t205 * t39 + t206 * t40 - t204 * t33;
-  C[5] = t210 * t43 + t211 * t40;
-  C[6] = 0.0008352 * t50 + 0.116955733 * t49 + 0.4318 * t109 + 1.897795 * t58 + c2 * t5 + t1 * t61 + t107 - 0.0522 * t57 - s2 * t8 - t2 * t60;
-  C[7] = 0.4318 * t168 + t164 - 0.0522 * t112;
-  C[8] = 0.4318 * t167 + t175;
-  C[9] = t193 * t45 + t195 - t189 * t46;
-  C[10] = c4 * t202 * t45 + t207 - (0.0203 + t46) * t203 - s4 * t196 * t45;
-  C[11] = t212;
-  C[12] = t107;
-  C[13] = t164;
-  C[14] = t175;
-  C[15] = t195;
-  C[16] = t207 - 0.0203 * t203;
-  C[17] = t212;
-  C[18] = -t101;
-  C[19] = -t155;
-  C[20] = -t172;
-  C[21] = -t190;
-  C[22] = -t204;
-  C[23] = -s5 * t210;
-  C[24] = t97;
-  C[25] = t147;
-  C[26] = t170;
-  C[27] = t186;
-  C[28] = t199;
-  C[29] = t211;
-  C[30] = t95;
-  C[31] = t143;
-  C[32] = t143;
-  C[33] = t184;
-  C[34] = t198;
+  const double t154 = 2e-05 * t29;
+  const double t155 = -2e-05 * t34;
+  const double t156 = c4 * t155 + c5 * s4 * t154;
+  C[0] = ((0.2435 * t81 - t86) * s3 + 0.0141984 * t2 + 0.4621130825 * t51 - (0.2435 * t83 + t84) * c3 - 1.601861202 * (0.5769701918281431 * t3 + qd[1]) * c2) * s2 - ((0.2435 * t81 - t86) * c3 + (0.2435 * t83 + t84) * s3 - 0.4318 * t82) * c2 - 0.0070992 * qd[1];
+  C[1] = (0.0016704 * qd[1] + 0.2435 * t126 + 1.601861202 * (0.008863689302339443 * s2 - c2) * qd[0] - c3 * t121 - s3 * t123) * s2 - (0.2435 * t124 + s3 * t121 - 0.4318 * t118 - 0.690314699 * qd[1] - c3 * t123) * c2 - 0.0070992 * qd[0];
+  C[2] = (0.2435 * t125 - c3 * t132 - s3 * t134) * s2 - (0.2435 * t124 + s3 * t132 - 0.4318 * t118 - c3 * t134) * c2;
+  C[3] = (0.1501 * t143 + s4 * t146 - c4 * t145) * s23 + 0.4318 * c2 * t148 - (0.0203 * t148 + 0.1501 * t147 + t144) * c23;
+  C[4] = (0.000432288 * t30 - c4 * t152) * s23 - 0.00288 * (((0.4331 * s23 + t47) * s4 - 0.1501 * c23 * c4) * t31 - (0.1501 * c23 * s4 + c4 * t47) * t37) - c23 * t151;
+  C[5] = t154 * t48 + t155 * t4;
+  C[6] = 1.638935762 * t51 + 1.676010322 * ((0.018425614445589315 * s2 - c2) * s2 - 0.022661387881356975) * qd[0] + t85 - 0.02253996 * t50 - 0.4318 * (c3 * t83 - s3 * t81);
+  C[7] = 0.04507992 * qd[1] + 0.4318 * t126 + t122;
+  C[8] = 0.4318 * t125 + t133;
+  C[9] = 0.4318 * (c3 * t143 + s3 * t147) + t149;
+  C[10] = t153 - 0.001243584 * ((0.04701250578971746 - c3) * t30 + (s4 * t37 + t33) * s3);
+  C[11] = t156;
+  C[12] = t85;
+  C[13] = t122;
+  C[14] = t133;
+  C[15] = t149;
+  C[16] = t153 - 5.8464e-05 * t30;
+  C[17] = t156;
+  C[18] = -t79;
+  C[19] = -t115;
+  C[20] = -t130;
+  C[21] = -t144;
+  C[22] = -t151;
+  C[23] = -s5 * t154;
+  C[24] = t75;
+  C[25] = t109;
+  C[26] = t128;
+  C[27] = t140;
+  C[28] = 0.0;
+  C[29] = t155;
+  C[30] = 2e-05 * t70;
+  C[31] = 2e-05 * t100;
+  C[32] = 2e-05 * t100;
+  C[33] = 2e-05 * s5 * t135;
+  C[34] = 2e-05 * t34;
   C[35] = 0.0;
 }
 
 // C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the analytical derivatives of the improved Newton-Euler in link frames (Carpentier & Mansard 2018)
-// ops: 529 mul, 372 add, 0 div, 5 sin, 5 cos
+// ops: 471 mul, 315 add, 0 div, 5 sin, 5 cos
 extern "C" void puma560_mdh_coriolis_matrix_f(const float q[6], const float qd[6], float* DYNGEN_RESTRICT C /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -713,291 +617,229 @@ extern "C" void puma560_mdh_coriolis_matrix_f(const float q[6], const float qd[6
   const float c5 = std::cos(q[4]);
   const float s6 = std::sin(q[5]);
   const float c6 = std::cos(q[5]);
-  // ---- link 2, forward, V.1-V.8 ----
-  const float t1 = -qd[0] * s2;
-  const float t2 = -c2 * qd[0];
-  const float t3 = 0.116955735f * qd[1];
-  const float t4 = 0.01899036f * t2;
-  const float t5 = t3 + t4 - 0.8009306f * t1;
-  const float t6 = 0.0008352f * qd[1];
-  const float t7 = 0.01899036f * t1;
-  const float t8 = t6 + t7 - 1.6389358f * t2;
-  const float t9 = 0.0008352f * t2 + 0.116955735f * t1 - 0.76487875f * qd[1];
+  // ---- angle sums of parallel axes 2 and 3 ----
+  const float t1 = qd[1] * s3;
+  const float t2 = qd[1] * s2;
+  const float t3 = qd[0] * s2;
+  const float s23 = c2 * s3 + c3 * s2;
+  const float t4 = s23 * s4;
+  const float t5 = c4 * s23;
+  const float t6 = qd[0] * s23;
+  const float t7 = s4 * t6;
+  const float t8 = c4 * t6;
+  const float c23 = c2 * c3 - s2 * s3;
   // ---- link 3, forward, V.1-V.8 ----
+  const float t9 = c23 * qd[0];
   const float t10 = qd[1] + qd[2];
-  const float t11 = c3 * t1 + s3 * t2;
-  const float t12 = s3 * t1 - c3 * t2;
-  const float t13 = -0.0034104f * t12;
-  const float t14 = 0.14978752f * t11 + t13;
-  const float t15 = 0.15603751f * t10 - 0.002352f * t12;
-  const float t16 = -0.002352f * t10;
-  const float t17 = -0.0034104f * t11;
-  const float t18 = t16 + t17 - 0.0005151125f * t12;
+  const float t11 = s4 * t10;
+  const float t12 = s23 * t10;
+  const float t13 = c4 * t10;
+  const float t14 = c23 * t10;
+  const float t15 = -0.14978752f * (0.022768253f * c23 + s23) * qd[0];
+  const float t16 = 0.15603751f * t10 - 0.002352f * t9;
+  const float t17 = -(0.002352f * t10 + 0.0034104f * (0.15104167f * c23 - s23) * qd[0]);
   // ---- link 4, forward, V.1-V.8 ----
-  const float t19 = qd[3] + t12;
-  const float t20 = c4 * t11 + s4 * t10;
-  const float t21 = c4 * t10 - s4 * t11;
-  const float t22 = 0.00015f * t20;
-  const float t23 = -8e-04f * t19;
+  const float t18 = qd[3] + t9;
+  const float t19 = s4 * t18;
+  const float t20 = t18 * t5;
+  const float t21 = t11 - t8;
+  const float t22 = s4 * t21;
+  const float t23 = c4 * t21;
+  const float t24 = c23 * t21;
+  const float t25 = t13 + t7;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t24 = qd[4] + t21;
-  const float t25 = c5 * t20 - s5 * t19;
-  const float t26 = c5 * t19 + s5 * t20;
-  const float t27 = 0.00012108f * t25;
-  const float t28 = 0.00032108f * t24;
+  const float t26 = s4 * t25;
+  const float t27 = c4 * t25;
+  const float t28 = c23 * t25;
+  const float t29 = qd[4] + t25;
+  const float t30 = c5 * t29;
+  const float t31 = s5 * t29;
+  const float t32 = s4 * t31;
+  const float t33 = c4 * t31;
+  const float t34 = c5 * t21 - s5 * t18;
+  const float t35 = c5 * t34;
+  const float t36 = s5 * t34;
+  const float t37 = c5 * t18 + s5 * t21;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t29 = c6 * t25 + s6 * t24;
-  const float t30 = c6 * t24 - s6 * t25;
-  const float t31 = 2e-05f * (qd[5] + t26);
+  const float t38 = c5 * t37;
+  const float t39 = c4 * t37;
+  const float t40 = qd[5] + t37;
+  const float t41 = c6 * t34 + s6 * t29;
+  const float t42 = s6 * t41;
+  const float t43 = c6 * t41;
+  const float t44 = c6 * t29 - s6 * t34;
   // ---- link 1, backward, V.9-V.10 ----
-  const float t32 = -(c2 * s3 + c3 * s2);
-  const float t33 = c2 * c3 - s2 * s3;
-  const float t34 = -0.4318f * c2;
-  const float t35 = -0.2435f * s2;
-  const float t36 = -0.2435f * c2;
-  const float t37 = c3 * t36 - s3 * t35;
-  const float t38 = c3 * t35 + s3 * t36;
-  const float t39 = c4 * t32;
-  const float t40 = -s4 * t32;
-  const float t41 = 0.0934f * t33 + t37;
-  const float t42 = -(0.0203f * t33 + t34);
-  const float t43 = c5 * t39 - s5 * t33;
-  const float t44 = c5 * t33 + s5 * t39;
-  const float t45 = 0.4318f * s3;
-  const float t46 = -0.4318f * c3;
-  const float t47 = c5 * s4;
-  const float t48 = s4 * s5;
+  const float t45 = s6 * t44;
+  const float t46 = c6 * t44;
+  const float t47 = 0.4318f * c2 - 0.0203f * c23;
+  const float t48 = -(c23 * s5 + c5 * t5);
+  const float t49 = c23 * c5 - s5 * t5;
   // ---- link 2, d / dqd_k, forward ----
-  const float t49 = -c2 * qd[1];
-  const float t50 = qd[1] * s2;
-  const float t51 = -c2 * t2;
-  const float t52 = -s2 * t1;
-  const float t53 = 2.0f * (t51 + t52);
-  const float t54 = 2.0f * t52 - t53;
-  const float t55 = -(c2 * t1 + s2 * t2);
-  const float t56 = -2.0f * t50;
-  const float t57 = 0.4318f * t54;
-  const float t58 = 0.4318f * t55;
-  const float t59 = 0.4318f * t56 - 0.2435f * t53;
-  const float t60 = 0.8009306f * s2 - 0.01899036f * c2;
-  const float t61 = 1.6389358f * c2 - 0.01899036f * s2;
-  const float t62 = -(0.0008352f * c2 + 0.116955735f * s2);
+  const float t50 = -(2.0f * (qd[0] - s2 * t3));
+  const float t51 = 2.0f * c2 * t3;
   // ---- link 3, d / dqd_k, forward ----
-  const float t63 = t49 - c2 * qd[2];
-  const float t64 = qd[2] * s2 + t50;
-  const float t65 = c3 * t63 + s3 * t64;
-  const float t66 = s3 * t63 - c3 * t64;
-  const float t67 = t12 * t33;
-  const float t68 = t11 * t32;
-  const float t69 = 2.0f * (t67 + t68);
-  const float t70 = 2.0f * t68 - t69;
-  const float t71 = t10 * t32;
-  const float t72 = t66 + t71;
-  const float t73 = t11 * t33 + t12 * t32;
-  const float t74 = t10 * t33;
-  const float t75 = 0.0934f * (t66 - t71) + c3 * t57 + s3 * t58 - 0.0203f * t70;
-  const float t76 = 0.0934f * t69 + t59 - 0.0203f * t72;
-  const float t77 = s3 * t57 - 0.0203f * t73 - 0.0934f * (t65 + t74) - c3 * t58;
-  const float t78 = 0.14978752f * t32 - 0.0034104f * t33;
-  const float t79 = -0.002352f * t33;
-  const float t80 = -(0.0005151125f * t33 + 0.0034104f * t32);
+  const float t52 = -(qd[1] + qd[2]) * c2;
+  const float t53 = (qd[1] + qd[2]) * s2;
+  const float t54 = c3 * t52 + s3 * t53;
+  const float t55 = s3 * t52 - c3 * t53;
+  const float t56 = (c23 * c23 + s23 * s23) * qd[0];
+  const float t57 = 2.0f * (s23 * t6 - t56);
+  const float t58 = t55 - t12;
+  const float t59 = -2.0f * c23 * t6;
+  const float t60 = 0.0934f * (t12 + t55) + 0.4318f * (c3 * t50 + s3 * t51) - 0.0203f * t57;
+  const float t61 = 0.1868f * t56 - 0.0203f * t58 - 0.487f * qd[0] - 0.8636f * t2;
+  const float t62 = -(0.0203f * t59 + 0.0934f * (t14 + t54) + 0.4318f * (c3 * t51 - s3 * t50));
+  const float t63 = -(0.0034104f * c23 + 0.14978752f * s23);
+  const float t64 = 0.0034104f * s23 - 0.0005151125f * c23;
   // ---- link 4, d / dqd_k, forward ----
-  const float t81 = qd[3] * t32;
-  const float t82 = c4 * t65 - s4 * t81;
-  const float t83 = -(c4 * t81 + s4 * t65);
-  const float t84 = 0.00015f * t39;
-  const float t85 = -8e-04f * t33;
+  const float t65 = c4 * t54 + qd[3] * t4;
+  const float t66 = qd[3] * t5 - s4 * t54;
   // ---- link 5, d / dqd_k, forward ----
-  const float t86 = t82 - qd[4] * t33;
-  const float t87 = -(qd[4] * t39 + t66);
-  const float t88 = c5 * t86 + s5 * t87;
-  const float t89 = 0.00144f * (t25 * t44 + t26 * t43 + t83);
-  const float t90 = 0.00144f * (t24 * t44 + t26 * t40 - t88);
-  const float t91 = -(0.00288f * (t24 * t40 + t25 * t43));
-  const float t92 = 0.00012108f * t43;
-  const float t93 = 0.00032108f * t40;
-  // ---- link 6, d / dqd_k, forward ----
-  const float t94 = 2e-05f * t44;
-  const float t95 = -(2e-05f * (c5 * t87 - s5 * t86));
+  const float t67 = t65 - c23 * qd[4];
+  const float t68 = qd[4] * t5 - t55;
+  const float t69 = c5 * t67 + s5 * t68;
+  const float t70 = s5 * t67 - c5 * t68;
+  const float t71 = t34 * t49 + t37 * t48 + t66;
+  const float t72 = t29 * t49 + t37 * t4 - t69;
+  const float t73 = -(2.0f * (t29 * t4 + t34 * t48));
   // ---- link 5, d / dqd_k, backward ----
-  const float t96 = 0.00012108f * t88 + c6 * t30 * t94 + s6 * t29 * t94 + t31 * t40 - 0.000623664f * (t19 * t40 + t21 * t33 - t82) - 0.00144f * (c4 * t76 - s4 * t75) - t26 * t93 - t28 * t44;
-  const float t97 = 0.00032108f * t83 + 0.000623664f * (2.3089356f * (c4 * t75 + s4 * t76) + t19 * t39 + t20 * t33 + t83) * c5 + s6 * t30 * t94 + t26 * t92 + t27 * t44 - 0.001247328f * (1.1544678f * t77 - t20 * t39 - t21 * t40) * s5 - c6 * t29 * t94 - t31 * t43;
-  const float t98 = t25 * t93 + t28 * t43 + t95 - t24 * t92 - t27 * t40;
+  const float t74 = 0.00012108f * t69 + 0.00144f * ((0.4331f * (0.03206855f * t40 - 0.5148285f * t37 - t18) * s23 + t60) * s4 - c4 * t61) - 0.000623664f * (t28 - t65) - 2e-05f * (16.054f * t29 - t42 - t46) * t49;
+  const float t75 = 0.00032108f * t66 + 0.000623664f * (2.3089356f * (c4 * t60 + s4 * t61) + t24 + t66 - t20) * c5 + 2e-05f * (6.054f * t34 + t45 - t43) * t49 - 0.00012108f * (0.16518004f * t40 - t37) * t48 - 0.00144f * (0.8662f * (t23 - t26) * s23 + t62) * s5;
+  const float t76 = 2e-04f * (t29 * t48 + t34 * t4) + 2e-05f * t70;
   // ---- link 4, d / dqd_k, backward ----
-  const float t99 = c5 * t89 + s5 * t91;
-  const float t100 = 0.00015f * t82 + c5 * t96 + s5 * t98 - 0.4331f * t90 - t21 * t85 - t23 * t40;
-  const float t101 = s5 * t96 + t21 * t84 + t22 * t40 - 8e-04f * t66 - c5 * t98;
-  const float t102 = 0.4331f * t99 + t19 * t84 + t20 * t85 + t22 * t33 + t23 * t39 + t97;
+  const float t77 = 0.00144f * (c5 * t71 + s5 * t73);
+  const float t78 = 0.00015f * t65 + 8e-04f * (t18 * t4 + t28) + c5 * t74 + s5 * t76 - 0.000623664f * t72;
+  const float t79 = 0.00015f * (t22 - t27) * s23 + s5 * t74 - 8e-04f * t55 - c5 * t76;
+  const float t80 = 0.00065f * (t20 - t24) + 0.4331f * t77 + t75;
   // ---- link 3, d / dqd_k, backward ----
-  const float t103 = 0.4308975f * t73 + c4 * t99 - 0.0126875f * t70 - s4 * t90;
-  const float t104 = c4 * t90 + s4 * t99 - 0.0126875f * t72 - 0.4308975f * (t65 - t74);
-  const float t105 = 0.861795f * t67 + c5 * t91 - 0.0126875f * t73 - 0.4308975f * t69 - s5 * t89;
-  const float t106 = 0.14978752f * t65 + c4 * t100 + t10 * t80 - 0.0034104f * t66 - 0.0934f * t105 - 0.4308975f * t76 - s4 * t102 - t12 * t79 - t15 * t33;
-  const float t107 = 0.0126875f * t77 + 0.0203f * t105 + 0.4308975f * t75 + c4 * t102 + s4 * t100 + t12 * t78 + t14 * t33 - 0.002352f * t66 - t11 * t80 - t18 * t32;
-  const float t108 = 0.0934f * t103 + t11 * t79 + t15 * t32 - 0.0005151125f * t66 - 0.0034104f * t65 - 0.0126875f * t76 - 0.0203f * t104 - t10 * t78 - t101;
-  // ---- link 2, d / dqd_k, backward ----
-  const float t109 = 0.1044f * t51 + 1.897795f * t55 + s3 * t103 - 0.0522f * t53 - c3 * t105;
-  // ---- link 2, d / dqd_k, forward ----
-  const float t110 = 2.0f * qd[1];
-  const float t111 = 2.0f * t1;
-  const float t112 = -0.4318f * t110;
-  const float t113 = 0.4318f * t111;
+  const float t81 = 0.4308975f * t59 + c4 * t77 - 0.00144f * s4 * t72 - 0.0126875f * t57;
+  const float t82 = 0.00144f * c4 * t72 + 0.4308975f * (t14 - t54) + s4 * t77 - 0.0126875f * t58;
+  const float t83 = 0.00144f * (c5 * t73 - s5 * t71) + 0.861795f * (c23 * t9 - t56) - 0.0126875f * t59;
+  const float t84 = (0.002352f * t9 - t16) * c23 + 0.14978752f * t54 + c4 * t78 + t10 * t64 - 0.0034104f * t55 - 0.0934f * t83 - 0.4308975f * t61 - s4 * t80;
+  const float t85 = (qd[0] * t63 + t15) * c23 + (qd[0] * t64 + t17) * s23 + 0.0126875f * t62 + 0.0203f * t83 + 0.4308975f * t60 + c4 * t80 + s4 * t78 - 0.002352f * t55;
+  const float t86 = (0.002352f * t9 - t16) * s23 + 0.0934f * t81 - 0.0005151125f * t55 - 0.0034104f * t54 - 0.0126875f * t61 - 0.0203f * t82 - t10 * t63 - t79;
   // ---- link 3, d / dqd_k, forward ----
-  const float t114 = 2.0f * t10;
-  const float t115 = 2.0f * t11;
-  const float t116 = 0.0203f * t114;
-  const float t117 = -0.0203f * t115;
-  const float t118 = c3 * t112 + t116;
-  const float t119 = t113 + t117;
-  const float t120 = s3 * t112;
-  const float t121 = t16 + t17 + t18 - 0.30582502f * t12;
-  const float t122 = 0.1555224f * t11 - t13 - t14;
+  const float t87 = 0.0406f * t10 - 0.8636f * c3 * qd[1];
+  const float t88 = 0.8636f * (0.047012504f * s23 - s2) * qd[0];
+  const float t89 = 0.30582502f * (0.011151475f * s23 - c23) * qd[0] + t17 - 0.002352f * t10;
+  const float t90 = 0.1555224f * (0.021928674f * c23 - s23) * qd[0] - t15;
   // ---- link 4, d / dqd_k, forward ----
-  const float t123 = qd[3] - t12;
-  const float t124 = c4 * t123;
-  const float t125 = -s4 * t123;
-  const float t126 = 0.4331f * (s4 * t19 + t125);
-  const float t127 = 0.8662f * (c4 * t21 + s4 * t20);
-  const float t128 = 0.4331f * (c4 * t19 - t124);
-  const float t129 = 0.00015f * s4;
-  const float t130 = 0.00015f * t124 - c4 * t23;
-  const float t131 = c4 * t22 + t129 * t21 - 8e-04f * t11;
-  const float t132 = s4 * t23 + t129 * t19;
+  const float t91 = qd[3] - t9;
+  const float t92 = c4 * t91;
+  const float t93 = t22 + t27;
+  const float t94 = -(t18 - t91) * s4;
+  const float t95 = -(t18 - t91) * c4;
+  const float t96 = 8e-04f * (0.1875f * t91 + t18) * c4;
+  const float t97 = 0.00015f * (t23 + t26) + 8e-04f * t6;
   // ---- link 5, d / dqd_k, forward ----
-  const float t133 = -(qd[4] * s4 + t11);
-  const float t134 = c5 * t124 + s5 * t133;
-  const float t135 = 0.00144f * (t125 + t25 * t48 + t26 * t47);
-  const float t136 = 0.00144f * (c4 * t26 + t24 * t48 - t134);
-  const float t137 = -(0.00288f * (c4 * t24 + t25 * t47));
-  const float t138 = 0.00012108f * t47;
-  const float t139 = 0.00032108f * c4;
-  const float t140 = 0.00012108f * t134 - t139 * t26 - t28 * t48;
-  const float t141 = 0.00032108f * t125 + t138 * t26 + t27 * t48;
-  // ---- link 6, d / dqd_k, forward ----
-  const float t142 = 2e-05f * t48;
-  const float t143 = -(2e-05f * (c5 * t133 - s5 * t124));
+  const float t98 = t6 - qd[4] * s4;
+  const float t99 = c5 * t92 + s5 * t98;
+  const float t100 = s5 * t92 - c5 * t98;
+  const float t101 = (t36 + t38 - t91) * s4;
+  const float t102 = t32 + t39 - t99;
+  const float t103 = -(2.0f * (c4 * t29 + s4 * t35));
+  const float t104 = 0.00012108f * t99 - 0.00032108f * (t32 + t39);
+  const float t105 = -0.00012108f * (2.6518004f * t91 - t36 - t38) * s4;
   // ---- link 5, d / dqd_k, backward ----
-  const float t144 = c4 * t31 + c6 * t142 * t30 + s6 * t142 * t29;
-  const float t145 = s6 * t142 * t30 - c6 * t142 * t29 - t31 * t47;
-  const float t146 = t140 + t144 - 0.00144f * (c4 * t119 + t128 - s4 * t118);
-  const float t147 = 0.00144f * ((c4 * t118 + s4 * t119 + t126) * c5 - (t120 - t127) * s5) + t141 + t145;
-  const float t148 = t139 * t25 + t143 + t28 * t47 - c4 * t27 - t138 * t24;
+  const float t106 = 2e-05f * ((t42 + t46) * s4 * s5 + c4 * t40);
+  const float t107 = -2e-05f * ((t43 - t45) * s5 + c5 * t40) * s4;
+  const float t108 = 0.000623664f * t95 + t104 + t106 - 0.00144f * (c4 * t88 - s4 * t87);
+  const float t109 = 0.001247328f * (0.99699837f * t1 + t93) * s5 + t105 + t107 - 0.00144f * (0.4331f * t94 - c4 * t87 - s4 * t88) * c5;
+  const float t110 = 2e-04f * (c4 * t34 + s4 * t30) + 2e-05f * t100;
   // ---- link 4, d / dqd_k, backward ----
-  const float t149 = c5 * t135 + s5 * t137;
-  const float t150 = s5 * t148;
-  const float t151 = -c5 * t148;
-  const float t152 = -0.4331f * t149;
-  const float t153 = -0.4331f * t136;
-  const float t154 = c5 * t146 + t130 + t150 + t153;
-  const float t155 = s5 * t146 + t131 + t151;
-  const float t156 = t132 + t147 - t152;
+  const float t111 = s5 * t110;
+  const float t112 = c5 * t110;
+  const float t113 = 0.00144f * (c5 * t101 + s5 * t103);
+  const float t114 = c5 * t108 + t111 + t96 - 0.000623664f * t102;
+  const float t115 = s5 * t108 + t97 - t112;
+  const float t116 = 0.4331f * t113 + t109 - 0.00065f * t19;
   // ---- link 3, d / dqd_k, backward ----
-  const float t157 = 0.0126875f * t114 + c4 * t149 - s4 * t136;
-  const float t158 = 0.861795f * t12 + c4 * t136 + s4 * t149 - 0.0126875f * t115;
-  const float t159 = c5 * t137 - 0.4308975f * t114 - s5 * t135;
-  const float t160 = 0.0934f * t157 - 0.0203f * t158;
-  const float t161 = -0.0203f * t159;
-  const float t162 = -0.0934f * t159;
-  const float t163 = c4 * t154 + t121 + t162 - 0.4308975f * t119 - s4 * t156;
-  const float t164 = 0.0126875f * t120 + 0.4308975f * t118 + c4 * t156 + s4 * t154 - t161;
-  const float t165 = t122 + t160 - 0.0126875f * t119 - t155;
+  const float t117 = 0.025375f * t10 + c4 * t113 - 0.00144f * s4 * t102;
+  const float t118 = 0.00144f * c4 * t102 + 0.861795f * (0.029444357f * s23 + c23) * qd[0] + s4 * t113;
+  const float t119 = 0.00144f * (c5 * t103 - s5 * t101) - 0.861795f * t10;
+  const float t120 = 0.0934f * t117 - 0.0203f * t118;
+  const float t121 = c4 * t114 + t89 - 0.0934f * t119 - 0.4308975f * t88 - s4 * t116;
+  const float t122 = 0.0203f * t119 + 0.4308975f * t87 + c4 * t116 + s4 * t114 - 0.010956925f * t1;
+  const float t123 = t120 + t90 - 0.0126875f * t88 - t115;
   // ---- link 2, d / dqd_k, backward ----
-  const float t166 = c3 * t157 + s3 * t159;
-  const float t167 = s3 * t157 - c3 * t159;
-  const float t168 = t167 - 0.0522f * t110;
+  const float t124 = c3 * t117 + s3 * t119;
+  const float t125 = s3 * t117 - c3 * t119;
+  const float t126 = t125 - 0.1044f * qd[1];
   // ---- link 5, d / dqd_k, backward ----
-  const float t169 = t140 + t144 - 0.00144f * (c4 * t117 + t128 - s4 * t116);
-  const float t170 = 0.00144f * ((c4 * t116 + s4 * t117 + t126) * c5 + s5 * t127) + t141 + t145;
+  const float t127 = 0.000623664f * t95 + 5.8464e-05f * (t11 - t8) + t104 + t106;
+  const float t128 = 0.001247328f * s5 * t93 + t105 + t107 - 5.8464e-05f * (10.667488f * t94 - t13 - t7) * c5;
   // ---- link 4, d / dqd_k, backward ----
-  const float t171 = c5 * t169 + t130 + t150 + t153;
-  const float t172 = s5 * t169 + t131 + t151;
-  const float t173 = t132 + t170 - t152;
+  const float t129 = c5 * t127 + t111 + t96 - 0.000623664f * t102;
+  const float t130 = s5 * t127 + t97 - t112;
+  const float t131 = 0.4331f * t113 + t128 - 0.00065f * t19;
   // ---- link 3, d / dqd_k, backward ----
-  const float t174 = c4 * t171 + t121 + t162 - 0.4308975f * t117 - s4 * t173;
-  const float t175 = 0.4308975f * t116 + c4 * t173 + s4 * t171 - t161;
-  const float t176 = t122 + t160 - 0.0126875f * t117 - t172;
+  const float t132 = c4 * t129 + t89 - 0.017494438f * t6 - 0.0934f * t119 - s4 * t131;
+  const float t133 = 0.017494438f * t10 + 0.0203f * t119 + c4 * t131 + s4 * t129;
+  const float t134 = t120 + t90 - 0.0005151125f * t6 - t130;
   // ---- link 5, d / dqd_k, forward ----
-  const float t177 = t21 - qd[4];
-  const float t178 = c5 * t177;
-  const float t179 = 0.00144f * (c5 * t25 - s5 * t26 - t20);
-  const float t180 = 0.00144f * (c5 * t24 - t178);
-  const float t181 = 0.00288f * s5 * t25;
-  const float t182 = -0.00012108f * s5;
-  // ---- link 6, d / dqd_k, forward ----
-  const float t183 = 2e-05f * c5;
-  const float t184 = 2e-05f * s5 * t177;
+  const float t135 = t25 - qd[4];
+  const float t136 = t35 - s5 * t37 - t21;
+  const float t137 = -(t135 - t29) * c5;
+  const float t138 = 2.0f * t36;
   // ---- link 5, d / dqd_k, backward ----
-  const float t185 = 0.00012108f * t178 + c6 * t183 * t30 + s6 * t183 * t29 - c5 * t28;
-  const float t186 = c5 * t27 + s5 * t31 + s6 * t183 * t30 + t182 * t26 - 0.00032108f * t20 - c6 * t183 * t29;
-  const float t187 = t184 - s5 * t28 - t182 * t24;
+  const float t139 = -2e-05f * (16.054f * t29 - 6.054f * t135 - t42 - t46) * c5;
+  const float t140 = 0.00012108f * (0.16518004f * t40 - t37) * s5 + 2e-05f * (6.054f * t34 + t45 - t43) * c5 - 0.00032108f * t21;
+  const float t141 = 2e-04f * (0.1f * t135 - t29) * s5;
   // ---- link 4, d / dqd_k, backward ----
-  const float t188 = c5 * t179 + s5 * t181;
-  const float t189 = s5 * t179 - c5 * t181;
-  const float t190 = s5 * t185 - c5 * t187;
-  const float t191 = 0.00095f * t21 + c5 * t185 + s5 * t187 - 0.4331f * t180;
-  const float t192 = 0.4331f * t188 + t186 + t22 - 8e-04f * t20;
+  const float t142 = 0.00144f * (c5 * t136 + s5 * t138);
+  const float t143 = -(0.00144f * (c5 * t138 - s5 * t136));
+  const float t144 = s5 * t139 - c5 * t141;
+  const float t145 = 0.00095f * t25 + c5 * t139 + s5 * t141 - 0.000623664f * t137;
+  const float t146 = 0.4331f * t142 + t140 - 0.00065f * t21;
   // ---- link 3, d / dqd_k, backward ----
-  const float t193 = c4 * t188 - s4 * t180;
-  const float t194 = c4 * t180 + s4 * t188;
-  const float t195 = c4 * t192 + s4 * t191 - 0.0203f * t189;
-  // ---- link 5, d / dqd_k, forward ----
-  const float t196 = 0.00288f * t26;
-  const float t197 = -0.00288f * t24;
-  // ---- link 6, d / dqd_k, forward ----
-  const float t198 = 2e-05f * t25;
+  const float t147 = c4 * t142 - 0.00144f * s4 * t137;
+  const float t148 = 0.00144f * c4 * t137 + s4 * t142;
+  const float t149 = c4 * t146 + s4 * t145 - 0.0203f * t143;
   // ---- link 5, d / dqd_k, backward ----
-  const float t199 = 0.0f;
-  const float t200 = t31 - 0.00044216f * t26;
-  const float t201 = 0.00032108f * t25 + t198 - t27;
+  const float t150 = 2e-05f * t40 - 0.00044216f * t37;
   // ---- link 4, d / dqd_k, backward ----
-  const float t202 = s5 * t197;
-  const float t203 = -c5 * t197;
-  const float t204 = s5 * t200 - c5 * t201;
-  const float t205 = c5 * t200 + s5 * t201 - 0.4331f * t196;
-  const float t206 = 0.4331f * t202 + t199;
-  const float t207 = c4 * t206 + s4 * t205;
-  // ---- link 6, d / dqd_k, forward ----
-  const float t208 = 2e-05f * t29;
-  const float t209 = 2e-05f * t30;
+  const float t151 = s5 * t150 - 0.00022f * t35;
+  const float t152 = 0.00022f * t36 + c5 * t150 - 0.001247328f * t37;
+  const float t153 = s4 * t152 - 0.001247328f * t33;
   // ---- link 5, d / dqd_k, backward ----
-  const float t210 = c6 * t209 + s6 * t208;
-  const float t211 = s6 * t209 - c6 * t208;
-  const float t212 = c4 * t211 + t210 * t47;
-  C[0] = -((0.0127107f * t55 + 0.2435f * (c3 * t103 + s3 * t105) + 0.46211308f * t54 + qd[1] * t60 + s2 * t9 + s3 * t106 - 0.02608956f * t49 - 0.4318f * t104 - 0.8194679f * t56 - 1.6389358f * t50 - 1.897795f * t59 - c3 * t108 - t1 * t62) * c2 + (0.01899036f * t50 + 0.0522f * t59 + c3 * t106 + s3 * t108 + t2 * t62 - 0.2435f * t109 - 0.8009306f * t49 - c2 * t9 - qd[1] * t61) * s2);
-  C[1] = (0.04507992f * t2 + 0.4318f * t158 + 0.46211308f * t110 + 0.8194679f * t111 + 1.897795f * t113 + c3 * t165 - 0.2435f * t166 - 2.4038146f * t1 - s3 * t163 - t3 - t4 - t5) * c2 - (0.0522f * t113 + c3 * t163 + s3 * t165 - 0.2435f * t168 - 1.5658094f * t2 - t6 - t7 - t8) * s2;
-  C[2] = (0.2435f * t167 - c3 * t174 - s3 * t176) * s2 - (0.2435f * t166 + s3 * t174 - 0.4318f * t158 - c3 * t176) * c2;
-  C[3] = (0.0934f * t189 + c4 * t191 - s4 * t192) * t32 + t193 * t37 - (0.0203f * t194 + t190 - 0.0934f * t193) * t33 - t189 * t38 - t194 * t34;
-  C[4] = (0.0934f * t32 - t38) * t203 + (c4 * t41 + s4 * t42) * t202 + (c4 * t42 - s4 * t41) * t196 + t205 * t39 + t206 * t40 - t204 * t33;
-  C[5] = t210 * t43 + t211 * t40;
-  C[6] = 0.0008352f * t50 + 0.116955735f * t49 + 0.4318f * t109 + 1.897795f * t58 + c2 * t5 + t1 * t61 + t107 - 0.0522f * t57 - s2 * t8 - t2 * t60;
-  C[7] = 0.4318f * t168 + t164 - 0.0522f * t112;
-  C[8] = 0.4318f * t167 + t175;
-  C[9] = t193 * t45 + t195 - t189 * t46;
-  C[10] = c4 * t202 * t45 + t207 - (0.0203f + t46) * t203 - s4 * t196 * t45;
-  C[11] = t212;
-  C[12] = t107;
-  C[13] = t164;
-  C[14] = t175;
-  C[15] = t195;
-  C[16] = t207 - 0.0203f * t203;
-  C[17] = t212;
-  C[18] = -t101;
-  C[19] = -t155;
-  C[20] = -t172;
-  C[21] = -t190;
-  C[22] = -t204;
-  C[23] = -s5 * t210;
-  C[24] = t97;
-  C[25] = t147;
-  C[26] = t170;
-  C[27] = t186;
-  C[28] = t199;
-  C[29] = t211;
-  C[30] = t95;
-  C[31] = t143;
-  C[32] = t143;
-  C[33] = t184;
-  C[34] = t198;
+  const float t154 = 2e-05f * t29;
+  const float t155 = -2e-05f * t34;
+  const float t156 = c4 * t155 + c5 * s4 * t154;
+  C[0] = ((0.2435f * t81 - t86) * s3 + 0.0141984f * t2 + 0.46211308f * t51 - (0.2435f * t83 + t84) * c3 - 1.6018612f * (0.5769702f * t3 + qd[1]) * c2) * s2 - ((0.2435f * t81 - t86) * c3 + (0.2435f * t83 + t84) * s3 - 0.4318f * t82) * c2 - 0.0070992f * qd[1];
+  C[1] = (0.0016704f * qd[1] + 0.2435f * t126 + 1.6018612f * (0.008863689f * s2 - c2) * qd[0] - c3 * t121 - s3 * t123) * s2 - (0.2435f * t124 + s3 * t121 - 0.4318f * t118 - 0.6903147f * qd[1] - c3 * t123) * c2 - 0.0070992f * qd[0];
+  C[2] = (0.2435f * t125 - c3 * t132 - s3 * t134) * s2 - (0.2435f * t124 + s3 * t132 - 0.4318f * t118 - c3 * t134) * c2;
+  C[3] = (0.1501f * t143 + s4 * t146 - c4 * t145) * s23 + 0.4318f * c2 * t148 - (0.0203f * t148 + 0.1501f * t147 + t144) * c23;
+  C[4] = (0.000432288f * t30 - c4 * t152) * s23 - 0.00288f * (((0.4331f * s23 + t47) * s4 - 0.1501f * c23 * c4) * t31 - (0.1501f * c23 * s4 + c4 * t47) * t37) - c23 * t151;
+  C[5] = t154 * t48 + t155 * t4;
+  C[6] = 1.6389358f * t51 + 1.6760104f * ((0.018425614f * s2 - c2) * s2 - 0.022661388f) * qd[0] + t85 - 0.02253996f * t50 - 0.4318f * (c3 * t83 - s3 * t81);
+  C[7] = 0.04507992f * qd[1] + 0.4318f * t126 + t122;
+  C[8] = 0.4318f * t125 + t133;
+  C[9] = 0.4318f * (c3 * t143 + s3 * t147) + t149;
+  C[10] = t153 - 0.001243584f * ((0.047012504f - c3) * t30 + (s4 * t37 + t33) * s3);
+  C[11] = t156;
+  C[12] = t85;
+  C[13] = t122;
+  C[14] = t133;
+  C[15] = t149;
+  C[16] = t153 - 5.8464e-05f * t30;
+  C[17] = t156;
+  C[18] = -t79;
+  C[19] = -t115;
+  C[20] = -t130;
+  C[21] = -t144;
+  C[22] = -t151;
+  C[23] = -s5 * t154;
+  C[24] = t75;
+  C[25] = t109;
+  C[26] = t128;
+  C[27] = t140;
+  C[28] = 0.0f;
+  C[29] = t155;
+  C[30] = 2e-05f * t70;
+  C[31] = 2e-05f * t100;
+  C[32] = 2e-05f * t100;
+  C[33] = 2e-05f * s5 * t135;
+  C[34] = 2e-05f * t34;
   C[35] = 0.0f;
 }
 

@@ -2,7 +2,7 @@
 // source       robots/puma560_mdh.toml  sha256 c79cdb619295bcb23f7e1db2f4e7faa9af6bb996b23f8dec155f4dce02c4f45f
 // formulation  forward dynamics: runtime/include/dyngen/forward_dynamics.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          416 mul, 306 add, 6 div, 4 sin, 4 cos
+// ops          413 mul, 306 add, 6 div, 4 sin, 4 cos
 // regenerate   dyngen generate robots/puma560_mdh.toml
 #include "puma560_mdh_dynamics.h"
 
@@ -115,7 +115,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 }  // namespace
 
 // qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3)
-// ops: 416 mul, 306 add, 6 div, 4 sin, 4 cos
+// ops: 413 mul, 306 add, 6 div, 4 sin, 4 cos
 extern "C" int puma560_mdh_forward_dynamics(const double q[6], const double qd[6], const double tau[6], double* DYNGEN_RESTRICT qdd /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -235,7 +235,7 @@ extern "C" int puma560_mdh_forward_dynamics(const double q[6], const double qd[6
   const double t91 = 0.0934 * t84 - s4 * t87;
   const double t92 = c4 * t87 - 0.0203 * t84;
   const double t93 = c3 * t84 + s3 * t88;
-  const double t94 = (0.2435 * (c3 * t88 - s3 * t84) + s3 * t91 - 0.4318 * t89 - c3 * t90) * c2 - (0.2435 * t93 - c3 * t91 - s3 * t90) * s2;
+  const double t94 = -(((0.2435 * t84 - t91) * s3 + 0.4318 * t89 - (0.2435 * t88 - t90) * c3) * c2 + (0.2435 * t93 - c3 * t91 - s3 * t90) * s2);
   // ---- link 4, composite body, column of D ----
   const double t95 = 0.00020216 * s5 * s5 + 0.00164;
   const double t96 = 0.00020216 * c5 * s5 + 0.4331 * t84;
@@ -250,7 +250,7 @@ extern "C" int puma560_mdh_forward_dynamics(const double q[6], const double qd[6
   const double t105 = 0.0934 * t100;
   const double t106 = t95 - 0.0203 * t99 - t105;
   const double t107 = -s3 * t100;
-  const double t108 = -((0.2435 * c3 * t100 + 0.4318 * t99 + c3 * t106 + s3 * t102) * c2 + (0.2435 * t107 + c3 * t102 - s3 * t106) * s2);
+  const double t108 = -(((0.2435 * t100 + t106) * c3 + 0.4318 * t99 + s3 * t102) * c2 + (0.2435 * t107 + c3 * t102 - s3 * t106) * s2);
   // ---- link 3, composite body, column of D ----
   const double t109 = t99 - 0.025375;
   const double t110 = 0.861795 - t85;
@@ -315,7 +315,7 @@ extern "C" int puma560_mdh_forward_dynamics(const double q[6], const double qd[6
   const double t167 = t140 * t94 - t147 * t150 - t155 * t158 - t161 * t164;
   const double t168 = t166 * t167;
   const double t169 = 4e-05 + t140 * t83 - t149 * t150 - t157 * t158 - t163 * t164 - t167 * t168;
-  const double t170 = (0.03798072 * t5 + 0.1044 * t15 + c3 * t75 + s3 * t77 + t2 * t20 - 0.2435 * t78 - 1.601861202 * t4 - qd[1] * t19) * s2 + tau[0] - (0.0070992 * t4 + 0.04507992 * t14 + 0.4318 * t73 + 1.638935762 * t13 + 3.277871524 * t5 + 3.79559 * t15 + c3 * t77 + t1 * t20 - 0.0254214 * t11 - 0.2435 * (c3 * t72 + s3 * t74) - 0.924226165 * t10 - qd[1] * t18 - s3 * t75) * c2;
+  const double t170 = ((0.2435 * t72 - t77) * c3 + (0.2435 * t74 + t75) * s3 + 0.0254214 * t11 + 0.924226165 * t10 + qd[1] * t18 - 0.0070992 * t4 - 0.04507992 * t14 - 0.4318 * t73 - 1.638935762 * t13 - 3.277871524 * t5 - 3.79559 * t15 - t1 * t20) * c2 + (0.03798072 * t5 + 0.1044 * t15 + c3 * t75 + s3 * t77 + t2 * t20 - 0.2435 * t78 - 1.601861202 * t4 - qd[1] * t19) * s2 + tau[0];
   const double t171 = 0.1044 * t16 + t18 * t2 + tau[1] - 0.0016704 * t5 - 0.233911466 * t4 - 0.4318 * t78 - 3.79559 * t17 - t1 * t19 - t136 * t170 - t76;
   const double t172 = tau[2] - t137 * t170 - t144 * t171 - t76;
   const double t173 = t70 + tau[3] - t138 * t170 - t146 * t171 - t154 * t172;
@@ -353,7 +353,7 @@ extern "C" int puma560_mdh_forward_dynamics(const double q[6], const double qd[6
 }
 
 // qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3)
-// ops: 416 mul, 306 add, 6 div, 4 sin, 4 cos
+// ops: 413 mul, 306 add, 6 div, 4 sin, 4 cos
 extern "C" int puma560_mdh_forward_dynamics_f(const float q[6], const float qd[6], const float tau[6], float* DYNGEN_RESTRICT qdd /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -470,7 +470,7 @@ extern "C" int puma560_mdh_forward_dynamics_f(const float q[6], const float qd[6
   const float t91 = 0.0934f * t84 - s4 * t87;
   const float t92 = c4 * t87 - 0.0203f * t84;
   const float t93 = c3 * t84 + s3 * t88;
-  const float t94 = (0.2435f * (c3 * t88 - s3 * t84) + s3 * t91 - 0.4318f * t89 - c3 * t90) * c2 - (0.2435f * t93 - c3 * t91 - s3 * t90) * s2;
+  const float t94 = -(((0.2435f * t84 - t91) * s3 + 0.4318f * t89 - (0.2435f * t88 - t90) * c3) * c2 + (0.2435f * t93 - c3 * t91 - s3 * t90) * s2);
   // ---- link 4, composite body, column of D ----
   const float t95 = 0.00020216f * s5 * s5 + 0.00164f;
   const float t96 = 0.00020216f * c5 * s5 + 0.4331f * t84;
@@ -485,7 +485,7 @@ extern "C" int puma560_mdh_forward_dynamics_f(const float q[6], const float qd[6
   const float t105 = 0.0934f * t100;
   const float t106 = t95 - 0.0203f * t99 - t105;
   const float t107 = -s3 * t100;
-  const float t108 = -((0.2435f * c3 * t100 + 0.4318f * t99 + c3 * t106 + s3 * t102) * c2 + (0.2435f * t107 + c3 * t102 - s3 * t106) * s2);
+  const float t108 = -(((0.2435f * t100 + t106) * c3 + 0.4318f * t99 + s3 * t102) * c2 + (0.2435f * t107 + c3 * t102 - s3 * t106) * s2);
   // ---- link 3, composite body, column of D ----
   const float t109 = t99 - 0.025375f;
   const float t110 = 0.861795f - t85;
@@ -550,7 +550,7 @@ extern "C" int puma560_mdh_forward_dynamics_f(const float q[6], const float qd[6
   const float t167 = t140 * t94 - t147 * t150 - t155 * t158 - t161 * t164;
   const float t168 = t166 * t167;
   const float t169 = 4e-05f + t140 * t83 - t149 * t150 - t157 * t158 - t163 * t164 - t167 * t168;
-  const float t170 = (0.03798072f * t5 + 0.1044f * t15 + c3 * t75 + s3 * t77 + t2 * t20 - 0.2435f * t78 - 1.6018612f * t4 - qd[1] * t19) * s2 + tau[0] - (0.0070992f * t4 + 0.04507992f * t14 + 0.4318f * t73 + 1.6389358f * t13 + 3.2778716f * t5 + 3.79559f * t15 + c3 * t77 + t1 * t20 - 0.0254214f * t11 - 0.2435f * (c3 * t72 + s3 * t74) - 0.92422616f * t10 - qd[1] * t18 - s3 * t75) * c2;
+  const float t170 = ((0.2435f * t72 - t77) * c3 + (0.2435f * t74 + t75) * s3 + 0.0254214f * t11 + 0.92422616f * t10 + qd[1] * t18 - 0.0070992f * t4 - 0.04507992f * t14 - 0.4318f * t73 - 1.6389358f * t13 - 3.2778716f * t5 - 3.79559f * t15 - t1 * t20) * c2 + (0.03798072f * t5 + 0.1044f * t15 + c3 * t75 + s3 * t77 + t2 * t20 - 0.2435f * t78 - 1.6018612f * t4 - qd[1] * t19) * s2 + tau[0];
   const float t171 = 0.1044f * t16 + t18 * t2 + tau[1] - 0.0016704f * t5 - 0.23391147f * t4 - 0.4318f * t78 - 3.79559f * t17 - t1 * t19 - t136 * t170 - t76;
   const float t172 = tau[2] - t137 * t170 - t144 * t171 - t76;
   const float t173 = t70 + tau[3] - t138 * t170 - t146 * t171 - t154 * t172;
@@ -733,7 +733,7 @@ extern "C" size_t puma560_mdh_forward_dynamics_batch(size_t count, const double*
       const double t91 = 0.0934 * t84 - s4 * t87;
       const double t92 = c4 * t87 - 0.0203 * t84;
       const double t93 = c3 * t84 + s3 * t88;
-      const double t94 = (0.2435 * (c3 * t88 - s3 * t84) + s3 * t91 - 0.4318 * t89 - c3 * t90) * c2 - (0.2435 * t93 - c3 * t91 - s3 * t90) * s2;
+      const double t94 = -(((0.2435 * t84 - t91) * s3 + 0.4318 * t89 - (0.2435 * t88 - t90) * c3) * c2 + (0.2435 * t93 - c3 * t91 - s3 * t90) * s2);
       // ---- link 4, composite body, column of D ----
       const double t95 = 0.00020216 * s5 * s5 + 0.00164;
       const double t96 = 0.00020216 * c5 * s5 + 0.4331 * t84;
@@ -748,7 +748,7 @@ extern "C" size_t puma560_mdh_forward_dynamics_batch(size_t count, const double*
       const double t105 = 0.0934 * t100;
       const double t106 = t95 - 0.0203 * t99 - t105;
       const double t107 = -s3 * t100;
-      const double t108 = -((0.2435 * c3 * t100 + 0.4318 * t99 + c3 * t106 + s3 * t102) * c2 + (0.2435 * t107 + c3 * t102 - s3 * t106) * s2);
+      const double t108 = -(((0.2435 * t100 + t106) * c3 + 0.4318 * t99 + s3 * t102) * c2 + (0.2435 * t107 + c3 * t102 - s3 * t106) * s2);
       // ---- link 3, composite body, column of D ----
       const double t109 = t99 - 0.025375;
       const double t110 = 0.861795 - t85;
@@ -813,7 +813,7 @@ extern "C" size_t puma560_mdh_forward_dynamics_batch(size_t count, const double*
       const double t167 = t140 * t94 - t147 * t150 - t155 * t158 - t161 * t164;
       const double t168 = t166 * t167;
       const double t169 = 4e-05 + t140 * t83 - t149 * t150 - t157 * t158 - t163 * t164 - t167 * t168;
-      const double t170 = (0.03798072 * t5 + 0.1044 * t15 + c3 * t75 + s3 * t77 + t2 * t20 - 0.2435 * t78 - 1.601861202 * t4 - qd[1] * t19) * s2 + tau[0] - (0.0070992 * t4 + 0.04507992 * t14 + 0.4318 * t73 + 1.638935762 * t13 + 3.277871524 * t5 + 3.79559 * t15 + c3 * t77 + t1 * t20 - 0.0254214 * t11 - 0.2435 * (c3 * t72 + s3 * t74) - 0.924226165 * t10 - qd[1] * t18 - s3 * t75) * c2;
+      const double t170 = ((0.2435 * t72 - t77) * c3 + (0.2435 * t74 + t75) * s3 + 0.0254214 * t11 + 0.924226165 * t10 + qd[1] * t18 - 0.0070992 * t4 - 0.04507992 * t14 - 0.4318 * t73 - 1.638935762 * t13 - 3.277871524 * t5 - 3.79559 * t15 - t1 * t20) * c2 + (0.03798072 * t5 + 0.1044 * t15 + c3 * t75 + s3 * t77 + t2 * t20 - 0.2435 * t78 - 1.601861202 * t4 - qd[1] * t19) * s2 + tau[0];
       const double t171 = 0.1044 * t16 + t18 * t2 + tau[1] - 0.0016704 * t5 - 0.233911466 * t4 - 0.4318 * t78 - 3.79559 * t17 - t1 * t19 - t136 * t170 - t76;
       const double t172 = tau[2] - t137 * t170 - t144 * t171 - t76;
       const double t173 = t70 + tau[3] - t138 * t170 - t146 * t171 - t154 * t172;
@@ -1015,7 +1015,7 @@ extern "C" size_t puma560_mdh_forward_dynamics_batch_f(size_t count, const float
       const float t91 = 0.0934f * t84 - s4 * t87;
       const float t92 = c4 * t87 - 0.0203f * t84;
       const float t93 = c3 * t84 + s3 * t88;
-      const float t94 = (0.2435f * (c3 * t88 - s3 * t84) + s3 * t91 - 0.4318f * t89 - c3 * t90) * c2 - (0.2435f * t93 - c3 * t91 - s3 * t90) * s2;
+      const float t94 = -(((0.2435f * t84 - t91) * s3 + 0.4318f * t89 - (0.2435f * t88 - t90) * c3) * c2 + (0.2435f * t93 - c3 * t91 - s3 * t90) * s2);
       // ---- link 4, composite body, column of D ----
       const float t95 = 0.00020216f * s5 * s5 + 0.00164f;
       const float t96 = 0.00020216f * c5 * s5 + 0.4331f * t84;
@@ -1030,7 +1030,7 @@ extern "C" size_t puma560_mdh_forward_dynamics_batch_f(size_t count, const float
       const float t105 = 0.0934f * t100;
       const float t106 = t95 - 0.0203f * t99 - t105;
       const float t107 = -s3 * t100;
-      const float t108 = -((0.2435f * c3 * t100 + 0.4318f * t99 + c3 * t106 + s3 * t102) * c2 + (0.2435f * t107 + c3 * t102 - s3 * t106) * s2);
+      const float t108 = -(((0.2435f * t100 + t106) * c3 + 0.4318f * t99 + s3 * t102) * c2 + (0.2435f * t107 + c3 * t102 - s3 * t106) * s2);
       // ---- link 3, composite body, column of D ----
       const float t109 = t99 - 0.025375f;
       const float t110 = 0.861795f - t85;
@@ -1095,7 +1095,7 @@ extern "C" size_t puma560_mdh_forward_dynamics_batch_f(size_t count, const float
       const float t167 = t140 * t94 - t147 * t150 - t155 * t158 - t161 * t164;
       const float t168 = t166 * t167;
       const float t169 = 4e-05f + t140 * t83 - t149 * t150 - t157 * t158 - t163 * t164 - t167 * t168;
-      const float t170 = (0.03798072f * t5 + 0.1044f * t15 + c3 * t75 + s3 * t77 + t2 * t20 - 0.2435f * t78 - 1.6018612f * t4 - qd[1] * t19) * s2 + tau[0] - (0.0070992f * t4 + 0.04507992f * t14 + 0.4318f * t73 + 1.6389358f * t13 + 3.2778716f * t5 + 3.79559f * t15 + c3 * t77 + t1 * t20 - 0.0254214f * t11 - 0.2435f * (c3 * t72 + s3 * t74) - 0.92422616f * t10 - qd[1] * t18 - s3 * t75) * c2;
+      const float t170 = ((0.2435f * t72 - t77) * c3 + (0.2435f * t74 + t75) * s3 + 0.0254214f * t11 + 0.92422616f * t10 + qd[1] * t18 - 0.0070992f * t4 - 0.04507992f * t14 - 0.4318f * t73 - 1.6389358f * t13 - 3.2778716f * t5 - 3.79559f * t15 - t1 * t20) * c2 + (0.03798072f * t5 + 0.1044f * t15 + c3 * t75 + s3 * t77 + t2 * t20 - 0.2435f * t78 - 1.6018612f * t4 - qd[1] * t19) * s2 + tau[0];
       const float t171 = 0.1044f * t16 + t18 * t2 + tau[1] - 0.0016704f * t5 - 0.23391147f * t4 - 0.4318f * t78 - 3.79559f * t17 - t1 * t19 - t136 * t170 - t76;
       const float t172 = tau[2] - t137 * t170 - t144 * t171 - t76;
       const float t173 = t70 + tau[3] - t138 * t170 - t146 * t171 - t154 * t172;

@@ -2,7 +2,7 @@
 // source       robots/puma560_mdh.toml  sha256 c79cdb619295bcb23f7e1db2f4e7faa9af6bb996b23f8dec155f4dce02c4f45f
 // formulation  improved Newton-Euler, link frames (paper section V): runtime/include/dyngen/improved_newton_euler.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          211 mul, 169 add, 0 div, 4 sin, 4 cos
+// ops          210 mul, 169 add, 0 div, 4 sin, 4 cos
 // regenerate   dyngen generate robots/puma560_mdh.toml
 #include "puma560_mdh_dynamics.h"
 
@@ -115,7 +115,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 }  // namespace
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 211 mul, 169 add, 0 div, 4 sin, 4 cos
+// ops: 210 mul, 169 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_mdh_improved_newton_euler_tau(const double q[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -223,7 +223,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau(const double q[6], const d
   const double t82 = 0.0934 * t77 + t23 * t44 - 0.001030225 * t29 - 0.004704 * t27 - 0.0068208 * t28 - 0.0203 * t78 - 0.025375 * t41 - t22 * t43 - t75;
   // ---- link 2, backward, V.9-V.11 ----
   const double t83 = 0.1044 * (t7 - t9) + 3.79559 * t12 + s3 * t77 - c3 * t79;
-  tau[0] = (0.0070992 * t4 + 0.023751 * qdd[1] + 0.04507992 * t15 + 0.4318 * t78 + 1.638935762 * t14 + 3.277871524 * t5 + 3.79559 * t16 + c3 * t82 + t1 * t21 - 0.0254214 * t11 - 0.2435 * (c3 * t77 + s3 * t79) - 0.924226165 * t10 - qd[1] * t19 - s3 * t80) * c2 + 3.153482265 * qdd[0] - (0.03798072 * t5 + 0.1044 * t16 + 0.233911466 * qdd[1] + c3 * t80 + s3 * t82 + t2 * t21 - 0.2435 * t83 - 1.601861202 * t4 - qd[1] * t20) * s2;
+  tau[0] = 3.153482265 * qdd[0] - ((0.2435 * t77 - t82) * c3 + (0.2435 * t79 + t80) * s3 + 0.0254214 * t11 + 0.924226165 * t10 + qd[1] * t19 - 0.0070992 * t4 - 0.023751 * qdd[1] - 0.04507992 * t15 - 0.4318 * t78 - 1.638935762 * t14 - 3.277871524 * t5 - 3.79559 * t16 - t1 * t21) * c2 - (0.03798072 * t5 + 0.1044 * t16 + 0.233911466 * qdd[1] + c3 * t80 + s3 * t82 + t2 * t21 - 0.2435 * t83 - 1.601861202 * t4 - qd[1] * t20) * s2;
   tau[1] = 0.0016704 * t5 + 0.233911466 * t4 + 0.4318 * t83 + 3.79559 * t18 + t1 * t20 + t81 - 0.1044 * t17 - 1.529757522 * qdd[1] - t19 * t2;
   tau[2] = t81;
   tau[3] = -t75;
@@ -232,7 +232,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau(const double q[6], const d
 }
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 211 mul, 169 add, 0 div, 4 sin, 4 cos
+// ops: 210 mul, 169 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_mdh_improved_newton_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -337,7 +337,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_f(const float q[6], const 
   const float t82 = 0.0934f * t77 + t23 * t44 - 0.001030225f * t29 - 0.004704f * t27 - 0.0068208f * t28 - 0.0203f * t78 - 0.025375f * t41 - t22 * t43 - t75;
   // ---- link 2, backward, V.9-V.11 ----
   const float t83 = 0.1044f * (t7 - t9) + 3.79559f * t12 + s3 * t77 - c3 * t79;
-  tau[0] = (0.0070992f * t4 + 0.023751f * qdd[1] + 0.04507992f * t15 + 0.4318f * t78 + 1.6389358f * t14 + 3.2778716f * t5 + 3.79559f * t16 + c3 * t82 + t1 * t21 - 0.0254214f * t11 - 0.2435f * (c3 * t77 + s3 * t79) - 0.92422616f * t10 - qd[1] * t19 - s3 * t80) * c2 + 3.1534822f * qdd[0] - (0.03798072f * t5 + 0.1044f * t16 + 0.23391147f * qdd[1] + c3 * t80 + s3 * t82 + t2 * t21 - 0.2435f * t83 - 1.6018612f * t4 - qd[1] * t20) * s2;
+  tau[0] = 3.1534822f * qdd[0] - ((0.2435f * t77 - t82) * c3 + (0.2435f * t79 + t80) * s3 + 0.0254214f * t11 + 0.92422616f * t10 + qd[1] * t19 - 0.0070992f * t4 - 0.023751f * qdd[1] - 0.04507992f * t15 - 0.4318f * t78 - 1.6389358f * t14 - 3.2778716f * t5 - 3.79559f * t16 - t1 * t21) * c2 - (0.03798072f * t5 + 0.1044f * t16 + 0.23391147f * qdd[1] + c3 * t80 + s3 * t82 + t2 * t21 - 0.2435f * t83 - 1.6018612f * t4 - qd[1] * t20) * s2;
   tau[1] = 0.0016704f * t5 + 0.23391147f * t4 + 0.4318f * t83 + 3.79559f * t18 + t1 * t20 + t81 - 0.1044f * t17 - 1.5297575f * qdd[1] - t19 * t2;
   tau[2] = t81;
   tau[3] = -t75;
@@ -346,7 +346,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_f(const float q[6], const 
 }
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 211 mul, 169 add, 0 div, 0 sin, 0 cos
+// ops: 210 mul, 169 add, 0 div, 0 sin, 0 cos
 extern "C" void puma560_mdh_improved_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)s;
   (void)c;
@@ -452,7 +452,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_sc(const double s[6], cons
   const double t82 = 0.0934 * t77 + t23 * t44 - 0.001030225 * t29 - 0.004704 * t27 - 0.0068208 * t28 - 0.0203 * t78 - 0.025375 * t41 - t22 * t43 - t75;
   // ---- link 2, backward, V.9-V.11 ----
   const double t83 = 0.1044 * (t7 - t9) + 3.79559 * t12 + s3 * t77 - c3 * t79;
-  tau[0] = (0.0070992 * t4 + 0.023751 * qdd[1] + 0.04507992 * t15 + 0.4318 * t78 + 1.638935762 * t14 + 3.277871524 * t5 + 3.79559 * t16 + c3 * t82 + t1 * t21 - 0.0254214 * t11 - 0.2435 * (c3 * t77 + s3 * t79) - 0.924226165 * t10 - qd[1] * t19 - s3 * t80) * c2 + 3.153482265 * qdd[0] - (0.03798072 * t5 + 0.1044 * t16 + 0.233911466 * qdd[1] + c3 * t80 + s3 * t82 + t2 * t21 - 0.2435 * t83 - 1.601861202 * t4 - qd[1] * t20) * s2;
+  tau[0] = 3.153482265 * qdd[0] - ((0.2435 * t77 - t82) * c3 + (0.2435 * t79 + t80) * s3 + 0.0254214 * t11 + 0.924226165 * t10 + qd[1] * t19 - 0.0070992 * t4 - 0.023751 * qdd[1] - 0.04507992 * t15 - 0.4318 * t78 - 1.638935762 * t14 - 3.277871524 * t5 - 3.79559 * t16 - t1 * t21) * c2 - (0.03798072 * t5 + 0.1044 * t16 + 0.233911466 * qdd[1] + c3 * t80 + s3 * t82 + t2 * t21 - 0.2435 * t83 - 1.601861202 * t4 - qd[1] * t20) * s2;
   tau[1] = 0.0016704 * t5 + 0.233911466 * t4 + 0.4318 * t83 + 3.79559 * t18 + t1 * t20 + t81 - 0.1044 * t17 - 1.529757522 * qdd[1] - t19 * t2;
   tau[2] = t81;
   tau[3] = -t75;
@@ -461,7 +461,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_sc(const double s[6], cons
 }
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 211 mul, 169 add, 0 div, 0 sin, 0 cos
+// ops: 210 mul, 169 add, 0 div, 0 sin, 0 cos
 extern "C" void puma560_mdh_improved_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)s;
   (void)c;
@@ -567,7 +567,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_sc_f(const float s[6], con
   const float t82 = 0.0934f * t77 + t23 * t44 - 0.001030225f * t29 - 0.004704f * t27 - 0.0068208f * t28 - 0.0203f * t78 - 0.025375f * t41 - t22 * t43 - t75;
   // ---- link 2, backward, V.9-V.11 ----
   const float t83 = 0.1044f * (t7 - t9) + 3.79559f * t12 + s3 * t77 - c3 * t79;
-  tau[0] = (0.0070992f * t4 + 0.023751f * qdd[1] + 0.04507992f * t15 + 0.4318f * t78 + 1.6389358f * t14 + 3.2778716f * t5 + 3.79559f * t16 + c3 * t82 + t1 * t21 - 0.0254214f * t11 - 0.2435f * (c3 * t77 + s3 * t79) - 0.92422616f * t10 - qd[1] * t19 - s3 * t80) * c2 + 3.1534822f * qdd[0] - (0.03798072f * t5 + 0.1044f * t16 + 0.23391147f * qdd[1] + c3 * t80 + s3 * t82 + t2 * t21 - 0.2435f * t83 - 1.6018612f * t4 - qd[1] * t20) * s2;
+  tau[0] = 3.1534822f * qdd[0] - ((0.2435f * t77 - t82) * c3 + (0.2435f * t79 + t80) * s3 + 0.0254214f * t11 + 0.92422616f * t10 + qd[1] * t19 - 0.0070992f * t4 - 0.023751f * qdd[1] - 0.04507992f * t15 - 0.4318f * t78 - 1.6389358f * t14 - 3.2778716f * t5 - 3.79559f * t16 - t1 * t21) * c2 - (0.03798072f * t5 + 0.1044f * t16 + 0.23391147f * qdd[1] + c3 * t80 + s3 * t82 + t2 * t21 - 0.2435f * t83 - 1.6018612f * t4 - qd[1] * t20) * s2;
   tau[1] = 0.0016704f * t5 + 0.23391147f * t4 + 0.4318f * t83 + 3.79559f * t18 + t1 * t20 + t81 - 0.1044f * t17 - 1.5297575f * qdd[1] - t19 * t2;
   tau[2] = t81;
   tau[3] = -t75;
@@ -707,7 +707,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_batch(size_t count, const 
       const double t82 = 0.0934 * t77 + t23 * t44 - 0.001030225 * t29 - 0.004704 * t27 - 0.0068208 * t28 - 0.0203 * t78 - 0.025375 * t41 - t22 * t43 - t75;
       // ---- link 2, backward, V.9-V.11 ----
       const double t83 = 0.1044 * (t7 - t9) + 3.79559 * t12 + s3 * t77 - c3 * t79;
-      tau[0] = (0.0070992 * t4 + 0.023751 * qdd[1] + 0.04507992 * t15 + 0.4318 * t78 + 1.638935762 * t14 + 3.277871524 * t5 + 3.79559 * t16 + c3 * t82 + t1 * t21 - 0.0254214 * t11 - 0.2435 * (c3 * t77 + s3 * t79) - 0.924226165 * t10 - qd[1] * t19 - s3 * t80) * c2 + 3.153482265 * qdd[0] - (0.03798072 * t5 + 0.1044 * t16 + 0.233911466 * qdd[1] + c3 * t80 + s3 * t82 + t2 * t21 - 0.2435 * t83 - 1.601861202 * t4 - qd[1] * t20) * s2;
+      tau[0] = 3.153482265 * qdd[0] - ((0.2435 * t77 - t82) * c3 + (0.2435 * t79 + t80) * s3 + 0.0254214 * t11 + 0.924226165 * t10 + qd[1] * t19 - 0.0070992 * t4 - 0.023751 * qdd[1] - 0.04507992 * t15 - 0.4318 * t78 - 1.638935762 * t14 - 3.277871524 * t5 - 3.79559 * t16 - t1 * t21) * c2 - (0.03798072 * t5 + 0.1044 * t16 + 0.233911466 * qdd[1] + c3 * t80 + s3 * t82 + t2 * t21 - 0.2435 * t83 - 1.601861202 * t4 - qd[1] * t20) * s2;
       tau[1] = 0.0016704 * t5 + 0.233911466 * t4 + 0.4318 * t83 + 3.79559 * t18 + t1 * t20 + t81 - 0.1044 * t17 - 1.529757522 * qdd[1] - t19 * t2;
       tau[2] = t81;
       tau[3] = -t75;
@@ -861,7 +861,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_batch_f(size_t count, cons
       const float t82 = 0.0934f * t77 + t23 * t44 - 0.001030225f * t29 - 0.004704f * t27 - 0.0068208f * t28 - 0.0203f * t78 - 0.025375f * t41 - t22 * t43 - t75;
       // ---- link 2, backward, V.9-V.11 ----
       const float t83 = 0.1044f * (t7 - t9) + 3.79559f * t12 + s3 * t77 - c3 * t79;
-      tau[0] = (0.0070992f * t4 + 0.023751f * qdd[1] + 0.04507992f * t15 + 0.4318f * t78 + 1.6389358f * t14 + 3.2778716f * t5 + 3.79559f * t16 + c3 * t82 + t1 * t21 - 0.0254214f * t11 - 0.2435f * (c3 * t77 + s3 * t79) - 0.92422616f * t10 - qd[1] * t19 - s3 * t80) * c2 + 3.1534822f * qdd[0] - (0.03798072f * t5 + 0.1044f * t16 + 0.23391147f * qdd[1] + c3 * t80 + s3 * t82 + t2 * t21 - 0.2435f * t83 - 1.6018612f * t4 - qd[1] * t20) * s2;
+      tau[0] = 3.1534822f * qdd[0] - ((0.2435f * t77 - t82) * c3 + (0.2435f * t79 + t80) * s3 + 0.0254214f * t11 + 0.92422616f * t10 + qd[1] * t19 - 0.0070992f * t4 - 0.023751f * qdd[1] - 0.04507992f * t15 - 0.4318f * t78 - 1.6389358f * t14 - 3.2778716f * t5 - 3.79559f * t16 - t1 * t21) * c2 - (0.03798072f * t5 + 0.1044f * t16 + 0.23391147f * qdd[1] + c3 * t80 + s3 * t82 + t2 * t21 - 0.2435f * t83 - 1.6018612f * t4 - qd[1] * t20) * s2;
       tau[1] = 0.0016704f * t5 + 0.23391147f * t4 + 0.4318f * t83 + 3.79559f * t18 + t1 * t20 + t81 - 0.1044f * t17 - 1.5297575f * qdd[1] - t19 * t2;
       tau[2] = t81;
       tau[3] = -t75;

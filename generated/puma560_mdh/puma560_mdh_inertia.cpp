@@ -2,7 +2,7 @@
 // source       robots/puma560_mdh.toml  sha256 c79cdb619295bcb23f7e1db2f4e7faa9af6bb996b23f8dec155f4dce02c4f45f
 // formulation  D(q) and D(q)^-1: runtime/include/dyngen/composite_rigid_body.hpp, inverse_inertia_matrix.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          122 mul, 84 add, 0 div, 4 sin, 4 cos
+// ops          120 mul, 84 add, 0 div, 4 sin, 4 cos
 // regenerate   dyngen generate robots/puma560_mdh.toml
 #include "puma560_mdh_dynamics.h"
 
@@ -115,7 +115,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 }  // namespace
 
 // D(q), row-major, rotor inertias on the diagonal: the composite-rigid-body algorithm (Walker & Orin 1982, method 3) in link frames
-// ops: 122 mul, 84 add, 0 div, 4 sin, 4 cos
+// ops: 120 mul, 84 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_mdh_inertia_matrix(const double q[6], double* DYNGEN_RESTRICT D /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   const double trig_q[4] = {q[1], q[2], q[3], q[4]};
@@ -147,7 +147,7 @@ extern "C" void puma560_mdh_inertia_matrix(const double q[6], double* DYNGEN_RES
   const double t14 = c4 * t9 - 0.0203 * t6;
   const double t15 = c3 * t6 + s3 * t10;
   const double t16 = 0.4318 * t15 + t14;
-  const double t17 = (0.2435 * (c3 * t10 - s3 * t6) + s3 * t13 - 0.4318 * t11 - c3 * t12) * c2 - (0.2435 * t15 - c3 * t13 - s3 * t12) * s2;
+  const double t17 = ((0.2435 * t10 - t12) * c3 - (0.2435 * t6 - t13) * s3 - 0.4318 * t11) * c2 - (0.2435 * t15 - c3 * t13 - s3 * t12) * s2;
   // ---- link 4, composite body, column of D ----
   const double t18 = 0.00020216 * s5 * s5 + 0.00164;
   const double t19 = 0.00020216 * c5 * s5 + 0.4331 * t6;
@@ -163,7 +163,7 @@ extern "C" void puma560_mdh_inertia_matrix(const double q[6], double* DYNGEN_RES
   const double t29 = t18 - 0.0203 * t22 - t28;
   const double t30 = -s3 * t23;
   const double t31 = 0.4318 * t30 - t26;
-  const double t32 = -((0.2435 * c3 * t23 + 0.4318 * t22 + c3 * t29 + s3 * t25) * c2 + (0.2435 * t30 + c3 * t25 - s3 * t29) * s2);
+  const double t32 = -(((0.2435 * t23 + t29) * c3 + 0.4318 * t22 + s3 * t25) * c2 + (0.2435 * t30 + c3 * t25 - s3 * t29) * s2);
   // ---- link 3, composite body, column of D ----
   const double t33 = t22 - 0.025375;
   const double t34 = 0.861795 - t7;
@@ -230,7 +230,7 @@ extern "C" void puma560_mdh_inertia_matrix(const double q[6], double* DYNGEN_RES
 }
 
 // D(q), row-major, rotor inertias on the diagonal: the composite-rigid-body algorithm (Walker & Orin 1982, method 3) in link frames
-// ops: 122 mul, 84 add, 0 div, 4 sin, 4 cos
+// ops: 120 mul, 84 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_mdh_inertia_matrix_f(const float q[6], float* DYNGEN_RESTRICT D /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   const float s2 = std::sin(q[1]);
@@ -259,7 +259,7 @@ extern "C" void puma560_mdh_inertia_matrix_f(const float q[6], float* DYNGEN_RES
   const float t14 = c4 * t9 - 0.0203f * t6;
   const float t15 = c3 * t6 + s3 * t10;
   const float t16 = 0.4318f * t15 + t14;
-  const float t17 = (0.2435f * (c3 * t10 - s3 * t6) + s3 * t13 - 0.4318f * t11 - c3 * t12) * c2 - (0.2435f * t15 - c3 * t13 - s3 * t12) * s2;
+  const float t17 = ((0.2435f * t10 - t12) * c3 - (0.2435f * t6 - t13) * s3 - 0.4318f * t11) * c2 - (0.2435f * t15 - c3 * t13 - s3 * t12) * s2;
   // ---- link 4, composite body, column of D ----
   const float t18 = 0.00020216f * s5 * s5 + 0.00164f;
   const float t19 = 0.00020216f * c5 * s5 + 0.4331f * t6;
@@ -275,7 +275,7 @@ extern "C" void puma560_mdh_inertia_matrix_f(const float q[6], float* DYNGEN_RES
   const float t29 = t18 - 0.0203f * t22 - t28;
   const float t30 = -s3 * t23;
   const float t31 = 0.4318f * t30 - t26;
-  const float t32 = -((0.2435f * c3 * t23 + 0.4318f * t22 + c3 * t29 + s3 * t25) * c2 + (0.2435f * t30 + c3 * t25 - s3 * t29) * s2);
+  const float t32 = -(((0.2435f * t23 + t29) * c3 + 0.4318f * t22 + s3 * t25) * c2 + (0.2435f * t30 + c3 * t25 - s3 * t29) * s2);
   // ---- link 3, composite body, column of D ----
   const float t33 = t22 - 0.025375f;
   const float t34 = 0.861795f - t7;
@@ -342,7 +342,7 @@ extern "C" void puma560_mdh_inertia_matrix_f(const float q[6], float* DYNGEN_RES
 }
 
 // D(q)^-1, row-major: the composite-rigid-body D, D = L diag(d) L^T, L^-T diag(1/d) L^-1
-// ops: 277 mul, 172 add, 6 div, 4 sin, 4 cos
+// ops: 240 mul, 172 add, 6 div, 4 sin, 4 cos
 extern "C" void puma560_mdh_inverse_inertia_matrix(const double q[6], double* DYNGEN_RESTRICT Dinv /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   const double trig_q[4] = {q[1], q[2], q[3], q[4]};
@@ -373,7 +373,7 @@ extern "C" void puma560_mdh_inverse_inertia_matrix(const double q[6], double* DY
   const double t13 = 0.0934 * t6 - s4 * t9;
   const double t14 = c4 * t9 - 0.0203 * t6;
   const double t15 = c3 * t6 + s3 * t10;
-  const double t16 = (0.2435 * (c3 * t10 - s3 * t6) + s3 * t13 - 0.4318 * t11 - c3 * t12) * c2 - (0.2435 * t15 - c3 * t13 - s3 * t12) * s2;
+  const double t16 = ((0.2435 * t10 - t12) * c3 - (0.2435 * t6 - t13) * s3 - 0.4318 * t11) * c2 - (0.2435 * t15 - c3 * t13 - s3 * t12) * s2;
   // ---- link 4, composite body, column of D ----
   const double t17 = 0.00020216 * s5 * s5 + 0.00164;
   const double t18 = 0.00020216 * c5 * s5 + 0.4331 * t6;
@@ -388,7 +388,7 @@ extern "C" void puma560_mdh_inverse_inertia_matrix(const double q[6], double* DY
   const double t27 = 0.0934 * t22;
   const double t28 = t17 - 0.0203 * t21 - t27;
   const double t29 = -s3 * t22;
-  const double t30 = -((0.2435 * c3 * t22 + 0.4318 * t21 + c3 * t28 + s3 * t24) * c2 + (0.2435 * t29 + c3 * t24 - s3 * t28) * s2);
+  const double t30 = -(((0.2435 * t22 + t28) * c3 + 0.4318 * t21 + s3 * t24) * c2 + (0.2435 * t29 + c3 * t24 - s3 * t28) * s2);
   // ---- link 3, composite body, column of D ----
   const double t31 = t21 - 0.025375;
   const double t32 = 0.861795 - t7;
@@ -425,99 +425,114 @@ extern "C" void puma560_mdh_inverse_inertia_matrix(const double q[6], double* DY
   const double t61 = -t5 * t56;
   const double t62 = t38 + t54 * t57 - 1.529757522 - 2.0 * t53;
   const double t63 = 1.0 / t62;
-  const double t64 = 0.4318 * t40 + t38 + t54 * t58;
-  const double t65 = t63 * t64;
-  const double t66 = 0.4318 * t29 + t54 * t59 - t25;
-  const double t67 = t63 * t66;
-  const double t68 = 0.4318 * t15 + t14 + t54 * t60;
-  const double t69 = t63 * t68;
-  const double t70 = t4 + t54 * t61;
-  const double t71 = t63 * t70;
-  const double t72 = t38 + t48 * t58 - t64 * t65;
-  const double t73 = 1.0 / t72;
-  const double t74 = t48 * t59 - t25 - t64 * t67;
-  const double t75 = t73 * t74;
-  const double t76 = t14 + t48 * t60 - t64 * t69;
-  const double t77 = t73 * t76;
-  const double t78 = t4 + t48 * t61 - t64 * t71;
-  const double t79 = t73 * t78;
-  const double t80 = t17 + t30 * t59 - t66 * t67 - t74 * t75;
-  const double t81 = 1.0 / t80;
-  const double t82 = t30 * t60 - t66 * t69 - t74 * t77;
-  const double t83 = t81 * t82;
-  const double t84 = t30 * t61 - t2 - t66 * t71 - t74 * t79;
-  const double t85 = t81 * t84;
-  const double t86 = 0.00064216 + t16 * t60 - t68 * t69 - t76 * t77 - t82 * t83;
-  const double t87 = 1.0 / t86;
-  const double t88 = t16 * t61 - t68 * t71 - t76 * t79 - t82 * t85;
-  const double t89 = t87 * t88;
-  const double t90 = 4e-05 + t5 * t61 - t70 * t71 - t78 * t79 - t84 * t85 - t88 * t89;
-  const double t91 = 1.0 / t90;
-  const double t92 = t57 * t65 - t58;
-  const double t93 = t57 * t67 - t59 - t75 * t92;
-  const double t94 = t57 * t69 - t60 - t77 * t92 - t83 * t93;
-  const double t95 = t57 * t71 - t61 - t79 * t92 - t85 * t93 - t89 * t94;
-  const double t96 = t65 * t75 - t67;
-  const double t97 = t65 * t77 - t69 - t83 * t96;
-  const double t98 = t65 * t79 - t71 - t85 * t96 - t89 * t97;
-  const double t99 = t75 * t83 - t77;
-  const double t100 = t75 * t85 - t79 - t89 * t99;
-  const double t101 = t83 * t89 - t85;
-  const double t102 = t81 * t93 * t96 + t87 * t94 * t97 + t91 * t95 * t98 - t57 * t63 - t65 * t73 * t92;
-  const double t103 = t100 * t91 * t95 + t73 * t92 + t87 * t94 * t99 - t75 * t81 * t93;
-  const double t104 = t100 * t91 * t98 + t87 * t97 * t99 - t65 * t73 - t75 * t81 * t96;
-  const double t105 = t101 * t91 * t95 + t81 * t93 - t83 * t87 * t94;
-  const double t106 = t101 * t91 * t98 + t81 * t96 - t83 * t87 * t97;
-  const double t107 = t100 * t101 * t91 - t75 * t81 - t83 * t87 * t99;
-  const double t108 = t87 * t94 - t89 * t91 * t95;
-  const double t109 = t87 * t97 - t89 * t91 * t98;
-  const double t110 = t87 * t99 - t100 * t89 * t91;
-  const double t111 = -(t101 * t89 * t91 + t83 * t87);
-  const double t112 = t91 * t95;
-  const double t113 = t91 * t98;
-  const double t114 = t100 * t91;
-  const double t115 = t101 * t91;
-  const double t116 = -t89 * t91;
-  Dinv[0] = t56 + t57 * t57 * t63 + t73 * t92 * t92 + t81 * t93 * t93 + t87 * t94 * t94 + t91 * t95 * t95;
-  Dinv[1] = t102;
-  Dinv[2] = t103;
-  Dinv[3] = t105;
-  Dinv[4] = t108;
-  Dinv[5] = t112;
-  Dinv[6] = t102;
-  Dinv[7] = t63 + t65 * t65 * t73 + t81 * t96 * t96 + t87 * t97 * t97 + t91 * t98 * t98;
-  Dinv[8] = t104;
-  Dinv[9] = t106;
-  Dinv[10] = t109;
-  Dinv[11] = t113;
-  Dinv[12] = t103;
-  Dinv[13] = t104;
-  Dinv[14] = t100 * t100 * t91 + t73 + t75 * t75 * t81 + t87 * t99 * t99;
-  Dinv[15] = t107;
-  Dinv[16] = t110;
-  Dinv[17] = t114;
-  Dinv[18] = t105;
-  Dinv[19] = t106;
-  Dinv[20] = t107;
-  Dinv[21] = t101 * t101 * t91 + t81 + t83 * t83 * t87;
-  Dinv[22] = t111;
-  Dinv[23] = t115;
-  Dinv[24] = t108;
-  Dinv[25] = t109;
-  Dinv[26] = t110;
-  Dinv[27] = t111;
-  Dinv[28] = t87 + t89 * t89 * t91;
-  Dinv[29] = t116;
-  Dinv[30] = t112;
-  Dinv[31] = t113;
-  Dinv[32] = t114;
-  Dinv[33] = t115;
-  Dinv[34] = t116;
-  Dinv[35] = t91;
+  const double t64 = t57 * t63;
+  const double t65 = 0.4318 * t40 + t38 + t54 * t58;
+  const double t66 = t63 * t65;
+  const double t67 = 0.4318 * t29 + t54 * t59 - t25;
+  const double t68 = t63 * t67;
+  const double t69 = 0.4318 * t15 + t14 + t54 * t60;
+  const double t70 = t63 * t69;
+  const double t71 = t4 + t54 * t61;
+  const double t72 = t63 * t71;
+  const double t73 = t38 + t48 * t58 - t65 * t66;
+  const double t74 = 1.0 / t73;
+  const double t75 = t66 * t74;
+  const double t76 = t48 * t59 - t25 - t65 * t68;
+  const double t77 = t74 * t76;
+  const double t78 = t14 + t48 * t60 - t65 * t70;
+  const double t79 = t74 * t78;
+  const double t80 = t4 + t48 * t61 - t65 * t72;
+  const double t81 = t74 * t80;
+  const double t82 = t17 + t30 * t59 - t67 * t68 - t76 * t77;
+  const double t83 = 1.0 / t82;
+  const double t84 = t77 * t83;
+  const double t85 = t30 * t60 - t67 * t70 - t76 * t79;
+  const double t86 = t83 * t85;
+  const double t87 = t30 * t61 - t2 - t67 * t72 - t76 * t81;
+  const double t88 = t83 * t87;
+  const double t89 = 0.00064216 + t16 * t60 - t69 * t70 - t78 * t79 - t85 * t86;
+  const double t90 = 1.0 / t89;
+  const double t91 = t86 * t90;
+  const double t92 = t16 * t61 - t69 * t72 - t78 * t81 - t85 * t88;
+  const double t93 = t90 * t92;
+  const double t94 = 4e-05 + t5 * t61 - t71 * t72 - t80 * t81 - t87 * t88 - t92 * t93;
+  const double t95 = 1.0 / t94;
+  const double t96 = t93 * t95;
+  const double t97 = t57 * t66 - t58;
+  const double t98 = t74 * t97;
+  const double t99 = t57 * t68 - t59 - t77 * t97;
+  const double t100 = t83 * t99;
+  const double t101 = t57 * t70 - t60 - t79 * t97 - t86 * t99;
+  const double t102 = t101 * t90;
+  const double t103 = t57 * t72 - t101 * t93 - t61 - t81 * t97 - t88 * t99;
+  const double t104 = t103 * t95;
+  const double t105 = t66 * t77 - t68;
+  const double t106 = t105 * t83;
+  const double t107 = t66 * t79 - t105 * t86 - t70;
+  const double t108 = t107 * t90;
+  const double t109 = t66 * t81 - t105 * t88 - t107 * t93 - t72;
+  const double t110 = t109 * t95;
+  const double t111 = t77 * t86 - t79;
+  const double t112 = t111 * t90;
+  const double t113 = t77 * t88 - t111 * t93 - t81;
+  const double t114 = t113 * t95;
+  const double t115 = t86 * t93 - t88;
+  const double t116 = t115 * t95;
+  const double t117 = t100 * t105 + t102 * t107 + t104 * t109 - t64 - t75 * t97;
+  const double t118 = t102 * t111 + t104 * t113 + t98 - t84 * t99;
+  const double t119 = t108 * t111 + t110 * t113 - t105 * t84 - t75;
+  const double t120 = t100 + t104 * t115 - t101 * t91;
+  const double t121 = t106 + t110 * t115 - t107 * t91;
+  const double t122 = t114 * t115 - t111 * t91 - t84;
+  const double t123 = t102 - t103 * t96;
+  const double t124 = t108 - t109 * t96;
+  const double t125 = t112 - t113 * t96;
+  const double t126 = -(t115 * t96 + t91);
+  const double t127 = t104;
+  const double t128 = t110;
+  const double t129 = t114;
+  const double t130 = t116;
+  const double t131 = -t96;
+  Dinv[0] = t100 * t99 + t101 * t102 + t103 * t104 + t56 + t57 * t64 + t97 * t98;
+  Dinv[1] = t117;
+  Dinv[2] = t118;
+  Dinv[3] = t120;
+  Dinv[4] = t123;
+  Dinv[5] = t127;
+  Dinv[6] = t117;
+  Dinv[7] = t105 * t106 + t107 * t108 + t109 * t110 + t63 + t66 * t75;
+  Dinv[8] = t119;
+  Dinv[9] = t121;
+  Dinv[10] = t124;
+  Dinv[11] = t128;
+  Dinv[12] = t118;
+  Dinv[13] = t119;
+  Dinv[14] = t111 * t112 + t113 * t114 + t74 + t77 * t84;
+  Dinv[15] = t122;
+  Dinv[16] = t125;
+  Dinv[17] = t129;
+  Dinv[18] = t120;
+  Dinv[19] = t121;
+  Dinv[20] = t122;
+  Dinv[21] = t115 * t116 + t83 + t86 * t91;
+  Dinv[22] = t126;
+  Dinv[23] = t130;
+  Dinv[24] = t123;
+  Dinv[25] = t124;
+  Dinv[26] = t125;
+  Dinv[27] = t126;
+  Dinv[28] = t90 + t93 * t96;
+  Dinv[29] = t131;
+  Dinv[30] = t127;
+  Dinv[31] = t128;
+  Dinv[32] = t129;
+  Dinv[33] = t130;
+  Dinv[34] = t131;
+  Dinv[35] = t95;
 }
 
 // D(q)^-1, row-major: the composite-rigid-body D, D = L diag(d) L^T, L^-T diag(1/d) L^-1
-// ops: 277 mul, 172 add, 6 div, 4 sin, 4 cos
+// ops: 240 mul, 172 add, 6 div, 4 sin, 4 cos
 extern "C" void puma560_mdh_inverse_inertia_matrix_f(const float q[6], float* DYNGEN_RESTRICT Dinv /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   const float s2 = std::sin(q[1]);
@@ -545,7 +560,7 @@ extern "C" void puma560_mdh_inverse_inertia_matrix_f(const float q[6], float* DY
   const float t13 = 0.0934f * t6 - s4 * t9;
   const float t14 = c4 * t9 - 0.0203f * t6;
   const float t15 = c3 * t6 + s3 * t10;
-  const float t16 = (0.2435f * (c3 * t10 - s3 * t6) + s3 * t13 - 0.4318f * t11 - c3 * t12) * c2 - (0.2435f * t15 - c3 * t13 - s3 * t12) * s2;
+  const float t16 = ((0.2435f * t10 - t12) * c3 - (0.2435f * t6 - t13) * s3 - 0.4318f * t11) * c2 - (0.2435f * t15 - c3 * t13 - s3 * t12) * s2;
   // ---- link 4, composite body, column of D ----
   const float t17 = 0.00020216f * s5 * s5 + 0.00164f;
   const float t18 = 0.00020216f * c5 * s5 + 0.4331f * t6;
@@ -560,7 +575,7 @@ extern "C" void puma560_mdh_inverse_inertia_matrix_f(const float q[6], float* DY
   const float t27 = 0.0934f * t22;
   const float t28 = t17 - 0.0203f * t21 - t27;
   const float t29 = -s3 * t22;
-  const float t30 = -((0.2435f * c3 * t22 + 0.4318f * t21 + c3 * t28 + s3 * t24) * c2 + (0.2435f * t29 + c3 * t24 - s3 * t28) * s2);
+  const float t30 = -(((0.2435f * t22 + t28) * c3 + 0.4318f * t21 + s3 * t24) * c2 + (0.2435f * t29 + c3 * t24 - s3 * t28) * s2);
   // ---- link 3, composite body, column of D ----
   const float t31 = t21 - 0.025375f;
   const float t32 = 0.861795f - t7;
@@ -597,95 +612,110 @@ extern "C" void puma560_mdh_inverse_inertia_matrix_f(const float q[6], float* DY
   const float t61 = -t5 * t56;
   const float t62 = t38 + t54 * t57 - 1.5297575f - 2.0f * t53;
   const float t63 = 1.0f / t62;
-  const float t64 = 0.4318f * t40 + t38 + t54 * t58;
-  const float t65 = t63 * t64;
-  const float t66 = 0.4318f * t29 + t54 * t59 - t25;
-  const float t67 = t63 * t66;
-  const float t68 = 0.4318f * t15 + t14 + t54 * t60;
-  const float t69 = t63 * t68;
-  const float t70 = t4 + t54 * t61;
-  const float t71 = t63 * t70;
-  const float t72 = t38 + t48 * t58 - t64 * t65;
-  const float t73 = 1.0f / t72;
-  const float t74 = t48 * t59 - t25 - t64 * t67;
-  const float t75 = t73 * t74;
-  const float t76 = t14 + t48 * t60 - t64 * t69;
-  const float t77 = t73 * t76;
-  const float t78 = t4 + t48 * t61 - t64 * t71;
-  const float t79 = t73 * t78;
-  const float t80 = t17 + t30 * t59 - t66 * t67 - t74 * t75;
-  const float t81 = 1.0f / t80;
-  const float t82 = t30 * t60 - t66 * t69 - t74 * t77;
-  const float t83 = t81 * t82;
-  const float t84 = t30 * t61 - t2 - t66 * t71 - t74 * t79;
-  const float t85 = t81 * t84;
-  const float t86 = 0.00064216f + t16 * t60 - t68 * t69 - t76 * t77 - t82 * t83;
-  const float t87 = 1.0f / t86;
-  const float t88 = t16 * t61 - t68 * t71 - t76 * t79 - t82 * t85;
-  const float t89 = t87 * t88;
-  const float t90 = 4e-05f + t5 * t61 - t70 * t71 - t78 * t79 - t84 * t85 - t88 * t89;
-  const float t91 = 1.0f / t90;
-  const float t92 = t57 * t65 - t58;
-  const float t93 = t57 * t67 - t59 - t75 * t92;
-  const float t94 = t57 * t69 - t60 - t77 * t92 - t83 * t93;
-  const float t95 = t57 * t71 - t61 - t79 * t92 - t85 * t93 - t89 * t94;
-  const float t96 = t65 * t75 - t67;
-  const float t97 = t65 * t77 - t69 - t83 * t96;
-  const float t98 = t65 * t79 - t71 - t85 * t96 - t89 * t97;
-  const float t99 = t75 * t83 - t77;
-  const float t100 = t75 * t85 - t79 - t89 * t99;
-  const float t101 = t83 * t89 - t85;
-  const float t102 = t81 * t93 * t96 + t87 * t94 * t97 + t91 * t95 * t98 - t57 * t63 - t65 * t73 * t92;
-  const float t103 = t100 * t91 * t95 + t73 * t92 + t87 * t94 * t99 - t75 * t81 * t93;
-  const float t104 = t100 * t91 * t98 + t87 * t97 * t99 - t65 * t73 - t75 * t81 * t96;
-  const float t105 = t101 * t91 * t95 + t81 * t93 - t83 * t87 * t94;
-  const float t106 = t101 * t91 * t98 + t81 * t96 - t83 * t87 * t97;
-  const float t107 = t100 * t101 * t91 - t75 * t81 - t83 * t87 * t99;
-  const float t108 = t87 * t94 - t89 * t91 * t95;
-  const float t109 = t87 * t97 - t89 * t91 * t98;
-  const float t110 = t87 * t99 - t100 * t89 * t91;
-  const float t111 = -(t101 * t89 * t91 + t83 * t87);
-  const float t112 = t91 * t95;
-  const float t113 = t91 * t98;
-  const float t114 = t100 * t91;
-  const float t115 = t101 * t91;
-  const float t116 = -t89 * t91;
-  Dinv[0] = t56 + t57 * t57 * t63 + t73 * t92 * t92 + t81 * t93 * t93 + t87 * t94 * t94 + t91 * t95 * t95;
-  Dinv[1] = t102;
-  Dinv[2] = t103;
-  Dinv[3] = t105;
-  Dinv[4] = t108;
-  Dinv[5] = t112;
-  Dinv[6] = t102;
-  Dinv[7] = t63 + t65 * t65 * t73 + t81 * t96 * t96 + t87 * t97 * t97 + t91 * t98 * t98;
-  Dinv[8] = t104;
-  Dinv[9] = t106;
-  Dinv[10] = t109;
-  Dinv[11] = t113;
-  Dinv[12] = t103;
-  Dinv[13] = t104;
-  Dinv[14] = t100 * t100 * t91 + t73 + t75 * t75 * t81 + t87 * t99 * t99;
-  Dinv[15] = t107;
-  Dinv[16] = t110;
-  Dinv[17] = t114;
-  Dinv[18] = t105;
-  Dinv[19] = t106;
-  Dinv[20] = t107;
-  Dinv[21] = t101 * t101 * t91 + t81 + t83 * t83 * t87;
-  Dinv[22] = t111;
-  Dinv[23] = t115;
-  Dinv[24] = t108;
-  Dinv[25] = t109;
-  Dinv[26] = t110;
-  Dinv[27] = t111;
-  Dinv[28] = t87 + t89 * t89 * t91;
-  Dinv[29] = t116;
-  Dinv[30] = t112;
-  Dinv[31] = t113;
-  Dinv[32] = t114;
-  Dinv[33] = t115;
-  Dinv[34] = t116;
-  Dinv[35] = t91;
+  const float t64 = t57 * t63;
+  const float t65 = 0.4318f * t40 + t38 + t54 * t58;
+  const float t66 = t63 * t65;
+  const float t67 = 0.4318f * t29 + t54 * t59 - t25;
+  const float t68 = t63 * t67;
+  const float t69 = 0.4318f * t15 + t14 + t54 * t60;
+  const float t70 = t63 * t69;
+  const float t71 = t4 + t54 * t61;
+  const float t72 = t63 * t71;
+  const float t73 = t38 + t48 * t58 - t65 * t66;
+  const float t74 = 1.0f / t73;
+  const float t75 = t66 * t74;
+  const float t76 = t48 * t59 - t25 - t65 * t68;
+  const float t77 = t74 * t76;
+  const float t78 = t14 + t48 * t60 - t65 * t70;
+  const float t79 = t74 * t78;
+  const float t80 = t4 + t48 * t61 - t65 * t72;
+  const float t81 = t74 * t80;
+  const float t82 = t17 + t30 * t59 - t67 * t68 - t76 * t77;
+  const float t83 = 1.0f / t82;
+  const float t84 = t77 * t83;
+  const float t85 = t30 * t60 - t67 * t70 - t76 * t79;
+  const float t86 = t83 * t85;
+  const float t87 = t30 * t61 - t2 - t67 * t72 - t76 * t81;
+  const float t88 = t83 * t87;
+  const float t89 = 0.00064216f + t16 * t60 - t69 * t70 - t78 * t79 - t85 * t86;
+  const float t90 = 1.0f / t89;
+  const float t91 = t86 * t90;
+  const float t92 = t16 * t61 - t69 * t72 - t78 * t81 - t85 * t88;
+  const float t93 = t90 * t92;
+  const float t94 = 4e-05f + t5 * t61 - t71 * t72 - t80 * t81 - t87 * t88 - t92 * t93;
+  const float t95 = 1.0f / t94;
+  const float t96 = t93 * t95;
+  const float t97 = t57 * t66 - t58;
+  const float t98 = t74 * t97;
+  const float t99 = t57 * t68 - t59 - t77 * t97;
+  const float t100 = t83 * t99;
+  const float t101 = t57 * t70 - t60 - t79 * t97 - t86 * t99;
+  const float t102 = t101 * t90;
+  const float t103 = t57 * t72 - t101 * t93 - t61 - t81 * t97 - t88 * t99;
+  const float t104 = t103 * t95;
+  const float t105 = t66 * t77 - t68;
+  const float t106 = t105 * t83;
+  const float t107 = t66 * t79 - t105 * t86 - t70;
+  const float t108 = t107 * t90;
+  const float t109 = t66 * t81 - t105 * t88 - t107 * t93 - t72;
+  const float t110 = t109 * t95;
+  const float t111 = t77 * t86 - t79;
+  const float t112 = t111 * t90;
+  const float t113 = t77 * t88 - t111 * t93 - t81;
+  const float t114 = t113 * t95;
+  const float t115 = t86 * t93 - t88;
+  const float t116 = t115 * t95;
+  const float t117 = t100 * t105 + t102 * t107 + t104 * t109 - t64 - t75 * t97;
+  const float t118 = t102 * t111 + t104 * t113 + t98 - t84 * t99;
+  const float t119 = t108 * t111 + t110 * t113 - t105 * t84 - t75;
+  const float t120 = t100 + t104 * t115 - t101 * t91;
+  const float t121 = t106 + t110 * t115 - t107 * t91;
+  const float t122 = t114 * t115 - t111 * t91 - t84;
+  const float t123 = t102 - t103 * t96;
+  const float t124 = t108 - t109 * t96;
+  const float t125 = t112 - t113 * t96;
+  const float t126 = -(t115 * t96 + t91);
+  const float t127 = t104;
+  const float t128 = t110;
+  const float t129 = t114;
+  const float t130 = t116;
+  const float t131 = -t96;
+  Dinv[0] = t100 * t99 + t101 * t102 + t103 * t104 + t56 + t57 * t64 + t97 * t98;
+  Dinv[1] = t117;
+  Dinv[2] = t118;
+  Dinv[3] = t120;
+  Dinv[4] = t123;
+  Dinv[5] = t127;
+  Dinv[6] = t117;
+  Dinv[7] = t105 * t106 + t107 * t108 + t109 * t110 + t63 + t66 * t75;
+  Dinv[8] = t119;
+  Dinv[9] = t121;
+  Dinv[10] = t124;
+  Dinv[11] = t128;
+  Dinv[12] = t118;
+  Dinv[13] = t119;
+  Dinv[14] = t111 * t112 + t113 * t114 + t74 + t77 * t84;
+  Dinv[15] = t122;
+  Dinv[16] = t125;
+  Dinv[17] = t129;
+  Dinv[18] = t120;
+  Dinv[19] = t121;
+  Dinv[20] = t122;
+  Dinv[21] = t115 * t116 + t83 + t86 * t91;
+  Dinv[22] = t126;
+  Dinv[23] = t130;
+  Dinv[24] = t123;
+  Dinv[25] = t124;
+  Dinv[26] = t125;
+  Dinv[27] = t126;
+  Dinv[28] = t90 + t93 * t96;
+  Dinv[29] = t131;
+  Dinv[30] = t127;
+  Dinv[31] = t128;
+  Dinv[32] = t129;
+  Dinv[33] = t130;
+  Dinv[34] = t131;
+  Dinv[35] = t95;
 }
 
 

@@ -2,7 +2,7 @@
 // source       robots/puma560_mdh.toml  sha256 c79cdb619295bcb23f7e1db2f4e7faa9af6bb996b23f8dec155f4dce02c4f45f
 // formulation  Newton-Euler in base coordinates (paper section IV): runtime/include/dyngen/newton_euler.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          545 mul, 377 add, 0 div, 5 sin, 5 cos
+// ops          544 mul, 377 add, 0 div, 5 sin, 5 cos
 // regenerate   dyngen generate robots/puma560_mdh.toml
 #include "puma560_mdh_dynamics.h"
 
@@ -115,7 +115,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 }  // namespace
 
 // tau = inverse dynamics by newton_euler (friction and rotor inertia included)
-// ops: 545 mul, 377 add, 0 div, 5 sin, 5 cos
+// ops: 544 mul, 377 add, 0 div, 5 sin, 5 cos
 extern "C" void puma560_mdh_newton_euler_tau(const double q[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -360,7 +360,7 @@ extern "C" void puma560_mdh_newton_euler_tau(const double q[6], const double qd[
   const double t216 = t10 * t32 + t211 + t30 * t39 - qd[0] * t40 - qdd[0] * t9;
   const double t217 = qd[0] * t41 + qdd[0] * t8 + t212 - t10 * t31 - t29 * t39;
   const double t218 = t213 + t29 * t40 + t31 * t9 - t30 * t41 - t32 * t8;
-  tau[0] = 3.153482265 * qdd[0] + qdd[0] * t28 + t210 + t212 * t51 + t217 * t5 + t22 * t31 + t25 * t32 + t29 * t43 + t37 * t8 + t54 * t86 + t68 * t79 + t71 * t80 + t74 * t81 + t77 * t92 - t211 * t52 - t216 * t6 - t30 * t42 - t36 * t9 - t55 * t85 - t78 * t91;
+  tau[0] = (3.153482265 + t28) * qdd[0] + t210 + t212 * t51 + t217 * t5 + t22 * t31 + t25 * t32 + t29 * t43 + t37 * t8 + t54 * t86 + t68 * t79 + t71 * t80 + t74 * t81 + t77 * t92 - t211 * t52 - t216 * t6 - t30 * t42 - t36 * t9 - t55 * t85 - t78 * t91;
   tau[1] = (qd[0] * t42 + qdd[0] * t27 + t10 * t36 + t21 * t31 + t215 + t216 * t7 + t24 * t32 - t218 * t5 - t29 * t44 - t38 * t8) * c1 + (qd[0] * t43 + t10 * t37 + t217 * t7 - qdd[0] * t26 - t20 * t31 - t214 - t218 * t6 - t23 * t32 - t30 * t44 - t38 * t9) * s1;
   tau[2] = c1 * t215 - s1 * t214;
   tau[3] = t208 * t48 + t209 * t49 + t210 * t50;
@@ -369,7 +369,7 @@ extern "C" void puma560_mdh_newton_euler_tau(const double q[6], const double qd[
 }
 
 // tau = inverse dynamics by newton_euler (friction and rotor inertia included)
-// ops: 545 mul, 377 add, 0 div, 5 sin, 5 cos
+// ops: 544 mul, 377 add, 0 div, 5 sin, 5 cos
 extern "C" void puma560_mdh_newton_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -611,7 +611,7 @@ extern "C" void puma560_mdh_newton_euler_tau_f(const float q[6], const float qd[
   const float t216 = t10 * t32 + t211 + t30 * t39 - qd[0] * t40 - qdd[0] * t9;
   const float t217 = qd[0] * t41 + qdd[0] * t8 + t212 - t10 * t31 - t29 * t39;
   const float t218 = t213 + t29 * t40 + t31 * t9 - t30 * t41 - t32 * t8;
-  tau[0] = 3.1534822f * qdd[0] + qdd[0] * t28 + t210 + t212 * t51 + t217 * t5 + t22 * t31 + t25 * t32 + t29 * t43 + t37 * t8 + t54 * t86 + t68 * t79 + t71 * t80 + t74 * t81 + t77 * t92 - t211 * t52 - t216 * t6 - t30 * t42 - t36 * t9 - t55 * t85 - t78 * t91;
+  tau[0] = (3.1534822f + t28) * qdd[0] + t210 + t212 * t51 + t217 * t5 + t22 * t31 + t25 * t32 + t29 * t43 + t37 * t8 + t54 * t86 + t68 * t79 + t71 * t80 + t74 * t81 + t77 * t92 - t211 * t52 - t216 * t6 - t30 * t42 - t36 * t9 - t55 * t85 - t78 * t91;
   tau[1] = (qd[0] * t42 + qdd[0] * t27 + t10 * t36 + t21 * t31 + t215 + t216 * t7 + t24 * t32 - t218 * t5 - t29 * t44 - t38 * t8) * c1 + (qd[0] * t43 + t10 * t37 + t217 * t7 - qdd[0] * t26 - t20 * t31 - t214 - t218 * t6 - t23 * t32 - t30 * t44 - t38 * t9) * s1;
   tau[2] = c1 * t215 - s1 * t214;
   tau[3] = t208 * t48 + t209 * t49 + t210 * t50;
@@ -620,7 +620,7 @@ extern "C" void puma560_mdh_newton_euler_tau_f(const float q[6], const float qd[
 }
 
 // tau = inverse dynamics by newton_euler (friction and rotor inertia included)
-// ops: 545 mul, 377 add, 0 div, 0 sin, 0 cos
+// ops: 544 mul, 377 add, 0 div, 0 sin, 0 cos
 extern "C" void puma560_mdh_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)s;
   (void)c;
@@ -863,7 +863,7 @@ extern "C" void puma560_mdh_newton_euler_tau_sc(const double s[6], const double 
   const double t216 = t10 * t32 + t211 + t30 * t39 - qd[0] * t40 - qdd[0] * t9;
   const double t217 = qd[0] * t41 + qdd[0] * t8 + t212 - t10 * t31 - t29 * t39;
   const double t218 = t213 + t29 * t40 + t31 * t9 - t30 * t41 - t32 * t8;
-  tau[0] = 3.153482265 * qdd[0] + qdd[0] * t28 + t210 + t212 * t51 + t217 * t5 + t22 * t31 + t25 * t32 + t29 * t43 + t37 * t8 + t54 * t86 + t68 * t79 + t71 * t80 + t74 * t81 + t77 * t92 - t211 * t52 - t216 * t6 - t30 * t42 - t36 * t9 - t55 * t85 - t78 * t91;
+  tau[0] = (3.153482265 + t28) * qdd[0] + t210 + t212 * t51 + t217 * t5 + t22 * t31 + t25 * t32 + t29 * t43 + t37 * t8 + t54 * t86 + t68 * t79 + t71 * t80 + t74 * t81 + t77 * t92 - t211 * t52 - t216 * t6 - t30 * t42 - t36 * t9 - t55 * t85 - t78 * t91;
   tau[1] = (qd[0] * t42 + qdd[0] * t27 + t10 * t36 + t21 * t31 + t215 + t216 * t7 + t24 * t32 - t218 * t5 - t29 * t44 - t38 * t8) * c1 + (qd[0] * t43 + t10 * t37 + t217 * t7 - qdd[0] * t26 - t20 * t31 - t214 - t218 * t6 - t23 * t32 - t30 * t44 - t38 * t9) * s1;
   tau[2] = c1 * t215 - s1 * t214;
   tau[3] = t208 * t48 + t209 * t49 + t210 * t50;
@@ -872,7 +872,7 @@ extern "C" void puma560_mdh_newton_euler_tau_sc(const double s[6], const double 
 }
 
 // tau = inverse dynamics by newton_euler (friction and rotor inertia included)
-// ops: 545 mul, 377 add, 0 div, 0 sin, 0 cos
+// ops: 544 mul, 377 add, 0 div, 0 sin, 0 cos
 extern "C" void puma560_mdh_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)s;
   (void)c;
@@ -1115,7 +1115,7 @@ extern "C" void puma560_mdh_newton_euler_tau_sc_f(const float s[6], const float 
   const float t216 = t10 * t32 + t211 + t30 * t39 - qd[0] * t40 - qdd[0] * t9;
   const float t217 = qd[0] * t41 + qdd[0] * t8 + t212 - t10 * t31 - t29 * t39;
   const float t218 = t213 + t29 * t40 + t31 * t9 - t30 * t41 - t32 * t8;
-  tau[0] = 3.1534822f * qdd[0] + qdd[0] * t28 + t210 + t212 * t51 + t217 * t5 + t22 * t31 + t25 * t32 + t29 * t43 + t37 * t8 + t54 * t86 + t68 * t79 + t71 * t80 + t74 * t81 + t77 * t92 - t211 * t52 - t216 * t6 - t30 * t42 - t36 * t9 - t55 * t85 - t78 * t91;
+  tau[0] = (3.1534822f + t28) * qdd[0] + t210 + t212 * t51 + t217 * t5 + t22 * t31 + t25 * t32 + t29 * t43 + t37 * t8 + t54 * t86 + t68 * t79 + t71 * t80 + t74 * t81 + t77 * t92 - t211 * t52 - t216 * t6 - t30 * t42 - t36 * t9 - t55 * t85 - t78 * t91;
   tau[1] = (qd[0] * t42 + qdd[0] * t27 + t10 * t36 + t21 * t31 + t215 + t216 * t7 + t24 * t32 - t218 * t5 - t29 * t44 - t38 * t8) * c1 + (qd[0] * t43 + t10 * t37 + t217 * t7 - qdd[0] * t26 - t20 * t31 - t214 - t218 * t6 - t23 * t32 - t30 * t44 - t38 * t9) * s1;
   tau[2] = c1 * t215 - s1 * t214;
   tau[3] = t208 * t48 + t209 * t49 + t210 * t50;

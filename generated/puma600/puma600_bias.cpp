@@ -2,7 +2,7 @@
 // source       robots/puma600.toml  sha256 b36c7fb497f8a738051cf411e9bbdfea5b9c0a95126731aa5814a2b03cb6ca86
 // formulation  h(q, qd), g(q), C(q, qd): runtime/include/dyngen/bias_forces.hpp, inverse_dynamics_derivatives.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          195 mul, 143 add, 0 div, 4 sin, 4 cos
+// ops          181 mul, 125 add, 0 div, 4 sin, 4 cos
 // regenerate   dyngen generate robots/puma600.toml
 #include "puma600_dynamics.h"
 
@@ -115,7 +115,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 }  // namespace
 
 // h(q, qd): Coriolis and centrifugal torques of the rigid bodies (no gravity, no friction), by the improved Newton-Euler at qdd = 0
-// ops: 195 mul, 143 add, 0 div, 4 sin, 4 cos
+// ops: 181 mul, 125 add, 0 div, 4 sin, 4 cos
 extern "C" void puma600_coriolis_centrifugal(const double q[6], const double qd[6], double* DYNGEN_RESTRICT h /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -131,96 +131,81 @@ extern "C" void puma600_coriolis_centrifugal(const double q[6], const double qd[
   const double s5 = trig_s[3];
   const double c5 = trig_c[3];
   // ---- link 2, forward, V.1-V.8 ----
-  const double t1 = -qd[0] * s2;
-  const double t2 = -c2 * qd[0];
-  const double t3 = -qd[0] * qd[1];
-  const double t4 = c2 * t3;
-  const double t5 = -s2 * t3;
-  const double t6 = t2 * t2;
-  const double t7 = t1 * t1;
-  const double t8 = qd[1] * qd[1] + t6 + t7;
-  const double t9 = t1 * t2;
-  const double t10 = qd[1] * t1 - t5;
-  const double t11 = 0.4318 * (t7 - t8);
-  const double t12 = 0.4318 * t9;
-  const double t13 = 0.4318 * t10;
-  const double t14 = 0.03798072 * t2 - 0.567546959522 * qd[1] - 1.601861202 * t1;
-  const double t15 = 0.03798072 * t1 - 0.023751 * qd[1] - 3.277871524 * t2;
-  const double t16 = -(0.023751 * t2 + 0.567546959522 * t1 + 1.529757522 * qd[1]);
+  const double t1 = c2 * qd[0];
+  const double t2 = qd[0] * s2;
+  const double t3 = t1 * t1;
+  const double t4 = t2 * t2;
+  const double t5 = qd[1] * qd[1] + t3 + t4;
+  const double t6 = t4 - t5;
+  const double t7 = t1 * t2;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t17 = qd[1] + qd[2];
-  const double t18 = c3 * t1 + s3 * t2;
-  const double t19 = s3 * t1 - c3 * t2;
-  const double t20 = qd[2] * t2 + t4;
-  const double t21 = t5 - qd[2] * t1;
-  const double t22 = c3 * t20 + s3 * t21;
-  const double t23 = s3 * t20 - c3 * t21;
-  const double t24 = t19 * t19;
-  const double t25 = t17 * t17;
-  const double t26 = t18 * t18;
-  const double t27 = t24 + t25 + t26;
-  const double t28 = t26 - t27;
-  const double t29 = t17 * t18;
-  const double t30 = t23 + t29;
-  const double t31 = t18 * t19;
-  const double t32 = t17 * t19;
-  const double t33 = 0.01905 * t28 + c3 * t11 + s3 * t12 - 0.1253998 * (t23 - t29);
-  const double t34 = 0.01905 * t30 + 0.1253998 * (t25 - t27) + t13;
-  const double t35 = 0.01905 * t31 + 0.1253998 * (t22 + t32) + s3 * t11 - c3 * t12;
-  const double t36 = 0.0068208 * t19 + 0.298264053875 * t18 - 8.46e-05 * t17;
-  const double t37 = 0.0047376 * t19 + 0.331007653875 * t17 - 8.46e-05 * t18;
-  const double t38 = 0.0047376 * t17 + 0.0068208 * t18 - 0.00067865625 * t19;
+  const double t8 = qd[1] + qd[2];
+  const double t9 = -(c2 * s3 + c3 * s2) * qd[0];
+  const double t10 = t8 * t9;
+  const double t11 = s4 * t9;
+  const double t12 = c4 * t9;
+  const double t13 = (c2 * c3 - s2 * s3) * qd[0];
+  const double t14 = -(qd[1] + qd[2]) * t1;
+  const double t15 = (qd[1] + qd[2]) * t2;
+  const double t16 = c3 * t14 + s3 * t15;
+  const double t17 = s3 * t14 - c3 * t15;
+  const double t18 = t13 * t13 + t8 * t8 + t9 * t9;
+  const double t19 = t9 * t9 - t18;
+  const double t20 = t10 + t17;
+  const double t21 = 0.01905 * t19 + 0.1253998 * (t10 - t17) + 0.4318 * (c3 * t6 + s3 * t7);
+  const double t22 = 0.01905 * t20 - 0.1253998 * (t18 - t8 * t8) - 0.8636 * qd[1] * t2;
+  const double t23 = 0.1253998 * ((0.15191411788535547 * t9 + t8) * t13 + t16) - 0.4318 * (c3 * t7 - s3 * t6);
+  const double t24 = 0.0068208 * t13 + 0.298264053875 * t9 - 8.46e-05 * t8;
+  const double t25 = 0.0047376 * t13 + 0.331007653875 * t8 - 8.46e-05 * t9;
+  const double t26 = 0.0047376 * t8 + 0.0068208 * t9 - 0.00067865625 * t13;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t39 = qd[3] + t19;
-  const double t40 = c4 * t18 + s4 * t17;
-  const double t41 = c4 * t17 - s4 * t18;
-  const double t42 = qd[3] * t18;
-  const double t43 = qd[3] * t17 + t22;
-  const double t44 = c4 * t43 - s4 * t42;
-  const double t45 = -(c4 * t42 + s4 * t43);
-  const double t46 = 3e-04 * t40;
-  const double t47 = -0.0016 * t39;
+  const double t27 = qd[3] + t13;
+  const double t28 = s4 * t8 + t12;
+  const double t29 = t27 * t28;
+  const double t30 = c4 * t8 - t11;
+  const double t31 = t27 * t30;
+  const double t32 = qd[3] * t8 + t16;
+  const double t33 = c4 * t32 - qd[3] * t11;
+  const double t34 = -(qd[3] * t12 + s4 * t32);
   // ---- link 5, forward, V.1-V.8 ----
-  const double t48 = qd[4] + t41;
-  const double t49 = c5 * t40 - s5 * t39;
-  const double t50 = c5 * t39 + s5 * t40;
-  const double t51 = t44 - qd[4] * t39;
-  const double t52 = -(qd[4] * t40 + t23);
-  const double t53 = c5 * t51 + s5 * t52;
-  const double t54 = 0.00288 * (t45 + t49 * t50);
-  const double t55 = 0.00288 * (t48 * t50 - t53);
-  const double t56 = -(0.00288 * (t48 * t48 + t49 * t49));
-  const double t57 = 0.00024216 * t49;
-  const double t58 = 0.00064216 * t48;
+  const double t35 = qd[4] + t30;
+  const double t36 = c5 * t28 - s5 * t27;
+  const double t37 = c5 * t27 + s5 * t28;
+  const double t38 = t33 - qd[4] * t27;
+  const double t39 = -(qd[4] * t28 + t17);
+  const double t40 = c5 * t38 + s5 * t39;
+  const double t41 = s5 * t38 - c5 * t39;
+  const double t42 = t34 + t36 * t37;
+  const double t43 = t35 * t37 - t40;
+  const double t44 = -(t35 * t35 + t36 * t36);
   // ---- link 6, forward, V.1-V.8 ----
-  const double t59 = 4e-05 * (qd[5] + t50);
-  const double t60 = -(4e-05 * (c5 * t52 - s5 * t51));
+  const double t45 = qd[5] + t37;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t61 = 0.00024216 * t53 + t48 * t59 - 0.001243584 * (t39 * t41 - t44) - 0.00288 * (c4 * t34 - s4 * t33) - t50 * t58;
-  const double t62 = 0.00064216 * t45 + 0.00288 * (0.4318 * (t39 * t40 + t45) + c4 * t33 + s4 * t34) * c5 + t50 * t57 - 0.001243584 * (2.3158869847151458 * t35 - t40 * t40 - t41 * t41) * s5 - t49 * t59;
-  const double t63 = t49 * t58 + t60 - t48 * t57;
+  const double t46 = 0.00024216 * t40 + 0.00064216 * (0.062289772019434406 * t45 - t37) * t35 - 0.001243584 * (t31 - t33) - 0.00288 * (c4 * t22 - s4 * t21);
+  const double t47 = 0.00064216 * t34 + 0.00288 * (0.4318 * (t29 + t34) + c4 * t21 + s4 * t22) * c5 - 0.00024216 * (0.16518004625041294 * t45 - t37) * t36 - 0.001243584 * (2.3158869847151458 * t23 - t28 * t28 - t30 * t30) * s5;
+  const double t48 = 4e-04 * t35 * t36 + 4e-05 * t41;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t64 = c5 * t54 + s5 * t56;
-  const double t65 = 3e-04 * t44 + c5 * t61 + s5 * t63 - 0.4318 * t55 - t41 * t47;
-  const double t66 = s5 * t61 + t41 * t46 - 0.0016 * t23 - c5 * t63;
-  const double t67 = 0.4318 * t64 + t39 * t46 + t40 * t47 + t62;
+  const double t49 = 0.00288 * (c5 * t42 + s5 * t44);
+  const double t50 = 0.0016 * t31 + 3e-04 * t33 + c5 * t46 + s5 * t48 - 0.001243584 * t43;
+  const double t51 = 3e-04 * t28 * t30 + s5 * t46 - 0.0016 * t17 - c5 * t48;
+  const double t52 = 0.4318 * t49 + t47 - 0.0013 * t29;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t68 = 0.0178125 * t28 + 0.86017 * t31 + c4 * t64 - s4 * t55;
-  const double t69 = 0.0178125 * t30 + c4 * t55 + s4 * t64 - 0.86017 * (t22 - t32);
-  const double t70 = 0.0178125 * t31 + 0.86017 * (t24 - t27) + c5 * t56 - s5 * t54;
-  const double t71 = 0.0068208 * t23 + 0.1253998 * t70 + 0.298264053875 * t22 + c4 * t65 + t17 * t38 - 0.86017 * t34 - s4 * t67 - t19 * t37;
-  const double t72 = 0.0047376 * t23 + 0.86017 * t33 + c4 * t67 + s4 * t65 + t19 * t36 - 0.0178125 * t35 - 0.01905 * t70 - 8.46e-05 * t22 - t18 * t38;
-  const double t73 = 0.0068208 * t22 + 0.0178125 * t34 + 0.01905 * t69 + t18 * t37 - 0.00067865625 * t23 - 0.1253998 * t68 - t17 * t36 - t66;
-  h[0] = (0.0070992 * t4 + 0.04507992 * qd[1] * t2 + 0.4318 * t69 + 1.638935762 * t10 + 3.277871524 * t5 + 3.79559 * t13 + c3 * t73 + t1 * t16 - qd[1] * t14 - s3 * t71) * c2 - (0.03798072 * t5 + 0.1044 * t13 + c3 * t71 + s3 * t73 + t16 * t2 - 1.601861202 * t4 - qd[1] * t15) * s2;
-  h[1] = 0.04507992 * (t6 - t8) + 1.638935762 * t9 + 3.79559 * t12 + t1 * t15 + t72 - 0.023751 * t5 - 0.1044 * t11 - 0.4318 * (c3 * t70 - s3 * t68) - 0.567546959522 * t4 - t14 * t2;
-  h[2] = t72;
-  h[3] = -t66;
-  h[4] = t62;
-  h[5] = t60;
+  const double t53 = 0.0178125 * t19 + 0.86017 * t13 * t9 + c4 * t49 - 0.00288 * s4 * t43;
+  const double t54 = 0.00288 * c4 * t43 + 0.0178125 * t20 + 0.86017 * (t13 * t8 - t16) + s4 * t49;
+  const double t55 = 0.00288 * (c5 * t44 - s5 * t42) + 0.86017 * ((0.020708115837566994 * t9 + t13) * t13 - t18);
+  const double t56 = 0.0068208 * t17 + 0.1253998 * t55 + 0.298264053875 * t16 + c4 * t50 + t26 * t8 - 0.86017 * t22 - s4 * t52 - t13 * t25;
+  const double t57 = 0.0047376 * t17 + 0.86017 * t21 + c4 * t52 + s4 * t50 + t13 * t24 - 0.0178125 * t23 - 0.01905 * t55 - 8.46e-05 * t16 - t26 * t9;
+  const double t58 = 0.0068208 * t16 + 0.0178125 * t22 + 0.01905 * t54 + t25 * t9 - 0.00067865625 * t17 - 0.1253998 * t53 - t24 * t8 - t51;
+  h[0] = (0.4318 * t54 + c3 * t58 - s3 * t56) * c2 + 3.203722404 * (((0.008863689302339443 * s2 - c2) * s2 - 0.004431844651169721) * qd[0] - 0.17715235215553962 * (0.0418485194952037 * s2 - c2) * qd[1]) * qd[1] - (c3 * t56 + s3 * t58) * s2;
+  h[1] = 0.04507992 * (t3 - t5 - t6) + 1.676010322 * ((0.04532277576271395 * s2 - c2) * s2 - 0.022661387881356975) * qd[0] * qd[0] + 3.277871524 * t7 + t57 - 0.4318 * (c3 * t55 - s3 * t53);
+  h[2] = t57;
+  h[3] = -t51;
+  h[4] = t47;
+  h[5] = 4e-05 * t41;
 }
 
 // h(q, qd): Coriolis and centrifugal torques of the rigid bodies (no gravity, no friction), by the improved Newton-Euler at qdd = 0
-// ops: 195 mul, 143 add, 0 div, 4 sin, 4 cos
+// ops: 181 mul, 125 add, 0 div, 4 sin, 4 cos
 extern "C" void puma600_coriolis_centrifugal_f(const float q[6], const float qd[6], float* DYNGEN_RESTRICT h /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -233,96 +218,81 @@ extern "C" void puma600_coriolis_centrifugal_f(const float q[6], const float qd[
   const float s5 = std::sin(q[4]);
   const float c5 = std::cos(q[4]);
   // ---- link 2, forward, V.1-V.8 ----
-  const float t1 = -qd[0] * s2;
-  const float t2 = -c2 * qd[0];
-  const float t3 = -qd[0] * qd[1];
-  const float t4 = c2 * t3;
-  const float t5 = -s2 * t3;
-  const float t6 = t2 * t2;
-  const float t7 = t1 * t1;
-  const float t8 = qd[1] * qd[1] + t6 + t7;
-  const float t9 = t1 * t2;
-  const float t10 = qd[1] * t1 - t5;
-  const float t11 = 0.4318f * (t7 - t8);
-  const float t12 = 0.4318f * t9;
-  const float t13 = 0.4318f * t10;
-  const float t14 = 0.03798072f * t2 - 0.56754696f * qd[1] - 1.6018612f * t1;
-  const float t15 = 0.03798072f * t1 - 0.023751f * qd[1] - 3.2778716f * t2;
-  const float t16 = -(0.023751f * t2 + 0.56754696f * t1 + 1.5297575f * qd[1]);
+  const float t1 = c2 * qd[0];
+  const float t2 = qd[0] * s2;
+  const float t3 = t1 * t1;
+  const float t4 = t2 * t2;
+  const float t5 = qd[1] * qd[1] + t3 + t4;
+  const float t6 = t4 - t5;
+  const float t7 = t1 * t2;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t17 = qd[1] + qd[2];
-  const float t18 = c3 * t1 + s3 * t2;
-  const float t19 = s3 * t1 - c3 * t2;
-  const float t20 = qd[2] * t2 + t4;
-  const float t21 = t5 - qd[2] * t1;
-  const float t22 = c3 * t20 + s3 * t21;
-  const float t23 = s3 * t20 - c3 * t21;
-  const float t24 = t19 * t19;
-  const float t25 = t17 * t17;
-  const float t26 = t18 * t18;
-  const float t27 = t24 + t25 + t26;
-  const float t28 = t26 - t27;
-  const float t29 = t17 * t18;
-  const float t30 = t23 + t29;
-  const float t31 = t18 * t19;
-  const float t32 = t17 * t19;
-  const float t33 = 0.01905f * t28 + c3 * t11 + s3 * t12 - 0.1253998f * (t23 - t29);
-  const float t34 = 0.01905f * t30 + 0.1253998f * (t25 - t27) + t13;
-  const float t35 = 0.01905f * t31 + 0.1253998f * (t22 + t32) + s3 * t11 - c3 * t12;
-  const float t36 = 0.0068208f * t19 + 0.29826406f * t18 - 8.46e-05f * t17;
-  const float t37 = 0.0047376f * t19 + 0.33100766f * t17 - 8.46e-05f * t18;
-  const float t38 = 0.0047376f * t17 + 0.0068208f * t18 - 0.0006786563f * t19;
+  const float t8 = qd[1] + qd[2];
+  const float t9 = -(c2 * s3 + c3 * s2) * qd[0];
+  const float t10 = t8 * t9;
+  const float t11 = s4 * t9;
+  const float t12 = c4 * t9;
+  const float t13 = (c2 * c3 - s2 * s3) * qd[0];
+  const float t14 = -(qd[1] + qd[2]) * t1;
+  const float t15 = (qd[1] + qd[2]) * t2;
+  const float t16 = c3 * t14 + s3 * t15;
+  const float t17 = s3 * t14 - c3 * t15;
+  const float t18 = t13 * t13 + t8 * t8 + t9 * t9;
+  const float t19 = t9 * t9 - t18;
+  const float t20 = t10 + t17;
+  const float t21 = 0.01905f * t19 + 0.1253998f * (t10 - t17) + 0.4318f * (c3 * t6 + s3 * t7);
+  const float t22 = 0.01905f * t20 - 0.1253998f * (t18 - t8 * t8) - 0.8636f * qd[1] * t2;
+  const float t23 = 0.1253998f * ((0.15191412f * t9 + t8) * t13 + t16) - 0.4318f * (c3 * t7 - s3 * t6);
+  const float t24 = 0.0068208f * t13 + 0.29826406f * t9 - 8.46e-05f * t8;
+  const float t25 = 0.0047376f * t13 + 0.33100766f * t8 - 8.46e-05f * t9;
+  const float t26 = 0.0047376f * t8 + 0.0068208f * t9 - 0.0006786563f * t13;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t39 = qd[3] + t19;
-  const float t40 = c4 * t18 + s4 * t17;
-  const float t41 = c4 * t17 - s4 * t18;
-  const float t42 = qd[3] * t18;
-  const float t43 = qd[3] * t17 + t22;
-  const float t44 = c4 * t43 - s4 * t42;
-  const float t45 = -(c4 * t42 + s4 * t43);
-  const float t46 = 3e-04f * t40;
-  const float t47 = -0.0016f * t39;
+  const float t27 = qd[3] + t13;
+  const float t28 = s4 * t8 + t12;
+  const float t29 = t27 * t28;
+  const float t30 = c4 * t8 - t11;
+  const float t31 = t27 * t30;
+  const float t32 = qd[3] * t8 + t16;
+  const float t33 = c4 * t32 - qd[3] * t11;
+  const float t34 = -(qd[3] * t12 + s4 * t32);
   // ---- link 5, forward, V.1-V.8 ----
-  const float t48 = qd[4] + t41;
-  const float t49 = c5 * t40 - s5 * t39;
-  const float t50 = c5 * t39 + s5 * t40;
-  const float t51 = t44 - qd[4] * t39;
-  const float t52 = -(qd[4] * t40 + t23);
-  const float t53 = c5 * t51 + s5 * t52;
-  const float t54 = 0.00288f * (t45 + t49 * t50);
-  const float t55 = 0.00288f * (t48 * t50 - t53);
-  const float t56 = -(0.00288f * (t48 * t48 + t49 * t49));
-  const float t57 = 0.00024216f * t49;
-  const float t58 = 0.00064216f * t48;
+  const float t35 = qd[4] + t30;
+  const float t36 = c5 * t28 - s5 * t27;
+  const float t37 = c5 * t27 + s5 * t28;
+  const float t38 = t33 - qd[4] * t27;
+  const float t39 = -(qd[4] * t28 + t17);
+  const float t40 = c5 * t38 + s5 * t39;
+  const float t41 = s5 * t38 - c5 * t39;
+  const float t42 = t34 + t36 * t37;
+  const float t43 = t35 * t37 - t40;
+  const float t44 = -(t35 * t35 + t36 * t36);
   // ---- link 6, forward, V.1-V.8 ----
-  const float t59 = 4e-05f * (qd[5] + t50);
-  const float t60 = -(4e-05f * (c5 * t52 - s5 * t51));
+  const float t45 = qd[5] + t37;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t61 = 0.00024216f * t53 + t48 * t59 - 0.001243584f * (t39 * t41 - t44) - 0.00288f * (c4 * t34 - s4 * t33) - t50 * t58;
-  const float t62 = 0.00064216f * t45 + 0.00288f * (0.4318f * (t39 * t40 + t45) + c4 * t33 + s4 * t34) * c5 + t50 * t57 - 0.001243584f * (2.315887f * t35 - t40 * t40 - t41 * t41) * s5 - t49 * t59;
-  const float t63 = t49 * t58 + t60 - t48 * t57;
+  const float t46 = 0.00024216f * t40 + 0.00064216f * (0.06228977f * t45 - t37) * t35 - 0.001243584f * (t31 - t33) - 0.00288f * (c4 * t22 - s4 * t21);
+  const float t47 = 0.00064216f * t34 + 0.00288f * (0.4318f * (t29 + t34) + c4 * t21 + s4 * t22) * c5 - 0.00024216f * (0.16518004f * t45 - t37) * t36 - 0.001243584f * (2.315887f * t23 - t28 * t28 - t30 * t30) * s5;
+  const float t48 = 4e-04f * t35 * t36 + 4e-05f * t41;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t64 = c5 * t54 + s5 * t56;
-  const float t65 = 3e-04f * t44 + c5 * t61 + s5 * t63 - 0.4318f * t55 - t41 * t47;
-  const float t66 = s5 * t61 + t41 * t46 - 0.0016f * t23 - c5 * t63;
-  const float t67 = 0.4318f * t64 + t39 * t46 + t40 * t47 + t62;
+  const float t49 = 0.00288f * (c5 * t42 + s5 * t44);
+  const float t50 = 0.0016f * t31 + 3e-04f * t33 + c5 * t46 + s5 * t48 - 0.001243584f * t43;
+  const float t51 = 3e-04f * t28 * t30 + s5 * t46 - 0.0016f * t17 - c5 * t48;
+  const float t52 = 0.4318f * t49 + t47 - 0.0013f * t29;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t68 = 0.0178125f * t28 + 0.86017f * t31 + c4 * t64 - s4 * t55;
-  const float t69 = 0.0178125f * t30 + c4 * t55 + s4 * t64 - 0.86017f * (t22 - t32);
-  const float t70 = 0.0178125f * t31 + 0.86017f * (t24 - t27) + c5 * t56 - s5 * t54;
-  const float t71 = 0.0068208f * t23 + 0.1253998f * t70 + 0.29826406f * t22 + c4 * t65 + t17 * t38 - 0.86017f * t34 - s4 * t67 - t19 * t37;
-  const float t72 = 0.0047376f * t23 + 0.86017f * t33 + c4 * t67 + s4 * t65 + t19 * t36 - 0.0178125f * t35 - 0.01905f * t70 - 8.46e-05f * t22 - t18 * t38;
-  const float t73 = 0.0068208f * t22 + 0.0178125f * t34 + 0.01905f * t69 + t18 * t37 - 0.0006786563f * t23 - 0.1253998f * t68 - t17 * t36 - t66;
-  h[0] = (0.0070992f * t4 + 0.04507992f * qd[1] * t2 + 0.4318f * t69 + 1.6389358f * t10 + 3.2778716f * t5 + 3.79559f * t13 + c3 * t73 + t1 * t16 - qd[1] * t14 - s3 * t71) * c2 - (0.03798072f * t5 + 0.1044f * t13 + c3 * t71 + s3 * t73 + t16 * t2 - 1.6018612f * t4 - qd[1] * t15) * s2;
-  h[1] = 0.04507992f * (t6 - t8) + 1.6389358f * t9 + 3.79559f * t12 + t1 * t15 + t72 - 0.023751f * t5 - 0.1044f * t11 - 0.4318f * (c3 * t70 - s3 * t68) - 0.56754696f * t4 - t14 * t2;
-  h[2] = t72;
-  h[3] = -t66;
-  h[4] = t62;
-  h[5] = t60;
+  const float t53 = 0.0178125f * t19 + 0.86017f * t13 * t9 + c4 * t49 - 0.00288f * s4 * t43;
+  const float t54 = 0.00288f * c4 * t43 + 0.0178125f * t20 + 0.86017f * (t13 * t8 - t16) + s4 * t49;
+  const float t55 = 0.00288f * (c5 * t44 - s5 * t42) + 0.86017f * ((0.020708116f * t9 + t13) * t13 - t18);
+  const float t56 = 0.0068208f * t17 + 0.1253998f * t55 + 0.29826406f * t16 + c4 * t50 + t26 * t8 - 0.86017f * t22 - s4 * t52 - t13 * t25;
+  const float t57 = 0.0047376f * t17 + 0.86017f * t21 + c4 * t52 + s4 * t50 + t13 * t24 - 0.0178125f * t23 - 0.01905f * t55 - 8.46e-05f * t16 - t26 * t9;
+  const float t58 = 0.0068208f * t16 + 0.0178125f * t22 + 0.01905f * t54 + t25 * t9 - 0.0006786563f * t17 - 0.1253998f * t53 - t24 * t8 - t51;
+  h[0] = (0.4318f * t54 + c3 * t58 - s3 * t56) * c2 + 3.2037225f * (((0.008863689f * s2 - c2) * s2 - 0.0044318447f) * qd[0] - 0.17715235f * (0.041848518f * s2 - c2) * qd[1]) * qd[1] - (c3 * t56 + s3 * t58) * s2;
+  h[1] = 0.04507992f * (t3 - t5 - t6) + 1.6760104f * ((0.045322776f * s2 - c2) * s2 - 0.022661388f) * qd[0] * qd[0] + 3.2778716f * t7 + t57 - 0.4318f * (c3 * t55 - s3 * t53);
+  h[2] = t57;
+  h[3] = -t51;
+  h[4] = t47;
+  h[5] = 4e-05f * t41;
 }
 
 // g(q): the torques that hold the arm at rest, by the improved Newton-Euler
-// ops: 28 mul, 11 add, 0 div, 4 sin, 4 cos
+// ops: 25 mul, 11 add, 0 div, 4 sin, 4 cos
 extern "C" void puma600_gravity(const double q[6], double* DYNGEN_RESTRICT g /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   const double trig_q[4] = {q[1], q[2], q[3], q[4]};
@@ -340,20 +310,21 @@ extern "C" void puma600_gravity(const double q[6], double* DYNGEN_RESTRICT g /* 
   const double s23 = c2 * s3 + c3 * s2;
   const double c23 = c2 * c3 - s2 * s3;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t1 = -0.028243152 * s23 * s4 * s5;
+  const double t1 = c23 * s5;
+  const double t2 = -0.028243152 * s23 * s4 * s5;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t2 = 0.028243152 * c23 * s4 * s5;
-  const double t3 = -(0.028243152 * (c23 * c4 * s5 + c5 * s23) + 0.174680953125 * c23 + 8.4353861305 * s23);
-  g[0] = -((c3 * t1 + s3 * t2) * c2 + (c3 * t2 - s3 * t1) * s2);
-  g[1] = 1.02381426 * s2 + t3 - 37.2220226735 * c2;
-  g[2] = t3;
-  g[3] = -t1;
-  g[4] = -(0.028243152 * (c23 * s5 + c4 * c5 * s23));
+  const double t3 = 0.028243152 * s4 * t1;
+  const double t4 = -(0.028243152 * ((298.6701388888889 + c5) * s23 + (6.184895833333333 + c4 * s5) * c23));
+  g[0] = -((c3 * t2 + s3 * t3) * c2 + (c3 * t3 - s3 * t2) * s2);
+  g[1] = 1.02381426 * s2 + t4 - 37.2220226735 * c2;
+  g[2] = t4;
+  g[3] = -t2;
+  g[4] = -(0.028243152 * (c4 * c5 * s23 + t1));
   g[5] = 0.0;
 }
 
 // g(q): the torques that hold the arm at rest, by the improved Newton-Euler
-// ops: 28 mul, 11 add, 0 div, 4 sin, 4 cos
+// ops: 25 mul, 11 add, 0 div, 4 sin, 4 cos
 extern "C" void puma600_gravity_f(const float q[6], float* DYNGEN_RESTRICT g /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   const float s2 = std::sin(q[1]);
@@ -368,20 +339,21 @@ extern "C" void puma600_gravity_f(const float q[6], float* DYNGEN_RESTRICT g /* 
   const float s23 = c2 * s3 + c3 * s2;
   const float c23 = c2 * c3 - s2 * s3;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t1 = -0.028243152f * s23 * s4 * s5;
+  const float t1 = c23 * s5;
+  const float t2 = -0.028243152f * s23 * s4 * s5;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t2 = 0.028243152f * c23 * s4 * s5;
-  const float t3 = -(0.028243152f * (c23 * c4 * s5 + c5 * s23) + 0.17468095f * c23 + 8.435386f * s23);
-  g[0] = -((c3 * t1 + s3 * t2) * c2 + (c3 * t2 - s3 * t1) * s2);
-  g[1] = 1.0238142f * s2 + t3 - 37.222023f * c2;
-  g[2] = t3;
-  g[3] = -t1;
-  g[4] = -(0.028243152f * (c23 * s5 + c4 * c5 * s23));
+  const float t3 = 0.028243152f * s4 * t1;
+  const float t4 = -(0.028243152f * ((298.67014f + c5) * s23 + (6.184896f + c4 * s5) * c23));
+  g[0] = -((c3 * t2 + s3 * t3) * c2 + (c3 * t3 - s3 * t2) * s2);
+  g[1] = 1.0238142f * s2 + t4 - 37.222023f * c2;
+  g[2] = t4;
+  g[3] = -t2;
+  g[4] = -(0.028243152f * (c4 * c5 * s23 + t1));
   g[5] = 0.0f;
 }
 
 // C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the analytical derivatives of the improved Newton-Euler in link frames (Carpentier & Mansard 2018)
-// ops: 511 mul, 359 add, 0 div, 5 sin, 5 cos
+// ops: 453 mul, 309 add, 0 div, 5 sin, 5 cos
 extern "C" void puma600_coriolis_matrix(const double q[6], const double qd[6], double* DYNGEN_RESTRICT C /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -398,288 +370,238 @@ extern "C" void puma600_coriolis_matrix(const double q[6], const double qd[6], d
   const double c5 = trig_c[3];
   const double s6 = trig_s[4];
   const double c6 = trig_c[4];
-  // ---- link 2, forward, V.1-V.8 ----
-  const double t1 = -qd[0] * s2;
-  const double t2 = -c2 * qd[0];
-  const double t3 = -0.283773479761 * qd[1];
-  const double t4 = 0.01899036 * t2;
-  const double t5 = t3 + t4 - 0.800930601 * t1;
-  const double t6 = -0.0118755 * qd[1];
-  const double t7 = 0.01899036 * t1;
-  const double t8 = t6 + t7 - 1.638935762 * t2;
-  const double t9 = -(0.0118755 * t2 + 0.283773479761 * t1 + 0.764878761 * qd[1]);
   // ---- link 3, forward, V.1-V.8 ----
-  const double t10 = qd[1] + qd[2];
-  const double t11 = c3 * t1 + s3 * t2;
-  const double t12 = s3 * t1 - c3 * t2;
-  const double t13 = 0.0034104 * t12;
-  const double t14 = -4.23e-05 * t10;
-  const double t15 = 0.1491320269375 * t11 + t13 + t14;
-  const double t16 = 0.0023688 * t12 + 0.1655038269375 * t10 - 4.23e-05 * t11;
-  const double t17 = 0.0023688 * t10;
-  const double t18 = 0.0034104 * t11;
-  const double t19 = t17 + t18 - 0.000339328125 * t12;
+  const double t1 = s2 * s3;
+  const double t2 = qd[1] * s3;
+  const double t3 = c3 * s2;
+  const double t4 = c2 * s3;
+  const double t5 = c2 * c3;
+  const double t6 = qd[0] * s2;
+  const double t7 = c5 * s4;
+  const double t8 = qd[1] + qd[2];
+  const double t9 = s4 * t8;
+  const double t10 = c4 * t8;
+  const double t11 = -(t3 + t4) * qd[0];
+  const double t12 = s4 * t11;
+  const double t13 = c4 * t11;
+  const double t14 = -(t1 - t5) * qd[0];
+  const double t15 = 0.0034104 * t14 + 0.1491320269375 * t11 - 4.23e-05 * t8;
+  const double t16 = 0.0023688 * t14 + 0.1655038269375 * t8 - 4.23e-05 * t11;
+  const double t17 = 0.0023688 * t8 + 0.0034104 * t11 - 0.000339328125 * t14;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t20 = qd[3] + t12;
-  const double t21 = c4 * t11 + s4 * t10;
-  const double t22 = c4 * t10 - s4 * t11;
-  const double t23 = 0.00015 * t21;
-  const double t24 = -8e-04 * t20;
+  const double t18 = qd[3] + t14;
+  const double t19 = s4 * t18;
+  const double t20 = t13 + t9;
+  const double t21 = s4 * t20;
+  const double t22 = c4 * t20;
+  const double t23 = t10 - t12;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t25 = qd[4] + t22;
-  const double t26 = c5 * t21 - s5 * t20;
-  const double t27 = c5 * t20 + s5 * t21;
-  const double t28 = 0.00012108 * t26;
-  const double t29 = 0.00032108 * t25;
+  const double t24 = s4 * t23;
+  const double t25 = c4 * t23;
+  const double t26 = qd[4] + t23;
+  const double t27 = c5 * t26;
+  const double t28 = s5 * t26;
+  const double t29 = s4 * t28;
+  const double t30 = c4 * t28;
+  const double t31 = c5 * t20 - s5 * t18;
+  const double t32 = c5 * t31;
+  const double t33 = s5 * t31;
+  const double t34 = c5 * t18 + s5 * t20;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t30 = c6 * t26 + s6 * t25;
-  const double t31 = c6 * t25 - s6 * t26;
-  const double t32 = 2e-05 * (qd[5] + t27);
+  const double t35 = c5 * t34;
+  const double t36 = c4 * t34;
+  const double t37 = qd[5] + t34;
+  const double t38 = c6 * t31 + s6 * t26;
+  const double t39 = s6 * t38;
+  const double t40 = c6 * t38;
+  const double t41 = c6 * t26 - s6 * t31;
   // ---- link 1, backward, V.9-V.10 ----
-  const double t33 = -(c2 * s3 + c3 * s2);
-  const double t34 = c2 * c3 - s2 * s3;
-  const double t35 = -0.4318 * c2;
-  const double t36 = c4 * t33;
-  const double t37 = -s4 * t33;
-  const double t38 = 0.1253998 * t34;
-  const double t39 = 0.01905 * t34 - t35;
-  const double t40 = c5 * t36 - s5 * t34;
-  const double t41 = c5 * t34 + s5 * t36;
-  const double t42 = 0.4318 * s3;
-  const double t43 = -0.4318 * c3;
-  const double t44 = c5 * s4;
-  const double t45 = s4 * s5;
+  const double t42 = s6 * t41;
+  const double t43 = c6 * t41;
+  const double t44 = -(t3 + t4);
+  const double t45 = t11 * t44;
+  const double t46 = t44 * t8;
+  const double t47 = s4 * t44;
+  const double t48 = c4 * t44;
+  const double t49 = t18 * t48;
+  const double t50 = t5 - t1;
+  const double t51 = t23 * t50;
+  const double t52 = t20 * t50;
+  const double t53 = t14 * t50;
+  const double t54 = t50 * t8;
+  const double t55 = 0.01905 * t50 + 0.4318 * c2;
+  const double t56 = c5 * t48 - s5 * t50;
+  const double t57 = c5 * t50 + s5 * t48;
   // ---- link 2, d / dqd_k, forward ----
-  const double t46 = -c2 * qd[1];
-  const double t47 = qd[1] * s2;
-  const double t48 = -c2 * t2;
-  const double t49 = -s2 * t1;
-  const double t50 = 2.0 * (t48 + t49);
-  const double t51 = -(c2 * t1 + s2 * t2);
-  const double t52 = -2.0 * t47;
-  const double t53 = 0.8636 * t49 - 0.4318 * t50;
-  const double t54 = 0.4318 * t51;
-  const double t55 = 0.4318 * t52;
-  const double t56 = 0.800930601 * s2 - 0.01899036 * c2;
-  const double t57 = 1.638935762 * c2 - 0.01899036 * s2;
-  const double t58 = 0.0118755 * c2 + 0.283773479761 * s2;
+  const double t58 = -(2.0 * (qd[0] - s2 * t6));
+  const double t59 = 2.0 * c2 * t6;
   // ---- link 3, d / dqd_k, forward ----
-  const double t59 = t46 - c2 * qd[2];
-  const double t60 = qd[2] * s2 + t47;
-  const double t61 = c3 * t59 + s3 * t60;
-  const double t62 = s3 * t59 - c3 * t60;
-  const double t63 = t12 * t34;
-  const double t64 = t11 * t33;
-  const double t65 = 2.0 * (t63 + t64);
-  const double t66 = 2.0 * t64 - t65;
-  const double t67 = t10 * t33;
-  const double t68 = t62 + t67;
-  const double t69 = t11 * t34 + t12 * t33;
-  const double t70 = t10 * t34;
-  const double t71 = 0.01905 * t66 + c3 * t53 + s3 * t54 - 0.1253998 * (t62 - t67);
-  const double t72 = 0.01905 * t68 + t55 - 0.1253998 * t65;
-  const double t73 = 0.01905 * t69 + 0.1253998 * (t61 + t70) + s3 * t53 - c3 * t54;
-  const double t74 = 0.0034104 * t34 + 0.1491320269375 * t33;
-  const double t75 = 0.0023688 * t34 - 4.23e-05 * t33;
-  const double t76 = 0.0034104 * t33 - 0.000339328125 * t34;
+  const double t60 = -(qd[1] + qd[2]) * c2;
+  const double t61 = (qd[1] + qd[2]) * s2;
+  const double t62 = c3 * t60 + s3 * t61;
+  const double t63 = s3 * t60 - c3 * t61;
+  const double t64 = t45 + t53;
+  const double t65 = 2.0 * (t45 - t64);
+  const double t66 = t46 + t63;
+  const double t67 = t11 * t50 + t14 * t44;
+  const double t68 = 0.01905 * t65 + 0.1253998 * (t46 - t63) + 0.4318 * (c3 * t58 + s3 * t59);
+  const double t69 = 0.01905 * t66 - 0.2507996 * t64 - 0.8636 * qd[1] * s2;
+  const double t70 = 0.01905 * t67 + 0.1253998 * (t54 + t62) - 0.4318 * (c3 * t59 - s3 * t58);
+  const double t71 = 0.0034104 * t50 + 0.1491320269375 * t44;
+  const double t72 = 0.0023688 * t50 - 4.23e-05 * t44;
+  const double t73 = 0.0034104 * t44 - 0.000339328125 * t50;
   // ---- link 4, d / dqd_k, forward ----
-  const double t77 = qd[3] * t33;
-  const double t78 = c4 * t61 - s4 * t77;
-  const double t79 = -(c4 * t77 + s4 * t61);
-  const double t80 = 0.00015 * t36;
-  const double t81 = -8e-04 * t34;
+  const double t74 = c4 * t62 - qd[3] * t47;
+  const double t75 = -(qd[3] * t48 + s4 * t62);
   // ---- link 5, d / dqd_k, forward ----
-  const double t82 = t78 - qd[4] * t34;
-  const double t83 = -(qd[4] * t36 + t62);
-  const double t84 = c5 * t82 + s5 * t83;
-  const double t85 = 0.00144 * (t26 * t41 + t27 * t40 + t79);
-  const double t86 = 0.00144 * (t25 * t41 + t27 * t37 - t84);
-  const double t87 = -(0.00288 * (t25 * t37 + t26 * t40));
-  const double t88 = 0.00012108 * t40;
-  const double t89 = 0.00032108 * t37;
-  // ---- link 6, d / dqd_k, forward ----
-  const double t90 = 2e-05 * t41;
-  const double t91 = -(2e-05 * (c5 * t83 - s5 * t82));
+  const double t76 = t74 - qd[4] * t50;
+  const double t77 = -(qd[4] * t48 + t63);
+  const double t78 = c5 * t76 + s5 * t77;
+  const double t79 = s5 * t76 - c5 * t77;
+  const double t80 = t31 * t57 + t34 * t56 + t75;
+  const double t81 = t26 * t57 - t34 * t47 - t78;
+  const double t82 = 2.0 * (t26 * t47 - t31 * t56);
   // ---- link 5, d / dqd_k, backward ----
-  const double t92 = 0.00012108 * t84 + c6 * t31 * t90 + s6 * t30 * t90 + t32 * t37 - 0.000621792 * (t20 * t37 + t22 * t34 - t78) - 0.00144 * (c4 * t72 - s4 * t71) - t27 * t89 - t29 * t41;
-  const double t93 = 0.00032108 * t79 + 0.000621792 * (2.3158869847151458 * (c4 * t71 + s4 * t72) + t20 * t36 + t21 * t34 + t79) * c5 + s6 * t31 * t90 + t27 * t88 + t28 * t41 - 0.001243584 * (1.1579434923575729 * t73 - t21 * t36 - t22 * t37) * s5 - c6 * t30 * t90 - t32 * t40;
-  const double t94 = t26 * t89 + t29 * t40 + t91 - t25 * t88 - t28 * t37;
+  const double t83 = 0.00012108 * t78 - 0.000621792 * (t51 - t74) - 0.00144 * ((0.4318 * (0.03216509700993258 * t37 - 0.5163784673974576 * t34 - t18) * t44 - t68) * s4 + c4 * t69) - 2e-05 * (16.054 * t26 - t39 - t43) * t57;
+  const double t84 = 0.00032108 * t75 + 0.000621792 * (2.3158869847151458 * (c4 * t68 + s4 * t69) + t49 + t52 + t75) * c5 + 0.00144 * (0.8636 * (t22 - t24) * t44 - t70) * s5 + 2e-05 * (6.054 * t31 + t42 - t40) * t57 - 0.00012108 * (0.16518004625041294 * t37 - t34) * t56;
+  const double t85 = 2e-04 * (t26 * t56 - t31 * t47) + 2e-05 * t79;
   // ---- link 4, d / dqd_k, backward ----
-  const double t95 = c5 * t85 + s5 * t87;
-  const double t96 = 0.00015 * t78 + c5 * t92 + s5 * t94 - 0.4318 * t86 - t22 * t81 - t24 * t37;
-  const double t97 = s5 * t92 + t22 * t80 + t23 * t37 - 8e-04 * t62 - c5 * t94;
-  const double t98 = 0.4318 * t95 + t20 * t80 + t21 * t81 + t23 * t34 + t24 * t36 + t93;
+  const double t86 = 0.00144 * (c5 * t80 + s5 * t82);
+  const double t87 = 0.00015 * t74 + c5 * t83 + s5 * t85 - 0.000621792 * t81 - 8e-04 * (t18 * t47 - t51);
+  const double t88 = s5 * t83 - 0.00015 * (t21 - t25) * t44 - 8e-04 * t63 - c5 * t85;
+  const double t89 = 0.4318 * t86 + t84 - 0.00065 * (t49 + t52);
   // ---- link 3, d / dqd_k, backward ----
-  const double t99 = 0.00890625 * t66 + 0.430085 * t69 + c4 * t95 - s4 * t86;
-  const double t100 = 0.00890625 * t68 + c4 * t86 + s4 * t95 - 0.430085 * (t61 - t70);
-  const double t101 = 0.00890625 * t69 + 0.86017 * t63 + c5 * t87 - 0.430085 * t65 - s5 * t85;
-  const double t102 = 0.0034104 * t62 + 0.1253998 * t101 + 0.1491320269375 * t61 + c4 * t96 + t10 * t76 - 0.430085 * t72 - s4 * t98 - t12 * t75 - t16 * t34;
-  const double t103 = 0.0023688 * t62 + 0.430085 * t71 + c4 * t98 + s4 * t96 + t12 * t74 + t15 * t34 - 0.00890625 * t73 - 0.01905 * t101 - 4.23e-05 * t61 - t11 * t76 - t19 * t33;
-  const double t104 = 0.0034104 * t61 + 0.00890625 * t72 + 0.01905 * t100 + t11 * t75 + t16 * t33 - 0.000339328125 * t62 - 0.1253998 * t99 - t10 * t74 - t97;
-  // ---- link 2, d / dqd_k, forward ----
-  const double t105 = 2.0 * qd[1];
-  const double t106 = 2.0 * t1;
-  const double t107 = -0.4318 * t105;
-  const double t108 = 0.4318 * t106;
+  const double t90 = 0.00890625 * t65 + 0.430085 * t67 + c4 * t86 - 0.00144 * s4 * t81;
+  const double t91 = 0.00144 * c4 * t81 + 0.00890625 * t66 + 0.430085 * (t54 - t62) + s4 * t86;
+  const double t92 = 0.00144 * (c5 * t82 - s5 * t80) + 0.00890625 * t67 + 0.86017 * (t53 - t64);
+  const double t93 = 0.0034104 * t63 + 0.1253998 * t92 + 0.1491320269375 * t62 + c4 * t87 + t73 * t8 - 0.430085 * t69 - s4 * t89 - t14 * t72 - t16 * t50;
+  const double t94 = 0.0023688 * t63 + 0.430085 * t68 + c4 * t89 + s4 * t87 + t14 * t71 + t15 * t50 - 0.00890625 * t70 - 0.01905 * t92 - 4.23e-05 * t62 - t11 * t73 - t17 * t44;
+  const double t95 = 0.0034104 * t62 + 0.00890625 * t69 + 0.01905 * t91 + t11 * t72 + t16 * t44 - 0.000339328125 * t63 - 0.1253998 * t90 - t71 * t8 - t88;
   // ---- link 3, d / dqd_k, forward ----
-  const double t109 = 2.0 * t10;
-  const double t110 = 2.0 * t11;
-  const double t111 = -0.01905 * t109;
-  const double t112 = 0.01905 * t110;
-  const double t113 = c3 * t107 + t111;
-  const double t114 = t108 + t112;
-  const double t115 = s3 * t107;
-  const double t116 = t17 + t18 + t19 - 0.314635853875 * t12;
-  const double t117 = 0.1651644988125 * t11 - t13 - t14 - t15;
+  const double t96 = -(0.0381 * t8 + 0.8636 * c3 * qd[1]);
+  const double t97 = 0.0381 * t11 - 0.8636 * t6;
+  const double t98 = 0.0023688 * t8 + 0.0034104 * t11 + t17 - 0.314635853875 * t14;
+  const double t99 = 0.1651644988125 * t11 + 4.23e-05 * t8 - 0.0034104 * t14 - t15;
   // ---- link 4, d / dqd_k, forward ----
-  const double t118 = qd[3] - t12;
-  const double t119 = c4 * t118;
-  const double t120 = -s4 * t118;
-  const double t121 = 0.4318 * (s4 * t20 + t120);
-  const double t122 = 0.8636 * (c4 * t22 + s4 * t21);
-  const double t123 = 0.4318 * (c4 * t20 - t119);
-  const double t124 = 0.00015 * s4;
-  const double t125 = 0.00015 * t119 - c4 * t24;
-  const double t126 = c4 * t23 + t124 * t22 - 8e-04 * t11;
-  const double t127 = s4 * t24 + t124 * t20;
+  const double t100 = qd[3] - t14;
+  const double t101 = c4 * t100;
+  const double t102 = t21 + t25;
+  const double t103 = (t100 - t18) * s4;
+  const double t104 = (t100 - t18) * c4;
+  const double t105 = 8e-04 * (0.1875 * t100 + t18) * c4;
+  const double t106 = 0.00015 * (t22 + t24) - 8e-04 * t11;
   // ---- link 5, d / dqd_k, forward ----
-  const double t128 = -(qd[4] * s4 + t11);
-  const double t129 = c5 * t119 + s5 * t128;
-  const double t130 = 0.00144 * (t120 + t26 * t45 + t27 * t44);
-  const double t131 = 0.00144 * (c4 * t27 + t25 * t45 - t129);
-  const double t132 = -(0.00288 * (c4 * t25 + t26 * t44));
-  const double t133 = 0.00012108 * t44;
-  const double t134 = 0.00032108 * c4;
-  const double t135 = 0.00012108 * t129 - t134 * t27 - t29 * t45;
-  const double t136 = 0.00032108 * t120 + t133 * t27 + t28 * t45;
-  // ---- link 6, d / dqd_k, forward ----
-  const double t137 = 2e-05 * t45;
-  const double t138 = -(2e-05 * (c5 * t128 - s5 * t119));
+  const double t107 = -(qd[4] * s4 + t11);
+  const double t108 = c5 * t101 + s5 * t107;
+  const double t109 = s5 * t101 - c5 * t107;
+  const double t110 = -(t100 - t33 - t35) * s4;
+  const double t111 = t29 + t36 - t108;
+  const double t112 = -(2.0 * (c4 * t26 + t31 * t7));
+  const double t113 = 0.00012108 * t108 - 0.00032108 * (t29 + t36);
+  const double t114 = -0.00012108 * (2.6518004625041294 * t100 - t33 - t35) * s4;
   // ---- link 5, d / dqd_k, backward ----
-  const double t139 = c4 * t32 + c6 * t137 * t31 + s6 * t137 * t30;
-  const double t140 = s6 * t137 * t31 - c6 * t137 * t30 - t32 * t44;
-  const double t141 = t135 + t139 - 0.00144 * (c4 * t114 + t123 - s4 * t113);
-  const double t142 = 0.00144 * ((c4 * t113 + s4 * t114 + t121) * c5 - (t115 - t122) * s5) + t136 + t140;
-  const double t143 = t134 * t26 + t138 + t29 * t44 - c4 * t28 - t133 * t25;
+  const double t115 = 2e-05 * ((t39 + t43) * s4 * s5 + c4 * t37);
+  const double t116 = -2e-05 * ((t40 - t42) * s5 + c5 * t37) * s4;
+  const double t117 = 0.000621792 * t104 + t113 + t115 - 0.00144 * (c4 * t97 - s4 * t96);
+  const double t118 = 0.001243584 * (t102 + t2) * s5 + t114 + t116 - 0.00144 * (0.4318 * t103 - c4 * t96 - s4 * t97) * c5;
+  const double t119 = 2e-04 * (c4 * t31 + t26 * t7) + 2e-05 * t109;
   // ---- link 4, d / dqd_k, backward ----
-  const double t144 = c5 * t130 + s5 * t132;
-  const double t145 = s5 * t143;
-  const double t146 = -c5 * t143;
-  const double t147 = -0.4318 * t144;
-  const double t148 = -0.4318 * t131;
-  const double t149 = c5 * t141 + t125 + t145 + t148;
-  const double t150 = s5 * t141 + t126 + t146;
-  const double t151 = t127 + t142 - t147;
+  const double t120 = s5 * t119;
+  const double t121 = c5 * t119;
+  const double t122 = 0.00144 * (c5 * t110 + s5 * t112);
+  const double t123 = c5 * t117 + t105 + t120 - 0.000621792 * t111;
+  const double t124 = s5 * t117 + t106 - t121;
+  const double t125 = 0.4318 * t122 + t118 - 0.00065 * t19;
   // ---- link 3, d / dqd_k, backward ----
-  const double t152 = c4 * t144 - 0.00890625 * t109 - s4 * t131;
-  const double t153 = 0.00890625 * t110 + 0.86017 * t12 + c4 * t131 + s4 * t144;
-  const double t154 = c5 * t132 - 0.430085 * t109 - s5 * t130;
-  const double t155 = 0.01905 * t153 - 0.1253998 * t152;
-  const double t156 = 0.01905 * t154;
-  const double t157 = 0.1253998 * t154;
-  const double t158 = c4 * t149 + t116 + t157 - 0.430085 * t114 - s4 * t151;
-  const double t159 = 0.430085 * t113 + c4 * t151 + s4 * t149 - 0.00890625 * t115 - t156;
-  const double t160 = 0.00890625 * t114 + t117 + t155 - t150;
+  const double t126 = c4 * t122 - 0.00144 * s4 * t111 - 0.0178125 * t8;
+  const double t127 = 0.00144 * c4 * t111 + 0.0178125 * t11 + 0.86017 * t14 + s4 * t122;
+  const double t128 = 0.00144 * (c5 * t112 - s5 * t110) - 0.86017 * t8;
+  const double t129 = 0.01905 * t127 - 0.1253998 * t126;
+  const double t130 = 0.1253998 * t128 + c4 * t123 + t98 - 0.430085 * t97 - s4 * t125;
+  const double t131 = 0.0076914375 * t2 + 0.430085 * t96 + c4 * t125 + s4 * t123 - 0.01905 * t128;
+  const double t132 = 0.00890625 * t97 + t129 + t99 - t124;
   // ---- link 2, d / dqd_k, backward ----
-  const double t161 = s3 * t152 - c3 * t154;
+  const double t133 = s3 * t126 - c3 * t128;
   // ---- link 5, d / dqd_k, backward ----
-  const double t162 = t135 + t139 - 0.00144 * (c4 * t112 + t123 - s4 * t111);
-  const double t163 = 0.00144 * ((c4 * t111 + s4 * t112 + t121) * c5 + s5 * t122) + t136 + t140;
+  const double t134 = 0.000621792 * t104 + t113 + t115 - 5.4864e-05 * (t13 + t9);
+  const double t135 = 0.001243584 * s5 * t102 + t114 + t116 - 5.4864e-05 * (11.333333333333334 * t103 + t10 - t12) * c5;
   // ---- link 4, d / dqd_k, backward ----
-  const double t164 = c5 * t162 + t125 + t145 + t148;
-  const double t165 = s5 * t162 + t126 + t146;
-  const double t166 = t127 + t163 - t147;
+  const double t136 = c5 * t134 + t105 + t120 - 0.000621792 * t111;
+  const double t137 = s5 * t134 + t106 - t121;
+  const double t138 = 0.4318 * t122 + t135 - 0.00065 * t19;
   // ---- link 3, d / dqd_k, backward ----
-  const double t167 = c4 * t164 + t116 + t157 - 0.430085 * t112 - s4 * t166;
-  const double t168 = 0.430085 * t111 + c4 * t166 + s4 * t164 - t156;
-  const double t169 = 0.00890625 * t112 + t117 + t155 - t165;
+  const double t139 = 0.1253998 * t128 + c4 * t136 + t98 - 0.0163862385 * t11 - s4 * t138;
+  const double t140 = c4 * t138 + s4 * t136 - 0.0163862385 * t8 - 0.01905 * t128;
+  const double t141 = 0.000339328125 * t11 + t129 + t99 - t137;
   // ---- link 5, d / dqd_k, forward ----
-  const double t170 = t22 - qd[4];
-  const double t171 = c5 * t170;
-  const double t172 = 0.00144 * (c5 * t26 - s5 * t27 - t21);
-  const double t173 = 0.00144 * (c5 * t25 - t171);
-  const double t174 = 0.00288 * s5 * t26;
-  const double t175 = -0.00012108 * s5;
-  // ---- link 6, d / dqd_k, forward ----
-  const double t176 = 2e-05 * c5;
-  const double t177 = 2e-05 * s5 * t170;
+  const double t142 = t23 - qd[4];
+  const double t143 = t32 - s5 * t34 - t20;
+  const double t144 = -(t142 - t26) * c5;
+  const double t145 = 2.0 * t33;
   // ---- link 5, d / dqd_k, backward ----
-  const double t178 = 0.00012108 * t171 + c6 * t176 * t31 + s6 * t176 * t30 - c5 * t29;
-  const double t179 = c5 * t28 + s5 * t32 + s6 * t176 * t31 + t175 * t27 - 0.00032108 * t21 - c6 * t176 * t30;
-  const double t180 = t177 - s5 * t29 - t175 * t25;
+  const double t146 = -2e-05 * (16.054 * t26 - 6.054 * t142 - t39 - t43) * c5;
+  const double t147 = 0.00012108 * (0.16518004625041294 * t37 - t34) * s5 + 2e-05 * (6.054 * t31 + t42 - t40) * c5 - 0.00032108 * t20;
+  const double t148 = 2e-04 * (0.1 * t142 - t26) * s5;
   // ---- link 4, d / dqd_k, backward ----
-  const double t181 = c5 * t172 + s5 * t174;
-  const double t182 = s5 * t172 - c5 * t174;
-  const double t183 = s5 * t178 - c5 * t180;
-  const double t184 = 0.00095 * t22 + c5 * t178 + s5 * t180 - 0.4318 * t173;
-  const double t185 = 0.4318 * t181 + t179 + t23 - 8e-04 * t21;
+  const double t149 = 0.00144 * (c5 * t143 + s5 * t145);
+  const double t150 = -(0.00144 * (c5 * t145 - s5 * t143));
+  const double t151 = s5 * t146 - c5 * t148;
+  const double t152 = 0.00095 * t23 + c5 * t146 + s5 * t148 - 0.000621792 * t144;
+  const double t153 = 0.4318 * t149 + t147 - 0.00065 * t20;
   // ---- link 3, d / dqd_k, backward ----
-  const double t186 = c4 * t181 - s4 * t173;
-  const double t187 = c4 * t173 + s4 * t181;
-  const double t188 = 0.01905 * t182 + c4 * t185 + s4 * t184;
-  // ---- link 5, d / dqd_k, forward ----
-  const double t189 = 0.00288 * t27;
-  const double t190 = -0.00288 * t25;
-  // ---- link 6, d / dqd_k, forward ----
-  const double t191 = 2e-05 * t26;
+  const double t154 = c4 * t149 - 0.00144 * s4 * t144;
+  const double t155 = 0.00144 * c4 * t144 + s4 * t149;
+  const double t156 = 0.01905 * t150 + c4 * t153 + s4 * t152;
   // ---- link 5, d / dqd_k, backward ----
-  const double t192 = 0.0;
-  const double t193 = t32 - 0.00044216 * t27;
-  const double t194 = 0.00032108 * t26 + t191 - t28;
+  const double t157 = 2e-05 * t37 - 0.00044216 * t34;
   // ---- link 4, d / dqd_k, backward ----
-  const double t195 = s5 * t190;
-  const double t196 = -c5 * t190;
-  const double t197 = s5 * t193 - c5 * t194;
-  const double t198 = c5 * t193 + s5 * t194 - 0.4318 * t189;
-  const double t199 = 0.4318 * t195 + t192;
-  const double t200 = c4 * t199 + s4 * t198;
-  // ---- link 6, d / dqd_k, forward ----
-  const double t201 = 2e-05 * t30;
-  const double t202 = 2e-05 * t31;
+  const double t158 = s5 * t157 - 0.00022 * t32;
+  const double t159 = 0.00022 * t33 + c5 * t157 - 0.001243584 * t34;
+  const double t160 = s4 * t159 - 0.001243584 * t30;
   // ---- link 5, d / dqd_k, backward ----
-  const double t203 = c6 * t202 + s6 * t201;
-  const double t204 = s6 * t202 - c6 * t201;
-  const double t205 = c4 * t204 + t203 * t44;
-  C[0] = (0.02608956 * t46 + 0.4318 * t100 + 0.819467881 * t52 + 1.638935762 * t47 + 1.897795 * t55 + c3 * t104 + t1 * t58 - qd[1] * t56 - s2 * t9 - s3 * t102) * c2 - (0.01899036 * t47 + 0.0522 * t55 + c3 * t102 + s3 * t104 + t2 * t58 - 0.800930601 * t46 - c2 * t9 - qd[1] * t57) * s2;
-  C[1] = (0.04507992 * t2 + 0.4318 * t153 + 0.819467881 * t106 + 1.897795 * t108 + c3 * t160 - 2.403814523 * t1 - s3 * t158 - t3 - t4 - t5) * c2 - (0.0522 * t108 + c3 * t158 + s3 * t160 - 1.565809362 * t2 - t6 - t7 - t8) * s2;
-  C[2] = (0.4318 * t153 + c3 * t169 - s3 * t167) * c2 - (c3 * t167 + s3 * t169) * s2;
-  C[3] = (0.01905 * t187 - 0.1253998 * t186 - t183) * t34 - (0.1253998 * t182 + s4 * t185 - c4 * t184) * t33 - t187 * t35;
-  C[4] = (c4 * t39 + s4 * t38) * t189 + t198 * t36 + t199 * t37 - (c4 * t38 - s4 * t39) * t195 - 0.1253998 * t196 * t33 - t197 * t34;
-  C[5] = t203 * t40 + t204 * t37;
-  C[6] = 0.04507992 * t48 + 0.819467881 * t51 + 1.897795 * t54 + c2 * t5 + t1 * t57 + t103 - 0.0118755 * t47 - 0.02253996 * t50 - 0.0522 * t53 - 0.283773479761 * t46 - 0.4318 * (c3 * t101 - s3 * t99) - s2 * t8 - t2 * t56;
-  C[7] = 0.4318 * t161 + t159 - 0.02253996 * t105 - 0.0522 * t107;
-  C[8] = 0.4318 * t161 + t168;
-  C[9] = t186 * t42 + t188 - t182 * t43;
-  C[10] = (0.01905 - t43) * t196 + c4 * t195 * t42 + t200 - s4 * t189 * t42;
-  C[11] = t205;
-  C[12] = t103;
-  C[13] = t159;
-  C[14] = t168;
-  C[15] = t188;
-  C[16] = 0.01905 * t196 + t200;
-  C[17] = t205;
-  C[18] = -t97;
-  C[19] = -t150;
-  C[20] = -t165;
-  C[21] = -t183;
-  C[22] = -t197;
-  C[23] = -s5 * t203;
-  C[24] = t93;
-  C[25] = t142;
-  C[26] = t163;
-  C[27] = t179;
-  C[28] = t192;
-  C[29] = t204;
-  C[30] = t91;
-  C[31] = t138;
-  C[32] = t138;
-  C[33] = t177;
-  C[34] = t191;
+  const double t161 = 2e-05 * t26;
+  const double t162 = -2e-05 * t31;
+  const double t163 = c4 * t162 + t161 * t7;
+  C[0] = (0.4318 * t91 + c3 * t95 - s3 * t93) * c2 + (1.601861202 * (0.008863689302339443 * s2 - c2) * qd[1] - c3 * t93 - s3 * t95) * s2 - 0.0070992 * qd[1];
+  C[1] = (0.4318 * t127 + 0.567546959522 * qd[1] + c3 * t132 - s3 * t130) * c2 - (0.023751 * qd[1] + c3 * t130 + s3 * t132 - 1.601861202 * (0.008863689302339443 * s2 - c2) * qd[0]) * s2 - 0.0070992 * qd[0];
+  C[2] = (0.4318 * t127 + c3 * t141 - s3 * t139) * c2 - (c3 * t139 + s3 * t141) * s2;
+  C[3] = (0.01905 * t155 - 0.1253998 * t154 - t151) * t50 + 0.4318 * c2 * t155 - (0.1253998 * t150 + s4 * t153 - c4 * t152) * t44;
+  C[4] = 0.00288 * ((((0.4318 * t44 - t55) * s4 + 0.1253998 * c4 * t50) * s5 - 0.1253998 * c5 * t44) * t26 + (0.1253998 * s4 * t50 + c4 * t55) * t34) + t159 * t48 - t158 * t50;
+  C[5] = t161 * t56 - t162 * t47;
+  C[6] = 1.638935762 * t59 + 1.676010322 * ((0.018425614445589315 * s2 - c2) * s2 - 0.022661387881356975) * qd[0] + t94 - 0.02253996 * t58 - 0.4318 * (c3 * t92 - s3 * t90);
+  C[7] = 0.4318 * t133 + t131;
+  C[8] = 0.4318 * t133 + t140;
+  C[9] = 0.4318 * (c3 * t150 + s3 * t154) + t156;
+  C[10] = 0.001243584 * ((0.04411764705882353 + c3) * t27 - (s4 * t34 + t30) * s3) + t160;
+  C[11] = t163;
+  C[12] = t94;
+  C[13] = t131;
+  C[14] = t140;
+  C[15] = t156;
+  C[16] = 5.4864e-05 * t27 + t160;
+  C[17] = t163;
+  C[18] = -t88;
+  C[19] = -t124;
+  C[20] = -t137;
+  C[21] = -t151;
+  C[22] = -t158;
+  C[23] = -s5 * t161;
+  C[24] = t84;
+  C[25] = t118;
+  C[26] = t135;
+  C[27] = t147;
+  C[28] = 0.0;
+  C[29] = t162;
+  C[30] = 2e-05 * t79;
+  C[31] = 2e-05 * t109;
+  C[32] = 2e-05 * t109;
+  C[33] = 2e-05 * s5 * t142;
+  C[34] = 2e-05 * t31;
   C[35] = 0.0;
 }
 
 // C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the analytical derivatives of the improved Newton-Euler in link frames (Carpentier & Mansard 2018)
-// ops: 511 mul, 359 add, 0 div, 5 sin, 5 cos
+// ops: 453 mul, 309 add, 0 div, 5 sin, 5 cos
 extern "C" void puma600_coriolis_matrix_f(const float q[6], const float qd[6], float* DYNGEN_RESTRICT C /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -693,283 +615,233 @@ extern "C" void puma600_coriolis_matrix_f(const float q[6], const float qd[6], f
   const float c5 = std::cos(q[4]);
   const float s6 = std::sin(q[5]);
   const float c6 = std::cos(q[5]);
-  // ---- link 2, forward, V.1-V.8 ----
-  const float t1 = -qd[0] * s2;
-  const float t2 = -c2 * qd[0];
-  const float t3 = -0.28377348f * qd[1];
-  const float t4 = 0.01899036f * t2;
-  const float t5 = t3 + t4 - 0.8009306f * t1;
-  const float t6 = -0.0118755f * qd[1];
-  const float t7 = 0.01899036f * t1;
-  const float t8 = t6 + t7 - 1.6389358f * t2;
-  const float t9 = -(0.0118755f * t2 + 0.28377348f * t1 + 0.76487875f * qd[1]);
   // ---- link 3, forward, V.1-V.8 ----
-  const float t10 = qd[1] + qd[2];
-  const float t11 = c3 * t1 + s3 * t2;
-  const float t12 = s3 * t1 - c3 * t2;
-  const float t13 = 0.0034104f * t12;
-  const float t14 = -4.23e-05f * t10;
-  const float t15 = 0.14913203f * t11 + t13 + t14;
-  const float t16 = 0.0023688f * t12 + 0.16550383f * t10 - 4.23e-05f * t11;
-  const float t17 = 0.0023688f * t10;
-  const float t18 = 0.0034104f * t11;
-  const float t19 = t17 + t18 - 0.00033932814f * t12;
+  const float t1 = s2 * s3;
+  const float t2 = qd[1] * s3;
+  const float t3 = c3 * s2;
+  const float t4 = c2 * s3;
+  const float t5 = c2 * c3;
+  const float t6 = qd[0] * s2;
+  const float t7 = c5 * s4;
+  const float t8 = qd[1] + qd[2];
+  const float t9 = s4 * t8;
+  const float t10 = c4 * t8;
+  const float t11 = -(t3 + t4) * qd[0];
+  const float t12 = s4 * t11;
+  const float t13 = c4 * t11;
+  const float t14 = -(t1 - t5) * qd[0];
+  const float t15 = 0.0034104f * t14 + 0.14913203f * t11 - 4.23e-05f * t8;
+  const float t16 = 0.0023688f * t14 + 0.16550383f * t8 - 4.23e-05f * t11;
+  const float t17 = 0.0023688f * t8 + 0.0034104f * t11 - 0.00033932814f * t14;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t20 = qd[3] + t12;
-  const float t21 = c4 * t11 + s4 * t10;
-  const float t22 = c4 * t10 - s4 * t11;
-  const float t23 = 0.00015f * t21;
-  const float t24 = -8e-04f * t20;
+  const float t18 = qd[3] + t14;
+  const float t19 = s4 * t18;
+  const float t20 = t13 + t9;
+  const float t21 = s4 * t20;
+  const float t22 = c4 * t20;
+  const float t23 = t10 - t12;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t25 = qd[4] + t22;
-  const float t26 = c5 * t21 - s5 * t20;
-  const float t27 = c5 * t20 + s5 * t21;
-  const float t28 = 0.00012108f * t26;
-  const float t29 = 0.00032108f * t25;
+  const float t24 = s4 * t23;
+  const float t25 = c4 * t23;
+  const float t26 = qd[4] + t23;
+  const float t27 = c5 * t26;
+  const float t28 = s5 * t26;
+  const float t29 = s4 * t28;
+  const float t30 = c4 * t28;
+  const float t31 = c5 * t20 - s5 * t18;
+  const float t32 = c5 * t31;
+  const float t33 = s5 * t31;
+  const float t34 = c5 * t18 + s5 * t20;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t30 = c6 * t26 + s6 * t25;
-  const float t31 = c6 * t25 - s6 * t26;
-  const float t32 = 2e-05f * (qd[5] + t27);
+  const float t35 = c5 * t34;
+  const float t36 = c4 * t34;
+  const float t37 = qd[5] + t34;
+  const float t38 = c6 * t31 + s6 * t26;
+  const float t39 = s6 * t38;
+  const float t40 = c6 * t38;
+  const float t41 = c6 * t26 - s6 * t31;
   // ---- link 1, backward, V.9-V.10 ----
-  const float t33 = -(c2 * s3 + c3 * s2);
-  const float t34 = c2 * c3 - s2 * s3;
-  const float t35 = -0.4318f * c2;
-  const float t36 = c4 * t33;
-  const float t37 = -s4 * t33;
-  const float t38 = 0.1253998f * t34;
-  const float t39 = 0.01905f * t34 - t35;
-  const float t40 = c5 * t36 - s5 * t34;
-  const float t41 = c5 * t34 + s5 * t36;
-  const float t42 = 0.4318f * s3;
-  const float t43 = -0.4318f * c3;
-  const float t44 = c5 * s4;
-  const float t45 = s4 * s5;
+  const float t42 = s6 * t41;
+  const float t43 = c6 * t41;
+  const float t44 = -(t3 + t4);
+  const float t45 = t11 * t44;
+  const float t46 = t44 * t8;
+  const float t47 = s4 * t44;
+  const float t48 = c4 * t44;
+  const float t49 = t18 * t48;
+  const float t50 = t5 - t1;
+  const float t51 = t23 * t50;
+  const float t52 = t20 * t50;
+  const float t53 = t14 * t50;
+  const float t54 = t50 * t8;
+  const float t55 = 0.01905f * t50 + 0.4318f * c2;
+  const float t56 = c5 * t48 - s5 * t50;
+  const float t57 = c5 * t50 + s5 * t48;
   // ---- link 2, d / dqd_k, forward ----
-  const float t46 = -c2 * qd[1];
-  const float t47 = qd[1] * s2;
-  const float t48 = -c2 * t2;
-  const float t49 = -s2 * t1;
-  const float t50 = 2.0f * (t48 + t49);
-  const float t51 = -(c2 * t1 + s2 * t2);
-  const float t52 = -2.0f * t47;
-  const float t53 = 0.8636f * t49 - 0.4318f * t50;
-  const float t54 = 0.4318f * t51;
-  const float t55 = 0.4318f * t52;
-  const float t56 = 0.8009306f * s2 - 0.01899036f * c2;
-  const float t57 = 1.6389358f * c2 - 0.01899036f * s2;
-  const float t58 = 0.0118755f * c2 + 0.28377348f * s2;
+  const float t58 = -(2.0f * (qd[0] - s2 * t6));
+  const float t59 = 2.0f * c2 * t6;
   // ---- link 3, d / dqd_k, forward ----
-  const float t59 = t46 - c2 * qd[2];
-  const float t60 = qd[2] * s2 + t47;
-  const float t61 = c3 * t59 + s3 * t60;
-  const float t62 = s3 * t59 - c3 * t60;
-  const float t63 = t12 * t34;
-  const float t64 = t11 * t33;
-  const float t65 = 2.0f * (t63 + t64);
-  const float t66 = 2.0f * t64 - t65;
-  const float t67 = t10 * t33;
-  const float t68 = t62 + t67;
-  const float t69 = t11 * t34 + t12 * t33;
-  const float t70 = t10 * t34;
-  const float t71 = 0.01905f * t66 + c3 * t53 + s3 * t54 - 0.1253998f * (t62 - t67);
-  const float t72 = 0.01905f * t68 + t55 - 0.1253998f * t65;
-  const float t73 = 0.01905f * t69 + 0.1253998f * (t61 + t70) + s3 * t53 - c3 * t54;
-  const float t74 = 0.0034104f * t34 + 0.14913203f * t33;
-  const float t75 = 0.0023688f * t34 - 4.23e-05f * t33;
-  const float t76 = 0.0034104f * t33 - 0.00033932814f * t34;
+  const float t60 = -(qd[1] + qd[2]) * c2;
+  const float t61 = (qd[1] + qd[2]) * s2;
+  const float t62 = c3 * t60 + s3 * t61;
+  const float t63 = s3 * t60 - c3 * t61;
+  const float t64 = t45 + t53;
+  const float t65 = 2.0f * (t45 - t64);
+  const float t66 = t46 + t63;
+  const float t67 = t11 * t50 + t14 * t44;
+  const float t68 = 0.01905f * t65 + 0.1253998f * (t46 - t63) + 0.4318f * (c3 * t58 + s3 * t59);
+  const float t69 = 0.01905f * t66 - 0.2507996f * t64 - 0.8636f * qd[1] * s2;
+  const float t70 = 0.01905f * t67 + 0.1253998f * (t54 + t62) - 0.4318f * (c3 * t59 - s3 * t58);
+  const float t71 = 0.0034104f * t50 + 0.14913203f * t44;
+  const float t72 = 0.0023688f * t50 - 4.23e-05f * t44;
+  const float t73 = 0.0034104f * t44 - 0.00033932814f * t50;
   // ---- link 4, d / dqd_k, forward ----
-  const float t77 = qd[3] * t33;
-  const float t78 = c4 * t61 - s4 * t77;
-  const float t79 = -(c4 * t77 + s4 * t61);
-  const float t80 = 0.00015f * t36;
-  const float t81 = -8e-04f * t34;
+  const float t74 = c4 * t62 - qd[3] * t47;
+  const float t75 = -(qd[3] * t48 + s4 * t62);
   // ---- link 5, d / dqd_k, forward ----
-  const float t82 = t78 - qd[4] * t34;
-  const float t83 = -(qd[4] * t36 + t62);
-  const float t84 = c5 * t82 + s5 * t83;
-  const float t85 = 0.00144f * (t26 * t41 + t27 * t40 + t79);
-  const float t86 = 0.00144f * (t25 * t41 + t27 * t37 - t84);
-  const float t87 = -(0.00288f * (t25 * t37 + t26 * t40));
-  const float t88 = 0.00012108f * t40;
-  const float t89 = 0.00032108f * t37;
-  // ---- link 6, d / dqd_k, forward ----
-  const float t90 = 2e-05f * t41;
-  const float t91 = -(2e-05f * (c5 * t83 - s5 * t82));
+  const float t76 = t74 - qd[4] * t50;
+  const float t77 = -(qd[4] * t48 + t63);
+  const float t78 = c5 * t76 + s5 * t77;
+  const float t79 = s5 * t76 - c5 * t77;
+  const float t80 = t31 * t57 + t34 * t56 + t75;
+  const float t81 = t26 * t57 - t34 * t47 - t78;
+  const float t82 = 2.0f * (t26 * t47 - t31 * t56);
   // ---- link 5, d / dqd_k, backward ----
-  const float t92 = 0.00012108f * t84 + c6 * t31 * t90 + s6 * t30 * t90 + t32 * t37 - 0.000621792f * (t20 * t37 + t22 * t34 - t78) - 0.00144f * (c4 * t72 - s4 * t71) - t27 * t89 - t29 * t41;
-  const float t93 = 0.00032108f * t79 + 0.000621792f * (2.315887f * (c4 * t71 + s4 * t72) + t20 * t36 + t21 * t34 + t79) * c5 + s6 * t31 * t90 + t27 * t88 + t28 * t41 - 0.001243584f * (1.1579435f * t73 - t21 * t36 - t22 * t37) * s5 - c6 * t30 * t90 - t32 * t40;
-  const float t94 = t26 * t89 + t29 * t40 + t91 - t25 * t88 - t28 * t37;
+  const float t83 = 0.00012108f * t78 - 0.000621792f * (t51 - t74) - 0.00144f * ((0.4318f * (0.032165095f * t37 - 0.51637846f * t34 - t18) * t44 - t68) * s4 + c4 * t69) - 2e-05f * (16.054f * t26 - t39 - t43) * t57;
+  const float t84 = 0.00032108f * t75 + 0.000621792f * (2.315887f * (c4 * t68 + s4 * t69) + t49 + t52 + t75) * c5 + 0.00144f * (0.8636f * (t22 - t24) * t44 - t70) * s5 + 2e-05f * (6.054f * t31 + t42 - t40) * t57 - 0.00012108f * (0.16518004f * t37 - t34) * t56;
+  const float t85 = 2e-04f * (t26 * t56 - t31 * t47) + 2e-05f * t79;
   // ---- link 4, d / dqd_k, backward ----
-  const float t95 = c5 * t85 + s5 * t87;
-  const float t96 = 0.00015f * t78 + c5 * t92 + s5 * t94 - 0.4318f * t86 - t22 * t81 - t24 * t37;
-  const float t97 = s5 * t92 + t22 * t80 + t23 * t37 - 8e-04f * t62 - c5 * t94;
-  const float t98 = 0.4318f * t95 + t20 * t80 + t21 * t81 + t23 * t34 + t24 * t36 + t93;
+  const float t86 = 0.00144f * (c5 * t80 + s5 * t82);
+  const float t87 = 0.00015f * t74 + c5 * t83 + s5 * t85 - 0.000621792f * t81 - 8e-04f * (t18 * t47 - t51);
+  const float t88 = s5 * t83 - 0.00015f * (t21 - t25) * t44 - 8e-04f * t63 - c5 * t85;
+  const float t89 = 0.4318f * t86 + t84 - 0.00065f * (t49 + t52);
   // ---- link 3, d / dqd_k, backward ----
-  const float t99 = 0.00890625f * t66 + 0.430085f * t69 + c4 * t95 - s4 * t86;
-  const float t100 = 0.00890625f * t68 + c4 * t86 + s4 * t95 - 0.430085f * (t61 - t70);
-  const float t101 = 0.00890625f * t69 + 0.86017f * t63 + c5 * t87 - 0.430085f * t65 - s5 * t85;
-  const float t102 = 0.0034104f * t62 + 0.1253998f * t101 + 0.14913203f * t61 + c4 * t96 + t10 * t76 - 0.430085f * t72 - s4 * t98 - t12 * t75 - t16 * t34;
-  const float t103 = 0.0023688f * t62 + 0.430085f * t71 + c4 * t98 + s4 * t96 + t12 * t74 + t15 * t34 - 0.00890625f * t73 - 0.01905f * t101 - 4.23e-05f * t61 - t11 * t76 - t19 * t33;
-  const float t104 = 0.0034104f * t61 + 0.00890625f * t72 + 0.01905f * t100 + t11 * t75 + t16 * t33 - 0.00033932814f * t62 - 0.1253998f * t99 - t10 * t74 - t97;
-  // ---- link 2, d / dqd_k, forward ----
-  const float t105 = 2.0f * qd[1];
-  const float t106 = 2.0f * t1;
-  const float t107 = -0.4318f * t105;
-  const float t108 = 0.4318f * t106;
+  const float t90 = 0.00890625f * t65 + 0.430085f * t67 + c4 * t86 - 0.00144f * s4 * t81;
+  const float t91 = 0.00144f * c4 * t81 + 0.00890625f * t66 + 0.430085f * (t54 - t62) + s4 * t86;
+  const float t92 = 0.00144f * (c5 * t82 - s5 * t80) + 0.00890625f * t67 + 0.86017f * (t53 - t64);
+  const float t93 = 0.0034104f * t63 + 0.1253998f * t92 + 0.14913203f * t62 + c4 * t87 + t73 * t8 - 0.430085f * t69 - s4 * t89 - t14 * t72 - t16 * t50;
+  const float t94 = 0.0023688f * t63 + 0.430085f * t68 + c4 * t89 + s4 * t87 + t14 * t71 + t15 * t50 - 0.00890625f * t70 - 0.01905f * t92 - 4.23e-05f * t62 - t11 * t73 - t17 * t44;
+  const float t95 = 0.0034104f * t62 + 0.00890625f * t69 + 0.01905f * t91 + t11 * t72 + t16 * t44 - 0.00033932814f * t63 - 0.1253998f * t90 - t71 * t8 - t88;
   // ---- link 3, d / dqd_k, forward ----
-  const float t109 = 2.0f * t10;
-  const float t110 = 2.0f * t11;
-  const float t111 = -0.01905f * t109;
-  const float t112 = 0.01905f * t110;
-  const float t113 = c3 * t107 + t111;
-  const float t114 = t108 + t112;
-  const float t115 = s3 * t107;
-  const float t116 = t17 + t18 + t19 - 0.31463584f * t12;
-  const float t117 = 0.1651645f * t11 - t13 - t14 - t15;
+  const float t96 = -(0.0381f * t8 + 0.8636f * c3 * qd[1]);
+  const float t97 = 0.0381f * t11 - 0.8636f * t6;
+  const float t98 = 0.0023688f * t8 + 0.0034104f * t11 + t17 - 0.31463584f * t14;
+  const float t99 = 0.1651645f * t11 + 4.23e-05f * t8 - 0.0034104f * t14 - t15;
   // ---- link 4, d / dqd_k, forward ----
-  const float t118 = qd[3] - t12;
-  const float t119 = c4 * t118;
-  const float t120 = -s4 * t118;
-  const float t121 = 0.4318f * (s4 * t20 + t120);
-  const float t122 = 0.8636f * (c4 * t22 + s4 * t21);
-  const float t123 = 0.4318f * (c4 * t20 - t119);
-  const float t124 = 0.00015f * s4;
-  const float t125 = 0.00015f * t119 - c4 * t24;
-  const float t126 = c4 * t23 + t124 * t22 - 8e-04f * t11;
-  const float t127 = s4 * t24 + t124 * t20;
+  const float t100 = qd[3] - t14;
+  const float t101 = c4 * t100;
+  const float t102 = t21 + t25;
+  const float t103 = (t100 - t18) * s4;
+  const float t104 = (t100 - t18) * c4;
+  const float t105 = 8e-04f * (0.1875f * t100 + t18) * c4;
+  const float t106 = 0.00015f * (t22 + t24) - 8e-04f * t11;
   // ---- link 5, d / dqd_k, forward ----
-  const float t128 = -(qd[4] * s4 + t11);
-  const float t129 = c5 * t119 + s5 * t128;
-  const float t130 = 0.00144f * (t120 + t26 * t45 + t27 * t44);
-  const float t131 = 0.00144f * (c4 * t27 + t25 * t45 - t129);
-  const float t132 = -(0.00288f * (c4 * t25 + t26 * t44));
-  const float t133 = 0.00012108f * t44;
-  const float t134 = 0.00032108f * c4;
-  const float t135 = 0.00012108f * t129 - t134 * t27 - t29 * t45;
-  const float t136 = 0.00032108f * t120 + t133 * t27 + t28 * t45;
-  // ---- link 6, d / dqd_k, forward ----
-  const float t137 = 2e-05f * t45;
-  const float t138 = -(2e-05f * (c5 * t128 - s5 * t119));
+  const float t107 = -(qd[4] * s4 + t11);
+  const float t108 = c5 * t101 + s5 * t107;
+  const float t109 = s5 * t101 - c5 * t107;
+  const float t110 = -(t100 - t33 - t35) * s4;
+  const float t111 = t29 + t36 - t108;
+  const float t112 = -(2.0f * (c4 * t26 + t31 * t7));
+  const float t113 = 0.00012108f * t108 - 0.00032108f * (t29 + t36);
+  const float t114 = -0.00012108f * (2.6518004f * t100 - t33 - t35) * s4;
   // ---- link 5, d / dqd_k, backward ----
-  const float t139 = c4 * t32 + c6 * t137 * t31 + s6 * t137 * t30;
-  const float t140 = s6 * t137 * t31 - c6 * t137 * t30 - t32 * t44;
-  const float t141 = t135 + t139 - 0.00144f * (c4 * t114 + t123 - s4 * t113);
-  const float t142 = 0.00144f * ((c4 * t113 + s4 * t114 + t121) * c5 - (t115 - t122) * s5) + t136 + t140;
-  const float t143 = t134 * t26 + t138 + t29 * t44 - c4 * t28 - t133 * t25;
+  const float t115 = 2e-05f * ((t39 + t43) * s4 * s5 + c4 * t37);
+  const float t116 = -2e-05f * ((t40 - t42) * s5 + c5 * t37) * s4;
+  const float t117 = 0.000621792f * t104 + t113 + t115 - 0.00144f * (c4 * t97 - s4 * t96);
+  const float t118 = 0.001243584f * (t102 + t2) * s5 + t114 + t116 - 0.00144f * (0.4318f * t103 - c4 * t96 - s4 * t97) * c5;
+  const float t119 = 2e-04f * (c4 * t31 + t26 * t7) + 2e-05f * t109;
   // ---- link 4, d / dqd_k, backward ----
-  const float t144 = c5 * t130 + s5 * t132;
-  const float t145 = s5 * t143;
-  const float t146 = -c5 * t143;
-  const float t147 = -0.4318f * t144;
-  const float t148 = -0.4318f * t131;
-  const float t149 = c5 * t141 + t125 + t145 + t148;
-  const float t150 = s5 * t141 + t126 + t146;
-  const float t151 = t127 + t142 - t147;
+  const float t120 = s5 * t119;
+  const float t121 = c5 * t119;
+  const float t122 = 0.00144f * (c5 * t110 + s5 * t112);
+  const float t123 = c5 * t117 + t105 + t120 - 0.000621792f * t111;
+  const float t124 = s5 * t117 + t106 - t121;
+  const float t125 = 0.4318f * t122 + t118 - 0.00065f * t19;
   // ---- link 3, d / dqd_k, backward ----
-  const float t152 = c4 * t144 - 0.00890625f * t109 - s4 * t131;
-  const float t153 = 0.00890625f * t110 + 0.86017f * t12 + c4 * t131 + s4 * t144;
-  const float t154 = c5 * t132 - 0.430085f * t109 - s5 * t130;
-  const float t155 = 0.01905f * t153 - 0.1253998f * t152;
-  const float t156 = 0.01905f * t154;
-  const float t157 = 0.1253998f * t154;
-  const float t158 = c4 * t149 + t116 + t157 - 0.430085f * t114 - s4 * t151;
-  const float t159 = 0.430085f * t113 + c4 * t151 + s4 * t149 - 0.00890625f * t115 - t156;
-  const float t160 = 0.00890625f * t114 + t117 + t155 - t150;
+  const float t126 = c4 * t122 - 0.00144f * s4 * t111 - 0.0178125f * t8;
+  const float t127 = 0.00144f * c4 * t111 + 0.0178125f * t11 + 0.86017f * t14 + s4 * t122;
+  const float t128 = 0.00144f * (c5 * t112 - s5 * t110) - 0.86017f * t8;
+  const float t129 = 0.01905f * t127 - 0.1253998f * t126;
+  const float t130 = 0.1253998f * t128 + c4 * t123 + t98 - 0.430085f * t97 - s4 * t125;
+  const float t131 = 0.0076914374f * t2 + 0.430085f * t96 + c4 * t125 + s4 * t123 - 0.01905f * t128;
+  const float t132 = 0.00890625f * t97 + t129 + t99 - t124;
   // ---- link 2, d / dqd_k, backward ----
-  const float t161 = s3 * t152 - c3 * t154;
+  const float t133 = s3 * t126 - c3 * t128;
   // ---- link 5, d / dqd_k, backward ----
-  const float t162 = t135 + t139 - 0.00144f * (c4 * t112 + t123 - s4 * t111);
-  const float t163 = 0.00144f * ((c4 * t111 + s4 * t112 + t121) * c5 + s5 * t122) + t136 + t140;
+  const float t134 = 0.000621792f * t104 + t113 + t115 - 5.4864e-05f * (t13 + t9);
+  const float t135 = 0.001243584f * s5 * t102 + t114 + t116 - 5.4864e-05f * (11.333333f * t103 + t10 - t12) * c5;
   // ---- link 4, d / dqd_k, backward ----
-  const float t164 = c5 * t162 + t125 + t145 + t148;
-  const float t165 = s5 * t162 + t126 + t146;
-  const float t166 = t127 + t163 - t147;
+  const float t136 = c5 * t134 + t105 + t120 - 0.000621792f * t111;
+  const float t137 = s5 * t134 + t106 - t121;
+  const float t138 = 0.4318f * t122 + t135 - 0.00065f * t19;
   // ---- link 3, d / dqd_k, backward ----
-  const float t167 = c4 * t164 + t116 + t157 - 0.430085f * t112 - s4 * t166;
-  const float t168 = 0.430085f * t111 + c4 * t166 + s4 * t164 - t156;
-  const float t169 = 0.00890625f * t112 + t117 + t155 - t165;
+  const float t139 = 0.1253998f * t128 + c4 * t136 + t98 - 0.016386239f * t11 - s4 * t138;
+  const float t140 = c4 * t138 + s4 * t136 - 0.016386239f * t8 - 0.01905f * t128;
+  const float t141 = 0.00033932814f * t11 + t129 + t99 - t137;
   // ---- link 5, d / dqd_k, forward ----
-  const float t170 = t22 - qd[4];
-  const float t171 = c5 * t170;
-  const float t172 = 0.00144f * (c5 * t26 - s5 * t27 - t21);
-  const float t173 = 0.00144f * (c5 * t25 - t171);
-  const float t174 = 0.00288f * s5 * t26;
-  const float t175 = -0.00012108f * s5;
-  // ---- link 6, d / dqd_k, forward ----
-  const float t176 = 2e-05f * c5;
-  const float t177 = 2e-05f * s5 * t170;
+  const float t142 = t23 - qd[4];
+  const float t143 = t32 - s5 * t34 - t20;
+  const float t144 = -(t142 - t26) * c5;
+  const float t145 = 2.0f * t33;
   // ---- link 5, d / dqd_k, backward ----
-  const float t178 = 0.00012108f * t171 + c6 * t176 * t31 + s6 * t176 * t30 - c5 * t29;
-  const float t179 = c5 * t28 + s5 * t32 + s6 * t176 * t31 + t175 * t27 - 0.00032108f * t21 - c6 * t176 * t30;
-  const float t180 = t177 - s5 * t29 - t175 * t25;
+  const float t146 = -2e-05f * (16.054f * t26 - 6.054f * t142 - t39 - t43) * c5;
+  const float t147 = 0.00012108f * (0.16518004f * t37 - t34) * s5 + 2e-05f * (6.054f * t31 + t42 - t40) * c5 - 0.00032108f * t20;
+  const float t148 = 2e-04f * (0.1f * t142 - t26) * s5;
   // ---- link 4, d / dqd_k, backward ----
-  const float t181 = c5 * t172 + s5 * t174;
-  const float t182 = s5 * t172 - c5 * t174;
-  const float t183 = s5 * t178 - c5 * t180;
-  const float t184 = 0.00095f * t22 + c5 * t178 + s5 * t180 - 0.4318f * t173;
-  const float t185 = 0.4318f * t181 + t179 + t23 - 8e-04f * t21;
+  const float t149 = 0.00144f * (c5 * t143 + s5 * t145);
+  const float t150 = -(0.00144f * (c5 * t145 - s5 * t143));
+  const float t151 = s5 * t146 - c5 * t148;
+  const float t152 = 0.00095f * t23 + c5 * t146 + s5 * t148 - 0.000621792f * t144;
+  const float t153 = 0.4318f * t149 + t147 - 0.00065f * t20;
   // ---- link 3, d / dqd_k, backward ----
-  const float t186 = c4 * t181 - s4 * t173;
-  const float t187 = c4 * t173 + s4 * t181;
-  const float t188 = 0.01905f * t182 + c4 * t185 + s4 * t184;
-  // ---- link 5, d / dqd_k, forward ----
-  const float t189 = 0.00288f * t27;
-  const float t190 = -0.00288f * t25;
-  // ---- link 6, d / dqd_k, forward ----
-  const float t191 = 2e-05f * t26;
+  const float t154 = c4 * t149 - 0.00144f * s4 * t144;
+  const float t155 = 0.00144f * c4 * t144 + s4 * t149;
+  const float t156 = 0.01905f * t150 + c4 * t153 + s4 * t152;
   // ---- link 5, d / dqd_k, backward ----
-  const float t192 = 0.0f;
-  const float t193 = t32 - 0.00044216f * t27;
-  const float t194 = 0.00032108f * t26 + t191 - t28;
+  const float t157 = 2e-05f * t37 - 0.00044216f * t34;
   // ---- link 4, d / dqd_k, backward ----
-  const float t195 = s5 * t190;
-  const float t196 = -c5 * t190;
-  const float t197 = s5 * t193 - c5 * t194;
-  const float t198 = c5 * t193 + s5 * t194 - 0.4318f * t189;
-  const float t199 = 0.4318f * t195 + t192;
-  const float t200 = c4 * t199 + s4 * t198;
-  // ---- link 6, d / dqd_k, forward ----
-  const float t201 = 2e-05f * t30;
-  const float t202 = 2e-05f * t31;
+  const float t158 = s5 * t157 - 0.00022f * t32;
+  const float t159 = 0.00022f * t33 + c5 * t157 - 0.001243584f * t34;
+  const float t160 = s4 * t159 - 0.001243584f * t30;
   // ---- link 5, d / dqd_k, backward ----
-  const float t203 = c6 * t202 + s6 * t201;
-  const float t204 = s6 * t202 - c6 * t201;
-  const float t205 = c4 * t204 + t203 * t44;
-  C[0] = (0.02608956f * t46 + 0.4318f * t100 + 0.8194679f * t52 + 1.6389358f * t47 + 1.897795f * t55 + c3 * t104 + t1 * t58 - qd[1] * t56 - s2 * t9 - s3 * t102) * c2 - (0.01899036f * t47 + 0.0522f * t55 + c3 * t102 + s3 * t104 + t2 * t58 - 0.8009306f * t46 - c2 * t9 - qd[1] * t57) * s2;
-  C[1] = (0.04507992f * t2 + 0.4318f * t153 + 0.8194679f * t106 + 1.897795f * t108 + c3 * t160 - 2.4038146f * t1 - s3 * t158 - t3 - t4 - t5) * c2 - (0.0522f * t108 + c3 * t158 + s3 * t160 - 1.5658094f * t2 - t6 - t7 - t8) * s2;
-  C[2] = (0.4318f * t153 + c3 * t169 - s3 * t167) * c2 - (c3 * t167 + s3 * t169) * s2;
-  C[3] = (0.01905f * t187 - 0.1253998f * t186 - t183) * t34 - (0.1253998f * t182 + s4 * t185 - c4 * t184) * t33 - t187 * t35;
-  C[4] = (c4 * t39 + s4 * t38) * t189 + t198 * t36 + t199 * t37 - (c4 * t38 - s4 * t39) * t195 - 0.1253998f * t196 * t33 - t197 * t34;
-  C[5] = t203 * t40 + t204 * t37;
-  C[6] = 0.04507992f * t48 + 0.8194679f * t51 + 1.897795f * t54 + c2 * t5 + t1 * t57 + t103 - 0.0118755f * t47 - 0.02253996f * t50 - 0.0522f * t53 - 0.28377348f * t46 - 0.4318f * (c3 * t101 - s3 * t99) - s2 * t8 - t2 * t56;
-  C[7] = 0.4318f * t161 + t159 - 0.02253996f * t105 - 0.0522f * t107;
-  C[8] = 0.4318f * t161 + t168;
-  C[9] = t186 * t42 + t188 - t182 * t43;
-  C[10] = (0.01905f - t43) * t196 + c4 * t195 * t42 + t200 - s4 * t189 * t42;
-  C[11] = t205;
-  C[12] = t103;
-  C[13] = t159;
-  C[14] = t168;
-  C[15] = t188;
-  C[16] = 0.01905f * t196 + t200;
-  C[17] = t205;
-  C[18] = -t97;
-  C[19] = -t150;
-  C[20] = -t165;
-  C[21] = -t183;
-  C[22] = -t197;
-  C[23] = -s5 * t203;
-  C[24] = t93;
-  C[25] = t142;
-  C[26] = t163;
-  C[27] = t179;
-  C[28] = t192;
-  C[29] = t204;
-  C[30] = t91;
-  C[31] = t138;
-  C[32] = t138;
-  C[33] = t177;
-  C[34] = t191;
+  const float t161 = 2e-05f * t26;
+  const float t162 = -2e-05f * t31;
+  const float t163 = c4 * t162 + t161 * t7;
+  C[0] = (0.4318f * t91 + c3 * t95 - s3 * t93) * c2 + (1.6018612f * (0.008863689f * s2 - c2) * qd[1] - c3 * t93 - s3 * t95) * s2 - 0.0070992f * qd[1];
+  C[1] = (0.4318f * t127 + 0.56754696f * qd[1] + c3 * t132 - s3 * t130) * c2 - (0.023751f * qd[1] + c3 * t130 + s3 * t132 - 1.6018612f * (0.008863689f * s2 - c2) * qd[0]) * s2 - 0.0070992f * qd[0];
+  C[2] = (0.4318f * t127 + c3 * t141 - s3 * t139) * c2 - (c3 * t139 + s3 * t141) * s2;
+  C[3] = (0.01905f * t155 - 0.1253998f * t154 - t151) * t50 + 0.4318f * c2 * t155 - (0.1253998f * t150 + s4 * t153 - c4 * t152) * t44;
+  C[4] = 0.00288f * ((((0.4318f * t44 - t55) * s4 + 0.1253998f * c4 * t50) * s5 - 0.1253998f * c5 * t44) * t26 + (0.1253998f * s4 * t50 + c4 * t55) * t34) + t159 * t48 - t158 * t50;
+  C[5] = t161 * t56 - t162 * t47;
+  C[6] = 1.6389358f * t59 + 1.6760104f * ((0.018425614f * s2 - c2) * s2 - 0.022661388f) * qd[0] + t94 - 0.02253996f * t58 - 0.4318f * (c3 * t92 - s3 * t90);
+  C[7] = 0.4318f * t133 + t131;
+  C[8] = 0.4318f * t133 + t140;
+  C[9] = 0.4318f * (c3 * t150 + s3 * t154) + t156;
+  C[10] = 0.001243584f * ((0.04411765f + c3) * t27 - (s4 * t34 + t30) * s3) + t160;
+  C[11] = t163;
+  C[12] = t94;
+  C[13] = t131;
+  C[14] = t140;
+  C[15] = t156;
+  C[16] = 5.4864e-05f * t27 + t160;
+  C[17] = t163;
+  C[18] = -t88;
+  C[19] = -t124;
+  C[20] = -t137;
+  C[21] = -t151;
+  C[22] = -t158;
+  C[23] = -s5 * t161;
+  C[24] = t84;
+  C[25] = t118;
+  C[26] = t135;
+  C[27] = t147;
+  C[28] = 0.0f;
+  C[29] = t162;
+  C[30] = 2e-05f * t79;
+  C[31] = 2e-05f * t109;
+  C[32] = 2e-05f * t109;
+  C[33] = 2e-05f * s5 * t142;
+  C[34] = 2e-05f * t31;
   C[35] = 0.0f;
 }
 

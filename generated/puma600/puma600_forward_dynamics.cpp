@@ -2,7 +2,7 @@
 // source       robots/puma600.toml  sha256 b36c7fb497f8a738051cf411e9bbdfea5b9c0a95126731aa5814a2b03cb6ca86
 // formulation  forward dynamics: runtime/include/dyngen/forward_dynamics.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          396 mul, 287 add, 6 div, 4 sin, 4 cos
+// ops          394 mul, 287 add, 6 div, 4 sin, 4 cos
 // regenerate   dyngen generate robots/puma600.toml
 #include "puma600_dynamics.h"
 
@@ -115,7 +115,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 }  // namespace
 
 // qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3)
-// ops: 396 mul, 287 add, 6 div, 4 sin, 4 cos
+// ops: 394 mul, 287 add, 6 div, 4 sin, 4 cos
 extern "C" int puma600_forward_dynamics(const double q[6], const double qd[6], const double tau[6], double* DYNGEN_RESTRICT qdd /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -262,7 +262,7 @@ extern "C" int puma600_forward_dynamics(const double q[6], const double qd[6], c
   const double t117 = s3 * t110 - t114;
   const double t118 = c2 * t116 + s2 * t115;
   // ---- link 2, composite body, column of D ----
-  const double t119 = 0.4318 * (c3 * t103 - s3 * t102) + s3 * t113 - 0.0070992 - c3 * t117;
+  const double t119 = (0.4318 * t103 - t117) * c3 - (0.4318 * t102 - t113) * s3 - 0.0070992;
   const double t120 = -(0.4318 * t111 + 1.638935762);
   const double t121 = t109 - 1.529757522 - 2.0 * t120;
   const double t122 = -((0.023751 - t116) * c2 + (0.4318 * t94 + 0.567546959522 - t115) * s2);
@@ -303,7 +303,7 @@ extern "C" int puma600_forward_dynamics(const double q[6], const double qd[6], c
   const double t156 = t129 * t88 - t136 * t139 - t144 * t147 - t150 * t153;
   const double t157 = t155 * t156;
   const double t158 = 4e-05 + t129 * t78 - t138 * t139 - t146 * t147 - t152 * t153 - t156 * t157;
-  const double t159 = (0.03798072 * t5 + 0.1044 * t11 + c3 * t71 + s3 * t73 + t16 * t2 - 1.601861202 * t4 - qd[1] * t15) * s2 + tau[0] - (0.0070992 * t4 + 0.04507992 * qd[1] * t2 + 0.4318 * t69 + 1.638935762 * t10 + 3.277871524 * t5 + 3.79559 * t11 + c3 * t73 + t1 * t16 - qd[1] * t14 - s3 * t71) * c2;
+  const double t159 = (0.03798072 * t5 + 0.1044 * t11 + c3 * t71 + s3 * t73 + t16 * t2 - 1.601861202 * t4 - qd[1] * t15) * s2 + tau[0] - ((0.04507992 * t2 - t14) * qd[1] + 0.0070992 * t4 + 0.4318 * t69 + 1.638935762 * t10 + 3.277871524 * t5 + 3.79559 * t11 + c3 * t73 + t1 * t16 - s3 * t71) * c2;
   const double t160 = 0.023751 * t5 + 0.1044 * t12 + 0.4318 * (c3 * t70 - s3 * t68) + 0.567546959522 * t4 + t14 * t2 + tau[1] - 0.04507992 * (t6 - t8) - 1.638935762 * t9 - 3.79559 * t13 - t1 * t15 - t125 * t159 - t72;
   const double t161 = tau[2] - t126 * t159 - t133 * t160 - t72;
   const double t162 = t66 + tau[3] - t127 * t159 - t135 * t160 - t143 * t161;
@@ -341,7 +341,7 @@ extern "C" int puma600_forward_dynamics(const double q[6], const double qd[6], c
 }
 
 // qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3)
-// ops: 396 mul, 287 add, 6 div, 4 sin, 4 cos
+// ops: 394 mul, 287 add, 6 div, 4 sin, 4 cos
 extern "C" int puma600_forward_dynamics_f(const float q[6], const float qd[6], const float tau[6], float* DYNGEN_RESTRICT qdd /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -485,7 +485,7 @@ extern "C" int puma600_forward_dynamics_f(const float q[6], const float qd[6], c
   const float t117 = s3 * t110 - t114;
   const float t118 = c2 * t116 + s2 * t115;
   // ---- link 2, composite body, column of D ----
-  const float t119 = 0.4318f * (c3 * t103 - s3 * t102) + s3 * t113 - 0.0070992f - c3 * t117;
+  const float t119 = (0.4318f * t103 - t117) * c3 - (0.4318f * t102 - t113) * s3 - 0.0070992f;
   const float t120 = -(0.4318f * t111 + 1.6389358f);
   const float t121 = t109 - 1.5297575f - 2.0f * t120;
   const float t122 = -((0.023751f - t116) * c2 + (0.4318f * t94 + 0.56754696f - t115) * s2);
@@ -526,7 +526,7 @@ extern "C" int puma600_forward_dynamics_f(const float q[6], const float qd[6], c
   const float t156 = t129 * t88 - t136 * t139 - t144 * t147 - t150 * t153;
   const float t157 = t155 * t156;
   const float t158 = 4e-05f + t129 * t78 - t138 * t139 - t146 * t147 - t152 * t153 - t156 * t157;
-  const float t159 = (0.03798072f * t5 + 0.1044f * t11 + c3 * t71 + s3 * t73 + t16 * t2 - 1.6018612f * t4 - qd[1] * t15) * s2 + tau[0] - (0.0070992f * t4 + 0.04507992f * qd[1] * t2 + 0.4318f * t69 + 1.6389358f * t10 + 3.2778716f * t5 + 3.79559f * t11 + c3 * t73 + t1 * t16 - qd[1] * t14 - s3 * t71) * c2;
+  const float t159 = (0.03798072f * t5 + 0.1044f * t11 + c3 * t71 + s3 * t73 + t16 * t2 - 1.6018612f * t4 - qd[1] * t15) * s2 + tau[0] - ((0.04507992f * t2 - t14) * qd[1] + 0.0070992f * t4 + 0.4318f * t69 + 1.6389358f * t10 + 3.2778716f * t5 + 3.79559f * t11 + c3 * t73 + t1 * t16 - s3 * t71) * c2;
   const float t160 = 0.023751f * t5 + 0.1044f * t12 + 0.4318f * (c3 * t70 - s3 * t68) + 0.56754696f * t4 + t14 * t2 + tau[1] - 0.04507992f * (t6 - t8) - 1.6389358f * t9 - 3.79559f * t13 - t1 * t15 - t125 * t159 - t72;
   const float t161 = tau[2] - t126 * t159 - t133 * t160 - t72;
   const float t162 = t66 + tau[3] - t127 * t159 - t135 * t160 - t143 * t161;
@@ -736,7 +736,7 @@ extern "C" size_t puma600_forward_dynamics_batch(size_t count, const double* q, 
       const double t117 = s3 * t110 - t114;
       const double t118 = c2 * t116 + s2 * t115;
       // ---- link 2, composite body, column of D ----
-      const double t119 = 0.4318 * (c3 * t103 - s3 * t102) + s3 * t113 - 0.0070992 - c3 * t117;
+      const double t119 = (0.4318 * t103 - t117) * c3 - (0.4318 * t102 - t113) * s3 - 0.0070992;
       const double t120 = -(0.4318 * t111 + 1.638935762);
       const double t121 = t109 - 1.529757522 - 2.0 * t120;
       const double t122 = -((0.023751 - t116) * c2 + (0.4318 * t94 + 0.567546959522 - t115) * s2);
@@ -777,7 +777,7 @@ extern "C" size_t puma600_forward_dynamics_batch(size_t count, const double* q, 
       const double t156 = t129 * t88 - t136 * t139 - t144 * t147 - t150 * t153;
       const double t157 = t155 * t156;
       const double t158 = 4e-05 + t129 * t78 - t138 * t139 - t146 * t147 - t152 * t153 - t156 * t157;
-      const double t159 = (0.03798072 * t5 + 0.1044 * t11 + c3 * t71 + s3 * t73 + t16 * t2 - 1.601861202 * t4 - qd[1] * t15) * s2 + tau[0] - (0.0070992 * t4 + 0.04507992 * qd[1] * t2 + 0.4318 * t69 + 1.638935762 * t10 + 3.277871524 * t5 + 3.79559 * t11 + c3 * t73 + t1 * t16 - qd[1] * t14 - s3 * t71) * c2;
+      const double t159 = (0.03798072 * t5 + 0.1044 * t11 + c3 * t71 + s3 * t73 + t16 * t2 - 1.601861202 * t4 - qd[1] * t15) * s2 + tau[0] - ((0.04507992 * t2 - t14) * qd[1] + 0.0070992 * t4 + 0.4318 * t69 + 1.638935762 * t10 + 3.277871524 * t5 + 3.79559 * t11 + c3 * t73 + t1 * t16 - s3 * t71) * c2;
       const double t160 = 0.023751 * t5 + 0.1044 * t12 + 0.4318 * (c3 * t70 - s3 * t68) + 0.567546959522 * t4 + t14 * t2 + tau[1] - 0.04507992 * (t6 - t8) - 1.638935762 * t9 - 3.79559 * t13 - t1 * t15 - t125 * t159 - t72;
       const double t161 = tau[2] - t126 * t159 - t133 * t160 - t72;
       const double t162 = t66 + tau[3] - t127 * t159 - t135 * t160 - t143 * t161;
@@ -1006,7 +1006,7 @@ extern "C" size_t puma600_forward_dynamics_batch_f(size_t count, const float* q,
       const float t117 = s3 * t110 - t114;
       const float t118 = c2 * t116 + s2 * t115;
       // ---- link 2, composite body, column of D ----
-      const float t119 = 0.4318f * (c3 * t103 - s3 * t102) + s3 * t113 - 0.0070992f - c3 * t117;
+      const float t119 = (0.4318f * t103 - t117) * c3 - (0.4318f * t102 - t113) * s3 - 0.0070992f;
       const float t120 = -(0.4318f * t111 + 1.6389358f);
       const float t121 = t109 - 1.5297575f - 2.0f * t120;
       const float t122 = -((0.023751f - t116) * c2 + (0.4318f * t94 + 0.56754696f - t115) * s2);
@@ -1047,7 +1047,7 @@ extern "C" size_t puma600_forward_dynamics_batch_f(size_t count, const float* q,
       const float t156 = t129 * t88 - t136 * t139 - t144 * t147 - t150 * t153;
       const float t157 = t155 * t156;
       const float t158 = 4e-05f + t129 * t78 - t138 * t139 - t146 * t147 - t152 * t153 - t156 * t157;
-      const float t159 = (0.03798072f * t5 + 0.1044f * t11 + c3 * t71 + s3 * t73 + t16 * t2 - 1.6018612f * t4 - qd[1] * t15) * s2 + tau[0] - (0.0070992f * t4 + 0.04507992f * qd[1] * t2 + 0.4318f * t69 + 1.6389358f * t10 + 3.2778716f * t5 + 3.79559f * t11 + c3 * t73 + t1 * t16 - qd[1] * t14 - s3 * t71) * c2;
+      const float t159 = (0.03798072f * t5 + 0.1044f * t11 + c3 * t71 + s3 * t73 + t16 * t2 - 1.6018612f * t4 - qd[1] * t15) * s2 + tau[0] - ((0.04507992f * t2 - t14) * qd[1] + 0.0070992f * t4 + 0.4318f * t69 + 1.6389358f * t10 + 3.2778716f * t5 + 3.79559f * t11 + c3 * t73 + t1 * t16 - s3 * t71) * c2;
       const float t160 = 0.023751f * t5 + 0.1044f * t12 + 0.4318f * (c3 * t70 - s3 * t68) + 0.56754696f * t4 + t14 * t2 + tau[1] - 0.04507992f * (t6 - t8) - 1.6389358f * t9 - 3.79559f * t13 - t1 * t15 - t125 * t159 - t72;
       const float t161 = tau[2] - t126 * t159 - t133 * t160 - t72;
       const float t162 = t66 + tau[3] - t127 * t159 - t135 * t160 - t143 * t161;

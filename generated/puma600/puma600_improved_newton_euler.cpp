@@ -2,7 +2,7 @@
 // source       robots/puma600.toml  sha256 b36c7fb497f8a738051cf411e9bbdfea5b9c0a95126731aa5814a2b03cb6ca86
 // formulation  improved Newton-Euler, link frames (paper section V): runtime/include/dyngen/improved_newton_euler.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          206 mul, 162 add, 0 div, 4 sin, 4 cos
+// ops          205 mul, 162 add, 0 div, 4 sin, 4 cos
 // regenerate   dyngen generate robots/puma600.toml
 #include "puma600_dynamics.h"
 
@@ -115,7 +115,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 }  // namespace
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 206 mul, 162 add, 0 div, 4 sin, 4 cos
+// ops: 205 mul, 162 add, 0 div, 4 sin, 4 cos
 extern "C" void puma600_improved_newton_euler_tau(const double q[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -216,7 +216,7 @@ extern "C" void puma600_improved_newton_euler_tau(const double q[6], const doubl
   const double t75 = 0.0068208 * t24 + 0.1253998 * t74 + 0.298264053875 * t23 + c4 * t69 + t17 * t40 - 0.86017 * t36 - 8.46e-05 * t22 - s4 * t71 - t19 * t39;
   const double t76 = 0.0047376 * t24 + 0.331007653875 * t22 + 0.86017 * t35 + c4 * t71 + s4 * t69 + t19 * t38 - 0.0178125 * t37 - 0.01905 * t74 - 8.46e-05 * t23 - t18 * t40;
   const double t77 = 0.0047376 * t22 + 0.0068208 * t23 + 0.0178125 * t36 + 0.01905 * t73 + t18 * t39 - 0.00067865625 * t24 - 0.1253998 * t72 - t17 * t38 - t70;
-  tau[0] = (0.0070992 * t4 + 0.023751 * qdd[1] + 0.04507992 * qd[1] * t2 + 0.4318 * t73 + 1.638935762 * t10 + 3.277871524 * t5 + 3.79559 * t11 + c3 * t77 + t1 * t16 - qd[1] * t14 - s3 * t75) * c2 + 3.075124565729242 * qdd[0] - (0.03798072 * t5 + 0.1044 * t11 + c3 * t75 + s3 * t77 + t16 * t2 - 0.567546959522 * qdd[1] - 1.601861202 * t4 - qd[1] * t15) * s2;
+  tau[0] = ((0.04507992 * t2 - t14) * qd[1] + 0.0070992 * t4 + 0.023751 * qdd[1] + 0.4318 * t73 + 1.638935762 * t10 + 3.277871524 * t5 + 3.79559 * t11 + c3 * t77 + t1 * t16 - s3 * t75) * c2 + 3.075124565729242 * qdd[0] - (0.03798072 * t5 + 0.1044 * t11 + c3 * t75 + s3 * t77 + t16 * t2 - 0.567546959522 * qdd[1] - 1.601861202 * t4 - qd[1] * t15) * s2;
   tau[1] = 0.04507992 * (t6 - t8) + 1.638935762 * t9 + 3.79559 * t13 + t1 * t15 + t76 - 0.023751 * t5 - 0.1044 * t12 - 0.4318 * (c3 * t74 - s3 * t72) - 0.567546959522 * t4 - 1.529757522 * qdd[1] - t14 * t2;
   tau[2] = t76;
   tau[3] = -t70;
@@ -225,7 +225,7 @@ extern "C" void puma600_improved_newton_euler_tau(const double q[6], const doubl
 }
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 206 mul, 162 add, 0 div, 4 sin, 4 cos
+// ops: 205 mul, 162 add, 0 div, 4 sin, 4 cos
 extern "C" void puma600_improved_newton_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -323,7 +323,7 @@ extern "C" void puma600_improved_newton_euler_tau_f(const float q[6], const floa
   const float t75 = 0.0068208f * t24 + 0.1253998f * t74 + 0.29826406f * t23 + c4 * t69 + t17 * t40 - 0.86017f * t36 - 8.46e-05f * t22 - s4 * t71 - t19 * t39;
   const float t76 = 0.0047376f * t24 + 0.33100766f * t22 + 0.86017f * t35 + c4 * t71 + s4 * t69 + t19 * t38 - 0.0178125f * t37 - 0.01905f * t74 - 8.46e-05f * t23 - t18 * t40;
   const float t77 = 0.0047376f * t22 + 0.0068208f * t23 + 0.0178125f * t36 + 0.01905f * t73 + t18 * t39 - 0.0006786563f * t24 - 0.1253998f * t72 - t17 * t38 - t70;
-  tau[0] = (0.0070992f * t4 + 0.023751f * qdd[1] + 0.04507992f * qd[1] * t2 + 0.4318f * t73 + 1.6389358f * t10 + 3.2778716f * t5 + 3.79559f * t11 + c3 * t77 + t1 * t16 - qd[1] * t14 - s3 * t75) * c2 + 3.0751245f * qdd[0] - (0.03798072f * t5 + 0.1044f * t11 + c3 * t75 + s3 * t77 + t16 * t2 - 0.56754696f * qdd[1] - 1.6018612f * t4 - qd[1] * t15) * s2;
+  tau[0] = ((0.04507992f * t2 - t14) * qd[1] + 0.0070992f * t4 + 0.023751f * qdd[1] + 0.4318f * t73 + 1.6389358f * t10 + 3.2778716f * t5 + 3.79559f * t11 + c3 * t77 + t1 * t16 - s3 * t75) * c2 + 3.0751245f * qdd[0] - (0.03798072f * t5 + 0.1044f * t11 + c3 * t75 + s3 * t77 + t16 * t2 - 0.56754696f * qdd[1] - 1.6018612f * t4 - qd[1] * t15) * s2;
   tau[1] = 0.04507992f * (t6 - t8) + 1.6389358f * t9 + 3.79559f * t13 + t1 * t15 + t76 - 0.023751f * t5 - 0.1044f * t12 - 0.4318f * (c3 * t74 - s3 * t72) - 0.56754696f * t4 - 1.5297575f * qdd[1] - t14 * t2;
   tau[2] = t76;
   tau[3] = -t70;
@@ -332,7 +332,7 @@ extern "C" void puma600_improved_newton_euler_tau_f(const float q[6], const floa
 }
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 206 mul, 162 add, 0 div, 0 sin, 0 cos
+// ops: 205 mul, 162 add, 0 div, 0 sin, 0 cos
 extern "C" void puma600_improved_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)s;
   (void)c;
@@ -431,7 +431,7 @@ extern "C" void puma600_improved_newton_euler_tau_sc(const double s[6], const do
   const double t75 = 0.0068208 * t24 + 0.1253998 * t74 + 0.298264053875 * t23 + c4 * t69 + t17 * t40 - 0.86017 * t36 - 8.46e-05 * t22 - s4 * t71 - t19 * t39;
   const double t76 = 0.0047376 * t24 + 0.331007653875 * t22 + 0.86017 * t35 + c4 * t71 + s4 * t69 + t19 * t38 - 0.0178125 * t37 - 0.01905 * t74 - 8.46e-05 * t23 - t18 * t40;
   const double t77 = 0.0047376 * t22 + 0.0068208 * t23 + 0.0178125 * t36 + 0.01905 * t73 + t18 * t39 - 0.00067865625 * t24 - 0.1253998 * t72 - t17 * t38 - t70;
-  tau[0] = (0.0070992 * t4 + 0.023751 * qdd[1] + 0.04507992 * qd[1] * t2 + 0.4318 * t73 + 1.638935762 * t10 + 3.277871524 * t5 + 3.79559 * t11 + c3 * t77 + t1 * t16 - qd[1] * t14 - s3 * t75) * c2 + 3.075124565729242 * qdd[0] - (0.03798072 * t5 + 0.1044 * t11 + c3 * t75 + s3 * t77 + t16 * t2 - 0.567546959522 * qdd[1] - 1.601861202 * t4 - qd[1] * t15) * s2;
+  tau[0] = ((0.04507992 * t2 - t14) * qd[1] + 0.0070992 * t4 + 0.023751 * qdd[1] + 0.4318 * t73 + 1.638935762 * t10 + 3.277871524 * t5 + 3.79559 * t11 + c3 * t77 + t1 * t16 - s3 * t75) * c2 + 3.075124565729242 * qdd[0] - (0.03798072 * t5 + 0.1044 * t11 + c3 * t75 + s3 * t77 + t16 * t2 - 0.567546959522 * qdd[1] - 1.601861202 * t4 - qd[1] * t15) * s2;
   tau[1] = 0.04507992 * (t6 - t8) + 1.638935762 * t9 + 3.79559 * t13 + t1 * t15 + t76 - 0.023751 * t5 - 0.1044 * t12 - 0.4318 * (c3 * t74 - s3 * t72) - 0.567546959522 * t4 - 1.529757522 * qdd[1] - t14 * t2;
   tau[2] = t76;
   tau[3] = -t70;
@@ -440,7 +440,7 @@ extern "C" void puma600_improved_newton_euler_tau_sc(const double s[6], const do
 }
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 206 mul, 162 add, 0 div, 0 sin, 0 cos
+// ops: 205 mul, 162 add, 0 div, 0 sin, 0 cos
 extern "C" void puma600_improved_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)s;
   (void)c;
@@ -539,7 +539,7 @@ extern "C" void puma600_improved_newton_euler_tau_sc_f(const float s[6], const f
   const float t75 = 0.0068208f * t24 + 0.1253998f * t74 + 0.29826406f * t23 + c4 * t69 + t17 * t40 - 0.86017f * t36 - 8.46e-05f * t22 - s4 * t71 - t19 * t39;
   const float t76 = 0.0047376f * t24 + 0.33100766f * t22 + 0.86017f * t35 + c4 * t71 + s4 * t69 + t19 * t38 - 0.0178125f * t37 - 0.01905f * t74 - 8.46e-05f * t23 - t18 * t40;
   const float t77 = 0.0047376f * t22 + 0.0068208f * t23 + 0.0178125f * t36 + 0.01905f * t73 + t18 * t39 - 0.0006786563f * t24 - 0.1253998f * t72 - t17 * t38 - t70;
-  tau[0] = (0.0070992f * t4 + 0.023751f * qdd[1] + 0.04507992f * qd[1] * t2 + 0.4318f * t73 + 1.6389358f * t10 + 3.2778716f * t5 + 3.79559f * t11 + c3 * t77 + t1 * t16 - qd[1] * t14 - s3 * t75) * c2 + 3.0751245f * qdd[0] - (0.03798072f * t5 + 0.1044f * t11 + c3 * t75 + s3 * t77 + t16 * t2 - 0.56754696f * qdd[1] - 1.6018612f * t4 - qd[1] * t15) * s2;
+  tau[0] = ((0.04507992f * t2 - t14) * qd[1] + 0.0070992f * t4 + 0.023751f * qdd[1] + 0.4318f * t73 + 1.6389358f * t10 + 3.2778716f * t5 + 3.79559f * t11 + c3 * t77 + t1 * t16 - s3 * t75) * c2 + 3.0751245f * qdd[0] - (0.03798072f * t5 + 0.1044f * t11 + c3 * t75 + s3 * t77 + t16 * t2 - 0.56754696f * qdd[1] - 1.6018612f * t4 - qd[1] * t15) * s2;
   tau[1] = 0.04507992f * (t6 - t8) + 1.6389358f * t9 + 3.79559f * t13 + t1 * t15 + t76 - 0.023751f * t5 - 0.1044f * t12 - 0.4318f * (c3 * t74 - s3 * t72) - 0.56754696f * t4 - 1.5297575f * qdd[1] - t14 * t2;
   tau[2] = t76;
   tau[3] = -t70;
@@ -672,7 +672,7 @@ extern "C" void puma600_improved_newton_euler_tau_batch(size_t count, const doub
       const double t75 = 0.0068208 * t24 + 0.1253998 * t74 + 0.298264053875 * t23 + c4 * t69 + t17 * t40 - 0.86017 * t36 - 8.46e-05 * t22 - s4 * t71 - t19 * t39;
       const double t76 = 0.0047376 * t24 + 0.331007653875 * t22 + 0.86017 * t35 + c4 * t71 + s4 * t69 + t19 * t38 - 0.0178125 * t37 - 0.01905 * t74 - 8.46e-05 * t23 - t18 * t40;
       const double t77 = 0.0047376 * t22 + 0.0068208 * t23 + 0.0178125 * t36 + 0.01905 * t73 + t18 * t39 - 0.00067865625 * t24 - 0.1253998 * t72 - t17 * t38 - t70;
-      tau[0] = (0.0070992 * t4 + 0.023751 * qdd[1] + 0.04507992 * qd[1] * t2 + 0.4318 * t73 + 1.638935762 * t10 + 3.277871524 * t5 + 3.79559 * t11 + c3 * t77 + t1 * t16 - qd[1] * t14 - s3 * t75) * c2 + 3.075124565729242 * qdd[0] - (0.03798072 * t5 + 0.1044 * t11 + c3 * t75 + s3 * t77 + t16 * t2 - 0.567546959522 * qdd[1] - 1.601861202 * t4 - qd[1] * t15) * s2;
+      tau[0] = ((0.04507992 * t2 - t14) * qd[1] + 0.0070992 * t4 + 0.023751 * qdd[1] + 0.4318 * t73 + 1.638935762 * t10 + 3.277871524 * t5 + 3.79559 * t11 + c3 * t77 + t1 * t16 - s3 * t75) * c2 + 3.075124565729242 * qdd[0] - (0.03798072 * t5 + 0.1044 * t11 + c3 * t75 + s3 * t77 + t16 * t2 - 0.567546959522 * qdd[1] - 1.601861202 * t4 - qd[1] * t15) * s2;
       tau[1] = 0.04507992 * (t6 - t8) + 1.638935762 * t9 + 3.79559 * t13 + t1 * t15 + t76 - 0.023751 * t5 - 0.1044 * t12 - 0.4318 * (c3 * t74 - s3 * t72) - 0.567546959522 * t4 - 1.529757522 * qdd[1] - t14 * t2;
       tau[2] = t76;
       tau[3] = -t70;
@@ -819,7 +819,7 @@ extern "C" void puma600_improved_newton_euler_tau_batch_f(size_t count, const fl
       const float t75 = 0.0068208f * t24 + 0.1253998f * t74 + 0.29826406f * t23 + c4 * t69 + t17 * t40 - 0.86017f * t36 - 8.46e-05f * t22 - s4 * t71 - t19 * t39;
       const float t76 = 0.0047376f * t24 + 0.33100766f * t22 + 0.86017f * t35 + c4 * t71 + s4 * t69 + t19 * t38 - 0.0178125f * t37 - 0.01905f * t74 - 8.46e-05f * t23 - t18 * t40;
       const float t77 = 0.0047376f * t22 + 0.0068208f * t23 + 0.0178125f * t36 + 0.01905f * t73 + t18 * t39 - 0.0006786563f * t24 - 0.1253998f * t72 - t17 * t38 - t70;
-      tau[0] = (0.0070992f * t4 + 0.023751f * qdd[1] + 0.04507992f * qd[1] * t2 + 0.4318f * t73 + 1.6389358f * t10 + 3.2778716f * t5 + 3.79559f * t11 + c3 * t77 + t1 * t16 - qd[1] * t14 - s3 * t75) * c2 + 3.0751245f * qdd[0] - (0.03798072f * t5 + 0.1044f * t11 + c3 * t75 + s3 * t77 + t16 * t2 - 0.56754696f * qdd[1] - 1.6018612f * t4 - qd[1] * t15) * s2;
+      tau[0] = ((0.04507992f * t2 - t14) * qd[1] + 0.0070992f * t4 + 0.023751f * qdd[1] + 0.4318f * t73 + 1.6389358f * t10 + 3.2778716f * t5 + 3.79559f * t11 + c3 * t77 + t1 * t16 - s3 * t75) * c2 + 3.0751245f * qdd[0] - (0.03798072f * t5 + 0.1044f * t11 + c3 * t75 + s3 * t77 + t16 * t2 - 0.56754696f * qdd[1] - 1.6018612f * t4 - qd[1] * t15) * s2;
       tau[1] = 0.04507992f * (t6 - t8) + 1.6389358f * t9 + 3.79559f * t13 + t1 * t15 + t76 - 0.023751f * t5 - 0.1044f * t12 - 0.4318f * (c3 * t74 - s3 * t72) - 0.56754696f * t4 - 1.5297575f * qdd[1] - t14 * t2;
       tau[2] = t76;
       tau[3] = -t70;

@@ -2,7 +2,7 @@
 // source       robots/puma600.toml  sha256 b36c7fb497f8a738051cf411e9bbdfea5b9c0a95126731aa5814a2b03cb6ca86
 // formulation  D(q) and D(q)^-1: runtime/include/dyngen/composite_rigid_body.hpp, inverse_inertia_matrix.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          108 mul, 73 add, 0 div, 4 sin, 4 cos
+// ops          107 mul, 73 add, 0 div, 4 sin, 4 cos
 // regenerate   dyngen generate robots/puma600.toml
 #include "puma600_dynamics.h"
 
@@ -115,7 +115,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 }  // namespace
 
 // D(q), row-major, rotor inertias on the diagonal: the composite-rigid-body algorithm (Walker & Orin 1982, method 3) in link frames
-// ops: 108 mul, 73 add, 0 div, 4 sin, 4 cos
+// ops: 107 mul, 73 add, 0 div, 4 sin, 4 cos
 extern "C" void puma600_inertia_matrix(const double q[6], double* DYNGEN_RESTRICT D /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   const double trig_q[4] = {q[1], q[2], q[3], q[4]};
@@ -182,7 +182,7 @@ extern "C" void puma600_inertia_matrix(const double q[6], double* DYNGEN_RESTRIC
   const double t47 = 0.4318 * t40 + t38;
   const double t48 = c2 * t45 + s2 * t44;
   // ---- link 2, composite body, column of D ----
-  const double t49 = 0.4318 * (c3 * t32 - s3 * t31) + s3 * t42 - 0.0070992 - c3 * t46;
+  const double t49 = (0.4318 * t32 - t46) * c3 - (0.4318 * t31 - t42) * s3 - 0.0070992;
   const double t50 = -(0.4318 * t40 + 1.638935762);
   const double t51 = -((0.023751 - t45) * c2 + (0.4318 * t22 + 0.567546959522 - t44) * s2);
   D[0] = (((c3 * t39 - t41) * c3 + (s3 * t36 + t43) * s3 - 2.0 * t50 - 3.277871524) * c2 + s2 * t49) * c2 + 3.075124565729242 - ((1.601861202 - c3 * t42 - s3 * t46) * s2 - c2 * t49) * s2;
@@ -224,7 +224,7 @@ extern "C" void puma600_inertia_matrix(const double q[6], double* DYNGEN_RESTRIC
 }
 
 // D(q), row-major, rotor inertias on the diagonal: the composite-rigid-body algorithm (Walker & Orin 1982, method 3) in link frames
-// ops: 108 mul, 73 add, 0 div, 4 sin, 4 cos
+// ops: 107 mul, 73 add, 0 div, 4 sin, 4 cos
 extern "C" void puma600_inertia_matrix_f(const float q[6], float* DYNGEN_RESTRICT D /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   const float s2 = std::sin(q[1]);
@@ -288,7 +288,7 @@ extern "C" void puma600_inertia_matrix_f(const float q[6], float* DYNGEN_RESTRIC
   const float t47 = 0.4318f * t40 + t38;
   const float t48 = c2 * t45 + s2 * t44;
   // ---- link 2, composite body, column of D ----
-  const float t49 = 0.4318f * (c3 * t32 - s3 * t31) + s3 * t42 - 0.0070992f - c3 * t46;
+  const float t49 = (0.4318f * t32 - t46) * c3 - (0.4318f * t31 - t42) * s3 - 0.0070992f;
   const float t50 = -(0.4318f * t40 + 1.6389358f);
   const float t51 = -((0.023751f - t45) * c2 + (0.4318f * t22 + 0.56754696f - t44) * s2);
   D[0] = (((c3 * t39 - t41) * c3 + (s3 * t36 + t43) * s3 - 2.0f * t50 - 3.2778716f) * c2 + s2 * t49) * c2 + 3.0751245f - ((1.6018612f - c3 * t42 - s3 * t46) * s2 - c2 * t49) * s2;
@@ -330,7 +330,7 @@ extern "C" void puma600_inertia_matrix_f(const float q[6], float* DYNGEN_RESTRIC
 }
 
 // D(q)^-1, row-major: the composite-rigid-body D, D = L diag(d) L^T, L^-T diag(1/d) L^-1
-// ops: 263 mul, 161 add, 6 div, 4 sin, 4 cos
+// ops: 227 mul, 161 add, 6 div, 4 sin, 4 cos
 extern "C" void puma600_inverse_inertia_matrix(const double q[6], double* DYNGEN_RESTRICT Dinv /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   const double trig_q[4] = {q[1], q[2], q[3], q[4]};
@@ -394,7 +394,7 @@ extern "C" void puma600_inverse_inertia_matrix(const double q[6], double* DYNGEN
   const double t44 = s3 * t37 - t41;
   const double t45 = c2 * t43 + s2 * t42;
   // ---- link 2, composite body, column of D ----
-  const double t46 = 0.4318 * (c3 * t30 - s3 * t29) + s3 * t40 - 0.0070992 - c3 * t44;
+  const double t46 = (0.4318 * t30 - t44) * c3 - (0.4318 * t29 - t40) * s3 - 0.0070992;
   const double t47 = -(0.4318 * t38 + 1.638935762);
   const double t48 = -((0.023751 - t43) * c2 + (0.4318 * t21 + 0.567546959522 - t42) * s2);
   // ---- link 1, composite body, column of D ----
@@ -407,99 +407,114 @@ extern "C" void puma600_inverse_inertia_matrix(const double q[6], double* DYNGEN
   const double t55 = -t5 * t50;
   const double t56 = t36 + t48 * t51 - 1.529757522 - 2.0 * t47;
   const double t57 = 1.0 / t56;
-  const double t58 = 0.4318 * t38 + t36 + t48 * t52;
-  const double t59 = t57 * t58;
-  const double t60 = t48 * t53 - 0.4318 * s3 * t21 - t24;
-  const double t61 = t57 * t60;
-  const double t62 = 0.4318 * (c3 * t6 + s3 * t10) + t14 + t48 * t54;
-  const double t63 = t57 * t62;
-  const double t64 = t4 + t48 * t55;
-  const double t65 = t57 * t64;
-  const double t66 = t36 + t45 * t52 - t58 * t59;
-  const double t67 = 1.0 / t66;
-  const double t68 = t45 * t53 - t24 - t58 * t61;
-  const double t69 = t67 * t68;
-  const double t70 = t14 + t45 * t54 - t58 * t63;
-  const double t71 = t67 * t70;
-  const double t72 = t4 + t45 * t55 - t58 * t65;
-  const double t73 = t67 * t72;
-  const double t74 = t16 + t28 * t53 - t60 * t61 - t68 * t69;
-  const double t75 = 1.0 / t74;
-  const double t76 = t28 * t54 - t60 * t63 - t68 * t71;
-  const double t77 = t75 * t76;
-  const double t78 = t28 * t55 - t2 - t60 * t65 - t68 * t73;
-  const double t79 = t75 * t78;
-  const double t80 = 0.00064216 + t15 * t54 - t62 * t63 - t70 * t71 - t76 * t77;
-  const double t81 = 1.0 / t80;
-  const double t82 = t15 * t55 - t62 * t65 - t70 * t73 - t76 * t79;
-  const double t83 = t81 * t82;
-  const double t84 = 4e-05 + t5 * t55 - t64 * t65 - t72 * t73 - t78 * t79 - t82 * t83;
-  const double t85 = 1.0 / t84;
-  const double t86 = t51 * t59 - t52;
-  const double t87 = t51 * t61 - t53 - t69 * t86;
-  const double t88 = t51 * t63 - t54 - t71 * t86 - t77 * t87;
-  const double t89 = t51 * t65 - t55 - t73 * t86 - t79 * t87 - t83 * t88;
-  const double t90 = t59 * t69 - t61;
-  const double t91 = t59 * t71 - t63 - t77 * t90;
-  const double t92 = t59 * t73 - t65 - t79 * t90 - t83 * t91;
-  const double t93 = t69 * t77 - t71;
-  const double t94 = t69 * t79 - t73 - t83 * t93;
-  const double t95 = t77 * t83 - t79;
-  const double t96 = t75 * t87 * t90 + t81 * t88 * t91 + t85 * t89 * t92 - t51 * t57 - t59 * t67 * t86;
-  const double t97 = t67 * t86 + t81 * t88 * t93 + t85 * t89 * t94 - t69 * t75 * t87;
-  const double t98 = t81 * t91 * t93 + t85 * t92 * t94 - t59 * t67 - t69 * t75 * t90;
-  const double t99 = t75 * t87 + t85 * t89 * t95 - t77 * t81 * t88;
-  const double t100 = t75 * t90 + t85 * t92 * t95 - t77 * t81 * t91;
-  const double t101 = t85 * t94 * t95 - t69 * t75 - t77 * t81 * t93;
-  const double t102 = t81 * t88 - t83 * t85 * t89;
-  const double t103 = t81 * t91 - t83 * t85 * t92;
-  const double t104 = t81 * t93 - t83 * t85 * t94;
-  const double t105 = -(t77 * t81 + t83 * t85 * t95);
-  const double t106 = t85 * t89;
-  const double t107 = t85 * t92;
-  const double t108 = t85 * t94;
-  const double t109 = t85 * t95;
-  const double t110 = -t83 * t85;
-  Dinv[0] = t50 + t51 * t51 * t57 + t67 * t86 * t86 + t75 * t87 * t87 + t81 * t88 * t88 + t85 * t89 * t89;
-  Dinv[1] = t96;
-  Dinv[2] = t97;
-  Dinv[3] = t99;
-  Dinv[4] = t102;
-  Dinv[5] = t106;
-  Dinv[6] = t96;
-  Dinv[7] = t57 + t59 * t59 * t67 + t75 * t90 * t90 + t81 * t91 * t91 + t85 * t92 * t92;
-  Dinv[8] = t98;
-  Dinv[9] = t100;
-  Dinv[10] = t103;
-  Dinv[11] = t107;
-  Dinv[12] = t97;
-  Dinv[13] = t98;
-  Dinv[14] = t67 + t69 * t69 * t75 + t81 * t93 * t93 + t85 * t94 * t94;
-  Dinv[15] = t101;
-  Dinv[16] = t104;
-  Dinv[17] = t108;
-  Dinv[18] = t99;
-  Dinv[19] = t100;
-  Dinv[20] = t101;
-  Dinv[21] = t75 + t77 * t77 * t81 + t85 * t95 * t95;
-  Dinv[22] = t105;
-  Dinv[23] = t109;
-  Dinv[24] = t102;
-  Dinv[25] = t103;
-  Dinv[26] = t104;
-  Dinv[27] = t105;
-  Dinv[28] = t81 + t83 * t83 * t85;
-  Dinv[29] = t110;
-  Dinv[30] = t106;
-  Dinv[31] = t107;
-  Dinv[32] = t108;
-  Dinv[33] = t109;
-  Dinv[34] = t110;
-  Dinv[35] = t85;
+  const double t58 = t51 * t57;
+  const double t59 = 0.4318 * t38 + t36 + t48 * t52;
+  const double t60 = t57 * t59;
+  const double t61 = t48 * t53 - 0.4318 * s3 * t21 - t24;
+  const double t62 = t57 * t61;
+  const double t63 = 0.4318 * (c3 * t6 + s3 * t10) + t14 + t48 * t54;
+  const double t64 = t57 * t63;
+  const double t65 = t4 + t48 * t55;
+  const double t66 = t57 * t65;
+  const double t67 = t36 + t45 * t52 - t59 * t60;
+  const double t68 = 1.0 / t67;
+  const double t69 = t60 * t68;
+  const double t70 = t45 * t53 - t24 - t59 * t62;
+  const double t71 = t68 * t70;
+  const double t72 = t14 + t45 * t54 - t59 * t64;
+  const double t73 = t68 * t72;
+  const double t74 = t4 + t45 * t55 - t59 * t66;
+  const double t75 = t68 * t74;
+  const double t76 = t16 + t28 * t53 - t61 * t62 - t70 * t71;
+  const double t77 = 1.0 / t76;
+  const double t78 = t71 * t77;
+  const double t79 = t28 * t54 - t61 * t64 - t70 * t73;
+  const double t80 = t77 * t79;
+  const double t81 = t28 * t55 - t2 - t61 * t66 - t70 * t75;
+  const double t82 = t77 * t81;
+  const double t83 = 0.00064216 + t15 * t54 - t63 * t64 - t72 * t73 - t79 * t80;
+  const double t84 = 1.0 / t83;
+  const double t85 = t80 * t84;
+  const double t86 = t15 * t55 - t63 * t66 - t72 * t75 - t79 * t82;
+  const double t87 = t84 * t86;
+  const double t88 = 4e-05 + t5 * t55 - t65 * t66 - t74 * t75 - t81 * t82 - t86 * t87;
+  const double t89 = 1.0 / t88;
+  const double t90 = t87 * t89;
+  const double t91 = t51 * t60 - t52;
+  const double t92 = t68 * t91;
+  const double t93 = t51 * t62 - t53 - t71 * t91;
+  const double t94 = t77 * t93;
+  const double t95 = t51 * t64 - t54 - t73 * t91 - t80 * t93;
+  const double t96 = t84 * t95;
+  const double t97 = t51 * t66 - t55 - t75 * t91 - t82 * t93 - t87 * t95;
+  const double t98 = t89 * t97;
+  const double t99 = t60 * t71 - t62;
+  const double t100 = t77 * t99;
+  const double t101 = t60 * t73 - t64 - t80 * t99;
+  const double t102 = t101 * t84;
+  const double t103 = t60 * t75 - t101 * t87 - t66 - t82 * t99;
+  const double t104 = t103 * t89;
+  const double t105 = t71 * t80 - t73;
+  const double t106 = t105 * t84;
+  const double t107 = t71 * t82 - t105 * t87 - t75;
+  const double t108 = t107 * t89;
+  const double t109 = t80 * t87 - t82;
+  const double t110 = t109 * t89;
+  const double t111 = t101 * t96 + t103 * t98 + t94 * t99 - t58 - t69 * t91;
+  const double t112 = t105 * t96 + t107 * t98 + t92 - t78 * t93;
+  const double t113 = t102 * t105 + t104 * t107 - t69 - t78 * t99;
+  const double t114 = t109 * t98 + t94 - t85 * t95;
+  const double t115 = t100 + t104 * t109 - t101 * t85;
+  const double t116 = t108 * t109 - t105 * t85 - t78;
+  const double t117 = t96 - t90 * t97;
+  const double t118 = t102 - t103 * t90;
+  const double t119 = t106 - t107 * t90;
+  const double t120 = -(t109 * t90 + t85);
+  const double t121 = t98;
+  const double t122 = t104;
+  const double t123 = t108;
+  const double t124 = t110;
+  const double t125 = -t90;
+  Dinv[0] = t50 + t51 * t58 + t91 * t92 + t93 * t94 + t95 * t96 + t97 * t98;
+  Dinv[1] = t111;
+  Dinv[2] = t112;
+  Dinv[3] = t114;
+  Dinv[4] = t117;
+  Dinv[5] = t121;
+  Dinv[6] = t111;
+  Dinv[7] = t100 * t99 + t101 * t102 + t103 * t104 + t57 + t60 * t69;
+  Dinv[8] = t113;
+  Dinv[9] = t115;
+  Dinv[10] = t118;
+  Dinv[11] = t122;
+  Dinv[12] = t112;
+  Dinv[13] = t113;
+  Dinv[14] = t105 * t106 + t107 * t108 + t68 + t71 * t78;
+  Dinv[15] = t116;
+  Dinv[16] = t119;
+  Dinv[17] = t123;
+  Dinv[18] = t114;
+  Dinv[19] = t115;
+  Dinv[20] = t116;
+  Dinv[21] = t109 * t110 + t77 + t80 * t85;
+  Dinv[22] = t120;
+  Dinv[23] = t124;
+  Dinv[24] = t117;
+  Dinv[25] = t118;
+  Dinv[26] = t119;
+  Dinv[27] = t120;
+  Dinv[28] = t84 + t87 * t90;
+  Dinv[29] = t125;
+  Dinv[30] = t121;
+  Dinv[31] = t122;
+  Dinv[32] = t123;
+  Dinv[33] = t124;
+  Dinv[34] = t125;
+  Dinv[35] = t89;
 }
 
 // D(q)^-1, row-major: the composite-rigid-body D, D = L diag(d) L^T, L^-T diag(1/d) L^-1
-// ops: 263 mul, 161 add, 6 div, 4 sin, 4 cos
+// ops: 227 mul, 161 add, 6 div, 4 sin, 4 cos
 extern "C" void puma600_inverse_inertia_matrix_f(const float q[6], float* DYNGEN_RESTRICT Dinv /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   const float s2 = std::sin(q[1]);
@@ -560,7 +575,7 @@ extern "C" void puma600_inverse_inertia_matrix_f(const float q[6], float* DYNGEN
   const float t44 = s3 * t37 - t41;
   const float t45 = c2 * t43 + s2 * t42;
   // ---- link 2, composite body, column of D ----
-  const float t46 = 0.4318f * (c3 * t30 - s3 * t29) + s3 * t40 - 0.0070992f - c3 * t44;
+  const float t46 = (0.4318f * t30 - t44) * c3 - (0.4318f * t29 - t40) * s3 - 0.0070992f;
   const float t47 = -(0.4318f * t38 + 1.6389358f);
   const float t48 = -((0.023751f - t43) * c2 + (0.4318f * t21 + 0.56754696f - t42) * s2);
   // ---- link 1, composite body, column of D ----
@@ -573,95 +588,110 @@ extern "C" void puma600_inverse_inertia_matrix_f(const float q[6], float* DYNGEN
   const float t55 = -t5 * t50;
   const float t56 = t36 + t48 * t51 - 1.5297575f - 2.0f * t47;
   const float t57 = 1.0f / t56;
-  const float t58 = 0.4318f * t38 + t36 + t48 * t52;
-  const float t59 = t57 * t58;
-  const float t60 = t48 * t53 - 0.4318f * s3 * t21 - t24;
-  const float t61 = t57 * t60;
-  const float t62 = 0.4318f * (c3 * t6 + s3 * t10) + t14 + t48 * t54;
-  const float t63 = t57 * t62;
-  const float t64 = t4 + t48 * t55;
-  const float t65 = t57 * t64;
-  const float t66 = t36 + t45 * t52 - t58 * t59;
-  const float t67 = 1.0f / t66;
-  const float t68 = t45 * t53 - t24 - t58 * t61;
-  const float t69 = t67 * t68;
-  const float t70 = t14 + t45 * t54 - t58 * t63;
-  const float t71 = t67 * t70;
-  const float t72 = t4 + t45 * t55 - t58 * t65;
-  const float t73 = t67 * t72;
-  const float t74 = t16 + t28 * t53 - t60 * t61 - t68 * t69;
-  const float t75 = 1.0f / t74;
-  const float t76 = t28 * t54 - t60 * t63 - t68 * t71;
-  const float t77 = t75 * t76;
-  const float t78 = t28 * t55 - t2 - t60 * t65 - t68 * t73;
-  const float t79 = t75 * t78;
-  const float t80 = 0.00064216f + t15 * t54 - t62 * t63 - t70 * t71 - t76 * t77;
-  const float t81 = 1.0f / t80;
-  const float t82 = t15 * t55 - t62 * t65 - t70 * t73 - t76 * t79;
-  const float t83 = t81 * t82;
-  const float t84 = 4e-05f + t5 * t55 - t64 * t65 - t72 * t73 - t78 * t79 - t82 * t83;
-  const float t85 = 1.0f / t84;
-  const float t86 = t51 * t59 - t52;
-  const float t87 = t51 * t61 - t53 - t69 * t86;
-  const float t88 = t51 * t63 - t54 - t71 * t86 - t77 * t87;
-  const float t89 = t51 * t65 - t55 - t73 * t86 - t79 * t87 - t83 * t88;
-  const float t90 = t59 * t69 - t61;
-  const float t91 = t59 * t71 - t63 - t77 * t90;
-  const float t92 = t59 * t73 - t65 - t79 * t90 - t83 * t91;
-  const float t93 = t69 * t77 - t71;
-  const float t94 = t69 * t79 - t73 - t83 * t93;
-  const float t95 = t77 * t83 - t79;
-  const float t96 = t75 * t87 * t90 + t81 * t88 * t91 + t85 * t89 * t92 - t51 * t57 - t59 * t67 * t86;
-  const float t97 = t67 * t86 + t81 * t88 * t93 + t85 * t89 * t94 - t69 * t75 * t87;
-  const float t98 = t81 * t91 * t93 + t85 * t92 * t94 - t59 * t67 - t69 * t75 * t90;
-  const float t99 = t75 * t87 + t85 * t89 * t95 - t77 * t81 * t88;
-  const float t100 = t75 * t90 + t85 * t92 * t95 - t77 * t81 * t91;
-  const float t101 = t85 * t94 * t95 - t69 * t75 - t77 * t81 * t93;
-  const float t102 = t81 * t88 - t83 * t85 * t89;
-  const float t103 = t81 * t91 - t83 * t85 * t92;
-  const float t104 = t81 * t93 - t83 * t85 * t94;
-  const float t105 = -(t77 * t81 + t83 * t85 * t95);
-  const float t106 = t85 * t89;
-  const float t107 = t85 * t92;
-  const float t108 = t85 * t94;
-  const float t109 = t85 * t95;
-  const float t110 = -t83 * t85;
-  Dinv[0] = t50 + t51 * t51 * t57 + t67 * t86 * t86 + t75 * t87 * t87 + t81 * t88 * t88 + t85 * t89 * t89;
-  Dinv[1] = t96;
-  Dinv[2] = t97;
-  Dinv[3] = t99;
-  Dinv[4] = t102;
-  Dinv[5] = t106;
-  Dinv[6] = t96;
-  Dinv[7] = t57 + t59 * t59 * t67 + t75 * t90 * t90 + t81 * t91 * t91 + t85 * t92 * t92;
-  Dinv[8] = t98;
-  Dinv[9] = t100;
-  Dinv[10] = t103;
-  Dinv[11] = t107;
-  Dinv[12] = t97;
-  Dinv[13] = t98;
-  Dinv[14] = t67 + t69 * t69 * t75 + t81 * t93 * t93 + t85 * t94 * t94;
-  Dinv[15] = t101;
-  Dinv[16] = t104;
-  Dinv[17] = t108;
-  Dinv[18] = t99;
-  Dinv[19] = t100;
-  Dinv[20] = t101;
-  Dinv[21] = t75 + t77 * t77 * t81 + t85 * t95 * t95;
-  Dinv[22] = t105;
-  Dinv[23] = t109;
-  Dinv[24] = t102;
-  Dinv[25] = t103;
-  Dinv[26] = t104;
-  Dinv[27] = t105;
-  Dinv[28] = t81 + t83 * t83 * t85;
-  Dinv[29] = t110;
-  Dinv[30] = t106;
-  Dinv[31] = t107;
-  Dinv[32] = t108;
-  Dinv[33] = t109;
-  Dinv[34] = t110;
-  Dinv[35] = t85;
+  const float t58 = t51 * t57;
+  const float t59 = 0.4318f * t38 + t36 + t48 * t52;
+  const float t60 = t57 * t59;
+  const float t61 = t48 * t53 - 0.4318f * s3 * t21 - t24;
+  const float t62 = t57 * t61;
+  const float t63 = 0.4318f * (c3 * t6 + s3 * t10) + t14 + t48 * t54;
+  const float t64 = t57 * t63;
+  const float t65 = t4 + t48 * t55;
+  const float t66 = t57 * t65;
+  const float t67 = t36 + t45 * t52 - t59 * t60;
+  const float t68 = 1.0f / t67;
+  const float t69 = t60 * t68;
+  const float t70 = t45 * t53 - t24 - t59 * t62;
+  const float t71 = t68 * t70;
+  const float t72 = t14 + t45 * t54 - t59 * t64;
+  const float t73 = t68 * t72;
+  const float t74 = t4 + t45 * t55 - t59 * t66;
+  const float t75 = t68 * t74;
+  const float t76 = t16 + t28 * t53 - t61 * t62 - t70 * t71;
+  const float t77 = 1.0f / t76;
+  const float t78 = t71 * t77;
+  const float t79 = t28 * t54 - t61 * t64 - t70 * t73;
+  const float t80 = t77 * t79;
+  const float t81 = t28 * t55 - t2 - t61 * t66 - t70 * t75;
+  const float t82 = t77 * t81;
+  const float t83 = 0.00064216f + t15 * t54 - t63 * t64 - t72 * t73 - t79 * t80;
+  const float t84 = 1.0f / t83;
+  const float t85 = t80 * t84;
+  const float t86 = t15 * t55 - t63 * t66 - t72 * t75 - t79 * t82;
+  const float t87 = t84 * t86;
+  const float t88 = 4e-05f + t5 * t55 - t65 * t66 - t74 * t75 - t81 * t82 - t86 * t87;
+  const float t89 = 1.0f / t88;
+  const float t90 = t87 * t89;
+  const float t91 = t51 * t60 - t52;
+  const float t92 = t68 * t91;
+  const float t93 = t51 * t62 - t53 - t71 * t91;
+  const float t94 = t77 * t93;
+  const float t95 = t51 * t64 - t54 - t73 * t91 - t80 * t93;
+  const float t96 = t84 * t95;
+  const float t97 = t51 * t66 - t55 - t75 * t91 - t82 * t93 - t87 * t95;
+  const float t98 = t89 * t97;
+  const float t99 = t60 * t71 - t62;
+  const float t100 = t77 * t99;
+  const float t101 = t60 * t73 - t64 - t80 * t99;
+  const float t102 = t101 * t84;
+  const float t103 = t60 * t75 - t101 * t87 - t66 - t82 * t99;
+  const float t104 = t103 * t89;
+  const float t105 = t71 * t80 - t73;
+  const float t106 = t105 * t84;
+  const float t107 = t71 * t82 - t105 * t87 - t75;
+  const float t108 = t107 * t89;
+  const float t109 = t80 * t87 - t82;
+  const float t110 = t109 * t89;
+  const float t111 = t101 * t96 + t103 * t98 + t94 * t99 - t58 - t69 * t91;
+  const float t112 = t105 * t96 + t107 * t98 + t92 - t78 * t93;
+  const float t113 = t102 * t105 + t104 * t107 - t69 - t78 * t99;
+  const float t114 = t109 * t98 + t94 - t85 * t95;
+  const float t115 = t100 + t104 * t109 - t101 * t85;
+  const float t116 = t108 * t109 - t105 * t85 - t78;
+  const float t117 = t96 - t90 * t97;
+  const float t118 = t102 - t103 * t90;
+  const float t119 = t106 - t107 * t90;
+  const float t120 = -(t109 * t90 + t85);
+  const float t121 = t98;
+  const float t122 = t104;
+  const float t123 = t108;
+  const float t124 = t110;
+  const float t125 = -t90;
+  Dinv[0] = t50 + t51 * t58 + t91 * t92 + t93 * t94 + t95 * t96 + t97 * t98;
+  Dinv[1] = t111;
+  Dinv[2] = t112;
+  Dinv[3] = t114;
+  Dinv[4] = t117;
+  Dinv[5] = t121;
+  Dinv[6] = t111;
+  Dinv[7] = t100 * t99 + t101 * t102 + t103 * t104 + t57 + t60 * t69;
+  Dinv[8] = t113;
+  Dinv[9] = t115;
+  Dinv[10] = t118;
+  Dinv[11] = t122;
+  Dinv[12] = t112;
+  Dinv[13] = t113;
+  Dinv[14] = t105 * t106 + t107 * t108 + t68 + t71 * t78;
+  Dinv[15] = t116;
+  Dinv[16] = t119;
+  Dinv[17] = t123;
+  Dinv[18] = t114;
+  Dinv[19] = t115;
+  Dinv[20] = t116;
+  Dinv[21] = t109 * t110 + t77 + t80 * t85;
+  Dinv[22] = t120;
+  Dinv[23] = t124;
+  Dinv[24] = t117;
+  Dinv[25] = t118;
+  Dinv[26] = t119;
+  Dinv[27] = t120;
+  Dinv[28] = t84 + t87 * t90;
+  Dinv[29] = t125;
+  Dinv[30] = t121;
+  Dinv[31] = t122;
+  Dinv[32] = t123;
+  Dinv[33] = t124;
+  Dinv[34] = t125;
+  Dinv[35] = t89;
 }
 
 

@@ -2,7 +2,7 @@
 // source       robots/stanford.toml  sha256 21dd47eedd6fed81b4864cfe284a9a7a6e0505a7349b9a09ef2d610cf4bd8b71
 // formulation  h(q, qd), g(q), C(q, qd): runtime/include/dyngen/bias_forces.hpp, inverse_dynamics_derivatives.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          148 mul, 103 add, 0 div, 3 sin, 3 cos
+// ops          132 mul, 89 add, 0 div, 3 sin, 3 cos
 // regenerate   dyngen generate robots/stanford.toml
 #include "stanford_dynamics.h"
 
@@ -115,7 +115,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 }  // namespace
 
 // h(q, qd): Coriolis and centrifugal torques of the rigid bodies (no gravity, no friction), by the improved Newton-Euler at qdd = 0
-// ops: 148 mul, 103 add, 0 div, 3 sin, 3 cos
+// ops: 132 mul, 89 add, 0 div, 3 sin, 3 cos
 extern "C" void stanford_coriolis_centrifugal(const double q[6], const double qd[6], double* DYNGEN_RESTRICT h /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -129,80 +129,68 @@ extern "C" void stanford_coriolis_centrifugal(const double q[6], const double qd
   const double s5 = trig_s[2];
   const double c5 = trig_c[2];
   // ---- link 2, forward, V.1-V.8 ----
-  const double t1 = -qd[0] * s2;
-  const double t2 = c2 * qd[0];
-  const double t3 = -qd[0] * qd[1];
-  const double t4 = c2 * t3;
-  const double t5 = s2 * t3;
-  const double t6 = t2 * t2;
-  const double t7 = qd[1] * qd[1];
-  const double t8 = t1 * t1;
-  const double t9 = t1 * t2;
-  const double t10 = qd[1] * t2;
-  const double t11 = t10 - t4;
-  const double t12 = 4.2887030025 * t1;
-  const double t13 = -0.0576385005 * t2;
-  const double t14 = 4.3047030025 * qd[1] + t13;
-  const double t15 = -0.0576385005 * qd[1];
+  const double t1 = c2 * qd[0];
+  const double t2 = qd[0] * s2;
+  const double t3 = s4 * t2;
+  const double t4 = c4 * t2;
+  const double t5 = qd[1] * t2;
+  const double t6 = t1 * t1;
+  const double t7 = t2 * t2;
+  const double t8 = -t1 * t2;
+  const double t9 = 2.0 * qd[1] * t1;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t16 = t6 + t7 + t8;
-  const double t17 = t6 - t16;
-  const double t18 = 0.154 * (t6 + t8) + 2.0 * qd[2] * t1 - 0.0203 * (t16 - t7) - q[2] * t11;
-  const double t19 = 0.1337 * (qd[1] * t1 - t5) + 2.0 * qd[1] * qd[2] + q[2] * t9;
-  const double t20 = 0.1337 * (t10 + t4) + q[2] * t17;
-  const double t21 = -0.0026662223 * t1;
-  const double t22 = -(0.0026662223 * t2 + t15);
+  const double t10 = qd[1] * qd[1] + t6 + t7;
+  const double t11 = t6 - t10;
+  const double t12 = q[2] * t11;
+  const double t13 = 0.0203 * (qd[1] * qd[1] - t10) + 0.154 * (t6 + t7) - 2.0 * qd[2] * t2 - q[2] * t9;
+  const double t14 = 2.0 * qd[1] * qd[2] + q[2] * t8;
+  const double t15 = 0.0576385005 * qd[1] - 0.0026662223 * t1;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t23 = qd[3] + t2;
-  const double t24 = s4 * t1 - c4 * qd[1];
-  const double t25 = c4 * t1 + qd[1] * s4;
-  const double t26 = qd[3] * t1;
-  const double t27 = qd[1] * qd[3] + t4;
-  const double t28 = c4 * t26 + s4 * t27;
-  const double t29 = c4 * t27 - s4 * t26;
-  const double t30 = c4 * t18 + s4 * t19;
-  const double t31 = 0.0088675228 * t24;
-  const double t32 = 0.00536544 * t25 - 0.0091675228 * t23;
-  const double t33 = -0.00536544 * t23;
+  const double t16 = qd[3] + t1;
+  const double t17 = -(c4 * qd[1] + t3);
+  const double t18 = qd[1] * s4 - t4;
+  const double t19 = t17 * t18;
+  const double t20 = (qd[3] - t1) * qd[1];
+  const double t21 = s4 * t20 - qd[3] * t4;
+  const double t22 = c4 * t20 + qd[3] * t3;
+  const double t23 = c4 * t13 + s4 * t14;
+  const double t24 = 0.00536544 * t18 - 0.0091675228 * t16;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t34 = qd[4] + t25;
-  const double t35 = c5 * t24 - s5 * t23;
-  const double t36 = c5 * t23 + s5 * t24;
-  const double t37 = t28 - qd[4] * t23;
-  const double t38 = -(qd[4] * t24 + t5);
-  const double t39 = c5 * t37 + s5 * t38;
-  const double t40 = s5 * t37 - c5 * t38;
-  const double t41 = 0.215274 * (t29 + t35 * t36);
-  const double t42 = -(0.215274 * (t34 * t34 + t35 * t35));
-  const double t43 = 0.1024855356 * t35;
-  const double t44 = 0.1026855356 * t34 - 0.000106974 * t36;
-  const double t45 = -0.000106974 * t34;
+  const double t25 = qd[4] + t18;
+  const double t26 = c5 * t17 - s5 * t16;
+  const double t27 = c5 * t16 + s5 * t17;
+  const double t28 = t21 - qd[4] * t16;
+  const double t29 = t5 - qd[4] * t17;
+  const double t30 = c5 * t28 + s5 * t29;
+  const double t31 = s5 * t28 - c5 * t29;
+  const double t32 = t22 + t26 * t27;
+  const double t33 = -(t25 * t25 + t26 * t26);
+  const double t34 = 0.1026855356 * t25 - 0.000106974 * t27;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t46 = 3e-04 * (qd[5] + t36);
-  const double t47 = 3e-04 * t40;
+  const double t35 = qd[5] + t27;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t48 = 0.1024855356 * t39 + t34 * t45 + t34 * t46 - 0.215274 * (c4 * t19 - s4 * t18) - t36 * t44;
-  const double t49 = 0.1026855356 * t29 + 0.215274 * (c5 * t30 - s5 * t20) + t36 * t43 - 0.000106974 * t40 - t35 * t45 - t35 * t46;
-  const double t50 = t35 * t44 + t47 - 0.000106974 * t29 - t34 * t43;
+  const double t36 = 0.1024855356 * t30 - 0.215274 * (c4 * t14 - s4 * t13) - 3e-04 * (0.35658 * t25 - t35) * t25 - t27 * t34;
+  const double t37 = 0.1024855356 * (0.0010437960769168289 * t25 + t27 - 0.002927242349309633 * t35) * t26 + 0.1026855356 * t22 + 0.215274 * (c5 * t23 - s5 * t12) - 0.000106974 * t31;
+  const double t38 = 3e-04 * t31 - (0.1024855356 * t25 - t34) * t26 - 0.000106974 * t22;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t51 = c5 * t41 + s5 * t42 - 0.022662 * (t24 * t25 - t5);
-  const double t52 = 0.022662 * (t23 * t23 + t24 * t24) + 0.215274 * (t34 * t36 - t39);
-  const double t53 = 0.0088675228 * t28 + c5 * t48 + s5 * t50 - 0.022662 * t20 - t23 * t33 - t25 * t32;
-  const double t54 = 0.00536544 * t29 + s5 * t48 + t25 * t31 - 0.0091675228 * t5 - 0.022662 * t30 - c5 * t50 - t24 * t33;
-  const double t55 = t23 * t31 + t24 * t32 + t49 - 0.00536544 * t5;
+  const double t39 = 0.215274 * (c5 * t32 + s5 * t33) - 0.022662 * (t19 + t5);
+  const double t40 = 0.022662 * (t16 * t16 + t17 * t17) + 0.215274 * (t25 * t27 - t30);
+  const double t41 = 0.00536544 * t16 * t16 + 0.0088675228 * t21 + c5 * t36 + s5 * t38 - 0.022662 * t12 - t18 * t24;
+  const double t42 = 0.00536544 * (t16 * t17 + t22) + 0.0088675228 * t19 + 0.0091675228 * t5 + s5 * t36 - 0.022662 * t23 - c5 * t38;
+  const double t43 = (0.0088675228 * t16 + t24) * t17 + 0.00536544 * t5 + t37;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t56 = 6.47 * t19 + c4 * t52 + s4 * t51 - 2.839335 * t9;
-  const double t57 = 6.47 * t20 + c5 * t42 - 0.022662 * (t23 * t25 + t28) - 2.839335 * t17 - s5 * t41;
-  h[0] = -(((2.839335 * t11 + 6.47 * t18 + c4 * t51 - s4 * t52) * q[2] + 0.1337 * t57 + 4.2860367802 * t4 + c4 * t55 + qd[1] * t15 + qd[1] * t22 + s4 * t53 + t13 * t2 - 2.839335 * t18 - t14 * t2) * s2 + (0.0026662223 * t5 + 0.1337 * t56 + qd[1] * t12 + qd[1] * t21 + t1 * t13 + t54 - t1 * t14) * c2);
-  h[1] = q[2] * t56 + s4 * t55 + t12 * t2 + t2 * t21 - 2.839335 * t19 - c4 * t53 - t1 * t15 - t1 * t22;
-  h[2] = t57;
-  h[3] = -t54;
-  h[4] = t49;
-  h[5] = t47;
+  const double t44 = 6.47 * t14 + c4 * t40 + s4 * t39 - 2.839335 * t8;
+  const double t45 = 0.215274 * (c5 * t33 - s5 * t32) - 0.022662 * (t16 * t18 + t21) - 6.47 * (0.4388462132921175 - q[2]) * t11;
+  h[0] = -(((2.839335 * t9 + 6.47 * t13 + c4 * t39 - s4 * t40) * q[2] + 0.1337 * t45 + c4 * t43 + s4 * t41 - 2.839335 * t13 - 8.5747397827 * (0.006721895003308297 * qd[1] + t1 - 0.11662161480603224 * t15) * qd[1]) * s2 + (0.1337 * t44 + t42) * c2);
+  h[1] = q[2] * t44 + s4 * t43 - (0.0576385005 * qd[1] + 4.2860367802 * t1 - t15) * t2 - 2.839335 * t14 - c4 * t41;
+  h[2] = t45;
+  h[3] = -t42;
+  h[4] = t37;
+  h[5] = 3e-04 * t31;
 }
 
 // h(q, qd): Coriolis and centrifugal torques of the rigid bodies (no gravity, no friction), by the improved Newton-Euler at qdd = 0
-// ops: 148 mul, 103 add, 0 div, 3 sin, 3 cos
+// ops: 132 mul, 89 add, 0 div, 3 sin, 3 cos
 extern "C" void stanford_coriolis_centrifugal_f(const float q[6], const float qd[6], float* DYNGEN_RESTRICT h /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -213,80 +201,68 @@ extern "C" void stanford_coriolis_centrifugal_f(const float q[6], const float qd
   const float s5 = std::sin(q[4]);
   const float c5 = std::cos(q[4]);
   // ---- link 2, forward, V.1-V.8 ----
-  const float t1 = -qd[0] * s2;
-  const float t2 = c2 * qd[0];
-  const float t3 = -qd[0] * qd[1];
-  const float t4 = c2 * t3;
-  const float t5 = s2 * t3;
-  const float t6 = t2 * t2;
-  const float t7 = qd[1] * qd[1];
-  const float t8 = t1 * t1;
-  const float t9 = t1 * t2;
-  const float t10 = qd[1] * t2;
-  const float t11 = t10 - t4;
-  const float t12 = 4.288703f * t1;
-  const float t13 = -0.0576385f * t2;
-  const float t14 = 4.304703f * qd[1] + t13;
-  const float t15 = -0.0576385f * qd[1];
+  const float t1 = c2 * qd[0];
+  const float t2 = qd[0] * s2;
+  const float t3 = s4 * t2;
+  const float t4 = c4 * t2;
+  const float t5 = qd[1] * t2;
+  const float t6 = t1 * t1;
+  const float t7 = t2 * t2;
+  const float t8 = -t1 * t2;
+  const float t9 = 2.0f * qd[1] * t1;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t16 = t6 + t7 + t8;
-  const float t17 = t6 - t16;
-  const float t18 = 0.154f * (t6 + t8) + 2.0f * qd[2] * t1 - 0.0203f * (t16 - t7) - q[2] * t11;
-  const float t19 = 0.1337f * (qd[1] * t1 - t5) + 2.0f * qd[1] * qd[2] + q[2] * t9;
-  const float t20 = 0.1337f * (t10 + t4) + q[2] * t17;
-  const float t21 = -0.0026662224f * t1;
-  const float t22 = -(0.0026662224f * t2 + t15);
+  const float t10 = qd[1] * qd[1] + t6 + t7;
+  const float t11 = t6 - t10;
+  const float t12 = q[2] * t11;
+  const float t13 = 0.0203f * (qd[1] * qd[1] - t10) + 0.154f * (t6 + t7) - 2.0f * qd[2] * t2 - q[2] * t9;
+  const float t14 = 2.0f * qd[1] * qd[2] + q[2] * t8;
+  const float t15 = 0.0576385f * qd[1] - 0.0026662224f * t1;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t23 = qd[3] + t2;
-  const float t24 = s4 * t1 - c4 * qd[1];
-  const float t25 = c4 * t1 + qd[1] * s4;
-  const float t26 = qd[3] * t1;
-  const float t27 = qd[1] * qd[3] + t4;
-  const float t28 = c4 * t26 + s4 * t27;
-  const float t29 = c4 * t27 - s4 * t26;
-  const float t30 = c4 * t18 + s4 * t19;
-  const float t31 = 0.008867523f * t24;
-  const float t32 = 0.00536544f * t25 - 0.009167523f * t23;
-  const float t33 = -0.00536544f * t23;
+  const float t16 = qd[3] + t1;
+  const float t17 = -(c4 * qd[1] + t3);
+  const float t18 = qd[1] * s4 - t4;
+  const float t19 = t17 * t18;
+  const float t20 = (qd[3] - t1) * qd[1];
+  const float t21 = s4 * t20 - qd[3] * t4;
+  const float t22 = c4 * t20 + qd[3] * t3;
+  const float t23 = c4 * t13 + s4 * t14;
+  const float t24 = 0.00536544f * t18 - 0.009167523f * t16;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t34 = qd[4] + t25;
-  const float t35 = c5 * t24 - s5 * t23;
-  const float t36 = c5 * t23 + s5 * t24;
-  const float t37 = t28 - qd[4] * t23;
-  const float t38 = -(qd[4] * t24 + t5);
-  const float t39 = c5 * t37 + s5 * t38;
-  const float t40 = s5 * t37 - c5 * t38;
-  const float t41 = 0.215274f * (t29 + t35 * t36);
-  const float t42 = -(0.215274f * (t34 * t34 + t35 * t35));
-  const float t43 = 0.10248554f * t35;
-  const float t44 = 0.10268553f * t34 - 0.000106974f * t36;
-  const float t45 = -0.000106974f * t34;
+  const float t25 = qd[4] + t18;
+  const float t26 = c5 * t17 - s5 * t16;
+  const float t27 = c5 * t16 + s5 * t17;
+  const float t28 = t21 - qd[4] * t16;
+  const float t29 = t5 - qd[4] * t17;
+  const float t30 = c5 * t28 + s5 * t29;
+  const float t31 = s5 * t28 - c5 * t29;
+  const float t32 = t22 + t26 * t27;
+  const float t33 = -(t25 * t25 + t26 * t26);
+  const float t34 = 0.10268553f * t25 - 0.000106974f * t27;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t46 = 3e-04f * (qd[5] + t36);
-  const float t47 = 3e-04f * t40;
+  const float t35 = qd[5] + t27;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t48 = 0.10248554f * t39 + t34 * t45 + t34 * t46 - 0.215274f * (c4 * t19 - s4 * t18) - t36 * t44;
-  const float t49 = 0.10268553f * t29 + 0.215274f * (c5 * t30 - s5 * t20) + t36 * t43 - 0.000106974f * t40 - t35 * t45 - t35 * t46;
-  const float t50 = t35 * t44 + t47 - 0.000106974f * t29 - t34 * t43;
+  const float t36 = 0.10248554f * t30 - 0.215274f * (c4 * t14 - s4 * t13) - 3e-04f * (0.35658f * t25 - t35) * t25 - t27 * t34;
+  const float t37 = 0.10248554f * (0.0010437961f * t25 + t27 - 0.0029272423f * t35) * t26 + 0.10268553f * t22 + 0.215274f * (c5 * t23 - s5 * t12) - 0.000106974f * t31;
+  const float t38 = 3e-04f * t31 - (0.10248554f * t25 - t34) * t26 - 0.000106974f * t22;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t51 = c5 * t41 + s5 * t42 - 0.022662f * (t24 * t25 - t5);
-  const float t52 = 0.022662f * (t23 * t23 + t24 * t24) + 0.215274f * (t34 * t36 - t39);
-  const float t53 = 0.008867523f * t28 + c5 * t48 + s5 * t50 - 0.022662f * t20 - t23 * t33 - t25 * t32;
-  const float t54 = 0.00536544f * t29 + s5 * t48 + t25 * t31 - 0.009167523f * t5 - 0.022662f * t30 - c5 * t50 - t24 * t33;
-  const float t55 = t23 * t31 + t24 * t32 + t49 - 0.00536544f * t5;
+  const float t39 = 0.215274f * (c5 * t32 + s5 * t33) - 0.022662f * (t19 + t5);
+  const float t40 = 0.022662f * (t16 * t16 + t17 * t17) + 0.215274f * (t25 * t27 - t30);
+  const float t41 = 0.00536544f * t16 * t16 + 0.008867523f * t21 + c5 * t36 + s5 * t38 - 0.022662f * t12 - t18 * t24;
+  const float t42 = 0.00536544f * (t16 * t17 + t22) + 0.008867523f * t19 + 0.009167523f * t5 + s5 * t36 - 0.022662f * t23 - c5 * t38;
+  const float t43 = (0.008867523f * t16 + t24) * t17 + 0.00536544f * t5 + t37;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t56 = 6.47f * t19 + c4 * t52 + s4 * t51 - 2.839335f * t9;
-  const float t57 = 6.47f * t20 + c5 * t42 - 0.022662f * (t23 * t25 + t28) - 2.839335f * t17 - s5 * t41;
-  h[0] = -(((2.839335f * t11 + 6.47f * t18 + c4 * t51 - s4 * t52) * q[2] + 0.1337f * t57 + 4.286037f * t4 + c4 * t55 + qd[1] * t15 + qd[1] * t22 + s4 * t53 + t13 * t2 - 2.839335f * t18 - t14 * t2) * s2 + (0.0026662224f * t5 + 0.1337f * t56 + qd[1] * t12 + qd[1] * t21 + t1 * t13 + t54 - t1 * t14) * c2);
-  h[1] = q[2] * t56 + s4 * t55 + t12 * t2 + t2 * t21 - 2.839335f * t19 - c4 * t53 - t1 * t15 - t1 * t22;
-  h[2] = t57;
-  h[3] = -t54;
-  h[4] = t49;
-  h[5] = t47;
+  const float t44 = 6.47f * t14 + c4 * t40 + s4 * t39 - 2.839335f * t8;
+  const float t45 = 0.215274f * (c5 * t33 - s5 * t32) - 0.022662f * (t16 * t18 + t21) - 6.47f * (0.4388462f - q[2]) * t11;
+  h[0] = -(((2.839335f * t9 + 6.47f * t13 + c4 * t39 - s4 * t40) * q[2] + 0.1337f * t45 + c4 * t43 + s4 * t41 - 2.839335f * t13 - 8.574739f * (0.006721895f * qd[1] + t1 - 0.11662161f * t15) * qd[1]) * s2 + (0.1337f * t44 + t42) * c2);
+  h[1] = q[2] * t44 + s4 * t43 - (0.0576385f * qd[1] + 4.286037f * t1 - t15) * t2 - 2.839335f * t14 - c4 * t41;
+  h[2] = t45;
+  h[3] = -t42;
+  h[4] = t37;
+  h[5] = 3e-04f * t31;
 }
 
 // g(q): the torques that hold the arm at rest, by the improved Newton-Euler
-// ops: 19 mul, 6 add, 0 div, 3 sin, 3 cos
+// ops: 16 mul, 6 add, 0 div, 3 sin, 3 cos
 extern "C" void stanford_gravity(const double q[6], double* DYNGEN_RESTRICT g /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   const double trig_q[4] = {q[1], q[3], q[4], 0.0};
@@ -299,15 +275,15 @@ extern "C" void stanford_gravity(const double q[6], double* DYNGEN_RESTRICT g /*
   const double s5 = trig_s[2];
   const double c5 = trig_c[2];
   g[0] = 0.0;
-  g[1] = 0.2222383023 * c2 * c4 + 27.84436457775 * s2 - 2.1111167721 * (c2 * s4 * s5 + c5 * s2) - 63.4490255 * q[2] * s2;
+  g[1] = 2.1111167721 * (0.10527049248864238 * c4 - s4 * s5) * c2 - 63.4490255 * (0.0332726429675425 * c5 + q[2] - 0.4388462132921175) * s2;
   g[2] = 63.4490255 * c2;
-  g[3] = -(0.2222383023 * s2 * s4 + 2.1111167721 * c4 * s2 * s5);
+  g[3] = -2.1111167721 * (0.10527049248864238 * s4 + c4 * s5) * s2;
   g[4] = -(2.1111167721 * (c2 * s5 + c5 * s2 * s4));
   g[5] = 0.0;
 }
 
 // g(q): the torques that hold the arm at rest, by the improved Newton-Euler
-// ops: 19 mul, 6 add, 0 div, 3 sin, 3 cos
+// ops: 16 mul, 6 add, 0 div, 3 sin, 3 cos
 extern "C" void stanford_gravity_f(const float q[6], float* DYNGEN_RESTRICT g /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   const float s2 = std::sin(q[1]);
@@ -317,15 +293,15 @@ extern "C" void stanford_gravity_f(const float q[6], float* DYNGEN_RESTRICT g /*
   const float s5 = std::sin(q[4]);
   const float c5 = std::cos(q[4]);
   g[0] = 0.0f;
-  g[1] = 0.2222383f * c2 * c4 + 27.844364f * s2 - 2.111117f * (c2 * s4 * s5 + c5 * s2) - 63.449024f * q[2] * s2;
+  g[1] = 2.111117f * (0.10527049f * c4 - s4 * s5) * c2 - 63.449024f * (0.033272643f * c5 + q[2] - 0.4388462f) * s2;
   g[2] = 63.449024f * c2;
-  g[3] = -(0.2222383f * s2 * s4 + 2.111117f * c4 * s2 * s5);
+  g[3] = -2.111117f * (0.10527049f * s4 + c4 * s5) * s2;
   g[4] = -(2.111117f * (c2 * s5 + c5 * s2 * s4));
   g[5] = 0.0f;
 }
 
-// C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the improved Newton-Euler on dual numbers
-// ops: 431 mul, 271 add, 0 div, 4 sin, 4 cos
+// C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the analytical derivatives of the improved Newton-Euler in link frames (Carpentier & Mansard 2018)
+// ops: 394 mul, 249 add, 0 div, 4 sin, 4 cos
 extern "C" void stanford_coriolis_matrix(const double q[6], const double qd[6], double* DYNGEN_RESTRICT C /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -341,223 +317,176 @@ extern "C" void stanford_coriolis_matrix(const double q[6], const double qd[6], 
   const double s6 = trig_s[3];
   const double c6 = trig_c[3];
   // ---- link 2, forward, V.1-V.8 ----
-  const double t1 = -qd[0] * s2;
-  const double t2 = c2 * qd[0];
-  const double t3 = -c2 * qd[1];
-  const double t4 = -qd[1] * s2;
-  const double t5 = 2.0 * c2 * t2;
-  const double t6 = t5 - 2.0 * s2 * t1;
-  const double t7 = c2 * t1 - s2 * t2;
-  const double t8 = -2.0 * t3;
-  const double t9 = t5 - t6;
-  const double t10 = 2.14435150125 * t1;
-  const double t11 = -2.14435150125 * s2;
-  const double t12 = -0.02881925025 * t2;
-  const double t13 = 2.15235150125 * qd[1] + t12;
-  const double t14 = -0.02881925025 * qd[1];
+  const double t1 = qd[1] * s4;
+  const double t2 = q[2] * qd[1];
+  const double t3 = c4 * qd[1];
+  const double t4 = c2 * qd[1];
+  const double t5 = s2 * s4;
+  const double t6 = qd[0] * s2;
+  const double t7 = s4 * t6;
+  const double t8 = c2 * qd[0];
+  const double t9 = c4 * s2;
+  const double t10 = qd[0] * t9;
+  const double t11 = 2.15235150125 * qd[1] - 0.02881925025 * t8;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t15 = q[2] * t7;
-  const double t16 = q[2] * t9;
-  const double t17 = 0.1337 * t6 - 2.0 * qd[2] * s2 - q[2] * t8;
-  const double t18 = 0.00133311115 * s2;
-  const double t19 = -0.00133311115 * t2;
-  const double t20 = -0.00133311115 * c2;
-  const double t21 = t19 - t14;
+  const double t12 = 0.02881925025 * qd[1] - 0.00133311115 * t8;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t22 = qd[3] + t2;
-  const double t23 = -s2 * s4;
-  const double t24 = s4 * t1 - c4 * qd[1];
-  const double t25 = -c4 * s2;
-  const double t26 = c4 * t1 + qd[1] * s4;
-  const double t27 = -qd[3] * s2;
-  const double t28 = c4 * t27 + s4 * t3;
-  const double t29 = c4 * t3 - s4 * t27;
-  const double t30 = c4 * t17 + s4 * t15;
-  const double t31 = 0.0044337614 * t24;
-  const double t32 = 0.0044337614 * t23;
-  const double t33 = 0.00268272 * t26 - 0.0045837614 * t22;
-  const double t34 = 0.00268272 * t25 - 0.0045837614 * c2;
-  const double t35 = -0.00268272 * t22;
-  const double t36 = -0.00268272 * c2;
+  const double t13 = qd[3] + t8;
+  const double t14 = c2 * t13;
+  const double t15 = -(t3 + t7);
+  const double t16 = c4 * t15;
+  const double t17 = s4 * t15;
+  const double t18 = t1 - t10;
+  const double t19 = 0.00268272 * t18 - 0.0045837614 * t13;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t37 = qd[4] + t26;
-  const double t38 = c5 * t24 - s5 * t22;
-  const double t39 = c5 * t23 - c2 * s5;
-  const double t40 = c5 * t22 + s5 * t24;
-  const double t41 = c2 * c5 + s5 * t23;
-  const double t42 = t28 - c2 * qd[4];
-  const double t43 = -(qd[4] * t23 + t4);
-  const double t44 = c5 * t42 + s5 * t43;
-  const double t45 = s5 * t42 - c5 * t43;
-  const double t46 = 0.107637 * (t29 + t38 * t41 + t39 * t40);
-  const double t47 = -(0.215274 * (t25 * t37 + t38 * t39));
-  const double t48 = 0.0512427678 * t38;
-  const double t49 = 0.0512427678 * t39;
-  const double t50 = 0.0513427678 * t37 - 5.3487e-05 * t40;
-  const double t51 = 0.0513427678 * t25 - 5.3487e-05 * t41;
-  const double t52 = -5.3487e-05 * t37;
-  const double t53 = -5.3487e-05 * t25;
+  const double t20 = qd[4] + t18;
+  const double t21 = c5 * t20;
+  const double t22 = s5 * t20;
+  const double t23 = c5 * t15 - s5 * t13;
+  const double t24 = s5 * t23;
+  const double t25 = c5 * t23;
+  const double t26 = c5 * t13 + s5 * t15;
+  const double t27 = 0.0513427678 * t20 - 5.3487e-05 * t26;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t54 = c6 * t38 + s6 * t37;
-  const double t55 = c6 * t37 - s6 * t38;
-  const double t56 = 0.00015 * (qd[5] + t40);
-  const double t57 = 0.00015 * t41;
-  const double t58 = 0.00015 * t45;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t59 = 0.0512427678 * t44 + c6 * t55 * t57 + s6 * t54 * t57 + t25 * t52 + t25 * t56 + t37 * t53 - 0.107637 * (c4 * t15 - s4 * t17) - t40 * t51 - t41 * t50;
-  const double t60 = 0.0513427678 * t29 + 0.107637 * (c5 * t30 - s5 * t16) + s6 * t55 * t57 + t40 * t49 + t41 * t48 - 5.3487e-05 * t45 - c6 * t54 * t57 - t38 * t53 - t39 * t52 - t39 * t56;
-  const double t61 = t38 * t51 + t39 * t50 + t58 - 5.3487e-05 * t29 - t25 * t48 - t37 * t49;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t62 = c5 * t46 + s5 * t47 - 0.011331 * (t23 * t26 + t24 * t25 - t4);
-  const double t63 = 0.022662 * (c2 * t22 + t23 * t24) + 0.107637 * (t25 * t40 + t37 * t41 - t44);
-  const double t64 = 0.0044337614 * t28 + c5 * t59 + s5 * t61 - 0.011331 * t16 - c2 * t35 - t22 * t36 - t25 * t33 - t26 * t34;
-  const double t65 = 0.00268272 * t29 + s5 * t59 + t25 * t31 + t26 * t32 - 0.0045837614 * t4 - 0.011331 * t30 - c5 * t61 - t23 * t35 - t24 * t36;
-  const double t66 = c2 * t31 + t22 * t32 + t23 * t33 + t24 * t34 + t60 - 0.00268272 * t4;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t67 = 3.235 * t15 + c4 * t63 + s4 * t62 - 1.4196675 * t7;
-  const double t68 = 3.235 * t16 + c5 * t47 - 0.011331 * (c2 * t26 + t22 * t25 + t28) - 1.4196675 * t9 - s5 * t46;
-  // ---- link 2, forward, V.1-V.8 ----
-  const double t69 = 2.0 * qd[1];
-  const double t70 = 2.0 * t1;
-  const double t71 = 2.0 * t2;
-  // ---- link 3, forward, V.1-V.8 ----
-  const double t72 = -q[2] * t71;
-  const double t73 = -q[2] * t69;
-  const double t74 = 2.0 * qd[2];
-  const double t75 = 1.4196675 * t69;
-  // ---- link 4, forward, V.1-V.8 ----
-  const double t76 = qd[3] - t2;
-  const double t77 = s4 * t76;
-  const double t78 = c4 * t76;
-  const double t79 = c4 * t72 + s4 * t74;
-  const double t80 = -0.0044337614 * c4;
-  const double t81 = 0.00268272 * s4;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t82 = -c4 * c5;
-  const double t83 = -c4 * s5;
-  const double t84 = c4 * qd[4] - t1;
-  const double t85 = c5 * t77 + s5 * t84;
-  const double t86 = s5 * t77 - c5 * t84;
-  const double t87 = 0.107637 * (t38 * t83 + t40 * t82 + t78);
-  const double t88 = -(0.215274 * (s4 * t37 + t38 * t82));
-  const double t89 = 0.0512427678 * t82;
-  const double t90 = 0.0513427678 * s4 - 5.3487e-05 * t83;
-  const double t91 = -5.3487e-05 * s4;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t92 = 0.00015 * t83;
-  const double t93 = 0.00015 * t86;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t94 = 0.0512427678 * t85 + c6 * t55 * t92 + s4 * t52 + s4 * t56 + s6 * t54 * t92 + t37 * t91 - 0.107637 * (c4 * t74 - s4 * t72) - t40 * t90 - t50 * t83;
-  const double t95 = 0.0513427678 * t78 + 0.107637 * (c5 * t79 - s5 * t73) + s6 * t55 * t92 + t40 * t89 + t48 * t83 - 5.3487e-05 * t86 - c6 * t54 * t92 - t38 * t91 - t52 * t82 - t56 * t82;
-  const double t96 = t38 * t90 + t50 * t82 + t93 - 5.3487e-05 * t78 - s4 * t48 - t37 * t89;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t97 = 0.011331 * (c4 * t26 + t1 - s4 * t24) + c5 * t87 + s5 * t88;
-  const double t98 = 0.107637 * (s4 * t40 + t37 * t83 - t85) - 0.022662 * c4 * t24;
-  const double t99 = 0.0044337614 * t77 + c5 * t94 + s5 * t96 - 0.011331 * t73 - s4 * t33 - t26 * t81;
-  const double t100 = 0.00268272 * t78 + c4 * t35 + s4 * t31 + s5 * t94 + t26 * t80 - 0.0045837614 * t1 - 0.011331 * t79 - c5 * t96;
-  const double t101 = t22 * t80 + t24 * t81 + t95 - 0.00268272 * t1 - c4 * t33;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t102 = 3.235 * t74 + c4 * t98 + s4 * t97;
-  const double t103 = 3.235 * t73 + c5 * t88 + t75 - 0.011331 * (s4 * t22 + t77) - s5 * t87;
-  // ---- link 3, forward, V.1-V.8 ----
-  const double t104 = 3.235 * t69;
-  // ---- link 4, forward, V.1-V.8 ----
-  const double t105 = c4 * t70 + s4 * t69;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t106 = 0.107637 * c5 * t105;
-  const double t107 = 0.107637 * (c4 * t69 - s4 * t70);
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t108 = -c5 * t107;
-  const double t109 = -(0.011331 * t105 + s5 * t107);
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t110 = t26 - qd[4];
-  const double t111 = c5 * t110;
-  const double t112 = s5 * t110;
-  const double t113 = 0.107637 * (c5 * t38 - s5 * t40 - t24);
-  const double t114 = 0.215274 * s5 * t38;
-  const double t115 = -0.0512427678 * s5;
-  const double t116 = -5.3487e-05 * c5;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t117 = 0.00015 * c5;
-  const double t118 = 0.00015 * t112;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t119 = 0.0512427678 * t111 + c6 * t117 * t55 + s6 * t117 * t54 - c5 * t50 - t116 * t40;
-  const double t120 = c5 * t48 + s5 * t52 + s5 * t56 + s6 * t117 * t55 + t115 * t40 - 0.0513427678 * t24 - 5.3487e-05 * t112 - c6 * t117 * t54;
-  const double t121 = 5.3487e-05 * t24 + t116 * t38 + t118 - s5 * t50 - t115 * t37;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t122 = c5 * t113 + s5 * t114;
-  const double t123 = 0.022662 * t26 + s5 * t113 - c5 * t114;
-  const double t124 = 0.022662 * t22 + 0.107637 * (c5 * t37 - t111);
-  const double t125 = s5 * t119 - c5 * t121;
-  const double t126 = 0.0090175228 * t26 + c5 * t119 + s5 * t121 - 2.0 * t35;
-  const double t127 = t120 + t31 - 0.0045837614 * t24;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t128 = c4 * t124 + s4 * t122;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t129 = 0.215274 * t40;
-  const double t130 = -0.215274 * t37;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t131 = 0.00015 * t38;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t132 = 0.0;
-  const double t133 = 2.0 * t52 + t56 - 0.1025855356 * t40;
-  const double t134 = 0.0513427678 * t38 + t131 - t48;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t135 = s5 * t130;
-  const double t136 = -c5 * t130;
-  const double t137 = c5 * t133 + s5 * t134;
-  const double t138 = s5 * t133 - c5 * t134;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t139 = c4 * t129 + s4 * t135;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t140 = 0.00015 * t54;
-  const double t141 = 0.00015 * t55;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t142 = c6 * t141 + s6 * t140;
-  const double t143 = s6 * t141 - c6 * t140;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t144 = c5 * t142;
-  const double t145 = s5 * t142;
-  C[0] = -(((1.4196675 * t8 + 3.235 * t17 + c4 * t62 - s4 * t63) * q[2] + 0.1337 * t68 + 2.1430183901 * t3 + c2 * t12 + c4 * t66 + qd[1] * t20 + s4 * t64 - 1.4196675 * t17 - c2 * t13) * s2 + (0.00133311115 * t4 + 0.1337 * t67 + qd[1] * t11 + qd[1] * t18 + s2 * t13 + t65 - s2 * t12) * c2);
-  C[1] = -(((1.4196675 * t71 + 3.235 * t72 + c4 * t97 - s4 * t98) * q[2] + 0.1337 * t103 + c4 * t101 + s4 * t99 + t14 + t21 - 1.4196675 * t72 - 4.2967030025 * t2 - t19) * s2 + (0.1337 * t102 + t10 + t100 - 2.15235150125 * t1) * c2);
-  C[2] = (1.4196675 * t70 - 3.235 * q[2] * t70 - c4 * t106 - s4 * t108) * s2 - (0.1337 * t104 + t109) * c2;
-  C[3] = -(((c4 * t122 - s4 * t124) * q[2] + c4 * t127 + s4 * t126 - 0.1337 * t123) * s2 + (0.1337 * t128 + t125) * c2);
-  C[4] = -(((c4 * t135 - s4 * t129) * q[2] + c4 * t132 + s4 * t137 - 0.1337 * t136) * s2 + (0.1337 * t139 + t138) * c2);
-  C[5] = -((c4 * t143 + s4 * t144) * s2 + c2 * t145);
-  C[6] = c2 * t10 + q[2] * t67 + s2 * t14 + s2 * t21 + s4 * t66 + t11 * t2 + t18 * t2 - 0.00133311115 * c2 * t1 - 1.4196675 * t15 - c4 * t64 - t1 * t20;
-  C[7] = q[2] * t102 + s4 * t101 - 1.4196675 * t74 - c4 * t99;
-  C[8] = q[2] * t104 + s4 * t106 - c4 * t108 - t75;
-  C[9] = q[2] * t128 + s4 * t127 - c4 * t126;
-  C[10] = q[2] * t139 + s4 * t132 - c4 * t137;
-  C[11] = s4 * t143 - c4 * t144;
-  C[12] = t68;
-  C[13] = t103;
+  const double t28 = qd[5] + t26;
+  const double t29 = c6 * t23 + s6 * t20;
+  const double t30 = s6 * t29;
+  const double t31 = c6 * t29;
+  const double t32 = c6 * t20 - s6 * t23;
+  // ---- link 1, backward, V.9-V.10 ----
+  const double t33 = s6 * t32;
+  const double t34 = c6 * t32;
+  const double t35 = -(c2 * s5 + c5 * t5);
+  const double t36 = c2 * c5 - s5 * t5;
+  // ---- link 2, d / dqd_k, forward ----
+  const double t37 = -2.0 * s2 * t8;
+  const double t38 = q[2] * t37;
+  const double t39 = -2.0 * s2 * t6;
+  // ---- link 3, d / dqd_k, forward ----
+  const double t40 = q[2] * t39;
+  const double t41 = 0.2674 * qd[0] - 2.0 * (q[2] * t4 + qd[2] * s2);
+  // ---- link 4, d / dqd_k, forward ----
+  const double t42 = -(qd[3] * t9 + s4 * t4);
+  const double t43 = qd[3] * t5 - c4 * t4;
+  const double t44 = c4 * t41 + s4 * t38;
+  const double t45 = -(0.00268272 * t9 + 0.0045837614 * c2);
+  // ---- link 5, d / dqd_k, forward ----
+  const double t46 = t42 - c2 * qd[4];
+  const double t47 = (qd[1] + qd[4] * s4) * s2;
+  const double t48 = c5 * t46 + s5 * t47;
+  const double t49 = s5 * t46 - c5 * t47;
+  const double t50 = t23 * t36 + t26 * t35 + t43;
+  const double t51 = 2.0 * (t20 * t9 - t23 * t35);
+  const double t52 = -(0.0513427678 * t9 + 5.3487e-05 * t36);
+  // ---- link 5, d / dqd_k, backward ----
+  const double t53 = 0.0512427678 * t48 + 0.107637 * ((0.001393572842052454 * (0.71316 * t20 - t28) * s2 - t38) * c4 + s4 * t41) - 0.00015 * (6666.666666666667 * t27 - t30 - t34) * t36 - t26 * t52;
+  const double t54 = 0.00015 * (341.618452 * t23 + t33 - t31) * t36 + 0.0512427678 * (0.0010437960769168289 * t20 + t26 - 0.002927242349309633 * t28) * t35 + 0.0513427678 * t43 + 0.107637 * (c5 * t44 - s5 * t40) - 5.3487e-05 * (t23 * t9 + t49);
+  const double t55 = (0.0512427678 * t9 + t52) * t23 + 0.00015 * t49 - (0.0512427678 * t20 - t27) * t35 - 5.3487e-05 * t43;
+  // ---- link 4, d / dqd_k, backward ----
+  const double t56 = 0.107637 * (c5 * t50 + s5 * t51) - 0.011331 * (qd[1] - s4 * t18 - t16) * s2;
+  const double t57 = 0.022662 * (t14 - t15 * t5) + 0.107637 * (t20 * t36 - t26 * t9 - t48);
+  const double t58 = 0.0044337614 * t42 + 0.00536544 * t14 + c5 * t53 + s5 * t55 + t19 * t9 - 0.011331 * t40 - t18 * t45;
+  const double t59 = 0.00268272 * (c2 * t15 + t43) + s5 * t53 - 0.0044337614 * ((0.6050663890032513 * t13 + t18) * s4 + t16 - 1.03383131983602 * qd[1]) * s2 - 0.011331 * t44 - c5 * t55;
+  const double t60 = (0.0044337614 * c2 + t45) * t15 + t54 - ((0.0044337614 * t13 + t19) * s4 - 0.00268272 * qd[1]) * s2;
+  // ---- link 3, d / dqd_k, backward ----
+  const double t61 = c4 * t57 + s4 * t56 - 3.235 * (0.4388462132921175 - q[2]) * t37;
+  const double t62 = 0.107637 * (c5 * t51 - s5 * t50) - 0.011331 * (c2 * t18 + t42 - t13 * t9) - 3.235 * (0.4388462132921175 - q[2]) * t39;
+  // ---- link 3, d / dqd_k, forward ----
+  const double t63 = -2.0 * q[2] * t8;
+  // ---- link 4, d / dqd_k, forward ----
+  const double t64 = qd[3] - t8;
+  const double t65 = s4 * t64;
+  const double t66 = 2.0 * qd[2] * s4 + c4 * t63;
+  // ---- link 5, d / dqd_k, forward ----
+  const double t67 = c4 * qd[4] + t6;
+  const double t68 = c5 * t65 + s5 * t67;
+  const double t69 = s5 * t65 - c5 * t67;
+  const double t70 = -(c5 * t26 + t24 - t64) * c4;
+  const double t71 = 2.0 * (c4 * t25 - s4 * t20);
+  const double t72 = 0.0513427678 * s4 + 5.3487e-05 * c4 * s5;
+  // ---- link 5, d / dqd_k, backward ----
+  const double t73 = 0.0512427678 * t68 + 0.215274 * (0.000696786421026227 * (6666.666666666667 * t27 - t30 - t34) * s5 - qd[2]) * c4 - 0.107637 * (0.0009938404080381282 * t20 - 0.001393572842052454 * t28 - t63) * s4 - t26 * t72;
+  const double t74 = 0.107637 * c5 * t66 + 0.215274 * s5 * t2 + 5.3487e-05 * (s4 * t23 - t69) - 0.0513427678 * (0.0029215409769942323 * (341.618452 * t23 + t33 - t31) * s5 + 0.9980523060153372 * (0.0010437960769168289 * t20 + t26 - 0.002927242349309633 * t28) * c5 - t64) * c4;
+  const double t75 = ((0.0512427678 * t20 - t27) * c5 - 5.3487e-05 * t64) * c4 + 0.00015 * t69 - (0.0512427678 * s4 - t72) * t23;
+  // ---- link 4, d / dqd_k, backward ----
+  const double t76 = 0.011331 * (c4 * t18 - t17 - t6) + 0.107637 * (c5 * t70 + s5 * t71);
+  const double t77 = -(0.107637 * ((0.21054098497728477 * t15 + t22) * c4 + t68 - s4 * t26));
+  const double t78 = 0.022662 * t2 + c5 * t73 + s5 * t75 - (0.00268272 * t18 + t19 - 0.0044337614 * t64) * s4;
+  const double t79 = 0.0044337614 * t17 + 0.0045837614 * t6 + s5 * t73 - 0.00268272 * (1.6527112035546012 * t18 + t13 - t64) * c4 - 0.011331 * t66 - c5 * t75;
+  const double t80 = 0.00268272 * (t17 + t6) + t74 - (0.0044337614 * t13 + t19) * c4;
+  // ---- link 3, d / dqd_k, backward ----
+  const double t81 = 6.47 * qd[2] + c4 * t77 + s4 * t76;
+  const double t82 = 0.107637 * (c5 * t71 - s5 * t70) + 6.47 * (0.4388462132921175 - q[2]) * qd[1] - 0.011331 * (t13 + t64) * s4;
+  // ---- link 4, d / dqd_k, forward ----
+  const double t83 = 2.0 * (t1 - t10);
+  const double t84 = 2.0 * (t3 + t7);
+  // ---- link 4, d / dqd_k, backward ----
+  const double t85 = -(0.011331 * t83 + 0.107637 * s5 * t84);
+  // ---- link 5, d / dqd_k, forward ----
+  const double t86 = t18 - qd[4];
+  const double t87 = t25 - s5 * t26 - t15;
+  const double t88 = 2.0 * t24;
+  // ---- link 5, d / dqd_k, backward ----
+  const double t89 = 0.00015 * (0.35658 * t26 + 341.618452 * t86 + t30 + t34 - 6666.666666666667 * t27) * c5;
+  const double t90 = 0.00015 * (341.618452 * t23 + t33 - t31) * c5 + 5.3487e-05 * (2.8044197655505076 * t28 - 958.0415390655673 * t26 - t20 - t86) * s5 - 0.0513427678 * t15;
+  const double t91 = (0.00015 * t86 + 0.0512427678 * t20 - t27) * s5 + 5.3487e-05 * (t15 - t25);
+  // ---- link 4, d / dqd_k, backward ----
+  const double t92 = 0.107637 * (c5 * t87 + s5 * t88);
+  const double t93 = s5 * t89 - c5 * t91;
+  const double t94 = 0.022662 * t18 - 0.107637 * (c5 * t88 - s5 * t87);
+  const double t95 = 0.022662 * t13 + 0.107637 * (t20 - t86) * c5;
+  const double t96 = 0.00536544 * t13 + 0.0090175228 * t18 + c5 * t89 + s5 * t91;
+  const double t97 = t90 - 0.00015 * t15;
+  // ---- link 3, d / dqd_k, backward ----
+  const double t98 = c4 * t95 + s4 * t92;
+  // ---- link 5, d / dqd_k, backward ----
+  const double t99 = 0.00015 * t28 - 0.000106974 * t20 - 0.1025855356 * t26;
+  // ---- link 4, d / dqd_k, backward ----
+  const double t100 = 0.00025 * t24 + c5 * t99;
+  const double t101 = s5 * t99 - 0.00025 * t25;
+  // ---- link 5, d / dqd_k, backward ----
+  const double t102 = 0.00015 * t20;
+  const double t103 = -0.00015 * t23;
+  C[0] = -(((2.839335 * t4 + 3.235 * t41 + c4 * t56 - s4 * t57) * q[2] + 0.1337 * t62 + c4 * t60 + s4 * t58 - 1.4196675 * t41 - 2.14435150125 * (0.013439611105362384 * t8 + 0.46634145540834754 * t11 + qd[1]) * c2) * s2 + (0.1337 * t61 + 2.14435150125 * (0.013439611105362384 * t8 + 0.46634145540834754 * t11 - qd[1]) * s2 + t59) * c2);
+  C[1] = -(((2.839335 * t8 + 3.235 * t63 + c4 * t76 - s4 * t77) * q[2] + 0.1337 * t82 + c4 * t80 + s4 * t78 + t12 - 0.02881925025 * qd[1] - 1.4196675 * t63 - 4.29536989135 * t8) * s2 + (0.008 * t6 + 0.1337 * t81 + t79) * c2);
+  C[2] = -((0.865039 * qd[1] + t85) * c2 + 6.47 * ((0.4388462132921175 - q[2]) * t6 + 0.01663632148377125 * (c4 * t83 - s4 * t84) * c5) * s2);
+  C[3] = -(((c4 * t92 - s4 * t95) * q[2] + c4 * t97 + s4 * t96 - 0.1337 * t94) * s2 + (0.1337 * t98 + t93) * c2);
+  C[4] = (0.0287821338 * t21 - s4 * t100) * s2 - 0.215274 * ((0.1337 * c2 * c4 - q[2] * t5) * t26 - (0.1337 * c2 * s4 + q[2] * t9) * t22) - c2 * t101;
+  C[5] = t102 * t35 - t103 * t9;
+  C[6] = s4 * t60 - (0.02881925025 * qd[1] + 4.28736989135 * t8 - t12) * s2 - (1.4196675 * t37 - t61) * q[2] - c4 * t58;
+  C[7] = q[2] * t81 + s4 * t80 - 2.839335 * qd[2] - c4 * t78;
+  C[8] = 0.107637 * (c4 * t84 + s4 * t83) * c5 - 6.47 * (0.4388462132921175 - q[2]) * qd[1];
+  C[9] = q[2] * t98 + s4 * t97 - c4 * t96;
+  C[10] = 0.215274 * (c4 * t26 - s4 * t22) * q[2] - c4 * t100;
+  C[11] = s4 * t103 - c4 * c5 * t102;
+  C[12] = t62;
+  C[13] = t82;
   C[14] = 0.0;
-  C[15] = -t123;
-  C[16] = -t136;
+  C[15] = -t94;
+  C[16] = -0.215274 * t21;
   C[17] = 0.0;
-  C[18] = -t65;
-  C[19] = -t100;
-  C[20] = -t109;
-  C[21] = -t125;
-  C[22] = -t138;
-  C[23] = -t145;
-  C[24] = t60;
-  C[25] = t95;
-  C[26] = t106;
-  C[27] = t120;
-  C[28] = t132;
-  C[29] = t143;
-  C[30] = t58;
-  C[31] = t93;
+  C[18] = -t59;
+  C[19] = -t79;
+  C[20] = -t85;
+  C[21] = -t93;
+  C[22] = -t101;
+  C[23] = -s5 * t102;
+  C[24] = t54;
+  C[25] = t74;
+  C[26] = 0.107637 * c5 * t83;
+  C[27] = t90;
+  C[28] = 0.0;
+  C[29] = t103;
+  C[30] = 0.00015 * t49;
+  C[31] = 0.00015 * t69;
   C[32] = 0.0;
-  C[33] = t118;
-  C[34] = t131;
+  C[33] = 0.00015 * s5 * t86;
+  C[34] = 0.00015 * t23;
   C[35] = 0.0;
 }
 
-// C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the improved Newton-Euler on dual numbers
-// ops: 431 mul, 271 add, 0 div, 4 sin, 4 cos
+// C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the analytical derivatives of the improved Newton-Euler in link frames (Carpentier & Mansard 2018)
+// ops: 394 mul, 249 add, 0 div, 4 sin, 4 cos
 extern "C" void stanford_coriolis_matrix_f(const float q[6], const float qd[6], float* DYNGEN_RESTRICT C /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -570,218 +499,171 @@ extern "C" void stanford_coriolis_matrix_f(const float q[6], const float qd[6], 
   const float s6 = std::sin(q[5]);
   const float c6 = std::cos(q[5]);
   // ---- link 2, forward, V.1-V.8 ----
-  const float t1 = -qd[0] * s2;
-  const float t2 = c2 * qd[0];
-  const float t3 = -c2 * qd[1];
-  const float t4 = -qd[1] * s2;
-  const float t5 = 2.0f * c2 * t2;
-  const float t6 = t5 - 2.0f * s2 * t1;
-  const float t7 = c2 * t1 - s2 * t2;
-  const float t8 = -2.0f * t3;
-  const float t9 = t5 - t6;
-  const float t10 = 2.1443515f * t1;
-  const float t11 = -2.1443515f * s2;
-  const float t12 = -0.02881925f * t2;
-  const float t13 = 2.1523516f * qd[1] + t12;
-  const float t14 = -0.02881925f * qd[1];
+  const float t1 = qd[1] * s4;
+  const float t2 = q[2] * qd[1];
+  const float t3 = c4 * qd[1];
+  const float t4 = c2 * qd[1];
+  const float t5 = s2 * s4;
+  const float t6 = qd[0] * s2;
+  const float t7 = s4 * t6;
+  const float t8 = c2 * qd[0];
+  const float t9 = c4 * s2;
+  const float t10 = qd[0] * t9;
+  const float t11 = 2.1523516f * qd[1] - 0.02881925f * t8;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t15 = q[2] * t7;
-  const float t16 = q[2] * t9;
-  const float t17 = 0.1337f * t6 - 2.0f * qd[2] * s2 - q[2] * t8;
-  const float t18 = 0.0013331112f * s2;
-  const float t19 = -0.0013331112f * t2;
-  const float t20 = -0.0013331112f * c2;
-  const float t21 = t19 - t14;
+  const float t12 = 0.02881925f * qd[1] - 0.0013331112f * t8;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t22 = qd[3] + t2;
-  const float t23 = -s2 * s4;
-  const float t24 = s4 * t1 - c4 * qd[1];
-  const float t25 = -c4 * s2;
-  const float t26 = c4 * t1 + qd[1] * s4;
-  const float t27 = -qd[3] * s2;
-  const float t28 = c4 * t27 + s4 * t3;
-  const float t29 = c4 * t3 - s4 * t27;
-  const float t30 = c4 * t17 + s4 * t15;
-  const float t31 = 0.0044337614f * t24;
-  const float t32 = 0.0044337614f * t23;
-  const float t33 = 0.00268272f * t26 - 0.0045837616f * t22;
-  const float t34 = 0.00268272f * t25 - 0.0045837616f * c2;
-  const float t35 = -0.00268272f * t22;
-  const float t36 = -0.00268272f * c2;
+  const float t13 = qd[3] + t8;
+  const float t14 = c2 * t13;
+  const float t15 = -(t3 + t7);
+  const float t16 = c4 * t15;
+  const float t17 = s4 * t15;
+  const float t18 = t1 - t10;
+  const float t19 = 0.00268272f * t18 - 0.0045837616f * t13;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t37 = qd[4] + t26;
-  const float t38 = c5 * t24 - s5 * t22;
-  const float t39 = c5 * t23 - c2 * s5;
-  const float t40 = c5 * t22 + s5 * t24;
-  const float t41 = c2 * c5 + s5 * t23;
-  const float t42 = t28 - c2 * qd[4];
-  const float t43 = -(qd[4] * t23 + t4);
-  const float t44 = c5 * t42 + s5 * t43;
-  const float t45 = s5 * t42 - c5 * t43;
-  const float t46 = 0.107637f * (t29 + t38 * t41 + t39 * t40);
-  const float t47 = -(0.215274f * (t25 * t37 + t38 * t39));
-  const float t48 = 0.05124277f * t38;
-  const float t49 = 0.05124277f * t39;
-  const float t50 = 0.051342767f * t37 - 5.3487e-05f * t40;
-  const float t51 = 0.051342767f * t25 - 5.3487e-05f * t41;
-  const float t52 = -5.3487e-05f * t37;
-  const float t53 = -5.3487e-05f * t25;
+  const float t20 = qd[4] + t18;
+  const float t21 = c5 * t20;
+  const float t22 = s5 * t20;
+  const float t23 = c5 * t15 - s5 * t13;
+  const float t24 = s5 * t23;
+  const float t25 = c5 * t23;
+  const float t26 = c5 * t13 + s5 * t15;
+  const float t27 = 0.051342767f * t20 - 5.3487e-05f * t26;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t54 = c6 * t38 + s6 * t37;
-  const float t55 = c6 * t37 - s6 * t38;
-  const float t56 = 0.00015f * (qd[5] + t40);
-  const float t57 = 0.00015f * t41;
-  const float t58 = 0.00015f * t45;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t59 = 0.05124277f * t44 + c6 * t55 * t57 + s6 * t54 * t57 + t25 * t52 + t25 * t56 + t37 * t53 - 0.107637f * (c4 * t15 - s4 * t17) - t40 * t51 - t41 * t50;
-  const float t60 = 0.051342767f * t29 + 0.107637f * (c5 * t30 - s5 * t16) + s6 * t55 * t57 + t40 * t49 + t41 * t48 - 5.3487e-05f * t45 - c6 * t54 * t57 - t38 * t53 - t39 * t52 - t39 * t56;
-  const float t61 = t38 * t51 + t39 * t50 + t58 - 5.3487e-05f * t29 - t25 * t48 - t37 * t49;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t62 = c5 * t46 + s5 * t47 - 0.011331f * (t23 * t26 + t24 * t25 - t4);
-  const float t63 = 0.022662f * (c2 * t22 + t23 * t24) + 0.107637f * (t25 * t40 + t37 * t41 - t44);
-  const float t64 = 0.0044337614f * t28 + c5 * t59 + s5 * t61 - 0.011331f * t16 - c2 * t35 - t22 * t36 - t25 * t33 - t26 * t34;
-  const float t65 = 0.00268272f * t29 + s5 * t59 + t25 * t31 + t26 * t32 - 0.0045837616f * t4 - 0.011331f * t30 - c5 * t61 - t23 * t35 - t24 * t36;
-  const float t66 = c2 * t31 + t22 * t32 + t23 * t33 + t24 * t34 + t60 - 0.00268272f * t4;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t67 = 3.235f * t15 + c4 * t63 + s4 * t62 - 1.4196675f * t7;
-  const float t68 = 3.235f * t16 + c5 * t47 - 0.011331f * (c2 * t26 + t22 * t25 + t28) - 1.4196675f * t9 - s5 * t46;
-  // ---- link 2, forward, V.1-V.8 ----
-  const float t69 = 2.0f * qd[1];
-  const float t70 = 2.0f * t1;
-  const float t71 = 2.0f * t2;
-  // ---- link 3, forward, V.1-V.8 ----
-  const float t72 = -q[2] * t71;
-  const float t73 = -q[2] * t69;
-  const float t74 = 2.0f * qd[2];
-  const float t75 = 1.4196675f * t69;
-  // ---- link 4, forward, V.1-V.8 ----
-  const float t76 = qd[3] - t2;
-  const float t77 = s4 * t76;
-  const float t78 = c4 * t76;
-  const float t79 = c4 * t72 + s4 * t74;
-  const float t80 = -0.0044337614f * c4;
-  const float t81 = 0.00268272f * s4;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t82 = -c4 * c5;
-  const float t83 = -c4 * s5;
-  const float t84 = c4 * qd[4] - t1;
-  const float t85 = c5 * t77 + s5 * t84;
-  const float t86 = s5 * t77 - c5 * t84;
-  const float t87 = 0.107637f * (t38 * t83 + t40 * t82 + t78);
-  const float t88 = -(0.215274f * (s4 * t37 + t38 * t82));
-  const float t89 = 0.05124277f * t82;
-  const float t90 = 0.051342767f * s4 - 5.3487e-05f * t83;
-  const float t91 = -5.3487e-05f * s4;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t92 = 0.00015f * t83;
-  const float t93 = 0.00015f * t86;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t94 = 0.05124277f * t85 + c6 * t55 * t92 + s4 * t52 + s4 * t56 + s6 * t54 * t92 + t37 * t91 - 0.107637f * (c4 * t74 - s4 * t72) - t40 * t90 - t50 * t83;
-  const float t95 = 0.051342767f * t78 + 0.107637f * (c5 * t79 - s5 * t73) + s6 * t55 * t92 + t40 * t89 + t48 * t83 - 5.3487e-05f * t86 - c6 * t54 * t92 - t38 * t91 - t52 * t82 - t56 * t82;
-  const float t96 = t38 * t90 + t50 * t82 + t93 - 5.3487e-05f * t78 - s4 * t48 - t37 * t89;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t97 = 0.011331f * (c4 * t26 + t1 - s4 * t24) + c5 * t87 + s5 * t88;
-  const float t98 = 0.107637f * (s4 * t40 + t37 * t83 - t85) - 0.022662f * c4 * t24;
-  const float t99 = 0.0044337614f * t77 + c5 * t94 + s5 * t96 - 0.011331f * t73 - s4 * t33 - t26 * t81;
-  const float t100 = 0.00268272f * t78 + c4 * t35 + s4 * t31 + s5 * t94 + t26 * t80 - 0.0045837616f * t1 - 0.011331f * t79 - c5 * t96;
-  const float t101 = t22 * t80 + t24 * t81 + t95 - 0.00268272f * t1 - c4 * t33;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t102 = 3.235f * t74 + c4 * t98 + s4 * t97;
-  const float t103 = 3.235f * t73 + c5 * t88 + t75 - 0.011331f * (s4 * t22 + t77) - s5 * t87;
-  // ---- link 3, forward, V.1-V.8 ----
-  const float t104 = 3.235f * t69;
-  // ---- link 4, forward, V.1-V.8 ----
-  const float t105 = c4 * t70 + s4 * t69;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t106 = 0.107637f * c5 * t105;
-  const float t107 = 0.107637f * (c4 * t69 - s4 * t70);
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t108 = -c5 * t107;
-  const float t109 = -(0.011331f * t105 + s5 * t107);
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t110 = t26 - qd[4];
-  const float t111 = c5 * t110;
-  const float t112 = s5 * t110;
-  const float t113 = 0.107637f * (c5 * t38 - s5 * t40 - t24);
-  const float t114 = 0.215274f * s5 * t38;
-  const float t115 = -0.05124277f * s5;
-  const float t116 = -5.3487e-05f * c5;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t117 = 0.00015f * c5;
-  const float t118 = 0.00015f * t112;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t119 = 0.05124277f * t111 + c6 * t117 * t55 + s6 * t117 * t54 - c5 * t50 - t116 * t40;
-  const float t120 = c5 * t48 + s5 * t52 + s5 * t56 + s6 * t117 * t55 + t115 * t40 - 0.051342767f * t24 - 5.3487e-05f * t112 - c6 * t117 * t54;
-  const float t121 = 5.3487e-05f * t24 + t116 * t38 + t118 - s5 * t50 - t115 * t37;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t122 = c5 * t113 + s5 * t114;
-  const float t123 = 0.022662f * t26 + s5 * t113 - c5 * t114;
-  const float t124 = 0.022662f * t22 + 0.107637f * (c5 * t37 - t111);
-  const float t125 = s5 * t119 - c5 * t121;
-  const float t126 = 0.009017522f * t26 + c5 * t119 + s5 * t121 - 2.0f * t35;
-  const float t127 = t120 + t31 - 0.0045837616f * t24;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t128 = c4 * t124 + s4 * t122;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t129 = 0.215274f * t40;
-  const float t130 = -0.215274f * t37;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t131 = 0.00015f * t38;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t132 = 0.0f;
-  const float t133 = 2.0f * t52 + t56 - 0.10258554f * t40;
-  const float t134 = 0.051342767f * t38 + t131 - t48;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t135 = s5 * t130;
-  const float t136 = -c5 * t130;
-  const float t137 = c5 * t133 + s5 * t134;
-  const float t138 = s5 * t133 - c5 * t134;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t139 = c4 * t129 + s4 * t135;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t140 = 0.00015f * t54;
-  const float t141 = 0.00015f * t55;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t142 = c6 * t141 + s6 * t140;
-  const float t143 = s6 * t141 - c6 * t140;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t144 = c5 * t142;
-  const float t145 = s5 * t142;
-  C[0] = -(((1.4196675f * t8 + 3.235f * t17 + c4 * t62 - s4 * t63) * q[2] + 0.1337f * t68 + 2.1430185f * t3 + c2 * t12 + c4 * t66 + qd[1] * t20 + s4 * t64 - 1.4196675f * t17 - c2 * t13) * s2 + (0.0013331112f * t4 + 0.1337f * t67 + qd[1] * t11 + qd[1] * t18 + s2 * t13 + t65 - s2 * t12) * c2);
-  C[1] = -(((1.4196675f * t71 + 3.235f * t72 + c4 * t97 - s4 * t98) * q[2] + 0.1337f * t103 + c4 * t101 + s4 * t99 + t14 + t21 - 1.4196675f * t72 - 4.296703f * t2 - t19) * s2 + (0.1337f * t102 + t10 + t100 - 2.1523516f * t1) * c2);
-  C[2] = (1.4196675f * t70 - 3.235f * q[2] * t70 - c4 * t106 - s4 * t108) * s2 - (0.1337f * t104 + t109) * c2;
-  C[3] = -(((c4 * t122 - s4 * t124) * q[2] + c4 * t127 + s4 * t126 - 0.1337f * t123) * s2 + (0.1337f * t128 + t125) * c2);
-  C[4] = -(((c4 * t135 - s4 * t129) * q[2] + c4 * t132 + s4 * t137 - 0.1337f * t136) * s2 + (0.1337f * t139 + t138) * c2);
-  C[5] = -((c4 * t143 + s4 * t144) * s2 + c2 * t145);
-  C[6] = c2 * t10 + q[2] * t67 + s2 * t14 + s2 * t21 + s4 * t66 + t11 * t2 + t18 * t2 - 0.0013331112f * c2 * t1 - 1.4196675f * t15 - c4 * t64 - t1 * t20;
-  C[7] = q[2] * t102 + s4 * t101 - 1.4196675f * t74 - c4 * t99;
-  C[8] = q[2] * t104 + s4 * t106 - c4 * t108 - t75;
-  C[9] = q[2] * t128 + s4 * t127 - c4 * t126;
-  C[10] = q[2] * t139 + s4 * t132 - c4 * t137;
-  C[11] = s4 * t143 - c4 * t144;
-  C[12] = t68;
-  C[13] = t103;
+  const float t28 = qd[5] + t26;
+  const float t29 = c6 * t23 + s6 * t20;
+  const float t30 = s6 * t29;
+  const float t31 = c6 * t29;
+  const float t32 = c6 * t20 - s6 * t23;
+  // ---- link 1, backward, V.9-V.10 ----
+  const float t33 = s6 * t32;
+  const float t34 = c6 * t32;
+  const float t35 = -(c2 * s5 + c5 * t5);
+  const float t36 = c2 * c5 - s5 * t5;
+  // ---- link 2, d / dqd_k, forward ----
+  const float t37 = -2.0f * s2 * t8;
+  const float t38 = q[2] * t37;
+  const float t39 = -2.0f * s2 * t6;
+  // ---- link 3, d / dqd_k, forward ----
+  const float t40 = q[2] * t39;
+  const float t41 = 0.2674f * qd[0] - 2.0f * (q[2] * t4 + qd[2] * s2);
+  // ---- link 4, d / dqd_k, forward ----
+  const float t42 = -(qd[3] * t9 + s4 * t4);
+  const float t43 = qd[3] * t5 - c4 * t4;
+  const float t44 = c4 * t41 + s4 * t38;
+  const float t45 = -(0.00268272f * t9 + 0.0045837616f * c2);
+  // ---- link 5, d / dqd_k, forward ----
+  const float t46 = t42 - c2 * qd[4];
+  const float t47 = (qd[1] + qd[4] * s4) * s2;
+  const float t48 = c5 * t46 + s5 * t47;
+  const float t49 = s5 * t46 - c5 * t47;
+  const float t50 = t23 * t36 + t26 * t35 + t43;
+  const float t51 = 2.0f * (t20 * t9 - t23 * t35);
+  const float t52 = -(0.051342767f * t9 + 5.3487e-05f * t36);
+  // ---- link 5, d / dqd_k, backward ----
+  const float t53 = 0.05124277f * t48 + 0.107637f * ((0.0013935729f * (0.71316f * t20 - t28) * s2 - t38) * c4 + s4 * t41) - 0.00015f * (6666.6665f * t27 - t30 - t34) * t36 - t26 * t52;
+  const float t54 = 0.00015f * (341.61844f * t23 + t33 - t31) * t36 + 0.05124277f * (0.0010437961f * t20 + t26 - 0.0029272423f * t28) * t35 + 0.051342767f * t43 + 0.107637f * (c5 * t44 - s5 * t40) - 5.3487e-05f * (t23 * t9 + t49);
+  const float t55 = (0.05124277f * t9 + t52) * t23 + 0.00015f * t49 - (0.05124277f * t20 - t27) * t35 - 5.3487e-05f * t43;
+  // ---- link 4, d / dqd_k, backward ----
+  const float t56 = 0.107637f * (c5 * t50 + s5 * t51) - 0.011331f * (qd[1] - s4 * t18 - t16) * s2;
+  const float t57 = 0.022662f * (t14 - t15 * t5) + 0.107637f * (t20 * t36 - t26 * t9 - t48);
+  const float t58 = 0.0044337614f * t42 + 0.00536544f * t14 + c5 * t53 + s5 * t55 + t19 * t9 - 0.011331f * t40 - t18 * t45;
+  const float t59 = 0.00268272f * (c2 * t15 + t43) + s5 * t53 - 0.0044337614f * ((0.6050664f * t13 + t18) * s4 + t16 - 1.0338314f * qd[1]) * s2 - 0.011331f * t44 - c5 * t55;
+  const float t60 = (0.0044337614f * c2 + t45) * t15 + t54 - ((0.0044337614f * t13 + t19) * s4 - 0.00268272f * qd[1]) * s2;
+  // ---- link 3, d / dqd_k, backward ----
+  const float t61 = c4 * t57 + s4 * t56 - 3.235f * (0.4388462f - q[2]) * t37;
+  const float t62 = 0.107637f * (c5 * t51 - s5 * t50) - 0.011331f * (c2 * t18 + t42 - t13 * t9) - 3.235f * (0.4388462f - q[2]) * t39;
+  // ---- link 3, d / dqd_k, forward ----
+  const float t63 = -2.0f * q[2] * t8;
+  // ---- link 4, d / dqd_k, forward ----
+  const float t64 = qd[3] - t8;
+  const float t65 = s4 * t64;
+  const float t66 = 2.0f * qd[2] * s4 + c4 * t63;
+  // ---- link 5, d / dqd_k, forward ----
+  const float t67 = c4 * qd[4] + t6;
+  const float t68 = c5 * t65 + s5 * t67;
+  const float t69 = s5 * t65 - c5 * t67;
+  const float t70 = -(c5 * t26 + t24 - t64) * c4;
+  const float t71 = 2.0f * (c4 * t25 - s4 * t20);
+  const float t72 = 0.051342767f * s4 + 5.3487e-05f * c4 * s5;
+  // ---- link 5, d / dqd_k, backward ----
+  const float t73 = 0.05124277f * t68 + 0.215274f * (0.00069678645f * (6666.6665f * t27 - t30 - t34) * s5 - qd[2]) * c4 - 0.107637f * (0.0009938404f * t20 - 0.0013935729f * t28 - t63) * s4 - t26 * t72;
+  const float t74 = 0.107637f * c5 * t66 + 0.215274f * s5 * t2 + 5.3487e-05f * (s4 * t23 - t69) - 0.051342767f * (0.002921541f * (341.61844f * t23 + t33 - t31) * s5 + 0.9980523f * (0.0010437961f * t20 + t26 - 0.0029272423f * t28) * c5 - t64) * c4;
+  const float t75 = ((0.05124277f * t20 - t27) * c5 - 5.3487e-05f * t64) * c4 + 0.00015f * t69 - (0.05124277f * s4 - t72) * t23;
+  // ---- link 4, d / dqd_k, backward ----
+  const float t76 = 0.011331f * (c4 * t18 - t17 - t6) + 0.107637f * (c5 * t70 + s5 * t71);
+  const float t77 = -(0.107637f * ((0.21054098f * t15 + t22) * c4 + t68 - s4 * t26));
+  const float t78 = 0.022662f * t2 + c5 * t73 + s5 * t75 - (0.00268272f * t18 + t19 - 0.0044337614f * t64) * s4;
+  const float t79 = 0.0044337614f * t17 + 0.0045837616f * t6 + s5 * t73 - 0.00268272f * (1.6527112f * t18 + t13 - t64) * c4 - 0.011331f * t66 - c5 * t75;
+  const float t80 = 0.00268272f * (t17 + t6) + t74 - (0.0044337614f * t13 + t19) * c4;
+  // ---- link 3, d / dqd_k, backward ----
+  const float t81 = 6.47f * qd[2] + c4 * t77 + s4 * t76;
+  const float t82 = 0.107637f * (c5 * t71 - s5 * t70) + 6.47f * (0.4388462f - q[2]) * qd[1] - 0.011331f * (t13 + t64) * s4;
+  // ---- link 4, d / dqd_k, forward ----
+  const float t83 = 2.0f * (t1 - t10);
+  const float t84 = 2.0f * (t3 + t7);
+  // ---- link 4, d / dqd_k, backward ----
+  const float t85 = -(0.011331f * t83 + 0.107637f * s5 * t84);
+  // ---- link 5, d / dqd_k, forward ----
+  const float t86 = t18 - qd[4];
+  const float t87 = t25 - s5 * t26 - t15;
+  const float t88 = 2.0f * t24;
+  // ---- link 5, d / dqd_k, backward ----
+  const float t89 = 0.00015f * (0.35658f * t26 + 341.61844f * t86 + t30 + t34 - 6666.6665f * t27) * c5;
+  const float t90 = 0.00015f * (341.61844f * t23 + t33 - t31) * c5 + 5.3487e-05f * (2.8044198f * t28 - 958.04156f * t26 - t20 - t86) * s5 - 0.051342767f * t15;
+  const float t91 = (0.00015f * t86 + 0.05124277f * t20 - t27) * s5 + 5.3487e-05f * (t15 - t25);
+  // ---- link 4, d / dqd_k, backward ----
+  const float t92 = 0.107637f * (c5 * t87 + s5 * t88);
+  const float t93 = s5 * t89 - c5 * t91;
+  const float t94 = 0.022662f * t18 - 0.107637f * (c5 * t88 - s5 * t87);
+  const float t95 = 0.022662f * t13 + 0.107637f * (t20 - t86) * c5;
+  const float t96 = 0.00536544f * t13 + 0.009017522f * t18 + c5 * t89 + s5 * t91;
+  const float t97 = t90 - 0.00015f * t15;
+  // ---- link 3, d / dqd_k, backward ----
+  const float t98 = c4 * t95 + s4 * t92;
+  // ---- link 5, d / dqd_k, backward ----
+  const float t99 = 0.00015f * t28 - 0.000106974f * t20 - 0.10258554f * t26;
+  // ---- link 4, d / dqd_k, backward ----
+  const float t100 = 0.00025f * t24 + c5 * t99;
+  const float t101 = s5 * t99 - 0.00025f * t25;
+  // ---- link 5, d / dqd_k, backward ----
+  const float t102 = 0.00015f * t20;
+  const float t103 = -0.00015f * t23;
+  C[0] = -(((2.839335f * t4 + 3.235f * t41 + c4 * t56 - s4 * t57) * q[2] + 0.1337f * t62 + c4 * t60 + s4 * t58 - 1.4196675f * t41 - 2.1443515f * (0.0134396115f * t8 + 0.46634147f * t11 + qd[1]) * c2) * s2 + (0.1337f * t61 + 2.1443515f * (0.0134396115f * t8 + 0.46634147f * t11 - qd[1]) * s2 + t59) * c2);
+  C[1] = -(((2.839335f * t8 + 3.235f * t63 + c4 * t76 - s4 * t77) * q[2] + 0.1337f * t82 + c4 * t80 + s4 * t78 + t12 - 0.02881925f * qd[1] - 1.4196675f * t63 - 4.29537f * t8) * s2 + (0.008f * t6 + 0.1337f * t81 + t79) * c2);
+  C[2] = -((0.865039f * qd[1] + t85) * c2 + 6.47f * ((0.4388462f - q[2]) * t6 + 0.016636321f * (c4 * t83 - s4 * t84) * c5) * s2);
+  C[3] = -(((c4 * t92 - s4 * t95) * q[2] + c4 * t97 + s4 * t96 - 0.1337f * t94) * s2 + (0.1337f * t98 + t93) * c2);
+  C[4] = (0.028782133f * t21 - s4 * t100) * s2 - 0.215274f * ((0.1337f * c2 * c4 - q[2] * t5) * t26 - (0.1337f * c2 * s4 + q[2] * t9) * t22) - c2 * t101;
+  C[5] = t102 * t35 - t103 * t9;
+  C[6] = s4 * t60 - (0.02881925f * qd[1] + 4.2873697f * t8 - t12) * s2 - (1.4196675f * t37 - t61) * q[2] - c4 * t58;
+  C[7] = q[2] * t81 + s4 * t80 - 2.839335f * qd[2] - c4 * t78;
+  C[8] = 0.107637f * (c4 * t84 + s4 * t83) * c5 - 6.47f * (0.4388462f - q[2]) * qd[1];
+  C[9] = q[2] * t98 + s4 * t97 - c4 * t96;
+  C[10] = 0.215274f * (c4 * t26 - s4 * t22) * q[2] - c4 * t100;
+  C[11] = s4 * t103 - c4 * c5 * t102;
+  C[12] = t62;
+  C[13] = t82;
   C[14] = 0.0f;
-  C[15] = -t123;
-  C[16] = -t136;
+  C[15] = -t94;
+  C[16] = -0.215274f * t21;
   C[17] = 0.0f;
-  C[18] = -t65;
-  C[19] = -t100;
-  C[20] = -t109;
-  C[21] = -t125;
-  C[22] = -t138;
-  C[23] = -t145;
-  C[24] = t60;
-  C[25] = t95;
-  C[26] = t106;
-  C[27] = t120;
-  C[28] = t132;
-  C[29] = t143;
-  C[30] = t58;
-  C[31] = t93;
+  C[18] = -t59;
+  C[19] = -t79;
+  C[20] = -t85;
+  C[21] = -t93;
+  C[22] = -t101;
+  C[23] = -s5 * t102;
+  C[24] = t54;
+  C[25] = t74;
+  C[26] = 0.107637f * c5 * t83;
+  C[27] = t90;
+  C[28] = 0.0f;
+  C[29] = t103;
+  C[30] = 0.00015f * t49;
+  C[31] = 0.00015f * t69;
   C[32] = 0.0f;
-  C[33] = t118;
-  C[34] = t131;
+  C[33] = 0.00015f * s5 * t86;
+  C[34] = 0.00015f * t23;
   C[35] = 0.0f;
 }
 

@@ -2,7 +2,7 @@
 // source       robots/stanford.toml  sha256 21dd47eedd6fed81b4864cfe284a9a7a6e0505a7349b9a09ef2d610cf4bd8b71
 // formulation  derivatives of the inverse and forward dynamics: runtime/include/dyngen/inverse_dynamics_derivatives.hpp, forward_dynamics_derivatives.hpp, rnea_derivatives.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          861 mul, 609 add, 0 div, 4 sin, 4 cos
+// ops          820 mul, 556 add, 0 div, 4 sin, 4 cos
 // regenerate   dyngen generate robots/stanford.toml
 #include "stanford_dynamics.h"
 
@@ -114,8 +114,8 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 
 }  // namespace
 
-// d tau / dq and d tau / dqd, row-major, (i, j) = d tau_i / d x_j, friction included (viscous on the diagonal, Coulomb 0 away from qd = 0): the improved Newton-Euler on dual numbers
-// ops: 861 mul, 609 add, 0 div, 4 sin, 4 cos
+// d tau / dq and d tau / dqd, row-major, (i, j) = d tau_i / d x_j, friction included (viscous on the diagonal, Coulomb 0 away from qd = 0): the analytical derivatives of the improved Newton-Euler in link frames (Carpentier & Mansard 2018)
+// ops: 820 mul, 556 add, 0 div, 4 sin, 4 cos
 extern "C" void stanford_inverse_dynamics_derivatives(const double q[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT dtau_dq /* [36] */, double* DYNGEN_RESTRICT dtau_dqd /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -132,453 +132,354 @@ extern "C" void stanford_inverse_dynamics_derivatives(const double q[6], const d
   const double s6 = trig_s[3];
   const double c6 = trig_c[3];
   // ---- link 2, forward, V.1-V.8 ----
-  const double t1 = -qd[0] * s2;
-  const double t2 = c2 * qd[0];
-  const double t3 = -qd[0] * qd[1];
-  const double t4 = c2 * t3 - qdd[0] * s2;
-  const double t5 = c2 * qdd[0] + s2 * t3;
-  const double t6 = t2 * t2;
-  const double t7 = qd[1] * qd[1];
-  const double t8 = t1 * t1;
-  const double t9 = qd[1] * t1;
-  const double t10 = t5 + t9;
-  const double t11 = t1 * t2;
-  const double t12 = t9 - t5;
-  const double t13 = qd[1] * t2;
-  const double t14 = t13 + t4;
-  const double t15 = qdd[1] + t11;
-  const double t16 = t13 - t4;
-  const double t17 = 0.154 * t12 - 9.80665 * s2;
-  const double t18 = 0.154 * t14 + 9.80665 * c2;
-  const double t19 = 4.2887030025 * t1;
-  const double t20 = -0.0576385005 * t2;
-  const double t21 = 4.3047030025 * qd[1] + t20;
-  const double t22 = -0.0576385005 * qd[1];
-  const double t23 = t1 * t21;
-  const double t24 = t2 * t21;
+  const double t1 = qd[1] * s4;
+  const double t2 = c4 * qd[1];
+  const double t3 = q[2] * qd[1];
+  const double t4 = s2 * s4;
+  const double t5 = c2 * s4;
+  const double t6 = c2 * c4;
+  const double t7 = c4 * s2;
+  const double t8 = qd[0] * s2;
+  const double t9 = s4 * t8;
+  const double t10 = c4 * t8;
+  const double t11 = qd[1] * t8;
+  const double t12 = c2 * qd[0];
+  const double t13 = s4 * t12;
+  const double t14 = qd[1] * t12;
+  const double t15 = c4 * t12;
+  const double t16 = -(qdd[0] * s2 + t14);
+  const double t17 = c2 * qdd[0] - t11;
+  const double t18 = t12 * t12;
+  const double t19 = t8 * t8;
+  const double t20 = t17 - t11;
+  const double t21 = -t12 * t8;
+  const double t22 = -(t11 + t17);
+  const double t23 = t14 + t16;
+  const double t24 = qdd[1] + t21;
+  const double t25 = t14 - t16;
+  const double t26 = 0.154 * t22 - 9.80665 * s2;
+  const double t27 = 0.154 * t23 + 9.80665 * c2;
+  const double t28 = 4.3047030025 * qd[1] - 0.0576385005 * t12;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t25 = t6 + t7 + t8;
-  const double t26 = t6 - t25;
-  const double t27 = -0.0203 * t12;
-  const double t28 = -0.0203 * t14;
-  const double t29 = 0.154 * (t6 + t8) + 2.0 * qd[2] * t1 - 0.0203 * (t25 - t7) - q[2] * t16;
-  const double t30 = 2.0 * qd[1] * qd[2] + q[2] * t15 + t17 + t27;
-  const double t31 = q[2] * t26 + qdd[2] + t18 + t28;
-  const double t32 = 2.839335 * t16;
-  const double t33 = -2.839335 * t15;
-  const double t34 = -0.0026662223 * t1;
-  const double t35 = -0.0026662223 * t2;
-  const double t36 = t35 - t22;
-  const double t37 = t1 * t20;
-  const double t38 = -qd[1] * t34;
-  const double t39 = t2 * t20;
-  const double t40 = -0.0026662223 * t4;
-  const double t41 = -0.0026662223 * t5;
+  const double t29 = qd[1] * qd[1] + t18 + t19;
+  const double t30 = t18 - t29;
+  const double t31 = 0.0203 * (qd[1] * qd[1] - t29) + 0.154 * (t18 + t19) - 2.0 * qd[2] * t8 - q[2] * t25;
+  const double t32 = 2.0 * qd[1] * qd[2] + q[2] * t24 + t26 - 0.0203 * t22;
+  const double t33 = q[2] * t30 + qdd[2] + t27 - 0.0203 * t23;
+  const double t34 = 0.0576385005 * qd[1] - 0.0026662223 * t12;
+  const double t35 = -0.0576385005 * (0.04625766244560786 * qd[1] + t12) * t8;
+  const double t36 = -0.0576385005 * t12 * t12;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t42 = qd[3] + t2;
-  const double t43 = s4 * t1 - c4 * qd[1];
-  const double t44 = c4 * t1 + qd[1] * s4;
-  const double t45 = qd[3] * t1 - qdd[1];
-  const double t46 = qd[1] * qd[3] + t4;
-  const double t47 = qdd[3] + t5;
-  const double t48 = c4 * t45 + s4 * t46;
-  const double t49 = c4 * t46 - s4 * t45;
-  const double t50 = t43 * t43;
-  const double t51 = t43 * t44;
-  const double t52 = c4 * t29 + s4 * t30;
-  const double t53 = c4 * t30 - s4 * t29;
-  const double t54 = 0.0088675228 * t43;
-  const double t55 = 0.00536544 * t44 - 0.0091675228 * t42;
-  const double t56 = -0.00536544 * t42;
-  const double t57 = t43 * t55;
-  const double t58 = t44 * t55;
+  const double t37 = qd[3] + t12;
+  const double t38 = s2 * t37;
+  const double t39 = c2 * t37;
+  const double t40 = -(t2 + t9);
+  const double t41 = t37 * t40;
+  const double t42 = s2 * t40;
+  const double t43 = s4 * t40;
+  const double t44 = c4 * t40;
+  const double t45 = t1 - t10;
+  const double t46 = t40 * t45;
+  const double t47 = t37 * t45;
+  const double t48 = s4 * t45;
+  const double t49 = c5 * t45;
+  const double t50 = s5 * t45;
+  const double t51 = -(qd[3] * t8 + qdd[1]);
+  const double t52 = qd[1] * qd[3] + t16;
+  const double t53 = qdd[3] + t17;
+  const double t54 = c4 * t51 + s4 * t52;
+  const double t55 = c4 * t52 - s4 * t51;
+  const double t56 = c4 * t31 + s4 * t32;
+  const double t57 = c4 * t32 - s4 * t31;
+  const double t58 = 0.00536544 * t45 - 0.0091675228 * t37;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t59 = qd[4] + t44;
-  const double t60 = c5 * t43 - s5 * t42;
-  const double t61 = c5 * t42 + s5 * t43;
-  const double t62 = t48 - qd[4] * t42;
-  const double t63 = -(qd[4] * t43 + t47);
-  const double t64 = qdd[4] + t49;
-  const double t65 = c5 * t62 + s5 * t63;
-  const double t66 = s5 * t62 - c5 * t63;
-  const double t67 = t60 * t60;
-  const double t68 = t60 * t61;
-  const double t69 = 0.215274 * (t64 + t68);
-  const double t70 = -(0.215274 * (t59 * t59 + t67));
-  const double t71 = 0.1024855356 * t60;
-  const double t72 = 0.1026855356 * t59 - 0.000106974 * t61;
-  const double t73 = -0.000106974 * t59;
-  const double t74 = t60 * t72;
-  const double t75 = t61 * t72;
+  const double t59 = qd[4] + t45;
+  const double t60 = c5 * t59;
+  const double t61 = s5 * t59;
+  const double t62 = c5 * t40 - s5 * t37;
+  const double t63 = s5 * t62;
+  const double t64 = c5 * t62;
+  const double t65 = c5 * t37 + s5 * t40;
+  const double t66 = c5 * t65;
+  const double t67 = t54 - qd[4] * t37;
+  const double t68 = -(qd[4] * t40 + t53);
+  const double t69 = qdd[4] + t55;
+  const double t70 = c5 * t67 + s5 * t68;
+  const double t71 = s5 * t67 - c5 * t68;
+  const double t72 = t59 * t62 + t71;
+  const double t73 = t62 * t65 + t69;
+  const double t74 = -(t59 * t59 + t62 * t62);
+  const double t75 = 0.1026855356 * t59 - 0.000106974 * t65;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t76 = c6 * t60 + s6 * t59;
-  const double t77 = c6 * t59 - s6 * t60;
-  const double t78 = 3e-04 * (qd[5] + t61);
-  const double t79 = t76 * t78;
-  const double t80 = t77 * t78;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t81 = 0.1024855356 * t65 + c6 * t80 + s6 * t79 + t59 * t73 - 0.215274 * t53 - t75;
-  const double t82 = 3e-04 * (qdd[5] + t66) + t74 - 0.000106974 * t64 - t59 * t71;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t83 = s5 * t70;
-  const double t84 = c5 * t69;
-  const double t85 = -c5 * t70;
-  const double t86 = s5 * t69;
-  const double t87 = 0.022662 * (t47 - t51) + t83 + t84;
-  const double t88 = 0.022662 * (t42 * t42 + t50) + 0.215274 * (t59 * t61 - t65);
-  const double t89 = s5 * t82;
-  const double t90 = c5 * t81;
-  const double t91 = -c5 * t82;
-  const double t92 = s5 * t81;
-  const double t93 = 0.0088675228 * t48 + t89 + t90 - 0.022662 * t31 - t42 * t56 - t58;
-  const double t94 = 0.1026855356 * t64 + 0.215274 * (c5 * t52 - s5 * t31) + s6 * t80 + t42 * t54 + t57 + t61 * t71 - 0.000106974 * t66 - 0.00536544 * t47 - c6 * t79 - t60 * t73;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t95 = -s4 * t88;
-  const double t96 = c4 * t87;
-  const double t97 = c4 * t88;
-  const double t98 = s4 * t87;
-  const double t99 = 6.47 * t29 + t32 + t95 + t96;
-  const double t100 = 6.47 * t30 + t33 + t97 + t98;
-  const double t101 = c4 * t94;
-  const double t102 = s4 * t93;
-  const double t103 = 2.0 * qd[2];
-  // ---- link 2, forward, V.1-V.8 ----
-  const double t104 = 2.0 * t11;
-  const double t105 = t8 - t6;
-  const double t106 = -4.2887030025 * t2;
-  // ---- link 3, forward, V.1-V.8 ----
-  const double t107 = -(2.0 * qd[2] * t2 + q[2] * t10);
-  const double t108 = q[2] * t105 - t18 - t28;
-  const double t109 = q[2] * t104 + t17 + t27;
-  // ---- link 4, forward, V.1-V.8 ----
-  const double t110 = -s4 * t2;
-  const double t111 = -c4 * t2;
-  const double t112 = -qd[3] * t2;
-  const double t113 = c4 * t112 - s4 * t5;
-  const double t114 = -(c4 * t5 + s4 * t112);
-  const double t115 = c4 * t107 + s4 * t108;
-  const double t116 = 0.0088675228 * t110;
-  const double t117 = -0.0091675228 * t1;
-  const double t118 = 0.00536544 * t111 + t117;
-  const double t119 = -0.00536544 * t1;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t120 = c5 * t110 - s5 * t1;
-  const double t121 = c5 * t1 + s5 * t110;
-  const double t122 = t113 - qd[4] * t1;
-  const double t123 = -(qd[4] * t110 + t4);
-  const double t124 = c5 * t122 + s5 * t123;
-  const double t125 = s5 * t122 - c5 * t123;
-  const double t126 = 0.215274 * (t114 + t120 * t61 + t121 * t60);
-  const double t127 = -(0.430548 * (t111 * t59 + t120 * t60));
-  const double t128 = 0.1024855356 * t120;
-  const double t129 = 0.1026855356 * t111 - 0.000106974 * t121;
-  const double t130 = -0.000106974 * t111;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t131 = 3e-04 * t121;
-  const double t132 = 3e-04 * t125;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t133 = 0.1024855356 * t124 + c6 * t131 * t77 + s6 * t131 * t76 + t111 * t73 + t111 * t78 + t130 * t59 - 0.215274 * (c4 * t108 - s4 * t107) - t121 * t72 - t129 * t61;
-  const double t134 = 0.1026855356 * t114 + 0.215274 * (c5 * t115 - s5 * t109) + s6 * t131 * t77 + t121 * t71 + t128 * t61 - 0.000106974 * t125 - c6 * t131 * t76 - t120 * t73 - t120 * t78 - t130 * t60;
-  const double t135 = t120 * t72 + t129 * t60 + t132 - 0.000106974 * t114 - t111 * t71 - t128 * t59;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t136 = c5 * t126 + s5 * t127 - 0.022662 * (t110 * t44 + t111 * t43 - t4);
-  const double t137 = 0.045324 * (t1 * t42 + t110 * t43) + 0.215274 * (t111 * t61 + t121 * t59 - t124);
-  const double t138 = 0.0088675228 * t113 + c5 * t133 + s5 * t135 - 0.022662 * t109 - t1 * t56 - t111 * t55 - t118 * t44 - t119 * t42;
-  const double t139 = 0.00536544 * t114 + s5 * t133 + t111 * t54 + t116 * t44 - 0.0091675228 * t4 - 0.022662 * t115 - c5 * t135 - t110 * t56 - t119 * t43;
-  const double t140 = t1 * t54 + t110 * t55 + t116 * t42 + t118 * t43 + t134 - 0.00536544 * t4;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t141 = 6.47 * t108 + c4 * t137 + s4 * t136 - 2.839335 * t105;
-  const double t142 = 6.47 * t109 + c5 * t127 - 0.022662 * (t1 * t44 + t111 * t42 + t113) - 2.839335 * t104 - s5 * t126;
-  // ---- link 3, forward, V.1-V.8 ----
-  const double t143 = 6.47 * t15;
-  const double t144 = 6.47 * t26;
-  // ---- link 4, forward, V.1-V.8 ----
-  const double t145 = s4 * t15 - c4 * t16;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t146 = 0.215274 * (c5 * t145 - s5 * t26);
-  const double t147 = 0.215274 * (c4 * t15 + s4 * t16);
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t148 = -(0.022662 * t26 + c5 * t147);
-  const double t149 = -(0.022662 * t145 + s5 * t147);
-  // ---- link 4, forward, V.1-V.8 ----
-  const double t150 = 0.0088675228 * t44;
-  const double t151 = -0.00536544 * t43;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t152 = c5 * t44;
-  const double t153 = s5 * t44;
-  const double t154 = qd[4] * t44;
-  const double t155 = c5 * t49 - s5 * t154;
-  const double t156 = c5 * t154 + s5 * t49;
-  const double t157 = 0.215274 * (t152 * t61 + t153 * t60 - t48);
-  const double t158 = -(0.430548 * (t152 * t60 - t43 * t59));
-  const double t159 = 0.1024855356 * t152;
-  const double t160 = -0.1026855356 * t43;
-  const double t161 = t160 - 0.000106974 * t153;
-  const double t162 = 0.000106974 * t43;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t163 = 3e-04 * t153;
-  const double t164 = 3e-04 * t156;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t165 = 0.1024855356 * t155 + 0.215274 * t52 + c6 * t163 * t77 + s6 * t163 * t76 + t162 * t59 - t153 * t72 - t161 * t61 - t43 * t73 - t43 * t78;
-  const double t166 = 0.215274 * c5 * t53 + s6 * t163 * t77 + t153 * t71 + t159 * t61 - 0.000106974 * t156 - 0.1026855356 * t48 - c6 * t163 * t76 - t152 * t73 - t152 * t78 - t162 * t60;
-  const double t167 = 0.000106974 * t48 + t152 * t72 + t161 * t60 + t164 + t43 * t71 - t159 * t59;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t168 = c5 * t157 + s5 * t158 - 0.022662 * (t44 * t44 - t50);
-  const double t169 = s5 * t157 - 0.022662 * (t42 * t43 - t49) - c5 * t158;
-  const double t170 = 0.045324 * t51 + 0.215274 * (t153 * t59 - t155 - t43 * t61);
-  const double t171 = 0.0088675228 * t49 + c5 * t165 + s5 * t167 + t57 - t151 * t44;
-  const double t172 = s5 * t165 + t150 * t44 - 0.00536544 * t48 - 0.022662 * t53 - c5 * t167 - t43 * t54 - t44 * t56;
-  const double t173 = t150 * t42 + t151 * t43 + t166 + t58;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t174 = c4 * t170 + s4 * t168 + t95 + t96;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t175 = -(0.215274 * (t61 * t61 - t67));
-  const double t176 = 0.215274 * (t59 * t60 + t66);
-  const double t177 = 0.430548 * t68;
-  const double t178 = -0.1024855356 * t61;
-  const double t179 = -0.000106974 * t60;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t180 = 3e-04 * t60;
-  const double t181 = 3e-04 * t65;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t182 = c6 * t180 * t77 + s6 * t180 * t76 - 0.1024855356 * t66 - t179 * t61 - t74;
-  const double t183 = s6 * t180 * t77 + t178 * t61 + t60 * t71 + t61 * t73 + t61 * t78 - 0.000106974 * t65 - 0.215274 * (c5 * t31 + s5 * t52) - c6 * t180 * t76;
-  const double t184 = t179 * t60 + t181 - t178 * t59 - t75;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t185 = c5 * t175 + s5 * t177 - t85 - t86;
-  const double t186 = s5 * t175 + t83 + t84 - c5 * t177;
-  const double t187 = c5 * t182 + s5 * t184 - t91 - t92;
-  const double t188 = s5 * t182 + t89 + t90 - c5 * t184;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t189 = c4 * t176 + s4 * t185;
-  // ---- link 2, forward, V.1-V.8 ----
-  const double t190 = -c2 * qd[1];
-  const double t191 = -qd[1] * s2;
-  const double t192 = 2.0 * c2 * t2;
-  const double t193 = t192 - 2.0 * s2 * t1;
-  const double t194 = c2 * t1 - s2 * t2;
-  const double t195 = -2.0 * t190;
-  const double t196 = t192 - t193;
-  const double t197 = -4.2887030025 * s2;
-  // ---- link 3, forward, V.1-V.8 ----
-  const double t198 = q[2] * t194;
-  const double t199 = q[2] * t196;
-  const double t200 = 0.1337 * t193 - 2.0 * qd[2] * s2 - q[2] * t195;
-  const double t201 = 0.0026662223 * s2;
-  const double t202 = -0.0026662223 * c2;
-  // ---- link 4, forward, V.1-V.8 ----
-  const double t203 = -s2 * s4;
-  const double t204 = -c4 * s2;
-  const double t205 = -qd[3] * s2;
-  const double t206 = c4 * t205 + s4 * t190;
-  const double t207 = c4 * t190 - s4 * t205;
-  const double t208 = c4 * t200 + s4 * t198;
-  const double t209 = 0.0088675228 * t203;
-  const double t210 = 0.00536544 * t204 - 0.0091675228 * c2;
-  const double t211 = -0.00536544 * c2;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t212 = c5 * t203 - c2 * s5;
-  const double t213 = c2 * c5 + s5 * t203;
-  const double t214 = t206 - c2 * qd[4];
-  const double t215 = -(qd[4] * t203 + t191);
-  const double t216 = c5 * t214 + s5 * t215;
-  const double t217 = s5 * t214 - c5 * t215;
-  const double t218 = 0.215274 * (t207 + t212 * t61 + t213 * t60);
-  const double t219 = -(0.430548 * (t204 * t59 + t212 * t60));
-  const double t220 = 0.1024855356 * t212;
-  const double t221 = 0.1026855356 * t204 - 0.000106974 * t213;
-  const double t222 = -0.000106974 * t204;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t223 = 3e-04 * t213;
-  const double t224 = 3e-04 * t217;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t225 = 0.1024855356 * t216 + c6 * t223 * t77 + s6 * t223 * t76 + t204 * t73 + t204 * t78 + t222 * t59 - 0.215274 * (c4 * t198 - s4 * t200) - t213 * t72 - t221 * t61;
-  const double t226 = 0.1026855356 * t207 + 0.215274 * (c5 * t208 - s5 * t199) + s6 * t223 * t77 + t213 * t71 + t220 * t61 - 0.000106974 * t217 - c6 * t223 * t76 - t212 * t73 - t212 * t78 - t222 * t60;
-  const double t227 = t212 * t72 + t221 * t60 + t224 - 0.000106974 * t207 - t204 * t71 - t220 * t59;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t228 = 0.022662 * (t191 - t203 * t44 - t204 * t43) + c5 * t218 + s5 * t219;
-  const double t229 = 0.045324 * (c2 * t42 + t203 * t43) + 0.215274 * (t204 * t61 + t213 * t59 - t216);
-  const double t230 = 0.0088675228 * t206 + c5 * t225 + s5 * t227 - 0.022662 * t199 - c2 * t56 - t204 * t55 - t210 * t44 - t211 * t42;
-  const double t231 = 0.00536544 * t207 + s5 * t225 + t204 * t54 + t209 * t44 - 0.0091675228 * t191 - 0.022662 * t208 - c5 * t227 - t203 * t56 - t211 * t43;
-  const double t232 = c2 * t54 + t203 * t55 + t209 * t42 + t210 * t43 + t226 - 0.00536544 * t191;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t233 = 6.47 * t198 + c4 * t229 + s4 * t228 - 2.839335 * t194;
-  const double t234 = 6.47 * t199 + c5 * t219 - 0.022662 * (c2 * t44 + t204 * t42 + t206) - 2.839335 * t196 - s5 * t218;
-  // ---- link 2, forward, V.1-V.8 ----
-  const double t235 = 2.0 * qd[1];
-  const double t236 = 2.0 * t1;
-  const double t237 = 2.0 * t2;
-  // ---- link 3, forward, V.1-V.8 ----
-  const double t238 = -q[2] * t237;
-  const double t239 = -q[2] * t235;
-  const double t240 = 2.839335 * t235;
-  // ---- link 4, forward, V.1-V.8 ----
-  const double t241 = qd[3] - t2;
-  const double t242 = s4 * t241;
-  const double t243 = c4 * t241;
-  const double t244 = c4 * t238 + s4 * t103;
-  const double t245 = -0.0088675228 * c4;
-  const double t246 = 0.00536544 * s4;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t247 = -c4 * c5;
-  const double t248 = -c4 * s5;
-  const double t249 = c4 * qd[4] - t1;
-  const double t250 = c5 * t242 + s5 * t249;
-  const double t251 = s5 * t242 - c5 * t249;
-  const double t252 = 0.215274 * (t243 + t247 * t61 + t248 * t60);
-  const double t253 = -(0.430548 * (s4 * t59 + t247 * t60));
-  const double t254 = 0.1024855356 * t247;
-  const double t255 = 0.1026855356 * s4 - 0.000106974 * t248;
-  const double t256 = -0.000106974 * s4;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t257 = 3e-04 * t248;
-  const double t258 = 3e-04 * t251;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t259 = 0.1024855356 * t250 + c6 * t257 * t77 + s4 * t73 + s4 * t78 + s6 * t257 * t76 + t256 * t59 - 0.215274 * (c4 * t103 - s4 * t238) - t248 * t72 - t255 * t61;
-  const double t260 = 0.1026855356 * t243 + 0.215274 * (c5 * t244 - s5 * t239) + s6 * t257 * t77 + t248 * t71 + t254 * t61 - 0.000106974 * t251 - c6 * t257 * t76 - t247 * t73 - t247 * t78 - t256 * t60;
-  const double t261 = t247 * t72 + t255 * t60 + t258 - 0.000106974 * t243 - s4 * t71 - t254 * t59;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t262 = 0.022662 * (c4 * t44 + t1 - s4 * t43) + c5 * t252 + s5 * t253;
-  const double t263 = 0.215274 * (s4 * t61 + t248 * t59 - t250) - 0.045324 * c4 * t43;
-  const double t264 = 0.0088675228 * t242 + c5 * t259 + s5 * t261 - 0.022662 * t239 - s4 * t55 - t246 * t44;
-  const double t265 = 0.00536544 * t243 + c4 * t56 + s4 * t54 + s5 * t259 + t117 + t245 * t44 - 0.022662 * t244 - c5 * t261;
-  const double t266 = t119 + t245 * t42 + t246 * t43 + t260 - c4 * t55;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t267 = 6.47 * t103 + c4 * t263 + s4 * t262;
-  const double t268 = 6.47 * t239 + c5 * t253 + t240 - 0.022662 * (s4 * t42 + t242) - s5 * t252;
-  // ---- link 3, forward, V.1-V.8 ----
-  const double t269 = 6.47 * t235;
-  // ---- link 4, forward, V.1-V.8 ----
-  const double t270 = c4 * t236 + s4 * t235;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t271 = 0.215274 * c5 * t270;
-  const double t272 = 0.215274 * (c4 * t235 - s4 * t236);
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t273 = -c5 * t272;
-  const double t274 = -(0.022662 * t270 + s5 * t272);
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t275 = t44 - qd[4];
-  const double t276 = c5 * t275;
-  const double t277 = s5 * t275;
-  const double t278 = 0.215274 * (c5 * t60 - s5 * t61 - t43);
-  const double t279 = 0.430548 * s5 * t60;
-  const double t280 = -0.1024855356 * s5;
-  const double t281 = -0.000106974 * c5;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t282 = 3e-04 * c5;
-  const double t283 = 3e-04 * t277;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t284 = 0.1024855356 * t276 + c6 * t282 * t77 + s6 * t282 * t76 - c5 * t72 - t281 * t61;
-  const double t285 = c5 * t71 + s5 * t73 + s5 * t78 + s6 * t282 * t77 + t160 + t280 * t61 - 0.000106974 * t277 - c6 * t282 * t76;
-  const double t286 = t162 + t281 * t60 + t283 - s5 * t72 - t280 * t59;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t287 = c5 * t278 + s5 * t279;
-  const double t288 = 0.045324 * t44 + s5 * t278 - c5 * t279;
-  const double t289 = 0.045324 * t42 + 0.215274 * (c5 * t59 - t276);
-  const double t290 = s5 * t284 - c5 * t286;
-  const double t291 = 0.0091675228 * t44 + c5 * t284 + s5 * t286 + t150 - 2.0 * t56;
-  const double t292 = t285 + t54 - 0.0091675228 * t43;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t293 = c4 * t289 + s4 * t287;
-  // ---- link 5, forward, V.1-V.8 ----
-  const double t294 = 0.430548 * t61;
-  const double t295 = -0.430548 * t59;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t296 = 0.0;
-  const double t297 = 2.0 * t73 + t178 + t78 - 0.1026855356 * t61;
-  const double t298 = 0.1026855356 * t60 + t180 - t71;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t299 = s5 * t295;
-  const double t300 = -c5 * t295;
-  const double t301 = c5 * t297 + s5 * t298;
-  const double t302 = s5 * t297 - c5 * t298;
-  // ---- link 3, backward, V.9-V.11 ----
-  const double t303 = c4 * t294 + s4 * t299;
-  // ---- link 6, forward, V.1-V.8 ----
-  const double t304 = 3e-04 * t76;
-  const double t305 = 3e-04 * t77;
-  // ---- link 5, backward, V.9-V.11 ----
-  const double t306 = c6 * t305 + s6 * t304;
-  const double t307 = s6 * t305 - c6 * t304;
-  // ---- link 4, backward, V.9-V.11 ----
-  const double t308 = c5 * t306;
-  const double t309 = s5 * t306;
+  const double t76 = qd[5] + t65;
+  const double t77 = c6 * t62 + s6 * t59;
+  const double t78 = s6 * t77;
+  const double t79 = c6 * t77;
+  const double t80 = c6 * t59 - s6 * t62;
+  // ---- link 5, backward, V.9-V.10 ----
+  const double t81 = s6 * t80;
+  const double t82 = c6 * t80;
+  const double t83 = 0.1024855356 * t70 - 0.215274 * t57 - 3e-04 * (0.35658 * t59 - t76) * t59 - t65 * t75;
+  const double t84 = 3e-04 * (qdd[5] + t71) - (0.1024855356 * t59 - t75) * t62 - 0.000106974 * t69;
+  // ---- link 4, backward, V.9-V.10 ----
+  const double t85 = 0.215274 * (c5 * t73 + s5 * t74);
+  const double t86 = -(0.215274 * (c5 * t74 - s5 * t73));
+  const double t87 = c5 * t83 + s5 * t84;
+  const double t88 = s5 * t83 - c5 * t84;
+  const double t89 = t85 - 0.022662 * (t46 - t53);
+  const double t90 = 0.022662 * (t37 * t37 + t40 * t40) + 0.215274 * (t59 * t65 - t70);
+  const double t91 = 0.00536544 * t37 * t37 + 0.0088675228 * t54 + t87 - 0.022662 * t33 - t45 * t58;
+  const double t92 = (0.0088675228 * t37 + t58) * t40 + 0.1024855356 * (0.0010437960769168289 * t59 + t65 - 0.002927242349309633 * t76) * t62 + 0.1026855356 * t69 + 0.215274 * (c5 * t56 - s5 * t33) - 0.000106974 * t71 - 0.00536544 * t53;
+  // ---- link 3, backward, V.9-V.10 ----
+  const double t93 = c4 * t89 - s4 * t90;
+  const double t94 = c4 * t90 + s4 * t89;
+  const double t95 = c4 * t92 + s4 * t91;
+  const double t96 = 2.839335 * t25 + 6.47 * t31 + t93;
+  const double t97 = 6.47 * t32 + t94 - 2.839335 * t24;
+  // ---- link 1, backward, V.9-V.10 ----
+  const double t98 = -(0.1337 * t5 + q[2] * t7);
+  const double t99 = q[2] * t4 - 0.1337 * t6;
+  const double t100 = -(c2 * s5 + c5 * t4);
+  const double t101 = c2 * c5 - s5 * t4;
+  // ---- link 2, d / dq_k, forward ----
+  const double t102 = t19 - t18;
+  // ---- link 3, d / dq_k, forward ----
+  const double t103 = 0.0203 * t23 + q[2] * t102 - t27;
+  const double t104 = 2.0 * q[2] * t21 + t26 - 0.0203 * t22;
+  const double t105 = -(2.0 * qd[2] * t12 + q[2] * t20);
+  // ---- link 4, d / dq_k, forward ----
+  const double t106 = -(qd[3] * t15 + s4 * t17);
+  const double t107 = qd[3] * t13 - c4 * t17;
+  const double t108 = c4 * t105 + s4 * t103;
+  const double t109 = -0.0088675228 * t13;
+  const double t110 = -0.0091675228 * (0.5852660655504451 * t6 - s2) * qd[0];
+  // ---- link 5, d / dq_k, forward ----
+  const double t111 = -(c5 * t5 - s2 * s5) * qd[0];
+  const double t112 = -(c5 * s2 + s5 * t5) * qd[0];
+  const double t113 = qd[4] * t8 + t106;
+  const double t114 = qd[4] * t13 - t16;
+  const double t115 = c5 * t113 + s5 * t114;
+  const double t116 = s5 * t113 - c5 * t114;
+  const double t117 = t107 + t111 * t65 + t112 * t62;
+  const double t118 = -(2.0 * (t111 * t62 - t15 * t59));
+  const double t119 = -(0.000106974 * t112 + 0.1026855356 * t15);
+  const double t120 = 0.000106974 * t15;
+  // ---- link 5, d / dq_k, backward ----
+  const double t121 = 0.1024855356 * t115 + 0.215274 * ((0.001393572842052454 * (0.35658 * t59 - t76) * t12 - t103) * c4 + s4 * t105) + t120 * t59 - 3e-04 * (3333.3333333333335 * t75 - t78 - t82) * t112 - t119 * t65;
+  const double t122 = 0.1024855356 * (0.0010437960769168289 * t59 + t65 - 0.002927242349309633 * t76) * t111 + 0.1026855356 * t107 + 0.215274 * (c5 * t108 - s5 * t104) + 3e-04 * (341.618452 * t62 + t81 - t79) * t112 - 0.000106974 * t116 - t120 * t62;
+  const double t123 = (0.1024855356 * t15 + t119) * t62 + 3e-04 * t116 - (0.1024855356 * t59 - t75) * t111 - 0.000106974 * t107;
+  // ---- link 4, d / dq_k, backward ----
+  const double t124 = 0.022662 * ((t44 + t48) * t12 + t16) + 0.215274 * (c5 * t117 + s5 * t118);
+  const double t125 = 0.215274 * (t112 * t59 - t115) - 0.045324 * (4.749669049510193 * t6 * t65 + t38 + t40 * t5) * qd[0];
+  const double t126 = 0.0088675228 * t106 + c5 * t121 + s5 * t123 - (0.01073088 * t38 - t58 * t6) * qd[0] - 0.022662 * t104 - t110 * t45;
+  const double t127 = s5 * t121 + t109 * t45 - 0.00536544 * ((1.6527112035546012 * t40 * t6 + t37 * t5 + t42) * qd[0] - t107) - 0.0091675228 * t16 - 0.022662 * t108 - c5 * t123;
+  const double t128 = t109 * t37 + t110 * t40 + t122 - (0.0088675228 * t42 + t5 * t58) * qd[0] - 0.00536544 * t16;
+  // ---- link 3, d / dq_k, backward ----
+  const double t129 = 6.47 * t103 + c4 * t125 + s4 * t124 - 2.839335 * t102;
+  const double t130 = 0.022662 * ((s2 * t45 + t37 * t6) * qd[0] - t106) + 0.215274 * (c5 * t118 - s5 * t117) + 6.47 * t104 - 5.67867 * t21;
+  // ---- link 4, d / dq_k, forward ----
+  const double t131 = s4 * t24 - c4 * t25;
+  const double t132 = c4 * t24 + s4 * t25;
+  // ---- link 5, d / dq_k, forward ----
+  const double t133 = c5 * t131 - s5 * t30;
+  // ---- link 4, d / dq_k, backward ----
+  const double t134 = -(0.022662 * t30 + 0.215274 * c5 * t132);
+  const double t135 = -(0.022662 * t131 + 0.215274 * s5 * t132);
+  // ---- link 5, d / dq_k, forward ----
+  const double t136 = c5 * t55 - qd[4] * t50;
+  const double t137 = qd[4] * t49 + s5 * t55;
+  const double t138 = (t63 + t66) * t45 - t54;
+  const double t139 = 2.0 * (t40 * t59 - t45 * t64);
+  const double t140 = -(0.000106974 * t50 + 0.1026855356 * t40);
+  // ---- link 5, d / dq_k, backward ----
+  const double t141 = 0.1024855356 * t136 + 0.215274 * t56 + 3e-04 * ((0.71316 * t59 - t76) * t40 - (3333.3333333333335 * t75 - t78 - t82) * t50) - t140 * t65;
+  const double t142 = 0.1024855356 * ((0.0010437960769168289 * t59 + t65 - 0.002927242349309633 * t76) * c5 + 0.002927242349309633 * (341.618452 * t62 + t81 - t79) * s5) * t45 + 0.215274 * c5 * t57 - 0.000106974 * (t137 + t40 * t62) - 0.1026855356 * t54;
+  const double t143 = (0.1024855356 * t40 + t140) * t62 + 0.000106974 * t54 + 3e-04 * t137 - (0.1024855356 * t59 - t75) * t49;
+  // ---- link 4, d / dq_k, backward ----
+  const double t144 = 0.022662 * (t40 * t40 - t45 * t45) + 0.215274 * (c5 * t138 + s5 * t139);
+  const double t145 = -(0.022662 * (t41 - t55) + 0.215274 * (c5 * t139 - s5 * t138));
+  const double t146 = 0.215274 * ((0.21054098497728477 * t45 - t65) * t40 + t50 * t59 - t136);
+  const double t147 = (0.00536544 * t45 + t58) * t40 + 0.0088675228 * t55 + c5 * t141 + s5 * t143;
+  const double t148 = 0.00536544 * (t47 - t54) + s5 * t141 - 0.0088675228 * (t40 * t40 - t45 * t45) - 0.022662 * t57 - c5 * t143;
+  const double t149 = (0.0088675228 * t37 + t58) * t45 + t142 - 0.00536544 * t40 * t40;
+  // ---- link 3, d / dq_k, backward ----
+  const double t150 = c4 * t146 + s4 * t144 + t93;
+  // ---- link 5, d / dq_k, forward ----
+  const double t151 = t62 * t62 - t65 * t65;
+  // ---- link 5, d / dq_k, backward ----
+  const double t152 = 3e-04 * (0.35658 * t65 + t78 + t82 - 3333.3333333333335 * t75) * t62 - 0.1024855356 * t71;
+  const double t153 = 3e-04 * (341.618452 * t62 + t81 - t79) * t62 - 0.000106974 * t70 - 0.1024855356 * (0.0010437960769168289 * t59 + t65 - 0.002927242349309633 * t76) * t65 - 0.215274 * (c5 * t33 + s5 * t56);
+  const double t154 = (0.1024855356 * t59 - t75) * t65 + 3e-04 * t70 - 0.000106974 * t62 * t62;
+  // ---- link 4, d / dq_k, backward ----
+  const double t155 = 0.215274 * c5 * t151 + 0.430548 * t63 * t65 - t86;
+  const double t156 = 0.215274 * s5 * t151 + t85 - 0.430548 * t64 * t65;
+  const double t157 = c5 * t152 + s5 * t154 - t88;
+  const double t158 = s5 * t152 + t87 - c5 * t154;
+  // ---- link 2, d / dqd_k, forward ----
+  const double t159 = -2.0 * s2 * t12;
+  const double t160 = q[2] * t159;
+  const double t161 = -2.0 * s2 * t8;
+  // ---- link 3, d / dqd_k, forward ----
+  const double t162 = q[2] * t161;
+  const double t163 = 0.2674 * qd[0] - 2.0 * (c2 * t3 + qd[2] * s2);
+  // ---- link 4, d / dqd_k, forward ----
+  const double t164 = -(qd[1] * t5 + qd[3] * t7);
+  const double t165 = qd[3] * t4 - qd[1] * t6;
+  const double t166 = c4 * t163 + s4 * t160;
+  const double t167 = -(0.00536544 * t7 + 0.0091675228 * c2);
+  // ---- link 5, d / dqd_k, forward ----
+  const double t168 = t164 - c2 * qd[4];
+  const double t169 = (qd[1] + qd[4] * s4) * s2;
+  const double t170 = c5 * t168 + s5 * t169;
+  const double t171 = s5 * t168 - c5 * t169;
+  const double t172 = t100 * t65 + t101 * t62 + t165;
+  const double t173 = -(2.0 * (t100 * t62 - t59 * t7));
+  const double t174 = -(0.000106974 * t101 + 0.1026855356 * t7);
+  // ---- link 5, d / dqd_k, backward ----
+  const double t175 = 0.1024855356 * t170 + 0.215274 * ((0.001393572842052454 * (0.71316 * t59 - t76) * s2 - t160) * c4 + s4 * t163) - 3e-04 * (3333.3333333333335 * t75 - t78 - t82) * t101 - t174 * t65;
+  const double t176 = 0.1024855356 * (0.0010437960769168289 * t59 + t65 - 0.002927242349309633 * t76) * t100 + 0.1026855356 * t165 + 0.215274 * (c5 * t166 - s5 * t162) + 3e-04 * (341.618452 * t62 + t81 - t79) * t101 - 0.000106974 * (t171 + t62 * t7);
+  const double t177 = (0.1024855356 * t7 + t174) * t62 + 3e-04 * t171 - (0.1024855356 * t59 - t75) * t100 - 0.000106974 * t165;
+  // ---- link 4, d / dqd_k, backward ----
+  const double t178 = 0.215274 * (c5 * t172 + s5 * t173) - 0.022662 * (qd[1] - t44 - t48) * s2;
+  const double t179 = 0.045324 * (t39 - t4 * t40) + 0.215274 * (t101 * t59 - t170 - t65 * t7);
+  const double t180 = 0.0088675228 * t164 + 0.01073088 * t39 + c5 * t175 + s5 * t177 + t58 * t7 - 0.022662 * t162 - t167 * t45;
+  const double t181 = 0.00536544 * (c2 * t40 + t165) + s5 * t175 - 0.0088675228 * ((0.6050663890032513 * t37 + t45) * s4 + t44 - 1.03383131983602 * qd[1]) * s2 - 0.022662 * t166 - c5 * t177;
+  const double t182 = (0.0088675228 * c2 + t167) * t40 + t176 - ((0.0088675228 * t37 + t58) * s4 - 0.00536544 * qd[1]) * s2;
+  // ---- link 3, d / dqd_k, backward ----
+  const double t183 = c4 * t179 + s4 * t178 - 6.47 * (0.4388462132921175 - q[2]) * t159;
+  const double t184 = 0.215274 * (c5 * t173 - s5 * t172) - 0.022662 * (c2 * t45 + t164 - t37 * t7) - 6.47 * (0.4388462132921175 - q[2]) * t161;
+  // ---- link 3, d / dqd_k, forward ----
+  const double t185 = -2.0 * q[2] * t12;
+  // ---- link 4, d / dqd_k, forward ----
+  const double t186 = qd[3] - t12;
+  const double t187 = s4 * t186;
+  const double t188 = 2.0 * qd[2] * s4 + c4 * t185;
+  // ---- link 5, d / dqd_k, forward ----
+  const double t189 = c4 * qd[4] + t8;
+  const double t190 = c5 * t187 + s5 * t189;
+  const double t191 = s5 * t187 - c5 * t189;
+  const double t192 = (t186 - t63 - t66) * c4;
+  const double t193 = 2.0 * (c4 * t64 - s4 * t59);
+  const double t194 = 0.000106974 * c4 * s5 + 0.1026855356 * s4;
+  // ---- link 5, d / dqd_k, backward ----
+  const double t195 = 0.1024855356 * t190 + 0.430548 * (0.000696786421026227 * (3333.3333333333335 * t75 - t78 - t82) * s5 - qd[2]) * c4 - 0.215274 * (0.0009938404080381282 * t59 - 0.001393572842052454 * t76 - t185) * s4 - t194 * t65;
+  const double t196 = 0.000106974 * (s4 * t62 - t191) + 0.215274 * c5 * t188 + 0.430548 * s5 * t3 - 0.1026855356 * (0.0029215409769942323 * (341.618452 * t62 + t81 - t79) * s5 + 0.9980523060153372 * (0.0010437960769168289 * t59 + t65 - 0.002927242349309633 * t76) * c5 - t186) * c4;
+  const double t197 = ((0.1024855356 * t59 - t75) * c5 - 0.000106974 * t186) * c4 + 3e-04 * t191 - (0.1024855356 * s4 - t194) * t62;
+  // ---- link 4, d / dqd_k, backward ----
+  const double t198 = 0.022662 * (c4 * t45 - t43 - t8) + 0.215274 * (c5 * t192 + s5 * t193);
+  const double t199 = -(0.215274 * ((0.21054098497728477 * t40 + t61) * c4 + t190 - s4 * t65));
+  const double t200 = 0.045324 * t3 + c5 * t195 + s5 * t197 - (0.00536544 * t45 + t58 - 0.0088675228 * t186) * s4;
+  const double t201 = 0.0088675228 * t43 + 0.0091675228 * t8 + s5 * t195 - 0.00536544 * (1.6527112035546012 * t45 + t37 - t186) * c4 - 0.022662 * t188 - c5 * t197;
+  const double t202 = 0.00536544 * (t43 + t8) + t196 - (0.0088675228 * t37 + t58) * c4;
+  // ---- link 3, d / dqd_k, backward ----
+  const double t203 = 12.94 * qd[2] + c4 * t199 + s4 * t198;
+  const double t204 = 0.215274 * (c5 * t193 - s5 * t192) + 12.94 * (0.4388462132921175 - q[2]) * qd[1] - 0.022662 * (t186 + t37) * s4;
+  // ---- link 4, d / dqd_k, forward ----
+  const double t205 = 2.0 * (t1 - t10);
+  const double t206 = 2.0 * (t2 + t9);
+  // ---- link 4, d / dqd_k, backward ----
+  const double t207 = -(0.022662 * t205 + 0.215274 * s5 * t206);
+  // ---- link 5, d / dqd_k, forward ----
+  const double t208 = t45 - qd[4];
+  const double t209 = t64 - s5 * t65 - t40;
+  const double t210 = 2.0 * t63;
+  // ---- link 5, d / dqd_k, backward ----
+  const double t211 = 3e-04 * (0.35658 * t65 + 341.618452 * t208 + t78 + t82 - 3333.3333333333335 * t75) * c5;
+  const double t212 = 0.000106974 * (2.8044197655505076 * t76 - 958.0415390655673 * t65 - t208 - t59) * s5 + 3e-04 * (341.618452 * t62 + t81 - t79) * c5 - 0.1026855356 * t40;
+  const double t213 = (0.1024855356 * t59 + 3e-04 * t208 - t75) * s5 + 0.000106974 * (t40 - t64);
+  // ---- link 4, d / dqd_k, backward ----
+  const double t214 = 0.215274 * (c5 * t209 + s5 * t210);
+  const double t215 = s5 * t211 - c5 * t213;
+  const double t216 = 0.045324 * t45 - 0.215274 * (c5 * t210 - s5 * t209);
+  const double t217 = 0.045324 * t37 - 0.215274 * (t208 - t59) * c5;
+  const double t218 = 0.01073088 * t37 + 0.0180350456 * t45 + c5 * t211 + s5 * t213;
+  const double t219 = t212 - 3e-04 * t40;
+  // ---- link 3, d / dqd_k, backward ----
+  const double t220 = c4 * t217 + s4 * t214;
+  // ---- link 5, d / dqd_k, backward ----
+  const double t221 = 3e-04 * t76 - 0.000213948 * t59 - 0.2051710712 * t65;
+  // ---- link 4, d / dqd_k, backward ----
+  const double t222 = 5e-04 * t63 + c5 * t221;
+  const double t223 = s5 * t221 - 5e-04 * t64;
+  // ---- link 5, d / dqd_k, backward ----
+  const double t224 = 3e-04 * t59;
+  const double t225 = -3e-04 * t62;
   dtau_dq[0] = 0.0;
-  dtau_dq[1] = (0.0030299094 * (t42 * t44 + t48) + 0.1337 * (t85 + t86) + 0.3796190895 * t26 + 2.839335 * t29 + t24 - 0.865039 * t31 - 4.2887030025 * t4 - q[2] * t99 - qd[1] * t22 - qd[1] * t36 - t101 - t102 - t39 - t40) * c2 + (0.00536544 * t49 + 0.1337 * t100 + qd[1] * t19 + t37 + t44 * t54 + t91 + t92 - 0.0091675228 * t47 - 0.022662 * t52 - t23 - t38 - t41 - t43 * t56) * s2 - ((2.839335 * t10 + 6.47 * t107 + c4 * t136 - s4 * t137) * q[2] + 0.1337 * t142 + c4 * t140 + s4 * t138 + t37 - 2.839335 * t107 - 4.2887030025 * t5 - t23 - t38 - t41) * s2 - (0.1337 * t141 + qd[1] * t106 + t139 + t24 - qd[1] * t35 - t39 - t40) * c2;
-  dtau_dq[2] = -((0.1337 * t143 + t149) * c2 + (0.1337 * t144 + c4 * t146 + s4 * t148 + t32 + t99 - 6.47 * q[2] * t16) * s2);
-  dtau_dq[3] = -(((c4 * t168 - s4 * t170 - t97 - t98) * q[2] + c4 * t173 + c4 * t93 + s4 * t171 - 0.1337 * t169 - s4 * t94) * s2 + (0.1337 * t174 + t172) * c2);
-  dtau_dq[4] = -(((c4 * t185 - s4 * t176) * q[2] + c4 * t183 + s4 * t187 - 0.1337 * t186) * s2 + (0.1337 * t189 + t188) * c2);
+  dtau_dq[1] = (0.0030299094 * (t47 + t54) + 0.3796190895 * t30 + 2.839335 * t31 + 4.2860367802 * (0.013447971507447122 * qd[1] + t12 - 0.2333157766213422 * t34) * qd[1] - 0.1337 * (t129 - t86) - 0.865039 * t33 - 4.2887030025 * t16 - q[2] * t96 - t127 - t95) * c2 - ((2.839335 * t20 + 6.47 * t105 + c4 * t124 - s4 * t125) * q[2] + 0.0091675228 * t53 + 0.022662 * t56 + 0.1337 * (t130 - t97) + 4.2887030025 * (t11 - t17) + c4 * t128 + s4 * t126 - 0.00536544 * (t41 + t55) - 0.0088675228 * t46 - 2.839335 * t105 - t88) * s2;
+  dtau_dq[2] = -((0.215274 * c4 * t133 + 0.865039 * t30 + 6.47 * (0.4388462132921175 - q[2]) * t25 + s4 * t134 + t96) * s2 + (0.865039 * t24 + t135) * c2);
+  dtau_dq[3] = -(((c4 * t144 - s4 * t146 - t94) * q[2] + (t147 - t92) * s4 + (t149 + t91) * c4 - 0.1337 * t145) * s2 + (0.1337 * t150 + t148) * c2);
+  dtau_dq[4] = (0.1337 * t156 - c4 * t153 - s4 * t157) * s2 + 0.215274 * t72 * t99 + t155 * t98 - c2 * t158;
   dtau_dq[5] = 0.0;
   dtau_dq[6] = 0.0;
-  dtau_dq[7] = q[2] * t141 + s4 * t140 + t1 * t19 + t106 * t2 + t2 * t22 + t2 * t36 - 2.839335 * t108 - c4 * t138 - t2 * t35;
-  dtau_dq[8] = q[2] * t143 + s4 * t146 + t100 + t33 - c4 * t148;
-  dtau_dq[9] = q[2] * t174 + s4 * t173 + t101 + t102 - c4 * t171;
-  dtau_dq[10] = q[2] * t189 + s4 * t183 - c4 * t187;
+  dtau_dq[7] = q[2] * t129 + s4 * t128 - ((0.0576385005 * qd[1] - t34) * c2 + 8.5747397827 * (0.49984453042497107 - s2 * s2) * qd[0]) * qd[0] - 2.839335 * t103 - c4 * t126;
+  dtau_dq[8] = 0.215274 * s4 * t133 + t97 - 6.47 * (0.4388462132921175 - q[2]) * t24 - c4 * t134;
+  dtau_dq[9] = q[2] * t150 + s4 * t149 + t95 - c4 * t147;
+  dtau_dq[10] = (0.215274 * q[2] * t72 - t157) * c4 + (q[2] * t155 + t153) * s4;
   dtau_dq[11] = 0.0;
   dtau_dq[12] = 0.0;
-  dtau_dq[13] = t142;
-  dtau_dq[14] = t144;
-  dtau_dq[15] = -t169;
-  dtau_dq[16] = -t186;
+  dtau_dq[13] = t130;
+  dtau_dq[14] = 6.47 * t30;
+  dtau_dq[15] = -t145;
+  dtau_dq[16] = -t156;
   dtau_dq[17] = 0.0;
   dtau_dq[18] = 0.0;
-  dtau_dq[19] = -t139;
-  dtau_dq[20] = -t149;
-  dtau_dq[21] = -t172;
-  dtau_dq[22] = -t188;
+  dtau_dq[19] = -t127;
+  dtau_dq[20] = -t135;
+  dtau_dq[21] = -t148;
+  dtau_dq[22] = -t158;
   dtau_dq[23] = 0.0;
   dtau_dq[24] = 0.0;
-  dtau_dq[25] = t134;
-  dtau_dq[26] = t146;
-  dtau_dq[27] = t166;
-  dtau_dq[28] = t183;
+  dtau_dq[25] = t122;
+  dtau_dq[26] = 0.215274 * t133;
+  dtau_dq[27] = t142;
+  dtau_dq[28] = t153;
   dtau_dq[29] = 0.0;
   dtau_dq[30] = 0.0;
-  dtau_dq[31] = t132;
+  dtau_dq[31] = 3e-04 * t116;
   dtau_dq[32] = 0.0;
-  dtau_dq[33] = t164;
-  dtau_dq[34] = t181;
+  dtau_dq[33] = 3e-04 * t137;
+  dtau_dq[34] = 3e-04 * t70;
   dtau_dq[35] = 0.0;
-  dtau_dqd[0] = 0.5 - ((2.839335 * t195 + 6.47 * t200 + c4 * t228 - s4 * t229) * q[2] + 0.1337 * t234 + 4.2860367802 * t190 + c2 * t20 + c4 * t232 + qd[1] * t202 + s4 * t230 - 2.839335 * t200 - c2 * t21) * s2 - (0.0026662223 * t191 + 0.1337 * t233 + qd[1] * t197 + qd[1] * t201 + s2 * t21 + t231 - s2 * t20) * c2;
-  dtau_dqd[1] = -(((2.839335 * t237 + 6.47 * t238 + c4 * t262 - s4 * t263) * q[2] + 0.1337 * t268 + c4 * t266 + s4 * t264 + t106 + t22 + t36 - 2.839335 * t238 - 4.3047030025 * t2 - t35) * s2 + (0.1337 * t267 + t19 + t265 - 4.3047030025 * t1) * c2);
-  dtau_dqd[2] = (2.839335 * t236 - 6.47 * q[2] * t236 - c4 * t271 - s4 * t273) * s2 - (0.1337 * t269 + t274) * c2;
-  dtau_dqd[3] = -(((c4 * t287 - s4 * t289) * q[2] + c4 * t292 + s4 * t291 - 0.1337 * t288) * s2 + (0.1337 * t293 + t290) * c2);
-  dtau_dqd[4] = -(((c4 * t299 - s4 * t294) * q[2] + c4 * t296 + s4 * t301 - 0.1337 * t300) * s2 + (0.1337 * t303 + t302) * c2);
-  dtau_dqd[5] = -((c4 * t307 + s4 * t308) * s2 + c2 * t309);
-  dtau_dqd[6] = c2 * t19 + c2 * t34 + q[2] * t233 + s2 * t22 + s2 * t36 + s4 * t232 + t197 * t2 + t2 * t201 - 2.839335 * t198 - c4 * t230 - t1 * t202;
-  dtau_dqd[7] = 0.5 + q[2] * t267 + s4 * t266 - 2.839335 * t103 - c4 * t264;
-  dtau_dqd[8] = q[2] * t269 + s4 * t271 - c4 * t273 - t240;
-  dtau_dqd[9] = q[2] * t293 + s4 * t292 - c4 * t291;
-  dtau_dqd[10] = q[2] * t303 + s4 * t296 - c4 * t301;
-  dtau_dqd[11] = s4 * t307 - c4 * t308;
-  dtau_dqd[12] = t234;
-  dtau_dqd[13] = t268;
+  dtau_dqd[0] = 0.5 - ((5.67867 * c2 * qd[1] + 6.47 * t163 + c4 * t178 - s4 * t179) * q[2] + 0.1337 * t184 + c4 * t182 + s4 * t180 - 2.839335 * t163 - 4.2887030025 * (0.013439611105362384 * t12 + 0.23317072770417377 * t28 + qd[1]) * c2) * s2 - (0.1337 * t183 + 4.2887030025 * (0.013439611105362384 * t12 + 0.23317072770417377 * t28 - qd[1]) * s2 + t181) * c2;
+  dtau_dqd[1] = -(((5.67867 * t12 + 6.47 * t185 + c4 * t198 - s4 * t199) * q[2] + 0.1337 * t204 + c4 * t202 + s4 * t200 + t34 - 0.0576385005 * qd[1] - 2.839335 * t185 - 8.5907397827 * t12) * s2 + (0.016 * t8 + 0.1337 * t203 + t201) * c2);
+  dtau_dqd[2] = -((1.730078 * qd[1] + t207) * c2 + 12.94 * ((0.4388462132921175 - q[2]) * t8 + 0.01663632148377125 * (c4 * t205 - s4 * t206) * c5) * s2);
+  dtau_dqd[3] = -(((c4 * t214 - s4 * t217) * q[2] + c4 * t219 + s4 * t218 - 0.1337 * t216) * s2 + (0.1337 * t220 + t215) * c2);
+  dtau_dqd[4] = (0.0575642676 * t60 - s4 * t222) * s2 - 0.430548 * (t61 * t98 - t65 * t99) - c2 * t223;
+  dtau_dqd[5] = t100 * t224 - t225 * t7;
+  dtau_dqd[6] = s4 * t182 - (0.0576385005 * qd[1] + 8.5747397827 * t12 - t34) * s2 - (2.839335 * t159 - t183) * q[2] - c4 * t180;
+  dtau_dqd[7] = 0.5 + q[2] * t203 + s4 * t202 - 5.67867 * qd[2] - c4 * t200;
+  dtau_dqd[8] = 0.215274 * (c4 * t206 + s4 * t205) * c5 - 12.94 * (0.4388462132921175 - q[2]) * qd[1];
+  dtau_dqd[9] = q[2] * t220 + s4 * t219 - c4 * t218;
+  dtau_dqd[10] = 0.430548 * (c4 * t65 - s4 * t61) * q[2] - c4 * t222;
+  dtau_dqd[11] = s4 * t225 - c4 * c5 * t224;
+  dtau_dqd[12] = t184;
+  dtau_dqd[13] = t204;
   dtau_dqd[14] = 2.0;
-  dtau_dqd[15] = -t288;
-  dtau_dqd[16] = -t300;
+  dtau_dqd[15] = -t216;
+  dtau_dqd[16] = -0.430548 * t60;
   dtau_dqd[17] = 0.0;
-  dtau_dqd[18] = -t231;
-  dtau_dqd[19] = -t265;
-  dtau_dqd[20] = -t274;
-  dtau_dqd[21] = 0.1 - t290;
-  dtau_dqd[22] = -t302;
-  dtau_dqd[23] = -t309;
-  dtau_dqd[24] = t226;
-  dtau_dqd[25] = t260;
-  dtau_dqd[26] = t271;
-  dtau_dqd[27] = t285;
-  dtau_dqd[28] = 0.1 + t296;
-  dtau_dqd[29] = t307;
-  dtau_dqd[30] = t224;
-  dtau_dqd[31] = t258;
+  dtau_dqd[18] = -t181;
+  dtau_dqd[19] = -t201;
+  dtau_dqd[20] = -t207;
+  dtau_dqd[21] = 0.1 - t215;
+  dtau_dqd[22] = -t223;
+  dtau_dqd[23] = -s5 * t224;
+  dtau_dqd[24] = t176;
+  dtau_dqd[25] = t196;
+  dtau_dqd[26] = 0.215274 * c5 * t205;
+  dtau_dqd[27] = t212;
+  dtau_dqd[28] = 0.1;
+  dtau_dqd[29] = t225;
+  dtau_dqd[30] = 3e-04 * t171;
+  dtau_dqd[31] = 3e-04 * t191;
   dtau_dqd[32] = 0.0;
-  dtau_dqd[33] = t283;
-  dtau_dqd[34] = t180;
+  dtau_dqd[33] = 3e-04 * s5 * t208;
+  dtau_dqd[34] = 3e-04 * t62;
   dtau_dqd[35] = 0.05;
 }
 
-// d tau / dq and d tau / dqd, row-major, (i, j) = d tau_i / d x_j, friction included (viscous on the diagonal, Coulomb 0 away from qd = 0): the improved Newton-Euler on dual numbers
-// ops: 861 mul, 609 add, 0 div, 4 sin, 4 cos
+// d tau / dq and d tau / dqd, row-major, (i, j) = d tau_i / d x_j, friction included (viscous on the diagonal, Coulomb 0 away from qd = 0): the analytical derivatives of the improved Newton-Euler in link frames (Carpentier & Mansard 2018)
+// ops: 820 mul, 556 add, 0 div, 4 sin, 4 cos
 extern "C" void stanford_inverse_dynamics_derivatives_f(const float q[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT dtau_dq /* [36] */, float* DYNGEN_RESTRICT dtau_dqd /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -592,448 +493,349 @@ extern "C" void stanford_inverse_dynamics_derivatives_f(const float q[6], const 
   const float s6 = std::sin(q[5]);
   const float c6 = std::cos(q[5]);
   // ---- link 2, forward, V.1-V.8 ----
-  const float t1 = -qd[0] * s2;
-  const float t2 = c2 * qd[0];
-  const float t3 = -qd[0] * qd[1];
-  const float t4 = c2 * t3 - qdd[0] * s2;
-  const float t5 = c2 * qdd[0] + s2 * t3;
-  const float t6 = t2 * t2;
-  const float t7 = qd[1] * qd[1];
-  const float t8 = t1 * t1;
-  const float t9 = qd[1] * t1;
-  const float t10 = t5 + t9;
-  const float t11 = t1 * t2;
-  const float t12 = t9 - t5;
-  const float t13 = qd[1] * t2;
-  const float t14 = t13 + t4;
-  const float t15 = qdd[1] + t11;
-  const float t16 = t13 - t4;
-  const float t17 = 0.154f * t12 - 9.80665f * s2;
-  const float t18 = 0.154f * t14 + 9.80665f * c2;
-  const float t19 = 4.288703f * t1;
-  const float t20 = -0.0576385f * t2;
-  const float t21 = 4.304703f * qd[1] + t20;
-  const float t22 = -0.0576385f * qd[1];
-  const float t23 = t1 * t21;
-  const float t24 = t2 * t21;
+  const float t1 = qd[1] * s4;
+  const float t2 = c4 * qd[1];
+  const float t3 = q[2] * qd[1];
+  const float t4 = s2 * s4;
+  const float t5 = c2 * s4;
+  const float t6 = c2 * c4;
+  const float t7 = c4 * s2;
+  const float t8 = qd[0] * s2;
+  const float t9 = s4 * t8;
+  const float t10 = c4 * t8;
+  const float t11 = qd[1] * t8;
+  const float t12 = c2 * qd[0];
+  const float t13 = s4 * t12;
+  const float t14 = qd[1] * t12;
+  const float t15 = c4 * t12;
+  const float t16 = -(qdd[0] * s2 + t14);
+  const float t17 = c2 * qdd[0] - t11;
+  const float t18 = t12 * t12;
+  const float t19 = t8 * t8;
+  const float t20 = t17 - t11;
+  const float t21 = -t12 * t8;
+  const float t22 = -(t11 + t17);
+  const float t23 = t14 + t16;
+  const float t24 = qdd[1] + t21;
+  const float t25 = t14 - t16;
+  const float t26 = 0.154f * t22 - 9.80665f * s2;
+  const float t27 = 0.154f * t23 + 9.80665f * c2;
+  const float t28 = 4.304703f * qd[1] - 0.0576385f * t12;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t25 = t6 + t7 + t8;
-  const float t26 = t6 - t25;
-  const float t27 = -0.0203f * t12;
-  const float t28 = -0.0203f * t14;
-  const float t29 = 0.154f * (t6 + t8) + 2.0f * qd[2] * t1 - 0.0203f * (t25 - t7) - q[2] * t16;
-  const float t30 = 2.0f * qd[1] * qd[2] + q[2] * t15 + t17 + t27;
-  const float t31 = q[2] * t26 + qdd[2] + t18 + t28;
-  const float t32 = 2.839335f * t16;
-  const float t33 = -2.839335f * t15;
-  const float t34 = -0.0026662224f * t1;
-  const float t35 = -0.0026662224f * t2;
-  const float t36 = t35 - t22;
-  const float t37 = t1 * t20;
-  const float t38 = -qd[1] * t34;
-  const float t39 = t2 * t20;
-  const float t40 = -0.0026662224f * t4;
-  const float t41 = -0.0026662224f * t5;
+  const float t29 = qd[1] * qd[1] + t18 + t19;
+  const float t30 = t18 - t29;
+  const float t31 = 0.0203f * (qd[1] * qd[1] - t29) + 0.154f * (t18 + t19) - 2.0f * qd[2] * t8 - q[2] * t25;
+  const float t32 = 2.0f * qd[1] * qd[2] + q[2] * t24 + t26 - 0.0203f * t22;
+  const float t33 = q[2] * t30 + qdd[2] + t27 - 0.0203f * t23;
+  const float t34 = 0.0576385f * qd[1] - 0.0026662224f * t12;
+  const float t35 = -0.0576385f * (0.046257664f * qd[1] + t12) * t8;
+  const float t36 = -0.0576385f * t12 * t12;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t42 = qd[3] + t2;
-  const float t43 = s4 * t1 - c4 * qd[1];
-  const float t44 = c4 * t1 + qd[1] * s4;
-  const float t45 = qd[3] * t1 - qdd[1];
-  const float t46 = qd[1] * qd[3] + t4;
-  const float t47 = qdd[3] + t5;
-  const float t48 = c4 * t45 + s4 * t46;
-  const float t49 = c4 * t46 - s4 * t45;
-  const float t50 = t43 * t43;
-  const float t51 = t43 * t44;
-  const float t52 = c4 * t29 + s4 * t30;
-  const float t53 = c4 * t30 - s4 * t29;
-  const float t54 = 0.008867523f * t43;
-  const float t55 = 0.00536544f * t44 - 0.009167523f * t42;
-  const float t56 = -0.00536544f * t42;
-  const float t57 = t43 * t55;
-  const float t58 = t44 * t55;
+  const float t37 = qd[3] + t12;
+  const float t38 = s2 * t37;
+  const float t39 = c2 * t37;
+  const float t40 = -(t2 + t9);
+  const float t41 = t37 * t40;
+  const float t42 = s2 * t40;
+  const float t43 = s4 * t40;
+  const float t44 = c4 * t40;
+  const float t45 = t1 - t10;
+  const float t46 = t40 * t45;
+  const float t47 = t37 * t45;
+  const float t48 = s4 * t45;
+  const float t49 = c5 * t45;
+  const float t50 = s5 * t45;
+  const float t51 = -(qd[3] * t8 + qdd[1]);
+  const float t52 = qd[1] * qd[3] + t16;
+  const float t53 = qdd[3] + t17;
+  const float t54 = c4 * t51 + s4 * t52;
+  const float t55 = c4 * t52 - s4 * t51;
+  const float t56 = c4 * t31 + s4 * t32;
+  const float t57 = c4 * t32 - s4 * t31;
+  const float t58 = 0.00536544f * t45 - 0.009167523f * t37;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t59 = qd[4] + t44;
-  const float t60 = c5 * t43 - s5 * t42;
-  const float t61 = c5 * t42 + s5 * t43;
-  const float t62 = t48 - qd[4] * t42;
-  const float t63 = -(qd[4] * t43 + t47);
-  const float t64 = qdd[4] + t49;
-  const float t65 = c5 * t62 + s5 * t63;
-  const float t66 = s5 * t62 - c5 * t63;
-  const float t67 = t60 * t60;
-  const float t68 = t60 * t61;
-  const float t69 = 0.215274f * (t64 + t68);
-  const float t70 = -(0.215274f * (t59 * t59 + t67));
-  const float t71 = 0.10248554f * t60;
-  const float t72 = 0.10268553f * t59 - 0.000106974f * t61;
-  const float t73 = -0.000106974f * t59;
-  const float t74 = t60 * t72;
-  const float t75 = t61 * t72;
+  const float t59 = qd[4] + t45;
+  const float t60 = c5 * t59;
+  const float t61 = s5 * t59;
+  const float t62 = c5 * t40 - s5 * t37;
+  const float t63 = s5 * t62;
+  const float t64 = c5 * t62;
+  const float t65 = c5 * t37 + s5 * t40;
+  const float t66 = c5 * t65;
+  const float t67 = t54 - qd[4] * t37;
+  const float t68 = -(qd[4] * t40 + t53);
+  const float t69 = qdd[4] + t55;
+  const float t70 = c5 * t67 + s5 * t68;
+  const float t71 = s5 * t67 - c5 * t68;
+  const float t72 = t59 * t62 + t71;
+  const float t73 = t62 * t65 + t69;
+  const float t74 = -(t59 * t59 + t62 * t62);
+  const float t75 = 0.10268553f * t59 - 0.000106974f * t65;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t76 = c6 * t60 + s6 * t59;
-  const float t77 = c6 * t59 - s6 * t60;
-  const float t78 = 3e-04f * (qd[5] + t61);
-  const float t79 = t76 * t78;
-  const float t80 = t77 * t78;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t81 = 0.10248554f * t65 + c6 * t80 + s6 * t79 + t59 * t73 - 0.215274f * t53 - t75;
-  const float t82 = 3e-04f * (qdd[5] + t66) + t74 - 0.000106974f * t64 - t59 * t71;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t83 = s5 * t70;
-  const float t84 = c5 * t69;
-  const float t85 = -c5 * t70;
-  const float t86 = s5 * t69;
-  const float t87 = 0.022662f * (t47 - t51) + t83 + t84;
-  const float t88 = 0.022662f * (t42 * t42 + t50) + 0.215274f * (t59 * t61 - t65);
-  const float t89 = s5 * t82;
-  const float t90 = c5 * t81;
-  const float t91 = -c5 * t82;
-  const float t92 = s5 * t81;
-  const float t93 = 0.008867523f * t48 + t89 + t90 - 0.022662f * t31 - t42 * t56 - t58;
-  const float t94 = 0.10268553f * t64 + 0.215274f * (c5 * t52 - s5 * t31) + s6 * t80 + t42 * t54 + t57 + t61 * t71 - 0.000106974f * t66 - 0.00536544f * t47 - c6 * t79 - t60 * t73;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t95 = -s4 * t88;
-  const float t96 = c4 * t87;
-  const float t97 = c4 * t88;
-  const float t98 = s4 * t87;
-  const float t99 = 6.47f * t29 + t32 + t95 + t96;
-  const float t100 = 6.47f * t30 + t33 + t97 + t98;
-  const float t101 = c4 * t94;
-  const float t102 = s4 * t93;
-  const float t103 = 2.0f * qd[2];
-  // ---- link 2, forward, V.1-V.8 ----
-  const float t104 = 2.0f * t11;
-  const float t105 = t8 - t6;
-  const float t106 = -4.288703f * t2;
-  // ---- link 3, forward, V.1-V.8 ----
-  const float t107 = -(2.0f * qd[2] * t2 + q[2] * t10);
-  const float t108 = q[2] * t105 - t18 - t28;
-  const float t109 = q[2] * t104 + t17 + t27;
-  // ---- link 4, forward, V.1-V.8 ----
-  const float t110 = -s4 * t2;
-  const float t111 = -c4 * t2;
-  const float t112 = -qd[3] * t2;
-  const float t113 = c4 * t112 - s4 * t5;
-  const float t114 = -(c4 * t5 + s4 * t112);
-  const float t115 = c4 * t107 + s4 * t108;
-  const float t116 = 0.008867523f * t110;
-  const float t117 = -0.009167523f * t1;
-  const float t118 = 0.00536544f * t111 + t117;
-  const float t119 = -0.00536544f * t1;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t120 = c5 * t110 - s5 * t1;
-  const float t121 = c5 * t1 + s5 * t110;
-  const float t122 = t113 - qd[4] * t1;
-  const float t123 = -(qd[4] * t110 + t4);
-  const float t124 = c5 * t122 + s5 * t123;
-  const float t125 = s5 * t122 - c5 * t123;
-  const float t126 = 0.215274f * (t114 + t120 * t61 + t121 * t60);
-  const float t127 = -(0.430548f * (t111 * t59 + t120 * t60));
-  const float t128 = 0.10248554f * t120;
-  const float t129 = 0.10268553f * t111 - 0.000106974f * t121;
-  const float t130 = -0.000106974f * t111;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t131 = 3e-04f * t121;
-  const float t132 = 3e-04f * t125;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t133 = 0.10248554f * t124 + c6 * t131 * t77 + s6 * t131 * t76 + t111 * t73 + t111 * t78 + t130 * t59 - 0.215274f * (c4 * t108 - s4 * t107) - t121 * t72 - t129 * t61;
-  const float t134 = 0.10268553f * t114 + 0.215274f * (c5 * t115 - s5 * t109) + s6 * t131 * t77 + t121 * t71 + t128 * t61 - 0.000106974f * t125 - c6 * t131 * t76 - t120 * t73 - t120 * t78 - t130 * t60;
-  const float t135 = t120 * t72 + t129 * t60 + t132 - 0.000106974f * t114 - t111 * t71 - t128 * t59;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t136 = c5 * t126 + s5 * t127 - 0.022662f * (t110 * t44 + t111 * t43 - t4);
-  const float t137 = 0.045324f * (t1 * t42 + t110 * t43) + 0.215274f * (t111 * t61 + t121 * t59 - t124);
-  const float t138 = 0.008867523f * t113 + c5 * t133 + s5 * t135 - 0.022662f * t109 - t1 * t56 - t111 * t55 - t118 * t44 - t119 * t42;
-  const float t139 = 0.00536544f * t114 + s5 * t133 + t111 * t54 + t116 * t44 - 0.009167523f * t4 - 0.022662f * t115 - c5 * t135 - t110 * t56 - t119 * t43;
-  const float t140 = t1 * t54 + t110 * t55 + t116 * t42 + t118 * t43 + t134 - 0.00536544f * t4;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t141 = 6.47f * t108 + c4 * t137 + s4 * t136 - 2.839335f * t105;
-  const float t142 = 6.47f * t109 + c5 * t127 - 0.022662f * (t1 * t44 + t111 * t42 + t113) - 2.839335f * t104 - s5 * t126;
-  // ---- link 3, forward, V.1-V.8 ----
-  const float t143 = 6.47f * t15;
-  const float t144 = 6.47f * t26;
-  // ---- link 4, forward, V.1-V.8 ----
-  const float t145 = s4 * t15 - c4 * t16;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t146 = 0.215274f * (c5 * t145 - s5 * t26);
-  const float t147 = 0.215274f * (c4 * t15 + s4 * t16);
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t148 = -(0.022662f * t26 + c5 * t147);
-  const float t149 = -(0.022662f * t145 + s5 * t147);
-  // ---- link 4, forward, V.1-V.8 ----
-  const float t150 = 0.008867523f * t44;
-  const float t151 = -0.00536544f * t43;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t152 = c5 * t44;
-  const float t153 = s5 * t44;
-  const float t154 = qd[4] * t44;
-  const float t155 = c5 * t49 - s5 * t154;
-  const float t156 = c5 * t154 + s5 * t49;
-  const float t157 = 0.215274f * (t152 * t61 + t153 * t60 - t48);
-  const float t158 = -(0.430548f * (t152 * t60 - t43 * t59));
-  const float t159 = 0.10248554f * t152;
-  const float t160 = -0.10268553f * t43;
-  const float t161 = t160 - 0.000106974f * t153;
-  const float t162 = 0.000106974f * t43;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t163 = 3e-04f * t153;
-  const float t164 = 3e-04f * t156;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t165 = 0.10248554f * t155 + 0.215274f * t52 + c6 * t163 * t77 + s6 * t163 * t76 + t162 * t59 - t153 * t72 - t161 * t61 - t43 * t73 - t43 * t78;
-  const float t166 = 0.215274f * c5 * t53 + s6 * t163 * t77 + t153 * t71 + t159 * t61 - 0.000106974f * t156 - 0.10268553f * t48 - c6 * t163 * t76 - t152 * t73 - t152 * t78 - t162 * t60;
-  const float t167 = 0.000106974f * t48 + t152 * t72 + t161 * t60 + t164 + t43 * t71 - t159 * t59;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t168 = c5 * t157 + s5 * t158 - 0.022662f * (t44 * t44 - t50);
-  const float t169 = s5 * t157 - 0.022662f * (t42 * t43 - t49) - c5 * t158;
-  const float t170 = 0.045324f * t51 + 0.215274f * (t153 * t59 - t155 - t43 * t61);
-  const float t171 = 0.008867523f * t49 + c5 * t165 + s5 * t167 + t57 - t151 * t44;
-  const float t172 = s5 * t165 + t150 * t44 - 0.00536544f * t48 - 0.022662f * t53 - c5 * t167 - t43 * t54 - t44 * t56;
-  const float t173 = t150 * t42 + t151 * t43 + t166 + t58;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t174 = c4 * t170 + s4 * t168 + t95 + t96;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t175 = -(0.215274f * (t61 * t61 - t67));
-  const float t176 = 0.215274f * (t59 * t60 + t66);
-  const float t177 = 0.430548f * t68;
-  const float t178 = -0.10248554f * t61;
-  const float t179 = -0.000106974f * t60;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t180 = 3e-04f * t60;
-  const float t181 = 3e-04f * t65;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t182 = c6 * t180 * t77 + s6 * t180 * t76 - 0.10248554f * t66 - t179 * t61 - t74;
-  const float t183 = s6 * t180 * t77 + t178 * t61 + t60 * t71 + t61 * t73 + t61 * t78 - 0.000106974f * t65 - 0.215274f * (c5 * t31 + s5 * t52) - c6 * t180 * t76;
-  const float t184 = t179 * t60 + t181 - t178 * t59 - t75;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t185 = c5 * t175 + s5 * t177 - t85 - t86;
-  const float t186 = s5 * t175 + t83 + t84 - c5 * t177;
-  const float t187 = c5 * t182 + s5 * t184 - t91 - t92;
-  const float t188 = s5 * t182 + t89 + t90 - c5 * t184;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t189 = c4 * t176 + s4 * t185;
-  // ---- link 2, forward, V.1-V.8 ----
-  const float t190 = -c2 * qd[1];
-  const float t191 = -qd[1] * s2;
-  const float t192 = 2.0f * c2 * t2;
-  const float t193 = t192 - 2.0f * s2 * t1;
-  const float t194 = c2 * t1 - s2 * t2;
-  const float t195 = -2.0f * t190;
-  const float t196 = t192 - t193;
-  const float t197 = -4.288703f * s2;
-  // ---- link 3, forward, V.1-V.8 ----
-  const float t198 = q[2] * t194;
-  const float t199 = q[2] * t196;
-  const float t200 = 0.1337f * t193 - 2.0f * qd[2] * s2 - q[2] * t195;
-  const float t201 = 0.0026662224f * s2;
-  const float t202 = -0.0026662224f * c2;
-  // ---- link 4, forward, V.1-V.8 ----
-  const float t203 = -s2 * s4;
-  const float t204 = -c4 * s2;
-  const float t205 = -qd[3] * s2;
-  const float t206 = c4 * t205 + s4 * t190;
-  const float t207 = c4 * t190 - s4 * t205;
-  const float t208 = c4 * t200 + s4 * t198;
-  const float t209 = 0.008867523f * t203;
-  const float t210 = 0.00536544f * t204 - 0.009167523f * c2;
-  const float t211 = -0.00536544f * c2;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t212 = c5 * t203 - c2 * s5;
-  const float t213 = c2 * c5 + s5 * t203;
-  const float t214 = t206 - c2 * qd[4];
-  const float t215 = -(qd[4] * t203 + t191);
-  const float t216 = c5 * t214 + s5 * t215;
-  const float t217 = s5 * t214 - c5 * t215;
-  const float t218 = 0.215274f * (t207 + t212 * t61 + t213 * t60);
-  const float t219 = -(0.430548f * (t204 * t59 + t212 * t60));
-  const float t220 = 0.10248554f * t212;
-  const float t221 = 0.10268553f * t204 - 0.000106974f * t213;
-  const float t222 = -0.000106974f * t204;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t223 = 3e-04f * t213;
-  const float t224 = 3e-04f * t217;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t225 = 0.10248554f * t216 + c6 * t223 * t77 + s6 * t223 * t76 + t204 * t73 + t204 * t78 + t222 * t59 - 0.215274f * (c4 * t198 - s4 * t200) - t213 * t72 - t221 * t61;
-  const float t226 = 0.10268553f * t207 + 0.215274f * (c5 * t208 - s5 * t199) + s6 * t223 * t77 + t213 * t71 + t220 * t61 - 0.000106974f * t217 - c6 * t223 * t76 - t212 * t73 - t212 * t78 - t222 * t60;
-  const float t227 = t212 * t72 + t221 * t60 + t224 - 0.000106974f * t207 - t204 * t71 - t220 * t59;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t228 = 0.022662f * (t191 - t203 * t44 - t204 * t43) + c5 * t218 + s5 * t219;
-  const float t229 = 0.045324f * (c2 * t42 + t203 * t43) + 0.215274f * (t204 * t61 + t213 * t59 - t216);
-  const float t230 = 0.008867523f * t206 + c5 * t225 + s5 * t227 - 0.022662f * t199 - c2 * t56 - t204 * t55 - t210 * t44 - t211 * t42;
-  const float t231 = 0.00536544f * t207 + s5 * t225 + t204 * t54 + t209 * t44 - 0.009167523f * t191 - 0.022662f * t208 - c5 * t227 - t203 * t56 - t211 * t43;
-  const float t232 = c2 * t54 + t203 * t55 + t209 * t42 + t210 * t43 + t226 - 0.00536544f * t191;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t233 = 6.47f * t198 + c4 * t229 + s4 * t228 - 2.839335f * t194;
-  const float t234 = 6.47f * t199 + c5 * t219 - 0.022662f * (c2 * t44 + t204 * t42 + t206) - 2.839335f * t196 - s5 * t218;
-  // ---- link 2, forward, V.1-V.8 ----
-  const float t235 = 2.0f * qd[1];
-  const float t236 = 2.0f * t1;
-  const float t237 = 2.0f * t2;
-  // ---- link 3, forward, V.1-V.8 ----
-  const float t238 = -q[2] * t237;
-  const float t239 = -q[2] * t235;
-  const float t240 = 2.839335f * t235;
-  // ---- link 4, forward, V.1-V.8 ----
-  const float t241 = qd[3] - t2;
-  const float t242 = s4 * t241;
-  const float t243 = c4 * t241;
-  const float t244 = c4 * t238 + s4 * t103;
-  const float t245 = -0.008867523f * c4;
-  const float t246 = 0.00536544f * s4;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t247 = -c4 * c5;
-  const float t248 = -c4 * s5;
-  const float t249 = c4 * qd[4] - t1;
-  const float t250 = c5 * t242 + s5 * t249;
-  const float t251 = s5 * t242 - c5 * t249;
-  const float t252 = 0.215274f * (t243 + t247 * t61 + t248 * t60);
-  const float t253 = -(0.430548f * (s4 * t59 + t247 * t60));
-  const float t254 = 0.10248554f * t247;
-  const float t255 = 0.10268553f * s4 - 0.000106974f * t248;
-  const float t256 = -0.000106974f * s4;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t257 = 3e-04f * t248;
-  const float t258 = 3e-04f * t251;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t259 = 0.10248554f * t250 + c6 * t257 * t77 + s4 * t73 + s4 * t78 + s6 * t257 * t76 + t256 * t59 - 0.215274f * (c4 * t103 - s4 * t238) - t248 * t72 - t255 * t61;
-  const float t260 = 0.10268553f * t243 + 0.215274f * (c5 * t244 - s5 * t239) + s6 * t257 * t77 + t248 * t71 + t254 * t61 - 0.000106974f * t251 - c6 * t257 * t76 - t247 * t73 - t247 * t78 - t256 * t60;
-  const float t261 = t247 * t72 + t255 * t60 + t258 - 0.000106974f * t243 - s4 * t71 - t254 * t59;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t262 = 0.022662f * (c4 * t44 + t1 - s4 * t43) + c5 * t252 + s5 * t253;
-  const float t263 = 0.215274f * (s4 * t61 + t248 * t59 - t250) - 0.045324f * c4 * t43;
-  const float t264 = 0.008867523f * t242 + c5 * t259 + s5 * t261 - 0.022662f * t239 - s4 * t55 - t246 * t44;
-  const float t265 = 0.00536544f * t243 + c4 * t56 + s4 * t54 + s5 * t259 + t117 + t245 * t44 - 0.022662f * t244 - c5 * t261;
-  const float t266 = t119 + t245 * t42 + t246 * t43 + t260 - c4 * t55;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t267 = 6.47f * t103 + c4 * t263 + s4 * t262;
-  const float t268 = 6.47f * t239 + c5 * t253 + t240 - 0.022662f * (s4 * t42 + t242) - s5 * t252;
-  // ---- link 3, forward, V.1-V.8 ----
-  const float t269 = 6.47f * t235;
-  // ---- link 4, forward, V.1-V.8 ----
-  const float t270 = c4 * t236 + s4 * t235;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t271 = 0.215274f * c5 * t270;
-  const float t272 = 0.215274f * (c4 * t235 - s4 * t236);
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t273 = -c5 * t272;
-  const float t274 = -(0.022662f * t270 + s5 * t272);
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t275 = t44 - qd[4];
-  const float t276 = c5 * t275;
-  const float t277 = s5 * t275;
-  const float t278 = 0.215274f * (c5 * t60 - s5 * t61 - t43);
-  const float t279 = 0.430548f * s5 * t60;
-  const float t280 = -0.10248554f * s5;
-  const float t281 = -0.000106974f * c5;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t282 = 3e-04f * c5;
-  const float t283 = 3e-04f * t277;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t284 = 0.10248554f * t276 + c6 * t282 * t77 + s6 * t282 * t76 - c5 * t72 - t281 * t61;
-  const float t285 = c5 * t71 + s5 * t73 + s5 * t78 + s6 * t282 * t77 + t160 + t280 * t61 - 0.000106974f * t277 - c6 * t282 * t76;
-  const float t286 = t162 + t281 * t60 + t283 - s5 * t72 - t280 * t59;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t287 = c5 * t278 + s5 * t279;
-  const float t288 = 0.045324f * t44 + s5 * t278 - c5 * t279;
-  const float t289 = 0.045324f * t42 + 0.215274f * (c5 * t59 - t276);
-  const float t290 = s5 * t284 - c5 * t286;
-  const float t291 = 0.009167523f * t44 + c5 * t284 + s5 * t286 + t150 - 2.0f * t56;
-  const float t292 = t285 + t54 - 0.009167523f * t43;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t293 = c4 * t289 + s4 * t287;
-  // ---- link 5, forward, V.1-V.8 ----
-  const float t294 = 0.430548f * t61;
-  const float t295 = -0.430548f * t59;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t296 = 0.0f;
-  const float t297 = 2.0f * t73 + t178 + t78 - 0.10268553f * t61;
-  const float t298 = 0.10268553f * t60 + t180 - t71;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t299 = s5 * t295;
-  const float t300 = -c5 * t295;
-  const float t301 = c5 * t297 + s5 * t298;
-  const float t302 = s5 * t297 - c5 * t298;
-  // ---- link 3, backward, V.9-V.11 ----
-  const float t303 = c4 * t294 + s4 * t299;
-  // ---- link 6, forward, V.1-V.8 ----
-  const float t304 = 3e-04f * t76;
-  const float t305 = 3e-04f * t77;
-  // ---- link 5, backward, V.9-V.11 ----
-  const float t306 = c6 * t305 + s6 * t304;
-  const float t307 = s6 * t305 - c6 * t304;
-  // ---- link 4, backward, V.9-V.11 ----
-  const float t308 = c5 * t306;
-  const float t309 = s5 * t306;
+  const float t76 = qd[5] + t65;
+  const float t77 = c6 * t62 + s6 * t59;
+  const float t78 = s6 * t77;
+  const float t79 = c6 * t77;
+  const float t80 = c6 * t59 - s6 * t62;
+  // ---- link 5, backward, V.9-V.10 ----
+  const float t81 = s6 * t80;
+  const float t82 = c6 * t80;
+  const float t83 = 0.10248554f * t70 - 0.215274f * t57 - 3e-04f * (0.35658f * t59 - t76) * t59 - t65 * t75;
+  const float t84 = 3e-04f * (qdd[5] + t71) - (0.10248554f * t59 - t75) * t62 - 0.000106974f * t69;
+  // ---- link 4, backward, V.9-V.10 ----
+  const float t85 = 0.215274f * (c5 * t73 + s5 * t74);
+  const float t86 = -(0.215274f * (c5 * t74 - s5 * t73));
+  const float t87 = c5 * t83 + s5 * t84;
+  const float t88 = s5 * t83 - c5 * t84;
+  const float t89 = t85 - 0.022662f * (t46 - t53);
+  const float t90 = 0.022662f * (t37 * t37 + t40 * t40) + 0.215274f * (t59 * t65 - t70);
+  const float t91 = 0.00536544f * t37 * t37 + 0.008867523f * t54 + t87 - 0.022662f * t33 - t45 * t58;
+  const float t92 = (0.008867523f * t37 + t58) * t40 + 0.10248554f * (0.0010437961f * t59 + t65 - 0.0029272423f * t76) * t62 + 0.10268553f * t69 + 0.215274f * (c5 * t56 - s5 * t33) - 0.000106974f * t71 - 0.00536544f * t53;
+  // ---- link 3, backward, V.9-V.10 ----
+  const float t93 = c4 * t89 - s4 * t90;
+  const float t94 = c4 * t90 + s4 * t89;
+  const float t95 = c4 * t92 + s4 * t91;
+  const float t96 = 2.839335f * t25 + 6.47f * t31 + t93;
+  const float t97 = 6.47f * t32 + t94 - 2.839335f * t24;
+  // ---- link 1, backward, V.9-V.10 ----
+  const float t98 = -(0.1337f * t5 + q[2] * t7);
+  const float t99 = q[2] * t4 - 0.1337f * t6;
+  const float t100 = -(c2 * s5 + c5 * t4);
+  const float t101 = c2 * c5 - s5 * t4;
+  // ---- link 2, d / dq_k, forward ----
+  const float t102 = t19 - t18;
+  // ---- link 3, d / dq_k, forward ----
+  const float t103 = 0.0203f * t23 + q[2] * t102 - t27;
+  const float t104 = 2.0f * q[2] * t21 + t26 - 0.0203f * t22;
+  const float t105 = -(2.0f * qd[2] * t12 + q[2] * t20);
+  // ---- link 4, d / dq_k, forward ----
+  const float t106 = -(qd[3] * t15 + s4 * t17);
+  const float t107 = qd[3] * t13 - c4 * t17;
+  const float t108 = c4 * t105 + s4 * t103;
+  const float t109 = -0.008867523f * t13;
+  const float t110 = -0.009167523f * (0.58526605f * t6 - s2) * qd[0];
+  // ---- link 5, d / dq_k, forward ----
+  const float t111 = -(c5 * t5 - s2 * s5) * qd[0];
+  const float t112 = -(c5 * s2 + s5 * t5) * qd[0];
+  const float t113 = qd[4] * t8 + t106;
+  const float t114 = qd[4] * t13 - t16;
+  const float t115 = c5 * t113 + s5 * t114;
+  const float t116 = s5 * t113 - c5 * t114;
+  const float t117 = t107 + t111 * t65 + t112 * t62;
+  const float t118 = -(2.0f * (t111 * t62 - t15 * t59));
+  const float t119 = -(0.000106974f * t112 + 0.10268553f * t15);
+  const float t120 = 0.000106974f * t15;
+  // ---- link 5, d / dq_k, backward ----
+  const float t121 = 0.10248554f * t115 + 0.215274f * ((0.0013935729f * (0.35658f * t59 - t76) * t12 - t103) * c4 + s4 * t105) + t120 * t59 - 3e-04f * (3333.3333f * t75 - t78 - t82) * t112 - t119 * t65;
+  const float t122 = 0.10248554f * (0.0010437961f * t59 + t65 - 0.0029272423f * t76) * t111 + 0.10268553f * t107 + 0.215274f * (c5 * t108 - s5 * t104) + 3e-04f * (341.61844f * t62 + t81 - t79) * t112 - 0.000106974f * t116 - t120 * t62;
+  const float t123 = (0.10248554f * t15 + t119) * t62 + 3e-04f * t116 - (0.10248554f * t59 - t75) * t111 - 0.000106974f * t107;
+  // ---- link 4, d / dq_k, backward ----
+  const float t124 = 0.022662f * ((t44 + t48) * t12 + t16) + 0.215274f * (c5 * t117 + s5 * t118);
+  const float t125 = 0.215274f * (t112 * t59 - t115) - 0.045324f * (4.749669f * t6 * t65 + t38 + t40 * t5) * qd[0];
+  const float t126 = 0.008867523f * t106 + c5 * t121 + s5 * t123 - (0.01073088f * t38 - t58 * t6) * qd[0] - 0.022662f * t104 - t110 * t45;
+  const float t127 = s5 * t121 + t109 * t45 - 0.00536544f * ((1.6527112f * t40 * t6 + t37 * t5 + t42) * qd[0] - t107) - 0.009167523f * t16 - 0.022662f * t108 - c5 * t123;
+  const float t128 = t109 * t37 + t110 * t40 + t122 - (0.008867523f * t42 + t5 * t58) * qd[0] - 0.00536544f * t16;
+  // ---- link 3, d / dq_k, backward ----
+  const float t129 = 6.47f * t103 + c4 * t125 + s4 * t124 - 2.839335f * t102;
+  const float t130 = 0.022662f * ((s2 * t45 + t37 * t6) * qd[0] - t106) + 0.215274f * (c5 * t118 - s5 * t117) + 6.47f * t104 - 5.67867f * t21;
+  // ---- link 4, d / dq_k, forward ----
+  const float t131 = s4 * t24 - c4 * t25;
+  const float t132 = c4 * t24 + s4 * t25;
+  // ---- link 5, d / dq_k, forward ----
+  const float t133 = c5 * t131 - s5 * t30;
+  // ---- link 4, d / dq_k, backward ----
+  const float t134 = -(0.022662f * t30 + 0.215274f * c5 * t132);
+  const float t135 = -(0.022662f * t131 + 0.215274f * s5 * t132);
+  // ---- link 5, d / dq_k, forward ----
+  const float t136 = c5 * t55 - qd[4] * t50;
+  const float t137 = qd[4] * t49 + s5 * t55;
+  const float t138 = (t63 + t66) * t45 - t54;
+  const float t139 = 2.0f * (t40 * t59 - t45 * t64);
+  const float t140 = -(0.000106974f * t50 + 0.10268553f * t40);
+  // ---- link 5, d / dq_k, backward ----
+  const float t141 = 0.10248554f * t136 + 0.215274f * t56 + 3e-04f * ((0.71316f * t59 - t76) * t40 - (3333.3333f * t75 - t78 - t82) * t50) - t140 * t65;
+  const float t142 = 0.10248554f * ((0.0010437961f * t59 + t65 - 0.0029272423f * t76) * c5 + 0.0029272423f * (341.61844f * t62 + t81 - t79) * s5) * t45 + 0.215274f * c5 * t57 - 0.000106974f * (t137 + t40 * t62) - 0.10268553f * t54;
+  const float t143 = (0.10248554f * t40 + t140) * t62 + 0.000106974f * t54 + 3e-04f * t137 - (0.10248554f * t59 - t75) * t49;
+  // ---- link 4, d / dq_k, backward ----
+  const float t144 = 0.022662f * (t40 * t40 - t45 * t45) + 0.215274f * (c5 * t138 + s5 * t139);
+  const float t145 = -(0.022662f * (t41 - t55) + 0.215274f * (c5 * t139 - s5 * t138));
+  const float t146 = 0.215274f * ((0.21054098f * t45 - t65) * t40 + t50 * t59 - t136);
+  const float t147 = (0.00536544f * t45 + t58) * t40 + 0.008867523f * t55 + c5 * t141 + s5 * t143;
+  const float t148 = 0.00536544f * (t47 - t54) + s5 * t141 - 0.008867523f * (t40 * t40 - t45 * t45) - 0.022662f * t57 - c5 * t143;
+  const float t149 = (0.008867523f * t37 + t58) * t45 + t142 - 0.00536544f * t40 * t40;
+  // ---- link 3, d / dq_k, backward ----
+  const float t150 = c4 * t146 + s4 * t144 + t93;
+  // ---- link 5, d / dq_k, forward ----
+  const float t151 = t62 * t62 - t65 * t65;
+  // ---- link 5, d / dq_k, backward ----
+  const float t152 = 3e-04f * (0.35658f * t65 + t78 + t82 - 3333.3333f * t75) * t62 - 0.10248554f * t71;
+  const float t153 = 3e-04f * (341.61844f * t62 + t81 - t79) * t62 - 0.000106974f * t70 - 0.10248554f * (0.0010437961f * t59 + t65 - 0.0029272423f * t76) * t65 - 0.215274f * (c5 * t33 + s5 * t56);
+  const float t154 = (0.10248554f * t59 - t75) * t65 + 3e-04f * t70 - 0.000106974f * t62 * t62;
+  // ---- link 4, d / dq_k, backward ----
+  const float t155 = 0.215274f * c5 * t151 + 0.430548f * t63 * t65 - t86;
+  const float t156 = 0.215274f * s5 * t151 + t85 - 0.430548f * t64 * t65;
+  const float t157 = c5 * t152 + s5 * t154 - t88;
+  const float t158 = s5 * t152 + t87 - c5 * t154;
+  // ---- link 2, d / dqd_k, forward ----
+  const float t159 = -2.0f * s2 * t12;
+  const float t160 = q[2] * t159;
+  const float t161 = -2.0f * s2 * t8;
+  // ---- link 3, d / dqd_k, forward ----
+  const float t162 = q[2] * t161;
+  const float t163 = 0.2674f * qd[0] - 2.0f * (c2 * t3 + qd[2] * s2);
+  // ---- link 4, d / dqd_k, forward ----
+  const float t164 = -(qd[1] * t5 + qd[3] * t7);
+  const float t165 = qd[3] * t4 - qd[1] * t6;
+  const float t166 = c4 * t163 + s4 * t160;
+  const float t167 = -(0.00536544f * t7 + 0.009167523f * c2);
+  // ---- link 5, d / dqd_k, forward ----
+  const float t168 = t164 - c2 * qd[4];
+  const float t169 = (qd[1] + qd[4] * s4) * s2;
+  const float t170 = c5 * t168 + s5 * t169;
+  const float t171 = s5 * t168 - c5 * t169;
+  const float t172 = t100 * t65 + t101 * t62 + t165;
+  const float t173 = -(2.0f * (t100 * t62 - t59 * t7));
+  const float t174 = -(0.000106974f * t101 + 0.10268553f * t7);
+  // ---- link 5, d / dqd_k, backward ----
+  const float t175 = 0.10248554f * t170 + 0.215274f * ((0.0013935729f * (0.71316f * t59 - t76) * s2 - t160) * c4 + s4 * t163) - 3e-04f * (3333.3333f * t75 - t78 - t82) * t101 - t174 * t65;
+  const float t176 = 0.10248554f * (0.0010437961f * t59 + t65 - 0.0029272423f * t76) * t100 + 0.10268553f * t165 + 0.215274f * (c5 * t166 - s5 * t162) + 3e-04f * (341.61844f * t62 + t81 - t79) * t101 - 0.000106974f * (t171 + t62 * t7);
+  const float t177 = (0.10248554f * t7 + t174) * t62 + 3e-04f * t171 - (0.10248554f * t59 - t75) * t100 - 0.000106974f * t165;
+  // ---- link 4, d / dqd_k, backward ----
+  const float t178 = 0.215274f * (c5 * t172 + s5 * t173) - 0.022662f * (qd[1] - t44 - t48) * s2;
+  const float t179 = 0.045324f * (t39 - t4 * t40) + 0.215274f * (t101 * t59 - t170 - t65 * t7);
+  const float t180 = 0.008867523f * t164 + 0.01073088f * t39 + c5 * t175 + s5 * t177 + t58 * t7 - 0.022662f * t162 - t167 * t45;
+  const float t181 = 0.00536544f * (c2 * t40 + t165) + s5 * t175 - 0.008867523f * ((0.6050664f * t37 + t45) * s4 + t44 - 1.0338314f * qd[1]) * s2 - 0.022662f * t166 - c5 * t177;
+  const float t182 = (0.008867523f * c2 + t167) * t40 + t176 - ((0.008867523f * t37 + t58) * s4 - 0.00536544f * qd[1]) * s2;
+  // ---- link 3, d / dqd_k, backward ----
+  const float t183 = c4 * t179 + s4 * t178 - 6.47f * (0.4388462f - q[2]) * t159;
+  const float t184 = 0.215274f * (c5 * t173 - s5 * t172) - 0.022662f * (c2 * t45 + t164 - t37 * t7) - 6.47f * (0.4388462f - q[2]) * t161;
+  // ---- link 3, d / dqd_k, forward ----
+  const float t185 = -2.0f * q[2] * t12;
+  // ---- link 4, d / dqd_k, forward ----
+  const float t186 = qd[3] - t12;
+  const float t187 = s4 * t186;
+  const float t188 = 2.0f * qd[2] * s4 + c4 * t185;
+  // ---- link 5, d / dqd_k, forward ----
+  const float t189 = c4 * qd[4] + t8;
+  const float t190 = c5 * t187 + s5 * t189;
+  const float t191 = s5 * t187 - c5 * t189;
+  const float t192 = (t186 - t63 - t66) * c4;
+  const float t193 = 2.0f * (c4 * t64 - s4 * t59);
+  const float t194 = 0.000106974f * c4 * s5 + 0.10268553f * s4;
+  // ---- link 5, d / dqd_k, backward ----
+  const float t195 = 0.10248554f * t190 + 0.430548f * (0.00069678645f * (3333.3333f * t75 - t78 - t82) * s5 - qd[2]) * c4 - 0.215274f * (0.0009938404f * t59 - 0.0013935729f * t76 - t185) * s4 - t194 * t65;
+  const float t196 = 0.000106974f * (s4 * t62 - t191) + 0.215274f * c5 * t188 + 0.430548f * s5 * t3 - 0.10268553f * (0.002921541f * (341.61844f * t62 + t81 - t79) * s5 + 0.9980523f * (0.0010437961f * t59 + t65 - 0.0029272423f * t76) * c5 - t186) * c4;
+  const float t197 = ((0.10248554f * t59 - t75) * c5 - 0.000106974f * t186) * c4 + 3e-04f * t191 - (0.10248554f * s4 - t194) * t62;
+  // ---- link 4, d / dqd_k, backward ----
+  const float t198 = 0.022662f * (c4 * t45 - t43 - t8) + 0.215274f * (c5 * t192 + s5 * t193);
+  const float t199 = -(0.215274f * ((0.21054098f * t40 + t61) * c4 + t190 - s4 * t65));
+  const float t200 = 0.045324f * t3 + c5 * t195 + s5 * t197 - (0.00536544f * t45 + t58 - 0.008867523f * t186) * s4;
+  const float t201 = 0.008867523f * t43 + 0.009167523f * t8 + s5 * t195 - 0.00536544f * (1.6527112f * t45 + t37 - t186) * c4 - 0.022662f * t188 - c5 * t197;
+  const float t202 = 0.00536544f * (t43 + t8) + t196 - (0.008867523f * t37 + t58) * c4;
+  // ---- link 3, d / dqd_k, backward ----
+  const float t203 = 12.94f * qd[2] + c4 * t199 + s4 * t198;
+  const float t204 = 0.215274f * (c5 * t193 - s5 * t192) + 12.94f * (0.4388462f - q[2]) * qd[1] - 0.022662f * (t186 + t37) * s4;
+  // ---- link 4, d / dqd_k, forward ----
+  const float t205 = 2.0f * (t1 - t10);
+  const float t206 = 2.0f * (t2 + t9);
+  // ---- link 4, d / dqd_k, backward ----
+  const float t207 = -(0.022662f * t205 + 0.215274f * s5 * t206);
+  // ---- link 5, d / dqd_k, forward ----
+  const float t208 = t45 - qd[4];
+  const float t209 = t64 - s5 * t65 - t40;
+  const float t210 = 2.0f * t63;
+  // ---- link 5, d / dqd_k, backward ----
+  const float t211 = 3e-04f * (0.35658f * t65 + 341.61844f * t208 + t78 + t82 - 3333.3333f * t75) * c5;
+  const float t212 = 0.000106974f * (2.8044198f * t76 - 958.04156f * t65 - t208 - t59) * s5 + 3e-04f * (341.61844f * t62 + t81 - t79) * c5 - 0.10268553f * t40;
+  const float t213 = (0.10248554f * t59 + 3e-04f * t208 - t75) * s5 + 0.000106974f * (t40 - t64);
+  // ---- link 4, d / dqd_k, backward ----
+  const float t214 = 0.215274f * (c5 * t209 + s5 * t210);
+  const float t215 = s5 * t211 - c5 * t213;
+  const float t216 = 0.045324f * t45 - 0.215274f * (c5 * t210 - s5 * t209);
+  const float t217 = 0.045324f * t37 - 0.215274f * (t208 - t59) * c5;
+  const float t218 = 0.01073088f * t37 + 0.018035045f * t45 + c5 * t211 + s5 * t213;
+  const float t219 = t212 - 3e-04f * t40;
+  // ---- link 3, d / dqd_k, backward ----
+  const float t220 = c4 * t217 + s4 * t214;
+  // ---- link 5, d / dqd_k, backward ----
+  const float t221 = 3e-04f * t76 - 0.000213948f * t59 - 0.20517108f * t65;
+  // ---- link 4, d / dqd_k, backward ----
+  const float t222 = 5e-04f * t63 + c5 * t221;
+  const float t223 = s5 * t221 - 5e-04f * t64;
+  // ---- link 5, d / dqd_k, backward ----
+  const float t224 = 3e-04f * t59;
+  const float t225 = -3e-04f * t62;
   dtau_dq[0] = 0.0f;
-  dtau_dq[1] = (0.0030299095f * (t42 * t44 + t48) + 0.1337f * (t85 + t86) + 0.3796191f * t26 + 2.839335f * t29 + t24 - 0.865039f * t31 - 4.288703f * t4 - q[2] * t99 - qd[1] * t22 - qd[1] * t36 - t101 - t102 - t39 - t40) * c2 + (0.00536544f * t49 + 0.1337f * t100 + qd[1] * t19 + t37 + t44 * t54 + t91 + t92 - 0.009167523f * t47 - 0.022662f * t52 - t23 - t38 - t41 - t43 * t56) * s2 - ((2.839335f * t10 + 6.47f * t107 + c4 * t136 - s4 * t137) * q[2] + 0.1337f * t142 + c4 * t140 + s4 * t138 + t37 - 2.839335f * t107 - 4.288703f * t5 - t23 - t38 - t41) * s2 - (0.1337f * t141 + qd[1] * t106 + t139 + t24 - qd[1] * t35 - t39 - t40) * c2;
-  dtau_dq[2] = -((0.1337f * t143 + t149) * c2 + (0.1337f * t144 + c4 * t146 + s4 * t148 + t32 + t99 - 6.47f * q[2] * t16) * s2);
-  dtau_dq[3] = -(((c4 * t168 - s4 * t170 - t97 - t98) * q[2] + c4 * t173 + c4 * t93 + s4 * t171 - 0.1337f * t169 - s4 * t94) * s2 + (0.1337f * t174 + t172) * c2);
-  dtau_dq[4] = -(((c4 * t185 - s4 * t176) * q[2] + c4 * t183 + s4 * t187 - 0.1337f * t186) * s2 + (0.1337f * t189 + t188) * c2);
+  dtau_dq[1] = (0.0030299095f * (t47 + t54) + 0.3796191f * t30 + 2.839335f * t31 + 4.286037f * (0.013447971f * qd[1] + t12 - 0.23331578f * t34) * qd[1] - 0.1337f * (t129 - t86) - 0.865039f * t33 - 4.288703f * t16 - q[2] * t96 - t127 - t95) * c2 - ((2.839335f * t20 + 6.47f * t105 + c4 * t124 - s4 * t125) * q[2] + 0.009167523f * t53 + 0.022662f * t56 + 0.1337f * (t130 - t97) + 4.288703f * (t11 - t17) + c4 * t128 + s4 * t126 - 0.00536544f * (t41 + t55) - 0.008867523f * t46 - 2.839335f * t105 - t88) * s2;
+  dtau_dq[2] = -((0.215274f * c4 * t133 + 0.865039f * t30 + 6.47f * (0.4388462f - q[2]) * t25 + s4 * t134 + t96) * s2 + (0.865039f * t24 + t135) * c2);
+  dtau_dq[3] = -(((c4 * t144 - s4 * t146 - t94) * q[2] + (t147 - t92) * s4 + (t149 + t91) * c4 - 0.1337f * t145) * s2 + (0.1337f * t150 + t148) * c2);
+  dtau_dq[4] = (0.1337f * t156 - c4 * t153 - s4 * t157) * s2 + 0.215274f * t72 * t99 + t155 * t98 - c2 * t158;
   dtau_dq[5] = 0.0f;
   dtau_dq[6] = 0.0f;
-  dtau_dq[7] = q[2] * t141 + s4 * t140 + t1 * t19 + t106 * t2 + t2 * t22 + t2 * t36 - 2.839335f * t108 - c4 * t138 - t2 * t35;
-  dtau_dq[8] = q[2] * t143 + s4 * t146 + t100 + t33 - c4 * t148;
-  dtau_dq[9] = q[2] * t174 + s4 * t173 + t101 + t102 - c4 * t171;
-  dtau_dq[10] = q[2] * t189 + s4 * t183 - c4 * t187;
+  dtau_dq[7] = q[2] * t129 + s4 * t128 - ((0.0576385f * qd[1] - t34) * c2 + 8.574739f * (0.49984452f - s2 * s2) * qd[0]) * qd[0] - 2.839335f * t103 - c4 * t126;
+  dtau_dq[8] = 0.215274f * s4 * t133 + t97 - 6.47f * (0.4388462f - q[2]) * t24 - c4 * t134;
+  dtau_dq[9] = q[2] * t150 + s4 * t149 + t95 - c4 * t147;
+  dtau_dq[10] = (0.215274f * q[2] * t72 - t157) * c4 + (q[2] * t155 + t153) * s4;
   dtau_dq[11] = 0.0f;
   dtau_dq[12] = 0.0f;
-  dtau_dq[13] = t142;
-  dtau_dq[14] = t144;
-  dtau_dq[15] = -t169;
-  dtau_dq[16] = -t186;
+  dtau_dq[13] = t130;
+  dtau_dq[14] = 6.47f * t30;
+  dtau_dq[15] = -t145;
+  dtau_dq[16] = -t156;
   dtau_dq[17] = 0.0f;
   dtau_dq[18] = 0.0f;
-  dtau_dq[19] = -t139;
-  dtau_dq[20] = -t149;
-  dtau_dq[21] = -t172;
-  dtau_dq[22] = -t188;
+  dtau_dq[19] = -t127;
+  dtau_dq[20] = -t135;
+  dtau_dq[21] = -t148;
+  dtau_dq[22] = -t158;
   dtau_dq[23] = 0.0f;
   dtau_dq[24] = 0.0f;
-  dtau_dq[25] = t134;
-  dtau_dq[26] = t146;
-  dtau_dq[27] = t166;
-  dtau_dq[28] = t183;
+  dtau_dq[25] = t122;
+  dtau_dq[26] = 0.215274f * t133;
+  dtau_dq[27] = t142;
+  dtau_dq[28] = t153;
   dtau_dq[29] = 0.0f;
   dtau_dq[30] = 0.0f;
-  dtau_dq[31] = t132;
+  dtau_dq[31] = 3e-04f * t116;
   dtau_dq[32] = 0.0f;
-  dtau_dq[33] = t164;
-  dtau_dq[34] = t181;
+  dtau_dq[33] = 3e-04f * t137;
+  dtau_dq[34] = 3e-04f * t70;
   dtau_dq[35] = 0.0f;
-  dtau_dqd[0] = 0.5f - ((2.839335f * t195 + 6.47f * t200 + c4 * t228 - s4 * t229) * q[2] + 0.1337f * t234 + 4.286037f * t190 + c2 * t20 + c4 * t232 + qd[1] * t202 + s4 * t230 - 2.839335f * t200 - c2 * t21) * s2 - (0.0026662224f * t191 + 0.1337f * t233 + qd[1] * t197 + qd[1] * t201 + s2 * t21 + t231 - s2 * t20) * c2;
-  dtau_dqd[1] = -(((2.839335f * t237 + 6.47f * t238 + c4 * t262 - s4 * t263) * q[2] + 0.1337f * t268 + c4 * t266 + s4 * t264 + t106 + t22 + t36 - 2.839335f * t238 - 4.304703f * t2 - t35) * s2 + (0.1337f * t267 + t19 + t265 - 4.304703f * t1) * c2);
-  dtau_dqd[2] = (2.839335f * t236 - 6.47f * q[2] * t236 - c4 * t271 - s4 * t273) * s2 - (0.1337f * t269 + t274) * c2;
-  dtau_dqd[3] = -(((c4 * t287 - s4 * t289) * q[2] + c4 * t292 + s4 * t291 - 0.1337f * t288) * s2 + (0.1337f * t293 + t290) * c2);
-  dtau_dqd[4] = -(((c4 * t299 - s4 * t294) * q[2] + c4 * t296 + s4 * t301 - 0.1337f * t300) * s2 + (0.1337f * t303 + t302) * c2);
-  dtau_dqd[5] = -((c4 * t307 + s4 * t308) * s2 + c2 * t309);
-  dtau_dqd[6] = c2 * t19 + c2 * t34 + q[2] * t233 + s2 * t22 + s2 * t36 + s4 * t232 + t197 * t2 + t2 * t201 - 2.839335f * t198 - c4 * t230 - t1 * t202;
-  dtau_dqd[7] = 0.5f + q[2] * t267 + s4 * t266 - 2.839335f * t103 - c4 * t264;
-  dtau_dqd[8] = q[2] * t269 + s4 * t271 - c4 * t273 - t240;
-  dtau_dqd[9] = q[2] * t293 + s4 * t292 - c4 * t291;
-  dtau_dqd[10] = q[2] * t303 + s4 * t296 - c4 * t301;
-  dtau_dqd[11] = s4 * t307 - c4 * t308;
-  dtau_dqd[12] = t234;
-  dtau_dqd[13] = t268;
+  dtau_dqd[0] = 0.5f - ((5.67867f * c2 * qd[1] + 6.47f * t163 + c4 * t178 - s4 * t179) * q[2] + 0.1337f * t184 + c4 * t182 + s4 * t180 - 2.839335f * t163 - 4.288703f * (0.0134396115f * t12 + 0.23317073f * t28 + qd[1]) * c2) * s2 - (0.1337f * t183 + 4.288703f * (0.0134396115f * t12 + 0.23317073f * t28 - qd[1]) * s2 + t181) * c2;
+  dtau_dqd[1] = -(((5.67867f * t12 + 6.47f * t185 + c4 * t198 - s4 * t199) * q[2] + 0.1337f * t204 + c4 * t202 + s4 * t200 + t34 - 0.0576385f * qd[1] - 2.839335f * t185 - 8.59074f * t12) * s2 + (0.016f * t8 + 0.1337f * t203 + t201) * c2);
+  dtau_dqd[2] = -((1.730078f * qd[1] + t207) * c2 + 12.94f * ((0.4388462f - q[2]) * t8 + 0.016636321f * (c4 * t205 - s4 * t206) * c5) * s2);
+  dtau_dqd[3] = -(((c4 * t214 - s4 * t217) * q[2] + c4 * t219 + s4 * t218 - 0.1337f * t216) * s2 + (0.1337f * t220 + t215) * c2);
+  dtau_dqd[4] = (0.057564266f * t60 - s4 * t222) * s2 - 0.430548f * (t61 * t98 - t65 * t99) - c2 * t223;
+  dtau_dqd[5] = t100 * t224 - t225 * t7;
+  dtau_dqd[6] = s4 * t182 - (0.0576385f * qd[1] + 8.574739f * t12 - t34) * s2 - (2.839335f * t159 - t183) * q[2] - c4 * t180;
+  dtau_dqd[7] = 0.5f + q[2] * t203 + s4 * t202 - 5.67867f * qd[2] - c4 * t200;
+  dtau_dqd[8] = 0.215274f * (c4 * t206 + s4 * t205) * c5 - 12.94f * (0.4388462f - q[2]) * qd[1];
+  dtau_dqd[9] = q[2] * t220 + s4 * t219 - c4 * t218;
+  dtau_dqd[10] = 0.430548f * (c4 * t65 - s4 * t61) * q[2] - c4 * t222;
+  dtau_dqd[11] = s4 * t225 - c4 * c5 * t224;
+  dtau_dqd[12] = t184;
+  dtau_dqd[13] = t204;
   dtau_dqd[14] = 2.0f;
-  dtau_dqd[15] = -t288;
-  dtau_dqd[16] = -t300;
+  dtau_dqd[15] = -t216;
+  dtau_dqd[16] = -0.430548f * t60;
   dtau_dqd[17] = 0.0f;
-  dtau_dqd[18] = -t231;
-  dtau_dqd[19] = -t265;
-  dtau_dqd[20] = -t274;
-  dtau_dqd[21] = 0.1f - t290;
-  dtau_dqd[22] = -t302;
-  dtau_dqd[23] = -t309;
-  dtau_dqd[24] = t226;
-  dtau_dqd[25] = t260;
-  dtau_dqd[26] = t271;
-  dtau_dqd[27] = t285;
-  dtau_dqd[28] = 0.1f + t296;
-  dtau_dqd[29] = t307;
-  dtau_dqd[30] = t224;
-  dtau_dqd[31] = t258;
+  dtau_dqd[18] = -t181;
+  dtau_dqd[19] = -t201;
+  dtau_dqd[20] = -t207;
+  dtau_dqd[21] = 0.1f - t215;
+  dtau_dqd[22] = -t223;
+  dtau_dqd[23] = -s5 * t224;
+  dtau_dqd[24] = t176;
+  dtau_dqd[25] = t196;
+  dtau_dqd[26] = 0.215274f * c5 * t205;
+  dtau_dqd[27] = t212;
+  dtau_dqd[28] = 0.1f;
+  dtau_dqd[29] = t225;
+  dtau_dqd[30] = 3e-04f * t171;
+  dtau_dqd[31] = 3e-04f * t191;
   dtau_dqd[32] = 0.0f;
-  dtau_dqd[33] = t283;
-  dtau_dqd[34] = t180;
+  dtau_dqd[33] = 3e-04f * s5 * t208;
+  dtau_dqd[34] = 3e-04f * t62;
   dtau_dqd[35] = 0.05f;
 }
 
@@ -1080,448 +882,349 @@ extern "C" void stanford_inverse_dynamics_derivatives_batch(size_t count, const 
       (void)qd;
       (void)qdd;
       // ---- link 2, forward, V.1-V.8 ----
-      const double t1 = -qd[0] * s2;
-      const double t2 = c2 * qd[0];
-      const double t3 = -qd[0] * qd[1];
-      const double t4 = c2 * t3 - qdd[0] * s2;
-      const double t5 = c2 * qdd[0] + s2 * t3;
-      const double t6 = t2 * t2;
-      const double t7 = qd[1] * qd[1];
-      const double t8 = t1 * t1;
-      const double t9 = qd[1] * t1;
-      const double t10 = t5 + t9;
-      const double t11 = t1 * t2;
-      const double t12 = t9 - t5;
-      const double t13 = qd[1] * t2;
-      const double t14 = t13 + t4;
-      const double t15 = qdd[1] + t11;
-      const double t16 = t13 - t4;
-      const double t17 = 0.154 * t12 - 9.80665 * s2;
-      const double t18 = 0.154 * t14 + 9.80665 * c2;
-      const double t19 = 4.2887030025 * t1;
-      const double t20 = -0.0576385005 * t2;
-      const double t21 = 4.3047030025 * qd[1] + t20;
-      const double t22 = -0.0576385005 * qd[1];
-      const double t23 = t1 * t21;
-      const double t24 = t2 * t21;
+      const double t1 = qd[1] * s4;
+      const double t2 = c4 * qd[1];
+      const double t3 = q[2] * qd[1];
+      const double t4 = s2 * s4;
+      const double t5 = c2 * s4;
+      const double t6 = c2 * c4;
+      const double t7 = c4 * s2;
+      const double t8 = qd[0] * s2;
+      const double t9 = s4 * t8;
+      const double t10 = c4 * t8;
+      const double t11 = qd[1] * t8;
+      const double t12 = c2 * qd[0];
+      const double t13 = s4 * t12;
+      const double t14 = qd[1] * t12;
+      const double t15 = c4 * t12;
+      const double t16 = -(qdd[0] * s2 + t14);
+      const double t17 = c2 * qdd[0] - t11;
+      const double t18 = t12 * t12;
+      const double t19 = t8 * t8;
+      const double t20 = t17 - t11;
+      const double t21 = -t12 * t8;
+      const double t22 = -(t11 + t17);
+      const double t23 = t14 + t16;
+      const double t24 = qdd[1] + t21;
+      const double t25 = t14 - t16;
+      const double t26 = 0.154 * t22 - 9.80665 * s2;
+      const double t27 = 0.154 * t23 + 9.80665 * c2;
+      const double t28 = 4.3047030025 * qd[1] - 0.0576385005 * t12;
       // ---- link 3, forward, V.1-V.8 ----
-      const double t25 = t6 + t7 + t8;
-      const double t26 = t6 - t25;
-      const double t27 = -0.0203 * t12;
-      const double t28 = -0.0203 * t14;
-      const double t29 = 0.154 * (t6 + t8) + 2.0 * qd[2] * t1 - 0.0203 * (t25 - t7) - q[2] * t16;
-      const double t30 = 2.0 * qd[1] * qd[2] + q[2] * t15 + t17 + t27;
-      const double t31 = q[2] * t26 + qdd[2] + t18 + t28;
-      const double t32 = 2.839335 * t16;
-      const double t33 = -2.839335 * t15;
-      const double t34 = -0.0026662223 * t1;
-      const double t35 = -0.0026662223 * t2;
-      const double t36 = t35 - t22;
-      const double t37 = t1 * t20;
-      const double t38 = -qd[1] * t34;
-      const double t39 = t2 * t20;
-      const double t40 = -0.0026662223 * t4;
-      const double t41 = -0.0026662223 * t5;
+      const double t29 = qd[1] * qd[1] + t18 + t19;
+      const double t30 = t18 - t29;
+      const double t31 = 0.0203 * (qd[1] * qd[1] - t29) + 0.154 * (t18 + t19) - 2.0 * qd[2] * t8 - q[2] * t25;
+      const double t32 = 2.0 * qd[1] * qd[2] + q[2] * t24 + t26 - 0.0203 * t22;
+      const double t33 = q[2] * t30 + qdd[2] + t27 - 0.0203 * t23;
+      const double t34 = 0.0576385005 * qd[1] - 0.0026662223 * t12;
+      const double t35 = -0.0576385005 * (0.04625766244560786 * qd[1] + t12) * t8;
+      const double t36 = -0.0576385005 * t12 * t12;
       // ---- link 4, forward, V.1-V.8 ----
-      const double t42 = qd[3] + t2;
-      const double t43 = s4 * t1 - c4 * qd[1];
-      const double t44 = c4 * t1 + qd[1] * s4;
-      const double t45 = qd[3] * t1 - qdd[1];
-      const double t46 = qd[1] * qd[3] + t4;
-      const double t47 = qdd[3] + t5;
-      const double t48 = c4 * t45 + s4 * t46;
-      const double t49 = c4 * t46 - s4 * t45;
-      const double t50 = t43 * t43;
-      const double t51 = t43 * t44;
-      const double t52 = c4 * t29 + s4 * t30;
-      const double t53 = c4 * t30 - s4 * t29;
-      const double t54 = 0.0088675228 * t43;
-      const double t55 = 0.00536544 * t44 - 0.0091675228 * t42;
-      const double t56 = -0.00536544 * t42;
-      const double t57 = t43 * t55;
-      const double t58 = t44 * t55;
+      const double t37 = qd[3] + t12;
+      const double t38 = s2 * t37;
+      const double t39 = c2 * t37;
+      const double t40 = -(t2 + t9);
+      const double t41 = t37 * t40;
+      const double t42 = s2 * t40;
+      const double t43 = s4 * t40;
+      const double t44 = c4 * t40;
+      const double t45 = t1 - t10;
+      const double t46 = t40 * t45;
+      const double t47 = t37 * t45;
+      const double t48 = s4 * t45;
+      const double t49 = c5 * t45;
+      const double t50 = s5 * t45;
+      const double t51 = -(qd[3] * t8 + qdd[1]);
+      const double t52 = qd[1] * qd[3] + t16;
+      const double t53 = qdd[3] + t17;
+      const double t54 = c4 * t51 + s4 * t52;
+      const double t55 = c4 * t52 - s4 * t51;
+      const double t56 = c4 * t31 + s4 * t32;
+      const double t57 = c4 * t32 - s4 * t31;
+      const double t58 = 0.00536544 * t45 - 0.0091675228 * t37;
       // ---- link 5, forward, V.1-V.8 ----
-      const double t59 = qd[4] + t44;
-      const double t60 = c5 * t43 - s5 * t42;
-      const double t61 = c5 * t42 + s5 * t43;
-      const double t62 = t48 - qd[4] * t42;
-      const double t63 = -(qd[4] * t43 + t47);
-      const double t64 = qdd[4] + t49;
-      const double t65 = c5 * t62 + s5 * t63;
-      const double t66 = s5 * t62 - c5 * t63;
-      const double t67 = t60 * t60;
-      const double t68 = t60 * t61;
-      const double t69 = 0.215274 * (t64 + t68);
-      const double t70 = -(0.215274 * (t59 * t59 + t67));
-      const double t71 = 0.1024855356 * t60;
-      const double t72 = 0.1026855356 * t59 - 0.000106974 * t61;
-      const double t73 = -0.000106974 * t59;
-      const double t74 = t60 * t72;
-      const double t75 = t61 * t72;
+      const double t59 = qd[4] + t45;
+      const double t60 = c5 * t59;
+      const double t61 = s5 * t59;
+      const double t62 = c5 * t40 - s5 * t37;
+      const double t63 = s5 * t62;
+      const double t64 = c5 * t62;
+      const double t65 = c5 * t37 + s5 * t40;
+      const double t66 = c5 * t65;
+      const double t67 = t54 - qd[4] * t37;
+      const double t68 = -(qd[4] * t40 + t53);
+      const double t69 = qdd[4] + t55;
+      const double t70 = c5 * t67 + s5 * t68;
+      const double t71 = s5 * t67 - c5 * t68;
+      const double t72 = t59 * t62 + t71;
+      const double t73 = t62 * t65 + t69;
+      const double t74 = -(t59 * t59 + t62 * t62);
+      const double t75 = 0.1026855356 * t59 - 0.000106974 * t65;
       // ---- link 6, forward, V.1-V.8 ----
-      const double t76 = c6 * t60 + s6 * t59;
-      const double t77 = c6 * t59 - s6 * t60;
-      const double t78 = 3e-04 * (qd[5] + t61);
-      const double t79 = t76 * t78;
-      const double t80 = t77 * t78;
-      // ---- link 5, backward, V.9-V.11 ----
-      const double t81 = 0.1024855356 * t65 + c6 * t80 + s6 * t79 + t59 * t73 - 0.215274 * t53 - t75;
-      const double t82 = 3e-04 * (qdd[5] + t66) + t74 - 0.000106974 * t64 - t59 * t71;
-      // ---- link 4, backward, V.9-V.11 ----
-      const double t83 = s5 * t70;
-      const double t84 = c5 * t69;
-      const double t85 = -c5 * t70;
-      const double t86 = s5 * t69;
-      const double t87 = 0.022662 * (t47 - t51) + t83 + t84;
-      const double t88 = 0.022662 * (t42 * t42 + t50) + 0.215274 * (t59 * t61 - t65);
-      const double t89 = s5 * t82;
-      const double t90 = c5 * t81;
-      const double t91 = -c5 * t82;
-      const double t92 = s5 * t81;
-      const double t93 = 0.0088675228 * t48 + t89 + t90 - 0.022662 * t31 - t42 * t56 - t58;
-      const double t94 = 0.1026855356 * t64 + 0.215274 * (c5 * t52 - s5 * t31) + s6 * t80 + t42 * t54 + t57 + t61 * t71 - 0.000106974 * t66 - 0.00536544 * t47 - c6 * t79 - t60 * t73;
-      // ---- link 3, backward, V.9-V.11 ----
-      const double t95 = -s4 * t88;
-      const double t96 = c4 * t87;
-      const double t97 = c4 * t88;
-      const double t98 = s4 * t87;
-      const double t99 = 6.47 * t29 + t32 + t95 + t96;
-      const double t100 = 6.47 * t30 + t33 + t97 + t98;
-      const double t101 = c4 * t94;
-      const double t102 = s4 * t93;
-      const double t103 = 2.0 * qd[2];
-      // ---- link 2, forward, V.1-V.8 ----
-      const double t104 = 2.0 * t11;
-      const double t105 = t8 - t6;
-      const double t106 = -4.2887030025 * t2;
-      // ---- link 3, forward, V.1-V.8 ----
-      const double t107 = -(2.0 * qd[2] * t2 + q[2] * t10);
-      const double t108 = q[2] * t105 - t18 - t28;
-      const double t109 = q[2] * t104 + t17 + t27;
-      // ---- link 4, forward, V.1-V.8 ----
-      const double t110 = -s4 * t2;
-      const double t111 = -c4 * t2;
-      const double t112 = -qd[3] * t2;
-      const double t113 = c4 * t112 - s4 * t5;
-      const double t114 = -(c4 * t5 + s4 * t112);
-      const double t115 = c4 * t107 + s4 * t108;
-      const double t116 = 0.0088675228 * t110;
-      const double t117 = -0.0091675228 * t1;
-      const double t118 = 0.00536544 * t111 + t117;
-      const double t119 = -0.00536544 * t1;
-      // ---- link 5, forward, V.1-V.8 ----
-      const double t120 = c5 * t110 - s5 * t1;
-      const double t121 = c5 * t1 + s5 * t110;
-      const double t122 = t113 - qd[4] * t1;
-      const double t123 = -(qd[4] * t110 + t4);
-      const double t124 = c5 * t122 + s5 * t123;
-      const double t125 = s5 * t122 - c5 * t123;
-      const double t126 = 0.215274 * (t114 + t120 * t61 + t121 * t60);
-      const double t127 = -(0.430548 * (t111 * t59 + t120 * t60));
-      const double t128 = 0.1024855356 * t120;
-      const double t129 = 0.1026855356 * t111 - 0.000106974 * t121;
-      const double t130 = -0.000106974 * t111;
-      // ---- link 6, forward, V.1-V.8 ----
-      const double t131 = 3e-04 * t121;
-      const double t132 = 3e-04 * t125;
-      // ---- link 5, backward, V.9-V.11 ----
-      const double t133 = 0.1024855356 * t124 + c6 * t131 * t77 + s6 * t131 * t76 + t111 * t73 + t111 * t78 + t130 * t59 - 0.215274 * (c4 * t108 - s4 * t107) - t121 * t72 - t129 * t61;
-      const double t134 = 0.1026855356 * t114 + 0.215274 * (c5 * t115 - s5 * t109) + s6 * t131 * t77 + t121 * t71 + t128 * t61 - 0.000106974 * t125 - c6 * t131 * t76 - t120 * t73 - t120 * t78 - t130 * t60;
-      const double t135 = t120 * t72 + t129 * t60 + t132 - 0.000106974 * t114 - t111 * t71 - t128 * t59;
-      // ---- link 4, backward, V.9-V.11 ----
-      const double t136 = c5 * t126 + s5 * t127 - 0.022662 * (t110 * t44 + t111 * t43 - t4);
-      const double t137 = 0.045324 * (t1 * t42 + t110 * t43) + 0.215274 * (t111 * t61 + t121 * t59 - t124);
-      const double t138 = 0.0088675228 * t113 + c5 * t133 + s5 * t135 - 0.022662 * t109 - t1 * t56 - t111 * t55 - t118 * t44 - t119 * t42;
-      const double t139 = 0.00536544 * t114 + s5 * t133 + t111 * t54 + t116 * t44 - 0.0091675228 * t4 - 0.022662 * t115 - c5 * t135 - t110 * t56 - t119 * t43;
-      const double t140 = t1 * t54 + t110 * t55 + t116 * t42 + t118 * t43 + t134 - 0.00536544 * t4;
-      // ---- link 3, backward, V.9-V.11 ----
-      const double t141 = 6.47 * t108 + c4 * t137 + s4 * t136 - 2.839335 * t105;
-      const double t142 = 6.47 * t109 + c5 * t127 - 0.022662 * (t1 * t44 + t111 * t42 + t113) - 2.839335 * t104 - s5 * t126;
-      // ---- link 3, forward, V.1-V.8 ----
-      const double t143 = 6.47 * t15;
-      const double t144 = 6.47 * t26;
-      // ---- link 4, forward, V.1-V.8 ----
-      const double t145 = s4 * t15 - c4 * t16;
-      // ---- link 5, forward, V.1-V.8 ----
-      const double t146 = 0.215274 * (c5 * t145 - s5 * t26);
-      const double t147 = 0.215274 * (c4 * t15 + s4 * t16);
-      // ---- link 4, backward, V.9-V.11 ----
-      const double t148 = -(0.022662 * t26 + c5 * t147);
-      const double t149 = -(0.022662 * t145 + s5 * t147);
-      // ---- link 4, forward, V.1-V.8 ----
-      const double t150 = 0.0088675228 * t44;
-      const double t151 = -0.00536544 * t43;
-      // ---- link 5, forward, V.1-V.8 ----
-      const double t152 = c5 * t44;
-      const double t153 = s5 * t44;
-      const double t154 = qd[4] * t44;
-      const double t155 = c5 * t49 - s5 * t154;
-      const double t156 = c5 * t154 + s5 * t49;
-      const double t157 = 0.215274 * (t152 * t61 + t153 * t60 - t48);
-      const double t158 = -(0.430548 * (t152 * t60 - t43 * t59));
-      const double t159 = 0.1024855356 * t152;
-      const double t160 = -0.1026855356 * t43;
-      const double t161 = t160 - 0.000106974 * t153;
-      const double t162 = 0.000106974 * t43;
-      // ---- link 6, forward, V.1-V.8 ----
-      const double t163 = 3e-04 * t153;
-      const double t164 = 3e-04 * t156;
-      // ---- link 5, backward, V.9-V.11 ----
-      const double t165 = 0.1024855356 * t155 + 0.215274 * t52 + c6 * t163 * t77 + s6 * t163 * t76 + t162 * t59 - t153 * t72 - t161 * t61 - t43 * t73 - t43 * t78;
-      const double t166 = 0.215274 * c5 * t53 + s6 * t163 * t77 + t153 * t71 + t159 * t61 - 0.000106974 * t156 - 0.1026855356 * t48 - c6 * t163 * t76 - t152 * t73 - t152 * t78 - t162 * t60;
-      const double t167 = 0.000106974 * t48 + t152 * t72 + t161 * t60 + t164 + t43 * t71 - t159 * t59;
-      // ---- link 4, backward, V.9-V.11 ----
-      const double t168 = c5 * t157 + s5 * t158 - 0.022662 * (t44 * t44 - t50);
-      const double t169 = s5 * t157 - 0.022662 * (t42 * t43 - t49) - c5 * t158;
-      const double t170 = 0.045324 * t51 + 0.215274 * (t153 * t59 - t155 - t43 * t61);
-      const double t171 = 0.0088675228 * t49 + c5 * t165 + s5 * t167 + t57 - t151 * t44;
-      const double t172 = s5 * t165 + t150 * t44 - 0.00536544 * t48 - 0.022662 * t53 - c5 * t167 - t43 * t54 - t44 * t56;
-      const double t173 = t150 * t42 + t151 * t43 + t166 + t58;
-      // ---- link 3, backward, V.9-V.11 ----
-      const double t174 = c4 * t170 + s4 * t168 + t95 + t96;
-      // ---- link 5, forward, V.1-V.8 ----
-      const double t175 = -(0.215274 * (t61 * t61 - t67));
-      const double t176 = 0.215274 * (t59 * t60 + t66);
-      const double t177 = 0.430548 * t68;
-      const double t178 = -0.1024855356 * t61;
-      const double t179 = -0.000106974 * t60;
-      // ---- link 6, forward, V.1-V.8 ----
-      const double t180 = 3e-04 * t60;
-      const double t181 = 3e-04 * t65;
-      // ---- link 5, backward, V.9-V.11 ----
-      const double t182 = c6 * t180 * t77 + s6 * t180 * t76 - 0.1024855356 * t66 - t179 * t61 - t74;
-      const double t183 = s6 * t180 * t77 + t178 * t61 + t60 * t71 + t61 * t73 + t61 * t78 - 0.000106974 * t65 - 0.215274 * (c5 * t31 + s5 * t52) - c6 * t180 * t76;
-      const double t184 = t179 * t60 + t181 - t178 * t59 - t75;
-      // ---- link 4, backward, V.9-V.11 ----
-      const double t185 = c5 * t175 + s5 * t177 - t85 - t86;
-      const double t186 = s5 * t175 + t83 + t84 - c5 * t177;
-      const double t187 = c5 * t182 + s5 * t184 - t91 - t92;
-      const double t188 = s5 * t182 + t89 + t90 - c5 * t184;
-      // ---- link 3, backward, V.9-V.11 ----
-      const double t189 = c4 * t176 + s4 * t185;
-      // ---- link 2, forward, V.1-V.8 ----
-      const double t190 = -c2 * qd[1];
-      const double t191 = -qd[1] * s2;
-      const double t192 = 2.0 * c2 * t2;
-      const double t193 = t192 - 2.0 * s2 * t1;
-      const double t194 = c2 * t1 - s2 * t2;
-      const double t195 = -2.0 * t190;
-      const double t196 = t192 - t193;
-      const double t197 = -4.2887030025 * s2;
-      // ---- link 3, forward, V.1-V.8 ----
-      const double t198 = q[2] * t194;
-      const double t199 = q[2] * t196;
-      const double t200 = 0.1337 * t193 - 2.0 * qd[2] * s2 - q[2] * t195;
-      const double t201 = 0.0026662223 * s2;
-      const double t202 = -0.0026662223 * c2;
-      // ---- link 4, forward, V.1-V.8 ----
-      const double t203 = -s2 * s4;
-      const double t204 = -c4 * s2;
-      const double t205 = -qd[3] * s2;
-      const double t206 = c4 * t205 + s4 * t190;
-      const double t207 = c4 * t190 - s4 * t205;
-      const double t208 = c4 * t200 + s4 * t198;
-      const double t209 = 0.0088675228 * t203;
-      const double t210 = 0.00536544 * t204 - 0.0091675228 * c2;
-      const double t211 = -0.00536544 * c2;
-      // ---- link 5, forward, V.1-V.8 ----
-      const double t212 = c5 * t203 - c2 * s5;
-      const double t213 = c2 * c5 + s5 * t203;
-      const double t214 = t206 - c2 * qd[4];
-      const double t215 = -(qd[4] * t203 + t191);
-      const double t216 = c5 * t214 + s5 * t215;
-      const double t217 = s5 * t214 - c5 * t215;
-      const double t218 = 0.215274 * (t207 + t212 * t61 + t213 * t60);
-      const double t219 = -(0.430548 * (t204 * t59 + t212 * t60));
-      const double t220 = 0.1024855356 * t212;
-      const double t221 = 0.1026855356 * t204 - 0.000106974 * t213;
-      const double t222 = -0.000106974 * t204;
-      // ---- link 6, forward, V.1-V.8 ----
-      const double t223 = 3e-04 * t213;
-      const double t224 = 3e-04 * t217;
-      // ---- link 5, backward, V.9-V.11 ----
-      const double t225 = 0.1024855356 * t216 + c6 * t223 * t77 + s6 * t223 * t76 + t204 * t73 + t204 * t78 + t222 * t59 - 0.215274 * (c4 * t198 - s4 * t200) - t213 * t72 - t221 * t61;
-      const double t226 = 0.1026855356 * t207 + 0.215274 * (c5 * t208 - s5 * t199) + s6 * t223 * t77 + t213 * t71 + t220 * t61 - 0.000106974 * t217 - c6 * t223 * t76 - t212 * t73 - t212 * t78 - t222 * t60;
-      const double t227 = t212 * t72 + t221 * t60 + t224 - 0.000106974 * t207 - t204 * t71 - t220 * t59;
-      // ---- link 4, backward, V.9-V.11 ----
-      const double t228 = 0.022662 * (t191 - t203 * t44 - t204 * t43) + c5 * t218 + s5 * t219;
-      const double t229 = 0.045324 * (c2 * t42 + t203 * t43) + 0.215274 * (t204 * t61 + t213 * t59 - t216);
-      const double t230 = 0.0088675228 * t206 + c5 * t225 + s5 * t227 - 0.022662 * t199 - c2 * t56 - t204 * t55 - t210 * t44 - t211 * t42;
-      const double t231 = 0.00536544 * t207 + s5 * t225 + t204 * t54 + t209 * t44 - 0.0091675228 * t191 - 0.022662 * t208 - c5 * t227 - t203 * t56 - t211 * t43;
-      const double t232 = c2 * t54 + t203 * t55 + t209 * t42 + t210 * t43 + t226 - 0.00536544 * t191;
-      // ---- link 3, backward, V.9-V.11 ----
-      const double t233 = 6.47 * t198 + c4 * t229 + s4 * t228 - 2.839335 * t194;
-      const double t234 = 6.47 * t199 + c5 * t219 - 0.022662 * (c2 * t44 + t204 * t42 + t206) - 2.839335 * t196 - s5 * t218;
-      // ---- link 2, forward, V.1-V.8 ----
-      const double t235 = 2.0 * qd[1];
-      const double t236 = 2.0 * t1;
-      const double t237 = 2.0 * t2;
-      // ---- link 3, forward, V.1-V.8 ----
-      const double t238 = -q[2] * t237;
-      const double t239 = -q[2] * t235;
-      const double t240 = 2.839335 * t235;
-      // ---- link 4, forward, V.1-V.8 ----
-      const double t241 = qd[3] - t2;
-      const double t242 = s4 * t241;
-      const double t243 = c4 * t241;
-      const double t244 = c4 * t238 + s4 * t103;
-      const double t245 = -0.0088675228 * c4;
-      const double t246 = 0.00536544 * s4;
-      // ---- link 5, forward, V.1-V.8 ----
-      const double t247 = -c4 * c5;
-      const double t248 = -c4 * s5;
-      const double t249 = c4 * qd[4] - t1;
-      const double t250 = c5 * t242 + s5 * t249;
-      const double t251 = s5 * t242 - c5 * t249;
-      const double t252 = 0.215274 * (t243 + t247 * t61 + t248 * t60);
-      const double t253 = -(0.430548 * (s4 * t59 + t247 * t60));
-      const double t254 = 0.1024855356 * t247;
-      const double t255 = 0.1026855356 * s4 - 0.000106974 * t248;
-      const double t256 = -0.000106974 * s4;
-      // ---- link 6, forward, V.1-V.8 ----
-      const double t257 = 3e-04 * t248;
-      const double t258 = 3e-04 * t251;
-      // ---- link 5, backward, V.9-V.11 ----
-      const double t259 = 0.1024855356 * t250 + c6 * t257 * t77 + s4 * t73 + s4 * t78 + s6 * t257 * t76 + t256 * t59 - 0.215274 * (c4 * t103 - s4 * t238) - t248 * t72 - t255 * t61;
-      const double t260 = 0.1026855356 * t243 + 0.215274 * (c5 * t244 - s5 * t239) + s6 * t257 * t77 + t248 * t71 + t254 * t61 - 0.000106974 * t251 - c6 * t257 * t76 - t247 * t73 - t247 * t78 - t256 * t60;
-      const double t261 = t247 * t72 + t255 * t60 + t258 - 0.000106974 * t243 - s4 * t71 - t254 * t59;
-      // ---- link 4, backward, V.9-V.11 ----
-      const double t262 = 0.022662 * (c4 * t44 + t1 - s4 * t43) + c5 * t252 + s5 * t253;
-      const double t263 = 0.215274 * (s4 * t61 + t248 * t59 - t250) - 0.045324 * c4 * t43;
-      const double t264 = 0.0088675228 * t242 + c5 * t259 + s5 * t261 - 0.022662 * t239 - s4 * t55 - t246 * t44;
-      const double t265 = 0.00536544 * t243 + c4 * t56 + s4 * t54 + s5 * t259 + t117 + t245 * t44 - 0.022662 * t244 - c5 * t261;
-      const double t266 = t119 + t245 * t42 + t246 * t43 + t260 - c4 * t55;
-      // ---- link 3, backward, V.9-V.11 ----
-      const double t267 = 6.47 * t103 + c4 * t263 + s4 * t262;
-      const double t268 = 6.47 * t239 + c5 * t253 + t240 - 0.022662 * (s4 * t42 + t242) - s5 * t252;
-      // ---- link 3, forward, V.1-V.8 ----
-      const double t269 = 6.47 * t235;
-      // ---- link 4, forward, V.1-V.8 ----
-      const double t270 = c4 * t236 + s4 * t235;
-      // ---- link 5, forward, V.1-V.8 ----
-      const double t271 = 0.215274 * c5 * t270;
-      const double t272 = 0.215274 * (c4 * t235 - s4 * t236);
-      // ---- link 4, backward, V.9-V.11 ----
-      const double t273 = -c5 * t272;
-      const double t274 = -(0.022662 * t270 + s5 * t272);
-      // ---- link 5, forward, V.1-V.8 ----
-      const double t275 = t44 - qd[4];
-      const double t276 = c5 * t275;
-      const double t277 = s5 * t275;
-      const double t278 = 0.215274 * (c5 * t60 - s5 * t61 - t43);
-      const double t279 = 0.430548 * s5 * t60;
-      const double t280 = -0.1024855356 * s5;
-      const double t281 = -0.000106974 * c5;
-      // ---- link 6, forward, V.1-V.8 ----
-      const double t282 = 3e-04 * c5;
-      const double t283 = 3e-04 * t277;
-      // ---- link 5, backward, V.9-V.11 ----
-      const double t284 = 0.1024855356 * t276 + c6 * t282 * t77 + s6 * t282 * t76 - c5 * t72 - t281 * t61;
-      const double t285 = c5 * t71 + s5 * t73 + s5 * t78 + s6 * t282 * t77 + t160 + t280 * t61 - 0.000106974 * t277 - c6 * t282 * t76;
-      const double t286 = t162 + t281 * t60 + t283 - s5 * t72 - t280 * t59;
-      // ---- link 4, backward, V.9-V.11 ----
-      const double t287 = c5 * t278 + s5 * t279;
-      const double t288 = 0.045324 * t44 + s5 * t278 - c5 * t279;
-      const double t289 = 0.045324 * t42 + 0.215274 * (c5 * t59 - t276);
-      const double t290 = s5 * t284 - c5 * t286;
-      const double t291 = 0.0091675228 * t44 + c5 * t284 + s5 * t286 + t150 - 2.0 * t56;
-      const double t292 = t285 + t54 - 0.0091675228 * t43;
-      // ---- link 3, backward, V.9-V.11 ----
-      const double t293 = c4 * t289 + s4 * t287;
-      // ---- link 5, forward, V.1-V.8 ----
-      const double t294 = 0.430548 * t61;
-      const double t295 = -0.430548 * t59;
-      // ---- link 5, backward, V.9-V.11 ----
-      const double t296 = 0.0;
-      const double t297 = 2.0 * t73 + t178 + t78 - 0.1026855356 * t61;
-      const double t298 = 0.1026855356 * t60 + t180 - t71;
-      // ---- link 4, backward, V.9-V.11 ----
-      const double t299 = s5 * t295;
-      const double t300 = -c5 * t295;
-      const double t301 = c5 * t297 + s5 * t298;
-      const double t302 = s5 * t297 - c5 * t298;
-      // ---- link 3, backward, V.9-V.11 ----
-      const double t303 = c4 * t294 + s4 * t299;
-      // ---- link 6, forward, V.1-V.8 ----
-      const double t304 = 3e-04 * t76;
-      const double t305 = 3e-04 * t77;
-      // ---- link 5, backward, V.9-V.11 ----
-      const double t306 = c6 * t305 + s6 * t304;
-      const double t307 = s6 * t305 - c6 * t304;
-      // ---- link 4, backward, V.9-V.11 ----
-      const double t308 = c5 * t306;
-      const double t309 = s5 * t306;
+      const double t76 = qd[5] + t65;
+      const double t77 = c6 * t62 + s6 * t59;
+      const double t78 = s6 * t77;
+      const double t79 = c6 * t77;
+      const double t80 = c6 * t59 - s6 * t62;
+      // ---- link 5, backward, V.9-V.10 ----
+      const double t81 = s6 * t80;
+      const double t82 = c6 * t80;
+      const double t83 = 0.1024855356 * t70 - 0.215274 * t57 - 3e-04 * (0.35658 * t59 - t76) * t59 - t65 * t75;
+      const double t84 = 3e-04 * (qdd[5] + t71) - (0.1024855356 * t59 - t75) * t62 - 0.000106974 * t69;
+      // ---- link 4, backward, V.9-V.10 ----
+      const double t85 = 0.215274 * (c5 * t73 + s5 * t74);
+      const double t86 = -(0.215274 * (c5 * t74 - s5 * t73));
+      const double t87 = c5 * t83 + s5 * t84;
+      const double t88 = s5 * t83 - c5 * t84;
+      const double t89 = t85 - 0.022662 * (t46 - t53);
+      const double t90 = 0.022662 * (t37 * t37 + t40 * t40) + 0.215274 * (t59 * t65 - t70);
+      const double t91 = 0.00536544 * t37 * t37 + 0.0088675228 * t54 + t87 - 0.022662 * t33 - t45 * t58;
+      const double t92 = (0.0088675228 * t37 + t58) * t40 + 0.1024855356 * (0.0010437960769168289 * t59 + t65 - 0.002927242349309633 * t76) * t62 + 0.1026855356 * t69 + 0.215274 * (c5 * t56 - s5 * t33) - 0.000106974 * t71 - 0.00536544 * t53;
+      // ---- link 3, backward, V.9-V.10 ----
+      const double t93 = c4 * t89 - s4 * t90;
+      const double t94 = c4 * t90 + s4 * t89;
+      const double t95 = c4 * t92 + s4 * t91;
+      const double t96 = 2.839335 * t25 + 6.47 * t31 + t93;
+      const double t97 = 6.47 * t32 + t94 - 2.839335 * t24;
+      // ---- link 1, backward, V.9-V.10 ----
+      const double t98 = -(0.1337 * t5 + q[2] * t7);
+      const double t99 = q[2] * t4 - 0.1337 * t6;
+      const double t100 = -(c2 * s5 + c5 * t4);
+      const double t101 = c2 * c5 - s5 * t4;
+      // ---- link 2, d / dq_k, forward ----
+      const double t102 = t19 - t18;
+      // ---- link 3, d / dq_k, forward ----
+      const double t103 = 0.0203 * t23 + q[2] * t102 - t27;
+      const double t104 = 2.0 * q[2] * t21 + t26 - 0.0203 * t22;
+      const double t105 = -(2.0 * qd[2] * t12 + q[2] * t20);
+      // ---- link 4, d / dq_k, forward ----
+      const double t106 = -(qd[3] * t15 + s4 * t17);
+      const double t107 = qd[3] * t13 - c4 * t17;
+      const double t108 = c4 * t105 + s4 * t103;
+      const double t109 = -0.0088675228 * t13;
+      const double t110 = -0.0091675228 * (0.5852660655504451 * t6 - s2) * qd[0];
+      // ---- link 5, d / dq_k, forward ----
+      const double t111 = -(c5 * t5 - s2 * s5) * qd[0];
+      const double t112 = -(c5 * s2 + s5 * t5) * qd[0];
+      const double t113 = qd[4] * t8 + t106;
+      const double t114 = qd[4] * t13 - t16;
+      const double t115 = c5 * t113 + s5 * t114;
+      const double t116 = s5 * t113 - c5 * t114;
+      const double t117 = t107 + t111 * t65 + t112 * t62;
+      const double t118 = -(2.0 * (t111 * t62 - t15 * t59));
+      const double t119 = -(0.000106974 * t112 + 0.1026855356 * t15);
+      const double t120 = 0.000106974 * t15;
+      // ---- link 5, d / dq_k, backward ----
+      const double t121 = 0.1024855356 * t115 + 0.215274 * ((0.001393572842052454 * (0.35658 * t59 - t76) * t12 - t103) * c4 + s4 * t105) + t120 * t59 - 3e-04 * (3333.3333333333335 * t75 - t78 - t82) * t112 - t119 * t65;
+      const double t122 = 0.1024855356 * (0.0010437960769168289 * t59 + t65 - 0.002927242349309633 * t76) * t111 + 0.1026855356 * t107 + 0.215274 * (c5 * t108 - s5 * t104) + 3e-04 * (341.618452 * t62 + t81 - t79) * t112 - 0.000106974 * t116 - t120 * t62;
+      const double t123 = (0.1024855356 * t15 + t119) * t62 + 3e-04 * t116 - (0.1024855356 * t59 - t75) * t111 - 0.000106974 * t107;
+      // ---- link 4, d / dq_k, backward ----
+      const double t124 = 0.022662 * ((t44 + t48) * t12 + t16) + 0.215274 * (c5 * t117 + s5 * t118);
+      const double t125 = 0.215274 * (t112 * t59 - t115) - 0.045324 * (4.749669049510193 * t6 * t65 + t38 + t40 * t5) * qd[0];
+      const double t126 = 0.0088675228 * t106 + c5 * t121 + s5 * t123 - (0.01073088 * t38 - t58 * t6) * qd[0] - 0.022662 * t104 - t110 * t45;
+      const double t127 = s5 * t121 + t109 * t45 - 0.00536544 * ((1.6527112035546012 * t40 * t6 + t37 * t5 + t42) * qd[0] - t107) - 0.0091675228 * t16 - 0.022662 * t108 - c5 * t123;
+      const double t128 = t109 * t37 + t110 * t40 + t122 - (0.0088675228 * t42 + t5 * t58) * qd[0] - 0.00536544 * t16;
+      // ---- link 3, d / dq_k, backward ----
+      const double t129 = 6.47 * t103 + c4 * t125 + s4 * t124 - 2.839335 * t102;
+      const double t130 = 0.022662 * ((s2 * t45 + t37 * t6) * qd[0] - t106) + 0.215274 * (c5 * t118 - s5 * t117) + 6.47 * t104 - 5.67867 * t21;
+      // ---- link 4, d / dq_k, forward ----
+      const double t131 = s4 * t24 - c4 * t25;
+      const double t132 = c4 * t24 + s4 * t25;
+      // ---- link 5, d / dq_k, forward ----
+      const double t133 = c5 * t131 - s5 * t30;
+      // ---- link 4, d / dq_k, backward ----
+      const double t134 = -(0.022662 * t30 + 0.215274 * c5 * t132);
+      const double t135 = -(0.022662 * t131 + 0.215274 * s5 * t132);
+      // ---- link 5, d / dq_k, forward ----
+      const double t136 = c5 * t55 - qd[4] * t50;
+      const double t137 = qd[4] * t49 + s5 * t55;
+      const double t138 = (t63 + t66) * t45 - t54;
+      const double t139 = 2.0 * (t40 * t59 - t45 * t64);
+      const double t140 = -(0.000106974 * t50 + 0.1026855356 * t40);
+      // ---- link 5, d / dq_k, backward ----
+      const double t141 = 0.1024855356 * t136 + 0.215274 * t56 + 3e-04 * ((0.71316 * t59 - t76) * t40 - (3333.3333333333335 * t75 - t78 - t82) * t50) - t140 * t65;
+      const double t142 = 0.1024855356 * ((0.0010437960769168289 * t59 + t65 - 0.002927242349309633 * t76) * c5 + 0.002927242349309633 * (341.618452 * t62 + t81 - t79) * s5) * t45 + 0.215274 * c5 * t57 - 0.000106974 * (t137 + t40 * t62) - 0.1026855356 * t54;
+      const double t143 = (0.1024855356 * t40 + t140) * t62 + 0.000106974 * t54 + 3e-04 * t137 - (0.1024855356 * t59 - t75) * t49;
+      // ---- link 4, d / dq_k, backward ----
+      const double t144 = 0.022662 * (t40 * t40 - t45 * t45) + 0.215274 * (c5 * t138 + s5 * t139);
+      const double t145 = -(0.022662 * (t41 - t55) + 0.215274 * (c5 * t139 - s5 * t138));
+      const double t146 = 0.215274 * ((0.21054098497728477 * t45 - t65) * t40 + t50 * t59 - t136);
+      const double t147 = (0.00536544 * t45 + t58) * t40 + 0.0088675228 * t55 + c5 * t141 + s5 * t143;
+      const double t148 = 0.00536544 * (t47 - t54) + s5 * t141 - 0.0088675228 * (t40 * t40 - t45 * t45) - 0.022662 * t57 - c5 * t143;
+      const double t149 = (0.0088675228 * t37 + t58) * t45 + t142 - 0.00536544 * t40 * t40;
+      // ---- link 3, d / dq_k, backward ----
+      const double t150 = c4 * t146 + s4 * t144 + t93;
+      // ---- link 5, d / dq_k, forward ----
+      const double t151 = t62 * t62 - t65 * t65;
+      // ---- link 5, d / dq_k, backward ----
+      const double t152 = 3e-04 * (0.35658 * t65 + t78 + t82 - 3333.3333333333335 * t75) * t62 - 0.1024855356 * t71;
+      const double t153 = 3e-04 * (341.618452 * t62 + t81 - t79) * t62 - 0.000106974 * t70 - 0.1024855356 * (0.0010437960769168289 * t59 + t65 - 0.002927242349309633 * t76) * t65 - 0.215274 * (c5 * t33 + s5 * t56);
+      const double t154 = (0.1024855356 * t59 - t75) * t65 + 3e-04 * t70 - 0.000106974 * t62 * t62;
+      // ---- link 4, d / dq_k, backward ----
+      const double t155 = 0.215274 * c5 * t151 + 0.430548 * t63 * t65 - t86;
+      const double t156 = 0.215274 * s5 * t151 + t85 - 0.430548 * t64 * t65;
+      const double t157 = c5 * t152 + s5 * t154 - t88;
+      const double t158 = s5 * t152 + t87 - c5 * t154;
+      // ---- link 2, d / dqd_k, forward ----
+      const double t159 = -2.0 * s2 * t12;
+      const double t160 = q[2] * t159;
+      const double t161 = -2.0 * s2 * t8;
+      // ---- link 3, d / dqd_k, forward ----
+      const double t162 = q[2] * t161;
+      const double t163 = 0.2674 * qd[0] - 2.0 * (c2 * t3 + qd[2] * s2);
+      // ---- link 4, d / dqd_k, forward ----
+      const double t164 = -(qd[1] * t5 + qd[3] * t7);
+      const double t165 = qd[3] * t4 - qd[1] * t6;
+      const double t166 = c4 * t163 + s4 * t160;
+      const double t167 = -(0.00536544 * t7 + 0.0091675228 * c2);
+      // ---- link 5, d / dqd_k, forward ----
+      const double t168 = t164 - c2 * qd[4];
+      const double t169 = (qd[1] + qd[4] * s4) * s2;
+      const double t170 = c5 * t168 + s5 * t169;
+      const double t171 = s5 * t168 - c5 * t169;
+      const double t172 = t100 * t65 + t101 * t62 + t165;
+      const double t173 = -(2.0 * (t100 * t62 - t59 * t7));
+      const double t174 = -(0.000106974 * t101 + 0.1026855356 * t7);
+      // ---- link 5, d / dqd_k, backward ----
+      const double t175 = 0.1024855356 * t170 + 0.215274 * ((0.001393572842052454 * (0.71316 * t59 - t76) * s2 - t160) * c4 + s4 * t163) - 3e-04 * (3333.3333333333335 * t75 - t78 - t82) * t101 - t174 * t65;
+      const double t176 = 0.1024855356 * (0.0010437960769168289 * t59 + t65 - 0.002927242349309633 * t76) * t100 + 0.1026855356 * t165 + 0.215274 * (c5 * t166 - s5 * t162) + 3e-04 * (341.618452 * t62 + t81 - t79) * t101 - 0.000106974 * (t171 + t62 * t7);
+      const double t177 = (0.1024855356 * t7 + t174) * t62 + 3e-04 * t171 - (0.1024855356 * t59 - t75) * t100 - 0.000106974 * t165;
+      // ---- link 4, d / dqd_k, backward ----
+      const double t178 = 0.215274 * (c5 * t172 + s5 * t173) - 0.022662 * (qd[1] - t44 - t48) * s2;
+      const double t179 = 0.045324 * (t39 - t4 * t40) + 0.215274 * (t101 * t59 - t170 - t65 * t7);
+      const double t180 = 0.0088675228 * t164 + 0.01073088 * t39 + c5 * t175 + s5 * t177 + t58 * t7 - 0.022662 * t162 - t167 * t45;
+      const double t181 = 0.00536544 * (c2 * t40 + t165) + s5 * t175 - 0.0088675228 * ((0.6050663890032513 * t37 + t45) * s4 + t44 - 1.03383131983602 * qd[1]) * s2 - 0.022662 * t166 - c5 * t177;
+      const double t182 = (0.0088675228 * c2 + t167) * t40 + t176 - ((0.0088675228 * t37 + t58) * s4 - 0.00536544 * qd[1]) * s2;
+      // ---- link 3, d / dqd_k, backward ----
+      const double t183 = c4 * t179 + s4 * t178 - 6.47 * (0.4388462132921175 - q[2]) * t159;
+      const double t184 = 0.215274 * (c5 * t173 - s5 * t172) - 0.022662 * (c2 * t45 + t164 - t37 * t7) - 6.47 * (0.4388462132921175 - q[2]) * t161;
+      // ---- link 3, d / dqd_k, forward ----
+      const double t185 = -2.0 * q[2] * t12;
+      // ---- link 4, d / dqd_k, forward ----
+      const double t186 = qd[3] - t12;
+      const double t187 = s4 * t186;
+      const double t188 = 2.0 * qd[2] * s4 + c4 * t185;
+      // ---- link 5, d / dqd_k, forward ----
+      const double t189 = c4 * qd[4] + t8;
+      const double t190 = c5 * t187 + s5 * t189;
+      const double t191 = s5 * t187 - c5 * t189;
+      const double t192 = (t186 - t63 - t66) * c4;
+      const double t193 = 2.0 * (c4 * t64 - s4 * t59);
+      const double t194 = 0.000106974 * c4 * s5 + 0.1026855356 * s4;
+      // ---- link 5, d / dqd_k, backward ----
+      const double t195 = 0.1024855356 * t190 + 0.430548 * (0.000696786421026227 * (3333.3333333333335 * t75 - t78 - t82) * s5 - qd[2]) * c4 - 0.215274 * (0.0009938404080381282 * t59 - 0.001393572842052454 * t76 - t185) * s4 - t194 * t65;
+      const double t196 = 0.000106974 * (s4 * t62 - t191) + 0.215274 * c5 * t188 + 0.430548 * s5 * t3 - 0.1026855356 * (0.0029215409769942323 * (341.618452 * t62 + t81 - t79) * s5 + 0.9980523060153372 * (0.0010437960769168289 * t59 + t65 - 0.002927242349309633 * t76) * c5 - t186) * c4;
+      const double t197 = ((0.1024855356 * t59 - t75) * c5 - 0.000106974 * t186) * c4 + 3e-04 * t191 - (0.1024855356 * s4 - t194) * t62;
+      // ---- link 4, d / dqd_k, backward ----
+      const double t198 = 0.022662 * (c4 * t45 - t43 - t8) + 0.215274 * (c5 * t192 + s5 * t193);
+      const double t199 = -(0.215274 * ((0.21054098497728477 * t40 + t61) * c4 + t190 - s4 * t65));
+      const double t200 = 0.045324 * t3 + c5 * t195 + s5 * t197 - (0.00536544 * t45 + t58 - 0.0088675228 * t186) * s4;
+      const double t201 = 0.0088675228 * t43 + 0.0091675228 * t8 + s5 * t195 - 0.00536544 * (1.6527112035546012 * t45 + t37 - t186) * c4 - 0.022662 * t188 - c5 * t197;
+      const double t202 = 0.00536544 * (t43 + t8) + t196 - (0.0088675228 * t37 + t58) * c4;
+      // ---- link 3, d / dqd_k, backward ----
+      const double t203 = 12.94 * qd[2] + c4 * t199 + s4 * t198;
+      const double t204 = 0.215274 * (c5 * t193 - s5 * t192) + 12.94 * (0.4388462132921175 - q[2]) * qd[1] - 0.022662 * (t186 + t37) * s4;
+      // ---- link 4, d / dqd_k, forward ----
+      const double t205 = 2.0 * (t1 - t10);
+      const double t206 = 2.0 * (t2 + t9);
+      // ---- link 4, d / dqd_k, backward ----
+      const double t207 = -(0.022662 * t205 + 0.215274 * s5 * t206);
+      // ---- link 5, d / dqd_k, forward ----
+      const double t208 = t45 - qd[4];
+      const double t209 = t64 - s5 * t65 - t40;
+      const double t210 = 2.0 * t63;
+      // ---- link 5, d / dqd_k, backward ----
+      const double t211 = 3e-04 * (0.35658 * t65 + 341.618452 * t208 + t78 + t82 - 3333.3333333333335 * t75) * c5;
+      const double t212 = 0.000106974 * (2.8044197655505076 * t76 - 958.0415390655673 * t65 - t208 - t59) * s5 + 3e-04 * (341.618452 * t62 + t81 - t79) * c5 - 0.1026855356 * t40;
+      const double t213 = (0.1024855356 * t59 + 3e-04 * t208 - t75) * s5 + 0.000106974 * (t40 - t64);
+      // ---- link 4, d / dqd_k, backward ----
+      const double t214 = 0.215274 * (c5 * t209 + s5 * t210);
+      const double t215 = s5 * t211 - c5 * t213;
+      const double t216 = 0.045324 * t45 - 0.215274 * (c5 * t210 - s5 * t209);
+      const double t217 = 0.045324 * t37 - 0.215274 * (t208 - t59) * c5;
+      const double t218 = 0.01073088 * t37 + 0.0180350456 * t45 + c5 * t211 + s5 * t213;
+      const double t219 = t212 - 3e-04 * t40;
+      // ---- link 3, d / dqd_k, backward ----
+      const double t220 = c4 * t217 + s4 * t214;
+      // ---- link 5, d / dqd_k, backward ----
+      const double t221 = 3e-04 * t76 - 0.000213948 * t59 - 0.2051710712 * t65;
+      // ---- link 4, d / dqd_k, backward ----
+      const double t222 = 5e-04 * t63 + c5 * t221;
+      const double t223 = s5 * t221 - 5e-04 * t64;
+      // ---- link 5, d / dqd_k, backward ----
+      const double t224 = 3e-04 * t59;
+      const double t225 = -3e-04 * t62;
       dtau_dq[0] = 0.0;
-      dtau_dq[1] = (0.0030299094 * (t42 * t44 + t48) + 0.1337 * (t85 + t86) + 0.3796190895 * t26 + 2.839335 * t29 + t24 - 0.865039 * t31 - 4.2887030025 * t4 - q[2] * t99 - qd[1] * t22 - qd[1] * t36 - t101 - t102 - t39 - t40) * c2 + (0.00536544 * t49 + 0.1337 * t100 + qd[1] * t19 + t37 + t44 * t54 + t91 + t92 - 0.0091675228 * t47 - 0.022662 * t52 - t23 - t38 - t41 - t43 * t56) * s2 - ((2.839335 * t10 + 6.47 * t107 + c4 * t136 - s4 * t137) * q[2] + 0.1337 * t142 + c4 * t140 + s4 * t138 + t37 - 2.839335 * t107 - 4.2887030025 * t5 - t23 - t38 - t41) * s2 - (0.1337 * t141 + qd[1] * t106 + t139 + t24 - qd[1] * t35 - t39 - t40) * c2;
-      dtau_dq[2] = -((0.1337 * t143 + t149) * c2 + (0.1337 * t144 + c4 * t146 + s4 * t148 + t32 + t99 - 6.47 * q[2] * t16) * s2);
-      dtau_dq[3] = -(((c4 * t168 - s4 * t170 - t97 - t98) * q[2] + c4 * t173 + c4 * t93 + s4 * t171 - 0.1337 * t169 - s4 * t94) * s2 + (0.1337 * t174 + t172) * c2);
-      dtau_dq[4] = -(((c4 * t185 - s4 * t176) * q[2] + c4 * t183 + s4 * t187 - 0.1337 * t186) * s2 + (0.1337 * t189 + t188) * c2);
+      dtau_dq[1] = (0.0030299094 * (t47 + t54) + 0.3796190895 * t30 + 2.839335 * t31 + 4.2860367802 * (0.013447971507447122 * qd[1] + t12 - 0.2333157766213422 * t34) * qd[1] - 0.1337 * (t129 - t86) - 0.865039 * t33 - 4.2887030025 * t16 - q[2] * t96 - t127 - t95) * c2 - ((2.839335 * t20 + 6.47 * t105 + c4 * t124 - s4 * t125) * q[2] + 0.0091675228 * t53 + 0.022662 * t56 + 0.1337 * (t130 - t97) + 4.2887030025 * (t11 - t17) + c4 * t128 + s4 * t126 - 0.00536544 * (t41 + t55) - 0.0088675228 * t46 - 2.839335 * t105 - t88) * s2;
+      dtau_dq[2] = -((0.215274 * c4 * t133 + 0.865039 * t30 + 6.47 * (0.4388462132921175 - q[2]) * t25 + s4 * t134 + t96) * s2 + (0.865039 * t24 + t135) * c2);
+      dtau_dq[3] = -(((c4 * t144 - s4 * t146 - t94) * q[2] + (t147 - t92) * s4 + (t149 + t91) * c4 - 0.1337 * t145) * s2 + (0.1337 * t150 + t148) * c2);
+      dtau_dq[4] = (0.1337 * t156 - c4 * t153 - s4 * t157) * s2 + 0.215274 * t72 * t99 + t155 * t98 - c2 * t158;
       dtau_dq[5] = 0.0;
       dtau_dq[6] = 0.0;
-      dtau_dq[7] = q[2] * t141 + s4 * t140 + t1 * t19 + t106 * t2 + t2 * t22 + t2 * t36 - 2.839335 * t108 - c4 * t138 - t2 * t35;
-      dtau_dq[8] = q[2] * t143 + s4 * t146 + t100 + t33 - c4 * t148;
-      dtau_dq[9] = q[2] * t174 + s4 * t173 + t101 + t102 - c4 * t171;
-      dtau_dq[10] = q[2] * t189 + s4 * t183 - c4 * t187;
+      dtau_dq[7] = q[2] * t129 + s4 * t128 - ((0.0576385005 * qd[1] - t34) * c2 + 8.5747397827 * (0.49984453042497107 - s2 * s2) * qd[0]) * qd[0] - 2.839335 * t103 - c4 * t126;
+      dtau_dq[8] = 0.215274 * s4 * t133 + t97 - 6.47 * (0.4388462132921175 - q[2]) * t24 - c4 * t134;
+      dtau_dq[9] = q[2] * t150 + s4 * t149 + t95 - c4 * t147;
+      dtau_dq[10] = (0.215274 * q[2] * t72 - t157) * c4 + (q[2] * t155 + t153) * s4;
       dtau_dq[11] = 0.0;
       dtau_dq[12] = 0.0;
-      dtau_dq[13] = t142;
-      dtau_dq[14] = t144;
-      dtau_dq[15] = -t169;
-      dtau_dq[16] = -t186;
+      dtau_dq[13] = t130;
+      dtau_dq[14] = 6.47 * t30;
+      dtau_dq[15] = -t145;
+      dtau_dq[16] = -t156;
       dtau_dq[17] = 0.0;
       dtau_dq[18] = 0.0;
-      dtau_dq[19] = -t139;
-      dtau_dq[20] = -t149;
-      dtau_dq[21] = -t172;
-      dtau_dq[22] = -t188;
+      dtau_dq[19] = -t127;
+      dtau_dq[20] = -t135;
+      dtau_dq[21] = -t148;
+      dtau_dq[22] = -t158;
       dtau_dq[23] = 0.0;
       dtau_dq[24] = 0.0;
-      dtau_dq[25] = t134;
-      dtau_dq[26] = t146;
-      dtau_dq[27] = t166;
-      dtau_dq[28] = t183;
+      dtau_dq[25] = t122;
+      dtau_dq[26] = 0.215274 * t133;
+      dtau_dq[27] = t142;
+      dtau_dq[28] = t153;
       dtau_dq[29] = 0.0;
       dtau_dq[30] = 0.0;
-      dtau_dq[31] = t132;
+      dtau_dq[31] = 3e-04 * t116;
       dtau_dq[32] = 0.0;
-      dtau_dq[33] = t164;
-      dtau_dq[34] = t181;
+      dtau_dq[33] = 3e-04 * t137;
+      dtau_dq[34] = 3e-04 * t70;
       dtau_dq[35] = 0.0;
-      dtau_dqd[0] = 0.5 - ((2.839335 * t195 + 6.47 * t200 + c4 * t228 - s4 * t229) * q[2] + 0.1337 * t234 + 4.2860367802 * t190 + c2 * t20 + c4 * t232 + qd[1] * t202 + s4 * t230 - 2.839335 * t200 - c2 * t21) * s2 - (0.0026662223 * t191 + 0.1337 * t233 + qd[1] * t197 + qd[1] * t201 + s2 * t21 + t231 - s2 * t20) * c2;
-      dtau_dqd[1] = -(((2.839335 * t237 + 6.47 * t238 + c4 * t262 - s4 * t263) * q[2] + 0.1337 * t268 + c4 * t266 + s4 * t264 + t106 + t22 + t36 - 2.839335 * t238 - 4.3047030025 * t2 - t35) * s2 + (0.1337 * t267 + t19 + t265 - 4.3047030025 * t1) * c2);
-      dtau_dqd[2] = (2.839335 * t236 - 6.47 * q[2] * t236 - c4 * t271 - s4 * t273) * s2 - (0.1337 * t269 + t274) * c2;
-      dtau_dqd[3] = -(((c4 * t287 - s4 * t289) * q[2] + c4 * t292 + s4 * t291 - 0.1337 * t288) * s2 + (0.1337 * t293 + t290) * c2);
-      dtau_dqd[4] = -(((c4 * t299 - s4 * t294) * q[2] + c4 * t296 + s4 * t301 - 0.1337 * t300) * s2 + (0.1337 * t303 + t302) * c2);
-      dtau_dqd[5] = -((c4 * t307 + s4 * t308) * s2 + c2 * t309);
-      dtau_dqd[6] = c2 * t19 + c2 * t34 + q[2] * t233 + s2 * t22 + s2 * t36 + s4 * t232 + t197 * t2 + t2 * t201 - 2.839335 * t198 - c4 * t230 - t1 * t202;
-      dtau_dqd[7] = 0.5 + q[2] * t267 + s4 * t266 - 2.839335 * t103 - c4 * t264;
-      dtau_dqd[8] = q[2] * t269 + s4 * t271 - c4 * t273 - t240;
-      dtau_dqd[9] = q[2] * t293 + s4 * t292 - c4 * t291;
-      dtau_dqd[10] = q[2] * t303 + s4 * t296 - c4 * t301;
-      dtau_dqd[11] = s4 * t307 - c4 * t308;
-      dtau_dqd[12] = t234;
-      dtau_dqd[13] = t268;
+      dtau_dqd[0] = 0.5 - ((5.67867 * c2 * qd[1] + 6.47 * t163 + c4 * t178 - s4 * t179) * q[2] + 0.1337 * t184 + c4 * t182 + s4 * t180 - 2.839335 * t163 - 4.2887030025 * (0.013439611105362384 * t12 + 0.23317072770417377 * t28 + qd[1]) * c2) * s2 - (0.1337 * t183 + 4.2887030025 * (0.013439611105362384 * t12 + 0.23317072770417377 * t28 - qd[1]) * s2 + t181) * c2;
+      dtau_dqd[1] = -(((5.67867 * t12 + 6.47 * t185 + c4 * t198 - s4 * t199) * q[2] + 0.1337 * t204 + c4 * t202 + s4 * t200 + t34 - 0.0576385005 * qd[1] - 2.839335 * t185 - 8.5907397827 * t12) * s2 + (0.016 * t8 + 0.1337 * t203 + t201) * c2);
+      dtau_dqd[2] = -((1.730078 * qd[1] + t207) * c2 + 12.94 * ((0.4388462132921175 - q[2]) * t8 + 0.01663632148377125 * (c4 * t205 - s4 * t206) * c5) * s2);
+      dtau_dqd[3] = -(((c4 * t214 - s4 * t217) * q[2] + c4 * t219 + s4 * t218 - 0.1337 * t216) * s2 + (0.1337 * t220 + t215) * c2);
+      dtau_dqd[4] = (0.0575642676 * t60 - s4 * t222) * s2 - 0.430548 * (t61 * t98 - t65 * t99) - c2 * t223;
+      dtau_dqd[5] = t100 * t224 - t225 * t7;
+      dtau_dqd[6] = s4 * t182 - (0.0576385005 * qd[1] + 8.5747397827 * t12 - t34) * s2 - (2.839335 * t159 - t183) * q[2] - c4 * t180;
+      dtau_dqd[7] = 0.5 + q[2] * t203 + s4 * t202 - 5.67867 * qd[2] - c4 * t200;
+      dtau_dqd[8] = 0.215274 * (c4 * t206 + s4 * t205) * c5 - 12.94 * (0.4388462132921175 - q[2]) * qd[1];
+      dtau_dqd[9] = q[2] * t220 + s4 * t219 - c4 * t218;
+      dtau_dqd[10] = 0.430548 * (c4 * t65 - s4 * t61) * q[2] - c4 * t222;
+      dtau_dqd[11] = s4 * t225 - c4 * c5 * t224;
+      dtau_dqd[12] = t184;
+      dtau_dqd[13] = t204;
       dtau_dqd[14] = 2.0;
-      dtau_dqd[15] = -t288;
-      dtau_dqd[16] = -t300;
+      dtau_dqd[15] = -t216;
+      dtau_dqd[16] = -0.430548 * t60;
       dtau_dqd[17] = 0.0;
-      dtau_dqd[18] = -t231;
-      dtau_dqd[19] = -t265;
-      dtau_dqd[20] = -t274;
-      dtau_dqd[21] = 0.1 - t290;
-      dtau_dqd[22] = -t302;
-      dtau_dqd[23] = -t309;
-      dtau_dqd[24] = t226;
-      dtau_dqd[25] = t260;
-      dtau_dqd[26] = t271;
-      dtau_dqd[27] = t285;
-      dtau_dqd[28] = 0.1 + t296;
-      dtau_dqd[29] = t307;
-      dtau_dqd[30] = t224;
-      dtau_dqd[31] = t258;
+      dtau_dqd[18] = -t181;
+      dtau_dqd[19] = -t201;
+      dtau_dqd[20] = -t207;
+      dtau_dqd[21] = 0.1 - t215;
+      dtau_dqd[22] = -t223;
+      dtau_dqd[23] = -s5 * t224;
+      dtau_dqd[24] = t176;
+      dtau_dqd[25] = t196;
+      dtau_dqd[26] = 0.215274 * c5 * t205;
+      dtau_dqd[27] = t212;
+      dtau_dqd[28] = 0.1;
+      dtau_dqd[29] = t225;
+      dtau_dqd[30] = 3e-04 * t171;
+      dtau_dqd[31] = 3e-04 * t191;
       dtau_dqd[32] = 0.0;
-      dtau_dqd[33] = t283;
-      dtau_dqd[34] = t180;
+      dtau_dqd[33] = 3e-04 * s5 * t208;
+      dtau_dqd[34] = 3e-04 * t62;
       dtau_dqd[35] = 0.05;
       out_dtau_dq[0][l] = dtau_dq[0];
       out_dtau_dq[1][l] = dtau_dq[1];
@@ -1649,448 +1352,349 @@ extern "C" void stanford_inverse_dynamics_derivatives_batch_f(size_t count, cons
       (void)qd;
       (void)qdd;
       // ---- link 2, forward, V.1-V.8 ----
-      const float t1 = -qd[0] * s2;
-      const float t2 = c2 * qd[0];
-      const float t3 = -qd[0] * qd[1];
-      const float t4 = c2 * t3 - qdd[0] * s2;
-      const float t5 = c2 * qdd[0] + s2 * t3;
-      const float t6 = t2 * t2;
-      const float t7 = qd[1] * qd[1];
-      const float t8 = t1 * t1;
-      const float t9 = qd[1] * t1;
-      const float t10 = t5 + t9;
-      const float t11 = t1 * t2;
-      const float t12 = t9 - t5;
-      const float t13 = qd[1] * t2;
-      const float t14 = t13 + t4;
-      const float t15 = qdd[1] + t11;
-      const float t16 = t13 - t4;
-      const float t17 = 0.154f * t12 - 9.80665f * s2;
-      const float t18 = 0.154f * t14 + 9.80665f * c2;
-      const float t19 = 4.288703f * t1;
-      const float t20 = -0.0576385f * t2;
-      const float t21 = 4.304703f * qd[1] + t20;
-      const float t22 = -0.0576385f * qd[1];
-      const float t23 = t1 * t21;
-      const float t24 = t2 * t21;
+      const float t1 = qd[1] * s4;
+      const float t2 = c4 * qd[1];
+      const float t3 = q[2] * qd[1];
+      const float t4 = s2 * s4;
+      const float t5 = c2 * s4;
+      const float t6 = c2 * c4;
+      const float t7 = c4 * s2;
+      const float t8 = qd[0] * s2;
+      const float t9 = s4 * t8;
+      const float t10 = c4 * t8;
+      const float t11 = qd[1] * t8;
+      const float t12 = c2 * qd[0];
+      const float t13 = s4 * t12;
+      const float t14 = qd[1] * t12;
+      const float t15 = c4 * t12;
+      const float t16 = -(qdd[0] * s2 + t14);
+      const float t17 = c2 * qdd[0] - t11;
+      const float t18 = t12 * t12;
+      const float t19 = t8 * t8;
+      const float t20 = t17 - t11;
+      const float t21 = -t12 * t8;
+      const float t22 = -(t11 + t17);
+      const float t23 = t14 + t16;
+      const float t24 = qdd[1] + t21;
+      const float t25 = t14 - t16;
+      const float t26 = 0.154f * t22 - 9.80665f * s2;
+      const float t27 = 0.154f * t23 + 9.80665f * c2;
+      const float t28 = 4.304703f * qd[1] - 0.0576385f * t12;
       // ---- link 3, forward, V.1-V.8 ----
-      const float t25 = t6 + t7 + t8;
-      const float t26 = t6 - t25;
-      const float t27 = -0.0203f * t12;
-      const float t28 = -0.0203f * t14;
-      const float t29 = 0.154f * (t6 + t8) + 2.0f * qd[2] * t1 - 0.0203f * (t25 - t7) - q[2] * t16;
-      const float t30 = 2.0f * qd[1] * qd[2] + q[2] * t15 + t17 + t27;
-      const float t31 = q[2] * t26 + qdd[2] + t18 + t28;
-      const float t32 = 2.839335f * t16;
-      const float t33 = -2.839335f * t15;
-      const float t34 = -0.0026662224f * t1;
-      const float t35 = -0.0026662224f * t2;
-      const float t36 = t35 - t22;
-      const float t37 = t1 * t20;
-      const float t38 = -qd[1] * t34;
-      const float t39 = t2 * t20;
-      const float t40 = -0.0026662224f * t4;
-      const float t41 = -0.0026662224f * t5;
+      const float t29 = qd[1] * qd[1] + t18 + t19;
+      const float t30 = t18 - t29;
+      const float t31 = 0.0203f * (qd[1] * qd[1] - t29) + 0.154f * (t18 + t19) - 2.0f * qd[2] * t8 - q[2] * t25;
+      const float t32 = 2.0f * qd[1] * qd[2] + q[2] * t24 + t26 - 0.0203f * t22;
+      const float t33 = q[2] * t30 + qdd[2] + t27 - 0.0203f * t23;
+      const float t34 = 0.0576385f * qd[1] - 0.0026662224f * t12;
+      const float t35 = -0.0576385f * (0.046257664f * qd[1] + t12) * t8;
+      const float t36 = -0.0576385f * t12 * t12;
       // ---- link 4, forward, V.1-V.8 ----
-      const float t42 = qd[3] + t2;
-      const float t43 = s4 * t1 - c4 * qd[1];
-      const float t44 = c4 * t1 + qd[1] * s4;
-      const float t45 = qd[3] * t1 - qdd[1];
-      const float t46 = qd[1] * qd[3] + t4;
-      const float t47 = qdd[3] + t5;
-      const float t48 = c4 * t45 + s4 * t46;
-      const float t49 = c4 * t46 - s4 * t45;
-      const float t50 = t43 * t43;
-      const float t51 = t43 * t44;
-      const float t52 = c4 * t29 + s4 * t30;
-      const float t53 = c4 * t30 - s4 * t29;
-      const float t54 = 0.008867523f * t43;
-      const float t55 = 0.00536544f * t44 - 0.009167523f * t42;
-      const float t56 = -0.00536544f * t42;
-      const float t57 = t43 * t55;
-      const float t58 = t44 * t55;
+      const float t37 = qd[3] + t12;
+      const float t38 = s2 * t37;
+      const float t39 = c2 * t37;
+      const float t40 = -(t2 + t9);
+      const float t41 = t37 * t40;
+      const float t42 = s2 * t40;
+      const float t43 = s4 * t40;
+      const float t44 = c4 * t40;
+      const float t45 = t1 - t10;
+      const float t46 = t40 * t45;
+      const float t47 = t37 * t45;
+      const float t48 = s4 * t45;
+      const float t49 = c5 * t45;
+      const float t50 = s5 * t45;
+      const float t51 = -(qd[3] * t8 + qdd[1]);
+      const float t52 = qd[1] * qd[3] + t16;
+      const float t53 = qdd[3] + t17;
+      const float t54 = c4 * t51 + s4 * t52;
+      const float t55 = c4 * t52 - s4 * t51;
+      const float t56 = c4 * t31 + s4 * t32;
+      const float t57 = c4 * t32 - s4 * t31;
+      const float t58 = 0.00536544f * t45 - 0.009167523f * t37;
       // ---- link 5, forward, V.1-V.8 ----
-      const float t59 = qd[4] + t44;
-      const float t60 = c5 * t43 - s5 * t42;
-      const float t61 = c5 * t42 + s5 * t43;
-      const float t62 = t48 - qd[4] * t42;
-      const float t63 = -(qd[4] * t43 + t47);
-      const float t64 = qdd[4] + t49;
-      const float t65 = c5 * t62 + s5 * t63;
-      const float t66 = s5 * t62 - c5 * t63;
-      const float t67 = t60 * t60;
-      const float t68 = t60 * t61;
-      const float t69 = 0.215274f * (t64 + t68);
-      const float t70 = -(0.215274f * (t59 * t59 + t67));
-      const float t71 = 0.10248554f * t60;
-      const float t72 = 0.10268553f * t59 - 0.000106974f * t61;
-      const float t73 = -0.000106974f * t59;
-      const float t74 = t60 * t72;
-      const float t75 = t61 * t72;
+      const float t59 = qd[4] + t45;
+      const float t60 = c5 * t59;
+      const float t61 = s5 * t59;
+      const float t62 = c5 * t40 - s5 * t37;
+      const float t63 = s5 * t62;
+      const float t64 = c5 * t62;
+      const float t65 = c5 * t37 + s5 * t40;
+      const float t66 = c5 * t65;
+      const float t67 = t54 - qd[4] * t37;
+      const float t68 = -(qd[4] * t40 + t53);
+      const float t69 = qdd[4] + t55;
+      const float t70 = c5 * t67 + s5 * t68;
+      const float t71 = s5 * t67 - c5 * t68;
+      const float t72 = t59 * t62 + t71;
+      const float t73 = t62 * t65 + t69;
+      const float t74 = -(t59 * t59 + t62 * t62);
+      const float t75 = 0.10268553f * t59 - 0.000106974f * t65;
       // ---- link 6, forward, V.1-V.8 ----
-      const float t76 = c6 * t60 + s6 * t59;
-      const float t77 = c6 * t59 - s6 * t60;
-      const float t78 = 3e-04f * (qd[5] + t61);
-      const float t79 = t76 * t78;
-      const float t80 = t77 * t78;
-      // ---- link 5, backward, V.9-V.11 ----
-      const float t81 = 0.10248554f * t65 + c6 * t80 + s6 * t79 + t59 * t73 - 0.215274f * t53 - t75;
-      const float t82 = 3e-04f * (qdd[5] + t66) + t74 - 0.000106974f * t64 - t59 * t71;
-      // ---- link 4, backward, V.9-V.11 ----
-      const float t83 = s5 * t70;
-      const float t84 = c5 * t69;
-      const float t85 = -c5 * t70;
-      const float t86 = s5 * t69;
-      const float t87 = 0.022662f * (t47 - t51) + t83 + t84;
-      const float t88 = 0.022662f * (t42 * t42 + t50) + 0.215274f * (t59 * t61 - t65);
-      const float t89 = s5 * t82;
-      const float t90 = c5 * t81;
-      const float t91 = -c5 * t82;
-      const float t92 = s5 * t81;
-      const float t93 = 0.008867523f * t48 + t89 + t90 - 0.022662f * t31 - t42 * t56 - t58;
-      const float t94 = 0.10268553f * t64 + 0.215274f * (c5 * t52 - s5 * t31) + s6 * t80 + t42 * t54 + t57 + t61 * t71 - 0.000106974f * t66 - 0.00536544f * t47 - c6 * t79 - t60 * t73;
-      // ---- link 3, backward, V.9-V.11 ----
-      const float t95 = -s4 * t88;
-      const float t96 = c4 * t87;
-      const float t97 = c4 * t88;
-      const float t98 = s4 * t87;
-      const float t99 = 6.47f * t29 + t32 + t95 + t96;
-      const float t100 = 6.47f * t30 + t33 + t97 + t98;
-      const float t101 = c4 * t94;
-      const float t102 = s4 * t93;
-      const float t103 = 2.0f * qd[2];
-      // ---- link 2, forward, V.1-V.8 ----
-      const float t104 = 2.0f * t11;
-      const float t105 = t8 - t6;
-      const float t106 = -4.288703f * t2;
-      // ---- link 3, forward, V.1-V.8 ----
-      const float t107 = -(2.0f * qd[2] * t2 + q[2] * t10);
-      const float t108 = q[2] * t105 - t18 - t28;
-      const float t109 = q[2] * t104 + t17 + t27;
-      // ---- link 4, forward, V.1-V.8 ----
-      const float t110 = -s4 * t2;
-      const float t111 = -c4 * t2;
-      const float t112 = -qd[3] * t2;
-      const float t113 = c4 * t112 - s4 * t5;
-      const float t114 = -(c4 * t5 + s4 * t112);
-      const float t115 = c4 * t107 + s4 * t108;
-      const float t116 = 0.008867523f * t110;
-      const float t117 = -0.009167523f * t1;
-      const float t118 = 0.00536544f * t111 + t117;
-      const float t119 = -0.00536544f * t1;
-      // ---- link 5, forward, V.1-V.8 ----
-      const float t120 = c5 * t110 - s5 * t1;
-      const float t121 = c5 * t1 + s5 * t110;
-      const float t122 = t113 - qd[4] * t1;
-      const float t123 = -(qd[4] * t110 + t4);
-      const float t124 = c5 * t122 + s5 * t123;
-      const float t125 = s5 * t122 - c5 * t123;
-      const float t126 = 0.215274f * (t114 + t120 * t61 + t121 * t60);
-      const float t127 = -(0.430548f * (t111 * t59 + t120 * t60));
-      const float t128 = 0.10248554f * t120;
-      const float t129 = 0.10268553f * t111 - 0.000106974f * t121;
-      const float t130 = -0.000106974f * t111;
-      // ---- link 6, forward, V.1-V.8 ----
-      const float t131 = 3e-04f * t121;
-      const float t132 = 3e-04f * t125;
-      // ---- link 5, backward, V.9-V.11 ----
-      const float t133 = 0.10248554f * t124 + c6 * t131 * t77 + s6 * t131 * t76 + t111 * t73 + t111 * t78 + t130 * t59 - 0.215274f * (c4 * t108 - s4 * t107) - t121 * t72 - t129 * t61;
-      const float t134 = 0.10268553f * t114 + 0.215274f * (c5 * t115 - s5 * t109) + s6 * t131 * t77 + t121 * t71 + t128 * t61 - 0.000106974f * t125 - c6 * t131 * t76 - t120 * t73 - t120 * t78 - t130 * t60;
-      const float t135 = t120 * t72 + t129 * t60 + t132 - 0.000106974f * t114 - t111 * t71 - t128 * t59;
-      // ---- link 4, backward, V.9-V.11 ----
-      const float t136 = c5 * t126 + s5 * t127 - 0.022662f * (t110 * t44 + t111 * t43 - t4);
-      const float t137 = 0.045324f * (t1 * t42 + t110 * t43) + 0.215274f * (t111 * t61 + t121 * t59 - t124);
-      const float t138 = 0.008867523f * t113 + c5 * t133 + s5 * t135 - 0.022662f * t109 - t1 * t56 - t111 * t55 - t118 * t44 - t119 * t42;
-      const float t139 = 0.00536544f * t114 + s5 * t133 + t111 * t54 + t116 * t44 - 0.009167523f * t4 - 0.022662f * t115 - c5 * t135 - t110 * t56 - t119 * t43;
-      const float t140 = t1 * t54 + t110 * t55 + t116 * t42 + t118 * t43 + t134 - 0.00536544f * t4;
-      // ---- link 3, backward, V.9-V.11 ----
-      const float t141 = 6.47f * t108 + c4 * t137 + s4 * t136 - 2.839335f * t105;
-      const float t142 = 6.47f * t109 + c5 * t127 - 0.022662f * (t1 * t44 + t111 * t42 + t113) - 2.839335f * t104 - s5 * t126;
-      // ---- link 3, forward, V.1-V.8 ----
-      const float t143 = 6.47f * t15;
-      const float t144 = 6.47f * t26;
-      // ---- link 4, forward, V.1-V.8 ----
-      const float t145 = s4 * t15 - c4 * t16;
-      // ---- link 5, forward, V.1-V.8 ----
-      const float t146 = 0.215274f * (c5 * t145 - s5 * t26);
-      const float t147 = 0.215274f * (c4 * t15 + s4 * t16);
-      // ---- link 4, backward, V.9-V.11 ----
-      const float t148 = -(0.022662f * t26 + c5 * t147);
-      const float t149 = -(0.022662f * t145 + s5 * t147);
-      // ---- link 4, forward, V.1-V.8 ----
-      const float t150 = 0.008867523f * t44;
-      const float t151 = -0.00536544f * t43;
-      // ---- link 5, forward, V.1-V.8 ----
-      const float t152 = c5 * t44;
-      const float t153 = s5 * t44;
-      const float t154 = qd[4] * t44;
-      const float t155 = c5 * t49 - s5 * t154;
-      const float t156 = c5 * t154 + s5 * t49;
-      const float t157 = 0.215274f * (t152 * t61 + t153 * t60 - t48);
-      const float t158 = -(0.430548f * (t152 * t60 - t43 * t59));
-      const float t159 = 0.10248554f * t152;
-      const float t160 = -0.10268553f * t43;
-      const float t161 = t160 - 0.000106974f * t153;
-      const float t162 = 0.000106974f * t43;
-      // ---- link 6, forward, V.1-V.8 ----
-      const float t163 = 3e-04f * t153;
-      const float t164 = 3e-04f * t156;
-      // ---- link 5, backward, V.9-V.11 ----
-      const float t165 = 0.10248554f * t155 + 0.215274f * t52 + c6 * t163 * t77 + s6 * t163 * t76 + t162 * t59 - t153 * t72 - t161 * t61 - t43 * t73 - t43 * t78;
-      const float t166 = 0.215274f * c5 * t53 + s6 * t163 * t77 + t153 * t71 + t159 * t61 - 0.000106974f * t156 - 0.10268553f * t48 - c6 * t163 * t76 - t152 * t73 - t152 * t78 - t162 * t60;
-      const float t167 = 0.000106974f * t48 + t152 * t72 + t161 * t60 + t164 + t43 * t71 - t159 * t59;
-      // ---- link 4, backward, V.9-V.11 ----
-      const float t168 = c5 * t157 + s5 * t158 - 0.022662f * (t44 * t44 - t50);
-      const float t169 = s5 * t157 - 0.022662f * (t42 * t43 - t49) - c5 * t158;
-      const float t170 = 0.045324f * t51 + 0.215274f * (t153 * t59 - t155 - t43 * t61);
-      const float t171 = 0.008867523f * t49 + c5 * t165 + s5 * t167 + t57 - t151 * t44;
-      const float t172 = s5 * t165 + t150 * t44 - 0.00536544f * t48 - 0.022662f * t53 - c5 * t167 - t43 * t54 - t44 * t56;
-      const float t173 = t150 * t42 + t151 * t43 + t166 + t58;
-      // ---- link 3, backward, V.9-V.11 ----
-      const float t174 = c4 * t170 + s4 * t168 + t95 + t96;
-      // ---- link 5, forward, V.1-V.8 ----
-      const float t175 = -(0.215274f * (t61 * t61 - t67));
-      const float t176 = 0.215274f * (t59 * t60 + t66);
-      const float t177 = 0.430548f * t68;
-      const float t178 = -0.10248554f * t61;
-      const float t179 = -0.000106974f * t60;
-      // ---- link 6, forward, V.1-V.8 ----
-      const float t180 = 3e-04f * t60;
-      const float t181 = 3e-04f * t65;
-      // ---- link 5, backward, V.9-V.11 ----
-      const float t182 = c6 * t180 * t77 + s6 * t180 * t76 - 0.10248554f * t66 - t179 * t61 - t74;
-      const float t183 = s6 * t180 * t77 + t178 * t61 + t60 * t71 + t61 * t73 + t61 * t78 - 0.000106974f * t65 - 0.215274f * (c5 * t31 + s5 * t52) - c6 * t180 * t76;
-      const float t184 = t179 * t60 + t181 - t178 * t59 - t75;
-      // ---- link 4, backward, V.9-V.11 ----
-      const float t185 = c5 * t175 + s5 * t177 - t85 - t86;
-      const float t186 = s5 * t175 + t83 + t84 - c5 * t177;
-      const float t187 = c5 * t182 + s5 * t184 - t91 - t92;
-      const float t188 = s5 * t182 + t89 + t90 - c5 * t184;
-      // ---- link 3, backward, V.9-V.11 ----
-      const float t189 = c4 * t176 + s4 * t185;
-      // ---- link 2, forward, V.1-V.8 ----
-      const float t190 = -c2 * qd[1];
-      const float t191 = -qd[1] * s2;
-      const float t192 = 2.0f * c2 * t2;
-      const float t193 = t192 - 2.0f * s2 * t1;
-      const float t194 = c2 * t1 - s2 * t2;
-      const float t195 = -2.0f * t190;
-      const float t196 = t192 - t193;
-      const float t197 = -4.288703f * s2;
-      // ---- link 3, forward, V.1-V.8 ----
-      const float t198 = q[2] * t194;
-      const float t199 = q[2] * t196;
-      const float t200 = 0.1337f * t193 - 2.0f * qd[2] * s2 - q[2] * t195;
-      const float t201 = 0.0026662224f * s2;
-      const float t202 = -0.0026662224f * c2;
-      // ---- link 4, forward, V.1-V.8 ----
-      const float t203 = -s2 * s4;
-      const float t204 = -c4 * s2;
-      const float t205 = -qd[3] * s2;
-      const float t206 = c4 * t205 + s4 * t190;
-      const float t207 = c4 * t190 - s4 * t205;
-      const float t208 = c4 * t200 + s4 * t198;
-      const float t209 = 0.008867523f * t203;
-      const float t210 = 0.00536544f * t204 - 0.009167523f * c2;
-      const float t211 = -0.00536544f * c2;
-      // ---- link 5, forward, V.1-V.8 ----
-      const float t212 = c5 * t203 - c2 * s5;
-      const float t213 = c2 * c5 + s5 * t203;
-      const float t214 = t206 - c2 * qd[4];
-      const float t215 = -(qd[4] * t203 + t191);
-      const float t216 = c5 * t214 + s5 * t215;
-      const float t217 = s5 * t214 - c5 * t215;
-      const float t218 = 0.215274f * (t207 + t212 * t61 + t213 * t60);
-      const float t219 = -(0.430548f * (t204 * t59 + t212 * t60));
-      const float t220 = 0.10248554f * t212;
-      const float t221 = 0.10268553f * t204 - 0.000106974f * t213;
-      const float t222 = -0.000106974f * t204;
-      // ---- link 6, forward, V.1-V.8 ----
-      const float t223 = 3e-04f * t213;
-      const float t224 = 3e-04f * t217;
-      // ---- link 5, backward, V.9-V.11 ----
-      const float t225 = 0.10248554f * t216 + c6 * t223 * t77 + s6 * t223 * t76 + t204 * t73 + t204 * t78 + t222 * t59 - 0.215274f * (c4 * t198 - s4 * t200) - t213 * t72 - t221 * t61;
-      const float t226 = 0.10268553f * t207 + 0.215274f * (c5 * t208 - s5 * t199) + s6 * t223 * t77 + t213 * t71 + t220 * t61 - 0.000106974f * t217 - c6 * t223 * t76 - t212 * t73 - t212 * t78 - t222 * t60;
-      const float t227 = t212 * t72 + t221 * t60 + t224 - 0.000106974f * t207 - t204 * t71 - t220 * t59;
-      // ---- link 4, backward, V.9-V.11 ----
-      const float t228 = 0.022662f * (t191 - t203 * t44 - t204 * t43) + c5 * t218 + s5 * t219;
-      const float t229 = 0.045324f * (c2 * t42 + t203 * t43) + 0.215274f * (t204 * t61 + t213 * t59 - t216);
-      const float t230 = 0.008867523f * t206 + c5 * t225 + s5 * t227 - 0.022662f * t199 - c2 * t56 - t204 * t55 - t210 * t44 - t211 * t42;
-      const float t231 = 0.00536544f * t207 + s5 * t225 + t204 * t54 + t209 * t44 - 0.009167523f * t191 - 0.022662f * t208 - c5 * t227 - t203 * t56 - t211 * t43;
-      const float t232 = c2 * t54 + t203 * t55 + t209 * t42 + t210 * t43 + t226 - 0.00536544f * t191;
-      // ---- link 3, backward, V.9-V.11 ----
-      const float t233 = 6.47f * t198 + c4 * t229 + s4 * t228 - 2.839335f * t194;
-      const float t234 = 6.47f * t199 + c5 * t219 - 0.022662f * (c2 * t44 + t204 * t42 + t206) - 2.839335f * t196 - s5 * t218;
-      // ---- link 2, forward, V.1-V.8 ----
-      const float t235 = 2.0f * qd[1];
-      const float t236 = 2.0f * t1;
-      const float t237 = 2.0f * t2;
-      // ---- link 3, forward, V.1-V.8 ----
-      const float t238 = -q[2] * t237;
-      const float t239 = -q[2] * t235;
-      const float t240 = 2.839335f * t235;
-      // ---- link 4, forward, V.1-V.8 ----
-      const float t241 = qd[3] - t2;
-      const float t242 = s4 * t241;
-      const float t243 = c4 * t241;
-      const float t244 = c4 * t238 + s4 * t103;
-      const float t245 = -0.008867523f * c4;
-      const float t246 = 0.00536544f * s4;
-      // ---- link 5, forward, V.1-V.8 ----
-      const float t247 = -c4 * c5;
-      const float t248 = -c4 * s5;
-      const float t249 = c4 * qd[4] - t1;
-      const float t250 = c5 * t242 + s5 * t249;
-      const float t251 = s5 * t242 - c5 * t249;
-      const float t252 = 0.215274f * (t243 + t247 * t61 + t248 * t60);
-      const float t253 = -(0.430548f * (s4 * t59 + t247 * t60));
-      const float t254 = 0.10248554f * t247;
-      const float t255 = 0.10268553f * s4 - 0.000106974f * t248;
-      const float t256 = -0.000106974f * s4;
-      // ---- link 6, forward, V.1-V.8 ----
-      const float t257 = 3e-04f * t248;
-      const float t258 = 3e-04f * t251;
-      // ---- link 5, backward, V.9-V.11 ----
-      const float t259 = 0.10248554f * t250 + c6 * t257 * t77 + s4 * t73 + s4 * t78 + s6 * t257 * t76 + t256 * t59 - 0.215274f * (c4 * t103 - s4 * t238) - t248 * t72 - t255 * t61;
-      const float t260 = 0.10268553f * t243 + 0.215274f * (c5 * t244 - s5 * t239) + s6 * t257 * t77 + t248 * t71 + t254 * t61 - 0.000106974f * t251 - c6 * t257 * t76 - t247 * t73 - t247 * t78 - t256 * t60;
-      const float t261 = t247 * t72 + t255 * t60 + t258 - 0.000106974f * t243 - s4 * t71 - t254 * t59;
-      // ---- link 4, backward, V.9-V.11 ----
-      const float t262 = 0.022662f * (c4 * t44 + t1 - s4 * t43) + c5 * t252 + s5 * t253;
-      const float t263 = 0.215274f * (s4 * t61 + t248 * t59 - t250) - 0.045324f * c4 * t43;
-      const float t264 = 0.008867523f * t242 + c5 * t259 + s5 * t261 - 0.022662f * t239 - s4 * t55 - t246 * t44;
-      const float t265 = 0.00536544f * t243 + c4 * t56 + s4 * t54 + s5 * t259 + t117 + t245 * t44 - 0.022662f * t244 - c5 * t261;
-      const float t266 = t119 + t245 * t42 + t246 * t43 + t260 - c4 * t55;
-      // ---- link 3, backward, V.9-V.11 ----
-      const float t267 = 6.47f * t103 + c4 * t263 + s4 * t262;
-      const float t268 = 6.47f * t239 + c5 * t253 + t240 - 0.022662f * (s4 * t42 + t242) - s5 * t252;
-      // ---- link 3, forward, V.1-V.8 ----
-      const float t269 = 6.47f * t235;
-      // ---- link 4, forward, V.1-V.8 ----
-      const float t270 = c4 * t236 + s4 * t235;
-      // ---- link 5, forward, V.1-V.8 ----
-      const float t271 = 0.215274f * c5 * t270;
-      const float t272 = 0.215274f * (c4 * t235 - s4 * t236);
-      // ---- link 4, backward, V.9-V.11 ----
-      const float t273 = -c5 * t272;
-      const float t274 = -(0.022662f * t270 + s5 * t272);
-      // ---- link 5, forward, V.1-V.8 ----
-      const float t275 = t44 - qd[4];
-      const float t276 = c5 * t275;
-      const float t277 = s5 * t275;
-      const float t278 = 0.215274f * (c5 * t60 - s5 * t61 - t43);
-      const float t279 = 0.430548f * s5 * t60;
-      const float t280 = -0.10248554f * s5;
-      const float t281 = -0.000106974f * c5;
-      // ---- link 6, forward, V.1-V.8 ----
-      const float t282 = 3e-04f * c5;
-      const float t283 = 3e-04f * t277;
-      // ---- link 5, backward, V.9-V.11 ----
-      const float t284 = 0.10248554f * t276 + c6 * t282 * t77 + s6 * t282 * t76 - c5 * t72 - t281 * t61;
-      const float t285 = c5 * t71 + s5 * t73 + s5 * t78 + s6 * t282 * t77 + t160 + t280 * t61 - 0.000106974f * t277 - c6 * t282 * t76;
-      const float t286 = t162 + t281 * t60 + t283 - s5 * t72 - t280 * t59;
-      // ---- link 4, backward, V.9-V.11 ----
-      const float t287 = c5 * t278 + s5 * t279;
-      const float t288 = 0.045324f * t44 + s5 * t278 - c5 * t279;
-      const float t289 = 0.045324f * t42 + 0.215274f * (c5 * t59 - t276);
-      const float t290 = s5 * t284 - c5 * t286;
-      const float t291 = 0.009167523f * t44 + c5 * t284 + s5 * t286 + t150 - 2.0f * t56;
-      const float t292 = t285 + t54 - 0.009167523f * t43;
-      // ---- link 3, backward, V.9-V.11 ----
-      const float t293 = c4 * t289 + s4 * t287;
-      // ---- link 5, forward, V.1-V.8 ----
-      const float t294 = 0.430548f * t61;
-      const float t295 = -0.430548f * t59;
-      // ---- link 5, backward, V.9-V.11 ----
-      const float t296 = 0.0f;
-      const float t297 = 2.0f * t73 + t178 + t78 - 0.10268553f * t61;
-      const float t298 = 0.10268553f * t60 + t180 - t71;
-      // ---- link 4, backward, V.9-V.11 ----
-      const float t299 = s5 * t295;
-      const float t300 = -c5 * t295;
-      const float t301 = c5 * t297 + s5 * t298;
-      const float t302 = s5 * t297 - c5 * t298;
-      // ---- link 3, backward, V.9-V.11 ----
-      const float t303 = c4 * t294 + s4 * t299;
-      // ---- link 6, forward, V.1-V.8 ----
-      const float t304 = 3e-04f * t76;
-      const float t305 = 3e-04f * t77;
-      // ---- link 5, backward, V.9-V.11 ----
-      const float t306 = c6 * t305 + s6 * t304;
-      const float t307 = s6 * t305 - c6 * t304;
-      // ---- link 4, backward, V.9-V.11 ----
-      const float t308 = c5 * t306;
-      const float t309 = s5 * t306;
+      const float t76 = qd[5] + t65;
+      const float t77 = c6 * t62 + s6 * t59;
+      const float t78 = s6 * t77;
+      const float t79 = c6 * t77;
+      const float t80 = c6 * t59 - s6 * t62;
+      // ---- link 5, backward, V.9-V.10 ----
+      const float t81 = s6 * t80;
+      const float t82 = c6 * t80;
+      const float t83 = 0.10248554f * t70 - 0.215274f * t57 - 3e-04f * (0.35658f * t59 - t76) * t59 - t65 * t75;
+      const float t84 = 3e-04f * (qdd[5] + t71) - (0.10248554f * t59 - t75) * t62 - 0.000106974f * t69;
+      // ---- link 4, backward, V.9-V.10 ----
+      const float t85 = 0.215274f * (c5 * t73 + s5 * t74);
+      const float t86 = -(0.215274f * (c5 * t74 - s5 * t73));
+      const float t87 = c5 * t83 + s5 * t84;
+      const float t88 = s5 * t83 - c5 * t84;
+      const float t89 = t85 - 0.022662f * (t46 - t53);
+      const float t90 = 0.022662f * (t37 * t37 + t40 * t40) + 0.215274f * (t59 * t65 - t70);
+      const float t91 = 0.00536544f * t37 * t37 + 0.008867523f * t54 + t87 - 0.022662f * t33 - t45 * t58;
+      const float t92 = (0.008867523f * t37 + t58) * t40 + 0.10248554f * (0.0010437961f * t59 + t65 - 0.0029272423f * t76) * t62 + 0.10268553f * t69 + 0.215274f * (c5 * t56 - s5 * t33) - 0.000106974f * t71 - 0.00536544f * t53;
+      // ---- link 3, backward, V.9-V.10 ----
+      const float t93 = c4 * t89 - s4 * t90;
+      const float t94 = c4 * t90 + s4 * t89;
+      const float t95 = c4 * t92 + s4 * t91;
+      const float t96 = 2.839335f * t25 + 6.47f * t31 + t93;
+      const float t97 = 6.47f * t32 + t94 - 2.839335f * t24;
+      // ---- link 1, backward, V.9-V.10 ----
+      const float t98 = -(0.1337f * t5 + q[2] * t7);
+      const float t99 = q[2] * t4 - 0.1337f * t6;
+      const float t100 = -(c2 * s5 + c5 * t4);
+      const float t101 = c2 * c5 - s5 * t4;
+      // ---- link 2, d / dq_k, forward ----
+      const float t102 = t19 - t18;
+      // ---- link 3, d / dq_k, forward ----
+      const float t103 = 0.0203f * t23 + q[2] * t102 - t27;
+      const float t104 = 2.0f * q[2] * t21 + t26 - 0.0203f * t22;
+      const float t105 = -(2.0f * qd[2] * t12 + q[2] * t20);
+      // ---- link 4, d / dq_k, forward ----
+      const float t106 = -(qd[3] * t15 + s4 * t17);
+      const float t107 = qd[3] * t13 - c4 * t17;
+      const float t108 = c4 * t105 + s4 * t103;
+      const float t109 = -0.008867523f * t13;
+      const float t110 = -0.009167523f * (0.58526605f * t6 - s2) * qd[0];
+      // ---- link 5, d / dq_k, forward ----
+      const float t111 = -(c5 * t5 - s2 * s5) * qd[0];
+      const float t112 = -(c5 * s2 + s5 * t5) * qd[0];
+      const float t113 = qd[4] * t8 + t106;
+      const float t114 = qd[4] * t13 - t16;
+      const float t115 = c5 * t113 + s5 * t114;
+      const float t116 = s5 * t113 - c5 * t114;
+      const float t117 = t107 + t111 * t65 + t112 * t62;
+      const float t118 = -(2.0f * (t111 * t62 - t15 * t59));
+      const float t119 = -(0.000106974f * t112 + 0.10268553f * t15);
+      const float t120 = 0.000106974f * t15;
+      // ---- link 5, d / dq_k, backward ----
+      const float t121 = 0.10248554f * t115 + 0.215274f * ((0.0013935729f * (0.35658f * t59 - t76) * t12 - t103) * c4 + s4 * t105) + t120 * t59 - 3e-04f * (3333.3333f * t75 - t78 - t82) * t112 - t119 * t65;
+      const float t122 = 0.10248554f * (0.0010437961f * t59 + t65 - 0.0029272423f * t76) * t111 + 0.10268553f * t107 + 0.215274f * (c5 * t108 - s5 * t104) + 3e-04f * (341.61844f * t62 + t81 - t79) * t112 - 0.000106974f * t116 - t120 * t62;
+      const float t123 = (0.10248554f * t15 + t119) * t62 + 3e-04f * t116 - (0.10248554f * t59 - t75) * t111 - 0.000106974f * t107;
+      // ---- link 4, d / dq_k, backward ----
+      const float t124 = 0.022662f * ((t44 + t48) * t12 + t16) + 0.215274f * (c5 * t117 + s5 * t118);
+      const float t125 = 0.215274f * (t112 * t59 - t115) - 0.045324f * (4.749669f * t6 * t65 + t38 + t40 * t5) * qd[0];
+      const float t126 = 0.008867523f * t106 + c5 * t121 + s5 * t123 - (0.01073088f * t38 - t58 * t6) * qd[0] - 0.022662f * t104 - t110 * t45;
+      const float t127 = s5 * t121 + t109 * t45 - 0.00536544f * ((1.6527112f * t40 * t6 + t37 * t5 + t42) * qd[0] - t107) - 0.009167523f * t16 - 0.022662f * t108 - c5 * t123;
+      const float t128 = t109 * t37 + t110 * t40 + t122 - (0.008867523f * t42 + t5 * t58) * qd[0] - 0.00536544f * t16;
+      // ---- link 3, d / dq_k, backward ----
+      const float t129 = 6.47f * t103 + c4 * t125 + s4 * t124 - 2.839335f * t102;
+      const float t130 = 0.022662f * ((s2 * t45 + t37 * t6) * qd[0] - t106) + 0.215274f * (c5 * t118 - s5 * t117) + 6.47f * t104 - 5.67867f * t21;
+      // ---- link 4, d / dq_k, forward ----
+      const float t131 = s4 * t24 - c4 * t25;
+      const float t132 = c4 * t24 + s4 * t25;
+      // ---- link 5, d / dq_k, forward ----
+      const float t133 = c5 * t131 - s5 * t30;
+      // ---- link 4, d / dq_k, backward ----
+      const float t134 = -(0.022662f * t30 + 0.215274f * c5 * t132);
+      const float t135 = -(0.022662f * t131 + 0.215274f * s5 * t132);
+      // ---- link 5, d / dq_k, forward ----
+      const float t136 = c5 * t55 - qd[4] * t50;
+      const float t137 = qd[4] * t49 + s5 * t55;
+      const float t138 = (t63 + t66) * t45 - t54;
+      const float t139 = 2.0f * (t40 * t59 - t45 * t64);
+      const float t140 = -(0.000106974f * t50 + 0.10268553f * t40);
+      // ---- link 5, d / dq_k, backward ----
+      const float t141 = 0.10248554f * t136 + 0.215274f * t56 + 3e-04f * ((0.71316f * t59 - t76) * t40 - (3333.3333f * t75 - t78 - t82) * t50) - t140 * t65;
+      const float t142 = 0.10248554f * ((0.0010437961f * t59 + t65 - 0.0029272423f * t76) * c5 + 0.0029272423f * (341.61844f * t62 + t81 - t79) * s5) * t45 + 0.215274f * c5 * t57 - 0.000106974f * (t137 + t40 * t62) - 0.10268553f * t54;
+      const float t143 = (0.10248554f * t40 + t140) * t62 + 0.000106974f * t54 + 3e-04f * t137 - (0.10248554f * t59 - t75) * t49;
+      // ---- link 4, d / dq_k, backward ----
+      const float t144 = 0.022662f * (t40 * t40 - t45 * t45) + 0.215274f * (c5 * t138 + s5 * t139);
+      const float t145 = -(0.022662f * (t41 - t55) + 0.215274f * (c5 * t139 - s5 * t138));
+      const float t146 = 0.215274f * ((0.21054098f * t45 - t65) * t40 + t50 * t59 - t136);
+      const float t147 = (0.00536544f * t45 + t58) * t40 + 0.008867523f * t55 + c5 * t141 + s5 * t143;
+      const float t148 = 0.00536544f * (t47 - t54) + s5 * t141 - 0.008867523f * (t40 * t40 - t45 * t45) - 0.022662f * t57 - c5 * t143;
+      const float t149 = (0.008867523f * t37 + t58) * t45 + t142 - 0.00536544f * t40 * t40;
+      // ---- link 3, d / dq_k, backward ----
+      const float t150 = c4 * t146 + s4 * t144 + t93;
+      // ---- link 5, d / dq_k, forward ----
+      const float t151 = t62 * t62 - t65 * t65;
+      // ---- link 5, d / dq_k, backward ----
+      const float t152 = 3e-04f * (0.35658f * t65 + t78 + t82 - 3333.3333f * t75) * t62 - 0.10248554f * t71;
+      const float t153 = 3e-04f * (341.61844f * t62 + t81 - t79) * t62 - 0.000106974f * t70 - 0.10248554f * (0.0010437961f * t59 + t65 - 0.0029272423f * t76) * t65 - 0.215274f * (c5 * t33 + s5 * t56);
+      const float t154 = (0.10248554f * t59 - t75) * t65 + 3e-04f * t70 - 0.000106974f * t62 * t62;
+      // ---- link 4, d / dq_k, backward ----
+      const float t155 = 0.215274f * c5 * t151 + 0.430548f * t63 * t65 - t86;
+      const float t156 = 0.215274f * s5 * t151 + t85 - 0.430548f * t64 * t65;
+      const float t157 = c5 * t152 + s5 * t154 - t88;
+      const float t158 = s5 * t152 + t87 - c5 * t154;
+      // ---- link 2, d / dqd_k, forward ----
+      const float t159 = -2.0f * s2 * t12;
+      const float t160 = q[2] * t159;
+      const float t161 = -2.0f * s2 * t8;
+      // ---- link 3, d / dqd_k, forward ----
+      const float t162 = q[2] * t161;
+      const float t163 = 0.2674f * qd[0] - 2.0f * (c2 * t3 + qd[2] * s2);
+      // ---- link 4, d / dqd_k, forward ----
+      const float t164 = -(qd[1] * t5 + qd[3] * t7);
+      const float t165 = qd[3] * t4 - qd[1] * t6;
+      const float t166 = c4 * t163 + s4 * t160;
+      const float t167 = -(0.00536544f * t7 + 0.009167523f * c2);
+      // ---- link 5, d / dqd_k, forward ----
+      const float t168 = t164 - c2 * qd[4];
+      const float t169 = (qd[1] + qd[4] * s4) * s2;
+      const float t170 = c5 * t168 + s5 * t169;
+      const float t171 = s5 * t168 - c5 * t169;
+      const float t172 = t100 * t65 + t101 * t62 + t165;
+      const float t173 = -(2.0f * (t100 * t62 - t59 * t7));
+      const float t174 = -(0.000106974f * t101 + 0.10268553f * t7);
+      // ---- link 5, d / dqd_k, backward ----
+      const float t175 = 0.10248554f * t170 + 0.215274f * ((0.0013935729f * (0.71316f * t59 - t76) * s2 - t160) * c4 + s4 * t163) - 3e-04f * (3333.3333f * t75 - t78 - t82) * t101 - t174 * t65;
+      const float t176 = 0.10248554f * (0.0010437961f * t59 + t65 - 0.0029272423f * t76) * t100 + 0.10268553f * t165 + 0.215274f * (c5 * t166 - s5 * t162) + 3e-04f * (341.61844f * t62 + t81 - t79) * t101 - 0.000106974f * (t171 + t62 * t7);
+      const float t177 = (0.10248554f * t7 + t174) * t62 + 3e-04f * t171 - (0.10248554f * t59 - t75) * t100 - 0.000106974f * t165;
+      // ---- link 4, d / dqd_k, backward ----
+      const float t178 = 0.215274f * (c5 * t172 + s5 * t173) - 0.022662f * (qd[1] - t44 - t48) * s2;
+      const float t179 = 0.045324f * (t39 - t4 * t40) + 0.215274f * (t101 * t59 - t170 - t65 * t7);
+      const float t180 = 0.008867523f * t164 + 0.01073088f * t39 + c5 * t175 + s5 * t177 + t58 * t7 - 0.022662f * t162 - t167 * t45;
+      const float t181 = 0.00536544f * (c2 * t40 + t165) + s5 * t175 - 0.008867523f * ((0.6050664f * t37 + t45) * s4 + t44 - 1.0338314f * qd[1]) * s2 - 0.022662f * t166 - c5 * t177;
+      const float t182 = (0.008867523f * c2 + t167) * t40 + t176 - ((0.008867523f * t37 + t58) * s4 - 0.00536544f * qd[1]) * s2;
+      // ---- link 3, d / dqd_k, backward ----
+      const float t183 = c4 * t179 + s4 * t178 - 6.47f * (0.4388462f - q[2]) * t159;
+      const float t184 = 0.215274f * (c5 * t173 - s5 * t172) - 0.022662f * (c2 * t45 + t164 - t37 * t7) - 6.47f * (0.4388462f - q[2]) * t161;
+      // ---- link 3, d / dqd_k, forward ----
+      const float t185 = -2.0f * q[2] * t12;
+      // ---- link 4, d / dqd_k, forward ----
+      const float t186 = qd[3] - t12;
+      const float t187 = s4 * t186;
+      const float t188 = 2.0f * qd[2] * s4 + c4 * t185;
+      // ---- link 5, d / dqd_k, forward ----
+      const float t189 = c4 * qd[4] + t8;
+      const float t190 = c5 * t187 + s5 * t189;
+      const float t191 = s5 * t187 - c5 * t189;
+      const float t192 = (t186 - t63 - t66) * c4;
+      const float t193 = 2.0f * (c4 * t64 - s4 * t59);
+      const float t194 = 0.000106974f * c4 * s5 + 0.10268553f * s4;
+      // ---- link 5, d / dqd_k, backward ----
+      const float t195 = 0.10248554f * t190 + 0.430548f * (0.00069678645f * (3333.3333f * t75 - t78 - t82) * s5 - qd[2]) * c4 - 0.215274f * (0.0009938404f * t59 - 0.0013935729f * t76 - t185) * s4 - t194 * t65;
+      const float t196 = 0.000106974f * (s4 * t62 - t191) + 0.215274f * c5 * t188 + 0.430548f * s5 * t3 - 0.10268553f * (0.002921541f * (341.61844f * t62 + t81 - t79) * s5 + 0.9980523f * (0.0010437961f * t59 + t65 - 0.0029272423f * t76) * c5 - t186) * c4;
+      const float t197 = ((0.10248554f * t59 - t75) * c5 - 0.000106974f * t186) * c4 + 3e-04f * t191 - (0.10248554f * s4 - t194) * t62;
+      // ---- link 4, d / dqd_k, backward ----
+      const float t198 = 0.022662f * (c4 * t45 - t43 - t8) + 0.215274f * (c5 * t192 + s5 * t193);
+      const float t199 = -(0.215274f * ((0.21054098f * t40 + t61) * c4 + t190 - s4 * t65));
+      const float t200 = 0.045324f * t3 + c5 * t195 + s5 * t197 - (0.00536544f * t45 + t58 - 0.008867523f * t186) * s4;
+      const float t201 = 0.008867523f * t43 + 0.009167523f * t8 + s5 * t195 - 0.00536544f * (1.6527112f * t45 + t37 - t186) * c4 - 0.022662f * t188 - c5 * t197;
+      const float t202 = 0.00536544f * (t43 + t8) + t196 - (0.008867523f * t37 + t58) * c4;
+      // ---- link 3, d / dqd_k, backward ----
+      const float t203 = 12.94f * qd[2] + c4 * t199 + s4 * t198;
+      const float t204 = 0.215274f * (c5 * t193 - s5 * t192) + 12.94f * (0.4388462f - q[2]) * qd[1] - 0.022662f * (t186 + t37) * s4;
+      // ---- link 4, d / dqd_k, forward ----
+      const float t205 = 2.0f * (t1 - t10);
+      const float t206 = 2.0f * (t2 + t9);
+      // ---- link 4, d / dqd_k, backward ----
+      const float t207 = -(0.022662f * t205 + 0.215274f * s5 * t206);
+      // ---- link 5, d / dqd_k, forward ----
+      const float t208 = t45 - qd[4];
+      const float t209 = t64 - s5 * t65 - t40;
+      const float t210 = 2.0f * t63;
+      // ---- link 5, d / dqd_k, backward ----
+      const float t211 = 3e-04f * (0.35658f * t65 + 341.61844f * t208 + t78 + t82 - 3333.3333f * t75) * c5;
+      const float t212 = 0.000106974f * (2.8044198f * t76 - 958.04156f * t65 - t208 - t59) * s5 + 3e-04f * (341.61844f * t62 + t81 - t79) * c5 - 0.10268553f * t40;
+      const float t213 = (0.10248554f * t59 + 3e-04f * t208 - t75) * s5 + 0.000106974f * (t40 - t64);
+      // ---- link 4, d / dqd_k, backward ----
+      const float t214 = 0.215274f * (c5 * t209 + s5 * t210);
+      const float t215 = s5 * t211 - c5 * t213;
+      const float t216 = 0.045324f * t45 - 0.215274f * (c5 * t210 - s5 * t209);
+      const float t217 = 0.045324f * t37 - 0.215274f * (t208 - t59) * c5;
+      const float t218 = 0.01073088f * t37 + 0.018035045f * t45 + c5 * t211 + s5 * t213;
+      const float t219 = t212 - 3e-04f * t40;
+      // ---- link 3, d / dqd_k, backward ----
+      const float t220 = c4 * t217 + s4 * t214;
+      // ---- link 5, d / dqd_k, backward ----
+      const float t221 = 3e-04f * t76 - 0.000213948f * t59 - 0.20517108f * t65;
+      // ---- link 4, d / dqd_k, backward ----
+      const float t222 = 5e-04f * t63 + c5 * t221;
+      const float t223 = s5 * t221 - 5e-04f * t64;
+      // ---- link 5, d / dqd_k, backward ----
+      const float t224 = 3e-04f * t59;
+      const float t225 = -3e-04f * t62;
       dtau_dq[0] = 0.0f;
-      dtau_dq[1] = (0.0030299095f * (t42 * t44 + t48) + 0.1337f * (t85 + t86) + 0.3796191f * t26 + 2.839335f * t29 + t24 - 0.865039f * t31 - 4.288703f * t4 - q[2] * t99 - qd[1] * t22 - qd[1] * t36 - t101 - t102 - t39 - t40) * c2 + (0.00536544f * t49 + 0.1337f * t100 + qd[1] * t19 + t37 + t44 * t54 + t91 + t92 - 0.009167523f * t47 - 0.022662f * t52 - t23 - t38 - t41 - t43 * t56) * s2 - ((2.839335f * t10 + 6.47f * t107 + c4 * t136 - s4 * t137) * q[2] + 0.1337f * t142 + c4 * t140 + s4 * t138 + t37 - 2.839335f * t107 - 4.288703f * t5 - t23 - t38 - t41) * s2 - (0.1337f * t141 + qd[1] * t106 + t139 + t24 - qd[1] * t35 - t39 - t40) * c2;
-      dtau_dq[2] = -((0.1337f * t143 + t149) * c2 + (0.1337f * t144 + c4 * t146 + s4 * t148 + t32 + t99 - 6.47f * q[2] * t16) * s2);
-      dtau_dq[3] = -(((c4 * t168 - s4 * t170 - t97 - t98) * q[2] + c4 * t173 + c4 * t93 + s4 * t171 - 0.1337f * t169 - s4 * t94) * s2 + (0.1337f * t174 + t172) * c2);
-      dtau_dq[4] = -(((c4 * t185 - s4 * t176) * q[2] + c4 * t183 + s4 * t187 - 0.1337f * t186) * s2 + (0.1337f * t189 + t188) * c2);
+      dtau_dq[1] = (0.0030299095f * (t47 + t54) + 0.3796191f * t30 + 2.839335f * t31 + 4.286037f * (0.013447971f * qd[1] + t12 - 0.23331578f * t34) * qd[1] - 0.1337f * (t129 - t86) - 0.865039f * t33 - 4.288703f * t16 - q[2] * t96 - t127 - t95) * c2 - ((2.839335f * t20 + 6.47f * t105 + c4 * t124 - s4 * t125) * q[2] + 0.009167523f * t53 + 0.022662f * t56 + 0.1337f * (t130 - t97) + 4.288703f * (t11 - t17) + c4 * t128 + s4 * t126 - 0.00536544f * (t41 + t55) - 0.008867523f * t46 - 2.839335f * t105 - t88) * s2;
+      dtau_dq[2] = -((0.215274f * c4 * t133 + 0.865039f * t30 + 6.47f * (0.4388462f - q[2]) * t25 + s4 * t134 + t96) * s2 + (0.865039f * t24 + t135) * c2);
+      dtau_dq[3] = -(((c4 * t144 - s4 * t146 - t94) * q[2] + (t147 - t92) * s4 + (t149 + t91) * c4 - 0.1337f * t145) * s2 + (0.1337f * t150 + t148) * c2);
+      dtau_dq[4] = (0.1337f * t156 - c4 * t153 - s4 * t157) * s2 + 0.215274f * t72 * t99 + t155 * t98 - c2 * t158;
       dtau_dq[5] = 0.0f;
       dtau_dq[6] = 0.0f;
-      dtau_dq[7] = q[2] * t141 + s4 * t140 + t1 * t19 + t106 * t2 + t2 * t22 + t2 * t36 - 2.839335f * t108 - c4 * t138 - t2 * t35;
-      dtau_dq[8] = q[2] * t143 + s4 * t146 + t100 + t33 - c4 * t148;
-      dtau_dq[9] = q[2] * t174 + s4 * t173 + t101 + t102 - c4 * t171;
-      dtau_dq[10] = q[2] * t189 + s4 * t183 - c4 * t187;
+      dtau_dq[7] = q[2] * t129 + s4 * t128 - ((0.0576385f * qd[1] - t34) * c2 + 8.574739f * (0.49984452f - s2 * s2) * qd[0]) * qd[0] - 2.839335f * t103 - c4 * t126;
+      dtau_dq[8] = 0.215274f * s4 * t133 + t97 - 6.47f * (0.4388462f - q[2]) * t24 - c4 * t134;
+      dtau_dq[9] = q[2] * t150 + s4 * t149 + t95 - c4 * t147;
+      dtau_dq[10] = (0.215274f * q[2] * t72 - t157) * c4 + (q[2] * t155 + t153) * s4;
       dtau_dq[11] = 0.0f;
       dtau_dq[12] = 0.0f;
-      dtau_dq[13] = t142;
-      dtau_dq[14] = t144;
-      dtau_dq[15] = -t169;
-      dtau_dq[16] = -t186;
+      dtau_dq[13] = t130;
+      dtau_dq[14] = 6.47f * t30;
+      dtau_dq[15] = -t145;
+      dtau_dq[16] = -t156;
       dtau_dq[17] = 0.0f;
       dtau_dq[18] = 0.0f;
-      dtau_dq[19] = -t139;
-      dtau_dq[20] = -t149;
-      dtau_dq[21] = -t172;
-      dtau_dq[22] = -t188;
+      dtau_dq[19] = -t127;
+      dtau_dq[20] = -t135;
+      dtau_dq[21] = -t148;
+      dtau_dq[22] = -t158;
       dtau_dq[23] = 0.0f;
       dtau_dq[24] = 0.0f;
-      dtau_dq[25] = t134;
-      dtau_dq[26] = t146;
-      dtau_dq[27] = t166;
-      dtau_dq[28] = t183;
+      dtau_dq[25] = t122;
+      dtau_dq[26] = 0.215274f * t133;
+      dtau_dq[27] = t142;
+      dtau_dq[28] = t153;
       dtau_dq[29] = 0.0f;
       dtau_dq[30] = 0.0f;
-      dtau_dq[31] = t132;
+      dtau_dq[31] = 3e-04f * t116;
       dtau_dq[32] = 0.0f;
-      dtau_dq[33] = t164;
-      dtau_dq[34] = t181;
+      dtau_dq[33] = 3e-04f * t137;
+      dtau_dq[34] = 3e-04f * t70;
       dtau_dq[35] = 0.0f;
-      dtau_dqd[0] = 0.5f - ((2.839335f * t195 + 6.47f * t200 + c4 * t228 - s4 * t229) * q[2] + 0.1337f * t234 + 4.286037f * t190 + c2 * t20 + c4 * t232 + qd[1] * t202 + s4 * t230 - 2.839335f * t200 - c2 * t21) * s2 - (0.0026662224f * t191 + 0.1337f * t233 + qd[1] * t197 + qd[1] * t201 + s2 * t21 + t231 - s2 * t20) * c2;
-      dtau_dqd[1] = -(((2.839335f * t237 + 6.47f * t238 + c4 * t262 - s4 * t263) * q[2] + 0.1337f * t268 + c4 * t266 + s4 * t264 + t106 + t22 + t36 - 2.839335f * t238 - 4.304703f * t2 - t35) * s2 + (0.1337f * t267 + t19 + t265 - 4.304703f * t1) * c2);
-      dtau_dqd[2] = (2.839335f * t236 - 6.47f * q[2] * t236 - c4 * t271 - s4 * t273) * s2 - (0.1337f * t269 + t274) * c2;
-      dtau_dqd[3] = -(((c4 * t287 - s4 * t289) * q[2] + c4 * t292 + s4 * t291 - 0.1337f * t288) * s2 + (0.1337f * t293 + t290) * c2);
-      dtau_dqd[4] = -(((c4 * t299 - s4 * t294) * q[2] + c4 * t296 + s4 * t301 - 0.1337f * t300) * s2 + (0.1337f * t303 + t302) * c2);
-      dtau_dqd[5] = -((c4 * t307 + s4 * t308) * s2 + c2 * t309);
-      dtau_dqd[6] = c2 * t19 + c2 * t34 + q[2] * t233 + s2 * t22 + s2 * t36 + s4 * t232 + t197 * t2 + t2 * t201 - 2.839335f * t198 - c4 * t230 - t1 * t202;
-      dtau_dqd[7] = 0.5f + q[2] * t267 + s4 * t266 - 2.839335f * t103 - c4 * t264;
-      dtau_dqd[8] = q[2] * t269 + s4 * t271 - c4 * t273 - t240;
-      dtau_dqd[9] = q[2] * t293 + s4 * t292 - c4 * t291;
-      dtau_dqd[10] = q[2] * t303 + s4 * t296 - c4 * t301;
-      dtau_dqd[11] = s4 * t307 - c4 * t308;
-      dtau_dqd[12] = t234;
-      dtau_dqd[13] = t268;
+      dtau_dqd[0] = 0.5f - ((5.67867f * c2 * qd[1] + 6.47f * t163 + c4 * t178 - s4 * t179) * q[2] + 0.1337f * t184 + c4 * t182 + s4 * t180 - 2.839335f * t163 - 4.288703f * (0.0134396115f * t12 + 0.23317073f * t28 + qd[1]) * c2) * s2 - (0.1337f * t183 + 4.288703f * (0.0134396115f * t12 + 0.23317073f * t28 - qd[1]) * s2 + t181) * c2;
+      dtau_dqd[1] = -(((5.67867f * t12 + 6.47f * t185 + c4 * t198 - s4 * t199) * q[2] + 0.1337f * t204 + c4 * t202 + s4 * t200 + t34 - 0.0576385f * qd[1] - 2.839335f * t185 - 8.59074f * t12) * s2 + (0.016f * t8 + 0.1337f * t203 + t201) * c2);
+      dtau_dqd[2] = -((1.730078f * qd[1] + t207) * c2 + 12.94f * ((0.4388462f - q[2]) * t8 + 0.016636321f * (c4 * t205 - s4 * t206) * c5) * s2);
+      dtau_dqd[3] = -(((c4 * t214 - s4 * t217) * q[2] + c4 * t219 + s4 * t218 - 0.1337f * t216) * s2 + (0.1337f * t220 + t215) * c2);
+      dtau_dqd[4] = (0.057564266f * t60 - s4 * t222) * s2 - 0.430548f * (t61 * t98 - t65 * t99) - c2 * t223;
+      dtau_dqd[5] = t100 * t224 - t225 * t7;
+      dtau_dqd[6] = s4 * t182 - (0.0576385f * qd[1] + 8.574739f * t12 - t34) * s2 - (2.839335f * t159 - t183) * q[2] - c4 * t180;
+      dtau_dqd[7] = 0.5f + q[2] * t203 + s4 * t202 - 5.67867f * qd[2] - c4 * t200;
+      dtau_dqd[8] = 0.215274f * (c4 * t206 + s4 * t205) * c5 - 12.94f * (0.4388462f - q[2]) * qd[1];
+      dtau_dqd[9] = q[2] * t220 + s4 * t219 - c4 * t218;
+      dtau_dqd[10] = 0.430548f * (c4 * t65 - s4 * t61) * q[2] - c4 * t222;
+      dtau_dqd[11] = s4 * t225 - c4 * c5 * t224;
+      dtau_dqd[12] = t184;
+      dtau_dqd[13] = t204;
       dtau_dqd[14] = 2.0f;
-      dtau_dqd[15] = -t288;
-      dtau_dqd[16] = -t300;
+      dtau_dqd[15] = -t216;
+      dtau_dqd[16] = -0.430548f * t60;
       dtau_dqd[17] = 0.0f;
-      dtau_dqd[18] = -t231;
-      dtau_dqd[19] = -t265;
-      dtau_dqd[20] = -t274;
-      dtau_dqd[21] = 0.1f - t290;
-      dtau_dqd[22] = -t302;
-      dtau_dqd[23] = -t309;
-      dtau_dqd[24] = t226;
-      dtau_dqd[25] = t260;
-      dtau_dqd[26] = t271;
-      dtau_dqd[27] = t285;
-      dtau_dqd[28] = 0.1f + t296;
-      dtau_dqd[29] = t307;
-      dtau_dqd[30] = t224;
-      dtau_dqd[31] = t258;
+      dtau_dqd[18] = -t181;
+      dtau_dqd[19] = -t201;
+      dtau_dqd[20] = -t207;
+      dtau_dqd[21] = 0.1f - t215;
+      dtau_dqd[22] = -t223;
+      dtau_dqd[23] = -s5 * t224;
+      dtau_dqd[24] = t176;
+      dtau_dqd[25] = t196;
+      dtau_dqd[26] = 0.215274f * c5 * t205;
+      dtau_dqd[27] = t212;
+      dtau_dqd[28] = 0.1f;
+      dtau_dqd[29] = t225;
+      dtau_dqd[30] = 3e-04f * t171;
+      dtau_dqd[31] = 3e-04f * t191;
       dtau_dqd[32] = 0.0f;
-      dtau_dqd[33] = t283;
-      dtau_dqd[34] = t180;
+      dtau_dqd[33] = 3e-04f * s5 * t208;
+      dtau_dqd[34] = 3e-04f * t62;
       dtau_dqd[35] = 0.05f;
       out_dtau_dq[0][l] = dtau_dq[0];
       out_dtau_dq[1][l] = dtau_dq[1];
@@ -2173,7 +1777,7 @@ extern "C" void stanford_inverse_dynamics_derivatives_batch_f(size_t count, cons
 }
 
 // d qdd / dq, d qdd / dqd, d qdd / dtau = D^-1, row-major, at qdd = FD(q, qd, tau); returns 0, or the 1-based index of the first pivot of D that is not positive and finite
-// ops: 1539 mul, 1153 add, 6 div, 4 sin, 4 cos
+// ops: 1437 mul, 1146 add, 6 div, 4 sin, 4 cos
 extern "C" int stanford_forward_dynamics_derivatives(const double q[6], const double qd[6], const double tau[6], double* DYNGEN_RESTRICT dqdd_dq /* [36] */, double* DYNGEN_RESTRICT dqdd_dqd /* [36] */, double* DYNGEN_RESTRICT dqdd_dtau /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -2190,715 +1794,734 @@ extern "C" int stanford_forward_dynamics_derivatives(const double q[6], const do
   const double s6 = trig_s[3];
   const double c6 = trig_c[3];
   // ---- link 2, forward, V.1-V.8 ----
-  const double t1 = -qd[0] * s2;
-  const double t2 = c2 * qd[0];
-  const double t3 = -qd[0] * qd[1];
-  const double t4 = c2 * t3;
-  const double t5 = s2 * t3;
-  const double t6 = t2 * t2;
-  const double t7 = qd[1] * qd[1];
-  const double t8 = t1 * t1;
-  const double t9 = qd[1] * t1;
-  const double t10 = t1 * t2;
-  const double t11 = qd[1] * t2;
-  const double t12 = t11 - t4;
-  const double t13 = -(0.154 * (t6 + t8));
-  const double t14 = -9.80665 * s2;
-  const double t15 = 9.80665 * c2;
-  const double t16 = 4.2887030025 * t1;
-  const double t17 = -0.0576385005 * t2;
-  const double t18 = 4.3047030025 * qd[1] + t17;
-  const double t19 = -0.0576385005 * qd[1];
-  const double t20 = t1 * t18;
-  const double t21 = t20 - qd[1] * t16;
-  const double t22 = t18 * t2;
-  const double t23 = qd[1] * t19 - t22;
+  const double t1 = s2 * s4;
+  const double t2 = -qd[0] * s2;
+  const double t3 = c2 * qd[0];
+  const double t4 = -qd[0] * qd[1];
+  const double t5 = c2 * t4;
+  const double t6 = s2 * t4;
+  const double t7 = t3 * t3;
+  const double t8 = qd[1] * qd[1];
+  const double t9 = t2 * t2;
+  const double t10 = qd[1] * t2;
+  const double t11 = t2 * t3;
+  const double t12 = qd[1] * t3;
+  const double t13 = t12 - t5;
+  const double t14 = -(0.154 * (t7 + t9));
+  const double t15 = -9.80665 * s2;
+  const double t16 = 9.80665 * c2;
+  const double t17 = 4.2887030025 * t2;
+  const double t18 = -0.0576385005 * t3;
+  const double t19 = 4.3047030025 * qd[1] + t18;
+  const double t20 = -0.0576385005 * qd[1];
+  const double t21 = t19 * t2;
+  const double t22 = t21 - qd[1] * t17;
+  const double t23 = t19 * t3;
+  const double t24 = qd[1] * t20 - t23;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t24 = t6 + t7 + t8;
-  const double t25 = t6 - t24;
-  const double t26 = -(0.0203 * (t24 - t7));
-  const double t27 = q[2] * t25;
-  const double t28 = 2.0 * qd[2] * t1;
-  const double t29 = t26 + t28 - q[2] * t12 - t13;
-  const double t30 = 2.0 * qd[1] * qd[2];
-  const double t31 = q[2] * t10 + t14 + t30 - 0.1337 * (t5 - t9);
-  const double t32 = 0.1337 * (t11 + t4) + t15 + t27;
-  const double t33 = -2.839335 * t25;
-  const double t34 = -0.0026662223 * t1;
+  const double t25 = t7 + t8 + t9;
+  const double t26 = t7 - t25;
+  const double t27 = -(0.0203 * (t25 - t8));
+  const double t28 = q[2] * t26;
+  const double t29 = 2.0 * qd[2] * t2;
+  const double t30 = t27 + t29 - q[2] * t13 - t14;
+  const double t31 = 2.0 * qd[1] * qd[2];
+  const double t32 = 0.1337 * (t10 - t6) + q[2] * t11 + t15 + t31;
+  const double t33 = 0.1337 * (t12 + t5) + t16 + t28;
+  const double t34 = -2.839335 * t26;
   const double t35 = -0.0026662223 * t2;
-  const double t36 = t35 - t19;
-  const double t37 = t1 * t17;
-  const double t38 = -qd[1] * t34;
-  const double t39 = t38 - t37;
-  const double t40 = t17 * t2;
-  const double t41 = qd[1] * t36 + t40;
+  const double t36 = -0.0026662223 * t3;
+  const double t37 = t36 - t20;
+  const double t38 = t18 * t2;
+  const double t39 = -qd[1] * t35;
+  const double t40 = t39 - t38;
+  const double t41 = t18 * t3;
+  const double t42 = qd[1] * t37 + t41;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t42 = qd[3] + t2;
-  const double t43 = s4 * t1 - c4 * qd[1];
-  const double t44 = c4 * t1 + qd[1] * s4;
-  const double t45 = -qd[1] * qd[3];
-  const double t46 = qd[3] * t1;
-  const double t47 = t4 - t45;
-  const double t48 = c4 * t46 + s4 * t47;
-  const double t49 = c4 * t47 - s4 * t46;
-  const double t50 = t43 * t43;
-  const double t51 = t43 * t44;
-  const double t52 = -t42 * t44;
-  const double t53 = c4 * t29 + s4 * t31;
-  const double t54 = 0.022662 * (t42 * t42 + t50);
-  const double t55 = 0.0088675228 * t43;
-  const double t56 = 0.00536544 * t44 - 0.0091675228 * t42;
-  const double t57 = -0.00536544 * t42;
-  const double t58 = t43 * t56;
-  const double t59 = t42 * t55 + t58;
-  const double t60 = t44 * t55 - t43 * t57;
-  const double t61 = t44 * t56;
-  const double t62 = -(t42 * t57 + t61);
+  const double t43 = qd[3] + t3;
+  const double t44 = s4 * t2 - c4 * qd[1];
+  const double t45 = c4 * t2 + qd[1] * s4;
+  const double t46 = -qd[1] * qd[3];
+  const double t47 = qd[3] * t2;
+  const double t48 = t5 - t46;
+  const double t49 = c4 * t47 + s4 * t48;
+  const double t50 = c4 * t48 - s4 * t47;
+  const double t51 = t44 * t44;
+  const double t52 = t44 * t45;
+  const double t53 = -t43 * t45;
+  const double t54 = c4 * t30 + s4 * t32;
+  const double t55 = 0.022662 * (t43 * t43 + t51);
+  const double t56 = 0.0088675228 * t44;
+  const double t57 = 0.00536544 * t45 - 0.0091675228 * t43;
+  const double t58 = -0.00536544 * t43;
+  const double t59 = t44 * t57;
+  const double t60 = t43 * t56 + t59;
+  const double t61 = t45 * t56 - t44 * t58;
+  const double t62 = t45 * t57;
+  const double t63 = -(t43 * t58 + t62);
   // ---- link 5, forward, V.1-V.8 ----
-  const double t63 = qd[4] + t44;
-  const double t64 = c5 * t43 - s5 * t42;
-  const double t65 = c5 * t42 + s5 * t43;
-  const double t66 = qd[4] * t43;
-  const double t67 = -qd[4] * t42;
-  const double t68 = t48 + t67;
-  const double t69 = -(t5 + t66);
-  const double t70 = c5 * t68 + s5 * t69;
-  const double t71 = s5 * t68 - c5 * t69;
-  const double t72 = t64 * t64;
-  const double t73 = t64 * t65;
-  const double t74 = t63 * t65;
-  const double t75 = 0.215274 * (t49 + t73);
-  const double t76 = -(0.215274 * (t63 * t63 + t72));
-  const double t77 = 0.1024855356 * t64;
-  const double t78 = 0.1026855356 * t63 - 0.000106974 * t65;
-  const double t79 = -0.000106974 * t63;
-  const double t80 = t64 * t78;
-  const double t81 = t80 - t63 * t77;
-  const double t82 = t65 * t77 - t64 * t79;
-  const double t83 = t65 * t78;
-  const double t84 = t63 * t79 - t83;
+  const double t64 = qd[4] + t45;
+  const double t65 = c5 * t44 - s5 * t43;
+  const double t66 = c5 * t43 + s5 * t44;
+  const double t67 = qd[4] * t44;
+  const double t68 = -qd[4] * t43;
+  const double t69 = t49 + t68;
+  const double t70 = -(t6 + t67);
+  const double t71 = c5 * t69 + s5 * t70;
+  const double t72 = s5 * t69 - c5 * t70;
+  const double t73 = t65 * t65;
+  const double t74 = t65 * t66;
+  const double t75 = t64 * t66;
+  const double t76 = 0.215274 * (t50 + t74);
+  const double t77 = -(0.215274 * (t64 * t64 + t73));
+  const double t78 = 0.1024855356 * t65;
+  const double t79 = 0.1026855356 * t64 - 0.000106974 * t66;
+  const double t80 = -0.000106974 * t64;
+  const double t81 = t65 * t79;
+  const double t82 = t81 - t64 * t78;
+  const double t83 = t66 * t78 - t65 * t80;
+  const double t84 = t66 * t79;
+  const double t85 = t64 * t80 - t84;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t85 = c6 * t64 + s6 * t63;
-  const double t86 = c6 * t63 - s6 * t64;
-  const double t87 = 3e-04 * (qd[5] + t65);
-  const double t88 = t85 * t87;
-  const double t89 = t86 * t87;
-  const double t90 = 3e-04 * t71;
+  const double t86 = c6 * t65 + s6 * t64;
+  const double t87 = s6 * t86;
+  const double t88 = c6 * t86;
+  const double t89 = c6 * t64 - s6 * t65;
+  const double t90 = s6 * t89;
+  const double t91 = c6 * t89;
+  const double t92 = 3e-04 * (qd[5] + t66);
+  const double t93 = t86 * t92;
+  const double t94 = t89 * t92;
+  const double t95 = 3e-04 * t72;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t91 = c6 * t89 + s6 * t88;
-  const double t92 = s6 * t89 - c6 * t88;
-  const double t93 = 0.1024855356 * t70 + t84 + t91 - 0.215274 * (c4 * t31 - s4 * t29);
-  const double t94 = 0.1026855356 * t49 + 0.215274 * (c5 * t53 - s5 * t32) + t82 + t92 - 0.000106974 * t71;
-  const double t95 = t81 + t90 - 0.000106974 * t49;
+  const double t96 = c6 * t94 + s6 * t93;
+  const double t97 = s6 * t94 - c6 * t93;
+  const double t98 = 0.1024855356 * t71 + t85 + t96 - 0.215274 * (c4 * t32 - s4 * t30);
+  const double t99 = 0.1026855356 * t50 + 0.215274 * (c5 * t54 - s5 * t33) + t83 + t97 - 0.000106974 * t72;
+  const double t100 = t82 + t95 - 0.000106974 * t50;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t96 = s5 * t76;
-  const double t97 = -c5 * t76;
-  const double t98 = 0.022662 * (t5 - t51) + c5 * t75 + t96;
-  const double t99 = t54 - 0.215274 * (t70 - t74);
-  const double t100 = 0.0088675228 * t48 + c5 * t93 + s5 * t95 + t62 - 0.022662 * t32;
-  const double t101 = 0.00536544 * t49 + s5 * t93 + t60 - 0.0091675228 * t5 - 0.022662 * t53 - c5 * t95;
-  const double t102 = t59 + t94 - 0.00536544 * t5;
+  const double t101 = s5 * t77;
+  const double t102 = -c5 * t77;
+  const double t103 = c5 * t76 + t101 - 0.022662 * (t52 - t6);
+  const double t104 = t55 - 0.215274 * (t71 - t75);
+  const double t105 = 0.0088675228 * t49 + c5 * t98 + s5 * t100 + t63 - 0.022662 * t33;
+  const double t106 = 0.00536544 * t50 + s5 * t98 + t61 - 0.0091675228 * t6 - 0.022662 * t54 - c5 * t100;
+  const double t107 = t60 + t99 - 0.00536544 * t6;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t103 = 6.47 * t31 + c4 * t99 + s4 * t98 - 2.839335 * t10;
-  const double t104 = 6.47 * t32 + t33 - 0.022662 * (t48 - t52) - s5 * t75 - t97;
-  const double t105 = 2.0 * qd[2];
+  const double t108 = 6.47 * t32 + c4 * t104 + s4 * t103 - 2.839335 * t11;
+  const double t109 = 6.47 * t33 + t34 - 0.022662 * (t49 - t53) - s5 * t76 - t102;
+  const double t110 = 2.0 * qd[2];
   // ---- link 6, composite body, column of D ----
-  const double t106 = 3e-04 * s5;
-  const double t107 = -3e-04 * c5;
-  const double t108 = c2 * t107 + s2 * s4 * t106;
+  const double t111 = 3e-04 * s5;
+  const double t112 = -3e-04 * c5;
+  const double t113 = c2 * t112 + t1 * t111;
   // ---- link 5, composite body, column of D ----
-  const double t109 = 0.215274 * s5;
-  const double t110 = -0.215274 * c5;
-  const double t111 = 0.1024855356 * c5;
-  const double t112 = 0.1024855356 * s5;
-  const double t113 = -0.000106974 * s5;
-  const double t114 = 0.000106974 * c5;
-  const double t115 = s5 * t111 - c5 * t106;
-  const double t116 = -0.1026855356 * s4;
-  const double t117 = c4 * t113;
-  const double t118 = t116 + t117;
-  const double t119 = s4 * t113;
-  const double t120 = 0.1026855356 * c4 + t119;
-  const double t121 = -s4 * t110;
-  const double t122 = (0.1337 * t121 + t114) * c2 - (0.1337 * t109 + c4 * q[2] * t110 - t120) * s2;
+  const double t114 = 0.215274 * s5;
+  const double t115 = -0.215274 * c5;
+  const double t116 = 0.1024855356 * c5;
+  const double t117 = 0.1024855356 * s5;
+  const double t118 = -0.000106974 * s5;
+  const double t119 = 0.000106974 * c5;
+  const double t120 = s5 * t116 - c5 * t111;
+  const double t121 = -0.1026855356 * s4;
+  const double t122 = c4 * t118;
+  const double t123 = t121 + t122;
+  const double t124 = s4 * t118;
+  const double t125 = 0.1026855356 * c4 + t124;
+  const double t126 = -s4 * t115;
+  const double t127 = (0.1337 * t126 + t119) * c2 - (0.1337 * t114 + c4 * q[2] * t115 - t125) * s2;
   // ---- link 4, composite body, column of D ----
-  const double t123 = 0.0088675228 + c5 * t111 + s5 * t106;
-  const double t124 = 0.0091675228 + s5 * t112 - c5 * t107;
-  const double t125 = 0.00536544 + t114;
-  const double t126 = 0.022662 * s4 + c4 * t109;
-  const double t127 = s4 * t109 - 0.022662 * c4;
-  const double t128 = c4 * t123 - t119;
-  const double t129 = c4 * t115 - s4 * t125;
-  const double t130 = 0.0203 * t126;
-  const double t131 = -(c4 * t125 + q[2] * t127 + s4 * t115);
-  const double t132 = s2 * t131;
-  const double t133 = (0.154 * t126 - t124 - t130) * c2 + t132;
+  const double t128 = 0.0088675228 + c5 * t116 + s5 * t111;
+  const double t129 = 0.0091675228 + s5 * t117 - c5 * t112;
+  const double t130 = 0.00536544 + t119;
+  const double t131 = 0.022662 * s4 + c4 * t114;
+  const double t132 = s4 * t114 - 0.022662 * c4;
+  const double t133 = c4 * t128 - t124;
+  const double t134 = c4 * t120 - s4 * t130;
+  const double t135 = 0.0203 * t131;
+  const double t136 = -(c4 * t130 + q[2] * t132 + s4 * t120);
+  const double t137 = s2 * t136;
+  const double t138 = (0.154 * t131 - t129 - t135) * c2 + t137;
   // ---- link 3, composite body, column of D ----
-  const double t134 = -(2.839335 + t110);
-  const double t135 = 0.131341 + t126;
-  const double t136 = 6.47 * q[2] + t134;
-  const double t137 = -q[2] * t136;
-  const double t138 = -0.0203 * t135;
-  const double t139 = -q[2] * t134;
-  const double t140 = 0.99638 - t135;
-  const double t141 = s2 * t140;
+  const double t139 = -(2.839335 + t115);
+  const double t140 = 0.131341 + t131;
+  const double t141 = 6.47 * q[2] + t139;
+  const double t142 = -q[2] * t141;
+  const double t143 = -0.0203 * t140;
+  const double t144 = -q[2] * t139;
+  const double t145 = 0.99638 - t140;
+  const double t146 = s2 * t145;
   // ---- link 2, composite body, column of D ----
-  const double t142 = 4.3047030025 + c4 * t128 - s4 * t118 - t137 - t139;
-  const double t143 = -0.154 * t140;
-  const double t144 = 0.154 * t135;
-  const double t145 = -((0.0203 * t134 + q[2] * t135 + t129 - 0.154 * t136) * c2 + (0.1337 * t127 + c4 * t118 + s4 * t128) * s2);
+  const double t147 = 4.3047030025 + c4 * t133 - s4 * t123 - t142 - t144;
+  const double t148 = -0.154 * t145;
+  const double t149 = 0.154 * t140;
+  const double t150 = -((0.0203 * t139 + q[2] * t140 + t134 - 0.154 * t141) * c2 + (0.1337 * t132 + c4 * t123 + s4 * t133) * s2);
   // ---- link 1, composite body, column of D ----
-  const double t146 = (((s4 * t123 + t117) * s4 + 4.2860367802 + c4 * t120 + t130 - t137 - t138 - t139 - t143 - t144) * s2 - c2 * t131) * s2 + 0.4889328644 - ((0.0026662223 + t138 + t143 + t144 - t124 - t130) * c2 + t132) * c2;
-  const double t147 = 1.0 / t146;
-  const double t148 = -t145 * t147;
-  const double t149 = -t141 * t147;
-  const double t150 = -t133 * t147;
-  const double t151 = -t122 * t147;
-  const double t152 = -t108 * t147;
-  const double t153 = t142 + t145 * t148;
-  const double t154 = 1.0 / t153;
-  const double t155 = t145 * t149 - t127;
-  const double t156 = t154 * t155;
-  const double t157 = q[2] * t126 + t129 + t145 * t150;
-  const double t158 = t154 * t157;
-  const double t159 = q[2] * t121 + t145 * t151 - t118;
-  const double t160 = t154 * t159;
-  const double t161 = t145 * t152 - c4 * t106;
-  const double t162 = t154 * t161;
-  const double t163 = 6.47 + t141 * t149 - t155 * t156;
-  const double t164 = 1.0 / t163;
-  const double t165 = t141 * t150 - t155 * t158;
-  const double t166 = t164 * t165;
-  const double t167 = t141 * t151 - t109 - t155 * t160;
-  const double t168 = t164 * t167;
-  const double t169 = t141 * t152 - t155 * t162;
-  const double t170 = t164 * t169;
-  const double t171 = t124 + t133 * t150 - t157 * t158 - t165 * t166;
-  const double t172 = 1.0 / t171;
-  const double t173 = t133 * t151 - t114 - t157 * t160 - t165 * t168;
-  const double t174 = t172 * t173;
-  const double t175 = t133 * t152 - t107 - t157 * t162 - t165 * t170;
-  const double t176 = t172 * t175;
-  const double t177 = 0.1026855356 + t122 * t151 - t159 * t160 - t167 * t168 - t173 * t174;
-  const double t178 = 1.0 / t177;
-  const double t179 = t122 * t152 - t159 * t162 - t167 * t170 - t173 * t176;
-  const double t180 = t178 * t179;
-  const double t181 = 3e-04 + t108 * t152 - t161 * t162 - t169 * t170 - t175 * t176 - t179 * t180;
-  const double t182 = 1.0 / t181;
-  const double t183 = ((2.839335 * t12 + 6.47 * t29 + c4 * t98 - s4 * t99) * q[2] + 0.1337 * t104 + 4.2860367802 * t4 + c4 * t102 + s4 * t100 + t23 + t41 - 2.839335 * t29) * s2 + (0.0026662223 * t5 + 0.1337 * t103 + t101 - t21 - t39) * c2 + tau[0] - 0.5 * qd[0];
-  const double t184 = 2.839335 * t31 + c4 * t100 + t1 * t19 + t1 * t36 + tau[1] - 0.5 * qd[1] - q[2] * t103 - s4 * t102 - t148 * t183 - t16 * t2 - t2 * t34;
-  const double t185 = tau[2] - t104 - t105 - t149 * t183 - t156 * t184;
-  const double t186 = t101 + tau[3] - 0.1 * qd[3] - t150 * t183 - t158 * t184 - t166 * t185;
-  const double t187 = tau[4] - 0.1 * qd[4] - t151 * t183 - t160 * t184 - t168 * t185 - t174 * t186 - t94;
-  const double t188 = -(0.05 * qd[5] + t152 * t183 + t162 * t184 + t170 * t185 + t176 * t186 + t180 * t187 + t90 - tau[5]) * t182;
-  const double t189 = t178 * t187 - t180 * t188;
-  const double t190 = t172 * t186 - t174 * t189 - t176 * t188;
-  const double t191 = t164 * t185 - t166 * t190 - t168 * t189 - t170 * t188;
-  const double t192 = t154 * t184 - t156 * t191 - t158 * t190 - t160 * t189 - t162 * t188;
-  const double t193 = t147 * t183 - t148 * t192 - t149 * t191 - t150 * t190 - t151 * t189 - t152 * t188;
+  const double t151 = (((s4 * t128 + t122) * s4 + 4.2860367802 + c4 * t125 + t135 - t142 - t143 - t144 - t148 - t149) * s2 - c2 * t136) * s2 + 0.4889328644 - ((0.0026662223 + t143 + t148 + t149 - t129 - t135) * c2 + t137) * c2;
+  const double t152 = 1.0 / t151;
+  const double t153 = -t150 * t152;
+  const double t154 = -t146 * t152;
+  const double t155 = -t138 * t152;
+  const double t156 = -t127 * t152;
+  const double t157 = -t113 * t152;
+  const double t158 = t147 + t150 * t153;
+  const double t159 = 1.0 / t158;
+  const double t160 = t153 * t159;
+  const double t161 = t150 * t154 - t132;
+  const double t162 = t159 * t161;
+  const double t163 = q[2] * t131 + t134 + t150 * t155;
+  const double t164 = t159 * t163;
+  const double t165 = q[2] * t126 + t150 * t156 - t123;
+  const double t166 = t159 * t165;
+  const double t167 = t150 * t157 - c4 * t111;
+  const double t168 = t159 * t167;
+  const double t169 = 6.47 + t146 * t154 - t161 * t162;
+  const double t170 = 1.0 / t169;
+  const double t171 = t162 * t170;
+  const double t172 = t146 * t155 - t161 * t164;
+  const double t173 = t170 * t172;
+  const double t174 = t146 * t156 - t114 - t161 * t166;
+  const double t175 = t170 * t174;
+  const double t176 = t146 * t157 - t161 * t168;
+  const double t177 = t170 * t176;
+  const double t178 = t129 + t138 * t155 - t163 * t164 - t172 * t173;
+  const double t179 = 1.0 / t178;
+  const double t180 = t173 * t179;
+  const double t181 = t138 * t156 - t119 - t163 * t166 - t172 * t175;
+  const double t182 = t179 * t181;
+  const double t183 = t138 * t157 - t112 - t163 * t168 - t172 * t177;
+  const double t184 = t179 * t183;
+  const double t185 = 0.1026855356 + t127 * t156 - t165 * t166 - t174 * t175 - t181 * t182;
+  const double t186 = 1.0 / t185;
+  const double t187 = t182 * t186;
+  const double t188 = t127 * t157 - t165 * t168 - t174 * t177 - t181 * t184;
+  const double t189 = t186 * t188;
+  const double t190 = 3e-04 + t113 * t157 - t167 * t168 - t176 * t177 - t183 * t184 - t188 * t189;
+  const double t191 = 1.0 / t190;
+  const double t192 = t189 * t191;
+  const double t193 = ((2.839335 * t13 + 6.47 * t30 + c4 * t103 - s4 * t104) * q[2] + 0.1337 * t109 + 4.2860367802 * t5 + c4 * t107 + s4 * t105 + t24 + t42 - 2.839335 * t30) * s2 + (0.0026662223 * t6 + 0.1337 * t108 + t106 - t22 - t40) * c2 + tau[0] - 0.5 * qd[0];
+  const double t194 = (t20 + t37) * t2 + 2.839335 * t32 + c4 * t105 + tau[1] - (t17 + t35) * t3 - 0.5 * qd[1] - q[2] * t108 - s4 * t107 - t153 * t193;
+  const double t195 = tau[2] - t109 - t110 - t154 * t193 - t162 * t194;
+  const double t196 = t106 + tau[3] - 0.1 * qd[3] - t155 * t193 - t164 * t194 - t173 * t195;
+  const double t197 = tau[4] - 0.1 * qd[4] - t156 * t193 - t166 * t194 - t175 * t195 - t182 * t196 - t99;
+  const double t198 = -(0.05 * qd[5] + t157 * t193 + t168 * t194 + t177 * t195 + t184 * t196 + t189 * t197 + t95 - tau[5]) * t191;
+  const double t199 = t186 * t197 - t189 * t198;
+  const double t200 = t179 * t196 - t182 * t199 - t184 * t198;
+  const double t201 = t170 * t195 - t173 * t200 - t175 * t199 - t177 * t198;
+  const double t202 = t159 * t194 - t162 * t201 - t164 * t200 - t166 * t199 - t168 * t198;
+  const double t203 = t152 * t193 - t153 * t202 - t154 * t201 - t155 * t200 - t156 * t199 - t157 * t198;
   // ---- link 2, forward, V.1-V.8 ----
-  const double t194 = t4 - s2 * t193;
-  const double t195 = c2 * t193 + t5;
-  const double t196 = t195 + t9;
-  const double t197 = t9 - t195;
-  const double t198 = t11 + t194;
-  const double t199 = t10 + t192;
-  const double t200 = t11 - t194;
-  const double t201 = 0.154 * t197 + t14;
-  const double t202 = 0.154 * t198 + t15;
+  const double t204 = t5 - s2 * t203;
+  const double t205 = c2 * t203 + t6;
+  const double t206 = t10 + t205;
+  const double t207 = t10 - t205;
+  const double t208 = t12 + t204;
+  const double t209 = t11 + t202;
+  const double t210 = t12 - t204;
+  const double t211 = q[2] * t210;
+  const double t212 = 0.154 * t207 + t15;
+  const double t213 = 0.154 * t208 + t16;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t203 = -0.0203 * t197;
-  const double t204 = -0.0203 * t198;
-  const double t205 = t26 + t28 - q[2] * t200 - t13;
-  const double t206 = q[2] * t199 + t201 + t203 + t30;
-  const double t207 = t191 + t202 + t204 + t27;
-  const double t208 = 2.839335 * t200;
-  const double t209 = -2.839335 * t199;
-  const double t210 = -0.0026662223 * t194;
-  const double t211 = -0.0026662223 * t195;
+  const double t214 = -0.0203 * t207;
+  const double t215 = -0.0203 * t208;
+  const double t216 = t27 + t29 - t14 - t211;
+  const double t217 = q[2] * t209 + t212 + t214 + t31;
+  const double t218 = t201 + t213 + t215 + t28;
+  const double t219 = 2.839335 * t210;
+  const double t220 = -2.839335 * t209;
+  const double t221 = -0.0026662223 * t204;
+  const double t222 = -0.0026662223 * t205;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t212 = t46 - t192;
-  const double t213 = t194 - t45;
-  const double t214 = t190 + t195;
-  const double t215 = c4 * t212 + s4 * t213;
-  const double t216 = c4 * t213 - s4 * t212;
-  const double t217 = c4 * t205 + s4 * t206;
-  const double t218 = c4 * t206 - s4 * t205;
+  const double t223 = t47 - t202;
+  const double t224 = t204 - t46;
+  const double t225 = t200 + t205;
+  const double t226 = c4 * t223 + s4 * t224;
+  const double t227 = c4 * t224 - s4 * t223;
+  const double t228 = c4 * t216 + s4 * t217;
+  const double t229 = c4 * t217 - s4 * t216;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t219 = t215 + t67;
-  const double t220 = -(t214 + t66);
-  const double t221 = t189 + t216;
-  const double t222 = c5 * t219 + s5 * t220;
-  const double t223 = s5 * t219 - c5 * t220;
-  const double t224 = 0.215274 * (t221 + t73);
+  const double t230 = t226 + t68;
+  const double t231 = -(t225 + t67);
+  const double t232 = t199 + t227;
+  const double t233 = c5 * t230 + s5 * t231;
+  const double t234 = s5 * t230 - c5 * t231;
+  const double t235 = 0.215274 * (t232 + t74);
   // ---- link 5, backward, V.9-V.11 ----
-  const double t225 = 0.1024855356 * t222 + t84 + t91 - 0.215274 * t218;
-  const double t226 = 3e-04 * (t188 + t223) + t81 - 0.000106974 * t221;
+  const double t236 = 0.1024855356 * t233 + t85 + t96 - 0.215274 * t229;
+  const double t237 = 3e-04 * (t198 + t234) + t82 - 0.000106974 * t232;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t227 = c5 * t224;
-  const double t228 = s5 * t224;
-  const double t229 = 0.022662 * (t214 - t51) + t227 + t96;
-  const double t230 = t54 - 0.215274 * (t222 - t74);
-  const double t231 = s5 * t226;
-  const double t232 = c5 * t225;
-  const double t233 = -c5 * t226;
-  const double t234 = s5 * t225;
-  const double t235 = 0.0088675228 * t215 + t231 + t232 + t62 - 0.022662 * t207;
-  const double t236 = 0.1026855356 * t221 + 0.215274 * (c5 * t217 - s5 * t207) + t59 + t82 + t92 - 0.000106974 * t223 - 0.00536544 * t214;
+  const double t238 = c5 * t235;
+  const double t239 = s5 * t235;
+  const double t240 = 0.022662 * (t225 - t52) + t101 + t238;
+  const double t241 = t55 - 0.215274 * (t233 - t75);
+  const double t242 = s5 * t237;
+  const double t243 = c5 * t236;
+  const double t244 = -c5 * t237;
+  const double t245 = s5 * t236;
+  const double t246 = 0.0088675228 * t226 + t242 + t243 + t63 - 0.022662 * t218;
+  const double t247 = 0.1026855356 * t232 + 0.215274 * (c5 * t228 - s5 * t218) + t60 + t83 + t97 - 0.000106974 * t234 - 0.00536544 * t225;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t237 = -s4 * t230;
-  const double t238 = c4 * t229;
-  const double t239 = c4 * t230;
-  const double t240 = s4 * t229;
-  const double t241 = 6.47 * t205 + t208 + t237 + t238;
-  const double t242 = 6.47 * t206 + t209 + t239 + t240;
-  const double t243 = c4 * t236;
-  const double t244 = s4 * t235;
+  const double t248 = -s4 * t241;
+  const double t249 = c4 * t240;
+  const double t250 = c4 * t241;
+  const double t251 = s4 * t240;
+  const double t252 = 6.47 * t216 + t219 + t248 + t249;
+  const double t253 = 6.47 * t217 + t220 + t250 + t251;
+  const double t254 = c4 * t247;
+  const double t255 = s4 * t246;
   // ---- link 2, forward, V.1-V.8 ----
-  const double t245 = 2.0 * t10;
-  const double t246 = t8 - t6;
-  const double t247 = -4.2887030025 * t2;
+  const double t256 = 2.0 * t11;
+  const double t257 = t9 - t7;
+  const double t258 = -4.2887030025 * t3;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t248 = -(2.0 * qd[2] * t2 + q[2] * t196);
-  const double t249 = q[2] * t246 - t202 - t204;
-  const double t250 = q[2] * t245 + t201 + t203;
+  const double t259 = -(2.0 * qd[2] * t3 + q[2] * t206);
+  const double t260 = q[2] * t257 - t213 - t215;
+  const double t261 = q[2] * t256 + t212 + t214;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t251 = -s4 * t2;
-  const double t252 = -c4 * t2;
-  const double t253 = -qd[3] * t2;
-  const double t254 = c4 * t253 - s4 * t195;
-  const double t255 = -(c4 * t195 + s4 * t253);
-  const double t256 = c4 * t248 + s4 * t249;
-  const double t257 = 0.0088675228 * t251;
-  const double t258 = -0.0091675228 * t1;
-  const double t259 = 0.00536544 * t252 + t258;
-  const double t260 = -0.00536544 * t1;
+  const double t262 = -s4 * t3;
+  const double t263 = -c4 * t3;
+  const double t264 = -qd[3] * t3;
+  const double t265 = c4 * t264 - s4 * t205;
+  const double t266 = -(c4 * t205 + s4 * t264);
+  const double t267 = c4 * t259 + s4 * t260;
+  const double t268 = 0.0088675228 * t262;
+  const double t269 = -0.0091675228 * t2;
+  const double t270 = 0.00536544 * t263 + t269;
+  const double t271 = -0.00536544 * t2;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t261 = c5 * t251 - s5 * t1;
-  const double t262 = c5 * t1 + s5 * t251;
-  const double t263 = t254 - qd[4] * t1;
-  const double t264 = -(qd[4] * t251 + t194);
-  const double t265 = c5 * t263 + s5 * t264;
-  const double t266 = s5 * t263 - c5 * t264;
-  const double t267 = 0.215274 * (t255 + t261 * t65 + t262 * t64);
-  const double t268 = -(0.430548 * (t252 * t63 + t261 * t64));
-  const double t269 = 0.1024855356 * t261;
-  const double t270 = 0.1026855356 * t252 - 0.000106974 * t262;
-  const double t271 = -0.000106974 * t252;
+  const double t272 = c5 * t262 - s5 * t2;
+  const double t273 = c5 * t2 + s5 * t262;
+  const double t274 = t265 - qd[4] * t2;
+  const double t275 = -(qd[4] * t262 + t204);
+  const double t276 = c5 * t274 + s5 * t275;
+  const double t277 = s5 * t274 - c5 * t275;
+  const double t278 = 0.215274 * (t266 + t272 * t66 + t273 * t65);
+  const double t279 = -(0.430548 * (t263 * t64 + t272 * t65));
+  const double t280 = 0.1024855356 * t272;
+  const double t281 = 0.1026855356 * t263 - 0.000106974 * t273;
+  const double t282 = -0.000106974 * t263;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t272 = 3e-04 * t262;
-  const double t273 = 3e-04 * t266;
+  const double t283 = 3e-04 * t273;
+  const double t284 = 3e-04 * t277;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t274 = 0.1024855356 * t265 + c6 * t272 * t86 + s6 * t272 * t85 + t252 * t79 + t252 * t87 + t271 * t63 - 0.215274 * (c4 * t249 - s4 * t248) - t262 * t78 - t270 * t65;
-  const double t275 = 0.1026855356 * t255 + 0.215274 * (c5 * t256 - s5 * t250) + s6 * t272 * t86 + t262 * t77 + t269 * t65 - 0.000106974 * t266 - c6 * t272 * t85 - t261 * t79 - t261 * t87 - t271 * t64;
-  const double t276 = t261 * t78 + t270 * t64 + t273 - 0.000106974 * t255 - t252 * t77 - t269 * t63;
+  const double t285 = (t80 + t92) * t263 + (t87 + t91) * t283 + 0.1024855356 * t276 + t282 * t64 - 0.215274 * (c4 * t260 - s4 * t259) - t273 * t79 - t281 * t66;
+  const double t286 = 0.1026855356 * t266 + 0.215274 * (c5 * t267 - s5 * t261) + t273 * t78 + t280 * t66 - (t80 + t92) * t272 - (t88 - t90) * t283 - 0.000106974 * t277 - t282 * t65;
+  const double t287 = t272 * t79 + t281 * t65 + t284 - 0.000106974 * t266 - t263 * t78 - t280 * t64;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t277 = 0.022662 * (t194 - t251 * t44 - t252 * t43) + c5 * t267 + s5 * t268;
-  const double t278 = 0.045324 * (t1 * t42 + t251 * t43) + 0.215274 * (t252 * t65 + t262 * t63 - t265);
-  const double t279 = 0.0088675228 * t254 + c5 * t274 + s5 * t276 - 0.022662 * t250 - t1 * t57 - t252 * t56 - t259 * t44 - t260 * t42;
-  const double t280 = 0.00536544 * t255 + s5 * t274 + t252 * t55 + t257 * t44 - 0.0091675228 * t194 - 0.022662 * t256 - c5 * t276 - t251 * t57 - t260 * t43;
-  const double t281 = t1 * t55 + t251 * t56 + t257 * t42 + t259 * t43 + t275 - 0.00536544 * t194;
+  const double t288 = 0.022662 * (t204 - t262 * t45 - t263 * t44) + c5 * t278 + s5 * t279;
+  const double t289 = 0.045324 * (t2 * t43 + t262 * t44) + 0.215274 * (t263 * t66 + t273 * t64 - t276);
+  const double t290 = 0.0088675228 * t265 + c5 * t285 + s5 * t287 - 0.022662 * t261 - t2 * t58 - t263 * t57 - t270 * t45 - t271 * t43;
+  const double t291 = 0.00536544 * t266 + s5 * t285 + t263 * t56 + t268 * t45 - 0.0091675228 * t204 - 0.022662 * t267 - c5 * t287 - t262 * t58 - t271 * t44;
+  const double t292 = t2 * t56 + t262 * t57 + t268 * t43 + t270 * t44 + t286 - 0.00536544 * t204;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t282 = 6.47 * t249 + c4 * t278 + s4 * t277 - 2.839335 * t246;
-  const double t283 = 6.47 * t250 + c5 * t268 - 0.022662 * (t1 * t44 + t252 * t42 + t254) - 2.839335 * t245 - s5 * t267;
+  const double t293 = 6.47 * t260 + c4 * t289 + s4 * t288 - 2.839335 * t257;
+  const double t294 = 6.47 * t261 + c5 * t279 - 0.022662 * (t2 * t45 + t263 * t43 + t265) - 2.839335 * t256 - s5 * t278;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t284 = q[2] * t282 + s4 * t281 + t1 * t16 + t19 * t2 + t2 * t247 + t2 * t36 - 2.839335 * t249 - c4 * t279 - t2 * t35;
+  const double t295 = (t20 + t258 + t37 - t36) * t3 + q[2] * t293 + s4 * t292 + t17 * t2 - 2.839335 * t260 - c4 * t290;
   // ---- link 1, backward, V.9-V.11 ----
-  const double t285 = ((2.839335 * t196 + 6.47 * t248 + c4 * t277 - s4 * t278) * q[2] + 0.1337 * t283 + c4 * t281 + s4 * t279 + t37 - 2.839335 * t248 - 4.2887030025 * t195 - t20 - t211 - t38) * s2 + (0.1337 * t282 + qd[1] * t247 + t22 + t280 - qd[1] * t35 - t210 - t40) * c2 - (0.0030299094 * (t215 - t52) + 0.1337 * (t228 + t97 - t33) + 2.839335 * t205 - 0.865039 * t207 - 4.2887030025 * t194 - q[2] * t241 - t210 - t23 - t243 - t244 - t41) * c2 - (0.00536544 * t216 + 0.1337 * t242 + t233 + t234 + t60 - 0.0091675228 * t214 - 0.022662 * t217 - t21 - t211 - t39) * s2;
+  const double t296 = ((2.839335 * t206 + 6.47 * t259 + c4 * t288 - s4 * t289) * q[2] + 0.0091675228 * t225 + 0.022662 * t228 + c4 * t292 + s4 * t290 + t22 + t38 + t40 - 0.00536544 * t227 - 0.1337 * (t253 - t294) - 2.839335 * t259 - 4.2887030025 * t205 - t21 - t244 - t245 - t39 - t61) * s2 + ((t258 - t36) * qd[1] + 0.865039 * t218 + 4.2887030025 * t204 + q[2] * t252 + t23 + t24 + t254 + t255 + t291 + t42 - 0.0030299094 * (t226 - t53) - 0.1337 * (t102 + t239 - t293 - t34) - 2.839335 * t216 - t41) * c2;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t286 = 6.47 * t199;
-  const double t287 = 6.47 * t25;
+  const double t297 = 6.47 * t209;
+  const double t298 = 6.47 * t26;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t288 = s4 * t199 - c4 * t200;
+  const double t299 = s4 * t209 - c4 * t210;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t289 = 0.215274 * (c5 * t288 - s5 * t25);
-  const double t290 = 0.215274 * (c4 * t199 + s4 * t200);
+  const double t300 = 0.215274 * (c5 * t299 - s5 * t26);
+  const double t301 = 0.215274 * (c4 * t209 + s4 * t210);
   // ---- link 4, backward, V.9-V.11 ----
-  const double t291 = -(0.022662 * t25 + c5 * t290);
-  const double t292 = -(0.022662 * t288 + s5 * t290);
+  const double t302 = -(0.022662 * t26 + c5 * t301);
+  const double t303 = -(0.022662 * t299 + s5 * t301);
   // ---- link 3, backward, V.9-V.11 ----
-  const double t293 = c4 * t291 - q[2] * t286 - s4 * t289 - t209 - t242;
+  const double t304 = c4 * t302 - q[2] * t297 - s4 * t300 - t220 - t253;
   // ---- link 1, backward, V.9-V.11 ----
-  const double t294 = (0.1337 * t286 + t292) * c2 + (0.1337 * t287 + c4 * t289 + s4 * t291 + t208 + t241 - 6.47 * q[2] * t200) * s2;
+  const double t305 = (0.1337 * t297 + t303) * c2 + (0.1337 * t298 + c4 * t300 + s4 * t302 + t219 + t252 - 6.47 * t211) * s2;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t295 = 0.0088675228 * t44;
-  const double t296 = -0.00536544 * t43;
+  const double t306 = 0.0088675228 * t45;
+  const double t307 = -0.00536544 * t44;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t297 = c5 * t44;
-  const double t298 = s5 * t44;
-  const double t299 = qd[4] * t44;
-  const double t300 = c5 * t216 - s5 * t299;
-  const double t301 = c5 * t299 + s5 * t216;
-  const double t302 = -(0.215274 * (t215 - t297 * t65 - t298 * t64));
-  const double t303 = -(0.430548 * (t297 * t64 - t43 * t63));
-  const double t304 = 0.1024855356 * t297;
-  const double t305 = -0.1026855356 * t43;
-  const double t306 = t305 - 0.000106974 * t298;
-  const double t307 = 0.000106974 * t43;
+  const double t308 = c5 * t45;
+  const double t309 = s5 * t45;
+  const double t310 = qd[4] * t45;
+  const double t311 = c5 * t227 - s5 * t310;
+  const double t312 = c5 * t310 + s5 * t227;
+  const double t313 = -(0.215274 * (t226 - t308 * t66 - t309 * t65));
+  const double t314 = -(0.430548 * (t308 * t65 - t44 * t64));
+  const double t315 = 0.1024855356 * t308;
+  const double t316 = -0.1026855356 * t44;
+  const double t317 = t316 - 0.000106974 * t309;
+  const double t318 = 0.000106974 * t44;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t308 = 3e-04 * t298;
-  const double t309 = 3e-04 * t301;
+  const double t319 = 3e-04 * t309;
+  const double t320 = 3e-04 * t312;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t310 = 0.1024855356 * t300 + 0.215274 * t217 + c6 * t308 * t86 + s6 * t308 * t85 + t307 * t63 - t298 * t78 - t306 * t65 - t43 * t79 - t43 * t87;
-  const double t311 = 0.215274 * c5 * t218 + s6 * t308 * t86 + t298 * t77 + t304 * t65 - 0.000106974 * t301 - 0.1026855356 * t215 - c6 * t308 * t85 - t297 * t79 - t297 * t87 - t307 * t64;
-  const double t312 = 0.000106974 * t215 + t297 * t78 + t306 * t64 + t309 + t43 * t77 - t304 * t63;
+  const double t321 = (t87 + t91) * t319 + 0.1024855356 * t311 + 0.215274 * t228 + t318 * t64 - (t80 + t92) * t44 - t309 * t79 - t317 * t66;
+  const double t322 = 0.215274 * c5 * t229 + t309 * t78 + t315 * t66 - (t80 + t92) * t308 - (t88 - t90) * t319 - 0.000106974 * t312 - 0.1026855356 * t226 - t318 * t65;
+  const double t323 = 0.000106974 * t226 + t308 * t79 + t317 * t65 + t320 + t44 * t78 - t315 * t64;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t313 = c5 * t302 + s5 * t303 - 0.022662 * (t44 * t44 - t50);
-  const double t314 = 0.022662 * (t216 - t42 * t43) + s5 * t302 - c5 * t303;
-  const double t315 = 0.045324 * t51 + 0.215274 * (t298 * t63 - t300 - t43 * t65);
-  const double t316 = 0.0088675228 * t216 + c5 * t310 + s5 * t312 + t58 - t296 * t44;
-  const double t317 = s5 * t310 + t295 * t44 - 0.00536544 * t215 - 0.022662 * t218 - c5 * t312 - t43 * t55 - t44 * t57;
-  const double t318 = t295 * t42 + t296 * t43 + t311 + t61;
+  const double t324 = c5 * t313 + s5 * t314 - 0.022662 * (t45 * t45 - t51);
+  const double t325 = 0.022662 * (t227 - t43 * t44) + s5 * t313 - c5 * t314;
+  const double t326 = 0.045324 * t52 + 0.215274 * (t309 * t64 - t311 - t44 * t66);
+  const double t327 = 0.0088675228 * t227 + c5 * t321 + s5 * t323 + t59 - t307 * t45;
+  const double t328 = (t306 - t58) * t45 + s5 * t321 - 0.00536544 * t226 - 0.022662 * t229 - c5 * t323 - t44 * t56;
+  const double t329 = t306 * t43 + t307 * t44 + t322 + t62;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t319 = c4 * t315 + s4 * t313 + t237 + t238;
-  const double t320 = c4 * t316 - q[2] * t319 - s4 * t318 - t243 - t244;
+  const double t330 = c4 * t326 + s4 * t324 + t248 + t249;
+  const double t331 = c4 * t327 - q[2] * t330 - s4 * t329 - t254 - t255;
   // ---- link 1, backward, V.9-V.11 ----
-  const double t321 = ((c4 * t313 - s4 * t315 - t239 - t240) * q[2] + c4 * t235 + c4 * t318 + s4 * t316 - 0.1337 * t314 - s4 * t236) * s2 + (0.1337 * t319 + t317) * c2;
+  const double t332 = ((c4 * t324 - s4 * t326 - t250 - t251) * q[2] + (t246 + t329) * c4 - (t247 - t327) * s4 - 0.1337 * t325) * s2 + (0.1337 * t330 + t328) * c2;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t322 = -(0.215274 * (t65 * t65 - t72));
-  const double t323 = 0.215274 * (t223 + t63 * t64);
-  const double t324 = 0.430548 * t73;
-  const double t325 = -0.1024855356 * t65;
-  const double t326 = -0.000106974 * t64;
+  const double t333 = -(0.215274 * (t66 * t66 - t73));
+  const double t334 = 0.215274 * (t234 + t64 * t65);
+  const double t335 = 0.430548 * t74;
+  const double t336 = -0.1024855356 * t66;
+  const double t337 = -0.000106974 * t65;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t327 = 3e-04 * t64;
-  const double t328 = 3e-04 * t222;
+  const double t338 = 3e-04 * t65;
+  const double t339 = 3e-04 * t233;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t329 = c6 * t327 * t86 + s6 * t327 * t85 - 0.1024855356 * t223 - t326 * t65 - t80;
-  const double t330 = s6 * t327 * t86 + t325 * t65 + t64 * t77 + t65 * t79 + t65 * t87 - 0.000106974 * t222 - 0.215274 * (c5 * t207 + s5 * t217) - c6 * t327 * t85;
-  const double t331 = t326 * t64 + t328 - t325 * t63 - t83;
+  const double t340 = (t87 + t91) * t338 - 0.1024855356 * t234 - t337 * t66 - t81;
+  const double t341 = (t336 + t80 + t92) * t66 + t65 * t78 - (t88 - t90) * t338 - 0.000106974 * t233 - 0.215274 * (c5 * t218 + s5 * t228);
+  const double t342 = t337 * t65 + t339 - t336 * t64 - t84;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t332 = c5 * t322 + s5 * t324 - t228 - t97;
-  const double t333 = s5 * t322 + t227 + t96 - c5 * t324;
-  const double t334 = c5 * t329 + s5 * t331 - t233 - t234;
-  const double t335 = s5 * t329 + t231 + t232 - c5 * t331;
+  const double t343 = c5 * t333 + s5 * t335 - t102 - t239;
+  const double t344 = s5 * t333 + t101 + t238 - c5 * t335;
+  const double t345 = c5 * t340 + s5 * t342 - t244 - t245;
+  const double t346 = s5 * t340 + t242 + t243 - c5 * t342;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t336 = c4 * t323 + s4 * t332;
-  const double t337 = c4 * t334 - q[2] * t336 - s4 * t330;
+  const double t347 = c4 * t334 + s4 * t343;
+  const double t348 = c4 * t345 - q[2] * t347 - s4 * t341;
   // ---- link 1, backward, V.9-V.11 ----
-  const double t338 = ((c4 * t332 - s4 * t323) * q[2] + c4 * t330 + s4 * t334 - 0.1337 * t333) * s2 + (0.1337 * t336 + t335) * c2;
+  const double t349 = ((c4 * t343 - s4 * t334) * q[2] + c4 * t341 + s4 * t345 - 0.1337 * t344) * s2 + (0.1337 * t347 + t346) * c2;
   // ---- link 2, forward, V.1-V.8 ----
-  const double t339 = -c2 * qd[1];
-  const double t340 = -qd[1] * s2;
-  const double t341 = 2.0 * c2 * t2;
-  const double t342 = t341 - 2.0 * s2 * t1;
-  const double t343 = c2 * t1 - s2 * t2;
-  const double t344 = -2.0 * t339;
-  const double t345 = t341 - t342;
-  const double t346 = -4.2887030025 * s2;
+  const double t350 = -c2 * qd[1];
+  const double t351 = -qd[1] * s2;
+  const double t352 = 2.0 * c2 * t3;
+  const double t353 = t352 - 2.0 * s2 * t2;
+  const double t354 = c2 * t2 - s2 * t3;
+  const double t355 = -2.0 * t350;
+  const double t356 = t352 - t353;
+  const double t357 = -4.2887030025 * s2;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t347 = q[2] * t343;
-  const double t348 = q[2] * t345;
-  const double t349 = 0.1337 * t342 - 2.0 * qd[2] * s2 - q[2] * t344;
-  const double t350 = 0.0026662223 * s2;
-  const double t351 = -0.0026662223 * c2;
+  const double t358 = q[2] * t354;
+  const double t359 = q[2] * t356;
+  const double t360 = 0.1337 * t353 - 2.0 * qd[2] * s2 - q[2] * t355;
+  const double t361 = 0.0026662223 * s2;
+  const double t362 = -0.0026662223 * c2;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t352 = -s2 * s4;
-  const double t353 = -c4 * s2;
-  const double t354 = -qd[3] * s2;
-  const double t355 = c4 * t354 + s4 * t339;
-  const double t356 = c4 * t339 - s4 * t354;
-  const double t357 = c4 * t349 + s4 * t347;
-  const double t358 = 0.0088675228 * t352;
-  const double t359 = 0.00536544 * t353 - 0.0091675228 * c2;
-  const double t360 = -0.00536544 * c2;
+  const double t363 = -t1;
+  const double t364 = -c4 * s2;
+  const double t365 = -qd[3] * s2;
+  const double t366 = c4 * t365 + s4 * t350;
+  const double t367 = c4 * t350 - s4 * t365;
+  const double t368 = c4 * t360 + s4 * t358;
+  const double t369 = 0.0088675228 * t363;
+  const double t370 = 0.00536544 * t364 - 0.0091675228 * c2;
+  const double t371 = -0.00536544 * c2;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t361 = c5 * t352 - c2 * s5;
-  const double t362 = c2 * c5 + s5 * t352;
-  const double t363 = t355 - c2 * qd[4];
-  const double t364 = -(qd[4] * t352 + t340);
-  const double t365 = c5 * t363 + s5 * t364;
-  const double t366 = s5 * t363 - c5 * t364;
-  const double t367 = 0.215274 * (t356 + t361 * t65 + t362 * t64);
-  const double t368 = -(0.430548 * (t353 * t63 + t361 * t64));
-  const double t369 = 0.1024855356 * t361;
-  const double t370 = 0.1026855356 * t353 - 0.000106974 * t362;
-  const double t371 = -0.000106974 * t353;
+  const double t372 = c5 * t363 - c2 * s5;
+  const double t373 = c2 * c5 + s5 * t363;
+  const double t374 = t366 - c2 * qd[4];
+  const double t375 = -(qd[4] * t363 + t351);
+  const double t376 = c5 * t374 + s5 * t375;
+  const double t377 = s5 * t374 - c5 * t375;
+  const double t378 = 0.215274 * (t367 + t372 * t66 + t373 * t65);
+  const double t379 = -(0.430548 * (t364 * t64 + t372 * t65));
+  const double t380 = 0.1024855356 * t372;
+  const double t381 = 0.1026855356 * t364 - 0.000106974 * t373;
+  const double t382 = -0.000106974 * t364;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t372 = 3e-04 * t362;
-  const double t373 = 3e-04 * t366;
+  const double t383 = 3e-04 * t373;
+  const double t384 = 3e-04 * t377;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t374 = 0.1024855356 * t365 + c6 * t372 * t86 + s6 * t372 * t85 + t353 * t79 + t353 * t87 + t371 * t63 - 0.215274 * (c4 * t347 - s4 * t349) - t362 * t78 - t370 * t65;
-  const double t375 = 0.1026855356 * t356 + 0.215274 * (c5 * t357 - s5 * t348) + s6 * t372 * t86 + t362 * t77 + t369 * t65 - 0.000106974 * t366 - c6 * t372 * t85 - t361 * t79 - t361 * t87 - t371 * t64;
-  const double t376 = t361 * t78 + t370 * t64 + t373 - 0.000106974 * t356 - t353 * t77 - t369 * t63;
+  const double t385 = (t80 + t92) * t364 + (t87 + t91) * t383 + 0.1024855356 * t376 + t382 * t64 - 0.215274 * (c4 * t358 - s4 * t360) - t373 * t79 - t381 * t66;
+  const double t386 = 0.1026855356 * t367 + 0.215274 * (c5 * t368 - s5 * t359) + t373 * t78 + t380 * t66 - (t80 + t92) * t372 - (t88 - t90) * t383 - 0.000106974 * t377 - t382 * t65;
+  const double t387 = t372 * t79 + t381 * t65 + t384 - 0.000106974 * t367 - t364 * t78 - t380 * t64;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t377 = 0.022662 * (t340 - t352 * t44 - t353 * t43) + c5 * t367 + s5 * t368;
-  const double t378 = 0.045324 * (c2 * t42 + t352 * t43) + 0.215274 * (t353 * t65 + t362 * t63 - t365);
-  const double t379 = 0.0088675228 * t355 + c5 * t374 + s5 * t376 - 0.022662 * t348 - c2 * t57 - t353 * t56 - t359 * t44 - t360 * t42;
-  const double t380 = 0.00536544 * t356 + s5 * t374 + t353 * t55 + t358 * t44 - 0.0091675228 * t340 - 0.022662 * t357 - c5 * t376 - t352 * t57 - t360 * t43;
-  const double t381 = c2 * t55 + t352 * t56 + t358 * t42 + t359 * t43 + t375 - 0.00536544 * t340;
+  const double t388 = 0.022662 * (t351 - t363 * t45 - t364 * t44) + c5 * t378 + s5 * t379;
+  const double t389 = 0.045324 * (c2 * t43 + t363 * t44) + 0.215274 * (t364 * t66 + t373 * t64 - t376);
+  const double t390 = 0.0088675228 * t366 + c5 * t385 + s5 * t387 - 0.022662 * t359 - c2 * t58 - t364 * t57 - t370 * t45 - t371 * t43;
+  const double t391 = 0.00536544 * t367 + s5 * t385 + t364 * t56 + t369 * t45 - 0.0091675228 * t351 - 0.022662 * t368 - c5 * t387 - t363 * t58 - t371 * t44;
+  const double t392 = c2 * t56 + t363 * t57 + t369 * t43 + t370 * t44 + t386 - 0.00536544 * t351;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t382 = 6.47 * t347 + c4 * t378 + s4 * t377 - 2.839335 * t343;
-  const double t383 = 6.47 * t348 + c5 * t368 - 0.022662 * (c2 * t44 + t353 * t42 + t355) - 2.839335 * t345 - s5 * t367;
+  const double t393 = 6.47 * t358 + c4 * t389 + s4 * t388 - 2.839335 * t354;
+  const double t394 = 6.47 * t359 + c5 * t379 - 0.022662 * (c2 * t45 + t364 * t43 + t366) - 2.839335 * t356 - s5 * t378;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t384 = c2 * t16 + c2 * t34 + q[2] * t382 + s2 * t19 + s2 * t36 + s4 * t381 + t2 * t346 + t2 * t350 - 2.839335 * t347 - c4 * t379 - t1 * t351;
+  const double t395 = (t17 + t35) * c2 + (t20 + t37) * s2 + (t357 + t361) * t3 + q[2] * t393 + s4 * t392 - 2.839335 * t358 - c4 * t390 - t2 * t362;
   // ---- link 1, backward, V.9-V.11 ----
-  const double t385 = 0.5 - ((2.839335 * t344 + 6.47 * t349 + c4 * t377 - s4 * t378) * q[2] + 0.1337 * t383 + 4.2860367802 * t339 + c2 * t17 + c4 * t381 + qd[1] * t351 + s4 * t379 - 2.839335 * t349 - c2 * t18) * s2 - (0.0026662223 * t340 + 0.1337 * t382 + qd[1] * t346 + qd[1] * t350 + s2 * t18 + t380 - s2 * t17) * c2;
+  const double t396 = ((t18 - t19) * s2 - (t357 + t361) * qd[1] - 0.0026662223 * t351 - 0.1337 * t393 - t391) * c2 + 0.5 - ((2.839335 * t355 + 6.47 * t360 + c4 * t388 - s4 * t389) * q[2] + (t18 - t19) * c2 + 0.1337 * t394 + 4.2860367802 * t350 + c4 * t392 + qd[1] * t362 + s4 * t390 - 2.839335 * t360) * s2;
   // ---- link 2, forward, V.1-V.8 ----
-  const double t386 = 2.0 * qd[1];
-  const double t387 = 2.0 * t1;
-  const double t388 = 2.0 * t2;
+  const double t397 = 2.0 * qd[1];
+  const double t398 = 2.0 * t2;
+  const double t399 = 2.0 * t3;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t389 = -q[2] * t388;
-  const double t390 = -q[2] * t386;
-  const double t391 = 2.839335 * t386;
+  const double t400 = -q[2] * t399;
+  const double t401 = -q[2] * t397;
+  const double t402 = 2.839335 * t397;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t392 = qd[3] - t2;
-  const double t393 = s4 * t392;
-  const double t394 = c4 * t392;
-  const double t395 = c4 * t389 + s4 * t105;
-  const double t396 = -0.0088675228 * c4;
-  const double t397 = 0.00536544 * s4;
+  const double t403 = qd[3] - t3;
+  const double t404 = s4 * t403;
+  const double t405 = c4 * t403;
+  const double t406 = c4 * t400 + s4 * t110;
+  const double t407 = -0.0088675228 * c4;
+  const double t408 = 0.00536544 * s4;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t398 = -c4 * c5;
-  const double t399 = -c4 * s5;
-  const double t400 = c4 * qd[4] - t1;
-  const double t401 = c5 * t393 + s5 * t400;
-  const double t402 = s5 * t393 - c5 * t400;
-  const double t403 = 0.215274 * (t394 + t398 * t65 + t399 * t64);
-  const double t404 = -(0.430548 * (s4 * t63 + t398 * t64));
-  const double t405 = 0.1024855356 * t398;
-  const double t406 = -(0.000106974 * t399 + t116);
-  const double t407 = -0.000106974 * s4;
+  const double t409 = -c4 * c5;
+  const double t410 = -c4 * s5;
+  const double t411 = c4 * qd[4] - t2;
+  const double t412 = c5 * t404 + s5 * t411;
+  const double t413 = s5 * t404 - c5 * t411;
+  const double t414 = 0.215274 * (t405 + t409 * t66 + t410 * t65);
+  const double t415 = -(0.430548 * (s4 * t64 + t409 * t65));
+  const double t416 = 0.1024855356 * t409;
+  const double t417 = -(0.000106974 * t410 + t121);
+  const double t418 = -0.000106974 * s4;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t408 = 3e-04 * t399;
-  const double t409 = 3e-04 * t402;
+  const double t419 = 3e-04 * t410;
+  const double t420 = 3e-04 * t413;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t410 = 0.1024855356 * t401 + c6 * t408 * t86 + s4 * t79 + s4 * t87 + s6 * t408 * t85 + t407 * t63 - 0.215274 * (c4 * t105 - s4 * t389) - t399 * t78 - t406 * t65;
-  const double t411 = 0.1026855356 * t394 + 0.215274 * (c5 * t395 - s5 * t390) + s6 * t408 * t86 + t399 * t77 + t405 * t65 - 0.000106974 * t402 - c6 * t408 * t85 - t398 * t79 - t398 * t87 - t407 * t64;
-  const double t412 = t398 * t78 + t406 * t64 + t409 - 0.000106974 * t394 - s4 * t77 - t405 * t63;
+  const double t421 = (0.215274 * t400 + t80 + t92) * s4 + (t87 + t91) * t419 + 0.1024855356 * t412 + t418 * t64 - 0.215274 * c4 * t110 - t410 * t79 - t417 * t66;
+  const double t422 = 0.1026855356 * t405 + 0.215274 * (c5 * t406 - s5 * t401) + t410 * t78 + t416 * t66 - (t80 + t92) * t409 - (t88 - t90) * t419 - 0.000106974 * t413 - t418 * t65;
+  const double t423 = t409 * t79 + t417 * t65 + t420 - 0.000106974 * t405 - s4 * t78 - t416 * t64;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t413 = 0.022662 * (c4 * t44 + t1 - s4 * t43) + c5 * t403 + s5 * t404;
-  const double t414 = 0.215274 * (s4 * t65 + t399 * t63 - t401) - 0.045324 * c4 * t43;
-  const double t415 = 0.0088675228 * t393 + c5 * t410 + s5 * t412 - 0.022662 * t390 - s4 * t56 - t397 * t44;
-  const double t416 = 0.00536544 * t394 + c4 * t57 + s4 * t55 + s5 * t410 + t258 + t396 * t44 - 0.022662 * t395 - c5 * t412;
-  const double t417 = t260 + t396 * t42 + t397 * t43 + t411 - c4 * t56;
+  const double t424 = 0.022662 * (c4 * t45 + t2 - s4 * t44) + c5 * t414 + s5 * t415;
+  const double t425 = 0.215274 * (s4 * t66 + t410 * t64 - t412) - 0.045324 * c4 * t44;
+  const double t426 = 0.0088675228 * t404 + c5 * t421 + s5 * t423 - 0.022662 * t401 - s4 * t57 - t408 * t45;
+  const double t427 = 0.00536544 * t405 + c4 * t58 + s4 * t56 + s5 * t421 + t269 + t407 * t45 - 0.022662 * t406 - c5 * t423;
+  const double t428 = t271 + t407 * t43 + t408 * t44 + t422 - c4 * t57;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t418 = 6.47 * t105 + c4 * t414 + s4 * t413;
-  const double t419 = 6.47 * t390 + c5 * t404 + t391 - 0.022662 * (s4 * t42 + t393) - s5 * t403;
+  const double t429 = 6.47 * t110 + c4 * t425 + s4 * t424;
+  const double t430 = 6.47 * t401 + c5 * t415 + t402 - 0.022662 * (s4 * t43 + t404) - s5 * t414;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t420 = 0.5 + q[2] * t418 + s4 * t417 - 2.839335 * t105 - c4 * t415;
+  const double t431 = 0.5 + q[2] * t429 + s4 * t428 - 2.839335 * t110 - c4 * t426;
   // ---- link 1, backward, V.9-V.11 ----
-  const double t421 = ((2.839335 * t388 + 6.47 * t389 + c4 * t413 - s4 * t414) * q[2] + 0.1337 * t419 + c4 * t417 + s4 * t415 + t19 + t247 + t36 - 2.839335 * t389 - 4.3047030025 * t2 - t35) * s2 + (0.1337 * t418 + t16 + t416 - 4.3047030025 * t1) * c2;
+  const double t432 = ((2.839335 * t399 + 6.47 * t400 + c4 * t424 - s4 * t425) * q[2] + 0.1337 * t430 + c4 * t428 + s4 * t426 + t20 + t258 + t37 - 2.839335 * t400 - 4.3047030025 * t3 - t36) * s2 + (0.1337 * t429 + t17 + t427 - 4.3047030025 * t2) * c2;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t422 = 6.47 * t386;
+  const double t433 = 6.47 * t397;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t423 = c4 * t387 + s4 * t386;
+  const double t434 = c4 * t398 + s4 * t397;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t424 = 0.215274 * c5 * t423;
-  const double t425 = 0.215274 * (c4 * t386 - s4 * t387);
+  const double t435 = 0.215274 * c5 * t434;
+  const double t436 = 0.215274 * (c4 * t397 - s4 * t398);
   // ---- link 4, backward, V.9-V.11 ----
-  const double t426 = -c5 * t425;
-  const double t427 = -(0.022662 * t423 + s5 * t425);
+  const double t437 = -c5 * t436;
+  const double t438 = -(0.022662 * t434 + s5 * t436);
   // ---- link 3, backward, V.9-V.11 ----
-  const double t428 = c4 * t426 + t391 - q[2] * t422 - s4 * t424;
+  const double t439 = c4 * t437 + t402 - q[2] * t433 - s4 * t435;
   // ---- link 1, backward, V.9-V.11 ----
-  const double t429 = (0.1337 * t422 + t427) * c2 - (2.839335 * t387 - 6.47 * q[2] * t387 - c4 * t424 - s4 * t426) * s2;
+  const double t440 = (0.1337 * t433 + t438) * c2 - (6.47 * (0.4388462132921175 - q[2]) * t398 - c4 * t435 - s4 * t437) * s2;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t430 = t44 - qd[4];
-  const double t431 = c5 * t430;
-  const double t432 = s5 * t430;
-  const double t433 = 0.215274 * (c5 * t64 - s5 * t65 - t43);
-  const double t434 = 0.430548 * s5 * t64;
+  const double t441 = t45 - qd[4];
+  const double t442 = c5 * t441;
+  const double t443 = s5 * t441;
+  const double t444 = 0.215274 * (c5 * t65 - s5 * t66 - t44);
+  const double t445 = 0.430548 * s5 * t65;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t435 = 3e-04 * t432;
+  const double t446 = 3e-04 * t443;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t436 = 0.1024855356 * t431 + t114 * t65 - c5 * t78 - c6 * t107 * t86 - s6 * t107 * t85;
-  const double t437 = c5 * t77 + c6 * t107 * t85 + s5 * t79 + s5 * t87 + t305 - 0.000106974 * t432 - s6 * t107 * t86 - t112 * t65;
-  const double t438 = t112 * t63 + t307 + t435 - s5 * t78 - t114 * t64;
+  const double t447 = 0.1024855356 * t442 + t119 * t66 - (t87 + t91) * t112 - c5 * t79;
+  const double t448 = (t80 + t92) * s5 + (t88 - t90) * t112 + c5 * t78 + t316 - 0.000106974 * t443 - t117 * t66;
+  const double t449 = t117 * t64 + t318 + t446 - s5 * t79 - t119 * t65;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t439 = c5 * t433 + s5 * t434;
-  const double t440 = 0.045324 * t44 + s5 * t433 - c5 * t434;
-  const double t441 = 0.045324 * t42 + 0.215274 * (c5 * t63 - t431);
-  const double t442 = s5 * t436 - c5 * t438;
-  const double t443 = 0.0091675228 * t44 + c5 * t436 + s5 * t438 + t295 - 2.0 * t57;
-  const double t444 = t437 + t55 - 0.0091675228 * t43;
-  const double t445 = 0.1 - t442;
+  const double t450 = c5 * t444 + s5 * t445;
+  const double t451 = 0.045324 * t45 + s5 * t444 - c5 * t445;
+  const double t452 = 0.045324 * t43 + 0.215274 * (c5 * t64 - t442);
+  const double t453 = s5 * t447 - c5 * t449;
+  const double t454 = 0.0091675228 * t45 + c5 * t447 + s5 * t449 + t306 - 2.0 * t58;
+  const double t455 = t448 + t56 - 0.0091675228 * t44;
+  const double t456 = 0.1 - t453;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t446 = c4 * t441 + s4 * t439;
-  const double t447 = c4 * t443 - q[2] * t446 - s4 * t444;
+  const double t457 = c4 * t452 + s4 * t450;
+  const double t458 = c4 * t454 - q[2] * t457 - s4 * t455;
   // ---- link 1, backward, V.9-V.11 ----
-  const double t448 = ((c4 * t439 - s4 * t441) * q[2] + c4 * t444 + s4 * t443 - 0.1337 * t440) * s2 + (0.1337 * t446 + t442) * c2;
+  const double t459 = ((c4 * t450 - s4 * t452) * q[2] + c4 * t455 + s4 * t454 - 0.1337 * t451) * s2 + (0.1337 * t457 + t453) * c2;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t449 = 0.430548 * t65;
-  const double t450 = -0.430548 * t63;
+  const double t460 = 0.430548 * t66;
+  const double t461 = -0.430548 * t64;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t451 = 0.0;
-  const double t452 = 2.0 * t79 + t325 + t87 - 0.1026855356 * t65;
-  const double t453 = 0.1026855356 * t64 + t327 - t77;
-  const double t454 = 0.1 + t451;
+  const double t462 = 2.0 * t80 + t336 + t92 - 0.1026855356 * t66;
+  const double t463 = 0.1026855356 * t65 + t338 - t78;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t455 = s5 * t450;
-  const double t456 = -c5 * t450;
-  const double t457 = c5 * t452 + s5 * t453;
-  const double t458 = s5 * t452 - c5 * t453;
+  const double t464 = s5 * t461;
+  const double t465 = -c5 * t461;
+  const double t466 = c5 * t462 + s5 * t463;
+  const double t467 = s5 * t462 - c5 * t463;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t459 = c4 * t449 + s4 * t455;
-  const double t460 = c4 * t457 - q[2] * t459 - s4 * t451;
+  const double t468 = c4 * t460 + s4 * t464;
+  const double t469 = c4 * t466 - q[2] * t468;
   // ---- link 1, backward, V.9-V.11 ----
-  const double t461 = ((c4 * t455 - s4 * t449) * q[2] + c4 * t451 + s4 * t457 - 0.1337 * t456) * s2 + (0.1337 * t459 + t458) * c2;
+  const double t470 = ((c4 * t464 - s4 * t460) * q[2] + s4 * t466 - 0.1337 * t465) * s2 + (0.1337 * t468 + t467) * c2;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t462 = 3e-04 * t85;
-  const double t463 = 3e-04 * t86;
+  const double t471 = 3e-04 * t86;
+  const double t472 = 3e-04 * t89;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t464 = c6 * t463 + s6 * t462;
-  const double t465 = s6 * t463 - c6 * t462;
+  const double t473 = c6 * t472 + s6 * t471;
+  const double t474 = s6 * t472 - c6 * t471;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t466 = c5 * t464;
-  const double t467 = s5 * t464;
+  const double t475 = c5 * t473;
+  const double t476 = s5 * t473;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t468 = c4 * t466 - s4 * t465;
+  const double t477 = c4 * t475 - s4 * t474;
   // ---- link 1, backward, V.9-V.11 ----
-  const double t469 = (c4 * t465 + s4 * t466) * s2 + c2 * t467;
-  const double t470 = t148 * t156 - t149;
-  const double t471 = t148 * t158 - t150 - t166 * t470;
-  const double t472 = t148 * t160 - t151 - t168 * t470 - t174 * t471;
-  const double t473 = t148 * t162 - t152 - t170 * t470 - t176 * t471 - t180 * t472;
-  const double t474 = t156 * t166 - t158;
-  const double t475 = t156 * t168 - t160 - t174 * t474;
-  const double t476 = t156 * t170 - t162 - t176 * t474 - t180 * t475;
-  const double t477 = t166 * t174 - t168;
-  const double t478 = t166 * t176 - t170 - t180 * t477;
-  const double t479 = t174 * t180 - t176;
-  const double t480 = t147 + t148 * t148 * t154 + t164 * t470 * t470 + t172 * t471 * t471 + t178 * t472 * t472 + t182 * t473 * t473;
-  const double t481 = t172 * t471 * t474 + t178 * t472 * t475 + t182 * t473 * t476 - t148 * t154 - t156 * t164 * t470;
-  const double t482 = t154 + t156 * t156 * t164 + t172 * t474 * t474 + t178 * t475 * t475 + t182 * t476 * t476;
-  const double t483 = t164 * t470 + t178 * t472 * t477 + t182 * t473 * t478 - t166 * t172 * t471;
-  const double t484 = t178 * t475 * t477 + t182 * t476 * t478 - t156 * t164 - t166 * t172 * t474;
-  const double t485 = t164 + t166 * t166 * t172 + t178 * t477 * t477 + t182 * t478 * t478;
-  const double t486 = t172 * t471 + t182 * t473 * t479 - t174 * t178 * t472;
-  const double t487 = t172 * t474 + t182 * t476 * t479 - t174 * t178 * t475;
-  const double t488 = t182 * t478 * t479 - t166 * t172 - t174 * t178 * t477;
-  const double t489 = t172 + t174 * t174 * t178 + t182 * t479 * t479;
-  const double t490 = t178 * t472 - t180 * t182 * t473;
-  const double t491 = t178 * t475 - t180 * t182 * t476;
-  const double t492 = t178 * t477 - t180 * t182 * t478;
-  const double t493 = -(t174 * t178 + t180 * t182 * t479);
-  const double t494 = t178 + t180 * t180 * t182;
-  const double t495 = t182 * t473;
-  const double t496 = t182 * t476;
-  const double t497 = t182 * t478;
-  const double t498 = t182 * t479;
-  const double t499 = -t180 * t182;
+  const double t478 = (c4 * t474 + s4 * t475) * s2 + c2 * t476;
+  const double t479 = t153 * t162 - t154;
+  const double t480 = t170 * t479;
+  const double t481 = t153 * t164 - t155 - t173 * t479;
+  const double t482 = t179 * t481;
+  const double t483 = t153 * t166 - t156 - t175 * t479 - t182 * t481;
+  const double t484 = t186 * t483;
+  const double t485 = t153 * t168 - t157 - t177 * t479 - t184 * t481 - t189 * t483;
+  const double t486 = t191 * t485;
+  const double t487 = t162 * t173 - t164;
+  const double t488 = t179 * t487;
+  const double t489 = t162 * t175 - t166 - t182 * t487;
+  const double t490 = t186 * t489;
+  const double t491 = t162 * t177 - t168 - t184 * t487 - t189 * t489;
+  const double t492 = t191 * t491;
+  const double t493 = t173 * t182 - t175;
+  const double t494 = t186 * t493;
+  const double t495 = t173 * t184 - t177 - t189 * t493;
+  const double t496 = t191 * t495;
+  const double t497 = t182 * t189 - t184;
+  const double t498 = t191 * t497;
+  const double t499 = t152 + t153 * t160 + t479 * t480 + t481 * t482 + t483 * t484 + t485 * t486;
+  const double t500 = t482 * t487 + t484 * t489 + t486 * t491 - t160 - t162 * t480;
+  const double t501 = t159 + t162 * t171 + t487 * t488 + t489 * t490 + t491 * t492;
+  const double t502 = t480 + t484 * t493 + t486 * t495 - t173 * t482;
+  const double t503 = t490 * t493 + t492 * t495 - t171 - t173 * t488;
+  const double t504 = t170 + t173 * t180 + t493 * t494 + t495 * t496;
+  const double t505 = t482 + t486 * t497 - t182 * t484;
+  const double t506 = t488 + t492 * t497 - t182 * t490;
+  const double t507 = t496 * t497 - t180 - t182 * t494;
+  const double t508 = t179 + t182 * t187 + t497 * t498;
+  const double t509 = t484 - t189 * t486;
+  const double t510 = t490 - t189 * t492;
+  const double t511 = t494 - t189 * t496;
+  const double t512 = -(t187 + t189 * t498);
+  const double t513 = t186 + t189 * t192;
+  const double t514 = t486;
+  const double t515 = t492;
+  const double t516 = t496;
+  const double t517 = t498;
+  const double t518 = -t192;
   dqdd_dq[0] = 0.0;
-  dqdd_dq[1] = t280 * t486 + t285 * t480 - t273 * t495 - t275 * t490 - t283 * t483 - t284 * t481;
-  dqdd_dq[2] = t292 * t486 + t293 * t481 + t294 * t480 - t287 * t483 - t289 * t490;
-  dqdd_dq[3] = t314 * t483 + t317 * t486 + t320 * t481 + t321 * t480 - t309 * t495 - t311 * t490;
-  dqdd_dq[4] = t333 * t483 + t335 * t486 + t337 * t481 + t338 * t480 - t328 * t495 - t330 * t490;
+  dqdd_dq[1] = t291 * t505 + t296 * t499 - t284 * t514 - t286 * t509 - t294 * t502 - t295 * t500;
+  dqdd_dq[2] = t303 * t505 + t304 * t500 + t305 * t499 - t298 * t502 - t300 * t509;
+  dqdd_dq[3] = t325 * t502 + t328 * t505 + t331 * t500 + t332 * t499 - t320 * t514 - t322 * t509;
+  dqdd_dq[4] = t344 * t502 + t346 * t505 + t348 * t500 + t349 * t499 - t339 * t514 - t341 * t509;
   dqdd_dq[5] = 0.0;
   dqdd_dq[6] = 0.0;
-  dqdd_dq[7] = t280 * t487 + t285 * t481 - t273 * t496 - t275 * t491 - t283 * t484 - t284 * t482;
-  dqdd_dq[8] = t292 * t487 + t293 * t482 + t294 * t481 - t287 * t484 - t289 * t491;
-  dqdd_dq[9] = t314 * t484 + t317 * t487 + t320 * t482 + t321 * t481 - t309 * t496 - t311 * t491;
-  dqdd_dq[10] = t333 * t484 + t335 * t487 + t337 * t482 + t338 * t481 - t328 * t496 - t330 * t491;
+  dqdd_dq[7] = t291 * t506 + t296 * t500 - t284 * t515 - t286 * t510 - t294 * t503 - t295 * t501;
+  dqdd_dq[8] = t303 * t506 + t304 * t501 + t305 * t500 - t298 * t503 - t300 * t510;
+  dqdd_dq[9] = t325 * t503 + t328 * t506 + t331 * t501 + t332 * t500 - t320 * t515 - t322 * t510;
+  dqdd_dq[10] = t344 * t503 + t346 * t506 + t348 * t501 + t349 * t500 - t339 * t515 - t341 * t510;
   dqdd_dq[11] = 0.0;
   dqdd_dq[12] = 0.0;
-  dqdd_dq[13] = t280 * t488 + t285 * t483 - t273 * t497 - t275 * t492 - t283 * t485 - t284 * t484;
-  dqdd_dq[14] = t292 * t488 + t293 * t484 + t294 * t483 - t287 * t485 - t289 * t492;
-  dqdd_dq[15] = t314 * t485 + t317 * t488 + t320 * t484 + t321 * t483 - t309 * t497 - t311 * t492;
-  dqdd_dq[16] = t333 * t485 + t335 * t488 + t337 * t484 + t338 * t483 - t328 * t497 - t330 * t492;
+  dqdd_dq[13] = t291 * t507 + t296 * t502 - t284 * t516 - t286 * t511 - t294 * t504 - t295 * t503;
+  dqdd_dq[14] = t303 * t507 + t304 * t503 + t305 * t502 - t298 * t504 - t300 * t511;
+  dqdd_dq[15] = t325 * t504 + t328 * t507 + t331 * t503 + t332 * t502 - t320 * t516 - t322 * t511;
+  dqdd_dq[16] = t344 * t504 + t346 * t507 + t348 * t503 + t349 * t502 - t339 * t516 - t341 * t511;
   dqdd_dq[17] = 0.0;
   dqdd_dq[18] = 0.0;
-  dqdd_dq[19] = t280 * t489 + t285 * t486 - t273 * t498 - t275 * t493 - t283 * t488 - t284 * t487;
-  dqdd_dq[20] = t292 * t489 + t293 * t487 + t294 * t486 - t287 * t488 - t289 * t493;
-  dqdd_dq[21] = t314 * t488 + t317 * t489 + t320 * t487 + t321 * t486 - t309 * t498 - t311 * t493;
-  dqdd_dq[22] = t333 * t488 + t335 * t489 + t337 * t487 + t338 * t486 - t328 * t498 - t330 * t493;
+  dqdd_dq[19] = t291 * t508 + t296 * t505 - t284 * t517 - t286 * t512 - t294 * t507 - t295 * t506;
+  dqdd_dq[20] = t303 * t508 + t304 * t506 + t305 * t505 - t298 * t507 - t300 * t512;
+  dqdd_dq[21] = t325 * t507 + t328 * t508 + t331 * t506 + t332 * t505 - t320 * t517 - t322 * t512;
+  dqdd_dq[22] = t344 * t507 + t346 * t508 + t348 * t506 + t349 * t505 - t339 * t517 - t341 * t512;
   dqdd_dq[23] = 0.0;
   dqdd_dq[24] = 0.0;
-  dqdd_dq[25] = t280 * t493 + t285 * t490 - t273 * t499 - t275 * t494 - t283 * t492 - t284 * t491;
-  dqdd_dq[26] = t292 * t493 + t293 * t491 + t294 * t490 - t287 * t492 - t289 * t494;
-  dqdd_dq[27] = t314 * t492 + t317 * t493 + t320 * t491 + t321 * t490 - t309 * t499 - t311 * t494;
-  dqdd_dq[28] = t333 * t492 + t335 * t493 + t337 * t491 + t338 * t490 - t328 * t499 - t330 * t494;
+  dqdd_dq[25] = t291 * t512 + t296 * t509 - t284 * t518 - t286 * t513 - t294 * t511 - t295 * t510;
+  dqdd_dq[26] = t303 * t512 + t304 * t510 + t305 * t509 - t298 * t511 - t300 * t513;
+  dqdd_dq[27] = t325 * t511 + t328 * t512 + t331 * t510 + t332 * t509 - t320 * t518 - t322 * t513;
+  dqdd_dq[28] = t344 * t511 + t346 * t512 + t348 * t510 + t349 * t509 - t339 * t518 - t341 * t513;
   dqdd_dq[29] = 0.0;
   dqdd_dq[30] = 0.0;
-  dqdd_dq[31] = t280 * t498 + t285 * t495 - t182 * t273 - t275 * t499 - t283 * t497 - t284 * t496;
-  dqdd_dq[32] = t292 * t498 + t293 * t496 + t294 * t495 - t287 * t497 - t289 * t499;
-  dqdd_dq[33] = t314 * t497 + t317 * t498 + t320 * t496 + t321 * t495 - t182 * t309 - t311 * t499;
-  dqdd_dq[34] = t333 * t497 + t335 * t498 + t337 * t496 + t338 * t495 - t182 * t328 - t330 * t499;
+  dqdd_dq[31] = t291 * t517 + t296 * t514 - t191 * t284 - t286 * t518 - t294 * t516 - t295 * t515;
+  dqdd_dq[32] = t303 * t517 + t304 * t515 + t305 * t514 - t298 * t516 - t300 * t518;
+  dqdd_dq[33] = t325 * t516 + t328 * t517 + t331 * t515 + t332 * t514 - t191 * t320 - t322 * t518;
+  dqdd_dq[34] = t344 * t516 + t346 * t517 + t348 * t515 + t349 * t514 - t191 * t339 - t341 * t518;
   dqdd_dq[35] = 0.0;
-  dqdd_dqd[0] = t380 * t486 - t373 * t495 - t375 * t490 - t383 * t483 - t384 * t481 - t385 * t480;
-  dqdd_dqd[1] = t416 * t486 + t421 * t480 - t409 * t495 - t411 * t490 - t419 * t483 - t420 * t481;
-  dqdd_dqd[2] = t427 * t486 + t428 * t481 + t429 * t480 - 2.0 * t483 - t424 * t490;
-  dqdd_dqd[3] = t440 * t483 + t447 * t481 + t448 * t480 - t435 * t495 - t437 * t490 - t445 * t486;
-  dqdd_dqd[4] = t456 * t483 + t458 * t486 + t460 * t481 + t461 * t480 - t327 * t495 - t454 * t490;
-  dqdd_dqd[5] = t467 * t486 + t468 * t481 + t469 * t480 - 0.05 * t495 - t465 * t490;
-  dqdd_dqd[6] = t380 * t487 - t373 * t496 - t375 * t491 - t383 * t484 - t384 * t482 - t385 * t481;
-  dqdd_dqd[7] = t416 * t487 + t421 * t481 - t409 * t496 - t411 * t491 - t419 * t484 - t420 * t482;
-  dqdd_dqd[8] = t427 * t487 + t428 * t482 + t429 * t481 - 2.0 * t484 - t424 * t491;
-  dqdd_dqd[9] = t440 * t484 + t447 * t482 + t448 * t481 - t435 * t496 - t437 * t491 - t445 * t487;
-  dqdd_dqd[10] = t456 * t484 + t458 * t487 + t460 * t482 + t461 * t481 - t327 * t496 - t454 * t491;
-  dqdd_dqd[11] = t467 * t487 + t468 * t482 + t469 * t481 - 0.05 * t496 - t465 * t491;
-  dqdd_dqd[12] = t380 * t488 - t373 * t497 - t375 * t492 - t383 * t485 - t384 * t484 - t385 * t483;
-  dqdd_dqd[13] = t416 * t488 + t421 * t483 - t409 * t497 - t411 * t492 - t419 * t485 - t420 * t484;
-  dqdd_dqd[14] = t427 * t488 + t428 * t484 + t429 * t483 - 2.0 * t485 - t424 * t492;
-  dqdd_dqd[15] = t440 * t485 + t447 * t484 + t448 * t483 - t435 * t497 - t437 * t492 - t445 * t488;
-  dqdd_dqd[16] = t456 * t485 + t458 * t488 + t460 * t484 + t461 * t483 - t327 * t497 - t454 * t492;
-  dqdd_dqd[17] = t467 * t488 + t468 * t484 + t469 * t483 - 0.05 * t497 - t465 * t492;
-  dqdd_dqd[18] = t380 * t489 - t373 * t498 - t375 * t493 - t383 * t488 - t384 * t487 - t385 * t486;
-  dqdd_dqd[19] = t416 * t489 + t421 * t486 - t409 * t498 - t411 * t493 - t419 * t488 - t420 * t487;
-  dqdd_dqd[20] = t427 * t489 + t428 * t487 + t429 * t486 - 2.0 * t488 - t424 * t493;
-  dqdd_dqd[21] = t440 * t488 + t447 * t487 + t448 * t486 - t435 * t498 - t437 * t493 - t445 * t489;
-  dqdd_dqd[22] = t456 * t488 + t458 * t489 + t460 * t487 + t461 * t486 - t327 * t498 - t454 * t493;
-  dqdd_dqd[23] = t467 * t489 + t468 * t487 + t469 * t486 - 0.05 * t498 - t465 * t493;
-  dqdd_dqd[24] = t380 * t493 - t373 * t499 - t375 * t494 - t383 * t492 - t384 * t491 - t385 * t490;
-  dqdd_dqd[25] = t416 * t493 + t421 * t490 - t409 * t499 - t411 * t494 - t419 * t492 - t420 * t491;
-  dqdd_dqd[26] = t427 * t493 + t428 * t491 + t429 * t490 - 2.0 * t492 - t424 * t494;
-  dqdd_dqd[27] = t440 * t492 + t447 * t491 + t448 * t490 - t435 * t499 - t437 * t494 - t445 * t493;
-  dqdd_dqd[28] = t456 * t492 + t458 * t493 + t460 * t491 + t461 * t490 - t327 * t499 - t454 * t494;
-  dqdd_dqd[29] = t467 * t493 + t468 * t491 + t469 * t490 - 0.05 * t499 - t465 * t494;
-  dqdd_dqd[30] = t380 * t498 - t182 * t373 - t375 * t499 - t383 * t497 - t384 * t496 - t385 * t495;
-  dqdd_dqd[31] = t416 * t498 + t421 * t495 - t182 * t409 - t411 * t499 - t419 * t497 - t420 * t496;
-  dqdd_dqd[32] = t427 * t498 + t428 * t496 + t429 * t495 - 2.0 * t497 - t424 * t499;
-  dqdd_dqd[33] = t440 * t497 + t447 * t496 + t448 * t495 - t182 * t435 - t437 * t499 - t445 * t498;
-  dqdd_dqd[34] = t456 * t497 + t458 * t498 + t460 * t496 + t461 * t495 - t182 * t327 - t454 * t499;
-  dqdd_dqd[35] = t467 * t498 + t468 * t496 + t469 * t495 - 0.05 * t182 - t465 * t499;
-  dqdd_dtau[0] = t480;
-  dqdd_dtau[1] = t481;
-  dqdd_dtau[2] = t483;
-  dqdd_dtau[3] = t486;
-  dqdd_dtau[4] = t490;
-  dqdd_dtau[5] = t495;
-  dqdd_dtau[6] = t481;
-  dqdd_dtau[7] = t482;
-  dqdd_dtau[8] = t484;
-  dqdd_dtau[9] = t487;
-  dqdd_dtau[10] = t491;
-  dqdd_dtau[11] = t496;
-  dqdd_dtau[12] = t483;
-  dqdd_dtau[13] = t484;
-  dqdd_dtau[14] = t485;
-  dqdd_dtau[15] = t488;
-  dqdd_dtau[16] = t492;
-  dqdd_dtau[17] = t497;
-  dqdd_dtau[18] = t486;
-  dqdd_dtau[19] = t487;
-  dqdd_dtau[20] = t488;
-  dqdd_dtau[21] = t489;
-  dqdd_dtau[22] = t493;
-  dqdd_dtau[23] = t498;
-  dqdd_dtau[24] = t490;
-  dqdd_dtau[25] = t491;
-  dqdd_dtau[26] = t492;
-  dqdd_dtau[27] = t493;
-  dqdd_dtau[28] = t494;
-  dqdd_dtau[29] = t499;
-  dqdd_dtau[30] = t495;
-  dqdd_dtau[31] = t496;
-  dqdd_dtau[32] = t497;
-  dqdd_dtau[33] = t498;
-  dqdd_dtau[34] = t499;
-  dqdd_dtau[35] = t182;
-  const double pivot1 = t146;
-  const double scale1 = t146;
-  const double pivot2 = t153;
-  const double scale2 = t142;
-  const double pivot3 = t163;
+  dqdd_dqd[0] = t391 * t505 - t384 * t514 - t386 * t509 - t394 * t502 - t395 * t500 - t396 * t499;
+  dqdd_dqd[1] = t427 * t505 + t432 * t499 - t420 * t514 - t422 * t509 - t430 * t502 - t431 * t500;
+  dqdd_dqd[2] = t438 * t505 + t439 * t500 + t440 * t499 - 2.0 * t502 - t435 * t509;
+  dqdd_dqd[3] = t451 * t502 + t458 * t500 + t459 * t499 - t446 * t514 - t448 * t509 - t456 * t505;
+  dqdd_dqd[4] = t465 * t502 + t467 * t505 + t469 * t500 + t470 * t499 - 0.1 * t509 - t338 * t514;
+  dqdd_dqd[5] = t476 * t505 + t477 * t500 + t478 * t499 - 0.05 * t514 - t474 * t509;
+  dqdd_dqd[6] = t391 * t506 - t384 * t515 - t386 * t510 - t394 * t503 - t395 * t501 - t396 * t500;
+  dqdd_dqd[7] = t427 * t506 + t432 * t500 - t420 * t515 - t422 * t510 - t430 * t503 - t431 * t501;
+  dqdd_dqd[8] = t438 * t506 + t439 * t501 + t440 * t500 - 2.0 * t503 - t435 * t510;
+  dqdd_dqd[9] = t451 * t503 + t458 * t501 + t459 * t500 - t446 * t515 - t448 * t510 - t456 * t506;
+  dqdd_dqd[10] = t465 * t503 + t467 * t506 + t469 * t501 + t470 * t500 - 0.1 * t510 - t338 * t515;
+  dqdd_dqd[11] = t476 * t506 + t477 * t501 + t478 * t500 - 0.05 * t515 - t474 * t510;
+  dqdd_dqd[12] = t391 * t507 - t384 * t516 - t386 * t511 - t394 * t504 - t395 * t503 - t396 * t502;
+  dqdd_dqd[13] = t427 * t507 + t432 * t502 - t420 * t516 - t422 * t511 - t430 * t504 - t431 * t503;
+  dqdd_dqd[14] = t438 * t507 + t439 * t503 + t440 * t502 - 2.0 * t504 - t435 * t511;
+  dqdd_dqd[15] = t451 * t504 + t458 * t503 + t459 * t502 - t446 * t516 - t448 * t511 - t456 * t507;
+  dqdd_dqd[16] = t465 * t504 + t467 * t507 + t469 * t503 + t470 * t502 - 0.1 * t511 - t338 * t516;
+  dqdd_dqd[17] = t476 * t507 + t477 * t503 + t478 * t502 - 0.05 * t516 - t474 * t511;
+  dqdd_dqd[18] = t391 * t508 - t384 * t517 - t386 * t512 - t394 * t507 - t395 * t506 - t396 * t505;
+  dqdd_dqd[19] = t427 * t508 + t432 * t505 - t420 * t517 - t422 * t512 - t430 * t507 - t431 * t506;
+  dqdd_dqd[20] = t438 * t508 + t439 * t506 + t440 * t505 - 2.0 * t507 - t435 * t512;
+  dqdd_dqd[21] = t451 * t507 + t458 * t506 + t459 * t505 - t446 * t517 - t448 * t512 - t456 * t508;
+  dqdd_dqd[22] = t465 * t507 + t467 * t508 + t469 * t506 + t470 * t505 - 0.1 * t512 - t338 * t517;
+  dqdd_dqd[23] = t476 * t508 + t477 * t506 + t478 * t505 - 0.05 * t517 - t474 * t512;
+  dqdd_dqd[24] = t391 * t512 - t384 * t518 - t386 * t513 - t394 * t511 - t395 * t510 - t396 * t509;
+  dqdd_dqd[25] = t427 * t512 + t432 * t509 - t420 * t518 - t422 * t513 - t430 * t511 - t431 * t510;
+  dqdd_dqd[26] = t438 * t512 + t439 * t510 + t440 * t509 - 2.0 * t511 - t435 * t513;
+  dqdd_dqd[27] = t451 * t511 + t458 * t510 + t459 * t509 - t446 * t518 - t448 * t513 - t456 * t512;
+  dqdd_dqd[28] = t465 * t511 + t467 * t512 + t469 * t510 + t470 * t509 - 0.1 * t513 - t338 * t518;
+  dqdd_dqd[29] = t476 * t512 + t477 * t510 + t478 * t509 - 0.05 * t518 - t474 * t513;
+  dqdd_dqd[30] = t391 * t517 - t191 * t384 - t386 * t518 - t394 * t516 - t395 * t515 - t396 * t514;
+  dqdd_dqd[31] = t427 * t517 + t432 * t514 - t191 * t420 - t422 * t518 - t430 * t516 - t431 * t515;
+  dqdd_dqd[32] = t438 * t517 + t439 * t515 + t440 * t514 - 2.0 * t516 - t435 * t518;
+  dqdd_dqd[33] = t451 * t516 + t458 * t515 + t459 * t514 - t191 * t446 - t448 * t518 - t456 * t517;
+  dqdd_dqd[34] = t465 * t516 + t467 * t517 + t469 * t515 + t470 * t514 - 0.1 * t518 - t191 * t338;
+  dqdd_dqd[35] = t476 * t517 + t477 * t515 + t478 * t514 - 0.05 * t191 - t474 * t518;
+  dqdd_dtau[0] = t499;
+  dqdd_dtau[1] = t500;
+  dqdd_dtau[2] = t502;
+  dqdd_dtau[3] = t505;
+  dqdd_dtau[4] = t509;
+  dqdd_dtau[5] = t514;
+  dqdd_dtau[6] = t500;
+  dqdd_dtau[7] = t501;
+  dqdd_dtau[8] = t503;
+  dqdd_dtau[9] = t506;
+  dqdd_dtau[10] = t510;
+  dqdd_dtau[11] = t515;
+  dqdd_dtau[12] = t502;
+  dqdd_dtau[13] = t503;
+  dqdd_dtau[14] = t504;
+  dqdd_dtau[15] = t507;
+  dqdd_dtau[16] = t511;
+  dqdd_dtau[17] = t516;
+  dqdd_dtau[18] = t505;
+  dqdd_dtau[19] = t506;
+  dqdd_dtau[20] = t507;
+  dqdd_dtau[21] = t508;
+  dqdd_dtau[22] = t512;
+  dqdd_dtau[23] = t517;
+  dqdd_dtau[24] = t509;
+  dqdd_dtau[25] = t510;
+  dqdd_dtau[26] = t511;
+  dqdd_dtau[27] = t512;
+  dqdd_dtau[28] = t513;
+  dqdd_dtau[29] = t518;
+  dqdd_dtau[30] = t514;
+  dqdd_dtau[31] = t515;
+  dqdd_dtau[32] = t516;
+  dqdd_dtau[33] = t517;
+  dqdd_dtau[34] = t518;
+  dqdd_dtau[35] = t191;
+  const double pivot1 = t151;
+  const double scale1 = t151;
+  const double pivot2 = t158;
+  const double scale2 = t147;
+  const double pivot3 = t169;
   const double scale3 = 6.47;
-  const double pivot4 = t171;
-  const double scale4 = t124;
-  const double pivot5 = t177;
+  const double pivot4 = t178;
+  const double scale4 = t129;
+  const double pivot5 = t185;
   const double scale5 = 0.1026855356;
-  const double pivot6 = t181;
+  const double pivot6 = t190;
   const double scale6 = 3e-04;
   if (!(pivot1 > 1e-12 * scale1 && pivot1 < HUGE_VAL)) return 1;
   if (!(pivot2 > 1e-12 * scale2 && pivot2 < HUGE_VAL)) return 2;
@@ -2910,7 +2533,7 @@ extern "C" int stanford_forward_dynamics_derivatives(const double q[6], const do
 }
 
 // d qdd / dq, d qdd / dqd, d qdd / dtau = D^-1, row-major, at qdd = FD(q, qd, tau); returns 0, or the 1-based index of the first pivot of D that is not positive and finite
-// ops: 1539 mul, 1153 add, 6 div, 4 sin, 4 cos
+// ops: 1437 mul, 1146 add, 6 div, 4 sin, 4 cos
 extern "C" int stanford_forward_dynamics_derivatives_f(const float q[6], const float qd[6], const float tau[6], float* DYNGEN_RESTRICT dqdd_dq /* [36] */, float* DYNGEN_RESTRICT dqdd_dqd /* [36] */, float* DYNGEN_RESTRICT dqdd_dtau /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -2924,715 +2547,734 @@ extern "C" int stanford_forward_dynamics_derivatives_f(const float q[6], const f
   const float s6 = std::sin(q[5]);
   const float c6 = std::cos(q[5]);
   // ---- link 2, forward, V.1-V.8 ----
-  const float t1 = -qd[0] * s2;
-  const float t2 = c2 * qd[0];
-  const float t3 = -qd[0] * qd[1];
-  const float t4 = c2 * t3;
-  const float t5 = s2 * t3;
-  const float t6 = t2 * t2;
-  const float t7 = qd[1] * qd[1];
-  const float t8 = t1 * t1;
-  const float t9 = qd[1] * t1;
-  const float t10 = t1 * t2;
-  const float t11 = qd[1] * t2;
-  const float t12 = t11 - t4;
-  const float t13 = -(0.154f * (t6 + t8));
-  const float t14 = -9.80665f * s2;
-  const float t15 = 9.80665f * c2;
-  const float t16 = 4.288703f * t1;
-  const float t17 = -0.0576385f * t2;
-  const float t18 = 4.304703f * qd[1] + t17;
-  const float t19 = -0.0576385f * qd[1];
-  const float t20 = t1 * t18;
-  const float t21 = t20 - qd[1] * t16;
-  const float t22 = t18 * t2;
-  const float t23 = qd[1] * t19 - t22;
+  const float t1 = s2 * s4;
+  const float t2 = -qd[0] * s2;
+  const float t3 = c2 * qd[0];
+  const float t4 = -qd[0] * qd[1];
+  const float t5 = c2 * t4;
+  const float t6 = s2 * t4;
+  const float t7 = t3 * t3;
+  const float t8 = qd[1] * qd[1];
+  const float t9 = t2 * t2;
+  const float t10 = qd[1] * t2;
+  const float t11 = t2 * t3;
+  const float t12 = qd[1] * t3;
+  const float t13 = t12 - t5;
+  const float t14 = -(0.154f * (t7 + t9));
+  const float t15 = -9.80665f * s2;
+  const float t16 = 9.80665f * c2;
+  const float t17 = 4.288703f * t2;
+  const float t18 = -0.0576385f * t3;
+  const float t19 = 4.304703f * qd[1] + t18;
+  const float t20 = -0.0576385f * qd[1];
+  const float t21 = t19 * t2;
+  const float t22 = t21 - qd[1] * t17;
+  const float t23 = t19 * t3;
+  const float t24 = qd[1] * t20 - t23;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t24 = t6 + t7 + t8;
-  const float t25 = t6 - t24;
-  const float t26 = -(0.0203f * (t24 - t7));
-  const float t27 = q[2] * t25;
-  const float t28 = 2.0f * qd[2] * t1;
-  const float t29 = t26 + t28 - q[2] * t12 - t13;
-  const float t30 = 2.0f * qd[1] * qd[2];
-  const float t31 = q[2] * t10 + t14 + t30 - 0.1337f * (t5 - t9);
-  const float t32 = 0.1337f * (t11 + t4) + t15 + t27;
-  const float t33 = -2.839335f * t25;
-  const float t34 = -0.0026662224f * t1;
+  const float t25 = t7 + t8 + t9;
+  const float t26 = t7 - t25;
+  const float t27 = -(0.0203f * (t25 - t8));
+  const float t28 = q[2] * t26;
+  const float t29 = 2.0f * qd[2] * t2;
+  const float t30 = t27 + t29 - q[2] * t13 - t14;
+  const float t31 = 2.0f * qd[1] * qd[2];
+  const float t32 = 0.1337f * (t10 - t6) + q[2] * t11 + t15 + t31;
+  const float t33 = 0.1337f * (t12 + t5) + t16 + t28;
+  const float t34 = -2.839335f * t26;
   const float t35 = -0.0026662224f * t2;
-  const float t36 = t35 - t19;
-  const float t37 = t1 * t17;
-  const float t38 = -qd[1] * t34;
-  const float t39 = t38 - t37;
-  const float t40 = t17 * t2;
-  const float t41 = qd[1] * t36 + t40;
+  const float t36 = -0.0026662224f * t3;
+  const float t37 = t36 - t20;
+  const float t38 = t18 * t2;
+  const float t39 = -qd[1] * t35;
+  const float t40 = t39 - t38;
+  const float t41 = t18 * t3;
+  const float t42 = qd[1] * t37 + t41;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t42 = qd[3] + t2;
-  const float t43 = s4 * t1 - c4 * qd[1];
-  const float t44 = c4 * t1 + qd[1] * s4;
-  const float t45 = -qd[1] * qd[3];
-  const float t46 = qd[3] * t1;
-  const float t47 = t4 - t45;
-  const float t48 = c4 * t46 + s4 * t47;
-  const float t49 = c4 * t47 - s4 * t46;
-  const float t50 = t43 * t43;
-  const float t51 = t43 * t44;
-  const float t52 = -t42 * t44;
-  const float t53 = c4 * t29 + s4 * t31;
-  const float t54 = 0.022662f * (t42 * t42 + t50);
-  const float t55 = 0.008867523f * t43;
-  const float t56 = 0.00536544f * t44 - 0.009167523f * t42;
-  const float t57 = -0.00536544f * t42;
-  const float t58 = t43 * t56;
-  const float t59 = t42 * t55 + t58;
-  const float t60 = t44 * t55 - t43 * t57;
-  const float t61 = t44 * t56;
-  const float t62 = -(t42 * t57 + t61);
+  const float t43 = qd[3] + t3;
+  const float t44 = s4 * t2 - c4 * qd[1];
+  const float t45 = c4 * t2 + qd[1] * s4;
+  const float t46 = -qd[1] * qd[3];
+  const float t47 = qd[3] * t2;
+  const float t48 = t5 - t46;
+  const float t49 = c4 * t47 + s4 * t48;
+  const float t50 = c4 * t48 - s4 * t47;
+  const float t51 = t44 * t44;
+  const float t52 = t44 * t45;
+  const float t53 = -t43 * t45;
+  const float t54 = c4 * t30 + s4 * t32;
+  const float t55 = 0.022662f * (t43 * t43 + t51);
+  const float t56 = 0.008867523f * t44;
+  const float t57 = 0.00536544f * t45 - 0.009167523f * t43;
+  const float t58 = -0.00536544f * t43;
+  const float t59 = t44 * t57;
+  const float t60 = t43 * t56 + t59;
+  const float t61 = t45 * t56 - t44 * t58;
+  const float t62 = t45 * t57;
+  const float t63 = -(t43 * t58 + t62);
   // ---- link 5, forward, V.1-V.8 ----
-  const float t63 = qd[4] + t44;
-  const float t64 = c5 * t43 - s5 * t42;
-  const float t65 = c5 * t42 + s5 * t43;
-  const float t66 = qd[4] * t43;
-  const float t67 = -qd[4] * t42;
-  const float t68 = t48 + t67;
-  const float t69 = -(t5 + t66);
-  const float t70 = c5 * t68 + s5 * t69;
-  const float t71 = s5 * t68 - c5 * t69;
-  const float t72 = t64 * t64;
-  const float t73 = t64 * t65;
-  const float t74 = t63 * t65;
-  const float t75 = 0.215274f * (t49 + t73);
-  const float t76 = -(0.215274f * (t63 * t63 + t72));
-  const float t77 = 0.10248554f * t64;
-  const float t78 = 0.10268553f * t63 - 0.000106974f * t65;
-  const float t79 = -0.000106974f * t63;
-  const float t80 = t64 * t78;
-  const float t81 = t80 - t63 * t77;
-  const float t82 = t65 * t77 - t64 * t79;
-  const float t83 = t65 * t78;
-  const float t84 = t63 * t79 - t83;
+  const float t64 = qd[4] + t45;
+  const float t65 = c5 * t44 - s5 * t43;
+  const float t66 = c5 * t43 + s5 * t44;
+  const float t67 = qd[4] * t44;
+  const float t68 = -qd[4] * t43;
+  const float t69 = t49 + t68;
+  const float t70 = -(t6 + t67);
+  const float t71 = c5 * t69 + s5 * t70;
+  const float t72 = s5 * t69 - c5 * t70;
+  const float t73 = t65 * t65;
+  const float t74 = t65 * t66;
+  const float t75 = t64 * t66;
+  const float t76 = 0.215274f * (t50 + t74);
+  const float t77 = -(0.215274f * (t64 * t64 + t73));
+  const float t78 = 0.10248554f * t65;
+  const float t79 = 0.10268553f * t64 - 0.000106974f * t66;
+  const float t80 = -0.000106974f * t64;
+  const float t81 = t65 * t79;
+  const float t82 = t81 - t64 * t78;
+  const float t83 = t66 * t78 - t65 * t80;
+  const float t84 = t66 * t79;
+  const float t85 = t64 * t80 - t84;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t85 = c6 * t64 + s6 * t63;
-  const float t86 = c6 * t63 - s6 * t64;
-  const float t87 = 3e-04f * (qd[5] + t65);
-  const float t88 = t85 * t87;
-  const float t89 = t86 * t87;
-  const float t90 = 3e-04f * t71;
+  const float t86 = c6 * t65 + s6 * t64;
+  const float t87 = s6 * t86;
+  const float t88 = c6 * t86;
+  const float t89 = c6 * t64 - s6 * t65;
+  const float t90 = s6 * t89;
+  const float t91 = c6 * t89;
+  const float t92 = 3e-04f * (qd[5] + t66);
+  const float t93 = t86 * t92;
+  const float t94 = t89 * t92;
+  const float t95 = 3e-04f * t72;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t91 = c6 * t89 + s6 * t88;
-  const float t92 = s6 * t89 - c6 * t88;
-  const float t93 = 0.10248554f * t70 + t84 + t91 - 0.215274f * (c4 * t31 - s4 * t29);
-  const float t94 = 0.10268553f * t49 + 0.215274f * (c5 * t53 - s5 * t32) + t82 + t92 - 0.000106974f * t71;
-  const float t95 = t81 + t90 - 0.000106974f * t49;
+  const float t96 = c6 * t94 + s6 * t93;
+  const float t97 = s6 * t94 - c6 * t93;
+  const float t98 = 0.10248554f * t71 + t85 + t96 - 0.215274f * (c4 * t32 - s4 * t30);
+  const float t99 = 0.10268553f * t50 + 0.215274f * (c5 * t54 - s5 * t33) + t83 + t97 - 0.000106974f * t72;
+  const float t100 = t82 + t95 - 0.000106974f * t50;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t96 = s5 * t76;
-  const float t97 = -c5 * t76;
-  const float t98 = 0.022662f * (t5 - t51) + c5 * t75 + t96;
-  const float t99 = t54 - 0.215274f * (t70 - t74);
-  const float t100 = 0.008867523f * t48 + c5 * t93 + s5 * t95 + t62 - 0.022662f * t32;
-  const float t101 = 0.00536544f * t49 + s5 * t93 + t60 - 0.009167523f * t5 - 0.022662f * t53 - c5 * t95;
-  const float t102 = t59 + t94 - 0.00536544f * t5;
+  const float t101 = s5 * t77;
+  const float t102 = -c5 * t77;
+  const float t103 = c5 * t76 + t101 - 0.022662f * (t52 - t6);
+  const float t104 = t55 - 0.215274f * (t71 - t75);
+  const float t105 = 0.008867523f * t49 + c5 * t98 + s5 * t100 + t63 - 0.022662f * t33;
+  const float t106 = 0.00536544f * t50 + s5 * t98 + t61 - 0.009167523f * t6 - 0.022662f * t54 - c5 * t100;
+  const float t107 = t60 + t99 - 0.00536544f * t6;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t103 = 6.47f * t31 + c4 * t99 + s4 * t98 - 2.839335f * t10;
-  const float t104 = 6.47f * t32 + t33 - 0.022662f * (t48 - t52) - s5 * t75 - t97;
-  const float t105 = 2.0f * qd[2];
+  const float t108 = 6.47f * t32 + c4 * t104 + s4 * t103 - 2.839335f * t11;
+  const float t109 = 6.47f * t33 + t34 - 0.022662f * (t49 - t53) - s5 * t76 - t102;
+  const float t110 = 2.0f * qd[2];
   // ---- link 6, composite body, column of D ----
-  const float t106 = 3e-04f * s5;
-  const float t107 = -3e-04f * c5;
-  const float t108 = c2 * t107 + s2 * s4 * t106;
+  const float t111 = 3e-04f * s5;
+  const float t112 = -3e-04f * c5;
+  const float t113 = c2 * t112 + t1 * t111;
   // ---- link 5, composite body, column of D ----
-  const float t109 = 0.215274f * s5;
-  const float t110 = -0.215274f * c5;
-  const float t111 = 0.10248554f * c5;
-  const float t112 = 0.10248554f * s5;
-  const float t113 = -0.000106974f * s5;
-  const float t114 = 0.000106974f * c5;
-  const float t115 = s5 * t111 - c5 * t106;
-  const float t116 = -0.10268553f * s4;
-  const float t117 = c4 * t113;
-  const float t118 = t116 + t117;
-  const float t119 = s4 * t113;
-  const float t120 = 0.10268553f * c4 + t119;
-  const float t121 = -s4 * t110;
-  const float t122 = (0.1337f * t121 + t114) * c2 - (0.1337f * t109 + c4 * q[2] * t110 - t120) * s2;
+  const float t114 = 0.215274f * s5;
+  const float t115 = -0.215274f * c5;
+  const float t116 = 0.10248554f * c5;
+  const float t117 = 0.10248554f * s5;
+  const float t118 = -0.000106974f * s5;
+  const float t119 = 0.000106974f * c5;
+  const float t120 = s5 * t116 - c5 * t111;
+  const float t121 = -0.10268553f * s4;
+  const float t122 = c4 * t118;
+  const float t123 = t121 + t122;
+  const float t124 = s4 * t118;
+  const float t125 = 0.10268553f * c4 + t124;
+  const float t126 = -s4 * t115;
+  const float t127 = (0.1337f * t126 + t119) * c2 - (0.1337f * t114 + c4 * q[2] * t115 - t125) * s2;
   // ---- link 4, composite body, column of D ----
-  const float t123 = 0.008867523f + c5 * t111 + s5 * t106;
-  const float t124 = 0.009167523f + s5 * t112 - c5 * t107;
-  const float t125 = 0.00536544f + t114;
-  const float t126 = 0.022662f * s4 + c4 * t109;
-  const float t127 = s4 * t109 - 0.022662f * c4;
-  const float t128 = c4 * t123 - t119;
-  const float t129 = c4 * t115 - s4 * t125;
-  const float t130 = 0.0203f * t126;
-  const float t131 = -(c4 * t125 + q[2] * t127 + s4 * t115);
-  const float t132 = s2 * t131;
-  const float t133 = (0.154f * t126 - t124 - t130) * c2 + t132;
+  const float t128 = 0.008867523f + c5 * t116 + s5 * t111;
+  const float t129 = 0.009167523f + s5 * t117 - c5 * t112;
+  const float t130 = 0.00536544f + t119;
+  const float t131 = 0.022662f * s4 + c4 * t114;
+  const float t132 = s4 * t114 - 0.022662f * c4;
+  const float t133 = c4 * t128 - t124;
+  const float t134 = c4 * t120 - s4 * t130;
+  const float t135 = 0.0203f * t131;
+  const float t136 = -(c4 * t130 + q[2] * t132 + s4 * t120);
+  const float t137 = s2 * t136;
+  const float t138 = (0.154f * t131 - t129 - t135) * c2 + t137;
   // ---- link 3, composite body, column of D ----
-  const float t134 = -(2.839335f + t110);
-  const float t135 = 0.131341f + t126;
-  const float t136 = 6.47f * q[2] + t134;
-  const float t137 = -q[2] * t136;
-  const float t138 = -0.0203f * t135;
-  const float t139 = -q[2] * t134;
-  const float t140 = 0.99638f - t135;
-  const float t141 = s2 * t140;
+  const float t139 = -(2.839335f + t115);
+  const float t140 = 0.131341f + t131;
+  const float t141 = 6.47f * q[2] + t139;
+  const float t142 = -q[2] * t141;
+  const float t143 = -0.0203f * t140;
+  const float t144 = -q[2] * t139;
+  const float t145 = 0.99638f - t140;
+  const float t146 = s2 * t145;
   // ---- link 2, composite body, column of D ----
-  const float t142 = 4.304703f + c4 * t128 - s4 * t118 - t137 - t139;
-  const float t143 = -0.154f * t140;
-  const float t144 = 0.154f * t135;
-  const float t145 = -((0.0203f * t134 + q[2] * t135 + t129 - 0.154f * t136) * c2 + (0.1337f * t127 + c4 * t118 + s4 * t128) * s2);
+  const float t147 = 4.304703f + c4 * t133 - s4 * t123 - t142 - t144;
+  const float t148 = -0.154f * t145;
+  const float t149 = 0.154f * t140;
+  const float t150 = -((0.0203f * t139 + q[2] * t140 + t134 - 0.154f * t141) * c2 + (0.1337f * t132 + c4 * t123 + s4 * t133) * s2);
   // ---- link 1, composite body, column of D ----
-  const float t146 = (((s4 * t123 + t117) * s4 + 4.286037f + c4 * t120 + t130 - t137 - t138 - t139 - t143 - t144) * s2 - c2 * t131) * s2 + 0.48893288f - ((0.0026662224f + t138 + t143 + t144 - t124 - t130) * c2 + t132) * c2;
-  const float t147 = 1.0f / t146;
-  const float t148 = -t145 * t147;
-  const float t149 = -t141 * t147;
-  const float t150 = -t133 * t147;
-  const float t151 = -t122 * t147;
-  const float t152 = -t108 * t147;
-  const float t153 = t142 + t145 * t148;
-  const float t154 = 1.0f / t153;
-  const float t155 = t145 * t149 - t127;
-  const float t156 = t154 * t155;
-  const float t157 = q[2] * t126 + t129 + t145 * t150;
-  const float t158 = t154 * t157;
-  const float t159 = q[2] * t121 + t145 * t151 - t118;
-  const float t160 = t154 * t159;
-  const float t161 = t145 * t152 - c4 * t106;
-  const float t162 = t154 * t161;
-  const float t163 = 6.47f + t141 * t149 - t155 * t156;
-  const float t164 = 1.0f / t163;
-  const float t165 = t141 * t150 - t155 * t158;
-  const float t166 = t164 * t165;
-  const float t167 = t141 * t151 - t109 - t155 * t160;
-  const float t168 = t164 * t167;
-  const float t169 = t141 * t152 - t155 * t162;
-  const float t170 = t164 * t169;
-  const float t171 = t124 + t133 * t150 - t157 * t158 - t165 * t166;
-  const float t172 = 1.0f / t171;
-  const float t173 = t133 * t151 - t114 - t157 * t160 - t165 * t168;
-  const float t174 = t172 * t173;
-  const float t175 = t133 * t152 - t107 - t157 * t162 - t165 * t170;
-  const float t176 = t172 * t175;
-  const float t177 = 0.10268553f + t122 * t151 - t159 * t160 - t167 * t168 - t173 * t174;
-  const float t178 = 1.0f / t177;
-  const float t179 = t122 * t152 - t159 * t162 - t167 * t170 - t173 * t176;
-  const float t180 = t178 * t179;
-  const float t181 = 3e-04f + t108 * t152 - t161 * t162 - t169 * t170 - t175 * t176 - t179 * t180;
-  const float t182 = 1.0f / t181;
-  const float t183 = ((2.839335f * t12 + 6.47f * t29 + c4 * t98 - s4 * t99) * q[2] + 0.1337f * t104 + 4.286037f * t4 + c4 * t102 + s4 * t100 + t23 + t41 - 2.839335f * t29) * s2 + (0.0026662224f * t5 + 0.1337f * t103 + t101 - t21 - t39) * c2 + tau[0] - 0.5f * qd[0];
-  const float t184 = 2.839335f * t31 + c4 * t100 + t1 * t19 + t1 * t36 + tau[1] - 0.5f * qd[1] - q[2] * t103 - s4 * t102 - t148 * t183 - t16 * t2 - t2 * t34;
-  const float t185 = tau[2] - t104 - t105 - t149 * t183 - t156 * t184;
-  const float t186 = t101 + tau[3] - 0.1f * qd[3] - t150 * t183 - t158 * t184 - t166 * t185;
-  const float t187 = tau[4] - 0.1f * qd[4] - t151 * t183 - t160 * t184 - t168 * t185 - t174 * t186 - t94;
-  const float t188 = -(0.05f * qd[5] + t152 * t183 + t162 * t184 + t170 * t185 + t176 * t186 + t180 * t187 + t90 - tau[5]) * t182;
-  const float t189 = t178 * t187 - t180 * t188;
-  const float t190 = t172 * t186 - t174 * t189 - t176 * t188;
-  const float t191 = t164 * t185 - t166 * t190 - t168 * t189 - t170 * t188;
-  const float t192 = t154 * t184 - t156 * t191 - t158 * t190 - t160 * t189 - t162 * t188;
-  const float t193 = t147 * t183 - t148 * t192 - t149 * t191 - t150 * t190 - t151 * t189 - t152 * t188;
+  const float t151 = (((s4 * t128 + t122) * s4 + 4.286037f + c4 * t125 + t135 - t142 - t143 - t144 - t148 - t149) * s2 - c2 * t136) * s2 + 0.48893288f - ((0.0026662224f + t143 + t148 + t149 - t129 - t135) * c2 + t137) * c2;
+  const float t152 = 1.0f / t151;
+  const float t153 = -t150 * t152;
+  const float t154 = -t146 * t152;
+  const float t155 = -t138 * t152;
+  const float t156 = -t127 * t152;
+  const float t157 = -t113 * t152;
+  const float t158 = t147 + t150 * t153;
+  const float t159 = 1.0f / t158;
+  const float t160 = t153 * t159;
+  const float t161 = t150 * t154 - t132;
+  const float t162 = t159 * t161;
+  const float t163 = q[2] * t131 + t134 + t150 * t155;
+  const float t164 = t159 * t163;
+  const float t165 = q[2] * t126 + t150 * t156 - t123;
+  const float t166 = t159 * t165;
+  const float t167 = t150 * t157 - c4 * t111;
+  const float t168 = t159 * t167;
+  const float t169 = 6.47f + t146 * t154 - t161 * t162;
+  const float t170 = 1.0f / t169;
+  const float t171 = t162 * t170;
+  const float t172 = t146 * t155 - t161 * t164;
+  const float t173 = t170 * t172;
+  const float t174 = t146 * t156 - t114 - t161 * t166;
+  const float t175 = t170 * t174;
+  const float t176 = t146 * t157 - t161 * t168;
+  const float t177 = t170 * t176;
+  const float t178 = t129 + t138 * t155 - t163 * t164 - t172 * t173;
+  const float t179 = 1.0f / t178;
+  const float t180 = t173 * t179;
+  const float t181 = t138 * t156 - t119 - t163 * t166 - t172 * t175;
+  const float t182 = t179 * t181;
+  const float t183 = t138 * t157 - t112 - t163 * t168 - t172 * t177;
+  const float t184 = t179 * t183;
+  const float t185 = 0.10268553f + t127 * t156 - t165 * t166 - t174 * t175 - t181 * t182;
+  const float t186 = 1.0f / t185;
+  const float t187 = t182 * t186;
+  const float t188 = t127 * t157 - t165 * t168 - t174 * t177 - t181 * t184;
+  const float t189 = t186 * t188;
+  const float t190 = 3e-04f + t113 * t157 - t167 * t168 - t176 * t177 - t183 * t184 - t188 * t189;
+  const float t191 = 1.0f / t190;
+  const float t192 = t189 * t191;
+  const float t193 = ((2.839335f * t13 + 6.47f * t30 + c4 * t103 - s4 * t104) * q[2] + 0.1337f * t109 + 4.286037f * t5 + c4 * t107 + s4 * t105 + t24 + t42 - 2.839335f * t30) * s2 + (0.0026662224f * t6 + 0.1337f * t108 + t106 - t22 - t40) * c2 + tau[0] - 0.5f * qd[0];
+  const float t194 = (t20 + t37) * t2 + 2.839335f * t32 + c4 * t105 + tau[1] - (t17 + t35) * t3 - 0.5f * qd[1] - q[2] * t108 - s4 * t107 - t153 * t193;
+  const float t195 = tau[2] - t109 - t110 - t154 * t193 - t162 * t194;
+  const float t196 = t106 + tau[3] - 0.1f * qd[3] - t155 * t193 - t164 * t194 - t173 * t195;
+  const float t197 = tau[4] - 0.1f * qd[4] - t156 * t193 - t166 * t194 - t175 * t195 - t182 * t196 - t99;
+  const float t198 = -(0.05f * qd[5] + t157 * t193 + t168 * t194 + t177 * t195 + t184 * t196 + t189 * t197 + t95 - tau[5]) * t191;
+  const float t199 = t186 * t197 - t189 * t198;
+  const float t200 = t179 * t196 - t182 * t199 - t184 * t198;
+  const float t201 = t170 * t195 - t173 * t200 - t175 * t199 - t177 * t198;
+  const float t202 = t159 * t194 - t162 * t201 - t164 * t200 - t166 * t199 - t168 * t198;
+  const float t203 = t152 * t193 - t153 * t202 - t154 * t201 - t155 * t200 - t156 * t199 - t157 * t198;
   // ---- link 2, forward, V.1-V.8 ----
-  const float t194 = t4 - s2 * t193;
-  const float t195 = c2 * t193 + t5;
-  const float t196 = t195 + t9;
-  const float t197 = t9 - t195;
-  const float t198 = t11 + t194;
-  const float t199 = t10 + t192;
-  const float t200 = t11 - t194;
-  const float t201 = 0.154f * t197 + t14;
-  const float t202 = 0.154f * t198 + t15;
+  const float t204 = t5 - s2 * t203;
+  const float t205 = c2 * t203 + t6;
+  const float t206 = t10 + t205;
+  const float t207 = t10 - t205;
+  const float t208 = t12 + t204;
+  const float t209 = t11 + t202;
+  const float t210 = t12 - t204;
+  const float t211 = q[2] * t210;
+  const float t212 = 0.154f * t207 + t15;
+  const float t213 = 0.154f * t208 + t16;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t203 = -0.0203f * t197;
-  const float t204 = -0.0203f * t198;
-  const float t205 = t26 + t28 - q[2] * t200 - t13;
-  const float t206 = q[2] * t199 + t201 + t203 + t30;
-  const float t207 = t191 + t202 + t204 + t27;
-  const float t208 = 2.839335f * t200;
-  const float t209 = -2.839335f * t199;
-  const float t210 = -0.0026662224f * t194;
-  const float t211 = -0.0026662224f * t195;
+  const float t214 = -0.0203f * t207;
+  const float t215 = -0.0203f * t208;
+  const float t216 = t27 + t29 - t14 - t211;
+  const float t217 = q[2] * t209 + t212 + t214 + t31;
+  const float t218 = t201 + t213 + t215 + t28;
+  const float t219 = 2.839335f * t210;
+  const float t220 = -2.839335f * t209;
+  const float t221 = -0.0026662224f * t204;
+  const float t222 = -0.0026662224f * t205;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t212 = t46 - t192;
-  const float t213 = t194 - t45;
-  const float t214 = t190 + t195;
-  const float t215 = c4 * t212 + s4 * t213;
-  const float t216 = c4 * t213 - s4 * t212;
-  const float t217 = c4 * t205 + s4 * t206;
-  const float t218 = c4 * t206 - s4 * t205;
+  const float t223 = t47 - t202;
+  const float t224 = t204 - t46;
+  const float t225 = t200 + t205;
+  const float t226 = c4 * t223 + s4 * t224;
+  const float t227 = c4 * t224 - s4 * t223;
+  const float t228 = c4 * t216 + s4 * t217;
+  const float t229 = c4 * t217 - s4 * t216;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t219 = t215 + t67;
-  const float t220 = -(t214 + t66);
-  const float t221 = t189 + t216;
-  const float t222 = c5 * t219 + s5 * t220;
-  const float t223 = s5 * t219 - c5 * t220;
-  const float t224 = 0.215274f * (t221 + t73);
+  const float t230 = t226 + t68;
+  const float t231 = -(t225 + t67);
+  const float t232 = t199 + t227;
+  const float t233 = c5 * t230 + s5 * t231;
+  const float t234 = s5 * t230 - c5 * t231;
+  const float t235 = 0.215274f * (t232 + t74);
   // ---- link 5, backward, V.9-V.11 ----
-  const float t225 = 0.10248554f * t222 + t84 + t91 - 0.215274f * t218;
-  const float t226 = 3e-04f * (t188 + t223) + t81 - 0.000106974f * t221;
+  const float t236 = 0.10248554f * t233 + t85 + t96 - 0.215274f * t229;
+  const float t237 = 3e-04f * (t198 + t234) + t82 - 0.000106974f * t232;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t227 = c5 * t224;
-  const float t228 = s5 * t224;
-  const float t229 = 0.022662f * (t214 - t51) + t227 + t96;
-  const float t230 = t54 - 0.215274f * (t222 - t74);
-  const float t231 = s5 * t226;
-  const float t232 = c5 * t225;
-  const float t233 = -c5 * t226;
-  const float t234 = s5 * t225;
-  const float t235 = 0.008867523f * t215 + t231 + t232 + t62 - 0.022662f * t207;
-  const float t236 = 0.10268553f * t221 + 0.215274f * (c5 * t217 - s5 * t207) + t59 + t82 + t92 - 0.000106974f * t223 - 0.00536544f * t214;
+  const float t238 = c5 * t235;
+  const float t239 = s5 * t235;
+  const float t240 = 0.022662f * (t225 - t52) + t101 + t238;
+  const float t241 = t55 - 0.215274f * (t233 - t75);
+  const float t242 = s5 * t237;
+  const float t243 = c5 * t236;
+  const float t244 = -c5 * t237;
+  const float t245 = s5 * t236;
+  const float t246 = 0.008867523f * t226 + t242 + t243 + t63 - 0.022662f * t218;
+  const float t247 = 0.10268553f * t232 + 0.215274f * (c5 * t228 - s5 * t218) + t60 + t83 + t97 - 0.000106974f * t234 - 0.00536544f * t225;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t237 = -s4 * t230;
-  const float t238 = c4 * t229;
-  const float t239 = c4 * t230;
-  const float t240 = s4 * t229;
-  const float t241 = 6.47f * t205 + t208 + t237 + t238;
-  const float t242 = 6.47f * t206 + t209 + t239 + t240;
-  const float t243 = c4 * t236;
-  const float t244 = s4 * t235;
+  const float t248 = -s4 * t241;
+  const float t249 = c4 * t240;
+  const float t250 = c4 * t241;
+  const float t251 = s4 * t240;
+  const float t252 = 6.47f * t216 + t219 + t248 + t249;
+  const float t253 = 6.47f * t217 + t220 + t250 + t251;
+  const float t254 = c4 * t247;
+  const float t255 = s4 * t246;
   // ---- link 2, forward, V.1-V.8 ----
-  const float t245 = 2.0f * t10;
-  const float t246 = t8 - t6;
-  const float t247 = -4.288703f * t2;
+  const float t256 = 2.0f * t11;
+  const float t257 = t9 - t7;
+  const float t258 = -4.288703f * t3;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t248 = -(2.0f * qd[2] * t2 + q[2] * t196);
-  const float t249 = q[2] * t246 - t202 - t204;
-  const float t250 = q[2] * t245 + t201 + t203;
+  const float t259 = -(2.0f * qd[2] * t3 + q[2] * t206);
+  const float t260 = q[2] * t257 - t213 - t215;
+  const float t261 = q[2] * t256 + t212 + t214;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t251 = -s4 * t2;
-  const float t252 = -c4 * t2;
-  const float t253 = -qd[3] * t2;
-  const float t254 = c4 * t253 - s4 * t195;
-  const float t255 = -(c4 * t195 + s4 * t253);
-  const float t256 = c4 * t248 + s4 * t249;
-  const float t257 = 0.008867523f * t251;
-  const float t258 = -0.009167523f * t1;
-  const float t259 = 0.00536544f * t252 + t258;
-  const float t260 = -0.00536544f * t1;
+  const float t262 = -s4 * t3;
+  const float t263 = -c4 * t3;
+  const float t264 = -qd[3] * t3;
+  const float t265 = c4 * t264 - s4 * t205;
+  const float t266 = -(c4 * t205 + s4 * t264);
+  const float t267 = c4 * t259 + s4 * t260;
+  const float t268 = 0.008867523f * t262;
+  const float t269 = -0.009167523f * t2;
+  const float t270 = 0.00536544f * t263 + t269;
+  const float t271 = -0.00536544f * t2;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t261 = c5 * t251 - s5 * t1;
-  const float t262 = c5 * t1 + s5 * t251;
-  const float t263 = t254 - qd[4] * t1;
-  const float t264 = -(qd[4] * t251 + t194);
-  const float t265 = c5 * t263 + s5 * t264;
-  const float t266 = s5 * t263 - c5 * t264;
-  const float t267 = 0.215274f * (t255 + t261 * t65 + t262 * t64);
-  const float t268 = -(0.430548f * (t252 * t63 + t261 * t64));
-  const float t269 = 0.10248554f * t261;
-  const float t270 = 0.10268553f * t252 - 0.000106974f * t262;
-  const float t271 = -0.000106974f * t252;
+  const float t272 = c5 * t262 - s5 * t2;
+  const float t273 = c5 * t2 + s5 * t262;
+  const float t274 = t265 - qd[4] * t2;
+  const float t275 = -(qd[4] * t262 + t204);
+  const float t276 = c5 * t274 + s5 * t275;
+  const float t277 = s5 * t274 - c5 * t275;
+  const float t278 = 0.215274f * (t266 + t272 * t66 + t273 * t65);
+  const float t279 = -(0.430548f * (t263 * t64 + t272 * t65));
+  const float t280 = 0.10248554f * t272;
+  const float t281 = 0.10268553f * t263 - 0.000106974f * t273;
+  const float t282 = -0.000106974f * t263;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t272 = 3e-04f * t262;
-  const float t273 = 3e-04f * t266;
+  const float t283 = 3e-04f * t273;
+  const float t284 = 3e-04f * t277;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t274 = 0.10248554f * t265 + c6 * t272 * t86 + s6 * t272 * t85 + t252 * t79 + t252 * t87 + t271 * t63 - 0.215274f * (c4 * t249 - s4 * t248) - t262 * t78 - t270 * t65;
-  const float t275 = 0.10268553f * t255 + 0.215274f * (c5 * t256 - s5 * t250) + s6 * t272 * t86 + t262 * t77 + t269 * t65 - 0.000106974f * t266 - c6 * t272 * t85 - t261 * t79 - t261 * t87 - t271 * t64;
-  const float t276 = t261 * t78 + t270 * t64 + t273 - 0.000106974f * t255 - t252 * t77 - t269 * t63;
+  const float t285 = (t80 + t92) * t263 + (t87 + t91) * t283 + 0.10248554f * t276 + t282 * t64 - 0.215274f * (c4 * t260 - s4 * t259) - t273 * t79 - t281 * t66;
+  const float t286 = 0.10268553f * t266 + 0.215274f * (c5 * t267 - s5 * t261) + t273 * t78 + t280 * t66 - (t80 + t92) * t272 - (t88 - t90) * t283 - 0.000106974f * t277 - t282 * t65;
+  const float t287 = t272 * t79 + t281 * t65 + t284 - 0.000106974f * t266 - t263 * t78 - t280 * t64;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t277 = 0.022662f * (t194 - t251 * t44 - t252 * t43) + c5 * t267 + s5 * t268;
-  const float t278 = 0.045324f * (t1 * t42 + t251 * t43) + 0.215274f * (t252 * t65 + t262 * t63 - t265);
-  const float t279 = 0.008867523f * t254 + c5 * t274 + s5 * t276 - 0.022662f * t250 - t1 * t57 - t252 * t56 - t259 * t44 - t260 * t42;
-  const float t280 = 0.00536544f * t255 + s5 * t274 + t252 * t55 + t257 * t44 - 0.009167523f * t194 - 0.022662f * t256 - c5 * t276 - t251 * t57 - t260 * t43;
-  const float t281 = t1 * t55 + t251 * t56 + t257 * t42 + t259 * t43 + t275 - 0.00536544f * t194;
+  const float t288 = 0.022662f * (t204 - t262 * t45 - t263 * t44) + c5 * t278 + s5 * t279;
+  const float t289 = 0.045324f * (t2 * t43 + t262 * t44) + 0.215274f * (t263 * t66 + t273 * t64 - t276);
+  const float t290 = 0.008867523f * t265 + c5 * t285 + s5 * t287 - 0.022662f * t261 - t2 * t58 - t263 * t57 - t270 * t45 - t271 * t43;
+  const float t291 = 0.00536544f * t266 + s5 * t285 + t263 * t56 + t268 * t45 - 0.009167523f * t204 - 0.022662f * t267 - c5 * t287 - t262 * t58 - t271 * t44;
+  const float t292 = t2 * t56 + t262 * t57 + t268 * t43 + t270 * t44 + t286 - 0.00536544f * t204;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t282 = 6.47f * t249 + c4 * t278 + s4 * t277 - 2.839335f * t246;
-  const float t283 = 6.47f * t250 + c5 * t268 - 0.022662f * (t1 * t44 + t252 * t42 + t254) - 2.839335f * t245 - s5 * t267;
+  const float t293 = 6.47f * t260 + c4 * t289 + s4 * t288 - 2.839335f * t257;
+  const float t294 = 6.47f * t261 + c5 * t279 - 0.022662f * (t2 * t45 + t263 * t43 + t265) - 2.839335f * t256 - s5 * t278;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t284 = q[2] * t282 + s4 * t281 + t1 * t16 + t19 * t2 + t2 * t247 + t2 * t36 - 2.839335f * t249 - c4 * t279 - t2 * t35;
+  const float t295 = (t20 + t258 + t37 - t36) * t3 + q[2] * t293 + s4 * t292 + t17 * t2 - 2.839335f * t260 - c4 * t290;
   // ---- link 1, backward, V.9-V.11 ----
-  const float t285 = ((2.839335f * t196 + 6.47f * t248 + c4 * t277 - s4 * t278) * q[2] + 0.1337f * t283 + c4 * t281 + s4 * t279 + t37 - 2.839335f * t248 - 4.288703f * t195 - t20 - t211 - t38) * s2 + (0.1337f * t282 + qd[1] * t247 + t22 + t280 - qd[1] * t35 - t210 - t40) * c2 - (0.0030299095f * (t215 - t52) + 0.1337f * (t228 + t97 - t33) + 2.839335f * t205 - 0.865039f * t207 - 4.288703f * t194 - q[2] * t241 - t210 - t23 - t243 - t244 - t41) * c2 - (0.00536544f * t216 + 0.1337f * t242 + t233 + t234 + t60 - 0.009167523f * t214 - 0.022662f * t217 - t21 - t211 - t39) * s2;
+  const float t296 = ((2.839335f * t206 + 6.47f * t259 + c4 * t288 - s4 * t289) * q[2] + 0.009167523f * t225 + 0.022662f * t228 + c4 * t292 + s4 * t290 + t22 + t38 + t40 - 0.00536544f * t227 - 0.1337f * (t253 - t294) - 2.839335f * t259 - 4.288703f * t205 - t21 - t244 - t245 - t39 - t61) * s2 + ((t258 - t36) * qd[1] + 0.865039f * t218 + 4.288703f * t204 + q[2] * t252 + t23 + t24 + t254 + t255 + t291 + t42 - 0.0030299095f * (t226 - t53) - 0.1337f * (t102 + t239 - t293 - t34) - 2.839335f * t216 - t41) * c2;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t286 = 6.47f * t199;
-  const float t287 = 6.47f * t25;
+  const float t297 = 6.47f * t209;
+  const float t298 = 6.47f * t26;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t288 = s4 * t199 - c4 * t200;
+  const float t299 = s4 * t209 - c4 * t210;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t289 = 0.215274f * (c5 * t288 - s5 * t25);
-  const float t290 = 0.215274f * (c4 * t199 + s4 * t200);
+  const float t300 = 0.215274f * (c5 * t299 - s5 * t26);
+  const float t301 = 0.215274f * (c4 * t209 + s4 * t210);
   // ---- link 4, backward, V.9-V.11 ----
-  const float t291 = -(0.022662f * t25 + c5 * t290);
-  const float t292 = -(0.022662f * t288 + s5 * t290);
+  const float t302 = -(0.022662f * t26 + c5 * t301);
+  const float t303 = -(0.022662f * t299 + s5 * t301);
   // ---- link 3, backward, V.9-V.11 ----
-  const float t293 = c4 * t291 - q[2] * t286 - s4 * t289 - t209 - t242;
+  const float t304 = c4 * t302 - q[2] * t297 - s4 * t300 - t220 - t253;
   // ---- link 1, backward, V.9-V.11 ----
-  const float t294 = (0.1337f * t286 + t292) * c2 + (0.1337f * t287 + c4 * t289 + s4 * t291 + t208 + t241 - 6.47f * q[2] * t200) * s2;
+  const float t305 = (0.1337f * t297 + t303) * c2 + (0.1337f * t298 + c4 * t300 + s4 * t302 + t219 + t252 - 6.47f * t211) * s2;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t295 = 0.008867523f * t44;
-  const float t296 = -0.00536544f * t43;
+  const float t306 = 0.008867523f * t45;
+  const float t307 = -0.00536544f * t44;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t297 = c5 * t44;
-  const float t298 = s5 * t44;
-  const float t299 = qd[4] * t44;
-  const float t300 = c5 * t216 - s5 * t299;
-  const float t301 = c5 * t299 + s5 * t216;
-  const float t302 = -(0.215274f * (t215 - t297 * t65 - t298 * t64));
-  const float t303 = -(0.430548f * (t297 * t64 - t43 * t63));
-  const float t304 = 0.10248554f * t297;
-  const float t305 = -0.10268553f * t43;
-  const float t306 = t305 - 0.000106974f * t298;
-  const float t307 = 0.000106974f * t43;
+  const float t308 = c5 * t45;
+  const float t309 = s5 * t45;
+  const float t310 = qd[4] * t45;
+  const float t311 = c5 * t227 - s5 * t310;
+  const float t312 = c5 * t310 + s5 * t227;
+  const float t313 = -(0.215274f * (t226 - t308 * t66 - t309 * t65));
+  const float t314 = -(0.430548f * (t308 * t65 - t44 * t64));
+  const float t315 = 0.10248554f * t308;
+  const float t316 = -0.10268553f * t44;
+  const float t317 = t316 - 0.000106974f * t309;
+  const float t318 = 0.000106974f * t44;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t308 = 3e-04f * t298;
-  const float t309 = 3e-04f * t301;
+  const float t319 = 3e-04f * t309;
+  const float t320 = 3e-04f * t312;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t310 = 0.10248554f * t300 + 0.215274f * t217 + c6 * t308 * t86 + s6 * t308 * t85 + t307 * t63 - t298 * t78 - t306 * t65 - t43 * t79 - t43 * t87;
-  const float t311 = 0.215274f * c5 * t218 + s6 * t308 * t86 + t298 * t77 + t304 * t65 - 0.000106974f * t301 - 0.10268553f * t215 - c6 * t308 * t85 - t297 * t79 - t297 * t87 - t307 * t64;
-  const float t312 = 0.000106974f * t215 + t297 * t78 + t306 * t64 + t309 + t43 * t77 - t304 * t63;
+  const float t321 = (t87 + t91) * t319 + 0.10248554f * t311 + 0.215274f * t228 + t318 * t64 - (t80 + t92) * t44 - t309 * t79 - t317 * t66;
+  const float t322 = 0.215274f * c5 * t229 + t309 * t78 + t315 * t66 - (t80 + t92) * t308 - (t88 - t90) * t319 - 0.000106974f * t312 - 0.10268553f * t226 - t318 * t65;
+  const float t323 = 0.000106974f * t226 + t308 * t79 + t317 * t65 + t320 + t44 * t78 - t315 * t64;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t313 = c5 * t302 + s5 * t303 - 0.022662f * (t44 * t44 - t50);
-  const float t314 = 0.022662f * (t216 - t42 * t43) + s5 * t302 - c5 * t303;
-  const float t315 = 0.045324f * t51 + 0.215274f * (t298 * t63 - t300 - t43 * t65);
-  const float t316 = 0.008867523f * t216 + c5 * t310 + s5 * t312 + t58 - t296 * t44;
-  const float t317 = s5 * t310 + t295 * t44 - 0.00536544f * t215 - 0.022662f * t218 - c5 * t312 - t43 * t55 - t44 * t57;
-  const float t318 = t295 * t42 + t296 * t43 + t311 + t61;
+  const float t324 = c5 * t313 + s5 * t314 - 0.022662f * (t45 * t45 - t51);
+  const float t325 = 0.022662f * (t227 - t43 * t44) + s5 * t313 - c5 * t314;
+  const float t326 = 0.045324f * t52 + 0.215274f * (t309 * t64 - t311 - t44 * t66);
+  const float t327 = 0.008867523f * t227 + c5 * t321 + s5 * t323 + t59 - t307 * t45;
+  const float t328 = (t306 - t58) * t45 + s5 * t321 - 0.00536544f * t226 - 0.022662f * t229 - c5 * t323 - t44 * t56;
+  const float t329 = t306 * t43 + t307 * t44 + t322 + t62;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t319 = c4 * t315 + s4 * t313 + t237 + t238;
-  const float t320 = c4 * t316 - q[2] * t319 - s4 * t318 - t243 - t244;
+  const float t330 = c4 * t326 + s4 * t324 + t248 + t249;
+  const float t331 = c4 * t327 - q[2] * t330 - s4 * t329 - t254 - t255;
   // ---- link 1, backward, V.9-V.11 ----
-  const float t321 = ((c4 * t313 - s4 * t315 - t239 - t240) * q[2] + c4 * t235 + c4 * t318 + s4 * t316 - 0.1337f * t314 - s4 * t236) * s2 + (0.1337f * t319 + t317) * c2;
+  const float t332 = ((c4 * t324 - s4 * t326 - t250 - t251) * q[2] + (t246 + t329) * c4 - (t247 - t327) * s4 - 0.1337f * t325) * s2 + (0.1337f * t330 + t328) * c2;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t322 = -(0.215274f * (t65 * t65 - t72));
-  const float t323 = 0.215274f * (t223 + t63 * t64);
-  const float t324 = 0.430548f * t73;
-  const float t325 = -0.10248554f * t65;
-  const float t326 = -0.000106974f * t64;
+  const float t333 = -(0.215274f * (t66 * t66 - t73));
+  const float t334 = 0.215274f * (t234 + t64 * t65);
+  const float t335 = 0.430548f * t74;
+  const float t336 = -0.10248554f * t66;
+  const float t337 = -0.000106974f * t65;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t327 = 3e-04f * t64;
-  const float t328 = 3e-04f * t222;
+  const float t338 = 3e-04f * t65;
+  const float t339 = 3e-04f * t233;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t329 = c6 * t327 * t86 + s6 * t327 * t85 - 0.10248554f * t223 - t326 * t65 - t80;
-  const float t330 = s6 * t327 * t86 + t325 * t65 + t64 * t77 + t65 * t79 + t65 * t87 - 0.000106974f * t222 - 0.215274f * (c5 * t207 + s5 * t217) - c6 * t327 * t85;
-  const float t331 = t326 * t64 + t328 - t325 * t63 - t83;
+  const float t340 = (t87 + t91) * t338 - 0.10248554f * t234 - t337 * t66 - t81;
+  const float t341 = (t336 + t80 + t92) * t66 + t65 * t78 - (t88 - t90) * t338 - 0.000106974f * t233 - 0.215274f * (c5 * t218 + s5 * t228);
+  const float t342 = t337 * t65 + t339 - t336 * t64 - t84;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t332 = c5 * t322 + s5 * t324 - t228 - t97;
-  const float t333 = s5 * t322 + t227 + t96 - c5 * t324;
-  const float t334 = c5 * t329 + s5 * t331 - t233 - t234;
-  const float t335 = s5 * t329 + t231 + t232 - c5 * t331;
+  const float t343 = c5 * t333 + s5 * t335 - t102 - t239;
+  const float t344 = s5 * t333 + t101 + t238 - c5 * t335;
+  const float t345 = c5 * t340 + s5 * t342 - t244 - t245;
+  const float t346 = s5 * t340 + t242 + t243 - c5 * t342;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t336 = c4 * t323 + s4 * t332;
-  const float t337 = c4 * t334 - q[2] * t336 - s4 * t330;
+  const float t347 = c4 * t334 + s4 * t343;
+  const float t348 = c4 * t345 - q[2] * t347 - s4 * t341;
   // ---- link 1, backward, V.9-V.11 ----
-  const float t338 = ((c4 * t332 - s4 * t323) * q[2] + c4 * t330 + s4 * t334 - 0.1337f * t333) * s2 + (0.1337f * t336 + t335) * c2;
+  const float t349 = ((c4 * t343 - s4 * t334) * q[2] + c4 * t341 + s4 * t345 - 0.1337f * t344) * s2 + (0.1337f * t347 + t346) * c2;
   // ---- link 2, forward, V.1-V.8 ----
-  const float t339 = -c2 * qd[1];
-  const float t340 = -qd[1] * s2;
-  const float t341 = 2.0f * c2 * t2;
-  const float t342 = t341 - 2.0f * s2 * t1;
-  const float t343 = c2 * t1 - s2 * t2;
-  const float t344 = -2.0f * t339;
-  const float t345 = t341 - t342;
-  const float t346 = -4.288703f * s2;
+  const float t350 = -c2 * qd[1];
+  const float t351 = -qd[1] * s2;
+  const float t352 = 2.0f * c2 * t3;
+  const float t353 = t352 - 2.0f * s2 * t2;
+  const float t354 = c2 * t2 - s2 * t3;
+  const float t355 = -2.0f * t350;
+  const float t356 = t352 - t353;
+  const float t357 = -4.288703f * s2;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t347 = q[2] * t343;
-  const float t348 = q[2] * t345;
-  const float t349 = 0.1337f * t342 - 2.0f * qd[2] * s2 - q[2] * t344;
-  const float t350 = 0.0026662224f * s2;
-  const float t351 = -0.0026662224f * c2;
+  const float t358 = q[2] * t354;
+  const float t359 = q[2] * t356;
+  const float t360 = 0.1337f * t353 - 2.0f * qd[2] * s2 - q[2] * t355;
+  const float t361 = 0.0026662224f * s2;
+  const float t362 = -0.0026662224f * c2;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t352 = -s2 * s4;
-  const float t353 = -c4 * s2;
-  const float t354 = -qd[3] * s2;
-  const float t355 = c4 * t354 + s4 * t339;
-  const float t356 = c4 * t339 - s4 * t354;
-  const float t357 = c4 * t349 + s4 * t347;
-  const float t358 = 0.008867523f * t352;
-  const float t359 = 0.00536544f * t353 - 0.009167523f * c2;
-  const float t360 = -0.00536544f * c2;
+  const float t363 = -t1;
+  const float t364 = -c4 * s2;
+  const float t365 = -qd[3] * s2;
+  const float t366 = c4 * t365 + s4 * t350;
+  const float t367 = c4 * t350 - s4 * t365;
+  const float t368 = c4 * t360 + s4 * t358;
+  const float t369 = 0.008867523f * t363;
+  const float t370 = 0.00536544f * t364 - 0.009167523f * c2;
+  const float t371 = -0.00536544f * c2;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t361 = c5 * t352 - c2 * s5;
-  const float t362 = c2 * c5 + s5 * t352;
-  const float t363 = t355 - c2 * qd[4];
-  const float t364 = -(qd[4] * t352 + t340);
-  const float t365 = c5 * t363 + s5 * t364;
-  const float t366 = s5 * t363 - c5 * t364;
-  const float t367 = 0.215274f * (t356 + t361 * t65 + t362 * t64);
-  const float t368 = -(0.430548f * (t353 * t63 + t361 * t64));
-  const float t369 = 0.10248554f * t361;
-  const float t370 = 0.10268553f * t353 - 0.000106974f * t362;
-  const float t371 = -0.000106974f * t353;
+  const float t372 = c5 * t363 - c2 * s5;
+  const float t373 = c2 * c5 + s5 * t363;
+  const float t374 = t366 - c2 * qd[4];
+  const float t375 = -(qd[4] * t363 + t351);
+  const float t376 = c5 * t374 + s5 * t375;
+  const float t377 = s5 * t374 - c5 * t375;
+  const float t378 = 0.215274f * (t367 + t372 * t66 + t373 * t65);
+  const float t379 = -(0.430548f * (t364 * t64 + t372 * t65));
+  const float t380 = 0.10248554f * t372;
+  const float t381 = 0.10268553f * t364 - 0.000106974f * t373;
+  const float t382 = -0.000106974f * t364;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t372 = 3e-04f * t362;
-  const float t373 = 3e-04f * t366;
+  const float t383 = 3e-04f * t373;
+  const float t384 = 3e-04f * t377;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t374 = 0.10248554f * t365 + c6 * t372 * t86 + s6 * t372 * t85 + t353 * t79 + t353 * t87 + t371 * t63 - 0.215274f * (c4 * t347 - s4 * t349) - t362 * t78 - t370 * t65;
-  const float t375 = 0.10268553f * t356 + 0.215274f * (c5 * t357 - s5 * t348) + s6 * t372 * t86 + t362 * t77 + t369 * t65 - 0.000106974f * t366 - c6 * t372 * t85 - t361 * t79 - t361 * t87 - t371 * t64;
-  const float t376 = t361 * t78 + t370 * t64 + t373 - 0.000106974f * t356 - t353 * t77 - t369 * t63;
+  const float t385 = (t80 + t92) * t364 + (t87 + t91) * t383 + 0.10248554f * t376 + t382 * t64 - 0.215274f * (c4 * t358 - s4 * t360) - t373 * t79 - t381 * t66;
+  const float t386 = 0.10268553f * t367 + 0.215274f * (c5 * t368 - s5 * t359) + t373 * t78 + t380 * t66 - (t80 + t92) * t372 - (t88 - t90) * t383 - 0.000106974f * t377 - t382 * t65;
+  const float t387 = t372 * t79 + t381 * t65 + t384 - 0.000106974f * t367 - t364 * t78 - t380 * t64;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t377 = 0.022662f * (t340 - t352 * t44 - t353 * t43) + c5 * t367 + s5 * t368;
-  const float t378 = 0.045324f * (c2 * t42 + t352 * t43) + 0.215274f * (t353 * t65 + t362 * t63 - t365);
-  const float t379 = 0.008867523f * t355 + c5 * t374 + s5 * t376 - 0.022662f * t348 - c2 * t57 - t353 * t56 - t359 * t44 - t360 * t42;
-  const float t380 = 0.00536544f * t356 + s5 * t374 + t353 * t55 + t358 * t44 - 0.009167523f * t340 - 0.022662f * t357 - c5 * t376 - t352 * t57 - t360 * t43;
-  const float t381 = c2 * t55 + t352 * t56 + t358 * t42 + t359 * t43 + t375 - 0.00536544f * t340;
+  const float t388 = 0.022662f * (t351 - t363 * t45 - t364 * t44) + c5 * t378 + s5 * t379;
+  const float t389 = 0.045324f * (c2 * t43 + t363 * t44) + 0.215274f * (t364 * t66 + t373 * t64 - t376);
+  const float t390 = 0.008867523f * t366 + c5 * t385 + s5 * t387 - 0.022662f * t359 - c2 * t58 - t364 * t57 - t370 * t45 - t371 * t43;
+  const float t391 = 0.00536544f * t367 + s5 * t385 + t364 * t56 + t369 * t45 - 0.009167523f * t351 - 0.022662f * t368 - c5 * t387 - t363 * t58 - t371 * t44;
+  const float t392 = c2 * t56 + t363 * t57 + t369 * t43 + t370 * t44 + t386 - 0.00536544f * t351;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t382 = 6.47f * t347 + c4 * t378 + s4 * t377 - 2.839335f * t343;
-  const float t383 = 6.47f * t348 + c5 * t368 - 0.022662f * (c2 * t44 + t353 * t42 + t355) - 2.839335f * t345 - s5 * t367;
+  const float t393 = 6.47f * t358 + c4 * t389 + s4 * t388 - 2.839335f * t354;
+  const float t394 = 6.47f * t359 + c5 * t379 - 0.022662f * (c2 * t45 + t364 * t43 + t366) - 2.839335f * t356 - s5 * t378;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t384 = c2 * t16 + c2 * t34 + q[2] * t382 + s2 * t19 + s2 * t36 + s4 * t381 + t2 * t346 + t2 * t350 - 2.839335f * t347 - c4 * t379 - t1 * t351;
+  const float t395 = (t17 + t35) * c2 + (t20 + t37) * s2 + (t357 + t361) * t3 + q[2] * t393 + s4 * t392 - 2.839335f * t358 - c4 * t390 - t2 * t362;
   // ---- link 1, backward, V.9-V.11 ----
-  const float t385 = 0.5f - ((2.839335f * t344 + 6.47f * t349 + c4 * t377 - s4 * t378) * q[2] + 0.1337f * t383 + 4.286037f * t339 + c2 * t17 + c4 * t381 + qd[1] * t351 + s4 * t379 - 2.839335f * t349 - c2 * t18) * s2 - (0.0026662224f * t340 + 0.1337f * t382 + qd[1] * t346 + qd[1] * t350 + s2 * t18 + t380 - s2 * t17) * c2;
+  const float t396 = ((t18 - t19) * s2 - (t357 + t361) * qd[1] - 0.0026662224f * t351 - 0.1337f * t393 - t391) * c2 + 0.5f - ((2.839335f * t355 + 6.47f * t360 + c4 * t388 - s4 * t389) * q[2] + (t18 - t19) * c2 + 0.1337f * t394 + 4.286037f * t350 + c4 * t392 + qd[1] * t362 + s4 * t390 - 2.839335f * t360) * s2;
   // ---- link 2, forward, V.1-V.8 ----
-  const float t386 = 2.0f * qd[1];
-  const float t387 = 2.0f * t1;
-  const float t388 = 2.0f * t2;
+  const float t397 = 2.0f * qd[1];
+  const float t398 = 2.0f * t2;
+  const float t399 = 2.0f * t3;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t389 = -q[2] * t388;
-  const float t390 = -q[2] * t386;
-  const float t391 = 2.839335f * t386;
+  const float t400 = -q[2] * t399;
+  const float t401 = -q[2] * t397;
+  const float t402 = 2.839335f * t397;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t392 = qd[3] - t2;
-  const float t393 = s4 * t392;
-  const float t394 = c4 * t392;
-  const float t395 = c4 * t389 + s4 * t105;
-  const float t396 = -0.008867523f * c4;
-  const float t397 = 0.00536544f * s4;
+  const float t403 = qd[3] - t3;
+  const float t404 = s4 * t403;
+  const float t405 = c4 * t403;
+  const float t406 = c4 * t400 + s4 * t110;
+  const float t407 = -0.008867523f * c4;
+  const float t408 = 0.00536544f * s4;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t398 = -c4 * c5;
-  const float t399 = -c4 * s5;
-  const float t400 = c4 * qd[4] - t1;
-  const float t401 = c5 * t393 + s5 * t400;
-  const float t402 = s5 * t393 - c5 * t400;
-  const float t403 = 0.215274f * (t394 + t398 * t65 + t399 * t64);
-  const float t404 = -(0.430548f * (s4 * t63 + t398 * t64));
-  const float t405 = 0.10248554f * t398;
-  const float t406 = -(0.000106974f * t399 + t116);
-  const float t407 = -0.000106974f * s4;
+  const float t409 = -c4 * c5;
+  const float t410 = -c4 * s5;
+  const float t411 = c4 * qd[4] - t2;
+  const float t412 = c5 * t404 + s5 * t411;
+  const float t413 = s5 * t404 - c5 * t411;
+  const float t414 = 0.215274f * (t405 + t409 * t66 + t410 * t65);
+  const float t415 = -(0.430548f * (s4 * t64 + t409 * t65));
+  const float t416 = 0.10248554f * t409;
+  const float t417 = -(0.000106974f * t410 + t121);
+  const float t418 = -0.000106974f * s4;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t408 = 3e-04f * t399;
-  const float t409 = 3e-04f * t402;
+  const float t419 = 3e-04f * t410;
+  const float t420 = 3e-04f * t413;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t410 = 0.10248554f * t401 + c6 * t408 * t86 + s4 * t79 + s4 * t87 + s6 * t408 * t85 + t407 * t63 - 0.215274f * (c4 * t105 - s4 * t389) - t399 * t78 - t406 * t65;
-  const float t411 = 0.10268553f * t394 + 0.215274f * (c5 * t395 - s5 * t390) + s6 * t408 * t86 + t399 * t77 + t405 * t65 - 0.000106974f * t402 - c6 * t408 * t85 - t398 * t79 - t398 * t87 - t407 * t64;
-  const float t412 = t398 * t78 + t406 * t64 + t409 - 0.000106974f * t394 - s4 * t77 - t405 * t63;
+  const float t421 = (0.215274f * t400 + t80 + t92) * s4 + (t87 + t91) * t419 + 0.10248554f * t412 + t418 * t64 - 0.215274f * c4 * t110 - t410 * t79 - t417 * t66;
+  const float t422 = 0.10268553f * t405 + 0.215274f * (c5 * t406 - s5 * t401) + t410 * t78 + t416 * t66 - (t80 + t92) * t409 - (t88 - t90) * t419 - 0.000106974f * t413 - t418 * t65;
+  const float t423 = t409 * t79 + t417 * t65 + t420 - 0.000106974f * t405 - s4 * t78 - t416 * t64;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t413 = 0.022662f * (c4 * t44 + t1 - s4 * t43) + c5 * t403 + s5 * t404;
-  const float t414 = 0.215274f * (s4 * t65 + t399 * t63 - t401) - 0.045324f * c4 * t43;
-  const float t415 = 0.008867523f * t393 + c5 * t410 + s5 * t412 - 0.022662f * t390 - s4 * t56 - t397 * t44;
-  const float t416 = 0.00536544f * t394 + c4 * t57 + s4 * t55 + s5 * t410 + t258 + t396 * t44 - 0.022662f * t395 - c5 * t412;
-  const float t417 = t260 + t396 * t42 + t397 * t43 + t411 - c4 * t56;
+  const float t424 = 0.022662f * (c4 * t45 + t2 - s4 * t44) + c5 * t414 + s5 * t415;
+  const float t425 = 0.215274f * (s4 * t66 + t410 * t64 - t412) - 0.045324f * c4 * t44;
+  const float t426 = 0.008867523f * t404 + c5 * t421 + s5 * t423 - 0.022662f * t401 - s4 * t57 - t408 * t45;
+  const float t427 = 0.00536544f * t405 + c4 * t58 + s4 * t56 + s5 * t421 + t269 + t407 * t45 - 0.022662f * t406 - c5 * t423;
+  const float t428 = t271 + t407 * t43 + t408 * t44 + t422 - c4 * t57;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t418 = 6.47f * t105 + c4 * t414 + s4 * t413;
-  const float t419 = 6.47f * t390 + c5 * t404 + t391 - 0.022662f * (s4 * t42 + t393) - s5 * t403;
+  const float t429 = 6.47f * t110 + c4 * t425 + s4 * t424;
+  const float t430 = 6.47f * t401 + c5 * t415 + t402 - 0.022662f * (s4 * t43 + t404) - s5 * t414;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t420 = 0.5f + q[2] * t418 + s4 * t417 - 2.839335f * t105 - c4 * t415;
+  const float t431 = 0.5f + q[2] * t429 + s4 * t428 - 2.839335f * t110 - c4 * t426;
   // ---- link 1, backward, V.9-V.11 ----
-  const float t421 = ((2.839335f * t388 + 6.47f * t389 + c4 * t413 - s4 * t414) * q[2] + 0.1337f * t419 + c4 * t417 + s4 * t415 + t19 + t247 + t36 - 2.839335f * t389 - 4.304703f * t2 - t35) * s2 + (0.1337f * t418 + t16 + t416 - 4.304703f * t1) * c2;
+  const float t432 = ((2.839335f * t399 + 6.47f * t400 + c4 * t424 - s4 * t425) * q[2] + 0.1337f * t430 + c4 * t428 + s4 * t426 + t20 + t258 + t37 - 2.839335f * t400 - 4.304703f * t3 - t36) * s2 + (0.1337f * t429 + t17 + t427 - 4.304703f * t2) * c2;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t422 = 6.47f * t386;
+  const float t433 = 6.47f * t397;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t423 = c4 * t387 + s4 * t386;
+  const float t434 = c4 * t398 + s4 * t397;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t424 = 0.215274f * c5 * t423;
-  const float t425 = 0.215274f * (c4 * t386 - s4 * t387);
+  const float t435 = 0.215274f * c5 * t434;
+  const float t436 = 0.215274f * (c4 * t397 - s4 * t398);
   // ---- link 4, backward, V.9-V.11 ----
-  const float t426 = -c5 * t425;
-  const float t427 = -(0.022662f * t423 + s5 * t425);
+  const float t437 = -c5 * t436;
+  const float t438 = -(0.022662f * t434 + s5 * t436);
   // ---- link 3, backward, V.9-V.11 ----
-  const float t428 = c4 * t426 + t391 - q[2] * t422 - s4 * t424;
+  const float t439 = c4 * t437 + t402 - q[2] * t433 - s4 * t435;
   // ---- link 1, backward, V.9-V.11 ----
-  const float t429 = (0.1337f * t422 + t427) * c2 - (2.839335f * t387 - 6.47f * q[2] * t387 - c4 * t424 - s4 * t426) * s2;
+  const float t440 = (0.1337f * t433 + t438) * c2 - (6.47f * (0.4388462f - q[2]) * t398 - c4 * t435 - s4 * t437) * s2;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t430 = t44 - qd[4];
-  const float t431 = c5 * t430;
-  const float t432 = s5 * t430;
-  const float t433 = 0.215274f * (c5 * t64 - s5 * t65 - t43);
-  const float t434 = 0.430548f * s5 * t64;
+  const float t441 = t45 - qd[4];
+  const float t442 = c5 * t441;
+  const float t443 = s5 * t441;
+  const float t444 = 0.215274f * (c5 * t65 - s5 * t66 - t44);
+  const float t445 = 0.430548f * s5 * t65;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t435 = 3e-04f * t432;
+  const float t446 = 3e-04f * t443;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t436 = 0.10248554f * t431 + t114 * t65 - c5 * t78 - c6 * t107 * t86 - s6 * t107 * t85;
-  const float t437 = c5 * t77 + c6 * t107 * t85 + s5 * t79 + s5 * t87 + t305 - 0.000106974f * t432 - s6 * t107 * t86 - t112 * t65;
-  const float t438 = t112 * t63 + t307 + t435 - s5 * t78 - t114 * t64;
+  const float t447 = 0.10248554f * t442 + t119 * t66 - (t87 + t91) * t112 - c5 * t79;
+  const float t448 = (t80 + t92) * s5 + (t88 - t90) * t112 + c5 * t78 + t316 - 0.000106974f * t443 - t117 * t66;
+  const float t449 = t117 * t64 + t318 + t446 - s5 * t79 - t119 * t65;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t439 = c5 * t433 + s5 * t434;
-  const float t440 = 0.045324f * t44 + s5 * t433 - c5 * t434;
-  const float t441 = 0.045324f * t42 + 0.215274f * (c5 * t63 - t431);
-  const float t442 = s5 * t436 - c5 * t438;
-  const float t443 = 0.009167523f * t44 + c5 * t436 + s5 * t438 + t295 - 2.0f * t57;
-  const float t444 = t437 + t55 - 0.009167523f * t43;
-  const float t445 = 0.1f - t442;
+  const float t450 = c5 * t444 + s5 * t445;
+  const float t451 = 0.045324f * t45 + s5 * t444 - c5 * t445;
+  const float t452 = 0.045324f * t43 + 0.215274f * (c5 * t64 - t442);
+  const float t453 = s5 * t447 - c5 * t449;
+  const float t454 = 0.009167523f * t45 + c5 * t447 + s5 * t449 + t306 - 2.0f * t58;
+  const float t455 = t448 + t56 - 0.009167523f * t44;
+  const float t456 = 0.1f - t453;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t446 = c4 * t441 + s4 * t439;
-  const float t447 = c4 * t443 - q[2] * t446 - s4 * t444;
+  const float t457 = c4 * t452 + s4 * t450;
+  const float t458 = c4 * t454 - q[2] * t457 - s4 * t455;
   // ---- link 1, backward, V.9-V.11 ----
-  const float t448 = ((c4 * t439 - s4 * t441) * q[2] + c4 * t444 + s4 * t443 - 0.1337f * t440) * s2 + (0.1337f * t446 + t442) * c2;
+  const float t459 = ((c4 * t450 - s4 * t452) * q[2] + c4 * t455 + s4 * t454 - 0.1337f * t451) * s2 + (0.1337f * t457 + t453) * c2;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t449 = 0.430548f * t65;
-  const float t450 = -0.430548f * t63;
+  const float t460 = 0.430548f * t66;
+  const float t461 = -0.430548f * t64;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t451 = 0.0f;
-  const float t452 = 2.0f * t79 + t325 + t87 - 0.10268553f * t65;
-  const float t453 = 0.10268553f * t64 + t327 - t77;
-  const float t454 = 0.1f + t451;
+  const float t462 = 2.0f * t80 + t336 + t92 - 0.10268553f * t66;
+  const float t463 = 0.10268553f * t65 + t338 - t78;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t455 = s5 * t450;
-  const float t456 = -c5 * t450;
-  const float t457 = c5 * t452 + s5 * t453;
-  const float t458 = s5 * t452 - c5 * t453;
+  const float t464 = s5 * t461;
+  const float t465 = -c5 * t461;
+  const float t466 = c5 * t462 + s5 * t463;
+  const float t467 = s5 * t462 - c5 * t463;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t459 = c4 * t449 + s4 * t455;
-  const float t460 = c4 * t457 - q[2] * t459 - s4 * t451;
+  const float t468 = c4 * t460 + s4 * t464;
+  const float t469 = c4 * t466 - q[2] * t468;
   // ---- link 1, backward, V.9-V.11 ----
-  const float t461 = ((c4 * t455 - s4 * t449) * q[2] + c4 * t451 + s4 * t457 - 0.1337f * t456) * s2 + (0.1337f * t459 + t458) * c2;
+  const float t470 = ((c4 * t464 - s4 * t460) * q[2] + s4 * t466 - 0.1337f * t465) * s2 + (0.1337f * t468 + t467) * c2;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t462 = 3e-04f * t85;
-  const float t463 = 3e-04f * t86;
+  const float t471 = 3e-04f * t86;
+  const float t472 = 3e-04f * t89;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t464 = c6 * t463 + s6 * t462;
-  const float t465 = s6 * t463 - c6 * t462;
+  const float t473 = c6 * t472 + s6 * t471;
+  const float t474 = s6 * t472 - c6 * t471;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t466 = c5 * t464;
-  const float t467 = s5 * t464;
+  const float t475 = c5 * t473;
+  const float t476 = s5 * t473;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t468 = c4 * t466 - s4 * t465;
+  const float t477 = c4 * t475 - s4 * t474;
   // ---- link 1, backward, V.9-V.11 ----
-  const float t469 = (c4 * t465 + s4 * t466) * s2 + c2 * t467;
-  const float t470 = t148 * t156 - t149;
-  const float t471 = t148 * t158 - t150 - t166 * t470;
-  const float t472 = t148 * t160 - t151 - t168 * t470 - t174 * t471;
-  const float t473 = t148 * t162 - t152 - t170 * t470 - t176 * t471 - t180 * t472;
-  const float t474 = t156 * t166 - t158;
-  const float t475 = t156 * t168 - t160 - t174 * t474;
-  const float t476 = t156 * t170 - t162 - t176 * t474 - t180 * t475;
-  const float t477 = t166 * t174 - t168;
-  const float t478 = t166 * t176 - t170 - t180 * t477;
-  const float t479 = t174 * t180 - t176;
-  const float t480 = t147 + t148 * t148 * t154 + t164 * t470 * t470 + t172 * t471 * t471 + t178 * t472 * t472 + t182 * t473 * t473;
-  const float t481 = t172 * t471 * t474 + t178 * t472 * t475 + t182 * t473 * t476 - t148 * t154 - t156 * t164 * t470;
-  const float t482 = t154 + t156 * t156 * t164 + t172 * t474 * t474 + t178 * t475 * t475 + t182 * t476 * t476;
-  const float t483 = t164 * t470 + t178 * t472 * t477 + t182 * t473 * t478 - t166 * t172 * t471;
-  const float t484 = t178 * t475 * t477 + t182 * t476 * t478 - t156 * t164 - t166 * t172 * t474;
-  const float t485 = t164 + t166 * t166 * t172 + t178 * t477 * t477 + t182 * t478 * t478;
-  const float t486 = t172 * t471 + t182 * t473 * t479 - t174 * t178 * t472;
-  const float t487 = t172 * t474 + t182 * t476 * t479 - t174 * t178 * t475;
-  const float t488 = t182 * t478 * t479 - t166 * t172 - t174 * t178 * t477;
-  const float t489 = t172 + t174 * t174 * t178 + t182 * t479 * t479;
-  const float t490 = t178 * t472 - t180 * t182 * t473;
-  const float t491 = t178 * t475 - t180 * t182 * t476;
-  const float t492 = t178 * t477 - t180 * t182 * t478;
-  const float t493 = -(t174 * t178 + t180 * t182 * t479);
-  const float t494 = t178 + t180 * t180 * t182;
-  const float t495 = t182 * t473;
-  const float t496 = t182 * t476;
-  const float t497 = t182 * t478;
-  const float t498 = t182 * t479;
-  const float t499 = -t180 * t182;
+  const float t478 = (c4 * t474 + s4 * t475) * s2 + c2 * t476;
+  const float t479 = t153 * t162 - t154;
+  const float t480 = t170 * t479;
+  const float t481 = t153 * t164 - t155 - t173 * t479;
+  const float t482 = t179 * t481;
+  const float t483 = t153 * t166 - t156 - t175 * t479 - t182 * t481;
+  const float t484 = t186 * t483;
+  const float t485 = t153 * t168 - t157 - t177 * t479 - t184 * t481 - t189 * t483;
+  const float t486 = t191 * t485;
+  const float t487 = t162 * t173 - t164;
+  const float t488 = t179 * t487;
+  const float t489 = t162 * t175 - t166 - t182 * t487;
+  const float t490 = t186 * t489;
+  const float t491 = t162 * t177 - t168 - t184 * t487 - t189 * t489;
+  const float t492 = t191 * t491;
+  const float t493 = t173 * t182 - t175;
+  const float t494 = t186 * t493;
+  const float t495 = t173 * t184 - t177 - t189 * t493;
+  const float t496 = t191 * t495;
+  const float t497 = t182 * t189 - t184;
+  const float t498 = t191 * t497;
+  const float t499 = t152 + t153 * t160 + t479 * t480 + t481 * t482 + t483 * t484 + t485 * t486;
+  const float t500 = t482 * t487 + t484 * t489 + t486 * t491 - t160 - t162 * t480;
+  const float t501 = t159 + t162 * t171 + t487 * t488 + t489 * t490 + t491 * t492;
+  const float t502 = t480 + t484 * t493 + t486 * t495 - t173 * t482;
+  const float t503 = t490 * t493 + t492 * t495 - t171 - t173 * t488;
+  const float t504 = t170 + t173 * t180 + t493 * t494 + t495 * t496;
+  const float t505 = t482 + t486 * t497 - t182 * t484;
+  const float t506 = t488 + t492 * t497 - t182 * t490;
+  const float t507 = t496 * t497 - t180 - t182 * t494;
+  const float t508 = t179 + t182 * t187 + t497 * t498;
+  const float t509 = t484 - t189 * t486;
+  const float t510 = t490 - t189 * t492;
+  const float t511 = t494 - t189 * t496;
+  const float t512 = -(t187 + t189 * t498);
+  const float t513 = t186 + t189 * t192;
+  const float t514 = t486;
+  const float t515 = t492;
+  const float t516 = t496;
+  const float t517 = t498;
+  const float t518 = -t192;
   dqdd_dq[0] = 0.0f;
-  dqdd_dq[1] = t280 * t486 + t285 * t480 - t273 * t495 - t275 * t490 - t283 * t483 - t284 * t481;
-  dqdd_dq[2] = t292 * t486 + t293 * t481 + t294 * t480 - t287 * t483 - t289 * t490;
-  dqdd_dq[3] = t314 * t483 + t317 * t486 + t320 * t481 + t321 * t480 - t309 * t495 - t311 * t490;
-  dqdd_dq[4] = t333 * t483 + t335 * t486 + t337 * t481 + t338 * t480 - t328 * t495 - t330 * t490;
+  dqdd_dq[1] = t291 * t505 + t296 * t499 - t284 * t514 - t286 * t509 - t294 * t502 - t295 * t500;
+  dqdd_dq[2] = t303 * t505 + t304 * t500 + t305 * t499 - t298 * t502 - t300 * t509;
+  dqdd_dq[3] = t325 * t502 + t328 * t505 + t331 * t500 + t332 * t499 - t320 * t514 - t322 * t509;
+  dqdd_dq[4] = t344 * t502 + t346 * t505 + t348 * t500 + t349 * t499 - t339 * t514 - t341 * t509;
   dqdd_dq[5] = 0.0f;
   dqdd_dq[6] = 0.0f;
-  dqdd_dq[7] = t280 * t487 + t285 * t481 - t273 * t496 - t275 * t491 - t283 * t484 - t284 * t482;
-  dqdd_dq[8] = t292 * t487 + t293 * t482 + t294 * t481 - t287 * t484 - t289 * t491;
-  dqdd_dq[9] = t314 * t484 + t317 * t487 + t320 * t482 + t321 * t481 - t309 * t496 - t311 * t491;
-  dqdd_dq[10] = t333 * t484 + t335 * t487 + t337 * t482 + t338 * t481 - t328 * t496 - t330 * t491;
+  dqdd_dq[7] = t291 * t506 + t296 * t500 - t284 * t515 - t286 * t510 - t294 * t503 - t295 * t501;
+  dqdd_dq[8] = t303 * t506 + t304 * t501 + t305 * t500 - t298 * t503 - t300 * t510;
+  dqdd_dq[9] = t325 * t503 + t328 * t506 + t331 * t501 + t332 * t500 - t320 * t515 - t322 * t510;
+  dqdd_dq[10] = t344 * t503 + t346 * t506 + t348 * t501 + t349 * t500 - t339 * t515 - t341 * t510;
   dqdd_dq[11] = 0.0f;
   dqdd_dq[12] = 0.0f;
-  dqdd_dq[13] = t280 * t488 + t285 * t483 - t273 * t497 - t275 * t492 - t283 * t485 - t284 * t484;
-  dqdd_dq[14] = t292 * t488 + t293 * t484 + t294 * t483 - t287 * t485 - t289 * t492;
-  dqdd_dq[15] = t314 * t485 + t317 * t488 + t320 * t484 + t321 * t483 - t309 * t497 - t311 * t492;
-  dqdd_dq[16] = t333 * t485 + t335 * t488 + t337 * t484 + t338 * t483 - t328 * t497 - t330 * t492;
+  dqdd_dq[13] = t291 * t507 + t296 * t502 - t284 * t516 - t286 * t511 - t294 * t504 - t295 * t503;
+  dqdd_dq[14] = t303 * t507 + t304 * t503 + t305 * t502 - t298 * t504 - t300 * t511;
+  dqdd_dq[15] = t325 * t504 + t328 * t507 + t331 * t503 + t332 * t502 - t320 * t516 - t322 * t511;
+  dqdd_dq[16] = t344 * t504 + t346 * t507 + t348 * t503 + t349 * t502 - t339 * t516 - t341 * t511;
   dqdd_dq[17] = 0.0f;
   dqdd_dq[18] = 0.0f;
-  dqdd_dq[19] = t280 * t489 + t285 * t486 - t273 * t498 - t275 * t493 - t283 * t488 - t284 * t487;
-  dqdd_dq[20] = t292 * t489 + t293 * t487 + t294 * t486 - t287 * t488 - t289 * t493;
-  dqdd_dq[21] = t314 * t488 + t317 * t489 + t320 * t487 + t321 * t486 - t309 * t498 - t311 * t493;
-  dqdd_dq[22] = t333 * t488 + t335 * t489 + t337 * t487 + t338 * t486 - t328 * t498 - t330 * t493;
+  dqdd_dq[19] = t291 * t508 + t296 * t505 - t284 * t517 - t286 * t512 - t294 * t507 - t295 * t506;
+  dqdd_dq[20] = t303 * t508 + t304 * t506 + t305 * t505 - t298 * t507 - t300 * t512;
+  dqdd_dq[21] = t325 * t507 + t328 * t508 + t331 * t506 + t332 * t505 - t320 * t517 - t322 * t512;
+  dqdd_dq[22] = t344 * t507 + t346 * t508 + t348 * t506 + t349 * t505 - t339 * t517 - t341 * t512;
   dqdd_dq[23] = 0.0f;
   dqdd_dq[24] = 0.0f;
-  dqdd_dq[25] = t280 * t493 + t285 * t490 - t273 * t499 - t275 * t494 - t283 * t492 - t284 * t491;
-  dqdd_dq[26] = t292 * t493 + t293 * t491 + t294 * t490 - t287 * t492 - t289 * t494;
-  dqdd_dq[27] = t314 * t492 + t317 * t493 + t320 * t491 + t321 * t490 - t309 * t499 - t311 * t494;
-  dqdd_dq[28] = t333 * t492 + t335 * t493 + t337 * t491 + t338 * t490 - t328 * t499 - t330 * t494;
+  dqdd_dq[25] = t291 * t512 + t296 * t509 - t284 * t518 - t286 * t513 - t294 * t511 - t295 * t510;
+  dqdd_dq[26] = t303 * t512 + t304 * t510 + t305 * t509 - t298 * t511 - t300 * t513;
+  dqdd_dq[27] = t325 * t511 + t328 * t512 + t331 * t510 + t332 * t509 - t320 * t518 - t322 * t513;
+  dqdd_dq[28] = t344 * t511 + t346 * t512 + t348 * t510 + t349 * t509 - t339 * t518 - t341 * t513;
   dqdd_dq[29] = 0.0f;
   dqdd_dq[30] = 0.0f;
-  dqdd_dq[31] = t280 * t498 + t285 * t495 - t182 * t273 - t275 * t499 - t283 * t497 - t284 * t496;
-  dqdd_dq[32] = t292 * t498 + t293 * t496 + t294 * t495 - t287 * t497 - t289 * t499;
-  dqdd_dq[33] = t314 * t497 + t317 * t498 + t320 * t496 + t321 * t495 - t182 * t309 - t311 * t499;
-  dqdd_dq[34] = t333 * t497 + t335 * t498 + t337 * t496 + t338 * t495 - t182 * t328 - t330 * t499;
+  dqdd_dq[31] = t291 * t517 + t296 * t514 - t191 * t284 - t286 * t518 - t294 * t516 - t295 * t515;
+  dqdd_dq[32] = t303 * t517 + t304 * t515 + t305 * t514 - t298 * t516 - t300 * t518;
+  dqdd_dq[33] = t325 * t516 + t328 * t517 + t331 * t515 + t332 * t514 - t191 * t320 - t322 * t518;
+  dqdd_dq[34] = t344 * t516 + t346 * t517 + t348 * t515 + t349 * t514 - t191 * t339 - t341 * t518;
   dqdd_dq[35] = 0.0f;
-  dqdd_dqd[0] = t380 * t486 - t373 * t495 - t375 * t490 - t383 * t483 - t384 * t481 - t385 * t480;
-  dqdd_dqd[1] = t416 * t486 + t421 * t480 - t409 * t495 - t411 * t490 - t419 * t483 - t420 * t481;
-  dqdd_dqd[2] = t427 * t486 + t428 * t481 + t429 * t480 - 2.0f * t483 - t424 * t490;
-  dqdd_dqd[3] = t440 * t483 + t447 * t481 + t448 * t480 - t435 * t495 - t437 * t490 - t445 * t486;
-  dqdd_dqd[4] = t456 * t483 + t458 * t486 + t460 * t481 + t461 * t480 - t327 * t495 - t454 * t490;
-  dqdd_dqd[5] = t467 * t486 + t468 * t481 + t469 * t480 - 0.05f * t495 - t465 * t490;
-  dqdd_dqd[6] = t380 * t487 - t373 * t496 - t375 * t491 - t383 * t484 - t384 * t482 - t385 * t481;
-  dqdd_dqd[7] = t416 * t487 + t421 * t481 - t409 * t496 - t411 * t491 - t419 * t484 - t420 * t482;
-  dqdd_dqd[8] = t427 * t487 + t428 * t482 + t429 * t481 - 2.0f * t484 - t424 * t491;
-  dqdd_dqd[9] = t440 * t484 + t447 * t482 + t448 * t481 - t435 * t496 - t437 * t491 - t445 * t487;
-  dqdd_dqd[10] = t456 * t484 + t458 * t487 + t460 * t482 + t461 * t481 - t327 * t496 - t454 * t491;
-  dqdd_dqd[11] = t467 * t487 + t468 * t482 + t469 * t481 - 0.05f * t496 - t465 * t491;
-  dqdd_dqd[12] = t380 * t488 - t373 * t497 - t375 * t492 - t383 * t485 - t384 * t484 - t385 * t483;
-  dqdd_dqd[13] = t416 * t488 + t421 * t483 - t409 * t497 - t411 * t492 - t419 * t485 - t420 * t484;
-  dqdd_dqd[14] = t427 * t488 + t428 * t484 + t429 * t483 - 2.0f * t485 - t424 * t492;
-  dqdd_dqd[15] = t440 * t485 + t447 * t484 + t448 * t483 - t435 * t497 - t437 * t492 - t445 * t488;
-  dqdd_dqd[16] = t456 * t485 + t458 * t488 + t460 * t484 + t461 * t483 - t327 * t497 - t454 * t492;
-  dqdd_dqd[17] = t467 * t488 + t468 * t484 + t469 * t483 - 0.05f * t497 - t465 * t492;
-  dqdd_dqd[18] = t380 * t489 - t373 * t498 - t375 * t493 - t383 * t488 - t384 * t487 - t385 * t486;
-  dqdd_dqd[19] = t416 * t489 + t421 * t486 - t409 * t498 - t411 * t493 - t419 * t488 - t420 * t487;
-  dqdd_dqd[20] = t427 * t489 + t428 * t487 + t429 * t486 - 2.0f * t488 - t424 * t493;
-  dqdd_dqd[21] = t440 * t488 + t447 * t487 + t448 * t486 - t435 * t498 - t437 * t493 - t445 * t489;
-  dqdd_dqd[22] = t456 * t488 + t458 * t489 + t460 * t487 + t461 * t486 - t327 * t498 - t454 * t493;
-  dqdd_dqd[23] = t467 * t489 + t468 * t487 + t469 * t486 - 0.05f * t498 - t465 * t493;
-  dqdd_dqd[24] = t380 * t493 - t373 * t499 - t375 * t494 - t383 * t492 - t384 * t491 - t385 * t490;
-  dqdd_dqd[25] = t416 * t493 + t421 * t490 - t409 * t499 - t411 * t494 - t419 * t492 - t420 * t491;
-  dqdd_dqd[26] = t427 * t493 + t428 * t491 + t429 * t490 - 2.0f * t492 - t424 * t494;
-  dqdd_dqd[27] = t440 * t492 + t447 * t491 + t448 * t490 - t435 * t499 - t437 * t494 - t445 * t493;
-  dqdd_dqd[28] = t456 * t492 + t458 * t493 + t460 * t491 + t461 * t490 - t327 * t499 - t454 * t494;
-  dqdd_dqd[29] = t467 * t493 + t468 * t491 + t469 * t490 - 0.05f * t499 - t465 * t494;
-  dqdd_dqd[30] = t380 * t498 - t182 * t373 - t375 * t499 - t383 * t497 - t384 * t496 - t385 * t495;
-  dqdd_dqd[31] = t416 * t498 + t421 * t495 - t182 * t409 - t411 * t499 - t419 * t497 - t420 * t496;
-  dqdd_dqd[32] = t427 * t498 + t428 * t496 + t429 * t495 - 2.0f * t497 - t424 * t499;
-  dqdd_dqd[33] = t440 * t497 + t447 * t496 + t448 * t495 - t182 * t435 - t437 * t499 - t445 * t498;
-  dqdd_dqd[34] = t456 * t497 + t458 * t498 + t460 * t496 + t461 * t495 - t182 * t327 - t454 * t499;
-  dqdd_dqd[35] = t467 * t498 + t468 * t496 + t469 * t495 - 0.05f * t182 - t465 * t499;
-  dqdd_dtau[0] = t480;
-  dqdd_dtau[1] = t481;
-  dqdd_dtau[2] = t483;
-  dqdd_dtau[3] = t486;
-  dqdd_dtau[4] = t490;
-  dqdd_dtau[5] = t495;
-  dqdd_dtau[6] = t481;
-  dqdd_dtau[7] = t482;
-  dqdd_dtau[8] = t484;
-  dqdd_dtau[9] = t487;
-  dqdd_dtau[10] = t491;
-  dqdd_dtau[11] = t496;
-  dqdd_dtau[12] = t483;
-  dqdd_dtau[13] = t484;
-  dqdd_dtau[14] = t485;
-  dqdd_dtau[15] = t488;
-  dqdd_dtau[16] = t492;
-  dqdd_dtau[17] = t497;
-  dqdd_dtau[18] = t486;
-  dqdd_dtau[19] = t487;
-  dqdd_dtau[20] = t488;
-  dqdd_dtau[21] = t489;
-  dqdd_dtau[22] = t493;
-  dqdd_dtau[23] = t498;
-  dqdd_dtau[24] = t490;
-  dqdd_dtau[25] = t491;
-  dqdd_dtau[26] = t492;
-  dqdd_dtau[27] = t493;
-  dqdd_dtau[28] = t494;
-  dqdd_dtau[29] = t499;
-  dqdd_dtau[30] = t495;
-  dqdd_dtau[31] = t496;
-  dqdd_dtau[32] = t497;
-  dqdd_dtau[33] = t498;
-  dqdd_dtau[34] = t499;
-  dqdd_dtau[35] = t182;
-  const float pivot1 = t146;
-  const float scale1 = t146;
-  const float pivot2 = t153;
-  const float scale2 = t142;
-  const float pivot3 = t163;
+  dqdd_dqd[0] = t391 * t505 - t384 * t514 - t386 * t509 - t394 * t502 - t395 * t500 - t396 * t499;
+  dqdd_dqd[1] = t427 * t505 + t432 * t499 - t420 * t514 - t422 * t509 - t430 * t502 - t431 * t500;
+  dqdd_dqd[2] = t438 * t505 + t439 * t500 + t440 * t499 - 2.0f * t502 - t435 * t509;
+  dqdd_dqd[3] = t451 * t502 + t458 * t500 + t459 * t499 - t446 * t514 - t448 * t509 - t456 * t505;
+  dqdd_dqd[4] = t465 * t502 + t467 * t505 + t469 * t500 + t470 * t499 - 0.1f * t509 - t338 * t514;
+  dqdd_dqd[5] = t476 * t505 + t477 * t500 + t478 * t499 - 0.05f * t514 - t474 * t509;
+  dqdd_dqd[6] = t391 * t506 - t384 * t515 - t386 * t510 - t394 * t503 - t395 * t501 - t396 * t500;
+  dqdd_dqd[7] = t427 * t506 + t432 * t500 - t420 * t515 - t422 * t510 - t430 * t503 - t431 * t501;
+  dqdd_dqd[8] = t438 * t506 + t439 * t501 + t440 * t500 - 2.0f * t503 - t435 * t510;
+  dqdd_dqd[9] = t451 * t503 + t458 * t501 + t459 * t500 - t446 * t515 - t448 * t510 - t456 * t506;
+  dqdd_dqd[10] = t465 * t503 + t467 * t506 + t469 * t501 + t470 * t500 - 0.1f * t510 - t338 * t515;
+  dqdd_dqd[11] = t476 * t506 + t477 * t501 + t478 * t500 - 0.05f * t515 - t474 * t510;
+  dqdd_dqd[12] = t391 * t507 - t384 * t516 - t386 * t511 - t394 * t504 - t395 * t503 - t396 * t502;
+  dqdd_dqd[13] = t427 * t507 + t432 * t502 - t420 * t516 - t422 * t511 - t430 * t504 - t431 * t503;
+  dqdd_dqd[14] = t438 * t507 + t439 * t503 + t440 * t502 - 2.0f * t504 - t435 * t511;
+  dqdd_dqd[15] = t451 * t504 + t458 * t503 + t459 * t502 - t446 * t516 - t448 * t511 - t456 * t507;
+  dqdd_dqd[16] = t465 * t504 + t467 * t507 + t469 * t503 + t470 * t502 - 0.1f * t511 - t338 * t516;
+  dqdd_dqd[17] = t476 * t507 + t477 * t503 + t478 * t502 - 0.05f * t516 - t474 * t511;
+  dqdd_dqd[18] = t391 * t508 - t384 * t517 - t386 * t512 - t394 * t507 - t395 * t506 - t396 * t505;
+  dqdd_dqd[19] = t427 * t508 + t432 * t505 - t420 * t517 - t422 * t512 - t430 * t507 - t431 * t506;
+  dqdd_dqd[20] = t438 * t508 + t439 * t506 + t440 * t505 - 2.0f * t507 - t435 * t512;
+  dqdd_dqd[21] = t451 * t507 + t458 * t506 + t459 * t505 - t446 * t517 - t448 * t512 - t456 * t508;
+  dqdd_dqd[22] = t465 * t507 + t467 * t508 + t469 * t506 + t470 * t505 - 0.1f * t512 - t338 * t517;
+  dqdd_dqd[23] = t476 * t508 + t477 * t506 + t478 * t505 - 0.05f * t517 - t474 * t512;
+  dqdd_dqd[24] = t391 * t512 - t384 * t518 - t386 * t513 - t394 * t511 - t395 * t510 - t396 * t509;
+  dqdd_dqd[25] = t427 * t512 + t432 * t509 - t420 * t518 - t422 * t513 - t430 * t511 - t431 * t510;
+  dqdd_dqd[26] = t438 * t512 + t439 * t510 + t440 * t509 - 2.0f * t511 - t435 * t513;
+  dqdd_dqd[27] = t451 * t511 + t458 * t510 + t459 * t509 - t446 * t518 - t448 * t513 - t456 * t512;
+  dqdd_dqd[28] = t465 * t511 + t467 * t512 + t469 * t510 + t470 * t509 - 0.1f * t513 - t338 * t518;
+  dqdd_dqd[29] = t476 * t512 + t477 * t510 + t478 * t509 - 0.05f * t518 - t474 * t513;
+  dqdd_dqd[30] = t391 * t517 - t191 * t384 - t386 * t518 - t394 * t516 - t395 * t515 - t396 * t514;
+  dqdd_dqd[31] = t427 * t517 + t432 * t514 - t191 * t420 - t422 * t518 - t430 * t516 - t431 * t515;
+  dqdd_dqd[32] = t438 * t517 + t439 * t515 + t440 * t514 - 2.0f * t516 - t435 * t518;
+  dqdd_dqd[33] = t451 * t516 + t458 * t515 + t459 * t514 - t191 * t446 - t448 * t518 - t456 * t517;
+  dqdd_dqd[34] = t465 * t516 + t467 * t517 + t469 * t515 + t470 * t514 - 0.1f * t518 - t191 * t338;
+  dqdd_dqd[35] = t476 * t517 + t477 * t515 + t478 * t514 - 0.05f * t191 - t474 * t518;
+  dqdd_dtau[0] = t499;
+  dqdd_dtau[1] = t500;
+  dqdd_dtau[2] = t502;
+  dqdd_dtau[3] = t505;
+  dqdd_dtau[4] = t509;
+  dqdd_dtau[5] = t514;
+  dqdd_dtau[6] = t500;
+  dqdd_dtau[7] = t501;
+  dqdd_dtau[8] = t503;
+  dqdd_dtau[9] = t506;
+  dqdd_dtau[10] = t510;
+  dqdd_dtau[11] = t515;
+  dqdd_dtau[12] = t502;
+  dqdd_dtau[13] = t503;
+  dqdd_dtau[14] = t504;
+  dqdd_dtau[15] = t507;
+  dqdd_dtau[16] = t511;
+  dqdd_dtau[17] = t516;
+  dqdd_dtau[18] = t505;
+  dqdd_dtau[19] = t506;
+  dqdd_dtau[20] = t507;
+  dqdd_dtau[21] = t508;
+  dqdd_dtau[22] = t512;
+  dqdd_dtau[23] = t517;
+  dqdd_dtau[24] = t509;
+  dqdd_dtau[25] = t510;
+  dqdd_dtau[26] = t511;
+  dqdd_dtau[27] = t512;
+  dqdd_dtau[28] = t513;
+  dqdd_dtau[29] = t518;
+  dqdd_dtau[30] = t514;
+  dqdd_dtau[31] = t515;
+  dqdd_dtau[32] = t516;
+  dqdd_dtau[33] = t517;
+  dqdd_dtau[34] = t518;
+  dqdd_dtau[35] = t191;
+  const float pivot1 = t151;
+  const float scale1 = t151;
+  const float pivot2 = t158;
+  const float scale2 = t147;
+  const float pivot3 = t169;
   const float scale3 = 6.47f;
-  const float pivot4 = t171;
-  const float scale4 = t124;
-  const float pivot5 = t177;
+  const float pivot4 = t178;
+  const float scale4 = t129;
+  const float pivot5 = t185;
   const float scale5 = 0.10268553f;
-  const float pivot6 = t181;
+  const float pivot6 = t190;
   const float scale6 = 3e-04f;
   if (!(pivot1 > 1e-06f * scale1 && pivot1 < HUGE_VALF)) return 1;
   if (!(pivot2 > 1e-06f * scale2 && pivot2 < HUGE_VALF)) return 2;

@@ -109,7 +109,7 @@ void stanford_coriolis_centrifugal_f(const float q[6], const float qd[6], float*
 /* g(q): the torques that hold the arm at rest, by the improved Newton-Euler */
 void stanford_gravity(const double q[6], double* DYNGEN_RESTRICT g /* [6] */) DYNGEN_NOEXCEPT;
 void stanford_gravity_f(const float q[6], float* DYNGEN_RESTRICT g /* [6] */) DYNGEN_NOEXCEPT;
-/* C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the improved Newton-Euler on dual numbers */
+/* C(q, qd), row-major, the Christoffel form (C qd = h, C + C^T = dD/dt): half the Jacobian of h in qd, by the analytical derivatives of the improved Newton-Euler in link frames (Carpentier & Mansard 2018) */
 void stanford_coriolis_matrix(const double q[6], const double qd[6], double* DYNGEN_RESTRICT C /* [36] */) DYNGEN_NOEXCEPT;
 void stanford_coriolis_matrix_f(const float q[6], const float qd[6], float* DYNGEN_RESTRICT C /* [36] */) DYNGEN_NOEXCEPT;
 /* qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3) */
@@ -117,7 +117,7 @@ int stanford_forward_dynamics(const double q[6], const double qd[6], const doubl
 int stanford_forward_dynamics_f(const float q[6], const float qd[6], const float tau[6], float* DYNGEN_RESTRICT qdd /* [6] */) DYNGEN_NOEXCEPT;
 size_t stanford_forward_dynamics_batch(size_t count, const double* q, const double* qd, const double* tau, double* DYNGEN_RESTRICT qdd, int* status) DYNGEN_NOEXCEPT;
 size_t stanford_forward_dynamics_batch_f(size_t count, const float* q, const float* qd, const float* tau, float* DYNGEN_RESTRICT qdd, int* status) DYNGEN_NOEXCEPT;
-/* d tau / dq and d tau / dqd, row-major, (i, j) = d tau_i / d x_j, friction included (viscous on the diagonal, Coulomb 0 away from qd = 0): the improved Newton-Euler on dual numbers */
+/* d tau / dq and d tau / dqd, row-major, (i, j) = d tau_i / d x_j, friction included (viscous on the diagonal, Coulomb 0 away from qd = 0): the analytical derivatives of the improved Newton-Euler in link frames (Carpentier & Mansard 2018) */
 void stanford_inverse_dynamics_derivatives(const double q[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT dtau_dq /* [36] */, double* DYNGEN_RESTRICT dtau_dqd /* [36] */) DYNGEN_NOEXCEPT;
 void stanford_inverse_dynamics_derivatives_f(const float q[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT dtau_dq /* [36] */, float* DYNGEN_RESTRICT dtau_dqd /* [36] */) DYNGEN_NOEXCEPT;
 void stanford_inverse_dynamics_derivatives_batch(size_t count, const double* q, const double* qd, const double* qdd, double* DYNGEN_RESTRICT dtau_dq, double* DYNGEN_RESTRICT dtau_dqd) DYNGEN_NOEXCEPT;

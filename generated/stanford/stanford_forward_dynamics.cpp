@@ -2,7 +2,7 @@
 // source       robots/stanford.toml  sha256 21dd47eedd6fed81b4864cfe284a9a7a6e0505a7349b9a09ef2d610cf4bd8b71
 // formulation  forward dynamics: runtime/include/dyngen/forward_dynamics.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          315 mul, 232 add, 6 div, 3 sin, 3 cos
+// ops          307 mul, 232 add, 6 div, 3 sin, 3 cos
 // regenerate   dyngen generate robots/stanford.toml
 #include "stanford_dynamics.h"
 
@@ -115,7 +115,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 }  // namespace
 
 // qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3)
-// ops: 315 mul, 232 add, 6 div, 3 sin, 3 cos
+// ops: 307 mul, 232 add, 6 div, 3 sin, 3 cos
 extern "C" int stanford_forward_dynamics(const double q[6], const double qd[6], const double tau[6], double* DYNGEN_RESTRICT qdd /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -182,8 +182,8 @@ extern "C" int stanford_forward_dynamics(const double q[6], const double qd[6], 
   const double t46 = 3e-04 * (qd[5] + t36);
   const double t47 = 3e-04 * t40;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t48 = 0.1024855356 * t39 + t34 * t45 + t34 * t46 - 0.215274 * (c4 * t19 - s4 * t18) - t36 * t44;
-  const double t49 = 0.1026855356 * t29 + 0.215274 * (c5 * t30 - s5 * t20) + t36 * t43 - 0.000106974 * t40 - t35 * t45 - t35 * t46;
+  const double t48 = (t45 + t46) * t34 + 0.1024855356 * t39 - 0.215274 * (c4 * t19 - s4 * t18) - t36 * t44;
+  const double t49 = 0.1026855356 * t29 + 0.215274 * (c5 * t30 - s5 * t20) + t36 * t43 - (t45 + t46) * t35 - 0.000106974 * t40;
   const double t50 = t35 * t44 + t47 - 0.000106974 * t29 - t34 * t43;
   // ---- link 4, backward, V.9-V.11 ----
   const double t51 = c5 * t41 + s5 * t42 - 0.022662 * (t24 * t25 - t5);
@@ -273,8 +273,8 @@ extern "C" int stanford_forward_dynamics(const double q[6], const double qd[6], 
   const double t128 = t101 * t71 - t108 * t111 - t116 * t119 - t122 * t125;
   const double t129 = t127 * t128;
   const double t130 = 3e-04 + t101 * t60 - t110 * t111 - t118 * t119 - t124 * t125 - t128 * t129;
-  const double t131 = ((2.839335 * t11 + 6.47 * t18 + c4 * t51 - s4 * t52) * q[2] + 0.1337 * t57 + 4.2860367802 * t4 + c4 * t55 + qd[1] * t15 + qd[1] * t22 + s4 * t53 + t13 * t2 - 2.839335 * t18 - t14 * t2) * s2 + (0.0026662223 * t5 + 0.1337 * t56 + qd[1] * t12 + qd[1] * t21 + t1 * t13 + t54 - t1 * t14) * c2 + tau[0] - 0.5 * qd[0];
-  const double t132 = 2.839335 * t19 + c4 * t53 + t1 * t15 + t1 * t22 + tau[1] - 0.5 * qd[1] - q[2] * t56 - s4 * t55 - t12 * t2 - t131 * t97 - t2 * t21;
+  const double t131 = ((2.839335 * t11 + 6.47 * t18 + c4 * t51 - s4 * t52) * q[2] + (t13 - t14) * t2 + (t15 + t22) * qd[1] + 0.1337 * t57 + 4.2860367802 * t4 + c4 * t55 + s4 * t53 - 2.839335 * t18) * s2 + ((t12 + t21) * qd[1] + (t13 - t14) * t1 + 0.0026662223 * t5 + 0.1337 * t56 + t54) * c2 + tau[0] - 0.5 * qd[0];
+  const double t132 = (t15 + t22) * t1 + 2.839335 * t19 + c4 * t53 + tau[1] - (t12 + t21) * t2 - 0.5 * qd[1] - q[2] * t56 - s4 * t55 - t131 * t97;
   const double t133 = tau[2] - 2.0 * qd[2] - t105 * t132 - t131 * t98 - t57;
   const double t134 = t54 + tau[3] - 0.1 * qd[3] - t107 * t132 - t115 * t133 - t131 * t99;
   const double t135 = tau[4] - 0.1 * qd[4] - t100 * t131 - t109 * t132 - t117 * t133 - t123 * t134 - t49;
@@ -311,7 +311,7 @@ extern "C" int stanford_forward_dynamics(const double q[6], const double qd[6], 
 }
 
 // qdd = D(q)^-1 (tau - tau(q, qd, 0)); returns 0, or the 1-based index of the first pivot of D that is not positive and finite (D singular); by the composite-rigid-body algorithm + LDL^T (Walker & Orin 1982, method 3)
-// ops: 315 mul, 232 add, 6 div, 3 sin, 3 cos
+// ops: 307 mul, 232 add, 6 div, 3 sin, 3 cos
 extern "C" int stanford_forward_dynamics_f(const float q[6], const float qd[6], const float tau[6], float* DYNGEN_RESTRICT qdd /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -375,8 +375,8 @@ extern "C" int stanford_forward_dynamics_f(const float q[6], const float qd[6], 
   const float t46 = 3e-04f * (qd[5] + t36);
   const float t47 = 3e-04f * t40;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t48 = 0.10248554f * t39 + t34 * t45 + t34 * t46 - 0.215274f * (c4 * t19 - s4 * t18) - t36 * t44;
-  const float t49 = 0.10268553f * t29 + 0.215274f * (c5 * t30 - s5 * t20) + t36 * t43 - 0.000106974f * t40 - t35 * t45 - t35 * t46;
+  const float t48 = (t45 + t46) * t34 + 0.10248554f * t39 - 0.215274f * (c4 * t19 - s4 * t18) - t36 * t44;
+  const float t49 = 0.10268553f * t29 + 0.215274f * (c5 * t30 - s5 * t20) + t36 * t43 - (t45 + t46) * t35 - 0.000106974f * t40;
   const float t50 = t35 * t44 + t47 - 0.000106974f * t29 - t34 * t43;
   // ---- link 4, backward, V.9-V.11 ----
   const float t51 = c5 * t41 + s5 * t42 - 0.022662f * (t24 * t25 - t5);
@@ -466,8 +466,8 @@ extern "C" int stanford_forward_dynamics_f(const float q[6], const float qd[6], 
   const float t128 = t101 * t71 - t108 * t111 - t116 * t119 - t122 * t125;
   const float t129 = t127 * t128;
   const float t130 = 3e-04f + t101 * t60 - t110 * t111 - t118 * t119 - t124 * t125 - t128 * t129;
-  const float t131 = ((2.839335f * t11 + 6.47f * t18 + c4 * t51 - s4 * t52) * q[2] + 0.1337f * t57 + 4.286037f * t4 + c4 * t55 + qd[1] * t15 + qd[1] * t22 + s4 * t53 + t13 * t2 - 2.839335f * t18 - t14 * t2) * s2 + (0.0026662224f * t5 + 0.1337f * t56 + qd[1] * t12 + qd[1] * t21 + t1 * t13 + t54 - t1 * t14) * c2 + tau[0] - 0.5f * qd[0];
-  const float t132 = 2.839335f * t19 + c4 * t53 + t1 * t15 + t1 * t22 + tau[1] - 0.5f * qd[1] - q[2] * t56 - s4 * t55 - t12 * t2 - t131 * t97 - t2 * t21;
+  const float t131 = ((2.839335f * t11 + 6.47f * t18 + c4 * t51 - s4 * t52) * q[2] + (t13 - t14) * t2 + (t15 + t22) * qd[1] + 0.1337f * t57 + 4.286037f * t4 + c4 * t55 + s4 * t53 - 2.839335f * t18) * s2 + ((t12 + t21) * qd[1] + (t13 - t14) * t1 + 0.0026662224f * t5 + 0.1337f * t56 + t54) * c2 + tau[0] - 0.5f * qd[0];
+  const float t132 = (t15 + t22) * t1 + 2.839335f * t19 + c4 * t53 + tau[1] - (t12 + t21) * t2 - 0.5f * qd[1] - q[2] * t56 - s4 * t55 - t131 * t97;
   const float t133 = tau[2] - 2.0f * qd[2] - t105 * t132 - t131 * t98 - t57;
   const float t134 = t54 + tau[3] - 0.1f * qd[3] - t107 * t132 - t115 * t133 - t131 * t99;
   const float t135 = tau[4] - 0.1f * qd[4] - t100 * t131 - t109 * t132 - t117 * t133 - t123 * t134 - t49;
@@ -595,8 +595,8 @@ extern "C" size_t stanford_forward_dynamics_batch(size_t count, const double* q,
       const double t46 = 3e-04 * (qd[5] + t36);
       const double t47 = 3e-04 * t40;
       // ---- link 5, backward, V.9-V.11 ----
-      const double t48 = 0.1024855356 * t39 + t34 * t45 + t34 * t46 - 0.215274 * (c4 * t19 - s4 * t18) - t36 * t44;
-      const double t49 = 0.1026855356 * t29 + 0.215274 * (c5 * t30 - s5 * t20) + t36 * t43 - 0.000106974 * t40 - t35 * t45 - t35 * t46;
+      const double t48 = (t45 + t46) * t34 + 0.1024855356 * t39 - 0.215274 * (c4 * t19 - s4 * t18) - t36 * t44;
+      const double t49 = 0.1026855356 * t29 + 0.215274 * (c5 * t30 - s5 * t20) + t36 * t43 - (t45 + t46) * t35 - 0.000106974 * t40;
       const double t50 = t35 * t44 + t47 - 0.000106974 * t29 - t34 * t43;
       // ---- link 4, backward, V.9-V.11 ----
       const double t51 = c5 * t41 + s5 * t42 - 0.022662 * (t24 * t25 - t5);
@@ -686,8 +686,8 @@ extern "C" size_t stanford_forward_dynamics_batch(size_t count, const double* q,
       const double t128 = t101 * t71 - t108 * t111 - t116 * t119 - t122 * t125;
       const double t129 = t127 * t128;
       const double t130 = 3e-04 + t101 * t60 - t110 * t111 - t118 * t119 - t124 * t125 - t128 * t129;
-      const double t131 = ((2.839335 * t11 + 6.47 * t18 + c4 * t51 - s4 * t52) * q[2] + 0.1337 * t57 + 4.2860367802 * t4 + c4 * t55 + qd[1] * t15 + qd[1] * t22 + s4 * t53 + t13 * t2 - 2.839335 * t18 - t14 * t2) * s2 + (0.0026662223 * t5 + 0.1337 * t56 + qd[1] * t12 + qd[1] * t21 + t1 * t13 + t54 - t1 * t14) * c2 + tau[0] - 0.5 * qd[0];
-      const double t132 = 2.839335 * t19 + c4 * t53 + t1 * t15 + t1 * t22 + tau[1] - 0.5 * qd[1] - q[2] * t56 - s4 * t55 - t12 * t2 - t131 * t97 - t2 * t21;
+      const double t131 = ((2.839335 * t11 + 6.47 * t18 + c4 * t51 - s4 * t52) * q[2] + (t13 - t14) * t2 + (t15 + t22) * qd[1] + 0.1337 * t57 + 4.2860367802 * t4 + c4 * t55 + s4 * t53 - 2.839335 * t18) * s2 + ((t12 + t21) * qd[1] + (t13 - t14) * t1 + 0.0026662223 * t5 + 0.1337 * t56 + t54) * c2 + tau[0] - 0.5 * qd[0];
+      const double t132 = (t15 + t22) * t1 + 2.839335 * t19 + c4 * t53 + tau[1] - (t12 + t21) * t2 - 0.5 * qd[1] - q[2] * t56 - s4 * t55 - t131 * t97;
       const double t133 = tau[2] - 2.0 * qd[2] - t105 * t132 - t131 * t98 - t57;
       const double t134 = t54 + tau[3] - 0.1 * qd[3] - t107 * t132 - t115 * t133 - t131 * t99;
       const double t135 = tau[4] - 0.1 * qd[4] - t100 * t131 - t109 * t132 - t117 * t133 - t123 * t134 - t49;
@@ -834,8 +834,8 @@ extern "C" size_t stanford_forward_dynamics_batch_f(size_t count, const float* q
       const float t46 = 3e-04f * (qd[5] + t36);
       const float t47 = 3e-04f * t40;
       // ---- link 5, backward, V.9-V.11 ----
-      const float t48 = 0.10248554f * t39 + t34 * t45 + t34 * t46 - 0.215274f * (c4 * t19 - s4 * t18) - t36 * t44;
-      const float t49 = 0.10268553f * t29 + 0.215274f * (c5 * t30 - s5 * t20) + t36 * t43 - 0.000106974f * t40 - t35 * t45 - t35 * t46;
+      const float t48 = (t45 + t46) * t34 + 0.10248554f * t39 - 0.215274f * (c4 * t19 - s4 * t18) - t36 * t44;
+      const float t49 = 0.10268553f * t29 + 0.215274f * (c5 * t30 - s5 * t20) + t36 * t43 - (t45 + t46) * t35 - 0.000106974f * t40;
       const float t50 = t35 * t44 + t47 - 0.000106974f * t29 - t34 * t43;
       // ---- link 4, backward, V.9-V.11 ----
       const float t51 = c5 * t41 + s5 * t42 - 0.022662f * (t24 * t25 - t5);
@@ -925,8 +925,8 @@ extern "C" size_t stanford_forward_dynamics_batch_f(size_t count, const float* q
       const float t128 = t101 * t71 - t108 * t111 - t116 * t119 - t122 * t125;
       const float t129 = t127 * t128;
       const float t130 = 3e-04f + t101 * t60 - t110 * t111 - t118 * t119 - t124 * t125 - t128 * t129;
-      const float t131 = ((2.839335f * t11 + 6.47f * t18 + c4 * t51 - s4 * t52) * q[2] + 0.1337f * t57 + 4.286037f * t4 + c4 * t55 + qd[1] * t15 + qd[1] * t22 + s4 * t53 + t13 * t2 - 2.839335f * t18 - t14 * t2) * s2 + (0.0026662224f * t5 + 0.1337f * t56 + qd[1] * t12 + qd[1] * t21 + t1 * t13 + t54 - t1 * t14) * c2 + tau[0] - 0.5f * qd[0];
-      const float t132 = 2.839335f * t19 + c4 * t53 + t1 * t15 + t1 * t22 + tau[1] - 0.5f * qd[1] - q[2] * t56 - s4 * t55 - t12 * t2 - t131 * t97 - t2 * t21;
+      const float t131 = ((2.839335f * t11 + 6.47f * t18 + c4 * t51 - s4 * t52) * q[2] + (t13 - t14) * t2 + (t15 + t22) * qd[1] + 0.1337f * t57 + 4.286037f * t4 + c4 * t55 + s4 * t53 - 2.839335f * t18) * s2 + ((t12 + t21) * qd[1] + (t13 - t14) * t1 + 0.0026662224f * t5 + 0.1337f * t56 + t54) * c2 + tau[0] - 0.5f * qd[0];
+      const float t132 = (t15 + t22) * t1 + 2.839335f * t19 + c4 * t53 + tau[1] - (t12 + t21) * t2 - 0.5f * qd[1] - q[2] * t56 - s4 * t55 - t131 * t97;
       const float t133 = tau[2] - 2.0f * qd[2] - t105 * t132 - t131 * t98 - t57;
       const float t134 = t54 + tau[3] - 0.1f * qd[3] - t107 * t132 - t115 * t133 - t131 * t99;
       const float t135 = tau[4] - 0.1f * qd[4] - t100 * t131 - t109 * t132 - t117 * t133 - t123 * t134 - t49;

@@ -2,7 +2,7 @@
 // source       robots/stanford.toml  sha256 21dd47eedd6fed81b4864cfe284a9a7a6e0505a7349b9a09ef2d610cf4bd8b71
 // formulation  improved Newton-Euler, link frames (paper section V): runtime/include/dyngen/improved_newton_euler.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          160 mul, 121 add, 0 div, 3 sin, 3 cos
+// ops          152 mul, 121 add, 0 div, 3 sin, 3 cos
 // regenerate   dyngen generate robots/stanford.toml
 #include "stanford_dynamics.h"
 
@@ -115,7 +115,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 }  // namespace
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 160 mul, 121 add, 0 div, 3 sin, 3 cos
+// ops: 152 mul, 121 add, 0 div, 3 sin, 3 cos
 extern "C" void stanford_improved_newton_euler_tau(const double q[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -184,8 +184,8 @@ extern "C" void stanford_improved_newton_euler_tau(const double q[6], const doub
   const double t48 = 3e-04 * (qd[5] + t37);
   const double t49 = 3e-04 * (qdd[5] + t42);
   // ---- link 5, backward, V.9-V.11 ----
-  const double t50 = 0.1024855356 * t41 + t35 * t47 + t35 * t48 - 0.215274 * (c4 * t19 - s4 * t18) - t37 * t46;
-  const double t51 = 0.1026855356 * t40 + 0.215274 * (c5 * t31 - s5 * t20) + t37 * t45 - 0.000106974 * t42 - t36 * t47 - t36 * t48;
+  const double t50 = (t47 + t48) * t35 + 0.1024855356 * t41 - 0.215274 * (c4 * t19 - s4 * t18) - t37 * t46;
+  const double t51 = 0.1026855356 * t40 + 0.215274 * (c5 * t31 - s5 * t20) + t37 * t45 - (t47 + t48) * t36 - 0.000106974 * t42;
   const double t52 = t36 * t46 + t49 - 0.000106974 * t40 - t35 * t45;
   // ---- link 4, backward, V.9-V.11 ----
   const double t53 = c5 * t43 + s5 * t44 - 0.022662 * (t24 * t25 - t28);
@@ -196,8 +196,8 @@ extern "C" void stanford_improved_newton_euler_tau(const double q[6], const doub
   // ---- link 3, backward, V.9-V.11 ----
   const double t58 = 6.47 * t19 + c4 * t54 + s4 * t53 - 2.839335 * t10;
   const double t59 = 6.47 * t20 + c5 * t44 - 0.022662 * (t23 * t25 + t29) - 2.839335 * t17 - s5 * t43;
-  tau[0] = 0.4889328644 * qdd[0] + 0.5 * qd[0] - ((2.839335 * t11 + 6.47 * t18 + c4 * t53 - s4 * t54) * q[2] + 0.1337 * t59 + 4.2860367802 * t4 + c4 * t57 + qd[1] * t15 + qd[1] * t22 + s4 * t55 + t13 * t2 - 2.839335 * t18 - t14 * t2) * s2 - (0.0026662223 * t5 + 0.1337 * t58 + qd[1] * t12 + qd[1] * t21 + t1 * t13 + t56 - t1 * t14) * c2;
-  tau[1] = 0.5 * qd[1] + 4.3047030025 * qdd[1] + q[2] * t58 + s4 * t57 + t12 * t2 + t2 * t21 - 2.839335 * t19 - c4 * t55 - t1 * t15 - t1 * t22;
+  tau[0] = 0.4889328644 * qdd[0] + 0.5 * qd[0] - ((2.839335 * t11 + 6.47 * t18 + c4 * t53 - s4 * t54) * q[2] + (t13 - t14) * t2 + (t15 + t22) * qd[1] + 0.1337 * t59 + 4.2860367802 * t4 + c4 * t57 + s4 * t55 - 2.839335 * t18) * s2 - ((t12 + t21) * qd[1] + (t13 - t14) * t1 + 0.0026662223 * t5 + 0.1337 * t58 + t56) * c2;
+  tau[1] = (t12 + t21) * t2 + 0.5 * qd[1] + 4.3047030025 * qdd[1] + q[2] * t58 + s4 * t57 - (t15 + t22) * t1 - 2.839335 * t19 - c4 * t55;
   tau[2] = 2.0 * qd[2] + t59;
   tau[3] = 0.1 * qd[3] - t56;
   tau[4] = 0.1 * qd[4] + t51;
@@ -205,7 +205,7 @@ extern "C" void stanford_improved_newton_euler_tau(const double q[6], const doub
 }
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 160 mul, 121 add, 0 div, 3 sin, 3 cos
+// ops: 152 mul, 121 add, 0 div, 3 sin, 3 cos
 extern "C" void stanford_improved_newton_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -271,8 +271,8 @@ extern "C" void stanford_improved_newton_euler_tau_f(const float q[6], const flo
   const float t48 = 3e-04f * (qd[5] + t37);
   const float t49 = 3e-04f * (qdd[5] + t42);
   // ---- link 5, backward, V.9-V.11 ----
-  const float t50 = 0.10248554f * t41 + t35 * t47 + t35 * t48 - 0.215274f * (c4 * t19 - s4 * t18) - t37 * t46;
-  const float t51 = 0.10268553f * t40 + 0.215274f * (c5 * t31 - s5 * t20) + t37 * t45 - 0.000106974f * t42 - t36 * t47 - t36 * t48;
+  const float t50 = (t47 + t48) * t35 + 0.10248554f * t41 - 0.215274f * (c4 * t19 - s4 * t18) - t37 * t46;
+  const float t51 = 0.10268553f * t40 + 0.215274f * (c5 * t31 - s5 * t20) + t37 * t45 - (t47 + t48) * t36 - 0.000106974f * t42;
   const float t52 = t36 * t46 + t49 - 0.000106974f * t40 - t35 * t45;
   // ---- link 4, backward, V.9-V.11 ----
   const float t53 = c5 * t43 + s5 * t44 - 0.022662f * (t24 * t25 - t28);
@@ -283,8 +283,8 @@ extern "C" void stanford_improved_newton_euler_tau_f(const float q[6], const flo
   // ---- link 3, backward, V.9-V.11 ----
   const float t58 = 6.47f * t19 + c4 * t54 + s4 * t53 - 2.839335f * t10;
   const float t59 = 6.47f * t20 + c5 * t44 - 0.022662f * (t23 * t25 + t29) - 2.839335f * t17 - s5 * t43;
-  tau[0] = 0.48893288f * qdd[0] + 0.5f * qd[0] - ((2.839335f * t11 + 6.47f * t18 + c4 * t53 - s4 * t54) * q[2] + 0.1337f * t59 + 4.286037f * t4 + c4 * t57 + qd[1] * t15 + qd[1] * t22 + s4 * t55 + t13 * t2 - 2.839335f * t18 - t14 * t2) * s2 - (0.0026662224f * t5 + 0.1337f * t58 + qd[1] * t12 + qd[1] * t21 + t1 * t13 + t56 - t1 * t14) * c2;
-  tau[1] = 0.5f * qd[1] + 4.304703f * qdd[1] + q[2] * t58 + s4 * t57 + t12 * t2 + t2 * t21 - 2.839335f * t19 - c4 * t55 - t1 * t15 - t1 * t22;
+  tau[0] = 0.48893288f * qdd[0] + 0.5f * qd[0] - ((2.839335f * t11 + 6.47f * t18 + c4 * t53 - s4 * t54) * q[2] + (t13 - t14) * t2 + (t15 + t22) * qd[1] + 0.1337f * t59 + 4.286037f * t4 + c4 * t57 + s4 * t55 - 2.839335f * t18) * s2 - ((t12 + t21) * qd[1] + (t13 - t14) * t1 + 0.0026662224f * t5 + 0.1337f * t58 + t56) * c2;
+  tau[1] = (t12 + t21) * t2 + 0.5f * qd[1] + 4.304703f * qdd[1] + q[2] * t58 + s4 * t57 - (t15 + t22) * t1 - 2.839335f * t19 - c4 * t55;
   tau[2] = 2.0f * qd[2] + t59;
   tau[3] = 0.1f * qd[3] - t56;
   tau[4] = 0.1f * qd[4] + t51;
@@ -292,7 +292,7 @@ extern "C" void stanford_improved_newton_euler_tau_f(const float q[6], const flo
 }
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 160 mul, 121 add, 0 div, 0 sin, 0 cos
+// ops: 152 mul, 121 add, 0 div, 0 sin, 0 cos
 extern "C" void stanford_improved_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)s;
   (void)c;
@@ -359,8 +359,8 @@ extern "C" void stanford_improved_newton_euler_tau_sc(const double s[6], const d
   const double t48 = 3e-04 * (qd[5] + t37);
   const double t49 = 3e-04 * (qdd[5] + t42);
   // ---- link 5, backward, V.9-V.11 ----
-  const double t50 = 0.1024855356 * t41 + t35 * t47 + t35 * t48 - 0.215274 * (c4 * t19 - s4 * t18) - t37 * t46;
-  const double t51 = 0.1026855356 * t40 + 0.215274 * (c5 * t31 - s5 * t20) + t37 * t45 - 0.000106974 * t42 - t36 * t47 - t36 * t48;
+  const double t50 = (t47 + t48) * t35 + 0.1024855356 * t41 - 0.215274 * (c4 * t19 - s4 * t18) - t37 * t46;
+  const double t51 = 0.1026855356 * t40 + 0.215274 * (c5 * t31 - s5 * t20) + t37 * t45 - (t47 + t48) * t36 - 0.000106974 * t42;
   const double t52 = t36 * t46 + t49 - 0.000106974 * t40 - t35 * t45;
   // ---- link 4, backward, V.9-V.11 ----
   const double t53 = c5 * t43 + s5 * t44 - 0.022662 * (t24 * t25 - t28);
@@ -371,8 +371,8 @@ extern "C" void stanford_improved_newton_euler_tau_sc(const double s[6], const d
   // ---- link 3, backward, V.9-V.11 ----
   const double t58 = 6.47 * t19 + c4 * t54 + s4 * t53 - 2.839335 * t10;
   const double t59 = 6.47 * t20 + c5 * t44 - 0.022662 * (t23 * t25 + t29) - 2.839335 * t17 - s5 * t43;
-  tau[0] = 0.4889328644 * qdd[0] + 0.5 * qd[0] - ((2.839335 * t11 + 6.47 * t18 + c4 * t53 - s4 * t54) * s[2] + 0.1337 * t59 + 4.2860367802 * t4 + c4 * t57 + qd[1] * t15 + qd[1] * t22 + s4 * t55 + t13 * t2 - 2.839335 * t18 - t14 * t2) * s2 - (0.0026662223 * t5 + 0.1337 * t58 + qd[1] * t12 + qd[1] * t21 + t1 * t13 + t56 - t1 * t14) * c2;
-  tau[1] = 0.5 * qd[1] + 4.3047030025 * qdd[1] + s4 * t57 + s[2] * t58 + t12 * t2 + t2 * t21 - 2.839335 * t19 - c4 * t55 - t1 * t15 - t1 * t22;
+  tau[0] = 0.4889328644 * qdd[0] + 0.5 * qd[0] - ((2.839335 * t11 + 6.47 * t18 + c4 * t53 - s4 * t54) * s[2] + (t13 - t14) * t2 + (t15 + t22) * qd[1] + 0.1337 * t59 + 4.2860367802 * t4 + c4 * t57 + s4 * t55 - 2.839335 * t18) * s2 - ((t12 + t21) * qd[1] + (t13 - t14) * t1 + 0.0026662223 * t5 + 0.1337 * t58 + t56) * c2;
+  tau[1] = (t12 + t21) * t2 + 0.5 * qd[1] + 4.3047030025 * qdd[1] + s4 * t57 + s[2] * t58 - (t15 + t22) * t1 - 2.839335 * t19 - c4 * t55;
   tau[2] = 2.0 * qd[2] + t59;
   tau[3] = 0.1 * qd[3] - t56;
   tau[4] = 0.1 * qd[4] + t51;
@@ -380,7 +380,7 @@ extern "C" void stanford_improved_newton_euler_tau_sc(const double s[6], const d
 }
 
 // tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included)
-// ops: 160 mul, 121 add, 0 div, 0 sin, 0 cos
+// ops: 152 mul, 121 add, 0 div, 0 sin, 0 cos
 extern "C" void stanford_improved_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)s;
   (void)c;
@@ -447,8 +447,8 @@ extern "C" void stanford_improved_newton_euler_tau_sc_f(const float s[6], const 
   const float t48 = 3e-04f * (qd[5] + t37);
   const float t49 = 3e-04f * (qdd[5] + t42);
   // ---- link 5, backward, V.9-V.11 ----
-  const float t50 = 0.10248554f * t41 + t35 * t47 + t35 * t48 - 0.215274f * (c4 * t19 - s4 * t18) - t37 * t46;
-  const float t51 = 0.10268553f * t40 + 0.215274f * (c5 * t31 - s5 * t20) + t37 * t45 - 0.000106974f * t42 - t36 * t47 - t36 * t48;
+  const float t50 = (t47 + t48) * t35 + 0.10248554f * t41 - 0.215274f * (c4 * t19 - s4 * t18) - t37 * t46;
+  const float t51 = 0.10268553f * t40 + 0.215274f * (c5 * t31 - s5 * t20) + t37 * t45 - (t47 + t48) * t36 - 0.000106974f * t42;
   const float t52 = t36 * t46 + t49 - 0.000106974f * t40 - t35 * t45;
   // ---- link 4, backward, V.9-V.11 ----
   const float t53 = c5 * t43 + s5 * t44 - 0.022662f * (t24 * t25 - t28);
@@ -459,8 +459,8 @@ extern "C" void stanford_improved_newton_euler_tau_sc_f(const float s[6], const 
   // ---- link 3, backward, V.9-V.11 ----
   const float t58 = 6.47f * t19 + c4 * t54 + s4 * t53 - 2.839335f * t10;
   const float t59 = 6.47f * t20 + c5 * t44 - 0.022662f * (t23 * t25 + t29) - 2.839335f * t17 - s5 * t43;
-  tau[0] = 0.48893288f * qdd[0] + 0.5f * qd[0] - ((2.839335f * t11 + 6.47f * t18 + c4 * t53 - s4 * t54) * s[2] + 0.1337f * t59 + 4.286037f * t4 + c4 * t57 + qd[1] * t15 + qd[1] * t22 + s4 * t55 + t13 * t2 - 2.839335f * t18 - t14 * t2) * s2 - (0.0026662224f * t5 + 0.1337f * t58 + qd[1] * t12 + qd[1] * t21 + t1 * t13 + t56 - t1 * t14) * c2;
-  tau[1] = 0.5f * qd[1] + 4.304703f * qdd[1] + s4 * t57 + s[2] * t58 + t12 * t2 + t2 * t21 - 2.839335f * t19 - c4 * t55 - t1 * t15 - t1 * t22;
+  tau[0] = 0.48893288f * qdd[0] + 0.5f * qd[0] - ((2.839335f * t11 + 6.47f * t18 + c4 * t53 - s4 * t54) * s[2] + (t13 - t14) * t2 + (t15 + t22) * qd[1] + 0.1337f * t59 + 4.286037f * t4 + c4 * t57 + s4 * t55 - 2.839335f * t18) * s2 - ((t12 + t21) * qd[1] + (t13 - t14) * t1 + 0.0026662224f * t5 + 0.1337f * t58 + t56) * c2;
+  tau[1] = (t12 + t21) * t2 + 0.5f * qd[1] + 4.304703f * qdd[1] + s4 * t57 + s[2] * t58 - (t15 + t22) * t1 - 2.839335f * t19 - c4 * t55;
   tau[2] = 2.0f * qd[2] + t59;
   tau[3] = 0.1f * qd[3] - t56;
   tau[4] = 0.1f * qd[4] + t51;
@@ -559,8 +559,8 @@ extern "C" void stanford_improved_newton_euler_tau_batch(size_t count, const dou
       const double t48 = 3e-04 * (qd[5] + t37);
       const double t49 = 3e-04 * (qdd[5] + t42);
       // ---- link 5, backward, V.9-V.11 ----
-      const double t50 = 0.1024855356 * t41 + t35 * t47 + t35 * t48 - 0.215274 * (c4 * t19 - s4 * t18) - t37 * t46;
-      const double t51 = 0.1026855356 * t40 + 0.215274 * (c5 * t31 - s5 * t20) + t37 * t45 - 0.000106974 * t42 - t36 * t47 - t36 * t48;
+      const double t50 = (t47 + t48) * t35 + 0.1024855356 * t41 - 0.215274 * (c4 * t19 - s4 * t18) - t37 * t46;
+      const double t51 = 0.1026855356 * t40 + 0.215274 * (c5 * t31 - s5 * t20) + t37 * t45 - (t47 + t48) * t36 - 0.000106974 * t42;
       const double t52 = t36 * t46 + t49 - 0.000106974 * t40 - t35 * t45;
       // ---- link 4, backward, V.9-V.11 ----
       const double t53 = c5 * t43 + s5 * t44 - 0.022662 * (t24 * t25 - t28);
@@ -571,8 +571,8 @@ extern "C" void stanford_improved_newton_euler_tau_batch(size_t count, const dou
       // ---- link 3, backward, V.9-V.11 ----
       const double t58 = 6.47 * t19 + c4 * t54 + s4 * t53 - 2.839335 * t10;
       const double t59 = 6.47 * t20 + c5 * t44 - 0.022662 * (t23 * t25 + t29) - 2.839335 * t17 - s5 * t43;
-      tau[0] = 0.4889328644 * qdd[0] + 0.5 * qd[0] - ((2.839335 * t11 + 6.47 * t18 + c4 * t53 - s4 * t54) * q[2] + 0.1337 * t59 + 4.2860367802 * t4 + c4 * t57 + qd[1] * t15 + qd[1] * t22 + s4 * t55 + t13 * t2 - 2.839335 * t18 - t14 * t2) * s2 - (0.0026662223 * t5 + 0.1337 * t58 + qd[1] * t12 + qd[1] * t21 + t1 * t13 + t56 - t1 * t14) * c2;
-      tau[1] = 0.5 * qd[1] + 4.3047030025 * qdd[1] + q[2] * t58 + s4 * t57 + t12 * t2 + t2 * t21 - 2.839335 * t19 - c4 * t55 - t1 * t15 - t1 * t22;
+      tau[0] = 0.4889328644 * qdd[0] + 0.5 * qd[0] - ((2.839335 * t11 + 6.47 * t18 + c4 * t53 - s4 * t54) * q[2] + (t13 - t14) * t2 + (t15 + t22) * qd[1] + 0.1337 * t59 + 4.2860367802 * t4 + c4 * t57 + s4 * t55 - 2.839335 * t18) * s2 - ((t12 + t21) * qd[1] + (t13 - t14) * t1 + 0.0026662223 * t5 + 0.1337 * t58 + t56) * c2;
+      tau[1] = (t12 + t21) * t2 + 0.5 * qd[1] + 4.3047030025 * qdd[1] + q[2] * t58 + s4 * t57 - (t15 + t22) * t1 - 2.839335 * t19 - c4 * t55;
       tau[2] = 2.0 * qd[2] + t59;
       tau[3] = 0.1 * qd[3] - t56;
       tau[4] = 0.1 * qd[4] + t51;
@@ -685,8 +685,8 @@ extern "C" void stanford_improved_newton_euler_tau_batch_f(size_t count, const f
       const float t48 = 3e-04f * (qd[5] + t37);
       const float t49 = 3e-04f * (qdd[5] + t42);
       // ---- link 5, backward, V.9-V.11 ----
-      const float t50 = 0.10248554f * t41 + t35 * t47 + t35 * t48 - 0.215274f * (c4 * t19 - s4 * t18) - t37 * t46;
-      const float t51 = 0.10268553f * t40 + 0.215274f * (c5 * t31 - s5 * t20) + t37 * t45 - 0.000106974f * t42 - t36 * t47 - t36 * t48;
+      const float t50 = (t47 + t48) * t35 + 0.10248554f * t41 - 0.215274f * (c4 * t19 - s4 * t18) - t37 * t46;
+      const float t51 = 0.10268553f * t40 + 0.215274f * (c5 * t31 - s5 * t20) + t37 * t45 - (t47 + t48) * t36 - 0.000106974f * t42;
       const float t52 = t36 * t46 + t49 - 0.000106974f * t40 - t35 * t45;
       // ---- link 4, backward, V.9-V.11 ----
       const float t53 = c5 * t43 + s5 * t44 - 0.022662f * (t24 * t25 - t28);
@@ -697,8 +697,8 @@ extern "C" void stanford_improved_newton_euler_tau_batch_f(size_t count, const f
       // ---- link 3, backward, V.9-V.11 ----
       const float t58 = 6.47f * t19 + c4 * t54 + s4 * t53 - 2.839335f * t10;
       const float t59 = 6.47f * t20 + c5 * t44 - 0.022662f * (t23 * t25 + t29) - 2.839335f * t17 - s5 * t43;
-      tau[0] = 0.48893288f * qdd[0] + 0.5f * qd[0] - ((2.839335f * t11 + 6.47f * t18 + c4 * t53 - s4 * t54) * q[2] + 0.1337f * t59 + 4.286037f * t4 + c4 * t57 + qd[1] * t15 + qd[1] * t22 + s4 * t55 + t13 * t2 - 2.839335f * t18 - t14 * t2) * s2 - (0.0026662224f * t5 + 0.1337f * t58 + qd[1] * t12 + qd[1] * t21 + t1 * t13 + t56 - t1 * t14) * c2;
-      tau[1] = 0.5f * qd[1] + 4.304703f * qdd[1] + q[2] * t58 + s4 * t57 + t12 * t2 + t2 * t21 - 2.839335f * t19 - c4 * t55 - t1 * t15 - t1 * t22;
+      tau[0] = 0.48893288f * qdd[0] + 0.5f * qd[0] - ((2.839335f * t11 + 6.47f * t18 + c4 * t53 - s4 * t54) * q[2] + (t13 - t14) * t2 + (t15 + t22) * qd[1] + 0.1337f * t59 + 4.286037f * t4 + c4 * t57 + s4 * t55 - 2.839335f * t18) * s2 - ((t12 + t21) * qd[1] + (t13 - t14) * t1 + 0.0026662224f * t5 + 0.1337f * t58 + t56) * c2;
+      tau[1] = (t12 + t21) * t2 + 0.5f * qd[1] + 4.304703f * qdd[1] + q[2] * t58 + s4 * t57 - (t15 + t22) * t1 - 2.839335f * t19 - c4 * t55;
       tau[2] = 2.0f * qd[2] + t59;
       tau[3] = 0.1f * qd[3] - t56;
       tau[4] = 0.1f * qd[4] + t51;

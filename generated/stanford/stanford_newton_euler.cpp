@@ -2,7 +2,7 @@
 // source       robots/stanford.toml  sha256 21dd47eedd6fed81b4864cfe284a9a7a6e0505a7349b9a09ef2d610cf4bd8b71
 // formulation  Newton-Euler in base coordinates (paper section IV): runtime/include/dyngen/newton_euler.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          506 mul, 347 add, 0 div, 4 sin, 4 cos
+// ops          473 mul, 347 add, 0 div, 4 sin, 4 cos
 // regenerate   dyngen generate robots/stanford.toml
 #include "stanford_dynamics.h"
 
@@ -115,7 +115,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 }  // namespace
 
 // tau = inverse dynamics by newton_euler (friction and rotor inertia included)
-// ops: 506 mul, 347 add, 0 div, 4 sin, 4 cos
+// ops: 473 mul, 347 add, 0 div, 4 sin, 4 cos
 extern "C" void stanford_newton_euler_tau(const double q[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -197,9 +197,9 @@ extern "C" void stanford_newton_euler_tau(const double q[6], const double qd[6],
   const double t62 = t28 * t39 - t29 * t38;
   const double t63 = qd[0] * t38 - t28 * t40;
   const double t64 = t29 * t40 - qd[0] * t39;
-  const double t65 = qdd[2] * t3 + t29 * t32 + t29 * t62 + t31 * t40 - 2.0 * (qd[0] * t60 - t29 * t61) - qd[0] * t33 - qd[0] * t63 - qdd[0] * t39 - qdd[0] * t6;
-  const double t66 = 2.0 * (qd[0] * t59 - t28 * t61) + qd[0] * t64 + qdd[0] * t38 + qdd[0] * t5 + qdd[2] * t4 - qd[0] * t34 - t28 * t32 - t28 * t62 - t30 * t40;
-  const double t67 = 2.0 * (t28 * t60 - t29 * t59) + 9.80665 + c2 * qdd[2] + t28 * t33 + t28 * t63 + t29 * t34 + t30 * t39 + t30 * t6 - t29 * t64 - t31 * t38 - t31 * t5;
+  const double t65 = (2.0 * t61 + t32 + t62) * t29 + qdd[2] * t3 + t31 * t40 - (2.0 * t60 + t33 + t63) * qd[0] - (t39 + t6) * qdd[0];
+  const double t66 = (2.0 * t59 + t64 - t34) * qd[0] + (t38 + t5) * qdd[0] + qdd[2] * t4 - (2.0 * t61 + t32 + t62) * t28 - t30 * t40;
+  const double t67 = (2.0 * t60 + t33 + t63) * t28 + (t39 + t6) * t30 + 9.80665 + c2 * qdd[2] - (2.0 * t59 + t64 - t34) * t29 - (t38 + t5) * t31;
   const double t68 = t28 * t42 - t29 * t41;
   const double t69 = qd[0] * t41 - t28 * t43;
   const double t70 = t29 * t43 - qd[0] * t42;
@@ -332,8 +332,8 @@ extern "C" void stanford_newton_euler_tau(const double q[6], const double qd[6],
   const double t191 = 6.47 * t65 + t105 * t110 + t108 * t82 + t124 * t150 + t147 * t152 + t29 * t68 + t31 * t43 - qd[0] * t69 - qdd[0] * t42 - t106 * t111 - t109 * t81 - t123 * t151 - t148 * t153;
   const double t192 = 6.47 * t66 + qd[0] * t70 + qdd[0] * t41 + t106 * t112 + t109 * t80 + t122 * t151 + t148 * t154 - t104 * t110 - t107 * t82 - t124 * t149 - t146 * t152 - t28 * t68 - t30 * t43;
   const double t193 = 6.47 * t67 + t104 * t111 + t107 * t81 + t123 * t149 + t146 * t153 + t28 * t69 + t30 * t42 - t105 * t112 - t108 * t80 - t122 * t150 - t147 * t154 - t29 * t70 - t31 * t41;
-  tau[0] = 0.4889328644 * qdd[0] + 0.5 * qd[0] + qdd[0] * t27 + qdd[0] * t58 + t190 + t192 * t38 + t192 * t5 + t20 * t30 + t24 * t31 + t28 * t36 + t28 * t72 + t30 * t52 + t31 * t55 + t41 * t66 - t191 * t39 - t191 * t6 - t29 * t35 - t29 * t71 - t42 * t65;
-  tau[1] = (qd[0] * t35 + qd[0] * t71 + qdd[0] * t26 + qdd[0] * t57 + t18 * t30 + t189 + t191 * t40 + t22 * t31 + t30 * t51 + t31 * t54 + t43 * t65 - t193 * t38 - t193 * t5 - t28 * t37 - t28 * t73 - t41 * t67) * c1 + (qd[0] * t36 + qd[0] * t72 + t192 * t40 + t43 * t66 - qdd[0] * t25 - qdd[0] * t56 - t17 * t30 - t188 - t193 * t39 - t193 * t6 - t21 * t31 - t29 * t37 - t29 * t73 - t30 * t50 - t31 * t53 - t42 * t67) * s1 + 0.5 * qd[1];
+  tau[0] = (0.4889328644 + t27 + t58) * qdd[0] + (t20 + t52) * t30 + (t24 + t55) * t31 + (t36 + t72) * t28 + (t38 + t5) * t192 + 0.5 * qd[0] + t190 + t41 * t66 - (t35 + t71) * t29 - (t39 + t6) * t191 - t42 * t65;
+  tau[1] = ((t18 + t51) * t30 + (t22 + t54) * t31 + (t26 + t57) * qdd[0] + (t35 + t71) * qd[0] + t189 + t191 * t40 + t43 * t65 - (t37 + t73) * t28 - (t38 + t5) * t193 - t41 * t67) * c1 + 0.5 * qd[1] - ((t17 + t50) * t30 + (t21 + t53) * t31 + (t25 + t56) * qdd[0] + (t37 + t73) * t29 + (t39 + t6) * t193 + t188 + t42 * t67 - (t36 + t72) * qd[0] - t192 * t40 - t43 * t66) * s1;
   tau[2] = 2.0 * qd[2] + c2 * t193 + t191 * t3 + t192 * t4;
   tau[3] = 0.1 * qd[3] + c2 * t190 + t188 * t3 + t189 * t4;
   tau[4] = 0.1 * qd[4] + t185 * t77 + t186 * t78 + t187 * t79;
@@ -341,7 +341,7 @@ extern "C" void stanford_newton_euler_tau(const double q[6], const double qd[6],
 }
 
 // tau = inverse dynamics by newton_euler (friction and rotor inertia included)
-// ops: 506 mul, 347 add, 0 div, 4 sin, 4 cos
+// ops: 473 mul, 347 add, 0 div, 4 sin, 4 cos
 extern "C" void stanford_newton_euler_tau_f(const float q[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -420,9 +420,9 @@ extern "C" void stanford_newton_euler_tau_f(const float q[6], const float qd[6],
   const float t62 = t28 * t39 - t29 * t38;
   const float t63 = qd[0] * t38 - t28 * t40;
   const float t64 = t29 * t40 - qd[0] * t39;
-  const float t65 = qdd[2] * t3 + t29 * t32 + t29 * t62 + t31 * t40 - 2.0f * (qd[0] * t60 - t29 * t61) - qd[0] * t33 - qd[0] * t63 - qdd[0] * t39 - qdd[0] * t6;
-  const float t66 = 2.0f * (qd[0] * t59 - t28 * t61) + qd[0] * t64 + qdd[0] * t38 + qdd[0] * t5 + qdd[2] * t4 - qd[0] * t34 - t28 * t32 - t28 * t62 - t30 * t40;
-  const float t67 = 2.0f * (t28 * t60 - t29 * t59) + 9.80665f + c2 * qdd[2] + t28 * t33 + t28 * t63 + t29 * t34 + t30 * t39 + t30 * t6 - t29 * t64 - t31 * t38 - t31 * t5;
+  const float t65 = (2.0f * t61 + t32 + t62) * t29 + qdd[2] * t3 + t31 * t40 - (2.0f * t60 + t33 + t63) * qd[0] - (t39 + t6) * qdd[0];
+  const float t66 = (2.0f * t59 + t64 - t34) * qd[0] + (t38 + t5) * qdd[0] + qdd[2] * t4 - (2.0f * t61 + t32 + t62) * t28 - t30 * t40;
+  const float t67 = (2.0f * t60 + t33 + t63) * t28 + (t39 + t6) * t30 + 9.80665f + c2 * qdd[2] - (2.0f * t59 + t64 - t34) * t29 - (t38 + t5) * t31;
   const float t68 = t28 * t42 - t29 * t41;
   const float t69 = qd[0] * t41 - t28 * t43;
   const float t70 = t29 * t43 - qd[0] * t42;
@@ -555,8 +555,8 @@ extern "C" void stanford_newton_euler_tau_f(const float q[6], const float qd[6],
   const float t191 = 6.47f * t65 + t105 * t110 + t108 * t82 + t124 * t150 + t147 * t152 + t29 * t68 + t31 * t43 - qd[0] * t69 - qdd[0] * t42 - t106 * t111 - t109 * t81 - t123 * t151 - t148 * t153;
   const float t192 = 6.47f * t66 + qd[0] * t70 + qdd[0] * t41 + t106 * t112 + t109 * t80 + t122 * t151 + t148 * t154 - t104 * t110 - t107 * t82 - t124 * t149 - t146 * t152 - t28 * t68 - t30 * t43;
   const float t193 = 6.47f * t67 + t104 * t111 + t107 * t81 + t123 * t149 + t146 * t153 + t28 * t69 + t30 * t42 - t105 * t112 - t108 * t80 - t122 * t150 - t147 * t154 - t29 * t70 - t31 * t41;
-  tau[0] = 0.48893288f * qdd[0] + 0.5f * qd[0] + qdd[0] * t27 + qdd[0] * t58 + t190 + t192 * t38 + t192 * t5 + t20 * t30 + t24 * t31 + t28 * t36 + t28 * t72 + t30 * t52 + t31 * t55 + t41 * t66 - t191 * t39 - t191 * t6 - t29 * t35 - t29 * t71 - t42 * t65;
-  tau[1] = (qd[0] * t35 + qd[0] * t71 + qdd[0] * t26 + qdd[0] * t57 + t18 * t30 + t189 + t191 * t40 + t22 * t31 + t30 * t51 + t31 * t54 + t43 * t65 - t193 * t38 - t193 * t5 - t28 * t37 - t28 * t73 - t41 * t67) * c1 + (qd[0] * t36 + qd[0] * t72 + t192 * t40 + t43 * t66 - qdd[0] * t25 - qdd[0] * t56 - t17 * t30 - t188 - t193 * t39 - t193 * t6 - t21 * t31 - t29 * t37 - t29 * t73 - t30 * t50 - t31 * t53 - t42 * t67) * s1 + 0.5f * qd[1];
+  tau[0] = (0.48893288f + t27 + t58) * qdd[0] + (t20 + t52) * t30 + (t24 + t55) * t31 + (t36 + t72) * t28 + (t38 + t5) * t192 + 0.5f * qd[0] + t190 + t41 * t66 - (t35 + t71) * t29 - (t39 + t6) * t191 - t42 * t65;
+  tau[1] = ((t18 + t51) * t30 + (t22 + t54) * t31 + (t26 + t57) * qdd[0] + (t35 + t71) * qd[0] + t189 + t191 * t40 + t43 * t65 - (t37 + t73) * t28 - (t38 + t5) * t193 - t41 * t67) * c1 + 0.5f * qd[1] - ((t17 + t50) * t30 + (t21 + t53) * t31 + (t25 + t56) * qdd[0] + (t37 + t73) * t29 + (t39 + t6) * t193 + t188 + t42 * t67 - (t36 + t72) * qd[0] - t192 * t40 - t43 * t66) * s1;
   tau[2] = 2.0f * qd[2] + c2 * t193 + t191 * t3 + t192 * t4;
   tau[3] = 0.1f * qd[3] + c2 * t190 + t188 * t3 + t189 * t4;
   tau[4] = 0.1f * qd[4] + t185 * t77 + t186 * t78 + t187 * t79;
@@ -564,7 +564,7 @@ extern "C" void stanford_newton_euler_tau_f(const float q[6], const float qd[6],
 }
 
 // tau = inverse dynamics by newton_euler (friction and rotor inertia included)
-// ops: 506 mul, 347 add, 0 div, 0 sin, 0 cos
+// ops: 473 mul, 347 add, 0 div, 0 sin, 0 cos
 extern "C" void stanford_newton_euler_tau_sc(const double s[6], const double c[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)s;
   (void)c;
@@ -644,9 +644,9 @@ extern "C" void stanford_newton_euler_tau_sc(const double s[6], const double c[6
   const double t62 = t28 * t39 - t29 * t38;
   const double t63 = qd[0] * t38 - t28 * t40;
   const double t64 = t29 * t40 - qd[0] * t39;
-  const double t65 = qdd[2] * t3 + t29 * t32 + t29 * t62 + t31 * t40 - 2.0 * (qd[0] * t60 - t29 * t61) - qd[0] * t33 - qd[0] * t63 - qdd[0] * t39 - qdd[0] * t6;
-  const double t66 = 2.0 * (qd[0] * t59 - t28 * t61) + qd[0] * t64 + qdd[0] * t38 + qdd[0] * t5 + qdd[2] * t4 - qd[0] * t34 - t28 * t32 - t28 * t62 - t30 * t40;
-  const double t67 = 2.0 * (t28 * t60 - t29 * t59) + 9.80665 + c2 * qdd[2] + t28 * t33 + t28 * t63 + t29 * t34 + t30 * t39 + t30 * t6 - t29 * t64 - t31 * t38 - t31 * t5;
+  const double t65 = (2.0 * t61 + t32 + t62) * t29 + qdd[2] * t3 + t31 * t40 - (2.0 * t60 + t33 + t63) * qd[0] - (t39 + t6) * qdd[0];
+  const double t66 = (2.0 * t59 + t64 - t34) * qd[0] + (t38 + t5) * qdd[0] + qdd[2] * t4 - (2.0 * t61 + t32 + t62) * t28 - t30 * t40;
+  const double t67 = (2.0 * t60 + t33 + t63) * t28 + (t39 + t6) * t30 + 9.80665 + c2 * qdd[2] - (2.0 * t59 + t64 - t34) * t29 - (t38 + t5) * t31;
   const double t68 = t28 * t42 - t29 * t41;
   const double t69 = qd[0] * t41 - t28 * t43;
   const double t70 = t29 * t43 - qd[0] * t42;
@@ -779,8 +779,8 @@ extern "C" void stanford_newton_euler_tau_sc(const double s[6], const double c[6
   const double t191 = 6.47 * t65 + t105 * t110 + t108 * t82 + t124 * t150 + t147 * t152 + t29 * t68 + t31 * t43 - qd[0] * t69 - qdd[0] * t42 - t106 * t111 - t109 * t81 - t123 * t151 - t148 * t153;
   const double t192 = 6.47 * t66 + qd[0] * t70 + qdd[0] * t41 + t106 * t112 + t109 * t80 + t122 * t151 + t148 * t154 - t104 * t110 - t107 * t82 - t124 * t149 - t146 * t152 - t28 * t68 - t30 * t43;
   const double t193 = 6.47 * t67 + t104 * t111 + t107 * t81 + t123 * t149 + t146 * t153 + t28 * t69 + t30 * t42 - t105 * t112 - t108 * t80 - t122 * t150 - t147 * t154 - t29 * t70 - t31 * t41;
-  tau[0] = 0.4889328644 * qdd[0] + 0.5 * qd[0] + qdd[0] * t27 + qdd[0] * t58 + t190 + t192 * t38 + t192 * t5 + t20 * t30 + t24 * t31 + t28 * t36 + t28 * t72 + t30 * t52 + t31 * t55 + t41 * t66 - t191 * t39 - t191 * t6 - t29 * t35 - t29 * t71 - t42 * t65;
-  tau[1] = (qd[0] * t35 + qd[0] * t71 + qdd[0] * t26 + qdd[0] * t57 + t18 * t30 + t189 + t191 * t40 + t22 * t31 + t30 * t51 + t31 * t54 + t43 * t65 - t193 * t38 - t193 * t5 - t28 * t37 - t28 * t73 - t41 * t67) * c1 + (qd[0] * t36 + qd[0] * t72 + t192 * t40 + t43 * t66 - qdd[0] * t25 - qdd[0] * t56 - t17 * t30 - t188 - t193 * t39 - t193 * t6 - t21 * t31 - t29 * t37 - t29 * t73 - t30 * t50 - t31 * t53 - t42 * t67) * s1 + 0.5 * qd[1];
+  tau[0] = (0.4889328644 + t27 + t58) * qdd[0] + (t20 + t52) * t30 + (t24 + t55) * t31 + (t36 + t72) * t28 + (t38 + t5) * t192 + 0.5 * qd[0] + t190 + t41 * t66 - (t35 + t71) * t29 - (t39 + t6) * t191 - t42 * t65;
+  tau[1] = ((t18 + t51) * t30 + (t22 + t54) * t31 + (t26 + t57) * qdd[0] + (t35 + t71) * qd[0] + t189 + t191 * t40 + t43 * t65 - (t37 + t73) * t28 - (t38 + t5) * t193 - t41 * t67) * c1 + 0.5 * qd[1] - ((t17 + t50) * t30 + (t21 + t53) * t31 + (t25 + t56) * qdd[0] + (t37 + t73) * t29 + (t39 + t6) * t193 + t188 + t42 * t67 - (t36 + t72) * qd[0] - t192 * t40 - t43 * t66) * s1;
   tau[2] = 2.0 * qd[2] + c2 * t193 + t191 * t3 + t192 * t4;
   tau[3] = 0.1 * qd[3] + c2 * t190 + t188 * t3 + t189 * t4;
   tau[4] = 0.1 * qd[4] + t185 * t77 + t186 * t78 + t187 * t79;
@@ -788,7 +788,7 @@ extern "C" void stanford_newton_euler_tau_sc(const double s[6], const double c[6
 }
 
 // tau = inverse dynamics by newton_euler (friction and rotor inertia included)
-// ops: 506 mul, 347 add, 0 div, 0 sin, 0 cos
+// ops: 473 mul, 347 add, 0 div, 0 sin, 0 cos
 extern "C" void stanford_newton_euler_tau_sc_f(const float s[6], const float c[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT tau /* [6] */) DYNGEN_NOEXCEPT {
   (void)s;
   (void)c;
@@ -868,9 +868,9 @@ extern "C" void stanford_newton_euler_tau_sc_f(const float s[6], const float c[6
   const float t62 = t28 * t39 - t29 * t38;
   const float t63 = qd[0] * t38 - t28 * t40;
   const float t64 = t29 * t40 - qd[0] * t39;
-  const float t65 = qdd[2] * t3 + t29 * t32 + t29 * t62 + t31 * t40 - 2.0f * (qd[0] * t60 - t29 * t61) - qd[0] * t33 - qd[0] * t63 - qdd[0] * t39 - qdd[0] * t6;
-  const float t66 = 2.0f * (qd[0] * t59 - t28 * t61) + qd[0] * t64 + qdd[0] * t38 + qdd[0] * t5 + qdd[2] * t4 - qd[0] * t34 - t28 * t32 - t28 * t62 - t30 * t40;
-  const float t67 = 2.0f * (t28 * t60 - t29 * t59) + 9.80665f + c2 * qdd[2] + t28 * t33 + t28 * t63 + t29 * t34 + t30 * t39 + t30 * t6 - t29 * t64 - t31 * t38 - t31 * t5;
+  const float t65 = (2.0f * t61 + t32 + t62) * t29 + qdd[2] * t3 + t31 * t40 - (2.0f * t60 + t33 + t63) * qd[0] - (t39 + t6) * qdd[0];
+  const float t66 = (2.0f * t59 + t64 - t34) * qd[0] + (t38 + t5) * qdd[0] + qdd[2] * t4 - (2.0f * t61 + t32 + t62) * t28 - t30 * t40;
+  const float t67 = (2.0f * t60 + t33 + t63) * t28 + (t39 + t6) * t30 + 9.80665f + c2 * qdd[2] - (2.0f * t59 + t64 - t34) * t29 - (t38 + t5) * t31;
   const float t68 = t28 * t42 - t29 * t41;
   const float t69 = qd[0] * t41 - t28 * t43;
   const float t70 = t29 * t43 - qd[0] * t42;
@@ -1003,8 +1003,8 @@ extern "C" void stanford_newton_euler_tau_sc_f(const float s[6], const float c[6
   const float t191 = 6.47f * t65 + t105 * t110 + t108 * t82 + t124 * t150 + t147 * t152 + t29 * t68 + t31 * t43 - qd[0] * t69 - qdd[0] * t42 - t106 * t111 - t109 * t81 - t123 * t151 - t148 * t153;
   const float t192 = 6.47f * t66 + qd[0] * t70 + qdd[0] * t41 + t106 * t112 + t109 * t80 + t122 * t151 + t148 * t154 - t104 * t110 - t107 * t82 - t124 * t149 - t146 * t152 - t28 * t68 - t30 * t43;
   const float t193 = 6.47f * t67 + t104 * t111 + t107 * t81 + t123 * t149 + t146 * t153 + t28 * t69 + t30 * t42 - t105 * t112 - t108 * t80 - t122 * t150 - t147 * t154 - t29 * t70 - t31 * t41;
-  tau[0] = 0.48893288f * qdd[0] + 0.5f * qd[0] + qdd[0] * t27 + qdd[0] * t58 + t190 + t192 * t38 + t192 * t5 + t20 * t30 + t24 * t31 + t28 * t36 + t28 * t72 + t30 * t52 + t31 * t55 + t41 * t66 - t191 * t39 - t191 * t6 - t29 * t35 - t29 * t71 - t42 * t65;
-  tau[1] = (qd[0] * t35 + qd[0] * t71 + qdd[0] * t26 + qdd[0] * t57 + t18 * t30 + t189 + t191 * t40 + t22 * t31 + t30 * t51 + t31 * t54 + t43 * t65 - t193 * t38 - t193 * t5 - t28 * t37 - t28 * t73 - t41 * t67) * c1 + (qd[0] * t36 + qd[0] * t72 + t192 * t40 + t43 * t66 - qdd[0] * t25 - qdd[0] * t56 - t17 * t30 - t188 - t193 * t39 - t193 * t6 - t21 * t31 - t29 * t37 - t29 * t73 - t30 * t50 - t31 * t53 - t42 * t67) * s1 + 0.5f * qd[1];
+  tau[0] = (0.48893288f + t27 + t58) * qdd[0] + (t20 + t52) * t30 + (t24 + t55) * t31 + (t36 + t72) * t28 + (t38 + t5) * t192 + 0.5f * qd[0] + t190 + t41 * t66 - (t35 + t71) * t29 - (t39 + t6) * t191 - t42 * t65;
+  tau[1] = ((t18 + t51) * t30 + (t22 + t54) * t31 + (t26 + t57) * qdd[0] + (t35 + t71) * qd[0] + t189 + t191 * t40 + t43 * t65 - (t37 + t73) * t28 - (t38 + t5) * t193 - t41 * t67) * c1 + 0.5f * qd[1] - ((t17 + t50) * t30 + (t21 + t53) * t31 + (t25 + t56) * qdd[0] + (t37 + t73) * t29 + (t39 + t6) * t193 + t188 + t42 * t67 - (t36 + t72) * qd[0] - t192 * t40 - t43 * t66) * s1;
   tau[2] = 2.0f * qd[2] + c2 * t193 + t191 * t3 + t192 * t4;
   tau[3] = 0.1f * qd[3] + c2 * t190 + t188 * t3 + t189 * t4;
   tau[4] = 0.1f * qd[4] + t185 * t77 + t186 * t78 + t187 * t79;
