@@ -96,7 +96,6 @@ ex factor_symbols(const ex& e, bool factor, int tries) {
   if (!is_a<GiNaC::add>(e)) return e;
   ex best = 0;
   for (const ex& term : e) best += is_a<GiNaC::mul>(term) ? factor_symbols(term, factor, 1) : term;
-  OpCount best_cost = count_ops(best, factor);
   // By name, not by GiNaC's order: that compares hashes, which differ from run to run.
   std::map<std::string, std::pair<ex, int>> frequency;
   for (const ex& term : e)
@@ -108,6 +107,8 @@ ex factor_symbols(const ex& e, bool factor, int tries) {
   std::vector<std::pair<ex, int>> shared;
   for (const auto& [name, entry] : frequency)
     if (entry.second >= 2) shared.push_back(entry);
+  if (shared.empty()) return best;  // nothing to try: no need to count
+  OpCount best_cost = count_ops(best, factor);
   std::stable_sort(shared.begin(), shared.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
   if (static_cast<int>(shared.size()) > tries) shared.resize(static_cast<std::size_t>(tries));
   for (const auto& [s, count] : shared) {
