@@ -186,17 +186,27 @@ bool share_products(Program& p) {
     if (!best) break;
     const Pair pair = *best;
     const ex a = count[pair].a, b = count[pair].b;
-    // After the definitions of both (inputs, sines and cosines come first).
+    // After the definitions of both (inputs, sines and cosines come first); a temp that is the
+    // product already lends its name.
+    const ex product = a * b;
     std::size_t at = 0;
-    for (std::size_t i = 0; i < p.temps.size(); ++i)
+    ex name;
+    for (std::size_t i = 0; i < p.temps.size(); ++i) {
       if (p.temps[i].name.is_equal(a) || p.temps[i].name.is_equal(b)) at = i + 1;
-    const GiNaC::symbol name(fmt::format("pair{}", round));
+      if (!p.temps[i].fixed_name && p.temps[i].definition.is_equal(product)) {
+        name = p.temps[i].name;
+        at = i + 1;
+        break;
+      }
+    }
+    const bool existing = !name.is_zero();
+    if (!existing) name = GiNaC::symbol(fmt::format("pair{}", round));
     OpCount before, after;
-    after.mul = 1;  // the new temp
+    after.mul = existing ? 0 : 1;  // the new temp
     std::vector<std::pair<ex*, ex>> edits;
     auto rewrite = [&](ex& e) {
       if (!e.has(a) || !e.has(b)) return;
-      const ex r = e.subs(a * b == name, GiNaC::subs_options::algebraic);
+      const ex r = e.subs(product == name, GiNaC::subs_options::algebraic);
       if (r.is_equal(e)) return;
       before += count_ops(e, p.factor);
       after += count_ops(r, p.factor);
@@ -210,11 +220,13 @@ bool share_products(Program& p) {
       continue;
     }
     for (auto& [e, r] : edits) *e = r;
+    changed = true;
+    if (existing) continue;
     const std::string banner = at < p.temps.size() ? std::move(p.temps[at].banner) : std::string();
     if (at < p.temps.size()) p.temps[at].banner.clear();
-    p.temps.insert(p.temps.begin() + static_cast<std::ptrdiff_t>(at), Temp{name, a * b, banner});
-    changed = true;
+    p.temps.insert(p.temps.begin() + static_cast<std::ptrdiff_t>(at), Temp{name, product, banner});
   }
+  if (changed) eliminate_dead_code(p);  // a product named twice over leaves the first name unused
   return changed;
 }
 

@@ -2,7 +2,7 @@
 // source       robots/stanford.toml  sha256 21dd47eedd6fed81b4864cfe284a9a7a6e0505a7349b9a09ef2d610cf4bd8b71
 // formulation  derivatives of the inverse and forward dynamics: runtime/include/dyngen/inverse_dynamics_derivatives.hpp, forward_dynamics_derivatives.hpp, rnea_derivatives.hpp
 // simplify     fold, trig, cse, factor, group (GiNaC 1.8.6)
-// ops          820 mul, 556 add, 0 div, 4 sin, 4 cos
+// ops          815 mul, 555 add, 0 div, 4 sin, 4 cos
 // regenerate   dyngen generate robots/stanford.toml
 #include "stanford_dynamics.h"
 
@@ -115,7 +115,7 @@ inline void dyngen_sincos(const T (&q)[N], T (&s)[N], T (&c)[N]) {
 }  // namespace
 
 // d tau / dq and d tau / dqd, row-major, (i, j) = d tau_i / d x_j, friction included (viscous on the diagonal, Coulomb 0 away from qd = 0): the analytical derivatives of the improved Newton-Euler in link frames (Carpentier & Mansard 2018)
-// ops: 820 mul, 556 add, 0 div, 4 sin, 4 cos
+// ops: 815 mul, 555 add, 0 div, 4 sin, 4 cos
 extern "C" void stanford_inverse_dynamics_derivatives(const double q[6], const double qd[6], const double qdd[6], double* DYNGEN_RESTRICT dtau_dq /* [36] */, double* DYNGEN_RESTRICT dtau_dqd /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -167,319 +167,317 @@ extern "C" void stanford_inverse_dynamics_derivatives(const double q[6], const d
   const double t32 = 2.0 * qd[1] * qd[2] + q[2] * t24 + t26 - 0.0203 * t22;
   const double t33 = q[2] * t30 + qdd[2] + t27 - 0.0203 * t23;
   const double t34 = 0.0576385005 * qd[1] - 0.0026662223 * t12;
-  const double t35 = -0.0576385005 * (0.04625766244560786 * qd[1] + t12) * t8;
-  const double t36 = -0.0576385005 * t12 * t12;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t37 = qd[3] + t12;
-  const double t38 = s2 * t37;
-  const double t39 = c2 * t37;
-  const double t40 = -(t2 + t9);
-  const double t41 = t37 * t40;
-  const double t42 = s2 * t40;
-  const double t43 = s4 * t40;
-  const double t44 = c4 * t40;
-  const double t45 = t1 - t10;
-  const double t46 = t40 * t45;
-  const double t47 = t37 * t45;
-  const double t48 = s4 * t45;
-  const double t49 = c5 * t45;
-  const double t50 = s5 * t45;
-  const double t51 = -(qd[3] * t8 + qdd[1]);
-  const double t52 = qd[1] * qd[3] + t16;
-  const double t53 = qdd[3] + t17;
-  const double t54 = c4 * t51 + s4 * t52;
-  const double t55 = c4 * t52 - s4 * t51;
-  const double t56 = c4 * t31 + s4 * t32;
-  const double t57 = c4 * t32 - s4 * t31;
-  const double t58 = 0.00536544 * t45 - 0.0091675228 * t37;
+  const double t35 = qd[3] + t12;
+  const double t36 = s2 * t35;
+  const double t37 = c2 * t35;
+  const double t38 = -(t2 + t9);
+  const double t39 = t35 * t38;
+  const double t40 = s2 * t38;
+  const double t41 = s4 * t38;
+  const double t42 = c4 * t38;
+  const double t43 = t1 - t10;
+  const double t44 = t38 * t43;
+  const double t45 = t35 * t43;
+  const double t46 = s4 * t43;
+  const double t47 = c5 * t43;
+  const double t48 = s5 * t43;
+  const double t49 = -(qd[3] * t8 + qdd[1]);
+  const double t50 = qd[1] * qd[3] + t16;
+  const double t51 = qdd[3] + t17;
+  const double t52 = c4 * t49 + s4 * t50;
+  const double t53 = c4 * t50 - s4 * t49;
+  const double t54 = c4 * t31 + s4 * t32;
+  const double t55 = c4 * t32 - s4 * t31;
+  const double t56 = 0.00536544 * t43 - 0.0091675228 * t35;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t59 = qd[4] + t45;
-  const double t60 = c5 * t59;
-  const double t61 = s5 * t59;
-  const double t62 = c5 * t40 - s5 * t37;
-  const double t63 = s5 * t62;
-  const double t64 = c5 * t62;
-  const double t65 = c5 * t37 + s5 * t40;
-  const double t66 = c5 * t65;
-  const double t67 = t54 - qd[4] * t37;
-  const double t68 = -(qd[4] * t40 + t53);
-  const double t69 = qdd[4] + t55;
-  const double t70 = c5 * t67 + s5 * t68;
-  const double t71 = s5 * t67 - c5 * t68;
-  const double t72 = t59 * t62 + t71;
-  const double t73 = t62 * t65 + t69;
-  const double t74 = -(t59 * t59 + t62 * t62);
-  const double t75 = 0.1026855356 * t59 - 0.000106974 * t65;
+  const double t57 = qd[4] + t43;
+  const double t58 = c5 * t57;
+  const double t59 = s5 * t57;
+  const double t60 = c5 * t38 - s5 * t35;
+  const double t61 = s5 * t60;
+  const double t62 = c5 * t60;
+  const double t63 = c5 * t35 + s5 * t38;
+  const double t64 = c5 * t63;
+  const double t65 = t52 - qd[4] * t35;
+  const double t66 = -(qd[4] * t38 + t51);
+  const double t67 = qdd[4] + t53;
+  const double t68 = c5 * t65 + s5 * t66;
+  const double t69 = s5 * t65 - c5 * t66;
+  const double t70 = t57 * t60 + t69;
+  const double t71 = t60 * t63 + t67;
+  const double t72 = -(t57 * t57 + t60 * t60);
+  const double t73 = 0.1026855356 * t57 - 0.000106974 * t63;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t76 = qd[5] + t65;
-  const double t77 = c6 * t62 + s6 * t59;
-  const double t78 = s6 * t77;
-  const double t79 = c6 * t77;
-  const double t80 = c6 * t59 - s6 * t62;
+  const double t74 = qd[5] + t63;
+  const double t75 = c6 * t60 + s6 * t57;
+  const double t76 = s6 * t75;
+  const double t77 = c6 * t75;
+  const double t78 = c6 * t57 - s6 * t60;
   // ---- link 5, backward, V.9-V.10 ----
-  const double t81 = s6 * t80;
-  const double t82 = c6 * t80;
-  const double t83 = 0.1024855356 * t70 - 0.215274 * t57 - 3e-04 * (0.35658 * t59 - t76) * t59 - t65 * t75;
-  const double t84 = 3e-04 * (qdd[5] + t71) - (0.1024855356 * t59 - t75) * t62 - 0.000106974 * t69;
+  const double t79 = s6 * t78;
+  const double t80 = c6 * t78;
+  const double t81 = 0.1024855356 * t68 - 0.215274 * t55 - 3e-04 * (0.35658 * t57 - t74) * t57 - t63 * t73;
+  const double t82 = 3e-04 * (qdd[5] + t69) - (0.1024855356 * t57 - t73) * t60 - 0.000106974 * t67;
   // ---- link 4, backward, V.9-V.10 ----
-  const double t85 = 0.215274 * (c5 * t73 + s5 * t74);
-  const double t86 = -(0.215274 * (c5 * t74 - s5 * t73));
-  const double t87 = c5 * t83 + s5 * t84;
-  const double t88 = s5 * t83 - c5 * t84;
-  const double t89 = t85 - 0.022662 * (t46 - t53);
-  const double t90 = 0.022662 * (t37 * t37 + t40 * t40) + 0.215274 * (t59 * t65 - t70);
-  const double t91 = 0.00536544 * t37 * t37 + 0.0088675228 * t54 + t87 - 0.022662 * t33 - t45 * t58;
-  const double t92 = (0.0088675228 * t37 + t58) * t40 + 0.1024855356 * (0.0010437960769168289 * t59 + t65 - 0.002927242349309633 * t76) * t62 + 0.1026855356 * t69 + 0.215274 * (c5 * t56 - s5 * t33) - 0.000106974 * t71 - 0.00536544 * t53;
+  const double t83 = 0.215274 * (c5 * t71 + s5 * t72);
+  const double t84 = -(0.215274 * (c5 * t72 - s5 * t71));
+  const double t85 = c5 * t81 + s5 * t82;
+  const double t86 = s5 * t81 - c5 * t82;
+  const double t87 = t83 - 0.022662 * (t44 - t51);
+  const double t88 = 0.022662 * (t35 * t35 + t38 * t38) + 0.215274 * (t57 * t63 - t68);
+  const double t89 = 0.00536544 * t35 * t35 + 0.0088675228 * t52 + t85 - 0.022662 * t33 - t43 * t56;
+  const double t90 = (0.0088675228 * t35 + t56) * t38 + 0.1024855356 * (0.0010437960769168289 * t57 + t63 - 0.002927242349309633 * t74) * t60 + 0.1026855356 * t67 + 0.215274 * (c5 * t54 - s5 * t33) - 0.000106974 * t69 - 0.00536544 * t51;
   // ---- link 3, backward, V.9-V.10 ----
-  const double t93 = c4 * t89 - s4 * t90;
-  const double t94 = c4 * t90 + s4 * t89;
-  const double t95 = c4 * t92 + s4 * t91;
-  const double t96 = 2.839335 * t25 + 6.47 * t31 + t93;
-  const double t97 = 6.47 * t32 + t94 - 2.839335 * t24;
+  const double t91 = c4 * t87 - s4 * t88;
+  const double t92 = c4 * t88 + s4 * t87;
+  const double t93 = c4 * t90 + s4 * t89;
+  const double t94 = 2.839335 * t25 + 6.47 * t31 + t91;
+  const double t95 = 6.47 * t32 + t92 - 2.839335 * t24;
   // ---- link 1, backward, V.9-V.10 ----
-  const double t98 = -(0.1337 * t5 + q[2] * t7);
-  const double t99 = q[2] * t4 - 0.1337 * t6;
-  const double t100 = -(c2 * s5 + c5 * t4);
-  const double t101 = c2 * c5 - s5 * t4;
+  const double t96 = -(0.1337 * t5 + q[2] * t7);
+  const double t97 = q[2] * t4 - 0.1337 * t6;
+  const double t98 = -(c2 * s5 + c5 * t4);
+  const double t99 = c2 * c5 - s5 * t4;
   // ---- link 2, d / dq_k, forward ----
-  const double t102 = t19 - t18;
+  const double t100 = t19 - t18;
   // ---- link 3, d / dq_k, forward ----
-  const double t103 = 0.0203 * t23 + q[2] * t102 - t27;
-  const double t104 = 2.0 * q[2] * t21 + t26 - 0.0203 * t22;
-  const double t105 = -(2.0 * qd[2] * t12 + q[2] * t20);
+  const double t101 = 0.0203 * t23 + q[2] * t100 - t27;
+  const double t102 = 2.0 * q[2] * t21 + t26 - 0.0203 * t22;
+  const double t103 = -(2.0 * qd[2] * t12 + q[2] * t20);
   // ---- link 4, d / dq_k, forward ----
-  const double t106 = -(qd[3] * t15 + s4 * t17);
-  const double t107 = qd[3] * t13 - c4 * t17;
-  const double t108 = c4 * t105 + s4 * t103;
-  const double t109 = -0.0088675228 * t13;
-  const double t110 = -0.0091675228 * (0.5852660655504451 * t6 - s2) * qd[0];
+  const double t104 = -(qd[3] * t15 + s4 * t17);
+  const double t105 = qd[3] * t13 - c4 * t17;
+  const double t106 = c4 * t103 + s4 * t101;
+  const double t107 = -0.0088675228 * t13;
+  const double t108 = -0.0091675228 * (0.5852660655504451 * t6 - s2) * qd[0];
   // ---- link 5, d / dq_k, forward ----
-  const double t111 = -(c5 * t5 - s2 * s5) * qd[0];
-  const double t112 = -(c5 * s2 + s5 * t5) * qd[0];
-  const double t113 = qd[4] * t8 + t106;
-  const double t114 = qd[4] * t13 - t16;
-  const double t115 = c5 * t113 + s5 * t114;
-  const double t116 = s5 * t113 - c5 * t114;
-  const double t117 = t107 + t111 * t65 + t112 * t62;
-  const double t118 = -(2.0 * (t111 * t62 - t15 * t59));
-  const double t119 = -(0.000106974 * t112 + 0.1026855356 * t15);
-  const double t120 = 0.000106974 * t15;
+  const double t109 = -(c5 * t5 - s2 * s5) * qd[0];
+  const double t110 = -(c5 * s2 + s5 * t5) * qd[0];
+  const double t111 = qd[4] * t8 + t104;
+  const double t112 = qd[4] * t13 - t16;
+  const double t113 = c5 * t111 + s5 * t112;
+  const double t114 = s5 * t111 - c5 * t112;
+  const double t115 = t105 + t109 * t63 + t110 * t60;
+  const double t116 = -(2.0 * (t109 * t60 - t15 * t57));
+  const double t117 = -(0.000106974 * t110 + 0.1026855356 * t15);
+  const double t118 = 0.000106974 * t15;
   // ---- link 5, d / dq_k, backward ----
-  const double t121 = 0.1024855356 * t115 + 0.215274 * ((0.001393572842052454 * (0.35658 * t59 - t76) * t12 - t103) * c4 + s4 * t105) + t120 * t59 - 3e-04 * (3333.3333333333335 * t75 - t78 - t82) * t112 - t119 * t65;
-  const double t122 = 0.1024855356 * (0.0010437960769168289 * t59 + t65 - 0.002927242349309633 * t76) * t111 + 0.1026855356 * t107 + 0.215274 * (c5 * t108 - s5 * t104) + 3e-04 * (341.618452 * t62 + t81 - t79) * t112 - 0.000106974 * t116 - t120 * t62;
-  const double t123 = (0.1024855356 * t15 + t119) * t62 + 3e-04 * t116 - (0.1024855356 * t59 - t75) * t111 - 0.000106974 * t107;
+  const double t119 = 0.1024855356 * t113 + 0.215274 * ((0.001393572842052454 * (0.35658 * t57 - t74) * t12 - t101) * c4 + s4 * t103) + t118 * t57 - 3e-04 * (3333.3333333333335 * t73 - t76 - t80) * t110 - t117 * t63;
+  const double t120 = 0.1024855356 * (0.0010437960769168289 * t57 + t63 - 0.002927242349309633 * t74) * t109 + 0.1026855356 * t105 + 0.215274 * (c5 * t106 - s5 * t102) + 3e-04 * (341.618452 * t60 + t79 - t77) * t110 - 0.000106974 * t114 - t118 * t60;
+  const double t121 = (0.1024855356 * t15 + t117) * t60 + 3e-04 * t114 - (0.1024855356 * t57 - t73) * t109 - 0.000106974 * t105;
   // ---- link 4, d / dq_k, backward ----
-  const double t124 = 0.022662 * ((t44 + t48) * t12 + t16) + 0.215274 * (c5 * t117 + s5 * t118);
-  const double t125 = 0.215274 * (t112 * t59 - t115) - 0.045324 * (4.749669049510193 * t6 * t65 + t38 + t40 * t5) * qd[0];
-  const double t126 = 0.0088675228 * t106 + c5 * t121 + s5 * t123 - (0.01073088 * t38 - t58 * t6) * qd[0] - 0.022662 * t104 - t110 * t45;
-  const double t127 = s5 * t121 + t109 * t45 - 0.00536544 * ((1.6527112035546012 * t40 * t6 + t37 * t5 + t42) * qd[0] - t107) - 0.0091675228 * t16 - 0.022662 * t108 - c5 * t123;
-  const double t128 = t109 * t37 + t110 * t40 + t122 - (0.0088675228 * t42 + t5 * t58) * qd[0] - 0.00536544 * t16;
+  const double t122 = 0.022662 * ((t42 + t46) * t12 + t16) + 0.215274 * (c5 * t115 + s5 * t116);
+  const double t123 = 0.215274 * (t110 * t57 - t113) - 0.045324 * (4.749669049510193 * t6 * t63 + t36 + t38 * t5) * qd[0];
+  const double t124 = 0.0088675228 * t104 + c5 * t119 + s5 * t121 - (0.01073088 * t36 - t56 * t6) * qd[0] - 0.022662 * t102 - t108 * t43;
+  const double t125 = s5 * t119 + t107 * t43 - 0.00536544 * ((1.6527112035546012 * t38 * t6 + t35 * t5 + t40) * qd[0] - t105) - 0.0091675228 * t16 - 0.022662 * t106 - c5 * t121;
+  const double t126 = t107 * t35 + t108 * t38 + t120 - (0.0088675228 * t40 + t5 * t56) * qd[0] - 0.00536544 * t16;
   // ---- link 3, d / dq_k, backward ----
-  const double t129 = 6.47 * t103 + c4 * t125 + s4 * t124 - 2.839335 * t102;
-  const double t130 = 0.022662 * ((s2 * t45 + t37 * t6) * qd[0] - t106) + 0.215274 * (c5 * t118 - s5 * t117) + 6.47 * t104 - 5.67867 * t21;
+  const double t127 = 6.47 * t101 + c4 * t123 + s4 * t122 - 2.839335 * t100;
+  const double t128 = 0.022662 * ((s2 * t43 + t35 * t6) * qd[0] - t104) + 0.215274 * (c5 * t116 - s5 * t115) + 6.47 * t102 - 5.67867 * t21;
   // ---- link 4, d / dq_k, forward ----
-  const double t131 = s4 * t24 - c4 * t25;
-  const double t132 = c4 * t24 + s4 * t25;
+  const double t129 = s4 * t24 - c4 * t25;
+  const double t130 = c4 * t24 + s4 * t25;
   // ---- link 5, d / dq_k, forward ----
-  const double t133 = c5 * t131 - s5 * t30;
+  const double t131 = c5 * t129 - s5 * t30;
   // ---- link 4, d / dq_k, backward ----
-  const double t134 = -(0.022662 * t30 + 0.215274 * c5 * t132);
-  const double t135 = -(0.022662 * t131 + 0.215274 * s5 * t132);
+  const double t132 = -(0.022662 * t30 + 0.215274 * c5 * t130);
+  const double t133 = -(0.022662 * t129 + 0.215274 * s5 * t130);
   // ---- link 5, d / dq_k, forward ----
-  const double t136 = c5 * t55 - qd[4] * t50;
-  const double t137 = qd[4] * t49 + s5 * t55;
-  const double t138 = (t63 + t66) * t45 - t54;
-  const double t139 = 2.0 * (t40 * t59 - t45 * t64);
-  const double t140 = -(0.000106974 * t50 + 0.1026855356 * t40);
+  const double t134 = c5 * t53 - qd[4] * t48;
+  const double t135 = qd[4] * t47 + s5 * t53;
+  const double t136 = (t61 + t64) * t43 - t52;
+  const double t137 = 2.0 * (t38 * t57 - t43 * t62);
+  const double t138 = -(0.000106974 * t48 + 0.1026855356 * t38);
   // ---- link 5, d / dq_k, backward ----
-  const double t141 = 0.1024855356 * t136 + 0.215274 * t56 + 3e-04 * ((0.71316 * t59 - t76) * t40 - (3333.3333333333335 * t75 - t78 - t82) * t50) - t140 * t65;
-  const double t142 = 0.1024855356 * ((0.0010437960769168289 * t59 + t65 - 0.002927242349309633 * t76) * c5 + 0.002927242349309633 * (341.618452 * t62 + t81 - t79) * s5) * t45 + 0.215274 * c5 * t57 - 0.000106974 * (t137 + t40 * t62) - 0.1026855356 * t54;
-  const double t143 = (0.1024855356 * t40 + t140) * t62 + 0.000106974 * t54 + 3e-04 * t137 - (0.1024855356 * t59 - t75) * t49;
+  const double t139 = 0.1024855356 * t134 + 0.215274 * t54 + 3e-04 * ((0.71316 * t57 - t74) * t38 - (3333.3333333333335 * t73 - t76 - t80) * t48) - t138 * t63;
+  const double t140 = 0.1024855356 * ((0.0010437960769168289 * t57 + t63 - 0.002927242349309633 * t74) * c5 + 0.002927242349309633 * (341.618452 * t60 + t79 - t77) * s5) * t43 + 0.215274 * c5 * t55 - 0.000106974 * (t135 + t38 * t60) - 0.1026855356 * t52;
+  const double t141 = (0.1024855356 * t38 + t138) * t60 + 0.000106974 * t52 + 3e-04 * t135 - (0.1024855356 * t57 - t73) * t47;
   // ---- link 4, d / dq_k, backward ----
-  const double t144 = 0.022662 * (t40 * t40 - t45 * t45) + 0.215274 * (c5 * t138 + s5 * t139);
-  const double t145 = -(0.022662 * (t41 - t55) + 0.215274 * (c5 * t139 - s5 * t138));
-  const double t146 = 0.215274 * ((0.21054098497728477 * t45 - t65) * t40 + t50 * t59 - t136);
-  const double t147 = (0.00536544 * t45 + t58) * t40 + 0.0088675228 * t55 + c5 * t141 + s5 * t143;
-  const double t148 = 0.00536544 * (t47 - t54) + s5 * t141 - 0.0088675228 * (t40 * t40 - t45 * t45) - 0.022662 * t57 - c5 * t143;
-  const double t149 = (0.0088675228 * t37 + t58) * t45 + t142 - 0.00536544 * t40 * t40;
+  const double t142 = 0.022662 * (t38 * t38 - t43 * t43) + 0.215274 * (c5 * t136 + s5 * t137);
+  const double t143 = -(0.022662 * (t39 - t53) + 0.215274 * (c5 * t137 - s5 * t136));
+  const double t144 = 0.215274 * ((0.21054098497728477 * t43 - t63) * t38 + t48 * t57 - t134);
+  const double t145 = (0.00536544 * t43 + t56) * t38 + 0.0088675228 * t53 + c5 * t139 + s5 * t141;
+  const double t146 = 0.00536544 * (t45 - t52) + s5 * t139 - 0.0088675228 * (t38 * t38 - t43 * t43) - 0.022662 * t55 - c5 * t141;
+  const double t147 = (0.0088675228 * t35 + t56) * t43 + t140 - 0.00536544 * t38 * t38;
   // ---- link 3, d / dq_k, backward ----
-  const double t150 = c4 * t146 + s4 * t144 + t93;
+  const double t148 = c4 * t144 + s4 * t142 + t91;
   // ---- link 5, d / dq_k, forward ----
-  const double t151 = t62 * t62 - t65 * t65;
+  const double t149 = t60 * t60 - t63 * t63;
   // ---- link 5, d / dq_k, backward ----
-  const double t152 = 3e-04 * (0.35658 * t65 + t78 + t82 - 3333.3333333333335 * t75) * t62 - 0.1024855356 * t71;
-  const double t153 = 3e-04 * (341.618452 * t62 + t81 - t79) * t62 - 0.000106974 * t70 - 0.1024855356 * (0.0010437960769168289 * t59 + t65 - 0.002927242349309633 * t76) * t65 - 0.215274 * (c5 * t33 + s5 * t56);
-  const double t154 = (0.1024855356 * t59 - t75) * t65 + 3e-04 * t70 - 0.000106974 * t62 * t62;
+  const double t150 = 3e-04 * (0.35658 * t63 + t76 + t80 - 3333.3333333333335 * t73) * t60 - 0.1024855356 * t69;
+  const double t151 = 3e-04 * (341.618452 * t60 + t79 - t77) * t60 - 0.000106974 * t68 - 0.1024855356 * (0.0010437960769168289 * t57 + t63 - 0.002927242349309633 * t74) * t63 - 0.215274 * (c5 * t33 + s5 * t54);
+  const double t152 = (0.1024855356 * t57 - t73) * t63 + 3e-04 * t68 - 0.000106974 * t60 * t60;
   // ---- link 4, d / dq_k, backward ----
-  const double t155 = 0.215274 * c5 * t151 + 0.430548 * t63 * t65 - t86;
-  const double t156 = 0.215274 * s5 * t151 + t85 - 0.430548 * t64 * t65;
-  const double t157 = c5 * t152 + s5 * t154 - t88;
-  const double t158 = s5 * t152 + t87 - c5 * t154;
+  const double t153 = 0.215274 * c5 * t149 + 0.430548 * t61 * t63 - t84;
+  const double t154 = 0.215274 * s5 * t149 + t83 - 0.430548 * t62 * t63;
+  const double t155 = c5 * t150 + s5 * t152 - t86;
+  const double t156 = s5 * t150 + t85 - c5 * t152;
   // ---- link 2, d / dqd_k, forward ----
-  const double t159 = -2.0 * s2 * t12;
+  const double t157 = -2.0 * s2 * t12;
+  const double t158 = q[2] * t157;
+  const double t159 = -2.0 * s2 * t8;
+  // ---- link 3, d / dqd_k, forward ----
   const double t160 = q[2] * t159;
-  const double t161 = -2.0 * s2 * t8;
+  const double t161 = 0.2674 * qd[0] - 2.0 * (c2 * t3 + qd[2] * s2);
+  // ---- link 4, d / dqd_k, forward ----
+  const double t162 = -(qd[1] * t5 + qd[3] * t7);
+  const double t163 = qd[3] * t4 - qd[1] * t6;
+  const double t164 = c4 * t161 + s4 * t158;
+  const double t165 = -(0.00536544 * t7 + 0.0091675228 * c2);
+  // ---- link 5, d / dqd_k, forward ----
+  const double t166 = t162 - c2 * qd[4];
+  const double t167 = (qd[1] + qd[4] * s4) * s2;
+  const double t168 = c5 * t166 + s5 * t167;
+  const double t169 = s5 * t166 - c5 * t167;
+  const double t170 = t163 + t60 * t99 + t63 * t98;
+  const double t171 = 2.0 * (t57 * t7 - t60 * t98);
+  const double t172 = -(0.000106974 * t99 + 0.1026855356 * t7);
+  // ---- link 5, d / dqd_k, backward ----
+  const double t173 = 0.1024855356 * t168 + 0.215274 * ((0.001393572842052454 * (0.71316 * t57 - t74) * s2 - t158) * c4 + s4 * t161) - 3e-04 * (3333.3333333333335 * t73 - t76 - t80) * t99 - t172 * t63;
+  const double t174 = 0.1024855356 * (0.0010437960769168289 * t57 + t63 - 0.002927242349309633 * t74) * t98 + 0.1026855356 * t163 + 0.215274 * (c5 * t164 - s5 * t160) + 3e-04 * (341.618452 * t60 + t79 - t77) * t99 - 0.000106974 * (t169 + t60 * t7);
+  const double t175 = (0.1024855356 * t7 + t172) * t60 + 3e-04 * t169 - (0.1024855356 * t57 - t73) * t98 - 0.000106974 * t163;
+  // ---- link 4, d / dqd_k, backward ----
+  const double t176 = 0.215274 * (c5 * t170 + s5 * t171) - 0.022662 * (qd[1] - t42 - t46) * s2;
+  const double t177 = 0.045324 * (t37 - t38 * t4) - 0.215274 * (t168 + t63 * t7 - t57 * t99);
+  const double t178 = 0.0088675228 * t162 + 0.01073088 * t37 + c5 * t173 + s5 * t175 + t56 * t7 - 0.022662 * t160 - t165 * t43;
+  const double t179 = 0.00536544 * (c2 * t38 + t163) + s5 * t173 - 0.0088675228 * ((0.6050663890032513 * t35 + t43) * s4 + t42 - 1.03383131983602 * qd[1]) * s2 - 0.022662 * t164 - c5 * t175;
+  const double t180 = (0.0088675228 * c2 + t165) * t38 + t174 - ((0.0088675228 * t35 + t56) * s4 - 0.00536544 * qd[1]) * s2;
+  // ---- link 3, d / dqd_k, backward ----
+  const double t181 = c4 * t177 + s4 * t176 - 6.47 * (0.4388462132921175 - q[2]) * t157;
+  const double t182 = 0.215274 * (c5 * t171 - s5 * t170) - 0.022662 * (c2 * t43 + t162 - t35 * t7) - 6.47 * (0.4388462132921175 - q[2]) * t159;
   // ---- link 3, d / dqd_k, forward ----
-  const double t162 = q[2] * t161;
-  const double t163 = 0.2674 * qd[0] - 2.0 * (c2 * t3 + qd[2] * s2);
+  const double t183 = -2.0 * q[2] * t12;
   // ---- link 4, d / dqd_k, forward ----
-  const double t164 = -(qd[1] * t5 + qd[3] * t7);
-  const double t165 = qd[3] * t4 - qd[1] * t6;
-  const double t166 = c4 * t163 + s4 * t160;
-  const double t167 = -(0.00536544 * t7 + 0.0091675228 * c2);
+  const double t184 = qd[3] - t12;
+  const double t185 = s4 * t184;
+  const double t186 = 2.0 * qd[2] * s4 + c4 * t183;
   // ---- link 5, d / dqd_k, forward ----
-  const double t168 = t164 - c2 * qd[4];
-  const double t169 = (qd[1] + qd[4] * s4) * s2;
-  const double t170 = c5 * t168 + s5 * t169;
-  const double t171 = s5 * t168 - c5 * t169;
-  const double t172 = t100 * t65 + t101 * t62 + t165;
-  const double t173 = -(2.0 * (t100 * t62 - t59 * t7));
-  const double t174 = -(0.000106974 * t101 + 0.1026855356 * t7);
+  const double t187 = c4 * qd[4] + t8;
+  const double t188 = c5 * t185 + s5 * t187;
+  const double t189 = s5 * t185 - c5 * t187;
+  const double t190 = (t184 - t61 - t64) * c4;
+  const double t191 = 2.0 * (c4 * t62 - s4 * t57);
+  const double t192 = 0.000106974 * c4 * s5 + 0.1026855356 * s4;
   // ---- link 5, d / dqd_k, backward ----
-  const double t175 = 0.1024855356 * t170 + 0.215274 * ((0.001393572842052454 * (0.71316 * t59 - t76) * s2 - t160) * c4 + s4 * t163) - 3e-04 * (3333.3333333333335 * t75 - t78 - t82) * t101 - t174 * t65;
-  const double t176 = 0.1024855356 * (0.0010437960769168289 * t59 + t65 - 0.002927242349309633 * t76) * t100 + 0.1026855356 * t165 + 0.215274 * (c5 * t166 - s5 * t162) + 3e-04 * (341.618452 * t62 + t81 - t79) * t101 - 0.000106974 * (t171 + t62 * t7);
-  const double t177 = (0.1024855356 * t7 + t174) * t62 + 3e-04 * t171 - (0.1024855356 * t59 - t75) * t100 - 0.000106974 * t165;
+  const double t193 = 0.1024855356 * t188 + 0.430548 * (0.000696786421026227 * (3333.3333333333335 * t73 - t76 - t80) * s5 - qd[2]) * c4 - 0.215274 * (0.0009938404080381282 * t57 - 0.001393572842052454 * t74 - t183) * s4 - t192 * t63;
+  const double t194 = 0.000106974 * (s4 * t60 - t189) + 0.215274 * c5 * t186 + 0.430548 * s5 * t3 - 0.1026855356 * (0.0029215409769942323 * (341.618452 * t60 + t79 - t77) * s5 + 0.9980523060153372 * (0.0010437960769168289 * t57 + t63 - 0.002927242349309633 * t74) * c5 - t184) * c4;
+  const double t195 = ((0.1024855356 * t57 - t73) * c5 - 0.000106974 * t184) * c4 + 3e-04 * t189 - (0.1024855356 * s4 - t192) * t60;
   // ---- link 4, d / dqd_k, backward ----
-  const double t178 = 0.215274 * (c5 * t172 + s5 * t173) - 0.022662 * (qd[1] - t44 - t48) * s2;
-  const double t179 = 0.045324 * (t39 - t4 * t40) + 0.215274 * (t101 * t59 - t170 - t65 * t7);
-  const double t180 = 0.0088675228 * t164 + 0.01073088 * t39 + c5 * t175 + s5 * t177 + t58 * t7 - 0.022662 * t162 - t167 * t45;
-  const double t181 = 0.00536544 * (c2 * t40 + t165) + s5 * t175 - 0.0088675228 * ((0.6050663890032513 * t37 + t45) * s4 + t44 - 1.03383131983602 * qd[1]) * s2 - 0.022662 * t166 - c5 * t177;
-  const double t182 = (0.0088675228 * c2 + t167) * t40 + t176 - ((0.0088675228 * t37 + t58) * s4 - 0.00536544 * qd[1]) * s2;
+  const double t196 = 0.022662 * (c4 * t43 - t41 - t8) + 0.215274 * (c5 * t190 + s5 * t191);
+  const double t197 = -(0.215274 * ((0.21054098497728477 * t38 + t59) * c4 + t188 - s4 * t63));
+  const double t198 = 0.045324 * t3 + c5 * t193 + s5 * t195 - (0.00536544 * t43 + t56 - 0.0088675228 * t184) * s4;
+  const double t199 = 0.0088675228 * t41 + 0.0091675228 * t8 + s5 * t193 - 0.00536544 * (1.6527112035546012 * t43 + t35 - t184) * c4 - 0.022662 * t186 - c5 * t195;
+  const double t200 = 0.00536544 * (t41 + t8) + t194 - (0.0088675228 * t35 + t56) * c4;
   // ---- link 3, d / dqd_k, backward ----
-  const double t183 = c4 * t179 + s4 * t178 - 6.47 * (0.4388462132921175 - q[2]) * t159;
-  const double t184 = 0.215274 * (c5 * t173 - s5 * t172) - 0.022662 * (c2 * t45 + t164 - t37 * t7) - 6.47 * (0.4388462132921175 - q[2]) * t161;
-  // ---- link 3, d / dqd_k, forward ----
-  const double t185 = -2.0 * q[2] * t12;
+  const double t201 = 12.94 * qd[2] + c4 * t197 + s4 * t196;
+  const double t202 = 0.215274 * (c5 * t191 - s5 * t190) + 12.94 * (0.4388462132921175 - q[2]) * qd[1] - 0.022662 * (t184 + t35) * s4;
   // ---- link 4, d / dqd_k, forward ----
-  const double t186 = qd[3] - t12;
-  const double t187 = s4 * t186;
-  const double t188 = 2.0 * qd[2] * s4 + c4 * t185;
+  const double t203 = 2.0 * (t1 - t10);
+  const double t204 = 2.0 * (t2 + t9);
+  // ---- link 4, d / dqd_k, backward ----
+  const double t205 = -(0.022662 * t203 + 0.215274 * s5 * t204);
   // ---- link 5, d / dqd_k, forward ----
-  const double t189 = c4 * qd[4] + t8;
-  const double t190 = c5 * t187 + s5 * t189;
-  const double t191 = s5 * t187 - c5 * t189;
-  const double t192 = (t186 - t63 - t66) * c4;
-  const double t193 = 2.0 * (c4 * t64 - s4 * t59);
-  const double t194 = 0.000106974 * c4 * s5 + 0.1026855356 * s4;
+  const double t206 = t43 - qd[4];
+  const double t207 = t62 - s5 * t63 - t38;
+  const double t208 = 2.0 * t61;
   // ---- link 5, d / dqd_k, backward ----
-  const double t195 = 0.1024855356 * t190 + 0.430548 * (0.000696786421026227 * (3333.3333333333335 * t75 - t78 - t82) * s5 - qd[2]) * c4 - 0.215274 * (0.0009938404080381282 * t59 - 0.001393572842052454 * t76 - t185) * s4 - t194 * t65;
-  const double t196 = 0.000106974 * (s4 * t62 - t191) + 0.215274 * c5 * t188 + 0.430548 * s5 * t3 - 0.1026855356 * (0.0029215409769942323 * (341.618452 * t62 + t81 - t79) * s5 + 0.9980523060153372 * (0.0010437960769168289 * t59 + t65 - 0.002927242349309633 * t76) * c5 - t186) * c4;
-  const double t197 = ((0.1024855356 * t59 - t75) * c5 - 0.000106974 * t186) * c4 + 3e-04 * t191 - (0.1024855356 * s4 - t194) * t62;
+  const double t209 = 3e-04 * (0.35658 * t63 + 341.618452 * t206 + t76 + t80 - 3333.3333333333335 * t73) * c5;
+  const double t210 = 0.000106974 * (2.8044197655505076 * t74 - 958.0415390655673 * t63 - t206 - t57) * s5 + 3e-04 * (341.618452 * t60 + t79 - t77) * c5 - 0.1026855356 * t38;
+  const double t211 = (0.1024855356 * t57 + 3e-04 * t206 - t73) * s5 + 0.000106974 * (t38 - t62);
   // ---- link 4, d / dqd_k, backward ----
-  const double t198 = 0.022662 * (c4 * t45 - t43 - t8) + 0.215274 * (c5 * t192 + s5 * t193);
-  const double t199 = -(0.215274 * ((0.21054098497728477 * t40 + t61) * c4 + t190 - s4 * t65));
-  const double t200 = 0.045324 * t3 + c5 * t195 + s5 * t197 - (0.00536544 * t45 + t58 - 0.0088675228 * t186) * s4;
-  const double t201 = 0.0088675228 * t43 + 0.0091675228 * t8 + s5 * t195 - 0.00536544 * (1.6527112035546012 * t45 + t37 - t186) * c4 - 0.022662 * t188 - c5 * t197;
-  const double t202 = 0.00536544 * (t43 + t8) + t196 - (0.0088675228 * t37 + t58) * c4;
+  const double t212 = 0.215274 * (c5 * t207 + s5 * t208);
+  const double t213 = s5 * t209 - c5 * t211;
+  const double t214 = 0.045324 * t43 - 0.215274 * (c5 * t208 - s5 * t207);
+  const double t215 = 0.045324 * t35 - 0.215274 * (t206 - t57) * c5;
+  const double t216 = 0.01073088 * t35 + 0.0180350456 * t43 + c5 * t209 + s5 * t211;
+  const double t217 = t210 - 3e-04 * t38;
   // ---- link 3, d / dqd_k, backward ----
-  const double t203 = 12.94 * qd[2] + c4 * t199 + s4 * t198;
-  const double t204 = 0.215274 * (c5 * t193 - s5 * t192) + 12.94 * (0.4388462132921175 - q[2]) * qd[1] - 0.022662 * (t186 + t37) * s4;
-  // ---- link 4, d / dqd_k, forward ----
-  const double t205 = 2.0 * (t1 - t10);
-  const double t206 = 2.0 * (t2 + t9);
-  // ---- link 4, d / dqd_k, backward ----
-  const double t207 = -(0.022662 * t205 + 0.215274 * s5 * t206);
-  // ---- link 5, d / dqd_k, forward ----
-  const double t208 = t45 - qd[4];
-  const double t209 = t64 - s5 * t65 - t40;
-  const double t210 = 2.0 * t63;
+  const double t218 = c4 * t215 + s4 * t212;
   // ---- link 5, d / dqd_k, backward ----
-  const double t211 = 3e-04 * (0.35658 * t65 + 341.618452 * t208 + t78 + t82 - 3333.3333333333335 * t75) * c5;
-  const double t212 = 0.000106974 * (2.8044197655505076 * t76 - 958.0415390655673 * t65 - t208 - t59) * s5 + 3e-04 * (341.618452 * t62 + t81 - t79) * c5 - 0.1026855356 * t40;
-  const double t213 = (0.1024855356 * t59 + 3e-04 * t208 - t75) * s5 + 0.000106974 * (t40 - t64);
+  const double t219 = 3e-04 * t74 - 0.000213948 * t57 - 0.2051710712 * t63;
   // ---- link 4, d / dqd_k, backward ----
-  const double t214 = 0.215274 * (c5 * t209 + s5 * t210);
-  const double t215 = s5 * t211 - c5 * t213;
-  const double t216 = 0.045324 * t45 - 0.215274 * (c5 * t210 - s5 * t209);
-  const double t217 = 0.045324 * t37 - 0.215274 * (t208 - t59) * c5;
-  const double t218 = 0.01073088 * t37 + 0.0180350456 * t45 + c5 * t211 + s5 * t213;
-  const double t219 = t212 - 3e-04 * t40;
-  // ---- link 3, d / dqd_k, backward ----
-  const double t220 = c4 * t217 + s4 * t214;
+  const double t220 = 5e-04 * t61 + c5 * t219;
+  const double t221 = s5 * t219 - 5e-04 * t62;
   // ---- link 5, d / dqd_k, backward ----
-  const double t221 = 3e-04 * t76 - 0.000213948 * t59 - 0.2051710712 * t65;
-  // ---- link 4, d / dqd_k, backward ----
-  const double t222 = 5e-04 * t63 + c5 * t221;
-  const double t223 = s5 * t221 - 5e-04 * t64;
-  // ---- link 5, d / dqd_k, backward ----
-  const double t224 = 3e-04 * t59;
-  const double t225 = -3e-04 * t62;
+  const double t222 = 3e-04 * t57;
+  const double t223 = -3e-04 * t60;
   dtau_dq[0] = 0.0;
-  dtau_dq[1] = (0.0030299094 * (t47 + t54) + 0.3796190895 * t30 + 2.839335 * t31 + 4.2860367802 * (0.013447971507447122 * qd[1] + t12 - 0.2333157766213422 * t34) * qd[1] - 0.1337 * (t129 - t86) - 0.865039 * t33 - 4.2887030025 * t16 - q[2] * t96 - t127 - t95) * c2 - ((2.839335 * t20 + 6.47 * t105 + c4 * t124 - s4 * t125) * q[2] + 0.0091675228 * t53 + 0.022662 * t56 + 0.1337 * (t130 - t97) + 4.2887030025 * (t11 - t17) + c4 * t128 + s4 * t126 - 0.00536544 * (t41 + t55) - 0.0088675228 * t46 - 2.839335 * t105 - t88) * s2;
-  dtau_dq[2] = -((0.215274 * c4 * t133 + 0.865039 * t30 + 6.47 * (0.4388462132921175 - q[2]) * t25 + s4 * t134 + t96) * s2 + (0.865039 * t24 + t135) * c2);
-  dtau_dq[3] = -(((c4 * t144 - s4 * t146 - t94) * q[2] + (t147 - t92) * s4 + (t149 + t91) * c4 - 0.1337 * t145) * s2 + (0.1337 * t150 + t148) * c2);
-  dtau_dq[4] = (0.1337 * t156 - c4 * t153 - s4 * t157) * s2 + 0.215274 * t72 * t99 + t155 * t98 - c2 * t158;
+  dtau_dq[1] = (0.0030299094 * (t45 + t52) + 0.3796190895 * t30 + 2.839335 * t31 + 4.2860367802 * (0.013447971507447122 * qd[1] + t12 - 0.2333157766213422 * t34) * qd[1] - 0.1337 * (t127 - t84) - 0.865039 * t33 - 4.2887030025 * t16 - q[2] * t94 - t125 - t93) * c2 - ((2.839335 * t20 + 6.47 * t103 + c4 * t122 - s4 * t123) * q[2] + 0.0091675228 * t51 + 0.022662 * t54 + 0.1337 * (t128 - t95) + 4.2887030025 * (t11 - t17) + c4 * t126 + s4 * t124 - 0.00536544 * (t39 + t53) - 0.0088675228 * t44 - 2.839335 * t103 - t86) * s2;
+  dtau_dq[2] = -((0.215274 * c4 * t131 + 0.865039 * t30 + 6.47 * (0.4388462132921175 - q[2]) * t25 + s4 * t132 + t94) * s2 + (0.865039 * t24 + t133) * c2);
+  dtau_dq[3] = -(((c4 * t142 - s4 * t144 - t92) * q[2] + (t145 - t90) * s4 + (t147 + t89) * c4 - 0.1337 * t143) * s2 + (0.1337 * t148 + t146) * c2);
+  dtau_dq[4] = (0.1337 * t154 - c4 * t151 - s4 * t155) * s2 + 0.215274 * t70 * t97 + t153 * t96 - c2 * t156;
   dtau_dq[5] = 0.0;
   dtau_dq[6] = 0.0;
-  dtau_dq[7] = q[2] * t129 + s4 * t128 - ((0.0576385005 * qd[1] - t34) * c2 + 8.5747397827 * (0.49984453042497107 - s2 * s2) * qd[0]) * qd[0] - 2.839335 * t103 - c4 * t126;
-  dtau_dq[8] = 0.215274 * s4 * t133 + t97 - 6.47 * (0.4388462132921175 - q[2]) * t24 - c4 * t134;
-  dtau_dq[9] = q[2] * t150 + s4 * t149 + t95 - c4 * t147;
-  dtau_dq[10] = (0.215274 * q[2] * t72 - t157) * c4 + (q[2] * t155 + t153) * s4;
+  dtau_dq[7] = q[2] * t127 + s4 * t126 - ((0.0576385005 * qd[1] - t34) * c2 + 8.5747397827 * (0.49984453042497107 - s2 * s2) * qd[0]) * qd[0] - 2.839335 * t101 - c4 * t124;
+  dtau_dq[8] = 0.215274 * s4 * t131 + t95 - 6.47 * (0.4388462132921175 - q[2]) * t24 - c4 * t132;
+  dtau_dq[9] = q[2] * t148 + s4 * t147 + t93 - c4 * t145;
+  dtau_dq[10] = (0.215274 * q[2] * t70 - t155) * c4 + (q[2] * t153 + t151) * s4;
   dtau_dq[11] = 0.0;
   dtau_dq[12] = 0.0;
-  dtau_dq[13] = t130;
+  dtau_dq[13] = t128;
   dtau_dq[14] = 6.47 * t30;
-  dtau_dq[15] = -t145;
-  dtau_dq[16] = -t156;
+  dtau_dq[15] = -t143;
+  dtau_dq[16] = -t154;
   dtau_dq[17] = 0.0;
   dtau_dq[18] = 0.0;
-  dtau_dq[19] = -t127;
-  dtau_dq[20] = -t135;
-  dtau_dq[21] = -t148;
-  dtau_dq[22] = -t158;
+  dtau_dq[19] = -t125;
+  dtau_dq[20] = -t133;
+  dtau_dq[21] = -t146;
+  dtau_dq[22] = -t156;
   dtau_dq[23] = 0.0;
   dtau_dq[24] = 0.0;
-  dtau_dq[25] = t122;
-  dtau_dq[26] = 0.215274 * t133;
-  dtau_dq[27] = t142;
-  dtau_dq[28] = t153;
+  dtau_dq[25] = t120;
+  dtau_dq[26] = 0.215274 * t131;
+  dtau_dq[27] = t140;
+  dtau_dq[28] = t151;
   dtau_dq[29] = 0.0;
   dtau_dq[30] = 0.0;
-  dtau_dq[31] = 3e-04 * t116;
+  dtau_dq[31] = 3e-04 * t114;
   dtau_dq[32] = 0.0;
-  dtau_dq[33] = 3e-04 * t137;
-  dtau_dq[34] = 3e-04 * t70;
+  dtau_dq[33] = 3e-04 * t135;
+  dtau_dq[34] = 3e-04 * t68;
   dtau_dq[35] = 0.0;
-  dtau_dqd[0] = 0.5 - ((5.67867 * c2 * qd[1] + 6.47 * t163 + c4 * t178 - s4 * t179) * q[2] + 0.1337 * t184 + c4 * t182 + s4 * t180 - 2.839335 * t163 - 4.2887030025 * (0.013439611105362384 * t12 + 0.23317072770417377 * t28 + qd[1]) * c2) * s2 - (0.1337 * t183 + 4.2887030025 * (0.013439611105362384 * t12 + 0.23317072770417377 * t28 - qd[1]) * s2 + t181) * c2;
-  dtau_dqd[1] = -(((5.67867 * t12 + 6.47 * t185 + c4 * t198 - s4 * t199) * q[2] + 0.1337 * t204 + c4 * t202 + s4 * t200 + t34 - 0.0576385005 * qd[1] - 2.839335 * t185 - 8.5907397827 * t12) * s2 + (0.016 * t8 + 0.1337 * t203 + t201) * c2);
-  dtau_dqd[2] = -((1.730078 * qd[1] + t207) * c2 + 12.94 * ((0.4388462132921175 - q[2]) * t8 + 0.01663632148377125 * (c4 * t205 - s4 * t206) * c5) * s2);
-  dtau_dqd[3] = -(((c4 * t214 - s4 * t217) * q[2] + c4 * t219 + s4 * t218 - 0.1337 * t216) * s2 + (0.1337 * t220 + t215) * c2);
-  dtau_dqd[4] = (0.0575642676 * t60 - s4 * t222) * s2 - 0.430548 * (t61 * t98 - t65 * t99) - c2 * t223;
-  dtau_dqd[5] = t100 * t224 - t225 * t7;
-  dtau_dqd[6] = s4 * t182 - (0.0576385005 * qd[1] + 8.5747397827 * t12 - t34) * s2 - (2.839335 * t159 - t183) * q[2] - c4 * t180;
-  dtau_dqd[7] = 0.5 + q[2] * t203 + s4 * t202 - 5.67867 * qd[2] - c4 * t200;
-  dtau_dqd[8] = 0.215274 * (c4 * t206 + s4 * t205) * c5 - 12.94 * (0.4388462132921175 - q[2]) * qd[1];
-  dtau_dqd[9] = q[2] * t220 + s4 * t219 - c4 * t218;
-  dtau_dqd[10] = 0.430548 * (c4 * t65 - s4 * t61) * q[2] - c4 * t222;
-  dtau_dqd[11] = s4 * t225 - c4 * c5 * t224;
-  dtau_dqd[12] = t184;
-  dtau_dqd[13] = t204;
+  dtau_dqd[0] = 0.5 - ((5.67867 * c2 * qd[1] + 6.47 * t161 + c4 * t176 - s4 * t177) * q[2] + 0.1337 * t182 + c4 * t180 + s4 * t178 - 2.839335 * t161 - 4.2887030025 * (0.013439611105362384 * t12 + 0.23317072770417377 * t28 + qd[1]) * c2) * s2 - (0.1337 * t181 + 4.2887030025 * (0.013439611105362384 * t12 + 0.23317072770417377 * t28 - qd[1]) * s2 + t179) * c2;
+  dtau_dqd[1] = -(((5.67867 * t12 + 6.47 * t183 + c4 * t196 - s4 * t197) * q[2] + 0.1337 * t202 + c4 * t200 + s4 * t198 + t34 - 0.0576385005 * qd[1] - 2.839335 * t183 - 8.5907397827 * t12) * s2 + (0.016 * t8 + 0.1337 * t201 + t199) * c2);
+  dtau_dqd[2] = -((1.730078 * qd[1] + t205) * c2 + 12.94 * ((0.4388462132921175 - q[2]) * t8 + 0.01663632148377125 * (c4 * t203 - s4 * t204) * c5) * s2);
+  dtau_dqd[3] = -(((c4 * t212 - s4 * t215) * q[2] + c4 * t217 + s4 * t216 - 0.1337 * t214) * s2 + (0.1337 * t218 + t213) * c2);
+  dtau_dqd[4] = (0.0575642676 * t58 - s4 * t220) * s2 - 0.430548 * (t59 * t96 - t63 * t97) - c2 * t221;
+  dtau_dqd[5] = t222 * t98 - t223 * t7;
+  dtau_dqd[6] = s4 * t180 - (0.0576385005 * qd[1] + 8.5747397827 * t12 - t34) * s2 - (2.839335 * t157 - t181) * q[2] - c4 * t178;
+  dtau_dqd[7] = 0.5 + q[2] * t201 + s4 * t200 - 5.67867 * qd[2] - c4 * t198;
+  dtau_dqd[8] = 0.215274 * (c4 * t204 + s4 * t203) * c5 - 12.94 * (0.4388462132921175 - q[2]) * qd[1];
+  dtau_dqd[9] = q[2] * t218 + s4 * t217 - c4 * t216;
+  dtau_dqd[10] = 0.430548 * (c4 * t63 - s4 * t59) * q[2] - c4 * t220;
+  dtau_dqd[11] = s4 * t223 - c4 * c5 * t222;
+  dtau_dqd[12] = t182;
+  dtau_dqd[13] = t202;
   dtau_dqd[14] = 2.0;
-  dtau_dqd[15] = -t216;
-  dtau_dqd[16] = -0.430548 * t60;
+  dtau_dqd[15] = -t214;
+  dtau_dqd[16] = -0.430548 * t58;
   dtau_dqd[17] = 0.0;
-  dtau_dqd[18] = -t181;
-  dtau_dqd[19] = -t201;
-  dtau_dqd[20] = -t207;
-  dtau_dqd[21] = 0.1 - t215;
-  dtau_dqd[22] = -t223;
-  dtau_dqd[23] = -s5 * t224;
-  dtau_dqd[24] = t176;
-  dtau_dqd[25] = t196;
-  dtau_dqd[26] = 0.215274 * c5 * t205;
-  dtau_dqd[27] = t212;
+  dtau_dqd[18] = -t179;
+  dtau_dqd[19] = -t199;
+  dtau_dqd[20] = -t205;
+  dtau_dqd[21] = 0.1 - t213;
+  dtau_dqd[22] = -t221;
+  dtau_dqd[23] = -s5 * t222;
+  dtau_dqd[24] = t174;
+  dtau_dqd[25] = t194;
+  dtau_dqd[26] = 0.215274 * c5 * t203;
+  dtau_dqd[27] = t210;
   dtau_dqd[28] = 0.1;
-  dtau_dqd[29] = t225;
-  dtau_dqd[30] = 3e-04 * t171;
-  dtau_dqd[31] = 3e-04 * t191;
+  dtau_dqd[29] = t223;
+  dtau_dqd[30] = 3e-04 * t169;
+  dtau_dqd[31] = 3e-04 * t189;
   dtau_dqd[32] = 0.0;
-  dtau_dqd[33] = 3e-04 * s5 * t208;
-  dtau_dqd[34] = 3e-04 * t62;
+  dtau_dqd[33] = 3e-04 * s5 * t206;
+  dtau_dqd[34] = 3e-04 * t60;
   dtau_dqd[35] = 0.05;
 }
 
 // d tau / dq and d tau / dqd, row-major, (i, j) = d tau_i / d x_j, friction included (viscous on the diagonal, Coulomb 0 away from qd = 0): the analytical derivatives of the improved Newton-Euler in link frames (Carpentier & Mansard 2018)
-// ops: 820 mul, 556 add, 0 div, 4 sin, 4 cos
+// ops: 815 mul, 555 add, 0 div, 4 sin, 4 cos
 extern "C" void stanford_inverse_dynamics_derivatives_f(const float q[6], const float qd[6], const float qdd[6], float* DYNGEN_RESTRICT dtau_dq /* [36] */, float* DYNGEN_RESTRICT dtau_dqd /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -528,314 +526,312 @@ extern "C" void stanford_inverse_dynamics_derivatives_f(const float q[6], const 
   const float t32 = 2.0f * qd[1] * qd[2] + q[2] * t24 + t26 - 0.0203f * t22;
   const float t33 = q[2] * t30 + qdd[2] + t27 - 0.0203f * t23;
   const float t34 = 0.0576385f * qd[1] - 0.0026662224f * t12;
-  const float t35 = -0.0576385f * (0.046257664f * qd[1] + t12) * t8;
-  const float t36 = -0.0576385f * t12 * t12;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t37 = qd[3] + t12;
-  const float t38 = s2 * t37;
-  const float t39 = c2 * t37;
-  const float t40 = -(t2 + t9);
-  const float t41 = t37 * t40;
-  const float t42 = s2 * t40;
-  const float t43 = s4 * t40;
-  const float t44 = c4 * t40;
-  const float t45 = t1 - t10;
-  const float t46 = t40 * t45;
-  const float t47 = t37 * t45;
-  const float t48 = s4 * t45;
-  const float t49 = c5 * t45;
-  const float t50 = s5 * t45;
-  const float t51 = -(qd[3] * t8 + qdd[1]);
-  const float t52 = qd[1] * qd[3] + t16;
-  const float t53 = qdd[3] + t17;
-  const float t54 = c4 * t51 + s4 * t52;
-  const float t55 = c4 * t52 - s4 * t51;
-  const float t56 = c4 * t31 + s4 * t32;
-  const float t57 = c4 * t32 - s4 * t31;
-  const float t58 = 0.00536544f * t45 - 0.009167523f * t37;
+  const float t35 = qd[3] + t12;
+  const float t36 = s2 * t35;
+  const float t37 = c2 * t35;
+  const float t38 = -(t2 + t9);
+  const float t39 = t35 * t38;
+  const float t40 = s2 * t38;
+  const float t41 = s4 * t38;
+  const float t42 = c4 * t38;
+  const float t43 = t1 - t10;
+  const float t44 = t38 * t43;
+  const float t45 = t35 * t43;
+  const float t46 = s4 * t43;
+  const float t47 = c5 * t43;
+  const float t48 = s5 * t43;
+  const float t49 = -(qd[3] * t8 + qdd[1]);
+  const float t50 = qd[1] * qd[3] + t16;
+  const float t51 = qdd[3] + t17;
+  const float t52 = c4 * t49 + s4 * t50;
+  const float t53 = c4 * t50 - s4 * t49;
+  const float t54 = c4 * t31 + s4 * t32;
+  const float t55 = c4 * t32 - s4 * t31;
+  const float t56 = 0.00536544f * t43 - 0.009167523f * t35;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t59 = qd[4] + t45;
-  const float t60 = c5 * t59;
-  const float t61 = s5 * t59;
-  const float t62 = c5 * t40 - s5 * t37;
-  const float t63 = s5 * t62;
-  const float t64 = c5 * t62;
-  const float t65 = c5 * t37 + s5 * t40;
-  const float t66 = c5 * t65;
-  const float t67 = t54 - qd[4] * t37;
-  const float t68 = -(qd[4] * t40 + t53);
-  const float t69 = qdd[4] + t55;
-  const float t70 = c5 * t67 + s5 * t68;
-  const float t71 = s5 * t67 - c5 * t68;
-  const float t72 = t59 * t62 + t71;
-  const float t73 = t62 * t65 + t69;
-  const float t74 = -(t59 * t59 + t62 * t62);
-  const float t75 = 0.10268553f * t59 - 0.000106974f * t65;
+  const float t57 = qd[4] + t43;
+  const float t58 = c5 * t57;
+  const float t59 = s5 * t57;
+  const float t60 = c5 * t38 - s5 * t35;
+  const float t61 = s5 * t60;
+  const float t62 = c5 * t60;
+  const float t63 = c5 * t35 + s5 * t38;
+  const float t64 = c5 * t63;
+  const float t65 = t52 - qd[4] * t35;
+  const float t66 = -(qd[4] * t38 + t51);
+  const float t67 = qdd[4] + t53;
+  const float t68 = c5 * t65 + s5 * t66;
+  const float t69 = s5 * t65 - c5 * t66;
+  const float t70 = t57 * t60 + t69;
+  const float t71 = t60 * t63 + t67;
+  const float t72 = -(t57 * t57 + t60 * t60);
+  const float t73 = 0.10268553f * t57 - 0.000106974f * t63;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t76 = qd[5] + t65;
-  const float t77 = c6 * t62 + s6 * t59;
-  const float t78 = s6 * t77;
-  const float t79 = c6 * t77;
-  const float t80 = c6 * t59 - s6 * t62;
+  const float t74 = qd[5] + t63;
+  const float t75 = c6 * t60 + s6 * t57;
+  const float t76 = s6 * t75;
+  const float t77 = c6 * t75;
+  const float t78 = c6 * t57 - s6 * t60;
   // ---- link 5, backward, V.9-V.10 ----
-  const float t81 = s6 * t80;
-  const float t82 = c6 * t80;
-  const float t83 = 0.10248554f * t70 - 0.215274f * t57 - 3e-04f * (0.35658f * t59 - t76) * t59 - t65 * t75;
-  const float t84 = 3e-04f * (qdd[5] + t71) - (0.10248554f * t59 - t75) * t62 - 0.000106974f * t69;
+  const float t79 = s6 * t78;
+  const float t80 = c6 * t78;
+  const float t81 = 0.10248554f * t68 - 0.215274f * t55 - 3e-04f * (0.35658f * t57 - t74) * t57 - t63 * t73;
+  const float t82 = 3e-04f * (qdd[5] + t69) - (0.10248554f * t57 - t73) * t60 - 0.000106974f * t67;
   // ---- link 4, backward, V.9-V.10 ----
-  const float t85 = 0.215274f * (c5 * t73 + s5 * t74);
-  const float t86 = -(0.215274f * (c5 * t74 - s5 * t73));
-  const float t87 = c5 * t83 + s5 * t84;
-  const float t88 = s5 * t83 - c5 * t84;
-  const float t89 = t85 - 0.022662f * (t46 - t53);
-  const float t90 = 0.022662f * (t37 * t37 + t40 * t40) + 0.215274f * (t59 * t65 - t70);
-  const float t91 = 0.00536544f * t37 * t37 + 0.008867523f * t54 + t87 - 0.022662f * t33 - t45 * t58;
-  const float t92 = (0.008867523f * t37 + t58) * t40 + 0.10248554f * (0.0010437961f * t59 + t65 - 0.0029272423f * t76) * t62 + 0.10268553f * t69 + 0.215274f * (c5 * t56 - s5 * t33) - 0.000106974f * t71 - 0.00536544f * t53;
+  const float t83 = 0.215274f * (c5 * t71 + s5 * t72);
+  const float t84 = -(0.215274f * (c5 * t72 - s5 * t71));
+  const float t85 = c5 * t81 + s5 * t82;
+  const float t86 = s5 * t81 - c5 * t82;
+  const float t87 = t83 - 0.022662f * (t44 - t51);
+  const float t88 = 0.022662f * (t35 * t35 + t38 * t38) + 0.215274f * (t57 * t63 - t68);
+  const float t89 = 0.00536544f * t35 * t35 + 0.008867523f * t52 + t85 - 0.022662f * t33 - t43 * t56;
+  const float t90 = (0.008867523f * t35 + t56) * t38 + 0.10248554f * (0.0010437961f * t57 + t63 - 0.0029272423f * t74) * t60 + 0.10268553f * t67 + 0.215274f * (c5 * t54 - s5 * t33) - 0.000106974f * t69 - 0.00536544f * t51;
   // ---- link 3, backward, V.9-V.10 ----
-  const float t93 = c4 * t89 - s4 * t90;
-  const float t94 = c4 * t90 + s4 * t89;
-  const float t95 = c4 * t92 + s4 * t91;
-  const float t96 = 2.839335f * t25 + 6.47f * t31 + t93;
-  const float t97 = 6.47f * t32 + t94 - 2.839335f * t24;
+  const float t91 = c4 * t87 - s4 * t88;
+  const float t92 = c4 * t88 + s4 * t87;
+  const float t93 = c4 * t90 + s4 * t89;
+  const float t94 = 2.839335f * t25 + 6.47f * t31 + t91;
+  const float t95 = 6.47f * t32 + t92 - 2.839335f * t24;
   // ---- link 1, backward, V.9-V.10 ----
-  const float t98 = -(0.1337f * t5 + q[2] * t7);
-  const float t99 = q[2] * t4 - 0.1337f * t6;
-  const float t100 = -(c2 * s5 + c5 * t4);
-  const float t101 = c2 * c5 - s5 * t4;
+  const float t96 = -(0.1337f * t5 + q[2] * t7);
+  const float t97 = q[2] * t4 - 0.1337f * t6;
+  const float t98 = -(c2 * s5 + c5 * t4);
+  const float t99 = c2 * c5 - s5 * t4;
   // ---- link 2, d / dq_k, forward ----
-  const float t102 = t19 - t18;
+  const float t100 = t19 - t18;
   // ---- link 3, d / dq_k, forward ----
-  const float t103 = 0.0203f * t23 + q[2] * t102 - t27;
-  const float t104 = 2.0f * q[2] * t21 + t26 - 0.0203f * t22;
-  const float t105 = -(2.0f * qd[2] * t12 + q[2] * t20);
+  const float t101 = 0.0203f * t23 + q[2] * t100 - t27;
+  const float t102 = 2.0f * q[2] * t21 + t26 - 0.0203f * t22;
+  const float t103 = -(2.0f * qd[2] * t12 + q[2] * t20);
   // ---- link 4, d / dq_k, forward ----
-  const float t106 = -(qd[3] * t15 + s4 * t17);
-  const float t107 = qd[3] * t13 - c4 * t17;
-  const float t108 = c4 * t105 + s4 * t103;
-  const float t109 = -0.008867523f * t13;
-  const float t110 = -0.009167523f * (0.58526605f * t6 - s2) * qd[0];
+  const float t104 = -(qd[3] * t15 + s4 * t17);
+  const float t105 = qd[3] * t13 - c4 * t17;
+  const float t106 = c4 * t103 + s4 * t101;
+  const float t107 = -0.008867523f * t13;
+  const float t108 = -0.009167523f * (0.58526605f * t6 - s2) * qd[0];
   // ---- link 5, d / dq_k, forward ----
-  const float t111 = -(c5 * t5 - s2 * s5) * qd[0];
-  const float t112 = -(c5 * s2 + s5 * t5) * qd[0];
-  const float t113 = qd[4] * t8 + t106;
-  const float t114 = qd[4] * t13 - t16;
-  const float t115 = c5 * t113 + s5 * t114;
-  const float t116 = s5 * t113 - c5 * t114;
-  const float t117 = t107 + t111 * t65 + t112 * t62;
-  const float t118 = -(2.0f * (t111 * t62 - t15 * t59));
-  const float t119 = -(0.000106974f * t112 + 0.10268553f * t15);
-  const float t120 = 0.000106974f * t15;
+  const float t109 = -(c5 * t5 - s2 * s5) * qd[0];
+  const float t110 = -(c5 * s2 + s5 * t5) * qd[0];
+  const float t111 = qd[4] * t8 + t104;
+  const float t112 = qd[4] * t13 - t16;
+  const float t113 = c5 * t111 + s5 * t112;
+  const float t114 = s5 * t111 - c5 * t112;
+  const float t115 = t105 + t109 * t63 + t110 * t60;
+  const float t116 = -(2.0f * (t109 * t60 - t15 * t57));
+  const float t117 = -(0.000106974f * t110 + 0.10268553f * t15);
+  const float t118 = 0.000106974f * t15;
   // ---- link 5, d / dq_k, backward ----
-  const float t121 = 0.10248554f * t115 + 0.215274f * ((0.0013935729f * (0.35658f * t59 - t76) * t12 - t103) * c4 + s4 * t105) + t120 * t59 - 3e-04f * (3333.3333f * t75 - t78 - t82) * t112 - t119 * t65;
-  const float t122 = 0.10248554f * (0.0010437961f * t59 + t65 - 0.0029272423f * t76) * t111 + 0.10268553f * t107 + 0.215274f * (c5 * t108 - s5 * t104) + 3e-04f * (341.61844f * t62 + t81 - t79) * t112 - 0.000106974f * t116 - t120 * t62;
-  const float t123 = (0.10248554f * t15 + t119) * t62 + 3e-04f * t116 - (0.10248554f * t59 - t75) * t111 - 0.000106974f * t107;
+  const float t119 = 0.10248554f * t113 + 0.215274f * ((0.0013935729f * (0.35658f * t57 - t74) * t12 - t101) * c4 + s4 * t103) + t118 * t57 - 3e-04f * (3333.3333f * t73 - t76 - t80) * t110 - t117 * t63;
+  const float t120 = 0.10248554f * (0.0010437961f * t57 + t63 - 0.0029272423f * t74) * t109 + 0.10268553f * t105 + 0.215274f * (c5 * t106 - s5 * t102) + 3e-04f * (341.61844f * t60 + t79 - t77) * t110 - 0.000106974f * t114 - t118 * t60;
+  const float t121 = (0.10248554f * t15 + t117) * t60 + 3e-04f * t114 - (0.10248554f * t57 - t73) * t109 - 0.000106974f * t105;
   // ---- link 4, d / dq_k, backward ----
-  const float t124 = 0.022662f * ((t44 + t48) * t12 + t16) + 0.215274f * (c5 * t117 + s5 * t118);
-  const float t125 = 0.215274f * (t112 * t59 - t115) - 0.045324f * (4.749669f * t6 * t65 + t38 + t40 * t5) * qd[0];
-  const float t126 = 0.008867523f * t106 + c5 * t121 + s5 * t123 - (0.01073088f * t38 - t58 * t6) * qd[0] - 0.022662f * t104 - t110 * t45;
-  const float t127 = s5 * t121 + t109 * t45 - 0.00536544f * ((1.6527112f * t40 * t6 + t37 * t5 + t42) * qd[0] - t107) - 0.009167523f * t16 - 0.022662f * t108 - c5 * t123;
-  const float t128 = t109 * t37 + t110 * t40 + t122 - (0.008867523f * t42 + t5 * t58) * qd[0] - 0.00536544f * t16;
+  const float t122 = 0.022662f * ((t42 + t46) * t12 + t16) + 0.215274f * (c5 * t115 + s5 * t116);
+  const float t123 = 0.215274f * (t110 * t57 - t113) - 0.045324f * (4.749669f * t6 * t63 + t36 + t38 * t5) * qd[0];
+  const float t124 = 0.008867523f * t104 + c5 * t119 + s5 * t121 - (0.01073088f * t36 - t56 * t6) * qd[0] - 0.022662f * t102 - t108 * t43;
+  const float t125 = s5 * t119 + t107 * t43 - 0.00536544f * ((1.6527112f * t38 * t6 + t35 * t5 + t40) * qd[0] - t105) - 0.009167523f * t16 - 0.022662f * t106 - c5 * t121;
+  const float t126 = t107 * t35 + t108 * t38 + t120 - (0.008867523f * t40 + t5 * t56) * qd[0] - 0.00536544f * t16;
   // ---- link 3, d / dq_k, backward ----
-  const float t129 = 6.47f * t103 + c4 * t125 + s4 * t124 - 2.839335f * t102;
-  const float t130 = 0.022662f * ((s2 * t45 + t37 * t6) * qd[0] - t106) + 0.215274f * (c5 * t118 - s5 * t117) + 6.47f * t104 - 5.67867f * t21;
+  const float t127 = 6.47f * t101 + c4 * t123 + s4 * t122 - 2.839335f * t100;
+  const float t128 = 0.022662f * ((s2 * t43 + t35 * t6) * qd[0] - t104) + 0.215274f * (c5 * t116 - s5 * t115) + 6.47f * t102 - 5.67867f * t21;
   // ---- link 4, d / dq_k, forward ----
-  const float t131 = s4 * t24 - c4 * t25;
-  const float t132 = c4 * t24 + s4 * t25;
+  const float t129 = s4 * t24 - c4 * t25;
+  const float t130 = c4 * t24 + s4 * t25;
   // ---- link 5, d / dq_k, forward ----
-  const float t133 = c5 * t131 - s5 * t30;
+  const float t131 = c5 * t129 - s5 * t30;
   // ---- link 4, d / dq_k, backward ----
-  const float t134 = -(0.022662f * t30 + 0.215274f * c5 * t132);
-  const float t135 = -(0.022662f * t131 + 0.215274f * s5 * t132);
+  const float t132 = -(0.022662f * t30 + 0.215274f * c5 * t130);
+  const float t133 = -(0.022662f * t129 + 0.215274f * s5 * t130);
   // ---- link 5, d / dq_k, forward ----
-  const float t136 = c5 * t55 - qd[4] * t50;
-  const float t137 = qd[4] * t49 + s5 * t55;
-  const float t138 = (t63 + t66) * t45 - t54;
-  const float t139 = 2.0f * (t40 * t59 - t45 * t64);
-  const float t140 = -(0.000106974f * t50 + 0.10268553f * t40);
+  const float t134 = c5 * t53 - qd[4] * t48;
+  const float t135 = qd[4] * t47 + s5 * t53;
+  const float t136 = (t61 + t64) * t43 - t52;
+  const float t137 = 2.0f * (t38 * t57 - t43 * t62);
+  const float t138 = -(0.000106974f * t48 + 0.10268553f * t38);
   // ---- link 5, d / dq_k, backward ----
-  const float t141 = 0.10248554f * t136 + 0.215274f * t56 + 3e-04f * ((0.71316f * t59 - t76) * t40 - (3333.3333f * t75 - t78 - t82) * t50) - t140 * t65;
-  const float t142 = 0.10248554f * ((0.0010437961f * t59 + t65 - 0.0029272423f * t76) * c5 + 0.0029272423f * (341.61844f * t62 + t81 - t79) * s5) * t45 + 0.215274f * c5 * t57 - 0.000106974f * (t137 + t40 * t62) - 0.10268553f * t54;
-  const float t143 = (0.10248554f * t40 + t140) * t62 + 0.000106974f * t54 + 3e-04f * t137 - (0.10248554f * t59 - t75) * t49;
+  const float t139 = 0.10248554f * t134 + 0.215274f * t54 + 3e-04f * ((0.71316f * t57 - t74) * t38 - (3333.3333f * t73 - t76 - t80) * t48) - t138 * t63;
+  const float t140 = 0.10248554f * ((0.0010437961f * t57 + t63 - 0.0029272423f * t74) * c5 + 0.0029272423f * (341.61844f * t60 + t79 - t77) * s5) * t43 + 0.215274f * c5 * t55 - 0.000106974f * (t135 + t38 * t60) - 0.10268553f * t52;
+  const float t141 = (0.10248554f * t38 + t138) * t60 + 0.000106974f * t52 + 3e-04f * t135 - (0.10248554f * t57 - t73) * t47;
   // ---- link 4, d / dq_k, backward ----
-  const float t144 = 0.022662f * (t40 * t40 - t45 * t45) + 0.215274f * (c5 * t138 + s5 * t139);
-  const float t145 = -(0.022662f * (t41 - t55) + 0.215274f * (c5 * t139 - s5 * t138));
-  const float t146 = 0.215274f * ((0.21054098f * t45 - t65) * t40 + t50 * t59 - t136);
-  const float t147 = (0.00536544f * t45 + t58) * t40 + 0.008867523f * t55 + c5 * t141 + s5 * t143;
-  const float t148 = 0.00536544f * (t47 - t54) + s5 * t141 - 0.008867523f * (t40 * t40 - t45 * t45) - 0.022662f * t57 - c5 * t143;
-  const float t149 = (0.008867523f * t37 + t58) * t45 + t142 - 0.00536544f * t40 * t40;
+  const float t142 = 0.022662f * (t38 * t38 - t43 * t43) + 0.215274f * (c5 * t136 + s5 * t137);
+  const float t143 = -(0.022662f * (t39 - t53) + 0.215274f * (c5 * t137 - s5 * t136));
+  const float t144 = 0.215274f * ((0.21054098f * t43 - t63) * t38 + t48 * t57 - t134);
+  const float t145 = (0.00536544f * t43 + t56) * t38 + 0.008867523f * t53 + c5 * t139 + s5 * t141;
+  const float t146 = 0.00536544f * (t45 - t52) + s5 * t139 - 0.008867523f * (t38 * t38 - t43 * t43) - 0.022662f * t55 - c5 * t141;
+  const float t147 = (0.008867523f * t35 + t56) * t43 + t140 - 0.00536544f * t38 * t38;
   // ---- link 3, d / dq_k, backward ----
-  const float t150 = c4 * t146 + s4 * t144 + t93;
+  const float t148 = c4 * t144 + s4 * t142 + t91;
   // ---- link 5, d / dq_k, forward ----
-  const float t151 = t62 * t62 - t65 * t65;
+  const float t149 = t60 * t60 - t63 * t63;
   // ---- link 5, d / dq_k, backward ----
-  const float t152 = 3e-04f * (0.35658f * t65 + t78 + t82 - 3333.3333f * t75) * t62 - 0.10248554f * t71;
-  const float t153 = 3e-04f * (341.61844f * t62 + t81 - t79) * t62 - 0.000106974f * t70 - 0.10248554f * (0.0010437961f * t59 + t65 - 0.0029272423f * t76) * t65 - 0.215274f * (c5 * t33 + s5 * t56);
-  const float t154 = (0.10248554f * t59 - t75) * t65 + 3e-04f * t70 - 0.000106974f * t62 * t62;
+  const float t150 = 3e-04f * (0.35658f * t63 + t76 + t80 - 3333.3333f * t73) * t60 - 0.10248554f * t69;
+  const float t151 = 3e-04f * (341.61844f * t60 + t79 - t77) * t60 - 0.000106974f * t68 - 0.10248554f * (0.0010437961f * t57 + t63 - 0.0029272423f * t74) * t63 - 0.215274f * (c5 * t33 + s5 * t54);
+  const float t152 = (0.10248554f * t57 - t73) * t63 + 3e-04f * t68 - 0.000106974f * t60 * t60;
   // ---- link 4, d / dq_k, backward ----
-  const float t155 = 0.215274f * c5 * t151 + 0.430548f * t63 * t65 - t86;
-  const float t156 = 0.215274f * s5 * t151 + t85 - 0.430548f * t64 * t65;
-  const float t157 = c5 * t152 + s5 * t154 - t88;
-  const float t158 = s5 * t152 + t87 - c5 * t154;
+  const float t153 = 0.215274f * c5 * t149 + 0.430548f * t61 * t63 - t84;
+  const float t154 = 0.215274f * s5 * t149 + t83 - 0.430548f * t62 * t63;
+  const float t155 = c5 * t150 + s5 * t152 - t86;
+  const float t156 = s5 * t150 + t85 - c5 * t152;
   // ---- link 2, d / dqd_k, forward ----
-  const float t159 = -2.0f * s2 * t12;
+  const float t157 = -2.0f * s2 * t12;
+  const float t158 = q[2] * t157;
+  const float t159 = -2.0f * s2 * t8;
+  // ---- link 3, d / dqd_k, forward ----
   const float t160 = q[2] * t159;
-  const float t161 = -2.0f * s2 * t8;
+  const float t161 = 0.2674f * qd[0] - 2.0f * (c2 * t3 + qd[2] * s2);
+  // ---- link 4, d / dqd_k, forward ----
+  const float t162 = -(qd[1] * t5 + qd[3] * t7);
+  const float t163 = qd[3] * t4 - qd[1] * t6;
+  const float t164 = c4 * t161 + s4 * t158;
+  const float t165 = -(0.00536544f * t7 + 0.009167523f * c2);
+  // ---- link 5, d / dqd_k, forward ----
+  const float t166 = t162 - c2 * qd[4];
+  const float t167 = (qd[1] + qd[4] * s4) * s2;
+  const float t168 = c5 * t166 + s5 * t167;
+  const float t169 = s5 * t166 - c5 * t167;
+  const float t170 = t163 + t60 * t99 + t63 * t98;
+  const float t171 = 2.0f * (t57 * t7 - t60 * t98);
+  const float t172 = -(0.000106974f * t99 + 0.10268553f * t7);
+  // ---- link 5, d / dqd_k, backward ----
+  const float t173 = 0.10248554f * t168 + 0.215274f * ((0.0013935729f * (0.71316f * t57 - t74) * s2 - t158) * c4 + s4 * t161) - 3e-04f * (3333.3333f * t73 - t76 - t80) * t99 - t172 * t63;
+  const float t174 = 0.10248554f * (0.0010437961f * t57 + t63 - 0.0029272423f * t74) * t98 + 0.10268553f * t163 + 0.215274f * (c5 * t164 - s5 * t160) + 3e-04f * (341.61844f * t60 + t79 - t77) * t99 - 0.000106974f * (t169 + t60 * t7);
+  const float t175 = (0.10248554f * t7 + t172) * t60 + 3e-04f * t169 - (0.10248554f * t57 - t73) * t98 - 0.000106974f * t163;
+  // ---- link 4, d / dqd_k, backward ----
+  const float t176 = 0.215274f * (c5 * t170 + s5 * t171) - 0.022662f * (qd[1] - t42 - t46) * s2;
+  const float t177 = 0.045324f * (t37 - t38 * t4) - 0.215274f * (t168 + t63 * t7 - t57 * t99);
+  const float t178 = 0.008867523f * t162 + 0.01073088f * t37 + c5 * t173 + s5 * t175 + t56 * t7 - 0.022662f * t160 - t165 * t43;
+  const float t179 = 0.00536544f * (c2 * t38 + t163) + s5 * t173 - 0.008867523f * ((0.6050664f * t35 + t43) * s4 + t42 - 1.0338314f * qd[1]) * s2 - 0.022662f * t164 - c5 * t175;
+  const float t180 = (0.008867523f * c2 + t165) * t38 + t174 - ((0.008867523f * t35 + t56) * s4 - 0.00536544f * qd[1]) * s2;
+  // ---- link 3, d / dqd_k, backward ----
+  const float t181 = c4 * t177 + s4 * t176 - 6.47f * (0.4388462f - q[2]) * t157;
+  const float t182 = 0.215274f * (c5 * t171 - s5 * t170) - 0.022662f * (c2 * t43 + t162 - t35 * t7) - 6.47f * (0.4388462f - q[2]) * t159;
   // ---- link 3, d / dqd_k, forward ----
-  const float t162 = q[2] * t161;
-  const float t163 = 0.2674f * qd[0] - 2.0f * (c2 * t3 + qd[2] * s2);
+  const float t183 = -2.0f * q[2] * t12;
   // ---- link 4, d / dqd_k, forward ----
-  const float t164 = -(qd[1] * t5 + qd[3] * t7);
-  const float t165 = qd[3] * t4 - qd[1] * t6;
-  const float t166 = c4 * t163 + s4 * t160;
-  const float t167 = -(0.00536544f * t7 + 0.009167523f * c2);
+  const float t184 = qd[3] - t12;
+  const float t185 = s4 * t184;
+  const float t186 = 2.0f * qd[2] * s4 + c4 * t183;
   // ---- link 5, d / dqd_k, forward ----
-  const float t168 = t164 - c2 * qd[4];
-  const float t169 = (qd[1] + qd[4] * s4) * s2;
-  const float t170 = c5 * t168 + s5 * t169;
-  const float t171 = s5 * t168 - c5 * t169;
-  const float t172 = t100 * t65 + t101 * t62 + t165;
-  const float t173 = -(2.0f * (t100 * t62 - t59 * t7));
-  const float t174 = -(0.000106974f * t101 + 0.10268553f * t7);
+  const float t187 = c4 * qd[4] + t8;
+  const float t188 = c5 * t185 + s5 * t187;
+  const float t189 = s5 * t185 - c5 * t187;
+  const float t190 = (t184 - t61 - t64) * c4;
+  const float t191 = 2.0f * (c4 * t62 - s4 * t57);
+  const float t192 = 0.000106974f * c4 * s5 + 0.10268553f * s4;
   // ---- link 5, d / dqd_k, backward ----
-  const float t175 = 0.10248554f * t170 + 0.215274f * ((0.0013935729f * (0.71316f * t59 - t76) * s2 - t160) * c4 + s4 * t163) - 3e-04f * (3333.3333f * t75 - t78 - t82) * t101 - t174 * t65;
-  const float t176 = 0.10248554f * (0.0010437961f * t59 + t65 - 0.0029272423f * t76) * t100 + 0.10268553f * t165 + 0.215274f * (c5 * t166 - s5 * t162) + 3e-04f * (341.61844f * t62 + t81 - t79) * t101 - 0.000106974f * (t171 + t62 * t7);
-  const float t177 = (0.10248554f * t7 + t174) * t62 + 3e-04f * t171 - (0.10248554f * t59 - t75) * t100 - 0.000106974f * t165;
+  const float t193 = 0.10248554f * t188 + 0.430548f * (0.00069678645f * (3333.3333f * t73 - t76 - t80) * s5 - qd[2]) * c4 - 0.215274f * (0.0009938404f * t57 - 0.0013935729f * t74 - t183) * s4 - t192 * t63;
+  const float t194 = 0.000106974f * (s4 * t60 - t189) + 0.215274f * c5 * t186 + 0.430548f * s5 * t3 - 0.10268553f * (0.002921541f * (341.61844f * t60 + t79 - t77) * s5 + 0.9980523f * (0.0010437961f * t57 + t63 - 0.0029272423f * t74) * c5 - t184) * c4;
+  const float t195 = ((0.10248554f * t57 - t73) * c5 - 0.000106974f * t184) * c4 + 3e-04f * t189 - (0.10248554f * s4 - t192) * t60;
   // ---- link 4, d / dqd_k, backward ----
-  const float t178 = 0.215274f * (c5 * t172 + s5 * t173) - 0.022662f * (qd[1] - t44 - t48) * s2;
-  const float t179 = 0.045324f * (t39 - t4 * t40) + 0.215274f * (t101 * t59 - t170 - t65 * t7);
-  const float t180 = 0.008867523f * t164 + 0.01073088f * t39 + c5 * t175 + s5 * t177 + t58 * t7 - 0.022662f * t162 - t167 * t45;
-  const float t181 = 0.00536544f * (c2 * t40 + t165) + s5 * t175 - 0.008867523f * ((0.6050664f * t37 + t45) * s4 + t44 - 1.0338314f * qd[1]) * s2 - 0.022662f * t166 - c5 * t177;
-  const float t182 = (0.008867523f * c2 + t167) * t40 + t176 - ((0.008867523f * t37 + t58) * s4 - 0.00536544f * qd[1]) * s2;
+  const float t196 = 0.022662f * (c4 * t43 - t41 - t8) + 0.215274f * (c5 * t190 + s5 * t191);
+  const float t197 = -(0.215274f * ((0.21054098f * t38 + t59) * c4 + t188 - s4 * t63));
+  const float t198 = 0.045324f * t3 + c5 * t193 + s5 * t195 - (0.00536544f * t43 + t56 - 0.008867523f * t184) * s4;
+  const float t199 = 0.008867523f * t41 + 0.009167523f * t8 + s5 * t193 - 0.00536544f * (1.6527112f * t43 + t35 - t184) * c4 - 0.022662f * t186 - c5 * t195;
+  const float t200 = 0.00536544f * (t41 + t8) + t194 - (0.008867523f * t35 + t56) * c4;
   // ---- link 3, d / dqd_k, backward ----
-  const float t183 = c4 * t179 + s4 * t178 - 6.47f * (0.4388462f - q[2]) * t159;
-  const float t184 = 0.215274f * (c5 * t173 - s5 * t172) - 0.022662f * (c2 * t45 + t164 - t37 * t7) - 6.47f * (0.4388462f - q[2]) * t161;
-  // ---- link 3, d / dqd_k, forward ----
-  const float t185 = -2.0f * q[2] * t12;
+  const float t201 = 12.94f * qd[2] + c4 * t197 + s4 * t196;
+  const float t202 = 0.215274f * (c5 * t191 - s5 * t190) + 12.94f * (0.4388462f - q[2]) * qd[1] - 0.022662f * (t184 + t35) * s4;
   // ---- link 4, d / dqd_k, forward ----
-  const float t186 = qd[3] - t12;
-  const float t187 = s4 * t186;
-  const float t188 = 2.0f * qd[2] * s4 + c4 * t185;
+  const float t203 = 2.0f * (t1 - t10);
+  const float t204 = 2.0f * (t2 + t9);
+  // ---- link 4, d / dqd_k, backward ----
+  const float t205 = -(0.022662f * t203 + 0.215274f * s5 * t204);
   // ---- link 5, d / dqd_k, forward ----
-  const float t189 = c4 * qd[4] + t8;
-  const float t190 = c5 * t187 + s5 * t189;
-  const float t191 = s5 * t187 - c5 * t189;
-  const float t192 = (t186 - t63 - t66) * c4;
-  const float t193 = 2.0f * (c4 * t64 - s4 * t59);
-  const float t194 = 0.000106974f * c4 * s5 + 0.10268553f * s4;
+  const float t206 = t43 - qd[4];
+  const float t207 = t62 - s5 * t63 - t38;
+  const float t208 = 2.0f * t61;
   // ---- link 5, d / dqd_k, backward ----
-  const float t195 = 0.10248554f * t190 + 0.430548f * (0.00069678645f * (3333.3333f * t75 - t78 - t82) * s5 - qd[2]) * c4 - 0.215274f * (0.0009938404f * t59 - 0.0013935729f * t76 - t185) * s4 - t194 * t65;
-  const float t196 = 0.000106974f * (s4 * t62 - t191) + 0.215274f * c5 * t188 + 0.430548f * s5 * t3 - 0.10268553f * (0.002921541f * (341.61844f * t62 + t81 - t79) * s5 + 0.9980523f * (0.0010437961f * t59 + t65 - 0.0029272423f * t76) * c5 - t186) * c4;
-  const float t197 = ((0.10248554f * t59 - t75) * c5 - 0.000106974f * t186) * c4 + 3e-04f * t191 - (0.10248554f * s4 - t194) * t62;
+  const float t209 = 3e-04f * (0.35658f * t63 + 341.61844f * t206 + t76 + t80 - 3333.3333f * t73) * c5;
+  const float t210 = 0.000106974f * (2.8044198f * t74 - 958.04156f * t63 - t206 - t57) * s5 + 3e-04f * (341.61844f * t60 + t79 - t77) * c5 - 0.10268553f * t38;
+  const float t211 = (0.10248554f * t57 + 3e-04f * t206 - t73) * s5 + 0.000106974f * (t38 - t62);
   // ---- link 4, d / dqd_k, backward ----
-  const float t198 = 0.022662f * (c4 * t45 - t43 - t8) + 0.215274f * (c5 * t192 + s5 * t193);
-  const float t199 = -(0.215274f * ((0.21054098f * t40 + t61) * c4 + t190 - s4 * t65));
-  const float t200 = 0.045324f * t3 + c5 * t195 + s5 * t197 - (0.00536544f * t45 + t58 - 0.008867523f * t186) * s4;
-  const float t201 = 0.008867523f * t43 + 0.009167523f * t8 + s5 * t195 - 0.00536544f * (1.6527112f * t45 + t37 - t186) * c4 - 0.022662f * t188 - c5 * t197;
-  const float t202 = 0.00536544f * (t43 + t8) + t196 - (0.008867523f * t37 + t58) * c4;
+  const float t212 = 0.215274f * (c5 * t207 + s5 * t208);
+  const float t213 = s5 * t209 - c5 * t211;
+  const float t214 = 0.045324f * t43 - 0.215274f * (c5 * t208 - s5 * t207);
+  const float t215 = 0.045324f * t35 - 0.215274f * (t206 - t57) * c5;
+  const float t216 = 0.01073088f * t35 + 0.018035045f * t43 + c5 * t209 + s5 * t211;
+  const float t217 = t210 - 3e-04f * t38;
   // ---- link 3, d / dqd_k, backward ----
-  const float t203 = 12.94f * qd[2] + c4 * t199 + s4 * t198;
-  const float t204 = 0.215274f * (c5 * t193 - s5 * t192) + 12.94f * (0.4388462f - q[2]) * qd[1] - 0.022662f * (t186 + t37) * s4;
-  // ---- link 4, d / dqd_k, forward ----
-  const float t205 = 2.0f * (t1 - t10);
-  const float t206 = 2.0f * (t2 + t9);
-  // ---- link 4, d / dqd_k, backward ----
-  const float t207 = -(0.022662f * t205 + 0.215274f * s5 * t206);
-  // ---- link 5, d / dqd_k, forward ----
-  const float t208 = t45 - qd[4];
-  const float t209 = t64 - s5 * t65 - t40;
-  const float t210 = 2.0f * t63;
+  const float t218 = c4 * t215 + s4 * t212;
   // ---- link 5, d / dqd_k, backward ----
-  const float t211 = 3e-04f * (0.35658f * t65 + 341.61844f * t208 + t78 + t82 - 3333.3333f * t75) * c5;
-  const float t212 = 0.000106974f * (2.8044198f * t76 - 958.04156f * t65 - t208 - t59) * s5 + 3e-04f * (341.61844f * t62 + t81 - t79) * c5 - 0.10268553f * t40;
-  const float t213 = (0.10248554f * t59 + 3e-04f * t208 - t75) * s5 + 0.000106974f * (t40 - t64);
+  const float t219 = 3e-04f * t74 - 0.000213948f * t57 - 0.20517108f * t63;
   // ---- link 4, d / dqd_k, backward ----
-  const float t214 = 0.215274f * (c5 * t209 + s5 * t210);
-  const float t215 = s5 * t211 - c5 * t213;
-  const float t216 = 0.045324f * t45 - 0.215274f * (c5 * t210 - s5 * t209);
-  const float t217 = 0.045324f * t37 - 0.215274f * (t208 - t59) * c5;
-  const float t218 = 0.01073088f * t37 + 0.018035045f * t45 + c5 * t211 + s5 * t213;
-  const float t219 = t212 - 3e-04f * t40;
-  // ---- link 3, d / dqd_k, backward ----
-  const float t220 = c4 * t217 + s4 * t214;
+  const float t220 = 5e-04f * t61 + c5 * t219;
+  const float t221 = s5 * t219 - 5e-04f * t62;
   // ---- link 5, d / dqd_k, backward ----
-  const float t221 = 3e-04f * t76 - 0.000213948f * t59 - 0.20517108f * t65;
-  // ---- link 4, d / dqd_k, backward ----
-  const float t222 = 5e-04f * t63 + c5 * t221;
-  const float t223 = s5 * t221 - 5e-04f * t64;
-  // ---- link 5, d / dqd_k, backward ----
-  const float t224 = 3e-04f * t59;
-  const float t225 = -3e-04f * t62;
+  const float t222 = 3e-04f * t57;
+  const float t223 = -3e-04f * t60;
   dtau_dq[0] = 0.0f;
-  dtau_dq[1] = (0.0030299095f * (t47 + t54) + 0.3796191f * t30 + 2.839335f * t31 + 4.286037f * (0.013447971f * qd[1] + t12 - 0.23331578f * t34) * qd[1] - 0.1337f * (t129 - t86) - 0.865039f * t33 - 4.288703f * t16 - q[2] * t96 - t127 - t95) * c2 - ((2.839335f * t20 + 6.47f * t105 + c4 * t124 - s4 * t125) * q[2] + 0.009167523f * t53 + 0.022662f * t56 + 0.1337f * (t130 - t97) + 4.288703f * (t11 - t17) + c4 * t128 + s4 * t126 - 0.00536544f * (t41 + t55) - 0.008867523f * t46 - 2.839335f * t105 - t88) * s2;
-  dtau_dq[2] = -((0.215274f * c4 * t133 + 0.865039f * t30 + 6.47f * (0.4388462f - q[2]) * t25 + s4 * t134 + t96) * s2 + (0.865039f * t24 + t135) * c2);
-  dtau_dq[3] = -(((c4 * t144 - s4 * t146 - t94) * q[2] + (t147 - t92) * s4 + (t149 + t91) * c4 - 0.1337f * t145) * s2 + (0.1337f * t150 + t148) * c2);
-  dtau_dq[4] = (0.1337f * t156 - c4 * t153 - s4 * t157) * s2 + 0.215274f * t72 * t99 + t155 * t98 - c2 * t158;
+  dtau_dq[1] = (0.0030299095f * (t45 + t52) + 0.3796191f * t30 + 2.839335f * t31 + 4.286037f * (0.013447971f * qd[1] + t12 - 0.23331578f * t34) * qd[1] - 0.1337f * (t127 - t84) - 0.865039f * t33 - 4.288703f * t16 - q[2] * t94 - t125 - t93) * c2 - ((2.839335f * t20 + 6.47f * t103 + c4 * t122 - s4 * t123) * q[2] + 0.009167523f * t51 + 0.022662f * t54 + 0.1337f * (t128 - t95) + 4.288703f * (t11 - t17) + c4 * t126 + s4 * t124 - 0.00536544f * (t39 + t53) - 0.008867523f * t44 - 2.839335f * t103 - t86) * s2;
+  dtau_dq[2] = -((0.215274f * c4 * t131 + 0.865039f * t30 + 6.47f * (0.4388462f - q[2]) * t25 + s4 * t132 + t94) * s2 + (0.865039f * t24 + t133) * c2);
+  dtau_dq[3] = -(((c4 * t142 - s4 * t144 - t92) * q[2] + (t145 - t90) * s4 + (t147 + t89) * c4 - 0.1337f * t143) * s2 + (0.1337f * t148 + t146) * c2);
+  dtau_dq[4] = (0.1337f * t154 - c4 * t151 - s4 * t155) * s2 + 0.215274f * t70 * t97 + t153 * t96 - c2 * t156;
   dtau_dq[5] = 0.0f;
   dtau_dq[6] = 0.0f;
-  dtau_dq[7] = q[2] * t129 + s4 * t128 - ((0.0576385f * qd[1] - t34) * c2 + 8.574739f * (0.49984452f - s2 * s2) * qd[0]) * qd[0] - 2.839335f * t103 - c4 * t126;
-  dtau_dq[8] = 0.215274f * s4 * t133 + t97 - 6.47f * (0.4388462f - q[2]) * t24 - c4 * t134;
-  dtau_dq[9] = q[2] * t150 + s4 * t149 + t95 - c4 * t147;
-  dtau_dq[10] = (0.215274f * q[2] * t72 - t157) * c4 + (q[2] * t155 + t153) * s4;
+  dtau_dq[7] = q[2] * t127 + s4 * t126 - ((0.0576385f * qd[1] - t34) * c2 + 8.574739f * (0.49984452f - s2 * s2) * qd[0]) * qd[0] - 2.839335f * t101 - c4 * t124;
+  dtau_dq[8] = 0.215274f * s4 * t131 + t95 - 6.47f * (0.4388462f - q[2]) * t24 - c4 * t132;
+  dtau_dq[9] = q[2] * t148 + s4 * t147 + t93 - c4 * t145;
+  dtau_dq[10] = (0.215274f * q[2] * t70 - t155) * c4 + (q[2] * t153 + t151) * s4;
   dtau_dq[11] = 0.0f;
   dtau_dq[12] = 0.0f;
-  dtau_dq[13] = t130;
+  dtau_dq[13] = t128;
   dtau_dq[14] = 6.47f * t30;
-  dtau_dq[15] = -t145;
-  dtau_dq[16] = -t156;
+  dtau_dq[15] = -t143;
+  dtau_dq[16] = -t154;
   dtau_dq[17] = 0.0f;
   dtau_dq[18] = 0.0f;
-  dtau_dq[19] = -t127;
-  dtau_dq[20] = -t135;
-  dtau_dq[21] = -t148;
-  dtau_dq[22] = -t158;
+  dtau_dq[19] = -t125;
+  dtau_dq[20] = -t133;
+  dtau_dq[21] = -t146;
+  dtau_dq[22] = -t156;
   dtau_dq[23] = 0.0f;
   dtau_dq[24] = 0.0f;
-  dtau_dq[25] = t122;
-  dtau_dq[26] = 0.215274f * t133;
-  dtau_dq[27] = t142;
-  dtau_dq[28] = t153;
+  dtau_dq[25] = t120;
+  dtau_dq[26] = 0.215274f * t131;
+  dtau_dq[27] = t140;
+  dtau_dq[28] = t151;
   dtau_dq[29] = 0.0f;
   dtau_dq[30] = 0.0f;
-  dtau_dq[31] = 3e-04f * t116;
+  dtau_dq[31] = 3e-04f * t114;
   dtau_dq[32] = 0.0f;
-  dtau_dq[33] = 3e-04f * t137;
-  dtau_dq[34] = 3e-04f * t70;
+  dtau_dq[33] = 3e-04f * t135;
+  dtau_dq[34] = 3e-04f * t68;
   dtau_dq[35] = 0.0f;
-  dtau_dqd[0] = 0.5f - ((5.67867f * c2 * qd[1] + 6.47f * t163 + c4 * t178 - s4 * t179) * q[2] + 0.1337f * t184 + c4 * t182 + s4 * t180 - 2.839335f * t163 - 4.288703f * (0.0134396115f * t12 + 0.23317073f * t28 + qd[1]) * c2) * s2 - (0.1337f * t183 + 4.288703f * (0.0134396115f * t12 + 0.23317073f * t28 - qd[1]) * s2 + t181) * c2;
-  dtau_dqd[1] = -(((5.67867f * t12 + 6.47f * t185 + c4 * t198 - s4 * t199) * q[2] + 0.1337f * t204 + c4 * t202 + s4 * t200 + t34 - 0.0576385f * qd[1] - 2.839335f * t185 - 8.59074f * t12) * s2 + (0.016f * t8 + 0.1337f * t203 + t201) * c2);
-  dtau_dqd[2] = -((1.730078f * qd[1] + t207) * c2 + 12.94f * ((0.4388462f - q[2]) * t8 + 0.016636321f * (c4 * t205 - s4 * t206) * c5) * s2);
-  dtau_dqd[3] = -(((c4 * t214 - s4 * t217) * q[2] + c4 * t219 + s4 * t218 - 0.1337f * t216) * s2 + (0.1337f * t220 + t215) * c2);
-  dtau_dqd[4] = (0.057564266f * t60 - s4 * t222) * s2 - 0.430548f * (t61 * t98 - t65 * t99) - c2 * t223;
-  dtau_dqd[5] = t100 * t224 - t225 * t7;
-  dtau_dqd[6] = s4 * t182 - (0.0576385f * qd[1] + 8.574739f * t12 - t34) * s2 - (2.839335f * t159 - t183) * q[2] - c4 * t180;
-  dtau_dqd[7] = 0.5f + q[2] * t203 + s4 * t202 - 5.67867f * qd[2] - c4 * t200;
-  dtau_dqd[8] = 0.215274f * (c4 * t206 + s4 * t205) * c5 - 12.94f * (0.4388462f - q[2]) * qd[1];
-  dtau_dqd[9] = q[2] * t220 + s4 * t219 - c4 * t218;
-  dtau_dqd[10] = 0.430548f * (c4 * t65 - s4 * t61) * q[2] - c4 * t222;
-  dtau_dqd[11] = s4 * t225 - c4 * c5 * t224;
-  dtau_dqd[12] = t184;
-  dtau_dqd[13] = t204;
+  dtau_dqd[0] = 0.5f - ((5.67867f * c2 * qd[1] + 6.47f * t161 + c4 * t176 - s4 * t177) * q[2] + 0.1337f * t182 + c4 * t180 + s4 * t178 - 2.839335f * t161 - 4.288703f * (0.0134396115f * t12 + 0.23317073f * t28 + qd[1]) * c2) * s2 - (0.1337f * t181 + 4.288703f * (0.0134396115f * t12 + 0.23317073f * t28 - qd[1]) * s2 + t179) * c2;
+  dtau_dqd[1] = -(((5.67867f * t12 + 6.47f * t183 + c4 * t196 - s4 * t197) * q[2] + 0.1337f * t202 + c4 * t200 + s4 * t198 + t34 - 0.0576385f * qd[1] - 2.839335f * t183 - 8.59074f * t12) * s2 + (0.016f * t8 + 0.1337f * t201 + t199) * c2);
+  dtau_dqd[2] = -((1.730078f * qd[1] + t205) * c2 + 12.94f * ((0.4388462f - q[2]) * t8 + 0.016636321f * (c4 * t203 - s4 * t204) * c5) * s2);
+  dtau_dqd[3] = -(((c4 * t212 - s4 * t215) * q[2] + c4 * t217 + s4 * t216 - 0.1337f * t214) * s2 + (0.1337f * t218 + t213) * c2);
+  dtau_dqd[4] = (0.057564266f * t58 - s4 * t220) * s2 - 0.430548f * (t59 * t96 - t63 * t97) - c2 * t221;
+  dtau_dqd[5] = t222 * t98 - t223 * t7;
+  dtau_dqd[6] = s4 * t180 - (0.0576385f * qd[1] + 8.574739f * t12 - t34) * s2 - (2.839335f * t157 - t181) * q[2] - c4 * t178;
+  dtau_dqd[7] = 0.5f + q[2] * t201 + s4 * t200 - 5.67867f * qd[2] - c4 * t198;
+  dtau_dqd[8] = 0.215274f * (c4 * t204 + s4 * t203) * c5 - 12.94f * (0.4388462f - q[2]) * qd[1];
+  dtau_dqd[9] = q[2] * t218 + s4 * t217 - c4 * t216;
+  dtau_dqd[10] = 0.430548f * (c4 * t63 - s4 * t59) * q[2] - c4 * t220;
+  dtau_dqd[11] = s4 * t223 - c4 * c5 * t222;
+  dtau_dqd[12] = t182;
+  dtau_dqd[13] = t202;
   dtau_dqd[14] = 2.0f;
-  dtau_dqd[15] = -t216;
-  dtau_dqd[16] = -0.430548f * t60;
+  dtau_dqd[15] = -t214;
+  dtau_dqd[16] = -0.430548f * t58;
   dtau_dqd[17] = 0.0f;
-  dtau_dqd[18] = -t181;
-  dtau_dqd[19] = -t201;
-  dtau_dqd[20] = -t207;
-  dtau_dqd[21] = 0.1f - t215;
-  dtau_dqd[22] = -t223;
-  dtau_dqd[23] = -s5 * t224;
-  dtau_dqd[24] = t176;
-  dtau_dqd[25] = t196;
-  dtau_dqd[26] = 0.215274f * c5 * t205;
-  dtau_dqd[27] = t212;
+  dtau_dqd[18] = -t179;
+  dtau_dqd[19] = -t199;
+  dtau_dqd[20] = -t205;
+  dtau_dqd[21] = 0.1f - t213;
+  dtau_dqd[22] = -t221;
+  dtau_dqd[23] = -s5 * t222;
+  dtau_dqd[24] = t174;
+  dtau_dqd[25] = t194;
+  dtau_dqd[26] = 0.215274f * c5 * t203;
+  dtau_dqd[27] = t210;
   dtau_dqd[28] = 0.1f;
-  dtau_dqd[29] = t225;
-  dtau_dqd[30] = 3e-04f * t171;
-  dtau_dqd[31] = 3e-04f * t191;
+  dtau_dqd[29] = t223;
+  dtau_dqd[30] = 3e-04f * t169;
+  dtau_dqd[31] = 3e-04f * t189;
   dtau_dqd[32] = 0.0f;
-  dtau_dqd[33] = 3e-04f * s5 * t208;
-  dtau_dqd[34] = 3e-04f * t62;
+  dtau_dqd[33] = 3e-04f * s5 * t206;
+  dtau_dqd[34] = 3e-04f * t60;
   dtau_dqd[35] = 0.05f;
 }
 
@@ -917,314 +913,312 @@ extern "C" void stanford_inverse_dynamics_derivatives_batch(size_t count, const 
       const double t32 = 2.0 * qd[1] * qd[2] + q[2] * t24 + t26 - 0.0203 * t22;
       const double t33 = q[2] * t30 + qdd[2] + t27 - 0.0203 * t23;
       const double t34 = 0.0576385005 * qd[1] - 0.0026662223 * t12;
-      const double t35 = -0.0576385005 * (0.04625766244560786 * qd[1] + t12) * t8;
-      const double t36 = -0.0576385005 * t12 * t12;
       // ---- link 4, forward, V.1-V.8 ----
-      const double t37 = qd[3] + t12;
-      const double t38 = s2 * t37;
-      const double t39 = c2 * t37;
-      const double t40 = -(t2 + t9);
-      const double t41 = t37 * t40;
-      const double t42 = s2 * t40;
-      const double t43 = s4 * t40;
-      const double t44 = c4 * t40;
-      const double t45 = t1 - t10;
-      const double t46 = t40 * t45;
-      const double t47 = t37 * t45;
-      const double t48 = s4 * t45;
-      const double t49 = c5 * t45;
-      const double t50 = s5 * t45;
-      const double t51 = -(qd[3] * t8 + qdd[1]);
-      const double t52 = qd[1] * qd[3] + t16;
-      const double t53 = qdd[3] + t17;
-      const double t54 = c4 * t51 + s4 * t52;
-      const double t55 = c4 * t52 - s4 * t51;
-      const double t56 = c4 * t31 + s4 * t32;
-      const double t57 = c4 * t32 - s4 * t31;
-      const double t58 = 0.00536544 * t45 - 0.0091675228 * t37;
+      const double t35 = qd[3] + t12;
+      const double t36 = s2 * t35;
+      const double t37 = c2 * t35;
+      const double t38 = -(t2 + t9);
+      const double t39 = t35 * t38;
+      const double t40 = s2 * t38;
+      const double t41 = s4 * t38;
+      const double t42 = c4 * t38;
+      const double t43 = t1 - t10;
+      const double t44 = t38 * t43;
+      const double t45 = t35 * t43;
+      const double t46 = s4 * t43;
+      const double t47 = c5 * t43;
+      const double t48 = s5 * t43;
+      const double t49 = -(qd[3] * t8 + qdd[1]);
+      const double t50 = qd[1] * qd[3] + t16;
+      const double t51 = qdd[3] + t17;
+      const double t52 = c4 * t49 + s4 * t50;
+      const double t53 = c4 * t50 - s4 * t49;
+      const double t54 = c4 * t31 + s4 * t32;
+      const double t55 = c4 * t32 - s4 * t31;
+      const double t56 = 0.00536544 * t43 - 0.0091675228 * t35;
       // ---- link 5, forward, V.1-V.8 ----
-      const double t59 = qd[4] + t45;
-      const double t60 = c5 * t59;
-      const double t61 = s5 * t59;
-      const double t62 = c5 * t40 - s5 * t37;
-      const double t63 = s5 * t62;
-      const double t64 = c5 * t62;
-      const double t65 = c5 * t37 + s5 * t40;
-      const double t66 = c5 * t65;
-      const double t67 = t54 - qd[4] * t37;
-      const double t68 = -(qd[4] * t40 + t53);
-      const double t69 = qdd[4] + t55;
-      const double t70 = c5 * t67 + s5 * t68;
-      const double t71 = s5 * t67 - c5 * t68;
-      const double t72 = t59 * t62 + t71;
-      const double t73 = t62 * t65 + t69;
-      const double t74 = -(t59 * t59 + t62 * t62);
-      const double t75 = 0.1026855356 * t59 - 0.000106974 * t65;
+      const double t57 = qd[4] + t43;
+      const double t58 = c5 * t57;
+      const double t59 = s5 * t57;
+      const double t60 = c5 * t38 - s5 * t35;
+      const double t61 = s5 * t60;
+      const double t62 = c5 * t60;
+      const double t63 = c5 * t35 + s5 * t38;
+      const double t64 = c5 * t63;
+      const double t65 = t52 - qd[4] * t35;
+      const double t66 = -(qd[4] * t38 + t51);
+      const double t67 = qdd[4] + t53;
+      const double t68 = c5 * t65 + s5 * t66;
+      const double t69 = s5 * t65 - c5 * t66;
+      const double t70 = t57 * t60 + t69;
+      const double t71 = t60 * t63 + t67;
+      const double t72 = -(t57 * t57 + t60 * t60);
+      const double t73 = 0.1026855356 * t57 - 0.000106974 * t63;
       // ---- link 6, forward, V.1-V.8 ----
-      const double t76 = qd[5] + t65;
-      const double t77 = c6 * t62 + s6 * t59;
-      const double t78 = s6 * t77;
-      const double t79 = c6 * t77;
-      const double t80 = c6 * t59 - s6 * t62;
+      const double t74 = qd[5] + t63;
+      const double t75 = c6 * t60 + s6 * t57;
+      const double t76 = s6 * t75;
+      const double t77 = c6 * t75;
+      const double t78 = c6 * t57 - s6 * t60;
       // ---- link 5, backward, V.9-V.10 ----
-      const double t81 = s6 * t80;
-      const double t82 = c6 * t80;
-      const double t83 = 0.1024855356 * t70 - 0.215274 * t57 - 3e-04 * (0.35658 * t59 - t76) * t59 - t65 * t75;
-      const double t84 = 3e-04 * (qdd[5] + t71) - (0.1024855356 * t59 - t75) * t62 - 0.000106974 * t69;
+      const double t79 = s6 * t78;
+      const double t80 = c6 * t78;
+      const double t81 = 0.1024855356 * t68 - 0.215274 * t55 - 3e-04 * (0.35658 * t57 - t74) * t57 - t63 * t73;
+      const double t82 = 3e-04 * (qdd[5] + t69) - (0.1024855356 * t57 - t73) * t60 - 0.000106974 * t67;
       // ---- link 4, backward, V.9-V.10 ----
-      const double t85 = 0.215274 * (c5 * t73 + s5 * t74);
-      const double t86 = -(0.215274 * (c5 * t74 - s5 * t73));
-      const double t87 = c5 * t83 + s5 * t84;
-      const double t88 = s5 * t83 - c5 * t84;
-      const double t89 = t85 - 0.022662 * (t46 - t53);
-      const double t90 = 0.022662 * (t37 * t37 + t40 * t40) + 0.215274 * (t59 * t65 - t70);
-      const double t91 = 0.00536544 * t37 * t37 + 0.0088675228 * t54 + t87 - 0.022662 * t33 - t45 * t58;
-      const double t92 = (0.0088675228 * t37 + t58) * t40 + 0.1024855356 * (0.0010437960769168289 * t59 + t65 - 0.002927242349309633 * t76) * t62 + 0.1026855356 * t69 + 0.215274 * (c5 * t56 - s5 * t33) - 0.000106974 * t71 - 0.00536544 * t53;
+      const double t83 = 0.215274 * (c5 * t71 + s5 * t72);
+      const double t84 = -(0.215274 * (c5 * t72 - s5 * t71));
+      const double t85 = c5 * t81 + s5 * t82;
+      const double t86 = s5 * t81 - c5 * t82;
+      const double t87 = t83 - 0.022662 * (t44 - t51);
+      const double t88 = 0.022662 * (t35 * t35 + t38 * t38) + 0.215274 * (t57 * t63 - t68);
+      const double t89 = 0.00536544 * t35 * t35 + 0.0088675228 * t52 + t85 - 0.022662 * t33 - t43 * t56;
+      const double t90 = (0.0088675228 * t35 + t56) * t38 + 0.1024855356 * (0.0010437960769168289 * t57 + t63 - 0.002927242349309633 * t74) * t60 + 0.1026855356 * t67 + 0.215274 * (c5 * t54 - s5 * t33) - 0.000106974 * t69 - 0.00536544 * t51;
       // ---- link 3, backward, V.9-V.10 ----
-      const double t93 = c4 * t89 - s4 * t90;
-      const double t94 = c4 * t90 + s4 * t89;
-      const double t95 = c4 * t92 + s4 * t91;
-      const double t96 = 2.839335 * t25 + 6.47 * t31 + t93;
-      const double t97 = 6.47 * t32 + t94 - 2.839335 * t24;
+      const double t91 = c4 * t87 - s4 * t88;
+      const double t92 = c4 * t88 + s4 * t87;
+      const double t93 = c4 * t90 + s4 * t89;
+      const double t94 = 2.839335 * t25 + 6.47 * t31 + t91;
+      const double t95 = 6.47 * t32 + t92 - 2.839335 * t24;
       // ---- link 1, backward, V.9-V.10 ----
-      const double t98 = -(0.1337 * t5 + q[2] * t7);
-      const double t99 = q[2] * t4 - 0.1337 * t6;
-      const double t100 = -(c2 * s5 + c5 * t4);
-      const double t101 = c2 * c5 - s5 * t4;
+      const double t96 = -(0.1337 * t5 + q[2] * t7);
+      const double t97 = q[2] * t4 - 0.1337 * t6;
+      const double t98 = -(c2 * s5 + c5 * t4);
+      const double t99 = c2 * c5 - s5 * t4;
       // ---- link 2, d / dq_k, forward ----
-      const double t102 = t19 - t18;
+      const double t100 = t19 - t18;
       // ---- link 3, d / dq_k, forward ----
-      const double t103 = 0.0203 * t23 + q[2] * t102 - t27;
-      const double t104 = 2.0 * q[2] * t21 + t26 - 0.0203 * t22;
-      const double t105 = -(2.0 * qd[2] * t12 + q[2] * t20);
+      const double t101 = 0.0203 * t23 + q[2] * t100 - t27;
+      const double t102 = 2.0 * q[2] * t21 + t26 - 0.0203 * t22;
+      const double t103 = -(2.0 * qd[2] * t12 + q[2] * t20);
       // ---- link 4, d / dq_k, forward ----
-      const double t106 = -(qd[3] * t15 + s4 * t17);
-      const double t107 = qd[3] * t13 - c4 * t17;
-      const double t108 = c4 * t105 + s4 * t103;
-      const double t109 = -0.0088675228 * t13;
-      const double t110 = -0.0091675228 * (0.5852660655504451 * t6 - s2) * qd[0];
+      const double t104 = -(qd[3] * t15 + s4 * t17);
+      const double t105 = qd[3] * t13 - c4 * t17;
+      const double t106 = c4 * t103 + s4 * t101;
+      const double t107 = -0.0088675228 * t13;
+      const double t108 = -0.0091675228 * (0.5852660655504451 * t6 - s2) * qd[0];
       // ---- link 5, d / dq_k, forward ----
-      const double t111 = -(c5 * t5 - s2 * s5) * qd[0];
-      const double t112 = -(c5 * s2 + s5 * t5) * qd[0];
-      const double t113 = qd[4] * t8 + t106;
-      const double t114 = qd[4] * t13 - t16;
-      const double t115 = c5 * t113 + s5 * t114;
-      const double t116 = s5 * t113 - c5 * t114;
-      const double t117 = t107 + t111 * t65 + t112 * t62;
-      const double t118 = -(2.0 * (t111 * t62 - t15 * t59));
-      const double t119 = -(0.000106974 * t112 + 0.1026855356 * t15);
-      const double t120 = 0.000106974 * t15;
+      const double t109 = -(c5 * t5 - s2 * s5) * qd[0];
+      const double t110 = -(c5 * s2 + s5 * t5) * qd[0];
+      const double t111 = qd[4] * t8 + t104;
+      const double t112 = qd[4] * t13 - t16;
+      const double t113 = c5 * t111 + s5 * t112;
+      const double t114 = s5 * t111 - c5 * t112;
+      const double t115 = t105 + t109 * t63 + t110 * t60;
+      const double t116 = -(2.0 * (t109 * t60 - t15 * t57));
+      const double t117 = -(0.000106974 * t110 + 0.1026855356 * t15);
+      const double t118 = 0.000106974 * t15;
       // ---- link 5, d / dq_k, backward ----
-      const double t121 = 0.1024855356 * t115 + 0.215274 * ((0.001393572842052454 * (0.35658 * t59 - t76) * t12 - t103) * c4 + s4 * t105) + t120 * t59 - 3e-04 * (3333.3333333333335 * t75 - t78 - t82) * t112 - t119 * t65;
-      const double t122 = 0.1024855356 * (0.0010437960769168289 * t59 + t65 - 0.002927242349309633 * t76) * t111 + 0.1026855356 * t107 + 0.215274 * (c5 * t108 - s5 * t104) + 3e-04 * (341.618452 * t62 + t81 - t79) * t112 - 0.000106974 * t116 - t120 * t62;
-      const double t123 = (0.1024855356 * t15 + t119) * t62 + 3e-04 * t116 - (0.1024855356 * t59 - t75) * t111 - 0.000106974 * t107;
+      const double t119 = 0.1024855356 * t113 + 0.215274 * ((0.001393572842052454 * (0.35658 * t57 - t74) * t12 - t101) * c4 + s4 * t103) + t118 * t57 - 3e-04 * (3333.3333333333335 * t73 - t76 - t80) * t110 - t117 * t63;
+      const double t120 = 0.1024855356 * (0.0010437960769168289 * t57 + t63 - 0.002927242349309633 * t74) * t109 + 0.1026855356 * t105 + 0.215274 * (c5 * t106 - s5 * t102) + 3e-04 * (341.618452 * t60 + t79 - t77) * t110 - 0.000106974 * t114 - t118 * t60;
+      const double t121 = (0.1024855356 * t15 + t117) * t60 + 3e-04 * t114 - (0.1024855356 * t57 - t73) * t109 - 0.000106974 * t105;
       // ---- link 4, d / dq_k, backward ----
-      const double t124 = 0.022662 * ((t44 + t48) * t12 + t16) + 0.215274 * (c5 * t117 + s5 * t118);
-      const double t125 = 0.215274 * (t112 * t59 - t115) - 0.045324 * (4.749669049510193 * t6 * t65 + t38 + t40 * t5) * qd[0];
-      const double t126 = 0.0088675228 * t106 + c5 * t121 + s5 * t123 - (0.01073088 * t38 - t58 * t6) * qd[0] - 0.022662 * t104 - t110 * t45;
-      const double t127 = s5 * t121 + t109 * t45 - 0.00536544 * ((1.6527112035546012 * t40 * t6 + t37 * t5 + t42) * qd[0] - t107) - 0.0091675228 * t16 - 0.022662 * t108 - c5 * t123;
-      const double t128 = t109 * t37 + t110 * t40 + t122 - (0.0088675228 * t42 + t5 * t58) * qd[0] - 0.00536544 * t16;
+      const double t122 = 0.022662 * ((t42 + t46) * t12 + t16) + 0.215274 * (c5 * t115 + s5 * t116);
+      const double t123 = 0.215274 * (t110 * t57 - t113) - 0.045324 * (4.749669049510193 * t6 * t63 + t36 + t38 * t5) * qd[0];
+      const double t124 = 0.0088675228 * t104 + c5 * t119 + s5 * t121 - (0.01073088 * t36 - t56 * t6) * qd[0] - 0.022662 * t102 - t108 * t43;
+      const double t125 = s5 * t119 + t107 * t43 - 0.00536544 * ((1.6527112035546012 * t38 * t6 + t35 * t5 + t40) * qd[0] - t105) - 0.0091675228 * t16 - 0.022662 * t106 - c5 * t121;
+      const double t126 = t107 * t35 + t108 * t38 + t120 - (0.0088675228 * t40 + t5 * t56) * qd[0] - 0.00536544 * t16;
       // ---- link 3, d / dq_k, backward ----
-      const double t129 = 6.47 * t103 + c4 * t125 + s4 * t124 - 2.839335 * t102;
-      const double t130 = 0.022662 * ((s2 * t45 + t37 * t6) * qd[0] - t106) + 0.215274 * (c5 * t118 - s5 * t117) + 6.47 * t104 - 5.67867 * t21;
+      const double t127 = 6.47 * t101 + c4 * t123 + s4 * t122 - 2.839335 * t100;
+      const double t128 = 0.022662 * ((s2 * t43 + t35 * t6) * qd[0] - t104) + 0.215274 * (c5 * t116 - s5 * t115) + 6.47 * t102 - 5.67867 * t21;
       // ---- link 4, d / dq_k, forward ----
-      const double t131 = s4 * t24 - c4 * t25;
-      const double t132 = c4 * t24 + s4 * t25;
+      const double t129 = s4 * t24 - c4 * t25;
+      const double t130 = c4 * t24 + s4 * t25;
       // ---- link 5, d / dq_k, forward ----
-      const double t133 = c5 * t131 - s5 * t30;
+      const double t131 = c5 * t129 - s5 * t30;
       // ---- link 4, d / dq_k, backward ----
-      const double t134 = -(0.022662 * t30 + 0.215274 * c5 * t132);
-      const double t135 = -(0.022662 * t131 + 0.215274 * s5 * t132);
+      const double t132 = -(0.022662 * t30 + 0.215274 * c5 * t130);
+      const double t133 = -(0.022662 * t129 + 0.215274 * s5 * t130);
       // ---- link 5, d / dq_k, forward ----
-      const double t136 = c5 * t55 - qd[4] * t50;
-      const double t137 = qd[4] * t49 + s5 * t55;
-      const double t138 = (t63 + t66) * t45 - t54;
-      const double t139 = 2.0 * (t40 * t59 - t45 * t64);
-      const double t140 = -(0.000106974 * t50 + 0.1026855356 * t40);
+      const double t134 = c5 * t53 - qd[4] * t48;
+      const double t135 = qd[4] * t47 + s5 * t53;
+      const double t136 = (t61 + t64) * t43 - t52;
+      const double t137 = 2.0 * (t38 * t57 - t43 * t62);
+      const double t138 = -(0.000106974 * t48 + 0.1026855356 * t38);
       // ---- link 5, d / dq_k, backward ----
-      const double t141 = 0.1024855356 * t136 + 0.215274 * t56 + 3e-04 * ((0.71316 * t59 - t76) * t40 - (3333.3333333333335 * t75 - t78 - t82) * t50) - t140 * t65;
-      const double t142 = 0.1024855356 * ((0.0010437960769168289 * t59 + t65 - 0.002927242349309633 * t76) * c5 + 0.002927242349309633 * (341.618452 * t62 + t81 - t79) * s5) * t45 + 0.215274 * c5 * t57 - 0.000106974 * (t137 + t40 * t62) - 0.1026855356 * t54;
-      const double t143 = (0.1024855356 * t40 + t140) * t62 + 0.000106974 * t54 + 3e-04 * t137 - (0.1024855356 * t59 - t75) * t49;
+      const double t139 = 0.1024855356 * t134 + 0.215274 * t54 + 3e-04 * ((0.71316 * t57 - t74) * t38 - (3333.3333333333335 * t73 - t76 - t80) * t48) - t138 * t63;
+      const double t140 = 0.1024855356 * ((0.0010437960769168289 * t57 + t63 - 0.002927242349309633 * t74) * c5 + 0.002927242349309633 * (341.618452 * t60 + t79 - t77) * s5) * t43 + 0.215274 * c5 * t55 - 0.000106974 * (t135 + t38 * t60) - 0.1026855356 * t52;
+      const double t141 = (0.1024855356 * t38 + t138) * t60 + 0.000106974 * t52 + 3e-04 * t135 - (0.1024855356 * t57 - t73) * t47;
       // ---- link 4, d / dq_k, backward ----
-      const double t144 = 0.022662 * (t40 * t40 - t45 * t45) + 0.215274 * (c5 * t138 + s5 * t139);
-      const double t145 = -(0.022662 * (t41 - t55) + 0.215274 * (c5 * t139 - s5 * t138));
-      const double t146 = 0.215274 * ((0.21054098497728477 * t45 - t65) * t40 + t50 * t59 - t136);
-      const double t147 = (0.00536544 * t45 + t58) * t40 + 0.0088675228 * t55 + c5 * t141 + s5 * t143;
-      const double t148 = 0.00536544 * (t47 - t54) + s5 * t141 - 0.0088675228 * (t40 * t40 - t45 * t45) - 0.022662 * t57 - c5 * t143;
-      const double t149 = (0.0088675228 * t37 + t58) * t45 + t142 - 0.00536544 * t40 * t40;
+      const double t142 = 0.022662 * (t38 * t38 - t43 * t43) + 0.215274 * (c5 * t136 + s5 * t137);
+      const double t143 = -(0.022662 * (t39 - t53) + 0.215274 * (c5 * t137 - s5 * t136));
+      const double t144 = 0.215274 * ((0.21054098497728477 * t43 - t63) * t38 + t48 * t57 - t134);
+      const double t145 = (0.00536544 * t43 + t56) * t38 + 0.0088675228 * t53 + c5 * t139 + s5 * t141;
+      const double t146 = 0.00536544 * (t45 - t52) + s5 * t139 - 0.0088675228 * (t38 * t38 - t43 * t43) - 0.022662 * t55 - c5 * t141;
+      const double t147 = (0.0088675228 * t35 + t56) * t43 + t140 - 0.00536544 * t38 * t38;
       // ---- link 3, d / dq_k, backward ----
-      const double t150 = c4 * t146 + s4 * t144 + t93;
+      const double t148 = c4 * t144 + s4 * t142 + t91;
       // ---- link 5, d / dq_k, forward ----
-      const double t151 = t62 * t62 - t65 * t65;
+      const double t149 = t60 * t60 - t63 * t63;
       // ---- link 5, d / dq_k, backward ----
-      const double t152 = 3e-04 * (0.35658 * t65 + t78 + t82 - 3333.3333333333335 * t75) * t62 - 0.1024855356 * t71;
-      const double t153 = 3e-04 * (341.618452 * t62 + t81 - t79) * t62 - 0.000106974 * t70 - 0.1024855356 * (0.0010437960769168289 * t59 + t65 - 0.002927242349309633 * t76) * t65 - 0.215274 * (c5 * t33 + s5 * t56);
-      const double t154 = (0.1024855356 * t59 - t75) * t65 + 3e-04 * t70 - 0.000106974 * t62 * t62;
+      const double t150 = 3e-04 * (0.35658 * t63 + t76 + t80 - 3333.3333333333335 * t73) * t60 - 0.1024855356 * t69;
+      const double t151 = 3e-04 * (341.618452 * t60 + t79 - t77) * t60 - 0.000106974 * t68 - 0.1024855356 * (0.0010437960769168289 * t57 + t63 - 0.002927242349309633 * t74) * t63 - 0.215274 * (c5 * t33 + s5 * t54);
+      const double t152 = (0.1024855356 * t57 - t73) * t63 + 3e-04 * t68 - 0.000106974 * t60 * t60;
       // ---- link 4, d / dq_k, backward ----
-      const double t155 = 0.215274 * c5 * t151 + 0.430548 * t63 * t65 - t86;
-      const double t156 = 0.215274 * s5 * t151 + t85 - 0.430548 * t64 * t65;
-      const double t157 = c5 * t152 + s5 * t154 - t88;
-      const double t158 = s5 * t152 + t87 - c5 * t154;
+      const double t153 = 0.215274 * c5 * t149 + 0.430548 * t61 * t63 - t84;
+      const double t154 = 0.215274 * s5 * t149 + t83 - 0.430548 * t62 * t63;
+      const double t155 = c5 * t150 + s5 * t152 - t86;
+      const double t156 = s5 * t150 + t85 - c5 * t152;
       // ---- link 2, d / dqd_k, forward ----
-      const double t159 = -2.0 * s2 * t12;
+      const double t157 = -2.0 * s2 * t12;
+      const double t158 = q[2] * t157;
+      const double t159 = -2.0 * s2 * t8;
+      // ---- link 3, d / dqd_k, forward ----
       const double t160 = q[2] * t159;
-      const double t161 = -2.0 * s2 * t8;
+      const double t161 = 0.2674 * qd[0] - 2.0 * (c2 * t3 + qd[2] * s2);
+      // ---- link 4, d / dqd_k, forward ----
+      const double t162 = -(qd[1] * t5 + qd[3] * t7);
+      const double t163 = qd[3] * t4 - qd[1] * t6;
+      const double t164 = c4 * t161 + s4 * t158;
+      const double t165 = -(0.00536544 * t7 + 0.0091675228 * c2);
+      // ---- link 5, d / dqd_k, forward ----
+      const double t166 = t162 - c2 * qd[4];
+      const double t167 = (qd[1] + qd[4] * s4) * s2;
+      const double t168 = c5 * t166 + s5 * t167;
+      const double t169 = s5 * t166 - c5 * t167;
+      const double t170 = t163 + t60 * t99 + t63 * t98;
+      const double t171 = 2.0 * (t57 * t7 - t60 * t98);
+      const double t172 = -(0.000106974 * t99 + 0.1026855356 * t7);
+      // ---- link 5, d / dqd_k, backward ----
+      const double t173 = 0.1024855356 * t168 + 0.215274 * ((0.001393572842052454 * (0.71316 * t57 - t74) * s2 - t158) * c4 + s4 * t161) - 3e-04 * (3333.3333333333335 * t73 - t76 - t80) * t99 - t172 * t63;
+      const double t174 = 0.1024855356 * (0.0010437960769168289 * t57 + t63 - 0.002927242349309633 * t74) * t98 + 0.1026855356 * t163 + 0.215274 * (c5 * t164 - s5 * t160) + 3e-04 * (341.618452 * t60 + t79 - t77) * t99 - 0.000106974 * (t169 + t60 * t7);
+      const double t175 = (0.1024855356 * t7 + t172) * t60 + 3e-04 * t169 - (0.1024855356 * t57 - t73) * t98 - 0.000106974 * t163;
+      // ---- link 4, d / dqd_k, backward ----
+      const double t176 = 0.215274 * (c5 * t170 + s5 * t171) - 0.022662 * (qd[1] - t42 - t46) * s2;
+      const double t177 = 0.045324 * (t37 - t38 * t4) - 0.215274 * (t168 + t63 * t7 - t57 * t99);
+      const double t178 = 0.0088675228 * t162 + 0.01073088 * t37 + c5 * t173 + s5 * t175 + t56 * t7 - 0.022662 * t160 - t165 * t43;
+      const double t179 = 0.00536544 * (c2 * t38 + t163) + s5 * t173 - 0.0088675228 * ((0.6050663890032513 * t35 + t43) * s4 + t42 - 1.03383131983602 * qd[1]) * s2 - 0.022662 * t164 - c5 * t175;
+      const double t180 = (0.0088675228 * c2 + t165) * t38 + t174 - ((0.0088675228 * t35 + t56) * s4 - 0.00536544 * qd[1]) * s2;
+      // ---- link 3, d / dqd_k, backward ----
+      const double t181 = c4 * t177 + s4 * t176 - 6.47 * (0.4388462132921175 - q[2]) * t157;
+      const double t182 = 0.215274 * (c5 * t171 - s5 * t170) - 0.022662 * (c2 * t43 + t162 - t35 * t7) - 6.47 * (0.4388462132921175 - q[2]) * t159;
       // ---- link 3, d / dqd_k, forward ----
-      const double t162 = q[2] * t161;
-      const double t163 = 0.2674 * qd[0] - 2.0 * (c2 * t3 + qd[2] * s2);
+      const double t183 = -2.0 * q[2] * t12;
       // ---- link 4, d / dqd_k, forward ----
-      const double t164 = -(qd[1] * t5 + qd[3] * t7);
-      const double t165 = qd[3] * t4 - qd[1] * t6;
-      const double t166 = c4 * t163 + s4 * t160;
-      const double t167 = -(0.00536544 * t7 + 0.0091675228 * c2);
+      const double t184 = qd[3] - t12;
+      const double t185 = s4 * t184;
+      const double t186 = 2.0 * qd[2] * s4 + c4 * t183;
       // ---- link 5, d / dqd_k, forward ----
-      const double t168 = t164 - c2 * qd[4];
-      const double t169 = (qd[1] + qd[4] * s4) * s2;
-      const double t170 = c5 * t168 + s5 * t169;
-      const double t171 = s5 * t168 - c5 * t169;
-      const double t172 = t100 * t65 + t101 * t62 + t165;
-      const double t173 = -(2.0 * (t100 * t62 - t59 * t7));
-      const double t174 = -(0.000106974 * t101 + 0.1026855356 * t7);
+      const double t187 = c4 * qd[4] + t8;
+      const double t188 = c5 * t185 + s5 * t187;
+      const double t189 = s5 * t185 - c5 * t187;
+      const double t190 = (t184 - t61 - t64) * c4;
+      const double t191 = 2.0 * (c4 * t62 - s4 * t57);
+      const double t192 = 0.000106974 * c4 * s5 + 0.1026855356 * s4;
       // ---- link 5, d / dqd_k, backward ----
-      const double t175 = 0.1024855356 * t170 + 0.215274 * ((0.001393572842052454 * (0.71316 * t59 - t76) * s2 - t160) * c4 + s4 * t163) - 3e-04 * (3333.3333333333335 * t75 - t78 - t82) * t101 - t174 * t65;
-      const double t176 = 0.1024855356 * (0.0010437960769168289 * t59 + t65 - 0.002927242349309633 * t76) * t100 + 0.1026855356 * t165 + 0.215274 * (c5 * t166 - s5 * t162) + 3e-04 * (341.618452 * t62 + t81 - t79) * t101 - 0.000106974 * (t171 + t62 * t7);
-      const double t177 = (0.1024855356 * t7 + t174) * t62 + 3e-04 * t171 - (0.1024855356 * t59 - t75) * t100 - 0.000106974 * t165;
+      const double t193 = 0.1024855356 * t188 + 0.430548 * (0.000696786421026227 * (3333.3333333333335 * t73 - t76 - t80) * s5 - qd[2]) * c4 - 0.215274 * (0.0009938404080381282 * t57 - 0.001393572842052454 * t74 - t183) * s4 - t192 * t63;
+      const double t194 = 0.000106974 * (s4 * t60 - t189) + 0.215274 * c5 * t186 + 0.430548 * s5 * t3 - 0.1026855356 * (0.0029215409769942323 * (341.618452 * t60 + t79 - t77) * s5 + 0.9980523060153372 * (0.0010437960769168289 * t57 + t63 - 0.002927242349309633 * t74) * c5 - t184) * c4;
+      const double t195 = ((0.1024855356 * t57 - t73) * c5 - 0.000106974 * t184) * c4 + 3e-04 * t189 - (0.1024855356 * s4 - t192) * t60;
       // ---- link 4, d / dqd_k, backward ----
-      const double t178 = 0.215274 * (c5 * t172 + s5 * t173) - 0.022662 * (qd[1] - t44 - t48) * s2;
-      const double t179 = 0.045324 * (t39 - t4 * t40) + 0.215274 * (t101 * t59 - t170 - t65 * t7);
-      const double t180 = 0.0088675228 * t164 + 0.01073088 * t39 + c5 * t175 + s5 * t177 + t58 * t7 - 0.022662 * t162 - t167 * t45;
-      const double t181 = 0.00536544 * (c2 * t40 + t165) + s5 * t175 - 0.0088675228 * ((0.6050663890032513 * t37 + t45) * s4 + t44 - 1.03383131983602 * qd[1]) * s2 - 0.022662 * t166 - c5 * t177;
-      const double t182 = (0.0088675228 * c2 + t167) * t40 + t176 - ((0.0088675228 * t37 + t58) * s4 - 0.00536544 * qd[1]) * s2;
+      const double t196 = 0.022662 * (c4 * t43 - t41 - t8) + 0.215274 * (c5 * t190 + s5 * t191);
+      const double t197 = -(0.215274 * ((0.21054098497728477 * t38 + t59) * c4 + t188 - s4 * t63));
+      const double t198 = 0.045324 * t3 + c5 * t193 + s5 * t195 - (0.00536544 * t43 + t56 - 0.0088675228 * t184) * s4;
+      const double t199 = 0.0088675228 * t41 + 0.0091675228 * t8 + s5 * t193 - 0.00536544 * (1.6527112035546012 * t43 + t35 - t184) * c4 - 0.022662 * t186 - c5 * t195;
+      const double t200 = 0.00536544 * (t41 + t8) + t194 - (0.0088675228 * t35 + t56) * c4;
       // ---- link 3, d / dqd_k, backward ----
-      const double t183 = c4 * t179 + s4 * t178 - 6.47 * (0.4388462132921175 - q[2]) * t159;
-      const double t184 = 0.215274 * (c5 * t173 - s5 * t172) - 0.022662 * (c2 * t45 + t164 - t37 * t7) - 6.47 * (0.4388462132921175 - q[2]) * t161;
-      // ---- link 3, d / dqd_k, forward ----
-      const double t185 = -2.0 * q[2] * t12;
+      const double t201 = 12.94 * qd[2] + c4 * t197 + s4 * t196;
+      const double t202 = 0.215274 * (c5 * t191 - s5 * t190) + 12.94 * (0.4388462132921175 - q[2]) * qd[1] - 0.022662 * (t184 + t35) * s4;
       // ---- link 4, d / dqd_k, forward ----
-      const double t186 = qd[3] - t12;
-      const double t187 = s4 * t186;
-      const double t188 = 2.0 * qd[2] * s4 + c4 * t185;
+      const double t203 = 2.0 * (t1 - t10);
+      const double t204 = 2.0 * (t2 + t9);
+      // ---- link 4, d / dqd_k, backward ----
+      const double t205 = -(0.022662 * t203 + 0.215274 * s5 * t204);
       // ---- link 5, d / dqd_k, forward ----
-      const double t189 = c4 * qd[4] + t8;
-      const double t190 = c5 * t187 + s5 * t189;
-      const double t191 = s5 * t187 - c5 * t189;
-      const double t192 = (t186 - t63 - t66) * c4;
-      const double t193 = 2.0 * (c4 * t64 - s4 * t59);
-      const double t194 = 0.000106974 * c4 * s5 + 0.1026855356 * s4;
+      const double t206 = t43 - qd[4];
+      const double t207 = t62 - s5 * t63 - t38;
+      const double t208 = 2.0 * t61;
       // ---- link 5, d / dqd_k, backward ----
-      const double t195 = 0.1024855356 * t190 + 0.430548 * (0.000696786421026227 * (3333.3333333333335 * t75 - t78 - t82) * s5 - qd[2]) * c4 - 0.215274 * (0.0009938404080381282 * t59 - 0.001393572842052454 * t76 - t185) * s4 - t194 * t65;
-      const double t196 = 0.000106974 * (s4 * t62 - t191) + 0.215274 * c5 * t188 + 0.430548 * s5 * t3 - 0.1026855356 * (0.0029215409769942323 * (341.618452 * t62 + t81 - t79) * s5 + 0.9980523060153372 * (0.0010437960769168289 * t59 + t65 - 0.002927242349309633 * t76) * c5 - t186) * c4;
-      const double t197 = ((0.1024855356 * t59 - t75) * c5 - 0.000106974 * t186) * c4 + 3e-04 * t191 - (0.1024855356 * s4 - t194) * t62;
+      const double t209 = 3e-04 * (0.35658 * t63 + 341.618452 * t206 + t76 + t80 - 3333.3333333333335 * t73) * c5;
+      const double t210 = 0.000106974 * (2.8044197655505076 * t74 - 958.0415390655673 * t63 - t206 - t57) * s5 + 3e-04 * (341.618452 * t60 + t79 - t77) * c5 - 0.1026855356 * t38;
+      const double t211 = (0.1024855356 * t57 + 3e-04 * t206 - t73) * s5 + 0.000106974 * (t38 - t62);
       // ---- link 4, d / dqd_k, backward ----
-      const double t198 = 0.022662 * (c4 * t45 - t43 - t8) + 0.215274 * (c5 * t192 + s5 * t193);
-      const double t199 = -(0.215274 * ((0.21054098497728477 * t40 + t61) * c4 + t190 - s4 * t65));
-      const double t200 = 0.045324 * t3 + c5 * t195 + s5 * t197 - (0.00536544 * t45 + t58 - 0.0088675228 * t186) * s4;
-      const double t201 = 0.0088675228 * t43 + 0.0091675228 * t8 + s5 * t195 - 0.00536544 * (1.6527112035546012 * t45 + t37 - t186) * c4 - 0.022662 * t188 - c5 * t197;
-      const double t202 = 0.00536544 * (t43 + t8) + t196 - (0.0088675228 * t37 + t58) * c4;
+      const double t212 = 0.215274 * (c5 * t207 + s5 * t208);
+      const double t213 = s5 * t209 - c5 * t211;
+      const double t214 = 0.045324 * t43 - 0.215274 * (c5 * t208 - s5 * t207);
+      const double t215 = 0.045324 * t35 - 0.215274 * (t206 - t57) * c5;
+      const double t216 = 0.01073088 * t35 + 0.0180350456 * t43 + c5 * t209 + s5 * t211;
+      const double t217 = t210 - 3e-04 * t38;
       // ---- link 3, d / dqd_k, backward ----
-      const double t203 = 12.94 * qd[2] + c4 * t199 + s4 * t198;
-      const double t204 = 0.215274 * (c5 * t193 - s5 * t192) + 12.94 * (0.4388462132921175 - q[2]) * qd[1] - 0.022662 * (t186 + t37) * s4;
-      // ---- link 4, d / dqd_k, forward ----
-      const double t205 = 2.0 * (t1 - t10);
-      const double t206 = 2.0 * (t2 + t9);
-      // ---- link 4, d / dqd_k, backward ----
-      const double t207 = -(0.022662 * t205 + 0.215274 * s5 * t206);
-      // ---- link 5, d / dqd_k, forward ----
-      const double t208 = t45 - qd[4];
-      const double t209 = t64 - s5 * t65 - t40;
-      const double t210 = 2.0 * t63;
+      const double t218 = c4 * t215 + s4 * t212;
       // ---- link 5, d / dqd_k, backward ----
-      const double t211 = 3e-04 * (0.35658 * t65 + 341.618452 * t208 + t78 + t82 - 3333.3333333333335 * t75) * c5;
-      const double t212 = 0.000106974 * (2.8044197655505076 * t76 - 958.0415390655673 * t65 - t208 - t59) * s5 + 3e-04 * (341.618452 * t62 + t81 - t79) * c5 - 0.1026855356 * t40;
-      const double t213 = (0.1024855356 * t59 + 3e-04 * t208 - t75) * s5 + 0.000106974 * (t40 - t64);
+      const double t219 = 3e-04 * t74 - 0.000213948 * t57 - 0.2051710712 * t63;
       // ---- link 4, d / dqd_k, backward ----
-      const double t214 = 0.215274 * (c5 * t209 + s5 * t210);
-      const double t215 = s5 * t211 - c5 * t213;
-      const double t216 = 0.045324 * t45 - 0.215274 * (c5 * t210 - s5 * t209);
-      const double t217 = 0.045324 * t37 - 0.215274 * (t208 - t59) * c5;
-      const double t218 = 0.01073088 * t37 + 0.0180350456 * t45 + c5 * t211 + s5 * t213;
-      const double t219 = t212 - 3e-04 * t40;
-      // ---- link 3, d / dqd_k, backward ----
-      const double t220 = c4 * t217 + s4 * t214;
+      const double t220 = 5e-04 * t61 + c5 * t219;
+      const double t221 = s5 * t219 - 5e-04 * t62;
       // ---- link 5, d / dqd_k, backward ----
-      const double t221 = 3e-04 * t76 - 0.000213948 * t59 - 0.2051710712 * t65;
-      // ---- link 4, d / dqd_k, backward ----
-      const double t222 = 5e-04 * t63 + c5 * t221;
-      const double t223 = s5 * t221 - 5e-04 * t64;
-      // ---- link 5, d / dqd_k, backward ----
-      const double t224 = 3e-04 * t59;
-      const double t225 = -3e-04 * t62;
+      const double t222 = 3e-04 * t57;
+      const double t223 = -3e-04 * t60;
       dtau_dq[0] = 0.0;
-      dtau_dq[1] = (0.0030299094 * (t47 + t54) + 0.3796190895 * t30 + 2.839335 * t31 + 4.2860367802 * (0.013447971507447122 * qd[1] + t12 - 0.2333157766213422 * t34) * qd[1] - 0.1337 * (t129 - t86) - 0.865039 * t33 - 4.2887030025 * t16 - q[2] * t96 - t127 - t95) * c2 - ((2.839335 * t20 + 6.47 * t105 + c4 * t124 - s4 * t125) * q[2] + 0.0091675228 * t53 + 0.022662 * t56 + 0.1337 * (t130 - t97) + 4.2887030025 * (t11 - t17) + c4 * t128 + s4 * t126 - 0.00536544 * (t41 + t55) - 0.0088675228 * t46 - 2.839335 * t105 - t88) * s2;
-      dtau_dq[2] = -((0.215274 * c4 * t133 + 0.865039 * t30 + 6.47 * (0.4388462132921175 - q[2]) * t25 + s4 * t134 + t96) * s2 + (0.865039 * t24 + t135) * c2);
-      dtau_dq[3] = -(((c4 * t144 - s4 * t146 - t94) * q[2] + (t147 - t92) * s4 + (t149 + t91) * c4 - 0.1337 * t145) * s2 + (0.1337 * t150 + t148) * c2);
-      dtau_dq[4] = (0.1337 * t156 - c4 * t153 - s4 * t157) * s2 + 0.215274 * t72 * t99 + t155 * t98 - c2 * t158;
+      dtau_dq[1] = (0.0030299094 * (t45 + t52) + 0.3796190895 * t30 + 2.839335 * t31 + 4.2860367802 * (0.013447971507447122 * qd[1] + t12 - 0.2333157766213422 * t34) * qd[1] - 0.1337 * (t127 - t84) - 0.865039 * t33 - 4.2887030025 * t16 - q[2] * t94 - t125 - t93) * c2 - ((2.839335 * t20 + 6.47 * t103 + c4 * t122 - s4 * t123) * q[2] + 0.0091675228 * t51 + 0.022662 * t54 + 0.1337 * (t128 - t95) + 4.2887030025 * (t11 - t17) + c4 * t126 + s4 * t124 - 0.00536544 * (t39 + t53) - 0.0088675228 * t44 - 2.839335 * t103 - t86) * s2;
+      dtau_dq[2] = -((0.215274 * c4 * t131 + 0.865039 * t30 + 6.47 * (0.4388462132921175 - q[2]) * t25 + s4 * t132 + t94) * s2 + (0.865039 * t24 + t133) * c2);
+      dtau_dq[3] = -(((c4 * t142 - s4 * t144 - t92) * q[2] + (t145 - t90) * s4 + (t147 + t89) * c4 - 0.1337 * t143) * s2 + (0.1337 * t148 + t146) * c2);
+      dtau_dq[4] = (0.1337 * t154 - c4 * t151 - s4 * t155) * s2 + 0.215274 * t70 * t97 + t153 * t96 - c2 * t156;
       dtau_dq[5] = 0.0;
       dtau_dq[6] = 0.0;
-      dtau_dq[7] = q[2] * t129 + s4 * t128 - ((0.0576385005 * qd[1] - t34) * c2 + 8.5747397827 * (0.49984453042497107 - s2 * s2) * qd[0]) * qd[0] - 2.839335 * t103 - c4 * t126;
-      dtau_dq[8] = 0.215274 * s4 * t133 + t97 - 6.47 * (0.4388462132921175 - q[2]) * t24 - c4 * t134;
-      dtau_dq[9] = q[2] * t150 + s4 * t149 + t95 - c4 * t147;
-      dtau_dq[10] = (0.215274 * q[2] * t72 - t157) * c4 + (q[2] * t155 + t153) * s4;
+      dtau_dq[7] = q[2] * t127 + s4 * t126 - ((0.0576385005 * qd[1] - t34) * c2 + 8.5747397827 * (0.49984453042497107 - s2 * s2) * qd[0]) * qd[0] - 2.839335 * t101 - c4 * t124;
+      dtau_dq[8] = 0.215274 * s4 * t131 + t95 - 6.47 * (0.4388462132921175 - q[2]) * t24 - c4 * t132;
+      dtau_dq[9] = q[2] * t148 + s4 * t147 + t93 - c4 * t145;
+      dtau_dq[10] = (0.215274 * q[2] * t70 - t155) * c4 + (q[2] * t153 + t151) * s4;
       dtau_dq[11] = 0.0;
       dtau_dq[12] = 0.0;
-      dtau_dq[13] = t130;
+      dtau_dq[13] = t128;
       dtau_dq[14] = 6.47 * t30;
-      dtau_dq[15] = -t145;
-      dtau_dq[16] = -t156;
+      dtau_dq[15] = -t143;
+      dtau_dq[16] = -t154;
       dtau_dq[17] = 0.0;
       dtau_dq[18] = 0.0;
-      dtau_dq[19] = -t127;
-      dtau_dq[20] = -t135;
-      dtau_dq[21] = -t148;
-      dtau_dq[22] = -t158;
+      dtau_dq[19] = -t125;
+      dtau_dq[20] = -t133;
+      dtau_dq[21] = -t146;
+      dtau_dq[22] = -t156;
       dtau_dq[23] = 0.0;
       dtau_dq[24] = 0.0;
-      dtau_dq[25] = t122;
-      dtau_dq[26] = 0.215274 * t133;
-      dtau_dq[27] = t142;
-      dtau_dq[28] = t153;
+      dtau_dq[25] = t120;
+      dtau_dq[26] = 0.215274 * t131;
+      dtau_dq[27] = t140;
+      dtau_dq[28] = t151;
       dtau_dq[29] = 0.0;
       dtau_dq[30] = 0.0;
-      dtau_dq[31] = 3e-04 * t116;
+      dtau_dq[31] = 3e-04 * t114;
       dtau_dq[32] = 0.0;
-      dtau_dq[33] = 3e-04 * t137;
-      dtau_dq[34] = 3e-04 * t70;
+      dtau_dq[33] = 3e-04 * t135;
+      dtau_dq[34] = 3e-04 * t68;
       dtau_dq[35] = 0.0;
-      dtau_dqd[0] = 0.5 - ((5.67867 * c2 * qd[1] + 6.47 * t163 + c4 * t178 - s4 * t179) * q[2] + 0.1337 * t184 + c4 * t182 + s4 * t180 - 2.839335 * t163 - 4.2887030025 * (0.013439611105362384 * t12 + 0.23317072770417377 * t28 + qd[1]) * c2) * s2 - (0.1337 * t183 + 4.2887030025 * (0.013439611105362384 * t12 + 0.23317072770417377 * t28 - qd[1]) * s2 + t181) * c2;
-      dtau_dqd[1] = -(((5.67867 * t12 + 6.47 * t185 + c4 * t198 - s4 * t199) * q[2] + 0.1337 * t204 + c4 * t202 + s4 * t200 + t34 - 0.0576385005 * qd[1] - 2.839335 * t185 - 8.5907397827 * t12) * s2 + (0.016 * t8 + 0.1337 * t203 + t201) * c2);
-      dtau_dqd[2] = -((1.730078 * qd[1] + t207) * c2 + 12.94 * ((0.4388462132921175 - q[2]) * t8 + 0.01663632148377125 * (c4 * t205 - s4 * t206) * c5) * s2);
-      dtau_dqd[3] = -(((c4 * t214 - s4 * t217) * q[2] + c4 * t219 + s4 * t218 - 0.1337 * t216) * s2 + (0.1337 * t220 + t215) * c2);
-      dtau_dqd[4] = (0.0575642676 * t60 - s4 * t222) * s2 - 0.430548 * (t61 * t98 - t65 * t99) - c2 * t223;
-      dtau_dqd[5] = t100 * t224 - t225 * t7;
-      dtau_dqd[6] = s4 * t182 - (0.0576385005 * qd[1] + 8.5747397827 * t12 - t34) * s2 - (2.839335 * t159 - t183) * q[2] - c4 * t180;
-      dtau_dqd[7] = 0.5 + q[2] * t203 + s4 * t202 - 5.67867 * qd[2] - c4 * t200;
-      dtau_dqd[8] = 0.215274 * (c4 * t206 + s4 * t205) * c5 - 12.94 * (0.4388462132921175 - q[2]) * qd[1];
-      dtau_dqd[9] = q[2] * t220 + s4 * t219 - c4 * t218;
-      dtau_dqd[10] = 0.430548 * (c4 * t65 - s4 * t61) * q[2] - c4 * t222;
-      dtau_dqd[11] = s4 * t225 - c4 * c5 * t224;
-      dtau_dqd[12] = t184;
-      dtau_dqd[13] = t204;
+      dtau_dqd[0] = 0.5 - ((5.67867 * c2 * qd[1] + 6.47 * t161 + c4 * t176 - s4 * t177) * q[2] + 0.1337 * t182 + c4 * t180 + s4 * t178 - 2.839335 * t161 - 4.2887030025 * (0.013439611105362384 * t12 + 0.23317072770417377 * t28 + qd[1]) * c2) * s2 - (0.1337 * t181 + 4.2887030025 * (0.013439611105362384 * t12 + 0.23317072770417377 * t28 - qd[1]) * s2 + t179) * c2;
+      dtau_dqd[1] = -(((5.67867 * t12 + 6.47 * t183 + c4 * t196 - s4 * t197) * q[2] + 0.1337 * t202 + c4 * t200 + s4 * t198 + t34 - 0.0576385005 * qd[1] - 2.839335 * t183 - 8.5907397827 * t12) * s2 + (0.016 * t8 + 0.1337 * t201 + t199) * c2);
+      dtau_dqd[2] = -((1.730078 * qd[1] + t205) * c2 + 12.94 * ((0.4388462132921175 - q[2]) * t8 + 0.01663632148377125 * (c4 * t203 - s4 * t204) * c5) * s2);
+      dtau_dqd[3] = -(((c4 * t212 - s4 * t215) * q[2] + c4 * t217 + s4 * t216 - 0.1337 * t214) * s2 + (0.1337 * t218 + t213) * c2);
+      dtau_dqd[4] = (0.0575642676 * t58 - s4 * t220) * s2 - 0.430548 * (t59 * t96 - t63 * t97) - c2 * t221;
+      dtau_dqd[5] = t222 * t98 - t223 * t7;
+      dtau_dqd[6] = s4 * t180 - (0.0576385005 * qd[1] + 8.5747397827 * t12 - t34) * s2 - (2.839335 * t157 - t181) * q[2] - c4 * t178;
+      dtau_dqd[7] = 0.5 + q[2] * t201 + s4 * t200 - 5.67867 * qd[2] - c4 * t198;
+      dtau_dqd[8] = 0.215274 * (c4 * t204 + s4 * t203) * c5 - 12.94 * (0.4388462132921175 - q[2]) * qd[1];
+      dtau_dqd[9] = q[2] * t218 + s4 * t217 - c4 * t216;
+      dtau_dqd[10] = 0.430548 * (c4 * t63 - s4 * t59) * q[2] - c4 * t220;
+      dtau_dqd[11] = s4 * t223 - c4 * c5 * t222;
+      dtau_dqd[12] = t182;
+      dtau_dqd[13] = t202;
       dtau_dqd[14] = 2.0;
-      dtau_dqd[15] = -t216;
-      dtau_dqd[16] = -0.430548 * t60;
+      dtau_dqd[15] = -t214;
+      dtau_dqd[16] = -0.430548 * t58;
       dtau_dqd[17] = 0.0;
-      dtau_dqd[18] = -t181;
-      dtau_dqd[19] = -t201;
-      dtau_dqd[20] = -t207;
-      dtau_dqd[21] = 0.1 - t215;
-      dtau_dqd[22] = -t223;
-      dtau_dqd[23] = -s5 * t224;
-      dtau_dqd[24] = t176;
-      dtau_dqd[25] = t196;
-      dtau_dqd[26] = 0.215274 * c5 * t205;
-      dtau_dqd[27] = t212;
+      dtau_dqd[18] = -t179;
+      dtau_dqd[19] = -t199;
+      dtau_dqd[20] = -t205;
+      dtau_dqd[21] = 0.1 - t213;
+      dtau_dqd[22] = -t221;
+      dtau_dqd[23] = -s5 * t222;
+      dtau_dqd[24] = t174;
+      dtau_dqd[25] = t194;
+      dtau_dqd[26] = 0.215274 * c5 * t203;
+      dtau_dqd[27] = t210;
       dtau_dqd[28] = 0.1;
-      dtau_dqd[29] = t225;
-      dtau_dqd[30] = 3e-04 * t171;
-      dtau_dqd[31] = 3e-04 * t191;
+      dtau_dqd[29] = t223;
+      dtau_dqd[30] = 3e-04 * t169;
+      dtau_dqd[31] = 3e-04 * t189;
       dtau_dqd[32] = 0.0;
-      dtau_dqd[33] = 3e-04 * s5 * t208;
-      dtau_dqd[34] = 3e-04 * t62;
+      dtau_dqd[33] = 3e-04 * s5 * t206;
+      dtau_dqd[34] = 3e-04 * t60;
       dtau_dqd[35] = 0.05;
       out_dtau_dq[0][l] = dtau_dq[0];
       out_dtau_dq[1][l] = dtau_dq[1];
@@ -1387,314 +1381,312 @@ extern "C" void stanford_inverse_dynamics_derivatives_batch_f(size_t count, cons
       const float t32 = 2.0f * qd[1] * qd[2] + q[2] * t24 + t26 - 0.0203f * t22;
       const float t33 = q[2] * t30 + qdd[2] + t27 - 0.0203f * t23;
       const float t34 = 0.0576385f * qd[1] - 0.0026662224f * t12;
-      const float t35 = -0.0576385f * (0.046257664f * qd[1] + t12) * t8;
-      const float t36 = -0.0576385f * t12 * t12;
       // ---- link 4, forward, V.1-V.8 ----
-      const float t37 = qd[3] + t12;
-      const float t38 = s2 * t37;
-      const float t39 = c2 * t37;
-      const float t40 = -(t2 + t9);
-      const float t41 = t37 * t40;
-      const float t42 = s2 * t40;
-      const float t43 = s4 * t40;
-      const float t44 = c4 * t40;
-      const float t45 = t1 - t10;
-      const float t46 = t40 * t45;
-      const float t47 = t37 * t45;
-      const float t48 = s4 * t45;
-      const float t49 = c5 * t45;
-      const float t50 = s5 * t45;
-      const float t51 = -(qd[3] * t8 + qdd[1]);
-      const float t52 = qd[1] * qd[3] + t16;
-      const float t53 = qdd[3] + t17;
-      const float t54 = c4 * t51 + s4 * t52;
-      const float t55 = c4 * t52 - s4 * t51;
-      const float t56 = c4 * t31 + s4 * t32;
-      const float t57 = c4 * t32 - s4 * t31;
-      const float t58 = 0.00536544f * t45 - 0.009167523f * t37;
+      const float t35 = qd[3] + t12;
+      const float t36 = s2 * t35;
+      const float t37 = c2 * t35;
+      const float t38 = -(t2 + t9);
+      const float t39 = t35 * t38;
+      const float t40 = s2 * t38;
+      const float t41 = s4 * t38;
+      const float t42 = c4 * t38;
+      const float t43 = t1 - t10;
+      const float t44 = t38 * t43;
+      const float t45 = t35 * t43;
+      const float t46 = s4 * t43;
+      const float t47 = c5 * t43;
+      const float t48 = s5 * t43;
+      const float t49 = -(qd[3] * t8 + qdd[1]);
+      const float t50 = qd[1] * qd[3] + t16;
+      const float t51 = qdd[3] + t17;
+      const float t52 = c4 * t49 + s4 * t50;
+      const float t53 = c4 * t50 - s4 * t49;
+      const float t54 = c4 * t31 + s4 * t32;
+      const float t55 = c4 * t32 - s4 * t31;
+      const float t56 = 0.00536544f * t43 - 0.009167523f * t35;
       // ---- link 5, forward, V.1-V.8 ----
-      const float t59 = qd[4] + t45;
-      const float t60 = c5 * t59;
-      const float t61 = s5 * t59;
-      const float t62 = c5 * t40 - s5 * t37;
-      const float t63 = s5 * t62;
-      const float t64 = c5 * t62;
-      const float t65 = c5 * t37 + s5 * t40;
-      const float t66 = c5 * t65;
-      const float t67 = t54 - qd[4] * t37;
-      const float t68 = -(qd[4] * t40 + t53);
-      const float t69 = qdd[4] + t55;
-      const float t70 = c5 * t67 + s5 * t68;
-      const float t71 = s5 * t67 - c5 * t68;
-      const float t72 = t59 * t62 + t71;
-      const float t73 = t62 * t65 + t69;
-      const float t74 = -(t59 * t59 + t62 * t62);
-      const float t75 = 0.10268553f * t59 - 0.000106974f * t65;
+      const float t57 = qd[4] + t43;
+      const float t58 = c5 * t57;
+      const float t59 = s5 * t57;
+      const float t60 = c5 * t38 - s5 * t35;
+      const float t61 = s5 * t60;
+      const float t62 = c5 * t60;
+      const float t63 = c5 * t35 + s5 * t38;
+      const float t64 = c5 * t63;
+      const float t65 = t52 - qd[4] * t35;
+      const float t66 = -(qd[4] * t38 + t51);
+      const float t67 = qdd[4] + t53;
+      const float t68 = c5 * t65 + s5 * t66;
+      const float t69 = s5 * t65 - c5 * t66;
+      const float t70 = t57 * t60 + t69;
+      const float t71 = t60 * t63 + t67;
+      const float t72 = -(t57 * t57 + t60 * t60);
+      const float t73 = 0.10268553f * t57 - 0.000106974f * t63;
       // ---- link 6, forward, V.1-V.8 ----
-      const float t76 = qd[5] + t65;
-      const float t77 = c6 * t62 + s6 * t59;
-      const float t78 = s6 * t77;
-      const float t79 = c6 * t77;
-      const float t80 = c6 * t59 - s6 * t62;
+      const float t74 = qd[5] + t63;
+      const float t75 = c6 * t60 + s6 * t57;
+      const float t76 = s6 * t75;
+      const float t77 = c6 * t75;
+      const float t78 = c6 * t57 - s6 * t60;
       // ---- link 5, backward, V.9-V.10 ----
-      const float t81 = s6 * t80;
-      const float t82 = c6 * t80;
-      const float t83 = 0.10248554f * t70 - 0.215274f * t57 - 3e-04f * (0.35658f * t59 - t76) * t59 - t65 * t75;
-      const float t84 = 3e-04f * (qdd[5] + t71) - (0.10248554f * t59 - t75) * t62 - 0.000106974f * t69;
+      const float t79 = s6 * t78;
+      const float t80 = c6 * t78;
+      const float t81 = 0.10248554f * t68 - 0.215274f * t55 - 3e-04f * (0.35658f * t57 - t74) * t57 - t63 * t73;
+      const float t82 = 3e-04f * (qdd[5] + t69) - (0.10248554f * t57 - t73) * t60 - 0.000106974f * t67;
       // ---- link 4, backward, V.9-V.10 ----
-      const float t85 = 0.215274f * (c5 * t73 + s5 * t74);
-      const float t86 = -(0.215274f * (c5 * t74 - s5 * t73));
-      const float t87 = c5 * t83 + s5 * t84;
-      const float t88 = s5 * t83 - c5 * t84;
-      const float t89 = t85 - 0.022662f * (t46 - t53);
-      const float t90 = 0.022662f * (t37 * t37 + t40 * t40) + 0.215274f * (t59 * t65 - t70);
-      const float t91 = 0.00536544f * t37 * t37 + 0.008867523f * t54 + t87 - 0.022662f * t33 - t45 * t58;
-      const float t92 = (0.008867523f * t37 + t58) * t40 + 0.10248554f * (0.0010437961f * t59 + t65 - 0.0029272423f * t76) * t62 + 0.10268553f * t69 + 0.215274f * (c5 * t56 - s5 * t33) - 0.000106974f * t71 - 0.00536544f * t53;
+      const float t83 = 0.215274f * (c5 * t71 + s5 * t72);
+      const float t84 = -(0.215274f * (c5 * t72 - s5 * t71));
+      const float t85 = c5 * t81 + s5 * t82;
+      const float t86 = s5 * t81 - c5 * t82;
+      const float t87 = t83 - 0.022662f * (t44 - t51);
+      const float t88 = 0.022662f * (t35 * t35 + t38 * t38) + 0.215274f * (t57 * t63 - t68);
+      const float t89 = 0.00536544f * t35 * t35 + 0.008867523f * t52 + t85 - 0.022662f * t33 - t43 * t56;
+      const float t90 = (0.008867523f * t35 + t56) * t38 + 0.10248554f * (0.0010437961f * t57 + t63 - 0.0029272423f * t74) * t60 + 0.10268553f * t67 + 0.215274f * (c5 * t54 - s5 * t33) - 0.000106974f * t69 - 0.00536544f * t51;
       // ---- link 3, backward, V.9-V.10 ----
-      const float t93 = c4 * t89 - s4 * t90;
-      const float t94 = c4 * t90 + s4 * t89;
-      const float t95 = c4 * t92 + s4 * t91;
-      const float t96 = 2.839335f * t25 + 6.47f * t31 + t93;
-      const float t97 = 6.47f * t32 + t94 - 2.839335f * t24;
+      const float t91 = c4 * t87 - s4 * t88;
+      const float t92 = c4 * t88 + s4 * t87;
+      const float t93 = c4 * t90 + s4 * t89;
+      const float t94 = 2.839335f * t25 + 6.47f * t31 + t91;
+      const float t95 = 6.47f * t32 + t92 - 2.839335f * t24;
       // ---- link 1, backward, V.9-V.10 ----
-      const float t98 = -(0.1337f * t5 + q[2] * t7);
-      const float t99 = q[2] * t4 - 0.1337f * t6;
-      const float t100 = -(c2 * s5 + c5 * t4);
-      const float t101 = c2 * c5 - s5 * t4;
+      const float t96 = -(0.1337f * t5 + q[2] * t7);
+      const float t97 = q[2] * t4 - 0.1337f * t6;
+      const float t98 = -(c2 * s5 + c5 * t4);
+      const float t99 = c2 * c5 - s5 * t4;
       // ---- link 2, d / dq_k, forward ----
-      const float t102 = t19 - t18;
+      const float t100 = t19 - t18;
       // ---- link 3, d / dq_k, forward ----
-      const float t103 = 0.0203f * t23 + q[2] * t102 - t27;
-      const float t104 = 2.0f * q[2] * t21 + t26 - 0.0203f * t22;
-      const float t105 = -(2.0f * qd[2] * t12 + q[2] * t20);
+      const float t101 = 0.0203f * t23 + q[2] * t100 - t27;
+      const float t102 = 2.0f * q[2] * t21 + t26 - 0.0203f * t22;
+      const float t103 = -(2.0f * qd[2] * t12 + q[2] * t20);
       // ---- link 4, d / dq_k, forward ----
-      const float t106 = -(qd[3] * t15 + s4 * t17);
-      const float t107 = qd[3] * t13 - c4 * t17;
-      const float t108 = c4 * t105 + s4 * t103;
-      const float t109 = -0.008867523f * t13;
-      const float t110 = -0.009167523f * (0.58526605f * t6 - s2) * qd[0];
+      const float t104 = -(qd[3] * t15 + s4 * t17);
+      const float t105 = qd[3] * t13 - c4 * t17;
+      const float t106 = c4 * t103 + s4 * t101;
+      const float t107 = -0.008867523f * t13;
+      const float t108 = -0.009167523f * (0.58526605f * t6 - s2) * qd[0];
       // ---- link 5, d / dq_k, forward ----
-      const float t111 = -(c5 * t5 - s2 * s5) * qd[0];
-      const float t112 = -(c5 * s2 + s5 * t5) * qd[0];
-      const float t113 = qd[4] * t8 + t106;
-      const float t114 = qd[4] * t13 - t16;
-      const float t115 = c5 * t113 + s5 * t114;
-      const float t116 = s5 * t113 - c5 * t114;
-      const float t117 = t107 + t111 * t65 + t112 * t62;
-      const float t118 = -(2.0f * (t111 * t62 - t15 * t59));
-      const float t119 = -(0.000106974f * t112 + 0.10268553f * t15);
-      const float t120 = 0.000106974f * t15;
+      const float t109 = -(c5 * t5 - s2 * s5) * qd[0];
+      const float t110 = -(c5 * s2 + s5 * t5) * qd[0];
+      const float t111 = qd[4] * t8 + t104;
+      const float t112 = qd[4] * t13 - t16;
+      const float t113 = c5 * t111 + s5 * t112;
+      const float t114 = s5 * t111 - c5 * t112;
+      const float t115 = t105 + t109 * t63 + t110 * t60;
+      const float t116 = -(2.0f * (t109 * t60 - t15 * t57));
+      const float t117 = -(0.000106974f * t110 + 0.10268553f * t15);
+      const float t118 = 0.000106974f * t15;
       // ---- link 5, d / dq_k, backward ----
-      const float t121 = 0.10248554f * t115 + 0.215274f * ((0.0013935729f * (0.35658f * t59 - t76) * t12 - t103) * c4 + s4 * t105) + t120 * t59 - 3e-04f * (3333.3333f * t75 - t78 - t82) * t112 - t119 * t65;
-      const float t122 = 0.10248554f * (0.0010437961f * t59 + t65 - 0.0029272423f * t76) * t111 + 0.10268553f * t107 + 0.215274f * (c5 * t108 - s5 * t104) + 3e-04f * (341.61844f * t62 + t81 - t79) * t112 - 0.000106974f * t116 - t120 * t62;
-      const float t123 = (0.10248554f * t15 + t119) * t62 + 3e-04f * t116 - (0.10248554f * t59 - t75) * t111 - 0.000106974f * t107;
+      const float t119 = 0.10248554f * t113 + 0.215274f * ((0.0013935729f * (0.35658f * t57 - t74) * t12 - t101) * c4 + s4 * t103) + t118 * t57 - 3e-04f * (3333.3333f * t73 - t76 - t80) * t110 - t117 * t63;
+      const float t120 = 0.10248554f * (0.0010437961f * t57 + t63 - 0.0029272423f * t74) * t109 + 0.10268553f * t105 + 0.215274f * (c5 * t106 - s5 * t102) + 3e-04f * (341.61844f * t60 + t79 - t77) * t110 - 0.000106974f * t114 - t118 * t60;
+      const float t121 = (0.10248554f * t15 + t117) * t60 + 3e-04f * t114 - (0.10248554f * t57 - t73) * t109 - 0.000106974f * t105;
       // ---- link 4, d / dq_k, backward ----
-      const float t124 = 0.022662f * ((t44 + t48) * t12 + t16) + 0.215274f * (c5 * t117 + s5 * t118);
-      const float t125 = 0.215274f * (t112 * t59 - t115) - 0.045324f * (4.749669f * t6 * t65 + t38 + t40 * t5) * qd[0];
-      const float t126 = 0.008867523f * t106 + c5 * t121 + s5 * t123 - (0.01073088f * t38 - t58 * t6) * qd[0] - 0.022662f * t104 - t110 * t45;
-      const float t127 = s5 * t121 + t109 * t45 - 0.00536544f * ((1.6527112f * t40 * t6 + t37 * t5 + t42) * qd[0] - t107) - 0.009167523f * t16 - 0.022662f * t108 - c5 * t123;
-      const float t128 = t109 * t37 + t110 * t40 + t122 - (0.008867523f * t42 + t5 * t58) * qd[0] - 0.00536544f * t16;
+      const float t122 = 0.022662f * ((t42 + t46) * t12 + t16) + 0.215274f * (c5 * t115 + s5 * t116);
+      const float t123 = 0.215274f * (t110 * t57 - t113) - 0.045324f * (4.749669f * t6 * t63 + t36 + t38 * t5) * qd[0];
+      const float t124 = 0.008867523f * t104 + c5 * t119 + s5 * t121 - (0.01073088f * t36 - t56 * t6) * qd[0] - 0.022662f * t102 - t108 * t43;
+      const float t125 = s5 * t119 + t107 * t43 - 0.00536544f * ((1.6527112f * t38 * t6 + t35 * t5 + t40) * qd[0] - t105) - 0.009167523f * t16 - 0.022662f * t106 - c5 * t121;
+      const float t126 = t107 * t35 + t108 * t38 + t120 - (0.008867523f * t40 + t5 * t56) * qd[0] - 0.00536544f * t16;
       // ---- link 3, d / dq_k, backward ----
-      const float t129 = 6.47f * t103 + c4 * t125 + s4 * t124 - 2.839335f * t102;
-      const float t130 = 0.022662f * ((s2 * t45 + t37 * t6) * qd[0] - t106) + 0.215274f * (c5 * t118 - s5 * t117) + 6.47f * t104 - 5.67867f * t21;
+      const float t127 = 6.47f * t101 + c4 * t123 + s4 * t122 - 2.839335f * t100;
+      const float t128 = 0.022662f * ((s2 * t43 + t35 * t6) * qd[0] - t104) + 0.215274f * (c5 * t116 - s5 * t115) + 6.47f * t102 - 5.67867f * t21;
       // ---- link 4, d / dq_k, forward ----
-      const float t131 = s4 * t24 - c4 * t25;
-      const float t132 = c4 * t24 + s4 * t25;
+      const float t129 = s4 * t24 - c4 * t25;
+      const float t130 = c4 * t24 + s4 * t25;
       // ---- link 5, d / dq_k, forward ----
-      const float t133 = c5 * t131 - s5 * t30;
+      const float t131 = c5 * t129 - s5 * t30;
       // ---- link 4, d / dq_k, backward ----
-      const float t134 = -(0.022662f * t30 + 0.215274f * c5 * t132);
-      const float t135 = -(0.022662f * t131 + 0.215274f * s5 * t132);
+      const float t132 = -(0.022662f * t30 + 0.215274f * c5 * t130);
+      const float t133 = -(0.022662f * t129 + 0.215274f * s5 * t130);
       // ---- link 5, d / dq_k, forward ----
-      const float t136 = c5 * t55 - qd[4] * t50;
-      const float t137 = qd[4] * t49 + s5 * t55;
-      const float t138 = (t63 + t66) * t45 - t54;
-      const float t139 = 2.0f * (t40 * t59 - t45 * t64);
-      const float t140 = -(0.000106974f * t50 + 0.10268553f * t40);
+      const float t134 = c5 * t53 - qd[4] * t48;
+      const float t135 = qd[4] * t47 + s5 * t53;
+      const float t136 = (t61 + t64) * t43 - t52;
+      const float t137 = 2.0f * (t38 * t57 - t43 * t62);
+      const float t138 = -(0.000106974f * t48 + 0.10268553f * t38);
       // ---- link 5, d / dq_k, backward ----
-      const float t141 = 0.10248554f * t136 + 0.215274f * t56 + 3e-04f * ((0.71316f * t59 - t76) * t40 - (3333.3333f * t75 - t78 - t82) * t50) - t140 * t65;
-      const float t142 = 0.10248554f * ((0.0010437961f * t59 + t65 - 0.0029272423f * t76) * c5 + 0.0029272423f * (341.61844f * t62 + t81 - t79) * s5) * t45 + 0.215274f * c5 * t57 - 0.000106974f * (t137 + t40 * t62) - 0.10268553f * t54;
-      const float t143 = (0.10248554f * t40 + t140) * t62 + 0.000106974f * t54 + 3e-04f * t137 - (0.10248554f * t59 - t75) * t49;
+      const float t139 = 0.10248554f * t134 + 0.215274f * t54 + 3e-04f * ((0.71316f * t57 - t74) * t38 - (3333.3333f * t73 - t76 - t80) * t48) - t138 * t63;
+      const float t140 = 0.10248554f * ((0.0010437961f * t57 + t63 - 0.0029272423f * t74) * c5 + 0.0029272423f * (341.61844f * t60 + t79 - t77) * s5) * t43 + 0.215274f * c5 * t55 - 0.000106974f * (t135 + t38 * t60) - 0.10268553f * t52;
+      const float t141 = (0.10248554f * t38 + t138) * t60 + 0.000106974f * t52 + 3e-04f * t135 - (0.10248554f * t57 - t73) * t47;
       // ---- link 4, d / dq_k, backward ----
-      const float t144 = 0.022662f * (t40 * t40 - t45 * t45) + 0.215274f * (c5 * t138 + s5 * t139);
-      const float t145 = -(0.022662f * (t41 - t55) + 0.215274f * (c5 * t139 - s5 * t138));
-      const float t146 = 0.215274f * ((0.21054098f * t45 - t65) * t40 + t50 * t59 - t136);
-      const float t147 = (0.00536544f * t45 + t58) * t40 + 0.008867523f * t55 + c5 * t141 + s5 * t143;
-      const float t148 = 0.00536544f * (t47 - t54) + s5 * t141 - 0.008867523f * (t40 * t40 - t45 * t45) - 0.022662f * t57 - c5 * t143;
-      const float t149 = (0.008867523f * t37 + t58) * t45 + t142 - 0.00536544f * t40 * t40;
+      const float t142 = 0.022662f * (t38 * t38 - t43 * t43) + 0.215274f * (c5 * t136 + s5 * t137);
+      const float t143 = -(0.022662f * (t39 - t53) + 0.215274f * (c5 * t137 - s5 * t136));
+      const float t144 = 0.215274f * ((0.21054098f * t43 - t63) * t38 + t48 * t57 - t134);
+      const float t145 = (0.00536544f * t43 + t56) * t38 + 0.008867523f * t53 + c5 * t139 + s5 * t141;
+      const float t146 = 0.00536544f * (t45 - t52) + s5 * t139 - 0.008867523f * (t38 * t38 - t43 * t43) - 0.022662f * t55 - c5 * t141;
+      const float t147 = (0.008867523f * t35 + t56) * t43 + t140 - 0.00536544f * t38 * t38;
       // ---- link 3, d / dq_k, backward ----
-      const float t150 = c4 * t146 + s4 * t144 + t93;
+      const float t148 = c4 * t144 + s4 * t142 + t91;
       // ---- link 5, d / dq_k, forward ----
-      const float t151 = t62 * t62 - t65 * t65;
+      const float t149 = t60 * t60 - t63 * t63;
       // ---- link 5, d / dq_k, backward ----
-      const float t152 = 3e-04f * (0.35658f * t65 + t78 + t82 - 3333.3333f * t75) * t62 - 0.10248554f * t71;
-      const float t153 = 3e-04f * (341.61844f * t62 + t81 - t79) * t62 - 0.000106974f * t70 - 0.10248554f * (0.0010437961f * t59 + t65 - 0.0029272423f * t76) * t65 - 0.215274f * (c5 * t33 + s5 * t56);
-      const float t154 = (0.10248554f * t59 - t75) * t65 + 3e-04f * t70 - 0.000106974f * t62 * t62;
+      const float t150 = 3e-04f * (0.35658f * t63 + t76 + t80 - 3333.3333f * t73) * t60 - 0.10248554f * t69;
+      const float t151 = 3e-04f * (341.61844f * t60 + t79 - t77) * t60 - 0.000106974f * t68 - 0.10248554f * (0.0010437961f * t57 + t63 - 0.0029272423f * t74) * t63 - 0.215274f * (c5 * t33 + s5 * t54);
+      const float t152 = (0.10248554f * t57 - t73) * t63 + 3e-04f * t68 - 0.000106974f * t60 * t60;
       // ---- link 4, d / dq_k, backward ----
-      const float t155 = 0.215274f * c5 * t151 + 0.430548f * t63 * t65 - t86;
-      const float t156 = 0.215274f * s5 * t151 + t85 - 0.430548f * t64 * t65;
-      const float t157 = c5 * t152 + s5 * t154 - t88;
-      const float t158 = s5 * t152 + t87 - c5 * t154;
+      const float t153 = 0.215274f * c5 * t149 + 0.430548f * t61 * t63 - t84;
+      const float t154 = 0.215274f * s5 * t149 + t83 - 0.430548f * t62 * t63;
+      const float t155 = c5 * t150 + s5 * t152 - t86;
+      const float t156 = s5 * t150 + t85 - c5 * t152;
       // ---- link 2, d / dqd_k, forward ----
-      const float t159 = -2.0f * s2 * t12;
+      const float t157 = -2.0f * s2 * t12;
+      const float t158 = q[2] * t157;
+      const float t159 = -2.0f * s2 * t8;
+      // ---- link 3, d / dqd_k, forward ----
       const float t160 = q[2] * t159;
-      const float t161 = -2.0f * s2 * t8;
+      const float t161 = 0.2674f * qd[0] - 2.0f * (c2 * t3 + qd[2] * s2);
+      // ---- link 4, d / dqd_k, forward ----
+      const float t162 = -(qd[1] * t5 + qd[3] * t7);
+      const float t163 = qd[3] * t4 - qd[1] * t6;
+      const float t164 = c4 * t161 + s4 * t158;
+      const float t165 = -(0.00536544f * t7 + 0.009167523f * c2);
+      // ---- link 5, d / dqd_k, forward ----
+      const float t166 = t162 - c2 * qd[4];
+      const float t167 = (qd[1] + qd[4] * s4) * s2;
+      const float t168 = c5 * t166 + s5 * t167;
+      const float t169 = s5 * t166 - c5 * t167;
+      const float t170 = t163 + t60 * t99 + t63 * t98;
+      const float t171 = 2.0f * (t57 * t7 - t60 * t98);
+      const float t172 = -(0.000106974f * t99 + 0.10268553f * t7);
+      // ---- link 5, d / dqd_k, backward ----
+      const float t173 = 0.10248554f * t168 + 0.215274f * ((0.0013935729f * (0.71316f * t57 - t74) * s2 - t158) * c4 + s4 * t161) - 3e-04f * (3333.3333f * t73 - t76 - t80) * t99 - t172 * t63;
+      const float t174 = 0.10248554f * (0.0010437961f * t57 + t63 - 0.0029272423f * t74) * t98 + 0.10268553f * t163 + 0.215274f * (c5 * t164 - s5 * t160) + 3e-04f * (341.61844f * t60 + t79 - t77) * t99 - 0.000106974f * (t169 + t60 * t7);
+      const float t175 = (0.10248554f * t7 + t172) * t60 + 3e-04f * t169 - (0.10248554f * t57 - t73) * t98 - 0.000106974f * t163;
+      // ---- link 4, d / dqd_k, backward ----
+      const float t176 = 0.215274f * (c5 * t170 + s5 * t171) - 0.022662f * (qd[1] - t42 - t46) * s2;
+      const float t177 = 0.045324f * (t37 - t38 * t4) - 0.215274f * (t168 + t63 * t7 - t57 * t99);
+      const float t178 = 0.008867523f * t162 + 0.01073088f * t37 + c5 * t173 + s5 * t175 + t56 * t7 - 0.022662f * t160 - t165 * t43;
+      const float t179 = 0.00536544f * (c2 * t38 + t163) + s5 * t173 - 0.008867523f * ((0.6050664f * t35 + t43) * s4 + t42 - 1.0338314f * qd[1]) * s2 - 0.022662f * t164 - c5 * t175;
+      const float t180 = (0.008867523f * c2 + t165) * t38 + t174 - ((0.008867523f * t35 + t56) * s4 - 0.00536544f * qd[1]) * s2;
+      // ---- link 3, d / dqd_k, backward ----
+      const float t181 = c4 * t177 + s4 * t176 - 6.47f * (0.4388462f - q[2]) * t157;
+      const float t182 = 0.215274f * (c5 * t171 - s5 * t170) - 0.022662f * (c2 * t43 + t162 - t35 * t7) - 6.47f * (0.4388462f - q[2]) * t159;
       // ---- link 3, d / dqd_k, forward ----
-      const float t162 = q[2] * t161;
-      const float t163 = 0.2674f * qd[0] - 2.0f * (c2 * t3 + qd[2] * s2);
+      const float t183 = -2.0f * q[2] * t12;
       // ---- link 4, d / dqd_k, forward ----
-      const float t164 = -(qd[1] * t5 + qd[3] * t7);
-      const float t165 = qd[3] * t4 - qd[1] * t6;
-      const float t166 = c4 * t163 + s4 * t160;
-      const float t167 = -(0.00536544f * t7 + 0.009167523f * c2);
+      const float t184 = qd[3] - t12;
+      const float t185 = s4 * t184;
+      const float t186 = 2.0f * qd[2] * s4 + c4 * t183;
       // ---- link 5, d / dqd_k, forward ----
-      const float t168 = t164 - c2 * qd[4];
-      const float t169 = (qd[1] + qd[4] * s4) * s2;
-      const float t170 = c5 * t168 + s5 * t169;
-      const float t171 = s5 * t168 - c5 * t169;
-      const float t172 = t100 * t65 + t101 * t62 + t165;
-      const float t173 = -(2.0f * (t100 * t62 - t59 * t7));
-      const float t174 = -(0.000106974f * t101 + 0.10268553f * t7);
+      const float t187 = c4 * qd[4] + t8;
+      const float t188 = c5 * t185 + s5 * t187;
+      const float t189 = s5 * t185 - c5 * t187;
+      const float t190 = (t184 - t61 - t64) * c4;
+      const float t191 = 2.0f * (c4 * t62 - s4 * t57);
+      const float t192 = 0.000106974f * c4 * s5 + 0.10268553f * s4;
       // ---- link 5, d / dqd_k, backward ----
-      const float t175 = 0.10248554f * t170 + 0.215274f * ((0.0013935729f * (0.71316f * t59 - t76) * s2 - t160) * c4 + s4 * t163) - 3e-04f * (3333.3333f * t75 - t78 - t82) * t101 - t174 * t65;
-      const float t176 = 0.10248554f * (0.0010437961f * t59 + t65 - 0.0029272423f * t76) * t100 + 0.10268553f * t165 + 0.215274f * (c5 * t166 - s5 * t162) + 3e-04f * (341.61844f * t62 + t81 - t79) * t101 - 0.000106974f * (t171 + t62 * t7);
-      const float t177 = (0.10248554f * t7 + t174) * t62 + 3e-04f * t171 - (0.10248554f * t59 - t75) * t100 - 0.000106974f * t165;
+      const float t193 = 0.10248554f * t188 + 0.430548f * (0.00069678645f * (3333.3333f * t73 - t76 - t80) * s5 - qd[2]) * c4 - 0.215274f * (0.0009938404f * t57 - 0.0013935729f * t74 - t183) * s4 - t192 * t63;
+      const float t194 = 0.000106974f * (s4 * t60 - t189) + 0.215274f * c5 * t186 + 0.430548f * s5 * t3 - 0.10268553f * (0.002921541f * (341.61844f * t60 + t79 - t77) * s5 + 0.9980523f * (0.0010437961f * t57 + t63 - 0.0029272423f * t74) * c5 - t184) * c4;
+      const float t195 = ((0.10248554f * t57 - t73) * c5 - 0.000106974f * t184) * c4 + 3e-04f * t189 - (0.10248554f * s4 - t192) * t60;
       // ---- link 4, d / dqd_k, backward ----
-      const float t178 = 0.215274f * (c5 * t172 + s5 * t173) - 0.022662f * (qd[1] - t44 - t48) * s2;
-      const float t179 = 0.045324f * (t39 - t4 * t40) + 0.215274f * (t101 * t59 - t170 - t65 * t7);
-      const float t180 = 0.008867523f * t164 + 0.01073088f * t39 + c5 * t175 + s5 * t177 + t58 * t7 - 0.022662f * t162 - t167 * t45;
-      const float t181 = 0.00536544f * (c2 * t40 + t165) + s5 * t175 - 0.008867523f * ((0.6050664f * t37 + t45) * s4 + t44 - 1.0338314f * qd[1]) * s2 - 0.022662f * t166 - c5 * t177;
-      const float t182 = (0.008867523f * c2 + t167) * t40 + t176 - ((0.008867523f * t37 + t58) * s4 - 0.00536544f * qd[1]) * s2;
+      const float t196 = 0.022662f * (c4 * t43 - t41 - t8) + 0.215274f * (c5 * t190 + s5 * t191);
+      const float t197 = -(0.215274f * ((0.21054098f * t38 + t59) * c4 + t188 - s4 * t63));
+      const float t198 = 0.045324f * t3 + c5 * t193 + s5 * t195 - (0.00536544f * t43 + t56 - 0.008867523f * t184) * s4;
+      const float t199 = 0.008867523f * t41 + 0.009167523f * t8 + s5 * t193 - 0.00536544f * (1.6527112f * t43 + t35 - t184) * c4 - 0.022662f * t186 - c5 * t195;
+      const float t200 = 0.00536544f * (t41 + t8) + t194 - (0.008867523f * t35 + t56) * c4;
       // ---- link 3, d / dqd_k, backward ----
-      const float t183 = c4 * t179 + s4 * t178 - 6.47f * (0.4388462f - q[2]) * t159;
-      const float t184 = 0.215274f * (c5 * t173 - s5 * t172) - 0.022662f * (c2 * t45 + t164 - t37 * t7) - 6.47f * (0.4388462f - q[2]) * t161;
-      // ---- link 3, d / dqd_k, forward ----
-      const float t185 = -2.0f * q[2] * t12;
+      const float t201 = 12.94f * qd[2] + c4 * t197 + s4 * t196;
+      const float t202 = 0.215274f * (c5 * t191 - s5 * t190) + 12.94f * (0.4388462f - q[2]) * qd[1] - 0.022662f * (t184 + t35) * s4;
       // ---- link 4, d / dqd_k, forward ----
-      const float t186 = qd[3] - t12;
-      const float t187 = s4 * t186;
-      const float t188 = 2.0f * qd[2] * s4 + c4 * t185;
+      const float t203 = 2.0f * (t1 - t10);
+      const float t204 = 2.0f * (t2 + t9);
+      // ---- link 4, d / dqd_k, backward ----
+      const float t205 = -(0.022662f * t203 + 0.215274f * s5 * t204);
       // ---- link 5, d / dqd_k, forward ----
-      const float t189 = c4 * qd[4] + t8;
-      const float t190 = c5 * t187 + s5 * t189;
-      const float t191 = s5 * t187 - c5 * t189;
-      const float t192 = (t186 - t63 - t66) * c4;
-      const float t193 = 2.0f * (c4 * t64 - s4 * t59);
-      const float t194 = 0.000106974f * c4 * s5 + 0.10268553f * s4;
+      const float t206 = t43 - qd[4];
+      const float t207 = t62 - s5 * t63 - t38;
+      const float t208 = 2.0f * t61;
       // ---- link 5, d / dqd_k, backward ----
-      const float t195 = 0.10248554f * t190 + 0.430548f * (0.00069678645f * (3333.3333f * t75 - t78 - t82) * s5 - qd[2]) * c4 - 0.215274f * (0.0009938404f * t59 - 0.0013935729f * t76 - t185) * s4 - t194 * t65;
-      const float t196 = 0.000106974f * (s4 * t62 - t191) + 0.215274f * c5 * t188 + 0.430548f * s5 * t3 - 0.10268553f * (0.002921541f * (341.61844f * t62 + t81 - t79) * s5 + 0.9980523f * (0.0010437961f * t59 + t65 - 0.0029272423f * t76) * c5 - t186) * c4;
-      const float t197 = ((0.10248554f * t59 - t75) * c5 - 0.000106974f * t186) * c4 + 3e-04f * t191 - (0.10248554f * s4 - t194) * t62;
+      const float t209 = 3e-04f * (0.35658f * t63 + 341.61844f * t206 + t76 + t80 - 3333.3333f * t73) * c5;
+      const float t210 = 0.000106974f * (2.8044198f * t74 - 958.04156f * t63 - t206 - t57) * s5 + 3e-04f * (341.61844f * t60 + t79 - t77) * c5 - 0.10268553f * t38;
+      const float t211 = (0.10248554f * t57 + 3e-04f * t206 - t73) * s5 + 0.000106974f * (t38 - t62);
       // ---- link 4, d / dqd_k, backward ----
-      const float t198 = 0.022662f * (c4 * t45 - t43 - t8) + 0.215274f * (c5 * t192 + s5 * t193);
-      const float t199 = -(0.215274f * ((0.21054098f * t40 + t61) * c4 + t190 - s4 * t65));
-      const float t200 = 0.045324f * t3 + c5 * t195 + s5 * t197 - (0.00536544f * t45 + t58 - 0.008867523f * t186) * s4;
-      const float t201 = 0.008867523f * t43 + 0.009167523f * t8 + s5 * t195 - 0.00536544f * (1.6527112f * t45 + t37 - t186) * c4 - 0.022662f * t188 - c5 * t197;
-      const float t202 = 0.00536544f * (t43 + t8) + t196 - (0.008867523f * t37 + t58) * c4;
+      const float t212 = 0.215274f * (c5 * t207 + s5 * t208);
+      const float t213 = s5 * t209 - c5 * t211;
+      const float t214 = 0.045324f * t43 - 0.215274f * (c5 * t208 - s5 * t207);
+      const float t215 = 0.045324f * t35 - 0.215274f * (t206 - t57) * c5;
+      const float t216 = 0.01073088f * t35 + 0.018035045f * t43 + c5 * t209 + s5 * t211;
+      const float t217 = t210 - 3e-04f * t38;
       // ---- link 3, d / dqd_k, backward ----
-      const float t203 = 12.94f * qd[2] + c4 * t199 + s4 * t198;
-      const float t204 = 0.215274f * (c5 * t193 - s5 * t192) + 12.94f * (0.4388462f - q[2]) * qd[1] - 0.022662f * (t186 + t37) * s4;
-      // ---- link 4, d / dqd_k, forward ----
-      const float t205 = 2.0f * (t1 - t10);
-      const float t206 = 2.0f * (t2 + t9);
-      // ---- link 4, d / dqd_k, backward ----
-      const float t207 = -(0.022662f * t205 + 0.215274f * s5 * t206);
-      // ---- link 5, d / dqd_k, forward ----
-      const float t208 = t45 - qd[4];
-      const float t209 = t64 - s5 * t65 - t40;
-      const float t210 = 2.0f * t63;
+      const float t218 = c4 * t215 + s4 * t212;
       // ---- link 5, d / dqd_k, backward ----
-      const float t211 = 3e-04f * (0.35658f * t65 + 341.61844f * t208 + t78 + t82 - 3333.3333f * t75) * c5;
-      const float t212 = 0.000106974f * (2.8044198f * t76 - 958.04156f * t65 - t208 - t59) * s5 + 3e-04f * (341.61844f * t62 + t81 - t79) * c5 - 0.10268553f * t40;
-      const float t213 = (0.10248554f * t59 + 3e-04f * t208 - t75) * s5 + 0.000106974f * (t40 - t64);
+      const float t219 = 3e-04f * t74 - 0.000213948f * t57 - 0.20517108f * t63;
       // ---- link 4, d / dqd_k, backward ----
-      const float t214 = 0.215274f * (c5 * t209 + s5 * t210);
-      const float t215 = s5 * t211 - c5 * t213;
-      const float t216 = 0.045324f * t45 - 0.215274f * (c5 * t210 - s5 * t209);
-      const float t217 = 0.045324f * t37 - 0.215274f * (t208 - t59) * c5;
-      const float t218 = 0.01073088f * t37 + 0.018035045f * t45 + c5 * t211 + s5 * t213;
-      const float t219 = t212 - 3e-04f * t40;
-      // ---- link 3, d / dqd_k, backward ----
-      const float t220 = c4 * t217 + s4 * t214;
+      const float t220 = 5e-04f * t61 + c5 * t219;
+      const float t221 = s5 * t219 - 5e-04f * t62;
       // ---- link 5, d / dqd_k, backward ----
-      const float t221 = 3e-04f * t76 - 0.000213948f * t59 - 0.20517108f * t65;
-      // ---- link 4, d / dqd_k, backward ----
-      const float t222 = 5e-04f * t63 + c5 * t221;
-      const float t223 = s5 * t221 - 5e-04f * t64;
-      // ---- link 5, d / dqd_k, backward ----
-      const float t224 = 3e-04f * t59;
-      const float t225 = -3e-04f * t62;
+      const float t222 = 3e-04f * t57;
+      const float t223 = -3e-04f * t60;
       dtau_dq[0] = 0.0f;
-      dtau_dq[1] = (0.0030299095f * (t47 + t54) + 0.3796191f * t30 + 2.839335f * t31 + 4.286037f * (0.013447971f * qd[1] + t12 - 0.23331578f * t34) * qd[1] - 0.1337f * (t129 - t86) - 0.865039f * t33 - 4.288703f * t16 - q[2] * t96 - t127 - t95) * c2 - ((2.839335f * t20 + 6.47f * t105 + c4 * t124 - s4 * t125) * q[2] + 0.009167523f * t53 + 0.022662f * t56 + 0.1337f * (t130 - t97) + 4.288703f * (t11 - t17) + c4 * t128 + s4 * t126 - 0.00536544f * (t41 + t55) - 0.008867523f * t46 - 2.839335f * t105 - t88) * s2;
-      dtau_dq[2] = -((0.215274f * c4 * t133 + 0.865039f * t30 + 6.47f * (0.4388462f - q[2]) * t25 + s4 * t134 + t96) * s2 + (0.865039f * t24 + t135) * c2);
-      dtau_dq[3] = -(((c4 * t144 - s4 * t146 - t94) * q[2] + (t147 - t92) * s4 + (t149 + t91) * c4 - 0.1337f * t145) * s2 + (0.1337f * t150 + t148) * c2);
-      dtau_dq[4] = (0.1337f * t156 - c4 * t153 - s4 * t157) * s2 + 0.215274f * t72 * t99 + t155 * t98 - c2 * t158;
+      dtau_dq[1] = (0.0030299095f * (t45 + t52) + 0.3796191f * t30 + 2.839335f * t31 + 4.286037f * (0.013447971f * qd[1] + t12 - 0.23331578f * t34) * qd[1] - 0.1337f * (t127 - t84) - 0.865039f * t33 - 4.288703f * t16 - q[2] * t94 - t125 - t93) * c2 - ((2.839335f * t20 + 6.47f * t103 + c4 * t122 - s4 * t123) * q[2] + 0.009167523f * t51 + 0.022662f * t54 + 0.1337f * (t128 - t95) + 4.288703f * (t11 - t17) + c4 * t126 + s4 * t124 - 0.00536544f * (t39 + t53) - 0.008867523f * t44 - 2.839335f * t103 - t86) * s2;
+      dtau_dq[2] = -((0.215274f * c4 * t131 + 0.865039f * t30 + 6.47f * (0.4388462f - q[2]) * t25 + s4 * t132 + t94) * s2 + (0.865039f * t24 + t133) * c2);
+      dtau_dq[3] = -(((c4 * t142 - s4 * t144 - t92) * q[2] + (t145 - t90) * s4 + (t147 + t89) * c4 - 0.1337f * t143) * s2 + (0.1337f * t148 + t146) * c2);
+      dtau_dq[4] = (0.1337f * t154 - c4 * t151 - s4 * t155) * s2 + 0.215274f * t70 * t97 + t153 * t96 - c2 * t156;
       dtau_dq[5] = 0.0f;
       dtau_dq[6] = 0.0f;
-      dtau_dq[7] = q[2] * t129 + s4 * t128 - ((0.0576385f * qd[1] - t34) * c2 + 8.574739f * (0.49984452f - s2 * s2) * qd[0]) * qd[0] - 2.839335f * t103 - c4 * t126;
-      dtau_dq[8] = 0.215274f * s4 * t133 + t97 - 6.47f * (0.4388462f - q[2]) * t24 - c4 * t134;
-      dtau_dq[9] = q[2] * t150 + s4 * t149 + t95 - c4 * t147;
-      dtau_dq[10] = (0.215274f * q[2] * t72 - t157) * c4 + (q[2] * t155 + t153) * s4;
+      dtau_dq[7] = q[2] * t127 + s4 * t126 - ((0.0576385f * qd[1] - t34) * c2 + 8.574739f * (0.49984452f - s2 * s2) * qd[0]) * qd[0] - 2.839335f * t101 - c4 * t124;
+      dtau_dq[8] = 0.215274f * s4 * t131 + t95 - 6.47f * (0.4388462f - q[2]) * t24 - c4 * t132;
+      dtau_dq[9] = q[2] * t148 + s4 * t147 + t93 - c4 * t145;
+      dtau_dq[10] = (0.215274f * q[2] * t70 - t155) * c4 + (q[2] * t153 + t151) * s4;
       dtau_dq[11] = 0.0f;
       dtau_dq[12] = 0.0f;
-      dtau_dq[13] = t130;
+      dtau_dq[13] = t128;
       dtau_dq[14] = 6.47f * t30;
-      dtau_dq[15] = -t145;
-      dtau_dq[16] = -t156;
+      dtau_dq[15] = -t143;
+      dtau_dq[16] = -t154;
       dtau_dq[17] = 0.0f;
       dtau_dq[18] = 0.0f;
-      dtau_dq[19] = -t127;
-      dtau_dq[20] = -t135;
-      dtau_dq[21] = -t148;
-      dtau_dq[22] = -t158;
+      dtau_dq[19] = -t125;
+      dtau_dq[20] = -t133;
+      dtau_dq[21] = -t146;
+      dtau_dq[22] = -t156;
       dtau_dq[23] = 0.0f;
       dtau_dq[24] = 0.0f;
-      dtau_dq[25] = t122;
-      dtau_dq[26] = 0.215274f * t133;
-      dtau_dq[27] = t142;
-      dtau_dq[28] = t153;
+      dtau_dq[25] = t120;
+      dtau_dq[26] = 0.215274f * t131;
+      dtau_dq[27] = t140;
+      dtau_dq[28] = t151;
       dtau_dq[29] = 0.0f;
       dtau_dq[30] = 0.0f;
-      dtau_dq[31] = 3e-04f * t116;
+      dtau_dq[31] = 3e-04f * t114;
       dtau_dq[32] = 0.0f;
-      dtau_dq[33] = 3e-04f * t137;
-      dtau_dq[34] = 3e-04f * t70;
+      dtau_dq[33] = 3e-04f * t135;
+      dtau_dq[34] = 3e-04f * t68;
       dtau_dq[35] = 0.0f;
-      dtau_dqd[0] = 0.5f - ((5.67867f * c2 * qd[1] + 6.47f * t163 + c4 * t178 - s4 * t179) * q[2] + 0.1337f * t184 + c4 * t182 + s4 * t180 - 2.839335f * t163 - 4.288703f * (0.0134396115f * t12 + 0.23317073f * t28 + qd[1]) * c2) * s2 - (0.1337f * t183 + 4.288703f * (0.0134396115f * t12 + 0.23317073f * t28 - qd[1]) * s2 + t181) * c2;
-      dtau_dqd[1] = -(((5.67867f * t12 + 6.47f * t185 + c4 * t198 - s4 * t199) * q[2] + 0.1337f * t204 + c4 * t202 + s4 * t200 + t34 - 0.0576385f * qd[1] - 2.839335f * t185 - 8.59074f * t12) * s2 + (0.016f * t8 + 0.1337f * t203 + t201) * c2);
-      dtau_dqd[2] = -((1.730078f * qd[1] + t207) * c2 + 12.94f * ((0.4388462f - q[2]) * t8 + 0.016636321f * (c4 * t205 - s4 * t206) * c5) * s2);
-      dtau_dqd[3] = -(((c4 * t214 - s4 * t217) * q[2] + c4 * t219 + s4 * t218 - 0.1337f * t216) * s2 + (0.1337f * t220 + t215) * c2);
-      dtau_dqd[4] = (0.057564266f * t60 - s4 * t222) * s2 - 0.430548f * (t61 * t98 - t65 * t99) - c2 * t223;
-      dtau_dqd[5] = t100 * t224 - t225 * t7;
-      dtau_dqd[6] = s4 * t182 - (0.0576385f * qd[1] + 8.574739f * t12 - t34) * s2 - (2.839335f * t159 - t183) * q[2] - c4 * t180;
-      dtau_dqd[7] = 0.5f + q[2] * t203 + s4 * t202 - 5.67867f * qd[2] - c4 * t200;
-      dtau_dqd[8] = 0.215274f * (c4 * t206 + s4 * t205) * c5 - 12.94f * (0.4388462f - q[2]) * qd[1];
-      dtau_dqd[9] = q[2] * t220 + s4 * t219 - c4 * t218;
-      dtau_dqd[10] = 0.430548f * (c4 * t65 - s4 * t61) * q[2] - c4 * t222;
-      dtau_dqd[11] = s4 * t225 - c4 * c5 * t224;
-      dtau_dqd[12] = t184;
-      dtau_dqd[13] = t204;
+      dtau_dqd[0] = 0.5f - ((5.67867f * c2 * qd[1] + 6.47f * t161 + c4 * t176 - s4 * t177) * q[2] + 0.1337f * t182 + c4 * t180 + s4 * t178 - 2.839335f * t161 - 4.288703f * (0.0134396115f * t12 + 0.23317073f * t28 + qd[1]) * c2) * s2 - (0.1337f * t181 + 4.288703f * (0.0134396115f * t12 + 0.23317073f * t28 - qd[1]) * s2 + t179) * c2;
+      dtau_dqd[1] = -(((5.67867f * t12 + 6.47f * t183 + c4 * t196 - s4 * t197) * q[2] + 0.1337f * t202 + c4 * t200 + s4 * t198 + t34 - 0.0576385f * qd[1] - 2.839335f * t183 - 8.59074f * t12) * s2 + (0.016f * t8 + 0.1337f * t201 + t199) * c2);
+      dtau_dqd[2] = -((1.730078f * qd[1] + t205) * c2 + 12.94f * ((0.4388462f - q[2]) * t8 + 0.016636321f * (c4 * t203 - s4 * t204) * c5) * s2);
+      dtau_dqd[3] = -(((c4 * t212 - s4 * t215) * q[2] + c4 * t217 + s4 * t216 - 0.1337f * t214) * s2 + (0.1337f * t218 + t213) * c2);
+      dtau_dqd[4] = (0.057564266f * t58 - s4 * t220) * s2 - 0.430548f * (t59 * t96 - t63 * t97) - c2 * t221;
+      dtau_dqd[5] = t222 * t98 - t223 * t7;
+      dtau_dqd[6] = s4 * t180 - (0.0576385f * qd[1] + 8.574739f * t12 - t34) * s2 - (2.839335f * t157 - t181) * q[2] - c4 * t178;
+      dtau_dqd[7] = 0.5f + q[2] * t201 + s4 * t200 - 5.67867f * qd[2] - c4 * t198;
+      dtau_dqd[8] = 0.215274f * (c4 * t204 + s4 * t203) * c5 - 12.94f * (0.4388462f - q[2]) * qd[1];
+      dtau_dqd[9] = q[2] * t218 + s4 * t217 - c4 * t216;
+      dtau_dqd[10] = 0.430548f * (c4 * t63 - s4 * t59) * q[2] - c4 * t220;
+      dtau_dqd[11] = s4 * t223 - c4 * c5 * t222;
+      dtau_dqd[12] = t182;
+      dtau_dqd[13] = t202;
       dtau_dqd[14] = 2.0f;
-      dtau_dqd[15] = -t216;
-      dtau_dqd[16] = -0.430548f * t60;
+      dtau_dqd[15] = -t214;
+      dtau_dqd[16] = -0.430548f * t58;
       dtau_dqd[17] = 0.0f;
-      dtau_dqd[18] = -t181;
-      dtau_dqd[19] = -t201;
-      dtau_dqd[20] = -t207;
-      dtau_dqd[21] = 0.1f - t215;
-      dtau_dqd[22] = -t223;
-      dtau_dqd[23] = -s5 * t224;
-      dtau_dqd[24] = t176;
-      dtau_dqd[25] = t196;
-      dtau_dqd[26] = 0.215274f * c5 * t205;
-      dtau_dqd[27] = t212;
+      dtau_dqd[18] = -t179;
+      dtau_dqd[19] = -t199;
+      dtau_dqd[20] = -t205;
+      dtau_dqd[21] = 0.1f - t213;
+      dtau_dqd[22] = -t221;
+      dtau_dqd[23] = -s5 * t222;
+      dtau_dqd[24] = t174;
+      dtau_dqd[25] = t194;
+      dtau_dqd[26] = 0.215274f * c5 * t203;
+      dtau_dqd[27] = t210;
       dtau_dqd[28] = 0.1f;
-      dtau_dqd[29] = t225;
-      dtau_dqd[30] = 3e-04f * t171;
-      dtau_dqd[31] = 3e-04f * t191;
+      dtau_dqd[29] = t223;
+      dtau_dqd[30] = 3e-04f * t169;
+      dtau_dqd[31] = 3e-04f * t189;
       dtau_dqd[32] = 0.0f;
-      dtau_dqd[33] = 3e-04f * s5 * t208;
-      dtau_dqd[34] = 3e-04f * t62;
+      dtau_dqd[33] = 3e-04f * s5 * t206;
+      dtau_dqd[34] = 3e-04f * t60;
       dtau_dqd[35] = 0.05f;
       out_dtau_dq[0][l] = dtau_dq[0];
       out_dtau_dq[1][l] = dtau_dq[1];
@@ -1777,7 +1769,7 @@ extern "C" void stanford_inverse_dynamics_derivatives_batch_f(size_t count, cons
 }
 
 // d qdd / dq, d qdd / dqd, d qdd / dtau = D^-1, row-major, at qdd = FD(q, qd, tau); returns 0, or the 1-based index of the first pivot of D that is not positive and finite
-// ops: 1437 mul, 1146 add, 6 div, 4 sin, 4 cos
+// ops: 1445 mul, 1146 add, 6 div, 4 sin, 4 cos
 extern "C" int stanford_forward_dynamics_derivatives(const double q[6], const double qd[6], const double tau[6], double* DYNGEN_RESTRICT dqdd_dq /* [36] */, double* DYNGEN_RESTRICT dqdd_dqd /* [36] */, double* DYNGEN_RESTRICT dqdd_dtau /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -2029,487 +2021,481 @@ extern "C" int stanford_forward_dynamics_derivatives(const double q[6], const do
   const double t218 = t201 + t213 + t215 + t28;
   const double t219 = 2.839335 * t210;
   const double t220 = -2.839335 * t209;
-  const double t221 = -0.0026662223 * t204;
-  const double t222 = -0.0026662223 * t205;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t223 = t47 - t202;
-  const double t224 = t204 - t46;
-  const double t225 = t200 + t205;
-  const double t226 = c4 * t223 + s4 * t224;
-  const double t227 = c4 * t224 - s4 * t223;
-  const double t228 = c4 * t216 + s4 * t217;
-  const double t229 = c4 * t217 - s4 * t216;
+  const double t221 = t47 - t202;
+  const double t222 = t204 - t46;
+  const double t223 = t200 + t205;
+  const double t224 = c4 * t221 + s4 * t222;
+  const double t225 = c4 * t222 - s4 * t221;
+  const double t226 = c4 * t216 + s4 * t217;
+  const double t227 = c4 * t217 - s4 * t216;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t230 = t226 + t68;
-  const double t231 = -(t225 + t67);
-  const double t232 = t199 + t227;
-  const double t233 = c5 * t230 + s5 * t231;
-  const double t234 = s5 * t230 - c5 * t231;
-  const double t235 = 0.215274 * (t232 + t74);
+  const double t228 = t224 + t68;
+  const double t229 = -(t223 + t67);
+  const double t230 = t199 + t225;
+  const double t231 = c5 * t228 + s5 * t229;
+  const double t232 = s5 * t228 - c5 * t229;
+  const double t233 = 0.215274 * (t230 + t74);
   // ---- link 5, backward, V.9-V.11 ----
-  const double t236 = 0.1024855356 * t233 + t85 + t96 - 0.215274 * t229;
-  const double t237 = 3e-04 * (t198 + t234) + t82 - 0.000106974 * t232;
+  const double t234 = 0.1024855356 * t231 + t85 + t96 - 0.215274 * t227;
+  const double t235 = 3e-04 * (t198 + t232) + t82 - 0.000106974 * t230;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t238 = c5 * t235;
-  const double t239 = s5 * t235;
-  const double t240 = 0.022662 * (t225 - t52) + t101 + t238;
-  const double t241 = t55 - 0.215274 * (t233 - t75);
-  const double t242 = s5 * t237;
-  const double t243 = c5 * t236;
-  const double t244 = -c5 * t237;
-  const double t245 = s5 * t236;
-  const double t246 = 0.0088675228 * t226 + t242 + t243 + t63 - 0.022662 * t218;
-  const double t247 = 0.1026855356 * t232 + 0.215274 * (c5 * t228 - s5 * t218) + t60 + t83 + t97 - 0.000106974 * t234 - 0.00536544 * t225;
+  const double t236 = c5 * t233;
+  const double t237 = s5 * t233;
+  const double t238 = 0.022662 * (t223 - t52) + t101 + t236;
+  const double t239 = t55 - 0.215274 * (t231 - t75);
+  const double t240 = s5 * t235;
+  const double t241 = c5 * t234;
+  const double t242 = -c5 * t235;
+  const double t243 = s5 * t234;
+  const double t244 = 0.0088675228 * t224 + t240 + t241 + t63 - 0.022662 * t218;
+  const double t245 = 0.1026855356 * t230 + 0.215274 * (c5 * t226 - s5 * t218) + t60 + t83 + t97 - 0.000106974 * t232 - 0.00536544 * t223;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t248 = -s4 * t241;
-  const double t249 = c4 * t240;
-  const double t250 = c4 * t241;
-  const double t251 = s4 * t240;
-  const double t252 = 6.47 * t216 + t219 + t248 + t249;
-  const double t253 = 6.47 * t217 + t220 + t250 + t251;
-  const double t254 = c4 * t247;
-  const double t255 = s4 * t246;
+  const double t246 = -s4 * t239;
+  const double t247 = c4 * t238;
+  const double t248 = c4 * t239;
+  const double t249 = s4 * t238;
+  const double t250 = 6.47 * t216 + t219 + t246 + t247;
+  const double t251 = 6.47 * t217 + t220 + t248 + t249;
+  const double t252 = c4 * t245;
+  const double t253 = s4 * t244;
   // ---- link 2, forward, V.1-V.8 ----
-  const double t256 = 2.0 * t11;
-  const double t257 = t9 - t7;
-  const double t258 = -4.2887030025 * t3;
+  const double t254 = 2.0 * t11;
+  const double t255 = t9 - t7;
+  const double t256 = -4.2887030025 * t3;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t259 = -(2.0 * qd[2] * t3 + q[2] * t206);
-  const double t260 = q[2] * t257 - t213 - t215;
-  const double t261 = q[2] * t256 + t212 + t214;
+  const double t257 = -(2.0 * qd[2] * t3 + q[2] * t206);
+  const double t258 = q[2] * t255 - t213 - t215;
+  const double t259 = q[2] * t254 + t212 + t214;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t262 = -s4 * t3;
-  const double t263 = -c4 * t3;
-  const double t264 = -qd[3] * t3;
-  const double t265 = c4 * t264 - s4 * t205;
-  const double t266 = -(c4 * t205 + s4 * t264);
-  const double t267 = c4 * t259 + s4 * t260;
-  const double t268 = 0.0088675228 * t262;
-  const double t269 = -0.0091675228 * t2;
-  const double t270 = 0.00536544 * t263 + t269;
-  const double t271 = -0.00536544 * t2;
+  const double t260 = -s4 * t3;
+  const double t261 = -c4 * t3;
+  const double t262 = -qd[3] * t3;
+  const double t263 = c4 * t262 - s4 * t205;
+  const double t264 = -(c4 * t205 + s4 * t262);
+  const double t265 = c4 * t257 + s4 * t258;
+  const double t266 = 0.0088675228 * t260;
+  const double t267 = -0.0091675228 * t2;
+  const double t268 = 0.00536544 * t261 + t267;
+  const double t269 = -0.00536544 * t2;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t272 = c5 * t262 - s5 * t2;
-  const double t273 = c5 * t2 + s5 * t262;
-  const double t274 = t265 - qd[4] * t2;
-  const double t275 = -(qd[4] * t262 + t204);
-  const double t276 = c5 * t274 + s5 * t275;
-  const double t277 = s5 * t274 - c5 * t275;
-  const double t278 = 0.215274 * (t266 + t272 * t66 + t273 * t65);
-  const double t279 = -(0.430548 * (t263 * t64 + t272 * t65));
-  const double t280 = 0.1024855356 * t272;
-  const double t281 = 0.1026855356 * t263 - 0.000106974 * t273;
-  const double t282 = -0.000106974 * t263;
+  const double t270 = c5 * t260 - s5 * t2;
+  const double t271 = c5 * t2 + s5 * t260;
+  const double t272 = t263 - qd[4] * t2;
+  const double t273 = -(qd[4] * t260 + t204);
+  const double t274 = c5 * t272 + s5 * t273;
+  const double t275 = s5 * t272 - c5 * t273;
+  const double t276 = 0.215274 * (t264 + t270 * t66 + t271 * t65);
+  const double t277 = -(0.430548 * (t261 * t64 + t270 * t65));
+  const double t278 = 0.1024855356 * t270;
+  const double t279 = 0.1026855356 * t261 - 0.000106974 * t271;
+  const double t280 = -0.000106974 * t261;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t283 = 3e-04 * t273;
-  const double t284 = 3e-04 * t277;
+  const double t281 = 3e-04 * t271;
+  const double t282 = 3e-04 * t275;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t285 = (t80 + t92) * t263 + (t87 + t91) * t283 + 0.1024855356 * t276 + t282 * t64 - 0.215274 * (c4 * t260 - s4 * t259) - t273 * t79 - t281 * t66;
-  const double t286 = 0.1026855356 * t266 + 0.215274 * (c5 * t267 - s5 * t261) + t273 * t78 + t280 * t66 - (t80 + t92) * t272 - (t88 - t90) * t283 - 0.000106974 * t277 - t282 * t65;
-  const double t287 = t272 * t79 + t281 * t65 + t284 - 0.000106974 * t266 - t263 * t78 - t280 * t64;
+  const double t283 = (t80 + t92) * t261 + (t87 + t91) * t281 + 0.1024855356 * t274 + t280 * t64 - 0.215274 * (c4 * t258 - s4 * t257) - t271 * t79 - t279 * t66;
+  const double t284 = 0.1026855356 * t264 + 0.215274 * (c5 * t265 - s5 * t259) + t271 * t78 + t278 * t66 - (t80 + t92) * t270 - (t88 - t90) * t281 - 0.000106974 * t275 - t280 * t65;
+  const double t285 = t270 * t79 + t279 * t65 + t282 - 0.000106974 * t264 - t261 * t78 - t278 * t64;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t288 = 0.022662 * (t204 - t262 * t45 - t263 * t44) + c5 * t278 + s5 * t279;
-  const double t289 = 0.045324 * (t2 * t43 + t262 * t44) + 0.215274 * (t263 * t66 + t273 * t64 - t276);
-  const double t290 = 0.0088675228 * t265 + c5 * t285 + s5 * t287 - 0.022662 * t261 - t2 * t58 - t263 * t57 - t270 * t45 - t271 * t43;
-  const double t291 = 0.00536544 * t266 + s5 * t285 + t263 * t56 + t268 * t45 - 0.0091675228 * t204 - 0.022662 * t267 - c5 * t287 - t262 * t58 - t271 * t44;
-  const double t292 = t2 * t56 + t262 * t57 + t268 * t43 + t270 * t44 + t286 - 0.00536544 * t204;
+  const double t286 = 0.022662 * (t204 - t260 * t45 - t261 * t44) + c5 * t276 + s5 * t277;
+  const double t287 = 0.045324 * (t2 * t43 + t260 * t44) + 0.215274 * (t261 * t66 + t271 * t64 - t274);
+  const double t288 = 0.0088675228 * t263 + c5 * t283 + s5 * t285 - 0.022662 * t259 - t2 * t58 - t261 * t57 - t268 * t45 - t269 * t43;
+  const double t289 = 0.00536544 * t264 + s5 * t283 + t261 * t56 + t266 * t45 - 0.0091675228 * t204 - 0.022662 * t265 - c5 * t285 - t260 * t58 - t269 * t44;
+  const double t290 = t2 * t56 + t260 * t57 + t266 * t43 + t268 * t44 + t284 - 0.00536544 * t204;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t293 = 6.47 * t260 + c4 * t289 + s4 * t288 - 2.839335 * t257;
-  const double t294 = 6.47 * t261 + c5 * t279 - 0.022662 * (t2 * t45 + t263 * t43 + t265) - 2.839335 * t256 - s5 * t278;
+  const double t291 = 6.47 * t258 + c4 * t287 + s4 * t286 - 2.839335 * t255;
+  const double t292 = 6.47 * t259 + c5 * t277 - 0.022662 * (t2 * t45 + t261 * t43 + t263) - 2.839335 * t254 - s5 * t276;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t295 = (t20 + t258 + t37 - t36) * t3 + q[2] * t293 + s4 * t292 + t17 * t2 - 2.839335 * t260 - c4 * t290;
+  const double t293 = (t20 + t256 + t37 - t36) * t3 + q[2] * t291 + s4 * t290 + t17 * t2 - 2.839335 * t258 - c4 * t288;
   // ---- link 1, backward, V.9-V.11 ----
-  const double t296 = ((2.839335 * t206 + 6.47 * t259 + c4 * t288 - s4 * t289) * q[2] + 0.0091675228 * t225 + 0.022662 * t228 + c4 * t292 + s4 * t290 + t22 + t38 + t40 - 0.00536544 * t227 - 0.1337 * (t253 - t294) - 2.839335 * t259 - 4.2887030025 * t205 - t21 - t244 - t245 - t39 - t61) * s2 + ((t258 - t36) * qd[1] + 0.865039 * t218 + 4.2887030025 * t204 + q[2] * t252 + t23 + t24 + t254 + t255 + t291 + t42 - 0.0030299094 * (t226 - t53) - 0.1337 * (t102 + t239 - t293 - t34) - 2.839335 * t216 - t41) * c2;
+  const double t294 = ((2.839335 * t206 + 6.47 * t257 + c4 * t286 - s4 * t287) * q[2] + 0.0091675228 * t223 + 0.022662 * t226 + c4 * t290 + s4 * t288 + t22 + t38 + t40 - 0.00536544 * t225 - 0.1337 * (t251 - t292) - 2.839335 * t257 - 4.2887030025 * t205 - t21 - t242 - t243 - t39 - t61) * s2 + ((t256 - t36) * qd[1] + 0.865039 * t218 + 4.2887030025 * t204 + q[2] * t250 + t23 + t24 + t252 + t253 + t289 + t42 - 0.0030299094 * (t224 - t53) - 0.1337 * (t102 + t237 - t291 - t34) - 2.839335 * t216 - t41) * c2;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t297 = 6.47 * t209;
-  const double t298 = 6.47 * t26;
+  const double t295 = 6.47 * t209;
+  const double t296 = 6.47 * t26;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t299 = s4 * t209 - c4 * t210;
+  const double t297 = s4 * t209 - c4 * t210;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t300 = 0.215274 * (c5 * t299 - s5 * t26);
-  const double t301 = 0.215274 * (c4 * t209 + s4 * t210);
+  const double t298 = 0.215274 * (c5 * t297 - s5 * t26);
+  const double t299 = 0.215274 * (c4 * t209 + s4 * t210);
   // ---- link 4, backward, V.9-V.11 ----
-  const double t302 = -(0.022662 * t26 + c5 * t301);
-  const double t303 = -(0.022662 * t299 + s5 * t301);
+  const double t300 = -(0.022662 * t26 + c5 * t299);
+  const double t301 = -(0.022662 * t297 + s5 * t299);
   // ---- link 3, backward, V.9-V.11 ----
-  const double t304 = c4 * t302 - q[2] * t297 - s4 * t300 - t220 - t253;
+  const double t302 = c4 * t300 - q[2] * t295 - s4 * t298 - t220 - t251;
   // ---- link 1, backward, V.9-V.11 ----
-  const double t305 = (0.1337 * t297 + t303) * c2 + (0.1337 * t298 + c4 * t300 + s4 * t302 + t219 + t252 - 6.47 * t211) * s2;
+  const double t303 = (0.1337 * t295 + t301) * c2 + (0.1337 * t296 + c4 * t298 + s4 * t300 + t219 + t250 - 6.47 * t211) * s2;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t306 = 0.0088675228 * t45;
-  const double t307 = -0.00536544 * t44;
+  const double t304 = 0.0088675228 * t45;
+  const double t305 = -0.00536544 * t44;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t308 = c5 * t45;
-  const double t309 = s5 * t45;
-  const double t310 = qd[4] * t45;
-  const double t311 = c5 * t227 - s5 * t310;
-  const double t312 = c5 * t310 + s5 * t227;
-  const double t313 = -(0.215274 * (t226 - t308 * t66 - t309 * t65));
-  const double t314 = -(0.430548 * (t308 * t65 - t44 * t64));
-  const double t315 = 0.1024855356 * t308;
-  const double t316 = -0.1026855356 * t44;
-  const double t317 = t316 - 0.000106974 * t309;
-  const double t318 = 0.000106974 * t44;
+  const double t306 = c5 * t45;
+  const double t307 = s5 * t45;
+  const double t308 = qd[4] * t45;
+  const double t309 = c5 * t225 - s5 * t308;
+  const double t310 = c5 * t308 + s5 * t225;
+  const double t311 = -(0.215274 * (t224 - t306 * t66 - t307 * t65));
+  const double t312 = -(0.430548 * (t306 * t65 - t44 * t64));
+  const double t313 = 0.1024855356 * t306;
+  const double t314 = -0.1026855356 * t44;
+  const double t315 = t314 - 0.000106974 * t307;
+  const double t316 = 0.000106974 * t44;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t319 = 3e-04 * t309;
-  const double t320 = 3e-04 * t312;
+  const double t317 = 3e-04 * t307;
+  const double t318 = 3e-04 * t310;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t321 = (t87 + t91) * t319 + 0.1024855356 * t311 + 0.215274 * t228 + t318 * t64 - (t80 + t92) * t44 - t309 * t79 - t317 * t66;
-  const double t322 = 0.215274 * c5 * t229 + t309 * t78 + t315 * t66 - (t80 + t92) * t308 - (t88 - t90) * t319 - 0.000106974 * t312 - 0.1026855356 * t226 - t318 * t65;
-  const double t323 = 0.000106974 * t226 + t308 * t79 + t317 * t65 + t320 + t44 * t78 - t315 * t64;
+  const double t319 = (t87 + t91) * t317 + 0.1024855356 * t309 + 0.215274 * t226 + t316 * t64 - (t80 + t92) * t44 - t307 * t79 - t315 * t66;
+  const double t320 = 0.215274 * c5 * t227 + t307 * t78 + t313 * t66 - (t80 + t92) * t306 - (t88 - t90) * t317 - 0.000106974 * t310 - 0.1026855356 * t224 - t316 * t65;
+  const double t321 = 0.000106974 * t224 + t306 * t79 + t315 * t65 + t318 + t44 * t78 - t313 * t64;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t324 = c5 * t313 + s5 * t314 - 0.022662 * (t45 * t45 - t51);
-  const double t325 = 0.022662 * (t227 - t43 * t44) + s5 * t313 - c5 * t314;
-  const double t326 = 0.045324 * t52 + 0.215274 * (t309 * t64 - t311 - t44 * t66);
-  const double t327 = 0.0088675228 * t227 + c5 * t321 + s5 * t323 + t59 - t307 * t45;
-  const double t328 = (t306 - t58) * t45 + s5 * t321 - 0.00536544 * t226 - 0.022662 * t229 - c5 * t323 - t44 * t56;
-  const double t329 = t306 * t43 + t307 * t44 + t322 + t62;
+  const double t322 = c5 * t311 + s5 * t312 - 0.022662 * (t45 * t45 - t51);
+  const double t323 = 0.022662 * (t225 - t43 * t44) + s5 * t311 - c5 * t312;
+  const double t324 = 0.045324 * t52 + 0.215274 * (t307 * t64 - t309 - t44 * t66);
+  const double t325 = 0.0088675228 * t225 + c5 * t319 + s5 * t321 + t59 - t305 * t45;
+  const double t326 = (t304 - t58) * t45 + s5 * t319 - 0.00536544 * t224 - 0.022662 * t227 - c5 * t321 - t44 * t56;
+  const double t327 = t304 * t43 + t305 * t44 + t320 + t62;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t330 = c4 * t326 + s4 * t324 + t248 + t249;
-  const double t331 = c4 * t327 - q[2] * t330 - s4 * t329 - t254 - t255;
+  const double t328 = c4 * t324 + s4 * t322 + t246 + t247;
+  const double t329 = c4 * t325 - q[2] * t328 - s4 * t327 - t252 - t253;
   // ---- link 1, backward, V.9-V.11 ----
-  const double t332 = ((c4 * t324 - s4 * t326 - t250 - t251) * q[2] + (t246 + t329) * c4 - (t247 - t327) * s4 - 0.1337 * t325) * s2 + (0.1337 * t330 + t328) * c2;
+  const double t330 = ((c4 * t322 - s4 * t324 - t248 - t249) * q[2] + (t244 + t327) * c4 - (t245 - t325) * s4 - 0.1337 * t323) * s2 + (0.1337 * t328 + t326) * c2;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t333 = -(0.215274 * (t66 * t66 - t73));
-  const double t334 = 0.215274 * (t234 + t64 * t65);
-  const double t335 = 0.430548 * t74;
-  const double t336 = -0.1024855356 * t66;
-  const double t337 = -0.000106974 * t65;
+  const double t331 = -(0.215274 * (t66 * t66 - t73));
+  const double t332 = 0.215274 * (t232 + t64 * t65);
+  const double t333 = 0.430548 * t74;
+  const double t334 = -0.1024855356 * t66;
+  const double t335 = -0.000106974 * t65;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t338 = 3e-04 * t65;
-  const double t339 = 3e-04 * t233;
+  const double t336 = 3e-04 * t65;
+  const double t337 = 3e-04 * t231;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t340 = (t87 + t91) * t338 - 0.1024855356 * t234 - t337 * t66 - t81;
-  const double t341 = (t336 + t80 + t92) * t66 + t65 * t78 - (t88 - t90) * t338 - 0.000106974 * t233 - 0.215274 * (c5 * t218 + s5 * t228);
-  const double t342 = t337 * t65 + t339 - t336 * t64 - t84;
+  const double t338 = (t87 + t91) * t336 - 0.1024855356 * t232 - t335 * t66 - t81;
+  const double t339 = (t334 + t80 + t92) * t66 + t65 * t78 - (t88 - t90) * t336 - 0.000106974 * t231 - 0.215274 * (c5 * t218 + s5 * t226);
+  const double t340 = t335 * t65 + t337 - t334 * t64 - t84;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t343 = c5 * t333 + s5 * t335 - t102 - t239;
-  const double t344 = s5 * t333 + t101 + t238 - c5 * t335;
-  const double t345 = c5 * t340 + s5 * t342 - t244 - t245;
-  const double t346 = s5 * t340 + t242 + t243 - c5 * t342;
+  const double t341 = c5 * t331 + s5 * t333 - t102 - t237;
+  const double t342 = s5 * t331 + t101 + t236 - c5 * t333;
+  const double t343 = c5 * t338 + s5 * t340 - t242 - t243;
+  const double t344 = s5 * t338 + t240 + t241 - c5 * t340;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t347 = c4 * t334 + s4 * t343;
-  const double t348 = c4 * t345 - q[2] * t347 - s4 * t341;
+  const double t345 = c4 * t332 + s4 * t341;
+  const double t346 = c4 * t343 - q[2] * t345 - s4 * t339;
   // ---- link 1, backward, V.9-V.11 ----
-  const double t349 = ((c4 * t343 - s4 * t334) * q[2] + c4 * t341 + s4 * t345 - 0.1337 * t344) * s2 + (0.1337 * t347 + t346) * c2;
+  const double t347 = ((c4 * t341 - s4 * t332) * q[2] + c4 * t339 + s4 * t343 - 0.1337 * t342) * s2 + (0.1337 * t345 + t344) * c2;
   // ---- link 2, forward, V.1-V.8 ----
-  const double t350 = -c2 * qd[1];
-  const double t351 = -qd[1] * s2;
-  const double t352 = 2.0 * c2 * t3;
-  const double t353 = t352 - 2.0 * s2 * t2;
-  const double t354 = c2 * t2 - s2 * t3;
-  const double t355 = -2.0 * t350;
-  const double t356 = t352 - t353;
-  const double t357 = -4.2887030025 * s2;
+  const double t348 = -c2 * qd[1];
+  const double t349 = -qd[1] * s2;
+  const double t350 = 2.0 * c2 * t3;
+  const double t351 = t350 - 2.0 * s2 * t2;
+  const double t352 = c2 * t2 - s2 * t3;
+  const double t353 = -2.0 * t348;
+  const double t354 = t350 - t351;
+  const double t355 = -4.2887030025 * s2;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t358 = q[2] * t354;
-  const double t359 = q[2] * t356;
-  const double t360 = 0.1337 * t353 - 2.0 * qd[2] * s2 - q[2] * t355;
-  const double t361 = 0.0026662223 * s2;
-  const double t362 = -0.0026662223 * c2;
+  const double t356 = q[2] * t352;
+  const double t357 = q[2] * t354;
+  const double t358 = 0.1337 * t351 - 2.0 * qd[2] * s2 - q[2] * t353;
+  const double t359 = 0.0026662223 * s2;
+  const double t360 = -0.0026662223 * c2;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t363 = -t1;
-  const double t364 = -c4 * s2;
-  const double t365 = -qd[3] * s2;
-  const double t366 = c4 * t365 + s4 * t350;
-  const double t367 = c4 * t350 - s4 * t365;
-  const double t368 = c4 * t360 + s4 * t358;
-  const double t369 = 0.0088675228 * t363;
-  const double t370 = 0.00536544 * t364 - 0.0091675228 * c2;
-  const double t371 = -0.00536544 * c2;
+  const double t361 = -t1;
+  const double t362 = -c4 * s2;
+  const double t363 = -qd[3] * s2;
+  const double t364 = c4 * t363 + s4 * t348;
+  const double t365 = c4 * t348 - s4 * t363;
+  const double t366 = c4 * t358 + s4 * t356;
+  const double t367 = 0.0088675228 * t361;
+  const double t368 = 0.00536544 * t362 - 0.0091675228 * c2;
+  const double t369 = -0.00536544 * c2;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t372 = c5 * t363 - c2 * s5;
-  const double t373 = c2 * c5 + s5 * t363;
-  const double t374 = t366 - c2 * qd[4];
-  const double t375 = -(qd[4] * t363 + t351);
-  const double t376 = c5 * t374 + s5 * t375;
-  const double t377 = s5 * t374 - c5 * t375;
-  const double t378 = 0.215274 * (t367 + t372 * t66 + t373 * t65);
-  const double t379 = -(0.430548 * (t364 * t64 + t372 * t65));
-  const double t380 = 0.1024855356 * t372;
-  const double t381 = 0.1026855356 * t364 - 0.000106974 * t373;
-  const double t382 = -0.000106974 * t364;
+  const double t370 = c5 * t361 - c2 * s5;
+  const double t371 = c2 * c5 + s5 * t361;
+  const double t372 = t364 - c2 * qd[4];
+  const double t373 = -(qd[4] * t361 + t349);
+  const double t374 = c5 * t372 + s5 * t373;
+  const double t375 = s5 * t372 - c5 * t373;
+  const double t376 = 0.215274 * (t365 + t370 * t66 + t371 * t65);
+  const double t377 = -(0.430548 * (t362 * t64 + t370 * t65));
+  const double t378 = 0.1024855356 * t370;
+  const double t379 = 0.1026855356 * t362 - 0.000106974 * t371;
+  const double t380 = -0.000106974 * t362;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t383 = 3e-04 * t373;
-  const double t384 = 3e-04 * t377;
+  const double t381 = 3e-04 * t371;
+  const double t382 = 3e-04 * t375;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t385 = (t80 + t92) * t364 + (t87 + t91) * t383 + 0.1024855356 * t376 + t382 * t64 - 0.215274 * (c4 * t358 - s4 * t360) - t373 * t79 - t381 * t66;
-  const double t386 = 0.1026855356 * t367 + 0.215274 * (c5 * t368 - s5 * t359) + t373 * t78 + t380 * t66 - (t80 + t92) * t372 - (t88 - t90) * t383 - 0.000106974 * t377 - t382 * t65;
-  const double t387 = t372 * t79 + t381 * t65 + t384 - 0.000106974 * t367 - t364 * t78 - t380 * t64;
+  const double t383 = (t80 + t92) * t362 + (t87 + t91) * t381 + 0.1024855356 * t374 + t380 * t64 - 0.215274 * (c4 * t356 - s4 * t358) - t371 * t79 - t379 * t66;
+  const double t384 = 0.1026855356 * t365 + 0.215274 * (c5 * t366 - s5 * t357) + t371 * t78 + t378 * t66 - (t80 + t92) * t370 - (t88 - t90) * t381 - 0.000106974 * t375 - t380 * t65;
+  const double t385 = t370 * t79 + t379 * t65 + t382 - 0.000106974 * t365 - t362 * t78 - t378 * t64;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t388 = 0.022662 * (t351 - t363 * t45 - t364 * t44) + c5 * t378 + s5 * t379;
-  const double t389 = 0.045324 * (c2 * t43 + t363 * t44) + 0.215274 * (t364 * t66 + t373 * t64 - t376);
-  const double t390 = 0.0088675228 * t366 + c5 * t385 + s5 * t387 - 0.022662 * t359 - c2 * t58 - t364 * t57 - t370 * t45 - t371 * t43;
-  const double t391 = 0.00536544 * t367 + s5 * t385 + t364 * t56 + t369 * t45 - 0.0091675228 * t351 - 0.022662 * t368 - c5 * t387 - t363 * t58 - t371 * t44;
-  const double t392 = c2 * t56 + t363 * t57 + t369 * t43 + t370 * t44 + t386 - 0.00536544 * t351;
+  const double t386 = 0.022662 * (t349 - t361 * t45 - t362 * t44) + c5 * t376 + s5 * t377;
+  const double t387 = 0.045324 * (c2 * t43 + t361 * t44) + 0.215274 * (t362 * t66 + t371 * t64 - t374);
+  const double t388 = 0.0088675228 * t364 + c5 * t383 + s5 * t385 - 0.022662 * t357 - c2 * t58 - t362 * t57 - t368 * t45 - t369 * t43;
+  const double t389 = 0.00536544 * t365 + s5 * t383 + t362 * t56 + t367 * t45 - 0.0091675228 * t349 - 0.022662 * t366 - c5 * t385 - t361 * t58 - t369 * t44;
+  const double t390 = c2 * t56 + t361 * t57 + t367 * t43 + t368 * t44 + t384 - 0.00536544 * t349;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t393 = 6.47 * t358 + c4 * t389 + s4 * t388 - 2.839335 * t354;
-  const double t394 = 6.47 * t359 + c5 * t379 - 0.022662 * (c2 * t45 + t364 * t43 + t366) - 2.839335 * t356 - s5 * t378;
+  const double t391 = 6.47 * t356 + c4 * t387 + s4 * t386 - 2.839335 * t352;
+  const double t392 = 6.47 * t357 + c5 * t377 - 0.022662 * (c2 * t45 + t362 * t43 + t364) - 2.839335 * t354 - s5 * t376;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t395 = (t17 + t35) * c2 + (t20 + t37) * s2 + (t357 + t361) * t3 + q[2] * t393 + s4 * t392 - 2.839335 * t358 - c4 * t390 - t2 * t362;
+  const double t393 = (t17 + t35) * c2 + (t20 + t37) * s2 + (t355 + t359) * t3 + q[2] * t391 + s4 * t390 - 2.839335 * t356 - c4 * t388 - t2 * t360;
   // ---- link 1, backward, V.9-V.11 ----
-  const double t396 = ((t18 - t19) * s2 - (t357 + t361) * qd[1] - 0.0026662223 * t351 - 0.1337 * t393 - t391) * c2 + 0.5 - ((2.839335 * t355 + 6.47 * t360 + c4 * t388 - s4 * t389) * q[2] + (t18 - t19) * c2 + 0.1337 * t394 + 4.2860367802 * t350 + c4 * t392 + qd[1] * t362 + s4 * t390 - 2.839335 * t360) * s2;
+  const double t394 = ((t18 - t19) * s2 - (t355 + t359) * qd[1] - 0.0026662223 * t349 - 0.1337 * t391 - t389) * c2 + 0.5 - ((2.839335 * t353 + 6.47 * t358 + c4 * t386 - s4 * t387) * q[2] + (t18 - t19) * c2 + 0.1337 * t392 + 4.2860367802 * t348 + c4 * t390 + qd[1] * t360 + s4 * t388 - 2.839335 * t358) * s2;
   // ---- link 2, forward, V.1-V.8 ----
-  const double t397 = 2.0 * qd[1];
-  const double t398 = 2.0 * t2;
-  const double t399 = 2.0 * t3;
+  const double t395 = 2.0 * qd[1];
+  const double t396 = 2.0 * t2;
+  const double t397 = 2.0 * t3;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t400 = -q[2] * t399;
-  const double t401 = -q[2] * t397;
-  const double t402 = 2.839335 * t397;
+  const double t398 = -q[2] * t397;
+  const double t399 = -q[2] * t395;
+  const double t400 = 2.839335 * t395;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t403 = qd[3] - t3;
-  const double t404 = s4 * t403;
-  const double t405 = c4 * t403;
-  const double t406 = c4 * t400 + s4 * t110;
-  const double t407 = -0.0088675228 * c4;
-  const double t408 = 0.00536544 * s4;
+  const double t401 = qd[3] - t3;
+  const double t402 = s4 * t401;
+  const double t403 = c4 * t401;
+  const double t404 = c4 * t398 + s4 * t110;
+  const double t405 = -0.0088675228 * c4;
+  const double t406 = 0.00536544 * s4;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t409 = -c4 * c5;
-  const double t410 = -c4 * s5;
-  const double t411 = c4 * qd[4] - t2;
-  const double t412 = c5 * t404 + s5 * t411;
-  const double t413 = s5 * t404 - c5 * t411;
-  const double t414 = 0.215274 * (t405 + t409 * t66 + t410 * t65);
-  const double t415 = -(0.430548 * (s4 * t64 + t409 * t65));
-  const double t416 = 0.1024855356 * t409;
-  const double t417 = -(0.000106974 * t410 + t121);
-  const double t418 = -0.000106974 * s4;
+  const double t407 = -c4 * c5;
+  const double t408 = -c4 * s5;
+  const double t409 = c4 * qd[4] - t2;
+  const double t410 = c5 * t402 + s5 * t409;
+  const double t411 = s5 * t402 - c5 * t409;
+  const double t412 = 0.215274 * (t403 + t407 * t66 + t408 * t65);
+  const double t413 = -(0.430548 * (s4 * t64 + t407 * t65));
+  const double t414 = 0.1024855356 * t407;
+  const double t415 = -(0.000106974 * t408 + t121);
+  const double t416 = -0.000106974 * s4;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t419 = 3e-04 * t410;
-  const double t420 = 3e-04 * t413;
+  const double t417 = 3e-04 * t408;
+  const double t418 = 3e-04 * t411;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t421 = (0.215274 * t400 + t80 + t92) * s4 + (t87 + t91) * t419 + 0.1024855356 * t412 + t418 * t64 - 0.215274 * c4 * t110 - t410 * t79 - t417 * t66;
-  const double t422 = 0.1026855356 * t405 + 0.215274 * (c5 * t406 - s5 * t401) + t410 * t78 + t416 * t66 - (t80 + t92) * t409 - (t88 - t90) * t419 - 0.000106974 * t413 - t418 * t65;
-  const double t423 = t409 * t79 + t417 * t65 + t420 - 0.000106974 * t405 - s4 * t78 - t416 * t64;
+  const double t419 = (0.215274 * t398 + t80 + t92) * s4 + (t87 + t91) * t417 + 0.1024855356 * t410 + t416 * t64 - 0.215274 * c4 * t110 - t408 * t79 - t415 * t66;
+  const double t420 = 0.1026855356 * t403 + 0.215274 * (c5 * t404 - s5 * t399) + t408 * t78 + t414 * t66 - (t80 + t92) * t407 - (t88 - t90) * t417 - 0.000106974 * t411 - t416 * t65;
+  const double t421 = t407 * t79 + t415 * t65 + t418 - 0.000106974 * t403 - s4 * t78 - t414 * t64;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t424 = 0.022662 * (c4 * t45 + t2 - s4 * t44) + c5 * t414 + s5 * t415;
-  const double t425 = 0.215274 * (s4 * t66 + t410 * t64 - t412) - 0.045324 * c4 * t44;
-  const double t426 = 0.0088675228 * t404 + c5 * t421 + s5 * t423 - 0.022662 * t401 - s4 * t57 - t408 * t45;
-  const double t427 = 0.00536544 * t405 + c4 * t58 + s4 * t56 + s5 * t421 + t269 + t407 * t45 - 0.022662 * t406 - c5 * t423;
-  const double t428 = t271 + t407 * t43 + t408 * t44 + t422 - c4 * t57;
+  const double t422 = 0.022662 * (c4 * t45 + t2 - s4 * t44) + c5 * t412 + s5 * t413;
+  const double t423 = 0.215274 * (s4 * t66 + t408 * t64 - t410) - 0.045324 * c4 * t44;
+  const double t424 = 0.0088675228 * t402 + c5 * t419 + s5 * t421 - 0.022662 * t399 - s4 * t57 - t406 * t45;
+  const double t425 = 0.00536544 * t403 + c4 * t58 + s4 * t56 + s5 * t419 + t267 + t405 * t45 - 0.022662 * t404 - c5 * t421;
+  const double t426 = t269 + t405 * t43 + t406 * t44 + t420 - c4 * t57;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t429 = 6.47 * t110 + c4 * t425 + s4 * t424;
-  const double t430 = 6.47 * t401 + c5 * t415 + t402 - 0.022662 * (s4 * t43 + t404) - s5 * t414;
+  const double t427 = 6.47 * t110 + c4 * t423 + s4 * t422;
+  const double t428 = 6.47 * t399 + c5 * t413 + t400 - 0.022662 * (s4 * t43 + t402) - s5 * t412;
   // ---- link 2, backward, V.9-V.11 ----
-  const double t431 = 0.5 + q[2] * t429 + s4 * t428 - 2.839335 * t110 - c4 * t426;
+  const double t429 = 0.5 + q[2] * t427 + s4 * t426 - 2.839335 * t110 - c4 * t424;
   // ---- link 1, backward, V.9-V.11 ----
-  const double t432 = ((2.839335 * t399 + 6.47 * t400 + c4 * t424 - s4 * t425) * q[2] + 0.1337 * t430 + c4 * t428 + s4 * t426 + t20 + t258 + t37 - 2.839335 * t400 - 4.3047030025 * t3 - t36) * s2 + (0.1337 * t429 + t17 + t427 - 4.3047030025 * t2) * c2;
+  const double t430 = ((2.839335 * t397 + 6.47 * t398 + c4 * t422 - s4 * t423) * q[2] + 0.1337 * t428 + c4 * t426 + s4 * t424 + t20 + t256 + t37 - 2.839335 * t398 - 4.3047030025 * t3 - t36) * s2 + (0.1337 * t427 + t17 + t425 - 4.3047030025 * t2) * c2;
   // ---- link 3, forward, V.1-V.8 ----
-  const double t433 = 6.47 * t397;
+  const double t431 = 6.47 * t395;
   // ---- link 4, forward, V.1-V.8 ----
-  const double t434 = c4 * t398 + s4 * t397;
+  const double t432 = c4 * t396 + s4 * t395;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t435 = 0.215274 * c5 * t434;
-  const double t436 = 0.215274 * (c4 * t397 - s4 * t398);
+  const double t433 = 0.215274 * c5 * t432;
+  const double t434 = 0.215274 * (c4 * t395 - s4 * t396);
   // ---- link 4, backward, V.9-V.11 ----
-  const double t437 = -c5 * t436;
-  const double t438 = -(0.022662 * t434 + s5 * t436);
+  const double t435 = -c5 * t434;
+  const double t436 = -(0.022662 * t432 + s5 * t434);
   // ---- link 3, backward, V.9-V.11 ----
-  const double t439 = c4 * t437 + t402 - q[2] * t433 - s4 * t435;
+  const double t437 = c4 * t435 + t400 - q[2] * t431 - s4 * t433;
   // ---- link 1, backward, V.9-V.11 ----
-  const double t440 = (0.1337 * t433 + t438) * c2 - (6.47 * (0.4388462132921175 - q[2]) * t398 - c4 * t435 - s4 * t437) * s2;
+  const double t438 = (0.1337 * t431 + t436) * c2 - (6.47 * (0.4388462132921175 - q[2]) * t396 - c4 * t433 - s4 * t435) * s2;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t441 = t45 - qd[4];
-  const double t442 = c5 * t441;
-  const double t443 = s5 * t441;
-  const double t444 = 0.215274 * (c5 * t65 - s5 * t66 - t44);
-  const double t445 = 0.430548 * s5 * t65;
+  const double t439 = t45 - qd[4];
+  const double t440 = c5 * t439;
+  const double t441 = s5 * t439;
+  const double t442 = 0.215274 * (c5 * t65 - s5 * t66 - t44);
+  const double t443 = 0.430548 * s5 * t65;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t446 = 3e-04 * t443;
+  const double t444 = 3e-04 * t441;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t447 = 0.1024855356 * t442 + t119 * t66 - (t87 + t91) * t112 - c5 * t79;
-  const double t448 = (t80 + t92) * s5 + (t88 - t90) * t112 + c5 * t78 + t316 - 0.000106974 * t443 - t117 * t66;
-  const double t449 = t117 * t64 + t318 + t446 - s5 * t79 - t119 * t65;
+  const double t445 = 0.1024855356 * t440 + t119 * t66 - (t87 + t91) * t112 - c5 * t79;
+  const double t446 = (t80 + t92) * s5 + (t88 - t90) * t112 + c5 * t78 + t314 - 0.000106974 * t441 - t117 * t66;
+  const double t447 = t117 * t64 + t316 + t444 - s5 * t79 - t119 * t65;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t450 = c5 * t444 + s5 * t445;
-  const double t451 = 0.045324 * t45 + s5 * t444 - c5 * t445;
-  const double t452 = 0.045324 * t43 + 0.215274 * (c5 * t64 - t442);
-  const double t453 = s5 * t447 - c5 * t449;
-  const double t454 = 0.0091675228 * t45 + c5 * t447 + s5 * t449 + t306 - 2.0 * t58;
-  const double t455 = t448 + t56 - 0.0091675228 * t44;
-  const double t456 = 0.1 - t453;
+  const double t448 = c5 * t442 + s5 * t443;
+  const double t449 = 0.045324 * t45 + s5 * t442 - c5 * t443;
+  const double t450 = 0.045324 * t43 + 0.215274 * (c5 * t64 - t440);
+  const double t451 = s5 * t445 - c5 * t447;
+  const double t452 = 0.0091675228 * t45 + c5 * t445 + s5 * t447 + t304 - 2.0 * t58;
+  const double t453 = t446 + t56 - 0.0091675228 * t44;
+  const double t454 = 0.1 - t451;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t457 = c4 * t452 + s4 * t450;
-  const double t458 = c4 * t454 - q[2] * t457 - s4 * t455;
+  const double t455 = c4 * t450 + s4 * t448;
+  const double t456 = c4 * t452 - q[2] * t455 - s4 * t453;
   // ---- link 1, backward, V.9-V.11 ----
-  const double t459 = ((c4 * t450 - s4 * t452) * q[2] + c4 * t455 + s4 * t454 - 0.1337 * t451) * s2 + (0.1337 * t457 + t453) * c2;
+  const double t457 = ((c4 * t448 - s4 * t450) * q[2] + c4 * t453 + s4 * t452 - 0.1337 * t449) * s2 + (0.1337 * t455 + t451) * c2;
   // ---- link 5, forward, V.1-V.8 ----
-  const double t460 = 0.430548 * t66;
-  const double t461 = -0.430548 * t64;
+  const double t458 = 0.430548 * t66;
+  const double t459 = -0.430548 * t64;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t462 = 2.0 * t80 + t336 + t92 - 0.1026855356 * t66;
-  const double t463 = 0.1026855356 * t65 + t338 - t78;
+  const double t460 = 2.0 * t80 + t334 + t92 - 0.1026855356 * t66;
+  const double t461 = 0.1026855356 * t65 + t336 - t78;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t464 = s5 * t461;
-  const double t465 = -c5 * t461;
-  const double t466 = c5 * t462 + s5 * t463;
-  const double t467 = s5 * t462 - c5 * t463;
+  const double t462 = s5 * t459;
+  const double t463 = -c5 * t459;
+  const double t464 = c5 * t460 + s5 * t461;
+  const double t465 = s5 * t460 - c5 * t461;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t468 = c4 * t460 + s4 * t464;
-  const double t469 = c4 * t466 - q[2] * t468;
+  const double t466 = c4 * t458 + s4 * t462;
+  const double t467 = c4 * t464 - q[2] * t466;
   // ---- link 1, backward, V.9-V.11 ----
-  const double t470 = ((c4 * t464 - s4 * t460) * q[2] + s4 * t466 - 0.1337 * t465) * s2 + (0.1337 * t468 + t467) * c2;
+  const double t468 = ((c4 * t462 - s4 * t458) * q[2] + s4 * t464 - 0.1337 * t463) * s2 + (0.1337 * t466 + t465) * c2;
   // ---- link 6, forward, V.1-V.8 ----
-  const double t471 = 3e-04 * t86;
-  const double t472 = 3e-04 * t89;
+  const double t469 = 3e-04 * t86;
+  const double t470 = 3e-04 * t89;
   // ---- link 5, backward, V.9-V.11 ----
-  const double t473 = c6 * t472 + s6 * t471;
-  const double t474 = s6 * t472 - c6 * t471;
+  const double t471 = c6 * t470 + s6 * t469;
+  const double t472 = s6 * t470 - c6 * t469;
   // ---- link 4, backward, V.9-V.11 ----
-  const double t475 = c5 * t473;
-  const double t476 = s5 * t473;
+  const double t473 = c5 * t471;
+  const double t474 = s5 * t471;
   // ---- link 3, backward, V.9-V.11 ----
-  const double t477 = c4 * t475 - s4 * t474;
+  const double t475 = c4 * t473 - s4 * t472;
   // ---- link 1, backward, V.9-V.11 ----
-  const double t478 = (c4 * t474 + s4 * t475) * s2 + c2 * t476;
-  const double t479 = t153 * t162 - t154;
-  const double t480 = t170 * t479;
-  const double t481 = t153 * t164 - t155 - t173 * t479;
-  const double t482 = t179 * t481;
-  const double t483 = t153 * t166 - t156 - t175 * t479 - t182 * t481;
-  const double t484 = t186 * t483;
-  const double t485 = t153 * t168 - t157 - t177 * t479 - t184 * t481 - t189 * t483;
-  const double t486 = t191 * t485;
-  const double t487 = t162 * t173 - t164;
-  const double t488 = t179 * t487;
-  const double t489 = t162 * t175 - t166 - t182 * t487;
+  const double t476 = (c4 * t472 + s4 * t473) * s2 + c2 * t474;
+  const double t477 = t153 * t162 - t154;
+  const double t478 = t170 * t477;
+  const double t479 = t153 * t164 - t155 - t173 * t477;
+  const double t480 = t179 * t479;
+  const double t481 = t153 * t166 - t156 - t175 * t477 - t182 * t479;
+  const double t482 = t186 * t481;
+  const double t483 = t153 * t168 - t157 - t177 * t477 - t184 * t479 - t189 * t481;
+  const double t484 = t162 * t173 - t164;
+  const double t485 = t179 * t484;
+  const double t486 = t162 * t175 - t166 - t182 * t484;
+  const double t487 = t186 * t486;
+  const double t488 = t162 * t177 - t168 - t184 * t484 - t189 * t486;
+  const double t489 = t173 * t182 - t175;
   const double t490 = t186 * t489;
-  const double t491 = t162 * t177 - t168 - t184 * t487 - t189 * t489;
-  const double t492 = t191 * t491;
-  const double t493 = t173 * t182 - t175;
-  const double t494 = t186 * t493;
-  const double t495 = t173 * t184 - t177 - t189 * t493;
-  const double t496 = t191 * t495;
-  const double t497 = t182 * t189 - t184;
-  const double t498 = t191 * t497;
-  const double t499 = t152 + t153 * t160 + t479 * t480 + t481 * t482 + t483 * t484 + t485 * t486;
-  const double t500 = t482 * t487 + t484 * t489 + t486 * t491 - t160 - t162 * t480;
-  const double t501 = t159 + t162 * t171 + t487 * t488 + t489 * t490 + t491 * t492;
-  const double t502 = t480 + t484 * t493 + t486 * t495 - t173 * t482;
-  const double t503 = t490 * t493 + t492 * t495 - t171 - t173 * t488;
-  const double t504 = t170 + t173 * t180 + t493 * t494 + t495 * t496;
-  const double t505 = t482 + t486 * t497 - t182 * t484;
-  const double t506 = t488 + t492 * t497 - t182 * t490;
-  const double t507 = t496 * t497 - t180 - t182 * t494;
-  const double t508 = t179 + t182 * t187 + t497 * t498;
-  const double t509 = t484 - t189 * t486;
-  const double t510 = t490 - t189 * t492;
-  const double t511 = t494 - t189 * t496;
-  const double t512 = -(t187 + t189 * t498);
-  const double t513 = t186 + t189 * t192;
-  const double t514 = t486;
-  const double t515 = t492;
-  const double t516 = t496;
-  const double t517 = t498;
-  const double t518 = -t192;
+  const double t491 = t173 * t184 - t177 - t189 * t489;
+  const double t492 = t182 * t189 - t184;
+  const double t493 = t152 + t153 * t160 + t191 * t483 * t483 + t477 * t478 + t479 * t480 + t481 * t482;
+  const double t494 = t191 * t483 * t488 + t480 * t484 + t482 * t486 - t160 - t162 * t478;
+  const double t495 = t159 + t162 * t171 + t191 * t488 * t488 + t484 * t485 + t486 * t487;
+  const double t496 = t191 * t483 * t491 + t478 + t482 * t489 - t173 * t480;
+  const double t497 = t191 * t488 * t491 + t487 * t489 - t171 - t173 * t485;
+  const double t498 = t170 + t173 * t180 + t191 * t491 * t491 + t489 * t490;
+  const double t499 = t191 * t483 * t492 + t480 - t182 * t482;
+  const double t500 = t191 * t488 * t492 + t485 - t182 * t487;
+  const double t501 = t191 * t491 * t492 - t180 - t182 * t490;
+  const double t502 = t179 + t182 * t187 + t191 * t492 * t492;
+  const double t503 = t482 - t192 * t483;
+  const double t504 = t487 - t192 * t488;
+  const double t505 = t490 - t192 * t491;
+  const double t506 = -(t187 + t192 * t492);
+  const double t507 = t186 + t189 * t192;
+  const double t508 = t191 * t483;
+  const double t509 = t191 * t488;
+  const double t510 = t191 * t491;
+  const double t511 = t191 * t492;
+  const double t512 = -t192;
   dqdd_dq[0] = 0.0;
-  dqdd_dq[1] = t291 * t505 + t296 * t499 - t284 * t514 - t286 * t509 - t294 * t502 - t295 * t500;
-  dqdd_dq[2] = t303 * t505 + t304 * t500 + t305 * t499 - t298 * t502 - t300 * t509;
-  dqdd_dq[3] = t325 * t502 + t328 * t505 + t331 * t500 + t332 * t499 - t320 * t514 - t322 * t509;
-  dqdd_dq[4] = t344 * t502 + t346 * t505 + t348 * t500 + t349 * t499 - t339 * t514 - t341 * t509;
+  dqdd_dq[1] = t289 * t499 + t294 * t493 - t282 * t508 - t284 * t503 - t292 * t496 - t293 * t494;
+  dqdd_dq[2] = t301 * t499 + t302 * t494 + t303 * t493 - t296 * t496 - t298 * t503;
+  dqdd_dq[3] = t323 * t496 + t326 * t499 + t329 * t494 + t330 * t493 - t318 * t508 - t320 * t503;
+  dqdd_dq[4] = t342 * t496 + t344 * t499 + t346 * t494 + t347 * t493 - t337 * t508 - t339 * t503;
   dqdd_dq[5] = 0.0;
   dqdd_dq[6] = 0.0;
-  dqdd_dq[7] = t291 * t506 + t296 * t500 - t284 * t515 - t286 * t510 - t294 * t503 - t295 * t501;
-  dqdd_dq[8] = t303 * t506 + t304 * t501 + t305 * t500 - t298 * t503 - t300 * t510;
-  dqdd_dq[9] = t325 * t503 + t328 * t506 + t331 * t501 + t332 * t500 - t320 * t515 - t322 * t510;
-  dqdd_dq[10] = t344 * t503 + t346 * t506 + t348 * t501 + t349 * t500 - t339 * t515 - t341 * t510;
+  dqdd_dq[7] = t289 * t500 + t294 * t494 - t282 * t509 - t284 * t504 - t292 * t497 - t293 * t495;
+  dqdd_dq[8] = t301 * t500 + t302 * t495 + t303 * t494 - t296 * t497 - t298 * t504;
+  dqdd_dq[9] = t323 * t497 + t326 * t500 + t329 * t495 + t330 * t494 - t318 * t509 - t320 * t504;
+  dqdd_dq[10] = t342 * t497 + t344 * t500 + t346 * t495 + t347 * t494 - t337 * t509 - t339 * t504;
   dqdd_dq[11] = 0.0;
   dqdd_dq[12] = 0.0;
-  dqdd_dq[13] = t291 * t507 + t296 * t502 - t284 * t516 - t286 * t511 - t294 * t504 - t295 * t503;
-  dqdd_dq[14] = t303 * t507 + t304 * t503 + t305 * t502 - t298 * t504 - t300 * t511;
-  dqdd_dq[15] = t325 * t504 + t328 * t507 + t331 * t503 + t332 * t502 - t320 * t516 - t322 * t511;
-  dqdd_dq[16] = t344 * t504 + t346 * t507 + t348 * t503 + t349 * t502 - t339 * t516 - t341 * t511;
+  dqdd_dq[13] = t289 * t501 + t294 * t496 - t282 * t510 - t284 * t505 - t292 * t498 - t293 * t497;
+  dqdd_dq[14] = t301 * t501 + t302 * t497 + t303 * t496 - t296 * t498 - t298 * t505;
+  dqdd_dq[15] = t323 * t498 + t326 * t501 + t329 * t497 + t330 * t496 - t318 * t510 - t320 * t505;
+  dqdd_dq[16] = t342 * t498 + t344 * t501 + t346 * t497 + t347 * t496 - t337 * t510 - t339 * t505;
   dqdd_dq[17] = 0.0;
   dqdd_dq[18] = 0.0;
-  dqdd_dq[19] = t291 * t508 + t296 * t505 - t284 * t517 - t286 * t512 - t294 * t507 - t295 * t506;
-  dqdd_dq[20] = t303 * t508 + t304 * t506 + t305 * t505 - t298 * t507 - t300 * t512;
-  dqdd_dq[21] = t325 * t507 + t328 * t508 + t331 * t506 + t332 * t505 - t320 * t517 - t322 * t512;
-  dqdd_dq[22] = t344 * t507 + t346 * t508 + t348 * t506 + t349 * t505 - t339 * t517 - t341 * t512;
+  dqdd_dq[19] = t289 * t502 + t294 * t499 - t282 * t511 - t284 * t506 - t292 * t501 - t293 * t500;
+  dqdd_dq[20] = t301 * t502 + t302 * t500 + t303 * t499 - t296 * t501 - t298 * t506;
+  dqdd_dq[21] = t323 * t501 + t326 * t502 + t329 * t500 + t330 * t499 - t318 * t511 - t320 * t506;
+  dqdd_dq[22] = t342 * t501 + t344 * t502 + t346 * t500 + t347 * t499 - t337 * t511 - t339 * t506;
   dqdd_dq[23] = 0.0;
   dqdd_dq[24] = 0.0;
-  dqdd_dq[25] = t291 * t512 + t296 * t509 - t284 * t518 - t286 * t513 - t294 * t511 - t295 * t510;
-  dqdd_dq[26] = t303 * t512 + t304 * t510 + t305 * t509 - t298 * t511 - t300 * t513;
-  dqdd_dq[27] = t325 * t511 + t328 * t512 + t331 * t510 + t332 * t509 - t320 * t518 - t322 * t513;
-  dqdd_dq[28] = t344 * t511 + t346 * t512 + t348 * t510 + t349 * t509 - t339 * t518 - t341 * t513;
+  dqdd_dq[25] = t289 * t506 + t294 * t503 - t282 * t512 - t284 * t507 - t292 * t505 - t293 * t504;
+  dqdd_dq[26] = t301 * t506 + t302 * t504 + t303 * t503 - t296 * t505 - t298 * t507;
+  dqdd_dq[27] = t323 * t505 + t326 * t506 + t329 * t504 + t330 * t503 - t318 * t512 - t320 * t507;
+  dqdd_dq[28] = t342 * t505 + t344 * t506 + t346 * t504 + t347 * t503 - t337 * t512 - t339 * t507;
   dqdd_dq[29] = 0.0;
   dqdd_dq[30] = 0.0;
-  dqdd_dq[31] = t291 * t517 + t296 * t514 - t191 * t284 - t286 * t518 - t294 * t516 - t295 * t515;
-  dqdd_dq[32] = t303 * t517 + t304 * t515 + t305 * t514 - t298 * t516 - t300 * t518;
-  dqdd_dq[33] = t325 * t516 + t328 * t517 + t331 * t515 + t332 * t514 - t191 * t320 - t322 * t518;
-  dqdd_dq[34] = t344 * t516 + t346 * t517 + t348 * t515 + t349 * t514 - t191 * t339 - t341 * t518;
+  dqdd_dq[31] = t289 * t511 + t294 * t508 - t191 * t282 - t284 * t512 - t292 * t510 - t293 * t509;
+  dqdd_dq[32] = t301 * t511 + t302 * t509 + t303 * t508 - t296 * t510 - t298 * t512;
+  dqdd_dq[33] = t323 * t510 + t326 * t511 + t329 * t509 + t330 * t508 - t191 * t318 - t320 * t512;
+  dqdd_dq[34] = t342 * t510 + t344 * t511 + t346 * t509 + t347 * t508 - t191 * t337 - t339 * t512;
   dqdd_dq[35] = 0.0;
-  dqdd_dqd[0] = t391 * t505 - t384 * t514 - t386 * t509 - t394 * t502 - t395 * t500 - t396 * t499;
-  dqdd_dqd[1] = t427 * t505 + t432 * t499 - t420 * t514 - t422 * t509 - t430 * t502 - t431 * t500;
-  dqdd_dqd[2] = t438 * t505 + t439 * t500 + t440 * t499 - 2.0 * t502 - t435 * t509;
-  dqdd_dqd[3] = t451 * t502 + t458 * t500 + t459 * t499 - t446 * t514 - t448 * t509 - t456 * t505;
-  dqdd_dqd[4] = t465 * t502 + t467 * t505 + t469 * t500 + t470 * t499 - 0.1 * t509 - t338 * t514;
-  dqdd_dqd[5] = t476 * t505 + t477 * t500 + t478 * t499 - 0.05 * t514 - t474 * t509;
-  dqdd_dqd[6] = t391 * t506 - t384 * t515 - t386 * t510 - t394 * t503 - t395 * t501 - t396 * t500;
-  dqdd_dqd[7] = t427 * t506 + t432 * t500 - t420 * t515 - t422 * t510 - t430 * t503 - t431 * t501;
-  dqdd_dqd[8] = t438 * t506 + t439 * t501 + t440 * t500 - 2.0 * t503 - t435 * t510;
-  dqdd_dqd[9] = t451 * t503 + t458 * t501 + t459 * t500 - t446 * t515 - t448 * t510 - t456 * t506;
-  dqdd_dqd[10] = t465 * t503 + t467 * t506 + t469 * t501 + t470 * t500 - 0.1 * t510 - t338 * t515;
-  dqdd_dqd[11] = t476 * t506 + t477 * t501 + t478 * t500 - 0.05 * t515 - t474 * t510;
-  dqdd_dqd[12] = t391 * t507 - t384 * t516 - t386 * t511 - t394 * t504 - t395 * t503 - t396 * t502;
-  dqdd_dqd[13] = t427 * t507 + t432 * t502 - t420 * t516 - t422 * t511 - t430 * t504 - t431 * t503;
-  dqdd_dqd[14] = t438 * t507 + t439 * t503 + t440 * t502 - 2.0 * t504 - t435 * t511;
-  dqdd_dqd[15] = t451 * t504 + t458 * t503 + t459 * t502 - t446 * t516 - t448 * t511 - t456 * t507;
-  dqdd_dqd[16] = t465 * t504 + t467 * t507 + t469 * t503 + t470 * t502 - 0.1 * t511 - t338 * t516;
-  dqdd_dqd[17] = t476 * t507 + t477 * t503 + t478 * t502 - 0.05 * t516 - t474 * t511;
-  dqdd_dqd[18] = t391 * t508 - t384 * t517 - t386 * t512 - t394 * t507 - t395 * t506 - t396 * t505;
-  dqdd_dqd[19] = t427 * t508 + t432 * t505 - t420 * t517 - t422 * t512 - t430 * t507 - t431 * t506;
-  dqdd_dqd[20] = t438 * t508 + t439 * t506 + t440 * t505 - 2.0 * t507 - t435 * t512;
-  dqdd_dqd[21] = t451 * t507 + t458 * t506 + t459 * t505 - t446 * t517 - t448 * t512 - t456 * t508;
-  dqdd_dqd[22] = t465 * t507 + t467 * t508 + t469 * t506 + t470 * t505 - 0.1 * t512 - t338 * t517;
-  dqdd_dqd[23] = t476 * t508 + t477 * t506 + t478 * t505 - 0.05 * t517 - t474 * t512;
-  dqdd_dqd[24] = t391 * t512 - t384 * t518 - t386 * t513 - t394 * t511 - t395 * t510 - t396 * t509;
-  dqdd_dqd[25] = t427 * t512 + t432 * t509 - t420 * t518 - t422 * t513 - t430 * t511 - t431 * t510;
-  dqdd_dqd[26] = t438 * t512 + t439 * t510 + t440 * t509 - 2.0 * t511 - t435 * t513;
-  dqdd_dqd[27] = t451 * t511 + t458 * t510 + t459 * t509 - t446 * t518 - t448 * t513 - t456 * t512;
-  dqdd_dqd[28] = t465 * t511 + t467 * t512 + t469 * t510 + t470 * t509 - 0.1 * t513 - t338 * t518;
-  dqdd_dqd[29] = t476 * t512 + t477 * t510 + t478 * t509 - 0.05 * t518 - t474 * t513;
-  dqdd_dqd[30] = t391 * t517 - t191 * t384 - t386 * t518 - t394 * t516 - t395 * t515 - t396 * t514;
-  dqdd_dqd[31] = t427 * t517 + t432 * t514 - t191 * t420 - t422 * t518 - t430 * t516 - t431 * t515;
-  dqdd_dqd[32] = t438 * t517 + t439 * t515 + t440 * t514 - 2.0 * t516 - t435 * t518;
-  dqdd_dqd[33] = t451 * t516 + t458 * t515 + t459 * t514 - t191 * t446 - t448 * t518 - t456 * t517;
-  dqdd_dqd[34] = t465 * t516 + t467 * t517 + t469 * t515 + t470 * t514 - 0.1 * t518 - t191 * t338;
-  dqdd_dqd[35] = t476 * t517 + t477 * t515 + t478 * t514 - 0.05 * t191 - t474 * t518;
-  dqdd_dtau[0] = t499;
-  dqdd_dtau[1] = t500;
-  dqdd_dtau[2] = t502;
-  dqdd_dtau[3] = t505;
-  dqdd_dtau[4] = t509;
-  dqdd_dtau[5] = t514;
-  dqdd_dtau[6] = t500;
-  dqdd_dtau[7] = t501;
-  dqdd_dtau[8] = t503;
-  dqdd_dtau[9] = t506;
-  dqdd_dtau[10] = t510;
-  dqdd_dtau[11] = t515;
-  dqdd_dtau[12] = t502;
-  dqdd_dtau[13] = t503;
-  dqdd_dtau[14] = t504;
-  dqdd_dtau[15] = t507;
-  dqdd_dtau[16] = t511;
-  dqdd_dtau[17] = t516;
-  dqdd_dtau[18] = t505;
-  dqdd_dtau[19] = t506;
-  dqdd_dtau[20] = t507;
-  dqdd_dtau[21] = t508;
-  dqdd_dtau[22] = t512;
-  dqdd_dtau[23] = t517;
-  dqdd_dtau[24] = t509;
-  dqdd_dtau[25] = t510;
-  dqdd_dtau[26] = t511;
-  dqdd_dtau[27] = t512;
-  dqdd_dtau[28] = t513;
-  dqdd_dtau[29] = t518;
-  dqdd_dtau[30] = t514;
-  dqdd_dtau[31] = t515;
-  dqdd_dtau[32] = t516;
-  dqdd_dtau[33] = t517;
-  dqdd_dtau[34] = t518;
+  dqdd_dqd[0] = t389 * t499 - t382 * t508 - t384 * t503 - t392 * t496 - t393 * t494 - t394 * t493;
+  dqdd_dqd[1] = t425 * t499 + t430 * t493 - t418 * t508 - t420 * t503 - t428 * t496 - t429 * t494;
+  dqdd_dqd[2] = t436 * t499 + t437 * t494 + t438 * t493 - 2.0 * t496 - t433 * t503;
+  dqdd_dqd[3] = t449 * t496 + t456 * t494 + t457 * t493 - t444 * t508 - t446 * t503 - t454 * t499;
+  dqdd_dqd[4] = t463 * t496 + t465 * t499 + t467 * t494 + t468 * t493 - 0.1 * t503 - t336 * t508;
+  dqdd_dqd[5] = t474 * t499 + t475 * t494 + t476 * t493 - 0.05 * t508 - t472 * t503;
+  dqdd_dqd[6] = t389 * t500 - t382 * t509 - t384 * t504 - t392 * t497 - t393 * t495 - t394 * t494;
+  dqdd_dqd[7] = t425 * t500 + t430 * t494 - t418 * t509 - t420 * t504 - t428 * t497 - t429 * t495;
+  dqdd_dqd[8] = t436 * t500 + t437 * t495 + t438 * t494 - 2.0 * t497 - t433 * t504;
+  dqdd_dqd[9] = t449 * t497 + t456 * t495 + t457 * t494 - t444 * t509 - t446 * t504 - t454 * t500;
+  dqdd_dqd[10] = t463 * t497 + t465 * t500 + t467 * t495 + t468 * t494 - 0.1 * t504 - t336 * t509;
+  dqdd_dqd[11] = t474 * t500 + t475 * t495 + t476 * t494 - 0.05 * t509 - t472 * t504;
+  dqdd_dqd[12] = t389 * t501 - t382 * t510 - t384 * t505 - t392 * t498 - t393 * t497 - t394 * t496;
+  dqdd_dqd[13] = t425 * t501 + t430 * t496 - t418 * t510 - t420 * t505 - t428 * t498 - t429 * t497;
+  dqdd_dqd[14] = t436 * t501 + t437 * t497 + t438 * t496 - 2.0 * t498 - t433 * t505;
+  dqdd_dqd[15] = t449 * t498 + t456 * t497 + t457 * t496 - t444 * t510 - t446 * t505 - t454 * t501;
+  dqdd_dqd[16] = t463 * t498 + t465 * t501 + t467 * t497 + t468 * t496 - 0.1 * t505 - t336 * t510;
+  dqdd_dqd[17] = t474 * t501 + t475 * t497 + t476 * t496 - 0.05 * t510 - t472 * t505;
+  dqdd_dqd[18] = t389 * t502 - t382 * t511 - t384 * t506 - t392 * t501 - t393 * t500 - t394 * t499;
+  dqdd_dqd[19] = t425 * t502 + t430 * t499 - t418 * t511 - t420 * t506 - t428 * t501 - t429 * t500;
+  dqdd_dqd[20] = t436 * t502 + t437 * t500 + t438 * t499 - 2.0 * t501 - t433 * t506;
+  dqdd_dqd[21] = t449 * t501 + t456 * t500 + t457 * t499 - t444 * t511 - t446 * t506 - t454 * t502;
+  dqdd_dqd[22] = t463 * t501 + t465 * t502 + t467 * t500 + t468 * t499 - 0.1 * t506 - t336 * t511;
+  dqdd_dqd[23] = t474 * t502 + t475 * t500 + t476 * t499 - 0.05 * t511 - t472 * t506;
+  dqdd_dqd[24] = t389 * t506 - t382 * t512 - t384 * t507 - t392 * t505 - t393 * t504 - t394 * t503;
+  dqdd_dqd[25] = t425 * t506 + t430 * t503 - t418 * t512 - t420 * t507 - t428 * t505 - t429 * t504;
+  dqdd_dqd[26] = t436 * t506 + t437 * t504 + t438 * t503 - 2.0 * t505 - t433 * t507;
+  dqdd_dqd[27] = t449 * t505 + t456 * t504 + t457 * t503 - t444 * t512 - t446 * t507 - t454 * t506;
+  dqdd_dqd[28] = t463 * t505 + t465 * t506 + t467 * t504 + t468 * t503 - 0.1 * t507 - t336 * t512;
+  dqdd_dqd[29] = t474 * t506 + t475 * t504 + t476 * t503 - 0.05 * t512 - t472 * t507;
+  dqdd_dqd[30] = t389 * t511 - t191 * t382 - t384 * t512 - t392 * t510 - t393 * t509 - t394 * t508;
+  dqdd_dqd[31] = t425 * t511 + t430 * t508 - t191 * t418 - t420 * t512 - t428 * t510 - t429 * t509;
+  dqdd_dqd[32] = t436 * t511 + t437 * t509 + t438 * t508 - 2.0 * t510 - t433 * t512;
+  dqdd_dqd[33] = t449 * t510 + t456 * t509 + t457 * t508 - t191 * t444 - t446 * t512 - t454 * t511;
+  dqdd_dqd[34] = t463 * t510 + t465 * t511 + t467 * t509 + t468 * t508 - 0.1 * t512 - t191 * t336;
+  dqdd_dqd[35] = t474 * t511 + t475 * t509 + t476 * t508 - 0.05 * t191 - t472 * t512;
+  dqdd_dtau[0] = t493;
+  dqdd_dtau[1] = t494;
+  dqdd_dtau[2] = t496;
+  dqdd_dtau[3] = t499;
+  dqdd_dtau[4] = t503;
+  dqdd_dtau[5] = t508;
+  dqdd_dtau[6] = t494;
+  dqdd_dtau[7] = t495;
+  dqdd_dtau[8] = t497;
+  dqdd_dtau[9] = t500;
+  dqdd_dtau[10] = t504;
+  dqdd_dtau[11] = t509;
+  dqdd_dtau[12] = t496;
+  dqdd_dtau[13] = t497;
+  dqdd_dtau[14] = t498;
+  dqdd_dtau[15] = t501;
+  dqdd_dtau[16] = t505;
+  dqdd_dtau[17] = t510;
+  dqdd_dtau[18] = t499;
+  dqdd_dtau[19] = t500;
+  dqdd_dtau[20] = t501;
+  dqdd_dtau[21] = t502;
+  dqdd_dtau[22] = t506;
+  dqdd_dtau[23] = t511;
+  dqdd_dtau[24] = t503;
+  dqdd_dtau[25] = t504;
+  dqdd_dtau[26] = t505;
+  dqdd_dtau[27] = t506;
+  dqdd_dtau[28] = t507;
+  dqdd_dtau[29] = t512;
+  dqdd_dtau[30] = t508;
+  dqdd_dtau[31] = t509;
+  dqdd_dtau[32] = t510;
+  dqdd_dtau[33] = t511;
+  dqdd_dtau[34] = t512;
   dqdd_dtau[35] = t191;
   const double pivot1 = t151;
   const double scale1 = t151;
@@ -2533,7 +2519,7 @@ extern "C" int stanford_forward_dynamics_derivatives(const double q[6], const do
 }
 
 // d qdd / dq, d qdd / dqd, d qdd / dtau = D^-1, row-major, at qdd = FD(q, qd, tau); returns 0, or the 1-based index of the first pivot of D that is not positive and finite
-// ops: 1437 mul, 1146 add, 6 div, 4 sin, 4 cos
+// ops: 1445 mul, 1146 add, 6 div, 4 sin, 4 cos
 extern "C" int stanford_forward_dynamics_derivatives_f(const float q[6], const float qd[6], const float tau[6], float* DYNGEN_RESTRICT dqdd_dq /* [36] */, float* DYNGEN_RESTRICT dqdd_dqd /* [36] */, float* DYNGEN_RESTRICT dqdd_dtau /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
@@ -2782,487 +2768,481 @@ extern "C" int stanford_forward_dynamics_derivatives_f(const float q[6], const f
   const float t218 = t201 + t213 + t215 + t28;
   const float t219 = 2.839335f * t210;
   const float t220 = -2.839335f * t209;
-  const float t221 = -0.0026662224f * t204;
-  const float t222 = -0.0026662224f * t205;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t223 = t47 - t202;
-  const float t224 = t204 - t46;
-  const float t225 = t200 + t205;
-  const float t226 = c4 * t223 + s4 * t224;
-  const float t227 = c4 * t224 - s4 * t223;
-  const float t228 = c4 * t216 + s4 * t217;
-  const float t229 = c4 * t217 - s4 * t216;
+  const float t221 = t47 - t202;
+  const float t222 = t204 - t46;
+  const float t223 = t200 + t205;
+  const float t224 = c4 * t221 + s4 * t222;
+  const float t225 = c4 * t222 - s4 * t221;
+  const float t226 = c4 * t216 + s4 * t217;
+  const float t227 = c4 * t217 - s4 * t216;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t230 = t226 + t68;
-  const float t231 = -(t225 + t67);
-  const float t232 = t199 + t227;
-  const float t233 = c5 * t230 + s5 * t231;
-  const float t234 = s5 * t230 - c5 * t231;
-  const float t235 = 0.215274f * (t232 + t74);
+  const float t228 = t224 + t68;
+  const float t229 = -(t223 + t67);
+  const float t230 = t199 + t225;
+  const float t231 = c5 * t228 + s5 * t229;
+  const float t232 = s5 * t228 - c5 * t229;
+  const float t233 = 0.215274f * (t230 + t74);
   // ---- link 5, backward, V.9-V.11 ----
-  const float t236 = 0.10248554f * t233 + t85 + t96 - 0.215274f * t229;
-  const float t237 = 3e-04f * (t198 + t234) + t82 - 0.000106974f * t232;
+  const float t234 = 0.10248554f * t231 + t85 + t96 - 0.215274f * t227;
+  const float t235 = 3e-04f * (t198 + t232) + t82 - 0.000106974f * t230;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t238 = c5 * t235;
-  const float t239 = s5 * t235;
-  const float t240 = 0.022662f * (t225 - t52) + t101 + t238;
-  const float t241 = t55 - 0.215274f * (t233 - t75);
-  const float t242 = s5 * t237;
-  const float t243 = c5 * t236;
-  const float t244 = -c5 * t237;
-  const float t245 = s5 * t236;
-  const float t246 = 0.008867523f * t226 + t242 + t243 + t63 - 0.022662f * t218;
-  const float t247 = 0.10268553f * t232 + 0.215274f * (c5 * t228 - s5 * t218) + t60 + t83 + t97 - 0.000106974f * t234 - 0.00536544f * t225;
+  const float t236 = c5 * t233;
+  const float t237 = s5 * t233;
+  const float t238 = 0.022662f * (t223 - t52) + t101 + t236;
+  const float t239 = t55 - 0.215274f * (t231 - t75);
+  const float t240 = s5 * t235;
+  const float t241 = c5 * t234;
+  const float t242 = -c5 * t235;
+  const float t243 = s5 * t234;
+  const float t244 = 0.008867523f * t224 + t240 + t241 + t63 - 0.022662f * t218;
+  const float t245 = 0.10268553f * t230 + 0.215274f * (c5 * t226 - s5 * t218) + t60 + t83 + t97 - 0.000106974f * t232 - 0.00536544f * t223;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t248 = -s4 * t241;
-  const float t249 = c4 * t240;
-  const float t250 = c4 * t241;
-  const float t251 = s4 * t240;
-  const float t252 = 6.47f * t216 + t219 + t248 + t249;
-  const float t253 = 6.47f * t217 + t220 + t250 + t251;
-  const float t254 = c4 * t247;
-  const float t255 = s4 * t246;
+  const float t246 = -s4 * t239;
+  const float t247 = c4 * t238;
+  const float t248 = c4 * t239;
+  const float t249 = s4 * t238;
+  const float t250 = 6.47f * t216 + t219 + t246 + t247;
+  const float t251 = 6.47f * t217 + t220 + t248 + t249;
+  const float t252 = c4 * t245;
+  const float t253 = s4 * t244;
   // ---- link 2, forward, V.1-V.8 ----
-  const float t256 = 2.0f * t11;
-  const float t257 = t9 - t7;
-  const float t258 = -4.288703f * t3;
+  const float t254 = 2.0f * t11;
+  const float t255 = t9 - t7;
+  const float t256 = -4.288703f * t3;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t259 = -(2.0f * qd[2] * t3 + q[2] * t206);
-  const float t260 = q[2] * t257 - t213 - t215;
-  const float t261 = q[2] * t256 + t212 + t214;
+  const float t257 = -(2.0f * qd[2] * t3 + q[2] * t206);
+  const float t258 = q[2] * t255 - t213 - t215;
+  const float t259 = q[2] * t254 + t212 + t214;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t262 = -s4 * t3;
-  const float t263 = -c4 * t3;
-  const float t264 = -qd[3] * t3;
-  const float t265 = c4 * t264 - s4 * t205;
-  const float t266 = -(c4 * t205 + s4 * t264);
-  const float t267 = c4 * t259 + s4 * t260;
-  const float t268 = 0.008867523f * t262;
-  const float t269 = -0.009167523f * t2;
-  const float t270 = 0.00536544f * t263 + t269;
-  const float t271 = -0.00536544f * t2;
+  const float t260 = -s4 * t3;
+  const float t261 = -c4 * t3;
+  const float t262 = -qd[3] * t3;
+  const float t263 = c4 * t262 - s4 * t205;
+  const float t264 = -(c4 * t205 + s4 * t262);
+  const float t265 = c4 * t257 + s4 * t258;
+  const float t266 = 0.008867523f * t260;
+  const float t267 = -0.009167523f * t2;
+  const float t268 = 0.00536544f * t261 + t267;
+  const float t269 = -0.00536544f * t2;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t272 = c5 * t262 - s5 * t2;
-  const float t273 = c5 * t2 + s5 * t262;
-  const float t274 = t265 - qd[4] * t2;
-  const float t275 = -(qd[4] * t262 + t204);
-  const float t276 = c5 * t274 + s5 * t275;
-  const float t277 = s5 * t274 - c5 * t275;
-  const float t278 = 0.215274f * (t266 + t272 * t66 + t273 * t65);
-  const float t279 = -(0.430548f * (t263 * t64 + t272 * t65));
-  const float t280 = 0.10248554f * t272;
-  const float t281 = 0.10268553f * t263 - 0.000106974f * t273;
-  const float t282 = -0.000106974f * t263;
+  const float t270 = c5 * t260 - s5 * t2;
+  const float t271 = c5 * t2 + s5 * t260;
+  const float t272 = t263 - qd[4] * t2;
+  const float t273 = -(qd[4] * t260 + t204);
+  const float t274 = c5 * t272 + s5 * t273;
+  const float t275 = s5 * t272 - c5 * t273;
+  const float t276 = 0.215274f * (t264 + t270 * t66 + t271 * t65);
+  const float t277 = -(0.430548f * (t261 * t64 + t270 * t65));
+  const float t278 = 0.10248554f * t270;
+  const float t279 = 0.10268553f * t261 - 0.000106974f * t271;
+  const float t280 = -0.000106974f * t261;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t283 = 3e-04f * t273;
-  const float t284 = 3e-04f * t277;
+  const float t281 = 3e-04f * t271;
+  const float t282 = 3e-04f * t275;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t285 = (t80 + t92) * t263 + (t87 + t91) * t283 + 0.10248554f * t276 + t282 * t64 - 0.215274f * (c4 * t260 - s4 * t259) - t273 * t79 - t281 * t66;
-  const float t286 = 0.10268553f * t266 + 0.215274f * (c5 * t267 - s5 * t261) + t273 * t78 + t280 * t66 - (t80 + t92) * t272 - (t88 - t90) * t283 - 0.000106974f * t277 - t282 * t65;
-  const float t287 = t272 * t79 + t281 * t65 + t284 - 0.000106974f * t266 - t263 * t78 - t280 * t64;
+  const float t283 = (t80 + t92) * t261 + (t87 + t91) * t281 + 0.10248554f * t274 + t280 * t64 - 0.215274f * (c4 * t258 - s4 * t257) - t271 * t79 - t279 * t66;
+  const float t284 = 0.10268553f * t264 + 0.215274f * (c5 * t265 - s5 * t259) + t271 * t78 + t278 * t66 - (t80 + t92) * t270 - (t88 - t90) * t281 - 0.000106974f * t275 - t280 * t65;
+  const float t285 = t270 * t79 + t279 * t65 + t282 - 0.000106974f * t264 - t261 * t78 - t278 * t64;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t288 = 0.022662f * (t204 - t262 * t45 - t263 * t44) + c5 * t278 + s5 * t279;
-  const float t289 = 0.045324f * (t2 * t43 + t262 * t44) + 0.215274f * (t263 * t66 + t273 * t64 - t276);
-  const float t290 = 0.008867523f * t265 + c5 * t285 + s5 * t287 - 0.022662f * t261 - t2 * t58 - t263 * t57 - t270 * t45 - t271 * t43;
-  const float t291 = 0.00536544f * t266 + s5 * t285 + t263 * t56 + t268 * t45 - 0.009167523f * t204 - 0.022662f * t267 - c5 * t287 - t262 * t58 - t271 * t44;
-  const float t292 = t2 * t56 + t262 * t57 + t268 * t43 + t270 * t44 + t286 - 0.00536544f * t204;
+  const float t286 = 0.022662f * (t204 - t260 * t45 - t261 * t44) + c5 * t276 + s5 * t277;
+  const float t287 = 0.045324f * (t2 * t43 + t260 * t44) + 0.215274f * (t261 * t66 + t271 * t64 - t274);
+  const float t288 = 0.008867523f * t263 + c5 * t283 + s5 * t285 - 0.022662f * t259 - t2 * t58 - t261 * t57 - t268 * t45 - t269 * t43;
+  const float t289 = 0.00536544f * t264 + s5 * t283 + t261 * t56 + t266 * t45 - 0.009167523f * t204 - 0.022662f * t265 - c5 * t285 - t260 * t58 - t269 * t44;
+  const float t290 = t2 * t56 + t260 * t57 + t266 * t43 + t268 * t44 + t284 - 0.00536544f * t204;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t293 = 6.47f * t260 + c4 * t289 + s4 * t288 - 2.839335f * t257;
-  const float t294 = 6.47f * t261 + c5 * t279 - 0.022662f * (t2 * t45 + t263 * t43 + t265) - 2.839335f * t256 - s5 * t278;
+  const float t291 = 6.47f * t258 + c4 * t287 + s4 * t286 - 2.839335f * t255;
+  const float t292 = 6.47f * t259 + c5 * t277 - 0.022662f * (t2 * t45 + t261 * t43 + t263) - 2.839335f * t254 - s5 * t276;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t295 = (t20 + t258 + t37 - t36) * t3 + q[2] * t293 + s4 * t292 + t17 * t2 - 2.839335f * t260 - c4 * t290;
+  const float t293 = (t20 + t256 + t37 - t36) * t3 + q[2] * t291 + s4 * t290 + t17 * t2 - 2.839335f * t258 - c4 * t288;
   // ---- link 1, backward, V.9-V.11 ----
-  const float t296 = ((2.839335f * t206 + 6.47f * t259 + c4 * t288 - s4 * t289) * q[2] + 0.009167523f * t225 + 0.022662f * t228 + c4 * t292 + s4 * t290 + t22 + t38 + t40 - 0.00536544f * t227 - 0.1337f * (t253 - t294) - 2.839335f * t259 - 4.288703f * t205 - t21 - t244 - t245 - t39 - t61) * s2 + ((t258 - t36) * qd[1] + 0.865039f * t218 + 4.288703f * t204 + q[2] * t252 + t23 + t24 + t254 + t255 + t291 + t42 - 0.0030299095f * (t226 - t53) - 0.1337f * (t102 + t239 - t293 - t34) - 2.839335f * t216 - t41) * c2;
+  const float t294 = ((2.839335f * t206 + 6.47f * t257 + c4 * t286 - s4 * t287) * q[2] + 0.009167523f * t223 + 0.022662f * t226 + c4 * t290 + s4 * t288 + t22 + t38 + t40 - 0.00536544f * t225 - 0.1337f * (t251 - t292) - 2.839335f * t257 - 4.288703f * t205 - t21 - t242 - t243 - t39 - t61) * s2 + ((t256 - t36) * qd[1] + 0.865039f * t218 + 4.288703f * t204 + q[2] * t250 + t23 + t24 + t252 + t253 + t289 + t42 - 0.0030299095f * (t224 - t53) - 0.1337f * (t102 + t237 - t291 - t34) - 2.839335f * t216 - t41) * c2;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t297 = 6.47f * t209;
-  const float t298 = 6.47f * t26;
+  const float t295 = 6.47f * t209;
+  const float t296 = 6.47f * t26;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t299 = s4 * t209 - c4 * t210;
+  const float t297 = s4 * t209 - c4 * t210;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t300 = 0.215274f * (c5 * t299 - s5 * t26);
-  const float t301 = 0.215274f * (c4 * t209 + s4 * t210);
+  const float t298 = 0.215274f * (c5 * t297 - s5 * t26);
+  const float t299 = 0.215274f * (c4 * t209 + s4 * t210);
   // ---- link 4, backward, V.9-V.11 ----
-  const float t302 = -(0.022662f * t26 + c5 * t301);
-  const float t303 = -(0.022662f * t299 + s5 * t301);
+  const float t300 = -(0.022662f * t26 + c5 * t299);
+  const float t301 = -(0.022662f * t297 + s5 * t299);
   // ---- link 3, backward, V.9-V.11 ----
-  const float t304 = c4 * t302 - q[2] * t297 - s4 * t300 - t220 - t253;
+  const float t302 = c4 * t300 - q[2] * t295 - s4 * t298 - t220 - t251;
   // ---- link 1, backward, V.9-V.11 ----
-  const float t305 = (0.1337f * t297 + t303) * c2 + (0.1337f * t298 + c4 * t300 + s4 * t302 + t219 + t252 - 6.47f * t211) * s2;
+  const float t303 = (0.1337f * t295 + t301) * c2 + (0.1337f * t296 + c4 * t298 + s4 * t300 + t219 + t250 - 6.47f * t211) * s2;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t306 = 0.008867523f * t45;
-  const float t307 = -0.00536544f * t44;
+  const float t304 = 0.008867523f * t45;
+  const float t305 = -0.00536544f * t44;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t308 = c5 * t45;
-  const float t309 = s5 * t45;
-  const float t310 = qd[4] * t45;
-  const float t311 = c5 * t227 - s5 * t310;
-  const float t312 = c5 * t310 + s5 * t227;
-  const float t313 = -(0.215274f * (t226 - t308 * t66 - t309 * t65));
-  const float t314 = -(0.430548f * (t308 * t65 - t44 * t64));
-  const float t315 = 0.10248554f * t308;
-  const float t316 = -0.10268553f * t44;
-  const float t317 = t316 - 0.000106974f * t309;
-  const float t318 = 0.000106974f * t44;
+  const float t306 = c5 * t45;
+  const float t307 = s5 * t45;
+  const float t308 = qd[4] * t45;
+  const float t309 = c5 * t225 - s5 * t308;
+  const float t310 = c5 * t308 + s5 * t225;
+  const float t311 = -(0.215274f * (t224 - t306 * t66 - t307 * t65));
+  const float t312 = -(0.430548f * (t306 * t65 - t44 * t64));
+  const float t313 = 0.10248554f * t306;
+  const float t314 = -0.10268553f * t44;
+  const float t315 = t314 - 0.000106974f * t307;
+  const float t316 = 0.000106974f * t44;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t319 = 3e-04f * t309;
-  const float t320 = 3e-04f * t312;
+  const float t317 = 3e-04f * t307;
+  const float t318 = 3e-04f * t310;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t321 = (t87 + t91) * t319 + 0.10248554f * t311 + 0.215274f * t228 + t318 * t64 - (t80 + t92) * t44 - t309 * t79 - t317 * t66;
-  const float t322 = 0.215274f * c5 * t229 + t309 * t78 + t315 * t66 - (t80 + t92) * t308 - (t88 - t90) * t319 - 0.000106974f * t312 - 0.10268553f * t226 - t318 * t65;
-  const float t323 = 0.000106974f * t226 + t308 * t79 + t317 * t65 + t320 + t44 * t78 - t315 * t64;
+  const float t319 = (t87 + t91) * t317 + 0.10248554f * t309 + 0.215274f * t226 + t316 * t64 - (t80 + t92) * t44 - t307 * t79 - t315 * t66;
+  const float t320 = 0.215274f * c5 * t227 + t307 * t78 + t313 * t66 - (t80 + t92) * t306 - (t88 - t90) * t317 - 0.000106974f * t310 - 0.10268553f * t224 - t316 * t65;
+  const float t321 = 0.000106974f * t224 + t306 * t79 + t315 * t65 + t318 + t44 * t78 - t313 * t64;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t324 = c5 * t313 + s5 * t314 - 0.022662f * (t45 * t45 - t51);
-  const float t325 = 0.022662f * (t227 - t43 * t44) + s5 * t313 - c5 * t314;
-  const float t326 = 0.045324f * t52 + 0.215274f * (t309 * t64 - t311 - t44 * t66);
-  const float t327 = 0.008867523f * t227 + c5 * t321 + s5 * t323 + t59 - t307 * t45;
-  const float t328 = (t306 - t58) * t45 + s5 * t321 - 0.00536544f * t226 - 0.022662f * t229 - c5 * t323 - t44 * t56;
-  const float t329 = t306 * t43 + t307 * t44 + t322 + t62;
+  const float t322 = c5 * t311 + s5 * t312 - 0.022662f * (t45 * t45 - t51);
+  const float t323 = 0.022662f * (t225 - t43 * t44) + s5 * t311 - c5 * t312;
+  const float t324 = 0.045324f * t52 + 0.215274f * (t307 * t64 - t309 - t44 * t66);
+  const float t325 = 0.008867523f * t225 + c5 * t319 + s5 * t321 + t59 - t305 * t45;
+  const float t326 = (t304 - t58) * t45 + s5 * t319 - 0.00536544f * t224 - 0.022662f * t227 - c5 * t321 - t44 * t56;
+  const float t327 = t304 * t43 + t305 * t44 + t320 + t62;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t330 = c4 * t326 + s4 * t324 + t248 + t249;
-  const float t331 = c4 * t327 - q[2] * t330 - s4 * t329 - t254 - t255;
+  const float t328 = c4 * t324 + s4 * t322 + t246 + t247;
+  const float t329 = c4 * t325 - q[2] * t328 - s4 * t327 - t252 - t253;
   // ---- link 1, backward, V.9-V.11 ----
-  const float t332 = ((c4 * t324 - s4 * t326 - t250 - t251) * q[2] + (t246 + t329) * c4 - (t247 - t327) * s4 - 0.1337f * t325) * s2 + (0.1337f * t330 + t328) * c2;
+  const float t330 = ((c4 * t322 - s4 * t324 - t248 - t249) * q[2] + (t244 + t327) * c4 - (t245 - t325) * s4 - 0.1337f * t323) * s2 + (0.1337f * t328 + t326) * c2;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t333 = -(0.215274f * (t66 * t66 - t73));
-  const float t334 = 0.215274f * (t234 + t64 * t65);
-  const float t335 = 0.430548f * t74;
-  const float t336 = -0.10248554f * t66;
-  const float t337 = -0.000106974f * t65;
+  const float t331 = -(0.215274f * (t66 * t66 - t73));
+  const float t332 = 0.215274f * (t232 + t64 * t65);
+  const float t333 = 0.430548f * t74;
+  const float t334 = -0.10248554f * t66;
+  const float t335 = -0.000106974f * t65;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t338 = 3e-04f * t65;
-  const float t339 = 3e-04f * t233;
+  const float t336 = 3e-04f * t65;
+  const float t337 = 3e-04f * t231;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t340 = (t87 + t91) * t338 - 0.10248554f * t234 - t337 * t66 - t81;
-  const float t341 = (t336 + t80 + t92) * t66 + t65 * t78 - (t88 - t90) * t338 - 0.000106974f * t233 - 0.215274f * (c5 * t218 + s5 * t228);
-  const float t342 = t337 * t65 + t339 - t336 * t64 - t84;
+  const float t338 = (t87 + t91) * t336 - 0.10248554f * t232 - t335 * t66 - t81;
+  const float t339 = (t334 + t80 + t92) * t66 + t65 * t78 - (t88 - t90) * t336 - 0.000106974f * t231 - 0.215274f * (c5 * t218 + s5 * t226);
+  const float t340 = t335 * t65 + t337 - t334 * t64 - t84;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t343 = c5 * t333 + s5 * t335 - t102 - t239;
-  const float t344 = s5 * t333 + t101 + t238 - c5 * t335;
-  const float t345 = c5 * t340 + s5 * t342 - t244 - t245;
-  const float t346 = s5 * t340 + t242 + t243 - c5 * t342;
+  const float t341 = c5 * t331 + s5 * t333 - t102 - t237;
+  const float t342 = s5 * t331 + t101 + t236 - c5 * t333;
+  const float t343 = c5 * t338 + s5 * t340 - t242 - t243;
+  const float t344 = s5 * t338 + t240 + t241 - c5 * t340;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t347 = c4 * t334 + s4 * t343;
-  const float t348 = c4 * t345 - q[2] * t347 - s4 * t341;
+  const float t345 = c4 * t332 + s4 * t341;
+  const float t346 = c4 * t343 - q[2] * t345 - s4 * t339;
   // ---- link 1, backward, V.9-V.11 ----
-  const float t349 = ((c4 * t343 - s4 * t334) * q[2] + c4 * t341 + s4 * t345 - 0.1337f * t344) * s2 + (0.1337f * t347 + t346) * c2;
+  const float t347 = ((c4 * t341 - s4 * t332) * q[2] + c4 * t339 + s4 * t343 - 0.1337f * t342) * s2 + (0.1337f * t345 + t344) * c2;
   // ---- link 2, forward, V.1-V.8 ----
-  const float t350 = -c2 * qd[1];
-  const float t351 = -qd[1] * s2;
-  const float t352 = 2.0f * c2 * t3;
-  const float t353 = t352 - 2.0f * s2 * t2;
-  const float t354 = c2 * t2 - s2 * t3;
-  const float t355 = -2.0f * t350;
-  const float t356 = t352 - t353;
-  const float t357 = -4.288703f * s2;
+  const float t348 = -c2 * qd[1];
+  const float t349 = -qd[1] * s2;
+  const float t350 = 2.0f * c2 * t3;
+  const float t351 = t350 - 2.0f * s2 * t2;
+  const float t352 = c2 * t2 - s2 * t3;
+  const float t353 = -2.0f * t348;
+  const float t354 = t350 - t351;
+  const float t355 = -4.288703f * s2;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t358 = q[2] * t354;
-  const float t359 = q[2] * t356;
-  const float t360 = 0.1337f * t353 - 2.0f * qd[2] * s2 - q[2] * t355;
-  const float t361 = 0.0026662224f * s2;
-  const float t362 = -0.0026662224f * c2;
+  const float t356 = q[2] * t352;
+  const float t357 = q[2] * t354;
+  const float t358 = 0.1337f * t351 - 2.0f * qd[2] * s2 - q[2] * t353;
+  const float t359 = 0.0026662224f * s2;
+  const float t360 = -0.0026662224f * c2;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t363 = -t1;
-  const float t364 = -c4 * s2;
-  const float t365 = -qd[3] * s2;
-  const float t366 = c4 * t365 + s4 * t350;
-  const float t367 = c4 * t350 - s4 * t365;
-  const float t368 = c4 * t360 + s4 * t358;
-  const float t369 = 0.008867523f * t363;
-  const float t370 = 0.00536544f * t364 - 0.009167523f * c2;
-  const float t371 = -0.00536544f * c2;
+  const float t361 = -t1;
+  const float t362 = -c4 * s2;
+  const float t363 = -qd[3] * s2;
+  const float t364 = c4 * t363 + s4 * t348;
+  const float t365 = c4 * t348 - s4 * t363;
+  const float t366 = c4 * t358 + s4 * t356;
+  const float t367 = 0.008867523f * t361;
+  const float t368 = 0.00536544f * t362 - 0.009167523f * c2;
+  const float t369 = -0.00536544f * c2;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t372 = c5 * t363 - c2 * s5;
-  const float t373 = c2 * c5 + s5 * t363;
-  const float t374 = t366 - c2 * qd[4];
-  const float t375 = -(qd[4] * t363 + t351);
-  const float t376 = c5 * t374 + s5 * t375;
-  const float t377 = s5 * t374 - c5 * t375;
-  const float t378 = 0.215274f * (t367 + t372 * t66 + t373 * t65);
-  const float t379 = -(0.430548f * (t364 * t64 + t372 * t65));
-  const float t380 = 0.10248554f * t372;
-  const float t381 = 0.10268553f * t364 - 0.000106974f * t373;
-  const float t382 = -0.000106974f * t364;
+  const float t370 = c5 * t361 - c2 * s5;
+  const float t371 = c2 * c5 + s5 * t361;
+  const float t372 = t364 - c2 * qd[4];
+  const float t373 = -(qd[4] * t361 + t349);
+  const float t374 = c5 * t372 + s5 * t373;
+  const float t375 = s5 * t372 - c5 * t373;
+  const float t376 = 0.215274f * (t365 + t370 * t66 + t371 * t65);
+  const float t377 = -(0.430548f * (t362 * t64 + t370 * t65));
+  const float t378 = 0.10248554f * t370;
+  const float t379 = 0.10268553f * t362 - 0.000106974f * t371;
+  const float t380 = -0.000106974f * t362;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t383 = 3e-04f * t373;
-  const float t384 = 3e-04f * t377;
+  const float t381 = 3e-04f * t371;
+  const float t382 = 3e-04f * t375;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t385 = (t80 + t92) * t364 + (t87 + t91) * t383 + 0.10248554f * t376 + t382 * t64 - 0.215274f * (c4 * t358 - s4 * t360) - t373 * t79 - t381 * t66;
-  const float t386 = 0.10268553f * t367 + 0.215274f * (c5 * t368 - s5 * t359) + t373 * t78 + t380 * t66 - (t80 + t92) * t372 - (t88 - t90) * t383 - 0.000106974f * t377 - t382 * t65;
-  const float t387 = t372 * t79 + t381 * t65 + t384 - 0.000106974f * t367 - t364 * t78 - t380 * t64;
+  const float t383 = (t80 + t92) * t362 + (t87 + t91) * t381 + 0.10248554f * t374 + t380 * t64 - 0.215274f * (c4 * t356 - s4 * t358) - t371 * t79 - t379 * t66;
+  const float t384 = 0.10268553f * t365 + 0.215274f * (c5 * t366 - s5 * t357) + t371 * t78 + t378 * t66 - (t80 + t92) * t370 - (t88 - t90) * t381 - 0.000106974f * t375 - t380 * t65;
+  const float t385 = t370 * t79 + t379 * t65 + t382 - 0.000106974f * t365 - t362 * t78 - t378 * t64;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t388 = 0.022662f * (t351 - t363 * t45 - t364 * t44) + c5 * t378 + s5 * t379;
-  const float t389 = 0.045324f * (c2 * t43 + t363 * t44) + 0.215274f * (t364 * t66 + t373 * t64 - t376);
-  const float t390 = 0.008867523f * t366 + c5 * t385 + s5 * t387 - 0.022662f * t359 - c2 * t58 - t364 * t57 - t370 * t45 - t371 * t43;
-  const float t391 = 0.00536544f * t367 + s5 * t385 + t364 * t56 + t369 * t45 - 0.009167523f * t351 - 0.022662f * t368 - c5 * t387 - t363 * t58 - t371 * t44;
-  const float t392 = c2 * t56 + t363 * t57 + t369 * t43 + t370 * t44 + t386 - 0.00536544f * t351;
+  const float t386 = 0.022662f * (t349 - t361 * t45 - t362 * t44) + c5 * t376 + s5 * t377;
+  const float t387 = 0.045324f * (c2 * t43 + t361 * t44) + 0.215274f * (t362 * t66 + t371 * t64 - t374);
+  const float t388 = 0.008867523f * t364 + c5 * t383 + s5 * t385 - 0.022662f * t357 - c2 * t58 - t362 * t57 - t368 * t45 - t369 * t43;
+  const float t389 = 0.00536544f * t365 + s5 * t383 + t362 * t56 + t367 * t45 - 0.009167523f * t349 - 0.022662f * t366 - c5 * t385 - t361 * t58 - t369 * t44;
+  const float t390 = c2 * t56 + t361 * t57 + t367 * t43 + t368 * t44 + t384 - 0.00536544f * t349;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t393 = 6.47f * t358 + c4 * t389 + s4 * t388 - 2.839335f * t354;
-  const float t394 = 6.47f * t359 + c5 * t379 - 0.022662f * (c2 * t45 + t364 * t43 + t366) - 2.839335f * t356 - s5 * t378;
+  const float t391 = 6.47f * t356 + c4 * t387 + s4 * t386 - 2.839335f * t352;
+  const float t392 = 6.47f * t357 + c5 * t377 - 0.022662f * (c2 * t45 + t362 * t43 + t364) - 2.839335f * t354 - s5 * t376;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t395 = (t17 + t35) * c2 + (t20 + t37) * s2 + (t357 + t361) * t3 + q[2] * t393 + s4 * t392 - 2.839335f * t358 - c4 * t390 - t2 * t362;
+  const float t393 = (t17 + t35) * c2 + (t20 + t37) * s2 + (t355 + t359) * t3 + q[2] * t391 + s4 * t390 - 2.839335f * t356 - c4 * t388 - t2 * t360;
   // ---- link 1, backward, V.9-V.11 ----
-  const float t396 = ((t18 - t19) * s2 - (t357 + t361) * qd[1] - 0.0026662224f * t351 - 0.1337f * t393 - t391) * c2 + 0.5f - ((2.839335f * t355 + 6.47f * t360 + c4 * t388 - s4 * t389) * q[2] + (t18 - t19) * c2 + 0.1337f * t394 + 4.286037f * t350 + c4 * t392 + qd[1] * t362 + s4 * t390 - 2.839335f * t360) * s2;
+  const float t394 = ((t18 - t19) * s2 - (t355 + t359) * qd[1] - 0.0026662224f * t349 - 0.1337f * t391 - t389) * c2 + 0.5f - ((2.839335f * t353 + 6.47f * t358 + c4 * t386 - s4 * t387) * q[2] + (t18 - t19) * c2 + 0.1337f * t392 + 4.286037f * t348 + c4 * t390 + qd[1] * t360 + s4 * t388 - 2.839335f * t358) * s2;
   // ---- link 2, forward, V.1-V.8 ----
-  const float t397 = 2.0f * qd[1];
-  const float t398 = 2.0f * t2;
-  const float t399 = 2.0f * t3;
+  const float t395 = 2.0f * qd[1];
+  const float t396 = 2.0f * t2;
+  const float t397 = 2.0f * t3;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t400 = -q[2] * t399;
-  const float t401 = -q[2] * t397;
-  const float t402 = 2.839335f * t397;
+  const float t398 = -q[2] * t397;
+  const float t399 = -q[2] * t395;
+  const float t400 = 2.839335f * t395;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t403 = qd[3] - t3;
-  const float t404 = s4 * t403;
-  const float t405 = c4 * t403;
-  const float t406 = c4 * t400 + s4 * t110;
-  const float t407 = -0.008867523f * c4;
-  const float t408 = 0.00536544f * s4;
+  const float t401 = qd[3] - t3;
+  const float t402 = s4 * t401;
+  const float t403 = c4 * t401;
+  const float t404 = c4 * t398 + s4 * t110;
+  const float t405 = -0.008867523f * c4;
+  const float t406 = 0.00536544f * s4;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t409 = -c4 * c5;
-  const float t410 = -c4 * s5;
-  const float t411 = c4 * qd[4] - t2;
-  const float t412 = c5 * t404 + s5 * t411;
-  const float t413 = s5 * t404 - c5 * t411;
-  const float t414 = 0.215274f * (t405 + t409 * t66 + t410 * t65);
-  const float t415 = -(0.430548f * (s4 * t64 + t409 * t65));
-  const float t416 = 0.10248554f * t409;
-  const float t417 = -(0.000106974f * t410 + t121);
-  const float t418 = -0.000106974f * s4;
+  const float t407 = -c4 * c5;
+  const float t408 = -c4 * s5;
+  const float t409 = c4 * qd[4] - t2;
+  const float t410 = c5 * t402 + s5 * t409;
+  const float t411 = s5 * t402 - c5 * t409;
+  const float t412 = 0.215274f * (t403 + t407 * t66 + t408 * t65);
+  const float t413 = -(0.430548f * (s4 * t64 + t407 * t65));
+  const float t414 = 0.10248554f * t407;
+  const float t415 = -(0.000106974f * t408 + t121);
+  const float t416 = -0.000106974f * s4;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t419 = 3e-04f * t410;
-  const float t420 = 3e-04f * t413;
+  const float t417 = 3e-04f * t408;
+  const float t418 = 3e-04f * t411;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t421 = (0.215274f * t400 + t80 + t92) * s4 + (t87 + t91) * t419 + 0.10248554f * t412 + t418 * t64 - 0.215274f * c4 * t110 - t410 * t79 - t417 * t66;
-  const float t422 = 0.10268553f * t405 + 0.215274f * (c5 * t406 - s5 * t401) + t410 * t78 + t416 * t66 - (t80 + t92) * t409 - (t88 - t90) * t419 - 0.000106974f * t413 - t418 * t65;
-  const float t423 = t409 * t79 + t417 * t65 + t420 - 0.000106974f * t405 - s4 * t78 - t416 * t64;
+  const float t419 = (0.215274f * t398 + t80 + t92) * s4 + (t87 + t91) * t417 + 0.10248554f * t410 + t416 * t64 - 0.215274f * c4 * t110 - t408 * t79 - t415 * t66;
+  const float t420 = 0.10268553f * t403 + 0.215274f * (c5 * t404 - s5 * t399) + t408 * t78 + t414 * t66 - (t80 + t92) * t407 - (t88 - t90) * t417 - 0.000106974f * t411 - t416 * t65;
+  const float t421 = t407 * t79 + t415 * t65 + t418 - 0.000106974f * t403 - s4 * t78 - t414 * t64;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t424 = 0.022662f * (c4 * t45 + t2 - s4 * t44) + c5 * t414 + s5 * t415;
-  const float t425 = 0.215274f * (s4 * t66 + t410 * t64 - t412) - 0.045324f * c4 * t44;
-  const float t426 = 0.008867523f * t404 + c5 * t421 + s5 * t423 - 0.022662f * t401 - s4 * t57 - t408 * t45;
-  const float t427 = 0.00536544f * t405 + c4 * t58 + s4 * t56 + s5 * t421 + t269 + t407 * t45 - 0.022662f * t406 - c5 * t423;
-  const float t428 = t271 + t407 * t43 + t408 * t44 + t422 - c4 * t57;
+  const float t422 = 0.022662f * (c4 * t45 + t2 - s4 * t44) + c5 * t412 + s5 * t413;
+  const float t423 = 0.215274f * (s4 * t66 + t408 * t64 - t410) - 0.045324f * c4 * t44;
+  const float t424 = 0.008867523f * t402 + c5 * t419 + s5 * t421 - 0.022662f * t399 - s4 * t57 - t406 * t45;
+  const float t425 = 0.00536544f * t403 + c4 * t58 + s4 * t56 + s5 * t419 + t267 + t405 * t45 - 0.022662f * t404 - c5 * t421;
+  const float t426 = t269 + t405 * t43 + t406 * t44 + t420 - c4 * t57;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t429 = 6.47f * t110 + c4 * t425 + s4 * t424;
-  const float t430 = 6.47f * t401 + c5 * t415 + t402 - 0.022662f * (s4 * t43 + t404) - s5 * t414;
+  const float t427 = 6.47f * t110 + c4 * t423 + s4 * t422;
+  const float t428 = 6.47f * t399 + c5 * t413 + t400 - 0.022662f * (s4 * t43 + t402) - s5 * t412;
   // ---- link 2, backward, V.9-V.11 ----
-  const float t431 = 0.5f + q[2] * t429 + s4 * t428 - 2.839335f * t110 - c4 * t426;
+  const float t429 = 0.5f + q[2] * t427 + s4 * t426 - 2.839335f * t110 - c4 * t424;
   // ---- link 1, backward, V.9-V.11 ----
-  const float t432 = ((2.839335f * t399 + 6.47f * t400 + c4 * t424 - s4 * t425) * q[2] + 0.1337f * t430 + c4 * t428 + s4 * t426 + t20 + t258 + t37 - 2.839335f * t400 - 4.304703f * t3 - t36) * s2 + (0.1337f * t429 + t17 + t427 - 4.304703f * t2) * c2;
+  const float t430 = ((2.839335f * t397 + 6.47f * t398 + c4 * t422 - s4 * t423) * q[2] + 0.1337f * t428 + c4 * t426 + s4 * t424 + t20 + t256 + t37 - 2.839335f * t398 - 4.304703f * t3 - t36) * s2 + (0.1337f * t427 + t17 + t425 - 4.304703f * t2) * c2;
   // ---- link 3, forward, V.1-V.8 ----
-  const float t433 = 6.47f * t397;
+  const float t431 = 6.47f * t395;
   // ---- link 4, forward, V.1-V.8 ----
-  const float t434 = c4 * t398 + s4 * t397;
+  const float t432 = c4 * t396 + s4 * t395;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t435 = 0.215274f * c5 * t434;
-  const float t436 = 0.215274f * (c4 * t397 - s4 * t398);
+  const float t433 = 0.215274f * c5 * t432;
+  const float t434 = 0.215274f * (c4 * t395 - s4 * t396);
   // ---- link 4, backward, V.9-V.11 ----
-  const float t437 = -c5 * t436;
-  const float t438 = -(0.022662f * t434 + s5 * t436);
+  const float t435 = -c5 * t434;
+  const float t436 = -(0.022662f * t432 + s5 * t434);
   // ---- link 3, backward, V.9-V.11 ----
-  const float t439 = c4 * t437 + t402 - q[2] * t433 - s4 * t435;
+  const float t437 = c4 * t435 + t400 - q[2] * t431 - s4 * t433;
   // ---- link 1, backward, V.9-V.11 ----
-  const float t440 = (0.1337f * t433 + t438) * c2 - (6.47f * (0.4388462f - q[2]) * t398 - c4 * t435 - s4 * t437) * s2;
+  const float t438 = (0.1337f * t431 + t436) * c2 - (6.47f * (0.4388462f - q[2]) * t396 - c4 * t433 - s4 * t435) * s2;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t441 = t45 - qd[4];
-  const float t442 = c5 * t441;
-  const float t443 = s5 * t441;
-  const float t444 = 0.215274f * (c5 * t65 - s5 * t66 - t44);
-  const float t445 = 0.430548f * s5 * t65;
+  const float t439 = t45 - qd[4];
+  const float t440 = c5 * t439;
+  const float t441 = s5 * t439;
+  const float t442 = 0.215274f * (c5 * t65 - s5 * t66 - t44);
+  const float t443 = 0.430548f * s5 * t65;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t446 = 3e-04f * t443;
+  const float t444 = 3e-04f * t441;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t447 = 0.10248554f * t442 + t119 * t66 - (t87 + t91) * t112 - c5 * t79;
-  const float t448 = (t80 + t92) * s5 + (t88 - t90) * t112 + c5 * t78 + t316 - 0.000106974f * t443 - t117 * t66;
-  const float t449 = t117 * t64 + t318 + t446 - s5 * t79 - t119 * t65;
+  const float t445 = 0.10248554f * t440 + t119 * t66 - (t87 + t91) * t112 - c5 * t79;
+  const float t446 = (t80 + t92) * s5 + (t88 - t90) * t112 + c5 * t78 + t314 - 0.000106974f * t441 - t117 * t66;
+  const float t447 = t117 * t64 + t316 + t444 - s5 * t79 - t119 * t65;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t450 = c5 * t444 + s5 * t445;
-  const float t451 = 0.045324f * t45 + s5 * t444 - c5 * t445;
-  const float t452 = 0.045324f * t43 + 0.215274f * (c5 * t64 - t442);
-  const float t453 = s5 * t447 - c5 * t449;
-  const float t454 = 0.009167523f * t45 + c5 * t447 + s5 * t449 + t306 - 2.0f * t58;
-  const float t455 = t448 + t56 - 0.009167523f * t44;
-  const float t456 = 0.1f - t453;
+  const float t448 = c5 * t442 + s5 * t443;
+  const float t449 = 0.045324f * t45 + s5 * t442 - c5 * t443;
+  const float t450 = 0.045324f * t43 + 0.215274f * (c5 * t64 - t440);
+  const float t451 = s5 * t445 - c5 * t447;
+  const float t452 = 0.009167523f * t45 + c5 * t445 + s5 * t447 + t304 - 2.0f * t58;
+  const float t453 = t446 + t56 - 0.009167523f * t44;
+  const float t454 = 0.1f - t451;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t457 = c4 * t452 + s4 * t450;
-  const float t458 = c4 * t454 - q[2] * t457 - s4 * t455;
+  const float t455 = c4 * t450 + s4 * t448;
+  const float t456 = c4 * t452 - q[2] * t455 - s4 * t453;
   // ---- link 1, backward, V.9-V.11 ----
-  const float t459 = ((c4 * t450 - s4 * t452) * q[2] + c4 * t455 + s4 * t454 - 0.1337f * t451) * s2 + (0.1337f * t457 + t453) * c2;
+  const float t457 = ((c4 * t448 - s4 * t450) * q[2] + c4 * t453 + s4 * t452 - 0.1337f * t449) * s2 + (0.1337f * t455 + t451) * c2;
   // ---- link 5, forward, V.1-V.8 ----
-  const float t460 = 0.430548f * t66;
-  const float t461 = -0.430548f * t64;
+  const float t458 = 0.430548f * t66;
+  const float t459 = -0.430548f * t64;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t462 = 2.0f * t80 + t336 + t92 - 0.10268553f * t66;
-  const float t463 = 0.10268553f * t65 + t338 - t78;
+  const float t460 = 2.0f * t80 + t334 + t92 - 0.10268553f * t66;
+  const float t461 = 0.10268553f * t65 + t336 - t78;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t464 = s5 * t461;
-  const float t465 = -c5 * t461;
-  const float t466 = c5 * t462 + s5 * t463;
-  const float t467 = s5 * t462 - c5 * t463;
+  const float t462 = s5 * t459;
+  const float t463 = -c5 * t459;
+  const float t464 = c5 * t460 + s5 * t461;
+  const float t465 = s5 * t460 - c5 * t461;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t468 = c4 * t460 + s4 * t464;
-  const float t469 = c4 * t466 - q[2] * t468;
+  const float t466 = c4 * t458 + s4 * t462;
+  const float t467 = c4 * t464 - q[2] * t466;
   // ---- link 1, backward, V.9-V.11 ----
-  const float t470 = ((c4 * t464 - s4 * t460) * q[2] + s4 * t466 - 0.1337f * t465) * s2 + (0.1337f * t468 + t467) * c2;
+  const float t468 = ((c4 * t462 - s4 * t458) * q[2] + s4 * t464 - 0.1337f * t463) * s2 + (0.1337f * t466 + t465) * c2;
   // ---- link 6, forward, V.1-V.8 ----
-  const float t471 = 3e-04f * t86;
-  const float t472 = 3e-04f * t89;
+  const float t469 = 3e-04f * t86;
+  const float t470 = 3e-04f * t89;
   // ---- link 5, backward, V.9-V.11 ----
-  const float t473 = c6 * t472 + s6 * t471;
-  const float t474 = s6 * t472 - c6 * t471;
+  const float t471 = c6 * t470 + s6 * t469;
+  const float t472 = s6 * t470 - c6 * t469;
   // ---- link 4, backward, V.9-V.11 ----
-  const float t475 = c5 * t473;
-  const float t476 = s5 * t473;
+  const float t473 = c5 * t471;
+  const float t474 = s5 * t471;
   // ---- link 3, backward, V.9-V.11 ----
-  const float t477 = c4 * t475 - s4 * t474;
+  const float t475 = c4 * t473 - s4 * t472;
   // ---- link 1, backward, V.9-V.11 ----
-  const float t478 = (c4 * t474 + s4 * t475) * s2 + c2 * t476;
-  const float t479 = t153 * t162 - t154;
-  const float t480 = t170 * t479;
-  const float t481 = t153 * t164 - t155 - t173 * t479;
-  const float t482 = t179 * t481;
-  const float t483 = t153 * t166 - t156 - t175 * t479 - t182 * t481;
-  const float t484 = t186 * t483;
-  const float t485 = t153 * t168 - t157 - t177 * t479 - t184 * t481 - t189 * t483;
-  const float t486 = t191 * t485;
-  const float t487 = t162 * t173 - t164;
-  const float t488 = t179 * t487;
-  const float t489 = t162 * t175 - t166 - t182 * t487;
+  const float t476 = (c4 * t472 + s4 * t473) * s2 + c2 * t474;
+  const float t477 = t153 * t162 - t154;
+  const float t478 = t170 * t477;
+  const float t479 = t153 * t164 - t155 - t173 * t477;
+  const float t480 = t179 * t479;
+  const float t481 = t153 * t166 - t156 - t175 * t477 - t182 * t479;
+  const float t482 = t186 * t481;
+  const float t483 = t153 * t168 - t157 - t177 * t477 - t184 * t479 - t189 * t481;
+  const float t484 = t162 * t173 - t164;
+  const float t485 = t179 * t484;
+  const float t486 = t162 * t175 - t166 - t182 * t484;
+  const float t487 = t186 * t486;
+  const float t488 = t162 * t177 - t168 - t184 * t484 - t189 * t486;
+  const float t489 = t173 * t182 - t175;
   const float t490 = t186 * t489;
-  const float t491 = t162 * t177 - t168 - t184 * t487 - t189 * t489;
-  const float t492 = t191 * t491;
-  const float t493 = t173 * t182 - t175;
-  const float t494 = t186 * t493;
-  const float t495 = t173 * t184 - t177 - t189 * t493;
-  const float t496 = t191 * t495;
-  const float t497 = t182 * t189 - t184;
-  const float t498 = t191 * t497;
-  const float t499 = t152 + t153 * t160 + t479 * t480 + t481 * t482 + t483 * t484 + t485 * t486;
-  const float t500 = t482 * t487 + t484 * t489 + t486 * t491 - t160 - t162 * t480;
-  const float t501 = t159 + t162 * t171 + t487 * t488 + t489 * t490 + t491 * t492;
-  const float t502 = t480 + t484 * t493 + t486 * t495 - t173 * t482;
-  const float t503 = t490 * t493 + t492 * t495 - t171 - t173 * t488;
-  const float t504 = t170 + t173 * t180 + t493 * t494 + t495 * t496;
-  const float t505 = t482 + t486 * t497 - t182 * t484;
-  const float t506 = t488 + t492 * t497 - t182 * t490;
-  const float t507 = t496 * t497 - t180 - t182 * t494;
-  const float t508 = t179 + t182 * t187 + t497 * t498;
-  const float t509 = t484 - t189 * t486;
-  const float t510 = t490 - t189 * t492;
-  const float t511 = t494 - t189 * t496;
-  const float t512 = -(t187 + t189 * t498);
-  const float t513 = t186 + t189 * t192;
-  const float t514 = t486;
-  const float t515 = t492;
-  const float t516 = t496;
-  const float t517 = t498;
-  const float t518 = -t192;
+  const float t491 = t173 * t184 - t177 - t189 * t489;
+  const float t492 = t182 * t189 - t184;
+  const float t493 = t152 + t153 * t160 + t191 * t483 * t483 + t477 * t478 + t479 * t480 + t481 * t482;
+  const float t494 = t191 * t483 * t488 + t480 * t484 + t482 * t486 - t160 - t162 * t478;
+  const float t495 = t159 + t162 * t171 + t191 * t488 * t488 + t484 * t485 + t486 * t487;
+  const float t496 = t191 * t483 * t491 + t478 + t482 * t489 - t173 * t480;
+  const float t497 = t191 * t488 * t491 + t487 * t489 - t171 - t173 * t485;
+  const float t498 = t170 + t173 * t180 + t191 * t491 * t491 + t489 * t490;
+  const float t499 = t191 * t483 * t492 + t480 - t182 * t482;
+  const float t500 = t191 * t488 * t492 + t485 - t182 * t487;
+  const float t501 = t191 * t491 * t492 - t180 - t182 * t490;
+  const float t502 = t179 + t182 * t187 + t191 * t492 * t492;
+  const float t503 = t482 - t192 * t483;
+  const float t504 = t487 - t192 * t488;
+  const float t505 = t490 - t192 * t491;
+  const float t506 = -(t187 + t192 * t492);
+  const float t507 = t186 + t189 * t192;
+  const float t508 = t191 * t483;
+  const float t509 = t191 * t488;
+  const float t510 = t191 * t491;
+  const float t511 = t191 * t492;
+  const float t512 = -t192;
   dqdd_dq[0] = 0.0f;
-  dqdd_dq[1] = t291 * t505 + t296 * t499 - t284 * t514 - t286 * t509 - t294 * t502 - t295 * t500;
-  dqdd_dq[2] = t303 * t505 + t304 * t500 + t305 * t499 - t298 * t502 - t300 * t509;
-  dqdd_dq[3] = t325 * t502 + t328 * t505 + t331 * t500 + t332 * t499 - t320 * t514 - t322 * t509;
-  dqdd_dq[4] = t344 * t502 + t346 * t505 + t348 * t500 + t349 * t499 - t339 * t514 - t341 * t509;
+  dqdd_dq[1] = t289 * t499 + t294 * t493 - t282 * t508 - t284 * t503 - t292 * t496 - t293 * t494;
+  dqdd_dq[2] = t301 * t499 + t302 * t494 + t303 * t493 - t296 * t496 - t298 * t503;
+  dqdd_dq[3] = t323 * t496 + t326 * t499 + t329 * t494 + t330 * t493 - t318 * t508 - t320 * t503;
+  dqdd_dq[4] = t342 * t496 + t344 * t499 + t346 * t494 + t347 * t493 - t337 * t508 - t339 * t503;
   dqdd_dq[5] = 0.0f;
   dqdd_dq[6] = 0.0f;
-  dqdd_dq[7] = t291 * t506 + t296 * t500 - t284 * t515 - t286 * t510 - t294 * t503 - t295 * t501;
-  dqdd_dq[8] = t303 * t506 + t304 * t501 + t305 * t500 - t298 * t503 - t300 * t510;
-  dqdd_dq[9] = t325 * t503 + t328 * t506 + t331 * t501 + t332 * t500 - t320 * t515 - t322 * t510;
-  dqdd_dq[10] = t344 * t503 + t346 * t506 + t348 * t501 + t349 * t500 - t339 * t515 - t341 * t510;
+  dqdd_dq[7] = t289 * t500 + t294 * t494 - t282 * t509 - t284 * t504 - t292 * t497 - t293 * t495;
+  dqdd_dq[8] = t301 * t500 + t302 * t495 + t303 * t494 - t296 * t497 - t298 * t504;
+  dqdd_dq[9] = t323 * t497 + t326 * t500 + t329 * t495 + t330 * t494 - t318 * t509 - t320 * t504;
+  dqdd_dq[10] = t342 * t497 + t344 * t500 + t346 * t495 + t347 * t494 - t337 * t509 - t339 * t504;
   dqdd_dq[11] = 0.0f;
   dqdd_dq[12] = 0.0f;
-  dqdd_dq[13] = t291 * t507 + t296 * t502 - t284 * t516 - t286 * t511 - t294 * t504 - t295 * t503;
-  dqdd_dq[14] = t303 * t507 + t304 * t503 + t305 * t502 - t298 * t504 - t300 * t511;
-  dqdd_dq[15] = t325 * t504 + t328 * t507 + t331 * t503 + t332 * t502 - t320 * t516 - t322 * t511;
-  dqdd_dq[16] = t344 * t504 + t346 * t507 + t348 * t503 + t349 * t502 - t339 * t516 - t341 * t511;
+  dqdd_dq[13] = t289 * t501 + t294 * t496 - t282 * t510 - t284 * t505 - t292 * t498 - t293 * t497;
+  dqdd_dq[14] = t301 * t501 + t302 * t497 + t303 * t496 - t296 * t498 - t298 * t505;
+  dqdd_dq[15] = t323 * t498 + t326 * t501 + t329 * t497 + t330 * t496 - t318 * t510 - t320 * t505;
+  dqdd_dq[16] = t342 * t498 + t344 * t501 + t346 * t497 + t347 * t496 - t337 * t510 - t339 * t505;
   dqdd_dq[17] = 0.0f;
   dqdd_dq[18] = 0.0f;
-  dqdd_dq[19] = t291 * t508 + t296 * t505 - t284 * t517 - t286 * t512 - t294 * t507 - t295 * t506;
-  dqdd_dq[20] = t303 * t508 + t304 * t506 + t305 * t505 - t298 * t507 - t300 * t512;
-  dqdd_dq[21] = t325 * t507 + t328 * t508 + t331 * t506 + t332 * t505 - t320 * t517 - t322 * t512;
-  dqdd_dq[22] = t344 * t507 + t346 * t508 + t348 * t506 + t349 * t505 - t339 * t517 - t341 * t512;
+  dqdd_dq[19] = t289 * t502 + t294 * t499 - t282 * t511 - t284 * t506 - t292 * t501 - t293 * t500;
+  dqdd_dq[20] = t301 * t502 + t302 * t500 + t303 * t499 - t296 * t501 - t298 * t506;
+  dqdd_dq[21] = t323 * t501 + t326 * t502 + t329 * t500 + t330 * t499 - t318 * t511 - t320 * t506;
+  dqdd_dq[22] = t342 * t501 + t344 * t502 + t346 * t500 + t347 * t499 - t337 * t511 - t339 * t506;
   dqdd_dq[23] = 0.0f;
   dqdd_dq[24] = 0.0f;
-  dqdd_dq[25] = t291 * t512 + t296 * t509 - t284 * t518 - t286 * t513 - t294 * t511 - t295 * t510;
-  dqdd_dq[26] = t303 * t512 + t304 * t510 + t305 * t509 - t298 * t511 - t300 * t513;
-  dqdd_dq[27] = t325 * t511 + t328 * t512 + t331 * t510 + t332 * t509 - t320 * t518 - t322 * t513;
-  dqdd_dq[28] = t344 * t511 + t346 * t512 + t348 * t510 + t349 * t509 - t339 * t518 - t341 * t513;
+  dqdd_dq[25] = t289 * t506 + t294 * t503 - t282 * t512 - t284 * t507 - t292 * t505 - t293 * t504;
+  dqdd_dq[26] = t301 * t506 + t302 * t504 + t303 * t503 - t296 * t505 - t298 * t507;
+  dqdd_dq[27] = t323 * t505 + t326 * t506 + t329 * t504 + t330 * t503 - t318 * t512 - t320 * t507;
+  dqdd_dq[28] = t342 * t505 + t344 * t506 + t346 * t504 + t347 * t503 - t337 * t512 - t339 * t507;
   dqdd_dq[29] = 0.0f;
   dqdd_dq[30] = 0.0f;
-  dqdd_dq[31] = t291 * t517 + t296 * t514 - t191 * t284 - t286 * t518 - t294 * t516 - t295 * t515;
-  dqdd_dq[32] = t303 * t517 + t304 * t515 + t305 * t514 - t298 * t516 - t300 * t518;
-  dqdd_dq[33] = t325 * t516 + t328 * t517 + t331 * t515 + t332 * t514 - t191 * t320 - t322 * t518;
-  dqdd_dq[34] = t344 * t516 + t346 * t517 + t348 * t515 + t349 * t514 - t191 * t339 - t341 * t518;
+  dqdd_dq[31] = t289 * t511 + t294 * t508 - t191 * t282 - t284 * t512 - t292 * t510 - t293 * t509;
+  dqdd_dq[32] = t301 * t511 + t302 * t509 + t303 * t508 - t296 * t510 - t298 * t512;
+  dqdd_dq[33] = t323 * t510 + t326 * t511 + t329 * t509 + t330 * t508 - t191 * t318 - t320 * t512;
+  dqdd_dq[34] = t342 * t510 + t344 * t511 + t346 * t509 + t347 * t508 - t191 * t337 - t339 * t512;
   dqdd_dq[35] = 0.0f;
-  dqdd_dqd[0] = t391 * t505 - t384 * t514 - t386 * t509 - t394 * t502 - t395 * t500 - t396 * t499;
-  dqdd_dqd[1] = t427 * t505 + t432 * t499 - t420 * t514 - t422 * t509 - t430 * t502 - t431 * t500;
-  dqdd_dqd[2] = t438 * t505 + t439 * t500 + t440 * t499 - 2.0f * t502 - t435 * t509;
-  dqdd_dqd[3] = t451 * t502 + t458 * t500 + t459 * t499 - t446 * t514 - t448 * t509 - t456 * t505;
-  dqdd_dqd[4] = t465 * t502 + t467 * t505 + t469 * t500 + t470 * t499 - 0.1f * t509 - t338 * t514;
-  dqdd_dqd[5] = t476 * t505 + t477 * t500 + t478 * t499 - 0.05f * t514 - t474 * t509;
-  dqdd_dqd[6] = t391 * t506 - t384 * t515 - t386 * t510 - t394 * t503 - t395 * t501 - t396 * t500;
-  dqdd_dqd[7] = t427 * t506 + t432 * t500 - t420 * t515 - t422 * t510 - t430 * t503 - t431 * t501;
-  dqdd_dqd[8] = t438 * t506 + t439 * t501 + t440 * t500 - 2.0f * t503 - t435 * t510;
-  dqdd_dqd[9] = t451 * t503 + t458 * t501 + t459 * t500 - t446 * t515 - t448 * t510 - t456 * t506;
-  dqdd_dqd[10] = t465 * t503 + t467 * t506 + t469 * t501 + t470 * t500 - 0.1f * t510 - t338 * t515;
-  dqdd_dqd[11] = t476 * t506 + t477 * t501 + t478 * t500 - 0.05f * t515 - t474 * t510;
-  dqdd_dqd[12] = t391 * t507 - t384 * t516 - t386 * t511 - t394 * t504 - t395 * t503 - t396 * t502;
-  dqdd_dqd[13] = t427 * t507 + t432 * t502 - t420 * t516 - t422 * t511 - t430 * t504 - t431 * t503;
-  dqdd_dqd[14] = t438 * t507 + t439 * t503 + t440 * t502 - 2.0f * t504 - t435 * t511;
-  dqdd_dqd[15] = t451 * t504 + t458 * t503 + t459 * t502 - t446 * t516 - t448 * t511 - t456 * t507;
-  dqdd_dqd[16] = t465 * t504 + t467 * t507 + t469 * t503 + t470 * t502 - 0.1f * t511 - t338 * t516;
-  dqdd_dqd[17] = t476 * t507 + t477 * t503 + t478 * t502 - 0.05f * t516 - t474 * t511;
-  dqdd_dqd[18] = t391 * t508 - t384 * t517 - t386 * t512 - t394 * t507 - t395 * t506 - t396 * t505;
-  dqdd_dqd[19] = t427 * t508 + t432 * t505 - t420 * t517 - t422 * t512 - t430 * t507 - t431 * t506;
-  dqdd_dqd[20] = t438 * t508 + t439 * t506 + t440 * t505 - 2.0f * t507 - t435 * t512;
-  dqdd_dqd[21] = t451 * t507 + t458 * t506 + t459 * t505 - t446 * t517 - t448 * t512 - t456 * t508;
-  dqdd_dqd[22] = t465 * t507 + t467 * t508 + t469 * t506 + t470 * t505 - 0.1f * t512 - t338 * t517;
-  dqdd_dqd[23] = t476 * t508 + t477 * t506 + t478 * t505 - 0.05f * t517 - t474 * t512;
-  dqdd_dqd[24] = t391 * t512 - t384 * t518 - t386 * t513 - t394 * t511 - t395 * t510 - t396 * t509;
-  dqdd_dqd[25] = t427 * t512 + t432 * t509 - t420 * t518 - t422 * t513 - t430 * t511 - t431 * t510;
-  dqdd_dqd[26] = t438 * t512 + t439 * t510 + t440 * t509 - 2.0f * t511 - t435 * t513;
-  dqdd_dqd[27] = t451 * t511 + t458 * t510 + t459 * t509 - t446 * t518 - t448 * t513 - t456 * t512;
-  dqdd_dqd[28] = t465 * t511 + t467 * t512 + t469 * t510 + t470 * t509 - 0.1f * t513 - t338 * t518;
-  dqdd_dqd[29] = t476 * t512 + t477 * t510 + t478 * t509 - 0.05f * t518 - t474 * t513;
-  dqdd_dqd[30] = t391 * t517 - t191 * t384 - t386 * t518 - t394 * t516 - t395 * t515 - t396 * t514;
-  dqdd_dqd[31] = t427 * t517 + t432 * t514 - t191 * t420 - t422 * t518 - t430 * t516 - t431 * t515;
-  dqdd_dqd[32] = t438 * t517 + t439 * t515 + t440 * t514 - 2.0f * t516 - t435 * t518;
-  dqdd_dqd[33] = t451 * t516 + t458 * t515 + t459 * t514 - t191 * t446 - t448 * t518 - t456 * t517;
-  dqdd_dqd[34] = t465 * t516 + t467 * t517 + t469 * t515 + t470 * t514 - 0.1f * t518 - t191 * t338;
-  dqdd_dqd[35] = t476 * t517 + t477 * t515 + t478 * t514 - 0.05f * t191 - t474 * t518;
-  dqdd_dtau[0] = t499;
-  dqdd_dtau[1] = t500;
-  dqdd_dtau[2] = t502;
-  dqdd_dtau[3] = t505;
-  dqdd_dtau[4] = t509;
-  dqdd_dtau[5] = t514;
-  dqdd_dtau[6] = t500;
-  dqdd_dtau[7] = t501;
-  dqdd_dtau[8] = t503;
-  dqdd_dtau[9] = t506;
-  dqdd_dtau[10] = t510;
-  dqdd_dtau[11] = t515;
-  dqdd_dtau[12] = t502;
-  dqdd_dtau[13] = t503;
-  dqdd_dtau[14] = t504;
-  dqdd_dtau[15] = t507;
-  dqdd_dtau[16] = t511;
-  dqdd_dtau[17] = t516;
-  dqdd_dtau[18] = t505;
-  dqdd_dtau[19] = t506;
-  dqdd_dtau[20] = t507;
-  dqdd_dtau[21] = t508;
-  dqdd_dtau[22] = t512;
-  dqdd_dtau[23] = t517;
-  dqdd_dtau[24] = t509;
-  dqdd_dtau[25] = t510;
-  dqdd_dtau[26] = t511;
-  dqdd_dtau[27] = t512;
-  dqdd_dtau[28] = t513;
-  dqdd_dtau[29] = t518;
-  dqdd_dtau[30] = t514;
-  dqdd_dtau[31] = t515;
-  dqdd_dtau[32] = t516;
-  dqdd_dtau[33] = t517;
-  dqdd_dtau[34] = t518;
+  dqdd_dqd[0] = t389 * t499 - t382 * t508 - t384 * t503 - t392 * t496 - t393 * t494 - t394 * t493;
+  dqdd_dqd[1] = t425 * t499 + t430 * t493 - t418 * t508 - t420 * t503 - t428 * t496 - t429 * t494;
+  dqdd_dqd[2] = t436 * t499 + t437 * t494 + t438 * t493 - 2.0f * t496 - t433 * t503;
+  dqdd_dqd[3] = t449 * t496 + t456 * t494 + t457 * t493 - t444 * t508 - t446 * t503 - t454 * t499;
+  dqdd_dqd[4] = t463 * t496 + t465 * t499 + t467 * t494 + t468 * t493 - 0.1f * t503 - t336 * t508;
+  dqdd_dqd[5] = t474 * t499 + t475 * t494 + t476 * t493 - 0.05f * t508 - t472 * t503;
+  dqdd_dqd[6] = t389 * t500 - t382 * t509 - t384 * t504 - t392 * t497 - t393 * t495 - t394 * t494;
+  dqdd_dqd[7] = t425 * t500 + t430 * t494 - t418 * t509 - t420 * t504 - t428 * t497 - t429 * t495;
+  dqdd_dqd[8] = t436 * t500 + t437 * t495 + t438 * t494 - 2.0f * t497 - t433 * t504;
+  dqdd_dqd[9] = t449 * t497 + t456 * t495 + t457 * t494 - t444 * t509 - t446 * t504 - t454 * t500;
+  dqdd_dqd[10] = t463 * t497 + t465 * t500 + t467 * t495 + t468 * t494 - 0.1f * t504 - t336 * t509;
+  dqdd_dqd[11] = t474 * t500 + t475 * t495 + t476 * t494 - 0.05f * t509 - t472 * t504;
+  dqdd_dqd[12] = t389 * t501 - t382 * t510 - t384 * t505 - t392 * t498 - t393 * t497 - t394 * t496;
+  dqdd_dqd[13] = t425 * t501 + t430 * t496 - t418 * t510 - t420 * t505 - t428 * t498 - t429 * t497;
+  dqdd_dqd[14] = t436 * t501 + t437 * t497 + t438 * t496 - 2.0f * t498 - t433 * t505;
+  dqdd_dqd[15] = t449 * t498 + t456 * t497 + t457 * t496 - t444 * t510 - t446 * t505 - t454 * t501;
+  dqdd_dqd[16] = t463 * t498 + t465 * t501 + t467 * t497 + t468 * t496 - 0.1f * t505 - t336 * t510;
+  dqdd_dqd[17] = t474 * t501 + t475 * t497 + t476 * t496 - 0.05f * t510 - t472 * t505;
+  dqdd_dqd[18] = t389 * t502 - t382 * t511 - t384 * t506 - t392 * t501 - t393 * t500 - t394 * t499;
+  dqdd_dqd[19] = t425 * t502 + t430 * t499 - t418 * t511 - t420 * t506 - t428 * t501 - t429 * t500;
+  dqdd_dqd[20] = t436 * t502 + t437 * t500 + t438 * t499 - 2.0f * t501 - t433 * t506;
+  dqdd_dqd[21] = t449 * t501 + t456 * t500 + t457 * t499 - t444 * t511 - t446 * t506 - t454 * t502;
+  dqdd_dqd[22] = t463 * t501 + t465 * t502 + t467 * t500 + t468 * t499 - 0.1f * t506 - t336 * t511;
+  dqdd_dqd[23] = t474 * t502 + t475 * t500 + t476 * t499 - 0.05f * t511 - t472 * t506;
+  dqdd_dqd[24] = t389 * t506 - t382 * t512 - t384 * t507 - t392 * t505 - t393 * t504 - t394 * t503;
+  dqdd_dqd[25] = t425 * t506 + t430 * t503 - t418 * t512 - t420 * t507 - t428 * t505 - t429 * t504;
+  dqdd_dqd[26] = t436 * t506 + t437 * t504 + t438 * t503 - 2.0f * t505 - t433 * t507;
+  dqdd_dqd[27] = t449 * t505 + t456 * t504 + t457 * t503 - t444 * t512 - t446 * t507 - t454 * t506;
+  dqdd_dqd[28] = t463 * t505 + t465 * t506 + t467 * t504 + t468 * t503 - 0.1f * t507 - t336 * t512;
+  dqdd_dqd[29] = t474 * t506 + t475 * t504 + t476 * t503 - 0.05f * t512 - t472 * t507;
+  dqdd_dqd[30] = t389 * t511 - t191 * t382 - t384 * t512 - t392 * t510 - t393 * t509 - t394 * t508;
+  dqdd_dqd[31] = t425 * t511 + t430 * t508 - t191 * t418 - t420 * t512 - t428 * t510 - t429 * t509;
+  dqdd_dqd[32] = t436 * t511 + t437 * t509 + t438 * t508 - 2.0f * t510 - t433 * t512;
+  dqdd_dqd[33] = t449 * t510 + t456 * t509 + t457 * t508 - t191 * t444 - t446 * t512 - t454 * t511;
+  dqdd_dqd[34] = t463 * t510 + t465 * t511 + t467 * t509 + t468 * t508 - 0.1f * t512 - t191 * t336;
+  dqdd_dqd[35] = t474 * t511 + t475 * t509 + t476 * t508 - 0.05f * t191 - t472 * t512;
+  dqdd_dtau[0] = t493;
+  dqdd_dtau[1] = t494;
+  dqdd_dtau[2] = t496;
+  dqdd_dtau[3] = t499;
+  dqdd_dtau[4] = t503;
+  dqdd_dtau[5] = t508;
+  dqdd_dtau[6] = t494;
+  dqdd_dtau[7] = t495;
+  dqdd_dtau[8] = t497;
+  dqdd_dtau[9] = t500;
+  dqdd_dtau[10] = t504;
+  dqdd_dtau[11] = t509;
+  dqdd_dtau[12] = t496;
+  dqdd_dtau[13] = t497;
+  dqdd_dtau[14] = t498;
+  dqdd_dtau[15] = t501;
+  dqdd_dtau[16] = t505;
+  dqdd_dtau[17] = t510;
+  dqdd_dtau[18] = t499;
+  dqdd_dtau[19] = t500;
+  dqdd_dtau[20] = t501;
+  dqdd_dtau[21] = t502;
+  dqdd_dtau[22] = t506;
+  dqdd_dtau[23] = t511;
+  dqdd_dtau[24] = t503;
+  dqdd_dtau[25] = t504;
+  dqdd_dtau[26] = t505;
+  dqdd_dtau[27] = t506;
+  dqdd_dtau[28] = t507;
+  dqdd_dtau[29] = t512;
+  dqdd_dtau[30] = t508;
+  dqdd_dtau[31] = t509;
+  dqdd_dtau[32] = t510;
+  dqdd_dtau[33] = t511;
+  dqdd_dtau[34] = t512;
   dqdd_dtau[35] = t191;
   const float pivot1 = t151;
   const float scale1 = t151;
