@@ -57,6 +57,7 @@ void simplify(Program& p, const SymbolTable& symbols, const SimplifyOptions& opt
   if (renormalize(p, symbols, options)) inline_all();  // what inlining brought together
   if (options.factor) factor_common_symbols(p);  // last: the passes above expand
   if (options.cse) share_products(p);     // after it: products it left shared
+  eliminate_dead_code(p);  // taking a symbol out can cancel terms, and a temp's last use
   renumber(p);
 }
 

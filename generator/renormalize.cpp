@@ -226,7 +226,6 @@ bool share_products(Program& p) {
     if (at < p.temps.size()) p.temps[at].banner.clear();
     p.temps.insert(p.temps.begin() + static_cast<std::ptrdiff_t>(at), Temp{name, product, banner});
   }
-  if (changed) eliminate_dead_code(p);  // a product named twice over leaves the first name unused
   return changed;
 }
 
