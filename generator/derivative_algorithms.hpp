@@ -3,8 +3,8 @@
 // link frames (rnea_derivatives.hpp, after Carpentier & Mansard 2018). generate() records the
 // derivatives unit, and the bias unit for its C = 1/2 dh/dqd, once with each and keeps, per
 // function, the program with fewer operations, as it does for the forward dynamics' two
-// algorithms; dyngen ops prints both counts. PUMA-600 (mul / add): d tau 1004 / 764 by dual
-// numbers, 981 / 743 analytically; d qdd 1749 / 1366 and 1726 / 1345; C 519 / 364 and 511 / 359.
+// algorithms; dyngen ops prints both counts. PUMA-600 (mul / add): d tau 943 / 687 by dual
+// numbers, 920 / 663 analytically; d qdd 1672 / 1355 and 1649 / 1334; C 469 / 317 and 453 / 309.
 #pragma once
 #include <string>
 #include <vector>
