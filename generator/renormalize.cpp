@@ -175,7 +175,12 @@ void count_pairs(const ex& e, std::map<Pair, Counted>& count) {
 bool share_products(Program& p) {
   bool changed = false;
   std::set<Pair> rejected;
-  for (int round = 0; round < 400 && rejected.size() < 40; ++round) {
+  // At most 100 pairs named: each round recounts the whole program, and the Lagrange-Euler's
+  // thousands of temps made 400 rounds cost 5 s of its 9 s of simplification (PUMA-600). The
+  // family's functions settle well within 100 (the same counts as with 400); L-E keeps 2980 of
+  // the 2788 multiplications 400 rounds reach.
+  constexpr int kRounds = 100;
+  for (int round = 0; round < kRounds && rejected.size() < 40; ++round) {
     std::map<Pair, Counted> count;
     for (const Temp& t : p.temps) count_pairs(t.definition, count);
     for (const ex& o : p.outputs) count_pairs(o, count);
