@@ -30,7 +30,8 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Model<S>& arm, 
   const InverseDynamicsDerivatives<S> id = id_derivatives(arm, q, qd, qdd);
   ForwardDynamicsDerivatives<S> out{JointMatrix<S>(n, n), JointMatrix<S>(n, n), ldlt_inverse(F), F.d, D.diagonal()};
   // By D^-1, which is an output anyway: on the PUMA-600 this is cheaper than solving through the
-  // factors column by column (1788 against 1807 generated multiplications).
+  // factors column by column (1788 against 1807 generated multiplications, before the simplifier
+  // passes of issue #11 that brought d qdd to 1649; not measured again since).
   const JointMatrix<S>& Dinv = out.dqdd_dtau;
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {
