@@ -154,8 +154,9 @@ struct Counted {
   int count = 0;
 };
 
-// Every pair of distinct symbols some product in e multiplies by, once per product.
-void count_pairs(const ex& e, std::map<Pair, Counted>& count) {
+// Every pair of distinct symbols some product in e multiplies by, once per product: added to
+// count (sign +1) or taken from it (sign -1, for an expression being replaced).
+void count_pairs(const ex& e, std::map<Pair, Counted>& count, int sign = 1) {
   for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it) {
     if (!is_a<GiNaC::mul>(*it)) continue;
     std::vector<ex> f = factors_of(*it);
@@ -165,7 +166,7 @@ void count_pairs(const ex& e, std::map<Pair, Counted>& count) {
         Counted& c = count[{name_of(f[i]), name_of(f[j])}];
         c.a = f[i];
         c.b = f[j];
-        ++c.count;
+        c.count += sign;
       }
   }
 }
@@ -175,15 +176,15 @@ void count_pairs(const ex& e, std::map<Pair, Counted>& count) {
 bool share_products(Program& p) {
   bool changed = false;
   std::set<Pair> rejected;
-  // At most 100 pairs named: each round recounts the whole program, and the Lagrange-Euler's
-  // thousands of temps made 400 rounds cost 5 s of its 9 s of simplification (PUMA-600). The
-  // family's functions settle well within 100 (the same counts as with 400); L-E keeps 2980 of
-  // the 2788 multiplications 400 rounds reach.
+  // At most 100 pairs named. The family's functions settle well within 100 (the same counts as
+  // with 400); L-E keeps 2980 of the 2788 multiplications 400 rounds reach.
   constexpr int kRounds = 100;
+  // Counted once, then kept up to date by the edits of each round: recounting the whole
+  // program every round was most of this pass's time on the Lagrange-Euler's thousands of temps.
+  std::map<Pair, Counted> count;
+  for (const Temp& t : p.temps) count_pairs(t.definition, count);
+  for (const ex& o : p.outputs) count_pairs(o, count);
   for (int round = 0; round < kRounds && rejected.size() < 40; ++round) {
-    std::map<Pair, Counted> count;
-    for (const Temp& t : p.temps) count_pairs(t.definition, count);
-    for (const ex& o : p.outputs) count_pairs(o, count);
     const Pair* best = nullptr;
     int most = 1;
     for (const auto& [pair, c] : count)
@@ -224,9 +225,14 @@ bool share_products(Program& p) {
       rejected.insert(pair);
       continue;
     }
-    for (auto& [e, r] : edits) *e = r;
+    for (auto& [e, r] : edits) {
+      count_pairs(*e, count, -1);
+      count_pairs(r, count);
+      *e = r;
+    }
     changed = true;
     if (existing) continue;
+    count_pairs(product, count);
     const std::string banner = at < p.temps.size() ? std::move(p.temps[at].banner) : std::string();
     if (at < p.temps.size()) p.temps[at].banner.clear();
     p.temps.insert(p.temps.begin() + static_cast<std::ptrdiff_t>(at), Temp{name, product, banner});
