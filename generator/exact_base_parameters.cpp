@@ -1,5 +1,6 @@
 #include "exact_base_parameters.hpp"
 
+#include <map>
 #include <random>
 #include <stdexcept>
 
@@ -12,15 +13,37 @@ using GiNaC::numeric;
 
 namespace {
 
-// Y(q, qd, qdd) of the generator's regressor program at `values` (s, c, q, qd, qdd, up, down).
-std::vector<numeric> evaluate(const Program& Y, GiNaC::exmap values) {
-  for (const Temp& t : Y.temps) values[t.name] = t.definition.subs(values);
-  std::vector<numeric> out;
-  for (const ex& o : Y.outputs) {
-    const ex v = o.subs(values);
-    if (!GiNaC::is_a<numeric>(v)) throw std::logic_error("regressor entry not a number");
-    out.push_back(GiNaC::ex_to<numeric>(v));
+using Values = std::map<ex, numeric, GiNaC::ex_is_less>;
+
+// e at `values`, exactly. A walk over e, not e.subs(values): subs looks every subexpression up
+// in the map of all the temps' values, which made this most of the regressor's generation time.
+numeric value_of(const ex& e, const Values& values) {
+  if (GiNaC::is_a<numeric>(e)) return GiNaC::ex_to<numeric>(e);
+  if (GiNaC::is_a<GiNaC::symbol>(e)) {
+    const auto it = values.find(e);
+    if (it == values.end()) throw std::logic_error("regressor: no value for " + GiNaC::ex_to<GiNaC::symbol>(e).get_name());
+    return it->second;
   }
+  if (GiNaC::is_a<GiNaC::add>(e)) {
+    numeric sum = 0;
+    for (const ex& term : e) sum += value_of(term, values);
+    return sum;
+  }
+  if (GiNaC::is_a<GiNaC::mul>(e)) {
+    numeric product = 1;
+    for (const ex& factor : e) product *= value_of(factor, values);
+    return product;
+  }
+  if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<numeric>(e.op(1)) && GiNaC::ex_to<numeric>(e.op(1)).is_integer())
+    return GiNaC::pow(value_of(e.op(0), values), GiNaC::ex_to<numeric>(e.op(1)));
+  throw std::logic_error("regressor entry not a rational function of the state");
+}
+
+// Y(q, qd, qdd) of the generator's regressor program at `values` (s, c, q, qd, qdd, up, down).
+std::vector<numeric> evaluate(const Program& Y, Values values) {
+  for (const Temp& t : Y.temps) values[t.name] = value_of(t.definition, values);
+  std::vector<numeric> out;
+  for (const ex& o : Y.outputs) out.push_back(value_of(o, values));
   return out;
 }
 
@@ -35,7 +58,7 @@ ExactBaseParameters exact_base_parameters(const Program& Y, const SymbolTable& s
   std::vector<std::vector<numeric>> rows;
   const int states = (2 * p + n - 1) / n;
   for (int s = 0; s < states; ++s) {
-    GiNaC::exmap v;
+    Values v;
     for (int j = 0; j < n; ++j) {
       const auto k = static_cast<std::size_t>(j);
       const numeric u = small(20, 7), qd = s % 3 == 2 && rng() % 2 ? numeric(0) : small(9, 4), qdd = small(9, 4);
@@ -48,8 +71,8 @@ ExactBaseParameters exact_base_parameters(const Program& Y, const SymbolTable& s
       v[symbols.moving_down[k]] = qd.is_negative() ? 1 : 0;
     }
     for (const auto& a : symbols.angle_sums) {  // the generator may name s_ij, c_ij
-      const ex si = v[symbols.s[static_cast<std::size_t>(a.i)]], ci = v[symbols.c[static_cast<std::size_t>(a.i)]];
-      const ex sj = v[symbols.s[static_cast<std::size_t>(a.j)]], cj = v[symbols.c[static_cast<std::size_t>(a.j)]];
+      const numeric si = v[symbols.s[static_cast<std::size_t>(a.i)]], ci = v[symbols.c[static_cast<std::size_t>(a.i)]];
+      const numeric sj = v[symbols.s[static_cast<std::size_t>(a.j)]], cj = v[symbols.c[static_cast<std::size_t>(a.j)]];
       v[a.s] = si * cj + ci * sj;
       v[a.c] = ci * cj - si * sj;
     }
