@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cstdlib>
 #include <set>
+#include <unordered_map>
 
 namespace dyngen::gen {
 
@@ -60,6 +61,18 @@ OpCount count_ops(const Node& e, bool factor) {
   return n;
 }
 
-OpCount count_ops(const ex& e, bool factor) { return count_ops(normal_form(e), factor); }
+// Remembered: the passes count the same expressions again and again (every temp of a program
+// per trial in cancel_rotations, each edited expression per round in share_products), and the
+// normal form behind a count was a third of the generator's time. A cleared cache only costs time.
+OpCount count_ops(const ex& e, bool factor) {
+  if (GiNaC::is_a<GiNaC::symbol>(e) || GiNaC::is_a<GiNaC::numeric>(e)) return {};
+  thread_local std::unordered_map<ex, OpCount, std::hash<ex>, GiNaC::ex_is_equal> known[2];
+  auto& cache = known[factor ? 1 : 0];
+  if (auto it = cache.find(e); it != cache.end()) return it->second;
+  if (cache.size() > 200000) cache.clear();
+  const OpCount n = count_ops(normal_form(e), factor);
+  cache.emplace(e, n);
+  return n;
+}
 
 }  // namespace dyngen::gen

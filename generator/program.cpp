@@ -163,9 +163,9 @@ bool cancel_rotations(Program& p, const SymbolTable& symbols) {
     for (const Temp& t : p.temps)
       if (!t.fixed_name && has_trig(t.definition)) rotated.emplace(t.name, t.definition);
     if (rotated.empty()) continue;
-    auto uses_rotated = [&](const ex& e) {
-      for (const auto& [name, definition] : rotated)
-        if (e.has(name)) return true;
+    auto uses_rotated = [&](const ex& e) {  // one walk over e, not one e.has() per rotated temp
+      for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it)
+        if (GiNaC::is_a<GiNaC::symbol>(*it) && rotated.count(*it)) return true;
       return false;
     };
     // In each user that itself multiplies by s_k or c_k, the terms that do are expanded with the
