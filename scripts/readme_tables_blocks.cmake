@@ -50,7 +50,10 @@ endfunction()
 
 # README: the dynamics family, generated beside interpreted and KDL.
 function(block_bench-family out)
-  set(t "| function | generated ns | vs. τ | interpreted ns | KDL ns |\n|---|--:|--:|--:|--:|\n")
+  string(CONCAT t "| function | generated -O2, ns | vs. τ -O2 | generated -O3 -march=native, ns | vs. τ native "
+                  "| interpreted ns | KDL ns |\n|---|--:|--:|--:|--:|--:|--:|\n")
+  set(native inertia_matrix inverse_inertia_matrix coriolis_centrifugal gravity coriolis_matrix forward_dynamics
+             inverse_dynamics_derivatives forward_dynamics_derivatives)  # family_native.cpp
   foreach(row
       "D(q) `inertia_matrix`|inertia_matrix|ChainDynParam_JntToMass"
       "D(q)⁻¹ `inverse_inertia_matrix`|inverse_inertia_matrix|"
@@ -74,13 +77,19 @@ function(block_bench-family out)
     else()
       bench(ins "interpreted/${fn}" median)
     endif()
+    set(nns "–")
+    set(nratio "–")
+    if(fn IN_LIST native)  # over native_builtin/improved_newton_euler, tau built the same way
+      bench(nns "native_builtin/${fn}" median)
+      bench(nratio "native_builtin/${fn}" in_kind)
+    endif()
     set(k "–")
     if(kdl)
       bench(k "kdl/${kdl}" median)
       string(REGEX REPLACE "^ChainDynParam_" "" shown "${kdl}")
       set(k "${k} (`${shown}`)")
     endif()
-    string(APPEND t "| ${label} | ${ns} | ${ratio} | ${ins} | ${k} |\n")
+    string(APPEND t "| ${label} | ${ns} | ${ratio} | ${nns} | ${nratio} | ${ins} | ${k} |\n")
   endforeach()
   set(${out} "${t}" PARENT_SCOPE)
 endfunction()

@@ -35,15 +35,25 @@ foreach(variant libm builtin native_libm native_builtin)  # native_*: the same, 
   string(REPLACE "name = \"puma600\"" "name = \"${arm}\"" toml "${puma600_toml}")
   file(WRITE ${trig_dir}/${arm}.toml.new "${toml}")
   configure_file(${trig_dir}/${arm}.toml.new ${trig_dir}/${arm}.toml COPYONLY)  # touched only when it changes
+  # Issue #11's time goals are stated at -O3 -march=native: the native builtin copy has the
+  # dynamics family too (family.cpp times it beside the -O2 rows).
+  set(extras none)
+  set(family "")
+  if(variant STREQUAL "native_builtin")
+    set(extras inertia bias forward_dynamics derivatives)
+    foreach(stem ${extras})
+      list(APPEND family ${trig_dir}/${arm}/${arm}_${stem}.cpp)
+    endforeach()
+  endif()
   add_custom_command(
-    OUTPUT ${trig_dir}/${arm}/${arm}_improved_newton_euler.cpp ${trig_dir}/${arm}/${arm}_dynamics.h
-    COMMAND dyngen generate ${trig_dir}/${arm}.toml --formulation improved_newton_euler --extra none --trig ${trig}
+    OUTPUT ${trig_dir}/${arm}/${arm}_improved_newton_euler.cpp ${family} ${trig_dir}/${arm}/${arm}_dynamics.h
+    COMMAND dyngen generate ${trig_dir}/${arm}.toml --formulation improved_newton_euler --extra ${extras} --trig ${trig}
             --out ${trig_dir}/${arm} --quiet
     DEPENDS dyngen ${trig_dir}/${arm}.toml
     COMMENT "Generating the PUMA-600 improved N-E with --trig ${trig}"
     VERBATIM)
   if(variant MATCHES "^native_")
-    list(APPEND native_sources ${trig_dir}/${arm}/${arm}_improved_newton_euler.cpp)
+    list(APPEND native_sources ${trig_dir}/${arm}/${arm}_improved_newton_euler.cpp ${family})
   else()
     list(APPEND trig_sources ${trig_dir}/${arm}/${arm}_improved_newton_euler.cpp)
   endif()
@@ -61,7 +71,7 @@ target_compile_options(dyngen_generated_native PRIVATE
   -O3 -march=native -Wall -Wextra -Wpedantic -Wconversion -Werror -fno-exceptions -fno-rtti)
 target_include_directories(dyngen_generated_native PUBLIC ${trig_includes})
 
-add_executable(dyngen-bench bench_main.cpp family.cpp trig.cpp batch.cpp summary.cpp ops.cpp alloc_count.cpp)
+add_executable(dyngen-bench bench_main.cpp family.cpp family_native.cpp trig.cpp batch.cpp summary.cpp ops.cpp alloc_count.cpp)
 # -O2 for the interpreted templates too (instantiated in bench_main.cpp and family.cpp); NDEBUG keeps Eigen's
 # range checks out of the timed code whatever the build type.
 target_compile_options(dyngen-bench PRIVATE -O2 -Wall -Wextra)

@@ -98,6 +98,10 @@ void add_family_interpreted(const Add& add);  // interpreted/... (the templates 
 void add_family_kdl(const Add& add);          // kdl/ChainDynParam_..., kdl/ChainFdSolver_RNE
 /// Generated against interpreted at every state (and KDL, which only warns); the failures.
 int family_disagreements(const Bench& b);
+// family_native.cpp: the family built -O3 -march=native (issue #11's goals are stated there).
+void add_family_native(const Add& add);  // native_builtin/<function>
+/// Against the -O2 build at every state; the failures.
+int family_native_disagreements(const Bench& b);
 
 // trig.cpp (issue #14): the improved N-E generated with --trig libm and --trig builtin.
 void add_trig(const Add& add);         // trig_libm/..., trig_builtin/..., and their float twins

@@ -244,7 +244,7 @@ bool agree(const Bench& b) {
     if (puma600_forward_dynamics_p(b.pi.data(), s.q[k].data(), s.qd[k].data(), ref_v.data(), qdd_back.data()) != 0) ++bad;
     expect("runtime-parameter forward dynamics of", Formulation::improved_newton_euler, k, ref, qdd_back, 1e-8);
   }
-  return bad + family_disagreements(b) + trig_disagreements(b) + batch_disagreements(b) == 0;
+  return bad + family_disagreements(b) + family_native_disagreements(b) + trig_disagreements(b) + batch_disagreements(b) == 0;
 }
 
 /// Collects every run for the summary; shows the aggregates (or the single run) on the console.
@@ -387,6 +387,7 @@ int main(int argc, char** argv) {
   }
   add_trig(add);
   add_batch(add);
+  add_family_native(add);
   for (const Row& r : kRows) {
     const std::string f(dyngen::name(r.f));
     add("interpreted/" + f, Kind::interpreted, f, "", r.bm_interpreted);
@@ -412,7 +413,7 @@ int main(int argc, char** argv) {
   report.seed = seed;
   report.benchmark_args = bench_args;
   report.machine = this_machine();
-  report.machine.flags = "-O2 (generated code: C++17 -O2 -fno-exceptions -fno-rtti)";  // runtime/bench/CMakeLists.txt
+  report.machine.flags = "-O2 (generated code: C++17 -O2 -fno-exceptions -fno-rtti; native_* rows -O3 -march=native)";  // runtime/bench/CMakeLists.txt
   report.machine.libraries = "Google Benchmark " DYNGEN_BENCHMARK_VERSION ", Orocos KDL " DYNGEN_KDL_VERSION ", Eigen " +
                              std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
                              std::to_string(EIGEN_MINOR_VERSION);

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "bench.hpp"
+#include "family_timing.hpp"
 #include "dyngen/bias_forces.hpp"
 #include "dyngen/composite_rigid_body.hpp"
 #include "dyngen/coriolis_matrix.hpp"
@@ -21,62 +22,7 @@
 namespace dyngen_bench {
 namespace {
 
-constexpr std::size_t kMat = kDof * kDof;
-using M6 = std::array<double, kMat>;  // row-major, as the generated functions write them
 using Mat = dyngen::JointMatrix<double>;
-
-// ---- generated ------------------------------------------------------------------------------
-
-using QFn = void (*)(const double*, double*);                          // D, D^-1, g
-using QQdFn = void (*)(const double*, const double*, double*);         // h, C
-
-template <QFn Fn, std::size_t N> void bm_q(benchmark::State& st, const Bench& b) {
-  std::array<double, N> out{};
-  timed(st, [&](std::size_t k) {
-    Fn(b.states.q[k].data(), out.data());
-    benchmark::DoNotOptimize(out);
-  });
-}
-
-template <QQdFn Fn, std::size_t N> void bm_q_qd(benchmark::State& st, const Bench& b) {
-  std::array<double, N> out{};
-  timed(st, [&](std::size_t k) {
-    Fn(b.states.q[k].data(), b.states.qd[k].data(), out.data());
-    benchmark::DoNotOptimize(out);
-  });
-}
-
-// The states' qdd serve as tau of the forward dynamics.
-void bm_forward_dynamics(benchmark::State& st, const Bench& b) {
-  D6 qdd{};
-  timed(st, [&](std::size_t k) {
-    int rc = puma600_forward_dynamics(b.states.q[k].data(), b.states.qd[k].data(), b.states.qdd[k].data(), qdd.data());
-    benchmark::DoNotOptimize(rc);
-    benchmark::DoNotOptimize(qdd);
-  });
-}
-
-void bm_inverse_dynamics_derivatives(benchmark::State& st, const Bench& b) {
-  M6 dq{}, dqd{};
-  timed(st, [&](std::size_t k) {
-    puma600_inverse_dynamics_derivatives(b.states.q[k].data(), b.states.qd[k].data(), b.states.qdd[k].data(), dq.data(),
-                                         dqd.data());
-    benchmark::DoNotOptimize(dq);
-    benchmark::DoNotOptimize(dqd);
-  });
-}
-
-void bm_forward_dynamics_derivatives(benchmark::State& st, const Bench& b) {
-  M6 dq{}, dqd{}, dtau{};
-  timed(st, [&](std::size_t k) {
-    int rc = puma600_forward_dynamics_derivatives(b.states.q[k].data(), b.states.qd[k].data(), b.states.qdd[k].data(),
-                                                  dq.data(), dqd.data(), dtau.data());
-    benchmark::DoNotOptimize(rc);
-    benchmark::DoNotOptimize(dq);
-    benchmark::DoNotOptimize(dqd);
-    benchmark::DoNotOptimize(dtau);
-  });
-}
 
 // ---- interpreted ----------------------------------------------------------------------------
 
@@ -151,27 +97,6 @@ void bm_kdl_fd(benchmark::State& st, const Bench& b) {
 
 // ---- the check before timing ----------------------------------------------------------------
 
-/// max |ref - got| <= rel * max(1, max |ref|), else a message (the first few) and a failure.
-struct Checker {
-  int bad = 0;
-  bool operator()(const char* what, std::size_t k, const double* ref, const double* got, std::size_t n, double rel,
-                  bool warn_only = false) {
-    double scale = 1, err = 0;
-    bool finite = true;  // std::max would drop a NaN
-    for (std::size_t i = 0; i < n; ++i) {
-      scale = std::max(scale, std::abs(ref[i])), err = std::max(err, std::abs(ref[i] - got[i]));
-      finite = finite && std::isfinite(ref[i]) && std::isfinite(got[i]);
-    }
-    if (finite && err <= rel * scale) return true;
-    if (!warn_only) ++bad;
-    if (messages++ < 8)
-      std::fprintf(stderr, "dyngen-bench: %s%s differs at state %zu by %g (scale %g)\n", warn_only ? "warning: " : "", what,
-                   k, err, scale);
-    return false;
-  }
-  int messages = 0;
-};
-
 M6 row_major(const Mat& m) {
   M6 out;
   for (int i = 0; i < kDof; ++i)
@@ -195,11 +120,11 @@ void add_family_generated(const Add& add) {
       bm_q_qd<puma600_coriolis_centrifugal, kDof>);
   add("generated/coriolis_matrix", Kind::generated, "", p + "coriolis_matrix", bm_q_qd<puma600_coriolis_matrix, kMat>);
   add("generated/gravity", Kind::generated, "", p + "gravity", bm_q<puma600_gravity, kDof>);
-  add("generated/forward_dynamics", Kind::generated, "", p + "forward_dynamics", bm_forward_dynamics);
+  add("generated/forward_dynamics", Kind::generated, "", p + "forward_dynamics", bm_forward_dynamics<puma600_forward_dynamics>);
   add("generated/inverse_dynamics_derivatives", Kind::generated, "", p + "inverse_dynamics_derivatives",
-      bm_inverse_dynamics_derivatives);
+      bm_inverse_dynamics_derivatives<puma600_inverse_dynamics_derivatives>);
   add("generated/forward_dynamics_derivatives", Kind::generated, "", p + "forward_dynamics_derivatives",
-      bm_forward_dynamics_derivatives);
+      bm_forward_dynamics_derivatives<puma600_forward_dynamics_derivatives>);
   add("generated/lagrange_euler_inertia_matrix", Kind::generated, "", p + "lagrange_euler_inertia_matrix",
       bm_q<puma600_lagrange_euler_inertia_matrix, kMat>);
   add("generated/lagrange_euler_coriolis_centrifugal", Kind::generated, "", p + "lagrange_euler_coriolis_centrifugal",

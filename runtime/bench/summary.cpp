@@ -80,10 +80,15 @@ std::optional<double> ratio_to_generated_ine(const Report& r, const Result& x) {
   return x.median_ns / *base;
 }
 
-/// A torque row against the improved N-E of its own kind (interpreted to interpreted, ...).
+/// A torque row against the improved N-E of its own kind (interpreted to interpreted, ...); a
+/// family row of the -O3 -march=native build against τ built the same way.
 std::optional<double> ratio_in_kind(const Report& r, const Result& x) {
-  if (x.formulation.empty() || x.median_ns <= 0) return std::nullopt;
-  const auto base = median_of(r, std::string(kind_prefix(x.kind)) + "/improved_newton_euler");
+  if (x.median_ns <= 0) return std::nullopt;
+  std::string base_name;
+  if (!x.formulation.empty()) base_name = std::string(kind_prefix(x.kind)) + "/improved_newton_euler";
+  else if (x.name.rfind("native_builtin/", 0) == 0) base_name = "native_builtin/improved_newton_euler";
+  else return std::nullopt;
+  const auto base = median_of(r, base_name);
   if (!base) return std::nullopt;
   return x.median_ns / *base;
 }
@@ -125,7 +130,7 @@ std::string markdown(const Report& r) {
                      r.robot_file, m.cpu, m.logical_cpus, m.compiler, m.flags, m.libraries, settings_line(r));
   out += "ops: mul/add/sin/cos from the `// ops:` comment above each generated function "
          "(interpreted: from --ops JSON when given, by formulation or by the function the row is named after). \"in kind\": a torque row over the improved N-E "
-         "of the same kind. paper: Table-2 run time over improved N-E (IBM PC/XT).\n\n";
+         "of the same kind, a native_builtin/ row over native_builtin/improved_newton_euler. paper: Table-2 run time over improved N-E (IBM PC/XT).\n\n";
   out += "| benchmark | kind | ns/call (median) | x gen. improved N-E | mul | add | sin | cos | allocs/call | in kind | paper Table-2 |\n";
   out += "|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n";
   for (const Result& x : r.results) {
