@@ -70,6 +70,9 @@ ExactBaseParameters exact_base_parameters(const Program& Y, const SymbolTable& s
       v[symbols.moving_up[k]] = qd.is_positive() ? 1 : 0;
       v[symbols.moving_down[k]] = qd.is_negative() ? 1 : 0;
     }
+    // With --no-fold the robot's constants are symbols k1, k2, ...: their values, as folding
+    // would have put them in.
+    for (const auto& [k, value] : Y.parameters) v[k] = exact_decimal(value);
     for (const auto& a : symbols.angle_sums) {  // the generator may name s_ij, c_ij
       const numeric si = v[symbols.s[static_cast<std::size_t>(a.i)]], ci = v[symbols.c[static_cast<std::size_t>(a.i)]];
       const numeric sj = v[symbols.s[static_cast<std::size_t>(a.j)]], cj = v[symbols.c[static_cast<std::size_t>(a.j)]];

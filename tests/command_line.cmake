@@ -134,6 +134,20 @@ foreach(flags "--no-fold" "--no-trig" "--no-cse" "--no-factor" "--no-group" "--s
   endforeach()
 endforeach()
 
+# --no-fold on an arm with exact kinematics: the exact base parameters come from the unfolded
+# program too (its constants k1, k2, ... at their values), and K is the folded one, the committed.
+run(generate_no_fold_exact_k ok "" generate robots/puma600.toml --out "${WORK}/nofold_puma" --no-fold
+    --formulation improved_newton_euler --extra regressor --quiet)
+set(unfolded "")
+if(EXISTS "${WORK}/nofold_puma/puma600_regressor.cpp")
+  file(STRINGS "${WORK}/nofold_puma/puma600_regressor.cpp" unfolded REGEX "^  piB\\[")
+endif()
+list(LENGTH unfolded unfolded_count)
+file(STRINGS "${SOURCE}/generated/puma600/puma600_regressor.cpp" folded REGEX "^  piB\\[")
+if(unfolded_count EQUAL 0 OR NOT "${unfolded}" STREQUAL "${folded}")
+  list(APPEND failures "generate --no-fold: the base parameters differ from the committed ones")
+endif()
+
 # --trig takes libm or builtin only; whichever is given is in the regenerate line.
 run(generate_bad_trig fail "trig" generate robots/puma600.toml --out "${WORK}/badtrig" --trig fast --quiet)
 file(READ "${WORK}/flags--trig_libm/prismatic_first_improved_newton_euler.cpp" text)
