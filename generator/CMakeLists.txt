@@ -23,7 +23,7 @@ target_compile_options(dyngen_symbolic PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(dyngen_symbolic PRIVATE DYNGEN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(dyngen_symbolic PUBLIC dyngen::runtime PkgConfig::GINAC fmt::fmt PRIVATE OpenSSL::Crypto)
 
-add_executable(dyngen main.cpp cli_robot.cpp cli_report.cpp cli_eval.cpp cli_generate.cpp cli_ops.cpp cli_simulate.cpp cli_identify.cpp)
+add_executable(dyngen main.cpp cli_robot.cpp cli_report.cpp cli_eval.cpp cli_generate.cpp cli_ops.cpp cli_ops_parallel.cpp cli_simulate.cpp cli_identify.cpp)
 target_compile_options(dyngen PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(dyngen PRIVATE dyngen_symbolic dyngen::urdf CLI11::CLI11 fmt::fmt quadmath)
 install(TARGETS dyngen EXPORT dyngenTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

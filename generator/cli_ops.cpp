@@ -2,7 +2,9 @@
 // simplification step switched off in turn) and published.
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <iterator>
+#include <thread>
 #include <optional>
 
 #include "cli.hpp"
@@ -17,6 +19,7 @@
 #include "dyngen/regressor.hpp"
 #include "dyngen/op_counter.hpp"
 #include "dyngen/robot_file.hpp"
+#include "cli_ops_parallel.hpp"
 #include "generate.hpp"
 
 namespace dyngen::cli {
@@ -96,7 +99,7 @@ OpTally interpreted_term(std::string term, const RobotDescription& robot) {
   throw std::logic_error("dyngen ops: no interpreted twin for " + term);
 }
 
-std::vector<Row> measure(const RobotDescription& robot) {
+std::vector<Row> measure(const RobotDescription& robot, unsigned workers) {
   gen::GenerateOptions all;
   const std::vector<std::pair<std::string, void (*)(gen::SimplifyOptions&)>> steps = {
       {"fold", [](gen::SimplifyOptions& o) { o.fold = false; }},
@@ -105,26 +108,24 @@ std::vector<Row> measure(const RobotDescription& robot) {
       {"factor", [](gen::SimplifyOptions& o) { o.factor = false; }},
       {"group", [](gen::SimplifyOptions& o) { o.group = false; }},
   };
-  auto each_step_off = [&](const gen::GenerateOptions& base) {
-    std::vector<gen::GenerateResult> partial;
-    for (const auto& [step, off] : steps) {
-      gen::GenerateOptions o = base;
-      off(o.simplify);
-      partial.push_back(gen::generate(robot, o, nullptr));
-    }
-    return partial;
-  };
-  const gen::GenerateResult full = gen::generate(robot, all, nullptr);
-  const std::vector<gen::GenerateResult> partial = each_step_off(all);
   // With the parameters an argument: the improved N-E, and forward dynamics.
   gen::GenerateOptions runtime = all;
   runtime.parameters = gen::Parameters::runtime;
   runtime.formulations = {Formulation::improved_newton_euler};
   runtime.extras = {gen::Extra::forward_dynamics};
+  // The two full generations here (the first fills the per-arm caches the others then share);
+  // the rest, one step off each, side by side in child processes.
+  const gen::GenerateResult full = gen::generate(robot, all, nullptr);
   const gen::GenerateResult full_p = gen::generate(robot, runtime, nullptr);
-  const std::vector<gen::GenerateResult> partial_p = each_step_off(runtime);
+  std::vector<gen::GenerateOptions> others;
+  for (const gen::GenerateOptions& base : {all, runtime})
+    for (const auto& [step, off] : steps) {
+      others.push_back(base);
+      off(others.back().simplify);
+    }
+  const std::vector<std::vector<gen::OpCount>> counts = function_counts(robot, others, workers);
   std::vector<Row> rows;
-  auto add_rows = [&](const gen::GenerateResult& result, const std::vector<gen::GenerateResult>& without) {
+  auto add_rows = [&](const gen::GenerateResult& result, std::size_t set) {  // set 0: all, 1: runtime
     for (std::size_t k = 0; k < result.functions.size(); ++k) {
       Row row;
       const std::string& fn = result.functions[k].name;
@@ -133,15 +134,20 @@ std::vector<Row> measure(const RobotDescription& robot) {
       row.unit = result.functions[k].unit;
       row.generated = from(result.functions[k].ops);
       for (const auto& [algorithm, ops] : result.functions[k].algorithms) row.algorithms.emplace_back(algorithm, from(ops));
-      for (std::size_t s = 0; s < steps.size(); ++s) row.without.emplace_back(steps[s].first, from(without[s].functions[k].ops));
+      for (std::size_t s = 0; s < steps.size(); ++s) {
+        const std::vector<gen::OpCount>& without = counts[set * steps.size() + s];
+        if (without.size() != result.functions.size())
+          throw std::logic_error("dyngen ops: a step switched off changed the functions generated");
+        row.without.emplace_back(steps[s].first, from(without[k]));
+      }
       row.interpreted = from(interpreted_term(row.function, robot));
       if (row.function.size() > 4 && row.function.ends_with("_tau"))
         row.published = published(*formulation_from_name(row.function.substr(0, row.function.size() - 4)), robot.dof());
       rows.push_back(row);
     }
   };
-  add_rows(full, partial);
-  add_rows(full_p, partial_p);
+  add_rows(full, 0);
+  add_rows(full_p, 1);
   return rows;
 }
 
@@ -239,13 +245,16 @@ void add_ops_command(CLI::App& app) {
   auto robot = std::make_shared<RobotArgs>();
   auto json = std::make_shared<bool>(false);
   auto json_out = std::make_shared<std::string>();
+  auto jobs = std::make_shared<unsigned>(std::max(1u, std::thread::hardware_concurrency()));
   add_robot_options(cmd, *robot);
   cmd->add_flag("--json", *json, "Machine-readable output");
   cmd->add_option("--json-out", *json_out,
                   "Also write the JSON to this file (written whole or not at all), e.g. beside the table");
+  cmd->add_option("--jobs", *jobs, "Generations run side by side, as child processes (default: the CPUs; the counts do not depend on it)")
+      ->check(CLI::Range(1u, 64u));
   cmd->callback([=] {
     const LoadResult r = load_robot(*robot);
-    const std::vector<Row> rows = measure(r.robot);
+    const std::vector<Row> rows = measure(r.robot, *jobs);
     const std::string text = *json || !json_out->empty() ? json_text(r.robot, rows) : std::string();
     if (!json_out->empty()) gen::write_file(*json_out, text);
     if (*json)

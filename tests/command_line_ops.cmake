@@ -83,8 +83,14 @@ foreach(arm_file ${ARMS})
   if(NOT robot STREQUAL arm OR NOT dof MATCHES "^[1-9][0-9]*$")
     list(APPEND failures "${arm}: robot '${robot}', dof '${dof}'")
   endif()
-  run_dyngen(ops ${arm_file})
+  # The table, and the same JSON again from generations one after the other (--jobs 1) rather
+  # than side by side in child processes: the counts must not depend on how they were made.
+  run_dyngen(ops ${arm_file} --jobs 1 --json-out ${WORK}/${arm}_serial.json)
   set(text "${out}")
+  file(READ ${WORK}/${arm}_serial.json serial_json)
+  if(NOT serial_json STREQUAL json)
+    list(APPEND failures "${arm}: dyngen ops --jobs 1 gives other counts than side by side")
+  endif()
 
   # The code of the same arm: every function with the parameters baked in, and the improved N-E
   # and forward dynamics with them an argument (the two sets `dyngen ops` measures).
