@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace dyngen::gen {
@@ -85,17 +86,35 @@ std::vector<ex> factors_of(const ex& term) {
   return out;
 }
 
+// Results of factor_symbols by expression and tries: without common-subexpression elimination
+// the same subexpressions recur all over a program, and factoring each again was most of the
+// Lagrange-Euler's simplification time.
+using FactorMemo = std::unordered_map<ex, ex, std::hash<ex>, GiNaC::ex_is_equal>;
+
+ex factor_symbols(const ex& e, bool factor, int tries, FactorMemo (&memo)[2]);
+
+ex factor_symbols_uncached(const ex& e, bool factor, int tries, FactorMemo (&memo)[2]);
+
 // e with sums inside products factored; for a sum, the best of leaving it (its terms factored)
 // and taking out each of its `tries` most frequent shared symbols (inner sums greedily, tries = 1).
-ex factor_symbols(const ex& e, bool factor, int tries) {
+ex factor_symbols(const ex& e, bool factor, int tries, FactorMemo (&memo)[2]) {
+  if (!is_a<GiNaC::mul>(e) && !is_a<GiNaC::add>(e)) return e;
+  FactorMemo& known = memo[tries == 1 ? 0 : 1];
+  if (auto it = known.find(e); it != known.end()) return it->second;
+  ex r = factor_symbols_uncached(e, factor, tries, memo);
+  known.emplace(e, r);
+  return r;
+}
+
+ex factor_symbols_uncached(const ex& e, bool factor, int tries, FactorMemo (&memo)[2]) {
   if (is_a<GiNaC::mul>(e)) {
     ex r = 1;
-    for (const ex& f : e) r *= is_a<GiNaC::add>(f) ? factor_symbols(f, factor, 1) : f;
+    for (const ex& f : e) r *= is_a<GiNaC::add>(f) ? factor_symbols(f, factor, 1, memo) : f;
     return r;
   }
   if (!is_a<GiNaC::add>(e)) return e;
   ex best = 0;
-  for (const ex& term : e) best += is_a<GiNaC::mul>(term) ? factor_symbols(term, factor, 1) : term;
+  for (const ex& term : e) best += is_a<GiNaC::mul>(term) ? factor_symbols(term, factor, 1, memo) : term;
   // By name, not by GiNaC's order: that compares hashes, which differ from run to run.
   std::map<std::string, std::pair<ex, int>> frequency;
   for (const ex& term : e)
@@ -118,7 +137,7 @@ ex factor_symbols(const ex& e, bool factor, int tries) {
       if (std::any_of(f.begin(), f.end(), [&s = s](const ex& x) { return x.is_equal(s); })) inside += term / s;
       else rest += term;
     }
-    const ex candidate = s * factor_symbols(inside, factor, 1) + factor_symbols(rest, factor, 1);
+    const ex candidate = s * factor_symbols(inside, factor, 1, memo) + factor_symbols(rest, factor, 1, memo);
     const OpCount cost = count_ops(candidate, factor);
     if (cheaper(cost, best_cost)) best = candidate, best_cost = cost;
   }
@@ -130,9 +149,10 @@ ex factor_symbols(const ex& e, bool factor, int tries) {
 bool factor_common_symbols(Program& p) {
   constexpr int kTries = 3;  // 1 to 8 gave the same PUMA-600 counts
   bool changed = false;
+  FactorMemo memo[2];  // one program, one factor setting
   auto redo = [&](ex& e) {
     if (!is_a<GiNaC::add>(e) && !is_a<GiNaC::mul>(e)) return;
-    const ex r = factor_symbols(e, p.factor, kTries);
+    const ex r = factor_symbols(e, p.factor, kTries, memo);
     if (cheaper(count_ops(r, p.factor), count_ops(e, p.factor))) {
       e = r;
       changed = true;
