@@ -52,10 +52,9 @@ std::vector<FunctionSpec> record_formulation(const RobotDescription& robot, cons
                    record(robot, symbols, options, [f](const auto& m, const auto& q_, const auto& qd_, const auto& qdd_) {
                      return as_vector(inverse_dynamics(f, m, q_, qd_, qdd_));
                    })});
-  // A batch twin only for the improved N-E, the fastest: batches of every formulation's tau add
-  // 37% to the compile time of an arm's code (the PUMA-600's: 24.3 s -> 33.2 s of CPU at -O3,
-  // Lagrange-Euler alone +5.5 s), which the test build, compiling every arm, cannot afford.
-  specs.back().batch = f == Formulation::improved_newton_euler;
+  // Every formulation's tau has its batch twin (issue #14): a user comparing the formulations
+  // compares them per state too. It costs compile time, most of it Lagrange-Euler's.
+  specs.back().batch = true;
   if (f == Formulation::lagrange_euler) {
     // The paper's section II-4 terms, by-products of Lagrange-Euler; the dynamics family
     // (record_extra) computes the same at Newton-Euler cost.

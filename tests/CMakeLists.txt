@@ -150,7 +150,11 @@ foreach(arm ${arms})
   set(flsc "")
   set(dp "")
   set(flp "")
+  set(db "")
+  set(flb "")
   foreach(f ${formulations})
+    string(APPEND db "${robot}_${f}_tau_batch, ")
+    string(APPEND flb "${robot}_${f}_tau_batch_f, ")
     string(APPEND d "${robot}_${f}_tau, ")
     string(APPEND fl "${robot}_${f}_tau_f, ")
     string(APPEND dsc "${robot}_${f}_tau_sc, ")
@@ -172,8 +176,9 @@ foreach(arm ${arms})
       "        ${robot}_inverse_dynamics_derivatives${t}, ${robot}_forward_dynamics_derivatives${t},\n"
       "        ${robot}_regressor${t}, ${robot}_base_regressor${t}, ${robot}_base_parameters${t},\n"
       "        ${robot}_parameters${t}, {${dp}}, ${robot}_forward_dynamics_p${t},\n"
-      "        ${robot}_improved_newton_euler_tau_batch${t}, ${robot}_forward_dynamics_batch${t},\n"
+      "        {${db}}, ${robot}_forward_dynamics_batch${t},\n"
       "        ${robot}_inverse_dynamics_derivatives_batch${t}}")
+    set(db "${flb}")
     set(d "${fl}")
     set(dsc "${flsc}")
     set(dp "${flp}")

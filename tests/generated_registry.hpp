@@ -46,7 +46,7 @@ template <class T> struct GeneratedFunctions {
   ParametersFunction<T> parameters;
   std::array<TauPFunction<T>, 5> tau_p;  // --parameters runtime; nullptr for Lagrange-Euler (not built)
   ForwardPFunction<T> forward_dynamics_p;
-  TauBatchFunction<T> improved_newton_euler_tau_batch;
+  std::array<TauBatchFunction<T>, 5> tau_batch;  // in the order of dyngen::kFormulations
   ForwardBatchFunction<T> forward_dynamics_batch;
   InverseDerivativesBatchFunction<T> inverse_dynamics_derivatives_batch;
 };

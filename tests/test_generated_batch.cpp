@@ -1,6 +1,6 @@
 // Issue #14, item 2: the _batch twins (generator/emit_batch.cpp) against the single-state
 // functions they are made from, for every arm of the registry (tests/CMakeLists.txt), double and
-// float: the improved N-E tau, the forward dynamics (and its status) and the inverse-dynamics
+// float: every formulation's tau, the forward dynamics (and its status) and the inverse-dynamics
 // derivatives. The batch runs the same statements on the same values, lane by lane, so its
 // results must be the single call's bit for bit: the generated code here is built with the
 // strict flags at the build type's -O level for baseline x86-64, with no FMA for the compiler to
@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "dyngen/formulations.hpp"
 #include "generated_registry.hpp"
 
 namespace {
@@ -75,16 +76,17 @@ template <class T> void check_arm(const GeneratedArm& arm, const GeneratedFuncti
     if (count > kNanState)
       for (std::size_t i = 0; i < un; ++i) q.data[kNanState * un + i] = static_cast<T>(NAN);
     std::vector<T> one(un * un * 2);
-    {
+    for (std::size_t f = 0; f < g.tau.size(); ++f) {
+      const std::string what(dyngen::name(dyngen::kFormulations[f]));
       Rows<T> out(count, n);
-      g.improved_newton_euler_tau_batch(count, q.data, qd.data, qdd.data, out.data);
+      g.tau_batch[f](count, q.data, qd.data, qdd.data, out.data);
       int bad = 0;
       for (std::size_t k = 0; k < count; ++k) {
-        g.tau[4](q.data + k * un, qd.data + k * un, qdd.data + k * un, one.data());  // dyngen::kFormulations' last
+        g.tau[f](q.data + k * un, qd.data + k * un, qdd.data + k * un, one.data());
         bad += mismatches(one.data(), out.data + k * un, un);
       }
-      EXPECT_EQ(bad, 0) << "improved N-E tau";
-      EXPECT_TRUE(out.tail_intact()) << "improved N-E tau wrote past its rows";
+      EXPECT_EQ(bad, 0) << what << " tau";
+      EXPECT_TRUE(out.tail_intact()) << what << " tau wrote past its rows";
     }
     {
       Rows<T> qdd_out(count, n);

@@ -50,6 +50,8 @@ void panda_mdh_lagrange_euler_tau(const double q[7], const double qd[7], const d
 void panda_mdh_lagrange_euler_tau_f(const float q[7], const float qd[7], const float qdd[7], float* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT;
 void panda_mdh_lagrange_euler_tau_sc(const double s[7], const double c[7], const double qd[7], const double qdd[7], double* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT;
 void panda_mdh_lagrange_euler_tau_sc_f(const float s[7], const float c[7], const float qd[7], const float qdd[7], float* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT;
+void panda_mdh_lagrange_euler_tau_batch(size_t count, const double* q, const double* qd, const double* qdd, double* DYNGEN_RESTRICT tau) DYNGEN_NOEXCEPT;
+void panda_mdh_lagrange_euler_tau_batch_f(size_t count, const float* q, const float* qd, const float* qdd, float* DYNGEN_RESTRICT tau) DYNGEN_NOEXCEPT;
 /* D(q), the inertia matrix of section II-4, row-major */
 void panda_mdh_lagrange_euler_inertia_matrix(const double q[7], double* DYNGEN_RESTRICT D /* [49] */) DYNGEN_NOEXCEPT;
 void panda_mdh_lagrange_euler_inertia_matrix_f(const float q[7], float* DYNGEN_RESTRICT D /* [49] */) DYNGEN_NOEXCEPT;
@@ -67,16 +69,22 @@ void panda_mdh_recursive_lagrange_tau(const double q[7], const double qd[7], con
 void panda_mdh_recursive_lagrange_tau_f(const float q[7], const float qd[7], const float qdd[7], float* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT;
 void panda_mdh_recursive_lagrange_tau_sc(const double s[7], const double c[7], const double qd[7], const double qdd[7], double* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT;
 void panda_mdh_recursive_lagrange_tau_sc_f(const float s[7], const float c[7], const float qd[7], const float qdd[7], float* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT;
+void panda_mdh_recursive_lagrange_tau_batch(size_t count, const double* q, const double* qd, const double* qdd, double* DYNGEN_RESTRICT tau) DYNGEN_NOEXCEPT;
+void panda_mdh_recursive_lagrange_tau_batch_f(size_t count, const float* q, const float* qd, const float* qdd, float* DYNGEN_RESTRICT tau) DYNGEN_NOEXCEPT;
 /* tau = inverse dynamics by recursive_lagrange_3x3 (friction and rotor inertia included) */
 void panda_mdh_recursive_lagrange_3x3_tau(const double q[7], const double qd[7], const double qdd[7], double* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT;
 void panda_mdh_recursive_lagrange_3x3_tau_f(const float q[7], const float qd[7], const float qdd[7], float* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT;
 void panda_mdh_recursive_lagrange_3x3_tau_sc(const double s[7], const double c[7], const double qd[7], const double qdd[7], double* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT;
 void panda_mdh_recursive_lagrange_3x3_tau_sc_f(const float s[7], const float c[7], const float qd[7], const float qdd[7], float* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT;
+void panda_mdh_recursive_lagrange_3x3_tau_batch(size_t count, const double* q, const double* qd, const double* qdd, double* DYNGEN_RESTRICT tau) DYNGEN_NOEXCEPT;
+void panda_mdh_recursive_lagrange_3x3_tau_batch_f(size_t count, const float* q, const float* qd, const float* qdd, float* DYNGEN_RESTRICT tau) DYNGEN_NOEXCEPT;
 /* tau = inverse dynamics by newton_euler (friction and rotor inertia included) */
 void panda_mdh_newton_euler_tau(const double q[7], const double qd[7], const double qdd[7], double* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT;
 void panda_mdh_newton_euler_tau_f(const float q[7], const float qd[7], const float qdd[7], float* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT;
 void panda_mdh_newton_euler_tau_sc(const double s[7], const double c[7], const double qd[7], const double qdd[7], double* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT;
 void panda_mdh_newton_euler_tau_sc_f(const float s[7], const float c[7], const float qd[7], const float qdd[7], float* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT;
+void panda_mdh_newton_euler_tau_batch(size_t count, const double* q, const double* qd, const double* qdd, double* DYNGEN_RESTRICT tau) DYNGEN_NOEXCEPT;
+void panda_mdh_newton_euler_tau_batch_f(size_t count, const float* q, const float* qd, const float* qdd, float* DYNGEN_RESTRICT tau) DYNGEN_NOEXCEPT;
 /* tau = inverse dynamics by improved_newton_euler (friction and rotor inertia included) */
 void panda_mdh_improved_newton_euler_tau(const double q[7], const double qd[7], const double qdd[7], double* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT;
 void panda_mdh_improved_newton_euler_tau_f(const float q[7], const float qd[7], const float qdd[7], float* DYNGEN_RESTRICT tau /* [7] */) DYNGEN_NOEXCEPT;

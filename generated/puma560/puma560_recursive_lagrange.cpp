@@ -1074,4 +1074,523 @@ extern "C" void puma560_recursive_lagrange_tau_sc_f(const float s[6], const floa
   tau[5] = 0.19406451f * qdd[5] + 0.21582325f * qd[5] + fc6 - 2e-05f * (t134 * t143 + t135 * t144 + t136 * t145 - t137 * t140 - t138 * t141 - t139 * t142);
 }
 
+// count states, rows one after the other: puma560_recursive_lagrange_tau for state k at x + k * size
+// ops: per state those of puma560_recursive_lagrange_tau
+extern "C" void puma560_recursive_lagrange_tau_batch(size_t count, const double* q, const double* qd, const double* qdd, double* DYNGEN_RESTRICT tau) DYNGEN_NOEXCEPT {
+  const size_t W = 8;
+  for (size_t b = 0; b < count; b += W) {
+    const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
+    double in_q[6][8];
+    double in_qd[6][8];
+    double in_qdd[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const size_t k = b + (l < m ? l : m - 1);
+      for (size_t i = 0; i < 6; ++i) in_q[i][l] = q[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qd[i][l] = qd[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qdd[i][l] = qdd[k * 6 + i];
+    }
+    double trig_q[48], trig_s[48], trig_c[48];
+    for (size_t l = 0; l < W; ++l) {
+      trig_q[0 + l] = in_q[0][l];
+      trig_q[8 + l] = in_q[1][l];
+      trig_q[16 + l] = in_q[2][l];
+      trig_q[24 + l] = in_q[3][l];
+      trig_q[32 + l] = in_q[4][l];
+      trig_q[40 + l] = in_q[5][l];
+    }
+    dyngen_sincos(trig_q, trig_s, trig_c);
+    double out_tau[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const double q[6] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l]};
+      const double qd[6] = {in_qd[0][l], in_qd[1][l], in_qd[2][l], in_qd[3][l], in_qd[4][l], in_qd[5][l]};
+      const double qdd[6] = {in_qdd[0][l], in_qdd[1][l], in_qdd[2][l], in_qdd[3][l], in_qdd[4][l], in_qdd[5][l]};
+      const double s1 = trig_s[0 + l];
+      const double c1 = trig_c[0 + l];
+      const double s2 = trig_s[8 + l];
+      const double c2 = trig_c[8 + l];
+      const double s3 = trig_s[16 + l];
+      const double c3 = trig_c[16 + l];
+      const double s4 = trig_s[24 + l];
+      const double c4 = trig_c[24 + l];
+      const double s5 = trig_s[32 + l];
+      const double c5 = trig_c[32 + l];
+      const double s6 = trig_s[40 + l];
+      const double c6 = trig_c[40 + l];
+      double tau[6];
+      (void)q;
+      (void)qd;
+      (void)qdd;
+      const double fc1 = qd[0] > 0.0 ? 24.7313845 : (qd[0] < 0.0 ? (-27.2358285) : 0.0);
+      const double fc2 = qd[1] > 0.0 ? 13.58469 : (qd[1] < 0.0 ? (-7.654865) : 0.0);
+      const double fc3 = qd[2] > 0.0 ? 7.0892316 : (qd[2] < 0.0 ? (-5.6391615) : 0.0);
+      const double fc4 = qd[3] > 0.0 ? 0.85160768 : (qd[3] < 0.0 ? (-1.28501516) : 0.0);
+      const double fc5 = qd[4] > 0.0 ? 0.66600698 : (qd[4] < 0.0 ? (-1.0428835) : 0.0);
+      const double fc6 = qd[5] > 0.0 ? 0.30367656 : (qd[5] < 0.0 ? (-0.805203) : 0.0);
+      // ---- angle sums of parallel axes 2 and 3 ----
+      const double t1 = qdd[1] * s2;
+      const double t2 = qd[1] * s2;
+      const double t3 = qd[1] * t2;
+      const double t4 = c2 * qdd[1];
+      const double t5 = c2 * qd[1];
+      const double t6 = qd[1] * t5;
+      const double t7 = c1 * qdd[1];
+      const double t8 = qdd[1] * s1;
+      const double t9 = s2 * s3;
+      const double t10 = c2 * c3;
+      const double t11 = c1 * qd[1];
+      const double t12 = qd[1] * t11;
+      const double t13 = qd[1] * s1;
+      const double t14 = qd[1] * t13;
+      const double t15 = c3 * s2;
+      const double t16 = c2 * s3;
+      const double t17 = qd[0] * s1;
+      const double t18 = s4 * t17;
+      const double t19 = c4 * t17;
+      const double t20 = qd[1] * t17;
+      const double t21 = c1 * qd[0];
+      const double t22 = s4 * t21;
+      const double t23 = c4 * t21;
+      const double t24 = qd[1] * t21;
+      const double s23 = c2 * s3 + c3 * s2;
+      const double t25 = s23 * s4;
+      const double t26 = qdd[3] * s23;
+      const double t27 = s23 * s5;
+      const double t28 = qdd[2] * s23;
+      const double t29 = c5 * s23;
+      const double t30 = qd[3] * s23;
+      const double t31 = qd[3] * t30;
+      const double t32 = qd[2] * s23;
+      const double t33 = qd[2] * t32;
+      const double c23 = c2 * c3 - s2 * s3;
+      // ---- link 1, base to tip, W, W-dot, W-ddot (III-1) ----
+      const double t34 = c23 * s1;
+      const double t35 = c1 * c23;
+      const double t36 = c23 * qdd[2];
+      const double t37 = c23 * qd[2];
+      const double t38 = qd[2] * t37;
+      const double t39 = -(qd[0] * t21 + qdd[0] * s1);
+      const double t40 = c1 * qdd[0] - qd[0] * t17;
+      // ---- link 2, base to tip, W, W-dot, W-ddot (III-1) ----
+      const double t41 = -(c2 * t17 + s2 * t11);
+      const double t42 = c3 * t41;
+      const double t43 = s3 * t41;
+      const double t44 = c2 * t21 - s2 * t13;
+      const double t45 = c3 * t44;
+      const double t46 = s3 * t44;
+      const double t47 = s2 * t17 - c2 * t11;
+      const double t48 = s3 * t47;
+      const double t49 = c3 * t47;
+      const double t50 = -(c2 * t13 + s2 * t21);
+      const double t51 = s3 * t50;
+      const double t52 = c3 * t50;
+      const double t53 = (2.0 * t20 - t7) * s2 - (t12 - t39) * c2;
+      const double t54 = c3 * t53;
+      const double t55 = -((2.0 * t24 + t8) * s2 + (t14 - t40) * c2);
+      const double t56 = c3 * t55;
+      const double t57 = t4 - t3;
+      const double t58 = c3 * t57;
+      const double t59 = (2.0 * t20 - t7) * c2 + (t12 - t39) * s2;
+      const double t60 = s3 * t59;
+      const double t61 = (t14 - t40) * s2 - (2.0 * t24 + t8) * c2;
+      const double t62 = s3 * t61;
+      const double t63 = -(t1 + t6);
+      const double t64 = s3 * t63;
+      const double t65 = 0.8636 * s2 * t20 - 0.4318 * ((t1 + t6) * c1 - c2 * t39);
+      const double t66 = -(0.4318 * (t14 - t40) * c2 + 0.8636 * (0.5 * t8 + t24) * s2);
+      const double t67 = -(0.4318 * (t3 - t4));
+      // ---- link 3, base to tip, W, W-dot, W-ddot (III-1) ----
+      const double t68 = -0.0203 * (t15 + t16) * c1;
+      const double t69 = -0.0203 * (t15 + t16) * s1;
+      const double t70 = t42 + t48 - c1 * t32;
+      const double t71 = s4 * t70;
+      const double t72 = c4 * t70;
+      const double t73 = t45 + t51 - s1 * t32;
+      const double t74 = s4 * t73;
+      const double t75 = c4 * t73;
+      const double t76 = (qd[1] + qd[2]) * c23;
+      const double t77 = qd[3] * t76;
+      const double t78 = t49 - c1 * t37 - t43;
+      const double t79 = s5 * t78;
+      const double t80 = t52 - s1 * t37 - t46;
+      const double t81 = s5 * t80;
+      const double t82 = -(qd[1] + qd[2]) * s23;
+      const double t83 = s5 * t82;
+      const double t84 = t54 + t60 - (t28 + t38) * c1 - 2.0 * (t43 - t49) * qd[2];
+      const double t85 = t56 + t62 - (t28 + t38) * s1 - 2.0 * (t46 - t52) * qd[2];
+      const double t86 = t36 + t58 + t64 - (2.0 * (t15 + t16) * qd[1] + t32) * qd[2];
+      const double t87 = (t33 - t36) * c1 + c3 * t59 - 2.0 * (t42 + t48) * qd[2] - s3 * t53;
+      const double t88 = (t33 - t36) * s1 + c3 * t61 - 2.0 * (t45 + t51) * qd[2] - s3 * t55;
+      const double t89 = c3 * t63 - (2.0 * (t10 - t9) * qd[1] + t37) * qd[2] - s3 * t57 - t28;
+      const double t90 = 0.15005 * t40 + qdd[2] * t68 + t65 - 0.0203 * ((t10 - t9) * c1 * qd[2] * qd[2] - t54 - t60) - 0.0406 * (t43 - t49) * qd[2];
+      const double t91 = qdd[2] * t69 + t66 - 0.0203 * ((t10 - t9) * qd[2] * qd[2] * s1 - t56 - t62) - 0.0406 * (t46 - t52) * qd[2] - 0.15005 * t39;
+      const double t92 = t67 - 0.0203 * (t33 - t36 - t58 - t64) - 0.0406 * (t15 + t16) * qd[1] * qd[2];
+      // ---- link 4, base to tip, W, W-dot, W-ddot (III-1) ----
+      const double t93 = c4 * t35 - s1 * s4;
+      const double t94 = qd[3] * t93;
+      const double t95 = c1 * s4 + c4 * t34;
+      const double t96 = qd[3] * t95;
+      const double t97 = c4 * s1 + s4 * t35;
+      const double t98 = qd[3] * t97;
+      const double t99 = s4 * t34 - c1 * c4;
+      const double t100 = qd[3] * t99;
+      const double t101 = t72 - t22 - t98;
+      const double t102 = c5 * t101;
+      const double t103 = t75 - t100 - t18;
+      const double t104 = c5 * t103;
+      const double t105 = c4 * t76 - s4 * t30;
+      const double t106 = c5 * t105;
+      const double t107 = t23 + t71 + t94;
+      const double t108 = t19 + t74 + t96;
+      const double t109 = c4 * t30 + s4 * t76;
+      const double t110 = c4 * t84 - 2.0 * (t23 + t71) * qd[3] - qd[3] * t94 - qdd[3] * t97 - s4 * t40;
+      const double t111 = c4 * t85 + s4 * t39 - 2.0 * (t19 + t74) * qd[3] - qd[3] * t96 - qdd[3] * t99;
+      const double t112 = -((2.0 * t77 + t26) * s4 + (t31 - t86) * c4);
+      const double t113 = c4 * t40 + qdd[3] * t93 + s4 * t84 - 2.0 * (t22 - t72) * qd[3] - qd[3] * t98;
+      const double t114 = qdd[3] * t95 + s4 * t85 - 2.0 * (t18 - t75) * qd[3] - c4 * t39 - qd[3] * t100;
+      const double t115 = (2.0 * t77 + t26) * c4 - (t31 - t86) * s4;
+      // ---- link 5, base to tip, W, W-dot, W-ddot (III-1) ----
+      const double t116 = c5 * t93 - c1 * t27;
+      const double t117 = c5 * t95 - s1 * t27;
+      const double t118 = c23 * s5 + c4 * t29;
+      const double t119 = -(c1 * t29 + s5 * t93);
+      const double t120 = qd[4] * t119;
+      const double t121 = -(s1 * t29 + s5 * t95);
+      const double t122 = qd[4] * t121;
+      const double t123 = c23 * c5 - c4 * t27;
+      const double t124 = qd[4] * t123;
+      const double t125 = t102 + t120 + t79;
+      const double t126 = t104 + t122 + t81;
+      const double t127 = t106 + t124 + t83;
+      const double t128 = 2.0 * (c5 * t78 - s5 * t101) * qd[4] + c5 * t110 + qdd[4] * t119 + s5 * t87 - qd[4] * qd[4] * t116;
+      const double t129 = 2.0 * (c5 * t80 - s5 * t103) * qd[4] + c5 * t111 + qdd[4] * t121 + s5 * t88 - qd[4] * qd[4] * t117;
+      const double t130 = 2.0 * (c5 * t82 - s5 * t105) * qd[4] + c5 * t112 + qdd[4] * t123 + s5 * t89 - qd[4] * qd[4] * t118;
+      const double t131 = c5 * t87 - 2.0 * (t102 + t79) * qd[4] - qd[4] * t120 - qdd[4] * t116 - s5 * t110;
+      const double t132 = c5 * t88 - 2.0 * (t104 + t81) * qd[4] - qd[4] * t122 - qdd[4] * t117 - s5 * t111;
+      const double t133 = c5 * t89 - 2.0 * (t106 + t83) * qd[4] - qd[4] * t124 - qdd[4] * t118 - s5 * t112;
+      // ---- link 6, base to tip, W, W-dot, W-ddot (III-1) ----
+      const double t134 = c6 * t116 - s6 * t97;
+      const double t135 = c6 * t117 - s6 * t99;
+      const double t136 = c6 * t118 - s6 * t25;
+      const double t137 = -(c6 * t97 + s6 * t116);
+      const double t138 = -(c6 * t99 + s6 * t117);
+      const double t139 = -(c6 * t25 + s6 * t118);
+      const double t140 = c6 * t128 + qdd[5] * t137 - 2.0 * (c6 * t107 + s6 * t125) * qd[5] - qd[5] * qd[5] * t134 - s6 * t113;
+      const double t141 = c6 * t129 + qdd[5] * t138 - 2.0 * (c6 * t108 + s6 * t126) * qd[5] - qd[5] * qd[5] * t135 - s6 * t114;
+      const double t142 = c6 * t130 + qdd[5] * t139 - 2.0 * (c6 * t109 + s6 * t127) * qd[5] - qd[5] * qd[5] * t136 - s6 * t115;
+      const double t143 = -(2.0 * (c6 * t125 - s6 * t107) * qd[5] + c6 * t113 + qd[5] * qd[5] * t137 + qdd[5] * t134 + s6 * t128);
+      const double t144 = -(2.0 * (c6 * t126 - s6 * t108) * qd[5] + c6 * t114 + qd[5] * qd[5] * t138 + qdd[5] * t135 + s6 * t129);
+      const double t145 = -(2.0 * (c6 * t127 - s6 * t109) * qd[5] + c6 * t115 + qd[5] * qd[5] * t139 + qdd[5] * t136 + s6 * t130);
+      // ---- link 5, tip to base, D_i, c_i, F_i (III-2) ----
+      const double t146 = 2e-04 * t128 + 2e-05 * (c6 * t140 - s6 * t143);
+      const double t147 = 0.00042216 * t131 + 0.001243584 * t87 + 0.00288 * t90;
+      const double t148 = 2e-04 * t129 + 2e-05 * (c6 * t141 - s6 * t144);
+      const double t149 = 0.00042216 * t132 + 0.001243584 * t88 + 0.00288 * t91;
+      const double t150 = 2e-04 * t130 + 2e-05 * (c6 * t142 - s6 * t145);
+      const double t151 = 0.00042216 * t133 + 0.001243584 * t89 + 0.00288 * t92;
+      // ---- link 4, tip to base, D_i, c_i, F_i (III-2) ----
+      const double t152 = 0.00065 * t110 + c5 * t146 - s5 * t147;
+      const double t153 = 0.00075 * t113 - 2e-05 * (c6 * t143 + s6 * t140);
+      const double t154 = 0.00065 * t111 + c5 * t148 - s5 * t149;
+      const double t155 = 0.00075 * t114 - 2e-05 * (c6 * t144 + s6 * t141);
+      const double t156 = 0.00065 * t112 + c5 * t150 - s5 * t151;
+      const double t157 = 0.00075 * t115 - 2e-05 * (c6 * t145 + s6 * t142);
+      // ---- link 3, tip to base, D_i, c_i, F_i (III-2) ----
+      const double t158 = 0.0157348875 * t84 + 0.025375 * t90 + c4 * t152 + s4 * t153 - 0.0068208 * t87;
+      const double t159 = 0.001243584 * t131 + 0.0047376 * t40 + 0.341234958 * t87 + 0.89133 * t90 + c5 * t147 + s5 * t146 - 0.0068208 * t84;
+      const double t160 = 0.00288 * t131 + 0.025375 * t84 + 0.89133 * t87;
+      const double t161 = 0.0157348875 * t85 + 0.025375 * t91 + c4 * t154 + s4 * t155 - 0.0068208 * t88;
+      const double t162 = 0.001243584 * t132 + 0.341234958 * t88 + 0.89133 * t91 + c5 * t149 + s5 * t148 - 0.0047376 * t39 - 0.0068208 * t85;
+      const double t163 = 0.00288 * t132 + 0.025375 * t85 + 0.89133 * t88;
+      const double t164 = 0.0157348875 * t86 + 0.025375 * t92 + c4 * t156 + s4 * t157 - 0.0068208 * t89;
+      const double t165 = 0.001243584 * t133 + 0.341234958 * t89 + 0.89133 * t92 + c5 * t151 + s5 * t150 - 0.0068208 * t86;
+      const double t166 = 0.00288 * t133 + 0.025375 * t86 + 0.89133 * t89;
+      const double t167 = 0.025375 - 0.00288 * c4 * s5;
+      const double t168 = 0.00288 * c5 + 0.89133;
+      // ---- link 2, tip to base, D_i, c_i, F_i (III-2) ----
+      const double t169 = (0.0203 * t160 + t158) * c3 + 0.6903913435 * t40 + 3.79559 * t65 - 0.03798072 * t59 - 1.602883922 * t53 - s3 * t159;
+      const double t170 = (0.0203 * t160 + t158) * s3 + 0.023751 * t40 + 0.0731264 * t59 + 0.1044 * t65 + c3 * t159 - 0.03798072 * t53;
+      const double t171 = 0.1044 * t59 + 3.79559 * t53 + t160;
+      const double t172 = (0.0203 * t163 + t161) * c3 + 3.79559 * t66 - 0.03798072 * t61 - 0.6903913435 * t39 - 1.602883922 * t55 - s3 * t162;
+      const double t173 = (0.0203 * t163 + t161) * s3 + 0.0731264 * t61 + 0.1044 * t66 + c3 * t162 - 0.023751 * t39 - 0.03798072 * t55;
+      const double t174 = 0.1044 * t61 + 3.79559 * t55 + t163;
+      tau[0] = ((0.4318 * t174 + t172) * c2 + 0.0047376 * t87 + 0.023751 * t59 + 0.15005 * t160 + 0.6903913435 * t53 + 1.461789571125 * t40 + c4 * t153 - s2 * t173 - s4 * t152) * c1 + 0.784029968642 * qdd[0] + 5.8018217679508 * qd[0] + fc1 - ((0.4318 * t171 + t169) * c2 + 1.461789571125 * t39 + s4 * t154 - 0.0047376 * t88 - 0.023751 * t61 - 0.15005 * t163 - 0.6903913435 * t55 - c4 * t155 - s2 * t170) * s1;
+      tau[1] = (0.0070992 * t63 + 0.03605184 * t57 + 0.4318 * t166 + 3.79559 * t67 + 37.2347379 + 9.81 * ((0.0020693170234454637 * t166 + 0.1019367991845056 * t164 + t167) * c3 - (0.1019367991845056 * t165 + t168) * s3) - c1 * t170 - s1 * t173) * c2 + 2.324814845 * qdd[1] + 9.496868641825 * qd[1] + fc2 - ((0.4318 * t171 + t169) * c1 + (0.4318 * t174 + t172) * s1 + 0.0731264 * t63 + 0.1044 * t67 + 1.024164 + 9.81 * ((0.0020693170234454637 * t166 + 0.1019367991845056 * t164 + t167) * s3 + (0.1019367991845056 * t165 + t168) * c3) - 0.03798072 * t57) * s2;
+      tau[2] = (0.0203 * t166 + 9.81 * t167 + t164 - c1 * t159 - s1 * t162) * c23 + 0.576873331938 * qdd[2] + 3.9804259903722 * qd[2] + fc3 + t160 * t68 + t163 * t69 - (9.81 * t168 + c1 * t158 + s1 * t161 + t165) * s23;
+      tau[3] = ((0.0282528 * s5 - t156) * s4 + c4 * t157) * s23 + 0.19079062612368 * qdd[3] + 0.411645229697152 * qd[3] + fc4 + t153 * t93 + t155 * t95 - t152 * t97 - t154 * t99;
+      tau[4] = 0.170706291657 * qdd[4] + 0.4272830209354 * qd[4] + fc5 + t119 * t146 + t121 * t148 + t123 * t150 - (0.0282528 + t151) * t118 - t116 * t147 - t117 * t149;
+      tau[5] = 0.194064505668 * qdd[5] + 0.2158232532732 * qd[5] + fc6 - 2e-05 * (t134 * t143 + t135 * t144 + t136 * t145 - t137 * t140 - t138 * t141 - t139 * t142);
+      out_tau[0][l] = tau[0];
+      out_tau[1][l] = tau[1];
+      out_tau[2][l] = tau[2];
+      out_tau[3][l] = tau[3];
+      out_tau[4][l] = tau[4];
+      out_tau[5][l] = tau[5];
+    }
+    for (size_t l = 0; l < m; ++l) {
+      for (size_t i = 0; i < 6; ++i) tau[(b + l) * 6 + i] = out_tau[i][l];
+    }
+  }
+}
+
+// count states, rows one after the other: puma560_recursive_lagrange_tau for state k at x + k * size
+// ops: per state those of puma560_recursive_lagrange_tau
+extern "C" void puma560_recursive_lagrange_tau_batch_f(size_t count, const float* q, const float* qd, const float* qdd, float* DYNGEN_RESTRICT tau) DYNGEN_NOEXCEPT {
+  const size_t W = 8;
+  for (size_t b = 0; b < count; b += W) {
+    const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
+    float in_q[6][8];
+    float in_qd[6][8];
+    float in_qdd[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const size_t k = b + (l < m ? l : m - 1);
+      for (size_t i = 0; i < 6; ++i) in_q[i][l] = q[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qd[i][l] = qd[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qdd[i][l] = qdd[k * 6 + i];
+    }
+    float trig_q[48], trig_s[48], trig_c[48];
+    for (size_t l = 0; l < W; ++l) {
+      trig_q[0 + l] = in_q[0][l];
+      trig_q[8 + l] = in_q[1][l];
+      trig_q[16 + l] = in_q[2][l];
+      trig_q[24 + l] = in_q[3][l];
+      trig_q[32 + l] = in_q[4][l];
+      trig_q[40 + l] = in_q[5][l];
+    }
+    for (size_t i = 0; i < 48; ++i) {
+      trig_s[i] = std::sin(trig_q[i]);
+      trig_c[i] = std::cos(trig_q[i]);
+    }
+    float out_tau[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const float q[6] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l]};
+      const float qd[6] = {in_qd[0][l], in_qd[1][l], in_qd[2][l], in_qd[3][l], in_qd[4][l], in_qd[5][l]};
+      const float qdd[6] = {in_qdd[0][l], in_qdd[1][l], in_qdd[2][l], in_qdd[3][l], in_qdd[4][l], in_qdd[5][l]};
+      const float s1 = trig_s[0 + l];
+      const float c1 = trig_c[0 + l];
+      const float s2 = trig_s[8 + l];
+      const float c2 = trig_c[8 + l];
+      const float s3 = trig_s[16 + l];
+      const float c3 = trig_c[16 + l];
+      const float s4 = trig_s[24 + l];
+      const float c4 = trig_c[24 + l];
+      const float s5 = trig_s[32 + l];
+      const float c5 = trig_c[32 + l];
+      const float s6 = trig_s[40 + l];
+      const float c6 = trig_c[40 + l];
+      float tau[6];
+      (void)q;
+      (void)qd;
+      (void)qdd;
+      const float fc1 = qd[0] > 0.0f ? 24.731384f : (qd[0] < 0.0f ? (-27.235828f) : 0.0f);
+      const float fc2 = qd[1] > 0.0f ? 13.58469f : (qd[1] < 0.0f ? (-7.654865f) : 0.0f);
+      const float fc3 = qd[2] > 0.0f ? 7.0892315f : (qd[2] < 0.0f ? (-5.6391616f) : 0.0f);
+      const float fc4 = qd[3] > 0.0f ? 0.8516077f : (qd[3] < 0.0f ? (-1.2850151f) : 0.0f);
+      const float fc5 = qd[4] > 0.0f ? 0.666007f : (qd[4] < 0.0f ? (-1.0428835f) : 0.0f);
+      const float fc6 = qd[5] > 0.0f ? 0.30367655f : (qd[5] < 0.0f ? (-0.805203f) : 0.0f);
+      // ---- angle sums of parallel axes 2 and 3 ----
+      const float t1 = qdd[1] * s2;
+      const float t2 = qd[1] * s2;
+      const float t3 = qd[1] * t2;
+      const float t4 = c2 * qdd[1];
+      const float t5 = c2 * qd[1];
+      const float t6 = qd[1] * t5;
+      const float t7 = c1 * qdd[1];
+      const float t8 = qdd[1] * s1;
+      const float t9 = s2 * s3;
+      const float t10 = c2 * c3;
+      const float t11 = c1 * qd[1];
+      const float t12 = qd[1] * t11;
+      const float t13 = qd[1] * s1;
+      const float t14 = qd[1] * t13;
+      const float t15 = c3 * s2;
+      const float t16 = c2 * s3;
+      const float t17 = qd[0] * s1;
+      const float t18 = s4 * t17;
+      const float t19 = c4 * t17;
+      const float t20 = qd[1] * t17;
+      const float t21 = c1 * qd[0];
+      const float t22 = s4 * t21;
+      const float t23 = c4 * t21;
+      const float t24 = qd[1] * t21;
+      const float s23 = c2 * s3 + c3 * s2;
+      const float t25 = s23 * s4;
+      const float t26 = qdd[3] * s23;
+      const float t27 = s23 * s5;
+      const float t28 = qdd[2] * s23;
+      const float t29 = c5 * s23;
+      const float t30 = qd[3] * s23;
+      const float t31 = qd[3] * t30;
+      const float t32 = qd[2] * s23;
+      const float t33 = qd[2] * t32;
+      const float c23 = c2 * c3 - s2 * s3;
+      // ---- link 1, base to tip, W, W-dot, W-ddot (III-1) ----
+      const float t34 = c23 * s1;
+      const float t35 = c1 * c23;
+      const float t36 = c23 * qdd[2];
+      const float t37 = c23 * qd[2];
+      const float t38 = qd[2] * t37;
+      const float t39 = -(qd[0] * t21 + qdd[0] * s1);
+      const float t40 = c1 * qdd[0] - qd[0] * t17;
+      // ---- link 2, base to tip, W, W-dot, W-ddot (III-1) ----
+      const float t41 = -(c2 * t17 + s2 * t11);
+      const float t42 = c3 * t41;
+      const float t43 = s3 * t41;
+      const float t44 = c2 * t21 - s2 * t13;
+      const float t45 = c3 * t44;
+      const float t46 = s3 * t44;
+      const float t47 = s2 * t17 - c2 * t11;
+      const float t48 = s3 * t47;
+      const float t49 = c3 * t47;
+      const float t50 = -(c2 * t13 + s2 * t21);
+      const float t51 = s3 * t50;
+      const float t52 = c3 * t50;
+      const float t53 = (2.0f * t20 - t7) * s2 - (t12 - t39) * c2;
+      const float t54 = c3 * t53;
+      const float t55 = -((2.0f * t24 + t8) * s2 + (t14 - t40) * c2);
+      const float t56 = c3 * t55;
+      const float t57 = t4 - t3;
+      const float t58 = c3 * t57;
+      const float t59 = (2.0f * t20 - t7) * c2 + (t12 - t39) * s2;
+      const float t60 = s3 * t59;
+      const float t61 = (t14 - t40) * s2 - (2.0f * t24 + t8) * c2;
+      const float t62 = s3 * t61;
+      const float t63 = -(t1 + t6);
+      const float t64 = s3 * t63;
+      const float t65 = 0.8636f * s2 * t20 - 0.4318f * ((t1 + t6) * c1 - c2 * t39);
+      const float t66 = -(0.4318f * (t14 - t40) * c2 + 0.8636f * (0.5f * t8 + t24) * s2);
+      const float t67 = -(0.4318f * (t3 - t4));
+      // ---- link 3, base to tip, W, W-dot, W-ddot (III-1) ----
+      const float t68 = -0.0203f * (t15 + t16) * c1;
+      const float t69 = -0.0203f * (t15 + t16) * s1;
+      const float t70 = t42 + t48 - c1 * t32;
+      const float t71 = s4 * t70;
+      const float t72 = c4 * t70;
+      const float t73 = t45 + t51 - s1 * t32;
+      const float t74 = s4 * t73;
+      const float t75 = c4 * t73;
+      const float t76 = (qd[1] + qd[2]) * c23;
+      const float t77 = qd[3] * t76;
+      const float t78 = t49 - c1 * t37 - t43;
+      const float t79 = s5 * t78;
+      const float t80 = t52 - s1 * t37 - t46;
+      const float t81 = s5 * t80;
+      const float t82 = -(qd[1] + qd[2]) * s23;
+      const float t83 = s5 * t82;
+      const float t84 = t54 + t60 - (t28 + t38) * c1 - 2.0f * (t43 - t49) * qd[2];
+      const float t85 = t56 + t62 - (t28 + t38) * s1 - 2.0f * (t46 - t52) * qd[2];
+      const float t86 = t36 + t58 + t64 - (2.0f * (t15 + t16) * qd[1] + t32) * qd[2];
+      const float t87 = (t33 - t36) * c1 + c3 * t59 - 2.0f * (t42 + t48) * qd[2] - s3 * t53;
+      const float t88 = (t33 - t36) * s1 + c3 * t61 - 2.0f * (t45 + t51) * qd[2] - s3 * t55;
+      const float t89 = c3 * t63 - (2.0f * (t10 - t9) * qd[1] + t37) * qd[2] - s3 * t57 - t28;
+      const float t90 = 0.15005f * t40 + qdd[2] * t68 + t65 - 0.0203f * ((t10 - t9) * c1 * qd[2] * qd[2] - t54 - t60) - 0.0406f * (t43 - t49) * qd[2];
+      const float t91 = qdd[2] * t69 + t66 - 0.0203f * ((t10 - t9) * qd[2] * qd[2] * s1 - t56 - t62) - 0.0406f * (t46 - t52) * qd[2] - 0.15005f * t39;
+      const float t92 = t67 - 0.0203f * (t33 - t36 - t58 - t64) - 0.0406f * (t15 + t16) * qd[1] * qd[2];
+      // ---- link 4, base to tip, W, W-dot, W-ddot (III-1) ----
+      const float t93 = c4 * t35 - s1 * s4;
+      const float t94 = qd[3] * t93;
+      const float t95 = c1 * s4 + c4 * t34;
+      const float t96 = qd[3] * t95;
+      const float t97 = c4 * s1 + s4 * t35;
+      const float t98 = qd[3] * t97;
+      const float t99 = s4 * t34 - c1 * c4;
+      const float t100 = qd[3] * t99;
+      const float t101 = t72 - t22 - t98;
+      const float t102 = c5 * t101;
+      const float t103 = t75 - t100 - t18;
+      const float t104 = c5 * t103;
+      const float t105 = c4 * t76 - s4 * t30;
+      const float t106 = c5 * t105;
+      const float t107 = t23 + t71 + t94;
+      const float t108 = t19 + t74 + t96;
+      const float t109 = c4 * t30 + s4 * t76;
+      const float t110 = c4 * t84 - 2.0f * (t23 + t71) * qd[3] - qd[3] * t94 - qdd[3] * t97 - s4 * t40;
+      const float t111 = c4 * t85 + s4 * t39 - 2.0f * (t19 + t74) * qd[3] - qd[3] * t96 - qdd[3] * t99;
+      const float t112 = -((2.0f * t77 + t26) * s4 + (t31 - t86) * c4);
+      const float t113 = c4 * t40 + qdd[3] * t93 + s4 * t84 - 2.0f * (t22 - t72) * qd[3] - qd[3] * t98;
+      const float t114 = qdd[3] * t95 + s4 * t85 - 2.0f * (t18 - t75) * qd[3] - c4 * t39 - qd[3] * t100;
+      const float t115 = (2.0f * t77 + t26) * c4 - (t31 - t86) * s4;
+      // ---- link 5, base to tip, W, W-dot, W-ddot (III-1) ----
+      const float t116 = c5 * t93 - c1 * t27;
+      const float t117 = c5 * t95 - s1 * t27;
+      const float t118 = c23 * s5 + c4 * t29;
+      const float t119 = -(c1 * t29 + s5 * t93);
+      const float t120 = qd[4] * t119;
+      const float t121 = -(s1 * t29 + s5 * t95);
+      const float t122 = qd[4] * t121;
+      const float t123 = c23 * c5 - c4 * t27;
+      const float t124 = qd[4] * t123;
+      const float t125 = t102 + t120 + t79;
+      const float t126 = t104 + t122 + t81;
+      const float t127 = t106 + t124 + t83;
+      const float t128 = 2.0f * (c5 * t78 - s5 * t101) * qd[4] + c5 * t110 + qdd[4] * t119 + s5 * t87 - qd[4] * qd[4] * t116;
+      const float t129 = 2.0f * (c5 * t80 - s5 * t103) * qd[4] + c5 * t111 + qdd[4] * t121 + s5 * t88 - qd[4] * qd[4] * t117;
+      const float t130 = 2.0f * (c5 * t82 - s5 * t105) * qd[4] + c5 * t112 + qdd[4] * t123 + s5 * t89 - qd[4] * qd[4] * t118;
+      const float t131 = c5 * t87 - 2.0f * (t102 + t79) * qd[4] - qd[4] * t120 - qdd[4] * t116 - s5 * t110;
+      const float t132 = c5 * t88 - 2.0f * (t104 + t81) * qd[4] - qd[4] * t122 - qdd[4] * t117 - s5 * t111;
+      const float t133 = c5 * t89 - 2.0f * (t106 + t83) * qd[4] - qd[4] * t124 - qdd[4] * t118 - s5 * t112;
+      // ---- link 6, base to tip, W, W-dot, W-ddot (III-1) ----
+      const float t134 = c6 * t116 - s6 * t97;
+      const float t135 = c6 * t117 - s6 * t99;
+      const float t136 = c6 * t118 - s6 * t25;
+      const float t137 = -(c6 * t97 + s6 * t116);
+      const float t138 = -(c6 * t99 + s6 * t117);
+      const float t139 = -(c6 * t25 + s6 * t118);
+      const float t140 = c6 * t128 + qdd[5] * t137 - 2.0f * (c6 * t107 + s6 * t125) * qd[5] - qd[5] * qd[5] * t134 - s6 * t113;
+      const float t141 = c6 * t129 + qdd[5] * t138 - 2.0f * (c6 * t108 + s6 * t126) * qd[5] - qd[5] * qd[5] * t135 - s6 * t114;
+      const float t142 = c6 * t130 + qdd[5] * t139 - 2.0f * (c6 * t109 + s6 * t127) * qd[5] - qd[5] * qd[5] * t136 - s6 * t115;
+      const float t143 = -(2.0f * (c6 * t125 - s6 * t107) * qd[5] + c6 * t113 + qd[5] * qd[5] * t137 + qdd[5] * t134 + s6 * t128);
+      const float t144 = -(2.0f * (c6 * t126 - s6 * t108) * qd[5] + c6 * t114 + qd[5] * qd[5] * t138 + qdd[5] * t135 + s6 * t129);
+      const float t145 = -(2.0f * (c6 * t127 - s6 * t109) * qd[5] + c6 * t115 + qd[5] * qd[5] * t139 + qdd[5] * t136 + s6 * t130);
+      // ---- link 5, tip to base, D_i, c_i, F_i (III-2) ----
+      const float t146 = 2e-04f * t128 + 2e-05f * (c6 * t140 - s6 * t143);
+      const float t147 = 0.00042216f * t131 + 0.001243584f * t87 + 0.00288f * t90;
+      const float t148 = 2e-04f * t129 + 2e-05f * (c6 * t141 - s6 * t144);
+      const float t149 = 0.00042216f * t132 + 0.001243584f * t88 + 0.00288f * t91;
+      const float t150 = 2e-04f * t130 + 2e-05f * (c6 * t142 - s6 * t145);
+      const float t151 = 0.00042216f * t133 + 0.001243584f * t89 + 0.00288f * t92;
+      // ---- link 4, tip to base, D_i, c_i, F_i (III-2) ----
+      const float t152 = 0.00065f * t110 + c5 * t146 - s5 * t147;
+      const float t153 = 0.00075f * t113 - 2e-05f * (c6 * t143 + s6 * t140);
+      const float t154 = 0.00065f * t111 + c5 * t148 - s5 * t149;
+      const float t155 = 0.00075f * t114 - 2e-05f * (c6 * t144 + s6 * t141);
+      const float t156 = 0.00065f * t112 + c5 * t150 - s5 * t151;
+      const float t157 = 0.00075f * t115 - 2e-05f * (c6 * t145 + s6 * t142);
+      // ---- link 3, tip to base, D_i, c_i, F_i (III-2) ----
+      const float t158 = 0.015734887f * t84 + 0.025375f * t90 + c4 * t152 + s4 * t153 - 0.0068208f * t87;
+      const float t159 = 0.001243584f * t131 + 0.0047376f * t40 + 0.34123495f * t87 + 0.89133f * t90 + c5 * t147 + s5 * t146 - 0.0068208f * t84;
+      const float t160 = 0.00288f * t131 + 0.025375f * t84 + 0.89133f * t87;
+      const float t161 = 0.015734887f * t85 + 0.025375f * t91 + c4 * t154 + s4 * t155 - 0.0068208f * t88;
+      const float t162 = 0.001243584f * t132 + 0.34123495f * t88 + 0.89133f * t91 + c5 * t149 + s5 * t148 - 0.0047376f * t39 - 0.0068208f * t85;
+      const float t163 = 0.00288f * t132 + 0.025375f * t85 + 0.89133f * t88;
+      const float t164 = 0.015734887f * t86 + 0.025375f * t92 + c4 * t156 + s4 * t157 - 0.0068208f * t89;
+      const float t165 = 0.001243584f * t133 + 0.34123495f * t89 + 0.89133f * t92 + c5 * t151 + s5 * t150 - 0.0068208f * t86;
+      const float t166 = 0.00288f * t133 + 0.025375f * t86 + 0.89133f * t89;
+      const float t167 = 0.025375f - 0.00288f * c4 * s5;
+      const float t168 = 0.00288f * c5 + 0.89133f;
+      // ---- link 2, tip to base, D_i, c_i, F_i (III-2) ----
+      const float t169 = (0.0203f * t160 + t158) * c3 + 0.69039136f * t40 + 3.79559f * t65 - 0.03798072f * t59 - 1.6028839f * t53 - s3 * t159;
+      const float t170 = (0.0203f * t160 + t158) * s3 + 0.023751f * t40 + 0.0731264f * t59 + 0.1044f * t65 + c3 * t159 - 0.03798072f * t53;
+      const float t171 = 0.1044f * t59 + 3.79559f * t53 + t160;
+      const float t172 = (0.0203f * t163 + t161) * c3 + 3.79559f * t66 - 0.03798072f * t61 - 0.69039136f * t39 - 1.6028839f * t55 - s3 * t162;
+      const float t173 = (0.0203f * t163 + t161) * s3 + 0.0731264f * t61 + 0.1044f * t66 + c3 * t162 - 0.023751f * t39 - 0.03798072f * t55;
+      const float t174 = 0.1044f * t61 + 3.79559f * t55 + t163;
+      tau[0] = ((0.4318f * t174 + t172) * c2 + 0.0047376f * t87 + 0.023751f * t59 + 0.15005f * t160 + 0.69039136f * t53 + 1.4617896f * t40 + c4 * t153 - s2 * t173 - s4 * t152) * c1 + 0.78402996f * qdd[0] + 5.8018217f * qd[0] + fc1 - ((0.4318f * t171 + t169) * c2 + 1.4617896f * t39 + s4 * t154 - 0.0047376f * t88 - 0.023751f * t61 - 0.15005f * t163 - 0.69039136f * t55 - c4 * t155 - s2 * t170) * s1;
+      tau[1] = (0.0070992f * t63 + 0.03605184f * t57 + 0.4318f * t166 + 3.79559f * t67 + 37.234737f + 9.81f * ((0.002069317f * t166 + 0.1019368f * t164 + t167) * c3 - (0.1019368f * t165 + t168) * s3) - c1 * t170 - s1 * t173) * c2 + 2.3248148f * qdd[1] + 9.496869f * qd[1] + fc2 - ((0.4318f * t171 + t169) * c1 + (0.4318f * t174 + t172) * s1 + 0.0731264f * t63 + 0.1044f * t67 + 1.024164f + 9.81f * ((0.002069317f * t166 + 0.1019368f * t164 + t167) * s3 + (0.1019368f * t165 + t168) * c3) - 0.03798072f * t57) * s2;
+      tau[2] = (0.0203f * t166 + 9.81f * t167 + t164 - c1 * t159 - s1 * t162) * c23 + 0.5768733f * qdd[2] + 3.980426f * qd[2] + fc3 + t160 * t68 + t163 * t69 - (9.81f * t168 + c1 * t158 + s1 * t161 + t165) * s23;
+      tau[3] = ((0.0282528f * s5 - t156) * s4 + c4 * t157) * s23 + 0.19079062f * qdd[3] + 0.41164523f * qd[3] + fc4 + t153 * t93 + t155 * t95 - t152 * t97 - t154 * t99;
+      tau[4] = 0.17070629f * qdd[4] + 0.42728302f * qd[4] + fc5 + t119 * t146 + t121 * t148 + t123 * t150 - (0.0282528f + t151) * t118 - t116 * t147 - t117 * t149;
+      tau[5] = 0.19406451f * qdd[5] + 0.21582325f * qd[5] + fc6 - 2e-05f * (t134 * t143 + t135 * t144 + t136 * t145 - t137 * t140 - t138 * t141 - t139 * t142);
+      out_tau[0][l] = tau[0];
+      out_tau[1][l] = tau[1];
+      out_tau[2][l] = tau[2];
+      out_tau[3][l] = tau[3];
+      out_tau[4][l] = tau[4];
+      out_tau[5][l] = tau[5];
+    }
+    for (size_t l = 0; l < m; ++l) {
+      for (size_t i = 0; i < 6; ++i) tau[(b + l) * 6 + i] = out_tau[i][l];
+    }
+  }
+}
+
 

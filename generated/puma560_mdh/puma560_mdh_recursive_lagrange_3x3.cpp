@@ -1034,4 +1034,503 @@ extern "C" void puma560_mdh_recursive_lagrange_3x3_tau_sc_f(const float s[6], co
   tau[5] = -(2e-05f * ((c6 * t117 + s6 * t98) * t139 + (c6 * t118 + s6 * t99) * t140 + (c6 * t119 + s6 * t26) * t141 - (c6 * t26 - s6 * t119) * t138 - (c6 * t98 - s6 * t117) * t136 - (c6 * t99 - s6 * t118) * t137));
 }
 
+// count states, rows one after the other: puma560_mdh_recursive_lagrange_3x3_tau for state k at x + k * size
+// ops: per state those of puma560_mdh_recursive_lagrange_3x3_tau
+extern "C" void puma560_mdh_recursive_lagrange_3x3_tau_batch(size_t count, const double* q, const double* qd, const double* qdd, double* DYNGEN_RESTRICT tau) DYNGEN_NOEXCEPT {
+  const size_t W = 8;
+  for (size_t b = 0; b < count; b += W) {
+    const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
+    double in_q[6][8];
+    double in_qd[6][8];
+    double in_qdd[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const size_t k = b + (l < m ? l : m - 1);
+      for (size_t i = 0; i < 6; ++i) in_q[i][l] = q[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qd[i][l] = qd[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qdd[i][l] = qdd[k * 6 + i];
+    }
+    double trig_q[48], trig_s[48], trig_c[48];
+    for (size_t l = 0; l < W; ++l) {
+      trig_q[0 + l] = in_q[0][l];
+      trig_q[8 + l] = in_q[1][l];
+      trig_q[16 + l] = in_q[2][l];
+      trig_q[24 + l] = in_q[3][l];
+      trig_q[32 + l] = in_q[4][l];
+      trig_q[40 + l] = in_q[5][l];
+    }
+    dyngen_sincos(trig_q, trig_s, trig_c);
+    double out_tau[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const double q[6] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l]};
+      const double qd[6] = {in_qd[0][l], in_qd[1][l], in_qd[2][l], in_qd[3][l], in_qd[4][l], in_qd[5][l]};
+      const double qdd[6] = {in_qdd[0][l], in_qdd[1][l], in_qdd[2][l], in_qdd[3][l], in_qdd[4][l], in_qdd[5][l]};
+      const double s1 = trig_s[0 + l];
+      const double c1 = trig_c[0 + l];
+      const double s2 = trig_s[8 + l];
+      const double c2 = trig_c[8 + l];
+      const double s3 = trig_s[16 + l];
+      const double c3 = trig_c[16 + l];
+      const double s4 = trig_s[24 + l];
+      const double c4 = trig_c[24 + l];
+      const double s5 = trig_s[32 + l];
+      const double c5 = trig_c[32 + l];
+      const double s6 = trig_s[40 + l];
+      const double c6 = trig_c[40 + l];
+      double tau[6];
+      (void)q;
+      (void)qd;
+      (void)qdd;
+      // ---- angle sums of parallel axes 2 and 3 ----
+      const double t1 = qdd[2] * s3;
+      const double t2 = qdd[1] * s2;
+      const double t3 = qd[3] * s4;
+      const double t4 = qd[2] * s3;
+      const double t5 = qd[2] * t4;
+      const double t6 = c4 * qd[3];
+      const double t7 = c3 * qdd[2];
+      const double t8 = c3 * qd[2];
+      const double t9 = qd[2] * t8;
+      const double t10 = c2 * qdd[1];
+      const double t11 = qd[1] * qd[2];
+      const double t12 = c3 * s2;
+      const double t13 = c2 * s3;
+      const double t14 = c2 * qd[1];
+      const double t15 = qd[1] * t14;
+      const double t16 = qd[1] * s2;
+      const double t17 = qd[1] * t16;
+      const double t18 = qd[0] * s1;
+      const double t19 = s4 * t18;
+      const double t20 = t16 * t18;
+      const double t21 = c4 * t18;
+      const double t22 = c1 * qd[0];
+      const double t23 = s4 * t22;
+      const double t24 = t16 * t22;
+      const double t25 = c4 * t22;
+      const double s23 = c2 * s3 + c3 * s2;
+      const double t26 = s23 * s4;
+      const double t27 = s1 * s23;
+      const double t28 = c4 * s23;
+      const double t29 = c1 * s23;
+      const double c23 = c2 * c3 - s2 * s3;
+      // ---- link 1, base to tip, W, p and derivatives (III-3) ----
+      const double t30 = c23 * s1;
+      const double t31 = c1 * c23;
+      const double t32 = -(qd[0] * t22 + qdd[0] * s1);
+      const double t33 = c2 * t32;
+      const double t34 = c1 * qdd[0] - qd[0] * t18;
+      // ---- link 2, base to tip, W, p and derivatives (III-3) ----
+      const double t35 = c2 * t34;
+      const double t36 = -(c1 * t16 + c2 * t18);
+      const double t37 = c3 * t36;
+      const double t38 = s3 * t36;
+      const double t39 = c2 * t22 - s1 * t16;
+      const double t40 = c3 * t39;
+      const double t41 = s3 * t39;
+      const double t42 = s2 * t18 - c1 * t14;
+      const double t43 = s3 * t42;
+      const double t44 = c3 * t42;
+      const double t45 = -(s1 * t14 + s2 * t22);
+      const double t46 = s3 * t45;
+      const double t47 = c3 * t45;
+      const double t48 = -(t15 + t2);
+      const double t49 = s3 * t48;
+      const double t50 = t10 - t17;
+      const double t51 = c3 * t50;
+      const double t52 = 2.0 * t20 + c1 * t48 + t33;
+      const double t53 = c3 * t52;
+      const double t54 = s1 * t48 + t35 - 2.0 * t24;
+      const double t55 = c3 * t54;
+      const double t56 = 2.0 * t14 * t18 - c1 * t50 - s2 * t32;
+      const double t57 = s3 * t56;
+      const double t58 = -(2.0 * t14 * t22 + s1 * t50 + s2 * t34);
+      const double t59 = s3 * t58;
+      const double t60 = -(0.4318 * (t15 + t2));
+      const double t61 = 0.4318 * (t10 - t17);
+      const double t62 = 0.4318 * t33 + 0.8636 * t20 + c1 * t60 - 0.2435 * t34;
+      const double t63 = 0.2435 * t32 + 0.4318 * t35 + s1 * t60 - 0.8636 * t24;
+      // ---- link 3, base to tip, W, p and derivatives (III-3) ----
+      const double t64 = t37 + t43 - qd[2] * t29;
+      const double t65 = s4 * t64;
+      const double t66 = c4 * t64;
+      const double t67 = t40 + t46 - qd[2] * t27;
+      const double t68 = s4 * t67;
+      const double t69 = c4 * t67;
+      const double t70 = -(qd[1] + qd[2]) * c23;
+      const double t71 = qd[2] * t31 + t38 - t44;
+      const double t72 = s5 * t71;
+      const double t73 = qd[2] * t30 + t41 - t47;
+      const double t74 = s5 * t73;
+      const double t75 = -(qd[1] + qd[2]) * s23;
+      const double t76 = s5 * t75;
+      const double t77 = -(t1 + t9);
+      const double t78 = s2 * t77;
+      const double t79 = c2 * t77;
+      const double t80 = t7 - t5;
+      const double t81 = s2 * t80;
+      const double t82 = c2 * t80;
+      const double t83 = (t79 - t81) * c1 + t53 + t57 - 2.0 * (t38 - t44) * qd[2];
+      const double t84 = (t79 - t81) * s1 + t55 + t59 - 2.0 * (t41 - t47) * qd[2];
+      const double t85 = 2.0 * (t12 + t13) * t11 - t49 - t51 - t78 - t82;
+      const double t86 = (t78 + t82) * c1 + 2.0 * (t37 + t43) * qd[2] + s3 * t52 - c3 * t56;
+      const double t87 = (t78 + t82) * s1 + 2.0 * (t40 + t46) * qd[2] + s3 * t54 - c3 * t58;
+      const double t88 = c3 * t48 + t79 - 2.0 * (c2 * c3 - s2 * s3) * t11 - s3 * t50 - t81;
+      const double t89 = 0.0203 * (t1 + t9);
+      const double t90 = c2 * t89;
+      const double t91 = 0.0203 * (t5 - t7);
+      const double t92 = s2 * t91;
+      const double t93 = (t90 - t92) * c1 + 0.0406 * (t38 - t44) * qd[2] + 0.0934 * t34 + t62 - 0.0203 * (t53 + t57);
+      const double t94 = (t90 - t92) * s1 + 0.0406 * (t41 - t47) * qd[2] + t63 - 0.0203 * (t55 + t59) - 0.0934 * t32;
+      const double t95 = 0.0203 * (t49 + t51) - 0.0406 * (t12 + t13) * t11 - c2 * t91 - s2 * t89 - t61;
+      // ---- link 4, base to tip, W, p and derivatives (III-3) ----
+      const double t96 = c4 * t31 - s1 * s4;
+      const double t97 = c1 * s4 + c4 * t30;
+      const double t98 = -(c4 * s1 + s4 * t31);
+      const double t99 = c1 * c4 - s4 * t30;
+      const double t100 = qd[3] * t98 + t66 - t23;
+      const double t101 = c5 * t100;
+      const double t102 = qd[3] * t99 + t69 - t19;
+      const double t103 = c5 * t102;
+      const double t104 = c4 * t70 + qd[3] * t26;
+      const double t105 = c5 * t104;
+      const double t106 = -(qd[3] * t96 + t25 + t65);
+      const double t107 = -(qd[3] * t97 + t21 + t68);
+      const double t108 = qd[3] * t28 - s4 * t70;
+      const double t109 = -(qd[3] * t6 + qdd[3] * s4);
+      const double t110 = c4 * qdd[3] - qd[3] * t3;
+      const double t111 = c4 * t83 + t109 * t31 - 2.0 * (t25 + t65) * qd[3] - s1 * t110 - s4 * t34;
+      const double t112 = c1 * t110 + c4 * t84 + s4 * t32 + t109 * t30 - 2.0 * (t21 + t68) * qd[3];
+      const double t113 = c4 * t85 - 2.0 * t3 * t70 - s23 * t109;
+      const double t114 = 2.0 * (t23 - t66) * qd[3] - c4 * t34 - s1 * t109 - s4 * t83 - t110 * t31;
+      const double t115 = 2.0 * (t19 - t69) * qd[3] + c1 * t109 + c4 * t32 - s4 * t84 - t110 * t30;
+      const double t116 = s23 * t110 - 2.0 * t6 * t70 - s4 * t85;
+      // ---- link 5, base to tip, W, p and derivatives (III-3) ----
+      const double t117 = c5 * t96 - s5 * t29;
+      const double t118 = c5 * t97 - s5 * t27;
+      const double t119 = -(c23 * s5 + c5 * t28);
+      const double t120 = c5 * t29 + s5 * t96;
+      const double t121 = c5 * t27 + s5 * t97;
+      const double t122 = c23 * c5 - s5 * t28;
+      const double t123 = t101 - qd[4] * t120 - t72;
+      const double t124 = t103 - qd[4] * t121 - t74;
+      const double t125 = t105 - qd[4] * t122 - t76;
+      const double t126 = -(c5 * qd[4] * qd[4] + qdd[4] * s5);
+      const double t127 = c5 * qdd[4] - qd[4] * qd[4] * s5;
+      const double t128 = c5 * t111 + t126 * t96 - 2.0 * (c5 * t71 + s5 * t100) * qd[4] - s5 * t86 - t127 * t29;
+      const double t129 = c5 * t112 + t126 * t97 - 2.0 * (c5 * t73 + s5 * t102) * qd[4] - s5 * t87 - t127 * t27;
+      const double t130 = c5 * t113 - 2.0 * (c5 * t75 + s5 * t104) * qd[4] - c23 * t127 - s5 * t88 - t126 * t28;
+      const double t131 = 2.0 * (t101 - t72) * qd[4] + c5 * t86 + s5 * t111 + t126 * t29 + t127 * t96;
+      const double t132 = 2.0 * (t103 - t74) * qd[4] + c5 * t87 + s5 * t112 + t126 * t27 + t127 * t97;
+      const double t133 = 2.0 * (t105 - t76) * qd[4] + c23 * t126 + c5 * t88 + s5 * t113 - t127 * t28;
+      // ---- link 6, base to tip, W, p and derivatives (III-3) ----
+      const double t134 = -(c6 * qd[5] * qd[5] + qdd[5] * s6);
+      const double t135 = c6 * qdd[5] - qd[5] * qd[5] * s6;
+      const double t136 = 2.0 * (c6 * t106 - s6 * t123) * qd[5] + c6 * t128 + s6 * t114 + t117 * t134 + t135 * t98;
+      const double t137 = 2.0 * (c6 * t107 - s6 * t124) * qd[5] + c6 * t129 + s6 * t115 + t118 * t134 + t135 * t99;
+      const double t138 = 2.0 * (c6 * t108 - s6 * t125) * qd[5] + c6 * t130 + s6 * t116 + t119 * t134 + t135 * t26;
+      const double t139 = c6 * t114 + t134 * t98 - 2.0 * (c6 * t123 + s6 * t106) * qd[5] - s6 * t128 - t117 * t135;
+      const double t140 = c6 * t115 + t134 * t99 - 2.0 * (c6 * t124 + s6 * t107) * qd[5] - s6 * t129 - t118 * t135;
+      const double t141 = c6 * t116 + t134 * t26 - 2.0 * (c6 * t125 + s6 * t108) * qd[5] - s6 * t130 - t119 * t135;
+      // ---- link 5, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
+      const double t142 = 2e-04 * t128 + 2e-05 * (c6 * t136 - s6 * t139);
+      const double t143 = 0.00042216 * t131 + 0.001247328 * t86 + 0.00288 * t93;
+      const double t144 = 2e-04 * t129 + 2e-05 * (c6 * t137 - s6 * t140);
+      const double t145 = 0.00042216 * t132 + 0.001247328 * t87 + 0.00288 * t94;
+      const double t146 = 2e-04 * t130 + 2e-05 * (c6 * t138 - s6 * t141);
+      const double t147 = 0.00042216 * t133 + 0.001247328 * t88 + 0.00288 * t95;
+      // ---- link 4, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
+      const double t148 = 0.00065 * t111 + c5 * t142 + s5 * t143;
+      const double t149 = 0.00075 * t114 + 2e-05 * (c6 * t139 + s6 * t136);
+      const double t150 = 0.00065 * t112 + c5 * t144 + s5 * t145;
+      const double t151 = 0.00075 * t115 + 2e-05 * (c6 * t140 + s6 * t137);
+      const double t152 = 0.00065 * t113 + c5 * t146 + s5 * t147;
+      const double t153 = 0.00075 * t116 + 2e-05 * (c6 * t141 + s6 * t138);
+      // ---- link 3, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
+      const double t154 = 0.0057348875 * t83 + 0.0068208 * t86 + c4 * t148 - 0.025375 * t93 - s4 * t149;
+      const double t155 = 0.001247328 * t131 + 0.0068208 * t83 + 0.3056901365 * t86 + 0.861795 * t93 + c5 * t143 - 0.004704 * t34 - s5 * t142;
+      const double t156 = 0.0057348875 * t84 + 0.0068208 * t87 + c4 * t150 - 0.025375 * t94 - s4 * t151;
+      const double t157 = 0.001247328 * t132 + 0.004704 * t32 + 0.0068208 * t84 + 0.3056901365 * t87 + 0.861795 * t94 + c5 * t145 - s5 * t144;
+      const double t158 = 0.0057348875 * t85 + 0.0068208 * t88 + c4 * t152 - 0.025375 * t95 - s4 * t153;
+      const double t159 = 0.001247328 * t133 + 0.0068208 * t85 + 0.3056901365 * t88 + 0.861795 * t95 + c5 * t147 - s5 * t146;
+      const double t160 = 0.00288 * c4 * s5 - 0.025375;
+      const double t161 = 0.00288 * c5 + 0.861795;
+      const double t162 = 0.00288 * t131 + 0.861795 * t86 - 0.025375 * t83;
+      const double t163 = 0.00288 * t132 + 0.861795 * t87 - 0.025375 * t84;
+      const double t164 = 0.00288 * t133 + 0.861795 * t88 - 0.025375 * t85;
+      // ---- link 2, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
+      const double t165 = 0.233911466 * t34 + 3.79559 * t62 + s3 * t155 - (0.0203 * t162 - t154) * c3 - 0.03798072 * t56 - 1.602883922 * t52;
+      const double t166 = 0.0016704 * t34 + 0.0731264 * t56 + 0.1044 * t62 - (0.0203 * t162 - t154) * s3 - 0.03798072 * t52 - c3 * t155;
+      const double t167 = 3.79559 * t63 + s3 * t157 - (0.0203 * t163 - t156) * c3 - 0.03798072 * t58 - 0.233911466 * t32 - 1.602883922 * t54;
+      const double t168 = 0.0731264 * t58 + 0.1044 * t63 - (0.0203 * t163 - t156) * s3 - 0.0016704 * t32 - 0.03798072 * t54 - c3 * t157;
+      const double t169 = 0.1044 * t56 + 3.79559 * t52 + t162;
+      const double t170 = 0.1044 * t58 + 3.79559 * t54 + t163;
+      tau[0] = ((0.4318 * t170 + t167) * c2 + 0.0016704 * t56 + 0.0934 * t162 + 0.233911466 * t52 + 1.4717295505 * t34 - 0.004704 * t86 - 0.2435 * t169 - c4 * t149 - s2 * t168 - s4 * t148) * c1 - ((0.4318 * t169 + t165) * c2 + 0.004704 * t87 + 0.2435 * t170 + 1.4717295505 * t32 + c4 * t151 + s4 * t150 - 0.0016704 * t58 - 0.0934 * t163 - 0.233911466 * t54 - s2 * t166) * s1;
+      tau[1] = (0.0070992 * t48 + 0.03605184 * t50 + 3.79559 * t61 + 9.80665 * ((0.0020700239123451944 * t164 - 0.10197162129779283 * t158 - t160) * c3 - (0.10197162129779283 * t159 + t161) * s3) - 0.4318 * t164 - 37.2220226735 - c1 * t166 - s1 * t168) * c2 - ((0.4318 * t169 + t165) * c1 + (0.4318 * t170 + t167) * s1 + 0.0731264 * t48 + 0.1044 * t61 + 9.80665 * ((0.0020700239123451944 * t164 - 0.10197162129779283 * t158 - t160) * s3 + (0.10197162129779283 * t159 + t161) * c3) - 0.03798072 * t50 - 1.02381426) * s2;
+      tau[2] = (0.0203 * t164 + c1 * t155 + s1 * t157 - 9.80665 * t160 - t158) * c23 + 0.0203 * ((t12 + t13) * c1 * t162 + (t12 + t13) * s1 * t163) - (9.80665 * t161 + c1 * t154 + s1 * t156 + t159) * s23;
+      tau[3] = ((0.028243152 * s5 + t152) * s4 + c4 * t153) * s23 + t148 * t98 + t150 * t99 - t149 * t96 - t151 * t97;
+      tau[4] = (0.028243152 + t147) * t119 + t117 * t143 + t118 * t145 - t120 * t142 - t121 * t144 - t122 * t146;
+      tau[5] = -(2e-05 * ((c6 * t117 + s6 * t98) * t139 + (c6 * t118 + s6 * t99) * t140 + (c6 * t119 + s6 * t26) * t141 - (c6 * t26 - s6 * t119) * t138 - (c6 * t98 - s6 * t117) * t136 - (c6 * t99 - s6 * t118) * t137));
+      out_tau[0][l] = tau[0];
+      out_tau[1][l] = tau[1];
+      out_tau[2][l] = tau[2];
+      out_tau[3][l] = tau[3];
+      out_tau[4][l] = tau[4];
+      out_tau[5][l] = tau[5];
+    }
+    for (size_t l = 0; l < m; ++l) {
+      for (size_t i = 0; i < 6; ++i) tau[(b + l) * 6 + i] = out_tau[i][l];
+    }
+  }
+}
+
+// count states, rows one after the other: puma560_mdh_recursive_lagrange_3x3_tau for state k at x + k * size
+// ops: per state those of puma560_mdh_recursive_lagrange_3x3_tau
+extern "C" void puma560_mdh_recursive_lagrange_3x3_tau_batch_f(size_t count, const float* q, const float* qd, const float* qdd, float* DYNGEN_RESTRICT tau) DYNGEN_NOEXCEPT {
+  const size_t W = 8;
+  for (size_t b = 0; b < count; b += W) {
+    const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
+    float in_q[6][8];
+    float in_qd[6][8];
+    float in_qdd[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const size_t k = b + (l < m ? l : m - 1);
+      for (size_t i = 0; i < 6; ++i) in_q[i][l] = q[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qd[i][l] = qd[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qdd[i][l] = qdd[k * 6 + i];
+    }
+    float trig_q[48], trig_s[48], trig_c[48];
+    for (size_t l = 0; l < W; ++l) {
+      trig_q[0 + l] = in_q[0][l];
+      trig_q[8 + l] = in_q[1][l];
+      trig_q[16 + l] = in_q[2][l];
+      trig_q[24 + l] = in_q[3][l];
+      trig_q[32 + l] = in_q[4][l];
+      trig_q[40 + l] = in_q[5][l];
+    }
+    for (size_t i = 0; i < 48; ++i) {
+      trig_s[i] = std::sin(trig_q[i]);
+      trig_c[i] = std::cos(trig_q[i]);
+    }
+    float out_tau[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const float q[6] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l]};
+      const float qd[6] = {in_qd[0][l], in_qd[1][l], in_qd[2][l], in_qd[3][l], in_qd[4][l], in_qd[5][l]};
+      const float qdd[6] = {in_qdd[0][l], in_qdd[1][l], in_qdd[2][l], in_qdd[3][l], in_qdd[4][l], in_qdd[5][l]};
+      const float s1 = trig_s[0 + l];
+      const float c1 = trig_c[0 + l];
+      const float s2 = trig_s[8 + l];
+      const float c2 = trig_c[8 + l];
+      const float s3 = trig_s[16 + l];
+      const float c3 = trig_c[16 + l];
+      const float s4 = trig_s[24 + l];
+      const float c4 = trig_c[24 + l];
+      const float s5 = trig_s[32 + l];
+      const float c5 = trig_c[32 + l];
+      const float s6 = trig_s[40 + l];
+      const float c6 = trig_c[40 + l];
+      float tau[6];
+      (void)q;
+      (void)qd;
+      (void)qdd;
+      // ---- angle sums of parallel axes 2 and 3 ----
+      const float t1 = qdd[2] * s3;
+      const float t2 = qdd[1] * s2;
+      const float t3 = qd[3] * s4;
+      const float t4 = qd[2] * s3;
+      const float t5 = qd[2] * t4;
+      const float t6 = c4 * qd[3];
+      const float t7 = c3 * qdd[2];
+      const float t8 = c3 * qd[2];
+      const float t9 = qd[2] * t8;
+      const float t10 = c2 * qdd[1];
+      const float t11 = qd[1] * qd[2];
+      const float t12 = c3 * s2;
+      const float t13 = c2 * s3;
+      const float t14 = c2 * qd[1];
+      const float t15 = qd[1] * t14;
+      const float t16 = qd[1] * s2;
+      const float t17 = qd[1] * t16;
+      const float t18 = qd[0] * s1;
+      const float t19 = s4 * t18;
+      const float t20 = t16 * t18;
+      const float t21 = c4 * t18;
+      const float t22 = c1 * qd[0];
+      const float t23 = s4 * t22;
+      const float t24 = t16 * t22;
+      const float t25 = c4 * t22;
+      const float s23 = c2 * s3 + c3 * s2;
+      const float t26 = s23 * s4;
+      const float t27 = s1 * s23;
+      const float t28 = c4 * s23;
+      const float t29 = c1 * s23;
+      const float c23 = c2 * c3 - s2 * s3;
+      // ---- link 1, base to tip, W, p and derivatives (III-3) ----
+      const float t30 = c23 * s1;
+      const float t31 = c1 * c23;
+      const float t32 = -(qd[0] * t22 + qdd[0] * s1);
+      const float t33 = c2 * t32;
+      const float t34 = c1 * qdd[0] - qd[0] * t18;
+      // ---- link 2, base to tip, W, p and derivatives (III-3) ----
+      const float t35 = c2 * t34;
+      const float t36 = -(c1 * t16 + c2 * t18);
+      const float t37 = c3 * t36;
+      const float t38 = s3 * t36;
+      const float t39 = c2 * t22 - s1 * t16;
+      const float t40 = c3 * t39;
+      const float t41 = s3 * t39;
+      const float t42 = s2 * t18 - c1 * t14;
+      const float t43 = s3 * t42;
+      const float t44 = c3 * t42;
+      const float t45 = -(s1 * t14 + s2 * t22);
+      const float t46 = s3 * t45;
+      const float t47 = c3 * t45;
+      const float t48 = -(t15 + t2);
+      const float t49 = s3 * t48;
+      const float t50 = t10 - t17;
+      const float t51 = c3 * t50;
+      const float t52 = 2.0f * t20 + c1 * t48 + t33;
+      const float t53 = c3 * t52;
+      const float t54 = s1 * t48 + t35 - 2.0f * t24;
+      const float t55 = c3 * t54;
+      const float t56 = 2.0f * t14 * t18 - c1 * t50 - s2 * t32;
+      const float t57 = s3 * t56;
+      const float t58 = -(2.0f * t14 * t22 + s1 * t50 + s2 * t34);
+      const float t59 = s3 * t58;
+      const float t60 = -(0.4318f * (t15 + t2));
+      const float t61 = 0.4318f * (t10 - t17);
+      const float t62 = 0.4318f * t33 + 0.8636f * t20 + c1 * t60 - 0.2435f * t34;
+      const float t63 = 0.2435f * t32 + 0.4318f * t35 + s1 * t60 - 0.8636f * t24;
+      // ---- link 3, base to tip, W, p and derivatives (III-3) ----
+      const float t64 = t37 + t43 - qd[2] * t29;
+      const float t65 = s4 * t64;
+      const float t66 = c4 * t64;
+      const float t67 = t40 + t46 - qd[2] * t27;
+      const float t68 = s4 * t67;
+      const float t69 = c4 * t67;
+      const float t70 = -(qd[1] + qd[2]) * c23;
+      const float t71 = qd[2] * t31 + t38 - t44;
+      const float t72 = s5 * t71;
+      const float t73 = qd[2] * t30 + t41 - t47;
+      const float t74 = s5 * t73;
+      const float t75 = -(qd[1] + qd[2]) * s23;
+      const float t76 = s5 * t75;
+      const float t77 = -(t1 + t9);
+      const float t78 = s2 * t77;
+      const float t79 = c2 * t77;
+      const float t80 = t7 - t5;
+      const float t81 = s2 * t80;
+      const float t82 = c2 * t80;
+      const float t83 = (t79 - t81) * c1 + t53 + t57 - 2.0f * (t38 - t44) * qd[2];
+      const float t84 = (t79 - t81) * s1 + t55 + t59 - 2.0f * (t41 - t47) * qd[2];
+      const float t85 = 2.0f * (t12 + t13) * t11 - t49 - t51 - t78 - t82;
+      const float t86 = (t78 + t82) * c1 + 2.0f * (t37 + t43) * qd[2] + s3 * t52 - c3 * t56;
+      const float t87 = (t78 + t82) * s1 + 2.0f * (t40 + t46) * qd[2] + s3 * t54 - c3 * t58;
+      const float t88 = c3 * t48 + t79 - 2.0f * (c2 * c3 - s2 * s3) * t11 - s3 * t50 - t81;
+      const float t89 = 0.0203f * (t1 + t9);
+      const float t90 = c2 * t89;
+      const float t91 = 0.0203f * (t5 - t7);
+      const float t92 = s2 * t91;
+      const float t93 = (t90 - t92) * c1 + 0.0406f * (t38 - t44) * qd[2] + 0.0934f * t34 + t62 - 0.0203f * (t53 + t57);
+      const float t94 = (t90 - t92) * s1 + 0.0406f * (t41 - t47) * qd[2] + t63 - 0.0203f * (t55 + t59) - 0.0934f * t32;
+      const float t95 = 0.0203f * (t49 + t51) - 0.0406f * (t12 + t13) * t11 - c2 * t91 - s2 * t89 - t61;
+      // ---- link 4, base to tip, W, p and derivatives (III-3) ----
+      const float t96 = c4 * t31 - s1 * s4;
+      const float t97 = c1 * s4 + c4 * t30;
+      const float t98 = -(c4 * s1 + s4 * t31);
+      const float t99 = c1 * c4 - s4 * t30;
+      const float t100 = qd[3] * t98 + t66 - t23;
+      const float t101 = c5 * t100;
+      const float t102 = qd[3] * t99 + t69 - t19;
+      const float t103 = c5 * t102;
+      const float t104 = c4 * t70 + qd[3] * t26;
+      const float t105 = c5 * t104;
+      const float t106 = -(qd[3] * t96 + t25 + t65);
+      const float t107 = -(qd[3] * t97 + t21 + t68);
+      const float t108 = qd[3] * t28 - s4 * t70;
+      const float t109 = -(qd[3] * t6 + qdd[3] * s4);
+      const float t110 = c4 * qdd[3] - qd[3] * t3;
+      const float t111 = c4 * t83 + t109 * t31 - 2.0f * (t25 + t65) * qd[3] - s1 * t110 - s4 * t34;
+      const float t112 = c1 * t110 + c4 * t84 + s4 * t32 + t109 * t30 - 2.0f * (t21 + t68) * qd[3];
+      const float t113 = c4 * t85 - 2.0f * t3 * t70 - s23 * t109;
+      const float t114 = 2.0f * (t23 - t66) * qd[3] - c4 * t34 - s1 * t109 - s4 * t83 - t110 * t31;
+      const float t115 = 2.0f * (t19 - t69) * qd[3] + c1 * t109 + c4 * t32 - s4 * t84 - t110 * t30;
+      const float t116 = s23 * t110 - 2.0f * t6 * t70 - s4 * t85;
+      // ---- link 5, base to tip, W, p and derivatives (III-3) ----
+      const float t117 = c5 * t96 - s5 * t29;
+      const float t118 = c5 * t97 - s5 * t27;
+      const float t119 = -(c23 * s5 + c5 * t28);
+      const float t120 = c5 * t29 + s5 * t96;
+      const float t121 = c5 * t27 + s5 * t97;
+      const float t122 = c23 * c5 - s5 * t28;
+      const float t123 = t101 - qd[4] * t120 - t72;
+      const float t124 = t103 - qd[4] * t121 - t74;
+      const float t125 = t105 - qd[4] * t122 - t76;
+      const float t126 = -(c5 * qd[4] * qd[4] + qdd[4] * s5);
+      const float t127 = c5 * qdd[4] - qd[4] * qd[4] * s5;
+      const float t128 = c5 * t111 + t126 * t96 - 2.0f * (c5 * t71 + s5 * t100) * qd[4] - s5 * t86 - t127 * t29;
+      const float t129 = c5 * t112 + t126 * t97 - 2.0f * (c5 * t73 + s5 * t102) * qd[4] - s5 * t87 - t127 * t27;
+      const float t130 = c5 * t113 - 2.0f * (c5 * t75 + s5 * t104) * qd[4] - c23 * t127 - s5 * t88 - t126 * t28;
+      const float t131 = 2.0f * (t101 - t72) * qd[4] + c5 * t86 + s5 * t111 + t126 * t29 + t127 * t96;
+      const float t132 = 2.0f * (t103 - t74) * qd[4] + c5 * t87 + s5 * t112 + t126 * t27 + t127 * t97;
+      const float t133 = 2.0f * (t105 - t76) * qd[4] + c23 * t126 + c5 * t88 + s5 * t113 - t127 * t28;
+      // ---- link 6, base to tip, W, p and derivatives (III-3) ----
+      const float t134 = -(c6 * qd[5] * qd[5] + qdd[5] * s6);
+      const float t135 = c6 * qdd[5] - qd[5] * qd[5] * s6;
+      const float t136 = 2.0f * (c6 * t106 - s6 * t123) * qd[5] + c6 * t128 + s6 * t114 + t117 * t134 + t135 * t98;
+      const float t137 = 2.0f * (c6 * t107 - s6 * t124) * qd[5] + c6 * t129 + s6 * t115 + t118 * t134 + t135 * t99;
+      const float t138 = 2.0f * (c6 * t108 - s6 * t125) * qd[5] + c6 * t130 + s6 * t116 + t119 * t134 + t135 * t26;
+      const float t139 = c6 * t114 + t134 * t98 - 2.0f * (c6 * t123 + s6 * t106) * qd[5] - s6 * t128 - t117 * t135;
+      const float t140 = c6 * t115 + t134 * t99 - 2.0f * (c6 * t124 + s6 * t107) * qd[5] - s6 * t129 - t118 * t135;
+      const float t141 = c6 * t116 + t134 * t26 - 2.0f * (c6 * t125 + s6 * t108) * qd[5] - s6 * t130 - t119 * t135;
+      // ---- link 5, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
+      const float t142 = 2e-04f * t128 + 2e-05f * (c6 * t136 - s6 * t139);
+      const float t143 = 0.00042216f * t131 + 0.001247328f * t86 + 0.00288f * t93;
+      const float t144 = 2e-04f * t129 + 2e-05f * (c6 * t137 - s6 * t140);
+      const float t145 = 0.00042216f * t132 + 0.001247328f * t87 + 0.00288f * t94;
+      const float t146 = 2e-04f * t130 + 2e-05f * (c6 * t138 - s6 * t141);
+      const float t147 = 0.00042216f * t133 + 0.001247328f * t88 + 0.00288f * t95;
+      // ---- link 4, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
+      const float t148 = 0.00065f * t111 + c5 * t142 + s5 * t143;
+      const float t149 = 0.00075f * t114 + 2e-05f * (c6 * t139 + s6 * t136);
+      const float t150 = 0.00065f * t112 + c5 * t144 + s5 * t145;
+      const float t151 = 0.00075f * t115 + 2e-05f * (c6 * t140 + s6 * t137);
+      const float t152 = 0.00065f * t113 + c5 * t146 + s5 * t147;
+      const float t153 = 0.00075f * t116 + 2e-05f * (c6 * t141 + s6 * t138);
+      // ---- link 3, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
+      const float t154 = 0.0057348874f * t83 + 0.0068208f * t86 + c4 * t148 - 0.025375f * t93 - s4 * t149;
+      const float t155 = 0.001247328f * t131 + 0.0068208f * t83 + 0.30569014f * t86 + 0.861795f * t93 + c5 * t143 - 0.004704f * t34 - s5 * t142;
+      const float t156 = 0.0057348874f * t84 + 0.0068208f * t87 + c4 * t150 - 0.025375f * t94 - s4 * t151;
+      const float t157 = 0.001247328f * t132 + 0.004704f * t32 + 0.0068208f * t84 + 0.30569014f * t87 + 0.861795f * t94 + c5 * t145 - s5 * t144;
+      const float t158 = 0.0057348874f * t85 + 0.0068208f * t88 + c4 * t152 - 0.025375f * t95 - s4 * t153;
+      const float t159 = 0.001247328f * t133 + 0.0068208f * t85 + 0.30569014f * t88 + 0.861795f * t95 + c5 * t147 - s5 * t146;
+      const float t160 = 0.00288f * c4 * s5 - 0.025375f;
+      const float t161 = 0.00288f * c5 + 0.861795f;
+      const float t162 = 0.00288f * t131 + 0.861795f * t86 - 0.025375f * t83;
+      const float t163 = 0.00288f * t132 + 0.861795f * t87 - 0.025375f * t84;
+      const float t164 = 0.00288f * t133 + 0.861795f * t88 - 0.025375f * t85;
+      // ---- link 2, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
+      const float t165 = 0.23391147f * t34 + 3.79559f * t62 + s3 * t155 - (0.0203f * t162 - t154) * c3 - 0.03798072f * t56 - 1.6028839f * t52;
+      const float t166 = 0.0016704f * t34 + 0.0731264f * t56 + 0.1044f * t62 - (0.0203f * t162 - t154) * s3 - 0.03798072f * t52 - c3 * t155;
+      const float t167 = 3.79559f * t63 + s3 * t157 - (0.0203f * t163 - t156) * c3 - 0.03798072f * t58 - 0.23391147f * t32 - 1.6028839f * t54;
+      const float t168 = 0.0731264f * t58 + 0.1044f * t63 - (0.0203f * t163 - t156) * s3 - 0.0016704f * t32 - 0.03798072f * t54 - c3 * t157;
+      const float t169 = 0.1044f * t56 + 3.79559f * t52 + t162;
+      const float t170 = 0.1044f * t58 + 3.79559f * t54 + t163;
+      tau[0] = ((0.4318f * t170 + t167) * c2 + 0.0016704f * t56 + 0.0934f * t162 + 0.23391147f * t52 + 1.4717295f * t34 - 0.004704f * t86 - 0.2435f * t169 - c4 * t149 - s2 * t168 - s4 * t148) * c1 - ((0.4318f * t169 + t165) * c2 + 0.004704f * t87 + 0.2435f * t170 + 1.4717295f * t32 + c4 * t151 + s4 * t150 - 0.0016704f * t58 - 0.0934f * t163 - 0.23391147f * t54 - s2 * t166) * s1;
+      tau[1] = (0.0070992f * t48 + 0.03605184f * t50 + 3.79559f * t61 + 9.80665f * ((0.002070024f * t164 - 0.10197162f * t158 - t160) * c3 - (0.10197162f * t159 + t161) * s3) - 0.4318f * t164 - 37.222023f - c1 * t166 - s1 * t168) * c2 - ((0.4318f * t169 + t165) * c1 + (0.4318f * t170 + t167) * s1 + 0.0731264f * t48 + 0.1044f * t61 + 9.80665f * ((0.002070024f * t164 - 0.10197162f * t158 - t160) * s3 + (0.10197162f * t159 + t161) * c3) - 0.03798072f * t50 - 1.0238142f) * s2;
+      tau[2] = (0.0203f * t164 + c1 * t155 + s1 * t157 - 9.80665f * t160 - t158) * c23 + 0.0203f * ((t12 + t13) * c1 * t162 + (t12 + t13) * s1 * t163) - (9.80665f * t161 + c1 * t154 + s1 * t156 + t159) * s23;
+      tau[3] = ((0.028243152f * s5 + t152) * s4 + c4 * t153) * s23 + t148 * t98 + t150 * t99 - t149 * t96 - t151 * t97;
+      tau[4] = (0.028243152f + t147) * t119 + t117 * t143 + t118 * t145 - t120 * t142 - t121 * t144 - t122 * t146;
+      tau[5] = -(2e-05f * ((c6 * t117 + s6 * t98) * t139 + (c6 * t118 + s6 * t99) * t140 + (c6 * t119 + s6 * t26) * t141 - (c6 * t26 - s6 * t119) * t138 - (c6 * t98 - s6 * t117) * t136 - (c6 * t99 - s6 * t118) * t137));
+      out_tau[0][l] = tau[0];
+      out_tau[1][l] = tau[1];
+      out_tau[2][l] = tau[2];
+      out_tau[3][l] = tau[3];
+      out_tau[4][l] = tau[4];
+      out_tau[5][l] = tau[5];
+    }
+    for (size_t l = 0; l < m; ++l) {
+      for (size_t i = 0; i < 6; ++i) tau[(b + l) * 6 + i] = out_tau[i][l];
+    }
+  }
+}
+
 

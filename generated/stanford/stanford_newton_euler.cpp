@@ -1090,4 +1090,527 @@ extern "C" void stanford_newton_euler_tau_sc_f(const float s[6], const float c[6
   tau[5] = 0.05f * qd[5] + t119 * t182 + t120 * t183 + t121 * t184;
 }
 
+// count states, rows one after the other: stanford_newton_euler_tau for state k at x + k * size
+// ops: per state those of stanford_newton_euler_tau
+extern "C" void stanford_newton_euler_tau_batch(size_t count, const double* q, const double* qd, const double* qdd, double* DYNGEN_RESTRICT tau) DYNGEN_NOEXCEPT {
+  const size_t W = 8;
+  for (size_t b = 0; b < count; b += W) {
+    const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
+    double in_q[6][8];
+    double in_qd[6][8];
+    double in_qdd[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const size_t k = b + (l < m ? l : m - 1);
+      for (size_t i = 0; i < 6; ++i) in_q[i][l] = q[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qd[i][l] = qd[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qdd[i][l] = qdd[k * 6 + i];
+    }
+    double trig_q[32], trig_s[32], trig_c[32];
+    for (size_t l = 0; l < W; ++l) {
+      trig_q[0 + l] = in_q[0][l];
+      trig_q[8 + l] = in_q[1][l];
+      trig_q[16 + l] = in_q[3][l];
+      trig_q[24 + l] = in_q[4][l];
+    }
+    dyngen_sincos(trig_q, trig_s, trig_c);
+    double out_tau[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const double q[6] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l]};
+      const double qd[6] = {in_qd[0][l], in_qd[1][l], in_qd[2][l], in_qd[3][l], in_qd[4][l], in_qd[5][l]};
+      const double qdd[6] = {in_qdd[0][l], in_qdd[1][l], in_qdd[2][l], in_qdd[3][l], in_qdd[4][l], in_qdd[5][l]};
+      const double s1 = trig_s[0 + l];
+      const double c1 = trig_c[0 + l];
+      const double s2 = trig_s[8 + l];
+      const double c2 = trig_c[8 + l];
+      const double s4 = trig_s[16 + l];
+      const double c4 = trig_c[16 + l];
+      const double s5 = trig_s[24 + l];
+      const double c5 = trig_c[24 + l];
+      double tau[6];
+      (void)q;
+      (void)qd;
+      (void)qdd;
+      // ---- link 2, forward, IV-1 and (3) ----
+      const double t1 = c1 * c2;
+      const double t2 = c2 * s1;
+      const double t3 = c1 * s2;
+      const double t4 = s1 * s2;
+      const double t5 = -0.154 * s1;
+      const double t6 = 0.154 * c1;
+      const double t7 = 4.2887030025 * t1;
+      const double t8 = 4.2887030025 * t2;
+      const double t9 = -4.2887030025 * s2;
+      const double t10 = -0.0576385005 * t3;
+      const double t11 = t10 - 4.3047030025 * s1;
+      const double t12 = -0.0576385005 * t4;
+      const double t13 = 4.3047030025 * c1 + t12;
+      const double t14 = -0.0576385005 * c2;
+      const double t15 = 0.0576385005 * s1;
+      const double t16 = -0.0576385005 * c1;
+      const double t17 = t1 * t7 + t15 * t3 - s1 * t11;
+      const double t18 = t1 * t8 + t16 * t3 - s1 * t13;
+      const double t19 = -s1 * t14;
+      const double t20 = t1 * t9 + t19;
+      const double t21 = c1 * t11 + t15 * t4 + t2 * t7;
+      const double t22 = c1 * t13 + t16 * t4 + t2 * t8;
+      const double t23 = c1 * t14;
+      const double t24 = t2 * t9 + t23;
+      const double t25 = c2 * t15 - s2 * t7;
+      const double t26 = c2 * t16 - s2 * t8;
+      const double t27 = -s2 * t9;
+      const double t28 = -qd[1] * s1;
+      const double t29 = c1 * qd[1];
+      const double t30 = -(qd[0] * t29 + qdd[1] * s1);
+      const double t31 = c1 * qdd[1] + qd[0] * t28;
+      const double t32 = t28 * t6 - t29 * t5;
+      const double t33 = qd[0] * t5;
+      const double t34 = qd[0] * t6;
+      const double t35 = qd[0] * t25 + t17 * t28 + t21 * t29;
+      const double t36 = qd[0] * t26 + t18 * t28 + t22 * t29;
+      const double t37 = qd[0] * t27 + t20 * t28 + t24 * t29;
+      // ---- link 3, forward, IV-1 and (3) ----
+      const double t38 = 0.0203 * s1 + q[2] * t3;
+      const double t39 = q[2] * t4 - 0.0203 * c1;
+      const double t40 = c2 * q[2];
+      const double t41 = -2.839335 * t3;
+      const double t42 = -2.839335 * t4;
+      const double t43 = -2.839335 * c2;
+      const double t44 = -0.0026662223 * t1;
+      const double t45 = -0.0026662223 * t2;
+      const double t46 = 0.0026662223 * s2;
+      const double t47 = -(0.0026662223 * t3 + t15);
+      const double t48 = -(0.0026662223 * t4 + t16);
+      const double t49 = -0.0026662223 * c2;
+      const double t50 = s1 * t10 + t1 * t44 + t3 * t47;
+      const double t51 = s1 * t12 + t1 * t45 + t3 * t48;
+      const double t52 = t1 * t46 + t3 * t49 - t19;
+      const double t53 = t2 * t44 + t4 * t47 - c1 * t10;
+      const double t54 = t2 * t45 + t4 * t48 - c1 * t12;
+      const double t55 = t2 * t46 + t4 * t49 - t23;
+      const double t56 = c2 * t47 - s2 * t44;
+      const double t57 = c2 * t48 - s2 * t45;
+      const double t58 = c2 * t49 - s2 * t46;
+      const double t59 = qd[2] * t3;
+      const double t60 = qd[2] * t4;
+      const double t61 = c2 * qd[2];
+      const double t62 = t28 * t39 - t29 * t38;
+      const double t63 = qd[0] * t38 - t28 * t40;
+      const double t64 = t29 * t40 - qd[0] * t39;
+      const double t65 = (2.0 * t61 + t32 + t62) * t29 + qdd[2] * t3 + t31 * t40 - (2.0 * t60 + t33 + t63) * qd[0] - (t39 + t6) * qdd[0];
+      const double t66 = (2.0 * t59 + t64 - t34) * qd[0] + (t38 + t5) * qdd[0] + qdd[2] * t4 - (2.0 * t61 + t32 + t62) * t28 - t30 * t40;
+      const double t67 = (2.0 * t60 + t33 + t63) * t28 + (t39 + t6) * t30 + 9.80665 + c2 * qdd[2] - (2.0 * t59 + t64 - t34) * t29 - (t38 + t5) * t31;
+      const double t68 = t28 * t42 - t29 * t41;
+      const double t69 = qd[0] * t41 - t28 * t43;
+      const double t70 = t29 * t43 - qd[0] * t42;
+      const double t71 = qd[0] * t56 + t28 * t50 + t29 * t53;
+      const double t72 = qd[0] * t57 + t28 * t51 + t29 * t54;
+      const double t73 = qd[0] * t58 + t28 * t52 + t29 * t55;
+      // ---- link 4, forward, IV-1 and (3) ----
+      const double t74 = c4 * s1 + s4 * t1;
+      const double t75 = s4 * t2 - c1 * c4;
+      const double t76 = -s2 * s4;
+      const double t77 = c4 * t1 - s1 * s4;
+      const double t78 = c1 * s4 + c4 * t2;
+      const double t79 = -c4 * s2;
+      const double t80 = -0.022662 * t77;
+      const double t81 = -0.022662 * t78;
+      const double t82 = -0.022662 * t79;
+      const double t83 = 0.0088675228 * t74;
+      const double t84 = 0.0088675228 * t75;
+      const double t85 = 0.0088675228 * t76;
+      const double t86 = 0.00536544 * t77 - 0.0091675228 * t3;
+      const double t87 = 0.00536544 * t78 - 0.0091675228 * t4;
+      const double t88 = 0.00536544 * t79 - 0.0091675228 * c2;
+      const double t89 = -0.00536544 * t3;
+      const double t90 = -0.00536544 * t4;
+      const double t91 = -0.00536544 * c2;
+      const double t92 = t74 * t83 + t77 * t89 - t3 * t86;
+      const double t93 = t74 * t84 + t77 * t90 - t3 * t87;
+      const double t94 = t74 * t85 + t77 * t91 - t3 * t88;
+      const double t95 = t75 * t83 + t78 * t89 - t4 * t86;
+      const double t96 = t75 * t84 + t78 * t90 - t4 * t87;
+      const double t97 = t75 * t85 + t78 * t91 - t4 * t88;
+      const double t98 = t76 * t83 + t79 * t89 - c2 * t86;
+      const double t99 = t76 * t84 + t79 * t90 - c2 * t87;
+      const double t100 = t76 * t85 + t79 * t91 - c2 * t88;
+      const double t101 = qd[3] * t3;
+      const double t102 = qd[3] * t4;
+      const double t103 = c2 * qd[3];
+      const double t104 = t101 + t28;
+      const double t105 = t102 + t29;
+      const double t106 = qd[0] + t103;
+      const double t107 = qdd[3] * t3 + t103 * t29 + t30 - qd[0] * t102;
+      const double t108 = qd[0] * t101 + qdd[3] * t4 + t31 - t103 * t28;
+      const double t109 = c2 * qdd[3] + qdd[0] + t102 * t28 - t101 * t29;
+      const double t110 = t104 * t81 - t105 * t80;
+      const double t111 = t106 * t80 - t104 * t82;
+      const double t112 = t105 * t82 - t106 * t81;
+      const double t113 = t104 * t92 + t105 * t95 + t106 * t98;
+      const double t114 = t104 * t93 + t105 * t96 + t106 * t99;
+      const double t115 = t100 * t106 + t104 * t94 + t105 * t97;
+      // ---- link 5, forward, IV-1 and (3) ----
+      const double t116 = c5 * t74 - s5 * t3;
+      const double t117 = c5 * t75 - s5 * t4;
+      const double t118 = c5 * t76 - c2 * s5;
+      const double t119 = c5 * t3 + s5 * t74;
+      const double t120 = c5 * t4 + s5 * t75;
+      const double t121 = c2 * c5 + s5 * t76;
+      const double t122 = 0.215274 * t119;
+      const double t123 = 0.215274 * t120;
+      const double t124 = 0.215274 * t121;
+      const double t125 = 0.1024855356 * t116;
+      const double t126 = 0.1024855356 * t117;
+      const double t127 = 0.1024855356 * t118;
+      const double t128 = 0.1026855356 * t77 - 0.000106974 * t119;
+      const double t129 = 0.1026855356 * t78 - 0.000106974 * t120;
+      const double t130 = 0.1026855356 * t79 - 0.000106974 * t121;
+      const double t131 = -0.000106974 * t77;
+      const double t132 = -0.000106974 * t78;
+      const double t133 = -0.000106974 * t79;
+      const double t134 = t116 * t125 + t119 * t131 + t128 * t77;
+      const double t135 = t116 * t126 + t119 * t132 + t129 * t77;
+      const double t136 = t116 * t127 + t119 * t133 + t130 * t77;
+      const double t137 = t117 * t125 + t120 * t131 + t128 * t78;
+      const double t138 = t117 * t126 + t120 * t132 + t129 * t78;
+      const double t139 = t117 * t127 + t120 * t133 + t130 * t78;
+      const double t140 = t118 * t125 + t121 * t131 + t128 * t79;
+      const double t141 = t118 * t126 + t121 * t132 + t129 * t79;
+      const double t142 = t118 * t127 + t121 * t133 + t130 * t79;
+      const double t143 = qd[4] * t77;
+      const double t144 = qd[4] * t78;
+      const double t145 = qd[4] * t79;
+      const double t146 = t104 + t143;
+      const double t147 = t105 + t144;
+      const double t148 = t106 + t145;
+      const double t149 = qdd[4] * t77 + t105 * t145 + t107 - t106 * t144;
+      const double t150 = qdd[4] * t78 + t106 * t143 + t108 - t104 * t145;
+      const double t151 = qdd[4] * t79 + t104 * t144 + t109 - t105 * t143;
+      const double t152 = t123 * t146 - t122 * t147;
+      const double t153 = t122 * t148 - t124 * t146;
+      const double t154 = t124 * t147 - t123 * t148;
+      const double t155 = t134 * t146 + t137 * t147 + t140 * t148;
+      const double t156 = t135 * t146 + t138 * t147 + t141 * t148;
+      const double t157 = t136 * t146 + t139 * t147 + t142 * t148;
+      // ---- link 6, forward, IV-1 and (3) ----
+      const double t158 = 3e-04 * t119;
+      const double t159 = 3e-04 * t120;
+      const double t160 = 3e-04 * t121;
+      const double t161 = t119 * t158;
+      const double t162 = t119 * t159;
+      const double t163 = t119 * t160;
+      const double t164 = t120 * t158;
+      const double t165 = t120 * t159;
+      const double t166 = t120 * t160;
+      const double t167 = t121 * t158;
+      const double t168 = t121 * t159;
+      const double t169 = t121 * t160;
+      const double t170 = qd[5] * t119;
+      const double t171 = qd[5] * t120;
+      const double t172 = qd[5] * t121;
+      const double t173 = t146 + t170;
+      const double t174 = t147 + t171;
+      const double t175 = t148 + t172;
+      const double t176 = qdd[5] * t119 + t147 * t172 + t149 - t148 * t171;
+      const double t177 = qdd[5] * t120 + t148 * t170 + t150 - t146 * t172;
+      const double t178 = qdd[5] * t121 + t146 * t171 + t151 - t147 * t170;
+      const double t179 = t161 * t173 + t164 * t174 + t167 * t175;
+      const double t180 = t162 * t173 + t165 * t174 + t168 * t175;
+      const double t181 = t163 * t173 + t166 * t174 + t169 * t175;
+      const double t182 = t161 * t176 + t164 * t177 + t167 * t178 + t174 * t181 - t175 * t180;
+      const double t183 = t162 * t176 + t165 * t177 + t168 * t178 + t175 * t179 - t173 * t181;
+      const double t184 = t163 * t176 + t166 * t177 + t169 * t178 + t173 * t180 - t174 * t179;
+      // ---- link 5, backward, (4) and (5) ----
+      const double t185 = t123 * t67 + t134 * t149 + t137 * t150 + t140 * t151 + t147 * t157 + t182 - t124 * t66 - t148 * t156;
+      const double t186 = t124 * t65 + t135 * t149 + t138 * t150 + t141 * t151 + t148 * t155 + t183 - t122 * t67 - t146 * t157;
+      const double t187 = t122 * t66 + t136 * t149 + t139 * t150 + t142 * t151 + t146 * t156 + t184 - t123 * t65 - t147 * t155;
+      // ---- link 4, backward, (4) and (5) ----
+      const double t188 = t105 * t115 + t107 * t92 + t108 * t95 + t109 * t98 + t185 + t67 * t81 - t106 * t114 - t66 * t82;
+      const double t189 = t106 * t113 + t107 * t93 + t108 * t96 + t109 * t99 + t186 + t65 * t82 - t104 * t115 - t67 * t80;
+      const double t190 = t100 * t109 + t104 * t114 + t107 * t94 + t108 * t97 + t187 + t66 * t80 - t105 * t113 - t65 * t81;
+      // ---- link 3, backward, (4) and (5) ----
+      const double t191 = 6.47 * t65 + t105 * t110 + t108 * t82 + t124 * t150 + t147 * t152 + t29 * t68 + t31 * t43 - qd[0] * t69 - qdd[0] * t42 - t106 * t111 - t109 * t81 - t123 * t151 - t148 * t153;
+      const double t192 = 6.47 * t66 + qd[0] * t70 + qdd[0] * t41 + t106 * t112 + t109 * t80 + t122 * t151 + t148 * t154 - t104 * t110 - t107 * t82 - t124 * t149 - t146 * t152 - t28 * t68 - t30 * t43;
+      const double t193 = 6.47 * t67 + t104 * t111 + t107 * t81 + t123 * t149 + t146 * t153 + t28 * t69 + t30 * t42 - t105 * t112 - t108 * t80 - t122 * t150 - t147 * t154 - t29 * t70 - t31 * t41;
+      tau[0] = (0.4889328644 + t27 + t58) * qdd[0] + (t20 + t52) * t30 + (t24 + t55) * t31 + (t36 + t72) * t28 + (t38 + t5) * t192 + 0.5 * qd[0] + t190 + t41 * t66 - (t35 + t71) * t29 - (t39 + t6) * t191 - t42 * t65;
+      tau[1] = ((t18 + t51) * t30 + (t22 + t54) * t31 + (t26 + t57) * qdd[0] + (t35 + t71) * qd[0] + t189 + t191 * t40 + t43 * t65 - (t37 + t73) * t28 - (t38 + t5) * t193 - t41 * t67) * c1 + 0.5 * qd[1] - ((t17 + t50) * t30 + (t21 + t53) * t31 + (t25 + t56) * qdd[0] + (t37 + t73) * t29 + (t39 + t6) * t193 + t188 + t42 * t67 - (t36 + t72) * qd[0] - t192 * t40 - t43 * t66) * s1;
+      tau[2] = 2.0 * qd[2] + c2 * t193 + t191 * t3 + t192 * t4;
+      tau[3] = 0.1 * qd[3] + c2 * t190 + t188 * t3 + t189 * t4;
+      tau[4] = 0.1 * qd[4] + t185 * t77 + t186 * t78 + t187 * t79;
+      tau[5] = 0.05 * qd[5] + t119 * t182 + t120 * t183 + t121 * t184;
+      out_tau[0][l] = tau[0];
+      out_tau[1][l] = tau[1];
+      out_tau[2][l] = tau[2];
+      out_tau[3][l] = tau[3];
+      out_tau[4][l] = tau[4];
+      out_tau[5][l] = tau[5];
+    }
+    for (size_t l = 0; l < m; ++l) {
+      for (size_t i = 0; i < 6; ++i) tau[(b + l) * 6 + i] = out_tau[i][l];
+    }
+  }
+}
+
+// count states, rows one after the other: stanford_newton_euler_tau for state k at x + k * size
+// ops: per state those of stanford_newton_euler_tau
+extern "C" void stanford_newton_euler_tau_batch_f(size_t count, const float* q, const float* qd, const float* qdd, float* DYNGEN_RESTRICT tau) DYNGEN_NOEXCEPT {
+  const size_t W = 8;
+  for (size_t b = 0; b < count; b += W) {
+    const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
+    float in_q[6][8];
+    float in_qd[6][8];
+    float in_qdd[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const size_t k = b + (l < m ? l : m - 1);
+      for (size_t i = 0; i < 6; ++i) in_q[i][l] = q[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qd[i][l] = qd[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qdd[i][l] = qdd[k * 6 + i];
+    }
+    float trig_q[32], trig_s[32], trig_c[32];
+    for (size_t l = 0; l < W; ++l) {
+      trig_q[0 + l] = in_q[0][l];
+      trig_q[8 + l] = in_q[1][l];
+      trig_q[16 + l] = in_q[3][l];
+      trig_q[24 + l] = in_q[4][l];
+    }
+    for (size_t i = 0; i < 32; ++i) {
+      trig_s[i] = std::sin(trig_q[i]);
+      trig_c[i] = std::cos(trig_q[i]);
+    }
+    float out_tau[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const float q[6] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l]};
+      const float qd[6] = {in_qd[0][l], in_qd[1][l], in_qd[2][l], in_qd[3][l], in_qd[4][l], in_qd[5][l]};
+      const float qdd[6] = {in_qdd[0][l], in_qdd[1][l], in_qdd[2][l], in_qdd[3][l], in_qdd[4][l], in_qdd[5][l]};
+      const float s1 = trig_s[0 + l];
+      const float c1 = trig_c[0 + l];
+      const float s2 = trig_s[8 + l];
+      const float c2 = trig_c[8 + l];
+      const float s4 = trig_s[16 + l];
+      const float c4 = trig_c[16 + l];
+      const float s5 = trig_s[24 + l];
+      const float c5 = trig_c[24 + l];
+      float tau[6];
+      (void)q;
+      (void)qd;
+      (void)qdd;
+      // ---- link 2, forward, IV-1 and (3) ----
+      const float t1 = c1 * c2;
+      const float t2 = c2 * s1;
+      const float t3 = c1 * s2;
+      const float t4 = s1 * s2;
+      const float t5 = -0.154f * s1;
+      const float t6 = 0.154f * c1;
+      const float t7 = 4.288703f * t1;
+      const float t8 = 4.288703f * t2;
+      const float t9 = -4.288703f * s2;
+      const float t10 = -0.0576385f * t3;
+      const float t11 = t10 - 4.304703f * s1;
+      const float t12 = -0.0576385f * t4;
+      const float t13 = 4.304703f * c1 + t12;
+      const float t14 = -0.0576385f * c2;
+      const float t15 = 0.0576385f * s1;
+      const float t16 = -0.0576385f * c1;
+      const float t17 = t1 * t7 + t15 * t3 - s1 * t11;
+      const float t18 = t1 * t8 + t16 * t3 - s1 * t13;
+      const float t19 = -s1 * t14;
+      const float t20 = t1 * t9 + t19;
+      const float t21 = c1 * t11 + t15 * t4 + t2 * t7;
+      const float t22 = c1 * t13 + t16 * t4 + t2 * t8;
+      const float t23 = c1 * t14;
+      const float t24 = t2 * t9 + t23;
+      const float t25 = c2 * t15 - s2 * t7;
+      const float t26 = c2 * t16 - s2 * t8;
+      const float t27 = -s2 * t9;
+      const float t28 = -qd[1] * s1;
+      const float t29 = c1 * qd[1];
+      const float t30 = -(qd[0] * t29 + qdd[1] * s1);
+      const float t31 = c1 * qdd[1] + qd[0] * t28;
+      const float t32 = t28 * t6 - t29 * t5;
+      const float t33 = qd[0] * t5;
+      const float t34 = qd[0] * t6;
+      const float t35 = qd[0] * t25 + t17 * t28 + t21 * t29;
+      const float t36 = qd[0] * t26 + t18 * t28 + t22 * t29;
+      const float t37 = qd[0] * t27 + t20 * t28 + t24 * t29;
+      // ---- link 3, forward, IV-1 and (3) ----
+      const float t38 = 0.0203f * s1 + q[2] * t3;
+      const float t39 = q[2] * t4 - 0.0203f * c1;
+      const float t40 = c2 * q[2];
+      const float t41 = -2.839335f * t3;
+      const float t42 = -2.839335f * t4;
+      const float t43 = -2.839335f * c2;
+      const float t44 = -0.0026662224f * t1;
+      const float t45 = -0.0026662224f * t2;
+      const float t46 = 0.0026662224f * s2;
+      const float t47 = -(0.0026662224f * t3 + t15);
+      const float t48 = -(0.0026662224f * t4 + t16);
+      const float t49 = -0.0026662224f * c2;
+      const float t50 = s1 * t10 + t1 * t44 + t3 * t47;
+      const float t51 = s1 * t12 + t1 * t45 + t3 * t48;
+      const float t52 = t1 * t46 + t3 * t49 - t19;
+      const float t53 = t2 * t44 + t4 * t47 - c1 * t10;
+      const float t54 = t2 * t45 + t4 * t48 - c1 * t12;
+      const float t55 = t2 * t46 + t4 * t49 - t23;
+      const float t56 = c2 * t47 - s2 * t44;
+      const float t57 = c2 * t48 - s2 * t45;
+      const float t58 = c2 * t49 - s2 * t46;
+      const float t59 = qd[2] * t3;
+      const float t60 = qd[2] * t4;
+      const float t61 = c2 * qd[2];
+      const float t62 = t28 * t39 - t29 * t38;
+      const float t63 = qd[0] * t38 - t28 * t40;
+      const float t64 = t29 * t40 - qd[0] * t39;
+      const float t65 = (2.0f * t61 + t32 + t62) * t29 + qdd[2] * t3 + t31 * t40 - (2.0f * t60 + t33 + t63) * qd[0] - (t39 + t6) * qdd[0];
+      const float t66 = (2.0f * t59 + t64 - t34) * qd[0] + (t38 + t5) * qdd[0] + qdd[2] * t4 - (2.0f * t61 + t32 + t62) * t28 - t30 * t40;
+      const float t67 = (2.0f * t60 + t33 + t63) * t28 + (t39 + t6) * t30 + 9.80665f + c2 * qdd[2] - (2.0f * t59 + t64 - t34) * t29 - (t38 + t5) * t31;
+      const float t68 = t28 * t42 - t29 * t41;
+      const float t69 = qd[0] * t41 - t28 * t43;
+      const float t70 = t29 * t43 - qd[0] * t42;
+      const float t71 = qd[0] * t56 + t28 * t50 + t29 * t53;
+      const float t72 = qd[0] * t57 + t28 * t51 + t29 * t54;
+      const float t73 = qd[0] * t58 + t28 * t52 + t29 * t55;
+      // ---- link 4, forward, IV-1 and (3) ----
+      const float t74 = c4 * s1 + s4 * t1;
+      const float t75 = s4 * t2 - c1 * c4;
+      const float t76 = -s2 * s4;
+      const float t77 = c4 * t1 - s1 * s4;
+      const float t78 = c1 * s4 + c4 * t2;
+      const float t79 = -c4 * s2;
+      const float t80 = -0.022662f * t77;
+      const float t81 = -0.022662f * t78;
+      const float t82 = -0.022662f * t79;
+      const float t83 = 0.008867523f * t74;
+      const float t84 = 0.008867523f * t75;
+      const float t85 = 0.008867523f * t76;
+      const float t86 = 0.00536544f * t77 - 0.009167523f * t3;
+      const float t87 = 0.00536544f * t78 - 0.009167523f * t4;
+      const float t88 = 0.00536544f * t79 - 0.009167523f * c2;
+      const float t89 = -0.00536544f * t3;
+      const float t90 = -0.00536544f * t4;
+      const float t91 = -0.00536544f * c2;
+      const float t92 = t74 * t83 + t77 * t89 - t3 * t86;
+      const float t93 = t74 * t84 + t77 * t90 - t3 * t87;
+      const float t94 = t74 * t85 + t77 * t91 - t3 * t88;
+      const float t95 = t75 * t83 + t78 * t89 - t4 * t86;
+      const float t96 = t75 * t84 + t78 * t90 - t4 * t87;
+      const float t97 = t75 * t85 + t78 * t91 - t4 * t88;
+      const float t98 = t76 * t83 + t79 * t89 - c2 * t86;
+      const float t99 = t76 * t84 + t79 * t90 - c2 * t87;
+      const float t100 = t76 * t85 + t79 * t91 - c2 * t88;
+      const float t101 = qd[3] * t3;
+      const float t102 = qd[3] * t4;
+      const float t103 = c2 * qd[3];
+      const float t104 = t101 + t28;
+      const float t105 = t102 + t29;
+      const float t106 = qd[0] + t103;
+      const float t107 = qdd[3] * t3 + t103 * t29 + t30 - qd[0] * t102;
+      const float t108 = qd[0] * t101 + qdd[3] * t4 + t31 - t103 * t28;
+      const float t109 = c2 * qdd[3] + qdd[0] + t102 * t28 - t101 * t29;
+      const float t110 = t104 * t81 - t105 * t80;
+      const float t111 = t106 * t80 - t104 * t82;
+      const float t112 = t105 * t82 - t106 * t81;
+      const float t113 = t104 * t92 + t105 * t95 + t106 * t98;
+      const float t114 = t104 * t93 + t105 * t96 + t106 * t99;
+      const float t115 = t100 * t106 + t104 * t94 + t105 * t97;
+      // ---- link 5, forward, IV-1 and (3) ----
+      const float t116 = c5 * t74 - s5 * t3;
+      const float t117 = c5 * t75 - s5 * t4;
+      const float t118 = c5 * t76 - c2 * s5;
+      const float t119 = c5 * t3 + s5 * t74;
+      const float t120 = c5 * t4 + s5 * t75;
+      const float t121 = c2 * c5 + s5 * t76;
+      const float t122 = 0.215274f * t119;
+      const float t123 = 0.215274f * t120;
+      const float t124 = 0.215274f * t121;
+      const float t125 = 0.10248554f * t116;
+      const float t126 = 0.10248554f * t117;
+      const float t127 = 0.10248554f * t118;
+      const float t128 = 0.10268553f * t77 - 0.000106974f * t119;
+      const float t129 = 0.10268553f * t78 - 0.000106974f * t120;
+      const float t130 = 0.10268553f * t79 - 0.000106974f * t121;
+      const float t131 = -0.000106974f * t77;
+      const float t132 = -0.000106974f * t78;
+      const float t133 = -0.000106974f * t79;
+      const float t134 = t116 * t125 + t119 * t131 + t128 * t77;
+      const float t135 = t116 * t126 + t119 * t132 + t129 * t77;
+      const float t136 = t116 * t127 + t119 * t133 + t130 * t77;
+      const float t137 = t117 * t125 + t120 * t131 + t128 * t78;
+      const float t138 = t117 * t126 + t120 * t132 + t129 * t78;
+      const float t139 = t117 * t127 + t120 * t133 + t130 * t78;
+      const float t140 = t118 * t125 + t121 * t131 + t128 * t79;
+      const float t141 = t118 * t126 + t121 * t132 + t129 * t79;
+      const float t142 = t118 * t127 + t121 * t133 + t130 * t79;
+      const float t143 = qd[4] * t77;
+      const float t144 = qd[4] * t78;
+      const float t145 = qd[4] * t79;
+      const float t146 = t104 + t143;
+      const float t147 = t105 + t144;
+      const float t148 = t106 + t145;
+      const float t149 = qdd[4] * t77 + t105 * t145 + t107 - t106 * t144;
+      const float t150 = qdd[4] * t78 + t106 * t143 + t108 - t104 * t145;
+      const float t151 = qdd[4] * t79 + t104 * t144 + t109 - t105 * t143;
+      const float t152 = t123 * t146 - t122 * t147;
+      const float t153 = t122 * t148 - t124 * t146;
+      const float t154 = t124 * t147 - t123 * t148;
+      const float t155 = t134 * t146 + t137 * t147 + t140 * t148;
+      const float t156 = t135 * t146 + t138 * t147 + t141 * t148;
+      const float t157 = t136 * t146 + t139 * t147 + t142 * t148;
+      // ---- link 6, forward, IV-1 and (3) ----
+      const float t158 = 3e-04f * t119;
+      const float t159 = 3e-04f * t120;
+      const float t160 = 3e-04f * t121;
+      const float t161 = t119 * t158;
+      const float t162 = t119 * t159;
+      const float t163 = t119 * t160;
+      const float t164 = t120 * t158;
+      const float t165 = t120 * t159;
+      const float t166 = t120 * t160;
+      const float t167 = t121 * t158;
+      const float t168 = t121 * t159;
+      const float t169 = t121 * t160;
+      const float t170 = qd[5] * t119;
+      const float t171 = qd[5] * t120;
+      const float t172 = qd[5] * t121;
+      const float t173 = t146 + t170;
+      const float t174 = t147 + t171;
+      const float t175 = t148 + t172;
+      const float t176 = qdd[5] * t119 + t147 * t172 + t149 - t148 * t171;
+      const float t177 = qdd[5] * t120 + t148 * t170 + t150 - t146 * t172;
+      const float t178 = qdd[5] * t121 + t146 * t171 + t151 - t147 * t170;
+      const float t179 = t161 * t173 + t164 * t174 + t167 * t175;
+      const float t180 = t162 * t173 + t165 * t174 + t168 * t175;
+      const float t181 = t163 * t173 + t166 * t174 + t169 * t175;
+      const float t182 = t161 * t176 + t164 * t177 + t167 * t178 + t174 * t181 - t175 * t180;
+      const float t183 = t162 * t176 + t165 * t177 + t168 * t178 + t175 * t179 - t173 * t181;
+      const float t184 = t163 * t176 + t166 * t177 + t169 * t178 + t173 * t180 - t174 * t179;
+      // ---- link 5, backward, (4) and (5) ----
+      const float t185 = t123 * t67 + t134 * t149 + t137 * t150 + t140 * t151 + t147 * t157 + t182 - t124 * t66 - t148 * t156;
+      const float t186 = t124 * t65 + t135 * t149 + t138 * t150 + t141 * t151 + t148 * t155 + t183 - t122 * t67 - t146 * t157;
+      const float t187 = t122 * t66 + t136 * t149 + t139 * t150 + t142 * t151 + t146 * t156 + t184 - t123 * t65 - t147 * t155;
+      // ---- link 4, backward, (4) and (5) ----
+      const float t188 = t105 * t115 + t107 * t92 + t108 * t95 + t109 * t98 + t185 + t67 * t81 - t106 * t114 - t66 * t82;
+      const float t189 = t106 * t113 + t107 * t93 + t108 * t96 + t109 * t99 + t186 + t65 * t82 - t104 * t115 - t67 * t80;
+      const float t190 = t100 * t109 + t104 * t114 + t107 * t94 + t108 * t97 + t187 + t66 * t80 - t105 * t113 - t65 * t81;
+      // ---- link 3, backward, (4) and (5) ----
+      const float t191 = 6.47f * t65 + t105 * t110 + t108 * t82 + t124 * t150 + t147 * t152 + t29 * t68 + t31 * t43 - qd[0] * t69 - qdd[0] * t42 - t106 * t111 - t109 * t81 - t123 * t151 - t148 * t153;
+      const float t192 = 6.47f * t66 + qd[0] * t70 + qdd[0] * t41 + t106 * t112 + t109 * t80 + t122 * t151 + t148 * t154 - t104 * t110 - t107 * t82 - t124 * t149 - t146 * t152 - t28 * t68 - t30 * t43;
+      const float t193 = 6.47f * t67 + t104 * t111 + t107 * t81 + t123 * t149 + t146 * t153 + t28 * t69 + t30 * t42 - t105 * t112 - t108 * t80 - t122 * t150 - t147 * t154 - t29 * t70 - t31 * t41;
+      tau[0] = (0.48893288f + t27 + t58) * qdd[0] + (t20 + t52) * t30 + (t24 + t55) * t31 + (t36 + t72) * t28 + (t38 + t5) * t192 + 0.5f * qd[0] + t190 + t41 * t66 - (t35 + t71) * t29 - (t39 + t6) * t191 - t42 * t65;
+      tau[1] = ((t18 + t51) * t30 + (t22 + t54) * t31 + (t26 + t57) * qdd[0] + (t35 + t71) * qd[0] + t189 + t191 * t40 + t43 * t65 - (t37 + t73) * t28 - (t38 + t5) * t193 - t41 * t67) * c1 + 0.5f * qd[1] - ((t17 + t50) * t30 + (t21 + t53) * t31 + (t25 + t56) * qdd[0] + (t37 + t73) * t29 + (t39 + t6) * t193 + t188 + t42 * t67 - (t36 + t72) * qd[0] - t192 * t40 - t43 * t66) * s1;
+      tau[2] = 2.0f * qd[2] + c2 * t193 + t191 * t3 + t192 * t4;
+      tau[3] = 0.1f * qd[3] + c2 * t190 + t188 * t3 + t189 * t4;
+      tau[4] = 0.1f * qd[4] + t185 * t77 + t186 * t78 + t187 * t79;
+      tau[5] = 0.05f * qd[5] + t119 * t182 + t120 * t183 + t121 * t184;
+      out_tau[0][l] = tau[0];
+      out_tau[1][l] = tau[1];
+      out_tau[2][l] = tau[2];
+      out_tau[3][l] = tau[3];
+      out_tau[4][l] = tau[4];
+      out_tau[5][l] = tau[5];
+    }
+    for (size_t l = 0; l < m; ++l) {
+      for (size_t i = 0; i < 6; ++i) tau[(b + l) * 6 + i] = out_tau[i][l];
+    }
+  }
+}
+
 

@@ -814,4 +814,391 @@ extern "C" void stanford_recursive_lagrange_tau_sc_f(const float s[6], const flo
   tau[5] = 0.05f * qd[5] - 0.00015f * (t100 * t91 + t101 * t92 + t90 * t99 - t93 * t96 - t94 * t97 - t95 * t98);
 }
 
+// count states, rows one after the other: stanford_recursive_lagrange_tau for state k at x + k * size
+// ops: per state those of stanford_recursive_lagrange_tau
+extern "C" void stanford_recursive_lagrange_tau_batch(size_t count, const double* q, const double* qd, const double* qdd, double* DYNGEN_RESTRICT tau) DYNGEN_NOEXCEPT {
+  const size_t W = 8;
+  for (size_t b = 0; b < count; b += W) {
+    const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
+    double in_q[6][8];
+    double in_qd[6][8];
+    double in_qdd[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const size_t k = b + (l < m ? l : m - 1);
+      for (size_t i = 0; i < 6; ++i) in_q[i][l] = q[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qd[i][l] = qd[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qdd[i][l] = qdd[k * 6 + i];
+    }
+    double trig_q[40], trig_s[40], trig_c[40];
+    for (size_t l = 0; l < W; ++l) {
+      trig_q[0 + l] = in_q[0][l];
+      trig_q[8 + l] = in_q[1][l];
+      trig_q[16 + l] = in_q[3][l];
+      trig_q[24 + l] = in_q[4][l];
+      trig_q[32 + l] = in_q[5][l];
+    }
+    dyngen_sincos(trig_q, trig_s, trig_c);
+    double out_tau[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const double q[6] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l]};
+      const double qd[6] = {in_qd[0][l], in_qd[1][l], in_qd[2][l], in_qd[3][l], in_qd[4][l], in_qd[5][l]};
+      const double qdd[6] = {in_qdd[0][l], in_qdd[1][l], in_qdd[2][l], in_qdd[3][l], in_qdd[4][l], in_qdd[5][l]};
+      const double s1 = trig_s[0 + l];
+      const double c1 = trig_c[0 + l];
+      const double s2 = trig_s[8 + l];
+      const double c2 = trig_c[8 + l];
+      const double s4 = trig_s[16 + l];
+      const double c4 = trig_c[16 + l];
+      const double s5 = trig_s[24 + l];
+      const double c5 = trig_c[24 + l];
+      const double s6 = trig_s[32 + l];
+      const double c6 = trig_c[32 + l];
+      double tau[6];
+      (void)q;
+      (void)qd;
+      (void)qdd;
+      // ---- link 1, base to tip, W, W-dot, W-ddot (III-1) ----
+      const double t1 = s2 * s4;
+      const double t2 = qdd[3] * s2;
+      const double t3 = qdd[1] * s1;
+      const double t4 = qd[1] * s1;
+      const double t5 = qd[1] * t4;
+      const double t6 = c4 * s2;
+      const double t7 = c2 * s1;
+      const double t8 = c1 * qdd[1];
+      const double t9 = c1 * qd[1];
+      const double t10 = qd[1] * t9;
+      const double t11 = c1 * c2;
+      const double t12 = s1 * s2;
+      const double t13 = c1 * s2;
+      const double t14 = qd[3] * s2;
+      const double t15 = qd[3] * t14;
+      const double t16 = qd[1] * s2;
+      const double t17 = s5 * t16;
+      const double t18 = c2 * qd[1];
+      const double t19 = qd[3] * t18;
+      const double t20 = qd[0] * s1;
+      const double t21 = s4 * t20;
+      const double t22 = qd[1] * t20;
+      const double t23 = c4 * t20;
+      const double t24 = c1 * qd[0];
+      const double t25 = s4 * t24;
+      const double t26 = qd[1] * t24;
+      const double t27 = c4 * t24;
+      const double t28 = -(qd[0] * t24 + qdd[0] * s1);
+      const double t29 = c1 * qdd[0] - qd[0] * t20;
+      // ---- link 2, base to tip, W, W-dot, W-ddot (III-1) ----
+      const double t30 = -(c1 * t16 + c2 * t20);
+      const double t31 = s4 * t30;
+      const double t32 = c4 * t30;
+      const double t33 = c2 * t24 - s1 * t16;
+      const double t34 = s4 * t33;
+      const double t35 = c4 * t33;
+      const double t36 = c1 * t18 - s2 * t20;
+      const double t37 = s5 * t36;
+      const double t38 = s1 * t18 + s2 * t24;
+      const double t39 = s5 * t38;
+      const double t40 = (2.0 * t22 - t8) * s2 - (t10 - t28) * c2;
+      const double t41 = (t29 - t5) * c2 - (2.0 * t26 + t3) * s2;
+      const double t42 = qd[1] * t16 - c2 * qdd[1];
+      const double t43 = -((2.0 * t22 - t8) * c2 + (t10 - t28) * s2);
+      const double t44 = (2.0 * t26 + t3) * c2 + (t29 - t5) * s2;
+      const double t45 = -(qd[1] * t18 + qdd[1] * s2);
+      // ---- link 3, base to tip, W, W-dot, W-ddot (III-1) ----
+      const double t46 = 2.0 * qd[2] * t36 + q[2] * t43 + qdd[2] * t13 - 0.1337 * t29;
+      const double t47 = 0.1337 * t28 + 2.0 * qd[2] * t38 + q[2] * t44 + qdd[2] * t12;
+      const double t48 = c2 * qdd[2] + q[2] * t45 - 2.0 * qd[2] * t16;
+      // ---- link 4, base to tip, W, W-dot, W-ddot (III-1) ----
+      const double t49 = c4 * s1 + s4 * t11;
+      const double t50 = qd[3] * t49;
+      const double t51 = s4 * t7 - c1 * c4;
+      const double t52 = qd[3] * t51;
+      const double t53 = c4 * t11 - s1 * s4;
+      const double t54 = qd[3] * t53;
+      const double t55 = c1 * s4 + c4 * t7;
+      const double t56 = qd[3] * t55;
+      const double t57 = t27 + t31 + t54;
+      const double t58 = c5 * t57;
+      const double t59 = t23 + t34 + t56;
+      const double t60 = c5 * t59;
+      const double t61 = -(c4 * t14 + s4 * t18);
+      const double t62 = c5 * t61;
+      const double t63 = t32 - t25 - t50;
+      const double t64 = t35 - t21 - t52;
+      const double t65 = s4 * t14 - c4 * t18;
+      const double t66 = c4 * t29 + qdd[3] * t53 + s4 * t40 - 2.0 * (t25 - t32) * qd[3] - qd[3] * t50;
+      const double t67 = qdd[3] * t55 + s4 * t41 - 2.0 * (t21 - t35) * qd[3] - c4 * t28 - qd[3] * t52;
+      const double t68 = (t15 + t42) * s4 - (2.0 * t19 + t2) * c4;
+      const double t69 = c4 * t40 - 2.0 * (t27 + t31) * qd[3] - qd[3] * t54 - qdd[3] * t49 - s4 * t29;
+      const double t70 = c4 * t41 + s4 * t28 - 2.0 * (t23 + t34) * qd[3] - qd[3] * t56 - qdd[3] * t51;
+      const double t71 = (2.0 * t19 + t2) * s4 + (t15 + t42) * c4;
+      // ---- link 5, base to tip, W, W-dot, W-ddot (III-1) ----
+      const double t72 = c5 * t49 - s5 * t13;
+      const double t73 = c5 * t51 - s5 * t12;
+      const double t74 = -(c2 * s5 + c5 * t1);
+      const double t75 = c5 * t13 + s5 * t49;
+      const double t76 = qd[4] * t75;
+      const double t77 = c5 * t12 + s5 * t51;
+      const double t78 = qd[4] * t77;
+      const double t79 = c2 * c5 - s5 * t1;
+      const double t80 = qd[4] * t79;
+      const double t81 = t58 - t37 - t76;
+      const double t82 = t60 - t39 - t78;
+      const double t83 = t17 + t62 - t80;
+      const double t84 = c5 * t66 - 2.0 * (c5 * t36 + s5 * t57) * qd[4] - qd[4] * qd[4] * t72 - qdd[4] * t75 - s5 * t43;
+      const double t85 = c5 * t67 - 2.0 * (c5 * t38 + s5 * t59) * qd[4] - qd[4] * qd[4] * t73 - qdd[4] * t77 - s5 * t44;
+      const double t86 = 2.0 * (c5 * t16 - s5 * t61) * qd[4] + c5 * t68 - qd[4] * qd[4] * t74 - qdd[4] * t79 - s5 * t45;
+      const double t87 = c5 * t43 + qdd[4] * t72 + s5 * t66 - 2.0 * (t37 - t58) * qd[4] - qd[4] * t76;
+      const double t88 = c5 * t44 + qdd[4] * t73 + s5 * t67 - 2.0 * (t39 - t60) * qd[4] - qd[4] * t78;
+      const double t89 = 2.0 * (t17 + t62) * qd[4] + c5 * t45 + qdd[4] * t74 + s5 * t68 - qd[4] * t80;
+      // ---- link 6, base to tip, W, W-dot, W-ddot (III-1) ----
+      const double t90 = c6 * t72 + s6 * t53;
+      const double t91 = c6 * t73 + s6 * t55;
+      const double t92 = c6 * t74 - s6 * t6;
+      const double t93 = c6 * t53 - s6 * t72;
+      const double t94 = c6 * t55 - s6 * t73;
+      const double t95 = -(c6 * t6 + s6 * t74);
+      const double t96 = 2.0 * (c6 * t63 - s6 * t81) * qd[5] + c6 * t84 + qdd[5] * t93 + s6 * t69 - qd[5] * qd[5] * t90;
+      const double t97 = 2.0 * (c6 * t64 - s6 * t82) * qd[5] + c6 * t85 + qdd[5] * t94 + s6 * t70 - qd[5] * qd[5] * t91;
+      const double t98 = 2.0 * (c6 * t65 - s6 * t83) * qd[5] + c6 * t86 + qdd[5] * t95 + s6 * t71 - qd[5] * qd[5] * t92;
+      const double t99 = c6 * t69 - 2.0 * (c6 * t81 + s6 * t63) * qd[5] - qd[5] * qd[5] * t93 - qdd[5] * t90 - s6 * t84;
+      const double t100 = c6 * t70 - 2.0 * (c6 * t82 + s6 * t64) * qd[5] - qd[5] * qd[5] * t94 - qdd[5] * t91 - s6 * t85;
+      const double t101 = c6 * t71 - 2.0 * (c6 * t83 + s6 * t65) * qd[5] - qd[5] * qd[5] * t95 - qdd[5] * t92 - s6 * t86;
+      // ---- link 5, tip to base, D_i, c_i, F_i (III-2) ----
+      const double t102 = 0.00015 * (c6 * t96 - s6 * t99) + 1e-04 * t84;
+      const double t103 = 0.000106974 * t69 + 0.1024355356 * t87 + 0.215274 * t46;
+      const double t104 = 0.00015 * (c6 * t97 - s6 * t100) + 1e-04 * t85;
+      const double t105 = 0.000106974 * t70 + 0.1024355356 * t88 + 0.215274 * t47;
+      const double t106 = 0.00015 * (c6 * t98 - s6 * t101) + 1e-04 * t86;
+      const double t107 = 0.000106974 * t71 + 0.1024355356 * t89 + 0.215274 * t48;
+      // ---- link 4, tip to base, D_i, c_i, F_i (III-2) ----
+      const double t108 = 0.00015 * t66 + c5 * t102 + s5 * t103;
+      const double t109 = 0.000106974 * t87 + 0.00015 * (c6 * t99 + s6 * t96) + 0.00536544 * t43 + 0.0089175228 * t69 - 0.022662 * t46;
+      const double t110 = 0.00015 * t67 + c5 * t104 + s5 * t105;
+      const double t111 = 0.000106974 * t88 + 0.00015 * (c6 * t100 + s6 * t97) + 0.00536544 * t44 + 0.0089175228 * t70 - 0.022662 * t47;
+      const double t112 = 0.00015 * t68 + c5 * t106 + s5 * t107;
+      const double t113 = 0.000106974 * t89 + 0.00015 * (c6 * t101 + s6 * t98) + 0.00536544 * t45 + 0.0089175228 * t71 - 0.022662 * t48;
+      // ---- link 3, tip to base, D_i, c_i, F_i (III-2) ----
+      const double t114 = 0.215274 * t87 + 6.47 * t46 - 0.022662 * t69 - 2.839335 * t43;
+      const double t115 = 0.215274 * t88 + 6.47 * t47 - 0.022662 * t70 - 2.839335 * t44;
+      const double t116 = 0.215274 * t89 + 6.47 * t48 - 0.022662 * t71 - 2.839335 * t45;
+      // ---- link 2, tip to base, D_i, c_i, F_i (III-2) ----
+      const double t117 = 0.008 * t40 + c4 * t109 + s4 * t108;
+      const double t118 = 0.00536544 * t69 + 4.2965530025 * t43 + c5 * t103 + q[2] * t114 - 2.839335 * t46 - s5 * t102;
+      const double t119 = 0.008 * t41 + c4 * t111 + s4 * t110;
+      const double t120 = 0.00536544 * t70 + 4.2965530025 * t44 + c5 * t105 + q[2] * t115 - 2.839335 * t47 - s5 * t104;
+      tau[0] = 0.5 * qd[0] - (0.1337 * t114 + s4 * t109 - 0.4782666421 * t29 - c2 * t119 - c4 * t108 - s2 * t120) * c1 - (0.1337 * t115 + 0.4782666421 * t28 + c2 * t117 + s2 * t118 + s4 * t111 - c4 * t110) * s1;
+      tau[1] = ((0.2222383023 - t113) * c4 + c1 * t118 + s1 * t120 - 0.008 * t42 - 2.1111167721 * (0.473682940335539 * t112 + s5) * s4) * c2 + 0.5 * qd[1] - ((2.1111167721 + t107) * c5 + (63.4490255 + t116) * q[2] + 0.00536544 * t71 + 4.2965530025 * t45 + c1 * t117 + s1 * t119 - 2.839335 * t48 - 27.84436457775 - s5 * t106) * s2;
+      tau[2] = (63.4490255 + t116) * c2 + (c1 * t114 + s1 * t115) * s2 + 2.0 * qd[2];
+      tau[3] = 0.1 * qd[3] + t108 * t53 + t110 * t55 - ((0.2222383023 - t113) * s4 + 2.1111167721 * (0.473682940335539 * t112 + s5) * c4) * s2 - t109 * t49 - t111 * t51;
+      tau[4] = (2.1111167721 + t107) * t74 + 0.1 * qd[4] + t103 * t72 + t105 * t73 - t102 * t75 - t104 * t77 - t106 * t79;
+      tau[5] = 0.05 * qd[5] - 0.00015 * (t100 * t91 + t101 * t92 + t90 * t99 - t93 * t96 - t94 * t97 - t95 * t98);
+      out_tau[0][l] = tau[0];
+      out_tau[1][l] = tau[1];
+      out_tau[2][l] = tau[2];
+      out_tau[3][l] = tau[3];
+      out_tau[4][l] = tau[4];
+      out_tau[5][l] = tau[5];
+    }
+    for (size_t l = 0; l < m; ++l) {
+      for (size_t i = 0; i < 6; ++i) tau[(b + l) * 6 + i] = out_tau[i][l];
+    }
+  }
+}
+
+// count states, rows one after the other: stanford_recursive_lagrange_tau for state k at x + k * size
+// ops: per state those of stanford_recursive_lagrange_tau
+extern "C" void stanford_recursive_lagrange_tau_batch_f(size_t count, const float* q, const float* qd, const float* qdd, float* DYNGEN_RESTRICT tau) DYNGEN_NOEXCEPT {
+  const size_t W = 8;
+  for (size_t b = 0; b < count; b += W) {
+    const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
+    float in_q[6][8];
+    float in_qd[6][8];
+    float in_qdd[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const size_t k = b + (l < m ? l : m - 1);
+      for (size_t i = 0; i < 6; ++i) in_q[i][l] = q[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qd[i][l] = qd[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qdd[i][l] = qdd[k * 6 + i];
+    }
+    float trig_q[40], trig_s[40], trig_c[40];
+    for (size_t l = 0; l < W; ++l) {
+      trig_q[0 + l] = in_q[0][l];
+      trig_q[8 + l] = in_q[1][l];
+      trig_q[16 + l] = in_q[3][l];
+      trig_q[24 + l] = in_q[4][l];
+      trig_q[32 + l] = in_q[5][l];
+    }
+    for (size_t i = 0; i < 40; ++i) {
+      trig_s[i] = std::sin(trig_q[i]);
+      trig_c[i] = std::cos(trig_q[i]);
+    }
+    float out_tau[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const float q[6] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l]};
+      const float qd[6] = {in_qd[0][l], in_qd[1][l], in_qd[2][l], in_qd[3][l], in_qd[4][l], in_qd[5][l]};
+      const float qdd[6] = {in_qdd[0][l], in_qdd[1][l], in_qdd[2][l], in_qdd[3][l], in_qdd[4][l], in_qdd[5][l]};
+      const float s1 = trig_s[0 + l];
+      const float c1 = trig_c[0 + l];
+      const float s2 = trig_s[8 + l];
+      const float c2 = trig_c[8 + l];
+      const float s4 = trig_s[16 + l];
+      const float c4 = trig_c[16 + l];
+      const float s5 = trig_s[24 + l];
+      const float c5 = trig_c[24 + l];
+      const float s6 = trig_s[32 + l];
+      const float c6 = trig_c[32 + l];
+      float tau[6];
+      (void)q;
+      (void)qd;
+      (void)qdd;
+      // ---- link 1, base to tip, W, W-dot, W-ddot (III-1) ----
+      const float t1 = s2 * s4;
+      const float t2 = qdd[3] * s2;
+      const float t3 = qdd[1] * s1;
+      const float t4 = qd[1] * s1;
+      const float t5 = qd[1] * t4;
+      const float t6 = c4 * s2;
+      const float t7 = c2 * s1;
+      const float t8 = c1 * qdd[1];
+      const float t9 = c1 * qd[1];
+      const float t10 = qd[1] * t9;
+      const float t11 = c1 * c2;
+      const float t12 = s1 * s2;
+      const float t13 = c1 * s2;
+      const float t14 = qd[3] * s2;
+      const float t15 = qd[3] * t14;
+      const float t16 = qd[1] * s2;
+      const float t17 = s5 * t16;
+      const float t18 = c2 * qd[1];
+      const float t19 = qd[3] * t18;
+      const float t20 = qd[0] * s1;
+      const float t21 = s4 * t20;
+      const float t22 = qd[1] * t20;
+      const float t23 = c4 * t20;
+      const float t24 = c1 * qd[0];
+      const float t25 = s4 * t24;
+      const float t26 = qd[1] * t24;
+      const float t27 = c4 * t24;
+      const float t28 = -(qd[0] * t24 + qdd[0] * s1);
+      const float t29 = c1 * qdd[0] - qd[0] * t20;
+      // ---- link 2, base to tip, W, W-dot, W-ddot (III-1) ----
+      const float t30 = -(c1 * t16 + c2 * t20);
+      const float t31 = s4 * t30;
+      const float t32 = c4 * t30;
+      const float t33 = c2 * t24 - s1 * t16;
+      const float t34 = s4 * t33;
+      const float t35 = c4 * t33;
+      const float t36 = c1 * t18 - s2 * t20;
+      const float t37 = s5 * t36;
+      const float t38 = s1 * t18 + s2 * t24;
+      const float t39 = s5 * t38;
+      const float t40 = (2.0f * t22 - t8) * s2 - (t10 - t28) * c2;
+      const float t41 = (t29 - t5) * c2 - (2.0f * t26 + t3) * s2;
+      const float t42 = qd[1] * t16 - c2 * qdd[1];
+      const float t43 = -((2.0f * t22 - t8) * c2 + (t10 - t28) * s2);
+      const float t44 = (2.0f * t26 + t3) * c2 + (t29 - t5) * s2;
+      const float t45 = -(qd[1] * t18 + qdd[1] * s2);
+      // ---- link 3, base to tip, W, W-dot, W-ddot (III-1) ----
+      const float t46 = 2.0f * qd[2] * t36 + q[2] * t43 + qdd[2] * t13 - 0.1337f * t29;
+      const float t47 = 0.1337f * t28 + 2.0f * qd[2] * t38 + q[2] * t44 + qdd[2] * t12;
+      const float t48 = c2 * qdd[2] + q[2] * t45 - 2.0f * qd[2] * t16;
+      // ---- link 4, base to tip, W, W-dot, W-ddot (III-1) ----
+      const float t49 = c4 * s1 + s4 * t11;
+      const float t50 = qd[3] * t49;
+      const float t51 = s4 * t7 - c1 * c4;
+      const float t52 = qd[3] * t51;
+      const float t53 = c4 * t11 - s1 * s4;
+      const float t54 = qd[3] * t53;
+      const float t55 = c1 * s4 + c4 * t7;
+      const float t56 = qd[3] * t55;
+      const float t57 = t27 + t31 + t54;
+      const float t58 = c5 * t57;
+      const float t59 = t23 + t34 + t56;
+      const float t60 = c5 * t59;
+      const float t61 = -(c4 * t14 + s4 * t18);
+      const float t62 = c5 * t61;
+      const float t63 = t32 - t25 - t50;
+      const float t64 = t35 - t21 - t52;
+      const float t65 = s4 * t14 - c4 * t18;
+      const float t66 = c4 * t29 + qdd[3] * t53 + s4 * t40 - 2.0f * (t25 - t32) * qd[3] - qd[3] * t50;
+      const float t67 = qdd[3] * t55 + s4 * t41 - 2.0f * (t21 - t35) * qd[3] - c4 * t28 - qd[3] * t52;
+      const float t68 = (t15 + t42) * s4 - (2.0f * t19 + t2) * c4;
+      const float t69 = c4 * t40 - 2.0f * (t27 + t31) * qd[3] - qd[3] * t54 - qdd[3] * t49 - s4 * t29;
+      const float t70 = c4 * t41 + s4 * t28 - 2.0f * (t23 + t34) * qd[3] - qd[3] * t56 - qdd[3] * t51;
+      const float t71 = (2.0f * t19 + t2) * s4 + (t15 + t42) * c4;
+      // ---- link 5, base to tip, W, W-dot, W-ddot (III-1) ----
+      const float t72 = c5 * t49 - s5 * t13;
+      const float t73 = c5 * t51 - s5 * t12;
+      const float t74 = -(c2 * s5 + c5 * t1);
+      const float t75 = c5 * t13 + s5 * t49;
+      const float t76 = qd[4] * t75;
+      const float t77 = c5 * t12 + s5 * t51;
+      const float t78 = qd[4] * t77;
+      const float t79 = c2 * c5 - s5 * t1;
+      const float t80 = qd[4] * t79;
+      const float t81 = t58 - t37 - t76;
+      const float t82 = t60 - t39 - t78;
+      const float t83 = t17 + t62 - t80;
+      const float t84 = c5 * t66 - 2.0f * (c5 * t36 + s5 * t57) * qd[4] - qd[4] * qd[4] * t72 - qdd[4] * t75 - s5 * t43;
+      const float t85 = c5 * t67 - 2.0f * (c5 * t38 + s5 * t59) * qd[4] - qd[4] * qd[4] * t73 - qdd[4] * t77 - s5 * t44;
+      const float t86 = 2.0f * (c5 * t16 - s5 * t61) * qd[4] + c5 * t68 - qd[4] * qd[4] * t74 - qdd[4] * t79 - s5 * t45;
+      const float t87 = c5 * t43 + qdd[4] * t72 + s5 * t66 - 2.0f * (t37 - t58) * qd[4] - qd[4] * t76;
+      const float t88 = c5 * t44 + qdd[4] * t73 + s5 * t67 - 2.0f * (t39 - t60) * qd[4] - qd[4] * t78;
+      const float t89 = 2.0f * (t17 + t62) * qd[4] + c5 * t45 + qdd[4] * t74 + s5 * t68 - qd[4] * t80;
+      // ---- link 6, base to tip, W, W-dot, W-ddot (III-1) ----
+      const float t90 = c6 * t72 + s6 * t53;
+      const float t91 = c6 * t73 + s6 * t55;
+      const float t92 = c6 * t74 - s6 * t6;
+      const float t93 = c6 * t53 - s6 * t72;
+      const float t94 = c6 * t55 - s6 * t73;
+      const float t95 = -(c6 * t6 + s6 * t74);
+      const float t96 = 2.0f * (c6 * t63 - s6 * t81) * qd[5] + c6 * t84 + qdd[5] * t93 + s6 * t69 - qd[5] * qd[5] * t90;
+      const float t97 = 2.0f * (c6 * t64 - s6 * t82) * qd[5] + c6 * t85 + qdd[5] * t94 + s6 * t70 - qd[5] * qd[5] * t91;
+      const float t98 = 2.0f * (c6 * t65 - s6 * t83) * qd[5] + c6 * t86 + qdd[5] * t95 + s6 * t71 - qd[5] * qd[5] * t92;
+      const float t99 = c6 * t69 - 2.0f * (c6 * t81 + s6 * t63) * qd[5] - qd[5] * qd[5] * t93 - qdd[5] * t90 - s6 * t84;
+      const float t100 = c6 * t70 - 2.0f * (c6 * t82 + s6 * t64) * qd[5] - qd[5] * qd[5] * t94 - qdd[5] * t91 - s6 * t85;
+      const float t101 = c6 * t71 - 2.0f * (c6 * t83 + s6 * t65) * qd[5] - qd[5] * qd[5] * t95 - qdd[5] * t92 - s6 * t86;
+      // ---- link 5, tip to base, D_i, c_i, F_i (III-2) ----
+      const float t102 = 0.00015f * (c6 * t96 - s6 * t99) + 1e-04f * t84;
+      const float t103 = 0.000106974f * t69 + 0.10243554f * t87 + 0.215274f * t46;
+      const float t104 = 0.00015f * (c6 * t97 - s6 * t100) + 1e-04f * t85;
+      const float t105 = 0.000106974f * t70 + 0.10243554f * t88 + 0.215274f * t47;
+      const float t106 = 0.00015f * (c6 * t98 - s6 * t101) + 1e-04f * t86;
+      const float t107 = 0.000106974f * t71 + 0.10243554f * t89 + 0.215274f * t48;
+      // ---- link 4, tip to base, D_i, c_i, F_i (III-2) ----
+      const float t108 = 0.00015f * t66 + c5 * t102 + s5 * t103;
+      const float t109 = 0.000106974f * t87 + 0.00015f * (c6 * t99 + s6 * t96) + 0.00536544f * t43 + 0.008917523f * t69 - 0.022662f * t46;
+      const float t110 = 0.00015f * t67 + c5 * t104 + s5 * t105;
+      const float t111 = 0.000106974f * t88 + 0.00015f * (c6 * t100 + s6 * t97) + 0.00536544f * t44 + 0.008917523f * t70 - 0.022662f * t47;
+      const float t112 = 0.00015f * t68 + c5 * t106 + s5 * t107;
+      const float t113 = 0.000106974f * t89 + 0.00015f * (c6 * t101 + s6 * t98) + 0.00536544f * t45 + 0.008917523f * t71 - 0.022662f * t48;
+      // ---- link 3, tip to base, D_i, c_i, F_i (III-2) ----
+      const float t114 = 0.215274f * t87 + 6.47f * t46 - 0.022662f * t69 - 2.839335f * t43;
+      const float t115 = 0.215274f * t88 + 6.47f * t47 - 0.022662f * t70 - 2.839335f * t44;
+      const float t116 = 0.215274f * t89 + 6.47f * t48 - 0.022662f * t71 - 2.839335f * t45;
+      // ---- link 2, tip to base, D_i, c_i, F_i (III-2) ----
+      const float t117 = 0.008f * t40 + c4 * t109 + s4 * t108;
+      const float t118 = 0.00536544f * t69 + 4.296553f * t43 + c5 * t103 + q[2] * t114 - 2.839335f * t46 - s5 * t102;
+      const float t119 = 0.008f * t41 + c4 * t111 + s4 * t110;
+      const float t120 = 0.00536544f * t70 + 4.296553f * t44 + c5 * t105 + q[2] * t115 - 2.839335f * t47 - s5 * t104;
+      tau[0] = 0.5f * qd[0] - (0.1337f * t114 + s4 * t109 - 0.47826666f * t29 - c2 * t119 - c4 * t108 - s2 * t120) * c1 - (0.1337f * t115 + 0.47826666f * t28 + c2 * t117 + s2 * t118 + s4 * t111 - c4 * t110) * s1;
+      tau[1] = ((0.2222383f - t113) * c4 + c1 * t118 + s1 * t120 - 0.008f * t42 - 2.111117f * (0.47368294f * t112 + s5) * s4) * c2 + 0.5f * qd[1] - ((2.111117f + t107) * c5 + (63.449024f + t116) * q[2] + 0.00536544f * t71 + 4.296553f * t45 + c1 * t117 + s1 * t119 - 2.839335f * t48 - 27.844364f - s5 * t106) * s2;
+      tau[2] = (63.449024f + t116) * c2 + (c1 * t114 + s1 * t115) * s2 + 2.0f * qd[2];
+      tau[3] = 0.1f * qd[3] + t108 * t53 + t110 * t55 - ((0.2222383f - t113) * s4 + 2.111117f * (0.47368294f * t112 + s5) * c4) * s2 - t109 * t49 - t111 * t51;
+      tau[4] = (2.111117f + t107) * t74 + 0.1f * qd[4] + t103 * t72 + t105 * t73 - t102 * t75 - t104 * t77 - t106 * t79;
+      tau[5] = 0.05f * qd[5] - 0.00015f * (t100 * t91 + t101 * t92 + t90 * t99 - t93 * t96 - t94 * t97 - t95 * t98);
+      out_tau[0][l] = tau[0];
+      out_tau[1][l] = tau[1];
+      out_tau[2][l] = tau[2];
+      out_tau[3][l] = tau[3];
+      out_tau[4][l] = tau[4];
+      out_tau[5][l] = tau[5];
+    }
+    for (size_t l = 0; l < m; ++l) {
+      for (size_t i = 0; i < 6; ++i) tau[(b + l) * 6 + i] = out_tau[i][l];
+    }
+  }
+}
+
 

@@ -746,4 +746,357 @@ extern "C" void stanford_recursive_lagrange_3x3_tau_sc_f(const float s[6], const
   tau[5] = 0.00015f * ((c6 * t41 - s6 * t60) * t79 + (c6 * t42 - s6 * t61) * t80 - (c6 * t5 + s6 * t62) * t81 - (c6 * t60 + s6 * t41) * t82 - (c6 * t61 + s6 * t42) * t83 - (c6 * t62 - s6 * t5) * t84) + 0.05f * qd[5];
 }
 
+// count states, rows one after the other: stanford_recursive_lagrange_3x3_tau for state k at x + k * size
+// ops: per state those of stanford_recursive_lagrange_3x3_tau
+extern "C" void stanford_recursive_lagrange_3x3_tau_batch(size_t count, const double* q, const double* qd, const double* qdd, double* DYNGEN_RESTRICT tau) DYNGEN_NOEXCEPT {
+  const size_t W = 8;
+  for (size_t b = 0; b < count; b += W) {
+    const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
+    double in_q[6][8];
+    double in_qd[6][8];
+    double in_qdd[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const size_t k = b + (l < m ? l : m - 1);
+      for (size_t i = 0; i < 6; ++i) in_q[i][l] = q[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qd[i][l] = qd[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qdd[i][l] = qdd[k * 6 + i];
+    }
+    double trig_q[40], trig_s[40], trig_c[40];
+    for (size_t l = 0; l < W; ++l) {
+      trig_q[0 + l] = in_q[0][l];
+      trig_q[8 + l] = in_q[1][l];
+      trig_q[16 + l] = in_q[3][l];
+      trig_q[24 + l] = in_q[4][l];
+      trig_q[32 + l] = in_q[5][l];
+    }
+    dyngen_sincos(trig_q, trig_s, trig_c);
+    double out_tau[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const double q[6] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l]};
+      const double qd[6] = {in_qd[0][l], in_qd[1][l], in_qd[2][l], in_qd[3][l], in_qd[4][l], in_qd[5][l]};
+      const double qdd[6] = {in_qdd[0][l], in_qdd[1][l], in_qdd[2][l], in_qdd[3][l], in_qdd[4][l], in_qdd[5][l]};
+      const double s1 = trig_s[0 + l];
+      const double c1 = trig_c[0 + l];
+      const double s2 = trig_s[8 + l];
+      const double c2 = trig_c[8 + l];
+      const double s4 = trig_s[16 + l];
+      const double c4 = trig_c[16 + l];
+      const double s5 = trig_s[24 + l];
+      const double c5 = trig_c[24 + l];
+      const double s6 = trig_s[32 + l];
+      const double c6 = trig_c[32 + l];
+      double tau[6];
+      (void)q;
+      (void)qd;
+      (void)qdd;
+      // ---- link 1, base to tip, W, p and derivatives (III-3) ----
+      const double t1 = c2 * s1;
+      const double t2 = c1 * c2;
+      const double t3 = s2 * s4;
+      const double t4 = s1 * s2;
+      const double t5 = c4 * s2;
+      const double t6 = c1 * s2;
+      const double t7 = qd[1] * s2;
+      const double t8 = s5 * t7;
+      const double t9 = qd[0] * s1;
+      const double t10 = s4 * t9;
+      const double t11 = c4 * t9;
+      const double t12 = c2 * qd[1];
+      const double t13 = s4 * t12;
+      const double t14 = c4 * t12;
+      const double t15 = c1 * qd[0];
+      const double t16 = s4 * t15;
+      const double t17 = c4 * t15;
+      const double t18 = -(qd[0] * t15 + qdd[0] * s1);
+      const double t19 = c1 * qdd[0] - qd[0] * t9;
+      // ---- link 2, base to tip, W, p and derivatives (III-3) ----
+      const double t20 = -(c1 * t7 + c2 * t9);
+      const double t21 = s4 * t20;
+      const double t22 = c4 * t20;
+      const double t23 = c2 * t15 - s1 * t7;
+      const double t24 = s4 * t23;
+      const double t25 = c4 * t23;
+      const double t26 = c1 * t12 - s2 * t9;
+      const double t27 = s5 * t26;
+      const double t28 = s1 * t12 + s2 * t15;
+      const double t29 = s5 * t28;
+      const double t30 = -(qd[1] * t12 + qdd[1] * s2);
+      const double t31 = c2 * qdd[1] - qd[1] * t7;
+      const double t32 = 2.0 * t7 * t9 + c1 * t30 + c2 * t18;
+      const double t33 = c2 * t19 + s1 * t30 - 2.0 * t15 * t7;
+      const double t34 = c1 * t31 + s2 * t18 - 2.0 * t12 * t9;
+      const double t35 = 2.0 * t12 * t15 + s1 * t31 + s2 * t19;
+      // ---- link 3, base to tip, W, p and derivatives (III-3) ----
+      const double t36 = 2.0 * qd[2] * t26 + q[2] * t34 + qdd[2] * t6 - 0.1337 * t19;
+      const double t37 = 0.1337 * t18 + 2.0 * qd[2] * t28 + q[2] * t35 + qdd[2] * t4;
+      const double t38 = c2 * qdd[2] + q[2] * t30 - 2.0 * qd[2] * t7;
+      // ---- link 4, base to tip, W, p and derivatives (III-3) ----
+      const double t39 = c4 * s1 + s4 * t2;
+      const double t40 = s4 * t1 - c1 * c4;
+      const double t41 = c4 * t2 - s1 * s4;
+      const double t42 = c1 * s4 + c4 * t1;
+      const double t43 = qd[3] * t41 + t17 + t21;
+      const double t44 = c5 * t43;
+      const double t45 = qd[3] * t42 + t11 + t24;
+      const double t46 = c5 * t45;
+      const double t47 = -(qd[3] * t5 + t13);
+      const double t48 = c5 * t47;
+      const double t49 = t22 - qd[3] * t39 - t16;
+      const double t50 = t25 - qd[3] * t40 - t10;
+      const double t51 = qd[3] * t3 - t14;
+      const double t52 = -(c4 * qd[3] * qd[3] + qdd[3] * s4);
+      const double t53 = c4 * qdd[3] - qd[3] * qd[3] * s4;
+      const double t54 = c4 * t19 + s1 * t52 + s4 * t32 + t2 * t53 - 2.0 * (t16 - t22) * qd[3];
+      const double t55 = s4 * t33 + t1 * t53 - 2.0 * (t10 - t25) * qd[3] - c1 * t52 - c4 * t18;
+      const double t56 = -(2.0 * qd[3] * t14 + s2 * t53 + s4 * t31);
+      const double t57 = c4 * t32 + t2 * t52 - 2.0 * (t17 + t21) * qd[3] - s1 * t53 - s4 * t19;
+      const double t58 = c1 * t53 + c4 * t33 + s4 * t18 + t1 * t52 - 2.0 * (t11 + t24) * qd[3];
+      const double t59 = 2.0 * qd[3] * t13 - c4 * t31 - s2 * t52;
+      // ---- link 5, base to tip, W, p and derivatives (III-3) ----
+      const double t60 = c5 * t39 - s5 * t6;
+      const double t61 = c5 * t40 - s5 * t4;
+      const double t62 = -(c2 * s5 + c5 * t3);
+      const double t63 = c5 * t6 + s5 * t39;
+      const double t64 = c5 * t4 + s5 * t40;
+      const double t65 = c2 * c5 - s5 * t3;
+      const double t66 = t44 - qd[4] * t63 - t27;
+      const double t67 = t46 - qd[4] * t64 - t29;
+      const double t68 = t48 + t8 - qd[4] * t65;
+      const double t69 = -(c5 * qd[4] * qd[4] + qdd[4] * s5);
+      const double t70 = c5 * qdd[4] - qd[4] * qd[4] * s5;
+      const double t71 = c5 * t54 + t39 * t69 - 2.0 * (c5 * t26 + s5 * t43) * qd[4] - s5 * t34 - t6 * t70;
+      const double t72 = c5 * t55 + t40 * t69 - 2.0 * (c5 * t28 + s5 * t45) * qd[4] - s5 * t35 - t4 * t70;
+      const double t73 = 2.0 * (c5 * t7 - s5 * t47) * qd[4] + c5 * t56 - c2 * t70 - s5 * t30 - t3 * t69;
+      const double t74 = c5 * t34 + s5 * t54 + t39 * t70 + t6 * t69 - 2.0 * (t27 - t44) * qd[4];
+      const double t75 = c5 * t35 + s5 * t55 + t4 * t69 + t40 * t70 - 2.0 * (t29 - t46) * qd[4];
+      const double t76 = 2.0 * (t48 + t8) * qd[4] + c2 * t69 + c5 * t30 + s5 * t56 - t3 * t70;
+      // ---- link 6, base to tip, W, p and derivatives (III-3) ----
+      const double t77 = -(c6 * qd[5] * qd[5] + qdd[5] * s6);
+      const double t78 = c6 * qdd[5] - qd[5] * qd[5] * s6;
+      const double t79 = 2.0 * (c6 * t49 - s6 * t66) * qd[5] + c6 * t71 + s6 * t57 + t41 * t78 + t60 * t77;
+      const double t80 = 2.0 * (c6 * t50 - s6 * t67) * qd[5] + c6 * t72 + s6 * t58 + t42 * t78 + t61 * t77;
+      const double t81 = 2.0 * (c6 * t51 - s6 * t68) * qd[5] + c6 * t73 + s6 * t59 + t62 * t77 - t5 * t78;
+      const double t82 = c6 * t57 + t41 * t77 - 2.0 * (c6 * t66 + s6 * t49) * qd[5] - s6 * t71 - t60 * t78;
+      const double t83 = c6 * t58 + t42 * t77 - 2.0 * (c6 * t67 + s6 * t50) * qd[5] - s6 * t72 - t61 * t78;
+      const double t84 = c6 * t59 - 2.0 * (c6 * t68 + s6 * t51) * qd[5] - s6 * t73 - t5 * t77 - t62 * t78;
+      // ---- link 5, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
+      const double t85 = 0.00015 * (c6 * t79 - s6 * t82) + 1e-04 * t71;
+      const double t86 = 0.000106974 * t57 + 0.1024355356 * t74 + 0.215274 * t36;
+      const double t87 = 0.00015 * (c6 * t80 - s6 * t83) + 1e-04 * t72;
+      const double t88 = 0.000106974 * t58 + 0.1024355356 * t75 + 0.215274 * t37;
+      const double t89 = 0.00015 * (c6 * t81 - s6 * t84) + 1e-04 * t73;
+      const double t90 = 0.000106974 * t59 + 0.1024355356 * t76 + 0.215274 * t38;
+      // ---- link 4, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
+      const double t91 = 0.00015 * t54 + c5 * t85 + s5 * t86;
+      const double t92 = 0.000106974 * t74 + 0.00015 * (c6 * t82 + s6 * t79) + 0.00536544 * t34 + 0.0089175228 * t57 - 0.022662 * t36;
+      const double t93 = 0.00015 * t55 + c5 * t87 + s5 * t88;
+      const double t94 = 0.000106974 * t75 + 0.00015 * (c6 * t83 + s6 * t80) + 0.00536544 * t35 + 0.0089175228 * t58 - 0.022662 * t37;
+      const double t95 = 0.00015 * t56 + c5 * t89 + s5 * t90;
+      const double t96 = 0.000106974 * t76 + 0.00015 * (c6 * t84 + s6 * t81) + 0.00536544 * t30 + 0.0089175228 * t59 - 0.022662 * t38;
+      // ---- link 3, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
+      const double t97 = 0.215274 * t74 + 6.47 * t36 - 0.022662 * t57 - 2.839335 * t34;
+      const double t98 = 0.215274 * t75 + 6.47 * t37 - 0.022662 * t58 - 2.839335 * t35;
+      const double t99 = 0.215274 * t76 + 6.47 * t38 - 0.022662 * t59 - 2.839335 * t30;
+      // ---- link 2, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
+      const double t100 = 0.008 * t32 + c4 * t92 + s4 * t91;
+      const double t101 = 0.00536544 * t57 + 4.2965530025 * t34 + c5 * t86 + q[2] * t97 - 2.839335 * t36 - s5 * t85;
+      const double t102 = 0.008 * t33 + c4 * t94 + s4 * t93;
+      const double t103 = 0.00536544 * t58 + 4.2965530025 * t35 + c5 * t88 + q[2] * t98 - 2.839335 * t37 - s5 * t87;
+      tau[0] = 0.5 * qd[0] - (0.1337 * t97 + s4 * t92 - 0.4782666421 * t19 - c2 * t102 - c4 * t91 - s2 * t103) * c1 - (0.1337 * t98 + 0.4782666421 * t18 + c2 * t100 + s2 * t101 + s4 * t94 - c4 * t93) * s1;
+      tau[1] = ((0.2222383023 - t96) * c4 + 0.008 * t31 + c1 * t101 + s1 * t103 - 2.1111167721 * (0.473682940335539 * t95 + s5) * s4) * c2 + 0.5 * qd[1] - ((2.1111167721 + t90) * c5 + (63.4490255 + t99) * q[2] + 0.00536544 * t59 + 4.2965530025 * t30 + c1 * t100 + s1 * t102 - 2.839335 * t38 - 27.84436457775 - s5 * t89) * s2;
+      tau[2] = (63.4490255 + t99) * c2 + (c1 * t97 + s1 * t98) * s2 + 2.0 * qd[2];
+      tau[3] = 0.1 * qd[3] + t41 * t91 + t42 * t93 - ((0.2222383023 - t96) * s4 + 2.1111167721 * (0.473682940335539 * t95 + s5) * c4) * s2 - t39 * t92 - t40 * t94;
+      tau[4] = (2.1111167721 + t90) * t62 + 0.1 * qd[4] + t60 * t86 + t61 * t88 - t63 * t85 - t64 * t87 - t65 * t89;
+      tau[5] = 0.00015 * ((c6 * t41 - s6 * t60) * t79 + (c6 * t42 - s6 * t61) * t80 - (c6 * t5 + s6 * t62) * t81 - (c6 * t60 + s6 * t41) * t82 - (c6 * t61 + s6 * t42) * t83 - (c6 * t62 - s6 * t5) * t84) + 0.05 * qd[5];
+      out_tau[0][l] = tau[0];
+      out_tau[1][l] = tau[1];
+      out_tau[2][l] = tau[2];
+      out_tau[3][l] = tau[3];
+      out_tau[4][l] = tau[4];
+      out_tau[5][l] = tau[5];
+    }
+    for (size_t l = 0; l < m; ++l) {
+      for (size_t i = 0; i < 6; ++i) tau[(b + l) * 6 + i] = out_tau[i][l];
+    }
+  }
+}
+
+// count states, rows one after the other: stanford_recursive_lagrange_3x3_tau for state k at x + k * size
+// ops: per state those of stanford_recursive_lagrange_3x3_tau
+extern "C" void stanford_recursive_lagrange_3x3_tau_batch_f(size_t count, const float* q, const float* qd, const float* qdd, float* DYNGEN_RESTRICT tau) DYNGEN_NOEXCEPT {
+  const size_t W = 8;
+  for (size_t b = 0; b < count; b += W) {
+    const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
+    float in_q[6][8];
+    float in_qd[6][8];
+    float in_qdd[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const size_t k = b + (l < m ? l : m - 1);
+      for (size_t i = 0; i < 6; ++i) in_q[i][l] = q[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qd[i][l] = qd[k * 6 + i];
+      for (size_t i = 0; i < 6; ++i) in_qdd[i][l] = qdd[k * 6 + i];
+    }
+    float trig_q[40], trig_s[40], trig_c[40];
+    for (size_t l = 0; l < W; ++l) {
+      trig_q[0 + l] = in_q[0][l];
+      trig_q[8 + l] = in_q[1][l];
+      trig_q[16 + l] = in_q[3][l];
+      trig_q[24 + l] = in_q[4][l];
+      trig_q[32 + l] = in_q[5][l];
+    }
+    for (size_t i = 0; i < 40; ++i) {
+      trig_s[i] = std::sin(trig_q[i]);
+      trig_c[i] = std::cos(trig_q[i]);
+    }
+    float out_tau[6][8];
+    for (size_t l = 0; l < W; ++l) {
+      const float q[6] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l]};
+      const float qd[6] = {in_qd[0][l], in_qd[1][l], in_qd[2][l], in_qd[3][l], in_qd[4][l], in_qd[5][l]};
+      const float qdd[6] = {in_qdd[0][l], in_qdd[1][l], in_qdd[2][l], in_qdd[3][l], in_qdd[4][l], in_qdd[5][l]};
+      const float s1 = trig_s[0 + l];
+      const float c1 = trig_c[0 + l];
+      const float s2 = trig_s[8 + l];
+      const float c2 = trig_c[8 + l];
+      const float s4 = trig_s[16 + l];
+      const float c4 = trig_c[16 + l];
+      const float s5 = trig_s[24 + l];
+      const float c5 = trig_c[24 + l];
+      const float s6 = trig_s[32 + l];
+      const float c6 = trig_c[32 + l];
+      float tau[6];
+      (void)q;
+      (void)qd;
+      (void)qdd;
+      // ---- link 1, base to tip, W, p and derivatives (III-3) ----
+      const float t1 = c2 * s1;
+      const float t2 = c1 * c2;
+      const float t3 = s2 * s4;
+      const float t4 = s1 * s2;
+      const float t5 = c4 * s2;
+      const float t6 = c1 * s2;
+      const float t7 = qd[1] * s2;
+      const float t8 = s5 * t7;
+      const float t9 = qd[0] * s1;
+      const float t10 = s4 * t9;
+      const float t11 = c4 * t9;
+      const float t12 = c2 * qd[1];
+      const float t13 = s4 * t12;
+      const float t14 = c4 * t12;
+      const float t15 = c1 * qd[0];
+      const float t16 = s4 * t15;
+      const float t17 = c4 * t15;
+      const float t18 = -(qd[0] * t15 + qdd[0] * s1);
+      const float t19 = c1 * qdd[0] - qd[0] * t9;
+      // ---- link 2, base to tip, W, p and derivatives (III-3) ----
+      const float t20 = -(c1 * t7 + c2 * t9);
+      const float t21 = s4 * t20;
+      const float t22 = c4 * t20;
+      const float t23 = c2 * t15 - s1 * t7;
+      const float t24 = s4 * t23;
+      const float t25 = c4 * t23;
+      const float t26 = c1 * t12 - s2 * t9;
+      const float t27 = s5 * t26;
+      const float t28 = s1 * t12 + s2 * t15;
+      const float t29 = s5 * t28;
+      const float t30 = -(qd[1] * t12 + qdd[1] * s2);
+      const float t31 = c2 * qdd[1] - qd[1] * t7;
+      const float t32 = 2.0f * t7 * t9 + c1 * t30 + c2 * t18;
+      const float t33 = c2 * t19 + s1 * t30 - 2.0f * t15 * t7;
+      const float t34 = c1 * t31 + s2 * t18 - 2.0f * t12 * t9;
+      const float t35 = 2.0f * t12 * t15 + s1 * t31 + s2 * t19;
+      // ---- link 3, base to tip, W, p and derivatives (III-3) ----
+      const float t36 = 2.0f * qd[2] * t26 + q[2] * t34 + qdd[2] * t6 - 0.1337f * t19;
+      const float t37 = 0.1337f * t18 + 2.0f * qd[2] * t28 + q[2] * t35 + qdd[2] * t4;
+      const float t38 = c2 * qdd[2] + q[2] * t30 - 2.0f * qd[2] * t7;
+      // ---- link 4, base to tip, W, p and derivatives (III-3) ----
+      const float t39 = c4 * s1 + s4 * t2;
+      const float t40 = s4 * t1 - c1 * c4;
+      const float t41 = c4 * t2 - s1 * s4;
+      const float t42 = c1 * s4 + c4 * t1;
+      const float t43 = qd[3] * t41 + t17 + t21;
+      const float t44 = c5 * t43;
+      const float t45 = qd[3] * t42 + t11 + t24;
+      const float t46 = c5 * t45;
+      const float t47 = -(qd[3] * t5 + t13);
+      const float t48 = c5 * t47;
+      const float t49 = t22 - qd[3] * t39 - t16;
+      const float t50 = t25 - qd[3] * t40 - t10;
+      const float t51 = qd[3] * t3 - t14;
+      const float t52 = -(c4 * qd[3] * qd[3] + qdd[3] * s4);
+      const float t53 = c4 * qdd[3] - qd[3] * qd[3] * s4;
+      const float t54 = c4 * t19 + s1 * t52 + s4 * t32 + t2 * t53 - 2.0f * (t16 - t22) * qd[3];
+      const float t55 = s4 * t33 + t1 * t53 - 2.0f * (t10 - t25) * qd[3] - c1 * t52 - c4 * t18;
+      const float t56 = -(2.0f * qd[3] * t14 + s2 * t53 + s4 * t31);
+      const float t57 = c4 * t32 + t2 * t52 - 2.0f * (t17 + t21) * qd[3] - s1 * t53 - s4 * t19;
+      const float t58 = c1 * t53 + c4 * t33 + s4 * t18 + t1 * t52 - 2.0f * (t11 + t24) * qd[3];
+      const float t59 = 2.0f * qd[3] * t13 - c4 * t31 - s2 * t52;
+      // ---- link 5, base to tip, W, p and derivatives (III-3) ----
+      const float t60 = c5 * t39 - s5 * t6;
+      const float t61 = c5 * t40 - s5 * t4;
+      const float t62 = -(c2 * s5 + c5 * t3);
+      const float t63 = c5 * t6 + s5 * t39;
+      const float t64 = c5 * t4 + s5 * t40;
+      const float t65 = c2 * c5 - s5 * t3;
+      const float t66 = t44 - qd[4] * t63 - t27;
+      const float t67 = t46 - qd[4] * t64 - t29;
+      const float t68 = t48 + t8 - qd[4] * t65;
+      const float t69 = -(c5 * qd[4] * qd[4] + qdd[4] * s5);
+      const float t70 = c5 * qdd[4] - qd[4] * qd[4] * s5;
+      const float t71 = c5 * t54 + t39 * t69 - 2.0f * (c5 * t26 + s5 * t43) * qd[4] - s5 * t34 - t6 * t70;
+      const float t72 = c5 * t55 + t40 * t69 - 2.0f * (c5 * t28 + s5 * t45) * qd[4] - s5 * t35 - t4 * t70;
+      const float t73 = 2.0f * (c5 * t7 - s5 * t47) * qd[4] + c5 * t56 - c2 * t70 - s5 * t30 - t3 * t69;
+      const float t74 = c5 * t34 + s5 * t54 + t39 * t70 + t6 * t69 - 2.0f * (t27 - t44) * qd[4];
+      const float t75 = c5 * t35 + s5 * t55 + t4 * t69 + t40 * t70 - 2.0f * (t29 - t46) * qd[4];
+      const float t76 = 2.0f * (t48 + t8) * qd[4] + c2 * t69 + c5 * t30 + s5 * t56 - t3 * t70;
+      // ---- link 6, base to tip, W, p and derivatives (III-3) ----
+      const float t77 = -(c6 * qd[5] * qd[5] + qdd[5] * s6);
+      const float t78 = c6 * qdd[5] - qd[5] * qd[5] * s6;
+      const float t79 = 2.0f * (c6 * t49 - s6 * t66) * qd[5] + c6 * t71 + s6 * t57 + t41 * t78 + t60 * t77;
+      const float t80 = 2.0f * (c6 * t50 - s6 * t67) * qd[5] + c6 * t72 + s6 * t58 + t42 * t78 + t61 * t77;
+      const float t81 = 2.0f * (c6 * t51 - s6 * t68) * qd[5] + c6 * t73 + s6 * t59 + t62 * t77 - t5 * t78;
+      const float t82 = c6 * t57 + t41 * t77 - 2.0f * (c6 * t66 + s6 * t49) * qd[5] - s6 * t71 - t60 * t78;
+      const float t83 = c6 * t58 + t42 * t77 - 2.0f * (c6 * t67 + s6 * t50) * qd[5] - s6 * t72 - t61 * t78;
+      const float t84 = c6 * t59 - 2.0f * (c6 * t68 + s6 * t51) * qd[5] - s6 * t73 - t5 * t77 - t62 * t78;
+      // ---- link 5, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
+      const float t85 = 0.00015f * (c6 * t79 - s6 * t82) + 1e-04f * t71;
+      const float t86 = 0.000106974f * t57 + 0.10243554f * t74 + 0.215274f * t36;
+      const float t87 = 0.00015f * (c6 * t80 - s6 * t83) + 1e-04f * t72;
+      const float t88 = 0.000106974f * t58 + 0.10243554f * t75 + 0.215274f * t37;
+      const float t89 = 0.00015f * (c6 * t81 - s6 * t84) + 1e-04f * t73;
+      const float t90 = 0.000106974f * t59 + 0.10243554f * t76 + 0.215274f * t38;
+      // ---- link 4, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
+      const float t91 = 0.00015f * t54 + c5 * t85 + s5 * t86;
+      const float t92 = 0.000106974f * t74 + 0.00015f * (c6 * t82 + s6 * t79) + 0.00536544f * t34 + 0.008917523f * t57 - 0.022662f * t36;
+      const float t93 = 0.00015f * t55 + c5 * t87 + s5 * t88;
+      const float t94 = 0.000106974f * t75 + 0.00015f * (c6 * t83 + s6 * t80) + 0.00536544f * t35 + 0.008917523f * t58 - 0.022662f * t37;
+      const float t95 = 0.00015f * t56 + c5 * t89 + s5 * t90;
+      const float t96 = 0.000106974f * t76 + 0.00015f * (c6 * t84 + s6 * t81) + 0.00536544f * t30 + 0.008917523f * t59 - 0.022662f * t38;
+      // ---- link 3, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
+      const float t97 = 0.215274f * t74 + 6.47f * t36 - 0.022662f * t57 - 2.839335f * t34;
+      const float t98 = 0.215274f * t75 + 6.47f * t37 - 0.022662f * t58 - 2.839335f * t35;
+      const float t99 = 0.215274f * t76 + 6.47f * t38 - 0.022662f * t59 - 2.839335f * t30;
+      // ---- link 2, tip to base, a_i, D_i, c_i, tau_i (III-3) ----
+      const float t100 = 0.008f * t32 + c4 * t92 + s4 * t91;
+      const float t101 = 0.00536544f * t57 + 4.296553f * t34 + c5 * t86 + q[2] * t97 - 2.839335f * t36 - s5 * t85;
+      const float t102 = 0.008f * t33 + c4 * t94 + s4 * t93;
+      const float t103 = 0.00536544f * t58 + 4.296553f * t35 + c5 * t88 + q[2] * t98 - 2.839335f * t37 - s5 * t87;
+      tau[0] = 0.5f * qd[0] - (0.1337f * t97 + s4 * t92 - 0.47826666f * t19 - c2 * t102 - c4 * t91 - s2 * t103) * c1 - (0.1337f * t98 + 0.47826666f * t18 + c2 * t100 + s2 * t101 + s4 * t94 - c4 * t93) * s1;
+      tau[1] = ((0.2222383f - t96) * c4 + 0.008f * t31 + c1 * t101 + s1 * t103 - 2.111117f * (0.47368294f * t95 + s5) * s4) * c2 + 0.5f * qd[1] - ((2.111117f + t90) * c5 + (63.449024f + t99) * q[2] + 0.00536544f * t59 + 4.296553f * t30 + c1 * t100 + s1 * t102 - 2.839335f * t38 - 27.844364f - s5 * t89) * s2;
+      tau[2] = (63.449024f + t99) * c2 + (c1 * t97 + s1 * t98) * s2 + 2.0f * qd[2];
+      tau[3] = 0.1f * qd[3] + t41 * t91 + t42 * t93 - ((0.2222383f - t96) * s4 + 2.111117f * (0.47368294f * t95 + s5) * c4) * s2 - t39 * t92 - t40 * t94;
+      tau[4] = (2.111117f + t90) * t62 + 0.1f * qd[4] + t60 * t86 + t61 * t88 - t63 * t85 - t64 * t87 - t65 * t89;
+      tau[5] = 0.00015f * ((c6 * t41 - s6 * t60) * t79 + (c6 * t42 - s6 * t61) * t80 - (c6 * t5 + s6 * t62) * t81 - (c6 * t60 + s6 * t41) * t82 - (c6 * t61 + s6 * t42) * t83 - (c6 * t62 - s6 * t5) * t84) + 0.05f * qd[5];
+      out_tau[0][l] = tau[0];
+      out_tau[1][l] = tau[1];
+      out_tau[2][l] = tau[2];
+      out_tau[3][l] = tau[3];
+      out_tau[4][l] = tau[4];
+      out_tau[5][l] = tau[5];
+    }
+    for (size_t l = 0; l < m; ++l) {
+      for (size_t i = 0; i < 6; ++i) tau[(b + l) * 6 + i] = out_tau[i][l];
+    }
+  }
+}
+
 
