@@ -13,7 +13,7 @@ struct CorpusArm {
   std::vector<std::pair<std::string, double>> locks;
   bool lock_rest = false;
   double lock_rest_value = 0;
-  bool friction = false;  // generated with default options (--friction all), else --friction none --extra none
+  bool friction = true;  // the joints' friction of the file in the torques (dyngen generate's default, --friction all)
                           // and the O(n) formulations only
   int dof = 0;
   std::array<void (*)(const double*, const double*, const double*, double*), 5> tau;  // dyngen::kFormulations' order; nullptr: not generated

@@ -71,7 +71,7 @@ TEST_P(CorpusArmTest, GeneratedTorquesMatchAKdlTreeOfTheFile) {
     const JointVector<double> want = oracle.tau(q, qd, qdd);
     const double scale = std::max(1.0, want.cwiseAbs().maxCoeff());
     for (std::size_t f = 0; f < a.tau.size(); ++f) {
-      if (!a.tau[f]) continue;  // Lagrange-Euler of a "torque" arm: not generated (urdf_corpus.cmake)
+      if (!a.tau[f]) continue;  // Lagrange-Euler of a "torque" arm: generated, not compiled (urdf_corpus.cmake)
       JointVector<double> got(n);
       a.tau[f](q.data(), qd.data(), qdd.data(), got.data());
       for (int i = 0; i < n; ++i) {

@@ -2,16 +2,14 @@
 # each accepted chain is generated into the build tree, compiled with the firmware flags, and its
 # torques are held to a urdfdom -> KDL tree by test_urdf_corpus.cpp. Included by tests/CMakeLists.txt.
 #
-# name|file|options|kind. kind "family": dyngen generate with default options (every formulation,
-# the dynamics family and the regressor, friction as the file says). kind "torque": the torques of
-# the four O(n) formulations, --friction none --extra none. Measured on the 2-core machine (other
-# builds running): the default family of one 6-joint arm takes 13 s to generate and 41 s to compile
-# with the firmware flags, 32 s of which are the Lagrange-Euler file (9 s of the generation) --
-# 18 arms so would cost about 15 min of CPU. So the family is made for a representative few: a
-# 6-joint industrial arm with rotated origins (UR10), a humanoid's arm with joints off the chain
-# ignored and locked (iCub), and the smallest chain (the double pendulum); the rest generate and
-# compile in about 1 s and 3 s each. Measured so, all 18 from scratch: 212 s of CPU (generation
-# and compilation), 8 min 42 s of wall time at 40% of one core on the shared machine (load 8).
+# name|file|options|kind. Every chain is generated as a user would: `dyngen generate` with
+# default options (every formulation, the dynamics family and the regressor, friction as the file
+# says), so that each of the 18 generates in one try (issue #12). What is compiled and held to the
+# oracle depends on the kind: "family" compiles all of it (a 6-joint industrial arm with rotated
+# origins, UR10; a humanoid's arm with joints off the chain ignored and locked, iCub; the smallest
+# chain, the double pendulum); "torque" compiles the four O(n) formulations' files only. Compiling
+# a 6-joint arm's whole output with the firmware flags takes about 40 s of CPU, most of it the
+# Lagrange-Euler file, which 18 arms could not afford; generating it takes 5 to 15 s.
 set(corpus_dir ${PROJECT_SOURCE_DIR}/../shared/urdf/corpus)
 set(corpus_arms
   "ur3|erd_ur3.urdf||torque"
@@ -66,12 +64,7 @@ foreach(arm ${corpus_arms})
       list(APPEND sources ${out}/${robot}_${f}.cpp)
     endforeach()
   else()
-    set(made ${runtime_formulations})  # all but Lagrange-Euler
-    list(APPEND options --friction none --extra none)
-    foreach(f ${made})
-      list(APPEND options --formulation ${f})
-    endforeach()
-    set(friction false)
+    set(made ${runtime_formulations})  # all but Lagrange-Euler: generated, not compiled
   endif()
   foreach(f ${made})
     list(APPEND sources ${out}/${robot}_${f}.cpp)
