@@ -291,7 +291,7 @@ void usage() {
       "  --out DIR      also write DIR/bench.md, DIR/bench.json, DIR/bench.svg\n"
       "  --ops FILE     op counts of the interpreted rows (`dyngen ops --json`), optional\n"
       "  --seed N       seed of the %zu random states (default 600)\n"
-      "Defaults passed to Google Benchmark: --benchmark_repetitions=9 --benchmark_min_time=0.1\n"
+      "Defaults passed to Google Benchmark: --benchmark_repetitions=9 --benchmark_min_time=0.05\n"
       "--benchmark_enable_random_interleaving=true (repetitions of all benchmarks shuffled, so that a\n"
       "burst of load on a shared machine spreads over all of them and the ratios stay put; override\n"
       "them, or add any other --benchmark_ flag):\n\n",
@@ -304,7 +304,7 @@ void usage() {
 int main(int argc, char** argv) {
   std::string robot_path = DYNGEN_DEFAULT_ROBOT, out_dir, ops_file;
   unsigned seed = 600;
-  std::vector<std::string> bench_args = {"--benchmark_repetitions=9", "--benchmark_min_time=0.1",
+  std::vector<std::string> bench_args = {"--benchmark_repetitions=9", "--benchmark_min_time=0.05",
                                          "--benchmark_enable_random_interleaving=true"};
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
