@@ -33,8 +33,13 @@ function(round_decimal out value decimals)
   set(frac "${CMAKE_MATCH_3}00000000000000000000")
   math(EXPR keep "${decimals} + 1")
   string(SUBSTRING "${frac}" 0 ${keep} digits)
-  # "0.46" becomes "046"; the leading zeros go so that math() sees a plain integer.
-  string(REGEX REPLACE "^0+([0-9])" "\\1" scaled "${int}${digits}")
+  # "0.46" becomes "046"; the leading zeros go so that math() sees a plain integer. (Not by a
+  # REGEX REPLACE of "^0+([0-9])": CMake applies it again after each match, "^" included, and
+  # "0904" became "94", so 0.904 printed as 0.09.)
+  string(REGEX REPLACE "^0+" "" scaled "${int}${digits}")
+  if(scaled STREQUAL "")
+    set(scaled 0)
+  endif()
   math(EXPR scaled "(${scaled} + 5) / 10")
   if(decimals EQUAL 0)
     set(${out} "${scaled}" PARENT_SCOPE)
@@ -51,6 +56,19 @@ function(round_decimal out value decimals)
   string(SUBSTRING "${scaled}" ${split} -1 tail)
   set(${out} "${head}.${tail}" PARENT_SCOPE)
 endfunction()
+
+# Known values, every run: a rounding that printed 0.904 as 0.09 went unnoticed into the README.
+foreach(case "0.90447334|2|0.90" "0.40600770|2|0.41" "0.05|2|0.05" "0.004|2|0.00" "1.0049|2|1.00" "12.345|1|12.3"
+             "99.96|1|100.0" "0|2|0.00" "7|0|7" "0.96|0|1")
+  string(REPLACE "|" ";" case "${case}")
+  list(GET case 0 value)
+  list(GET case 1 decimals)
+  list(GET case 2 want)
+  round_decimal(got "${value}" ${decimals})
+  if(NOT got STREQUAL want)
+    message(FATAL_ERROR "readme_tables: round_decimal(${value}, ${decimals}) gives ${got}, not ${want}")
+  endif()
+endforeach()
 
 # Times: whole nanoseconds from 100 ns up, one decimal below (the run-to-run spread is ~10%,
 # so more digits would claim what the machine cannot repeat).
