@@ -61,6 +61,9 @@ TEST_P(CorpusArmTest, GeneratedTorquesMatchAKdlTreeOfTheFile) {
     EXPECT_EQ(a.tip_link, a.tip);
   }
   dyngen_test::Oracle oracle(a.file, a.locks, robot, a.friction, robot.urdf_base);
+  // The rigid-body torques alone (what --friction none gives) set the scale: friction is up to
+  // 250% of them on these arms, and an error in the rigid-body part must not hide under it.
+  dyngen_test::Oracle rigid(a.file, a.locks, robot, false, robot.urdf_base);
   std::mt19937 rng(20261217);
   std::uniform_real_distribution<double> angle(-3.14159, 3.14159), rate(-2, 2), accel(-5, 5);
   const int n = a.dof;
@@ -69,7 +72,7 @@ TEST_P(CorpusArmTest, GeneratedTorquesMatchAKdlTreeOfTheFile) {
     JointVector<double> q(n), qd(n), qdd(n);
     for (int i = 0; i < n; ++i) q[i] = angle(rng), qd[i] = rate(rng), qdd[i] = accel(rng);
     const JointVector<double> want = oracle.tau(q, qd, qdd);
-    const double scale = std::max(1.0, want.cwiseAbs().maxCoeff());
+    const double scale = std::max(1.0, rigid.tau(q, qd, qdd).cwiseAbs().maxCoeff());
     for (std::size_t f = 0; f < a.tau.size(); ++f) {
       if (!a.tau[f]) continue;  // Lagrange-Euler of a "torque" arm: generated, not compiled (urdf_corpus.cmake)
       JointVector<double> got(n);
