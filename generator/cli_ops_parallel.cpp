@@ -15,10 +15,15 @@ namespace {
 
 constexpr int kFields = 5;  // mul, add, div, sin, cos
 
+std::vector<gen::OpCount> counts_of(const gen::GenerateResult& r) {
+  std::vector<gen::OpCount> out;
+  for (const gen::GeneratedFunction& f : r.functions) out.push_back(f.ops);
+  return out;
+}
+
 std::vector<long> flatten(const gen::GenerateResult& r) {
   std::vector<long> out{static_cast<long>(r.functions.size())};
-  for (const gen::GeneratedFunction& f : r.functions)
-    out.insert(out.end(), {f.ops.mul, f.ops.add, f.ops.div, f.ops.sin, f.ops.cos});
+  for (const gen::OpCount& c : counts_of(r)) out.insert(out.end(), {c.mul, c.add, c.div, c.sin, c.cos});
   return out;
 }
 
@@ -30,10 +35,6 @@ std::vector<gen::OpCount> unflatten(const std::vector<long>& v) {
     out.push_back(c);
   }
   return out;
-}
-
-std::vector<gen::OpCount> counts_here(const RobotDescription& robot, const gen::GenerateOptions& o) {
-  return unflatten(flatten(gen::generate(robot, o, nullptr)));
 }
 
 bool write_all(int fd, const void* data, std::size_t size) {
@@ -106,7 +107,7 @@ std::vector<std::vector<gen::OpCount>> function_counts(const RobotDescription& r
     }
     if (pid < 0) {  // one at a time, in this process
       if (piped) ::close(fds[0]), ::close(fds[1]);
-      out[next] = counts_here(robot, options[next]);
+      out[next] = counts_of(gen::generate(robot, options[next], nullptr));
       ++next;
       continue;
     }

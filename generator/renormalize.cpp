@@ -91,8 +91,6 @@ std::vector<ex> factors_of(const ex& term) {
 // Lagrange-Euler's simplification time.
 using FactorMemo = std::unordered_map<ex, ex, std::hash<ex>, GiNaC::ex_is_equal>;
 
-ex factor_symbols(const ex& e, bool factor, int tries, FactorMemo (&memo)[2]);
-
 ex factor_symbols_uncached(const ex& e, bool factor, int tries, FactorMemo (&memo)[2]);
 
 // e with sums inside products factored; for a sum, the best of leaving it (its terms factored)
