@@ -1,5 +1,7 @@
 # What a host program links: robot files and the interpreted formulations. No GiNaC here.
 add_library(dyngen_runtime
+  src/family.cpp
+  src/formulations.cpp
   src/math.cpp
   src/robot_file.cpp
 )

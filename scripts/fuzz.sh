@@ -49,7 +49,7 @@ read -r -a extra_flags <<<"${FUZZ_CXXFLAGS:-}"
 cxxflags+=("${extra_flags[@]}")
 read -r -a pc_cflags <<<"$(pkg-config --cflags urdfdom tinyxml)"
 read -r -a pc_libs <<<"$(pkg-config --libs urdfdom tinyxml)"
-sources=(fuzz/fuzz_loaders.cpp runtime/src/robot_file.cpp runtime/src/urdf_file.cpp runtime/src/urdf_xml.cpp runtime/src/urdf_off_chain.cpp runtime/src/math.cpp)
+sources=(fuzz/fuzz_loaders.cpp runtime/src/robot_file.cpp runtime/src/urdf_file.cpp runtime/src/urdf_xml.cpp runtime/src/urdf_off_chain.cpp runtime/src/math.cpp runtime/src/formulations.cpp)
 objects=()
 relink=0
 [[ -x $binary ]] || relink=1

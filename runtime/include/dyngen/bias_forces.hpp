@@ -27,4 +27,11 @@ template <class S> JointVector<S> gravity_newton_euler(const Model<S>& arm, cons
   return improved_newton_euler(rigid_bodies(arm), q, zero, zero);
 }
 
+// Compiled once for double, in the runtime library (runtime/src/family.cpp).
+extern template JointVector<double> coriolis_centrifugal_newton_euler<double>(const Model<double>&,
+                                                                              const JointVector<double>&,
+                                                                              const JointVector<double>&);
+extern template JointVector<double> gravity_newton_euler<double>(const Model<double>&,
+                                                                 const JointVector<double>&);
+
 }  // namespace dyngen

@@ -78,4 +78,8 @@ template <class S> JointMatrix<S> composite_rigid_body_inertia(const Model<S>& a
   return D;
 }
 
+// Compiled once for double, in the runtime library (runtime/src/family.cpp).
+extern template JointMatrix<double> composite_rigid_body_inertia<double>(const Model<double>&,
+                                                                         const JointVector<double>&);
+
 }  // namespace dyngen

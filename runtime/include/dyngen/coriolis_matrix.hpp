@@ -36,4 +36,8 @@ JointMatrix<S> coriolis_matrix(const Model<S>& arm, const JointVector<S>& q, con
   return coriolis_matrix(arm, LagrangeEulerKinematics<S>(arm, q), qd);
 }
 
+// Compiled once for double, in the runtime library (runtime/src/family.cpp).
+extern template JointMatrix<double> coriolis_matrix<double>(const Model<double>&, const JointVector<double>&,
+                                                            const JointVector<double>&);
+
 }  // namespace dyngen

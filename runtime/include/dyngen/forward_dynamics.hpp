@@ -45,4 +45,16 @@ template <class S> S mechanical_energy(const Model<S>& arm, const JointVector<S>
   return energy;
 }
 
+// Compiled once for double, in the runtime library (runtime/src/family.cpp).
+extern template ForwardDynamics<double> forward_dynamics_composite<double>(const Model<double>&,
+                                                                           const JointVector<double>&,
+                                                                           const JointVector<double>&,
+                                                                           const JointVector<double>&);
+extern template JointVector<double> forward_dynamics<double>(const Model<double>&,
+                                                             const JointVector<double>&,
+                                                             const JointVector<double>&,
+                                                             const JointVector<double>&);
+extern template double mechanical_energy<double>(const Model<double>&, const JointVector<double>&,
+                                                 const JointVector<double>&);
+
 }  // namespace dyngen

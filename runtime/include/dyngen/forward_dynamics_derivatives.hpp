@@ -52,4 +52,10 @@ ForwardDynamicsDerivatives<S> forward_dynamics_derivatives(const Model<S>& arm, 
   return forward_dynamics_derivatives(arm, q, qd, tau, [](const auto&... x) { return inverse_dynamics_derivatives(x...); });
 }
 
+// Compiled once for double, in the runtime library (runtime/src/family.cpp).
+extern template ForwardDynamicsDerivatives<double> forward_dynamics_derivatives<double>(const Model<double>&,
+                                                                                        const JointVector<double>&,
+                                                                                        const JointVector<double>&,
+                                                                                        const JointVector<double>&);
+
 }  // namespace dyngen

@@ -64,4 +64,8 @@ JointVector<S> improved_newton_euler(const Model<S>& arm, const JointVector<S>& 
   return tau;
 }
 
+// Compiled once for double, in the runtime library (runtime/src/formulations.cpp).
+extern template JointVector<double> improved_newton_euler<double>(const Model<double>&, const JointVector<double>&,
+                                                                  const JointVector<double>&, const JointVector<double>&);
+
 }  // namespace dyngen

@@ -55,4 +55,13 @@ JointMatrix<S> coriolis_matrix_newton_euler(const Model<S>& arm, const JointVect
   return C;
 }
 
+// Compiled once for double, in the runtime library (runtime/src/family.cpp).
+extern template InverseDynamicsDerivatives<double> inverse_dynamics_derivatives<double>(const Model<double>&,
+                                                                                        const JointVector<double>&,
+                                                                                        const JointVector<double>&,
+                                                                                        const JointVector<double>&);
+extern template JointMatrix<double> coriolis_matrix_newton_euler<double>(const Model<double>&,
+                                                                         const JointVector<double>&,
+                                                                         const JointVector<double>&);
+
 }  // namespace dyngen

@@ -12,4 +12,8 @@ template <class S> JointMatrix<S> inverse_inertia_matrix(const Model<S>& arm, co
   return ldlt_inverse(ldlt(composite_rigid_body_inertia(arm, q)));
 }
 
+// Compiled once for double, in the runtime library (runtime/src/family.cpp).
+extern template JointMatrix<double> inverse_inertia_matrix<double>(const Model<double>&,
+                                                                   const JointVector<double>&);
+
 }  // namespace dyngen

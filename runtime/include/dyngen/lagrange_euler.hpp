@@ -128,4 +128,8 @@ JointVector<S> lagrange_euler(const Model<S>& arm, const JointVector<S>& q, cons
   return tau;
 }
 
+// Compiled once for double, in the runtime library (runtime/src/formulations.cpp).
+extern template JointVector<double> lagrange_euler<double>(const Model<double>&, const JointVector<double>&,
+                                                           const JointVector<double>&, const JointVector<double>&);
+
 }  // namespace dyngen

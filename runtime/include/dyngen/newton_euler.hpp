@@ -61,4 +61,8 @@ JointVector<S> newton_euler(const Model<S>& arm, const JointVector<S>& q, const 
   return tau;
 }
 
+// Compiled once for double, in the runtime library (runtime/src/formulations.cpp).
+extern template JointVector<double> newton_euler<double>(const Model<double>&, const JointVector<double>&,
+                                                         const JointVector<double>&, const JointVector<double>&);
+
 }  // namespace dyngen

@@ -47,4 +47,8 @@ JointVector<S> recursive_lagrange(const Model<S>& arm, const JointVector<S>& q, 
   return tau;
 }
 
+// Compiled once for double, in the runtime library (runtime/src/formulations.cpp).
+extern template JointVector<double> recursive_lagrange<double>(const Model<double>&, const JointVector<double>&,
+                                                               const JointVector<double>&, const JointVector<double>&);
+
 }  // namespace dyngen

@@ -82,4 +82,8 @@ JointVector<S> recursive_lagrange_3x3(const Model<S>& arm, const JointVector<S>&
   return tau;
 }
 
+// Compiled once for double, in the runtime library (runtime/src/formulations.cpp).
+extern template JointVector<double> recursive_lagrange_3x3<double>(const Model<double>&, const JointVector<double>&,
+                                                                   const JointVector<double>&, const JointVector<double>&);
+
 }  // namespace dyngen
