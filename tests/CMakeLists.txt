@@ -36,6 +36,15 @@ gtest_discover_tests(dyngen_generator_tests DISCOVERY_TIMEOUT 60)
 
 # ---- every arm in robots/, generated into the build tree with the firmware flags ----
 set(strict_flags -Wall -Wextra -Wpedantic -Wconversion -Werror -fno-exceptions -fno-rtti)
+# Lagrange-Euler's generated file, one straight-line function of 0.1 to 1.4 MB, is compiled at -O0
+# here: at -O3 the 7-joint arms' took 80 to 113 s each (the Panda, iCub's arm; -O1 is no faster),
+# 80% of all the L-E compilation, and the tests only need its numbers, which -O0 computes alike
+# (no contraction differs: GCC contracts a*b+c into an FMA only when optimizing, and x86-64's
+# baseline has no FMA). Its firmware-level build, -O2 with these flags, is the benchmark's and the
+# Cortex-M4F test's (the PUMA-600), and every -O0 compile has all of the front end's warnings.
+function(lagrange_euler_at_o0 source)
+  set_source_files_properties(${source} PROPERTIES COMPILE_OPTIONS -O0)
+endfunction()
 set(formulations lagrange_euler recursive_lagrange recursive_lagrange_3x3 newton_euler improved_newton_euler)
 set(runtime_formulations recursive_lagrange recursive_lagrange_3x3 newton_euler improved_newton_euler)
 # robots/ and the test arms of tests/data/arms (prismatic first, modified DH with prismatic joints,
@@ -141,6 +150,7 @@ foreach(arm ${arms})
   set_target_properties(generated_${robot} PROPERTIES CXX_STANDARD 17 CXX_EXTENSIONS OFF)
   target_compile_options(generated_${robot} PRIVATE ${strict_flags})
   target_include_directories(generated_${robot} PUBLIC ${out})
+  lagrange_euler_at_o0(${out}/${robot}_lagrange_euler.cpp)
   list(APPEND generated_libraries generated_${robot})
   string(APPEND REGISTRY_INCLUDES "#include \"${robot}_dynamics.h\"\n#include \"${robot}_dynamics_p.h\"\n")
   string(APPEND c99_includes "#include \"${robot}_dynamics.h\"\n#include \"${robot}_dynamics_p.h\"\n")

@@ -4,12 +4,15 @@
 #
 # name|file|options|kind. Every chain is generated as a user would: `dyngen generate` with
 # default options (every formulation, the dynamics family and the regressor, friction as the file
-# says), so that each of the 18 generates in one try (issue #12). What is compiled and held to the
-# oracle depends on the kind: "family" compiles all of it (a 6-joint industrial arm with rotated
-# origins, UR10; a humanoid's arm with joints off the chain ignored and locked, iCub; the smallest
-# chain, the double pendulum); "torque" compiles the four O(n) formulations' files only. Compiling
-# a 6-joint arm's whole output with the firmware flags takes about 40 s of CPU, most of it the
-# Lagrange-Euler file, which 18 arms could not afford; generating it takes 5 to 15 s.
+# says), so that each of the 18 generates in one try (issue #12), and every file it writes is
+# compiled with the firmware's warning flags (strict_flags, -Werror). What is linked into the
+# test and held to the oracle depends on the kind: "family" links all of it (a 6-joint industrial
+# arm with rotated origins, UR10; a humanoid's arm with joints off the chain ignored and locked,
+# iCub; the smallest chain, the double pendulum); "torque" links the four O(n) formulations, and
+# compiles the rest into an object library that nothing links: the family and the regressor at
+# the firmware's -O2 (where GCC's flow warnings, such as -Warray-bounds, run). Lagrange-Euler's
+# file is compiled at -O0, linked or not, as for the arms of robots/ (tests/CMakeLists.txt,
+# lagrange_euler_at_o0): at -O2 it takes 20 s (6 joints) to 106 s (iCub's 7) per arm.
 set(corpus_dir ${PROJECT_SOURCE_DIR}/../shared/urdf/corpus)
 set(corpus_arms
   "ur3|erd_ur3.urdf||torque"
@@ -30,6 +33,9 @@ set(corpus_arms
   "ur10e_robot|ufd_ur10e.urdf||torque"
   "wx250s|ufd_wx250s.urdf|--tip /gripper_link --lock gripper=0 --lock left_finger=0.015 --lock right_finger=-0.015|torque"
   "yumi|ufd_yumi.urdf|--tip yumi_link_7_l --lock-rest 0|torque")
+# Chains whose D(q) is singular (a last link with no inertia about its joint, and no armature):
+# dyngen generates no D^-1, forward dynamics or their derivatives for them, and says why.
+set(singular_arms AL5D)
 if(NOT EXISTS ${corpus_dir}/README.md)
   message(STATUS "../shared/urdf/corpus not found: the URDF corpus tests skip")
   set(corpus_arms "")
@@ -57,20 +63,26 @@ foreach(arm ${corpus_arms})
   separate_arguments(options UNIX_COMMAND "${option_text}")
   set(out ${CMAKE_CURRENT_BINARY_DIR}/corpus/${robot})
   set(sources "")
+  set(unlinked "")  # compiled, not linked: the "torque" kind's family, regressor and L-E
   set(friction true)
   set(made ${formulations})
+  set(family "")
+  foreach(f regressor inertia bias forward_dynamics derivatives)
+    if(NOT (f STREQUAL "forward_dynamics" AND robot IN_LIST singular_arms))
+      list(APPEND family ${out}/${robot}_${f}.cpp)
+    endif()
+  endforeach()
   if(kind STREQUAL "family")
-    foreach(f regressor inertia bias forward_dynamics derivatives)
-      list(APPEND sources ${out}/${robot}_${f}.cpp)
-    endforeach()
+    list(APPEND sources ${family})
   else()
-    set(made ${runtime_formulations})  # all but Lagrange-Euler: generated, not compiled
+    set(made ${runtime_formulations})
+    set(unlinked ${family} ${out}/${robot}_lagrange_euler.cpp)
   endif()
   foreach(f ${made})
     list(APPEND sources ${out}/${robot}_${f}.cpp)
   endforeach()
   add_custom_command(
-    OUTPUT ${sources} ${out}/${robot}_dynamics.h
+    OUTPUT ${sources} ${unlinked} ${out}/${robot}_dynamics.h
     COMMAND dyngen generate ${file} ${options} --out ${out} --quiet
     DEPENDS dyngen ${file}
     COMMENT "Generating the corpus arm ${robot}"
@@ -80,6 +92,14 @@ foreach(arm ${corpus_arms})
   target_compile_options(corpus_${robot} PRIVATE ${strict_flags})
   target_include_directories(corpus_${robot} PUBLIC ${out})
   list(APPEND corpus_libraries corpus_${robot})
+  lagrange_euler_at_o0(${out}/${robot}_lagrange_euler.cpp)  # tests/CMakeLists.txt says why
+  if(unlinked)
+    add_library(corpus_${robot}_unlinked OBJECT ${unlinked})
+    set_target_properties(corpus_${robot}_unlinked PROPERTIES CXX_STANDARD 17 CXX_EXTENSIONS OFF)
+    target_compile_options(corpus_${robot}_unlinked PRIVATE ${strict_flags} -O2)
+    target_include_directories(corpus_${robot}_unlinked PRIVATE ${out})
+    add_dependencies(corpus_${robot}_unlinked corpus_${robot})  # one target runs the generation
+  endif()
   string(APPEND CORPUS_INCLUDES "#include \"${robot}_dynamics.h\"\n")
   # The test's own reading of the options: base, tip, locks, --lock-rest.
   set(base "")
