@@ -299,9 +299,17 @@ gtest_discover_tests(dyngen_generated_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME generated_matches_committed_and_is_deterministic
   COMMAND ${CMAKE_COMMAND} -DDYNGEN=$<TARGET_FILE:dyngen> -DSOURCE=${PROJECT_SOURCE_DIR}
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/drift -P ${CMAKE_CURRENT_SOURCE_DIR}/drift.cmake)
+# Under scripts/sanitize.sh (build type Sanitize) the switches' output is generated, by dyngen
+# under ASan, but not compiled: whether the code is firmware-clean is the plain build's question,
+# which this test asks there (the compiles were 25 s of the test's 337 s under the sanitizers).
+if(CMAKE_BUILD_TYPE STREQUAL "Sanitize")
+  set(compile_switches OFF)
+else()
+  set(compile_switches ON)
+endif()
 add_test(NAME command_line
   COMMAND ${CMAKE_COMMAND} -DDYNGEN=$<TARGET_FILE:dyngen> -DSOURCE=${PROJECT_SOURCE_DIR} -DCXX=${CMAKE_CXX_COMPILER}
-          -DVERSION=${PROJECT_VERSION} -DGINAC_VERSION=${GINAC_VERSION}
+          -DVERSION=${PROJECT_VERSION} -DGINAC_VERSION=${GINAC_VERSION} -DCOMPILE_SWITCHES=${compile_switches}
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli -P ${CMAKE_CURRENT_SOURCE_DIR}/command_line.cmake)
 add_test(NAME command_line_urdf
   COMMAND ${CMAKE_COMMAND} -DDYNGEN=$<TARGET_FILE:dyngen> -DSOURCE=${PROJECT_SOURCE_DIR}
@@ -393,3 +401,17 @@ if(TARGET generated_puma600 AND TARGET generated_skew_arm)
     generated_puma600_massless_wrist GTest::gtest_main)
   gtest_discover_tests(dyngen_nonfinite_tests DISCOVERY_TIMEOUT 60)
 endif()
+
+# A fresh build directory has no timings of an earlier run, so ctest -j would start the tests in
+# the order of this file, and one of the long script tests, started last, would run alone at the
+# end. COST starts them first: about their seconds in the slower of the two builds that run them
+# (plain, or scripts/sanitize.sh); ctest orders by the number only.
+foreach(entry "generated_matches_committed_and_is_deterministic|175" "command_line|340" "firmware_cortex_m4f|110"
+              "random_arm_generated|66" "command_line_ops|42" "package|93" "command_line_urdf|20")
+  string(REPLACE "|" ";" entry "${entry}")
+  list(GET entry 0 name)
+  list(GET entry 1 cost)
+  if(TEST ${name})
+    set_tests_properties(${name} PROPERTIES COST ${cost})
+  endif()
+endforeach()

@@ -1,6 +1,6 @@
 # The dyngen command line as a user meets it.
 # Usage: cmake -DDYNGEN=... -DSOURCE=... -DWORK=... -DVERSION=<project version> -DGINAC_VERSION=<pkg-config's>
-#              -P command_line.cmake
+#              [-DCOMPILE_SWITCHES=OFF: do not compile the output of every switch] -P command_line.cmake
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 set(failures "")
@@ -123,6 +123,9 @@ foreach(flags "--no-fold" "--no-trig" "--no-cse" "--no-factor" "--no-group" "--s
               "--parameters;runtime;--no-fold" "--trig;libm" "--trig;builtin" "--trig;builtin;--scalar;float")
   string(REPLACE ";" "_" tag "${flags}")
   run(generate${tag} ok "" generate tests/data/arms/prismatic_first.toml --out "${WORK}/flags${tag}" --quiet ${flags})
+  if(DEFINED COMPILE_SWITCHES AND NOT COMPILE_SWITCHES)  # the sanitizer build: generated, compiled by the plain build's run
+    continue()
+  endif()
   file(GLOB sources "${WORK}/flags${tag}/*.cpp")
   foreach(src ${sources})
     execute_process(COMMAND "${CXX}" -std=c++17 -Wall -Wextra -Wpedantic -Wconversion -Werror -fno-exceptions -fno-rtti
