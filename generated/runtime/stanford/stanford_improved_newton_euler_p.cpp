@@ -101,14 +101,49 @@ inline void dyngen_sincos_quadrant(T q, T k, T r, T e, T& s, T& c) {
   s = q == zero ? q : sq;  // sin(-0) = -0, where the reduction gives +0
 }
 
-// Beyond the reduction's range (and inf, NaN): libm, for that angle only.
+// Lanes a call is padded to: 4 where the target has SIMD registers (x86-64, Arm NEON), so that
+// GCC -O2 vectorizes each loop (2 doubles or 4 floats per SSE register) without a scalar
+// remainder; 1 elsewhere (a Cortex-M4F computes lane by lane, and a padded lane is work).
+#if defined(__SSE2__) || defined(__ARM_NEON) || defined(__ALTIVEC__)
+constexpr int dyngen_sincos_lanes = 4;
+#else
+constexpr int dyngen_sincos_lanes = 1;
+#endif
+
+// Beyond the reduction's range (and inf, NaN): libm, for those angles. `outside` is an OR over
+// the lanes, tested once: a branch never taken for a robot's joint angles.
+#if defined(__GNUC__)
+#define DYNGEN_SINCOS_COLD __attribute__((noinline, cold))
+#else
+#define DYNGEN_SINCOS_COLD
+#endif
 template <class T, int N>
-inline void dyngen_sincos_fallback(const T (&q)[N], T (&s)[N], T (&c)[N]) {
-  for (int i = 0; i < N; ++i)
-    if (!(std::fabs(q[i]) <= dyngen_sincos_constants<T>::limit)) {
-      s[i] = std::sin(q[i]);
-      c[i] = std::cos(q[i]);
+DYNGEN_SINCOS_COLD void dyngen_sincos_libm(const T (&q)[N], T (&s)[N], T (&c)[N]) {
+  for (int i = 0; i < N; ++i) s[i] = std::sin(q[i]), c[i] = std::cos(q[i]);
+}
+
+// The kernel's values ks, kc into s, c, with libm's where an angle is out of range. With SIMD,
+// libm writes arrays of its own, out of line, and each lane selects: with the fix-up inlined into
+// the kernel's results, GCC kept them in memory and the caller read each sine and cosine back
+// through a general-purpose register, about a dozen cycles before the first use (x86-64, GCC 12).
+// Lane by lane (a Cortex-M4F), that costs more than it saves: the results are fixed in place.
+template <class T, int N>
+inline void dyngen_sincos_store(const T (&q)[N], T (&ks)[N], T (&kc)[N], int outside, T (&s)[N], T (&c)[N]) {
+  using K = dyngen_sincos_constants<T>;
+  if (dyngen_sincos_lanes == 1) {
+    if (outside)
+      for (int i = 0; i < N; ++i)
+        if (!(std::fabs(q[i]) <= K::limit)) ks[i] = std::sin(q[i]), kc[i] = std::cos(q[i]);
+    for (int i = 0; i < N; ++i) s[i] = ks[i], c[i] = kc[i];
+  } else {
+    T ls[N] = {}, lc[N] = {};
+    if (outside) dyngen_sincos_libm(q, ls, lc);
+    for (int i = 0; i < N; ++i) {
+      const bool inside = std::fabs(q[i]) <= K::limit;
+      s[i] = inside ? ks[i] : ls[i];
+      c[i] = inside ? kc[i] : lc[i];
     }
+  }
 }
 
 // The reduction without a fused multiply-add: Cody & Waite's exact products and two-sums.
@@ -119,11 +154,13 @@ inline void dyngen_sincos_exact(const T (&q)[N], T (&s)[N], T (&c)[N]) {
   // it has no inner loop left (a loop over the parts inside would stay a loop and stop it) and
   // when it knows that nothing overlaps (its cheap cost model adds no run-time check).
   T k[N], hi[N], lo[N];
+  int outside = 0;
   for (int i = 0; i < N; ++i) {
     k[i] = (q[i] * K::two_over_pi + K::shifter) - K::shifter;
     hi[i] = q[i];
     for (int p = 0; p < K::exact; ++p) hi[i] -= k[i] * K::pio2[p];  // exact; the first by Sterbenz
     lo[i] = static_cast<T>(0);
+    outside |= !(std::fabs(q[i]) <= K::limit);
   }
   // r = q - k pi/2 = hi + lo: each further part's subtraction with its rounding error, by a two-sum.
   for (int p = K::exact; p < K::parts; ++p)
@@ -139,8 +176,7 @@ inline void dyngen_sincos_exact(const T (&q)[N], T (&s)[N], T (&c)[N]) {
     const T r = hi[i] + l, e = l - (r - hi[i]);  // renormalized: |e| is below half an ulp of r
     dyngen_sincos_quadrant<true>(q[i], k[i], r, e, ss[i], cs[i]);
   }
-  for (int i = 0; i < N; ++i) s[i] = ss[i], c[i] = cs[i];
-  dyngen_sincos_fallback(q, s, c);
+  dyngen_sincos_store(q, ss, cs, outside, s, c);
 }
 
 // The reduction by three fused multiply-adds: r = q - k pi/2 rounded once per part, e = 0.
@@ -148,7 +184,7 @@ template <class T, int N>
 inline void dyngen_sincos_fma(const T (&q)[N], T (&s)[N], T (&c)[N]) {
   using K = dyngen_sincos_constants<T>;
   T ss[N], cs[N];
-  int outside = 0;  // angles beyond the limit: an OR over the lanes, tested once
+  int outside = 0;
   for (int i = 0; i < N; ++i) {
     const T k = (q[i] * K::two_over_pi + K::shifter) - K::shifter;
     T r = std::fma(-k, K::fma_pio2[0], q[i]);
@@ -157,18 +193,8 @@ inline void dyngen_sincos_fma(const T (&q)[N], T (&s)[N], T (&c)[N]) {
     dyngen_sincos_quadrant<false>(q[i], k, r, static_cast<T>(0), ss[i], cs[i]);
     outside |= !(std::fabs(q[i]) <= K::limit);
   }
-  for (int i = 0; i < N; ++i) s[i] = ss[i], c[i] = cs[i];
-  if (outside) dyngen_sincos_fallback(q, s, c);
+  dyngen_sincos_store(q, ss, cs, outside, s, c);
 }
-
-// Lanes a call is padded to: 4 where the target has SIMD registers (x86-64, Arm NEON), so that
-// GCC -O2 vectorizes each loop (2 doubles or 4 floats per SSE register) without a scalar
-// remainder; 1 elsewhere (a Cortex-M4F computes lane by lane, and a padded lane is work).
-#if defined(__SSE2__) || defined(__ARM_NEON) || defined(__ALTIVEC__)
-constexpr int dyngen_sincos_lanes = 4;
-#else
-constexpr int dyngen_sincos_lanes = 1;
-#endif
 
 template <class T, int N>
 inline void dyngen_sincos_unpadded(const T (&q)[N], T (&s)[N], T (&c)[N]) {
