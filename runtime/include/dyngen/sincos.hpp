@@ -15,9 +15,9 @@
 // Accuracy (tests/test_sincos.cpp, against libquadmath's sincosq): at most 2 ulp in double and
 // in float for |q| <= 1e4 rad, by either reduction; measured maxima are in generator/README.md.
 // Range: |q| <= limit (1e6 rad in double, 1.25e4 rad in float). Beyond it, and for inf and NaN,
-// the kernel falls back to std::sin and std::cos for those lanes: one test of every |q| before
-// the vectorized loop, a branch that is never taken for a robot's joint angles, and a select
-// per lane, so it costs a compare and a select per angle.
+// the kernel takes those angles' sin and cos from std::sin and std::cos: a compare per angle,
+// ORed over the lanes into one branch that is never taken for a robot's joint angles (and, on a
+// SIMD target, a select per angle: dyngen_sincos_store says why).
 // Do not compile with -ffast-math: the rounding by adding and subtracting `shifter`, and the
 // two-sum error terms, rely on IEEE arithmetic as written (fused multiply-adds are harmless).
 #pragma once
