@@ -122,15 +122,17 @@ DYNGEN_SINCOS_COLD void dyngen_sincos_libm(const T (&q)[N], T (&s)[N], T (&c)[N]
   for (int i = 0; i < N; ++i) s[i] = std::sin(q[i]), c[i] = std::cos(q[i]);
 }
 
-// The kernel's values ks, kc into s, c, with libm's where an angle is out of range. With SIMD,
-// libm writes arrays of its own, out of line, and each lane selects: with the fix-up inlined into
-// the kernel's results, GCC kept them in memory and the caller read each sine and cosine back
-// through a general-purpose register, about a dozen cycles before the first use (x86-64, GCC 12).
-// Lane by lane (a Cortex-M4F), that costs more than it saves: the results are fixed in place.
-template <class T, int N>
+// The kernel's values ks, kc into s, c, with libm's where an angle is out of range. select: libm
+// writes arrays of its own, out of line, and each lane selects. After the FMA reduction with SIMD
+// lanes, the fix-up inlined into the kernel's results made GCC keep them in memory and the caller
+// read each sine and cosine back through a general-purpose register, about a dozen cycles before
+// the first use (x86-64 -march=native, GCC 12). Otherwise the results are fixed in place: lane
+// by lane (a Cortex-M4F) the select costs more than it saves, and after the exact reduction at
+// -O2 (SSE2) it made the PUMA-600's double tau 16% slower (77.7 -> 90.3 ns).
+template <bool select, class T, int N>
 inline void dyngen_sincos_store(const T (&q)[N], T (&ks)[N], T (&kc)[N], int outside, T (&s)[N], T (&c)[N]) {
   using K = dyngen_sincos_constants<T>;
-  if (dyngen_sincos_lanes == 1) {
+  if (!select) {
     if (outside)
       for (int i = 0; i < N; ++i)
         if (!(std::fabs(q[i]) <= K::limit)) ks[i] = std::sin(q[i]), kc[i] = std::cos(q[i]);
@@ -176,7 +178,7 @@ inline void dyngen_sincos_exact(const T (&q)[N], T (&s)[N], T (&c)[N]) {
     const T r = hi[i] + l, e = l - (r - hi[i]);  // renormalized: |e| is below half an ulp of r
     dyngen_sincos_quadrant<true>(q[i], k[i], r, e, ss[i], cs[i]);
   }
-  dyngen_sincos_store(q, ss, cs, outside, s, c);
+  dyngen_sincos_store<false>(q, ss, cs, outside, s, c);
 }
 
 // The reduction by three fused multiply-adds: r = q - k pi/2 rounded once per part, e = 0.
@@ -193,7 +195,7 @@ inline void dyngen_sincos_fma(const T (&q)[N], T (&s)[N], T (&c)[N]) {
     dyngen_sincos_quadrant<false>(q[i], k, r, static_cast<T>(0), ss[i], cs[i]);
     outside |= !(std::fabs(q[i]) <= K::limit);
   }
-  dyngen_sincos_store(q, ss, cs, outside, s, c);
+  dyngen_sincos_store<(dyngen_sincos_lanes > 1)>(q, ss, cs, outside, s, c);
 }
 
 template <class T, int N>
