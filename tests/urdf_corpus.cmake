@@ -8,11 +8,11 @@
 # compiled with the firmware's warning flags (strict_flags, -Werror). What is linked into the
 # test and held to the oracle depends on the kind: "family" links all of it (a 6-joint industrial
 # arm with rotated origins, UR10; a humanoid's arm with joints off the chain ignored and locked,
-# iCub; the smallest chain, the double pendulum); "torque" links the four O(n) formulations, and
-# compiles the rest into an object library that nothing links: the family and the regressor at
-# the firmware's -O2 (where GCC's flow warnings, such as -Warray-bounds, run). Lagrange-Euler's
-# file is compiled at -O0, linked or not, as for the arms of robots/ (tests/CMakeLists.txt,
-# lagrange_euler_at_o0): at -O2 it takes 20 s (6 joints) to 106 s (iCub's 7) per arm.
+# iCub; the smallest chain, the double pendulum); "torque" links the five formulations, and
+# compiles the family and the regressor into an object library that nothing links, at the
+# firmware's -O2 (where GCC's flow warnings, such as -Warray-bounds, run). Lagrange-Euler's file
+# is compiled at -O0, as for the arms of robots/ (tests/CMakeLists.txt, lagrange_euler_at_o0): at
+# -O2 it takes 20 s (6 joints) to 106 s (iCub's 7) per arm.
 set(corpus_dir ${PROJECT_SOURCE_DIR}/../shared/urdf/corpus)
 set(corpus_arms
   "ur3|erd_ur3.urdf||torque"
@@ -75,8 +75,7 @@ foreach(arm ${corpus_arms})
   if(kind STREQUAL "family")
     list(APPEND sources ${family})
   else()
-    set(made ${runtime_formulations})
-    set(unlinked ${family} ${out}/${robot}_lagrange_euler.cpp)
+    set(unlinked ${family})
   endif()
   foreach(f ${made})
     list(APPEND sources ${out}/${robot}_${f}.cpp)
