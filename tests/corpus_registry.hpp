@@ -16,7 +16,7 @@ struct CorpusArm {
   bool friction = true;  // the joints' friction of the file in the torques (dyngen generate's default, --friction all)
                           // and the O(n) formulations only
   int dof = 0;
-  std::array<void (*)(const double*, const double*, const double*, double*), 5> tau;  // dyngen::kFormulations' order; nullptr: not generated
+  std::array<void (*)(const double*, const double*, const double*, double*), 5> tau;  // dyngen::kFormulations' order
   std::vector<const char*> joint_names;  // <NAME>_JOINT_NAMES of the header
   std::string base_link, tip_link;       // <NAME>_BASE_LINK, _TIP_LINK
 };

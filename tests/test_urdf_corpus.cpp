@@ -74,7 +74,6 @@ TEST_P(CorpusArmTest, GeneratedTorquesMatchAKdlTreeOfTheFile) {
     const JointVector<double> want = oracle.tau(q, qd, qdd);
     const double scale = std::max(1.0, rigid.tau(q, qd, qdd).cwiseAbs().maxCoeff());
     for (std::size_t f = 0; f < a.tau.size(); ++f) {
-      if (!a.tau[f]) continue;  // a formulation urdf_corpus.cmake does not link (none at present)
       JointVector<double> got(n);
       a.tau[f](q.data(), qd.data(), qdd.data(), got.data());
       for (int i = 0; i < n; ++i) {
