@@ -100,7 +100,8 @@ function(load_bench)
     string(JSON paper ERROR_VARIABLE none GET "${r}" paper_ratio)
     string(JSON mul ERROR_VARIABLE none GET "${r}" ops mul)
     string(JSON add ERROR_VARIABLE none GET "${r}" ops add)
-    foreach(field median ratio in_kind paper mul add)
+    string(JSON anchor_ratio ERROR_VARIABLE none GET "${r}" ratio_to_counterpart)  # anchor rows
+    foreach(field median ratio in_kind paper mul add anchor_ratio)
       string(MAKE_C_IDENTIFIER "bench_${name}_${field}" var)  # '/' cannot be in a variable reference
       set(${var} "${${field}}" PARENT_SCOPE)
     endforeach()

@@ -48,6 +48,39 @@ function(block_bench-batch out)
   set(${out} "${t}" PARENT_SCOPE)
 endfunction()
 
+# README: Pinocchio + CppADCodeGen's code for the same arm (issue #14's anchor) beside dyngen's,
+# each pair built with the same flags in one run (runtime/bench/anchor.cpp). A run without the
+# anchor's files has no such rows, and the block says so instead.
+function(block_bench-anchor out)
+  if(NOT DEFINED bench_anchor_rnea_median)
+    set(${out} "No anchor in this run: dyngen-bench times Pinocchio + CppADCodeGen's code when \
+`DYNGEN_ANCHOR_DIR` (default `../shared/anchors/cppadcodegen-puma600`) holds it.\n" PARENT_SCOPE)
+    return()
+  endif()
+  string(CONCAT t "| function | dyngen -O2, ns | theirs -O2, ns | theirs / ours | dyngen -O3 -march=native, ns "
+                  "| theirs, ns | theirs / ours |\n|---|--:|--:|--:|--:|--:|--:|\n")
+  foreach(row
+      "τ (their RNEA)|rnea|improved_newton_euler"
+      "D(q) (CRBA, upper triangle)|crba|inertia_matrix"
+      "D(q)⁻¹ (upper triangle)|minv|inverse_inertia_matrix"
+      "forward dynamics (ABA)|aba|forward_dynamics"
+      "∂τ/∂q, ∂τ/∂q̇ (theirs with ∂τ/∂q̈ = D)|drnea|inverse_dynamics_derivatives"
+      "∂q̈/∂(q, q̇, τ)|daba|forward_dynamics_derivatives")
+    string(REPLACE "|" ";" row "${row}")
+    list(GET row 0 label)
+    list(GET row 1 theirs)
+    list(GET row 2 fn)
+    bench(o "generated/${fn}" median)
+    bench(a "anchor/${theirs}" median)
+    bench(ar "anchor/${theirs}" anchor_ratio)
+    bench(n "native_builtin/${fn}" median)
+    bench(an "anchor_native/${theirs}" median)
+    bench(anr "anchor_native/${theirs}" anchor_ratio)
+    string(APPEND t "| ${label} | ${o} | ${a} | ${ar} | ${n} | ${an} | ${anr} |\n")
+  endforeach()
+  set(${out} "${t}" PARENT_SCOPE)
+endfunction()
+
 # README: the dynamics family, generated beside interpreted and KDL.
 function(block_bench-family out)
   string(CONCAT t "| function | generated -O2, ns | vs. τ -O2 | generated -O3 -march=native, ns | vs. τ native "
@@ -258,6 +291,7 @@ endfunction()
 set(block_source_bench-torque bench)
 set(block_source_bench-family bench)
 set(block_source_bench-batch bench)
+set(block_source_bench-anchor bench)
 set(block_source_table2 bench)
 set(block_source_firmware-sizes firmware)
 set(block_source_firmware-accuracy firmware)

@@ -75,32 +75,6 @@ template <> struct dyngen_sincos_constants<float> {
   static constexpr float cos_poly[3] = {4.166664568298827e-2f, -1.388731625493765e-3f, 2.443315711809948e-5f};
 };
 
-// The polynomials and the quadrant, for one angle q = k pi/2 + r + e (|e| below half an ulp of
-// r; with_e = false: e = 0, and the terms in e are not computed, which a compiler may not fold).
-template <bool with_e, class T>
-inline void dyngen_sincos_quadrant(T q, T k, T r, T e, T& s, T& c) {
-  using K = dyngen_sincos_constants<T>;
-  const T zero = static_cast<T>(0), half = static_cast<T>(0.5), one = static_cast<T>(1);
-  const T z = r * r;
-  T ps = K::sin_poly[K::sin_terms - 1], pc = K::cos_poly[K::cos_terms - 1];
-  for (int j = K::sin_terms - 2; j >= 0; --j) ps = ps * z + K::sin_poly[j];
-  for (int j = K::cos_terms - 2; j >= 0; --j) pc = pc * z + K::cos_poly[j];
-  // sin(r + e) = r + r^3 P(r^2) + e (1 - r^2/2); cos(r + e) = 1 - r^2/2 + r^4 Q(r^2) - r e,
-  // with the rounding error of 1 - r^2/2 put back (fdlibm's __kernel_cos).
-  const T sr = with_e ? r + (r * z * ps + (e - half * z * e)) : r + r * z * ps;
-  const T hz = half * z, w = one - hz;
-  const T cr = with_e ? w + (((one - w) - hz) + (z * z * pc - r * e)) : w + z * z * pc;
-  // The quadrant k mod 4 from the integer k (exact: |k| < 2^21): odd swaps sin and cos, bit 1
-  // negates sin, bit 1 of k + 1 negates cos. Selects, not branches, so that GCC vectorizes the
-  // loop (and a Cortex-M4 predicates them with IT blocks).
-  const int quadrant = static_cast<int>(k);
-  const bool odd = (quadrant & 1) != 0;
-  const T sv = odd ? cr : sr, cv = odd ? sr : cr;
-  const T sq = (quadrant & 2) ? -sv : sv;
-  c = ((quadrant + 1) & 2) ? -cv : cv;
-  s = q == zero ? q : sq;  // sin(-0) = -0, where the reduction gives +0
-}
-
 // Lanes a call is padded to: 4 where the target has SIMD registers (x86-64, Arm NEON), so that
 // GCC -O2 vectorizes each loop (2 doubles or 4 floats per SSE register) without a scalar
 // remainder; 1 elsewhere (a Cortex-M4F computes lane by lane, and a padded lane is work).
@@ -109,6 +83,52 @@ constexpr int dyngen_sincos_lanes = 4;
 #else
 constexpr int dyngen_sincos_lanes = 1;
 #endif
+
+// a[0] + a[1] z + ... by Estrin's scheme (pairs, then powers of z2 = z^2): a chain of three
+// multiply-adds for six terms instead of Horner's five, and a single call waits for that chain.
+template <class T, int terms>
+inline T dyngen_sincos_poly(const T (&a)[terms], T z, T z2) {
+  static_assert(terms == 3 || terms == 6, "the kernel's polynomials have 3 or 6 terms");
+  if (terms == 3) return (a[0] + a[1] * z) + z2 * a[2];
+  const T z4 = z2 * z2;
+  return ((a[0] + a[1] * z) + z2 * (a[2] + a[3] * z)) + z4 * (a[4 % terms] + a[5 % terms] * z);
+}
+
+// The polynomials and the quadrant, for one angle q = k pi/2 + r + e (|e| below half an ulp of
+// r; with_e = false: e = 0, and the terms in e are not computed, which a compiler may not fold).
+template <bool with_e, class T>
+inline void dyngen_sincos_quadrant(T q, T k, T r, T e, T& s, T& c) {
+  using K = dyngen_sincos_constants<T>;
+  const T zero = static_cast<T>(0), half = static_cast<T>(0.5), one = static_cast<T>(1);
+  const T z = r * r, z2 = z * z;
+  const T ps = dyngen_sincos_poly(K::sin_poly, z, z2), pc = dyngen_sincos_poly(K::cos_poly, z, z2);
+  // sin(r + e) = r + r^3 P(r^2) + e (1 - r^2/2); cos(r + e) = 1 - r^2/2 + r^4 Q(r^2) - r e,
+  // with the rounding error of 1 - r^2/2 put back (fdlibm's __kernel_cos).
+  const T sr = with_e ? r + (r * z * ps + (e - half * z * e)) : r + r * z * ps;
+  const T hz = half * z, w = one - hz;
+  const T cr = with_e ? w + (((one - w) - hz) + (z2 * pc - r * e)) : w + z2 * pc;
+  // The quadrant k mod 4 (k is an integer, |k| < 2^21): odd swaps sin and cos, 2 and 3 negate
+  // sin, 1 and 2 negate cos. Selects, not branches. With SIMD lanes k mod 4 is computed in
+  // floating point, as j = k - 4 round(k/4) in -2..2 (exact), since GCC -O2 does not vectorize
+  // a loop that converts doubles to 32-bit integers for SSE2; lane by lane (a Cortex-M4F, which
+  // predicates the selects with IT blocks) one conversion to int is cheaper than four compares.
+  bool odd, negate_sin, negate_cos;
+  if (dyngen_sincos_lanes > 1) {
+    const T j = k - static_cast<T>(4) * ((k * static_cast<T>(0.25) + K::shifter) - K::shifter);
+    odd = std::fabs(j) == one;            // j = -1, 1
+    negate_sin = std::fabs(j - half) > one;  // j = -2, -1, 2
+    negate_cos = std::fabs(j + half) > one;  // j = -2, 1, 2 (one compare each: || is a branch)
+  } else {
+    const int quadrant = static_cast<int>(k);
+    odd = (quadrant & 1) != 0;
+    negate_sin = (quadrant & 2) != 0;
+    negate_cos = ((quadrant + 1) & 2) != 0;
+  }
+  const T sv = odd ? cr : sr, cv = odd ? sr : cr;
+  const T sq = negate_sin ? -sv : sv;
+  c = negate_cos ? -cv : cv;
+  s = q == zero ? q : sq;  // sin(-0) = -0, where the reduction gives +0
+}
 
 // Beyond the reduction's range (and inf, NaN): libm, for those angles. `outside` is an OR over
 // the lanes, tested once: a branch never taken for a robot's joint angles.
@@ -148,37 +168,40 @@ inline void dyngen_sincos_store(const T (&q)[N], T (&ks)[N], T (&kc)[N], int out
   }
 }
 
+// Whether an angle lies outside the reduction's range (or is inf or NaN), ORed over the angles:
+// a loop of its own, since an integer reduction in the kernel's loop stops GCC -O2 vectorizing it.
+template <class T, int N>
+inline int dyngen_sincos_outside(const T (&q)[N]) {
+  int outside = 0;
+  for (int i = 0; i < N; ++i) outside |= !(std::fabs(q[i]) <= dyngen_sincos_constants<T>::limit);
+  return outside;
+}
+
 // The reduction without a fused multiply-add: Cody & Waite's exact products and two-sums.
+// One loop over the angles with nothing inside it left to loop over (GCC -O2 vectorizes such a
+// loop, on local arrays, where a loop over the parts inside would stay a loop and stop it).
 template <class T, int N>
 inline void dyngen_sincos_exact(const T (&q)[N], T (&s)[N], T (&c)[N]) {
   using K = dyngen_sincos_constants<T>;
-  // Each stage is a loop over the angles, on local arrays: GCC -O2 vectorizes such a loop when
-  // it has no inner loop left (a loop over the parts inside would stay a loop and stop it) and
-  // when it knows that nothing overlaps (its cheap cost model adds no run-time check).
-  T k[N], hi[N], lo[N];
-  int outside = 0;
-  for (int i = 0; i < N; ++i) {
-    k[i] = (q[i] * K::two_over_pi + K::shifter) - K::shifter;
-    hi[i] = q[i];
-    for (int p = 0; p < K::exact; ++p) hi[i] -= k[i] * K::pio2[p];  // exact; the first by Sterbenz
-    lo[i] = static_cast<T>(0);
-    outside |= !(std::fabs(q[i]) <= K::limit);
-  }
-  // r = q - k pi/2 = hi + lo: each further part's subtraction with its rounding error, by a two-sum.
-  for (int p = K::exact; p < K::parts; ++p)
-    for (int i = 0; i < N; ++i) {
-      const T t = k[i] * K::pio2[p];
-      const T u = hi[i] - t, v = u - hi[i];
-      lo[i] += (hi[i] - (u - v)) - (t + v);
-      hi[i] = u;
-    }
+  static_assert(K::parts == K::exact + 2, "two parts by two-sums, then the rest");
   T ss[N], cs[N];
   for (int i = 0; i < N; ++i) {
-    const T l = lo[i] - k[i] * K::pio2[K::parts];
-    const T r = hi[i] + l, e = l - (r - hi[i]);  // renormalized: |e| is below half an ulp of r
-    dyngen_sincos_quadrant<true>(q[i], k[i], r, e, ss[i], cs[i]);
+    const T k = (q[i] * K::two_over_pi + K::shifter) - K::shifter;
+    T hi = q[i] - k * K::pio2[0];  // exact, by Sterbenz
+    if (K::exact > 1) hi -= k * K::pio2[1];  // exact (float)
+    // r = q - k pi/2 = hi + lo: each further part's subtraction with its rounding error, by a two-sum.
+    T lo = static_cast<T>(0);
+    for (int p = K::exact; p < K::parts; ++p) {  // two parts, unrolled by -O2
+      const T t = k * K::pio2[p];
+      const T u = hi - t, v = u - hi;
+      lo += (hi - (u - v)) - (t + v);
+      hi = u;
+    }
+    const T l = lo - k * K::pio2[K::parts];
+    const T r = hi + l, e = l - (r - hi);  // renormalized: |e| is below half an ulp of r
+    dyngen_sincos_quadrant<true>(q[i], k, r, e, ss[i], cs[i]);
   }
-  dyngen_sincos_store<false>(q, ss, cs, outside, s, c);
+  dyngen_sincos_store<false>(q, ss, cs, dyngen_sincos_outside(q), s, c);
 }
 
 // The reduction by three fused multiply-adds: r = q - k pi/2 rounded once per part, e = 0.
@@ -186,16 +209,14 @@ template <class T, int N>
 inline void dyngen_sincos_fma(const T (&q)[N], T (&s)[N], T (&c)[N]) {
   using K = dyngen_sincos_constants<T>;
   T ss[N], cs[N];
-  int outside = 0;
   for (int i = 0; i < N; ++i) {
     const T k = (q[i] * K::two_over_pi + K::shifter) - K::shifter;
     T r = std::fma(-k, K::fma_pio2[0], q[i]);
     r = std::fma(-k, K::fma_pio2[1], r);
     r = std::fma(-k, K::fma_pio2[2], r);
     dyngen_sincos_quadrant<false>(q[i], k, r, static_cast<T>(0), ss[i], cs[i]);
-    outside |= !(std::fabs(q[i]) <= K::limit);
   }
-  dyngen_sincos_store<(dyngen_sincos_lanes > 1)>(q, ss, cs, outside, s, c);
+  dyngen_sincos_store<(dyngen_sincos_lanes > 1)>(q, ss, cs, dyngen_sincos_outside(q), s, c);
 }
 
 template <class T, int N>

@@ -71,7 +71,43 @@ target_compile_options(dyngen_generated_native PRIVATE
   -O3 -march=native -Wall -Wextra -Wpedantic -Wconversion -Werror -fno-exceptions -fno-rtti)
 target_include_directories(dyngen_generated_native PUBLIC ${trig_includes})
 
-add_executable(dyngen-bench bench_main.cpp family.cpp family_native.cpp trig.cpp batch.cpp summary.cpp ops.cpp alloc_count.cpp)
+# Issue #14's anchor, timed beside ours when present: the C that Pinocchio + CppADCodeGen generate
+# for this arm. It is not ours: it is compiled from where it lies and never copied here. Two
+# builds, C -O2 and -O3 -march=native, each under names of its own (anchor.cpp).
+set(DYNGEN_ANCHOR_DIR "${PROJECT_SOURCE_DIR}/../shared/anchors/cppadcodegen-puma600" CACHE PATH
+    "Pinocchio + CppADCodeGen's C for the PUMA-600, timed by dyngen-bench beside dyngen's (optional)")
+set(anchor_functions rnea crba aba minv drnea daba)
+set(have_anchor 1)
+foreach(fn ${anchor_functions})
+  if(NOT EXISTS ${DYNGEN_ANCHOR_DIR}/${fn}_forward_zero.c)
+    set(have_anchor 0)
+  endif()
+endforeach()
+set(anchor_libraries "")
+if(have_anchor)
+  message(STATUS "dyngen-bench: timing Pinocchio + CppADCodeGen's code from ${DYNGEN_ANCHOR_DIR}")
+  foreach(build o2 native)
+    set(sources "")
+    foreach(fn ${anchor_functions})
+      list(APPEND sources ${DYNGEN_ANCHOR_DIR}/${fn}_forward_zero.c)
+    endforeach()
+    add_library(dyngen_anchor_${build} STATIC ${sources})
+    if(build STREQUAL "o2")
+      target_compile_options(dyngen_anchor_${build} PRIVATE -O2 -w)  # their code: their warnings
+    else()
+      target_compile_options(dyngen_anchor_${build} PRIVATE -O3 -march=native -w)
+    endif()
+    foreach(fn ${anchor_functions})
+      target_compile_definitions(dyngen_anchor_${build} PRIVATE ${fn}_forward_zero=dyngen_anchor_${build}_${fn})
+    endforeach()
+    target_link_libraries(dyngen_anchor_${build} PRIVATE m)
+    list(APPEND anchor_libraries dyngen_anchor_${build})
+  endforeach()
+else()
+  message(STATUS "dyngen-bench: no anchor code in ${DYNGEN_ANCHOR_DIR}; its rows are left out")
+endif()
+
+add_executable(dyngen-bench bench_main.cpp family.cpp family_native.cpp trig.cpp batch.cpp anchor.cpp summary.cpp ops.cpp alloc_count.cpp)
 # -O2 for the interpreted templates too (instantiated in bench_main.cpp and family.cpp); NDEBUG keeps Eigen's
 # range checks out of the timed code whatever the build type.
 target_compile_options(dyngen-bench PRIVATE -O2 -Wall -Wextra)
@@ -82,8 +118,9 @@ target_compile_definitions(dyngen-bench PRIVATE
   DYNGEN_GENERATED_RUNTIME_DIR="${puma600_runtime_dir}"
   DYNGEN_GENERATED_TRIG_DIR="${trig_dir}"
   DYNGEN_BENCHMARK_VERSION="${benchmark_VERSION}"
-  DYNGEN_KDL_VERSION="${orocos_kdl_VERSION}")
+  DYNGEN_KDL_VERSION="${orocos_kdl_VERSION}"
+  DYNGEN_HAVE_ANCHOR=${have_anchor})
 # tests/kdl_chain.hpp: the KDL chain of the oracle test, shared rather than duplicated.
 target_include_directories(dyngen-bench PRIVATE ${PROJECT_SOURCE_DIR}/tests ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(dyngen-bench PRIVATE
-  dyngen::runtime dyngen_generated_puma600 dyngen_generated_trig dyngen_generated_native benchmark::benchmark fmt::fmt nlohmann_json::nlohmann_json ${orocos_kdl_LIBRARIES})
+  dyngen::runtime dyngen_generated_puma600 dyngen_generated_trig dyngen_generated_native benchmark::benchmark fmt::fmt nlohmann_json::nlohmann_json ${orocos_kdl_LIBRARIES} ${anchor_libraries})

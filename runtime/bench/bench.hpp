@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "alloc_count.hpp"
@@ -115,5 +116,13 @@ void add_batch(const Add& add);  // trig_*_batch/..., native_*/..., native_*_bat
 int batch_disagreements(const Bench& b);
 /// Single / batch per state, from the medians of one run.
 std::string batch_summary(const Report& report);
+
+// anchor.cpp (issue #14): Pinocchio + CppADCodeGen's code for the same arm, -O2 and -O3
+// -march=native, when runtime/bench/CMakeLists.txt found it (DYNGEN_ANCHOR_DIR); else nothing.
+void add_anchor(const Add& add);  // anchor/<function>, anchor_native/<function>
+/// Each anchor row's name and the dyngen row that computes the same with the same flags.
+std::vector<std::pair<std::string, std::string>> anchor_counterparts();
+/// Each anchor function against dyngen's at every state; the failures.
+int anchor_disagreements(const Bench& b);
 
 }  // namespace dyngen_bench

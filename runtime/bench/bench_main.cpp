@@ -244,7 +244,9 @@ bool agree(const Bench& b) {
     if (puma600_forward_dynamics_p(b.pi.data(), s.q[k].data(), s.qd[k].data(), ref_v.data(), qdd_back.data()) != 0) ++bad;
     expect("runtime-parameter forward dynamics of", Formulation::improved_newton_euler, k, ref, qdd_back, 1e-8);
   }
-  return bad + family_disagreements(b) + family_native_disagreements(b) + trig_disagreements(b) + batch_disagreements(b) == 0;
+  return bad + family_disagreements(b) + family_native_disagreements(b) + trig_disagreements(b) + batch_disagreements(b) +
+             anchor_disagreements(b) ==
+         0;
 }
 
 /// Collects every run for the summary; shows the aggregates (or the single run) on the console.
@@ -396,6 +398,7 @@ int main(int argc, char** argv) {
   add("interpreted/regressor", Kind::interpreted, "", "", bm_interpreted_regressor);
   add("kdl/ChainIdSolver_RNE", Kind::kdl, "", "", bm_kdl);
   add_family_kdl(add);
+  add_anchor(add);
   add("trig/6_sin_6_cos", Kind::trig, "", "", bm_trig);
   add_trig_kernel(add);
 
@@ -439,6 +442,9 @@ int main(int argc, char** argv) {
     const std::string interp_key = !r.formulation.empty() ? r.formulation : r.name.substr(r.name.find('/') + 1);
     if (auto it = interp_ops.find(interp_key); r.kind == Kind::interpreted && it != interp_ops.end()) r.ops = it->second;
   }
+  for (const auto& [anchor, ours] : anchor_counterparts())
+    for (Result& r : report.results)
+      if (r.name == anchor) r.counterpart = ours;
   if (collector.ns.empty() && collector.median_aggregate.empty()) return 0;  // e.g. --benchmark_list_tests
   const std::string md = markdown(report);
   std::cout << "\n" << md << batch_summary(report) << std::flush;

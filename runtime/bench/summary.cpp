@@ -19,6 +19,7 @@ const char* kind_name(Kind k) {
     case Kind::generated_float: return "float";
     case Kind::interpreted: return "interpreted";
     case Kind::kdl: return "KDL";
+    case Kind::anchor: return "Pinocchio+CppADCodeGen";
     case Kind::trig: return "trig";
   }
   return "?";
@@ -60,6 +61,13 @@ std::optional<double> median_of(const Report& r, const std::string& name) {
   return std::nullopt;
 }
 
+std::optional<double> ratio_to_counterpart(const Report& r, const Result& x) {
+  if (x.counterpart.empty() || x.median_ns <= 0) return std::nullopt;
+  const auto ours = median_of(r, x.counterpart);
+  if (!ours) return std::nullopt;
+  return x.median_ns / *ours;
+}
+
 namespace {
 
 const char* kind_prefix(Kind k) {  // benchmark names are "<prefix>/<what>"
@@ -69,6 +77,7 @@ const char* kind_prefix(Kind k) {  // benchmark names are "<prefix>/<what>"
     case Kind::generated_float: return "float";
     case Kind::interpreted: return "interpreted";
     case Kind::kdl: return "kdl";
+    case Kind::anchor: return "anchor";
     case Kind::trig: return "trig";
   }
   return "?";
@@ -164,6 +173,19 @@ std::string markdown(const Report& r) {
     }
     out += row + "\n";
   }
+  bool anchors = false;
+  for (const Result& x : r.results) anchors = anchors || !x.counterpart.empty();
+  if (!anchors) return out;
+  out += "\n## Pinocchio + CppADCodeGen, the same arm, the same flags (issue #14's anchor)\n\n"
+         "Their C (`../shared/anchors/cppadcodegen-puma600`) -O2 beside dyngen's generated code -O2, and -O3 -march=native "
+         "beside the native_builtin copy; \"theirs / ours\": how many times longer their function takes.\n\n";
+  out += "| anchor | ns/call | dyngen counterpart | ns/call | theirs / ours |\n|---|--:|---|--:|--:|\n";
+  for (const Result& x : r.results) {
+    if (x.counterpart.empty()) continue;
+    const auto ours = median_of(r, x.counterpart);
+    out += fmt::format("| {} | {} | {} | {} | {} |\n", x.name, ns_cell(x.median_ns), x.counterpart,
+                       ours ? ns_cell(*ours) : std::string(), ratio_cell(ratio_to_counterpart(r, x)));
+  }
   return out;
 }
 
@@ -207,11 +229,13 @@ std::string json(const Report& r) {
     out += fmt::format(
         "    {{\"name\": {}, \"kind\": {}, \"formulation\": {}, \"function\": {}, \"median_ns\": {}, "
         "\"repetitions_ns\": [{}], \"allocs_per_call\": {}, \"ratio_to_generated_improved_newton_euler\": {}, "
-        "\"ratio_in_kind\": {}, \"paper_ratio\": {}, \"ops\": {}}}{}\n",
+        "\"ratio_in_kind\": {}, \"paper_ratio\": {}, \"counterpart\": {}, \"ratio_to_counterpart\": {}, \"ops\": {}}}{}\n",
         quoted(x.name), quoted(kind_name(x.kind)), x.formulation.empty() ? "null" : quoted(x.formulation),
         x.function.empty() ? "null" : quoted(x.function), number(x.median_ns > 0 ? std::optional(x.median_ns) : std::nullopt),
         reps, x.allocs_per_call, number(ratio_to_generated_ine(r, x)), number(ratio_in_kind(r, x)),
-        number(x.formulation.empty() ? std::nullopt : paper_ratio(x.formulation)), ops, i + 1 < r.results.size() ? "," : "");
+        number(x.formulation.empty() ? std::nullopt : paper_ratio(x.formulation)),
+        x.counterpart.empty() ? "null" : quoted(x.counterpart), number(ratio_to_counterpart(r, x)), ops,
+        i + 1 < r.results.size() ? "," : "");
   }
   return out + "  ]\n}\n";
 }
@@ -237,6 +261,7 @@ const char* colour(Kind k) {
     case Kind::generated_float: return "#2ca02c";
     case Kind::interpreted: return "#ff7f0e";
     case Kind::kdl: return "#d62728";
+    case Kind::anchor: return "#9467bd";
     case Kind::trig: return "#7f7f7f";
   }
   return "#000000";
@@ -278,7 +303,7 @@ std::string svg(const Report& r) {
                    xml(fmt::format("{}, {} logical CPUs; {}, {}; median CPU time, {} random states", r.machine.cpu,
                                    r.machine.logical_cpus, r.machine.compiler, r.machine.flags, r.states)));
   double lx = 20;  // legend
-  for (Kind k : {Kind::generated, Kind::generated_sc, Kind::generated_float, Kind::interpreted, Kind::kdl, Kind::trig}) {
+  for (Kind k : {Kind::generated, Kind::generated_sc, Kind::generated_float, Kind::interpreted, Kind::kdl, Kind::anchor, Kind::trig}) {
     o += fmt::format("<rect x=\"{}\" y=\"66\" width=\"12\" height=\"12\" fill=\"{}\"/>"
                      "<text x=\"{}\" y=\"77\" font-size=\"12\">{}</text>\n", lx, colour(k), lx + 17, kind_name(k));
     lx += 40 + 7.5 * static_cast<double>(std::string(kind_name(k)).size());

@@ -14,8 +14,9 @@ struct Ops {
 };
 
 /// What a benchmark runs; the SVG colours and the table groups by it.
-enum class Kind { generated, generated_sc, generated_float, interpreted, kdl, trig };
-const char* kind_name(Kind k);  // "generated", "generated sc", "float", "interpreted", "KDL", "trig"
+enum class Kind { generated, generated_sc, generated_float, interpreted, kdl, anchor, trig };
+// "generated", "generated sc", "float", "interpreted", "KDL", "Pinocchio+CppADCodeGen", "trig"
+const char* kind_name(Kind k);
 
 struct Result {
   std::string name;         // the Google Benchmark name, e.g. "generated/improved_newton_euler"
@@ -26,6 +27,7 @@ struct Result {
   double median_ns = 0;     // the median of ns (or Google Benchmark's median aggregate)
   double allocs_per_call = 0;
   std::optional<Ops> ops;
+  std::string counterpart;  // an anchor row: the dyngen row computing the same with the same flags
 };
 
 struct Machine {
@@ -54,7 +56,10 @@ const std::map<std::string, double>& paper_table2();
 /// The median of the rows named `name`, or nullopt.
 std::optional<double> median_of(const Report& r, const std::string& name);
 
-std::string markdown(const Report& r);  // machine, summary table, Table-2 comparison
+/// An anchor row's time over its counterpart's (how many times faster dyngen is), or nullopt.
+std::optional<double> ratio_to_counterpart(const Report& r, const Result& x);
+
+std::string markdown(const Report& r);  // machine, summary table, Table-2 comparison, anchor
 std::string json(const Report& r);      // every number
 std::string svg(const Report& r);       // horizontal bars, log-scale ns per call
 
