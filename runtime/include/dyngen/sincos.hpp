@@ -108,13 +108,16 @@ inline T dyngen_sincos_poly(const T (&a)[terms], T z, T z2) {
   return ((a[0] + a[1] * z) + z2 * (a[2] + a[3] * z)) + z4 * (a[4 % terms] + a[5 % terms] * z);
 }
 
-// The polynomials and the quadrant, for one angle q = k pi/2 + r + e (|e| below half an ulp of
-// r; with_e = false: e = 0, and the terms in e are not computed, which a compiler may not fold).
+// The polynomials and the quadrant, for one angle q = k pi/2 + r + e (|e| at most about an ulp
+// of r; with_e = false: e = 0, and the terms in e are not computed, which a compiler may not
+// fold). z is r^2, or the square of a partial sum of r that differs from r by far less than an
+// ulp of r: z only scales the polynomials' terms beyond the first, and the caller can start it
+// before r is complete (the chain a single call waits for).
 template <bool with_e, class T>
-inline void dyngen_sincos_quadrant(T q, T k, T r, T e, T& s, T& c) {
+inline void dyngen_sincos_quadrant(T q, T k, T r, T e, T z, T& s, T& c) {
   using K = dyngen_sincos_constants<T>;
   const T zero = static_cast<T>(0), half = static_cast<T>(0.5), one = static_cast<T>(1);
-  const T z = r * r, z2 = z * z;
+  const T z2 = z * z;
   const T ps = dyngen_sincos_poly(K::sin_poly, z, z2), pc = dyngen_sincos_poly(K::cos_poly, z, z2);
   // sin(r + e) = r + r^3 P(r^2) + e (1 - r^2/2); cos(r + e) = 1 - r^2/2 + r^4 Q(r^2) - r e,
   // with the rounding error of 1 - r^2/2 put back (fdlibm's __kernel_cos).
@@ -211,9 +214,10 @@ inline void dyngen_sincos_exact(const T (&q)[N], T (&s)[N], T (&c)[N]) {
       lo += (hi - (u - v)) - (t + v);
       hi = u;
     }
-    const T l = lo - k * K::pio2[K::parts];
-    const T r = hi + l, e = l - (r - hi);  // renormalized: |e| is below half an ulp of r
-    dyngen_sincos_quadrant<true>(q[i], k, r, e, ss[i], cs[i]);
+    // r = hi, e = lo - the rest: each two-sum's error is within half an ulp of its hi, so |e|
+    // stays within about an ulp of r without renormalizing (three dependent additions saved).
+    const T e = lo - k * K::pio2[K::parts];
+    dyngen_sincos_quadrant<true>(q[i], k, hi, e, hi * hi, ss[i], cs[i]);
   }
   dyngen_sincos_store<false>(q, ss, cs, dyngen_sincos_outside(q), s, c);
 }
@@ -225,10 +229,11 @@ inline void dyngen_sincos_fma(const T (&q)[N], T (&s)[N], T (&c)[N]) {
   T ss[N], cs[N];
   for (int i = 0; i < N; ++i) {
     const T k = (q[i] * K::two_over_pi + K::shifter) - K::shifter;
-    T r = std::fma(-k, K::fma_pio2[0], q[i]);
-    r = std::fma(-k, K::fma_pio2[1], r);
-    r = std::fma(-k, K::fma_pio2[2], r);
-    dyngen_sincos_quadrant<false>(q[i], k, r, static_cast<T>(0), ss[i], cs[i]);
+    const T r1 = std::fma(-k, K::fma_pio2[1], std::fma(-k, K::fma_pio2[0], q[i]));
+    // z from r1: r1 - r = k fma_pio2[2] moves sin and cos by |r k fma_pio2[2]| at most, under
+    // 2^-89 in double and 2^-36 in float (|k| below 2^20 and 2^13), far below an ulp of either.
+    const T r = std::fma(-k, K::fma_pio2[2], r1);
+    dyngen_sincos_quadrant<false>(q[i], k, r, static_cast<T>(0), r1 * r1, ss[i], cs[i]);
   }
   dyngen_sincos_store<(dyngen_sincos_lanes > 1)>(q, ss, cs, dyngen_sincos_outside(q), s, c);
 }
