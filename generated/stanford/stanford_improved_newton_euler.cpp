@@ -96,9 +96,10 @@ inline T dyngen_sincos_poly(const T (&a)[terms], T z, T z2) {
 
 // The polynomials and the quadrant, for one angle q = k pi/2 + r + e (|e| at most about an ulp
 // of r; with_e = false: e = 0, and the terms in e are not computed, which a compiler may not
-// fold). z is r^2, or the square of a partial sum of r that differs from r by far less than an
-// ulp of r: z only scales the polynomials' terms beyond the first, and the caller can start it
-// before r is complete (the chain a single call waits for).
+// fold). z is r^2, or the square of a partial sum of r close enough to r that sin and cos move
+// by far less than an ulp (the caller says by how much): z only scales the polynomials' terms
+// beyond the first, and the caller can start it before r is complete (the chain a single call
+// waits for).
 template <bool with_e, class T>
 inline void dyngen_sincos_quadrant(T q, T k, T r, T e, T z, T& s, T& c) {
   using K = dyngen_sincos_constants<T>;
