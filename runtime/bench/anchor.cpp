@@ -58,29 +58,75 @@ const AnchorInputs& inputs(const Bench& b) {
   return in;
 }
 
-// Outputs: 6 (rnea, aba), 21 (crba, minv: the upper triangle, row by row), 108 (drnea, daba:
-// three 6 x 6 row-major blocks).
+void call(AnchorFn fn, const std::array<double, 3 * kDof>& x, double* y) {
+  const double* in[1] = {x.data()};
+  double* out[1] = {y};
+  fn(in, out, LangCAtomicFun{nullptr, nullptr, nullptr});
+}
+
 template <AnchorFn Fn, std::size_t N> void bm_anchor(benchmark::State& st, const Bench& b) {
   const AnchorInputs& in = inputs(b);
   std::array<double, N> y{};
-  double* out[1] = {y.data()};
   timed(st, [&](std::size_t k) {
-    const double* x[1] = {in.x[k].data()};
-    Fn(x, out, LangCAtomicFun{nullptr, nullptr, nullptr});
+    call(Fn, in.x[k], y.data());
     benchmark::DoNotOptimize(y);
   });
+}
+
+// D's upper triangle, row by row, as crba and minv write it.
+void upper_triangle(const double* full, double* upper) {
+  int n = 0;
+  for (int i = 0; i < kDof; ++i)
+    for (int j = i; j < kDof; ++j) upper[n++] = full[i * kDof + j];
+}
+
+// dyngen's answer in the anchor's layout: 6 (rnea, aba), 21 (crba, minv: the upper triangle),
+// 108 (drnea, daba: three 6 x 6 row-major blocks; drnea's last, dtau/da = D, holds only D's
+// upper triangle, the rest 0, as Pinocchio writes it). Returns a status that must be 0.
+using Reference = int (*)(const double* q, const double* qd, const double* qdd, double* out);
+int rnea_reference(const double* q, const double* qd, const double* qdd, double* out) {
+  puma600_improved_newton_euler_tau(q, qd, qdd, out);
+  return 0;
+}
+int crba_reference(const double* q, const double*, const double*, double* out) {
+  double D[kMat];
+  puma600_inertia_matrix(q, D);
+  upper_triangle(D, out);
+  return 0;
+}
+int minv_reference(const double* q, const double*, const double*, double* out) {
+  double Dinv[kMat];
+  puma600_inverse_inertia_matrix(q, Dinv);
+  upper_triangle(Dinv, out);
+  return 0;
+}
+int aba_reference(const double* q, const double* qd, const double* tau, double* out) {
+  return puma600_forward_dynamics(q, qd, tau, out);
+}
+int drnea_reference(const double* q, const double* qd, const double* qdd, double* out) {
+  puma600_inverse_dynamics_derivatives(q, qd, qdd, out, out + kMat);
+  double D[kMat];
+  puma600_inertia_matrix(q, D);
+  for (int i = 0; i < kDof; ++i)
+    for (int j = 0; j < kDof; ++j) out[2 * kMat + i * kDof + j] = j >= i ? D[i * kDof + j] : 0.0;
+  return 0;
+}
+int daba_reference(const double* q, const double* qd, const double* tau, double* out) {
+  return puma600_forward_dynamics_derivatives(q, qd, tau, out, out + kMat, out + 2 * kMat);
 }
 
 struct AnchorRow {
   const char* what;         // the anchor's function, as its file is named
   const char* counterpart;  // dyngen's function that computes the same
+  std::size_t outputs;
+  Reference reference;
   AnchorFn o2, native;
   BenchFn bm_o2, bm_native;
 };
 
-#define DYNGEN_ANCHOR_ROW(fn, counterpart, n)                                                            \
-  {#fn, counterpart, dyngen_anchor_o2_##fn, dyngen_anchor_native_##fn, bm_anchor<dyngen_anchor_o2_##fn, n>, \
-   bm_anchor<dyngen_anchor_native_##fn, n>}
+#define DYNGEN_ANCHOR_ROW(fn, counterpart, n)                                                 \
+  {#fn, counterpart, n, fn##_reference, dyngen_anchor_o2_##fn, dyngen_anchor_native_##fn, \
+   bm_anchor<dyngen_anchor_o2_##fn, n>, bm_anchor<dyngen_anchor_native_##fn, n>}
 const AnchorRow kAnchorRows[] = {
     DYNGEN_ANCHOR_ROW(rnea, "improved_newton_euler", kDof),
     DYNGEN_ANCHOR_ROW(crba, "inertia_matrix", 21),
@@ -89,18 +135,6 @@ const AnchorRow kAnchorRows[] = {
     DYNGEN_ANCHOR_ROW(drnea, "inverse_dynamics_derivatives", 3 * kMat),
     DYNGEN_ANCHOR_ROW(daba, "forward_dynamics_derivatives", 3 * kMat),
 };
-
-void call(AnchorFn fn, const std::array<double, 3 * kDof>& x, double* y) {
-  const double* in[1] = {x.data()};
-  double* out[1] = {y};
-  fn(in, out, LangCAtomicFun{nullptr, nullptr, nullptr});
-}
-
-void upper_triangle(const double* full, double* upper) {
-  int n = 0;
-  for (int i = 0; i < kDof; ++i)
-    for (int j = i; j < kDof; ++j) upper[n++] = full[i * kDof + j];
-}
 
 }  // namespace
 
@@ -122,50 +156,18 @@ std::vector<std::pair<std::string, std::string>> anchor_counterparts() {
 
 int anchor_disagreements(const Bench& b) {
   // Both builds against the committed -O2 code, which the other checks hold to the templates:
-  // 1e-9 relative to the output's scale, as for the other contenders. The derivatives of the
-  // anchor's RNEA end with dtau/da = D, of which Pinocchio fills the upper triangle only.
+  // 1e-9 relative to the output's scale, as for the other contenders.
   const AnchorInputs& in = inputs(b);
   Checker expect;
-  for (std::size_t k = 0; k < kStates; ++k) {
-    const double *q = b.states.q[k].data(), *qd = b.states.qd[k].data(), *qdd = b.states.qdd[k].data();
-    std::array<double, 3 * kMat> want{}, got{};
-    std::array<double, 21> want_upper{};
-    for (AnchorFn fn : {kAnchorRows[0].o2, kAnchorRows[0].native}) {
-      puma600_improved_newton_euler_tau(q, qd, qdd, want.data());
-      call(fn, in.x[k], got.data());
-      expect("anchor rnea vs improved N-E tau", k, want.data(), got.data(), kDof, 1e-9);
-    }
-    for (AnchorFn fn : {kAnchorRows[1].o2, kAnchorRows[1].native}) {
-      puma600_inertia_matrix(q, want.data());
-      upper_triangle(want.data(), want_upper.data());
-      call(fn, in.x[k], got.data());
-      expect("anchor crba vs inertia_matrix", k, want_upper.data(), got.data(), 21, 1e-9);
-    }
-    for (AnchorFn fn : {kAnchorRows[2].o2, kAnchorRows[2].native}) {
-      puma600_inverse_inertia_matrix(q, want.data());
-      upper_triangle(want.data(), want_upper.data());
-      call(fn, in.x[k], got.data());
-      expect("anchor minv vs inverse_inertia_matrix", k, want_upper.data(), got.data(), 21, 1e-9);
-    }
-    for (AnchorFn fn : {kAnchorRows[3].o2, kAnchorRows[3].native}) {
-      expect.bad += puma600_forward_dynamics(q, qd, qdd, want.data()) != 0;
-      call(fn, in.x[k], got.data());
-      expect("anchor aba vs forward_dynamics", k, want.data(), got.data(), kDof, 1e-9);
-    }
-    for (AnchorFn fn : {kAnchorRows[4].o2, kAnchorRows[4].native}) {
-      puma600_inverse_dynamics_derivatives(q, qd, qdd, want.data(), want.data() + kMat);
-      call(fn, in.x[k], got.data());
-      expect("anchor drnea vs inverse_dynamics_derivatives", k, want.data(), got.data(), 2 * kMat, 1e-9);
-      puma600_inertia_matrix(q, want.data());
-      upper_triangle(want.data(), want_upper.data());
-      std::array<double, 21> got_upper{};
-      upper_triangle(got.data() + 2 * kMat, got_upper.data());
-      expect("anchor drnea dtau/da vs inertia_matrix", k, want_upper.data(), got_upper.data(), 21, 1e-9);
-    }
-    for (AnchorFn fn : {kAnchorRows[5].o2, kAnchorRows[5].native}) {
-      expect.bad += puma600_forward_dynamics_derivatives(q, qd, qdd, want.data(), want.data() + kMat, want.data() + 2 * kMat) != 0;
-      call(fn, in.x[k], got.data());
-      expect("anchor daba vs forward_dynamics_derivatives", k, want.data(), got.data(), 3 * kMat, 1e-9);
+  for (const AnchorRow& r : kAnchorRows) {
+    const std::string what = std::string("anchor ") + r.what + " vs " + r.counterpart;
+    for (std::size_t k = 0; k < kStates; ++k) {
+      std::array<double, 3 * kMat> want{}, got{};
+      expect.bad += r.reference(b.states.q[k].data(), b.states.qd[k].data(), b.states.qdd[k].data(), want.data()) != 0;
+      for (AnchorFn fn : {r.o2, r.native}) {
+        call(fn, in.x[k], got.data());
+        expect(what.c_str(), k, want.data(), got.data(), r.outputs, 1e-9);
+      }
     }
   }
   return expect.bad;
