@@ -187,15 +187,14 @@ inline int dyngen_sincos_outside(const T (&q)[N]) {
 template <class T, int N>
 inline void dyngen_sincos_exact(const T (&q)[N], T (&s)[N], T (&c)[N]) {
   using K = dyngen_sincos_constants<T>;
-  static_assert(K::parts == K::exact + 2, "two parts by two-sums, then the rest");
   T ss[N], cs[N];
   for (int i = 0; i < N; ++i) {
     const T k = (q[i] * K::two_over_pi + K::shifter) - K::shifter;
-    T hi = q[i] - k * K::pio2[0];  // exact, by Sterbenz
-    if (K::exact > 1) hi -= k * K::pio2[1];  // exact (float)
+    T hi = q[i];
+    for (int p = 0; p < K::exact; ++p) hi -= k * K::pio2[p];  // exact; the first by Sterbenz
     // r = q - k pi/2 = hi + lo: each further part's subtraction with its rounding error, by a two-sum.
     T lo = static_cast<T>(0);
-    for (int p = K::exact; p < K::parts; ++p) {  // two parts, unrolled by -O2
+    for (int p = K::exact; p < K::parts; ++p) {  // constant trip counts: -O2 unrolls both loops
       const T t = k * K::pio2[p];
       const T u = hi - t, v = u - hi;
       lo += (hi - (u - v)) - (t + v);
