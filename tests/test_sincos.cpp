@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <string>
@@ -218,6 +219,45 @@ TEST(BuiltinSinCos, FallsBackToLibmBeyondTheLimit) {
     falls_back_to_libm<double>(r);
     falls_back_to_libm<float>(r);
   }
+}
+
+template <class T> bool same_bits(T a, T b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// The quadrant applied by rotation (what SSE2 targets compile) and by selects (AVX, NEON) give the
+// same bits, with and without the error term e, in every quadrant, and for q = +-0: the host tests
+// one of the two through the kernel, and this holds the other to it.
+template <class T> void rotation_has_the_selects_bits() {
+  std::mt19937_64 random(dyngen_test::test_seed(15));
+  std::uniform_real_distribution<double> angle(-0.8, 0.8), small(-1e-16, 1e-16);
+  std::uniform_int_distribution<int> quadrant(-(1 << 12), 1 << 12);
+  long differ = 0, compared = 0;
+  for (int n = 0; n < 100000; ++n) {
+    // r = +-0 only for q = +-0, where k = 0 (no other angle is a multiple of pi/2 exactly).
+    const bool zero = n % 1000 == 999;
+    const T k = static_cast<T>(zero ? 0 : n < 16 ? n - 8 : quadrant(random));  // -8..7 first: every residue
+    const T r = static_cast<T>(zero ? (n % 2000 == 999 ? -0.0 : 0.0) : angle(random));
+    const T e = static_cast<T>(small(random)) * r, z = r * r;
+    const T q = zero ? r : static_cast<T>(1);
+    T s[4], c[4];
+    dyngen::dyngen_sincos_quadrant<true, true>(q, k, r, e, z, s[0], c[0]);
+    dyngen::dyngen_sincos_quadrant<true, false>(q, k, r, e, z, s[1], c[1]);
+    dyngen::dyngen_sincos_quadrant<false, true>(q, k, r, T(0), z, s[2], c[2]);
+    dyngen::dyngen_sincos_quadrant<false, false>(q, k, r, T(0), z, s[3], c[3]);
+    for (int i : {0, 2}) {
+      ++compared;
+      if (!same_bits(s[i], s[i + 1]) || !same_bits(c[i], c[i + 1])) {
+        if (++differ <= 5)
+          ADD_FAILURE() << "k = " << k << ", r = " << r << ": rotation " << s[i] << ", " << c[i]
+                        << "; selects " << s[i + 1] << ", " << c[i + 1];
+      }
+    }
+  }
+  EXPECT_EQ(differ, 0) << "of " << compared;
+}
+
+TEST(BuiltinSinCos, QuadrantByRotationHasTheSelectsBits) {
+  rotation_has_the_selects_bits<double>();
+  rotation_has_the_selects_bits<float>();
 }
 
 // The ulp measure itself can fail: one ulp off is 1, libm's float sin is not 2 ulp off.

@@ -25,13 +25,18 @@ namespace {
 template <class T> struct dyngen_sincos_constants;
 
 template <> struct dyngen_sincos_constants<double> {
-  static constexpr double limit = 1e6;  // |k| < 2^20: k times a 33-bit part is exact
+  static constexpr double limit = 1e6;  // |k| < 2^20: k times a part of up to 33 bits is exact
   static constexpr double two_over_pi = 0x1.45f306dc9c883p-1;
   static constexpr double shifter = 0x1.8p52;  // (v + shifter) - shifter rounds v, |v| < 2^51
-  static constexpr int parts = 3;              // pio2[0..2]: 33 bits each; pio2[3]: the rest, to 2^-160
-  static constexpr int exact = 1;              // q - k pio2[0] is exact; the next parts need two-sums
-  static constexpr double pio2[4] = {0x1.921fb544p+0, 0x1.0b4611a6p-34, 0x1.3198a2ep-69,
-                                     0x1.b839a252049c1p-104};
+  // pio2[0]: pi/2's bits down to 2^-32; pio2[1]: to 2^-52; pio2[2]: 29 bits, to 2^-82;
+  // pio2[3]: the rest, to 2^-141 (k times the error is below 2^-121, against an ulp of at least
+  // 2^-114 for the smallest reduced argument: no double comes closer to a multiple of pi/2 than 2^-62).
+  static constexpr int parts = 3;
+  // q - k pio2[0] - k pio2[1] is exact: where k != 0, |q| > pi/4, so every term is a multiple of
+  // 2^-53 (ulp(q) or the parts' last bits), and the result, below 1, has room for them all (Cody &
+  // Waite); the last part needs a two-sum.
+  static constexpr int exact = 2;
+  static constexpr double pio2[4] = {0x1.921fb544p+0, 0x1.0b46p-34, 0x1.1a62633p-54, 0x1.45c06e0e68948p-86};
 #if defined(__FP_FAST_FMA)
   static constexpr bool fast_fma = true;
 #else
@@ -84,6 +89,14 @@ constexpr int dyngen_sincos_lanes = 4;
 constexpr int dyngen_sincos_lanes = 1;
 #endif
 
+// SIMD lanes without a fused multiply-add: in practice x86-64's baseline SSE2, GCC's default -O2.
+// There a select is three instructions (no blend) and a negation a fourth, so the quadrant is
+// applied by multiplies instead; and GCC -O2 does not vectorize an OR of double compares, so the
+// range check sums 0s and 1s instead. With AVX's and NEON's blends, and lane by lane (a
+// Cortex-M4F), selects and the OR are cheaper.
+template <class T>
+constexpr bool dyngen_sincos_plain_simd = dyngen_sincos_lanes > 1 && !dyngen_sincos_constants<T>::fast_fma;
+
 // a[0] + a[1] z + ... by Estrin's scheme (pairs, then powers of z2 = z^2): a chain of three
 // multiply-adds for six terms instead of Horner's five, and a single call waits for that chain.
 template <class T, int terms>
@@ -100,7 +113,7 @@ inline T dyngen_sincos_poly(const T (&a)[terms], T z, T z2) {
 // by far less than an ulp (the caller says by how much): z only scales the polynomials' terms
 // beyond the first, and the caller can start it before r is complete (the chain a single call
 // waits for).
-template <bool with_e, class T>
+template <bool with_e, bool rotate, class T>
 inline void dyngen_sincos_quadrant(T q, T k, T r, T e, T z, T& s, T& c) {
   using K = dyngen_sincos_constants<T>;
   const T zero = static_cast<T>(0), half = static_cast<T>(0.5), one = static_cast<T>(1);
@@ -110,32 +123,44 @@ inline void dyngen_sincos_quadrant(T q, T k, T r, T e, T z, T& s, T& c) {
   // with the rounding error of 1 - r^2/2 put back (fdlibm's __kernel_cos).
   const T sr = with_e ? r + (r * z * ps + (e - half * z * e)) : r + r * z * ps;
   const T hz = half * z, w = one - hz;
-  const T cr = with_e ? w + (((one - w) - hz) + (z2 * pc - r * e)) : w + z2 * pc;
+  const T cr = with_e ? w + (z2 * pc + (((one - w) - hz) - r * e)) : w + z2 * pc;  // small terms first
+  // sin(-0) = -0, where the reduction gives +0. The cosine side reads sr, not sz (the same
+  // unless q = 0, where it is multiplied by 0 or not selected): read only by a select, sr's
+  // arithmetic would be sunk into a branch, which GCC -O2 does not vectorize.
+  const T sz = q == zero ? q : sr;
   // The quadrant k mod 4 (k is an integer, |k| < 2^21): odd swaps sin and cos, 2 and 3 negate
-  // sin, 1 and 2 negate cos. Selects, not branches. With SIMD lanes k mod 4 is computed in
-  // floating point, as j = k - 4 round(k/4) in -2..2 (exact), since GCC -O2 does not vectorize
-  // a loop that converts doubles to 32-bit integers for SSE2; lane by lane (a Cortex-M4F, which
-  // predicates the selects with IT blocks) one conversion to int is cheaper than four compares.
-  bool odd, negate_sin, negate_cos;
+  // sin, 1 and 2 negate cos. No branches. With SIMD lanes k mod 4 is computed in floating point,
+  // as j = k - 4 round(k/4) in -2..2 (exact), since GCC -O2 does not vectorize a loop that
+  // converts doubles to 32-bit integers for SSE2; lane by lane (a Cortex-M4F, which predicates
+  // the selects with IT blocks) one conversion to int is cheaper than four compares.
   if (dyngen_sincos_lanes > 1) {
     const T j = k - static_cast<T>(4) * ((k * static_cast<T>(0.25) + K::shifter) - K::shifter);
-    odd = std::fabs(j) == one;            // j = -1, 1
-    negate_sin = std::fabs(j - half) > one;  // j = -2, -1, 2
-    negate_cos = std::fabs(j + half) > one;  // j = -2, 1, 2 (one compare each: || is a branch)
+    if (rotate) {
+      // Rotated by cos(j pi/2) = 1 - |j| and sin(j pi/2) = j (2 - |j|), which are -1, 0 or 1:
+      // the products are exact and the sums add zeros, so the bits are the selects' (tested);
+      // (zero - sj), not -sj, so that sin(-0) stays -0 (-0 - +0 = -0, where -0 + +0 = +0).
+      const T aj = std::fabs(j), cj = one - aj, sj = j * (static_cast<T>(2) - aj);
+      s = cj * sz - (zero - sj) * cr;
+      c = cj * cr - sj * sr;
+      return;
+    }
+    const bool odd = std::fabs(j) == one;            // j = -1, 1
+    const bool negate_sin = std::fabs(j - half) > one;  // j = -2, -1, 2
+    const bool negate_cos = std::fabs(j + half) > one;  // j = -2, 1, 2 (one compare each: || is a branch)
+    const T sv = odd ? cr : sz, cv = odd ? sr : cr;
+    s = negate_sin ? -sv : sv;
+    c = negate_cos ? -cv : cv;
   } else {
     const int quadrant = static_cast<int>(k);
-    odd = (quadrant & 1) != 0;
-    negate_sin = (quadrant & 2) != 0;
-    negate_cos = ((quadrant + 1) & 2) != 0;
+    const bool odd = (quadrant & 1) != 0, negate_sin = (quadrant & 2) != 0, negate_cos = ((quadrant + 1) & 2) != 0;
+    const T sv = odd ? cr : sz, cv = odd ? sr : cr;
+    s = negate_sin ? -sv : sv;
+    c = negate_cos ? -cv : cv;
   }
-  const T sv = odd ? cr : sr, cv = odd ? sr : cr;
-  const T sq = negate_sin ? -sv : sv;
-  c = negate_cos ? -cv : cv;
-  s = q == zero ? q : sq;  // sin(-0) = -0, where the reduction gives +0
 }
 
-// Beyond the reduction's range (and inf, NaN): libm, for those angles. `outside` is an OR over
-// the lanes, tested once: a branch never taken for a robot's joint angles.
+// Beyond the reduction's range (and inf, NaN): libm, for those angles. `outside` says whether any
+// lane is (dyngen_sincos_outside), tested once: a branch never taken for a robot's joint angles.
 #if defined(__GNUC__)
 #define DYNGEN_SINCOS_COLD __attribute__((noinline, cold))
 #else
@@ -172,13 +197,28 @@ inline void dyngen_sincos_store(const T (&q)[N], T (&ks)[N], T (&kc)[N], int out
   }
 }
 
-// Whether an angle lies outside the reduction's range (or is inf or NaN), ORed over the angles:
-// a loop of its own, since an integer reduction in the kernel's loop stops GCC -O2 vectorizing it.
+// Whether an angle lies outside the reduction's range (or is inf or NaN), over all the angles: a
+// loop of its own, since a reduction in the kernel's loop stops GCC -O2 vectorizing it. An OR
+// of the compares; on plain SIMD a 1 or 0 per angle, summed in one accumulator per lane (each
+// added in order, so -O2 vectorizes the loops without reassociating anything).
 template <class T, int N>
 inline int dyngen_sincos_outside(const T (&q)[N]) {
-  int outside = 0;
-  for (int i = 0; i < N; ++i) outside |= !(std::fabs(q[i]) <= dyngen_sincos_constants<T>::limit);
-  return outside;
+  using K = dyngen_sincos_constants<T>;
+  constexpr int L = dyngen_sincos_lanes;
+  if constexpr (dyngen_sincos_plain_simd<T> && N % L == 0) {
+    const T zero = static_cast<T>(0), one = static_cast<T>(1);
+    T far[N], sum[L] = {};
+    for (int i = 0; i < N; ++i) far[i] = std::fabs(q[i]) <= K::limit ? zero : one;
+    for (int i = 0; i < N; i += L)
+      for (int l = 0; l < L; ++l) sum[l] += far[i + l];
+    T count = zero;
+    for (int l = 0; l < L; ++l) count += sum[l];
+    return count != zero;
+  } else {
+    int outside = 0;
+    for (int i = 0; i < N; ++i) outside |= !(std::fabs(q[i]) <= K::limit);
+    return outside;
+  }
 }
 
 // The reduction without a fused multiply-add: Cody & Waite's exact products and two-sums.
@@ -203,7 +243,7 @@ inline void dyngen_sincos_exact(const T (&q)[N], T (&s)[N], T (&c)[N]) {
     // r = hi, e = lo - the rest: each two-sum's error is within half an ulp of its hi, so |e|
     // stays within about an ulp of r without renormalizing (three dependent additions saved).
     const T e = lo - k * K::pio2[K::parts];
-    dyngen_sincos_quadrant<true>(q[i], k, hi, e, hi * hi, ss[i], cs[i]);
+    dyngen_sincos_quadrant<true, dyngen_sincos_plain_simd<T>>(q[i], k, hi, e, hi * hi, ss[i], cs[i]);
   }
   dyngen_sincos_store<false>(q, ss, cs, dyngen_sincos_outside(q), s, c);
 }
@@ -219,7 +259,7 @@ inline void dyngen_sincos_fma(const T (&q)[N], T (&s)[N], T (&c)[N]) {
     // z from r1: r1 - r = k fma_pio2[2] moves sin and cos by |r k fma_pio2[2]| at most, under
     // 2^-89 in double and 2^-36 in float (|k| below 2^20 and 2^13), far below an ulp of either.
     const T r = std::fma(-k, K::fma_pio2[2], r1);
-    dyngen_sincos_quadrant<false>(q[i], k, r, static_cast<T>(0), r1 * r1, ss[i], cs[i]);
+    dyngen_sincos_quadrant<false, dyngen_sincos_plain_simd<T>>(q[i], k, r, static_cast<T>(0), r1 * r1, ss[i], cs[i]);
   }
   dyngen_sincos_store<(dyngen_sincos_lanes > 1)>(q, ss, cs, dyngen_sincos_outside(q), s, c);
 }
