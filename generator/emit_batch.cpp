@@ -5,7 +5,7 @@
 // Per block of W = kBatchLanes states:
 //   1. gather: each input row (state k's q[0..n-1] at q + k n) into a local in_q[n][W], the last
 //      block padded with copies of its last state (finite inputs, so the padding lanes raise no
-//      exception the real ones do not);
+//      exception the real ones do not), through a padded local copy of its rows;
 //   2. the joints' sines and cosines of all W states: --trig builtin, one call of the sincos
 //      kernel over the A * W angles (it is elementwise, so each value is the single call's);
 //      libm, std::sin and std::cos in a scalar loop (glibc's have no vector variant without
@@ -74,15 +74,29 @@ std::string emit_batch_function(const FunctionSpec& f, const SymbolTable& symbol
   if (f.pivots) line(2, "size_t failed = 0;");
   line(2, "for (size_t b = 0; b < count; b += W) {");
   line(4, "const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad");
-  // 1. gather
+  // 1. gather: the block's rows from the caller's array, or for a last block of m < W states
+  // from a local copy padded with its last state, so that the transposition reads rows at fixed
+  // strides (GCC loads them whole and shuffles; with the lane index clamped to m - 1 inside it,
+  // it issued a gather per row and lane block, a quarter of the PUMA-600 batch's time).
   for (const Argument& a : f.inputs)
-    if (per_state(a)) line(4, fmt::format("{} in_{}[{}][{}];", T, a.name, a.size, W));
-  line(4, "for (size_t l = 0; l < W; ++l) {");
-  line(6, "const size_t k = b + (l < m ? l : m - 1);");
+    if (per_state(a)) {
+      line(4, fmt::format("{} in_{}[{}][{}];", T, a.name, a.size, W));
+      line(4, fmt::format("const {}* rows_{} = {} + b * {};", T, a.name, a.name, a.size));
+      line(4, fmt::format("{} pad_{}[{}];", T, a.name, W * a.size));
+    }
+  line(4, "if (m < W) {");
   for (const Argument& a : f.inputs)
-    if (per_state(a))
-      line(6, fmt::format("for (size_t i = 0; i < {}; ++i) in_{}[i][l] = {}[k * {} + i];", a.size, a.name, a.name, a.size));
+    if (per_state(a)) {
+      line(6, fmt::format("for (size_t j = 0; j < {}; ++j) pad_{}[j] = {}[(b + (j / {} < m ? j / {} : m - 1)) * {} + j % {}];",
+                          W * a.size, a.name, a.name, a.size, a.size, a.size, a.size));
+      line(6, fmt::format("rows_{} = pad_{};", a.name, a.name));
+    }
   line(4, "}");
+  for (const Argument& a : f.inputs)
+    if (per_state(a)) {
+      line(4, fmt::format("for (size_t i = 0; i < {}; ++i)", a.size));
+      line(6, fmt::format("for (size_t l = 0; l < W; ++l) in_{}[i][l] = rows_{}[l * {} + i];", a.name, a.name, a.size));
+    }
   // 2. trigonometry
   if (A > 0) {
     line(4, fmt::format("{} trig_q[{}], trig_s[{}], trig_c[{}];", T, A * W, A * W, A * W));

@@ -1539,14 +1539,28 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_batch(size_t count, const d
   for (size_t b = 0; b < count; b += W) {
     const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
     double in_q[7][8];
+    const double* rows_q = q + b * 7;
+    double pad_q[56];
     double in_qd[7][8];
+    const double* rows_qd = qd + b * 7;
+    double pad_qd[56];
     double in_qdd[7][8];
-    for (size_t l = 0; l < W; ++l) {
-      const size_t k = b + (l < m ? l : m - 1);
-      for (size_t i = 0; i < 7; ++i) in_q[i][l] = q[k * 7 + i];
-      for (size_t i = 0; i < 7; ++i) in_qd[i][l] = qd[k * 7 + i];
-      for (size_t i = 0; i < 7; ++i) in_qdd[i][l] = qdd[k * 7 + i];
+    const double* rows_qdd = qdd + b * 7;
+    double pad_qdd[56];
+    if (m < W) {
+      for (size_t j = 0; j < 56; ++j) pad_q[j] = q[(b + (j / 7 < m ? j / 7 : m - 1)) * 7 + j % 7];
+      rows_q = pad_q;
+      for (size_t j = 0; j < 56; ++j) pad_qd[j] = qd[(b + (j / 7 < m ? j / 7 : m - 1)) * 7 + j % 7];
+      rows_qd = pad_qd;
+      for (size_t j = 0; j < 56; ++j) pad_qdd[j] = qdd[(b + (j / 7 < m ? j / 7 : m - 1)) * 7 + j % 7];
+      rows_qdd = pad_qdd;
     }
+    for (size_t i = 0; i < 7; ++i)
+      for (size_t l = 0; l < W; ++l) in_q[i][l] = rows_q[l * 7 + i];
+    for (size_t i = 0; i < 7; ++i)
+      for (size_t l = 0; l < W; ++l) in_qd[i][l] = rows_qd[l * 7 + i];
+    for (size_t i = 0; i < 7; ++i)
+      for (size_t l = 0; l < W; ++l) in_qdd[i][l] = rows_qdd[l * 7 + i];
     double trig_q[56], trig_s[56], trig_c[56];
     for (size_t l = 0; l < W; ++l) {
       trig_q[0 + l] = in_q[0][l];
@@ -1890,14 +1904,28 @@ extern "C" void panda_mdh_recursive_lagrange_3x3_tau_batch_f(size_t count, const
   for (size_t b = 0; b < count; b += W) {
     const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
     float in_q[7][8];
+    const float* rows_q = q + b * 7;
+    float pad_q[56];
     float in_qd[7][8];
+    const float* rows_qd = qd + b * 7;
+    float pad_qd[56];
     float in_qdd[7][8];
-    for (size_t l = 0; l < W; ++l) {
-      const size_t k = b + (l < m ? l : m - 1);
-      for (size_t i = 0; i < 7; ++i) in_q[i][l] = q[k * 7 + i];
-      for (size_t i = 0; i < 7; ++i) in_qd[i][l] = qd[k * 7 + i];
-      for (size_t i = 0; i < 7; ++i) in_qdd[i][l] = qdd[k * 7 + i];
+    const float* rows_qdd = qdd + b * 7;
+    float pad_qdd[56];
+    if (m < W) {
+      for (size_t j = 0; j < 56; ++j) pad_q[j] = q[(b + (j / 7 < m ? j / 7 : m - 1)) * 7 + j % 7];
+      rows_q = pad_q;
+      for (size_t j = 0; j < 56; ++j) pad_qd[j] = qd[(b + (j / 7 < m ? j / 7 : m - 1)) * 7 + j % 7];
+      rows_qd = pad_qd;
+      for (size_t j = 0; j < 56; ++j) pad_qdd[j] = qdd[(b + (j / 7 < m ? j / 7 : m - 1)) * 7 + j % 7];
+      rows_qdd = pad_qdd;
     }
+    for (size_t i = 0; i < 7; ++i)
+      for (size_t l = 0; l < W; ++l) in_q[i][l] = rows_q[l * 7 + i];
+    for (size_t i = 0; i < 7; ++i)
+      for (size_t l = 0; l < W; ++l) in_qd[i][l] = rows_qd[l * 7 + i];
+    for (size_t i = 0; i < 7; ++i)
+      for (size_t l = 0; l < W; ++l) in_qdd[i][l] = rows_qdd[l * 7 + i];
     float trig_q[56], trig_s[56], trig_c[56];
     for (size_t l = 0; l < W; ++l) {
       trig_q[0 + l] = in_q[0][l];

@@ -1159,14 +1159,28 @@ extern "C" void puma560_recursive_lagrange_3x3_tau_batch(size_t count, const dou
   for (size_t b = 0; b < count; b += W) {
     const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
     double in_q[6][8];
+    const double* rows_q = q + b * 6;
+    double pad_q[48];
     double in_qd[6][8];
+    const double* rows_qd = qd + b * 6;
+    double pad_qd[48];
     double in_qdd[6][8];
-    for (size_t l = 0; l < W; ++l) {
-      const size_t k = b + (l < m ? l : m - 1);
-      for (size_t i = 0; i < 6; ++i) in_q[i][l] = q[k * 6 + i];
-      for (size_t i = 0; i < 6; ++i) in_qd[i][l] = qd[k * 6 + i];
-      for (size_t i = 0; i < 6; ++i) in_qdd[i][l] = qdd[k * 6 + i];
+    const double* rows_qdd = qdd + b * 6;
+    double pad_qdd[48];
+    if (m < W) {
+      for (size_t j = 0; j < 48; ++j) pad_q[j] = q[(b + (j / 6 < m ? j / 6 : m - 1)) * 6 + j % 6];
+      rows_q = pad_q;
+      for (size_t j = 0; j < 48; ++j) pad_qd[j] = qd[(b + (j / 6 < m ? j / 6 : m - 1)) * 6 + j % 6];
+      rows_qd = pad_qd;
+      for (size_t j = 0; j < 48; ++j) pad_qdd[j] = qdd[(b + (j / 6 < m ? j / 6 : m - 1)) * 6 + j % 6];
+      rows_qdd = pad_qdd;
     }
+    for (size_t i = 0; i < 6; ++i)
+      for (size_t l = 0; l < W; ++l) in_q[i][l] = rows_q[l * 6 + i];
+    for (size_t i = 0; i < 6; ++i)
+      for (size_t l = 0; l < W; ++l) in_qd[i][l] = rows_qd[l * 6 + i];
+    for (size_t i = 0; i < 6; ++i)
+      for (size_t l = 0; l < W; ++l) in_qdd[i][l] = rows_qdd[l * 6 + i];
     double trig_q[48], trig_s[48], trig_c[48];
     for (size_t l = 0; l < W; ++l) {
       trig_q[0 + l] = in_q[0][l];
@@ -1413,14 +1427,28 @@ extern "C" void puma560_recursive_lagrange_3x3_tau_batch_f(size_t count, const f
   for (size_t b = 0; b < count; b += W) {
     const size_t m = count - b < W ? count - b : W;  // states in this block; the rest pad
     float in_q[6][8];
+    const float* rows_q = q + b * 6;
+    float pad_q[48];
     float in_qd[6][8];
+    const float* rows_qd = qd + b * 6;
+    float pad_qd[48];
     float in_qdd[6][8];
-    for (size_t l = 0; l < W; ++l) {
-      const size_t k = b + (l < m ? l : m - 1);
-      for (size_t i = 0; i < 6; ++i) in_q[i][l] = q[k * 6 + i];
-      for (size_t i = 0; i < 6; ++i) in_qd[i][l] = qd[k * 6 + i];
-      for (size_t i = 0; i < 6; ++i) in_qdd[i][l] = qdd[k * 6 + i];
+    const float* rows_qdd = qdd + b * 6;
+    float pad_qdd[48];
+    if (m < W) {
+      for (size_t j = 0; j < 48; ++j) pad_q[j] = q[(b + (j / 6 < m ? j / 6 : m - 1)) * 6 + j % 6];
+      rows_q = pad_q;
+      for (size_t j = 0; j < 48; ++j) pad_qd[j] = qd[(b + (j / 6 < m ? j / 6 : m - 1)) * 6 + j % 6];
+      rows_qd = pad_qd;
+      for (size_t j = 0; j < 48; ++j) pad_qdd[j] = qdd[(b + (j / 6 < m ? j / 6 : m - 1)) * 6 + j % 6];
+      rows_qdd = pad_qdd;
     }
+    for (size_t i = 0; i < 6; ++i)
+      for (size_t l = 0; l < W; ++l) in_q[i][l] = rows_q[l * 6 + i];
+    for (size_t i = 0; i < 6; ++i)
+      for (size_t l = 0; l < W; ++l) in_qd[i][l] = rows_qd[l * 6 + i];
+    for (size_t i = 0; i < 6; ++i)
+      for (size_t l = 0; l < W; ++l) in_qdd[i][l] = rows_qdd[l * 6 + i];
     float trig_q[48], trig_s[48], trig_c[48];
     for (size_t l = 0; l < W; ++l) {
       trig_q[0 + l] = in_q[0][l];
