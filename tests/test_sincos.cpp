@@ -223,7 +223,7 @@ TEST(BuiltinSinCos, FallsBackToLibmBeyondTheLimit) {
 
 template <class T> bool same_bits(T a, T b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
-// The quadrant applied by rotation (what SSE2 targets compile) and by selects (AVX, NEON) give the
+// The quadrant applied by rotation (SIMD without FMA: SSE2) and by selects (with FMA) give the
 // same bits, with and without the error term e, in every quadrant, and for q = +-0: the host tests
 // one of the two through the kernel, and this holds the other to it.
 template <class T> void rotation_has_the_selects_bits() {

@@ -14,9 +14,10 @@ namespace {
 // ---- dyngen sincos kernel begin ----
 // sin and cos of q[0..N-1] (dyngen: runtime/include/dyngen/sincos.hpp). For each angle:
 // k = nearest integer to q * 2/pi; r = q - k pi/2 as an unevaluated sum hi + lo (Cody & Waite:
-// pi/2 in parts whose products with k are exact, each subtraction's rounding error kept
-// exactly by a two-sum); minimax polynomials for sin and cos on [-pi/4, pi/4]; the quadrant
-// k mod 4 swaps and negates them by selects, not branches.
+// pi/2 in parts whose products with k are exact, the first subtractions exact, each later one's
+// rounding error kept exactly by a two-sum); minimax polynomials for sin and cos on [-pi/4,
+// pi/4]; the quadrant k mod 4 swaps and negates them, by selects or by exact multiplies, never
+// by branches.
 // Polynomials: double, fdlibm's __kernel_sin and __kernel_cos (k_sin.c, k_cos.c; Copyright
 // (C) 1993 by Sun Microsystems, Inc. All rights reserved. Developed at SunPro, a Sun
 // Microsystems, Inc. business. Permission to use, copy, modify, and distribute this software
@@ -29,10 +30,11 @@ template <> struct dyngen_sincos_constants<double> {
   static constexpr double two_over_pi = 0x1.45f306dc9c883p-1;
   static constexpr double shifter = 0x1.8p52;  // (v + shifter) - shifter rounds v, |v| < 2^51
   // pio2[0]: pi/2's bits down to 2^-32; pio2[1]: to 2^-52; pio2[2]: 29 bits, to 2^-82;
-  // pio2[3]: the rest, to 2^-141 (k times the error is below 2^-121, against an ulp of at least
-  // 2^-114 for the smallest reduced argument: no double comes closer to a multiple of pi/2 than 2^-62).
+  // pio2[3]: the rest, to 2^-141 (k times its error, and the rounding of k pio2[3], are below
+  // 2^-120, against an ulp of at least 2^-114 for the smallest reduced argument: no double comes
+  // closer to a multiple of pi/2 than 2^-62).
   static constexpr int parts = 3;
-  // q - k pio2[0] - k pio2[1] is exact: where k != 0, |q| > pi/4, so every term is a multiple of
+  // q - k pio2[0] - k pio2[1] is exact: where k != 0, |q| >= 1/2, so every term is a multiple of
   // 2^-53 (ulp(q) or the parts' last bits), and the result, below 1, has room for them all (Cody &
   // Waite); the last part needs a two-sum.
   static constexpr int exact = 2;
@@ -92,8 +94,10 @@ constexpr int dyngen_sincos_lanes = 1;
 // SIMD lanes without a fused multiply-add: in practice x86-64's baseline SSE2, GCC's default -O2.
 // There a select is three instructions (no blend) and a negation a fourth, so the quadrant is
 // applied by multiplies instead; and GCC -O2 does not vectorize an OR of double compares, so the
-// range check sums 0s and 1s instead. With AVX's and NEON's blends, and lane by lane (a
-// Cortex-M4F), selects and the OR are cheaper.
+// range check sums 0s and 1s instead. With FMA (AVX2 and later, NEON on AArch64, which have
+// blends), and lane by lane (a Cortex-M4F), selects and the OR are cheaper. The macro is what a
+// compiler tells; a target with blends but no FMA (AVX alone, 32-bit NEON) takes this path too,
+// with the same bits.
 template <class T>
 constexpr bool dyngen_sincos_plain_simd = dyngen_sincos_lanes > 1 && !dyngen_sincos_constants<T>::fast_fma;
 
@@ -108,7 +112,8 @@ inline T dyngen_sincos_poly(const T (&a)[terms], T z, T z2) {
 }
 
 // The polynomials and the quadrant, for one angle q = k pi/2 + r + e (|e| at most about an ulp
-// of r; with_e = false: e = 0, and the terms in e are not computed, which a compiler may not
+// of r plus the reduction's tail, below 2^-65 in double: small enough that e enters to first
+// order; with_e = false: e = 0, and the terms in e are not computed, which a compiler may not
 // fold). z is r^2, or the square of a partial sum of r close enough to r that sin and cos move
 // by far less than an ulp (the caller says by how much): z only scales the polynomials' terms
 // beyond the first, and the caller can start it before r is complete (the chain a single call
@@ -207,10 +212,10 @@ inline int dyngen_sincos_outside(const T (&q)[N]) {
   constexpr int L = dyngen_sincos_lanes;
   if constexpr (dyngen_sincos_plain_simd<T> && N % L == 0) {
     const T zero = static_cast<T>(0), one = static_cast<T>(1);
-    T far[N], sum[L] = {};
-    for (int i = 0; i < N; ++i) far[i] = std::fabs(q[i]) <= K::limit ? zero : one;
+    T beyond[N], sum[L] = {};  // not `far`: <windows.h> defines it away
+    for (int i = 0; i < N; ++i) beyond[i] = std::fabs(q[i]) <= K::limit ? zero : one;
     for (int i = 0; i < N; i += L)
-      for (int l = 0; l < L; ++l) sum[l] += far[i + l];
+      for (int l = 0; l < L; ++l) sum[l] += beyond[i + l];
     T count = zero;
     for (int l = 0; l < L; ++l) count += sum[l];
     return count != zero;
@@ -240,7 +245,7 @@ inline void dyngen_sincos_exact(const T (&q)[N], T (&s)[N], T (&c)[N]) {
       lo += (hi - (u - v)) - (t + v);
       hi = u;
     }
-    // r = hi, e = lo - the rest: each two-sum's error is within half an ulp of its hi, so |e|
+    // r = hi, e = lo - the rest: each two-sum's error is within half an ulp of its hi, so |lo|
     // stays within about an ulp of r without renormalizing (three dependent additions saved).
     const T e = lo - k * K::pio2[K::parts];
     dyngen_sincos_quadrant<true, dyngen_sincos_plain_simd<T>>(q[i], k, hi, e, hi * hi, ss[i], cs[i]);
