@@ -138,6 +138,7 @@ inline void dyngen_sincos_quadrant(T q, T k, T r, T e, T z, T& s, T& c) {
   // as j = k - 4 round(k/4) in -2..2 (exact), since GCC -O2 does not vectorize a loop that
   // converts doubles to 32-bit integers for SSE2; lane by lane (a Cortex-M4F, which predicates
   // the selects with IT blocks) one conversion to int is cheaper than four compares.
+  bool odd, negate_sin, negate_cos;
   if (dyngen_sincos_lanes > 1) {
     const T j = k - static_cast<T>(4) * ((k * static_cast<T>(0.25) + K::shifter) - K::shifter);
     if (rotate) {
@@ -149,19 +150,18 @@ inline void dyngen_sincos_quadrant(T q, T k, T r, T e, T z, T& s, T& c) {
       c = cj * cr - sj * sr;
       return;
     }
-    const bool odd = std::fabs(j) == one;            // j = -1, 1
-    const bool negate_sin = std::fabs(j - half) > one;  // j = -2, -1, 2
-    const bool negate_cos = std::fabs(j + half) > one;  // j = -2, 1, 2 (one compare each: || is a branch)
-    const T sv = odd ? cr : sz, cv = odd ? sr : cr;
-    s = negate_sin ? -sv : sv;
-    c = negate_cos ? -cv : cv;
+    odd = std::fabs(j) == one;               // j = -1, 1
+    negate_sin = std::fabs(j - half) > one;  // j = -2, -1, 2
+    negate_cos = std::fabs(j + half) > one;  // j = -2, 1, 2 (one compare each: || is a branch)
   } else {
     const int quadrant = static_cast<int>(k);
-    const bool odd = (quadrant & 1) != 0, negate_sin = (quadrant & 2) != 0, negate_cos = ((quadrant + 1) & 2) != 0;
-    const T sv = odd ? cr : sz, cv = odd ? sr : cr;
-    s = negate_sin ? -sv : sv;
-    c = negate_cos ? -cv : cv;
+    odd = (quadrant & 1) != 0;
+    negate_sin = (quadrant & 2) != 0;
+    negate_cos = ((quadrant + 1) & 2) != 0;
   }
+  const T sv = odd ? cr : sz, cv = odd ? sr : cr;
+  s = negate_sin ? -sv : sv;
+  c = negate_cos ? -cv : cv;
 }
 
 // Beyond the reduction's range (and inf, NaN): libm, for those angles. `outside` says whether any
