@@ -14,7 +14,7 @@ add_custom_command(
   COMMENT "Embedding templates/"
   VERBATIM)
 
-add_library(dyngen_symbolic STATIC symbolic.cpp normal_form.cpp ops.cpp program.cpp renormalize.cpp emit.cpp emit_batch.cpp exact_base_parameters.cpp
+add_library(dyngen_symbolic STATIC symbolic.cpp normal_form.cpp ops.cpp program.cpp renormalize.cpp schedule.cpp emit.cpp emit_batch.cpp exact_base_parameters.cpp
   record.cpp functions.cpp regressor_functions.cpp units.cpp model_checks.cpp policy_search.cpp provenance.cpp
   atomic_write.cpp generate.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/templates.hpp)

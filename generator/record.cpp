@@ -5,6 +5,7 @@
 #include "dyngen/grouped_parameters.hpp"
 #include "dyngen/parameters.hpp"
 #include "renormalize.hpp"
+#include "schedule.hpp"
 
 namespace dyngen::gen {
 
@@ -58,6 +59,7 @@ void simplify(Program& p, const SymbolTable& symbols, const SimplifyOptions& opt
   if (options.factor) factor_common_symbols(p);  // last: the passes above expand
   if (options.cse) share_products(p);     // after it: products it left shared
   eliminate_dead_code(p);  // taking a symbol out can cancel terms, and a temp's last use
+  schedule_if_dividing(p);
   renumber(p);
 }
 

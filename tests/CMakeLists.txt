@@ -28,7 +28,7 @@ target_link_libraries(dyngen_tests PRIVATE dyngen::runtime dyngen::urdf GTest::g
 gtest_discover_tests(dyngen_tests DISCOVERY_TIMEOUT 60)
 
 # ---- the generator's passes, in process (GiNaC) ----
-add_executable(dyngen_generator_tests test_base_parameters_exact.cpp test_normal_form.cpp)
+add_executable(dyngen_generator_tests test_base_parameters_exact.cpp test_normal_form.cpp test_schedule.cpp)
 target_compile_options(dyngen_generator_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(dyngen_generator_tests PRIVATE DYNGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(dyngen_generator_tests PRIVATE dyngen_symbolic GTest::gtest_main)
