@@ -176,20 +176,27 @@ DYNGEN_SINCOS_COLD void dyngen_sincos_libm(const T (&q)[N], T (&s)[N], T (&c)[N]
   for (int i = 0; i < N; ++i) s[i] = std::sin(q[i]), c[i] = std::cos(q[i]);
 }
 
-// The kernel's values ks, kc into s, c, with libm's where an angle is out of range. select: libm
-// writes arrays of its own, out of line, and each lane selects. After the FMA reduction with SIMD
-// lanes, the fix-up inlined into the kernel's results made GCC keep them in memory and the caller
-// read each sine and cosine back through a general-purpose register, about a dozen cycles before
-// the first use (x86-64 -march=native, GCC 12). Otherwise the results are fixed in place: lane
-// by lane (a Cortex-M4F) the select costs more than it saves, and after the exact reduction at
-// -O2 (SSE2) it made the PUMA-600's double tau 16% slower (77.7 -> 90.3 ns).
+// libm's values where an angle is out of range, in place (dyngen_sincos_fix); and the FMA
+// reduction's values ks, kc into s, c (dyngen_sincos_store). select: libm writes arrays of its
+// own, out of line, and each lane selects. With SIMD lanes, the fix-up inlined into the kernel's
+// results made GCC keep them in memory and the caller read each sine and cosine back through a
+// general-purpose register, about a dozen cycles before the first use (x86-64 -march=native, GCC
+// 12). Lane by lane (a Cortex-M4F) they are fixed in place: the select costs more than it saves.
+// The exact reduction fixes its results in place too: the select made the PUMA-600's double tau
+// at -O2 (SSE2) 16% slower (77.7 -> 90.3 ns).
+template <class T, int N>
+inline void dyngen_sincos_fix(const T (&q)[N], int outside, T (&s)[N], T (&c)[N]) {
+  using K = dyngen_sincos_constants<T>;
+  if (outside)
+    for (int i = 0; i < N; ++i)
+      if (!(std::fabs(q[i]) <= K::limit)) s[i] = std::sin(q[i]), c[i] = std::cos(q[i]);
+}
+
 template <bool select, class T, int N>
 inline void dyngen_sincos_store(const T (&q)[N], T (&ks)[N], T (&kc)[N], int outside, T (&s)[N], T (&c)[N]) {
   using K = dyngen_sincos_constants<T>;
   if (!select) {
-    if (outside)
-      for (int i = 0; i < N; ++i)
-        if (!(std::fabs(q[i]) <= K::limit)) ks[i] = std::sin(q[i]), kc[i] = std::cos(q[i]);
+    dyngen_sincos_fix(q, outside, ks, kc);
     for (int i = 0; i < N; ++i) s[i] = ks[i], c[i] = kc[i];
   } else {
     T ls[N] = {}, lc[N] = {};
@@ -232,25 +239,29 @@ inline int dyngen_sincos_outside(const T (&q)[N]) {
 template <class T, int N>
 inline void dyngen_sincos_exact(const T (&q)[N], T (&s)[N], T (&c)[N]) {
   using K = dyngen_sincos_constants<T>;
-  T ss[N], cs[N];
   for (int i = 0; i < N; ++i) {
     const T k = (q[i] * K::two_over_pi + K::shifter) - K::shifter;
     T hi = q[i];
     for (int p = 0; p < K::exact; ++p) hi -= k * K::pio2[p];  // exact; the first by Sterbenz
-    // r = q - k pi/2 = hi + lo: each further part's subtraction with its rounding error, by a two-sum.
+    // r = q - k pi/2 = hi + lo: each further part's subtraction with its rounding error, by a
+    // two-sum. The first error is lo itself, not 0 + it (an addition -O2 may not drop: -0).
     T lo = static_cast<T>(0);
     for (int p = K::exact; p < K::parts; ++p) {  // constant trip counts: -O2 unrolls both loops
       const T t = k * K::pio2[p];
       const T u = hi - t, v = u - hi;
-      lo += (hi - (u - v)) - (t + v);
+      const T error = (hi - (u - v)) - (t + v);
+      lo = p == K::exact ? error : lo + error;
       hi = u;
     }
     // r = hi, e = lo - the rest: each two-sum's error is within half an ulp of its hi, so |lo|
     // stays within about an ulp of r without renormalizing (three dependent additions saved).
     const T e = lo - k * K::pio2[K::parts];
-    dyngen_sincos_quadrant<true, dyngen_sincos_plain_simd<T>>(q[i], k, hi, e, hi * hi, ss[i], cs[i]);
+    dyngen_sincos_quadrant<true, dyngen_sincos_plain_simd<T>>(q[i], k, hi, e, hi * hi, s[i], c[i]);
   }
-  dyngen_sincos_store<false>(q, ss, cs, dyngen_sincos_outside(q), s, c);
+  // Into s and c directly, fixed in place: through arrays of its own and a copy, the caller read
+  // each value after two store-to-load forwards instead of one (PUMA-600 double tau at -O2, GCC
+  // 12: 0-4% slower in paired runs, never faster).
+  dyngen_sincos_fix(q, dyngen_sincos_outside(q), s, c);
 }
 
 // The reduction by three fused multiply-adds: r = q - k pi/2 rounded once per part, e = 0.
