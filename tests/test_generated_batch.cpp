@@ -20,6 +20,9 @@
 #include <string>
 #include <vector>
 
+#include <sys/mman.h>
+#include <unistd.h>
+
 #include "dyngen/formulations.hpp"
 #include "generated_registry.hpp"
 
@@ -133,6 +136,80 @@ TEST(GeneratedBatch, EqualsTheSingleCallsBitForBit) {
     check_arm(arm, arm.f, "float");
   }
   EXPECT_GT(nan_states_reported, 0) << "no arm's NaN state reached a non-zero status: the status lanes are untested";
+}
+
+// An array of count x size values flush against an inaccessible page: after its last value
+// (after = true) or before its first. Any read or write beyond the rows faults, which the
+// sentinels of Rows cannot show for a read.
+template <class T> struct GuardedRows {
+  GuardedRows(std::size_t count, int size, bool after) : n(count * static_cast<std::size_t>(size)) {
+    const auto page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+    const std::size_t data_pages = (n * sizeof(T) + page - 1) / page + 1;
+    bytes = (data_pages + 1) * page;
+    void* m = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (m == MAP_FAILED) return;
+    base = static_cast<char*>(m);
+    char* guard = after ? base + data_pages * page : base;
+    if (mprotect(guard, page, PROT_NONE) != 0) return;
+    data = after ? reinterpret_cast<T*>(guard) - n : reinterpret_cast<T*>(base + page);
+    for (std::size_t i = 0; i < n; ++i) data[i] = static_cast<T>(0.25 * static_cast<double>(i % 7) - 0.5);
+  }
+  ~GuardedRows() {
+    if (base) munmap(base, bytes);
+  }
+  GuardedRows(const GuardedRows&) = delete;
+  GuardedRows& operator=(const GuardedRows&) = delete;
+  std::size_t n, bytes = 0;
+  char* base = nullptr;
+  T* data = nullptr;
+};
+
+template <class T> void stays_inside(const GeneratedFunctions<T>& g, int n, bool after) {
+  for (std::size_t count : kCounts) {
+    GuardedRows<T> q(count, n, after), qd(count, n, after), qdd(count, n, after), tau(count, n, after),
+        out(count, n, after), dq(count, n * n, after), dqd(count, n * n, after);
+    GuardedRows<int> status(count, 1, after);
+    ASSERT_TRUE(q.data && qd.data && qdd.data && tau.data && out.data && dq.data && dqd.data && status.data);
+    for (std::size_t f = 0; f < g.tau.size(); ++f) g.tau_batch[f](count, q.data, qd.data, qdd.data, out.data);
+    g.forward_dynamics_batch(count, q.data, qd.data, tau.data, out.data, status.data);
+    g.inverse_dynamics_derivatives_batch(count, q.data, qd.data, qdd.data, dq.data, dqd.data);
+  }
+}
+
+// No batch function reads or writes outside its rows, at any count: each array ends (then
+// starts) at an inaccessible page, so an access beyond it ends the test with a fault.
+TEST(GeneratedBatch, StaysInsideItsArrays) {
+  for (const GeneratedArm& arm : generated_arms()) {
+    SCOPED_TRACE(arm.name);
+    const int n = arm.parameters / 14;
+    for (bool after : {true, false}) {
+      stays_inside(arm.d, n, after);
+      stays_inside(arm.f, n, after);
+    }
+  }
+}
+
+// The guard itself: reading one value past such an array, or one before it, faults. (Not under
+// AddressSanitizer, whose report of the fault in the child would count as a finding.)
+TEST(GeneratedBatchDeathTest, GuardPagesFault) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "the fault would be reported by AddressSanitizer";
+#endif
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_DEATH(
+      {
+        GuardedRows<double> a(9, 6, true);
+        volatile double x = a.data[a.n];
+        (void)x;
+      },
+      "");
+  EXPECT_DEATH(
+      {
+        GuardedRows<double> a(9, 6, false);
+        volatile double x = a.data[-1];
+        (void)x;
+      },
+      "");
 }
 
 }  // namespace
