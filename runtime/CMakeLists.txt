@@ -1,10 +1,11 @@
 # What a host program links: robot files and the interpreted formulations. No GiNaC here.
-add_library(dyngen_runtime
-  src/family.cpp
-  src/formulations.cpp
-  src/math.cpp
-  src/robot_file.cpp
-)
+# (dyngen-bench compiles the same sources once more at -O2: runtime/bench/CMakeLists.txt.)
+set(dyngen_runtime_sources
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/family.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/formulations.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/math.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/robot_file.cpp)
+add_library(dyngen_runtime ${dyngen_runtime_sources})
 add_library(dyngen::runtime ALIAS dyngen_runtime)
 target_include_directories(dyngen_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -10,7 +10,8 @@
 // Counts 0, 1, W - 1, W, W + 1 and 256 (W = 8 states per block), the arrays one element past
 // a 64-byte boundary (so that no row of a block is vector-aligned), and, in the 256, a state
 // whose q is all NaN: the forward dynamics must report it (status[k] the single call's return)
-// and it must not reach the other states of its block.
+// and it must not reach the other states of its block. Then the same functions with every array
+// flush against an inaccessible page, the inputs read-only: no read or write beyond the rows.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,6 +20,9 @@
 #include <random>
 #include <string>
 #include <vector>
+
+#include <csignal>
+#include <cstdio>
 
 #include <sys/mman.h>
 #include <unistd.h>
@@ -140,76 +144,101 @@ TEST(GeneratedBatch, EqualsTheSingleCallsBitForBit) {
 
 // An array of count x size values flush against an inaccessible page: after its last value
 // (after = true) or before its first. Any read or write beyond the rows faults, which the
-// sentinels of Rows cannot show for a read.
+// sentinels of Rows cannot show for a read; read_only() makes the rows' own pages read-only too,
+// so that a write into an input faults as well.
 template <class T> struct GuardedRows {
   GuardedRows(std::size_t count, int size, bool after) : n(count * static_cast<std::size_t>(size)) {
-    const auto page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
-    const std::size_t data_pages = (n * sizeof(T) + page - 1) / page + 1;
+    page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+    data_pages = (n * sizeof(T) + page - 1) / page;
+    if (data_pages == 0) data_pages = 1;  // count 0: still a page, never read
     bytes = (data_pages + 1) * page;
     void* m = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
     if (m == MAP_FAILED) return;
     base = static_cast<char*>(m);
     char* guard = after ? base + data_pages * page : base;
     if (mprotect(guard, page, PROT_NONE) != 0) return;
-    data = after ? reinterpret_cast<T*>(guard) - n : reinterpret_cast<T*>(base + page);
+    rows = after ? base : base + page;
+    data = after ? reinterpret_cast<T*>(guard) - n : reinterpret_cast<T*>(rows);
     for (std::size_t i = 0; i < n; ++i) data[i] = static_cast<T>(0.25 * static_cast<double>(i % 7) - 0.5);
   }
+  bool read_only() { return data && mprotect(rows, data_pages * page, PROT_READ) == 0; }
   ~GuardedRows() {
     if (base) munmap(base, bytes);
   }
   GuardedRows(const GuardedRows&) = delete;
   GuardedRows& operator=(const GuardedRows&) = delete;
-  std::size_t n, bytes = 0;
-  char* base = nullptr;
+  std::size_t n, page = 0, data_pages = 0, bytes = 0;
+  char *base = nullptr, *rows = nullptr;
   T* data = nullptr;
 };
 
-template <class T> void stays_inside(const GeneratedFunctions<T>& g, int n, bool after) {
+// A fault ends the process before any gtest message: each call says first what it is.
+void say(const std::string& arm, const char* type, bool after, std::size_t count, const char* function) {
+  std::fprintf(stderr, "%s %s, guard %s, count %zu: %s\n", arm.c_str(), type, after ? "after" : "before", count, function);
+}
+
+template <class T>
+void stays_inside(const std::string& arm, const char* type, const GeneratedFunctions<T>& g, int n, bool after) {
   for (std::size_t count : kCounts) {
     GuardedRows<T> q(count, n, after), qd(count, n, after), qdd(count, n, after), tau(count, n, after),
         out(count, n, after), dq(count, n * n, after), dqd(count, n * n, after);
     GuardedRows<int> status(count, 1, after);
-    ASSERT_TRUE(q.data && qd.data && qdd.data && tau.data && out.data && dq.data && dqd.data && status.data);
-    for (std::size_t f = 0; f < g.tau.size(); ++f) g.tau_batch[f](count, q.data, qd.data, qdd.data, out.data);
+    ASSERT_TRUE(out.data && dq.data && dqd.data && status.data);
+    ASSERT_TRUE(q.read_only() && qd.read_only() && qdd.read_only() && tau.read_only());
+    for (std::size_t f = 0; f < g.tau.size(); ++f) {
+      say(arm, type, after, count, dyngen::name(dyngen::kFormulations[f]).data());
+      g.tau_batch[f](count, q.data, qd.data, qdd.data, out.data);
+    }
+    say(arm, type, after, count, "forward_dynamics");
     g.forward_dynamics_batch(count, q.data, qd.data, tau.data, out.data, status.data);
+    say(arm, type, after, count, "inverse_dynamics_derivatives");
     g.inverse_dynamics_derivatives_batch(count, q.data, qd.data, qdd.data, dq.data, dqd.data);
   }
 }
 
-// No batch function reads or writes outside its rows, at any count: each array ends (then
-// starts) at an inaccessible page, so an access beyond it ends the test with a fault.
+// The registry's batch functions (every formulation's tau, the forward dynamics, the
+// inverse-dynamics derivatives; not the _p twins, which the registry does not hold) read only
+// their input rows and write only their output rows, at every count: each array ends (then
+// starts) at an inaccessible page, the inputs' own pages read-only.
 TEST(GeneratedBatch, StaysInsideItsArrays) {
   for (const GeneratedArm& arm : generated_arms()) {
-    SCOPED_TRACE(arm.name);
     const int n = arm.parameters / 14;
     for (bool after : {true, false}) {
-      stays_inside(arm.d, n, after);
-      stays_inside(arm.f, n, after);
+      stays_inside(arm.name, "double", arm.d, n, after);
+      stays_inside(arm.name, "float", arm.f, n, after);
     }
   }
 }
 
-// The guard itself: reading one value past such an array, or one before it, faults. (Not under
-// AddressSanitizer, whose report of the fault in the child would count as a finding.)
+// The guard itself: the rows can be read, and reading one value past them, or one before
+// them, ends the process with SIGSEGV. (Not under AddressSanitizer, whose report of the fault
+// in the child would count as a finding.)
 TEST(GeneratedBatchDeathTest, GuardPagesFault) {
 #if defined(__SANITIZE_ADDRESS__)
   GTEST_SKIP() << "the fault would be reported by AddressSanitizer";
 #endif
   GTEST_FLAG_SET(death_test_style, "threadsafe");
-  EXPECT_DEATH(
+  GuardedRows<double> after(9, 6, true), before(9, 6, false);
+  ASSERT_TRUE(after.read_only() && before.read_only());
+  volatile double sum = after.data[0] + after.data[after.n - 1] + before.data[0] + before.data[before.n - 1];
+  (void)sum;
+  EXPECT_EXIT(
       {
-        GuardedRows<double> a(9, 6, true);
-        volatile double x = a.data[a.n];
+        volatile double x = after.data[after.n];
         (void)x;
       },
-      "");
-  EXPECT_DEATH(
+      testing::KilledBySignal(SIGSEGV), "");
+  EXPECT_EXIT(
       {
-        GuardedRows<double> a(9, 6, false);
-        volatile double x = a.data[-1];
+        volatile double x = before.data[-1];
         (void)x;
       },
-      "");
+      testing::KilledBySignal(SIGSEGV), "");
+  EXPECT_EXIT(
+      {
+        after.data[0] = 1.0;
+      },
+      testing::KilledBySignal(SIGSEGV), "");
 }
 
 }  // namespace

@@ -4,7 +4,8 @@ find_package(orocos_kdl REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)  # reads the --ops JSON file
 
 # The committed generated code, compiled as firmware would compile it. -O2 is given explicitly:
-# it follows CMake's Release -O3 on the command line and wins, so every timed path is at -O2.
+# it follows CMake's Release -O3 on the command line and wins, so every -O2 row is at -O2 (the
+# native rows are built at -O3 -march=native below).
 set(bench_formulations lagrange_euler recursive_lagrange recursive_lagrange_3x3 newton_euler improved_newton_euler)
 set(puma600_dir ${PROJECT_SOURCE_DIR}/generated/puma600)
 set(puma600_runtime_dir ${PROJECT_SOURCE_DIR}/generated/runtime/puma600)  # --parameters runtime
@@ -108,12 +109,12 @@ else()
 endif()
 
 # The interpreted formulations and family as dyngen-bench times them: the runtime library's
-# sources once more, at -O2 like every other timed path. The library itself follows the build
+# sources once more, at -O2 like the generated -O2 rows. The library itself follows the build
 # type (-O3 in Release), and its headers declare the double instantiations extern, so the bench's
 # own files do not compile them: linked to dyngen::runtime, the interpreted rows were -O3 code.
-set(runtime_src ${PROJECT_SOURCE_DIR}/runtime/src)
-add_library(dyngen_runtime_o2 STATIC ${runtime_src}/family.cpp ${runtime_src}/formulations.cpp
-                                     ${runtime_src}/math.cpp ${runtime_src}/robot_file.cpp)
+# Nothing linked into dyngen-bench may bring dyngen::runtime along (dyngen::urdf does): the same
+# instantiations would then be in both archives and the linker would keep either.
+add_library(dyngen_runtime_o2 STATIC ${dyngen_runtime_sources})
 target_include_directories(dyngen_runtime_o2 PUBLIC ${PROJECT_SOURCE_DIR}/runtime/include)
 target_compile_features(dyngen_runtime_o2 PUBLIC cxx_std_20)
 target_compile_options(dyngen_runtime_o2 PRIVATE -O2 -Wall -Wextra -Wpedantic)
