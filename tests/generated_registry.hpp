@@ -22,6 +22,9 @@ template <class T> using ForwardPFunction = int (*)(const T*, const T*, const T*
 template <class T> using TauBatchFunction = void (*)(std::size_t, const T*, const T*, const T*, T*);
 template <class T> using ForwardBatchFunction = std::size_t (*)(std::size_t, const T*, const T*, const T*, T*, int*);
 template <class T> using InverseDerivativesBatchFunction = void (*)(std::size_t, const T*, const T*, const T*, T*, T*);
+// (count, pi, q, qd, qdd or tau, out[, status]): pi is one vector for all the states.
+template <class T> using TauPBatchFunction = void (*)(std::size_t, const T*, const T*, const T*, const T*, T*);
+template <class T> using ForwardPBatchFunction = std::size_t (*)(std::size_t, const T*, const T*, const T*, const T*, T*, int*);
 
 template <class T> struct GeneratedFunctions {
   std::array<TauFunction<T>, 5> tau;  // in the order of dyngen::kFormulations
@@ -49,6 +52,8 @@ template <class T> struct GeneratedFunctions {
   std::array<TauBatchFunction<T>, 5> tau_batch;  // in the order of dyngen::kFormulations
   ForwardBatchFunction<T> forward_dynamics_batch;
   InverseDerivativesBatchFunction<T> inverse_dynamics_derivatives_batch;
+  std::array<TauPBatchFunction<T>, 5> tau_p_batch;  // nullptr where tau_p is
+  ForwardPBatchFunction<T> forward_dynamics_p_batch;
 };
 
 struct GeneratedArm {

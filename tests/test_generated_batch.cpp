@@ -1,8 +1,9 @@
 // Issue #14, item 2: the _batch twins (generator/emit_batch.cpp) against the single-state
 // functions they are made from, for every arm of the registry (tests/CMakeLists.txt), double and
 // float: every formulation's tau, the forward dynamics (and its status) and the inverse-dynamics
-// derivatives. The batch runs the same statements on the same values, lane by lane, so its
-// results must be the single call's bit for bit: the generated code here is built with the
+// derivatives, and the _p twins of tau and the forward dynamics (--parameters runtime). The
+// batch runs the same statements on the same values, lane by lane, so its results must be the
+// single call's bit for bit: the generated code here is built with the
 // strict flags at the build type's -O level for baseline x86-64, with no FMA for the compiler to
 // contract differently in its vector and scalar code. (With -march=native, dyngen-bench reports
 // the largest difference in ulp: runtime/bench/batch.cpp.)
@@ -130,6 +131,41 @@ template <class T> void check_arm(const GeneratedArm& arm, const GeneratedFuncti
       EXPECT_EQ(bad, 0) << "inverse-dynamics derivatives";
       EXPECT_TRUE(dq.tail_intact() && dqd.tail_intact());
     }
+    // The _p twins (--parameters runtime): one pi for all the states, the robot file's.
+    std::vector<T> pi(static_cast<std::size_t>(arm.parameters));
+    g.parameters(pi.data());
+    for (std::size_t f = 0; f < g.tau_p_batch.size(); ++f) {
+      if (!g.tau_p_batch[f]) continue;
+      const std::string what(dyngen::name(dyngen::kFormulations[f]));
+      Rows<T> out(count, n);
+      g.tau_p_batch[f](count, pi.data(), q.data, qd.data, qdd.data, out.data);
+      int bad = 0;
+      for (std::size_t k = 0; k < count; ++k) {
+        g.tau_p[f](pi.data(), q.data + k * un, qd.data + k * un, qdd.data + k * un, one.data());
+        bad += mismatches(one.data(), out.data + k * un, un);
+      }
+      EXPECT_EQ(bad, 0) << what << " tau_p";
+      EXPECT_TRUE(out.tail_intact()) << what << " tau_p wrote past its rows";
+    }
+    {
+      Rows<T> qdd_out(count, n);
+      std::vector<int> status(count + 1, -7);
+      const std::size_t failed =
+          g.forward_dynamics_p_batch(count, pi.data(), q.data, qd.data, tau.data, qdd_out.data, status.data());
+      std::size_t expected_failed = 0;
+      int bad = 0, bad_status = 0;
+      for (std::size_t k = 0; k < count; ++k) {
+        const int r = g.forward_dynamics_p(pi.data(), q.data + k * un, qd.data + k * un, tau.data + k * un, one.data());
+        expected_failed += r != 0;
+        bad_status += status[k] != r;
+        bad += mismatches(one.data(), qdd_out.data + k * un, un);
+      }
+      EXPECT_EQ(bad, 0) << "forward dynamics _p";
+      EXPECT_EQ(bad_status, 0) << "forward dynamics _p status";
+      EXPECT_EQ(failed, expected_failed);
+      EXPECT_EQ(status[count], -7) << "_p status written past count";
+      EXPECT_TRUE(qdd_out.tail_intact());
+    }
   }
 }
 
@@ -178,7 +214,8 @@ void say(const std::string& arm, const char* type, bool after, std::size_t count
 }
 
 template <class T>
-void stays_inside(const std::string& arm, const char* type, const GeneratedFunctions<T>& g, int n, bool after) {
+void stays_inside(const std::string& arm, const char* type, const GeneratedFunctions<T>& g, int n, int parameters,
+                  bool after) {
   for (std::size_t count : kCounts) {
     GuardedRows<T> q(count, n, after), qd(count, n, after), qdd(count, n, after), tau(count, n, after),
         out(count, n, after), dq(count, n * n, after), dqd(count, n * n, after);
@@ -193,19 +230,30 @@ void stays_inside(const std::string& arm, const char* type, const GeneratedFunct
     g.forward_dynamics_batch(count, q.data, qd.data, tau.data, out.data, status.data);
     say(arm, type, after, count, "inverse_dynamics_derivatives");
     g.inverse_dynamics_derivatives_batch(count, q.data, qd.data, qdd.data, dq.data, dqd.data);
+    GuardedRows<T> pi(1, parameters, after);  // one vector for all the states
+    ASSERT_TRUE(pi.data);
+    g.parameters(pi.data);
+    ASSERT_TRUE(pi.read_only());
+    for (std::size_t f = 0; f < g.tau_p_batch.size(); ++f) {
+      if (!g.tau_p_batch[f]) continue;
+      say(arm, type, after, count, dyngen::name(dyngen::kFormulations[f]).data());
+      g.tau_p_batch[f](count, pi.data, q.data, qd.data, qdd.data, out.data);
+    }
+    say(arm, type, after, count, "forward_dynamics_p");
+    g.forward_dynamics_p_batch(count, pi.data, q.data, qd.data, tau.data, out.data, status.data);
   }
 }
 
 // The registry's batch functions (every formulation's tau, the forward dynamics, the
-// inverse-dynamics derivatives; not the _p twins, which the registry does not hold) read only
+// inverse-dynamics derivatives, and the _p twins of tau and the forward dynamics) read only
 // their input rows and write only their output rows, at every count: each array ends (then
 // starts) at an inaccessible page, the inputs' own pages read-only.
 TEST(GeneratedBatch, StaysInsideItsArrays) {
   for (const GeneratedArm& arm : generated_arms()) {
     const int n = arm.parameters / 14;
     for (bool after : {true, false}) {
-      stays_inside(arm.name, "double", arm.d, n, after);
-      stays_inside(arm.name, "float", arm.f, n, after);
+      stays_inside(arm.name, "double", arm.d, n, arm.parameters, after);
+      stays_inside(arm.name, "float", arm.f, n, arm.parameters, after);
     }
   }
 }
