@@ -1,5 +1,5 @@
 # What a host program links: robot files and the interpreted formulations. No GiNaC here.
-# (dyngen-bench compiles the same sources once more at -O2: runtime/bench/CMakeLists.txt.)
+# (dyngen-bench compiles the same sources into itself at -O2: runtime/bench/CMakeLists.txt.)
 set(dyngen_runtime_sources
   ${CMAKE_CURRENT_SOURCE_DIR}/src/family.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/formulations.cpp

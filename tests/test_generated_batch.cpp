@@ -73,98 +73,99 @@ template <class T> int mismatches(const T* single, const T* batch, std::size_t n
   return bad;
 }
 
+// batch(out) fills count rows of n values; single(k, row) computes state k's row alone.
+template <class T, class Batch, class Single>
+void expect_rows_equal(std::size_t count, int n, Batch batch, Single single, const std::string& what) {
+  const auto un = static_cast<std::size_t>(n);
+  Rows<T> out(count, n);
+  batch(out.data);
+  std::vector<T> one(un);
+  int bad = 0;
+  for (std::size_t k = 0; k < count; ++k) {
+    single(k, one.data());
+    bad += mismatches(one.data(), out.data + k * un, un);
+  }
+  EXPECT_EQ(bad, 0) << what;
+  EXPECT_TRUE(out.tail_intact()) << what << " wrote past its rows";
+}
+
+// The same for a forward dynamics: batch(qdd, status) returns how many states failed, single(k,
+// qdd) state k's status. Returns whether the NaN state's single call reported it.
+template <class T, class Batch, class Single>
+bool expect_forward_equal(std::size_t count, int n, Batch batch, Single single, const std::string& what) {
+  const auto un = static_cast<std::size_t>(n);
+  Rows<T> qdd_out(count, n);
+  std::vector<int> status(count + 1, -7);
+  const std::size_t failed = batch(qdd_out.data, status.data());
+  std::vector<T> one(un);
+  std::size_t expected_failed = 0;
+  int bad = 0, bad_status = 0;
+  bool nan_reported = false;
+  for (std::size_t k = 0; k < count; ++k) {
+    const int r = single(k, one.data());
+    expected_failed += r != 0;
+    bad_status += status[k] != r;
+    bad += mismatches(one.data(), qdd_out.data + k * un, un);
+    if (k == kNanState && r != 0) nan_reported = true;
+  }
+  EXPECT_EQ(bad, 0) << what;
+  EXPECT_EQ(bad_status, 0) << what << " status";
+  EXPECT_EQ(failed, expected_failed) << what;
+  EXPECT_EQ(status[count], -7) << what << ": status written past count";
+  EXPECT_TRUE(qdd_out.tail_intact()) << what;
+  // status may be NULL.
+  EXPECT_EQ(batch(qdd_out.data, nullptr), expected_failed) << what << " without status";
+  return nan_reported;
+}
+
 template <class T> void check_arm(const GeneratedArm& arm, const GeneratedFunctions<T>& g, const char* type) {
   const int n = arm.parameters / 14;  // p = 14 n
   const auto un = static_cast<std::size_t>(n);
   std::mt19937 rng(14);
+  // The _p twins (--parameters runtime) take one pi for all the states: the robot file's.
+  std::vector<T> pi_vector(static_cast<std::size_t>(arm.parameters));
+  g.parameters(pi_vector.data());
+  const T* pi = pi_vector.data();
   for (std::size_t count : kCounts) {
     SCOPED_TRACE(arm.name + " " + type + " count " + std::to_string(count));
     Rows<T> q = random_rows<T>(count, n, 3.14159, rng), qd = random_rows<T>(count, n, 2, rng),
             qdd = random_rows<T>(count, n, 5, rng), tau = random_rows<T>(count, n, 20, rng);
     if (count > kNanState)
       for (std::size_t i = 0; i < un; ++i) q.data[kNanState * un + i] = static_cast<T>(NAN);
-    std::vector<T> one(un * un * 2);
+    auto row = [un](const Rows<T>& r, std::size_t k) { return r.data + k * un; };
     for (std::size_t f = 0; f < g.tau.size(); ++f) {
       const std::string what(dyngen::name(dyngen::kFormulations[f]));
-      Rows<T> out(count, n);
-      g.tau_batch[f](count, q.data, qd.data, qdd.data, out.data);
-      int bad = 0;
-      for (std::size_t k = 0; k < count; ++k) {
-        g.tau[f](q.data + k * un, qd.data + k * un, qdd.data + k * un, one.data());
-        bad += mismatches(one.data(), out.data + k * un, un);
-      }
-      EXPECT_EQ(bad, 0) << what << " tau";
-      EXPECT_TRUE(out.tail_intact()) << what << " tau wrote past its rows";
+      expect_rows_equal<T>(
+          count, n, [&](T* out) { g.tau_batch[f](count, q.data, qd.data, qdd.data, out); },
+          [&](std::size_t k, T* one) { g.tau[f](row(q, k), row(qd, k), row(qdd, k), one); }, what + " tau");
+      if (!g.tau_p_batch[f]) continue;
+      expect_rows_equal<T>(
+          count, n, [&](T* out) { g.tau_p_batch[f](count, pi, q.data, qd.data, qdd.data, out); },
+          [&](std::size_t k, T* one) { g.tau_p[f](pi, row(q, k), row(qd, k), row(qdd, k), one); }, what + " tau_p");
     }
+    // The NaN state exercises a non-zero status inside a batch wherever D depends on q (not on
+    // the one-joint arm, whose D and g are constants): counted over all arms below.
+    nan_states_reported += expect_forward_equal<T>(
+        count, n, [&](T* out, int* status) { return g.forward_dynamics_batch(count, q.data, qd.data, tau.data, out, status); },
+        [&](std::size_t k, T* one) { return g.forward_dynamics(row(q, k), row(qd, k), row(tau, k), one); },
+        "forward dynamics");
+    expect_forward_equal<T>(
+        count, n,
+        [&](T* out, int* status) { return g.forward_dynamics_p_batch(count, pi, q.data, qd.data, tau.data, out, status); },
+        [&](std::size_t k, T* one) { return g.forward_dynamics_p(pi, row(q, k), row(qd, k), row(tau, k), one); },
+        "forward dynamics _p");
     {
-      Rows<T> qdd_out(count, n);
-      std::vector<int> status(count + 1, -7);
-      const std::size_t failed = g.forward_dynamics_batch(count, q.data, qd.data, tau.data, qdd_out.data, status.data());
-      std::size_t expected_failed = 0;
-      int bad = 0, bad_status = 0;
-      for (std::size_t k = 0; k < count; ++k) {
-        const int r = g.forward_dynamics(q.data + k * un, qd.data + k * un, tau.data + k * un, one.data());
-        expected_failed += r != 0;
-        bad_status += status[k] != r;
-        bad += mismatches(one.data(), qdd_out.data + k * un, un);
-        // The NaN state exercises a non-zero status inside a batch wherever D depends on q (not
-        // on the one-joint arm, whose D and g are constants): counted over all arms below.
-        if (k == kNanState && r != 0) ++nan_states_reported;
-      }
-      EXPECT_EQ(bad, 0) << "forward dynamics";
-      EXPECT_EQ(bad_status, 0) << "forward dynamics status";
-      EXPECT_EQ(failed, expected_failed);
-      EXPECT_EQ(status[count], -7) << "status written past count";
-      EXPECT_TRUE(qdd_out.tail_intact());
-      // status may be NULL.
-      EXPECT_EQ(g.forward_dynamics_batch(count, q.data, qd.data, tau.data, qdd_out.data, nullptr), expected_failed);
-    }
-    {
+      std::vector<T> one(un * un * 2);
       Rows<T> dq(count, n * n), dqd(count, n * n);
       g.inverse_dynamics_derivatives_batch(count, q.data, qd.data, qdd.data, dq.data, dqd.data);
       int bad = 0;
       const std::size_t nn = un * un;
       for (std::size_t k = 0; k < count; ++k) {
-        g.inverse_dynamics_derivatives(q.data + k * un, qd.data + k * un, qdd.data + k * un, one.data(), one.data() + nn);
+        g.inverse_dynamics_derivatives(row(q, k), row(qd, k), row(qdd, k), one.data(), one.data() + nn);
         bad += mismatches(one.data(), dq.data + k * nn, nn) + mismatches(one.data() + nn, dqd.data + k * nn, nn);
       }
       EXPECT_EQ(bad, 0) << "inverse-dynamics derivatives";
       EXPECT_TRUE(dq.tail_intact() && dqd.tail_intact());
-    }
-    // The _p twins (--parameters runtime): one pi for all the states, the robot file's.
-    std::vector<T> pi(static_cast<std::size_t>(arm.parameters));
-    g.parameters(pi.data());
-    for (std::size_t f = 0; f < g.tau_p_batch.size(); ++f) {
-      if (!g.tau_p_batch[f]) continue;
-      const std::string what(dyngen::name(dyngen::kFormulations[f]));
-      Rows<T> out(count, n);
-      g.tau_p_batch[f](count, pi.data(), q.data, qd.data, qdd.data, out.data);
-      int bad = 0;
-      for (std::size_t k = 0; k < count; ++k) {
-        g.tau_p[f](pi.data(), q.data + k * un, qd.data + k * un, qdd.data + k * un, one.data());
-        bad += mismatches(one.data(), out.data + k * un, un);
-      }
-      EXPECT_EQ(bad, 0) << what << " tau_p";
-      EXPECT_TRUE(out.tail_intact()) << what << " tau_p wrote past its rows";
-    }
-    {
-      Rows<T> qdd_out(count, n);
-      std::vector<int> status(count + 1, -7);
-      const std::size_t failed =
-          g.forward_dynamics_p_batch(count, pi.data(), q.data, qd.data, tau.data, qdd_out.data, status.data());
-      std::size_t expected_failed = 0;
-      int bad = 0, bad_status = 0;
-      for (std::size_t k = 0; k < count; ++k) {
-        const int r = g.forward_dynamics_p(pi.data(), q.data + k * un, qd.data + k * un, tau.data + k * un, one.data());
-        expected_failed += r != 0;
-        bad_status += status[k] != r;
-        bad += mismatches(one.data(), qdd_out.data + k * un, un);
-      }
-      EXPECT_EQ(bad, 0) << "forward dynamics _p";
-      EXPECT_EQ(bad_status, 0) << "forward dynamics _p status";
-      EXPECT_EQ(failed, expected_failed);
-      EXPECT_EQ(status[count], -7) << "_p status written past count";
-      EXPECT_TRUE(qdd_out.tail_intact());
     }
   }
 }

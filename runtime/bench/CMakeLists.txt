@@ -109,21 +109,17 @@ else()
 endif()
 
 # The interpreted formulations and family as dyngen-bench times them: the runtime library's
-# sources once more, at -O2 like the generated -O2 rows. The library itself follows the build
-# type (-O3 in Release), and its headers declare the double instantiations extern, so the bench's
-# own files do not compile them: linked to dyngen::runtime, the interpreted rows were -O3 code.
-# Nothing linked into dyngen-bench may bring dyngen::runtime along (dyngen::urdf does): the same
-# instantiations would then be in both archives and the linker would keep either.
-add_library(dyngen_runtime_o2 STATIC ${dyngen_runtime_sources})
-target_include_directories(dyngen_runtime_o2 PUBLIC ${PROJECT_SOURCE_DIR}/runtime/include)
-target_compile_features(dyngen_runtime_o2 PUBLIC cxx_std_20)
-target_compile_options(dyngen_runtime_o2 PRIVATE -O2 -Wall -Wextra -Wpedantic)
-target_compile_definitions(dyngen_runtime_o2 PRIVATE NDEBUG)
-target_link_libraries(dyngen_runtime_o2 PUBLIC Eigen3::Eigen PRIVATE tomlplusplus::tomlplusplus)
-
-add_executable(dyngen-bench bench_main.cpp family.cpp family_native.cpp trig.cpp batch.cpp anchor.cpp summary.cpp ops.cpp alloc_count.cpp)
-# -O2 for the interpreted templates of other scalars or not declared extern, instantiated here;
-# NDEBUG keeps Eigen's range checks out of the timed code whatever the build type.
+# sources compiled into the bench itself, at its -O2 like the generated -O2 rows. The library
+# follows the build type (-O3 in Release), and its headers declare the double instantiations
+# extern, so the bench's own files do not compile them: linked to dyngen::runtime, the interpreted
+# rows were -O3 code. Nothing linked into dyngen-bench may bring dyngen::runtime along
+# (dyngen::urdf does): the same instantiations would then be in two places and the linker would
+# keep either.
+add_executable(dyngen-bench bench_main.cpp family.cpp family_native.cpp trig.cpp batch.cpp anchor.cpp summary.cpp ops.cpp alloc_count.cpp
+                            ${dyngen_runtime_sources})
+# -O2 for every interpreted template; NDEBUG keeps Eigen's range checks out of the timed code
+# whatever the build type.
+target_compile_features(dyngen-bench PRIVATE cxx_std_20)
 target_compile_options(dyngen-bench PRIVATE -O2 -Wall -Wextra)
 target_compile_definitions(dyngen-bench PRIVATE
   NDEBUG
@@ -135,6 +131,7 @@ target_compile_definitions(dyngen-bench PRIVATE
   DYNGEN_KDL_VERSION="${orocos_kdl_VERSION}"
   DYNGEN_HAVE_ANCHOR=${have_anchor})
 # tests/kdl_chain.hpp: the KDL chain of the oracle test, shared rather than duplicated.
-target_include_directories(dyngen-bench PRIVATE ${PROJECT_SOURCE_DIR}/tests ${orocos_kdl_INCLUDE_DIRS})
+target_include_directories(dyngen-bench PRIVATE ${PROJECT_SOURCE_DIR}/runtime/include ${PROJECT_SOURCE_DIR}/tests
+                           ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(dyngen-bench PRIVATE
-  dyngen_runtime_o2 dyngen_generated_puma600 dyngen_generated_trig dyngen_generated_native benchmark::benchmark fmt::fmt nlohmann_json::nlohmann_json ${orocos_kdl_LIBRARIES} ${anchor_libraries})
+  Eigen3::Eigen tomlplusplus::tomlplusplus dyngen_generated_puma600 dyngen_generated_trig dyngen_generated_native benchmark::benchmark fmt::fmt nlohmann_json::nlohmann_json ${orocos_kdl_LIBRARIES} ${anchor_libraries})
