@@ -1,7 +1,8 @@
 // Issue #14, item 2: the _batch twins (generator/emit_batch.cpp) against the single-state
 // functions they are made from, for every arm of the registry (tests/CMakeLists.txt), double and
 // float: every formulation's tau, the forward dynamics (and its status) and the inverse-dynamics
-// derivatives, and the _p twins of tau and the forward dynamics (--parameters runtime). The
+// derivatives, and the _p twins of tau and the forward dynamics (--parameters runtime; the
+// derivatives' _p batch, built for two arms only, in test_generated_family.cpp). The
 // batch runs the same statements on the same values, lane by lane, so its results must be the
 // single call's bit for bit: the generated code here is built with the
 // strict flags at the build type's -O level for baseline x86-64, with no FMA for the compiler to

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <random>
 
@@ -181,6 +182,7 @@ template <class T> struct RuntimeFamily {
   int (*forward_dynamics)(const T*, const T*, const T*, const T*, T*);
   void (*inverse_dynamics_derivatives)(const T*, const T*, const T*, const T*, T*, T*);
   int (*forward_dynamics_derivatives)(const T*, const T*, const T*, const T*, T*, T*, T*);
+  void (*inverse_dynamics_derivatives_batch)(size_t, const T*, const T*, const T*, const T*, T*, T*);
 };
 struct RuntimeFamilyArm {
   std::string name;
@@ -190,7 +192,8 @@ struct RuntimeFamilyArm {
 #define DYNGEN_FAMILY_P(arm, t)                                                                                 \
   {arm##_inertia_matrix_p##t, arm##_inverse_inertia_matrix_p##t, arm##_coriolis_centrifugal_p##t,              \
    arm##_gravity_p##t, arm##_coriolis_matrix_p##t, arm##_forward_dynamics_p##t,                                \
-   arm##_inverse_dynamics_derivatives_p##t, arm##_forward_dynamics_derivatives_p##t}
+   arm##_inverse_dynamics_derivatives_p##t, arm##_forward_dynamics_derivatives_p##t,                            \
+   arm##_inverse_dynamics_derivatives_p_batch##t}
 
 std::vector<RuntimeFamilyArm> runtime_family_arms() {
   std::vector<RuntimeFamilyArm> arms;
@@ -304,6 +307,55 @@ TEST(GeneratedRuntimeFamily, FollowsTheParametersItIsGiven) {
       // forward dynamics (4.1e-6 with the file's pi), hence three times kFloatSolve there.
       for (const Output* o : {&qdd_float, &fqf}) expect_within(*o, which == 0 ? kFloatSolve : 3 * kFloatSolve, tag);
     }
+  }
+}
+
+// The _p batch of the inverse-dynamics derivatives (the one _p batch that exists only in the full
+// runtime-parameter family) against its single call, bit for bit as test_generated_batch.cpp
+// holds the others (same statements, same values, no FMA to contract differently), with one pi
+// for every state, at counts around a block of 8 states, and nothing written past the rows.
+template <class T> void expect_derivatives_batch_is_single(const RuntimeFamily<T>& f, const std::vector<T>& pi, int n,
+                                                           const std::string& tag) {
+  const auto un = static_cast<std::size_t>(n), nn = un * un;
+  std::mt19937 rng(141);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (std::size_t count : {std::size_t{0}, std::size_t{1}, std::size_t{7}, std::size_t{8}, std::size_t{9}, std::size_t{37}}) {
+    std::vector<T> q(count * un), qd(count * un), qdd(count * un);
+    for (std::size_t i = 0; i < count * un; ++i)
+      q[i] = static_cast<T>(3.14159 * u(rng)), qd[i] = static_cast<T>(2 * u(rng)), qdd[i] = static_cast<T>(5 * u(rng));
+    const T sentinel = static_cast<T>(-1234.5);
+    std::vector<T> dq(count * nn + 8, sentinel), dqd(count * nn + 8, sentinel), one(2 * nn);
+    f.inverse_dynamics_derivatives_batch(count, pi.data(), q.data(), qd.data(), qdd.data(), dq.data(), dqd.data());
+    int bad = 0;
+    for (std::size_t k = 0; k < count; ++k) {
+      f.inverse_dynamics_derivatives(pi.data(), &q[k * un], &qd[k * un], &qdd[k * un], one.data(), one.data() + nn);
+      bad += std::memcmp(one.data(), &dq[k * nn], nn * sizeof(T)) != 0;
+      bad += std::memcmp(one.data() + nn, &dqd[k * nn], nn * sizeof(T)) != 0;
+    }
+    EXPECT_EQ(bad, 0) << tag << " count " << count << ": states whose batch derivatives differ from the single call";
+    for (std::size_t i = count * nn; i < count * nn + 8; ++i)
+      EXPECT_TRUE(dq[i] == sentinel && dqd[i] == sentinel) << tag << " count " << count << ": written past the rows";
+  }
+}
+
+TEST(GeneratedRuntimeFamily, DerivativesBatchIsTheSingleCall) {
+  const std::vector<RuntimeFamilyArm> arms = runtime_family_arms();
+  if (arms.empty()) {
+#ifdef DYNGEN_TEST_ARMS_LIMITED
+    GTEST_SKIP() << "DYNGEN_TEST_ARMS leaves out the arms of the runtime-parameter family";
+#else
+    FAIL() << "the runtime-parameter family of puma600 and mdh_prismatic was not built";
+#endif
+  }
+  for (const RuntimeFamilyArm& rf : arms) {
+    const auto it = std::find_if(generated_arms().begin(), generated_arms().end(),
+                                 [&](const GeneratedArm& g) { return g.name == rf.name; });
+    ASSERT_NE(it, generated_arms().end()) << rf.name;
+    const Arm a = load(*it);
+    const dyngen::ParameterVector<double> pi = 1.1 * dyngen::parameter_vector(a.model);
+    const std::vector<double> p(pi.data(), pi.data() + pi.size());
+    expect_derivatives_batch_is_single(rf.d, p, a.robot.dof(), rf.name);
+    expect_derivatives_batch_is_single(rf.f, std::vector<float>(p.begin(), p.end()), a.robot.dof(), rf.name + " float");
   }
 }
 
