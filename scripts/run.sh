@@ -44,4 +44,11 @@ echo
 echo "== the README's tables from docs/"
 cmake -P scripts/readme_tables.cmake
 echo
+# Without the competitor's code (../shared/anchors, or DYNGEN_ANCHOR_DIR at configure time) the run
+# is complete but has no anchor rows, and the README's anchor table now says so: said last, loudly,
+# since a docs refresh from such a run would drop published numbers.
+if ! grep -q '^| anchor/' build/bench/bench.md; then
+  echo "WARNING: no Pinocchio + CppADCodeGen rows in this run: their code was not found where"
+  echo "         DYNGEN_ANCHOR_DIR points (build/CMakeCache.txt); docs/ and the README's anchor table say so."
+fi
 echo "Summary: docs/bench-puma600.md   chart: docs/bench-puma600.svg   data: docs/bench-puma600.json, docs/ops-puma600.json"
