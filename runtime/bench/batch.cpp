@@ -71,6 +71,27 @@ template <TauFFn Fn> void bm_single_f(benchmark::State& st, const Bench& b) {
   });
 }
 
+// The single call with the sines and cosines given (_tau_sc): its arithmetic alone, the floor that
+// any trigonometry adds to.
+template <class T, class Fn> void bm_single_sc(benchmark::State& st, Fn fn, const std::vector<std::array<T, kDof>>& s,
+                                               const std::vector<std::array<T, kDof>>& c,
+                                               const std::vector<std::array<T, kDof>>& qd,
+                                               const std::vector<std::array<T, kDof>>& qdd) {
+  std::array<T, kDof> tau{};
+  timed(st, [&](std::size_t k) {
+    fn(s[k].data(), c[k].data(), qd[k].data(), qdd[k].data(), tau.data());
+    benchmark::DoNotOptimize(tau);
+  });
+}
+void bm_native_sc(benchmark::State& st, const Bench& b) {
+  const States& s = b.states;
+  bm_single_sc<double>(st, puma600_native_builtin_improved_newton_euler_tau_sc, s.s, s.c, s.qd, s.qdd);
+}
+void bm_native_sc_f(benchmark::State& st, const Bench& b) {
+  const States& s = b.states;
+  bm_single_sc<float>(st, puma600_native_builtin_improved_newton_euler_tau_sc_f, s.sf, s.cf, s.qdf, s.qddf);
+}
+
 // One call over kBatch consecutive states, the block moving through the kStates states.
 template <class T, class Fn> void batch_loop(benchmark::State& st, Fn fn, const std::vector<T>& q, const std::vector<T>& qd,
                                              const std::vector<T>& qdd) {
@@ -141,7 +162,7 @@ struct Row {
    bm_batch_f<arm##_improved_newton_euler_tau_batch_f>},
 
 // The -O2 single calls are trig.cpp's trig_libm/ and trig_builtin/ rows; here their batches, and
-// the -O3 -march=native copies single and batch.
+// the -O3 -march=native copies single and batch, and their single calls with sin and cos given.
 const Row kRows[] = {
     {"trig_libm_batch/improved_newton_euler", Kind::generated, "puma600_libm_improved_newton_euler_tau",
      bm_batch<puma600_libm_improved_newton_euler_tau_batch>},
@@ -151,7 +172,11 @@ const Row kRows[] = {
      bm_batch_f<puma600_libm_improved_newton_euler_tau_batch_f>},
     {"trig_builtin_float_batch/improved_newton_euler", Kind::generated_float, "puma600_builtin_improved_newton_euler_tau_f",
      bm_batch_f<puma600_builtin_improved_newton_euler_tau_batch_f>},
-    DYNGEN_ROWS("native_libm", puma600_native_libm) DYNGEN_ROWS("native_builtin", puma600_native_builtin)};
+    DYNGEN_ROWS("native_libm", puma600_native_libm) DYNGEN_ROWS("native_builtin", puma600_native_builtin)
+    {"native_sc/improved_newton_euler", Kind::generated_sc, "puma600_native_builtin_improved_newton_euler_tau_sc",
+     bm_native_sc},
+    {"native_sc_float/improved_newton_euler", Kind::generated_sc, "puma600_native_builtin_improved_newton_euler_tau_sc_f",
+     bm_native_sc_f}};
 #undef DYNGEN_ROWS
 
 }  // namespace
@@ -195,7 +220,31 @@ int batch_disagreements(const Bench& b) {
     // Bit for bit at -O2 (no FMA on baseline x86-64); -march=native may contract differently.
     if (p.ulp != 0 && std::strncmp(p.what, "-O2", 3) == 0) ++bad;
   }
-  return bad;
+  // The native _sc rows, with libm's sin and cos given, against the single calls with the kernel's
+  // (within 2 ulp of them): relative to max(1, |tau|), 1e-9 in double, 1e-3 in float, as trig.cpp.
+  const States& s = b.states;
+  auto differs = [](const auto& ref, const auto& got, double rel) {
+    double scale = 1, err = 0;
+    for (int i = 0; i < kDof; ++i) {
+      scale = std::max(scale, std::abs(static_cast<double>(ref[i])));
+      const double e = std::abs(static_cast<double>(ref[i]) - static_cast<double>(got[i]));
+      err = std::isfinite(e) ? std::max(err, e) : e;
+    }
+    return !(err <= rel * scale);
+  };
+  int bad_sc = 0;
+  for (std::size_t k = 0; k < kStates; ++k) {
+    D6 one, sc;
+    puma600_native_builtin_improved_newton_euler_tau(s.q[k].data(), s.qd[k].data(), s.qdd[k].data(), one.data());
+    puma600_native_builtin_improved_newton_euler_tau_sc(s.s[k].data(), s.c[k].data(), s.qd[k].data(), s.qdd[k].data(), sc.data());
+    F6 onef, scf;
+    puma600_native_builtin_improved_newton_euler_tau_f(s.qf[k].data(), s.qdf[k].data(), s.qddf[k].data(), onef.data());
+    puma600_native_builtin_improved_newton_euler_tau_sc_f(s.sf[k].data(), s.cf[k].data(), s.qdf[k].data(), s.qddf[k].data(),
+                                                          scf.data());
+    bad_sc += differs(one, sc, 1e-9) + differs(onef, scf, 1e-3);
+  }
+  if (bad_sc) std::fprintf(stderr, "dyngen-bench: the native _tau_sc rows differ from the single calls at %d states\n", bad_sc);
+  return bad + bad_sc;
 }
 
 std::string batch_summary(const Report& report) {

@@ -35,6 +35,7 @@ using Vec = dyngen::JointVector<double>;
 struct States {
   std::vector<D6> q, qd, qdd, s, c;    // s, c: sin and cos of q, for the _tau_sc entry points
   std::vector<F6> qf, qdf, qddf;       // float twins
+  std::vector<F6> sf, cf;              // sin and cos of qf in float, for the _tau_sc_f entry points
   std::vector<Vec> vq, vqd, vqdd;      // interpreted
   std::vector<KDL::JntArray> kq, kqd, kqdd;  // KDL
 };

@@ -49,6 +49,9 @@ States make_states(unsigned seed) {
       return f;
     };
     st.qf.push_back(to_float(q)), st.qdf.push_back(to_float(qd)), st.qddf.push_back(to_float(qdd));
+    F6 sf, cf;
+    for (int i = 0; i < kDof; ++i) sf[i] = std::sin(st.qf.back()[i]), cf[i] = std::cos(st.qf.back()[i]);
+    st.sf.push_back(sf), st.cf.push_back(cf);
     auto to_vec = [](const D6& v) { return Vec(Eigen::Map<const Eigen::Matrix<double, kDof, 1>>(v.data())); };
     st.vq.push_back(to_vec(q)), st.vqd.push_back(to_vec(qd)), st.vqdd.push_back(to_vec(qdd));
     auto to_jnt = [](const D6& v) {
