@@ -99,36 +99,66 @@ endfunction()
 # short ones, so two jobs take about as long as that file alone.
 cmake_host_system_information(RESULT jobs QUERY NUMBER_OF_LOGICAL_CORES)
 
-# ---- the arm once more with --trig builtin, renamed puma600_builtin so that both link into
-# one image: only what computes trigonometry (the improved N-E and the family), float only.
-# Regenerated when dyngen or the robot file changes (a stamp of both); dyngen's output is
-# deterministic, so a regeneration that changes nothing recompiles nothing (copy_if_different).
-set(builtin_dir "")
-if(DYNGEN)
-  set(builtin_dir "${WORK}/builtin")
+# ---- the arm generated again by DYNGEN, into dir, as name, with the given dyngen options.
+# Regenerated when dyngen or the robot file changes (a stamp of both and of the options); dyngen's
+# output is deterministic, so a regeneration that changes nothing recompiles nothing
+# (copy_if_different).
+function(generate_copy dir name)
   file(READ "${FIRMWARE_DIR}/../robots/puma600.toml" toml)
-  string(REPLACE "name = \"puma600\"" "name = \"puma600_builtin\"" renamed "${toml}")
+  string(REPLACE "name = \"puma600\"" "name = \"${name}\"" renamed "${toml}")
   file(SHA256 "${DYNGEN}" dyngen_hash)
-  string(SHA256 stamp "${dyngen_hash}${renamed}")
-  set(stamp_file "${builtin_dir}/stamp")
+  string(SHA256 stamp "${dyngen_hash}${renamed}${ARGN}")
+  set(stamp_file "${dir}/stamp")
   set(old_stamp "")
   if(EXISTS "${stamp_file}")
     file(READ "${stamp_file}" old_stamp)
   endif()
-  if(NOT old_stamp STREQUAL stamp)
-    file(MAKE_DIRECTORY "${builtin_dir}/new")
-    file(WRITE "${builtin_dir}/puma600_builtin.toml" "${renamed}")
-    run("dyngen generate --trig builtin" "${DYNGEN}" generate "${builtin_dir}/puma600_builtin.toml"
-        --formulation improved_newton_euler --extra inertia --extra bias --extra forward_dynamics --extra derivatives
-        --trig builtin --scalar float --out "${builtin_dir}/new" --quiet)
-    file(GLOB made "${builtin_dir}/new/*")
-    foreach(f ${made})
-      get_filename_component(name "${f}" NAME)
-      file(COPY_FILE "${f}" "${builtin_dir}/${name}" ONLY_IF_DIFFERENT)
-    endforeach()
-    file(REMOVE_RECURSE "${builtin_dir}/new")
-    file(WRITE "${stamp_file}" "${stamp}")
+  if(old_stamp STREQUAL stamp)
+    return()
   endif()
+  file(REMOVE_RECURSE "${dir}/new")
+  file(MAKE_DIRECTORY "${dir}/new")
+  file(WRITE "${dir}/${name}.toml" "${renamed}")
+  set(options "${ARGN}")
+  while(options)  # one dyngen run per group of options, the groups separated by --then
+    list(FIND options "--then" at)
+    if(at EQUAL -1)
+      set(group ${options})
+      set(options "")
+    else()
+      list(SUBLIST options 0 ${at} group)
+      math(EXPR next "${at} + 1")
+      list(SUBLIST options ${next} -1 options)
+    endif()
+    run("dyngen generate ${group}" "${DYNGEN}" generate "${dir}/${name}.toml" ${group} --out "${dir}/new" --quiet)
+  endwhile()
+  file(GLOB made "${dir}/new/*")
+  foreach(f ${made})
+    get_filename_component(file_name "${f}" NAME)
+    file(COPY_FILE "${f}" "${dir}/${file_name}" ONLY_IF_DIFFERENT)
+  endforeach()
+  file(REMOVE_RECURSE "${dir}/new")
+  file(WRITE "${stamp_file}" "${stamp}")
+endfunction()
+
+# The image's main build has libm trigonometry: since dyngen's default became builtin in float
+# too (generator/emit.hpp), that is the whole arm generated again with --trig libm (its float
+# functions are what the default generated before; the host reference keeps GENERATED, whose
+# double code they are compared with). Then the arm once more with --trig builtin, renamed
+# puma600_builtin so that both link into one image: only what computes trigonometry (the improved
+# N-E and the family), float only. Without DYNGEN the image is built from GENERATED as it is, and
+# the builtin build is left out.
+set(arm_generated "${GENERATED}")
+set(arm_runtime "${RUNTIME_GENERATED}")
+set(builtin_dir "")
+if(DYNGEN)
+  set(arm_generated "${WORK}/libm")
+  set(arm_runtime "${WORK}/libm")
+  generate_copy("${arm_generated}" puma600 --trig libm --then --trig libm --parameters runtime
+                --formulation improved_newton_euler --extra forward_dynamics)
+  set(builtin_dir "${WORK}/builtin")
+  generate_copy("${builtin_dir}" puma600_builtin --formulation improved_newton_euler --extra inertia --extra bias
+                --extra forward_dynamics --extra derivatives --trig builtin --scalar float)
 endif()
 
 # ---- host: the double reference and the comparison ----
@@ -144,7 +174,7 @@ string(TIMESTAMP t1 "%s")
 # ---- the Cortex-M4F image ----
 run("configuring the firmware build" "${CMAKE_COMMAND}" -S "${FIRMWARE_DIR}" -B "${WORK}/arm"
     "-DCMAKE_TOOLCHAIN_FILE=${FIRMWARE_DIR}/cortex-m4f.cmake" "-DDYNGEN_ARM_PREFIX=${ARM_PREFIX}"
-    "-DDYNGEN_GENERATED_DIR=${GENERATED}" "-DDYNGEN_RUNTIME_DIR=${RUNTIME_GENERATED}"
+    "-DDYNGEN_GENERATED_DIR=${arm_generated}" "-DDYNGEN_RUNTIME_DIR=${arm_runtime}"
     "-DDYNGEN_BUILTIN_DIR=${builtin_dir}")
 run("building the firmware" "${CMAKE_COMMAND}" --build "${WORK}/arm" --parallel ${jobs})
 set(elf "${WORK}/arm/puma600_firmware.elf")
@@ -282,9 +312,9 @@ foreach(row ${rows})
   endif()
   set(symbol "puma600_${fn}")
   inspect(bytes calls "${symbol}" "^__aeabi_d|^(sin|cos)$")
-  set(dir "${GENERATED}")
+  set(dir "${arm_generated}")
   if(source MATCHES "_p$")
-    set(dir "${RUNTIME_GENERATED}")
+    set(dir "${arm_runtime}")
   endif()
   file(READ "${dir}/puma600_${source}.cpp" text)
   if(NOT text MATCHES "// ops: ([0-9]+) mul, ([0-9]+) add, ([0-9]+) div, ([0-9]+) sin, ([0-9]+) cos\nextern \"C\" (void|int) ${symbol}\\(")
@@ -336,18 +366,22 @@ execute_process(COMMAND "${ARM_GXX}" --version OUTPUT_VARIABLE gcc_version)
 string(REGEX REPLACE "\n.*" "" gcc_version "${gcc_version}")
 # Paths in the report relative to the repository, so that it does not depend on the checkout.
 get_filename_component(source_root "${FIRMWARE_DIR}/.." ABSOLUTE)
-file(RELATIVE_PATH generated_shown "${source_root}" "${GENERATED}")
-file(RELATIVE_PATH runtime_shown "${source_root}" "${RUNTIME_GENERATED}")
+file(RELATIVE_PATH generated_shown "${source_root}" "${arm_generated}")
+if(DYNGEN)
+  set(libm_text "Libm trig: the arm generated with `--trig libm` (into the test's `WORK/libm`; dyngen's default is builtin). ")
+else()
+  set(libm_text "The image's functions as ${generated_shown} holds them, with its trigonometry (no DYNGEN given). ")
+endif()
 string(REPLACE "${elf}" "puma600_firmware.elf" image_size "${image_size}")
 string(CONCAT report "# puma600 float functions on a Cortex-M4F\n\n"
   "${gcc_version}; `-mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16 -O2`, with "
   "`-std=c++17 -Wall -Wextra -Wpedantic -Wconversion -Werror -fno-exceptions -fno-rtti`; "
   "sizes from `arm-none-eabi-nm -S` of the linked image (literal pools included); op counts from "
-  "the `// ops:` comment of each function in ${generated_shown} and ${runtime_shown}. "
+  "the `// ops:` comment of each function in the code compiled. "
   "Instructions per call: executed under QEMU 7.2 `-icount shift=0`, counted by SysTick "
   "(calibrated: ${calibration}), averaged over 96 calls (states 2-7 of `firmware/main.cpp`, 16 times), "
   "minus the same loop around an empty call; instructions, not cycles (`firmware/README.md`). "
-  "Builtin trig: the same arm generated with `--trig builtin` (improved N-E and the dynamics family). "
+  "${libm_text}Builtin trig: the same arm generated with `--trig builtin` (improved N-E and the dynamics family). "
   "Largest error: |float - double| relative to the output's full scale over the states, the worst "
   "of the function's outputs and states (`firmware/compare.cpp`), with the tolerance the test "
   "allows.\n\n${table}\n${builtin_ratio}\n\n"

@@ -15,6 +15,12 @@
 namespace dyngen::cli {
 
 namespace {
+// --trig's default in words: one method, or one per type if they ever differ again.
+std::string trig_default_text() {
+  const char* d = gen::name(gen::default_trig_method(gen::ScalarType::double_));
+  const char* f = gen::name(gen::default_trig_method(gen::ScalarType::float_));
+  return std::string(d) == f ? std::string(d) : fmt::format("{} in double, {} in float", d, f);
+}
 std::string read_bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream s;
@@ -53,9 +59,8 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("--trig", a->trig,
                   fmt::format("How the joints' sin and cos are computed: libm (std::sin, std::cos) or builtin (one "
                               "vectorizable polynomial kernel per function, within 2 ulp; libm beyond its range); "
-                              "default {} in double, {} in float (what measured faster)",
-                              gen::name(gen::default_trig_method(gen::ScalarType::double_)),
-                              gen::name(gen::default_trig_method(gen::ScalarType::float_))))
+                              "default {} (what measured faster)",
+                              trig_default_text()))
       ->check(CLI::IsMember({"libm", "builtin"}));
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->add_flag("--list-outputs", a->list_outputs,

@@ -25,11 +25,10 @@ enum class TrigMethod { libm, builtin };
 const char* name(TrigMethod m);
 /// The default, per scalar type, fixed here and never chosen at generation time: the one that
 /// measured faster for the PUMA-600's improved N-E tau in dyngen-bench on the development
-/// machine (generator/README.md, "Joint trigonometry"): the kernel in double; libm in float,
-/// where glibc's sinf and cosf beat a one-vector kernel on x86-64.
-constexpr TrigMethod default_trig_method(ScalarType t) {
-  return t == ScalarType::double_ ? TrigMethod::builtin : TrigMethod::libm;
-}
+/// machine (generator/README.md, "Joint trigonometry"): the kernel, in double and in float.
+/// (Float was libm until three runs in a row at -O2 had the kernel 1-2 % ahead, besides 17 % with
+/// -march=native and 43 % of libm's instructions on the Cortex-M4F.)
+constexpr TrigMethod default_trig_method(ScalarType) { return TrigMethod::builtin; }
 
 struct Argument {
   std::string name;  // q, qd, qdd, s, c

@@ -477,18 +477,21 @@ extern "C" void panda_mdh_coriolis_centrifugal(const double q[7], const double q
 extern "C" void panda_mdh_coriolis_centrifugal_f(const float q[7], const float qd[7], float* DYNGEN_RESTRICT h /* [7] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
-  const float s2 = std::sin(q[1]);
-  const float c2 = std::cos(q[1]);
-  const float s3 = std::sin(q[2]);
-  const float c3 = std::cos(q[2]);
-  const float s4 = std::sin(q[3]);
-  const float c4 = std::cos(q[3]);
-  const float s5 = std::sin(q[4]);
-  const float c5 = std::cos(q[4]);
-  const float s6 = std::sin(q[5]);
-  const float c6 = std::cos(q[5]);
-  const float s7 = std::sin(q[6]);
-  const float c7 = std::cos(q[6]);
+  const float trig_q[6] = {q[1], q[2], q[3], q[4], q[5], q[6]};
+  float trig_s[6], trig_c[6];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const float s2 = trig_s[0];
+  const float c2 = trig_c[0];
+  const float s3 = trig_s[1];
+  const float c3 = trig_c[1];
+  const float s4 = trig_s[2];
+  const float c4 = trig_c[2];
+  const float s5 = trig_s[3];
+  const float c5 = trig_c[3];
+  const float s6 = trig_s[4];
+  const float c6 = trig_c[4];
+  const float s7 = trig_s[5];
+  const float c7 = trig_c[5];
   // ---- link 2, forward, V.1-V.8 ----
   const float t1 = -qd[0] * s2;
   const float t2 = c2 * qd[0];
@@ -705,18 +708,21 @@ extern "C" void panda_mdh_gravity(const double q[7], double* DYNGEN_RESTRICT g /
 // ops: 63 mul, 38 add, 0 div, 6 sin, 6 cos
 extern "C" void panda_mdh_gravity_f(const float q[7], float* DYNGEN_RESTRICT g /* [7] */) DYNGEN_NOEXCEPT {
   (void)q;
-  const float s2 = std::sin(q[1]);
-  const float c2 = std::cos(q[1]);
-  const float s3 = std::sin(q[2]);
-  const float c3 = std::cos(q[2]);
-  const float s4 = std::sin(q[3]);
-  const float c4 = std::cos(q[3]);
-  const float s5 = std::sin(q[4]);
-  const float c5 = std::cos(q[4]);
-  const float s6 = std::sin(q[5]);
-  const float c6 = std::cos(q[5]);
-  const float s7 = std::sin(q[6]);
-  const float c7 = std::cos(q[6]);
+  const float trig_q[6] = {q[1], q[2], q[3], q[4], q[5], q[6]};
+  float trig_s[6], trig_c[6];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const float s2 = trig_s[0];
+  const float c2 = trig_c[0];
+  const float s3 = trig_s[1];
+  const float c3 = trig_c[1];
+  const float s4 = trig_s[2];
+  const float c4 = trig_c[2];
+  const float s5 = trig_s[3];
+  const float c5 = trig_c[3];
+  const float s6 = trig_s[4];
+  const float c6 = trig_c[4];
+  const float s7 = trig_s[5];
+  const float c7 = trig_c[5];
   // ---- link 2, forward, V.1-V.8 ----
   const float t1 = -9.80665f * s2;
   const float t2 = 9.80665f * c2;
@@ -1476,18 +1482,21 @@ extern "C" void panda_mdh_coriolis_matrix(const double q[7], const double qd[7],
 extern "C" void panda_mdh_coriolis_matrix_f(const float q[7], const float qd[7], float* DYNGEN_RESTRICT C /* [49] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
-  const float s2 = std::sin(q[1]);
-  const float c2 = std::cos(q[1]);
-  const float s3 = std::sin(q[2]);
-  const float c3 = std::cos(q[2]);
-  const float s4 = std::sin(q[3]);
-  const float c4 = std::cos(q[3]);
-  const float s5 = std::sin(q[4]);
-  const float c5 = std::cos(q[4]);
-  const float s6 = std::sin(q[5]);
-  const float c6 = std::cos(q[5]);
-  const float s7 = std::sin(q[6]);
-  const float c7 = std::cos(q[6]);
+  const float trig_q[6] = {q[1], q[2], q[3], q[4], q[5], q[6]};
+  float trig_s[6], trig_c[6];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const float s2 = trig_s[0];
+  const float c2 = trig_c[0];
+  const float s3 = trig_s[1];
+  const float c3 = trig_c[1];
+  const float s4 = trig_s[2];
+  const float c4 = trig_c[2];
+  const float s5 = trig_s[3];
+  const float c5 = trig_c[3];
+  const float s6 = trig_s[4];
+  const float c6 = trig_c[4];
+  const float s7 = trig_s[5];
+  const float c7 = trig_c[5];
   // ---- link 2, forward, V.1-V.8 ----
   const float t1 = -qd[0] * s2;
   const float t2 = c2 * qd[0];

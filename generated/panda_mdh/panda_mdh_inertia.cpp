@@ -499,18 +499,21 @@ extern "C" void panda_mdh_inertia_matrix(const double q[7], double* DYNGEN_RESTR
 // ops: 206 mul, 163 add, 0 div, 6 sin, 6 cos
 extern "C" void panda_mdh_inertia_matrix_f(const float q[7], float* DYNGEN_RESTRICT D /* [49] */) DYNGEN_NOEXCEPT {
   (void)q;
-  const float s2 = std::sin(q[1]);
-  const float c2 = std::cos(q[1]);
-  const float s3 = std::sin(q[2]);
-  const float c3 = std::cos(q[2]);
-  const float s4 = std::sin(q[3]);
-  const float c4 = std::cos(q[3]);
-  const float s5 = std::sin(q[4]);
-  const float c5 = std::cos(q[4]);
-  const float s6 = std::sin(q[5]);
-  const float c6 = std::cos(q[5]);
-  const float s7 = std::sin(q[6]);
-  const float c7 = std::cos(q[6]);
+  const float trig_q[6] = {q[1], q[2], q[3], q[4], q[5], q[6]};
+  float trig_s[6], trig_c[6];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const float s2 = trig_s[0];
+  const float c2 = trig_c[0];
+  const float s3 = trig_s[1];
+  const float c3 = trig_c[1];
+  const float s4 = trig_s[2];
+  const float c4 = trig_c[2];
+  const float s5 = trig_s[3];
+  const float c5 = trig_c[3];
+  const float s6 = trig_s[4];
+  const float c6 = trig_c[4];
+  const float s7 = trig_s[5];
+  const float c7 = trig_c[5];
   // ---- link 7, composite body, column of D ----
   const float t1 = 0.0031274396f * s7 + 0.0077354847f * c7;
   const float t2 = 0.0077354847f * s7 - 0.0031274396f * c7;
@@ -973,18 +976,21 @@ extern "C" void panda_mdh_inverse_inertia_matrix(const double q[7], double* DYNG
 // ops: 405 mul, 310 add, 7 div, 6 sin, 6 cos
 extern "C" void panda_mdh_inverse_inertia_matrix_f(const float q[7], float* DYNGEN_RESTRICT Dinv /* [49] */) DYNGEN_NOEXCEPT {
   (void)q;
-  const float s2 = std::sin(q[1]);
-  const float c2 = std::cos(q[1]);
-  const float s3 = std::sin(q[2]);
-  const float c3 = std::cos(q[2]);
-  const float s4 = std::sin(q[3]);
-  const float c4 = std::cos(q[3]);
-  const float s5 = std::sin(q[4]);
-  const float c5 = std::cos(q[4]);
-  const float s6 = std::sin(q[5]);
-  const float c6 = std::cos(q[5]);
-  const float s7 = std::sin(q[6]);
-  const float c7 = std::cos(q[6]);
+  const float trig_q[6] = {q[1], q[2], q[3], q[4], q[5], q[6]};
+  float trig_s[6], trig_c[6];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const float s2 = trig_s[0];
+  const float c2 = trig_c[0];
+  const float s3 = trig_s[1];
+  const float c3 = trig_c[1];
+  const float s4 = trig_s[2];
+  const float c4 = trig_c[2];
+  const float s5 = trig_s[3];
+  const float c5 = trig_c[3];
+  const float s6 = trig_s[4];
+  const float c6 = trig_c[4];
+  const float s7 = trig_s[5];
+  const float c7 = trig_c[5];
   // ---- statements in latency order (generator/schedule.hpp): the passes interleave ----
   const float t1 = 0.0031274396f * s7 + 0.0077354847f * c7;
   const float t2 = 0.0003951087f * s7;

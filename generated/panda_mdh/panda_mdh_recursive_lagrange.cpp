@@ -618,20 +618,23 @@ extern "C" void panda_mdh_recursive_lagrange_tau_f(const float q[7], const float
   (void)q;
   (void)qd;
   (void)qdd;
-  const float s1 = std::sin(q[0]);
-  const float c1 = std::cos(q[0]);
-  const float s2 = std::sin(q[1]);
-  const float c2 = std::cos(q[1]);
-  const float s3 = std::sin(q[2]);
-  const float c3 = std::cos(q[2]);
-  const float s4 = std::sin(q[3]);
-  const float c4 = std::cos(q[3]);
-  const float s5 = std::sin(q[4]);
-  const float c5 = std::cos(q[4]);
-  const float s6 = std::sin(q[5]);
-  const float c6 = std::cos(q[5]);
-  const float s7 = std::sin(q[6]);
-  const float c7 = std::cos(q[6]);
+  const float trig_q[7] = {q[0], q[1], q[2], q[3], q[4], q[5], q[6]};
+  float trig_s[7], trig_c[7];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const float s1 = trig_s[0];
+  const float c1 = trig_c[0];
+  const float s2 = trig_s[1];
+  const float c2 = trig_c[1];
+  const float s3 = trig_s[2];
+  const float c3 = trig_c[2];
+  const float s4 = trig_s[3];
+  const float c4 = trig_c[3];
+  const float s5 = trig_s[4];
+  const float c5 = trig_c[4];
+  const float s6 = trig_s[5];
+  const float c6 = trig_c[5];
+  const float s7 = trig_s[6];
+  const float c7 = trig_c[6];
   // ---- link 1, base to tip, W, W-dot, W-ddot (III-1) ----
   const float t1 = s1 * s3;
   const float t2 = qdd[1] * s1;
@@ -1932,10 +1935,7 @@ extern "C" void panda_mdh_recursive_lagrange_tau_batch_f(size_t count, const flo
       trig_q[40 + l] = in_q[5][l];
       trig_q[48 + l] = in_q[6][l];
     }
-    for (size_t i = 0; i < 56; ++i) {
-      trig_s[i] = std::sin(trig_q[i]);
-      trig_c[i] = std::cos(trig_q[i]);
-    }
+    dyngen_sincos(trig_q, trig_s, trig_c);
     float out_tau[7][8];
     for (size_t l = 0; l < W; ++l) {
       const float q[7] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l], in_q[6][l]};

@@ -426,14 +426,17 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_f(const float q[6], const 
   (void)q;
   (void)qd;
   (void)qdd;
-  const float s2 = std::sin(q[1]);
-  const float c2 = std::cos(q[1]);
-  const float s3 = std::sin(q[2]);
-  const float c3 = std::cos(q[2]);
-  const float s4 = std::sin(q[3]);
-  const float c4 = std::cos(q[3]);
-  const float s5 = std::sin(q[4]);
-  const float c5 = std::cos(q[4]);
+  const float trig_q[4] = {q[1], q[2], q[3], q[4]};
+  float trig_s[4], trig_c[4];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const float s2 = trig_s[0];
+  const float c2 = trig_c[0];
+  const float s3 = trig_s[1];
+  const float c3 = trig_c[1];
+  const float s4 = trig_s[2];
+  const float c4 = trig_c[2];
+  const float s5 = trig_s[3];
+  const float c5 = trig_c[3];
   // ---- link 2, forward, V.1-V.8 ----
   const float t1 = -qd[0] * s2;
   const float t2 = -c2 * qd[0];
@@ -965,10 +968,7 @@ extern "C" void puma560_mdh_improved_newton_euler_tau_batch_f(size_t count, cons
       trig_q[16 + l] = in_q[3][l];
       trig_q[24 + l] = in_q[4][l];
     }
-    for (size_t i = 0; i < 32; ++i) {
-      trig_s[i] = std::sin(trig_q[i]);
-      trig_c[i] = std::cos(trig_q[i]);
-    }
+    dyngen_sincos(trig_q, trig_s, trig_c);
     float out_tau[6][8];
     for (size_t l = 0; l < W; ++l) {
       const float q[6] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l]};

@@ -845,18 +845,21 @@ extern "C" void puma560_mdh_lagrange_euler_tau_f(const float q[6], const float q
   (void)q;
   (void)qd;
   (void)qdd;
-  const float s1 = std::sin(q[0]);
-  const float c1 = std::cos(q[0]);
-  const float s2 = std::sin(q[1]);
-  const float c2 = std::cos(q[1]);
-  const float s3 = std::sin(q[2]);
-  const float c3 = std::cos(q[2]);
-  const float s4 = std::sin(q[3]);
-  const float c4 = std::cos(q[3]);
-  const float s5 = std::sin(q[4]);
-  const float c5 = std::cos(q[4]);
-  const float s6 = std::sin(q[5]);
-  const float c6 = std::cos(q[5]);
+  const float trig_q[6] = {q[0], q[1], q[2], q[3], q[4], q[5]};
+  float trig_s[6], trig_c[6];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const float s1 = trig_s[0];
+  const float c1 = trig_c[0];
+  const float s2 = trig_s[1];
+  const float c2 = trig_c[1];
+  const float s3 = trig_s[2];
+  const float c3 = trig_c[2];
+  const float s4 = trig_s[3];
+  const float c4 = trig_c[3];
+  const float s5 = trig_s[4];
+  const float c5 = trig_c[4];
+  const float s6 = trig_s[5];
+  const float c6 = trig_c[5];
   // ---- angle sums of parallel axes 2 and 3 ----
   const float t1 = s4 * s6;
   const float t2 = c6 * s4;
@@ -3064,10 +3067,7 @@ extern "C" void puma560_mdh_lagrange_euler_tau_batch_f(size_t count, const float
       trig_q[32 + l] = in_q[4][l];
       trig_q[40 + l] = in_q[5][l];
     }
-    for (size_t i = 0; i < 48; ++i) {
-      trig_s[i] = std::sin(trig_q[i]);
-      trig_c[i] = std::cos(trig_q[i]);
-    }
+    dyngen_sincos(trig_q, trig_s, trig_c);
     float out_tau[6][8];
     for (size_t l = 0; l < W; ++l) {
       const float q[6] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l]};
@@ -3849,18 +3849,21 @@ extern "C" void puma560_mdh_lagrange_euler_inertia_matrix(const double q[6], dou
 // ops: 612 mul, 407 add, 0 div, 6 sin, 6 cos
 extern "C" void puma560_mdh_lagrange_euler_inertia_matrix_f(const float q[6], float* DYNGEN_RESTRICT D /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
-  const float s1 = std::sin(q[0]);
-  const float c1 = std::cos(q[0]);
-  const float s2 = std::sin(q[1]);
-  const float c2 = std::cos(q[1]);
-  const float s3 = std::sin(q[2]);
-  const float c3 = std::cos(q[2]);
-  const float s4 = std::sin(q[3]);
-  const float c4 = std::cos(q[3]);
-  const float s5 = std::sin(q[4]);
-  const float c5 = std::cos(q[4]);
-  const float s6 = std::sin(q[5]);
-  const float c6 = std::cos(q[5]);
+  const float trig_q[6] = {q[0], q[1], q[2], q[3], q[4], q[5]};
+  float trig_s[6], trig_c[6];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const float s1 = trig_s[0];
+  const float c1 = trig_c[0];
+  const float s2 = trig_s[1];
+  const float c2 = trig_c[1];
+  const float s3 = trig_s[2];
+  const float c3 = trig_c[2];
+  const float s4 = trig_s[3];
+  const float c4 = trig_c[3];
+  const float s5 = trig_s[4];
+  const float c5 = trig_c[4];
+  const float s6 = trig_s[5];
+  const float c6 = trig_c[5];
   // ---- angle sums of parallel axes 2 and 3 ----
   const float t1 = s1 * s4;
   const float t2 = c1 * s4;
@@ -4576,18 +4579,21 @@ extern "C" void puma560_mdh_lagrange_euler_coriolis_centrifugal(const double q[6
 extern "C" void puma560_mdh_lagrange_euler_coriolis_centrifugal_f(const float q[6], const float qd[6], float* DYNGEN_RESTRICT h /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
-  const float s1 = std::sin(q[0]);
-  const float c1 = std::cos(q[0]);
-  const float s2 = std::sin(q[1]);
-  const float c2 = std::cos(q[1]);
-  const float s3 = std::sin(q[2]);
-  const float c3 = std::cos(q[2]);
-  const float s4 = std::sin(q[3]);
-  const float c4 = std::cos(q[3]);
-  const float s5 = std::sin(q[4]);
-  const float c5 = std::cos(q[4]);
-  const float s6 = std::sin(q[5]);
-  const float c6 = std::cos(q[5]);
+  const float trig_q[6] = {q[0], q[1], q[2], q[3], q[4], q[5]};
+  float trig_s[6], trig_c[6];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const float s1 = trig_s[0];
+  const float c1 = trig_c[0];
+  const float s2 = trig_s[1];
+  const float c2 = trig_c[1];
+  const float s3 = trig_s[2];
+  const float c3 = trig_c[2];
+  const float s4 = trig_s[3];
+  const float c4 = trig_c[3];
+  const float s5 = trig_s[4];
+  const float c5 = trig_c[4];
+  const float s6 = trig_s[5];
+  const float c6 = trig_c[5];
   // ---- angle sums of parallel axes 2 and 3 ----
   const float t1 = s4 * s6;
   const float t2 = c6 * s4;
@@ -5670,18 +5676,21 @@ extern "C" void puma560_mdh_lagrange_euler_coriolis_matrix(const double q[6], co
 extern "C" void puma560_mdh_lagrange_euler_coriolis_matrix_f(const float q[6], const float qd[6], float* DYNGEN_RESTRICT C /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
-  const float s1 = std::sin(q[0]);
-  const float c1 = std::cos(q[0]);
-  const float s2 = std::sin(q[1]);
-  const float c2 = std::cos(q[1]);
-  const float s3 = std::sin(q[2]);
-  const float c3 = std::cos(q[2]);
-  const float s4 = std::sin(q[3]);
-  const float c4 = std::cos(q[3]);
-  const float s5 = std::sin(q[4]);
-  const float c5 = std::cos(q[4]);
-  const float s6 = std::sin(q[5]);
-  const float c6 = std::cos(q[5]);
+  const float trig_q[6] = {q[0], q[1], q[2], q[3], q[4], q[5]};
+  float trig_s[6], trig_c[6];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const float s1 = trig_s[0];
+  const float c1 = trig_c[0];
+  const float s2 = trig_s[1];
+  const float c2 = trig_c[1];
+  const float s3 = trig_s[2];
+  const float c3 = trig_c[2];
+  const float s4 = trig_s[3];
+  const float c4 = trig_c[3];
+  const float s5 = trig_s[4];
+  const float c5 = trig_c[4];
+  const float s6 = trig_s[5];
+  const float c6 = trig_c[5];
   // ---- angle sums of parallel axes 2 and 3 ----
   const float t1 = s4 * s6;
   const float t2 = c6 * s4;
@@ -6292,14 +6301,17 @@ extern "C" void puma560_mdh_lagrange_euler_gravity(const double q[6], double* DY
 // ops: 25 mul, 12 add, 0 div, 4 sin, 4 cos
 extern "C" void puma560_mdh_lagrange_euler_gravity_f(const float q[6], float* DYNGEN_RESTRICT g /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
-  const float s2 = std::sin(q[1]);
-  const float c2 = std::cos(q[1]);
-  const float s3 = std::sin(q[2]);
-  const float c3 = std::cos(q[2]);
-  const float s4 = std::sin(q[3]);
-  const float c4 = std::cos(q[3]);
-  const float s5 = std::sin(q[4]);
-  const float c5 = std::cos(q[4]);
+  const float trig_q[4] = {q[1], q[2], q[3], q[4]};
+  float trig_s[4], trig_c[4];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const float s2 = trig_s[0];
+  const float c2 = trig_c[0];
+  const float s3 = trig_s[1];
+  const float c3 = trig_c[1];
+  const float s4 = trig_s[2];
+  const float c4 = trig_c[2];
+  const float s5 = trig_s[3];
+  const float c5 = trig_c[3];
   const float t1 = c4 * s5;
   const float t2 = -(c2 * s3 + c3 * s2);
   const float t3 = c5 * t2;

@@ -789,16 +789,19 @@ extern "C" void puma600_inverse_dynamics_derivatives_f(const float q[6], const f
   (void)q;
   (void)qd;
   (void)qdd;
-  const float s2 = std::sin(q[1]);
-  const float c2 = std::cos(q[1]);
-  const float s3 = std::sin(q[2]);
-  const float c3 = std::cos(q[2]);
-  const float s4 = std::sin(q[3]);
-  const float c4 = std::cos(q[3]);
-  const float s5 = std::sin(q[4]);
-  const float c5 = std::cos(q[4]);
-  const float s6 = std::sin(q[5]);
-  const float c6 = std::cos(q[5]);
+  const float trig_q[5] = {q[1], q[2], q[3], q[4], q[5]};
+  float trig_s[5], trig_c[5];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const float s2 = trig_s[0];
+  const float c2 = trig_c[0];
+  const float s3 = trig_s[1];
+  const float c3 = trig_c[1];
+  const float s4 = trig_s[2];
+  const float c4 = trig_c[2];
+  const float s5 = trig_s[3];
+  const float c5 = trig_c[3];
+  const float s6 = trig_s[4];
+  const float c6 = trig_c[4];
   // ---- link 2, forward, V.1-V.8 ----
   const float t1 = s2 * s3;
   const float t2 = qd[1] * s3;
@@ -1895,10 +1898,7 @@ extern "C" void puma600_inverse_dynamics_derivatives_batch_f(size_t count, const
       trig_q[24 + l] = in_q[4][l];
       trig_q[32 + l] = in_q[5][l];
     }
-    for (size_t i = 0; i < 40; ++i) {
-      trig_s[i] = std::sin(trig_q[i]);
-      trig_c[i] = std::cos(trig_q[i]);
-    }
+    dyngen_sincos(trig_q, trig_s, trig_c);
     float out_dtau_dq[36][8];
     float out_dtau_dqd[36][8];
     for (size_t l = 0; l < W; ++l) {
@@ -3271,16 +3271,19 @@ extern "C" int puma600_forward_dynamics_derivatives_f(const float q[6], const fl
   (void)q;
   (void)qd;
   (void)tau;
-  const float s2 = std::sin(q[1]);
-  const float c2 = std::cos(q[1]);
-  const float s3 = std::sin(q[2]);
-  const float c3 = std::cos(q[2]);
-  const float s4 = std::sin(q[3]);
-  const float c4 = std::cos(q[3]);
-  const float s5 = std::sin(q[4]);
-  const float c5 = std::cos(q[4]);
-  const float s6 = std::sin(q[5]);
-  const float c6 = std::cos(q[5]);
+  const float trig_q[5] = {q[1], q[2], q[3], q[4], q[5]};
+  float trig_s[5], trig_c[5];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const float s2 = trig_s[0];
+  const float c2 = trig_c[0];
+  const float s3 = trig_s[1];
+  const float c3 = trig_c[1];
+  const float s4 = trig_s[2];
+  const float c4 = trig_c[2];
+  const float s5 = trig_s[3];
+  const float c5 = trig_c[3];
+  const float s6 = trig_s[4];
+  const float c6 = trig_c[4];
   // ---- statements in latency order (generator/schedule.hpp): the passes interleave ----
   const float t1 = -0.00288f * c5;
   const float t2 = 4e-05f * s5;

@@ -522,14 +522,17 @@ extern "C" int puma600_forward_dynamics_f(const float q[6], const float qd[6], c
   (void)q;
   (void)qd;
   (void)tau;
-  const float s2 = std::sin(q[1]);
-  const float c2 = std::cos(q[1]);
-  const float s3 = std::sin(q[2]);
-  const float c3 = std::cos(q[2]);
-  const float s4 = std::sin(q[3]);
-  const float c4 = std::cos(q[3]);
-  const float s5 = std::sin(q[4]);
-  const float c5 = std::cos(q[4]);
+  const float trig_q[4] = {q[1], q[2], q[3], q[4]};
+  float trig_s[4], trig_c[4];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const float s2 = trig_s[0];
+  const float c2 = trig_c[0];
+  const float s3 = trig_s[1];
+  const float c3 = trig_c[1];
+  const float s4 = trig_s[2];
+  const float c4 = trig_c[2];
+  const float s5 = trig_s[3];
+  const float c5 = trig_c[3];
   // ---- statements in latency order (generator/schedule.hpp): the passes interleave ----
   const float t1 = -0.00288f * c5;
   const float t2 = 0.00288f * s5;
@@ -1031,10 +1034,7 @@ extern "C" size_t puma600_forward_dynamics_batch_f(size_t count, const float* q,
       trig_q[16 + l] = in_q[3][l];
       trig_q[24 + l] = in_q[4][l];
     }
-    for (size_t i = 0; i < 32; ++i) {
-      trig_s[i] = std::sin(trig_q[i]);
-      trig_c[i] = std::cos(trig_q[i]);
-    }
+    dyngen_sincos(trig_q, trig_s, trig_c);
     float out_qdd[6][8];
     float out_status[8];
     for (size_t l = 0; l < W; ++l) {

@@ -416,14 +416,17 @@ extern "C" void puma600_inertia_matrix(const double q[6], double* DYNGEN_RESTRIC
 // ops: 107 mul, 73 add, 0 div, 4 sin, 4 cos
 extern "C" void puma600_inertia_matrix_f(const float q[6], float* DYNGEN_RESTRICT D /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
-  const float s2 = std::sin(q[1]);
-  const float c2 = std::cos(q[1]);
-  const float s3 = std::sin(q[2]);
-  const float c3 = std::cos(q[2]);
-  const float s4 = std::sin(q[3]);
-  const float c4 = std::cos(q[3]);
-  const float s5 = std::sin(q[4]);
-  const float c5 = std::cos(q[4]);
+  const float trig_q[4] = {q[1], q[2], q[3], q[4]};
+  float trig_s[4], trig_c[4];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const float s2 = trig_s[0];
+  const float c2 = trig_c[0];
+  const float s3 = trig_s[1];
+  const float c3 = trig_c[1];
+  const float s4 = trig_s[2];
+  const float c4 = trig_c[2];
+  const float s5 = trig_s[3];
+  const float c5 = trig_c[3];
   // ---- link 6, composite body, column of D ----
   const float t1 = 4e-05f * s5;
   const float t2 = -4e-05f * c5;
@@ -697,14 +700,17 @@ extern "C" void puma600_inverse_inertia_matrix(const double q[6], double* DYNGEN
 // ops: 233 mul, 161 add, 6 div, 4 sin, 4 cos
 extern "C" void puma600_inverse_inertia_matrix_f(const float q[6], float* DYNGEN_RESTRICT Dinv /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
-  const float s2 = std::sin(q[1]);
-  const float c2 = std::cos(q[1]);
-  const float s3 = std::sin(q[2]);
-  const float c3 = std::cos(q[2]);
-  const float s4 = std::sin(q[3]);
-  const float c4 = std::cos(q[3]);
-  const float s5 = std::sin(q[4]);
-  const float c5 = std::cos(q[4]);
+  const float trig_q[4] = {q[1], q[2], q[3], q[4]};
+  float trig_s[4], trig_c[4];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const float s2 = trig_s[0];
+  const float c2 = trig_c[0];
+  const float s3 = trig_s[1];
+  const float c3 = trig_c[1];
+  const float s4 = trig_s[2];
+  const float c4 = trig_c[2];
+  const float s5 = trig_s[3];
+  const float c5 = trig_c[3];
   // ---- statements in latency order (generator/schedule.hpp): the passes interleave ----
   const float t1 = -0.00288f * c5;
   const float t2 = 0.00288f * s5;

@@ -383,12 +383,15 @@ extern "C" void stanford_coriolis_centrifugal(const double q[6], const double qd
 extern "C" void stanford_coriolis_centrifugal_f(const float q[6], const float qd[6], float* DYNGEN_RESTRICT h /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
-  const float s2 = std::sin(q[1]);
-  const float c2 = std::cos(q[1]);
-  const float s4 = std::sin(q[3]);
-  const float c4 = std::cos(q[3]);
-  const float s5 = std::sin(q[4]);
-  const float c5 = std::cos(q[4]);
+  const float trig_q[3] = {q[1], q[3], q[4]};
+  float trig_s[3], trig_c[3];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const float s2 = trig_s[0];
+  const float c2 = trig_c[0];
+  const float s4 = trig_s[1];
+  const float c4 = trig_c[1];
+  const float s5 = trig_s[2];
+  const float c5 = trig_c[2];
   // ---- link 2, forward, V.1-V.8 ----
   const float t1 = c2 * qd[0];
   const float t2 = qd[0] * s2;
@@ -475,12 +478,15 @@ extern "C" void stanford_gravity(const double q[6], double* DYNGEN_RESTRICT g /*
 // ops: 16 mul, 6 add, 0 div, 3 sin, 3 cos
 extern "C" void stanford_gravity_f(const float q[6], float* DYNGEN_RESTRICT g /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
-  const float s2 = std::sin(q[1]);
-  const float c2 = std::cos(q[1]);
-  const float s4 = std::sin(q[3]);
-  const float c4 = std::cos(q[3]);
-  const float s5 = std::sin(q[4]);
-  const float c5 = std::cos(q[4]);
+  const float trig_q[3] = {q[1], q[3], q[4]};
+  float trig_s[3], trig_c[3];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const float s2 = trig_s[0];
+  const float c2 = trig_c[0];
+  const float s4 = trig_s[1];
+  const float c4 = trig_c[1];
+  const float s5 = trig_s[2];
+  const float c5 = trig_c[2];
   g[0] = 0.0f;
   g[1] = 2.111117f * (0.10527049f * c4 - s4 * s5) * c2 - 63.449024f * (0.033272643f * c5 + q[2] - 0.4388462f) * s2;
   g[2] = 63.449024f * c2;
@@ -679,14 +685,17 @@ extern "C" void stanford_coriolis_matrix(const double q[6], const double qd[6], 
 extern "C" void stanford_coriolis_matrix_f(const float q[6], const float qd[6], float* DYNGEN_RESTRICT C /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
-  const float s2 = std::sin(q[1]);
-  const float c2 = std::cos(q[1]);
-  const float s4 = std::sin(q[3]);
-  const float c4 = std::cos(q[3]);
-  const float s5 = std::sin(q[4]);
-  const float c5 = std::cos(q[4]);
-  const float s6 = std::sin(q[5]);
-  const float c6 = std::cos(q[5]);
+  const float trig_q[4] = {q[1], q[3], q[4], q[5]};
+  float trig_s[4], trig_c[4];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const float s2 = trig_s[0];
+  const float c2 = trig_c[0];
+  const float s4 = trig_s[1];
+  const float c4 = trig_c[1];
+  const float s5 = trig_s[2];
+  const float c5 = trig_c[2];
+  const float s6 = trig_s[3];
+  const float c6 = trig_c[3];
   // ---- link 2, forward, V.1-V.8 ----
   const float t1 = qd[1] * s4;
   const float t2 = q[2] * qd[1];

@@ -671,14 +671,17 @@ extern "C" void stanford_inverse_dynamics_derivatives_f(const float q[6], const 
   (void)q;
   (void)qd;
   (void)qdd;
-  const float s2 = std::sin(q[1]);
-  const float c2 = std::cos(q[1]);
-  const float s4 = std::sin(q[3]);
-  const float c4 = std::cos(q[3]);
-  const float s5 = std::sin(q[4]);
-  const float c5 = std::cos(q[4]);
-  const float s6 = std::sin(q[5]);
-  const float c6 = std::cos(q[5]);
+  const float trig_q[4] = {q[1], q[3], q[4], q[5]};
+  float trig_s[4], trig_c[4];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const float s2 = trig_s[0];
+  const float c2 = trig_c[0];
+  const float s4 = trig_s[1];
+  const float c4 = trig_c[1];
+  const float s5 = trig_s[2];
+  const float c5 = trig_c[2];
+  const float s6 = trig_s[3];
+  const float c6 = trig_c[3];
   // ---- link 2, forward, V.1-V.8 ----
   const float t1 = qd[1] * s4;
   const float t2 = c4 * qd[1];
@@ -1539,10 +1542,7 @@ extern "C" void stanford_inverse_dynamics_derivatives_batch_f(size_t count, cons
       trig_q[16 + l] = in_q[4][l];
       trig_q[24 + l] = in_q[5][l];
     }
-    for (size_t i = 0; i < 32; ++i) {
-      trig_s[i] = std::sin(trig_q[i]);
-      trig_c[i] = std::cos(trig_q[i]);
-    }
+    dyngen_sincos(trig_q, trig_s, trig_c);
     float out_dtau_dq[36][8];
     float out_dtau_dqd[36][8];
     for (size_t l = 0; l < W; ++l) {
@@ -2650,14 +2650,17 @@ extern "C" int stanford_forward_dynamics_derivatives_f(const float q[6], const f
   (void)q;
   (void)qd;
   (void)tau;
-  const float s2 = std::sin(q[1]);
-  const float c2 = std::cos(q[1]);
-  const float s4 = std::sin(q[3]);
-  const float c4 = std::cos(q[3]);
-  const float s5 = std::sin(q[4]);
-  const float c5 = std::cos(q[4]);
-  const float s6 = std::sin(q[5]);
-  const float c6 = std::cos(q[5]);
+  const float trig_q[4] = {q[1], q[3], q[4], q[5]};
+  float trig_s[4], trig_c[4];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const float s2 = trig_s[0];
+  const float c2 = trig_c[0];
+  const float s4 = trig_s[1];
+  const float c4 = trig_c[1];
+  const float s5 = trig_s[2];
+  const float c5 = trig_c[2];
+  const float s6 = trig_s[3];
+  const float c6 = trig_c[3];
   // ---- statements in latency order (generator/schedule.hpp): the passes interleave ----
   const float t1 = 0.215274f * s5;
   const float t2 = 3e-04f * s5;

@@ -402,12 +402,15 @@ extern "C" void stanford_inertia_matrix(const double q[6], double* DYNGEN_RESTRI
 // ops: 68 mul, 53 add, 0 div, 3 sin, 3 cos
 extern "C" void stanford_inertia_matrix_f(const float q[6], float* DYNGEN_RESTRICT D /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
-  const float s2 = std::sin(q[1]);
-  const float c2 = std::cos(q[1]);
-  const float s4 = std::sin(q[3]);
-  const float c4 = std::cos(q[3]);
-  const float s5 = std::sin(q[4]);
-  const float c5 = std::cos(q[4]);
+  const float trig_q[3] = {q[1], q[3], q[4]};
+  float trig_s[3], trig_c[3];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const float s2 = trig_s[0];
+  const float c2 = trig_c[0];
+  const float s4 = trig_s[1];
+  const float c4 = trig_c[1];
+  const float s5 = trig_s[2];
+  const float c5 = trig_c[2];
   // ---- link 6, composite body, column of D ----
   const float t1 = 3e-04f * s5;
   const float t2 = -3e-04f * c5;
@@ -655,12 +658,15 @@ extern "C" void stanford_inverse_inertia_matrix(const double q[6], double* DYNGE
 // ops: 194 mul, 140 add, 6 div, 3 sin, 3 cos
 extern "C" void stanford_inverse_inertia_matrix_f(const float q[6], float* DYNGEN_RESTRICT Dinv /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
-  const float s2 = std::sin(q[1]);
-  const float c2 = std::cos(q[1]);
-  const float s4 = std::sin(q[3]);
-  const float c4 = std::cos(q[3]);
-  const float s5 = std::sin(q[4]);
-  const float c5 = std::cos(q[4]);
+  const float trig_q[3] = {q[1], q[3], q[4]};
+  float trig_s[3], trig_c[3];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const float s2 = trig_s[0];
+  const float c2 = trig_c[0];
+  const float s4 = trig_s[1];
+  const float c4 = trig_c[1];
+  const float s5 = trig_s[2];
+  const float c5 = trig_c[2];
   // ---- statements in latency order (generator/schedule.hpp): the passes interleave ----
   const float t1 = 0.215274f * s5;
   const float t2 = 0.000106974f * c5;

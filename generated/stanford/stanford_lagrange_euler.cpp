@@ -684,16 +684,19 @@ extern "C" void stanford_lagrange_euler_tau_f(const float q[6], const float qd[6
   (void)q;
   (void)qd;
   (void)qdd;
-  const float s1 = std::sin(q[0]);
-  const float c1 = std::cos(q[0]);
-  const float s2 = std::sin(q[1]);
-  const float c2 = std::cos(q[1]);
-  const float s4 = std::sin(q[3]);
-  const float c4 = std::cos(q[3]);
-  const float s5 = std::sin(q[4]);
-  const float c5 = std::cos(q[4]);
-  const float s6 = std::sin(q[5]);
-  const float c6 = std::cos(q[5]);
+  const float trig_q[5] = {q[0], q[1], q[3], q[4], q[5]};
+  float trig_s[5], trig_c[5];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const float s1 = trig_s[0];
+  const float c1 = trig_c[0];
+  const float s2 = trig_s[1];
+  const float c2 = trig_c[1];
+  const float s4 = trig_s[2];
+  const float c4 = trig_c[2];
+  const float s5 = trig_s[3];
+  const float c5 = trig_c[3];
+  const float s6 = trig_s[4];
+  const float c6 = trig_c[4];
   const float t1 = s5 * s6;
   const float t2 = s4 * s5;
   const float t3 = c6 * s5;
@@ -2257,10 +2260,7 @@ extern "C" void stanford_lagrange_euler_tau_batch_f(size_t count, const float* q
       trig_q[24 + l] = in_q[4][l];
       trig_q[32 + l] = in_q[5][l];
     }
-    for (size_t i = 0; i < 40; ++i) {
-      trig_s[i] = std::sin(trig_q[i]);
-      trig_c[i] = std::cos(trig_q[i]);
-    }
+    dyngen_sincos(trig_q, trig_s, trig_c);
     float out_tau[6][8];
     for (size_t l = 0; l < W; ++l) {
       const float q[6] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l]};
@@ -2800,16 +2800,19 @@ extern "C" void stanford_lagrange_euler_inertia_matrix(const double q[6], double
 // ops: 375 mul, 252 add, 0 div, 5 sin, 5 cos
 extern "C" void stanford_lagrange_euler_inertia_matrix_f(const float q[6], float* DYNGEN_RESTRICT D /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
-  const float s1 = std::sin(q[0]);
-  const float c1 = std::cos(q[0]);
-  const float s2 = std::sin(q[1]);
-  const float c2 = std::cos(q[1]);
-  const float s4 = std::sin(q[3]);
-  const float c4 = std::cos(q[3]);
-  const float s5 = std::sin(q[4]);
-  const float c5 = std::cos(q[4]);
-  const float s6 = std::sin(q[5]);
-  const float c6 = std::cos(q[5]);
+  const float trig_q[5] = {q[0], q[1], q[3], q[4], q[5]};
+  float trig_s[5], trig_c[5];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const float s1 = trig_s[0];
+  const float c1 = trig_c[0];
+  const float s2 = trig_s[1];
+  const float c2 = trig_c[1];
+  const float s4 = trig_s[2];
+  const float c4 = trig_c[2];
+  const float s5 = trig_s[3];
+  const float c5 = trig_c[3];
+  const float s6 = trig_s[4];
+  const float c6 = trig_c[4];
   const float t1 = s2 * s4;
   const float t2 = c5 * s4;
   const float t3 = c4 * c5;
@@ -3296,16 +3299,19 @@ extern "C" void stanford_lagrange_euler_coriolis_centrifugal(const double q[6], 
 extern "C" void stanford_lagrange_euler_coriolis_centrifugal_f(const float q[6], const float qd[6], float* DYNGEN_RESTRICT h /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
-  const float s1 = std::sin(q[0]);
-  const float c1 = std::cos(q[0]);
-  const float s2 = std::sin(q[1]);
-  const float c2 = std::cos(q[1]);
-  const float s4 = std::sin(q[3]);
-  const float c4 = std::cos(q[3]);
-  const float s5 = std::sin(q[4]);
-  const float c5 = std::cos(q[4]);
-  const float s6 = std::sin(q[5]);
-  const float c6 = std::cos(q[5]);
+  const float trig_q[5] = {q[0], q[1], q[3], q[4], q[5]};
+  float trig_s[5], trig_c[5];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const float s1 = trig_s[0];
+  const float c1 = trig_c[0];
+  const float s2 = trig_s[1];
+  const float c2 = trig_c[1];
+  const float s4 = trig_s[2];
+  const float c4 = trig_c[2];
+  const float s5 = trig_s[3];
+  const float c5 = trig_c[3];
+  const float s6 = trig_s[4];
+  const float c6 = trig_c[4];
   const float t1 = s5 * s6;
   const float t2 = s4 * s5;
   const float t3 = c6 * s5;
@@ -4075,16 +4081,19 @@ extern "C" void stanford_lagrange_euler_coriolis_matrix(const double q[6], const
 extern "C" void stanford_lagrange_euler_coriolis_matrix_f(const float q[6], const float qd[6], float* DYNGEN_RESTRICT C /* [36] */) DYNGEN_NOEXCEPT {
   (void)q;
   (void)qd;
-  const float s1 = std::sin(q[0]);
-  const float c1 = std::cos(q[0]);
-  const float s2 = std::sin(q[1]);
-  const float c2 = std::cos(q[1]);
-  const float s4 = std::sin(q[3]);
-  const float c4 = std::cos(q[3]);
-  const float s5 = std::sin(q[4]);
-  const float c5 = std::cos(q[4]);
-  const float s6 = std::sin(q[5]);
-  const float c6 = std::cos(q[5]);
+  const float trig_q[5] = {q[0], q[1], q[3], q[4], q[5]};
+  float trig_s[5], trig_c[5];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const float s1 = trig_s[0];
+  const float c1 = trig_c[0];
+  const float s2 = trig_s[1];
+  const float c2 = trig_c[1];
+  const float s4 = trig_s[2];
+  const float c4 = trig_c[2];
+  const float s5 = trig_s[3];
+  const float c5 = trig_c[3];
+  const float s6 = trig_s[4];
+  const float c6 = trig_c[4];
   const float t1 = s5 * s6;
   const float t2 = s4 * s5;
   const float t3 = c6 * s5;
@@ -4526,12 +4535,15 @@ extern "C" void stanford_lagrange_euler_gravity(const double q[6], double* DYNGE
 // ops: 16 mul, 6 add, 0 div, 3 sin, 3 cos
 extern "C" void stanford_lagrange_euler_gravity_f(const float q[6], float* DYNGEN_RESTRICT g /* [6] */) DYNGEN_NOEXCEPT {
   (void)q;
-  const float s2 = std::sin(q[1]);
-  const float c2 = std::cos(q[1]);
-  const float s4 = std::sin(q[3]);
-  const float c4 = std::cos(q[3]);
-  const float s5 = std::sin(q[4]);
-  const float c5 = std::cos(q[4]);
+  const float trig_q[3] = {q[1], q[3], q[4]};
+  float trig_s[3], trig_c[3];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const float s2 = trig_s[0];
+  const float c2 = trig_c[0];
+  const float s4 = trig_s[1];
+  const float c4 = trig_c[1];
+  const float s5 = trig_s[2];
+  const float c5 = trig_c[2];
   const float t1 = -s2 * s4;
   g[0] = 0.0f;
   g[1] = 2.111117f * (0.10527049f * c4 - s4 * s5) * c2 - 63.449024f * (0.033272643f * c5 + q[2] - 0.4388462f) * s2;

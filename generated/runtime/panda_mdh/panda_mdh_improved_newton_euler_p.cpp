@@ -550,18 +550,21 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p_f(const float pi[98], cons
   (void)q;
   (void)qd;
   (void)qdd;
-  const float s2 = std::sin(q[1]);
-  const float c2 = std::cos(q[1]);
-  const float s3 = std::sin(q[2]);
-  const float c3 = std::cos(q[2]);
-  const float s4 = std::sin(q[3]);
-  const float c4 = std::cos(q[3]);
-  const float s5 = std::sin(q[4]);
-  const float c5 = std::cos(q[4]);
-  const float s6 = std::sin(q[5]);
-  const float c6 = std::cos(q[5]);
-  const float s7 = std::sin(q[6]);
-  const float c7 = std::cos(q[6]);
+  const float trig_q[6] = {q[1], q[2], q[3], q[4], q[5], q[6]};
+  float trig_s[6], trig_c[6];
+  dyngen_sincos(trig_q, trig_s, trig_c);
+  const float s2 = trig_s[0];
+  const float c2 = trig_c[0];
+  const float s3 = trig_s[1];
+  const float c3 = trig_c[1];
+  const float s4 = trig_s[2];
+  const float c4 = trig_c[2];
+  const float s5 = trig_s[3];
+  const float c5 = trig_c[3];
+  const float s6 = trig_s[4];
+  const float c6 = trig_c[4];
+  const float s7 = trig_s[5];
+  const float c7 = trig_c[5];
   const float fc1 = qd[0] > 0.0f ? pi[11] : (qd[0] < 0.0f ? pi[12] : 0.0f);
   const float fc2 = qd[1] > 0.0f ? pi[25] : (qd[1] < 0.0f ? pi[26] : 0.0f);
   const float fc3 = qd[2] > 0.0f ? pi[39] : (qd[2] < 0.0f ? pi[40] : 0.0f);
@@ -1585,10 +1588,7 @@ extern "C" void panda_mdh_improved_newton_euler_tau_p_batch_f(size_t count, cons
       trig_q[32 + l] = in_q[5][l];
       trig_q[40 + l] = in_q[6][l];
     }
-    for (size_t i = 0; i < 48; ++i) {
-      trig_s[i] = std::sin(trig_q[i]);
-      trig_c[i] = std::cos(trig_q[i]);
-    }
+    dyngen_sincos(trig_q, trig_s, trig_c);
     float out_tau[7][8];
     for (size_t l = 0; l < W; ++l) {
       const float q[7] = {in_q[0][l], in_q[1][l], in_q[2][l], in_q[3][l], in_q[4][l], in_q[5][l], in_q[6][l]};
