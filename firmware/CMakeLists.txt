@@ -51,8 +51,11 @@ if(CMAKE_CROSSCOMPILING)
   set_property(SOURCE "${DYNGEN_GENERATED_DIR}/puma600_lagrange_euler.cpp" APPEND PROPERTY COMPILE_OPTIONS
                --param=max-combine-insns=2)
   if(DYNGEN_BUILTIN_DIR)
-    # Only what computes trigonometry: the improved N-E and the family (run_firmware_test.cmake).
-    foreach(f improved_newton_euler inertia bias forward_dynamics derivatives)
+    # The arm but Lagrange-Euler, float only (run_firmware_test.cmake checks every object for
+    # software double); main runs what computes trigonometry of it, the improved N-E and the
+    # family, and the linker drops the rest.
+    foreach(f recursive_lagrange recursive_lagrange_3x3 newton_euler improved_newton_euler regressor inertia bias
+              forward_dynamics derivatives improved_newton_euler_p forward_dynamics_p)
       target_sources(puma600_firmware.elf PRIVATE "${DYNGEN_BUILTIN_DIR}/puma600_builtin_${f}.cpp")
     endforeach()
     set_property(SOURCE main.cpp APPEND PROPERTY INCLUDE_DIRECTORIES "${DYNGEN_BUILTIN_DIR}")

@@ -1,7 +1,8 @@
 # Builds every float function of the PUMA-600 for a Cortex-M4F, runs them under QEMU
 # (mps2-an386, with semihosting, -icount shift=0), and compares what they print with the host's
 # double results; reports each function's .text size, op counts, largest error and
-# instructions per call (with libm trigonometry and, when DYNGEN is given, with --trig builtin).
+# instructions per call (when DYNGEN is given: with libm trigonometry, the arm generated with
+# --trig libm, and with --trig builtin, the default; without it: GENERATED's as it is).
 #
 #   cmake [-DARM_GXX=<arm-none-eabi-g++>] [-DQEMU=<qemu-system-arm>] [-DHOST_CXX=<c++>]
 #         [-DGENERATED=<dir with puma600_*.cpp>] [-DRUNTIME_GENERATED=<dir with puma600_*_p.cpp>]
@@ -9,8 +10,10 @@
 #         [-DQEMU_TIMEOUT=<s>] -P firmware/run_firmware_test.cmake
 # GENERATED defaults to the committed generated/puma600, RUNTIME_GENERATED to GENERATED when
 # that holds puma600_dynamics_p.h (the build tree's does), else to ../runtime/puma600 beside it
-# (the committed generated/runtime/puma600), WORK to ./build-firmware. Without DYNGEN the
-# --trig builtin build is left out and its columns say so.
+# (the committed generated/runtime/puma600), WORK to ./build-firmware. With DYNGEN, GENERATED
+# and RUNTIME_GENERATED feed the host reference only, and the image is built from what DYNGEN
+# generates (below); without it, the image is built from them and the --trig builtin columns say
+# "–". The robot file is robots/puma600.toml either way: GENERATED must be made from it.
 #
 # Without the cross compiler or QEMU it prints "dyngen firmware test SKIPPED: ..." and succeeds,
 # which ctest reports as skipped (SKIP_REGULAR_EXPRESSION); with DYNGEN_REQUIRE_FIRMWARE=1 in
@@ -113,7 +116,17 @@ function(generate_copy dir name)
   if(EXISTS "${stamp_file}")
     file(READ "${stamp_file}" old_stamp)
   endif()
-  if(old_stamp STREQUAL stamp)
+  set(complete OFF)  # the stamp matches and every file the last generation made is still there
+  if(old_stamp STREQUAL stamp AND EXISTS "${dir}/made")
+    file(STRINGS "${dir}/made" made_before)
+    set(complete ON)
+    foreach(file_name ${made_before})
+      if(NOT EXISTS "${dir}/${file_name}")
+        set(complete OFF)
+      endif()
+    endforeach()
+  endif()
+  if(complete)
     return()
   endif()
   file(REMOVE_RECURSE "${dir}/new")
@@ -127,27 +140,35 @@ function(generate_copy dir name)
       set(options "")
     else()
       list(SUBLIST options 0 ${at} group)
+      if(at EQUAL 0)
+        message(FATAL_ERROR "dyngen firmware test: generate_copy(${name}): an empty group of options before --then")
+      endif()
       math(EXPR next "${at} + 1")
       list(SUBLIST options ${next} -1 options)
     endif()
     run("dyngen generate ${group}" "${DYNGEN}" generate "${dir}/${name}.toml" ${group} --out "${dir}/new" --quiet)
   endwhile()
   file(GLOB made "${dir}/new/*")
+  set(made_names "")
   foreach(f ${made})
     get_filename_component(file_name "${f}" NAME)
     file(COPY_FILE "${f}" "${dir}/${file_name}" ONLY_IF_DIFFERENT)
+    string(APPEND made_names "${file_name}\n")
   endforeach()
   file(REMOVE_RECURSE "${dir}/new")
+  file(WRITE "${dir}/made" "${made_names}")
   file(WRITE "${stamp_file}" "${stamp}")
 endfunction()
 
 # The image's main build has libm trigonometry: since dyngen's default became builtin in float
 # too (generator/emit.hpp), that is the whole arm generated again with --trig libm (its float
 # functions are what the default generated before; the host reference keeps GENERATED, whose
-# double code they are compared with). Then the arm once more with --trig builtin, renamed
-# puma600_builtin so that both link into one image: only what computes trigonometry (the improved
-# N-E and the family), float only. Without DYNGEN the image is built from GENERATED as it is, and
-# the builtin build is left out.
+# double code they are compared with). Then the arm once more as the default makes it
+# (--trig builtin), float only, renamed puma600_builtin so that both link into one image: main
+# runs and counts what computes trigonometry of it (the improved N-E and the family), and every
+# one of its objects is checked below for software double, so that the default output of every
+# function but Lagrange-Euler's is cross-compiled and checked. Without DYNGEN the image is built from GENERATED as it
+# is, and the builtin build is left out.
 set(arm_generated "${GENERATED}")
 set(arm_runtime "${RUNTIME_GENERATED}")
 set(builtin_dir "")
@@ -157,8 +178,12 @@ if(DYNGEN)
   generate_copy("${arm_generated}" puma600 --trig libm --then --trig libm --parameters runtime
                 --formulation improved_newton_euler --extra forward_dynamics)
   set(builtin_dir "${WORK}/builtin")
-  generate_copy("${builtin_dir}" puma600_builtin --formulation improved_newton_euler --extra inertia --extra bias
-                --extra forward_dynamics --extra derivatives --trig builtin --scalar float)
+  # Lagrange-Euler left out: its float body is its libm twin's, checked above, beside the kernel
+  # that every other object here has, and its ARM compile is the longest of the test.
+  generate_copy("${builtin_dir}" puma600_builtin --trig builtin --scalar float --formulation recursive_lagrange
+                --formulation recursive_lagrange_3x3 --formulation newton_euler --formulation improved_newton_euler
+                --then --trig builtin --scalar float --parameters runtime --formulation improved_newton_euler
+                --extra forward_dynamics)
 endif()
 
 # ---- host: the double reference and the comparison ----
@@ -300,6 +325,33 @@ set(rows
   "forward_dynamics_p_f|forward_dynamics_p|forward dynamics, pi given")
 set(table "| function | | .text bytes | mul | add | div | sin | cos | instructions per call | builtin trig: .text bytes | builtin trig: instructions per call | largest error (tolerance) | calls |\n|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|---|\n")
 set_property(GLOBAL PROPERTY bad_calls "")
+# Every object of the builtin build (the default output, float only: so any double routine it
+# needs is a float twin computing in software double), linked into the image or not.
+if(builtin_dir)
+  file(GLOB builtin_sources "${builtin_dir}/*.cpp")
+  file(GLOB_RECURSE builtin_objects "${WORK}/arm/CMakeFiles/puma600_builtin_*.cpp.o"
+       "${WORK}/arm/CMakeFiles/puma600_builtin_*.cpp.obj")
+  list(LENGTH builtin_sources source_count)
+  list(LENGTH builtin_objects object_count)
+  if(NOT source_count EQUAL object_count OR source_count LESS 11)
+    message(FATAL_ERROR "dyngen firmware test: ${object_count} objects of the builtin build for ${source_count} "
+                        "sources in ${builtin_dir} (expected one each, at least 11)")
+  endif()
+  foreach(object ${builtin_objects})
+    execute_process(COMMAND "${ARM_PREFIX}nm" -u "${object}" OUTPUT_VARIABLE undefined RESULT_VARIABLE rc)
+    if(NOT rc EQUAL 0)
+      message(FATAL_ERROR "dyngen firmware test: ${ARM_PREFIX}nm -u ${object} failed (${rc})")
+    endif()
+    string(REGEX MATCHALL "U [A-Za-z_][A-Za-z0-9_]*" needed "${undefined}")
+    get_filename_component(object_name "${object}" NAME)
+    foreach(u ${needed})
+      string(SUBSTRING "${u}" 2 -1 u)
+      if(u MATCHES "^__aeabi_d|^(sin|cos)$")
+        set_property(GLOBAL APPEND PROPERTY bad_calls "${object_name} (--trig builtin, float only) needs ${u}")
+      endif()
+    endforeach()
+  endforeach()
+endif()
 foreach(row ${rows})
   string(REPLACE "|" ";" row "${row}")
   list(GET row 0 fn)

@@ -59,7 +59,7 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("--trig", a->trig,
                   fmt::format("How the joints' sin and cos are computed: libm (std::sin, std::cos) or builtin (one "
                               "vectorizable polynomial kernel per function, within 2 ulp; libm beyond its range); "
-                              "default {} (what measured faster)",
+                              "default {} (what measured faster, or tied: generator/README.md)",
                               trig_default_text()))
       ->check(CLI::IsMember({"libm", "builtin"}));
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");

@@ -24,10 +24,11 @@ enum class Trig { computed, given };
 enum class TrigMethod { libm, builtin };
 const char* name(TrigMethod m);
 /// The default, per scalar type, fixed here and never chosen at generation time: the one that
-/// measured faster for the PUMA-600's improved N-E tau in dyngen-bench on the development
-/// machine (generator/README.md, "Joint trigonometry"): the kernel, in double and in float.
-/// (Float was libm until three runs in a row at -O2 had the kernel 1-2 % ahead, besides 17 % with
-/// -march=native and 43 % of libm's instructions on the Cortex-M4F.)
+/// measured faster for the PUMA-600's improved N-E tau on the development machine
+/// (generator/README.md, "Joint trigonometry"): the kernel, in double and in float. In float at
+/// -O2 on x86-64 the two tie within noise; the kernel is faster with -march=native
+/// (dyngen-bench) and its trigonometry executes under half of libm's instructions on the
+/// Cortex-M4F (the firmware test), float's home.
 constexpr TrigMethod default_trig_method(ScalarType) { return TrigMethod::builtin; }
 
 struct Argument {

@@ -337,8 +337,10 @@ set_tests_properties(package PROPERTIES TIMEOUT 600)
 # compared with the double results; firmware/. Skipped when the cross tools are absent. ----
 find_program(ARM_GXX arm-none-eabi-g++)
 find_program(QEMU_ARM qemu-system-arm)
-# DYNGEN: the test generates the arm once more with --trig builtin (only the functions that compute
-# trigonometry) to count their instructions beside libm's.
+# DYNGEN: the test generates the arm with --trig libm for the image's main build (the libm columns),
+# and again as the default makes it (--trig builtin), float only, but Lagrange-Euler, whose every object it checks for
+# software double and whose improved N-E and family it runs and counts beside libm's. GENERATED
+# then feeds only the host reference (the double results).
 add_test(NAME firmware_cortex_m4f
   COMMAND ${CMAKE_COMMAND} -DARM_GXX=${ARM_GXX} -DQEMU=${QEMU_ARM} -DHOST_CXX=${CMAKE_CXX_COMPILER}
           -DGENERATED=${CMAKE_CURRENT_BINARY_DIR}/generated/puma600 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/firmware

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "bench.hpp"
+#include "dyngen/formulations.hpp"
 #include "puma600_builtin_dynamics.h"
 #include "puma600_libm_dynamics.h"
 #include "puma600_native_builtin_dynamics.h"
@@ -220,8 +221,10 @@ int batch_disagreements(const Bench& b) {
     // Bit for bit at -O2 (no FMA on baseline x86-64); -march=native may contract differently.
     if (p.ulp != 0 && std::strncmp(p.what, "-O2", 3) == 0) ++bad;
   }
-  // The native _sc rows, with libm's sin and cos given, against the single calls with the kernel's
-  // (within 2 ulp of them): relative to max(1, |tau|), 1e-9 in double, 1e-3 in float, as trig.cpp.
+  // The native single calls and _sc rows (the _sc with libm's sin and cos given) against the
+  // interpreted torques, relative to max(1, |tau|): 1e-9 in double, 1e-3 in float, as trig.cpp;
+  // and each _sc against its single call, whose sines and cosines are within 2 ulp of libm's:
+  // 1e-12 in double, 1e-4 in float.
   const States& s = b.states;
   auto differs = [](const auto& ref, const auto& got, double rel) {
     double scale = 1, err = 0;
@@ -234,16 +237,20 @@ int batch_disagreements(const Bench& b) {
   };
   int bad_sc = 0;
   for (std::size_t k = 0; k < kStates; ++k) {
-    D6 one, sc;
+    const Vec v = dyngen::improved_newton_euler(b.model, s.vq[k], s.vqd[k], s.vqdd[k]);
+    D6 ref, one, sc;
+    for (int i = 0; i < kDof; ++i) ref[i] = v[i];
     puma600_native_builtin_improved_newton_euler_tau(s.q[k].data(), s.qd[k].data(), s.qdd[k].data(), one.data());
     puma600_native_builtin_improved_newton_euler_tau_sc(s.s[k].data(), s.c[k].data(), s.qd[k].data(), s.qdd[k].data(), sc.data());
     F6 onef, scf;
     puma600_native_builtin_improved_newton_euler_tau_f(s.qf[k].data(), s.qdf[k].data(), s.qddf[k].data(), onef.data());
     puma600_native_builtin_improved_newton_euler_tau_sc_f(s.sf[k].data(), s.cf[k].data(), s.qdf[k].data(), s.qddf[k].data(),
                                                           scf.data());
-    bad_sc += differs(one, sc, 1e-9) + differs(onef, scf, 1e-3);
+    const bool wrong = differs(ref, one, 1e-9) || differs(ref, sc, 1e-9) || differs(ref, onef, 1e-3) ||
+                       differs(ref, scf, 1e-3) || differs(one, sc, 1e-12) || differs(onef, scf, 1e-4);
+    if (wrong && bad_sc++ < 5)
+      std::fprintf(stderr, "dyngen-bench: the native improved N-E (single, _sc, double or float) is off at state %zu\n", k);
   }
-  if (bad_sc) std::fprintf(stderr, "dyngen-bench: the native _tau_sc rows differ from the single calls at %d states\n", bad_sc);
   return bad + bad_sc;
 }
 
