@@ -132,6 +132,8 @@ function(generate_copy dir name)
   file(REMOVE_RECURSE "${dir}/new")
   file(MAKE_DIRECTORY "${dir}/new")
   file(WRITE "${dir}/${name}.toml" "${renamed}")
+  # Each group must be of another kind (baked, --parameters runtime): dyngen prunes the other
+  # functions of its kind from --out, so two groups of one kind would leave only the last's.
   set(options "${ARGN}")
   while(options)  # one dyngen run per group of options, the groups separated by --then
     list(FIND options "--then" at)
