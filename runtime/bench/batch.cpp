@@ -226,15 +226,7 @@ int batch_disagreements(const Bench& b) {
   // and each _sc against its single call, whose sines and cosines are within 2 ulp of libm's:
   // 1e-12 in double, 1e-4 in float.
   const States& s = b.states;
-  auto differs = [](const auto& ref, const auto& got, double rel) {
-    double scale = 1, err = 0;
-    for (int i = 0; i < kDof; ++i) {
-      scale = std::max(scale, std::abs(static_cast<double>(ref[i])));
-      const double e = std::abs(static_cast<double>(ref[i]) - static_cast<double>(got[i]));
-      err = std::isfinite(e) ? std::max(err, e) : e;
-    }
-    return !(err <= rel * scale);
-  };
+  auto differs = [](const auto& ref, const auto& got, double rel) { return !(torque_error(ref, got) <= rel); };
   int bad_sc = 0;
   for (std::size_t k = 0; k < kStates; ++k) {
     const Vec v = dyngen::improved_newton_euler(b.model, s.vq[k], s.vqd[k], s.vqdd[k]);

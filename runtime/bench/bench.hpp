@@ -9,7 +9,9 @@
 #include <kdl/jntarray.hpp>
 #include <kdl/jntspaceinertiamatrix.hpp>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -30,6 +32,23 @@ constexpr int kDof = PUMA600_DOF;
 using D6 = std::array<double, kDof>;
 using F6 = std::array<float, kDof>;
 using Vec = dyngen::JointVector<double>;
+
+/// How far got[0..n) is from ref[0..n): the largest |ref - got| relative to max(1, max |ref|)
+/// (near-zero outputs held to an absolute 1), and NaN or infinite if any value is (std::max would
+/// drop a NaN): the measure by which every contender is held to its reference before timing.
+template <class Ref, class Got> double relative_error(const Ref* ref, const Got* got, std::size_t n) {
+  double scale = 1, err = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    scale = std::max(scale, std::abs(static_cast<double>(ref[i])));
+    const double e = std::abs(static_cast<double>(ref[i]) - static_cast<double>(got[i]));
+    err = std::isfinite(e) ? std::max(err, e) : e;
+  }
+  return err / scale;
+}
+/// relative_error of the torques of one state.
+template <class Ref, class Got> double torque_error(const Ref& ref, const Got& got) {
+  return relative_error(ref.data(), got.data(), static_cast<std::size_t>(kDof));
+}
 
 /// The states, in the form each contender takes them, all filled before any timing.
 struct States {

@@ -186,12 +186,10 @@ bool agree(const Bench& b) {
   const States& s = b.states;
   int bad = 0;
   auto expect = [&](const char* what, Formulation f, std::size_t k, const D6& ref, const D6& got, double rel) {
-    double scale = 1, err = 0;
-    for (int i = 0; i < kDof; ++i) scale = std::max(scale, std::abs(ref[i])), err = std::max(err, std::abs(ref[i] - got[i]));
-    for (int i = 0; i < kDof; ++i)
-      if (!std::isfinite(got[i])) err = got[i];  // std::max drops a NaN
-    if (!(err <= rel * scale) && bad++ < 5)
-      std::fprintf(stderr, "dyngen-bench: %s %s differs at state %zu by %g\n", what, std::string(dyngen::name(f)).c_str(), k, err);
+    const double err = torque_error(ref, got);
+    if (!(err <= rel) && bad++ < 5)
+      std::fprintf(stderr, "dyngen-bench: %s %s differs at state %zu by %g (relative)\n", what,
+                   std::string(dyngen::name(f)).c_str(), k, err);
   };
   for (std::size_t k = 0; k < kStates; ++k) {
     const Vec ref_v = dyngen::improved_newton_euler(b.model, s.vq[k], s.vqd[k], s.vqdd[k]);

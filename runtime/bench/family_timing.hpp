@@ -67,22 +67,17 @@ template <FdDerivativesFn Fn> void bm_forward_dynamics_derivatives(benchmark::St
   });
 }
 
-/// max |ref - got| <= rel * max(1, max |ref|), else a message (the first few) and a failure.
+/// relative_error(ref, got, n) <= rel (bench.hpp), else a message (the first few) and a failure.
 struct Checker {
   int bad = 0;
   bool operator()(const char* what, std::size_t k, const double* ref, const double* got, std::size_t n, double rel,
                   bool warn_only = false) {
-    double scale = 1, err = 0;
-    bool finite = true;  // std::max would drop a NaN
-    for (std::size_t i = 0; i < n; ++i) {
-      scale = std::max(scale, std::abs(ref[i])), err = std::max(err, std::abs(ref[i] - got[i]));
-      finite = finite && std::isfinite(ref[i]) && std::isfinite(got[i]);
-    }
-    if (finite && err <= rel * scale) return true;
+    const double err = relative_error(ref, got, n);
+    if (err <= rel) return true;
     if (!warn_only) ++bad;
     if (messages++ < 8)
-      std::fprintf(stderr, "dyngen-bench: %s%s differs at state %zu by %g (scale %g)\n", warn_only ? "warning: " : "", what,
-                   k, err, scale);
+      std::fprintf(stderr, "dyngen-bench: %s%s differs at state %zu by %g (relative)\n", warn_only ? "warning: " : "", what,
+                   k, err);
     return false;
   }
   int messages = 0;

@@ -69,11 +69,8 @@ int trig_disagreements(const Bench& b) {
   int bad = 0;
   // Relative to max(1, |tau|): 1e-9 in double, as the other contenders; 1e-3 in float, as agree().
   auto expect = [&](const char* what, std::size_t k, const D6& ref, const D6& got, double rel) {
-    double scale = 1, err = 0;
-    for (int i = 0; i < kDof; ++i) scale = std::max(scale, std::abs(ref[i])), err = std::max(err, std::abs(ref[i] - got[i]));
-    for (int i = 0; i < kDof; ++i)
-      if (!std::isfinite(got[i])) err = got[i];
-    if (!(err <= rel * scale) && bad++ < 5) std::fprintf(stderr, "dyngen-bench: %s differs at state %zu by %g\n", what, k, err);
+    const double err = torque_error(ref, got);
+    if (!(err <= rel) && bad++ < 5) std::fprintf(stderr, "dyngen-bench: %s differs at state %zu by %g (relative)\n", what, k, err);
   };
   for (std::size_t k = 0; k < kStates; ++k) {
     const Vec v = dyngen::improved_newton_euler(b.model, s.vq[k], s.vqd[k], s.vqdd[k]);
